@@ -1,0 +1,105 @@
+//! Exact derivatives, memoized per node so shared subterms are differentiated once.
+//!
+//! - Total time derivative `d/dt` along a trajectory `q(t)`:
+//!   `d q_i/dt = q̇_i`, `d q̇_i/dt = q̈_i`, `d sin q_i/dt = cos q_i · q̇_i`,
+//!   `d cos q_i/dt = −sin q_i · q̇_i`; parameters and constants are time-invariant.
+//!   `q̈` has no derivative here (the model never needs jerk): asking for one panics.
+//! - Partial derivative `∂/∂v` for a [`Var`], with `∂ sin q_i/∂q_i = cos q_i` and
+//!   `∂ cos q_i/∂q_i = −sin q_i`.
+//!
+//! Both use the sum, product, quotient and chain rules through the smart
+//! constructors, so results come out canonical.
+
+use super::{ExprId, Node, Pool, Var};
+
+impl Pool {
+    /// The total time derivative of `id` (see the module documentation).
+    pub fn time_derivative(&mut self, id: ExprId) -> ExprId {
+        if let Some(&d) = self.time_derivative_memo.get(&id) {
+            return d;
+        }
+        let d = match self.node(id) {
+            Node::Const(_) | Node::Var(Var::Param(_)) => self.zero(),
+            Node::Var(Var::Q(i)) => self.var(Var::Qd(i)),
+            Node::Var(Var::Qd(i)) => self.var(Var::Qdd(i)),
+            Node::Var(Var::Qdd(i)) => panic!("time derivative of q̈_{i} (jerk) is not modelled"),
+            Node::Sin(i) => {
+                let (c, qd) = (self.cos(i), self.var(Var::Qd(i)));
+                self.mul(c, qd)
+            }
+            Node::Cos(i) => {
+                let (s, qd) = (self.sin(i), self.var(Var::Qd(i)));
+                let sq = self.mul(s, qd);
+                self.neg(sq)
+            }
+            node => {
+                let (da, db) = self.child_derivatives(node, Self::time_derivative);
+                self.chain_rule(node, da, db)
+            }
+        };
+        self.time_derivative_memo.insert(id, d);
+        d
+    }
+
+    /// The partial derivative of `id` with respect to `var`.
+    pub fn partial(&mut self, id: ExprId, var: Var) -> ExprId {
+        if let Some(&d) = self.partial_memo.get(&(id, var)) {
+            return d;
+        }
+        let d = match self.node(id) {
+            Node::Const(_) => self.zero(),
+            Node::Var(v) => self.constant(if v == var { 1.0 } else { 0.0 }),
+            Node::Sin(i) if var == Var::Q(i) => self.cos(i),
+            Node::Cos(i) if var == Var::Q(i) => {
+                let s = self.sin(i);
+                self.neg(s)
+            }
+            Node::Sin(_) | Node::Cos(_) => self.zero(),
+            node => {
+                let (da, db) = self.child_derivatives(node, |p, c| p.partial(c, var));
+                self.chain_rule(node, da, db)
+            }
+        };
+        self.partial_memo.insert((id, var), d);
+        d
+    }
+
+    fn child_derivatives(
+        &mut self,
+        node: Node,
+        mut derive: impl FnMut(&mut Self, ExprId) -> ExprId,
+    ) -> (ExprId, ExprId) {
+        let mut children = node.children();
+        let da = children.next().map(|c| derive(self, c));
+        let db = children.next().map(|c| derive(self, c));
+        let zero = self.zero();
+        (da.unwrap_or(zero), db.unwrap_or(zero))
+    }
+
+    /// Derivative of a composite `node` given its children's derivatives `da`, `db`.
+    fn chain_rule(&mut self, node: Node, da: ExprId, db: ExprId) -> ExprId {
+        match node {
+            Node::Add(..) => self.add(da, db),
+            Node::Mul(a, b) => {
+                let (x, y) = (self.mul(da, b), self.mul(a, db));
+                self.add(x, y)
+            }
+            Node::Div(a, b) => {
+                // (a/b)' = a'/b − a b' / b²
+                let first = self.div(da, b);
+                let ab = self.mul(a, db);
+                let bb = self.mul(b, b);
+                let second = self.div(ab, bb);
+                self.sub(first, second)
+            }
+            Node::Sqrt(_) => {
+                // (√a)' = a' / (2 √a)
+                let me = self.intern(node);
+                let two = self.constant(2.0);
+                let den = self.mul(two, me);
+                self.div(da, den)
+            }
+            leaf => unreachable!("leaf {leaf:?} has no chain rule"),
+        }
+    }
+}

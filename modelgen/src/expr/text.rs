@@ -1,0 +1,276 @@
+//! Textual forms: s-expressions for tests, readable infix text and LaTeX for people.
+//!
+//! The s-expression form is `(+ a b)`, `(* a b)`, `(/ a b)`, `(sqrt a)`,
+//! `(sin q0)`, `(cos q0)`, with atoms `p3` (parameter 3), `q0`, `qd0`, `qdd0` and
+//! numbers; [`Pool::parse`] reads it back. The infix and LaTeX forms flatten
+//! sums and products and use the layout's own names through [`Names`].
+
+use super::{ExprId, Node, Pool, Var};
+use std::fmt::Write;
+
+/// Names of the atoms, as the layout spells them.
+pub trait Names {
+    /// Name of parameter `i` (e.g. `l2`).
+    fn parameter(&self, i: u32) -> String;
+    /// Name of coordinate `i` (e.g. `theta1`).
+    fn coordinate(&self, i: u32) -> String;
+}
+
+/// Index names: `p0`, `q0` — the s-expression atoms.
+struct IndexNames;
+
+impl Names for IndexNames {
+    fn parameter(&self, i: u32) -> String {
+        format!("p{i}")
+    }
+    fn coordinate(&self, i: u32) -> String {
+        format!("q{i}")
+    }
+}
+
+/// Which notation to print in.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum TextStyle {
+    /// `l1 - l2*cos(theta1)`, rates as `theta1_dot`, accelerations as `theta1_ddot`.
+    Text,
+    /// `l_{1} - l_{2} \cos\theta_{1}`, rates as `\dot{\theta}_{1}`.
+    Latex,
+}
+
+const GREEK: [&str; 17] = [
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "rho", "sigma", "phi",
+];
+
+/// LaTeX for an identifier: `theta1 → \theta_{1}`, `l12 → l_{12}`, `m_arm → m_{arm}`.
+pub fn latex_identifier(name: &str) -> String {
+    let (stem, sub) = match name.split_once('_') {
+        Some((stem, sub)) => (stem, sub.replace('_', ",")),
+        None => {
+            let cut = name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+            (&name[..cut], name[cut..].to_string())
+        }
+    };
+    let stem = if GREEK.contains(&stem) { format!("\\{stem}") } else { stem.to_string() };
+    if sub.is_empty() {
+        stem
+    } else {
+        format!("{stem}_{{{sub}}}")
+    }
+}
+
+/// A printer for one pool in one style; `bound` names nodes printed by name.
+pub struct Printer<'a> {
+    pool: &'a Pool,
+    names: &'a dyn Names,
+    style: TextStyle,
+    bound: &'a dyn Fn(ExprId) -> Option<String>,
+}
+
+#[derive(PartialEq, PartialOrd)]
+enum Prec {
+    Sum,
+    Product,
+    Atom,
+}
+
+impl<'a> Printer<'a> {
+    /// A printer that expands every node (nothing bound).
+    pub fn new(pool: &'a Pool, names: &'a dyn Names, style: TextStyle) -> Self {
+        Printer { pool, names, style, bound: &|_| None }
+    }
+
+    /// The same printer, printing nodes for which `bound` answers by that name.
+    pub fn with_bound(mut self, bound: &'a dyn Fn(ExprId) -> Option<String>) -> Self {
+        self.bound = bound;
+        self
+    }
+
+    /// `id` as text.
+    pub fn print(&self, id: ExprId) -> String {
+        self.expr(id, Prec::Sum, true)
+    }
+
+    fn expr(&self, id: ExprId, context: Prec, top: bool) -> String {
+        if !top {
+            if let Some(name) = (self.bound)(id) {
+                return name;
+            }
+        }
+        let (text, prec) = match self.pool.node(id) {
+            Node::Add(..) => (self.sum(id), Prec::Sum),
+            Node::Mul(..) => {
+                let (c, factors) = self.product_parts(id);
+                if c < 0.0 {
+                    (format!("-{}", self.product(-c, &factors)), Prec::Sum)
+                } else {
+                    (self.product(c, &factors), Prec::Product)
+                }
+            }
+            Node::Div(a, b) => match self.style {
+                TextStyle::Text => (
+                    format!("{}/{}", self.expr(a, Prec::Product, false), self.expr(b, Prec::Atom, false)),
+                    Prec::Product,
+                ),
+                TextStyle::Latex => (
+                    format!("\\frac{{{}}}{{{}}}", self.expr(a, Prec::Sum, false), self.expr(b, Prec::Sum, false)),
+                    Prec::Atom,
+                ),
+            },
+            Node::Sqrt(a) => match self.style {
+                TextStyle::Text => (format!("sqrt({})", self.expr(a, Prec::Sum, false)), Prec::Atom),
+                TextStyle::Latex => (format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)), Prec::Atom),
+            },
+            Node::Const(bits) => {
+                let v = f64::from_bits(bits);
+                (number(v), if v < 0.0 { Prec::Sum } else { Prec::Atom })
+            }
+            leaf => (self.atom(leaf), Prec::Atom),
+        };
+        if prec < context {
+            match self.style {
+                TextStyle::Text => format!("({text})"),
+                TextStyle::Latex => format!("\\left({text}\\right)"),
+            }
+        } else {
+            text
+        }
+    }
+
+    fn atom(&self, node: Node) -> String {
+        let latex = self.style == TextStyle::Latex;
+        let coord = |i: u32| {
+            let n = self.names.coordinate(i);
+            if latex { latex_identifier(&n) } else { n }
+        };
+        match node {
+            Node::Var(Var::Param(i)) => {
+                let n = self.names.parameter(i);
+                if latex { latex_identifier(&n) } else { n }
+            }
+            Node::Var(Var::Q(i)) => coord(i),
+            Node::Var(Var::Qd(i)) if latex => dotted(&coord(i), "\\dot"),
+            Node::Var(Var::Qdd(i)) if latex => dotted(&coord(i), "\\ddot"),
+            Node::Var(Var::Qd(i)) => format!("{}_dot", coord(i)),
+            Node::Var(Var::Qdd(i)) => format!("{}_ddot", coord(i)),
+            Node::Sin(i) if latex => format!("\\sin{}", braced(&coord(i))),
+            Node::Cos(i) if latex => format!("\\cos{}", braced(&coord(i))),
+            Node::Sin(i) => format!("sin({})", coord(i)),
+            Node::Cos(i) => format!("cos({})", coord(i)),
+            other => unreachable!("{other:?} is not an atom"),
+        }
+    }
+
+    fn sum_terms(&self, id: ExprId, out: &mut Vec<ExprId>) {
+        match self.pool.node(id) {
+            Node::Add(a, b) if out.is_empty() || (self.bound)(id).is_none() => {
+                self.sum_terms(a, out);
+                self.sum_terms(b, out);
+            }
+            _ => out.push(id),
+        }
+    }
+
+    fn sum(&self, id: ExprId) -> String {
+        let mut terms = Vec::new();
+        self.sum_terms(id, &mut terms);
+        let mut text = String::new();
+        for (k, &t) in terms.iter().enumerate() {
+            let (c, factors) = self.product_parts(t);
+            let negative = c < 0.0 && (self.bound)(t).is_none();
+            let body = if negative { self.product(-c, &factors) } else { self.expr(t, Prec::Sum, false) };
+            match (k, negative) {
+                (0, true) => write!(text, "-{body}"),
+                (0, false) => write!(text, "{body}"),
+                (_, true) => write!(text, " - {body}"),
+                (_, false) => write!(text, " + {body}"),
+            }
+            .expect("writing to a String");
+        }
+        text
+    }
+
+    /// `(coefficient, factors)` of a flattened product.
+    fn product_parts(&self, id: ExprId) -> (f64, Vec<ExprId>) {
+        let mut factors = Vec::new();
+        let mut c = 1.0;
+        let mut stack = vec![id];
+        while let Some(e) = stack.pop() {
+            match self.pool.node(e) {
+                Node::Mul(a, b) if e == id || (self.bound)(e).is_none() => {
+                    stack.push(b);
+                    stack.push(a);
+                }
+                Node::Const(bits) => c *= f64::from_bits(bits),
+                _ => factors.push(e),
+            }
+        }
+        (c, factors)
+    }
+
+    fn product(&self, c: f64, factors: &[ExprId]) -> String {
+        let sep = if self.style == TextStyle::Latex { " " } else { "*" };
+        let mut parts: Vec<String> = Vec::new();
+        if c != 1.0 || factors.is_empty() {
+            parts.push(number(c));
+        }
+        // The paper's order: lengths, then rates, then trigonometric factors.
+        let rank = |&f: &ExprId| match self.pool.node(f) {
+            _ if (self.bound)(f).is_some() => 4,
+            Node::Var(Var::Param(_)) => 0,
+            Node::Var(Var::Qd(_) | Var::Qdd(_)) => 1,
+            Node::Var(Var::Q(_)) => 2,
+            Node::Sin(_) | Node::Cos(_) => 3,
+            _ => 5,
+        };
+        let mut sorted = factors.to_vec();
+        sorted.sort_by_key(rank);
+        parts.extend(sorted.iter().map(|&f| self.expr(f, Prec::Product, false)));
+        parts.join(sep)
+    }
+}
+
+fn number(v: f64) -> String {
+    format!("{v}")
+}
+
+fn braced(s: &str) -> String {
+    if s.chars().count() == 1 || s.starts_with('\\') {
+        s.to_string()
+    } else {
+        format!("{{{s}}}")
+    }
+}
+
+/// `\dot{\theta}_{1}` from `\theta_{1}`.
+fn dotted(latex: &str, accent: &str) -> String {
+    match latex.split_once('_') {
+        Some((stem, sub)) => format!("{accent}{{{stem}}}_{sub}"),
+        None => format!("{accent}{{{latex}}}"),
+    }
+}
+
+impl Pool {
+    /// The s-expression form of `id` (see the module documentation).
+    pub fn sexpr(&self, id: ExprId) -> String {
+        let names = IndexNames;
+        match self.node(id) {
+            Node::Const(bits) => number(f64::from_bits(bits)),
+            Node::Var(Var::Param(i)) => names.parameter(i),
+            Node::Var(Var::Q(i)) => names.coordinate(i),
+            Node::Var(Var::Qd(i)) => format!("qd{i}"),
+            Node::Var(Var::Qdd(i)) => format!("qdd{i}"),
+            Node::Sin(i) => format!("(sin q{i})"),
+            Node::Cos(i) => format!("(cos q{i})"),
+            Node::Add(a, b) => format!("(+ {} {})", self.sexpr(a), self.sexpr(b)),
+            Node::Mul(a, b) => format!("(* {} {})", self.sexpr(a), self.sexpr(b)),
+            Node::Div(a, b) => format!("(/ {} {})", self.sexpr(a), self.sexpr(b)),
+            Node::Sqrt(a) => format!("(sqrt {})", self.sexpr(a)),
+        }
+    }
+
+    /// `id` in readable infix text or LaTeX, with the layout's names.
+    pub fn display(&self, id: ExprId, names: &dyn Names, style: TextStyle) -> String {
+        Printer::new(self, names, style).print(id)
+    }
+}

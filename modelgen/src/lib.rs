@@ -1,0 +1,2 @@
+//! modelgen: closed-form kinematics of modular robot arms, generated from YAML.
+pub mod expr;

@@ -1,0 +1,3 @@
+//! Integration-test support: an independent numeric reference for kinematics
+//! and dynamics that shares no code with modelgen's symbolic path.
+pub mod reference;
