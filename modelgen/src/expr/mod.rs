@@ -24,7 +24,7 @@ mod subst;
 mod text;
 
 pub use eval::Env;
-pub use text::{Names, TextStyle};
+pub use text::{latex_identifier, Names, Printer, TextStyle};
 
 use std::collections::HashMap;
 

@@ -26,15 +26,15 @@ use super::{Chain, Convention, JointKind, Point};
 pub struct BodyMotion {
     /// Orientation (body → ground).
     pub rotation: Matrix3<f64>,
-    /// Origin position [m].
+    /// Origin position \[m\].
     pub position: Vector3<f64>,
-    /// Angular velocity [rad/s].
+    /// Angular velocity \[rad/s\].
     pub omega: Vector3<f64>,
-    /// Angular acceleration [rad/s²].
+    /// Angular acceleration \[rad/s²\].
     pub alpha: Vector3<f64>,
-    /// Origin velocity [m/s].
+    /// Origin velocity \[m/s\].
     pub velocity: Vector3<f64>,
-    /// Origin acceleration [m/s²].
+    /// Origin acceleration \[m/s²\].
     pub acceleration: Vector3<f64>,
 }
 
@@ -70,7 +70,12 @@ fn serial_poses(chain: &Chain, q: &DVector<f64>) -> Vec<(Matrix3<f64>, Vector3<f
         t.push(t[joint.parent] * to_pivot * motion);
     }
     t.iter()
-        .map(|m| (m.fixed_view::<3, 3>(0, 0).into_owned(), m.fixed_view::<3, 1>(0, 3).into_owned()))
+        .map(|m| {
+            (
+                m.fixed_view::<3, 3>(0, 0).into_owned(),
+                m.fixed_view::<3, 1>(0, 3).into_owned(),
+            )
+        })
         .collect()
 }
 
@@ -115,36 +120,59 @@ pub fn body_motions(
     }];
     for (k, joint) in chain.joints.iter().enumerate() {
         let parent = &out[joint.parent];
-        let (x, xd, xdd) = (joint_value(chain, k, q), joint_value(chain, k, qd), joint_value(chain, k, qdd));
+        let (x, xd, xdd) = (
+            joint_value(chain, k, q),
+            joint_value(chain, k, qd),
+            joint_value(chain, k, qdd),
+        );
         let (r_b, w_b, al_b) = (parent.rotation, parent.omega, parent.alpha);
         let w = r_b * joint.axis;
-        let slide = if joint.kind == JointKind::Prismatic { x } else { 0.0 };
+        let slide = if joint.kind == JointKind::Prismatic {
+            x
+        } else {
+            0.0
+        };
         let lever = r_b * (joint.origin + joint.axis * slide);
 
         let (omega, alpha) = match (joint.kind, chain.convention) {
-            (JointKind::Revolute, Convention::Serial) => (w_b + w * xd, al_b + w * xdd + w_b.cross(&(w * xd))),
+            (JointKind::Revolute, Convention::Serial) => {
+                (w_b + w * xd, al_b + w * xdd + w_b.cross(&(w * xd)))
+            }
             (JointKind::Revolute, Convention::Absolute) => (joint.axis * xd, joint.axis * xdd),
             _ => (w_b, al_b),
         };
         let mut velocity = parent.velocity + w_b.cross(&lever);
-        let mut acceleration = parent.acceleration + al_b.cross(&lever) + w_b.cross(&w_b.cross(&lever));
+        let mut acceleration =
+            parent.acceleration + al_b.cross(&lever) + w_b.cross(&w_b.cross(&lever));
         if joint.kind == JointKind::Prismatic {
             velocity += w * xd;
             acceleration += 2.0 * w_b.cross(&(w * xd)) + w * xdd;
         }
         let (rotation, position) = poses[k + 1];
-        out.push(BodyMotion { rotation, position, omega, alpha, velocity, acceleration });
+        out.push(BodyMotion {
+            rotation,
+            position,
+            omega,
+            alpha,
+            velocity,
+            acceleration,
+        });
     }
     out
 }
 
-/// Angular velocity of `body` in the ground frame [rad/s].
-pub fn body_angular_velocity(chain: &Chain, body: usize, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
+/// Angular velocity of `body` in the ground frame \[rad/s\].
+pub fn body_angular_velocity(
+    chain: &Chain,
+    body: usize,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> Vector3<f64> {
     let zeros = DVector::zeros(chain.dof);
     body_motions(chain, q, qd, &zeros)[body].omega
 }
 
-/// Angular acceleration of `body` in the ground frame [rad/s²].
+/// Angular acceleration of `body` in the ground frame \[rad/s²\].
 pub fn body_angular_acceleration(
     chain: &Chain,
     body: usize,
@@ -155,12 +183,20 @@ pub fn body_angular_acceleration(
     body_motions(chain, q, qd, qdd)[body].alpha
 }
 
-/// Velocity of a body-fixed point in the ground frame [m/s].
-pub fn point_velocity(chain: &Chain, point: &Point, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
-    point_velocity_from(&body_motions(chain, q, qd, &DVector::zeros(chain.dof))[point.body], &point.offset)
+/// Velocity of a body-fixed point in the ground frame \[m/s\].
+pub fn point_velocity(
+    chain: &Chain,
+    point: &Point,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> Vector3<f64> {
+    point_velocity_from(
+        &body_motions(chain, q, qd, &DVector::zeros(chain.dof))[point.body],
+        &point.offset,
+    )
 }
 
-/// Acceleration of a body-fixed point in the ground frame [m/s²].
+/// Acceleration of a body-fixed point in the ground frame \[m/s²\].
 pub fn point_acceleration(
     chain: &Chain,
     point: &Point,
@@ -180,4 +216,73 @@ pub fn point_acceleration_from(m: &BodyMotion, offset: &Vector3<f64>) -> Vector3
 /// Velocity of the point at `offset` (body frame) on a body with motion `m`.
 pub fn point_velocity_from(m: &BodyMotion, offset: &Vector3<f64>) -> Vector3<f64> {
     m.velocity + m.omega.cross(&(m.rotation * offset))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::reference::random::{
+        random_chain, random_parallel_axis_chain, random_point, random_state,
+    };
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    #[test]
+    fn rotations_are_orthonormal() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for convention in [Convention::Serial, Convention::Absolute] {
+            let chain = random_chain(&mut rng, 6, convention);
+            let (q, _, _) = random_state(&mut rng, chain.dof);
+            for (r, _) in body_poses(&chain, &q) {
+                assert!((r.transpose() * r - Matrix3::identity()).norm() < 1e-12);
+                assert!((r.determinant() - 1.0).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn serial_and_absolute_coincide_at_zero() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        for dof in 1..8 {
+            let serial = random_chain(&mut rng, dof, Convention::Serial);
+            let absolute = Chain {
+                convention: Convention::Absolute,
+                ..serial.clone()
+            };
+            let q = DVector::zeros(dof);
+            let point = random_point(&mut rng, &serial);
+            let ps = point_position(&serial, &point, &q);
+            let pa = point_position(&absolute, &point, &q);
+            assert!((ps - pa).norm() < 1e-12);
+            for (s, a) in body_poses(&serial, &q)
+                .iter()
+                .zip(body_poses(&absolute, &q))
+            {
+                assert!((s.0 - a.0).norm() < 1e-12 && (s.1 - a.1).norm() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn absolute_equals_serial_for_parallel_axes() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        for dof in 1..8 {
+            let (serial, t) = random_parallel_axis_chain(&mut rng, dof);
+            let absolute = Chain {
+                convention: Convention::Absolute,
+                ..serial.clone()
+            };
+            let (q, qd, qdd) = random_state(&mut rng, dof);
+            let (qa, qda, qdda) = (&t * &q, &t * &qd, &t * &qdd);
+            let ms = body_motions(&serial, &q, &qd, &qdd);
+            let ma = body_motions(&absolute, &qa, &qda, &qdda);
+            for (s, a) in ms.iter().zip(&ma) {
+                assert!((s.rotation - a.rotation).norm() < 1e-12);
+                assert!((s.position - a.position).norm() < 1e-12);
+                assert!((s.omega - a.omega).norm() < 1e-12 && (s.alpha - a.alpha).norm() < 1e-12);
+                assert!((s.velocity - a.velocity).norm() < 1e-12);
+                assert!((s.acceleration - a.acceleration).norm() < 1e-11);
+            }
+        }
+    }
 }

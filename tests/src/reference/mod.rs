@@ -34,8 +34,8 @@
 //! * [`jacobian`] – geometric Jacobians and `J̇ q̇`.
 //! * [`finite_difference`] – finite-difference versions of the above.
 //! * [`spatial`] – Featherstone's spatial (6D) vector algebra.
-//! * [`rnea`] – recursive Newton–Euler inverse dynamics (serial convention).
-//! * [`crba`] – composite rigid body algorithm (serial convention).
+//! * [`rnea`](mod@rnea) – recursive Newton–Euler inverse dynamics (serial convention).
+//! * [`crba`](mod@crba) – composite rigid body algorithm (serial convention).
 //! * [`projected`] – projected Newton–Euler (Kane) form, any convention.
 //! * [`dynamics`] – convention-dispatching dynamics API, energies, Coriolis
 //!   matrix, external forces.
@@ -106,7 +106,7 @@ pub struct Joint {
     /// Index of the parent body (`0` = ground); always smaller than the child.
     pub parent: usize,
     /// Pivot position relative to the parent body's origin, in the parent
-    /// body frame [m].
+    /// body frame \[m\].
     pub origin: Vector3<f64>,
     /// Unit axis in the parent body frame (for [`Convention::Absolute`]
     /// revolute joints: in the ground frame).
@@ -120,18 +120,22 @@ pub struct Joint {
 /// Mass properties of one body.
 #[derive(Clone, Debug)]
 pub struct Inertia {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// Centre of mass in the body frame [m].
+    /// Centre of mass in the body frame \[m\].
     pub com: Vector3<f64>,
-    /// Rotational inertia about the centre of mass, body frame [kg m²].
+    /// Rotational inertia about the centre of mass, body frame \[kg m²\].
     pub inertia: Matrix3<f64>,
 }
 
 impl Inertia {
     /// A massless body.
     pub fn zero() -> Self {
-        Inertia { mass: 0.0, com: Vector3::zeros(), inertia: Matrix3::zeros() }
+        Inertia {
+            mass: 0.0,
+            com: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+        }
     }
 }
 
@@ -147,7 +151,7 @@ pub struct Chain {
     /// One entry per body (index = body index, entry 0 = ground is ignored).
     /// May be empty for kinematics-only use.
     pub inertias: Vec<Inertia>,
-    /// Gravitational acceleration in the ground frame [m/s²], e.g. `[0, 0, -9.81]`.
+    /// Gravitational acceleration in the ground frame \[m/s²\], e.g. `[0, 0, -9.81]`.
     pub gravity: Vector3<f64>,
 }
 
@@ -156,7 +160,7 @@ pub struct Chain {
 pub struct Point {
     /// Body index (`0` = ground).
     pub body: usize,
-    /// Position relative to the body origin, in the body frame [m].
+    /// Position relative to the body origin, in the body frame \[m\].
     pub offset: Vector3<f64>,
 }
 
@@ -187,16 +191,23 @@ impl Chain {
         let mut seen = vec![false; self.dof];
         for (k, j) in self.joints.iter().enumerate() {
             if j.parent > k {
-                return Err(format!("joint {k}: parent {} is not an earlier body", j.parent));
+                return Err(format!(
+                    "joint {k}: parent {} is not an earlier body",
+                    j.parent
+                ));
             }
             if (j.axis.norm() - 1.0).abs() > 1e-9 && j.kind != JointKind::Fixed {
                 return Err(format!("joint {k}: axis is not a unit vector"));
             }
             match (j.kind, j.coordinate) {
                 (JointKind::Fixed, None) => {}
-                (JointKind::Fixed, Some(_)) => return Err(format!("joint {k}: fixed with coordinate")),
+                (JointKind::Fixed, Some(_)) => {
+                    return Err(format!("joint {k}: fixed with coordinate"))
+                }
                 (_, None) => return Err(format!("joint {k}: movable without coordinate")),
-                (_, Some(i)) if i >= self.dof => return Err(format!("joint {k}: coordinate {i} ≥ dof")),
+                (_, Some(i)) if i >= self.dof => {
+                    return Err(format!("joint {k}: coordinate {i} ≥ dof"))
+                }
                 (_, Some(i)) if seen[i] => return Err(format!("joint {k}: coordinate {i} reused")),
                 (_, Some(i)) => seen[i] = true,
             }
@@ -212,7 +223,10 @@ impl Chain {
 
     /// Mass properties of body `body`; panics if the chain has no inertias.
     pub fn inertia(&self, body: usize) -> &Inertia {
-        assert!(!self.inertias.is_empty(), "dynamics requires Chain::inertias (one per body)");
+        assert!(
+            !self.inertias.is_empty(),
+            "dynamics requires Chain::inertias (one per body)"
+        );
         &self.inertias[body]
     }
 }

@@ -1,0 +1,260 @@
+//! The validated layout: what a YAML file describes, checked and expanded.
+//!
+//! ## Bodies, joints and frames
+//! Body 0 is the ground. The chain's modules expand, in order, into joints;
+//! joint `k` connects its parent body to a new body `k + 1`, whose origin is the
+//! joint's point (the pivot of a revolute joint). Every body frame is parallel
+//! to the ground frame at `q = 0`. `origin` vectors and point offsets are
+//! written in the parent body's frame, in metres; axes are unit vectors in the
+//! parent body's frame (equal to the ground frame at `q = 0`); angles in
+//! radians, positive by the right-hand rule about the axis.
+//!
+//! A module instance expands into its actuated joint (named `joint`, the body
+//! moved by the coordinate), then, when `fixed` names one, a fixed joint at the
+//! end of the `link` vector (its body carries the `connector`). The next
+//! module's joint sits at the end of the connector.
+//!
+//! ## Conventions
+//! - [`Convention::Serial`] (URDF): `R_child = R_parent · Rot(axis, q)`.
+//! - [`Convention::Absolute`] (the paper's eqs. 11–65): a revolute joint sets its
+//!   body's orientation by its own angle about a ground-fixed axis,
+//!   `R_child = Rot(axis, q)`, whatever the parent does. Fixed and prismatic
+//!   joints keep the parent's orientation in both conventions; a prismatic
+//!   joint slides its body along `R_parent · axis` by `q` metres.
+//!
+//! ## Sides
+//! The geometry is written for one arm (`written_for`, default right). Building
+//! the other `side` mirrors it in the plane normal to `lateral_axis`: with the
+//! reflection `S`, every vector `v → S v`, a prismatic axis `a → S a` and a
+//! revolute axis `a → −S a`, so that the same joint angle gives the mirror-image
+//! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
+
+mod locate;
+mod ordered;
+pub mod pexpr;
+mod raw;
+mod validate;
+
+pub use pexpr::ParamExpr;
+
+use crate::error::Result;
+use nalgebra::{Unit, Vector3};
+
+/// How joint angles compose into body orientations (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Convention {
+    /// Each angle relative to the previous link, as in URDF.
+    Serial,
+    /// Each revolute angle about a ground-fixed axis, as in the paper.
+    Absolute,
+}
+
+/// Which arm a layout builds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// The left arm.
+    Left,
+    /// The right arm.
+    Right,
+}
+
+/// A joint's kind, with its unit axis in the parent body frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum JointKind {
+    /// Rotation by `q` [rad] about `axis`.
+    Revolute {
+        /// Rotation axis.
+        axis: Unit<Vector3<f64>>,
+    },
+    /// Translation by `q` [m] along `axis`.
+    Prismatic {
+        /// Slide direction.
+        axis: Unit<Vector3<f64>>,
+    },
+    /// A rigid connection.
+    Fixed,
+}
+
+/// A named parameter with one value per size preset.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// Its name: a Rust identifier, the `Params` field name.
+    pub name: String,
+    /// What it is and where its numbers come from.
+    pub doc: String,
+    /// Its unit (`m`, `kg`, …), possibly empty.
+    pub unit: String,
+    /// One value per size preset, in preset order.
+    pub values: Vec<f64>,
+}
+
+/// A size preset (e.g. child / teen / adult).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SizePreset {
+    /// Its name: a Rust identifier, the `Params` constructor name.
+    pub name: String,
+    /// What it stands for.
+    pub doc: String,
+}
+
+/// One joint of the expanded chain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    /// The joint's point name (the paper's A, B, …).
+    pub name: String,
+    /// Parent body index (0 = ground); the joint creates body `index + 1`.
+    pub parent: usize,
+    /// Joint position relative to the parent body's origin, parent frame [m].
+    pub origin: [ParamExpr; 3],
+    /// Kind and axis.
+    pub kind: JointKind,
+    /// Index of its coordinate in `q`, for revolute and prismatic joints.
+    pub coordinate: Option<usize>,
+}
+
+/// A joint coordinate, in `q` order.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Coordinate {
+    /// Its name (e.g. `theta1`).
+    pub name: String,
+    /// The joint it drives.
+    pub joint: usize,
+}
+
+/// A named point fixed on a body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// Its name.
+    pub name: String,
+    /// The body it moves with.
+    pub body: usize,
+    /// Offset from the body origin, body frame [m].
+    pub offset: [ParamExpr; 3],
+}
+
+/// A validated, expanded layout. Build with [`Layout::from_file`] or [`Layout::from_yaml`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    /// Model name (a Rust identifier).
+    pub name: String,
+    /// What it models.
+    pub doc: String,
+    /// The file it came from, as named by the caller.
+    pub file: String,
+    /// Composition convention.
+    pub convention: Convention,
+    /// The arm this layout builds.
+    pub side: Side,
+    /// Index (0, 1, 2 for x, y, z) of the mirror-plane normal.
+    pub lateral_axis: usize,
+    /// Gravity acceleration in the ground frame [m/s²].
+    pub gravity: [ParamExpr; 3],
+    /// Size presets.
+    pub sizes: Vec<SizePreset>,
+    /// Index of the default preset.
+    pub default_size: usize,
+    /// Parameters, in file order.
+    pub parameters: Vec<Parameter>,
+    /// Joints from the ground outwards.
+    pub joints: Vec<Joint>,
+    /// Coordinates in `q` order.
+    pub coordinates: Vec<Coordinate>,
+    /// Named points, in definition order: origin, then each module's joint and
+    /// fixed points, then the end point, then extra points.
+    pub points: Vec<Point>,
+    /// Index of the end point: the `end` key's point, else the last chain point.
+    pub end_point: usize,
+}
+
+impl Layout {
+    /// Reads and validates a layout file. `file` is also the name used in errors.
+    pub fn from_file(file: impl AsRef<std::path::Path>) -> Result<Layout> {
+        let path = file.as_ref();
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| crate::Error::Read { file: shown.clone(), source })?;
+        Self::from_yaml(&text, &shown)
+    }
+
+    /// Validates layout YAML `text`; `file` names it in errors.
+    pub fn from_yaml(text: &str, file: &str) -> Result<Layout> {
+        validate::validate(text, file)
+    }
+
+    /// The built-in default: the paper's upper-limb robot (absolute convention).
+    pub fn default_layout() -> Layout {
+        Self::from_yaml(DEFAULT_LAYOUT, "upper_limb.yaml").expect("the built-in layout is valid")
+    }
+
+    /// Degrees of freedom (number of coordinates).
+    pub fn dof(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// Number of bodies, ground included.
+    pub fn bodies(&self) -> usize {
+        self.joints.len() + 1
+    }
+
+    /// Index of the named point.
+    pub fn point(&self, name: &str) -> Option<usize> {
+        self.points.iter().position(|p| p.name == name)
+    }
+
+    /// Index of the named size preset.
+    pub fn size(&self, name: &str) -> Option<usize> {
+        self.sizes.iter().position(|s| s.name == name)
+    }
+
+    /// Parameter values of preset `size`.
+    pub fn parameter_values(&self, size: usize) -> Vec<f64> {
+        self.parameters.iter().map(|p| p.values[size]).collect()
+    }
+
+    /// The same layout built for `side`: mirrored when it differs (see module docs).
+    pub fn with_side(&self, side: Side) -> Layout {
+        if side == self.side {
+            return self.clone();
+        }
+        let mut out = self.clone();
+        out.side = side;
+        let l = self.lateral_axis;
+        let mirror = |v: &mut [ParamExpr; 3]| v[l] = v[l].clone().negated();
+        for j in &mut out.joints {
+            mirror(&mut j.origin);
+            j.kind = match j.kind {
+                JointKind::Revolute { axis } => {
+                    let mut a = -axis.into_inner();
+                    a[l] = -a[l];
+                    JointKind::Revolute { axis: Unit::new_unchecked(a) }
+                }
+                JointKind::Prismatic { axis } => {
+                    let mut a = axis.into_inner();
+                    a[l] = -a[l];
+                    JointKind::Prismatic { axis: Unit::new_unchecked(a) }
+                }
+                JointKind::Fixed => JointKind::Fixed,
+            };
+        }
+        for p in &mut out.points {
+            mirror(&mut p.offset);
+        }
+        mirror(&mut out.gravity);
+        out
+    }
+}
+
+/// The paper's upper-limb robot, shipped inside the crate.
+pub const DEFAULT_LAYOUT: &str = include_str!("../../../generated/layouts/upper_limb.yaml");
+
+/// The layout's own names for expression atoms (parameters and coordinates).
+pub struct LayoutNames<'a>(pub &'a Layout);
+
+impl crate::expr::Names for LayoutNames<'_> {
+    fn parameter(&self, i: u32) -> String {
+        self.0.parameters[i as usize].name.clone()
+    }
+    fn coordinate(&self, i: u32) -> String {
+        self.0.coordinates[i as usize].name.clone()
+    }
+}

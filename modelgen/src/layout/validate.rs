@@ -1,0 +1,453 @@
+//! Raw YAML → validated [`Layout`]: every check, each error at its key's place.
+
+use super::locate::Locations;
+use super::pexpr::{self, ParamExpr, ParseProblem};
+use super::raw::{RawKind, RawLayout, RawModule, RawModuleType, Scalar};
+use super::*;
+use crate::error::{closest, Error, Site};
+use serde_yaml::Value;
+use std::collections::HashMap;
+
+struct Ctx<'a> {
+    file: &'a str,
+    at: Locations,
+    parameter_names: Vec<String>,
+}
+
+impl Ctx<'_> {
+    fn site(&self, path: &str) -> Site {
+        let (line, column) = self.at.find(path);
+        Site { file: self.file.to_string(), line, column, path: path.to_string() }
+    }
+
+    fn invalid(&self, path: &str, expected: &str, found: impl Into<String>, hint: &str) -> Error {
+        Error::Invalid { site: self.site(path), expected: expected.into(), found: found.into(), hint: hint.into() }
+    }
+
+    fn unknown(&self, path: &str, what: &'static str, name: &str, known: &[&str]) -> Error {
+        let hint = match closest(name, known.iter().copied()) {
+            Some(k) => format!("did you mean `{k}`?"),
+            None => format!("define the {what} first, or use one of the names listed"),
+        };
+        Error::Unknown { site: self.site(path), what, name: name.into(), known: known.join(", "), hint }
+    }
+
+    fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
+        let lookup = |n: &str| self.parameter_names.iter().position(|p| p == n);
+        match value {
+            Value::Number(n) => match n.as_f64() {
+                Some(v) if v.is_finite() => Ok(ParamExpr::Number(v)),
+                _ => Err(self.invalid(path, "a finite number", n.to_string(), "write a finite number such as 0.25")),
+            },
+            Value::String(text) => pexpr::parse(text, &lookup).map_err(|problem| match problem {
+                ParseProblem::UnknownName(name) => {
+                    let known: Vec<&str> = self.parameter_names.iter().map(String::as_str).collect();
+                    self.unknown(path, "parameter", &name, &known)
+                }
+                ParseProblem::Syntax(why) => self.invalid(
+                    path,
+                    "a number or an expression over parameters such as `l6 + l7` or `-l2/2`",
+                    format!("`{text}` ({why})"),
+                    "use + - * / ( ), numbers and parameter names",
+                ),
+            }),
+            other => Err(self.invalid(path, "a number or a parameter expression", describe(other), "write e.g. 0.1 or \"l2\"")),
+        }
+    }
+
+    fn vector(&self, path: &str, values: &[Scalar]) -> Result<[ParamExpr; 3]> {
+        if values.len() != 3 {
+            return Err(self.invalid(path, "a vector of 3 components [x, y, z]", format!("{} components", values.len()), "write e.g. [0, 0, l3]"));
+        }
+        Ok([
+            self.scalar(&format!("{path}[0]"), &values[0])?,
+            self.scalar(&format!("{path}[1]"), &values[1])?,
+            self.scalar(&format!("{path}[2]"), &values[2])?,
+        ])
+    }
+
+    fn axis(&self, path: &str, value: &Value) -> Result<Unit<Vector3<f64>>> {
+        let hint = "write x, -y, +z, or a non-zero vector such as [0, 1, 1]";
+        let v = match value {
+            Value::String(s) => {
+                let (sign, name) = match s.trim().strip_prefix('-') {
+                    Some(rest) => (-1.0, rest),
+                    None => (1.0, s.trim().trim_start_matches('+')),
+                };
+                let mut v = Vector3::zeros();
+                match name {
+                    "x" | "X" => v.x = sign,
+                    "y" | "Y" => v.y = sign,
+                    "z" | "Z" => v.z = sign,
+                    _ => return Err(self.invalid(path, "an axis", format!("`{s}`"), hint)),
+                }
+                v
+            }
+            Value::Sequence(items) if items.len() == 3 => {
+                let mut v = Vector3::zeros();
+                for (i, item) in items.iter().enumerate() {
+                    v[i] = match item.as_f64() {
+                        Some(x) if x.is_finite() => x,
+                        _ => return Err(self.invalid(&format!("{path}[{i}]"), "a finite number", describe(item), hint)),
+                    };
+                }
+                v
+            }
+            other => return Err(self.invalid(path, "an axis", describe(other), hint)),
+        };
+        let norm = v.norm();
+        if !(norm > 1e-12 && norm.is_finite()) {
+            return Err(self.invalid(path, "a non-zero axis", format!("{:?}", [v.x, v.y, v.z]), hint));
+        }
+        Ok(Unit::new_normalize(v))
+    }
+
+    fn identifier(&self, path: &str, name: &str, what: &str) -> Result<()> {
+        let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            && name != "_"
+            && syn::parse_str::<syn::Ident>(name).is_ok();
+        if ok {
+            Ok(())
+        } else {
+            Err(self.invalid(path, &format!("a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"), format!("`{name}`"), "rename it, e.g. `l_arm` or `theta1`"))
+        }
+    }
+}
+
+fn describe(v: &Value) -> String {
+    match v {
+        Value::Null => "nothing (null)".into(),
+        Value::Bool(b) => format!("the boolean `{b}`"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) => format!("the text `{s}`"),
+        Value::Sequence(s) => format!("a list of {} items", s.len()),
+        Value::Mapping(_) => "a mapping".into(),
+        Value::Tagged(t) => format!("a value tagged {}", t.tag),
+    }
+}
+
+/// Reads the YAML and turns reader errors into [`Error::Yaml`] with a place and a hint.
+fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
+    let de = serde_yaml::Deserializer::from_str(text);
+    serde_path_to_error::deserialize::<_, RawLayout>(de).map_err(|err| {
+        let path = err.path().to_string();
+        let path = if path == "." { String::new() } else { path };
+        let inner = err.into_inner();
+        let (line, column) = match inner.location() {
+            Some(loc) => (loc.line(), loc.column()),
+            None => at.find(&path),
+        };
+        let message = inner.to_string();
+        let message = message.split(" at line ").next().unwrap_or(&message).to_string();
+        let hint = yaml_hint(&message);
+        Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
+    })
+}
+
+fn yaml_hint(message: &str) -> String {
+    if let Some(rest) = message.strip_prefix("unknown field `") {
+        let found = rest.split('`').next().unwrap_or("");
+        let expected: Vec<&str> = rest.split("expected ").nth(1).unwrap_or("").split(['`', ',', ' ']).filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or").collect();
+        return match closest(found, expected.iter().copied()) {
+            Some(k) => format!("did you mean `{k}`?"),
+            None => "remove the key, or check its spelling against docs/layout.md".into(),
+        };
+    }
+    if let Some(rest) = message.strip_prefix("missing field `") {
+        return format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""));
+    }
+    if message.contains("invalid type") || message.contains("unknown variant") {
+        return "see docs/layout.md for what this key takes".into();
+    }
+    "check the YAML syntax near this place (indentation, colons, brackets)".into()
+}
+
+/// Checks `text` and expands it into a [`Layout`].
+pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
+    let at = Locations::index(text);
+    let raw = read(text, file, &at)?;
+    let mut ctx = Ctx { file, at, parameter_names: Vec::new() };
+    ctx.identifier("name", &raw.name, "model")?;
+
+    let choice = |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
+        let v = value.clone().unwrap_or_else(|| default.to_string());
+        if options.contains(&v.as_str()) {
+            Ok(v)
+        } else {
+            Err(ctx.invalid(path, &format!("one of {}", options.join(", ")), format!("`{v}`"), &format!("write `{}:` followed by one of {}", path, options.join(", "))))
+        }
+    };
+    let convention = match choice("convention", &raw.convention, &["serial", "absolute"], "serial")?.as_str() {
+        "absolute" => Convention::Absolute,
+        _ => Convention::Serial,
+    };
+    let side_of = |s: String| if s == "left" { Side::Left } else { Side::Right };
+    let side = side_of(choice("side", &raw.side, &["left", "right"], "right")?);
+    let written_for = side_of(choice("written_for", &raw.written_for, &["left", "right"], "right")?);
+    let lateral = choice("lateral_axis", &raw.lateral_axis, &["x", "y", "z"], "y")?;
+    let lateral_axis = ["x", "y", "z"].iter().position(|a| *a == lateral).unwrap_or(1);
+
+    let sizes = sizes(&ctx, &raw)?;
+    let default_size = match &raw.default_size {
+        None => sizes.iter().position(|s| s.name == "medium").unwrap_or(0),
+        Some(name) => sizes.iter().position(|s| &s.name == name).ok_or_else(|| {
+            let known: Vec<&str> = sizes.iter().map(|s| s.name.as_str()).collect();
+            ctx.unknown("default_size", "size preset", name, &known)
+        })?,
+    };
+    ctx.parameter_names = raw.parameters.0.iter().map(|(k, _)| k.clone()).collect();
+    let parameters = parameters(&ctx, &raw, &sizes)?;
+    let gravity = match &raw.gravity {
+        Some(g) => ctx.vector("gravity", g)?,
+        None => [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(-9.81)],
+    };
+
+    let mut expanded = expand(&ctx, &raw)?;
+    if expanded.coordinates.is_empty() {
+        return Err(Error::NoCoordinate { site: ctx.site("chain") });
+    }
+    let layout = Layout {
+        name: raw.name.clone(),
+        doc: raw.doc.clone(),
+        file: file.to_string(),
+        convention,
+        side: written_for,
+        lateral_axis,
+        gravity,
+        sizes,
+        default_size,
+        parameters,
+        joints: std::mem::take(&mut expanded.joints),
+        coordinates: std::mem::take(&mut expanded.coordinates),
+        points: std::mem::take(&mut expanded.points),
+        end_point: expanded.end_point,
+    };
+    Ok(layout.with_side(side))
+}
+
+fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
+    let Some(list) = &raw.sizes else {
+        return Ok(vec![SizePreset { name: "nominal".into(), doc: "the layout's only size".into() }]);
+    };
+    if list.0.is_empty() {
+        return Err(ctx.invalid("sizes", "at least one size preset", "an empty mapping", "write e.g. `sizes: { small: child, medium: teen, large: adult }`"));
+    }
+    list.0
+        .iter()
+        .map(|(name, doc)| {
+            ctx.identifier(&format!("sizes.{name}"), name, "size preset")?;
+            Ok(SizePreset { name: name.clone(), doc: doc.clone() })
+        })
+        .collect()
+}
+
+fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Vec<Parameter>> {
+    let mut out = Vec::new();
+    for (name, value) in &raw.parameters.0 {
+        let path = format!("parameters.{name}");
+        ctx.identifier(&path, name, "parameter")?;
+        let finite = |path: &str, v: &Value| match v.as_f64() {
+            Some(x) if x.is_finite() => Ok(x),
+            _ => Err(ctx.invalid(path, "a finite number", describe(v), "write a number such as 0.25")),
+        };
+        let (doc, unit, values) = match value {
+            Value::Mapping(map) => {
+                let mut doc = String::new();
+                let mut unit = String::new();
+                let mut fallback = None;
+                let mut per_size: HashMap<String, f64> = HashMap::new();
+                for (k, v) in map {
+                    let key = k.as_str().unwrap_or("").to_string();
+                    let kpath = format!("{path}.{key}");
+                    match key.as_str() {
+                        "doc" => doc = v.as_str().unwrap_or("").to_string(),
+                        "unit" => unit = v.as_str().unwrap_or("").to_string(),
+                        "value" => fallback = Some(finite(&kpath, v)?),
+                        size if sizes.iter().any(|s| s.name == size) => {
+                            per_size.insert(key.clone(), finite(&kpath, v)?);
+                        }
+                        other => {
+                            let mut known = vec!["doc", "unit", "value"];
+                            known.extend(sizes.iter().map(|s| s.name.as_str()));
+                            return Err(ctx.unknown(&kpath, "parameter key or size preset", other, &known));
+                        }
+                    }
+                }
+                let mut values = Vec::new();
+                for s in sizes {
+                    match per_size.get(&s.name).copied().or(fallback) {
+                        Some(v) => values.push(v),
+                        None => {
+                            return Err(ctx.invalid(&path, &format!("a value for size `{}`", s.name), "none", &format!("add `{}: <number>` or a `value:` used for every size", s.name)))
+                        }
+                    }
+                }
+                (doc, unit, values)
+            }
+            other => (String::new(), String::new(), vec![finite(&path, other)?; sizes.len()]),
+        };
+        out.push(Parameter { name: name.clone(), doc, unit, values });
+    }
+    Ok(out)
+}
+
+#[derive(Default)]
+struct Expanded {
+    joints: Vec<Joint>,
+    coordinates: Vec<Coordinate>,
+    points: Vec<Point>,
+    /// Name → (line of first definition).
+    names: HashMap<String, usize>,
+    coordinate_names: HashMap<String, usize>,
+    end_point: usize,
+}
+
+impl Expanded {
+    fn name_point(&mut self, ctx: &Ctx<'_>, path: &str, name: &str, body: usize, offset: [ParamExpr; 3]) -> Result<()> {
+        ctx.identifier(path, name, "point")?;
+        let site = ctx.site(path);
+        if let Some(&first_line) = self.names.get(name) {
+            return Err(Error::Duplicate { site, what: "point", name: name.into(), first_line });
+        }
+        self.names.insert(name.to_string(), site.line);
+        self.points.push(Point { name: name.into(), body, offset });
+        Ok(())
+    }
+}
+
+fn zero3() -> [ParamExpr; 3] {
+    [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(0.0)]
+}
+
+fn add3(a: [ParamExpr; 3], b: [ParamExpr; 3]) -> [ParamExpr; 3] {
+    let add = |x: ParamExpr, y: ParamExpr| match (&x, &y) {
+        (ParamExpr::Number(p), _) if *p == 0.0 => y,
+        (_, ParamExpr::Number(q)) if *q == 0.0 => x,
+        _ => ParamExpr::Add(Box::new(x), Box::new(y)),
+    };
+    let [a0, a1, a2] = a;
+    let [b0, b1, b2] = b;
+    [add(a0, b0), add(a1, b1), add(a2, b2)]
+}
+
+fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
+    let mut out = Expanded::default();
+    let origin = raw.origin.clone().unwrap_or_else(|| "O".into());
+    out.name_point(ctx, "origin", &origin, 0, zero3())?;
+    let mut pending = match &raw.base {
+        Some(b) => ctx.vector("base", b)?,
+        None => zero3(),
+    };
+    let types: Vec<&str> = raw.module_types.0.iter().map(|(k, _)| k.as_str()).collect();
+    for (name, ty) in &raw.module_types.0 {
+        let path = format!("module_types.{name}");
+        ctx.identifier(&path, name, "module type")?;
+        if ty.kind == RawKind::Fixed && ty.axis.is_some() {
+            return Err(ctx.invalid(&format!("{path}.axis"), "no axis on a fixed module type", "an axis", "remove `axis:`, or make the kind revolute or prismatic"));
+        }
+    }
+    if raw.chain.is_empty() {
+        return Err(Error::NoCoordinate { site: ctx.site("chain") });
+    }
+    let mut body = 0;
+    for (k, m) in raw.chain.iter().enumerate() {
+        let path = format!("chain[{k}]");
+        let Some((_, ty)) = raw.module_types.0.iter().find(|(n, _)| *n == m.module) else {
+            return Err(ctx.unknown(&format!("{path}.module"), "module type", &m.module, &types));
+        };
+        body = module(ctx, &mut out, &path, m, ty, body, &mut pending)?;
+    }
+    if let Some(end) = &raw.end {
+        out.name_point(ctx, "end", end, body, pending)?;
+    }
+    out.end_point = out.points.len() - 1;
+    for (k, p) in raw.points.iter().enumerate() {
+        let path = format!("points[{k}]");
+        let Some(on) = out.points.iter().position(|q| q.name == p.on) else {
+            let known: Vec<String> = out.points.iter().map(|q| q.name.clone()).collect();
+            let known: Vec<&str> = known.iter().map(String::as_str).collect();
+            return Err(ctx.unknown(&format!("{path}.on"), "point", &p.on, &known));
+        };
+        let base = out.points[on].clone();
+        let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
+        out.name_point(ctx, &format!("{path}.name"), &p.name, base.body, offset)?;
+    }
+    Ok(out)
+}
+
+/// Expands one module instance; returns the body its connector is fixed on.
+fn module(
+    ctx: &Ctx<'_>,
+    out: &mut Expanded,
+    path: &str,
+    m: &RawModule,
+    ty: &RawModuleType,
+    parent: usize,
+    pending: &mut [ParamExpr; 3],
+) -> Result<usize> {
+    let kind = match ty.kind {
+        RawKind::Fixed => {
+            if m.axis.is_some() {
+                return Err(ctx.invalid(&format!("{path}.axis"), "no axis on a fixed module", "an axis", "remove `axis:`"));
+            }
+            if m.coordinate.is_some() {
+                return Err(ctx.invalid(&format!("{path}.coordinate"), "no coordinate on a fixed module", "a coordinate", "remove `coordinate:`"));
+            }
+            JointKind::Fixed
+        }
+        kind => {
+            let (apath, value) = match (&m.axis, &ty.axis) {
+                (Some(a), _) => (format!("{path}.axis"), a),
+                (None, Some(a)) => (format!("module_types.{}.axis", m.module), a),
+                (None, None) => {
+                    return Err(ctx.invalid(path, "an `axis:` for this joint (or a default on its module type)", "none", "add e.g. `axis: z`"))
+                }
+            };
+            let axis = ctx.axis(&apath, value)?;
+            if kind == RawKind::Revolute { JointKind::Revolute { axis } } else { JointKind::Prismatic { axis } }
+        }
+    };
+    let vector_or_zero = |own: &Option<Vec<Scalar>>, default: &Option<Vec<Scalar>>, key: &str| -> Result<[ParamExpr; 3]> {
+        match (own, default) {
+            (Some(v), _) => ctx.vector(&format!("{path}.{key}"), v),
+            (None, Some(v)) => ctx.vector(&format!("module_types.{}.{key}", m.module), v),
+            (None, None) => Ok(zero3()),
+        }
+    };
+    let link = vector_or_zero(&m.link, &ty.link, "link")?;
+    let connector = vector_or_zero(&m.connector, &ty.connector, "connector")?;
+
+    let joint_index = out.joints.len();
+    let coordinate = if kind == JointKind::Fixed {
+        None
+    } else {
+        let index = out.coordinates.len();
+        let name = m.coordinate.clone().unwrap_or_else(|| format!("q{}", index + 1));
+        let cpath = format!("{path}.coordinate");
+        ctx.identifier(&cpath, &name, "coordinate")?;
+        let site = ctx.site(&cpath);
+        if let Some(&first_line) = out.coordinate_names.get(&name) {
+            return Err(Error::Duplicate { site, what: "coordinate", name, first_line });
+        }
+        out.coordinate_names.insert(name.clone(), site.line);
+        out.coordinates.push(Coordinate { name, joint: joint_index });
+        Some(index)
+    };
+    out.joints.push(Joint { name: m.joint.clone(), parent, origin: std::mem::replace(pending, zero3()), kind, coordinate });
+    let moved = joint_index + 1;
+    out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
+    match &m.fixed {
+        Some(fixed) => {
+            let fixed_index = out.joints.len();
+            out.joints.push(Joint { name: fixed.clone(), parent: moved, origin: link, kind: JointKind::Fixed, coordinate: None });
+            out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
+            *pending = connector;
+            Ok(fixed_index + 1)
+        }
+        None => {
+            *pending = add3(link, connector);
+            Ok(moved)
+        }
+    }
+}

@@ -1,0 +1,67 @@
+//! The recursion against differentiation of positions, on the built-in layout
+//! and its serial twin.
+
+use super::*;
+use crate::expr::Env;
+use crate::layout::{Convention, Layout};
+
+fn states(dof: usize, n: usize) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
+    // A small deterministic generator keeps this test free of dependencies.
+    let mut x: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+    };
+    (0..n)
+        .map(|_| ((0..dof).map(|_| next()).collect(), (0..dof).map(|_| next()).collect(), (0..dof).map(|_| next()).collect()))
+        .collect()
+}
+
+fn check_recursion_equals_differentiation(layout: &Layout) {
+    let mut model = Model::new(layout);
+    let params = layout.parameter_values(layout.default_size);
+    for (k, point) in model.points.clone().iter().enumerate() {
+        for axis in 0..3 {
+            let dv = model.pool.time_derivative(point.position[axis]);
+            let da = model.pool.time_derivative(point.velocity[axis]);
+            for (q, qd, qdd) in states(layout.dof(), 20) {
+                let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd };
+                let v = model.pool.eval(&[point.velocity[axis], dv, point.acceleration[axis], da], &env);
+                assert!((v[0] - v[1]).abs() < 1e-12, "velocity of point {k} axis {axis}: {} vs {}", v[0], v[1]);
+                assert!((v[2] - v[3]).abs() < 1e-11, "acceleration of point {k} axis {axis}: {} vs {}", v[2], v[3]);
+            }
+        }
+    }
+}
+
+#[test]
+fn absolute_recursion_equals_differentiation() {
+    check_recursion_equals_differentiation(&Layout::default_layout());
+}
+
+#[test]
+fn serial_recursion_equals_differentiation() {
+    let mut layout = Layout::default_layout();
+    layout.convention = Convention::Serial;
+    check_recursion_equals_differentiation(&layout);
+}
+
+#[test]
+fn absolute_point_b_is_the_papers_eq_29() {
+    let model = Model::new(&Layout::default_layout());
+    let b = model.layout.point("B").unwrap();
+    let names = crate::layout::LayoutNames(&model.layout);
+    let show = |id| model.pool.display(id, &names, crate::expr::TextStyle::Text);
+    assert_eq!(show(model.points[b].position[0]), "l1 - l2*cos(theta1)");
+    assert_eq!(show(model.points[b].position[1]), "l2*sin(theta1)");
+    assert_eq!(show(model.points[b].velocity[0]), "l2*theta1_dot*sin(theta1)");
+    assert_eq!(show(model.points[b].velocity[1]), "l2*theta1_dot*cos(theta1)");
+}
+
+#[test]
+fn model_stays_small() {
+    let model = Model::new(&Layout::default_layout());
+    assert!(model.node_count() < 3000, "{} nodes", model.node_count());
+}
