@@ -1,1 +1,102 @@
-//! placeholder
+//! `model!("layouts/x.yaml")`: expands to the items modelgen emits for a layout.
+//!
+//! ```ignore
+//! pub mod upper_limb {
+//!     modelgen_macros::model!("layouts/upper_limb.yaml");
+//! }
+//! ```
+//!
+//! The path is relative to `CARGO_MANIFEST_DIR`. Optional arguments after the
+//! path: `side = "left"` (build the mirror image) and `nalgebra = "path"`
+//! (where nalgebra is, default `::nalgebra`). The layout file becomes a tracked
+//! input, so editing it recompiles; every layout error becomes a
+//! `compile_error!` at the path literal, with the file, line and column.
+
+use proc_macro::TokenStream;
+use quote::quote;
+use syn::parse::{Parse, ParseStream};
+use syn::{LitStr, Token};
+
+struct Args {
+    path: LitStr,
+    side: Option<LitStr>,
+    nalgebra: Option<LitStr>,
+}
+
+impl Parse for Args {
+    fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
+        let path: LitStr = input.parse()?;
+        let mut args = Args {
+            path,
+            side: None,
+            nalgebra: None,
+        };
+        while !input.is_empty() {
+            input.parse::<Token![,]>()?;
+            if input.is_empty() {
+                break;
+            }
+            let key: syn::Ident = input.parse()?;
+            input.parse::<Token![=]>()?;
+            let value: LitStr = input.parse()?;
+            match key.to_string().as_str() {
+                "side" => args.side = Some(value),
+                "nalgebra" => args.nalgebra = Some(value),
+                other => {
+                    return Err(syn::Error::new(
+                        key.span(),
+                        format!("unknown argument `{other}`; expected `side` or `nalgebra`"),
+                    ))
+                }
+            }
+        }
+        Ok(args)
+    }
+}
+
+/// Emits a layout's kinematics module items at the call site.
+#[proc_macro]
+pub fn model(input: TokenStream) -> TokenStream {
+    let args = syn::parse_macro_input!(input as Args);
+    expand(&args)
+        .unwrap_or_else(|e| e.to_compile_error())
+        .into()
+}
+
+fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
+    let relative = args.path.value();
+    let root = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
+    let full = std::path::Path::new(&root).join(&relative);
+    let error = |e: modelgen::Error| syn::Error::new(args.path.span(), e.to_string());
+    let text = std::fs::read_to_string(&full).map_err(|source| {
+        error(modelgen::Error::Read {
+            file: relative.clone(),
+            source,
+        })
+    })?;
+    let mut layout = modelgen::Layout::from_yaml(&text, &relative).map_err(error)?;
+    if let Some(side) = &args.side {
+        layout = layout.with_side(match side.value().as_str() {
+            "left" => modelgen::Side::Left,
+            "right" => modelgen::Side::Right,
+            other => {
+                return Err(syn::Error::new(
+                    side.span(),
+                    format!("side must be \"left\" or \"right\", found \"{other}\""),
+                ))
+            }
+        });
+    }
+    let mut options = modelgen::emit::EmitOptions::default();
+    if let Some(path) = &args.nalgebra {
+        syn::parse_str::<syn::Path>(&path.value())
+            .map_err(|_| syn::Error::new(path.span(), "not a Rust path"))?;
+        options.nalgebra = path.value();
+    }
+    let items = modelgen::emit::emit_tokens(&modelgen::Model::new(&layout), &options);
+    let tracked = full.display().to_string();
+    Ok(quote! {
+        const _: &str = include_str!(#tracked);
+        #items
+    })
+}

@@ -48,16 +48,17 @@ impl Pool {
         };
         match (head.as_str(), args.as_slice()) {
             ("+", _) => Ok(self.sum(args.iter().copied())),
-            ("*", [first, rest @ ..]) => {
-                Ok(rest.iter().fold(*first, |acc, &x| self.mul(acc, x)))
-            }
+            ("*", [first, rest @ ..]) => Ok(rest.iter().fold(*first, |acc, &x| self.mul(acc, x))),
             ("-", [a]) => Ok(self.neg(*a)),
             ("-", [a, b]) => Ok(self.sub(*a, *b)),
             ("/", [a, b]) => Ok(self.div(*a, *b)),
             ("sqrt", [a]) => Ok(self.sqrt(*a)),
             ("sin", _) => coordinate(self, &args).map(|i| self.sin(i)),
             ("cos", _) => coordinate(self, &args).map(|i| self.cos(i)),
-            _ => Err(format!("bad operator or arity: `({head} …)` with {} operands", args.len())),
+            _ => Err(format!(
+                "bad operator or arity: `({head} …)` with {} operands",
+                args.len()
+            )),
         }
     }
 
@@ -65,7 +66,11 @@ impl Pool {
         if let Ok(v) = token.parse::<f64>() {
             return Ok(self.constant(v));
         }
-        let index = |prefix: &str| token.strip_prefix(prefix).and_then(|r| r.parse::<u32>().ok());
+        let index = |prefix: &str| {
+            token
+                .strip_prefix(prefix)
+                .and_then(|r| r.parse::<u32>().ok())
+        };
         let var = if let Some(i) = index("qdd") {
             Var::Qdd(i)
         } else if let Some(i) = index("qd") {

@@ -51,7 +51,11 @@ pub fn latex_identifier(name: &str) -> String {
             (&name[..cut], name[cut..].to_string())
         }
     };
-    let stem = if GREEK.contains(&stem) { format!("\\{stem}") } else { stem.to_string() };
+    let stem = if GREEK.contains(&stem) {
+        format!("\\{stem}")
+    } else {
+        stem.to_string()
+    };
     if sub.is_empty() {
         stem
     } else {
@@ -77,7 +81,12 @@ enum Prec {
 impl<'a> Printer<'a> {
     /// A printer that expands every node (nothing bound).
     pub fn new(pool: &'a Pool, names: &'a dyn Names, style: TextStyle) -> Self {
-        Printer { pool, names, style, bound: &|_| None }
+        Printer {
+            pool,
+            names,
+            style,
+            bound: &|_| None,
+        }
     }
 
     /// The same printer, printing nodes for which `bound` answers by that name.
@@ -109,17 +118,31 @@ impl<'a> Printer<'a> {
             }
             Node::Div(a, b) => match self.style {
                 TextStyle::Text => (
-                    format!("{}/{}", self.expr(a, Prec::Product, false), self.expr(b, Prec::Atom, false)),
+                    format!(
+                        "{}/{}",
+                        self.expr(a, Prec::Product, false),
+                        self.expr(b, Prec::Atom, false)
+                    ),
                     Prec::Product,
                 ),
                 TextStyle::Latex => (
-                    format!("\\frac{{{}}}{{{}}}", self.expr(a, Prec::Sum, false), self.expr(b, Prec::Sum, false)),
+                    format!(
+                        "\\frac{{{}}}{{{}}}",
+                        self.expr(a, Prec::Sum, false),
+                        self.expr(b, Prec::Sum, false)
+                    ),
                     Prec::Atom,
                 ),
             },
             Node::Sqrt(a) => match self.style {
-                TextStyle::Text => (format!("sqrt({})", self.expr(a, Prec::Sum, false)), Prec::Atom),
-                TextStyle::Latex => (format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)), Prec::Atom),
+                TextStyle::Text => (
+                    format!("sqrt({})", self.expr(a, Prec::Sum, false)),
+                    Prec::Atom,
+                ),
+                TextStyle::Latex => (
+                    format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)),
+                    Prec::Atom,
+                ),
             },
             Node::Const(bits) => {
                 let v = f64::from_bits(bits);
@@ -141,12 +164,20 @@ impl<'a> Printer<'a> {
         let latex = self.style == TextStyle::Latex;
         let coord = |i: u32| {
             let n = self.names.coordinate(i);
-            if latex { latex_identifier(&n) } else { n }
+            if latex {
+                latex_identifier(&n)
+            } else {
+                n
+            }
         };
         match node {
             Node::Var(Var::Param(i)) => {
                 let n = self.names.parameter(i);
-                if latex { latex_identifier(&n) } else { n }
+                if latex {
+                    latex_identifier(&n)
+                } else {
+                    n
+                }
             }
             Node::Var(Var::Q(i)) => coord(i),
             Node::Var(Var::Qd(i)) if latex => dotted(&coord(i), "\\dot"),
@@ -178,7 +209,11 @@ impl<'a> Printer<'a> {
         for (k, &t) in terms.iter().enumerate() {
             let (c, factors) = self.product_parts(t);
             let negative = c < 0.0 && (self.bound)(t).is_none();
-            let body = if negative { self.product(-c, &factors) } else { self.expr(t, Prec::Sum, false) };
+            let body = if negative {
+                self.product(-c, &factors)
+            } else {
+                self.expr(t, Prec::Sum, false)
+            };
             match (k, negative) {
                 (0, true) => write!(text, "-{body}"),
                 (0, false) => write!(text, "{body}"),
@@ -209,7 +244,11 @@ impl<'a> Printer<'a> {
     }
 
     fn product(&self, c: f64, factors: &[ExprId]) -> String {
-        let sep = if self.style == TextStyle::Latex { " " } else { "*" };
+        let sep = if self.style == TextStyle::Latex {
+            " "
+        } else {
+            "*"
+        };
         let mut parts: Vec<String> = Vec::new();
         if c != 1.0 || factors.is_empty() {
             parts.push(number(c));

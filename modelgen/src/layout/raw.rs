@@ -3,8 +3,8 @@
 //! Every struct rejects unknown keys. See `docs/layout.md` for the format with
 //! a complete commented example; the doc comments here say what each key means.
 
-use serde::Deserialize;
 use super::ordered::OrderedMap;
+use serde::Deserialize;
 
 /// A number, or an arithmetic expression over parameter names (`"l6 + l7"`);
 /// checked during validation, where the error can name its place.
@@ -32,8 +32,9 @@ pub(crate) enum RawKind {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawModuleType {
-    /// What the module is.
+    /// What the module is (documentation only).
     #[serde(default)]
+    #[allow(dead_code)]
     pub(crate) doc: String,
     /// Kind of its actuated joint.
     pub(crate) kind: RawKind,

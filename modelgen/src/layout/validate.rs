@@ -17,11 +17,21 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     fn site(&self, path: &str) -> Site {
         let (line, column) = self.at.find(path);
-        Site { file: self.file.to_string(), line, column, path: path.to_string() }
+        Site {
+            file: self.file.to_string(),
+            line,
+            column,
+            path: path.to_string(),
+        }
     }
 
     fn invalid(&self, path: &str, expected: &str, found: impl Into<String>, hint: &str) -> Error {
-        Error::Invalid { site: self.site(path), expected: expected.into(), found: found.into(), hint: hint.into() }
+        Error::Invalid {
+            site: self.site(path),
+            expected: expected.into(),
+            found: found.into(),
+            hint: hint.into(),
+        }
     }
 
     fn unknown(&self, path: &str, what: &'static str, name: &str, known: &[&str]) -> Error {
@@ -29,7 +39,13 @@ impl Ctx<'_> {
             Some(k) => format!("did you mean `{k}`?"),
             None => format!("define the {what} first, or use one of the names listed"),
         };
-        Error::Unknown { site: self.site(path), what, name: name.into(), known: known.join(", "), hint }
+        Error::Unknown {
+            site: self.site(path),
+            what,
+            name: name.into(),
+            known: known.join(", "),
+            hint,
+        }
     }
 
     fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
@@ -37,11 +53,17 @@ impl Ctx<'_> {
         match value {
             Value::Number(n) => match n.as_f64() {
                 Some(v) if v.is_finite() => Ok(ParamExpr::Number(v)),
-                _ => Err(self.invalid(path, "a finite number", n.to_string(), "write a finite number such as 0.25")),
+                _ => Err(self.invalid(
+                    path,
+                    "a finite number",
+                    n.to_string(),
+                    "write a finite number such as 0.25",
+                )),
             },
             Value::String(text) => pexpr::parse(text, &lookup).map_err(|problem| match problem {
                 ParseProblem::UnknownName(name) => {
-                    let known: Vec<&str> = self.parameter_names.iter().map(String::as_str).collect();
+                    let known: Vec<&str> =
+                        self.parameter_names.iter().map(String::as_str).collect();
                     self.unknown(path, "parameter", &name, &known)
                 }
                 ParseProblem::Syntax(why) => self.invalid(
@@ -51,13 +73,23 @@ impl Ctx<'_> {
                     "use + - * / ( ), numbers and parameter names",
                 ),
             }),
-            other => Err(self.invalid(path, "a number or a parameter expression", describe(other), "write e.g. 0.1 or \"l2\"")),
+            other => Err(self.invalid(
+                path,
+                "a number or a parameter expression",
+                describe(other),
+                "write e.g. 0.1 or \"l2\"",
+            )),
         }
     }
 
     fn vector(&self, path: &str, values: &[Scalar]) -> Result<[ParamExpr; 3]> {
         if values.len() != 3 {
-            return Err(self.invalid(path, "a vector of 3 components [x, y, z]", format!("{} components", values.len()), "write e.g. [0, 0, l3]"));
+            return Err(self.invalid(
+                path,
+                "a vector of 3 components [x, y, z]",
+                format!("{} components", values.len()),
+                "write e.g. [0, 0, l3]",
+            ));
         }
         Ok([
             self.scalar(&format!("{path}[0]"), &values[0])?,
@@ -88,7 +120,14 @@ impl Ctx<'_> {
                 for (i, item) in items.iter().enumerate() {
                     v[i] = match item.as_f64() {
                         Some(x) if x.is_finite() => x,
-                        _ => return Err(self.invalid(&format!("{path}[{i}]"), "a finite number", describe(item), hint)),
+                        _ => {
+                            return Err(self.invalid(
+                                &format!("{path}[{i}]"),
+                                "a finite number",
+                                describe(item),
+                                hint,
+                            ))
+                        }
                     };
                 }
                 v
@@ -97,20 +136,35 @@ impl Ctx<'_> {
         };
         let norm = v.norm();
         if !(norm > 1e-12 && norm.is_finite()) {
-            return Err(self.invalid(path, "a non-zero axis", format!("{:?}", [v.x, v.y, v.z]), hint));
+            return Err(self.invalid(
+                path,
+                "a non-zero axis",
+                format!("{:?}", [v.x, v.y, v.z]),
+                hint,
+            ));
         }
         Ok(Unit::new_normalize(v))
     }
 
     fn identifier(&self, path: &str, name: &str, what: &str) -> Result<()> {
-        let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        let ok = name
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
             && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && name != "_"
             && syn::parse_str::<syn::Ident>(name).is_ok();
         if ok {
             Ok(())
         } else {
-            Err(self.invalid(path, &format!("a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"), format!("`{name}`"), "rename it, e.g. `l_arm` or `theta1`"))
+            Err(self.invalid(
+                path,
+                &format!(
+                    "a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"
+                ),
+                format!("`{name}`"),
+                "rename it, e.g. `l_arm` or `theta1`",
+            ))
         }
     }
 }
@@ -139,23 +193,45 @@ fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
             None => at.find(&path),
         };
         let message = inner.to_string();
-        let message = message.split(" at line ").next().unwrap_or(&message).to_string();
+        let message = message
+            .split(" at line ")
+            .next()
+            .unwrap_or(&message)
+            .to_string();
         let hint = yaml_hint(&message);
-        Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
+        Error::Yaml {
+            site: Site {
+                file: file.into(),
+                line,
+                column,
+                path,
+            },
+            message,
+            hint,
+        }
     })
 }
 
 fn yaml_hint(message: &str) -> String {
     if let Some(rest) = message.strip_prefix("unknown field `") {
         let found = rest.split('`').next().unwrap_or("");
-        let expected: Vec<&str> = rest.split("expected ").nth(1).unwrap_or("").split(['`', ',', ' ']).filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or").collect();
+        let expected: Vec<&str> = rest
+            .split("expected ")
+            .nth(1)
+            .unwrap_or("")
+            .split(['`', ',', ' '])
+            .filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or")
+            .collect();
         return match closest(found, expected.iter().copied()) {
             Some(k) => format!("did you mean `{k}`?"),
             None => "remove the key, or check its spelling against docs/layout.md".into(),
         };
     }
     if let Some(rest) = message.strip_prefix("missing field `") {
-        return format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""));
+        return format!(
+            "add the required key `{}` (see docs/layout.md)",
+            rest.split('`').next().unwrap_or("")
+        );
     }
     if message.contains("invalid type") || message.contains("unknown variant") {
         return "see docs/layout.md for what this key takes".into();
@@ -167,26 +243,55 @@ fn yaml_hint(message: &str) -> String {
 pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     let at = Locations::index(text);
     let raw = read(text, file, &at)?;
-    let mut ctx = Ctx { file, at, parameter_names: Vec::new() };
+    let mut ctx = Ctx {
+        file,
+        at,
+        parameter_names: Vec::new(),
+    };
     ctx.identifier("name", &raw.name, "model")?;
 
-    let choice = |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
-        let v = value.clone().unwrap_or_else(|| default.to_string());
-        if options.contains(&v.as_str()) {
-            Ok(v)
-        } else {
-            Err(ctx.invalid(path, &format!("one of {}", options.join(", ")), format!("`{v}`"), &format!("write `{}:` followed by one of {}", path, options.join(", "))))
-        }
-    };
-    let convention = match choice("convention", &raw.convention, &["serial", "absolute"], "serial")?.as_str() {
+    let choice =
+        |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
+            let v = value.clone().unwrap_or_else(|| default.to_string());
+            if options.contains(&v.as_str()) {
+                Ok(v)
+            } else {
+                Err(ctx.invalid(
+                    path,
+                    &format!("one of {}", options.join(", ")),
+                    format!("`{v}`"),
+                    &format!(
+                        "write `{}:` followed by one of {}",
+                        path,
+                        options.join(", ")
+                    ),
+                ))
+            }
+        };
+    let convention = match choice(
+        "convention",
+        &raw.convention,
+        &["serial", "absolute"],
+        "serial",
+    )?
+    .as_str()
+    {
         "absolute" => Convention::Absolute,
         _ => Convention::Serial,
     };
     let side_of = |s: String| if s == "left" { Side::Left } else { Side::Right };
     let side = side_of(choice("side", &raw.side, &["left", "right"], "right")?);
-    let written_for = side_of(choice("written_for", &raw.written_for, &["left", "right"], "right")?);
+    let written_for = side_of(choice(
+        "written_for",
+        &raw.written_for,
+        &["left", "right"],
+        "right",
+    )?);
     let lateral = choice("lateral_axis", &raw.lateral_axis, &["x", "y", "z"], "y")?;
-    let lateral_axis = ["x", "y", "z"].iter().position(|a| *a == lateral).unwrap_or(1);
+    let lateral_axis = ["x", "y", "z"]
+        .iter()
+        .position(|a| *a == lateral)
+        .unwrap_or(1);
 
     let sizes = sizes(&ctx, &raw)?;
     let default_size = match &raw.default_size {
@@ -200,12 +305,18 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     let parameters = parameters(&ctx, &raw, &sizes)?;
     let gravity = match &raw.gravity {
         Some(g) => ctx.vector("gravity", g)?,
-        None => [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(-9.81)],
+        None => [
+            ParamExpr::Number(0.0),
+            ParamExpr::Number(0.0),
+            ParamExpr::Number(-9.81),
+        ],
     };
 
     let mut expanded = expand(&ctx, &raw)?;
     if expanded.coordinates.is_empty() {
-        return Err(Error::NoCoordinate { site: ctx.site("chain") });
+        return Err(Error::NoCoordinate {
+            site: ctx.site("chain"),
+        });
     }
     let layout = Layout {
         name: raw.name.clone(),
@@ -228,16 +339,27 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
 
 fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
     let Some(list) = &raw.sizes else {
-        return Ok(vec![SizePreset { name: "nominal".into(), doc: "the layout's only size".into() }]);
+        return Ok(vec![SizePreset {
+            name: "nominal".into(),
+            doc: "the layout's only size".into(),
+        }]);
     };
     if list.0.is_empty() {
-        return Err(ctx.invalid("sizes", "at least one size preset", "an empty mapping", "write e.g. `sizes: { small: child, medium: teen, large: adult }`"));
+        return Err(ctx.invalid(
+            "sizes",
+            "at least one size preset",
+            "an empty mapping",
+            "write e.g. `sizes: { small: child, medium: teen, large: adult }`",
+        ));
     }
     list.0
         .iter()
         .map(|(name, doc)| {
             ctx.identifier(&format!("sizes.{name}"), name, "size preset")?;
-            Ok(SizePreset { name: name.clone(), doc: doc.clone() })
+            Ok(SizePreset {
+                name: name.clone(),
+                doc: doc.clone(),
+            })
         })
         .collect()
 }
@@ -249,7 +371,12 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
         ctx.identifier(&path, name, "parameter")?;
         let finite = |path: &str, v: &Value| match v.as_f64() {
             Some(x) if x.is_finite() => Ok(x),
-            _ => Err(ctx.invalid(path, "a finite number", describe(v), "write a number such as 0.25")),
+            _ => Err(ctx.invalid(
+                path,
+                "a finite number",
+                describe(v),
+                "write a number such as 0.25",
+            )),
         };
         let (doc, unit, values) = match value {
             Value::Mapping(map) => {
@@ -270,7 +397,12 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                         other => {
                             let mut known = vec!["doc", "unit", "value"];
                             known.extend(sizes.iter().map(|s| s.name.as_str()));
-                            return Err(ctx.unknown(&kpath, "parameter key or size preset", other, &known));
+                            return Err(ctx.unknown(
+                                &kpath,
+                                "parameter key or size preset",
+                                other,
+                                &known,
+                            ));
                         }
                     }
                 }
@@ -279,15 +411,32 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                     match per_size.get(&s.name).copied().or(fallback) {
                         Some(v) => values.push(v),
                         None => {
-                            return Err(ctx.invalid(&path, &format!("a value for size `{}`", s.name), "none", &format!("add `{}: <number>` or a `value:` used for every size", s.name)))
+                            return Err(ctx.invalid(
+                                &path,
+                                &format!("a value for size `{}`", s.name),
+                                "none",
+                                &format!(
+                                    "add `{}: <number>` or a `value:` used for every size",
+                                    s.name
+                                ),
+                            ))
                         }
                     }
                 }
                 (doc, unit, values)
             }
-            other => (String::new(), String::new(), vec![finite(&path, other)?; sizes.len()]),
+            other => (
+                String::new(),
+                String::new(),
+                vec![finite(&path, other)?; sizes.len()],
+            ),
         };
-        out.push(Parameter { name: name.clone(), doc, unit, values });
+        out.push(Parameter {
+            name: name.clone(),
+            doc,
+            unit,
+            values,
+        });
     }
     Ok(out)
 }
@@ -304,20 +453,40 @@ struct Expanded {
 }
 
 impl Expanded {
-    fn name_point(&mut self, ctx: &Ctx<'_>, path: &str, name: &str, body: usize, offset: [ParamExpr; 3]) -> Result<()> {
+    fn name_point(
+        &mut self,
+        ctx: &Ctx<'_>,
+        path: &str,
+        name: &str,
+        body: usize,
+        offset: [ParamExpr; 3],
+    ) -> Result<()> {
         ctx.identifier(path, name, "point")?;
         let site = ctx.site(path);
         if let Some(&first_line) = self.names.get(name) {
-            return Err(Error::Duplicate { site, what: "point", name: name.into(), first_line });
+            return Err(Error::Duplicate {
+                site,
+                what: "point",
+                name: name.into(),
+                first_line,
+            });
         }
         self.names.insert(name.to_string(), site.line);
-        self.points.push(Point { name: name.into(), body, offset });
+        self.points.push(Point {
+            name: name.into(),
+            body,
+            offset,
+        });
         Ok(())
     }
 }
 
 fn zero3() -> [ParamExpr; 3] {
-    [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(0.0)]
+    [
+        ParamExpr::Number(0.0),
+        ParamExpr::Number(0.0),
+        ParamExpr::Number(0.0),
+    ]
 }
 
 fn add3(a: [ParamExpr; 3], b: [ParamExpr; 3]) -> [ParamExpr; 3] {
@@ -344,11 +513,18 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
         let path = format!("module_types.{name}");
         ctx.identifier(&path, name, "module type")?;
         if ty.kind == RawKind::Fixed && ty.axis.is_some() {
-            return Err(ctx.invalid(&format!("{path}.axis"), "no axis on a fixed module type", "an axis", "remove `axis:`, or make the kind revolute or prismatic"));
+            return Err(ctx.invalid(
+                &format!("{path}.axis"),
+                "no axis on a fixed module type",
+                "an axis",
+                "remove `axis:`, or make the kind revolute or prismatic",
+            ));
         }
     }
     if raw.chain.is_empty() {
-        return Err(Error::NoCoordinate { site: ctx.site("chain") });
+        return Err(Error::NoCoordinate {
+            site: ctx.site("chain"),
+        });
     }
     let mut body = 0;
     for (k, m) in raw.chain.iter().enumerate() {
@@ -370,7 +546,10 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
             return Err(ctx.unknown(&format!("{path}.on"), "point", &p.on, &known));
         };
         let base = out.points[on].clone();
-        let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
+        let offset = add3(
+            base.offset,
+            ctx.vector(&format!("{path}.offset"), &p.offset)?,
+        );
         out.name_point(ctx, &format!("{path}.name"), &p.name, base.body, offset)?;
     }
     Ok(out)
@@ -389,10 +568,20 @@ fn module(
     let kind = match ty.kind {
         RawKind::Fixed => {
             if m.axis.is_some() {
-                return Err(ctx.invalid(&format!("{path}.axis"), "no axis on a fixed module", "an axis", "remove `axis:`"));
+                return Err(ctx.invalid(
+                    &format!("{path}.axis"),
+                    "no axis on a fixed module",
+                    "an axis",
+                    "remove `axis:`",
+                ));
             }
             if m.coordinate.is_some() {
-                return Err(ctx.invalid(&format!("{path}.coordinate"), "no coordinate on a fixed module", "a coordinate", "remove `coordinate:`"));
+                return Err(ctx.invalid(
+                    &format!("{path}.coordinate"),
+                    "no coordinate on a fixed module",
+                    "a coordinate",
+                    "remove `coordinate:`",
+                ));
             }
             JointKind::Fixed
         }
@@ -401,14 +590,26 @@ fn module(
                 (Some(a), _) => (format!("{path}.axis"), a),
                 (None, Some(a)) => (format!("module_types.{}.axis", m.module), a),
                 (None, None) => {
-                    return Err(ctx.invalid(path, "an `axis:` for this joint (or a default on its module type)", "none", "add e.g. `axis: z`"))
+                    return Err(ctx.invalid(
+                        path,
+                        "an `axis:` for this joint (or a default on its module type)",
+                        "none",
+                        "add e.g. `axis: z`",
+                    ))
                 }
             };
             let axis = ctx.axis(&apath, value)?;
-            if kind == RawKind::Revolute { JointKind::Revolute { axis } } else { JointKind::Prismatic { axis } }
+            if kind == RawKind::Revolute {
+                JointKind::Revolute { axis }
+            } else {
+                JointKind::Prismatic { axis }
+            }
         }
     };
-    let vector_or_zero = |own: &Option<Vec<Scalar>>, default: &Option<Vec<Scalar>>, key: &str| -> Result<[ParamExpr; 3]> {
+    let vector_or_zero = |own: &Option<Vec<Scalar>>,
+                          default: &Option<Vec<Scalar>>,
+                          key: &str|
+     -> Result<[ParamExpr; 3]> {
         match (own, default) {
             (Some(v), _) => ctx.vector(&format!("{path}.{key}"), v),
             (None, Some(v)) => ctx.vector(&format!("module_types.{}.{key}", m.module), v),
@@ -423,25 +624,54 @@ fn module(
         None
     } else {
         let index = out.coordinates.len();
-        let name = m.coordinate.clone().unwrap_or_else(|| format!("q{}", index + 1));
+        let name = m
+            .coordinate
+            .clone()
+            .unwrap_or_else(|| format!("q{}", index + 1));
         let cpath = format!("{path}.coordinate");
         ctx.identifier(&cpath, &name, "coordinate")?;
         let site = ctx.site(&cpath);
         if let Some(&first_line) = out.coordinate_names.get(&name) {
-            return Err(Error::Duplicate { site, what: "coordinate", name, first_line });
+            return Err(Error::Duplicate {
+                site,
+                what: "coordinate",
+                name,
+                first_line,
+            });
         }
         out.coordinate_names.insert(name.clone(), site.line);
-        out.coordinates.push(Coordinate { name, joint: joint_index });
+        out.coordinates.push(Coordinate {
+            name,
+            joint: joint_index,
+        });
         Some(index)
     };
-    out.joints.push(Joint { name: m.joint.clone(), parent, origin: std::mem::replace(pending, zero3()), kind, coordinate });
+    out.joints.push(Joint {
+        name: m.joint.clone(),
+        parent,
+        origin: std::mem::replace(pending, zero3()),
+        kind,
+        coordinate,
+    });
     let moved = joint_index + 1;
     out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
     match &m.fixed {
         Some(fixed) => {
             let fixed_index = out.joints.len();
-            out.joints.push(Joint { name: fixed.clone(), parent: moved, origin: link, kind: JointKind::Fixed, coordinate: None });
-            out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
+            out.joints.push(Joint {
+                name: fixed.clone(),
+                parent: moved,
+                origin: link,
+                kind: JointKind::Fixed,
+                coordinate: None,
+            });
+            out.name_point(
+                ctx,
+                &format!("{path}.fixed"),
+                fixed,
+                fixed_index + 1,
+                zero3(),
+            )?;
             *pending = connector;
             Ok(fixed_index + 1)
         }

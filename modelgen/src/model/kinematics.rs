@@ -24,7 +24,10 @@ pub(crate) fn lower(pool: &mut Pool, e: &ParamExpr) -> ExprId {
             let a = lower(pool, a);
             pool.neg(a)
         }
-        ParamExpr::Add(a, b) | ParamExpr::Sub(a, b) | ParamExpr::Mul(a, b) | ParamExpr::Div(a, b) => {
+        ParamExpr::Add(a, b)
+        | ParamExpr::Sub(a, b)
+        | ParamExpr::Mul(a, b)
+        | ParamExpr::Div(a, b) => {
             let (x, y) = (lower(pool, a), lower(pool, b));
             match e {
                 ParamExpr::Add(..) => pool.add(x, y),
@@ -71,7 +74,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
                         let rot = vec3::rotation(p, &axis, i);
                         child.rotation = vec3::mat_mul(p, &b.rotation, &rot);
                         let a = vec3::constant(p, &axis);
-                let w = vec3::mat_vec(p, &b.rotation, a);
+                        let w = vec3::mat_vec(p, &b.rotation, a);
                         let w_qd = vec3::scale(p, qd, w);
                         child.angular_velocity = vec3::add(p, b.angular_velocity, w_qd);
                         let w_qdd = vec3::scale(p, qdd, w);
@@ -124,14 +127,22 @@ pub(super) fn derive(layout: &Layout) -> Model {
             let offset = lower3(p, &pt.offset);
             let r = vec3::mat_vec(p, &b.rotation, offset);
             let (position, velocity, acceleration) = moving_point(p, &b, r);
-            PointKinematics { position, velocity, acceleration }
+            PointKinematics {
+                position,
+                velocity,
+                acceleration,
+            }
         })
         .collect();
 
     let dof = layout.dof() as u32;
     let linear_jacobians: Vec<Vec<V3>> = points
         .iter()
-        .map(|pt| (0..dof).map(|i| pt.velocity.map(|v| p.partial(v, Var::Qd(i)))).collect())
+        .map(|pt| {
+            (0..dof)
+                .map(|i| pt.velocity.map(|v| p.partial(v, Var::Qd(i))))
+                .collect()
+        })
         .collect();
     let end_point = layout.end_point;
     let end_body = bodies[layout.points[end_point].body];
@@ -148,7 +159,9 @@ pub(super) fn derive(layout: &Layout) -> Model {
     let no_qdd = p.substitute(&[a[0], a[1], a[2], al[0], al[1], al[2]], |_, n| {
         matches!(n, Node::Var(Var::Qdd(_))).then_some(zero)
     });
-    let end_jacobian_dot_qd = [no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5]];
+    let end_jacobian_dot_qd = [
+        no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5],
+    ];
     let gravity = lower3(p, &layout.gravity);
     Model {
         pool,
@@ -175,4 +188,3 @@ fn moving_point(p: &mut Pool, b: &BodyKinematics, r: V3) -> (V3, V3, V3) {
     let acceleration = vec3::add(p, b.acceleration, t);
     (position, velocity, acceleration)
 }
-

@@ -1,0 +1,30 @@
+# Shoulder (3 DOF) + elbow (1 DOF): the paper's joints A, C, E, G as a serial
+# chain, ending at the wrist point M; a cuff point on the upper arm.
+name: shoulder_elbow
+doc: Shoulder and elbow modules, 4 DOF (the paper's joints A, C, E, G), serial chain.
+convention: serial
+sizes:
+  small: child, body height 1.25 m
+  medium: teen, body height 1.55 m
+  large: adult, body height 1.75 m
+parameters:
+  l1:  { doc: "base O->A", unit: m, small: 0.080, medium: 0.100, large: 0.110 }
+  l2:  { doc: "shoulder module 1 link A->B", unit: m, small: 0.060, medium: 0.070, large: 0.080 }
+  l3:  { doc: "connector B->C", unit: m, small: 0.040, medium: 0.050, large: 0.050 }
+  l4:  { doc: "shoulder module 2 link C->D", unit: m, small: 0.060, medium: 0.070, large: 0.080 }
+  l5:  { doc: "connector D->E", unit: m, small: 0.040, medium: 0.050, large: 0.050 }
+  l6:  { doc: "shoulder module 3 link E->F: 0.6 x upper arm (0.186 H)", unit: m, small: 0.1395, medium: 0.1730, large: 0.1953 }
+  l7:  { doc: "upper-arm connector F->G: 0.4 x upper arm (0.186 H)", unit: m, small: 0.0930, medium: 0.1153, large: 0.1302 }
+  l8:  { doc: "elbow module link G->H: 0.6 x forearm (0.146 H)", unit: m, small: 0.1095, medium: 0.1358, large: 0.1533 }
+  l9:  { doc: "forearm connector H->M: 0.4 x forearm (0.146 H)", unit: m, small: 0.0730, medium: 0.0905, large: 0.1022 }
+module_types:
+  pin_motor: { doc: "motor, revolute joint, link and connector", kind: revolute }
+base: [l1, 0, 0]
+chain:
+  - { module: pin_motor, joint: A, coordinate: theta1, axis: -z, link: [-l2, 0, 0], fixed: B, connector: [0, 0, l3] }
+  - { module: pin_motor, joint: C, coordinate: theta2, axis: x,  link: [0, l4, 0],  fixed: D, connector: [l5, 0, 0] }
+  - { module: pin_motor, joint: E, coordinate: theta3, axis: y,  link: [0, 0, l6],  fixed: F, connector: [0, 0, l7] }
+  - { module: pin_motor, joint: G, coordinate: theta4, axis: -y, link: [l8, 0, 0],  fixed: H, connector: [l9, 0, 0] }
+end: M
+points:
+  - { name: upper_arm_cuff, on: F, offset: [0, 0, "-l6/2"] }

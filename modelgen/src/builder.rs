@@ -1,0 +1,136 @@
+//! The build.rs entry point, after prost-build's `Config`.
+//!
+//! ```no_run
+//! // build.rs
+//! fn main() {
+//!     modelgen::Builder::new()
+//!         .layout("layouts/upper_limb.yaml")
+//!         .generate()
+//!         .unwrap_or_else(|e| panic!("{e}"));
+//! }
+//! // src/lib.rs:
+//! // pub mod upper_limb { include!(concat!(env!("OUT_DIR"), "/upper_limb.rs")); }
+//! ```
+//!
+//! Relative layout paths are resolved against `CARGO_MANIFEST_DIR` when it is
+//! set (as in build scripts), else against the working directory. Every file
+//! read is announced with `cargo:rerun-if-changed`.
+
+use crate::emit::{emit_file, write_if_changed, EmitOptions};
+use crate::error::{Error, Result};
+use crate::layout::{Layout, Side};
+use crate::model::Model;
+use std::path::{Path, PathBuf};
+
+/// Configures and runs code generation for one or more layouts.
+#[derive(Debug, Clone, Default)]
+pub struct Builder {
+    layouts: Vec<(PathBuf, Option<Side>, Option<String>)>,
+    out_dir: Option<PathBuf>,
+    emit: EmitOptions,
+    quiet: bool,
+}
+
+impl Builder {
+    /// A builder with no layouts, writing to `OUT_DIR`.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds a layout, emitted as `<name>.rs` (`name` from the layout).
+    pub fn layout(&mut self, path: impl AsRef<Path>) -> &mut Self {
+        self.layouts.push((path.as_ref().to_path_buf(), None, None));
+        self
+    }
+
+    /// Adds a layout built for `side` (mirrored if it was written for the other
+    /// arm), emitted as `file_stem.rs`.
+    pub fn layout_for_side(
+        &mut self,
+        path: impl AsRef<Path>,
+        side: Side,
+        file_stem: &str,
+    ) -> &mut Self {
+        self.layouts.push((
+            path.as_ref().to_path_buf(),
+            Some(side),
+            Some(file_stem.to_string()),
+        ));
+        self
+    }
+
+    /// Output directory. Default: the `OUT_DIR` environment variable.
+    pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
+        self.out_dir = Some(dir.as_ref().to_path_buf());
+        self
+    }
+
+    /// Path of nalgebra in the emitted code. Default: `::nalgebra`.
+    pub fn nalgebra_path(&mut self, path: &str) -> &mut Self {
+        self.emit.nalgebra = path.to_string();
+        self
+    }
+
+    /// Do not print `cargo:rerun-if-changed` lines (for use outside build scripts).
+    /// Default: print them.
+    pub fn quiet(&mut self, quiet: bool) -> &mut Self {
+        self.quiet = quiet;
+        self
+    }
+
+    fn resolve(path: &Path) -> PathBuf {
+        match std::env::var_os("CARGO_MANIFEST_DIR") {
+            Some(dir) if path.is_relative() => Path::new(&dir).join(path),
+            _ => path.to_path_buf(),
+        }
+    }
+
+    /// Reads and validates every layout, without writing anything.
+    pub fn load(&self) -> Result<Vec<Layout>> {
+        self.layouts
+            .iter()
+            .map(|(path, side, _)| {
+                let full = Self::resolve(path);
+                if !self.quiet {
+                    println!("cargo:rerun-if-changed={}", full.display());
+                }
+                let text = std::fs::read_to_string(&full).map_err(|source| Error::Read {
+                    file: path.display().to_string(),
+                    source,
+                })?;
+                let layout = Layout::from_yaml(&text, &path.display().to_string())?;
+                Ok(match side {
+                    Some(s) => layout.with_side(*s),
+                    None => layout,
+                })
+            })
+            .collect()
+    }
+
+    /// Generates every layout; returns the paths of the files (written only when changed).
+    pub fn generate(&self) -> Result<Vec<PathBuf>> {
+        let out_dir = match &self.out_dir {
+            Some(d) => d.clone(),
+            None => PathBuf::from(std::env::var_os("OUT_DIR").ok_or_else(|| Error::Write {
+                file: "OUT_DIR".into(),
+                source: std::io::Error::other(
+                    "OUT_DIR is not set: call out_dir() outside build scripts",
+                ),
+            })?),
+        };
+        let layouts = self.load()?;
+        let mut written = Vec::new();
+        for (layout, (_, _, stem)) in layouts.iter().zip(&self.layouts) {
+            let code = emit_file(&Model::new(layout), &self.emit);
+            let path = out_dir.join(format!("{}.rs", stem.as_deref().unwrap_or(&layout.name)));
+            write_if_changed(&path, code.as_bytes())?;
+            written.push(path);
+        }
+        Ok(written)
+    }
+}
+
+/// One-call shortcut: generates `layout` into `OUT_DIR` from a build script.
+pub fn generate(layout: impl AsRef<Path>) -> Result<PathBuf> {
+    Ok(Builder::new().layout(layout).generate()?.remove(0))
+}

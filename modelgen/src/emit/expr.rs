@@ -1,0 +1,186 @@
+//! One expression → Rust tokens, reading bound nodes by their `let` name.
+//!
+//! Sums and products are flattened (down to bound nodes) and written with
+//! their constant coefficient first; negated terms become subtractions. Sums
+//! inside products are parenthesized; nothing else needs to be.
+
+use crate::expr::{ExprId, Node, Pool, Var};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+/// Writes expressions of one program.
+pub(super) struct ExprWriter<'a> {
+    pub(super) pool: &'a Pool,
+    /// Temporary name per bound node, dense by id.
+    pub(super) names: Vec<Option<Ident>>,
+    pub(super) params: &'a [Ident],
+}
+
+pub(super) fn literal(v: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(v.abs());
+    if v < 0.0 {
+        quote!(-#lit)
+    } else {
+        quote!(#lit)
+    }
+}
+
+impl ExprWriter<'_> {
+    fn leaf_or_name(&self, id: ExprId) -> Option<TokenStream> {
+        if let Some(name) = &self.names[id.index()] {
+            return Some(quote!(#name));
+        }
+        Some(match self.pool.node(id) {
+            // Coefficients are pulled out of products and divisions by constants
+            // become products, so a constant is only ever a term or a value:
+            // a negative one needs no parentheses.
+            Node::Const(bits) => literal(f64::from_bits(bits)),
+            Node::Var(Var::Param(i)) => {
+                let f = &self.params[i as usize];
+                quote!(p.#f)
+            }
+            Node::Var(Var::Q(i)) => index("q", i),
+            Node::Var(Var::Qd(i)) => index("qd", i),
+            Node::Var(Var::Qdd(i)) => index("qdd", i),
+            Node::Sin(i) => {
+                let s = format_ident!("s{}", i);
+                quote!(#s)
+            }
+            Node::Cos(i) => {
+                let c = format_ident!("c{}", i);
+                quote!(#c)
+            }
+            _ => return None,
+        })
+    }
+
+    /// `id` written in full (its own definition, not its name).
+    pub(super) fn definition(&self, id: ExprId) -> TokenStream {
+        match self.pool.node(id) {
+            Node::Add(..) => self.sum(id),
+            Node::Mul(..) => {
+                let (c, factors) = self.product_parts(id);
+                let body = self.product(c.abs(), &factors);
+                if c < 0.0 {
+                    quote!(-#body)
+                } else {
+                    body
+                }
+            }
+            Node::Div(a, b) => {
+                let (x, y) = (self.operand(a), self.operand(b));
+                quote!(#x / #y)
+            }
+            Node::Sqrt(a) => {
+                let x = self.operand(a);
+                quote!(#x.sqrt())
+            }
+            _ => self.leaf_or_name(id).expect("a leaf"),
+        }
+    }
+
+    /// `id` as an operand of `*`, `/` or a method call: named, a leaf, or parenthesized.
+    fn operand(&self, id: ExprId) -> TokenStream {
+        match self.leaf_or_name(id) {
+            Some(t) => t,
+            None => {
+                let d = self.definition(id);
+                quote!((#d))
+            }
+        }
+    }
+
+    fn inline(&self, id: ExprId) -> bool {
+        self.names[id.index()].is_none()
+    }
+
+    fn sum(&self, id: ExprId) -> TokenStream {
+        let mut terms = Vec::new();
+        let mut stack = vec![id];
+        while let Some(e) = stack.pop() {
+            match self.pool.node(e) {
+                Node::Add(a, b) if e == id || self.inline(e) => {
+                    stack.push(b);
+                    stack.push(a);
+                }
+                _ => terms.push(e),
+            }
+        }
+        let mut out = TokenStream::new();
+        for (k, &t) in terms.iter().enumerate() {
+            let (c, factors) = if self.inline(t) {
+                self.product_parts(t)
+            } else {
+                (1.0, vec![t])
+            };
+            let negative = c < 0.0;
+            let body = if factors.len() == 1 && c.abs() == 1.0 {
+                let f = factors[0];
+                if self.inline(f) && matches!(self.pool.node(f), Node::Add(..)) {
+                    self.operand(f)
+                } else {
+                    self.definition_or_name(f)
+                }
+            } else {
+                self.product(c.abs(), &factors)
+            };
+            out.extend(match (k, negative) {
+                (0, true) => quote!(-#body),
+                (0, false) => body,
+                (_, true) => quote!(- #body),
+                (_, false) => quote!(+ #body),
+            });
+        }
+        out
+    }
+
+    /// `id` by name if bound, else written in full.
+    pub(super) fn definition_or_name_pub(&self, id: ExprId) -> TokenStream {
+        self.definition_or_name(id)
+    }
+
+    fn definition_or_name(&self, id: ExprId) -> TokenStream {
+        self.leaf_or_name(id).unwrap_or_else(|| self.definition(id))
+    }
+
+    /// Coefficient and factors of a flattened product (a non-product is `1 · id`).
+    fn product_parts(&self, id: ExprId) -> (f64, Vec<ExprId>) {
+        let mut factors = Vec::new();
+        let mut c = 1.0;
+        let mut stack = vec![id];
+        while let Some(e) = stack.pop() {
+            match self.pool.node(e) {
+                Node::Mul(a, b) if e == id || self.inline(e) => {
+                    stack.push(b);
+                    stack.push(a);
+                }
+                Node::Const(bits) if self.inline(e) => c *= f64::from_bits(bits),
+                _ => factors.push(e),
+            }
+        }
+        (c, factors)
+    }
+
+    /// `c * f1 * f2 …` with `c ≥ 0` (omitted when 1).
+    fn product(&self, c: f64, factors: &[ExprId]) -> TokenStream {
+        let mut parts: Vec<TokenStream> = Vec::new();
+        if c != 1.0 || factors.is_empty() {
+            parts.push(literal(c));
+        }
+        parts.extend(factors.iter().map(|&f| self.operand(f)));
+        let mut ts = TokenStream::new();
+        for (k, part) in parts.into_iter().enumerate() {
+            if k > 0 {
+                ts.extend(quote!(*));
+            }
+            ts.extend(part);
+        }
+        ts
+    }
+}
+
+fn index(name: &str, i: u32) -> TokenStream {
+    let v = Ident::new(name, Span::call_site());
+    let i = Literal::usize_unsuffixed(i as usize);
+    quote!(#v[#i])
+}

@@ -1,0 +1,366 @@
+//! The emitted module's items: constants, `Point`, `Size`, `Params`, and one
+//! function per [`Function`].
+
+use super::expr::{literal, ExprWriter};
+use super::functions::{functions, Function, Inputs, Shape};
+use super::EmitOptions;
+use crate::layout::Layout;
+use crate::model::Model;
+use crate::program::Program;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+fn camel(name: &str) -> Ident {
+    let mut out = String::new();
+    for part in name.split('_').filter(|s| !s.is_empty()) {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.push_str(chars.as_str());
+        }
+    }
+    ident(&out)
+}
+
+pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
+    let na: syn::Path =
+        syn::parse_str(&options.nalgebra).unwrap_or_else(|_| syn::parse_quote!(::nalgebra));
+    let layout = &model.layout;
+    let header = constants(layout);
+    let params = params(layout);
+    let point_struct = {
+        let n = Literal::usize_unsuffixed(layout.points.len());
+        quote! {
+            /// Positions, velocities and accelerations of every named point, indexed by [`Point`].
+            #[derive(Debug, Clone, Copy, PartialEq)]
+            pub struct PointKinematics {
+                /// Positions [m], ground frame.
+                pub position: [#na::Vector3<f64>; #n],
+                /// Linear velocities [m/s], ground frame.
+                pub velocity: [#na::Vector3<f64>; #n],
+                /// Linear accelerations [m/s²], ground frame.
+                pub acceleration: [#na::Vector3<f64>; #n],
+            }
+        }
+    };
+    let fns = functions(model)
+        .iter()
+        .map(|f| function(model, f, &na))
+        .collect::<Vec<_>>();
+    quote! {
+        #header
+        #params
+        #point_struct
+        #(#fns)*
+    }
+}
+
+fn constants(layout: &Layout) -> TokenStream {
+    let dof = layout.dof();
+    let n = layout.points.len();
+    let nb = layout.bodies();
+    let coords = layout.coordinates.iter().map(|c| c.name.as_str());
+    let points = layout.points.iter().map(|p| p.name.as_str());
+    let bodies = std::iter::once("ground").chain(layout.joints.iter().map(|j| j.name.as_str()));
+    let variants: Vec<Ident> = layout.points.iter().map(|p| ident(&p.name)).collect();
+    let indices = (0..n).map(Literal::usize_unsuffixed);
+    let end = &variants[layout.end_point];
+    let convention = format!("{:?}", layout.convention).to_lowercase();
+    let side = format!("{:?}", layout.side).to_lowercase();
+    let name = &layout.name;
+    let doc_model = format!(
+        " Model `{name}`: {} ({convention} convention, {side} arm).",
+        layout.doc
+    );
+    let variant_docs = layout.points.iter().map(|p| {
+        let body = if p.body == 0 {
+            "ground".to_string()
+        } else {
+            layout.joints[p.body - 1].name.clone()
+        };
+        format!(" Point `{}`, fixed on the body of joint `{body}`.", p.name)
+    });
+    quote! {
+        #[doc = #doc_model]
+        pub const NAME: &str = #name;
+        /// Degrees of freedom: the length of `q`, `qd` and `qdd`.
+        pub const DOF: usize = #dof;
+        /// Number of named points.
+        pub const N_POINTS: usize = #n;
+        /// Number of bodies, the ground included.
+        pub const N_BODIES: usize = #nb;
+        /// Coordinate names, in `q` order.
+        pub const COORDINATES: [&str; DOF] = [#(#coords),*];
+        /// Point names, in [`Point`] order.
+        pub const POINT_NAMES: [&str; N_POINTS] = [#(#points),*];
+        /// Body names: `ground`, then the joint that creates each body.
+        pub const BODY_NAMES: [&str; N_BODIES] = [#(#bodies),*];
+
+        /// The named points; `Point::X as usize` indexes the arrays the functions return.
+        #[allow(non_camel_case_types)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Point {
+            #(#[doc = #variant_docs] #variants = #indices,)*
+        }
+
+        impl Point {
+            /// Every point, in index order.
+            pub const ALL: [Point; N_POINTS] = [#(Point::#variants),*];
+            /// The point's index in the returned arrays.
+            pub const fn index(self) -> usize {
+                self as usize
+            }
+            /// The point's name.
+            pub const fn name(self) -> &'static str {
+                POINT_NAMES[self as usize]
+            }
+        }
+
+        /// The end point, whose geometric Jacobian [`end_jacobian`] returns.
+        pub const END_POINT: Point = Point::#end;
+    }
+}
+
+fn params(layout: &Layout) -> TokenStream {
+    let fields: Vec<Ident> = layout.parameters.iter().map(|p| ident(&p.name)).collect();
+    let field_docs = layout.parameters.iter().map(|p| {
+        let unit = if p.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" [{}]", p.unit)
+        };
+        format!(" {}{unit}", if p.doc.is_empty() { &p.name } else { &p.doc })
+    });
+    let sizes: Vec<Ident> = layout.sizes.iter().map(|s| camel(&s.name)).collect();
+    let ctors = layout.sizes.iter().enumerate().map(|(k, s)| {
+        let name = ident(&s.name);
+        let values = layout.parameters.iter().map(|p| literal(p.values[k]));
+        let doc = format!(" Parameters of the `{}` preset: {}.", s.name, s.doc);
+        quote! {
+            #[doc = #doc]
+            pub const fn #name() -> Params {
+                Params { #(#fields: #values),* }
+            }
+        }
+    });
+    let size_docs = layout.sizes.iter().map(|s| format!(" {}", s.doc));
+    let size_names = layout.sizes.iter().map(|s| s.name.as_str());
+    let ctor_names: Vec<Ident> = layout.sizes.iter().map(|s| ident(&s.name)).collect();
+    let default = &ctor_names[layout.default_size];
+    let default_size = &sizes[layout.default_size];
+    let nsizes = layout.sizes.len();
+    quote! {
+        /// The size presets.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum Size {
+            #(#[doc = #size_docs] #sizes,)*
+        }
+
+        impl Size {
+            /// Every preset, in layout order.
+            pub const ALL: [Size; #nsizes] = [#(Size::#sizes),*];
+            /// The preset used when none is named.
+            pub const DEFAULT: Size = Size::#default_size;
+            /// The preset's name in the layout.
+            pub const fn name(self) -> &'static str {
+                match self { #(Size::#sizes => #size_names,)* }
+            }
+        }
+
+        /// The layout's parameters; every field may be set freely.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Params {
+            #(#[doc = #field_docs] pub #fields: f64,)*
+        }
+
+        impl Params {
+            #(#ctors)*
+            /// The parameters of `size`.
+            pub const fn preset(size: Size) -> Params {
+                match size { #(Size::#sizes => Params::#ctor_names(),)* }
+            }
+        }
+
+        impl Default for Params {
+            fn default() -> Self {
+                Params::#default()
+            }
+        }
+    }
+}
+
+fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
+    let pool = &model.pool;
+    let roots = f.roots();
+    let program = Program::schedule(pool, &roots);
+    let mut names = vec![None; pool.len()];
+    let params: Vec<Ident> = model
+        .layout
+        .parameters
+        .iter()
+        .map(|p| ident(&p.name))
+        .collect();
+    let mut lets = Vec::new();
+    for (k, &id) in program.lets.iter().enumerate() {
+        let writer = ExprWriter {
+            pool,
+            names: names.clone(),
+            params: &params,
+        };
+        let value = writer.definition(id);
+        let t = format_ident!("t{}", k);
+        lets.push(quote!(let #t = #value;));
+        names[id.index()] = Some(t);
+    }
+    let writer = ExprWriter {
+        pool,
+        names,
+        params: &params,
+    };
+    let trig = program.trig.iter().map(|&i| {
+        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
+        let i = Literal::usize_unsuffixed(i as usize);
+        quote!(let (#s, #c) = q[#i].sin_cos();)
+    });
+    let mut at = 0;
+    let mut values = Vec::new();
+    let mut types = Vec::new();
+    for out in &f.outputs {
+        let n = out.roots.len();
+        let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof());
+        debug_assert_eq!(at + n, at + out.roots.len());
+        at += n;
+        values.push(value);
+        types.push(ty);
+    }
+    let body_value = match f.returns_struct {
+        Some(name) => {
+            let name = ident(name);
+            let fields = f
+                .outputs
+                .iter()
+                .map(|o| ident(o.field.expect("struct outputs have fields")));
+            quote!(#name { #(#fields: #values),* })
+        }
+        None => values.remove(0),
+    };
+    let ret = match f.returns_struct {
+        Some(name) => {
+            let name = ident(name);
+            quote!(#name)
+        }
+        None => types.remove(0),
+    };
+    let state = match f.inputs {
+        Inputs::Q => quote!(q: &#na::SVector<f64, DOF>,),
+        Inputs::QQd => quote!(q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>,),
+        Inputs::QQdQdd => {
+            quote!(q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>, qdd: &#na::SVector<f64, DOF>,)
+        }
+        Inputs::Params => quote!(),
+    };
+    let name = ident(f.name);
+    let counts = program.op_counts(pool);
+    let doc = format!(" {}", f.doc);
+    let cost = format!(
+        " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
+        counts.add, counts.mul, counts.div, counts.sqrt, counts.trig
+    );
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #cost]
+        #[allow(unused_variables, clippy::all)]
+        #[inline]
+        pub fn #name(#state p: &Params) -> #ret {
+            #(#trig)*
+            #(#lets)*
+            #body_value
+        }
+    }
+}
+
+fn value(
+    w: &ExprWriter<'_>,
+    shape: Shape,
+    roots: &[crate::expr::ExprId],
+    na: &syn::Path,
+    dof: usize,
+) -> (TokenStream, TokenStream) {
+    let count = |n: usize| Literal::usize_unsuffixed(n);
+    let e = |id| w.definition_or_name_pub(id);
+    let dim = |d: usize| {
+        if d == dof {
+            quote!(DOF)
+        } else {
+            let l = Literal::usize_unsuffixed(d);
+            quote!(#l)
+        }
+    };
+    let matrix = |rows: usize, cols: usize, roots: &[crate::expr::ExprId]| {
+        let (r, c) = (dim(rows), dim(cols));
+        let sets = roots
+            .iter()
+            .enumerate()
+            .filter(|(_, &id)| !w.pool.is_const(id, 0.0))
+            .map(|(k, &id)| {
+                let (i, j) = (
+                    Literal::usize_unsuffixed(k / cols),
+                    Literal::usize_unsuffixed(k % cols),
+                );
+                let v = e(id);
+                quote!(m[(#i, #j)] = #v;)
+            })
+            .collect::<Vec<_>>();
+        let value = if sets.is_empty() {
+            quote!(#na::SMatrix::<f64, #r, #c>::zeros())
+        } else {
+            quote!({ let mut m = #na::SMatrix::<f64, #r, #c>::zeros(); #(#sets)* m })
+        };
+        (value, quote!(#na::SMatrix<f64, #r, #c>))
+    };
+    match shape {
+        Shape::Vector3 => {
+            let (x, y, z) = (e(roots[0]), e(roots[1]), e(roots[2]));
+            (
+                quote!(#na::Vector3::new(#x, #y, #z)),
+                quote!(#na::Vector3<f64>),
+            )
+        }
+        Shape::Vector3Array(n) => {
+            let vs = roots.chunks(3).map(|c| {
+                let (x, y, z) = (e(c[0]), e(c[1]), e(c[2]));
+                quote!(#na::Vector3::new(#x, #y, #z))
+            });
+            let n = count(n);
+            (quote!([#(#vs),*]), quote!([#na::Vector3<f64>; #n]))
+        }
+        Shape::Matrix3Array(n) => {
+            let ms = roots.chunks(9).map(|c| {
+                let v = c.iter().map(|&id| e(id));
+                quote!(#na::Matrix3::new(#(#v),*))
+            });
+            let n = count(n);
+            (quote!([#(#ms),*]), quote!([#na::Matrix3<f64>; #n]))
+        }
+        Shape::Matrix(rows, cols) => matrix(rows, cols, roots),
+        Shape::MatrixArray(rows, cols, n) => {
+            let ms: Vec<TokenStream> = roots
+                .chunks(rows * cols)
+                .map(|c| matrix(rows, cols, c).0)
+                .collect();
+            let ty = matrix(rows, cols, &[]).1;
+            let n = count(n);
+            (quote!([#(#ms),*]), quote!([#ty; #n]))
+        }
+        Shape::Vector(n) => {
+            let (value, _) = matrix(n, 1, roots);
+            let d = dim(n);
+            (value, quote!(#na::SVector<f64, #d>))
+        }
+    }
+}

@@ -1,0 +1,103 @@
+//! Operation counts of emitted code, before and after sharing.
+//!
+//! Each composite node costs what its emitted Rust costs: `Add` one addition
+//! (a subtraction when the right term is negated), `Mul` one multiplication —
+//! except `±1 · x`, which is a sign — `Div` one division, `Sqrt` one square
+//! root. Each coordinate whose sine or cosine is used costs one `sin_cos` call,
+//! counted as 2 in `trig`. `flops` is `add + mul + div + sqrt` (trigonometric
+//! calls are reported apart, as their cost is tens of flops).
+//!
+//! *After* CSE every reachable node is computed once. *Before* CSE is the cost
+//! of the same roots written as trees, every use recomputed (what a naive
+//! expansion emits), computed in `f64` because it can be astronomically large.
+
+use super::Program;
+use crate::expr::{ExprId, Node, Pool};
+
+/// Counts of floating-point operations.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct OpCounts {
+    /// Additions and subtractions.
+    pub add: f64,
+    /// Multiplications.
+    pub mul: f64,
+    /// Divisions.
+    pub div: f64,
+    /// Square roots.
+    pub sqrt: f64,
+    /// Sines and cosines.
+    pub trig: f64,
+}
+
+impl OpCounts {
+    /// `add + mul + div + sqrt`.
+    pub fn flops(&self) -> f64 {
+        self.add + self.mul + self.div + self.sqrt
+    }
+
+    fn plus(self, o: OpCounts) -> OpCounts {
+        OpCounts {
+            add: self.add + o.add,
+            mul: self.mul + o.mul,
+            div: self.div + o.div,
+            sqrt: self.sqrt + o.sqrt,
+            trig: self.trig + o.trig,
+        }
+    }
+}
+
+fn own_cost(pool: &Pool, node: Node) -> OpCounts {
+    let mut c = OpCounts::default();
+    match node {
+        Node::Add(..) => c.add = 1.0,
+        Node::Mul(a, _) => {
+            let sign = pool.as_const(a).is_some_and(|k| k == 1.0 || k == -1.0);
+            if !sign {
+                c.mul = 1.0;
+            }
+        }
+        Node::Div(..) => c.div = 1.0,
+        Node::Sqrt(_) => c.sqrt = 1.0,
+        _ => {}
+    }
+    c
+}
+
+impl Program {
+    /// Operations of the scheduled program (every node once).
+    pub fn op_counts(&self, pool: &Pool) -> OpCounts {
+        let mut total = OpCounts {
+            trig: 2.0 * self.trig.len() as f64,
+            ..OpCounts::default()
+        };
+        for id in pool.reachable(self.roots.iter().copied()) {
+            total = total.plus(own_cost(pool, pool.node(id)));
+        }
+        total
+    }
+
+    /// Operations of the roots written as trees, every shared use recomputed.
+    pub fn op_counts_without_sharing(&self, pool: &Pool) -> OpCounts {
+        tree_counts(pool, &self.roots)
+    }
+}
+
+/// Operations of `roots` as expanded trees.
+pub fn tree_counts(pool: &Pool, roots: &[ExprId]) -> OpCounts {
+    let order = pool.reachable(roots.iter().copied());
+    let mut cost = vec![OpCounts::default(); pool.len()];
+    for id in order {
+        let node = pool.node(id);
+        let mut c = own_cost(pool, node);
+        if let Node::Sin(_) | Node::Cos(_) = node {
+            c.trig = 1.0;
+        }
+        for ch in node.children() {
+            c = c.plus(cost[ch.index()]);
+        }
+        cost[id.index()] = c;
+    }
+    roots
+        .iter()
+        .fold(OpCounts::default(), |acc, r| acc.plus(cost[r.index()]))
+}
