@@ -1,5 +1,10 @@
+//! The `modelgen` command line: check, show, emit, eval and stats of a layout.
+//! Without a LAYOUT argument every command uses the built-in default, the
+//! paper's upper-limb robot. Exit status: 0 on success, 1 on an invalid layout
+//! or invalid arguments.
+
+mod cli;
+
 fn main() {
-    let layout = modelgen::Layout::default_layout();
-    let model = modelgen::model::Model::new(&layout);
-    print!("{}", modelgen::emit::emit_file(&model, &Default::default()));
+    std::process::exit(cli::run());
 }

@@ -9,9 +9,11 @@
 mod expr;
 pub mod functions;
 mod items;
+mod snippet;
 mod write;
 
 pub use functions::{functions, Function, Inputs, Output, Shape};
+pub use snippet::rust_snippet;
 pub use write::write_if_changed;
 
 use crate::model::Model;

@@ -1,0 +1,123 @@
+//! `modelgen eval`: evaluates the model through the symbolic interpreter and
+//! prints one JSON object (the contract scripts rely on; see the README).
+
+use super::{Failure, LayoutArgs};
+use clap::ValueEnum;
+use modelgen::expr::{Env, ExprId};
+use modelgen::Model;
+use serde_json::{json, Map, Value};
+
+#[derive(Copy, Clone, ValueEnum)]
+pub(crate) enum Format {
+    Json,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct EvalArgs {
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// Size preset (default: the layout's default size).
+    #[arg(long)]
+    size: Option<String>,
+    /// Override a parameter: NAME=VALUE (repeatable).
+    #[arg(long = "param", value_name = "NAME=VALUE")]
+    params: Vec<String>,
+    /// Joint coordinates, comma-separated, in `coordinates` order [rad or m].
+    #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
+    q: String,
+    /// Joint rates (default: zeros).
+    #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
+    qd: Option<String>,
+    /// Joint accelerations (default: zeros).
+    #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
+    qdd: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    format: Format,
+}
+
+fn numbers(flag: &str, text: &str, dof: usize) -> Result<Vec<f64>, Failure> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|s| {
+            let v: f64 = s.trim().parse().map_err(|_| Failure(format!("error: --{flag}: `{}` is not a number", s.trim())))?;
+            if v.is_finite() { Ok(v) } else { Err(Failure(format!("error: --{flag}: `{}` is not finite", s.trim()))) }
+        })
+        .collect::<Result<_, _>>()?;
+    if values.len() != dof {
+        return Err(Failure(format!("error: --{flag} has {} values but the layout has {dof} coordinates", values.len())));
+    }
+    Ok(values)
+}
+
+pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
+    let layout = args.layout.load()?;
+    let dof = layout.dof();
+    let size = match &args.size {
+        Some(s) => layout.size(s).ok_or_else(|| {
+            let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
+            Failure(format!("error: unknown size `{s}`; the layout's sizes are: {}", known.join(", ")))
+        })?,
+        None => layout.default_size,
+    };
+    let mut params = layout.parameter_values(size);
+    for assignment in &args.params {
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| Failure(format!("error: --param `{assignment}`: expected NAME=VALUE")))?;
+        let index = layout.parameters.iter().position(|p| p.name == name.trim()).ok_or_else(|| {
+            let known: Vec<&str> = layout.parameters.iter().map(|p| p.name.as_str()).collect();
+            Failure(format!("error: --param: unknown parameter `{name}`; the layout's parameters are: {}", known.join(", ")))
+        })?;
+        params[index] = numbers("param", value, 1)?[0];
+    }
+    let q = numbers("q", &args.q, dof)?;
+    let zeros = vec![0.0; dof];
+    let qd = match &args.qd {
+        Some(t) => numbers("qd", t, dof)?,
+        None => zeros.clone(),
+    };
+    let qdd = match &args.qdd {
+        Some(t) => numbers("qdd", t, dof)?,
+        None => zeros,
+    };
+    let model = Model::new(&layout);
+    let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd };
+    let eval = |ids: &[ExprId]| model.pool.eval(ids, &env);
+    let mut points = Map::new();
+    for (k, p) in layout.points.iter().enumerate() {
+        let pk = &model.points[k];
+        points.insert(
+            p.name.clone(),
+            json!({"position": eval(&pk.position), "velocity": eval(&pk.velocity), "acceleration": eval(&pk.acceleration)}),
+        );
+    }
+    let mut links = Map::new();
+    for (k, b) in model.bodies.iter().enumerate().skip(1) {
+        let rows: Vec<Vec<f64>> = b.rotation.iter().map(|r| eval(r)).collect();
+        links.insert(
+            layout.joints[k - 1].name.clone(),
+            json!({"orientation": rows, "angular_velocity": eval(&b.angular_velocity), "angular_acceleration": eval(&b.angular_acceleration)}),
+        );
+    }
+    let jacobian: Vec<Vec<f64>> = (0..6).map(|r| model.end_jacobian.iter().map(|c| eval(&[c[r]])[0]).collect()).collect();
+    let parameters: Map<String, Value> = layout.parameters.iter().zip(&params).map(|(p, v)| (p.name.clone(), json!(v))).collect();
+    let out = json!({
+        "layout": layout.name,
+        "convention": format!("{:?}", layout.convention).to_lowercase(),
+        "side": format!("{:?}", layout.side).to_lowercase(),
+        "size": layout.sizes[size].name,
+        "parameters": parameters,
+        "coordinates": layout.coordinates.iter().map(|c| c.name.clone()).collect::<Vec<_>>(),
+        "q": q, "qd": qd, "qdd": qdd,
+        "gravity_vector": eval(&model.gravity),
+        "points": points,
+        "links": links,
+        "end_point": layout.points[layout.end_point].name,
+        "end_jacobian": jacobian,
+        "end_jacobian_dot_qd": eval(&model.end_jacobian_dot_qd),
+    });
+    let Format::Json = args.format;
+    println!("{}", serde_json::to_string_pretty(&out).expect("JSON of finite numbers"));
+    Ok(())
+}

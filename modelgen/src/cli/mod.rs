@@ -1,0 +1,117 @@
+//! Argument parsing (clap) and dispatch; each command in its own module.
+
+mod eval;
+mod show;
+mod stats;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use modelgen::{Layout, Side};
+use std::path::PathBuf;
+
+#[derive(Parser)]
+#[command(name = "modelgen", version, about = "Closed-form kinematics of modular robot arms, from YAML to Rust")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Which arm to build, overriding the layout's `side`.
+#[derive(Copy, Clone, ValueEnum)]
+enum SideArg {
+    Left,
+    Right,
+}
+
+#[derive(clap::Args)]
+struct LayoutArgs {
+    /// Layout YAML file (default: the built-in upper-limb robot).
+    layout: Option<PathBuf>,
+    /// Build the left or right arm (mirrors the layout when it differs).
+    #[arg(long, value_enum)]
+    side: Option<SideArg>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Validate a layout: exit 0, or exit 1 with diagnostics.
+    Check(LayoutArgs),
+    /// Print closed-form formulas.
+    Show(show::ShowArgs),
+    /// Print (or write) the emitted Rust module.
+    Emit {
+        #[command(flatten)]
+        layout: LayoutArgs,
+        /// Output file (written only when changed); default: standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+    /// Evaluate the model through the symbolic interpreter and print JSON.
+    Eval(eval::EvalArgs),
+    /// Operation counts of every emitted function, generation time, node counts.
+    Stats(stats::StatsArgs),
+}
+
+/// A CLI failure: the message to print on standard error.
+pub(crate) struct Failure(pub(crate) String);
+
+impl From<modelgen::Error> for Failure {
+    fn from(e: modelgen::Error) -> Self {
+        Failure(format!("error: {e}"))
+    }
+}
+
+impl LayoutArgs {
+    fn load(&self) -> Result<Layout, Failure> {
+        let layout = match &self.layout {
+            Some(path) => Layout::from_file(path)?,
+            None => Layout::default_layout(),
+        };
+        Ok(match self.side {
+            Some(SideArg::Left) => layout.with_side(Side::Left),
+            Some(SideArg::Right) => layout.with_side(Side::Right),
+            None => layout,
+        })
+    }
+}
+
+/// Runs the CLI; returns the exit status.
+pub(crate) fn run() -> i32 {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Check(args) => args.load().map(|l| {
+            println!(
+                "ok: {}: `{}`, {} DOF, {} named points, {} bodies, {} convention, {} arm",
+                l.file,
+                l.name,
+                l.dof(),
+                l.points.len(),
+                l.bodies(),
+                format!("{:?}", l.convention).to_lowercase(),
+                format!("{:?}", l.side).to_lowercase()
+            );
+        }),
+        Command::Show(args) => show::run(args),
+        Command::Emit { layout, output } => emit(layout, output.as_ref()),
+        Command::Eval(args) => eval::run(args),
+        Command::Stats(args) => stats::run(args),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(Failure(message)) => {
+            eprintln!("{message}");
+            1
+        }
+    }
+}
+
+fn emit(layout: &LayoutArgs, output: Option<&PathBuf>) -> Result<(), Failure> {
+    let layout = layout.load()?;
+    let code = modelgen::emit::emit_file(&modelgen::Model::new(&layout), &Default::default());
+    match output {
+        Some(path) => {
+            modelgen::emit::write_if_changed(path, code.as_bytes())?;
+        }
+        None => print!("{code}"),
+    }
+    Ok(())
+}

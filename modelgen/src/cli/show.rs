@@ -1,0 +1,147 @@
+//! `modelgen show`: closed-form formulas of points, as text, LaTeX or Rust.
+
+use super::{Failure, LayoutArgs};
+use clap::ValueEnum;
+use modelgen::expr::{ExprId, Printer, TextStyle};
+use modelgen::layout::LayoutNames;
+use modelgen::Model;
+
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Quantity {
+    Position,
+    Velocity,
+    Acceleration,
+    Jacobian,
+}
+
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Format {
+    Text,
+    Latex,
+    Rust,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct ShowArgs {
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// Only this named point (default: every point).
+    #[arg(long)]
+    point: Option<String>,
+    /// Only this quantity (default: position, velocity and acceleration).
+    #[arg(long, value_enum)]
+    quantity: Option<Quantity>,
+    /// Notation.
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+}
+
+/// Expanded size (flops) past which a formula is printed with named shared parts.
+const INLINE_LIMIT: f64 = 400.0;
+
+pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
+    let layout = args.layout.load()?;
+    let model = Model::new(&layout);
+    let points: Vec<usize> = match &args.point {
+        Some(name) => vec![layout.point(name).ok_or_else(|| {
+            let known: Vec<&str> = layout.points.iter().map(|p| p.name.as_str()).collect();
+            Failure(format!("error: unknown point `{name}`; the layout's points are: {}", known.join(", ")))
+        })?],
+        None => (0..layout.points.len()).collect(),
+    };
+    let quantities = match args.quantity {
+        Some(q) => vec![q],
+        None => vec![Quantity::Position, Quantity::Velocity, Quantity::Acceleration],
+    };
+    let mut labelled: Vec<(String, String, ExprId)> = Vec::new(); // (heading, label, root)
+    for &k in &points {
+        let name = &layout.points[k].name;
+        for &q in &quantities {
+            let (heading, prefix, roots): (&str, &str, Vec<ExprId>) = match q {
+                Quantity::Position => ("position [m]", "", model.points[k].position.to_vec()),
+                Quantity::Velocity => ("velocity [m/s]", "v", model.points[k].velocity.to_vec()),
+                Quantity::Acceleration => ("acceleration [m/s²]", "a", model.points[k].acceleration.to_vec()),
+                Quantity::Jacobian => ("linear Jacobian dv/dq̇ (rows x y z, columns in q order)", "J", Vec::new()),
+            };
+            if q == Quantity::Jacobian {
+                for (r, axis) in ["x", "y", "z"].iter().enumerate() {
+                    for (c, coord) in layout.coordinates.iter().enumerate() {
+                        let root = model.linear_jacobians[k][c][r];
+                        labelled.push((format!("{name}: {heading}"), format!("J_{axis}_{name}_{}", coord.name), root));
+                    }
+                }
+                continue;
+            }
+            for (axis, root) in ["x", "y", "z"].iter().zip(roots) {
+                labelled.push((format!("{name}: {heading}"), format!("{prefix}{}{axis}_{name}", if prefix.is_empty() { "" } else { "_" }), root));
+            }
+        }
+    }
+    match args.format {
+        Format::Rust => {
+            let pairs: Vec<(String, ExprId)> = labelled.iter().map(|(_, l, r)| (l.clone(), *r)).collect();
+            print!("{}", modelgen::emit::rust_snippet(&model, &pairs));
+        }
+        Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format),
+    }
+    Ok(())
+}
+
+fn print_formulas(model: &Model, labelled: &[(String, String, ExprId)], format: Format) {
+    let names = LayoutNames(&model.layout);
+    let style = if format == Format::Latex { TextStyle::Latex } else { TextStyle::Text };
+    let roots: Vec<ExprId> = labelled.iter().map(|(_, _, r)| *r).collect();
+    let big = modelgen::program::tree_counts(&model.pool, &roots).flops() > INLINE_LIMIT * roots.len() as f64;
+    let program = modelgen::program::Program::schedule(&model.pool, &roots);
+    let temp_names: std::collections::HashMap<ExprId, String> = if big {
+        program
+            .lets
+            .iter()
+            .filter(|id| !roots.contains(id))
+            .enumerate()
+            .map(|(k, &id)| (id, if style == TextStyle::Latex { format!("t_{{{k}}}") } else { format!("t{k}") }))
+            .collect()
+    } else {
+        Default::default()
+    };
+    let bound = |id: ExprId| temp_names.get(&id).cloned();
+    let printer = Printer::new(&model.pool, &names, style).with_bound(&bound);
+    let latex = style == TextStyle::Latex;
+    if latex {
+        println!("\\begin{{align*}}");
+    }
+    if big {
+        println!("{}", if latex { "% shared subexpressions" } else { "# shared subexpressions" });
+        for &id in program.lets.iter().filter(|id| temp_names.contains_key(id)) {
+            let eq = if latex { "&=" } else { "=" };
+            let end = if latex { " \\\\" } else { "" };
+            println!("{} {eq} {}{end}", temp_names[&id], printer.print(id));
+        }
+    }
+    let mut heading = "";
+    for (h, label, root) in labelled {
+        if h != heading {
+            heading = h;
+            println!("{} {h}", if latex { "%" } else { "#" });
+        }
+        if latex {
+            println!("{} &= {} \\\\", latex_label(label), printer.print(*root));
+        } else {
+            println!("{label} = {}", printer.print(*root));
+        }
+    }
+    if latex {
+        println!("\\end{{align*}}");
+    }
+}
+
+/// `v_xT` → `v_{x,T}`, `xT` → `x_{T}`.
+fn latex_label(label: &str) -> String {
+    let parts: Vec<&str> = label.split('_').collect();
+    match parts.as_slice() {
+        [axis, point] => format!("{axis}_{{{point}}}"),
+        [q, axis, point] => format!("{q}_{{{axis}{point}}}"),
+        [q, axis, point, coord] => format!("{q}_{{{axis}{point},{}}}", modelgen::expr::latex_identifier(coord)),
+        _ => label.to_string(),
+    }
+}

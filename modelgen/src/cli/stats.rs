@@ -1,0 +1,68 @@
+//! `modelgen stats`: per emitted function, operation counts before and after
+//! sharing, plus generation time and expression-node counts.
+
+use super::{Failure, LayoutArgs};
+use clap::ValueEnum;
+use modelgen::program::Program;
+use modelgen::Model;
+use serde_json::{json, Map};
+use std::time::Instant;
+
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Format {
+    Text,
+    Json,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct StatsArgs {
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+}
+
+pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
+    let start = Instant::now();
+    let layout = args.layout.load()?;
+    let model = Model::new(&layout);
+    let code = modelgen::emit::emit_file(&model, &Default::default());
+    let seconds = start.elapsed().as_secs_f64();
+    let mut functions = Map::new();
+    for f in modelgen::emit::functions(&model) {
+        let program = Program::schedule(&model.pool, &f.roots());
+        let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
+        functions.insert(
+            f.name.to_string(),
+            json!({
+                "add": after.add, "mul": after.mul, "div": after.div, "trig": after.trig, "sqrt": after.sqrt,
+                "flops": after.flops(),
+                "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
+                "lets": program.lets.len(),
+            }),
+        );
+    }
+    let out = json!({
+        "layout": layout.name,
+        "dof": layout.dof(),
+        "generation_seconds": seconds,
+        "expression_nodes": model.node_count(),
+        "emitted_lines": code.lines().count(),
+        "functions": functions,
+    });
+    match args.format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&out).expect("JSON")),
+        Format::Text => {
+            println!("{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines", layout.name, layout.dof(), seconds, model.node_count(), code.lines().count());
+            println!("{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}", "function", "add", "mul", "div", "trig", "flops", "flops w/o CSE");
+            for (name, v) in &functions {
+                println!(
+                    "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                    name, v["add"], v["mul"], v["div"], v["trig"], v["flops"], v["before_cse"]["flops"]
+                );
+            }
+        }
+    }
+    Ok(())
+}
