@@ -1,0 +1,5 @@
+# expect: unknown_top_key.yaml:2:1; unknown field `chian`; did you mean `chain`?
+chian: []
+name: x
+module_types:
+  m: { kind: revolute, axis: z }
