@@ -136,7 +136,7 @@ pub(crate) fn closest<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) 
     known
         .into_iter()
         .map(|k| (edit_distance(name, k), k))
-        .filter(|&(d, k)| d <= 1.max(k.len() / 3) && d < k.len().max(name.len()))
+        .filter(|&(d, k)| d <= if k.len() >= 4 { 2.max(k.len() / 3) } else { 1 } && d < k.len().max(name.len()))
         .min()
         .map(|(_, k)| k)
 }
