@@ -12,7 +12,7 @@ use quote::{format_ident, quote};
 pub(super) struct ExprWriter<'a> {
     pub(super) pool: &'a Pool,
     /// Temporary name per bound node, dense by id.
-    pub(super) names: Vec<Option<Ident>>,
+    pub(super) names: &'a [Option<Ident>],
     pub(super) params: &'a [Ident],
 }
 

@@ -208,7 +208,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     for (k, &id) in program.lets.iter().enumerate() {
         let writer = ExprWriter {
             pool,
-            names: names.clone(),
+            names: &names,
             params: &params,
         };
         let value = writer.definition(id);
@@ -218,7 +218,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     }
     let writer = ExprWriter {
         pool,
-        names,
+        names: &names,
         params: &params,
     };
     let trig = program.trig.iter().map(|&i| {

@@ -24,7 +24,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {
-        let writer = ExprWriter { pool, names: names.clone(), params: &params };
+        let writer = ExprWriter { pool, names: &names, params: &params };
         let value = writer.definition(id);
         let name = match label_of(id) {
             Some(label) => Ident::new(&label, Span::call_site()),
@@ -36,7 +36,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
         lines.push(quote!(let #name = #value;));
         names[id.index()] = Some(name);
     }
-    let writer = ExprWriter { pool, names, params: &params };
+    let writer = ExprWriter { pool, names: &names, params: &params };
     for (label, root) in labelled {
         if !program.is_bound(*root) {
             let name = Ident::new(label, Span::call_site());

@@ -264,7 +264,18 @@ impl<'a> Printer<'a> {
         };
         let mut sorted = factors.to_vec();
         sorted.sort_by_key(rank);
-        parts.extend(sorted.iter().map(|&f| self.expr(f, Prec::Product, false)));
+        // Equal factors print as a power: `theta1_dot^2`.
+        let mut k = 0;
+        while k < sorted.len() {
+            let run = sorted[k..].iter().take_while(|&&f| f == sorted[k]).count();
+            let base = self.expr(sorted[k], if run > 1 { Prec::Atom } else { Prec::Product }, false);
+            parts.push(match (run, self.style) {
+                (1, _) => base,
+                (n, TextStyle::Text) => format!("{base}^{n}"),
+                (n, TextStyle::Latex) => format!("{base}^{{{n}}}"),
+            });
+            k += run;
+        }
         parts.join(sep)
     }
 }
