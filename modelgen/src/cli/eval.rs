@@ -118,6 +118,6 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         "end_jacobian_dot_qd": eval(&model.end_jacobian_dot_qd),
     });
     let Format::Json = args.format;
-    println!("{}", serde_json::to_string_pretty(&out).expect("JSON of finite numbers"));
+    outln!("{}", serde_json::to_string_pretty(&out).expect("JSON of finite numbers"));
     Ok(())
 }

@@ -1,5 +1,20 @@
 //! Argument parsing (clap) and dispatch; each command in its own module.
 
+/// Prints to standard output; a closed pipe (`modelgen show | head`) ends the
+/// program quietly instead of panicking as `print!` would.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::write_stdout(&format!($($arg)*))
+    };
+}
+
+/// [`out!`] with a newline.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::cli::write_stdout(&format!("{}\n", format!($($arg)*)))
+    };
+}
+
 mod eval;
 mod show;
 mod stats;
@@ -51,6 +66,17 @@ enum Command {
     Stats(stats::StatsArgs),
 }
 
+pub(crate) fn write_stdout(text: &str) {
+    use std::io::Write;
+    if let Err(e) = std::io::stdout().write_all(text.as_bytes()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to standard output: {e}");
+        std::process::exit(1);
+    }
+}
+
 /// A CLI failure: the message to print on standard error.
 pub(crate) struct Failure(pub(crate) String);
 
@@ -79,7 +105,7 @@ pub(crate) fn run() -> i32 {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Check(args) => args.load().map(|l| {
-            println!(
+            outln!(
                 "ok: {}: `{}`, {} DOF, {} named points, {} bodies, {} convention, {} arm",
                 l.file,
                 l.name,
@@ -111,7 +137,7 @@ fn emit(layout: &LayoutArgs, output: Option<&PathBuf>) -> Result<(), Failure> {
         Some(path) => {
             modelgen::emit::write_if_changed(path, code.as_bytes())?;
         }
-        None => print!("{code}"),
+        None => out!("{code}"),
     }
     Ok(())
 }

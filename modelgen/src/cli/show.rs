@@ -37,7 +37,7 @@ pub(crate) struct ShowArgs {
 }
 
 /// Expanded size (flops) past which a formula is printed with named shared parts.
-const INLINE_LIMIT: f64 = 400.0;
+const INLINE_LIMIT: f64 = 150.0;
 
 pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
@@ -80,7 +80,7 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
     match args.format {
         Format::Rust => {
             let pairs: Vec<(String, ExprId)> = labelled.iter().map(|(_, l, r)| (l.clone(), *r)).collect();
-            print!("{}", modelgen::emit::rust_snippet(&model, &pairs));
+            out!("{}", modelgen::emit::rust_snippet(&model, &pairs));
         }
         Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format),
     }
@@ -108,30 +108,30 @@ fn print_formulas(model: &Model, labelled: &[(String, String, ExprId)], format: 
     let printer = Printer::new(&model.pool, &names, style).with_bound(&bound);
     let latex = style == TextStyle::Latex;
     if latex {
-        println!("\\begin{{align*}}");
+        outln!("\\begin{{align*}}");
     }
     if big {
-        println!("{}", if latex { "% shared subexpressions" } else { "# shared subexpressions" });
+        outln!("{}", if latex { "% shared subexpressions" } else { "# shared subexpressions" });
         for &id in program.lets.iter().filter(|id| temp_names.contains_key(id)) {
             let eq = if latex { "&=" } else { "=" };
             let end = if latex { " \\\\" } else { "" };
-            println!("{} {eq} {}{end}", temp_names[&id], printer.print(id));
+            outln!("{} {eq} {}{end}", temp_names[&id], printer.print(id));
         }
     }
     let mut heading = "";
     for (h, label, root) in labelled {
         if h != heading {
             heading = h;
-            println!("{} {h}", if latex { "%" } else { "#" });
+            outln!("{} {h}", if latex { "%" } else { "#" });
         }
         if latex {
-            println!("{} &= {} \\\\", latex_label(label), printer.print(*root));
+            outln!("{} &= {} \\\\", latex_label(label), printer.print(*root));
         } else {
-            println!("{label} = {}", printer.print(*root));
+            outln!("{label} = {}", printer.print(*root));
         }
     }
     if latex {
-        println!("\\end{{align*}}");
+        outln!("\\end{{align*}}");
     }
 }
 

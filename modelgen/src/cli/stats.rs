@@ -52,12 +52,12 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
         "functions": functions,
     });
     match args.format {
-        Format::Json => println!("{}", serde_json::to_string_pretty(&out).expect("JSON")),
+        Format::Json => outln!("{}", serde_json::to_string_pretty(&out).expect("JSON")),
         Format::Text => {
-            println!("{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines", layout.name, layout.dof(), seconds, model.node_count(), code.lines().count());
-            println!("{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}", "function", "add", "mul", "div", "trig", "flops", "flops w/o CSE");
+            outln!("{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines", layout.name, layout.dof(), seconds, model.node_count(), code.lines().count());
+            outln!("{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}", "function", "add", "mul", "div", "trig", "flops", "flops w/o CSE");
             for (name, v) in &functions {
-                println!(
+                outln!(
                     "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
                     name, v["add"], v["mul"], v["div"], v["trig"], v["flops"], v["before_cse"]["flops"]
                 );
