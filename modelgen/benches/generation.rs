@@ -5,6 +5,8 @@
 //! kinematics (every point's position, velocity, acceleration, the Jacobians)
 //! generated in under 0.05 s; the figures go to BENCHMARKS.md.
 
+#![allow(missing_docs)] // criterion_group! defines undocumented functions
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::path::PathBuf;
 

@@ -2,12 +2,10 @@
 //!
 //! ```no_run
 //! // build.rs
-//! fn main() {
-//!     modelgen::Builder::new()
-//!         .layout("layouts/upper_limb.yaml")
-//!         .generate()
-//!         .unwrap_or_else(|e| panic!("{e}"));
-//! }
+//! modelgen::Builder::new()
+//!     .layout("layouts/upper_limb.yaml")
+//!     .generate()
+//!     .unwrap_or_else(|e| panic!("{e}"));
 //! // src/lib.rs:
 //! // pub mod upper_limb { include!(concat!(env!("OUT_DIR"), "/upper_limb.rs")); }
 //! ```
@@ -45,17 +43,8 @@ impl Builder {
 
     /// Adds a layout built for `side` (mirrored if it was written for the other
     /// arm), emitted as `file_stem.rs`.
-    pub fn layout_for_side(
-        &mut self,
-        path: impl AsRef<Path>,
-        side: Side,
-        file_stem: &str,
-    ) -> &mut Self {
-        self.layouts.push((
-            path.as_ref().to_path_buf(),
-            Some(side),
-            Some(file_stem.to_string()),
-        ));
+    pub fn layout_for_side(&mut self, path: impl AsRef<Path>, side: Side, file_stem: &str) -> &mut Self {
+        self.layouts.push((path.as_ref().to_path_buf(), Some(side), Some(file_stem.to_string())));
         self
     }
 
@@ -94,10 +83,8 @@ impl Builder {
                 if !self.quiet {
                     println!("cargo:rerun-if-changed={}", full.display());
                 }
-                let text = std::fs::read_to_string(&full).map_err(|source| Error::Read {
-                    file: path.display().to_string(),
-                    source,
-                })?;
+                let text = std::fs::read_to_string(&full)
+                    .map_err(|source| Error::Read { file: path.display().to_string(), source })?;
                 let layout = Layout::from_yaml(&text, &path.display().to_string())?;
                 Ok(match side {
                     Some(s) => layout.with_side(*s),
@@ -113,9 +100,7 @@ impl Builder {
             Some(d) => d.clone(),
             None => PathBuf::from(std::env::var_os("OUT_DIR").ok_or_else(|| Error::Write {
                 file: "OUT_DIR".into(),
-                source: std::io::Error::other(
-                    "OUT_DIR is not set: call out_dir() outside build scripts",
-                ),
+                source: std::io::Error::other("OUT_DIR is not set: call out_dir() outside build scripts"),
             })?),
         };
         let layouts = self.load()?;

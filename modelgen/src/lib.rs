@@ -15,6 +15,9 @@
 //! assert!(code.contains("pub fn end_jacobian("));
 //! ```
 
+// Errors are cold and carry their whole diagnostic (file, place, hint).
+#![allow(clippy::result_large_err)]
+
 pub mod builder;
 pub mod emit;
 pub mod error;

@@ -12,7 +12,11 @@ fn every_invalid_layout_gets_its_message() {
     assert!(files.len() >= 20);
     for path in files {
         let text = std::fs::read_to_string(&path).unwrap();
-        let expect = text.lines().next().and_then(|l| l.strip_prefix("# expect: ")).unwrap_or_else(|| panic!("{} lacks `# expect:`", path.display()));
+        let expect = text
+            .lines()
+            .next()
+            .and_then(|l| l.strip_prefix("# expect: "))
+            .unwrap_or_else(|| panic!("{} lacks `# expect:`", path.display()));
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let err = modelgen::Layout::from_yaml(&text, &name).expect_err(&name).to_string();
         for fragment in expect.split("; ") {

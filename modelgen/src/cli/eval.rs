@@ -40,12 +40,20 @@ fn numbers(flag: &str, text: &str, dof: usize) -> Result<Vec<f64>, Failure> {
     let values: Vec<f64> = text
         .split(',')
         .map(|s| {
-            let v: f64 = s.trim().parse().map_err(|_| Failure(format!("error: --{flag}: `{}` is not a number", s.trim())))?;
-            if v.is_finite() { Ok(v) } else { Err(Failure(format!("error: --{flag}: `{}` is not finite", s.trim()))) }
+            let v: f64 =
+                s.trim().parse().map_err(|_| Failure(format!("error: --{flag}: `{}` is not a number", s.trim())))?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(Failure(format!("error: --{flag}: `{}` is not finite", s.trim())))
+            }
         })
         .collect::<Result<_, _>>()?;
     if values.len() != dof {
-        return Err(Failure(format!("error: --{flag} has {} values but the layout has {dof} coordinates", values.len())));
+        return Err(Failure(format!(
+            "error: --{flag} has {} values but the layout has {dof} coordinates",
+            values.len()
+        )));
     }
     Ok(values)
 }
@@ -67,7 +75,10 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
             .ok_or_else(|| Failure(format!("error: --param `{assignment}`: expected NAME=VALUE")))?;
         let index = layout.parameters.iter().position(|p| p.name == name.trim()).ok_or_else(|| {
             let known: Vec<&str> = layout.parameters.iter().map(|p| p.name.as_str()).collect();
-            Failure(format!("error: --param: unknown parameter `{name}`; the layout's parameters are: {}", known.join(", ")))
+            Failure(format!(
+                "error: --param: unknown parameter `{name}`; the layout's parameters are: {}",
+                known.join(", ")
+            ))
         })?;
         params[index] = numbers("param", value, 1)?[0];
     }
@@ -100,8 +111,10 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
             json!({"orientation": rows, "angular_velocity": eval(&b.angular_velocity), "angular_acceleration": eval(&b.angular_acceleration)}),
         );
     }
-    let jacobian: Vec<Vec<f64>> = (0..6).map(|r| model.end_jacobian.iter().map(|c| eval(&[c[r]])[0]).collect()).collect();
-    let parameters: Map<String, Value> = layout.parameters.iter().zip(&params).map(|(p, v)| (p.name.clone(), json!(v))).collect();
+    let jacobian: Vec<Vec<f64>> =
+        (0..6).map(|r| model.end_jacobian.iter().map(|c| eval(&[c[r]])[0]).collect()).collect();
+    let parameters: Map<String, Value> =
+        layout.parameters.iter().zip(&params).map(|(p, v)| (p.name.clone(), json!(v))).collect();
     let out = json!({
         "layout": layout.name,
         "convention": format!("{:?}", layout.convention).to_lowercase(),

@@ -73,7 +73,11 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
                 continue;
             }
             for (axis, root) in ["x", "y", "z"].iter().zip(roots) {
-                labelled.push((format!("{name}: {heading}"), format!("{prefix}{}{axis}_{name}", if prefix.is_empty() { "" } else { "_" }), root));
+                labelled.push((
+                    format!("{name}: {heading}"),
+                    format!("{prefix}{}{axis}_{name}", if prefix.is_empty() { "" } else { "_" }),
+                    root,
+                ));
             }
         }
     }

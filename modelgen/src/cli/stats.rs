@@ -54,12 +54,34 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     match args.format {
         Format::Json => outln!("{}", serde_json::to_string_pretty(&out).expect("JSON")),
         Format::Text => {
-            outln!("{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines", layout.name, layout.dof(), seconds, model.node_count(), code.lines().count());
-            outln!("{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}", "function", "add", "mul", "div", "trig", "flops", "flops w/o CSE");
+            outln!(
+                "{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines",
+                layout.name,
+                layout.dof(),
+                seconds,
+                model.node_count(),
+                code.lines().count()
+            );
+            outln!(
+                "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                "function",
+                "add",
+                "mul",
+                "div",
+                "trig",
+                "flops",
+                "flops w/o CSE"
+            );
             for (name, v) in &functions {
                 outln!(
                     "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
-                    name, v["add"], v["mul"], v["div"], v["trig"], v["flops"], v["before_cse"]["flops"]
+                    name,
+                    v["add"],
+                    v["mul"],
+                    v["div"],
+                    v["trig"],
+                    v["flops"],
+                    v["before_cse"]["flops"]
                 );
             }
         }

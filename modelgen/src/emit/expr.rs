@@ -108,11 +108,7 @@ impl ExprWriter<'_> {
         }
         let mut out = TokenStream::new();
         for (k, &t) in terms.iter().enumerate() {
-            let (c, factors) = if self.inline(t) {
-                self.product_parts(t)
-            } else {
-                (1.0, vec![t])
-            };
+            let (c, factors) = if self.inline(t) { self.product_parts(t) } else { (1.0, vec![t]) };
             let negative = c < 0.0;
             let body = if factors.len() == 1 && c.abs() == 1.0 {
                 let f = factors[0];

@@ -64,30 +64,17 @@ pub struct Function {
 impl Function {
     /// Every root of every output, in order.
     pub fn roots(&self) -> Vec<ExprId> {
-        self.outputs
-            .iter()
-            .flat_map(|o| o.roots.iter().copied())
-            .collect()
+        self.outputs.iter().flat_map(|o| o.roots.iter().copied()).collect()
     }
 }
 
-fn single(
-    name: &'static str,
-    doc: &str,
-    inputs: Inputs,
-    shape: Shape,
-    roots: Vec<ExprId>,
-) -> Function {
+fn single(name: &'static str, doc: &str, inputs: Inputs, shape: Shape, roots: Vec<ExprId>) -> Function {
     Function {
         name,
         doc: doc.to_string(),
         inputs,
         returns_struct: None,
-        outputs: vec![Output {
-            field: None,
-            shape,
-            roots,
-        }],
+        outputs: vec![Output { field: None, shape, roots }],
     }
 }
 
@@ -96,33 +83,21 @@ pub fn functions(model: &Model) -> Vec<Function> {
     let n = model.points.len();
     let nb = model.bodies.len();
     let dof = model.layout.dof();
-    let pts = |f: fn(&crate::model::PointKinematics) -> [ExprId; 3]| {
-        model.points.iter().flat_map(f).collect::<Vec<_>>()
-    };
-    let bod = |f: fn(&crate::model::BodyKinematics) -> [ExprId; 3]| {
-        model.bodies.iter().flat_map(f).collect::<Vec<_>>()
-    };
+    let pts =
+        |f: fn(&crate::model::PointKinematics) -> [ExprId; 3]| model.points.iter().flat_map(f).collect::<Vec<_>>();
+    let bod = |f: fn(&crate::model::BodyKinematics) -> [ExprId; 3]| model.bodies.iter().flat_map(f).collect::<Vec<_>>();
     let positions = pts(|p| p.position);
     let velocities = pts(|p| p.velocity);
     let accelerations = pts(|p| p.acceleration);
-    let rotations: Vec<ExprId> = model
-        .bodies
-        .iter()
-        .flat_map(|b| b.rotation.iter().flatten().copied().collect::<Vec<_>>())
-        .collect();
+    let rotations: Vec<ExprId> =
+        model.bodies.iter().flat_map(|b| b.rotation.iter().flatten().copied().collect::<Vec<_>>()).collect();
     let jacobians: Vec<ExprId> = model
         .linear_jacobians
         .iter()
         .flat_map(|cols| (0..3).flat_map(move |r| cols.iter().map(move |c| c[r])))
         .collect();
-    let end_jacobian: Vec<ExprId> = (0..6)
-        .flat_map(|r| model.end_jacobian.iter().map(move |c| c[r]))
-        .collect();
-    let field = |field, shape, roots| Output {
-        field: Some(field),
-        shape,
-        roots,
-    };
+    let end_jacobian: Vec<ExprId> = (0..6).flat_map(|r| model.end_jacobian.iter().map(move |c| c[r])).collect();
+    let field = |field, shape, roots| Output { field: Some(field), shape, roots };
     vec![
         single("positions", "Positions of every named point [m], ground frame, indexed by [`Point`].", Inputs::Q, Shape::Vector3Array(n), positions.clone()),
         single("velocities", "Linear velocities of every named point [m/s], ground frame.", Inputs::QQd, Shape::Vector3Array(n), velocities.clone()),

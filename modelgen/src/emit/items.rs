@@ -27,8 +27,7 @@ fn camel(name: &str) -> Ident {
 }
 
 pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
-    let na: syn::Path =
-        syn::parse_str(&options.nalgebra).unwrap_or_else(|_| syn::parse_quote!(::nalgebra));
+    let na: syn::Path = syn::parse_str(&options.nalgebra).unwrap_or_else(|_| syn::parse_quote!(::nalgebra));
     let layout = &model.layout;
     let header = constants(layout);
     let params = params(layout);
@@ -47,10 +46,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
             }
         }
     };
-    let fns = functions(model)
-        .iter()
-        .map(|f| function(model, f, &na))
-        .collect::<Vec<_>>();
+    let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
     quote! {
         #header
         #params
@@ -72,16 +68,9 @@ fn constants(layout: &Layout) -> TokenStream {
     let convention = format!("{:?}", layout.convention).to_lowercase();
     let side = format!("{:?}", layout.side).to_lowercase();
     let name = &layout.name;
-    let doc_model = format!(
-        " Model `{name}`: {} ({convention} convention, {side} arm).",
-        layout.doc
-    );
+    let doc_model = format!(" Model `{name}`: {} ({convention} convention, {side} arm).", layout.doc);
     let variant_docs = layout.points.iter().map(|p| {
-        let body = if p.body == 0 {
-            "ground".to_string()
-        } else {
-            layout.joints[p.body - 1].name.clone()
-        };
+        let body = if p.body == 0 { "ground".to_string() } else { layout.joints[p.body - 1].name.clone() };
         format!(" Point `{}`, fixed on the body of joint `{body}`.", p.name)
     });
     quote! {
@@ -128,11 +117,7 @@ fn constants(layout: &Layout) -> TokenStream {
 fn params(layout: &Layout) -> TokenStream {
     let fields: Vec<Ident> = layout.parameters.iter().map(|p| ident(&p.name)).collect();
     let field_docs = layout.parameters.iter().map(|p| {
-        let unit = if p.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" [{}]", p.unit)
-        };
+        let unit = if p.unit.is_empty() { String::new() } else { format!(" [{}]", p.unit) };
         format!(" {}{unit}", if p.doc.is_empty() { &p.name } else { &p.doc })
     });
     let sizes: Vec<Ident> = layout.sizes.iter().map(|s| camel(&s.name)).collect();
@@ -198,29 +183,16 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     let roots = f.roots();
     let program = Program::schedule(pool, &roots);
     let mut names = vec![None; pool.len()];
-    let params: Vec<Ident> = model
-        .layout
-        .parameters
-        .iter()
-        .map(|p| ident(&p.name))
-        .collect();
+    let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
     let mut lets = Vec::new();
     for (k, &id) in program.lets.iter().enumerate() {
-        let writer = ExprWriter {
-            pool,
-            names: &names,
-            params: &params,
-        };
+        let writer = ExprWriter { pool, names: &names, params: &params };
         let value = writer.definition(id);
         let t = format_ident!("t{}", k);
         lets.push(quote!(let #t = #value;));
         names[id.index()] = Some(t);
     }
-    let writer = ExprWriter {
-        pool,
-        names: &names,
-        params: &params,
-    };
+    let writer = ExprWriter { pool, names: &names, params: &params };
     let trig = program.trig.iter().map(|&i| {
         let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
         let i = Literal::usize_unsuffixed(i as usize);
@@ -240,10 +212,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     let body_value = match f.returns_struct {
         Some(name) => {
             let name = ident(name);
-            let fields = f
-                .outputs
-                .iter()
-                .map(|o| ident(o.field.expect("struct outputs have fields")));
+            let fields = f.outputs.iter().map(|o| ident(o.field.expect("struct outputs have fields")));
             quote!(#name { #(#fields: #values),* })
         }
         None => values.remove(0),
@@ -308,10 +277,7 @@ fn value(
             .enumerate()
             .filter(|(_, &id)| !w.pool.is_const(id, 0.0))
             .map(|(k, &id)| {
-                let (i, j) = (
-                    Literal::usize_unsuffixed(k / cols),
-                    Literal::usize_unsuffixed(k % cols),
-                );
+                let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
                 let v = e(id);
                 quote!(m[(#i, #j)] = #v;)
             })
@@ -326,10 +292,7 @@ fn value(
     match shape {
         Shape::Vector3 => {
             let (x, y, z) = (e(roots[0]), e(roots[1]), e(roots[2]));
-            (
-                quote!(#na::Vector3::new(#x, #y, #z)),
-                quote!(#na::Vector3<f64>),
-            )
+            (quote!(#na::Vector3::new(#x, #y, #z)), quote!(#na::Vector3<f64>))
         }
         Shape::Vector3Array(n) => {
             let vs = roots.chunks(3).map(|c| {
@@ -349,10 +312,7 @@ fn value(
         }
         Shape::Matrix(rows, cols) => matrix(rows, cols, roots),
         Shape::MatrixArray(rows, cols, n) => {
-            let ms: Vec<TokenStream> = roots
-                .chunks(rows * cols)
-                .map(|c| matrix(rows, cols, c).0)
-                .collect();
+            let ms: Vec<TokenStream> = roots.chunks(rows * cols).map(|c| matrix(rows, cols, c).0).collect();
             let ty = matrix(rows, cols, &[]).1;
             let n = count(n);
             (quote!([#(#ms),*]), quote!([#ty; #n]))

@@ -28,9 +28,7 @@ pub struct EmitOptions {
 
 impl Default for EmitOptions {
     fn default() -> Self {
-        EmitOptions {
-            nalgebra: "::nalgebra".into(),
-        }
+        EmitOptions { nalgebra: "::nalgebra".into() }
     }
 }
 

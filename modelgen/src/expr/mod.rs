@@ -125,10 +125,7 @@ impl Pool {
             return id;
         }
         let id = ExprId(u32::try_from(self.nodes.len()).expect("expression pool exceeds u32 ids"));
-        debug_assert!(
-            node.children().all(|c| c < id),
-            "children must precede parents"
-        );
+        debug_assert!(node.children().all(|c| c < id), "children must precede parents");
         self.nodes.push(node);
         self.memo.insert(node, id);
         id
@@ -136,10 +133,7 @@ impl Pool {
 
     /// The constant `value`. Panics on a non-finite value: layouts are validated first.
     pub fn constant(&mut self, value: f64) -> ExprId {
-        assert!(
-            value.is_finite(),
-            "non-finite constant {value} in an expression"
-        );
+        assert!(value.is_finite(), "non-finite constant {value} in an expression");
         let value = if value == 0.0 { 0.0 } else { value };
         self.intern(Node::Const(value.to_bits()))
     }
@@ -301,10 +295,7 @@ impl Pool {
                 stack.extend(self.node(id).children());
             }
         }
-        (0..self.nodes.len())
-            .filter(|&i| seen[i])
-            .map(|i| ExprId(i as u32))
-            .collect()
+        (0..self.nodes.len()).filter(|&i| seen[i]).map(|i| ExprId(i as u32)).collect()
     }
 
     /// Number of distinct nodes reachable from `roots` (the DAG size).

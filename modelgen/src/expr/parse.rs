@@ -9,12 +9,8 @@ use super::{ExprId, Pool, Var};
 impl Pool {
     /// Parses an s-expression; the error names what was unexpected.
     pub fn parse(&mut self, text: &str) -> Result<ExprId, String> {
-        let tokens: Vec<String> = text
-            .replace('(', " ( ")
-            .replace(')', " ) ")
-            .split_whitespace()
-            .map(str::to_string)
-            .collect();
+        let tokens: Vec<String> =
+            text.replace('(', " ( ").replace(')', " ) ").split_whitespace().map(str::to_string).collect();
         let mut at = 0;
         let id = self.parse_at(&tokens, &mut at)?;
         if at != tokens.len() {
@@ -55,10 +51,7 @@ impl Pool {
             ("sqrt", [a]) => Ok(self.sqrt(*a)),
             ("sin", _) => coordinate(self, &args).map(|i| self.sin(i)),
             ("cos", _) => coordinate(self, &args).map(|i| self.cos(i)),
-            _ => Err(format!(
-                "bad operator or arity: `({head} …)` with {} operands",
-                args.len()
-            )),
+            _ => Err(format!("bad operator or arity: `({head} …)` with {} operands", args.len())),
         }
     }
 
@@ -66,11 +59,7 @@ impl Pool {
         if let Ok(v) = token.parse::<f64>() {
             return Ok(self.constant(v));
         }
-        let index = |prefix: &str| {
-            token
-                .strip_prefix(prefix)
-                .and_then(|r| r.parse::<u32>().ok())
-        };
+        let index = |prefix: &str| token.strip_prefix(prefix).and_then(|r| r.parse::<u32>().ok());
         let var = if let Some(i) = index("qdd") {
             Var::Qdd(i)
         } else if let Some(i) = index("qd") {

@@ -28,10 +28,7 @@ fn constructors_canonicalize() {
         ("(sqrt 4)", "2"),
     ];
     for (input, expected) in table {
-        assert!(
-            same(input, expected),
-            "canonical form of {input} is {expected}"
-        );
+        assert!(same(input, expected), "canonical form of {input} is {expected}");
     }
 }
 
@@ -68,37 +65,18 @@ fn partial_derivatives() {
     let d = pool.partial(e, Var::Q(1));
     let want = pool.parse("(- (* p0 (sin q0) (sin q1) qd0))").unwrap();
     assert_eq!(d, want);
-    assert_eq!(
-        pool.partial(e, Var::Qd(0)),
-        pool.parse("(* p0 (sin q0) (cos q1))").unwrap()
-    );
+    assert_eq!(pool.partial(e, Var::Qd(0)), pool.parse("(* p0 (sin q0) (cos q1))").unwrap());
 }
 
 #[test]
 fn derivative_of_quotient_and_root_matches_finite_difference() {
     let mut pool = Pool::new();
-    let e = pool
-        .parse("(/ (sqrt (+ 2 (sin q0))) (+ 3 (cos q0)))")
-        .unwrap();
+    let e = pool.parse("(/ (sqrt (+ 2 (sin q0))) (+ 3 (cos q0)))").unwrap();
     let d = pool.partial(e, Var::Q(0));
-    let f = |q: f64| {
-        pool.eval_one(
-            e,
-            &Env {
-                q: &[q],
-                ..Env::default()
-            },
-        )
-    };
+    let f = |q: f64| pool.eval_one(e, &Env { q: &[q], ..Env::default() });
     let h = 1e-6;
     let fd = (f(0.3 + h) - f(0.3 - h)) / (2.0 * h);
-    let exact = pool.eval_one(
-        d,
-        &Env {
-            q: &[0.3],
-            ..Env::default()
-        },
-    );
+    let exact = pool.eval_one(d, &Env { q: &[0.3], ..Env::default() });
     assert!((fd - exact).abs() < 1e-8, "{fd} vs {exact}");
 }
 
@@ -111,11 +89,7 @@ fn shared_subterms_are_differentiated_once() {
     }
     let before = pool.len();
     pool.time_derivative(e);
-    assert!(
-        pool.len() - before < 200,
-        "derivative added {} nodes",
-        pool.len() - before
-    );
+    assert!(pool.len() - before < 200, "derivative added {} nodes", pool.len() - before);
 }
 
 #[test]
@@ -123,9 +97,7 @@ fn substitution_removes_zeroed_terms() {
     let mut pool = Pool::new();
     let e = pool.parse("(+ (* p0 qdd0) (* p1 qd0 qd0))").unwrap();
     let zero = pool.zero();
-    let r = pool.substitute(&[e], |_, n| {
-        matches!(n, Node::Var(Var::Qdd(_))).then_some(zero)
-    })[0];
+    let r = pool.substitute(&[e], |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero))[0];
     // Products are not re-associated: only local rules apply.
     assert_eq!(r, pool.parse("(* (* p1 qd0) qd0)").unwrap());
 }
@@ -144,13 +116,7 @@ fn infix_and_latex() {
     let mut pool = Pool::new();
     let e = pool.parse("(- p0 (* p1 (cos q0)))").unwrap();
     assert_eq!(pool.display(e, &N, TextStyle::Text), "l1 - l2*cos(theta1)");
-    assert_eq!(
-        pool.display(e, &N, TextStyle::Latex),
-        "l_{1} - l_{2} \\cos\\theta_{1}"
-    );
+    assert_eq!(pool.display(e, &N, TextStyle::Latex), "l_{1} - l_{2} \\cos\\theta_{1}");
     let v = pool.parse("(* p1 qd0 (sin q0))").unwrap();
-    assert_eq!(
-        pool.display(v, &N, TextStyle::Latex),
-        "l_{2} \\dot{\\theta}_{1} \\sin\\theta_{1}"
-    );
+    assert_eq!(pool.display(v, &N, TextStyle::Latex), "l_{2} \\dot{\\theta}_{1} \\sin\\theta_{1}");
 }

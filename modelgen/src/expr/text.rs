@@ -38,8 +38,8 @@ pub enum TextStyle {
 }
 
 const GREEK: [&str; 17] = [
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "rho", "sigma", "phi",
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
+    "rho", "sigma", "phi",
 ];
 
 /// LaTeX for an identifier: `theta1 → \theta_{1}`, `l12 → l_{12}`, `m_arm → m_{arm}`.
@@ -51,11 +51,7 @@ pub fn latex_identifier(name: &str) -> String {
             (&name[..cut], name[cut..].to_string())
         }
     };
-    let stem = if GREEK.contains(&stem) {
-        format!("\\{stem}")
-    } else {
-        stem.to_string()
-    };
+    let stem = if GREEK.contains(&stem) { format!("\\{stem}") } else { stem.to_string() };
     if sub.is_empty() {
         stem
     } else {
@@ -81,12 +77,7 @@ enum Prec {
 impl<'a> Printer<'a> {
     /// A printer that expands every node (nothing bound).
     pub fn new(pool: &'a Pool, names: &'a dyn Names, style: TextStyle) -> Self {
-        Printer {
-            pool,
-            names,
-            style,
-            bound: &|_| None,
-        }
+        Printer { pool, names, style, bound: &|_| None }
     }
 
     /// The same printer, printing nodes for which `bound` answers by that name.
@@ -118,31 +109,17 @@ impl<'a> Printer<'a> {
             }
             Node::Div(a, b) => match self.style {
                 TextStyle::Text => (
-                    format!(
-                        "{}/{}",
-                        self.expr(a, Prec::Product, false),
-                        self.expr(b, Prec::Atom, false)
-                    ),
+                    format!("{}/{}", self.expr(a, Prec::Product, false), self.expr(b, Prec::Atom, false)),
                     Prec::Product,
                 ),
                 TextStyle::Latex => (
-                    format!(
-                        "\\frac{{{}}}{{{}}}",
-                        self.expr(a, Prec::Sum, false),
-                        self.expr(b, Prec::Sum, false)
-                    ),
+                    format!("\\frac{{{}}}{{{}}}", self.expr(a, Prec::Sum, false), self.expr(b, Prec::Sum, false)),
                     Prec::Atom,
                 ),
             },
             Node::Sqrt(a) => match self.style {
-                TextStyle::Text => (
-                    format!("sqrt({})", self.expr(a, Prec::Sum, false)),
-                    Prec::Atom,
-                ),
-                TextStyle::Latex => (
-                    format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)),
-                    Prec::Atom,
-                ),
+                TextStyle::Text => (format!("sqrt({})", self.expr(a, Prec::Sum, false)), Prec::Atom),
+                TextStyle::Latex => (format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)), Prec::Atom),
             },
             Node::Const(bits) => {
                 let v = f64::from_bits(bits);
@@ -209,11 +186,7 @@ impl<'a> Printer<'a> {
         for (k, &t) in terms.iter().enumerate() {
             let (c, factors) = self.product_parts(t);
             let negative = c < 0.0 && (self.bound)(t).is_none();
-            let body = if negative {
-                self.product(-c, &factors)
-            } else {
-                self.expr(t, Prec::Sum, false)
-            };
+            let body = if negative { self.product(-c, &factors) } else { self.expr(t, Prec::Sum, false) };
             match (k, negative) {
                 (0, true) => write!(text, "-{body}"),
                 (0, false) => write!(text, "{body}"),
@@ -244,11 +217,7 @@ impl<'a> Printer<'a> {
     }
 
     fn product(&self, c: f64, factors: &[ExprId]) -> String {
-        let sep = if self.style == TextStyle::Latex {
-            " "
-        } else {
-            "*"
-        };
+        let sep = if self.style == TextStyle::Latex { " " } else { "*" };
         let mut parts: Vec<String> = Vec::new();
         if c != 1.0 || factors.is_empty() {
             parts.push(number(c));

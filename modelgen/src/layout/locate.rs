@@ -52,9 +52,7 @@ impl Walker {
     }
 
     fn record(&mut self, path: String, mark: Marker) {
-        self.spans
-            .entry(path)
-            .or_insert((mark.line().max(1), mark.col() + 1));
+        self.spans.entry(path).or_insert((mark.line().max(1), mark.col() + 1));
     }
 }
 
@@ -62,11 +60,7 @@ impl MarkedEventReceiver for Walker {
     fn on_event(&mut self, event: Event, mark: Marker) {
         match event {
             Event::Scalar(text, ..) => {
-                if let Some(Frame::Map {
-                    path,
-                    key: key @ None,
-                }) = self.stack.last_mut()
-                {
+                if let Some(Frame::Map { path, key: key @ None }) = self.stack.last_mut() {
                     // A block mapping's start mark is unreliable: place the
                     // mapping itself at its first key.
                     let (map_path, full) = (path.clone(), join(path, &text));
@@ -105,14 +99,9 @@ impl MarkedEventReceiver for Walker {
 impl Locations {
     /// Indexes `text`; a file that does not parse yields an empty index.
     pub(crate) fn index(text: &str) -> Self {
-        let mut walker = Walker {
-            stack: Vec::new(),
-            spans: HashMap::new(),
-        };
+        let mut walker = Walker { stack: Vec::new(), spans: HashMap::new() };
         let _ = Parser::new_from_str(text).load(&mut walker, false);
-        Locations {
-            spans: walker.spans,
-        }
+        Locations { spans: walker.spans }
     }
 
     /// Line and column of `path`, or of its nearest enclosing key, or (1, 1).
@@ -136,8 +125,7 @@ mod tests {
 
     #[test]
     fn finds_nested_keys_and_items() {
-        let text =
-            "name: x\nchain:\n  - module: m\n    axis: -z\n  - module: n\n    axis: [0, 1, 0]\n";
+        let text = "name: x\nchain:\n  - module: m\n    axis: -z\n  - module: n\n    axis: [0, 1, 0]\n";
         let at = Locations::index(text);
         assert_eq!(at.find("name"), (1, 1));
         assert_eq!(at.find("chain[1].axis"), (6, 5));

@@ -171,10 +171,8 @@ impl Layout {
     pub fn from_file(file: impl AsRef<std::path::Path>) -> Result<Layout> {
         let path = file.as_ref();
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Read {
-            file: shown.clone(),
-            source,
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| crate::Error::Read { file: shown.clone(), source })?;
         Self::from_yaml(&text, &shown)
     }
 
@@ -228,16 +226,12 @@ impl Layout {
                 JointKind::Revolute { axis } => {
                     let mut a = -axis.into_inner();
                     a[l] = -a[l];
-                    JointKind::Revolute {
-                        axis: Unit::new_unchecked(a),
-                    }
+                    JointKind::Revolute { axis: Unit::new_unchecked(a) }
                 }
                 JointKind::Prismatic { axis } => {
                     let mut a = axis.into_inner();
                     a[l] = -a[l];
-                    JointKind::Prismatic {
-                        axis: Unit::new_unchecked(a),
-                    }
+                    JointKind::Prismatic { axis: Unit::new_unchecked(a) }
                 }
                 JointKind::Fixed => JointKind::Fixed,
             };

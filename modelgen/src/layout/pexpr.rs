@@ -63,22 +63,12 @@ struct Parser<'a> {
 }
 
 /// Parses `text`, resolving names with `lookup`.
-pub(crate) fn parse(
-    text: &str,
-    lookup: &dyn Fn(&str) -> Option<usize>,
-) -> Result<ParamExpr, ParseProblem> {
-    let mut p = Parser {
-        chars: text.chars().collect(),
-        at: 0,
-        lookup,
-    };
+pub(crate) fn parse(text: &str, lookup: &dyn Fn(&str) -> Option<usize>) -> Result<ParamExpr, ParseProblem> {
+    let mut p = Parser { chars: text.chars().collect(), at: 0, lookup };
     let e = p.expr()?;
     p.skip_space();
     if p.at < p.chars.len() {
-        return Err(ParseProblem::Syntax(format!(
-            "unexpected `{}`",
-            p.chars[p.at..].iter().collect::<String>()
-        )));
+        return Err(ParseProblem::Syntax(format!("unexpected `{}`", p.chars[p.at..].iter().collect::<String>())));
     }
     Ok(e)
 }
@@ -100,11 +90,7 @@ impl Parser<'_> {
         while let Some(op @ ('+' | '-')) = self.peek() {
             self.at += 1;
             let rhs = Box::new(self.term()?);
-            acc = if op == '+' {
-                ParamExpr::Add(Box::new(acc), rhs)
-            } else {
-                ParamExpr::Sub(Box::new(acc), rhs)
-            };
+            acc = if op == '+' { ParamExpr::Add(Box::new(acc), rhs) } else { ParamExpr::Sub(Box::new(acc), rhs) };
         }
         Ok(acc)
     }
@@ -114,11 +100,7 @@ impl Parser<'_> {
         while let Some(op @ ('*' | '/')) = self.peek() {
             self.at += 1;
             let rhs = Box::new(self.factor()?);
-            acc = if op == '*' {
-                ParamExpr::Mul(Box::new(acc), rhs)
-            } else {
-                ParamExpr::Div(Box::new(acc), rhs)
-            };
+            acc = if op == '*' { ParamExpr::Mul(Box::new(acc), rhs) } else { ParamExpr::Div(Box::new(acc), rhs) };
         }
         Ok(acc)
     }
@@ -144,10 +126,7 @@ impl Parser<'_> {
             }
             Some(c) if c.is_ascii_digit() || c == '.' => {
                 let start = self.at;
-                while self
-                    .chars
-                    .get(self.at)
-                    .is_some_and(|c| c.is_ascii_alphanumeric() || *c == '.')
+                while self.chars.get(self.at).is_some_and(|c| c.is_ascii_alphanumeric() || *c == '.')
                     || (self.at > start
                         && matches!(self.chars.get(self.at), Some('+' | '-'))
                         && matches!(self.chars[self.at - 1], 'e' | 'E'))
@@ -157,24 +136,16 @@ impl Parser<'_> {
                 let s: String = self.chars[start..self.at].iter().collect();
                 match s.parse::<f64>() {
                     Ok(v) if v.is_finite() => Ok(ParamExpr::Number(v)),
-                    _ => Err(ParseProblem::Syntax(format!(
-                        "`{s}` is not a finite number"
-                    ))),
+                    _ => Err(ParseProblem::Syntax(format!("`{s}` is not a finite number"))),
                 }
             }
             Some(c) if c.is_alphabetic() || c == '_' => {
                 let start = self.at;
-                while self
-                    .chars
-                    .get(self.at)
-                    .is_some_and(|c| c.is_alphanumeric() || *c == '_')
-                {
+                while self.chars.get(self.at).is_some_and(|c| c.is_alphanumeric() || *c == '_') {
                     self.at += 1;
                 }
                 let name: String = self.chars[start..self.at].iter().collect();
-                (self.lookup)(&name)
-                    .map(ParamExpr::Param)
-                    .ok_or(ParseProblem::UnknownName(name))
+                (self.lookup)(&name).map(ParamExpr::Param).ok_or(ParseProblem::UnknownName(name))
             }
             Some(c) => Err(ParseProblem::Syntax(format!("unexpected `{c}`"))),
             None => Err(ParseProblem::Syntax("the expression ends too early".into())),
@@ -191,26 +162,13 @@ mod tests {
         let names = ["l6", "l7", "l8"];
         let lookup = |n: &str| names.iter().position(|&k| k == n);
         let vals = [1.0, 2.0, 4.0];
-        for (text, want) in [
-            ("l6 + l7", 3.0),
-            ("-l8/2", -2.0),
-            ("0.5*(l6+l7)", 1.5),
-            ("2e-1", 0.2),
-            ("l8 - l6 - l7", 1.0),
-        ] {
+        for (text, want) in
+            [("l6 + l7", 3.0), ("-l8/2", -2.0), ("0.5*(l6+l7)", 1.5), ("2e-1", 0.2), ("l8 - l6 - l7", 1.0)]
+        {
             assert_eq!(parse(text, &lookup).unwrap().eval(&vals), want, "{text}");
         }
-        assert_eq!(
-            parse("l9", &lookup),
-            Err(ParseProblem::UnknownName("l9".into()))
-        );
-        assert!(matches!(
-            parse("l6 +", &lookup),
-            Err(ParseProblem::Syntax(_))
-        ));
-        assert!(matches!(
-            parse("(l6", &lookup),
-            Err(ParseProblem::Syntax(_))
-        ));
+        assert_eq!(parse("l9", &lookup), Err(ParseProblem::UnknownName("l9".into())));
+        assert!(matches!(parse("l6 +", &lookup), Err(ParseProblem::Syntax(_))));
+        assert!(matches!(parse("(l6", &lookup), Err(ParseProblem::Syntax(_))));
     }
 }

@@ -17,21 +17,11 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     fn site(&self, path: &str) -> Site {
         let (line, column) = self.at.find(path);
-        Site {
-            file: self.file.to_string(),
-            line,
-            column,
-            path: path.to_string(),
-        }
+        Site { file: self.file.to_string(), line, column, path: path.to_string() }
     }
 
     fn invalid(&self, path: &str, expected: &str, found: impl Into<String>, hint: &str) -> Error {
-        Error::Invalid {
-            site: self.site(path),
-            expected: expected.into(),
-            found: found.into(),
-            hint: hint.into(),
-        }
+        Error::Invalid { site: self.site(path), expected: expected.into(), found: found.into(), hint: hint.into() }
     }
 
     fn unknown(&self, path: &str, what: &'static str, name: &str, known: &[&str]) -> Error {
@@ -39,13 +29,7 @@ impl Ctx<'_> {
             Some(k) => format!("did you mean `{k}`?"),
             None => format!("define the {what} first, or use one of the names listed"),
         };
-        Error::Unknown {
-            site: self.site(path),
-            what,
-            name: name.into(),
-            known: known.join(", "),
-            hint,
-        }
+        Error::Unknown { site: self.site(path), what, name: name.into(), known: known.join(", "), hint }
     }
 
     fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
@@ -53,17 +37,11 @@ impl Ctx<'_> {
         match value {
             Value::Number(n) => match n.as_f64() {
                 Some(v) if v.is_finite() => Ok(ParamExpr::Number(v)),
-                _ => Err(self.invalid(
-                    path,
-                    "a finite number",
-                    n.to_string(),
-                    "write a finite number such as 0.25",
-                )),
+                _ => Err(self.invalid(path, "a finite number", n.to_string(), "write a finite number such as 0.25")),
             },
             Value::String(text) => pexpr::parse(text, &lookup).map_err(|problem| match problem {
                 ParseProblem::UnknownName(name) => {
-                    let known: Vec<&str> =
-                        self.parameter_names.iter().map(String::as_str).collect();
+                    let known: Vec<&str> = self.parameter_names.iter().map(String::as_str).collect();
                     self.unknown(path, "parameter", &name, &known)
                 }
                 ParseProblem::Syntax(why) => self.invalid(
@@ -121,12 +99,7 @@ impl Ctx<'_> {
                     v[i] = match item.as_f64() {
                         Some(x) if x.is_finite() => x,
                         _ => {
-                            return Err(self.invalid(
-                                &format!("{path}[{i}]"),
-                                "a finite number",
-                                describe(item),
-                                hint,
-                            ))
+                            return Err(self.invalid(&format!("{path}[{i}]"), "a finite number", describe(item), hint))
                         }
                     };
                 }
@@ -136,21 +109,13 @@ impl Ctx<'_> {
         };
         let norm = v.norm();
         if !(norm > 1e-12 && norm.is_finite()) {
-            return Err(self.invalid(
-                path,
-                "a non-zero axis",
-                format!("{:?}", [v.x, v.y, v.z]),
-                hint,
-            ));
+            return Err(self.invalid(path, "a non-zero axis", format!("{:?}", [v.x, v.y, v.z]), hint));
         }
         Ok(Unit::new_normalize(v))
     }
 
     fn identifier(&self, path: &str, name: &str, what: &str) -> Result<()> {
-        let ok = name
-            .chars()
-            .next()
-            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
             && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && name != "_"
             && syn::parse_str::<syn::Ident>(name).is_ok();
@@ -159,9 +124,7 @@ impl Ctx<'_> {
         } else {
             Err(self.invalid(
                 path,
-                &format!(
-                    "a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"
-                ),
+                &format!("a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"),
                 format!("`{name}`"),
                 "rename it, e.g. `l_arm` or `theta1`",
             ))
@@ -193,22 +156,9 @@ fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
             None => at.find(&path),
         };
         let message = inner.to_string();
-        let message = message
-            .split(" at line ")
-            .next()
-            .unwrap_or(&message)
-            .to_string();
+        let message = message.split(" at line ").next().unwrap_or(&message).to_string();
         let hint = yaml_hint(&message);
-        Error::Yaml {
-            site: Site {
-                file: file.into(),
-                line,
-                column,
-                path,
-            },
-            message,
-            hint,
-        }
+        Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
     })
 }
 
@@ -228,10 +178,7 @@ fn yaml_hint(message: &str) -> String {
         };
     }
     if let Some(rest) = message.strip_prefix("missing field `") {
-        return format!(
-            "add the required key `{}` (see docs/layout.md)",
-            rest.split('`').next().unwrap_or("")
-        );
+        return format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""));
     }
     if message.contains("invalid type") || message.contains("unknown variant") {
         return "see docs/layout.md for what this key takes".into();
@@ -243,55 +190,31 @@ fn yaml_hint(message: &str) -> String {
 pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     let at = Locations::index(text);
     let raw = read(text, file, &at)?;
-    let mut ctx = Ctx {
-        file,
-        at,
-        parameter_names: Vec::new(),
-    };
+    let mut ctx = Ctx { file, at, parameter_names: Vec::new() };
     ctx.identifier("name", &raw.name, "model")?;
 
-    let choice =
-        |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
-            let v = value.clone().unwrap_or_else(|| default.to_string());
-            if options.contains(&v.as_str()) {
-                Ok(v)
-            } else {
-                Err(ctx.invalid(
-                    path,
-                    &format!("one of {}", options.join(", ")),
-                    format!("`{v}`"),
-                    &format!(
-                        "write `{}:` followed by one of {}",
-                        path,
-                        options.join(", ")
-                    ),
-                ))
-            }
-        };
-    let convention = match choice(
-        "convention",
-        &raw.convention,
-        &["serial", "absolute"],
-        "serial",
-    )?
-    .as_str()
-    {
+    let choice = |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
+        let v = value.clone().unwrap_or_else(|| default.to_string());
+        if options.contains(&v.as_str()) {
+            Ok(v)
+        } else {
+            Err(ctx.invalid(
+                path,
+                &format!("one of {}", options.join(", ")),
+                format!("`{v}`"),
+                &format!("write `{}:` followed by one of {}", path, options.join(", ")),
+            ))
+        }
+    };
+    let convention = match choice("convention", &raw.convention, &["serial", "absolute"], "serial")?.as_str() {
         "absolute" => Convention::Absolute,
         _ => Convention::Serial,
     };
     let side_of = |s: String| if s == "left" { Side::Left } else { Side::Right };
     let side = side_of(choice("side", &raw.side, &["left", "right"], "right")?);
-    let written_for = side_of(choice(
-        "written_for",
-        &raw.written_for,
-        &["left", "right"],
-        "right",
-    )?);
+    let written_for = side_of(choice("written_for", &raw.written_for, &["left", "right"], "right")?);
     let lateral = choice("lateral_axis", &raw.lateral_axis, &["x", "y", "z"], "y")?;
-    let lateral_axis = ["x", "y", "z"]
-        .iter()
-        .position(|a| *a == lateral)
-        .unwrap_or(1);
+    let lateral_axis = ["x", "y", "z"].iter().position(|a| *a == lateral).unwrap_or(1);
 
     let sizes = sizes(&ctx, &raw)?;
     let default_size = match &raw.default_size {
@@ -305,18 +228,12 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     let parameters = parameters(&ctx, &raw, &sizes)?;
     let gravity = match &raw.gravity {
         Some(g) => ctx.vector("gravity", g)?,
-        None => [
-            ParamExpr::Number(0.0),
-            ParamExpr::Number(0.0),
-            ParamExpr::Number(-9.81),
-        ],
+        None => [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(-9.81)],
     };
 
     let mut expanded = expand(&ctx, &raw)?;
     if expanded.coordinates.is_empty() {
-        return Err(Error::NoCoordinate {
-            site: ctx.site("chain"),
-        });
+        return Err(Error::NoCoordinate { site: ctx.site("chain") });
     }
     let layout = Layout {
         name: raw.name.clone(),
@@ -339,10 +256,7 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
 
 fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
     let Some(list) = &raw.sizes else {
-        return Ok(vec![SizePreset {
-            name: "nominal".into(),
-            doc: "the layout's only size".into(),
-        }]);
+        return Ok(vec![SizePreset { name: "nominal".into(), doc: "the layout's only size".into() }]);
     };
     if list.0.is_empty() {
         return Err(ctx.invalid(
@@ -356,10 +270,7 @@ fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
         .iter()
         .map(|(name, doc)| {
             ctx.identifier(&format!("sizes.{name}"), name, "size preset")?;
-            Ok(SizePreset {
-                name: name.clone(),
-                doc: doc.clone(),
-            })
+            Ok(SizePreset { name: name.clone(), doc: doc.clone() })
         })
         .collect()
 }
@@ -371,12 +282,7 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
         ctx.identifier(&path, name, "parameter")?;
         let finite = |path: &str, v: &Value| match v.as_f64() {
             Some(x) if x.is_finite() => Ok(x),
-            _ => Err(ctx.invalid(
-                path,
-                "a finite number",
-                describe(v),
-                "write a number such as 0.25",
-            )),
+            _ => Err(ctx.invalid(path, "a finite number", describe(v), "write a number such as 0.25")),
         };
         let (doc, unit, values) = match value {
             Value::Mapping(map) => {
@@ -397,12 +303,7 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                         other => {
                             let mut known = vec!["doc", "unit", "value"];
                             known.extend(sizes.iter().map(|s| s.name.as_str()));
-                            return Err(ctx.unknown(
-                                &kpath,
-                                "parameter key or size preset",
-                                other,
-                                &known,
-                            ));
+                            return Err(ctx.unknown(&kpath, "parameter key or size preset", other, &known));
                         }
                     }
                 }
@@ -415,28 +316,16 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                                 &path,
                                 &format!("a value for size `{}`", s.name),
                                 "none",
-                                &format!(
-                                    "add `{}: <number>` or a `value:` used for every size",
-                                    s.name
-                                ),
+                                &format!("add `{}: <number>` or a `value:` used for every size", s.name),
                             ))
                         }
                     }
                 }
                 (doc, unit, values)
             }
-            other => (
-                String::new(),
-                String::new(),
-                vec![finite(&path, other)?; sizes.len()],
-            ),
+            other => (String::new(), String::new(), vec![finite(&path, other)?; sizes.len()]),
         };
-        out.push(Parameter {
-            name: name.clone(),
-            doc,
-            unit,
-            values,
-        });
+        out.push(Parameter { name: name.clone(), doc, unit, values });
     }
     Ok(out)
 }
@@ -453,40 +342,20 @@ struct Expanded {
 }
 
 impl Expanded {
-    fn name_point(
-        &mut self,
-        ctx: &Ctx<'_>,
-        path: &str,
-        name: &str,
-        body: usize,
-        offset: [ParamExpr; 3],
-    ) -> Result<()> {
+    fn name_point(&mut self, ctx: &Ctx<'_>, path: &str, name: &str, body: usize, offset: [ParamExpr; 3]) -> Result<()> {
         ctx.identifier(path, name, "point")?;
         let site = ctx.site(path);
         if let Some(&first_line) = self.names.get(name) {
-            return Err(Error::Duplicate {
-                site,
-                what: "point",
-                name: name.into(),
-                first_line,
-            });
+            return Err(Error::Duplicate { site, what: "point", name: name.into(), first_line });
         }
         self.names.insert(name.to_string(), site.line);
-        self.points.push(Point {
-            name: name.into(),
-            body,
-            offset,
-        });
+        self.points.push(Point { name: name.into(), body, offset });
         Ok(())
     }
 }
 
 fn zero3() -> [ParamExpr; 3] {
-    [
-        ParamExpr::Number(0.0),
-        ParamExpr::Number(0.0),
-        ParamExpr::Number(0.0),
-    ]
+    [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(0.0)]
 }
 
 fn add3(a: [ParamExpr; 3], b: [ParamExpr; 3]) -> [ParamExpr; 3] {
@@ -522,9 +391,7 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
         }
     }
     if raw.chain.is_empty() {
-        return Err(Error::NoCoordinate {
-            site: ctx.site("chain"),
-        });
+        return Err(Error::NoCoordinate { site: ctx.site("chain") });
     }
     let mut body = 0;
     for (k, m) in raw.chain.iter().enumerate() {
@@ -546,10 +413,7 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
             return Err(ctx.unknown(&format!("{path}.on"), "point", &p.on, &known));
         };
         let base = out.points[on].clone();
-        let offset = add3(
-            base.offset,
-            ctx.vector(&format!("{path}.offset"), &p.offset)?,
-        );
+        let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
         out.name_point(ctx, &format!("{path}.name"), &p.name, base.body, offset)?;
     }
     Ok(out)
@@ -606,16 +470,14 @@ fn module(
             }
         }
     };
-    let vector_or_zero = |own: &Option<Vec<Scalar>>,
-                          default: &Option<Vec<Scalar>>,
-                          key: &str|
-     -> Result<[ParamExpr; 3]> {
-        match (own, default) {
-            (Some(v), _) => ctx.vector(&format!("{path}.{key}"), v),
-            (None, Some(v)) => ctx.vector(&format!("module_types.{}.{key}", m.module), v),
-            (None, None) => Ok(zero3()),
-        }
-    };
+    let vector_or_zero =
+        |own: &Option<Vec<Scalar>>, default: &Option<Vec<Scalar>>, key: &str| -> Result<[ParamExpr; 3]> {
+            match (own, default) {
+                (Some(v), _) => ctx.vector(&format!("{path}.{key}"), v),
+                (None, Some(v)) => ctx.vector(&format!("module_types.{}.{key}", m.module), v),
+                (None, None) => Ok(zero3()),
+            }
+        };
     let link = vector_or_zero(&m.link, &ty.link, "link")?;
     let connector = vector_or_zero(&m.connector, &ty.connector, "connector")?;
 
@@ -624,26 +486,15 @@ fn module(
         None
     } else {
         let index = out.coordinates.len();
-        let name = m
-            .coordinate
-            .clone()
-            .unwrap_or_else(|| format!("q{}", index + 1));
+        let name = m.coordinate.clone().unwrap_or_else(|| format!("q{}", index + 1));
         let cpath = format!("{path}.coordinate");
         ctx.identifier(&cpath, &name, "coordinate")?;
         let site = ctx.site(&cpath);
         if let Some(&first_line) = out.coordinate_names.get(&name) {
-            return Err(Error::Duplicate {
-                site,
-                what: "coordinate",
-                name,
-                first_line,
-            });
+            return Err(Error::Duplicate { site, what: "coordinate", name, first_line });
         }
         out.coordinate_names.insert(name.clone(), site.line);
-        out.coordinates.push(Coordinate {
-            name,
-            joint: joint_index,
-        });
+        out.coordinates.push(Coordinate { name, joint: joint_index });
         Some(index)
     };
     out.joints.push(Joint {
@@ -665,13 +516,7 @@ fn module(
                 kind: JointKind::Fixed,
                 coordinate: None,
             });
-            out.name_point(
-                ctx,
-                &format!("{path}.fixed"),
-                fixed,
-                fixed_index + 1,
-                zero3(),
-            )?;
+            out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
             *pending = connector;
             Ok(fixed_index + 1)
         }

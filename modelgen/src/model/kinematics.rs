@@ -24,10 +24,7 @@ pub(crate) fn lower(pool: &mut Pool, e: &ParamExpr) -> ExprId {
             let a = lower(pool, a);
             pool.neg(a)
         }
-        ParamExpr::Add(a, b)
-        | ParamExpr::Sub(a, b)
-        | ParamExpr::Mul(a, b)
-        | ParamExpr::Div(a, b) => {
+        ParamExpr::Add(a, b) | ParamExpr::Sub(a, b) | ParamExpr::Mul(a, b) | ParamExpr::Div(a, b) => {
             let (x, y) = (lower(pool, a), lower(pool, b));
             match e {
                 ParamExpr::Add(..) => pool.add(x, y),
@@ -127,23 +124,13 @@ pub(super) fn derive(layout: &Layout) -> Model {
             let offset = lower3(p, &pt.offset);
             let r = vec3::mat_vec(p, &b.rotation, offset);
             let (position, velocity, acceleration) = moving_point(p, &b, r);
-            PointKinematics {
-                position,
-                velocity,
-                acceleration,
-            }
+            PointKinematics { position, velocity, acceleration }
         })
         .collect();
 
     let dof = layout.dof() as u32;
-    let linear_jacobians: Vec<Vec<V3>> = points
-        .iter()
-        .map(|pt| {
-            (0..dof)
-                .map(|i| pt.velocity.map(|v| p.partial(v, Var::Qd(i))))
-                .collect()
-        })
-        .collect();
+    let linear_jacobians: Vec<Vec<V3>> =
+        points.iter().map(|pt| (0..dof).map(|i| pt.velocity.map(|v| p.partial(v, Var::Qd(i)))).collect()).collect();
     let end_point = layout.end_point;
     let end_body = bodies[layout.points[end_point].body];
     let end_jacobian: Vec<[ExprId; 6]> = (0..dof)
@@ -159,9 +146,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
     let no_qdd = p.substitute(&[a[0], a[1], a[2], al[0], al[1], al[2]], |_, n| {
         matches!(n, Node::Var(Var::Qdd(_))).then_some(zero)
     });
-    let end_jacobian_dot_qd = [
-        no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5],
-    ];
+    let end_jacobian_dot_qd = [no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5]];
     let gravity = lower3(p, &layout.gravity);
     Model {
         pool,

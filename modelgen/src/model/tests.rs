@@ -16,11 +16,7 @@ fn states(dof: usize, n: usize) -> Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> {
     };
     (0..n)
         .map(|_| {
-            (
-                (0..dof).map(|_| next()).collect(),
-                (0..dof).map(|_| next()).collect(),
-                (0..dof).map(|_| next()).collect(),
-            )
+            ((0..dof).map(|_| next()).collect(), (0..dof).map(|_| next()).collect(), (0..dof).map(|_| next()).collect())
         })
         .collect()
 }
@@ -33,28 +29,10 @@ fn check_recursion_equals_differentiation(layout: &Layout) {
             let dv = model.pool.time_derivative(point.position[axis]);
             let da = model.pool.time_derivative(point.velocity[axis]);
             for (q, qd, qdd) in states(layout.dof(), 20) {
-                let env = Env {
-                    params: &params,
-                    q: &q,
-                    qd: &qd,
-                    qdd: &qdd,
-                };
-                let v = model.pool.eval(
-                    &[point.velocity[axis], dv, point.acceleration[axis], da],
-                    &env,
-                );
-                assert!(
-                    (v[0] - v[1]).abs() < 1e-12,
-                    "velocity of point {k} axis {axis}: {} vs {}",
-                    v[0],
-                    v[1]
-                );
-                assert!(
-                    (v[2] - v[3]).abs() < 1e-11,
-                    "acceleration of point {k} axis {axis}: {} vs {}",
-                    v[2],
-                    v[3]
-                );
+                let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd };
+                let v = model.pool.eval(&[point.velocity[axis], dv, point.acceleration[axis], da], &env);
+                assert!((v[0] - v[1]).abs() < 1e-12, "velocity of point {k} axis {axis}: {} vs {}", v[0], v[1]);
+                assert!((v[2] - v[3]).abs() < 1e-11, "acceleration of point {k} axis {axis}: {} vs {}", v[2], v[3]);
             }
         }
     }
@@ -80,14 +58,8 @@ fn absolute_point_b_is_the_papers_eq_29() {
     let show = |id| model.pool.display(id, &names, crate::expr::TextStyle::Text);
     assert_eq!(show(model.points[b].position[0]), "l1 - l2*cos(theta1)");
     assert_eq!(show(model.points[b].position[1]), "l2*sin(theta1)");
-    assert_eq!(
-        show(model.points[b].velocity[0]),
-        "l2*theta1_dot*sin(theta1)"
-    );
-    assert_eq!(
-        show(model.points[b].velocity[1]),
-        "l2*theta1_dot*cos(theta1)"
-    );
+    assert_eq!(show(model.points[b].velocity[0]), "l2*theta1_dot*sin(theta1)");
+    assert_eq!(show(model.points[b].velocity[1]), "l2*theta1_dot*cos(theta1)");
 }
 
 #[test]

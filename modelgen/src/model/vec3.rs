@@ -22,11 +22,7 @@ pub(crate) fn identity(pool: &mut Pool) -> M3 {
 
 /// `a + b`.
 pub(crate) fn add(pool: &mut Pool, a: V3, b: V3) -> V3 {
-    [
-        pool.add(a[0], b[0]),
-        pool.add(a[1], b[1]),
-        pool.add(a[2], b[2]),
-    ]
+    [pool.add(a[0], b[0]), pool.add(a[1], b[1]), pool.add(a[2], b[2])]
 }
 
 /// `s · a`.

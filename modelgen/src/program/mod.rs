@@ -65,12 +65,7 @@ impl Program {
         trig.sort_unstable();
         trig.dedup();
         let lets = order.into_iter().filter(|id| bound[id.index()]).collect();
-        Program {
-            roots: roots.to_vec(),
-            lets,
-            trig,
-            bound,
-        }
+        Program { roots: roots.to_vec(), lets, trig, bound }
     }
 
     /// True when `id` is written as a `let` temporary rather than inline.

@@ -66,10 +66,7 @@ fn own_cost(pool: &Pool, node: Node) -> OpCounts {
 impl Program {
     /// Operations of the scheduled program (every node once).
     pub fn op_counts(&self, pool: &Pool) -> OpCounts {
-        let mut total = OpCounts {
-            trig: 2.0 * self.trig.len() as f64,
-            ..OpCounts::default()
-        };
+        let mut total = OpCounts { trig: 2.0 * self.trig.len() as f64, ..OpCounts::default() };
         for id in pool.reachable(self.roots.iter().copied()) {
             total = total.plus(own_cost(pool, pool.node(id)));
         }
@@ -97,7 +94,5 @@ pub fn tree_counts(pool: &Pool, roots: &[ExprId]) -> OpCounts {
         }
         cost[id.index()] = c;
     }
-    roots
-        .iter()
-        .fold(OpCounts::default(), |acc, r| acc.plus(cost[r.index()]))
+    roots.iter().fold(OpCounts::default(), |acc, r| acc.plus(cost[r.index()]))
 }
