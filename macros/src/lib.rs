@@ -26,11 +26,7 @@ struct Args {
 impl Parse for Args {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let path: LitStr = input.parse()?;
-        let mut args = Args {
-            path,
-            side: None,
-            nalgebra: None,
-        };
+        let mut args = Args { path, side: None, nalgebra: None };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -58,9 +54,7 @@ impl Parse for Args {
 #[proc_macro]
 pub fn model(input: TokenStream) -> TokenStream {
     let args = syn::parse_macro_input!(input as Args);
-    expand(&args)
-        .unwrap_or_else(|e| e.to_compile_error())
-        .into()
+    expand(&args).unwrap_or_else(|e| e.to_compile_error()).into()
 }
 
 fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
@@ -68,12 +62,8 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     let root = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
     let full = std::path::Path::new(&root).join(&relative);
     let error = |e: modelgen::Error| syn::Error::new(args.path.span(), e.to_string());
-    let text = std::fs::read_to_string(&full).map_err(|source| {
-        error(modelgen::Error::Read {
-            file: relative.clone(),
-            source,
-        })
-    })?;
+    let text = std::fs::read_to_string(&full)
+        .map_err(|source| error(modelgen::Error::Read { file: relative.clone(), source }))?;
     let mut layout = modelgen::Layout::from_yaml(&text, &relative).map_err(error)?;
     if let Some(side) = &args.side {
         layout = layout.with_side(match side.value().as_str() {
@@ -89,8 +79,7 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     }
     let mut options = modelgen::emit::EmitOptions::default();
     if let Some(path) = &args.nalgebra {
-        syn::parse_str::<syn::Path>(&path.value())
-            .map_err(|_| syn::Error::new(path.span(), "not a Rust path"))?;
+        syn::parse_str::<syn::Path>(&path.value()).map_err(|_| syn::Error::new(path.span(), "not a Rust path"))?;
         options.nalgebra = path.value();
     }
     let items = modelgen::emit::emit_tokens(&modelgen::Model::new(&layout), &options);

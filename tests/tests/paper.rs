@@ -238,7 +238,23 @@ fn states() -> Vec<(St, Params)> {
             let mut p = Params::preset(upper_limb::Size::ALL[k % 3]);
             if k % 2 == 1 {
                 let mut len = || rng.gen_range(0.05..0.5);
-                p = Params { l1: len(), l2: len(), l3: len(), l4: len(), l5: len(), l6: len(), l7: len(), l8: len(), l9: len(), l10: len(), l11: len(), l12: len(), l13: len(), l14: len(), l15: len() };
+                p = Params {
+                    l1: len(),
+                    l2: len(),
+                    l3: len(),
+                    l4: len(),
+                    l5: len(),
+                    l6: len(),
+                    l7: len(),
+                    l8: len(),
+                    l9: len(),
+                    l10: len(),
+                    l11: len(),
+                    l12: len(),
+                    l13: len(),
+                    l14: len(),
+                    l15: len(),
+                };
             }
             let mut draw = |r: f64| -> [f64; 7] { std::array::from_fn(|_| rng.gen_range(-r..r)) };
             let (q, w, a) = (draw(3.1), draw(2.0), draw(5.0));
@@ -252,7 +268,14 @@ fn consistent_rows_are_reproduced_exactly() {
     for row in rows().iter().filter(|r| r.typo.is_none()) {
         for (s, p) in &states() {
             let (want, got) = ((row.printed)(s), derived(row, s, p));
-            assert!((want - got).abs() <= 1e-12 * (1.0 + want.abs()), "eq. {} {:?} {:?}[{}]: printed {want}, derived {got}", row.eq, row.point, row.quantity, row.axis);
+            assert!(
+                (want - got).abs() <= 1e-12 * (1.0 + want.abs()),
+                "eq. {} {:?} {:?}[{}]: printed {want}, derived {got}",
+                row.eq,
+                row.point,
+                row.quantity,
+                row.axis
+            );
         }
     }
 }
@@ -265,10 +288,24 @@ fn typos_differ_from_the_derivation_and_their_corrections_match() {
         for (s, p) in &states() {
             let got = derived(&row, s, p);
             let fixed = corrected(s);
-            assert!((fixed - got).abs() <= 1e-12 * (1.0 + got.abs()), "eq. {} {:?} {:?}[{}]: the correction ({cause}) gives {fixed}, derived {got}", row.eq, row.point, row.quantity, row.axis);
+            assert!(
+                (fixed - got).abs() <= 1e-12 * (1.0 + got.abs()),
+                "eq. {} {:?} {:?}[{}]: the correction ({cause}) gives {fixed}, derived {got}",
+                row.eq,
+                row.point,
+                row.quantity,
+                row.axis
+            );
             worst = worst.max(((row.printed)(s) - got).abs());
         }
-        assert!(worst > 1e-3, "eq. {} {:?} {:?}[{}] is listed as a typo ({cause}) but matches the derivation", row.eq, row.point, row.quantity, row.axis);
+        assert!(
+            worst > 1e-3,
+            "eq. {} {:?} {:?}[{}] is listed as a typo ({cause}) but matches the derivation",
+            row.eq,
+            row.point,
+            row.quantity,
+            row.axis
+        );
     }
 }
 

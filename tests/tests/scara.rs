@@ -16,11 +16,7 @@ fn eq1(p: &Params, q: &SVector<f64, DOF>) -> [f64; 3] {
 fn eq2(p: &Params, q: &SVector<f64, DOF>) -> Matrix3<f64> {
     let (t1, t2) = (q[0], q[1]);
     let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
-    Matrix3::new(
-        -p.d2 * s12 - p.d1 * s1, -p.d2 * s12, 0.0,
-        p.d2 * c12 + p.d1 * c1, p.d2 * c12, 0.0,
-        0.0, 0.0, 1.0,
-    )
+    Matrix3::new(-p.d2 * s12 - p.d1 * s1, -p.d2 * s12, 0.0, p.d2 * c12 + p.d1 * c1, p.d2 * c12, 0.0, 0.0, 0.0, 1.0)
 }
 
 #[test]
@@ -30,7 +26,9 @@ fn scara_matches_eq_1_and_eq_2() {
         let mut p = Params::nominal();
         p.d1 = rng.gen_range(0.1..1.0);
         p.d2 = rng.gen_range(0.1..1.0);
-        let q = SVector::<f64, DOF>::from_fn(|i, _| if i == 2 { rng.gen_range(-0.3..0.3) } else { rng.gen_range(-3.1..3.1) });
+        let q = SVector::<f64, DOF>::from_fn(
+            |i, _| if i == 2 { rng.gen_range(-0.3..0.3) } else { rng.gen_range(-3.1..3.1) },
+        );
         let x = scara::positions(&q, &p)[Point::E.index()];
         let want = eq1(&p, &q);
         for k in 0..3 {

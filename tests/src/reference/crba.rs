@@ -18,14 +18,9 @@ use super::{Chain, Convention};
 /// Joint-space mass matrix `M(q)` (dof × dof) by CRBA.
 /// Panics unless `chain.convention` is [`Convention::Serial`].
 pub fn spatial_crba(chain: &Chain, q: &DVector<f64>) -> DMatrix<f64> {
-    assert_eq!(
-        chain.convention,
-        Convention::Serial,
-        "CRBA needs the serial convention"
-    );
-    let xs: Vec<_> = (0..chain.joints.len())
-        .map(|k| parent_to_child(&chain.joints[k], joint_value(chain, k, q)))
-        .collect();
+    assert_eq!(chain.convention, Convention::Serial, "CRBA needs the serial convention");
+    let xs: Vec<_> =
+        (0..chain.joints.len()).map(|k| parent_to_child(&chain.joints[k], joint_value(chain, k, q))).collect();
     let mut composite = body_spatial_inertias(chain);
     for (k, joint) in chain.joints.iter().enumerate().rev() {
         let carried = xs[k].transpose() * composite[k + 1] * xs[k];

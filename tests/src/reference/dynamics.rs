@@ -22,12 +22,7 @@ use super::{Chain, Convention, Point};
 const H_MASS: f64 = 1e-6;
 
 /// Inverse dynamics `τ = M q̈ + C q̇ + g` (gravity included).
-pub fn rnea(
-    chain: &Chain,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-    qdd: &DVector<f64>,
-) -> DVector<f64> {
+pub fn rnea(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> DVector<f64> {
     match chain.convention {
         Convention::Serial => spatial_rnea(chain, q, qd, qdd),
         Convention::Absolute => projected_inverse_dynamics(chain, q, qd, qdd),
@@ -56,16 +51,9 @@ pub fn coriolis_torque(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>) -> DV
 }
 
 /// Forward dynamics: solves `M q̈ = τ − rnea(q, q̇, 0)` by Cholesky.
-pub fn forward_dynamics(
-    chain: &Chain,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-    tau: &DVector<f64>,
-) -> DVector<f64> {
+pub fn forward_dynamics(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>, tau: &DVector<f64>) -> DVector<f64> {
     let bias = rnea(chain, q, qd, &DVector::zeros(chain.dof));
-    let cholesky = crba(chain, q)
-        .cholesky()
-        .expect("mass matrix must be positive definite");
+    let cholesky = crba(chain, q).cholesky().expect("mass matrix must be positive definite");
     cholesky.solve(&(tau - bias))
 }
 
@@ -84,12 +72,7 @@ pub fn kinetic_energy(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>) -> f64
 
 /// Potential energy `V = −Σ m gᵀ p_com` \[J\] (zero at the ground origin).
 pub fn potential_energy(chain: &Chain, q: &DVector<f64>) -> f64 {
-    let motions = body_motions(
-        chain,
-        q,
-        &DVector::zeros(chain.dof),
-        &DVector::zeros(chain.dof),
-    );
+    let motions = body_motions(chain, q, &DVector::zeros(chain.dof), &DVector::zeros(chain.dof));
     (1..chain.body_count())
         .map(|b| {
             let (inertia, m) = (chain.inertia(b), &motions[b]);
@@ -117,21 +100,12 @@ pub fn mass_matrix_derivatives_fd(chain: &Chain, q: &DVector<f64>) -> Vec<DMatri
 pub fn coriolis_matrix_fd(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>) -> DMatrix<f64> {
     let dm = mass_matrix_derivatives_fd(chain, q);
     let n = chain.dof;
-    DMatrix::from_fn(n, n, |i, j| {
-        (0..n)
-            .map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * qd[k])
-            .sum()
-    })
+    DMatrix::from_fn(n, n, |i, j| (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * qd[k]).sum())
 }
 
 /// Generalized forces produced by a ground-frame `force` \[N\] applied at
 /// `point`: `τ = J_linear(point)ᵀ force`.
-pub fn external_torque(
-    chain: &Chain,
-    point: &Point,
-    q: &DVector<f64>,
-    force: Vector3<f64>,
-) -> DVector<f64> {
+pub fn external_torque(chain: &Chain, point: &Point, q: &DVector<f64>, force: Vector3<f64>) -> DVector<f64> {
     point_linear_jacobian(chain, point, q).transpose() * force
 }
 

@@ -4,9 +4,7 @@
 use super::*;
 use crate::reference::kinematics::point_velocity;
 use crate::reference::projected::{projected_inverse_dynamics, projected_mass_matrix};
-use crate::reference::random::{
-    random_chain, random_parallel_axis_chain, random_point, random_state, random_vector,
-};
+use crate::reference::random::{random_chain, random_parallel_axis_chain, random_point, random_state, random_vector};
 use crate::reference::Chain;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -49,24 +47,14 @@ const BOTH: [Convention; 2] = [Convention::Serial, Convention::Absolute];
 #[test]
 fn spatial_rnea_equals_projected_form_on_serial_chains() {
     for (c, q, qd, qdd) in cases(21, &[Convention::Serial]) {
-        vclose(
-            &rnea(&c, &q, &qd, &qdd),
-            &projected_inverse_dynamics(&c, &q, &qd, &qdd),
-            1e-10,
-            "RNEA vs projected",
-        );
+        vclose(&rnea(&c, &q, &qd, &qdd), &projected_inverse_dynamics(&c, &q, &qd, &qdd), 1e-10, "RNEA vs projected");
     }
 }
 
 #[test]
 fn crba_equals_jacobian_form_on_serial_chains() {
     for (c, q, _, _) in cases(22, &[Convention::Serial]) {
-        assert_close(
-            &crba(&c, &q),
-            &projected_mass_matrix(&c, &q),
-            1e-10,
-            "CRBA vs Jacobian form",
-        );
+        assert_close(&crba(&c, &q), &projected_mass_matrix(&c, &q), 1e-10, "CRBA vs Jacobian form");
     }
 }
 
@@ -93,12 +81,7 @@ fn inverse_dynamics_splits_into_mass_coriolis_gravity() {
 fn forward_dynamics_inverts_inverse_dynamics() {
     for (c, q, qd, qdd) in cases(25, &BOTH) {
         let tau = rnea(&c, &q, &qd, &qdd);
-        vclose(
-            &forward_dynamics(&c, &q, &qd, &tau),
-            &qdd,
-            1e-8,
-            "forward ∘ inverse",
-        );
+        vclose(&forward_dynamics(&c, &q, &qd, &tau), &qdd, 1e-8, "forward ∘ inverse");
     }
 }
 
@@ -108,10 +91,7 @@ fn christoffel_coriolis_matrix_is_consistent_and_skew() {
         let cm = coriolis_matrix_fd(&c, &q, &qd);
         vclose(&(&cm * &qd), &coriolis_torque(&c, &q, &qd), 1e-6, "C q̇");
         let dm = mass_matrix_derivatives_fd(&c, &q);
-        let m_dot = dm
-            .iter()
-            .enumerate()
-            .fold(DMatrix::zeros(c.dof, c.dof), |acc, (k, d)| acc + d * qd[k]);
+        let m_dot = dm.iter().enumerate().fold(DMatrix::zeros(c.dof, c.dof), |acc, (k, d)| acc + d * qd[k]);
         let n = &m_dot - 2.0 * &cm;
         assert_close(&n, &(-n.transpose()), 1e-6, "Ṁ − 2C skew");
     }
@@ -140,21 +120,13 @@ fn energy_balance_along_a_trajectory() {
         let state = |t: f64| (&q + &qd * t + &qdd * (0.5 * t * t), &qd + &qdd * t);
         let energy = |t: f64, with_v: bool| {
             let (qt, qdt) = state(t);
-            kinetic_energy(&c, &qt, &qdt)
-                + if with_v {
-                    potential_energy(&c, &qt)
-                } else {
-                    0.0
-                }
+            kinetic_energy(&c, &qt, &qdt) + if with_v { potential_energy(&c, &qt) } else { 0.0 }
         };
         let t_dot = (energy(h, false) - energy(-h, false)) / (2.0 * h);
         let e_dot = (energy(h, true) - energy(-h, true)) / (2.0 * h);
         let power = qd.dot(&tau);
         let scale = 1.0 + power.abs();
-        assert!(
-            (t_dot - qd.dot(&(&tau - gravity_torque(&c, &q)))).abs() < 1e-6 * scale,
-            "dT/dt"
-        );
+        assert!((t_dot - qd.dot(&(&tau - gravity_torque(&c, &q)))).abs() < 1e-6 * scale, "dT/dt");
         assert!((e_dot - power).abs() < 1e-6 * scale, "dE/dt");
     }
 }
@@ -176,24 +148,11 @@ fn absolute_dynamics_equals_transformed_serial_dynamics_for_parallel_axes() {
     let mut rng = ChaCha8Rng::seed_from_u64(30);
     for dof in 1..8 {
         let (serial, t) = random_parallel_axis_chain(&mut rng, dof);
-        let absolute = Chain {
-            convention: Convention::Absolute,
-            ..serial.clone()
-        };
+        let absolute = Chain { convention: Convention::Absolute, ..serial.clone() };
         let (q, qd, qdd) = random_state(&mut rng, dof);
         let tau_abs = rnea(&absolute, &(&t * &q), &(&t * &qd), &(&t * &qdd));
-        vclose(
-            &rnea(&serial, &q, &qd, &qdd),
-            &(t.transpose() * tau_abs),
-            1e-10,
-            "τ_s = Tᵀ τ_a",
-        );
+        vclose(&rnea(&serial, &q, &qd, &qdd), &(t.transpose() * tau_abs), 1e-10, "τ_s = Tᵀ τ_a");
         let m_abs = crba(&absolute, &(&t * &q));
-        assert_close(
-            &crba(&serial, &q),
-            &(t.transpose() * m_abs * &t),
-            1e-10,
-            "M_s = Tᵀ M_a T",
-        );
+        assert_close(&crba(&serial, &q), &(t.transpose() * m_abs * &t), 1e-10, "M_s = Tᵀ M_a T");
     }
 }

@@ -24,10 +24,7 @@ pub fn derivatives(f: impl Fn(f64) -> DVector<f64>) -> (DVector<f64>, DVector<f6
     let f0 = f(0.0);
     let central = |h: f64| {
         let (plus, minus) = (f(h), f(-h));
-        (
-            (&plus - &minus) / (2.0 * h),
-            (&plus - 2.0 * &f0 + &minus) / (h * h),
-        )
+        ((&plus - &minus) / (2.0 * h), (&plus - 2.0 * &f0 + &minus) / (h * h))
     };
     let (d1_h, d2_h) = central(H);
     let (d1_half, d2_half) = central(H / 2.0);
@@ -48,10 +45,7 @@ fn packed_pose(chain: &Chain, point: &Point, q: &DVector<f64>) -> DVector<f64> {
 }
 
 fn unpack(x: &DVector<f64>) -> (Matrix3<f64>, Vector3<f64>) {
-    (
-        Matrix3::from_column_slice(&x.as_slice()[..9]),
-        Vector3::from_column_slice(&x.as_slice()[9..]),
-    )
+    (Matrix3::from_column_slice(&x.as_slice()[..9]), Vector3::from_column_slice(&x.as_slice()[9..]))
 }
 
 /// `(R, Ṙ, R̈, p, ṗ, p̈)` of `point` along the trajectory through `(q, q̇, q̈)`.
@@ -62,14 +56,7 @@ fn pose_derivatives(
     q: &DVector<f64>,
     qd: &DVector<f64>,
     qdd: &DVector<f64>,
-) -> (
-    Matrix3<f64>,
-    Matrix3<f64>,
-    Matrix3<f64>,
-    Vector3<f64>,
-    Vector3<f64>,
-    Vector3<f64>,
-) {
+) -> (Matrix3<f64>, Matrix3<f64>, Matrix3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let (d1, d2) = derivatives(|t| packed_pose(chain, point, &along(q, qd, qdd, t)));
     let (r, p) = unpack(&packed_pose(chain, point, q));
     let (r_dot, p_dot) = unpack(&d1);
@@ -78,12 +65,7 @@ fn pose_derivatives(
 }
 
 /// Point velocity by differentiating positions.
-pub fn fd_point_velocity(
-    chain: &Chain,
-    point: &Point,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> Vector3<f64> {
+pub fn fd_point_velocity(chain: &Chain, point: &Point, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
     pose_derivatives(chain, point, q, qd, &DVector::zeros(chain.dof)).4
 }
 
@@ -99,21 +81,12 @@ pub fn fd_point_acceleration(
 }
 
 fn body_origin(body: usize) -> Point {
-    Point {
-        body,
-        offset: Vector3::zeros(),
-    }
+    Point { body, offset: Vector3::zeros() }
 }
 
 /// Body angular velocity from `Ṙ Rᵀ`.
-pub fn fd_body_angular_velocity(
-    chain: &Chain,
-    body: usize,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> Vector3<f64> {
-    let (r, r_dot, ..) =
-        pose_derivatives(chain, &body_origin(body), q, qd, &DVector::zeros(chain.dof));
+pub fn fd_body_angular_velocity(chain: &Chain, body: usize, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
+    let (r, r_dot, ..) = pose_derivatives(chain, &body_origin(body), q, qd, &DVector::zeros(chain.dof));
     vee(&(r_dot * r.transpose()))
 }
 
@@ -142,28 +115,19 @@ pub fn fd_geometric_jacobian(chain: &Chain, point: &Point, q: &DVector<f64>) -> 
         });
         let (dr, dp) = unpack(&d1);
         jac.fixed_view_mut::<3, 1>(0, i).copy_from(&dp);
-        jac.fixed_view_mut::<3, 1>(3, i)
-            .copy_from(&vee(&(dr * r.transpose())));
+        jac.fixed_view_mut::<3, 1>(3, i).copy_from(&vee(&(dr * r.transpose())));
     }
     jac
 }
 
 /// 3 × dof linear Jacobian by differences.
 pub fn fd_point_linear_jacobian(chain: &Chain, point: &Point, q: &DVector<f64>) -> DMatrix<f64> {
-    fd_geometric_jacobian(chain, point, q)
-        .rows(0, 3)
-        .into_owned()
+    fd_geometric_jacobian(chain, point, q).rows(0, 3).into_owned()
 }
 
 /// `J̇ q̇` from second differences at `q̈ = 0`: `[a_point; α_body]`.
-pub fn fd_jacobian_dot_qd(
-    chain: &Chain,
-    point: &Point,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> DVector<f64> {
-    let (r, r_dot, r_ddot, _, _, a) =
-        pose_derivatives(chain, point, q, qd, &DVector::zeros(chain.dof));
+pub fn fd_jacobian_dot_qd(chain: &Chain, point: &Point, q: &DVector<f64>, qd: &DVector<f64>) -> DVector<f64> {
+    let (r, r_dot, r_ddot, _, _, a) = pose_derivatives(chain, point, q, qd, &DVector::zeros(chain.dof));
     let alpha = vee(&(r_ddot * r.transpose() + r_dot * r_dot.transpose()));
     DVector::from_iterator(6, a.iter().chain(alpha.iter()).copied())
 }
@@ -181,11 +145,7 @@ mod tests {
     const TOL: f64 = 1e-6;
 
     fn close(a: &[f64], b: &[f64], what: &str) {
-        let err = a
-            .iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
+        let err = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
         let scale = 1.0 + b.iter().map(|y| y.abs()).fold(0.0, f64::max);
         assert!(err < TOL * scale, "{what}: error {err:e}\n{a:?}\n{b:?}");
     }
@@ -207,17 +167,9 @@ mod tests {
     #[test]
     fn point_velocity_and_acceleration_match_fd() {
         for_random_cases(1, |c, p, [q, qd, qdd]| {
-            close(
-                point_velocity(c, p, q, qd).as_slice(),
-                fd_point_velocity(c, p, q, qd).as_slice(),
-                "v",
-            );
+            close(point_velocity(c, p, q, qd).as_slice(), fd_point_velocity(c, p, q, qd).as_slice(), "v");
             let a = point_acceleration(c, p, q, qd, qdd);
-            close(
-                a.as_slice(),
-                fd_point_acceleration(c, p, q, qd, qdd).as_slice(),
-                "a",
-            );
+            close(a.as_slice(), fd_point_acceleration(c, p, q, qd, qdd).as_slice(), "a");
         });
     }
 
@@ -225,17 +177,9 @@ mod tests {
     fn angular_velocity_and_acceleration_match_fd() {
         for_random_cases(2, |c, p, [q, qd, qdd]| {
             let w = body_angular_velocity(c, p.body, q, qd);
-            close(
-                w.as_slice(),
-                fd_body_angular_velocity(c, p.body, q, qd).as_slice(),
-                "ω",
-            );
+            close(w.as_slice(), fd_body_angular_velocity(c, p.body, q, qd).as_slice(), "ω");
             let al = body_angular_acceleration(c, p.body, q, qd, qdd);
-            close(
-                al.as_slice(),
-                fd_body_angular_acceleration(c, p.body, q, qd, qdd).as_slice(),
-                "α",
-            );
+            close(al.as_slice(), fd_body_angular_acceleration(c, p.body, q, qd, qdd).as_slice(), "α");
         });
     }
 
@@ -245,29 +189,13 @@ mod tests {
             let j = geometric_jacobian(c, p, q);
             close(j.as_slice(), fd_geometric_jacobian(c, p, q).as_slice(), "J");
             let jqd = &j * qd;
-            close(
-                &jqd.as_slice()[..3],
-                point_velocity(c, p, q, qd).as_slice(),
-                "J q̇ (linear)",
-            );
-            close(
-                &jqd.as_slice()[3..],
-                body_angular_velocity(c, p.body, q, qd).as_slice(),
-                "J q̇ (angular)",
-            );
+            close(&jqd.as_slice()[..3], point_velocity(c, p, q, qd).as_slice(), "J q̇ (linear)");
+            close(&jqd.as_slice()[3..], body_angular_velocity(c, p.body, q, qd).as_slice(), "J q̇ (angular)");
             let jd = jacobian_dot_qd(c, p, q, qd);
-            close(
-                jd.as_slice(),
-                fd_jacobian_dot_qd(c, p, q, qd).as_slice(),
-                "J̇ q̇",
-            );
+            close(jd.as_slice(), fd_jacobian_dot_qd(c, p, q, qd).as_slice(), "J̇ q̇");
             // Full acceleration = J q̈ + J̇ q̇.
             let acc = &j * qdd + jd;
-            close(
-                &acc.as_slice()[..3],
-                point_acceleration(c, p, q, qd, qdd).as_slice(),
-                "J q̈ + J̇ q̇",
-            );
+            close(&acc.as_slice()[..3], point_acceleration(c, p, q, qd, qdd).as_slice(), "J q̈ + J̇ q̇");
         });
     }
 }

@@ -34,11 +34,7 @@ use super::{Chain, Convention, JointKind, Point};
 fn orientation_owners(chain: &Chain) -> Vec<usize> {
     let mut owner = vec![0];
     for (k, joint) in chain.joints.iter().enumerate() {
-        let o = if joint.kind == JointKind::Revolute {
-            k + 1
-        } else {
-            owner[joint.parent]
-        };
+        let o = if joint.kind == JointKind::Revolute { k + 1 } else { owner[joint.parent] };
         owner.push(o);
     }
     owner
@@ -70,16 +66,8 @@ pub fn geometric_jacobian(chain: &Chain, point: &Point, q: &DVector<f64>) -> DMa
             (JointKind::Revolute, Convention::Serial) => (w.cross(&(p - poses[c].1)), w),
             (JointKind::Revolute, Convention::Absolute) => {
                 let a = joint.axis;
-                let moved: Vector3<f64> = segments
-                    .iter()
-                    .filter(|(x, _)| owner[*x] == c)
-                    .map(|(_, s)| s)
-                    .sum();
-                let angular = if owner[point.body] == c {
-                    a
-                } else {
-                    Vector3::zeros()
-                };
+                let moved: Vector3<f64> = segments.iter().filter(|(x, _)| owner[*x] == c).map(|(_, s)| s).sum();
+                let angular = if owner[point.body] == c { a } else { Vector3::zeros() };
                 (a.cross(&moved), angular)
             }
             (JointKind::Fixed, _) => unreachable!("fixed joints have no coordinate"),
@@ -97,21 +85,13 @@ pub fn point_linear_jacobian(chain: &Chain, point: &Point, q: &DVector<f64>) -> 
 
 /// 3 × dof angular Jacobian of a body: `ω_body = J_ω q̇` (ground frame).
 pub fn angular_jacobian(chain: &Chain, body: usize, q: &DVector<f64>) -> DMatrix<f64> {
-    let point = Point {
-        body,
-        offset: Vector3::zeros(),
-    };
+    let point = Point { body, offset: Vector3::zeros() };
     geometric_jacobian(chain, &point, q).rows(3, 3).into_owned()
 }
 
 /// The velocity-product term `J̇ q̇` (6 entries: point acceleration, then
 /// body angular acceleration), i.e. the accelerations at `q̈ = 0`.
-pub fn jacobian_dot_qd(
-    chain: &Chain,
-    point: &Point,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> DVector<f64> {
+pub fn jacobian_dot_qd(chain: &Chain, point: &Point, q: &DVector<f64>, qd: &DVector<f64>) -> DVector<f64> {
     let m = &body_motions(chain, q, qd, &DVector::zeros(chain.dof))[point.body];
     let a = point_acceleration_from(m, &point.offset);
     DVector::from_iterator(6, a.iter().chain(m.alpha.iter()).copied())

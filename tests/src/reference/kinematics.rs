@@ -61,22 +61,13 @@ fn serial_poses(chain: &Chain, q: &DVector<f64>) -> Vec<(Matrix3<f64>, Vector3<f
         let x = joint_value(chain, k, q);
         let to_pivot = Translation3::from(joint.origin).to_homogeneous();
         let motion = match joint.kind {
-            JointKind::Revolute => {
-                Rotation3::from_axis_angle(&Unit::new_normalize(joint.axis), x).to_homogeneous()
-            }
+            JointKind::Revolute => Rotation3::from_axis_angle(&Unit::new_normalize(joint.axis), x).to_homogeneous(),
             JointKind::Prismatic => Translation3::from(joint.axis * x).to_homogeneous(),
             JointKind::Fixed => Matrix4::identity(),
         };
         t.push(t[joint.parent] * to_pivot * motion);
     }
-    t.iter()
-        .map(|m| {
-            (
-                m.fixed_view::<3, 3>(0, 0).into_owned(),
-                m.fixed_view::<3, 1>(0, 3).into_owned(),
-            )
-        })
-        .collect()
+    t.iter().map(|m| (m.fixed_view::<3, 3>(0, 0).into_owned(), m.fixed_view::<3, 1>(0, 3).into_owned())).collect()
 }
 
 fn absolute_poses(chain: &Chain, q: &DVector<f64>) -> Vec<(Matrix3<f64>, Vector3<f64>)> {
@@ -102,12 +93,7 @@ pub fn point_position(chain: &Chain, point: &Point, q: &DVector<f64>) -> Vector3
 
 /// Pose, velocity and acceleration of every body origin by the outward
 /// recursion described in the module documentation.
-pub fn body_motions(
-    chain: &Chain,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-    qdd: &DVector<f64>,
-) -> Vec<BodyMotion> {
+pub fn body_motions(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> Vec<BodyMotion> {
     let poses = body_poses(chain, q);
     let zero = Vector3::zeros();
     let mut out = vec![BodyMotion {
@@ -120,54 +106,31 @@ pub fn body_motions(
     }];
     for (k, joint) in chain.joints.iter().enumerate() {
         let parent = &out[joint.parent];
-        let (x, xd, xdd) = (
-            joint_value(chain, k, q),
-            joint_value(chain, k, qd),
-            joint_value(chain, k, qdd),
-        );
+        let (x, xd, xdd) = (joint_value(chain, k, q), joint_value(chain, k, qd), joint_value(chain, k, qdd));
         let (r_b, w_b, al_b) = (parent.rotation, parent.omega, parent.alpha);
         let w = r_b * joint.axis;
-        let slide = if joint.kind == JointKind::Prismatic {
-            x
-        } else {
-            0.0
-        };
+        let slide = if joint.kind == JointKind::Prismatic { x } else { 0.0 };
         let lever = r_b * (joint.origin + joint.axis * slide);
 
         let (omega, alpha) = match (joint.kind, chain.convention) {
-            (JointKind::Revolute, Convention::Serial) => {
-                (w_b + w * xd, al_b + w * xdd + w_b.cross(&(w * xd)))
-            }
+            (JointKind::Revolute, Convention::Serial) => (w_b + w * xd, al_b + w * xdd + w_b.cross(&(w * xd))),
             (JointKind::Revolute, Convention::Absolute) => (joint.axis * xd, joint.axis * xdd),
             _ => (w_b, al_b),
         };
         let mut velocity = parent.velocity + w_b.cross(&lever);
-        let mut acceleration =
-            parent.acceleration + al_b.cross(&lever) + w_b.cross(&w_b.cross(&lever));
+        let mut acceleration = parent.acceleration + al_b.cross(&lever) + w_b.cross(&w_b.cross(&lever));
         if joint.kind == JointKind::Prismatic {
             velocity += w * xd;
             acceleration += 2.0 * w_b.cross(&(w * xd)) + w * xdd;
         }
         let (rotation, position) = poses[k + 1];
-        out.push(BodyMotion {
-            rotation,
-            position,
-            omega,
-            alpha,
-            velocity,
-            acceleration,
-        });
+        out.push(BodyMotion { rotation, position, omega, alpha, velocity, acceleration });
     }
     out
 }
 
 /// Angular velocity of `body` in the ground frame \[rad/s\].
-pub fn body_angular_velocity(
-    chain: &Chain,
-    body: usize,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> Vector3<f64> {
+pub fn body_angular_velocity(chain: &Chain, body: usize, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
     let zeros = DVector::zeros(chain.dof);
     body_motions(chain, q, qd, &zeros)[body].omega
 }
@@ -184,16 +147,8 @@ pub fn body_angular_acceleration(
 }
 
 /// Velocity of a body-fixed point in the ground frame \[m/s\].
-pub fn point_velocity(
-    chain: &Chain,
-    point: &Point,
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-) -> Vector3<f64> {
-    point_velocity_from(
-        &body_motions(chain, q, qd, &DVector::zeros(chain.dof))[point.body],
-        &point.offset,
-    )
+pub fn point_velocity(chain: &Chain, point: &Point, q: &DVector<f64>, qd: &DVector<f64>) -> Vector3<f64> {
+    point_velocity_from(&body_motions(chain, q, qd, &DVector::zeros(chain.dof))[point.body], &point.offset)
 }
 
 /// Acceleration of a body-fixed point in the ground frame \[m/s²\].
@@ -221,9 +176,7 @@ pub fn point_velocity_from(m: &BodyMotion, offset: &Vector3<f64>) -> Vector3<f64
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::random::{
-        random_chain, random_parallel_axis_chain, random_point, random_state,
-    };
+    use crate::reference::random::{random_chain, random_parallel_axis_chain, random_point, random_state};
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
@@ -245,19 +198,13 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(12);
         for dof in 1..8 {
             let serial = random_chain(&mut rng, dof, Convention::Serial);
-            let absolute = Chain {
-                convention: Convention::Absolute,
-                ..serial.clone()
-            };
+            let absolute = Chain { convention: Convention::Absolute, ..serial.clone() };
             let q = DVector::zeros(dof);
             let point = random_point(&mut rng, &serial);
             let ps = point_position(&serial, &point, &q);
             let pa = point_position(&absolute, &point, &q);
             assert!((ps - pa).norm() < 1e-12);
-            for (s, a) in body_poses(&serial, &q)
-                .iter()
-                .zip(body_poses(&absolute, &q))
-            {
+            for (s, a) in body_poses(&serial, &q).iter().zip(body_poses(&absolute, &q)) {
                 assert!((s.0 - a.0).norm() < 1e-12 && (s.1 - a.1).norm() < 1e-12);
             }
         }
@@ -268,10 +215,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(13);
         for dof in 1..8 {
             let (serial, t) = random_parallel_axis_chain(&mut rng, dof);
-            let absolute = Chain {
-                convention: Convention::Absolute,
-                ..serial.clone()
-            };
+            let absolute = Chain { convention: Convention::Absolute, ..serial.clone() };
             let (q, qd, qdd) = random_state(&mut rng, dof);
             let (qa, qda, qdda) = (&t * &q, &t * &qd, &t * &qdd);
             let ms = body_motions(&serial, &q, &qd, &qdd);

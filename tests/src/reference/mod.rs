@@ -58,13 +58,12 @@ pub mod spatial;
 mod closed_form;
 
 pub use dynamics::{
-    coriolis_matrix_fd, coriolis_torque, crba, external_torque, forward_dynamics, gravity_torque,
-    kinetic_energy, potential_energy, rnea,
+    coriolis_matrix_fd, coriolis_torque, crba, external_torque, forward_dynamics, gravity_torque, kinetic_energy,
+    potential_energy, rnea,
 };
 pub use jacobian::{geometric_jacobian, jacobian_dot_qd, point_linear_jacobian};
 pub use kinematics::{
-    body_angular_acceleration, body_angular_velocity, body_poses, point_acceleration,
-    point_position, point_velocity,
+    body_angular_acceleration, body_angular_velocity, body_poses, point_acceleration, point_position, point_velocity,
 };
 pub use random::{random_chain, random_state};
 
@@ -131,11 +130,7 @@ pub struct Inertia {
 impl Inertia {
     /// A massless body.
     pub fn zero() -> Self {
-        Inertia {
-            mass: 0.0,
-            com: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-        }
+        Inertia { mass: 0.0, com: Vector3::zeros(), inertia: Matrix3::zeros() }
     }
 }
 
@@ -191,23 +186,16 @@ impl Chain {
         let mut seen = vec![false; self.dof];
         for (k, j) in self.joints.iter().enumerate() {
             if j.parent > k {
-                return Err(format!(
-                    "joint {k}: parent {} is not an earlier body",
-                    j.parent
-                ));
+                return Err(format!("joint {k}: parent {} is not an earlier body", j.parent));
             }
             if (j.axis.norm() - 1.0).abs() > 1e-9 && j.kind != JointKind::Fixed {
                 return Err(format!("joint {k}: axis is not a unit vector"));
             }
             match (j.kind, j.coordinate) {
                 (JointKind::Fixed, None) => {}
-                (JointKind::Fixed, Some(_)) => {
-                    return Err(format!("joint {k}: fixed with coordinate"))
-                }
+                (JointKind::Fixed, Some(_)) => return Err(format!("joint {k}: fixed with coordinate")),
                 (_, None) => return Err(format!("joint {k}: movable without coordinate")),
-                (_, Some(i)) if i >= self.dof => {
-                    return Err(format!("joint {k}: coordinate {i} ≥ dof"))
-                }
+                (_, Some(i)) if i >= self.dof => return Err(format!("joint {k}: coordinate {i} ≥ dof")),
                 (_, Some(i)) if seen[i] => return Err(format!("joint {k}: coordinate {i} reused")),
                 (_, Some(i)) => seen[i] = true,
             }
@@ -223,10 +211,7 @@ impl Chain {
 
     /// Mass properties of body `body`; panics if the chain has no inertias.
     pub fn inertia(&self, body: usize) -> &Inertia {
-        assert!(
-            !self.inertias.is_empty(),
-            "dynamics requires Chain::inertias (one per body)"
-        );
+        assert!(!self.inertias.is_empty(), "dynamics requires Chain::inertias (one per body)");
         &self.inertias[body]
     }
 }

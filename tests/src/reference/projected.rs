@@ -21,10 +21,7 @@ use super::{Chain, Point};
 
 /// Jacobian blocks `(J_v, J_ω)` of body `body`'s centre of mass.
 fn com_jacobians(chain: &Chain, body: usize, q: &DVector<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
-    let point = Point {
-        body,
-        offset: chain.inertia(body).com,
-    };
+    let point = Point { body, offset: chain.inertia(body).com };
     let j = geometric_jacobian(chain, &point, q);
     (j.rows(0, 3).into_owned(), j.rows(3, 3).into_owned())
 }
@@ -46,8 +43,7 @@ pub fn projected_inverse_dynamics(
     for (body, m) in motions.iter().enumerate().skip(1) {
         let inertia = chain.inertia(body);
         let (jv, jw) = com_jacobians(chain, body, q);
-        let force: Vector3<f64> =
-            inertia.mass * (point_acceleration_from(m, &inertia.com) - chain.gravity);
+        let force: Vector3<f64> = inertia.mass * (point_acceleration_from(m, &inertia.com) - chain.gravity);
         let i_world = world_inertia(&m.rotation, &inertia.inertia);
         let moment = i_world * m.alpha + m.omega.cross(&(i_world * m.omega));
         tau += jv.transpose() * force + jw.transpose() * moment;
@@ -57,12 +53,7 @@ pub fn projected_inverse_dynamics(
 
 /// Mass matrix `M(q)` in Jacobian form.
 pub fn projected_mass_matrix(chain: &Chain, q: &DVector<f64>) -> DMatrix<f64> {
-    let motions = body_motions(
-        chain,
-        q,
-        &DVector::zeros(chain.dof),
-        &DVector::zeros(chain.dof),
-    );
+    let motions = body_motions(chain, q, &DVector::zeros(chain.dof), &DVector::zeros(chain.dof));
     let mut mass = DMatrix::zeros(chain.dof, chain.dof);
     for (body, m) in motions.iter().enumerate().skip(1) {
         let inertia = chain.inertia(body);

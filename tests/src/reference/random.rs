@@ -11,11 +11,7 @@ use super::{Chain, Convention, Inertia, Joint, JointKind, Point};
 
 /// Uniform vector in the cube `[-s, s]³`.
 pub fn random_vector<R: Rng>(rng: &mut R, s: f64) -> Vector3<f64> {
-    Vector3::new(
-        rng.gen_range(-s..s),
-        rng.gen_range(-s..s),
-        rng.gen_range(-s..s),
-    )
+    Vector3::new(rng.gen_range(-s..s), rng.gen_range(-s..s), rng.gen_range(-s..s))
 }
 
 /// Random unit vector (rejection sampling in the unit ball).
@@ -56,11 +52,7 @@ pub fn random_inertia<R: Rng>(rng: &mut R) -> Inertia {
     let principal = Matrix3::from_diagonal(&Vector3::new(s[1] + s[2], s[0] + s[2], s[0] + s[1]));
     let r = random_rotation(rng);
     let inertia = r * principal * r.transpose();
-    Inertia {
-        mass,
-        com: random_vector(rng, 0.3),
-        inertia: 0.5 * (inertia + inertia.transpose()),
-    }
+    Inertia { mass, com: random_vector(rng, 0.3), inertia: 0.5 * (inertia + inertia.transpose()) }
 }
 
 /// A random tree with `dof` movable joints (about 20 % prismatic) plus up to
@@ -70,52 +62,25 @@ pub fn random_inertia<R: Rng>(rng: &mut R) -> Inertia {
 pub fn random_chain<R: Rng>(rng: &mut R, dof: usize, convention: Convention) -> Chain {
     let fixed = rng.gen_range(0..=2);
     let total = dof + fixed;
-    let mut kinds: Vec<JointKind> = (0..total)
-        .map(|k| {
-            if k < fixed {
-                JointKind::Fixed
-            } else {
-                JointKind::Revolute
-            }
-        })
-        .collect();
+    let mut kinds: Vec<JointKind> =
+        (0..total).map(|k| if k < fixed { JointKind::Fixed } else { JointKind::Revolute }).collect();
     for k in (1..total).rev() {
         kinds.swap(k, rng.gen_range(0..=k));
     }
     let mut joints = Vec::with_capacity(total);
     let mut next_coordinate = 0;
     for (k, kind) in kinds.into_iter().enumerate() {
-        let kind = if kind == JointKind::Revolute && rng.gen_bool(0.2) {
-            JointKind::Prismatic
-        } else {
-            kind
-        };
-        let parent = if rng.gen_bool(0.8) {
-            k
-        } else {
-            rng.gen_range(0..=k)
-        };
+        let kind = if kind == JointKind::Revolute && rng.gen_bool(0.2) { JointKind::Prismatic } else { kind };
+        let parent = if rng.gen_bool(0.8) { k } else { rng.gen_range(0..=k) };
         let coordinate = (kind != JointKind::Fixed).then(|| {
             next_coordinate += 1;
             next_coordinate - 1
         });
-        joints.push(Joint {
-            parent,
-            origin: random_vector(rng, 0.5),
-            axis: random_axis(rng),
-            kind,
-            coordinate,
-        });
+        joints.push(Joint { parent, origin: random_vector(rng, 0.5), axis: random_axis(rng), kind, coordinate });
     }
     let mut inertias = vec![Inertia::zero()];
     inertias.extend((0..total).map(|_| random_inertia(rng)));
-    Chain {
-        convention,
-        dof,
-        joints,
-        inertias,
-        gravity: Vector3::new(0.0, 0.0, -9.81),
-    }
+    Chain { convention, dof, joints, inertias, gravity: Vector3::new(0.0, 0.0, -9.81) }
 }
 
 /// Random state `(q, q̇, q̈)` with `q ∈ [-π, π]`, `q̇ ∈ [-2, 2]`, `q̈ ∈ [-3, 3]`.
@@ -129,10 +94,7 @@ pub fn random_state<R: Rng>(rng: &mut R, dof: usize) -> (DVector<f64>, DVector<f
 
 /// A random point on a random non-ground body of `chain`.
 pub fn random_point<R: Rng>(rng: &mut R, chain: &Chain) -> Point {
-    Point {
-        body: rng.gen_range(1..chain.body_count()),
-        offset: random_vector(rng, 0.4),
-    }
+    Point { body: rng.gen_range(1..chain.body_count()), offset: random_vector(rng, 0.4) }
 }
 
 /// A random [`Convention::Serial`] tree whose revolute axes are all `±z`
@@ -145,16 +107,9 @@ pub fn random_point<R: Rng>(rng: &mut R, chain: &Chain) -> Point {
 /// the absolute convention gives `R_c = Rot(z, s_c θ_c)`; hence
 /// `θ_c = s_c Σ_j s_j q_j`. Prismatic coordinates are unchanged. By virtual
 /// work, `τ_serial = Tᵀ τ_abs` and `M_serial = Tᵀ M_abs T`.
-pub fn random_parallel_axis_chain<R: Rng>(
-    rng: &mut R,
-    dof: usize,
-) -> (Chain, nalgebra::DMatrix<f64>) {
+pub fn random_parallel_axis_chain<R: Rng>(rng: &mut R, dof: usize) -> (Chain, nalgebra::DMatrix<f64>) {
     let mut chain = random_chain(rng, dof, Convention::Serial);
-    for joint in chain
-        .joints
-        .iter_mut()
-        .filter(|j| j.kind == JointKind::Revolute)
-    {
+    for joint in chain.joints.iter_mut().filter(|j| j.kind == JointKind::Revolute) {
         joint.axis = Vector3::new(0.0, 0.0, if rng.gen_bool(0.5) { 1.0 } else { -1.0 });
     }
     let mut t = nalgebra::DMatrix::zeros(dof, dof);

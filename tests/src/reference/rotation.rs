@@ -11,11 +11,7 @@ pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
 /// Inverse of [`skew`] applied to the skew-symmetric part of `m`:
 /// returns `w` with `[w]× = (m − mᵀ)/2`.
 pub fn vee(m: &Matrix3<f64>) -> Vector3<f64> {
-    0.5 * Vector3::new(
-        m[(2, 1)] - m[(1, 2)],
-        m[(0, 2)] - m[(2, 0)],
-        m[(1, 0)] - m[(0, 1)],
-    )
+    0.5 * Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)])
 }
 
 /// Rodrigues' formula: rotation by `angle` \[rad\] about the unit vector `axis`

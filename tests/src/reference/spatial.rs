@@ -45,13 +45,10 @@ pub fn plux(e: &Matrix3<f64>, r: &Vector3<f64>) -> Matrix6<f64> {
 pub fn mc_inertia(m: f64, c: &Vector3<f64>, ic: &Matrix3<f64>) -> Matrix6<f64> {
     let cx = skew(c);
     let mut i = Matrix6::zeros();
-    i.fixed_view_mut::<3, 3>(0, 0)
-        .copy_from(&(ic + m * cx * cx.transpose()));
+    i.fixed_view_mut::<3, 3>(0, 0).copy_from(&(ic + m * cx * cx.transpose()));
     i.fixed_view_mut::<3, 3>(0, 3).copy_from(&(m * cx));
-    i.fixed_view_mut::<3, 3>(3, 0)
-        .copy_from(&(m * cx.transpose()));
-    i.fixed_view_mut::<3, 3>(3, 3)
-        .copy_from(&(m * Matrix3::identity()));
+    i.fixed_view_mut::<3, 3>(3, 0).copy_from(&(m * cx.transpose()));
+    i.fixed_view_mut::<3, 3>(3, 3).copy_from(&(m * Matrix3::identity()));
     i
 }
 
@@ -99,8 +96,7 @@ mod tests {
             let v = Vector6::new(w.x, w.y, w.z, v_origin.x, v_origin.y, v_origin.z);
             let spatial = 0.5 * (v.transpose() * mc_inertia(b.mass, &b.com, &b.inertia) * v)[0];
             let v_com = v_origin + w.cross(&b.com);
-            let classical =
-                0.5 * b.mass * v_com.norm_squared() + 0.5 * (w.transpose() * b.inertia * w)[0];
+            let classical = 0.5 * b.mass * v_com.norm_squared() + 0.5 * (w.transpose() * b.inertia * w)[0];
             assert!((spatial - classical).abs() < 1e-12);
         }
     }
