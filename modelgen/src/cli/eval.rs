@@ -31,6 +31,12 @@ pub(crate) struct EvalArgs {
     /// Joint accelerations (default: zeros).
     #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
     qdd: Option<String>,
+    /// Applied joint torques, for `forward_dynamics` (q̈) in the output.
+    #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
+    tau: Option<String>,
+    /// External force at an interaction point [N, ground frame] (repeatable).
+    #[arg(long = "force", value_name = "POINT=fx,fy,fz", allow_hyphen_values = true)]
+    forces: Vec<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
@@ -93,7 +99,21 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         None => zeros,
     };
     let model = Model::new(&layout);
-    let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd };
+    let mut ext = vec![0.0; model.dynamics.externals.len()];
+    for assignment in &args.forces {
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| Failure(format!("error: --force `{assignment}`: expected POINT=fx,fy,fz")))?;
+        let known: Vec<&str> = layout.interaction_points.iter().map(|&i| layout.points[i].name.as_str()).collect();
+        let j = known.iter().position(|k| *k == name.trim()).ok_or_else(|| {
+            Failure(format!("error: --force: `{name}` is not an interaction point; the layout's are: {}", known.join(", ")))
+        })?;
+        for (axis, v) in numbers("force", value, 3)?.into_iter().enumerate() {
+            ext[model.dynamics.force_atom(j, axis).expect("an atom per interaction point")] = v;
+        }
+    }
+    let tau = args.tau.as_ref().map(|t| numbers("tau", t, dof)).transpose()?;
+    let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &ext };
     let eval = |ids: &[ExprId]| model.pool.eval(ids, &env);
     let mut points = Map::new();
     for (k, p) in layout.points.iter().enumerate() {
@@ -130,7 +150,48 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         "end_jacobian": jacobian,
         "end_jacobian_dot_qd": eval(&model.end_jacobian_dot_qd),
     });
+    let mut out = out;
+    if !layout.inertias.is_empty() {
+        dynamics(&model, &eval, tau.as_deref(), &mut out)?;
+    } else if tau.is_some() {
+        return Err(Failure("error: --tau: the layout has no mass data, so it has no dynamics".into()));
+    }
     let Format::Json = args.format;
     outln!("{}", serde_json::to_string_pretty(&out).expect("JSON of finite numbers"));
+    Ok(())
+}
+
+/// The dynamics keys of the JSON output.
+fn dynamics(model: &Model, eval: &dyn Fn(&[ExprId]) -> Vec<f64>, tau: Option<&[f64]>, out: &mut Value) -> Result<(), Failure> {
+    let d = &model.dynamics;
+    let rows = |m: &[Vec<ExprId>]| m.iter().map(|r| eval(r)).collect::<Vec<_>>();
+    let mass = rows(&d.mass_matrix);
+    let o = out.as_object_mut().expect("an object");
+    o.insert("mass_matrix".into(), json!(mass));
+    o.insert("coriolis_matrix".into(), json!(rows(&d.coriolis_matrix)));
+    o.insert("coriolis".into(), json!(eval(&d.coriolis)));
+    o.insert("gravity".into(), json!(eval(&d.gravity)));
+    o.insert("friction".into(), json!(eval(&d.friction)));
+    o.insert("kinetic_energy".into(), json!(eval(&[d.kinetic_energy])[0]));
+    o.insert("potential_energy".into(), json!(eval(&[d.potential_energy])[0]));
+    o.insert(
+        "torque".into(),
+        json!({
+            "inertial": eval(&d.inertial),
+            "coriolis": eval(&d.coriolis),
+            "gravity": eval(&d.gravity),
+            "friction": eval(&d.friction),
+            "external": eval(&d.external),
+            "total": eval(&d.total),
+        }),
+    );
+    if let Some(tau) = tau {
+        let n = tau.len();
+        let m = nalgebra::DMatrix::from_fn(n, n, |i, j| mass[i][j]);
+        let bias = eval(&d.bias);
+        let rhs = nalgebra::DVector::from_fn(n, |i, _| tau[i] - bias[i]);
+        let chol = m.cholesky().ok_or_else(|| Failure("error: the mass matrix is not positive definite at this state".into()))?;
+        o.insert("forward_dynamics".into(), json!(chol.solve(&rhs).iter().copied().collect::<Vec<f64>>()));
+    }
     Ok(())
 }

@@ -4,7 +4,7 @@
 //! their constant coefficient first; negated terms become subtractions. Sums
 //! inside products are parenthesized; nothing else needs to be.
 
-use crate::expr::{ExprId, Node, Pool, Var};
+use crate::expr::{ExprId, Func, Node, Pool, Var};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -14,6 +14,8 @@ pub(super) struct ExprWriter<'a> {
     /// Temporary name per bound node, dense by id.
     pub(super) names: &'a [Option<Ident>],
     pub(super) params: &'a [Ident],
+    /// Rust for each external atom.
+    pub(super) ext: &'a [TokenStream],
 }
 
 pub(super) fn literal(v: f64) -> TokenStream {
@@ -42,6 +44,7 @@ impl ExprWriter<'_> {
             Node::Var(Var::Q(i)) => index("q", i),
             Node::Var(Var::Qd(i)) => index("qd", i),
             Node::Var(Var::Qdd(i)) => index("qdd", i),
+            Node::Var(Var::Ext(i)) => self.ext[i as usize].clone(),
             Node::Sin(i) => {
                 let s = format_ident!("s{}", i);
                 quote!(#s)
@@ -71,9 +74,14 @@ impl ExprWriter<'_> {
                 let (x, y) = (self.operand(a), self.operand(b));
                 quote!(#x / #y)
             }
-            Node::Sqrt(a) => {
+            Node::Call(f, a) => {
                 let x = self.operand(a);
-                quote!(#x.sqrt())
+                match f {
+                    Func::Sqrt => quote!(#x.sqrt()),
+                    Func::Tanh => quote!(#x.tanh()),
+                    // f64::signum gives 1 at 0; the Coulomb law wants 0 there.
+                    Func::Sign => quote!(((#x > 0.0) as i8 - (#x < 0.0) as i8) as f64),
+                }
             }
             _ => self.leaf_or_name(id).expect("a leaf"),
         }

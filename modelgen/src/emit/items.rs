@@ -2,7 +2,7 @@
 //! function per [`Function`].
 
 use super::expr::{literal, ExprWriter};
-use super::functions::{functions, Function, Inputs, Shape};
+use super::functions::{functions, Function, Shape};
 use super::EmitOptions;
 use crate::layout::Layout;
 use crate::model::Model;
@@ -47,10 +47,12 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         }
     };
     let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
+    let dynamics = if layout.inertias.is_empty() { TokenStream::new() } else { super::dynamics_items::items(&na) };
     quote! {
         #header
         #params
         #point_struct
+        #dynamics
         #(#fns)*
     }
 }
@@ -65,6 +67,8 @@ fn constants(layout: &Layout) -> TokenStream {
     let variants: Vec<Ident> = layout.points.iter().map(|p| ident(&p.name)).collect();
     let indices = (0..n).map(Literal::usize_unsuffixed);
     let end = &variants[layout.end_point];
+    let n_interaction = layout.interaction_points.len();
+    let interaction = layout.interaction_points.iter().map(|&i| &variants[i]);
     let convention = format!("{:?}", layout.convention).to_lowercase();
     let side = format!("{:?}", layout.side).to_lowercase();
     let name = &layout.name;
@@ -111,6 +115,10 @@ fn constants(layout: &Layout) -> TokenStream {
 
         /// The end point, whose geometric Jacobian [`end_jacobian`] returns.
         pub const END_POINT: Point = Point::#end;
+        /// Number of interaction points, where external forces Γ act.
+        pub const N_INTERACTION: usize = #n_interaction;
+        /// The interaction points, in the order of the `forces` arguments.
+        pub const INTERACTION_POINTS: [Point; N_INTERACTION] = [#(Point::#interaction),*];
     }
 }
 
@@ -184,15 +192,16 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     let program = Program::schedule(pool, &roots);
     let mut names = vec![None; pool.len()];
     let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
+    let ext = external_tokens(model);
     let mut lets = Vec::new();
     for (k, &id) in program.lets.iter().enumerate() {
-        let writer = ExprWriter { pool, names: &names, params: &params };
+        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
         let value = writer.definition(id);
         let t = format_ident!("t{}", k);
         lets.push(quote!(let #t = #value;));
         names[id.index()] = Some(t);
     }
-    let writer = ExprWriter { pool, names: &names, params: &params };
+    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
     let trig = program.trig.iter().map(|&i| {
         let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
         let i = Literal::usize_unsuffixed(i as usize);
@@ -224,14 +233,19 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         }
         None => types.remove(0),
     };
-    let state = match f.inputs {
-        Inputs::Q => quote!(q: &#na::SVector<f64, DOF>,),
-        Inputs::QQd => quote!(q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>,),
-        Inputs::QQdQdd => {
-            quote!(q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>, qdd: &#na::SVector<f64, DOF>,)
+    let mut state = TokenStream::new();
+    let i = f.inputs;
+    for (on, arg) in [
+        (i.q, quote!(q: &#na::SVector<f64, DOF>,)),
+        (i.qd, quote!(qd: &#na::SVector<f64, DOF>,)),
+        (i.qdd, quote!(qdd: &#na::SVector<f64, DOF>,)),
+        (i.forces, quote!(forces: &[#na::Vector3<f64>; N_INTERACTION],)),
+        (i.disturbance, quote!(lambda: &#na::SVector<f64, DOF>,)),
+    ] {
+        if on {
+            state.extend(arg);
         }
-        Inputs::Params => quote!(),
-    };
+    }
     let name = ident(f.name);
     let counts = program.op_counts(pool);
     let doc = format!(" {}", f.doc);
@@ -251,6 +265,28 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
             #body_value
         }
     }
+}
+
+/// Rust for each external atom: `forces[j][k]`, `lambda[i]`. Gravity atoms are
+/// substituted by the layout's vector before emission and never reach here.
+pub(super) fn external_tokens(model: &Model) -> Vec<TokenStream> {
+    use crate::model::External;
+    model
+        .dynamics
+        .externals
+        .iter()
+        .map(|e| match *e {
+            External::Gravity(_) => quote!(::core::compile_error!("modelgen: unsubstituted gravity atom")),
+            External::Force { point, axis } => {
+                let (j, k) = (Literal::usize_unsuffixed(point), Literal::usize_unsuffixed(axis));
+                quote!(forces[#j][#k])
+            }
+            External::Disturbance(i) => {
+                let i = Literal::usize_unsuffixed(i);
+                quote!(lambda[#i])
+            }
+        })
+        .collect()
 }
 
 fn value(
@@ -290,6 +326,7 @@ fn value(
         (value, quote!(#na::SMatrix<f64, #r, #c>))
     };
     match shape {
+        Shape::Scalar => (e(roots[0]), quote!(f64)),
         Shape::Vector3 => {
             let (x, y, z) = (e(roots[0]), e(roots[1]), e(roots[2]));
             (quote!(#na::Vector3::new(#x, #y, #z)), quote!(#na::Vector3<f64>))

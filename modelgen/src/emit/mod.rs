@@ -8,6 +8,7 @@
 
 mod expr;
 pub mod functions;
+mod dynamics_items;
 mod items;
 mod snippet;
 mod write;

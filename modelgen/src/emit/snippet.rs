@@ -15,6 +15,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let program = Program::schedule(pool, &roots);
     let params: Vec<Ident> = model.layout.parameters.iter().map(|p| Ident::new(&p.name, Span::call_site())).collect();
     let mut names = vec![None; pool.len()];
+    let ext = super::items::external_tokens(model);
     let mut lines = Vec::new();
     for &i in &program.trig {
         let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
@@ -24,7 +25,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {
-        let writer = ExprWriter { pool, names: &names, params: &params };
+        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
         let value = writer.definition(id);
         let name = match label_of(id) {
             Some(label) => Ident::new(&label, Span::call_site()),
@@ -36,7 +37,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
         lines.push(quote!(let #name = #value;));
         names[id.index()] = Some(name);
     }
-    let writer = ExprWriter { pool, names: &names, params: &params };
+    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
     for (label, root) in labelled {
         if !program.is_bound(*root) {
             let name = Ident::new(label, Span::call_site());

@@ -10,7 +10,7 @@
 //! Both use the sum, product, quotient and chain rules through the smart
 //! constructors, so results come out canonical.
 
-use super::{ExprId, Node, Pool, Var};
+use super::{ExprId, Func, Node, Pool, Var};
 
 impl Pool {
     /// The total time derivative of `id` (see the module documentation).
@@ -19,7 +19,7 @@ impl Pool {
             return d;
         }
         let d = match self.node(id) {
-            Node::Const(_) | Node::Var(Var::Param(_)) => self.zero(),
+            Node::Const(_) | Node::Var(Var::Param(_) | Var::Ext(_)) => self.zero(),
             Node::Var(Var::Q(i)) => self.var(Var::Qd(i)),
             Node::Var(Var::Qd(i)) => self.var(Var::Qdd(i)),
             Node::Var(Var::Qdd(i)) => panic!("time derivative of q̈_{i} (jerk) is not modelled"),
@@ -92,13 +92,22 @@ impl Pool {
                 let second = self.div(ab, bb);
                 self.sub(first, second)
             }
-            Node::Sqrt(_) => {
+            Node::Call(Func::Sqrt, _) => {
                 // (√a)' = a' / (2 √a)
                 let me = self.intern(node);
                 let two = self.constant(2.0);
                 let den = self.mul(two, me);
                 self.div(da, den)
             }
+            Node::Call(Func::Tanh, _) => {
+                // (tanh a)' = a' (1 − tanh² a)
+                let me = self.intern(node);
+                let sq = self.mul(me, me);
+                let one = self.one();
+                let factor = self.sub(one, sq);
+                self.mul(da, factor)
+            }
+            Node::Call(Func::Sign, _) => self.zero(),
             leaf => unreachable!("leaf {leaf:?} has no chain rule"),
         }
     }

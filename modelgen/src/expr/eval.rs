@@ -1,6 +1,6 @@
 //! The numeric interpreter: evaluates expressions in `f64` by one forward pass.
 
-use super::{ExprId, Node, Pool, Var};
+use super::{ExprId, Func, Node, Pool, Var};
 
 /// Values of the atoms: parameters, coordinates, rates and accelerations.
 ///
@@ -16,6 +16,8 @@ pub struct Env<'a> {
     pub qd: &'a [f64],
     /// Joint accelerations `q̈`.
     pub qdd: &'a [f64],
+    /// External inputs (see [`Var::Ext`]).
+    pub ext: &'a [f64],
 }
 
 impl Env<'_> {
@@ -26,6 +28,7 @@ impl Env<'_> {
             Var::Q(i) => at(self.q, i),
             Var::Qd(i) => at(self.qd, i),
             Var::Qdd(i) => at(self.qdd, i),
+            Var::Ext(i) => at(self.ext, i),
         }
     }
 }
@@ -44,7 +47,9 @@ impl Pool {
                 Node::Add(a, b) => v(a) + v(b),
                 Node::Mul(a, b) => v(a) * v(b),
                 Node::Div(a, b) => v(a) / v(b),
-                Node::Sqrt(a) => v(a).sqrt(),
+                Node::Call(Func::Sqrt, a) => v(a).sqrt(),
+                Node::Call(Func::Tanh, a) => v(a).tanh(),
+                Node::Call(Func::Sign, a) => super::sign(v(a)),
             };
         }
         roots.iter().map(|r| values[r.index()]).collect()

@@ -29,7 +29,8 @@ pub use text::{latex_identifier, Names, Printer, TextStyle};
 use std::collections::HashMap;
 
 /// Index of a node in its [`Pool`]. Only meaningful for the pool that made it.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// (`Default` is the first node's id, a placeholder for fields filled later.)
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct ExprId(u32);
 
 impl ExprId {
@@ -50,6 +51,9 @@ pub enum Var {
     Qdd(u32),
     /// Layout parameter number `i` (a length, a mass, …).
     Param(u32),
+    /// External input number `i` (gravity components, interaction forces):
+    /// time-invariant for `d/dt`, named by the model that uses it.
+    Ext(u32),
 }
 
 /// One expression node. Children are ids of nodes created before this one.
@@ -69,8 +73,19 @@ pub enum Node {
     Mul(ExprId, ExprId),
     /// `a / b`, `b` never a constant (those become products).
     Div(ExprId, ExprId),
+    /// A function of one argument.
+    Call(Func, ExprId),
+}
+
+/// Functions of one argument.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Func {
     /// `√a`.
-    Sqrt(ExprId),
+    Sqrt,
+    /// `tanh a` (the smooth Coulomb friction law).
+    Tanh,
+    /// `sign a`: −1, 0 or 1 (the exact Coulomb law; its derivative is taken as 0).
+    Sign,
 }
 
 impl Node {
@@ -78,7 +93,7 @@ impl Node {
     pub fn children(&self) -> impl Iterator<Item = ExprId> {
         let (a, b) = match *self {
             Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) => (Some(a), Some(b)),
-            Node::Sqrt(a) => (Some(a), None),
+            Node::Call(_, a) => (Some(a), None),
             _ => (None, None),
         };
         a.into_iter().chain(b)
@@ -274,7 +289,32 @@ impl Pool {
             assert!(c >= 0.0, "square root of the negative constant {c}");
             return self.constant(c.sqrt());
         }
-        self.intern(Node::Sqrt(a))
+        self.intern(Node::Call(Func::Sqrt, a))
+    }
+
+    /// `tanh a`, folding constants.
+    pub fn tanh(&mut self, a: ExprId) -> ExprId {
+        match self.as_const(a) {
+            Some(c) => self.constant(c.tanh()),
+            None => self.intern(Node::Call(Func::Tanh, a)),
+        }
+    }
+
+    /// `sign a` (−1, 0, 1), folding constants.
+    pub fn sign(&mut self, a: ExprId) -> ExprId {
+        match self.as_const(a) {
+            Some(c) => self.constant(sign(c)),
+            None => self.intern(Node::Call(Func::Sign, a)),
+        }
+    }
+
+    /// Applies `f` to `a`.
+    pub fn call(&mut self, f: Func, a: ExprId) -> ExprId {
+        match f {
+            Func::Sqrt => self.sqrt(a),
+            Func::Tanh => self.tanh(a),
+            Func::Sign => self.sign(a),
+        }
     }
 
     /// Sum of many terms (0 for none).
@@ -301,6 +341,17 @@ impl Pool {
     /// Number of distinct nodes reachable from `roots` (the DAG size).
     pub fn dag_size(&self, roots: impl IntoIterator<Item = ExprId>) -> usize {
         self.reachable(roots).len()
+    }
+}
+
+/// −1, 0 or 1 (unlike `f64::signum`, which gives 1 at 0).
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
     }
 }
 

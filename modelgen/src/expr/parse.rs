@@ -49,6 +49,8 @@ impl Pool {
             ("-", [a, b]) => Ok(self.sub(*a, *b)),
             ("/", [a, b]) => Ok(self.div(*a, *b)),
             ("sqrt", [a]) => Ok(self.sqrt(*a)),
+            ("tanh", [a]) => Ok(self.tanh(*a)),
+            ("sign", [a]) => Ok(self.sign(*a)),
             ("sin", _) => coordinate(self, &args).map(|i| self.sin(i)),
             ("cos", _) => coordinate(self, &args).map(|i| self.cos(i)),
             _ => Err(format!("bad operator or arity: `({head} …)` with {} operands", args.len())),
@@ -60,7 +62,9 @@ impl Pool {
             return Ok(self.constant(v));
         }
         let index = |prefix: &str| token.strip_prefix(prefix).and_then(|r| r.parse::<u32>().ok());
-        let var = if let Some(i) = index("qdd") {
+        let var = if let Some(i) = index("u") {
+            Var::Ext(i)
+        } else if let Some(i) = index("qdd") {
             Var::Qdd(i)
         } else if let Some(i) = index("qd") {
             Var::Qd(i)

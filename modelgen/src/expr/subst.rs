@@ -22,7 +22,7 @@ impl Pool {
                 Node::Add(a, b) => self.add(mapped(&map, a), mapped(&map, b)),
                 Node::Mul(a, b) => self.mul(mapped(&map, a), mapped(&map, b)),
                 Node::Div(a, b) => self.div(mapped(&map, a), mapped(&map, b)),
-                Node::Sqrt(a) => self.sqrt(mapped(&map, a)),
+                Node::Call(f, a) => self.call(f, mapped(&map, a)),
                 leaf => replace(self, leaf).unwrap_or(id),
             };
             map[id.index()] = Some(new);

@@ -5,7 +5,7 @@
 //! numbers; [`Pool::parse`] reads it back. The infix and LaTeX forms flatten
 //! sums and products and use the layout's own names through [`Names`].
 
-use super::{ExprId, Node, Pool, Var};
+use super::{ExprId, Func, Node, Pool, Var};
 use std::fmt::Write;
 
 /// Names of the atoms, as the layout spells them.
@@ -14,6 +14,10 @@ pub trait Names {
     fn parameter(&self, i: u32) -> String;
     /// Name of coordinate `i` (e.g. `theta1`).
     fn coordinate(&self, i: u32) -> String;
+    /// Name of external input `i`.
+    fn external(&self, i: u32) -> String {
+        format!("u{i}")
+    }
 }
 
 /// Index names: `p0`, `q0` — the s-expression atoms.
@@ -117,10 +121,23 @@ impl<'a> Printer<'a> {
                     Prec::Atom,
                 ),
             },
-            Node::Sqrt(a) => match self.style {
-                TextStyle::Text => (format!("sqrt({})", self.expr(a, Prec::Sum, false)), Prec::Atom),
-                TextStyle::Latex => (format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false)), Prec::Atom),
-            },
+            Node::Call(f, a) => {
+                let name = match (f, self.style) {
+                    (Func::Sqrt, TextStyle::Latex) => {
+                        return format!("\\sqrt{{{}}}", self.expr(a, Prec::Sum, false));
+                    }
+                    (Func::Sqrt, _) => "sqrt",
+                    (Func::Tanh, TextStyle::Latex) => "\\tanh",
+                    (Func::Tanh, _) => "tanh",
+                    (Func::Sign, TextStyle::Latex) => "\\operatorname{sign}",
+                    (Func::Sign, _) => "sign",
+                };
+                let arg = self.expr(a, Prec::Sum, false);
+                match self.style {
+                    TextStyle::Latex => (format!("{name}\\left({arg}\\right)"), Prec::Atom),
+                    TextStyle::Text => (format!("{name}({arg})"), Prec::Atom),
+                }
+            }
             Node::Const(bits) => {
                 let v = f64::from_bits(bits);
                 (number(v), if v < 0.0 { Prec::Sum } else { Prec::Atom })
@@ -157,6 +174,10 @@ impl<'a> Printer<'a> {
                 }
             }
             Node::Var(Var::Q(i)) => coord(i),
+            Node::Var(Var::Ext(i)) => {
+                let n = self.names.external(i);
+                if latex { latex_identifier(&n) } else { n }
+            }
             Node::Var(Var::Qd(i)) if latex => dotted(&coord(i), "\\dot"),
             Node::Var(Var::Qdd(i)) if latex => dotted(&coord(i), "\\ddot"),
             Node::Var(Var::Qd(i)) => format!("{}_dot", coord(i)),
@@ -279,12 +300,13 @@ impl Pool {
             Node::Var(Var::Q(i)) => names.coordinate(i),
             Node::Var(Var::Qd(i)) => format!("qd{i}"),
             Node::Var(Var::Qdd(i)) => format!("qdd{i}"),
+            Node::Var(Var::Ext(i)) => format!("u{i}"),
             Node::Sin(i) => format!("(sin q{i})"),
             Node::Cos(i) => format!("(cos q{i})"),
             Node::Add(a, b) => format!("(+ {} {})", self.sexpr(a), self.sexpr(b)),
             Node::Mul(a, b) => format!("(* {} {})", self.sexpr(a), self.sexpr(b)),
             Node::Div(a, b) => format!("(/ {} {})", self.sexpr(a), self.sexpr(b)),
-            Node::Sqrt(a) => format!("(sqrt {})", self.sexpr(a)),
+            Node::Call(f, a) => format!("({} {})", format!("{f:?}").to_lowercase(), self.sexpr(a)),
         }
     }
 

@@ -29,6 +29,7 @@
 //! revolute axis `a → −S a`, so that the same joint angle gives the mirror-image
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
+mod dynamics_data;
 mod locate;
 mod ordered;
 pub mod pexpr;
@@ -110,6 +111,50 @@ pub struct Joint {
     pub kind: JointKind,
     /// Index of its coordinate in `q`, for revolute and prismatic joints.
     pub coordinate: Option<usize>,
+    /// Its friction, if any.
+    pub friction: Option<Friction>,
+}
+
+/// Joint friction (the paper's τ_r): `viscous · q̇ + coulomb · s(q̇)` with
+/// `s = tanh(q̇ / smooth)`, or `sign(q̇)` without a smoothing scale.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Friction {
+    /// Viscous coefficient [N·m·s/rad or N·s/m].
+    pub viscous: ParamExpr,
+    /// Coulomb magnitude [N·m or N].
+    pub coulomb: ParamExpr,
+    /// Velocity scale of the smooth law, if any.
+    pub smooth: Option<ParamExpr>,
+}
+
+/// Mass properties fixed on one body: the link of a module, its connector, or
+/// an extra body such as a patient's arm segment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inertia {
+    /// A name for reports (`A.link`, `B.connector`, `upper_arm`).
+    pub name: String,
+    /// The body it is fixed on.
+    pub body: usize,
+    /// Mass [kg].
+    pub mass: ParamExpr,
+    /// Centre of mass from the body origin, body frame [m].
+    pub com: [ParamExpr; 3],
+    /// Inertia about the centre of mass, body frame, `[xx, yy, zz, xy, xz, yz]` [kg·m²].
+    pub inertia: [ParamExpr; 6],
+}
+
+/// Skin friction at a point (the paper's τ_s): the force
+/// `viscous · v + coulomb · v / sqrt(|v|² + smooth²)` opposes the point's velocity `v`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Contact {
+    /// The point's index.
+    pub point: usize,
+    /// Viscous coefficient [N·s/m].
+    pub viscous: ParamExpr,
+    /// Coulomb magnitude [N].
+    pub coulomb: ParamExpr,
+    /// Velocity scale [m/s].
+    pub smooth: ParamExpr,
 }
 
 /// A joint coordinate, in `q` order.
@@ -164,6 +209,12 @@ pub struct Layout {
     pub points: Vec<Point>,
     /// Index of the end point: the `end` key's point, else the last chain point.
     pub end_point: usize,
+    /// Mass properties, in definition order.
+    pub inertias: Vec<Inertia>,
+    /// Skin-friction contacts.
+    pub contacts: Vec<Contact>,
+    /// Points where external forces act, in input order.
+    pub interaction_points: Vec<usize>,
 }
 
 impl Layout {
@@ -238,6 +289,15 @@ impl Layout {
         }
         for p in &mut out.points {
             mirror(&mut p.offset);
+        }
+        for b in &mut out.inertias {
+            mirror(&mut b.com);
+            // I → S I S: a product of inertia with one lateral index changes sign.
+            for (k, (i, j)) in [(3, (0, 1)), (4, (0, 2)), (5, (1, 2))] {
+                if (i == l) != (j == l) {
+                    b.inertia[k] = b.inertia[k].clone().negated();
+                }
+            }
         }
         mirror(&mut out.gravity);
         out

@@ -47,6 +47,85 @@ pub(crate) struct RawModuleType {
     /// Default connector vector: fixed point → next module's joint.
     #[serde(default)]
     pub(crate) connector: Option<Vec<Scalar>>,
+    /// Default inertia of the body moved by the joint (the link).
+    #[serde(default)]
+    pub(crate) link_body: Option<RawBody>,
+    /// Default inertia of the fixed joint's body (the connector).
+    #[serde(default)]
+    pub(crate) connector_body: Option<RawBody>,
+    /// Default joint friction.
+    #[serde(default)]
+    pub(crate) friction: Option<RawFriction>,
+}
+
+/// Mass properties of a rigid body, in its body frame.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawBody {
+    /// Mass [kg].
+    pub(crate) mass: Scalar,
+    /// Centre of mass from the body origin (or from `on`), body frame [m].
+    #[serde(default)]
+    pub(crate) com: Option<Vec<Scalar>>,
+    /// Inertia about the centre of mass [kg·m²]: `[ixx, iyy, izz]` or
+    /// `[ixx, iyy, izz, ixy, ixz, iyz]`.
+    #[serde(default)]
+    pub(crate) inertia: Option<Vec<Scalar>>,
+}
+
+/// Joint friction, the paper's τ_r: `viscous · q̇ + coulomb · s(q̇)`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawFriction {
+    /// Viscous coefficient [N·m·s/rad or N·s/m].
+    #[serde(default)]
+    pub(crate) viscous: Option<Scalar>,
+    /// Coulomb friction magnitude [N·m or N].
+    #[serde(default)]
+    pub(crate) coulomb: Option<Scalar>,
+    /// Velocity scale of the smooth law `s = tanh(q̇ / smooth)`; without it `s = sign(q̇)`.
+    #[serde(default)]
+    pub(crate) smooth: Option<Scalar>,
+}
+
+/// An extra rigid body (e.g. a patient's arm segment) fixed on the body of point `on`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawExtraBody {
+    /// Its name.
+    pub(crate) name: String,
+    /// What it is and where its numbers come from.
+    #[serde(default)]
+    #[allow(dead_code)]
+    pub(crate) doc: String,
+    /// The point whose body carries it; `com` is measured from this point.
+    pub(crate) on: String,
+    /// Mass [kg].
+    pub(crate) mass: Scalar,
+    /// Centre of mass from `on`, body frame [m].
+    #[serde(default)]
+    pub(crate) com: Option<Vec<Scalar>>,
+    /// Inertia about the centre of mass, as in [`RawBody`].
+    #[serde(default)]
+    pub(crate) inertia: Option<Vec<Scalar>>,
+}
+
+/// Skin friction at a named point (the paper's τ_s): a force opposing the
+/// point's velocity `v`, `viscous · v + coulomb · v / sqrt(|v|² + smooth²)`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawContact {
+    /// The named point.
+    pub(crate) point: String,
+    /// Viscous coefficient [N·s/m].
+    #[serde(default)]
+    pub(crate) viscous: Option<Scalar>,
+    /// Coulomb force magnitude [N].
+    #[serde(default)]
+    pub(crate) coulomb: Option<Scalar>,
+    /// Velocity scale [m/s] (default 0.001).
+    #[serde(default)]
+    pub(crate) smooth: Option<Scalar>,
 }
 
 /// One module instance in the chain.
@@ -72,6 +151,15 @@ pub(crate) struct RawModule {
     /// Connector vector, overriding the type's.
     #[serde(default)]
     pub(crate) connector: Option<Vec<Scalar>>,
+    /// Link inertia, overriding the type's.
+    #[serde(default)]
+    pub(crate) link_body: Option<RawBody>,
+    /// Connector inertia, overriding the type's.
+    #[serde(default)]
+    pub(crate) connector_body: Option<RawBody>,
+    /// Joint friction, overriding the type's.
+    #[serde(default)]
+    pub(crate) friction: Option<RawFriction>,
 }
 
 /// An extra named point fixed on the body that starts at point `on`.
@@ -138,4 +226,13 @@ pub(crate) struct RawLayout {
     /// Extra named points.
     #[serde(default)]
     pub(crate) points: Vec<RawPoint>,
+    /// Extra rigid bodies (the patient's arm segments, a handle, …).
+    #[serde(default)]
+    pub(crate) bodies: Vec<RawExtraBody>,
+    /// Points with skin friction.
+    #[serde(default)]
+    pub(crate) contacts: Vec<RawContact>,
+    /// Points where external forces Γ act, in input order.
+    #[serde(default)]
+    pub(crate) interaction_points: Vec<String>,
 }

@@ -2,29 +2,29 @@
 
 use super::locate::Locations;
 use super::pexpr::{self, ParamExpr, ParseProblem};
-use super::raw::{RawKind, RawLayout, RawModule, RawModuleType, Scalar};
+use super::raw::{RawBody, RawFriction, RawKind, RawLayout, RawModule, RawModuleType, Scalar};
 use super::*;
 use crate::error::{closest, Error, Site};
 use serde_yaml::Value;
 use std::collections::HashMap;
 
-struct Ctx<'a> {
+pub(super) struct Ctx<'a> {
     file: &'a str,
     at: Locations,
     parameter_names: Vec<String>,
 }
 
 impl Ctx<'_> {
-    fn site(&self, path: &str) -> Site {
+    pub(super) fn site(&self, path: &str) -> Site {
         let (line, column) = self.at.find(path);
         Site { file: self.file.to_string(), line, column, path: path.to_string() }
     }
 
-    fn invalid(&self, path: &str, expected: &str, found: impl Into<String>, hint: &str) -> Error {
+    pub(super) fn invalid(&self, path: &str, expected: &str, found: impl Into<String>, hint: &str) -> Error {
         Error::Invalid { site: self.site(path), expected: expected.into(), found: found.into(), hint: hint.into() }
     }
 
-    fn unknown(&self, path: &str, what: &'static str, name: &str, known: &[&str]) -> Error {
+    pub(super) fn unknown(&self, path: &str, what: &'static str, name: &str, known: &[&str]) -> Error {
         let hint = match closest(name, known.iter().copied()) {
             Some(k) => format!("did you mean `{k}`?"),
             None => format!("define the {what} first, or use one of the names listed"),
@@ -32,7 +32,7 @@ impl Ctx<'_> {
         Error::Unknown { site: self.site(path), what, name: name.into(), known: known.join(", "), hint }
     }
 
-    fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
+    pub(super) fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
         let lookup = |n: &str| self.parameter_names.iter().position(|p| p == n);
         match value {
             Value::Number(n) => match n.as_f64() {
@@ -60,7 +60,7 @@ impl Ctx<'_> {
         }
     }
 
-    fn vector(&self, path: &str, values: &[Scalar]) -> Result<[ParamExpr; 3]> {
+    pub(super) fn vector(&self, path: &str, values: &[Scalar]) -> Result<[ParamExpr; 3]> {
         if values.len() != 3 {
             return Err(self.invalid(
                 path,
@@ -235,6 +235,8 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     if expanded.coordinates.is_empty() {
         return Err(Error::NoCoordinate { site: ctx.site("chain") });
     }
+    super::dynamics_data::check_inertias(&ctx, &expanded.inertias, &expanded.inertia_paths, &parameters, &sizes)?;
+    let (contacts, interaction_points) = super::dynamics_data::contacts(&ctx, &raw, &expanded.points)?;
     let layout = Layout {
         name: raw.name.clone(),
         doc: raw.doc.clone(),
@@ -250,6 +252,9 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
         coordinates: std::mem::take(&mut expanded.coordinates),
         points: std::mem::take(&mut expanded.points),
         end_point: expanded.end_point,
+        inertias: std::mem::take(&mut expanded.inertias),
+        contacts,
+        interaction_points,
     };
     Ok(layout.with_side(side))
 }
@@ -339,6 +344,9 @@ struct Expanded {
     names: HashMap<String, usize>,
     coordinate_names: HashMap<String, usize>,
     end_point: usize,
+    pub(super) inertias: Vec<Inertia>,
+    /// Key path of each inertia, for errors found when checking its values.
+    pub(super) inertia_paths: Vec<String>,
 }
 
 impl Expanded {
@@ -415,6 +423,24 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
         let base = out.points[on].clone();
         let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
         out.name_point(ctx, &format!("{path}.name"), &p.name, base.body, offset)?;
+    }
+    for (k, b) in raw.bodies.iter().enumerate() {
+        let path = format!("bodies[{k}]");
+        let Some(on) = out.points.iter().position(|q| q.name == b.on) else {
+            let known: Vec<String> = out.points.iter().map(|q| q.name.clone()).collect();
+            let known: Vec<&str> = known.iter().map(String::as_str).collect();
+            return Err(ctx.unknown(&format!("{path}.on"), "point", &b.on, &known));
+        };
+        if let Some(i) = out.inertias.iter().position(|i| i.name == b.name) {
+            let first_line = ctx.site(&out.inertia_paths[i]).line;
+            return Err(Error::Duplicate { site: ctx.site(&format!("{path}.name")), what: "body", name: b.name.clone(), first_line });
+        }
+        let base = out.points[on].clone();
+        let raw_body = RawBody { mass: b.mass.clone(), com: b.com.clone(), inertia: b.inertia.clone() };
+        let mut inertia = super::dynamics_data::inertia(ctx, &path, &b.name, base.body, &raw_body)?;
+        inertia.com = add3(base.offset, inertia.com);
+        out.inertias.push(inertia);
+        out.inertia_paths.push(path);
     }
     Ok(out)
 }
@@ -497,15 +523,38 @@ fn module(
         out.coordinates.push(Coordinate { name, joint: joint_index });
         Some(index)
     };
+    let friction = match (&m.friction, &ty.friction) {
+        (Some(f), _) => Some((format!("{path}.friction"), f)),
+        (None, Some(f)) => Some((format!("module_types.{}.friction", m.module), f)),
+        (None, None) => None,
+    };
+    let friction = match friction {
+        Some((fpath, _)) if kind == JointKind::Fixed => {
+            return Err(ctx.invalid(&fpath, "no friction on a fixed module", "a friction block", "remove `friction:`"))
+        }
+        Some((fpath, f)) => Some(friction_of(ctx, &fpath, f)?),
+        None => None,
+    };
     out.joints.push(Joint {
         name: m.joint.clone(),
         parent,
         origin: std::mem::replace(pending, zero3()),
         kind,
         coordinate,
+        friction,
     });
     let moved = joint_index + 1;
     out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
+    let body_of = |own: &Option<RawBody>, default: &Option<RawBody>, key: &str| match (own, default) {
+        (Some(b), _) => Some((format!("{path}.{key}"), b.clone())),
+        (None, Some(b)) => Some((format!("module_types.{}.{key}", m.module), b.clone())),
+        (None, None) => None,
+    };
+    if let Some((bpath, b)) = body_of(&m.link_body, &ty.link_body, "link_body") {
+        out.inertias.push(super::dynamics_data::inertia(ctx, &bpath, &format!("{}.link", m.joint), moved, &b)?);
+        out.inertia_paths.push(bpath);
+    }
+    let connector_body = body_of(&m.connector_body, &ty.connector_body, "connector_body");
     match &m.fixed {
         Some(fixed) => {
             let fixed_index = out.joints.len();
@@ -515,14 +564,38 @@ fn module(
                 origin: link,
                 kind: JointKind::Fixed,
                 coordinate: None,
+                friction: None,
             });
             out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
+            if let Some((bpath, b)) = connector_body {
+                let name = format!("{fixed}.connector");
+                out.inertias.push(super::dynamics_data::inertia(ctx, &bpath, &name, fixed_index + 1, &b)?);
+                out.inertia_paths.push(bpath);
+            }
             *pending = connector;
             Ok(fixed_index + 1)
         }
         None => {
+            if let Some((bpath, _)) = connector_body {
+                return Err(ctx.invalid(
+                    &bpath,
+                    "a `fixed:` point for the connector body to sit on",
+                    "none",
+                    "name the fixed joint with `fixed:`, or put the mass in `link_body`",
+                ));
+            }
             *pending = add3(link, connector);
             Ok(moved)
         }
     }
+}
+
+fn friction_of(ctx: &Ctx<'_>, path: &str, f: &RawFriction) -> Result<Friction> {
+    let zero = ParamExpr::Number(0.0);
+    let get = |key: &str, v: &Option<Scalar>| v.as_ref().map(|v| ctx.scalar(&format!("{path}.{key}"), v)).transpose();
+    Ok(Friction {
+        viscous: get("viscous", &f.viscous)?.unwrap_or(zero.clone()),
+        coulomb: get("coulomb", &f.coulomb)?.unwrap_or(zero),
+        smooth: get("smooth", &f.smooth)?,
+    })
 }

@@ -11,7 +11,7 @@
 //!   `a_c = a_b + α_b × r + ω_b × (ω_b × r) (+ 2 ω_b × (w q̇) + w q̈)`.
 
 use super::vec3::{self, V3};
-use super::{BodyKinematics, Model, PointKinematics};
+use super::{BodyKinematics, JointFrame, Model, PointKinematics};
 use crate::expr::{ExprId, Node, Pool, Var};
 use crate::layout::{Convention, JointKind, Layout, ParamExpr};
 
@@ -56,6 +56,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
     let mut pool = Pool::new();
     let p = &mut pool;
     let mut bodies = vec![ground(p)];
+    let mut joint_frames = Vec::new();
     for joint in &layout.joints {
         let b = bodies[joint.parent];
         let origin = lower3(p, &joint.origin);
@@ -98,6 +99,15 @@ pub(super) fn derive(layout: &Layout) -> Model {
             }
             _ => {}
         }
+        let axis_world = match joint.kind {
+            JointKind::Revolute { axis } if layout.convention == Convention::Absolute => vec3::constant(p, &axis),
+            JointKind::Revolute { axis } | JointKind::Prismatic { axis } => {
+                let a = vec3::constant(p, &axis);
+                vec3::mat_vec(p, &b.rotation, a)
+            }
+            JointKind::Fixed => vec3::zero(p),
+        };
+        joint_frames.push(JointFrame { offset: r, axis: axis_world });
         let (position, mut velocity, mut acceleration) = moving_point(p, &b, r);
         if let Some((w, i)) = slide {
             let (qd, qdd) = (p.var(Var::Qd(i)), p.var(Var::Qdd(i)));
@@ -148,7 +158,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
     });
     let end_jacobian_dot_qd = [no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5]];
     let gravity = lower3(p, &layout.gravity);
-    Model {
+    let mut model = Model {
         pool,
         layout: layout.clone(),
         bodies,
@@ -158,12 +168,16 @@ pub(super) fn derive(layout: &Layout) -> Model {
         end_jacobian,
         end_jacobian_dot_qd,
         gravity,
-    }
+        joint_frames,
+        dynamics: Default::default(),
+    };
+    model.dynamics = super::dynamics::derive(&mut model);
+    model
 }
 
 /// Position, velocity and acceleration of the point `r` away from body `b`'s origin
 /// (`r` fixed in the body, in the ground frame).
-fn moving_point(p: &mut Pool, b: &BodyKinematics, r: V3) -> (V3, V3, V3) {
+pub(super) fn moving_point(p: &mut Pool, b: &BodyKinematics, r: V3) -> (V3, V3, V3) {
     let position = vec3::add(p, b.position, r);
     let wr = vec3::cross(p, b.angular_velocity, r);
     let velocity = vec3::add(p, b.velocity, wr);

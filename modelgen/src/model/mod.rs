@@ -16,9 +16,11 @@
 //! differentiating positions, with much smaller expression DAGs; the unit tests
 //! check one against the other.
 
+mod dynamics;
 mod kinematics;
 pub(crate) mod vec3;
 
+pub use dynamics::{Dynamics, External};
 pub use vec3::{M3, V3};
 
 use crate::expr::{ExprId, Pool};
@@ -52,6 +54,15 @@ pub struct PointKinematics {
     pub acceleration: V3,
 }
 
+/// Where a joint sits and turns, in the ground frame.
+#[derive(Debug, Clone, Copy)]
+pub struct JointFrame {
+    /// `r`: from the parent body's origin to the joint (including a prismatic slide).
+    pub offset: V3,
+    /// `w`: the axis in the ground frame (zero for fixed joints).
+    pub axis: V3,
+}
+
 /// A layout's symbolic model. Build with [`Model::new`].
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -73,6 +84,10 @@ pub struct Model {
     pub end_jacobian_dot_qd: [ExprId; 6],
     /// Gravity acceleration, ground frame.
     pub gravity: V3,
+    /// Per joint, its offset and ground-frame axis.
+    pub joint_frames: Vec<JointFrame>,
+    /// The dynamics terms.
+    pub dynamics: Dynamics,
 }
 
 impl Model {

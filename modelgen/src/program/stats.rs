@@ -12,7 +12,7 @@
 //! expansion emits), computed in `f64` because it can be astronomically large.
 
 use super::Program;
-use crate::expr::{ExprId, Node, Pool};
+use crate::expr::{ExprId, Func, Node, Pool};
 
 /// Counts of floating-point operations.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -27,6 +27,8 @@ pub struct OpCounts {
     pub sqrt: f64,
     /// Sines and cosines.
     pub trig: f64,
+    /// Other function calls (`tanh`, `sign`).
+    pub special: f64,
 }
 
 impl OpCounts {
@@ -42,6 +44,7 @@ impl OpCounts {
             div: self.div + o.div,
             sqrt: self.sqrt + o.sqrt,
             trig: self.trig + o.trig,
+            special: self.special + o.special,
         }
     }
 }
@@ -57,7 +60,8 @@ fn own_cost(pool: &Pool, node: Node) -> OpCounts {
             }
         }
         Node::Div(..) => c.div = 1.0,
-        Node::Sqrt(_) => c.sqrt = 1.0,
+        Node::Call(Func::Sqrt, _) => c.sqrt = 1.0,
+        Node::Call(_, _) => c.special = 1.0,
         _ => {}
     }
     c

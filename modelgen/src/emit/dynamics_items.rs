@@ -1,0 +1,109 @@
+//! The hand-written (non-symbolic) dynamics items of an emitted module: the
+//! torque breakdown struct, forward dynamics by a fixed-size Cholesky
+//! factorization of the emitted M, and simulation steps built on it.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+pub(super) fn items(na: &syn::Path) -> TokenStream {
+    quote! {
+        /// Joint torques split as the paper's Fig. 23 plots them; `total` is eq. (18):
+        /// `inertial + coriolis + gravity + friction − external − λ_u`.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct TorqueBreakdown {
+            /// M(q) q̈.
+            pub inertial: #na::SVector<f64, DOF>,
+            /// C(q, q̇) q̇.
+            pub coriolis: #na::SVector<f64, DOF>,
+            /// g(q).
+            pub gravity: #na::SVector<f64, DOF>,
+            /// τ_f = τ_r + τ_s.
+            pub friction: #na::SVector<f64, DOF>,
+            /// Σ_j J_jᵀ Γ_j.
+            pub external: #na::SVector<f64, DOF>,
+            /// τ.
+            pub total: #na::SVector<f64, DOF>,
+        }
+
+        /// M(q) and the bias torques τ(q̈ = 0), from [`mass_matrix_and_bias`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct MassAndBias {
+            /// M(q).
+            pub mass_matrix: #na::SMatrix<f64, DOF, DOF>,
+            /// C q̇ + g + τ_f − Σ JᵀΓ − λ_u.
+            pub bias: #na::SVector<f64, DOF>,
+        }
+
+        /// Forward dynamics failed: M(q) is not numerically positive definite
+        /// (a singular configuration, or non-finite inputs).
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub struct SingularMassMatrix;
+
+        impl ::core::fmt::Display for SingularMassMatrix {
+            fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                f.write_str("the mass matrix is not positive definite at this state")
+            }
+        }
+
+        impl ::std::error::Error for SingularMassMatrix {}
+
+        /// Forward dynamics: q̈ solving M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), by a
+        /// fixed-size Cholesky factorization (no allocation). Errors instead of
+        /// returning NaN when M is not positive definite.
+        #[inline]
+        pub fn forward_dynamics(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            forces: &[#na::Vector3<f64>; N_INTERACTION],
+            lambda: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+            let rhs = tau - mb.bias;
+            let chol = #na::linalg::Cholesky::new(mb.mass_matrix).ok_or(SingularMassMatrix)?;
+            let qdd = chol.solve(&rhs);
+            if qdd.iter().all(|x| x.is_finite()) { Ok(qdd) } else { Err(SingularMassMatrix) }
+        }
+
+        /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
+        /// `(q, q̇)` under constant `tau`, `forces` and `lambda`.
+        pub fn step_rk4(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            forces: &[#na::Vector3<f64>; N_INTERACTION],
+            lambda: &#na::SVector<f64, DOF>,
+            dt: f64,
+            p: &Params,
+        ) -> ::core::result::Result<(#na::SVector<f64, DOF>, #na::SVector<f64, DOF>), SingularMassMatrix> {
+            let f = |q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>| forward_dynamics(q, qd, tau, forces, lambda, p);
+            let k1v = *qd;
+            let k1a = f(q, qd)?;
+            let (q2, v2) = (q + k1v * (dt / 2.0), qd + k1a * (dt / 2.0));
+            let k2a = f(&q2, &v2)?;
+            let (q3, v3) = (q + v2 * (dt / 2.0), qd + k2a * (dt / 2.0));
+            let k3a = f(&q3, &v3)?;
+            let (q4, v4) = (q + v3 * dt, qd + k3a * dt);
+            let k4a = f(&q4, &v4)?;
+            let q_next = q + (k1v + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0);
+            let qd_next = qd + (k1a + k2a * 2.0 + k3a * 2.0 + k4a) * (dt / 6.0);
+            Ok((q_next, qd_next))
+        }
+
+        /// One semi-implicit (symplectic) Euler step: `q̇ ← q̇ + dt q̈(q, q̇)`, then `q ← q + dt q̇`.
+        pub fn step_semi_implicit(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            forces: &[#na::Vector3<f64>; N_INTERACTION],
+            lambda: &#na::SVector<f64, DOF>,
+            dt: f64,
+            p: &Params,
+        ) -> ::core::result::Result<(#na::SVector<f64, DOF>, #na::SVector<f64, DOF>), SingularMassMatrix> {
+            let qdd = forward_dynamics(q, qd, tau, forces, lambda, p)?;
+            let qd_next = qd + qdd * dt;
+            Ok((q + qd_next * dt, qd_next))
+        }
+    }
+}

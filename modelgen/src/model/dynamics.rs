@@ -1,0 +1,318 @@
+//! Symbolic dynamics of any layout, both conventions: the paper's eq. (18)
+//! `M(q) q̈ + C(q, q̇) q̇ + g(q) + τ_f − λ_u − Σ_j J_jᵀ Γ_j = τ`.
+//!
+//! Inverse dynamics is a symbolic Newton–Euler pass, O(n), never the O(n⁴)
+//! expansion of the Lagrangian. Each mass item `k` (mass `m`, centre of mass
+//! `c` and inertia `I` about it, in its body frame) contributes the force
+//! `F_k = m (a_c − g)` and, about its body's origin, the moment
+//! `N_k = R c × F_k + R (I α_b + ω_b × I ω_b)` with `ω_b = Rᵀ ω`, `α_b = Rᵀ α`.
+//! The backward pass sums them over subtrees, `F_sub(b) = Σ F`, and projects:
+//! - **serial**: `N_sub(b) = N_b + Σ_children (N_sub(c) + r_c × F_sub(c))`,
+//!   `τ_i = w_i · N_sub(c_i)` for a revolute joint;
+//! - **absolute**: `q_i` turns only the segments carried by the bodies whose
+//!   orientation it sets (its body and those hanging from it by fixed or
+//!   prismatic joints), so the sum stops at revolute children:
+//!   `O(b) = N_b + Σ_children (r_c × F_sub(c) + [c not revolute] O(c))`,
+//!   `τ_i = a_i · O(c_i)`;
+//! - prismatic joints in both: `τ_i = w_i · F_sub(c_i)`.
+//!
+//! This equals `∂L`-based projection `Σ J_vᵀ F + J_ωᵀ n` (d'Alembert/Kane),
+//! hence the Lagrangian result; the tests check it against `M q̈ + C q̇ + g`
+//! built from the Christoffel symbols of `M`.
+//!
+//! From the one pass, by exact substitution: `M q̈` (q̇ = 0, g = 0), `C q̇`
+//! (q̈ = 0, g = 0), `g(q)` (q̇ = q̈ = 0) and `M_ij = ∂(M q̈)_i / ∂q̈_j`. The
+//! Coriolis matrix comes from the Christoffel symbols,
+//! `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, so that
+//! `Ṁ − 2C` is skew-symmetric.
+//!
+//! Gravity enters as three external atoms during the pass so that it can be
+//! set to zero or to the layout's vector; interaction forces `Γ_j` (ground
+//! frame, newtons, at the layout's `interaction_points`) and the disturbance
+//! `λ_u` are external atoms of the emitted functions.
+
+use super::kinematics::{lower, moving_point};
+use super::vec3::{self, V3};
+use super::Model;
+use crate::expr::{ExprId, Node, Pool, Var};
+use crate::layout::{Convention, JointKind};
+
+/// What an external atom `Var::Ext(i)` stands for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum External {
+    /// Component `axis` of gravity (substituted before emission).
+    Gravity(usize),
+    /// Component `axis` of the force at interaction point number `point` [N].
+    Force {
+        /// Index into the layout's `interaction_points`.
+        point: usize,
+        /// 0, 1, 2 for x, y, z (ground frame).
+        axis: usize,
+    },
+    /// Component `coordinate` of the disturbance torque λ_u.
+    Disturbance(usize),
+}
+
+/// The dynamics terms of a model, one expression per joint unless noted.
+#[derive(Debug, Clone, Default)]
+pub struct Dynamics {
+    /// Meaning of each external atom.
+    pub externals: Vec<External>,
+    /// `M q̈`.
+    pub inertial: Vec<ExprId>,
+    /// `C q̇` (Coriolis and centrifugal).
+    pub coriolis: Vec<ExprId>,
+    /// `g(q)`.
+    pub gravity: Vec<ExprId>,
+    /// `M q̈ + C q̇ + g` in one Newton–Euler pass.
+    pub rigid_body: Vec<ExprId>,
+    /// Joint friction τ_r.
+    pub joint_friction: Vec<ExprId>,
+    /// Skin friction τ_s.
+    pub skin_friction: Vec<ExprId>,
+    /// τ_f = τ_r + τ_s.
+    pub friction: Vec<ExprId>,
+    /// `Σ_j J_jᵀ Γ_j`.
+    pub external: Vec<ExprId>,
+    /// `λ_u` (its atoms).
+    pub disturbance: Vec<ExprId>,
+    /// τ: `M q̈ + C q̇ + g + τ_f − Σ J_jᵀ Γ_j − λ_u`.
+    pub total: Vec<ExprId>,
+    /// τ at `q̈ = 0`: what forward dynamics subtracts from the applied torque.
+    pub bias: Vec<ExprId>,
+    /// `M[i][j]`.
+    pub mass_matrix: Vec<Vec<ExprId>>,
+    /// `C[i][j]`.
+    pub coriolis_matrix: Vec<Vec<ExprId>>,
+    /// Kinetic energy T [J].
+    pub kinetic_energy: ExprId,
+    /// Potential energy V = −Σ m gᵀ p_c [J].
+    pub potential_energy: ExprId,
+}
+
+impl Dynamics {
+    /// Index of the external atom for the force at interaction point `point`, axis `axis`.
+    pub fn force_atom(&self, point: usize, axis: usize) -> Option<usize> {
+        self.externals.iter().position(|e| *e == External::Force { point, axis })
+    }
+}
+
+fn sym3(pool: &mut Pool, i: &[ExprId; 6], v: V3) -> V3 {
+    // [xx yy zz xy xz yz]
+    let m = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
+    vec3::mat_vec(pool, &m, v)
+}
+
+fn transpose(m: &vec3::M3) -> vec3::M3 {
+    [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
+}
+
+fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
+    let terms: Vec<ExprId> = (0..3).map(|k| pool.mul(a[k], b[k])).collect();
+    pool.sum(terms)
+}
+
+pub(super) fn derive(model: &mut Model) -> Dynamics {
+    let layout = model.layout.clone();
+    let dof = layout.dof();
+    let nb = layout.bodies();
+    let p = &mut model.pool;
+    let mut externals: Vec<External> = (0..3).map(External::Gravity).collect();
+    let g_atoms: V3 = [p.var(Var::Ext(0)), p.var(Var::Ext(1)), p.var(Var::Ext(2))];
+
+    // Per body: total force and moment about its origin of its own mass items.
+    let mut force = vec![vec3::zero(p); nb];
+    let mut moment = vec![vec3::zero(p); nb];
+    let mut kinetic = Vec::new();
+    let mut potential = Vec::new();
+    let half = p.constant(0.5);
+    for item in &layout.inertias {
+        let b = model.bodies[item.body];
+        let m = lower(p, &item.mass);
+        let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let inertia: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
+        let rc = vec3::mat_vec(p, &b.rotation, c);
+        let (pc, vc, ac) = moving_point(p, &b, rc);
+        let minus_one = p.constant(-1.0);
+        let rel = vec3::scale(p, minus_one, g_atoms);
+        let a_minus_g = vec3::add(p, ac, rel);
+        let f = vec3::scale(p, m, a_minus_g);
+        let rt = transpose(&b.rotation);
+        let wb = vec3::mat_vec(p, &rt, b.angular_velocity);
+        let alb = vec3::mat_vec(p, &rt, b.angular_acceleration);
+        let h = sym3(p, &inertia, wb);
+        let ia = sym3(p, &inertia, alb);
+        let gyro = vec3::cross(p, wb, h);
+        let nb_body = vec3::add(p, ia, gyro);
+        let n = vec3::mat_vec(p, &b.rotation, nb_body);
+        let lever = vec3::cross(p, rc, f);
+        let total_moment = vec3::add(p, lever, n);
+        force[item.body] = vec3::add(p, force[item.body], f);
+        moment[item.body] = vec3::add(p, moment[item.body], total_moment);
+        // T = ½ m v·v + ½ ω_b·I ω_b ;  V = −m g·p_c (g substituted below)
+        let vv = dot(p, vc, vc);
+        let mv = p.mul(m, vv);
+        let wh = dot(p, wb, h);
+        let t = p.add(mv, wh);
+        kinetic.push(p.mul(half, t));
+        let gp = dot(p, g_atoms, pc);
+        let mgp = p.mul(m, gp);
+        potential.push(p.neg(mgp));
+    }
+
+    // Backward pass over joints (children have larger indices than parents).
+    let mut f_sub = force.clone();
+    let mut n_sub = moment.clone(); // serial: about the body origin; absolute: O(b)
+    let mut tau = vec![p.zero(); dof];
+    for (j, joint) in layout.joints.iter().enumerate().rev() {
+        let child = j + 1;
+        let frame = model.joint_frames[j];
+        let lever = vec3::cross(p, frame.offset, f_sub[child]);
+        if let Some(i) = joint.coordinate {
+            tau[i] = match joint.kind {
+                JointKind::Prismatic { .. } => dot(p, frame.axis, f_sub[child]),
+                _ => dot(p, frame.axis, n_sub[child]),
+            };
+        }
+        let carried = match (layout.convention, joint.kind) {
+            (Convention::Absolute, JointKind::Revolute { .. }) => lever,
+            _ => vec3::add(p, n_sub[child], lever),
+        };
+        n_sub[joint.parent] = vec3::add(p, n_sub[joint.parent], carried);
+        f_sub[joint.parent] = vec3::add(p, f_sub[joint.parent], f_sub[child]);
+    }
+
+    let gravity_exprs = model.gravity;
+    let zero = p.zero();
+    let sub = |p: &mut Pool, roots: &[ExprId], zero_qd: bool, zero_qdd: bool, gravity: bool| {
+        p.substitute(roots, |_, n| match n {
+            Node::Var(Var::Qd(_)) if zero_qd => Some(zero),
+            Node::Var(Var::Qdd(_)) if zero_qdd => Some(zero),
+            Node::Var(Var::Ext(k)) if k < 3 => Some(if gravity { gravity_exprs[k as usize] } else { zero }),
+            _ => None,
+        })
+    };
+    let rigid_body = sub(p, &tau, false, false, true);
+    let inertial = sub(p, &tau, true, false, false);
+    let coriolis = sub(p, &tau, false, true, false);
+    let gravity = sub(p, &tau, true, true, true);
+    let potential_energy = {
+        let v = p.sum(potential);
+        sub(p, &[v], false, false, true)[0]
+    };
+    let kinetic_energy = p.sum(kinetic);
+
+    let mass_matrix: Vec<Vec<ExprId>> = (0..dof)
+        .map(|i| (0..dof).map(|j| (i, j)).collect::<Vec<_>>())
+        .collect::<Vec<_>>()
+        .into_iter()
+        .map(|row| row.into_iter().map(|(i, j)| p.partial(inertial[i.min(j)], Var::Qdd(i.max(j) as u32))).collect())
+        .collect();
+    let coriolis_matrix = christoffel(p, &mass_matrix);
+
+    // Friction: τ_r per joint, τ_s through each contact point's Jacobian.
+    let mut joint_friction = vec![zero; dof];
+    for joint in &layout.joints {
+        let (Some(i), Some(fr)) = (joint.coordinate, &joint.friction) else { continue };
+        let qd = p.var(Var::Qd(i as u32));
+        let b = lower(p, &fr.viscous);
+        let fc = lower(p, &fr.coulomb);
+        let s = match &fr.smooth {
+            Some(eps) => {
+                let eps = lower(p, eps);
+                let x = p.div(qd, eps);
+                p.tanh(x)
+            }
+            None => p.sign(qd),
+        };
+        let (bv, cs) = (p.mul(b, qd), p.mul(fc, s));
+        joint_friction[i] = p.add(bv, cs);
+    }
+    let mut skin_friction = vec![zero; dof];
+    for contact in &layout.contacts {
+        let v = model.points[contact.point].velocity;
+        let vv = dot(p, v, v);
+        let eps = lower(p, &contact.smooth);
+        let ee = p.mul(eps, eps);
+        let d2 = p.add(vv, ee);
+        let d = p.sqrt(d2);
+        let cv = lower(p, &contact.viscous);
+        let cc = lower(p, &contact.coulomb);
+        let k = p.div(cc, d);
+        let coef = p.add(cv, k);
+        let force = vec3::scale(p, coef, v);
+        for (i, tau_s) in skin_friction.iter_mut().enumerate() {
+            let proj = dot(p, model.linear_jacobians[contact.point][i], force);
+            *tau_s = p.add(*tau_s, proj);
+        }
+    }
+    let friction: Vec<ExprId> = (0..dof).map(|i| p.add(joint_friction[i], skin_friction[i])).collect();
+
+    let mut external = vec![zero; dof];
+    for (j, &point) in layout.interaction_points.iter().enumerate() {
+        let base = externals.len() as u32;
+        externals.extend((0..3).map(|axis| External::Force { point: j, axis }));
+        let gamma: V3 = [p.var(Var::Ext(base)), p.var(Var::Ext(base + 1)), p.var(Var::Ext(base + 2))];
+        for (i, e) in external.iter_mut().enumerate() {
+            let proj = dot(p, model.linear_jacobians[point][i], gamma);
+            *e = p.add(*e, proj);
+        }
+    }
+    let disturbance: Vec<ExprId> = (0..dof)
+        .map(|i| {
+            externals.push(External::Disturbance(i));
+            p.var(Var::Ext(externals.len() as u32 - 1))
+        })
+        .collect();
+    let total: Vec<ExprId> = (0..dof)
+        .map(|i| {
+            let t = p.add(rigid_body[i], friction[i]);
+            let t = p.sub(t, external[i]);
+            p.sub(t, disturbance[i])
+        })
+        .collect();
+    let bias = p.substitute(&total, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
+    Dynamics {
+        externals,
+        inertial,
+        coriolis,
+        gravity,
+        rigid_body,
+        joint_friction,
+        skin_friction,
+        friction,
+        external,
+        disturbance,
+        total,
+        bias,
+        mass_matrix,
+        coriolis_matrix,
+        kinetic_energy,
+        potential_energy,
+    }
+}
+
+/// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`.
+fn christoffel(p: &mut Pool, m: &[Vec<ExprId>]) -> Vec<Vec<ExprId>> {
+    let n = m.len();
+    let half = p.constant(0.5);
+    let mut c = vec![vec![p.zero(); n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            let mut terms = Vec::new();
+            for k in 0..n {
+                let a = p.partial(m[i][j], Var::Q(k as u32));
+                let b = p.partial(m[i][k], Var::Q(j as u32));
+                let d = p.partial(m[j][k], Var::Q(i as u32));
+                let s = p.add(a, b);
+                let s = p.sub(s, d);
+                let qd = p.var(Var::Qd(k as u32));
+                let t = p.mul(s, qd);
+                terms.push(t);
+            }
+            let sum = p.sum(terms);
+            c[i][j] = p.mul(half, sum);
+        }
+    }
+    c
+}
