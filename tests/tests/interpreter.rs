@@ -49,7 +49,7 @@ fn run(module: Module, file: &str, side: Side, seed: u64) {
         for n in 0..STATES {
             let state = adapter::random_state(&mut rng, &layout);
             let env =
-                Env { params: &params, q: state.q.as_slice(), qd: state.qd.as_slice(), qdd: state.qdd.as_slice() };
+                Env { params: &params, q: state.q.as_slice(), qd: state.qd.as_slice(), qdd: state.qdd.as_slice(), ext: &[] };
             let emitted = (module.eval)(size, &state).functions();
             for (function, (name, values)) in functions.iter().zip(&emitted) {
                 assert_eq!(function.name, *name);

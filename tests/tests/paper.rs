@@ -254,6 +254,7 @@ fn states() -> Vec<(St, Params)> {
                     l13: len(),
                     l14: len(),
                     l15: len(),
+                    ..p
                 };
             }
             let mut draw = |r: f64| -> [f64; 7] { std::array::from_fn(|_| rng.gen_range(-r..r)) };

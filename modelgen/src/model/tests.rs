@@ -29,7 +29,7 @@ fn check_recursion_equals_differentiation(layout: &Layout) {
             let dv = model.pool.time_derivative(point.position[axis]);
             let da = model.pool.time_derivative(point.velocity[axis]);
             for (q, qd, qdd) in states(layout.dof(), 20) {
-                let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd };
+                let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &[] };
                 let v = model.pool.eval(&[point.velocity[axis], dv, point.acceleration[axis], da], &env);
                 assert!((v[0] - v[1]).abs() < 1e-12, "velocity of point {k} axis {axis}: {} vs {}", v[0], v[1]);
                 assert!((v[2] - v[3]).abs() < 1e-11, "acceleration of point {k} axis {axis}: {} vs {}", v[2], v[3]);
@@ -65,5 +65,5 @@ fn absolute_point_b_is_the_papers_eq_29() {
 #[test]
 fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
-    assert!(model.node_count() < 3000, "{} nodes", model.node_count());
+    assert!(model.node_count() < 8000, "{} nodes (kinematics and dynamics)", model.node_count());
 }
