@@ -8,12 +8,21 @@ convention: serial
 parameters:
   d1: { doc: "first link length", unit: m, value: 0.35 }
   d2: { doc: "second link length", unit: m, value: 0.25 }
+  m1: { doc: "first link mass", unit: kg, value: 2.0 }
+  m2: { doc: "second link mass", unit: kg, value: 1.5 }
+  m3: { doc: "quill (prismatic) mass", unit: kg, value: 0.5 }
+  m4: { doc: "tool mass", unit: kg, value: 0.2 }
 module_types:
   rotary: { doc: "revolute joint about z", kind: revolute, axis: z }
   slider: { doc: "prismatic joint along z", kind: prismatic, axis: z }
 chain:
-  - { module: rotary, joint: J1, coordinate: theta1, link: [d1, 0, 0] }
-  - { module: rotary, joint: J2, coordinate: theta2, link: [d2, 0, 0] }
-  - { module: slider, joint: J3, coordinate: P }
-  - { module: rotary, joint: J4, coordinate: theta4 }
+  - { module: rotary, joint: J1, coordinate: theta1, link: [d1, 0, 0],
+      link_body: { mass: m1, com: ["d1/2", 0, 0], inertia: ["0.001*m1", "m1*d1*d1/12", "m1*d1*d1/12"] } }
+  - { module: rotary, joint: J2, coordinate: theta2, link: [d2, 0, 0],
+      link_body: { mass: m2, com: ["d2/2", 0, 0], inertia: ["0.001*m2", "m2*d2*d2/12", "m2*d2*d2/12"] } }
+  - { module: slider, joint: J3, coordinate: P, friction: { viscous: 2.0, coulomb: 1.0 },
+      link_body: { mass: m3, com: [0, 0, -0.1], inertia: [0.002, 0.002, 0.0001] } }
+  - { module: rotary, joint: J4, coordinate: theta4, friction: { viscous: 0.01 },
+      link_body: { mass: m4, com: [0.01, 0, -0.02], inertia: [0.0002, 0.0003, 0.00015, 0.00001, 0, 0] } }
 end: E
+interaction_points: [E]

@@ -31,11 +31,18 @@
 //! frame, newtons, at the layout's `interaction_points`) and the disturbance
 //! `λ_u` are external atoms of the emitted functions.
 
-use super::kinematics::{lower, moving_point};
+use super::kinematics::lower;
 use super::vec3::{self, V3};
 use super::Model;
 use crate::expr::{ExprId, Node, Pool, Var};
-use crate::layout::{Convention, JointKind};
+use crate::layout::Convention;
+
+/// The result of a Newton–Euler pass: joint torques with gravity atoms, and
+/// each mass item's `2 T_k = m |v_c|² + ω_bᵀ I ω_b`.
+pub(super) struct Pass {
+    pub(super) tau: Vec<ExprId>,
+    pub(super) kinetic: Vec<ExprId>,
+}
 
 /// What an external atom `Var::Ext(i)` stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -97,17 +104,17 @@ impl Dynamics {
     }
 }
 
-fn sym3(pool: &mut Pool, i: &[ExprId; 6], v: V3) -> V3 {
+pub(super) fn sym3(pool: &mut Pool, i: &[ExprId; 6], v: V3) -> V3 {
     // [xx yy zz xy xz yz]
     let m = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
     vec3::mat_vec(pool, &m, v)
 }
 
-fn transpose(m: &vec3::M3) -> vec3::M3 {
+pub(super) fn transpose(m: &vec3::M3) -> vec3::M3 {
     [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
 }
 
-fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
+pub(super) fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
     let terms: Vec<ExprId> = (0..3).map(|k| pool.mul(a[k], b[k])).collect();
     pool.sum(terms)
 }
@@ -115,71 +122,31 @@ fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
 pub(super) fn derive(model: &mut Model) -> Dynamics {
     let layout = model.layout.clone();
     let dof = layout.dof();
-    let nb = layout.bodies();
+    let externals: Vec<External> = (0..3).map(External::Gravity).collect();
+    let g_atoms: V3 = {
+        let p = &mut model.pool;
+        [p.var(Var::Ext(0)), p.var(Var::Ext(1)), p.var(Var::Ext(2))]
+    };
+    let pass = match layout.convention {
+        Convention::Serial => super::newton_euler_local::pass(model, g_atoms),
+        Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms),
+    };
+    let mut externals = externals;
     let p = &mut model.pool;
-    let mut externals: Vec<External> = (0..3).map(External::Gravity).collect();
-    let g_atoms: V3 = [p.var(Var::Ext(0)), p.var(Var::Ext(1)), p.var(Var::Ext(2))];
-
-    // Per body: total force and moment about its origin of its own mass items.
-    let mut force = vec![vec3::zero(p); nb];
-    let mut moment = vec![vec3::zero(p); nb];
-    let mut kinetic = Vec::new();
-    let mut potential = Vec::new();
+    let tau = pass.tau;
     let half = p.constant(0.5);
+    let kinetic: Vec<ExprId> = pass.kinetic.iter().map(|&t| p.mul(half, t)).collect();
+    // V = −Σ m gᵀ p_c, from the ground-frame centre-of-mass positions.
+    let mut potential = Vec::new();
     for item in &layout.inertias {
         let b = model.bodies[item.body];
         let m = lower(p, &item.mass);
         let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
-        let inertia: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
         let rc = vec3::mat_vec(p, &b.rotation, c);
-        let (pc, vc, ac) = moving_point(p, &b, rc);
-        let minus_one = p.constant(-1.0);
-        let rel = vec3::scale(p, minus_one, g_atoms);
-        let a_minus_g = vec3::add(p, ac, rel);
-        let f = vec3::scale(p, m, a_minus_g);
-        let rt = transpose(&b.rotation);
-        let wb = vec3::mat_vec(p, &rt, b.angular_velocity);
-        let alb = vec3::mat_vec(p, &rt, b.angular_acceleration);
-        let h = sym3(p, &inertia, wb);
-        let ia = sym3(p, &inertia, alb);
-        let gyro = vec3::cross(p, wb, h);
-        let nb_body = vec3::add(p, ia, gyro);
-        let n = vec3::mat_vec(p, &b.rotation, nb_body);
-        let lever = vec3::cross(p, rc, f);
-        let total_moment = vec3::add(p, lever, n);
-        force[item.body] = vec3::add(p, force[item.body], f);
-        moment[item.body] = vec3::add(p, moment[item.body], total_moment);
-        // T = ½ m v·v + ½ ω_b·I ω_b ;  V = −m g·p_c (g substituted below)
-        let vv = dot(p, vc, vc);
-        let mv = p.mul(m, vv);
-        let wh = dot(p, wb, h);
-        let t = p.add(mv, wh);
-        kinetic.push(p.mul(half, t));
+        let pc = vec3::add(p, b.position, rc);
         let gp = dot(p, g_atoms, pc);
         let mgp = p.mul(m, gp);
         potential.push(p.neg(mgp));
-    }
-
-    // Backward pass over joints (children have larger indices than parents).
-    let mut f_sub = force.clone();
-    let mut n_sub = moment.clone(); // serial: about the body origin; absolute: O(b)
-    let mut tau = vec![p.zero(); dof];
-    for (j, joint) in layout.joints.iter().enumerate().rev() {
-        let child = j + 1;
-        let frame = model.joint_frames[j];
-        let lever = vec3::cross(p, frame.offset, f_sub[child]);
-        if let Some(i) = joint.coordinate {
-            tau[i] = match joint.kind {
-                JointKind::Prismatic { .. } => dot(p, frame.axis, f_sub[child]),
-                _ => dot(p, frame.axis, n_sub[child]),
-            };
-        }
-        let carried = match (layout.convention, joint.kind) {
-            (Convention::Absolute, JointKind::Revolute { .. }) => lever,
-            _ => vec3::add(p, n_sub[child], lever),
-        };
-        n_sub[joint.parent] = vec3::add(p, n_sub[joint.parent], carried);
-        f_sub[joint.parent] = vec3::add(p, f_sub[joint.parent], f_sub[child]);
     }
 
     let gravity_exprs = model.gravity;

@@ -18,6 +18,8 @@
 
 mod dynamics;
 mod kinematics;
+mod newton_euler_ground;
+mod newton_euler_local;
 pub(crate) mod vec3;
 
 pub use dynamics::{Dynamics, External};

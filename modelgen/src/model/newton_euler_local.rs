@@ -1,0 +1,146 @@
+//! The Newton–Euler pass in body frames, used for the serial convention: each
+//! body's velocities, accelerations and forces are expressed in its own frame,
+//! so a joint contributes one elementary rotation `E = Rot(a, q)` (five
+//! structural zeros and ones for a basis axis) instead of a product of all the
+//! rotations above it. Gravity enters as the base acceleration `−g`.
+//!
+//! Forward, for joint `j` from body `b` to body `c`, offset `o` and axis `a`
+//! in `b`'s frame (so `Eᵀ a = a`), `r = o (+ a q)` for a prismatic joint:
+//! - `a_j = a_b + α_b × r + ω_b × (ω_b × r)`, `v_j = v_b + ω_b × r`;
+//! - revolute: `ω_c = Eᵀ ω_b + a q̇`, `α_c = Eᵀ α_b + a q̈ + (Eᵀ ω_b) × a q̇`,
+//!   `a_c = Eᵀ a_j`, `v_c = Eᵀ v_j`;
+//! - prismatic: `ω_c = ω_b`, `α_c = α_b`, `a_c = a_j + 2 ω_b × a q̇ + a q̈`,
+//!   `v_c = v_j + a q̇`; fixed: `ω, α` kept, `a_c = a_j`, `v_c = v_j`.
+//!
+//! Backward: `F(b) += E F(c)`, `N(b) += E N(c) + r × E F(c)`, and `τ = a · N(c)`
+//! (revolute) or `a · F(c)` (prismatic), all in body frames.
+
+use super::dynamics::{dot, sym3, transpose, Pass};
+use super::kinematics::lower;
+use super::vec3::{self, M3, V3};
+use super::Model;
+use crate::expr::{ExprId, Pool, Var};
+use crate::layout::JointKind;
+
+#[derive(Clone, Copy)]
+struct Local {
+    w: V3,
+    dw: V3,
+    v: V3,
+    acc: V3,
+}
+
+fn offset_point(p: &mut Pool, b: &Local, r: V3) -> (V3, V3) {
+    let wr = vec3::cross(p, b.w, r);
+    let v = vec3::add(p, b.v, wr);
+    let ar = vec3::cross(p, b.dw, r);
+    let wwr = vec3::cross(p, b.w, wr);
+    let t = vec3::add(p, ar, wwr);
+    (v, vec3::add(p, b.acc, t))
+}
+
+pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
+    let layout = &model.layout;
+    let nb = layout.bodies();
+    let p = &mut model.pool;
+    let minus_one = p.constant(-1.0);
+    let zero = vec3::zero(p);
+    let base = Local { w: zero, dw: zero, v: zero, acc: vec3::scale(p, minus_one, g_atoms) };
+    let mut local = vec![base; nb];
+    // Per joint: E (child → parent rotation; None for the identity) and r.
+    let mut links: Vec<(Option<M3>, V3, V3)> = Vec::new();
+    for (j, joint) in layout.joints.iter().enumerate() {
+        let b = local[joint.parent];
+        let mut r = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+        let (axis, i) = match (joint.kind, joint.coordinate) {
+            (JointKind::Revolute { axis } | JointKind::Prismatic { axis }, Some(i)) => {
+                (vec3::constant(p, &axis), Some(i as u32))
+            }
+            _ => (zero, None),
+        };
+        if let (JointKind::Prismatic { .. }, Some(i)) = (joint.kind, i) {
+            let q = p.var(Var::Q(i));
+            let aq = vec3::scale(p, q, axis);
+            r = vec3::add(p, r, aq);
+        }
+        let (v_j, a_j) = offset_point(p, &b, r);
+        let child = match (joint.kind, i) {
+            (JointKind::Revolute { axis: unit }, Some(i)) => {
+                let e = vec3::rotation(p, &unit, i);
+                let et = transpose(&e);
+                let (qd, qdd) = (p.var(Var::Qd(i)), p.var(Var::Qdd(i)));
+                let w_in = vec3::mat_vec(p, &et, b.w);
+                let a_qd = vec3::scale(p, qd, axis);
+                let a_qdd = vec3::scale(p, qdd, axis);
+                let w = vec3::add(p, w_in, a_qd);
+                let dw_in = vec3::mat_vec(p, &et, b.dw);
+                let cor = vec3::cross(p, w_in, a_qd);
+                let dw = vec3::add(p, dw_in, a_qdd);
+                let dw = vec3::add(p, dw, cor);
+                links.push((Some(e), r, axis));
+                Local { w, dw, v: vec3::mat_vec(p, &et, v_j), acc: vec3::mat_vec(p, &et, a_j) }
+            }
+            (JointKind::Prismatic { .. }, Some(i)) => {
+                let (qd, qdd) = (p.var(Var::Qd(i)), p.var(Var::Qdd(i)));
+                let a_qd = vec3::scale(p, qd, axis);
+                let a_qdd = vec3::scale(p, qdd, axis);
+                let two = p.constant(2.0);
+                let cor = vec3::cross(p, b.w, a_qd);
+                let cor = vec3::scale(p, two, cor);
+                let extra = vec3::add(p, cor, a_qdd);
+                links.push((None, r, axis));
+                Local { w: b.w, dw: b.dw, v: vec3::add(p, v_j, a_qd), acc: vec3::add(p, a_j, extra) }
+            }
+            _ => {
+                links.push((None, r, axis));
+                Local { w: b.w, dw: b.dw, v: v_j, acc: a_j }
+            }
+        };
+        local[j + 1] = child;
+    }
+
+    let mut force = vec![zero; nb];
+    let mut moment = vec![zero; nb];
+    let mut kinetic = Vec::new();
+    for item in &layout.inertias {
+        let b = local[item.body];
+        let m = lower(p, &item.mass);
+        let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let inertia: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
+        let (vc, ac) = offset_point(p, &b, c);
+        let f = vec3::scale(p, m, ac);
+        let h = sym3(p, &inertia, b.w);
+        let ia = sym3(p, &inertia, b.dw);
+        let gyro = vec3::cross(p, b.w, h);
+        let lever = vec3::cross(p, c, f);
+        let n = vec3::add(p, ia, gyro);
+        let n = vec3::add(p, n, lever);
+        force[item.body] = vec3::add(p, force[item.body], f);
+        moment[item.body] = vec3::add(p, moment[item.body], n);
+        let vv = dot(p, vc, vc);
+        let mv = p.mul(m, vv);
+        let wh = dot(p, b.w, h);
+        kinetic.push(p.add(mv, wh));
+    }
+
+    let mut tau = vec![p.zero(); layout.dof()];
+    for (j, joint) in layout.joints.iter().enumerate().rev() {
+        let child = j + 1;
+        let (e, r, axis) = links[j];
+        if let Some(i) = joint.coordinate {
+            tau[i] = match joint.kind {
+                JointKind::Prismatic { .. } => dot(p, axis, force[child]),
+                _ => dot(p, axis, moment[child]),
+            };
+        }
+        let (f, n) = match e {
+            Some(e) => (vec3::mat_vec(p, &e, force[child]), vec3::mat_vec(p, &e, moment[child])),
+            None => (force[child], moment[child]),
+        };
+        let lever = vec3::cross(p, r, f);
+        let carried = vec3::add(p, n, lever);
+        moment[joint.parent] = vec3::add(p, moment[joint.parent], carried);
+        force[joint.parent] = vec3::add(p, force[joint.parent], f);
+    }
+    Pass { tau, kinetic }
+}
