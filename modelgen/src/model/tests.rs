@@ -67,3 +67,53 @@ fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
     assert!(model.node_count() < 8000, "{} nodes (kinematics and dynamics)", model.node_count());
 }
+
+/// The Newton–Euler torques equal the Euler–Lagrange equations built from the
+/// model's own kinetic and potential energy, by symbolic differentiation:
+/// `τ_i = d/dt(∂T/∂q̇_i) − ∂T/∂q_i + ∂V/∂q_i` — and `M_ij = ∂²T/∂q̇_i∂q̇_j`.
+fn check_newton_euler_equals_lagrange(layout: &Layout) {
+    let mut model = Model::new(layout);
+    let d = model.dynamics.clone();
+    let pool = &mut model.pool;
+    let dof = layout.dof();
+    let mut lagrange = Vec::new();
+    let mut mass = Vec::new();
+    for i in 0..dof as u32 {
+        let dt_dqd = pool.partial(d.kinetic_energy, crate::expr::Var::Qd(i));
+        let ddt = pool.time_derivative(dt_dqd);
+        let dt_dq = pool.partial(d.kinetic_energy, crate::expr::Var::Q(i));
+        let dv_dq = pool.partial(d.potential_energy, crate::expr::Var::Q(i));
+        let e = pool.sub(ddt, dt_dq);
+        lagrange.push(pool.add(e, dv_dq));
+        for j in 0..dof as u32 {
+            mass.push(pool.partial(dt_dqd, crate::expr::Var::Qd(j)));
+        }
+    }
+    let params = layout.parameter_values(layout.default_size);
+    for (q, qd, qdd) in states(dof, 25) {
+        let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &[] };
+        let ne = pool.eval(&d.rigid_body, &env);
+        let el = pool.eval(&lagrange, &env);
+        let scale = ne.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for i in 0..dof {
+            assert!((ne[i] - el[i]).abs() < 1e-10 * scale, "{}: τ_{i} Newton–Euler {} vs Lagrange {}", layout.name, ne[i], el[i]);
+        }
+        let m_ne: Vec<f64> = d.mass_matrix.iter().flat_map(|r| pool.eval(r, &env)).collect();
+        let m_el = pool.eval(&mass, &env);
+        for (a, b) in m_ne.iter().zip(&m_el) {
+            assert!((a - b).abs() < 1e-12 * (1.0 + b.abs()), "{}: M {a} vs ∂²T/∂q̇² {b}", layout.name);
+        }
+    }
+}
+
+#[test]
+fn newton_euler_equals_lagrange_absolute() {
+    check_newton_euler_equals_lagrange(&Layout::default_layout());
+}
+
+#[test]
+fn newton_euler_equals_lagrange_serial() {
+    let mut layout = Layout::default_layout();
+    layout.convention = Convention::Serial;
+    check_newton_euler_equals_lagrange(&layout);
+}
