@@ -67,13 +67,7 @@ fn numbers(flag: &str, text: &str, dof: usize) -> Result<Vec<f64>, Failure> {
 pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
     let dof = layout.dof();
-    let size = match &args.size {
-        Some(s) => layout.size(s).ok_or_else(|| {
-            let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
-            Failure(format!("error: unknown size `{s}`; the layout's sizes are: {}", known.join(", ")))
-        })?,
-        None => layout.default_size,
-    };
+    let size = super::size_index(&layout, args.size.as_deref())?;
     let mut params = layout.parameter_values(size);
     for assignment in &args.params {
         let (name, value) = assignment

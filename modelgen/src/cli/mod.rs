@@ -64,6 +64,17 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Operation counts of every emitted function, generation time, node counts.
     Stats(stats::StatsArgs),
+    /// Write the URDF of a `serial` layout at one size preset.
+    Urdf {
+        #[command(flatten)]
+        layout: LayoutArgs,
+        /// Size preset (default: the layout's default size).
+        #[arg(long)]
+        size: Option<String>,
+        /// Output file (written atomically, only when changed); default: standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
 }
 
 pub(crate) fn write_stdout(text: &str) {
@@ -120,6 +131,7 @@ pub(crate) fn run() -> i32 {
         Command::Emit { layout, output } => emit(layout, output.as_ref()),
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
+        Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
     match result {
         Ok(()) => 0,
@@ -128,6 +140,30 @@ pub(crate) fn run() -> i32 {
             1
         }
     }
+}
+
+/// The index of size preset `name`, or the default; an unknown name is an error.
+pub(crate) fn size_index(layout: &Layout, name: Option<&str>) -> Result<usize, Failure> {
+    match name {
+        None => Ok(layout.default_size),
+        Some(s) => layout.size(s).ok_or_else(|| {
+            let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
+            Failure(format!("error: unknown size `{s}`; the layout's sizes are: {}", known.join(", ")))
+        }),
+    }
+}
+
+fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Result<(), Failure> {
+    let layout = layout.load()?;
+    let size = size_index(&layout, size)?;
+    let text = modelgen::urdf::to_urdf(&layout, size)?;
+    match output {
+        Some(path) => {
+            modelgen::emit::write_if_changed(path, text.as_bytes())?;
+        }
+        None => out!("{text}"),
+    }
+    Ok(())
 }
 
 fn emit(layout: &LayoutArgs, output: Option<&PathBuf>) -> Result<(), Failure> {
