@@ -12,6 +12,20 @@ pub(crate) enum Quantity {
     Velocity,
     Acceleration,
     Jacobian,
+    /// M(q), upper triangle.
+    MassMatrix,
+    /// C(q, q̇) q̇.
+    Coriolis,
+    /// g(q).
+    Gravity,
+    /// τ_f = τ_r + τ_s.
+    Friction,
+    /// Σ JᵀΓ.
+    External,
+    /// τ of eq. (18).
+    InverseDynamics,
+    /// T and V.
+    Energy,
 }
 
 #[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
@@ -54,6 +68,14 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
         None => vec![Quantity::Position, Quantity::Velocity, Quantity::Acceleration],
     };
     let mut labelled: Vec<(String, String, ExprId)> = Vec::new(); // (heading, label, root)
+    let mut points = points;
+    if let Some(q) = args.quantity.filter(|q| dynamics_quantity(*q)) {
+        if layout.inertias.is_empty() {
+            return Err(Failure("error: the layout has no mass data, so it has no dynamics".into()));
+        }
+        labelled = dynamics_roots(&model, q);
+        points.clear();
+    }
     for &k in &points {
         let name = &layout.points[k].name;
         for &q in &quantities {
@@ -62,6 +84,7 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
                 Quantity::Velocity => ("velocity [m/s]", "v", model.points[k].velocity.to_vec()),
                 Quantity::Acceleration => ("acceleration [m/s²]", "a", model.points[k].acceleration.to_vec()),
                 Quantity::Jacobian => ("linear Jacobian dv/dq̇ (rows x y z, columns in q order)", "J", Vec::new()),
+                _ => unreachable!("dynamics quantities are handled above"),
             };
             if q == Quantity::Jacobian {
                 for (r, axis) in ["x", "y", "z"].iter().enumerate() {
@@ -147,5 +170,39 @@ fn latex_label(label: &str) -> String {
         [q, axis, point] => format!("{q}_{{{axis}{point}}}"),
         [q, axis, point, coord] => format!("{q}_{{{axis}{point},{}}}", modelgen::expr::latex_identifier(coord)),
         _ => label.to_string(),
+    }
+}
+
+fn dynamics_quantity(q: Quantity) -> bool {
+    !matches!(q, Quantity::Position | Quantity::Velocity | Quantity::Acceleration | Quantity::Jacobian)
+}
+
+/// `(heading, label, root)` for a dynamics quantity; labels are identifiers.
+fn dynamics_roots(model: &Model, q: Quantity) -> Vec<(String, String, ExprId)> {
+    let d = &model.dynamics;
+    let coords: Vec<String> = model.layout.coordinates.iter().map(|c| c.name.clone()).collect();
+    let per_joint = |heading: &str, prefix: &str, roots: &[ExprId]| -> Vec<(String, String, ExprId)> {
+        roots.iter().zip(&coords).map(|(&r, c)| (heading.to_string(), format!("{prefix}_{c}"), r)).collect()
+    };
+    match q {
+        Quantity::MassMatrix => {
+            let mut out = Vec::new();
+            for (i, row) in d.mass_matrix.iter().enumerate() {
+                for (j, &r) in row.iter().enumerate().skip(i) {
+                    out.push(("mass matrix M (upper triangle)".to_string(), format!("M_{}_{}", i + 1, j + 1), r));
+                }
+            }
+            out
+        }
+        Quantity::Coriolis => per_joint("Coriolis and centrifugal torques C(q, q̇) q̇", "C", &d.coriolis),
+        Quantity::Gravity => per_joint("gravity torques g(q)", "g", &d.gravity),
+        Quantity::Friction => per_joint("friction torques τ_f = τ_r + τ_s", "tau_f", &d.friction),
+        Quantity::External => per_joint("interaction torques Σ JᵀΓ (Γ_j = forces_j)", "tau_ext", &d.external),
+        Quantity::InverseDynamics => per_joint("inverse dynamics τ = M q̈ + C q̇ + g + τ_f − Σ JᵀΓ − λ_u", "tau", &d.total),
+        Quantity::Energy => vec![
+            ("energies [J]".to_string(), "T".to_string(), d.kinetic_energy),
+            ("energies [J]".to_string(), "V".to_string(), d.potential_energy),
+        ],
+        _ => Vec::new(),
     }
 }

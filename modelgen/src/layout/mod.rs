@@ -317,4 +317,18 @@ impl crate::expr::Names for LayoutNames<'_> {
     fn coordinate(&self, i: u32) -> String {
         self.0.coordinates[i as usize].name.clone()
     }
+    /// The external atoms of the dynamics: gravity `g_x…`, then for each
+    /// interaction point `P` the force `F_P_x…`, then the disturbance `lambda_i`.
+    fn external(&self, i: u32) -> String {
+        let n = self.0.interaction_points.len();
+        let axis = |k: u32| ["x", "y", "z"][k as usize % 3];
+        match i {
+            0..=2 => format!("g_{}", axis(i)),
+            _ if ((i - 3) as usize) < 3 * n => {
+                let point = &self.0.points[self.0.interaction_points[(i - 3) as usize / 3]].name;
+                format!("F_{point}_{}", axis(i - 3))
+            }
+            _ => format!("lambda_{}", i as usize - 3 - 3 * n + 1),
+        }
+    }
 }
