@@ -157,6 +157,11 @@ fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
         };
         let message = inner.to_string();
         let message = message.split(" at line ").next().unwrap_or(&message).to_string();
+        // serde_yaml prefixes nested errors with their path, which the site already names.
+        let message = match message.split_once(": ") {
+            Some((head, rest)) if !head.contains(' ') && !head.is_empty() => rest.to_string(),
+            _ => message,
+        };
         let hint = yaml_hint(&message);
         Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
     })

@@ -1,0 +1,5 @@
+# expect: unknown_friction_key.yaml:5:45; unknown field `viscus`; did you mean `viscous`?
+name: x
+module_types:
+  m: { kind: revolute, axis: z }
+chain: [ { module: m, joint: A, friction: { viscus: 1 } } ]
