@@ -162,6 +162,7 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
         single("external_torque", "Interaction torques Σ_j J_jᵀ Γ_j of the forces `forces[j]` [N, ground frame] at the interaction points, in [`INTERACTION_POINTS`] order.", Inputs { forces: true, ..Inputs::Q }, vector, d.external.clone()),
         single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ [J].", Inputs::QQD, Shape::Scalar, vec![d.kinetic_energy]),
         single("potential_energy", "Gravitational potential energy V = −Σ m gᵀ p_c [J] (zero at the origin's height).", Inputs::Q, Shape::Scalar, vec![d.potential_energy]),
+        single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::QQDQDD, vector, d.rigid_body.clone()),
         single("inverse_dynamics", "Inverse dynamics, the paper's eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ_j J_jᵀ Γ_j − λ_u, in one Newton–Euler pass.", all, vector, d.total.clone()),
         Function {
             name: "inverse_dynamics_breakdown",
