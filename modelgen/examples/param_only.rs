@@ -5,7 +5,9 @@ use modelgen::expr::{Node, Var};
 use modelgen::program::Program;
 
 fn main() {
-    let path = std::env::args().nth(1).unwrap_or_else(|| format!("{}/../generated/layouts/upper_limb.yaml", env!("CARGO_MANIFEST_DIR")));
+    let path = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| format!("{}/../generated/layouts/upper_limb.yaml", env!("CARGO_MANIFEST_DIR")));
     let layout = modelgen::Layout::from_file(&path).expect("valid layout");
     let model = modelgen::Model::new(&layout);
     let pool = &model.pool;

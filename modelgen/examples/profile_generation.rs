@@ -4,7 +4,9 @@
 use std::time::Instant;
 
 fn main() {
-    let path = std::env::args().nth(1).unwrap_or_else(|| format!("{}/../generated/layouts/upper_limb_serial.yaml", env!("CARGO_MANIFEST_DIR")));
+    let path = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| format!("{}/../generated/layouts/upper_limb_serial.yaml", env!("CARGO_MANIFEST_DIR")));
     let text = std::fs::read_to_string(&path).expect("layout file");
     let mut best = [f64::INFINITY; 4];
     for _ in 0..10 {
@@ -23,5 +25,11 @@ fn main() {
             best[k] = best[k].min(d.as_secs_f64());
         }
     }
-    println!("{path}: best of 10 [ms]: validate {:.2}, model {:.2}, tokens {:.2}, parse+format {:.2}", best[0] * 1e3, best[1] * 1e3, best[2] * 1e3, best[3] * 1e3);
+    println!(
+        "{path}: best of 10 [ms]: validate {:.2}, model {:.2}, tokens {:.2}, parse+format {:.2}",
+        best[0] * 1e3,
+        best[1] * 1e3,
+        best[2] * 1e3,
+        best[3] * 1e3
+    );
 }

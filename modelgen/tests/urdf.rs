@@ -28,13 +28,22 @@ fn serial_layouts_round_trip_through_urdf() {
                     Some(i) => layout.coordinates[i].name.clone(),
                     None => joint.name.clone(),
                 };
-                let u = robot.joints.iter().find(|u| u.name == want_name).unwrap_or_else(|| panic!("{name}: joint {want_name}"));
+                let u = robot
+                    .joints
+                    .iter()
+                    .find(|u| u.name == want_name)
+                    .unwrap_or_else(|| panic!("{name}: joint {want_name}"));
                 assert_eq!(u.child.link, format!("body_{}", joint.name));
                 let origin = v(u.origin.xyz.0);
-                let expect = Vector3::new(joint.origin[0].eval(&params), joint.origin[1].eval(&params), joint.origin[2].eval(&params));
+                let expect = Vector3::new(
+                    joint.origin[0].eval(&params),
+                    joint.origin[1].eval(&params),
+                    joint.origin[2].eval(&params),
+                );
                 assert!((origin - expect).norm() < 1e-12, "{name}: origin of {want_name}");
                 match joint.kind {
-                    modelgen::layout::JointKind::Revolute { axis } | modelgen::layout::JointKind::Prismatic { axis } => {
+                    modelgen::layout::JointKind::Revolute { axis }
+                    | modelgen::layout::JointKind::Prismatic { axis } => {
                         assert!((v(u.axis.xyz.0) - axis.into_inner()).norm() < 1e-12, "{name}: axis of {want_name}");
                     }
                     modelgen::layout::JointKind::Fixed => assert!(matches!(u.joint_type, urdf_rs::JointType::Fixed)),
@@ -56,7 +65,11 @@ fn serial_layouts_round_trip_through_urdf() {
             for point in &layout.points {
                 assert!(robot.links.iter().any(|l| l.name == point.name), "{name}: frame link {}", point.name);
                 let joint = robot.joints.iter().find(|u| u.name == format!("{}_frame", point.name)).unwrap();
-                let expect = Vector3::new(point.offset[0].eval(&params), point.offset[1].eval(&params), point.offset[2].eval(&params));
+                let expect = Vector3::new(
+                    point.offset[0].eval(&params),
+                    point.offset[1].eval(&params),
+                    point.offset[2].eval(&params),
+                );
                 assert!((v(joint.origin.xyz.0) - expect).norm() < 1e-12);
             }
         }
@@ -79,7 +92,10 @@ fn combined_body_inertia_uses_the_parallel_axis_theorem() {
     // Both centres lie on the z axis of the body, so ixx = Σ (I_k,xx + m_k dz²).
     let com_z = items.iter().map(|i| i.mass.eval(&params) * i.com[2].eval(&params)).sum::<f64>() / m;
     assert!((link.inertial.origin.xyz.0[2] - com_z).abs() < 1e-12);
-    let ixx: f64 = items.iter().map(|i| i.inertia[0].eval(&params) + i.mass.eval(&params) * (i.com[2].eval(&params) - com_z).powi(2)).sum();
+    let ixx: f64 = items
+        .iter()
+        .map(|i| i.inertia[0].eval(&params) + i.mass.eval(&params) * (i.com[2].eval(&params) - com_z).powi(2))
+        .sum();
     assert!((link.inertial.inertia.ixx - ixx).abs() < 1e-12);
 }
 

@@ -336,3 +336,240 @@ impl Worst {
         assert!(self.ratio <= 1.0, "{label}: FAILED: {}", self.summary());
     }
 }
+
+// ---------------------------------------------------------------------------
+// Dynamics
+// ---------------------------------------------------------------------------
+
+/// Combines rigidly attached mass items (mass, centre of mass, inertia about
+/// their own centre of mass, all in one body frame) into the single body
+/// inertia the reference stores: total mass, mass-weighted centre of mass, and
+/// the inertia about that combined centre by the parallel-axis theorem,
+/// `I = Σ I_k + m_k (|d_k|² E − d_k d_kᵀ)` with `d_k = c_k − c`.
+pub fn combine_inertias(parts: &[reference::Inertia]) -> reference::Inertia {
+    let mass: f64 = parts.iter().map(|p| p.mass).sum();
+    if mass == 0.0 {
+        return reference::Inertia::zero();
+    }
+    let com = parts.iter().map(|p| p.com * p.mass).sum::<Vector3<f64>>() / mass;
+    let inertia = parts
+        .iter()
+        .map(|p| {
+            let d = p.com - com;
+            p.inertia + (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * p.mass
+        })
+        .sum::<Matrix3<f64>>();
+    reference::Inertia { mass, com, inertia: 0.5 * (inertia + inertia.transpose()) }
+}
+
+/// Every mass item of `layout` (`layout.inertias`, in order) as `(body, inertia)`;
+/// `[xx, yy, zz, xy, xz, yz]` are the entries of the symmetric tensor
+/// `[[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]` (the layout validator's reading).
+pub fn mass_items(layout: &Layout, params: &[f64]) -> Vec<(usize, reference::Inertia)> {
+    layout
+        .inertias
+        .iter()
+        .map(|b| {
+            let e = |k: usize| b.inertia[k].eval(params);
+            let tensor = Matrix3::new(e(0), e(3), e(4), e(3), e(1), e(5), e(4), e(5), e(2));
+            (b.body, reference::Inertia { mass: b.mass.eval(params), com: vector(&b.com, params), inertia: tensor })
+        })
+        .collect()
+}
+
+/// [`chain_from_layout`] with mass properties: one combined
+/// ([`combine_inertias`]) inertia per body; gravity from `layout.gravity`.
+pub fn dynamic_chain_from_layout(layout: &Layout, params: &[f64]) -> Chain {
+    let mut chain = chain_from_layout(layout, params);
+    let mut parts = vec![Vec::new(); chain.body_count()];
+    for (body, item) in mass_items(layout, params) {
+        parts[body].push(item);
+    }
+    chain.inertias = parts.iter().map(|p| combine_inertias(p)).collect();
+    chain.validate().unwrap_or_else(|e| panic!("layout {}: invalid dynamic chain: {e}", layout.name));
+    chain
+}
+
+/// The interaction points (`layout.interaction_points`, emitted `INTERACTION_POINTS` order).
+pub fn interaction_points_from_layout(layout: &Layout, params: &[f64]) -> Vec<Point> {
+    layout.interaction_points.iter().map(|&i| point_from_layout(layout, params, i)).collect()
+}
+
+/// Inputs of the dynamics functions beyond the joint state.
+#[derive(Clone, Debug)]
+pub struct DynamicsInput {
+    /// `(q, q̇, q̈)`.
+    pub state: State,
+    /// One ground-frame force \[N\] per interaction point.
+    pub forces: Vec<Vector3<f64>>,
+    /// The disturbance λ.
+    pub lambda: DVector<f64>,
+    /// Applied generalized forces for `forward_dynamics`.
+    pub tau: DVector<f64>,
+}
+
+impl std::fmt::Display for DynamicsInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let list = |v: &[f64]| v.iter().map(|x| format!("{x:.17}")).collect::<Vec<_>>();
+        let forces: Vec<f64> = self.forces.iter().flat_map(|v| v.iter().copied()).collect();
+        write!(
+            f,
+            "{}, forces = {:?}, lambda = {:?}, tau = {:?}",
+            self.state,
+            list(&forces),
+            list(self.lambda.as_slice()),
+            list(self.tau.as_slice())
+        )
+    }
+}
+
+/// A random [`DynamicsInput`]: [`random_state`], forces in `±force` N per
+/// component, λ and τ in `±torque`.
+pub fn random_dynamics_input(rng: &mut impl Rng, layout: &Layout, force: f64, torque: f64) -> DynamicsInput {
+    let state = random_state(rng, layout);
+    let n = layout.dof();
+    let forces =
+        (0..layout.interaction_points.len()).map(|_| Vector3::from_fn(|_, _| rng.gen_range(-force..=force))).collect();
+    let lambda = DVector::from_fn(n, |_, _| rng.gen_range(-torque..=torque));
+    let tau = DVector::from_fn(n, |_, _| rng.gen_range(-torque..=torque));
+    DynamicsInput { state, forces, lambda, tau }
+}
+
+/// Every emitted dynamics function of one module at one input (a sibling of
+/// [`Emitted`], which stays kinematics-only).
+#[derive(Clone, Debug, PartialEq)]
+pub struct EmittedDynamics {
+    /// `mass_matrix`.
+    pub mass_matrix: DMatrix<f64>,
+    /// `coriolis_matrix`.
+    pub coriolis_matrix: DMatrix<f64>,
+    /// `coriolis`, `gravity_torque`, `inertial_torque`, `friction_torque`, `external_torque`.
+    pub torques: [DVector<f64>; 5],
+    /// `kinetic_energy`, `potential_energy`.
+    pub energies: [f64; 2],
+    /// `rigid_body_torque` (M q̈ + C q̇ + g).
+    pub rigid_body: DVector<f64>,
+    /// `inverse_dynamics`.
+    pub inverse_dynamics: DVector<f64>,
+    /// `inverse_dynamics_breakdown`: inertial, coriolis, gravity, friction, external, total.
+    pub breakdown: [DVector<f64>; 6],
+    /// `mass_matrix_and_bias`.
+    pub mass_and_bias: (DMatrix<f64>, DVector<f64>),
+    /// `forward_dynamics` at `tau` (`None` for `Err(SingularMassMatrix)`).
+    pub forward_dynamics: Option<DVector<f64>>,
+}
+
+impl EmittedDynamics {
+    /// Like [`Emitted::functions`], for the dynamics functions (without
+    /// `forward_dynamics`, which is not a root list).
+    pub fn functions(&self) -> Vec<(&'static str, Vec<f64>)> {
+        fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
+            m.transpose().iter().copied().collect()
+        }
+        let v = |x: &DVector<f64>| x.iter().copied().collect::<Vec<_>>();
+        let [c, g, i, f, e] = &self.torques;
+        vec![
+            ("mass_matrix", row_major(&self.mass_matrix)),
+            ("coriolis_matrix", row_major(&self.coriolis_matrix)),
+            ("coriolis", v(c)),
+            ("gravity_torque", v(g)),
+            ("inertial_torque", v(i)),
+            ("friction_torque", v(f)),
+            ("external_torque", v(e)),
+            ("kinetic_energy", vec![self.energies[0]]),
+            ("potential_energy", vec![self.energies[1]]),
+            ("rigid_body_torque", v(&self.rigid_body)),
+            ("inverse_dynamics", v(&self.inverse_dynamics)),
+            ("inverse_dynamics_breakdown", self.breakdown.iter().flat_map(v).collect()),
+            ("mass_matrix_and_bias", [row_major(&self.mass_and_bias.0), v(&self.mass_and_bias.1)].concat()),
+        ]
+    }
+}
+
+/// A generated module's dynamics: `eval(size, frictionless, input)` evaluates
+/// every dynamics function with `Params::preset(Size::ALL[size])`, with the
+/// module's friction parameters set to 0 when `frictionless`.
+pub struct DynamicsModule {
+    /// Whether friction can be switched off through `Params` (some friction
+    /// parameters were named); else `frictionless` is ignored.
+    pub friction_params: bool,
+    /// The evaluator.
+    pub eval: fn(usize, bool, &DynamicsInput) -> EmittedDynamics,
+}
+
+/// `emitted_dynamics!(path::to::module, [friction params…])` → a [`DynamicsModule`].
+#[macro_export]
+macro_rules! emitted_dynamics {
+    ($($m:ident)::+, [$($friction:ident),*]) => {{
+        use $($m)::+ as m;
+        $crate::adapter::DynamicsModule {
+            friction_params: false $(|| !stringify!($friction).is_empty())*,
+            eval: |size, frictionless, input| {
+                use ::nalgebra::{DMatrix, DVector, SVector};
+                const N: usize = m::DOF;
+                #[allow(unused_mut)]
+                let mut p = m::Params::preset(m::Size::ALL[size]);
+                if frictionless {
+                    $(p.$friction = 0.0;)*
+                }
+                let s = |v: &DVector<f64>| SVector::<f64, N>::from_column_slice(v.as_slice());
+                let d = |v: SVector<f64, N>| DVector::from_column_slice(v.as_slice());
+                let dm = |x: ::nalgebra::SMatrix<f64, N, N>| DMatrix::from_column_slice(N, N, x.as_slice());
+                let st = &input.state;
+                let (q, qd, qdd) = (s(&st.q), s(&st.qd), s(&st.qdd));
+                let (lambda, tau) = (s(&input.lambda), s(&input.tau));
+                let forces: [::nalgebra::Vector3<f64>; m::N_INTERACTION] =
+                    ::core::array::from_fn(|j| input.forces[j]);
+                let b = m::inverse_dynamics_breakdown(&q, &qd, &qdd, &forces, &lambda, &p);
+                let mb = m::mass_matrix_and_bias(&q, &qd, &forces, &lambda, &p);
+                $crate::adapter::EmittedDynamics {
+                    mass_matrix: dm(m::mass_matrix(&q, &p)),
+                    coriolis_matrix: dm(m::coriolis_matrix(&q, &qd, &p)),
+                    torques: [
+                        d(m::coriolis(&q, &qd, &p)),
+                        d(m::gravity_torque(&q, &p)),
+                        d(m::inertial_torque(&q, &qd, &qdd, &p)),
+                        d(m::friction_torque(&q, &qd, &p)),
+                        d(m::external_torque(&q, &forces, &p)),
+                    ],
+                    energies: [m::kinetic_energy(&q, &qd, &p), m::potential_energy(&q, &p)],
+                    rigid_body: d(m::rigid_body_torque(&q, &qd, &qdd, &p)),
+                    inverse_dynamics: d(m::inverse_dynamics(&q, &qd, &qdd, &forces, &lambda, &p)),
+                    breakdown: [d(b.inertial), d(b.coriolis), d(b.gravity), d(b.friction), d(b.external), d(b.total)],
+                    mass_and_bias: (dm(mb.mass_matrix), d(mb.bias)),
+                    forward_dynamics: m::forward_dynamics(&q, &qd, &tau, &forces, &lambda, &p).ok().map(d),
+                }
+            },
+        }
+    }};
+}
+
+impl Worst {
+    /// Like [`Worst::check`] with the allowance `tol · max(|want_i|, floor)`:
+    /// scale-aware when `floor` is the quantity's own magnitude (e.g. its
+    /// largest component), so that small quantities are not compared absolutely.
+    pub fn check_scaled(&mut self, got: &[f64], want: &[f64], floor: f64, what: impl Fn() -> String) {
+        assert_eq!(got.len(), want.len(), "{}: lengths differ", what());
+        for (i, (&g, &w)) in got.iter().zip(want).enumerate() {
+            self.checks += 1;
+            let err = (g - w).abs();
+            let allowance = self.tol * w.abs().max(floor);
+            let ratio = if err.is_nan() {
+                f64::INFINITY
+            } else if err == 0.0 {
+                0.0
+            } else {
+                err / allowance
+            };
+            self.max_abs = self.max_abs.max(err);
+            if ratio > self.ratio || (ratio.is_infinite() && !self.ratio.is_infinite()) {
+                self.ratio = ratio;
+                self.detail = format!(
+                    "{} [component {i}]: emitted {g:e}, expected {w:e}, |Δ| = {err:.3e}, scale {:.3e}",
+                    what(),
+                    w.abs().max(floor)
+                );
+            }
+        }
+    }
+}

@@ -5,11 +5,18 @@
 //! (`|a − b| ≤ 1e-12 · max(1, |b|)`). This checks scheduling, common
 //! subexpressions, constant folding and formatting of the emitter, not the
 //! kinematics themselves (see `kinematics_reference.rs` for those).
+//!
+//! The dynamics functions (`mass_matrix` … `mass_matrix_and_bias`) are checked
+//! the same way; their roots also read external atoms `Var::Ext(i)`, whose
+//! meaning is `model.dynamics.externals[i]`: the interpreter's `ext` slice is
+//! filled with the same random interaction forces and disturbance λ that the
+//! emitted functions receive (and the layout's gravity for gravity atoms).
 
 use modelgen::expr::Env;
+use modelgen::model::External;
 use modelgen::{Layout, Model, Side};
-use modelgen_tests::adapter::{self, Module, Worst};
-use modelgen_tests::emitted_module;
+use modelgen_tests::adapter::{self, DynamicsInput, DynamicsModule, Module, Worst};
+use modelgen_tests::{emitted_dynamics, emitted_module};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -18,8 +25,9 @@ const STATES: usize = 50;
 /// Relative tolerance between interpreter and emitted code.
 const TOL: f64 = 1e-12;
 
-/// The functions every module emits, in emission order.
-const FUNCTIONS: [&str; 11] = [
+/// The functions every module emits, in emission order (the kinematics, then
+/// the dynamics: every shipped layout has mass data).
+const FUNCTIONS: [&str; 24] = [
     "positions",
     "velocities",
     "accelerations",
@@ -31,10 +39,36 @@ const FUNCTIONS: [&str; 11] = [
     "end_jacobian",
     "end_jacobian_dot_qd",
     "gravity",
+    "mass_matrix",
+    "coriolis_matrix",
+    "coriolis",
+    "gravity_torque",
+    "inertial_torque",
+    "friction_torque",
+    "external_torque",
+    "kinetic_energy",
+    "potential_energy",
+    "rigid_body_torque",
+    "inverse_dynamics",
+    "inverse_dynamics_breakdown",
+    "mass_matrix_and_bias",
 ];
 
-/// Compares the interpreter with `module` for the layout `file` built for `side`.
-fn run(module: Module, file: &str, side: Side, seed: u64) {
+/// Number of kinematics functions at the head of [`FUNCTIONS`].
+const KINEMATICS: usize = 11;
+
+/// The interpreter's `ext` values for `input`, in `model.dynamics.externals` order.
+fn externals(model: &Model, input: &DynamicsInput, gravity: &[f64; 3]) -> Vec<f64> {
+    let ext = model.dynamics.externals.iter().map(|e| match *e {
+        External::Gravity(axis) => gravity[axis],
+        External::Force { point, axis } => input.forces[point][axis],
+        External::Disturbance(i) => input.lambda[i],
+    });
+    ext.collect()
+}
+
+/// Compares the interpreter with `module` and `dynamics` for the layout `file` built for `side`.
+fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u64) {
     let path = format!("{}/../generated/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
     let layout = Layout::from_file(&path).unwrap().with_side(side);
     let model = Model::new(&layout);
@@ -47,16 +81,27 @@ fn run(module: Module, file: &str, side: Side, seed: u64) {
     for size in 0..layout.sizes.len() {
         let params = layout.parameter_values(size);
         for n in 0..STATES {
-            let state = adapter::random_state(&mut rng, &layout);
-            let env =
-                Env { params: &params, q: state.q.as_slice(), qd: state.qd.as_slice(), qdd: state.qdd.as_slice(), ext: &[] };
-            let emitted = (module.eval)(size, &state).functions();
-            for (function, (name, values)) in functions.iter().zip(&emitted) {
+            let input = adapter::random_dynamics_input(&mut rng, &layout, 50.0, 5.0);
+            let state = input.state.clone();
+            let gravity = layout.gravity.clone().map(|g| g.eval(&params));
+            let ext = externals(&model, &input, &gravity);
+            let env = Env {
+                params: &params,
+                q: state.q.as_slice(),
+                qd: state.qd.as_slice(),
+                qdd: state.qdd.as_slice(),
+                ext: &ext,
+            };
+            let mut emitted = (module.eval)(size, &state).functions();
+            emitted.extend((dynamics.eval)(size, false, &input).functions());
+            assert_eq!(emitted.len(), functions.len());
+            for (k, (function, (name, values))) in functions.iter().zip(&emitted).enumerate() {
+                let shown = || if k < KINEMATICS { state.to_string() } else { input.to_string() };
                 assert_eq!(function.name, *name);
                 let interpreted = model.pool.eval(&function.roots(), &env);
                 let preset = &layout.sizes[size].name;
                 worst.check(values, &interpreted, || {
-                    format!("{label}, size {preset}, state #{n} ({state}): {name} (root order)")
+                    format!("{label}, size {preset}, state #{n} ({}): {name} (root order)", shown())
                 });
             }
         }
@@ -71,7 +116,8 @@ macro_rules! interpreter_tests {
         #[test]
         #[doc = concat!("Interpreter vs `modelgen_generated::", stringify!($module), "`.")]
         fn $test() {
-            run(emitted_module!(modelgen_generated::$module), $file, Side::$side, $seed);
+            let dynamics = emitted_dynamics!(modelgen_generated::$module, []);
+            run(emitted_module!(modelgen_generated::$module), dynamics, $file, Side::$side, $seed);
         }
     )*};
 }

@@ -100,7 +100,10 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
             .ok_or_else(|| Failure(format!("error: --force `{assignment}`: expected POINT=fx,fy,fz")))?;
         let known: Vec<&str> = layout.interaction_points.iter().map(|&i| layout.points[i].name.as_str()).collect();
         let j = known.iter().position(|k| *k == name.trim()).ok_or_else(|| {
-            Failure(format!("error: --force: `{name}` is not an interaction point; the layout's are: {}", known.join(", ")))
+            Failure(format!(
+                "error: --force: `{name}` is not an interaction point; the layout's are: {}",
+                known.join(", ")
+            ))
         })?;
         for (axis, v) in numbers("force", value, 3)?.into_iter().enumerate() {
             ext[model.dynamics.force_atom(j, axis).expect("an atom per interaction point")] = v;
@@ -156,7 +159,12 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
 }
 
 /// The dynamics keys of the JSON output.
-fn dynamics(model: &Model, eval: &dyn Fn(&[ExprId]) -> Vec<f64>, tau: Option<&[f64]>, out: &mut Value) -> Result<(), Failure> {
+fn dynamics(
+    model: &Model,
+    eval: &dyn Fn(&[ExprId]) -> Vec<f64>,
+    tau: Option<&[f64]>,
+    out: &mut Value,
+) -> Result<(), Failure> {
     let d = &model.dynamics;
     let rows = |m: &[Vec<ExprId>]| m.iter().map(|r| eval(r)).collect::<Vec<_>>();
     let mass = rows(&d.mass_matrix);
@@ -184,7 +192,9 @@ fn dynamics(model: &Model, eval: &dyn Fn(&[ExprId]) -> Vec<f64>, tau: Option<&[f
         let m = nalgebra::DMatrix::from_fn(n, n, |i, j| mass[i][j]);
         let bias = eval(&d.bias);
         let rhs = nalgebra::DVector::from_fn(n, |i, _| tau[i] - bias[i]);
-        let chol = m.cholesky().ok_or_else(|| Failure("error: the mass matrix is not positive definite at this state".into()))?;
+        let chol = m
+            .cholesky()
+            .ok_or_else(|| Failure("error: the mass matrix is not positive definite at this state".into()))?;
         o.insert("forward_dynamics".into(), json!(chol.solve(&rhs).iter().copied().collect::<Vec<f64>>()));
     }
     Ok(())

@@ -198,7 +198,9 @@ fn dynamics_roots(model: &Model, q: Quantity) -> Vec<(String, String, ExprId)> {
         Quantity::Gravity => per_joint("gravity torques g(q)", "g", &d.gravity),
         Quantity::Friction => per_joint("friction torques τ_f = τ_r + τ_s", "tau_f", &d.friction),
         Quantity::External => per_joint("interaction torques Σ JᵀΓ (Γ_j = forces_j)", "tau_ext", &d.external),
-        Quantity::InverseDynamics => per_joint("inverse dynamics τ = M q̈ + C q̇ + g + τ_f − Σ JᵀΓ − λ_u", "tau", &d.total),
+        Quantity::InverseDynamics => {
+            per_joint("inverse dynamics τ = M q̈ + C q̇ + g + τ_f − Σ JᵀΓ − λ_u", "tau", &d.total)
+        }
         Quantity::Energy => vec![
             ("energies [J]".to_string(), "T".to_string(), d.kinetic_energy),
             ("energies [J]".to_string(), "V".to_string(), d.potential_energy),

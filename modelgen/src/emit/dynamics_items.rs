@@ -68,6 +68,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
 
         /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
         /// `(q, q̇)` under constant `tau`, `forces` and `lambda`.
+        #[inline]
         pub fn step_rk4(
             q: &#na::SVector<f64, DOF>,
             qd: &#na::SVector<f64, DOF>,
@@ -92,6 +93,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         }
 
         /// One semi-implicit (symplectic) Euler step: `q̇ ← q̇ + dt q̈(q, q̇)`, then `q ← q + dt q̇`.
+        #[inline]
         pub fn step_semi_implicit(
             q: &#na::SVector<f64, DOF>,
             qd: &#na::SVector<f64, DOF>,

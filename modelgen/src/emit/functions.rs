@@ -151,7 +151,8 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
     let matrix = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<_>>();
     let all = Inputs { forces: true, disturbance: true, ..Inputs::QQDQDD };
     let vector = Shape::Vector(dof);
-    let field = |field, roots: &[ExprId]| Output { field: Some(field), shape: Shape::Vector(dof), roots: roots.to_vec() };
+    let field =
+        |field, roots: &[ExprId]| Output { field: Some(field), shape: Shape::Vector(dof), roots: roots.to_vec() };
     vec![
         single("mass_matrix", "The mass matrix M(q) [kg·m² / kg·m / kg], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)),
         single("coriolis_matrix", "The Coriolis/centrifugal matrix C(q, q̇) from the Christoffel symbols of M (so Ṁ − 2C is skew-symmetric).", Inputs::QQD, Shape::Matrix(dof, dof), matrix(&d.coriolis_matrix)),

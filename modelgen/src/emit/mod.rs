@@ -6,9 +6,9 @@
 //! accelerations in one pass. Output paths are fully qualified through the
 //! configurable nalgebra path (default `::nalgebra`).
 
+mod dynamics_items;
 mod expr;
 pub mod functions;
-mod dynamics_items;
 mod items;
 mod snippet;
 mod write;

@@ -176,7 +176,11 @@ impl<'a> Printer<'a> {
             Node::Var(Var::Q(i)) => coord(i),
             Node::Var(Var::Ext(i)) => {
                 let n = self.names.external(i);
-                if latex { latex_identifier(&n) } else { n }
+                if latex {
+                    latex_identifier(&n)
+                } else {
+                    n
+                }
             }
             Node::Var(Var::Qd(i)) if latex => dotted(&coord(i), "\\dot"),
             Node::Var(Var::Qdd(i)) if latex => dotted(&coord(i), "\\ddot"),

@@ -25,8 +25,11 @@ pub(super) fn inertia(ctx: &Ctx<'_>, path: &str, name: &str, body: usize, raw: &
     let inertia = match &raw.inertia {
         None => [zero.clone(), zero.clone(), zero.clone(), zero.clone(), zero.clone(), zero],
         Some(items) if items.len() == 3 || items.len() == 6 => {
-            let mut out: Vec<ParamExpr> =
-                items.iter().enumerate().map(|(i, v)| ctx.scalar(&format!("{ipath}[{i}]"), v)).collect::<Result<_>>()?;
+            let mut out: Vec<ParamExpr> = items
+                .iter()
+                .enumerate()
+                .map(|(i, v)| ctx.scalar(&format!("{ipath}[{i}]"), v))
+                .collect::<Result<_>>()?;
             out.resize(6, zero);
             [out[0].clone(), out[1].clone(), out[2].clone(), out[3].clone(), out[4].clone(), out[5].clone()]
         }
@@ -90,7 +93,9 @@ pub(super) fn check_inertias(
 /// Reads the skin-friction contacts and the interaction points.
 pub(super) fn contacts(ctx: &Ctx<'_>, raw: &RawLayout, points: &[Point]) -> Result<(Vec<Contact>, Vec<usize>)> {
     let known: Vec<&str> = points.iter().map(|p| p.name.as_str()).collect();
-    let find = |path: &str, name: &str| points.iter().position(|p| p.name == name).ok_or_else(|| ctx.unknown(path, "point", name, &known));
+    let find = |path: &str, name: &str| {
+        points.iter().position(|p| p.name == name).ok_or_else(|| ctx.unknown(path, "point", name, &known))
+    };
     let mut contacts = Vec::new();
     for (k, c) in raw.contacts.iter().enumerate() {
         let path = format!("contacts[{k}]");
@@ -111,7 +116,12 @@ pub(super) fn contacts(ctx: &Ctx<'_>, raw: &RawLayout, points: &[Point]) -> Resu
         let path = format!("interaction_points[{k}]");
         let p = find(&path, name)?;
         if interaction.contains(&p) {
-            return Err(Error::Duplicate { site: ctx.site(&path), what: "interaction point", name: name.clone(), first_line: ctx.site(&path).line });
+            return Err(Error::Duplicate {
+                site: ctx.site(&path),
+                what: "interaction point",
+                name: name.clone(),
+                first_line: ctx.site(&path).line,
+            });
         }
         interaction.push(p);
     }

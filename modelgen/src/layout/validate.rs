@@ -438,7 +438,12 @@ fn expand(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Expanded> {
         };
         if let Some(i) = out.inertias.iter().position(|i| i.name == b.name) {
             let first_line = ctx.site(&out.inertia_paths[i]).line;
-            return Err(Error::Duplicate { site: ctx.site(&format!("{path}.name")), what: "body", name: b.name.clone(), first_line });
+            return Err(Error::Duplicate {
+                site: ctx.site(&format!("{path}.name")),
+                what: "body",
+                name: b.name.clone(),
+                first_line,
+            });
         }
         let base = out.points[on].clone();
         let raw_body = RawBody { mass: b.mass.clone(), com: b.com.clone(), inertia: b.inertia.clone() };

@@ -96,7 +96,13 @@ fn check_newton_euler_equals_lagrange(layout: &Layout) {
         let el = pool.eval(&lagrange, &env);
         let scale = ne.iter().fold(1.0f64, |m, x| m.max(x.abs()));
         for i in 0..dof {
-            assert!((ne[i] - el[i]).abs() < 1e-10 * scale, "{}: τ_{i} Newton–Euler {} vs Lagrange {}", layout.name, ne[i], el[i]);
+            assert!(
+                (ne[i] - el[i]).abs() < 1e-10 * scale,
+                "{}: τ_{i} Newton–Euler {} vs Lagrange {}",
+                layout.name,
+                ne[i],
+                el[i]
+            );
         }
         let m_ne: Vec<f64> = d.mass_matrix.iter().flat_map(|r| pool.eval(r, &env)).collect();
         let m_el = pool.eval(&mass, &env);
