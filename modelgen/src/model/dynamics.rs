@@ -22,9 +22,11 @@
 //!
 //! From the one pass, by exact substitution: `M q̈` (q̇ = 0, g = 0), `C q̇`
 //! (q̈ = 0, g = 0), `g(q)` (q̇ = q̈ = 0) and `M_ij = ∂(M q̈)_i / ∂q̈_j`. The
-//! Coriolis matrix comes from the Christoffel symbols,
+//! Coriolis matrix is the one of the Christoffel symbols,
 //! `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, so that
-//! `Ṁ − 2C` is skew-symmetric.
+//! `Ṁ − 2C` is skew-symmetric; it is computed as `½ ∂(C q̇)/∂q̇`, which is the
+//! same matrix (the symbols are symmetric in their last two indices) at a
+//! fraction of the cost, and the tests compare the two.
 //!
 //! Gravity enters as three external atoms during the pass so that it can be
 //! set to zero or to the layout's vector; interaction forces `Γ_j` (ground
@@ -175,7 +177,19 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         .into_iter()
         .map(|row| row.into_iter().map(|(i, j)| p.partial(inertial[i.min(j)], Var::Qdd(i.max(j) as u32))).collect())
         .collect();
-    let coriolis_matrix = christoffel(p, &mass_matrix);
+    // The Christoffel-symbol C equals ½ ∂(C q̇)/∂q̇: with the symmetric Γ_ijk,
+    // ∂/∂q̇_j Σ_kl Γ_ikl q̇_k q̇_l = 2 Σ_k Γ_ijk q̇_k = 2 C_ij. Differentiating the
+    // Newton–Euler C q̇ is far cheaper than the O(n³) partials of M.
+    let coriolis_matrix: Vec<Vec<ExprId>> = (0..dof)
+        .map(|i| {
+            (0..dof)
+                .map(|j| {
+                    let d = p.partial(coriolis[i], Var::Qd(j as u32));
+                    p.mul(half, d)
+                })
+                .collect()
+        })
+        .collect();
 
     // Friction: τ_r per joint, τ_s through each contact point's Jacobian.
     let mut joint_friction = vec![zero; dof];
@@ -259,8 +273,9 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
     }
 }
 
-/// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`.
-fn christoffel(p: &mut Pool, m: &[Vec<ExprId>]) -> Vec<Vec<ExprId>> {
+/// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, the definition
+/// (used by the tests to check the cheaper form above).
+pub fn christoffel(p: &mut Pool, m: &[Vec<ExprId>]) -> Vec<Vec<ExprId>> {
     let n = m.len();
     let half = p.constant(0.5);
     let mut c = vec![vec![p.zero(); n]; n];

@@ -22,7 +22,7 @@ mod newton_euler_ground;
 mod newton_euler_local;
 pub(crate) mod vec3;
 
-pub use dynamics::{Dynamics, External};
+pub use dynamics::{christoffel, Dynamics, External};
 pub use vec3::{M3, V3};
 
 use crate::expr::{ExprId, Pool};

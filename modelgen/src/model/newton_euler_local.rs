@@ -12,6 +12,12 @@
 //! - prismatic: `ω_c = ω_b`, `α_c = α_b`, `a_c = a_j + 2 ω_b × a q̇ + a q̈`,
 //!   `v_c = v_j + a q̇`; fixed: `ω, α` kept, `a_c = a_j`, `v_c = v_j`.
 //!
+//! Mass items are lumped per rigid group (a body and those fixed to it), about
+//! the group origin: `F = m a + α × h + ω × (ω × h)`, `N = h × a + I_o α +
+//! ω × I_o ω` with `h = Σ m c` and `I_o` the group's inertia about its origin.
+//!
+//! Fixed joints are folded into offsets from their group's origin.
+//!
 //! Backward: `F(b) += E F(c)`, `N(b) += E N(c) + r × E F(c)`, and `τ = a · N(c)`
 //! (revolute) or `a · F(c)` (prismatic), all in body frames.
 
@@ -47,11 +53,31 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let zero = vec3::zero(p);
     let base = Local { w: zero, dw: zero, v: zero, acc: vec3::scale(p, minus_one, g_atoms) };
     let mut local = vec![base; nb];
-    // Per joint: E (child → parent rotation; None for the identity) and r.
+    // Rigid groups: a body and the bodies fixed to it share one frame. `root[b]`
+    // is the group's first body and `shift[b]` the offset of b's origin from it
+    // (parameters only), so fixed joints cost nothing at run time.
+    let mut root = vec![0usize; nb];
+    let mut shift = vec![zero; nb];
+    for (j, joint) in layout.joints.iter().enumerate() {
+        if joint.kind == JointKind::Fixed {
+            let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+            root[j + 1] = root[joint.parent];
+            shift[j + 1] = vec3::add(p, shift[joint.parent], o);
+        } else {
+            root[j + 1] = j + 1;
+        }
+    }
+    // Per joint: E (child → parent rotation; None for the identity), r from the
+    // parent group's origin, and the axis.
     let mut links: Vec<(Option<M3>, V3, V3)> = Vec::new();
     for (j, joint) in layout.joints.iter().enumerate() {
-        let b = local[joint.parent];
-        let mut r = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+        if joint.kind == JointKind::Fixed {
+            links.push((None, zero, zero));
+            continue;
+        }
+        let b = local[root[joint.parent]];
+        let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+        let mut r = vec3::add(p, shift[joint.parent], o);
         let (axis, i) = match (joint.kind, joint.coordinate) {
             (JointKind::Revolute { axis } | JointKind::Prismatic { axis }, Some(i)) => {
                 (vec3::constant(p, &axis), Some(i as u32))
@@ -91,40 +117,76 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
                 links.push((None, r, axis));
                 Local { w: b.w, dw: b.dw, v: vec3::add(p, v_j, a_qd), acc: vec3::add(p, a_j, extra) }
             }
-            _ => {
-                links.push((None, r, axis));
-                Local { w: b.w, dw: b.dw, v: v_j, acc: a_j }
-            }
+            _ => unreachable!("fixed joints are skipped above"),
         };
         local[j + 1] = child;
     }
 
+    // Lump every mass item into its rigid group, about the group's origin. These
+    // sums depend on the parameters alone: m, h = Σ m c, I_o = Σ I_c + m (|c|² 1 − c cᵀ).
+    let mut groups: Vec<Option<(ExprId, V3, [ExprId; 6])>> = vec![None; nb];
+    for item in &layout.inertias {
+        let m = lower(p, &item.mass);
+        let own = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let c = vec3::add(p, shift[item.body], own);
+        let i_c: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
+        let mc = vec3::scale(p, m, c);
+        let cc = dot(p, c, c);
+        // I_o = I_c + m (|c|² 1 − c cᵀ), entries [xx yy zz xy xz yz]
+        let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+        let i_o: [ExprId; 6] = std::array::from_fn(|k| {
+            let (a, b) = pairs[k];
+            let outer = p.mul(c[a], c[b]);
+            let shifted = if a == b { p.sub(cc, outer) } else { p.neg(outer) };
+            let ms = p.mul(m, shifted);
+            p.add(i_c[k], ms)
+        });
+        let g = &mut groups[root[item.body]];
+        *g = Some(match *g {
+            None => (m, mc, i_o),
+            Some((m0, h0, i0)) => {
+                let m1 = p.add(m0, m);
+                let h1 = vec3::add(p, h0, mc);
+                (m1, h1, std::array::from_fn(|k| p.add(i0[k], i_o[k])))
+            }
+        });
+    }
     let mut force = vec![zero; nb];
     let mut moment = vec![zero; nb];
     let mut kinetic = Vec::new();
-    for item in &layout.inertias {
-        let b = local[item.body];
-        let m = lower(p, &item.mass);
-        let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
-        let inertia: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
-        let (vc, ac) = offset_point(p, &b, c);
-        let f = vec3::scale(p, m, ac);
-        let h = sym3(p, &inertia, b.w);
-        let ia = sym3(p, &inertia, b.dw);
-        let gyro = vec3::cross(p, b.w, h);
-        let lever = vec3::cross(p, c, f);
+    for (b, group) in groups.iter().enumerate() {
+        let Some((m, h, inertia)) = *group else { continue };
+        let l = local[b];
+        // F = m a + α × h + ω × (ω × h);  N = h × a + I α + ω × I ω (about the origin)
+        let ma = vec3::scale(p, m, l.acc);
+        let ah = vec3::cross(p, l.dw, h);
+        let wh = vec3::cross(p, l.w, h);
+        let wwh = vec3::cross(p, l.w, wh);
+        let f = vec3::add(p, ma, ah);
+        let f = vec3::add(p, f, wwh);
+        let iw = sym3(p, &inertia, l.w);
+        let ia = sym3(p, &inertia, l.dw);
+        let gyro = vec3::cross(p, l.w, iw);
+        let ha = vec3::cross(p, h, l.acc);
         let n = vec3::add(p, ia, gyro);
-        let n = vec3::add(p, n, lever);
-        force[item.body] = vec3::add(p, force[item.body], f);
-        moment[item.body] = vec3::add(p, moment[item.body], n);
-        let vv = dot(p, vc, vc);
-        let mv = p.mul(m, vv);
-        let wh = dot(p, b.w, h);
-        kinetic.push(p.add(mv, wh));
+        force[b] = f;
+        moment[b] = vec3::add(p, n, ha);
+        // 2T = m |v|² + 2 v · (ω × h) + ω · I ω
+        let vv = dot(p, l.v, l.v);
+        let mvv = p.mul(m, vv);
+        let two = p.constant(2.0);
+        let vwh = dot(p, l.v, wh);
+        let cross_term = p.mul(two, vwh);
+        let wiw = dot(p, l.w, iw);
+        let t = p.add(mvv, cross_term);
+        kinetic.push(p.add(t, wiw));
     }
 
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
+        if joint.kind == JointKind::Fixed {
+            continue;
+        }
         let child = j + 1;
         let (e, r, axis) = links[j];
         if let Some(i) = joint.coordinate {
@@ -139,8 +201,9 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         };
         let lever = vec3::cross(p, r, f);
         let carried = vec3::add(p, n, lever);
-        moment[joint.parent] = vec3::add(p, moment[joint.parent], carried);
-        force[joint.parent] = vec3::add(p, force[joint.parent], f);
+        let parent = root[joint.parent];
+        moment[parent] = vec3::add(p, moment[parent], carried);
+        force[parent] = vec3::add(p, force[parent], f);
     }
     Pass { tau, kinetic }
 }

@@ -123,3 +123,25 @@ fn newton_euler_equals_lagrange_serial() {
     layout.convention = Convention::Serial;
     check_newton_euler_equals_lagrange(&layout);
 }
+
+/// The emitted Coriolis matrix (½ ∂(C q̇)/∂q̇) is the Christoffel-symbol matrix.
+#[test]
+fn coriolis_matrix_is_the_christoffel_matrix() {
+    for convention in [Convention::Absolute, Convention::Serial] {
+        let mut layout = Layout::default_layout();
+        layout.convention = convention;
+        let mut model = Model::new(&layout);
+        let m = model.dynamics.mass_matrix.clone();
+        let c = super::christoffel(&mut model.pool, &m);
+        let params = layout.parameter_values(0);
+        for (q, qd, _) in states(layout.dof(), 10) {
+            let env = Env { params: &params, q: &q, qd: &qd, qdd: &[], ext: &[] };
+            for (row, want) in model.dynamics.coriolis_matrix.iter().zip(&c) {
+                let (a, b) = (model.pool.eval(row, &env), model.pool.eval(want, &env));
+                for (x, y) in a.iter().zip(&b) {
+                    assert!((x - y).abs() < 1e-12 * (1.0 + y.abs()), "{convention:?}: {x} vs {y}");
+                }
+            }
+        }
+    }
+}
