@@ -7,8 +7,9 @@
 //! ```
 //!
 //! The path is relative to `CARGO_MANIFEST_DIR`. Optional arguments after the
-//! path: `side = "left"` (build the mirror image) and `nalgebra = "path"`
-//! (where nalgebra is, default `::nalgebra`). The layout file becomes a tracked
+//! path: `side = "left"` (build the mirror image), `fold = "large"` (fold that
+//! size preset's values into constants) and `nalgebra = "path"` (where
+//! nalgebra is, default `::nalgebra`). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
 //! `compile_error!` at the path literal, with the file, line and column.
 
@@ -21,12 +22,13 @@ struct Args {
     path: LitStr,
     side: Option<LitStr>,
     nalgebra: Option<LitStr>,
+    fold: Option<LitStr>,
 }
 
 impl Parse for Args {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
         let path: LitStr = input.parse()?;
-        let mut args = Args { path, side: None, nalgebra: None };
+        let mut args = Args { path, side: None, nalgebra: None, fold: None };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -38,10 +40,11 @@ impl Parse for Args {
             match key.to_string().as_str() {
                 "side" => args.side = Some(value),
                 "nalgebra" => args.nalgebra = Some(value),
+                "fold" => args.fold = Some(value),
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown argument `{other}`; expected `side` or `nalgebra`"),
+                        format!("unknown argument `{other}`; expected `side`, `fold` or `nalgebra`"),
                     ))
                 }
             }
@@ -76,6 +79,9 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
                 ))
             }
         });
+    }
+    if let Some(size) = &args.fold {
+        layout = modelgen::builder::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
     }
     let mut options = modelgen::emit::EmitOptions::default();
     if let Some(path) = &args.nalgebra {

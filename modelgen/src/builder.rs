@@ -27,6 +27,7 @@ pub struct Builder {
     out_dir: Option<PathBuf>,
     emit: EmitOptions,
     quiet: bool,
+    fold: Option<String>,
 }
 
 impl Builder {
@@ -60,6 +61,14 @@ impl Builder {
         self
     }
 
+    /// Fold the values of size preset `size` into the emitted code as constants
+    /// (fewer operations; the functions then serve that size only). Default: no
+    /// folding, parameters are read from `Params` at run time.
+    pub fn fold_parameters(&mut self, size: &str) -> &mut Self {
+        self.fold = Some(size.to_string());
+        self
+    }
+
     /// Do not print `cargo:rerun-if-changed` lines (for use outside build scripts).
     /// Default: print them.
     pub fn quiet(&mut self, quiet: bool) -> &mut Self {
@@ -86,10 +95,14 @@ impl Builder {
                 let text = std::fs::read_to_string(&full)
                     .map_err(|source| Error::Read { file: path.display().to_string(), source })?;
                 let layout = Layout::from_yaml(&text, &path.display().to_string())?;
-                Ok(match side {
+                let layout = match side {
                     Some(s) => layout.with_side(*s),
                     None => layout,
-                })
+                };
+                match &self.fold {
+                    Some(size) => fold(&layout, size),
+                    None => Ok(layout),
+                }
             })
             .collect()
     }
@@ -118,4 +131,21 @@ impl Builder {
 /// One-call shortcut: generates `layout` into `OUT_DIR` from a build script.
 pub fn generate(layout: impl AsRef<Path>) -> Result<PathBuf> {
     Ok(Builder::new().layout(layout).generate()?.remove(0))
+}
+
+/// `layout` with preset `size` folded in; an unknown preset is an error.
+pub fn fold(layout: &Layout, size: &str) -> Result<Layout> {
+    match layout.size(size) {
+        Some(k) => Ok(layout.with_folded_parameters(k)),
+        None => {
+            let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
+            Err(Error::Unknown {
+                site: crate::error::Site { file: layout.file.clone(), line: 1, column: 1, path: "sizes".into() },
+                what: "size preset to fold",
+                name: size.to_string(),
+                known: known.join(", "),
+                hint: "name one of the layout's size presets".into(),
+            })
+        }
+    }
 }

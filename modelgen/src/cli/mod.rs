@@ -44,6 +44,9 @@ struct LayoutArgs {
     /// Build the left or right arm (mirrors the layout when it differs).
     #[arg(long, value_enum)]
     side: Option<SideArg>,
+    /// Fold this size preset's parameter values into constants.
+    #[arg(long, value_name = "SIZE")]
+    fold: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -103,9 +106,13 @@ impl LayoutArgs {
             Some(path) => Layout::from_file(path)?,
             None => Layout::default_layout(),
         };
-        Ok(match self.side {
+        let layout = match self.side {
             Some(SideArg::Left) => layout.with_side(Side::Left),
             Some(SideArg::Right) => layout.with_side(Side::Right),
+            None => layout,
+        };
+        Ok(match &self.fold {
+            Some(size) => modelgen::builder::fold(&layout, size)?,
             None => layout,
         })
     }

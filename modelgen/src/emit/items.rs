@@ -72,7 +72,11 @@ fn constants(layout: &Layout) -> TokenStream {
     let convention = format!("{:?}", layout.convention).to_lowercase();
     let side = format!("{:?}", layout.side).to_lowercase();
     let name = &layout.name;
-    let doc_model = format!(" Model `{name}`: {} ({convention} convention, {side} arm).", layout.doc);
+    let folded = match layout.folded {
+        Some(k) => format!(" Parameters folded to the `{}` preset: the functions ignore `p`.", layout.sizes[k].name),
+        None => String::new(),
+    };
+    let doc_model = format!(" Model `{name}`: {} ({convention} convention, {side} arm).{folded}", layout.doc);
     let variant_docs = layout.points.iter().map(|p| {
         let body = if p.body == 0 { "ground".to_string() } else { layout.joints[p.body - 1].name.clone() };
         format!(" Point `{}`, fixed on the body of joint `{body}`.", p.name)

@@ -215,6 +215,9 @@ pub struct Layout {
     pub contacts: Vec<Contact>,
     /// Points where external forces act, in input order.
     pub interaction_points: Vec<usize>,
+    /// The size preset whose values were folded into every expression, if any
+    /// (see [`Layout::with_folded_parameters`]).
+    pub folded: Option<usize>,
 }
 
 impl Layout {
@@ -260,6 +263,42 @@ impl Layout {
     /// Parameter values of preset `size`.
     pub fn parameter_values(&self, size: usize) -> Vec<f64> {
         self.parameters.iter().map(|p| p.values[size]).collect()
+    }
+
+    /// The same layout with the values of size preset `size` folded into every
+    /// expression as constants: the emitted code then computes nothing that
+    /// depends on the parameters alone (fewer operations, one size only). The
+    /// `Params` struct is still emitted but no function reads it.
+    pub fn with_folded_parameters(&self, size: usize) -> Layout {
+        let values = self.parameter_values(size);
+        let fold = |e: &mut ParamExpr| *e = ParamExpr::Number(e.eval(&values));
+        let mut out = self.clone();
+        out.folded = Some(size);
+        for j in &mut out.joints {
+            j.origin.iter_mut().for_each(fold);
+            if let Some(f) = &mut j.friction {
+                fold(&mut f.viscous);
+                fold(&mut f.coulomb);
+                if let Some(s) = &mut f.smooth {
+                    fold(s);
+                }
+            }
+        }
+        for p in &mut out.points {
+            p.offset.iter_mut().for_each(fold);
+        }
+        out.gravity.iter_mut().for_each(fold);
+        for b in &mut out.inertias {
+            fold(&mut b.mass);
+            b.com.iter_mut().for_each(fold);
+            b.inertia.iter_mut().for_each(fold);
+        }
+        for c in &mut out.contacts {
+            fold(&mut c.viscous);
+            fold(&mut c.coulomb);
+            fold(&mut c.smooth);
+        }
+        out
     }
 
     /// The same layout built for `side`: mirrored when it differs (see module docs).

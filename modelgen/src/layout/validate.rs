@@ -260,6 +260,7 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
         inertias: std::mem::take(&mut expanded.inertias),
         contacts,
         interaction_points,
+        folded: None,
     };
     Ok(layout.with_side(side))
 }
