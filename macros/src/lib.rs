@@ -81,7 +81,8 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
         });
     }
     if let Some(size) = &args.fold {
-        layout = modelgen::builder::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
+        layout =
+            modelgen::builder::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
     }
     let mut options = modelgen::emit::EmitOptions::default();
     if let Some(path) = &args.nalgebra {

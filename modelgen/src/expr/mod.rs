@@ -280,6 +280,13 @@ impl Pool {
         if a == b {
             return self.one();
         }
+        // x / p → x · (1/p) for a parameter p, so every quotient by the same
+        // parameter shares one division.
+        if matches!(self.node(b), Node::Var(Var::Param(_))) && !self.is_const(a, 1.0) {
+            let one = self.one();
+            let inverse = self.intern(Node::Div(one, b));
+            return self.mul(a, inverse);
+        }
         self.intern(Node::Div(a, b))
     }
 

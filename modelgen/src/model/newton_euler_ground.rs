@@ -1,65 +1,140 @@
 //! The Newton–Euler pass in the ground frame, used for the absolute convention
 //! (where every orientation is one elementary rotation, so ground-frame
 //! quantities stay small). See `dynamics` for the recursion and its projection.
+//!
+//! Mass items are lumped per rigid group (a body and the bodies fixed to it,
+//! which share its orientation), about the group's origin, from parameters
+//! alone: `m`, first moment `h = Σ m c` and `I_o = Σ I_c + m (|c|² 1 − c cᵀ)`
+//! in the body frame. With `h_w = R h`, `ω_b = Rᵀ ω`, `α_b = Rᵀ α`:
+//! `F = m (a_o − g) + α × h_w + ω × (ω × h_w)` and, about the origin,
+//! `N = h_w × (a_o − g) + R (I_o α_b + ω_b × I_o ω_b)`.
 
 use super::dynamics::{dot, sym3, transpose, Pass};
-use super::kinematics::{lower, moving_point};
+use super::kinematics::lower;
 use super::vec3::{self, V3};
 use super::Model;
-use crate::layout::{Convention, JointKind};
+use crate::expr::{ExprId, Pool};
+use crate::layout::{Convention, JointKind, Layout};
+
+/// Rigid groups: `root[b]`, and `shift[b]` the offset of b's origin from the
+/// root's, in the root's frame (parameters only).
+pub(super) fn groups(p: &mut Pool, layout: &Layout) -> (Vec<usize>, Vec<V3>) {
+    let nb = layout.bodies();
+    let zero = vec3::zero(p);
+    let mut root = vec![0usize; nb];
+    let mut shift = vec![zero; nb];
+    for (j, joint) in layout.joints.iter().enumerate() {
+        if joint.kind == JointKind::Fixed {
+            let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+            root[j + 1] = root[joint.parent];
+            shift[j + 1] = vec3::add(p, shift[joint.parent], o);
+        } else {
+            root[j + 1] = j + 1;
+        }
+    }
+    (root, shift)
+}
+
+/// Mass, first moment and inertia about the origin of each rigid group (body frame).
+pub(super) type Group = (ExprId, V3, [ExprId; 6]);
+
+pub(super) fn lump(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3]) -> Vec<Option<Group>> {
+    let mut groups: Vec<Option<Group>> = vec![None; layout.bodies()];
+    for item in &layout.inertias {
+        let m = lower(p, &item.mass);
+        let own = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let c = vec3::add(p, shift[item.body], own);
+        let i_c: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
+        let mc = vec3::scale(p, m, c);
+        let cc = dot(p, c, c);
+        let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+        let i_o: [ExprId; 6] = std::array::from_fn(|k| {
+            let (a, b) = pairs[k];
+            let outer = p.mul(c[a], c[b]);
+            let shifted = if a == b { p.sub(cc, outer) } else { p.neg(outer) };
+            let ms = p.mul(m, shifted);
+            p.add(i_c[k], ms)
+        });
+        let g = &mut groups[root[item.body]];
+        *g = Some(match *g {
+            None => (m, mc, i_o),
+            Some((m0, h0, i0)) => {
+                let m1 = p.add(m0, m);
+                let h1 = vec3::add(p, h0, mc);
+                (m1, h1, std::array::from_fn(|k| p.add(i0[k], i_o[k])))
+            }
+        });
+    }
+    groups
+}
 
 pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
     let p = &mut model.pool;
-    let mut force = vec![vec3::zero(p); nb];
-    let mut moment = vec![vec3::zero(p); nb];
+    let (root, shift) = groups(p, layout);
+    let lumped = lump(p, layout, &root, &shift);
+    let zero = vec3::zero(p);
+    let mut force = vec![zero; nb];
+    let mut moment = vec![zero; nb];
     let mut kinetic = Vec::new();
-    for item in &layout.inertias {
-        let b = model.bodies[item.body];
-        let m = lower(p, &item.mass);
-        let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
-        let inertia: [_; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
-        let rc = vec3::mat_vec(p, &b.rotation, c);
-        let (_, vc, ac) = moving_point(p, &b, rc);
-        let minus_one = p.constant(-1.0);
-        let minus_g = vec3::scale(p, minus_one, g_atoms);
-        let a_minus_g = vec3::add(p, ac, minus_g);
-        let f = vec3::scale(p, m, a_minus_g);
-        let rt = transpose(&b.rotation);
-        let wb = vec3::mat_vec(p, &rt, b.angular_velocity);
-        let alb = vec3::mat_vec(p, &rt, b.angular_acceleration);
-        let h = sym3(p, &inertia, wb);
+    let minus_one = p.constant(-1.0);
+    let minus_g = vec3::scale(p, minus_one, g_atoms);
+    for (b, group) in lumped.iter().enumerate() {
+        let Some((m, h, inertia)) = *group else { continue };
+        let body = model.bodies[b];
+        let hw = vec3::mat_vec(p, &body.rotation, h);
+        let a_g = vec3::add(p, body.acceleration, minus_g);
+        let ma = vec3::scale(p, m, a_g);
+        let ah = vec3::cross(p, body.angular_acceleration, hw);
+        let wh = vec3::cross(p, body.angular_velocity, hw);
+        let wwh = vec3::cross(p, body.angular_velocity, wh);
+        let f = vec3::add(p, ma, ah);
+        force[b] = vec3::add(p, f, wwh);
+        let rt = transpose(&body.rotation);
+        let wb = vec3::mat_vec(p, &rt, body.angular_velocity);
+        let alb = vec3::mat_vec(p, &rt, body.angular_acceleration);
+        let iw = sym3(p, &inertia, wb);
         let ia = sym3(p, &inertia, alb);
-        let gyro = vec3::cross(p, wb, h);
+        let gyro = vec3::cross(p, wb, iw);
         let n_body = vec3::add(p, ia, gyro);
-        let n = vec3::mat_vec(p, &b.rotation, n_body);
-        let lever = vec3::cross(p, rc, f);
-        let total = vec3::add(p, lever, n);
-        force[item.body] = vec3::add(p, force[item.body], f);
-        moment[item.body] = vec3::add(p, moment[item.body], total);
-        let vv = dot(p, vc, vc);
-        let mv = p.mul(m, vv);
-        let wh = dot(p, wb, h);
-        kinetic.push(p.add(mv, wh));
+        let n = vec3::mat_vec(p, &body.rotation, n_body);
+        let ha = vec3::cross(p, hw, a_g);
+        moment[b] = vec3::add(p, n, ha);
+        // 2T = m |v_o|² + 2 v_o · (ω × h_w) + ω_b · I_o ω_b
+        let vv = dot(p, body.velocity, body.velocity);
+        let mvv = p.mul(m, vv);
+        let two = p.constant(2.0);
+        let vwh = dot(p, body.velocity, wh);
+        let cross_term = p.mul(two, vwh);
+        let wiw = dot(p, wb, iw);
+        let t = p.add(mvv, cross_term);
+        kinetic.push(p.add(t, wiw));
     }
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
+        if joint.kind == JointKind::Fixed {
+            continue;
+        }
         let child = j + 1;
         let frame = model.joint_frames[j];
-        let lever = vec3::cross(p, frame.offset, force[child]);
         if let Some(i) = joint.coordinate {
             tau[i] = match joint.kind {
                 JointKind::Prismatic { .. } => dot(p, frame.axis, force[child]),
                 _ => dot(p, frame.axis, moment[child]),
             };
         }
+        // From the parent group's origin: R_parent · shift + the joint's own offset.
+        let parent = root[joint.parent];
+        let s = vec3::mat_vec(p, &model.bodies[joint.parent].rotation, shift[joint.parent]);
+        let r = vec3::add(p, s, frame.offset);
+        let lever = vec3::cross(p, r, force[child]);
         let carried = match (layout.convention, joint.kind) {
             (Convention::Absolute, JointKind::Revolute { .. }) => lever,
             _ => vec3::add(p, moment[child], lever),
         };
-        moment[joint.parent] = vec3::add(p, moment[joint.parent], carried);
-        force[joint.parent] = vec3::add(p, force[joint.parent], force[child]);
+        moment[parent] = vec3::add(p, moment[parent], carried);
+        force[parent] = vec3::add(p, force[parent], force[child]);
     }
     Pass { tau, kinetic }
 }

@@ -25,7 +25,7 @@ use super::dynamics::{dot, sym3, transpose, Pass};
 use super::kinematics::lower;
 use super::vec3::{self, M3, V3};
 use super::Model;
-use crate::expr::{ExprId, Pool, Var};
+use crate::expr::{Pool, Var};
 use crate::layout::JointKind;
 
 #[derive(Clone, Copy)]
@@ -53,20 +53,9 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let zero = vec3::zero(p);
     let base = Local { w: zero, dw: zero, v: zero, acc: vec3::scale(p, minus_one, g_atoms) };
     let mut local = vec![base; nb];
-    // Rigid groups: a body and the bodies fixed to it share one frame. `root[b]`
-    // is the group's first body and `shift[b]` the offset of b's origin from it
-    // (parameters only), so fixed joints cost nothing at run time.
-    let mut root = vec![0usize; nb];
-    let mut shift = vec![zero; nb];
-    for (j, joint) in layout.joints.iter().enumerate() {
-        if joint.kind == JointKind::Fixed {
-            let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
-            root[j + 1] = root[joint.parent];
-            shift[j + 1] = vec3::add(p, shift[joint.parent], o);
-        } else {
-            root[j + 1] = j + 1;
-        }
-    }
+    // Rigid groups: a body and the bodies fixed to it share one frame, so fixed
+    // joints cost nothing at run time (see `newton_euler_ground::groups`).
+    let (root, shift) = super::newton_euler_ground::groups(p, layout);
     // Per joint: E (child → parent rotation; None for the identity), r from the
     // parent group's origin, and the axis.
     let mut links: Vec<(Option<M3>, V3, V3)> = Vec::new();
@@ -122,35 +111,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         local[j + 1] = child;
     }
 
-    // Lump every mass item into its rigid group, about the group's origin. These
-    // sums depend on the parameters alone: m, h = Σ m c, I_o = Σ I_c + m (|c|² 1 − c cᵀ).
-    let mut groups: Vec<Option<(ExprId, V3, [ExprId; 6])>> = vec![None; nb];
-    for item in &layout.inertias {
-        let m = lower(p, &item.mass);
-        let own = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
-        let c = vec3::add(p, shift[item.body], own);
-        let i_c: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
-        let mc = vec3::scale(p, m, c);
-        let cc = dot(p, c, c);
-        // I_o = I_c + m (|c|² 1 − c cᵀ), entries [xx yy zz xy xz yz]
-        let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
-        let i_o: [ExprId; 6] = std::array::from_fn(|k| {
-            let (a, b) = pairs[k];
-            let outer = p.mul(c[a], c[b]);
-            let shifted = if a == b { p.sub(cc, outer) } else { p.neg(outer) };
-            let ms = p.mul(m, shifted);
-            p.add(i_c[k], ms)
-        });
-        let g = &mut groups[root[item.body]];
-        *g = Some(match *g {
-            None => (m, mc, i_o),
-            Some((m0, h0, i0)) => {
-                let m1 = p.add(m0, m);
-                let h1 = vec3::add(p, h0, mc);
-                (m1, h1, std::array::from_fn(|k| p.add(i0[k], i_o[k])))
-            }
-        });
-    }
+    let groups = super::newton_euler_ground::lump(p, layout, &root, &shift);
     let mut force = vec![zero; nb];
     let mut moment = vec![zero; nb];
     let mut kinetic = Vec::new();
