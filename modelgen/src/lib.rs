@@ -25,6 +25,7 @@ pub mod expr;
 pub mod layout;
 pub mod model;
 pub mod program;
+pub mod sim;
 pub mod urdf;
 
 pub use builder::{generate, Builder};

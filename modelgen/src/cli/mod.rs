@@ -16,7 +16,9 @@ macro_rules! outln {
 }
 
 mod eval;
+mod plots;
 mod show;
+mod simulate;
 mod stats;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -67,6 +69,8 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Operation counts of every emitted function, generation time, node counts.
     Stats(stats::StatsArgs),
+    /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
+    Simulate(simulate::SimulateArgs),
     /// Write the URDF of a `serial` layout at one size preset.
     Urdf {
         #[command(flatten)]
@@ -138,6 +142,7 @@ pub(crate) fn run() -> i32 {
         Command::Emit { layout, output } => emit(layout, output.as_ref()),
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
+        Command::Simulate(args) => simulate::run(args),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
     match result {

@@ -21,9 +21,11 @@ mod derive;
 mod eval;
 mod parse;
 mod subst;
+mod tape;
 mod text;
 
 pub use eval::Env;
+pub use tape::Tape;
 pub use text::{latex_identifier, Names, Printer, TextStyle};
 
 use std::collections::HashMap;

@@ -30,7 +30,7 @@
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
 mod dynamics_data;
-mod locate;
+pub(crate) mod locate;
 mod ordered;
 pub mod pexpr;
 mod raw;

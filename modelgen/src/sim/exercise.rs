@@ -1,0 +1,397 @@
+//! Rehabilitation exercises: a YAML description of a joint-space motion,
+//! sampled into desired `q_d(t), q̇_d(t), q̈_d(t)`.
+//!
+//! ```yaml
+//! name: elbow_flexion
+//! doc: Elbow flexion/extension sweeps, then a reach and a slow oscillation.
+//! sample_rate: 100          # [Hz] of the written samples (default 100)
+//! control_rate: 1000        # [Hz] of the controller and integrator (default 1000)
+//! range_of_motion:          # the patient's safe range per coordinate [rad or m]
+//!   theta4: [-0.1, 2.4]
+//! poses:                    # named poses, one value per coordinate (in `coordinates` order)
+//!   rest: [0, 0, 0, 0.2, 0, 0, 0]
+//!   reach: [0.3, 0.2, 0.6, 1.2, 0, 0, 0]
+//! start: rest               # initial pose (default: all zeros)
+//! segments:                 # played in order, each from where the last ended
+//!   - sweep: { coordinate: theta4, to: 1.5, duration: 2, repetitions: 2 }   # min-jerk out and back
+//!   - reach: { to: reach, duration: 1.5, repetitions: 1 }                   # min-jerk out and back
+//!   - sinusoid: { coordinate: theta3, amplitude: 0.3, frequency: 0.5, cycles: 2 }
+//!   - hold: { duration: 0.5 }
+//! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, for `impedance` mode
+//! ```
+//!
+//! Minimum-jerk legs follow `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` (rest to rest). A
+//! sinusoid is `q = c + A sin(2π f t)` about the pose it starts from, for whole
+//! cycles, so it ends where it began. Every sampled pose is checked against
+//! `range_of_motion`.
+
+use crate::error::{closest, Error, Result, Site};
+use crate::layout::locate::Locations;
+use crate::layout::Layout;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawExercise {
+    name: String,
+    #[serde(default)]
+    doc: String,
+    #[serde(default)]
+    sample_rate: Option<f64>,
+    #[serde(default)]
+    control_rate: Option<f64>,
+    #[serde(default)]
+    range_of_motion: BTreeMap<String, [f64; 2]>,
+    #[serde(default)]
+    poses: BTreeMap<String, Vec<f64>>,
+    #[serde(default)]
+    start: Option<String>,
+    /// Each item is a one-key mapping `{sweep: {…}}` (serde_yaml would want tags).
+    #[serde(with = "serde_yaml::with::singleton_map_recursive")]
+    segments: Vec<RawSegment>,
+    #[serde(default)]
+    patient_force: Option<RawForce>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "lowercase")]
+enum RawSegment {
+    Sweep {
+        coordinate: String,
+        to: f64,
+        duration: f64,
+        #[serde(default = "one")]
+        repetitions: u32,
+    },
+    Reach {
+        to: String,
+        duration: f64,
+        #[serde(default = "one")]
+        repetitions: u32,
+    },
+    Sinusoid {
+        coordinate: String,
+        amplitude: f64,
+        frequency: f64,
+        #[serde(default = "one")]
+        cycles: u32,
+    },
+    Hold {
+        duration: f64,
+    },
+}
+
+fn one() -> u32 {
+    1
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawForce {
+    point: String,
+    force: [f64; 3],
+}
+
+/// One piece of motion, from the pose where the previous one ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Segment {
+    /// Min-jerk to `to` and back, `repetitions` times; `duration` per leg [s].
+    MinJerk {
+        /// Target pose (all coordinates).
+        to: Vec<f64>,
+        /// Seconds per leg.
+        duration: f64,
+        /// Out-and-back repetitions.
+        repetitions: u32,
+    },
+    /// `q_c = c + A sin(2π f t)` on one coordinate for whole cycles.
+    Sinusoid {
+        /// Coordinate index.
+        coordinate: usize,
+        /// Amplitude [rad or m].
+        amplitude: f64,
+        /// Frequency [Hz].
+        frequency: f64,
+        /// Number of cycles.
+        cycles: u32,
+    },
+    /// Stay still [s].
+    Hold(f64),
+}
+
+/// A validated exercise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Exercise {
+    /// Its name.
+    pub name: String,
+    /// What it is.
+    pub doc: String,
+    /// Written samples per second.
+    pub sample_rate: f64,
+    /// Controller and integrator steps per second.
+    pub control_rate: f64,
+    /// Initial pose.
+    pub start: Vec<f64>,
+    /// The motion.
+    pub segments: Vec<Segment>,
+    /// Safe range per coordinate, `(low, high)`.
+    pub range: Vec<(f64, f64)>,
+    /// A constant patient force at a point: `(point index, force [N])`.
+    pub patient_force: Option<(usize, [f64; 3])>,
+}
+
+/// The desired motion at one instant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Desired {
+    /// `q_d`.
+    pub q: Vec<f64>,
+    /// `q̇_d`.
+    pub qd: Vec<f64>,
+    /// `q̈_d`.
+    pub qdd: Vec<f64>,
+}
+
+impl Exercise {
+    /// Reads and validates an exercise for `layout`; `file` names it in errors.
+    pub fn from_yaml(text: &str, file: &str, layout: &Layout) -> Result<Exercise> {
+        let at = Locations::index(text);
+        let site = |path: &str| {
+            let (line, column) = at.find(path);
+            Site { file: file.to_string(), line, column, path: path.to_string() }
+        };
+        let de = serde_yaml::Deserializer::from_str(text);
+        let raw: RawExercise = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            let (line, column) = inner.location().map(|l| (l.line(), l.column())).unwrap_or_else(|| at.find(&path));
+            Error::Yaml {
+                site: Site { file: file.into(), line, column, path },
+                message: inner.to_string().split(" at line ").next().unwrap_or_default().to_string(),
+                hint: "see the exercise format in modelgen/src/sim/exercise.rs or generated/exercises/".into(),
+            }
+        })?;
+        let invalid = |path: &str, expected: &str, found: String, hint: &str| Error::Invalid {
+            site: site(path),
+            expected: expected.into(),
+            found,
+            hint: hint.into(),
+        };
+        let names: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+        let coordinate = |path: &str, name: &str| {
+            names.iter().position(|n| *n == name).ok_or_else(|| Error::Unknown {
+                site: site(path),
+                what: "coordinate",
+                name: name.into(),
+                known: names.join(", "),
+                hint: closest(name, names.iter().copied())
+                    .map(|k| format!("did you mean `{k}`?"))
+                    .unwrap_or_else(|| "use the layout's coordinate names".into()),
+            })
+        };
+        let dof = layout.dof();
+        let mut range = vec![(f64::NEG_INFINITY, f64::INFINITY); dof];
+        for (name, [lo, hi]) in &raw.range_of_motion {
+            let path = format!("range_of_motion.{name}");
+            let i = coordinate(&path, name)?;
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(invalid(
+                    &path,
+                    "[low, high] with low < high",
+                    format!("[{lo}, {hi}]"),
+                    "write e.g. [-0.5, 2.0]",
+                ));
+            }
+            range[i] = (*lo, *hi);
+        }
+        let mut poses = BTreeMap::new();
+        for (name, values) in &raw.poses {
+            let path = format!("poses.{name}");
+            if values.len() != dof || values.iter().any(|v| !v.is_finite()) {
+                return Err(invalid(
+                    &path,
+                    &format!("{dof} finite values, one per coordinate ({})", names.join(", ")),
+                    format!("{values:?}"),
+                    "list one value per coordinate",
+                ));
+            }
+            poses.insert(name.clone(), values.clone());
+        }
+        let pose = |path: &str, name: &str| {
+            poses.get(name).cloned().ok_or_else(|| {
+                let known: Vec<&str> = poses.keys().map(String::as_str).collect();
+                Error::Unknown {
+                    site: site(path),
+                    what: "pose",
+                    name: name.into(),
+                    known: known.join(", "),
+                    hint: closest(name, known.iter().copied())
+                        .map(|k| format!("did you mean `{k}`?"))
+                        .unwrap_or_else(|| "define it under `poses:`".into()),
+                }
+            })
+        };
+        let start = match &raw.start {
+            Some(name) => pose("start", name)?,
+            None => vec![0.0; dof],
+        };
+        let positive = |path: &str, v: f64, what: &str| {
+            if v > 0.0 && v.is_finite() {
+                Ok(v)
+            } else {
+                Err(invalid(path, &format!("a positive {what}"), format!("{v}"), "use a positive, finite number"))
+            }
+        };
+        let mut segments = Vec::new();
+        let mut current = start.clone();
+        for (k, s) in raw.segments.iter().enumerate() {
+            let path = format!("segments[{k}]");
+            let seg = match s {
+                RawSegment::Sweep { coordinate: c, to, duration, repetitions } => {
+                    let i = coordinate(&format!("{path}.sweep.coordinate"), c)?;
+                    let mut target = current.clone();
+                    target[i] = *to;
+                    Segment::MinJerk {
+                        to: target,
+                        duration: positive(&format!("{path}.sweep.duration"), *duration, "duration [s]")?,
+                        repetitions: *repetitions,
+                    }
+                }
+                RawSegment::Reach { to, duration, repetitions } => Segment::MinJerk {
+                    to: pose(&format!("{path}.reach.to"), to)?,
+                    duration: positive(&format!("{path}.reach.duration"), *duration, "duration [s]")?,
+                    repetitions: *repetitions,
+                },
+                RawSegment::Sinusoid { coordinate: c, amplitude, frequency, cycles } => Segment::Sinusoid {
+                    coordinate: coordinate(&format!("{path}.sinusoid.coordinate"), c)?,
+                    amplitude: *amplitude,
+                    frequency: positive(&format!("{path}.sinusoid.frequency"), *frequency, "frequency [Hz]")?,
+                    cycles: *cycles,
+                },
+                RawSegment::Hold { duration } => {
+                    Segment::Hold(positive(&format!("{path}.hold.duration"), *duration, "duration [s]")?)
+                }
+            };
+            // The extreme poses of the segment must be within range.
+            let extremes: Vec<Vec<f64>> = match &seg {
+                Segment::MinJerk { to, .. } => vec![to.clone()],
+                Segment::Sinusoid { coordinate, amplitude, .. } => {
+                    let (mut a, mut b) = (current.clone(), current.clone());
+                    a[*coordinate] += amplitude;
+                    b[*coordinate] -= amplitude;
+                    vec![a, b]
+                }
+                Segment::Hold(_) => vec![],
+            };
+            for pose in extremes.iter().chain(std::iter::once(&current)) {
+                for (i, (&v, &(lo, hi))) in pose.iter().zip(&range).enumerate() {
+                    if v < lo - 1e-12 || v > hi + 1e-12 {
+                        return Err(invalid(
+                            &path,
+                            &format!("poses within the range of motion of `{}`, [{lo}, {hi}]", names[i]),
+                            format!("{v} for `{}`", names[i]),
+                            "reduce the motion, or widen `range_of_motion` if the patient's range allows it",
+                        ));
+                    }
+                }
+            }
+            segments.push(seg);
+            current = current.clone();
+        }
+        let patient_force = match &raw.patient_force {
+            None => None,
+            Some(f) => {
+                let point = layout.point(&f.point).ok_or_else(|| {
+                    let known: Vec<&str> = layout.points.iter().map(|p| p.name.as_str()).collect();
+                    Error::Unknown {
+                        site: site("patient_force.point"),
+                        what: "point",
+                        name: f.point.clone(),
+                        known: known.join(", "),
+                        hint: "name one of the layout's points".into(),
+                    }
+                })?;
+                Some((point, f.force))
+            }
+        };
+        let sample_rate = positive("sample_rate", raw.sample_rate.unwrap_or(100.0), "rate [Hz]")?;
+        let control_rate = positive("control_rate", raw.control_rate.unwrap_or(1000.0), "rate [Hz]")?;
+        Ok(Exercise { name: raw.name, doc: raw.doc, sample_rate, control_rate, start, segments, range, patient_force })
+    }
+
+    /// Total duration [s].
+    pub fn duration(&self) -> f64 {
+        self.segments.iter().map(segment_duration).sum()
+    }
+
+    /// The desired motion at time `t` [s] (clamped to the exercise).
+    pub fn desired(&self, t: f64) -> Desired {
+        let n = self.start.len();
+        let mut q = self.start.clone();
+        let mut rest = t.max(0.0);
+        for seg in &self.segments {
+            let d = segment_duration(seg);
+            if rest <= d {
+                return sample(seg, &q, rest);
+            }
+            rest -= d;
+            q = end_pose(seg, &q);
+        }
+        Desired { q, qd: vec![0.0; n], qdd: vec![0.0; n] }
+    }
+}
+
+fn segment_duration(seg: &Segment) -> f64 {
+    match seg {
+        Segment::MinJerk { duration, repetitions, .. } => 2.0 * duration * f64::from(*repetitions),
+        Segment::Sinusoid { frequency, cycles, .. } => f64::from(*cycles) / frequency,
+        Segment::Hold(d) => *d,
+    }
+}
+
+fn end_pose(seg: &Segment, from: &[f64]) -> Vec<f64> {
+    // Min-jerk segments return to their start; sinusoids end a whole cycle.
+    let _ = seg;
+    from.to_vec()
+}
+
+fn sample(seg: &Segment, from: &[f64], t: f64) -> Desired {
+    let n = from.len();
+    match seg {
+        Segment::MinJerk { to, duration, .. } => {
+            let leg = (t / duration).floor();
+            let tau = (t - leg * duration) / duration;
+            let outward = (leg as u64) % 2 == 0;
+            let (s, sd, sdd) = min_jerk(tau.clamp(0.0, 1.0));
+            let sign = if outward { 1.0 } else { -1.0 };
+            let base: Vec<f64> = if outward { from.to_vec() } else { to.clone() };
+            let mut d = Desired { q: base.clone(), qd: vec![0.0; n], qdd: vec![0.0; n] };
+            for i in 0..n {
+                let delta = (to[i] - from[i]) * sign;
+                d.q[i] = base[i] + delta * s;
+                d.qd[i] = delta * sd / duration;
+                d.qdd[i] = delta * sdd / (duration * duration);
+            }
+            d
+        }
+        Segment::Sinusoid { coordinate, amplitude, frequency, .. } => {
+            let w = 2.0 * std::f64::consts::PI * frequency;
+            let mut d = Desired { q: from.to_vec(), qd: vec![0.0; n], qdd: vec![0.0; n] };
+            d.q[*coordinate] += amplitude * (w * t).sin();
+            d.qd[*coordinate] = amplitude * w * (w * t).cos();
+            d.qdd[*coordinate] = -amplitude * w * w * (w * t).sin();
+            d
+        }
+        Segment::Hold(_) => Desired { q: from.to_vec(), qd: vec![0.0; n], qdd: vec![0.0; n] },
+    }
+}
+
+/// Minimum-jerk profile `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` and its first two derivatives in τ.
+pub fn min_jerk(tau: f64) -> (f64, f64, f64) {
+    let (t2, t3) = (tau * tau, tau * tau * tau);
+    (
+        10.0 * t3 - 15.0 * t3 * tau + 6.0 * t3 * t2,
+        30.0 * t2 - 60.0 * t3 + 30.0 * t2 * t2,
+        60.0 * tau - 180.0 * t2 + 120.0 * t3,
+    )
+}

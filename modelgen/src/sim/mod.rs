@@ -1,0 +1,9 @@
+//! Rehabilitation exercises and their simulation on a model (the paper's
+//! Figs. 10, 21–23): see [`exercise`] for the file format and [`run`] for the
+//! control modes.
+
+pub mod exercise;
+pub mod run;
+
+pub use exercise::Exercise;
+pub use run::{simulate, Mode, Options, Run, Sample, Summary};

@@ -1,0 +1,330 @@
+//! Simulating an exercise on a model: kinematic replay, computed-torque
+//! tracking, or impedance (assist-as-needed) control with a patient force.
+//!
+//! The model is evaluated through compiled [`Tape`]s, so any layout can be
+//! simulated without compiling emitted code. Conventions:
+//! - **kinematic**: the arm follows the exercise exactly; torques are the
+//!   inverse dynamics `τ = M q̈ + C q̇ + g + τ_f − JᵀΓ` along it.
+//! - **computed-torque**: `τ = M̂ (q̈_d + K_d ė + K_p e) + b̂(q, q̇)` with the
+//!   controller's model (hat) at the chosen size, `e = q_d − q`,
+//!   `K_p = ω²`, `K_d = 2ω` (critically damped, ω = 20 rad/s); the plant may
+//!   differ (another size, or all masses and inertias scaled).
+//! - **impedance**: `τ = ĝ(q) + K (q_d − q) + D (q̇_d − q̇)`, `K = 20 N·m/rad`,
+//!   `D = 2 N·m·s/rad`: the robot assists as needed while the patient's force
+//!   acts at its point.
+//! The plant is integrated with RK4 at the exercise's control rate, torques
+//! held over each step. For the dynamic modes the energy bookkeeping
+//! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
+
+use super::exercise::Exercise;
+use crate::expr::{Env, Tape};
+use crate::layout::{Layout, ParamExpr};
+use crate::model::Model;
+use nalgebra::{DMatrix, DVector};
+
+/// How the arm is driven.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Replay the exercise exactly.
+    Kinematic,
+    /// Computed-torque tracking.
+    ComputedTorque,
+    /// Impedance (assist-as-needed) control with the patient's force.
+    Impedance,
+}
+
+/// Options of one simulation.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// How the arm is driven.
+    pub mode: Mode,
+    /// Size preset of the controller's model (and of the plant unless `plant_size`).
+    pub size: usize,
+    /// Size preset of the plant, if different (a model-mismatch study).
+    pub plant_size: Option<usize>,
+    /// Factor on every mass and inertia of the plant (1.0: none).
+    pub plant_mass_scale: f64,
+}
+
+/// One written sample.
+#[derive(Debug, Clone)]
+pub struct Sample {
+    /// Time [s].
+    pub t: f64,
+    /// Desired coordinates.
+    pub q_desired: Vec<f64>,
+    /// Actual coordinates, rates, accelerations.
+    pub q: Vec<f64>,
+    /// Rates.
+    pub qd: Vec<f64>,
+    /// Accelerations.
+    pub qdd: Vec<f64>,
+    /// Per point: position, velocity, acceleration (9 numbers).
+    pub points: Vec<[f64; 9]>,
+    /// Torque breakdown per joint: inertial, coriolis, gravity, friction, external, total.
+    pub torque: [Vec<f64>; 6],
+}
+
+/// Per-joint results of a run.
+#[derive(Debug, Clone, Default)]
+pub struct Summary {
+    /// max |τ_i| [N·m or N].
+    pub peak_torque: Vec<f64>,
+    /// max |τ_i q̇_i| [W].
+    pub peak_power: Vec<f64>,
+    /// RMS of q_d − q.
+    pub rms_tracking_error: Vec<f64>,
+    /// `[W_robot, W_patient, W_friction, ΔE]` [J] for the dynamic modes.
+    pub energy: Option<[f64; 4]>,
+}
+
+/// A finished run.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// The samples.
+    pub samples: Vec<Sample>,
+    /// The summary.
+    pub summary: Summary,
+}
+
+/// A model's compiled tapes and its parameter values.
+struct Evaluator {
+    params: Vec<f64>,
+    points: Tape,
+    breakdown: Tape,
+    mass_bias: Tape,
+    energy: Tape,
+    dof: usize,
+    ext_len: usize,
+}
+
+impl Evaluator {
+    fn new(model: &Model, params: Vec<f64>) -> Evaluator {
+        let d = &model.dynamics;
+        let pts: Vec<_> =
+            model.points.iter().flat_map(|p| p.position.into_iter().chain(p.velocity).chain(p.acceleration)).collect();
+        let br: Vec<_> = [&d.inertial, &d.coriolis, &d.gravity, &d.friction, &d.external, &d.total]
+            .iter()
+            .flat_map(|v| v.iter().copied())
+            .collect();
+        let mb: Vec<_> = d.mass_matrix.iter().flatten().copied().chain(d.bias.iter().copied()).collect();
+        Evaluator {
+            params,
+            points: Tape::new(&model.pool, &pts),
+            breakdown: Tape::new(&model.pool, &br),
+            mass_bias: Tape::new(&model.pool, &mb),
+            energy: Tape::new(&model.pool, &[d.kinetic_energy, d.potential_energy]),
+            dof: model.layout.dof(),
+            ext_len: d.externals.len(),
+        }
+    }
+
+    /// (M, bias) at a state.
+    fn mass_bias(&mut self, q: &[f64], qd: &[f64], ext: &[f64]) -> (DMatrix<f64>, DVector<f64>) {
+        let n = self.dof;
+        let env = Env { params: &self.params, q, qd, qdd: &[], ext };
+        let v = self.mass_bias.eval(&env);
+        (DMatrix::from_row_slice(n, n, &v[..n * n]), DVector::from_column_slice(&v[n * n..]))
+    }
+
+    /// q̈ of the plant under τ, or None if M is not positive definite.
+    fn forward(&mut self, q: &[f64], qd: &[f64], tau: &DVector<f64>, ext: &[f64]) -> Option<DVector<f64>> {
+        let (m, bias) = self.mass_bias(q, qd, ext);
+        m.cholesky().map(|c| c.solve(&(tau - bias)))
+    }
+}
+
+/// The plant's layout: another preset and/or scaled masses.
+fn plant_layout(layout: &Layout, scale: f64) -> Layout {
+    let mut plant = layout.clone();
+    if scale != 1.0 {
+        let times = |e: &ParamExpr| ParamExpr::Mul(Box::new(ParamExpr::Number(scale)), Box::new(e.clone()));
+        for item in &mut plant.inertias {
+            item.mass = times(&item.mass);
+            for k in 0..6 {
+                item.inertia[k] = times(&item.inertia[k]);
+            }
+        }
+    }
+    plant
+}
+
+/// Simulates `exercise` on `model`; `progress(done, total)` is called along the way.
+pub fn simulate(
+    model: &Model,
+    exercise: &Exercise,
+    options: &Options,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Run, String> {
+    let layout = &model.layout;
+    let dof = layout.dof();
+    if layout.inertias.is_empty() && options.mode != Mode::Kinematic {
+        return Err("the layout has no mass data: only `--mode kinematic` is possible".into());
+    }
+    let mut controller = Evaluator::new(model, layout.parameter_values(options.size));
+    let plant_model;
+    let mut plant = if options.plant_mass_scale != 1.0 {
+        plant_model = Model::new(&plant_layout(layout, options.plant_mass_scale));
+        Evaluator::new(&plant_model, layout.parameter_values(options.plant_size.unwrap_or(options.size)))
+    } else {
+        Evaluator::new(model, layout.parameter_values(options.plant_size.unwrap_or(options.size)))
+    };
+    let mut ext = vec![0.0; controller.ext_len];
+    if let Some((point, force)) = exercise.patient_force {
+        if let Some(j) = layout.interaction_points.iter().position(|&p| p == point) {
+            for axis in 0..3 {
+                ext[model.dynamics.force_atom(j, axis).expect("an atom per axis")] = force[axis];
+            }
+        } else if options.mode == Mode::Impedance {
+            return Err(format!(
+                "the patient force acts at `{}`, which is not one of the layout's interaction points",
+                layout.points[point].name
+            ));
+        }
+    }
+    let no_ext = vec![0.0; controller.ext_len];
+    let dt = 1.0 / exercise.control_rate;
+    let steps = (exercise.duration() * exercise.control_rate).round() as usize;
+    let every = (exercise.control_rate / exercise.sample_rate).round().max(1.0) as usize;
+    let start = exercise.desired(0.0);
+    let (mut q, mut qd) = (DVector::from_vec(start.q.clone()), DVector::from_vec(start.qd.clone()));
+    let mut samples = Vec::new();
+    let mut work = [0.0f64; 3];
+    let energy = |ev: &mut Evaluator, q: &DVector<f64>, qd: &DVector<f64>| {
+        let v = ev.energy.eval(&Env { params: &ev.params, q: q.as_slice(), qd: qd.as_slice(), qdd: &[], ext: &[] });
+        v[0] + v[1]
+    };
+    let e0 = if options.mode == Mode::Kinematic { 0.0 } else { energy(&mut plant, &q, &qd) };
+    let gains = (400.0, 40.0, 20.0, 2.0); // Kp, Kd (computed torque); K, D (impedance)
+    for step in 0..=steps {
+        let t = step as f64 * dt;
+        let des = exercise.desired(t);
+        let control = |ctrl: &mut Evaluator,
+                       q: &DVector<f64>,
+                       qd: &DVector<f64>,
+                       des: &super::exercise::Desired|
+         -> Result<DVector<f64>, String> {
+            let e = DVector::from_vec(des.q.clone()) - q;
+            let ed = DVector::from_vec(des.qd.clone()) - qd;
+            match options.mode {
+                Mode::ComputedTorque => {
+                    let (m, bias) = ctrl.mass_bias(q.as_slice(), qd.as_slice(), &no_ext);
+                    let v = DVector::from_vec(des.qdd.clone()) + ed * gains.1 + e * gains.0;
+                    Ok(m * v + bias)
+                }
+                Mode::Impedance => {
+                    let zero = vec![0.0; dof];
+                    let mut g = DVector::zeros(dof);
+                    let env = Env { params: &ctrl.params, q: q.as_slice(), qd: &zero, qdd: &zero, ext: &no_ext };
+                    let b = ctrl.breakdown.eval(&env);
+                    for i in 0..dof {
+                        g[i] = b[2 * dof + i];
+                    }
+                    Ok(g + e * gains.2 + ed * gains.3)
+                }
+                Mode::Kinematic => Ok(DVector::zeros(dof)),
+            }
+        };
+        let (qdd, tau_applied) = match options.mode {
+            Mode::Kinematic => {
+                q = DVector::from_vec(des.q.clone());
+                qd = DVector::from_vec(des.qd.clone());
+                (DVector::from_vec(des.qdd.clone()), None)
+            }
+            _ => {
+                let tau = control(&mut controller, &q, &qd, &des)?;
+                let a = plant
+                    .forward(q.as_slice(), qd.as_slice(), &tau, &ext)
+                    .ok_or("the plant's mass matrix is not positive definite")?;
+                (a, Some(tau))
+            }
+        };
+        if step % every == 0 {
+            let qdd_v = qdd.as_slice().to_vec();
+            let pts = plant.points.eval(&Env {
+                params: &plant.params,
+                q: q.as_slice(),
+                qd: qd.as_slice(),
+                qdd: &qdd_v,
+                ext: &ext,
+            });
+            let ev = if options.mode == Mode::Kinematic { &mut controller } else { &mut plant };
+            let br = ev.breakdown.eval(&Env {
+                params: &ev.params,
+                q: q.as_slice(),
+                qd: qd.as_slice(),
+                qdd: &qdd_v,
+                ext: &ext,
+            });
+            let torque: [Vec<f64>; 6] = std::array::from_fn(|k| br[k * dof..(k + 1) * dof].to_vec());
+            samples.push(Sample {
+                t,
+                q_desired: des.q.clone(),
+                q: q.as_slice().to_vec(),
+                qd: qd.as_slice().to_vec(),
+                qdd: qdd_v,
+                points: pts.chunks(9).map(|c| std::array::from_fn(|k| c[k])).collect(),
+                torque,
+            });
+            progress(step, steps);
+        }
+        if step == steps {
+            break;
+        }
+        if let Some(tau) = tau_applied {
+            // RK4 with τ held over the step; work integrated with Simpson's rule.
+            let mut f = |q: &DVector<f64>, qd: &DVector<f64>| -> Result<(DVector<f64>, [f64; 3]), String> {
+                let a = plant
+                    .forward(q.as_slice(), qd.as_slice(), &tau, &ext)
+                    .ok_or("the plant's mass matrix is not positive definite")?;
+                let zero = vec![0.0; dof];
+                let b = plant.breakdown.eval(&Env {
+                    params: &plant.params,
+                    q: q.as_slice(),
+                    qd: qd.as_slice(),
+                    qdd: &zero,
+                    ext: &ext,
+                });
+                let p_f: f64 = (0..dof).map(|i| b[3 * dof + i] * qd[i]).sum();
+                let p_e: f64 = (0..dof).map(|i| b[4 * dof + i] * qd[i]).sum();
+                Ok((a, [tau.dot(qd), p_e, p_f]))
+            };
+            let (a1, p1) = f(&q, &qd)?;
+            let (q2, v2) = (&q + &qd * (dt / 2.0), &qd + &a1 * (dt / 2.0));
+            let (a2, p2) = f(&q2, &v2)?;
+            let (q3, v3) = (&q + &v2 * (dt / 2.0), &qd + &a2 * (dt / 2.0));
+            let (a3, p3) = f(&q3, &v3)?;
+            let (q4, v4) = (&q + &v3 * dt, &qd + &a3 * dt);
+            let (a4, p4) = f(&q4, &v4)?;
+            for k in 0..3 {
+                work[k] += dt / 6.0 * (p1[k] + 2.0 * p2[k] + 2.0 * p3[k] + p4[k]);
+            }
+            q += (&qd + &v2 * 2.0 + &v3 * 2.0 + &v4) * (dt / 6.0);
+            qd += (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0);
+            if !(q.iter().chain(qd.iter()).all(|x| x.is_finite())) {
+                return Err(format!("the simulation diverged at t = {t:.3} s"));
+            }
+        }
+    }
+    let mut summary = Summary {
+        peak_torque: vec![0.0; dof],
+        peak_power: vec![0.0; dof],
+        rms_tracking_error: vec![0.0; dof],
+        energy: None,
+    };
+    for s in &samples {
+        for i in 0..dof {
+            summary.peak_torque[i] = summary.peak_torque[i].max(s.torque[5][i].abs());
+            summary.peak_power[i] = summary.peak_power[i].max((s.torque[5][i] * s.qd[i]).abs());
+            summary.rms_tracking_error[i] += (s.q_desired[i] - s.q[i]).powi(2);
+        }
+    }
+    for e in &mut summary.rms_tracking_error {
+        *e = (*e / samples.len().max(1) as f64).sqrt();
+    }
+    if options.mode != Mode::Kinematic {
+        let e1 = energy(&mut plant, &q, &qd);
+        summary.energy = Some([work[0], work[1], work[2], e1 - e0]);
+    }
+    Ok(Run { samples, summary })
+}
