@@ -60,7 +60,7 @@ parameters:
   r_mod: { doc: "module housing radius (for the inertia about the link axis)", unit: m, small: 0.025, medium: 0.030, large: 0.035 }
   b_joint: { doc: "viscous joint friction (tau_r)", unit: N m s/rad, small: 0.02, medium: 0.03, large: 0.04 }
   fc_joint: { doc: "Coulomb joint friction (tau_r)", unit: N m, small: 0.05, medium: 0.08, large: 0.10 }
-  v_joint: { doc: "velocity scale of the smooth Coulomb law tanh(qd / v_joint)", unit: rad/s, value: 0.01 }
+  v_joint: { doc: "velocity scale of the smooth Coulomb law tanh(qd / v_joint); 0.1 rad/s keeps the light wrist resolvable by a 1 kHz explicit integrator (fc / (v_joint M_ii) dt < 2.8)", unit: rad/s, value: 0.1 }
   c_skin: { doc: "viscous skin friction at the cuffs (tau_s)", unit: N s/m, value: 0.5 }
   f_skin: { doc: "Coulomb skin friction at the cuffs (tau_s)", unit: N, value: 0.3 }
 

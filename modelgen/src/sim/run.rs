@@ -9,9 +9,9 @@
 //!   controller's model (hat) at the chosen size, `e = q_d − q`,
 //!   `K_p = ω²`, `K_d = 2ω` (critically damped, ω = 20 rad/s); the plant may
 //!   differ (another size, or all masses and inertias scaled).
-//! - **impedance**: `τ = ĝ(q) + K (q_d − q) + D (q̇_d − q̇)`, `K = 20 N·m/rad`,
-//!   `D = 2 N·m·s/rad`: the robot assists as needed while the patient's force
-//!   acts at its point.
+//! - **impedance**: `τ = ĝ(q) + K (q_d − q) + D (q̇_d − q̇)`, with per-joint
+//!   `K_i = ω² M_ii`, `D_i = 2ω M_ii` at the start pose, ω = [`IMPEDANCE_OMEGA`]:
+//!   a soft spring that assists as needed while the patient's force acts at its point.
 //! The plant is integrated with RK4 at the exercise's control rate, torques
 //! held over each step. For the dynamic modes the energy bookkeeping
 //! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
@@ -21,6 +21,9 @@ use crate::expr::{Env, Tape};
 use crate::layout::{Layout, ParamExpr};
 use crate::model::Model;
 use nalgebra::{DMatrix, DVector};
+
+/// Natural frequency [rad/s] of the impedance controller's joint springs.
+pub const IMPEDANCE_OMEGA: f64 = 6.0;
 
 /// How the arm is driven.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -195,7 +198,13 @@ pub fn simulate(
         v[0] + v[1]
     };
     let e0 = if options.mode == Mode::Kinematic { 0.0 } else { energy(&mut plant, &q, &qd) };
-    let gains = (400.0, 40.0, 20.0, 2.0); // Kp, Kd (computed torque); K, D (impedance)
+    // Computed torque: K_p = ω², K_d = 2ω. Impedance: per joint K_i = ω_i² M_ii,
+    // D_i = 2 ω_i M_ii at the start pose (critically damped, soft: assist as needed),
+    // so light distal joints get proportionally light gains and stay resolvable.
+    let gains = (400.0, 40.0);
+    let (m0, _) = controller.mass_bias(&start.q, &vec![0.0; dof], &no_ext);
+    let stiffness: Vec<f64> = (0..dof).map(|i| IMPEDANCE_OMEGA * IMPEDANCE_OMEGA * m0[(i, i)]).collect();
+    let damping: Vec<f64> = (0..dof).map(|i| 2.0 * IMPEDANCE_OMEGA * m0[(i, i)]).collect();
     for step in 0..=steps {
         let t = step as f64 * dt;
         let des = exercise.desired(t);
@@ -220,7 +229,7 @@ pub fn simulate(
                     for i in 0..dof {
                         g[i] = b[2 * dof + i];
                     }
-                    Ok(g + e * gains.2 + ed * gains.3)
+                    Ok(g + e.component_mul(&DVector::from_vec(stiffness.clone())) + ed.component_mul(&DVector::from_vec(damping.clone())))
                 }
                 Mode::Kinematic => Ok(DVector::zeros(dof)),
             }
