@@ -24,12 +24,13 @@ pub mod error;
 pub mod expr;
 pub mod layout;
 pub mod model;
+pub mod paper;
 pub mod program;
 pub mod sim;
 pub mod urdf;
 
 pub use builder::{generate, Builder};
 pub use error::{Error, Result, Site};
-pub use layout::{Convention, Layout, Side};
+pub use layout::{Convention, Layout, Limits, Side};
 pub use model::Model;
 pub use nalgebra;

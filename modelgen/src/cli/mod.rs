@@ -15,6 +15,8 @@ macro_rules! outln {
     };
 }
 
+mod doc;
+mod errata;
 mod eval;
 mod plots;
 mod show;
@@ -69,6 +71,16 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Operation counts of every emitted function, generation time, node counts.
     Stats(stats::StatsArgs),
+    /// Every formula of a layout as a Markdown or LaTeX document.
+    Doc(doc::DocArgs),
+    /// The paper's printed appendix against the derivation (Markdown).
+    Errata {
+        #[command(flatten)]
+        layout: LayoutArgs,
+        /// Output file (written atomically, only when changed); default: standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
     Simulate(simulate::SimulateArgs),
     /// Write the URDF of a `serial` layout at one size preset.
@@ -143,6 +155,8 @@ pub(crate) fn run() -> i32 {
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Doc(args) => doc::run(args),
+        Command::Errata { layout, output } => errata::run(layout, output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
     match result {

@@ -1,0 +1,267 @@
+//! `modelgen doc`: every formula of a layout as a document, as the paper's
+//! appendix prints them — each point's coordinates, velocity and acceleration,
+//! the links' angular rates, then M, C q̇, g, friction and the inverse
+//! dynamics, with shared subexpressions named — and the parameter table.
+
+use super::{Failure, LayoutArgs};
+use clap::ValueEnum;
+use modelgen::expr::{latex_identifier, ExprId, Printer, TextStyle};
+use modelgen::layout::LayoutNames;
+use modelgen::program::{tree_counts, Program};
+use modelgen::Model;
+use std::collections::HashMap;
+use std::fmt::Write;
+
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+pub(crate) enum DocFormat {
+    Markdown,
+    Latex,
+}
+
+#[derive(clap::Args)]
+pub(crate) struct DocArgs {
+    #[command(flatten)]
+    layout: LayoutArgs,
+    /// Document format.
+    #[arg(long, value_enum, default_value = "markdown")]
+    format: DocFormat,
+    /// Output file (written atomically, only when changed); default: standard output.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
+/// A block of formulas: `(label, root)`; shared subexpressions are named when
+/// the block written as trees would be long.
+struct Block {
+    title: String,
+    latex_title: String,
+    /// `(text label, LaTeX label, root)`.
+    rows: Vec<(String, String, ExprId)>,
+}
+
+/// `upper_arm_cuff` → `\text{upper\_arm\_cuff}` (a subscript-safe name).
+fn tex_name(name: &str) -> String {
+    if name.contains('_') {
+        format!("\\text{{{}}}", name.replace('_', "\\_"))
+    } else {
+        latex_identifier(name)
+    }
+}
+
+fn block(title: &str, latex_title: &str, rows: Vec<(String, String, ExprId)>) -> Block {
+    Block { title: title.into(), latex_title: latex_title.into(), rows }
+}
+
+const INLINE_LIMIT: f64 = 120.0;
+
+fn blocks(model: &Model) -> Vec<Block> {
+    let l = &model.layout;
+    let mut out = Vec::new();
+    let axes = ["x", "y", "z"];
+    for (k, p) in l.points.iter().enumerate() {
+        let pk = &model.points[k];
+        let mut rows = Vec::new();
+        for (prefix, v) in [("", pk.position), ("v_", pk.velocity), ("a_", pk.acceleration)] {
+            for (a, &r) in axes.iter().zip(&v) {
+                let tex = if prefix.is_empty() {
+                    format!("{a}_{{{}}}", tex_name(&p.name))
+                } else {
+                    format!("{}_{{{a}{}}}", &prefix[..1], tex_name(&p.name))
+                };
+                rows.push((format!("{prefix}{a}{}", p.name), tex, r));
+            }
+        }
+        out.push(block(&format!("Point {}", p.name), &format!("Point {}", p.name.replace('_', "\\_")), rows));
+    }
+    let mut rates = Vec::new();
+    for (j, joint) in l.joints.iter().enumerate() {
+        if joint.coordinate.is_none() {
+            continue;
+        }
+        let b = &model.bodies[j + 1];
+        for (a, (&w, &al)) in axes.iter().zip(b.angular_velocity.iter().zip(&b.angular_acceleration)) {
+            rates.push((format!("omega_{a}{}", joint.name), format!("\\omega_{{{a}{}}}", tex_name(&joint.name)), w));
+            rates.push((format!("alpha_{a}{}", joint.name), format!("\\alpha_{{{a}{}}}", tex_name(&joint.name)), al));
+        }
+    }
+    out.push(block(
+        "Angular velocities and accelerations of the links",
+        "Angular velocities and accelerations of the links",
+        rates,
+    ));
+    if !l.inertias.is_empty() {
+        let d = &model.dynamics;
+        let coords: Vec<&str> = l.coordinates.iter().map(|c| c.name.as_str()).collect();
+        let per = |prefix: &str, tex: &str, v: &[ExprId]| {
+            v.iter()
+                .zip(&coords)
+                .map(|(&r, c)| (format!("{prefix}_{c}"), format!("{{{tex}}}_{{{}}}", tex_name(c)), r))
+                .collect::<Vec<_>>()
+        };
+        let mut m = Vec::new();
+        for (i, row) in d.mass_matrix.iter().enumerate() {
+            for (j, &r) in row.iter().enumerate().skip(i) {
+                m.push((format!("M_{}{}", i + 1, j + 1), format!("M_{{{},{}}}", i + 1, j + 1), r));
+            }
+        }
+        out.push(block(
+            "Mass matrix M(q) (upper triangle; M is symmetric)",
+            "Mass matrix $M(q)$ (upper triangle; $M$ is symmetric)",
+            m,
+        ));
+        out.push(block(
+            "Coriolis and centrifugal torques C(q, q̇) q̇",
+            "Coriolis and centrifugal torques $C(q,\\dot q)\\,\\dot q$",
+            per("C", "(C\\dot q)", &d.coriolis),
+        ));
+        out.push(block("Gravity torques g(q)", "Gravity torques $g(q)$", per("g", "g", &d.gravity)));
+        out.push(block(
+            "Friction τ_f = τ_r + τ_s",
+            "Friction $\\tau_f = \\tau_r + \\tau_s$",
+            per("tau_f", "\\tau_f", &d.friction),
+        ));
+        out.push(block(
+            "Inverse dynamics, eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ JᵀΓ − λ_u",
+            "Inverse dynamics, eq.~(18): $\\tau = M\\ddot q + C\\dot q + g + \\tau_f - \\sum_j J_j^T\\Gamma_j - \\lambda_u$",
+            per("tau", "\\tau", &d.total),
+        ));
+    }
+    out
+}
+
+/// Breaks a long LaTeX right-hand side at top-level `+`/`−` into aligned lines.
+fn break_lines(tex: &str) -> String {
+    const WIDTH: usize = 140;
+    let mut out = String::new();
+    let (mut depth, mut line) = (0i32, 0usize);
+    let mut i = 0;
+    while i < tex.len() {
+        let rest = &tex[i..];
+        if rest.starts_with("\\left(") || rest.starts_with('{') {
+            depth += 1;
+        } else if rest.starts_with("\\right)") || rest.starts_with('}') {
+            depth -= 1;
+        }
+        if depth == 0 && line > WIDTH && (rest.starts_with(" + ") || rest.starts_with(" - ")) {
+            out.push_str(" \\\\\n&\\quad");
+            line = 0;
+        }
+        let ch = rest.chars().next().expect("in bounds");
+        out.push(ch);
+        line += 1;
+        i += ch.len_utf8();
+    }
+    out
+}
+
+fn render(model: &Model, format: DocFormat) -> String {
+    let l = &model.layout;
+    let names = LayoutNames(l);
+    let latex = format == DocFormat::Latex;
+    let style = if latex { TextStyle::Latex } else { TextStyle::Text };
+    let mut s = String::new();
+    let w = &mut s;
+    if latex {
+        let _ = writeln!(w, "% @generated by `modelgen doc` from {}: do not edit.", l.file);
+        let _ = writeln!(w, "\\documentclass[10pt]{{article}}\n\\usepackage{{amsmath}}\n\\setlength{{\\textwidth}}{{17cm}}\n\\setlength{{\\oddsidemargin}}{{-0.5cm}}\n\\usepackage[T1]{{fontenc}}\n\\allowdisplaybreaks\n\\begin{{document}}");
+        let _ = writeln!(
+            w,
+            "\\section*{{Model \\texttt{{{}}}: closed-form kinematics and dynamics}}",
+            l.name.replace('_', "\\_")
+        );
+    } else {
+        let _ = writeln!(w, "<!-- @generated by `modelgen doc` from {}: do not edit. -->", l.file);
+        let _ = writeln!(w, "# Model `{}`: closed-form kinematics and dynamics\n", l.name);
+    }
+    let convention = format!("{:?}", l.convention).to_lowercase();
+    let intro = format!(
+        "{} Convention: {convention}; {} arm. All vectors in the ground frame, SI units; \
+angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
+        l.doc,
+        format!("{:?}", l.side).to_lowercase()
+    );
+    let tex_intro = || intro.replace('_', "\\_").replace('`', "").replace('ω', "$\\omega$").replace('α', "$\\alpha$");
+    let _ = writeln!(w, "{}\n", if latex { tex_intro() } else { intro.clone() });
+    // Parameter table.
+    let sizes: Vec<&str> = l.sizes.iter().map(|s| s.name.as_str()).collect();
+    if latex {
+        let _ = writeln!(
+            w,
+            "\\subsection*{{Parameters}}\n\\begin{{tabular}}{{l l {}}}\nname & unit & {} \\\\ \\hline",
+            "r ".repeat(sizes.len()),
+            sizes.join(" & ")
+        );
+        for p in &l.parameters {
+            let vals: Vec<String> = p.values.iter().map(|v| format!("{v}")).collect();
+            let _ =
+                writeln!(w, "${}$ & {} & {} \\\\", tex_name(&p.name), p.unit.replace('^', "\\^{}"), vals.join(" & "));
+        }
+        let _ = writeln!(w, "\\end{{tabular}}\n");
+    } else {
+        let _ = writeln!(
+            w,
+            "## Parameters\n\n| name | unit | {} | description |\n|---|---|{}---|",
+            sizes.join(" | "),
+            "---:|".repeat(sizes.len())
+        );
+        for p in &l.parameters {
+            let vals: Vec<String> = p.values.iter().map(|v| format!("{v}")).collect();
+            let _ = writeln!(w, "| `{}` | {} | {} | {} |", p.name, p.unit, vals.join(" | "), p.doc.replace('|', "/"));
+        }
+        let _ = writeln!(w);
+    }
+    for block in blocks(model) {
+        let roots: Vec<ExprId> = block.rows.iter().map(|(_, _, r)| *r).collect();
+        let long = tree_counts(&model.pool, &roots).flops() > INLINE_LIMIT * roots.len().max(1) as f64;
+        let program = Program::schedule(&model.pool, &roots);
+        let temps: HashMap<ExprId, String> = if long {
+            program
+                .lets
+                .iter()
+                .filter(|id| !roots.contains(id))
+                .enumerate()
+                .map(|(k, &id)| (id, if latex { format!("t_{{{k}}}") } else { format!("t{k}") }))
+                .collect()
+        } else {
+            HashMap::new()
+        };
+        let bound = |id: ExprId| temps.get(&id).cloned();
+        let printer = Printer::new(&model.pool, &names, style).with_bound(&bound);
+        let ordered: Vec<ExprId> = program.lets.iter().copied().filter(|id| temps.contains_key(id)).collect();
+        if latex {
+            let _ = writeln!(w, "\\subsection*{{{}}}\n\\begin{{align*}}", block.latex_title);
+            for &id in &ordered {
+                let _ = writeln!(w, "{} &= {} \\\\", temps[&id], break_lines(&printer.print(id)));
+            }
+            for (_, tex, root) in &block.rows {
+                let _ = writeln!(w, "{tex} &= {} \\\\", break_lines(&printer.print(*root)));
+            }
+            let _ = writeln!(w, "\\end{{align*}}\n");
+        } else {
+            let _ = writeln!(w, "## {}\n\n```text", block.title);
+            for &id in &ordered {
+                let _ = writeln!(w, "{} = {}", temps[&id], printer.print(id));
+            }
+            for (label, _, root) in &block.rows {
+                let _ = writeln!(w, "{label} = {}", printer.print(*root));
+            }
+            let _ = writeln!(w, "```\n");
+        }
+    }
+    if latex {
+        let _ = writeln!(w, "\\end{{document}}");
+    }
+    s
+}
+
+pub(crate) fn run(args: &DocArgs) -> Result<(), Failure> {
+    let layout = args.layout.load()?;
+    let text = render(&Model::new(&layout), args.format);
+    match &args.out {
+        Some(path) => {
+            modelgen::emit::write_if_changed(path, text.as_bytes())?;
+        }
+        None => out!("{text}"),
+    }
+    Ok(())
+}

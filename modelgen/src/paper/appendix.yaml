@@ -1,0 +1,141 @@
+# The printed appendix of Hasanlu & Siavashi, "Analytical Model of Modular
+# Upper Limb Rehabilitation" (eqs. 14-16 and 24-65), transcribed once, as
+# printed, typos included. Notation (modelgen/src/paper/formula.rs): thN is
+# theta_N, wN the paper's omega_N (= theta_N dot), alN its alpha_N (= theta_N
+# double dot); juxtaposition multiplies; `ltheta` is the misprinted l_theta.
+# `modelgen errata` compares each row with the derivation from upper_limb.yaml.
+- { eq: 24, point: A, quantity: acceleration, axis: x, printed: "0" }
+- { eq: 25, point: A, quantity: velocity, axis: x, printed: "0" }
+- { eq: 24, point: A, quantity: acceleration, axis: y, printed: "0" }
+- { eq: 25, point: A, quantity: velocity, axis: y, printed: "0" }
+- { eq: 24, point: A, quantity: acceleration, axis: z, printed: "0" }
+- { eq: 25, point: A, quantity: velocity, axis: z, printed: "0" }
+- { eq: 26, point: A, quantity: position, axis: x, printed: "l1" }
+- { eq: 26, point: A, quantity: position, axis: y, printed: "0" }
+- { eq: 26, point: A, quantity: position, axis: z, printed: "0" }
+- { eq: 27, point: B, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1" }
+- { eq: 27, point: B, quantity: acceleration, axis: y, printed: "l2 al1 cos th1 - l2 w1^2 sin th1" }
+- { eq: 27, point: B, quantity: acceleration, axis: z, printed: "0" }
+- { eq: 28, point: B, quantity: velocity, axis: x, printed: "l2 w1 sin th1" }
+- { eq: 28, point: B, quantity: velocity, axis: y, printed: "l2 w1 cos th1" }
+- { eq: 28, point: B, quantity: velocity, axis: z, printed: "0" }
+- { eq: 29, point: B, quantity: position, axis: x, printed: "l1 - l2 cos th2" }
+- { eq: 29, point: B, quantity: position, axis: y, printed: "l2 sin th1" }
+- { eq: 29, point: B, quantity: position, axis: z, printed: "0" }
+- { eq: 30, point: C, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1" }
+- { eq: 30, point: C, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 + l2 w1^2 cos th1" }
+- { eq: 30, point: C, quantity: acceleration, axis: z, printed: "0" }
+- { eq: 31, point: C, quantity: velocity, axis: x, printed: "l1 w1 sin th1" }
+- { eq: 31, point: C, quantity: velocity, axis: y, printed: "l2 w1 sin th1" }
+- { eq: 31, point: C, quantity: velocity, axis: z, printed: "0" }
+- { eq: 32, point: C, quantity: position, axis: x, printed: "l1 - l2 cos th2" }
+- { eq: 32, point: C, quantity: position, axis: y, printed: "l2 sin th1" }
+- { eq: 32, point: C, quantity: position, axis: z, printed: "l3" }
+- { eq: 33, point: D, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1" }
+- { eq: 33, point: D, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1 cos th1 - l4 al2 sin th2 - l4 w2^2 cos th2" }
+- { eq: 33, point: D, quantity: acceleration, axis: z, printed: "l4 al2 sin th2 + l4 w2^2 cos th2" }
+- { eq: 34, point: D, quantity: velocity, axis: x, printed: "l2 w1 sin th1" }
+- { eq: 34, point: D, quantity: velocity, axis: y, printed: "l2 w1 sin th1", note: "printed with the label v_xD" }
+- { eq: 34, point: D, quantity: velocity, axis: z, printed: "l4 w2 sin th1", note: "printed with the label v_xD" }
+- { eq: 35, point: D, quantity: position, axis: x, printed: "l1 - l2 cos th1" }
+- { eq: 35, point: D, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 35, point: D, quantity: position, axis: z, printed: "l3 + l4 sin th2" }
+- { eq: 36, point: E, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1" }
+- { eq: 36, point: E, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w2^2 cos th2" }
+- { eq: 36, point: E, quantity: acceleration, axis: z, printed: "l2 al2 cos th2 - l4 w2^2 sin th2" }
+- { eq: 37, point: E, quantity: velocity, axis: x, printed: "l2 w1 sin th1" }
+- { eq: 37, point: E, quantity: velocity, axis: y, printed: "l2 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 37, point: E, quantity: velocity, axis: z, printed: "l4 w2 cos th2" }
+- { eq: 38, point: E, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th1" }
+- { eq: 38, point: E, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 38, point: E, quantity: position, axis: z, printed: "l3 + l4 sin th2" }
+- { eq: 39, point: F, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1 cos th1 + l6 al3 cos th3 - l6 w3^2 sin th3" }
+- { eq: 39, point: F, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w2^2 cos th2" }
+- { eq: 39, point: F, quantity: acceleration, axis: z, printed: "l4 al2 cos th2 - l4 w2^2 sin th2 - l6 al3 sin th3 - l6 w3^2 cos th3" }
+- { eq: 40, point: F, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + l6 w3 cos th3" }
+- { eq: 40, point: F, quantity: velocity, axis: y, printed: "l3 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 40, point: F, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - l6 w3 sin th3" }
+- { eq: 41, point: F, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th1 + l6 sin th3" }
+- { eq: 41, point: F, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 41, point: F, quantity: position, axis: z, printed: "l3 + l4 sin th2 + l6 cos th3" }
+- { eq: 42, point: G, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3 sin th3" }
+- { eq: 42, point: G, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w2 cos th2" }
+- { eq: 42, point: G, quantity: acceleration, axis: z, printed: "l4 al2 cos th2 - l4 w2^2 sin th2 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3" }
+- { eq: 43, point: G, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3" }
+- { eq: 43, point: G, quantity: velocity, axis: y, printed: "l2 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 43, point: G, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3" }
+- { eq: 44, point: G, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th1 + (l6 + l7) sin th3" }
+- { eq: 44, point: G, quantity: position, axis: y, printed: "l2 sin th1 + l1 cos th2" }
+- { eq: 44, point: G, quantity: position, axis: z, printed: "l3 + l2 sin th2 + (l6 + l7) cos th3" }
+- { eq: 45, point: H, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th1 + (l6 + l7) sin th3 + l4 cos th4" }
+- { eq: 45, point: H, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 45, point: H, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + l8 sin th4" }
+- { eq: 46, point: H, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - l2 w4 sin th4" }
+- { eq: 46, point: H, quantity: velocity, axis: y, printed: "l2 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 46, point: H, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + l8 w4 cos th4" }
+- { eq: 47, point: H, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) al3 sin th3 - l8 w4 sin th4 - l8 w4^2 cos th4" }
+- { eq: 47, point: H, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w3^2 cos th3" }
+- { eq: 47, point: H, quantity: acceleration, axis: z, printed: "l4 al2 cos th2 - l4 w2^2 sin th2 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + l8 al4 sin th4 - l8 w4^2 sin th4" }
+- { eq: 48, point: M, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th1 + (l6 + l7) sin th3 + (l8 + l9) cos th4" }
+- { eq: 48, point: M, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 48, point: M, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4" }
+- { eq: 49, point: M, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4" }
+- { eq: 49, point: M, quantity: velocity, axis: y, printed: "l2 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 49, point: M, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4" }
+- { eq: 50, point: M, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4" }
+- { eq: 50, point: M, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2" }
+- { eq: 50, point: M, quantity: acceleration, axis: z, printed: "l4 al2 cos th2 - l4 w2^2 sin th2 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4" }
+- { eq: 51, point: N, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5" }
+- { eq: 51, point: N, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2" }
+- { eq: 51, point: N, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l7 + l8) cos th3 + (l8 + l9) sin th4 + l10 cos th5" }
+- { eq: 52, point: N, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5" }
+- { eq: 52, point: N, quantity: velocity, axis: y, printed: "l2 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 52, point: N, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5" }
+- { eq: 53, point: N, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + (l6 + l7) w3^2 cos th3 + (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5" }
+- { eq: 53, point: N, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2" }
+- { eq: 53, point: N, quantity: acceleration, axis: z, printed: "l4 al2 cos th2 - l4 w2^2 sin th2 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l6 + l8) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al5 sin th5 - l10 w5^2 sin th5" }
+- { eq: 54, point: P, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5" }
+- { eq: 54, point: P, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11" }
+- { eq: 54, point: P, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5" }
+- { eq: 55, point: P, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5" }
+- { eq: 55, point: P, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2" }
+- { eq: 55, point: P, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w3 sin th5" }
+- { eq: 56, point: P, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5" }
+- { eq: 56, point: P, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2" }
+- { eq: 56, point: P, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5", note: "printed l_θ transcribed as the unknown symbol ltheta" }
+- { eq: 57, point: Q, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6" }
+- { eq: 57, point: Q, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th3" }
+- { eq: 57, point: Q, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5" }
+- { eq: 58, point: Q, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
+- { eq: 58, point: Q, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6" }
+- { eq: 58, point: Q, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w3 sin th5" }
+- { eq: 59, point: Q, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6" }
+- { eq: 59, point: Q, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6" }
+- { eq: 59, point: Q, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5" }
+- { eq: 60, point: R, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6", note: "labelled x_Q" }
+- { eq: 60, point: R, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th6", note: "labelled y_Q" }
+- { eq: 60, point: R, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5", note: "labelled z_Q" }
+- { eq: 61, point: R, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
+- { eq: 61, point: R, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6" }
+- { eq: 61, point: R, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w3 sin th5" }
+- { eq: 62, point: R, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6" }
+- { eq: 62, point: R, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6" }
+- { eq: 62, point: R, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5" }
+- { eq: 63, point: S, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6" }
+- { eq: 63, point: S, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th6 + l14 cos th7" }
+- { eq: 63, point: S, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5 + l13 + l14 sin th7" }
+- { eq: 64, point: S, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6", note: "the second (ω) form; the first is truncated" }
+- { eq: 64, point: S, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6 - l14 w7 sin th7" }
+- { eq: 64, point: S, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5 + l14 w7 cos th7" }
+- { eq: 65, point: S, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6" }
+- { eq: 65, point: S, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6 - l14 al7 sin th7 - l14 w7^2 cos th7" }
+- { eq: 65, point: S, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5 + l12 al6 cos th6 - l12 w6^2 sin th6" }
+- { eq: 14, point: T, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6 - l15" }
+- { eq: 14, point: T, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th6 + l14 cos th7" }
+- { eq: 14, point: T, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5 + l13 + l14 sin th7" }
+- { eq: 15, point: T, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
+- { eq: 15, point: T, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6 - l14 w7 sin th7" }
+- { eq: 15, point: T, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5 + l14 w7 cos th7" }
+- { eq: 16, point: T, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6", note: "the second (α, ω) form" }
+- { eq: 16, point: T, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6 - l14 al7 sin th7 - l14 w7^2 cos th7" }
+- { eq: 16, point: T, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5 + l12 al6 cos th6 - l12 w6^2 sin th6" }
