@@ -42,7 +42,13 @@ fn kinematic_replay_follows_the_minimum_jerk_profile() {
     let l = layout("elbow.yaml");
     let ex = exercise(ELBOW, &l).unwrap();
     assert_eq!(ex.duration(), 4.0);
-    let run = simulate(&Model::new(&l), &ex, &Options { mode: Mode::Kinematic, size: 1, plant_size: None, plant_mass_scale: 1.0 }, &mut |_, _| {}).unwrap();
+    let run = simulate(
+        &Model::new(&l),
+        &ex,
+        &Options { mode: Mode::Kinematic, size: 1, plant_size: None, plant_mass_scale: 1.0 },
+        &mut |_, _| {},
+    )
+    .unwrap();
     assert_eq!(run.samples.len(), 401);
     for s in &run.samples {
         let (leg, tau) = if s.t <= 2.0 { (1.0, s.t / 2.0) } else { (-1.0, (s.t - 2.0) / 2.0) };
@@ -63,12 +69,24 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
     ex.segments.truncate(2);
     ex.patient_force = None; // the controller knows every force
     let model = Model::new(&l);
-    let exact = simulate(&model, &ex, &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.0 }, &mut |_, _| {}).unwrap();
+    let exact = simulate(
+        &model,
+        &ex,
+        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.0 },
+        &mut |_, _| {},
+    )
+    .unwrap();
     let worst = exact.summary.rms_tracking_error.iter().fold(0.0f64, |m, e| m.max(*e));
     // The patient force is unknown to the controller: a small, bounded error remains.
     // Exact up to the zero-order hold of τ over each 1 ms step.
     assert!(worst < 2e-3, "RMS tracking error {worst}");
-    let wrong = simulate(&model, &ex, &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.2 }, &mut |_, _| {}).unwrap();
+    let wrong = simulate(
+        &model,
+        &ex,
+        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.2 },
+        &mut |_, _| {},
+    )
+    .unwrap();
     let worse = wrong.summary.rms_tracking_error.iter().fold(0.0f64, |m, e| m.max(*e));
     assert!(worse > worst, "+20 % masses should track worse: {worse} vs {worst}");
     assert!(worse < 0.1, "but stay bounded (the sweeps span over 1 rad): {worse}");
@@ -80,19 +98,35 @@ fn impedance_mode_balances_energy() {
     let text = std::fs::read_to_string(root().join("generated/exercises/upper_limb_rehab.yaml")).unwrap();
     let mut ex = exercise(&text, &l).unwrap();
     ex.segments.truncate(3);
-    let run = simulate(&Model::new(&l), &ex, &Options { mode: Mode::Impedance, size: 2, plant_size: None, plant_mass_scale: 1.0 }, &mut |_, _| {}).unwrap();
+    let run = simulate(
+        &Model::new(&l),
+        &ex,
+        &Options { mode: Mode::Impedance, size: 2, plant_size: None, plant_mass_scale: 1.0 },
+        &mut |_, _| {},
+    )
+    .unwrap();
     let [robot, patient, friction, delta] = run.summary.energy.unwrap();
     let residual = delta - (robot + patient - friction);
     let scale = robot.abs() + patient.abs() + friction.abs();
     assert!(friction > 0.0, "friction dissipates");
-    assert!(residual.abs() < 1e-6 * scale.max(1.0), "ΔE {delta} vs W_robot {robot} + W_patient {patient} − W_friction {friction}");
+    assert!(
+        residual.abs() < 1e-6 * scale.max(1.0),
+        "ΔE {delta} vs W_robot {robot} + W_patient {patient} − W_friction {friction}"
+    );
 }
 
 #[test]
 fn simulate_writes_csv_summary_and_figures() {
     let out = std::env::temp_dir().join(format!("modelgen-sim-{}", std::process::id()));
     let status = std::process::Command::new(env!("CARGO_BIN_EXE_modelgen"))
-        .args(["simulate", "generated/layouts/elbow.yaml", "--exercise", "generated/exercises/elbow_flexion.yaml", "--all-sizes", "--out"])
+        .args([
+            "simulate",
+            "generated/layouts/elbow.yaml",
+            "--exercise",
+            "generated/exercises/elbow_flexion.yaml",
+            "--all-sizes",
+            "--out",
+        ])
         .arg(&out)
         .current_dir(root())
         .status()
@@ -104,9 +138,20 @@ fn simulate_writes_csv_summary_and_figures() {
     assert!(q.starts_with("t [s],theta4 [rad/s]\n"));
     let points = std::fs::read_to_string(out.join("medium/point_position.csv")).unwrap();
     assert!(points.lines().next().unwrap().contains("M_z [m]"));
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert!(summary["sizes"]["large"]["peak_torque"]["theta4"].as_f64().unwrap() > summary["sizes"]["small"]["peak_torque"]["theta4"].as_f64().unwrap());
-    for stem in ["joint_displacement", "joint_velocity", "joint_acceleration", "torques", "sizes_total_torque", "end_point_path"] {
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        summary["sizes"]["large"]["peak_torque"]["theta4"].as_f64().unwrap()
+            > summary["sizes"]["small"]["peak_torque"]["theta4"].as_f64().unwrap()
+    );
+    for stem in [
+        "joint_displacement",
+        "joint_velocity",
+        "joint_acceleration",
+        "torques",
+        "sizes_total_torque",
+        "end_point_path",
+    ] {
         let png = std::fs::read(out.join(format!("figures/{stem}.png"))).unwrap();
         assert!(png.len() > 1000 && png.starts_with(b"\x89PNG\r\n\x1a\n"), "{stem}.png");
         let svg = std::fs::read_to_string(out.join(format!("figures/{stem}.svg"))).unwrap();

@@ -229,7 +229,8 @@ pub fn simulate(
                     for i in 0..dof {
                         g[i] = b[2 * dof + i];
                     }
-                    Ok(g + e.component_mul(&DVector::from_vec(stiffness.clone())) + ed.component_mul(&DVector::from_vec(damping.clone())))
+                    Ok(g + e.component_mul(&DVector::from_vec(stiffness.clone()))
+                        + ed.component_mul(&DVector::from_vec(damping.clone())))
                 }
                 Mode::Kinematic => Ok(DVector::zeros(dof)),
             }
