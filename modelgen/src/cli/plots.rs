@@ -53,7 +53,8 @@ fn bounds(lines: &[Line]) -> ((f64, f64), (f64, f64)) {
     if !x.0.is_finite() {
         return ((0.0, 1.0), (-1.0, 1.0));
     }
-    let pad = ((y.1 - y.0) * 0.05).max(1e-9);
+    // A constant series (a fixed point) gets a unit-wide band around its value.
+    let pad = if y.1 - y.0 < 1e-12 { 1.0 } else { (y.1 - y.0) * 0.05 };
     let xpad = if x.1 > x.0 { 0.0 } else { 1e-9 };
     ((x.0 - xpad, x.1 + xpad), (y.0 - pad, y.1 + pad))
 }

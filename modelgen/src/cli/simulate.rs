@@ -139,6 +139,27 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
         };
         figure(dir, stem, &format!("{title} of the robot's joints, size {size}"), &[panel], 1)?;
     }
+    // The paper's Figs. 10, 21, 22 plot the joints' translational displacement,
+    // velocity and acceleration: one panel per actuated joint point and the end.
+    let mut shown: Vec<usize> = layout.joints.iter().filter(|j| j.coordinate.is_some()).filter_map(|j| layout.point(&j.name)).collect();
+    shown.push(layout.end_point);
+    shown.dedup();
+    for (stem, title, unit, k) in [
+        ("point_displacement", "Translational displacement of the joints", "m", 0),
+        ("point_velocity", "Translational velocity of the joints", "m/s", 1),
+        ("point_acceleration", "Translational acceleration of the joints", "m/s²", 2),
+    ] {
+        let panels: Vec<Panel> = shown
+            .iter()
+            .map(|&p| Panel {
+                title: format!("point {}", layout.points[p].name),
+                x_label: "t [s]".into(),
+                y_label: format!("[{unit}]"),
+                lines: ["x", "y", "z"].iter().enumerate().map(|(a, name)| Line { label: (*name).into(), xy: series(run, |s| s.points[p][3 * k + a]) }).collect(),
+            })
+            .collect();
+        figure(dir, stem, &format!("{title}, size {size}"), &panels, if panels.len() > 1 { 2 } else { 1 })?;
+    }
     let labels = ["inertial", "Coriolis", "gravity", "total"];
     let panels: Vec<Panel> = coords
         .iter()
