@@ -208,10 +208,7 @@ impl<'a> Printer<'a> {
         let mut terms = Vec::new();
         self.sum_terms(id, &mut terms);
         let mut text = String::new();
-        for (k, &t) in terms.iter().enumerate() {
-            let (c, factors) = self.product_parts(t);
-            let negative = c < 0.0 && (self.bound)(t).is_none();
-            let body = if negative { self.product(-c, &factors) } else { self.expr(t, Prec::Sum, false) };
+        for (k, (negative, body)) in self.grouped_terms(&terms).into_iter().enumerate() {
             match (k, negative) {
                 (0, true) => write!(text, "-{body}"),
                 (0, false) => write!(text, "{body}"),
@@ -221,6 +218,71 @@ impl<'a> Printer<'a> {
             .expect("writing to a String");
         }
         text
+    }
+
+    /// The terms of a sum as `(negative, text)`, with terms that share all but
+    /// their parameter factors grouped the way the paper writes them:
+    /// `l6*sin(theta3) + l7*sin(theta3)` → `(l6 + l7)*sin(theta3)`.
+    fn grouped_terms(&self, terms: &[ExprId]) -> Vec<(bool, String)> {
+        struct Term {
+            coefficient: f64,
+            params: Vec<ExprId>,
+            rest: Vec<ExprId>,
+            id: ExprId,
+        }
+        let split: Vec<Term> = terms
+            .iter()
+            .map(|&t| {
+                if (self.bound)(t).is_some() {
+                    return Term { coefficient: 1.0, params: Vec::new(), rest: vec![t], id: t };
+                }
+                let (c, factors) = self.product_parts(t);
+                let (params, mut rest): (Vec<ExprId>, Vec<ExprId>) =
+                    factors.into_iter().partition(|&f| matches!(self.pool.node(f), Node::Var(Var::Param(_))));
+                rest.sort();
+                Term { coefficient: c, params, rest, id: t }
+            })
+            .collect();
+        let mut used = vec![false; split.len()];
+        let mut out = Vec::new();
+        for i in 0..split.len() {
+            if used[i] {
+                continue;
+            }
+            let t = &split[i];
+            let members: Vec<usize> = (i..split.len())
+                .filter(|&j| !used[j] && !t.rest.is_empty() && !split[j].params.is_empty() && split[j].rest == t.rest)
+                .collect();
+            if members.len() < 2 || t.params.is_empty() {
+                used[i] = true;
+                let negative = t.coefficient < 0.0 && (self.bound)(t.id).is_none();
+                let (c, factors) = self.product_parts(t.id);
+                let body = if negative { self.product(-c, &factors) } else { self.expr(t.id, Prec::Sum, false) };
+                out.push((negative, body));
+                continue;
+            }
+            let all_negative = members.iter().all(|&j| split[j].coefficient < 0.0);
+            let mut inner = String::new();
+            for (k, &j) in members.iter().enumerate() {
+                used[j] = true;
+                let c = if all_negative { -split[j].coefficient } else { split[j].coefficient };
+                let part = self.product(c.abs(), &split[j].params);
+                let sign = if c < 0.0 { "-" } else { "+" };
+                match (k, sign) {
+                    (0, "-") => write!(inner, "-{part}"),
+                    (0, _) => write!(inner, "{part}"),
+                    (_, s) => write!(inner, " {s} {part}"),
+                }
+                .expect("writing to a String");
+            }
+            let (open, close, sep) = match self.style {
+                TextStyle::Text => ("(", ")", "*"),
+                TextStyle::Latex => ("\\left(", "\\right)", " "),
+            };
+            let rest = self.product(1.0, &t.rest);
+            out.push((all_negative, format!("{open}{inner}{close}{sep}{rest}")));
+        }
+        out
     }
 
     /// `(coefficient, factors)` of a flattened product.
