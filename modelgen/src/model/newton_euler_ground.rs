@@ -68,6 +68,61 @@ pub(super) fn lump(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3]) 
     groups
 }
 
+/// A frame's motion: angular velocity and acceleration, origin velocity, and
+/// origin acceleration minus gravity, all in one frame.
+pub(super) struct Motion {
+    pub(super) w: V3,
+    pub(super) dw: V3,
+    pub(super) v: V3,
+    pub(super) acc: V3,
+}
+
+/// Force, moment about the origin and twice the kinetic energy of a rigid
+/// group (mass `m`, first moment `h` in the motion's frame, inertia about the
+/// origin in the body frame) — `F = m a + α × h + ω × (ω × h)`,
+/// `N = h × a + R (I α_b + ω_b × I ω_b)`, `2T = m |v|² + 2 v·(ω × h) + ω_b·I ω_b`,
+/// where `R` maps body to motion frame (`None`: they coincide).
+pub(super) fn group_wrench(
+    p: &mut Pool,
+    m: ExprId,
+    h: V3,
+    inertia: &[ExprId; 6],
+    s: &Motion,
+    rotation: Option<&vec3::M3>,
+) -> (V3, V3, ExprId) {
+    let ma = vec3::scale(p, m, s.acc);
+    let ah = vec3::cross(p, s.dw, h);
+    let wh = vec3::cross(p, s.w, h);
+    let wwh = vec3::cross(p, s.w, wh);
+    let f = vec3::add(p, ma, ah);
+    let f = vec3::add(p, f, wwh);
+    let (wb, alb) = match rotation {
+        Some(r) => {
+            let rt = transpose(r);
+            (vec3::mat_vec(p, &rt, s.w), vec3::mat_vec(p, &rt, s.dw))
+        }
+        None => (s.w, s.dw),
+    };
+    let iw = sym3(p, inertia, wb);
+    let ia = sym3(p, inertia, alb);
+    let gyro = vec3::cross(p, wb, iw);
+    let n_body = vec3::add(p, ia, gyro);
+    let n = match rotation {
+        Some(r) => vec3::mat_vec(p, r, n_body),
+        None => n_body,
+    };
+    let ha = vec3::cross(p, h, s.acc);
+    let moment = vec3::add(p, n, ha);
+    let vv = dot(p, s.v, s.v);
+    let mvv = p.mul(m, vv);
+    let two = p.constant(2.0);
+    let vwh = dot(p, s.v, wh);
+    let cross_term = p.mul(two, vwh);
+    let wiw = dot(p, wb, iw);
+    let t = p.add(mvv, cross_term);
+    (f, moment, p.add(t, wiw))
+}
+
 pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
@@ -85,31 +140,11 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         let body = model.bodies[b];
         let hw = vec3::mat_vec(p, &body.rotation, h);
         let a_g = vec3::add(p, body.acceleration, minus_g);
-        let ma = vec3::scale(p, m, a_g);
-        let ah = vec3::cross(p, body.angular_acceleration, hw);
-        let wh = vec3::cross(p, body.angular_velocity, hw);
-        let wwh = vec3::cross(p, body.angular_velocity, wh);
-        let f = vec3::add(p, ma, ah);
-        force[b] = vec3::add(p, f, wwh);
-        let rt = transpose(&body.rotation);
-        let wb = vec3::mat_vec(p, &rt, body.angular_velocity);
-        let alb = vec3::mat_vec(p, &rt, body.angular_acceleration);
-        let iw = sym3(p, &inertia, wb);
-        let ia = sym3(p, &inertia, alb);
-        let gyro = vec3::cross(p, wb, iw);
-        let n_body = vec3::add(p, ia, gyro);
-        let n = vec3::mat_vec(p, &body.rotation, n_body);
-        let ha = vec3::cross(p, hw, a_g);
-        moment[b] = vec3::add(p, n, ha);
-        // 2T = m |v_o|² + 2 v_o · (ω × h_w) + ω_b · I_o ω_b
-        let vv = dot(p, body.velocity, body.velocity);
-        let mvv = p.mul(m, vv);
-        let two = p.constant(2.0);
-        let vwh = dot(p, body.velocity, wh);
-        let cross_term = p.mul(two, vwh);
-        let wiw = dot(p, wb, iw);
-        let t = p.add(mvv, cross_term);
-        kinetic.push(p.add(t, wiw));
+        let motion = Motion { w: body.angular_velocity, dw: body.angular_acceleration, v: body.velocity, acc: a_g };
+        let (f, n, t2) = group_wrench(p, m, hw, &inertia, &motion, Some(&body.rotation));
+        force[b] = f;
+        moment[b] = n;
+        kinetic.push(t2);
     }
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {

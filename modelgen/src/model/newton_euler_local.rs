@@ -21,7 +21,7 @@
 //! Backward: `F(b) += E F(c)`, `N(b) += E N(c) + r × E F(c)`, and `τ = a · N(c)`
 //! (revolute) or `a · F(c)` (prismatic), all in body frames.
 
-use super::dynamics::{dot, sym3, transpose, Pass};
+use super::dynamics::{dot, transpose, Pass};
 use super::kinematics::lower;
 use super::vec3::{self, M3, V3};
 use super::Model;
@@ -117,30 +117,12 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let mut kinetic = Vec::new();
     for (b, group) in groups.iter().enumerate() {
         let Some((m, h, inertia)) = *group else { continue };
-        let l = local[b];
-        // F = m a + α × h + ω × (ω × h);  N = h × a + I α + ω × I ω (about the origin)
-        let ma = vec3::scale(p, m, l.acc);
-        let ah = vec3::cross(p, l.dw, h);
-        let wh = vec3::cross(p, l.w, h);
-        let wwh = vec3::cross(p, l.w, wh);
-        let f = vec3::add(p, ma, ah);
-        let f = vec3::add(p, f, wwh);
-        let iw = sym3(p, &inertia, l.w);
-        let ia = sym3(p, &inertia, l.dw);
-        let gyro = vec3::cross(p, l.w, iw);
-        let ha = vec3::cross(p, h, l.acc);
-        let n = vec3::add(p, ia, gyro);
+        let lb = local[b];
+        let motion = super::newton_euler_ground::Motion { w: lb.w, dw: lb.dw, v: lb.v, acc: lb.acc };
+        let (f, n, t2) = super::newton_euler_ground::group_wrench(p, m, h, &inertia, &motion, None);
         force[b] = f;
-        moment[b] = vec3::add(p, n, ha);
-        // 2T = m |v|² + 2 v · (ω × h) + ω · I ω
-        let vv = dot(p, l.v, l.v);
-        let mvv = p.mul(m, vv);
-        let two = p.constant(2.0);
-        let vwh = dot(p, l.v, wh);
-        let cross_term = p.mul(two, vwh);
-        let wiw = dot(p, l.w, iw);
-        let t = p.add(mvv, cross_term);
-        kinetic.push(p.add(t, wiw));
+        moment[b] = n;
+        kinetic.push(t2);
     }
 
     let mut tau = vec![p.zero(); layout.dof()];
