@@ -141,7 +141,8 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
     }
     // The paper's Figs. 10, 21, 22 plot the joints' translational displacement,
     // velocity and acceleration: one panel per actuated joint point and the end.
-    let mut shown: Vec<usize> = layout.joints.iter().filter(|j| j.coordinate.is_some()).filter_map(|j| layout.point(&j.name)).collect();
+    let mut shown: Vec<usize> =
+        layout.joints.iter().filter(|j| j.coordinate.is_some()).filter_map(|j| layout.point(&j.name)).collect();
     shown.push(layout.end_point);
     shown.dedup();
     for (stem, title, unit, k) in [
@@ -155,7 +156,11 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
                 title: format!("point {}", layout.points[p].name),
                 x_label: "t [s]".into(),
                 y_label: format!("[{unit}]"),
-                lines: ["x", "y", "z"].iter().enumerate().map(|(a, name)| Line { label: (*name).into(), xy: series(run, |s| s.points[p][3 * k + a]) }).collect(),
+                lines: ["x", "y", "z"]
+                    .iter()
+                    .enumerate()
+                    .map(|(a, name)| Line { label: (*name).into(), xy: series(run, |s| s.points[p][3 * k + a]) })
+                    .collect(),
             })
             .collect();
         figure(dir, stem, &format!("{title}, size {size}"), &panels, if panels.len() > 1 { 2 } else { 1 })?;
