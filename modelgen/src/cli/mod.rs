@@ -22,6 +22,7 @@ mod plots;
 mod show;
 mod simulate;
 mod stats;
+mod synth;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use modelgen::{Layout, Side};
@@ -83,6 +84,8 @@ enum Command {
     },
     /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
     Simulate(simulate::SimulateArgs),
+    /// Write a synthetic serial chain layout (mixed axes, generic inertia) for scaling studies.
+    Synth(synth::SynthArgs),
     /// Write the URDF of a `serial` layout at one size preset.
     Urdf {
         #[command(flatten)]
@@ -156,6 +159,7 @@ pub(crate) fn run() -> i32 {
         Command::Stats(args) => stats::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Doc(args) => doc::run(args),
+        Command::Synth(args) => synth::run(args),
         Command::Errata { layout, output } => errata::run(layout, output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
