@@ -453,6 +453,8 @@ pub struct EmittedDynamics {
     pub inverse_dynamics: DVector<f64>,
     /// `inverse_dynamics_breakdown`: inertial, coriolis, gravity, friction, external, total.
     pub breakdown: [DVector<f64>; 6],
+    /// `dynamics_terms`: M, C q̇, g, end Jacobian (6 × DOF).
+    pub terms: (DMatrix<f64>, DVector<f64>, DVector<f64>, DMatrix<f64>),
     /// `mass_matrix_and_bias`.
     pub mass_and_bias: (DMatrix<f64>, DVector<f64>),
     /// `forward_dynamics` at `tau` (`None` for `Err(SingularMassMatrix)`).
@@ -481,6 +483,10 @@ impl EmittedDynamics {
             ("rigid_body_torque", v(&self.rigid_body)),
             ("inverse_dynamics", v(&self.inverse_dynamics)),
             ("inverse_dynamics_breakdown", self.breakdown.iter().flat_map(v).collect()),
+            (
+                "dynamics_terms",
+                [row_major(&self.terms.0), v(&self.terms.1), v(&self.terms.2), row_major(&self.terms.3)].concat(),
+            ),
             ("mass_matrix_and_bias", [row_major(&self.mass_and_bias.0), v(&self.mass_and_bias.1)].concat()),
         ]
     }
@@ -522,6 +528,7 @@ macro_rules! emitted_dynamics {
                     ::core::array::from_fn(|j| input.forces[j]);
                 let b = m::inverse_dynamics_breakdown(&q, &qd, &qdd, &forces, &lambda, &p);
                 let mb = m::mass_matrix_and_bias(&q, &qd, &forces, &lambda, &p);
+                let t = m::dynamics_terms(&q, &qd, &p);
                 $crate::adapter::EmittedDynamics {
                     mass_matrix: dm(m::mass_matrix(&q, &p)),
                     coriolis_matrix: dm(m::coriolis_matrix(&q, &qd, &p)),
@@ -536,6 +543,12 @@ macro_rules! emitted_dynamics {
                     rigid_body: d(m::rigid_body_torque(&q, &qd, &qdd, &p)),
                     inverse_dynamics: d(m::inverse_dynamics(&q, &qd, &qdd, &forces, &lambda, &p)),
                     breakdown: [d(b.inertial), d(b.coriolis), d(b.gravity), d(b.friction), d(b.external), d(b.total)],
+                    terms: (
+                        dm(t.mass_matrix),
+                        d(t.coriolis),
+                        d(t.gravity),
+                        DMatrix::from_column_slice(6, N, t.end_jacobian.as_slice()),
+                    ),
                     mass_and_bias: (dm(mb.mass_matrix), d(mb.bias)),
                     forward_dynamics: m::forward_dynamics(&q, &qd, &tau, &forces, &lambda, &p).ok().map(d),
                 }

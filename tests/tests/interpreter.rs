@@ -27,7 +27,7 @@ const TOL: f64 = 1e-12;
 
 /// The functions every module emits, in emission order (the kinematics, then
 /// the dynamics: every shipped layout has mass data).
-const FUNCTIONS: [&str; 24] = [
+const FUNCTIONS: [&str; 25] = [
     "positions",
     "velocities",
     "accelerations",
@@ -51,6 +51,7 @@ const FUNCTIONS: [&str; 24] = [
     "rigid_body_torque",
     "inverse_dynamics",
     "inverse_dynamics_breakdown",
+    "dynamics_terms",
     "mass_matrix_and_bias",
 ];
 

@@ -34,6 +34,19 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             pub bias: #na::SVector<f64, DOF>,
         }
 
+        /// M, C q̇, g and the end Jacobian, from [`dynamics_terms`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct DynamicsTerms {
+            /// M(q).
+            pub mass_matrix: #na::SMatrix<f64, DOF, DOF>,
+            /// C(q, q̇) q̇.
+            pub coriolis: #na::SVector<f64, DOF>,
+            /// g(q).
+            pub gravity: #na::SVector<f64, DOF>,
+            /// The end point's geometric Jacobian (rows 0–2 linear, 3–5 angular).
+            pub end_jacobian: #na::SMatrix<f64, 6, DOF>,
+        }
+
         /// Forward dynamics failed: M(q) is not numerically positive definite
         /// (a singular configuration, or non-finite inputs).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]

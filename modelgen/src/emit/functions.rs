@@ -180,6 +180,18 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
             ],
         },
         Function {
+            name: "dynamics_terms",
+            doc: "M(q), C(q, q̇) q̇, g(q) and the end point's geometric Jacobian in one pass, sharing trigonometry and every subexpression (for controllers that need them together).".into(),
+            inputs: Inputs::QQD,
+            returns_struct: Some("DynamicsTerms"),
+            outputs: vec![
+                Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },
+                field("coriolis", &d.coriolis),
+                field("gravity", &d.gravity),
+                Output { field: Some("end_jacobian"), shape: Shape::Matrix(6, dof), roots: (0..6).flat_map(|r| model.end_jacobian.iter().map(move |c| c[r])).collect() },
+            ],
+        },
+        Function {
             name: "mass_matrix_and_bias",
             doc: "M(q) and the bias τ(q̈ = 0) = C q̇ + g + τ_f − Σ JᵀΓ − λ_u in one pass, sharing trigonometry: what [`forward_dynamics`] solves with.".into(),
             inputs: Inputs { qdd: false, ..all },
