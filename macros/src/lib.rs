@@ -11,7 +11,9 @@
 //! size preset's values into constants) and `nalgebra = "path"` (where
 //! nalgebra is, default `::nalgebra`). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
-//! `compile_error!` at the path literal, with the file, line and column.
+//! `compile_error!` at the path literal, with the file (as written in the
+//! call), line and column. The layout is read within the default
+//! `modelgen::Limits` (a build script's `Builder::limits` can raise them).
 
 use proc_macro::TokenStream;
 use quote::quote;
@@ -27,7 +29,12 @@ struct Args {
 
 impl Parse for Args {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
-        let path: LitStr = input.parse()?;
+        let path: LitStr = input.parse().map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                "expected the layout path as a string literal, e.g. `model!(\"layouts/arm.yaml\")`\n  hint: the path is relative to CARGO_MANIFEST_DIR",
+            )
+        })?;
         let mut args = Args { path, side: None, nalgebra: None, fold: None };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
@@ -37,17 +44,28 @@ impl Parse for Args {
             let key: syn::Ident = input.parse()?;
             input.parse::<Token![=]>()?;
             let value: LitStr = input.parse()?;
-            match key.to_string().as_str() {
-                "side" => args.side = Some(value),
-                "nalgebra" => args.nalgebra = Some(value),
-                "fold" => args.fold = Some(value),
+            let slot = match key.to_string().as_str() {
+                "side" => &mut args.side,
+                "nalgebra" => &mut args.nalgebra,
+                "fold" => &mut args.fold,
                 other => {
                     return Err(syn::Error::new(
                         key.span(),
-                        format!("unknown argument `{other}`; expected `side`, `fold` or `nalgebra`"),
+                        format!(
+                            "unknown argument `{other}`; expected `side`, `fold` or `nalgebra`\n  hint: {}",
+                            match other {
+                                "size" | "preset" | "folded" => "did you mean `fold`?",
+                                "arm" | "sides" => "did you mean `side`?",
+                                _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
+                            }
+                        ),
                     ))
                 }
+            };
+            if slot.is_some() {
+                return Err(syn::Error::new(key.span(), format!("`{key}` is given twice\n  hint: remove one")));
             }
+            *slot = Some(value);
         }
         Ok(args)
     }
@@ -64,10 +82,11 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     let relative = args.path.value();
     let root = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
     let full = std::path::Path::new(&root).join(&relative);
+    // Messages name the file as written in the macro call, never the
+    // machine-specific absolute path.
     let error = |e: modelgen::Error| syn::Error::new(args.path.span(), e.to_string());
-    let text = std::fs::read_to_string(&full)
-        .map_err(|source| error(modelgen::Error::Read { file: relative.clone(), source }))?;
-    let mut layout = modelgen::Layout::from_yaml(&text, &relative).map_err(error)?;
+    let limits = modelgen::Limits::default();
+    let mut layout = modelgen::Layout::load(&full, &relative, &limits).map_err(error)?;
     if let Some(side) = &args.side {
         layout = layout.with_side(match side.value().as_str() {
             "left" => modelgen::Side::Left,
@@ -75,7 +94,7 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
             other => {
                 return Err(syn::Error::new(
                     side.span(),
-                    format!("side must be \"left\" or \"right\", found \"{other}\""),
+                    format!("side must be \"left\" or \"right\", found \"{other}\"\n  hint: write `side = \"left\"` to build the mirror image of the layout"),
                 ))
             }
         });
@@ -86,10 +105,13 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     }
     let mut options = modelgen::emit::EmitOptions::default();
     if let Some(path) = &args.nalgebra {
-        syn::parse_str::<syn::Path>(&path.value()).map_err(|_| syn::Error::new(path.span(), "not a Rust path"))?;
+        syn::parse_str::<syn::Path>(&path.value()).map_err(|_| {
+            syn::Error::new(path.span(), "not a Rust path\n  hint: write e.g. `nalgebra = \"::my_crate::nalgebra\"`")
+        })?;
         options.nalgebra = path.value();
     }
-    let items = modelgen::emit::emit_tokens(&modelgen::Model::new(&layout), &options);
+    let model = modelgen::Model::try_new(&layout, &limits).map_err(error)?;
+    let items = modelgen::emit::emit_tokens(&model, &options);
     let tracked = full.display().to_string();
     Ok(quote! {
         const _: &str = include_str!(#tracked);

@@ -17,6 +17,9 @@ fn synth(dof: usize) -> String {
     }
 }
 
+/// DOF, generation [s], nodes, ID flops, M flops, kinematics flops, lines, compile [s].
+type Row = (usize, f64, usize, f64, f64, f64, usize, Option<f64>);
+
 fn slope(points: &[(f64, f64)]) -> f64 {
     let n = points.len() as f64;
     let (lx, ly): (Vec<f64>, Vec<f64>) = points.iter().map(|(x, y)| (x.ln(), y.ln())).unzip();
@@ -30,7 +33,7 @@ fn main() {
     let compile = std::env::args().any(|a| a == "--compile");
     let dofs = [2usize, 4, 7, 12, 18, 24];
     let work = std::env::temp_dir().join("modelgen-scaling");
-    let mut rows = Vec::new();
+    let mut rows: Vec<Row> = Vec::new();
     for &dof in &dofs {
         let text = synth(dof);
         let mut best = f64::INFINITY;
@@ -89,9 +92,7 @@ fn main() {
         let c = c.map(|c| format!("{c:.1}")).unwrap_or_else(|| "–".into());
         println!("| {dof} | {t:.3} | {nodes} | {id:.0} | {m:.0} | {k:.0} | {lines} | {c} |");
     }
-    let fit = |f: &dyn Fn(&(usize, f64, usize, f64, f64, f64, usize, Option<f64>)) -> f64| {
-        slope(&rows.iter().map(|r| (r.0 as f64, f(r))).collect::<Vec<_>>())
-    };
+    let fit = |f: &dyn Fn(&Row) -> f64| slope(&rows.iter().map(|r| (r.0 as f64, f(r))).collect::<Vec<_>>());
     println!(
         "\nfitted exponents (y ∝ DOF^k): generation {:.2}, nodes {:.2}, rigid_body_torque {:.2}, mass_matrix {:.2}, point_kinematics {:.2}",
         fit(&|r| r.1),

@@ -16,7 +16,7 @@
 
 use crate::emit::{emit_file, write_if_changed, EmitOptions};
 use crate::error::{Error, Result};
-use crate::layout::{Layout, Side};
+use crate::layout::{Layout, Limits, Side};
 use crate::model::Model;
 use std::path::{Path, PathBuf};
 
@@ -28,6 +28,7 @@ pub struct Builder {
     emit: EmitOptions,
     quiet: bool,
     fold: Option<String>,
+    limits: Limits,
 }
 
 impl Builder {
@@ -69,6 +70,14 @@ impl Builder {
         self
     }
 
+    /// Bounds on the work per layout (file size, chain length, expression
+    /// nodes, …). Default: [`Limits::default`], whose fields document their
+    /// defaults; a layout over a limit is an error naming the limit.
+    pub fn limits(&mut self, limits: Limits) -> &mut Self {
+        self.limits = limits;
+        self
+    }
+
     /// Do not print `cargo:rerun-if-changed` lines (for use outside build scripts).
     /// Default: print them.
     pub fn quiet(&mut self, quiet: bool) -> &mut Self {
@@ -92,9 +101,7 @@ impl Builder {
                 if !self.quiet {
                     println!("cargo:rerun-if-changed={}", full.display());
                 }
-                let text = std::fs::read_to_string(&full)
-                    .map_err(|source| Error::Read { file: path.display().to_string(), source })?;
-                let layout = Layout::from_yaml(&text, &path.display().to_string())?;
+                let layout = Layout::load(&full, &path.display().to_string(), &self.limits)?;
                 let layout = match side {
                     Some(s) => layout.with_side(*s),
                     None => layout,
@@ -119,7 +126,7 @@ impl Builder {
         let layouts = self.load()?;
         let mut written = Vec::new();
         for (layout, (_, _, stem)) in layouts.iter().zip(&self.layouts) {
-            let code = emit_file(&Model::new(layout), &self.emit);
+            let code = emit_file(&Model::try_new(layout, &self.limits)?, &self.emit);
             let path = out_dir.join(format!("{}.rs", stem.as_deref().unwrap_or(&layout.name)));
             write_if_changed(&path, code.as_bytes())?;
             written.push(path);
@@ -133,19 +140,17 @@ pub fn generate(layout: impl AsRef<Path>) -> Result<PathBuf> {
     Ok(Builder::new().layout(layout).generate()?.remove(0))
 }
 
-/// `layout` with preset `size` folded in; an unknown preset is an error.
+/// `layout` with preset `size` folded in; an unknown preset is [`Error::UnknownFold`].
 pub fn fold(layout: &Layout, size: &str) -> Result<Layout> {
     match layout.size(size) {
         Some(k) => Ok(layout.with_folded_parameters(k)),
         None => {
             let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
-            Err(Error::Unknown {
-                site: crate::error::Site { file: layout.file.clone(), line: 1, column: 1, path: "sizes".into() },
-                what: "size preset to fold",
-                name: size.to_string(),
-                known: known.join(", "),
-                hint: "name one of the layout's size presets".into(),
-            })
+            let hint = match crate::error::closest(size, known.iter().copied()) {
+                Some(k) => format!("did you mean `{k}`?"),
+                None => "name one of the layout's size presets".into(),
+            };
+            Err(Error::UnknownFold { file: layout.file.clone(), name: size.to_string(), known: known.join(", "), hint })
         }
     }
 }

@@ -64,7 +64,7 @@ pub enum Error {
         hint: String,
     },
     /// Two things of one kind share a name.
-    #[error("{site}: duplicate {what} `{name}`, already defined at line {first_line}\n  hint: give each {what} its own name")]
+    #[error("{site}: duplicate {what} `{name}`, already defined at line {first_line}\n  hint: {}", duplicate_hint(.what))]
     Duplicate {
         /// Where the second definition is.
         site: Site,
@@ -105,6 +105,75 @@ pub enum Error {
         /// What to do instead.
         hint: String,
     },
+    /// The layout file is larger than [`Limits::max_file_bytes`](crate::Limits::max_file_bytes).
+    #[error("{file}: the layout file is {bytes} bytes, over the limit of {limit} bytes\n  hint: a layout is a few KB; if this one is meant to be this large, raise `Limits::max_file_bytes` (`Builder::limits`; the macro and the CLI use the defaults)")]
+    FileTooLarge {
+        /// The file as the user named it.
+        file: String,
+        /// Its size (at least; reading stops past the limit).
+        bytes: u64,
+        /// The limit.
+        limit: usize,
+    },
+    /// The YAML document, with its aliases (`*name`) expanded, has more nodes
+    /// than [`Limits::max_yaml_nodes`](crate::Limits::max_yaml_nodes): an alias bomb.
+    #[error("{site}: the YAML expands to more than {limit} nodes once its aliases (`*name`) are expanded\n  hint: write repeated values out instead of nesting aliases, or raise `Limits::max_yaml_nodes` (`Builder::limits`; the macro and the CLI use the defaults)")]
+    YamlTooLarge {
+        /// Where the expansion passes the limit.
+        site: Site,
+        /// The limit.
+        limit: usize,
+    },
+    /// The chain has more module instances than [`Limits::max_modules`](crate::Limits::max_modules).
+    #[error("{site}: the chain has {count} modules, over the limit of {limit}\n  hint: split the robot into smaller layouts, or raise `Limits::max_modules` (`Builder::limits`; the macro and the CLI use the defaults)")]
+    TooManyModules {
+        /// Where the chain is.
+        site: Site,
+        /// How many modules it has.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// A list or mapping other than the chain has more entries than
+    /// [`Limits::max_entries`](crate::Limits::max_entries).
+    #[error("{site}: {count} {what}, over the limit of {limit}\n  hint: remove entries the model does not use, or raise `Limits::max_entries` (`Builder::limits`; the macro and the CLI use the defaults)")]
+    TooManyEntries {
+        /// Where the list or mapping is.
+        site: Site,
+        /// What it lists (parameters, points, …).
+        what: &'static str,
+        /// How many entries it has.
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The derived model needs more expression nodes than
+    /// [`Limits::max_nodes`](crate::Limits::max_nodes), by an estimate made
+    /// before deriving or by the count after.
+    #[error("{file}: the model needs {}{nodes} expression nodes{}, over the limit of {limit}\n  hint: shorten the chain or drop mass data it does not need, or raise `Limits::max_nodes` (`Builder::limits`; the macro and the CLI use the defaults)", if *.estimated { "about " } else { "" }, if *.estimated { " (estimated before deriving)" } else { "" })]
+    TooManyNodes {
+        /// The layout file.
+        file: String,
+        /// The node count, or its estimate.
+        nodes: usize,
+        /// Whether `nodes` is the estimate made before deriving.
+        estimated: bool,
+        /// The limit.
+        limit: usize,
+    },
+    /// A size preset to fold (`Builder::fold_parameters`, the macro's `fold`,
+    /// the CLI's `--fold`) that the layout does not define.
+    #[error("{file}: no size preset `{name}` to fold; the layout defines: {known}\n  hint: {hint}")]
+    UnknownFold {
+        /// The layout file.
+        file: String,
+        /// The preset asked for.
+        name: String,
+        /// The presets the layout defines.
+        known: String,
+        /// A suggestion.
+        hint: String,
+    },
     /// An output file could not be written.
     #[error("{file}: cannot write: {source}")]
     Write {
@@ -125,9 +194,24 @@ impl Error {
             | Error::Duplicate { site, .. }
             | Error::Unknown { site, .. }
             | Error::NoCoordinate { site }
-            | Error::Unsupported { site, .. } => Some(site),
-            Error::Read { .. } | Error::Write { .. } => None,
+            | Error::Unsupported { site, .. }
+            | Error::YamlTooLarge { site, .. }
+            | Error::TooManyModules { site, .. }
+            | Error::TooManyEntries { site, .. } => Some(site),
+            Error::Read { .. }
+            | Error::Write { .. }
+            | Error::FileTooLarge { .. }
+            | Error::TooManyNodes { .. }
+            | Error::UnknownFold { .. } => None,
         }
+    }
+}
+
+fn duplicate_hint(what: &str) -> String {
+    if what == "key" {
+        "a mapping lists each key once: remove one of the two, or merge them".into()
+    } else {
+        format!("give each {what} its own name")
     }
 }
 
@@ -141,20 +225,41 @@ pub(crate) fn closest<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) 
         .map(|(_, k)| k)
 }
 
+/// Edit distance counting an exchange of two neighbouring characters as one
+/// edit (`pni` → `pin`), as typos go (optimal string alignment).
 fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
-            prev = cur;
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    // Three rows: i - 2, i - 1 and i.
+    let mut before: Vec<usize> = vec![0; b.len() + 1];
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut row = vec![i; b.len() + 1];
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            row[j] = (prev[j - 1] + cost).min(prev[j] + 1).min(row[j - 1] + 1);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                row[j] = row[j].min(before[j - 2] + 1);
+            }
         }
+        before = std::mem::replace(&mut prev, row);
     }
-    row[b.len()]
+    prev[b.len()]
 }
 
 /// `Result` with this crate's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggests_close_names() {
+        assert_eq!(edit_distance("pni", "pin"), 1);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(closest("pni", ["pin", "fixed"]), Some("pin"));
+        assert_eq!(closest("chian", ["name", "chain"]), Some("chain"));
+        assert_eq!(closest("zzz", ["pin", "fixed"]), None);
+    }
+}

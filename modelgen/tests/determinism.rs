@@ -27,17 +27,41 @@ fn emitting_twice_in_fresh_pools_gives_the_same_bytes() {
     }
 }
 
+/// Every process has its own `HashMap` seed (std's `RandomState` draws one per
+/// process), so equal bytes from several processes show that no hash order
+/// reaches the output.
 #[test]
 fn separate_processes_emit_the_same_bytes() {
-    let run = |path: &PathBuf| {
-        let out = Command::new(env!("CARGO_BIN_EXE_modelgen")).arg("emit").arg(path).output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        out.stdout
+    const RUNS: usize = 5;
+    let spawn = |path: &PathBuf, extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_modelgen"))
+            .arg("emit")
+            .arg(path)
+            .args(extra)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap()
     };
     for path in layouts() {
-        let first = run(&path);
-        assert!(!first.is_empty());
-        assert_eq!(first, run(&path), "{}", path.display());
+        let layout = modelgen::Layout::from_file(&path).unwrap();
+        let fold = layout.sizes[layout.default_size].name.clone();
+        for (extra, runs) in [(vec![], RUNS), (vec!["--side", "left", "--fold", fold.as_str()], 2)] {
+            // Concurrently: the runs overlap in time as well as in seeds.
+            let children: Vec<_> = (0..runs).map(|_| spawn(&path, &extra)).collect();
+            let outputs: Vec<Vec<u8>> = children
+                .into_iter()
+                .map(|child| {
+                    let out = child.wait_with_output().unwrap();
+                    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+                    out.stdout
+                })
+                .collect();
+            assert!(!outputs[0].is_empty());
+            for (k, out) in outputs.iter().enumerate().skip(1) {
+                assert!(out == &outputs[0], "{} {extra:?}: run {k} differs from run 0", path.display());
+            }
+        }
     }
 }
 

@@ -2,6 +2,8 @@
 //! the analytic minimum-jerk profile, computed-torque tracking on the exact
 //! model, the energy balance in impedance mode, and the files `simulate` writes.
 
+#![allow(clippy::result_large_err)] // the library's errors carry their whole diagnostic
+
 use modelgen::sim::{exercise::min_jerk, simulate, Exercise, Mode, Options};
 use modelgen::{Layout, Model};
 use std::path::PathBuf;

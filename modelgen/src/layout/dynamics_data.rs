@@ -108,19 +108,26 @@ pub(super) fn contacts(ctx: &Ctx<'_>, raw: &RawLayout, points: &[Point]) -> Resu
             point,
             viscous: get("viscous", &c.viscous, 0.0)?,
             coulomb: get("coulomb", &c.coulomb, 0.0)?,
-            smooth: get("smooth", &c.smooth, 1e-3)?,
+            smooth: match &c.smooth {
+                Some(v) => ctx.positive(
+                    &format!("{path}.smooth"),
+                    v,
+                    "the contact force divides by sqrt(|v|² + smooth²): give a small positive velocity such as 0.001",
+                )?,
+                None => ParamExpr::Number(1e-3),
+            },
         });
     }
     let mut interaction = Vec::new();
     for (k, name) in raw.interaction_points.iter().enumerate() {
         let path = format!("interaction_points[{k}]");
         let p = find(&path, name)?;
-        if interaction.contains(&p) {
+        if let Some(first) = interaction.iter().position(|&q| q == p) {
             return Err(Error::Duplicate {
                 site: ctx.site(&path),
                 what: "interaction point",
                 name: name.clone(),
-                first_line: ctx.site(&path).line,
+                first_line: ctx.site(&format!("interaction_points[{first}]")).line,
             });
         }
         interaction.push(p);

@@ -30,12 +30,14 @@
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
 mod dynamics_data;
+mod limits;
 pub(crate) mod locate;
 mod ordered;
 pub mod pexpr;
 mod raw;
 mod validate;
 
+pub use limits::{Limits, MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS, MAX_MAGNITUDE};
 pub use pexpr::ParamExpr;
 
 use crate::error::Result;
@@ -221,18 +223,34 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// Reads and validates a layout file. `file` is also the name used in errors.
+    /// Reads and validates a layout file with the default [`Limits`]. `file`
+    /// is also the name used in errors.
     pub fn from_file(file: impl AsRef<std::path::Path>) -> Result<Layout> {
-        let path = file.as_ref();
-        let shown = path.display().to_string();
-        let text =
-            std::fs::read_to_string(path).map_err(|source| crate::Error::Read { file: shown.clone(), source })?;
-        Self::from_yaml(&text, &shown)
+        Self::from_file_with(file, &Limits::default())
     }
 
-    /// Validates layout YAML `text`; `file` names it in errors.
+    /// [`Layout::from_file`] with `limits`.
+    pub fn from_file_with(file: impl AsRef<std::path::Path>, limits: &Limits) -> Result<Layout> {
+        let path = file.as_ref();
+        Self::load(path, &path.display().to_string(), limits)
+    }
+
+    /// Reads and validates the layout file at `path`, naming it `shown` in
+    /// errors (e.g. the path as the user wrote it, before resolving it against
+    /// a manifest directory). Reads at most `limits.max_file_bytes` bytes.
+    pub fn load(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<Layout> {
+        let text = read_text(path, shown, limits)?;
+        Self::from_yaml_with(&text, shown, limits)
+    }
+
+    /// Validates layout YAML `text` with the default [`Limits`]; `file` names it in errors.
     pub fn from_yaml(text: &str, file: &str) -> Result<Layout> {
-        validate::validate(text, file)
+        Self::from_yaml_with(text, file, &Limits::default())
+    }
+
+    /// Validates layout YAML `text` within `limits`; `file` names it in errors.
+    pub fn from_yaml_with(text: &str, file: &str, limits: &Limits) -> Result<Layout> {
+        validate::validate(text, file, limits)
     }
 
     /// The built-in default: the paper's upper-limb robot (absolute convention).
@@ -341,6 +359,27 @@ impl Layout {
         mirror(&mut out.gravity);
         out
     }
+}
+
+/// Reads the file at `path` (named `shown` in errors) as UTF-8 text of at most
+/// `limits.max_file_bytes` bytes, never reading more than one byte past that.
+fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<String> {
+    use std::io::Read;
+    let read_error = |source| crate::Error::Read { file: shown.to_string(), source };
+    let file = std::fs::File::open(path).map_err(read_error)?;
+    let limit = u64::try_from(limits.max_file_bytes).unwrap_or(u64::MAX);
+    let too_large = |bytes| crate::Error::FileTooLarge { file: shown.to_string(), bytes, limit: limits.max_file_bytes };
+    if let Ok(meta) = file.metadata() {
+        if meta.is_file() && meta.len() > limit {
+            return Err(too_large(meta.len()));
+        }
+    }
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1)).read_to_end(&mut bytes).map_err(read_error)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large(bytes.len() as u64));
+    }
+    String::from_utf8(bytes).map_err(|e| validate::not_utf8(shown, e))
 }
 
 /// The paper's upper-limb robot, shipped inside the crate.

@@ -3,6 +3,13 @@
 //!
 //! Grammar: `expr = term (("+"|"-") term)*`, `term = factor (("*"|"/") factor)*`,
 //! `factor = "-" factor | number | name | "(" expr ")"`. Names are parameters.
+//!
+//! An expression has at most [`MAX_EXPRESSION_OPERATORS`] binary operators and
+//! [`MAX_EXPRESSION_NESTING`] levels of parentheses and unary signs, so that
+//! parsing, evaluating and lowering it (all recursive) stay shallow whatever
+//! the file says.
+
+use super::limits::{MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS};
 
 /// A parsed parameter expression; `Param` holds the parameter's index.
 #[derive(Debug, Clone, PartialEq)]
@@ -60,11 +67,15 @@ struct Parser<'a> {
     chars: Vec<char>,
     at: usize,
     lookup: &'a dyn Fn(&str) -> Option<usize>,
+    /// Binary operators read so far.
+    operators: usize,
+    /// Open parentheses and unary signs around the current factor.
+    nesting: usize,
 }
 
 /// Parses `text`, resolving names with `lookup`.
 pub(crate) fn parse(text: &str, lookup: &dyn Fn(&str) -> Option<usize>) -> Result<ParamExpr, ParseProblem> {
-    let mut p = Parser { chars: text.chars().collect(), at: 0, lookup };
+    let mut p = Parser { chars: text.chars().collect(), at: 0, lookup, operators: 0, nesting: 0 };
     let e = p.expr()?;
     p.skip_space();
     if p.at < p.chars.len() {
@@ -85,10 +96,35 @@ impl Parser<'_> {
         self.chars.get(self.at).copied()
     }
 
+    fn operator(&mut self) -> Result<(), ParseProblem> {
+        self.at += 1;
+        self.operators += 1;
+        if self.operators > MAX_EXPRESSION_OPERATORS {
+            return Err(ParseProblem::Syntax(format!(
+                "more than {MAX_EXPRESSION_OPERATORS} operators; split it into parameters"
+            )));
+        }
+        Ok(())
+    }
+
+    /// Parses a nested factor (after a sign or an open parenthesis).
+    fn nested<T>(&mut self, inner: impl FnOnce(&mut Self) -> Result<T, ParseProblem>) -> Result<T, ParseProblem> {
+        self.at += 1;
+        self.nesting += 1;
+        if self.nesting > MAX_EXPRESSION_NESTING {
+            return Err(ParseProblem::Syntax(format!(
+                "more than {MAX_EXPRESSION_NESTING} nested parentheses or signs"
+            )));
+        }
+        let out = inner(self);
+        self.nesting -= 1;
+        out
+    }
+
     fn expr(&mut self) -> Result<ParamExpr, ParseProblem> {
         let mut acc = self.term()?;
         while let Some(op @ ('+' | '-')) = self.peek() {
-            self.at += 1;
+            self.operator()?;
             let rhs = Box::new(self.term()?);
             acc = if op == '+' { ParamExpr::Add(Box::new(acc), rhs) } else { ParamExpr::Sub(Box::new(acc), rhs) };
         }
@@ -98,7 +134,7 @@ impl Parser<'_> {
     fn term(&mut self) -> Result<ParamExpr, ParseProblem> {
         let mut acc = self.factor()?;
         while let Some(op @ ('*' | '/')) = self.peek() {
-            self.at += 1;
+            self.operator()?;
             let rhs = Box::new(self.factor()?);
             acc = if op == '*' { ParamExpr::Mul(Box::new(acc), rhs) } else { ParamExpr::Div(Box::new(acc), rhs) };
         }
@@ -107,23 +143,16 @@ impl Parser<'_> {
 
     fn factor(&mut self) -> Result<ParamExpr, ParseProblem> {
         match self.peek() {
-            Some('-') => {
-                self.at += 1;
-                Ok(self.factor()?.negated())
-            }
-            Some('+') => {
-                self.at += 1;
-                self.factor()
-            }
-            Some('(') => {
-                self.at += 1;
-                let e = self.expr()?;
-                if self.peek() != Some(')') {
+            Some('-') => self.nested(|p| Ok(p.factor()?.negated())),
+            Some('+') => self.nested(Self::factor),
+            Some('(') => self.nested(|p| {
+                let e = p.expr()?;
+                if p.peek() != Some(')') {
                     return Err(ParseProblem::Syntax("missing `)`".into()));
                 }
-                self.at += 1;
+                p.at += 1;
                 Ok(e)
-            }
+            }),
             Some(c) if c.is_ascii_digit() || c == '.' => {
                 let start = self.at;
                 while self.chars.get(self.at).is_some_and(|c| c.is_ascii_alphanumeric() || *c == '.')
@@ -170,5 +199,20 @@ mod tests {
         assert_eq!(parse("l9", &lookup), Err(ParseProblem::UnknownName("l9".into())));
         assert!(matches!(parse("l6 +", &lookup), Err(ParseProblem::Syntax(_))));
         assert!(matches!(parse("(l6", &lookup), Err(ParseProblem::Syntax(_))));
+    }
+
+    #[test]
+    fn bounds_operators_and_nesting() {
+        let lookup = |n: &str| (n == "l").then_some(0);
+        let sum = |n: usize| vec!["l"; n + 1].join("+");
+        assert!(parse(&sum(MAX_EXPRESSION_OPERATORS), &lookup).is_ok());
+        let too_long = parse(&sum(MAX_EXPRESSION_OPERATORS + 1), &lookup);
+        assert!(matches!(&too_long, Err(ParseProblem::Syntax(why)) if why.contains("operators")), "{too_long:?}");
+        let nest = |n: usize| format!("{}l{}", "(".repeat(n), ")".repeat(n));
+        assert!(parse(&nest(MAX_EXPRESSION_NESTING), &lookup).is_ok());
+        assert!(matches!(parse(&nest(100_000), &lookup), Err(ParseProblem::Syntax(why)) if why.contains("nested")));
+        assert!(
+            matches!(parse(&"-".repeat(100_000), &lookup), Err(ParseProblem::Syntax(why)) if why.contains("nested"))
+        );
     }
 }

@@ -1,6 +1,7 @@
 //! Raw YAML → validated [`Layout`]: every check, each error at its key's place.
 
-use super::locate::Locations;
+use super::limits::{Limits, MAX_MAGNITUDE};
+use super::locate::{Locations, MAX_YAML_DEPTH};
 use super::pexpr::{self, ParamExpr, ParseProblem};
 use super::raw::{RawBody, RawFriction, RawKind, RawLayout, RawModule, RawModuleType, Scalar};
 use super::*;
@@ -12,6 +13,9 @@ pub(super) struct Ctx<'a> {
     file: &'a str,
     at: Locations,
     parameter_names: Vec<String>,
+    /// Parameter values per size preset, and the presets' names, once read.
+    values: Vec<Vec<f64>>,
+    size_names: Vec<String>,
 }
 
 impl Ctx<'_> {
@@ -29,10 +33,18 @@ impl Ctx<'_> {
             Some(k) => format!("did you mean `{k}`?"),
             None => format!("define the {what} first, or use one of the names listed"),
         };
-        Error::Unknown { site: self.site(path), what, name: name.into(), known: known.join(", "), hint }
+        Error::Unknown { site: self.site(path), what, name: shorten(name), known: known.join(", "), hint }
     }
 
+    /// A number or parameter expression, finite and at most [`MAX_MAGNITUDE`]
+    /// in size at every size preset.
     pub(super) fn scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
+        let e = self.parse_scalar(path, value)?;
+        self.check_values(path, &e)?;
+        Ok(e)
+    }
+
+    fn parse_scalar(&self, path: &str, value: &Scalar) -> Result<ParamExpr> {
         let lookup = |n: &str| self.parameter_names.iter().position(|p| p == n);
         match value {
             Value::Number(n) => match n.as_f64() {
@@ -47,7 +59,7 @@ impl Ctx<'_> {
                 ParseProblem::Syntax(why) => self.invalid(
                     path,
                     "a number or an expression over parameters such as `l6 + l7` or `-l2/2`",
-                    format!("`{text}` ({why})"),
+                    format!("`{}` ({why})", shorten(text)),
                     "use + - * / ( ), numbers and parameter names",
                 ),
             }),
@@ -58,6 +70,46 @@ impl Ctx<'_> {
                 "write e.g. 0.1 or \"l2\"",
             )),
         }
+    }
+
+    /// The value of `e` at each size preset, checked finite and within [`MAX_MAGNITUDE`].
+    fn check_values(&self, path: &str, e: &ParamExpr) -> Result<Vec<f64>> {
+        let presets = if matches!(e, ParamExpr::Number(_)) { 1 } else { self.values.len() };
+        let mut out = Vec::with_capacity(presets);
+        for (k, values) in self.values.iter().enumerate().take(presets) {
+            let v = e.eval(values);
+            if !(v.is_finite() && v.abs() <= MAX_MAGNITUDE) {
+                let found = if presets == 1 && self.values.len() > 1 || self.values.len() == 1 {
+                    format!("{v}")
+                } else {
+                    format!("{v} for size `{}`", self.size_names[k])
+                };
+                return Err(self.invalid(
+                    path,
+                    &format!("a finite value of magnitude at most {MAX_MAGNITUDE:e}"),
+                    found,
+                    "check the expression and the parameter values (a division by a parameter that is zero?); lengths are in metres, masses in kilograms",
+                ));
+            }
+            out.push(v);
+        }
+        Ok(out)
+    }
+
+    /// A scalar that must be positive at every size preset (a velocity scale).
+    pub(super) fn positive(&self, path: &str, value: &Scalar, hint: &str) -> Result<ParamExpr> {
+        let e = self.scalar(path, value)?;
+        for (k, v) in self.check_values(path, &e)?.into_iter().enumerate() {
+            if v <= 0.0 {
+                let size = if self.size_names.len() > 1 && !matches!(e, ParamExpr::Number(_)) {
+                    format!(" for size `{}`", self.size_names[k])
+                } else {
+                    String::new()
+                };
+                return Err(self.invalid(path, "a positive number", format!("{v}{size}"), hint));
+            }
+        }
+        Ok(e)
     }
 
     pub(super) fn vector(&self, path: &str, values: &[Scalar]) -> Result<[ParamExpr; 3]> {
@@ -125,10 +177,18 @@ impl Ctx<'_> {
             Err(self.invalid(
                 path,
                 &format!("a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"),
-                format!("`{name}`"),
+                format!("`{}`", shorten(name)),
                 "rename it, e.g. `l_arm` or `theta1`",
             ))
         }
+    }
+}
+
+/// `text`, cut to its first 60 characters for a message.
+fn shorten(text: &str) -> String {
+    match text.char_indices().nth(60) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text.to_string(),
     }
 }
 
@@ -137,7 +197,8 @@ fn describe(v: &Value) -> String {
         Value::Null => "nothing (null)".into(),
         Value::Bool(b) => format!("the boolean `{b}`"),
         Value::Number(n) => format!("the number {n}"),
-        Value::String(s) => format!("the text `{s}`"),
+        Value::String(s) => format!("the text `{}`", shorten(s)),
+        Value::Sequence(s) if s.len() == 1 => "a list of 1 item".into(),
         Value::Sequence(s) => format!("a list of {} items", s.len()),
         Value::Mapping(_) => "a mapping".into(),
         Value::Tagged(t) => format!("a value tagged {}", t.tag),
@@ -149,7 +210,9 @@ fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
     let de = serde_yaml::Deserializer::from_str(text);
     serde_path_to_error::deserialize::<_, RawLayout>(de).map_err(|err| {
         let path = err.path().to_string();
-        let path = if path == "." { String::new() } else { path };
+        // serde_path_to_error writes `?` for a segment it could not name.
+        let path = path.trim_end_matches(".?").trim_end_matches('?');
+        let path = if path == "." { String::new() } else { path.to_string() };
         let inner = err.into_inner();
         let (line, column) = match inner.location() {
             Some(loc) => (loc.line(), loc.column()),
@@ -162,13 +225,72 @@ fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
             Some((head, rest)) if !head.contains(' ') && !head.is_empty() => rest.to_string(),
             _ => message,
         };
-        let hint = yaml_hint(&message);
+        let (line, column) = if inner.to_string().contains("more than one document") {
+            // Point at the second document's `---`, not at the first line.
+            let starts = text.lines().enumerate().filter(|(_, l)| l.starts_with("---")).map(|(i, _)| i + 1);
+            let content_before = |n: usize| {
+                text.lines().take(n - 1).any(|l| !l.trim().is_empty() && !l.starts_with('#') && !l.starts_with("---"))
+            };
+            starts.into_iter().find(|&n| content_before(n)).map_or((line, column), |n| (n, 1))
+        } else {
+            (line, column)
+        };
+        let source_line = text.lines().nth(line.saturating_sub(1)).unwrap_or("");
+        let (message, hint) = explain(&message, &path, source_line);
         Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
     })
 }
 
-fn yaml_hint(message: &str) -> String {
-    if let Some(rest) = message.strip_prefix("unknown field `") {
+/// What serde's names for the layout's structs stand for.
+const STRUCT_NAMES: [(&str, &str); 8] = [
+    ("struct RawLayout", "a layout: a mapping with `name`, `module_types`, `chain` and optional keys"),
+    ("struct RawModuleType", "a module type: a mapping such as `{ kind: revolute, axis: z }`"),
+    ("struct RawModule", "a module instance: a mapping such as `{ module: pin_motor, joint: A }`"),
+    ("struct RawBody", "mass properties: a mapping such as `{ mass: 1.2, com: [0, 0, 0.1] }`"),
+    ("struct RawExtraBody", "a body: a mapping such as `{ name: arm, on: B, mass: 2 }`"),
+    ("struct RawFriction", "a friction law: a mapping such as `{ viscous: 0.1, coulomb: 0.2 }`"),
+    ("struct RawContact", "a contact: a mapping such as `{ point: cuff, viscous: 0.5 }`"),
+    ("struct RawPoint", "a point: a mapping such as `{ name: cuff, on: B, offset: [0, 0, 0.1] }`"),
+];
+
+/// A reader message in the layout's words (`expected …, found …`) and a hint.
+fn explain(message: &str, path: &str, source_line: &str) -> (String, String) {
+    let mut message = message.to_string();
+    for (internal, readable) in STRUCT_NAMES {
+        message = message.replace(internal, readable);
+    }
+    // serde: "invalid type: sequence, expected a string" (also "invalid value").
+    for kind in ["invalid type: ", "invalid value: ", "invalid length "] {
+        if let Some(rest) = message.strip_prefix(kind) {
+            if let Some((found, expected)) = rest.split_once(", expected ") {
+                let found = match found {
+                    "sequence" => "a list".to_string(),
+                    "map" => "a mapping".to_string(),
+                    "unit value" => "nothing (null)".to_string(),
+                    other => other.to_string(),
+                };
+                let found = if kind == "invalid length " { format!("{found} entries") } else { found };
+                let expected = match expected {
+                    "a sequence" => "a list",
+                    "a map" => "a mapping",
+                    other => other,
+                };
+                return (format!("expected {expected}, found {found}"), key_hint(path));
+            }
+        }
+    }
+    // In the layout's words: keys and values, not fields and variants.
+    for (serde, ours) in [
+        ("unknown field `", "unknown key `"),
+        ("missing field `", "missing required key `"),
+        ("duplicate field `", "duplicate key `"),
+        ("unknown variant `", "unknown value `"),
+    ] {
+        if let Some(rest) = message.strip_prefix(serde) {
+            message = format!("{ours}{rest}");
+        }
+    }
+    let hint = if let Some(rest) = message.strip_prefix("unknown key `") {
         let found = rest.split('`').next().unwrap_or("");
         let expected: Vec<&str> = rest
             .split("expected ")
@@ -177,25 +299,146 @@ fn yaml_hint(message: &str) -> String {
             .split(['`', ',', ' '])
             .filter(|s| !s.is_empty() && *s != "one" && *s != "of" && *s != "or")
             .collect();
-        return match closest(found, expected.iter().copied()) {
+        match closest(found, expected.iter().copied()) {
             Some(k) => format!("did you mean `{k}`?"),
             None => "remove the key, or check its spelling against docs/layout.md".into(),
-        };
-    }
-    if let Some(rest) = message.strip_prefix("missing field `") {
-        return format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""));
-    }
-    if message.contains("invalid type") || message.contains("unknown variant") {
-        return "see docs/layout.md for what this key takes".into();
-    }
-    "check the YAML syntax near this place (indentation, colons, brackets)".into()
+        }
+    } else if let Some(rest) = message.strip_prefix("missing required key `") {
+        format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""))
+    } else if message.starts_with("unknown value") {
+        "write one of the values listed".into()
+    } else if message.contains("more than one document") {
+        "a layout is one YAML document: remove the `---` separator and what follows, or split it into files".into()
+    } else if message.contains("recursion limit exceeded") {
+        "the YAML nests too deeply; a layout needs at most a few levels".into()
+    } else if message.contains("repetition limit exceeded") {
+        "the YAML expands its aliases too often; write the repeated values out".into()
+    } else if source_line.contains('\t') {
+        "YAML indents with spaces, never tabs: replace the tabs on this line".into()
+    } else {
+        "check the YAML syntax near this place (indentation, colons, brackets, quotes)".into()
+    };
+    (message, hint)
 }
 
-/// Checks `text` and expands it into a [`Layout`].
-pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
-    let at = Locations::index(text);
+/// What the key at `path` takes, for a value of the wrong type.
+fn key_hint(path: &str) -> String {
+    let key = path.rsplit('.').next().unwrap_or("");
+    let key = key.split('[').next().unwrap_or(key);
+    let what = match key {
+        "" => "a layout is a mapping with at least `name`, `module_types` and `chain` (see docs/layout.md)",
+        "name" if !path.contains('.') => "write a Rust identifier such as `my_arm`",
+        "name" | "joint" | "fixed" | "end" | "origin" | "on" | "point" => "write a point name such as `A`",
+        "module" => "write the name of one of the `module_types`",
+        "coordinate" => "write a coordinate name such as `theta1`",
+        "link" | "connector" | "base" | "com" | "offset" | "gravity" => {
+            "write a vector of 3 components such as [0, 0, l3]"
+        }
+        "inertia" => "write [ixx, iyy, izz] or [ixx, iyy, izz, ixy, ixz, iyz]",
+        "chain" => "write a list of module instances such as `- { module: pin_motor, joint: A }`",
+        "module_types" => "write a mapping of names to module types such as `pin_motor: { kind: revolute, axis: z }`",
+        "sizes" => "write a mapping of preset names to descriptions such as `{ small: child, large: adult }`",
+        "parameters" => "write a mapping of names to values such as `{ l1: 0.3, l2: 0.25 }`",
+        "points" => "write a list such as `- { name: cuff, on: B, offset: [0, 0, 0.1] }`",
+        "bodies" => "write a list such as `- { name: arm, on: B, mass: 2 }`",
+        "contacts" => "write a list such as `- { point: cuff, viscous: 0.5 }`",
+        "interaction_points" => "write a list of point names such as [cuff, T]",
+        "link_body" | "connector_body" => "write mass properties such as `{ mass: 1.2, com: [0, 0, 0.1] }`",
+        "friction" => "write a friction law such as `{ viscous: 0.1, coulomb: 0.2, smooth: 0.01 }`",
+        "doc" | "unit" => "write text; quote it if it contains `: ` or starts with a symbol",
+        "convention" | "side" | "written_for" | "lateral_axis" | "default_size" | "kind" => {
+            "write one of the words docs/layout.md lists for this key"
+        }
+        other => return format!("see docs/layout.md for what `{other}` takes"),
+    };
+    what.to_string()
+}
+
+/// A file that is not UTF-8, as a YAML error at the first bad byte.
+pub(super) fn not_utf8(file: &str, e: std::string::FromUtf8Error) -> Error {
+    let good = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+    let line = good.iter().filter(|&&b| b == b'\n').count() + 1;
+    let column = good.iter().rev().take_while(|&&b| b != b'\n').count() + 1;
+    Error::Yaml {
+        site: Site { file: file.into(), line, column, path: String::new() },
+        message: "the file is not valid UTF-8 text".into(),
+        hint: "save the layout as UTF-8".into(),
+    }
+}
+
+/// What a repeated key in the mapping at `map` names.
+fn duplicate_what(map: &str) -> &'static str {
+    match map {
+        "parameters" => "parameter",
+        "module_types" => "module type",
+        "sizes" => "size preset",
+        _ => "key",
+    }
+}
+
+/// The limits that can be checked on the raw file, before expanding it.
+fn check_counts(ctx: &Ctx<'_>, raw: &RawLayout, limits: &Limits) -> Result<()> {
+    if raw.chain.len() > limits.max_modules {
+        return Err(Error::TooManyModules {
+            site: ctx.site("chain"),
+            count: raw.chain.len(),
+            limit: limits.max_modules,
+        });
+    }
+    let sizes = raw.sizes.as_ref().map_or(0, |s| s.0.len());
+    for (path, what, count) in [
+        ("parameters", "parameters", raw.parameters.0.len()),
+        ("sizes", "size presets", sizes),
+        ("module_types", "module types", raw.module_types.0.len()),
+        ("points", "points", raw.points.len()),
+        ("bodies", "bodies", raw.bodies.len()),
+        ("contacts", "contacts", raw.contacts.len()),
+        ("interaction_points", "interaction points", raw.interaction_points.len()),
+    ] {
+        if count > limits.max_entries {
+            return Err(Error::TooManyEntries { site: ctx.site(path), what, count, limit: limits.max_entries });
+        }
+    }
+    Ok(())
+}
+
+/// Checks `text` within `limits` and expands it into a [`Layout`].
+pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout> {
+    if text.len() > limits.max_file_bytes {
+        return Err(Error::FileTooLarge { file: file.into(), bytes: text.len() as u64, limit: limits.max_file_bytes });
+    }
+    let at = Locations::scan(text, limits.max_yaml_nodes);
+    if let Some((line, column, path)) = &at.too_large_at {
+        let site = Site { file: file.into(), line: *line, column: *column, path: path.clone() };
+        return Err(Error::YamlTooLarge { site, limit: limits.max_yaml_nodes });
+    }
+    if let Some((line, column, path)) = &at.too_deep_at {
+        return Err(Error::Yaml {
+            site: Site { file: file.into(), line: *line, column: *column, path: path.clone() },
+            message: format!("the YAML nests deeper than {MAX_YAML_DEPTH} levels"),
+            hint: "a layout needs about 5 levels: check the brackets and the indentation".into(),
+        });
+    }
+    if let Some(d) = &at.duplicate {
+        let path = if d.map.is_empty() { d.key.clone() } else { format!("{}.{}", d.map, d.key) };
+        return Err(Error::Duplicate {
+            site: Site { file: file.into(), line: d.at.0, column: d.at.1, path },
+            what: duplicate_what(&d.map),
+            name: d.key.clone(),
+            first_line: d.first_line,
+        });
+    }
+    if text.trim().is_empty() || text.lines().all(|l| l.trim().is_empty() || l.trim_start().starts_with('#')) {
+        return Err(Error::Invalid {
+            site: Site { file: file.into(), line: 1, column: 1, path: String::new() },
+            expected: "a layout: a mapping with at least `name`, `module_types` and `chain`".into(),
+            found: "an empty file".into(),
+            hint: "start from one of the layouts in generated/layouts/ or the example in docs/layout.md".into(),
+        });
+    }
     let raw = read(text, file, &at)?;
-    let mut ctx = Ctx { file, at, parameter_names: Vec::new() };
+    let mut ctx = Ctx { file, at, parameter_names: Vec::new(), values: vec![Vec::new()], size_names: Vec::new() };
+    check_counts(&ctx, &raw, limits)?;
     ctx.identifier("name", &raw.name, "model")?;
 
     let choice = |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
@@ -231,6 +474,8 @@ pub(super) fn validate(text: &str, file: &str) -> Result<Layout> {
     };
     ctx.parameter_names = raw.parameters.0.iter().map(|(k, _)| k.clone()).collect();
     let parameters = parameters(&ctx, &raw, &sizes)?;
+    ctx.values = (0..sizes.len()).map(|k| parameters.iter().map(|p| p.values[k]).collect()).collect();
+    ctx.size_names = sizes.iter().map(|s| s.name.clone()).collect();
     let gravity = match &raw.gravity {
         Some(g) => ctx.vector("gravity", g)?,
         None => [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(-9.81)],
@@ -277,22 +522,62 @@ fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
             "write e.g. `sizes: { small: child, medium: teen, large: adult }`",
         ));
     }
+    // Each preset is also a `Size` variant, its name in CamelCase, and a
+    // constructor `Params::<name>()` beside `Params::preset`.
+    let mut variants: HashMap<String, usize> = HashMap::new();
     list.0
         .iter()
         .map(|(name, doc)| {
-            ctx.identifier(&format!("sizes.{name}"), name, "size preset")?;
+            let path = format!("sizes.{name}");
+            ctx.identifier(&path, name, "size preset")?;
+            let variant = camel_case(name);
+            let variant_ok = variant.starts_with(|c: char| c.is_ascii_alphabetic())
+                && syn::parse_str::<syn::Ident>(&variant).is_ok();
+            if !variant_ok || name == "preset" {
+                return Err(ctx.invalid(
+                    &path,
+                    "a size preset name that starts with a letter and is not `preset` (it names the `Size` variant in CamelCase and a `Params` constructor)",
+                    format!("`{}`", shorten(name)),
+                    "rename it, e.g. `small` or `adult_tall`",
+                ));
+            }
+            let site = ctx.site(&path);
+            if let Some(&first_line) = variants.get(&variant) {
+                return Err(Error::Duplicate { site, what: "size preset in CamelCase", name: variant, first_line });
+            }
+            variants.insert(variant, site.line);
             Ok(SizePreset { name: name.clone(), doc: doc.clone() })
         })
         .collect()
 }
 
+/// `adult_tall` → `AdultTall`: how the emitted `Size` enum names a preset.
+fn camel_case(name: &str) -> String {
+    let mut out = String::new();
+    for part in name.split('_').filter(|s| !s.is_empty()) {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.push_str(chars.as_str());
+        }
+    }
+    out
+}
+
 fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Vec<Parameter>> {
     let mut out = Vec::new();
+    let size_names: std::collections::HashSet<&str> = sizes.iter().map(|s| s.name.as_str()).collect();
     for (name, value) in &raw.parameters.0 {
         let path = format!("parameters.{name}");
         ctx.identifier(&path, name, "parameter")?;
         let finite = |path: &str, v: &Value| match v.as_f64() {
-            Some(x) if x.is_finite() => Ok(x),
+            Some(x) if x.is_finite() && x.abs() <= MAX_MAGNITUDE => Ok(x),
+            Some(x) if x.is_finite() => Err(ctx.invalid(
+                path,
+                &format!("a number of magnitude at most {MAX_MAGNITUDE:e}"),
+                describe(v),
+                "lengths are in metres, masses in kilograms",
+            )),
             _ => Err(ctx.invalid(path, "a finite number", describe(v), "write a number such as 0.25")),
         };
         let (doc, unit, values) = match value {
@@ -308,7 +593,7 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                         "doc" => doc = v.as_str().unwrap_or("").to_string(),
                         "unit" => unit = v.as_str().unwrap_or("").to_string(),
                         "value" => fallback = Some(finite(&kpath, v)?),
-                        size if sizes.iter().any(|s| s.name == size) => {
+                        size if size_names.contains(size) => {
                             per_size.insert(key.clone(), finite(&kpath, v)?);
                         }
                         other => {
@@ -334,7 +619,15 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
                 }
                 (doc, unit, values)
             }
-            other => (String::new(), String::new(), vec![finite(&path, other)?; sizes.len()]),
+            Value::Number(_) => (String::new(), String::new(), vec![finite(&path, value)?; sizes.len()]),
+            other => {
+                return Err(ctx.invalid(
+                    &path,
+                    "a number, or a mapping of size presets to numbers",
+                    describe(other),
+                    "write e.g. `l1: 0.3` or `l1: { small: 0.25, large: 0.3, unit: m }`",
+                ))
+            }
         };
         out.push(Parameter { name: name.clone(), doc, unit, values });
     }
@@ -604,9 +897,20 @@ fn module(
 fn friction_of(ctx: &Ctx<'_>, path: &str, f: &RawFriction) -> Result<Friction> {
     let zero = ParamExpr::Number(0.0);
     let get = |key: &str, v: &Option<Scalar>| v.as_ref().map(|v| ctx.scalar(&format!("{path}.{key}"), v)).transpose();
+    let smooth = f
+        .smooth
+        .as_ref()
+        .map(|v| {
+            ctx.positive(
+                &format!("{path}.smooth"),
+                v,
+                "the smooth law divides q̇ by `smooth`: give a small positive velocity such as 0.01, or remove it for sign(q̇)",
+            )
+        })
+        .transpose()?;
     Ok(Friction {
         viscous: get("viscous", &f.viscous)?.unwrap_or(zero.clone()),
         coulomb: get("coulomb", &f.coulomb)?.unwrap_or(zero),
-        smooth: get("smooth", &f.smooth)?,
+        smooth,
     })
 }

@@ -25,8 +25,9 @@ pub(crate) mod vec3;
 pub use dynamics::{christoffel, Dynamics, External};
 pub use vec3::{M3, V3};
 
+use crate::error::{Error, Result};
 use crate::expr::{ExprId, Pool};
-use crate::layout::Layout;
+use crate::layout::{Convention, JointKind, Layout, Limits};
 
 /// Kinematics of one body (the ground is body 0).
 #[derive(Debug, Clone, Copy)]
@@ -93,15 +94,83 @@ pub struct Model {
 }
 
 impl Model {
-    /// Derives every kinematic quantity of `layout`.
+    /// Derives every kinematic and dynamic quantity of `layout`, whatever its
+    /// size: a layout read within [`Limits::max_modules`] always derives (it
+    /// may take seconds and hundreds of MB near that limit). For untrusted
+    /// input, [`Model::try_new`] also bounds the expression growth.
     pub fn new(layout: &Layout) -> Model {
-        kinematics::derive(layout)
+        derive_on_large_stack(layout)
+    }
+
+    /// [`Model::new`] within `limits.max_nodes` expression nodes: a layout
+    /// whose estimated size (from its counts of revolute joints, points and
+    /// mass items, before deriving anything) or actual size (after deriving)
+    /// is over the limit gives [`Error::TooManyNodes`].
+    pub fn try_new(layout: &Layout, limits: &Limits) -> Result<Model> {
+        let too_many = |nodes, estimated| Error::TooManyNodes {
+            file: layout.file.clone(),
+            nodes,
+            estimated,
+            limit: limits.max_nodes,
+        };
+        let estimate = estimate_nodes(layout);
+        if estimate > limits.max_nodes {
+            return Err(too_many(estimate, true));
+        }
+        let model = derive_on_large_stack(layout);
+        if model.node_count() > limits.max_nodes {
+            return Err(too_many(model.node_count(), false));
+        }
+        Ok(model)
     }
 
     /// Number of distinct expression nodes in the arena.
     pub fn node_count(&self) -> usize {
         self.pool.len()
     }
+}
+
+/// A rough count of the expression nodes [`Model::new`] makes for `layout`,
+/// from its shape alone; it errs low, so that only layouts surely over a limit
+/// are refused before deriving.
+///
+/// Measured on chains of 8 to 200 modules: with `r` revolute joints, serial
+/// point Jacobians cost about `8 r` nodes per point and serial dynamics
+/// `50 r²` to `120 r²` plus `8 r` per mass item; absolute dynamics about
+/// `5 r²` to `10 r²`; prismatic joints next to nothing. The estimate takes the
+/// low ends (a test checks that it stays below the actual count of every
+/// shipped layout).
+pub fn estimate_nodes(layout: &Layout) -> usize {
+    let revolute = layout.joints.iter().filter(|j| matches!(j.kind, JointKind::Revolute { .. })).count();
+    let (points, masses) = (layout.points.len(), layout.inertias.len());
+    let linear = layout.joints.len() + points + masses;
+    let (point_cost, square_cost, mass_cost) = match layout.convention {
+        Convention::Serial => (8, 50, 8),
+        Convention::Absolute => (0, 5, 0),
+    };
+    let dynamics = if masses == 0 { 0 } else { square_cost * revolute * revolute + mass_cost * masses * revolute };
+    (linear + point_cost * points * revolute).saturating_add(dynamics)
+}
+
+/// Stack for deriving: the derivative and substitution passes recurse along
+/// expression depth, which grows with the chain.
+const DERIVE_STACK: usize = 256 << 20;
+
+/// Derives on a thread with a [`DERIVE_STACK`] stack (reserved, not
+/// committed), so that a long chain cannot overflow the caller's stack (a
+/// test thread has 2 MiB); a panic inside is passed on.
+fn derive_on_large_stack(layout: &Layout) -> Model {
+    std::thread::scope(|scope| {
+        let worker = std::thread::Builder::new()
+            .name("modelgen-derive".into())
+            .stack_size(DERIVE_STACK)
+            .spawn_scoped(scope, || kinematics::derive(layout));
+        match worker {
+            Ok(handle) => handle.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            // No thread to be had (a sandbox without threads): derive here.
+            Err(_) => kinematics::derive(layout),
+        }
+    })
 }
 
 #[cfg(test)]

@@ -361,7 +361,7 @@ fn sample(seg: &Segment, from: &[f64], t: f64) -> Desired {
         Segment::MinJerk { to, duration, .. } => {
             let leg = (t / duration).floor();
             let tau = (t - leg * duration) / duration;
-            let outward = (leg as u64) % 2 == 0;
+            let outward = (leg as u64).is_multiple_of(2);
             let (s, sd, sdd) = min_jerk(tau.clamp(0.0, 1.0));
             let sign = if outward { 1.0 } else { -1.0 };
             let base: Vec<f64> = if outward { from.to_vec() } else { to.clone() };

@@ -12,6 +12,7 @@
 //! - **impedance**: `τ = ĝ(q) + K (q_d − q) + D (q̇_d − q̇)`, with per-joint
 //!   `K_i = ω² M_ii`, `D_i = 2ω M_ii` at the start pose, ω = [`IMPEDANCE_OMEGA`]:
 //!   a soft spring that assists as needed while the patient's force acts at its point.
+//!
 //! The plant is integrated with RK4 at the exercise's control rate, torques
 //! held over each step. For the dynamic modes the energy bookkeeping
 //! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
@@ -249,7 +250,7 @@ pub fn simulate(
                 (a, Some(tau))
             }
         };
-        if step % every == 0 {
+        if step.is_multiple_of(every) {
             let qdd_v = qdd.as_slice().to_vec();
             let pts = plant.points.eval(&Env {
                 params: &plant.params,

@@ -1,4 +1,4 @@
-# expect: unknown_friction_key.yaml:5:45; unknown field `viscus`; did you mean `viscous`?
+# expect: unknown_friction_key.yaml:5:45; unknown key `viscus`; did you mean `viscous`?
 name: x
 module_types:
   m: { kind: revolute, axis: z }

@@ -1,4 +1,4 @@
-# expect: unknown_top_key.yaml:2:1; unknown field `chian`; did you mean `chain`?
+# expect: unknown_top_key.yaml:2:1; unknown key `chian`; did you mean `chain`?
 chian: []
 name: x
 module_types:

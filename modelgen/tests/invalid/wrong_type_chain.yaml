@@ -1,4 +1,4 @@
-# expect: wrong_type_chain.yaml:5:8; at `chain`; invalid type
+# expect: wrong_type_chain.yaml:5:8; at `chain`; expected a list, found integer `3`; hint: write a list of module instances
 name: x
 module_types:
   m: { kind: revolute, axis: z }

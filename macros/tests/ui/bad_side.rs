@@ -1,0 +1,4 @@
+// `side` is "left" or "right".
+modelgen_macros::model!("tests/ui/arm.yaml", side = "up");
+
+fn main() {}

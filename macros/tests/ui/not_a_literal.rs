@@ -1,0 +1,5 @@
+// The layout path is a string literal.
+const LAYOUT: &str = "tests/ui/arm.yaml";
+modelgen_macros::model!(LAYOUT);
+
+fn main() {}

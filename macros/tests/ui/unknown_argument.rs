@@ -1,0 +1,4 @@
+// Arguments are `side`, `fold` and `nalgebra`.
+modelgen_macros::model!("tests/ui/arm.yaml", size = "large");
+
+fn main() {}
