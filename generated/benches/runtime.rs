@@ -4,7 +4,9 @@
 //! `Params::large()`) and with the `large` preset folded into constants
 //! (`folded`, `model!(…, fold = "large")`), each beside a fast numeric
 //! reference (`numeric`, see `numeric/mod.rs`) in the same run, at 64 fixed
-//! random states cycled through with `black_box` inputs.
+//! random states cycled through with `black_box` inputs. Also `mass_matrix_and_bias`
+//! (emitted only: where `forward_dynamics` spends its time) and baselines: seven
+//! `sin_cos`, seven `tanh`, and a 7 × 7 Cholesky solve by nalgebra and by a fixed-size loop.
 //!
 //! ```sh
 //! cargo bench -p modelgen-generated --bench runtime            # everything, ~4 min on 2 cores
@@ -198,6 +200,12 @@ macro_rules! robot {
             three!(check, "breakdown.friction", sl, be.friction, bf.friction, bn.friction);
             three!(check, "breakdown.external", sl, be.external, bf.external, bn.external);
             three!(check, "breakdown.total", sl, be.total, bf.total, bn.total);
+            let (te, tf, tn) =
+                ($em::dynamics_terms(q, qd, &pe), $fo::dynamics_terms(q, qd, &pf), num.dynamics_terms(q, qd));
+            three!(check, "dynamics_terms.mass_matrix", sl, te.mass_matrix, tf.mass_matrix, tn.mass_matrix);
+            three!(check, "dynamics_terms.coriolis", sl, te.coriolis, tf.coriolis, tn.coriolis);
+            three!(check, "dynamics_terms.gravity", sl, te.gravity, tf.gravity, tn.gravity);
+            three!(check, "dynamics_terms.end_jacobian", sl, te.end_jacobian, tf.end_jacobian, tn.end_jacobian);
             three!(check,
                 "forward_dynamics",
                 sl,
@@ -244,6 +252,10 @@ macro_rules! robot {
             |s: &State| $em::forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda, &pe).ok(),
             |s: &State| $fo::forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda, &pf).ok(),
             |s: &State| num.forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda));
+        trio!(c, r, "dynamics_terms", states,
+            |s: &State| $em::dynamics_terms(&s.q, &s.qd, &pe),
+            |s: &State| $fo::dynamics_terms(&s.q, &s.qd, &pf),
+            |s: &State| num.dynamics_terms(&s.q, &s.qd));
         // Where the emitted forward dynamics spends its time: M and the bias in one pass.
         let mut g = c.benchmark_group(format!("{r}/mass_matrix_and_bias"));
         g.bench_function("emitted", |b| {

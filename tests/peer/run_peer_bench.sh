@@ -86,5 +86,6 @@ python3 tests/peer/runtime_table.py \
   --calls "$calls" --rounds "$rounds" \
   --prefix "$RUN_PREFIX" \
   --source "$source_rev" \
+  --invocation "${VENV:+VENV=$VENV }${PEER_KIT:+PEER_KIT=$PEER_KIT }tests/peer/run_peer_bench.sh" \
   --out "$out"
 echo "== wrote $out"

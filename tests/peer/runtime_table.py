@@ -128,6 +128,7 @@ def main():
         ap.add_argument(a, required=True)
     ap.add_argument("--prefix", default="")
     ap.add_argument("--source", default="unknown")
+    ap.add_argument("--invocation", default="tests/peer/run_peer_bench.sh")
     args = ap.parse_args()
 
     pin, checks, header, pin_runs = parse_pinocchio(args.pinocchio)
@@ -150,6 +151,10 @@ def main():
     if None not in (fk_q, fk_q_frames, fk_qva):
         fk_qva_frames = fk_qva + (fk_q_frames - fk_q)
 
+    parts = [p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]"), p("nonLinearEffects(q,v)"),
+             p("computeJointJacobians(q)")]
+    terms_sum = None if None in parts else sum(parts)
+
     S = "upper_limb_serial"
     peer_rows = [
         # (what, Pinocchio label, Pinocchio ns, emitted function, target)
@@ -159,13 +164,15 @@ def main():
          p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]"), "mass_matrix", 3.0),
         ("forward dynamics (emitted: eq. (18) bias + friction; more work)", "`aba` (faster of LOCAL / WORLD)",
          p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "forward_dynamics", 3.0),
-        ("all 18 points: positions, velocities, accelerations", "`forwardKinematics(q,v,a)` + `updateFramePlacements` (derived, see below)",
+        ("all 18 points: positions, velocities, accelerations", "`forwardKinematics(q,v,a)` + `updateFramePlacements` (derived)",
          fk_qva_frames, "point_kinematics", 3.0),
         ("(same, against fk(q,v,a) alone: joint motions, no frames)", "`forwardKinematics(q,v,a)`", fk_qva, "point_kinematics", None),
         ("all 18 points: positions", "`forwardKinematics(q)` + `updateFramePlacements`", fk_q_frames, "positions", None),
         ("C q̇ + g (emitted: rigid_body_torque, computes M q̈ too)", "`nonLinearEffects`", p("nonLinearEffects(q,v)"), "rigid_body_torque", None),
         ("gravity torque g(q)", "`computeGeneralizedGravity`", p("computeGeneralizedGravity(q)"), "gravity_torque", None),
         ("Jacobian (emitted: end point 6 × 7; Pinocchio: all joints)", "`computeJointJacobians`", p("computeJointJacobians(q)"), "end_jacobian", None),
+        ("M, C q̇, g and the Jacobian in one call", "`crba` + `nonLinearEffects` + `computeJointJacobians` (sum)",
+         terms_sum, "dynamics_terms", None),
     ]
 
     lines = []
@@ -184,12 +191,12 @@ def main():
     w("## Commands")
     w("")
     w("```sh")
-    w("tests/peer/run_peer_bench.sh      # all of the below, then this file")
+    w(f"{args.invocation}      # all of the below, then this file")
     w("# which runs:")
-    w("(cd target/peer-bench && ../../../shared/peer-bench/build.sh $VENV)   # once; reused afterwards")
+    w("(cd target/peer-bench && $PEER_KIT/build.sh $VENV)   # once, reused afterwards; PEER_KIT = ../shared/peer-bench")
     w("target/release/modelgen urdf generated/layouts/upper_limb_serial.yaml --size large -o target/peer-bench/upper_limb_serial.urdf")
     pre = args.prefix + " " if args.prefix else ""
-    w(f"{pre}target/peer-bench/pinocchio-bench target/peer-bench/upper_limb_serial.urdf {args.calls} {args.rounds} 1000")
+    w(f"{pre}target/peer-bench/pinocchio-bench target/peer-bench/upper_limb_serial.urdf {args.calls} {args.rounds} 1000   # before and after criterion")
     w(f"CRITERION_HOME=target/peer-bench/criterion {pre}cargo bench -p modelgen-generated --bench runtime")
     w("python3 tests/peer/runtime_table.py …   # this table")
     w("```")
@@ -244,7 +251,7 @@ def main():
         w("|---|---:|---:|---:|---:|---:|---:|---:|")
         fns = ["positions", "velocities", "accelerations", "point_kinematics", "end_jacobian", "mass_matrix",
                "coriolis", "gravity_torque", "rigid_body_torque", "inverse_dynamics", "inverse_dynamics_breakdown",
-               "forward_dynamics", "mass_matrix_and_bias"]
+               "forward_dynamics", "dynamics_terms", "mass_matrix_and_bias"]
         for fn in fns:
             e, f, n = c(robot, fn, "emitted"), c(robot, fn, "folded"), c(robot, fn, "numeric")
             fl = lambda d: f"{d[fn]:,.0f}" if fn in d else "—"
@@ -276,7 +283,7 @@ def main():
         w(f"- **sin/cos.** Seven `sin_cos` cost {ns(sc)} ns: {100 * sc / c(S, 'positions', 'emitted'):.0f} % of the "
           f"emitted serial `positions`, {100 * sc / rb:.0f} % of `rigid_body_torque` (which needs six). The numeric "
           f"references pay the same, so even with the rest of the emitted RNEA free, numeric / emitted could not "
-          f"exceed {ns(rbn)} / {ns(sc)} = {bound:.1f}× in this run; {tail}.")
+          f"exceed {ns(rbn)} / {ns(sc)} = {bound:.1f}× in this run, {tail}.")
     fd, mb = c(S, "forward_dynamics", "emitted"), c(S, "mass_matrix_and_bias", "emitted")
     aba = p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD")
     if None not in (fd, mb, chn, chf, aba):

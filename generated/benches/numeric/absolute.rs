@@ -19,7 +19,7 @@
 //! `M_ij = (a_i × L_i) · (a_j × H_j)` for `i < j`, `H_j = h_j + m_{>j} L_j`.
 //! Serial chains of groups only (asserted).
 
-use super::{Breakdown, Chain, Kinematics, PointAt, Rot, GROUND};
+use super::{Breakdown, Chain, Kinematics, PointAt, Rot, Terms, GROUND};
 use nalgebra::{SMatrix, SVector, Vector3};
 
 type V3 = Vector3<f64>;
@@ -165,6 +165,21 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
         j
     }
 
+    /// [`Self::end_jacobian`] from precomputed rotations.
+    #[inline(always)]
+    fn end_jacobian_with(&self, e: &[Rot; N]) -> SMatrix<f64, 6, N> {
+        let c = &self.c;
+        let mut j = SMatrix::<f64, 6, N>::zeros();
+        let Some(g) = c.points[c.end].group() else { return j };
+        for (i, (ei, al)) in e.iter().zip(&self.a_link).take(g).enumerate() {
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&ei.apply(al));
+        }
+        let r = e[g].apply(&c.points[c.end].offset());
+        j.fixed_view_mut::<3, 1>(0, g).copy_from(&c.axis[g].cross(&r));
+        j.fixed_view_mut::<3, 1>(3, g).copy_from(&c.axis[g].vector());
+        j
+    }
+
     /// One projected Newton–Euler pass; the flags as in the serial RNEA.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
@@ -281,6 +296,19 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
             let hw = self.c.axis[i].rotation(q[i]).apply(&self.h_beyond[i]);
             self.c.axis[i].dot(&g.cross(&hw))
         })
+    }
+
+    /// M, C q̇, g and the end Jacobian, the rotations computed once.
+    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let g = self.c.gravity;
+        Terms {
+            mass_matrix: self.mass_matrix_with(&e),
+            coriolis: self.pass::<true, false, false, true, false, false>(&e, qd, &z, &[V3::zeros(); F]),
+            gravity: SVector::from_fn(|i, _| self.c.axis[i].dot(&g.cross(&e[i].apply(&self.h_beyond[i])))),
+            end_jacobian: self.end_jacobian_with(&e),
+        }
     }
 
     pub(crate) fn inverse_dynamics(

@@ -425,6 +425,15 @@ pub(crate) struct Breakdown<const N: usize> {
     pub(crate) total: SVector<f64, N>,
 }
 
+/// M, C q̇, g and the end Jacobian, like the emitted `DynamicsTerms`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Terms<const N: usize> {
+    pub(crate) mass_matrix: SMatrix<f64, N, N>,
+    pub(crate) coriolis: SVector<f64, N>,
+    pub(crate) gravity: SVector<f64, N>,
+    pub(crate) end_jacobian: SMatrix<f64, 6, N>,
+}
+
 /// Solves `M x = b` by an in-place fixed-size Cholesky factorization; `None`
 /// when `M` is not numerically positive definite.
 #[inline(always)]

@@ -11,7 +11,7 @@
 //! - Forward dynamics: CRBA, the bias torques by RNEA with `q̈ = 0`, and a
 //!   fixed-size Cholesky solve.
 
-use super::{Breakdown, Chain, Kinematics, PointAt, Rot, GROUND};
+use super::{Breakdown, Chain, Kinematics, PointAt, Rot, Terms, GROUND};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 type V3 = Vector3<f64>;
@@ -142,12 +142,17 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
 
     /// Geometric Jacobian of the end point: `[z_i × (p_E − p_i); z_i]`.
     pub(crate) fn end_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
+        self.end_jacobian_with(&self.rotations(q))
+    }
+
+    #[inline(always)]
+    fn end_jacobian_with(&self, rots: &[Rot; N]) -> SMatrix<f64, 6, N> {
         let c = &self.c;
         let mut rot = [Matrix3::identity(); N];
         let mut pos = [V3::zeros(); N];
         let mut z = [V3::zeros(); N];
         for i in 0..N {
-            let e = c.axis[i].rotation(q[i]);
+            let e = rots[i];
             let p = c.parent[i];
             if p == GROUND {
                 rot[i] = e.matrix();
@@ -395,6 +400,19 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
 
     pub(crate) fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
         self.crba_with(&self.rotations(q))
+    }
+
+    /// M, C q̇, g and the end Jacobian, the rotations computed once.
+    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let nf = [V3::zeros(); F];
+        Terms {
+            mass_matrix: self.crba_with(&e),
+            coriolis: self.rnea::<true, false, false, true, false, false>(&e, qd, &z, &nf),
+            gravity: self.rnea::<false, false, true, true, false, false>(&e, &z, &z, &nf),
+            end_jacobian: self.end_jacobian_with(&e),
+        }
     }
 
     /// `q̈ = M⁻¹ (τ − bias)`, bias = eq. (18) at `q̈ = 0`.

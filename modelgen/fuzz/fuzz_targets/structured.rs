@@ -24,8 +24,27 @@ impl Bytes<'_> {
     }
     fn scalar(&mut self) -> String {
         self.pick(&[
-            "0", "1", "-1", "0.5", "0.25", "1e-9", "1e9", "-1e9", "1e-300", "2", "l", "-l", "m", "l/2", "1/l",
-            "l*l*m", "(l + m)/2", "l - l", "m/l", "0.1", "3",
+            "0",
+            "1",
+            "-1",
+            "0.5",
+            "0.25",
+            "1e-9",
+            "1e9",
+            "-1e9",
+            "1e-300",
+            "2",
+            "l",
+            "-l",
+            "m",
+            "l/2",
+            "1/l",
+            "l*l*m",
+            "(l + m)/2",
+            "l - l",
+            "m/l",
+            "0.1",
+            "3",
         ])
         .to_string()
     }
@@ -45,7 +64,11 @@ fn layout(data: &[u8]) -> String {
     let sizes = ["small", "large", "_1", "self_", "preset", "a_b", "aB", "x", "medium"];
     let (s1, s2) = (b.pick(&sizes), b.pick(&sizes));
     y += &format!("sizes: {{ {s1}: one, {s2}: two }}\n");
-    y += &format!("parameters:\n  l: {{ {s1}: {}, {s2}: {} }}\n", b.pick(&["0.3", "0", "1e9", "-0.2"]), b.pick(&["0.2", "1"]));
+    y += &format!(
+        "parameters:\n  l: {{ {s1}: {}, {s2}: {} }}\n",
+        b.pick(&["0.3", "0", "1e9", "-0.2"]),
+        b.pick(&["0.2", "1"])
+    );
     y += &format!("  m: {}\n", b.pick(&["1.5", "0", "2", "1e-9"]));
     y += "module_types:\n";
     for t in ["r", "p", "f"] {
