@@ -256,7 +256,7 @@ angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
 
 pub(crate) fn run(args: &DocArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
-    let text = render(&Model::new(&layout), args.format);
+    let text = render(&Model::try_new(&layout, &modelgen::Limits::default())?, args.format);
     match &args.out {
         Some(path) => {
             modelgen::emit::write_if_changed(path, text.as_bytes())?;

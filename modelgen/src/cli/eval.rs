@@ -92,7 +92,7 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         Some(t) => numbers("qdd", t, dof)?,
         None => zeros,
     };
-    let model = Model::new(&layout);
+    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let mut ext = vec![0.0; model.dynamics.externals.len()];
     for assignment in &args.forces {
         let (name, value) = assignment

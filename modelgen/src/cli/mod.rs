@@ -198,7 +198,10 @@ fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Re
 
 fn emit(layout: &LayoutArgs, output: Option<&PathBuf>) -> Result<(), Failure> {
     let layout = layout.load()?;
-    let code = modelgen::emit::emit_file(&modelgen::Model::new(&layout), &Default::default());
+    let code = modelgen::emit::emit_file(
+        &modelgen::Model::try_new(&layout, &modelgen::Limits::default())?,
+        &Default::default(),
+    );
     match output {
         Some(path) => {
             modelgen::emit::write_if_changed(path, code.as_bytes())?;

@@ -55,7 +55,7 @@ const INLINE_LIMIT: f64 = 150.0;
 
 pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
-    let model = Model::new(&layout);
+    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let points: Vec<usize> = match &args.point {
         Some(name) => vec![layout.point(name).ok_or_else(|| {
             let known: Vec<&str> = layout.points.iter().map(|p| p.name.as_str()).collect();

@@ -242,7 +242,7 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         ModeArg::ComputedTorque => Mode::ComputedTorque,
         ModeArg::Impedance => Mode::Impedance,
     };
-    let model = Model::new(&layout);
+    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let steps = (exercise.duration() * exercise.control_rate) as u64;
     let bar = indicatif::ProgressBar::new(steps * sizes.len() as u64);
     let mut runs = Vec::new();

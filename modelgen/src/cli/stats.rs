@@ -26,7 +26,7 @@ pub(crate) struct StatsArgs {
 pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let layout = args.layout.load()?;
-    let model = Model::new(&layout);
+    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let code = modelgen::emit::emit_file(&model, &Default::default());
     let seconds = start.elapsed().as_secs_f64();
     let mut functions = Map::new();
