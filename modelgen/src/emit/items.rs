@@ -211,14 +211,10 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         let i = Literal::usize_unsuffixed(i as usize);
         quote!(let (#s, #c) = q[#i].sin_cos();)
     });
-    let mut at = 0;
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {
-        let n = out.roots.len();
         let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof());
-        debug_assert_eq!(at + n, at + out.roots.len());
-        at += n;
         values.push(value);
         types.push(ty);
     }

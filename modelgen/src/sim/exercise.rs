@@ -243,7 +243,9 @@ impl Exercise {
             }
         };
         let mut segments = Vec::new();
-        let mut current = start.clone();
+        // Every segment ends where it began (legs go out and back, sinusoids run
+        // whole cycles), so each starts from the start pose.
+        let current = start.clone();
         for (k, s) in raw.segments.iter().enumerate() {
             let path = format!("segments[{k}]");
             let seg = match s {
@@ -296,7 +298,6 @@ impl Exercise {
                 }
             }
             segments.push(seg);
-            current = current.clone();
         }
         let patient_force = match &raw.patient_force {
             None => None,
@@ -327,17 +328,15 @@ impl Exercise {
     /// The desired motion at time `t` [s] (clamped to the exercise).
     pub fn desired(&self, t: f64) -> Desired {
         let n = self.start.len();
-        let mut q = self.start.clone();
         let mut rest = t.max(0.0);
         for seg in &self.segments {
             let d = segment_duration(seg);
             if rest <= d {
-                return sample(seg, &q, rest);
+                return sample(seg, &self.start, rest);
             }
             rest -= d;
-            q = end_pose(seg, &q);
         }
-        Desired { q, qd: vec![0.0; n], qdd: vec![0.0; n] }
+        Desired { q: self.start.clone(), qd: vec![0.0; n], qdd: vec![0.0; n] }
     }
 }
 
@@ -347,12 +346,6 @@ fn segment_duration(seg: &Segment) -> f64 {
         Segment::Sinusoid { frequency, cycles, .. } => f64::from(*cycles) / frequency,
         Segment::Hold(d) => *d,
     }
-}
-
-fn end_pose(seg: &Segment, from: &[f64]) -> Vec<f64> {
-    // Min-jerk segments return to their start; sinusoids end a whole cycle.
-    let _ = seg;
-    from.to_vec()
 }
 
 fn sample(seg: &Segment, from: &[f64], t: f64) -> Desired {

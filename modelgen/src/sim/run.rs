@@ -98,6 +98,10 @@ struct Evaluator {
     breakdown: Tape,
     mass_bias: Tape,
     energy: Tape,
+    /// g(q), for the impedance controller.
+    gravity: Tape,
+    /// τ_f then Σ JᵀΓ, for the power bookkeeping inside each RK4 stage.
+    power: Tape,
     dof: usize,
     ext_len: usize,
 }
@@ -118,6 +122,8 @@ impl Evaluator {
             breakdown: Tape::new(&model.pool, &br),
             mass_bias: Tape::new(&model.pool, &mb),
             energy: Tape::new(&model.pool, &[d.kinetic_energy, d.potential_energy]),
+            gravity: Tape::new(&model.pool, &d.gravity),
+            power: Tape::new(&model.pool, &[d.friction.as_slice(), d.external.as_slice()].concat()),
             dof: model.layout.dof(),
             ext_len: d.externals.len(),
         }
@@ -204,8 +210,8 @@ pub fn simulate(
     // so light distal joints get proportionally light gains and stay resolvable.
     let gains = (400.0, 40.0);
     let (m0, _) = controller.mass_bias(&start.q, &vec![0.0; dof], &no_ext);
-    let stiffness: Vec<f64> = (0..dof).map(|i| IMPEDANCE_OMEGA * IMPEDANCE_OMEGA * m0[(i, i)]).collect();
-    let damping: Vec<f64> = (0..dof).map(|i| 2.0 * IMPEDANCE_OMEGA * m0[(i, i)]).collect();
+    let stiffness = DVector::from_fn(dof, |i, _| IMPEDANCE_OMEGA * IMPEDANCE_OMEGA * m0[(i, i)]);
+    let damping = DVector::from_fn(dof, |i, _| 2.0 * IMPEDANCE_OMEGA * m0[(i, i)]);
     for step in 0..=steps {
         let t = step as f64 * dt;
         let des = exercise.desired(t);
@@ -223,15 +229,9 @@ pub fn simulate(
                     Ok(m * v + bias)
                 }
                 Mode::Impedance => {
-                    let zero = vec![0.0; dof];
-                    let mut g = DVector::zeros(dof);
-                    let env = Env { params: &ctrl.params, q: q.as_slice(), qd: &zero, qdd: &zero, ext: &no_ext };
-                    let b = ctrl.breakdown.eval(&env);
-                    for i in 0..dof {
-                        g[i] = b[2 * dof + i];
-                    }
-                    Ok(g + e.component_mul(&DVector::from_vec(stiffness.clone()))
-                        + ed.component_mul(&DVector::from_vec(damping.clone())))
+                    let env = Env { params: &ctrl.params, q: q.as_slice(), qd: &[], qdd: &[], ext: &no_ext };
+                    let g = DVector::from_vec(ctrl.gravity.eval(&env));
+                    Ok(g + e.component_mul(&stiffness) + ed.component_mul(&damping))
                 }
                 Mode::Kinematic => Ok(DVector::zeros(dof)),
             }
@@ -288,16 +288,15 @@ pub fn simulate(
                 let a = plant
                     .forward(q.as_slice(), qd.as_slice(), &tau, &ext)
                     .ok_or("the plant's mass matrix is not positive definite")?;
-                let zero = vec![0.0; dof];
-                let b = plant.breakdown.eval(&Env {
+                let b = plant.power.eval(&Env {
                     params: &plant.params,
                     q: q.as_slice(),
                     qd: qd.as_slice(),
-                    qdd: &zero,
+                    qdd: &[],
                     ext: &ext,
                 });
-                let p_f: f64 = (0..dof).map(|i| b[3 * dof + i] * qd[i]).sum();
-                let p_e: f64 = (0..dof).map(|i| b[4 * dof + i] * qd[i]).sum();
+                let p_f: f64 = (0..dof).map(|i| b[i] * qd[i]).sum();
+                let p_e: f64 = (0..dof).map(|i| b[dof + i] * qd[i]).sum();
                 Ok((a, [tau.dot(qd), p_e, p_f]))
             };
             let (a1, p1) = f(&q, &qd)?;
