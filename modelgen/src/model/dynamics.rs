@@ -89,6 +89,9 @@ pub struct Dynamics {
     pub total: Vec<ExprId>,
     /// τ at `q̈ = 0`: what forward dynamics subtracts from the applied torque.
     pub bias: Vec<ExprId>,
+    /// `C q̇ + g`: the rigid-body part of `bias` (what `aba`-style forward
+    /// dynamics subtracts), from the same Newton–Euler pass at `q̈ = 0`.
+    pub rigid_bias: Vec<ExprId>,
     /// `M[i][j]`.
     pub mass_matrix: Vec<Vec<ExprId>>,
     /// `C[i][j]`.
@@ -254,6 +257,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         })
         .collect();
     let bias = p.substitute(&total, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
+    let rigid_bias = p.substitute(&rigid_body, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
     Dynamics {
         externals,
         inertial,
@@ -267,6 +271,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         disturbance,
         total,
         bias,
+        rigid_bias,
         mass_matrix,
         coriolis_matrix,
         kinetic_energy,
