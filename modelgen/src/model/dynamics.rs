@@ -174,13 +174,15 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
     };
     let kinetic_energy = p.sum(kinetic);
 
-    // M_ij = ∂(M q̈)_i/∂q̈_j; taking row min(i, j) makes both triangles one node.
-    let mut mass_matrix = vec![vec![p.zero(); dof]; dof];
-    for (i, row) in mass_matrix.iter_mut().enumerate() {
-        for (j, m) in row.iter_mut().enumerate() {
-            *m = p.partial(inertial[i.min(j)], Var::Qdd(i.max(j) as u32));
-        }
-    }
+    // Serial: the composite-rigid-body algorithm. Absolute: M_ij = ∂(M q̈)_i/∂q̈_j
+    // (each segment's rotation is elementary there, so the pass is already
+    // small); taking row min(i, j) makes both triangles one node.
+    let mass_matrix = match layout.convention {
+        Convention::Serial => super::crba::mass_matrix(p, &layout),
+        Convention::Absolute => (0..dof)
+            .map(|i| (0..dof).map(|j| p.partial(inertial[i.min(j)], Var::Qdd(i.max(j) as u32))).collect())
+            .collect(),
+    };
     // The Christoffel-symbol C equals ½ ∂(C q̇)/∂q̇: with the symmetric Γ_ijk,
     // ∂/∂q̇_j Σ_kl Γ_ikl q̇_k q̇_l = 2 Σ_k Γ_ijk q̇_k = 2 C_ij. Differentiating the
     // Newton–Euler C q̇ is far cheaper than the O(n³) partials of M.

@@ -16,6 +16,7 @@
 //! differentiating positions, with much smaller expression DAGs; the unit tests
 //! check one against the other.
 
+mod crba;
 mod dynamics;
 mod kinematics;
 mod newton_euler_ground;

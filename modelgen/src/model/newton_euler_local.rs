@@ -26,7 +26,7 @@ use super::kinematics::lower;
 use super::vec3::{self, M3, V3};
 use super::Model;
 use crate::expr::{Pool, Var};
-use crate::layout::JointKind;
+use crate::layout::{JointKind, Layout};
 
 #[derive(Clone, Copy)]
 struct Local {
@@ -45,6 +45,47 @@ fn offset_point(p: &mut Pool, b: &Local, r: V3) -> (V3, V3) {
     (v, vec3::add(p, b.acc, t))
 }
 
+/// A moving joint seen from its parent group: `E` (child → parent rotation;
+/// `None` for the identity of a prismatic joint), `r` from the parent group's
+/// origin to the child's origin (sliding along the axis by `q` for a prismatic
+/// joint), all in the parent group's frame, and the unit axis (the same in
+/// both frames, `Eᵀ a = a`).
+#[derive(Clone, Copy)]
+pub(super) struct Link {
+    pub(super) rotation: Option<M3>,
+    pub(super) offset: V3,
+    pub(super) axis: V3,
+    pub(super) coordinate: Option<u32>,
+}
+
+/// The [`Link`] of joint `j`, `None` for a fixed joint (folded into its
+/// group by `shift`, see `newton_euler_ground::groups`).
+pub(super) fn link(p: &mut Pool, layout: &Layout, shift: &[V3], j: usize) -> Option<Link> {
+    let joint = &layout.joints[j];
+    let (unit, revolute) = match joint.kind {
+        JointKind::Fixed => return None,
+        JointKind::Revolute { axis } => (axis, true),
+        JointKind::Prismatic { axis } => (axis, false),
+    };
+    let coordinate = joint.coordinate.map(|i| i as u32);
+    let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+    let mut offset = vec3::add(p, shift[joint.parent], o);
+    let axis = match coordinate {
+        Some(_) => vec3::constant(p, &unit),
+        None => vec3::zero(p),
+    };
+    let rotation = match (revolute, coordinate) {
+        (true, Some(i)) => Some(vec3::rotation(p, &unit, i)),
+        _ => None,
+    };
+    if let (false, Some(i)) = (revolute, coordinate) {
+        let q = p.var(Var::Q(i));
+        let aq = vec3::scale(p, q, axis);
+        offset = vec3::add(p, offset, aq);
+    }
+    Some(Link { rotation, offset, axis, coordinate })
+}
+
 pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
@@ -56,32 +97,19 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
     // Rigid groups: a body and the bodies fixed to it share one frame, so fixed
     // joints cost nothing at run time (see `newton_euler_ground::groups`).
     let (root, shift) = super::newton_euler_ground::groups(p, layout);
-    // Per joint: E (child → parent rotation; None for the identity), r from the
-    // parent group's origin, and the axis.
-    let mut links: Vec<(Option<M3>, V3, V3)> = Vec::new();
+    let mut links: Vec<Option<Link>> = Vec::new();
     for (j, joint) in layout.joints.iter().enumerate() {
-        if joint.kind == JointKind::Fixed {
-            links.push((None, zero, zero));
+        let Some(link) = link(p, layout, &shift, j) else {
+            links.push(None);
             continue;
-        }
-        let b = local[root[joint.parent]];
-        let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
-        let mut r = vec3::add(p, shift[joint.parent], o);
-        let (axis, i) = match (joint.kind, joint.coordinate) {
-            (JointKind::Revolute { axis } | JointKind::Prismatic { axis }, Some(i)) => {
-                (vec3::constant(p, &axis), Some(i as u32))
-            }
-            _ => (zero, None),
         };
-        if let (JointKind::Prismatic { .. }, Some(i)) = (joint.kind, i) {
-            let q = p.var(Var::Q(i));
-            let aq = vec3::scale(p, q, axis);
-            r = vec3::add(p, r, aq);
-        }
+        let b = local[root[joint.parent]];
+        let (axis, r) = (link.axis, link.offset);
+        let i = link.coordinate;
         let (v_j, a_j) = offset_point(p, &b, r);
         let child = match (joint.kind, i) {
-            (JointKind::Revolute { axis: unit }, Some(i)) => {
-                let e = vec3::rotation(p, &unit, i);
+            (JointKind::Revolute { .. }, Some(i)) => {
+                let e = link.rotation.expect("a revolute joint turns its child");
                 let et = transpose(&e);
                 let (qd, qdd) = (p.var(Var::Qd(i)), p.var(Var::Qdd(i)));
                 let w_in = vec3::mat_vec(p, &et, b.w);
@@ -92,7 +120,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
                 let cor = vec3::cross(p, w_in, a_qd);
                 let dw = vec3::add(p, dw_in, a_qdd);
                 let dw = vec3::add(p, dw, cor);
-                links.push((Some(e), r, axis));
+                links.push(Some(link));
                 Local { w, dw, v: vec3::mat_vec(p, &et, v_j), acc: vec3::mat_vec(p, &et, a_j) }
             }
             (JointKind::Prismatic { .. }, Some(i)) => {
@@ -103,7 +131,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
                 let cor = vec3::cross(p, b.w, a_qd);
                 let cor = vec3::scale(p, two, cor);
                 let extra = vec3::add(p, cor, a_qdd);
-                links.push((None, r, axis));
+                links.push(Some(link));
                 Local { w: b.w, dw: b.dw, v: vec3::add(p, v_j, a_qd), acc: vec3::add(p, a_j, extra) }
             }
             _ => unreachable!("fixed joints are skipped above"),
@@ -131,7 +159,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
             continue;
         }
         let child = j + 1;
-        let (e, r, axis) = links[j];
+        let Some(Link { rotation: e, offset: r, axis, .. }) = links[j] else { continue };
         if let Some(i) = joint.coordinate {
             tau[i] = match joint.kind {
                 JointKind::Prismatic { .. } => dot(p, axis, force[child]),

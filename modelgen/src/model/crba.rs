@@ -1,0 +1,152 @@
+//! The mass matrix of a serial (body-frame) layout by the composite-rigid-body
+//! algorithm, symbolically: O(n²) small steps instead of differentiating the
+//! Newton–Euler `M q̈` (whose per-column passes repeat the whole backward
+//! recursion).
+//!
+//! Every rigid group (see `newton_euler_ground::groups`) carries, about its
+//! origin and in its frame, the mass `m`, first moment `h = Σ m c` and inertia
+//! `I`. Backward, each group's composite — itself and everything it carries —
+//! is moved into its parent's frame through the joint's [`Link`] (`E`, `r`):
+//! `m' = m`, `h' = E h + m r`,
+//! `I' = E I Eᵀ + m (|r|² 1 − r rᵀ) + 2 (r·E h) 1 − (E h) rᵀ − r (E h)ᵀ`
+//! (the parallel-axis theorem with the first moment about the child's origin).
+//!
+//! Then, per joint `i` with unit axis `a` in its child's frame, the momentum of
+//! the child's composite moving with unit rate along the joint is
+//! `f = a × h`, `n = I a` (revolute) or `f = m a`, `n = h × a` (prismatic);
+//! `M_ii = a · n` (revolute) or `a · f`. Carried up through each ancestor's
+//! link, `f ← E f`, `n ← E n + r × (E f)`, it gives `M_ki = a_k · n` (revolute
+//! `k`) or `a_k · f` (prismatic) in the ancestor's child frame, whose origin is
+//! on `k`'s axis.
+
+use super::dynamics::dot;
+use super::newton_euler_ground::{groups, lump};
+use super::newton_euler_local::{link, Link};
+use super::vec3::{self, V3};
+use crate::expr::{ExprId, Pool};
+use crate::layout::{JointKind, Layout};
+
+/// A composite rigid body about its group origin, in its group frame.
+#[derive(Clone, Copy)]
+struct Composite {
+    m: ExprId,
+    h: V3,
+    /// `[xx yy zz xy xz yz]`.
+    inertia: [ExprId; 6],
+}
+
+const PAIRS: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
+
+/// `E I Eᵀ` of a symmetric `I` given as `[xx yy zz xy xz yz]`.
+fn rotate_inertia(p: &mut Pool, e: &vec3::M3, i: &[ExprId; 6]) -> [ExprId; 6] {
+    let full = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
+    let ei = vec3::mat_mul(p, e, &full);
+    std::array::from_fn(|k| {
+        let (a, b) = PAIRS[k];
+        let terms: Vec<ExprId> = (0..3).map(|c| p.mul(ei[a][c], e[b][c])).collect();
+        p.sum(terms)
+    })
+}
+
+/// The child's composite `c` in its parent's frame, across `link`.
+fn carry(p: &mut Pool, c: &Composite, link: &Link) -> Composite {
+    let (eh, inertia) = match &link.rotation {
+        Some(e) => (vec3::mat_vec(p, e, c.h), rotate_inertia(p, e, &c.inertia)),
+        None => (c.h, c.inertia),
+    };
+    let r = link.offset;
+    let mr = vec3::scale(p, c.m, r);
+    let h = vec3::add(p, eh, mr);
+    let rr = dot(p, r, r);
+    let rh = dot(p, r, eh);
+    let two = p.constant(2.0);
+    let rh2 = p.mul(two, rh);
+    let inertia = std::array::from_fn(|k| {
+        let (a, b) = PAIRS[k];
+        let outer = p.mul(r[a], r[b]);
+        let shifted = if a == b { p.sub(rr, outer) } else { p.neg(outer) };
+        let parallel = p.mul(c.m, shifted);
+        let (hr, rh_ab) = (p.mul(eh[a], r[b]), p.mul(r[a], eh[b]));
+        let mixed = p.add(hr, rh_ab);
+        let first = if a == b { p.sub(rh2, mixed) } else { p.neg(mixed) };
+        let own = p.add(inertia[k], parallel);
+        p.add(own, first)
+    });
+    Composite { m: c.m, h, inertia }
+}
+
+fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
+    Composite {
+        m: p.add(a.m, b.m),
+        h: vec3::add(p, a.h, b.h),
+        inertia: std::array::from_fn(|k| p.add(a.inertia[k], b.inertia[k])),
+    }
+}
+
+/// `M[i][j]` of a serial layout, indexed by coordinate; both triangles share
+/// their nodes.
+pub(super) fn mass_matrix(p: &mut Pool, layout: &Layout) -> Vec<Vec<ExprId>> {
+    let (root, shift) = groups(p, layout);
+    let lumped = lump(p, layout, &root, &shift);
+    let links: Vec<Option<Link>> = (0..layout.joints.len()).map(|j| link(p, layout, &shift, j)).collect();
+    let zero = p.zero();
+    let empty = Composite { m: zero, h: [zero; 3], inertia: [zero; 6] };
+    let mut composite: Vec<Composite> = lumped
+        .iter()
+        .map(|g| match *g {
+            Some((m, h, inertia)) => Composite { m, h, inertia },
+            None => empty,
+        })
+        .collect();
+    for (j, joint) in layout.joints.iter().enumerate().rev() {
+        let Some(link) = &links[j] else { continue };
+        let carried = carry(p, &composite[j + 1], link);
+        let parent = root[joint.parent];
+        composite[parent] = add(p, &composite[parent], &carried);
+    }
+
+    let dof = layout.dof();
+    let mut m = vec![vec![zero; dof]; dof];
+    let project = |p: &mut Pool, kind: JointKind, axis: V3, f: V3, n: V3| match kind {
+        JointKind::Prismatic { .. } => dot(p, axis, f),
+        _ => dot(p, axis, n),
+    };
+    for (i, joint) in layout.joints.iter().enumerate() {
+        let (Some(own), Some(ci)) = (&links[i], joint.coordinate) else { continue };
+        let c = composite[i + 1];
+        let (mut f, mut n) = match joint.kind {
+            JointKind::Prismatic { .. } => (vec3::scale(p, c.m, own.axis), vec3::cross(p, c.h, own.axis)),
+            _ => (vec3::cross(p, own.axis, c.h), super::dynamics::sym3(p, &c.inertia, own.axis)),
+        };
+        let mii = project(p, joint.kind, own.axis, f, n);
+        m[ci][ci] = p.add(m[ci][ci], mii);
+        // Up the chain: across joint `k` (child body `k + 1`), then project on
+        // the joint whose child is the group reached.
+        let mut k = i;
+        loop {
+            let across = links[k].expect("only moving joints are crossed");
+            let (ef, en) = match &across.rotation {
+                Some(e) => (vec3::mat_vec(p, e, f), vec3::mat_vec(p, e, n)),
+                None => (f, n),
+            };
+            let lever = vec3::cross(p, across.offset, ef);
+            (f, n) = (ef, vec3::add(p, en, lever));
+            let group = root[layout.joints[k].parent];
+            if group == 0 {
+                break;
+            }
+            k = group - 1;
+            let ancestor = &layout.joints[k];
+            let (Some(up), Some(ck)) = (&links[k], ancestor.coordinate) else { break };
+            let mki = project(p, ancestor.kind, up.axis, f, n);
+            m[ck][ci] = p.add(m[ck][ci], mki);
+            if ck != ci {
+                m[ci][ck] = m[ck][ci];
+            } else {
+                // A coordinate driving two joints of one chain counts both orders.
+                m[ci][ci] = p.add(m[ci][ci], mki);
+            }
+        }
+    }
+    m
+}
