@@ -194,19 +194,31 @@ impl<'a> Printer<'a> {
         }
     }
 
-    fn sum_terms(&self, id: ExprId, out: &mut Vec<ExprId>) {
+    /// The terms of the sum `id`, each with `true` when it enters negated: a
+    /// negated sum among them is spliced in term by term, so `a - (b + c)`
+    /// reads `a - b - c` and `-(-a - b)` reads `a + b`.
+    fn sum_terms(&self, id: ExprId, negated: bool, out: &mut Vec<(ExprId, bool)>) {
+        let top = out.is_empty();
         match self.pool.node(id) {
-            Node::Add(a, b) if out.is_empty() || (self.bound)(id).is_none() => {
-                self.sum_terms(a, out);
-                self.sum_terms(b, out);
+            Node::Add(a, b) if top || (self.bound)(id).is_none() => {
+                self.sum_terms(a, negated, out);
+                self.sum_terms(b, negated, out);
             }
-            _ => out.push(id),
+            Node::Mul(..) if (self.bound)(id).is_none() => match self.product_parts(id) {
+                (c, f) if c == -1.0 && f.len() == 1 && self.is_open_sum(f[0]) => self.sum_terms(f[0], !negated, out),
+                _ => out.push((id, negated)),
+            },
+            _ => out.push((id, negated)),
         }
+    }
+
+    fn is_open_sum(&self, id: ExprId) -> bool {
+        matches!(self.pool.node(id), Node::Add(..)) && (self.bound)(id).is_none()
     }
 
     fn sum(&self, id: ExprId) -> String {
         let mut terms = Vec::new();
-        self.sum_terms(id, &mut terms);
+        self.sum_terms(id, false, &mut terms);
         let mut text = String::new();
         for (k, (negative, body)) in self.grouped_terms(&terms).into_iter().enumerate() {
             match (k, negative) {
@@ -223,24 +235,27 @@ impl<'a> Printer<'a> {
     /// The terms of a sum as `(negative, text)`, with terms that share all but
     /// their parameter factors grouped the way the paper writes them:
     /// `l6*sin(theta3) + l7*sin(theta3)` → `(l6 + l7)*sin(theta3)`.
-    fn grouped_terms(&self, terms: &[ExprId]) -> Vec<(bool, String)> {
+    fn grouped_terms(&self, terms: &[(ExprId, bool)]) -> Vec<(bool, String)> {
         struct Term {
             coefficient: f64,
             params: Vec<ExprId>,
             rest: Vec<ExprId>,
             id: ExprId,
+            negated: bool,
         }
         let split: Vec<Term> = terms
             .iter()
-            .map(|&t| {
+            .map(|&(t, negated)| {
                 if (self.bound)(t).is_some() {
-                    return Term { coefficient: 1.0, params: Vec::new(), rest: vec![t], id: t };
+                    let coefficient = if negated { -1.0 } else { 1.0 };
+                    return Term { coefficient, params: Vec::new(), rest: vec![t], id: t, negated };
                 }
                 let (c, factors) = self.product_parts(t);
+                let c = if negated { -c } else { c };
                 let (params, mut rest): (Vec<ExprId>, Vec<ExprId>) =
                     factors.into_iter().partition(|&f| matches!(self.pool.node(f), Node::Var(Var::Param(_))));
                 rest.sort();
-                Term { coefficient: c, params, rest, id: t }
+                Term { coefficient: c, params, rest, id: t, negated }
             })
             .collect();
         let mut used = vec![false; split.len()];
@@ -255,10 +270,19 @@ impl<'a> Printer<'a> {
                 .collect();
             if members.len() < 2 || t.params.is_empty() {
                 used[i] = true;
-                let negative = t.coefficient < 0.0 && (self.bound)(t.id).is_none();
-                let (c, factors) = self.product_parts(t.id);
-                let body = if negative { self.product(-c, &factors) } else { self.expr(t.id, Prec::Sum, false) };
-                out.push((negative, body));
+                let body = match ((self.bound)(t.id).is_some(), t.negated) {
+                    (true, negated) => (negated, self.expr(t.id, Prec::Sum, false)),
+                    (false, negated) => {
+                        let (c, factors) = self.product_parts(t.id);
+                        let c = if negated { -c } else { c };
+                        match (c < 0.0, negated) {
+                            (true, _) => (true, self.product(-c, &factors)),
+                            (false, false) => (false, self.expr(t.id, Prec::Sum, false)),
+                            (false, true) => (false, self.product(c, &factors)),
+                        }
+                    }
+                };
+                out.push(body);
                 continue;
             }
             let all_negative = members.iter().all(|&j| split[j].coefficient < 0.0);

@@ -31,7 +31,11 @@
 //! Gravity enters as three external atoms during the pass so that it can be
 //! set to zero or to the layout's vector; interaction forces `Γ_j` (ground
 //! frame, newtons, at the layout's `interaction_points`) and the disturbance
-//! `λ_u` are external atoms of the emitted functions.
+//! `λ_u` are external atoms of the emitted functions. `Γ_j` and the skin
+//! friction at each contact enter the same pass as point loads ([`Load`]:
+//! a force at a point joins its body's wrench), so eq. (18) is one recursion
+//! with no point Jacobian formed; the breakdown's terms (`J_jᵀ Γ_j`, `τ_s`)
+//! are that pass with the other atoms substituted away.
 
 use super::kinematics::lower;
 use super::vec3::{self, V3};
@@ -44,6 +48,30 @@ use crate::layout::Convention;
 pub(super) struct Pass {
     pub(super) tau: Vec<ExprId>,
     pub(super) kinetic: Vec<ExprId>,
+    /// Per load, its point's velocity in the pass's frame.
+    pub(super) load_velocity: Vec<V3>,
+}
+
+/// A force the actuators must supply at a named point, on top of the inertial
+/// and gravity wrenches: it adds `J_pᵀ L` to τ. The pass folds it into its
+/// body's wrench (≈ 20 flops) instead of forming the point's Jacobian.
+pub(super) struct Load {
+    /// The point's index.
+    pub(super) point: usize,
+    /// `L`.
+    pub(super) force: V3,
+    /// The axes `force` is written in.
+    pub(super) frame: LoadFrame,
+}
+
+/// Axes of a [`Load`].
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum LoadFrame {
+    /// The ground frame.
+    Ground,
+    /// Whatever frame the pass works in at the point's body (placeholder
+    /// atoms, replaced by expressions in that frame after the pass).
+    Pass,
 }
 
 /// What an external atom `Var::Ext(i)` stands for.
@@ -124,19 +152,53 @@ pub(super) fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
     pool.sum(terms)
 }
 
+/// Which atoms a substitution keeps, zeroes or replaces.
+#[derive(Clone, Copy)]
+struct Keep {
+    qd: bool,
+    qdd: bool,
+    gravity: bool,
+    forces: bool,
+    drag: bool,
+}
+
+const NONE: Keep = Keep { qd: false, qdd: false, gravity: false, forces: false, drag: false };
+
 pub(super) fn derive(model: &mut Model) -> Dynamics {
     let layout = model.layout.clone();
     let dof = layout.dof();
-    let externals: Vec<External> = (0..3).map(External::Gravity).collect();
-    let g_atoms: V3 = {
-        let p = &mut model.pool;
-        [p.var(Var::Ext(0)), p.var(Var::Ext(1)), p.var(Var::Ext(2))]
-    };
+    // Atoms: gravity, then the interaction forces Γ_j, then λ_u — the emitted
+    // meanings, in `externals` — then, past its end, three placeholder atoms
+    // per skin-friction contact for its force in the pass's frame, replaced by
+    // that force's expression before any result leaves this function.
+    let mut externals: Vec<External> = (0..3).map(External::Gravity).collect();
+    let p = &mut model.pool;
+    let g_atoms: V3 = [p.var(Var::Ext(0)), p.var(Var::Ext(1)), p.var(Var::Ext(2))];
+    let minus_one = p.constant(-1.0);
+    let mut loads = Vec::new();
+    for (j, &point) in layout.interaction_points.iter().enumerate() {
+        let base = externals.len() as u32;
+        externals.extend((0..3).map(|axis| External::Force { point: j, axis }));
+        let gamma: V3 = [p.var(Var::Ext(base)), p.var(Var::Ext(base + 1)), p.var(Var::Ext(base + 2))];
+        // The actuators balance the applied Γ: L = −Γ, so τ gains −Jᵀ Γ.
+        loads.push(Load { point, force: vec3::scale(p, minus_one, gamma), frame: LoadFrame::Ground });
+    }
+    let disturbance: Vec<ExprId> = (0..dof)
+        .map(|i| {
+            externals.push(External::Disturbance(i));
+            p.var(Var::Ext(externals.len() as u32 - 1))
+        })
+        .collect();
+    let drag_base = externals.len() as u32;
+    for (k, contact) in layout.contacts.iter().enumerate() {
+        let a = drag_base + 3 * k as u32;
+        let force = [p.var(Var::Ext(a)), p.var(Var::Ext(a + 1)), p.var(Var::Ext(a + 2))];
+        loads.push(Load { point: contact.point, force, frame: LoadFrame::Pass });
+    }
     let pass = match layout.convention {
-        Convention::Serial => super::newton_euler_local::pass(model, g_atoms),
-        Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms),
+        Convention::Serial => super::newton_euler_local::pass(model, g_atoms, &loads),
+        Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms, &loads),
     };
-    let mut externals = externals;
     let p = &mut model.pool;
     let tau = pass.tau;
     let half = p.constant(0.5);
@@ -154,23 +216,50 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         potential.push(p.neg(mgp));
     }
 
+    // Skin friction at each contact: the actuators overcome the drag
+    // `(c_v + c_c / √(|v|² + ε²)) v`, with v the point's velocity in the pass's
+    // frame (|v| is frame-independent).
+    let n_forces = layout.interaction_points.len();
+    let mut drag: Vec<ExprId> = Vec::new();
+    for (k, contact) in layout.contacts.iter().enumerate() {
+        let v = pass.load_velocity[n_forces + k];
+        let vv = dot(p, v, v);
+        let eps = lower(p, &contact.smooth);
+        let ee = p.mul(eps, eps);
+        let d2 = p.add(vv, ee);
+        let d = p.sqrt(d2);
+        let cv = lower(p, &contact.viscous);
+        let cc = lower(p, &contact.coulomb);
+        let k = p.div(cc, d);
+        let coef = p.add(cv, k);
+        drag.extend(vec3::scale(p, coef, v));
+    }
+
     let gravity_exprs = model.gravity;
     let zero = p.zero();
-    let sub = |p: &mut Pool, roots: &[ExprId], zero_qd: bool, zero_qdd: bool, gravity: bool| {
+    let sub = |p: &mut Pool, roots: &[ExprId], keep: Keep| {
         p.substitute(roots, |_, n| match n {
-            Node::Var(Var::Qd(_)) if zero_qd => Some(zero),
-            Node::Var(Var::Qdd(_)) if zero_qdd => Some(zero),
-            Node::Var(Var::Ext(k)) if k < 3 => Some(if gravity { gravity_exprs[k as usize] } else { zero }),
+            Node::Var(Var::Qd(_)) if !keep.qd => Some(zero),
+            Node::Var(Var::Qdd(_)) if !keep.qdd => Some(zero),
+            Node::Var(Var::Ext(k)) if k < 3 => Some(if keep.gravity { gravity_exprs[k as usize] } else { zero }),
+            Node::Var(Var::Ext(k)) if k >= drag_base => {
+                Some(if keep.drag { drag[(k - drag_base) as usize] } else { zero })
+            }
+            Node::Var(Var::Ext(_)) if !keep.forces => Some(zero),
             _ => None,
         })
     };
-    let rigid_body = sub(p, &tau, false, false, true);
-    let inertial = sub(p, &tau, true, false, false);
-    let coriolis = sub(p, &tau, false, true, false);
-    let gravity = sub(p, &tau, true, true, true);
+    let rigid_body = sub(p, &tau, Keep { qd: true, qdd: true, gravity: true, ..NONE });
+    let inertial = sub(p, &tau, Keep { qdd: true, ..NONE });
+    let coriolis = sub(p, &tau, Keep { qd: true, ..NONE });
+    let gravity = sub(p, &tau, Keep { gravity: true, ..NONE });
+    let skin_friction = sub(p, &tau, Keep { drag: true, ..NONE });
+    let balance = sub(p, &tau, Keep { forces: true, ..NONE });
+    let external: Vec<ExprId> = balance.iter().map(|&t| p.neg(t)).collect();
+    let loaded = sub(p, &tau, Keep { qd: true, qdd: true, gravity: true, forces: true, drag: true });
     let potential_energy = {
         let v = p.sum(potential);
-        sub(p, &[v], false, false, true)[0]
+        sub(p, &[v], Keep { gravity: true, ..NONE })[0]
     };
     let kinetic_energy = p.sum(kinetic);
 
@@ -197,7 +286,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         })
         .collect();
 
-    // Friction: τ_r per joint, τ_s through each contact point's Jacobian.
+    // Joint friction τ_r: viscous + Coulomb (smooth or sign law) per joint.
     let mut joint_friction = vec![zero; dof];
     for joint in &layout.joints {
         let (Some(i), Some(fr)) = (joint.coordinate, &joint.friction) else { continue };
@@ -215,46 +304,11 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         let (bv, cs) = (p.mul(b, qd), p.mul(fc, s));
         joint_friction[i] = p.add(bv, cs);
     }
-    let mut skin_friction = vec![zero; dof];
-    for contact in &layout.contacts {
-        let v = model.points[contact.point].velocity;
-        let vv = dot(p, v, v);
-        let eps = lower(p, &contact.smooth);
-        let ee = p.mul(eps, eps);
-        let d2 = p.add(vv, ee);
-        let d = p.sqrt(d2);
-        let cv = lower(p, &contact.viscous);
-        let cc = lower(p, &contact.coulomb);
-        let k = p.div(cc, d);
-        let coef = p.add(cv, k);
-        let force = vec3::scale(p, coef, v);
-        for (i, tau_s) in skin_friction.iter_mut().enumerate() {
-            let proj = dot(p, model.linear_jacobians[contact.point][i], force);
-            *tau_s = p.add(*tau_s, proj);
-        }
-    }
     let friction: Vec<ExprId> = (0..dof).map(|i| p.add(joint_friction[i], skin_friction[i])).collect();
-
-    let mut external = vec![zero; dof];
-    for (j, &point) in layout.interaction_points.iter().enumerate() {
-        let base = externals.len() as u32;
-        externals.extend((0..3).map(|axis| External::Force { point: j, axis }));
-        let gamma: V3 = [p.var(Var::Ext(base)), p.var(Var::Ext(base + 1)), p.var(Var::Ext(base + 2))];
-        for (i, e) in external.iter_mut().enumerate() {
-            let proj = dot(p, model.linear_jacobians[point][i], gamma);
-            *e = p.add(*e, proj);
-        }
-    }
-    let disturbance: Vec<ExprId> = (0..dof)
-        .map(|i| {
-            externals.push(External::Disturbance(i));
-            p.var(Var::Ext(externals.len() as u32 - 1))
-        })
-        .collect();
+    // One pass for the whole of eq. (18): every load joins the wrenches.
     let total: Vec<ExprId> = (0..dof)
         .map(|i| {
-            let t = p.add(rigid_body[i], friction[i]);
-            let t = p.sub(t, external[i]);
+            let t = p.add(loaded[i], joint_friction[i]);
             p.sub(t, disturbance[i])
         })
         .collect();

@@ -9,7 +9,7 @@
 //! `F = m (a_o − g) + α × h_w + ω × (ω × h_w)` and, about the origin,
 //! `N = h_w × (a_o − g) + R (I_o α_b + ω_b × I_o ω_b)`.
 
-use super::dynamics::{dot, sym3, transpose, Pass};
+use super::dynamics::{dot, sym3, transpose, Load, Pass};
 use super::kinematics::lower;
 use super::vec3::{self, V3};
 use super::Model;
@@ -123,7 +123,7 @@ pub(super) fn group_wrench(
     (f, moment, p.add(t, wiw))
 }
 
-pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
+pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
     let p = &mut model.pool;
@@ -145,6 +145,22 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         force[b] = f;
         moment[b] = n;
         kinetic.push(t2);
+    }
+    // Point loads (ground axes): `F += L`, `N += r × L` about the group's origin.
+    let mut load_velocity = Vec::new();
+    for load in loads {
+        let point = &layout.points[load.point];
+        load_velocity.push(model.points[load.point].velocity);
+        let g = root[point.body];
+        if g == 0 {
+            continue;
+        }
+        let o = [lower(p, &point.offset[0]), lower(p, &point.offset[1]), lower(p, &point.offset[2])];
+        let local = vec3::add(p, shift[point.body], o);
+        let r = vec3::mat_vec(p, &model.bodies[g].rotation, local);
+        let lever = vec3::cross(p, r, load.force);
+        force[g] = vec3::add(p, force[g], load.force);
+        moment[g] = vec3::add(p, moment[g], lever);
     }
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
@@ -171,5 +187,5 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         moment[parent] = vec3::add(p, moment[parent], carried);
         force[parent] = vec3::add(p, force[parent], force[child]);
     }
-    Pass { tau, kinetic }
+    Pass { tau, kinetic, load_velocity }
 }

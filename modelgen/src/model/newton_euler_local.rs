@@ -18,10 +18,14 @@
 //!
 //! Fixed joints are folded into offsets from their group's origin.
 //!
+//! Point loads (see `dynamics::Load`) join their group's wrench before the
+//! backward pass: `F += L`, `N += r × L`, with a ground-frame `L` turned into
+//! the group's frame joint by joint.
+//!
 //! Backward: `F(b) += E F(c)`, `N(b) += E N(c) + r × E F(c)`, and `τ = a · N(c)`
 //! (revolute) or `a · F(c)` (prismatic), all in body frames.
 
-use super::dynamics::{dot, transpose, Pass};
+use super::dynamics::{dot, transpose, Load, LoadFrame, Pass};
 use super::kinematics::lower;
 use super::vec3::{self, M3, V3};
 use super::Model;
@@ -86,7 +90,22 @@ pub(super) fn link(p: &mut Pool, layout: &Layout, shift: &[V3], j: usize) -> Opt
     Some(Link { rotation, offset, axis, coordinate })
 }
 
-pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
+/// `v` (ground axes) in the frame of group `g`, turned down the chain by each
+/// joint's `Eᵀ` from the ground.
+fn to_group_frame(p: &mut Pool, layout: &Layout, root: &[usize], links: &[Option<Link>], g: usize, v: V3) -> V3 {
+    let mut path = Vec::new();
+    let mut b = g;
+    while b != 0 {
+        path.push(b - 1);
+        b = root[layout.joints[b - 1].parent];
+    }
+    path.iter().rev().fold(v, |v, &j| match links[j].and_then(|l| l.rotation) {
+        Some(e) => vec3::mat_vec(p, &transpose(&e), v),
+        None => v,
+    })
+}
+
+pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
     let p = &mut model.pool;
@@ -153,6 +172,27 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         kinetic.push(t2);
     }
 
+    let mut load_velocity = Vec::new();
+    for load in loads {
+        let point = &layout.points[load.point];
+        let g = root[point.body];
+        let o = [lower(p, &point.offset[0]), lower(p, &point.offset[1]), lower(p, &point.offset[2])];
+        let r = vec3::add(p, shift[point.body], o);
+        let lg = local[g];
+        let wr = vec3::cross(p, lg.w, r);
+        load_velocity.push(vec3::add(p, lg.v, wr));
+        if g == 0 {
+            continue;
+        }
+        let f = match load.frame {
+            LoadFrame::Ground => to_group_frame(p, layout, &root, &links, g, load.force),
+            LoadFrame::Pass => load.force,
+        };
+        let lever = vec3::cross(p, r, f);
+        force[g] = vec3::add(p, force[g], f);
+        moment[g] = vec3::add(p, moment[g], lever);
+    }
+
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
         if joint.kind == JointKind::Fixed {
@@ -176,5 +216,5 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3) -> Pass {
         moment[parent] = vec3::add(p, moment[parent], carried);
         force[parent] = vec3::add(p, force[parent], f);
     }
-    Pass { tau, kinetic }
+    Pass { tau, kinetic, load_velocity }
 }
