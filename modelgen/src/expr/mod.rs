@@ -17,6 +17,7 @@
 //! rates `q̇` and accelerations `q̈`, and `sin q_i`, `cos q_i` — treated as
 //! atoms so that `let (s, c) = q.sin_cos()` is computed once per joint.
 
+mod collect;
 mod derive;
 mod eval;
 mod parse;

@@ -314,7 +314,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         .collect();
     let bias = p.substitute(&total, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
     let rigid_bias = p.substitute(&rigid_body, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
-    Dynamics {
+    let mut d = Dynamics {
         externals,
         inertial,
         coriolis,
@@ -332,6 +332,38 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         coriolis_matrix,
         kinetic_energy,
         potential_energy,
+    };
+    collect_like_terms(p, &mut d);
+    d
+}
+
+/// Runs [`Pool::collect_like_terms`] over every expression of `d` at once.
+fn collect_like_terms(p: &mut Pool, d: &mut Dynamics) {
+    let mut slots: Vec<&mut ExprId> = Vec::new();
+    for v in [
+        &mut d.inertial,
+        &mut d.coriolis,
+        &mut d.gravity,
+        &mut d.rigid_body,
+        &mut d.joint_friction,
+        &mut d.skin_friction,
+        &mut d.friction,
+        &mut d.external,
+        &mut d.disturbance,
+        &mut d.total,
+        &mut d.bias,
+        &mut d.rigid_bias,
+    ] {
+        slots.extend(v.iter_mut());
+    }
+    for m in [&mut d.mass_matrix, &mut d.coriolis_matrix] {
+        slots.extend(m.iter_mut().flatten());
+    }
+    slots.push(&mut d.kinetic_energy);
+    slots.push(&mut d.potential_energy);
+    let roots: Vec<ExprId> = slots.iter().map(|s| **s).collect();
+    for (slot, new) in slots.into_iter().zip(p.collect_like_terms(&roots)) {
+        *slot = new;
     }
 }
 

@@ -65,7 +65,9 @@ fn absolute_point_b_is_the_papers_eq_29() {
 #[test]
 fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
-    assert!(model.node_count() < 4000, "{} nodes (kinematics and dynamics)", model.node_count());
+    // ~2,725 derived nodes, plus ~1,430 the like-term collection adds beside
+    // the ones it replaces (the arena keeps both).
+    assert!(model.node_count() < 4500, "{} nodes (kinematics and dynamics)", model.node_count());
 }
 
 /// The Newton–Euler torques equal the Euler–Lagrange equations built from the
