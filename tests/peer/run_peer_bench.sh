@@ -13,6 +13,9 @@
 #   PEER_KIT=DIR  the kit (default ../shared/peer-bench beside the repository)
 #   OUT=FILE      the report (default tests/peer/RUNTIME.md)
 #   SOURCE_REV=…  what the report names as the measured source (default `git describe --always --dirty`)
+#   NATIVE=1      build the criterion half with RUSTFLAGS="-C target-cpu=native" (in
+#                 target/native, so the normal build cache survives), the same ISA
+#                 as Pinocchio's -march=native; default: rustc's baseline x86-64
 #   RUN_PREFIX=…  how the two timed programs are started; default as root
 #                 `nice -n -20 taskset -c <last core>` (this VM is shared: other
 #                 processes then barely preempt the benchmarks), else nothing
@@ -64,6 +67,9 @@ echo "== $RUN_PREFIX $bench $urdf $calls $rounds 1000"
 $RUN_PREFIX "$bench" "$urdf" "$calls" "$rounds" 1000 | tee "$work/pinocchio.txt"
 
 # 4. The emitted code and the numeric references (criterion), results in a fresh folder.
+if [ "${NATIVE:-0}" = 1 ]; then
+  export RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR="$repo/target/native"
+fi
 rm -rf "$work/criterion"
 cargo bench -q -p modelgen-generated --bench runtime --no-run   # compile first, at normal priority
 echo "== CRITERION_HOME=$work/criterion $RUN_PREFIX cargo bench -p modelgen-generated --bench runtime"
@@ -86,6 +92,6 @@ python3 tests/peer/runtime_table.py \
   --calls "$calls" --rounds "$rounds" \
   --prefix "$RUN_PREFIX" \
   --source "$source_rev" \
-  --invocation "${VENV:+VENV=$VENV }${PEER_KIT:+PEER_KIT=$PEER_KIT }tests/peer/run_peer_bench.sh" \
+  --invocation "${NATIVE:+NATIVE=$NATIVE }${VENV:+VENV=$VENV }${PEER_KIT:+PEER_KIT=$PEER_KIT }tests/peer/run_peer_bench.sh" \
   --out "$out"
 echo "== wrote $out"

@@ -120,3 +120,42 @@ fn infix_and_latex() {
     let v = pool.parse("(* p1 qd0 (sin q0))").unwrap();
     assert_eq!(pool.display(v, &N, TextStyle::Latex), "l_{2} \\dot{\\theta}_{1} \\sin\\theta_{1}");
 }
+
+/// Collects like terms of `input` as the only root, and checks the result is
+/// `expected` (as a canonical node) and evaluates the same.
+fn collects(input: &str, expected: &str) {
+    let mut pool = Pool::new();
+    let e = pool.parse(input).unwrap();
+    let want = pool.parse(expected).unwrap();
+    let got = pool.collect_like_terms(&[e])[0];
+    assert_eq!(got, want, "{input} collects to {}, not {expected}", pool.sexpr(got));
+    let env = Env { params: &[0.3, -1.7, 2.2], q: &[0.4, -0.9], qd: &[1.1, 0.6], ..Env::default() };
+    let (a, b) = (pool.eval_one(e, &env), pool.eval_one(got, &env));
+    assert!((a - b).abs() <= 1e-15 * a.abs().max(1.0), "{input}: {a} vs {b}");
+}
+
+#[test]
+fn like_terms_collect_across_a_sum() {
+    // Numeric coefficients at different depths of one sum.
+    collects("(+ (+ qd0 (* 0.2 (sin q0))) (* 0.3 (sin q0)))", "(+ qd0 (* 0.5 (sin q0)))");
+    collects("(+ (+ (* 2 qd1) qd0) (- qd1))", "(+ qd1 qd0)");
+    collects("(+ (+ qd0 (sin q0)) (- (sin q0)))", "qd0");
+    // Parameter coefficients on a shared factor: l6 x + l7 x → (l6 + l7) x.
+    collects("(+ (+ (* p0 (cos q1)) qd0) (* p1 (cos q1)))", "(+ (* (+ p0 p1) (cos q1)) qd0)");
+    collects("(+ (+ (* 2 (* p0 qd1)) qd0) (* p2 qd1))", "(+ (* (+ (* 2 p0) p2) qd1) qd0)");
+    // Different factors stay apart.
+    collects("(+ (* p0 (cos q1)) (* p1 (sin q1)))", "(+ (* p0 (cos q1)) (* p1 (sin q1)))");
+}
+
+#[test]
+fn shared_sums_are_kept_whole() {
+    let mut pool = Pool::new();
+    // `s` is used by both roots: flattening it into `a` would compute it twice.
+    let s = pool.parse("(+ qd0 (* 0.2 (sin q0)))").unwrap();
+    let x = pool.parse("(* 0.3 (sin q0))").unwrap();
+    let a = pool.add(s, x);
+    let b = pool.parse("(* qd1 (+ qd0 (* 0.2 (sin q0))))").unwrap();
+    let out = pool.collect_like_terms(&[a, b]);
+    assert_eq!(out[0], a, "{}", pool.sexpr(out[0]));
+    assert_eq!(out[1], b);
+}
