@@ -48,9 +48,11 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
     };
     let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
     let dynamics = if layout.inertias.is_empty() { TokenStream::new() } else { super::dynamics_items::items(&na) };
+    let trig = super::trig::items();
     quote! {
         #header
         #params
+        #trig
         #point_struct
         #dynamics
         #(#fns)*
@@ -206,11 +208,13 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         names[id.index()] = Some(t);
     }
     let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
-    let trig = program.trig.iter().map(|&i| {
+    // Every coordinate's sin and cos in one vectorizable pass (see `trig`).
+    let trig = (!program.trig.is_empty()).then(|| quote!(let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());));
+    let trig = trig.into_iter().chain(program.trig.iter().map(|&i| {
         let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
         let i = Literal::usize_unsuffixed(i as usize);
-        quote!(let (#s, #c) = q[#i].sin_cos();)
-    });
+        quote!(let (#s, #c) = (sin[#i], cos[#i]);)
+    }));
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {

@@ -11,6 +11,7 @@ mod expr;
 pub mod functions;
 mod items;
 mod snippet;
+mod trig;
 mod write;
 
 pub use functions::{functions, Function, Inputs, Output, Shape};

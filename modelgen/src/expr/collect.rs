@@ -17,9 +17,12 @@ impl Pool {
     pub fn collect_like_terms(&mut self, roots: &[ExprId]) -> Vec<ExprId> {
         let order = self.reachable(roots.iter().copied());
         let mut uses = vec![0u32; self.len()];
+        let mut under_add = vec![false; self.len()];
         for &id in &order {
-            for child in self.node(id).children() {
+            let node = self.node(id);
+            for child in node.children() {
                 uses[child.index()] += 1;
+                under_add[child.index()] |= matches!(node, Node::Add(..));
             }
         }
         for r in roots {
@@ -29,6 +32,9 @@ impl Pool {
         let get = |map: &[Option<ExprId>], id: ExprId| map[id.index()].expect("children before parents");
         for id in order {
             let new = match self.node(id) {
+                // Flattened into its one parent sum: rebuilding it alone too
+                // would make a quadratic number of partial sums.
+                Node::Add(..) if uses[id.index()] == 1 && under_add[id.index()] => continue,
                 Node::Add(..) => {
                     let mut terms = Vec::new();
                     let mut stack = vec![id];

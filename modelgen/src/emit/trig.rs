@@ -1,0 +1,82 @@
+//! The emitted module's trigonometry: every function starts with the sines
+//! and cosines of the coordinates, one `sin_cos` pair per joint, which costs
+//! about as much as the rest of a rigid-body inverse dynamics. The libm call
+//! (`f64::sin_cos`) is opaque to the optimizer; `trig_source.rs` holds a
+//! branch-free reduction and polynomial that rustc inlines and vectorizes
+//! across the joints (about 1.4× faster than libm for seven joints on
+//! baseline x86-64, 4–5× with `-C target-cpu=native`; BENCHMARKS.md), within
+//! one ulp of libm. The same file is compiled into modelgen's tests, so what
+//! is emitted is what is tested.
+
+use proc_macro2::TokenStream;
+use quote::ToTokens;
+
+/// The source of the emitted trigonometry (also `include!`d by the tests).
+const SOURCE: &str = include_str!("trig_source.rs");
+
+/// `sin_cos_reduced` and `sin_cos_all`, as items of the emitted module.
+pub(super) fn items() -> TokenStream {
+    let file: syn::File = syn::parse_str(SOURCE).expect("trig_source.rs is valid Rust");
+    file.into_token_stream()
+}
+
+#[cfg(test)]
+#[allow(unreachable_pub)]
+mod tests {
+    include!("trig_source.rs");
+
+    /// A xorshift stream of `f64` in `[-range, range)`.
+    fn uniform(seed: u64, range: f64) -> impl Iterator<Item = f64> {
+        let mut state = seed;
+        std::iter::repeat_with(move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            ((state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) * range
+        })
+    }
+
+    #[test]
+    fn within_one_ulp_of_libm() {
+        for (seed, range) in [(1, 1.0), (2, 4.0), (3, 50.0), (4, 99_999.0)] {
+            for x in uniform(seed, range).take(500_000) {
+                let (s, c) = sin_cos_reduced(x);
+                let (s0, c0) = x.sin_cos();
+                // One ulp of 1: values are at most 1 in magnitude.
+                assert!((s - s0).abs() <= f64::EPSILON && (c - c0).abs() <= f64::EPSILON, "x = {x:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn quadrants_and_special_values() {
+        use std::f64::consts::FRAC_PI_2;
+        for k in -8..=8 {
+            let x = k as f64 * FRAC_PI_2;
+            let (s, c) = sin_cos_reduced(x);
+            assert!((s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15, "k = {k}");
+        }
+        assert_eq!(sin_cos_reduced(0.0), (0.0, 1.0));
+        // Outside the reduced range, every coordinate goes to libm.
+        let q = [0.3, 1e6, -2.0];
+        let (s, c) = sin_cos_all(&q);
+        for i in 0..3 {
+            assert_eq!((s[i], c[i]), q[i].sin_cos());
+        }
+        let (s, c) = sin_cos_all(&[f64::NAN, 0.5]);
+        assert!(s[0].is_nan() && c[0].is_nan());
+        assert_eq!((s[1], c[1]), 0.5f64.sin_cos());
+        let (s, _) = sin_cos_all(&[f64::INFINITY]);
+        assert!(s[0].is_nan());
+    }
+
+    #[test]
+    fn all_matches_the_scalar_kernel() {
+        let q: Vec<f64> = uniform(9, 7.0).take(7).collect();
+        let q: [f64; 7] = q.try_into().unwrap();
+        let (s, c) = sin_cos_all(&q);
+        for i in 0..7 {
+            assert_eq!((s[i], c[i]), sin_cos_reduced(q[i]));
+        }
+    }
+}
