@@ -48,7 +48,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
     };
     let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
     let dynamics = if layout.inertias.is_empty() { TokenStream::new() } else { super::dynamics_items::items(&na) };
-    let trig = super::trig::items();
+    let trig = super::sin_cos::items();
     quote! {
         #header
         #params
@@ -208,7 +208,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         names[id.index()] = Some(t);
     }
     let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
-    // Every coordinate's sin and cos in one vectorizable pass (see `trig`).
+    // Every coordinate's sin and cos in one vectorizable pass (see `sin_cos`).
     let trig = (!program.trig.is_empty()).then(|| quote!(let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());));
     let trig = trig.into_iter().chain(program.trig.iter().map(|&i| {
         let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));

@@ -11,7 +11,7 @@ mod expr;
 pub mod functions;
 mod items;
 mod snippet;
-mod trig;
+mod sin_cos;
 mod write;
 
 pub use functions::{functions, Function, Inputs, Output, Shape};

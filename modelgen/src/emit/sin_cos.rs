@@ -1,7 +1,7 @@
 //! The emitted module's trigonometry: every function starts with the sines
 //! and cosines of the coordinates, one `sin_cos` pair per joint, which costs
 //! about as much as the rest of a rigid-body inverse dynamics. The libm call
-//! (`f64::sin_cos`) is opaque to the optimizer; `trig_source.rs` holds a
+//! (`f64::sin_cos`) is opaque to the optimizer; `sin_cos_source.rs` holds a
 //! branch-free reduction and polynomial that rustc inlines and vectorizes
 //! across the joints (about 1.4× faster than libm for seven joints on
 //! baseline x86-64, 4–5× with `-C target-cpu=native`; BENCHMARKS.md), within
@@ -12,18 +12,18 @@ use proc_macro2::TokenStream;
 use quote::ToTokens;
 
 /// The source of the emitted trigonometry (also `include!`d by the tests).
-const SOURCE: &str = include_str!("trig_source.rs");
+const SOURCE: &str = include_str!("sin_cos_source.rs");
 
 /// `sin_cos_reduced` and `sin_cos_all`, as items of the emitted module.
 pub(super) fn items() -> TokenStream {
-    let file: syn::File = syn::parse_str(SOURCE).expect("trig_source.rs is valid Rust");
+    let file: syn::File = syn::parse_str(SOURCE).expect("sin_cos_source.rs is valid Rust");
     file.into_token_stream()
 }
 
 #[cfg(test)]
 #[allow(unreachable_pub)]
 mod tests {
-    include!("trig_source.rs");
+    include!("sin_cos_source.rs");
 
     /// A xorshift stream of `f64` in `[-range, range)`.
     fn uniform(seed: u64, range: f64) -> impl Iterator<Item = f64> {
