@@ -6,7 +6,8 @@
 //! reference (`numeric`, see `numeric/mod.rs`) in the same run, at 64 fixed
 //! random states cycled through with `black_box` inputs. Also `mass_matrix_and_bias`
 //! (emitted only: where `forward_dynamics` spends its time) and baselines: seven
-//! `sin_cos`, seven `tanh`, and a 7 × 7 Cholesky solve by nalgebra and by a fixed-size loop.
+//! `sin_cos`, seven `tanh`, and a 7 × 7 solve by nalgebra's Cholesky, by a
+//! fixed-size loop and by the emitted unrolled `solve_mass_matrix`.
 //!
 //! ```sh
 //! cargo bench -p modelgen-generated --bench runtime            # everything, ~4 min on 2 cores
@@ -303,6 +304,14 @@ fn baselines(c: &mut Criterion, states: &[State]) {
             let (m, s) = black_box((&ms[k], &states[k]));
             k = (k + 1) & (STATES - 1);
             numeric::cholesky_solve(m, &s.tau)
+        })
+    });
+    // What the emitted forward dynamics uses: LDLᵀ unrolled for this layout's M.
+    g.bench_function("emitted_unrolled", |b| {
+        b.iter(|| {
+            let (m, s) = black_box((&ms[k], &states[k]));
+            k = (k + 1) & (STATES - 1);
+            upper_limb_serial::solve_mass_matrix(m, &s.tau)
         })
     });
     g.finish();

@@ -1,6 +1,6 @@
 //! The hand-written (non-symbolic) dynamics items of an emitted module: the
-//! torque breakdown struct, forward dynamics by a fixed-size Cholesky
-//! factorization of the emitted M, and simulation steps built on it.
+//! structs the dynamics functions return, forward dynamics by the emitted
+//! `solve_mass_matrix` (`emit::solve`), and simulation steps built on it.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -60,9 +60,10 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
 
         impl ::std::error::Error for SingularMassMatrix {}
 
-        /// Forward dynamics: q̈ solving M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), by a
-        /// fixed-size Cholesky factorization (no allocation). Errors instead of
-        /// returning NaN when M is not positive definite.
+        /// Forward dynamics of the paper's eq. (18): q̈ solving
+        /// M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), with [`mass_matrix_and_bias`] and
+        /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
+        /// when M is not positive definite or the inputs are not finite.
         #[inline]
         pub fn forward_dynamics(
             q: &#na::SVector<f64, DOF>,
@@ -73,10 +74,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             p: &Params,
         ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
             let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-            let rhs = tau - mb.bias;
-            let chol = #na::linalg::Cholesky::new(mb.mass_matrix).ok_or(SingularMassMatrix)?;
-            let qdd = chol.solve(&rhs);
-            if qdd.iter().all(|x| x.is_finite()) { Ok(qdd) } else { Err(SingularMassMatrix) }
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
         /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state

@@ -47,7 +47,19 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         }
     };
     let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
-    let dynamics = if layout.inertias.is_empty() { TokenStream::new() } else { super::dynamics_items::items(&na) };
+    let dynamics = if layout.inertias.is_empty() {
+        TokenStream::new()
+    } else {
+        let zero: Vec<Vec<bool>> = model
+            .dynamics
+            .mass_matrix
+            .iter()
+            .map(|row| row.iter().map(|&id| model.pool.is_const(id, 0.0)).collect())
+            .collect();
+        let solve = super::solve::solve_function(&zero, &na);
+        let hand_written = super::dynamics_items::items(&na);
+        quote!(#hand_written #solve)
+    };
     quote! {
         #header
         #params

@@ -4,13 +4,15 @@
 //! Every function is scheduled on its own (`program`), so its `let`s share all
 //! its subexpressions; `point_kinematics` evaluates positions, velocities and
 //! accelerations in one pass. Output paths are fully qualified through the
-//! configurable nalgebra path (default `::nalgebra`).
+//! configurable nalgebra path (default `::nalgebra`). Forward dynamics solves
+//! with an LDLᵀ factorization unrolled for the layout's mass matrix (`solve`).
 
 mod dynamics_items;
 mod expr;
 pub mod functions;
 mod items;
 mod snippet;
+mod solve;
 mod write;
 
 pub use functions::{functions, Function, Inputs, Output, Shape};
