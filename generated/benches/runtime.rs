@@ -207,6 +207,20 @@ macro_rules! robot {
             three!(check, "dynamics_terms.coriolis", sl, te.coriolis, tf.coriolis, tn.coriolis);
             three!(check, "dynamics_terms.gravity", sl, te.gravity, tf.gravity, tn.gravity);
             three!(check, "dynamics_terms.end_jacobian", sl, te.end_jacobian, tf.end_jacobian, tn.end_jacobian);
+            let (re, rf, rn) = (
+                $em::mass_matrix_and_rigid_bias(q, qd, &pe),
+                $fo::mass_matrix_and_rigid_bias(q, qd, &pf),
+                num.mass_matrix_and_rigid_bias(q, qd),
+            );
+            three!(check, "mass_matrix_and_rigid_bias.mass_matrix", sl, re.mass_matrix, rf.mass_matrix, rn.0);
+            three!(check, "mass_matrix_and_rigid_bias.bias", sl, re.bias, rf.bias, rn.1);
+            three!(check,
+                "rigid_body_forward_dynamics",
+                sl,
+                $em::rigid_body_forward_dynamics(q, qd, tau, &pe).expect("M is positive definite"),
+                $fo::rigid_body_forward_dynamics(q, qd, tau, &pf).expect("M is positive definite"),
+                num.rigid_body_forward_dynamics(q, qd, tau).expect("M is positive definite")
+            );
             three!(check,
                 "forward_dynamics",
                 sl,
@@ -257,6 +271,14 @@ macro_rules! robot {
             |s: &State| $em::dynamics_terms(&s.q, &s.qd, &pe),
             |s: &State| $fo::dynamics_terms(&s.q, &s.qd, &pf),
             |s: &State| num.dynamics_terms(&s.q, &s.qd));
+        trio!(c, r, "mass_matrix_and_rigid_bias", states,
+            |s: &State| $em::mass_matrix_and_rigid_bias(&s.q, &s.qd, &pe),
+            |s: &State| $fo::mass_matrix_and_rigid_bias(&s.q, &s.qd, &pf),
+            |s: &State| num.mass_matrix_and_rigid_bias(&s.q, &s.qd));
+        trio!(c, r, "rigid_body_forward_dynamics", states,
+            |s: &State| $em::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pe).ok(),
+            |s: &State| $fo::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pf).ok(),
+            |s: &State| num.rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau));
         // Where the emitted forward dynamics spends its time: M and the bias in one pass.
         let mut g = c.benchmark_group(format!("{r}/mass_matrix_and_bias"));
         g.bench_function("emitted", |b| {

@@ -154,6 +154,7 @@ def main():
     parts = [p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]"), p("nonLinearEffects(q,v)"),
              p("computeJointJacobians(q)")]
     terms_sum = None if None in parts else sum(parts)
+    nle_sum = None if None in parts[:2] else sum(parts[:2])
 
     S = "upper_limb_serial"
     peer_rows = [
@@ -162,6 +163,8 @@ def main():
         ("inverse dynamics, eq. (18) (+ friction, JᵀΓ, λ; more work)", "`rnea`", p("rnea(q,v,a)"), "inverse_dynamics", 4.0),
         ("mass matrix M(q)", "`crba` (faster of LOCAL / WORLD)",
          p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]"), "mass_matrix", 3.0),
+        ("forward dynamics, rigid body (M⁻¹(τ − C q̇ − g))", "`aba` (faster of LOCAL / WORLD)",
+         p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "rigid_body_forward_dynamics", 3.0),
         ("forward dynamics (emitted: eq. (18) bias + friction; more work)", "`aba` (faster of LOCAL / WORLD)",
          p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "forward_dynamics", 3.0),
         ("all 18 points: positions, velocities, accelerations", "`forwardKinematics(q,v,a)` + `updateFramePlacements` (derived)",
@@ -171,6 +174,7 @@ def main():
         ("C q̇ + g (emitted: rigid_body_torque, computes M q̈ too)", "`nonLinearEffects`", p("nonLinearEffects(q,v)"), "rigid_body_torque", None),
         ("gravity torque g(q)", "`computeGeneralizedGravity`", p("computeGeneralizedGravity(q)"), "gravity_torque", None),
         ("Jacobian (emitted: end point 6 × 7; Pinocchio: all joints)", "`computeJointJacobians`", p("computeJointJacobians(q)"), "end_jacobian", None),
+        ("M and C q̇ + g in one call", "`crba` + `nonLinearEffects` (sum)", nle_sum, "mass_matrix_and_rigid_bias", None),
         ("M, C q̇, g and the Jacobian in one call", "`crba` + `nonLinearEffects` + `computeJointJacobians` (sum)",
          terms_sum, "dynamics_terms", None),
     ]
@@ -251,7 +255,8 @@ def main():
         w("|---|---:|---:|---:|---:|---:|---:|---:|")
         fns = ["positions", "velocities", "accelerations", "point_kinematics", "end_jacobian", "mass_matrix",
                "coriolis", "gravity_torque", "rigid_body_torque", "inverse_dynamics", "inverse_dynamics_breakdown",
-               "forward_dynamics", "dynamics_terms", "mass_matrix_and_bias"]
+               "forward_dynamics", "dynamics_terms", "mass_matrix_and_bias", "mass_matrix_and_rigid_bias",
+               "rigid_body_forward_dynamics"]
         for fn in fns:
             e, f, n = c(robot, fn, "emitted"), c(robot, fn, "folded"), c(robot, fn, "numeric")
             fl = lambda d: f"{d[fn]:,.0f}" if fn in d else "—"
@@ -264,10 +269,12 @@ def main():
     base = {k[1]: v for k, v in cr.items() if k[0].startswith("baseline/")}
     sc = cr.get(("baseline/sin_cos_x7", "libm"))
     chn, chf = cr.get(("baseline/cholesky_solve_7x7", "nalgebra")), cr.get(("baseline/cholesky_solve_7x7", "fixed_size"))
+    chu = cr.get(("baseline/cholesky_solve_7x7", "emitted_unrolled"))
     if base:
-        w(f"Baselines: seven `f64::sin_cos` {ns(sc)} ns; 7 × 7 Cholesky factor + solve: nalgebra "
-          f"`Cholesky::new` + `solve` {ns(chn)} ns (what the emitted `forward_dynamics` uses), the numeric "
-          f"references' fixed-size loop {ns(chf)} ns.")
+        w(f"Baselines: seven `f64::sin_cos` {ns(sc)} ns; 7 × 7 factor + solve: nalgebra "
+          f"`Cholesky::new` + `solve` {ns(chn)} ns, the numeric references' fixed-size Cholesky loop {ns(chf)} ns, "
+          f"the emitted LDLᵀ unrolled for the layout's M (`solve_mass_matrix`, what the emitted forward dynamics "
+          f"uses) {ns(chu)} ns.")
         w("")
 
     w("## Where the time goes (computed from this run)")
@@ -286,10 +293,15 @@ def main():
           f"exceed {ns(rbn)} / {ns(sc)} = {bound:.1f}× in this run, {tail}.")
     fd, mb = c(S, "forward_dynamics", "emitted"), c(S, "mass_matrix_and_bias", "emitted")
     aba = p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD")
-    if None not in (fd, mb, chn, chf, aba):
+    rfd, mrb = c(S, "rigid_body_forward_dynamics", "emitted"), c(S, "mass_matrix_and_rigid_bias", "emitted")
+    if None not in (fd, mb, chu, aba):
         w(f"- **Forward dynamics.** Emitted `forward_dynamics` ({ns(fd)} ns) = `mass_matrix_and_bias` ({ns(mb)} ns, "
-          f"{fs.get('mass_matrix_and_bias', 0):,.0f} flops) + nalgebra's `Cholesky::new` + `solve` ({ns(chn)} ns "
-          f"alone; the numeric references' fixed-size loop takes {ns(chf)} ns). 3× over `aba` means ≤ {ns(aba / 3)} ns.")
+          f"{fs.get('mass_matrix_and_bias', 0):,.0f} flops) + the unrolled `solve_mass_matrix` ({ns(chu)} ns "
+          f"alone; nalgebra's `Cholesky::new` + `solve` takes {ns(chn)} ns). 3× over `aba` means ≤ {ns(aba / 3)} ns.")
+    if None not in (rfd, mrb, chu, aba):
+        w(f"- **Rigid-body forward dynamics** (what `aba` computes): `rigid_body_forward_dynamics` ({ns(rfd)} ns) = "
+          f"`mass_matrix_and_rigid_bias` ({ns(mrb)} ns, {fs.get('mass_matrix_and_rigid_bias', 0):,.0f} flops) + "
+          f"`solve_mass_matrix` ({ns(chu)} ns); {ratio(aba, rfd)} faster than `aba` ({ns(aba)} ns).")
     me, mn = c(S, "mass_matrix", "emitted"), c(S, "mass_matrix", "numeric")
     crba = p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]")
     if None not in (me, mn, crba):

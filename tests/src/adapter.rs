@@ -459,11 +459,15 @@ pub struct EmittedDynamics {
     pub mass_and_bias: (DMatrix<f64>, DVector<f64>),
     /// `forward_dynamics` at `tau` (`None` for `Err(SingularMassMatrix)`).
     pub forward_dynamics: Option<DVector<f64>>,
+    /// `mass_matrix_and_rigid_bias`: M and C q̇ + g.
+    pub mass_and_rigid_bias: (DMatrix<f64>, DVector<f64>),
+    /// `rigid_body_forward_dynamics` at `tau` (`None` for `Err(SingularMassMatrix)`).
+    pub rigid_body_forward_dynamics: Option<DVector<f64>>,
 }
 
 impl EmittedDynamics {
     /// Like [`Emitted::functions`], for the dynamics functions (without
-    /// `forward_dynamics`, which is not a root list).
+    /// `forward_dynamics` and `rigid_body_forward_dynamics`, which are not root lists).
     pub fn functions(&self) -> Vec<(&'static str, Vec<f64>)> {
         fn row_major(m: &DMatrix<f64>) -> Vec<f64> {
             m.transpose().iter().copied().collect()
@@ -488,6 +492,10 @@ impl EmittedDynamics {
                 [row_major(&self.terms.0), v(&self.terms.1), v(&self.terms.2), row_major(&self.terms.3)].concat(),
             ),
             ("mass_matrix_and_bias", [row_major(&self.mass_and_bias.0), v(&self.mass_and_bias.1)].concat()),
+            (
+                "mass_matrix_and_rigid_bias",
+                [row_major(&self.mass_and_rigid_bias.0), v(&self.mass_and_rigid_bias.1)].concat(),
+            ),
         ]
     }
 }
@@ -529,6 +537,7 @@ macro_rules! emitted_dynamics {
                 let b = m::inverse_dynamics_breakdown(&q, &qd, &qdd, &forces, &lambda, &p);
                 let mb = m::mass_matrix_and_bias(&q, &qd, &forces, &lambda, &p);
                 let t = m::dynamics_terms(&q, &qd, &p);
+                let mr = m::mass_matrix_and_rigid_bias(&q, &qd, &p);
                 $crate::adapter::EmittedDynamics {
                     mass_matrix: dm(m::mass_matrix(&q, &p)),
                     coriolis_matrix: dm(m::coriolis_matrix(&q, &qd, &p)),
@@ -551,6 +560,8 @@ macro_rules! emitted_dynamics {
                     ),
                     mass_and_bias: (dm(mb.mass_matrix), d(mb.bias)),
                     forward_dynamics: m::forward_dynamics(&q, &qd, &tau, &forces, &lambda, &p).ok().map(d),
+                    mass_and_rigid_bias: (dm(mr.mass_matrix), d(mr.bias)),
+                    rigid_body_forward_dynamics: m::rigid_body_forward_dynamics(&q, &qd, &tau, &p).ok().map(d),
                 }
             },
         }

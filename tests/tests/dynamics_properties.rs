@@ -216,9 +216,11 @@ macro_rules! property_tests {
                 finish(&format!("{LABEL}: Σ JᵀΓ"), &w);
             }
 
-            /// `forward_dynamics`, `step_rk4` and `step_semi_implicit` return
-            /// `Err(SingularMassMatrix)`, never NaN, when every mass parameter is 0
-            /// (M = 0 or singular) and when q (all of it), q̇ or τ is not finite.
+            /// `forward_dynamics`, `rigid_body_forward_dynamics`, `step_rk4` and
+            /// `step_semi_implicit` return `Err(SingularMassMatrix)`, never NaN, when
+            /// every mass parameter is 0 (M = 0 or singular) and when q (all of it),
+            /// q̇ or τ is not finite, except that `rigid_body_forward_dynamics` may
+            /// ignore an infinite q̇ that does not enter it (one joint has no C q̇).
             #[test]
             fn forward_dynamics_errs_when_singular() {
                 for s in samples(7).into_iter().take(20) {
@@ -240,6 +242,12 @@ macro_rules! property_tests {
                     for (q, qd, tau, p, what) in cases {
                         let fd = m::forward_dynamics(q, qd, tau, fo, la, p);
                         assert_eq!(fd, Err(m::SingularMassMatrix), "{LABEL} {}: {what}: forward_dynamics", s.shown);
+                        // Without friction, q̇ enters only through C q̇, which one joint
+                        // does not have: there an infinite q̇ changes nothing.
+                        let rigid = m::rigid_body_forward_dynamics(q, qd, tau, p);
+                        let unchanged = m::rigid_body_forward_dynamics(q, &s.qd, tau, p);
+                        let allowed = rigid == Err(m::SingularMassMatrix) || (what == "q̇ = ∞" && rigid == unchanged);
+                        assert!(allowed, "{LABEL} {}: {what}: rigid: {rigid:?}", s.shown);
                         assert!(m::step_rk4(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: step_rk4");
                         assert!(m::step_semi_implicit(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: semi");
                     }

@@ -22,6 +22,9 @@
 //! `external_torque` summed over the interaction points, and the full
 //! `inverse_dynamics`, every `inverse_dynamics_breakdown` field and the bias
 //! with all of them; `forward_dynamics` vs the reference's `forward_dynamics`;
+//! `mass_matrix_and_rigid_bias` vs CRBA and `rnea(q, q̇, 0)`;
+//! `rigid_body_forward_dynamics` vs the reference's `forward_dynamics` at the
+//! same τ, and the τ that the reference's `rnea` recovers from its q̈;
 //! kinetic and potential energy. Every `FD_EVERY`-th state also compares
 //! `coriolis_matrix` with the reference's Christoffel-symbol `C` built from
 //! finite differences of its mass matrix (relative `FD_TOL`).
@@ -193,6 +196,25 @@ fn run(module: DynamicsModule, file: &str, side: Side, seed: u64) {
                 Some(got) => report.check("forward_dynamics", got.as_slice(), qdd_ref.as_slice(), &at),
                 None => panic!("{}: forward_dynamics returned Err", at()),
             }
+
+            // Rigid-body forward dynamics (no friction, forces or λ): the reference's
+            // own forward dynamics at the same τ, and τ recovered by its RNEA.
+            report.check("M (mass_matrix_and_rigid_bias)", e.mass_and_rigid_bias.0.as_slice(), m_ref.as_slice(), &at);
+            report.check("rigid bias vs rnea(q, q̇, 0)", e.mass_and_rigid_bias.1.as_slice(), bias_ref.as_slice(), &at);
+            let rigid_qdd_ref = reference::forward_dynamics(&chain, q, qd, &input.tau);
+            let Some(rigid_qdd) = &e.rigid_body_forward_dynamics else {
+                panic!("{}: rigid_body_forward_dynamics returned Err", at())
+            };
+            report.check("rigid_body_forward_dynamics", rigid_qdd.as_slice(), rigid_qdd_ref.as_slice(), &at);
+            let recovered = reference::rnea(&chain, q, qd, rigid_qdd);
+            // Judged against the sizes of the terms that cancel: τ, the bias and M q̈.
+            let floor = input.tau.amax().max(bias_ref.amax()).max((&m_ref * rigid_qdd).amax());
+            report.get("rnea(rigid_body_forward_dynamics) vs τ", TOL).check_scaled(
+                recovered.as_slice(),
+                input.tau.as_slice(),
+                floor,
+                || format!("{}: rnea(q, q̇, rigid_body_forward_dynamics)", at()),
+            );
 
             let t_ref = reference::kinetic_energy(&chain, q, qd);
             report

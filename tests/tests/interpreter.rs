@@ -27,7 +27,7 @@ const TOL: f64 = 1e-12;
 
 /// The functions every module emits, in emission order (the kinematics, then
 /// the dynamics: every shipped layout has mass data).
-const FUNCTIONS: [&str; 25] = [
+const FUNCTIONS: [&str; 26] = [
     "positions",
     "velocities",
     "accelerations",
@@ -53,6 +53,7 @@ const FUNCTIONS: [&str; 25] = [
     "inverse_dynamics_breakdown",
     "dynamics_terms",
     "mass_matrix_and_bias",
+    "mass_matrix_and_rigid_bias",
 ];
 
 /// Number of kinematics functions at the head of [`FUNCTIONS`].

@@ -431,4 +431,28 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
         let m = self.crba_with(&e);
         super::cholesky_solve(&m, &(tau - bias))
     }
+
+    /// M and the rigid-body bias `C q̇ + g` (q̈ = 0, no friction, no forces), the
+    /// rotations computed once.
+    pub(crate) fn mass_matrix_and_rigid_bias(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        (self.crba_with(&e), self.rnea::<true, false, true, true, false, false>(&e, qd, &z, &[V3::zeros(); F]))
+    }
+
+    /// Rigid-body forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`, the counterpart of
+    /// Pinocchio's `aba`, by the mass matrix, the bias and a Cholesky solve.
+    pub(crate) fn rigid_body_forward_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> Option<SVector<f64, N>> {
+        let (m, bias) = self.mass_matrix_and_rigid_bias(q, qd);
+        super::cholesky_solve(&m, &(tau - bias))
+    }
 }

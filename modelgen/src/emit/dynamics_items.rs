@@ -1,6 +1,7 @@
 //! The hand-written (non-symbolic) dynamics items of an emitted module: the
-//! structs the dynamics functions return, forward dynamics by the emitted
-//! `solve_mass_matrix` (`emit::solve`), and simulation steps built on it.
+//! structs the dynamics functions return, forward dynamics (eq. (18) and
+//! rigid-body) by the emitted `solve_mass_matrix` (`emit::solve`), and
+//! simulation steps built on it.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -31,6 +32,15 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             /// M(q).
             pub mass_matrix: #na::SMatrix<f64, DOF, DOF>,
             /// C q̇ + g + τ_f − Σ JᵀΓ − λ_u.
+            pub bias: #na::SVector<f64, DOF>,
+        }
+
+        /// M(q) and the rigid-body bias C q̇ + g, from [`mass_matrix_and_rigid_bias`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct MassAndRigidBias {
+            /// M(q).
+            pub mass_matrix: #na::SMatrix<f64, DOF, DOF>,
+            /// C(q, q̇) q̇ + g(q).
             pub bias: #na::SVector<f64, DOF>,
         }
 
@@ -74,6 +84,22 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             p: &Params,
         ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
             let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
+        }
+
+        /// Rigid-body forward dynamics, what numeric libraries call ABA:
+        /// q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)), without friction, interaction
+        /// forces or λ_u, with [`mass_matrix_and_rigid_bias`] and
+        /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
+        /// when M is not positive definite or the inputs are not finite.
+        #[inline]
+        pub fn rigid_body_forward_dynamics(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_rigid_bias(q, qd, p);
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 

@@ -201,5 +201,15 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
                 field("bias", &d.bias),
             ],
         },
+        Function {
+            name: "mass_matrix_and_rigid_bias",
+            doc: "M(q) and the rigid-body bias C q̇ + g (no friction, no external forces) in one Newton–Euler pass at q̈ = 0, sharing trigonometry and subexpressions: what [`rigid_body_forward_dynamics`] solves with.".into(),
+            inputs: Inputs::QQD,
+            returns_struct: Some("MassAndRigidBias"),
+            outputs: vec![
+                Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },
+                field("bias", &d.rigid_bias),
+            ],
+        },
     ]
 }
