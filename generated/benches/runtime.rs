@@ -5,9 +5,11 @@
 //! (`folded`, `model!(…, fold = "large")`), each beside a fast numeric
 //! reference (`numeric`, see `numeric/mod.rs`) in the same run, at 64 fixed
 //! random states cycled through with `black_box` inputs. Also `mass_matrix_and_bias`
-//! (emitted only: where `forward_dynamics` spends its time) and baselines: seven
-//! `sin_cos`, seven `tanh`, and a 7 × 7 solve by nalgebra's Cholesky, by a
-//! fixed-size loop and by the emitted unrolled `solve_mass_matrix`.
+//! (emitted only: where `forward_dynamics` spends its time), the `_with_trig`
+//! twins (emitted and folded, each state's `JointTrig` built before timing) and
+//! `JointTrig::new` itself, and baselines: seven `sin_cos`, seven `tanh`, and a
+//! 7 × 7 solve by nalgebra's Cholesky, by a fixed-size loop and by the emitted
+//! unrolled `solve_mass_matrix`.
 //!
 //! ```sh
 //! cargo bench -p modelgen-generated --bench runtime            # everything, ~4 min on 2 cores
@@ -16,7 +18,8 @@
 //!
 //! Before timing, every numeric reference is checked against the emitted
 //! function (and the folded one) at all 64 states to 1e-9 (relative), so the
-//! comparison is of equal work. At the end a table of medians (ns per call)
+//! comparison is of equal work; every `_with_trig` twin against its plain
+//! function too. At the end a table of medians (ns per call)
 //! and ratios `numeric / emitted` is printed for the benchmarks of this run.
 
 #![allow(missing_docs)] // a benchmark binary
@@ -127,6 +130,17 @@ fn run<T>(b: &mut Bencher<'_>, states: &[State], f: &impl Fn(&State) -> T) {
     });
 }
 
+/// Times `f` cycling through the state indices (for inputs prepared per state,
+/// such as each state's `JointTrig`).
+fn run_indexed<T>(b: &mut Bencher<'_>, f: &impl Fn(usize) -> T) {
+    let mut k = 0usize;
+    b.iter(|| {
+        let i = black_box(k);
+        k = (k + 1) & (STATES - 1);
+        f(i)
+    });
+}
+
 /// One function: emitted, folded and numeric side by side in one criterion group.
 macro_rules! trio {
     ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr) => {{
@@ -144,6 +158,26 @@ macro_rules! three {
         let (e, f, n) = ($conv(&$ev), $conv(&$fv), $conv(&$nv));
         $check.close(concat!($what, " (folded)"), e.clone(), f);
         $check.close(concat!($what, " (numeric)"), e, n);
+    }};
+}
+
+/// A `_with_trig` twin, emitted and folded, in the group `robot/name`; `$e` and
+/// `$f` take the state index.
+macro_rules! twin {
+    ($c:expr, $robot:expr, $name:literal, $e:expr, $f:expr) => {{
+        let mut g = $c.benchmark_group(format!("{}/{}", $robot, $name));
+        g.bench_function("emitted", |b| run_indexed(b, &$e));
+        g.bench_function("folded", |b| run_indexed(b, &$f));
+        g.finish();
+    }};
+}
+
+/// Asserts that a `_with_trig` twin returns exactly what its plain function
+/// returns (`{:?}` prints each `f64` in its shortest round-trip form).
+macro_rules! same {
+    ($m:ident, $plain:ident($($a:expr),*), $twin:ident($($b:expr),*)) => {{
+        let (x, y) = (format!("{:?}", $m::$plain($($a),*)), format!("{:?}", $m::$twin($($b),*)));
+        assert_eq!(x, y, concat!(stringify!($m), "::", stringify!($twin), " differs from ", stringify!($plain)));
     }};
 }
 
@@ -221,6 +255,28 @@ macro_rules! robot {
                 $fo::rigid_body_forward_dynamics(q, qd, tau, &pf).expect("M is positive definite"),
                 num.rigid_body_forward_dynamics(q, qd, tau).expect("M is positive definite")
             );
+            // The twins, emitted and folded, against their plain functions.
+            let (te, tf) = (&$em::JointTrig::new(q), &$fo::JointTrig::new(q));
+            same!($em, point_kinematics(q, qd, qdd, &pe), point_kinematics_with_trig(te, qd, qdd, &pe));
+            same!($fo, point_kinematics(q, qd, qdd, &pf), point_kinematics_with_trig(tf, qd, qdd, &pf));
+            same!($em, end_jacobian(q, &pe), end_jacobian_with_trig(te, &pe));
+            same!($fo, end_jacobian(q, &pf), end_jacobian_with_trig(tf, &pf));
+            same!($em, mass_matrix(q, &pe), mass_matrix_with_trig(te, &pe));
+            same!($fo, mass_matrix(q, &pf), mass_matrix_with_trig(tf, &pf));
+            same!($em, gravity_torque(q, &pe), gravity_torque_with_trig(te, &pe));
+            same!($fo, gravity_torque(q, &pf), gravity_torque_with_trig(tf, &pf));
+            same!($em, rigid_body_torque(q, qd, qdd, &pe), rigid_body_torque_with_trig(te, qd, qdd, &pe));
+            same!($fo, rigid_body_torque(q, qd, qdd, &pf), rigid_body_torque_with_trig(tf, qd, qdd, &pf));
+            same!($em, inverse_dynamics(q, qd, qdd, fx, la, &pe), inverse_dynamics_with_trig(te, qd, qdd, fx, la, &pe));
+            same!($fo, inverse_dynamics(q, qd, qdd, fx, la, &pf), inverse_dynamics_with_trig(tf, qd, qdd, fx, la, &pf));
+            same!($em, dynamics_terms(q, qd, &pe), dynamics_terms_with_trig(te, qd, &pe));
+            same!($fo, dynamics_terms(q, qd, &pf), dynamics_terms_with_trig(tf, qd, &pf));
+            same!($em, mass_matrix_and_bias(q, qd, fx, la, &pe), mass_matrix_and_bias_with_trig(te, qd, fx, la, &pe));
+            same!($fo, mass_matrix_and_bias(q, qd, fx, la, &pf), mass_matrix_and_bias_with_trig(tf, qd, fx, la, &pf));
+            same!($em, mass_matrix_and_rigid_bias(q, qd, &pe), mass_matrix_and_rigid_bias_with_trig(te, qd, &pe));
+            same!($fo, mass_matrix_and_rigid_bias(q, qd, &pf), mass_matrix_and_rigid_bias_with_trig(tf, qd, &pf));
+            same!($em, rigid_body_forward_dynamics(q, qd, tau, &pe), rigid_body_forward_dynamics_with_trig(te, qd, tau, &pe));
+            same!($fo, rigid_body_forward_dynamics(q, qd, tau, &pf), rigid_body_forward_dynamics_with_trig(tf, qd, tau, &pf));
             three!(check,
                 "forward_dynamics",
                 sl,
@@ -279,6 +335,45 @@ macro_rules! robot {
             |s: &State| $em::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pe).ok(),
             |s: &State| $fo::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pf).ok(),
             |s: &State| num.rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau));
+        // Precomputed sin/cos: `JointTrig::new` alone, then the twins with each
+        // state's `JointTrig` built before timing.
+        let mut g = c.benchmark_group(format!("{r}/joint_trig_new"));
+        g.bench_function("emitted", |b| run(b, states, &|s: &State| $em::JointTrig::new(&s.q)));
+        g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::JointTrig::new(&s.q)));
+        g.finish();
+        let te: Vec<$em::JointTrig> = states.iter().map(|s| $em::JointTrig::new(&s.q)).collect();
+        let tf: Vec<$fo::JointTrig> = states.iter().map(|s| $fo::JointTrig::new(&s.q)).collect();
+        let (te, tf, st) = (&te, &tf, states);
+        twin!(c, r, "point_kinematics_with_trig",
+            |k: usize| $em::point_kinematics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &pe),
+            |k: usize| $fo::point_kinematics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &pf));
+        twin!(c, r, "end_jacobian_with_trig",
+            |k: usize| $em::end_jacobian_with_trig(&te[k], &pe),
+            |k: usize| $fo::end_jacobian_with_trig(&tf[k], &pf));
+        twin!(c, r, "mass_matrix_with_trig",
+            |k: usize| $em::mass_matrix_with_trig(&te[k], &pe),
+            |k: usize| $fo::mass_matrix_with_trig(&tf[k], &pf));
+        twin!(c, r, "gravity_torque_with_trig",
+            |k: usize| $em::gravity_torque_with_trig(&te[k], &pe),
+            |k: usize| $fo::gravity_torque_with_trig(&tf[k], &pf));
+        twin!(c, r, "rigid_body_torque_with_trig",
+            |k: usize| $em::rigid_body_torque_with_trig(&te[k], &st[k].qd, &st[k].qdd, &pe),
+            |k: usize| $fo::rigid_body_torque_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &pf));
+        twin!(c, r, "inverse_dynamics_with_trig",
+            |k: usize| $em::inverse_dynamics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &pe),
+            |k: usize| $fo::inverse_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &pf));
+        twin!(c, r, "dynamics_terms_with_trig",
+            |k: usize| $em::dynamics_terms_with_trig(&te[k], &st[k].qd, &pe),
+            |k: usize| $fo::dynamics_terms_with_trig(&tf[k], &st[k].qd, &pf));
+        twin!(c, r, "mass_matrix_and_bias_with_trig",
+            |k: usize| $em::mass_matrix_and_bias_with_trig(&te[k], &st[k].qd, &st[k].forces, &st[k].lambda, &pe),
+            |k: usize| $fo::mass_matrix_and_bias_with_trig(&tf[k], &st[k].qd, &st[k].forces, &st[k].lambda, &pf));
+        twin!(c, r, "mass_matrix_and_rigid_bias_with_trig",
+            |k: usize| $em::mass_matrix_and_rigid_bias_with_trig(&te[k], &st[k].qd, &pe),
+            |k: usize| $fo::mass_matrix_and_rigid_bias_with_trig(&tf[k], &st[k].qd, &pf));
+        twin!(c, r, "rigid_body_forward_dynamics_with_trig",
+            |k: usize| $em::rigid_body_forward_dynamics_with_trig(&te[k], &st[k].qd, &st[k].tau, &pe).ok(),
+            |k: usize| $fo::rigid_body_forward_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].tau, &pf).ok());
         // Where the emitted forward dynamics spends its time: M and the bias in one pass.
         let mut g = c.benchmark_group(format!("{r}/mass_matrix_and_bias"));
         g.bench_function("emitted", |b| {

@@ -165,6 +165,8 @@ def main():
          p("crba(q) LOCAL [upper tri of M]", "crba(q) WORLD [upper tri of M]"), "mass_matrix", 3.0),
         ("forward dynamics, rigid body (M⁻¹(τ − C q̇ − g))", "`aba` (faster of LOCAL / WORLD)",
          p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "rigid_body_forward_dynamics", 3.0),
+        ("(same, sin/cos precomputed in a `JointTrig` outside the timing)", "`aba` (faster of LOCAL / WORLD)",
+         p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "rigid_body_forward_dynamics_with_trig", None),
         ("forward dynamics (emitted: eq. (18) bias + friction; more work)", "`aba` (faster of LOCAL / WORLD)",
          p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD"), "forward_dynamics", 3.0),
         ("all 18 points: positions, velocities, accelerations", "`forwardKinematics(q,v,a)` + `updateFramePlacements` (derived)",
@@ -256,7 +258,11 @@ def main():
         fns = ["positions", "velocities", "accelerations", "point_kinematics", "end_jacobian", "mass_matrix",
                "coriolis", "gravity_torque", "rigid_body_torque", "inverse_dynamics", "inverse_dynamics_breakdown",
                "forward_dynamics", "dynamics_terms", "mass_matrix_and_bias", "mass_matrix_and_rigid_bias",
-               "rigid_body_forward_dynamics"]
+               "rigid_body_forward_dynamics", "joint_trig_new"]
+        fns += [f"{fn}_with_trig" for fn in ["point_kinematics", "end_jacobian", "mass_matrix", "gravity_torque",
+                                             "rigid_body_torque", "inverse_dynamics", "dynamics_terms",
+                                             "mass_matrix_and_bias", "mass_matrix_and_rigid_bias",
+                                             "rigid_body_forward_dynamics"]]
         for fn in fns:
             e, f, n = c(robot, fn, "emitted"), c(robot, fn, "folded"), c(robot, fn, "numeric")
             fl = lambda d: f"{d[fn]:,.0f}" if fn in d else "—"

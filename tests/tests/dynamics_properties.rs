@@ -216,11 +216,51 @@ macro_rules! property_tests {
                 finish(&format!("{LABEL}: Σ JᵀΓ"), &w);
             }
 
-            /// `forward_dynamics`, `rigid_body_forward_dynamics`, `step_rk4` and
-            /// `step_semi_implicit` return `Err(SingularMassMatrix)`, never NaN, when
-            /// every mass parameter is 0 (M = 0 or singular) and when q (all of it),
-            /// q̇ or τ is not finite, except that `rigid_body_forward_dynamics` may
-            /// ignore an infinite q̇ that does not enter it (one joint has no C q̇).
+            /// Every `_with_trig` twin returns exactly what its plain function
+            /// returns (compared as `{:?}` text, the shortest round-trip form of
+            /// each `f64`, so equal text is equal bits), at random states and at
+            /// the same states with angles up to ±100 rad.
+            #[test]
+            fn with_trig_twins_equal_plain_functions() {
+                let mut compared = 0;
+                for (n, mut s) in samples(8).into_iter().enumerate() {
+                    if n % 2 == 1 {
+                        s.q *= 100.0 / std::f64::consts::PI;
+                    }
+                    let (q, qd, qdd, fo, la, tau, p) = (&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &s.tau, &s.p);
+                    let t = &m::JointTrig::new(q);
+                    let mut same = |what: &str, plain: String, twin: String| {
+                        assert_eq!(plain, twin, "{LABEL} {}: {what} vs {what}_with_trig", s.shown);
+                        compared += 1;
+                    };
+                    let kinematics = m::point_kinematics(q, qd, qdd, p);
+                    same("point_kinematics", format!("{kinematics:?}"), format!("{:?}", m::point_kinematics_with_trig(t, qd, qdd, p)));
+                    same("end_jacobian", format!("{:?}", m::end_jacobian(q, p)), format!("{:?}", m::end_jacobian_with_trig(t, p)));
+                    same("mass_matrix", format!("{:?}", m::mass_matrix(q, p)), format!("{:?}", m::mass_matrix_with_trig(t, p)));
+                    same("gravity_torque", format!("{:?}", m::gravity_torque(q, p)), format!("{:?}", m::gravity_torque_with_trig(t, p)));
+                    let rb = m::rigid_body_torque(q, qd, qdd, p);
+                    same("rigid_body_torque", format!("{rb:?}"), format!("{:?}", m::rigid_body_torque_with_trig(t, qd, qdd, p)));
+                    let id = m::inverse_dynamics(q, qd, qdd, fo, la, p);
+                    same("inverse_dynamics", format!("{id:?}"), format!("{:?}", m::inverse_dynamics_with_trig(t, qd, qdd, fo, la, p)));
+                    let terms = m::dynamics_terms(q, qd, p);
+                    same("dynamics_terms", format!("{terms:?}"), format!("{:?}", m::dynamics_terms_with_trig(t, qd, p)));
+                    let mb = m::mass_matrix_and_bias(q, qd, fo, la, p);
+                    same("mass_matrix_and_bias", format!("{mb:?}"), format!("{:?}", m::mass_matrix_and_bias_with_trig(t, qd, fo, la, p)));
+                    let mr = m::mass_matrix_and_rigid_bias(q, qd, p);
+                    same("mass_matrix_and_rigid_bias", format!("{mr:?}"), format!("{:?}", m::mass_matrix_and_rigid_bias_with_trig(t, qd, p)));
+                    let fd = m::rigid_body_forward_dynamics(q, qd, tau, p);
+                    same("rigid_body_forward_dynamics", format!("{fd:?}"), format!("{:?}", m::rigid_body_forward_dynamics_with_trig(t, qd, tau, p)));
+                    assert!(fd.is_ok(), "{LABEL} {}: rigid_body_forward_dynamics: {fd:?}", s.shown);
+                }
+                assert_eq!(compared, 10 * STATES);
+            }
+
+            /// `forward_dynamics`, `rigid_body_forward_dynamics` (and its
+            /// `_with_trig` twin), `step_rk4` and `step_semi_implicit` return
+            /// `Err(SingularMassMatrix)`, never NaN, when every mass parameter is 0
+            /// (M = 0 or singular) and when q (all of it), q̇ or τ is not finite,
+            /// except that `rigid_body_forward_dynamics` may ignore an infinite q̇
+            /// that does not enter it (one joint has no C q̇).
             #[test]
             fn forward_dynamics_errs_when_singular() {
                 for s in samples(7).into_iter().take(20) {
@@ -248,6 +288,8 @@ macro_rules! property_tests {
                         let unchanged = m::rigid_body_forward_dynamics(q, &s.qd, tau, p);
                         let allowed = rigid == Err(m::SingularMassMatrix) || (what == "q̇ = ∞" && rigid == unchanged);
                         assert!(allowed, "{LABEL} {}: {what}: rigid: {rigid:?}", s.shown);
+                        let twin = m::rigid_body_forward_dynamics_with_trig(&m::JointTrig::new(q), qd, tau, p);
+                        assert_eq!(twin, rigid, "{LABEL} {}: {what}: rigid twin", s.shown);
                         assert!(m::step_rk4(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: step_rk4");
                         assert!(m::step_semi_implicit(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: semi");
                     }

@@ -56,6 +56,20 @@ const FUNCTIONS: [&str; 26] = [
     "mass_matrix_and_rigid_bias",
 ];
 
+/// The functions that also get a `_with_trig` twin over a precomputed
+/// `JointTrig` (each checked against its plain function in `dynamics_properties.rs`).
+const WITH_TRIG: [&str; 9] = [
+    "point_kinematics",
+    "end_jacobian",
+    "mass_matrix",
+    "gravity_torque",
+    "rigid_body_torque",
+    "inverse_dynamics",
+    "dynamics_terms",
+    "mass_matrix_and_bias",
+    "mass_matrix_and_rigid_bias",
+];
+
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;
 
@@ -77,6 +91,8 @@ fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u
     let functions = modelgen::emit::functions(&model);
     let names: Vec<&str> = functions.iter().map(|f| f.name).collect();
     assert_eq!(names, FUNCTIONS, "{file}: the emitted function list changed");
+    let twins: Vec<&str> = functions.iter().filter(|f| f.with_trig).map(|f| f.name).collect();
+    assert_eq!(twins, WITH_TRIG, "{file}: the list of _with_trig twins changed");
     let label = format!("{} ({file}, {side:?})", layout.name);
     let mut worst = Worst::new(TOL);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

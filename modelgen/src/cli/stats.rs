@@ -1,5 +1,6 @@
-//! `modelgen stats`: per emitted function, operation counts before and after
-//! sharing, plus generation time and expression-node counts.
+//! `modelgen stats`: per emitted function (`_with_trig` twins included, which
+//! cost their plain function's flops without its sin/cos), operation counts
+//! before and after sharing, plus generation time and expression-node counts.
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
@@ -33,15 +34,19 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     for f in modelgen::emit::functions(&model) {
         let program = Program::schedule(&model.pool, &f.roots());
         let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
-        functions.insert(
-            f.name.to_string(),
+        let row = |trig: f64| {
             json!({
-                "add": after.add, "mul": after.mul, "div": after.div, "trig": after.trig, "sqrt": after.sqrt,
+                "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
                 "flops": after.flops(),
                 "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
                 "lets": program.lets.len(),
-            }),
-        );
+            })
+        };
+        functions.insert(f.name.to_string(), row(after.trig));
+        // The twin over a precomputed `JointTrig`: the same code without its sin/cos calls.
+        if let Some(twin) = f.trig_name() {
+            functions.insert(twin, row(0.0));
+        }
     }
     let out = json!({
         "layout": layout.name,

@@ -103,6 +103,20 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
+        /// [`rigid_body_forward_dynamics`] with the sines and cosines of `q`
+        /// precomputed in `trig` ([`JointTrig::new`]): the same result, without
+        /// calling `sin_cos`.
+        #[inline]
+        pub fn rigid_body_forward_dynamics_with_trig(
+            trig: &JointTrig,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, p);
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
+        }
+
         /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
         /// `(q, q̇)` under constant `tau`, `forces` and `lambda`.
         #[inline]

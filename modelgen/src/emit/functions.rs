@@ -1,5 +1,10 @@
 //! The functions a model emits: each a name, its inputs, and output roots with
 //! a shape. Emission, operation counts and the CLI all read this one list.
+//!
+//! A function marked [`Function::with_trig`] (one that takes `q` and sits on a
+//! controller's hot path) is emitted twice: as `name(q, …, p)` and as
+//! `name_with_trig(trig, …, p)`, which reads the sines and cosines from a
+//! precomputed `JointTrig` instead of calling `sin_cos` (see `emit::trig`).
 
 use crate::expr::ExprId;
 use crate::model::Model;
@@ -76,9 +81,27 @@ pub struct Function {
     pub returns_struct: Option<&'static str>,
     /// Its outputs.
     pub outputs: Vec<Output>,
+    /// Whether a twin [`Function::trig_name`] over a precomputed `JointTrig`
+    /// is emitted too (only for functions that take `q`).
+    pub with_trig: bool,
 }
 
+/// Suffix of the twin that takes a `JointTrig` instead of `q`.
+pub const WITH_TRIG_SUFFIX: &str = "_with_trig";
+
 impl Function {
+    /// The twin's name, `name_with_trig`, when it is emitted.
+    pub fn trig_name(&self) -> Option<String> {
+        self.with_trig.then(|| format!("{}{WITH_TRIG_SUFFIX}", self.name))
+    }
+
+    /// Marks the function for a `_with_trig` twin.
+    fn trig_twin(mut self) -> Function {
+        assert!(self.inputs.q, "{}: a trig twin replaces q", self.name);
+        self.with_trig = true;
+        self
+    }
+
     /// Every root of every output, in order.
     pub fn roots(&self) -> Vec<ExprId> {
         self.outputs.iter().flat_map(|o| o.roots.iter().copied()).collect()
@@ -92,6 +115,7 @@ fn single(name: &'static str, doc: &str, inputs: Inputs, shape: Shape, roots: Ve
         inputs,
         returns_struct: None,
         outputs: vec![Output { field: None, shape, roots }],
+        with_trig: false,
     }
 }
 
@@ -129,12 +153,14 @@ pub fn functions(model: &Model) -> Vec<Function> {
                 field("velocity", Shape::Vector3Array(n), velocities),
                 field("acceleration", Shape::Vector3Array(n), accelerations),
             ],
-        },
+            with_trig: false,
+        }
+        .trig_twin(),
         single("link_orientations", "Orientation of every body (body → ground rotation), indexed by body: ground first, then one per joint in [`BODY_NAMES`] order.", Inputs::Q, Shape::Matrix3Array(nb), rotations),
         single("link_angular_velocities", "Angular velocity of every body [rad/s], ground frame.", Inputs::QQD, Shape::Vector3Array(nb), bod(|b| b.angular_velocity)),
         single("link_angular_accelerations", "Angular acceleration of every body [rad/s²], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(nb), bod(|b| b.angular_acceleration)),
         single("linear_jacobians", "Linear Jacobian `∂v/∂q̇` of every named point: 3 × DOF, rows x y z (ground frame), columns in coordinate order.", Inputs::Q, Shape::MatrixArray(3, dof, n), jacobians),
-        single("end_jacobian", "Geometric Jacobian of the end point, 6 × DOF: rows 0–2 its linear velocity, rows 3–5 its body's angular velocity, ground frame.", Inputs::Q, Shape::Matrix(6, dof), end_jacobian),
+        single("end_jacobian", "Geometric Jacobian of the end point, 6 × DOF: rows 0–2 its linear velocity, rows 3–5 its body's angular velocity, ground frame.", Inputs::Q, Shape::Matrix(6, dof), end_jacobian).trig_twin(),
         single("end_jacobian_dot_qd", "`J̇ q̇` of the end point (6 rows, same order as [`end_jacobian`]): its linear and angular acceleration at `q̈ = 0`.", Inputs::QQD, Shape::Vector(6), model.end_jacobian_dot_qd.to_vec()),
         single("gravity", "The gravity acceleration vector [m/s²], ground frame.", Inputs::PARAMS, Shape::Vector3, model.gravity.to_vec()),
     ];
@@ -154,17 +180,17 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
     let field =
         |field, roots: &[ExprId]| Output { field: Some(field), shape: Shape::Vector(dof), roots: roots.to_vec() };
     vec![
-        single("mass_matrix", "The mass matrix M(q) [kg·m² / kg·m / kg], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)),
+        single("mass_matrix", "The mass matrix M(q) [kg·m² / kg·m / kg], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)).trig_twin(),
         single("coriolis_matrix", "The Coriolis/centrifugal matrix C(q, q̇) from the Christoffel symbols of M (so Ṁ − 2C is skew-symmetric).", Inputs::QQD, Shape::Matrix(dof, dof), matrix(&d.coriolis_matrix)),
         single("coriolis", "Coriolis and centrifugal torques C(q, q̇) q̇ (the paper's V(θ, θ̇)).", Inputs::QQD, vector, d.coriolis.clone()),
-        single("gravity_torque", "Gravity torques g(q): the joint torques that hold the arm still.", Inputs::Q, vector, d.gravity.clone()),
+        single("gravity_torque", "Gravity torques g(q): the joint torques that hold the arm still.", Inputs::Q, vector, d.gravity.clone()).trig_twin(),
         single("inertial_torque", "Inertial torques M(q) q̈.", Inputs::QQDQDD, vector, d.inertial.clone()),
         single("friction_torque", "Friction τ_f = τ_r (joints: viscous + Coulomb) + τ_s (link skin at the contact points), the torque that overcomes it.", Inputs::QQD, vector, d.friction.clone()),
         single("external_torque", "Interaction torques Σ_j J_jᵀ Γ_j of the forces `forces[j]` [N, ground frame] at the interaction points, in [`INTERACTION_POINTS`] order.", Inputs { forces: true, ..Inputs::Q }, vector, d.external.clone()),
         single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ [J].", Inputs::QQD, Shape::Scalar, vec![d.kinetic_energy]),
         single("potential_energy", "Gravitational potential energy V = −Σ m gᵀ p_c [J] (zero at the origin's height).", Inputs::Q, Shape::Scalar, vec![d.potential_energy]),
-        single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::QQDQDD, vector, d.rigid_body.clone()),
-        single("inverse_dynamics", "Inverse dynamics, the paper's eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ_j J_jᵀ Γ_j − λ_u, in one Newton–Euler pass.", all, vector, d.total.clone()),
+        single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::QQDQDD, vector, d.rigid_body.clone()).trig_twin(),
+        single("inverse_dynamics", "Inverse dynamics, the paper's eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ_j J_jᵀ Γ_j − λ_u, in one Newton–Euler pass.", all, vector, d.total.clone()).trig_twin(),
         Function {
             name: "inverse_dynamics_breakdown",
             doc: "Inverse dynamics with the paper's torque breakdown (Fig. 23): inertial M q̈, Coriolis C q̇, gravity g, friction τ_f, external Σ JᵀΓ (+ λ_u), total τ.".into(),
@@ -178,6 +204,7 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
                 field("external", &d.external),
                 field("total", &d.total),
             ],
+            with_trig: false,
         },
         Function {
             name: "dynamics_terms",
@@ -190,7 +217,9 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
                 field("gravity", &d.gravity),
                 Output { field: Some("end_jacobian"), shape: Shape::Matrix(6, dof), roots: (0..6).flat_map(|r| model.end_jacobian.iter().map(move |c| c[r])).collect() },
             ],
-        },
+            with_trig: false,
+        }
+        .trig_twin(),
         Function {
             name: "mass_matrix_and_bias",
             doc: "M(q) and the bias τ(q̈ = 0) = C q̇ + g + τ_f − Σ JᵀΓ − λ_u in one pass, sharing trigonometry: what [`forward_dynamics`] solves with.".into(),
@@ -200,7 +229,9 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
                 Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },
                 field("bias", &d.bias),
             ],
-        },
+            with_trig: false,
+        }
+        .trig_twin(),
         Function {
             name: "mass_matrix_and_rigid_bias",
             doc: "M(q) and the rigid-body bias C q̇ + g (no friction, no external forces) in one Newton–Euler pass at q̈ = 0, sharing trigonometry and subexpressions: what [`rigid_body_forward_dynamics`] solves with.".into(),
@@ -210,6 +241,8 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
                 Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },
                 field("bias", &d.rigid_bias),
             ],
-        },
+            with_trig: false,
+        }
+        .trig_twin(),
     ]
 }

@@ -1,8 +1,10 @@
-//! The emitted module's items: constants, `Point`, `Size`, `Params`, and one
-//! function per [`Function`].
+//! The emitted module's items: constants, `Point`, `Size`, `Params`,
+//! `JointTrig`, and one function per [`Function`] (two when it has a
+//! `_with_trig` twin, from the same code path with another [`TrigSource`]).
 
 use super::expr::{literal, ExprWriter};
 use super::functions::{functions, Function, Shape};
+use super::trig::{self, TrigSource};
 use super::EmitOptions;
 use crate::layout::Layout;
 use crate::model::Model;
@@ -46,7 +48,14 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
             }
         }
     };
-    let fns = functions(model).iter().map(|f| function(model, f, &na)).collect::<Vec<_>>();
+    let mut fns = Vec::new();
+    for f in &functions(model) {
+        fns.push(function(model, f, &na, TrigSource::Coordinates));
+        if f.with_trig {
+            fns.push(function(model, f, &na, TrigSource::Precomputed));
+        }
+    }
+    let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
     } else {
@@ -64,6 +73,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         #header
         #params
         #point_struct
+        #joint_trig
         #dynamics
         #(#fns)*
     }
@@ -202,7 +212,9 @@ fn params(layout: &Layout) -> TokenStream {
     }
 }
 
-fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
+/// The function `f`, reading sines and cosines as `source` says: the plain
+/// function, or its `_with_trig` twin (same body after the prologue).
+fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> TokenStream {
     let pool = &model.pool;
     let roots = f.roots();
     let program = Program::schedule(pool, &roots);
@@ -218,11 +230,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         names[id.index()] = Some(t);
     }
     let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
-    let trig = program.trig.iter().map(|&i| {
-        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
-        let i = Literal::usize_unsuffixed(i as usize);
-        quote!(let (#s, #c) = q[#i].sin_cos();)
-    });
+    let prologue = trig::prologue(source, &program.trig);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {
@@ -247,8 +255,12 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
     };
     let mut state = TokenStream::new();
     let i = f.inputs;
+    let q_arg = match source {
+        TrigSource::Coordinates => quote!(q: &#na::SVector<f64, DOF>,),
+        TrigSource::Precomputed => quote!(trig: &JointTrig,),
+    };
     for (on, arg) in [
-        (i.q, quote!(q: &#na::SVector<f64, DOF>,)),
+        (i.q, q_arg),
         (i.qd, quote!(qd: &#na::SVector<f64, DOF>,)),
         (i.qdd, quote!(qdd: &#na::SVector<f64, DOF>,)),
         (i.forces, quote!(forces: &[#na::Vector3<f64>; N_INTERACTION],)),
@@ -258,12 +270,22 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
             state.extend(arg);
         }
     }
-    let name = ident(f.name);
     let counts = program.op_counts(pool);
-    let doc = format!(" {}", f.doc);
+    let (name, doc, trig_calls) = match source {
+        TrigSource::Coordinates => (ident(f.name), format!(" {}", f.doc), counts.trig),
+        TrigSource::Precomputed => {
+            let name = f.trig_name().expect("a twin is emitted only when marked");
+            let doc = format!(
+                " [`{}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
+                 the same code and result, without calling `sin_cos`.",
+                f.name
+            );
+            (ident(&name), doc, 0.0)
+        }
+    };
     let cost = format!(
         " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
-        counts.add, counts.mul, counts.div, counts.sqrt, counts.trig
+        counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
     );
     quote! {
         #[doc = #doc]
@@ -272,7 +294,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path) -> TokenStream {
         #[allow(unused_variables, clippy::all)]
         #[inline]
         pub fn #name(#state p: &Params) -> #ret {
-            #(#trig)*
+            #prologue
             #(#lets)*
             #body_value
         }

@@ -4,8 +4,10 @@
 //! Every function is scheduled on its own (`program`), so its `let`s share all
 //! its subexpressions; `point_kinematics` evaluates positions, velocities and
 //! accelerations in one pass. Output paths are fully qualified through the
-//! configurable nalgebra path (default `::nalgebra`). Forward dynamics solves
-//! with an LDLᵀ factorization unrolled for the layout's mass matrix (`solve`).
+//! configurable nalgebra path (default `::nalgebra`). Functions marked
+//! `with_trig` get a twin over precomputed sines and cosines (`trig`); forward
+//! dynamics solves with an LDLᵀ factorization unrolled for the layout's mass
+//! matrix (`solve`).
 
 mod dynamics_items;
 mod expr;
@@ -13,9 +15,10 @@ pub mod functions;
 mod items;
 mod snippet;
 mod solve;
+mod trig;
 mod write;
 
-pub use functions::{functions, Function, Inputs, Output, Shape};
+pub use functions::{functions, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
 pub use snippet::rust_snippet;
 pub use write::write_if_changed;
 

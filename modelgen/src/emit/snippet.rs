@@ -17,11 +17,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let mut names = vec![None; pool.len()];
     let ext = super::items::external_tokens(model);
     let mut lines = Vec::new();
-    for &i in &program.trig {
-        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
-        let i = proc_macro2::Literal::usize_unsuffixed(i as usize);
-        lines.push(quote!(let (#s, #c) = q[#i].sin_cos();));
-    }
+    lines.push(super::trig::prologue(super::trig::TrigSource::Coordinates, &program.trig));
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {

@@ -1,0 +1,69 @@
+//! Entry points over precomputed sine and cosine: the emitted `JointTrig`
+//! (`q` with `sin q_i`, `cos q_i` of every coordinate) and the prologue of
+//! every function, which takes its `s_i`, `c_i` either from `q[i].sin_cos()`
+//! or from a `JointTrig`.
+//!
+//! One `sin_cos` costs 11–14 ns on a desktop core, so a controller that
+//! evaluates several quantities at one `q` pays for them once through
+//! `JointTrig::new` and then calls the `_with_trig` twins. A twin's body is the
+//! plain function's body with only this prologue changed (`let q = &trig.q;`
+//! serves every other use of `q`), so both compute bit-identical results.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+/// Where a function reads its joint coordinates' sines and cosines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum TrigSource {
+    /// From `q: &SVector<f64, DOF>`, one `sin_cos` per used coordinate.
+    Coordinates,
+    /// From `trig: &JointTrig`, no trigonometric call.
+    Precomputed,
+}
+
+/// `let (s_i, c_i) = …;` for every coordinate in `used` (ascending), and for
+/// [`TrigSource::Precomputed`] first `let q = &trig.q;`.
+pub(super) fn prologue(source: TrigSource, used: &[u32]) -> TokenStream {
+    let lets = used.iter().map(|&i| {
+        let (s, c) = (format_ident!("s{}", i), format_ident!("c{}", i));
+        let i = Literal::usize_unsuffixed(i as usize);
+        match source {
+            TrigSource::Coordinates => quote!(let (#s, #c) = q[#i].sin_cos();),
+            TrigSource::Precomputed => quote!(let (#s, #c) = (trig.sin[#i], trig.cos[#i]);),
+        }
+    });
+    let q = match source {
+        TrigSource::Coordinates => TokenStream::new(),
+        TrigSource::Precomputed => quote!(let q = &trig.q;),
+    };
+    quote!(#q #(#lets)*)
+}
+
+/// The emitted `JointTrig` struct and its constructor.
+pub(super) fn joint_trig(na: &syn::Path) -> TokenStream {
+    quote! {
+        /// Joint coordinates with the sine and cosine of each, computed once by
+        /// [`JointTrig::new`], for the `_with_trig` twins of the functions that take
+        /// `q`: each equals its plain function bit for bit without calling `sin_cos`.
+        /// Only revolute coordinates' entries are read (as angles [rad]); prismatic
+        /// ones' are computed but unused.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct JointTrig {
+            /// The joint coordinates `q`.
+            pub q: #na::SVector<f64, DOF>,
+            /// `sin q_i`.
+            pub sin: [f64; DOF],
+            /// `cos q_i`.
+            pub cos: [f64; DOF],
+        }
+
+        impl JointTrig {
+            /// `q` with `q_i.sin_cos()` of every coordinate.
+            #[inline]
+            pub fn new(q: &#na::SVector<f64, DOF>) -> JointTrig {
+                let sin_cos: [(f64, f64); DOF] = ::core::array::from_fn(|i| q[i].sin_cos());
+                JointTrig { q: *q, sin: sin_cos.map(|(s, _)| s), cos: sin_cos.map(|(_, c)| c) }
+            }
+        }
+    }
+}
