@@ -67,3 +67,20 @@ pub(super) fn joint_trig(na: &syn::Path) -> TokenStream {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prologues_differ_only_in_where_sin_and_cos_come_from() {
+        let plain = prologue(TrigSource::Coordinates, &[0, 3]).to_string();
+        assert_eq!(plain.matches("sin_cos").count(), 2, "{plain}");
+        assert!(plain.contains("q [3] . sin_cos ()") && !plain.contains("trig"), "{plain}");
+        let twin = prologue(TrigSource::Precomputed, &[0, 3]).to_string();
+        assert!(!twin.contains("sin_cos"), "{twin}");
+        assert!(twin.starts_with("let q = & trig . q ;"), "{twin}");
+        assert!(twin.contains("let (s3 , c3) = (trig . sin [3] , trig . cos [3]) ;"), "{twin}");
+        assert_eq!(prologue(TrigSource::Coordinates, &[]).to_string(), "");
+    }
+}
