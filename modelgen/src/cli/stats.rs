@@ -68,7 +68,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                 code.lines().count()
             );
             outln!(
-                "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
                 "function",
                 "add",
                 "mul",
@@ -79,7 +79,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
             );
             for (name, v) in &functions {
                 outln!(
-                    "{:<28} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
                     name,
                     v["add"],
                     v["mul"],
