@@ -1,6 +1,7 @@
 //! The hand-written (non-symbolic) dynamics items of an emitted module: the
-//! torque breakdown struct, forward dynamics by a fixed-size Cholesky
-//! factorization of the emitted M, and simulation steps built on it.
+//! structs the dynamics functions return, forward dynamics (eq. (18) and
+//! rigid-body) by the emitted `solve_mass_matrix` (`emit::solve`), and
+//! simulation steps built on it.
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -34,6 +35,15 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             pub bias: #na::SVector<f64, DOF>,
         }
 
+        /// M(q) and the rigid-body bias C q̇ + g, from [`mass_matrix_and_rigid_bias`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct MassAndRigidBias {
+            /// M(q).
+            pub mass_matrix: #na::SMatrix<f64, DOF, DOF>,
+            /// C(q, q̇) q̇ + g(q).
+            pub bias: #na::SVector<f64, DOF>,
+        }
+
         /// M, C q̇, g and the end Jacobian, from [`dynamics_terms`].
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct DynamicsTerms {
@@ -60,9 +70,10 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
 
         impl ::std::error::Error for SingularMassMatrix {}
 
-        /// Forward dynamics: q̈ solving M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), by a
-        /// fixed-size Cholesky factorization (no allocation). Errors instead of
-        /// returning NaN when M is not positive definite.
+        /// Forward dynamics of the paper's eq. (18): q̈ solving
+        /// M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), with [`mass_matrix_and_bias`] and
+        /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
+        /// when M is not positive definite or the inputs are not finite.
         #[inline]
         pub fn forward_dynamics(
             q: &#na::SVector<f64, DOF>,
@@ -73,10 +84,37 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             p: &Params,
         ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
             let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-            let rhs = tau - mb.bias;
-            let chol = #na::linalg::Cholesky::new(mb.mass_matrix).ok_or(SingularMassMatrix)?;
-            let qdd = chol.solve(&rhs);
-            if qdd.iter().all(|x| x.is_finite()) { Ok(qdd) } else { Err(SingularMassMatrix) }
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
+        }
+
+        /// Rigid-body forward dynamics, what numeric libraries call ABA:
+        /// q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)), without friction, interaction
+        /// forces or λ_u, with [`mass_matrix_and_rigid_bias`] and
+        /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
+        /// when M is not positive definite or the inputs are not finite.
+        #[inline]
+        pub fn rigid_body_forward_dynamics(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_rigid_bias(q, qd, p);
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
+        }
+
+        /// [`rigid_body_forward_dynamics`] with the sines and cosines of `q`
+        /// precomputed in `trig` ([`JointTrig::new`]): the same result, without
+        /// calling `sin_cos`.
+        #[inline]
+        pub fn rigid_body_forward_dynamics_with_trig(
+            trig: &JointTrig,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, p);
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
         /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
