@@ -370,3 +370,48 @@ end: E
     println!("products of inertia: {}", worst.summary());
     worst.assert_ok("full inertia tensors vs reference");
 }
+
+#[allow(dead_code, unreachable_pub, missing_docs)]
+mod fill_in {
+    modelgen_macros::model!("layouts/fill_in.yaml");
+}
+
+/// The unrolled solve (`modelgen/src/emit/solve.rs`) where M has a structural
+/// zero that the factorization fills in (`tests/layouts/fill_in.yaml`: sliders
+/// along the rotating x and y axes, both coupled to the base rotation): no
+/// shipped layout has fill-in. `M[y][x]` is a constant 0 in the model, the
+/// emitted M and, numerically, the reference's CRBA; `rigid_body_forward_dynamics`
+/// and `forward_dynamics` (the layout has no friction or interaction points)
+/// match the reference's forward dynamics at `TOL`.
+#[test]
+fn unrolled_solve_with_fill_in_matches_the_reference() {
+    let path = format!("{}/layouts/fill_in.yaml", env!("CARGO_MANIFEST_DIR"));
+    let layout = Layout::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let model = modelgen::Model::new(&layout);
+    assert!(model.pool.is_const(model.dynamics.mass_matrix[2][1], 0.0), "M[y][x] is not a structural zero any more");
+    let params = layout.parameter_values(layout.default_size);
+    let chain = adapter::dynamic_chain_from_layout(&layout, &params);
+    let p = fill_in::Params::default();
+    let zero = nalgebra::SVector::zeros();
+    let mut rng = ChaCha8Rng::seed_from_u64(960);
+    let mut report = Report(Vec::new());
+    for n in 0..500 {
+        let input = adapter::random_dynamics_input(&mut rng, &layout, FORCE, TORQUE);
+        let at = || format!("fill_in, state #{n} ({input})");
+        let s = |v: &DVector<f64>| nalgebra::SVector::<f64, { fill_in::DOF }>::from_column_slice(v.as_slice());
+        let (q, qd, tau) = (s(&input.state.q), s(&input.state.qd), s(&input.tau));
+        let m = fill_in::mass_matrix(&q, &p);
+        assert_eq!((m[(2, 1)], m[(1, 2)]), (0.0, 0.0), "{}", at());
+        let m_ref = reference::crba(&chain, &input.state.q);
+        assert!(m_ref[(2, 1)].abs() <= 1e-15 * m_ref.amax(), "{}: reference M[y][x] = {:e}", at(), m_ref[(2, 1)]);
+        let want = reference::forward_dynamics(&chain, &input.state.q, &input.state.qd, &input.tau);
+        let rigid = fill_in::rigid_body_forward_dynamics(&q, &qd, &tau, &p).expect("M is positive definite");
+        report.check("rigid_body_forward_dynamics (fill-in)", rigid.as_slice(), want.as_slice(), &at);
+        let full = fill_in::forward_dynamics(&q, &qd, &tau, &[], &zero, &p).expect("M is positive definite");
+        report.check("forward_dynamics (fill-in)", full.as_slice(), want.as_slice(), &at);
+    }
+    for (name, w) in &report.0 {
+        println!("fill_in: {name}: {}", w.summary());
+        w.assert_ok(&format!("fill_in: {name} vs reference"));
+    }
+}

@@ -30,7 +30,8 @@
 //! layout that do not move each other) is not read, and the factor's pattern
 //! follows by symbolic elimination: `L_ij` is structurally zero when `M_ij` is
 //! and no `k < j` has both `L_ik` and `L_jk` non-zero (no fill-in). Products
-//! with a structurally zero factor are not emitted.
+//! with a structurally zero factor are not emitted. (The SCARA layout has
+//! structural zeros; `tests/layouts/fill_in.yaml` has one that fills in.)
 //!
 //! # Failure
 //!
