@@ -45,7 +45,7 @@ pub(super) fn joint_trig(na: &syn::Path) -> TokenStream {
         /// Joint coordinates with the sine and cosine of each, computed once by
         /// [`JointTrig::new`], for the `_with_trig` twins of the functions that take
         /// `q`: each equals its plain function bit for bit without calling `sin_cos`.
-        /// Only revolute coordinates' entries are read (as angles [rad]); prismatic
+        /// Only revolute coordinates' entries are read (angles in radians); prismatic
         /// ones' are computed but unused.
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct JointTrig {
