@@ -188,9 +188,12 @@ def main():
     w(f"Run of {args.started} by `tests/peer/run_peer_bench.sh` (Pinocchio first, then criterion, one after the "
       f"other), source {args.source}.")
     w("")
+    rustflags = os.environ.get("RUSTFLAGS", "").strip()
+    isa = f"`RUSTFLAGS={rustflags}`" if rustflags else "no RUSTFLAGS (rustc's baseline x86-64: SSE2)"
     w(f"Machine: {first_line(['nproc'])} cores, {cpu_model()}, {first_line(['rustc', '--version'])}, "
       f"{first_line(['g++', '--version'])}; load average {args.load} before, {args.load_after} after "
-      "(a shared 2-core VM: figures drift by ±10–20 % between runs, ratios are taken within this run).")
+      "(a shared 2-core VM: figures drift by ±10–20 % between runs, ratios are taken within this run). "
+      f"Rust built with {isa}.")
     w("")
     w("Pinocchio: " + "; ".join(h.lstrip("# ") for h in header if not h.startswith("# checksum")) + ".")
     w("")
@@ -287,16 +290,16 @@ def main():
     w("")
     fs = flops(args.modelgen, f"generated/layouts/{S}.yaml", False)
     rb, rbn = c(S, "rigid_body_torque", "emitted"), c(S, "rigid_body_torque", "numeric")
-    if None not in (sc, rb, rbn):
-        bound = rbn / sc
-        tail = ("so the ≥ 4× target against the in-repo RNEA cannot be met with libm trigonometry, whatever the "
-                "flop count: it needs a cheaper sin/cos (vectorized or polynomial) or the precomputed-sin/cos entry point"
-                if bound < 4 else
-                f"so the ≥ 4× target leaves {ns(rbn / 4 - sc)} ns for everything but the trigonometry")
-        w(f"- **sin/cos.** Seven `sin_cos` cost {ns(sc)} ns: {100 * sc / c(S, 'positions', 'emitted'):.0f} % of the "
-          f"emitted serial `positions`, {100 * sc / rb:.0f} % of `rigid_body_torque` (which needs six). The numeric "
-          f"references pay the same, so even with the rest of the emitted RNEA free, numeric / emitted could not "
-          f"exceed {ns(rbn)} / {ns(sc)} = {bound:.1f}× in this run, {tail}.")
+    st = c(S, "joint_trig_new", "emitted")
+    rbt = c(S, "rigid_body_torque_with_trig", "emitted")
+    if None not in (sc, rb, rbn, st, rbt):
+        w(f"- **sin/cos.** Seven libm `sin_cos` cost {ns(sc)} ns; the emitted `sin_cos_all` of all seven (timed as "
+          f"`JointTrig::new`) {ns(st)} ns ({ratio(sc, st)} less). The numeric references call libm: their "
+          f"`rigid_body_torque` ({ns(rbn)} ns) spends {100 * sc / rbn:.0f} % of its time there. The emitted one "
+          f"({ns(rb)} ns) is {ns(rbt)} ns without any trigonometry (`rigid_body_torque_with_trig`), so "
+          f"numeric / emitted is bounded by {ns(rbn)} / ({ns(rbt)} + the trigonometry): "
+          f"{rbn / (rbt + st):.1f}× with `sin_cos_all`, {rbn / rbt:.1f}× with the trigonometry free; the ≥ 4× "
+          "target against the in-repo RNEA needs fewer flops in the serial recursion as well.")
     fd, mb = c(S, "forward_dynamics", "emitted"), c(S, "mass_matrix_and_bias", "emitted")
     aba = p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD")
     rfd, mrb = c(S, "rigid_body_forward_dynamics", "emitted"), c(S, "mass_matrix_and_rigid_bias", "emitted")
@@ -319,9 +322,9 @@ def main():
         w(f"- **Eq. (18) over the rigid-body torque.** Emitted: {ns(ie)} − {ns(rb)} = {ns(ie - rb)} ns more "
           f"({fs.get('inverse_dynamics', 0) - fs.get('rigid_body_torque', 0):,.0f} flops more; `external_torque` "
           f"alone is {fs.get('external_torque', 0):,.0f} flops, `friction_torque` {fs.get('friction_torque', 0):,.0f}, "
-          f"with 7 `tanh` and 2 `sqrt`). Numeric: {ns(inn)} − {ns(rbn)} = {ns(inn - rbn)} ns more; it applies "
-          "the interaction and skin-friction forces as body wrenches inside the same Newton–Euler pass "
-          "(≈ 30 flops a force) instead of Jacobian-transpose products.")
+          f"with 7 `tanh` and 2 `sqrt`). Numeric: {ns(inn)} − {ns(rbn)} = {ns(inn - rbn)} ns more. Both apply "
+          "the interaction and skin-friction forces as body wrenches inside the Newton–Euler pass "
+          "(≈ 30 flops a force), not as Jacobian-transpose products.")
     tq = cr.get(("baseline/tanh_x7", "libm"))
     if tq is not None:
         w(f"- Seven `tanh` (the smooth Coulomb friction) cost {ns(tq)} ns.")
