@@ -16,6 +16,9 @@ pub(super) struct ExprWriter<'a> {
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
     pub(super) ext: &'a [TokenStream],
+    /// `x.tanh()` (libm, for self-contained snippets) instead of the emitted
+    /// module's `tanh_fast(x)`.
+    pub(super) libm: bool,
 }
 
 pub(super) fn literal(v: f64) -> TokenStream {
@@ -78,7 +81,11 @@ impl ExprWriter<'_> {
                 let x = self.operand(a);
                 match f {
                     Func::Sqrt => quote!(#x.sqrt()),
-                    Func::Tanh => quote!(#x.tanh()),
+                    Func::Tanh if self.libm => quote!(#x.tanh()),
+                    Func::Tanh => {
+                        let x = self.definition_or_name(a);
+                        quote!(tanh_fast(#x))
+                    }
                     // f64::signum gives 1 at 0; the Coulomb law wants 0 there.
                     Func::Sign => quote!(((#x > 0.0) as i8 - (#x < 0.0) as i8) as f64),
                 }

@@ -69,7 +69,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         let hand_written = super::dynamics_items::items(&na);
         quote!(#hand_written #solve)
     };
-    let trig = super::sin_cos::items();
+    let trig = super::elementary::items();
     quote! {
         #header
         #params
@@ -225,13 +225,13 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
     let ext = external_tokens(model);
     let mut lets = Vec::new();
     for (k, &id) in program.lets.iter().enumerate() {
-        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
+        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: false };
         let value = writer.definition(id);
         let t = format_ident!("t{}", k);
         lets.push(quote!(let #t = #value;));
         names[id.index()] = Some(t);
     }
-    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
+    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: false };
     let prologue = trig::prologue(source, &program.trig);
     let mut values = Vec::new();
     let mut types = Vec::new();
@@ -258,7 +258,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
     let mut state = TokenStream::new();
     let i = f.inputs;
     let q_arg = match source {
-        TrigSource::Coordinates => quote!(q: &#na::SVector<f64, DOF>,),
+        TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
         TrigSource::Precomputed => quote!(trig: &JointTrig,),
     };
     for (on, arg) in [
@@ -274,7 +274,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
     }
     let counts = program.op_counts(pool);
     let (name, doc, trig_calls) = match source {
-        TrigSource::Coordinates => (ident(f.name), format!(" {}", f.doc), counts.trig),
+        TrigSource::Coordinates | TrigSource::Libm => (ident(f.name), format!(" {}", f.doc), counts.trig),
         TrigSource::Precomputed => {
             let name = f.trig_name().expect("a twin is emitted only when marked");
             let doc = format!(

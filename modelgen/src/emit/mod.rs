@@ -10,10 +10,10 @@
 //! matrix (`solve`).
 
 mod dynamics_items;
+mod elementary;
 mod expr;
 pub mod functions;
 mod items;
-mod sin_cos;
 mod snippet;
 mod solve;
 mod trig;

@@ -1,5 +1,6 @@
 //! Rust for a chosen set of expressions, as `let` statements: what `modelgen
-//! show --format rust` prints, with the same scheduling and writer as emission.
+//! show --format rust` prints, with the same scheduling and writer as emission
+//! but libm's `sin_cos` and `tanh`, so that it pastes anywhere.
 
 use super::expr::ExprWriter;
 use crate::expr::ExprId;
@@ -17,11 +18,11 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let mut names = vec![None; pool.len()];
     let ext = super::items::external_tokens(model);
     let mut lines = Vec::new();
-    lines.push(super::trig::prologue(super::trig::TrigSource::Coordinates, &program.trig));
+    lines.push(super::trig::prologue(super::trig::TrigSource::Libm, &program.trig));
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {
-        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
+        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: true };
         let value = writer.definition(id);
         let name = match label_of(id) {
             Some(label) => Ident::new(&label, Span::call_site()),
@@ -33,7 +34,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
         lines.push(quote!(let #name = #value;));
         names[id.index()] = Some(name);
     }
-    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext };
+    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: true };
     for (label, root) in labelled {
         if !program.is_bound(*root) {
             let name = Ident::new(label, Span::call_site());

@@ -1,7 +1,7 @@
 //! Entry points over precomputed sine and cosine: the emitted `JointTrig`
 //! (`q` with `sin q_i`, `cos q_i` of every coordinate) and the prologue of
 //! every function, which takes its `s_i`, `c_i` either from the coordinates
-//! (`sin_cos_all`, see `sin_cos`) or from a `JointTrig`.
+//! (`sin_cos_all`, see `elementary`) or from a `JointTrig`.
 //!
 //! One `sin_cos` costs 11–14 ns on a desktop core, so a controller that
 //! evaluates several quantities at one `q` pays for them once through
@@ -19,6 +19,9 @@ pub(super) enum TrigSource {
     Coordinates,
     /// From `trig: &JointTrig`, no trigonometric call.
     Precomputed,
+    /// From `q`, one libm `q[i].sin_cos()` per used coordinate (self-contained
+    /// snippets, which have no `sin_cos_all`).
+    Libm,
 }
 
 /// `let (s_i, c_i) = …;` for every coordinate in `used` (ascending), and for
@@ -30,11 +33,13 @@ pub(super) fn prologue(source: TrigSource, used: &[u32]) -> TokenStream {
         match source {
             TrigSource::Coordinates => quote!(let (#s, #c) = (sin[#i], cos[#i]);),
             TrigSource::Precomputed => quote!(let (#s, #c) = (trig.sin[#i], trig.cos[#i]);),
+            TrigSource::Libm => quote!(let (#s, #c) = q[#i].sin_cos();),
         }
     });
-    // Every coordinate's sin and cos in one vectorizable pass (see `sin_cos`).
+    // Every coordinate's sin and cos in one vectorizable pass (see `elementary`).
     let first = match source {
         TrigSource::Coordinates if used.is_empty() => TokenStream::new(),
+        TrigSource::Libm => TokenStream::new(),
         TrigSource::Coordinates => quote!(let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());),
         TrigSource::Precomputed => quote!(let q = &trig.q;),
     };

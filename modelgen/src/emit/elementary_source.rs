@@ -53,3 +53,47 @@ pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
     }
     (sin, cos)
 }
+
+/// `tanh x` within a few ulp of `f64::tanh` (relative; a test compares them at
+/// millions of points from 1e-300 to 40), branch-free and inlined, for the
+/// smooth Coulomb friction law, where libm's `tanh` costs 15–20 ns a call.
+/// `tanh x = −m / (2 + m)` with `m = expm1(−2|x|)`, signed like `x`: no
+/// cancellation at any `x`. `|x|` is clamped to 20 (where `tanh` is 1 in
+/// `f64`); NaN stays NaN.
+///
+/// `expm1(y) = 2ᵏ expm1(r) + (2ᵏ − 1)` with `y = k ln 2 + r`, `|r| ≤ ln 2 / 2`
+/// (ln 2 in two parts, the first with 33 significant bits) and the Taylor
+/// series of `expm1 r` to degree 13 (truncation below 2e-17 relative); `2ᵏ`
+/// is built from its exponent bits and `2ᵏ − 1` is exact for `k ≥ −53`.
+#[inline(always)]
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+pub fn tanh_fast(x: f64) -> f64 {
+    const LN2_HI: f64 = 0.6931471806019545;
+    const LN2_LO: f64 = -4.2009150726810846e-11;
+    const ROUND: f64 = 6755399441055744.0;
+    let a = x.abs();
+    let a = if a > 20.0 { 20.0 } else { a };
+    let y = -2.0 * a;
+    let shifted = y * ::core::f64::consts::LOG2_E + ROUND;
+    let k = shifted - ROUND;
+    let k_bits = shifted.to_bits().wrapping_sub(ROUND.to_bits());
+    let r = (y - k * LN2_HI) - k * LN2_LO;
+    // Estrin's scheme (pairs, then powers r², r⁴, r⁸) keeps the dependency
+    // chain short, so several calls overlap.
+    let r2 = r * r;
+    let r4 = r2 * r2;
+    let r8 = r4 * r4;
+    let p01 = 1.0 / 2.0 + r * (1.0 / 6.0);
+    let p23 = 1.0 / 24.0 + r * (1.0 / 120.0);
+    let p45 = 1.0 / 720.0 + r * (1.0 / 5040.0);
+    let p67 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
+    let p89 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
+    let p1011 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+    let low = (p01 + r2 * p23) + r4 * (p45 + r2 * p67);
+    let high = p89 + r2 * p1011;
+    let tail = low + r8 * high;
+    let expm1_r = r + r * r * tail;
+    let two_k = f64::from_bits(k_bits.wrapping_add(1023) << 52);
+    let m = two_k * expm1_r + (two_k - 1.0);
+    (-m / (2.0 + m)).copysign(x)
+}

@@ -1,29 +1,31 @@
-//! The emitted module's trigonometry: every function starts with the sines
-//! and cosines of the coordinates, one `sin_cos` pair per joint, which costs
-//! about as much as the rest of a rigid-body inverse dynamics. The libm call
-//! (`f64::sin_cos`) is opaque to the optimizer; `sin_cos_source.rs` holds a
-//! branch-free reduction and polynomial that rustc inlines and vectorizes
-//! across the joints (about 1.4× faster than libm for seven joints on
-//! baseline x86-64, 4–5× with `-C target-cpu=native`; BENCHMARKS.md), within
-//! one ulp of libm. The same file is compiled into modelgen's tests, so what
-//! is emitted is what is tested.
+//! The emitted module's elementary functions. Every function starts with the
+//! sines and cosines of the coordinates, one pair per joint, which costs about
+//! as much as the rest of a rigid-body inverse dynamics, and the smooth
+//! Coulomb friction takes a `tanh` per joint. The libm calls are opaque to
+//! the optimizer; `elementary_source.rs` holds branch-free reductions and
+//! polynomials that rustc inlines and, for `sin_cos_all`, vectorizes across
+//! the joints (seven `sin_cos`: about 1.9× faster than libm on baseline
+//! x86-64, 3.5× with `-C target-cpu=native`; `tanh`: about 1.5×; see
+//! BENCHMARKS.md), within one ulp of libm for sin/cos and a few for `tanh`.
+//! The same file is compiled into modelgen's tests, so what is emitted is
+//! what is tested.
 
 use proc_macro2::TokenStream;
 use quote::ToTokens;
 
 /// The source of the emitted trigonometry (also `include!`d by the tests).
-const SOURCE: &str = include_str!("sin_cos_source.rs");
+const SOURCE: &str = include_str!("elementary_source.rs");
 
-/// `sin_cos_reduced` and `sin_cos_all`, as items of the emitted module.
+/// `sin_cos_reduced`, `sin_cos_all` and `tanh_fast`, as items of the emitted module.
 pub(super) fn items() -> TokenStream {
-    let file: syn::File = syn::parse_str(SOURCE).expect("sin_cos_source.rs is valid Rust");
+    let file: syn::File = syn::parse_str(SOURCE).expect("elementary_source.rs is valid Rust");
     file.into_token_stream()
 }
 
 #[cfg(test)]
 #[allow(unreachable_pub)]
 mod tests {
-    include!("sin_cos_source.rs");
+    include!("elementary_source.rs");
 
     /// A xorshift stream of `f64` in `[-range, range)`.
     fn uniform(seed: u64, range: f64) -> impl Iterator<Item = f64> {
@@ -68,6 +70,25 @@ mod tests {
         assert_eq!((s[1], c[1]), 0.5f64.sin_cos());
         let (s, _) = sin_cos_all(&[f64::INFINITY]);
         assert!(s[0].is_nan());
+    }
+
+    #[test]
+    fn tanh_within_a_few_ulp_of_libm() {
+        let mut worst: f64 = 0.0;
+        for (seed, range) in [(5, 25.0), (6, 1.0), (7, 1e-3), (8, 1e-9), (9, 1e-200)] {
+            for x in uniform(seed, range).take(400_000) {
+                let (got, want) = (tanh_fast(x), x.tanh());
+                let rel = if want == 0.0 { got.abs() } else { ((got - want) / want).abs() };
+                worst = worst.max(rel);
+                assert!(rel <= 4.0 * f64::EPSILON, "x = {x:e}: {got} vs {want}");
+            }
+        }
+        assert!(worst > 0.0, "compared against libm, not itself");
+        assert_eq!(tanh_fast(0.0), 0.0);
+        assert!(tanh_fast(-0.0).is_sign_negative());
+        assert!(tanh_fast(f64::NAN).is_nan());
+        assert_eq!((tanh_fast(f64::INFINITY), tanh_fast(-f64::INFINITY)), (1.0, -1.0));
+        assert_eq!((tanh_fast(20.0), tanh_fast(1e300)), (1.0, 1.0));
     }
 
     #[test]
