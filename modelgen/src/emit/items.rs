@@ -278,8 +278,8 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
         TrigSource::Precomputed => {
             let name = f.trig_name().expect("a twin is emitted only when marked");
             let doc = format!(
-                " [`{}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
-                 the same code and result, without calling `sin_cos`.",
+                " [`{0}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
+                 `{0}(q, …)` is `{0}_with_trig(&JointTrig::new(q), …)`, so both give the same bits.",
                 f.name
             );
             (ident(&name), doc, 0.0)
@@ -289,6 +289,28 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
         " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
         counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
     );
+    // A function with a twin calls it: one body per function in the module
+    // (half the code to format and compile), and the same bits either way,
+    // since `JointTrig::new` computes exactly this prologue's sines and cosines.
+    let body = match (source, f.trig_name()) {
+        (TrigSource::Coordinates, Some(twin)) if f.with_trig => {
+            let twin = ident(&twin);
+            let args = [
+                (i.qd, quote!(qd,)),
+                (i.qdd, quote!(qdd,)),
+                (i.forces, quote!(forces,)),
+                (i.disturbance, quote!(lambda,)),
+            ]
+            .into_iter()
+            .filter_map(|(on, arg)| on.then_some(arg));
+            quote!(#twin(&JointTrig::new(q), #(#args)* p))
+        }
+        _ => quote! {
+            #prologue
+            #(#lets)*
+            #body_value
+        },
+    };
     quote! {
         #[doc = #doc]
         #[doc = ""]
@@ -296,9 +318,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
         #[allow(unused_variables, clippy::all)]
         #[inline]
         pub fn #name(#state p: &Params) -> #ret {
-            #prologue
-            #(#lets)*
-            #body_value
+            #body
         }
     }
 }
