@@ -50,10 +50,9 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
     };
     let mut fns = Vec::new();
     for f in &functions(model) {
-        fns.push(function(model, f, &na, TrigSource::Coordinates));
-        if f.with_trig {
-            fns.push(function(model, f, &na, TrigSource::Precomputed));
-        }
+        let sources: &[TrigSource] =
+            if f.with_trig { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
+        fns.extend(function(model, f, &na, sources));
     }
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
@@ -216,7 +215,8 @@ fn params(layout: &Layout) -> TokenStream {
 
 /// The function `f`, reading sines and cosines as `source` says: the plain
 /// function, or its `_with_trig` twin (same body after the prologue).
-fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> TokenStream {
+/// `f` once per trig source in `sources`, scheduled and written once.
+fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource]) -> Vec<TokenStream> {
     let pool = &model.pool;
     let roots = f.roots();
     let program = Program::schedule(pool, &roots);
@@ -232,7 +232,6 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
         names[id.index()] = Some(t);
     }
     let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: false };
-    let prologue = trig::prologue(source, &program.trig);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {
@@ -255,72 +254,79 @@ fn function(model: &Model, f: &Function, na: &syn::Path, source: TrigSource) -> 
         }
         None => types.remove(0),
     };
-    let mut state = TokenStream::new();
-    let i = f.inputs;
-    let q_arg = match source {
-        TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
-        TrigSource::Precomputed => quote!(trig: &JointTrig,),
-    };
-    for (on, arg) in [
-        (i.q, q_arg),
-        (i.qd, quote!(qd: &#na::SVector<f64, DOF>,)),
-        (i.qdd, quote!(qdd: &#na::SVector<f64, DOF>,)),
-        (i.forces, quote!(forces: &[#na::Vector3<f64>; N_INTERACTION],)),
-        (i.disturbance, quote!(lambda: &#na::SVector<f64, DOF>,)),
-    ] {
-        if on {
-            state.extend(arg);
-        }
-    }
     let counts = program.op_counts(pool);
-    let (name, doc, trig_calls) = match source {
-        TrigSource::Coordinates | TrigSource::Libm => (ident(f.name), format!(" {}", f.doc), counts.trig),
-        TrigSource::Precomputed => {
-            let name = f.trig_name().expect("a twin is emitted only when marked");
-            let doc = format!(
-                " [`{0}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
-                 `{0}(q, …)` is `{0}_with_trig(&JointTrig::new(q), …)`, so both give the same bits.",
-                f.name
-            );
-            (ident(&name), doc, 0.0)
+    let i = f.inputs;
+    let mut out = Vec::new();
+    for &source in sources {
+        let mut state = TokenStream::new();
+        let q_arg = match source {
+            TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
+            TrigSource::Precomputed => quote!(trig: &JointTrig,),
+        };
+        for (on, arg) in [
+            (i.q, q_arg),
+            (i.qd, quote!(qd: &#na::SVector<f64, DOF>,)),
+            (i.qdd, quote!(qdd: &#na::SVector<f64, DOF>,)),
+            (i.forces, quote!(forces: &[#na::Vector3<f64>; N_INTERACTION],)),
+            (i.disturbance, quote!(lambda: &#na::SVector<f64, DOF>,)),
+        ] {
+            if on {
+                state.extend(arg);
+            }
         }
-    };
-    let cost = format!(
-        " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
-        counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
-    );
-    // A function with a twin calls it: one body per function in the module
-    // (half the code to format and compile), and the same bits either way,
-    // since `JointTrig::new` computes exactly this prologue's sines and cosines.
-    let body = match (source, f.trig_name()) {
-        (TrigSource::Coordinates, Some(twin)) if f.with_trig => {
-            let twin = ident(&twin);
-            let args = [
-                (i.qd, quote!(qd,)),
-                (i.qdd, quote!(qdd,)),
-                (i.forces, quote!(forces,)),
-                (i.disturbance, quote!(lambda,)),
-            ]
-            .into_iter()
-            .filter_map(|(on, arg)| on.then_some(arg));
-            quote!(#twin(&JointTrig::new(q), #(#args)* p))
-        }
-        _ => quote! {
-            #prologue
-            #(#lets)*
-            #body_value
-        },
-    };
-    quote! {
-        #[doc = #doc]
-        #[doc = ""]
-        #[doc = #cost]
-        #[allow(unused_variables, clippy::all)]
-        #[inline]
-        pub fn #name(#state p: &Params) -> #ret {
-            #body
-        }
+        let (name, doc, trig_calls) = match source {
+            TrigSource::Coordinates | TrigSource::Libm => (ident(f.name), format!(" {}", f.doc), counts.trig),
+            TrigSource::Precomputed => {
+                let name = f.trig_name().expect("a twin is emitted only when marked");
+                let doc = format!(
+                    " [`{0}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
+                     `{0}(q, …)` is `{0}_with_trig(&JointTrig::new(q), …)`, so both give the same bits.",
+                    f.name
+                );
+                (ident(&name), doc, 0.0)
+            }
+        };
+        let cost = format!(
+            " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
+            counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
+        );
+        // A function with a twin calls it: one body per function in the module
+        // (half the code to format and compile), and the same bits either way,
+        // since `JointTrig::new` computes exactly this prologue's sines and cosines.
+        let body = match (source, f.trig_name()) {
+            (TrigSource::Coordinates, Some(twin)) => {
+                let twin = ident(&twin);
+                let args = [
+                    (i.qd, quote!(qd,)),
+                    (i.qdd, quote!(qdd,)),
+                    (i.forces, quote!(forces,)),
+                    (i.disturbance, quote!(lambda,)),
+                ]
+                .into_iter()
+                .filter_map(|(on, arg)| on.then_some(arg));
+                quote!(#twin(&JointTrig::new(q), #(#args)* p))
+            }
+            _ => {
+                let prologue = trig::prologue(source, &program.trig);
+                quote! {
+                    #prologue
+                    #(#lets)*
+                    #body_value
+                }
+            }
+        };
+        out.push(quote! {
+            #[doc = #doc]
+            #[doc = ""]
+            #[doc = #cost]
+            #[allow(unused_variables, clippy::all)]
+            #[inline]
+            pub fn #name(#state p: &Params) -> #ret {
+                #body
+            }
+        });
     }
+    out
 }
 
 /// Rust for each external atom: `forces[j][k]`, `lambda[i]`. Gravity atoms are
