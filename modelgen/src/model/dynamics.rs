@@ -21,7 +21,9 @@
 //! built from the Christoffel symbols of `M`.
 //!
 //! From the one pass, by exact substitution: `M q̈` (q̇ = 0, g = 0), `C q̇`
-//! (q̈ = 0, g = 0), `g(q)` (q̇ = q̈ = 0) and `M_ij = ∂(M q̈)_i / ∂q̈_j`. The
+//! (q̈ = 0, g = 0), `g(q)` (q̇ = q̈ = 0) and, for the absolute convention,
+//! `M_ij = ∂(M q̈)_i / ∂q̈_j` (serial layouts take M from the composite-rigid-body
+//! algorithm of `crba`, about half the operations). The
 //! Coriolis matrix is the one of the Christoffel symbols,
 //! `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, so that
 //! `Ṁ − 2C` is skew-symmetric; it is computed as `½ ∂(C q̇)/∂q̇`, which is the
