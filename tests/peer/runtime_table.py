@@ -298,8 +298,9 @@ def main():
           f"`rigid_body_torque` ({ns(rbn)} ns) spends {100 * sc / rbn:.0f} % of its time there. The emitted one "
           f"({ns(rb)} ns) is {ns(rbt)} ns without any trigonometry (`rigid_body_torque_with_trig`), so "
           f"numeric / emitted is bounded by {ns(rbn)} / ({ns(rbt)} + the trigonometry): "
-          f"{rbn / (rbt + st):.1f}× with `sin_cos_all`, {rbn / rbt:.1f}× with the trigonometry free; the ≥ 4× "
-          "target against the in-repo RNEA needs fewer flops in the serial recursion as well.")
+          f"{rbn / (rbt + st):.1f}× with `sin_cos_all`, {rbn / rbt:.1f}× with the trigonometry free"
+          + ("; the ≥ 4× target against the in-repo RNEA needs fewer flops in the serial recursion as well."
+             if rbn / rbt < 4 else "."))
     fd, mb = c(S, "forward_dynamics", "emitted"), c(S, "mass_matrix_and_bias", "emitted")
     aba = p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD")
     rfd, mrb = c(S, "rigid_body_forward_dynamics", "emitted"), c(S, "mass_matrix_and_rigid_bias", "emitted")

@@ -17,15 +17,7 @@ fn ident(name: &str) -> Ident {
 }
 
 fn camel(name: &str) -> Ident {
-    let mut out = String::new();
-    for part in name.split('_').filter(|s| !s.is_empty()) {
-        let mut chars = part.chars();
-        if let Some(first) = chars.next() {
-            out.extend(first.to_uppercase());
-            out.push_str(chars.as_str());
-        }
-    }
-    ident(&out)
+    ident(&crate::layout::camel_case(name))
 }
 
 pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {

@@ -39,6 +39,7 @@ mod validate;
 
 pub use limits::{Limits, MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS, MAX_MAGNITUDE};
 pub use pexpr::ParamExpr;
+pub(crate) use validate::camel_case;
 
 use crate::error::Result;
 use nalgebra::{Unit, Vector3};

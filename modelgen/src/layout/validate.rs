@@ -552,7 +552,7 @@ fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
 }
 
 /// `adult_tall` → `AdultTall`: how the emitted `Size` enum names a preset.
-fn camel_case(name: &str) -> String {
+pub(crate) fn camel_case(name: &str) -> String {
     let mut out = String::new();
     for part in name.split('_').filter(|s| !s.is_empty()) {
         let mut chars = part.chars();

@@ -39,7 +39,7 @@
 //! with no point Jacobian formed; the breakdown's terms (`J_jᵀ Γ_j`, `τ_s`)
 //! are that pass with the other atoms substituted away.
 
-use super::kinematics::lower;
+use super::kinematics::{lower, lower3};
 use super::vec3::{self, V3};
 use super::Model;
 use crate::expr::{ExprId, Node, Pool, Var};
@@ -210,7 +210,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
     for item in &layout.inertias {
         let b = model.bodies[item.body];
         let m = lower(p, &item.mass);
-        let c = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let c = lower3(p, &item.com);
         let rc = vec3::mat_vec(p, &b.rotation, c);
         let pc = vec3::add(p, b.position, rc);
         let gp = dot(p, g_atoms, pc);

@@ -36,7 +36,8 @@ pub(crate) fn lower(pool: &mut Pool, e: &ParamExpr) -> ExprId {
     }
 }
 
-fn lower3(pool: &mut Pool, v: &[ParamExpr; 3]) -> V3 {
+/// A layout vector of parameter expressions, lowered component by component.
+pub(super) fn lower3(pool: &mut Pool, v: &[ParamExpr; 3]) -> V3 {
     [lower(pool, &v[0]), lower(pool, &v[1]), lower(pool, &v[2])]
 }
 

@@ -10,7 +10,7 @@
 //! `N = h_w × (a_o − g) + R (I_o α_b + ω_b × I_o ω_b)`.
 
 use super::dynamics::{dot, sym3, transpose, Load, Pass};
-use super::kinematics::lower;
+use super::kinematics::{lower, lower3};
 use super::vec3::{self, V3};
 use super::Model;
 use crate::expr::{ExprId, Pool};
@@ -25,7 +25,7 @@ pub(super) fn groups(p: &mut Pool, layout: &Layout) -> (Vec<usize>, Vec<V3>) {
     let mut shift = vec![zero; nb];
     for (j, joint) in layout.joints.iter().enumerate() {
         if joint.kind == JointKind::Fixed {
-            let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+            let o = lower3(p, &joint.origin);
             root[j + 1] = root[joint.parent];
             shift[j + 1] = vec3::add(p, shift[joint.parent], o);
         } else {
@@ -42,7 +42,7 @@ pub(super) fn lump(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3]) 
     let mut groups: Vec<Option<Group>> = vec![None; layout.bodies()];
     for item in &layout.inertias {
         let m = lower(p, &item.mass);
-        let own = [lower(p, &item.com[0]), lower(p, &item.com[1]), lower(p, &item.com[2])];
+        let own = lower3(p, &item.com);
         let c = vec3::add(p, shift[item.body], own);
         let i_c: [ExprId; 6] = std::array::from_fn(|k| lower(p, &item.inertia[k]));
         let mc = vec3::scale(p, m, c);
@@ -123,6 +123,14 @@ pub(super) fn group_wrench(
     (f, moment, p.add(t, wiw))
 }
 
+/// Adds the wrench `(f, n)` (force, moment about the origin of group `b`) to
+/// group `b`'s sums: what both passes do for a point load (`n = r × f`) and
+/// for a child's wrench carried to its parent.
+pub(super) fn add_wrench(p: &mut Pool, force: &mut [V3], moment: &mut [V3], b: usize, f: V3, n: V3) {
+    force[b] = vec3::add(p, force[b], f);
+    moment[b] = vec3::add(p, moment[b], n);
+}
+
 pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
@@ -155,12 +163,11 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
         if g == 0 {
             continue;
         }
-        let o = [lower(p, &point.offset[0]), lower(p, &point.offset[1]), lower(p, &point.offset[2])];
+        let o = lower3(p, &point.offset);
         let local = vec3::add(p, shift[point.body], o);
         let r = vec3::mat_vec(p, &model.bodies[g].rotation, local);
         let lever = vec3::cross(p, r, load.force);
-        force[g] = vec3::add(p, force[g], load.force);
-        moment[g] = vec3::add(p, moment[g], lever);
+        add_wrench(p, &mut force, &mut moment, g, load.force, lever);
     }
     let mut tau = vec![p.zero(); layout.dof()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
@@ -184,8 +191,8 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
             (Convention::Absolute, JointKind::Revolute { .. }) => lever,
             _ => vec3::add(p, moment[child], lever),
         };
-        moment[parent] = vec3::add(p, moment[parent], carried);
-        force[parent] = vec3::add(p, force[parent], force[child]);
+        let f = force[child];
+        add_wrench(p, &mut force, &mut moment, parent, f, carried);
     }
     Pass { tau, kinetic, load_velocity }
 }

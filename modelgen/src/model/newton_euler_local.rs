@@ -26,7 +26,8 @@
 //! (revolute) or `a · F(c)` (prismatic), all in body frames.
 
 use super::dynamics::{dot, transpose, Load, LoadFrame, Pass};
-use super::kinematics::lower;
+use super::kinematics::lower3;
+use super::newton_euler_ground::add_wrench;
 use super::vec3::{self, M3, V3};
 use super::Model;
 use crate::expr::{Pool, Var};
@@ -72,7 +73,7 @@ pub(super) fn link(p: &mut Pool, layout: &Layout, shift: &[V3], j: usize) -> Opt
         JointKind::Prismatic { axis } => (axis, false),
     };
     let coordinate = joint.coordinate.map(|i| i as u32);
-    let o = [lower(p, &joint.origin[0]), lower(p, &joint.origin[1]), lower(p, &joint.origin[2])];
+    let o = lower3(p, &joint.origin);
     let mut offset = vec3::add(p, shift[joint.parent], o);
     let axis = match coordinate {
         Some(_) => vec3::constant(p, &unit),
@@ -176,7 +177,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
     for load in loads {
         let point = &layout.points[load.point];
         let g = root[point.body];
-        let o = [lower(p, &point.offset[0]), lower(p, &point.offset[1]), lower(p, &point.offset[2])];
+        let o = lower3(p, &point.offset);
         let r = vec3::add(p, shift[point.body], o);
         let lg = local[g];
         let wr = vec3::cross(p, lg.w, r);
@@ -189,8 +190,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
             LoadFrame::Pass => load.force,
         };
         let lever = vec3::cross(p, r, f);
-        force[g] = vec3::add(p, force[g], f);
-        moment[g] = vec3::add(p, moment[g], lever);
+        add_wrench(p, &mut force, &mut moment, g, f, lever);
     }
 
     let mut tau = vec![p.zero(); layout.dof()];
@@ -213,8 +213,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
         let lever = vec3::cross(p, r, f);
         let carried = vec3::add(p, n, lever);
         let parent = root[joint.parent];
-        moment[parent] = vec3::add(p, moment[parent], carried);
-        force[parent] = vec3::add(p, force[parent], f);
+        add_wrench(p, &mut force, &mut moment, parent, f, carried);
     }
     Pass { tau, kinetic, load_velocity }
 }

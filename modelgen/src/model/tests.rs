@@ -65,9 +65,11 @@ fn absolute_point_b_is_the_papers_eq_29() {
 #[test]
 fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
-    // ~2,725 derived nodes, plus ~1,430 the like-term collection adds beside
-    // the ones it replaces (the arena keeps both).
-    assert!(model.node_count() < 4500, "{} nodes (kinematics and dynamics)", model.node_count());
+    // What the emitted functions reach (1,983 now): the arena also keeps the
+    // nodes that like-term collection replaced.
+    let roots: Vec<_> = crate::emit::functions(&model).iter().flat_map(|f| f.roots()).collect();
+    let live = model.pool.dag_size(roots);
+    assert!(live < 2500, "{live} nodes reached by the emitted functions (kinematics and dynamics)");
 }
 
 /// The Newton–Euler torques equal the Euler–Lagrange equations built from the
