@@ -29,7 +29,7 @@ mod numeric;
 use criterion::{black_box, Bencher, Criterion};
 use modelgen_generated::{upper_limb, upper_limb_serial};
 use nalgebra::{SMatrix, SVector, Vector3};
-use numeric::{absolute::Absolute, serial::Serial, Chain};
+use numeric::{absolute::Absolute, serial::Serial, Chain, Numeric};
 use rand::{Rng, SeedableRng};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};

@@ -19,7 +19,7 @@
 //! `M_ij = (a_i × L_i) · (a_j × H_j)` for `i < j`, `H_j = h_j + m_{>j} L_j`.
 //! Serial chains of groups only (asserted).
 
-use super::{Breakdown, Chain, Kinematics, PointAt, Rot, Terms, GROUND};
+use super::{Chain, Kinematics, Numeric, PointAt, Rot, Terms, GROUND};
 use nalgebra::{SMatrix, SVector, Vector3};
 
 type V3 = Vector3<f64>;
@@ -62,6 +62,62 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
         Absolute { c, base, link, a_link, a_h, axial, diagonal, h_beyond }
     }
 
+    /// Columns `a_i × L_i` before the end point's group, `a_k × (x_E − p_k)` at
+    /// it; the end body's angular velocity is `a_k q̇_k`.
+    pub(crate) fn end_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
+        let c = &self.c;
+        let mut j = SMatrix::<f64, 6, N>::zeros();
+        let Some(g) = c.points[c.end].group() else { return j };
+        for i in 0..g {
+            let col = c.axis[i].rotation(q[i]).apply(&self.a_link[i]);
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&col);
+        }
+        let o = c.points[c.end].offset();
+        let r = c.axis[g].rotation(q[g]).apply(&o);
+        j.fixed_view_mut::<3, 1>(0, g).copy_from(&c.axis[g].cross(&r));
+        j.fixed_view_mut::<3, 1>(3, g).copy_from(&c.axis[g].vector());
+        j
+    }
+
+    /// [`Self::end_jacobian`] from precomputed rotations.
+    #[inline(always)]
+    fn end_jacobian_with(&self, e: &[Rot; N]) -> SMatrix<f64, 6, N> {
+        let c = &self.c;
+        let mut j = SMatrix::<f64, 6, N>::zeros();
+        let Some(g) = c.points[c.end].group() else { return j };
+        for (i, (ei, al)) in e.iter().zip(&self.a_link).take(g).enumerate() {
+            j.fixed_view_mut::<3, 1>(0, i).copy_from(&ei.apply(al));
+        }
+        let r = e[g].apply(&c.points[c.end].offset());
+        j.fixed_view_mut::<3, 1>(0, g).copy_from(&c.axis[g].cross(&r));
+        j.fixed_view_mut::<3, 1>(3, g).copy_from(&c.axis[g].vector());
+        j
+    }
+
+    /// `g_i = a_i · (g × R_i H_i)`.
+    pub(crate) fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        let g = self.c.gravity;
+        SVector::from_fn(|i, _| {
+            let hw = self.c.axis[i].rotation(q[i]).apply(&self.h_beyond[i]);
+            self.c.axis[i].dot(&g.cross(&hw))
+        })
+    }
+
+    /// M, C q̇, g and the end Jacobian, the rotations computed once.
+    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let g = self.c.gravity;
+        Terms {
+            mass_matrix: self.mass_matrix_with(&e),
+            coriolis: self.pass::<true, false, false, true, false, false>(&e, qd, &z, &[V3::zeros(); F]),
+            gravity: SVector::from_fn(|i, _| self.c.axis[i].dot(&g.cross(&e[i].apply(&self.h_beyond[i])))),
+            end_jacobian: self.end_jacobian_with(&e),
+        }
+    }
+}
+
+impl<const N: usize, const P: usize, const F: usize, const C: usize> Numeric<N, P, F> for Absolute<N, P, F, C> {
     #[inline(always)]
     fn rotations(&self, q: &SVector<f64, N>) -> [Rot; N] {
         std::array::from_fn(|i| self.c.axis[i].rotation(q[i]))
@@ -124,60 +180,6 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
             }
         }
         out
-    }
-
-    pub(crate) fn positions(&self, q: &SVector<f64, N>) -> [V3; P] {
-        let z = SVector::zeros();
-        self.fk::<false, false>(q, &z, &z).position
-    }
-
-    pub(crate) fn velocities(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> [V3; P] {
-        self.fk::<true, false>(q, qd, &SVector::zeros()).velocity
-    }
-
-    pub(crate) fn accelerations(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, qdd: &SVector<f64, N>) -> [V3; P] {
-        self.fk::<false, true>(q, qd, qdd).acceleration
-    }
-
-    pub(crate) fn point_kinematics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> Kinematics<P> {
-        self.fk::<true, true>(q, qd, qdd)
-    }
-
-    /// Columns `a_i × L_i` before the end point's group, `a_k × (x_E − p_k)` at
-    /// it; the end body's angular velocity is `a_k q̇_k`.
-    pub(crate) fn end_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
-        let c = &self.c;
-        let mut j = SMatrix::<f64, 6, N>::zeros();
-        let Some(g) = c.points[c.end].group() else { return j };
-        for i in 0..g {
-            let col = c.axis[i].rotation(q[i]).apply(&self.a_link[i]);
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&col);
-        }
-        let o = c.points[c.end].offset();
-        let r = c.axis[g].rotation(q[g]).apply(&o);
-        j.fixed_view_mut::<3, 1>(0, g).copy_from(&c.axis[g].cross(&r));
-        j.fixed_view_mut::<3, 1>(3, g).copy_from(&c.axis[g].vector());
-        j
-    }
-
-    /// [`Self::end_jacobian`] from precomputed rotations.
-    #[inline(always)]
-    fn end_jacobian_with(&self, e: &[Rot; N]) -> SMatrix<f64, 6, N> {
-        let c = &self.c;
-        let mut j = SMatrix::<f64, 6, N>::zeros();
-        let Some(g) = c.points[c.end].group() else { return j };
-        for (i, (ei, al)) in e.iter().zip(&self.a_link).take(g).enumerate() {
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&ei.apply(al));
-        }
-        let r = e[g].apply(&c.points[c.end].offset());
-        j.fixed_view_mut::<3, 1>(0, g).copy_from(&c.axis[g].cross(&r));
-        j.fixed_view_mut::<3, 1>(3, g).copy_from(&c.axis[g].vector());
-        j
     }
 
     /// One projected Newton–Euler pass; the flags as in the serial RNEA.
@@ -271,79 +273,6 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
     }
 
     #[inline(always)]
-    fn joint_friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
-        SVector::from_fn(|i, _| self.c.friction[i].torque(qd[i]))
-    }
-
-    pub(crate) fn rigid_body_torque(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
-        self.pass::<true, true, true, true, false, false>(&self.rotations(q), qd, qdd, &[V3::zeros(); F])
-    }
-
-    pub(crate) fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
-        let z = SVector::zeros();
-        self.pass::<true, false, false, true, false, false>(&self.rotations(q), qd, &z, &[V3::zeros(); F])
-    }
-
-    /// `g_i = a_i · (g × R_i H_i)`.
-    pub(crate) fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        let g = self.c.gravity;
-        SVector::from_fn(|i, _| {
-            let hw = self.c.axis[i].rotation(q[i]).apply(&self.h_beyond[i]);
-            self.c.axis[i].dot(&g.cross(&hw))
-        })
-    }
-
-    /// M, C q̇, g and the end Jacobian, the rotations computed once.
-    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let g = self.c.gravity;
-        Terms {
-            mass_matrix: self.mass_matrix_with(&e),
-            coriolis: self.pass::<true, false, false, true, false, false>(&e, qd, &z, &[V3::zeros(); F]),
-            gravity: SVector::from_fn(|i, _| self.c.axis[i].dot(&g.cross(&e[i].apply(&self.h_beyond[i])))),
-            end_jacobian: self.end_jacobian_with(&e),
-        }
-    }
-
-    pub(crate) fn inverse_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
-        self.pass::<true, true, true, true, true, true>(&self.rotations(q), qd, qdd, forces) + self.joint_friction(qd)
-            - lambda
-    }
-
-    pub(crate) fn inverse_dynamics_breakdown(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> Breakdown<N> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let nf = [V3::zeros(); F];
-        let inertial = self.pass::<false, true, false, true, false, false>(&e, &z, qdd, &nf);
-        let coriolis = self.pass::<true, false, false, true, false, false>(&e, qd, &z, &nf);
-        let gravity = self.pass::<false, false, true, true, false, false>(&e, &z, &z, &nf);
-        let friction = self.pass::<true, false, false, false, true, false>(&e, qd, &z, &nf) + self.joint_friction(qd);
-        let external = -self.pass::<false, false, false, false, false, true>(&e, &z, &z, forces);
-        let total = inertial + coriolis + gravity + friction - external - lambda;
-        Breakdown { inertial, coriolis, gravity, friction, external, total }
-    }
-
-    #[inline(always)]
     fn mass_matrix_with(&self, e: &[Rot; N]) -> SMatrix<f64, N, N> {
         let u: [V3; N] = std::array::from_fn(|i| e[i].apply(&self.a_link[i]));
         let v: [V3; N] = std::array::from_fn(|j| e[j].apply(&self.a_h[j]));
@@ -359,46 +288,8 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Absolute<N,
         m
     }
 
-    pub(crate) fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        self.mass_matrix_with(&self.rotations(q))
-    }
-
-    pub(crate) fn forward_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> Option<SVector<f64, N>> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let bias =
-            self.pass::<true, false, true, true, true, true>(&e, qd, &z, forces) + self.joint_friction(qd) - lambda;
-        super::cholesky_solve(&self.mass_matrix_with(&e), &(tau - bias))
-    }
-
-    /// M and the rigid-body bias `C q̇ + g` (q̈ = 0, no friction, no forces), the
-    /// rotations computed once.
-    pub(crate) fn mass_matrix_and_rigid_bias(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-    ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        (self.mass_matrix_with(&e), self.pass::<true, false, true, true, false, false>(&e, qd, &z, &[V3::zeros(); F]))
-    }
-
-    /// Rigid-body forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`, the counterpart of
-    /// Pinocchio's `aba`, by the mass matrix, the bias and a Cholesky solve.
-    pub(crate) fn rigid_body_forward_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-    ) -> Option<SVector<f64, N>> {
-        let (m, bias) = self.mass_matrix_and_rigid_bias(q, qd);
-        super::cholesky_solve(&m, &(tau - bias))
+    #[inline(always)]
+    fn joint_friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| self.c.friction[i].torque(qd[i]))
     }
 }

@@ -475,3 +475,141 @@ pub(crate) fn cholesky_solve<const N: usize>(m: &SMatrix<f64, N, N>, b: &SVector
         None
     }
 }
+
+/// What each convention's reference provides — its rotations, forward
+/// kinematics, Newton–Euler pass (the const flags switch velocity,
+/// acceleration, gravity, inertial, skin-friction and interaction-force terms)
+/// and mass matrix — and the quantities both build from them the same way.
+pub(crate) trait Numeric<const N: usize, const P: usize, const F: usize> {
+    fn rotations(&self, q: &SVector<f64, N>) -> [Rot; N];
+    fn fk<const V: bool, const A: bool>(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+    ) -> Kinematics<P>;
+    fn pass<
+        const VEL: bool,
+        const ACC: bool,
+        const GRAV: bool,
+        const INERTIAL: bool,
+        const SKIN: bool,
+        const EXT: bool,
+    >(
+        &self,
+        e: &[Rot; N],
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        forces: &[Vector3<f64>; F],
+    ) -> SVector<f64, N>;
+    fn mass_matrix_with(&self, e: &[Rot; N]) -> SMatrix<f64, N, N>;
+    fn joint_friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N>;
+
+    fn positions(&self, q: &SVector<f64, N>) -> [Vector3<f64>; P] {
+        let z = SVector::zeros();
+        self.fk::<false, false>(q, &z, &z).position
+    }
+
+    fn velocities(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> [Vector3<f64>; P] {
+        self.fk::<true, false>(q, qd, &SVector::zeros()).velocity
+    }
+
+    fn accelerations(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, qdd: &SVector<f64, N>) -> [Vector3<f64>; P] {
+        self.fk::<false, true>(q, qd, qdd).acceleration
+    }
+
+    fn point_kinematics(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, qdd: &SVector<f64, N>) -> Kinematics<P> {
+        self.fk::<true, true>(q, qd, qdd)
+    }
+
+    /// `M q̈ + C q̇ + g` (the RNEA).
+    fn rigid_body_torque(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, qdd: &SVector<f64, N>) -> SVector<f64, N> {
+        self.pass::<true, true, true, true, false, false>(&self.rotations(q), qd, qdd, &[Vector3::zeros(); F])
+    }
+
+    /// `C q̇`: the pass with `q̈ = 0` and no gravity.
+    fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        let z = SVector::zeros();
+        self.pass::<true, false, false, true, false, false>(&self.rotations(q), qd, &z, &[Vector3::zeros(); F])
+    }
+
+    /// Eq. (18): `M q̈ + C q̇ + g + τ_r + τ_s − Σ JᵀΓ − λ`, one pass with the
+    /// skin-friction and interaction forces applied to their bodies.
+    fn inverse_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        forces: &[Vector3<f64>; F],
+        lambda: &SVector<f64, N>,
+    ) -> SVector<f64, N> {
+        self.pass::<true, true, true, true, true, true>(&self.rotations(q), qd, qdd, forces) + self.joint_friction(qd)
+            - lambda
+    }
+
+    /// Eq. (18) term by term (rotations shared, one pass per term).
+    fn inverse_dynamics_breakdown(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        qdd: &SVector<f64, N>,
+        forces: &[Vector3<f64>; F],
+        lambda: &SVector<f64, N>,
+    ) -> Breakdown<N> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let nf = [Vector3::zeros(); F];
+        let inertial = self.pass::<false, true, false, true, false, false>(&e, &z, qdd, &nf);
+        let coriolis = self.pass::<true, false, false, true, false, false>(&e, qd, &z, &nf);
+        let gravity = self.pass::<false, false, true, true, false, false>(&e, &z, &z, &nf);
+        let friction = self.pass::<true, false, false, false, true, false>(&e, qd, &z, &nf) + self.joint_friction(qd);
+        let external = -self.pass::<false, false, false, false, false, true>(&e, &z, &z, forces);
+        let total = inertial + coriolis + gravity + friction - external - lambda;
+        Breakdown { inertial, coriolis, gravity, friction, external, total }
+    }
+
+    fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
+        self.mass_matrix_with(&self.rotations(q))
+    }
+
+    /// `q̈ = M⁻¹ (τ − bias)`, bias = eq. (18) at `q̈ = 0`.
+    fn forward_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+        forces: &[Vector3<f64>; F],
+        lambda: &SVector<f64, N>,
+    ) -> Option<SVector<f64, N>> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let bias =
+            self.pass::<true, false, true, true, true, true>(&e, qd, &z, forces) + self.joint_friction(qd) - lambda;
+        cholesky_solve(&self.mass_matrix_with(&e), &(tau - bias))
+    }
+
+    /// M and the rigid-body bias `C q̇ + g` (q̈ = 0, no friction, no forces), the
+    /// rotations computed once.
+    fn mass_matrix_and_rigid_bias(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+    ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let bias = self.pass::<true, false, true, true, false, false>(&e, qd, &z, &[Vector3::zeros(); F]);
+        (self.mass_matrix_with(&e), bias)
+    }
+
+    /// Rigid-body forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`, the counterpart of
+    /// Pinocchio's `aba`, by the mass matrix, the bias and a Cholesky solve.
+    fn rigid_body_forward_dynamics(
+        &self,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        tau: &SVector<f64, N>,
+    ) -> Option<SVector<f64, N>> {
+        let (m, bias) = self.mass_matrix_and_rigid_bias(q, qd);
+        cholesky_solve(&m, &(tau - bias))
+    }
+}

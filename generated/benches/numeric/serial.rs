@@ -11,7 +11,7 @@
 //! - Forward dynamics: CRBA, the bias torques by RNEA with `q̈ = 0`, and a
 //!   fixed-size Cholesky solve.
 
-use super::{Breakdown, Chain, Kinematics, PointAt, Rot, Terms, GROUND};
+use super::{Chain, Kinematics, Numeric, PointAt, Rot, Terms, GROUND};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 type V3 = Vector3<f64>;
@@ -35,6 +35,68 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
         Serial { c, on_end_path }
     }
 
+    /// Geometric Jacobian of the end point: `[z_i × (p_E − p_i); z_i]`.
+    pub(crate) fn end_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
+        self.end_jacobian_with(&self.rotations(q))
+    }
+
+    #[inline(always)]
+    fn end_jacobian_with(&self, rots: &[Rot; N]) -> SMatrix<f64, 6, N> {
+        let c = &self.c;
+        let mut rot = [Matrix3::identity(); N];
+        let mut pos = [V3::zeros(); N];
+        let mut z = [V3::zeros(); N];
+        for i in 0..N {
+            let e = rots[i];
+            let p = c.parent[i];
+            if p == GROUND {
+                rot[i] = e.matrix();
+                pos[i] = c.origin[i];
+                z[i] = c.axis[i].vector();
+            } else {
+                let rp = rot[p];
+                rot[i] = e.right_of(&rp);
+                pos[i] = pos[p] + rp * c.origin[i];
+                z[i] = c.axis[i].rotated_by(&rp);
+            }
+        }
+        let end = match c.points[c.end] {
+            PointAt::Ground(x) => x,
+            PointAt::Pivot(g) => pos[g],
+            PointAt::Offset(g, o) => pos[g] + rot[g] * o,
+        };
+        let mut j = SMatrix::<f64, 6, N>::zeros();
+        for i in 0..N {
+            if self.on_end_path[i] {
+                let lin = z[i].cross(&(end - pos[i]));
+                j.fixed_view_mut::<3, 1>(0, i).copy_from(&lin);
+                j.fixed_view_mut::<3, 1>(3, i).copy_from(&z[i]);
+            }
+        }
+        j
+    }
+
+    /// `g(q)`: RNEA with `q̇ = q̈ = 0`.
+    pub(crate) fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
+        let z = SVector::zeros();
+        self.pass::<false, false, true, true, false, false>(&self.rotations(q), &z, &z, &[V3::zeros(); F])
+    }
+
+    /// M, C q̇, g and the end Jacobian, the rotations computed once.
+    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
+        let e = self.rotations(q);
+        let z = SVector::zeros();
+        let nf = [V3::zeros(); F];
+        Terms {
+            mass_matrix: self.mass_matrix_with(&e),
+            coriolis: self.pass::<true, false, false, true, false, false>(&e, qd, &z, &nf),
+            gravity: self.pass::<false, false, true, true, false, false>(&e, &z, &z, &nf),
+            end_jacobian: self.end_jacobian_with(&e),
+        }
+    }
+}
+
+impl<const N: usize, const P: usize, const F: usize, const C: usize> Numeric<N, P, F> for Serial<N, P, F, C> {
     #[inline(always)]
     fn rotations(&self, q: &SVector<f64, N>) -> [Rot; N] {
         std::array::from_fn(|i| self.c.axis[i].rotation(q[i]))
@@ -118,76 +180,13 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
         out
     }
 
-    pub(crate) fn positions(&self, q: &SVector<f64, N>) -> [V3; P] {
-        let z = SVector::zeros();
-        self.fk::<false, false>(q, &z, &z).position
-    }
-
-    pub(crate) fn velocities(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> [V3; P] {
-        self.fk::<true, false>(q, qd, &SVector::zeros()).velocity
-    }
-
-    pub(crate) fn accelerations(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>, qdd: &SVector<f64, N>) -> [V3; P] {
-        self.fk::<false, true>(q, qd, qdd).acceleration
-    }
-
-    pub(crate) fn point_kinematics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> Kinematics<P> {
-        self.fk::<true, true>(q, qd, qdd)
-    }
-
-    /// Geometric Jacobian of the end point: `[z_i × (p_E − p_i); z_i]`.
-    pub(crate) fn end_jacobian(&self, q: &SVector<f64, N>) -> SMatrix<f64, 6, N> {
-        self.end_jacobian_with(&self.rotations(q))
-    }
-
-    #[inline(always)]
-    fn end_jacobian_with(&self, rots: &[Rot; N]) -> SMatrix<f64, 6, N> {
-        let c = &self.c;
-        let mut rot = [Matrix3::identity(); N];
-        let mut pos = [V3::zeros(); N];
-        let mut z = [V3::zeros(); N];
-        for i in 0..N {
-            let e = rots[i];
-            let p = c.parent[i];
-            if p == GROUND {
-                rot[i] = e.matrix();
-                pos[i] = c.origin[i];
-                z[i] = c.axis[i].vector();
-            } else {
-                let rp = rot[p];
-                rot[i] = e.right_of(&rp);
-                pos[i] = pos[p] + rp * c.origin[i];
-                z[i] = c.axis[i].rotated_by(&rp);
-            }
-        }
-        let end = match c.points[c.end] {
-            PointAt::Ground(x) => x,
-            PointAt::Pivot(g) => pos[g],
-            PointAt::Offset(g, o) => pos[g] + rot[g] * o,
-        };
-        let mut j = SMatrix::<f64, 6, N>::zeros();
-        for i in 0..N {
-            if self.on_end_path[i] {
-                let lin = z[i].cross(&(end - pos[i]));
-                j.fixed_view_mut::<3, 1>(0, i).copy_from(&lin);
-                j.fixed_view_mut::<3, 1>(3, i).copy_from(&z[i]);
-            }
-        }
-        j
-    }
-
     /// One RNEA pass in body frames. `VEL`: velocity terms; `ACC`: `q̈` terms;
     /// `GRAV`: gravity; `INERTIAL`: the bodies' inertial forces (off for a
     /// pass that only maps applied forces); `SKIN`: skin friction at the
     /// contacts; `EXT`: `−forces` at the interaction points (needs world rotations).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn rnea<
+    fn pass<
         const VEL: bool,
         const ACC: bool,
         const GRAV: bool,
@@ -292,71 +291,9 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
         tau
     }
 
-    #[inline(always)]
-    fn joint_friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
-        SVector::from_fn(|i, _| self.c.friction[i].torque(qd[i]))
-    }
-
-    /// `M q̈ + C q̇ + g` (the RNEA).
-    pub(crate) fn rigid_body_torque(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
-        self.rnea::<true, true, true, true, false, false>(&self.rotations(q), qd, qdd, &[V3::zeros(); F])
-    }
-
-    /// `C q̇`: RNEA with `q̈ = 0` and no gravity.
-    pub(crate) fn coriolis(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> SVector<f64, N> {
-        let z = SVector::zeros();
-        self.rnea::<true, false, false, true, false, false>(&self.rotations(q), qd, &z, &[V3::zeros(); F])
-    }
-
-    /// `g(q)`: RNEA with `q̇ = q̈ = 0`.
-    pub(crate) fn gravity_torque(&self, q: &SVector<f64, N>) -> SVector<f64, N> {
-        let z = SVector::zeros();
-        self.rnea::<false, false, true, true, false, false>(&self.rotations(q), &z, &z, &[V3::zeros(); F])
-    }
-
-    /// Eq. (18): `M q̈ + C q̇ + g + τ_r + τ_s − Σ JᵀΓ − λ`, one RNEA pass with the
-    /// skin-friction and interaction forces applied to their bodies.
-    pub(crate) fn inverse_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> SVector<f64, N> {
-        self.rnea::<true, true, true, true, true, true>(&self.rotations(q), qd, qdd, forces) + self.joint_friction(qd)
-            - lambda
-    }
-
-    /// Eq. (18) term by term (rotations shared, one pass per term).
-    pub(crate) fn inverse_dynamics_breakdown(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        qdd: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> Breakdown<N> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let nf = [V3::zeros(); F];
-        let inertial = self.rnea::<false, true, false, true, false, false>(&e, &z, qdd, &nf);
-        let coriolis = self.rnea::<true, false, false, true, false, false>(&e, qd, &z, &nf);
-        let gravity = self.rnea::<false, false, true, true, false, false>(&e, &z, &z, &nf);
-        let friction = self.rnea::<true, false, false, false, true, false>(&e, qd, &z, &nf) + self.joint_friction(qd);
-        let external = -self.rnea::<false, false, false, false, false, true>(&e, &z, &z, forces);
-        let total = inertial + coriolis + gravity + friction - external - lambda;
-        Breakdown { inertial, coriolis, gravity, friction, external, total }
-    }
-
     /// The composite-rigid-body algorithm.
     #[inline(always)]
-    fn crba_with(&self, e: &[Rot; N]) -> SMatrix<f64, N, N> {
+    fn mass_matrix_with(&self, e: &[Rot; N]) -> SMatrix<f64, N, N> {
         let c = &self.c;
         let mut m = c.mass;
         let mut h = c.moment;
@@ -398,61 +335,8 @@ impl<const N: usize, const P: usize, const F: usize, const C: usize> Serial<N, P
         out
     }
 
-    pub(crate) fn mass_matrix(&self, q: &SVector<f64, N>) -> SMatrix<f64, N, N> {
-        self.crba_with(&self.rotations(q))
-    }
-
-    /// M, C q̇, g and the end Jacobian, the rotations computed once.
-    pub(crate) fn dynamics_terms(&self, q: &SVector<f64, N>, qd: &SVector<f64, N>) -> Terms<N> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let nf = [V3::zeros(); F];
-        Terms {
-            mass_matrix: self.crba_with(&e),
-            coriolis: self.rnea::<true, false, false, true, false, false>(&e, qd, &z, &nf),
-            gravity: self.rnea::<false, false, true, true, false, false>(&e, &z, &z, &nf),
-            end_jacobian: self.end_jacobian_with(&e),
-        }
-    }
-
-    /// `q̈ = M⁻¹ (τ − bias)`, bias = eq. (18) at `q̈ = 0`.
-    pub(crate) fn forward_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-        forces: &[V3; F],
-        lambda: &SVector<f64, N>,
-    ) -> Option<SVector<f64, N>> {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        let bias =
-            self.rnea::<true, false, true, true, true, true>(&e, qd, &z, forces) + self.joint_friction(qd) - lambda;
-        let m = self.crba_with(&e);
-        super::cholesky_solve(&m, &(tau - bias))
-    }
-
-    /// M and the rigid-body bias `C q̇ + g` (q̈ = 0, no friction, no forces), the
-    /// rotations computed once.
-    pub(crate) fn mass_matrix_and_rigid_bias(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-    ) -> (SMatrix<f64, N, N>, SVector<f64, N>) {
-        let e = self.rotations(q);
-        let z = SVector::zeros();
-        (self.crba_with(&e), self.rnea::<true, false, true, true, false, false>(&e, qd, &z, &[V3::zeros(); F]))
-    }
-
-    /// Rigid-body forward dynamics `q̈ = M⁻¹ (τ − C q̇ − g)`, the counterpart of
-    /// Pinocchio's `aba`, by the mass matrix, the bias and a Cholesky solve.
-    pub(crate) fn rigid_body_forward_dynamics(
-        &self,
-        q: &SVector<f64, N>,
-        qd: &SVector<f64, N>,
-        tau: &SVector<f64, N>,
-    ) -> Option<SVector<f64, N>> {
-        let (m, bias) = self.mass_matrix_and_rigid_bias(q, qd);
-        super::cholesky_solve(&m, &(tau - bias))
+    #[inline(always)]
+    fn joint_friction(&self, qd: &SVector<f64, N>) -> SVector<f64, N> {
+        SVector::from_fn(|i, _| self.c.friction[i].torque(qd[i]))
     }
 }
