@@ -141,11 +141,21 @@ fn run_indexed<T>(b: &mut Bencher<'_>, f: &impl Fn(usize) -> T) {
     });
 }
 
-/// One function: emitted, folded and numeric side by side in one criterion group.
+/// One function: emitted, folded and numeric side by side in one criterion
+/// group, and `prepared` (the `_with_trig` twin over `JointTrig::new(q)`, built
+/// in the timing, and a `Prepared` built once, as a controller calls it).
 macro_rules! trio {
     ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr) => {{
         let mut g = $c.benchmark_group(format!("{}/{}", $robot, $name));
         g.bench_function("emitted", |b| run(b, $states, &$e));
+        g.bench_function("folded", |b| run(b, $states, &$f));
+        g.bench_function("numeric", |b| run(b, $states, &$n));
+        g.finish();
+    }};
+    ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr, prepared: $p:expr) => {{
+        let mut g = $c.benchmark_group(format!("{}/{}", $robot, $name));
+        g.bench_function("emitted", |b| run(b, $states, &$e));
+        g.bench_function("prepared", |b| run(b, $states, &$p));
         g.bench_function("folded", |b| run(b, $states, &$f));
         g.bench_function("numeric", |b| run(b, $states, &$n));
         g.finish();
@@ -189,6 +199,8 @@ macro_rules! robot {
         let states: &[State] = $states;
         let pe = $em::Params::large();
         let pf = $fo::Params::large();
+        // What a controller builds once per parameter set, like the numeric references' `Chain`.
+        let (prep_e, prep_f) = ($em::Prepared::new(&pe), $fo::Prepared::new(&pf));
         let mut check = Check::default();
         for s in states {
             let (q, qd, qdd, tau, fx, la) = (&s.q, &s.qd, &s.qdd, &s.tau, &s.forces, &s.lambda);
@@ -257,26 +269,26 @@ macro_rules! robot {
             );
             // The twins, emitted and folded, against their plain functions.
             let (te, tf) = (&$em::JointTrig::new(q), &$fo::JointTrig::new(q));
-            same!($em, point_kinematics(q, qd, qdd, &pe), point_kinematics_with_trig(te, qd, qdd, &pe));
-            same!($fo, point_kinematics(q, qd, qdd, &pf), point_kinematics_with_trig(tf, qd, qdd, &pf));
-            same!($em, end_jacobian(q, &pe), end_jacobian_with_trig(te, &pe));
-            same!($fo, end_jacobian(q, &pf), end_jacobian_with_trig(tf, &pf));
-            same!($em, mass_matrix(q, &pe), mass_matrix_with_trig(te, &pe));
-            same!($fo, mass_matrix(q, &pf), mass_matrix_with_trig(tf, &pf));
-            same!($em, gravity_torque(q, &pe), gravity_torque_with_trig(te, &pe));
-            same!($fo, gravity_torque(q, &pf), gravity_torque_with_trig(tf, &pf));
-            same!($em, rigid_body_torque(q, qd, qdd, &pe), rigid_body_torque_with_trig(te, qd, qdd, &pe));
-            same!($fo, rigid_body_torque(q, qd, qdd, &pf), rigid_body_torque_with_trig(tf, qd, qdd, &pf));
-            same!($em, inverse_dynamics(q, qd, qdd, fx, la, &pe), inverse_dynamics_with_trig(te, qd, qdd, fx, la, &pe));
-            same!($fo, inverse_dynamics(q, qd, qdd, fx, la, &pf), inverse_dynamics_with_trig(tf, qd, qdd, fx, la, &pf));
-            same!($em, dynamics_terms(q, qd, &pe), dynamics_terms_with_trig(te, qd, &pe));
-            same!($fo, dynamics_terms(q, qd, &pf), dynamics_terms_with_trig(tf, qd, &pf));
-            same!($em, mass_matrix_and_bias(q, qd, fx, la, &pe), mass_matrix_and_bias_with_trig(te, qd, fx, la, &pe));
-            same!($fo, mass_matrix_and_bias(q, qd, fx, la, &pf), mass_matrix_and_bias_with_trig(tf, qd, fx, la, &pf));
-            same!($em, mass_matrix_and_rigid_bias(q, qd, &pe), mass_matrix_and_rigid_bias_with_trig(te, qd, &pe));
-            same!($fo, mass_matrix_and_rigid_bias(q, qd, &pf), mass_matrix_and_rigid_bias_with_trig(tf, qd, &pf));
-            same!($em, rigid_body_forward_dynamics(q, qd, tau, &pe), rigid_body_forward_dynamics_with_trig(te, qd, tau, &pe));
-            same!($fo, rigid_body_forward_dynamics(q, qd, tau, &pf), rigid_body_forward_dynamics_with_trig(tf, qd, tau, &pf));
+            same!($em, point_kinematics(q, qd, qdd, &pe), point_kinematics_with_trig(te, qd, qdd, &prep_e));
+            same!($fo, point_kinematics(q, qd, qdd, &pf), point_kinematics_with_trig(tf, qd, qdd, &prep_f));
+            same!($em, end_jacobian(q, &pe), end_jacobian_with_trig(te, &prep_e));
+            same!($fo, end_jacobian(q, &pf), end_jacobian_with_trig(tf, &prep_f));
+            same!($em, mass_matrix(q, &pe), mass_matrix_with_trig(te, &prep_e));
+            same!($fo, mass_matrix(q, &pf), mass_matrix_with_trig(tf, &prep_f));
+            same!($em, gravity_torque(q, &pe), gravity_torque_with_trig(te, &prep_e));
+            same!($fo, gravity_torque(q, &pf), gravity_torque_with_trig(tf, &prep_f));
+            same!($em, rigid_body_torque(q, qd, qdd, &pe), rigid_body_torque_with_trig(te, qd, qdd, &prep_e));
+            same!($fo, rigid_body_torque(q, qd, qdd, &pf), rigid_body_torque_with_trig(tf, qd, qdd, &prep_f));
+            same!($em, inverse_dynamics(q, qd, qdd, fx, la, &pe), inverse_dynamics_with_trig(te, qd, qdd, fx, la, &prep_e));
+            same!($fo, inverse_dynamics(q, qd, qdd, fx, la, &pf), inverse_dynamics_with_trig(tf, qd, qdd, fx, la, &prep_f));
+            same!($em, dynamics_terms(q, qd, &pe), dynamics_terms_with_trig(te, qd, &prep_e));
+            same!($fo, dynamics_terms(q, qd, &pf), dynamics_terms_with_trig(tf, qd, &prep_f));
+            same!($em, mass_matrix_and_bias(q, qd, fx, la, &pe), mass_matrix_and_bias_with_trig(te, qd, fx, la, &prep_e));
+            same!($fo, mass_matrix_and_bias(q, qd, fx, la, &pf), mass_matrix_and_bias_with_trig(tf, qd, fx, la, &prep_f));
+            same!($em, mass_matrix_and_rigid_bias(q, qd, &pe), mass_matrix_and_rigid_bias_with_trig(te, qd, &prep_e));
+            same!($fo, mass_matrix_and_rigid_bias(q, qd, &pf), mass_matrix_and_rigid_bias_with_trig(tf, qd, &prep_f));
+            same!($em, rigid_body_forward_dynamics(q, qd, tau, &pe), rigid_body_forward_dynamics_with_trig(te, qd, tau, &prep_e));
+            same!($fo, rigid_body_forward_dynamics(q, qd, tau, &pf), rigid_body_forward_dynamics_with_trig(tf, qd, tau, &prep_f));
             three!(check,
                 "forward_dynamics",
                 sl,
@@ -302,19 +314,25 @@ macro_rules! robot {
         trio!(c, r, "point_kinematics", states,
             |s: &State| $em::point_kinematics(&s.q, &s.qd, &s.qdd, &pe),
             |s: &State| $fo::point_kinematics(&s.q, &s.qd, &s.qdd, &pf),
-            |s: &State| num.point_kinematics(&s.q, &s.qd, &s.qdd));
-        trio!(c, r, "end_jacobian", states, |s: &State| $em::end_jacobian(&s.q, &pe), |s: &State| $fo::end_jacobian(&s.q, &pf), |s: &State| num.end_jacobian(&s.q));
-        trio!(c, r, "mass_matrix", states, |s: &State| $em::mass_matrix(&s.q, &pe), |s: &State| $fo::mass_matrix(&s.q, &pf), |s: &State| num.mass_matrix(&s.q));
+            |s: &State| num.point_kinematics(&s.q, &s.qd, &s.qdd),
+            prepared: |s: &State| $em::point_kinematics_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.qdd, &prep_e));
+        trio!(c, r, "end_jacobian", states, |s: &State| $em::end_jacobian(&s.q, &pe), |s: &State| $fo::end_jacobian(&s.q, &pf), |s: &State| num.end_jacobian(&s.q),
+            prepared: |s: &State| $em::end_jacobian_with_trig(&$em::JointTrig::new(&s.q), &prep_e));
+        trio!(c, r, "mass_matrix", states, |s: &State| $em::mass_matrix(&s.q, &pe), |s: &State| $fo::mass_matrix(&s.q, &pf), |s: &State| num.mass_matrix(&s.q),
+            prepared: |s: &State| $em::mass_matrix_with_trig(&$em::JointTrig::new(&s.q), &prep_e));
         trio!(c, r, "coriolis", states, |s: &State| $em::coriolis(&s.q, &s.qd, &pe), |s: &State| $fo::coriolis(&s.q, &s.qd, &pf), |s: &State| num.coriolis(&s.q, &s.qd));
-        trio!(c, r, "gravity_torque", states, |s: &State| $em::gravity_torque(&s.q, &pe), |s: &State| $fo::gravity_torque(&s.q, &pf), |s: &State| num.gravity_torque(&s.q));
+        trio!(c, r, "gravity_torque", states, |s: &State| $em::gravity_torque(&s.q, &pe), |s: &State| $fo::gravity_torque(&s.q, &pf), |s: &State| num.gravity_torque(&s.q),
+            prepared: |s: &State| $em::gravity_torque_with_trig(&$em::JointTrig::new(&s.q), &prep_e));
         trio!(c, r, "rigid_body_torque", states,
             |s: &State| $em::rigid_body_torque(&s.q, &s.qd, &s.qdd, &pe),
             |s: &State| $fo::rigid_body_torque(&s.q, &s.qd, &s.qdd, &pf),
-            |s: &State| num.rigid_body_torque(&s.q, &s.qd, &s.qdd));
+            |s: &State| num.rigid_body_torque(&s.q, &s.qd, &s.qdd),
+            prepared: |s: &State| $em::rigid_body_torque_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.qdd, &prep_e));
         trio!(c, r, "inverse_dynamics", states,
             |s: &State| $em::inverse_dynamics(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &pe),
             |s: &State| $fo::inverse_dynamics(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &pf),
-            |s: &State| num.inverse_dynamics(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda));
+            |s: &State| num.inverse_dynamics(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda),
+            prepared: |s: &State| $em::inverse_dynamics_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.qdd, &s.forces, &s.lambda, &prep_e));
         trio!(c, r, "inverse_dynamics_breakdown", states,
             |s: &State| $em::inverse_dynamics_breakdown(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &pe),
             |s: &State| $fo::inverse_dynamics_breakdown(&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &pf),
@@ -326,15 +344,18 @@ macro_rules! robot {
         trio!(c, r, "dynamics_terms", states,
             |s: &State| $em::dynamics_terms(&s.q, &s.qd, &pe),
             |s: &State| $fo::dynamics_terms(&s.q, &s.qd, &pf),
-            |s: &State| num.dynamics_terms(&s.q, &s.qd));
+            |s: &State| num.dynamics_terms(&s.q, &s.qd),
+            prepared: |s: &State| $em::dynamics_terms_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &prep_e));
         trio!(c, r, "mass_matrix_and_rigid_bias", states,
             |s: &State| $em::mass_matrix_and_rigid_bias(&s.q, &s.qd, &pe),
             |s: &State| $fo::mass_matrix_and_rigid_bias(&s.q, &s.qd, &pf),
-            |s: &State| num.mass_matrix_and_rigid_bias(&s.q, &s.qd));
+            |s: &State| num.mass_matrix_and_rigid_bias(&s.q, &s.qd),
+            prepared: |s: &State| $em::mass_matrix_and_rigid_bias_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &prep_e));
         trio!(c, r, "rigid_body_forward_dynamics", states,
             |s: &State| $em::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pe).ok(),
             |s: &State| $fo::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pf).ok(),
-            |s: &State| num.rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau));
+            |s: &State| num.rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau),
+            prepared: |s: &State| $em::rigid_body_forward_dynamics_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.tau, &prep_e).ok());
         // Precomputed sin/cos: `JointTrig::new` alone, then the twins with each
         // state's `JointTrig` built before timing.
         let mut g = c.benchmark_group(format!("{r}/joint_trig_new"));
@@ -345,35 +366,35 @@ macro_rules! robot {
         let tf: Vec<$fo::JointTrig> = states.iter().map(|s| $fo::JointTrig::new(&s.q)).collect();
         let (te, tf, st) = (&te, &tf, states);
         twin!(c, r, "point_kinematics_with_trig",
-            |k: usize| $em::point_kinematics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &pe),
-            |k: usize| $fo::point_kinematics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &pf));
+            |k: usize| $em::point_kinematics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &prep_e),
+            |k: usize| $fo::point_kinematics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &prep_f));
         twin!(c, r, "end_jacobian_with_trig",
-            |k: usize| $em::end_jacobian_with_trig(&te[k], &pe),
-            |k: usize| $fo::end_jacobian_with_trig(&tf[k], &pf));
+            |k: usize| $em::end_jacobian_with_trig(&te[k], &prep_e),
+            |k: usize| $fo::end_jacobian_with_trig(&tf[k], &prep_f));
         twin!(c, r, "mass_matrix_with_trig",
-            |k: usize| $em::mass_matrix_with_trig(&te[k], &pe),
-            |k: usize| $fo::mass_matrix_with_trig(&tf[k], &pf));
+            |k: usize| $em::mass_matrix_with_trig(&te[k], &prep_e),
+            |k: usize| $fo::mass_matrix_with_trig(&tf[k], &prep_f));
         twin!(c, r, "gravity_torque_with_trig",
-            |k: usize| $em::gravity_torque_with_trig(&te[k], &pe),
-            |k: usize| $fo::gravity_torque_with_trig(&tf[k], &pf));
+            |k: usize| $em::gravity_torque_with_trig(&te[k], &prep_e),
+            |k: usize| $fo::gravity_torque_with_trig(&tf[k], &prep_f));
         twin!(c, r, "rigid_body_torque_with_trig",
-            |k: usize| $em::rigid_body_torque_with_trig(&te[k], &st[k].qd, &st[k].qdd, &pe),
-            |k: usize| $fo::rigid_body_torque_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &pf));
+            |k: usize| $em::rigid_body_torque_with_trig(&te[k], &st[k].qd, &st[k].qdd, &prep_e),
+            |k: usize| $fo::rigid_body_torque_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &prep_f));
         twin!(c, r, "inverse_dynamics_with_trig",
-            |k: usize| $em::inverse_dynamics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &pe),
-            |k: usize| $fo::inverse_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &pf));
+            |k: usize| $em::inverse_dynamics_with_trig(&te[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &prep_e),
+            |k: usize| $fo::inverse_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].qdd, &st[k].forces, &st[k].lambda, &prep_f));
         twin!(c, r, "dynamics_terms_with_trig",
-            |k: usize| $em::dynamics_terms_with_trig(&te[k], &st[k].qd, &pe),
-            |k: usize| $fo::dynamics_terms_with_trig(&tf[k], &st[k].qd, &pf));
+            |k: usize| $em::dynamics_terms_with_trig(&te[k], &st[k].qd, &prep_e),
+            |k: usize| $fo::dynamics_terms_with_trig(&tf[k], &st[k].qd, &prep_f));
         twin!(c, r, "mass_matrix_and_bias_with_trig",
-            |k: usize| $em::mass_matrix_and_bias_with_trig(&te[k], &st[k].qd, &st[k].forces, &st[k].lambda, &pe),
-            |k: usize| $fo::mass_matrix_and_bias_with_trig(&tf[k], &st[k].qd, &st[k].forces, &st[k].lambda, &pf));
+            |k: usize| $em::mass_matrix_and_bias_with_trig(&te[k], &st[k].qd, &st[k].forces, &st[k].lambda, &prep_e),
+            |k: usize| $fo::mass_matrix_and_bias_with_trig(&tf[k], &st[k].qd, &st[k].forces, &st[k].lambda, &prep_f));
         twin!(c, r, "mass_matrix_and_rigid_bias_with_trig",
-            |k: usize| $em::mass_matrix_and_rigid_bias_with_trig(&te[k], &st[k].qd, &pe),
-            |k: usize| $fo::mass_matrix_and_rigid_bias_with_trig(&tf[k], &st[k].qd, &pf));
+            |k: usize| $em::mass_matrix_and_rigid_bias_with_trig(&te[k], &st[k].qd, &prep_e),
+            |k: usize| $fo::mass_matrix_and_rigid_bias_with_trig(&tf[k], &st[k].qd, &prep_f));
         twin!(c, r, "rigid_body_forward_dynamics_with_trig",
-            |k: usize| $em::rigid_body_forward_dynamics_with_trig(&te[k], &st[k].qd, &st[k].tau, &pe).ok(),
-            |k: usize| $fo::rigid_body_forward_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].tau, &pf).ok());
+            |k: usize| $em::rigid_body_forward_dynamics_with_trig(&te[k], &st[k].qd, &st[k].tau, &prep_e).ok(),
+            |k: usize| $fo::rigid_body_forward_dynamics_with_trig(&tf[k], &st[k].qd, &st[k].tau, &prep_f).ok());
         // Where the emitted forward dynamics spends its time: M and the bias in one pass.
         let mut g = c.benchmark_group(format!("{r}/mass_matrix_and_bias"));
         g.bench_function("emitted", |b| {

@@ -216,7 +216,8 @@ macro_rules! property_tests {
                 finish(&format!("{LABEL}: Σ JᵀΓ"), &w);
             }
 
-            /// Every `_with_trig` twin returns exactly what its plain function
+            /// Every `_with_trig` twin, over `JointTrig::new(q)` and
+            /// `Prepared::new(p)`, returns exactly what its plain function
             /// returns (compared as `{:?}` text, the shortest round-trip form of
             /// each `f64`, so equal text is equal bits), at random states and at
             /// the same states with angles up to ±100 rad.
@@ -229,27 +230,29 @@ macro_rules! property_tests {
                     }
                     let (q, qd, qdd, fo, la, tau, p) = (&s.q, &s.qd, &s.qdd, &s.forces, &s.lambda, &s.tau, &s.p);
                     let t = &m::JointTrig::new(q);
+                    let k = &m::Prepared::new(p);
+                    assert_eq!(k.params(), p);
                     let mut same = |what: &str, plain: String, twin: String| {
                         assert_eq!(plain, twin, "{LABEL} {}: {what} vs {what}_with_trig", s.shown);
                         compared += 1;
                     };
                     let kinematics = m::point_kinematics(q, qd, qdd, p);
-                    same("point_kinematics", format!("{kinematics:?}"), format!("{:?}", m::point_kinematics_with_trig(t, qd, qdd, p)));
-                    same("end_jacobian", format!("{:?}", m::end_jacobian(q, p)), format!("{:?}", m::end_jacobian_with_trig(t, p)));
-                    same("mass_matrix", format!("{:?}", m::mass_matrix(q, p)), format!("{:?}", m::mass_matrix_with_trig(t, p)));
-                    same("gravity_torque", format!("{:?}", m::gravity_torque(q, p)), format!("{:?}", m::gravity_torque_with_trig(t, p)));
+                    same("point_kinematics", format!("{kinematics:?}"), format!("{:?}", m::point_kinematics_with_trig(t, qd, qdd, k)));
+                    same("end_jacobian", format!("{:?}", m::end_jacobian(q, p)), format!("{:?}", m::end_jacobian_with_trig(t, k)));
+                    same("mass_matrix", format!("{:?}", m::mass_matrix(q, p)), format!("{:?}", m::mass_matrix_with_trig(t, k)));
+                    same("gravity_torque", format!("{:?}", m::gravity_torque(q, p)), format!("{:?}", m::gravity_torque_with_trig(t, k)));
                     let rb = m::rigid_body_torque(q, qd, qdd, p);
-                    same("rigid_body_torque", format!("{rb:?}"), format!("{:?}", m::rigid_body_torque_with_trig(t, qd, qdd, p)));
+                    same("rigid_body_torque", format!("{rb:?}"), format!("{:?}", m::rigid_body_torque_with_trig(t, qd, qdd, k)));
                     let id = m::inverse_dynamics(q, qd, qdd, fo, la, p);
-                    same("inverse_dynamics", format!("{id:?}"), format!("{:?}", m::inverse_dynamics_with_trig(t, qd, qdd, fo, la, p)));
+                    same("inverse_dynamics", format!("{id:?}"), format!("{:?}", m::inverse_dynamics_with_trig(t, qd, qdd, fo, la, k)));
                     let terms = m::dynamics_terms(q, qd, p);
-                    same("dynamics_terms", format!("{terms:?}"), format!("{:?}", m::dynamics_terms_with_trig(t, qd, p)));
+                    same("dynamics_terms", format!("{terms:?}"), format!("{:?}", m::dynamics_terms_with_trig(t, qd, k)));
                     let mb = m::mass_matrix_and_bias(q, qd, fo, la, p);
-                    same("mass_matrix_and_bias", format!("{mb:?}"), format!("{:?}", m::mass_matrix_and_bias_with_trig(t, qd, fo, la, p)));
+                    same("mass_matrix_and_bias", format!("{mb:?}"), format!("{:?}", m::mass_matrix_and_bias_with_trig(t, qd, fo, la, k)));
                     let mr = m::mass_matrix_and_rigid_bias(q, qd, p);
-                    same("mass_matrix_and_rigid_bias", format!("{mr:?}"), format!("{:?}", m::mass_matrix_and_rigid_bias_with_trig(t, qd, p)));
+                    same("mass_matrix_and_rigid_bias", format!("{mr:?}"), format!("{:?}", m::mass_matrix_and_rigid_bias_with_trig(t, qd, k)));
                     let fd = m::rigid_body_forward_dynamics(q, qd, tau, p);
-                    same("rigid_body_forward_dynamics", format!("{fd:?}"), format!("{:?}", m::rigid_body_forward_dynamics_with_trig(t, qd, tau, p)));
+                    same("rigid_body_forward_dynamics", format!("{fd:?}"), format!("{:?}", m::rigid_body_forward_dynamics_with_trig(t, qd, tau, k)));
                     assert!(fd.is_ok(), "{LABEL} {}: rigid_body_forward_dynamics: {fd:?}", s.shown);
                 }
                 assert_eq!(compared, 10 * STATES);
@@ -288,7 +291,7 @@ macro_rules! property_tests {
                         let unchanged = m::rigid_body_forward_dynamics(q, &s.qd, tau, p);
                         let allowed = rigid == Err(m::SingularMassMatrix) || (what == "q̇ = ∞" && rigid == unchanged);
                         assert!(allowed, "{LABEL} {}: {what}: rigid: {rigid:?}", s.shown);
-                        let twin = m::rigid_body_forward_dynamics_with_trig(&m::JointTrig::new(q), qd, tau, p);
+                        let twin = m::rigid_body_forward_dynamics_with_trig(&m::JointTrig::new(q), qd, tau, &m::Prepared::new(p));
                         assert_eq!(twin, rigid, "{LABEL} {}: {what}: rigid twin", s.shown);
                         assert!(m::step_rk4(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: step_rk4");
                         assert!(m::step_semi_implicit(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: semi");

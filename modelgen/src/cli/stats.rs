@@ -1,6 +1,8 @@
 //! `modelgen stats`: per emitted function (`_with_trig` twins included, which
-//! cost their plain function's flops without its sin/cos), operation counts
-//! before and after sharing, plus generation time and expression-node counts.
+//! cost their plain function's flops without its sin/cos and without the
+//! parameter-only values they read from `Prepared`; `Prepared::new` is the row
+//! `prepared_new`), operation counts before and after sharing, plus
+//! generation time and expression-node counts.
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
@@ -31,23 +33,27 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let code = modelgen::emit::emit_file(&model, &Default::default());
     let seconds = start.elapsed().as_secs_f64();
     let mut functions = Map::new();
+    let hoist = modelgen::emit::hoist(&model);
+    let row = |program: &Program, trig: f64| {
+        let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
+        json!({
+            "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
+            "flops": after.flops(),
+            "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
+            "lets": program.lets.len(),
+            "critical_path": program.critical_path(&model.pool),
+        })
+    };
     for f in modelgen::emit::functions(&model) {
         let program = Program::schedule(&model.pool, &f.roots());
-        let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
-        let row = |trig: f64| {
-            json!({
-                "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
-                "flops": after.flops(),
-                "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
-                "lets": program.lets.len(),
-            })
-        };
-        functions.insert(f.name.to_string(), row(after.trig));
-        // The twin over a precomputed `JointTrig`: the same code without its sin/cos calls.
+        functions.insert(f.name.to_string(), row(&program, program.op_counts(&model.pool).trig));
+        // The twin over a precomputed `JointTrig` and `Prepared`: the same code
+        // without its sin/cos calls and its parameter-only values.
         if let Some(twin) = f.trig_name() {
-            functions.insert(twin, row(0.0));
+            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), 0.0));
         }
     }
+    functions.insert("prepared_new".into(), row(&hoist.program, 0.0));
     let out = json!({
         "layout": layout.name,
         "dof": layout.dof(),
@@ -68,24 +74,26 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                 code.lines().count()
             );
             outln!(
-                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>14}",
                 "function",
                 "add",
                 "mul",
                 "div",
                 "trig",
                 "flops",
+                "depth",
                 "flops w/o CSE"
             );
             for (name, v) in &functions {
                 outln!(
-                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>14}",
+                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>14}",
                     name,
                     v["add"],
                     v["mul"],
                     v["div"],
                     v["trig"],
                     v["flops"],
+                    v["critical_path"],
                     v["before_cse"]["flops"]
                 );
             }

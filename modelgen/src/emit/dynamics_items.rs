@@ -103,17 +103,18 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
-        /// [`rigid_body_forward_dynamics`] with the sines and cosines of `q`
-        /// precomputed in `trig` ([`JointTrig::new`]): the same result, without
-        /// calling `sin_cos`.
+        /// [`rigid_body_forward_dynamics`] for a control loop, with the sines and
+        /// cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the
+        /// parameter-only values in `k` ([`Prepared::new`]): the same result,
+        /// without calling `sin_cos` or recomputing lumped inertias.
         #[inline]
         pub fn rigid_body_forward_dynamics_with_trig(
             trig: &JointTrig,
             qd: &#na::SVector<f64, DOF>,
             tau: &#na::SVector<f64, DOF>,
-            p: &Params,
+            k: &Prepared,
         ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
-            let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, p);
+            let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 

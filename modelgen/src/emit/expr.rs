@@ -11,8 +11,9 @@ use quote::{format_ident, quote};
 /// Writes expressions of one program.
 pub(super) struct ExprWriter<'a> {
     pub(super) pool: &'a Pool,
-    /// Temporary name per bound node, dense by id.
-    pub(super) names: &'a [Option<Ident>],
+    /// How to read each bound (or hoisted) node, dense by id: a `let` name, or
+    /// a `Prepared` slot.
+    pub(super) names: &'a [Option<TokenStream>],
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
     pub(super) ext: &'a [TokenStream],
@@ -33,7 +34,7 @@ pub(super) fn literal(v: f64) -> TokenStream {
 impl ExprWriter<'_> {
     fn leaf_or_name(&self, id: ExprId) -> Option<TokenStream> {
         if let Some(name) = &self.names[id.index()] {
-            return Some(quote!(#name));
+            return Some(name.clone());
         }
         Some(match self.pool.node(id) {
             // Coefficients are pulled out of products and divisions by constants

@@ -1,6 +1,7 @@
 //! The emitted module's items: constants, `Point`, `Size`, `Params`,
-//! `JointTrig`, and one function per [`Function`] (two when it has a
-//! `_with_trig` twin, from the same code path with another [`TrigSource`]).
+//! `JointTrig`, `Prepared`, and one function per [`Function`] (two when it has
+//! a `_with_trig` twin, from the same code path with another [`TrigSource`]
+//! and the parameter-only values read from `Prepared`, see [`Hoist`]).
 
 use super::expr::{literal, ExprWriter};
 use super::functions::{functions, Function, Shape};
@@ -8,7 +9,7 @@ use super::trig::{self, TrigSource};
 use super::EmitOptions;
 use crate::layout::Layout;
 use crate::model::Model;
-use crate::program::Program;
+use crate::program::{Hoist, Program};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -40,11 +41,14 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
             }
         }
     };
+    let all = functions(model);
+    let hoist = hoist(model, &all);
+    let prepared = prepared(model, &hoist);
     let mut fns = Vec::new();
-    for f in &functions(model) {
+    for f in &all {
         let sources: &[TrigSource] =
             if f.with_trig { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
-        fns.extend(function(model, f, &na, sources));
+        fns.extend(function(model, f, &na, sources, &hoist));
     }
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
@@ -67,6 +71,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         #trig
         #point_struct
         #joint_trig
+        #prepared
         #dynamics
         #(#fns)*
     }
@@ -205,51 +210,126 @@ fn params(layout: &Layout) -> TokenStream {
     }
 }
 
-/// The function `f`, reading sines and cosines as `source` says: the plain
-/// function, or its `_with_trig` twin (same body after the prologue).
-/// `f` once per trig source in `sources`, scheduled and written once.
-fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource]) -> Vec<TokenStream> {
-    let pool = &model.pool;
-    let roots = f.roots();
-    let program = Program::schedule(pool, &roots);
-    let mut names = vec![None; pool.len()];
+/// `let` statements for `lets` (in order), naming each as `name(k)` in
+/// `names` as it goes; the writer reads earlier names.
+fn write_lets(
+    model: &Model,
+    names: &mut [Option<TokenStream>],
+    lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
+    name: impl Fn(usize) -> Ident,
+) -> Vec<TokenStream> {
     let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
     let ext = external_tokens(model);
-    let mut lets = Vec::new();
-    for (k, &id) in program.lets.iter().enumerate() {
-        let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: false };
+    let mut out = Vec::new();
+    for (k, id) in lets {
+        let writer = ExprWriter { pool: &model.pool, names, params: &params, ext: &ext, libm: false };
         let value = writer.definition(id);
-        let t = format_ident!("t{}", k);
-        lets.push(quote!(let #t = #value;));
-        names[id.index()] = Some(t);
+        let t = name(k);
+        out.push(quote!(let #t = #value;));
+        names[id.index()] = Some(quote!(#t));
     }
-    let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: false };
-    let mut values = Vec::new();
-    let mut types = Vec::new();
-    for out in &f.outputs {
-        let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof());
-        values.push(value);
-        types.push(ty);
+    out
+}
+
+/// The parameter-only values the `_with_trig` twins among `all` read from `Prepared`.
+pub(crate) fn hoist(model: &Model, all: &[Function]) -> Hoist {
+    let twinned: Vec<Vec<crate::expr::ExprId>> = all.iter().filter(|f| f.with_trig).map(|f| f.roots()).collect();
+    Hoist::new(&model.pool, &twinned)
+}
+
+/// The name of the hoist program's `k`-th `let` (see [`prepared`]).
+fn hoisted_name(k: usize) -> Ident {
+    format_ident!("u{}", k)
+}
+
+/// The emitted `Prepared`: the parameters and every slot of `hoist`, and its constructor.
+fn prepared(model: &Model, hoist: &Hoist) -> TokenStream {
+    let mut names = vec![None; model.pool.len()];
+    let lets = write_lets(model, &mut names, hoist.program.lets.iter().copied().enumerate(), hoisted_name);
+    let slots = hoist.slots.iter().map(|s| names[s.index()].clone().expect("a slot is a root of the hoist program"));
+    let n = Literal::usize_unsuffixed(hoist.slots.len());
+    let counts = hoist.program.op_counts(&model.pool);
+    let cost = format!(
+        " Cost: {} additions, {} multiplications, {} divisions, {} square roots, once per parameter set.",
+        counts.add, counts.mul, counts.div, counts.sqrt
+    );
+    quote! {
+        /// The parameters with every parameter-only value the `_with_trig` twins
+        /// read (lumped masses, first moments and inertias of the rigid groups,
+        /// products of lengths…) computed once: build it when the parameters
+        /// change, not at every control tick. `f(q, …, &p)` equals
+        /// `f_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))` bit for bit.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct Prepared {
+            params: Params,
+            h: [f64; #n],
+        }
+
+        impl Prepared {
+            /// The parameter-only values of `p`.
+            #[doc = ""]
+            #[doc = #cost]
+            #[allow(unused_variables, clippy::all)]
+            pub fn new(p: &Params) -> Prepared {
+                #(#lets)*
+                Prepared { params: *p, h: [#(#slots),*] }
+            }
+
+            /// The parameters these values were computed from.
+            pub const fn params(&self) -> &Params {
+                &self.params
+            }
+        }
+
+        impl From<Params> for Prepared {
+            fn from(p: Params) -> Prepared {
+                Prepared::new(&p)
+            }
+        }
+
+        impl Default for Prepared {
+            fn default() -> Prepared {
+                Prepared::new(&Params::default())
+            }
+        }
     }
-    let body_value = match f.returns_struct {
-        Some(name) => {
-            let name = ident(name);
-            let fields = f.outputs.iter().map(|o| ident(o.field.expect("struct outputs have fields")));
-            quote!(#name { #(#fields: #values),* })
-        }
-        None => values.remove(0),
-    };
-    let ret = match f.returns_struct {
-        Some(name) => {
-            let name = ident(name);
-            quote!(#name)
-        }
-        None => types.remove(0),
-    };
-    let counts = program.op_counts(pool);
+}
+
+/// The function `f` once per trig source in `sources`: the plain function
+/// (from `q` and `p: &Params`), and for [`TrigSource::Precomputed`] its
+/// `_with_trig` twin (from a `JointTrig` and a `Prepared`). Both run the same
+/// per-call program, which reads the slots of `hoist`: the plain function
+/// first computes the ones it needs with the hoist program's own `let`s, the
+/// twin reads them from `Prepared`, so both give the same bits.
+fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource], hoist: &Hoist) -> Vec<TokenStream> {
+    let pool = &model.pool;
+    let roots = f.roots();
+    let hoist = if f.with_trig { hoist } else { &Hoist::none(pool) };
+    let program = hoist.per_call(pool, &roots);
+    let full = program.op_counts(pool);
+    let hoisted_lets = hoist.lets_for(pool, &program);
+    // The plain function computes the slots it reads too.
+    let plain_counts = Program::schedule(pool, &roots).op_counts(pool);
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
+        let mut names = vec![None; pool.len()];
+        let (preamble, counts) = match source {
+            TrigSource::Precomputed => {
+                for (k, s) in hoist.slots.iter().enumerate() {
+                    let k = Literal::usize_unsuffixed(k);
+                    names[s.index()] = Some(quote!(h[#k]));
+                }
+                (quote!(let p = &k.params; let h = &k.h;), full)
+            }
+            TrigSource::Coordinates | TrigSource::Libm => {
+                let lets = hoisted_lets.iter().map(|&k| (k, hoist.program.lets[k]));
+                let lets = write_lets(model, &mut names, lets, hoisted_name);
+                (quote!(#(#lets)*), plain_counts)
+            }
+        };
+        let lets = write_lets(model, &mut names, program.lets.iter().copied().enumerate(), |k| format_ident!("t{}", k));
+        let (body_value, ret) = body_value(model, f, &names, na);
         let mut state = TokenStream::new();
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
@@ -266,59 +346,68 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource])
                 state.extend(arg);
             }
         }
-        let (name, doc, trig_calls) = match source {
-            TrigSource::Coordinates | TrigSource::Libm => (ident(f.name), format!(" {}", f.doc), counts.trig),
+        let (name, doc, trig_calls, params_arg) = match source {
+            TrigSource::Coordinates | TrigSource::Libm => {
+                (ident(f.name), format!(" {}", f.doc), counts.trig, quote!(p: &Params))
+            }
             TrigSource::Precomputed => {
                 let name = f.trig_name().expect("a twin is emitted only when marked");
                 let doc = format!(
-                    " [`{0}`] with the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]): \
-                     `{0}(q, …)` is `{0}_with_trig(&JointTrig::new(q), …)`, so both give the same bits.",
+                    " [`{0}`] for a control loop: the sines and cosines of `q` precomputed in `trig` \
+                     ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). \
+                     `{0}(q, …, &p)` is `{0}_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.",
                     f.name
                 );
-                (ident(&name), doc, 0.0)
+                (ident(&name), doc, 0.0, quote!(k: &Prepared))
             }
         };
         let cost = format!(
             " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
             counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
         );
-        // A function with a twin calls it: one body per function in the module
-        // (half the code to format and compile), and the same bits either way,
-        // since `JointTrig::new` computes exactly this prologue's sines and cosines.
-        let body = match (source, f.trig_name()) {
-            (TrigSource::Coordinates, Some(twin)) => {
-                let twin = ident(&twin);
-                let args = [
-                    (i.qd, quote!(qd,)),
-                    (i.qdd, quote!(qdd,)),
-                    (i.forces, quote!(forces,)),
-                    (i.disturbance, quote!(lambda,)),
-                ]
-                .into_iter()
-                .filter_map(|(on, arg)| on.then_some(arg));
-                quote!(#twin(&JointTrig::new(q), #(#args)* p))
-            }
-            _ => {
-                let prologue = trig::prologue(source, &program.trig);
-                quote! {
-                    #prologue
-                    #(#lets)*
-                    #body_value
-                }
-            }
-        };
+        let prologue = trig::prologue(source, &program.trig);
         out.push(quote! {
             #[doc = #doc]
             #[doc = ""]
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
             #[inline]
-            pub fn #name(#state p: &Params) -> #ret {
-                #body
+            pub fn #name(#state #params_arg) -> #ret {
+                #prologue
+                #preamble
+                #(#lets)*
+                #body_value
             }
         });
     }
     out
+}
+
+/// The returned value of `f` and its type, reading bound nodes by `names`.
+fn body_value(
+    model: &Model,
+    f: &Function,
+    names: &[Option<TokenStream>],
+    na: &syn::Path,
+) -> (TokenStream, TokenStream) {
+    let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
+    let ext = external_tokens(model);
+    let writer = ExprWriter { pool: &model.pool, names, params: &params, ext: &ext, libm: false };
+    let mut values = Vec::new();
+    let mut types = Vec::new();
+    for out in &f.outputs {
+        let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof());
+        values.push(value);
+        types.push(ty);
+    }
+    match f.returns_struct {
+        Some(name) => {
+            let name = ident(name);
+            let fields = f.outputs.iter().map(|o| ident(o.field.expect("struct outputs have fields")));
+            (quote!(#name { #(#fields: #values),* }), quote!(#name))
+        }
+        None => (values.remove(0), types.remove(0)),
+    }
 }
 
 /// Rust for each external atom: `forces[j][k]`, `lambda[i]`. Gravity atoms are

@@ -5,7 +5,8 @@
 //! its subexpressions; `point_kinematics` evaluates positions, velocities and
 //! accelerations in one pass. Output paths are fully qualified through the
 //! configurable nalgebra path (default `::nalgebra`). Functions marked
-//! `with_trig` get a twin over precomputed sines and cosines (`trig`); forward
+//! `with_trig` get a twin over precomputed sines and cosines (`trig`) and
+//! parameter-only values (`Prepared`, see [`Hoist`](crate::program::Hoist)); forward
 //! dynamics solves with an LDLᵀ factorization unrolled for the layout's mass
 //! matrix (`solve`).
 
@@ -37,6 +38,12 @@ impl Default for EmitOptions {
     fn default() -> Self {
         EmitOptions { nalgebra: "::nalgebra".into() }
     }
+}
+
+/// The parameter-only values the emitted `Prepared` holds for `model`: what
+/// the `_with_trig` twins read instead of computing (see [`Hoist`]).
+pub fn hoist(model: &Model) -> crate::program::Hoist {
+    items::hoist(model, &functions(model))
 }
 
 /// The module items for `model`, as tokens (what the proc macro expands to).

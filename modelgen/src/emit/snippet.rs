@@ -32,7 +32,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
             }
         };
         lines.push(quote!(let #name = #value;));
-        names[id.index()] = Some(name);
+        names[id.index()] = Some(quote!(#name));
     }
     let writer = ExprWriter { pool, names: &names, params: &params, ext: &ext, libm: true };
     for (label, root) in labelled {

@@ -41,6 +41,11 @@ impl ExprId {
     pub fn index(self) -> usize {
         self.0 as usize
     }
+
+    /// The id at dense index `i` (the inverse of [`ExprId::index`]).
+    pub(crate) fn from_index(i: usize) -> ExprId {
+        ExprId(i as u32)
+    }
 }
 
 /// A variable that expressions can be differentiated with respect to.
@@ -338,10 +343,20 @@ impl Pool {
 
     /// The ids of every node reachable from `roots`, in increasing order.
     pub fn reachable(&self, roots: impl IntoIterator<Item = ExprId>) -> Vec<ExprId> {
+        self.reachable_above(roots, &|_| false)
+    }
+
+    /// Nodes reachable from `roots` without going below a node where `stop`
+    /// holds (such nodes are listed, their children not), in id order.
+    pub fn reachable_above(
+        &self,
+        roots: impl IntoIterator<Item = ExprId>,
+        stop: &dyn Fn(ExprId) -> bool,
+    ) -> Vec<ExprId> {
         let mut seen = vec![false; self.nodes.len()];
         let mut stack: Vec<ExprId> = roots.into_iter().collect();
         while let Some(id) = stack.pop() {
-            if !std::mem::replace(&mut seen[id.index()], true) {
+            if !std::mem::replace(&mut seen[id.index()], true) && !stop(id) {
                 stack.extend(self.node(id).children());
             }
         }

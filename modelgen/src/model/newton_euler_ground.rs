@@ -75,6 +75,11 @@ pub(super) struct Motion {
     pub(super) dw: V3,
     pub(super) v: V3,
     pub(super) acc: V3,
+    /// `[α]× + [ω]×[ω]×` (see `vec3::spin`) when the pass shares it between the
+    /// body's offsets; `None` takes `α × h + ω × (ω × h)` by cross products,
+    /// fewer operations when `ω` and `α` are sparse (the ground frame of the
+    /// absolute convention).
+    pub(super) spin: Option<vec3::M3>,
 }
 
 /// Force, moment about the origin and twice the kinetic energy of a rigid
@@ -91,11 +96,16 @@ pub(super) fn group_wrench(
     rotation: Option<&vec3::M3>,
 ) -> (V3, V3, ExprId) {
     let ma = vec3::scale(p, m, s.acc);
-    let ah = vec3::cross(p, s.dw, h);
     let wh = vec3::cross(p, s.w, h);
-    let wwh = vec3::cross(p, s.w, wh);
-    let f = vec3::add(p, ma, ah);
-    let f = vec3::add(p, f, wwh);
+    let uh = match &s.spin {
+        Some(u) => vec3::mat_vec(p, u, h),
+        None => {
+            let ah = vec3::cross(p, s.dw, h);
+            let wwh = vec3::cross(p, s.w, wh);
+            vec3::add(p, ah, wwh)
+        }
+    };
+    let f = vec3::add(p, ma, uh);
     let (wb, alb) = match rotation {
         Some(r) => {
             let rt = transpose(r);
@@ -148,7 +158,8 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
         let body = model.bodies[b];
         let hw = vec3::mat_vec(p, &body.rotation, h);
         let a_g = vec3::add(p, body.acceleration, minus_g);
-        let motion = Motion { w: body.angular_velocity, dw: body.angular_acceleration, v: body.velocity, acc: a_g };
+        let motion =
+            Motion { w: body.angular_velocity, dw: body.angular_acceleration, v: body.velocity, acc: a_g, spin: None };
         let (f, n, t2) = group_wrench(p, m, hw, &inertia, &motion, Some(&body.rotation));
         force[b] = f;
         moment[b] = n;

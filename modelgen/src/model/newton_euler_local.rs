@@ -44,9 +44,8 @@ struct Local {
 fn offset_point(p: &mut Pool, b: &Local, r: V3) -> (V3, V3) {
     let wr = vec3::cross(p, b.w, r);
     let v = vec3::add(p, b.v, wr);
-    let ar = vec3::cross(p, b.dw, r);
-    let wwr = vec3::cross(p, b.w, wr);
-    let t = vec3::add(p, ar, wwr);
+    let u = vec3::spin(p, b.w, b.dw);
+    let t = vec3::mat_vec(p, &u, r);
     (v, vec3::add(p, b.acc, t))
 }
 
@@ -166,7 +165,8 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
     for (b, group) in groups.iter().enumerate() {
         let Some((m, h, inertia)) = *group else { continue };
         let lb = local[b];
-        let motion = super::newton_euler_ground::Motion { w: lb.w, dw: lb.dw, v: lb.v, acc: lb.acc };
+        let spin = Some(vec3::spin(p, lb.w, lb.dw));
+        let motion = super::newton_euler_ground::Motion { w: lb.w, dw: lb.dw, v: lb.v, acc: lb.acc, spin };
         let (f, n, t2) = super::newton_euler_ground::group_wrench(p, m, h, &inertia, &motion, None);
         force[b] = f;
         moment[b] = n;

@@ -39,6 +39,35 @@ pub(crate) fn cross(pool: &mut Pool, a: V3, b: V3) -> V3 {
     [component(1, 2), component(2, 0), component(0, 1)]
 }
 
+/// `U = [α]× + [ω]×[ω]×`, so that `U r = α × r + ω × (ω × r)`: the
+/// acceleration of a point at `r` on a body, relative to its origin. Built once
+/// per body and applied to every offset (the next joint's origin, the first
+/// moment of mass), it costs 9 products and 6 sums instead of 15 and 9 per
+/// offset (Khalil and Kleinfinger's customized Newton–Euler).
+pub(crate) fn spin(pool: &mut Pool, w: V3, dw: V3) -> M3 {
+    let sq: [ExprId; 3] = std::array::from_fn(|k| pool.mul(w[k], w[k]));
+    let mut out = identity(pool);
+    for (r, row) in out.iter_mut().enumerate() {
+        for (c, entry) in row.iter_mut().enumerate() {
+            *entry = if r == c {
+                let (a, b) = ((r + 1) % 3, (r + 2) % 3);
+                let s = pool.add(sq[a], sq[b]);
+                pool.neg(s)
+            } else {
+                // [α]×[r][c] = −ε_rck α_k; ([ω]×[ω]×)[r][c] = ω_r ω_c off the diagonal.
+                let k = 3 - r - c;
+                let outer = pool.mul(w[r], w[c]);
+                if (r + 1) % 3 == c {
+                    pool.sub(outer, dw[k])
+                } else {
+                    pool.add(outer, dw[k])
+                }
+            };
+        }
+    }
+    out
+}
+
 /// `m · v`.
 pub(crate) fn mat_vec(pool: &mut Pool, m: &M3, v: V3) -> V3 {
     let mut row = |r: usize| {

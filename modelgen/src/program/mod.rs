@@ -8,8 +8,10 @@
 //! nesting depth, past which they are bound too (deep nesting slows rustc).
 //! Bound nodes are listed in id order, which is a topological order.
 
+mod hoist;
 mod stats;
 
+pub use hoist::Hoist;
 pub use stats::{tree_counts, OpCounts};
 
 use crate::expr::{ExprId, Node, Pool};
@@ -27,14 +29,30 @@ pub struct Program {
     /// Coordinates whose `sin`/`cos` the program uses, ascending.
     pub trig: Vec<u32>,
     bound: Vec<bool>,
+    /// Nodes the program reads as given instead of computing (see
+    /// [`Program::schedule_above`]), ascending.
+    stops: Vec<ExprId>,
+    /// Every node the program reaches, stops included, ascending.
+    nodes: Vec<ExprId>,
 }
 
 impl Program {
     /// Schedules `roots`.
     pub fn schedule(pool: &Pool, roots: &[ExprId]) -> Program {
-        let order = pool.reachable(roots.iter().copied());
+        Program::schedule_above(pool, roots, &|_| false)
+    }
+
+    /// Schedules `roots`, reading every node where `stop` holds as given, like
+    /// a leaf (the writer names it; see `Hoist`).
+    pub fn schedule_above(pool: &Pool, roots: &[ExprId], stop: &dyn Fn(ExprId) -> bool) -> Program {
+        let order = pool.reachable_above(roots.iter().copied(), stop);
+        let stops: Vec<ExprId> = order.iter().copied().filter(|&id| stop(id)).collect();
+        let mut is_stop = vec![false; pool.len()];
+        for s in &stops {
+            is_stop[s.index()] = true;
+        }
         let mut uses = vec![0u32; pool.len()];
-        for &id in &order {
+        for &id in order.iter().filter(|id| !is_stop[id.index()]) {
             for c in pool.node(id).children() {
                 uses[c.index()] += 1;
             }
@@ -51,7 +69,7 @@ impl Program {
                 Node::Sin(i) | Node::Cos(i) => trig.push(i),
                 _ => {}
             }
-            if node.is_leaf() {
+            if node.is_leaf() || is_stop[id.index()] {
                 continue;
             }
             let d = 1 + node.children().map(|c| depth[c.index()]).max().unwrap_or(0);
@@ -64,8 +82,18 @@ impl Program {
         }
         trig.sort_unstable();
         trig.dedup();
-        let lets = order.into_iter().filter(|id| bound[id.index()]).collect();
-        Program { roots: roots.to_vec(), lets, trig, bound }
+        let lets = order.iter().copied().filter(|id| bound[id.index()]).collect();
+        Program { roots: roots.to_vec(), lets, trig, bound, stops, nodes: order }
+    }
+
+    /// The nodes read as given, ascending.
+    pub fn stops(&self) -> &[ExprId] {
+        &self.stops
+    }
+
+    /// Every node the program reaches (its stops included), ascending.
+    pub fn nodes(&self) -> &[ExprId] {
+        &self.nodes
     }
 
     /// True when `id` is written as a `let` temporary rather than inline.

@@ -68,26 +68,55 @@ fn own_cost(pool: &Pool, node: Node) -> OpCounts {
 }
 
 impl Program {
-    /// Operations of the scheduled program (every node once).
+    /// Operations of the scheduled program (every node once; the nodes it
+    /// reads as given cost nothing).
     pub fn op_counts(&self, pool: &Pool) -> OpCounts {
         let mut total = OpCounts { trig: 2.0 * self.trig.len() as f64, ..OpCounts::default() };
-        for id in pool.reachable(self.roots.iter().copied()) {
-            total = total.plus(own_cost(pool, pool.node(id)));
+        for &id in self.nodes() {
+            if self.stops().binary_search(&id).is_err() {
+                total = total.plus(own_cost(pool, pool.node(id)));
+            }
         }
         total
     }
 
+    /// The longest chain of dependent operations from the inputs (the nodes
+    /// read as given, `sin`/`cos` and the variables count 0) to a root: what
+    /// bounds the program's time on a core that overlaps independent
+    /// operations, whatever their number.
+    pub fn critical_path(&self, pool: &Pool) -> usize {
+        let mut depth = vec![0usize; pool.len()];
+        for &id in self.nodes() {
+            if self.stops().binary_search(&id).is_ok() {
+                continue;
+            }
+            let node = pool.node(id);
+            let own = own_cost(pool, node);
+            let d = node.children().map(|c| depth[c.index()]).max().unwrap_or(0);
+            depth[id.index()] = d + usize::from(own.flops() + own.special > 0.0);
+        }
+        self.roots.iter().map(|r| depth[r.index()]).max().unwrap_or(0)
+    }
+
     /// Operations of the roots written as trees, every shared use recomputed.
     pub fn op_counts_without_sharing(&self, pool: &Pool) -> OpCounts {
-        tree_counts(pool, &self.roots)
+        trees_above(pool, &self.roots, self.stops())
     }
 }
 
 /// Operations of `roots` as expanded trees.
 pub fn tree_counts(pool: &Pool, roots: &[ExprId]) -> OpCounts {
+    trees_above(pool, roots, &[])
+}
+
+/// Operations of `roots` as expanded trees, the `stops` (ascending) free.
+fn trees_above(pool: &Pool, roots: &[ExprId], stops: &[ExprId]) -> OpCounts {
     let order = pool.reachable(roots.iter().copied());
     let mut cost = vec![OpCounts::default(); pool.len()];
     for id in order {
+        if stops.binary_search(&id).is_ok() {
+            continue;
+        }
         let node = pool.node(id);
         let mut c = own_cost(pool, node);
         if let Node::Sin(_) | Node::Cos(_) = node {
