@@ -4,7 +4,8 @@
 //! `Params::large()`) and with the `large` preset folded into constants
 //! (`folded`, `model!(…, fold = "large")`), each beside a fast numeric
 //! reference (`numeric`, see `numeric/mod.rs`) in the same run, at 64 fixed
-//! random states cycled through with `black_box` inputs. Also `mass_matrix_and_bias`
+//! random states cycled through with `black_box` inputs (and `black_box` model
+//! data, so nothing folds the parameters but `folded`). Also `mass_matrix_and_bias`
 //! (emitted only: where `forward_dynamics` spends its time), the `_with_trig`
 //! twins (emitted and folded, each state's `JointTrig` built before timing) and
 //! `JointTrig::new` itself, and baselines: seven `sin_cos`, seven `tanh`, and a
@@ -195,12 +196,15 @@ macro_rules! same {
 /// folded one, `$num` the numeric reference.
 macro_rules! robot {
     ($c:expr, $robot:literal, $em:ident, $fo:ident, $num:expr, $states:expr) => {{
-        let num = $num;
+        // Every model's data opaque to the optimizer (`black_box`), as when it is
+        // read from a file at run time: no constant folding of the parameters
+        // through inlining, for the emitted functions or the numeric references.
+        let num = black_box($num);
         let states: &[State] = $states;
-        let pe = $em::Params::large();
-        let pf = $fo::Params::large();
+        let pe = black_box($em::Params::large());
+        let pf = black_box($fo::Params::large());
         // What a controller builds once per parameter set, like the numeric references' `Chain`.
-        let (prep_e, prep_f) = ($em::Prepared::new(&pe), $fo::Prepared::new(&pf));
+        let (prep_e, prep_f) = black_box(($em::Prepared::new(&pe), $fo::Prepared::new(&pf)));
         let mut check = Check::default();
         for s in states {
             let (q, qd, qdd, tau, fx, la) = (&s.q, &s.qd, &s.qdd, &s.tau, &s.forces, &s.lambda);

@@ -214,22 +214,25 @@ def main():
       f"{len(args.pinocchio)} runs (before and after criterion), each round {int(args.calls):,} calls cycling "
       "over 1,000 random states; criterion's median per call over 50 samples (1.5 s) "
       "cycling over 64 random states (`black_box` inputs). `emitted` = the build.rs module with symbolic "
-      "parameters (`Params::large()`), `folded` = `model!(…, fold = \"large\")`, `numeric` = the in-repo "
+      "parameters (`Params::large()`, behind `black_box` like every model's data), `prepared` = its `_with_trig` twin over "
+      "`JointTrig::new(q)` (timed) and a `Prepared` built once, `folded` = `model!(…, fold = \"large\")`, `numeric` = the in-repo "
       "numeric reference (generated/benches/numeric/), each checked against the emitted function to 1e-9 at "
       "bench start.")
     w("")
     w("## Against Pinocchio (serial upper limb, `large`)")
     w("")
-    w("| quantity | Pinocchio | Pinocchio ns | emitted ns | folded ns | Pinocchio / emitted | Pinocchio / folded | target | met (emitted / folded) |")
-    w("|---|---|---:|---:|---:|---:|---:|---:|---|")
+    w("| quantity | Pinocchio | Pinocchio ns | emitted ns | prepared ns | folded ns | Pinocchio / emitted | Pinocchio / prepared | Pinocchio / folded | target | met (emitted / prepared / folded) |")
+    w("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|")
     verdicts = []
+    yn = lambda x, t: "—" if x is None else ("yes" if x >= t else "no")
     for what, label, pns, fn, target in peer_rows:
-        e, f = c(S, fn, "emitted"), c(S, fn, "folded")
+        e, pr, f = c(S, fn, "emitted"), c(S, fn, "prepared"), c(S, fn, "folded")
         met = ""
         if target is not None and pns is not None and e is not None and f is not None:
-            met = f"{'yes' if pns / e >= target else 'no'} / {'yes' if pns / f >= target else 'no'}"
-            verdicts.append((f"{what} ≥ {target:g}× faster than {label}", pns / e, pns / f, target))
-        w(f"| {what} (`{fn}`) | {label} | {ns(pns)} | {ns(e)} | {ns(f)} | {ratio(pns, e)} | {ratio(pns, f)} | "
+            rp = None if pr is None else pns / pr
+            met = f"{yn(pns / e, target)} / {yn(rp, target)} / {yn(pns / f, target)}"
+            verdicts.append((f"{what} ≥ {target:g}× faster than {label}", pns / e, rp, pns / f, target))
+        w(f"| {what} (`{fn}`) | {label} | {ns(pns)} | {ns(e)} | {ns(pr)} | {ns(f)} | {ratio(pns, e)} | {ratio(pns, pr)} | {ratio(pns, f)} | "
           f"{'' if target is None else f'≥ {target:g}×'} | {met} |")
     w("")
     if fk_qva_frames is not None:
@@ -256,8 +259,8 @@ def main():
         w("")
         layout = f"generated/layouts/{robot}.yaml"
         fe, ff = flops(args.modelgen, layout, False), flops(args.modelgen, layout, True)
-        w("| function | emitted ns | folded ns | numeric ns | numeric / emitted | numeric / folded | emitted flops | folded flops |")
-        w("|---|---:|---:|---:|---:|---:|---:|---:|")
+        w("| function | emitted ns | prepared ns | folded ns | numeric ns | numeric / emitted | numeric / prepared | numeric / folded | emitted flops | prepared flops | folded flops |")
+        w("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
         fns = ["positions", "velocities", "accelerations", "point_kinematics", "end_jacobian", "mass_matrix",
                "coriolis", "gravity_torque", "rigid_body_torque", "inverse_dynamics", "inverse_dynamics_breakdown",
                "forward_dynamics", "dynamics_terms", "mass_matrix_and_bias", "mass_matrix_and_rigid_bias",
@@ -267,14 +270,17 @@ def main():
                                              "mass_matrix_and_bias", "mass_matrix_and_rigid_bias",
                                              "rigid_body_forward_dynamics"]]
         for fn in fns:
-            e, f, n = c(robot, fn, "emitted"), c(robot, fn, "folded"), c(robot, fn, "numeric")
-            fl = lambda d: f"{d[fn]:,.0f}" if fn in d else "—"
-            w(f"| `{fn}` | {ns(e)} | {ns(f)} | {ns(n)} | {ratio(n, e)} | {ratio(n, f)} | {fl(fe)} | {fl(ff)} |")
+            e, pr, f, n = c(robot, fn, "emitted"), c(robot, fn, "prepared"), c(robot, fn, "folded"), c(robot, fn, "numeric")
+            fl = lambda d, k=fn: f"{d[k]:,.0f}" if k in d else "—"
+            # `prepared` runs the twin, whose per-call flops `modelgen stats` lists under its name.
+            w(f"| `{fn}` | {ns(e)} | {ns(pr)} | {ns(f)} | {ns(n)} | {ratio(n, e)} | {ratio(n, pr)} | {ratio(n, f)} | "
+              f"{fl(fe)} | {fl(fe, fn + '_with_trig') if pr is not None else '—'} | {fl(ff)} |")
         w("")
         for fn, target in [("rigid_body_torque", 4.0), ("inverse_dynamics", 4.0)]:
-            e, f, n = c(robot, fn, "emitted"), c(robot, fn, "folded"), c(robot, fn, "numeric")
+            e, pr, f, n = c(robot, fn, "emitted"), c(robot, fn, "prepared"), c(robot, fn, "folded"), c(robot, fn, "numeric")
             if None not in (e, f, n):
-                verdicts.append((f"{robot} `{fn}` ≥ {target:g}× faster than the numeric reference", n / e, n / f, target))
+                verdicts.append((f"{robot} `{fn}` ≥ {target:g}× faster than the numeric reference", n / e,
+                                 None if pr is None else n / pr, n / f, target))
     base = {k[1]: v for k, v in cr.items() if k[0].startswith("baseline/")}
     sc = cr.get(("baseline/sin_cos_x7", "libm"))
     chn, chf = cr.get(("baseline/cholesky_solve_7x7", "nalgebra")), cr.get(("baseline/cholesky_solve_7x7", "fixed_size"))
@@ -292,6 +298,7 @@ def main():
     rb, rbn = c(S, "rigid_body_torque", "emitted"), c(S, "rigid_body_torque", "numeric")
     st = c(S, "joint_trig_new", "emitted")
     rbt = c(S, "rigid_body_torque_with_trig", "emitted")
+    rbp = c(S, "rigid_body_torque", "prepared")
     if None not in (sc, rb, rbn, st, rbt):
         w(f"- **sin/cos.** Seven libm `sin_cos` cost {ns(sc)} ns; the emitted `sin_cos_all` of all seven (timed as "
           f"`JointTrig::new`) {ns(st)} ns ({ratio(sc, st)} less). The numeric references call libm: their "
@@ -300,7 +307,9 @@ def main():
           f"numeric / emitted is bounded by {ns(rbn)} / ({ns(rbt)} + the trigonometry): "
           f"{rbn / (rbt + st):.1f}× with `sin_cos_all`, {rbn / rbt:.1f}× with the trigonometry free"
           + ("; the ≥ 4× target against the in-repo RNEA needs fewer flops in the serial recursion as well."
-             if rbn / rbt < 4 else "."))
+             if rbn / rbt < 4 else ".")
+          + ("" if rbp is None else f" The twin over `JointTrig::new(q)` and a `Prepared` (`prepared`) takes "
+             f"{ns(rbp)} ns, {ratio(rbn, rbp)} faster than the numeric reference."))
     fd, mb = c(S, "forward_dynamics", "emitted"), c(S, "mass_matrix_and_bias", "emitted")
     aba = p("aba(q,v,tau) LOCAL", "aba(q,v,tau) WORLD")
     rfd, mrb = c(S, "rigid_body_forward_dynamics", "emitted"), c(S, "mass_matrix_and_rigid_bias", "emitted")
@@ -339,12 +348,15 @@ def main():
 
     w("## Issue #4 targets (medians, this run)")
     w("")
-    w("| target | emitted | folded | met |")
-    w("|---|---:|---:|---|")
-    for what, re_, rf, target in verdicts:
-        w(f"| {what} | {re_:.2f}× | {rf:.2f}× | {'yes' if re_ >= target else 'no'} / {'yes' if rf >= target else 'no'} |")
+    w("| target | emitted | prepared | folded | met |")
+    w("|---|---:|---:|---:|---|")
+    for what, re_, rp, rf, target in verdicts:
+        shown = "—" if rp is None else f"{rp:.2f}×"
+        w(f"| {what} | {re_:.2f}× | {shown} | {rf:.2f}× | {yn(re_, target)} / {yn(rp, target)} / {yn(rf, target)} |")
     w("")
-    w("(`met` is emitted / folded.)")
+    w("(`met` is emitted / prepared / folded. `emitted`: the plain function, `p: &Params`; `prepared`: its "
+      "`_with_trig` twin over `JointTrig::new(q)` (inside the timing) and a `Prepared` built once, as a "
+      "controller with fixed parameters calls it; `folded`: the preset's values compiled in.)")
     w("")
     open(args.out, "w", encoding="utf-8").write("\n".join(lines))
     print("\n".join(lines))
