@@ -28,11 +28,11 @@ use crate::layout::{JointKind, Layout};
 
 /// A composite rigid body about its group origin, in its group frame.
 #[derive(Clone, Copy)]
-struct Composite {
-    m: ExprId,
-    h: V3,
+pub(super) struct Composite {
+    pub(super) m: ExprId,
+    pub(super) h: V3,
     /// `[xx yy zz xy xz yz]`.
-    inertia: [ExprId; 6],
+    pub(super) inertia: [ExprId; 6],
 }
 
 const PAIRS: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
@@ -49,7 +49,7 @@ fn rotate_inertia(p: &mut Pool, e: &vec3::M3, i: &[ExprId; 6]) -> [ExprId; 6] {
 }
 
 /// The child's composite `c` in its parent's frame, across `link`.
-fn carry(p: &mut Pool, c: &Composite, link: &Link) -> Composite {
+pub(super) fn carry(p: &mut Pool, c: &Composite, link: &Link) -> Composite {
     let (eh, inertia) = match &link.rotation {
         Some(e) => (vec3::mat_vec(p, e, c.h), rotate_inertia(p, e, &c.inertia)),
         None => (c.h, c.inertia),
@@ -87,7 +87,8 @@ fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
 /// their nodes.
 pub(super) fn mass_matrix(p: &mut Pool, layout: &Layout) -> Vec<Vec<ExprId>> {
     let (root, shift) = groups(p, layout);
-    let lumped = lump(p, layout, &root, &shift);
+    let mut lumped = lump(p, layout, &root, &shift);
+    super::regroup::regroup(p, layout, &root, &shift, &mut lumped);
     let links: Vec<Option<Link>> = (0..layout.joints.len()).map(|j| link(p, layout, &shift, j)).collect();
     let zero = p.zero();
     let empty = Composite { m: zero, h: [zero; 3], inertia: [zero; 6] };

@@ -21,6 +21,7 @@ mod dynamics;
 mod kinematics;
 mod newton_euler_ground;
 mod newton_euler_local;
+mod regroup;
 pub(crate) mod vec3;
 
 pub use dynamics::{christoffel, Dynamics, External};
