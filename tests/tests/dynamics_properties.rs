@@ -254,8 +254,10 @@ macro_rules! property_tests {
                     let fd = m::rigid_body_forward_dynamics(q, qd, tau, p);
                     same("rigid_body_forward_dynamics", format!("{fd:?}"), format!("{:?}", m::rigid_body_forward_dynamics_with_trig(t, qd, tau, k)));
                     assert!(fd.is_ok(), "{LABEL} {}: rigid_body_forward_dynamics: {fd:?}", s.shown);
+                    let fd = m::forward_dynamics(q, qd, tau, fo, la, p);
+                    same("forward_dynamics", format!("{fd:?}"), format!("{:?}", m::forward_dynamics_with_trig(t, qd, tau, fo, la, k)));
                 }
-                assert_eq!(compared, 10 * STATES);
+                assert_eq!(compared, 11 * STATES);
             }
 
             /// `forward_dynamics`, `rigid_body_forward_dynamics` (and its
@@ -291,8 +293,10 @@ macro_rules! property_tests {
                         let unchanged = m::rigid_body_forward_dynamics(q, &s.qd, tau, p);
                         let allowed = rigid == Err(m::SingularMassMatrix) || (what == "q̇ = ∞" && rigid == unchanged);
                         assert!(allowed, "{LABEL} {}: {what}: rigid: {rigid:?}", s.shown);
-                        let twin = m::rigid_body_forward_dynamics_with_trig(&m::JointTrig::new(q), qd, tau, &m::Prepared::new(p));
+                        let (t, k) = (&m::JointTrig::new(q), &m::Prepared::new(p));
+                        let twin = m::rigid_body_forward_dynamics_with_trig(t, qd, tau, k);
                         assert_eq!(twin, rigid, "{LABEL} {}: {what}: rigid twin", s.shown);
+                        assert_eq!(m::forward_dynamics_with_trig(t, qd, tau, fo, la, k), fd, "{LABEL} {}: {what}: twin", s.shown);
                         assert!(m::step_rk4(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: step_rk4");
                         assert!(m::step_semi_implicit(q, qd, tau, fo, la, 1e-3, p).is_err(), "{LABEL}: {what}: semi");
                     }

@@ -87,6 +87,23 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
+        /// [`forward_dynamics`] for a control loop, with the sines and cosines of
+        /// `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only
+        /// values in `k` ([`Prepared::new`]): the same result, without calling
+        /// `sin_cos` or recomputing lumped inertias.
+        #[inline]
+        pub fn forward_dynamics_with_trig(
+            trig: &JointTrig,
+            qd: &#na::SVector<f64, DOF>,
+            tau: &#na::SVector<f64, DOF>,
+            forces: &[#na::Vector3<f64>; N_INTERACTION],
+            lambda: &#na::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::core::result::Result<#na::SVector<f64, DOF>, SingularMassMatrix> {
+            let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+            solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
+        }
+
         /// Rigid-body forward dynamics, what numeric libraries call ABA:
         /// q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)), without friction, interaction
         /// forces or λ_u, with [`mass_matrix_and_rigid_bias`] and
@@ -119,7 +136,8 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         }
 
         /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
-        /// `(q, q̇)` under constant `tau`, `forces` and `lambda`.
+        /// `(q, q̇)` under constant `tau`, `forces` and `lambda` (the parameter-only
+        /// values computed once for its four [`forward_dynamics`] evaluations).
         #[inline]
         pub fn step_rk4(
             q: &#na::SVector<f64, DOF>,
@@ -130,7 +148,10 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             dt: f64,
             p: &Params,
         ) -> ::core::result::Result<(#na::SVector<f64, DOF>, #na::SVector<f64, DOF>), SingularMassMatrix> {
-            let f = |q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>| forward_dynamics(q, qd, tau, forces, lambda, p);
+            let k = Prepared::new(p);
+            let f = |q: &#na::SVector<f64, DOF>, qd: &#na::SVector<f64, DOF>| {
+                forward_dynamics_with_trig(&JointTrig::new(q), qd, tau, forces, lambda, &k)
+            };
             let k1v = *qd;
             let k1a = f(q, qd)?;
             let (q2, v2) = (q + k1v * (dt / 2.0), qd + k1a * (dt / 2.0));
