@@ -344,7 +344,8 @@ macro_rules! robot {
         trio!(c, r, "forward_dynamics", states,
             |s: &State| $em::forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda, &pe).ok(),
             |s: &State| $fo::forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda, &pf).ok(),
-            |s: &State| num.forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda));
+            |s: &State| num.forward_dynamics(&s.q, &s.qd, &s.tau, &s.forces, &s.lambda),
+            prepared: |s: &State| $em::forward_dynamics_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.tau, &s.forces, &s.lambda, &prep_e).ok());
         trio!(c, r, "dynamics_terms", states,
             |s: &State| $em::dynamics_terms(&s.q, &s.qd, &pe),
             |s: &State| $fo::dynamics_terms(&s.q, &s.qd, &pf),

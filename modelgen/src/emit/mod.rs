@@ -46,6 +46,12 @@ pub fn hoist(model: &Model) -> crate::program::Hoist {
     items::hoist(model, &functions(model))
 }
 
+/// What the emitted plain function `f` costs (see [`hoist`]): its own
+/// program, or its twin's plus `Prepared::new` when it calls the twin.
+pub fn plain_cost(model: &Model, f: &Function, hoist: &crate::program::Hoist) -> crate::program::OpCounts {
+    items::plain_cost(model, f, hoist).0
+}
+
 /// The module items for `model`, as tokens (what the proc macro expands to).
 pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
     items::items(model, options)

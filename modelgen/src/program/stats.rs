@@ -37,7 +37,8 @@ impl OpCounts {
         self.add + self.mul + self.div + self.sqrt
     }
 
-    fn plus(self, o: OpCounts) -> OpCounts {
+    /// The sum of two counts.
+    pub fn plus(self, o: OpCounts) -> OpCounts {
         OpCounts {
             add: self.add + o.add,
             mul: self.mul + o.mul,
