@@ -8,8 +8,10 @@
 //!
 //! The path is relative to `CARGO_MANIFEST_DIR`. Optional arguments after the
 //! path: `side = "left"` (build the mirror image), `fold = "large"` (fold that
-//! size preset's values into constants) and `nalgebra = "path"` (where
-//! nalgebra is, default `::nalgebra`). The layout file becomes a tracked
+//! size preset's values into constants), `nalgebra = "path"` (where
+//! nalgebra is, default `::nalgebra`) and `cpu_dispatch = "off"` (no
+//! run-time choice of AVX-512/AVX2 code for the sines and cosines, hence no
+//! `unsafe` in the expansion, for crates that `forbid(unsafe_code)`). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
 //! `compile_error!` at the path literal, with the file (as written in the
 //! call), line and column. The layout is read within the default
@@ -25,6 +27,7 @@ struct Args {
     side: Option<LitStr>,
     nalgebra: Option<LitStr>,
     fold: Option<LitStr>,
+    cpu_dispatch: Option<LitStr>,
 }
 
 impl Parse for Args {
@@ -35,7 +38,7 @@ impl Parse for Args {
                 "expected the layout path as a string literal, e.g. `model!(\"layouts/arm.yaml\")`\n  hint: the path is relative to CARGO_MANIFEST_DIR",
             )
         })?;
-        let mut args = Args { path, side: None, nalgebra: None, fold: None };
+        let mut args = Args { path, side: None, nalgebra: None, fold: None, cpu_dispatch: None };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -48,19 +51,8 @@ impl Parse for Args {
                 "side" => &mut args.side,
                 "nalgebra" => &mut args.nalgebra,
                 "fold" => &mut args.fold,
-                other => {
-                    return Err(syn::Error::new(
-                        key.span(),
-                        format!(
-                            "unknown argument `{other}`; expected `side`, `fold` or `nalgebra`\n  hint: {}",
-                            match other {
-                                "size" | "preset" | "folded" => "did you mean `fold`?",
-                                "arm" | "sides" => "did you mean `side`?",
-                                _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
-                            }
-                        ),
-                    ))
-                }
+                "cpu_dispatch" => &mut args.cpu_dispatch,
+                other => return Err(unknown_argument(&key, other)),
             };
             if slot.is_some() {
                 return Err(syn::Error::new(key.span(), format!("`{key}` is given twice\n  hint: remove one")));
@@ -69,6 +61,18 @@ impl Parse for Args {
         }
         Ok(args)
     }
+}
+
+/// The error for an argument `model!` does not take, with a guess at the meant one.
+fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
+    let hint = match other {
+        "size" | "preset" | "folded" => "did you mean `fold`?",
+        "arm" | "sides" => "did you mean `side`?",
+        "dispatch" | "simd" | "portable" => "did you mean `cpu_dispatch`?",
+        _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
+    };
+    let expected = "`side`, `fold`, `nalgebra` or `cpu_dispatch`";
+    syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
 /// Emits a layout's kinematics module items at the call site.
@@ -109,6 +113,18 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
             syn::Error::new(path.span(), "not a Rust path\n  hint: write e.g. `nalgebra = \"::my_crate::nalgebra\"`")
         })?;
         options.nalgebra = path.value();
+    }
+    if let Some(on) = &args.cpu_dispatch {
+        options.cpu_dispatch = match on.value().as_str() {
+            "on" => true,
+            "off" => false,
+            other => {
+                return Err(syn::Error::new(
+                    on.span(),
+                    format!("cpu_dispatch must be \"on\" or \"off\", found \"{other}\"\n  hint: write `cpu_dispatch = \"off\"` to emit no `unsafe`"),
+                ))
+            }
+        };
     }
     let model = modelgen::Model::try_new(&layout, &limits).map_err(error)?;
     let items = modelgen::emit::emit_tokens(&model, &options);

@@ -62,6 +62,14 @@ impl Builder {
         self
     }
 
+    /// Whether the emitted `sin_cos_all` picks AVX-512 or AVX2 code at run time
+    /// (default `true`; the same bits either way). `false` emits no `unsafe`,
+    /// for crates that `forbid(unsafe_code)`.
+    pub fn cpu_dispatch(&mut self, on: bool) -> &mut Self {
+        self.emit.cpu_dispatch = on;
+        self
+    }
+
     /// Fold the values of size preset `size` into the emitted code as constants
     /// (fewer operations; the functions then serve that size only). Default: no
     /// folding, parameters are read from `Params` at run time.

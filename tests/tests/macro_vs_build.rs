@@ -25,6 +25,11 @@ mod macro_upper_limb_serial {
 mod macro_scara {
     modelgen_macros::model!("../generated/layouts/scara.yaml");
 }
+/// Without run-time CPU detection the expansion has no `unsafe`.
+#[forbid(unsafe_code)]
+mod macro_upper_limb_serial_portable {
+    modelgen_macros::model!("../generated/layouts/upper_limb_serial.yaml", cpu_dispatch = "off");
+}
 
 /// Same constants, and the same bits from every function (`-0.0` ≠ `0.0`).
 fn same(from_macro: Module, from_build: Module, file: &str, side: Side, seed: u64) {
@@ -70,6 +75,16 @@ fn upper_limb_left_macro_equals_build() {
 fn upper_limb_serial_macro_equals_build() {
     let (m, b) = (emitted_module!(macro_upper_limb_serial), emitted_module!(modelgen_generated::upper_limb_serial));
     same(m, b, "upper_limb_serial.yaml", Side::Right, 43);
+}
+
+/// `model!(…, cpu_dispatch = "off")` (the sines and cosines for the ISA the
+/// crate is built for only, no `unsafe`) gives the same bits as the build's
+/// module, which picks AVX-512 or AVX2 code where this CPU has them.
+#[test]
+fn portable_sin_cos_gives_the_dispatched_bits() {
+    let (m, b) =
+        (emitted_module!(macro_upper_limb_serial_portable), emitted_module!(modelgen_generated::upper_limb_serial));
+    same(m, b, "upper_limb_serial.yaml", Side::Right, 45);
 }
 
 /// `model!("scara.yaml")` = `modelgen_generated::scara` (prismatic joint, one preset).

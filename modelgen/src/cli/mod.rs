@@ -67,6 +67,10 @@ enum Command {
         /// Output file (written only when changed); default: standard output.
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Emit `sin_cos_all` without run-time AVX-512/AVX2 detection (no `unsafe`
+        /// in the module, for crates that `forbid(unsafe_code)`).
+        #[arg(long)]
+        no_cpu_dispatch: bool,
     },
     /// Evaluate the model through the symbolic interpreter and print JSON.
     Eval(eval::EvalArgs),
@@ -154,7 +158,7 @@ pub(crate) fn run() -> i32 {
             );
         }),
         Command::Show(args) => show::run(args),
-        Command::Emit { layout, output } => emit(layout, output.as_ref()),
+        Command::Emit { layout, output, no_cpu_dispatch } => emit(layout, output.as_ref(), !no_cpu_dispatch),
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
         Command::Simulate(args) => simulate::run(args),
@@ -196,12 +200,10 @@ fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Re
     Ok(())
 }
 
-fn emit(layout: &LayoutArgs, output: Option<&PathBuf>) -> Result<(), Failure> {
+fn emit(layout: &LayoutArgs, output: Option<&PathBuf>, cpu_dispatch: bool) -> Result<(), Failure> {
     let layout = layout.load()?;
-    let code = modelgen::emit::emit_file(
-        &modelgen::Model::try_new(&layout, &modelgen::Limits::default())?,
-        &Default::default(),
-    );
+    let options = modelgen::emit::EmitOptions { cpu_dispatch, ..Default::default() };
+    let code = modelgen::emit::emit_file(&modelgen::Model::try_new(&layout, &modelgen::Limits::default())?, &options);
     match output {
         Some(path) => {
             modelgen::emit::write_if_changed(path, code.as_bytes())?;

@@ -34,8 +34,8 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let seconds = start.elapsed().as_secs_f64();
     let mut functions = Map::new();
     let hoist = modelgen::emit::hoist(&model);
-    let row = |program: &Program, after: modelgen::program::OpCounts, trig: f64| {
-        let before = program.op_counts_without_sharing(&model.pool);
+    let row = |program: &Program, trig: f64| {
+        let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
         json!({
             "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
             "flops": after.flops(),
@@ -46,18 +46,14 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     };
     for f in modelgen::emit::functions(&model) {
         let program = Program::schedule(&model.pool, &f.roots());
-        // What the emitted plain function runs: its own program, or its twin's
-        // plus `Prepared::new` (at most 5 % more) when it calls the twin.
-        let plain = modelgen::emit::plain_cost(&model, &f, &hoist);
-        functions.insert(f.name.to_string(), row(&program, plain, plain.trig));
+        functions.insert(f.name.to_string(), row(&program, program.op_counts(&model.pool).trig));
         // The twin over a precomputed `JointTrig` and `Prepared`: the same code
         // without its sin/cos calls and its parameter-only values.
         if let Some(twin) = f.trig_name() {
-            let per_call = hoist.per_call(&model.pool, &f.roots());
-            functions.insert(twin, row(&per_call, per_call.op_counts(&model.pool), 0.0));
+            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), 0.0));
         }
     }
-    functions.insert("prepared_new".into(), row(&hoist.program, hoist.program.op_counts(&model.pool), 0.0));
+    functions.insert("prepared_new".into(), row(&hoist.program, 0.0));
     let out = json!({
         "layout": layout.name,
         "dof": layout.dof(),

@@ -16,16 +16,37 @@ use quote::ToTokens;
 /// The source of the emitted trigonometry (also `include!`d by the tests).
 const SOURCE: &str = include_str!("elementary_source.rs");
 
-/// `sin_cos_reduced`, `sin_cos_all` and `tanh_fast`, as items of the emitted module.
-pub(super) fn items() -> TokenStream {
+/// `sin_cos_all` choosing AVX-512 / AVX2 code at run time (also `include!`d by the tests).
+const DISPATCH: &str = include_str!("elementary_dispatch.rs");
+
+/// `sin_cos_all` without run-time CPU detection: no `unsafe` in the module,
+/// for crates that `forbid(unsafe_code)` ([`EmitOptions::cpu_dispatch`](super::EmitOptions)).
+const PORTABLE: &str = "
+/// `(sin q_i, cos q_i)` of every coordinate at once: what each emitted
+/// function computes first ([`sin_cos_portable`]; emitted without run-time
+/// CPU detection).
+#[inline(always)]
+pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
+    sin_cos_portable(q)
+}
+";
+
+/// `sin_cos_reduced`, `sin_cos_portable`, `sin_cos_all` (dispatching on the
+/// CPU when `cpu_dispatch`) and `tanh_fast`, as items of the emitted module.
+pub(super) fn items(cpu_dispatch: bool) -> TokenStream {
     let file: syn::File = syn::parse_str(SOURCE).expect("elementary_source.rs is valid Rust");
-    file.into_token_stream()
+    let all = if cpu_dispatch { DISPATCH } else { PORTABLE };
+    let all: syn::File = syn::parse_str(all).expect("the sin_cos_all source is valid Rust");
+    let mut out = file.into_token_stream();
+    out.extend(all.into_token_stream());
+    out
 }
 
 #[cfg(test)]
 #[allow(unreachable_pub)]
 mod tests {
     include!("elementary_source.rs");
+    include!("elementary_dispatch.rs");
 
     /// A xorshift stream of `f64` in `[-range, range)`.
     fn uniform(seed: u64, range: f64) -> impl Iterator<Item = f64> {
@@ -92,12 +113,26 @@ mod tests {
     }
 
     #[test]
+    fn only_the_dispatching_items_have_unsafe() {
+        let unsafe_blocks = |on: bool| super::items(on).to_string().matches("unsafe").count();
+        assert!(unsafe_blocks(true) > 0);
+        assert_eq!(unsafe_blocks(false), 0);
+    }
+
+    /// The dispatched `sin_cos_all` (AVX-512 or AVX2 code where this CPU has
+    /// them) gives exactly the bits of the portable pass and the scalar kernel.
+    #[test]
     fn all_matches_the_scalar_kernel() {
-        let q: Vec<f64> = uniform(9, 7.0).take(7).collect();
-        let q: [f64; 7] = q.try_into().unwrap();
-        let (s, c) = sin_cos_all(&q);
-        for i in 0..7 {
-            assert_eq!((s[i], c[i]), sin_cos_reduced(q[i]));
+        let mut stream = uniform(9, 7.0);
+        for _ in 0..2_000 {
+            let q: [f64; 7] = std::array::from_fn(|_| stream.next().unwrap());
+            let (s, c) = sin_cos_all(&q);
+            assert_eq!((s, c), sin_cos_portable(&q));
+            for i in 0..7 {
+                assert_eq!((s[i], c[i]), sin_cos_reduced(q[i]));
+            }
         }
+        let q: [f64; 19] = std::array::from_fn(|i| i as f64 - 9.5);
+        assert_eq!(sin_cos_all(&q), sin_cos_portable(&q), "blocks of 8 and a padded rest");
     }
 }

@@ -57,13 +57,13 @@ pub fn sin_cos_reduced(x: f64) -> (f64, f64) {
 /// 7 with a scalar remainder on baseline x86-64.
 const SIN_COS_LANES: usize = 8;
 
-/// `(sin q_i, cos q_i)` of every coordinate at once: what each emitted
-/// function computes first. For the usual joint angles (all `|q_i| < 1e5`)
-/// vectorizable passes of [`sin_cos_reduced`] over blocks of
+/// `(sin q_i, cos q_i)` of every coordinate at once, for the ISA the crate is
+/// compiled for (see `sin_cos_all`). For the usual joint angles (all
+/// `|q_i| < 1e5`) vectorizable passes of [`sin_cos_reduced`] over blocks of
 /// `SIN_COS_LANES` (the last one padded); otherwise (huge, infinite or NaN
 /// angles) `f64::sin_cos` for all.
 #[inline(always)]
-pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
+pub fn sin_cos_portable<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
     let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
     if q.iter().all(|x| x.abs() < 1.0e5) {
         let mut start = 0;

@@ -64,7 +64,7 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         let hand_written = super::dynamics_items::items(&na);
         quote!(#hand_written #solve)
     };
-    let trig = super::elementary::items();
+    let trig = super::elementary::items(options.cpu_dispatch);
     quote! {
         #header
         #params
@@ -237,29 +237,6 @@ pub(crate) fn hoist(model: &Model, all: &[Function]) -> Hoist {
     Hoist::new(&model.pool, &twinned)
 }
 
-/// How much more work (flops, as a factor) a plain function may do by calling
-/// its twin with a whole `Prepared::new(p)` instead of computing only the
-/// parameter-only values it reads.
-const DELEGATE_SLACK: f64 = 1.05;
-
-/// What the plain function `f` costs, and whether it calls its twin with a
-/// whole `Prepared::new(p)` (see [`function`]) rather than computing the
-/// parameter-only values it reads itself.
-pub(crate) fn plain_cost(model: &Model, f: &Function, hoist: &Hoist) -> (crate::program::OpCounts, bool) {
-    let pool = &model.pool;
-    let roots = f.roots();
-    let standalone = Program::schedule(pool, &roots).op_counts(pool);
-    if !f.with_trig {
-        return (standalone, false);
-    }
-    let through_twin = hoist.per_call(pool, &roots).op_counts(pool).plus(hoist.program.op_counts(pool));
-    if through_twin.flops() <= DELEGATE_SLACK * standalone.flops() {
-        (through_twin, true)
-    } else {
-        (standalone, false)
-    }
-}
-
 /// The name of the hoist program's `k`-th `let` (see [`prepared`]).
 fn hoisted_name(k: usize) -> Ident {
     format_ident!("u{}", k)
@@ -293,7 +270,6 @@ fn prepared(model: &Model, hoist: &Hoist) -> TokenStream {
             #[doc = ""]
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
-            #[inline]
             pub fn new(p: &Params) -> Prepared {
                 #(#lets)*
                 Prepared { params: *p, h: [#(#slots),*] }
@@ -322,12 +298,9 @@ fn prepared(model: &Model, hoist: &Hoist) -> TokenStream {
 /// The function `f` once per trig source in `sources`: the plain function
 /// (from `q` and `p: &Params`), and for [`TrigSource::Precomputed`] its
 /// `_with_trig` twin (from a `JointTrig` and a `Prepared`). Both run the same
-/// per-call program, which reads the slots of `hoist`. When the function
-/// reads nearly every slot (the dynamics functions), the plain function calls
-/// its twin with `Prepared::new(p)`: one body to format and compile, at most
-/// [`DELEGATE_SLACK`] more work. Otherwise it first computes the slots it
-/// needs with the hoist program's own `let`s. Either way both give the same
-/// bits.
+/// per-call program, which reads the slots of `hoist`: the plain function
+/// first computes the ones it needs with the hoist program's own `let`s, the
+/// twin reads them from `Prepared`, so both give the same bits.
 fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource], hoist: &Hoist) -> Vec<TokenStream> {
     let pool = &model.pool;
     let roots = f.roots();
@@ -335,7 +308,8 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource],
     let program = hoist.per_call(pool, &roots);
     let full = program.op_counts(pool);
     let hoisted_lets = hoist.lets_for(pool, &program);
-    let (plain_counts, delegate) = plain_cost(model, f, hoist);
+    // The plain function computes the slots it reads too.
+    let plain_counts = Program::schedule(pool, &roots).op_counts(pool);
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
@@ -391,24 +365,7 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource],
             " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
             counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
         );
-        let body = match (source, delegate) {
-            (TrigSource::Coordinates, true) => {
-                let twin = ident(&f.trig_name().expect("delegating needs a twin"));
-                let args = [
-                    (i.qd, quote!(qd,)),
-                    (i.qdd, quote!(qdd,)),
-                    (i.forces, quote!(forces,)),
-                    (i.disturbance, quote!(lambda,)),
-                ]
-                .into_iter()
-                .filter_map(|(on, arg)| on.then_some(arg));
-                quote!(#twin(&JointTrig::new(q), #(#args)* &Prepared::new(p)))
-            }
-            _ => {
-                let prologue = trig::prologue(source, &program.trig);
-                quote!(#prologue #preamble #(#lets)* #body_value)
-            }
-        };
+        let prologue = trig::prologue(source, &program.trig);
         out.push(quote! {
             #[doc = #doc]
             #[doc = ""]
@@ -416,7 +373,10 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource],
             #[allow(unused_variables, clippy::all)]
             #[inline]
             pub fn #name(#state #params_arg) -> #ret {
-                #body
+                #prologue
+                #preamble
+                #(#lets)*
+                #body_value
             }
         });
     }

@@ -32,11 +32,16 @@ use proc_macro2::TokenStream;
 pub struct EmitOptions {
     /// Path of the nalgebra crate in the emitted code (default `::nalgebra`).
     pub nalgebra: String,
+    /// Whether the emitted `sin_cos_all` picks AVX-512 or AVX2 code at run time
+    /// on x86-64 built for the baseline ISA (default `true`; same bits either
+    /// way). It needs an `unsafe` block; `false` emits a module without
+    /// `unsafe`, for crates that `forbid(unsafe_code)`.
+    pub cpu_dispatch: bool,
 }
 
 impl Default for EmitOptions {
     fn default() -> Self {
-        EmitOptions { nalgebra: "::nalgebra".into() }
+        EmitOptions { nalgebra: "::nalgebra".into(), cpu_dispatch: true }
     }
 }
 
@@ -44,12 +49,6 @@ impl Default for EmitOptions {
 /// the `_with_trig` twins read instead of computing (see [`Hoist`]).
 pub fn hoist(model: &Model) -> crate::program::Hoist {
     items::hoist(model, &functions(model))
-}
-
-/// What the emitted plain function `f` costs (see [`hoist`]): its own
-/// program, or its twin's plus `Prepared::new` when it calls the twin.
-pub fn plain_cost(model: &Model, f: &Function, hoist: &crate::program::Hoist) -> crate::program::OpCounts {
-    items::plain_cost(model, f, hoist).0
 }
 
 /// The module items for `model`, as tokens (what the proc macro expands to).

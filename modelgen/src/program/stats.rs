@@ -37,8 +37,7 @@ impl OpCounts {
         self.add + self.mul + self.div + self.sqrt
     }
 
-    /// The sum of two counts.
-    pub fn plus(self, o: OpCounts) -> OpCounts {
+    fn plus(self, o: OpCounts) -> OpCounts {
         OpCounts {
             add: self.add + o.add,
             mul: self.mul + o.mul,
