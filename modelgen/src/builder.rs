@@ -62,7 +62,7 @@ impl Builder {
         self
     }
 
-    /// Whether the emitted `sin_cos_all` picks AVX-512 or AVX2 code at run time
+    /// Whether the emitted `sin_cos_all` picks AVX2 code at run time
     /// (default `true`; the same bits either way). `false` emits no `unsafe`,
     /// for crates that `forbid(unsafe_code)`.
     pub fn cpu_dispatch(&mut self, on: bool) -> &mut Self {

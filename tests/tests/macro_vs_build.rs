@@ -79,7 +79,7 @@ fn upper_limb_serial_macro_equals_build() {
 
 /// `model!(…, cpu_dispatch = "off")` (the sines and cosines for the ISA the
 /// crate is built for only, no `unsafe`) gives the same bits as the build's
-/// module, which picks AVX-512 or AVX2 code where this CPU has them.
+/// module, which picks AVX2 code where this CPU has it.
 #[test]
 fn portable_sin_cos_gives_the_dispatched_bits() {
     let (m, b) =

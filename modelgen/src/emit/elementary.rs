@@ -16,7 +16,7 @@ use quote::ToTokens;
 /// The source of the emitted trigonometry (also `include!`d by the tests).
 const SOURCE: &str = include_str!("elementary_source.rs");
 
-/// `sin_cos_all` choosing AVX-512 / AVX2 code at run time (also `include!`d by the tests).
+/// `sin_cos_all` choosing AVX2 code at run time (also `include!`d by the tests).
 const DISPATCH: &str = include_str!("elementary_dispatch.rs");
 
 /// `sin_cos_all` without run-time CPU detection: no `unsafe` in the module,
@@ -119,8 +119,8 @@ mod tests {
         assert_eq!(unsafe_blocks(false), 0);
     }
 
-    /// The dispatched `sin_cos_all` (AVX-512 or AVX2 code where this CPU has
-    /// them) gives exactly the bits of the portable pass and the scalar kernel.
+    /// The dispatched `sin_cos_all` (AVX2 code where this CPU has it)
+    /// gives exactly the bits of the portable pass and the scalar kernel.
     #[test]
     fn all_matches_the_scalar_kernel() {
         let mut stream = uniform(9, 7.0);

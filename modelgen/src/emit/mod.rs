@@ -32,7 +32,7 @@ use proc_macro2::TokenStream;
 pub struct EmitOptions {
     /// Path of the nalgebra crate in the emitted code (default `::nalgebra`).
     pub nalgebra: String,
-    /// Whether the emitted `sin_cos_all` picks AVX-512 or AVX2 code at run time
+    /// Whether the emitted `sin_cos_all` picks AVX2 code at run time
     /// on x86-64 built for the baseline ISA (default `true`; same bits either
     /// way). It needs an `unsafe` block; `false` emits a module without
     /// `unsafe`, for crates that `forbid(unsafe_code)`.
