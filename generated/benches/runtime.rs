@@ -143,20 +143,13 @@ fn run_indexed<T>(b: &mut Bencher<'_>, f: &impl Fn(usize) -> T) {
 }
 
 /// One function: emitted, folded and numeric side by side in one criterion
-/// group, and `prepared` (the `_with_trig` twin over `JointTrig::new(q)`, built
+/// group, and where given `prepared` (the `_with_trig` twin over `JointTrig::new(q)`, built
 /// in the timing, and a `Prepared` built once, as a controller calls it).
 macro_rules! trio {
-    ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr) => {{
+    ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr $(, prepared: $p:expr)?) => {{
         let mut g = $c.benchmark_group(format!("{}/{}", $robot, $name));
         g.bench_function("emitted", |b| run(b, $states, &$e));
-        g.bench_function("folded", |b| run(b, $states, &$f));
-        g.bench_function("numeric", |b| run(b, $states, &$n));
-        g.finish();
-    }};
-    ($c:expr, $robot:expr, $name:literal, $states:expr, $e:expr, $f:expr, $n:expr, prepared: $p:expr) => {{
-        let mut g = $c.benchmark_group(format!("{}/{}", $robot, $name));
-        g.bench_function("emitted", |b| run(b, $states, &$e));
-        g.bench_function("prepared", |b| run(b, $states, &$p));
+        $(g.bench_function("prepared", |b| run(b, $states, &$p));)?
         g.bench_function("folded", |b| run(b, $states, &$f));
         g.bench_function("numeric", |b| run(b, $states, &$n));
         g.finish();

@@ -34,8 +34,10 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let seconds = start.elapsed().as_secs_f64();
     let mut functions = Map::new();
     let hoist = modelgen::emit::hoist(&model);
-    let row = |program: &Program, trig: f64| {
+    // `reads_trig`: false for the twins, which take their sines and cosines from a `JointTrig`.
+    let row = |program: &Program, reads_trig: bool| {
         let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
+        let trig = if reads_trig { after.trig } else { 0.0 };
         json!({
             "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
             "flops": after.flops(),
@@ -46,14 +48,14 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     };
     for f in modelgen::emit::functions(&model) {
         let program = Program::schedule(&model.pool, &f.roots());
-        functions.insert(f.name.to_string(), row(&program, program.op_counts(&model.pool).trig));
+        functions.insert(f.name.to_string(), row(&program, true));
         // The twin over a precomputed `JointTrig` and `Prepared`: the same code
         // without its sin/cos calls and its parameter-only values.
         if let Some(twin) = f.trig_name() {
-            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), 0.0));
+            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), false));
         }
     }
-    functions.insert("prepared_new".into(), row(&hoist.program, 0.0));
+    functions.insert("prepared_new".into(), row(&hoist.program, false));
     let out = json!({
         "layout": layout.name,
         "dof": layout.dof(),

@@ -43,13 +43,9 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
     };
     let all = functions(model);
     let hoist = hoist(model, &all);
-    let prepared = prepared(model, &hoist);
-    let mut fns = Vec::new();
-    for f in &all {
-        let sources: &[TrigSource] =
-            if f.with_trig { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
-        fns.extend(function(model, f, &na, sources, &hoist));
-    }
+    let atoms = Atoms::new(model);
+    let prepared = prepared(model, &atoms, &hoist);
+    let fns: Vec<TokenStream> = all.iter().flat_map(|f| function(model, &atoms, f, &na, &hoist)).collect();
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
@@ -210,19 +206,36 @@ fn params(layout: &Layout) -> TokenStream {
     }
 }
 
+/// How the emitted code reads the atoms: each parameter's field name and the
+/// Rust of each external input (built once per module).
+struct Atoms {
+    params: Vec<Ident>,
+    ext: Vec<TokenStream>,
+}
+
+impl Atoms {
+    fn new(model: &Model) -> Atoms {
+        Atoms { params: model.layout.parameters.iter().map(|p| ident(&p.name)).collect(), ext: external_tokens(model) }
+    }
+
+    /// The module's writer (`tanh_fast`, not libm) over `names`.
+    fn writer<'a>(&'a self, model: &'a Model, names: &'a [Option<TokenStream>]) -> ExprWriter<'a> {
+        ExprWriter { pool: &model.pool, names, params: &self.params, ext: &self.ext, libm: false }
+    }
+}
+
 /// `let` statements for `lets` (in order), naming each as `name(k)` in
 /// `names` as it goes; the writer reads earlier names.
 fn write_lets(
     model: &Model,
+    atoms: &Atoms,
     names: &mut [Option<TokenStream>],
     lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
     name: impl Fn(usize) -> Ident,
 ) -> Vec<TokenStream> {
-    let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
-    let ext = external_tokens(model);
     let mut out = Vec::new();
     for (k, id) in lets {
-        let writer = ExprWriter { pool: &model.pool, names, params: &params, ext: &ext, libm: false };
+        let writer = atoms.writer(model, names);
         let value = writer.definition(id);
         let t = name(k);
         out.push(quote!(let #t = #value;));
@@ -243,9 +256,9 @@ fn hoisted_name(k: usize) -> Ident {
 }
 
 /// The emitted `Prepared`: the parameters and every slot of `hoist`, and its constructor.
-fn prepared(model: &Model, hoist: &Hoist) -> TokenStream {
+fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
     let mut names = vec![None; model.pool.len()];
-    let lets = write_lets(model, &mut names, hoist.program.lets.iter().copied().enumerate(), hoisted_name);
+    let lets = write_lets(model, atoms, &mut names, hoist.program.lets.iter().copied().enumerate(), hoisted_name);
     let slots = hoist.slots.iter().map(|s| names[s.index()].clone().expect("a slot is a root of the hoist program"));
     let n = Literal::usize_unsuffixed(hoist.slots.len());
     let counts = hoist.program.op_counts(&model.pool);
@@ -295,21 +308,27 @@ fn prepared(model: &Model, hoist: &Hoist) -> TokenStream {
     }
 }
 
-/// The function `f` once per trig source in `sources`: the plain function
-/// (from `q` and `p: &Params`), and for [`TrigSource::Precomputed`] its
-/// `_with_trig` twin (from a `JointTrig` and a `Prepared`). Both run the same
-/// per-call program, which reads the slots of `hoist`: the plain function
-/// first computes the ones it needs with the hoist program's own `let`s, the
-/// twin reads them from `Prepared`, so both give the same bits.
-fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource], hoist: &Hoist) -> Vec<TokenStream> {
+/// The plain function `f` (from `q` and `p: &Params`) and, when it is marked
+/// [`Function::with_trig`], its `_with_trig` twin (from a `JointTrig` and a
+/// `Prepared`). Both run the same per-call program, which reads the slots of
+/// `hoist`: the plain function first computes the ones it needs with the
+/// hoist program's own `let`s, the twin reads them from `Prepared`, so both
+/// give the same bits.
+fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &Hoist) -> Vec<TokenStream> {
     let pool = &model.pool;
     let roots = f.roots();
-    let hoist = if f.with_trig { hoist } else { &Hoist::none(pool) };
-    let program = hoist.per_call(pool, &roots);
+    let (sources, program, hoisted_lets, plain_counts): (&[TrigSource], _, _, _) = if f.with_trig {
+        let program = hoist.per_call(pool, &roots);
+        let lets = hoist.lets_for(pool, &program);
+        // The plain function computes the slots it reads too.
+        let counts = Program::schedule(pool, &roots).op_counts(pool);
+        (&[TrigSource::Coordinates, TrigSource::Precomputed], program, lets, counts)
+    } else {
+        let program = Program::schedule(pool, &roots);
+        let counts = program.op_counts(pool);
+        (&[TrigSource::Coordinates], program, Vec::new(), counts)
+    };
     let full = program.op_counts(pool);
-    let hoisted_lets = hoist.lets_for(pool, &program);
-    // The plain function computes the slots it reads too.
-    let plain_counts = Program::schedule(pool, &roots).op_counts(pool);
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
@@ -324,12 +343,13 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource],
             }
             TrigSource::Coordinates | TrigSource::Libm => {
                 let lets = hoisted_lets.iter().map(|&k| (k, hoist.program.lets[k]));
-                let lets = write_lets(model, &mut names, lets, hoisted_name);
+                let lets = write_lets(model, atoms, &mut names, lets, hoisted_name);
                 (quote!(#(#lets)*), plain_counts)
             }
         };
-        let lets = write_lets(model, &mut names, program.lets.iter().copied().enumerate(), |k| format_ident!("t{}", k));
-        let (body_value, ret) = body_value(model, f, &names, na);
+        let lets =
+            write_lets(model, atoms, &mut names, program.lets.iter().copied().enumerate(), |k| format_ident!("t{}", k));
+        let (body_value, ret) = body_value(model, atoms, f, &names, na);
         let mut state = TokenStream::new();
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
@@ -386,13 +406,12 @@ fn function(model: &Model, f: &Function, na: &syn::Path, sources: &[TrigSource],
 /// The returned value of `f` and its type, reading bound nodes by `names`.
 fn body_value(
     model: &Model,
+    atoms: &Atoms,
     f: &Function,
     names: &[Option<TokenStream>],
     na: &syn::Path,
 ) -> (TokenStream, TokenStream) {
-    let params: Vec<Ident> = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
-    let ext = external_tokens(model);
-    let writer = ExprWriter { pool: &model.pool, names, params: &params, ext: &ext, libm: false };
+    let writer = atoms.writer(model, names);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {

@@ -20,7 +20,7 @@
 //! on `k`'s axis.
 
 use super::dynamics::dot;
-use super::newton_euler_ground::{groups, lump};
+use super::newton_euler_ground::groups;
 use super::newton_euler_local::{link, Link};
 use super::vec3::{self, V3};
 use crate::expr::{ExprId, Pool};
@@ -75,7 +75,7 @@ pub(super) fn carry(p: &mut Pool, c: &Composite, link: &Link) -> Composite {
     Composite { m: c.m, h, inertia }
 }
 
-fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
+pub(super) fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
     Composite {
         m: p.add(a.m, b.m),
         h: vec3::add(p, a.h, b.h),
@@ -87,8 +87,7 @@ fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
 /// their nodes.
 pub(super) fn mass_matrix(p: &mut Pool, layout: &Layout) -> Vec<Vec<ExprId>> {
     let (root, shift) = groups(p, layout);
-    let mut lumped = lump(p, layout, &root, &shift);
-    super::regroup::regroup(p, layout, &root, &shift, &mut lumped);
+    let lumped = super::regroup::regrouped(p, layout, &root, &shift);
     let links: Vec<Option<Link>> = (0..layout.joints.len()).map(|j| link(p, layout, &shift, j)).collect();
     let zero = p.zero();
     let empty = Composite { m: zero, h: [zero; 3], inertia: [zero; 6] };

@@ -13,8 +13,10 @@
 //!   `v_c = v_j + a q̇`; fixed: `ω, α` kept, `a_c = a_j`, `v_c = v_j`.
 //!
 //! Mass items are lumped per rigid group (a body and those fixed to it), about
-//! the group origin, then regrouped across revolute joints (`regroup`): `F = m a + α × h + ω × (ω × h)`, `N = h × a + I_o α +
-//! ω × I_o ω` with `h = Σ m c` and `I_o` the group's inertia about its origin.
+//! the group origin, then regrouped across revolute joints (`regroup`):
+//! `F = m a + α × h + ω × (ω × h)` (as `m a + U h`, see `vec3::spin`),
+//! `N = h × a + I_o α + ω × I_o ω` with `h = Σ m c` and `I_o` the group's
+//! inertia about its origin.
 //!
 //! Fixed joints are folded into offsets from their group's origin.
 //!
@@ -158,8 +160,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
         local[j + 1] = child;
     }
 
-    let mut groups = super::newton_euler_ground::lump(p, layout, &root, &shift);
-    super::regroup::regroup(p, layout, &root, &shift, &mut groups);
+    let groups = super::regroup::regrouped(p, layout, &root, &shift);
     let mut force = vec![zero; nb];
     let mut moment = vec![zero; nb];
     let mut kinetic = Vec::new();

@@ -21,8 +21,8 @@
 //! disappears. Joints about other axes, and prismatic joints, keep their
 //! child's parameters.
 
-use super::crba::{carry, Composite};
-use super::newton_euler_ground::Group;
+use super::crba::{add, carry, Composite};
+use super::newton_euler_ground::{lump, Group};
 use super::newton_euler_local::link;
 use super::vec3::V3;
 use crate::expr::Pool;
@@ -33,9 +33,17 @@ fn basis_axis(axis: &nalgebra::Vector3<f64>) -> Option<usize> {
     (0..3).find(|&k| axis[k].abs() == 1.0 && (0..3).all(|j| j == k || axis[j] == 0.0))
 }
 
+/// The rigid groups of `newton_euler_ground::lump`, regrouped: what the
+/// serial passes (Newton–Euler and the composite-rigid-body M) carry.
+pub(super) fn regrouped(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3]) -> Vec<Option<Group>> {
+    let mut groups = lump(p, layout, root, shift);
+    regroup(p, layout, root, shift, &mut groups);
+    groups
+}
+
 /// Moves what each revolute joint's child cannot change to its parent group,
 /// from the tip to the base (`root`, `shift` from `newton_euler_ground::groups`).
-pub(super) fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3], groups: &mut [Option<Group>]) {
+fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3], groups: &mut [Option<Group>]) {
     let zero = p.zero();
     for (j, joint) in layout.joints.iter().enumerate().rev() {
         let JointKind::Revolute { axis } = joint.kind else { continue };
@@ -64,14 +72,11 @@ pub(super) fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3
         // The moved part is symmetric about the axis: the same in the parent's frame at any q.
         across.rotation = None;
         let moved = carry(p, &Composite { m, h: moved_h, inertia: moved_i }, &across);
-        groups[parent] = Some(match groups[parent] {
-            None => (moved.m, moved.h, moved.inertia),
-            Some((m0, h0, i0)) => {
-                let m1 = p.add(m0, moved.m);
-                let h1 = std::array::from_fn(|a| p.add(h0[a], moved.h[a]));
-                (m1, h1, std::array::from_fn(|a| p.add(i0[a], moved.inertia[a])))
-            }
-        });
+        let sum = match groups[parent] {
+            None => moved,
+            Some((m, h, inertia)) => add(p, &Composite { m, h, inertia }, &moved),
+        };
+        groups[parent] = Some((sum.m, sum.h, sum.inertia));
     }
 }
 
@@ -89,8 +94,7 @@ mod tests {
         let mut p = Pool::new();
         let (root, shift) = groups(&mut p, &layout);
         let before = lump(&mut p, &layout, &root, &shift);
-        let mut after = before.clone();
-        regroup(&mut p, &layout, &root, &shift, &mut after);
+        let after = regrouped(&mut p, &layout, &root, &shift);
         let values = layout.parameter_values(layout.default_size);
         let env = Env { params: &values, ..Env::default() };
         let mass = |g: &[Option<Group>]| -> f64 { g.iter().flatten().map(|(m, _, _)| p.eval_one(*m, &env)).sum() };

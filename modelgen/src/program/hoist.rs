@@ -70,11 +70,6 @@ impl Hoist {
         Hoist { slots, slot, program }
     }
 
-    /// No slots: every program computes everything itself.
-    pub fn none(pool: &Pool) -> Hoist {
-        Hoist::new(pool, &[])
-    }
-
     /// The slot index of `id`, if it is one.
     pub fn slot(&self, id: ExprId) -> Option<usize> {
         self.slot.get(id.index()).copied().flatten().map(|k| k as usize)
@@ -152,6 +147,5 @@ mod tests {
         let model = Model::new(&layout);
         let hoist = Hoist::new(&model.pool, &[roots(&model, "rigid_body_torque")]);
         assert!(hoist.slots.is_empty(), "{} slots", hoist.slots.len());
-        assert!(Hoist::none(&model.pool).slots.is_empty());
     }
 }

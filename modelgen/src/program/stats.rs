@@ -111,10 +111,10 @@ pub fn tree_counts(pool: &Pool, roots: &[ExprId]) -> OpCounts {
 
 /// Operations of `roots` as expanded trees, the `stops` (ascending) free.
 fn trees_above(pool: &Pool, roots: &[ExprId], stops: &[ExprId]) -> OpCounts {
-    let order = pool.reachable(roots.iter().copied());
+    let is_stop = |id: ExprId| stops.binary_search(&id).is_ok();
     let mut cost = vec![OpCounts::default(); pool.len()];
-    for id in order {
-        if stops.binary_search(&id).is_ok() {
+    for id in pool.reachable_above(roots.iter().copied(), &is_stop) {
+        if is_stop(id) {
             continue;
         }
         let node = pool.node(id);
