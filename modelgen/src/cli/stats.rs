@@ -44,6 +44,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
             "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
             "lets": program.lets.len(),
             "critical_path": program.critical_path(&model.pool),
+            "latency_cycles": modelgen::emit::program_latency(&model.pool, program),
         })
     };
     for f in modelgen::emit::functions(&model) {
@@ -76,7 +77,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                 code.lines().count()
             );
             outln!(
-                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>14}",
+                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>8} {:>14}",
                 "function",
                 "add",
                 "mul",
@@ -84,11 +85,12 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                 "trig",
                 "flops",
                 "depth",
+                "latency",
                 "flops w/o CSE"
             );
             for (name, v) in &functions {
                 outln!(
-                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>14}",
+                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>8} {:>14}",
                     name,
                     v["add"],
                     v["mul"],
@@ -96,6 +98,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                     v["trig"],
                     v["flops"],
                     v["critical_path"],
+                    v["latency_cycles"],
                     v["before_cse"]["flops"]
                 );
             }

@@ -39,12 +39,15 @@ pub fn sin_cos_reduced(x: f64) -> (f64, f64) {
     let k = shifted - ROUND;
     let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     let z = r * r;
-    let sin_tail = S[0] + z * (S[1] + z * (S[2] + z * (S[3] + z * (S[4] + z * S[5]))));
-    let cos_tail = C[0] + z * (C[1] + z * (C[2] + z * (C[3] + z * (C[4] + z * C[5]))));
+    // Estrin's scheme: 5 dependent operations from z where Horner's takes 10,
+    // and these functions wait on the angles before anything else.
+    let (z2, z4) = (z * z, (z * z) * (z * z));
+    let sin_tail = ((S[0] + z * S[1]) + z2 * (S[2] + z * S[3])) + z4 * (S[4] + z * S[5]);
+    let cos_tail = ((C[0] + z * C[1]) + z2 * (C[2] + z * C[3])) + z4 * (C[4] + z * C[5]);
     let s = r + r * z * sin_tail;
     let half = 0.5 * z;
     let w = 1.0 - half;
-    let c = w + (((1.0 - w) - half) + z * z * cos_tail);
+    let c = w + (((1.0 - w) - half) + z2 * cos_tail);
     let swap = quadrant & 1 == 1;
     let (a, b) = (if swap { c } else { s }, if swap { s } else { c });
     let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));

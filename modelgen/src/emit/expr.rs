@@ -2,8 +2,11 @@
 //!
 //! Sums and products are flattened (down to bound nodes) and written with
 //! their constant coefficient first; negated terms become subtractions. Sums
-//! inside products are parenthesized; nothing else needs to be.
+//! inside products are parenthesized; nothing else needs to be. Terms and
+//! factors are listed by when they become available (see [`latency`]), so
+//! that the left-to-right evaluation Rust fixes waits least on the last one.
 
+use super::latency;
 use crate::expr::{ExprId, Func, Node, Pool, Var};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
@@ -11,15 +14,41 @@ use quote::{format_ident, quote};
 /// Writes expressions of one program.
 pub(super) struct ExprWriter<'a> {
     pub(super) pool: &'a Pool,
-    /// How to read each bound (or hoisted) node, dense by id: a `let` name, or
-    /// a `Prepared` slot.
-    pub(super) names: &'a [Option<TokenStream>],
+    pub(super) bound: &'a Bindings,
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
     pub(super) ext: &'a [TokenStream],
     /// `x.tanh()` (libm, for self-contained snippets) instead of the emitted
     /// module's `tanh_fast(x)`.
     pub(super) libm: bool,
+}
+
+/// How a function reads its bound (or hoisted) nodes, dense by id.
+#[derive(Debug, Clone)]
+pub(super) struct Bindings {
+    /// A `let` name, or a `Prepared` slot.
+    names: Vec<Option<TokenStream>>,
+    /// When the node becomes available ([`latency`]); 0 for the values a
+    /// function reads as given.
+    ready: Vec<u32>,
+}
+
+impl Bindings {
+    /// No node bound, over a pool of `len` nodes.
+    pub(super) fn new(len: usize) -> Bindings {
+        Bindings { names: vec![None; len], ready: vec![0; len] }
+    }
+
+    /// Reads `id` as `name`, available at `ready`.
+    pub(super) fn bind(&mut self, id: ExprId, name: TokenStream, ready: u32) {
+        self.names[id.index()] = Some(name);
+        self.ready[id.index()] = ready;
+    }
+
+    /// The name `id` is read by, if bound.
+    pub(super) fn name(&self, id: ExprId) -> Option<&TokenStream> {
+        self.names[id.index()].as_ref()
+    }
 }
 
 pub(super) fn literal(v: f64) -> TokenStream {
@@ -33,7 +62,7 @@ pub(super) fn literal(v: f64) -> TokenStream {
 
 impl ExprWriter<'_> {
     fn leaf_or_name(&self, id: ExprId) -> Option<TokenStream> {
-        if let Some(name) = &self.names[id.index()] {
+        if let Some(name) = self.bound.name(id) {
             return Some(name.clone());
         }
         Some(match self.pool.node(id) {
@@ -107,10 +136,43 @@ impl ExprWriter<'_> {
     }
 
     fn inline(&self, id: ExprId) -> bool {
-        self.names[id.index()].is_none()
+        self.bound.name(id).is_none()
     }
 
-    fn sum(&self, id: ExprId) -> TokenStream {
+    /// When `id`, as this writer writes it, becomes available: recorded for
+    /// a bound node, computed over the written operations for an inline one.
+    pub(super) fn ready(&self, id: ExprId) -> u32 {
+        if !self.inline(id) {
+            return self.bound.ready[id.index()];
+        }
+        match self.pool.node(id) {
+            Node::Add(..) => {
+                let mut times: Vec<u32> = self.sum_terms(id).into_iter().map(|t| self.ready(t)).collect();
+                times.sort_unstable();
+                latency::chain(times, latency::ADD)
+            }
+            Node::Mul(..) => {
+                let (c, factors) = self.product_parts(id);
+                let mut times: Vec<u32> = factors.into_iter().map(|f| self.ready(f)).collect();
+                times.sort_unstable();
+                if c.abs() != 1.0 {
+                    times.insert(0, 0);
+                }
+                latency::chain(times, latency::MUL)
+            }
+            Node::Div(a, b) => self.ready(a).max(self.ready(b)) + latency::DIV,
+            Node::Call(f, a) => self.ready(a) + latency::call(f),
+            _ => 0,
+        }
+    }
+
+    /// `items` stably sorted by when they become available, earliest first.
+    fn by_ready(&self, items: &mut [ExprId]) {
+        items.sort_by_cached_key(|&t| self.ready(t));
+    }
+
+    /// The terms of the flattened sum `id` (down to bound nodes), in pool order.
+    fn sum_terms(&self, id: ExprId) -> Vec<ExprId> {
         let mut terms = Vec::new();
         let mut stack = vec![id];
         while let Some(e) = stack.pop() {
@@ -122,6 +184,12 @@ impl ExprWriter<'_> {
                 _ => terms.push(e),
             }
         }
+        terms
+    }
+
+    fn sum(&self, id: ExprId) -> TokenStream {
+        let mut terms = self.sum_terms(id);
+        self.by_ready(&mut terms);
         let mut out = TokenStream::new();
         for (k, &t) in terms.iter().enumerate() {
             let (c, factors) = if self.inline(t) { self.product_parts(t) } else { (1.0, vec![t]) };
@@ -179,6 +247,8 @@ impl ExprWriter<'_> {
         if c != 1.0 || factors.is_empty() {
             parts.push(literal(c));
         }
+        let mut factors = factors.to_vec();
+        self.by_ready(&mut factors);
         parts.extend(factors.iter().map(|&f| self.operand(f)));
         let mut ts = TokenStream::new();
         for (k, part) in parts.into_iter().enumerate() {

@@ -3,7 +3,7 @@
 //! a `_with_trig` twin, from the same code path with another [`TrigSource`]
 //! and the parameter-only values read from `Prepared`, see [`Hoist`]).
 
-use super::expr::{literal, ExprWriter};
+use super::expr::{literal, Bindings, ExprWriter};
 use super::functions::{functions, Function, Shape};
 use super::trig::{self, TrigSource};
 use super::EmitOptions;
@@ -218,28 +218,49 @@ impl Atoms {
         Atoms { params: model.layout.parameters.iter().map(|p| ident(&p.name)).collect(), ext: external_tokens(model) }
     }
 
-    /// The module's writer (`tanh_fast`, not libm) over `names`.
-    fn writer<'a>(&'a self, model: &'a Model, names: &'a [Option<TokenStream>]) -> ExprWriter<'a> {
-        ExprWriter { pool: &model.pool, names, params: &self.params, ext: &self.ext, libm: false }
+    /// The module's writer (`tanh_fast`, not libm) over `bound`.
+    fn writer<'a>(&'a self, model: &'a Model, bound: &'a Bindings) -> ExprWriter<'a> {
+        ExprWriter { pool: &model.pool, bound, params: &self.params, ext: &self.ext, libm: false }
     }
 }
 
-/// `let` statements for `lets` (in order), naming each as `name(k)` in
-/// `names` as it goes; the writer reads earlier names.
+/// How a block of `let`s counts in the latency model the writer orders
+/// operands by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Timing {
+    /// Per-call values: available when their operands are, plus the work.
+    PerCall,
+    /// Parameter-only values, available at 0 to what follows: read from
+    /// `Prepared` by a twin, computed first by its plain function. Within the
+    /// block they are timed as in `Prepared::new`, so that both compute them
+    /// in the same order and get the same bits.
+    Given,
+}
+
+/// `let` statements for `lets` (in order), binding each as `name(k)` in
+/// `bound` as it goes; the writer reads earlier names.
 fn write_lets(
     model: &Model,
     atoms: &Atoms,
-    names: &mut [Option<TokenStream>],
+    bound: &mut Bindings,
     lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
     name: impl Fn(usize) -> Ident,
+    timing: Timing,
 ) -> Vec<TokenStream> {
     let mut out = Vec::new();
+    let mut written = Vec::new();
     for (k, id) in lets {
-        let writer = atoms.writer(model, names);
-        let value = writer.definition(id);
+        let writer = atoms.writer(model, bound);
+        let (value, ready) = (writer.definition(id), writer.ready(id));
         let t = name(k);
         out.push(quote!(let #t = #value;));
-        names[id.index()] = Some(quote!(#t));
+        bound.bind(id, quote!(#t), ready);
+        written.push((id, t));
+    }
+    if timing == Timing::Given {
+        for (id, t) in written {
+            bound.bind(id, quote!(#t), 0);
+        }
     }
     out
 }
@@ -257,9 +278,10 @@ fn hoisted_name(k: usize) -> Ident {
 
 /// The emitted `Prepared`: the parameters and every slot of `hoist`, and its constructor.
 fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
-    let mut names = vec![None; model.pool.len()];
-    let lets = write_lets(model, atoms, &mut names, hoist.program.lets.iter().copied().enumerate(), hoisted_name);
-    let slots = hoist.slots.iter().map(|s| names[s.index()].clone().expect("a slot is a root of the hoist program"));
+    let mut bound = Bindings::new(model.pool.len());
+    let lets = hoist.program.lets.iter().copied().enumerate();
+    let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Timing::PerCall);
+    let slots = hoist.slots.iter().map(|s| bound.name(*s).cloned().expect("a slot is a root of the hoist program"));
     let n = Literal::usize_unsuffixed(hoist.slots.len());
     let counts = hoist.program.op_counts(&model.pool);
     let cost = format!(
@@ -332,24 +354,24 @@ fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
-        let mut names = vec![None; pool.len()];
+        let mut bound = Bindings::new(pool.len());
         let (preamble, counts) = match source {
             TrigSource::Precomputed => {
                 for (k, s) in hoist.slots.iter().enumerate() {
                     let k = Literal::usize_unsuffixed(k);
-                    names[s.index()] = Some(quote!(h[#k]));
+                    bound.bind(*s, quote!(h[#k]), 0);
                 }
                 (quote!(let p = &k.params; let h = &k.h;), full)
             }
             TrigSource::Coordinates | TrigSource::Libm => {
                 let lets = hoisted_lets.iter().map(|&k| (k, hoist.program.lets[k]));
-                let lets = write_lets(model, atoms, &mut names, lets, hoisted_name);
+                let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Timing::Given);
                 (quote!(#(#lets)*), plain_counts)
             }
         };
-        let lets =
-            write_lets(model, atoms, &mut names, program.lets.iter().copied().enumerate(), |k| format_ident!("t{}", k));
-        let (body_value, ret) = body_value(model, atoms, f, &names, na);
+        let lets = program.lets.iter().copied().enumerate();
+        let lets = write_lets(model, atoms, &mut bound, lets, |k| format_ident!("t{}", k), Timing::PerCall);
+        let (body_value, ret) = body_value(model, atoms, f, &bound, na);
         let mut state = TokenStream::new();
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
@@ -403,15 +425,15 @@ fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &
     out
 }
 
-/// The returned value of `f` and its type, reading bound nodes by `names`.
+/// The returned value of `f` and its type, reading bound nodes by `bound`.
 fn body_value(
     model: &Model,
     atoms: &Atoms,
     f: &Function,
-    names: &[Option<TokenStream>],
+    bound: &Bindings,
     na: &syn::Path,
 ) -> (TokenStream, TokenStream) {
-    let writer = atoms.writer(model, names);
+    let writer = atoms.writer(model, bound);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {

@@ -15,12 +15,14 @@ mod elementary;
 mod expr;
 pub mod functions;
 mod items;
+mod latency;
 mod snippet;
 mod solve;
 mod trig;
 mod write;
 
 pub use functions::{functions, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
+pub use latency::program_latency;
 pub use snippet::rust_snippet;
 pub use write::write_if_changed;
 
