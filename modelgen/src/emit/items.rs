@@ -224,41 +224,59 @@ impl Atoms {
     }
 }
 
-/// How a block of `let`s counts in the latency model the writer orders
-/// operands by.
+/// A block of `let`s: its statement order, and how it counts in the latency
+/// model the writer orders operands by ([`super::latency`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Timing {
-    /// Per-call values: available when their operands are, plus the work.
+enum Block {
+    /// A function's per-call values, written in the order they become
+    /// available (a topological order: each value is ready after its
+    /// operands), so that the work that does not wait on the sines and
+    /// cosines or on the child bodies comes first. Names follow that order.
     PerCall,
-    /// Parameter-only values, available at 0 to what follows: read from
-    /// `Prepared` by a twin, computed first by its plain function. Within the
-    /// block they are timed as in `Prepared::new`, so that both compute them
-    /// in the same order and get the same bits.
-    Given,
+    /// `Prepared::new`: in id order.
+    Prepared,
+    /// The parameter-only values a plain function computes first: in id
+    /// order, timed as in `Prepared::new` (same operand order, same bits),
+    /// then available at 0 to what follows, as they are to its twin.
+    Hoisted,
 }
 
-/// `let` statements for `lets` (in order), binding each as `name(k)` in
-/// `bound` as it goes; the writer reads earlier names.
+/// `let` statements for `lets` (`(k, id)`: the name index and node, in id
+/// order), binding each node in `bound` as it goes; the writer reads earlier
+/// names.
 fn write_lets(
     model: &Model,
     atoms: &Atoms,
     bound: &mut Bindings,
     lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
     name: impl Fn(usize) -> Ident,
-    timing: Timing,
+    block: Block,
 ) -> Vec<TokenStream> {
+    let mut lets: Vec<(usize, crate::expr::ExprId)> = lets.collect();
+    if block == Block::PerCall {
+        // Each value's availability, computed over the same bindings the writer will see.
+        let mut timed = bound.clone();
+        let mut ready = Vec::with_capacity(lets.len());
+        for &(_, id) in &lets {
+            let t = atoms.writer(model, &timed).ready(id);
+            timed.bind(id, TokenStream::new(), t);
+            ready.push(t);
+        }
+        let mut order: Vec<usize> = (0..lets.len()).collect();
+        order.sort_by_key(|&i| (ready[i], i));
+        lets = order.into_iter().enumerate().map(|(k, i)| (k, lets[i].1)).collect();
+    }
     let mut out = Vec::new();
-    let mut written = Vec::new();
-    for (k, id) in lets {
+    for &(k, id) in &lets {
         let writer = atoms.writer(model, bound);
         let (value, ready) = (writer.definition(id), writer.ready(id));
         let t = name(k);
         out.push(quote!(let #t = #value;));
         bound.bind(id, quote!(#t), ready);
-        written.push((id, t));
     }
-    if timing == Timing::Given {
-        for (id, t) in written {
+    if block == Block::Hoisted {
+        for &(k, id) in &lets {
+            let t = name(k);
             bound.bind(id, quote!(#t), 0);
         }
     }
@@ -280,7 +298,7 @@ fn hoisted_name(k: usize) -> Ident {
 fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
     let mut bound = Bindings::new(model.pool.len());
     let lets = hoist.program.lets.iter().copied().enumerate();
-    let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Timing::PerCall);
+    let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Block::Prepared);
     let slots = hoist.slots.iter().map(|s| bound.name(*s).cloned().expect("a slot is a root of the hoist program"));
     let n = Literal::usize_unsuffixed(hoist.slots.len());
     let counts = hoist.program.op_counts(&model.pool);
@@ -365,12 +383,12 @@ fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &
             }
             TrigSource::Coordinates | TrigSource::Libm => {
                 let lets = hoisted_lets.iter().map(|&k| (k, hoist.program.lets[k]));
-                let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Timing::Given);
+                let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Block::Hoisted);
                 (quote!(#(#lets)*), plain_counts)
             }
         };
         let lets = program.lets.iter().copied().enumerate();
-        let lets = write_lets(model, atoms, &mut bound, lets, |k| format_ident!("t{}", k), Timing::PerCall);
+        let lets = write_lets(model, atoms, &mut bound, lets, |k| format_ident!("t{}", k), Block::PerCall);
         let (body_value, ret) = body_value(model, atoms, f, &bound, na);
         let mut state = TokenStream::new();
         let q_arg = match source {
