@@ -10,8 +10,8 @@
 //! path: `side = "left"` (build the mirror image), `fold = "large"` (fold that
 //! size preset's values into constants), `nalgebra = "path"` (where
 //! nalgebra is, default `::nalgebra`) and `cpu_dispatch = "off"` (no
-//! run-time choice of AVX2 code for the sines and cosines, hence no
-//! `unsafe` in the expansion, for crates that `forbid(unsafe_code)`). The layout file becomes a tracked
+//! run-time choice of AVX2 code for the functions and the sines and cosines,
+//! hence no `unsafe` in the expansion, for crates that `forbid(unsafe_code)`). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
 //! `compile_error!` at the path literal, with the file (as written in the
 //! call), line and column. The layout is read within the default

@@ -62,9 +62,11 @@ impl Builder {
         self
     }
 
-    /// Whether the emitted `sin_cos_all` picks AVX2 code at run time
-    /// (default `true`; the same bits either way). `false` emits no `unsafe`,
-    /// for crates that `forbid(unsafe_code)`.
+    /// Whether every emitted function and `sin_cos_all` is also compiled for
+    /// AVX2 and picks that copy at run time on x86-64 built for the baseline
+    /// ISA (default `true`; the same bits either way). `false` emits no
+    /// `unsafe`, for crates that `forbid(unsafe_code)`, and compiles each
+    /// function once.
     pub fn cpu_dispatch(&mut self, on: bool) -> &mut Self {
         self.emit.cpu_dispatch = on;
         self

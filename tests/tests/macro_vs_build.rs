@@ -77,11 +77,11 @@ fn upper_limb_serial_macro_equals_build() {
     same(m, b, "upper_limb_serial.yaml", Side::Right, 43);
 }
 
-/// `model!(…, cpu_dispatch = "off")` (the sines and cosines for the ISA the
-/// crate is built for only, no `unsafe`) gives the same bits as the build's
-/// module, which picks AVX2 code where this CPU has it.
+/// `model!(…, cpu_dispatch = "off")` (every function and the sines and
+/// cosines for the ISA the crate is built for only, no `unsafe`) gives the
+/// same bits as the build's module, which picks AVX2 code where this CPU has it.
 #[test]
-fn portable_sin_cos_gives_the_dispatched_bits() {
+fn portable_module_gives_the_dispatched_bits() {
     let (m, b) =
         (emitted_module!(macro_upper_limb_serial_portable), emitted_module!(modelgen_generated::upper_limb_serial));
     same(m, b, "upper_limb_serial.yaml", Side::Right, 45);

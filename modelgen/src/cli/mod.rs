@@ -67,8 +67,9 @@ enum Command {
         /// Output file (written only when changed); default: standard output.
         #[arg(short, long)]
         output: Option<PathBuf>,
-        /// Emit `sin_cos_all` without run-time AVX2 detection (no `unsafe`
-        /// in the module, for crates that `forbid(unsafe_code)`).
+        /// Emit the functions and `sin_cos_all` without run-time AVX2
+        /// detection (no `unsafe` in the module, for crates that
+        /// `forbid(unsafe_code)`).
         #[arg(long)]
         no_cpu_dispatch: bool,
     },

@@ -45,7 +45,8 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
     let hoist = hoist(model, &all);
     let atoms = Atoms::new(model);
     let prepared = prepared(model, &atoms, &hoist);
-    let fns: Vec<TokenStream> = all.iter().flat_map(|f| function(model, &atoms, f, &na, &hoist)).collect();
+    let fns: Vec<TokenStream> =
+        all.iter().flat_map(|f| function(model, &atoms, f, &na, &hoist, options.cpu_dispatch)).collect();
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
@@ -354,7 +355,14 @@ fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
 /// `hoist`: the plain function first computes the ones it needs with the
 /// hoist program's own `let`s, the twin reads them from `Prepared`, so both
 /// give the same bits.
-fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &Hoist) -> Vec<TokenStream> {
+fn function(
+    model: &Model,
+    atoms: &Atoms,
+    f: &Function,
+    na: &syn::Path,
+    hoist: &Hoist,
+    dispatch: bool,
+) -> Vec<TokenStream> {
     let pool = &model.pool;
     let roots = f.roots();
     let (sources, program, hoisted_lets, plain_counts): (&[TrigSource], _, _, _) = if f.with_trig {
@@ -390,25 +398,23 @@ fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &
         let lets = program.lets.iter().copied().enumerate();
         let lets = write_lets(model, atoms, &mut bound, lets, |k| format_ident!("t{}", k), Block::PerCall);
         let (body_value, ret) = body_value(model, atoms, f, &bound, na);
-        let mut state = TokenStream::new();
         let q_arg = match source {
-            TrigSource::Coordinates | TrigSource::Libm => quote!(q: &#na::SVector<f64, DOF>,),
-            TrigSource::Precomputed => quote!(trig: &JointTrig,),
+            TrigSource::Coordinates | TrigSource::Libm => (ident("q"), quote!(&#na::SVector<f64, DOF>)),
+            TrigSource::Precomputed => (ident("trig"), quote!(&JointTrig)),
         };
-        for (on, arg) in [
+        let mut args: Vec<(Ident, TokenStream)> = [
             (i.q, q_arg),
-            (i.qd, quote!(qd: &#na::SVector<f64, DOF>,)),
-            (i.qdd, quote!(qdd: &#na::SVector<f64, DOF>,)),
-            (i.forces, quote!(forces: &[#na::Vector3<f64>; N_INTERACTION],)),
-            (i.disturbance, quote!(lambda: &#na::SVector<f64, DOF>,)),
-        ] {
-            if on {
-                state.extend(arg);
-            }
-        }
+            (i.qd, (ident("qd"), quote!(&#na::SVector<f64, DOF>))),
+            (i.qdd, (ident("qdd"), quote!(&#na::SVector<f64, DOF>))),
+            (i.forces, (ident("forces"), quote!(&[#na::Vector3<f64>; N_INTERACTION]))),
+            (i.disturbance, (ident("lambda"), quote!(&#na::SVector<f64, DOF>))),
+        ]
+        .into_iter()
+        .filter_map(|(on, arg)| on.then_some(arg))
+        .collect();
         let (name, doc, trig_calls, params_arg) = match source {
             TrigSource::Coordinates | TrigSource::Libm => {
-                (ident(f.name), format!(" {}", f.doc), counts.trig, quote!(p: &Params))
+                (ident(f.name), format!(" {}", f.doc), counts.trig, (ident("p"), quote!(&Params)))
             }
             TrigSource::Precomputed => {
                 let name = f.trig_name().expect("a twin is emitted only when marked");
@@ -418,27 +424,23 @@ fn function(model: &Model, atoms: &Atoms, f: &Function, na: &syn::Path, hoist: &
                      `{0}(q, …, &p)` is `{0}_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.",
                     f.name
                 );
-                (ident(&name), doc, 0.0, quote!(k: &Prepared))
+                (ident(&name), doc, 0.0, (ident("k"), quote!(&Prepared)))
             }
         };
         let cost = format!(
             " Cost: {} additions, {} multiplications, {} divisions, {} square roots, {} sin/cos.",
             counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
         );
+        args.push(params_arg);
         let prologue = trig::prologue(source, &program.trig);
-        out.push(quote! {
+        let attrs = quote! {
             #[doc = #doc]
             #[doc = ""]
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
-            #[inline]
-            pub fn #name(#state #params_arg) -> #ret {
-                #prologue
-                #preamble
-                #(#lets)*
-                #body_value
-            }
-        });
+        };
+        let body = quote!(#prologue #preamble #(#lets)* #body_value);
+        out.push(super::dispatch::function(attrs, &name, &args, &ret, body, dispatch));
     }
     out
 }

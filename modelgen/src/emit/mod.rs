@@ -10,6 +10,7 @@
 //! dynamics solves with an LDLᵀ factorization unrolled for the layout's mass
 //! matrix (`solve`).
 
+mod dispatch;
 mod dynamics_items;
 mod elementary;
 mod expr;
@@ -34,10 +35,11 @@ use proc_macro2::TokenStream;
 pub struct EmitOptions {
     /// Path of the nalgebra crate in the emitted code (default `::nalgebra`).
     pub nalgebra: String,
-    /// Whether the emitted `sin_cos_all` picks AVX2 code at run time
-    /// on x86-64 built for the baseline ISA (default `true`; same bits either
-    /// way). It needs an `unsafe` block; `false` emits a module without
-    /// `unsafe`, for crates that `forbid(unsafe_code)`.
+    /// Whether every emitted function and `sin_cos_all` is also compiled for
+    /// AVX2 and picks that copy at run time on x86-64 built for the baseline
+    /// ISA (default `true`; same bits either way; see `dispatch`). It needs
+    /// `unsafe` blocks; `false` emits a module without `unsafe`, for crates
+    /// that `forbid(unsafe_code)`.
     pub cpu_dispatch: bool,
 }
 

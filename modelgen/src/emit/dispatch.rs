@@ -1,0 +1,58 @@
+//! Whole functions compiled for AVX2 and chosen at run time.
+//!
+//! Cargo builds for baseline x86-64 (SSE2) unless told otherwise, and most
+//! users never pass `-C target-cpu`. The emitted straight-line code then runs
+//! as two-operand SSE2 instructions, each destructive operation preceded by a
+//! copy, and `sin_cos_all` in 2-lane registers. So each emitted function is
+//! written once and compiled twice: for the crate's ISA, and for AVX2 (VEX
+//! three-operand forms, 4-lane registers), the latter taken when the CPU has
+//! it (`is_x86_feature_detected!`, cached by `std`). Both run the same IEEE
+//! operations in the same order (Rust never contracts `a * b + c` into a
+//! fused multiply-add), so they give the same bits; a test compares them.
+//! Built with AVX2 enabled (`-C target-cpu=native` on such a CPU), or for
+//! another architecture, the `cfg` removes the second copy and the check.
+
+use proc_macro2::{Ident, TokenStream};
+use quote::quote;
+
+/// `pub fn name(args) -> ret { body }` with `attrs`; when `dispatch`, the
+/// body moves into a nested `#[inline(always)] fn body`, called directly or
+/// through a nested `#[target_feature(enable = "avx2")] fn avx2`, which is
+/// sound to call once `is_x86_feature_detected!("avx2")` holds.
+pub(super) fn function(
+    attrs: TokenStream,
+    name: &Ident,
+    args: &[(Ident, TokenStream)],
+    ret: &TokenStream,
+    body: TokenStream,
+    dispatch: bool,
+) -> TokenStream {
+    let params: Vec<TokenStream> = args.iter().map(|(n, ty)| quote!(#n: #ty)).collect();
+    if !dispatch {
+        return quote! {
+            #attrs
+            #[inline]
+            pub fn #name(#(#params),*) -> #ret { #body }
+        };
+    }
+    let names: Vec<&Ident> = args.iter().map(|(n, _)| n).collect();
+    quote! {
+        #attrs
+        #[inline]
+        pub fn #name(#(#params),*) -> #ret {
+            #[inline(always)]
+            fn body(#(#params),*) -> #ret { #body }
+            #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+            {
+                #[target_feature(enable = "avx2")]
+                unsafe fn avx2(#(#params),*) -> #ret {
+                    body(#(#names),*)
+                }
+                if ::std::is_x86_feature_detected!("avx2") {
+                    return unsafe { avx2(#(#names),*) };
+                }
+            }
+            body(#(#names),*)
+        }
+    }
+}
