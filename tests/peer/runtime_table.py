@@ -189,7 +189,7 @@ def main():
       f"other), source {args.source}.")
     w("")
     rustflags = os.environ.get("RUSTFLAGS", "").strip()
-    isa = f"`RUSTFLAGS={rustflags}`" if rustflags else "no RUSTFLAGS (rustc's baseline x86-64: SSE2)"
+    isa = f"`RUSTFLAGS={rustflags}`" if rustflags else "no RUSTFLAGS (rustc's baseline x86-64, SSE2; the emitted functions and `sin_cos_all` run their AVX2 copies, chosen at run time)"
     w(f"Machine: {first_line(['nproc'])} cores, {cpu_model()}, {first_line(['rustc', '--version'])}, "
       f"{first_line(['g++', '--version'])}; load average {args.load} before, {args.load_after} after "
       "(a shared 2-core VM: figures drift by ±10–20 % between runs, ratios are taken within this run). "

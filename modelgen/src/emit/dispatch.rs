@@ -56,3 +56,36 @@ pub(super) fn function(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use quote::format_ident;
+
+    #[test]
+    fn one_body_two_copies_only_when_dispatching() {
+        let args = [(format_ident!("x"), quote!(f64))];
+        let emit = |dispatch| {
+            function(
+                quote!(#[doc = " Doubles."]),
+                &format_ident!("twice"),
+                &args,
+                &quote!(f64),
+                quote!(x + x),
+                dispatch,
+            )
+            .to_string()
+        };
+        let plain = emit(false);
+        assert!(!plain.contains("unsafe") && !plain.contains("target_feature"), "{plain}");
+        assert_eq!(plain.matches("x + x").count(), 1, "{plain}");
+        let dispatched = emit(true);
+        assert_eq!(dispatched.matches("x + x").count(), 1, "one body: {dispatched}");
+        for needle in
+            ["target_feature (enable = \"avx2\")", "is_x86_feature_detected", "not (target_feature = \"avx2\")"]
+        {
+            assert!(dispatched.contains(needle), "{needle}: {dispatched}");
+        }
+        syn::parse_str::<syn::ItemFn>(&dispatched).expect("valid Rust");
+    }
+}
