@@ -14,6 +14,7 @@ use quote::{format_ident, quote};
 /// Writes expressions of one program.
 pub(super) struct ExprWriter<'a> {
     pub(super) pool: &'a Pool,
+    /// The nodes read by name (`let`s, `Prepared` slots) and when each is available.
     pub(super) bound: &'a Bindings,
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
