@@ -21,8 +21,19 @@ fn camel(name: &str) -> Ident {
     ident(&crate::layout::camel_case(name))
 }
 
+/// Every item of the module for `model` (what the proc macro expands to).
 pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
-    let na: syn::Path = syn::parse_str(&options.nalgebra).unwrap_or_else(|_| syn::parse_quote!(::nalgebra));
+    let all = functions(model);
+    let hoist = hoist(model, &all);
+    let mut out = prelude(model, options, &hoist);
+    out.extend(function_items(model, options, &hoist, &all));
+    out
+}
+
+/// The items before the functions: constants, `Params`, the elementary
+/// functions, `PointKinematics`, `JointTrig`, `Prepared` and the solver.
+pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> TokenStream {
+    let na = nalgebra_path(options);
     let layout = &model.layout;
     let header = constants(layout);
     let params = params(layout);
@@ -41,12 +52,8 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
             }
         }
     };
-    let all = functions(model);
-    let hoist = hoist(model, &all);
     let atoms = Atoms::new(model);
-    let prepared = prepared(model, &atoms, &hoist);
-    let fns: Vec<TokenStream> =
-        all.iter().flat_map(|f| function(model, &atoms, f, &na, &hoist, options.cpu_dispatch)).collect();
+    let prepared = prepared(model, &atoms, hoist);
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
@@ -70,8 +77,18 @@ pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
         #joint_trig
         #prepared
         #dynamics
-        #(#fns)*
     }
+}
+
+/// The items of `fs` (each plain function and its twin), reading `hoist`'s slots.
+pub(super) fn function_items(model: &Model, options: &EmitOptions, hoist: &Hoist, fs: &[Function]) -> TokenStream {
+    let na = nalgebra_path(options);
+    let atoms = Atoms::new(model);
+    fs.iter().flat_map(|f| function(model, &atoms, f, &na, hoist, options.cpu_dispatch)).collect()
+}
+
+fn nalgebra_path(options: &EmitOptions) -> syn::Path {
+    syn::parse_str(&options.nalgebra).unwrap_or_else(|_| syn::parse_quote!(::nalgebra))
 }
 
 fn constants(layout: &Layout) -> TokenStream {
@@ -255,12 +272,13 @@ fn write_lets(
 ) -> Vec<TokenStream> {
     let mut lets: Vec<(usize, crate::expr::ExprId)> = lets.collect();
     if block == Block::PerCall {
-        // Each value's availability, computed over the same bindings the writer will see.
-        let mut timed = bound.clone();
+        // Each value's availability. The lets are bound (unnamed yet) as they
+        // are timed: a let refers only to lets that are ready before it, which
+        // the sorted order writes (and names) first.
         let mut ready = Vec::with_capacity(lets.len());
         for &(_, id) in &lets {
-            let t = atoms.writer(model, &timed).ready(id);
-            timed.bind(id, TokenStream::new(), t);
+            let t = atoms.writer(model, bound).ready(id);
+            bound.bind(id, TokenStream::new(), t);
             ready.push(t);
         }
         let mut order: Vec<usize> = (0..lets.len()).collect();
