@@ -113,6 +113,16 @@ mod tests {
     }
 
     #[test]
+    fn tanh_all_is_tanh_fast_lane_by_lane() {
+        let x: Vec<f64> = uniform(10, 3.0).take(19).chain([0.0, -0.0, 25.0, f64::NAN]).collect();
+        let x: [f64; 23] = x.try_into().expect("23 values");
+        let all = tanh_all(x);
+        for (a, &v) in all.iter().zip(&x) {
+            assert_eq!(a.to_bits(), tanh_fast(v).to_bits(), "x = {v:e}");
+        }
+    }
+
+    #[test]
     fn only_the_dispatching_items_have_unsafe() {
         let unsafe_blocks = |on: bool| super::items(on).to_string().matches("unsafe").count();
         assert!(unsafe_blocks(true) > 0);

@@ -133,3 +133,26 @@ pub fn tanh_fast(x: f64) -> f64 {
     let m = two_k * expm1_r + (two_k - 1.0);
     (-m / (2.0 + m)).copysign(x)
 }
+
+/// [`tanh_fast`] of every value at once, in vectorizable blocks of
+/// `SIN_COS_LANES` lanes (the last one padded): the smooth Coulomb law takes
+/// one `tanh` per joint, each from the joint's rate alone, so the emitted
+/// functions compute them together first. The same bits as [`tanh_fast`] lane
+/// by lane (the same IEEE operations).
+#[inline(always)]
+pub fn tanh_all<const N: usize>(x: [f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut start = 0;
+    while start < N {
+        let n = (N - start).min(SIN_COS_LANES);
+        let mut v = [0.0; SIN_COS_LANES];
+        v[..n].copy_from_slice(&x[start..start + n]);
+        let mut t = [0.0; SIN_COS_LANES];
+        for i in 0..SIN_COS_LANES {
+            t[i] = tanh_fast(v[i]);
+        }
+        out[start..start + n].copy_from_slice(&t[..n]);
+        start += SIN_COS_LANES;
+    }
+    out
+}

@@ -395,6 +395,7 @@ fn function(
         (&[TrigSource::Coordinates], program, Vec::new(), counts)
     };
     let full = program.op_counts(pool);
+    let batch = super::tanh_batch::batchable(pool, &program);
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
@@ -413,8 +414,23 @@ fn function(
                 (quote!(#(#lets)*), plain_counts)
             }
         };
-        let lets = program.lets.iter().copied().enumerate();
-        let lets = write_lets(model, atoms, &mut bound, lets, |k| format_ident!("t{}", k), Block::PerCall);
+        let tanh = if batch.is_empty() {
+            TokenStream::new()
+        } else {
+            let (statement, binds) = super::tanh_batch::statement(&atoms.writer(model, &bound), &batch);
+            super::tanh_batch::bind(&mut bound, binds);
+            statement
+        };
+        // A batched `tanh` that the program binds is read from the batch instead.
+        let lets: Vec<_> = program.lets.iter().copied().filter(|id| bound.name(*id).is_none()).collect();
+        let lets = write_lets(
+            model,
+            atoms,
+            &mut bound,
+            lets.into_iter().enumerate(),
+            |k| format_ident!("t{}", k),
+            Block::PerCall,
+        );
         let (body_value, ret) = body_value(model, atoms, f, &bound, na);
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => (ident("q"), quote!(&#na::SVector<f64, DOF>)),
@@ -457,7 +473,7 @@ fn function(
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
         };
-        let body = quote!(#prologue #preamble #(#lets)* #body_value);
+        let body = quote!(#prologue #preamble #tanh #(#lets)* #body_value);
         out.push(super::dispatch::function(attrs, &name, &args, &ret, body, dispatch));
     }
     out

@@ -19,6 +19,7 @@ mod items;
 mod latency;
 mod snippet;
 mod solve;
+mod tanh_batch;
 mod trig;
 mod write;
 

@@ -1,0 +1,69 @@
+//! The `tanh` calls of a function, computed together.
+//!
+//! The smooth Coulomb law of eq. (18) takes `tanh(q̇_i / v)` per joint. Each
+//! `tanh_fast` is a polynomial, an exponent and a division; written inline,
+//! seven of them are seven scalar chains, and the division unit serializes
+//! them. Their arguments read only the inputs and parameters, so a function
+//! computes them first, in one vectorizable `tanh_all` (the same bits as
+//! `tanh_fast` lane by lane, see `elementary_source.rs`), and reads
+//! `tanh[k]` after: the absolute robot's eq. (18) inverse dynamics 93 → 60 ns
+//! native, 104 → 66 ns on a baseline build (scratch harness, twin alone).
+
+use super::expr::{Bindings, ExprWriter};
+use super::latency;
+use crate::expr::{ExprId, Func, Node, Pool};
+use crate::program::Program;
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+/// The `tanh` nodes of `program` whose arguments read no per-call `let`
+/// (only inputs, parameters and the program's stops), ascending; empty when
+/// fewer than two, which gain nothing from a batch.
+pub(super) fn batchable(pool: &Pool, program: &Program) -> Vec<ExprId> {
+    let is_stop = |id: ExprId| program.stops().binary_search(&id).is_ok();
+    let batch: Vec<ExprId> = program
+        .nodes()
+        .iter()
+        .copied()
+        .filter(|&id| !is_stop(id))
+        .filter(|&id| match pool.node(id) {
+            Node::Call(Func::Tanh, arg) => {
+                pool.reachable_above([arg], &is_stop).into_iter().all(|n| is_stop(n) || !program.is_bound(n))
+            }
+            _ => false,
+        })
+        .collect();
+    if batch.len() < 2 {
+        Vec::new()
+    } else {
+        batch
+    }
+}
+
+/// `let tanh = tanh_all([…]);` over `batch` (see [`batchable`]), binding each
+/// node in `bound` as `tanh[k]`.
+pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> (TokenStream, Vec<(ExprId, TokenStream, u32)>) {
+    let args: Vec<ExprId> = batch
+        .iter()
+        .map(|&t| match writer.pool.node(t) {
+            Node::Call(Func::Tanh, arg) => arg,
+            _ => unreachable!("a batch holds tanh calls only"),
+        })
+        .collect();
+    let values = args.iter().map(|&a| writer.definition_or_name_pub(a));
+    let ready = args.iter().map(|&a| writer.ready(a)).max().unwrap_or(0) + latency::call(Func::Tanh);
+    let binds = (0..batch.len())
+        .map(|k| {
+            let k_lit = Literal::usize_unsuffixed(k);
+            (batch[k], quote!(tanh[#k_lit]), ready)
+        })
+        .collect();
+    (quote!(let tanh = tanh_all([#(#values),*]);), binds)
+}
+
+/// Binds what [`statement`] returned.
+pub(super) fn bind(bound: &mut Bindings, binds: Vec<(ExprId, TokenStream, u32)>) {
+    for (id, name, ready) in binds {
+        bound.bind(id, name, ready);
+    }
+}
