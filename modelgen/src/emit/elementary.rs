@@ -5,7 +5,8 @@
 //! the optimizer; `elementary_source.rs` holds branch-free reductions and
 //! polynomials that rustc inlines and, for `sin_cos_all`, vectorizes across
 //! the joints (seven `sin_cos`: about 1.9× faster than libm on baseline
-//! x86-64, 3.5× with `-C target-cpu=native`; `tanh`: about 1.5×; see
+//! x86-64, 3.5× with `-C target-cpu=native`; `tanh`: about 1.5×, and
+//! `tanh_all` vectorizes a function's batch of them, see `tanh_batch`; see
 //! BENCHMARKS.md), within one ulp of libm for sin/cos and a few for `tanh`.
 //! The same file is compiled into modelgen's tests, so what is emitted is
 //! what is tested.
@@ -32,7 +33,7 @@ pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
 ";
 
 /// `sin_cos_reduced`, `sin_cos_portable`, `sin_cos_all` (dispatching on the
-/// CPU when `cpu_dispatch`) and `tanh_fast`, as items of the emitted module.
+/// CPU when `cpu_dispatch`), `tanh_fast` and `tanh_all`, as items of the emitted module.
 pub(super) fn items(cpu_dispatch: bool) -> TokenStream {
     let file: syn::File = syn::parse_str(SOURCE).expect("elementary_source.rs is valid Rust");
     let all = if cpu_dispatch { DISPATCH } else { PORTABLE };
