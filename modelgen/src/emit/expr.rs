@@ -46,6 +46,11 @@ impl Bindings {
         self.ready[id.index()] = ready;
     }
 
+    /// Makes the bound `id` available at `ready`.
+    pub(super) fn set_ready(&mut self, id: ExprId, ready: u32) {
+        self.ready[id.index()] = ready;
+    }
+
     /// The name `id` is read by, if bound.
     pub(super) fn name(&self, id: ExprId) -> Option<&TokenStream> {
         self.names[id.index()].as_ref()

@@ -260,8 +260,8 @@ enum Block {
 }
 
 /// `let` statements for `lets` (`(k, id)`: the name index and node, in id
-/// order), binding each node in `bound` as it goes; the writer reads earlier
-/// names.
+/// order), binding each node in `bound` as `name(k)`; a [`Block::PerCall`]
+/// block is renumbered in the order it is written.
 fn write_lets(
     model: &Model,
     atoms: &Atoms,
@@ -271,32 +271,23 @@ fn write_lets(
     block: Block,
 ) -> Vec<TokenStream> {
     let mut lets: Vec<(usize, crate::expr::ExprId)> = lets.collect();
+    let mut ready = super::latency::time_lets(&model.pool, bound, lets.iter().map(|l| l.1));
     if block == Block::PerCall {
-        // Each value's availability. The lets are bound (unnamed yet) as they
-        // are timed: a let refers only to lets that are ready before it, which
-        // the sorted order writes (and names) first.
-        let mut ready = Vec::with_capacity(lets.len());
-        for &(_, id) in &lets {
-            let t = atoms.writer(model, bound).ready(id);
-            bound.bind(id, TokenStream::new(), t);
-            ready.push(t);
-        }
+        // Ties keep id order; each value is ready after its operands, so this is topological.
         let mut order: Vec<usize> = (0..lets.len()).collect();
         order.sort_by_key(|&i| (ready[i], i));
-        lets = order.into_iter().enumerate().map(|(k, i)| (k, lets[i].1)).collect();
+        (lets, ready) = order.iter().enumerate().map(|(k, &i)| ((k, lets[i].1), ready[i])).unzip();
     }
     let mut out = Vec::new();
-    for &(k, id) in &lets {
-        let writer = atoms.writer(model, bound);
-        let (value, ready) = (writer.definition(id), writer.ready(id));
-        let t = name(k);
-        out.push(quote!(let #t = #value;));
-        bound.bind(id, quote!(#t), ready);
+    for (&(k, id), &t) in lets.iter().zip(&ready) {
+        let value = atoms.writer(model, bound).definition(id);
+        let n = name(k);
+        out.push(quote!(let #n = #value;));
+        bound.bind(id, quote!(#n), t);
     }
     if block == Block::Hoisted {
-        for &(k, id) in &lets {
-            let t = name(k);
-            bound.bind(id, quote!(#t), 0);
+        for &(_, id) in &lets {
+            bound.set_ready(id, 0);
         }
     }
     out
@@ -417,8 +408,10 @@ fn function(
         let tanh = if batch.is_empty() {
             TokenStream::new()
         } else {
-            let (statement, binds) = super::tanh_batch::statement(&atoms.writer(model, &bound), &batch);
-            super::tanh_batch::bind(&mut bound, binds);
+            let (statement, ready) = super::tanh_batch::statement(&atoms.writer(model, &bound), &batch);
+            for (k, &t) in batch.iter().enumerate() {
+                bound.bind(t, super::tanh_batch::name(k), ready);
+            }
             statement
         };
         // A batched `tanh` that the program binds is read from the batch instead.

@@ -16,9 +16,9 @@
 //! and give the same bits.
 
 use super::expr::{Bindings, ExprWriter};
-use crate::expr::{Func, Pool};
+use crate::expr::{ExprId, Func, Pool};
 use crate::program::Program;
-use quote::quote;
+use proc_macro2::TokenStream;
 
 /// Latency of an addition or subtraction.
 pub(super) const ADD: u32 = 3;
@@ -44,20 +44,31 @@ pub(super) fn chain(times: impl IntoIterator<Item = u32>, latency: u32) -> u32 {
     it.fold(first, |acc, t| acc.max(t) + latency)
 }
 
+/// Binds each of `lets` (in id order) in `bound`, still unnamed, at the time
+/// it becomes available over the bindings before it, and returns those times.
+/// A let reads only lets of smaller id, so each is timed as the writer will
+/// see it.
+pub(super) fn time_lets(pool: &Pool, bound: &mut Bindings, lets: impl IntoIterator<Item = ExprId>) -> Vec<u32> {
+    lets.into_iter()
+        .map(|id| {
+            let t = ExprWriter { pool, bound, params: &[], ext: &[], libm: false }.ready(id);
+            bound.bind(id, TokenStream::new(), t);
+            t
+        })
+        .collect()
+}
+
 /// Cycles until the last root of `program` is available, its operands
 /// ordered as the writer orders them, with unbounded parallelism (so a lower
 /// bound on a real core), `sin`/`cos` and the stops free.
 pub fn program_latency(pool: &Pool, program: &Program) -> u32 {
     let mut bound = Bindings::new(pool.len());
     for &s in program.stops() {
-        bound.bind(s, quote!(h), 0);
+        bound.bind(s, TokenStream::new(), 0);
     }
-    let ready = |bound: &Bindings, id| ExprWriter { pool, bound, params: &[], ext: &[], libm: false }.ready(id);
-    for &id in &program.lets {
-        let t = ready(&bound, id);
-        bound.bind(id, quote!(t), t);
-    }
-    program.roots.iter().map(|&r| ready(&bound, r)).max().unwrap_or(0)
+    time_lets(pool, &mut bound, program.lets.iter().copied());
+    let writer = ExprWriter { pool, bound: &bound, params: &[], ext: &[], libm: false };
+    program.roots.iter().map(|&r| writer.ready(r)).max().unwrap_or(0)
 }
 
 #[cfg(test)]

@@ -7,9 +7,9 @@
 //! computes them first, in one vectorizable `tanh_all` (the same bits as
 //! `tanh_fast` lane by lane, see `elementary_source.rs`), and reads
 //! `tanh[k]` after: the absolute robot's eq. (18) inverse dynamics 93 → 60 ns
-//! native, 104 → 66 ns on a baseline build (scratch harness, twin alone).
+//! native, 104 → 66 ns on a baseline build (twin alone, `--bench rounds`).
 
-use super::expr::{Bindings, ExprWriter};
+use super::expr::ExprWriter;
 use super::latency;
 use crate::expr::{ExprId, Func, Node, Pool};
 use crate::program::Program;
@@ -40,9 +40,9 @@ pub(super) fn batchable(pool: &Pool, program: &Program) -> Vec<ExprId> {
     }
 }
 
-/// `let tanh = tanh_all([…]);` over `batch` (see [`batchable`]), binding each
-/// node in `bound` as `tanh[k]`.
-pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> (TokenStream, Vec<(ExprId, TokenStream, u32)>) {
+/// `let tanh = tanh_all([…]);` over `batch` (see [`batchable`]), and when
+/// its values are available: each node is then read as `tanh[k]`.
+pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> (TokenStream, u32) {
     let args: Vec<ExprId> = batch
         .iter()
         .map(|&t| match writer.pool.node(t) {
@@ -52,18 +52,11 @@ pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> (TokenStre
         .collect();
     let values = args.iter().map(|&a| writer.definition_or_name_pub(a));
     let ready = args.iter().map(|&a| writer.ready(a)).max().unwrap_or(0) + latency::call(Func::Tanh);
-    let binds = (0..batch.len())
-        .map(|k| {
-            let k_lit = Literal::usize_unsuffixed(k);
-            (batch[k], quote!(tanh[#k_lit]), ready)
-        })
-        .collect();
-    (quote!(let tanh = tanh_all([#(#values),*]);), binds)
+    (quote!(let tanh = tanh_all([#(#values),*]);), ready)
 }
 
-/// Binds what [`statement`] returned.
-pub(super) fn bind(bound: &mut Bindings, binds: Vec<(ExprId, TokenStream, u32)>) {
-    for (id, name, ready) in binds {
-        bound.bind(id, name, ready);
-    }
+/// The name of the batch's `k`-th value.
+pub(super) fn name(k: usize) -> TokenStream {
+    let k = Literal::usize_unsuffixed(k);
+    quote!(tanh[#k])
 }
