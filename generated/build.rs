@@ -1,11 +1,17 @@
-//! Emits every shipped layout with modelgen's build.rs builder.
+//! Emits every shipped layout (`shipped.rs`) with modelgen's build.rs builder.
+
+include!("shipped.rs");
 
 fn main() {
     let mut builder = modelgen::Builder::new();
-    for name in ["upper_limb", "upper_limb_serial", "elbow", "wrist", "shoulder_elbow", "scara"] {
-        builder.layout(format!("layouts/{name}.yaml"));
+    for &(file, side, module) in SHIPPED {
+        let path = format!("layouts/{file}");
+        match side {
+            "left" => builder.layout_for_side(path, modelgen::Side::Left, module),
+            _ => builder.layout(path),
+        };
     }
-    builder.layout_for_side("layouts/upper_limb.yaml", modelgen::Side::Left, "upper_limb_left");
+    println!("cargo:rerun-if-changed=shipped.rs");
     if let Err(e) = builder.generate() {
         // A build script reports errors by failing; the message names file:line:col.
         eprintln!("{e}");
