@@ -24,8 +24,9 @@ fn emitted_modules_match_the_golden_files() {
     let mut failures = Vec::new();
     for &(_, _, module) in SHIPPED {
         let emitted_path = PathBuf::from(env!("OUT_DIR")).join(format!("{module}.rs"));
-        let emitted = std::fs::read_to_string(&emitted_path)
-            .unwrap_or_else(|e| panic!("{}: {e} (build.rs writes one file per shipped layout)", emitted_path.display()));
+        let emitted = std::fs::read_to_string(&emitted_path).unwrap_or_else(|e| {
+            panic!("{}: {e} (build.rs writes one file per shipped layout)", emitted_path.display())
+        });
         let path = expected_path(module);
         if bless {
             if std::fs::read_to_string(&path).ok().as_deref() != Some(emitted.as_str()) {
@@ -35,10 +36,11 @@ fn emitted_modules_match_the_golden_files() {
         }
         let expected = std::fs::read_to_string(&path).unwrap_or_default();
         if expected != emitted {
-            let line = expected.lines().zip(emitted.lines()).position(|(a, b)| a != b).map_or_else(
-                || expected.lines().count().min(emitted.lines().count()) + 1,
-                |k| k + 1,
-            );
+            let line = expected
+                .lines()
+                .zip(emitted.lines())
+                .position(|(a, b)| a != b)
+                .map_or_else(|| expected.lines().count().min(emitted.lines().count()) + 1, |k| k + 1);
             failures.push(format!(
                 "{module}: differs from {} at line {line} (expected {} lines, emitted {})",
                 path.display(),

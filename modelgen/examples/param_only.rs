@@ -13,7 +13,7 @@ fn main() {
     let pool = &model.pool;
     let mut state = vec![false; pool.len()];
     // state[id] = depends on q, q̇, q̈ or an external input
-    let roots: Vec<_> = modelgen::emit::functions(&model).iter().flat_map(|f| f.roots()).collect();
+    let roots: Vec<_> = modelgen::program::catalog(&model).iter().flat_map(|f| f.roots()).collect();
     for id in pool.reachable(roots.iter().copied()) {
         state[id.index()] = match pool.node(id) {
             Node::Var(Var::Param(_)) | Node::Const(_) => false,
@@ -21,7 +21,7 @@ fn main() {
             n => n.children().any(|c| state[c.index()]),
         };
     }
-    for f in modelgen::emit::functions(&model) {
+    for f in modelgen::program::catalog(&model) {
         let program = Program::schedule(pool, &f.roots());
         let total = program.op_counts(pool).flops();
         let nodes = pool.reachable(f.roots());

@@ -49,7 +49,7 @@ fn main() {
         }
         let model = model.expect("generated");
         let flops = |name: &str| {
-            let f = modelgen::emit::functions(&model).into_iter().find(|f| f.name == name).expect("emitted");
+            let f = modelgen::program::catalog(&model).into_iter().find(|f| f.name == name).expect("emitted");
             modelgen::program::Program::schedule(&model.pool, &f.roots()).op_counts(&model.pool).flops()
         };
         let compile_s = if compile {

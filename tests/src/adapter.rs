@@ -159,7 +159,7 @@ pub struct Emitted {
 
 impl Emitted {
     /// Each emitted function's name and its outputs flattened in the emitter's
-    /// root order (`modelgen::emit::functions`): vectors x y z, matrices row-major,
+    /// root order (`modelgen::program::catalog`): vectors x y z, matrices row-major,
     /// arrays element by element, `point_kinematics` fields in order.
     pub fn functions(&self) -> Vec<(&'static str, Vec<f64>)> {
         fn vecs(v: &[Vector3<f64>]) -> Vec<f64> {

@@ -321,7 +321,7 @@ fn combined_inertias_equal_separate_bodies() {
 /// products of inertia that enter `M`, so the `[xx, yy, zz, xy, xz, yz]`
 /// reading (tensor entries, as the layout validator builds the matrix) is
 /// checked here, through modelgen's own model and interpreter (`Model::new`,
-/// `emit::functions`, `pool.eval`; the emitted code equals the interpreter by
+/// `program::catalog`, `pool.eval`; the emitted code equals the interpreter by
 /// `interpreter.rs`) against the reference's `M` and `T`, in both conventions.
 #[test]
 fn products_of_inertia_follow_the_tensor_convention() {
@@ -349,7 +349,7 @@ end: E
     for convention in ["serial", "absolute"] {
         let layout = Layout::from_yaml(&YAML.replace("CONVENTION", convention), "tensor_check.yaml").unwrap();
         let model = modelgen::Model::new(&layout);
-        let functions = modelgen::emit::functions(&model);
+        let functions = modelgen::program::catalog(&model);
         let roots = |name: &str| functions.iter().find(|f| f.name == name).unwrap().roots();
         let (m_roots, t_roots) = (roots("mass_matrix"), roots("kinetic_energy"));
         let params = layout.parameter_values(0);

@@ -88,7 +88,7 @@ fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u
     let path = format!("{}/../generated/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
     let layout = Layout::from_file(&path).unwrap().with_side(side);
     let model = Model::new(&layout);
-    let functions = modelgen::emit::functions(&model);
+    let functions = modelgen::program::catalog(&model);
     let names: Vec<&str> = functions.iter().map(|f| f.name).collect();
     assert_eq!(names, FUNCTIONS, "{file}: the emitted function list changed");
     let twins: Vec<&str> = functions.iter().filter(|f| f.with_trig).map(|f| f.name).collect();

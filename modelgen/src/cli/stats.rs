@@ -30,12 +30,12 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let layout = args.layout.load()?;
     let model = Model::try_new(&layout, &modelgen::Limits::default())?;
-    let code = modelgen::emit::emit_file(&model, &Default::default());
+    let plan = modelgen::program::plan(&model);
+    let code = modelgen::emit::write_file(&model, &Default::default(), &plan);
     let seconds = start.elapsed().as_secs_f64();
     let mut functions = Map::new();
-    let hoist = modelgen::emit::hoist(&model);
     // `reads_trig`: false for the twins, which take their sines and cosines from a `JointTrig`.
-    let row = |program: &Program, reads_trig: bool| {
+    let row = |program: &Program, reads_trig: bool, latency: u32| {
         let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
         let trig = if reads_trig { after.trig } else { 0.0 };
         json!({
@@ -44,19 +44,24 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
             "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
             "lets": program.lets.len(),
             "critical_path": program.critical_path(&model.pool),
-            "latency_cycles": modelgen::emit::program_latency(&model.pool, program),
+            "latency_cycles": latency,
         })
     };
-    for f in modelgen::emit::functions(&model) {
-        let program = Program::schedule(&model.pool, &f.roots());
-        functions.insert(f.name.to_string(), row(&program, true));
+    for f in &plan.functions {
+        // The plain function runs its whole program (hoisted values included).
+        let whole = Program::schedule(&model.pool, &f.function.roots());
+        let latency = modelgen::program::program_latency(&model.pool, &whole);
+        functions.insert(f.function.name.to_string(), row(&whole, true, latency));
         // The twin over a precomputed `JointTrig` and `Prepared`: the same code
         // without its sin/cos calls and its parameter-only values.
-        if let Some(twin) = f.trig_name() {
-            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), false));
+        if let Some(twin) = f.function.trig_name() {
+            functions.insert(twin, row(&f.program, false, f.latency));
         }
     }
-    functions.insert("prepared_new".into(), row(&hoist.program, false));
+    functions.insert(
+        "prepared_new".into(),
+        row(&plan.hoist.program, false, modelgen::program::prepared_latency(&model, &plan)),
+    );
     let out = json!({
         "layout": layout.name,
         "dof": layout.dof(),

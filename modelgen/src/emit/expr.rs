@@ -3,19 +3,23 @@
 //! Sums and products are flattened (down to bound nodes) and written with
 //! their constant coefficient first; negated terms become subtractions. Sums
 //! inside products are parenthesized; nothing else needs to be. Terms and
-//! factors are listed by when they become available (see [`latency`]), so
-//! that the left-to-right evaluation Rust fixes waits least on the last one.
+//! factors are listed by when they become available under the plan's latency
+//! model ([`Timing`]), so that the left-to-right evaluation Rust fixes waits
+//! least on the last one.
 
-use super::latency;
 use crate::expr::{ExprId, Func, Node, Pool, Var};
+use crate::program::Timing;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 /// Writes expressions of one program.
 pub(super) struct ExprWriter<'a> {
     pub(super) pool: &'a Pool,
-    /// The nodes read by name (`let`s, `Prepared` slots) and when each is available.
-    pub(super) bound: &'a Bindings,
+    /// The names of the nodes read by name (`let`s, `Prepared` slots, batched `tanh`s).
+    pub(super) names: &'a Names,
+    /// Which nodes are read by name and when each is available: the order
+    /// terms and factors are written in.
+    pub(super) timing: &'a Timing,
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
     pub(super) ext: &'a [TokenStream],
@@ -24,36 +28,24 @@ pub(super) struct ExprWriter<'a> {
     pub(super) libm: bool,
 }
 
-/// How a function reads its bound (or hoisted) nodes, dense by id.
+/// The Rust name of each node a function reads by name, dense by id.
 #[derive(Debug, Clone)]
-pub(super) struct Bindings {
-    /// A `let` name, or a `Prepared` slot.
-    names: Vec<Option<TokenStream>>,
-    /// When the node becomes available ([`latency`]); 0 for the values a
-    /// function reads as given.
-    ready: Vec<u32>,
-}
+pub(super) struct Names(Vec<Option<TokenStream>>);
 
-impl Bindings {
-    /// No node bound, over a pool of `len` nodes.
-    pub(super) fn new(len: usize) -> Bindings {
-        Bindings { names: vec![None; len], ready: vec![0; len] }
+impl Names {
+    /// No node named, over a pool of `len` nodes.
+    pub(super) fn new(len: usize) -> Names {
+        Names(vec![None; len])
     }
 
-    /// Reads `id` as `name`, available at `ready`.
-    pub(super) fn bind(&mut self, id: ExprId, name: TokenStream, ready: u32) {
-        self.names[id.index()] = Some(name);
-        self.ready[id.index()] = ready;
-    }
-
-    /// Makes the bound `id` available at `ready`.
-    pub(super) fn set_ready(&mut self, id: ExprId, ready: u32) {
-        self.ready[id.index()] = ready;
+    /// Reads `id` as `name`.
+    pub(super) fn bind(&mut self, id: ExprId, name: TokenStream) {
+        self.0[id.index()] = Some(name);
     }
 
     /// The name `id` is read by, if bound.
-    pub(super) fn name(&self, id: ExprId) -> Option<&TokenStream> {
-        self.names[id.index()].as_ref()
+    pub(super) fn get(&self, id: ExprId) -> Option<&TokenStream> {
+        self.0[id.index()].as_ref()
     }
 }
 
@@ -68,7 +60,7 @@ pub(super) fn literal(v: f64) -> TokenStream {
 
 impl ExprWriter<'_> {
     fn leaf_or_name(&self, id: ExprId) -> Option<TokenStream> {
-        if let Some(name) = self.bound.name(id) {
+        if let Some(name) = self.names.get(id) {
             return Some(name.clone());
         }
         Some(match self.pool.node(id) {
@@ -101,7 +93,7 @@ impl ExprWriter<'_> {
         match self.pool.node(id) {
             Node::Add(..) => self.sum(id),
             Node::Mul(..) => {
-                let (c, factors) = self.product_parts(id);
+                let (c, factors) = self.timing.product_parts(self.pool, id);
                 let body = self.product(c.abs(), &factors);
                 if c < 0.0 {
                     quote!(-#body)
@@ -142,63 +134,20 @@ impl ExprWriter<'_> {
     }
 
     fn inline(&self, id: ExprId) -> bool {
-        self.bound.name(id).is_none()
+        !self.timing.is_bound(id)
     }
 
-    /// When `id`, as this writer writes it, becomes available: recorded for
-    /// a bound node, computed over the written operations for an inline one.
+    /// When `id`, as written here, becomes available (see [`Timing::ready`]).
     pub(super) fn ready(&self, id: ExprId) -> u32 {
-        if !self.inline(id) {
-            return self.bound.ready[id.index()];
-        }
-        match self.pool.node(id) {
-            Node::Add(..) => {
-                let mut times: Vec<u32> = self.sum_terms(id).into_iter().map(|t| self.ready(t)).collect();
-                times.sort_unstable();
-                latency::chain(times, latency::ADD)
-            }
-            Node::Mul(..) => {
-                let (c, factors) = self.product_parts(id);
-                let mut times: Vec<u32> = factors.into_iter().map(|f| self.ready(f)).collect();
-                times.sort_unstable();
-                if c.abs() != 1.0 {
-                    times.insert(0, 0);
-                }
-                latency::chain(times, latency::MUL)
-            }
-            Node::Div(a, b) => self.ready(a).max(self.ready(b)) + latency::DIV,
-            Node::Call(f, a) => self.ready(a) + latency::call(f),
-            _ => 0,
-        }
-    }
-
-    /// `items` stably sorted by when they become available, earliest first.
-    fn by_ready(&self, items: &mut [ExprId]) {
-        items.sort_by_cached_key(|&t| self.ready(t));
-    }
-
-    /// The terms of the flattened sum `id` (down to bound nodes), in pool order.
-    fn sum_terms(&self, id: ExprId) -> Vec<ExprId> {
-        let mut terms = Vec::new();
-        let mut stack = vec![id];
-        while let Some(e) = stack.pop() {
-            match self.pool.node(e) {
-                Node::Add(a, b) if e == id || self.inline(e) => {
-                    stack.push(b);
-                    stack.push(a);
-                }
-                _ => terms.push(e),
-            }
-        }
-        terms
+        self.timing.ready(self.pool, id)
     }
 
     fn sum(&self, id: ExprId) -> TokenStream {
-        let mut terms = self.sum_terms(id);
-        self.by_ready(&mut terms);
+        let mut terms = self.timing.sum_terms(self.pool, id);
+        self.timing.by_ready(self.pool, &mut terms);
         let mut out = TokenStream::new();
         for (k, &t) in terms.iter().enumerate() {
-            let (c, factors) = if self.inline(t) { self.product_parts(t) } else { (1.0, vec![t]) };
+            let (c, factors) = if self.inline(t) { self.timing.product_parts(self.pool, t) } else { (1.0, vec![t]) };
             let negative = c < 0.0;
             let body = if factors.len() == 1 && c.abs() == 1.0 {
                 let f = factors[0];
@@ -221,30 +170,8 @@ impl ExprWriter<'_> {
     }
 
     /// `id` by name if bound, else written in full.
-    pub(super) fn definition_or_name_pub(&self, id: ExprId) -> TokenStream {
-        self.definition_or_name(id)
-    }
-
-    fn definition_or_name(&self, id: ExprId) -> TokenStream {
+    pub(super) fn definition_or_name(&self, id: ExprId) -> TokenStream {
         self.leaf_or_name(id).unwrap_or_else(|| self.definition(id))
-    }
-
-    /// Coefficient and factors of a flattened product (a non-product is `1 · id`).
-    fn product_parts(&self, id: ExprId) -> (f64, Vec<ExprId>) {
-        let mut factors = Vec::new();
-        let mut c = 1.0;
-        let mut stack = vec![id];
-        while let Some(e) = stack.pop() {
-            match self.pool.node(e) {
-                Node::Mul(a, b) if e == id || self.inline(e) => {
-                    stack.push(b);
-                    stack.push(a);
-                }
-                Node::Const(bits) if self.inline(e) => c *= f64::from_bits(bits),
-                _ => factors.push(e),
-            }
-        }
-        (c, factors)
     }
 
     /// `c * f1 * f2 …` with `c ≥ 0` (omitted when 1).
@@ -254,7 +181,7 @@ impl ExprWriter<'_> {
             parts.push(literal(c));
         }
         let mut factors = factors.to_vec();
-        self.by_ready(&mut factors);
+        self.timing.by_ready(self.pool, &mut factors);
         parts.extend(factors.iter().map(|&f| self.operand(f)));
         let mut ts = TokenStream::new();
         for (k, part) in parts.into_iter().enumerate() {
@@ -271,4 +198,31 @@ fn index(name: &str, i: u32) -> TokenStream {
     let v = Ident::new(name, Span::call_site());
     let i = Literal::usize_unsuffixed(i as usize);
     quote!(#v[#i])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::program::Program;
+
+    /// The writer lists a sum's terms as the plan's timing orders them: the
+    /// product created first but ready last joins the chain at its end.
+    #[test]
+    fn the_latest_term_is_written_last() {
+        let mut pool = Pool::default();
+        let qd = |pool: &mut Pool, i| pool.var(Var::Qd(i));
+        let mut deep = qd(&mut pool, 1);
+        for i in 2..5 {
+            let x = qd(&mut pool, i);
+            deep = pool.mul(deep, x);
+        }
+        let (a, b, c, d) = (qd(&mut pool, 5), qd(&mut pool, 6), qd(&mut pool, 0), qd(&mut pool, 7));
+        let (ab, cd) = (pool.mul(a, b), pool.mul(c, d));
+        let sum = pool.sum(vec![deep, ab, cd]);
+        assert_eq!(Program::schedule(&pool, &[sum]).lets, vec![sum]);
+        let (names, timing) = (Names::new(pool.len()), Timing::new(pool.len()));
+        let w = ExprWriter { pool: &pool, names: &names, timing: &timing, params: &[], ext: &[], libm: false };
+        let text = w.definition(sum).to_string().replace(' ', "");
+        assert!(text.ends_with("qd[1]*qd[2]*qd[3]*qd[4]"), "{text}");
+    }
 }

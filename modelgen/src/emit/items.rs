@@ -1,15 +1,16 @@
 //! The emitted module's items: constants, `Point`, `Size`, `Params`,
-//! `JointTrig`, `Prepared`, and one function per [`Function`] (two when it has
-//! a `_with_trig` twin, from the same code path with another [`TrigSource`]
-//! and the parameter-only values read from `Prepared`, see [`Hoist`]).
+//! `JointTrig`, `Prepared`, and one function per [`FunctionPlan`] (two when it
+//! has a `_with_trig` twin, from the same code path with another
+//! [`TrigSource`] and the parameter-only values read from `Prepared`). Every
+//! decision (programs, slots, batches, order) is the [`Plan`]'s; this file
+//! writes it.
 
-use super::expr::{literal, Bindings, ExprWriter};
-use super::functions::{functions, Function, Shape};
+use super::expr::{literal, ExprWriter, Names};
 use super::trig::{self, TrigSource};
 use super::EmitOptions;
 use crate::layout::Layout;
 use crate::model::Model;
-use crate::program::{Hoist, Program};
+use crate::program::{FunctionPlan, Plan, Shape, Timing};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -22,17 +23,15 @@ fn camel(name: &str) -> Ident {
 }
 
 /// Every item of the module for `model` (what the proc macro expands to).
-pub(super) fn items(model: &Model, options: &EmitOptions) -> TokenStream {
-    let all = functions(model);
-    let hoist = hoist(model, &all);
-    let mut out = prelude(model, options, &hoist);
-    out.extend(function_items(model, options, &hoist, &all));
+pub(super) fn items(model: &Model, options: &EmitOptions, plan: &Plan) -> TokenStream {
+    let mut out = prelude(model, options, plan);
+    out.extend(function_items(model, options, plan, &plan.functions));
     out
 }
 
 /// The items before the functions: constants, `Params`, the elementary
 /// functions, `PointKinematics`, `JointTrig`, `Prepared` and the solver.
-pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> TokenStream {
+pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> TokenStream {
     let na = nalgebra_path(options);
     let layout = &model.layout;
     let header = constants(layout);
@@ -53,7 +52,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> To
         }
     };
     let atoms = Atoms::new(model);
-    let prepared = prepared(model, &atoms, hoist);
+    let prepared = prepared(model, &atoms, plan);
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
@@ -80,11 +79,11 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> To
     }
 }
 
-/// The items of `fs` (each plain function and its twin), reading `hoist`'s slots.
-pub(super) fn function_items(model: &Model, options: &EmitOptions, hoist: &Hoist, fs: &[Function]) -> TokenStream {
+/// The items of `fs` (each plain function and its twin), reading `plan`'s slots.
+pub(super) fn function_items(model: &Model, options: &EmitOptions, plan: &Plan, fs: &[FunctionPlan]) -> TokenStream {
     let na = nalgebra_path(options);
     let atoms = Atoms::new(model);
-    fs.iter().flat_map(|f| function(model, &atoms, f, &na, hoist, options.cpu_dispatch)).collect()
+    fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.cpu_dispatch)).collect()
 }
 
 fn nalgebra_path(options: &EmitOptions) -> syn::Path {
@@ -236,67 +235,31 @@ impl Atoms {
         Atoms { params: model.layout.parameters.iter().map(|p| ident(&p.name)).collect(), ext: external_tokens(model) }
     }
 
-    /// The module's writer (`tanh_fast`, not libm) over `bound`.
-    fn writer<'a>(&'a self, model: &'a Model, bound: &'a Bindings) -> ExprWriter<'a> {
-        ExprWriter { pool: &model.pool, bound, params: &self.params, ext: &self.ext, libm: false }
+    /// The module's writer (`tanh_fast`, not libm) over `names` and `timing`.
+    fn writer<'a>(&'a self, model: &'a Model, names: &'a Names, timing: &'a Timing) -> ExprWriter<'a> {
+        ExprWriter { pool: &model.pool, names, timing, params: &self.params, ext: &self.ext, libm: false }
     }
 }
 
-/// A block of `let`s: its statement order, and how it counts in the latency
-/// model the writer orders operands by ([`super::latency`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Block {
-    /// A function's per-call values, written in the order they become
-    /// available (a topological order: each value is ready after its
-    /// operands), so that the work that does not wait on the sines and
-    /// cosines or on the child bodies comes first. Names follow that order.
-    PerCall,
-    /// `Prepared::new`: in id order.
-    Prepared,
-    /// The parameter-only values a plain function computes first: in id
-    /// order, timed as in `Prepared::new` (same operand order, same bits),
-    /// then available at 0 to what follows, as they are to its twin.
-    Hoisted,
-}
-
-/// `let` statements for `lets` (`(k, id)`: the name index and node, in id
-/// order), binding each node in `bound` as `name(k)`; a [`Block::PerCall`]
-/// block is renumbered in the order it is written.
+/// `let` statements for `lets` (`(k, id)`: the name index and node, in the
+/// order written), naming each node in `names` as `name(k)`; operands are
+/// ordered by `timing`.
 fn write_lets(
     model: &Model,
     atoms: &Atoms,
-    bound: &mut Bindings,
+    names: &mut Names,
+    timing: &Timing,
     lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
     name: impl Fn(usize) -> Ident,
-    block: Block,
 ) -> Vec<TokenStream> {
-    let mut lets: Vec<(usize, crate::expr::ExprId)> = lets.collect();
-    let mut ready = super::latency::time_lets(&model.pool, bound, lets.iter().map(|l| l.1));
-    if block == Block::PerCall {
-        // Ties keep id order; each value is ready after its operands, so this is topological.
-        let mut order: Vec<usize> = (0..lets.len()).collect();
-        order.sort_by_key(|&i| (ready[i], i));
-        (lets, ready) = order.iter().enumerate().map(|(k, &i)| ((k, lets[i].1), ready[i])).unzip();
-    }
     let mut out = Vec::new();
-    for (&(k, id), &t) in lets.iter().zip(&ready) {
-        let value = atoms.writer(model, bound).definition(id);
+    for (k, id) in lets {
+        let value = atoms.writer(model, names, timing).definition(id);
         let n = name(k);
         out.push(quote!(let #n = #value;));
-        bound.bind(id, quote!(#n), t);
-    }
-    if block == Block::Hoisted {
-        for &(_, id) in &lets {
-            bound.set_ready(id, 0);
-        }
+        names.bind(id, quote!(#n));
     }
     out
-}
-
-/// The parameter-only values the `_with_trig` twins among `all` read from `Prepared`.
-pub(crate) fn hoist(model: &Model, all: &[Function]) -> Hoist {
-    let twinned: Vec<Vec<crate::expr::ExprId>> = all.iter().filter(|f| f.with_trig).map(|f| f.roots()).collect();
-    Hoist::new(&model.pool, &twinned)
 }
 
 /// The name of the hoist program's `k`-th `let` (see [`prepared`]).
@@ -304,12 +267,13 @@ fn hoisted_name(k: usize) -> Ident {
     format_ident!("u{}", k)
 }
 
-/// The emitted `Prepared`: the parameters and every slot of `hoist`, and its constructor.
-fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
-    let mut bound = Bindings::new(model.pool.len());
+/// The emitted `Prepared`: the parameters and every slot of the plan's hoist, and its constructor.
+fn prepared(model: &Model, atoms: &Atoms, plan: &Plan) -> TokenStream {
+    let hoist = &plan.hoist;
+    let mut names = Names::new(model.pool.len());
     let lets = hoist.program.lets.iter().copied().enumerate();
-    let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Block::Prepared);
-    let slots = hoist.slots.iter().map(|s| bound.name(*s).cloned().expect("a slot is a root of the hoist program"));
+    let lets = write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name);
+    let slots = hoist.slots.iter().map(|s| names.get(*s).cloned().expect("a slot is a root of the hoist program"));
     let n = Literal::usize_unsuffixed(hoist.slots.len());
     let counts = hoist.program.op_counts(&model.pool);
     let cost = format!(
@@ -358,73 +322,54 @@ fn prepared(model: &Model, atoms: &Atoms, hoist: &Hoist) -> TokenStream {
     }
 }
 
-/// The plain function `f` (from `q` and `p: &Params`) and, when it is marked
-/// [`Function::with_trig`], its `_with_trig` twin (from a `JointTrig` and a
-/// `Prepared`). Both run the same per-call program, which reads the slots of
-/// `hoist`: the plain function first computes the ones it needs with the
-/// hoist program's own `let`s, the twin reads them from `Prepared`, so both
-/// give the same bits.
+/// The plain function of `fp` (from `q` and `p: &Params`) and, when it is
+/// twinned, its `_with_trig` twin (from a `JointTrig` and a `Prepared`). Both
+/// run the plan's per-call lets, which read the hoist's slots: the plain
+/// function first computes the ones it needs with the hoist program's own
+/// `let`s, the twin reads them from `Prepared`, so both give the same bits.
 fn function(
     model: &Model,
     atoms: &Atoms,
-    f: &Function,
+    fp: &FunctionPlan,
     na: &syn::Path,
-    hoist: &Hoist,
+    plan: &Plan,
     dispatch: bool,
 ) -> Vec<TokenStream> {
-    let pool = &model.pool;
-    let roots = f.roots();
-    let (sources, program, hoisted_lets, plain_counts): (&[TrigSource], _, _, _) = if f.with_trig {
-        let program = hoist.per_call(pool, &roots);
-        let lets = hoist.lets_for(pool, &program);
-        // The plain function computes the slots it reads too.
-        let counts = Program::schedule(pool, &roots).op_counts(pool);
-        (&[TrigSource::Coordinates, TrigSource::Precomputed], program, lets, counts)
-    } else {
-        let program = Program::schedule(pool, &roots);
-        let counts = program.op_counts(pool);
-        (&[TrigSource::Coordinates], program, Vec::new(), counts)
-    };
-    let full = program.op_counts(pool);
-    let batch = super::tanh_batch::batchable(pool, &program);
+    let f = &fp.function;
+    let hoist = &plan.hoist;
+    let sources: &[TrigSource] =
+        if fp.twinned() { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
     let i = f.inputs;
     let mut out = Vec::new();
     for &source in sources {
-        let mut bound = Bindings::new(pool.len());
+        let mut names = Names::new(model.pool.len());
         let (preamble, counts) = match source {
             TrigSource::Precomputed => {
                 for (k, s) in hoist.slots.iter().enumerate() {
                     let k = Literal::usize_unsuffixed(k);
-                    bound.bind(*s, quote!(h[#k]), 0);
+                    names.bind(*s, quote!(h[#k]));
                 }
-                (quote!(let p = &k.params; let h = &k.h;), full)
+                (quote!(let p = &k.params; let h = &k.h;), fp.per_call_counts)
             }
             TrigSource::Coordinates | TrigSource::Libm => {
-                let lets = hoisted_lets.iter().map(|&k| (k, hoist.program.lets[k]));
-                let lets = write_lets(model, atoms, &mut bound, lets, hoisted_name, Block::Hoisted);
-                (quote!(#(#lets)*), plain_counts)
+                let lets = fp.hoisted.iter().map(|&k| (k, hoist.program.lets[k]));
+                let lets = write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name);
+                (quote!(#(#lets)*), fp.plain_counts)
             }
         };
-        let tanh = if batch.is_empty() {
+        let tanh = if fp.tanh_batch.is_empty() {
             TokenStream::new()
         } else {
-            let (statement, ready) = super::tanh_batch::statement(&atoms.writer(model, &bound), &batch);
-            for (k, &t) in batch.iter().enumerate() {
-                bound.bind(t, super::tanh_batch::name(k), ready);
+            let statement = super::tanh_batch::statement(&atoms.writer(model, &names, &fp.timing), &fp.tanh_batch);
+            for (k, &t) in fp.tanh_batch.iter().enumerate() {
+                names.bind(t, super::tanh_batch::name(k));
             }
             statement
         };
-        // A batched `tanh` that the program binds is read from the batch instead.
-        let lets: Vec<_> = program.lets.iter().copied().filter(|id| bound.name(*id).is_none()).collect();
-        let lets = write_lets(
-            model,
-            atoms,
-            &mut bound,
-            lets.into_iter().enumerate(),
-            |k| format_ident!("t{}", k),
-            Block::PerCall,
-        );
-        let (body_value, ret) = body_value(model, atoms, f, &bound, na);
+        let lets = write_lets(model, atoms, &mut names, &fp.timing, fp.lets.iter().copied().enumerate(), |k| {
+            format_ident!("t{}", k)
+        });
+        let (body_value, ret) = body_value(model, atoms, f, &names, &fp.timing, na);
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => (ident("q"), quote!(&#na::SVector<f64, DOF>)),
             TrigSource::Precomputed => (ident("trig"), quote!(&JointTrig)),
@@ -459,7 +404,7 @@ fn function(
             counts.add, counts.mul, counts.div, counts.sqrt, trig_calls
         );
         args.push(params_arg);
-        let prologue = trig::prologue(source, &program.trig);
+        let prologue = trig::prologue(source, &fp.program.trig);
         let attrs = quote! {
             #[doc = #doc]
             #[doc = ""]
@@ -476,11 +421,12 @@ fn function(
 fn body_value(
     model: &Model,
     atoms: &Atoms,
-    f: &Function,
-    bound: &Bindings,
+    f: &crate::program::Function,
+    names: &Names,
+    timing: &Timing,
     na: &syn::Path,
 ) -> (TokenStream, TokenStream) {
-    let writer = atoms.writer(model, bound);
+    let writer = atoms.writer(model, names, timing);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {
@@ -528,7 +474,7 @@ fn value(
     dof: usize,
 ) -> (TokenStream, TokenStream) {
     let count = |n: usize| Literal::usize_unsuffixed(n);
-    let e = |id| w.definition_or_name_pub(id);
+    let e = |id| w.definition_or_name(id);
     let dim = |d: usize| {
         if d == dof {
             quote!(DOF)

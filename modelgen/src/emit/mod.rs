@@ -1,34 +1,31 @@
-//! Emission: a [`Model`] → one Rust module's items, as tokens or as a formatted
+//! Emission: the writer of a [`Plan`](crate::program::Plan) — a [`Model`]'s
+//! planned functions → one Rust module's items, as tokens or as a formatted
 //! file with a `// @generated` header.
 //!
-//! Every function is scheduled on its own (`program`), so its `let`s share all
-//! its subexpressions; `point_kinematics` evaluates positions, velocities and
-//! accelerations in one pass. Output paths are fully qualified through the
-//! configurable nalgebra path (default `::nalgebra`). Functions marked
-//! `with_trig` get a twin over precomputed sines and cosines (`trig`) and
-//! parameter-only values (`Prepared`, see [`Hoist`](crate::program::Hoist)); forward
-//! dynamics solves with an LDLᵀ factorization unrolled for the layout's mass
-//! matrix (`solve`).
+//! Every decision about what is computed and in which order (programs,
+//! `Prepared` slots, `tanh` batches, latency order) is made by
+//! [`program::plan`](crate::program::plan); this folder only writes it.
+//! Output paths are fully qualified through the configurable nalgebra path
+//! (default `::nalgebra`). Twinned functions are written twice, over `q` and
+//! over a precomputed `JointTrig` (`trig`); forward dynamics solves with an
+//! LDLᵀ factorization unrolled for the layout's mass matrix (`solve`).
 
 mod dispatch;
 mod dynamics_items;
 mod elementary;
 mod expr;
-pub mod functions;
 mod items;
-mod latency;
 mod snippet;
 mod solve;
 mod tanh_batch;
 mod trig;
 mod write;
 
-pub use functions::{functions, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
-pub use latency::program_latency;
 pub use snippet::rust_snippet;
 pub use write::write_if_changed;
 
 use crate::model::Model;
+use crate::program::{plan, FunctionPlan, Plan};
 use proc_macro2::TokenStream;
 
 /// Options of the emitter.
@@ -50,15 +47,9 @@ impl Default for EmitOptions {
     }
 }
 
-/// The parameter-only values the emitted `Prepared` holds for `model`: what
-/// the `_with_trig` twins read instead of computing (see [`Hoist`]).
-pub fn hoist(model: &Model) -> crate::program::Hoist {
-    items::hoist(model, &functions(model))
-}
-
 /// The module items for `model`, as tokens (what the proc macro expands to).
 pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
-    items::items(model, options)
+    items::items(model, options, &plan(model))
 }
 
 /// The formatted file for `model`, with the `// @generated` header.
@@ -69,17 +60,21 @@ pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
 /// rest of the functions. prettyplease formats items one by one, so the
 /// concatenation is the text of the whole module formatted at once (tested).
 pub fn emit_file(model: &Model, options: &EmitOptions) -> String {
-    let all = functions(model);
-    let hoist = items::hoist(model, &all);
-    let split = split_point(model, &all);
+    write_file(model, options, &plan(model))
+}
+
+/// [`emit_file`] of an already planned model.
+pub fn write_file(model: &Model, options: &EmitOptions, plan: &Plan) -> String {
+    let all = &plan.functions;
+    let split = split_point(model, all);
     let format = |tokens: TokenStream| {
         let file: syn::File = syn::parse2(tokens).expect("the emitter produces valid Rust");
         prettyplease::unparse(&file)
     };
     let (first, second) = std::thread::scope(|s| {
-        let second = s.spawn(|| format(items::function_items(model, options, &hoist, &all[split..])));
-        let mut tokens = items::prelude(model, options, &hoist);
-        tokens.extend(items::function_items(model, options, &hoist, &all[..split]));
+        let second = s.spawn(|| format(items::function_items(model, options, plan, &all[split..])));
+        let mut tokens = items::prelude(model, options, plan);
+        tokens.extend(items::function_items(model, options, plan, &all[..split]));
         (format(tokens), second.join().expect("formatting the second part"))
     });
     format!(
@@ -92,9 +87,9 @@ pub fn emit_file(model: &Model, options: &EmitOptions) -> String {
 /// Where the second part starts: the functions after it reach about half of
 /// the expression nodes all functions reach (twins counted twice), the
 /// prelude counted with the first part as one function of average size.
-fn split_point(model: &Model, all: &[Function]) -> usize {
+fn split_point(model: &Model, all: &[FunctionPlan]) -> usize {
     let weight: Vec<usize> =
-        all.iter().map(|f| model.pool.reachable(f.roots()).len() * if f.with_trig { 2 } else { 1 }).collect();
+        all.iter().map(|f| model.pool.reachable(f.function.roots()).len() * if f.twinned() { 2 } else { 1 }).collect();
     let total: usize = weight.iter().sum::<usize>() + weight.iter().sum::<usize>() / all.len().max(1);
     let mut tail = 0;
     for (k, w) in weight.iter().enumerate().rev() {

@@ -2,10 +2,10 @@
 //! show --format rust` prints, with the same scheduling and writer as emission
 //! but libm's `sin_cos` and `tanh`, so that it pastes anywhere.
 
-use super::expr::{Bindings, ExprWriter};
+use super::expr::{ExprWriter, Names};
 use crate::expr::ExprId;
 use crate::model::Model;
-use crate::program::Program;
+use crate::program::{Program, Timing};
 use proc_macro2::{Ident, Span};
 use quote::{format_ident, quote};
 
@@ -15,14 +15,14 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let roots: Vec<ExprId> = labelled.iter().map(|(_, r)| *r).collect();
     let program = Program::schedule(pool, &roots);
     let params: Vec<Ident> = model.layout.parameters.iter().map(|p| Ident::new(&p.name, Span::call_site())).collect();
-    let mut bound = Bindings::new(pool.len());
+    let (mut names, mut timing) = (Names::new(pool.len()), Timing::new(pool.len()));
     let ext = super::items::external_tokens(model);
     let mut lines = Vec::new();
     lines.push(super::trig::prologue(super::trig::TrigSource::Libm, &program.trig));
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {
-        let writer = ExprWriter { pool, bound: &bound, params: &params, ext: &ext, libm: true };
+        let writer = ExprWriter { pool, names: &names, timing: &timing, params: &params, ext: &ext, libm: true };
         let (value, ready) = (writer.definition(id), writer.ready(id));
         let name = match label_of(id) {
             Some(label) => Ident::new(&label, Span::call_site()),
@@ -32,13 +32,14 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
             }
         };
         lines.push(quote!(let #name = #value;));
-        bound.bind(id, quote!(#name), ready);
+        names.bind(id, quote!(#name));
+        timing.bind(id, ready);
     }
-    let writer = ExprWriter { pool, bound: &bound, params: &params, ext: &ext, libm: true };
+    let writer = ExprWriter { pool, names: &names, timing: &timing, params: &params, ext: &ext, libm: true };
     for (label, root) in labelled {
         if !program.is_bound(*root) {
             let name = Ident::new(label, Span::call_site());
-            let value = writer.definition_or_name_pub(*root);
+            let value = writer.definition_or_name(*root);
             lines.push(quote!(let #name = #value;));
         }
     }

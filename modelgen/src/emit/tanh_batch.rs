@@ -1,58 +1,16 @@
-//! The `tanh` calls of a function, computed together.
-//!
-//! The smooth Coulomb law of eq. (18) takes `tanh(q̇_i / v)` per joint. Each
-//! `tanh_fast` is a polynomial, an exponent and a division; written inline,
-//! seven of them are seven scalar chains, and the division unit serializes
-//! them. Their arguments read only the inputs and parameters, so a function
-//! computes them first, in one vectorizable `tanh_all` (the same bits as
-//! `tanh_fast` lane by lane, see `elementary_source.rs`), and reads
-//! `tanh[k]` after: the absolute robot's eq. (18) inverse dynamics 93 → 60 ns
-//! native, 104 → 66 ns on a baseline build (twin alone, `--bench rounds`).
+//! The statement that computes a function's batched `tanh` calls (which
+//! ones: `program::tanh_batch`) in one `tanh_all`.
 
 use super::expr::ExprWriter;
-use super::latency;
-use crate::expr::{ExprId, Func, Node, Pool};
-use crate::program::Program;
+use crate::expr::ExprId;
+use crate::program::tanh_batch::arguments;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-/// The `tanh` nodes of `program` whose arguments read no per-call `let`
-/// (only inputs, parameters and the program's stops), ascending; empty when
-/// fewer than two, which gain nothing from a batch.
-pub(super) fn batchable(pool: &Pool, program: &Program) -> Vec<ExprId> {
-    let is_stop = |id: ExprId| program.stops().binary_search(&id).is_ok();
-    let batch: Vec<ExprId> = program
-        .nodes()
-        .iter()
-        .copied()
-        .filter(|&id| !is_stop(id))
-        .filter(|&id| match pool.node(id) {
-            Node::Call(Func::Tanh, arg) => {
-                pool.reachable_above([arg], &is_stop).into_iter().all(|n| is_stop(n) || !program.is_bound(n))
-            }
-            _ => false,
-        })
-        .collect();
-    if batch.len() < 2 {
-        Vec::new()
-    } else {
-        batch
-    }
-}
-
-/// `let tanh = tanh_all([…]);` over `batch` (see [`batchable`]), and when
-/// its values are available: each node is then read as `tanh[k]`.
-pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> (TokenStream, u32) {
-    let args: Vec<ExprId> = batch
-        .iter()
-        .map(|&t| match writer.pool.node(t) {
-            Node::Call(Func::Tanh, arg) => arg,
-            _ => unreachable!("a batch holds tanh calls only"),
-        })
-        .collect();
-    let values = args.iter().map(|&a| writer.definition_or_name_pub(a));
-    let ready = args.iter().map(|&a| writer.ready(a)).max().unwrap_or(0) + latency::call(Func::Tanh);
-    (quote!(let tanh = tanh_all([#(#values),*]);), ready)
+/// `let tanh = tanh_all([…]);` over `batch`: each node is then read as `tanh[k]`.
+pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> TokenStream {
+    let values = arguments(writer.pool, batch).into_iter().map(|a| writer.definition_or_name(a));
+    quote!(let tanh = tanh_all([#(#values),*]);)
 }
 
 /// The name of the batch's `k`-th value.

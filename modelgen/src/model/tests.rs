@@ -67,7 +67,7 @@ fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
     // What the emitted functions reach (1,983 now): the arena also keeps the
     // nodes that like-term collection replaced.
-    let roots: Vec<_> = crate::emit::functions(&model).iter().flat_map(|f| f.roots()).collect();
+    let roots: Vec<_> = crate::program::catalog(&model).iter().flat_map(|f| f.roots()).collect();
     let live = model.pool.dag_size(roots);
     assert!(live < 2500, "{live} nodes reached by the emitted functions (kinematics and dynamics)");
 }

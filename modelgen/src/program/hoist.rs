@@ -107,7 +107,7 @@ mod tests {
 
     /// The roots of the emitted function `name` (gravity substituted).
     fn roots(model: &Model, name: &str) -> Vec<ExprId> {
-        crate::emit::functions(model).into_iter().find(|f| f.name == name).expect("emitted").roots()
+        crate::program::catalog(model).into_iter().find(|f| f.name == name).expect("emitted").roots()
     }
 
     #[test]

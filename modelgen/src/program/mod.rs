@@ -7,11 +7,23 @@
 //! itself. Single-use nodes are written inline in their only user, up to a
 //! nesting depth, past which they are bound too (deep nesting slows rustc).
 //! Bound nodes are listed in id order, which is a topological order.
+//!
+//! This folder is the planning stage between the symbolic [`Model`](crate::Model)
+//! and the writer (`emit`): the [`catalog`] of functions, [`Program`]
+//! scheduling, hoisting parameter-only work ([`Hoist`]), the [`tanh_batch`],
+//! the [`latency`] model, and the [`plan`](plan()) that puts them together as data.
 
+pub mod catalog;
 mod hoist;
+pub mod latency;
+mod plan;
 mod stats;
+pub mod tanh_batch;
 
+pub use catalog::{catalog, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
 pub use hoist::Hoist;
+pub use latency::{program_latency, Timing};
+pub use plan::{plan, prepared_latency, FunctionPlan, Plan};
 pub use stats::{tree_counts, OpCounts};
 
 use crate::expr::{ExprId, Node, Pool};

@@ -1,5 +1,6 @@
-//! The functions a model emits: each a name, its inputs, and output roots with
-//! a shape. Emission, operation counts and the CLI all read this one list.
+//! The catalog of functions a model emits: each a name, its inputs, and
+//! output roots with a shape. The plan (`program::plan`), emission, operation
+//! counts and the CLI all read this one list.
 //!
 //! A function marked [`Function::with_trig`] (one that takes `q` and sits on a
 //! controller's hot path) is emitted twice: as `name(q, …, p)` and as
@@ -61,9 +62,9 @@ impl Inputs {
     /// `(q, p)`.
     pub const Q: Inputs = Inputs { q: true, qd: false, qdd: false, forces: false, disturbance: false };
     /// `(q, qd, p)`.
-    pub const QQD: Inputs = Inputs { qd: true, ..Inputs::Q };
+    pub const Q_QD: Inputs = Inputs { qd: true, ..Inputs::Q };
     /// `(q, qd, qdd, p)`.
-    pub const QQDQDD: Inputs = Inputs { qdd: true, ..Inputs::QQD };
+    pub const Q_QD_QDD: Inputs = Inputs { qdd: true, ..Inputs::Q_QD };
     /// `(p)`.
     pub const PARAMS: Inputs = Inputs { q: false, qd: false, qdd: false, forces: false, disturbance: false };
 }
@@ -120,7 +121,7 @@ fn single(name: &'static str, doc: &str, inputs: Inputs, shape: Shape, roots: Ve
 }
 
 /// The functions emitted for `model`, in emission order.
-pub fn functions(model: &Model) -> Vec<Function> {
+pub fn catalog(model: &Model) -> Vec<Function> {
     let n = model.points.len();
     let nb = model.bodies.len();
     let dof = model.layout.dof();
@@ -141,12 +142,12 @@ pub fn functions(model: &Model) -> Vec<Function> {
     let field = |field, shape, roots| Output { field: Some(field), shape, roots };
     let mut out = vec![
         single("positions", "Positions of every named point [m], ground frame, indexed by [`Point`].", Inputs::Q, Shape::Vector3Array(n), positions.clone()),
-        single("velocities", "Linear velocities of every named point [m/s], ground frame.", Inputs::QQD, Shape::Vector3Array(n), velocities.clone()),
-        single("accelerations", "Linear accelerations of every named point [m/s²], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(n), accelerations.clone()),
+        single("velocities", "Linear velocities of every named point [m/s], ground frame.", Inputs::Q_QD, Shape::Vector3Array(n), velocities.clone()),
+        single("accelerations", "Linear accelerations of every named point [m/s²], ground frame.", Inputs::Q_QD_QDD, Shape::Vector3Array(n), accelerations.clone()),
         Function {
             name: "point_kinematics",
             doc: "Positions, velocities and accelerations of every named point in one pass, sharing every subexpression.".into(),
-            inputs: Inputs::QQDQDD,
+            inputs: Inputs::Q_QD_QDD,
             returns_struct: Some("PointKinematics"),
             outputs: vec![
                 field("position", Shape::Vector3Array(n), positions),
@@ -157,11 +158,11 @@ pub fn functions(model: &Model) -> Vec<Function> {
         }
         .trig_twin(),
         single("link_orientations", "Orientation of every body (body → ground rotation), indexed by body: ground first, then one per joint in [`BODY_NAMES`] order.", Inputs::Q, Shape::Matrix3Array(nb), rotations),
-        single("link_angular_velocities", "Angular velocity of every body [rad/s], ground frame.", Inputs::QQD, Shape::Vector3Array(nb), bod(|b| b.angular_velocity)),
-        single("link_angular_accelerations", "Angular acceleration of every body [rad/s²], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(nb), bod(|b| b.angular_acceleration)),
+        single("link_angular_velocities", "Angular velocity of every body [rad/s], ground frame.", Inputs::Q_QD, Shape::Vector3Array(nb), bod(|b| b.angular_velocity)),
+        single("link_angular_accelerations", "Angular acceleration of every body [rad/s²], ground frame.", Inputs::Q_QD_QDD, Shape::Vector3Array(nb), bod(|b| b.angular_acceleration)),
         single("linear_jacobians", "Linear Jacobian `∂v/∂q̇` of every named point: 3 × DOF, rows x y z (ground frame), columns in coordinate order.", Inputs::Q, Shape::MatrixArray(3, dof, n), jacobians),
         single("end_jacobian", "Geometric Jacobian of the end point, 6 × DOF: rows 0–2 its linear velocity, rows 3–5 its body's angular velocity, ground frame.", Inputs::Q, Shape::Matrix(6, dof), end_jacobian).trig_twin(),
-        single("end_jacobian_dot_qd", "`J̇ q̇` of the end point (6 rows, same order as [`end_jacobian`]): its linear and angular acceleration at `q̈ = 0`.", Inputs::QQD, Shape::Vector(6), model.end_jacobian_dot_qd.to_vec()),
+        single("end_jacobian_dot_qd", "`J̇ q̇` of the end point (6 rows, same order as [`end_jacobian`]): its linear and angular acceleration at `q̈ = 0`.", Inputs::Q_QD, Shape::Vector(6), model.end_jacobian_dot_qd.to_vec()),
         single("gravity", "The gravity acceleration vector [m/s²], ground frame.", Inputs::PARAMS, Shape::Vector3, model.gravity.to_vec()),
     ];
     if !model.layout.inertias.is_empty() {
@@ -175,21 +176,21 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
     let d = &model.dynamics;
     let dof = model.layout.dof();
     let matrix = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<_>>();
-    let all = Inputs { forces: true, disturbance: true, ..Inputs::QQDQDD };
+    let all = Inputs { forces: true, disturbance: true, ..Inputs::Q_QD_QDD };
     let vector = Shape::Vector(dof);
     let field =
         |field, roots: &[ExprId]| Output { field: Some(field), shape: Shape::Vector(dof), roots: roots.to_vec() };
     vec![
         single("mass_matrix", "The mass matrix M(q) [kg·m² / kg·m / kg], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)).trig_twin(),
-        single("coriolis_matrix", "The Coriolis/centrifugal matrix C(q, q̇) from the Christoffel symbols of M (so Ṁ − 2C is skew-symmetric).", Inputs::QQD, Shape::Matrix(dof, dof), matrix(&d.coriolis_matrix)),
-        single("coriolis", "Coriolis and centrifugal torques C(q, q̇) q̇ (the paper's V(θ, θ̇)).", Inputs::QQD, vector, d.coriolis.clone()),
+        single("coriolis_matrix", "The Coriolis/centrifugal matrix C(q, q̇) from the Christoffel symbols of M (so Ṁ − 2C is skew-symmetric).", Inputs::Q_QD, Shape::Matrix(dof, dof), matrix(&d.coriolis_matrix)),
+        single("coriolis", "Coriolis and centrifugal torques C(q, q̇) q̇ (the paper's V(θ, θ̇)).", Inputs::Q_QD, vector, d.coriolis.clone()),
         single("gravity_torque", "Gravity torques g(q): the joint torques that hold the arm still.", Inputs::Q, vector, d.gravity.clone()).trig_twin(),
-        single("inertial_torque", "Inertial torques M(q) q̈.", Inputs::QQDQDD, vector, d.inertial.clone()),
-        single("friction_torque", "Friction τ_f = τ_r (joints: viscous + Coulomb) + τ_s (link skin at the contact points), the torque that overcomes it.", Inputs::QQD, vector, d.friction.clone()),
+        single("inertial_torque", "Inertial torques M(q) q̈.", Inputs::Q_QD_QDD, vector, d.inertial.clone()),
+        single("friction_torque", "Friction τ_f = τ_r (joints: viscous + Coulomb) + τ_s (link skin at the contact points), the torque that overcomes it.", Inputs::Q_QD, vector, d.friction.clone()),
         single("external_torque", "Interaction torques Σ_j J_jᵀ Γ_j of the forces `forces[j]` [N, ground frame] at the interaction points, in [`INTERACTION_POINTS`] order.", Inputs { forces: true, ..Inputs::Q }, vector, d.external.clone()),
-        single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ [J].", Inputs::QQD, Shape::Scalar, vec![d.kinetic_energy]),
+        single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ [J].", Inputs::Q_QD, Shape::Scalar, vec![d.kinetic_energy]),
         single("potential_energy", "Gravitational potential energy V = −Σ m gᵀ p_c [J] (zero at the origin's height).", Inputs::Q, Shape::Scalar, vec![d.potential_energy]),
-        single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::QQDQDD, vector, d.rigid_body.clone()).trig_twin(),
+        single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::Q_QD_QDD, vector, d.rigid_body.clone()).trig_twin(),
         single("inverse_dynamics", "Inverse dynamics, the paper's eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ_j J_jᵀ Γ_j − λ_u, in one Newton–Euler pass.", all, vector, d.total.clone()).trig_twin(),
         Function {
             name: "inverse_dynamics_breakdown",
@@ -209,7 +210,7 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
         Function {
             name: "dynamics_terms",
             doc: "M(q), C(q, q̇) q̇, g(q) and the end point's geometric Jacobian in one pass, sharing trigonometry and every subexpression (for controllers that need them together).".into(),
-            inputs: Inputs::QQD,
+            inputs: Inputs::Q_QD,
             returns_struct: Some("DynamicsTerms"),
             outputs: vec![
                 Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },
@@ -235,7 +236,7 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
         Function {
             name: "mass_matrix_and_rigid_bias",
             doc: "M(q) and the rigid-body bias C q̇ + g (no friction, no external forces) in one Newton–Euler pass at q̈ = 0, sharing trigonometry and subexpressions: what [`rigid_body_forward_dynamics`] solves with.".into(),
-            inputs: Inputs::QQD,
+            inputs: Inputs::Q_QD,
             returns_struct: Some("MassAndRigidBias"),
             outputs: vec![
                 Output { field: Some("mass_matrix"), shape: Shape::Matrix(dof, dof), roots: matrix(&d.mass_matrix) },

@@ -1,0 +1,124 @@
+//! The plan: every decision about what a model's module computes and in
+//! which order, as data, before a token is written.
+//!
+//! [`plan`] takes the [`catalog`](super::catalog) of functions and, for each,
+//! - schedules its per-call [`Program`] (the `let`s that share its
+//!   subexpressions); a function with a `_with_trig` twin reads the
+//!   parameter-only values of the module's [`Hoist`] (the emitted
+//!   `Prepared`) instead of computing them, and its plain form computes the
+//!   hoisted `let`s it needs first ([`FunctionPlan::hoisted`]);
+//! - picks the `tanh` calls computed together in one `tanh_all`
+//!   ([`tanh_batch`](super::tanh_batch));
+//! - times every value under the [`latency`](super::latency) model and puts
+//!   the per-call `let`s in the order they become available (a topological
+//!   order, so that work that does not wait on the sines or on child bodies
+//!   comes first).
+//!
+//! `emit` writes a [`Plan`]; `modelgen stats` reads one. A plain function and
+//! its twin run the same per-call lets in the same order with the same
+//! operand order, so they give the same bits.
+
+use super::catalog::{catalog, Function};
+use super::latency::{self, Timing};
+use super::stats::OpCounts;
+use super::{tanh_batch, Hoist, Program};
+use crate::expr::ExprId;
+use crate::model::Model;
+
+/// Everything `emit` writes for one model.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The functions, in emission order.
+    pub functions: Vec<FunctionPlan>,
+    /// The parameter-only values the twins read from `Prepared`.
+    pub hoist: Hoist,
+    /// Every `let` of the hoist program timed in id order (`Prepared::new`
+    /// writes them in that order, and so do the plain functions).
+    pub hoist_timing: Timing,
+}
+
+/// One function of the catalog, planned.
+#[derive(Debug, Clone)]
+pub struct FunctionPlan {
+    /// The catalog entry: name, inputs, outputs.
+    pub function: Function,
+    /// The per-call program; with a twin, it reads the hoist's slots as given.
+    pub program: Program,
+    /// With a twin: the hoist program's `let`s (indices into
+    /// `hoist.program.lets`) that the plain function computes first.
+    pub hoisted: Vec<usize>,
+    /// The `tanh` nodes computed in one batch before the per-call `let`s.
+    pub tanh_batch: Vec<ExprId>,
+    /// The per-call `let`s in the order they are written (batched `tanh`s
+    /// excluded).
+    pub lets: Vec<ExprId>,
+    /// The per-call bindings: stops at 0, the batch after its arguments,
+    /// each let when it becomes available.
+    pub timing: Timing,
+    /// What the plain function runs (its hoisted lets included).
+    pub plain_counts: OpCounts,
+    /// What the per-call program runs (the twin's cost, without sin/cos).
+    pub per_call_counts: OpCounts,
+    /// Modeled cycles until the last output is available (per-call program).
+    pub latency: u32,
+}
+
+impl FunctionPlan {
+    /// Whether a `_with_trig` twin is emitted.
+    pub fn twinned(&self) -> bool {
+        self.function.with_trig
+    }
+}
+
+/// Plans every function of `model`'s catalog.
+pub fn plan(model: &Model) -> Plan {
+    let pool = &model.pool;
+    let functions = catalog(model);
+    let twinned: Vec<Vec<ExprId>> = functions.iter().filter(|f| f.with_trig).map(Function::roots).collect();
+    let hoist = Hoist::new(pool, &twinned);
+    let mut hoist_timing = Timing::new(pool.len());
+    hoist_timing.time_lets(pool, hoist.program.lets.iter().copied());
+    let functions = functions.into_iter().map(|f| plan_function(model, &hoist, f)).collect();
+    Plan { functions, hoist, hoist_timing }
+}
+
+fn plan_function(model: &Model, hoist: &Hoist, function: Function) -> FunctionPlan {
+    let pool = &model.pool;
+    let roots = function.roots();
+    let (program, hoisted, plain_counts) = if function.with_trig {
+        let program = hoist.per_call(pool, &roots);
+        let hoisted = hoist.lets_for(pool, &program);
+        // The plain function computes the slots it reads too.
+        let counts = Program::schedule(pool, &roots).op_counts(pool);
+        (program, hoisted, counts)
+    } else {
+        let program = Program::schedule(pool, &roots);
+        let counts = program.op_counts(pool);
+        (program, Vec::new(), counts)
+    };
+    let per_call_counts = program.op_counts(pool);
+    let tanh_batch = tanh_batch::batchable(pool, &program);
+    let mut timing = Timing::new(pool.len());
+    for &s in program.stops() {
+        timing.bind(s, 0);
+    }
+    if !tanh_batch.is_empty() {
+        let ready = tanh_batch::ready(pool, &timing, &tanh_batch);
+        for &t in &tanh_batch {
+            timing.bind(t, ready);
+        }
+    }
+    let lets: Vec<ExprId> = program.lets.iter().copied().filter(|&id| !timing.is_bound(id)).collect();
+    let ready = timing.time_lets(pool, lets.iter().copied());
+    // Ties keep id order; each value is ready after its operands, so this is topological.
+    let mut order: Vec<usize> = (0..lets.len()).collect();
+    order.sort_by_key(|&i| (ready[i], i));
+    let lets = order.into_iter().map(|i| lets[i]).collect();
+    let latency = program.roots.iter().map(|&r| timing.ready(pool, r)).max().unwrap_or(0);
+    FunctionPlan { function, program, hoisted, tanh_batch, lets, timing, plain_counts, per_call_counts, latency }
+}
+
+/// [`latency::program_latency`] of the hoist program (what `Prepared::new` waits).
+pub fn prepared_latency(model: &Model, plan: &Plan) -> u32 {
+    latency::program_latency(&model.pool, &plan.hoist.program)
+}
