@@ -16,6 +16,9 @@
 //! `compile_error!` at the path literal, with the file (as written in the
 //! call), line and column. The layout is read within the default
 //! `modelgen::Limits` (a build script's `Builder::limits` can raise them).
+//! The path may not be absolute nor leave the crate's workspace. The macro
+//! runs the library's one pipeline (`modelgen::Request`), as the build.rs
+//! `Builder` and the CLI do.
 
 use proc_macro::TokenStream;
 use quote::quote;
@@ -75,7 +78,7 @@ fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
     syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
-/// Emits a layout's kinematics module items at the call site.
+/// Emits a layout's kinematics and dynamics module items at the call site.
 #[proc_macro]
 pub fn model(input: TokenStream) -> TokenStream {
     let args = syn::parse_macro_input!(input as Args);
@@ -85,28 +88,17 @@ pub fn model(input: TokenStream) -> TokenStream {
 fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     let relative = args.path.value();
     let root = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
-    let full = std::path::Path::new(&root).join(&relative);
+    let full = contained_path(std::path::Path::new(&root), &relative)
+        .map_err(|message| syn::Error::new(args.path.span(), message))?;
     // Messages name the file as written in the macro call, never the
     // machine-specific absolute path.
     let error = |e: modelgen::Error| syn::Error::new(args.path.span(), e.to_string());
-    let limits = modelgen::Limits::default();
-    let mut layout = modelgen::Layout::load(&full, &relative, &limits).map_err(error)?;
-    if let Some(side) = &args.side {
-        layout = layout.with_side(match side.value().as_str() {
-            "left" => modelgen::Side::Left,
-            "right" => modelgen::Side::Right,
-            other => {
-                return Err(syn::Error::new(
-                    side.span(),
-                    format!("side must be \"left\" or \"right\", found \"{other}\"\n  hint: write `side = \"left\"` to build the mirror image of the layout"),
-                ))
-            }
-        });
-    }
-    if let Some(size) = &args.fold {
-        layout =
-            modelgen::builder::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
-    }
+    let side = match &args.side {
+        Some(side) => {
+            Some(side.value().parse().map_err(|e: modelgen::Error| syn::Error::new(side.span(), e.to_string()))?)
+        }
+        None => None,
+    };
     let mut options = modelgen::emit::EmitOptions::default();
     if let Some(path) = &args.nalgebra {
         syn::parse_str::<syn::Path>(&path.value()).map_err(|_| {
@@ -126,11 +118,56 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
             }
         };
     }
-    let model = modelgen::Model::try_new(&layout, &limits).map_err(error)?;
+    let request = modelgen::Request::file(&full, relative.as_str()).side(side);
+    let mut layout = request.layout().map_err(error)?;
+    // A fold error points at the `fold` argument, every other at the path.
+    if let Some(size) = &args.fold {
+        layout =
+            modelgen::request::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
+    }
+    let model = modelgen::Model::try_new(&layout, &modelgen::Limits::default()).map_err(error)?;
     let items = modelgen::emit::emit_tokens(&model, &options);
     let tracked = full.display().to_string();
     Ok(quote! {
         const _: &str = include_str!(#tracked);
         #items
     })
+}
+
+/// `relative` resolved against the crate root `root`, refused when it is
+/// absolute or leaves the enclosing workspace (the topmost directory above
+/// `root` whose `Cargo.toml` has a `[workspace]` table, else the crate): a
+/// build must not depend on files outside the sources cargo knows about.
+/// Paths to a sibling crate of the same workspace (`../layouts/arm.yaml`)
+/// stay allowed.
+fn contained_path(root: &std::path::Path, relative: &str) -> Result<std::path::PathBuf, String> {
+    use std::path::{Component, Path};
+    let path = Path::new(relative);
+    if path.has_root() || path.components().any(|c| matches!(c, Component::Prefix(_))) {
+        return Err(format!(
+            "the layout path `{relative}` is absolute\n  hint: write it relative to the crate root (CARGO_MANIFEST_DIR), e.g. `layouts/arm.yaml`"
+        ));
+    }
+    let boundary = root
+        .ancestors()
+        .filter(|dir| {
+            std::fs::read_to_string(dir.join("Cargo.toml")).is_ok_and(|t| t.lines().any(|l| l.trim() == "[workspace]"))
+        })
+        .last()
+        .unwrap_or(root);
+    let depth_of_root = root.strip_prefix(boundary).map_or(0, |p| p.components().count());
+    let mut depth = depth_of_root as isize;
+    for c in path.components() {
+        match c {
+            Component::ParentDir => depth -= 1,
+            Component::Normal(_) => depth += 1,
+            _ => {}
+        }
+        if depth < 0 {
+            return Err(format!(
+                "the layout path `{relative}` leaves the crate's workspace\n  hint: keep the layout inside the crate (or its workspace), e.g. `layouts/arm.yaml`"
+            ));
+        }
+    }
+    Ok(root.join(path))
 }

@@ -18,6 +18,7 @@ use crate::emit::{emit_file, write_if_changed, EmitOptions};
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Limits, Side};
 use crate::model::Model;
+use crate::request::Request;
 use std::path::{Path, PathBuf};
 
 /// Configures and runs code generation for one or more layouts.
@@ -102,8 +103,8 @@ impl Builder {
         }
     }
 
-    /// Reads and validates every layout, without writing anything.
-    pub fn load(&self) -> Result<Vec<Layout>> {
+    /// The request of each layout, announcing each file to cargo unless quiet.
+    fn requests(&self) -> Vec<Request> {
         self.layouts
             .iter()
             .map(|(path, side, _)| {
@@ -111,17 +112,18 @@ impl Builder {
                 if !self.quiet {
                     println!("cargo:rerun-if-changed={}", full.display());
                 }
-                let layout = Layout::load(&full, &path.display().to_string(), &self.limits)?;
-                let layout = match side {
-                    Some(s) => layout.with_side(*s),
-                    None => layout,
-                };
-                match &self.fold {
-                    Some(size) => fold(&layout, size),
-                    None => Ok(layout),
-                }
+                Request::file(full, path.display().to_string())
+                    .side(*side)
+                    .fold(self.fold.clone())
+                    .emit_options(self.emit.clone())
+                    .limits(self.limits)
             })
             .collect()
+    }
+
+    /// Reads and validates every layout, without writing anything.
+    pub fn load(&self) -> Result<Vec<Layout>> {
+        self.requests().iter().map(Request::layout).collect()
     }
 
     /// Generates every layout; returns the paths of the files (written only when changed).
@@ -133,7 +135,9 @@ impl Builder {
                 source: std::io::Error::other("OUT_DIR is not set: call out_dir() outside build scripts"),
             })?),
         };
-        let layouts = self.load()?;
+        // Every layout is read and validated before any file is written.
+        let requests = self.requests();
+        let layouts: Vec<Layout> = requests.iter().map(Request::layout).collect::<Result<_>>()?;
         let mut written = Vec::new();
         for (layout, (_, _, stem)) in layouts.iter().zip(&self.layouts) {
             let code = emit_file(&Model::try_new(layout, &self.limits)?, &self.emit);
@@ -150,17 +154,4 @@ pub fn generate(layout: impl AsRef<Path>) -> Result<PathBuf> {
     Ok(Builder::new().layout(layout).generate()?.remove(0))
 }
 
-/// `layout` with preset `size` folded in; an unknown preset is [`Error::UnknownFold`].
-pub fn fold(layout: &Layout, size: &str) -> Result<Layout> {
-    match layout.size(size) {
-        Some(k) => Ok(layout.with_folded_parameters(k)),
-        None => {
-            let known: Vec<&str> = layout.sizes.iter().map(|s| s.name.as_str()).collect();
-            let hint = match crate::error::closest(size, known.iter().copied()) {
-                Some(k) => format!("did you mean `{k}`?"),
-                None => "name one of the layout's size presets".into(),
-            };
-            Err(Error::UnknownFold { file: layout.file.clone(), name: size.to_string(), known: known.join(", "), hint })
-        }
-    }
-}
+pub use crate::request::fold;

@@ -174,6 +174,12 @@ pub enum Error {
         /// A suggestion.
         hint: String,
     },
+    /// A side named neither `left` nor `right` (CLI `--side`, `model!(…, side = …)`).
+    #[error("side must be `left` or `right`, found `{found}`\n  hint: write `left` to build the mirror image of a layout written for the right arm")]
+    UnknownSide {
+        /// What was given.
+        found: String,
+    },
     /// An output file could not be written.
     #[error("{file}: cannot write: {source}")]
     Write {
@@ -202,7 +208,8 @@ impl Error {
             | Error::Write { .. }
             | Error::FileTooLarge { .. }
             | Error::TooManyNodes { .. }
-            | Error::UnknownFold { .. } => None,
+            | Error::UnknownFold { .. }
+            | Error::UnknownSide { .. } => None,
         }
     }
 }

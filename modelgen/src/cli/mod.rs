@@ -24,7 +24,7 @@ mod simulate;
 mod stats;
 mod synth;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 use modelgen::{Layout, Side};
 use std::path::PathBuf;
 
@@ -35,20 +35,13 @@ struct Cli {
     command: Command,
 }
 
-/// Which arm to build, overriding the layout's `side`.
-#[derive(Copy, Clone, ValueEnum)]
-enum SideArg {
-    Left,
-    Right,
-}
-
 #[derive(clap::Args)]
 struct LayoutArgs {
     /// Layout YAML file (default: the built-in upper-limb robot).
     layout: Option<PathBuf>,
     /// Build the left or right arm (mirrors the layout when it differs).
     #[arg(long, value_enum)]
-    side: Option<SideArg>,
+    side: Option<Side>,
     /// Fold this size preset's parameter values into constants.
     #[arg(long, value_name = "SIZE")]
     fold: Option<String>,
@@ -125,20 +118,17 @@ impl From<modelgen::Error> for Failure {
 }
 
 impl LayoutArgs {
+    /// The library's one pipeline ([`modelgen::Request`]) for these arguments.
+    fn request(&self) -> modelgen::Request {
+        let request = match &self.layout {
+            Some(path) => modelgen::Request::file(path, path.display().to_string()),
+            None => modelgen::Request::built_in(),
+        };
+        request.side(self.side).fold(self.fold.clone())
+    }
+
     fn load(&self) -> Result<Layout, Failure> {
-        let layout = match &self.layout {
-            Some(path) => Layout::from_file(path)?,
-            None => Layout::default_layout(),
-        };
-        let layout = match self.side {
-            Some(SideArg::Left) => layout.with_side(Side::Left),
-            Some(SideArg::Right) => layout.with_side(Side::Right),
-            None => layout,
-        };
-        Ok(match &self.fold {
-            Some(size) => modelgen::builder::fold(&layout, size)?,
-            None => layout,
-        })
+        Ok(self.request().layout()?)
     }
 }
 
@@ -202,9 +192,8 @@ fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Re
 }
 
 fn emit(layout: &LayoutArgs, output: Option<&PathBuf>, cpu_dispatch: bool) -> Result<(), Failure> {
-    let layout = layout.load()?;
     let options = modelgen::emit::EmitOptions { cpu_dispatch, ..Default::default() };
-    let code = modelgen::emit::emit_file(&modelgen::Model::try_new(&layout, &modelgen::Limits::default())?, &options);
+    let code = layout.request().emit_options(options).code()?;
     match output {
         Some(path) => {
             modelgen::emit::write_if_changed(path, code.as_bytes())?;

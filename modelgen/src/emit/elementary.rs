@@ -2,7 +2,7 @@
 //! sines and cosines of the coordinates, one pair per joint, which costs about
 //! as much as the rest of a rigid-body inverse dynamics, and the smooth
 //! Coulomb friction takes a `tanh` per joint. The libm calls are opaque to
-//! the optimizer; `elementary_source.rs` holds branch-free reductions and
+//! the optimizer; `verbatim/elementary.rs` holds branch-free reductions and
 //! polynomials that rustc inlines and, for `sin_cos_all`, vectorizes across
 //! the joints (seven `sin_cos`: about 1.9× faster than libm on baseline
 //! x86-64, 3.5× with `-C target-cpu=native`; `tanh`: about 1.5×, and
@@ -15,10 +15,10 @@ use proc_macro2::TokenStream;
 use quote::ToTokens;
 
 /// The source of the emitted trigonometry (also `include!`d by the tests).
-const SOURCE: &str = include_str!("elementary_source.rs");
+const SOURCE: &str = include_str!("verbatim/elementary.rs");
 
 /// `sin_cos_all` choosing AVX2 code at run time (also `include!`d by the tests).
-const DISPATCH: &str = include_str!("elementary_dispatch.rs");
+const DISPATCH: &str = include_str!("verbatim/sin_cos_dispatch.rs");
 
 /// `sin_cos_all` without run-time CPU detection: no `unsafe` in the module,
 /// for crates that `forbid(unsafe_code)` ([`EmitOptions::cpu_dispatch`](super::EmitOptions)).
@@ -35,7 +35,7 @@ pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
 /// `sin_cos_reduced`, `sin_cos_portable`, `sin_cos_all` (dispatching on the
 /// CPU when `cpu_dispatch`), `tanh_fast` and `tanh_all`, as items of the emitted module.
 pub(super) fn items(cpu_dispatch: bool) -> TokenStream {
-    let file: syn::File = syn::parse_str(SOURCE).expect("elementary_source.rs is valid Rust");
+    let file: syn::File = syn::parse_str(SOURCE).expect("verbatim/elementary.rs is valid Rust");
     let all = if cpu_dispatch { DISPATCH } else { PORTABLE };
     let all: syn::File = syn::parse_str(all).expect("the sin_cos_all source is valid Rust");
     let mut out = file.into_token_stream();
@@ -46,8 +46,8 @@ pub(super) fn items(cpu_dispatch: bool) -> TokenStream {
 #[cfg(test)]
 #[allow(unreachable_pub)]
 mod tests {
-    include!("elementary_source.rs");
-    include!("elementary_dispatch.rs");
+    include!("verbatim/elementary.rs");
+    include!("verbatim/sin_cos_dispatch.rs");
 
     /// A xorshift stream of `f64` in `[-range, range)`.
     fn uniform(seed: u64, range: f64) -> impl Iterator<Item = f64> {

@@ -11,10 +11,10 @@
 //! LDLᵀ factorization unrolled for the layout's mass matrix (`solve`).
 
 mod dispatch;
-mod dynamics_items;
 mod elementary;
 mod expr;
-mod items;
+mod hand_written;
+mod module;
 mod snippet;
 mod solve;
 mod tanh_batch;
@@ -49,7 +49,7 @@ impl Default for EmitOptions {
 
 /// The module items for `model`, as tokens (what the proc macro expands to).
 pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
-    items::items(model, options, &plan(model))
+    module::items(model, options, &plan(model))
 }
 
 /// The formatted file for `model`, with the `// @generated` header.
@@ -72,9 +72,9 @@ pub fn write_file(model: &Model, options: &EmitOptions, plan: &Plan) -> String {
         prettyplease::unparse(&file)
     };
     let (first, second) = std::thread::scope(|s| {
-        let second = s.spawn(|| format(items::function_items(model, options, plan, &all[split..])));
-        let mut tokens = items::prelude(model, options, plan);
-        tokens.extend(items::function_items(model, options, plan, &all[..split]));
+        let second = s.spawn(|| format(module::function_items(model, options, plan, &all[split..])));
+        let mut tokens = module::prelude(model, options, plan);
+        tokens.extend(module::function_items(model, options, plan, &all[..split]));
         (format(tokens), second.join().expect("formatting the second part"))
     });
     format!(

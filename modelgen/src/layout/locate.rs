@@ -227,7 +227,9 @@ impl MarkedEventReceiver for Walker {
 
 impl Locations {
     /// Indexes `text`; a file that does not parse yields the index of the
-    /// part before the syntax error.
+    /// part before the syntax error. (Used by the exercise reader of the
+    /// `cli` feature and by the tests.)
+    #[cfg_attr(not(any(feature = "cli", test)), allow(dead_code))]
     pub(crate) fn index(text: &str) -> Self {
         Self::scan(text, usize::MAX)
     }

@@ -53,13 +53,27 @@ pub enum Convention {
     Absolute,
 }
 
-/// Which arm a layout builds.
+/// Which arm a layout builds. Parsed from `left` / `right` ([`str::parse`]),
+/// the one spelling the CLI, the macro and the layout file share.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Side {
     /// The left arm.
     Left,
     /// The right arm.
     Right,
+}
+
+impl std::str::FromStr for Side {
+    type Err = crate::error::Error;
+
+    fn from_str(s: &str) -> Result<Side> {
+        match s {
+            "left" => Ok(Side::Left),
+            "right" => Ok(Side::Right),
+            other => Err(crate::error::Error::UnknownSide { found: other.to_string() }),
+        }
+    }
 }
 
 /// A joint's kind, with its unit axis in the parent body frame.

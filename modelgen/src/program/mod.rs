@@ -9,7 +9,7 @@
 //! Bound nodes are listed in id order, which is a topological order.
 //!
 //! This folder is the planning stage between the symbolic [`Model`](crate::Model)
-//! and the writer (`emit`): the [`catalog`] of functions, [`Program`]
+//! and the writer (`emit`): the [`catalog`](mod@catalog) of functions, [`Program`]
 //! scheduling, hoisting parameter-only work ([`Hoist`]), the [`tanh_batch`],
 //! the [`latency`] model, and the [`plan`](plan()) that puts them together as data.
 

@@ -5,7 +5,7 @@
 //! seven of them are seven scalar chains, and the division unit serializes
 //! them. Their arguments read only the inputs and parameters, so a function
 //! computes them first, in one vectorizable `tanh_all` (the same bits as
-//! `tanh_fast` lane by lane, see `emit/elementary_source.rs`), and reads
+//! `tanh_fast` lane by lane, see `emit/verbatim/elementary.rs`), and reads
 //! `tanh[k]` after: the absolute robot's eq. (18) inverse dynamics 93 → 60 ns
 //! native, 104 → 66 ns on a baseline build (twin alone, `--bench rounds`).
 

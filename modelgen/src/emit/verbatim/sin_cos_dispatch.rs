@@ -1,3 +1,6 @@
+// Not a module of modelgen: Rust copied verbatim into every emitted module
+// (`include_str!` in emit/elementary.rs) and `include!`d by its tests.
+
 /// `(sin q_i, cos q_i)` of every coordinate at once: what each emitted
 /// function computes first. [`sin_cos_portable`], compiled for AVX2 when the
 /// crate is built for baseline x86-64 but the CPU running it has it (detected

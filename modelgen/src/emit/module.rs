@@ -64,7 +64,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
             .map(|row| row.iter().map(|&id| model.pool.is_const(id, 0.0)).collect())
             .collect();
         let solve = super::solve::solve_function(&zero, &na);
-        let hand_written = super::dynamics_items::items(&na);
+        let hand_written = super::hand_written::items(&na);
         quote!(#hand_written #solve)
     };
     let trig = super::elementary::items(options.cpu_dispatch);

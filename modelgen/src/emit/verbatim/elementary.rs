@@ -1,3 +1,6 @@
+// Not a module of modelgen: Rust copied verbatim into every emitted module
+// (`include_str!` in emit/elementary.rs) and `include!`d by its tests.
+
 /// `(sin x, cos x)` within one ulp of `f64::sin_cos` for `|x| < 1e5` (a test
 /// compares them at millions of points), branch-free so that
 /// [`sin_cos_all`] vectorizes; other arguments are not reduced accurately
