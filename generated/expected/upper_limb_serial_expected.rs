@@ -993,6 +993,151 @@ pub fn solve_mass_matrix(
         ::core::result::Result::Err(SingularMassMatrix)
     }
 }
+/// What [`hybrid_dynamics`] is given for one joint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Given {
+    /// A motion joint: its acceleration q̈_i is prescribed, its torque is computed.
+    Acceleration,
+    /// A torque joint (free, back-drivable or torque-controlled): its
+    /// torque τ_i is given, its acceleration is computed.
+    Torque,
+}
+/// The result of [`hybrid_dynamics`]: full vectors, the given entries copied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hybrid {
+    /// q̈ of every joint.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// τ of every joint.
+    pub tau: ::nalgebra::SVector<f64, DOF>,
+}
+/// Combined (hybrid) dynamics of eq. (18), the paper's third dynamic
+/// problem: `known[i]` is q̈_i where `given[i]` is [`Given::Acceleration`]
+/// and τ_i where it is [`Given::Torque`]; returns every q̈ and every τ.
+/// Only the torque joints' block of M is factored (no inverse of M).
+/// Every joint a motion joint gives [`inverse_dynamics`] and every joint a
+/// torque joint [`forward_dynamics`], bit for bit. `forces` and `lambda`
+/// are those of [`inverse_dynamics`].
+#[inline]
+pub fn hybrid_dynamics(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    known: &::nalgebra::SVector<f64, DOF>,
+    given: &[Given; DOF],
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    if given.iter().all(|g| *g == Given::Acceleration) {
+        let tau = inverse_dynamics(q, qd, known, forces, lambda, p);
+        return hybrid_checked(Hybrid { qdd: *known, tau });
+    }
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    hybrid_solve(&mb.mass_matrix, &mb.bias, known, given)
+}
+/// [`hybrid_dynamics`] for a control loop, with the sines and cosines of
+/// `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only
+/// values in `k` ([`Prepared::new`]): the same result.
+#[inline]
+pub fn hybrid_dynamics_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    known: &::nalgebra::SVector<f64, DOF>,
+    given: &[Given; DOF],
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    if given.iter().all(|g| *g == Given::Acceleration) {
+        let tau = inverse_dynamics_with_trig(trig, qd, known, forces, lambda, k);
+        return hybrid_checked(Hybrid { qdd: *known, tau });
+    }
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    hybrid_solve(&mb.mass_matrix, &mb.bias, known, given)
+}
+/// `h`, or `Err` when any entry is not finite.
+fn hybrid_checked(h: Hybrid) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    if h.qdd.iter().chain(h.tau.iter()).all(|x| x.is_finite()) {
+        Ok(h)
+    } else {
+        Err(SingularMassMatrix)
+    }
+}
+/// The block solve of [`hybrid_dynamics`] over M and the bias `b`.
+#[allow(clippy::needless_range_loop)]
+fn hybrid_solve(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+    b: &::nalgebra::SVector<f64, DOF>,
+    known: &::nalgebra::SVector<f64, DOF>,
+    given: &[Given; DOF],
+) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    if given.iter().all(|g| *g == Given::Torque) {
+        let qdd = solve_mass_matrix(m, &(known - b))?;
+        return hybrid_checked(Hybrid { qdd, tau: *known });
+    }
+    let mut free = [0usize; DOF];
+    let mut n = 0;
+    for i in 0..DOF {
+        if given[i] == Given::Torque {
+            free[n] = i;
+            n += 1;
+        }
+    }
+    let mut r = [0.0f64; DOF];
+    for a in 0..n {
+        let i = free[a];
+        let mut s = known[i] - b[i];
+        for j in 0..DOF {
+            if given[j] == Given::Acceleration {
+                s -= m[(i, j)] * known[j];
+            }
+        }
+        r[a] = s;
+    }
+    let mut l = [[0.0f64; DOF]; DOF];
+    let mut d = [0.0f64; DOF];
+    for a in 0..n {
+        for c in 0..=a {
+            let mut s = m[(free[a], free[c])];
+            for e in 0..c {
+                s -= l[a][e] * l[c][e] * d[e];
+            }
+            if c == a {
+                if !(s > 0.0 && s.is_finite()) {
+                    return Err(SingularMassMatrix);
+                }
+                d[a] = s;
+            } else {
+                l[a][c] = s / d[c];
+            }
+        }
+    }
+    for a in 0..n {
+        for e in 0..a {
+            r[a] -= l[a][e] * r[e];
+        }
+    }
+    for a in (0..n).rev() {
+        r[a] /= d[a];
+        for e in a + 1..n {
+            r[a] -= l[e][a] * r[e];
+        }
+    }
+    let mut qdd = *known;
+    for a in 0..n {
+        qdd[free[a]] = r[a];
+    }
+    let mut tau = *known;
+    for i in 0..DOF {
+        if given[i] == Given::Acceleration {
+            let mut s = b[i];
+            for j in 0..DOF {
+                s += m[(i, j)] * qdd[j];
+            }
+            tau[i] = s;
+        }
+    }
+    hybrid_checked(Hybrid { qdd, tau })
+}
 /// Positions of every named point [m], ground frame, indexed by [`Point`].
 ///
 /// Cost: 69 additions, 105 multiplications, 0 divisions, 0 square roots, 14 sin/cos.

@@ -14,6 +14,7 @@ mod dispatch;
 mod elementary;
 mod expr;
 mod hand_written;
+mod hybrid;
 mod module;
 mod snippet;
 mod solve;

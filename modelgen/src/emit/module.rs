@@ -65,7 +65,8 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
             .collect();
         let solve = super::solve::solve_function(&zero, &na);
         let hand_written = super::hand_written::items(&na);
-        quote!(#hand_written #solve)
+        let hybrid = super::hybrid::items(&na);
+        quote!(#hand_written #solve #hybrid)
     };
     let trig = super::elementary::items(options.cpu_dispatch);
     quote! {
