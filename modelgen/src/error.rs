@@ -75,6 +75,19 @@ pub enum Error {
         /// Line of the first definition.
         first_line: usize,
     },
+    /// Two names of the layout give one name in an output (a URDF link or
+    /// joint), or one gives the name of a built-in element such as `base_link`.
+    #[error("{site}: `{name}` gives the {emitted}, which {other} also gives\n  hint: rename one of them; see the name policy in docs/layout.md")]
+    NameClash {
+        /// Where the later of the two names is.
+        site: Site,
+        /// The name as written.
+        name: String,
+        /// What it gives, e.g. "URDF link `body_A`".
+        emitted: String,
+        /// What else gives it, e.g. "the point at line 7" or "the ground (built in)".
+        other: String,
+    },
     /// A reference to a name that is not defined.
     #[error("{site}: unknown {what} `{name}`; defined are: {known}\n  hint: {hint}")]
     Unknown {
@@ -161,6 +174,36 @@ pub enum Error {
         /// The limit.
         limit: usize,
     },
+    /// A simulation would do more work than a [`Limits`](crate::Limits)
+    /// field allows (integrator steps, written samples, output bytes);
+    /// checked before it starts.
+    #[error("{file}: the simulation needs {count} {what}, over the limit of {limit}\n  hint: shorten the exercise or lower its rates, or raise `Limits::{field}`")]
+    TooMuchWork {
+        /// The exercise file.
+        file: String,
+        /// What is counted ("integrator steps", …).
+        what: &'static str,
+        /// How many the exercise needs.
+        count: u64,
+        /// The limit.
+        limit: usize,
+        /// The `Limits` field that sets it.
+        field: &'static str,
+    },
+    /// A number computed from the input is NaN or infinite (an overflowed
+    /// position, a division by a zero parameter): `quantity` names it and
+    /// `cause` the inputs it came from.
+    #[error("{quantity} is {value}{at}\n  hint: {cause}")]
+    NonFinite {
+        /// The quantity, e.g. "`mass_matrix[0][1]`".
+        quantity: String,
+        /// Its value (NaN, inf or -inf).
+        value: f64,
+        /// Where or when, e.g. " at t = 0.120 s" (may be empty).
+        at: String,
+        /// The inputs it came from and what to check.
+        cause: String,
+    },
     /// A size preset to fold (`Builder::fold_parameters`, the macro's `fold`,
     /// the CLI's `--fold`) that the layout does not define.
     #[error("{file}: no size preset `{name}` to fold; the layout defines: {known}\n  hint: {hint}")]
@@ -192,6 +235,7 @@ impl Error {
             Error::Yaml { site, .. }
             | Error::Invalid { site, .. }
             | Error::Duplicate { site, .. }
+            | Error::NameClash { site, .. }
             | Error::Unknown { site, .. }
             | Error::NoCoordinate { site }
             | Error::Unsupported { site, .. }
@@ -202,6 +246,8 @@ impl Error {
             | Error::Write { .. }
             | Error::FileTooLarge { .. }
             | Error::TooManyNodes { .. }
+            | Error::TooMuchWork { .. }
+            | Error::NonFinite { .. }
             | Error::UnknownFold { .. } => None,
         }
     }

@@ -21,6 +21,7 @@
 pub mod builder;
 pub mod emit;
 pub mod error;
+pub mod escape;
 pub mod expr;
 pub mod layout;
 pub mod model;

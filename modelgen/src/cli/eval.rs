@@ -42,26 +42,9 @@ pub(crate) struct EvalArgs {
     format: Format,
 }
 
+/// The values of a per-coordinate flag: one finite number per coordinate.
 fn numbers(flag: &str, text: &str, dof: usize) -> Result<Vec<f64>, Failure> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|s| {
-            let v: f64 =
-                s.trim().parse().map_err(|_| Failure(format!("error: --{flag}: `{}` is not a number", s.trim())))?;
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(Failure(format!("error: --{flag}: `{}` is not finite", s.trim())))
-            }
-        })
-        .collect::<Result<_, _>>()?;
-    if values.len() != dof {
-        return Err(Failure(format!(
-            "error: --{flag} has {} values but the layout has {dof} coordinates",
-            values.len()
-        )));
-    }
-    Ok(values)
+    super::finite::numbers(flag, text, dof, "one per coordinate, in `coordinates` order")
 }
 
 pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
@@ -80,7 +63,7 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
                 known.join(", ")
             ))
         })?;
-        params[index] = numbers("param", value, 1)?[0];
+        params[index] = super::finite::numbers("param", value, 1, &format!("the value of `{}`", name.trim()))?[0];
     }
     let q = numbers("q", &args.q, dof)?;
     let zeros = vec![0.0; dof];
@@ -105,7 +88,9 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
                 known.join(", ")
             ))
         })?;
-        for (axis, v) in numbers("force", value, 3)?.into_iter().enumerate() {
+        for (axis, v) in
+            super::finite::numbers("force", value, 3, "force components fx,fy,fz [N]")?.into_iter().enumerate()
+        {
             ext[model.dynamics.force_atom(j, axis).expect("an atom per interaction point")] = v;
         }
     }
@@ -154,7 +139,8 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         return Err(Failure("error: --tau: the layout has no mass data, so it has no dynamics".into()));
     }
     let Format::Json = args.format;
-    outln!("{}", serde_json::to_string_pretty(&out).expect("JSON of finite numbers"));
+    let cause = "the state or a parameter overflowed it, or a parameter divides by zero: check the --q/--qd/--qdd/--tau/--force values and the --param overrides";
+    outln!("{}", super::finite::json_text(&out, cause)?);
     Ok(())
 }
 
@@ -192,6 +178,13 @@ fn dynamics(
         let m = nalgebra::DMatrix::from_fn(n, n, |i, j| mass[i][j]);
         let bias = eval(&d.bias);
         let rhs = nalgebra::DVector::from_fn(n, |i, _| tau[i] - bias[i]);
+        if let Some(path) = super::finite::first_null(&json!([mass, bias])) {
+            let what = if path.starts_with("[0]") { "mass_matrix" } else { "bias torque" };
+            return Err(Failure(format!(
+                "error: forward_dynamics: the {what} entry {} is not finite (NaN or infinite), so q̈ cannot be solved for\n  hint: check the --q/--qd/--force values and the --param overrides",
+                &path[3..]
+            )));
+        }
         let chol = m
             .cholesky()
             .ok_or_else(|| Failure("error: the mass matrix is not positive definite at this state".into()))?;

@@ -18,6 +18,7 @@ macro_rules! outln {
 mod doc;
 mod errata;
 mod eval;
+mod finite;
 mod plots;
 mod show;
 mod simulate;

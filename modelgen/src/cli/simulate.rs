@@ -5,7 +5,7 @@ use super::plots::{figure, Line, Panel};
 use super::{size_index, Failure, LayoutArgs};
 use clap::ValueEnum;
 use modelgen::layout::{JointKind, Layout};
-use modelgen::sim::{simulate, Exercise, Mode, Options, Run};
+use modelgen::sim::{simulate_with, Exercise, Mode, Options, Run};
 use modelgen::Model;
 use serde_json::{json, Map};
 use std::path::{Path, PathBuf};
@@ -112,8 +112,13 @@ fn write_run(layout: &Layout, run: &Run, dir: &Path) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Largest `--mass-scale`: a plant a thousand times heavier is no model mismatch.
+const MAX_MASS_SCALE: f64 = 1e3;
+
+/// One figure line, decimated to `Limits::max_plot_points` (drawing cost grows with points).
 fn series(run: &Run, f: impl Fn(&modelgen::sim::Sample) -> f64) -> Vec<(f64, f64)> {
-    run.samples.iter().map(|s| (s.t, f(s))).collect()
+    let xy = run.samples.iter().map(|s| (s.t, f(s))).collect();
+    modelgen::sim::bounds::decimate(xy, modelgen::Limits::default().max_plot_points)
 }
 
 fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), String> {
@@ -215,7 +220,10 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
                 .iter()
                 .map(|(n, r)| Line {
                     label: n.clone(),
-                    xy: r.samples.iter().map(|s| (s.points[end][a], s.points[end][b])).collect(),
+                    xy: modelgen::sim::bounds::decimate(
+                        r.samples.iter().map(|s| (s.points[end][a], s.points[end][b])).collect(),
+                        modelgen::Limits::default().max_plot_points,
+                    ),
                 })
                 .collect(),
         })
@@ -228,8 +236,11 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let text = std::fs::read_to_string(&args.exercise)
         .map_err(|source| modelgen::Error::Read { file: args.exercise.display().to_string(), source })?;
     let exercise = Exercise::from_yaml(&text, &args.exercise.display().to_string(), &layout)?;
-    if !(args.mass_scale > 0.0 && args.mass_scale.is_finite()) {
-        return Err(Failure(format!("error: --mass-scale must be positive and finite, found {}", args.mass_scale)));
+    if !(args.mass_scale > 0.0 && args.mass_scale <= MAX_MASS_SCALE) {
+        return Err(Failure(format!(
+            "error: --mass-scale: expected a factor in (0, {MAX_MASS_SCALE}], found {}\n  hint: 1.2 makes the plant 20% heavier than the controller's model",
+            args.mass_scale
+        )));
     }
     let sizes: Vec<usize> = if args.all_sizes {
         (0..layout.sizes.len()).collect()
@@ -242,7 +253,9 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         ModeArg::ComputedTorque => Mode::ComputedTorque,
         ModeArg::Impedance => Mode::Impedance,
     };
-    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
+    let limits = modelgen::Limits::default();
+    modelgen::sim::bounds::check_work(&exercise, &layout, sizes.len(), &limits, &args.exercise.display().to_string())?;
+    let model = Model::try_new(&layout, &limits)?;
     let steps = (exercise.duration() * exercise.control_rate) as u64;
     let bar = indicatif::ProgressBar::new(steps * sizes.len() as u64);
     let mut runs = Vec::new();
@@ -250,8 +263,9 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     for (k, &size) in sizes.iter().enumerate() {
         let options = Options { mode, size, plant_size, plant_mass_scale: args.mass_scale };
         let base = k as u64 * steps;
-        let run = simulate(&model, &exercise, &options, &mut |done, _| bar.set_position(base + done as u64))
-            .map_err(|e| Failure(format!("error: {e}")))?;
+        let run =
+            simulate_with(&model, &exercise, &options, &limits, &mut |done, _| bar.set_position(base + done as u64))
+                .map_err(|e| Failure(format!("error: {e}")))?;
         let name = layout.sizes[size].name.clone();
         write_run(&layout, &run, &args.out.join(&name))?;
         let per_joint = |v: &[f64]| -> Map<String, serde_json::Value> {
@@ -282,7 +296,8 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         "units": {"peak_torque": "N m (N for prismatic joints)", "peak_power": "W", "rms_tracking_error": "rad (m)", "energy": "J"},
         "sizes": summary,
     });
-    let text = serde_json::to_string_pretty(&doc).expect("JSON of finite numbers") + "\n";
+    let cause = "the simulation's energy bookkeeping overflowed: check the exercise and --mass-scale";
+    let text = super::finite::json_text(&doc, cause)? + "\n";
     modelgen::emit::write_if_changed(&args.out.join("summary.json"), text.as_bytes())?;
     if !args.no_plots {
         plots(&layout, &runs, &args.out.join("figures")).map_err(|e| Failure(format!("error: figures: {e}")))?;

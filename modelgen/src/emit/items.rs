@@ -110,7 +110,10 @@ fn constants(layout: &Layout) -> TokenStream {
         Some(k) => format!(" Parameters folded to the `{}` preset: the functions ignore `p`.", layout.sizes[k].name),
         None => String::new(),
     };
-    let doc_model = format!(" Model `{name}`: {} ({convention} convention, {side} arm).{folded}", layout.doc);
+    let doc_model = crate::escape::rust_comment(&format!(
+        " Model `{name}`: {} ({convention} convention, {side} arm).{folded}",
+        layout.doc
+    ));
     let variant_docs = layout.points.iter().map(|p| {
         let body = if p.body == 0 { "ground".to_string() } else { layout.joints[p.body - 1].name.clone() };
         format!(" Point `{}`, fixed on the body of joint `{body}`.", p.name)
@@ -164,13 +167,13 @@ fn params(layout: &Layout) -> TokenStream {
     let fields: Vec<Ident> = layout.parameters.iter().map(|p| ident(&p.name)).collect();
     let field_docs = layout.parameters.iter().map(|p| {
         let unit = if p.unit.is_empty() { String::new() } else { format!(" [{}]", p.unit) };
-        format!(" {}{unit}", if p.doc.is_empty() { &p.name } else { &p.doc })
+        crate::escape::rust_comment(&format!(" {}{unit}", if p.doc.is_empty() { &p.name } else { &p.doc }))
     });
     let sizes: Vec<Ident> = layout.sizes.iter().map(|s| camel(&s.name)).collect();
     let ctors = layout.sizes.iter().enumerate().map(|(k, s)| {
         let name = ident(&s.name);
         let values = layout.parameters.iter().map(|p| literal(p.values[k]));
-        let doc = format!(" Parameters of the `{}` preset: {}.", s.name, s.doc);
+        let doc = crate::escape::rust_comment(&format!(" Parameters of the `{}` preset: {}.", s.name, s.doc));
         quote! {
             #[doc = #doc]
             pub const fn #name() -> Params {
@@ -178,7 +181,7 @@ fn params(layout: &Layout) -> TokenStream {
             }
         }
     });
-    let size_docs = layout.sizes.iter().map(|s| format!(" {}", s.doc));
+    let size_docs = layout.sizes.iter().map(|s| crate::escape::rust_comment(&format!(" {}", s.doc)));
     let size_names = layout.sizes.iter().map(|s| s.name.as_str());
     let ctor_names: Vec<Ident> = layout.sizes.iter().map(|s| ident(&s.name)).collect();
     let default = &ctor_names[layout.default_size];

@@ -100,9 +100,15 @@ pub(super) fn contacts(ctx: &Ctx<'_>, raw: &RawLayout, points: &[Point]) -> Resu
     for (k, c) in raw.contacts.iter().enumerate() {
         let path = format!("contacts[{k}]");
         let point = find(&format!("{path}.point"), &c.point)?;
-        let get = |key: &str, v: &Option<raw::Scalar>, default: f64| match v {
-            Some(v) => ctx.scalar(&format!("{path}.{key}"), v),
+        let get = |key: &str, v: &Option<raw::Scalar>, default: f64| {
+            match v {
+            Some(v) => ctx.non_negative(
+                &format!("{path}.{key}"),
+                v,
+                "a skin-friction coefficient is zero or positive: a negative one would push the point along its velocity",
+            ),
             None => Ok(ParamExpr::Number(default)),
+        }
         };
         contacts.push(Contact {
             point,

@@ -1,6 +1,7 @@
 //! Bounds on the work one layout may cause, so that a hostile or mistaken file
 //! (a YAML alias bomb, a 10 MB file, a 1,000-module chain, absurd expression
-//! growth) ends with a clear error within seconds instead of exhausting memory.
+//! growth, an exercise of a million seconds) ends with a clear error within
+//! seconds instead of exhausting memory or time.
 //!
 //! Each limit, when exceeded, gives its own [`Error`](crate::Error) variant
 //! naming the file, the limit and how to raise it. Raise them through
@@ -56,6 +57,20 @@ pub struct Limits {
     /// (the paper's 7-DOF robot needs about 10,000; emitting 2,000,000 takes
     /// tens of seconds).
     pub max_nodes: usize,
+    /// Most integrator (control) steps of one simulation, `duration ×
+    /// control_rate`, checked before it starts. Default 1,000,000 (1,000 s
+    /// at 1 kHz; about a minute for the paper's 7-DOF robot in a dynamic mode).
+    pub max_sim_steps: usize,
+    /// Most written samples of one simulation, `duration × sample_rate`, per
+    /// size preset. Default 200,000 (2,000 s at 100 Hz).
+    pub max_samples: usize,
+    /// Most bytes one `simulate` command may write (the CSV files of every
+    /// size, estimated at 25 bytes a number before the work starts). Default
+    /// 512 MiB (536,870,912).
+    pub max_output_bytes: usize,
+    /// Most points of one line in a figure; longer series are decimated
+    /// (evenly, first and last kept) before drawing. Default 4,000.
+    pub max_plot_points: usize,
 }
 
 impl Default for Limits {
@@ -66,6 +81,10 @@ impl Default for Limits {
             max_modules: 200,
             max_entries: 1_000,
             max_nodes: 2_000_000,
+            max_sim_steps: 1_000_000,
+            max_samples: 200_000,
+            max_output_bytes: 512 << 20,
+            max_plot_points: 4_000,
         }
     }
 }
@@ -79,6 +98,10 @@ impl Limits {
             max_modules: usize::MAX,
             max_entries: usize::MAX,
             max_nodes: usize::MAX,
+            max_sim_steps: usize::MAX,
+            max_samples: usize::MAX,
+            max_output_bytes: usize::MAX,
+            max_plot_points: usize::MAX,
         }
     }
 }

@@ -32,6 +32,7 @@
 mod dynamics_data;
 mod limits;
 pub(crate) mod locate;
+pub mod names;
 mod ordered;
 pub mod pexpr;
 mod raw;
@@ -39,7 +40,7 @@ mod validate;
 
 pub use limits::{Limits, MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS, MAX_MAGNITUDE};
 pub use pexpr::ParamExpr;
-pub(crate) use validate::camel_case;
+pub(crate) use validate::{camel_case, strip_bom};
 
 use crate::error::Result;
 use nalgebra::{Unit, Vector3};

@@ -2,6 +2,7 @@
 
 use super::limits::{Limits, MAX_MAGNITUDE};
 use super::locate::{Locations, MAX_YAML_DEPTH};
+use super::names;
 use super::pexpr::{self, ParamExpr, ParseProblem};
 use super::raw::{RawBody, RawFriction, RawKind, RawLayout, RawModule, RawModuleType, Scalar};
 use super::*;
@@ -98,15 +99,27 @@ impl Ctx<'_> {
 
     /// A scalar that must be positive at every size preset (a velocity scale).
     pub(super) fn positive(&self, path: &str, value: &Scalar, hint: &str) -> Result<ParamExpr> {
+        self.at_least(path, value, false, hint)
+    }
+
+    /// A scalar that must be zero or positive at every size preset (a friction
+    /// coefficient: a negative one would be an energy source).
+    pub(super) fn non_negative(&self, path: &str, value: &Scalar, hint: &str) -> Result<ParamExpr> {
+        self.at_least(path, value, true, hint)
+    }
+
+    /// A scalar above zero (or at least zero with `zero_ok`) at every size preset.
+    fn at_least(&self, path: &str, value: &Scalar, zero_ok: bool, hint: &str) -> Result<ParamExpr> {
         let e = self.scalar(path, value)?;
+        let expected = if zero_ok { "a number at least 0" } else { "a positive number" };
         for (k, v) in self.check_values(path, &e)?.into_iter().enumerate() {
-            if v <= 0.0 {
+            if v < 0.0 || (v == 0.0 && !zero_ok) {
                 let size = if self.size_names.len() > 1 && !matches!(e, ParamExpr::Number(_)) {
                     format!(" for size `{}`", self.size_names[k])
                 } else {
                     String::new()
                 };
-                return Err(self.invalid(path, "a positive number", format!("{v}{size}"), hint));
+                return Err(self.invalid(path, expected, format!("{v}{size}"), hint));
             }
         }
         Ok(e)
@@ -166,21 +179,45 @@ impl Ctx<'_> {
         Ok(Unit::new_normalize(v))
     }
 
+    /// `name` follows the name policy for any name (see [`super::names`]).
     fn identifier(&self, path: &str, name: &str, what: &str) -> Result<()> {
-        let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
-            && name != "_"
-            && syn::parse_str::<syn::Ident>(name).is_ok();
-        if ok {
-            Ok(())
-        } else {
-            Err(self.invalid(
+        match names::identifier_problem(name) {
+            None => Ok(()),
+            Some(why) => Err(self.invalid(
                 path,
-                &format!("a {what} name that is a Rust identifier (letters, digits, _; not a keyword)"),
+                &format!("a {what} name that is a Rust identifier ({why})"),
                 format!("`{}`", shorten(name)),
                 "rename it, e.g. `l_arm` or `theta1`",
-            ))
+            )),
         }
+    }
+
+    /// [`Ctx::identifier`], lower case too, for a name that becomes a module,
+    /// a field or a function (`names`: what it names in the emitted code).
+    fn snake_identifier(&self, path: &str, name: &str, what: &str, names: &str) -> Result<()> {
+        self.identifier(path, name, what)?;
+        if name.chars().any(|c| c.is_ascii_uppercase()) {
+            return Err(self.invalid(
+                path,
+                &format!("a {what} name in lower case (it names {names}, which rustc wants in snake_case)"),
+                format!("`{}`", shorten(name)),
+                &format!("rename it to `{}`", name.to_ascii_lowercase()),
+            ));
+        }
+        Ok(())
+    }
+
+    /// `name` is none of `reserved` (the emitted items it would shadow).
+    fn not_reserved(&self, path: &str, name: &str, what: &str, reserved: &[&str], items: &str) -> Result<()> {
+        if reserved.contains(&name) {
+            return Err(self.invalid(
+                path,
+                &format!("a {what} name other than {} ({items})", reserved.join(", ")),
+                format!("`{name}`"),
+                &format!("rename it, e.g. `{name}_1`"),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -366,6 +403,13 @@ pub(super) fn not_utf8(file: &str, e: std::string::FromUtf8Error) -> Error {
     }
 }
 
+/// `text` without a leading UTF-8 byte-order mark, which some editors write and
+/// YAML readers would take as part of the first key. Editors do not show it, so
+/// columns on the first line are counted without it too.
+pub(crate) fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
 /// What a repeated key in the mapping at `map` names.
 fn duplicate_what(map: &str) -> &'static str {
     match map {
@@ -404,6 +448,7 @@ fn check_counts(ctx: &Ctx<'_>, raw: &RawLayout, limits: &Limits) -> Result<()> {
 
 /// Checks `text` within `limits` and expands it into a [`Layout`].
 pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout> {
+    let text = strip_bom(text);
     if text.len() > limits.max_file_bytes {
         return Err(Error::FileTooLarge { file: file.into(), bytes: text.len() as u64, limit: limits.max_file_bytes });
     }
@@ -439,7 +484,7 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
     let raw = read(text, file, &at)?;
     let mut ctx = Ctx { file, at, parameter_names: Vec::new(), values: vec![Vec::new()], size_names: Vec::new() };
     check_counts(&ctx, &raw, limits)?;
-    ctx.identifier("name", &raw.name, "model")?;
+    ctx.snake_identifier("name", &raw.name, "model", "the module users put the emitted code in")?;
 
     let choice = |path: &str, value: &Option<String>, options: &[&str], default: &str| -> Result<String> {
         let v = value.clone().unwrap_or_else(|| default.to_string());
@@ -485,6 +530,7 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
     if expanded.coordinates.is_empty() {
         return Err(Error::NoCoordinate { site: ctx.site("chain") });
     }
+    check_urdf_names(&ctx, &expanded)?;
     super::dynamics_data::check_inertias(&ctx, &expanded.inertias, &expanded.inertia_paths, &parameters, &sizes)?;
     let (contacts, interaction_points) = super::dynamics_data::contacts(&ctx, &raw, &expanded.points)?;
     let layout = Layout {
@@ -510,6 +556,50 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
     Ok(layout.with_side(side))
 }
 
+/// Every URDF link and joint name derived from the layout's names is unique
+/// (see [`super::names`]); the error names the later of two that coincide.
+fn check_urdf_names(ctx: &Ctx<'_>, e: &Expanded) -> Result<()> {
+    use names::UrdfName;
+    let named = |urdf: String, element, source: &str, path: &str| UrdfName {
+        urdf,
+        element,
+        source: source.to_string(),
+        path: path.to_string(),
+    };
+    let point_path = |name: &str| e.points.iter().position(|p| p.name == name).map_or("", |k| &e.point_paths[k]);
+    let mut all = vec![named("base_link".into(), "link", "", "")];
+    for j in &e.joints {
+        all.push(named(format!("body_{}", j.name), "link", &j.name, point_path(&j.name)));
+    }
+    for (p, path) in e.points.iter().zip(&e.point_paths) {
+        all.push(named(p.name.clone(), "link", &p.name, path));
+    }
+    for j in &e.joints {
+        all.push(match j.coordinate {
+            Some(i) => {
+                let c = &e.coordinates[i].name;
+                named(c.clone(), "joint", c, &e.coordinate_paths[i])
+            }
+            None => named(j.name.clone(), "joint", &j.name, point_path(&j.name)),
+        });
+    }
+    for (p, path) in e.points.iter().zip(&e.point_paths) {
+        all.push(named(format!("{}_frame", p.name), "joint", &p.name, path));
+    }
+    let Some((first, second)) = names::urdf_clash(&all) else { return Ok(()) };
+    let other = if first.path.is_empty() {
+        "the ground body (built in)".to_string()
+    } else {
+        format!("`{}` at `{}` (line {})", first.source, first.path, ctx.site(&first.path).line)
+    };
+    Err(Error::NameClash {
+        site: ctx.site(&second.path),
+        name: second.source.clone(),
+        emitted: format!("URDF {} `{}`", second.element, second.urdf),
+        other,
+    })
+}
+
 fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
     let Some(list) = &raw.sizes else {
         return Ok(vec![SizePreset { name: "nominal".into(), doc: "the layout's only size".into() }]);
@@ -529,14 +619,15 @@ fn sizes(ctx: &Ctx<'_>, raw: &RawLayout) -> Result<Vec<SizePreset>> {
         .iter()
         .map(|(name, doc)| {
             let path = format!("sizes.{name}");
-            ctx.identifier(&path, name, "size preset")?;
+            ctx.snake_identifier(&path, name, "size preset", "a `Params` constructor")?;
+            ctx.not_reserved(&path, name, "size preset", names::SIZE_RESERVED, "items of the emitted `Params`")?;
             let variant = camel_case(name);
-            let variant_ok = variant.starts_with(|c: char| c.is_ascii_alphabetic())
-                && syn::parse_str::<syn::Ident>(&variant).is_ok();
-            if !variant_ok || name == "preset" {
+            let variant_ok =
+                variant.starts_with(|c: char| c.is_ascii_alphabetic()) && names::identifier_problem(&variant).is_none();
+            if !variant_ok {
                 return Err(ctx.invalid(
                     &path,
-                    "a size preset name that starts with a letter and is not `preset` (it names the `Size` variant in CamelCase and a `Params` constructor)",
+                    "a size preset name that starts with a letter (it names the `Size` variant in CamelCase and a `Params` constructor)",
                     format!("`{}`", shorten(name)),
                     "rename it, e.g. `small` or `adult_tall`",
                 ));
@@ -569,7 +660,7 @@ fn parameters(ctx: &Ctx<'_>, raw: &RawLayout, sizes: &[SizePreset]) -> Result<Ve
     let size_names: std::collections::HashSet<&str> = sizes.iter().map(|s| s.name.as_str()).collect();
     for (name, value) in &raw.parameters.0 {
         let path = format!("parameters.{name}");
-        ctx.identifier(&path, name, "parameter")?;
+        ctx.snake_identifier(&path, name, "parameter", "a `Params` field")?;
         let finite = |path: &str, v: &Value| match v.as_f64() {
             Some(x) if x.is_finite() && x.abs() <= MAX_MAGNITUDE => Ok(x),
             Some(x) if x.is_finite() => Err(ctx.invalid(
@@ -641,6 +732,10 @@ struct Expanded {
     points: Vec<Point>,
     /// Name → (line of first definition).
     names: HashMap<String, usize>,
+    /// Key path of each point's name, in `points` order.
+    point_paths: Vec<String>,
+    /// Key path of each coordinate's name (its module's, for a default name).
+    coordinate_paths: Vec<String>,
     coordinate_names: HashMap<String, usize>,
     end_point: usize,
     pub(super) inertias: Vec<Inertia>,
@@ -651,12 +746,14 @@ struct Expanded {
 impl Expanded {
     fn name_point(&mut self, ctx: &Ctx<'_>, path: &str, name: &str, body: usize, offset: [ParamExpr; 3]) -> Result<()> {
         ctx.identifier(path, name, "point")?;
+        ctx.not_reserved(path, name, "point", names::POINT_RESERVED, "items of the emitted `Point`")?;
         let site = ctx.site(path);
         if let Some(&first_line) = self.names.get(name) {
             return Err(Error::Duplicate { site, what: "point", name: name.into(), first_line });
         }
         self.names.insert(name.to_string(), site.line);
         self.points.push(Point { name: name.into(), body, offset });
+        self.point_paths.push(path.to_string());
         Ok(())
     }
 }
@@ -824,6 +921,7 @@ fn module(
             return Err(Error::Duplicate { site, what: "coordinate", name, first_line });
         }
         out.coordinate_names.insert(name.clone(), site.line);
+        out.coordinate_paths.push(if m.coordinate.is_some() { cpath } else { path.to_string() });
         out.coordinates.push(Coordinate { name, joint: joint_index });
         Some(index)
     };
@@ -839,6 +937,16 @@ fn module(
         Some((fpath, f)) => Some(friction_of(ctx, &fpath, f)?),
         None => None,
     };
+    for (key, name) in std::iter::once(("joint", &m.joint)).chain(m.fixed.iter().map(|f| ("fixed", f))) {
+        if name == names::GROUND {
+            return Err(ctx.invalid(
+                &format!("{path}.{key}"),
+                "a joint name other than `ground` (the built-in body's name)",
+                format!("`{name}`"),
+                "rename the joint, e.g. `base`",
+            ));
+        }
+    }
     out.joints.push(Joint {
         name: m.joint.clone(),
         parent,
@@ -896,7 +1004,10 @@ fn module(
 
 fn friction_of(ctx: &Ctx<'_>, path: &str, f: &RawFriction) -> Result<Friction> {
     let zero = ParamExpr::Number(0.0);
-    let get = |key: &str, v: &Option<Scalar>| v.as_ref().map(|v| ctx.scalar(&format!("{path}.{key}"), v)).transpose();
+    let hint = "a friction coefficient is zero or positive: a negative one would feed energy into the arm";
+    let get = |key: &str, v: &Option<Scalar>| {
+        v.as_ref().map(|v| ctx.non_negative(&format!("{path}.{key}"), v, hint)).transpose()
+    };
     let smooth = f
         .smooth
         .as_ref()

@@ -24,12 +24,27 @@
 //! sinusoid is `q = c + A sin(2π f t)` about the pose it starts from, for whole
 //! cycles, so it ends where it began. Every sampled pose is checked against
 //! `range_of_motion`.
+//!
+//! Every number is checked where it is read (file:line:column in the error):
+//! coordinates (poses, targets, amplitudes, ranges) finite and within
+//! ±[`MAX_POSITION`]; durations, rates and frequencies positive and finite,
+//! `control_rate` at most [`MAX_RATE`], a sinusoid's frequency at most half the
+//! control rate (so the integrator resolves it); the patient force finite and
+//! each component within ±[`MAX_FORCE`]. The total work is bounded separately,
+//! before a simulation starts (see [`crate::Limits`]).
 
 use crate::error::{closest, Error, Result, Site};
 use crate::layout::locate::Locations;
 use crate::layout::Layout;
 use serde::Deserialize;
 use std::collections::BTreeMap;
+
+/// Largest magnitude of a coordinate an exercise writes [rad or m].
+pub const MAX_POSITION: f64 = 1e3;
+/// Largest control rate [Hz].
+pub const MAX_RATE: f64 = 1e6;
+/// Largest magnitude of a patient force component [N].
+pub const MAX_FORCE: f64 = 1e6;
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -155,6 +170,7 @@ pub struct Desired {
 impl Exercise {
     /// Reads and validates an exercise for `layout`; `file` names it in errors.
     pub fn from_yaml(text: &str, file: &str, layout: &Layout) -> Result<Exercise> {
+        let text = crate::layout::strip_bom(text);
         let at = Locations::index(text);
         let site = |path: &str| {
             let (line, column) = at.find(path);
@@ -194,10 +210,10 @@ impl Exercise {
         for (name, [lo, hi]) in &raw.range_of_motion {
             let path = format!("range_of_motion.{name}");
             let i = coordinate(&path, name)?;
-            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            if !(lo.is_finite() && hi.is_finite() && lo < hi && lo.abs() <= MAX_POSITION && hi.abs() <= MAX_POSITION) {
                 return Err(invalid(
                     &path,
-                    "[low, high] with low < high",
+                    &format!("[low, high] with low < high, finite, within ±{MAX_POSITION}"),
                     format!("[{lo}, {hi}]"),
                     "write e.g. [-0.5, 2.0]",
                 ));
@@ -207,10 +223,10 @@ impl Exercise {
         let mut poses = BTreeMap::new();
         for (name, values) in &raw.poses {
             let path = format!("poses.{name}");
-            if values.len() != dof || values.iter().any(|v| !v.is_finite()) {
+            if values.len() != dof || values.iter().any(|v| !(v.is_finite() && v.abs() <= MAX_POSITION)) {
                 return Err(invalid(
                     &path,
-                    &format!("{dof} finite values, one per coordinate ({})", names.join(", ")),
+                    &format!("{dof} finite values within ±{MAX_POSITION}, one per coordinate ({})", names.join(", ")),
                     format!("{values:?}"),
                     "list one value per coordinate",
                 ));
@@ -242,6 +258,27 @@ impl Exercise {
                 Err(invalid(path, &format!("a positive {what}"), format!("{v}"), "use a positive, finite number"))
             }
         };
+        let coordinate_value = |path: &str, v: f64, what: &str| {
+            if v.is_finite() && v.abs() <= MAX_POSITION {
+                Ok(v)
+            } else {
+                Err(invalid(
+                    path,
+                    &format!("a finite {what} within ±{MAX_POSITION} [rad or m]"),
+                    format!("{v}"),
+                    "joint coordinates are in radians or metres",
+                ))
+            }
+        };
+        let control_rate = positive("control_rate", raw.control_rate.unwrap_or(1000.0), "rate [Hz]")?;
+        if control_rate > MAX_RATE {
+            return Err(invalid(
+                "control_rate",
+                &format!("a control rate of at most {MAX_RATE:e} Hz"),
+                format!("{control_rate}"),
+                "1000 Hz resolves the arm's dynamics",
+            ));
+        }
         let mut segments = Vec::new();
         // Every segment ends where it began (legs go out and back, sinusoids run
         // whole cycles), so each starts from the start pose.
@@ -252,7 +289,7 @@ impl Exercise {
                 RawSegment::Sweep { coordinate: c, to, duration, repetitions } => {
                     let i = coordinate(&format!("{path}.sweep.coordinate"), c)?;
                     let mut target = current.clone();
-                    target[i] = *to;
+                    target[i] = coordinate_value(&format!("{path}.sweep.to"), *to, "target")?;
                     Segment::MinJerk {
                         to: target,
                         duration: positive(&format!("{path}.sweep.duration"), *duration, "duration [s]")?,
@@ -264,12 +301,24 @@ impl Exercise {
                     duration: positive(&format!("{path}.reach.duration"), *duration, "duration [s]")?,
                     repetitions: *repetitions,
                 },
-                RawSegment::Sinusoid { coordinate: c, amplitude, frequency, cycles } => Segment::Sinusoid {
-                    coordinate: coordinate(&format!("{path}.sinusoid.coordinate"), c)?,
-                    amplitude: *amplitude,
-                    frequency: positive(&format!("{path}.sinusoid.frequency"), *frequency, "frequency [Hz]")?,
-                    cycles: *cycles,
-                },
+                RawSegment::Sinusoid { coordinate: c, amplitude, frequency, cycles } => {
+                    let fpath = format!("{path}.sinusoid.frequency");
+                    let frequency = positive(&fpath, *frequency, "frequency [Hz]")?;
+                    if frequency > control_rate / 2.0 {
+                        return Err(invalid(
+                            &fpath,
+                            &format!("a frequency of at most half the control rate, {} Hz", control_rate / 2.0),
+                            format!("{frequency}"),
+                            "lower the frequency, or raise `control_rate`",
+                        ));
+                    }
+                    Segment::Sinusoid {
+                        coordinate: coordinate(&format!("{path}.sinusoid.coordinate"), c)?,
+                        amplitude: coordinate_value(&format!("{path}.sinusoid.amplitude"), *amplitude, "amplitude")?,
+                        frequency,
+                        cycles: *cycles,
+                    }
+                }
                 RawSegment::Hold { duration } => {
                     Segment::Hold(positive(&format!("{path}.hold.duration"), *duration, "duration [s]")?)
                 }
@@ -312,11 +361,20 @@ impl Exercise {
                         hint: "name one of the layout's points".into(),
                     }
                 })?;
+                for (i, v) in f.force.iter().enumerate() {
+                    if !(v.is_finite() && v.abs() <= MAX_FORCE) {
+                        return Err(invalid(
+                            &format!("patient_force.force[{i}]"),
+                            &format!("a finite force component within ±{MAX_FORCE:e} N"),
+                            format!("{v}"),
+                            "the patient's force is in newtons, ground frame, e.g. [0, 0, -5]",
+                        ));
+                    }
+                }
                 Some((point, f.force))
             }
         };
         let sample_rate = positive("sample_rate", raw.sample_rate.unwrap_or(100.0), "rate [Hz]")?;
-        let control_rate = positive("control_rate", raw.control_rate.unwrap_or(1000.0), "rate [Hz]")?;
         Ok(Exercise { name: raw.name, doc: raw.doc, sample_rate, control_rate, start, segments, range, patient_force })
     }
 

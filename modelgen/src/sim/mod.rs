@@ -2,8 +2,9 @@
 //! Figs. 10, 21–23): see [`exercise`] for the file format and [`run`] for the
 //! control modes.
 
+pub mod bounds;
 pub mod exercise;
 pub mod run;
 
 pub use exercise::Exercise;
-pub use run::{simulate, Mode, Options, Run, Sample, Summary};
+pub use run::{simulate, simulate_with, Mode, Options, Run, Sample, Summary};

@@ -19,7 +19,7 @@
 
 use super::exercise::Exercise;
 use crate::expr::{Env, Tape};
-use crate::layout::{Layout, ParamExpr};
+use crate::layout::{Layout, Limits, ParamExpr};
 use crate::model::Model;
 use nalgebra::{DMatrix, DVector};
 
@@ -137,10 +137,22 @@ impl Evaluator {
         (DMatrix::from_row_slice(n, n, &v[..n * n]), DVector::from_column_slice(&v[n * n..]))
     }
 
-    /// q̈ of the plant under τ, or None if M is not positive definite.
-    fn forward(&mut self, q: &[f64], qd: &[f64], tau: &DVector<f64>, ext: &[f64]) -> Option<DVector<f64>> {
+    /// q̈ of the plant under τ; an error if M, the bias or τ is not finite
+    /// (named as such, not as an indefinite M) or M is not positive definite.
+    fn forward(&mut self, q: &[f64], qd: &[f64], tau: &DVector<f64>, ext: &[f64]) -> Result<DVector<f64>, String> {
         let (m, bias) = self.mass_bias(q, qd, ext);
-        m.cholesky().map(|c| c.solve(&(tau - bias)))
+        for (what, values) in
+            [("mass matrix", m.as_slice()), ("bias torque", bias.as_slice()), ("torque", tau.as_slice())]
+        {
+            if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+                return Err(format!(
+                    "the plant's {what} has the value {v} at q = {q:?}, q̇ = {qd:?}\n  hint: the state or a parameter overflowed: check the exercise's targets and rates and the layout's parameter values"
+                ));
+            }
+        }
+        m.cholesky()
+            .map(|c| c.solve(&(tau - bias)))
+            .ok_or_else(|| format!("the plant's mass matrix is not positive definite at q = {q:?}"))
     }
 }
 
@@ -159,14 +171,29 @@ fn plant_layout(layout: &Layout, scale: f64) -> Layout {
     plant
 }
 
-/// Simulates `exercise` on `model`; `progress(done, total)` is called along the way.
+/// Simulates `exercise` on `model` within the default [`Limits`];
+/// `progress(done, total)` is called along the way.
 pub fn simulate(
     model: &Model,
     exercise: &Exercise,
     options: &Options,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Run, String> {
+    simulate_with(model, exercise, options, &Limits::default(), progress)
+}
+
+/// [`simulate`] within `limits` (checked before the work starts). Every
+/// written sample is checked finite: a NaN or infinite value is an error
+/// naming the quantity and the time, never a sample.
+pub fn simulate_with(
+    model: &Model,
+    exercise: &Exercise,
+    options: &Options,
+    limits: &Limits,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Run, String> {
     let layout = &model.layout;
+    super::bounds::check_work(exercise, layout, 1, limits, &exercise.name).map_err(|e| e.to_string())?;
     let dof = layout.dof();
     if layout.inertias.is_empty() && options.mode != Mode::Kinematic {
         return Err("the layout has no mass data: only `--mode kinematic` is possible".into());
@@ -244,9 +271,7 @@ pub fn simulate(
             }
             _ => {
                 let tau = control(&mut controller, &q, &qd, &des)?;
-                let a = plant
-                    .forward(q.as_slice(), qd.as_slice(), &tau, &ext)
-                    .ok_or("the plant's mass matrix is not positive definite")?;
+                let a = plant.forward(q.as_slice(), qd.as_slice(), &tau, &ext)?;
                 (a, Some(tau))
             }
         };
@@ -268,7 +293,7 @@ pub fn simulate(
                 ext: &ext,
             });
             let torque: [Vec<f64>; 6] = std::array::from_fn(|k| br[k * dof..(k + 1) * dof].to_vec());
-            samples.push(Sample {
+            let sample = Sample {
                 t,
                 q_desired: des.q.clone(),
                 q: q.as_slice().to_vec(),
@@ -276,7 +301,9 @@ pub fn simulate(
                 qdd: qdd_v,
                 points: pts.chunks(9).map(|c| std::array::from_fn(|k| c[k])).collect(),
                 torque,
-            });
+            };
+            super::bounds::check_sample(layout, &sample).map_err(|e| e.to_string())?;
+            samples.push(sample);
             progress(step, steps);
         }
         if step == steps {
@@ -285,9 +312,7 @@ pub fn simulate(
         if let Some(tau) = tau_applied {
             // RK4 with τ held over the step; work integrated with Simpson's rule.
             let mut f = |q: &DVector<f64>, qd: &DVector<f64>| -> Result<(DVector<f64>, [f64; 3]), String> {
-                let a = plant
-                    .forward(q.as_slice(), qd.as_slice(), &tau, &ext)
-                    .ok_or("the plant's mass matrix is not positive definite")?;
+                let a = plant.forward(q.as_slice(), qd.as_slice(), &tau, &ext)?;
                 let b = plant.power.eval(&Env {
                     params: &plant.params,
                     q: q.as_slice(),

@@ -1,0 +1,108 @@
+//! Bounds on a simulation's work, checked before it starts, and the check that
+//! what it computed is finite before anything is written.
+//!
+//! The work of one run is `duration × control_rate` integrator steps and
+//! `duration × sample_rate` written samples; a `simulate` command writes, per
+//! size preset and per sample, `4 (1 + dof) + 3 (1 + 3 points) + 6 (1 + dof)`
+//! numbers to CSV, estimated at [`BYTES_PER_NUMBER`] bytes each (the longest
+//! `f64` Rust prints is 24 characters, plus the comma).
+
+use super::exercise::Exercise;
+use super::run::Sample;
+use crate::error::{Error, Result};
+use crate::layout::{Layout, Limits};
+
+/// The estimate of one written number's bytes.
+pub const BYTES_PER_NUMBER: u64 = 25;
+
+/// Checks that simulating `exercise` on `layout` for `runs` size presets stays
+/// within `limits`; `file` names the exercise in the error.
+pub fn check_work(exercise: &Exercise, layout: &Layout, runs: usize, limits: &Limits, file: &str) -> Result<()> {
+    let duration = exercise.duration();
+    let count = |rate: f64| {
+        let n = duration * rate;
+        // Rounded up; a non-finite or huge product saturates, and is over any limit.
+        if n.is_finite() && n < u64::MAX as f64 {
+            n.ceil() as u64 + 1
+        } else {
+            u64::MAX
+        }
+    };
+    let over = |what, count: u64, limit: usize, field| {
+        if count > limit as u64 {
+            Err(Error::TooMuchWork { file: file.to_string(), what, count, limit, field })
+        } else {
+            Ok(())
+        }
+    };
+    over("integrator steps", count(exercise.control_rate), limits.max_sim_steps, "max_sim_steps")?;
+    let samples = count(exercise.sample_rate.min(exercise.control_rate));
+    over("written samples per size", samples, limits.max_samples, "max_samples")?;
+    let (dof, points) = (layout.dof() as u64, layout.points.len() as u64);
+    let numbers = 4 * (1 + dof) + 3 * (1 + 3 * points) + 6 * (1 + dof);
+    let bytes = samples.saturating_mul(numbers).saturating_mul(BYTES_PER_NUMBER).saturating_mul(runs as u64);
+    over("bytes of CSV output", bytes, limits.max_output_bytes, "max_output_bytes")
+}
+
+/// The first non-finite number of `sample`, as an error naming the quantity,
+/// the time and the state it was computed at.
+pub fn check_sample(layout: &Layout, sample: &Sample) -> Result<()> {
+    let coords = |i: usize| layout.coordinates[i].name.as_str();
+    let mut quantities: Vec<(String, f64)> = Vec::new();
+    for (what, v) in [("q", &sample.q), ("q̇", &sample.qd), ("q̈", &sample.qdd), ("desired q", &sample.q_desired)] {
+        quantities.extend(v.iter().enumerate().map(|(i, &x)| (format!("{what} of `{}`", coords(i)), x)));
+    }
+    let parts = ["inertial", "Coriolis", "gravity", "friction", "external", "total"];
+    for (k, part) in parts.iter().enumerate() {
+        let torque = &sample.torque[k];
+        quantities
+            .extend(torque.iter().enumerate().map(|(i, &x)| (format!("the {part} torque of `{}`", coords(i)), x)));
+    }
+    for (p, values) in sample.points.iter().enumerate() {
+        for (k, &x) in values.iter().enumerate() {
+            let what = ["position", "velocity", "acceleration"][k / 3];
+            quantities
+                .push((format!("the {what} of point `{}` ({})", layout.points[p].name, ["x", "y", "z"][k % 3]), x));
+        }
+    }
+    match quantities.into_iter().find(|(_, x)| !x.is_finite()) {
+        None => Ok(()),
+        Some((quantity, value)) => Err(Error::NonFinite {
+            quantity: format!("the simulation's {quantity}"),
+            value,
+            at: format!(" at t = {:.4} s (q = {:?})", sample.t, sample.q),
+            cause: "it overflowed: check the exercise's targets, amplitudes and frequencies, and the layout's parameter values (a zero or huge mass or length?)".into(),
+        }),
+    }
+}
+
+/// `xy` thinned to at most `max` points, evenly by index, the first and last kept.
+pub fn decimate(xy: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    let n = xy.len();
+    if n <= max || max < 2 {
+        return xy;
+    }
+    (0..max).map(|k| xy[k * (n - 1) / (max - 1)]).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::decimate;
+
+    #[test]
+    fn decimation_keeps_the_ends_and_the_bound() {
+        for n in [0usize, 1, 2, 3, 10, 999, 1000, 1001, 12_345] {
+            for max in [2usize, 3, 7, 1000] {
+                let xy: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, 0.0)).collect();
+                let out = decimate(xy.clone(), max);
+                assert!(out.len() <= max.max(n.min(max)), "{n} {max}");
+                assert_eq!(out.len(), n.min(max), "{n} {max}");
+                if n > 0 {
+                    assert_eq!(out.first(), xy.first());
+                    assert_eq!(out.last(), xy.last());
+                }
+                assert!(out.windows(2).all(|w| w[0].0 < w[1].0), "increasing, no repeats: {n} {max}");
+            }
+        }
+    }
+}
