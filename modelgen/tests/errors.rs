@@ -19,7 +19,7 @@ fn every_invalid_layout_gets_its_message() {
         let expect = text
             .lines()
             .next()
-            .and_then(|l| l.strip_prefix("# expect: "))
+            .and_then(|l| l.trim_start_matches('\u{feff}').strip_prefix("# expect: "))
             .unwrap_or_else(|| panic!("{} lacks `# expect:`", path.display()));
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let err = modelgen::Layout::from_yaml(&text, &name).expect_err(&name).to_string();

@@ -74,8 +74,13 @@ pub(crate) fn layout(dof: usize, seed: u64) -> String {
 }
 
 pub(crate) fn run(args: &SynthArgs) -> Result<(), Failure> {
-    if args.dof == 0 || args.dof > 1000 {
-        return Err(Failure(format!("error: --dof must be between 1 and 1000, found {}", args.dof)));
+    // The layout must pass `check` with the default limits, one module per DOF.
+    let max = modelgen::Limits::default().max_modules;
+    if args.dof == 0 || args.dof > max {
+        return Err(Failure(format!(
+            "error: --dof: expected 1 to {max} (the default `Limits::max_modules`), found {}",
+            args.dof
+        )));
     }
     let text = layout(args.dof, args.seed);
     modelgen::Layout::from_yaml(&text, "synthetic")
