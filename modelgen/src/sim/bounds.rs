@@ -87,7 +87,75 @@ pub fn decimate(xy: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
 
 #[cfg(test)]
 mod tests {
-    use super::decimate;
+    use super::{check_sample, check_work, decimate};
+    use crate::layout::{Layout, Limits};
+    use crate::sim::{Exercise, Sample};
+
+    /// Every number of a sample, made NaN or infinite in turn, is named.
+    #[test]
+    fn every_non_finite_sample_value_is_named() {
+        let layout = Layout::default_layout();
+        let (dof, n) = (layout.dof(), layout.points.len());
+        let sample = Sample {
+            t: 0.25,
+            q_desired: vec![0.0; dof],
+            q: vec![0.0; dof],
+            qd: vec![0.0; dof],
+            qdd: vec![0.0; dof],
+            points: vec![[0.0; 9]; n],
+            torque: std::array::from_fn(|_| vec![0.0; dof]),
+        };
+        check_sample(&layout, &sample).unwrap();
+        let mut cases = 0;
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..dof {
+                for k in 0..10 {
+                    let mut s = sample.clone();
+                    match k {
+                        0 => s.q[i] = bad,
+                        1 => s.qd[i] = bad,
+                        2 => s.qdd[i] = bad,
+                        3 => s.q_desired[i] = bad,
+                        _ => s.torque[k - 4][i] = bad,
+                    }
+                    let m = check_sample(&layout, &s).unwrap_err().to_string();
+                    let coord = &layout.coordinates[i].name;
+                    assert!(m.contains(&format!("`{coord}`")) && m.contains("t = 0.2500 s"), "{m}");
+                    cases += 1;
+                }
+            }
+            for p in 0..n {
+                for c in 0..9 {
+                    let mut s = sample.clone();
+                    s.points[p][c] = bad;
+                    let m = check_sample(&layout, &s).unwrap_err().to_string();
+                    assert!(m.contains(&format!("point `{}`", layout.points[p].name)), "{m}");
+                    cases += 1;
+                }
+            }
+        }
+        assert!(cases > 500);
+    }
+
+    #[test]
+    fn work_over_each_limit_is_refused_before_it_starts() {
+        let layout = Layout::default_layout();
+        let text = |d: &str, s: &str, c: &str| {
+            format!("name: h\nsample_rate: {s}\ncontrol_rate: {c}\nsegments:\n  - hold: {{ duration: {d} }}\n")
+        };
+        let ex = |t: String| Exercise::from_yaml(&t, "e.yaml", &layout).unwrap();
+        let limits = Limits::default();
+        check_work(&ex(text("10", "100", "1000")), &layout, 3, &limits, "e.yaml").unwrap();
+        for (t, runs, field) in [
+            (text("1e308", "100", "1000"), 1, "max_sim_steps"),
+            (text("1001", "100", "1000"), 1, "max_sim_steps"),
+            (text("500", "1000", "1000"), 1, "max_samples"),
+            (text("100", "1000", "1000"), 3, "max_output_bytes"),
+        ] {
+            let m = check_work(&ex(t.clone()), &layout, runs, &limits, "e.yaml").unwrap_err().to_string();
+            assert!(m.starts_with("e.yaml: the simulation needs") && m.contains(field), "{t}: {m}");
+        }
+    }
 
     #[test]
     fn decimation_keeps_the_ends_and_the_bound() {
