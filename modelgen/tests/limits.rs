@@ -58,7 +58,7 @@ fn the_defaults_are_the_documented_ones() {
     let d = Limits::default();
     assert_eq!(
         (d.max_file_bytes, d.max_yaml_nodes, d.max_modules, d.max_entries, d.max_nodes),
-        (1 << 20, 1_000_000, 200, 1_000, 2_000_000)
+        (1 << 20, 1_000_000, 32, 1_000, 500_000)
     );
 }
 
@@ -110,27 +110,28 @@ fn a_10_mb_file_is_refused_without_reading_it_whole() {
 fn a_1000_module_chain_is_refused_by_the_module_limit() {
     let text = chain(1000, true);
     let err = timed("the 1,000-module chain", || Layout::from_yaml(&text, "long.yaml")).unwrap_err();
-    assert!(matches!(err, Error::TooManyModules { count: 1000, limit: 200, .. }), "{err:?}");
+    assert!(matches!(err, Error::TooManyModules { count: 1000, limit: 32, .. }), "{err:?}");
     let msg = err.to_string();
-    assert!(msg.starts_with("long.yaml:8:1: at `chain`: the chain has 1000 modules, over the limit of 200"), "{msg}");
+    assert!(msg.starts_with("long.yaml:8:1: at `chain`: the chain has 1000 modules, over the limit of 32"), "{msg}");
     assert!(msg.contains("raise `Limits::max_modules`"), "{msg}");
     // With the module limit raised, the expression-node limit stops it before
     // any derivation starts.
     let limits = Limits { max_modules: 1000, ..Limits::default() };
     let layout = timed("validating 1,000 modules", || Layout::from_yaml_with(&text, "long.yaml", &limits)).unwrap();
     let err = timed("the node estimate", || Model::try_new(&layout, &limits)).unwrap_err();
-    assert!(matches!(err, Error::TooManyNodes { estimated: true, limit: 2_000_000, .. }), "{err:?}");
+    assert!(matches!(err, Error::TooManyNodes { estimated: true, limit: 500_000, .. }), "{err:?}");
     let msg = err.to_string();
     assert!(msg.starts_with("long.yaml: the model needs about "), "{msg}");
-    assert!(msg.contains("(estimated before deriving), over the limit of 2000000"), "{msg}");
+    assert!(msg.contains("(estimated before deriving), over the limit of 500000"), "{msg}");
     assert!(msg.contains("raise `Limits::max_nodes`"), "{msg}");
 }
 
 #[test]
 fn absurd_expression_growth_is_refused_by_the_node_limit() {
-    // 150 serial modules with masses pass the module limit; their dynamics
-    // would need about 2.7 million nodes.
-    let layout = Layout::from_yaml(&chain(150, true), "growth.yaml").unwrap();
+    // 150 serial modules with masses pass a raised module limit; their
+    // dynamics would need about 2.7 million nodes.
+    let wide = Limits { max_modules: 150, ..Limits::default() };
+    let layout = Layout::from_yaml_with(&chain(150, true), "growth.yaml", &wide).unwrap();
     let limits = Limits::default();
     let err = timed("the growth estimate", || Model::try_new(&layout, &Limits { max_nodes: 1_000_000, ..limits }))
         .unwrap_err();

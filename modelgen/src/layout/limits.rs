@@ -45,7 +45,11 @@ pub struct Limits {
     /// ("billion laughs"). Default 1,000,000, twice what a 1 MiB file can hold
     /// without aliases.
     pub max_yaml_nodes: usize,
-    /// Most module instances in the chain. Default 200.
+    /// Most module instances in the chain. Default 32: emitting a 32-module
+    /// chain of the heaviest kind (`modelgen synth --dof 32`: every module
+    /// revolute with a full inertia tensor and friction, mixed axes) takes
+    /// seconds and about 360 MB (BENCHMARKS.md, "Largest accepted layout");
+    /// the paper's robot has 9 modules.
     pub max_modules: usize,
     /// Most entries of each other list or mapping: parameters, size presets,
     /// module types, extra points, bodies, contacts, interaction points.
@@ -53,9 +57,10 @@ pub struct Limits {
     pub max_entries: usize,
     /// Most distinct expression nodes of the derived model (kinematics and
     /// dynamics), checked by [`Model::try_new`](crate::Model::try_new) from an
-    /// estimate before deriving and from the count after. Default 2,000,000
-    /// (the paper's 7-DOF robot needs about 10,000; emitting 2,000,000 takes
-    /// tens of seconds).
+    /// estimate before deriving and from the count after. Default 500,000
+    /// (the paper's 7-DOF robot needs about 10,000, the 32-module synthetic
+    /// chain 210,000; emitting 460,000 nodes takes about 750 MB, see
+    /// BENCHMARKS.md).
     pub max_nodes: usize,
     /// Most integrator (control) steps of one simulation, `duration ×
     /// control_rate`, checked before it starts. Default 1,000,000 (1,000 s
@@ -78,9 +83,9 @@ impl Default for Limits {
         Limits {
             max_file_bytes: 1 << 20,
             max_yaml_nodes: 1_000_000,
-            max_modules: 200,
+            max_modules: 32,
             max_entries: 1_000,
-            max_nodes: 2_000_000,
+            max_nodes: 500_000,
             max_sim_steps: 1_000_000,
             max_samples: 200_000,
             max_output_bytes: 512 << 20,
