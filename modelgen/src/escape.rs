@@ -6,7 +6,8 @@
 //! - Rust comments (`//`, `///`, doc attributes): [`rust_comment`] — one line.
 //! - XML (URDF) attribute values and text: [`xml_text`]; comments: [`xml_comment`].
 //! - LaTeX text: [`latex_text`]; `%` comments: [`latex_comment`].
-//! - Markdown text and table cells: [`markdown_text`]; HTML comments: [`xml_comment`].
+//! - Markdown text and table cells: [`markdown_text`]; code spans:
+//!   [`markdown_code`]; HTML comments: [`xml_comment`].
 //! - CSV and JSON are written by the `csv` and `serde_json` crates, which quote
 //!   and escape every field and string themselves.
 //!
@@ -139,6 +140,22 @@ pub fn markdown_text(text: &str) -> String {
     }
 }
 
+/// `text` as a Markdown code span: fenced by one backtick more than its
+/// longest run of backticks (padded with a space where it starts or ends with
+/// one, as CommonMark asks), on one line by the common rule.
+pub fn markdown_code(text: &str) -> String {
+    let body = rust_comment(text);
+    let mut longest = 0;
+    let mut run = 0;
+    for c in body.chars() {
+        run = if c == '`' { run + 1 } else { 0 };
+        longest = longest.max(run);
+    }
+    let fence = "`".repeat(longest + 1);
+    let pad = if body.starts_with('`') || body.ends_with('`') { " " } else { "" };
+    format!("{fence}{pad}{body}{pad}{fence}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -208,6 +225,22 @@ mod tests {
             let source = format!("///{e}\npub const X: u8 = 0;\n// {e}\n");
             let file = syn::parse_file(&source).unwrap_or_else(|err| panic!("{text:?}: {err}"));
             assert_eq!(file.items.len(), 1, "{text:?}");
+        }
+    }
+
+    #[test]
+    fn markdown_code_spans_hold_any_text() {
+        assert_eq!(markdown_code("upper_limb.yaml"), "`upper_limb.yaml`");
+        for text in hostile() {
+            let span = markdown_code(&text);
+            let fence = span.chars().take_while(|&c| c == '`').count();
+            assert!(span.len() >= 2 * fence && span.ends_with(&"`".repeat(fence)), "{text:?} → {span:?}");
+            let inner = &span[fence..span.len() - fence];
+            // No run of `fence` backticks inside, so the span ends where it should.
+            assert!(!inner.contains(&"`".repeat(fence)), "{text:?} → {span:?}");
+            let body = rust_comment(&text);
+            let padded = if body.starts_with('`') || body.ends_with('`') { format!(" {body} ") } else { body };
+            assert_eq!(inner, padded, "{text:?}");
         }
     }
 

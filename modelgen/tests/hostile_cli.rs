@@ -217,9 +217,20 @@ fn awkward_names_and_texts_give_output_that_compiles_and_parses() {
     assert!(header.starts_with("// @generated") && header.contains("evil fn injected() {}"), "{header}");
     let deps = std::env::current_exe().unwrap().parent().unwrap().to_path_buf();
     let nalgebra = nalgebra_rlib(&deps, &work);
-    for edition in ["2021", "2024"] {
-        let out = rustc(&deps, &nalgebra, &emitted, edition, &work);
-        assert!(out.status.success(), "edition {edition}:\n{}", String::from_utf8_lossy(&out.stderr));
+    // Also without the AVX2 dispatch and with the parameters folded (no `p` read).
+    let plain = work.join("plain.rs");
+    let out = modelgen(&["emit", l, "--no-cpu-dispatch", "--fold", "none", "-o", plain.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for file in [&emitted, &plain] {
+        for edition in ["2021", "2024"] {
+            let out = rustc(&deps, &nalgebra, file, edition, &work);
+            assert!(
+                out.status.success(),
+                "{} edition {edition}:\n{}",
+                file.display(),
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
     }
     // The URDF parses with a reader that is not our writer, names intact.
     let out = modelgen(&["urdf", l]);

@@ -13,12 +13,12 @@ pub(crate) fn markdown(layout: &modelgen::Layout) -> Result<String, Failure> {
     s.push_str("# Errata of the printed appendix (eqs. 14–16, 24–65)\n\n");
     s.push_str(&format!(
         "Each printed row of Hasanlu & Siavashi's appendix, transcribed as printed in \
-`modelgen/src/paper/appendix.yaml`, compared with the derivation from `{}`. Of {} rows, \
+`modelgen/src/paper/appendix.yaml`, compared with the derivation from {}. Of {} rows, \
 {} are reproduced exactly and {} differ. Causes are found by expanding both sides into \
 monomials and matching what differs: a single atom (a wrong index, a wrong length, `sin` for \
 `cos`), a square, a sign, or a missing or extra term. Notation: `thetaN_dot` is the \
 paper's ω_N = θ̇_N and `thetaN_ddot` its α_N = θ̈_N.\n\n",
-        layout.file,
+        modelgen::escape::markdown_code(&layout.file),
         entries.len(),
         entries.len() - wrong.len(),
         wrong.len()
