@@ -31,6 +31,8 @@ pub mod builder;
 pub mod emit;
 pub mod error;
 #[doc(hidden)]
+pub mod escape;
+#[doc(hidden)]
 pub mod expr;
 pub mod layout;
 pub mod model;

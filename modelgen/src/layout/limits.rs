@@ -1,6 +1,7 @@
 //! Bounds on the work one layout may cause, so that a hostile or mistaken file
 //! (a YAML alias bomb, a 10 MB file, a 1,000-module chain, absurd expression
-//! growth) ends with a clear error within seconds instead of exhausting memory.
+//! growth, an exercise of a million seconds) ends with a clear error within
+//! seconds instead of exhausting memory or time.
 //!
 //! Each limit, when exceeded, gives its own [`Error`](crate::Error) variant
 //! naming the file, the limit and how to raise it. Raise them through
@@ -44,7 +45,11 @@ pub struct Limits {
     /// ("billion laughs"). Default 1,000,000, twice what a 1 MiB file can hold
     /// without aliases.
     pub max_yaml_nodes: usize,
-    /// Most module instances in the chain. Default 200.
+    /// Most module instances in the chain. Default 32: emitting a 32-module
+    /// chain of the heaviest kind (`modelgen synth --dof 32`: every module
+    /// revolute with a full inertia tensor and friction, mixed axes) takes
+    /// seconds and about 360 MB (BENCHMARKS.md, "Largest accepted layout");
+    /// the paper's robot has 9 modules.
     pub max_modules: usize,
     /// Most entries of each other list or mapping: parameters, size presets,
     /// module types, extra points, bodies, contacts, interaction points.
@@ -52,10 +57,25 @@ pub struct Limits {
     pub max_entries: usize,
     /// Most distinct expression nodes of the derived model (kinematics and
     /// dynamics), checked by [`Model::try_new`](crate::Model::try_new) from an
-    /// estimate before deriving and from the count after. Default 2,000,000
-    /// (the paper's 7-DOF robot needs about 10,000; emitting 2,000,000 takes
-    /// tens of seconds).
+    /// estimate before deriving and from the count after. Default 500,000
+    /// (the paper's 7-DOF robot needs about 10,000, the 32-module synthetic
+    /// chain 210,000; emitting 460,000 nodes takes about 750 MB, see
+    /// BENCHMARKS.md).
     pub max_nodes: usize,
+    /// Most integrator (control) steps of one simulation, `duration ×
+    /// control_rate`, checked before it starts. Default 1,000,000 (1,000 s
+    /// at 1 kHz; about a minute for the paper's 7-DOF robot in a dynamic mode).
+    pub max_sim_steps: usize,
+    /// Most written samples of one simulation, `duration × sample_rate`, per
+    /// size preset. Default 200,000 (2,000 s at 100 Hz).
+    pub max_samples: usize,
+    /// Most bytes one `simulate` command may write (the CSV files of every
+    /// size, estimated at 25 bytes a number before the work starts). Default
+    /// 512 MiB (536,870,912).
+    pub max_output_bytes: usize,
+    /// Most points of one line in a figure; longer series are decimated
+    /// (evenly, first and last kept) before drawing. Default 4,000.
+    pub max_plot_points: usize,
 }
 
 impl Default for Limits {
@@ -63,9 +83,13 @@ impl Default for Limits {
         Limits {
             max_file_bytes: 1 << 20,
             max_yaml_nodes: 1_000_000,
-            max_modules: 200,
+            max_modules: 32,
             max_entries: 1_000,
-            max_nodes: 2_000_000,
+            max_nodes: 500_000,
+            max_sim_steps: 1_000_000,
+            max_samples: 200_000,
+            max_output_bytes: 512 << 20,
+            max_plot_points: 4_000,
         }
     }
 }
@@ -79,6 +103,10 @@ impl Limits {
             max_modules: usize::MAX,
             max_entries: usize::MAX,
             max_nodes: usize::MAX,
+            max_sim_steps: usize::MAX,
+            max_samples: usize::MAX,
+            max_output_bytes: usize::MAX,
+            max_plot_points: usize::MAX,
         }
     }
 }

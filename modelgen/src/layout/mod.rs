@@ -32,6 +32,7 @@
 mod dynamics_data;
 mod limits;
 pub(crate) mod locate;
+pub mod names;
 mod ordered;
 pub mod pexpr;
 mod raw;
@@ -40,6 +41,9 @@ mod validate;
 pub use limits::{Limits, MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS, MAX_MAGNITUDE};
 pub use pexpr::ParamExpr;
 pub(crate) use validate::camel_case;
+// The exercise reader (the `cli` feature) accepts a byte-order mark too.
+#[cfg(feature = "cli")]
+pub(crate) use validate::strip_bom;
 
 use crate::error::Result;
 use nalgebra::{Unit, Vector3};
