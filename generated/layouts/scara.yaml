@@ -3,7 +3,7 @@
 # about z. Eq. 1: X = d2 cos(theta1 + theta2) + d1 cos(theta1),
 # Y = d2 sin(theta1 + theta2) + d1 sin(theta1), Z = P.
 name: scara
-doc: The paper's SCARA arm (RRPR, eq. 1), serial chain.
+doc: The paper's SCARA arm (RRPR, eq. 1).
 convention: serial
 parameters:
   d1: { doc: "first link length", unit: m, value: 0.35 }

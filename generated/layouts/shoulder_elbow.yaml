@@ -1,7 +1,7 @@
 # Shoulder (3 DOF) + elbow (1 DOF): the paper's joints A, C, E, G as a serial
 # chain, ending at the wrist point M; a cuff point on the upper arm.
 name: shoulder_elbow
-doc: Shoulder and elbow modules, 4 DOF (the paper's joints A, C, E, G), serial chain.
+doc: Shoulder and elbow modules, 4 DOF (the paper's joints A, C, E, G).
 convention: serial
 sizes:
   small: child, body height 1.25 m

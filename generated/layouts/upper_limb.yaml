@@ -14,7 +14,7 @@
 # theta5 about +y, theta6 about +z, theta7 about +x (Table 2 lists the same axis
 # letters; it omits theta3, which eqs. 39-41 put about y).
 name: upper_limb
-doc: The paper's 7-DOF modular upper-limb robot (absolute convention, eqs. 11-65).
+doc: The paper's 7-DOF modular upper-limb robot (eqs. 11-65).
 convention: absolute
 side: right
 written_for: right

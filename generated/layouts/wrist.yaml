@@ -1,7 +1,7 @@
 # The wrist configuration: three pin-motor modules (the paper's joints M, P, R;
 # theta5..theta7) from the forearm end to the handle T, as a serial chain.
 name: wrist
-doc: Wrist rehabilitation modules, 3 DOF (the paper's joints M, P, R), serial chain.
+doc: Wrist rehabilitation modules, 3 DOF (the paper's joints M, P, R).
 convention: serial
 sizes:
   small: child, body height 1.25 m

@@ -1,4 +1,5 @@
-//! `model!("layouts/x.yaml")`: expands to the items modelgen emits for a layout.
+//! `model!("layouts/x.yaml")`: expands to the items modelgen emits for a
+//! layout (its kinematics and, with mass data, its dynamics).
 //!
 //! ```ignore
 //! pub mod upper_limb {
@@ -75,7 +76,7 @@ fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
     syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
-/// Emits a layout's kinematics module items at the call site.
+/// Emits a layout's kinematics and dynamics module items at the call site.
 #[proc_macro]
 pub fn model(input: TokenStream) -> TokenStream {
     let args = syn::parse_macro_input!(input as Args);

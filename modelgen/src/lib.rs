@@ -1,5 +1,7 @@
 //! modelgen turns a YAML description of a modular robot arm into closed-form,
-//! optimized Rust for its kinematics, at build time.
+//! optimized Rust for its kinematics and dynamics (the paper's eq. (18):
+//! inverse and forward dynamics, M, C, g, friction, interaction forces), at
+//! build time.
 //!
 //! The pipeline has one type per stage: a validated [`Layout`] → a symbolic
 //! [`Model`] (ids into one hash-consed expression [`Pool`](expr::Pool)) → a

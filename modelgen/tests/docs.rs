@@ -1,6 +1,8 @@
 //! The documentation's examples are real: the commented layout in
 //! docs/layout.md validates and means what its comments say, and the serial
-//! twin differs from the paper's layout only in name, doc and convention.
+//! twin differs from the paper's layout only in name, doc and convention; the
+//! emitted docs say what they promise; the CLI's commands take the arguments
+//! the README gives them (`errata` without a layout, `doc -o`, `eval --lambda`).
 
 use std::path::PathBuf;
 
@@ -56,12 +58,7 @@ fn the_appendix_and_errata_in_docs_are_current() {
         (&["errata"][..], "docs/errata.md"),
     ] {
         let shipped = std::fs::read_to_string(root().join(file)).unwrap();
-        assert!(
-            run(args) == shipped,
-            "{file} is stale: regenerate it with `modelgen {} {}`",
-            args.join(" "),
-            if file.ends_with(".md") && args[0] == "errata" { "-o docs/errata.md" } else { "--out <file>" }
-        );
+        assert!(run(args) == shipped, "{file} is stale: regenerate it with `modelgen {} -o {file}`", args.join(" "));
     }
 }
 
@@ -102,4 +99,69 @@ fn the_errata_lists_the_known_typos() {
     assert_eq!(r.causes, vec!["missing term l13".to_string()]);
     // Every row that is not a typo is reproduced exactly by the absolute-convention layout.
     assert!(entries.iter().filter(|e| e.causes.is_empty()).count() >= 80);
+}
+
+fn modelgen(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_modelgen")).args(args).current_dir(root()).output().unwrap()
+}
+
+/// The emitted module says what the robot is, then its convention and side,
+/// once each.
+#[test]
+fn the_module_doc_says_its_convention_once() {
+    let layout = modelgen::Layout::from_file(root().join("generated/layouts/upper_limb.yaml")).unwrap();
+    let code = modelgen::emit::emit_file(&modelgen::Model::new(&layout), &Default::default());
+    let line = code.lines().find(|l| l.contains("Model `upper_limb`")).expect("the NAME doc");
+    assert_eq!(line.trim(), "/// Model `upper_limb`: The paper's 7-DOF modular upper-limb robot (eqs. 11-65); absolute convention, right arm.");
+    assert!(!code.contains("[m]") && !code.contains("[kg]"), "units rustdoc would read as links");
+    for argument in ["`forces[j]` is Γ_j", "`lambda` is λ_u"] {
+        assert!(code.contains(argument), "the docs explain {argument}");
+    }
+}
+
+/// `errata` takes no layout (the printed appendix is the paper robot's);
+/// `doc` takes `-o` like the other commands and keeps `--out`.
+#[test]
+fn errata_takes_no_layout_and_doc_takes_dash_o() {
+    let out = modelgen(&["errata", "generated/layouts/elbow.yaml"]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("unexpected argument"));
+    let dir = std::env::temp_dir().join(format!("modelgen-doc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for flag in ["-o", "--output", "--out"] {
+        let file = dir.join(format!("elbow{flag}.md"));
+        let out = modelgen(&["doc", "generated/layouts/elbow.yaml", flag, file.to_str().unwrap()]);
+        assert!(out.status.success(), "{flag}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(std::fs::read_to_string(&file).unwrap().contains("theta4"), "{flag}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `eval --lambda` is λ_u of eq. (18): it lowers the total torque by itself,
+/// and forward dynamics agrees (τ computed with λ_u, fed back with λ_u, gives q̈).
+#[test]
+fn eval_takes_the_disturbance_lambda() {
+    let eval = |extra: &[&str]| -> serde_json::Value {
+        let q = ["--q", "0.1,0.2,0.3,0.9,-0.2,0.3,0.1", "--qd", "0.3,-0.1,0.2,0.5,0.1,-0.4,0.2"];
+        let out = modelgen(&[&["eval", "--qdd", "1,2,-1,0.5,0.3,-0.2,0.7"][..], &q, extra].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let lambda = [0.5, -1.0, 0.25, 2.0, -0.75, 0.1, 0.3];
+    let text = lambda.map(|v| v.to_string()).join(",");
+    let (plain, disturbed) = (eval(&[]), eval(&["--lambda", &text]));
+    let total = |v: &serde_json::Value| -> Vec<f64> {
+        v["torque"]["total"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    };
+    for ((a, b), l) in total(&plain).iter().zip(total(&disturbed)).zip(lambda) {
+        assert!((a - l - b).abs() < 1e-12 * (1.0 + a.abs()), "τ(λ) = τ(0) − λ: {a} − {l} vs {b}");
+    }
+    let tau = total(&disturbed).iter().map(|v| v.to_string()).collect::<Vec<_>>().join(",");
+    let back = eval(&["--lambda", &text, "--tau", &tau]);
+    for (k, (x, want)) in
+        back["forward_dynamics"].as_array().unwrap().iter().zip([1.0, 2.0, -1.0, 0.5, 0.3, -0.2, 0.7]).enumerate()
+    {
+        assert!((x.as_f64().unwrap() - want).abs() < 1e-9, "q̈[{k}] = {x}, want {want}");
+    }
+    let bad = modelgen(&["eval", "--q", "0,0,0,0,0,0,0", "--lambda", "1,2"]);
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--lambda has 2 values"));
 }

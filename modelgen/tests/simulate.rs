@@ -47,7 +47,7 @@ fn kinematic_replay_follows_the_minimum_jerk_profile() {
     let run = simulate(
         &Model::new(&l),
         &ex,
-        &Options { mode: Mode::Kinematic, size: 1, plant_size: None, plant_mass_scale: 1.0 },
+        &Options { mode: Mode::Kinematic, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
         &mut |_, _| {},
     )
     .unwrap();
@@ -74,7 +74,7 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
     let exact = simulate(
         &model,
         &ex,
-        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.0 },
+        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
         &mut |_, _| {},
     )
     .unwrap();
@@ -85,7 +85,7 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
     let wrong = simulate(
         &model,
         &ex,
-        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.2 },
+        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.2, disturbance: false },
         &mut |_, _| {},
     )
     .unwrap();
@@ -103,7 +103,7 @@ fn impedance_mode_balances_energy() {
     let run = simulate(
         &Model::new(&l),
         &ex,
-        &Options { mode: Mode::Impedance, size: 2, plant_size: None, plant_mass_scale: 1.0 },
+        &Options { mode: Mode::Impedance, size: 2, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
         &mut |_, _| {},
     )
     .unwrap();
@@ -147,10 +147,10 @@ fn simulate_writes_csv_summary_and_figures() {
             > summary["sizes"]["small"]["peak_torque"]["theta4"].as_f64().unwrap()
     );
     for stem in [
-        "joint_displacement",
-        "joint_velocity",
-        "joint_acceleration",
-        "torques",
+        "joint_displacement_medium",
+        "joint_velocity_small",
+        "joint_acceleration_large",
+        "torques_medium",
         "sizes_total_torque",
         "end_point_path",
     ] {
@@ -160,4 +160,132 @@ fn simulate_writes_csv_summary_and_figures() {
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>") && svg.contains("<text"), "{stem}.svg");
     }
     std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// A patient force must act at an interaction point: anywhere else it would
+/// have no Jacobian in Σ JᵀΓ and be dropped, so it is an error at its key.
+#[test]
+fn a_patient_force_off_an_interaction_point_is_an_error() {
+    let text = format!("{ELBOW}patient_force: {{ point: M, force: [0, 0, -5] }}\n");
+    let err = exercise(&text, &layout("elbow.yaml")).unwrap_err().to_string();
+    assert!(err.contains("test.yaml:5:") && err.contains("interaction point") && err.contains("hint:"), "{err}");
+    let l = layout("upper_limb.yaml");
+    let on =
+        "name: e\nsegments:\n  - hold: { duration: 0.1 }\npatient_force: { point: forearm_cuff, force: [0, 0, -5] }\n";
+    assert!(exercise(on, &l).is_ok());
+    let off = "name: e\nsegments:\n  - hold: { duration: 0.1 }\npatient_force: { point: G, force: [0, 0, -5] }\n";
+    let err = exercise(off, &l).unwrap_err().to_string();
+    assert!(err.contains("test.yaml:4:") && err.contains("upper_arm_cuff, forearm_cuff, T"), "{err}");
+}
+
+/// Computed torque runs without the patient force unless it is asked for as a
+/// disturbance: then the plant feels it and tracking suffers.
+#[test]
+fn computed_torque_applies_the_patient_force_only_as_a_disturbance() {
+    let l = layout("upper_limb.yaml");
+    let text = std::fs::read_to_string(root().join("generated/exercises/upper_limb_rehab.yaml")).unwrap();
+    let mut with_force = exercise(&text, &l).unwrap();
+    with_force.segments.truncate(1);
+    assert!(with_force.patient_force.is_some());
+    let mut without = with_force.clone();
+    without.patient_force = None;
+    let model = Model::new(&l);
+    let run = |ex: &Exercise, mode: Mode, disturbance: bool| {
+        let options = Options { mode, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance };
+        simulate(&model, ex, &options, &mut |_, _| {})
+    };
+    let worst = |r: &modelgen::sim::Run| r.summary.rms_tracking_error.iter().fold(0.0f64, |m, e| m.max(*e));
+    let ignored = run(&with_force, Mode::ComputedTorque, false).unwrap();
+    let none = run(&without, Mode::ComputedTorque, false).unwrap();
+    assert_eq!(ignored.summary.rms_tracking_error, none.summary.rms_tracking_error);
+    assert!(ignored.samples.iter().all(|s| s.torque[4].iter().all(|&x| x == 0.0)), "no external torque");
+    let disturbed = run(&with_force, Mode::ComputedTorque, true).unwrap();
+    assert!(worst(&disturbed) > 10.0 * worst(&none), "{} vs {}", worst(&disturbed), worst(&none));
+    assert!(disturbed.samples.iter().any(|s| s.torque[4].iter().any(|&x| x != 0.0)), "the plant feels Γ");
+    let err = run(&with_force, Mode::Impedance, true).unwrap_err();
+    assert!(err.contains("computed-torque"), "{err}");
+    let err = run(&without, Mode::ComputedTorque, true).unwrap_err();
+    assert!(err.contains("patient_force"), "{err}");
+}
+
+fn modelgen(args: &[&str], out: &std::path::Path) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_modelgen")).args(args).arg(out).current_dir(root()).output().unwrap()
+}
+
+/// Re-running into the same directory removes what the earlier run wrote for
+/// sizes it does not run now (and only that); the summary spells the mode as
+/// the CLI does; every size gets its per-joint figures.
+#[test]
+fn a_rerun_leaves_no_stale_sizes_and_keeps_other_files() {
+    let out = std::env::temp_dir().join(format!("modelgen-rerun-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let base = ["simulate", "generated/layouts/elbow.yaml", "--exercise", "generated/exercises/elbow_flexion.yaml"];
+    let all = modelgen(&[&base[..], &["--all-sizes", "--mode", "computed-torque", "--out"]].concat(), &out);
+    assert!(all.status.success(), "{}", String::from_utf8_lossy(&all.stderr));
+    for size in ["small", "medium", "large"] {
+        for stem in ["joint_displacement", "joint_velocity", "joint_acceleration", "torques", "point_velocity"] {
+            assert!(out.join(format!("figures/{stem}_{size}.png")).exists(), "{stem}_{size}.png");
+        }
+    }
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("\"mode\": \"computed-torque\""), "{summary}");
+    std::fs::write(out.join("large/notes.txt"), "mine").unwrap();
+    std::fs::write(out.join("figures/mine.png"), "mine").unwrap();
+    let one = modelgen(&[&base[..], &["--size", "small", "--out"]].concat(), &out);
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stderr));
+    assert!(out.join("small/torque_total.csv").exists() && out.join("figures/torques_small.svg").exists());
+    assert!(!out.join("medium").exists(), "medium/ is stale");
+    assert!(!out.join("large/torque_total.csv").exists(), "large/ CSV is stale");
+    assert!(out.join("large/notes.txt").exists() && out.join("figures/mine.png").exists(), "a user's files stay");
+    for stale in ["torques_large.png", "joint_velocity_medium.svg", "sizes_total_torque.png"] {
+        assert!(!out.join("figures").join(stale).exists(), "{stale} is stale");
+    }
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("\"mode\": \"kinematic\"") && !summary.contains("\"large\""), "{summary}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// A sharp friction law at too coarse a step breaks the energy balance: the
+/// CLI says so on stderr (and in summary.json), not only in the summary.
+#[test]
+fn an_energy_balance_that_drifts_warns_on_stderr() {
+    let dir = std::env::temp_dir().join(format!("modelgen-drift-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let exercise = |rate: u32| {
+        let path = dir.join(format!("scara_{rate}.yaml"));
+        let text = format!(
+            "name: slide\ncontrol_rate: {rate}\nsample_rate: 50\nsegments:\n  - sweep: {{ coordinate: P, to: 0.1, duration: 0.5 }}\n  - sinusoid: {{ coordinate: theta1, amplitude: 0.5, frequency: 2, cycles: 2 }}\n"
+        );
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let run = |rate: u32| {
+        let file = exercise(rate);
+        let mut args = vec!["simulate", "generated/layouts/scara.yaml", "--exercise", &file, "--mode", "impedance"];
+        if rate < 1000 {
+            args.push("--no-plots");
+        }
+        args.push("--out");
+        let out = modelgen(&args, &dir.join(format!("out_{rate}")));
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stderr).unwrap()
+    };
+    let coarse = run(100);
+    assert!(coarse.contains("warning:") && coarse.contains("energy balance drifts"), "{coarse}");
+    let fine = run(4000);
+    assert!(!fine.contains("energy balance"), "{fine}");
+    // The prismatic joint P: its torque panel is a force, its displacement in m.
+    let figures = dir.join("out_4000/figures");
+    let find = |prefix: &str| {
+        let entry = std::fs::read_dir(&figures).unwrap().map(|e| e.unwrap().path()).find(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().to_string();
+            name.starts_with(prefix) && name.ends_with(".svg")
+        });
+        std::fs::read_to_string(entry.unwrap_or_else(|| panic!("no {prefix}*.svg"))).unwrap()
+    };
+    let torques = find("torques_");
+    assert!(torques.contains("force [N]") && torques.contains("torque [N m]"), "a prismatic joint's panel is a force");
+    let displacement = find("joint_displacement_");
+    assert!(displacement.contains("[m]") && displacement.contains("[rad]"), "one panel per unit");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -26,7 +26,8 @@ pub(crate) struct DocArgs {
     #[arg(long, value_enum, default_value = "markdown")]
     format: DocFormat,
     /// Output file (written atomically, only when changed); default: standard output.
-    #[arg(long)]
+    /// `-o/--output` like the other commands; `--out` is kept as an alias.
+    #[arg(short, long = "output", visible_alias = "out")]
     out: Option<std::path::PathBuf>,
 }
 

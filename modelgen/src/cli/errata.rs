@@ -2,7 +2,7 @@
 //! every mismatch with its equation number, the printed and derived forms and
 //! the likely cause.
 
-use super::{Failure, LayoutArgs};
+use super::Failure;
 
 /// The errata document in Markdown.
 pub(crate) fn markdown(layout: &modelgen::Layout) -> Result<String, Failure> {
@@ -49,8 +49,10 @@ paper's ω_N = θ̇_N and `thetaN_ddot` its α_N = θ̈_N.\n\n",
     Ok(s)
 }
 
-pub(crate) fn run(layout: &LayoutArgs, output: Option<&std::path::PathBuf>) -> Result<(), Failure> {
-    let layout = layout.load()?;
+/// The printed appendix is that of the paper's robot, so the command takes no
+/// layout (another layout has no points A … T to compare).
+pub(crate) fn run(output: Option<&std::path::PathBuf>) -> Result<(), Failure> {
+    let layout = modelgen::Layout::default_layout();
     let text = markdown(&layout)?;
     match output {
         Some(path) => {

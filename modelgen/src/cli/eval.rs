@@ -37,6 +37,11 @@ pub(crate) struct EvalArgs {
     /// External force at an interaction point [N, ground frame] (repeatable).
     #[arg(long = "force", value_name = "POINT=fx,fy,fz", allow_hyphen_values = true)]
     forces: Vec<String>,
+    /// The joint-space disturbance λ_u of eq. (18), one value per coordinate
+    /// [N m, or N for a prismatic coordinate]: it acts alongside the actuators,
+    /// so `torque.total` is lowered by it (default: zeros).
+    #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
+    lambda: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
@@ -107,6 +112,15 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         })?;
         for (axis, v) in numbers("force", value, 3)?.into_iter().enumerate() {
             ext[model.dynamics.force_atom(j, axis).expect("an atom per interaction point")] = v;
+        }
+    }
+    if let Some(text) = &args.lambda {
+        if layout.inertias.is_empty() {
+            return Err(Failure("error: --lambda: the layout has no mass data, so it has no dynamics".into()));
+        }
+        for (i, v) in numbers("lambda", text, dof)?.into_iter().enumerate() {
+            let atom = model.dynamics.externals.iter().position(|e| *e == modelgen::model::External::Disturbance(i));
+            ext[atom.expect("an atom per coordinate")] = v;
         }
     }
     let tau = args.tau.as_ref().map(|t| numbers("tau", t, dof)).transpose()?;

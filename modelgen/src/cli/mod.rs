@@ -29,7 +29,11 @@ use modelgen::{Layout, Side};
 use std::path::PathBuf;
 
 #[derive(Parser)]
-#[command(name = "modelgen", version, about = "Closed-form kinematics of modular robot arms, from YAML to Rust")]
+#[command(
+    name = "modelgen",
+    version,
+    about = "Closed-form kinematics and dynamics of modular robot arms, from YAML to Rust"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -79,10 +83,9 @@ enum Command {
     Stats(stats::StatsArgs),
     /// Every formula of a layout as a Markdown or LaTeX document.
     Doc(doc::DocArgs),
-    /// The paper's printed appendix against the derivation (Markdown).
+    /// The paper's printed appendix against the derivation (Markdown). It
+    /// takes no layout: the appendix is the built-in upper-limb robot's.
     Errata {
-        #[command(flatten)]
-        layout: LayoutArgs,
         /// Output file (written atomically, only when changed); default: standard output.
         #[arg(short, long)]
         output: Option<PathBuf>,
@@ -165,7 +168,7 @@ pub(crate) fn run() -> i32 {
         Command::Simulate(args) => simulate::run(args),
         Command::Doc(args) => doc::run(args),
         Command::Synth(args) => synth::run(args),
-        Command::Errata { layout, output } => errata::run(layout, output.as_ref()),
+        Command::Errata { output } => errata::run(output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
     match result {

@@ -39,6 +39,12 @@ pub(crate) struct SimulateArgs {
     /// Factor on the plant's masses and inertias (model mismatch), e.g. 1.2.
     #[arg(long, default_value_t = 1.0)]
     mass_scale: f64,
+    /// Computed-torque mode: apply the exercise's `patient_force` to the plant
+    /// as a disturbance the controller does not know about (without it,
+    /// computed torque runs without the patient force; impedance and kinematic
+    /// modes always apply it).
+    #[arg(long)]
+    disturbance: bool,
     /// Output directory.
     #[arg(long)]
     out: PathBuf,
@@ -116,28 +122,66 @@ fn series(run: &Run, f: impl Fn(&modelgen::sim::Sample) -> f64) -> Vec<(f64, f64
     run.samples.iter().map(|s| (s.t, f(s))).collect()
 }
 
-fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+fn prismatic(layout: &Layout, i: usize) -> bool {
+    matches!(layout.joints[layout.coordinates[i].joint].kind, JointKind::Prismatic { .. })
+}
+
+/// The y label of coordinate `i`'s torque: a prismatic joint's is a force.
+fn torque_label(layout: &Layout, i: usize, what: &str) -> String {
+    if prismatic(layout, i) {
+        format!("{what} force [N]")
+    } else {
+        format!("{what} torque [N m]")
+    }
+}
+
+/// The stems of the figures drawn for every size (`<stem>_<size>`).
+const PER_SIZE_FIGURES: [&str; 7] = [
+    "joint_displacement",
+    "joint_velocity",
+    "joint_acceleration",
+    "point_displacement",
+    "point_velocity",
+    "point_acceleration",
+    "torques",
+];
+
+/// The stems of the figures comparing all sizes.
+const SHARED_FIGURES: [&str; 2] = ["sizes_total_torque", "end_point_path"];
+
+/// The per-size figures of one run, in `dir`, each named `<stem>_<size>`.
+fn size_figures(layout: &Layout, size: &str, run: &Run, dir: &Path) -> Result<(), String> {
     let coords: Vec<String> = layout.coordinates.iter().map(|c| c.name.clone()).collect();
-    let (size, run) = &runs[runs.len() / 2];
     let columns = if coords.len() > 1 { 2 } else { 1 };
+    // One panel per unit: revolute coordinates in rad, prismatic ones in m.
+    let groups: Vec<(&str, Vec<usize>)> = [("rad", false), ("m", true)]
+        .into_iter()
+        .map(|(unit, p)| (unit, (0..coords.len()).filter(|&i| prismatic(layout, i) == p).collect::<Vec<_>>()))
+        .filter(|(_, members)| !members.is_empty())
+        .collect();
     for (stem, title, rate, pick) in [
         ("joint_displacement", "Joint displacement", "", 0),
         ("joint_velocity", "Joint velocity", "/s", 1),
         ("joint_acceleration", "Joint acceleration", "/s²", 2),
     ] {
-        let lines = coords
+        let panels: Vec<Panel> = groups
             .iter()
-            .enumerate()
-            .map(|(i, c)| Line { label: c.clone(), xy: series(run, |s| [s.q[i], s.qd[i], s.qdd[i]][pick]) })
+            .map(|(unit, members)| Panel {
+                title: match (groups.len(), *unit) {
+                    (1, _) => format!("{title} ({size})"),
+                    (_, "rad") => format!("revolute joints ({size})"),
+                    _ => format!("prismatic joints ({size})"),
+                },
+                x_label: "t [s]".into(),
+                y_label: format!("[{unit}{rate}]"),
+                lines: members
+                    .iter()
+                    .map(|&i| Line { label: coords[i].clone(), xy: series(run, |s| [s.q[i], s.qd[i], s.qdd[i]][pick]) })
+                    .collect(),
+            })
             .collect();
-        let panel = Panel {
-            title: format!("{title} ({size})"),
-            x_label: "t [s]".into(),
-            y_label: format!("[rad{rate} or m{rate}]"),
-            lines,
-        };
-        figure(dir, stem, &format!("{title} of the robot's joints, size {size}"), &[panel], 1)?;
+        let n = panels.len();
+        figure(dir, &format!("{stem}_{size}"), &format!("{title} of the robot's joints, size {size}"), &panels, n)?;
     }
     // The paper's Figs. 10, 21, 22 plot the joints' translational displacement,
     // velocity and acceleration: one panel per actuated joint point and the end.
@@ -163,7 +207,8 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
                     .collect(),
             })
             .collect();
-        figure(dir, stem, &format!("{title}, size {size}"), &panels, if panels.len() > 1 { 2 } else { 1 })?;
+        let columns = if panels.len() > 1 { 2 } else { 1 };
+        figure(dir, &format!("{stem}_{size}"), &format!("{title}, size {size}"), &panels, columns)?;
     }
     let labels = ["inertial", "Coriolis", "gravity", "total"];
     let panels: Vec<Panel> = coords
@@ -172,7 +217,7 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
         .map(|(i, c)| Panel {
             title: c.clone(),
             x_label: "t [s]".into(),
-            y_label: "torque [N m]".into(),
+            y_label: torque_label(layout, i, ""),
             lines: [0usize, 1, 2, 5]
                 .iter()
                 .zip(labels)
@@ -182,19 +227,29 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
         .collect();
     figure(
         dir,
-        "torques",
+        &format!("torques_{size}"),
         &format!("Inertial, Coriolis, gravity and total torques per joint, size {size}"),
         &panels,
         columns,
-    )?;
+    )
+}
+
+/// Every figure: the per-size ones for each run, then those comparing sizes.
+fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    for (size, run) in runs {
+        size_figures(layout, size, run, dir)?;
+    }
+    let columns = if layout.dof() > 1 { 2 } else { 1 };
     if runs.len() > 1 {
-        let panels: Vec<Panel> = coords
+        let panels: Vec<Panel> = layout
+            .coordinates
             .iter()
             .enumerate()
             .map(|(i, c)| Panel {
-                title: c.clone(),
+                title: c.name.clone(),
                 x_label: "t [s]".into(),
-                y_label: "total torque [N m]".into(),
+                y_label: torque_label(layout, i, "total"),
                 lines: runs
                     .iter()
                     .map(|(name, r)| Line { label: name.clone(), xy: series(r, |s| s.torque[5][i]) })
@@ -223,6 +278,79 @@ fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), Stri
     figure(dir, "end_point_path", &format!("Path of the end point {name}"), &panels, 3)
 }
 
+/// The CSV files [`write_run`] writes in a size's directory.
+fn run_files() -> Vec<String> {
+    let mut files: Vec<String> =
+        ["joint_desired", "joint_displacement", "joint_velocity", "joint_acceleration"].map(String::from).to_vec();
+    files.extend(["position", "velocity", "acceleration"].map(|q| format!("point_{q}")));
+    files.extend(["inertial", "coriolis", "gravity", "friction", "external", "total"].map(|k| format!("torque_{k}")));
+    files.into_iter().map(|f| format!("{f}.csv")).collect()
+}
+
+/// Removes what an earlier `simulate` into `out` wrote and this run did not:
+/// the CSV directories of sizes not run now and figures not drawn now. Only
+/// names `simulate` itself writes are touched (a size directory is removed
+/// only when that leaves it empty), so a user's own files stay.
+fn remove_stale(out: &Path, layout: &Layout, sizes: &[String], plotted: bool) -> Result<(), Failure> {
+    // The sizes an earlier run may have written: this layout's, and those
+    // its summary.json lists (it may have been another layout).
+    let mut earlier: Vec<String> = layout.sizes.iter().map(|s| s.name.clone()).collect();
+    if let Ok(text) = std::fs::read_to_string(out.join("summary.json")) {
+        if let Ok(serde_json::Value::Object(doc)) = serde_json::from_str::<serde_json::Value>(&text) {
+            if let Some(serde_json::Value::Object(old)) = doc.get("sizes") {
+                earlier.extend(old.keys().cloned());
+            }
+        }
+    }
+    // A size name is a plain identifier, but an old summary.json is not ours to trust.
+    earlier.retain(|s| !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-'));
+    earlier.sort();
+    earlier.dedup();
+    let mut stale: Vec<PathBuf> = Vec::new();
+    for size in earlier.iter().filter(|s| !sizes.contains(s)) {
+        stale.extend(run_files().iter().map(|f| out.join(size).join(f)));
+    }
+    let figures = out.join("figures");
+    for size in &earlier {
+        let drawn = plotted && sizes.contains(size);
+        if !drawn {
+            stale.extend(PER_SIZE_FIGURES.iter().map(|stem| figures.join(format!("{stem}_{size}"))));
+        }
+    }
+    // Before per-size names, the per-size figures had no size suffix.
+    stale.extend(PER_SIZE_FIGURES.iter().map(|stem| figures.join(stem)));
+    for stem in SHARED_FIGURES {
+        let drawn = plotted && (stem != "sizes_total_torque" || sizes.len() > 1);
+        if !drawn {
+            stale.push(figures.join(stem));
+        }
+    }
+    for path in stale {
+        let candidates = if path.extension().is_some_and(|e| e == "csv") {
+            vec![path]
+        } else {
+            vec![path.with_extension("svg"), path.with_extension("png")]
+        };
+        for file in candidates {
+            match std::fs::remove_file(&file) {
+                Ok(()) => {}
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => return Err(Failure(format!("error: {}: cannot remove a stale file: {e}", file.display()))),
+            }
+        }
+    }
+    for dir in earlier.iter().filter(|s| !sizes.contains(s)).map(|s| out.join(s)).chain([figures]) {
+        // Fails, as it should, when the directory holds anything else.
+        let _ = std::fs::remove_dir(dir);
+    }
+    Ok(())
+}
+
+/// Relative energy-balance residual above which a run is reported on stderr:
+/// RK4 at the control rate balances to ~1e-9 on smooth dynamics, so a larger
+/// residual means the step is too coarse for the friction law (or the plant).
+pub(crate) const ENERGY_DRIFT_WARNING: f64 = 1e-4;
+
 pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
     let text = std::fs::read_to_string(&args.exercise)
@@ -242,17 +370,40 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         ModeArg::ComputedTorque => Mode::ComputedTorque,
         ModeArg::Impedance => Mode::Impedance,
     };
+    if args.disturbance && mode != Mode::ComputedTorque {
+        return Err(Failure(
+            "error: --disturbance is for --mode computed-torque; impedance and kinematic modes apply the patient force anyway"
+                .into(),
+        ));
+    }
+    if args.disturbance && exercise.patient_force.is_none() {
+        return Err(Failure(format!(
+            "error: --disturbance: the exercise {} has no `patient_force` to apply",
+            args.exercise.display()
+        )));
+    }
+    let applied = exercise.patient_force.is_some() && modelgen::sim::patient_force_applied(mode, args.disturbance);
+    if exercise.patient_force.is_some() && !applied {
+        eprintln!(
+            "note: computed-torque mode does not apply the exercise's patient_force; pass --disturbance to apply it to the plant as a disturbance the controller does not know about"
+        );
+    }
     let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let steps = (exercise.duration() * exercise.control_rate) as u64;
     let bar = indicatif::ProgressBar::new(steps * sizes.len() as u64);
     let mut runs = Vec::new();
     let mut summary = Map::new();
     for (k, &size) in sizes.iter().enumerate() {
-        let options = Options { mode, size, plant_size, plant_mass_scale: args.mass_scale };
+        let options =
+            Options { mode, size, plant_size, plant_mass_scale: args.mass_scale, disturbance: args.disturbance };
         let base = k as u64 * steps;
         let run = simulate(&model, &exercise, &options, &mut |done, _| bar.set_position(base + done as u64))
             .map_err(|e| Failure(format!("error: {e}")))?;
         let name = layout.sizes[size].name.clone();
+        if k == 0 {
+            let names: Vec<String> = sizes.iter().map(|&s| layout.sizes[s].name.clone()).collect();
+            remove_stale(&args.out, &layout, &names, !args.no_plots)?;
+        }
         write_run(&layout, &run, &args.out.join(&name))?;
         let per_joint = |v: &[f64]| -> Map<String, serde_json::Value> {
             layout.coordinates.iter().zip(v).map(|(c, x)| (c.name.clone(), json!(x))).collect()
@@ -263,10 +414,20 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
             "rms_tracking_error": per_joint(&run.summary.rms_tracking_error),
         });
         if let Some([w_robot, w_patient, w_friction, delta_e]) = run.summary.energy {
+            let residual = delta_e - (w_robot + w_patient - w_friction);
+            let scale = w_robot.abs() + w_patient.abs() + w_friction.abs() + delta_e.abs();
+            let relative = if scale > 0.0 { residual.abs() / scale } else { 0.0 };
             s["energy"] = json!({
                 "robot_work": w_robot, "patient_work": w_patient, "friction_work": w_friction,
-                "energy_change": delta_e, "balance_residual": delta_e - (w_robot + w_patient - w_friction),
+                "energy_change": delta_e, "balance_residual": residual, "relative_residual": relative,
             });
+            if relative > ENERGY_DRIFT_WARNING {
+                eprintln!(
+                    "warning: size {}: the energy balance drifts by {residual:.3e} J ({:.1e} of the work done, over {ENERGY_DRIFT_WARNING:.0e}): \
+                     the control step 1/{} s is too coarse for this plant (a sharp friction law?); raise the exercise's `control_rate`",
+                    layout.sizes[size].name, relative, exercise.control_rate
+                );
+            }
         }
         summary.insert(name.clone(), s);
         runs.push((name, run));
@@ -275,7 +436,9 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let doc = json!({
         "layout": layout.name,
         "exercise": exercise.name,
-        "mode": format!("{:?}", mode).to_lowercase(),
+        // The CLI's spelling of the mode, so the summary names what was typed.
+        "mode": args.mode.to_possible_value().expect("no skipped variant").get_name(),
+        "patient_force_applied": applied,
         "duration_s": exercise.duration(),
         "sample_rate_hz": exercise.sample_rate,
         "control_rate_hz": exercise.control_rate,

@@ -3,12 +3,23 @@
 //! parameter-only values they read from `Prepared`; `Prepared::new` is the row
 //! `prepared_new`), operation counts before and after sharing, plus
 //! generation time and expression-node counts.
+//!
+//! The hand-written functions of a module with mass data are listed too, their
+//! counts composed from what they call: `solve_mass_matrix` (the unrolled
+//! LDLᵀ solve; no program, so no depth or latency), `joint_trig_new` (one
+//! `sin_cos` per coordinate), `forward_dynamics` = `mass_matrix_and_bias` +
+//! the solve + DOF subtractions `τ − bias` (likewise the rigid-body and
+//! `_with_trig` variants), `step_semi_implicit` = `forward_dynamics` + 2 DOF
+//! multiply-adds, `step_rk4` = `prepared_new` + 4 × (`joint_trig_new` +
+//! `forward_dynamics_with_trig`) + its stage arithmetic (12 DOF
+//! multiplications, 14 DOF additions, `dt/2` and `dt/6`). Their `lets`,
+//! `depth` and `latency` are not defined (JSON `null`, text `-`).
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
-use modelgen::program::Program;
+use modelgen::program::{OpCounts, Program};
 use modelgen::Model;
-use serde_json::{json, Map};
+use serde_json::{json, Map, Value};
 use std::time::Instant;
 
 #[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
@@ -26,47 +37,195 @@ pub(crate) struct StatsArgs {
     format: Format,
 }
 
+/// One row of the table: the counts of a function.
+#[derive(Clone, Copy)]
+struct Row {
+    after: OpCounts,
+    before: OpCounts,
+    /// `lets`, critical path and latency of its program; `None` for the
+    /// hand-written functions, whose counts are composed.
+    program: Option<(usize, usize, u32)>,
+}
+
+impl Row {
+    /// The counts of a composition of rows (`parts` with multiplicities) plus
+    /// `extra` operations of its own, written once (no sharing to undo).
+    fn composed(parts: &[(f64, &Row)], extra: OpCounts) -> Row {
+        let mut after = extra;
+        let mut before = extra;
+        for (times, row) in parts {
+            after = add(after, row.after, *times);
+            before = add(before, row.before, *times);
+        }
+        Row { after, before, program: None }
+    }
+}
+
+fn add(a: OpCounts, b: OpCounts, times: f64) -> OpCounts {
+    OpCounts {
+        add: a.add + times * b.add,
+        mul: a.mul + times * b.mul,
+        div: a.div + times * b.div,
+        sqrt: a.sqrt + times * b.sqrt,
+        trig: a.trig + times * b.trig,
+        special: a.special + times * b.special,
+    }
+}
+
+/// Every row, in emission order, the hand-written functions after the
+/// generated ones.
+fn rows(model: &Model) -> Vec<(String, Row)> {
+    let hoist = modelgen::emit::hoist(model);
+    // `reads_trig`: false for the twins, which take their sines and cosines from a `JointTrig`.
+    let row = |program: &Program, reads_trig: bool| {
+        let (mut after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
+        if !reads_trig {
+            after.trig = 0.0;
+        }
+        let latency = modelgen::emit::program_latency(&model.pool, program);
+        Row { after, before, program: Some((program.lets.len(), program.critical_path(&model.pool), latency)) }
+    };
+    let mut out = Vec::new();
+    for f in modelgen::emit::functions(model) {
+        let program = Program::schedule(&model.pool, &f.roots());
+        out.push((f.name.to_string(), row(&program, true)));
+        // The twin over a precomputed `JointTrig` and `Prepared`: the same code
+        // without its sin/cos calls and its parameter-only values.
+        if let Some(twin) = f.trig_name() {
+            out.push((twin, row(&hoist.per_call(&model.pool, &f.roots()), false)));
+        }
+    }
+    out.push(("prepared_new".into(), row(&hoist.program, false)));
+    if !model.layout.inertias.is_empty() {
+        hand_written(model, &mut out);
+    }
+    out
+}
+
+/// The rows of the hand-written dynamics functions, composed from `rows`.
+fn hand_written(model: &Model, rows: &mut Vec<(String, Row)>) {
+    let dof = model.layout.dof() as f64;
+    let get = |rows: &[(String, Row)], name: &str| {
+        rows.iter().find(|(n, _)| n == name).map(|(_, r)| *r).unwrap_or_else(|| panic!("stats: no row `{name}`"))
+    };
+    let ops = |add: f64, mul: f64, div: f64| OpCounts { add, mul, div, ..OpCounts::default() };
+    let [a, m, d] = modelgen::emit::solve_cost(model).map(|c| c as f64);
+    let solve = Row::composed(&[], ops(a, m, d));
+    let trig = Row::composed(&[], OpCounts { trig: 2.0 * dof, ..OpCounts::default() });
+    rows.push(("solve_mass_matrix".into(), solve));
+    rows.push(("joint_trig_new".into(), trig));
+    for (name, calls) in [
+        ("forward_dynamics", "mass_matrix_and_bias"),
+        ("forward_dynamics_with_trig", "mass_matrix_and_bias_with_trig"),
+        ("rigid_body_forward_dynamics", "mass_matrix_and_rigid_bias"),
+        ("rigid_body_forward_dynamics_with_trig", "mass_matrix_and_rigid_bias_with_trig"),
+    ] {
+        let row = Row::composed(&[(1.0, &get(rows, calls)), (1.0, &solve)], ops(dof, 0.0, 0.0));
+        rows.push((name.into(), row));
+    }
+    let fd_trig = get(rows, "forward_dynamics_with_trig");
+    let prepared = get(rows, "prepared_new");
+    let rk4 = Row::composed(&[(1.0, &prepared), (4.0, &trig), (4.0, &fd_trig)], ops(14.0 * dof, 12.0 * dof, 2.0));
+    let semi = Row::composed(&[(1.0, &get(rows, "forward_dynamics"))], ops(2.0 * dof, 2.0 * dof, 0.0));
+    rows.push(("step_rk4".into(), rk4));
+    rows.push(("step_semi_implicit".into(), semi));
+}
+
+/// A count as JSON: an integer when it is one (every count below 2⁵³ is),
+/// else the float (counts without sharing can be astronomically large).
+fn count(v: f64) -> Value {
+    if v.fract() == 0.0 && v.abs() < 9.007_199_254_740_992e15 {
+        json!(v as i64)
+    } else {
+        json!(v)
+    }
+}
+
+/// A count as text: an integer, or in scientific notation when too large.
+fn count_text(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        format!("{}", v as i64)
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+fn row_json(r: &Row) -> Value {
+    let (a, b) = (r.after, r.before);
+    let (lets, depth, latency) = match r.program {
+        Some((l, d, t)) => (json!(l), json!(d), json!(t)),
+        None => (Value::Null, Value::Null, Value::Null),
+    };
+    json!({
+        "add": count(a.add), "mul": count(a.mul), "div": count(a.div), "trig": count(a.trig), "sqrt": count(a.sqrt),
+        "flops": count(a.flops()),
+        "before_cse": {"add": count(b.add), "mul": count(b.mul), "div": count(b.div), "trig": count(b.trig), "sqrt": count(b.sqrt), "flops": count(b.flops())},
+        "lets": lets,
+        "critical_path": depth,
+        "latency_cycles": latency,
+    })
+}
+
+/// The text table: a header and one line per row, every column as wide as
+/// its widest cell (names left-aligned, numbers right-aligned).
+fn table(rows: &[(String, Row)]) -> String {
+    let header = ["function", "add", "mul", "div", "trig", "flops", "depth", "latency", "flops w/o CSE"];
+    let dash = || "-".to_string();
+    let cells: Vec<Vec<String>> = rows
+        .iter()
+        .map(|(name, r)| {
+            let a = r.after;
+            vec![
+                name.clone(),
+                count_text(a.add),
+                count_text(a.mul),
+                count_text(a.div),
+                count_text(a.trig),
+                count_text(a.flops()),
+                r.program.map_or_else(dash, |p| p.1.to_string()),
+                r.program.map_or_else(dash, |p| p.2.to_string()),
+                count_text(r.before.flops()),
+            ]
+        })
+        .collect();
+    let widths: Vec<usize> = (0..header.len())
+        .map(|k| cells.iter().map(|c| c[k].chars().count()).chain([header[k].len()]).max().unwrap_or(0))
+        .collect();
+    let line = |cells: &[&str]| {
+        let mut s = format!("{:<w$}", cells[0], w = widths[0]);
+        for (cell, w) in cells[1..].iter().zip(&widths[1..]) {
+            s.push_str(&format!("  {cell:>w$}"));
+        }
+        s.push('\n');
+        s
+    };
+    let mut out = line(&header);
+    for c in &cells {
+        out.push_str(&line(&c.iter().map(String::as_str).collect::<Vec<_>>()));
+    }
+    out
+}
+
 pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let layout = args.layout.load()?;
     let model = Model::try_new(&layout, &modelgen::Limits::default())?;
     let code = modelgen::emit::emit_file(&model, &Default::default());
     let seconds = start.elapsed().as_secs_f64();
-    let mut functions = Map::new();
-    let hoist = modelgen::emit::hoist(&model);
-    // `reads_trig`: false for the twins, which take their sines and cosines from a `JointTrig`.
-    let row = |program: &Program, reads_trig: bool| {
-        let (after, before) = (program.op_counts(&model.pool), program.op_counts_without_sharing(&model.pool));
-        let trig = if reads_trig { after.trig } else { 0.0 };
-        json!({
-            "add": after.add, "mul": after.mul, "div": after.div, "trig": trig, "sqrt": after.sqrt,
-            "flops": after.flops(),
-            "before_cse": {"add": before.add, "mul": before.mul, "div": before.div, "trig": before.trig, "sqrt": before.sqrt, "flops": before.flops()},
-            "lets": program.lets.len(),
-            "critical_path": program.critical_path(&model.pool),
-            "latency_cycles": modelgen::emit::program_latency(&model.pool, program),
-        })
-    };
-    for f in modelgen::emit::functions(&model) {
-        let program = Program::schedule(&model.pool, &f.roots());
-        functions.insert(f.name.to_string(), row(&program, true));
-        // The twin over a precomputed `JointTrig` and `Prepared`: the same code
-        // without its sin/cos calls and its parameter-only values.
-        if let Some(twin) = f.trig_name() {
-            functions.insert(twin, row(&hoist.per_call(&model.pool, &f.roots()), false));
-        }
-    }
-    functions.insert("prepared_new".into(), row(&hoist.program, false));
-    let out = json!({
-        "layout": layout.name,
-        "dof": layout.dof(),
-        "generation_seconds": seconds,
-        "expression_nodes": model.node_count(),
-        "emitted_lines": code.lines().count(),
-        "functions": functions,
-    });
+    let rows = rows(&model);
     match args.format {
-        Format::Json => outln!("{}", serde_json::to_string_pretty(&out).expect("JSON")),
+        Format::Json => {
+            let functions: Map<String, Value> = rows.iter().map(|(n, r)| (n.clone(), row_json(r))).collect();
+            let out = json!({
+                "layout": layout.name,
+                "dof": layout.dof(),
+                "generation_seconds": seconds,
+                "expression_nodes": model.node_count(),
+                "emitted_lines": code.lines().count(),
+                "functions": functions,
+            });
+            outln!("{}", serde_json::to_string_pretty(&out).expect("JSON"));
+        }
         Format::Text => {
             outln!(
                 "{} ({} DOF): generated in {:.4} s, {} expression nodes, {} emitted lines",
@@ -76,33 +235,73 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
                 model.node_count(),
                 code.lines().count()
             );
-            outln!(
-                "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>8} {:>14}",
-                "function",
-                "add",
-                "mul",
-                "div",
-                "trig",
-                "flops",
-                "depth",
-                "latency",
-                "flops w/o CSE"
-            );
-            for (name, v) in &functions {
-                outln!(
-                    "{:<38} {:>8} {:>8} {:>6} {:>6} {:>8} {:>6} {:>8} {:>14}",
-                    name,
-                    v["add"],
-                    v["mul"],
-                    v["div"],
-                    v["trig"],
-                    v["flops"],
-                    v["critical_path"],
-                    v["latency_cycles"],
-                    v["before_cse"]["flops"]
-                );
-            }
+            out!("{}", table(&rows));
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(file: &str) -> Model {
+        let path = format!("{}/../generated/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
+        Model::new(&modelgen::Layout::from_file(path).unwrap())
+    }
+
+    /// Every column of the text table ends at the same character on every
+    /// line, and every count is an integer (no `27.0`).
+    #[test]
+    fn the_text_table_lines_up_with_integer_counts() {
+        let rows = rows(&model("scara.yaml"));
+        let text = table(&rows);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), rows.len() + 1);
+        let width = lines[0].chars().count();
+        // Right edges of the header's columns: where a name ends before the
+        // two-space gap between columns, or the line ends.
+        let header = lines[0].as_bytes();
+        let edges: Vec<usize> = (0..header.len())
+            .filter(|&i| header[i] != b' ' && (i + 1 == header.len() || header[i + 1..].starts_with(b"  ")))
+            .collect();
+        assert_eq!(edges.len(), 9, "{}", lines[0]);
+        for line in &lines {
+            assert_eq!(line.chars().count(), width, "{line:?}\n{text}");
+            for &e in &edges[1..] {
+                assert_ne!(line.as_bytes()[e], b' ', "column ending at {e} not right-aligned in {line:?}\n{text}");
+            }
+            assert!(!line.contains(".0 ") && !line.ends_with(".0"), "{line:?}");
+        }
+        for name in ["forward_dynamics", "solve_mass_matrix", "step_rk4", "step_semi_implicit", "prepared_new"] {
+            assert!(lines.iter().any(|l| l.split_whitespace().next() == Some(name)), "no row {name}:\n{text}");
+        }
+    }
+
+    /// The composed rows add up, and the solve costs what the emitted
+    /// `solve_mass_matrix` says it costs.
+    #[test]
+    fn composed_rows_add_up_to_what_they_call() {
+        let model = model("upper_limb.yaml");
+        let rows = rows(&model);
+        let flops = |name: &str| rows.iter().find(|(n, _)| n == name).unwrap().1.after.flops();
+        let dof = model.layout.dof() as f64;
+        let solve = flops("solve_mass_matrix");
+        assert_eq!(flops("forward_dynamics"), flops("mass_matrix_and_bias") + solve + dof);
+        assert_eq!(
+            flops("rigid_body_forward_dynamics_with_trig"),
+            flops("mass_matrix_and_rigid_bias_with_trig") + solve + dof
+        );
+        assert_eq!(flops("step_semi_implicit"), flops("forward_dynamics") + 4.0 * dof);
+        assert_eq!(
+            flops("step_rk4"),
+            flops("prepared_new") + 4.0 * flops("forward_dynamics_with_trig") + 26.0 * dof + 2.0
+        );
+        let code = modelgen::emit::emit_file(&model, &Default::default());
+        let [a, m, d] = modelgen::emit::solve_cost(&model);
+        let stated = format!("Cost: {a} additions, {m} multiplications, {d} divisions, no square roots.");
+        assert!(code.contains(&stated), "the emitted solve does not state {stated:?}");
+        let json = row_json(&rows.iter().find(|(n, _)| n == "step_rk4").unwrap().1);
+        assert!(json["flops"].is_u64() && json["lets"].is_null(), "{json}");
+    }
 }

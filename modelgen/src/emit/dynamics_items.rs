@@ -6,7 +6,28 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
+/// The doc paragraph of the `forces` argument (Γ) of the emitted functions.
+const FORCES_DOC: &str = " `forces[j]` is Γ_j \\[N\\], the force the environment (the patient, a \
+    load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame \
+    coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a \
+    force along the motion lowers the torque the actuators supply. No force: \
+    `[Vector3::zeros(); N_INTERACTION]`.";
+
+/// The doc paragraph of the `lambda` argument (λ_u).
+const LAMBDA_DOC: &str = " `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \\[N m, or N \
+    for a prismatic coordinate\\] acts on coordinate `i` alongside the actuators (the patient's \
+    own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: \
+    `SVector::zeros()`.";
+
+/// The doc paragraphs explaining `forces` and `lambda`, for a function that
+/// takes them.
+pub(super) fn argument_docs(forces: bool, lambda: bool) -> TokenStream {
+    let docs = [(forces, FORCES_DOC), (lambda, LAMBDA_DOC)].into_iter().filter(|(on, _)| *on).map(|(_, d)| d);
+    quote!(#(#[doc = ""] #[doc = #docs])*)
+}
+
 pub(super) fn items(na: &syn::Path) -> TokenStream {
+    let args = argument_docs(true, true);
     quote! {
         /// Joint torques split as the paper's Fig. 23 plots them; `total` is eq. (18):
         /// `inertial + coriolis + gravity + friction − external − λ_u`.
@@ -74,6 +95,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         /// M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), with [`mass_matrix_and_bias`] and
         /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
         /// when M is not positive definite or the inputs are not finite.
+        #args
         #[inline]
         pub fn forward_dynamics(
             q: &#na::SVector<f64, DOF>,
@@ -91,6 +113,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         /// `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only
         /// values in `k` ([`Prepared::new`]): the same result, without calling
         /// `sin_cos` or recomputing lumped inertias.
+        #args
         #[inline]
         pub fn forward_dynamics_with_trig(
             trig: &JointTrig,
@@ -135,9 +158,10 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
 
-        /// One classical Runge–Kutta (RK4) step of length `dt` [s] of the state
+        /// One classical Runge–Kutta (RK4) step of length `dt` \[s\] of the state
         /// `(q, q̇)` under constant `tau`, `forces` and `lambda` (the parameter-only
         /// values computed once for its four [`forward_dynamics`] evaluations).
+        #args
         #[inline]
         pub fn step_rk4(
             q: &#na::SVector<f64, DOF>,
@@ -166,6 +190,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         }
 
         /// One semi-implicit (symplectic) Euler step: `q̇ ← q̇ + dt q̈(q, q̇)`, then `q ← q + dt q̇`.
+        #args
         #[inline]
         pub fn step_semi_implicit(
             q: &#na::SVector<f64, DOF>,

@@ -140,9 +140,9 @@ pub fn functions(model: &Model) -> Vec<Function> {
     let end_jacobian: Vec<ExprId> = (0..6).flat_map(|r| model.end_jacobian.iter().map(move |c| c[r])).collect();
     let field = |field, shape, roots| Output { field: Some(field), shape, roots };
     let mut out = vec![
-        single("positions", "Positions of every named point [m], ground frame, indexed by [`Point`].", Inputs::Q, Shape::Vector3Array(n), positions.clone()),
-        single("velocities", "Linear velocities of every named point [m/s], ground frame.", Inputs::QQD, Shape::Vector3Array(n), velocities.clone()),
-        single("accelerations", "Linear accelerations of every named point [m/s²], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(n), accelerations.clone()),
+        single("positions", "Positions of every named point \\[m\\], ground frame, indexed by [`Point`].", Inputs::Q, Shape::Vector3Array(n), positions.clone()),
+        single("velocities", "Linear velocities of every named point \\[m/s\\], ground frame.", Inputs::QQD, Shape::Vector3Array(n), velocities.clone()),
+        single("accelerations", "Linear accelerations of every named point \\[m/s²\\], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(n), accelerations.clone()),
         Function {
             name: "point_kinematics",
             doc: "Positions, velocities and accelerations of every named point in one pass, sharing every subexpression.".into(),
@@ -157,12 +157,12 @@ pub fn functions(model: &Model) -> Vec<Function> {
         }
         .trig_twin(),
         single("link_orientations", "Orientation of every body (body → ground rotation), indexed by body: ground first, then one per joint in [`BODY_NAMES`] order.", Inputs::Q, Shape::Matrix3Array(nb), rotations),
-        single("link_angular_velocities", "Angular velocity of every body [rad/s], ground frame.", Inputs::QQD, Shape::Vector3Array(nb), bod(|b| b.angular_velocity)),
-        single("link_angular_accelerations", "Angular acceleration of every body [rad/s²], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(nb), bod(|b| b.angular_acceleration)),
+        single("link_angular_velocities", "Angular velocity of every body \\[rad/s\\], ground frame.", Inputs::QQD, Shape::Vector3Array(nb), bod(|b| b.angular_velocity)),
+        single("link_angular_accelerations", "Angular acceleration of every body \\[rad/s²\\], ground frame.", Inputs::QQDQDD, Shape::Vector3Array(nb), bod(|b| b.angular_acceleration)),
         single("linear_jacobians", "Linear Jacobian `∂v/∂q̇` of every named point: 3 × DOF, rows x y z (ground frame), columns in coordinate order.", Inputs::Q, Shape::MatrixArray(3, dof, n), jacobians),
         single("end_jacobian", "Geometric Jacobian of the end point, 6 × DOF: rows 0–2 its linear velocity, rows 3–5 its body's angular velocity, ground frame.", Inputs::Q, Shape::Matrix(6, dof), end_jacobian).trig_twin(),
         single("end_jacobian_dot_qd", "`J̇ q̇` of the end point (6 rows, same order as [`end_jacobian`]): its linear and angular acceleration at `q̈ = 0`.", Inputs::QQD, Shape::Vector(6), model.end_jacobian_dot_qd.to_vec()),
-        single("gravity", "The gravity acceleration vector [m/s²], ground frame.", Inputs::PARAMS, Shape::Vector3, model.gravity.to_vec()),
+        single("gravity", "The gravity acceleration vector \\[m/s²\\], ground frame.", Inputs::PARAMS, Shape::Vector3, model.gravity.to_vec()),
     ];
     if !model.layout.inertias.is_empty() {
         out.extend(dynamics_functions(model));
@@ -180,15 +180,15 @@ fn dynamics_functions(model: &Model) -> Vec<Function> {
     let field =
         |field, roots: &[ExprId]| Output { field: Some(field), shape: Shape::Vector(dof), roots: roots.to_vec() };
     vec![
-        single("mass_matrix", "The mass matrix M(q) [kg·m² / kg·m / kg], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)).trig_twin(),
+        single("mass_matrix", "The mass matrix M(q) \\[kg·m² / kg·m / kg\\], symmetric positive definite.", Inputs::Q, Shape::Matrix(dof, dof), matrix(&d.mass_matrix)).trig_twin(),
         single("coriolis_matrix", "The Coriolis/centrifugal matrix C(q, q̇) from the Christoffel symbols of M (so Ṁ − 2C is skew-symmetric).", Inputs::QQD, Shape::Matrix(dof, dof), matrix(&d.coriolis_matrix)),
         single("coriolis", "Coriolis and centrifugal torques C(q, q̇) q̇ (the paper's V(θ, θ̇)).", Inputs::QQD, vector, d.coriolis.clone()),
         single("gravity_torque", "Gravity torques g(q): the joint torques that hold the arm still.", Inputs::Q, vector, d.gravity.clone()).trig_twin(),
         single("inertial_torque", "Inertial torques M(q) q̈.", Inputs::QQDQDD, vector, d.inertial.clone()),
         single("friction_torque", "Friction τ_f = τ_r (joints: viscous + Coulomb) + τ_s (link skin at the contact points), the torque that overcomes it.", Inputs::QQD, vector, d.friction.clone()),
-        single("external_torque", "Interaction torques Σ_j J_jᵀ Γ_j of the forces `forces[j]` [N, ground frame] at the interaction points, in [`INTERACTION_POINTS`] order.", Inputs { forces: true, ..Inputs::Q }, vector, d.external.clone()),
-        single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ [J].", Inputs::QQD, Shape::Scalar, vec![d.kinetic_energy]),
-        single("potential_energy", "Gravitational potential energy V = −Σ m gᵀ p_c [J] (zero at the origin's height).", Inputs::Q, Shape::Scalar, vec![d.potential_energy]),
+        single("external_torque", "Interaction torques Σ_j J_jᵀ Γ_j of the forces `forces[j]` \\[N, ground frame\\] at the interaction points, in [`INTERACTION_POINTS`] order.", Inputs { forces: true, ..Inputs::Q }, vector, d.external.clone()),
+        single("kinetic_energy", "Kinetic energy T = ½ q̇ᵀ M q̇ \\[J\\].", Inputs::QQD, Shape::Scalar, vec![d.kinetic_energy]),
+        single("potential_energy", "Gravitational potential energy V = −Σ m gᵀ p_c \\[J\\] (zero at the origin's height).", Inputs::Q, Shape::Scalar, vec![d.potential_energy]),
         single("rigid_body_torque", "Rigid-body inverse dynamics M q̈ + C q̇ + g (no friction, no external forces) in one Newton–Euler pass: what numeric libraries call RNEA.", Inputs::QQDQDD, vector, d.rigid_body.clone()).trig_twin(),
         single("inverse_dynamics", "Inverse dynamics, the paper's eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ_j J_jᵀ Γ_j − λ_u, in one Newton–Euler pass.", all, vector, d.total.clone()).trig_twin(),
         Function {

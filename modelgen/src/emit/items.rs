@@ -43,11 +43,11 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> To
             /// Positions, velocities and accelerations of every named point, indexed by [`Point`].
             #[derive(Debug, Clone, Copy, PartialEq)]
             pub struct PointKinematics {
-                /// Positions [m], ground frame.
+                /// Positions \[m\], ground frame.
                 pub position: [#na::Vector3<f64>; #n],
-                /// Linear velocities [m/s], ground frame.
+                /// Linear velocities \[m/s\], ground frame.
                 pub velocity: [#na::Vector3<f64>; #n],
-                /// Linear accelerations [m/s²], ground frame.
+                /// Linear accelerations \[m/s²\], ground frame.
                 pub acceleration: [#na::Vector3<f64>; #n],
             }
         }
@@ -58,13 +58,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> To
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
     } else {
-        let zero: Vec<Vec<bool>> = model
-            .dynamics
-            .mass_matrix
-            .iter()
-            .map(|row| row.iter().map(|&id| model.pool.is_const(id, 0.0)).collect())
-            .collect();
-        let solve = super::solve::solve_function(&zero, &na);
+        let solve = super::solve::solve_function(&super::solve::structural_zeros(model), &na);
         let hand_written = super::dynamics_items::items(&na);
         quote!(#hand_written #solve)
     };
@@ -110,7 +104,10 @@ fn constants(layout: &Layout) -> TokenStream {
         Some(k) => format!(" Parameters folded to the `{}` preset: the functions ignore `p`.", layout.sizes[k].name),
         None => String::new(),
     };
-    let doc_model = format!(" Model `{name}`: {} ({convention} convention, {side} arm).{folded}", layout.doc);
+    // The layout's doc says what the robot is; the convention and side are said
+    // here once (the shipped layouts' docs no longer repeat them).
+    let what = layout.doc.trim_end().trim_end_matches('.');
+    let doc_model = format!(" Model `{name}`: {what}; {convention} convention, {side} arm.{folded}");
     let variant_docs = layout.points.iter().map(|p| {
         let body = if p.body == 0 { "ground".to_string() } else { layout.joints[p.body - 1].name.clone() };
         format!(" Point `{}`, fixed on the body of joint `{body}`.", p.name)
@@ -163,7 +160,8 @@ fn constants(layout: &Layout) -> TokenStream {
 fn params(layout: &Layout) -> TokenStream {
     let fields: Vec<Ident> = layout.parameters.iter().map(|p| ident(&p.name)).collect();
     let field_docs = layout.parameters.iter().map(|p| {
-        let unit = if p.unit.is_empty() { String::new() } else { format!(" [{}]", p.unit) };
+        // Escaped: rustdoc would read `[m]` as a link to an item `m`.
+        let unit = if p.unit.is_empty() { String::new() } else { format!(" \\[{}\\]", p.unit) };
         format!(" {}{unit}", if p.doc.is_empty() { &p.name } else { &p.doc })
     });
     let sizes: Vec<Ident> = layout.sizes.iter().map(|s| camel(&s.name)).collect();
@@ -460,8 +458,10 @@ fn function(
         );
         args.push(params_arg);
         let prologue = trig::prologue(source, &program.trig);
+        let arg_docs = super::dynamics_items::argument_docs(i.forces, i.disturbance);
         let attrs = quote! {
             #[doc = #doc]
+            #arg_docs
             #[doc = ""]
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]

@@ -26,6 +26,7 @@ mod write;
 pub use functions::{functions, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
 pub use latency::program_latency;
 pub use snippet::rust_snippet;
+pub use solve::solve_cost;
 pub use write::write_if_changed;
 
 use crate::model::Model;

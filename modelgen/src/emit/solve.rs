@@ -91,9 +91,28 @@ fn difference(first: Option<TokenStream>, products: &[(Ident, Ident)], counts: &
     }
 }
 
+/// The structural zeros of `model`'s mass matrix: `zero[i][j]` when `M_ij`
+/// is the constant 0.
+pub(super) fn structural_zeros(model: &crate::model::Model) -> Vec<Vec<bool>> {
+    model.dynamics.mass_matrix.iter().map(|row| row.iter().map(|&id| model.pool.is_const(id, 0.0)).collect()).collect()
+}
+
+/// `[additions, multiplications, divisions]` of the emitted
+/// `solve_mass_matrix` for `model` (what its doc comment states; no square
+/// roots), for `modelgen stats`.
+pub fn solve_cost(model: &crate::model::Model) -> [usize; 3] {
+    let counts = unrolled(&structural_zeros(model), &syn::parse_quote!(::nalgebra)).1;
+    [counts.add, counts.mul, counts.div]
+}
+
 /// The emitted `solve_mass_matrix` for a mass matrix with structural zeros
 /// `zero` (`zero[i][j]`: `M_ij` is the constant 0; symmetric).
 pub(super) fn solve_function(zero: &[Vec<bool>], na: &syn::Path) -> TokenStream {
+    unrolled(zero, na).0
+}
+
+/// [`solve_function`] and its operation counts.
+fn unrolled(zero: &[Vec<bool>], na: &syn::Path) -> (TokenStream, Counts) {
     let n = zero.len();
     let nz = pattern(zero);
     let mut counts = Counts::default();
@@ -163,7 +182,7 @@ pub(super) fn solve_function(zero: &[Vec<bool>], na: &syn::Path) -> TokenStream 
         " Cost: {} additions, {} multiplications, {} divisions, no square roots.",
         counts.add, counts.mul, counts.div
     );
-    quote! {
+    let tokens = quote! {
         /// Solves `M x = b` for this module's mass matrix M (from [`mass_matrix`] or
         /// one of the functions that return it) by an `L D Lᵀ` factorization and two
         /// triangular solves, unrolled at generation time: straight-line code over
@@ -193,7 +212,8 @@ pub(super) fn solve_function(zero: &[Vec<bool>], na: &syn::Path) -> TokenStream 
                 ::core::result::Result::Err(SingularMassMatrix)
             }
         }
-    }
+    };
+    (tokens, counts)
 }
 
 #[cfg(test)]

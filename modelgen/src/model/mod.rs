@@ -1,4 +1,6 @@
-//! The symbolic model: ids of every kinematic quantity of a [`Layout`].
+//! The symbolic model: ids of every kinematic and dynamic quantity of a
+//! [`Layout`] (points, bodies, Jacobians; with mass data M, C, g, friction,
+//! interaction torques, energies and the paper's eq. (18), see [`Dynamics`]).
 //!
 //! ## Conventions
 //! - All vectors are in the ground frame: positions [m], linear velocities

@@ -17,8 +17,17 @@
 //!   - reach: { to: reach, duration: 1.5, repetitions: 1 }                   # min-jerk out and back
 //!   - sinusoid: { coordinate: theta3, amplitude: 0.3, frequency: 0.5, cycles: 2 }
 //!   - hold: { duration: 0.5 }
-//! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, for `impedance` mode
+//! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, at an interaction point
 //! ```
+//!
+//! The patient force is constant, in the ground frame, and acts at one of the
+//! layout's `interaction_points` (any other point is an error at the
+//! `point:` key). Where it acts depends on the mode (see [`crate::sim`]):
+//! `impedance` applies it to the plant (the patient pushing against the
+//! assisting springs); `kinematic` includes its `−JᵀΓ` in the replayed
+//! torques; `computed-torque` ignores it unless the run asks for it as a
+//! disturbance (`Options::disturbance`, the CLI's `--disturbance`), which the
+//! controller does not know about.
 //!
 //! Minimum-jerk legs follow `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` (rest to rest). A
 //! sinusoid is `q = c + A sin(2π f t)` about the pose it starts from, for whole
@@ -312,6 +321,22 @@ impl Exercise {
                         hint: "name one of the layout's points".into(),
                     }
                 })?;
+                // Only an interaction point has the Jacobian rows Σ JᵀΓ is built
+                // from: a force anywhere else would be silently dropped.
+                if !layout.interaction_points.contains(&point) {
+                    let known: Vec<&str> =
+                        layout.interaction_points.iter().map(|&p| layout.points[p].name.as_str()).collect();
+                    return Err(invalid(
+                        "patient_force.point",
+                        &if known.is_empty() {
+                            "an interaction point (the layout has none)".to_string()
+                        } else {
+                            format!("one of the layout's interaction points ({})", known.join(", "))
+                        },
+                        format!("`{}`, which is not one", f.point),
+                        "name a point listed in the layout's `interaction_points`, or add it there",
+                    ));
+                }
                 Some((point, f.force))
             }
         };

@@ -6,4 +6,4 @@ pub mod exercise;
 pub mod run;
 
 pub use exercise::Exercise;
-pub use run::{simulate, Mode, Options, Run, Sample, Summary};
+pub use run::{patient_force_applied, simulate, Mode, Options, Run, Sample, Summary};

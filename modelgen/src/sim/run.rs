@@ -4,14 +4,19 @@
 //! The model is evaluated through compiled [`Tape`]s, so any layout can be
 //! simulated without compiling emitted code. Conventions:
 //! - **kinematic**: the arm follows the exercise exactly; torques are the
-//!   inverse dynamics `τ = M q̈ + C q̇ + g + τ_f − JᵀΓ` along it.
+//!   inverse dynamics `τ = M q̈ + C q̇ + g + τ_f − JᵀΓ` along it, Γ the
+//!   exercise's patient force (zero without one).
 //! - **computed-torque**: `τ = M̂ (q̈_d + K_d ė + K_p e) + b̂(q, q̇)` with the
 //!   controller's model (hat) at the chosen size, `e = q_d − q`,
 //!   `K_p = ω²`, `K_d = 2ω` (critically damped, ω = 20 rad/s); the plant may
-//!   differ (another size, or all masses and inertias scaled).
+//!   differ (another size, or all masses and inertias scaled). The exercise's
+//!   patient force is *not* applied: the controller's bias assumes Γ = 0, so a
+//!   force on the plant would be a disturbance it does not know about. Ask for
+//!   that explicitly with [`Options::disturbance`] (the CLI's `--disturbance`).
 //! - **impedance**: `τ = ĝ(q) + K (q_d − q) + D (q̇_d − q̇)`, with per-joint
 //!   `K_i = ω² M_ii`, `D_i = 2ω M_ii` at the start pose, ω = [`IMPEDANCE_OMEGA`]:
-//!   a soft spring that assists as needed while the patient's force acts at its point.
+//!   a soft spring that assists as needed while the patient's force acts at its
+//!   point on the plant.
 //!
 //! The plant is integrated with RK4 at the exercise's control rate, torques
 //! held over each step. For the dynamic modes the energy bookkeeping
@@ -48,6 +53,11 @@ pub struct Options {
     pub plant_size: Option<usize>,
     /// Factor on every mass and inertia of the plant (1.0: none).
     pub plant_mass_scale: f64,
+    /// Computed-torque mode only: apply the exercise's patient force to the
+    /// plant as a disturbance the controller does not model (default off:
+    /// computed torque then runs without it). An error in the other modes,
+    /// which apply it anyway, and for an exercise without a patient force.
+    pub disturbance: bool,
 }
 
 /// One written sample.
@@ -144,6 +154,15 @@ impl Evaluator {
     }
 }
 
+/// Whether a run in `mode` applies the exercise's patient force (to the plant,
+/// or in kinematic mode to the replayed torques).
+pub fn patient_force_applied(mode: Mode, disturbance: bool) -> bool {
+    match mode {
+        Mode::Kinematic | Mode::Impedance => true,
+        Mode::ComputedTorque => disturbance,
+    }
+}
+
 /// The plant's layout: another preset and/or scaled masses.
 fn plant_layout(layout: &Layout, scale: f64) -> Layout {
     let mut plant = layout.clone();
@@ -179,17 +198,26 @@ pub fn simulate(
     } else {
         Evaluator::new(model, layout.parameter_values(options.plant_size.unwrap_or(options.size)))
     };
+    if options.disturbance && options.mode != Mode::ComputedTorque {
+        return Err("a disturbance is for computed-torque mode; the other modes apply the patient force anyway".into());
+    }
+    if options.disturbance && exercise.patient_force.is_none() {
+        return Err("a disturbance needs the exercise's `patient_force`, and this exercise has none".into());
+    }
     let mut ext = vec![0.0; controller.ext_len];
-    if let Some((point, force)) = exercise.patient_force {
-        if let Some(j) = layout.interaction_points.iter().position(|&p| p == point) {
-            for axis in 0..3 {
-                ext[model.dynamics.force_atom(j, axis).expect("an atom per axis")] = force[axis];
-            }
-        } else if options.mode == Mode::Impedance {
-            return Err(format!(
+    if let Some((point, force)) =
+        exercise.patient_force.filter(|_| patient_force_applied(options.mode, options.disturbance))
+    {
+        // `Exercise::from_yaml` checks the point; an `Exercise` built by hand
+        // gets the same refusal instead of a force silently dropped.
+        let j = layout.interaction_points.iter().position(|&p| p == point).ok_or_else(|| {
+            format!(
                 "the patient force acts at `{}`, which is not one of the layout's interaction points",
                 layout.points[point].name
-            ));
+            )
+        })?;
+        for axis in 0..3 {
+            ext[model.dynamics.force_atom(j, axis).expect("an atom per axis")] = force[axis];
         }
     }
     let no_ext = vec![0.0; controller.ext_len];
