@@ -1,7 +1,7 @@
 //! Glue between what the integration tests compare.
 //!
 //! * [`chain_from_layout`] / [`point_from_layout`]: a validated modelgen
-//!   [`Layout`] with numeric parameter values → the [`reference`]'s data model.
+//!   [`Layout`] with numeric parameter values → the [`reference`](mod@crate::reference)'s data model.
 //!   The two data models were written independently but agree on every
 //!   convention (checked against `modelgen::layout`'s and `reference`'s docs):
 //!   body 0 is the ground and joint `k` creates body `k + 1`, whose origin is

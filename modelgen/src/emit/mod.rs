@@ -52,7 +52,7 @@ impl Default for EmitOptions {
 }
 
 /// The parameter-only values the emitted `Prepared` holds for `model`: what
-/// the `_with_trig` twins read instead of computing (see [`Hoist`]).
+/// the `_with_trig` twins read instead of computing (see [`Hoist`](crate::program::Hoist)).
 pub fn hoist(model: &Model) -> crate::program::Hoist {
     items::hoist(model, &functions(model))
 }

@@ -10,7 +10,7 @@ use super::{ExprId, Func, Node, Pool, Var};
 pub struct Env<'a> {
     /// Parameter values, in layout order.
     pub params: &'a [f64],
-    /// Joint coordinates `q` [rad or m].
+    /// Joint coordinates `q` \[rad or m\].
     pub q: &'a [f64],
     /// Joint rates `q̇`.
     pub qd: &'a [f64],

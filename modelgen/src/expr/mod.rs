@@ -51,11 +51,11 @@ impl ExprId {
 /// A variable that expressions can be differentiated with respect to.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Var {
-    /// Joint coordinate `q_i` [rad or m].
+    /// Joint coordinate `q_i` \[rad or m\].
     Q(u32),
-    /// Joint rate `q̇_i` [rad/s or m/s].
+    /// Joint rate `q̇_i` \[rad/s or m/s\].
     Qd(u32),
-    /// Joint acceleration `q̈_i` [rad/s² or m/s²].
+    /// Joint acceleration `q̈_i` \[rad/s² or m/s²\].
     Qdd(u32),
     /// Layout parameter number `i` (a length, a mass, …).
     Param(u32),

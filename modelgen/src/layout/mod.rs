@@ -65,12 +65,12 @@ pub enum Side {
 /// A joint's kind, with its unit axis in the parent body frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum JointKind {
-    /// Rotation by `q` [rad] about `axis`.
+    /// Rotation by `q` \[rad\] about `axis`.
     Revolute {
         /// Rotation axis.
         axis: Unit<Vector3<f64>>,
     },
-    /// Translation by `q` [m] along `axis`.
+    /// Translation by `q` \[m\] along `axis`.
     Prismatic {
         /// Slide direction.
         axis: Unit<Vector3<f64>>,
@@ -108,7 +108,7 @@ pub struct Joint {
     pub name: String,
     /// Parent body index (0 = ground); the joint creates body `index + 1`.
     pub parent: usize,
-    /// Joint position relative to the parent body's origin, parent frame [m].
+    /// Joint position relative to the parent body's origin, parent frame \[m\].
     pub origin: [ParamExpr; 3],
     /// Kind and axis.
     pub kind: JointKind,
@@ -122,9 +122,9 @@ pub struct Joint {
 /// `s = tanh(q̇ / smooth)`, or `sign(q̇)` without a smoothing scale.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Friction {
-    /// Viscous coefficient [N·m·s/rad or N·s/m].
+    /// Viscous coefficient \[N·m·s/rad or N·s/m\].
     pub viscous: ParamExpr,
-    /// Coulomb magnitude [N·m or N].
+    /// Coulomb magnitude \[N·m or N\].
     pub coulomb: ParamExpr,
     /// Velocity scale of the smooth law, if any.
     pub smooth: Option<ParamExpr>,
@@ -138,11 +138,11 @@ pub struct Inertia {
     pub name: String,
     /// The body it is fixed on.
     pub body: usize,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: ParamExpr,
-    /// Centre of mass from the body origin, body frame [m].
+    /// Centre of mass from the body origin, body frame \[m\].
     pub com: [ParamExpr; 3],
-    /// Inertia about the centre of mass, body frame, `[xx, yy, zz, xy, xz, yz]` [kg·m²].
+    /// Inertia about the centre of mass, body frame, `[xx, yy, zz, xy, xz, yz]` \[kg·m²\].
     pub inertia: [ParamExpr; 6],
 }
 
@@ -152,11 +152,11 @@ pub struct Inertia {
 pub struct Contact {
     /// The point's index.
     pub point: usize,
-    /// Viscous coefficient [N·s/m].
+    /// Viscous coefficient \[N·s/m\].
     pub viscous: ParamExpr,
-    /// Coulomb magnitude [N].
+    /// Coulomb magnitude \[N\].
     pub coulomb: ParamExpr,
-    /// Velocity scale [m/s].
+    /// Velocity scale \[m/s\].
     pub smooth: ParamExpr,
 }
 
@@ -176,7 +176,7 @@ pub struct Point {
     pub name: String,
     /// The body it moves with.
     pub body: usize,
-    /// Offset from the body origin, body frame [m].
+    /// Offset from the body origin, body frame \[m\].
     pub offset: [ParamExpr; 3],
 }
 
@@ -195,7 +195,7 @@ pub struct Layout {
     pub side: Side,
     /// Index (0, 1, 2 for x, y, z) of the mirror-plane normal.
     pub lateral_axis: usize,
-    /// Gravity acceleration in the ground frame [m/s²].
+    /// Gravity acceleration in the ground frame \[m/s²\].
     pub gravity: [ParamExpr; 3],
     /// Size presets.
     pub sizes: Vec<SizePreset>,

@@ -62,9 +62,9 @@ pub(crate) struct RawModuleType {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawBody {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub(crate) mass: Scalar,
-    /// Centre of mass from the body origin (or from `on`), body frame [m].
+    /// Centre of mass from the body origin (or from `on`), body frame \[m\].
     #[serde(default)]
     pub(crate) com: Option<Vec<Scalar>>,
     /// Inertia about the centre of mass [kg·m²]: `[ixx, iyy, izz]` or
@@ -77,10 +77,10 @@ pub(crate) struct RawBody {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct RawFriction {
-    /// Viscous coefficient [N·m·s/rad or N·s/m].
+    /// Viscous coefficient \[N·m·s/rad or N·s/m\].
     #[serde(default)]
     pub(crate) viscous: Option<Scalar>,
-    /// Coulomb friction magnitude [N·m or N].
+    /// Coulomb friction magnitude \[N·m or N\].
     #[serde(default)]
     pub(crate) coulomb: Option<Scalar>,
     /// Velocity scale of the smooth law `s = tanh(q̇ / smooth)`; without it `s = sign(q̇)`.
@@ -100,9 +100,9 @@ pub(crate) struct RawExtraBody {
     pub(crate) doc: String,
     /// The point whose body carries it; `com` is measured from this point.
     pub(crate) on: String,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub(crate) mass: Scalar,
-    /// Centre of mass from `on`, body frame [m].
+    /// Centre of mass from `on`, body frame \[m\].
     #[serde(default)]
     pub(crate) com: Option<Vec<Scalar>>,
     /// Inertia about the centre of mass, as in [`RawBody`].
@@ -117,13 +117,13 @@ pub(crate) struct RawExtraBody {
 pub(crate) struct RawContact {
     /// The named point.
     pub(crate) point: String,
-    /// Viscous coefficient [N·s/m].
+    /// Viscous coefficient \[N·s/m\].
     #[serde(default)]
     pub(crate) viscous: Option<Scalar>,
-    /// Coulomb force magnitude [N].
+    /// Coulomb force magnitude \[N\].
     #[serde(default)]
     pub(crate) coulomb: Option<Scalar>,
-    /// Velocity scale [m/s] (default 0.001).
+    /// Velocity scale \[m/s\] (default 0.001).
     #[serde(default)]
     pub(crate) smooth: Option<Scalar>,
 }
@@ -198,7 +198,7 @@ pub(crate) struct RawLayout {
     /// Normal of the sagittal mirror plane: `x`, `y` or `z` (default `y`).
     #[serde(default)]
     pub(crate) lateral_axis: Option<String>,
-    /// Gravity acceleration in the ground frame [m/s²] (default `[0, 0, -9.81]`).
+    /// Gravity acceleration in the ground frame \[m/s²\] (default `[0, 0, -9.81]`).
     #[serde(default)]
     pub(crate) gravity: Option<Vec<Scalar>>,
     /// Size presets, in order, name → description.

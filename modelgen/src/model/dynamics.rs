@@ -81,7 +81,7 @@ pub(super) enum LoadFrame {
 pub enum External {
     /// Component `axis` of gravity (substituted before emission).
     Gravity(usize),
-    /// Component `axis` of the force at interaction point number `point` [N].
+    /// Component `axis` of the force at interaction point number `point` \[N\].
     Force {
         /// Index into the layout's `interaction_points`.
         point: usize,
@@ -126,9 +126,9 @@ pub struct Dynamics {
     pub mass_matrix: Vec<Vec<ExprId>>,
     /// `C[i][j]`.
     pub coriolis_matrix: Vec<Vec<ExprId>>,
-    /// Kinetic energy T [J].
+    /// Kinetic energy T \[J\].
     pub kinetic_energy: ExprId,
-    /// Potential energy V = −Σ m gᵀ p_c [J].
+    /// Potential energy V = −Σ m gᵀ p_c \[J\].
     pub potential_energy: ExprId,
 }
 

@@ -3,9 +3,9 @@
 //! interaction torques, energies and the paper's eq. (18), see [`Dynamics`]).
 //!
 //! ## Conventions
-//! - All vectors are in the ground frame: positions [m], linear velocities
-//!   [m/s], accelerations [m/s²], angular velocities [rad/s], angular
-//!   accelerations [rad/s²]. Orientations map body-frame vectors to the ground.
+//! - All vectors are in the ground frame: positions \[m\], linear velocities
+//!   \[m/s\], accelerations \[m/s²\], angular velocities \[rad/s\], angular
+//!   accelerations \[rad/s²\]. Orientations map body-frame vectors to the ground.
 //! - `linear_jacobians[p]` is `∂v_p/∂q̇`, 3 × DOF: row `k` is the ground-frame
 //!   axis x, y, z, column `i` is coordinate `i`.
 //! - `end_jacobian` is the geometric Jacobian of the end point, 6 × DOF: rows

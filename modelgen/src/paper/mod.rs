@@ -1,4 +1,4 @@
-//! The paper's printed appendix and its errata (see [`errata`]).
+//! The paper's printed appendix and its errata (see [`errata()`]).
 
 pub mod errata;
 mod formula;

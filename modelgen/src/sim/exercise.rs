@@ -105,7 +105,7 @@ struct RawForce {
 /// One piece of motion, from the pose where the previous one ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Segment {
-    /// Min-jerk to `to` and back, `repetitions` times; `duration` per leg [s].
+    /// Min-jerk to `to` and back, `repetitions` times; `duration` per leg \[s\].
     MinJerk {
         /// Target pose (all coordinates).
         to: Vec<f64>,
@@ -118,14 +118,14 @@ pub enum Segment {
     Sinusoid {
         /// Coordinate index.
         coordinate: usize,
-        /// Amplitude [rad or m].
+        /// Amplitude \[rad or m\].
         amplitude: f64,
-        /// Frequency [Hz].
+        /// Frequency \[Hz\].
         frequency: f64,
         /// Number of cycles.
         cycles: u32,
     },
-    /// Stay still [s].
+    /// Stay still \[s\].
     Hold(f64),
 }
 
@@ -345,12 +345,12 @@ impl Exercise {
         Ok(Exercise { name: raw.name, doc: raw.doc, sample_rate, control_rate, start, segments, range, patient_force })
     }
 
-    /// Total duration [s].
+    /// Total duration \[s\].
     pub fn duration(&self) -> f64 {
         self.segments.iter().map(segment_duration).sum()
     }
 
-    /// The desired motion at time `t` [s] (clamped to the exercise).
+    /// The desired motion at time `t` \[s\] (clamped to the exercise).
     pub fn desired(&self, t: f64) -> Desired {
         let n = self.start.len();
         let mut rest = t.max(0.0);

@@ -28,7 +28,7 @@ use crate::layout::{Layout, ParamExpr};
 use crate::model::Model;
 use nalgebra::{DMatrix, DVector};
 
-/// Natural frequency [rad/s] of the impedance controller's joint springs.
+/// Natural frequency \[rad/s\] of the impedance controller's joint springs.
 pub const IMPEDANCE_OMEGA: f64 = 6.0;
 
 /// How the arm is driven.
@@ -63,7 +63,7 @@ pub struct Options {
 /// One written sample.
 #[derive(Debug, Clone)]
 pub struct Sample {
-    /// Time [s].
+    /// Time \[s\].
     pub t: f64,
     /// Desired coordinates.
     pub q_desired: Vec<f64>,
@@ -82,13 +82,13 @@ pub struct Sample {
 /// Per-joint results of a run.
 #[derive(Debug, Clone, Default)]
 pub struct Summary {
-    /// max |τ_i| [N·m or N].
+    /// max |τ_i| \[N·m or N\].
     pub peak_torque: Vec<f64>,
-    /// max |τ_i q̇_i| [W].
+    /// max |τ_i q̇_i| \[W\].
     pub peak_power: Vec<f64>,
     /// RMS of q_d − q.
     pub rms_tracking_error: Vec<f64>,
-    /// `[W_robot, W_patient, W_friction, ΔE]` [J] for the dynamic modes.
+    /// `[W_robot, W_patient, W_friction, ΔE]` \[J\] for the dynamic modes.
     pub energy: Option<[f64; 4]>,
 }
 
