@@ -33,11 +33,12 @@ fn ui() {
     }
     // trybuild builds the macro and its dependency tree again, in a target
     // directory of its own (its rustflags differ, so nothing could be shared).
-    // The workspace's `build-override` opt-level 3 (for fast generation in
-    // build scripts) would compile modelgen, syn and nalgebra optimized there
+    // The workspace's opt-levels for fast generation (`build-override` 3,
+    // modelgen 1) would compile modelgen, syn and nalgebra optimized there
     // too, for cases that only fail; debug info is not needed either. Cargo
     // reads these for trybuild's child `cargo check`, above the manifest.
     std::env::set_var("CARGO_PROFILE_DEV_BUILD_OVERRIDE_OPT_LEVEL", "0");
+    std::env::set_var("CARGO_PROFILE_DEV_PACKAGE_MODELGEN_OPT_LEVEL", "0");
     std::env::set_var("CARGO_PROFILE_DEV_BUILD_OVERRIDE_DEBUG", "0");
     std::env::set_var("CARGO_PROFILE_DEV_DEBUG", "0");
     let t = trybuild::TestCases::new();
