@@ -1,4 +1,5 @@
-//! `model!("layouts/x.yaml")`: expands to the items modelgen emits for a layout.
+//! `model!("layouts/x.yaml")`: expands to the items modelgen emits for a
+//! layout (its kinematics and, with mass data, its dynamics).
 //!
 //! ```ignore
 //! pub mod upper_limb {

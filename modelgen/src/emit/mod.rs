@@ -23,6 +23,7 @@ mod trig;
 mod write;
 
 pub use snippet::rust_snippet;
+pub use solve::solve_cost;
 pub use write::write_if_changed;
 
 use crate::model::Model;

@@ -17,8 +17,17 @@
 //!   - reach: { to: reach, duration: 1.5, repetitions: 1 }                   # min-jerk out and back
 //!   - sinusoid: { coordinate: theta3, amplitude: 0.3, frequency: 0.5, cycles: 2 }
 //!   - hold: { duration: 0.5 }
-//! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, for `impedance` mode
+//! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, at an interaction point
 //! ```
+//!
+//! The patient force is constant, in the ground frame, and acts at one of the
+//! layout's `interaction_points` (any other point is an error at the
+//! `point:` key). Where it acts depends on the mode (see [`crate::sim`]):
+//! `impedance` applies it to the plant (the patient pushing against the
+//! assisting springs); `kinematic` includes its `−JᵀΓ` in the replayed
+//! torques; `computed-torque` ignores it unless the run asks for it as a
+//! disturbance (`Options::disturbance`, the CLI's `--disturbance`), which the
+//! controller does not know about.
 //!
 //! Minimum-jerk legs follow `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` (rest to rest). A
 //! sinusoid is `q = c + A sin(2π f t)` about the pose it starts from, for whole
@@ -111,7 +120,7 @@ struct RawForce {
 /// One piece of motion, from the pose where the previous one ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Segment {
-    /// Min-jerk to `to` and back, `repetitions` times; `duration` per leg [s].
+    /// Min-jerk to `to` and back, `repetitions` times; `duration` per leg \[s\].
     MinJerk {
         /// Target pose (all coordinates).
         to: Vec<f64>,
@@ -124,14 +133,14 @@ pub enum Segment {
     Sinusoid {
         /// Coordinate index.
         coordinate: usize,
-        /// Amplitude [rad or m].
+        /// Amplitude \[rad or m\].
         amplitude: f64,
-        /// Frequency [Hz].
+        /// Frequency \[Hz\].
         frequency: f64,
         /// Number of cycles.
         cycles: u32,
     },
-    /// Stay still [s].
+    /// Stay still \[s\].
     Hold(f64),
 }
 
@@ -361,6 +370,22 @@ impl Exercise {
                         hint: "name one of the layout's points".into(),
                     }
                 })?;
+                // Only an interaction point has the Jacobian rows Σ JᵀΓ is built
+                // from: a force anywhere else would be silently dropped.
+                if !layout.interaction_points.contains(&point) {
+                    let known: Vec<&str> =
+                        layout.interaction_points.iter().map(|&p| layout.points[p].name.as_str()).collect();
+                    return Err(invalid(
+                        "patient_force.point",
+                        &if known.is_empty() {
+                            "an interaction point (the layout has none)".to_string()
+                        } else {
+                            format!("one of the layout's interaction points ({})", known.join(", "))
+                        },
+                        format!("`{}`, which is not one", f.point),
+                        "name a point listed in the layout's `interaction_points`, or add it there",
+                    ));
+                }
                 for (i, v) in f.force.iter().enumerate() {
                     if !(v.is_finite() && v.abs() <= MAX_FORCE) {
                         return Err(invalid(
@@ -378,12 +403,12 @@ impl Exercise {
         Ok(Exercise { name: raw.name, doc: raw.doc, sample_rate, control_rate, start, segments, range, patient_force })
     }
 
-    /// Total duration [s].
+    /// Total duration \[s\].
     pub fn duration(&self) -> f64 {
         self.segments.iter().map(segment_duration).sum()
     }
 
-    /// The desired motion at time `t` [s] (clamped to the exercise).
+    /// The desired motion at time `t` \[s\] (clamped to the exercise).
     pub fn desired(&self, t: f64) -> Desired {
         let n = self.start.len();
         let mut rest = t.max(0.0);

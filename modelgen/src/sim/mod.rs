@@ -7,4 +7,4 @@ pub mod exercise;
 pub mod run;
 
 pub use exercise::Exercise;
-pub use run::{simulate, simulate_with, Mode, Options, Run, Sample, Summary};
+pub use run::{patient_force_applied, simulate, simulate_with, Mode, Options, Run, Sample, Summary};
