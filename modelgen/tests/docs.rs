@@ -163,5 +163,6 @@ fn eval_takes_the_disturbance_lambda() {
         assert!((x.as_f64().unwrap() - want).abs() < 1e-9, "q̈[{k}] = {x}, want {want}");
     }
     let bad = modelgen(&["eval", "--q", "0,0,0,0,0,0,0", "--lambda", "1,2"]);
-    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("--lambda has 2 values"));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success() && stderr.contains("--lambda") && stderr.contains("expected 7"), "{stderr}");
 }
