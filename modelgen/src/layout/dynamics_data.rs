@@ -3,13 +3,13 @@
 //! positive definite and obeying the triangle inequality — for every size
 //! preset, since a parameterized body can be valid for one preset only.
 
+use super::checker::Checker;
 use super::raw::{RawBody, RawLayout};
-use super::validate::Ctx;
 use super::*;
 use crate::error::Error;
 use nalgebra::{Matrix3, SymmetricEigen};
 
-fn vector_or_zero(ctx: &Ctx<'_>, path: &str, v: &Option<Vec<raw::Scalar>>) -> Result<[ParamExpr; 3]> {
+fn vector_or_zero(ctx: &Checker<'_>, path: &str, v: &Option<Vec<raw::Scalar>>) -> Result<[ParamExpr; 3]> {
     match v {
         Some(v) => ctx.vector(path, v),
         None => Ok([ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(0.0)]),
@@ -17,7 +17,7 @@ fn vector_or_zero(ctx: &Ctx<'_>, path: &str, v: &Option<Vec<raw::Scalar>>) -> Re
 }
 
 /// Reads a body's mass properties (unchecked values: see [`check_inertias`]).
-pub(super) fn inertia(ctx: &Ctx<'_>, path: &str, name: &str, body: usize, raw: &RawBody) -> Result<Inertia> {
+pub(super) fn inertia(ctx: &Checker<'_>, path: &str, name: &str, body: usize, raw: &RawBody) -> Result<Inertia> {
     let mass = ctx.scalar(&format!("{path}.mass"), &raw.mass)?;
     let com = vector_or_zero(ctx, &format!("{path}.com"), &raw.com)?;
     let ipath = format!("{path}.inertia");
@@ -47,7 +47,7 @@ pub(super) fn inertia(ctx: &Ctx<'_>, path: &str, name: &str, body: usize, raw: &
 
 /// Checks every body at every size preset.
 pub(super) fn check_inertias(
-    ctx: &Ctx<'_>,
+    ctx: &Checker<'_>,
     inertias: &[Inertia],
     paths: &[String],
     parameters: &[Parameter],
@@ -91,7 +91,7 @@ pub(super) fn check_inertias(
 }
 
 /// Reads the skin-friction contacts and the interaction points.
-pub(super) fn contacts(ctx: &Ctx<'_>, raw: &RawLayout, points: &[Point]) -> Result<(Vec<Contact>, Vec<usize>)> {
+pub(super) fn contacts(ctx: &Checker<'_>, raw: &RawLayout, points: &[Point]) -> Result<(Vec<Contact>, Vec<usize>)> {
     let known: Vec<&str> = points.iter().map(|p| p.name.as_str()).collect();
     let find = |path: &str, name: &str| {
         points.iter().position(|p| p.name == name).ok_or_else(|| ctx.unknown(path, "point", name, &known))

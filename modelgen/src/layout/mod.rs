@@ -29,7 +29,10 @@
 //! revolute axis `a → −S a`, so that the same joint angle gives the mirror-image
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
+mod checker;
+mod diagnostics;
 mod dynamics_data;
+mod expand;
 mod limits;
 pub(crate) mod locate;
 pub mod names;
@@ -398,7 +401,7 @@ fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<Str
     if bytes.len() as u64 > limit {
         return Err(too_large(bytes.len() as u64));
     }
-    String::from_utf8(bytes).map_err(|e| validate::not_utf8(shown, e))
+    String::from_utf8(bytes).map_err(|e| diagnostics::not_utf8(shown, e))
 }
 
 /// The paper's upper-limb robot, shipped inside the crate.
