@@ -167,7 +167,22 @@ pub fn functions(model: &Model) -> Vec<Function> {
     if !model.layout.inertias.is_empty() {
         out.extend(dynamics_functions(model));
     }
+    out.extend(regressor_functions(model));
     out
+}
+
+/// The regressor functions, emitted when the model has a regressor.
+fn regressor_functions(model: &Model) -> Vec<Function> {
+    let Some(reg) = &model.regressor else { return Vec::new() };
+    let dof = model.layout.dof();
+    let (n, nb) = (reg.len(), reg.base.len());
+    let flat = |rows: &[Vec<ExprId>]| rows.iter().flatten().copied().collect::<Vec<_>>();
+    vec![
+        single("regressor", "The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.", Inputs::QQDQDD, Shape::Matrix(dof, n), flat(&reg.rows)).trig_twin(),
+        single("standard_parameters", "The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m [kg], m c [kg·m] and the inertia about the body origin [kg·m²] (body frame), then the friction coefficients.", Inputs::PARAMS, Shape::Vector(n), reg.values.clone()),
+        single("base_regressor", "The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.", Inputs::QQDQDD, Shape::Matrix(dof, nb), flat(&reg.base.rows)),
+        single("base_parameters", "The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.", Inputs::PARAMS, Shape::Vector(nb), reg.base.values.clone()),
+    ]
 }
 
 /// The dynamics functions, emitted when the layout has mass data.

@@ -66,7 +66,8 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, hoist: &Hoist) -> To
             .collect();
         let solve = super::solve::solve_function(&zero, &na);
         let hand_written = super::dynamics_items::items(&na);
-        quote!(#hand_written #solve)
+        let regressor = super::regressor_items::items(model);
+        quote!(#hand_written #solve #regressor)
     };
     let trig = super::elementary::items(options.cpu_dispatch);
     quote! {

@@ -17,6 +17,7 @@ mod expr;
 pub mod functions;
 mod items;
 mod latency;
+mod regressor_items;
 mod snippet;
 mod solve;
 mod tanh_batch;

@@ -198,8 +198,8 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         loads.push(Load { point: contact.point, force, frame: LoadFrame::Pass });
     }
     let pass = match layout.convention {
-        Convention::Serial => super::newton_euler_local::pass(model, g_atoms, &loads),
-        Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms, &loads),
+        Convention::Serial => super::newton_euler_local::pass(model, g_atoms, &loads, None),
+        Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms, &loads, None),
     };
     let p = &mut model.pool;
     let tau = pass.tau;

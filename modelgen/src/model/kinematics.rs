@@ -171,8 +171,10 @@ pub(super) fn derive(layout: &Layout) -> Model {
         gravity,
         joint_frames,
         dynamics: Default::default(),
+        regressor: None,
     };
     model.dynamics = super::dynamics::derive(&mut model);
+    model.regressor = super::regressor::derive(&mut model);
     model
 }
 

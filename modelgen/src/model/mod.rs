@@ -16,15 +16,19 @@
 //! differentiating positions, with much smaller expression DAGs; the unit tests
 //! check one against the other.
 
+mod base_parameters;
 mod crba;
 mod dynamics;
 mod kinematics;
 mod newton_euler_ground;
 mod newton_euler_local;
+mod regressor;
 mod regroup;
 pub(crate) mod vec3;
 
+pub use base_parameters::BaseParameters;
 pub use dynamics::{christoffel, Dynamics, External};
+pub use regressor::{Regressor, StandardNames, StandardParameter, BODY_PARAMETER_SUFFIXES};
 pub use vec3::{M3, V3};
 
 use crate::error::{Error, Result};
@@ -93,6 +97,10 @@ pub struct Model {
     pub joint_frames: Vec<JointFrame>,
     /// The dynamics terms.
     pub dynamics: Dynamics,
+    /// The standard-parameter regressor and the base parameters, for a
+    /// layout with mass data (`None` without, or for a chain too large to
+    /// derive its columns symbolically; see `regressor`).
+    pub regressor: Option<Regressor>,
 }
 
 impl Model {

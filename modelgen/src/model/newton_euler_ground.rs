@@ -141,12 +141,18 @@ pub(super) fn add_wrench(p: &mut Pool, force: &mut [V3], moment: &mut [V3], b: u
     moment[b] = vec3::add(p, moment[b], n);
 }
 
-pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
+/// The pass; `masses` replaces the layout's lumped groups (per body, `Some`
+/// at group roots, about the group origin in its frame) when given — the
+/// regressor passes fresh atoms.
+pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Option<&[Option<Group>]>) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
     let p = &mut model.pool;
     let (root, shift) = groups(p, layout);
-    let lumped = lump(p, layout, &root, &shift);
+    let lumped = match masses {
+        Some(m) => m.to_vec(),
+        None => lump(p, layout, &root, &shift),
+    };
     let zero = vec3::zero(p);
     let mut force = vec![zero; nb];
     let mut moment = vec![zero; nb];

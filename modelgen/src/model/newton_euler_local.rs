@@ -29,7 +29,7 @@
 
 use super::dynamics::{dot, transpose, Load, LoadFrame, Pass};
 use super::kinematics::lower3;
-use super::newton_euler_ground::add_wrench;
+use super::newton_euler_ground::{add_wrench, Group};
 use super::vec3::{self, M3, V3};
 use super::Model;
 use crate::expr::{Pool, Var};
@@ -107,7 +107,10 @@ fn to_group_frame(p: &mut Pool, layout: &Layout, root: &[usize], links: &[Option
     })
 }
 
-pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
+/// The pass; `masses` replaces the layout's regrouped groups (per body, `Some`
+/// at group roots, about the group origin in its frame) when given — the
+/// regressor passes fresh atoms.
+pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Option<&[Option<Group>]>) -> Pass {
     let layout = &model.layout;
     let nb = layout.bodies();
     let p = &mut model.pool;
@@ -160,7 +163,10 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load]) -> Pass {
         local[j + 1] = child;
     }
 
-    let groups = super::regroup::regrouped(p, layout, &root, &shift);
+    let groups = match masses {
+        Some(m) => m.to_vec(),
+        None => super::regroup::regrouped(p, layout, &root, &shift),
+    };
     let mut force = vec![zero; nb];
     let mut moment = vec![zero; nb];
     let mut kinetic = Vec::new();

@@ -29,7 +29,7 @@ use crate::expr::Pool;
 use crate::layout::{JointKind, Layout};
 
 /// The basis axis `k` of a unit axis `±e_k`, if it is one.
-fn basis_axis(axis: &nalgebra::Vector3<f64>) -> Option<usize> {
+pub(super) fn basis_axis(axis: &nalgebra::Vector3<f64>) -> Option<usize> {
     (0..3).find(|&k| axis[k].abs() == 1.0 && (0..3).all(|j| j == k || axis[j] == 0.0))
 }
 
@@ -43,7 +43,7 @@ pub(super) fn regrouped(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[
 
 /// Moves what each revolute joint's child cannot change to its parent group,
 /// from the tip to the base (`root`, `shift` from `newton_euler_ground::groups`).
-fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3], groups: &mut [Option<Group>]) {
+pub(super) fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3], groups: &mut [Option<Group>]) {
     let zero = p.zero();
     for (j, joint) in layout.joints.iter().enumerate().rev() {
         let JointKind::Revolute { axis } = joint.kind else { continue };

@@ -39,6 +39,8 @@
 //! * [`projected`] – projected Newton–Euler (Kane) form, any convention.
 //! * [`dynamics`] – convention-dispatching dynamics API, energies, Coriolis
 //!   matrix, external forces.
+//! * [`standard`] – inverse dynamics from standard inertial parameters
+//!   (mass, first moment, inertia about the body origin), any values.
 //! * [`random`] – seeded random chains and states for tests.
 
 use nalgebra::{Matrix3, Vector3};
@@ -53,6 +55,7 @@ pub mod random;
 pub mod rnea;
 pub mod rotation;
 pub mod spatial;
+pub mod standard;
 
 #[cfg(test)]
 mod closed_form;

@@ -32,8 +32,19 @@ pub(crate) fn body_spatial_inertias(chain: &Chain) -> Vec<Matrix6<f64>> {
 /// Generalized forces `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` by spatial RNEA.
 /// Panics unless `chain.convention` is [`Convention::Serial`].
 pub fn spatial_rnea(chain: &Chain, q: &DVector<f64>, qd: &DVector<f64>, qdd: &DVector<f64>) -> DVector<f64> {
+    spatial_rnea_with(chain, &body_spatial_inertias(chain), q, qd, qdd)
+}
+
+/// [`spatial_rnea`] with the bodies' spatial inertias about their origins
+/// (body coordinates) given, whatever their values.
+pub(crate) fn spatial_rnea_with(
+    chain: &Chain,
+    inertias: &[Matrix6<f64>],
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+    qdd: &DVector<f64>,
+) -> DVector<f64> {
     assert_eq!(chain.convention, Convention::Serial, "spatial RNEA needs the serial convention");
-    let inertias = body_spatial_inertias(chain);
     let g = chain.gravity;
     let n = chain.body_count();
     let mut v = vec![Vector6::zeros(); n];
