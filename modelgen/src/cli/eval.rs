@@ -150,6 +150,7 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
     let mut out = out;
     if !layout.inertias.is_empty() {
         dynamics(&model, &eval, tau.as_deref(), &mut out)?;
+        super::regressor_json::insert(&model, &eval, &mut out);
     } else if tau.is_some() {
         return Err(Failure("error: --tau: the layout has no mass data, so it has no dynamics".into()));
     }

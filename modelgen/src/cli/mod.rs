@@ -19,6 +19,7 @@ mod doc;
 mod errata;
 mod eval;
 mod plots;
+mod regressor_json;
 mod show;
 mod simulate;
 mod stats;

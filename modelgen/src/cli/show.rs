@@ -26,6 +26,8 @@ pub(crate) enum Quantity {
     InverseDynamics,
     /// T and V.
     Energy,
+    /// Each base parameter as a combination of the standard ones.
+    BaseParameters,
 }
 
 #[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
@@ -67,6 +69,9 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
         Some(q) => vec![q],
         None => vec![Quantity::Position, Quantity::Velocity, Quantity::Acceleration],
     };
+    if args.quantity == Some(Quantity::BaseParameters) {
+        return base_parameters(&model, args.format);
+    }
     let mut labelled: Vec<(String, String, ExprId)> = Vec::new(); // (heading, label, root)
     let mut points = points;
     if let Some(q) = args.quantity.filter(|q| dynamics_quantity(*q)) {
@@ -207,4 +212,43 @@ fn dynamics_roots(model: &Model, q: Quantity) -> Vec<(String, String, ExprId)> {
         ],
         _ => Vec::new(),
     }
+}
+
+/// `--quantity base-parameters`: each base parameter as a combination of the
+/// standard parameters (text or LaTeX), or its value from `p` (Rust).
+fn base_parameters(model: &Model, format: Format) -> Result<(), Failure> {
+    let Some(reg) = &model.regressor else {
+        return Err(Failure("error: the layout has no mass data, so it has no regressor or base parameters".into()));
+    };
+    let base = &reg.base;
+    if format == Format::Rust {
+        let pairs: Vec<(String, ExprId)> =
+            base.names.iter().zip(&base.values).map(|(n, &v)| (n.replace('.', "_"), v)).collect();
+        out!("{}", modelgen::emit::rust_snippet(model, &pairs));
+        return Ok(());
+    }
+    let names = modelgen::model::StandardNames { layout: &model.layout, regressor: reg };
+    let latex = format == Format::Latex;
+    let style = if latex { TextStyle::Latex } else { TextStyle::Text };
+    let heading = format!(
+        "{} base parameters of {} standard ones (m, m c, I about the body origin in the body frame; friction)",
+        base.len(),
+        reg.len()
+    );
+    outln!("{} {heading}", if latex { "%" } else { "#" });
+    if latex {
+        outln!("\\begin{{align*}}");
+    }
+    for (name, &e) in base.names.iter().zip(&base.combinations) {
+        let text = model.pool.display(e, &names, style);
+        if latex {
+            outln!("\\mathrm{{{}}} &= {text} \\\\", name.replace('_', "\\_"));
+        } else {
+            outln!("{name} = {text}");
+        }
+    }
+    if latex {
+        outln!("\\end{{align*}}");
+    }
+    Ok(())
 }
