@@ -354,6 +354,20 @@ macro_rules! robot {
             |s: &State| $fo::rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau, &pf).ok(),
             |s: &State| num.rigid_body_forward_dynamics(&s.q, &s.qd, &s.tau),
             prepared: |s: &State| $em::rigid_body_forward_dynamics_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.tau, &prep_e).ok());
+        // The identification regressor Y(q, q̇, q̈) (DOF × N_STANDARD) and the
+        // base regressor (DOF × N_BASE); no numeric counterpart here (the peer
+        // comparison times Pinocchio's computeJointTorqueRegressor).
+        let mut g = c.benchmark_group(format!("{r}/regressor"));
+        g.bench_function("emitted", |b| run(b, states, &|s: &State| $em::regressor(&s.q, &s.qd, &s.qdd, &pe)));
+        g.bench_function("prepared", |b| {
+            run(b, states, &|s: &State| $em::regressor_with_trig(&$em::JointTrig::new(&s.q), &s.qd, &s.qdd, &prep_e))
+        });
+        g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::regressor(&s.q, &s.qd, &s.qdd, &pf)));
+        g.finish();
+        let mut g = c.benchmark_group(format!("{r}/base_regressor"));
+        g.bench_function("emitted", |b| run(b, states, &|s: &State| $em::base_regressor(&s.q, &s.qd, &s.qdd, &pe)));
+        g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::base_regressor(&s.q, &s.qd, &s.qdd, &pf)));
+        g.finish();
         // Precomputed sin/cos: `JointTrig::new` alone, then the twins with each
         // state's `JointTrig` built before timing.
         let mut g = c.benchmark_group(format!("{r}/joint_trig_new"));
