@@ -1,12 +1,14 @@
 //! `modelgen doc`: every formula of a layout as a document, as the paper's
 //! appendix prints them — each point's coordinates, velocity and acceleration,
 //! the links' angular rates, then M, C q̇, g, friction and the inverse
-//! dynamics, with shared subexpressions named — and the parameter table.
+//! dynamics, with shared subexpressions named — the base parameters as
+//! combinations of the standard ones, and the parameter table.
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
 use modelgen::expr::{latex_identifier, ExprId, Printer, TextStyle};
 use modelgen::layout::LayoutNames;
+use modelgen::model::StandardNames;
 use modelgen::program::{tree_counts, Program};
 use modelgen::Model;
 use std::collections::HashMap;
@@ -126,6 +128,24 @@ fn blocks(model: &Model) -> Vec<Block> {
             per("tau", "\\tau", &d.total),
         ));
     }
+    if let Some(reg) = &model.regressor {
+        let base = &reg.base;
+        let rows = base
+            .names
+            .iter()
+            .zip(&base.combinations)
+            .map(|(n, &e)| (n.clone(), format!("\\mathrm{{{}}}", n.replace('_', "\\_")), e))
+            .collect();
+        out.push(block(
+            &format!(
+                "Base parameters: {} combinations of the {} standard ones (per moving body m, m c, I about its origin in its frame; friction), the columns of base_regressor",
+                base.len(),
+                reg.len()
+            ),
+            &format!("Base parameters: {} combinations of the {} standard ones", base.len(), reg.len()),
+            rows,
+        ));
+    }
     out
 }
 
@@ -156,7 +176,13 @@ fn break_lines(tex: &str) -> String {
 
 fn render(model: &Model, format: DocFormat) -> String {
     let l = &model.layout;
-    let names = LayoutNames(l);
+    // The standard parameters' names for the base parameters' atoms.
+    let layout_names = LayoutNames(l);
+    let standard_names = model.regressor.as_ref().map(|regressor| StandardNames { layout: l, regressor });
+    let names: &dyn modelgen::expr::Names = match &standard_names {
+        Some(n) => n,
+        None => &layout_names,
+    };
     let latex = format == DocFormat::Latex;
     let style = if latex { TextStyle::Latex } else { TextStyle::Text };
     let mut s = String::new();
@@ -226,7 +252,7 @@ angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
             HashMap::new()
         };
         let bound = |id: ExprId| temps.get(&id).cloned();
-        let printer = Printer::new(&model.pool, &names, style).with_bound(&bound);
+        let printer = Printer::new(&model.pool, names, style).with_bound(&bound);
         let ordered: Vec<ExprId> = program.lets.iter().copied().filter(|id| temps.contains_key(id)).collect();
         if latex {
             let _ = writeln!(w, "\\subsection*{{{}}}\n\\begin{{align*}}", block.latex_title);

@@ -67,9 +67,15 @@ fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
     // What the emitted functions reach (1,983 now): the arena also keeps the
     // nodes that like-term collection replaced.
-    let roots: Vec<_> = crate::emit::functions(&model).iter().flat_map(|f| f.roots()).collect();
-    let live = model.pool.dag_size(roots);
+    // The regressor functions are counted on their own.
+    let regressor = ["regressor", "standard_parameters", "base_regressor", "base_parameters"];
+    let functions = crate::emit::functions(&model);
+    let (reg, rest): (Vec<_>, Vec<_>) = functions.iter().partition(|f| regressor.contains(&f.name));
+    let live = model.pool.dag_size(rest.iter().flat_map(|f| f.roots()));
     assert!(live < 2500, "{live} nodes reached by the emitted functions (kinematics and dynamics)");
+    assert_eq!(reg.len(), regressor.len(), "the regressor functions are emitted");
+    let live = model.pool.dag_size(reg.iter().flat_map(|f| f.roots()));
+    assert!(live < 1500, "{live} nodes reached by the regressor functions");
 }
 
 /// The Newton–Euler torques equal the Euler–Lagrange equations built from the
