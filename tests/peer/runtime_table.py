@@ -179,6 +179,8 @@ def main():
         ("M and C q̇ + g in one call", "`crba` + `nonLinearEffects` (sum)", nle_sum, "mass_matrix_and_rigid_bias", None),
         ("M, C q̇, g and the Jacobian in one call", "`crba` + `nonLinearEffects` + `computeJointJacobians` (sum)",
          terms_sum, "dynamics_terms", None),
+        ("joint-torque regressor Y(q, q̇, q̈) (emitted: 7 × 88 with the friction columns; Pinocchio: 7 × 70)",
+         "`computeJointTorqueRegressor`", p("computeJointTorqueRegressor(q,v,a)"), "regressor", 5.0),
     ]
 
     lines = []
