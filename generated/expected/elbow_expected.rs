@@ -757,6 +757,37 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 12;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "G.m",
+    "G.mx",
+    "G.my",
+    "G.mz",
+    "G.Ixx",
+    "G.Iyy",
+    "G.Izz",
+    "G.Ixy",
+    "G.Ixz",
+    "G.Iyz",
+    "G.fv",
+    "G.fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 5;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "G.mx",
+    "G.mz",
+    "G.Iyy",
+    "G.fv",
+    "G.fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 4 additions, 6 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
@@ -2474,4 +2505,234 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = 9.81 * c0;
+        let t2 = -9.81 * s0;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 12>::zeros();
+            m[(0, 1)] = t1;
+            m[(0, 3)] = t2;
+            m[(0, 5)] = qdd[0];
+            m[(0, 10)] = qd[0];
+            m[(0, 11)] = t0;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = 9.81 * c0;
+        let t2 = -9.81 * s0;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 12>::zeros();
+            m[(0, 1)] = t1;
+            m[(0, 3)] = t2;
+            m[(0, 5)] = qdd[0];
+            m[(0, 10)] = qd[0];
+            m[(0, 11)] = t0;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 9 additions, 22 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+        let t0 = p.l8 * p.l8;
+        let t1 = p.m_motor + p.m_conn;
+        let t2 = 0.25 * p.r_mod * p.r_mod;
+        let t3 = p.l8 + 0.5 * p.l9;
+        let t4 = 0.5 * p.l8 * p.m_motor + p.m_conn * t3;
+        let t5 = 0.5 * p.r_mod * p.m_motor * p.r_mod
+            + 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t6 = 0.25 * p.m_motor * t0 + p.m_conn * t3 * t3
+            + p.m_motor * (0.08333333333333333 * t0 + t2)
+            + p.m_conn * (t2 + 0.08333333333333333 * p.l9 * p.l9);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 12, DOF>::zeros();
+            m[(0, 0)] = t1;
+            m[(1, 0)] = t4;
+            m[(4, 0)] = t5;
+            m[(5, 0)] = t6;
+            m[(6, 0)] = t6;
+            m[(10, 0)] = p.b_joint;
+            m[(11, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 5> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 5> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = 9.81 * c0;
+        let t2 = -9.81 * s0;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 5>::zeros();
+            m[(0, 0)] = t1;
+            m[(0, 1)] = t2;
+            m[(0, 2)] = qdd[0];
+            m[(0, 3)] = qd[0];
+            m[(0, 4)] = t0;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 5> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 7 additions, 16 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 5> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 5> {
+        let t0 = p.l8 * p.l8;
+        let t1 = 0.25 * p.r_mod * p.r_mod;
+        let t2 = p.l8 + 0.5 * p.l9;
+        let t3 = 0.5 * p.l8 * p.m_motor + p.m_conn * t2;
+        let t4 = 0.25 * p.m_motor * t0
+            + p.m_conn * (t1 + 0.08333333333333333 * p.l9 * p.l9)
+            + p.m_motor * (0.08333333333333333 * t0 + t1) + p.m_conn * t2 * t2;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 5, DOF>::zeros();
+            m[(0, 0)] = t3;
+            m[(2, 0)] = t4;
+            m[(3, 0)] = p.b_joint;
+            m[(4, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 5> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

@@ -759,6 +759,76 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 44;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "J1.m",
+    "J1.mx",
+    "J1.my",
+    "J1.mz",
+    "J1.Ixx",
+    "J1.Iyy",
+    "J1.Izz",
+    "J1.Ixy",
+    "J1.Ixz",
+    "J1.Iyz",
+    "J2.m",
+    "J2.mx",
+    "J2.my",
+    "J2.mz",
+    "J2.Ixx",
+    "J2.Iyy",
+    "J2.Izz",
+    "J2.Ixy",
+    "J2.Ixz",
+    "J2.Iyz",
+    "J3.m",
+    "J3.mx",
+    "J3.my",
+    "J3.mz",
+    "J3.Ixx",
+    "J3.Iyy",
+    "J3.Izz",
+    "J3.Ixy",
+    "J3.Ixz",
+    "J3.Iyz",
+    "J4.m",
+    "J4.mx",
+    "J4.my",
+    "J4.mz",
+    "J4.Ixx",
+    "J4.Iyy",
+    "J4.Izz",
+    "J4.Ixy",
+    "J4.Ixz",
+    "J4.Iyz",
+    "J3.fv",
+    "J3.fc",
+    "J4.fv",
+    "J4.fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 12;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "J1.IzzR",
+    "J2.mxR",
+    "J2.myR",
+    "J2.IzzR",
+    "J3.mR",
+    "J4.mx",
+    "J4.my",
+    "J4.Izz",
+    "J3.fv",
+    "J3.fc",
+    "J4.fv",
+    "J4.fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 4 additions, 8 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
@@ -3134,4 +3204,449 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 35 additions, 48 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t1 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qdd[0] * p.d1;
+        let t5 = 9.81 + qdd[2];
+        let t6 = qd[3] + t2;
+        let t7 = qdd[3] + t3;
+        let t8 = p.d1 * qd[0] * qd[0];
+        let t9 = t2 * t2;
+        let t10 = p.d2 * t3;
+        let t11 = -p.d2 * t9;
+        let t12 = t6 * t6;
+        let t13 = c3 * t7;
+        let t14 = s1 * t4 - c1 * t8;
+        let t15 = c1 * t4 + s1 * t8;
+        let t16 = -t14;
+        let t17 = s3 * t12;
+        let t18 = t11 + t14;
+        let t19 = t10 + t15;
+        let t20 = p.d1 * (c1 * t3 - s1 * t9);
+        let t21 = p.d1 * (-s1 * t3 - c1 * t9);
+        let t22 = t13 - t17;
+        let t23 = -s3 * t7 - c3 * t12;
+        let t24 = t15 + t20;
+        let t25 = t16 + t21;
+        let t26 = p.d2 * t19;
+        let t27 = t10 + t19;
+        let t28 = t11 - t18;
+        let t29 = -s3 * t18 + c3 * t19;
+        let t30 = c3 * t18 + s3 * t19;
+        let t31 = p.d1 * (s1 * t14 + c1 * t15);
+        let t32 = t20 + t27;
+        let t33 = t21 + t28;
+        let t34 = -t30;
+        let t35 = p.d2 * t22 + t29;
+        let t36 = p.d2 * t23 + t34;
+        let t37 = t26 + p.d1 * (s1 * t18 + c1 * t19);
+        let t38 = s3 * t30 + c3 * t29;
+        let t39 = t35 + p.d1 * (s1 * t23 + c1 * t22);
+        let t40 = t36 + p.d1 * (s1 * (-t13 + t17) + c1 * t23);
+        let t41 = p.d2 * t38;
+        let t42 = t41 + p.d1 * (s1 * (c3 * t30 - s3 * t29) + c1 * t38);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 44>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t31;
+            m[(0, 11)] = t24;
+            m[(0, 12)] = t25;
+            m[(0, 16)] = t3;
+            m[(0, 20)] = t37;
+            m[(0, 21)] = t32;
+            m[(0, 22)] = t33;
+            m[(0, 26)] = t3;
+            m[(0, 30)] = t42;
+            m[(0, 31)] = t39;
+            m[(0, 32)] = t40;
+            m[(0, 36)] = t7;
+            m[(1, 11)] = t15;
+            m[(1, 12)] = t16;
+            m[(1, 16)] = t3;
+            m[(1, 20)] = t26;
+            m[(1, 21)] = t27;
+            m[(1, 22)] = t28;
+            m[(1, 26)] = t3;
+            m[(1, 30)] = t41;
+            m[(1, 31)] = t35;
+            m[(1, 32)] = t36;
+            m[(1, 36)] = t7;
+            m[(2, 20)] = t5;
+            m[(2, 30)] = t5;
+            m[(2, 40)] = qd[2];
+            m[(2, 41)] = t0;
+            m[(3, 31)] = t29;
+            m[(3, 32)] = t34;
+            m[(3, 36)] = t7;
+            m[(3, 42)] = qd[3];
+            m[(3, 43)] = t1;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 35 additions, 48 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t1 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qdd[0] * p.d1;
+        let t5 = 9.81 + qdd[2];
+        let t6 = qd[3] + t2;
+        let t7 = qdd[3] + t3;
+        let t8 = p.d1 * qd[0] * qd[0];
+        let t9 = t2 * t2;
+        let t10 = p.d2 * t3;
+        let t11 = -p.d2 * t9;
+        let t12 = t6 * t6;
+        let t13 = c3 * t7;
+        let t14 = s1 * t4 - c1 * t8;
+        let t15 = c1 * t4 + s1 * t8;
+        let t16 = -t14;
+        let t17 = s3 * t12;
+        let t18 = t11 + t14;
+        let t19 = t10 + t15;
+        let t20 = p.d1 * (c1 * t3 - s1 * t9);
+        let t21 = p.d1 * (-s1 * t3 - c1 * t9);
+        let t22 = t13 - t17;
+        let t23 = -s3 * t7 - c3 * t12;
+        let t24 = t15 + t20;
+        let t25 = t16 + t21;
+        let t26 = p.d2 * t19;
+        let t27 = t10 + t19;
+        let t28 = t11 - t18;
+        let t29 = -s3 * t18 + c3 * t19;
+        let t30 = c3 * t18 + s3 * t19;
+        let t31 = p.d1 * (s1 * t14 + c1 * t15);
+        let t32 = t20 + t27;
+        let t33 = t21 + t28;
+        let t34 = -t30;
+        let t35 = p.d2 * t22 + t29;
+        let t36 = p.d2 * t23 + t34;
+        let t37 = t26 + p.d1 * (s1 * t18 + c1 * t19);
+        let t38 = s3 * t30 + c3 * t29;
+        let t39 = t35 + p.d1 * (s1 * t23 + c1 * t22);
+        let t40 = t36 + p.d1 * (s1 * (-t13 + t17) + c1 * t23);
+        let t41 = p.d2 * t38;
+        let t42 = t41 + p.d1 * (s1 * (c3 * t30 - s3 * t29) + c1 * t38);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 44>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t31;
+            m[(0, 11)] = t24;
+            m[(0, 12)] = t25;
+            m[(0, 16)] = t3;
+            m[(0, 20)] = t37;
+            m[(0, 21)] = t32;
+            m[(0, 22)] = t33;
+            m[(0, 26)] = t3;
+            m[(0, 30)] = t42;
+            m[(0, 31)] = t39;
+            m[(0, 32)] = t40;
+            m[(0, 36)] = t7;
+            m[(1, 11)] = t15;
+            m[(1, 12)] = t16;
+            m[(1, 16)] = t3;
+            m[(1, 20)] = t26;
+            m[(1, 21)] = t27;
+            m[(1, 22)] = t28;
+            m[(1, 26)] = t3;
+            m[(1, 30)] = t41;
+            m[(1, 31)] = t35;
+            m[(1, 32)] = t36;
+            m[(1, 36)] = t7;
+            m[(2, 20)] = t5;
+            m[(2, 30)] = t5;
+            m[(2, 40)] = qd[2];
+            m[(2, 41)] = t0;
+            m[(3, 31)] = t29;
+            m[(3, 32)] = t34;
+            m[(3, 36)] = t7;
+            m[(3, 42)] = qd[3];
+            m[(3, 43)] = t1;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 44> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 6 additions, 24 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 44> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 44> {
+        let t0 = 0.001 * p.m1;
+        let t1 = p.d1 * p.m1;
+        let t2 = 0.001 * p.m2;
+        let t3 = p.d2 * p.m2;
+        let t4 = -0.1 * p.m3;
+        let t5 = 0.01 * p.m4;
+        let t6 = -0.02 * p.m4;
+        let t7 = 0.0002 * p.m4;
+        let t8 = 0.5 * t1;
+        let t9 = 0.5 * t3;
+        let t10 = 0.002 + 0.010000000000000002 * p.m3;
+        let t11 = 0.0002 + 0.0004 * p.m4;
+        let t12 = 0.0003 + 0.0005 * p.m4;
+        let t13 = 0.00015 + 0.00009999999999999999 * p.m4;
+        let t14 = 0.08333333333333333 * p.d1 * t1 + 0.25 * p.m1 * p.d1 * p.d1;
+        let t15 = 0.08333333333333333 * p.d2 * t3 + 0.25 * p.m2 * p.d2 * p.d2;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 44, 1>::zeros();
+            m[(0, 0)] = p.m1;
+            m[(1, 0)] = t8;
+            m[(4, 0)] = t0;
+            m[(5, 0)] = t14;
+            m[(6, 0)] = t14;
+            m[(10, 0)] = p.m2;
+            m[(11, 0)] = t9;
+            m[(14, 0)] = t2;
+            m[(15, 0)] = t15;
+            m[(16, 0)] = t15;
+            m[(20, 0)] = p.m3;
+            m[(23, 0)] = t4;
+            m[(24, 0)] = t10;
+            m[(25, 0)] = t10;
+            m[(26, 0)] = 0.0001;
+            m[(30, 0)] = p.m4;
+            m[(31, 0)] = t5;
+            m[(33, 0)] = t6;
+            m[(34, 0)] = t11;
+            m[(35, 0)] = t12;
+            m[(36, 0)] = t13;
+            m[(37, 0)] = 0.00001;
+            m[(38, 0)] = t7;
+            m[(40, 0)] = 2.0;
+            m[(41, 0)] = 1.0;
+            m[(42, 0)] = 0.01;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 44> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 26 additions, 37 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t1 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qdd[0] * p.d1;
+        let t5 = 9.81 + qdd[2];
+        let t6 = qd[3] + t2;
+        let t7 = qdd[3] + t3;
+        let t8 = p.d1 * qd[0] * qd[0];
+        let t9 = t2 * t2;
+        let t10 = t6 * t6;
+        let t11 = c3 * t7;
+        let t12 = s1 * t4 - c1 * t8;
+        let t13 = c1 * t4 + s1 * t8;
+        let t14 = -t12;
+        let t15 = s3 * t10;
+        let t16 = -p.d2 * t9 + t12;
+        let t17 = p.d2 * t3 + t13;
+        let t18 = t11 - t15;
+        let t19 = -s3 * t7 - c3 * t10;
+        let t20 = t13 + p.d1 * (c1 * t3 - s1 * t9);
+        let t21 = t14 + p.d1 * (-s1 * t3 - c1 * t9);
+        let t22 = p.d2 * t17;
+        let t23 = -s3 * t16 + c3 * t17;
+        let t24 = -(c3 * t16 + s3 * t17);
+        let t25 = p.d2 * t18 + t23;
+        let t26 = p.d2 * t19 + t24;
+        let t27 = t22 + p.d1 * (s1 * t16 + c1 * t17);
+        let t28 = t25 + p.d1 * (s1 * t19 + c1 * t18);
+        let t29 = t26 + p.d1 * (s1 * (-t11 + t15) + c1 * t19);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 12>::zeros();
+            m[(0, 0)] = qdd[0];
+            m[(0, 1)] = t20;
+            m[(0, 2)] = t21;
+            m[(0, 3)] = t3;
+            m[(0, 4)] = t27;
+            m[(0, 5)] = t28;
+            m[(0, 6)] = t29;
+            m[(0, 7)] = t7;
+            m[(1, 1)] = t13;
+            m[(1, 2)] = t14;
+            m[(1, 3)] = t3;
+            m[(1, 4)] = t22;
+            m[(1, 5)] = t25;
+            m[(1, 6)] = t26;
+            m[(1, 7)] = t7;
+            m[(2, 4)] = t5;
+            m[(2, 8)] = qd[2];
+            m[(2, 9)] = t0;
+            m[(3, 5)] = t23;
+            m[(3, 6)] = t24;
+            m[(3, 7)] = t7;
+            m[(3, 10)] = qd[3];
+            m[(3, 11)] = t1;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 12> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 6 additions, 15 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+        let t0 = p.d1 * p.m1;
+        let t1 = p.d2 * p.m2;
+        let t2 = 0.01 * p.m4;
+        let t3 = p.m3 + p.m4;
+        let t4 = 0.5 * t1;
+        let t5 = 0.00015 + 0.00009999999999999999 * p.m4;
+        let t6 = 0.0001 + 0.08333333333333333 * p.d2 * t1 + 0.25 * p.m2 * p.d2 * p.d2;
+        let t7 = 0.08333333333333333 * p.d1 * t0 + p.d1 * (p.d1 * p.m2 + 0.25 * t0);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 12, 1>::zeros();
+            m[(0, 0)] = t7;
+            m[(1, 0)] = t4;
+            m[(3, 0)] = t6;
+            m[(4, 0)] = t3;
+            m[(5, 0)] = t2;
+            m[(7, 0)] = t5;
+            m[(8, 0)] = 2.0;
+            m[(9, 0)] = 1.0;
+            m[(10, 0)] = 0.01;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 12> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

@@ -901,6 +901,98 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 48;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "A.m",
+    "A.mx",
+    "A.my",
+    "A.mz",
+    "A.Ixx",
+    "A.Iyy",
+    "A.Izz",
+    "A.Ixy",
+    "A.Ixz",
+    "A.Iyz",
+    "C.m",
+    "C.mx",
+    "C.my",
+    "C.mz",
+    "C.Ixx",
+    "C.Iyy",
+    "C.Izz",
+    "C.Ixy",
+    "C.Ixz",
+    "C.Iyz",
+    "E.m",
+    "E.mx",
+    "E.my",
+    "E.mz",
+    "E.Ixx",
+    "E.Iyy",
+    "E.Izz",
+    "E.Ixy",
+    "E.Ixz",
+    "E.Iyz",
+    "G.m",
+    "G.mx",
+    "G.my",
+    "G.mz",
+    "G.Ixx",
+    "G.Iyy",
+    "G.Izz",
+    "G.Ixy",
+    "G.Ixz",
+    "G.Iyz",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 30;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "A.IzzR",
+    "C.myR",
+    "C.mz",
+    "C.IxxR",
+    "C.IzzR",
+    "C.IxyR",
+    "C.Ixz",
+    "C.Iyz",
+    "E.mx",
+    "E.mzR",
+    "E.IxxR",
+    "E.IyyR",
+    "E.Ixy",
+    "E.Ixz",
+    "E.IyzR",
+    "G.mx",
+    "G.mz",
+    "G.IxxR",
+    "G.Iyy",
+    "G.Ixy",
+    "G.Ixz",
+    "G.Iyz",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 28 additions, 42 multiplications, 0 divisions, 0 square roots, 8 sin/cos.
@@ -5799,4 +5891,1217 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 229 additions, 317 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let u0 = p.l6 + p.l7;
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t4 = qdd[0] * p.l2;
+        let t5 = qd[0] * s1;
+        let t6 = qd[0] * c1;
+        let t7 = qd[1] * qd[1];
+        let t8 = p.l2 * qd[0] * qd[0];
+        let t9 = qd[1] * t6;
+        let t10 = -t9;
+        let t11 = qd[1] * t5;
+        let t12 = -t11;
+        let t13 = t5 * t5;
+        let t14 = t6 * t6;
+        let t15 = t5 * t6;
+        let t16 = qd[2] - t5;
+        let t17 = -t15;
+        let t18 = -qdd[0] * s1 + t10;
+        let t19 = -qdd[0] * c1 + t11;
+        let t20 = t7 + t14;
+        let t21 = qdd[1] + t15;
+        let t22 = qd[1] * c2 + s2 * t6;
+        let t23 = qd[1] * s2 - c2 * t6;
+        let t24 = t16 * t16;
+        let t25 = -qd[3] + t16;
+        let t26 = 9.81 * s1 + c1 * t4;
+        let t27 = 9.81 * c1 - s1 * t4;
+        let t28 = s1 * t9;
+        let t29 = c1 * t11;
+        let t30 = -t26;
+        let t31 = t13 - t14;
+        let t32 = t12 + t19;
+        let t33 = t10 - t18;
+        let t34 = qdd[2] + t18;
+        let t35 = t22 * t22;
+        let t36 = t23 * t23;
+        let t37 = t16 * t22;
+        let t38 = t22 * t23;
+        let t39 = t16 * t23;
+        let t40 = t25 * t25;
+        let t41 = s1 * t21;
+        let t42 = -(-t28 + t29);
+        let t43 = -t38;
+        let t44 = t9 + t18;
+        let t45 = t24 + t36;
+        let t46 = t34 + t38;
+        let t47 = t35 + t36;
+        let t48 = t38 - t34;
+        let t49 = t24 + t35;
+        let t50 = c3 * t22 + s3 * t23;
+        let t51 = -s3 * t22 + c3 * t23;
+        let t52 = -qdd[3] + t34;
+        let t53 = -t52;
+        let t54 = c1 * t26 - s1 * t27;
+        let t55 = -(-t29 + s1 * t18);
+        let t56 = -(t28 + c1 * t19);
+        let t57 = -(t41 + c1 * (t7 - t13));
+        let t58 = -(s1 * (-t7 + t14) + c1 * (qdd[1] + t17));
+        let t59 = s1 * t38;
+        let t60 = c2 * t37;
+        let t61 = s2 * t39;
+        let t62 = t34 + t43;
+        let t63 = -t24 + t35;
+        let t64 = t36 - t35;
+        let t65 = t24 - t36;
+        let t66 = s2 * t37;
+        let t67 = c2 * t39;
+        let t68 = qdd[1] * c2 - s2 * t19 - qd[2] * t23;
+        let t69 = qdd[1] * s2 + c2 * t19 + qd[2] * t22;
+        let t70 = t50 * t50;
+        let t71 = t51 * t51;
+        let t72 = t25 * t50;
+        let t73 = t50 * t51;
+        let t74 = t25 * t51;
+        let t75 = t26 - p.l4 * t20 + p.l5 * t32;
+        let t76 = t27 + p.l4 * t21 + p.l5 * t33;
+        let t77 = t8 - p.l5 * (t13 + t14) + p.l4 * (t12 - t19);
+        let t78 = p.l2 * t54;
+        let t79 = -(s1 * (t11 + t19) + c1 * (t10 + t18));
+        let t80 = s2 * t46;
+        let t81 = c2 * t46;
+        let t82 = -t73;
+        let t83 = t66 - t67;
+        let t84 = t37 - t69;
+        let t85 = t37 + t69;
+        let t86 = t39 - t68;
+        let t87 = t39 + t68;
+        let t88 = t40 + t71;
+        let t89 = t52 + t73;
+        let t90 = t70 + t71;
+        let t91 = t53 + t73;
+        let t92 = t40 + t70;
+        let t93 = -(-c1 * t8 - p.l2 * (-c1 * t20 - t41));
+        let t94 = s1 * t8 - p.l2 * (c1 * (-qdd[1] + t15) + s1 * (t7 + t13));
+        let t95 = -t94;
+        let t96 = s2 * t45 + c2 * t48;
+        let t97 = c2 * t75;
+        let t98 = -t80 - c2 * t49;
+        let t99 = s2 * t75;
+        let t100 = -t39 + t68;
+        let t101 = -t37 + t69;
+        let t102 = s1 * t73;
+        let t103 = s3 * t72;
+        let t104 = c3 * t72;
+        let t105 = c3 * t74;
+        let t106 = s3 * t74;
+        let t107 = t52 + t82;
+        let t108 = -t40 + t70;
+        let t109 = t71 - t70;
+        let t110 = t40 - t71;
+        let t111 = c2 * t62 + s2 * t63;
+        let t112 = t80 + c2 * t65;
+        let t113 = -t109;
+        let t114 = -s2 * t76 + c2 * t77;
+        let t115 = -(t54 - p.l2 * (c1 * t32 - s1 * t33));
+        let t116 = -(s1 * t34 + c1 * (t60 + t61));
+        let t117 = c3 * t89;
+        let t118 = s3 * t89;
+        let t119 = -t103 - t105;
+        let t120 = t104 - t106;
+        let t121 = -t66 + c2 * t68;
+        let t122 = t67 + s2 * t69;
+        let t123 = c2 * t76 + s2 * t77;
+        let t124 = -t123;
+        let t125 = qd[3] * t51 + c3 * t68 + s3 * t69;
+        let t126 = -qd[3] * t50 - s3 * t68 + c3 * t69;
+        let t127 = t75 + u0 * t86;
+        let t128 = u0 * t46 + t114;
+        let t129 = -s2 * t84 + c2 * t87;
+        let t130 = -(s1 * t87 + c1 * (-s2 * t62 + c2 * t63));
+        let t131 = -(s1 * t101 + c1 * (t81 - s2 * t65));
+        let t132 = -c3 * t88 - s3 * t91;
+        let t133 = -s3 * t88 + c3 * t91;
+        let t134 = t117 + s3 * t92;
+        let t135 = t118 - c3 * t92;
+        let t136 = c3 * t107 - s3 * t108;
+        let t137 = s3 * t107 + c3 * t108;
+        let t138 = c3 * t110 - t118;
+        let t139 = t117 + s3 * t110;
+        let t140 = t99 + p.l4 * t96;
+        let t141 = -t97 + p.l4 * t98;
+        let t142 = c2 * t85 + s2 * t100;
+        let t143 = -u0 * t49 + t123;
+        let t144 = c2 * t114;
+        let t145 = s2 * t123;
+        let t146 = t72 - t126;
+        let t147 = t72 + t126;
+        let t148 = t74 - t125;
+        let t149 = t74 + t125;
+        let t150 = -(t59 + c1 * (-t60 - s2 * t68));
+        let t151 = -(-t59 + c1 * (-t61 + c2 * t69));
+        let t152 = u0 * t127;
+        let t153 = s3 * t127;
+        let t154 = c3 * t127;
+        let t155 = -t74 + t125;
+        let t156 = -t72 + t126;
+        let t157 = c2 * t119 + s2 * t120;
+        let t158 = -t149;
+        let t159 = -t156;
+        let t160 = -s2 * t114 + c2 * t123;
+        let t161 = -(s1 * t64 + c1 * (-s2 * t85 + c2 * t100));
+        let t162 = -s2 * t132 + c2 * t133;
+        let t163 = -s2 * t134 + c2 * t135;
+        let t164 = t103 + c3 * t125;
+        let t165 = -t104 + s3 * t125;
+        let t166 = t105 - s3 * t126;
+        let t167 = t106 + c3 * t126;
+        let t168 = c2 * t136 + s2 * t137;
+        let t169 = c2 * t138 + s2 * t139;
+        let t170 = -s3 * t128 + c3 * t143;
+        let t171 = c3 * t128 + s3 * t143;
+        let t172 = c1 * (t97 - p.l4 * (-c2 * t45 + s2 * t48) + p.l5 * t85);
+        let t173 = c1 * (t99 - p.l4 * (t81 - s2 * t49) + p.l5 * t86);
+        let t174 = -t171;
+        let t175 = p.l4 * t160;
+        let t176 = p.l4 * t129 + t160;
+        let t177 = -t153 - u0 * t147;
+        let t178 = c3 * t146 - s3 * t149;
+        let t179 = s3 * t146 + c3 * t149;
+        let t180 = -t154 - u0 * t148;
+        let t181 = -(s1 * t52 + c1 * (-s2 * t119 + c2 * t120));
+        let t182 = c3 * t147 - s3 * t155;
+        let t183 = s3 * t147 + c3 * t155;
+        let t184 = -(-p.l2 * (c1 * t85 - s1 * t96) + s1 * (-p.l5 * t96 + t124) + t172);
+        let t185 = -(-p.l2 * (c1 * t86 - s1 * t98) + s1 * (t114 - p.l5 * t98) + t173);
+        let t186 = c3 * t171;
+        let t187 = s3 * t170;
+        let t188 = u0 * t132 - t170;
+        let t189 = u0 * t134 + t171;
+        let t190 = u0 * t178;
+        let t191 = -(s1 * t149 + c1 * (-s2 * t136 + c2 * t137));
+        let t192 = -(s1 * t156 + c1 * (-s2 * t138 + c2 * t139));
+        let t193 = c2 * t164 + s2 * t165;
+        let t194 = c2 * t166 + s2 * t167;
+        let t195 = t186 - t187;
+        let t196 = s3 * t171 + c3 * t170;
+        let t197 = t187 - t186;
+        let t198 = -s2 * t178 + c2 * t179;
+        let t199 = s2 * t154 + p.l4 * t162 + c2 * t177;
+        let t200 = -s2 * t153 + p.l4 * t163 + c2 * t180;
+        let t201 = c2 * t182 + s2 * t183;
+        let t202 = -s1 * p.l5 * t129
+            + c1 * (-p.l5 * t47 - t145 - t144 - p.l4 * (c2 * t84 + s2 * t87));
+        let t203 = u0 * t195;
+        let t204 = u0 * t90 + t196;
+        let t205 = -(t102 + c1 * (-s2 * t164 + c2 * t165));
+        let t206 = -(-t102 + c1 * (-s2 * t166 + c2 * t167));
+        let t207 = -s1 * p.l5 * t160 - p.l2 * (c1 * t75 - s1 * t160)
+            + c1 * (p.l5 * t75 - p.l4 * (t144 + t145));
+        let t208 = -t207;
+        let t209 = -(-p.l2 * (-c1 * t47 - s1 * t129) + t202);
+        let t210 = -s2 * t195 + c2 * t196;
+        let t211 = -(s1 * t109 + c1 * (-s2 * t182 + c2 * t183));
+        let t212 = s1 * (-p.l5 * t162 + t188)
+            + c1
+                * (c2 * t154 + p.l5 * t147 - p.l4 * (c2 * t132 + s2 * t133) - s2 * t177);
+        let t213 = s1 * (-p.l5 * t163 + t189)
+            + c1
+                * (-c2 * t153 + p.l5 * t148 - p.l4 * (c2 * t134 + s2 * t135)
+                    - s2 * t180);
+        let t214 = -(-p.l2 * (c1 * t147 - s1 * t162) + t212);
+        let t215 = -(-p.l2 * (c1 * t148 - s1 * t163) + t213);
+        let t216 = -c2 * t152 + p.l4 * t210;
+        let t217 = s2 * t197 + p.l4 * t198 + c2 * t204;
+        let t218 = s1 * (t203 - p.l5 * t210)
+            + c1 * (p.l5 * t127 + s2 * t152 - p.l4 * (c2 * t195 + s2 * t196));
+        let t219 = s1 * (t190 - p.l5 * t198)
+            + c1
+                * (-p.l5 * t90 + c2 * t197 - p.l4 * (c2 * t178 + s2 * t179) - s2 * t204);
+        let t220 = -(-p.l2 * (c1 * t127 - s1 * t210) + t218);
+        let t221 = -(-p.l2 * (-c1 * t90 - s1 * t198) + t219);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 48>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t78;
+            m[(0, 11)] = t115;
+            m[(0, 12)] = t93;
+            m[(0, 13)] = t95;
+            m[(0, 14)] = t42;
+            m[(0, 15)] = t55;
+            m[(0, 16)] = t56;
+            m[(0, 17)] = t57;
+            m[(0, 18)] = t58;
+            m[(0, 19)] = t79;
+            m[(0, 20)] = t208;
+            m[(0, 21)] = t184;
+            m[(0, 22)] = t209;
+            m[(0, 23)] = t185;
+            m[(0, 24)] = t150;
+            m[(0, 25)] = t116;
+            m[(0, 26)] = t151;
+            m[(0, 27)] = t130;
+            m[(0, 28)] = t161;
+            m[(0, 29)] = t131;
+            m[(0, 30)] = t220;
+            m[(0, 31)] = t214;
+            m[(0, 32)] = t221;
+            m[(0, 33)] = t215;
+            m[(0, 34)] = t205;
+            m[(0, 35)] = t181;
+            m[(0, 36)] = t206;
+            m[(0, 37)] = t191;
+            m[(0, 38)] = t211;
+            m[(0, 39)] = t192;
+            m[(0, 40)] = qd[0];
+            m[(0, 41)] = t0;
+            m[(1, 12)] = t27;
+            m[(1, 13)] = t30;
+            m[(1, 14)] = qdd[1];
+            m[(1, 15)] = t17;
+            m[(1, 16)] = t15;
+            m[(1, 17)] = t44;
+            m[(1, 18)] = t32;
+            m[(1, 19)] = t31;
+            m[(1, 20)] = t175;
+            m[(1, 21)] = t140;
+            m[(1, 22)] = t176;
+            m[(1, 23)] = t141;
+            m[(1, 24)] = t121;
+            m[(1, 25)] = t83;
+            m[(1, 26)] = t122;
+            m[(1, 27)] = t111;
+            m[(1, 28)] = t142;
+            m[(1, 29)] = t112;
+            m[(1, 30)] = t216;
+            m[(1, 31)] = t199;
+            m[(1, 32)] = t217;
+            m[(1, 33)] = t200;
+            m[(1, 34)] = t193;
+            m[(1, 35)] = t157;
+            m[(1, 36)] = t194;
+            m[(1, 37)] = t168;
+            m[(1, 38)] = t201;
+            m[(1, 39)] = t169;
+            m[(1, 42)] = qd[1];
+            m[(1, 43)] = t1;
+            m[(2, 21)] = t124;
+            m[(2, 23)] = t114;
+            m[(2, 24)] = t38;
+            m[(2, 25)] = t34;
+            m[(2, 26)] = t43;
+            m[(2, 27)] = t87;
+            m[(2, 28)] = t64;
+            m[(2, 29)] = t101;
+            m[(2, 30)] = t203;
+            m[(2, 31)] = t188;
+            m[(2, 32)] = t190;
+            m[(2, 33)] = t189;
+            m[(2, 34)] = t73;
+            m[(2, 35)] = t52;
+            m[(2, 36)] = t82;
+            m[(2, 37)] = t149;
+            m[(2, 38)] = t109;
+            m[(2, 39)] = t156;
+            m[(2, 44)] = qd[2];
+            m[(2, 45)] = t2;
+            m[(3, 31)] = t170;
+            m[(3, 33)] = t174;
+            m[(3, 34)] = t82;
+            m[(3, 35)] = t53;
+            m[(3, 36)] = t73;
+            m[(3, 37)] = t158;
+            m[(3, 38)] = t113;
+            m[(3, 39)] = t159;
+            m[(3, 46)] = qd[3];
+            m[(3, 47)] = t3;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 228 additions, 317 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t4 = qdd[0] * p.l2;
+        let t5 = qd[0] * s1;
+        let t6 = qd[0] * c1;
+        let t7 = qd[1] * qd[1];
+        let t8 = p.l2 * qd[0] * qd[0];
+        let t9 = qd[1] * t6;
+        let t10 = -t9;
+        let t11 = qd[1] * t5;
+        let t12 = -t11;
+        let t13 = t5 * t5;
+        let t14 = t6 * t6;
+        let t15 = t5 * t6;
+        let t16 = qd[2] - t5;
+        let t17 = -t15;
+        let t18 = -qdd[0] * s1 + t10;
+        let t19 = -qdd[0] * c1 + t11;
+        let t20 = t7 + t14;
+        let t21 = qdd[1] + t15;
+        let t22 = qd[1] * c2 + s2 * t6;
+        let t23 = qd[1] * s2 - c2 * t6;
+        let t24 = t16 * t16;
+        let t25 = -qd[3] + t16;
+        let t26 = 9.81 * s1 + c1 * t4;
+        let t27 = 9.81 * c1 - s1 * t4;
+        let t28 = s1 * t9;
+        let t29 = c1 * t11;
+        let t30 = -t26;
+        let t31 = t13 - t14;
+        let t32 = t12 + t19;
+        let t33 = t10 - t18;
+        let t34 = qdd[2] + t18;
+        let t35 = t22 * t22;
+        let t36 = t23 * t23;
+        let t37 = t16 * t22;
+        let t38 = t22 * t23;
+        let t39 = t16 * t23;
+        let t40 = t25 * t25;
+        let t41 = s1 * t21;
+        let t42 = -(-t28 + t29);
+        let t43 = -t38;
+        let t44 = t9 + t18;
+        let t45 = t24 + t36;
+        let t46 = t34 + t38;
+        let t47 = t35 + t36;
+        let t48 = t38 - t34;
+        let t49 = t24 + t35;
+        let t50 = c3 * t22 + s3 * t23;
+        let t51 = -s3 * t22 + c3 * t23;
+        let t52 = -qdd[3] + t34;
+        let t53 = -t52;
+        let t54 = c1 * t26 - s1 * t27;
+        let t55 = -(-t29 + s1 * t18);
+        let t56 = -(t28 + c1 * t19);
+        let t57 = -(t41 + c1 * (t7 - t13));
+        let t58 = -(s1 * (-t7 + t14) + c1 * (qdd[1] + t17));
+        let t59 = s1 * t38;
+        let t60 = c2 * t37;
+        let t61 = s2 * t39;
+        let t62 = t34 + t43;
+        let t63 = -t24 + t35;
+        let t64 = t36 - t35;
+        let t65 = t24 - t36;
+        let t66 = s2 * t37;
+        let t67 = c2 * t39;
+        let t68 = qdd[1] * c2 - s2 * t19 - qd[2] * t23;
+        let t69 = qdd[1] * s2 + c2 * t19 + qd[2] * t22;
+        let t70 = t50 * t50;
+        let t71 = t51 * t51;
+        let t72 = t25 * t50;
+        let t73 = t50 * t51;
+        let t74 = t25 * t51;
+        let t75 = t26 - p.l4 * t20 + p.l5 * t32;
+        let t76 = t27 + p.l4 * t21 + p.l5 * t33;
+        let t77 = t8 - p.l5 * (t13 + t14) + p.l4 * (t12 - t19);
+        let t78 = p.l2 * t54;
+        let t79 = -(s1 * (t11 + t19) + c1 * (t10 + t18));
+        let t80 = s2 * t46;
+        let t81 = c2 * t46;
+        let t82 = -t73;
+        let t83 = t66 - t67;
+        let t84 = t37 - t69;
+        let t85 = t37 + t69;
+        let t86 = t39 - t68;
+        let t87 = t39 + t68;
+        let t88 = t40 + t71;
+        let t89 = t52 + t73;
+        let t90 = t70 + t71;
+        let t91 = t53 + t73;
+        let t92 = t40 + t70;
+        let t93 = -(-c1 * t8 - p.l2 * (-c1 * t20 - t41));
+        let t94 = s1 * t8 - p.l2 * (c1 * (-qdd[1] + t15) + s1 * (t7 + t13));
+        let t95 = -t94;
+        let t96 = s2 * t45 + c2 * t48;
+        let t97 = c2 * t75;
+        let t98 = -t80 - c2 * t49;
+        let t99 = s2 * t75;
+        let t100 = -t39 + t68;
+        let t101 = -t37 + t69;
+        let t102 = s1 * t73;
+        let t103 = s3 * t72;
+        let t104 = c3 * t72;
+        let t105 = c3 * t74;
+        let t106 = s3 * t74;
+        let t107 = t52 + t82;
+        let t108 = -t40 + t70;
+        let t109 = t71 - t70;
+        let t110 = t40 - t71;
+        let t111 = c2 * t62 + s2 * t63;
+        let t112 = t80 + c2 * t65;
+        let t113 = -t109;
+        let t114 = -s2 * t76 + c2 * t77;
+        let t115 = -(t54 - p.l2 * (c1 * t32 - s1 * t33));
+        let t116 = -(s1 * t34 + c1 * (t60 + t61));
+        let t117 = c3 * t89;
+        let t118 = s3 * t89;
+        let t119 = -t103 - t105;
+        let t120 = t104 - t106;
+        let t121 = -t66 + c2 * t68;
+        let t122 = t67 + s2 * t69;
+        let t123 = c2 * t76 + s2 * t77;
+        let t124 = -t123;
+        let t125 = qd[3] * t51 + c3 * t68 + s3 * t69;
+        let t126 = -qd[3] * t50 - s3 * t68 + c3 * t69;
+        let t127 = t75 + h[0] * t86;
+        let t128 = h[0] * t46 + t114;
+        let t129 = -s2 * t84 + c2 * t87;
+        let t130 = -(s1 * t87 + c1 * (-s2 * t62 + c2 * t63));
+        let t131 = -(s1 * t101 + c1 * (t81 - s2 * t65));
+        let t132 = -c3 * t88 - s3 * t91;
+        let t133 = -s3 * t88 + c3 * t91;
+        let t134 = t117 + s3 * t92;
+        let t135 = t118 - c3 * t92;
+        let t136 = c3 * t107 - s3 * t108;
+        let t137 = s3 * t107 + c3 * t108;
+        let t138 = c3 * t110 - t118;
+        let t139 = t117 + s3 * t110;
+        let t140 = t99 + p.l4 * t96;
+        let t141 = -t97 + p.l4 * t98;
+        let t142 = c2 * t85 + s2 * t100;
+        let t143 = -h[0] * t49 + t123;
+        let t144 = c2 * t114;
+        let t145 = s2 * t123;
+        let t146 = t72 - t126;
+        let t147 = t72 + t126;
+        let t148 = t74 - t125;
+        let t149 = t74 + t125;
+        let t150 = -(t59 + c1 * (-t60 - s2 * t68));
+        let t151 = -(-t59 + c1 * (-t61 + c2 * t69));
+        let t152 = h[0] * t127;
+        let t153 = s3 * t127;
+        let t154 = c3 * t127;
+        let t155 = -t74 + t125;
+        let t156 = -t72 + t126;
+        let t157 = c2 * t119 + s2 * t120;
+        let t158 = -t149;
+        let t159 = -t156;
+        let t160 = -s2 * t114 + c2 * t123;
+        let t161 = -(s1 * t64 + c1 * (-s2 * t85 + c2 * t100));
+        let t162 = -s2 * t132 + c2 * t133;
+        let t163 = -s2 * t134 + c2 * t135;
+        let t164 = t103 + c3 * t125;
+        let t165 = -t104 + s3 * t125;
+        let t166 = t105 - s3 * t126;
+        let t167 = t106 + c3 * t126;
+        let t168 = c2 * t136 + s2 * t137;
+        let t169 = c2 * t138 + s2 * t139;
+        let t170 = -s3 * t128 + c3 * t143;
+        let t171 = c3 * t128 + s3 * t143;
+        let t172 = c1 * (t97 - p.l4 * (-c2 * t45 + s2 * t48) + p.l5 * t85);
+        let t173 = c1 * (t99 - p.l4 * (t81 - s2 * t49) + p.l5 * t86);
+        let t174 = -t171;
+        let t175 = p.l4 * t160;
+        let t176 = p.l4 * t129 + t160;
+        let t177 = -t153 - h[0] * t147;
+        let t178 = c3 * t146 - s3 * t149;
+        let t179 = s3 * t146 + c3 * t149;
+        let t180 = -t154 - h[0] * t148;
+        let t181 = -(s1 * t52 + c1 * (-s2 * t119 + c2 * t120));
+        let t182 = c3 * t147 - s3 * t155;
+        let t183 = s3 * t147 + c3 * t155;
+        let t184 = -(-p.l2 * (c1 * t85 - s1 * t96) + s1 * (-p.l5 * t96 + t124) + t172);
+        let t185 = -(-p.l2 * (c1 * t86 - s1 * t98) + s1 * (t114 - p.l5 * t98) + t173);
+        let t186 = c3 * t171;
+        let t187 = s3 * t170;
+        let t188 = h[0] * t132 - t170;
+        let t189 = h[0] * t134 + t171;
+        let t190 = h[0] * t178;
+        let t191 = -(s1 * t149 + c1 * (-s2 * t136 + c2 * t137));
+        let t192 = -(s1 * t156 + c1 * (-s2 * t138 + c2 * t139));
+        let t193 = c2 * t164 + s2 * t165;
+        let t194 = c2 * t166 + s2 * t167;
+        let t195 = t186 - t187;
+        let t196 = s3 * t171 + c3 * t170;
+        let t197 = t187 - t186;
+        let t198 = -s2 * t178 + c2 * t179;
+        let t199 = s2 * t154 + p.l4 * t162 + c2 * t177;
+        let t200 = -s2 * t153 + p.l4 * t163 + c2 * t180;
+        let t201 = c2 * t182 + s2 * t183;
+        let t202 = -s1 * p.l5 * t129
+            + c1 * (-p.l5 * t47 - t145 - t144 - p.l4 * (c2 * t84 + s2 * t87));
+        let t203 = h[0] * t195;
+        let t204 = h[0] * t90 + t196;
+        let t205 = -(t102 + c1 * (-s2 * t164 + c2 * t165));
+        let t206 = -(-t102 + c1 * (-s2 * t166 + c2 * t167));
+        let t207 = -s1 * p.l5 * t160 - p.l2 * (c1 * t75 - s1 * t160)
+            + c1 * (p.l5 * t75 - p.l4 * (t144 + t145));
+        let t208 = -t207;
+        let t209 = -(-p.l2 * (-c1 * t47 - s1 * t129) + t202);
+        let t210 = -s2 * t195 + c2 * t196;
+        let t211 = -(s1 * t109 + c1 * (-s2 * t182 + c2 * t183));
+        let t212 = s1 * (-p.l5 * t162 + t188)
+            + c1
+                * (c2 * t154 + p.l5 * t147 - p.l4 * (c2 * t132 + s2 * t133) - s2 * t177);
+        let t213 = s1 * (-p.l5 * t163 + t189)
+            + c1
+                * (-c2 * t153 + p.l5 * t148 - p.l4 * (c2 * t134 + s2 * t135)
+                    - s2 * t180);
+        let t214 = -(-p.l2 * (c1 * t147 - s1 * t162) + t212);
+        let t215 = -(-p.l2 * (c1 * t148 - s1 * t163) + t213);
+        let t216 = -c2 * t152 + p.l4 * t210;
+        let t217 = s2 * t197 + p.l4 * t198 + c2 * t204;
+        let t218 = s1 * (t203 - p.l5 * t210)
+            + c1 * (p.l5 * t127 + s2 * t152 - p.l4 * (c2 * t195 + s2 * t196));
+        let t219 = s1 * (t190 - p.l5 * t198)
+            + c1
+                * (-p.l5 * t90 + c2 * t197 - p.l4 * (c2 * t178 + s2 * t179) - s2 * t204);
+        let t220 = -(-p.l2 * (c1 * t127 - s1 * t210) + t218);
+        let t221 = -(-p.l2 * (-c1 * t90 - s1 * t198) + t219);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 48>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t78;
+            m[(0, 11)] = t115;
+            m[(0, 12)] = t93;
+            m[(0, 13)] = t95;
+            m[(0, 14)] = t42;
+            m[(0, 15)] = t55;
+            m[(0, 16)] = t56;
+            m[(0, 17)] = t57;
+            m[(0, 18)] = t58;
+            m[(0, 19)] = t79;
+            m[(0, 20)] = t208;
+            m[(0, 21)] = t184;
+            m[(0, 22)] = t209;
+            m[(0, 23)] = t185;
+            m[(0, 24)] = t150;
+            m[(0, 25)] = t116;
+            m[(0, 26)] = t151;
+            m[(0, 27)] = t130;
+            m[(0, 28)] = t161;
+            m[(0, 29)] = t131;
+            m[(0, 30)] = t220;
+            m[(0, 31)] = t214;
+            m[(0, 32)] = t221;
+            m[(0, 33)] = t215;
+            m[(0, 34)] = t205;
+            m[(0, 35)] = t181;
+            m[(0, 36)] = t206;
+            m[(0, 37)] = t191;
+            m[(0, 38)] = t211;
+            m[(0, 39)] = t192;
+            m[(0, 40)] = qd[0];
+            m[(0, 41)] = t0;
+            m[(1, 12)] = t27;
+            m[(1, 13)] = t30;
+            m[(1, 14)] = qdd[1];
+            m[(1, 15)] = t17;
+            m[(1, 16)] = t15;
+            m[(1, 17)] = t44;
+            m[(1, 18)] = t32;
+            m[(1, 19)] = t31;
+            m[(1, 20)] = t175;
+            m[(1, 21)] = t140;
+            m[(1, 22)] = t176;
+            m[(1, 23)] = t141;
+            m[(1, 24)] = t121;
+            m[(1, 25)] = t83;
+            m[(1, 26)] = t122;
+            m[(1, 27)] = t111;
+            m[(1, 28)] = t142;
+            m[(1, 29)] = t112;
+            m[(1, 30)] = t216;
+            m[(1, 31)] = t199;
+            m[(1, 32)] = t217;
+            m[(1, 33)] = t200;
+            m[(1, 34)] = t193;
+            m[(1, 35)] = t157;
+            m[(1, 36)] = t194;
+            m[(1, 37)] = t168;
+            m[(1, 38)] = t201;
+            m[(1, 39)] = t169;
+            m[(1, 42)] = qd[1];
+            m[(1, 43)] = t1;
+            m[(2, 21)] = t124;
+            m[(2, 23)] = t114;
+            m[(2, 24)] = t38;
+            m[(2, 25)] = t34;
+            m[(2, 26)] = t43;
+            m[(2, 27)] = t87;
+            m[(2, 28)] = t64;
+            m[(2, 29)] = t101;
+            m[(2, 30)] = t203;
+            m[(2, 31)] = t188;
+            m[(2, 32)] = t190;
+            m[(2, 33)] = t189;
+            m[(2, 34)] = t73;
+            m[(2, 35)] = t52;
+            m[(2, 36)] = t82;
+            m[(2, 37)] = t149;
+            m[(2, 38)] = t109;
+            m[(2, 39)] = t156;
+            m[(2, 44)] = qd[2];
+            m[(2, 45)] = t2;
+            m[(3, 31)] = t170;
+            m[(3, 33)] = t174;
+            m[(3, 34)] = t82;
+            m[(3, 35)] = t53;
+            m[(3, 36)] = t73;
+            m[(3, 37)] = t158;
+            m[(3, 38)] = t113;
+            m[(3, 39)] = t159;
+            m[(3, 46)] = qd[3];
+            m[(3, 47)] = t3;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 48> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 42 additions, 78 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 48> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 48> {
+        let t0 = p.l2 * p.l2;
+        let t1 = p.l3 * p.l3;
+        let t2 = p.m_motor + p.m_conn;
+        let t3 = p.l4 * p.l4;
+        let t4 = p.l5 * p.l5;
+        let t5 = p.l6 * p.l6;
+        let t6 = p.l8 * p.l8;
+        let t7 = 0.25 * p.r_mod * p.r_mod;
+        let t8 = 0.5 * p.l3 * p.m_conn;
+        let t9 = 0.5 * p.l5 * p.m_conn;
+        let t10 = p.l6 + 0.5 * p.l7;
+        let t11 = p.l8 + 0.5 * p.l9;
+        let t12 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t13 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t14 = t0 + 0.25 * t1;
+        let t15 = 0.5 * p.m_conn * p.l2 * p.l3;
+        let t16 = -p.l2 * p.m_conn - 0.5 * p.l2 * p.m_motor;
+        let t17 = t3 + 0.25 * t4;
+        let t18 = -0.5 * p.m_conn * p.l4 * p.l5;
+        let t19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let t20 = p.m_conn * (t7 + 0.08333333333333333 * t1);
+        let t21 = p.m_conn * (t7 + 0.08333333333333333 * t4);
+        let t22 = 0.5 * p.l6 * p.m_motor + p.m_conn * t10;
+        let t23 = t12 + t13;
+        let t24 = 0.5 * p.l8 * p.m_motor + p.m_conn * t11;
+        let t25 = 0.25 * p.m_motor * t0 + p.m_motor * (0.08333333333333333 * t0 + t7);
+        let t26 = 0.25 * p.m_motor * t3 + p.m_motor * (t7 + 0.08333333333333333 * t3);
+        let t27 = t12 + t21 + p.m_conn * (-t3 + t17);
+        let t28 = p.m_conn * t17 + t21 + t26;
+        let t29 = t12 + t20 + p.m_conn * (-t0 + t14);
+        let t30 = p.m_conn * t14 + t20 + t25;
+        let t31 = 0.25 * p.m_motor * t5 + p.m_conn * t10 * t10
+            + p.m_motor * (t7 + 0.08333333333333333 * t5)
+            + p.m_conn * (t7 + 0.08333333333333333 * p.l7 * p.l7);
+        let t32 = 0.25 * p.m_motor * t6 + p.m_conn * t11 * t11
+            + p.m_motor * (t7 + 0.08333333333333333 * t6)
+            + p.m_conn * (t7 + 0.08333333333333333 * p.l9 * p.l9);
+        let t33 = t13 + p.m_conn * (-0.25 * t4 + t17) + t26;
+        let t34 = t13 + p.m_conn * (-0.25 * t1 + t14) + t25;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 48, 1>::zeros();
+            m[(0, 0)] = t2;
+            m[(1, 0)] = t16;
+            m[(3, 0)] = t8;
+            m[(4, 0)] = t29;
+            m[(5, 0)] = t30;
+            m[(6, 0)] = t34;
+            m[(8, 0)] = t15;
+            m[(10, 0)] = t2;
+            m[(11, 0)] = t9;
+            m[(12, 0)] = t19;
+            m[(14, 0)] = t33;
+            m[(15, 0)] = t27;
+            m[(16, 0)] = t28;
+            m[(17, 0)] = t18;
+            m[(20, 0)] = t2;
+            m[(23, 0)] = t22;
+            m[(24, 0)] = t31;
+            m[(25, 0)] = t31;
+            m[(26, 0)] = t23;
+            m[(30, 0)] = t2;
+            m[(31, 0)] = t24;
+            m[(34, 0)] = t23;
+            m[(35, 0)] = t32;
+            m[(36, 0)] = t32;
+            m[(40, 0)] = p.b_joint;
+            m[(41, 0)] = p.fc_joint;
+            m[(42, 0)] = p.b_joint;
+            m[(43, 0)] = p.fc_joint;
+            m[(44, 0)] = p.b_joint;
+            m[(45, 0)] = p.fc_joint;
+            m[(46, 0)] = p.b_joint;
+            m[(47, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 48> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 172 additions, 230 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = ((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64;
+        let t4 = qdd[0] * p.l2;
+        let t5 = qd[0] * s1;
+        let t6 = qd[0] * c1;
+        let t7 = qd[1] * qd[1];
+        let t8 = p.l6 + p.l7;
+        let t9 = p.l2 * qd[0] * qd[0];
+        let t10 = qd[1] * t6;
+        let t11 = -t10;
+        let t12 = qd[1] * t5;
+        let t13 = -t12;
+        let t14 = t5 * t5;
+        let t15 = t6 * t6;
+        let t16 = t5 * t6;
+        let t17 = qd[2] - t5;
+        let t18 = -qdd[0] * s1 + t11;
+        let t19 = -qdd[0] * c1 + t12;
+        let t20 = t7 + t15;
+        let t21 = qdd[1] + t16;
+        let t22 = qd[1] * c2 + s2 * t6;
+        let t23 = qd[1] * s2 - c2 * t6;
+        let t24 = t17 * t17;
+        let t25 = -qd[3] + t17;
+        let t26 = 9.81 * s1 + c1 * t4;
+        let t27 = 9.81 * c1 - s1 * t4;
+        let t28 = s1 * t10;
+        let t29 = -t26;
+        let t30 = t14 - t15;
+        let t31 = t13 + t19;
+        let t32 = qdd[2] + t18;
+        let t33 = t22 * t22;
+        let t34 = t23 * t23;
+        let t35 = t17 * t22;
+        let t36 = t22 * t23;
+        let t37 = t17 * t23;
+        let t38 = t25 * t25;
+        let t39 = s1 * t21;
+        let t40 = -(-t28 + c1 * t12);
+        let t41 = t10 + t18;
+        let t42 = t24 + t34;
+        let t43 = t32 + t36;
+        let t44 = t36 - t32;
+        let t45 = t24 + t33;
+        let t46 = c3 * t22 + s3 * t23;
+        let t47 = -s3 * t22 + c3 * t23;
+        let t48 = -qdd[3] + t32;
+        let t49 = -t48;
+        let t50 = -(t28 + c1 * t19);
+        let t51 = -(t39 + c1 * (t7 - t14));
+        let t52 = -(s1 * (-t7 + t15) + c1 * (qdd[1] - t16));
+        let t53 = c2 * t35;
+        let t54 = t32 - t36;
+        let t55 = -t24 + t33;
+        let t56 = t34 - t33;
+        let t57 = t24 - t34;
+        let t58 = s2 * t35;
+        let t59 = qdd[1] * c2 - s2 * t19 - qd[2] * t23;
+        let t60 = qdd[1] * s2 + c2 * t19 + qd[2] * t22;
+        let t61 = t46 * t46;
+        let t62 = t47 * t47;
+        let t63 = t25 * t46;
+        let t64 = t46 * t47;
+        let t65 = t25 * t47;
+        let t66 = t26 - p.l4 * t20 + p.l5 * t31;
+        let t67 = t27 + p.l4 * t21 + p.l5 * (t11 - t18);
+        let t68 = t9 - p.l5 * (t14 + t15) + p.l4 * (t13 - t19);
+        let t69 = -(s1 * (t12 + t19) + c1 * (t11 + t18));
+        let t70 = s2 * t43;
+        let t71 = c2 * t43;
+        let t72 = -t64;
+        let t73 = t58 - c2 * t37;
+        let t74 = t35 + t60;
+        let t75 = t37 - t59;
+        let t76 = t37 + t59;
+        let t77 = t38 + t62;
+        let t78 = t48 + t64;
+        let t79 = t49 + t64;
+        let t80 = t38 + t61;
+        let t81 = -(-c1 * t9 - p.l2 * (-c1 * t20 - t39));
+        let t82 = s1 * t9 - p.l2 * (c1 * (-qdd[1] + t16) + s1 * (t7 + t14));
+        let t83 = -t82;
+        let t84 = s2 * t42 + c2 * t44;
+        let t85 = c2 * t66;
+        let t86 = -t70 - c2 * t45;
+        let t87 = s2 * t66;
+        let t88 = -t37 + t59;
+        let t89 = -t35 + t60;
+        let t90 = s3 * t63;
+        let t91 = c3 * t63;
+        let t92 = t48 + t72;
+        let t93 = -t38 + t61;
+        let t94 = t62 - t61;
+        let t95 = t38 - t62;
+        let t96 = c2 * t54 + s2 * t55;
+        let t97 = t70 + c2 * t57;
+        let t98 = -t94;
+        let t99 = -s2 * t67 + c2 * t68;
+        let t100 = -(s1 * t32 + c1 * (t53 + s2 * t37));
+        let t101 = c3 * t78;
+        let t102 = s3 * t78;
+        let t103 = -t90 - c3 * t65;
+        let t104 = t91 - s3 * t65;
+        let t105 = -t58 + c2 * t59;
+        let t106 = c2 * t67 + s2 * t68;
+        let t107 = -t106;
+        let t108 = qd[3] * t47 + c3 * t59 + s3 * t60;
+        let t109 = -qd[3] * t46 - s3 * t59 + c3 * t60;
+        let t110 = t66 + t8 * t75;
+        let t111 = t8 * t43 + t99;
+        let t112 = -(s1 * t76 + c1 * (-s2 * t54 + c2 * t55));
+        let t113 = -(s1 * t89 + c1 * (t71 - s2 * t57));
+        let t114 = -c3 * t77 - s3 * t79;
+        let t115 = -s3 * t77 + c3 * t79;
+        let t116 = t101 + s3 * t80;
+        let t117 = t102 - c3 * t80;
+        let t118 = c3 * t92 - s3 * t93;
+        let t119 = s3 * t92 + c3 * t93;
+        let t120 = c3 * t95 - t102;
+        let t121 = t101 + s3 * t95;
+        let t122 = t87 + p.l4 * t84;
+        let t123 = -t85 + p.l4 * t86;
+        let t124 = c2 * t74 + s2 * t88;
+        let t125 = -t8 * t45 + t106;
+        let t126 = t63 + t109;
+        let t127 = t65 - t108;
+        let t128 = t65 + t108;
+        let t129 = -(s1 * t36 + c1 * (-t53 - s2 * t59));
+        let t130 = s3 * t110;
+        let t131 = c3 * t110;
+        let t132 = -t65 + t108;
+        let t133 = -t63 + t109;
+        let t134 = c2 * t103 + s2 * t104;
+        let t135 = -t128;
+        let t136 = -t133;
+        let t137 = -(s1 * t56 + c1 * (-s2 * t74 + c2 * t88));
+        let t138 = -s2 * t114 + c2 * t115;
+        let t139 = -s2 * t116 + c2 * t117;
+        let t140 = t90 + c3 * t108;
+        let t141 = -t91 + s3 * t108;
+        let t142 = c2 * t118 + s2 * t119;
+        let t143 = c2 * t120 + s2 * t121;
+        let t144 = -s3 * t111 + c3 * t125;
+        let t145 = c3 * t111 + s3 * t125;
+        let t146 = c1 * (t85 - p.l4 * (-c2 * t42 + s2 * t44) + p.l5 * t74);
+        let t147 = c1 * (t87 - p.l4 * (t71 - s2 * t45) + p.l5 * t75);
+        let t148 = -t145;
+        let t149 = -t130 - t8 * t126;
+        let t150 = -t131 - t8 * t127;
+        let t151 = -(s1 * t48 + c1 * (-s2 * t103 + c2 * t104));
+        let t152 = c3 * t126 - s3 * t132;
+        let t153 = s3 * t126 + c3 * t132;
+        let t154 = -(-p.l2 * (c1 * t74 - s1 * t84) + s1 * (-p.l5 * t84 + t107) + t146);
+        let t155 = -(-p.l2 * (c1 * t75 - s1 * t86) + s1 * (t99 - p.l5 * t86) + t147);
+        let t156 = t8 * t114 - t144;
+        let t157 = t8 * t116 + t145;
+        let t158 = -(s1 * t128 + c1 * (-s2 * t118 + c2 * t119));
+        let t159 = -(s1 * t133 + c1 * (-s2 * t120 + c2 * t121));
+        let t160 = c2 * t140 + s2 * t141;
+        let t161 = s2 * t131 + p.l4 * t138 + c2 * t149;
+        let t162 = -s2 * t130 + p.l4 * t139 + c2 * t150;
+        let t163 = c2 * t152 + s2 * t153;
+        let t164 = -(s1 * t64 + c1 * (-s2 * t140 + c2 * t141));
+        let t165 = -(s1 * t94 + c1 * (-s2 * t152 + c2 * t153));
+        let t166 = s1 * (-p.l5 * t138 + t156)
+            + c1
+                * (c2 * t131 + p.l5 * t126 - p.l4 * (c2 * t114 + s2 * t115) - s2 * t149);
+        let t167 = s1 * (-p.l5 * t139 + t157)
+            + c1
+                * (-c2 * t130 + p.l5 * t127 - p.l4 * (c2 * t116 + s2 * t117)
+                    - s2 * t150);
+        let t168 = -(-p.l2 * (c1 * t126 - s1 * t138) + t166);
+        let t169 = -(-p.l2 * (c1 * t127 - s1 * t139) + t167);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 30>::zeros();
+            m[(0, 0)] = qdd[0];
+            m[(0, 1)] = t81;
+            m[(0, 2)] = t83;
+            m[(0, 3)] = t40;
+            m[(0, 4)] = t50;
+            m[(0, 5)] = t51;
+            m[(0, 6)] = t52;
+            m[(0, 7)] = t69;
+            m[(0, 8)] = t154;
+            m[(0, 9)] = t155;
+            m[(0, 10)] = t129;
+            m[(0, 11)] = t100;
+            m[(0, 12)] = t112;
+            m[(0, 13)] = t137;
+            m[(0, 14)] = t113;
+            m[(0, 15)] = t168;
+            m[(0, 16)] = t169;
+            m[(0, 17)] = t164;
+            m[(0, 18)] = t151;
+            m[(0, 19)] = t158;
+            m[(0, 20)] = t165;
+            m[(0, 21)] = t159;
+            m[(0, 22)] = qd[0];
+            m[(0, 23)] = t0;
+            m[(1, 1)] = t27;
+            m[(1, 2)] = t29;
+            m[(1, 3)] = qdd[1];
+            m[(1, 4)] = t16;
+            m[(1, 5)] = t41;
+            m[(1, 6)] = t31;
+            m[(1, 7)] = t30;
+            m[(1, 8)] = t122;
+            m[(1, 9)] = t123;
+            m[(1, 10)] = t105;
+            m[(1, 11)] = t73;
+            m[(1, 12)] = t96;
+            m[(1, 13)] = t124;
+            m[(1, 14)] = t97;
+            m[(1, 15)] = t161;
+            m[(1, 16)] = t162;
+            m[(1, 17)] = t160;
+            m[(1, 18)] = t134;
+            m[(1, 19)] = t142;
+            m[(1, 20)] = t163;
+            m[(1, 21)] = t143;
+            m[(1, 24)] = qd[1];
+            m[(1, 25)] = t1;
+            m[(2, 8)] = t107;
+            m[(2, 9)] = t99;
+            m[(2, 10)] = t36;
+            m[(2, 11)] = t32;
+            m[(2, 12)] = t76;
+            m[(2, 13)] = t56;
+            m[(2, 14)] = t89;
+            m[(2, 15)] = t156;
+            m[(2, 16)] = t157;
+            m[(2, 17)] = t64;
+            m[(2, 18)] = t48;
+            m[(2, 19)] = t128;
+            m[(2, 20)] = t94;
+            m[(2, 21)] = t133;
+            m[(2, 26)] = qd[2];
+            m[(2, 27)] = t2;
+            m[(3, 15)] = t144;
+            m[(3, 16)] = t148;
+            m[(3, 17)] = t72;
+            m[(3, 18)] = t49;
+            m[(3, 19)] = t135;
+            m[(3, 20)] = t98;
+            m[(3, 21)] = t136;
+            m[(3, 28)] = qd[3];
+            m[(3, 29)] = t3;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 56 additions, 83 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 30> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 30> {
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l2 * p.l2;
+        let t2 = p.m_motor + p.m_conn;
+        let t3 = p.l4 * p.l4;
+        let t4 = p.l5 * p.l5;
+        let t5 = -t3;
+        let t6 = p.l4 * p.l5;
+        let t7 = p.l6 * p.l6;
+        let t8 = p.l8 * p.l8;
+        let t9 = 0.25 * p.r_mod * p.r_mod;
+        let t10 = p.l6 + 0.5 * p.l7;
+        let t11 = p.l8 + 0.5 * p.l9;
+        let t12 = t3 + t4;
+        let t13 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t14 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t15 = t3 + 0.25 * t4;
+        let t16 = t2 * t0 * t0;
+        let t17 = p.m_conn * (t9 + 0.08333333333333333 * t4);
+        let t18 = t13 + t14;
+        let t19 = 0.5 * p.l8 * p.m_motor + p.m_conn * t11;
+        let t20 = 0.5 * p.l6 * p.m_motor + t0 * t2 + p.m_conn * t10;
+        let t21 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * t2;
+        let t22 = -0.5 * p.m_conn * t6 - 2.0 * t2 * t6;
+        let t23 = 0.25 * p.m_motor * t3 + p.m_motor * (t9 + 0.08333333333333333 * t3);
+        let t24 = 0.25 * p.m_motor * t7
+            + p.m_conn * (t9 + 0.08333333333333333 * p.l7 * p.l7)
+            + p.m_motor * (t9 + 0.08333333333333333 * t7) + p.m_conn * t10 * t10;
+        let t25 = 0.25 * p.m_motor * t8
+            + p.m_conn * (t9 + 0.08333333333333333 * p.l9 * p.l9)
+            + p.m_motor * (t9 + 0.08333333333333333 * t8) + p.m_conn * t11 * t11;
+        let t26 = t13 + t17 + 2.0 * t2 * (t5 + t12) + p.m_conn * (t5 + t15);
+        let t27 = t18 - t25;
+        let t28 = t16 + t24;
+        let t29 = t18 + t25;
+        let t30 = 3.0 * t1 * t2 + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * t2) + t26;
+        let t31 = t14 + 2.0 * t2 * (-t4 + t12) + p.m_conn * (-0.25 * t4 + t15) + t29;
+        let t32 = 2.0 * t2 * t12 + t17 + p.m_conn * t15 + t23 - t26 + t29;
+        let t33 = t14 + p.m_motor * (0.08333333333333333 * t1 + t9) + t30;
+        let t34 = t16 + t25 + t24 - t29;
+        let t35 = t23 + t31;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 30, 1>::zeros();
+            m[(0, 0)] = t33;
+            m[(1, 0)] = t21;
+            m[(3, 0)] = t35;
+            m[(4, 0)] = t32;
+            m[(5, 0)] = t22;
+            m[(9, 0)] = t20;
+            m[(10, 0)] = t34;
+            m[(11, 0)] = t28;
+            m[(15, 0)] = t19;
+            m[(17, 0)] = t27;
+            m[(18, 0)] = t25;
+            m[(22, 0)] = p.b_joint;
+            m[(23, 0)] = p.fc_joint;
+            m[(24, 0)] = p.b_joint;
+            m[(25, 0)] = p.fc_joint;
+            m[(26, 0)] = p.b_joint;
+            m[(27, 0)] = p.fc_joint;
+            m[(28, 0)] = p.b_joint;
+            m[(29, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 30> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

@@ -1103,6 +1103,145 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 88;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "A.m",
+    "A.mx",
+    "A.my",
+    "A.mz",
+    "A.Ixx",
+    "A.Iyy",
+    "A.Izz",
+    "A.Ixy",
+    "A.Ixz",
+    "A.Iyz",
+    "C.m",
+    "C.mx",
+    "C.my",
+    "C.mz",
+    "C.Ixx",
+    "C.Iyy",
+    "C.Izz",
+    "C.Ixy",
+    "C.Ixz",
+    "C.Iyz",
+    "E.m",
+    "E.mx",
+    "E.my",
+    "E.mz",
+    "E.Ixx",
+    "E.Iyy",
+    "E.Izz",
+    "E.Ixy",
+    "E.Ixz",
+    "E.Iyz",
+    "G.m",
+    "G.mx",
+    "G.my",
+    "G.mz",
+    "G.Ixx",
+    "G.Iyy",
+    "G.Izz",
+    "G.Ixy",
+    "G.Ixz",
+    "G.Iyz",
+    "M.m",
+    "M.mx",
+    "M.my",
+    "M.mz",
+    "M.Ixx",
+    "M.Iyy",
+    "M.Izz",
+    "M.Ixy",
+    "M.Ixz",
+    "M.Iyz",
+    "P.m",
+    "P.mx",
+    "P.my",
+    "P.mz",
+    "P.Ixx",
+    "P.Iyy",
+    "P.Izz",
+    "P.Ixy",
+    "P.Ixz",
+    "P.Iyz",
+    "R.m",
+    "R.mx",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "R.Iyy",
+    "R.Izz",
+    "R.Ixy",
+    "R.Ixz",
+    "R.Iyz",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+    "upper_arm_cuff.skin_fv",
+    "upper_arm_cuff.skin_fc",
+    "forearm_cuff.skin_fv",
+    "forearm_cuff.skin_fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 37;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "A.IzzR",
+    "C.myR",
+    "C.mz",
+    "C.IxxR",
+    "E.mx",
+    "E.mzR",
+    "E.IyyR",
+    "G.mxR",
+    "G.mz",
+    "G.IyyR",
+    "M.mx",
+    "M.mzR",
+    "M.IyyR",
+    "P.mxR",
+    "P.my",
+    "P.IzzR",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+    "upper_arm_cuff.skin_fv",
+    "upper_arm_cuff.skin_fc",
+    "forearm_cuff.skin_fv",
+    "forearm_cuff.skin_fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 27 additions, 26 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
@@ -6569,4 +6708,1287 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 123 additions, 271 multiplications, 3 divisions, 2 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u2 = p.l6 + p.l7;
+        let u3 = p.l8 + p.l9;
+        let u36 = 1.0 / p.v_joint;
+        let tanh = tanh_all([
+            qd[0] * u36,
+            qd[1] * u36,
+            qd[2] * u36,
+            qd[3] * u36,
+            qd[4] * u36,
+            qd[5] * u36,
+            qd[6] * u36,
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * u2;
+        let t17 = c2 * u2;
+        let t18 = c3 * u3;
+        let t19 = s3 * u3;
+        let t20 = qdd[2] * c2;
+        let t21 = qdd[3] * c3;
+        let t22 = qdd[4] * c4;
+        let t23 = qdd[5] * c5;
+        let t24 = qdd[6] * c6;
+        let t25 = qd[0] * t1;
+        let t26 = qd[0] * t0;
+        let t27 = qd[1] * t3;
+        let t28 = qd[1] * t2;
+        let t29 = qd[2] * t5;
+        let t30 = qd[2] * t4;
+        let t31 = qd[2] * t7;
+        let t32 = qd[2] * t6;
+        let t33 = qd[2] * qd[2] * s2;
+        let t34 = qd[3] * qd[3] * s3;
+        let t35 = qd[4] * qd[4] * s4;
+        let t36 = qd[5] * qd[5] * s5;
+        let t37 = qd[6] * qd[6] * s6;
+        let t38 = -t26 + t27;
+        let t39 = t25 + 0.5 * qd[2] * t17;
+        let t40 = t28 - 0.5 * qd[2] * t16;
+        let t41 = -qdd[2] * s2 - qd[2] * qd[2] * c2;
+        let t42 = -qdd[3] * s3 - qd[3] * qd[3] * c3;
+        let t43 = -t21 + t34;
+        let t44 = -qdd[4] * s4 - qd[4] * qd[4] * c4;
+        let t45 = t22 - t35;
+        let t46 = -t23 + t36;
+        let t47 = -qdd[5] * s5 - qd[5] * qd[5] * c5;
+        let t48 = t23 - t36;
+        let t49 = -qdd[6] * s6 - qd[6] * qd[6] * c6;
+        let t50 = t24 - t37;
+        let t51 = t21 - t34;
+        let t52 = -t22 + t35;
+        let t53 = -t24 + t37;
+        let t54 = qdd[0] * t1 + qd[0] * t26;
+        let t55 = -qdd[0] * t0 + qd[0] * t25;
+        let t56 = qdd[1] * t2 - qd[1] * t27;
+        let t57 = t38 * t38;
+        let t58 = -t0 * (-qdd[1] * s1 - qd[1] * qd[1] * c1);
+        let t59 = -t0 * (qdd[1] * c1 - qd[1] * qd[1] * s1);
+        let t60 = t1 * t41;
+        let t61 = t1 * (t20 - t33);
+        let t62 = t1 * t42;
+        let t63 = t1 * t43;
+        let t64 = t1 * t44;
+        let t65 = t1 * t45;
+        let t66 = -t0 * t49;
+        let t67 = -t0 * t50;
+        let t68 = -t0 * t38;
+        let t69 = t2 * (-t20 + t33);
+        let t70 = t2 * t41;
+        let t71 = t2 * t51;
+        let t72 = t2 * t42;
+        let t73 = t2 * t52;
+        let t74 = t2 * t44;
+        let t75 = t3 * t46;
+        let t76 = t3 * t47;
+        let t77 = -t3 * t38;
+        let t78 = t13 * t47;
+        let t79 = t13 * t48;
+        let t80 = -t12 * t53;
+        let t81 = -t12 * t49;
+        let t82 = -t14 * t49;
+        let t83 = -t14 * t50;
+        let t84 = t17 * t47;
+        let t85 = t17 * t48;
+        let t86 = -t16 * t53;
+        let t87 = -t16 * t49;
+        let t88 = -t19 * t47;
+        let t89 = -t19 * t48;
+        let t90 = t18 * t53;
+        let t91 = t18 * t49;
+        let t92 = t25 + t29 + t31 - 0.5 * qd[3] * t19;
+        let t93 = t28 - t30 - t32 + 0.5 * qd[3] * t18;
+        let t94 = 9.81 + t56;
+        let t95 = qdd[1] * t3 + qd[1] * t28 + t55;
+        let t96 = t1 * t54;
+        let t97 = -t0 * t46 + t1 * t47;
+        let t98 = -t0 * t47 + t1 * t48;
+        let t99 = t68 + t1 * t39;
+        let t100 = -(-t2 * t53 - t3 * t49);
+        let t101 = -(-t2 * t49 - t3 * t50);
+        let t102 = -(-t2 * t40 + t77);
+        let t103 = 0.5 * t17 * t39 - 0.5 * t16 * t40;
+        let t104 = t17 * t42 - t16 * t51;
+        let t105 = t17 * t43 - t16 * t42;
+        let t106 = t17 * t44 - t16 * t52;
+        let t107 = t17 * t45 - t16 * t44;
+        let t108 = -(t19 * t44 - t18 * t52);
+        let t109 = -(t19 * t45 - t18 * t44);
+        let t110 = qdd[2] * t7 + qdd[2] * t5 - qd[2] * t32 - qd[2] * t30 + t54;
+        let t111 = -qdd[2] * t6 - qdd[2] * t4 - qd[2] * t31 - qd[2] * t29 + t56;
+        let t112 = qd[5] * qd[5] * t15 - qdd[5] * t14 + t95;
+        let t113 = -t0 * t55 + t96;
+        let t114 = -(9.81 * c1 + s1 * t55);
+        let t115 = -(9.81 * s1 - c1 * t55);
+        let t116 = -t0 * t95;
+        let t117 = -t3 * t95;
+        let t118 = -qd[3] * qd[3] * t10 - qdd[3] * t11 - qd[3] * qd[3] * t8 - qdd[3] * t9
+            + t110;
+        let t119 = 9.81 + t111;
+        let t120 = 9.81 - qd[3] * qd[3] * t11 + qdd[3] * t10 - qd[3] * qd[3] * t9
+            + qdd[3] * t8 + t111;
+        let t121 = t68 + t1 * t92;
+        let t122 = -(t77 - t2 * t93);
+        let t123 = -s2 * t54 - c2 * t94;
+        let t124 = c2 * t54 - s2 * t94;
+        let t125 = -(0.5 * t19 * t92 - 0.5 * t18 * t93);
+        let t126 = t96 + t116;
+        let t127 = -(-t2 * t94 + t117);
+        let t128 = t17 * t92 - t16 * t93;
+        let t129 = -qd[4] * qd[4] * t12 + qdd[4] * t13 + t118;
+        let t130 = -qd[4] * qd[4] * t13 - qdd[4] * t12 + t120;
+        let t131 = t116 + t1 * t110;
+        let t132 = -qd[5] * qd[5] * t14 - qdd[5] * t15 + t129;
+        let t133 = t116 + t1 * t118;
+        let t134 = -(t117 - t2 * t119);
+        let t135 = -(t117 - t2 * t120);
+        let t136 = -t2 * t130;
+        let t137 = t17 * t110 - t16 * t119;
+        let t138 = t17 * t118 - t16 * t120;
+        let t139 = -t16 * t130;
+        let t140 = -(s3 * t110 - c3 * t119);
+        let t141 = -(c3 * t110 + s3 * t119);
+        let t142 = -(t19 * t118 - t18 * t120);
+        let t143 = -t18 * t130;
+        let t144 = -s4 * t118 - c4 * t120;
+        let t145 = c4 * t118 - s4 * t120;
+        let t146 = -t12 * t130;
+        let t147 = t116 + t1 * t129;
+        let t148 = -(t117 + t136);
+        let t149 = -(-t3 * t112 + t136);
+        let t150 = t17 * t129 + t139;
+        let t151 = -(t19 * t129 + t143);
+        let t152 = t13 * t129 + t146;
+        let t153 = -(c5 * t95 + s5 * t129);
+        let t154 = -(s5 * t95 - c5 * t129);
+        let t155 = -(s6 * t112 + c6 * t130);
+        let t156 = -(-c6 * t112 + s6 * t130);
+        let t157 = -t0 * t112 + t1 * t132;
+        let t158 = t139 + t17 * t132;
+        let t159 = -(t143 + t19 * t132);
+        let t160 = t146 + t13 * t132;
+        let t161 = -(t14 * t112 + t15 * t132);
+        let t162 = 1.0 / ((0.0001 + t39 * t39 + t57 + t40 * t40).sqrt());
+        let t163 = t38 * t162;
+        let t164 = t39 * t162;
+        let t165 = 1.0 / ((0.0001 + t57 + t92 * t92 + t93 * t93).sqrt());
+        let t166 = t40 * t162;
+        let t167 = t38 * t165;
+        let t168 = t92 * t165;
+        let t169 = t93 * t165;
+        let t170 = -t0 * t163 + t1 * t164;
+        let t171 = -(-t2 * t166 - t3 * t163);
+        let t172 = 0.5 * t17 * t164 - 0.5 * t16 * t166;
+        let t173 = -t0 * t167 + t1 * t168;
+        let t174 = -(-t2 * t169 - t3 * t167);
+        let t175 = t17 * t168 - t16 * t169;
+        let t176 = -(0.5 * t19 * t168 - 0.5 * t18 * t169);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 88>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t113;
+            m[(0, 12)] = t58;
+            m[(0, 13)] = t59;
+            m[(0, 20)] = t126;
+            m[(0, 21)] = t60;
+            m[(0, 23)] = t61;
+            m[(0, 30)] = t131;
+            m[(0, 31)] = t62;
+            m[(0, 33)] = t63;
+            m[(0, 40)] = t133;
+            m[(0, 41)] = t64;
+            m[(0, 43)] = t65;
+            m[(0, 50)] = t147;
+            m[(0, 51)] = t97;
+            m[(0, 52)] = t98;
+            m[(0, 60)] = t157;
+            m[(0, 62)] = t66;
+            m[(0, 63)] = t67;
+            m[(0, 70)] = qd[0];
+            m[(0, 71)] = tanh[0];
+            m[(0, 84)] = t99;
+            m[(0, 85)] = t170;
+            m[(0, 86)] = t121;
+            m[(0, 87)] = t173;
+            m[(1, 12)] = t114;
+            m[(1, 13)] = t115;
+            m[(1, 14)] = qdd[1];
+            m[(1, 20)] = t127;
+            m[(1, 21)] = t69;
+            m[(1, 23)] = t70;
+            m[(1, 30)] = t134;
+            m[(1, 31)] = t71;
+            m[(1, 33)] = t72;
+            m[(1, 40)] = t135;
+            m[(1, 41)] = t73;
+            m[(1, 43)] = t74;
+            m[(1, 50)] = t148;
+            m[(1, 51)] = t75;
+            m[(1, 52)] = t76;
+            m[(1, 60)] = t149;
+            m[(1, 62)] = t100;
+            m[(1, 63)] = t101;
+            m[(1, 72)] = qd[1];
+            m[(1, 73)] = tanh[1];
+            m[(1, 84)] = t102;
+            m[(1, 85)] = t171;
+            m[(1, 86)] = t122;
+            m[(1, 87)] = t174;
+            m[(2, 21)] = t123;
+            m[(2, 23)] = t124;
+            m[(2, 25)] = qdd[2];
+            m[(2, 30)] = t137;
+            m[(2, 31)] = t104;
+            m[(2, 33)] = t105;
+            m[(2, 40)] = t138;
+            m[(2, 41)] = t106;
+            m[(2, 43)] = t107;
+            m[(2, 50)] = t150;
+            m[(2, 51)] = t84;
+            m[(2, 52)] = t85;
+            m[(2, 60)] = t158;
+            m[(2, 62)] = t86;
+            m[(2, 63)] = t87;
+            m[(2, 74)] = qd[2];
+            m[(2, 75)] = tanh[2];
+            m[(2, 84)] = t103;
+            m[(2, 85)] = t172;
+            m[(2, 86)] = t128;
+            m[(2, 87)] = t175;
+            m[(3, 31)] = t140;
+            m[(3, 33)] = t141;
+            m[(3, 35)] = qdd[3];
+            m[(3, 40)] = t142;
+            m[(3, 41)] = t108;
+            m[(3, 43)] = t109;
+            m[(3, 50)] = t151;
+            m[(3, 51)] = t88;
+            m[(3, 52)] = t89;
+            m[(3, 60)] = t159;
+            m[(3, 62)] = t90;
+            m[(3, 63)] = t91;
+            m[(3, 76)] = qd[3];
+            m[(3, 77)] = tanh[3];
+            m[(3, 86)] = t125;
+            m[(3, 87)] = t176;
+            m[(4, 41)] = t144;
+            m[(4, 43)] = t145;
+            m[(4, 45)] = qdd[4];
+            m[(4, 50)] = t152;
+            m[(4, 51)] = t78;
+            m[(4, 52)] = t79;
+            m[(4, 60)] = t160;
+            m[(4, 62)] = t80;
+            m[(4, 63)] = t81;
+            m[(4, 78)] = qd[4];
+            m[(4, 79)] = tanh[4];
+            m[(5, 51)] = t153;
+            m[(5, 52)] = t154;
+            m[(5, 56)] = qdd[5];
+            m[(5, 60)] = t161;
+            m[(5, 62)] = t82;
+            m[(5, 63)] = t83;
+            m[(5, 80)] = qd[5];
+            m[(5, 81)] = tanh[5];
+            m[(6, 62)] = t155;
+            m[(6, 63)] = t156;
+            m[(6, 64)] = qdd[6];
+            m[(6, 82)] = qd[6];
+            m[(6, 83)] = tanh[6];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 121 additions, 271 multiplications, 2 divisions, 2 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[18],
+            qd[1] * h[18],
+            qd[2] * h[18],
+            qd[3] * h[18],
+            qd[4] * h[18],
+            qd[5] * h[18],
+            qd[6] * h[18],
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * h[2];
+        let t17 = c2 * h[2];
+        let t18 = c3 * h[3];
+        let t19 = s3 * h[3];
+        let t20 = qdd[2] * c2;
+        let t21 = qdd[3] * c3;
+        let t22 = qdd[4] * c4;
+        let t23 = qdd[5] * c5;
+        let t24 = qdd[6] * c6;
+        let t25 = qd[0] * t1;
+        let t26 = qd[0] * t0;
+        let t27 = qd[1] * t3;
+        let t28 = qd[1] * t2;
+        let t29 = qd[2] * t5;
+        let t30 = qd[2] * t4;
+        let t31 = qd[2] * t7;
+        let t32 = qd[2] * t6;
+        let t33 = qd[2] * qd[2] * s2;
+        let t34 = qd[3] * qd[3] * s3;
+        let t35 = qd[4] * qd[4] * s4;
+        let t36 = qd[5] * qd[5] * s5;
+        let t37 = qd[6] * qd[6] * s6;
+        let t38 = -t26 + t27;
+        let t39 = t25 + 0.5 * qd[2] * t17;
+        let t40 = t28 - 0.5 * qd[2] * t16;
+        let t41 = -qdd[2] * s2 - qd[2] * qd[2] * c2;
+        let t42 = -qdd[3] * s3 - qd[3] * qd[3] * c3;
+        let t43 = -t21 + t34;
+        let t44 = -qdd[4] * s4 - qd[4] * qd[4] * c4;
+        let t45 = t22 - t35;
+        let t46 = -t23 + t36;
+        let t47 = -qdd[5] * s5 - qd[5] * qd[5] * c5;
+        let t48 = t23 - t36;
+        let t49 = -qdd[6] * s6 - qd[6] * qd[6] * c6;
+        let t50 = t24 - t37;
+        let t51 = t21 - t34;
+        let t52 = -t22 + t35;
+        let t53 = -t24 + t37;
+        let t54 = qdd[0] * t1 + qd[0] * t26;
+        let t55 = -qdd[0] * t0 + qd[0] * t25;
+        let t56 = qdd[1] * t2 - qd[1] * t27;
+        let t57 = t38 * t38;
+        let t58 = -t0 * (-qdd[1] * s1 - qd[1] * qd[1] * c1);
+        let t59 = -t0 * (qdd[1] * c1 - qd[1] * qd[1] * s1);
+        let t60 = t1 * t41;
+        let t61 = t1 * (t20 - t33);
+        let t62 = t1 * t42;
+        let t63 = t1 * t43;
+        let t64 = t1 * t44;
+        let t65 = t1 * t45;
+        let t66 = -t0 * t49;
+        let t67 = -t0 * t50;
+        let t68 = -t0 * t38;
+        let t69 = t2 * (-t20 + t33);
+        let t70 = t2 * t41;
+        let t71 = t2 * t51;
+        let t72 = t2 * t42;
+        let t73 = t2 * t52;
+        let t74 = t2 * t44;
+        let t75 = t3 * t46;
+        let t76 = t3 * t47;
+        let t77 = -t3 * t38;
+        let t78 = t13 * t47;
+        let t79 = t13 * t48;
+        let t80 = -t12 * t53;
+        let t81 = -t12 * t49;
+        let t82 = -t14 * t49;
+        let t83 = -t14 * t50;
+        let t84 = t17 * t47;
+        let t85 = t17 * t48;
+        let t86 = -t16 * t53;
+        let t87 = -t16 * t49;
+        let t88 = -t19 * t47;
+        let t89 = -t19 * t48;
+        let t90 = t18 * t53;
+        let t91 = t18 * t49;
+        let t92 = t25 + t29 + t31 - 0.5 * qd[3] * t19;
+        let t93 = t28 - t30 - t32 + 0.5 * qd[3] * t18;
+        let t94 = 9.81 + t56;
+        let t95 = qdd[1] * t3 + qd[1] * t28 + t55;
+        let t96 = t1 * t54;
+        let t97 = -t0 * t46 + t1 * t47;
+        let t98 = -t0 * t47 + t1 * t48;
+        let t99 = t68 + t1 * t39;
+        let t100 = -(-t2 * t53 - t3 * t49);
+        let t101 = -(-t2 * t49 - t3 * t50);
+        let t102 = -(-t2 * t40 + t77);
+        let t103 = 0.5 * t17 * t39 - 0.5 * t16 * t40;
+        let t104 = t17 * t42 - t16 * t51;
+        let t105 = t17 * t43 - t16 * t42;
+        let t106 = t17 * t44 - t16 * t52;
+        let t107 = t17 * t45 - t16 * t44;
+        let t108 = -(t19 * t44 - t18 * t52);
+        let t109 = -(t19 * t45 - t18 * t44);
+        let t110 = qdd[2] * t7 + qdd[2] * t5 - qd[2] * t32 - qd[2] * t30 + t54;
+        let t111 = -qdd[2] * t6 - qdd[2] * t4 - qd[2] * t31 - qd[2] * t29 + t56;
+        let t112 = qd[5] * qd[5] * t15 - qdd[5] * t14 + t95;
+        let t113 = -t0 * t55 + t96;
+        let t114 = -(9.81 * c1 + s1 * t55);
+        let t115 = -(9.81 * s1 - c1 * t55);
+        let t116 = -t0 * t95;
+        let t117 = -t3 * t95;
+        let t118 = -qd[3] * qd[3] * t10 - qdd[3] * t11 - qd[3] * qd[3] * t8 - qdd[3] * t9
+            + t110;
+        let t119 = 9.81 + t111;
+        let t120 = 9.81 - qd[3] * qd[3] * t11 + qdd[3] * t10 - qd[3] * qd[3] * t9
+            + qdd[3] * t8 + t111;
+        let t121 = t68 + t1 * t92;
+        let t122 = -(t77 - t2 * t93);
+        let t123 = -s2 * t54 - c2 * t94;
+        let t124 = c2 * t54 - s2 * t94;
+        let t125 = -(0.5 * t19 * t92 - 0.5 * t18 * t93);
+        let t126 = t96 + t116;
+        let t127 = -(-t2 * t94 + t117);
+        let t128 = t17 * t92 - t16 * t93;
+        let t129 = -qd[4] * qd[4] * t12 + qdd[4] * t13 + t118;
+        let t130 = -qd[4] * qd[4] * t13 - qdd[4] * t12 + t120;
+        let t131 = t116 + t1 * t110;
+        let t132 = -qd[5] * qd[5] * t14 - qdd[5] * t15 + t129;
+        let t133 = t116 + t1 * t118;
+        let t134 = -(t117 - t2 * t119);
+        let t135 = -(t117 - t2 * t120);
+        let t136 = -t2 * t130;
+        let t137 = t17 * t110 - t16 * t119;
+        let t138 = t17 * t118 - t16 * t120;
+        let t139 = -t16 * t130;
+        let t140 = -(s3 * t110 - c3 * t119);
+        let t141 = -(c3 * t110 + s3 * t119);
+        let t142 = -(t19 * t118 - t18 * t120);
+        let t143 = -t18 * t130;
+        let t144 = -s4 * t118 - c4 * t120;
+        let t145 = c4 * t118 - s4 * t120;
+        let t146 = -t12 * t130;
+        let t147 = t116 + t1 * t129;
+        let t148 = -(t117 + t136);
+        let t149 = -(-t3 * t112 + t136);
+        let t150 = t17 * t129 + t139;
+        let t151 = -(t19 * t129 + t143);
+        let t152 = t13 * t129 + t146;
+        let t153 = -(c5 * t95 + s5 * t129);
+        let t154 = -(s5 * t95 - c5 * t129);
+        let t155 = -(s6 * t112 + c6 * t130);
+        let t156 = -(-c6 * t112 + s6 * t130);
+        let t157 = -t0 * t112 + t1 * t132;
+        let t158 = t139 + t17 * t132;
+        let t159 = -(t143 + t19 * t132);
+        let t160 = t146 + t13 * t132;
+        let t161 = -(t14 * t112 + t15 * t132);
+        let t162 = 1.0 / ((0.0001 + t39 * t39 + t57 + t40 * t40).sqrt());
+        let t163 = t38 * t162;
+        let t164 = t39 * t162;
+        let t165 = 1.0 / ((0.0001 + t57 + t92 * t92 + t93 * t93).sqrt());
+        let t166 = t40 * t162;
+        let t167 = t38 * t165;
+        let t168 = t92 * t165;
+        let t169 = t93 * t165;
+        let t170 = -t0 * t163 + t1 * t164;
+        let t171 = -(-t2 * t166 - t3 * t163);
+        let t172 = 0.5 * t17 * t164 - 0.5 * t16 * t166;
+        let t173 = -t0 * t167 + t1 * t168;
+        let t174 = -(-t2 * t169 - t3 * t167);
+        let t175 = t17 * t168 - t16 * t169;
+        let t176 = -(0.5 * t19 * t168 - 0.5 * t18 * t169);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 88>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t113;
+            m[(0, 12)] = t58;
+            m[(0, 13)] = t59;
+            m[(0, 20)] = t126;
+            m[(0, 21)] = t60;
+            m[(0, 23)] = t61;
+            m[(0, 30)] = t131;
+            m[(0, 31)] = t62;
+            m[(0, 33)] = t63;
+            m[(0, 40)] = t133;
+            m[(0, 41)] = t64;
+            m[(0, 43)] = t65;
+            m[(0, 50)] = t147;
+            m[(0, 51)] = t97;
+            m[(0, 52)] = t98;
+            m[(0, 60)] = t157;
+            m[(0, 62)] = t66;
+            m[(0, 63)] = t67;
+            m[(0, 70)] = qd[0];
+            m[(0, 71)] = tanh[0];
+            m[(0, 84)] = t99;
+            m[(0, 85)] = t170;
+            m[(0, 86)] = t121;
+            m[(0, 87)] = t173;
+            m[(1, 12)] = t114;
+            m[(1, 13)] = t115;
+            m[(1, 14)] = qdd[1];
+            m[(1, 20)] = t127;
+            m[(1, 21)] = t69;
+            m[(1, 23)] = t70;
+            m[(1, 30)] = t134;
+            m[(1, 31)] = t71;
+            m[(1, 33)] = t72;
+            m[(1, 40)] = t135;
+            m[(1, 41)] = t73;
+            m[(1, 43)] = t74;
+            m[(1, 50)] = t148;
+            m[(1, 51)] = t75;
+            m[(1, 52)] = t76;
+            m[(1, 60)] = t149;
+            m[(1, 62)] = t100;
+            m[(1, 63)] = t101;
+            m[(1, 72)] = qd[1];
+            m[(1, 73)] = tanh[1];
+            m[(1, 84)] = t102;
+            m[(1, 85)] = t171;
+            m[(1, 86)] = t122;
+            m[(1, 87)] = t174;
+            m[(2, 21)] = t123;
+            m[(2, 23)] = t124;
+            m[(2, 25)] = qdd[2];
+            m[(2, 30)] = t137;
+            m[(2, 31)] = t104;
+            m[(2, 33)] = t105;
+            m[(2, 40)] = t138;
+            m[(2, 41)] = t106;
+            m[(2, 43)] = t107;
+            m[(2, 50)] = t150;
+            m[(2, 51)] = t84;
+            m[(2, 52)] = t85;
+            m[(2, 60)] = t158;
+            m[(2, 62)] = t86;
+            m[(2, 63)] = t87;
+            m[(2, 74)] = qd[2];
+            m[(2, 75)] = tanh[2];
+            m[(2, 84)] = t103;
+            m[(2, 85)] = t172;
+            m[(2, 86)] = t128;
+            m[(2, 87)] = t175;
+            m[(3, 31)] = t140;
+            m[(3, 33)] = t141;
+            m[(3, 35)] = qdd[3];
+            m[(3, 40)] = t142;
+            m[(3, 41)] = t108;
+            m[(3, 43)] = t109;
+            m[(3, 50)] = t151;
+            m[(3, 51)] = t88;
+            m[(3, 52)] = t89;
+            m[(3, 60)] = t159;
+            m[(3, 62)] = t90;
+            m[(3, 63)] = t91;
+            m[(3, 76)] = qd[3];
+            m[(3, 77)] = tanh[3];
+            m[(3, 86)] = t125;
+            m[(3, 87)] = t176;
+            m[(4, 41)] = t144;
+            m[(4, 43)] = t145;
+            m[(4, 45)] = qdd[4];
+            m[(4, 50)] = t152;
+            m[(4, 51)] = t78;
+            m[(4, 52)] = t79;
+            m[(4, 60)] = t160;
+            m[(4, 62)] = t80;
+            m[(4, 63)] = t81;
+            m[(4, 78)] = qd[4];
+            m[(4, 79)] = tanh[4];
+            m[(5, 51)] = t153;
+            m[(5, 52)] = t154;
+            m[(5, 56)] = qdd[5];
+            m[(5, 60)] = t161;
+            m[(5, 62)] = t82;
+            m[(5, 63)] = t83;
+            m[(5, 80)] = qd[5];
+            m[(5, 81)] = tanh[5];
+            m[(6, 62)] = t155;
+            m[(6, 63)] = t156;
+            m[(6, 64)] = qdd[6];
+            m[(6, 82)] = qd[6];
+            m[(6, 83)] = tanh[6];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 99 additions, 167 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = p.l2 * p.l2;
+        let t3 = p.l3 * p.l3;
+        let t4 = p.m_motor + p.m_conn;
+        let t5 = p.l4 * p.l4;
+        let t6 = p.l5 * p.l5;
+        let t7 = p.l6 * p.l6;
+        let t8 = p.l8 * p.l8;
+        let t9 = p.l10 * p.l10;
+        let t10 = p.l11 * p.l11;
+        let t11 = p.l12 * p.l12;
+        let t12 = p.l13 * p.l13;
+        let t13 = p.l14 * p.l14;
+        let t14 = p.l15 * p.l15;
+        let t15 = p.l14 * p.body_mass;
+        let t16 = 0.25 * p.r_mod * p.r_mod;
+        let t17 = 0.5 * p.l3 * p.m_conn;
+        let t18 = 0.5 * p.l5 * p.m_conn;
+        let t19 = p.l6 + 0.5 * p.l7;
+        let t20 = p.l8 + 0.5 * p.l9;
+        let t21 = -0.5 * p.l11 * p.m_conn;
+        let t22 = 0.5 * p.l13 * p.m_conn;
+        let t23 = -0.5 * p.l15 * p.m_conn;
+        let t24 = p.body_mass * t0;
+        let t25 = t4 + 0.028 * p.body_mass;
+        let t26 = p.body_mass * t1;
+        let t27 = t4 + 0.016 * p.body_mass;
+        let t28 = p.l14 * t15;
+        let t29 = t4 + 0.006 * p.body_mass;
+        let t30 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t31 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t32 = t2 + 0.25 * t3;
+        let t33 = 0.5 * p.m_conn * p.l2 * p.l3;
+        let t34 = -p.l2 * p.m_conn - 0.5 * p.l2 * p.m_motor;
+        let t35 = t5 + 0.25 * t6;
+        let t36 = 0.5 * p.m_conn * p.l4 * p.l5;
+        let t37 = -p.l4 * p.m_conn - 0.5 * p.l4 * p.m_motor;
+        let t38 = t9 + 0.25 * t10;
+        let t39 = 0.5 * p.m_conn * p.l10 * p.l11;
+        let t40 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let t41 = t11 + 0.25 * t12;
+        let t42 = -0.5 * p.m_conn * p.l12 * p.l13;
+        let t43 = p.l12 * p.m_conn + 0.5 * p.l12 * p.m_motor;
+        let t44 = t13 + 0.25 * t14;
+        let t45 = -0.5 * p.m_conn * p.l14 * p.l15;
+        let t46 = t0 * t24;
+        let t47 = t1 * t26;
+        let t48 = p.m_conn * (t16 + 0.08333333333333333 * t3);
+        let t49 = p.m_conn * (t16 + 0.08333333333333333 * t6);
+        let t50 = t30 + t31;
+        let t51 = p.m_conn * (t16 + 0.08333333333333333 * t10);
+        let t52 = p.m_conn * (t16 + 0.08333333333333333 * t12);
+        let t53 = p.m_conn * (t16 + 0.08333333333333333 * t14);
+        let t54 = 0.006144864 * p.body_mass * t13 + 0.0021170159999999998 * t28;
+        let t55 = -p.l14 * p.m_conn - 0.5 * p.l14 * p.m_motor - 0.006072 * t15;
+        let t56 = 0.25 * p.m_motor * t2 + p.m_motor * (0.08333333333333333 * t2 + t16);
+        let t57 = 0.25 * p.m_motor * t5 + p.m_motor * (t16 + 0.08333333333333333 * t5);
+        let t58 = 0.25 * p.m_motor * t9 + p.m_motor * (t16 + 0.08333333333333333 * t9);
+        let t59 = 0.25 * p.m_motor * t11 + p.m_motor * (t16 + 0.08333333333333333 * t11);
+        let t60 = 0.25 * p.m_motor * t13 + p.m_motor * (t16 + 0.08333333333333333 * t13);
+        let t61 = 0.5 * p.l6 * p.m_motor + p.m_conn * t19 + 0.012208 * t24;
+        let t62 = t50 + 0.000698992 * t46;
+        let t63 = 0.5 * p.l8 * p.m_motor + p.m_conn * t20 + 0.00688 * t26;
+        let t64 = t50 + 0.000234256 * t47;
+        let t65 = t30 + t48 + p.m_conn * (-t2 + t32);
+        let t66 = p.m_conn * t32 + t48 + t56;
+        let t67 = t30 + t49 + p.m_conn * (-t5 + t35);
+        let t68 = p.m_conn * t35 + t49 + t57;
+        let t69 = p.m_conn * t38 + t51 + t58;
+        let t70 = t30 + t51 + p.m_conn * (-t9 + t38);
+        let t71 = t30 + t52 + p.m_conn * (-t11 + t41);
+        let t72 = p.m_conn * t41 + t52 + t59;
+        let t73 = 0.0038592240000000005 * t28 + t30 + t53 + p.m_conn * (-t13 + t44);
+        let t74 = t31 + p.m_conn * (-0.25 * t3 + t32) + t56;
+        let t75 = t31 + p.m_conn * (-0.25 * t6 + t35) + t57;
+        let t76 = t31 + p.m_conn * (-0.25 * t10 + t38) + t58;
+        let t77 = t31 + p.m_conn * (-0.25 * t12 + t41) + t59;
+        let t78 = t31 + t54 + p.m_conn * (-0.25 * t14 + t44) + t60;
+        let t79 = t54 + p.m_conn * t44 + t53 + t60;
+        let t80 = 0.25 * p.m_motor * t7 + 0.002903152 * t46 + p.m_conn * t19 * t19
+            + p.m_motor * (t16 + 0.08333333333333333 * t7)
+            + p.m_conn * (t16 + 0.08333333333333333 * p.l7 * p.l7);
+        let t81 = 0.25 * p.m_motor * t8 + 0.001468944 * t47 + p.m_conn * t20 * t20
+            + p.m_motor * (t16 + 0.08333333333333333 * t8)
+            + p.m_conn * (t16 + 0.08333333333333333 * p.l9 * p.l9);
+        let t82 = 0.005322688 * p.body_mass * t0 * t0 + t80;
+        let t83 = 0.0029584 * p.body_mass * t1 * t1 + t81;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 88, 1>::zeros();
+            m[(0, 0)] = t4;
+            m[(1, 0)] = t34;
+            m[(3, 0)] = t17;
+            m[(4, 0)] = t65;
+            m[(5, 0)] = t66;
+            m[(6, 0)] = t74;
+            m[(8, 0)] = t33;
+            m[(10, 0)] = t4;
+            m[(11, 0)] = t18;
+            m[(12, 0)] = t37;
+            m[(14, 0)] = t75;
+            m[(15, 0)] = t67;
+            m[(16, 0)] = t68;
+            m[(17, 0)] = t36;
+            m[(20, 0)] = t25;
+            m[(23, 0)] = t61;
+            m[(24, 0)] = t82;
+            m[(25, 0)] = t82;
+            m[(26, 0)] = t62;
+            m[(30, 0)] = t27;
+            m[(31, 0)] = t63;
+            m[(34, 0)] = t64;
+            m[(35, 0)] = t83;
+            m[(36, 0)] = t83;
+            m[(40, 0)] = t4;
+            m[(42, 0)] = t21;
+            m[(43, 0)] = t40;
+            m[(44, 0)] = t69;
+            m[(45, 0)] = t76;
+            m[(46, 0)] = t70;
+            m[(49, 0)] = t39;
+            m[(50, 0)] = t4;
+            m[(51, 0)] = t43;
+            m[(53, 0)] = t22;
+            m[(54, 0)] = t71;
+            m[(55, 0)] = t72;
+            m[(56, 0)] = t77;
+            m[(58, 0)] = t42;
+            m[(60, 0)] = t29;
+            m[(61, 0)] = t23;
+            m[(62, 0)] = t55;
+            m[(64, 0)] = t78;
+            m[(65, 0)] = t73;
+            m[(66, 0)] = t79;
+            m[(67, 0)] = t45;
+            m[(70, 0)] = p.b_joint;
+            m[(71, 0)] = p.fc_joint;
+            m[(72, 0)] = p.b_joint;
+            m[(73, 0)] = p.fc_joint;
+            m[(74, 0)] = p.b_joint;
+            m[(75, 0)] = p.fc_joint;
+            m[(76, 0)] = p.b_joint;
+            m[(77, 0)] = p.fc_joint;
+            m[(78, 0)] = p.b_joint;
+            m[(79, 0)] = p.fc_joint;
+            m[(80, 0)] = p.b_joint;
+            m[(81, 0)] = p.fc_joint;
+            m[(82, 0)] = p.b_joint;
+            m[(83, 0)] = p.fc_joint;
+            m[(84, 0)] = p.c_skin;
+            m[(85, 0)] = p.f_skin;
+            m[(86, 0)] = p.c_skin;
+            m[(87, 0)] = p.f_skin;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 100 additions, 237 multiplications, 3 divisions, 2 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 37> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 37> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = p.l6 + p.l7;
+        let t16 = p.l8 + p.l9;
+        let t17 = qdd[2] * c2;
+        let t18 = qdd[3] * c3;
+        let t19 = qdd[4] * c4;
+        let t20 = qdd[5] * c5;
+        let t21 = qdd[6] * c6;
+        let t22 = qd[0] * t1;
+        let t23 = qd[0] * t0;
+        let t24 = qd[1] * t3;
+        let t25 = qd[1] * t2;
+        let t26 = qd[2] * t5;
+        let t27 = qd[2] * t4;
+        let t28 = qd[2] * t7;
+        let t29 = qd[2] * t6;
+        let t30 = s2 * t15;
+        let t31 = c2 * t15;
+        let t32 = c3 * t16;
+        let t33 = s3 * t16;
+        let t34 = qd[2] * qd[2] * s2;
+        let t35 = qd[3] * qd[3] * s3;
+        let t36 = qd[4] * qd[4] * s4;
+        let t37 = qd[5] * qd[5] * s5;
+        let t38 = qd[6] * qd[6] * s6;
+        let t39 = -t23 + t24;
+        let t40 = -qdd[2] * s2 - qd[2] * qd[2] * c2;
+        let t41 = -qdd[3] * s3 - qd[3] * qd[3] * c3;
+        let t42 = -t18 + t35;
+        let t43 = -qdd[4] * s4 - qd[4] * qd[4] * c4;
+        let t44 = t19 - t36;
+        let t45 = -t20 + t37;
+        let t46 = -qdd[5] * s5 - qd[5] * qd[5] * c5;
+        let t47 = t20 - t37;
+        let t48 = -qdd[6] * s6 - qd[6] * qd[6] * c6;
+        let t49 = t21 - t38;
+        let t50 = t18 - t35;
+        let t51 = -t19 + t36;
+        let t52 = -t21 + t38;
+        let t53 = qdd[0] * t1 + qd[0] * t23;
+        let t54 = -qdd[0] * t0 + qd[0] * t22;
+        let t55 = qdd[1] * t2 - qd[1] * t24;
+        let t56 = t22 + 0.5 * qd[2] * t31;
+        let t57 = t25 - 0.5 * qd[2] * t30;
+        let t58 = t39 * t39;
+        let t59 = -t0 * (-qdd[1] * s1 - qd[1] * qd[1] * c1);
+        let t60 = -t0 * (qdd[1] * c1 - qd[1] * qd[1] * s1);
+        let t61 = t1 * t40;
+        let t62 = t1 * (t17 - t34);
+        let t63 = t1 * t41;
+        let t64 = t1 * t42;
+        let t65 = t1 * t43;
+        let t66 = t1 * t44;
+        let t67 = -t0 * t48;
+        let t68 = -t0 * t49;
+        let t69 = -t0 * t39;
+        let t70 = t2 * (-t17 + t34);
+        let t71 = t2 * t40;
+        let t72 = t2 * t50;
+        let t73 = t2 * t41;
+        let t74 = t2 * t51;
+        let t75 = t2 * t43;
+        let t76 = t3 * t45;
+        let t77 = t3 * t46;
+        let t78 = -t3 * t39;
+        let t79 = t13 * t46;
+        let t80 = t13 * t47;
+        let t81 = -t12 * t52;
+        let t82 = -t12 * t48;
+        let t83 = -t14 * t48;
+        let t84 = -t14 * t49;
+        let t85 = t31 * t46;
+        let t86 = t31 * t47;
+        let t87 = -t30 * t52;
+        let t88 = -t30 * t48;
+        let t89 = -t33 * t46;
+        let t90 = -t33 * t47;
+        let t91 = t32 * t52;
+        let t92 = t32 * t48;
+        let t93 = 1.0 / p.v_joint;
+        let t94 = t22 + t26 + t28 - 0.5 * qd[3] * t33;
+        let t95 = t25 - t27 - t29 + 0.5 * qd[3] * t32;
+        let t96 = 9.81 + t55;
+        let t97 = qdd[1] * t3 + qd[1] * t25 + t54;
+        let t98 = -t0 * t45 + t1 * t46;
+        let t99 = -t0 * t46 + t1 * t47;
+        let t100 = -(-t2 * t52 - t3 * t48);
+        let t101 = -(-t2 * t48 - t3 * t49);
+        let t102 = t31 * t41 - t30 * t50;
+        let t103 = t31 * t42 - t30 * t41;
+        let t104 = t31 * t43 - t30 * t51;
+        let t105 = t31 * t44 - t30 * t43;
+        let t106 = -(t33 * t43 - t32 * t51);
+        let t107 = -(t33 * t44 - t32 * t43);
+        let t108 = qdd[2] * t7 + qdd[2] * t5 - qd[2] * t29 - qd[2] * t27 + t53;
+        let t109 = -qdd[2] * t6 - qdd[2] * t4 - qd[2] * t28 - qd[2] * t26 + t55;
+        let t110 = -qdd[5] * t14 + qd[5] * qd[5] * s5 * p.l12 + t97;
+        let t111 = t69 + t1 * t56;
+        let t112 = -(9.81 * c1 + s1 * t54);
+        let t113 = -(9.81 * s1 - c1 * t54);
+        let t114 = -(t78 - t2 * t57);
+        let t115 = 0.5 * t31 * t56 - 0.5 * t30 * t57;
+        let t116 = -qd[3] * qd[3] * t10 - qdd[3] * t11 - qd[3] * qd[3] * t8 - qdd[3] * t9
+            + t108;
+        let t117 = 9.81 + t109;
+        let t118 = 9.81 - qd[3] * qd[3] * t11 + qdd[3] * t10 - qd[3] * qd[3] * t9
+            + qdd[3] * t8 + t109;
+        let t119 = t69 + t1 * t94;
+        let t120 = -(t78 - t2 * t95);
+        let t121 = -s2 * t53 - c2 * t96;
+        let t122 = c2 * t53 - s2 * t96;
+        let t123 = -(0.5 * t33 * t94 - 0.5 * t32 * t95);
+        let t124 = t31 * t94 - t30 * t95;
+        let t125 = -qd[4] * qd[4] * t12 + qdd[4] * t13 + t116;
+        let t126 = -qd[4] * qd[4] * t13 - qdd[4] * t12 + t118;
+        let t127 = -(s3 * t108 - c3 * t117);
+        let t128 = -(c3 * t108 + s3 * t117);
+        let t129 = -s4 * t116 - c4 * t118;
+        let t130 = c4 * t116 - s4 * t118;
+        let t131 = -(c5 * t97 + s5 * t125);
+        let t132 = -(s5 * t97 - c5 * t125);
+        let t133 = -(s6 * t110 + c6 * t126);
+        let t134 = -(-c6 * t110 + s6 * t126);
+        let t135 = 1.0 / ((0.0001 + t58 + t56 * t56 + t57 * t57).sqrt());
+        let t136 = t39 * t135;
+        let t137 = t56 * t135;
+        let t138 = 1.0 / ((0.0001 + t58 + t94 * t94 + t95 * t95).sqrt());
+        let t139 = t57 * t135;
+        let t140 = t39 * t138;
+        let t141 = t94 * t138;
+        let t142 = t95 * t138;
+        let t143 = tanh_fast(qd[0] * t93);
+        let t144 = tanh_fast(qd[1] * t93);
+        let t145 = tanh_fast(qd[2] * t93);
+        let t146 = tanh_fast(qd[3] * t93);
+        let t147 = tanh_fast(qd[4] * t93);
+        let t148 = tanh_fast(qd[5] * t93);
+        let t149 = tanh_fast(qd[6] * t93);
+        let t150 = -t0 * t136 + t1 * t137;
+        let t151 = -(-t2 * t139 - t3 * t136);
+        let t152 = 0.5 * t31 * t137 - 0.5 * t30 * t139;
+        let t153 = -t0 * t140 + t1 * t141;
+        let t154 = -(-t2 * t142 - t3 * t140);
+        let t155 = t31 * t141 - t30 * t142;
+        let t156 = -(0.5 * t33 * t141 - 0.5 * t32 * t142);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 37>::zeros();
+            m[(0, 0)] = qdd[0];
+            m[(0, 1)] = t59;
+            m[(0, 2)] = t60;
+            m[(0, 4)] = t61;
+            m[(0, 5)] = t62;
+            m[(0, 7)] = t63;
+            m[(0, 8)] = t64;
+            m[(0, 10)] = t65;
+            m[(0, 11)] = t66;
+            m[(0, 13)] = t98;
+            m[(0, 14)] = t99;
+            m[(0, 16)] = t67;
+            m[(0, 17)] = t68;
+            m[(0, 19)] = qd[0];
+            m[(0, 20)] = t143;
+            m[(0, 33)] = t111;
+            m[(0, 34)] = t150;
+            m[(0, 35)] = t119;
+            m[(0, 36)] = t153;
+            m[(1, 1)] = t112;
+            m[(1, 2)] = t113;
+            m[(1, 3)] = qdd[1];
+            m[(1, 4)] = t70;
+            m[(1, 5)] = t71;
+            m[(1, 7)] = t72;
+            m[(1, 8)] = t73;
+            m[(1, 10)] = t74;
+            m[(1, 11)] = t75;
+            m[(1, 13)] = t76;
+            m[(1, 14)] = t77;
+            m[(1, 16)] = t100;
+            m[(1, 17)] = t101;
+            m[(1, 21)] = qd[1];
+            m[(1, 22)] = t144;
+            m[(1, 33)] = t114;
+            m[(1, 34)] = t151;
+            m[(1, 35)] = t120;
+            m[(1, 36)] = t154;
+            m[(2, 4)] = t121;
+            m[(2, 5)] = t122;
+            m[(2, 6)] = qdd[2];
+            m[(2, 7)] = t102;
+            m[(2, 8)] = t103;
+            m[(2, 10)] = t104;
+            m[(2, 11)] = t105;
+            m[(2, 13)] = t85;
+            m[(2, 14)] = t86;
+            m[(2, 16)] = t87;
+            m[(2, 17)] = t88;
+            m[(2, 23)] = qd[2];
+            m[(2, 24)] = t145;
+            m[(2, 33)] = t115;
+            m[(2, 34)] = t152;
+            m[(2, 35)] = t124;
+            m[(2, 36)] = t155;
+            m[(3, 7)] = t127;
+            m[(3, 8)] = t128;
+            m[(3, 9)] = qdd[3];
+            m[(3, 10)] = t106;
+            m[(3, 11)] = t107;
+            m[(3, 13)] = t89;
+            m[(3, 14)] = t90;
+            m[(3, 16)] = t91;
+            m[(3, 17)] = t92;
+            m[(3, 25)] = qd[3];
+            m[(3, 26)] = t146;
+            m[(3, 35)] = t123;
+            m[(3, 36)] = t156;
+            m[(4, 10)] = t129;
+            m[(4, 11)] = t130;
+            m[(4, 12)] = qdd[4];
+            m[(4, 13)] = t79;
+            m[(4, 14)] = t80;
+            m[(4, 16)] = t81;
+            m[(4, 17)] = t82;
+            m[(4, 27)] = qd[4];
+            m[(4, 28)] = t147;
+            m[(5, 13)] = t131;
+            m[(5, 14)] = t132;
+            m[(5, 15)] = qdd[5];
+            m[(5, 16)] = t83;
+            m[(5, 17)] = t84;
+            m[(5, 29)] = qd[5];
+            m[(5, 30)] = t148;
+            m[(6, 16)] = t133;
+            m[(6, 17)] = t134;
+            m[(6, 18)] = qdd[6];
+            m[(6, 31)] = qd[6];
+            m[(6, 32)] = t149;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 37> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 69 additions, 105 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 37> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 37> {
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = p.l2 * p.l2;
+        let t3 = p.m_motor + p.m_conn;
+        let t4 = p.l4 * p.l4;
+        let t5 = p.l4 * p.m_motor;
+        let t6 = p.l4 * p.m_conn;
+        let t7 = p.l6 * p.l6;
+        let t8 = p.l8 * p.l8;
+        let t9 = p.l10 * p.l10;
+        let t10 = p.l10 * p.m_motor;
+        let t11 = p.l10 * p.m_conn;
+        let t12 = p.l12 * p.l12;
+        let t13 = p.l12 * p.m_motor;
+        let t14 = p.l12 * p.m_conn;
+        let t15 = p.l14 * p.m_motor;
+        let t16 = p.l14 * p.m_conn;
+        let t17 = p.l14 * p.body_mass;
+        let t18 = 0.25 * p.r_mod * p.r_mod;
+        let t19 = p.l6 + 0.5 * p.l7;
+        let t20 = p.l8 + 0.5 * p.l9;
+        let t21 = p.body_mass * t0;
+        let t22 = t0 * t0;
+        let t23 = p.body_mass * t1;
+        let t24 = t1 * t1;
+        let t25 = t3 + 0.006 * p.body_mass;
+        let t26 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t27 = t3 + t25;
+        let t28 = -t16 - 0.5 * t15 - 0.006072 * t17;
+        let t29 = t14 + 0.5 * t13 + p.l12 * t25;
+        let t30 = t3 + t27;
+        let t31 = t11 + 0.5 * t10 + p.l10 * t27;
+        let t32 = t3 + 0.016 * p.body_mass + t30;
+        let t33 = 0.5 * p.l8 * p.m_motor + p.m_conn * t20 + 0.00688 * t23 + t1 * t30;
+        let t34 = t3 + 0.028 * p.body_mass + t32;
+        let t35 = 0.0021170159999999998 * p.l14 * t17 + t26
+            + p.m_motor * (t18 + 0.08333333333333333 * p.l14 * p.l14)
+            + p.l14 * (t16 + 0.25 * t15 + 0.006144864 * t17);
+        let t36 = t12 * t25 + t26 + p.m_motor * (t18 + 0.08333333333333333 * t12)
+            + p.l12 * (t14 + 0.25 * t13);
+        let t37 = 0.5 * p.l6 * p.m_motor + p.m_conn * t19 + 0.012208 * t21 + t0 * t32;
+        let t38 = t26 + t9 * t27 + p.m_motor * (t18 + 0.08333333333333333 * t9)
+            + p.l10 * (t11 + 0.25 * t10);
+        let t39 = -t6 - 0.5 * t5 - p.l4 * t34;
+        let t40 = 0.25 * p.m_motor * t8 + 0.001468944 * t1 * t23
+            + 0.0029584 * p.body_mass * t24
+            + p.m_conn * (t18 + 0.08333333333333333 * p.l9 * p.l9)
+            + p.m_motor * (t18 + 0.08333333333333333 * t8) + p.m_conn * t20 * t20;
+        let t41 = 0.25 * p.m_motor * t7 + 0.002903152 * t0 * t21
+            + 0.005322688 * p.body_mass * t22
+            + p.m_conn * (t18 + 0.08333333333333333 * p.l7 * p.l7)
+            + p.m_motor * (t18 + 0.08333333333333333 * t7) + p.m_conn * t19 * t19;
+        let t42 = t26 + p.m_motor * (t18 + 0.08333333333333333 * t4)
+            + p.l4 * (t6 + 0.25 * t5) + t4 * t34;
+        let t43 = t24 * t30 + t40;
+        let t44 = t22 * t32 + t41;
+        let t45 = t26 + p.m_motor * (0.08333333333333333 * t2 + t18)
+            + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor) + t2 * (t3 + t34);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 37, 1>::zeros();
+            m[(0, 0)] = t45;
+            m[(1, 0)] = t39;
+            m[(3, 0)] = t42;
+            m[(5, 0)] = t37;
+            m[(6, 0)] = t44;
+            m[(7, 0)] = t33;
+            m[(9, 0)] = t43;
+            m[(11, 0)] = t31;
+            m[(12, 0)] = t38;
+            m[(13, 0)] = t29;
+            m[(15, 0)] = t36;
+            m[(16, 0)] = t28;
+            m[(18, 0)] = t35;
+            m[(19, 0)] = p.b_joint;
+            m[(20, 0)] = p.fc_joint;
+            m[(21, 0)] = p.b_joint;
+            m[(22, 0)] = p.fc_joint;
+            m[(23, 0)] = p.b_joint;
+            m[(24, 0)] = p.fc_joint;
+            m[(25, 0)] = p.b_joint;
+            m[(26, 0)] = p.fc_joint;
+            m[(27, 0)] = p.b_joint;
+            m[(28, 0)] = p.fc_joint;
+            m[(29, 0)] = p.b_joint;
+            m[(30, 0)] = p.fc_joint;
+            m[(31, 0)] = p.b_joint;
+            m[(32, 0)] = p.fc_joint;
+            m[(33, 0)] = p.c_skin;
+            m[(34, 0)] = p.f_skin;
+            m[(35, 0)] = p.c_skin;
+            m[(36, 0)] = p.f_skin;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 37> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

@@ -1154,6 +1154,169 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 88;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "A.m",
+    "A.mx",
+    "A.my",
+    "A.mz",
+    "A.Ixx",
+    "A.Iyy",
+    "A.Izz",
+    "A.Ixy",
+    "A.Ixz",
+    "A.Iyz",
+    "C.m",
+    "C.mx",
+    "C.my",
+    "C.mz",
+    "C.Ixx",
+    "C.Iyy",
+    "C.Izz",
+    "C.Ixy",
+    "C.Ixz",
+    "C.Iyz",
+    "E.m",
+    "E.mx",
+    "E.my",
+    "E.mz",
+    "E.Ixx",
+    "E.Iyy",
+    "E.Izz",
+    "E.Ixy",
+    "E.Ixz",
+    "E.Iyz",
+    "G.m",
+    "G.mx",
+    "G.my",
+    "G.mz",
+    "G.Ixx",
+    "G.Iyy",
+    "G.Izz",
+    "G.Ixy",
+    "G.Ixz",
+    "G.Iyz",
+    "M.m",
+    "M.mx",
+    "M.my",
+    "M.mz",
+    "M.Ixx",
+    "M.Iyy",
+    "M.Izz",
+    "M.Ixy",
+    "M.Ixz",
+    "M.Iyz",
+    "P.m",
+    "P.mx",
+    "P.my",
+    "P.mz",
+    "P.Ixx",
+    "P.Iyy",
+    "P.Izz",
+    "P.Ixy",
+    "P.Ixz",
+    "P.Iyz",
+    "R.m",
+    "R.mx",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "R.Iyy",
+    "R.Izz",
+    "R.Ixy",
+    "R.Ixz",
+    "R.Iyz",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+    "upper_arm_cuff.skin_fv",
+    "upper_arm_cuff.skin_fc",
+    "forearm_cuff.skin_fv",
+    "forearm_cuff.skin_fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 61;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "A.IzzR",
+    "C.myR",
+    "C.mz",
+    "C.IxxR",
+    "C.IzzR",
+    "C.IxyR",
+    "C.Ixz",
+    "C.Iyz",
+    "E.mx",
+    "E.mzR",
+    "E.IxxR",
+    "E.IyyR",
+    "E.Ixy",
+    "E.Ixz",
+    "E.IyzR",
+    "G.mxR",
+    "G.mz",
+    "G.IxxR",
+    "G.IyyR",
+    "G.IxyR",
+    "G.Ixz",
+    "G.Iyz",
+    "M.mx",
+    "M.mzR",
+    "M.IxxR",
+    "M.IyyR",
+    "M.Ixy",
+    "M.Ixz",
+    "M.IyzR",
+    "P.mxR",
+    "P.my",
+    "P.IyyR",
+    "P.IzzR",
+    "P.Ixy",
+    "P.IxzR",
+    "P.Iyz",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "R.IzzR",
+    "R.Ixy",
+    "R.Ixz",
+    "R.Iyz",
+    "A.fv",
+    "A.fc",
+    "C.fv",
+    "C.fc",
+    "E.fv",
+    "E.fc",
+    "G.fv",
+    "G.fc",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+    "upper_arm_cuff.skin_fv",
+    "upper_arm_cuff.skin_fc",
+    "forearm_cuff.skin_fv",
+    "forearm_cuff.skin_fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 69 additions, 105 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
@@ -12375,4 +12538,3636 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 887 additions, 1381 multiplications, 3 divisions, 2 square roots, 12 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u0 = p.l6 + p.l7;
+        let u1 = p.l8 + p.l9;
+        let u71 = 1.0 / p.v_joint;
+        let tanh = tanh_all([
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
+        ]);
+        let t0 = qd[0] * p.l2;
+        let t1 = qdd[0] * p.l2;
+        let t2 = qd[0] * s1;
+        let t3 = qd[0] * c1;
+        let t4 = qd[1] * qd[1];
+        let t5 = p.l2 * qd[0] * qd[0];
+        let t6 = qd[1] * t3;
+        let t7 = -t6;
+        let t8 = qd[1] * t2;
+        let t9 = -t8;
+        let t10 = p.l4 * t3;
+        let t11 = t2 * t2;
+        let t12 = t3 * t3;
+        let t13 = t2 * t3;
+        let t14 = qd[2] - t2;
+        let t15 = -t13;
+        let t16 = -qdd[0] * s1 + t7;
+        let t17 = -qdd[0] * c1 + t8;
+        let t18 = c1 * t0 - p.l5 * t3;
+        let t19 = t4 + t12;
+        let t20 = qdd[1] + t13;
+        let t21 = qd[1] * c2 + s2 * t3;
+        let t22 = qd[1] * s2 - c2 * t3;
+        let t23 = u0 * t14;
+        let t24 = t14 * t14;
+        let t25 = -qd[3] + t14;
+        let t26 = 9.81 * s1 + c1 * t1;
+        let t27 = 9.81 * c1 - s1 * t1;
+        let t28 = s1 * t6;
+        let t29 = c1 * t8;
+        let t30 = -t26;
+        let t31 = t11 - t12;
+        let t32 = t9 + t17;
+        let t33 = t7 - t16;
+        let t34 = qdd[2] + t16;
+        let t35 = u0 * t21;
+        let t36 = t21 * t21;
+        let t37 = t22 * t22;
+        let t38 = t14 * t21;
+        let t39 = t21 * t22;
+        let t40 = t14 * t22;
+        let t41 = t25 * t25;
+        let t42 = qd[4] + t25;
+        let t43 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
+        let t44 = s1 * t20;
+        let t45 = -(-t28 + t29);
+        let t46 = -t39;
+        let t47 = t6 + t16;
+        let t48 = t24 + t37;
+        let t49 = t34 + t39;
+        let t50 = t36 + t37;
+        let t51 = t39 - t34;
+        let t52 = t24 + t36;
+        let t53 = c3 * t21 + s3 * t22;
+        let t54 = -s3 * t21 + c3 * t22;
+        let t55 = -qdd[3] + t34;
+        let t56 = -t55;
+        let t57 = t42 * t42;
+        let t58 = c1 * t26 - s1 * t27;
+        let t59 = -(-t29 + s1 * t16);
+        let t60 = -(t28 + c1 * t17);
+        let t61 = -(t44 + c1 * (t4 - t11));
+        let t62 = -(s1 * (-t4 + t12) + c1 * (qdd[1] + t15));
+        let t63 = s1 * t39;
+        let t64 = c2 * t38;
+        let t65 = s2 * t40;
+        let t66 = t34 + t46;
+        let t67 = -t24 + t36;
+        let t68 = t37 - t36;
+        let t69 = t24 - t37;
+        let t70 = s2 * t38;
+        let t71 = c2 * t40;
+        let t72 = qdd[1] * c2 - s2 * t17 - qd[2] * t22;
+        let t73 = qdd[1] * s2 + c2 * t17 + qd[2] * t21;
+        let t74 = t53 * t53;
+        let t75 = t54 * t54;
+        let t76 = t25 * t53;
+        let t77 = t53 * t54;
+        let t78 = t25 * t54;
+        let t79 = qdd[4] + t55;
+        let t80 = -t79;
+        let t81 = t18 - 0.5 * t35;
+        let t82 = t26 - p.l4 * t19 + p.l5 * t32;
+        let t83 = t27 + p.l4 * t20 + p.l5 * t33;
+        let t84 = c2 * t10 - s2 * t43;
+        let t85 = s2 * t10 + c2 * t43;
+        let t86 = t5 - p.l5 * (t11 + t12) + p.l4 * (t9 - t17);
+        let t87 = p.l2 * t58;
+        let t88 = -(s1 * (t8 + t17) + c1 * (t7 + t16));
+        let t89 = s2 * t49;
+        let t90 = c2 * t49;
+        let t91 = -t77;
+        let t92 = t70 - t71;
+        let t93 = t38 - t73;
+        let t94 = t38 + t73;
+        let t95 = t40 - t72;
+        let t96 = t40 + t72;
+        let t97 = t41 + t75;
+        let t98 = t55 + t77;
+        let t99 = t74 + t75;
+        let t100 = t56 + t77;
+        let t101 = t41 + t74;
+        let t102 = c4 * t53 - s4 * t54;
+        let t103 = s4 * t53 + c4 * t54;
+        let t104 = t18 - t35 + 0.5 * u1 * t54;
+        let t105 = t23 + t84;
+        let t106 = 0.5 * t23 + t84;
+        let t107 = -(-c1 * t5 - p.l2 * (-c1 * t19 - t44));
+        let t108 = s1 * t5 - p.l2 * (c1 * (-qdd[1] + t13) + s1 * (t4 + t11));
+        let t109 = -t108;
+        let t110 = s2 * t48 + c2 * t51;
+        let t111 = c2 * t82;
+        let t112 = -t89 - c2 * t52;
+        let t113 = s2 * t82;
+        let t114 = -t40 + t72;
+        let t115 = -t38 + t73;
+        let t116 = s1 * t77;
+        let t117 = s3 * t76;
+        let t118 = c3 * t76;
+        let t119 = c3 * t78;
+        let t120 = s3 * t78;
+        let t121 = t55 + t91;
+        let t122 = -t41 + t74;
+        let t123 = t75 - t74;
+        let t124 = t41 - t75;
+        let t125 = u0 * t81;
+        let t126 = c2 * t66 + s2 * t67;
+        let t127 = t89 + c2 * t69;
+        let t128 = -t123;
+        let t129 = t102 * t102;
+        let t130 = t103 * t103;
+        let t131 = t42 * t102;
+        let t132 = t102 * t103;
+        let t133 = t42 * t103;
+        let t134 = qd[5] + t103;
+        let t135 = -s2 * t83 + c2 * t86;
+        let t136 = -(t58 - p.l2 * (c1 * t32 - s1 * t33));
+        let t137 = -(s1 * t34 + c1 * (t64 + t65));
+        let t138 = c3 * t98;
+        let t139 = s3 * t98;
+        let t140 = -t117 - t119;
+        let t141 = t118 - t120;
+        let t142 = -t132;
+        let t143 = u1 * t104;
+        let t144 = -t70 + c2 * t72;
+        let t145 = t71 + s2 * t73;
+        let t146 = c2 * t83 + s2 * t86;
+        let t147 = -t146;
+        let t148 = 0.5 * u0 * t106;
+        let t149 = qd[3] * t54 + c3 * t72 + s3 * t73;
+        let t150 = -qd[3] * t53 - s3 * t72 + c3 * t73;
+        let t151 = t57 + t130;
+        let t152 = t79 + t132;
+        let t153 = t129 + t130;
+        let t154 = t80 + t132;
+        let t155 = t57 + t129;
+        let t156 = s5 * t42 + c5 * t102;
+        let t157 = c5 * t42 - s5 * t102;
+        let t158 = t134 * t134;
+        let t159 = t82 + u0 * t95;
+        let t160 = s3 * t85 + c3 * t105;
+        let t161 = -0.5 * u1 * t25 + c3 * t85 - s3 * t105;
+        let t162 = u0 * t49 + t135;
+        let t163 = -s2 * t93 + c2 * t96;
+        let t164 = -(s1 * t96 + c1 * (-s2 * t66 + c2 * t67));
+        let t165 = -(s1 * t115 + c1 * (t90 - s2 * t69));
+        let t166 = -c3 * t97 - s3 * t100;
+        let t167 = -s3 * t97 + c3 * t100;
+        let t168 = t138 + s3 * t101;
+        let t169 = t139 - c3 * t101;
+        let t170 = c3 * t121 - s3 * t122;
+        let t171 = s3 * t121 + c3 * t122;
+        let t172 = c3 * t124 - t139;
+        let t173 = t138 + s3 * t124;
+        let t174 = s1 * t132;
+        let t175 = s4 * t131;
+        let t176 = c4 * t131;
+        let t177 = c4 * t133;
+        let t178 = s4 * t133;
+        let t179 = t79 + t142;
+        let t180 = -t57 + t129;
+        let t181 = t130 - t129;
+        let t182 = t57 - t130;
+        let t183 = c3 * t143;
+        let t184 = t113 + p.l4 * t110;
+        let t185 = -t111 + p.l4 * t112;
+        let t186 = c2 * t94 + s2 * t114;
+        let t187 = -t181;
+        let t188 = -u0 * t52 + t146;
+        let t189 = c2 * t135;
+        let t190 = s2 * t146;
+        let t191 = c2 * t85 - s2 * t106;
+        let t192 = t76 - t150;
+        let t193 = t76 + t150;
+        let t194 = t78 - t149;
+        let t195 = t78 + t149;
+        let t196 = t156 * t156;
+        let t197 = t157 * t157;
+        let t198 = t156 * t157;
+        let t199 = t134 * t156;
+        let t200 = t134 * t157;
+        let t201 = qd[6] + t156;
+        let t202 = -(t63 + c1 * (-t64 - s2 * t72));
+        let t203 = -(-t63 + c1 * (-t65 + c2 * t73));
+        let t204 = u0 * t159;
+        let t205 = s3 * t159;
+        let t206 = c3 * t159;
+        let t207 = -t78 + t149;
+        let t208 = -t76 + t150;
+        let t209 = s4 * t152;
+        let t210 = c4 * t152;
+        let t211 = t175 - t177;
+        let t212 = t176 + t178;
+        let t213 = -t198;
+        let t214 = -u0 * t104 - 0.5 * s3 * t143;
+        let t215 = c2 * t140 + s2 * t141;
+        let t216 = -t195;
+        let t217 = -t208;
+        let t218 = -s2 * t135 + c2 * t146;
+        let t219 = u1 * t161;
+        let t220 = t158 + t197;
+        let t221 = t158 + t196;
+        let t222 = t196 + t197;
+        let t223 = s6 * t134 + c6 * t157;
+        let t224 = c6 * t134 - s6 * t157;
+        let t225 = t201 * t201;
+        let t226 = -(s1 * t68 + c1 * (-s2 * t94 + c2 * t114));
+        let t227 = -s2 * t166 + c2 * t167;
+        let t228 = -s2 * t168 + c2 * t169;
+        let t229 = t117 + c3 * t149;
+        let t230 = -t118 + s3 * t149;
+        let t231 = t119 - s3 * t150;
+        let t232 = t120 + c3 * t150;
+        let t233 = s4 * t151 + c4 * t154;
+        let t234 = -c4 * t151 + s4 * t154;
+        let t235 = -t209 - c4 * t155;
+        let t236 = t210 - s4 * t155;
+        let t237 = c4 * t179 + s4 * t180;
+        let t238 = -s4 * t179 + c4 * t180;
+        let t239 = t209 + c4 * t182;
+        let t240 = t210 - s4 * t182;
+        let t241 = c5 * t199;
+        let t242 = s5 * t199;
+        let t243 = s4 * t198;
+        let t244 = c4 * t198;
+        let t245 = s5 * t200;
+        let t246 = c5 * t200;
+        let t247 = t196 - t197;
+        let t248 = t158 - t196;
+        let t249 = -t158 + t197;
+        let t250 = c2 * t170 + s2 * t171;
+        let t251 = c2 * t172 + s2 * t173;
+        let t252 = c3 * t162 + s3 * t188;
+        let t253 = -s3 * t162 + c3 * t188;
+        let t254 = c1 * (t111 - p.l4 * (-c2 * t48 + s2 * t51) + p.l5 * t94);
+        let t255 = c1 * (t113 - p.l4 * (t90 - s2 * t52) + p.l5 * t95);
+        let t256 = -t252;
+        let t257 = c3 * t160 - s3 * t161;
+        let t258 = s3 * t160 + c3 * t161;
+        let t259 = p.l4 * t218;
+        let t260 = p.l4 * t163 + t218;
+        let t261 = -0.5 * c2 * t125 + p.l4 * t191;
+        let t262 = 0.5 * t219;
+        let t263 = -qd[4] * t103 + c4 * t149 - s4 * t150;
+        let t264 = qd[4] * t102 + s4 * t149 + c4 * t150;
+        let t265 = t223 * t223;
+        let t266 = t224 * t224;
+        let t267 = t201 * t223;
+        let t268 = t201 * t224;
+        let t269 = t223 * t224;
+        let t270 = t159 + u1 * t193;
+        let t271 = -t205 - u0 * t193;
+        let t272 = c3 * t192 - s3 * t195;
+        let t273 = s3 * t192 + c3 * t195;
+        let t274 = -t206 - u0 * t194;
+        let t275 = -(s1 * t55 + c1 * (-s2 * t140 + c2 * t141));
+        let t276 = c3 * t193 - s3 * t207;
+        let t277 = s3 * t193 + c3 * t207;
+        let t278 = c3 * t211 - s3 * t212;
+        let t279 = s3 * t211 + c3 * t212;
+        let t280 = t245 - t241;
+        let t281 = t242 + t246;
+        let t282 = -t269;
+        let t283 = -t280;
+        let t284 = -u1 * t97 + t252;
+        let t285 = u1 * t100 + t253;
+        let t286 = -(-p.l2 * (c1 * t94 - s1 * t110) + s1 * (-p.l5 * t110 + t147) + t254);
+        let t287 = -(-p.l2 * (c1 * t95 - s1 * t112) + s1 * (t135 - p.l5 * t112) + t255);
+        let t288 = c3 * t252;
+        let t289 = s3 * t253;
+        let t290 = u0 * t166 - t253;
+        let t291 = u0 * t168 + t252;
+        let t292 = t131 - t264;
+        let t293 = t131 + t264;
+        let t294 = t133 - t263;
+        let t295 = t133 + t263;
+        let t296 = qdd[5] + t264;
+        let t297 = t265 + t266;
+        let t298 = t225 + t266;
+        let t299 = t225 + t265;
+        let t300 = u0 * t272;
+        let t301 = -(s1 * t195 + c1 * (-s2 * t170 + c2 * t171));
+        let t302 = -(s1 * t208 + c1 * (-s2 * t172 + c2 * t173));
+        let t303 = u1 * t270;
+        let t304 = c3 * t234 - s3 * t233;
+        let t305 = s3 * t234 + c3 * t233;
+        let t306 = s4 * t270;
+        let t307 = c4 * t270;
+        let t308 = c3 * t236 - s3 * t235;
+        let t309 = s3 * t236 + c3 * t235;
+        let t310 = c3 * t237 - s3 * t238;
+        let t311 = s3 * t237 + c3 * t238;
+        let t312 = -t133 + t263;
+        let t313 = -t131 + t264;
+        let t314 = c3 * t239 - s3 * t240;
+        let t315 = s3 * t239 + c3 * t240;
+        let t316 = c6 * t268;
+        let t317 = s6 * t267;
+        let t318 = s6 * t268;
+        let t319 = c6 * t267;
+        let t320 = s5 * t269;
+        let t321 = c5 * t269;
+        let t322 = t225 - t265;
+        let t323 = -t225 + t266;
+        let t324 = t265 - t266;
+        let t325 = c2 * t229 + s2 * t230;
+        let t326 = c2 * t231 + s2 * t232;
+        let t327 = -t295;
+        let t328 = -t313;
+        let t329 = t288 - t289;
+        let t330 = s3 * t252 + c3 * t253;
+        let t331 = t289 - t288;
+        let t332 = s1 * (t148 - p.l5 * t191)
+            + c1 * (p.l5 * t81 + 0.5 * s2 * t125 - p.l4 * (s2 * t85 + c2 * t106));
+        let t333 = -0.5 * t219 + u0 * t257;
+        let t334 = -s2 * t257 + c2 * t258;
+        let t335 = s5 * t79 + qd[5] * t157 + c5 * t263;
+        let t336 = c5 * t79 - qd[5] * t156 - s5 * t263;
+        let t337 = t198 - t296;
+        let t338 = t198 + t296;
+        let t339 = -s2 * t272 + c2 * t273;
+        let t340 = c3 * t303;
+        let t341 = -t175 + c4 * t263;
+        let t342 = -t176 - s4 * t263;
+        let t343 = t177 + s4 * t264;
+        let t344 = -t178 + c4 * t264;
+        let t345 = t213 + t296;
+        let t346 = t316 + t317;
+        let t347 = t318 - t319;
+        let t348 = s2 * t206 + p.l4 * t227 + c2 * t271;
+        let t349 = -s2 * t205 + p.l4 * t228 + c2 * t274;
+        let t350 = c2 * t276 + s2 * t277;
+        let t351 = c2 * t278 + s2 * t279;
+        let t352 = c4 * t284 - s4 * t285;
+        let t353 = s4 * t284 + c4 * t285;
+        let t354 = -s1 * p.l5 * t163
+            + c1 * (-p.l5 * t50 - t190 - t189 - p.l4 * (c2 * t93 + s2 * t96));
+        let t355 = u0 * t329;
+        let t356 = u0 * t99 + t330;
+        let t357 = -t353;
+        let t358 = -(-p.l2 * (c1 * t81 - s1 * t191) + t332);
+        let t359 = t199 + t336;
+        let t360 = t200 - t335;
+        let t361 = t199 - t336;
+        let t362 = t200 + t335;
+        let t363 = qdd[6] + t335;
+        let t364 = -p.l11 * t153 + t270 + p.l10 * t294;
+        let t365 = -(t116 + c1 * (-s2 * t229 + c2 * t230));
+        let t366 = -(-t116 + c1 * (-s2 * t231 + c2 * t232));
+        let t367 = -u0 * t270 - s3 * t303;
+        let t368 = -s2 * t304 + c2 * t305;
+        let t369 = t307 + u1 * t293;
+        let t370 = -s4 * t292 + c4 * t295;
+        let t371 = c4 * t292 + s4 * t295;
+        let t372 = -s2 * t308 + c2 * t309;
+        let t373 = t306 + u1 * t294;
+        let t374 = c4 * t293 + s4 * t312;
+        let t375 = -s4 * t293 + c4 * t312;
+        let t376 = s5 * t338;
+        let t377 = c5 * t338;
+        let t378 = c4 * t281 + s4 * t296;
+        let t379 = -s4 * t281 + c4 * t296;
+        let t380 = -t199 + t336;
+        let t381 = -t200 + t335;
+        let t382 = c2 * t310 + s2 * t311;
+        let t383 = c2 * t314 + s2 * t315;
+        let t384 = -s1 * p.l5 * t218 - p.l2 * (c1 * t82 - s1 * t218)
+            + c1 * (p.l5 * t82 - p.l4 * (t189 + t190));
+        let t385 = -t384;
+        let t386 = -(-p.l2 * (-c1 * t50 - s1 * t163) + t354);
+        let t387 = -s2 * t329 + c2 * t330;
+        let t388 = c4 * t352;
+        let t389 = s4 * t353;
+        let t390 = -u1 * t233 + t357;
+        let t391 = -u1 * t235 + t352;
+        let t392 = 0.5 * s2 * t183 + c2 * t214 + p.l4 * t334;
+        let t393 = -t390;
+        let t394 = -t391;
+        let t395 = qd[6] * t224 + s6 * t296 + c6 * t336;
+        let t396 = -qd[6] * t223 + c6 * t296 - s6 * t336;
+        let t397 = t269 - t363;
+        let t398 = t269 + t363;
+        let t399 = -(s1 * t123 + c1 * (-s2 * t276 + c2 * t277));
+        let t400 = u1 * t370;
+        let t401 = c3 * t341 - s3 * t342;
+        let t402 = s3 * t341 + c3 * t342;
+        let t403 = -(s1 * t79 + c1 * (-s2 * t278 + c2 * t279));
+        let t404 = c3 * t343 - s3 * t344;
+        let t405 = s3 * t343 + c3 * t344;
+        let t406 = -c5 * t220 - t376;
+        let t407 = -s5 * t220 + t377;
+        let t408 = s5 * t221 + c5 * t337;
+        let t409 = -c5 * t221 + s5 * t337;
+        let t410 = t241 + s5 * t335;
+        let t411 = -t242 + c5 * t335;
+        let t412 = -t245 + c5 * t336;
+        let t413 = -t246 - s5 * t336;
+        let t414 = c5 * t248 + t376;
+        let t415 = -s5 * t248 + t377;
+        let t416 = s5 * t249 + c5 * t345;
+        let t417 = c5 * t249 - s5 * t345;
+        let t418 = t282 + t363;
+        let t419 = -t410;
+        let t420 = -t412;
+        let t421 = -t414;
+        let t422 = -t416;
+        let t423 = p.l10 * t152 + p.l11 * t292 + t352;
+        let t424 = -p.l10 * t155 + p.l11 * t295 + t353;
+        let t425 = s1 * (-p.l5 * t227 + t290)
+            + c1
+                * (c2 * t206 + p.l5 * t193 - p.l4 * (c2 * t166 + s2 * t167) - s2 * t271);
+        let t426 = s1 * (-p.l5 * t228 + t291)
+            + c1
+                * (-c2 * t205 + p.l5 * t194 - p.l4 * (c2 * t168 + s2 * t169)
+                    - s2 * t274);
+        let t427 = -s4 * t352 + c4 * t353;
+        let t428 = t388 + t389;
+        let t429 = u0 * t304 + t390;
+        let t430 = u0 * t308 + t391;
+        let t431 = t267 - t396;
+        let t432 = t268 + t395;
+        let t433 = t267 + t396;
+        let t434 = t268 - t395;
+        let t435 = c3 * t306 - u0 * t293 - s3 * t369;
+        let t436 = s3 * t306 + c3 * t369;
+        let t437 = c3 * t371 - s3 * t370;
+        let t438 = s3 * t371 + c3 * t370;
+        let t439 = -c3 * t307 - u0 * t294 - s3 * t373;
+        let t440 = -s3 * t307 + c3 * t373;
+        let t441 = -(s1 * t295 + c1 * (-s2 * t310 + c2 * t311));
+        let t442 = c3 * t374 - s3 * t375;
+        let t443 = s3 * t374 + c3 * t375;
+        let t444 = -(s1 * t313 + c1 * (-s2 * t314 + c2 * t315));
+        let t445 = c5 * t359 - s5 * t360;
+        let t446 = s5 * t359 + c5 * t360;
+        let t447 = c3 * t378 - s3 * t379;
+        let t448 = s3 * t378 + c3 * t379;
+        let t449 = s5 * t380 + c5 * t362;
+        let t450 = c5 * t380 - s5 * t362;
+        let t451 = s6 * t398;
+        let t452 = c6 * t398;
+        let t453 = c5 * t346 + s5 * t363;
+        let t454 = -s5 * t346 + c5 * t363;
+        let t455 = -t268 + t395;
+        let t456 = -t267 + t396;
+        let t457 = -t449;
+        let t458 = -t453;
+        let t459 = -(-p.l2 * (c1 * t193 - s1 * t227) + t425);
+        let t460 = -(-p.l2 * (c1 * t194 - s1 * t228) + t426);
+        let t461 = u1 * t427;
+        let t462 = s3 * t427;
+        let t463 = c3 * t427;
+        let t464 = -u1 * t153 - t389 - t388;
+        let t465 = c5 * t424;
+        let t466 = s5 * t424;
+        let t467 = s1 * (t333 - p.l5 * t334)
+            + c1
+                * (p.l5 * t104 + 0.5 * c2 * t183 - s2 * t214
+                    - p.l4 * (c2 * t257 + s2 * t258));
+        let t468 = -c2 * t204 + p.l4 * t387;
+        let t469 = s2 * t331 + p.l4 * t339 + c2 * t356;
+        let t470 = c4 * t361 - s4 * t406;
+        let t471 = s4 * t361 + c4 * t406;
+        let t472 = c4 * t362 - s4 * t408;
+        let t473 = s4 * t362 + c4 * t408;
+        let t474 = p.l11 * t445;
+        let t475 = -t243 + c4 * t411;
+        let t476 = -t244 - s4 * t411;
+        let t477 = t243 + c4 * t413;
+        let t478 = t244 - s4 * t413;
+        let t479 = s4 * t381 + c4 * t415;
+        let t480 = c4 * t381 - s4 * t415;
+        let t481 = s4 * t359 + c4 * t417;
+        let t482 = c4 * t359 - s4 * t417;
+        let t483 = -c6 * t298 - t451;
+        let t484 = -s6 * t298 + t452;
+        let t485 = s6 * t299 + c6 * t397;
+        let t486 = -c6 * t299 + s6 * t397;
+        let t487 = -t317 + c6 * t395;
+        let t488 = t319 + s6 * t395;
+        let t489 = -t316 - s6 * t396;
+        let t490 = -t318 + c6 * t396;
+        let t491 = -s6 * t322 + t452;
+        let t492 = c6 * t322 + t451;
+        let t493 = c6 * t323 - s6 * t418;
+        let t494 = s6 * t323 + c6 * t418;
+        let t495 = c2 * t401 + s2 * t402;
+        let t496 = c2 * t404 + s2 * t405;
+        let t497 = s5 * t364 + c5 * t423;
+        let t498 = c5 * t364 - s5 * t423;
+        let t499 = -p.l13 * t222 + p.l12 * t361 + t424;
+        let t500 = c3 * t428 - t462;
+        let t501 = s3 * t428 + t463;
+        let t502 = p.l10 * t406 - t465;
+        let t503 = p.l10 * t408 + t466;
+        let t504 = -t497;
+        let t505 = -(-p.l2 * (c1 * t104 - s1 * t334) + t467);
+        let t506 = -t400 + u0 * t437;
+        let t507 = -s2 * t437 + c2 * t438;
+        let t508 = -c4 * t222 - s4 * t445;
+        let t509 = -s4 * t222 + c4 * t445;
+        let t510 = s4 * t247 + c4 * t450;
+        let t511 = c4 * t247 - s4 * t450;
+        let t512 = c6 * t433 - s6 * t434;
+        let t513 = s6 * t433 + c6 * t434;
+        let t514 = s4 * t347 + c4 * t454;
+        let t515 = c4 * t347 - s4 * t454;
+        let t516 = c6 * t456 - s6 * t432;
+        let t517 = s6 * t456 + c6 * t432;
+        let t518 = c2 * t442 + s2 * t443;
+        let t519 = c2 * t447 + s2 * t448;
+        let t520 = -p.l12 * t220 + p.l13 * t359 + t497;
+        let t521 = p.l12 * t338 + p.l13 * t360 + t498;
+        let t522 = s1 * (t355 - p.l5 * t387)
+            + c1 * (p.l5 * t159 + s2 * t204 - p.l4 * (c2 * t329 + s2 * t330));
+        let t523 = s1 * (t300 - p.l5 * t339)
+            + c1
+                * (-p.l5 * t99 + c2 * t331 - p.l4 * (c2 * t272 + s2 * t273) - s2 * t356);
+        let t524 = u0 * t153 + t463 - s3 * t464;
+        let t525 = t462 + c3 * t464;
+        let t526 = s5 * t497;
+        let t527 = c5 * t498;
+        let t528 = p.l11 * t361 - p.l10 * t407 + t466;
+        let t529 = -p.l11 * t406 + t498;
+        let t530 = p.l11 * t362 - p.l10 * t409 + t465;
+        let t531 = -p.l11 * t408 + t504;
+        let t532 = 1.0 / ((0.0001 + t81 * t81 + t85 * t85 + t106 * t106).sqrt());
+        let t533 = -(t174 + c1 * (-s2 * t401 + c2 * t402));
+        let t534 = -(-t174 + c1 * (-s2 * t404 + c2 * t405));
+        let t535 = c3 * t471 - s3 * t470;
+        let t536 = s3 * t471 + c3 * t470;
+        let t537 = c3 * t473 - s3 * t472;
+        let t538 = s3 * t473 + c3 * t472;
+        let t539 = c3 * t475 - s3 * t476;
+        let t540 = s3 * t475 + c3 * t476;
+        let t541 = c3 * t477 - s3 * t478;
+        let t542 = s3 * t477 + c3 * t478;
+        let t543 = c3 * t479 - s3 * t480;
+        let t544 = s3 * t479 + c3 * t480;
+        let t545 = c3 * t481 - s3 * t482;
+        let t546 = s3 * t481 + c3 * t482;
+        let t547 = p.l13 * t512;
+        let t548 = c5 * t431 - s5 * t483;
+        let t549 = s5 * t431 + c5 * t483;
+        let t550 = c5 * t432 - s5 * t485;
+        let t551 = s5 * t432 + c5 * t485;
+        let t552 = -t320 + c5 * t487;
+        let t553 = -t321 - s5 * t487;
+        let t554 = t320 + c5 * t489;
+        let t555 = t321 - s5 * t489;
+        let t556 = s5 * t455 + c5 * t491;
+        let t557 = c5 * t455 - s5 * t491;
+        let t558 = s5 * t433 + c5 * t493;
+        let t559 = c5 * t433 - s5 * t493;
+        let t560 = p.l4 * t368 + c2 * t435 + s2 * t436;
+        let t561 = p.l4 * t372 + c2 * t439 + s2 * t440;
+        let t562 = -t552;
+        let t563 = -t554;
+        let t564 = -t556;
+        let t565 = -t558;
+        let t566 = -(-p.l2 * (c1 * t159 - s1 * t387) + t522);
+        let t567 = -(-p.l2 * (-c1 * t99 - s1 * t339) + t523);
+        let t568 = -t461 + u0 * t500;
+        let t569 = -s2 * t500 + c2 * t501;
+        let t570 = c5 * t497 - s5 * t498;
+        let t571 = t526 + t527;
+        let t572 = t502 - u1 * t470;
+        let t573 = t503 - u1 * t472;
+        let t574 = s6 * t520;
+        let t575 = c6 * t520;
+        let t576 = -t572;
+        let t577 = -t573;
+        let t578 = t106 * t532;
+        let t579 = t85 * t532;
+        let t580 = t81 * t532;
+        let t581 = -(s1 * t181 + c1 * (-s2 * t442 + c2 * t443));
+        let t582 = c3 * t509 - s3 * t508;
+        let t583 = s3 * t509 + c3 * t508;
+        let t584 = -(s1 * t280 + c1 * (-s2 * t447 + c2 * t448));
+        let t585 = c3 * t510 - s3 * t511;
+        let t586 = s3 * t510 + c3 * t511;
+        let t587 = -c5 * t297 - s5 * t512;
+        let t588 = -s5 * t297 + c5 * t512;
+        let t589 = c3 * t514 - s3 * t515;
+        let t590 = s3 * t514 + c3 * t515;
+        let t591 = s5 * t324 + c5 * t516;
+        let t592 = c5 * t324 - s5 * t516;
+        let t593 = -t591;
+        let t594 = c6 * t499 - s6 * t521;
+        let t595 = s6 * t499 + c6 * t521;
+        let t596 = p.l10 * t570;
+        let t597 = p.l11 * t570;
+        let t598 = c4 * t528 + s4 * t529;
+        let t599 = c4 * t530 + s4 * t531;
+        let t600 = p.l10 * t445 + t570;
+        let t601 = -p.l11 * t222 - p.l10 * t446 - t527 - t526;
+        let t602 = p.l13 * t431 - p.l12 * t484 + t574;
+        let t603 = p.l12 * t483 - t575;
+        let t604 = -t595;
+        let t605 = p.l13 * t432 - p.l12 * t486 + t575;
+        let t606 = p.l12 * t485 + t574;
+        let t607 = 0.5 * u0 * t578;
+        let t608 = u0 * t580;
+        let t609 = 1.0 / ((0.0001 + t104 * t104 + t160 * t160 + t161 * t161).sqrt());
+        let t610 = -s2 * t535 + c2 * t536;
+        let t611 = -s2 * t537 + c2 * t538;
+        let t612 = c4 * t484 - s4 * t548;
+        let t613 = s4 * t484 + c4 * t548;
+        let t614 = c4 * t486 - s4 * t550;
+        let t615 = s4 * t486 + c4 * t550;
+        let t616 = s4 * t488 + c4 * t553;
+        let t617 = c4 * t488 - s4 * t553;
+        let t618 = s4 * t490 + c4 * t555;
+        let t619 = c4 * t490 - s4 * t555;
+        let t620 = s4 * t492 + c4 * t557;
+        let t621 = c4 * t492 - s4 * t557;
+        let t622 = s4 * t494 + c4 * t559;
+        let t623 = c4 * t494 - s4 * t559;
+        let t624 = c2 * t539 + s2 * t540;
+        let t625 = c2 * t541 + s2 * t542;
+        let t626 = c2 * t543 + s2 * t544;
+        let t627 = c2 * t545 + s2 * t546;
+        let t628 = s1 * (-p.l5 * t368 + t429)
+            + c1
+                * (p.l5 * t293 - p.l4 * (c2 * t304 + s2 * t305) - s2 * t435 + c2 * t436);
+        let t629 = s1 * (-p.l5 * t372 + t430)
+            + c1
+                * (p.l5 * t294 - p.l4 * (c2 * t308 + s2 * t309) - s2 * t439 + c2 * t440);
+        let t630 = c4 * t424 - s4 * t570;
+        let t631 = s4 * t424 + c4 * t570;
+        let t632 = p.l11 * t424 - p.l10 * t571;
+        let t633 = t572 + u0 * t535;
+        let t634 = u1 * t407 - s4 * t528 + c4 * t529;
+        let t635 = t573 + u0 * t537;
+        let t636 = u1 * t409 - s4 * t530 + c4 * t531;
+        let t637 = -u1 * t508 + t600;
+        let t638 = s6 * t595;
+        let t639 = c6 * t594;
+        let t640 = -p.l13 * t483 + t594;
+        let t641 = -p.l11 * t548 + t603;
+        let t642 = -p.l13 * t485 + t604;
+        let t643 = -p.l11 * t550 + t606;
+        let t644 = s2 * t340 + c2 * t367 + p.l4 * t569;
+        let t645 = p.l4 * t507 + c2 * t524 + s2 * t525;
+        let t646 = -t637;
+        let t647 = -s2 * t578 + c2 * t579;
+        let t648 = t161 * t609;
+        let t649 = t160 * t609;
+        let t650 = t104 * t609;
+        let t651 = -s2 * t582 + c2 * t583;
+        let t652 = c4 * t513 - s4 * t587;
+        let t653 = s4 * t513 + c4 * t587;
+        let t654 = s4 * t517 + c4 * t592;
+        let t655 = c4 * t517 - s4 * t592;
+        let t656 = c2 * t585 + s2 * t586;
+        let t657 = c2 * t589 + s2 * t590;
+        let t658 = -(-p.l2 * (c1 * t293 - s1 * t368) + t628);
+        let t659 = -(-p.l2 * (c1 * t294 - s1 * t372) + t629);
+        let t660 = u0 * t582 + t637;
+        let t661 = -s4 * t474 + c4 * t601;
+        let t662 = u1 * t446 - c4 * t474 - s4 * t601;
+        let t663 = c6 * t595 - s6 * t594;
+        let t664 = t638 + t639;
+        let t665 = u1 * t648;
+        let t666 = u1 * t650;
+        let t667 = -(s1 * t410 + c1 * (-s2 * t539 + c2 * t540));
+        let t668 = -(s1 * t412 + c1 * (-s2 * t541 + c2 * t542));
+        let t669 = -(s1 * t414 + c1 * (-s2 * t543 + c2 * t544));
+        let t670 = -(s1 * t416 + c1 * (-s2 * t545 + c2 * t546));
+        let t671 = c3 * t613 - s3 * t612;
+        let t672 = s3 * t613 + c3 * t612;
+        let t673 = c3 * t615 - s3 * t614;
+        let t674 = s3 * t615 + c3 * t614;
+        let t675 = c3 * t616 - s3 * t617;
+        let t676 = s3 * t616 + c3 * t617;
+        let t677 = c3 * t618 - s3 * t619;
+        let t678 = s3 * t618 + c3 * t619;
+        let t679 = c3 * t620 - s3 * t621;
+        let t680 = s3 * t620 + c3 * t621;
+        let t681 = c3 * t622 - s3 * t623;
+        let t682 = s3 * t622 + c3 * t623;
+        let t683 = s1 * (t568 - p.l5 * t569)
+            + c1
+                * (p.l5 * t270 + c2 * t340 - s2 * t367 - p.l4 * (c2 * t500 + s2 * t501));
+        let t684 = t596 - u1 * t630;
+        let t685 = c3 * t631 - s3 * t630;
+        let t686 = s3 * t631 + c3 * t630;
+        let t687 = -s4 * t597 + c4 * t632;
+        let t688 = u1 * t571 - c4 * t597 - s4 * t632;
+        let t689 = -u0 * t407 + c3 * t598 - s3 * t634;
+        let t690 = s3 * t598 + c3 * t634;
+        let t691 = -u0 * t409 + c3 * t599 - s3 * t636;
+        let t692 = s3 * t599 + c3 * t636;
+        let t693 = p.l13 * t663;
+        let t694 = p.l12 * t663;
+        let t695 = -p.l13 * t297 - p.l12 * t513 - t639 - t638;
+        let t696 = p.l12 * t512 + t663;
+        let t697 = p.l10 * t548 + c5 * t602 + s5 * t640;
+        let t698 = p.l11 * t484 - p.l10 * t549 - s5 * t602 + c5 * t640;
+        let t699 = p.l10 * t550 + c5 * t605 + s5 * t642;
+        let t700 = p.l11 * t486 - p.l10 * t551 - s5 * t605 + c5 * t642;
+        let t701 = -t684;
+        let t702 = c3 * t649 - s3 * t648;
+        let t703 = s3 * t649 + c3 * t648;
+        let t704 = c3 * t666;
+        let t705 = -0.5 * c2 * t608 + p.l4 * t647;
+        let t706 = 0.5 * t665;
+        let t707 = -(s1 * t449 + c1 * (-s2 * t585 + c2 * t586));
+        let t708 = c3 * t653 - s3 * t652;
+        let t709 = s3 * t653 + c3 * t652;
+        let t710 = -(s1 * t453 + c1 * (-s2 * t589 + c2 * t590));
+        let t711 = c3 * t654 - s3 * t655;
+        let t712 = s3 * t654 + c3 * t655;
+        let t713 = -(-p.l2 * (c1 * t270 - s1 * t569) + t683);
+        let t714 = s1 * (t506 - p.l5 * t507)
+            + c1
+                * (-p.l5 * t153 - p.l4 * (c2 * t437 + s2 * t438) - s2 * t524
+                    + c2 * t525);
+        let t715 = s3 * t661 + c3 * t662;
+        let t716 = p.l13 * t520 - p.l12 * t664;
+        let t717 = c5 * t520 - s5 * t663;
+        let t718 = s5 * t520 + c5 * t663;
+        let t719 = -p.l11 * t587 + t696;
+        let t720 = -u1 * t612 + t697;
+        let t721 = -u1 * t614 + t699;
+        let t722 = -t720;
+        let t723 = -t721;
+        let t724 = -u0 * t650 - 0.5 * s3 * t666;
+        let t725 = -s2 * t671 + c2 * t672;
+        let t726 = -s2 * t673 + c2 * t674;
+        let t727 = c2 * t675 + s2 * t676;
+        let t728 = c2 * t677 + s2 * t678;
+        let t729 = c2 * t679 + s2 * t680;
+        let t730 = c2 * t681 + s2 * t682;
+        let t731 = -(-p.l2 * (-c1 * t153 - s1 * t507) + t714);
+        let t732 = t684 + u0 * t685;
+        let t733 = -s2 * t685 + c2 * t686;
+        let t734 = s3 * t687 + c3 * t688;
+        let t735 = -u0 * t446 + c3 * t661 - s3 * t662;
+        let t736 = -s5 * t547 + p.l10 * t587 + c5 * t695;
+        let t737 = p.l11 * t513 - c5 * t547 - p.l10 * t588 - s5 * t695;
+        let t738 = u0 * t671 + t720;
+        let t739 = s4 * t641 + c4 * t698;
+        let t740 = u1 * t549 + c4 * t641 - s4 * t698;
+        let t741 = u0 * t673 + t721;
+        let t742 = s4 * t643 + c4 * t700;
+        let t743 = u1 * t551 + c4 * t643 - s4 * t700;
+        let t744 = s1 * (t607 - p.l5 * t647)
+            + c1 * (p.l5 * t580 + 0.5 * s2 * t608 - p.l4 * (c2 * t578 + s2 * t579));
+        let t745 = -0.5 * t665 + u0 * t702;
+        let t746 = -s2 * t702 + c2 * t703;
+        let t747 = -s2 * t708 + c2 * t709;
+        let t748 = c2 * t711 + s2 * t712;
+        let t749 = -u0 * t571 + c3 * t687 - s3 * t688;
+        let t750 = c4 * t664 - s4 * t717;
+        let t751 = s4 * t664 + c4 * t717;
+        let t752 = t694 - p.l11 * t717;
+        let t753 = -u1 * t652 + t736;
+        let t754 = p.l4 * t610 + c2 * t689 + s2 * t690;
+        let t755 = p.l4 * t611 + c2 * t691 + s2 * t692;
+        let t756 = -t753;
+        let t757 = -(-p.l2 * (c1 * t580 - s1 * t647) + t744);
+        let t758 = -(s1 * t552 + c1 * (-s2 * t675 + c2 * t676));
+        let t759 = -(s1 * t554 + c1 * (-s2 * t677 + c2 * t678));
+        let t760 = -(s1 * t556 + c1 * (-s2 * t679 + c2 * t680));
+        let t761 = -(s1 * t558 + c1 * (-s2 * t681 + c2 * t682));
+        let t762 = -s5 * t693 + p.l10 * t717 + c5 * t716;
+        let t763 = p.l11 * t664 - c5 * t693 - p.l10 * t718 - s5 * t716;
+        let t764 = u0 * t708 + t753;
+        let t765 = s4 * t719 + c4 * t737;
+        let t766 = u1 * t588 + c4 * t719 - s4 * t737;
+        let t767 = s3 * t739 + c3 * t740;
+        let t768 = s3 * t742 + c3 * t743;
+        let t769 = p.l4 * t651 + s2 * t715 + c2 * t735;
+        let t770 = 0.5 * s2 * t704 + c2 * t724 + p.l4 * t746;
+        let t771 = -(s1 * t591 + c1 * (-s2 * t711 + c2 * t712));
+        let t772 = s1 * (t633 - p.l5 * t610)
+            + c1
+                * (p.l5 * t407 - p.l4 * (c2 * t535 + s2 * t536) - s2 * t689 + c2 * t690);
+        let t773 = s1 * (t635 - p.l5 * t611)
+            + c1
+                * (p.l5 * t409 - p.l4 * (c2 * t537 + s2 * t538) - s2 * t691 + c2 * t692);
+        let t774 = t762 - u1 * t750;
+        let t775 = c3 * t751 - s3 * t750;
+        let t776 = s3 * t751 + c3 * t750;
+        let t777 = -u0 * t549 + c3 * t739 - s3 * t740;
+        let t778 = -u0 * t551 + c3 * t742 - s3 * t743;
+        let t779 = p.l4 * t733 + s2 * t734 + c2 * t749;
+        let t780 = -t774;
+        let t781 = -(-p.l2 * (c1 * t407 - s1 * t610) + t772);
+        let t782 = -(-p.l2 * (c1 * t409 - s1 * t611) + t773);
+        let t783 = s1 * (t660 - p.l5 * t651)
+            + c1
+                * (p.l5 * t446 - p.l4 * (c2 * t582 + s2 * t583) + c2 * t715 - s2 * t735);
+        let t784 = s4 * t752 + c4 * t763;
+        let t785 = u1 * t718 + c4 * t752 - s4 * t763;
+        let t786 = s3 * t765 + c3 * t766;
+        let t787 = s1 * (t745 - p.l5 * t746)
+            + c1
+                * (p.l5 * t650 + 0.5 * c2 * t704 - s2 * t724
+                    - p.l4 * (c2 * t702 + s2 * t703));
+        let t788 = -(-p.l2 * (c1 * t446 - s1 * t651) + t783);
+        let t789 = t774 + u0 * t775;
+        let t790 = -s2 * t775 + c2 * t776;
+        let t791 = -u0 * t588 + c3 * t765 - s3 * t766;
+        let t792 = p.l4 * t725 + s2 * t767 + c2 * t777;
+        let t793 = p.l4 * t726 + s2 * t768 + c2 * t778;
+        let t794 = -(-p.l2 * (c1 * t650 - s1 * t746) + t787);
+        let t795 = s1 * (t732 - p.l5 * t733)
+            + c1
+                * (p.l5 * t571 - p.l4 * (c2 * t685 + s2 * t686) + c2 * t734 - s2 * t749);
+        let t796 = s3 * t784 + c3 * t785;
+        let t797 = -(-p.l2 * (c1 * t571 - s1 * t733) + t795);
+        let t798 = -u0 * t718 + c3 * t784 - s3 * t785;
+        let t799 = s1 * (t738 - p.l5 * t725)
+            + c1
+                * (p.l5 * t549 - p.l4 * (c2 * t671 + s2 * t672) + c2 * t767 - s2 * t777);
+        let t800 = s1 * (t741 - p.l5 * t726)
+            + c1
+                * (p.l5 * t551 - p.l4 * (c2 * t673 + s2 * t674) + c2 * t768 - s2 * t778);
+        let t801 = p.l4 * t747 + s2 * t786 + c2 * t791;
+        let t802 = -(-p.l2 * (c1 * t549 - s1 * t725) + t799);
+        let t803 = -(-p.l2 * (c1 * t551 - s1 * t726) + t800);
+        let t804 = s1 * (-p.l5 * t747 + t764)
+            + c1
+                * (p.l5 * t588 - p.l4 * (c2 * t708 + s2 * t709) + c2 * t786 - s2 * t791);
+        let t805 = p.l4 * t790 + s2 * t796 + c2 * t798;
+        let t806 = -(-p.l2 * (c1 * t588 - s1 * t747) + t804);
+        let t807 = s1 * (t789 - p.l5 * t790)
+            + c1
+                * (p.l5 * t718 - p.l4 * (c2 * t775 + s2 * t776) + c2 * t796 - s2 * t798);
+        let t808 = -(-p.l2 * (c1 * t718 - s1 * t790) + t807);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 88>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t87;
+            m[(0, 11)] = t136;
+            m[(0, 12)] = t107;
+            m[(0, 13)] = t109;
+            m[(0, 14)] = t45;
+            m[(0, 15)] = t59;
+            m[(0, 16)] = t60;
+            m[(0, 17)] = t61;
+            m[(0, 18)] = t62;
+            m[(0, 19)] = t88;
+            m[(0, 20)] = t385;
+            m[(0, 21)] = t286;
+            m[(0, 22)] = t386;
+            m[(0, 23)] = t287;
+            m[(0, 24)] = t202;
+            m[(0, 25)] = t137;
+            m[(0, 26)] = t203;
+            m[(0, 27)] = t164;
+            m[(0, 28)] = t226;
+            m[(0, 29)] = t165;
+            m[(0, 30)] = t566;
+            m[(0, 31)] = t459;
+            m[(0, 32)] = t567;
+            m[(0, 33)] = t460;
+            m[(0, 34)] = t365;
+            m[(0, 35)] = t275;
+            m[(0, 36)] = t366;
+            m[(0, 37)] = t301;
+            m[(0, 38)] = t399;
+            m[(0, 39)] = t302;
+            m[(0, 40)] = t713;
+            m[(0, 41)] = t658;
+            m[(0, 42)] = t731;
+            m[(0, 43)] = t659;
+            m[(0, 44)] = t533;
+            m[(0, 45)] = t403;
+            m[(0, 46)] = t534;
+            m[(0, 47)] = t441;
+            m[(0, 48)] = t581;
+            m[(0, 49)] = t444;
+            m[(0, 50)] = t797;
+            m[(0, 51)] = t781;
+            m[(0, 52)] = t782;
+            m[(0, 53)] = t788;
+            m[(0, 54)] = t667;
+            m[(0, 55)] = t668;
+            m[(0, 56)] = t584;
+            m[(0, 57)] = t707;
+            m[(0, 58)] = t669;
+            m[(0, 59)] = t670;
+            m[(0, 60)] = t808;
+            m[(0, 61)] = t806;
+            m[(0, 62)] = t802;
+            m[(0, 63)] = t803;
+            m[(0, 64)] = t710;
+            m[(0, 65)] = t758;
+            m[(0, 66)] = t759;
+            m[(0, 67)] = t760;
+            m[(0, 68)] = t761;
+            m[(0, 69)] = t771;
+            m[(0, 70)] = qd[0];
+            m[(0, 71)] = tanh[0];
+            m[(0, 84)] = t358;
+            m[(0, 85)] = t757;
+            m[(0, 86)] = t505;
+            m[(0, 87)] = t794;
+            m[(1, 12)] = t27;
+            m[(1, 13)] = t30;
+            m[(1, 14)] = qdd[1];
+            m[(1, 15)] = t15;
+            m[(1, 16)] = t13;
+            m[(1, 17)] = t47;
+            m[(1, 18)] = t32;
+            m[(1, 19)] = t31;
+            m[(1, 20)] = t259;
+            m[(1, 21)] = t184;
+            m[(1, 22)] = t260;
+            m[(1, 23)] = t185;
+            m[(1, 24)] = t144;
+            m[(1, 25)] = t92;
+            m[(1, 26)] = t145;
+            m[(1, 27)] = t126;
+            m[(1, 28)] = t186;
+            m[(1, 29)] = t127;
+            m[(1, 30)] = t468;
+            m[(1, 31)] = t348;
+            m[(1, 32)] = t469;
+            m[(1, 33)] = t349;
+            m[(1, 34)] = t325;
+            m[(1, 35)] = t215;
+            m[(1, 36)] = t326;
+            m[(1, 37)] = t250;
+            m[(1, 38)] = t350;
+            m[(1, 39)] = t251;
+            m[(1, 40)] = t644;
+            m[(1, 41)] = t560;
+            m[(1, 42)] = t645;
+            m[(1, 43)] = t561;
+            m[(1, 44)] = t495;
+            m[(1, 45)] = t351;
+            m[(1, 46)] = t496;
+            m[(1, 47)] = t382;
+            m[(1, 48)] = t518;
+            m[(1, 49)] = t383;
+            m[(1, 50)] = t779;
+            m[(1, 51)] = t754;
+            m[(1, 52)] = t755;
+            m[(1, 53)] = t769;
+            m[(1, 54)] = t624;
+            m[(1, 55)] = t625;
+            m[(1, 56)] = t519;
+            m[(1, 57)] = t656;
+            m[(1, 58)] = t626;
+            m[(1, 59)] = t627;
+            m[(1, 60)] = t805;
+            m[(1, 61)] = t801;
+            m[(1, 62)] = t792;
+            m[(1, 63)] = t793;
+            m[(1, 64)] = t657;
+            m[(1, 65)] = t727;
+            m[(1, 66)] = t728;
+            m[(1, 67)] = t729;
+            m[(1, 68)] = t730;
+            m[(1, 69)] = t748;
+            m[(1, 72)] = qd[1];
+            m[(1, 73)] = tanh[1];
+            m[(1, 84)] = t261;
+            m[(1, 85)] = t705;
+            m[(1, 86)] = t392;
+            m[(1, 87)] = t770;
+            m[(2, 21)] = t147;
+            m[(2, 23)] = t135;
+            m[(2, 24)] = t39;
+            m[(2, 25)] = t34;
+            m[(2, 26)] = t46;
+            m[(2, 27)] = t96;
+            m[(2, 28)] = t68;
+            m[(2, 29)] = t115;
+            m[(2, 30)] = t355;
+            m[(2, 31)] = t290;
+            m[(2, 32)] = t300;
+            m[(2, 33)] = t291;
+            m[(2, 34)] = t77;
+            m[(2, 35)] = t55;
+            m[(2, 36)] = t91;
+            m[(2, 37)] = t195;
+            m[(2, 38)] = t123;
+            m[(2, 39)] = t208;
+            m[(2, 40)] = t568;
+            m[(2, 41)] = t429;
+            m[(2, 42)] = t506;
+            m[(2, 43)] = t430;
+            m[(2, 44)] = t132;
+            m[(2, 45)] = t79;
+            m[(2, 46)] = t142;
+            m[(2, 47)] = t295;
+            m[(2, 48)] = t181;
+            m[(2, 49)] = t313;
+            m[(2, 50)] = t732;
+            m[(2, 51)] = t633;
+            m[(2, 52)] = t635;
+            m[(2, 53)] = t660;
+            m[(2, 54)] = t410;
+            m[(2, 55)] = t412;
+            m[(2, 56)] = t280;
+            m[(2, 57)] = t449;
+            m[(2, 58)] = t414;
+            m[(2, 59)] = t416;
+            m[(2, 60)] = t789;
+            m[(2, 61)] = t764;
+            m[(2, 62)] = t738;
+            m[(2, 63)] = t741;
+            m[(2, 64)] = t453;
+            m[(2, 65)] = t552;
+            m[(2, 66)] = t554;
+            m[(2, 67)] = t556;
+            m[(2, 68)] = t558;
+            m[(2, 69)] = t591;
+            m[(2, 74)] = qd[2];
+            m[(2, 75)] = tanh[2];
+            m[(2, 84)] = t148;
+            m[(2, 85)] = t607;
+            m[(2, 86)] = t333;
+            m[(2, 87)] = t745;
+            m[(3, 31)] = t253;
+            m[(3, 33)] = t256;
+            m[(3, 34)] = t91;
+            m[(3, 35)] = t56;
+            m[(3, 36)] = t77;
+            m[(3, 37)] = t216;
+            m[(3, 38)] = t128;
+            m[(3, 39)] = t217;
+            m[(3, 40)] = t461;
+            m[(3, 41)] = t393;
+            m[(3, 42)] = t400;
+            m[(3, 43)] = t394;
+            m[(3, 44)] = t142;
+            m[(3, 45)] = t80;
+            m[(3, 46)] = t132;
+            m[(3, 47)] = t327;
+            m[(3, 48)] = t187;
+            m[(3, 49)] = t328;
+            m[(3, 50)] = t701;
+            m[(3, 51)] = t576;
+            m[(3, 52)] = t577;
+            m[(3, 53)] = t646;
+            m[(3, 54)] = t419;
+            m[(3, 55)] = t420;
+            m[(3, 56)] = t283;
+            m[(3, 57)] = t457;
+            m[(3, 58)] = t421;
+            m[(3, 59)] = t422;
+            m[(3, 60)] = t780;
+            m[(3, 61)] = t756;
+            m[(3, 62)] = t722;
+            m[(3, 63)] = t723;
+            m[(3, 64)] = t458;
+            m[(3, 65)] = t562;
+            m[(3, 66)] = t563;
+            m[(3, 67)] = t564;
+            m[(3, 68)] = t565;
+            m[(3, 69)] = t593;
+            m[(3, 76)] = qd[3];
+            m[(3, 77)] = tanh[3];
+            m[(3, 86)] = t262;
+            m[(3, 87)] = t706;
+            m[(4, 41)] = t357;
+            m[(4, 43)] = t352;
+            m[(4, 44)] = t132;
+            m[(4, 45)] = t79;
+            m[(4, 46)] = t142;
+            m[(4, 47)] = t295;
+            m[(4, 48)] = t181;
+            m[(4, 49)] = t313;
+            m[(4, 50)] = t596;
+            m[(4, 51)] = t502;
+            m[(4, 52)] = t503;
+            m[(4, 53)] = t600;
+            m[(4, 54)] = t410;
+            m[(4, 55)] = t412;
+            m[(4, 56)] = t280;
+            m[(4, 57)] = t449;
+            m[(4, 58)] = t414;
+            m[(4, 59)] = t416;
+            m[(4, 60)] = t762;
+            m[(4, 61)] = t736;
+            m[(4, 62)] = t697;
+            m[(4, 63)] = t699;
+            m[(4, 64)] = t453;
+            m[(4, 65)] = t552;
+            m[(4, 66)] = t554;
+            m[(4, 67)] = t556;
+            m[(4, 68)] = t558;
+            m[(4, 69)] = t591;
+            m[(4, 78)] = qd[4];
+            m[(4, 79)] = tanh[4];
+            m[(5, 51)] = t498;
+            m[(5, 52)] = t504;
+            m[(5, 54)] = t213;
+            m[(5, 55)] = t198;
+            m[(5, 56)] = t296;
+            m[(5, 57)] = t247;
+            m[(5, 58)] = t381;
+            m[(5, 59)] = t359;
+            m[(5, 60)] = t694;
+            m[(5, 61)] = t696;
+            m[(5, 62)] = t603;
+            m[(5, 63)] = t606;
+            m[(5, 64)] = t347;
+            m[(5, 65)] = t488;
+            m[(5, 66)] = t490;
+            m[(5, 67)] = t492;
+            m[(5, 68)] = t494;
+            m[(5, 69)] = t517;
+            m[(5, 80)] = qd[5];
+            m[(5, 81)] = tanh[5];
+            m[(6, 62)] = t594;
+            m[(6, 63)] = t604;
+            m[(6, 64)] = t363;
+            m[(6, 65)] = t282;
+            m[(6, 66)] = t269;
+            m[(6, 67)] = t455;
+            m[(6, 68)] = t433;
+            m[(6, 69)] = t324;
+            m[(6, 82)] = qd[6];
+            m[(6, 83)] = tanh[6];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 885 additions, 1381 multiplications, 2 divisions, 2 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
+        ]);
+        let t0 = qd[0] * p.l2;
+        let t1 = qdd[0] * p.l2;
+        let t2 = qd[0] * s1;
+        let t3 = qd[0] * c1;
+        let t4 = qd[1] * qd[1];
+        let t5 = p.l2 * qd[0] * qd[0];
+        let t6 = qd[1] * t3;
+        let t7 = -t6;
+        let t8 = qd[1] * t2;
+        let t9 = -t8;
+        let t10 = p.l4 * t3;
+        let t11 = t2 * t2;
+        let t12 = t3 * t3;
+        let t13 = t2 * t3;
+        let t14 = qd[2] - t2;
+        let t15 = -t13;
+        let t16 = -qdd[0] * s1 + t7;
+        let t17 = -qdd[0] * c1 + t8;
+        let t18 = c1 * t0 - p.l5 * t3;
+        let t19 = t4 + t12;
+        let t20 = qdd[1] + t13;
+        let t21 = qd[1] * c2 + s2 * t3;
+        let t22 = qd[1] * s2 - c2 * t3;
+        let t23 = h[0] * t14;
+        let t24 = t14 * t14;
+        let t25 = -qd[3] + t14;
+        let t26 = 9.81 * s1 + c1 * t1;
+        let t27 = 9.81 * c1 - s1 * t1;
+        let t28 = s1 * t6;
+        let t29 = c1 * t8;
+        let t30 = -t26;
+        let t31 = t11 - t12;
+        let t32 = t9 + t17;
+        let t33 = t7 - t16;
+        let t34 = qdd[2] + t16;
+        let t35 = h[0] * t21;
+        let t36 = t21 * t21;
+        let t37 = t22 * t22;
+        let t38 = t14 * t21;
+        let t39 = t21 * t22;
+        let t40 = t14 * t22;
+        let t41 = t25 * t25;
+        let t42 = qd[4] + t25;
+        let t43 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
+        let t44 = s1 * t20;
+        let t45 = -(-t28 + t29);
+        let t46 = -t39;
+        let t47 = t6 + t16;
+        let t48 = t24 + t37;
+        let t49 = t34 + t39;
+        let t50 = t36 + t37;
+        let t51 = t39 - t34;
+        let t52 = t24 + t36;
+        let t53 = c3 * t21 + s3 * t22;
+        let t54 = -s3 * t21 + c3 * t22;
+        let t55 = -qdd[3] + t34;
+        let t56 = -t55;
+        let t57 = t42 * t42;
+        let t58 = c1 * t26 - s1 * t27;
+        let t59 = -(-t29 + s1 * t16);
+        let t60 = -(t28 + c1 * t17);
+        let t61 = -(t44 + c1 * (t4 - t11));
+        let t62 = -(s1 * (-t4 + t12) + c1 * (qdd[1] + t15));
+        let t63 = s1 * t39;
+        let t64 = c2 * t38;
+        let t65 = s2 * t40;
+        let t66 = t34 + t46;
+        let t67 = -t24 + t36;
+        let t68 = t37 - t36;
+        let t69 = t24 - t37;
+        let t70 = s2 * t38;
+        let t71 = c2 * t40;
+        let t72 = qdd[1] * c2 - s2 * t17 - qd[2] * t22;
+        let t73 = qdd[1] * s2 + c2 * t17 + qd[2] * t21;
+        let t74 = t53 * t53;
+        let t75 = t54 * t54;
+        let t76 = t25 * t53;
+        let t77 = t53 * t54;
+        let t78 = t25 * t54;
+        let t79 = qdd[4] + t55;
+        let t80 = -t79;
+        let t81 = t18 - 0.5 * t35;
+        let t82 = t26 - p.l4 * t19 + p.l5 * t32;
+        let t83 = t27 + p.l4 * t20 + p.l5 * t33;
+        let t84 = c2 * t10 - s2 * t43;
+        let t85 = s2 * t10 + c2 * t43;
+        let t86 = t5 - p.l5 * (t11 + t12) + p.l4 * (t9 - t17);
+        let t87 = p.l2 * t58;
+        let t88 = -(s1 * (t8 + t17) + c1 * (t7 + t16));
+        let t89 = s2 * t49;
+        let t90 = c2 * t49;
+        let t91 = -t77;
+        let t92 = t70 - t71;
+        let t93 = t38 - t73;
+        let t94 = t38 + t73;
+        let t95 = t40 - t72;
+        let t96 = t40 + t72;
+        let t97 = t41 + t75;
+        let t98 = t55 + t77;
+        let t99 = t74 + t75;
+        let t100 = t56 + t77;
+        let t101 = t41 + t74;
+        let t102 = c4 * t53 - s4 * t54;
+        let t103 = s4 * t53 + c4 * t54;
+        let t104 = t18 - t35 + 0.5 * h[1] * t54;
+        let t105 = t23 + t84;
+        let t106 = 0.5 * t23 + t84;
+        let t107 = -(-c1 * t5 - p.l2 * (-c1 * t19 - t44));
+        let t108 = s1 * t5 - p.l2 * (c1 * (-qdd[1] + t13) + s1 * (t4 + t11));
+        let t109 = -t108;
+        let t110 = s2 * t48 + c2 * t51;
+        let t111 = c2 * t82;
+        let t112 = -t89 - c2 * t52;
+        let t113 = s2 * t82;
+        let t114 = -t40 + t72;
+        let t115 = -t38 + t73;
+        let t116 = s1 * t77;
+        let t117 = s3 * t76;
+        let t118 = c3 * t76;
+        let t119 = c3 * t78;
+        let t120 = s3 * t78;
+        let t121 = t55 + t91;
+        let t122 = -t41 + t74;
+        let t123 = t75 - t74;
+        let t124 = t41 - t75;
+        let t125 = h[0] * t81;
+        let t126 = c2 * t66 + s2 * t67;
+        let t127 = t89 + c2 * t69;
+        let t128 = -t123;
+        let t129 = t102 * t102;
+        let t130 = t103 * t103;
+        let t131 = t42 * t102;
+        let t132 = t102 * t103;
+        let t133 = t42 * t103;
+        let t134 = qd[5] + t103;
+        let t135 = -s2 * t83 + c2 * t86;
+        let t136 = -(t58 - p.l2 * (c1 * t32 - s1 * t33));
+        let t137 = -(s1 * t34 + c1 * (t64 + t65));
+        let t138 = c3 * t98;
+        let t139 = s3 * t98;
+        let t140 = -t117 - t119;
+        let t141 = t118 - t120;
+        let t142 = -t132;
+        let t143 = h[1] * t104;
+        let t144 = -t70 + c2 * t72;
+        let t145 = t71 + s2 * t73;
+        let t146 = c2 * t83 + s2 * t86;
+        let t147 = -t146;
+        let t148 = 0.5 * h[0] * t106;
+        let t149 = qd[3] * t54 + c3 * t72 + s3 * t73;
+        let t150 = -qd[3] * t53 - s3 * t72 + c3 * t73;
+        let t151 = t57 + t130;
+        let t152 = t79 + t132;
+        let t153 = t129 + t130;
+        let t154 = t80 + t132;
+        let t155 = t57 + t129;
+        let t156 = s5 * t42 + c5 * t102;
+        let t157 = c5 * t42 - s5 * t102;
+        let t158 = t134 * t134;
+        let t159 = t82 + h[0] * t95;
+        let t160 = s3 * t85 + c3 * t105;
+        let t161 = -0.5 * h[1] * t25 + c3 * t85 - s3 * t105;
+        let t162 = h[0] * t49 + t135;
+        let t163 = -s2 * t93 + c2 * t96;
+        let t164 = -(s1 * t96 + c1 * (-s2 * t66 + c2 * t67));
+        let t165 = -(s1 * t115 + c1 * (t90 - s2 * t69));
+        let t166 = -c3 * t97 - s3 * t100;
+        let t167 = -s3 * t97 + c3 * t100;
+        let t168 = t138 + s3 * t101;
+        let t169 = t139 - c3 * t101;
+        let t170 = c3 * t121 - s3 * t122;
+        let t171 = s3 * t121 + c3 * t122;
+        let t172 = c3 * t124 - t139;
+        let t173 = t138 + s3 * t124;
+        let t174 = s1 * t132;
+        let t175 = s4 * t131;
+        let t176 = c4 * t131;
+        let t177 = c4 * t133;
+        let t178 = s4 * t133;
+        let t179 = t79 + t142;
+        let t180 = -t57 + t129;
+        let t181 = t130 - t129;
+        let t182 = t57 - t130;
+        let t183 = c3 * t143;
+        let t184 = t113 + p.l4 * t110;
+        let t185 = -t111 + p.l4 * t112;
+        let t186 = c2 * t94 + s2 * t114;
+        let t187 = -t181;
+        let t188 = -h[0] * t52 + t146;
+        let t189 = c2 * t135;
+        let t190 = s2 * t146;
+        let t191 = c2 * t85 - s2 * t106;
+        let t192 = t76 - t150;
+        let t193 = t76 + t150;
+        let t194 = t78 - t149;
+        let t195 = t78 + t149;
+        let t196 = t156 * t156;
+        let t197 = t157 * t157;
+        let t198 = t156 * t157;
+        let t199 = t134 * t156;
+        let t200 = t134 * t157;
+        let t201 = qd[6] + t156;
+        let t202 = -(t63 + c1 * (-t64 - s2 * t72));
+        let t203 = -(-t63 + c1 * (-t65 + c2 * t73));
+        let t204 = h[0] * t159;
+        let t205 = s3 * t159;
+        let t206 = c3 * t159;
+        let t207 = -t78 + t149;
+        let t208 = -t76 + t150;
+        let t209 = s4 * t152;
+        let t210 = c4 * t152;
+        let t211 = t175 - t177;
+        let t212 = t176 + t178;
+        let t213 = -t198;
+        let t214 = -h[0] * t104 - 0.5 * s3 * t143;
+        let t215 = c2 * t140 + s2 * t141;
+        let t216 = -t195;
+        let t217 = -t208;
+        let t218 = -s2 * t135 + c2 * t146;
+        let t219 = h[1] * t161;
+        let t220 = t158 + t197;
+        let t221 = t158 + t196;
+        let t222 = t196 + t197;
+        let t223 = s6 * t134 + c6 * t157;
+        let t224 = c6 * t134 - s6 * t157;
+        let t225 = t201 * t201;
+        let t226 = -(s1 * t68 + c1 * (-s2 * t94 + c2 * t114));
+        let t227 = -s2 * t166 + c2 * t167;
+        let t228 = -s2 * t168 + c2 * t169;
+        let t229 = t117 + c3 * t149;
+        let t230 = -t118 + s3 * t149;
+        let t231 = t119 - s3 * t150;
+        let t232 = t120 + c3 * t150;
+        let t233 = s4 * t151 + c4 * t154;
+        let t234 = -c4 * t151 + s4 * t154;
+        let t235 = -t209 - c4 * t155;
+        let t236 = t210 - s4 * t155;
+        let t237 = c4 * t179 + s4 * t180;
+        let t238 = -s4 * t179 + c4 * t180;
+        let t239 = t209 + c4 * t182;
+        let t240 = t210 - s4 * t182;
+        let t241 = c5 * t199;
+        let t242 = s5 * t199;
+        let t243 = s4 * t198;
+        let t244 = c4 * t198;
+        let t245 = s5 * t200;
+        let t246 = c5 * t200;
+        let t247 = t196 - t197;
+        let t248 = t158 - t196;
+        let t249 = -t158 + t197;
+        let t250 = c2 * t170 + s2 * t171;
+        let t251 = c2 * t172 + s2 * t173;
+        let t252 = c3 * t162 + s3 * t188;
+        let t253 = -s3 * t162 + c3 * t188;
+        let t254 = c1 * (t111 - p.l4 * (-c2 * t48 + s2 * t51) + p.l5 * t94);
+        let t255 = c1 * (t113 - p.l4 * (t90 - s2 * t52) + p.l5 * t95);
+        let t256 = -t252;
+        let t257 = c3 * t160 - s3 * t161;
+        let t258 = s3 * t160 + c3 * t161;
+        let t259 = p.l4 * t218;
+        let t260 = p.l4 * t163 + t218;
+        let t261 = -0.5 * c2 * t125 + p.l4 * t191;
+        let t262 = 0.5 * t219;
+        let t263 = -qd[4] * t103 + c4 * t149 - s4 * t150;
+        let t264 = qd[4] * t102 + s4 * t149 + c4 * t150;
+        let t265 = t223 * t223;
+        let t266 = t224 * t224;
+        let t267 = t201 * t223;
+        let t268 = t201 * t224;
+        let t269 = t223 * t224;
+        let t270 = t159 + h[1] * t193;
+        let t271 = -t205 - h[0] * t193;
+        let t272 = c3 * t192 - s3 * t195;
+        let t273 = s3 * t192 + c3 * t195;
+        let t274 = -t206 - h[0] * t194;
+        let t275 = -(s1 * t55 + c1 * (-s2 * t140 + c2 * t141));
+        let t276 = c3 * t193 - s3 * t207;
+        let t277 = s3 * t193 + c3 * t207;
+        let t278 = c3 * t211 - s3 * t212;
+        let t279 = s3 * t211 + c3 * t212;
+        let t280 = t245 - t241;
+        let t281 = t242 + t246;
+        let t282 = -t269;
+        let t283 = -t280;
+        let t284 = -h[1] * t97 + t252;
+        let t285 = h[1] * t100 + t253;
+        let t286 = -(-p.l2 * (c1 * t94 - s1 * t110) + s1 * (-p.l5 * t110 + t147) + t254);
+        let t287 = -(-p.l2 * (c1 * t95 - s1 * t112) + s1 * (t135 - p.l5 * t112) + t255);
+        let t288 = c3 * t252;
+        let t289 = s3 * t253;
+        let t290 = h[0] * t166 - t253;
+        let t291 = h[0] * t168 + t252;
+        let t292 = t131 - t264;
+        let t293 = t131 + t264;
+        let t294 = t133 - t263;
+        let t295 = t133 + t263;
+        let t296 = qdd[5] + t264;
+        let t297 = t265 + t266;
+        let t298 = t225 + t266;
+        let t299 = t225 + t265;
+        let t300 = h[0] * t272;
+        let t301 = -(s1 * t195 + c1 * (-s2 * t170 + c2 * t171));
+        let t302 = -(s1 * t208 + c1 * (-s2 * t172 + c2 * t173));
+        let t303 = h[1] * t270;
+        let t304 = c3 * t234 - s3 * t233;
+        let t305 = s3 * t234 + c3 * t233;
+        let t306 = s4 * t270;
+        let t307 = c4 * t270;
+        let t308 = c3 * t236 - s3 * t235;
+        let t309 = s3 * t236 + c3 * t235;
+        let t310 = c3 * t237 - s3 * t238;
+        let t311 = s3 * t237 + c3 * t238;
+        let t312 = -t133 + t263;
+        let t313 = -t131 + t264;
+        let t314 = c3 * t239 - s3 * t240;
+        let t315 = s3 * t239 + c3 * t240;
+        let t316 = c6 * t268;
+        let t317 = s6 * t267;
+        let t318 = s6 * t268;
+        let t319 = c6 * t267;
+        let t320 = s5 * t269;
+        let t321 = c5 * t269;
+        let t322 = t225 - t265;
+        let t323 = -t225 + t266;
+        let t324 = t265 - t266;
+        let t325 = c2 * t229 + s2 * t230;
+        let t326 = c2 * t231 + s2 * t232;
+        let t327 = -t295;
+        let t328 = -t313;
+        let t329 = t288 - t289;
+        let t330 = s3 * t252 + c3 * t253;
+        let t331 = t289 - t288;
+        let t332 = s1 * (t148 - p.l5 * t191)
+            + c1 * (p.l5 * t81 + 0.5 * s2 * t125 - p.l4 * (s2 * t85 + c2 * t106));
+        let t333 = -0.5 * t219 + h[0] * t257;
+        let t334 = -s2 * t257 + c2 * t258;
+        let t335 = s5 * t79 + qd[5] * t157 + c5 * t263;
+        let t336 = c5 * t79 - qd[5] * t156 - s5 * t263;
+        let t337 = t198 - t296;
+        let t338 = t198 + t296;
+        let t339 = -s2 * t272 + c2 * t273;
+        let t340 = c3 * t303;
+        let t341 = -t175 + c4 * t263;
+        let t342 = -t176 - s4 * t263;
+        let t343 = t177 + s4 * t264;
+        let t344 = -t178 + c4 * t264;
+        let t345 = t213 + t296;
+        let t346 = t316 + t317;
+        let t347 = t318 - t319;
+        let t348 = s2 * t206 + p.l4 * t227 + c2 * t271;
+        let t349 = -s2 * t205 + p.l4 * t228 + c2 * t274;
+        let t350 = c2 * t276 + s2 * t277;
+        let t351 = c2 * t278 + s2 * t279;
+        let t352 = c4 * t284 - s4 * t285;
+        let t353 = s4 * t284 + c4 * t285;
+        let t354 = -s1 * p.l5 * t163
+            + c1 * (-p.l5 * t50 - t190 - t189 - p.l4 * (c2 * t93 + s2 * t96));
+        let t355 = h[0] * t329;
+        let t356 = h[0] * t99 + t330;
+        let t357 = -t353;
+        let t358 = -(-p.l2 * (c1 * t81 - s1 * t191) + t332);
+        let t359 = t199 + t336;
+        let t360 = t200 - t335;
+        let t361 = t199 - t336;
+        let t362 = t200 + t335;
+        let t363 = qdd[6] + t335;
+        let t364 = -p.l11 * t153 + t270 + p.l10 * t294;
+        let t365 = -(t116 + c1 * (-s2 * t229 + c2 * t230));
+        let t366 = -(-t116 + c1 * (-s2 * t231 + c2 * t232));
+        let t367 = -h[0] * t270 - s3 * t303;
+        let t368 = -s2 * t304 + c2 * t305;
+        let t369 = t307 + h[1] * t293;
+        let t370 = -s4 * t292 + c4 * t295;
+        let t371 = c4 * t292 + s4 * t295;
+        let t372 = -s2 * t308 + c2 * t309;
+        let t373 = t306 + h[1] * t294;
+        let t374 = c4 * t293 + s4 * t312;
+        let t375 = -s4 * t293 + c4 * t312;
+        let t376 = s5 * t338;
+        let t377 = c5 * t338;
+        let t378 = c4 * t281 + s4 * t296;
+        let t379 = -s4 * t281 + c4 * t296;
+        let t380 = -t199 + t336;
+        let t381 = -t200 + t335;
+        let t382 = c2 * t310 + s2 * t311;
+        let t383 = c2 * t314 + s2 * t315;
+        let t384 = -s1 * p.l5 * t218 - p.l2 * (c1 * t82 - s1 * t218)
+            + c1 * (p.l5 * t82 - p.l4 * (t189 + t190));
+        let t385 = -t384;
+        let t386 = -(-p.l2 * (-c1 * t50 - s1 * t163) + t354);
+        let t387 = -s2 * t329 + c2 * t330;
+        let t388 = c4 * t352;
+        let t389 = s4 * t353;
+        let t390 = -h[1] * t233 + t357;
+        let t391 = -h[1] * t235 + t352;
+        let t392 = 0.5 * s2 * t183 + c2 * t214 + p.l4 * t334;
+        let t393 = -t390;
+        let t394 = -t391;
+        let t395 = qd[6] * t224 + s6 * t296 + c6 * t336;
+        let t396 = -qd[6] * t223 + c6 * t296 - s6 * t336;
+        let t397 = t269 - t363;
+        let t398 = t269 + t363;
+        let t399 = -(s1 * t123 + c1 * (-s2 * t276 + c2 * t277));
+        let t400 = h[1] * t370;
+        let t401 = c3 * t341 - s3 * t342;
+        let t402 = s3 * t341 + c3 * t342;
+        let t403 = -(s1 * t79 + c1 * (-s2 * t278 + c2 * t279));
+        let t404 = c3 * t343 - s3 * t344;
+        let t405 = s3 * t343 + c3 * t344;
+        let t406 = -c5 * t220 - t376;
+        let t407 = -s5 * t220 + t377;
+        let t408 = s5 * t221 + c5 * t337;
+        let t409 = -c5 * t221 + s5 * t337;
+        let t410 = t241 + s5 * t335;
+        let t411 = -t242 + c5 * t335;
+        let t412 = -t245 + c5 * t336;
+        let t413 = -t246 - s5 * t336;
+        let t414 = c5 * t248 + t376;
+        let t415 = -s5 * t248 + t377;
+        let t416 = s5 * t249 + c5 * t345;
+        let t417 = c5 * t249 - s5 * t345;
+        let t418 = t282 + t363;
+        let t419 = -t410;
+        let t420 = -t412;
+        let t421 = -t414;
+        let t422 = -t416;
+        let t423 = p.l10 * t152 + p.l11 * t292 + t352;
+        let t424 = -p.l10 * t155 + p.l11 * t295 + t353;
+        let t425 = s1 * (-p.l5 * t227 + t290)
+            + c1
+                * (c2 * t206 + p.l5 * t193 - p.l4 * (c2 * t166 + s2 * t167) - s2 * t271);
+        let t426 = s1 * (-p.l5 * t228 + t291)
+            + c1
+                * (-c2 * t205 + p.l5 * t194 - p.l4 * (c2 * t168 + s2 * t169)
+                    - s2 * t274);
+        let t427 = -s4 * t352 + c4 * t353;
+        let t428 = t388 + t389;
+        let t429 = h[0] * t304 + t390;
+        let t430 = h[0] * t308 + t391;
+        let t431 = t267 - t396;
+        let t432 = t268 + t395;
+        let t433 = t267 + t396;
+        let t434 = t268 - t395;
+        let t435 = c3 * t306 - h[0] * t293 - s3 * t369;
+        let t436 = s3 * t306 + c3 * t369;
+        let t437 = c3 * t371 - s3 * t370;
+        let t438 = s3 * t371 + c3 * t370;
+        let t439 = -c3 * t307 - h[0] * t294 - s3 * t373;
+        let t440 = -s3 * t307 + c3 * t373;
+        let t441 = -(s1 * t295 + c1 * (-s2 * t310 + c2 * t311));
+        let t442 = c3 * t374 - s3 * t375;
+        let t443 = s3 * t374 + c3 * t375;
+        let t444 = -(s1 * t313 + c1 * (-s2 * t314 + c2 * t315));
+        let t445 = c5 * t359 - s5 * t360;
+        let t446 = s5 * t359 + c5 * t360;
+        let t447 = c3 * t378 - s3 * t379;
+        let t448 = s3 * t378 + c3 * t379;
+        let t449 = s5 * t380 + c5 * t362;
+        let t450 = c5 * t380 - s5 * t362;
+        let t451 = s6 * t398;
+        let t452 = c6 * t398;
+        let t453 = c5 * t346 + s5 * t363;
+        let t454 = -s5 * t346 + c5 * t363;
+        let t455 = -t268 + t395;
+        let t456 = -t267 + t396;
+        let t457 = -t449;
+        let t458 = -t453;
+        let t459 = -(-p.l2 * (c1 * t193 - s1 * t227) + t425);
+        let t460 = -(-p.l2 * (c1 * t194 - s1 * t228) + t426);
+        let t461 = h[1] * t427;
+        let t462 = s3 * t427;
+        let t463 = c3 * t427;
+        let t464 = -h[1] * t153 - t389 - t388;
+        let t465 = c5 * t424;
+        let t466 = s5 * t424;
+        let t467 = s1 * (t333 - p.l5 * t334)
+            + c1
+                * (p.l5 * t104 + 0.5 * c2 * t183 - s2 * t214
+                    - p.l4 * (c2 * t257 + s2 * t258));
+        let t468 = -c2 * t204 + p.l4 * t387;
+        let t469 = s2 * t331 + p.l4 * t339 + c2 * t356;
+        let t470 = c4 * t361 - s4 * t406;
+        let t471 = s4 * t361 + c4 * t406;
+        let t472 = c4 * t362 - s4 * t408;
+        let t473 = s4 * t362 + c4 * t408;
+        let t474 = p.l11 * t445;
+        let t475 = -t243 + c4 * t411;
+        let t476 = -t244 - s4 * t411;
+        let t477 = t243 + c4 * t413;
+        let t478 = t244 - s4 * t413;
+        let t479 = s4 * t381 + c4 * t415;
+        let t480 = c4 * t381 - s4 * t415;
+        let t481 = s4 * t359 + c4 * t417;
+        let t482 = c4 * t359 - s4 * t417;
+        let t483 = -c6 * t298 - t451;
+        let t484 = -s6 * t298 + t452;
+        let t485 = s6 * t299 + c6 * t397;
+        let t486 = -c6 * t299 + s6 * t397;
+        let t487 = -t317 + c6 * t395;
+        let t488 = t319 + s6 * t395;
+        let t489 = -t316 - s6 * t396;
+        let t490 = -t318 + c6 * t396;
+        let t491 = -s6 * t322 + t452;
+        let t492 = c6 * t322 + t451;
+        let t493 = c6 * t323 - s6 * t418;
+        let t494 = s6 * t323 + c6 * t418;
+        let t495 = c2 * t401 + s2 * t402;
+        let t496 = c2 * t404 + s2 * t405;
+        let t497 = s5 * t364 + c5 * t423;
+        let t498 = c5 * t364 - s5 * t423;
+        let t499 = -p.l13 * t222 + p.l12 * t361 + t424;
+        let t500 = c3 * t428 - t462;
+        let t501 = s3 * t428 + t463;
+        let t502 = p.l10 * t406 - t465;
+        let t503 = p.l10 * t408 + t466;
+        let t504 = -t497;
+        let t505 = -(-p.l2 * (c1 * t104 - s1 * t334) + t467);
+        let t506 = -t400 + h[0] * t437;
+        let t507 = -s2 * t437 + c2 * t438;
+        let t508 = -c4 * t222 - s4 * t445;
+        let t509 = -s4 * t222 + c4 * t445;
+        let t510 = s4 * t247 + c4 * t450;
+        let t511 = c4 * t247 - s4 * t450;
+        let t512 = c6 * t433 - s6 * t434;
+        let t513 = s6 * t433 + c6 * t434;
+        let t514 = s4 * t347 + c4 * t454;
+        let t515 = c4 * t347 - s4 * t454;
+        let t516 = c6 * t456 - s6 * t432;
+        let t517 = s6 * t456 + c6 * t432;
+        let t518 = c2 * t442 + s2 * t443;
+        let t519 = c2 * t447 + s2 * t448;
+        let t520 = -p.l12 * t220 + p.l13 * t359 + t497;
+        let t521 = p.l12 * t338 + p.l13 * t360 + t498;
+        let t522 = s1 * (t355 - p.l5 * t387)
+            + c1 * (p.l5 * t159 + s2 * t204 - p.l4 * (c2 * t329 + s2 * t330));
+        let t523 = s1 * (t300 - p.l5 * t339)
+            + c1
+                * (-p.l5 * t99 + c2 * t331 - p.l4 * (c2 * t272 + s2 * t273) - s2 * t356);
+        let t524 = h[0] * t153 + t463 - s3 * t464;
+        let t525 = t462 + c3 * t464;
+        let t526 = s5 * t497;
+        let t527 = c5 * t498;
+        let t528 = p.l11 * t361 - p.l10 * t407 + t466;
+        let t529 = -p.l11 * t406 + t498;
+        let t530 = p.l11 * t362 - p.l10 * t409 + t465;
+        let t531 = -p.l11 * t408 + t504;
+        let t532 = 1.0 / ((0.0001 + t81 * t81 + t85 * t85 + t106 * t106).sqrt());
+        let t533 = -(t174 + c1 * (-s2 * t401 + c2 * t402));
+        let t534 = -(-t174 + c1 * (-s2 * t404 + c2 * t405));
+        let t535 = c3 * t471 - s3 * t470;
+        let t536 = s3 * t471 + c3 * t470;
+        let t537 = c3 * t473 - s3 * t472;
+        let t538 = s3 * t473 + c3 * t472;
+        let t539 = c3 * t475 - s3 * t476;
+        let t540 = s3 * t475 + c3 * t476;
+        let t541 = c3 * t477 - s3 * t478;
+        let t542 = s3 * t477 + c3 * t478;
+        let t543 = c3 * t479 - s3 * t480;
+        let t544 = s3 * t479 + c3 * t480;
+        let t545 = c3 * t481 - s3 * t482;
+        let t546 = s3 * t481 + c3 * t482;
+        let t547 = p.l13 * t512;
+        let t548 = c5 * t431 - s5 * t483;
+        let t549 = s5 * t431 + c5 * t483;
+        let t550 = c5 * t432 - s5 * t485;
+        let t551 = s5 * t432 + c5 * t485;
+        let t552 = -t320 + c5 * t487;
+        let t553 = -t321 - s5 * t487;
+        let t554 = t320 + c5 * t489;
+        let t555 = t321 - s5 * t489;
+        let t556 = s5 * t455 + c5 * t491;
+        let t557 = c5 * t455 - s5 * t491;
+        let t558 = s5 * t433 + c5 * t493;
+        let t559 = c5 * t433 - s5 * t493;
+        let t560 = p.l4 * t368 + c2 * t435 + s2 * t436;
+        let t561 = p.l4 * t372 + c2 * t439 + s2 * t440;
+        let t562 = -t552;
+        let t563 = -t554;
+        let t564 = -t556;
+        let t565 = -t558;
+        let t566 = -(-p.l2 * (c1 * t159 - s1 * t387) + t522);
+        let t567 = -(-p.l2 * (-c1 * t99 - s1 * t339) + t523);
+        let t568 = -t461 + h[0] * t500;
+        let t569 = -s2 * t500 + c2 * t501;
+        let t570 = c5 * t497 - s5 * t498;
+        let t571 = t526 + t527;
+        let t572 = t502 - h[1] * t470;
+        let t573 = t503 - h[1] * t472;
+        let t574 = s6 * t520;
+        let t575 = c6 * t520;
+        let t576 = -t572;
+        let t577 = -t573;
+        let t578 = t106 * t532;
+        let t579 = t85 * t532;
+        let t580 = t81 * t532;
+        let t581 = -(s1 * t181 + c1 * (-s2 * t442 + c2 * t443));
+        let t582 = c3 * t509 - s3 * t508;
+        let t583 = s3 * t509 + c3 * t508;
+        let t584 = -(s1 * t280 + c1 * (-s2 * t447 + c2 * t448));
+        let t585 = c3 * t510 - s3 * t511;
+        let t586 = s3 * t510 + c3 * t511;
+        let t587 = -c5 * t297 - s5 * t512;
+        let t588 = -s5 * t297 + c5 * t512;
+        let t589 = c3 * t514 - s3 * t515;
+        let t590 = s3 * t514 + c3 * t515;
+        let t591 = s5 * t324 + c5 * t516;
+        let t592 = c5 * t324 - s5 * t516;
+        let t593 = -t591;
+        let t594 = c6 * t499 - s6 * t521;
+        let t595 = s6 * t499 + c6 * t521;
+        let t596 = p.l10 * t570;
+        let t597 = p.l11 * t570;
+        let t598 = c4 * t528 + s4 * t529;
+        let t599 = c4 * t530 + s4 * t531;
+        let t600 = p.l10 * t445 + t570;
+        let t601 = -p.l11 * t222 - p.l10 * t446 - t527 - t526;
+        let t602 = p.l13 * t431 - p.l12 * t484 + t574;
+        let t603 = p.l12 * t483 - t575;
+        let t604 = -t595;
+        let t605 = p.l13 * t432 - p.l12 * t486 + t575;
+        let t606 = p.l12 * t485 + t574;
+        let t607 = 0.5 * h[0] * t578;
+        let t608 = h[0] * t580;
+        let t609 = 1.0 / ((0.0001 + t104 * t104 + t160 * t160 + t161 * t161).sqrt());
+        let t610 = -s2 * t535 + c2 * t536;
+        let t611 = -s2 * t537 + c2 * t538;
+        let t612 = c4 * t484 - s4 * t548;
+        let t613 = s4 * t484 + c4 * t548;
+        let t614 = c4 * t486 - s4 * t550;
+        let t615 = s4 * t486 + c4 * t550;
+        let t616 = s4 * t488 + c4 * t553;
+        let t617 = c4 * t488 - s4 * t553;
+        let t618 = s4 * t490 + c4 * t555;
+        let t619 = c4 * t490 - s4 * t555;
+        let t620 = s4 * t492 + c4 * t557;
+        let t621 = c4 * t492 - s4 * t557;
+        let t622 = s4 * t494 + c4 * t559;
+        let t623 = c4 * t494 - s4 * t559;
+        let t624 = c2 * t539 + s2 * t540;
+        let t625 = c2 * t541 + s2 * t542;
+        let t626 = c2 * t543 + s2 * t544;
+        let t627 = c2 * t545 + s2 * t546;
+        let t628 = s1 * (-p.l5 * t368 + t429)
+            + c1
+                * (p.l5 * t293 - p.l4 * (c2 * t304 + s2 * t305) - s2 * t435 + c2 * t436);
+        let t629 = s1 * (-p.l5 * t372 + t430)
+            + c1
+                * (p.l5 * t294 - p.l4 * (c2 * t308 + s2 * t309) - s2 * t439 + c2 * t440);
+        let t630 = c4 * t424 - s4 * t570;
+        let t631 = s4 * t424 + c4 * t570;
+        let t632 = p.l11 * t424 - p.l10 * t571;
+        let t633 = t572 + h[0] * t535;
+        let t634 = h[1] * t407 - s4 * t528 + c4 * t529;
+        let t635 = t573 + h[0] * t537;
+        let t636 = h[1] * t409 - s4 * t530 + c4 * t531;
+        let t637 = -h[1] * t508 + t600;
+        let t638 = s6 * t595;
+        let t639 = c6 * t594;
+        let t640 = -p.l13 * t483 + t594;
+        let t641 = -p.l11 * t548 + t603;
+        let t642 = -p.l13 * t485 + t604;
+        let t643 = -p.l11 * t550 + t606;
+        let t644 = s2 * t340 + c2 * t367 + p.l4 * t569;
+        let t645 = p.l4 * t507 + c2 * t524 + s2 * t525;
+        let t646 = -t637;
+        let t647 = -s2 * t578 + c2 * t579;
+        let t648 = t161 * t609;
+        let t649 = t160 * t609;
+        let t650 = t104 * t609;
+        let t651 = -s2 * t582 + c2 * t583;
+        let t652 = c4 * t513 - s4 * t587;
+        let t653 = s4 * t513 + c4 * t587;
+        let t654 = s4 * t517 + c4 * t592;
+        let t655 = c4 * t517 - s4 * t592;
+        let t656 = c2 * t585 + s2 * t586;
+        let t657 = c2 * t589 + s2 * t590;
+        let t658 = -(-p.l2 * (c1 * t293 - s1 * t368) + t628);
+        let t659 = -(-p.l2 * (c1 * t294 - s1 * t372) + t629);
+        let t660 = h[0] * t582 + t637;
+        let t661 = -s4 * t474 + c4 * t601;
+        let t662 = h[1] * t446 - c4 * t474 - s4 * t601;
+        let t663 = c6 * t595 - s6 * t594;
+        let t664 = t638 + t639;
+        let t665 = h[1] * t648;
+        let t666 = h[1] * t650;
+        let t667 = -(s1 * t410 + c1 * (-s2 * t539 + c2 * t540));
+        let t668 = -(s1 * t412 + c1 * (-s2 * t541 + c2 * t542));
+        let t669 = -(s1 * t414 + c1 * (-s2 * t543 + c2 * t544));
+        let t670 = -(s1 * t416 + c1 * (-s2 * t545 + c2 * t546));
+        let t671 = c3 * t613 - s3 * t612;
+        let t672 = s3 * t613 + c3 * t612;
+        let t673 = c3 * t615 - s3 * t614;
+        let t674 = s3 * t615 + c3 * t614;
+        let t675 = c3 * t616 - s3 * t617;
+        let t676 = s3 * t616 + c3 * t617;
+        let t677 = c3 * t618 - s3 * t619;
+        let t678 = s3 * t618 + c3 * t619;
+        let t679 = c3 * t620 - s3 * t621;
+        let t680 = s3 * t620 + c3 * t621;
+        let t681 = c3 * t622 - s3 * t623;
+        let t682 = s3 * t622 + c3 * t623;
+        let t683 = s1 * (t568 - p.l5 * t569)
+            + c1
+                * (p.l5 * t270 + c2 * t340 - s2 * t367 - p.l4 * (c2 * t500 + s2 * t501));
+        let t684 = t596 - h[1] * t630;
+        let t685 = c3 * t631 - s3 * t630;
+        let t686 = s3 * t631 + c3 * t630;
+        let t687 = -s4 * t597 + c4 * t632;
+        let t688 = h[1] * t571 - c4 * t597 - s4 * t632;
+        let t689 = -h[0] * t407 + c3 * t598 - s3 * t634;
+        let t690 = s3 * t598 + c3 * t634;
+        let t691 = -h[0] * t409 + c3 * t599 - s3 * t636;
+        let t692 = s3 * t599 + c3 * t636;
+        let t693 = p.l13 * t663;
+        let t694 = p.l12 * t663;
+        let t695 = -p.l13 * t297 - p.l12 * t513 - t639 - t638;
+        let t696 = p.l12 * t512 + t663;
+        let t697 = p.l10 * t548 + c5 * t602 + s5 * t640;
+        let t698 = p.l11 * t484 - p.l10 * t549 - s5 * t602 + c5 * t640;
+        let t699 = p.l10 * t550 + c5 * t605 + s5 * t642;
+        let t700 = p.l11 * t486 - p.l10 * t551 - s5 * t605 + c5 * t642;
+        let t701 = -t684;
+        let t702 = c3 * t649 - s3 * t648;
+        let t703 = s3 * t649 + c3 * t648;
+        let t704 = c3 * t666;
+        let t705 = -0.5 * c2 * t608 + p.l4 * t647;
+        let t706 = 0.5 * t665;
+        let t707 = -(s1 * t449 + c1 * (-s2 * t585 + c2 * t586));
+        let t708 = c3 * t653 - s3 * t652;
+        let t709 = s3 * t653 + c3 * t652;
+        let t710 = -(s1 * t453 + c1 * (-s2 * t589 + c2 * t590));
+        let t711 = c3 * t654 - s3 * t655;
+        let t712 = s3 * t654 + c3 * t655;
+        let t713 = -(-p.l2 * (c1 * t270 - s1 * t569) + t683);
+        let t714 = s1 * (t506 - p.l5 * t507)
+            + c1
+                * (-p.l5 * t153 - p.l4 * (c2 * t437 + s2 * t438) - s2 * t524
+                    + c2 * t525);
+        let t715 = s3 * t661 + c3 * t662;
+        let t716 = p.l13 * t520 - p.l12 * t664;
+        let t717 = c5 * t520 - s5 * t663;
+        let t718 = s5 * t520 + c5 * t663;
+        let t719 = -p.l11 * t587 + t696;
+        let t720 = -h[1] * t612 + t697;
+        let t721 = -h[1] * t614 + t699;
+        let t722 = -t720;
+        let t723 = -t721;
+        let t724 = -h[0] * t650 - 0.5 * s3 * t666;
+        let t725 = -s2 * t671 + c2 * t672;
+        let t726 = -s2 * t673 + c2 * t674;
+        let t727 = c2 * t675 + s2 * t676;
+        let t728 = c2 * t677 + s2 * t678;
+        let t729 = c2 * t679 + s2 * t680;
+        let t730 = c2 * t681 + s2 * t682;
+        let t731 = -(-p.l2 * (-c1 * t153 - s1 * t507) + t714);
+        let t732 = t684 + h[0] * t685;
+        let t733 = -s2 * t685 + c2 * t686;
+        let t734 = s3 * t687 + c3 * t688;
+        let t735 = -h[0] * t446 + c3 * t661 - s3 * t662;
+        let t736 = -s5 * t547 + p.l10 * t587 + c5 * t695;
+        let t737 = p.l11 * t513 - c5 * t547 - p.l10 * t588 - s5 * t695;
+        let t738 = h[0] * t671 + t720;
+        let t739 = s4 * t641 + c4 * t698;
+        let t740 = h[1] * t549 + c4 * t641 - s4 * t698;
+        let t741 = h[0] * t673 + t721;
+        let t742 = s4 * t643 + c4 * t700;
+        let t743 = h[1] * t551 + c4 * t643 - s4 * t700;
+        let t744 = s1 * (t607 - p.l5 * t647)
+            + c1 * (p.l5 * t580 + 0.5 * s2 * t608 - p.l4 * (c2 * t578 + s2 * t579));
+        let t745 = -0.5 * t665 + h[0] * t702;
+        let t746 = -s2 * t702 + c2 * t703;
+        let t747 = -s2 * t708 + c2 * t709;
+        let t748 = c2 * t711 + s2 * t712;
+        let t749 = -h[0] * t571 + c3 * t687 - s3 * t688;
+        let t750 = c4 * t664 - s4 * t717;
+        let t751 = s4 * t664 + c4 * t717;
+        let t752 = t694 - p.l11 * t717;
+        let t753 = -h[1] * t652 + t736;
+        let t754 = p.l4 * t610 + c2 * t689 + s2 * t690;
+        let t755 = p.l4 * t611 + c2 * t691 + s2 * t692;
+        let t756 = -t753;
+        let t757 = -(-p.l2 * (c1 * t580 - s1 * t647) + t744);
+        let t758 = -(s1 * t552 + c1 * (-s2 * t675 + c2 * t676));
+        let t759 = -(s1 * t554 + c1 * (-s2 * t677 + c2 * t678));
+        let t760 = -(s1 * t556 + c1 * (-s2 * t679 + c2 * t680));
+        let t761 = -(s1 * t558 + c1 * (-s2 * t681 + c2 * t682));
+        let t762 = -s5 * t693 + p.l10 * t717 + c5 * t716;
+        let t763 = p.l11 * t664 - c5 * t693 - p.l10 * t718 - s5 * t716;
+        let t764 = h[0] * t708 + t753;
+        let t765 = s4 * t719 + c4 * t737;
+        let t766 = h[1] * t588 + c4 * t719 - s4 * t737;
+        let t767 = s3 * t739 + c3 * t740;
+        let t768 = s3 * t742 + c3 * t743;
+        let t769 = p.l4 * t651 + s2 * t715 + c2 * t735;
+        let t770 = 0.5 * s2 * t704 + c2 * t724 + p.l4 * t746;
+        let t771 = -(s1 * t591 + c1 * (-s2 * t711 + c2 * t712));
+        let t772 = s1 * (t633 - p.l5 * t610)
+            + c1
+                * (p.l5 * t407 - p.l4 * (c2 * t535 + s2 * t536) - s2 * t689 + c2 * t690);
+        let t773 = s1 * (t635 - p.l5 * t611)
+            + c1
+                * (p.l5 * t409 - p.l4 * (c2 * t537 + s2 * t538) - s2 * t691 + c2 * t692);
+        let t774 = t762 - h[1] * t750;
+        let t775 = c3 * t751 - s3 * t750;
+        let t776 = s3 * t751 + c3 * t750;
+        let t777 = -h[0] * t549 + c3 * t739 - s3 * t740;
+        let t778 = -h[0] * t551 + c3 * t742 - s3 * t743;
+        let t779 = p.l4 * t733 + s2 * t734 + c2 * t749;
+        let t780 = -t774;
+        let t781 = -(-p.l2 * (c1 * t407 - s1 * t610) + t772);
+        let t782 = -(-p.l2 * (c1 * t409 - s1 * t611) + t773);
+        let t783 = s1 * (t660 - p.l5 * t651)
+            + c1
+                * (p.l5 * t446 - p.l4 * (c2 * t582 + s2 * t583) + c2 * t715 - s2 * t735);
+        let t784 = s4 * t752 + c4 * t763;
+        let t785 = h[1] * t718 + c4 * t752 - s4 * t763;
+        let t786 = s3 * t765 + c3 * t766;
+        let t787 = s1 * (t745 - p.l5 * t746)
+            + c1
+                * (p.l5 * t650 + 0.5 * c2 * t704 - s2 * t724
+                    - p.l4 * (c2 * t702 + s2 * t703));
+        let t788 = -(-p.l2 * (c1 * t446 - s1 * t651) + t783);
+        let t789 = t774 + h[0] * t775;
+        let t790 = -s2 * t775 + c2 * t776;
+        let t791 = -h[0] * t588 + c3 * t765 - s3 * t766;
+        let t792 = p.l4 * t725 + s2 * t767 + c2 * t777;
+        let t793 = p.l4 * t726 + s2 * t768 + c2 * t778;
+        let t794 = -(-p.l2 * (c1 * t650 - s1 * t746) + t787);
+        let t795 = s1 * (t732 - p.l5 * t733)
+            + c1
+                * (p.l5 * t571 - p.l4 * (c2 * t685 + s2 * t686) + c2 * t734 - s2 * t749);
+        let t796 = s3 * t784 + c3 * t785;
+        let t797 = -(-p.l2 * (c1 * t571 - s1 * t733) + t795);
+        let t798 = -h[0] * t718 + c3 * t784 - s3 * t785;
+        let t799 = s1 * (t738 - p.l5 * t725)
+            + c1
+                * (p.l5 * t549 - p.l4 * (c2 * t671 + s2 * t672) + c2 * t767 - s2 * t777);
+        let t800 = s1 * (t741 - p.l5 * t726)
+            + c1
+                * (p.l5 * t551 - p.l4 * (c2 * t673 + s2 * t674) + c2 * t768 - s2 * t778);
+        let t801 = p.l4 * t747 + s2 * t786 + c2 * t791;
+        let t802 = -(-p.l2 * (c1 * t549 - s1 * t725) + t799);
+        let t803 = -(-p.l2 * (c1 * t551 - s1 * t726) + t800);
+        let t804 = s1 * (-p.l5 * t747 + t764)
+            + c1
+                * (p.l5 * t588 - p.l4 * (c2 * t708 + s2 * t709) + c2 * t786 - s2 * t791);
+        let t805 = p.l4 * t790 + s2 * t796 + c2 * t798;
+        let t806 = -(-p.l2 * (c1 * t588 - s1 * t747) + t804);
+        let t807 = s1 * (t789 - p.l5 * t790)
+            + c1
+                * (p.l5 * t718 - p.l4 * (c2 * t775 + s2 * t776) + c2 * t796 - s2 * t798);
+        let t808 = -(-p.l2 * (c1 * t718 - s1 * t790) + t807);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 88>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t87;
+            m[(0, 11)] = t136;
+            m[(0, 12)] = t107;
+            m[(0, 13)] = t109;
+            m[(0, 14)] = t45;
+            m[(0, 15)] = t59;
+            m[(0, 16)] = t60;
+            m[(0, 17)] = t61;
+            m[(0, 18)] = t62;
+            m[(0, 19)] = t88;
+            m[(0, 20)] = t385;
+            m[(0, 21)] = t286;
+            m[(0, 22)] = t386;
+            m[(0, 23)] = t287;
+            m[(0, 24)] = t202;
+            m[(0, 25)] = t137;
+            m[(0, 26)] = t203;
+            m[(0, 27)] = t164;
+            m[(0, 28)] = t226;
+            m[(0, 29)] = t165;
+            m[(0, 30)] = t566;
+            m[(0, 31)] = t459;
+            m[(0, 32)] = t567;
+            m[(0, 33)] = t460;
+            m[(0, 34)] = t365;
+            m[(0, 35)] = t275;
+            m[(0, 36)] = t366;
+            m[(0, 37)] = t301;
+            m[(0, 38)] = t399;
+            m[(0, 39)] = t302;
+            m[(0, 40)] = t713;
+            m[(0, 41)] = t658;
+            m[(0, 42)] = t731;
+            m[(0, 43)] = t659;
+            m[(0, 44)] = t533;
+            m[(0, 45)] = t403;
+            m[(0, 46)] = t534;
+            m[(0, 47)] = t441;
+            m[(0, 48)] = t581;
+            m[(0, 49)] = t444;
+            m[(0, 50)] = t797;
+            m[(0, 51)] = t781;
+            m[(0, 52)] = t782;
+            m[(0, 53)] = t788;
+            m[(0, 54)] = t667;
+            m[(0, 55)] = t668;
+            m[(0, 56)] = t584;
+            m[(0, 57)] = t707;
+            m[(0, 58)] = t669;
+            m[(0, 59)] = t670;
+            m[(0, 60)] = t808;
+            m[(0, 61)] = t806;
+            m[(0, 62)] = t802;
+            m[(0, 63)] = t803;
+            m[(0, 64)] = t710;
+            m[(0, 65)] = t758;
+            m[(0, 66)] = t759;
+            m[(0, 67)] = t760;
+            m[(0, 68)] = t761;
+            m[(0, 69)] = t771;
+            m[(0, 70)] = qd[0];
+            m[(0, 71)] = tanh[0];
+            m[(0, 84)] = t358;
+            m[(0, 85)] = t757;
+            m[(0, 86)] = t505;
+            m[(0, 87)] = t794;
+            m[(1, 12)] = t27;
+            m[(1, 13)] = t30;
+            m[(1, 14)] = qdd[1];
+            m[(1, 15)] = t15;
+            m[(1, 16)] = t13;
+            m[(1, 17)] = t47;
+            m[(1, 18)] = t32;
+            m[(1, 19)] = t31;
+            m[(1, 20)] = t259;
+            m[(1, 21)] = t184;
+            m[(1, 22)] = t260;
+            m[(1, 23)] = t185;
+            m[(1, 24)] = t144;
+            m[(1, 25)] = t92;
+            m[(1, 26)] = t145;
+            m[(1, 27)] = t126;
+            m[(1, 28)] = t186;
+            m[(1, 29)] = t127;
+            m[(1, 30)] = t468;
+            m[(1, 31)] = t348;
+            m[(1, 32)] = t469;
+            m[(1, 33)] = t349;
+            m[(1, 34)] = t325;
+            m[(1, 35)] = t215;
+            m[(1, 36)] = t326;
+            m[(1, 37)] = t250;
+            m[(1, 38)] = t350;
+            m[(1, 39)] = t251;
+            m[(1, 40)] = t644;
+            m[(1, 41)] = t560;
+            m[(1, 42)] = t645;
+            m[(1, 43)] = t561;
+            m[(1, 44)] = t495;
+            m[(1, 45)] = t351;
+            m[(1, 46)] = t496;
+            m[(1, 47)] = t382;
+            m[(1, 48)] = t518;
+            m[(1, 49)] = t383;
+            m[(1, 50)] = t779;
+            m[(1, 51)] = t754;
+            m[(1, 52)] = t755;
+            m[(1, 53)] = t769;
+            m[(1, 54)] = t624;
+            m[(1, 55)] = t625;
+            m[(1, 56)] = t519;
+            m[(1, 57)] = t656;
+            m[(1, 58)] = t626;
+            m[(1, 59)] = t627;
+            m[(1, 60)] = t805;
+            m[(1, 61)] = t801;
+            m[(1, 62)] = t792;
+            m[(1, 63)] = t793;
+            m[(1, 64)] = t657;
+            m[(1, 65)] = t727;
+            m[(1, 66)] = t728;
+            m[(1, 67)] = t729;
+            m[(1, 68)] = t730;
+            m[(1, 69)] = t748;
+            m[(1, 72)] = qd[1];
+            m[(1, 73)] = tanh[1];
+            m[(1, 84)] = t261;
+            m[(1, 85)] = t705;
+            m[(1, 86)] = t392;
+            m[(1, 87)] = t770;
+            m[(2, 21)] = t147;
+            m[(2, 23)] = t135;
+            m[(2, 24)] = t39;
+            m[(2, 25)] = t34;
+            m[(2, 26)] = t46;
+            m[(2, 27)] = t96;
+            m[(2, 28)] = t68;
+            m[(2, 29)] = t115;
+            m[(2, 30)] = t355;
+            m[(2, 31)] = t290;
+            m[(2, 32)] = t300;
+            m[(2, 33)] = t291;
+            m[(2, 34)] = t77;
+            m[(2, 35)] = t55;
+            m[(2, 36)] = t91;
+            m[(2, 37)] = t195;
+            m[(2, 38)] = t123;
+            m[(2, 39)] = t208;
+            m[(2, 40)] = t568;
+            m[(2, 41)] = t429;
+            m[(2, 42)] = t506;
+            m[(2, 43)] = t430;
+            m[(2, 44)] = t132;
+            m[(2, 45)] = t79;
+            m[(2, 46)] = t142;
+            m[(2, 47)] = t295;
+            m[(2, 48)] = t181;
+            m[(2, 49)] = t313;
+            m[(2, 50)] = t732;
+            m[(2, 51)] = t633;
+            m[(2, 52)] = t635;
+            m[(2, 53)] = t660;
+            m[(2, 54)] = t410;
+            m[(2, 55)] = t412;
+            m[(2, 56)] = t280;
+            m[(2, 57)] = t449;
+            m[(2, 58)] = t414;
+            m[(2, 59)] = t416;
+            m[(2, 60)] = t789;
+            m[(2, 61)] = t764;
+            m[(2, 62)] = t738;
+            m[(2, 63)] = t741;
+            m[(2, 64)] = t453;
+            m[(2, 65)] = t552;
+            m[(2, 66)] = t554;
+            m[(2, 67)] = t556;
+            m[(2, 68)] = t558;
+            m[(2, 69)] = t591;
+            m[(2, 74)] = qd[2];
+            m[(2, 75)] = tanh[2];
+            m[(2, 84)] = t148;
+            m[(2, 85)] = t607;
+            m[(2, 86)] = t333;
+            m[(2, 87)] = t745;
+            m[(3, 31)] = t253;
+            m[(3, 33)] = t256;
+            m[(3, 34)] = t91;
+            m[(3, 35)] = t56;
+            m[(3, 36)] = t77;
+            m[(3, 37)] = t216;
+            m[(3, 38)] = t128;
+            m[(3, 39)] = t217;
+            m[(3, 40)] = t461;
+            m[(3, 41)] = t393;
+            m[(3, 42)] = t400;
+            m[(3, 43)] = t394;
+            m[(3, 44)] = t142;
+            m[(3, 45)] = t80;
+            m[(3, 46)] = t132;
+            m[(3, 47)] = t327;
+            m[(3, 48)] = t187;
+            m[(3, 49)] = t328;
+            m[(3, 50)] = t701;
+            m[(3, 51)] = t576;
+            m[(3, 52)] = t577;
+            m[(3, 53)] = t646;
+            m[(3, 54)] = t419;
+            m[(3, 55)] = t420;
+            m[(3, 56)] = t283;
+            m[(3, 57)] = t457;
+            m[(3, 58)] = t421;
+            m[(3, 59)] = t422;
+            m[(3, 60)] = t780;
+            m[(3, 61)] = t756;
+            m[(3, 62)] = t722;
+            m[(3, 63)] = t723;
+            m[(3, 64)] = t458;
+            m[(3, 65)] = t562;
+            m[(3, 66)] = t563;
+            m[(3, 67)] = t564;
+            m[(3, 68)] = t565;
+            m[(3, 69)] = t593;
+            m[(3, 76)] = qd[3];
+            m[(3, 77)] = tanh[3];
+            m[(3, 86)] = t262;
+            m[(3, 87)] = t706;
+            m[(4, 41)] = t357;
+            m[(4, 43)] = t352;
+            m[(4, 44)] = t132;
+            m[(4, 45)] = t79;
+            m[(4, 46)] = t142;
+            m[(4, 47)] = t295;
+            m[(4, 48)] = t181;
+            m[(4, 49)] = t313;
+            m[(4, 50)] = t596;
+            m[(4, 51)] = t502;
+            m[(4, 52)] = t503;
+            m[(4, 53)] = t600;
+            m[(4, 54)] = t410;
+            m[(4, 55)] = t412;
+            m[(4, 56)] = t280;
+            m[(4, 57)] = t449;
+            m[(4, 58)] = t414;
+            m[(4, 59)] = t416;
+            m[(4, 60)] = t762;
+            m[(4, 61)] = t736;
+            m[(4, 62)] = t697;
+            m[(4, 63)] = t699;
+            m[(4, 64)] = t453;
+            m[(4, 65)] = t552;
+            m[(4, 66)] = t554;
+            m[(4, 67)] = t556;
+            m[(4, 68)] = t558;
+            m[(4, 69)] = t591;
+            m[(4, 78)] = qd[4];
+            m[(4, 79)] = tanh[4];
+            m[(5, 51)] = t498;
+            m[(5, 52)] = t504;
+            m[(5, 54)] = t213;
+            m[(5, 55)] = t198;
+            m[(5, 56)] = t296;
+            m[(5, 57)] = t247;
+            m[(5, 58)] = t381;
+            m[(5, 59)] = t359;
+            m[(5, 60)] = t694;
+            m[(5, 61)] = t696;
+            m[(5, 62)] = t603;
+            m[(5, 63)] = t606;
+            m[(5, 64)] = t347;
+            m[(5, 65)] = t488;
+            m[(5, 66)] = t490;
+            m[(5, 67)] = t492;
+            m[(5, 68)] = t494;
+            m[(5, 69)] = t517;
+            m[(5, 80)] = qd[5];
+            m[(5, 81)] = tanh[5];
+            m[(6, 62)] = t594;
+            m[(6, 63)] = t604;
+            m[(6, 64)] = t363;
+            m[(6, 65)] = t282;
+            m[(6, 66)] = t269;
+            m[(6, 67)] = t455;
+            m[(6, 68)] = t433;
+            m[(6, 69)] = t324;
+            m[(6, 82)] = qd[6];
+            m[(6, 83)] = tanh[6];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 88> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 99 additions, 167 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = p.l2 * p.l2;
+        let t3 = p.l3 * p.l3;
+        let t4 = p.m_motor + p.m_conn;
+        let t5 = p.l4 * p.l4;
+        let t6 = p.l5 * p.l5;
+        let t7 = p.l6 * p.l6;
+        let t8 = p.l8 * p.l8;
+        let t9 = p.l10 * p.l10;
+        let t10 = p.l11 * p.l11;
+        let t11 = p.l12 * p.l12;
+        let t12 = p.l13 * p.l13;
+        let t13 = p.l14 * p.l14;
+        let t14 = p.l15 * p.l15;
+        let t15 = p.l14 * p.body_mass;
+        let t16 = 0.25 * p.r_mod * p.r_mod;
+        let t17 = 0.5 * p.l3 * p.m_conn;
+        let t18 = 0.5 * p.l5 * p.m_conn;
+        let t19 = p.l6 + 0.5 * p.l7;
+        let t20 = p.l8 + 0.5 * p.l9;
+        let t21 = 0.5 * p.l11 * p.m_conn;
+        let t22 = 0.5 * p.l13 * p.m_conn;
+        let t23 = -0.5 * p.l15 * p.m_conn;
+        let t24 = p.body_mass * t0;
+        let t25 = t4 + 0.028 * p.body_mass;
+        let t26 = p.body_mass * t1;
+        let t27 = t4 + 0.016 * p.body_mass;
+        let t28 = p.l14 * t15;
+        let t29 = t4 + 0.006 * p.body_mass;
+        let t30 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t31 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t32 = t2 + 0.25 * t3;
+        let t33 = 0.5 * p.m_conn * p.l2 * p.l3;
+        let t34 = -p.l2 * p.m_conn - 0.5 * p.l2 * p.m_motor;
+        let t35 = t5 + 0.25 * t6;
+        let t36 = -0.5 * p.m_conn * p.l4 * p.l5;
+        let t37 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let t38 = t9 + 0.25 * t10;
+        let t39 = -0.5 * p.m_conn * p.l10 * p.l11;
+        let t40 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let t41 = t11 + 0.25 * t12;
+        let t42 = -0.5 * p.m_conn * p.l12 * p.l13;
+        let t43 = p.l12 * p.m_conn + 0.5 * p.l12 * p.m_motor;
+        let t44 = t13 + 0.25 * t14;
+        let t45 = 0.5 * p.m_conn * p.l14 * p.l15;
+        let t46 = t0 * t24;
+        let t47 = t1 * t26;
+        let t48 = p.m_conn * (t16 + 0.08333333333333333 * t3);
+        let t49 = p.m_conn * (t16 + 0.08333333333333333 * t6);
+        let t50 = t30 + t31;
+        let t51 = p.m_conn * (t16 + 0.08333333333333333 * t10);
+        let t52 = p.m_conn * (t16 + 0.08333333333333333 * t12);
+        let t53 = p.m_conn * (t16 + 0.08333333333333333 * t14);
+        let t54 = 0.006144864 * p.body_mass * t13 + 0.0021170159999999998 * t28;
+        let t55 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * t15;
+        let t56 = 0.25 * p.m_motor * t2 + p.m_motor * (0.08333333333333333 * t2 + t16);
+        let t57 = 0.25 * p.m_motor * t5 + p.m_motor * (t16 + 0.08333333333333333 * t5);
+        let t58 = 0.25 * p.m_motor * t9 + p.m_motor * (t16 + 0.08333333333333333 * t9);
+        let t59 = 0.25 * p.m_motor * t11 + p.m_motor * (t16 + 0.08333333333333333 * t11);
+        let t60 = 0.25 * p.m_motor * t13 + p.m_motor * (t16 + 0.08333333333333333 * t13);
+        let t61 = 0.5 * p.l6 * p.m_motor + p.m_conn * t19 + 0.012208 * t24;
+        let t62 = t50 + 0.000698992 * t46;
+        let t63 = 0.5 * p.l8 * p.m_motor + p.m_conn * t20 + 0.00688 * t26;
+        let t64 = t50 + 0.000234256 * t47;
+        let t65 = 0.0038592240000000005 * t28 + t30 + t53 + p.m_conn * (-t13 + t44);
+        let t66 = t30 + t52 + p.m_conn * (-t11 + t41);
+        let t67 = p.m_conn * t41 + t52 + t59;
+        let t68 = t30 + t51 + p.m_conn * (-t9 + t38);
+        let t69 = p.m_conn * t38 + t51 + t58;
+        let t70 = t30 + t49 + p.m_conn * (-t5 + t35);
+        let t71 = p.m_conn * t35 + t49 + t57;
+        let t72 = t30 + t48 + p.m_conn * (-t2 + t32);
+        let t73 = p.m_conn * t32 + t48 + t56;
+        let t74 = t31 + t54 + p.m_conn * (-0.25 * t14 + t44) + t60;
+        let t75 = t54 + p.m_conn * t44 + t53 + t60;
+        let t76 = t31 + p.m_conn * (-0.25 * t10 + t38) + t58;
+        let t77 = t31 + p.m_conn * (-0.25 * t6 + t35) + t57;
+        let t78 = t31 + p.m_conn * (-0.25 * t3 + t32) + t56;
+        let t79 = t31 + p.m_conn * (-0.25 * t12 + t41) + t59;
+        let t80 = 0.25 * p.m_motor * t7 + 0.002903152 * t46 + p.m_conn * t19 * t19
+            + p.m_motor * (t16 + 0.08333333333333333 * t7)
+            + p.m_conn * (t16 + 0.08333333333333333 * p.l7 * p.l7);
+        let t81 = 0.25 * p.m_motor * t8 + 0.001468944 * t47 + p.m_conn * t20 * t20
+            + p.m_motor * (t16 + 0.08333333333333333 * t8)
+            + p.m_conn * (t16 + 0.08333333333333333 * p.l9 * p.l9);
+        let t82 = 0.005322688 * p.body_mass * t0 * t0 + t80;
+        let t83 = 0.0029584 * p.body_mass * t1 * t1 + t81;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 88, 1>::zeros();
+            m[(0, 0)] = t4;
+            m[(1, 0)] = t34;
+            m[(3, 0)] = t17;
+            m[(4, 0)] = t72;
+            m[(5, 0)] = t73;
+            m[(6, 0)] = t78;
+            m[(8, 0)] = t33;
+            m[(10, 0)] = t4;
+            m[(11, 0)] = t18;
+            m[(12, 0)] = t37;
+            m[(14, 0)] = t77;
+            m[(15, 0)] = t70;
+            m[(16, 0)] = t71;
+            m[(17, 0)] = t36;
+            m[(20, 0)] = t25;
+            m[(23, 0)] = t61;
+            m[(24, 0)] = t82;
+            m[(25, 0)] = t82;
+            m[(26, 0)] = t62;
+            m[(30, 0)] = t27;
+            m[(31, 0)] = t63;
+            m[(34, 0)] = t64;
+            m[(35, 0)] = t83;
+            m[(36, 0)] = t83;
+            m[(40, 0)] = t4;
+            m[(42, 0)] = t21;
+            m[(43, 0)] = t40;
+            m[(44, 0)] = t69;
+            m[(45, 0)] = t76;
+            m[(46, 0)] = t68;
+            m[(49, 0)] = t39;
+            m[(50, 0)] = t4;
+            m[(51, 0)] = t43;
+            m[(53, 0)] = t22;
+            m[(54, 0)] = t66;
+            m[(55, 0)] = t67;
+            m[(56, 0)] = t79;
+            m[(58, 0)] = t42;
+            m[(60, 0)] = t29;
+            m[(61, 0)] = t23;
+            m[(62, 0)] = t55;
+            m[(64, 0)] = t74;
+            m[(65, 0)] = t65;
+            m[(66, 0)] = t75;
+            m[(67, 0)] = t45;
+            m[(70, 0)] = p.b_joint;
+            m[(71, 0)] = p.fc_joint;
+            m[(72, 0)] = p.b_joint;
+            m[(73, 0)] = p.fc_joint;
+            m[(74, 0)] = p.b_joint;
+            m[(75, 0)] = p.fc_joint;
+            m[(76, 0)] = p.b_joint;
+            m[(77, 0)] = p.fc_joint;
+            m[(78, 0)] = p.b_joint;
+            m[(79, 0)] = p.fc_joint;
+            m[(80, 0)] = p.b_joint;
+            m[(81, 0)] = p.fc_joint;
+            m[(82, 0)] = p.b_joint;
+            m[(83, 0)] = p.fc_joint;
+            m[(84, 0)] = p.c_skin;
+            m[(85, 0)] = p.f_skin;
+            m[(86, 0)] = p.c_skin;
+            m[(87, 0)] = p.f_skin;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 88> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 637 additions, 985 multiplications, 3 divisions, 2 square roots, 12 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 61> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 61> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = qd[0] * p.l2;
+        let t3 = qdd[0] * p.l2;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qd[1] * qd[1];
+        let t7 = p.l2 * qd[0] * qd[0];
+        let t8 = qd[1] * t5;
+        let t9 = -t8;
+        let t10 = qd[1] * t4;
+        let t11 = -t10;
+        let t12 = p.l4 * t5;
+        let t13 = t4 * t4;
+        let t14 = t5 * t5;
+        let t15 = t4 * t5;
+        let t16 = qd[2] - t4;
+        let t17 = -qdd[0] * s1 + t9;
+        let t18 = -qdd[0] * c1 + t10;
+        let t19 = c1 * t2 - p.l5 * t5;
+        let t20 = t6 + t14;
+        let t21 = qdd[1] + t15;
+        let t22 = qd[1] * c2 + s2 * t5;
+        let t23 = qd[1] * s2 - c2 * t5;
+        let t24 = t0 * t16;
+        let t25 = t16 * t16;
+        let t26 = -qd[3] + t16;
+        let t27 = 9.81 * s1 + c1 * t3;
+        let t28 = 9.81 * c1 - s1 * t3;
+        let t29 = s1 * t8;
+        let t30 = -t27;
+        let t31 = t13 - t14;
+        let t32 = t11 + t18;
+        let t33 = qdd[2] + t17;
+        let t34 = t0 * t22;
+        let t35 = t22 * t22;
+        let t36 = t23 * t23;
+        let t37 = t16 * t22;
+        let t38 = t22 * t23;
+        let t39 = t16 * t23;
+        let t40 = t26 * t26;
+        let t41 = qd[4] + t26;
+        let t42 = qd[1] * p.l4 + p.l5 * t4 - s1 * t2;
+        let t43 = s1 * t21;
+        let t44 = -(-t29 + c1 * t10);
+        let t45 = t8 + t17;
+        let t46 = 1.0 / p.v_joint;
+        let t47 = t25 + t36;
+        let t48 = t33 + t38;
+        let t49 = t38 - t33;
+        let t50 = t25 + t35;
+        let t51 = c3 * t22 + s3 * t23;
+        let t52 = -s3 * t22 + c3 * t23;
+        let t53 = -qdd[3] + t33;
+        let t54 = -t53;
+        let t55 = t41 * t41;
+        let t56 = -(t29 + c1 * t18);
+        let t57 = -(t43 + c1 * (t6 - t13));
+        let t58 = -(s1 * (-t6 + t14) + c1 * (qdd[1] - t15));
+        let t59 = c2 * t37;
+        let t60 = t33 - t38;
+        let t61 = -t25 + t35;
+        let t62 = t36 - t35;
+        let t63 = t25 - t36;
+        let t64 = s2 * t37;
+        let t65 = qdd[1] * c2 - s2 * t18 - qd[2] * t23;
+        let t66 = qdd[1] * s2 + c2 * t18 + qd[2] * t22;
+        let t67 = t51 * t51;
+        let t68 = t52 * t52;
+        let t69 = t26 * t51;
+        let t70 = t51 * t52;
+        let t71 = t26 * t52;
+        let t72 = qdd[4] + t53;
+        let t73 = -t72;
+        let t74 = t19 - 0.5 * t34;
+        let t75 = t27 - p.l4 * t20 + p.l5 * t32;
+        let t76 = t28 + p.l4 * t21 + p.l5 * (t9 - t17);
+        let t77 = c2 * t12 - s2 * t42;
+        let t78 = s2 * t12 + c2 * t42;
+        let t79 = t7 - p.l5 * (t13 + t14) + p.l4 * (t11 - t18);
+        let t80 = -(s1 * (t10 + t18) + c1 * (t9 + t17));
+        let t81 = s2 * t48;
+        let t82 = c2 * t48;
+        let t83 = -t70;
+        let t84 = t64 - c2 * t39;
+        let t85 = t37 + t66;
+        let t86 = t39 - t65;
+        let t87 = t39 + t65;
+        let t88 = t40 + t68;
+        let t89 = t53 + t70;
+        let t90 = t54 + t70;
+        let t91 = t40 + t67;
+        let t92 = c4 * t51 - s4 * t52;
+        let t93 = s4 * t51 + c4 * t52;
+        let t94 = t19 - t34 + 0.5 * t1 * t52;
+        let t95 = t24 + t77;
+        let t96 = 0.5 * t24 + t77;
+        let t97 = -(-c1 * t7 - p.l2 * (-c1 * t20 - t43));
+        let t98 = s1 * t7 - p.l2 * (c1 * (-qdd[1] + t15) + s1 * (t6 + t13));
+        let t99 = -t98;
+        let t100 = s2 * t47 + c2 * t49;
+        let t101 = c2 * t75;
+        let t102 = -t81 - c2 * t50;
+        let t103 = s2 * t75;
+        let t104 = -t39 + t65;
+        let t105 = -t37 + t66;
+        let t106 = s3 * t69;
+        let t107 = c3 * t69;
+        let t108 = t53 + t83;
+        let t109 = -t40 + t67;
+        let t110 = t68 - t67;
+        let t111 = t40 - t68;
+        let t112 = t0 * t74;
+        let t113 = c2 * t60 + s2 * t61;
+        let t114 = t81 + c2 * t63;
+        let t115 = -t110;
+        let t116 = t92 * t92;
+        let t117 = t93 * t93;
+        let t118 = t41 * t92;
+        let t119 = t92 * t93;
+        let t120 = t41 * t93;
+        let t121 = qd[5] + t93;
+        let t122 = -s2 * t76 + c2 * t79;
+        let t123 = -(s1 * t33 + c1 * (t59 + s2 * t39));
+        let t124 = c3 * t89;
+        let t125 = s3 * t89;
+        let t126 = -t106 - c3 * t71;
+        let t127 = t107 - s3 * t71;
+        let t128 = -t119;
+        let t129 = t1 * t94;
+        let t130 = -t64 + c2 * t65;
+        let t131 = c2 * t76 + s2 * t79;
+        let t132 = -t131;
+        let t133 = 0.5 * t0 * t96;
+        let t134 = qd[3] * t52 + c3 * t65 + s3 * t66;
+        let t135 = -qd[3] * t51 - s3 * t65 + c3 * t66;
+        let t136 = t55 + t117;
+        let t137 = t72 + t119;
+        let t138 = t73 + t119;
+        let t139 = t55 + t116;
+        let t140 = s5 * t41 + c5 * t92;
+        let t141 = c5 * t41 - s5 * t92;
+        let t142 = t121 * t121;
+        let t143 = t75 + t0 * t86;
+        let t144 = s3 * t78 + c3 * t95;
+        let t145 = -0.5 * t1 * t26 + c3 * t78 - s3 * t95;
+        let t146 = t0 * t48 + t122;
+        let t147 = -(s1 * t87 + c1 * (-s2 * t60 + c2 * t61));
+        let t148 = -(s1 * t105 + c1 * (t82 - s2 * t63));
+        let t149 = -c3 * t88 - s3 * t90;
+        let t150 = -s3 * t88 + c3 * t90;
+        let t151 = t124 + s3 * t91;
+        let t152 = t125 - c3 * t91;
+        let t153 = c3 * t108 - s3 * t109;
+        let t154 = s3 * t108 + c3 * t109;
+        let t155 = c3 * t111 - t125;
+        let t156 = t124 + s3 * t111;
+        let t157 = s4 * t118;
+        let t158 = c4 * t118;
+        let t159 = t72 + t128;
+        let t160 = -t55 + t116;
+        let t161 = t117 - t116;
+        let t162 = t55 - t117;
+        let t163 = c3 * t129;
+        let t164 = t103 + p.l4 * t100;
+        let t165 = -t101 + p.l4 * t102;
+        let t166 = c2 * t85 + s2 * t104;
+        let t167 = -t161;
+        let t168 = -t0 * t50 + t131;
+        let t169 = c2 * t78 - s2 * t96;
+        let t170 = t69 + t135;
+        let t171 = t71 - t134;
+        let t172 = t71 + t134;
+        let t173 = t140 * t140;
+        let t174 = t141 * t141;
+        let t175 = t140 * t141;
+        let t176 = t121 * t140;
+        let t177 = t121 * t141;
+        let t178 = qd[6] + t140;
+        let t179 = -(s1 * t38 + c1 * (-t59 - s2 * t65));
+        let t180 = s3 * t143;
+        let t181 = c3 * t143;
+        let t182 = -t71 + t134;
+        let t183 = -t69 + t135;
+        let t184 = s4 * t137;
+        let t185 = c4 * t137;
+        let t186 = t157 - c4 * t120;
+        let t187 = t158 + s4 * t120;
+        let t188 = -t0 * t94 - 0.5 * s3 * t129;
+        let t189 = c2 * t126 + s2 * t127;
+        let t190 = -t172;
+        let t191 = -t183;
+        let t192 = t1 * t145;
+        let t193 = t142 + t174;
+        let t194 = t142 + t173;
+        let t195 = s6 * t121 + c6 * t141;
+        let t196 = c6 * t121 - s6 * t141;
+        let t197 = t178 * t178;
+        let t198 = -(s1 * t62 + c1 * (-s2 * t85 + c2 * t104));
+        let t199 = -s2 * t149 + c2 * t150;
+        let t200 = -s2 * t151 + c2 * t152;
+        let t201 = t106 + c3 * t134;
+        let t202 = -t107 + s3 * t134;
+        let t203 = s4 * t136 + c4 * t138;
+        let t204 = -c4 * t136 + s4 * t138;
+        let t205 = -t184 - c4 * t139;
+        let t206 = t185 - s4 * t139;
+        let t207 = c4 * t159 + s4 * t160;
+        let t208 = -s4 * t159 + c4 * t160;
+        let t209 = t184 + c4 * t162;
+        let t210 = t185 - s4 * t162;
+        let t211 = s5 * t177;
+        let t212 = c5 * t177;
+        let t213 = t173 - t174;
+        let t214 = t142 - t173;
+        let t215 = -t142 + t174;
+        let t216 = c2 * t153 + s2 * t154;
+        let t217 = c2 * t155 + s2 * t156;
+        let t218 = c3 * t146 + s3 * t168;
+        let t219 = -s3 * t146 + c3 * t168;
+        let t220 = c1 * (t101 - p.l4 * (-c2 * t47 + s2 * t49) + p.l5 * t85);
+        let t221 = c1 * (t103 - p.l4 * (t82 - s2 * t50) + p.l5 * t86);
+        let t222 = -t218;
+        let t223 = c3 * t144 - s3 * t145;
+        let t224 = s3 * t144 + c3 * t145;
+        let t225 = -0.5 * c2 * t112 + p.l4 * t169;
+        let t226 = 0.5 * t192;
+        let t227 = -qd[4] * t93 + c4 * t134 - s4 * t135;
+        let t228 = qd[4] * t92 + s4 * t134 + c4 * t135;
+        let t229 = t195 * t195;
+        let t230 = t196 * t196;
+        let t231 = t178 * t195;
+        let t232 = t178 * t196;
+        let t233 = t195 * t196;
+        let t234 = t143 + t1 * t170;
+        let t235 = -t180 - t0 * t170;
+        let t236 = -t181 - t0 * t171;
+        let t237 = -(s1 * t53 + c1 * (-s2 * t126 + c2 * t127));
+        let t238 = c3 * t170 - s3 * t182;
+        let t239 = s3 * t170 + c3 * t182;
+        let t240 = c3 * t186 - s3 * t187;
+        let t241 = s3 * t186 + c3 * t187;
+        let t242 = t211 - c5 * t176;
+        let t243 = s5 * t176 + t212;
+        let t244 = -t242;
+        let t245 = -t1 * t88 + t218;
+        let t246 = t1 * t90 + t219;
+        let t247 = -(-p.l2 * (c1 * t85 - s1 * t100) + s1 * (-p.l5 * t100 + t132) + t220);
+        let t248 = -(-p.l2 * (c1 * t86 - s1 * t102) + s1 * (t122 - p.l5 * t102) + t221);
+        let t249 = t0 * t149 - t219;
+        let t250 = t0 * t151 + t218;
+        let t251 = t118 + t228;
+        let t252 = t120 - t227;
+        let t253 = t120 + t227;
+        let t254 = qdd[5] + t228;
+        let t255 = t197 + t230;
+        let t256 = t197 + t229;
+        let t257 = -(s1 * t172 + c1 * (-s2 * t153 + c2 * t154));
+        let t258 = -(s1 * t183 + c1 * (-s2 * t155 + c2 * t156));
+        let t259 = c3 * t204 - s3 * t203;
+        let t260 = s3 * t204 + c3 * t203;
+        let t261 = s4 * t234;
+        let t262 = c4 * t234;
+        let t263 = c3 * t206 - s3 * t205;
+        let t264 = s3 * t206 + c3 * t205;
+        let t265 = c3 * t207 - s3 * t208;
+        let t266 = s3 * t207 + c3 * t208;
+        let t267 = -t120 + t227;
+        let t268 = -t118 + t228;
+        let t269 = c3 * t209 - s3 * t210;
+        let t270 = s3 * t209 + c3 * t210;
+        let t271 = c6 * t232;
+        let t272 = s6 * t232;
+        let t273 = t197 - t229;
+        let t274 = -t197 + t230;
+        let t275 = t229 - t230;
+        let t276 = c2 * t201 + s2 * t202;
+        let t277 = -t253;
+        let t278 = -t268;
+        let t279 = s1 * (t133 - p.l5 * t169)
+            + c1 * (p.l5 * t74 + 0.5 * s2 * t112 - p.l4 * (s2 * t78 + c2 * t96));
+        let t280 = -0.5 * t192 + t0 * t223;
+        let t281 = -s2 * t223 + c2 * t224;
+        let t282 = s5 * t72 + qd[5] * t141 + c5 * t227;
+        let t283 = c5 * t72 - qd[5] * t140 - s5 * t227;
+        let t284 = t175 - t254;
+        let t285 = t175 + t254;
+        let t286 = -t157 + c4 * t227;
+        let t287 = -t158 - s4 * t227;
+        let t288 = -t175 + t254;
+        let t289 = t271 + s6 * t231;
+        let t290 = t272 - c6 * t231;
+        let t291 = s2 * t181 + p.l4 * t199 + c2 * t235;
+        let t292 = -s2 * t180 + p.l4 * t200 + c2 * t236;
+        let t293 = c2 * t238 + s2 * t239;
+        let t294 = c2 * t240 + s2 * t241;
+        let t295 = c4 * t245 - s4 * t246;
+        let t296 = s4 * t245 + c4 * t246;
+        let t297 = -t296;
+        let t298 = -(-p.l2 * (c1 * t74 - s1 * t169) + t279);
+        let t299 = t176 + t283;
+        let t300 = t176 - t283;
+        let t301 = t177 + t282;
+        let t302 = qdd[6] + t282;
+        let t303 = -p.l11 * (t116 + t117) + t234 + p.l10 * t252;
+        let t304 = -(s1 * t70 + c1 * (-s2 * t201 + c2 * t202));
+        let t305 = -s2 * t259 + c2 * t260;
+        let t306 = t262 + t1 * t251;
+        let t307 = -s2 * t263 + c2 * t264;
+        let t308 = t261 + t1 * t252;
+        let t309 = c4 * t251 + s4 * t267;
+        let t310 = -s4 * t251 + c4 * t267;
+        let t311 = s5 * t285;
+        let t312 = c5 * t285;
+        let t313 = c4 * t243 + s4 * t254;
+        let t314 = -s4 * t243 + c4 * t254;
+        let t315 = -t176 + t283;
+        let t316 = -t177 + t282;
+        let t317 = c2 * t265 + s2 * t266;
+        let t318 = c2 * t269 + s2 * t270;
+        let t319 = -t1 * t203 + t297;
+        let t320 = -t1 * t205 + t295;
+        let t321 = 0.5 * s2 * t163 + c2 * t188 + p.l4 * t281;
+        let t322 = -t319;
+        let t323 = -t320;
+        let t324 = qd[6] * t196 + s6 * t254 + c6 * t283;
+        let t325 = -qd[6] * t195 + c6 * t254 - s6 * t283;
+        let t326 = t233 - t302;
+        let t327 = t233 + t302;
+        let t328 = -(s1 * t110 + c1 * (-s2 * t238 + c2 * t239));
+        let t329 = c3 * t286 - s3 * t287;
+        let t330 = s3 * t286 + c3 * t287;
+        let t331 = -(s1 * t72 + c1 * (-s2 * t240 + c2 * t241));
+        let t332 = -c5 * t193 - t311;
+        let t333 = -s5 * t193 + t312;
+        let t334 = s5 * t194 + c5 * t284;
+        let t335 = -c5 * t194 + s5 * t284;
+        let t336 = -t211 + c5 * t283;
+        let t337 = -t212 - s5 * t283;
+        let t338 = c5 * t214 + t311;
+        let t339 = -s5 * t214 + t312;
+        let t340 = s5 * t215 + c5 * t288;
+        let t341 = c5 * t215 - s5 * t288;
+        let t342 = -t233 + t302;
+        let t343 = -t336;
+        let t344 = -t338;
+        let t345 = -t340;
+        let t346 = p.l10 * t137 + p.l11 * (t118 - t228) + t295;
+        let t347 = -p.l10 * t139 + p.l11 * t253 + t296;
+        let t348 = s1 * (-p.l5 * t199 + t249)
+            + c1
+                * (c2 * t181 + p.l5 * t170 - p.l4 * (c2 * t149 + s2 * t150) - s2 * t235);
+        let t349 = s1 * (-p.l5 * t200 + t250)
+            + c1
+                * (-c2 * t180 + p.l5 * t171 - p.l4 * (c2 * t151 + s2 * t152)
+                    - s2 * t236);
+        let t350 = t0 * t259 + t319;
+        let t351 = t0 * t263 + t320;
+        let t352 = t231 - t325;
+        let t353 = t232 + t324;
+        let t354 = t231 + t325;
+        let t355 = c3 * t261 - t0 * t251 - s3 * t306;
+        let t356 = s3 * t261 + c3 * t306;
+        let t357 = -c3 * t262 - t0 * t252 - s3 * t308;
+        let t358 = -s3 * t262 + c3 * t308;
+        let t359 = -(s1 * t253 + c1 * (-s2 * t265 + c2 * t266));
+        let t360 = c3 * t309 - s3 * t310;
+        let t361 = s3 * t309 + c3 * t310;
+        let t362 = -(s1 * t268 + c1 * (-s2 * t269 + c2 * t270));
+        let t363 = c3 * t313 - s3 * t314;
+        let t364 = s3 * t313 + c3 * t314;
+        let t365 = s5 * t315 + c5 * t301;
+        let t366 = c5 * t315 - s5 * t301;
+        let t367 = s6 * t327;
+        let t368 = c6 * t327;
+        let t369 = c5 * t289 + s5 * t302;
+        let t370 = -s5 * t289 + c5 * t302;
+        let t371 = -t232 + t324;
+        let t372 = -t231 + t325;
+        let t373 = -t365;
+        let t374 = -t369;
+        let t375 = -(-p.l2 * (c1 * t170 - s1 * t199) + t348);
+        let t376 = -(-p.l2 * (c1 * t171 - s1 * t200) + t349);
+        let t377 = c5 * t347;
+        let t378 = s5 * t347;
+        let t379 = s1 * (t280 - p.l5 * t281)
+            + c1
+                * (p.l5 * t94 + 0.5 * c2 * t163 - s2 * t188
+                    - p.l4 * (c2 * t223 + s2 * t224));
+        let t380 = c4 * t300 - s4 * t332;
+        let t381 = s4 * t300 + c4 * t332;
+        let t382 = c4 * t301 - s4 * t334;
+        let t383 = s4 * t301 + c4 * t334;
+        let t384 = s4 * t175 + c4 * t337;
+        let t385 = c4 * t175 - s4 * t337;
+        let t386 = s4 * t316 + c4 * t339;
+        let t387 = c4 * t316 - s4 * t339;
+        let t388 = s4 * t299 + c4 * t341;
+        let t389 = c4 * t299 - s4 * t341;
+        let t390 = -c6 * t255 - t367;
+        let t391 = -s6 * t255 + t368;
+        let t392 = s6 * t256 + c6 * t326;
+        let t393 = -c6 * t256 + s6 * t326;
+        let t394 = -t271 - s6 * t325;
+        let t395 = -t272 + c6 * t325;
+        let t396 = -s6 * t273 + t368;
+        let t397 = c6 * t273 + t367;
+        let t398 = c6 * t274 - s6 * t342;
+        let t399 = s6 * t274 + c6 * t342;
+        let t400 = c2 * t329 + s2 * t330;
+        let t401 = s5 * t303 + c5 * t346;
+        let t402 = c5 * t303 - s5 * t346;
+        let t403 = -p.l13 * (t173 + t174) + p.l12 * t300 + t347;
+        let t404 = p.l10 * t332 - t377;
+        let t405 = p.l10 * t334 + t378;
+        let t406 = -t401;
+        let t407 = -(-p.l2 * (c1 * t94 - s1 * t281) + t379);
+        let t408 = tanh_fast(qd[0] * t46);
+        let t409 = tanh_fast(qd[1] * t46);
+        let t410 = tanh_fast(qd[2] * t46);
+        let t411 = tanh_fast(qd[3] * t46);
+        let t412 = tanh_fast(qd[4] * t46);
+        let t413 = tanh_fast(qd[5] * t46);
+        let t414 = tanh_fast(qd[6] * t46);
+        let t415 = s4 * t213 + c4 * t366;
+        let t416 = c4 * t213 - s4 * t366;
+        let t417 = s4 * t290 + c4 * t370;
+        let t418 = c4 * t290 - s4 * t370;
+        let t419 = c6 * t372 - s6 * t353;
+        let t420 = s6 * t372 + c6 * t353;
+        let t421 = c2 * t360 + s2 * t361;
+        let t422 = c2 * t363 + s2 * t364;
+        let t423 = -p.l12 * t193 + p.l13 * t299 + t401;
+        let t424 = p.l12 * t285 + p.l13 * (t177 - t282) + t402;
+        let t425 = p.l11 * t300 - p.l10 * t333 + t378;
+        let t426 = -p.l11 * t332 + t402;
+        let t427 = p.l11 * t301 - p.l10 * t335 + t377;
+        let t428 = -p.l11 * t334 + t406;
+        let t429 = 1.0 / ((0.0001 + t74 * t74 + t78 * t78 + t96 * t96).sqrt());
+        let t430 = -(s1 * t119 + c1 * (-s2 * t329 + c2 * t330));
+        let t431 = c3 * t381 - s3 * t380;
+        let t432 = s3 * t381 + c3 * t380;
+        let t433 = c3 * t383 - s3 * t382;
+        let t434 = s3 * t383 + c3 * t382;
+        let t435 = c3 * t384 - s3 * t385;
+        let t436 = s3 * t384 + c3 * t385;
+        let t437 = c3 * t386 - s3 * t387;
+        let t438 = s3 * t386 + c3 * t387;
+        let t439 = c3 * t388 - s3 * t389;
+        let t440 = s3 * t388 + c3 * t389;
+        let t441 = c5 * t352 - s5 * t390;
+        let t442 = s5 * t352 + c5 * t390;
+        let t443 = c5 * t353 - s5 * t392;
+        let t444 = s5 * t353 + c5 * t392;
+        let t445 = s5 * t233 + c5 * t394;
+        let t446 = c5 * t233 - s5 * t394;
+        let t447 = s5 * t371 + c5 * t396;
+        let t448 = c5 * t371 - s5 * t396;
+        let t449 = s5 * t354 + c5 * t398;
+        let t450 = c5 * t354 - s5 * t398;
+        let t451 = p.l4 * t305 + c2 * t355 + s2 * t356;
+        let t452 = p.l4 * t307 + c2 * t357 + s2 * t358;
+        let t453 = -t445;
+        let t454 = -t447;
+        let t455 = -t449;
+        let t456 = t404 - t1 * t380;
+        let t457 = t405 - t1 * t382;
+        let t458 = s6 * t423;
+        let t459 = c6 * t423;
+        let t460 = -t456;
+        let t461 = -t457;
+        let t462 = t96 * t429;
+        let t463 = t78 * t429;
+        let t464 = t74 * t429;
+        let t465 = -(s1 * t161 + c1 * (-s2 * t360 + c2 * t361));
+        let t466 = -(s1 * t242 + c1 * (-s2 * t363 + c2 * t364));
+        let t467 = c3 * t415 - s3 * t416;
+        let t468 = s3 * t415 + c3 * t416;
+        let t469 = c3 * t417 - s3 * t418;
+        let t470 = s3 * t417 + c3 * t418;
+        let t471 = s5 * t275 + c5 * t419;
+        let t472 = c5 * t275 - s5 * t419;
+        let t473 = -t471;
+        let t474 = c6 * t403 - s6 * t424;
+        let t475 = c4 * t425 + s4 * t426;
+        let t476 = c4 * t427 + s4 * t428;
+        let t477 = p.l13 * t352 - p.l12 * t391 + t458;
+        let t478 = p.l12 * t390 - t459;
+        let t479 = -(s6 * t403 + c6 * t424);
+        let t480 = p.l13 * t353 - p.l12 * t393 + t459;
+        let t481 = p.l12 * t392 + t458;
+        let t482 = 0.5 * t0 * t462;
+        let t483 = t0 * t464;
+        let t484 = 1.0 / ((0.0001 + t94 * t94 + t144 * t144 + t145 * t145).sqrt());
+        let t485 = -s2 * t431 + c2 * t432;
+        let t486 = -s2 * t433 + c2 * t434;
+        let t487 = c4 * t391 - s4 * t441;
+        let t488 = s4 * t391 + c4 * t441;
+        let t489 = c4 * t393 - s4 * t443;
+        let t490 = s4 * t393 + c4 * t443;
+        let t491 = s4 * t395 + c4 * t446;
+        let t492 = c4 * t395 - s4 * t446;
+        let t493 = s4 * t397 + c4 * t448;
+        let t494 = c4 * t397 - s4 * t448;
+        let t495 = s4 * t399 + c4 * t450;
+        let t496 = c4 * t399 - s4 * t450;
+        let t497 = c2 * t435 + s2 * t436;
+        let t498 = c2 * t437 + s2 * t438;
+        let t499 = c2 * t439 + s2 * t440;
+        let t500 = s1 * (-p.l5 * t305 + t350)
+            + c1
+                * (p.l5 * t251 - p.l4 * (c2 * t259 + s2 * t260) - s2 * t355 + c2 * t356);
+        let t501 = s1 * (-p.l5 * t307 + t351)
+            + c1
+                * (p.l5 * t252 - p.l4 * (c2 * t263 + s2 * t264) - s2 * t357 + c2 * t358);
+        let t502 = t456 + t0 * t431;
+        let t503 = t1 * t333 - s4 * t425 + c4 * t426;
+        let t504 = t457 + t0 * t433;
+        let t505 = t1 * t335 - s4 * t427 + c4 * t428;
+        let t506 = -p.l13 * t390 + t474;
+        let t507 = -p.l11 * t441 + t478;
+        let t508 = -p.l13 * t392 + t479;
+        let t509 = -p.l11 * t443 + t481;
+        let t510 = -s2 * t462 + c2 * t463;
+        let t511 = t145 * t484;
+        let t512 = t144 * t484;
+        let t513 = t94 * t484;
+        let t514 = s4 * t420 + c4 * t472;
+        let t515 = c4 * t420 - s4 * t472;
+        let t516 = c2 * t467 + s2 * t468;
+        let t517 = c2 * t469 + s2 * t470;
+        let t518 = -(-p.l2 * (c1 * t251 - s1 * t305) + t500);
+        let t519 = -(-p.l2 * (c1 * t252 - s1 * t307) + t501);
+        let t520 = t1 * t511;
+        let t521 = t1 * t513;
+        let t522 = -(s1 * t336 + c1 * (-s2 * t435 + c2 * t436));
+        let t523 = -(s1 * t338 + c1 * (-s2 * t437 + c2 * t438));
+        let t524 = -(s1 * t340 + c1 * (-s2 * t439 + c2 * t440));
+        let t525 = c3 * t488 - s3 * t487;
+        let t526 = s3 * t488 + c3 * t487;
+        let t527 = c3 * t490 - s3 * t489;
+        let t528 = s3 * t490 + c3 * t489;
+        let t529 = c3 * t491 - s3 * t492;
+        let t530 = s3 * t491 + c3 * t492;
+        let t531 = c3 * t493 - s3 * t494;
+        let t532 = s3 * t493 + c3 * t494;
+        let t533 = c3 * t495 - s3 * t496;
+        let t534 = s3 * t495 + c3 * t496;
+        let t535 = -t0 * t333 + c3 * t475 - s3 * t503;
+        let t536 = s3 * t475 + c3 * t503;
+        let t537 = -t0 * t335 + c3 * t476 - s3 * t505;
+        let t538 = s3 * t476 + c3 * t505;
+        let t539 = p.l10 * t441 + c5 * t477 + s5 * t506;
+        let t540 = p.l11 * t391 - p.l10 * t442 - s5 * t477 + c5 * t506;
+        let t541 = p.l10 * t443 + c5 * t480 + s5 * t508;
+        let t542 = p.l11 * t393 - p.l10 * t444 - s5 * t480 + c5 * t508;
+        let t543 = c3 * t512 - s3 * t511;
+        let t544 = s3 * t512 + c3 * t511;
+        let t545 = c3 * t521;
+        let t546 = -0.5 * c2 * t483 + p.l4 * t510;
+        let t547 = 0.5 * t520;
+        let t548 = -(s1 * t365 + c1 * (-s2 * t467 + c2 * t468));
+        let t549 = -(s1 * t369 + c1 * (-s2 * t469 + c2 * t470));
+        let t550 = c3 * t514 - s3 * t515;
+        let t551 = s3 * t514 + c3 * t515;
+        let t552 = -t1 * t487 + t539;
+        let t553 = -t1 * t489 + t541;
+        let t554 = -t552;
+        let t555 = -t553;
+        let t556 = -t0 * t513 - 0.5 * s3 * t521;
+        let t557 = -s2 * t525 + c2 * t526;
+        let t558 = -s2 * t527 + c2 * t528;
+        let t559 = c2 * t529 + s2 * t530;
+        let t560 = c2 * t531 + s2 * t532;
+        let t561 = c2 * t533 + s2 * t534;
+        let t562 = t0 * t525 + t552;
+        let t563 = s4 * t507 + c4 * t540;
+        let t564 = t1 * t442 + c4 * t507 - s4 * t540;
+        let t565 = t0 * t527 + t553;
+        let t566 = s4 * t509 + c4 * t542;
+        let t567 = t1 * t444 + c4 * t509 - s4 * t542;
+        let t568 = s1 * (t482 - p.l5 * t510)
+            + c1 * (p.l5 * t464 + 0.5 * s2 * t483 - p.l4 * (c2 * t462 + s2 * t463));
+        let t569 = -0.5 * t520 + t0 * t543;
+        let t570 = -s2 * t543 + c2 * t544;
+        let t571 = c2 * t550 + s2 * t551;
+        let t572 = p.l4 * t485 + c2 * t535 + s2 * t536;
+        let t573 = p.l4 * t486 + c2 * t537 + s2 * t538;
+        let t574 = -(-p.l2 * (c1 * t464 - s1 * t510) + t568);
+        let t575 = -(s1 * t445 + c1 * (-s2 * t529 + c2 * t530));
+        let t576 = -(s1 * t447 + c1 * (-s2 * t531 + c2 * t532));
+        let t577 = -(s1 * t449 + c1 * (-s2 * t533 + c2 * t534));
+        let t578 = s3 * t563 + c3 * t564;
+        let t579 = s3 * t566 + c3 * t567;
+        let t580 = 0.5 * s2 * t545 + c2 * t556 + p.l4 * t570;
+        let t581 = -(s1 * t471 + c1 * (-s2 * t550 + c2 * t551));
+        let t582 = s1 * (t502 - p.l5 * t485)
+            + c1
+                * (p.l5 * t333 - p.l4 * (c2 * t431 + s2 * t432) - s2 * t535 + c2 * t536);
+        let t583 = s1 * (t504 - p.l5 * t486)
+            + c1
+                * (p.l5 * t335 - p.l4 * (c2 * t433 + s2 * t434) - s2 * t537 + c2 * t538);
+        let t584 = -t0 * t442 + c3 * t563 - s3 * t564;
+        let t585 = -t0 * t444 + c3 * t566 - s3 * t567;
+        let t586 = -(-p.l2 * (c1 * t333 - s1 * t485) + t582);
+        let t587 = -(-p.l2 * (c1 * t335 - s1 * t486) + t583);
+        let t588 = s1 * (t569 - p.l5 * t570)
+            + c1
+                * (p.l5 * t513 + 0.5 * c2 * t545 - s2 * t556
+                    - p.l4 * (c2 * t543 + s2 * t544));
+        let t589 = p.l4 * t557 + s2 * t578 + c2 * t584;
+        let t590 = p.l4 * t558 + s2 * t579 + c2 * t585;
+        let t591 = -(-p.l2 * (c1 * t513 - s1 * t570) + t588);
+        let t592 = s1 * (t562 - p.l5 * t557)
+            + c1
+                * (p.l5 * t442 - p.l4 * (c2 * t525 + s2 * t526) + c2 * t578 - s2 * t584);
+        let t593 = s1 * (t565 - p.l5 * t558)
+            + c1
+                * (p.l5 * t444 - p.l4 * (c2 * t527 + s2 * t528) + c2 * t579 - s2 * t585);
+        let t594 = -(-p.l2 * (c1 * t442 - s1 * t557) + t592);
+        let t595 = -(-p.l2 * (c1 * t444 - s1 * t558) + t593);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 61>::zeros();
+            m[(0, 0)] = qdd[0];
+            m[(0, 1)] = t97;
+            m[(0, 2)] = t99;
+            m[(0, 3)] = t44;
+            m[(0, 4)] = t56;
+            m[(0, 5)] = t57;
+            m[(0, 6)] = t58;
+            m[(0, 7)] = t80;
+            m[(0, 8)] = t247;
+            m[(0, 9)] = t248;
+            m[(0, 10)] = t179;
+            m[(0, 11)] = t123;
+            m[(0, 12)] = t147;
+            m[(0, 13)] = t198;
+            m[(0, 14)] = t148;
+            m[(0, 15)] = t375;
+            m[(0, 16)] = t376;
+            m[(0, 17)] = t304;
+            m[(0, 18)] = t237;
+            m[(0, 19)] = t257;
+            m[(0, 20)] = t328;
+            m[(0, 21)] = t258;
+            m[(0, 22)] = t518;
+            m[(0, 23)] = t519;
+            m[(0, 24)] = t430;
+            m[(0, 25)] = t331;
+            m[(0, 26)] = t359;
+            m[(0, 27)] = t465;
+            m[(0, 28)] = t362;
+            m[(0, 29)] = t586;
+            m[(0, 30)] = t587;
+            m[(0, 31)] = t522;
+            m[(0, 32)] = t466;
+            m[(0, 33)] = t548;
+            m[(0, 34)] = t523;
+            m[(0, 35)] = t524;
+            m[(0, 36)] = t594;
+            m[(0, 37)] = t595;
+            m[(0, 38)] = t549;
+            m[(0, 39)] = t575;
+            m[(0, 40)] = t576;
+            m[(0, 41)] = t577;
+            m[(0, 42)] = t581;
+            m[(0, 43)] = qd[0];
+            m[(0, 44)] = t408;
+            m[(0, 57)] = t298;
+            m[(0, 58)] = t574;
+            m[(0, 59)] = t407;
+            m[(0, 60)] = t591;
+            m[(1, 1)] = t28;
+            m[(1, 2)] = t30;
+            m[(1, 3)] = qdd[1];
+            m[(1, 4)] = t15;
+            m[(1, 5)] = t45;
+            m[(1, 6)] = t32;
+            m[(1, 7)] = t31;
+            m[(1, 8)] = t164;
+            m[(1, 9)] = t165;
+            m[(1, 10)] = t130;
+            m[(1, 11)] = t84;
+            m[(1, 12)] = t113;
+            m[(1, 13)] = t166;
+            m[(1, 14)] = t114;
+            m[(1, 15)] = t291;
+            m[(1, 16)] = t292;
+            m[(1, 17)] = t276;
+            m[(1, 18)] = t189;
+            m[(1, 19)] = t216;
+            m[(1, 20)] = t293;
+            m[(1, 21)] = t217;
+            m[(1, 22)] = t451;
+            m[(1, 23)] = t452;
+            m[(1, 24)] = t400;
+            m[(1, 25)] = t294;
+            m[(1, 26)] = t317;
+            m[(1, 27)] = t421;
+            m[(1, 28)] = t318;
+            m[(1, 29)] = t572;
+            m[(1, 30)] = t573;
+            m[(1, 31)] = t497;
+            m[(1, 32)] = t422;
+            m[(1, 33)] = t516;
+            m[(1, 34)] = t498;
+            m[(1, 35)] = t499;
+            m[(1, 36)] = t589;
+            m[(1, 37)] = t590;
+            m[(1, 38)] = t517;
+            m[(1, 39)] = t559;
+            m[(1, 40)] = t560;
+            m[(1, 41)] = t561;
+            m[(1, 42)] = t571;
+            m[(1, 45)] = qd[1];
+            m[(1, 46)] = t409;
+            m[(1, 57)] = t225;
+            m[(1, 58)] = t546;
+            m[(1, 59)] = t321;
+            m[(1, 60)] = t580;
+            m[(2, 8)] = t132;
+            m[(2, 9)] = t122;
+            m[(2, 10)] = t38;
+            m[(2, 11)] = t33;
+            m[(2, 12)] = t87;
+            m[(2, 13)] = t62;
+            m[(2, 14)] = t105;
+            m[(2, 15)] = t249;
+            m[(2, 16)] = t250;
+            m[(2, 17)] = t70;
+            m[(2, 18)] = t53;
+            m[(2, 19)] = t172;
+            m[(2, 20)] = t110;
+            m[(2, 21)] = t183;
+            m[(2, 22)] = t350;
+            m[(2, 23)] = t351;
+            m[(2, 24)] = t119;
+            m[(2, 25)] = t72;
+            m[(2, 26)] = t253;
+            m[(2, 27)] = t161;
+            m[(2, 28)] = t268;
+            m[(2, 29)] = t502;
+            m[(2, 30)] = t504;
+            m[(2, 31)] = t336;
+            m[(2, 32)] = t242;
+            m[(2, 33)] = t365;
+            m[(2, 34)] = t338;
+            m[(2, 35)] = t340;
+            m[(2, 36)] = t562;
+            m[(2, 37)] = t565;
+            m[(2, 38)] = t369;
+            m[(2, 39)] = t445;
+            m[(2, 40)] = t447;
+            m[(2, 41)] = t449;
+            m[(2, 42)] = t471;
+            m[(2, 47)] = qd[2];
+            m[(2, 48)] = t410;
+            m[(2, 57)] = t133;
+            m[(2, 58)] = t482;
+            m[(2, 59)] = t280;
+            m[(2, 60)] = t569;
+            m[(3, 15)] = t219;
+            m[(3, 16)] = t222;
+            m[(3, 17)] = t83;
+            m[(3, 18)] = t54;
+            m[(3, 19)] = t190;
+            m[(3, 20)] = t115;
+            m[(3, 21)] = t191;
+            m[(3, 22)] = t322;
+            m[(3, 23)] = t323;
+            m[(3, 24)] = t128;
+            m[(3, 25)] = t73;
+            m[(3, 26)] = t277;
+            m[(3, 27)] = t167;
+            m[(3, 28)] = t278;
+            m[(3, 29)] = t460;
+            m[(3, 30)] = t461;
+            m[(3, 31)] = t343;
+            m[(3, 32)] = t244;
+            m[(3, 33)] = t373;
+            m[(3, 34)] = t344;
+            m[(3, 35)] = t345;
+            m[(3, 36)] = t554;
+            m[(3, 37)] = t555;
+            m[(3, 38)] = t374;
+            m[(3, 39)] = t453;
+            m[(3, 40)] = t454;
+            m[(3, 41)] = t455;
+            m[(3, 42)] = t473;
+            m[(3, 49)] = qd[3];
+            m[(3, 50)] = t411;
+            m[(3, 59)] = t226;
+            m[(3, 60)] = t547;
+            m[(4, 22)] = t297;
+            m[(4, 23)] = t295;
+            m[(4, 24)] = t119;
+            m[(4, 25)] = t72;
+            m[(4, 26)] = t253;
+            m[(4, 27)] = t161;
+            m[(4, 28)] = t268;
+            m[(4, 29)] = t404;
+            m[(4, 30)] = t405;
+            m[(4, 31)] = t336;
+            m[(4, 32)] = t242;
+            m[(4, 33)] = t365;
+            m[(4, 34)] = t338;
+            m[(4, 35)] = t340;
+            m[(4, 36)] = t539;
+            m[(4, 37)] = t541;
+            m[(4, 38)] = t369;
+            m[(4, 39)] = t445;
+            m[(4, 40)] = t447;
+            m[(4, 41)] = t449;
+            m[(4, 42)] = t471;
+            m[(4, 51)] = qd[4];
+            m[(4, 52)] = t412;
+            m[(5, 29)] = t402;
+            m[(5, 30)] = t406;
+            m[(5, 31)] = t175;
+            m[(5, 32)] = t254;
+            m[(5, 33)] = t213;
+            m[(5, 34)] = t316;
+            m[(5, 35)] = t299;
+            m[(5, 36)] = t478;
+            m[(5, 37)] = t481;
+            m[(5, 38)] = t290;
+            m[(5, 39)] = t395;
+            m[(5, 40)] = t397;
+            m[(5, 41)] = t399;
+            m[(5, 42)] = t420;
+            m[(5, 53)] = qd[5];
+            m[(5, 54)] = t413;
+            m[(6, 36)] = t474;
+            m[(6, 37)] = t479;
+            m[(6, 38)] = t302;
+            m[(6, 39)] = t233;
+            m[(6, 40)] = t371;
+            m[(6, 41)] = t354;
+            m[(6, 42)] = t275;
+            m[(6, 55)] = qd[6];
+            m[(6, 56)] = t414;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 61> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 158 additions, 192 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 61> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 61> {
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = p.l2 * p.l2;
+        let t3 = p.r_mod * p.r_mod;
+        let t4 = p.m_motor + p.m_conn;
+        let t5 = p.l4 * p.l4;
+        let t6 = p.l5 * p.l5;
+        let t7 = -t5;
+        let t8 = p.l4 * p.l5;
+        let t9 = p.l6 * p.l6;
+        let t10 = p.l8 * p.l8;
+        let t11 = p.l10 * p.l10;
+        let t12 = p.l11 * p.l11;
+        let t13 = -t11;
+        let t14 = p.l10 * p.l11;
+        let t15 = p.l12 * p.l12;
+        let t16 = p.l13 * p.l13;
+        let t17 = -t15;
+        let t18 = p.l12 * p.l13;
+        let t19 = p.l14 * p.l14;
+        let t20 = p.l15 * p.l15;
+        let t21 = p.l15 * p.m_conn;
+        let t22 = p.l14 * p.body_mass;
+        let t23 = 0.25 * t3;
+        let t24 = p.l6 + 0.5 * p.l7;
+        let t25 = p.l8 + 0.5 * p.l9;
+        let t26 = p.body_mass * t0;
+        let t27 = t0 * t0;
+        let t28 = p.body_mass * t1;
+        let t29 = t1 * t1;
+        let t30 = p.l14 * t22;
+        let t31 = t4 + 0.006 * p.body_mass;
+        let t32 = t15 + t16;
+        let t33 = t11 + t12;
+        let t34 = t5 + t6;
+        let t35 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t36 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t37 = t5 + 0.25 * t6;
+        let t38 = t11 + 0.25 * t12;
+        let t39 = t15 + 0.25 * t16;
+        let t40 = t19 + 0.25 * t20;
+        let t41 = 0.5 * p.m_conn * p.l14 * p.l15;
+        let t42 = t0 * t26;
+        let t43 = t1 * t28;
+        let t44 = t4 + t31;
+        let t45 = p.m_conn * (t23 + 0.08333333333333333 * t6);
+        let t46 = t35 + t36;
+        let t47 = p.m_conn * (t23 + 0.08333333333333333 * t12);
+        let t48 = p.m_conn * (t23 + 0.08333333333333333 * t16);
+        let t49 = p.m_conn * (t23 + 0.08333333333333333 * t20);
+        let t50 = 0.006144864 * p.body_mass * t19 + 0.0021170159999999998 * t30;
+        let t51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * t22;
+        let t52 = 0.5 * p.l13 * p.m_conn + p.l13 * t31;
+        let t53 = t4 + t44;
+        let t54 = -0.5 * p.m_conn * t18 + 0.5 * p.l13 * t21 - t18 * t31;
+        let t55 = 0.25 * p.m_motor * t5 + p.m_motor * (t23 + 0.08333333333333333 * t5);
+        let t56 = 0.25 * p.m_motor * t11 + p.m_motor * (t23 + 0.08333333333333333 * t11);
+        let t57 = 0.25 * p.m_motor * t15 + p.m_motor * (t23 + 0.08333333333333333 * t15);
+        let t58 = 0.25 * p.m_motor * t19 + p.m_motor * (t23 + 0.08333333333333333 * t19);
+        let t59 = 2.0 * p.l10 * t52;
+        let t60 = 0.5 * p.l11 * p.m_conn + p.l11 * t44;
+        let t61 = t4 + 0.016 * p.body_mass + t53;
+        let t62 = 0.5 * p.l12 * p.m_motor + p.m_conn * (p.l12 - 0.5 * p.l15)
+            + p.l12 * t31;
+        let t63 = -t1 * t60;
+        let t64 = 0.5 * p.l8 * p.m_motor + p.m_conn * t25 + 0.00688 * t28 + t1 * t53;
+        let t65 = t27 * t61;
+        let t66 = -t0 * t60;
+        let t67 = t4 + 0.028 * p.body_mass + t61;
+        let t68 = 2.0 * p.l4 * t60;
+        let t69 = t35 + 0.0038592240000000005 * t30 + t49 + p.m_conn * (-t19 + t40);
+        let t70 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + t52 + p.l10 * t44;
+        let t71 = -0.5 * p.m_conn * t14 - t14 * t44 - p.l11 * t52;
+        let t72 = 0.5 * p.l6 * p.m_motor + p.m_conn * t24 + 0.012208 * t26 + t0 * t61;
+        let t73 = t36 + t50 + t58 + p.m_conn * (-0.25 * t20 + t40);
+        let t74 = t35 + t48 + t31 * (t17 + t32) + p.m_conn * (t17 + t39);
+        let t75 = t35 + t47 + t44 * (t13 + t33) + p.m_conn * (t13 + t38);
+        let t76 = 0.25 * p.m_motor * t9 + 0.005322688 * p.body_mass * t27
+            + p.m_conn * (t23 + 0.08333333333333333 * p.l7 * p.l7)
+            + p.m_motor * (t23 + 0.08333333333333333 * t9) + p.m_conn * t24 * t24
+            + 0.002903152 * t42;
+        let t77 = 0.25 * p.m_motor * t10 + 0.0029584 * p.body_mass * t29
+            + p.m_conn * (t23 + 0.08333333333333333 * p.l9 * p.l9)
+            + p.m_motor * (t23 + 0.08333333333333333 * t10) + p.m_conn * t25 * t25
+            + 0.001468944 * t43;
+        let t78 = t49 + p.m_conn * t40 + t50 + t58 - t69;
+        let t79 = t36 + t44 * (-t12 + t33) + p.m_conn * (-0.25 * t12 + t38) + t59 + t74;
+        let t80 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + t60 + p.l4 * t67;
+        let t81 = t35 + t45 + p.m_conn * (t7 + t37) + (t7 + t34) * t67;
+        let t82 = -0.5 * p.m_conn * t8 - p.l5 * t60 - t8 * t67;
+        let t83 = p.m_conn * (-p.l12 * p.l15 + 0.5 * t3) + t31 * (-t16 + t32) + t57
+            + p.m_conn * (-0.25 * t16 + t39) + t69;
+        let t84 = -p.l12 * t21 + t31 * t32 + t48 + p.m_conn * t39 + t57 + t69 - t74;
+        let t85 = t56 + t79;
+        let t86 = t29 * t53 + t77;
+        let t87 = t65 + t76;
+        let t88 = t47 + p.m_conn * t38 + t33 * t44 + t56 + t59 + t74 - t75;
+        let t89 = t75 + t86;
+        let t90 = 0.000234256 * t43 + t46 + t75 - t89;
+        let t91 = t46 + 0.000698992 * t42 + t89;
+        let t92 = p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor) + t2 * (t4 + t67)
+            + t81 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * t67);
+        let t93 = t65 + t76 + t89 - t91;
+        let t94 = t36 + p.m_conn * (-0.25 * t6 + t37) + t68 + (-t6 + t34) * t67 + t91;
+        let t95 = t45 + p.m_conn * t37 + t55 + t68 + t34 * t67 - t81 + t91;
+        let t96 = t36 + p.m_motor * (0.08333333333333333 * t2 + t23) + t92;
+        let t97 = t55 + t94;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 61, 1>::zeros();
+            m[(0, 0)] = t96;
+            m[(1, 0)] = t80;
+            m[(3, 0)] = t97;
+            m[(4, 0)] = t95;
+            m[(5, 0)] = t82;
+            m[(9, 0)] = t72;
+            m[(10, 0)] = t93;
+            m[(11, 0)] = t87;
+            m[(14, 0)] = t66;
+            m[(15, 0)] = t64;
+            m[(17, 0)] = t90;
+            m[(18, 0)] = t86;
+            m[(19, 0)] = t63;
+            m[(23, 0)] = t70;
+            m[(24, 0)] = t88;
+            m[(25, 0)] = t85;
+            m[(28, 0)] = t71;
+            m[(29, 0)] = t62;
+            m[(31, 0)] = t84;
+            m[(32, 0)] = t83;
+            m[(34, 0)] = t54;
+            m[(36, 0)] = t51;
+            m[(38, 0)] = t73;
+            m[(39, 0)] = t78;
+            m[(40, 0)] = t41;
+            m[(43, 0)] = p.b_joint;
+            m[(44, 0)] = p.fc_joint;
+            m[(45, 0)] = p.b_joint;
+            m[(46, 0)] = p.fc_joint;
+            m[(47, 0)] = p.b_joint;
+            m[(48, 0)] = p.fc_joint;
+            m[(49, 0)] = p.b_joint;
+            m[(50, 0)] = p.fc_joint;
+            m[(51, 0)] = p.b_joint;
+            m[(52, 0)] = p.fc_joint;
+            m[(53, 0)] = p.b_joint;
+            m[(54, 0)] = p.fc_joint;
+            m[(55, 0)] = p.b_joint;
+            m[(56, 0)] = p.fc_joint;
+            m[(57, 0)] = p.c_skin;
+            m[(58, 0)] = p.f_skin;
+            m[(59, 0)] = p.c_skin;
+            m[(60, 0)] = p.f_skin;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 61> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

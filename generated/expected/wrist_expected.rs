@@ -839,6 +839,79 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
+/// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
+/// rigid group about the body origin, body frame), then a viscous and a
+/// Coulomb coefficient per joint with friction and per skin contact.
+pub const N_STANDARD: usize = 36;
+/// Names of the standard parameters, in [`standard_parameters`] order.
+pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
+    "M.m",
+    "M.mx",
+    "M.my",
+    "M.mz",
+    "M.Ixx",
+    "M.Iyy",
+    "M.Izz",
+    "M.Ixy",
+    "M.Ixz",
+    "M.Iyz",
+    "P.m",
+    "P.mx",
+    "P.my",
+    "P.mz",
+    "P.Ixx",
+    "P.Iyy",
+    "P.Izz",
+    "P.Ixy",
+    "P.Ixz",
+    "P.Iyz",
+    "R.m",
+    "R.mx",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "R.Iyy",
+    "R.Izz",
+    "R.Ixy",
+    "R.Ixz",
+    "R.Iyz",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+];
+/// Number of base parameters: the rank of the regressor.
+pub const N_BASE: usize = 23;
+/// Names of the base parameters, in [`base_parameters`] order; a trailing
+/// `R` marks a regrouped combination (`modelgen show --quantity base-parameters`).
+pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
+    "M.mx",
+    "M.mzR",
+    "M.IyyR",
+    "P.mxR",
+    "P.my",
+    "P.IyyR",
+    "P.IzzR",
+    "P.Ixy",
+    "P.IxzR",
+    "P.Iyz",
+    "R.my",
+    "R.mz",
+    "R.Ixx",
+    "R.IzzR",
+    "R.Ixy",
+    "R.Ixz",
+    "R.Iyz",
+    "M.fv",
+    "M.fc",
+    "P.fv",
+    "P.fc",
+    "R.fv",
+    "R.fc",
+];
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 13 additions, 22 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
@@ -4431,4 +4504,783 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         }
     }
     body(trig, qd, k)
+}
+/// The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.
+///
+/// Cost: 114 additions, 150 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = qd[0] * s1;
+        let t4 = qd[0] * c1;
+        let t5 = qd[1] * qd[1];
+        let t6 = -9.81 * s0;
+        let t7 = -9.81 * c0;
+        let t8 = qd[1] * t4;
+        let t9 = qd[1] * t3;
+        let t10 = -t9;
+        let t11 = t3 * t3;
+        let t12 = t4 * t4;
+        let t13 = t3 * t4;
+        let t14 = qd[2] + t3;
+        let t15 = qdd[0] * p.l10 + t6;
+        let t16 = -t13;
+        let t17 = qdd[0] * s1 + t8;
+        let t18 = qdd[0] * c1 + t10;
+        let t19 = t5 + t12;
+        let t20 = qdd[1] + t13;
+        let t21 = qd[1] * s2 + c2 * t4;
+        let t22 = qd[1] * c2 - s2 * t4;
+        let t23 = t14 * t14;
+        let t24 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t25 = c1 * t15;
+        let t26 = s1 * t15;
+        let t27 = -t26;
+        let t28 = c1 * t9;
+        let t29 = s1 * t8;
+        let t30 = -t25;
+        let t31 = t11 - t12;
+        let t32 = t9 + t18;
+        let t33 = t8 - t17;
+        let t34 = qdd[2] + t17;
+        let t35 = t21 * t21;
+        let t36 = t22 * t22;
+        let t37 = t14 * t21;
+        let t38 = t14 * t22;
+        let t39 = t21 * t22;
+        let t40 = s1 * t20;
+        let t41 = t29 - t28;
+        let t42 = -t39;
+        let t43 = -t8 + t17;
+        let t44 = t35 + t36;
+        let t45 = t23 + t36;
+        let t46 = t39 - t34;
+        let t47 = t34 + t39;
+        let t48 = t23 + t35;
+        let t49 = c1 * t25 + s1 * t26;
+        let t50 = t28 + s1 * t17;
+        let t51 = -t29 + c1 * t18;
+        let t52 = t40 + c1 * (t5 - t11);
+        let t53 = s1 * (-t5 + t12) + c1 * (qdd[1] + t16);
+        let t54 = c2 * t38;
+        let t55 = s2 * t37;
+        let t56 = s1 * t39;
+        let t57 = t23 - t35;
+        let t58 = -t23 + t36;
+        let t59 = t34 + t42;
+        let t60 = t35 - t36;
+        let t61 = s2 * t38;
+        let t62 = c2 * t37;
+        let t63 = qdd[1] * s2 + c2 * t18 + qd[2] * t22;
+        let t64 = qdd[1] * c2 - s2 * t18 - qd[2] * t21;
+        let t65 = t25 - p.l12 * t19 + p.l13 * t32;
+        let t66 = t27 + p.l12 * t20 + p.l13 * t33;
+        let t67 = t24 - p.l13 * (t11 + t12) + p.l12 * (t9 - t18);
+        let t68 = p.l10 * t49;
+        let t69 = s1 * (t10 + t18) + c1 * (t8 + t17);
+        let t70 = s2 * t47;
+        let t71 = c2 * t47;
+        let t72 = t61 - t62;
+        let t73 = t37 - t64;
+        let t74 = t38 + t63;
+        let t75 = t37 + t64;
+        let t76 = t38 - t63;
+        let t77 = -c1 * t24 + p.l10 * (-c1 * t19 - t40);
+        let t78 = s1 * t24 + p.l10 * (c1 * (-qdd[1] + t13) + s1 * (t5 + t11));
+        let t79 = -c2 * t45 - t70;
+        let t80 = s2 * t65;
+        let t81 = c2 * t46 + s2 * t48;
+        let t82 = c2 * t65;
+        let t83 = -t38 + t63;
+        let t84 = -t37 + t64;
+        let t85 = t70 + c2 * t57;
+        let t86 = s2 * t58 + c2 * t59;
+        let t87 = -s2 * t66 + c2 * t67;
+        let t88 = c2 * t66 + s2 * t67;
+        let t89 = t49 + p.l10 * (c1 * t32 - s1 * t33);
+        let t90 = -t88;
+        let t91 = s1 * t34 + c1 * (t54 + t55);
+        let t92 = t62 + s2 * t63;
+        let t93 = -t61 + c2 * t64;
+        let t94 = s2 * t88;
+        let t95 = c2 * t87;
+        let t96 = c2 * t75 - s2 * t76;
+        let t97 = s1 * t83 + c1 * (t71 - s2 * t57);
+        let t98 = s1 * t75 + c1 * (c2 * t58 - s2 * t59);
+        let t99 = -t82 + p.l12 * t79;
+        let t100 = t80 + p.l12 * t81;
+        let t101 = s2 * t84 + c2 * t74;
+        let t102 = c2 * t88 - s2 * t87;
+        let t103 = -t56 + c1 * (-t55 + c2 * t63);
+        let t104 = t56 + c1 * (-t54 - s2 * t64);
+        let t105 = s1 * t60 + c1 * (c2 * t84 - s2 * t74);
+        let t106 = p.l12 * t102;
+        let t107 = t102 + p.l12 * t96;
+        let t108 = c1 * (t80 - p.l12 * (-s2 * t45 + t71) + p.l13 * t73);
+        let t109 = c1 * (t82 - p.l12 * (s2 * t46 - c2 * t48) + p.l13 * t74);
+        let t110 = p.l10 * (c1 * t73 - s1 * t79) + s1 * (t87 - p.l13 * t79) + t108;
+        let t111 = p.l10 * (c1 * t74 - s1 * t81) + s1 * (t90 - p.l13 * t81) + t109;
+        let t112 = -s1 * p.l13 * t96
+            + c1 * (-p.l13 * t44 - t95 - t94 - p.l12 * (s2 * t75 + c2 * t76));
+        let t113 = -s1 * p.l13 * t102 + c1 * (p.l13 * t65 - p.l12 * (t94 + t95))
+            + p.l10 * (c1 * t65 - s1 * t102);
+        let t114 = p.l10 * (-c1 * t44 - s1 * t96) + t112;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 36>::zeros();
+            m[(0, 1)] = t7;
+            m[(0, 3)] = t6;
+            m[(0, 5)] = qdd[0];
+            m[(0, 10)] = t68;
+            m[(0, 11)] = t77;
+            m[(0, 12)] = t78;
+            m[(0, 13)] = t89;
+            m[(0, 14)] = t50;
+            m[(0, 15)] = t51;
+            m[(0, 16)] = t41;
+            m[(0, 17)] = t69;
+            m[(0, 18)] = t52;
+            m[(0, 19)] = t53;
+            m[(0, 20)] = t113;
+            m[(0, 21)] = t114;
+            m[(0, 22)] = t110;
+            m[(0, 23)] = t111;
+            m[(0, 24)] = t91;
+            m[(0, 25)] = t103;
+            m[(0, 26)] = t104;
+            m[(0, 27)] = t97;
+            m[(0, 28)] = t98;
+            m[(0, 29)] = t105;
+            m[(0, 30)] = qd[0];
+            m[(0, 31)] = t0;
+            m[(1, 11)] = t27;
+            m[(1, 12)] = t30;
+            m[(1, 14)] = t16;
+            m[(1, 15)] = t13;
+            m[(1, 16)] = qdd[1];
+            m[(1, 17)] = t31;
+            m[(1, 18)] = t43;
+            m[(1, 19)] = t32;
+            m[(1, 20)] = t106;
+            m[(1, 21)] = t107;
+            m[(1, 22)] = t99;
+            m[(1, 23)] = t100;
+            m[(1, 24)] = t72;
+            m[(1, 25)] = t92;
+            m[(1, 26)] = t93;
+            m[(1, 27)] = t85;
+            m[(1, 28)] = t86;
+            m[(1, 29)] = t101;
+            m[(1, 32)] = qd[1];
+            m[(1, 33)] = t1;
+            m[(2, 22)] = t87;
+            m[(2, 23)] = t90;
+            m[(2, 24)] = t34;
+            m[(2, 25)] = t42;
+            m[(2, 26)] = t39;
+            m[(2, 27)] = t83;
+            m[(2, 28)] = t75;
+            m[(2, 29)] = t60;
+            m[(2, 34)] = qd[2];
+            m[(2, 35)] = t2;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`regressor`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `regressor(q, …, &p)` is `regressor_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 114 additions, 150 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn regressor_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = qd[0] * s1;
+        let t4 = qd[0] * c1;
+        let t5 = qd[1] * qd[1];
+        let t6 = -9.81 * s0;
+        let t7 = -9.81 * c0;
+        let t8 = qd[1] * t4;
+        let t9 = qd[1] * t3;
+        let t10 = -t9;
+        let t11 = t3 * t3;
+        let t12 = t4 * t4;
+        let t13 = t3 * t4;
+        let t14 = qd[2] + t3;
+        let t15 = qdd[0] * p.l10 + t6;
+        let t16 = -t13;
+        let t17 = qdd[0] * s1 + t8;
+        let t18 = qdd[0] * c1 + t10;
+        let t19 = t5 + t12;
+        let t20 = qdd[1] + t13;
+        let t21 = qd[1] * s2 + c2 * t4;
+        let t22 = qd[1] * c2 - s2 * t4;
+        let t23 = t14 * t14;
+        let t24 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t25 = c1 * t15;
+        let t26 = s1 * t15;
+        let t27 = -t26;
+        let t28 = c1 * t9;
+        let t29 = s1 * t8;
+        let t30 = -t25;
+        let t31 = t11 - t12;
+        let t32 = t9 + t18;
+        let t33 = t8 - t17;
+        let t34 = qdd[2] + t17;
+        let t35 = t21 * t21;
+        let t36 = t22 * t22;
+        let t37 = t14 * t21;
+        let t38 = t14 * t22;
+        let t39 = t21 * t22;
+        let t40 = s1 * t20;
+        let t41 = t29 - t28;
+        let t42 = -t39;
+        let t43 = -t8 + t17;
+        let t44 = t35 + t36;
+        let t45 = t23 + t36;
+        let t46 = t39 - t34;
+        let t47 = t34 + t39;
+        let t48 = t23 + t35;
+        let t49 = c1 * t25 + s1 * t26;
+        let t50 = t28 + s1 * t17;
+        let t51 = -t29 + c1 * t18;
+        let t52 = t40 + c1 * (t5 - t11);
+        let t53 = s1 * (-t5 + t12) + c1 * (qdd[1] + t16);
+        let t54 = c2 * t38;
+        let t55 = s2 * t37;
+        let t56 = s1 * t39;
+        let t57 = t23 - t35;
+        let t58 = -t23 + t36;
+        let t59 = t34 + t42;
+        let t60 = t35 - t36;
+        let t61 = s2 * t38;
+        let t62 = c2 * t37;
+        let t63 = qdd[1] * s2 + c2 * t18 + qd[2] * t22;
+        let t64 = qdd[1] * c2 - s2 * t18 - qd[2] * t21;
+        let t65 = t25 - p.l12 * t19 + p.l13 * t32;
+        let t66 = t27 + p.l12 * t20 + p.l13 * t33;
+        let t67 = t24 - p.l13 * (t11 + t12) + p.l12 * (t9 - t18);
+        let t68 = p.l10 * t49;
+        let t69 = s1 * (t10 + t18) + c1 * (t8 + t17);
+        let t70 = s2 * t47;
+        let t71 = c2 * t47;
+        let t72 = t61 - t62;
+        let t73 = t37 - t64;
+        let t74 = t38 + t63;
+        let t75 = t37 + t64;
+        let t76 = t38 - t63;
+        let t77 = -c1 * t24 + p.l10 * (-c1 * t19 - t40);
+        let t78 = s1 * t24 + p.l10 * (c1 * (-qdd[1] + t13) + s1 * (t5 + t11));
+        let t79 = -c2 * t45 - t70;
+        let t80 = s2 * t65;
+        let t81 = c2 * t46 + s2 * t48;
+        let t82 = c2 * t65;
+        let t83 = -t38 + t63;
+        let t84 = -t37 + t64;
+        let t85 = t70 + c2 * t57;
+        let t86 = s2 * t58 + c2 * t59;
+        let t87 = -s2 * t66 + c2 * t67;
+        let t88 = c2 * t66 + s2 * t67;
+        let t89 = t49 + p.l10 * (c1 * t32 - s1 * t33);
+        let t90 = -t88;
+        let t91 = s1 * t34 + c1 * (t54 + t55);
+        let t92 = t62 + s2 * t63;
+        let t93 = -t61 + c2 * t64;
+        let t94 = s2 * t88;
+        let t95 = c2 * t87;
+        let t96 = c2 * t75 - s2 * t76;
+        let t97 = s1 * t83 + c1 * (t71 - s2 * t57);
+        let t98 = s1 * t75 + c1 * (c2 * t58 - s2 * t59);
+        let t99 = -t82 + p.l12 * t79;
+        let t100 = t80 + p.l12 * t81;
+        let t101 = s2 * t84 + c2 * t74;
+        let t102 = c2 * t88 - s2 * t87;
+        let t103 = -t56 + c1 * (-t55 + c2 * t63);
+        let t104 = t56 + c1 * (-t54 - s2 * t64);
+        let t105 = s1 * t60 + c1 * (c2 * t84 - s2 * t74);
+        let t106 = p.l12 * t102;
+        let t107 = t102 + p.l12 * t96;
+        let t108 = c1 * (t80 - p.l12 * (-s2 * t45 + t71) + p.l13 * t73);
+        let t109 = c1 * (t82 - p.l12 * (s2 * t46 - c2 * t48) + p.l13 * t74);
+        let t110 = p.l10 * (c1 * t73 - s1 * t79) + s1 * (t87 - p.l13 * t79) + t108;
+        let t111 = p.l10 * (c1 * t74 - s1 * t81) + s1 * (t90 - p.l13 * t81) + t109;
+        let t112 = -s1 * p.l13 * t96
+            + c1 * (-p.l13 * t44 - t95 - t94 - p.l12 * (s2 * t75 + c2 * t76));
+        let t113 = -s1 * p.l13 * t102 + c1 * (p.l13 * t65 - p.l12 * (t94 + t95))
+            + p.l10 * (c1 * t65 - s1 * t102);
+        let t114 = p.l10 * (-c1 * t44 - s1 * t96) + t112;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 36>::zeros();
+            m[(0, 1)] = t7;
+            m[(0, 3)] = t6;
+            m[(0, 5)] = qdd[0];
+            m[(0, 10)] = t68;
+            m[(0, 11)] = t77;
+            m[(0, 12)] = t78;
+            m[(0, 13)] = t89;
+            m[(0, 14)] = t50;
+            m[(0, 15)] = t51;
+            m[(0, 16)] = t41;
+            m[(0, 17)] = t69;
+            m[(0, 18)] = t52;
+            m[(0, 19)] = t53;
+            m[(0, 20)] = t113;
+            m[(0, 21)] = t114;
+            m[(0, 22)] = t110;
+            m[(0, 23)] = t111;
+            m[(0, 24)] = t91;
+            m[(0, 25)] = t103;
+            m[(0, 26)] = t104;
+            m[(0, 27)] = t97;
+            m[(0, 28)] = t98;
+            m[(0, 29)] = t105;
+            m[(0, 30)] = qd[0];
+            m[(0, 31)] = t0;
+            m[(1, 11)] = t27;
+            m[(1, 12)] = t30;
+            m[(1, 14)] = t16;
+            m[(1, 15)] = t13;
+            m[(1, 16)] = qdd[1];
+            m[(1, 17)] = t31;
+            m[(1, 18)] = t43;
+            m[(1, 19)] = t32;
+            m[(1, 20)] = t106;
+            m[(1, 21)] = t107;
+            m[(1, 22)] = t99;
+            m[(1, 23)] = t100;
+            m[(1, 24)] = t72;
+            m[(1, 25)] = t92;
+            m[(1, 26)] = t93;
+            m[(1, 27)] = t85;
+            m[(1, 28)] = t86;
+            m[(1, 29)] = t101;
+            m[(1, 32)] = qd[1];
+            m[(1, 33)] = t1;
+            m[(2, 22)] = t87;
+            m[(2, 23)] = t90;
+            m[(2, 24)] = t34;
+            m[(2, 25)] = t42;
+            m[(2, 26)] = t39;
+            m[(2, 27)] = t83;
+            m[(2, 28)] = t75;
+            m[(2, 29)] = t60;
+            m[(2, 34)] = qd[2];
+            m[(2, 35)] = t2;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 36> {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
+///
+/// Cost: 40 additions, 71 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn standard_parameters(p: &Params) -> ::nalgebra::SVector<f64, 36> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 36> {
+        let t0 = p.l10 * p.l10;
+        let t1 = p.l11 * p.l11;
+        let t2 = p.m_motor + p.m_conn;
+        let t3 = p.l12 * p.l12;
+        let t4 = p.l13 * p.l13;
+        let t5 = p.l14 * p.l14;
+        let t6 = p.l15 * p.l15;
+        let t7 = 0.25 * p.r_mod * p.r_mod;
+        let t8 = 0.5 * p.l11 * p.m_conn;
+        let t9 = 0.5 * p.l13 * p.m_conn;
+        let t10 = -0.5 * p.l15 * p.m_conn;
+        let t11 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t12 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t13 = t0 + 0.25 * t1;
+        let t14 = -0.5 * p.m_conn * p.l10 * p.l11;
+        let t15 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let t16 = t3 + 0.25 * t4;
+        let t17 = -0.5 * p.m_conn * p.l12 * p.l13;
+        let t18 = p.l12 * p.m_conn + 0.5 * p.l12 * p.m_motor;
+        let t19 = t5 + 0.25 * t6;
+        let t20 = 0.5 * p.m_conn * p.l14 * p.l15;
+        let t21 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let t22 = p.m_conn * (t7 + 0.08333333333333333 * t1);
+        let t23 = p.m_conn * (t7 + 0.08333333333333333 * t4);
+        let t24 = p.m_conn * (t7 + 0.08333333333333333 * t6);
+        let t25 = 0.25 * p.m_motor * t0 + p.m_motor * (0.08333333333333333 * t0 + t7);
+        let t26 = 0.25 * p.m_motor * t3 + p.m_motor * (t7 + 0.08333333333333333 * t3);
+        let t27 = 0.25 * p.m_motor * t5 + p.m_motor * (t7 + 0.08333333333333333 * t5);
+        let t28 = t11 + t24 + p.m_conn * (-t5 + t19);
+        let t29 = p.m_conn * t19 + t24 + t27;
+        let t30 = t11 + t23 + p.m_conn * (-t3 + t16);
+        let t31 = p.m_conn * t16 + t23 + t26;
+        let t32 = p.m_conn * t13 + t22 + t25;
+        let t33 = t11 + t22 + p.m_conn * (-t0 + t13);
+        let t34 = t12 + p.m_conn * (-0.25 * t6 + t19) + t27;
+        let t35 = t12 + p.m_conn * (-0.25 * t1 + t13) + t25;
+        let t36 = t12 + p.m_conn * (-0.25 * t4 + t16) + t26;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 36, 1>::zeros();
+            m[(0, 0)] = t2;
+            m[(2, 0)] = t8;
+            m[(3, 0)] = t15;
+            m[(4, 0)] = t32;
+            m[(5, 0)] = t35;
+            m[(6, 0)] = t33;
+            m[(9, 0)] = t14;
+            m[(10, 0)] = t2;
+            m[(11, 0)] = t18;
+            m[(13, 0)] = t9;
+            m[(14, 0)] = t30;
+            m[(15, 0)] = t31;
+            m[(16, 0)] = t36;
+            m[(18, 0)] = t17;
+            m[(20, 0)] = t2;
+            m[(21, 0)] = t10;
+            m[(22, 0)] = t21;
+            m[(24, 0)] = t34;
+            m[(25, 0)] = t28;
+            m[(26, 0)] = t29;
+            m[(27, 0)] = t20;
+            m[(30, 0)] = p.b_joint;
+            m[(31, 0)] = p.fc_joint;
+            m[(32, 0)] = p.b_joint;
+            m[(33, 0)] = p.fc_joint;
+            m[(34, 0)] = p.b_joint;
+            m[(35, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 36> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
+}
+/// The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.
+///
+/// Cost: 90 additions, 114 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 23> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 23> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let t0 = ((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64;
+        let t1 = ((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64;
+        let t2 = ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64;
+        let t3 = qd[0] * s1;
+        let t4 = qd[0] * c1;
+        let t5 = qd[1] * qd[1];
+        let t6 = -9.81 * s0;
+        let t7 = -9.81 * c0;
+        let t8 = qd[1] * t4;
+        let t9 = qd[1] * t3;
+        let t10 = -t9;
+        let t11 = t3 * t3;
+        let t12 = t4 * t4;
+        let t13 = t3 * t4;
+        let t14 = qd[2] + t3;
+        let t15 = qdd[0] * p.l10 + t6;
+        let t16 = qdd[0] * s1 + t8;
+        let t17 = qdd[0] * c1 + t10;
+        let t18 = t5 + t12;
+        let t19 = qdd[1] + t13;
+        let t20 = qd[1] * s2 + c2 * t4;
+        let t21 = qd[1] * c2 - s2 * t4;
+        let t22 = t14 * t14;
+        let t23 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t24 = c1 * t15;
+        let t25 = -s1 * t15;
+        let t26 = s1 * t8;
+        let t27 = -t24;
+        let t28 = t11 - t12;
+        let t29 = t9 + t17;
+        let t30 = qdd[2] + t16;
+        let t31 = t20 * t20;
+        let t32 = t21 * t21;
+        let t33 = t14 * t20;
+        let t34 = t14 * t21;
+        let t35 = t20 * t21;
+        let t36 = s1 * t19;
+        let t37 = t26 - c1 * t9;
+        let t38 = -t8 + t16;
+        let t39 = t22 + t32;
+        let t40 = t35 - t30;
+        let t41 = t30 + t35;
+        let t42 = t22 + t31;
+        let t43 = -t26 + c1 * t17;
+        let t44 = t36 + c1 * (t5 - t11);
+        let t45 = s1 * (-t5 + t12) + c1 * (qdd[1] - t13);
+        let t46 = c2 * t34;
+        let t47 = t22 - t31;
+        let t48 = -t22 + t32;
+        let t49 = t30 - t35;
+        let t50 = t31 - t32;
+        let t51 = s2 * t34;
+        let t52 = qdd[1] * s2 + c2 * t17 + qd[2] * t21;
+        let t53 = qdd[1] * c2 - s2 * t17 - qd[2] * t20;
+        let t54 = t24 - p.l12 * t18 + p.l13 * t29;
+        let t55 = t25 + p.l12 * t19 + p.l13 * (t8 - t16);
+        let t56 = t23 - p.l13 * (t11 + t12) + p.l12 * (t9 - t17);
+        let t57 = s1 * (t10 + t17) + c1 * (t8 + t16);
+        let t58 = s2 * t41;
+        let t59 = c2 * t41;
+        let t60 = t51 - c2 * t33;
+        let t61 = t33 - t53;
+        let t62 = t34 + t52;
+        let t63 = t33 + t53;
+        let t64 = -c1 * t23 + p.l10 * (-c1 * t18 - t36);
+        let t65 = s1 * t23 + p.l10 * (c1 * (-qdd[1] + t13) + s1 * (t5 + t11));
+        let t66 = -c2 * t39 - t58;
+        let t67 = s2 * t54;
+        let t68 = c2 * t40 + s2 * t42;
+        let t69 = c2 * t54;
+        let t70 = -t34 + t52;
+        let t71 = -t33 + t53;
+        let t72 = t58 + c2 * t47;
+        let t73 = s2 * t48 + c2 * t49;
+        let t74 = -s2 * t55 + c2 * t56;
+        let t75 = -(c2 * t55 + s2 * t56);
+        let t76 = s1 * t30 + c1 * (t46 + s2 * t33);
+        let t77 = -t51 + c2 * t53;
+        let t78 = s1 * t70 + c1 * (t59 - s2 * t47);
+        let t79 = s1 * t63 + c1 * (c2 * t48 - s2 * t49);
+        let t80 = -t69 + p.l12 * t66;
+        let t81 = t67 + p.l12 * t68;
+        let t82 = s2 * t71 + c2 * t62;
+        let t83 = s1 * t35 + c1 * (-t46 - s2 * t53);
+        let t84 = s1 * t50 + c1 * (c2 * t71 - s2 * t62);
+        let t85 = c1 * (t67 - p.l12 * (-s2 * t39 + t59) + p.l13 * t61);
+        let t86 = c1 * (t69 - p.l12 * (s2 * t40 - c2 * t42) + p.l13 * t62);
+        let t87 = p.l10 * (c1 * t61 - s1 * t66) + s1 * (t74 - p.l13 * t66) + t85;
+        let t88 = p.l10 * (c1 * t62 - s1 * t68) + s1 * (t75 - p.l13 * t68) + t86;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 23>::zeros();
+            m[(0, 0)] = t7;
+            m[(0, 1)] = t6;
+            m[(0, 2)] = qdd[0];
+            m[(0, 3)] = t64;
+            m[(0, 4)] = t65;
+            m[(0, 5)] = t43;
+            m[(0, 6)] = t37;
+            m[(0, 7)] = t57;
+            m[(0, 8)] = t44;
+            m[(0, 9)] = t45;
+            m[(0, 10)] = t87;
+            m[(0, 11)] = t88;
+            m[(0, 12)] = t76;
+            m[(0, 13)] = t83;
+            m[(0, 14)] = t78;
+            m[(0, 15)] = t79;
+            m[(0, 16)] = t84;
+            m[(0, 17)] = qd[0];
+            m[(0, 18)] = t0;
+            m[(1, 3)] = t25;
+            m[(1, 4)] = t27;
+            m[(1, 5)] = t13;
+            m[(1, 6)] = qdd[1];
+            m[(1, 7)] = t28;
+            m[(1, 8)] = t38;
+            m[(1, 9)] = t29;
+            m[(1, 10)] = t80;
+            m[(1, 11)] = t81;
+            m[(1, 12)] = t60;
+            m[(1, 13)] = t77;
+            m[(1, 14)] = t72;
+            m[(1, 15)] = t73;
+            m[(1, 16)] = t82;
+            m[(1, 19)] = qd[1];
+            m[(1, 20)] = t1;
+            m[(2, 10)] = t74;
+            m[(2, 11)] = t75;
+            m[(2, 12)] = t30;
+            m[(2, 13)] = t35;
+            m[(2, 14)] = t70;
+            m[(2, 15)] = t63;
+            m[(2, 16)] = t50;
+            m[(2, 21)] = qd[2];
+            m[(2, 22)] = t2;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 23> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.
+///
+/// Cost: 54 additions, 76 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 23> {
+    #[inline(always)]
+    fn body(p: &Params) -> ::nalgebra::SVector<f64, 23> {
+        let t0 = p.l10 * p.l10;
+        let t1 = p.r_mod * p.r_mod;
+        let t2 = p.l10 * p.m_motor;
+        let t3 = p.l10 * p.m_conn;
+        let t4 = p.m_motor + p.m_conn;
+        let t5 = p.l12 * p.l12;
+        let t6 = p.l13 * p.l13;
+        let t7 = -t5;
+        let t8 = p.l12 * p.l13;
+        let t9 = p.l14 * p.l14;
+        let t10 = p.l15 * p.l15;
+        let t11 = p.l15 * p.m_conn;
+        let t12 = 0.25 * t1;
+        let t13 = t5 + t6;
+        let t14 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let t15 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let t16 = t5 + 0.25 * t6;
+        let t17 = t9 + 0.25 * t10;
+        let t18 = 0.5 * p.m_conn * p.l14 * p.l15;
+        let t19 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let t20 = 0.5 * p.l13 * p.m_conn + p.l13 * t4;
+        let t21 = p.m_conn * (t12 + 0.08333333333333333 * t6);
+        let t22 = p.m_conn * (t12 + 0.08333333333333333 * t10);
+        let t23 = -t4 * t8 - 0.5 * p.m_conn * t8 + 0.5 * p.l13 * t11;
+        let t24 = 0.5 * p.l12 * p.m_motor + p.l12 * t4
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let t25 = 0.25 * p.m_motor * t5 + p.m_motor * (t12 + 0.08333333333333333 * t5);
+        let t26 = 0.25 * p.m_motor * t9 + p.m_motor * (t12 + 0.08333333333333333 * t9);
+        let t27 = t3 + 0.5 * t2 + 2.0 * p.l10 * t4 + t20;
+        let t28 = t14 + t22 + p.m_conn * (-t9 + t17);
+        let t29 = t15 + t26 + p.m_conn * (-0.25 * t10 + t17);
+        let t30 = t22 + p.m_conn * t17 + t26 - t28;
+        let t31 = t14 + t21 + t4 * (t7 + t13) + p.m_conn * (t7 + t16);
+        let t32 = p.m_conn * (-p.l12 * p.l15 + 0.5 * t1) + t4 * (-t6 + t13) + t25
+            + p.m_conn * (-0.25 * t6 + t16) + t28;
+        let t33 = t15 + 2.0 * t0 * t4 + p.m_motor * (0.08333333333333333 * t0 + t12)
+            + p.l10 * (t3 + 0.25 * t2) + 2.0 * p.l10 * t20 + t31;
+        let t34 = -p.l12 * t11 + t4 * t13 + t21 + p.m_conn * t16 + t25 + t28 - t31;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, 23, 1>::zeros();
+            m[(1, 0)] = t27;
+            m[(2, 0)] = t33;
+            m[(3, 0)] = t24;
+            m[(5, 0)] = t34;
+            m[(6, 0)] = t32;
+            m[(8, 0)] = t23;
+            m[(10, 0)] = t19;
+            m[(12, 0)] = t29;
+            m[(13, 0)] = t30;
+            m[(14, 0)] = t18;
+            m[(17, 0)] = p.b_joint;
+            m[(18, 0)] = p.fc_joint;
+            m[(19, 0)] = p.b_joint;
+            m[(20, 0)] = p.fc_joint;
+            m[(21, 0)] = p.b_joint;
+            m[(22, 0)] = p.fc_joint;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(p: &Params) -> ::nalgebra::SVector<f64, 23> {
+            body(p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(p) };
+        }
+    }
+    body(p)
 }

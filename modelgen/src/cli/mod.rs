@@ -20,6 +20,7 @@ mod errata;
 mod eval;
 mod finite;
 mod plots;
+mod regressor_json;
 mod show;
 mod simulate;
 mod stats;

@@ -16,6 +16,7 @@ mod expr;
 mod hand_written;
 mod hybrid;
 mod module;
+mod regressor_items;
 mod snippet;
 mod solve;
 mod tanh_batch;

@@ -60,7 +60,8 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
         let solve = super::solve::solve_function(&super::solve::structural_zeros(model), &na);
         let hand_written = super::hand_written::items(&na);
         let hybrid = super::hybrid::items(&na);
-        quote!(#hand_written #solve #hybrid)
+        let regressor = super::regressor_items::items(model);
+        quote!(#hand_written #solve #hybrid #regressor)
     };
     let trig = super::elementary::items(options.cpu_dispatch);
     quote! {
