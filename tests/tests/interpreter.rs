@@ -70,6 +70,10 @@ const WITH_TRIG: [&str; 9] = [
     "mass_matrix_and_rigid_bias",
 ];
 
+/// The regressor functions, emitted after [`FUNCTIONS`]; checked against
+/// the standard-parameter reference in `regressor_reference.rs`, not here.
+const REGRESSOR: [&str; 4] = ["regressor", "standard_parameters", "base_regressor", "base_parameters"];
+
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;
 
@@ -88,9 +92,10 @@ fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u
     let path = format!("{}/../generated/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
     let layout = Layout::from_file(&path).unwrap().with_side(side);
     let model = Model::new(&layout);
-    let functions = modelgen::program::catalog(&model);
+    let mut functions = modelgen::program::catalog(&model);
     let names: Vec<&str> = functions.iter().map(|f| f.name).collect();
-    assert_eq!(names, FUNCTIONS, "{file}: the emitted function list changed");
+    assert_eq!(names, [&FUNCTIONS[..], &REGRESSOR[..]].concat(), "{file}: the emitted function list changed");
+    functions.retain(|f| !REGRESSOR.contains(&f.name));
     let twins: Vec<&str> = functions.iter().filter(|f| f.with_trig).map(|f| f.name).collect();
     assert_eq!(twins, WITH_TRIG, "{file}: the list of _with_trig twins changed");
     let label = format!("{} ({file}, {side:?})", layout.name);
