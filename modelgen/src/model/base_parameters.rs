@@ -45,8 +45,8 @@
 //! A base parameter is named after its column's standard parameter, with a
 //! trailing `R` when it is a combination (SYMORO's `ZZ1R`).
 
-use super::newton_euler_ground::{groups, Group};
-use super::regressor::{Regressor, StandardParameter};
+use super::regressor::{BaseParameters, Regressor, StandardParameter};
+use super::rigid::{groups, Group};
 use super::vec3::{self, V3};
 use super::Model;
 use crate::expr::{Env, ExprId, Node, Pool, Var};
@@ -63,34 +63,6 @@ const DEPENDENT: f64 = 1e-8;
 const FIT: f64 = 1e-7;
 /// Parameter sets that check each fit.
 const CHECK_SETS: usize = 3;
-
-/// The base parameters of a model.
-#[derive(Debug, Clone, Default)]
-pub struct BaseParameters {
-    /// Their names.
-    pub names: Vec<String>,
-    /// Each as a linear combination of the standard atoms
-    /// (`Regressor::atom`), with the layout's parameters in the coefficients.
-    pub combinations: Vec<ExprId>,
-    /// Each from the layout's parameters.
-    pub values: Vec<ExprId>,
-    /// The standard column each one's column is.
-    pub columns: Vec<usize>,
-    /// `Y_B[i][j]`.
-    pub rows: Vec<Vec<ExprId>>,
-}
-
-impl BaseParameters {
-    /// Number of base parameters.
-    pub fn len(&self) -> usize {
-        self.names.len()
-    }
-
-    /// True when there are none.
-    pub fn is_empty(&self) -> bool {
-        self.names.is_empty()
-    }
-}
 
 /// The base parameters of `reg`, whose body atoms `masses` holds per moving body.
 pub(super) fn derive(model: &mut Model, reg: &Regressor, masses: &[Option<Group>]) -> BaseParameters {
@@ -250,10 +222,10 @@ fn regroup_absolute(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3],
         if parent == 0 {
             continue;
         }
-        let o = super::kinematics::lower3(p, &joint.origin);
+        let o = super::lower::lower3(p, &joint.origin);
         let r = vec3::add(p, shift[joint.parent], o);
         let mr = vec3::scale(p, m, r);
-        let rr = super::dynamics::dot(p, r, r);
+        let rr = super::vec3::dot(p, r, r);
         let pairs = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
         let moved: [ExprId; 6] = std::array::from_fn(|n| {
             let (a, b) = pairs[n];

@@ -19,69 +19,13 @@
 //! `k`) or `a_k · f` (prismatic) in the ancestor's child frame, whose origin is
 //! on `k`'s axis.
 
-use super::dynamics::dot;
-use super::newton_euler_ground::groups;
-use super::newton_euler_local::{link, Link};
+use super::rigid::groups;
+use super::rigid::{add, carry, Composite};
+use super::rigid::{link, Link};
 use super::vec3::{self, V3};
+use super::vec3::{dot, sym3};
 use crate::expr::{ExprId, Pool};
 use crate::layout::{JointKind, Layout};
-
-/// A composite rigid body about its group origin, in its group frame.
-#[derive(Clone, Copy)]
-pub(super) struct Composite {
-    pub(super) m: ExprId,
-    pub(super) h: V3,
-    /// `[xx yy zz xy xz yz]`.
-    pub(super) inertia: [ExprId; 6],
-}
-
-const PAIRS: [(usize, usize); 6] = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
-
-/// `E I Eᵀ` of a symmetric `I` given as `[xx yy zz xy xz yz]`.
-fn rotate_inertia(p: &mut Pool, e: &vec3::M3, i: &[ExprId; 6]) -> [ExprId; 6] {
-    let full = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
-    let ei = vec3::mat_mul(p, e, &full);
-    std::array::from_fn(|k| {
-        let (a, b) = PAIRS[k];
-        let terms: Vec<ExprId> = (0..3).map(|c| p.mul(ei[a][c], e[b][c])).collect();
-        p.sum(terms)
-    })
-}
-
-/// The child's composite `c` in its parent's frame, across `link`.
-pub(super) fn carry(p: &mut Pool, c: &Composite, link: &Link) -> Composite {
-    let (eh, inertia) = match &link.rotation {
-        Some(e) => (vec3::mat_vec(p, e, c.h), rotate_inertia(p, e, &c.inertia)),
-        None => (c.h, c.inertia),
-    };
-    let r = link.offset;
-    let mr = vec3::scale(p, c.m, r);
-    let h = vec3::add(p, eh, mr);
-    let rr = dot(p, r, r);
-    let rh = dot(p, r, eh);
-    let two = p.constant(2.0);
-    let rh2 = p.mul(two, rh);
-    let inertia = std::array::from_fn(|k| {
-        let (a, b) = PAIRS[k];
-        let outer = p.mul(r[a], r[b]);
-        let shifted = if a == b { p.sub(rr, outer) } else { p.neg(outer) };
-        let parallel = p.mul(c.m, shifted);
-        let (hr, rh_ab) = (p.mul(eh[a], r[b]), p.mul(r[a], eh[b]));
-        let mixed = p.add(hr, rh_ab);
-        let first = if a == b { p.sub(rh2, mixed) } else { p.neg(mixed) };
-        let own = p.add(inertia[k], parallel);
-        p.add(own, first)
-    });
-    Composite { m: c.m, h, inertia }
-}
-
-pub(super) fn add(p: &mut Pool, a: &Composite, b: &Composite) -> Composite {
-    Composite {
-        m: p.add(a.m, b.m),
-        h: vec3::add(p, a.h, b.h),
-        inertia: std::array::from_fn(|k| p.add(a.inertia[k], b.inertia[k])),
-    }
-}
 
 /// `M[i][j]` of a serial layout, indexed by coordinate; both triangles share
 /// their nodes.
@@ -116,7 +60,7 @@ pub(super) fn mass_matrix(p: &mut Pool, layout: &Layout) -> Vec<Vec<ExprId>> {
         let c = composite[i + 1];
         let (mut f, mut n) = match joint.kind {
             JointKind::Prismatic { .. } => (vec3::scale(p, c.m, own.axis), vec3::cross(p, c.h, own.axis)),
-            _ => (vec3::cross(p, own.axis, c.h), super::dynamics::sym3(p, &c.inertia, own.axis)),
+            _ => (vec3::cross(p, own.axis, c.h), sym3(p, &c.inertia, own.axis)),
         };
         let mii = project(p, joint.kind, own.axis, f, n);
         m[ci][ci] = p.add(m[ci][ci], mii);

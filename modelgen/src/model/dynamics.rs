@@ -39,42 +39,13 @@
 //! with no point Jacobian formed; the breakdown's terms (`J_jᵀ Γ_j`, `τ_s`)
 //! are that pass with the other atoms substituted away.
 
-use super::kinematics::{lower, lower3};
+use super::lower::{lower, lower3};
+use super::pass::{Load, LoadFrame};
+use super::vec3::dot;
 use super::vec3::{self, V3};
 use super::Model;
 use crate::expr::{ExprId, Node, Pool, Var};
 use crate::layout::Convention;
-
-/// The result of a Newton–Euler pass: joint torques with gravity atoms, and
-/// each mass item's `2 T_k = m |v_c|² + ω_bᵀ I ω_b`.
-pub(super) struct Pass {
-    pub(super) tau: Vec<ExprId>,
-    pub(super) kinetic: Vec<ExprId>,
-    /// Per load, its point's velocity in the pass's frame.
-    pub(super) load_velocity: Vec<V3>,
-}
-
-/// A force the actuators must supply at a named point, on top of the inertial
-/// and gravity wrenches: it adds `J_pᵀ L` to τ. The pass folds it into its
-/// body's wrench (≈ 20 flops) instead of forming the point's Jacobian.
-pub(super) struct Load {
-    /// The point's index.
-    pub(super) point: usize,
-    /// `L`.
-    pub(super) force: V3,
-    /// The axes `force` is written in.
-    pub(super) frame: LoadFrame,
-}
-
-/// Axes of a [`Load`].
-#[derive(Clone, Copy, PartialEq, Eq)]
-pub(super) enum LoadFrame {
-    /// The ground frame.
-    Ground,
-    /// Whatever frame the pass works in at the point's body (placeholder
-    /// atoms, replaced by expressions in that frame after the pass).
-    Pass,
-}
 
 /// What an external atom `Var::Ext(i)` stands for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -137,21 +108,6 @@ impl Dynamics {
     pub fn force_atom(&self, point: usize, axis: usize) -> Option<usize> {
         self.externals.iter().position(|e| *e == External::Force { point, axis })
     }
-}
-
-pub(super) fn sym3(pool: &mut Pool, i: &[ExprId; 6], v: V3) -> V3 {
-    // [xx yy zz xy xz yz]
-    let m = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
-    vec3::mat_vec(pool, &m, v)
-}
-
-pub(super) fn transpose(m: &vec3::M3) -> vec3::M3 {
-    [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
-}
-
-pub(super) fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
-    let terms: Vec<ExprId> = (0..3).map(|k| pool.mul(a[k], b[k])).collect();
-    pool.sum(terms)
 }
 
 /// Which atoms a substitution keeps, zeroes or replaces.

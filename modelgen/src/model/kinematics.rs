@@ -10,36 +10,11 @@
 //! - origin: `p_c = p_b + r`, `v_c = v_b + ω_b × r (+ w q̇)`,
 //!   `a_c = a_b + α_b × r + ω_b × (ω_b × r) (+ 2 ω_b × (w q̇) + w q̈)`.
 
+use super::lower::lower3;
 use super::vec3::{self, V3};
 use super::{BodyKinematics, JointFrame, Model, PointKinematics};
 use crate::expr::{ExprId, Node, Pool, Var};
-use crate::layout::{Convention, JointKind, Layout, ParamExpr};
-
-/// Lowers a parameter expression into the pool.
-pub(crate) fn lower(pool: &mut Pool, e: &ParamExpr) -> ExprId {
-    match e {
-        ParamExpr::Number(v) => pool.constant(*v),
-        ParamExpr::Param(i) => pool.var(Var::Param(*i as u32)),
-        ParamExpr::Neg(a) => {
-            let a = lower(pool, a);
-            pool.neg(a)
-        }
-        ParamExpr::Add(a, b) | ParamExpr::Sub(a, b) | ParamExpr::Mul(a, b) | ParamExpr::Div(a, b) => {
-            let (x, y) = (lower(pool, a), lower(pool, b));
-            match e {
-                ParamExpr::Add(..) => pool.add(x, y),
-                ParamExpr::Sub(..) => pool.sub(x, y),
-                ParamExpr::Mul(..) => pool.mul(x, y),
-                _ => pool.div(x, y),
-            }
-        }
-    }
-}
-
-/// A layout vector of parameter expressions, lowered component by component.
-pub(super) fn lower3(pool: &mut Pool, v: &[ParamExpr; 3]) -> V3 {
-    [lower(pool, &v[0]), lower(pool, &v[1]), lower(pool, &v[2])]
-}
+use crate::layout::{Convention, JointKind, Layout};
 
 fn ground(pool: &mut Pool) -> BodyKinematics {
     let z = vec3::zero(pool);
@@ -159,7 +134,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
     });
     let end_jacobian_dot_qd = [no_qdd[0], no_qdd[1], no_qdd[2], no_qdd[3], no_qdd[4], no_qdd[5]];
     let gravity = lower3(p, &layout.gravity);
-    let mut model = Model {
+    Model {
         pool,
         layout: layout.clone(),
         bodies,
@@ -172,10 +147,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
         joint_frames,
         dynamics: Default::default(),
         regressor: None,
-    };
-    model.dynamics = super::dynamics::derive(&mut model);
-    model.regressor = super::regressor::derive(&mut model);
-    model
+    }
 }
 
 /// Position, velocity and acceleration of the point `r` away from body `b`'s origin

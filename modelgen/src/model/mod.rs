@@ -22,14 +22,17 @@ mod base_parameters;
 mod crba;
 mod dynamics;
 mod kinematics;
+mod lower;
 mod newton_euler_ground;
 mod newton_euler_local;
+mod pass;
 mod regressor;
 mod regroup;
+mod rigid;
 pub(crate) mod vec3;
 
-pub use base_parameters::BaseParameters;
 pub use dynamics::{christoffel, Dynamics, External};
+pub use regressor::BaseParameters;
 pub use regressor::{Regressor, StandardNames, StandardParameter, BODY_PARAMETER_SUFFIXES};
 pub use vec3::{M3, V3};
 
@@ -164,6 +167,17 @@ pub fn estimate_nodes(layout: &Layout) -> usize {
     (linear + point_cost * points * revolute).saturating_add(dynamics)
 }
 
+/// Kinematics, then the dynamics terms over them, then the regressor.
+fn derive(layout: &Layout) -> Model {
+    let mut model = kinematics::derive(layout);
+    model.dynamics = dynamics::derive(&mut model);
+    model.regressor = regressor::derive(&mut model).map(|(mut regressor, masses)| {
+        regressor.base = base_parameters::derive(&mut model, &regressor, &masses);
+        regressor
+    });
+    model
+}
+
 /// Stack for deriving: the derivative and substitution passes recurse along
 /// expression depth, which grows with the chain.
 const DERIVE_STACK: usize = 256 << 20;
@@ -176,11 +190,11 @@ fn derive_on_large_stack(layout: &Layout) -> Model {
         let worker = std::thread::Builder::new()
             .name("modelgen-derive".into())
             .stack_size(DERIVE_STACK)
-            .spawn_scoped(scope, || kinematics::derive(layout));
+            .spawn_scoped(scope, || derive(layout));
         match worker {
             Ok(handle) => handle.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
             // No thread to be had (a sandbox without threads): derive here.
-            Err(_) => kinematics::derive(layout),
+            Err(_) => derive(layout),
         }
     })
 }

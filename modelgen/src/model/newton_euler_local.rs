@@ -27,10 +27,12 @@
 //! Backward: `F(b) += E F(c)`, `N(b) += E N(c) + r × E F(c)`, and `τ = a · N(c)`
 //! (revolute) or `a · F(c)` (prismatic), all in body frames.
 
-use super::dynamics::{dot, transpose, Load, LoadFrame, Pass};
-use super::kinematics::lower3;
-use super::newton_euler_ground::{add_wrench, Group};
-use super::vec3::{self, M3, V3};
+use super::lower::lower3;
+use super::pass::{Load, LoadFrame, Pass};
+use super::rigid::{add_wrench, Group};
+use super::rigid::{group_wrench, groups, link, Link, Motion};
+use super::vec3::{self, V3};
+use super::vec3::{dot, transpose};
 use super::Model;
 use crate::expr::{Pool, Var};
 use crate::layout::{JointKind, Layout};
@@ -49,47 +51,6 @@ fn offset_point(p: &mut Pool, b: &Local, r: V3) -> (V3, V3) {
     let u = vec3::spin(p, b.w, b.dw);
     let t = vec3::mat_vec(p, &u, r);
     (v, vec3::add(p, b.acc, t))
-}
-
-/// A moving joint seen from its parent group: `E` (child → parent rotation;
-/// `None` for the identity of a prismatic joint), `r` from the parent group's
-/// origin to the child's origin (sliding along the axis by `q` for a prismatic
-/// joint), all in the parent group's frame, and the unit axis (the same in
-/// both frames, `Eᵀ a = a`).
-#[derive(Clone, Copy)]
-pub(super) struct Link {
-    pub(super) rotation: Option<M3>,
-    pub(super) offset: V3,
-    pub(super) axis: V3,
-    pub(super) coordinate: Option<u32>,
-}
-
-/// The [`Link`] of joint `j`, `None` for a fixed joint (folded into its
-/// group by `shift`, see `newton_euler_ground::groups`).
-pub(super) fn link(p: &mut Pool, layout: &Layout, shift: &[V3], j: usize) -> Option<Link> {
-    let joint = &layout.joints[j];
-    let (unit, revolute) = match joint.kind {
-        JointKind::Fixed => return None,
-        JointKind::Revolute { axis } => (axis, true),
-        JointKind::Prismatic { axis } => (axis, false),
-    };
-    let coordinate = joint.coordinate.map(|i| i as u32);
-    let o = lower3(p, &joint.origin);
-    let mut offset = vec3::add(p, shift[joint.parent], o);
-    let axis = match coordinate {
-        Some(_) => vec3::constant(p, &unit),
-        None => vec3::zero(p),
-    };
-    let rotation = match (revolute, coordinate) {
-        (true, Some(i)) => Some(vec3::rotation(p, &unit, i)),
-        _ => None,
-    };
-    if let (false, Some(i)) = (revolute, coordinate) {
-        let q = p.var(Var::Q(i));
-        let aq = vec3::scale(p, q, axis);
-        offset = vec3::add(p, offset, aq);
-    }
-    Some(Link { rotation, offset, axis, coordinate })
 }
 
 /// `v` (ground axes) in the frame of group `g`, turned down the chain by each
@@ -120,7 +81,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
     let mut local = vec![base; nb];
     // Rigid groups: a body and the bodies fixed to it share one frame, so fixed
     // joints cost nothing at run time (see `newton_euler_ground::groups`).
-    let (root, shift) = super::newton_euler_ground::groups(p, layout);
+    let (root, shift) = groups(p, layout);
     let mut links: Vec<Option<Link>> = Vec::new();
     for (j, joint) in layout.joints.iter().enumerate() {
         let Some(link) = link(p, layout, &shift, j) else {
@@ -174,8 +135,8 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
         let Some((m, h, inertia)) = *group else { continue };
         let lb = local[b];
         let spin = Some(vec3::spin(p, lb.w, lb.dw));
-        let motion = super::newton_euler_ground::Motion { w: lb.w, dw: lb.dw, v: lb.v, acc: lb.acc, spin };
-        let (f, n, t2) = super::newton_euler_ground::group_wrench(p, m, h, &inertia, &motion, None);
+        let motion = Motion { w: lb.w, dw: lb.dw, v: lb.v, acc: lb.acc, spin };
+        let (f, n, t2) = group_wrench(p, m, h, &inertia, &motion, None);
         force[b] = f;
         moment[b] = n;
         kinetic.push(t2);

@@ -37,10 +37,11 @@
 //! (`Regressor::atom_base`); they never reach emitted code except through
 //! the base parameters' printed combinations.
 
-use super::dynamics::{dot, Load, LoadFrame};
-use super::kinematics::lower;
-use super::newton_euler_ground::{groups, lump, Group};
+use super::lower::lower;
+use super::pass::{Load, LoadFrame};
+use super::rigid::{groups, lump, Group};
 use super::vec3;
+use super::vec3::dot;
 use super::Model;
 use crate::expr::{ExprId, Node, Var};
 use crate::layout::{Convention, JointKind};
@@ -102,7 +103,7 @@ pub struct Regressor {
     /// `Y[i][k]`: row per coordinate, column per standard parameter.
     pub rows: Vec<Vec<ExprId>>,
     /// The base parameters.
-    pub base: super::base_parameters::BaseParameters,
+    pub base: BaseParameters,
 }
 
 impl Regressor {
@@ -122,8 +123,38 @@ impl Regressor {
     }
 }
 
-/// The regressor of `model`, `None` without mass data or past [`MAX_DERIVATIVE_WORK`].
-pub(super) fn derive(model: &mut Model) -> Option<Regressor> {
+/// The base parameters of a model.
+#[derive(Debug, Clone, Default)]
+pub struct BaseParameters {
+    /// Their names.
+    pub names: Vec<String>,
+    /// Each as a linear combination of the standard atoms
+    /// (`Regressor::atom`), with the layout's parameters in the coefficients.
+    pub combinations: Vec<ExprId>,
+    /// Each from the layout's parameters.
+    pub values: Vec<ExprId>,
+    /// The standard column each one's column is.
+    pub columns: Vec<usize>,
+    /// `Y_B[i][j]`.
+    pub rows: Vec<Vec<ExprId>>,
+}
+
+impl BaseParameters {
+    /// Number of base parameters.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// True when there are none.
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+}
+
+/// The regressor of `model` (its base parameters still empty: see
+/// `base_parameters::derive`) and each moving body's parameter atoms; `None`
+/// without mass data or past [`MAX_DERIVATIVE_WORK`].
+pub(super) fn derive(model: &mut Model) -> Option<(Regressor, Vec<Option<Group>>)> {
     let layout = model.layout.clone();
     if layout.inertias.is_empty() {
         return None;
@@ -249,9 +280,7 @@ pub(super) fn derive(model: &mut Model) -> Option<Regressor> {
     }
     let values = collected[dof * n..].to_vec();
     let names = parameters.iter().map(|par| name(&layout, par)).collect();
-    let mut regressor = Regressor { parameters, names, atom_base, values, rows, base: Default::default() };
-    regressor.base = super::base_parameters::derive(model, &regressor, &masses);
-    Some(regressor)
+    Some((Regressor { parameters, names, atom_base, values, rows, base: Default::default() }, masses))
 }
 
 /// Names for printing base-parameter combinations: the layout's parameters

@@ -21,9 +21,7 @@
 //! disappears. Joints about other axes, and prismatic joints, keep their
 //! child's parameters.
 
-use super::crba::{add, carry, Composite};
-use super::newton_euler_ground::{lump, Group};
-use super::newton_euler_local::link;
+use super::rigid::{add, carry, link, lump, Composite, Group};
 use super::vec3::V3;
 use crate::expr::Pool;
 use crate::layout::{JointKind, Layout};

@@ -116,3 +116,18 @@ pub(crate) fn rotation(pool: &mut Pool, axis: &nalgebra::Vector3<f64>, coordinat
     }
     out
 }
+
+pub(super) fn sym3(pool: &mut Pool, i: &[ExprId; 6], v: V3) -> V3 {
+    // [xx yy zz xy xz yz]
+    let m = [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]];
+    mat_vec(pool, &m, v)
+}
+
+pub(super) fn transpose(m: &M3) -> M3 {
+    [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]]
+}
+
+pub(super) fn dot(pool: &mut Pool, a: V3, b: V3) -> ExprId {
+    let terms: Vec<ExprId> = (0..3).map(|k| pool.mul(a[k], b[k])).collect();
+    pool.sum(terms)
+}
