@@ -3,7 +3,7 @@
 //! Newton–Euler `M q̈` (whose per-column passes repeat the whole backward
 //! recursion).
 //!
-//! Every rigid group (see `newton_euler_ground::groups`) carries, about its
+//! Every rigid group (see `rigid::groups`) carries, about its
 //! origin and in its frame, the mass `m`, first moment `h = Σ m c` and inertia
 //! `I`. Backward, each group's composite — itself and everything it carries —
 //! is moved into its parent's frame through the joint's [`Link`] (`E`, `r`):

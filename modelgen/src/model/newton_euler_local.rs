@@ -80,7 +80,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
     let base = Local { w: zero, dw: zero, v: zero, acc: vec3::scale(p, minus_one, g_atoms) };
     let mut local = vec![base; nb];
     // Rigid groups: a body and the bodies fixed to it share one frame, so fixed
-    // joints cost nothing at run time (see `newton_euler_ground::groups`).
+    // joints cost nothing at run time (see `rigid::groups`).
     let (root, shift) = groups(p, layout);
     let mut links: Vec<Option<Link>> = Vec::new();
     for (j, joint) in layout.joints.iter().enumerate() {

@@ -31,7 +31,7 @@ pub(super) fn basis_axis(axis: &nalgebra::Vector3<f64>) -> Option<usize> {
     (0..3).find(|&k| axis[k].abs() == 1.0 && (0..3).all(|j| j == k || axis[j] == 0.0))
 }
 
-/// The rigid groups of `newton_euler_ground::lump`, regrouped: what the
+/// The rigid groups of `rigid::lump`, regrouped: what the
 /// serial passes (Newton–Euler and the composite-rigid-body M) carry.
 pub(super) fn regrouped(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3]) -> Vec<Option<Group>> {
     let mut groups = lump(p, layout, root, shift);
@@ -40,7 +40,7 @@ pub(super) fn regrouped(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[
 }
 
 /// Moves what each revolute joint's child cannot change to its parent group,
-/// from the tip to the base (`root`, `shift` from `newton_euler_ground::groups`).
+/// from the tip to the base (`root`, `shift` from `rigid::groups`).
 pub(super) fn regroup(p: &mut Pool, layout: &Layout, root: &[usize], shift: &[V3], groups: &mut [Option<Group>]) {
     let zero = p.zero();
     for (j, joint) in layout.joints.iter().enumerate().rev() {
@@ -83,7 +83,7 @@ mod tests {
     use super::*;
     use crate::expr::Env;
     use crate::layout::Convention;
-    use crate::model::newton_euler_ground::{groups, lump};
+    use crate::model::rigid::{groups, lump};
 
     #[test]
     fn revolute_children_keep_no_mass_and_every_mass_reaches_the_ground() {

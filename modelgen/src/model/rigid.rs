@@ -150,7 +150,7 @@ pub(super) struct Link {
 }
 
 /// The [`Link`] of joint `j`, `None` for a fixed joint (folded into its
-/// group by `shift`, see `newton_euler_ground::groups`).
+/// group by `shift`, see `rigid::groups`).
 pub(super) fn link(p: &mut Pool, layout: &Layout, shift: &[V3], j: usize) -> Option<Link> {
     let joint = &layout.joints[j];
     let (unit, revolute) = match joint.kind {
