@@ -1,4 +1,4 @@
-//! Emission: the writer of a [`Plan`](crate::program::Plan) — a [`Model`]'s
+//! Emission: the writer of a [`Plan`] — a [`Model`]'s
 //! planned functions → one Rust module's items, as tokens or as a formatted
 //! file with a `// @generated` header.
 //!

@@ -19,7 +19,7 @@
 //!   name in `BODY_NAMES`.
 //! - The URDF names are unique: links `base_link`, `body_<joint>` and one per
 //!   point; joints named after each coordinate, each fixed joint and
-//!   `<point>_frame` ([`urdf_clash`]).
+//!   `<point>_frame` (`urdf_clash`).
 
 /// Keywords of Rust editions 2015 to 2024: strict, reserved, and the 2018
 /// (`async`, `await`, `dyn`, `try`) and 2024 (`gen`) additions. None can be an

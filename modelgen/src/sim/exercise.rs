@@ -50,9 +50,9 @@ use std::collections::BTreeMap;
 
 /// Largest magnitude of a coordinate an exercise writes [rad or m].
 pub const MAX_POSITION: f64 = 1e3;
-/// Largest control rate [Hz].
+/// Largest control rate \[Hz\].
 pub const MAX_RATE: f64 = 1e6;
-/// Largest magnitude of a patient force component [N].
+/// Largest magnitude of a patient force component \[N\].
 pub const MAX_FORCE: f64 = 1e6;
 
 #[derive(Debug, Deserialize)]
