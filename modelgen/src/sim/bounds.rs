@@ -8,7 +8,7 @@
 //! `f64` Rust prints is 24 characters, plus the comma).
 
 use super::exercise::Exercise;
-use super::run::Sample;
+use super::sample::Sample;
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Limits};
 

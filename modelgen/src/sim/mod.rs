@@ -5,6 +5,7 @@
 pub mod bounds;
 pub mod exercise;
 pub mod run;
+mod sample;
 
 pub use exercise::Exercise;
 pub use run::{patient_force_applied, simulate, simulate_with, Mode, Options, Run, Sample, Summary};

@@ -23,6 +23,7 @@
 //! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
 
 use super::exercise::Exercise;
+pub use super::sample::Sample;
 use crate::expr::{Env, Tape};
 use crate::layout::{Layout, Limits, ParamExpr};
 use crate::model::Model;
@@ -58,25 +59,6 @@ pub struct Options {
     /// computed torque then runs without it). An error in the other modes,
     /// which apply it anyway, and for an exercise without a patient force.
     pub disturbance: bool,
-}
-
-/// One written sample.
-#[derive(Debug, Clone)]
-pub struct Sample {
-    /// Time \[s\].
-    pub t: f64,
-    /// Desired coordinates.
-    pub q_desired: Vec<f64>,
-    /// Actual coordinates, rates, accelerations.
-    pub q: Vec<f64>,
-    /// Rates.
-    pub qd: Vec<f64>,
-    /// Accelerations.
-    pub qdd: Vec<f64>,
-    /// Per point: position, velocity, acceleration (9 numbers).
-    pub points: Vec<[f64; 9]>,
-    /// Torque breakdown per joint: inertial, coriolis, gravity, friction, external, total.
-    pub torque: [Vec<f64>; 6],
 }
 
 /// Per-joint results of a run.
