@@ -210,15 +210,7 @@ mod tests {
     #[test]
     fn the_latest_term_is_written_last() {
         let mut pool = Pool::default();
-        let qd = |pool: &mut Pool, i| pool.var(Var::Qd(i));
-        let mut deep = qd(&mut pool, 1);
-        for i in 2..5 {
-            let x = qd(&mut pool, i);
-            deep = pool.mul(deep, x);
-        }
-        let (a, b, c, d) = (qd(&mut pool, 5), qd(&mut pool, 6), qd(&mut pool, 0), qd(&mut pool, 7));
-        let (ab, cd) = (pool.mul(a, b), pool.mul(c, d));
-        let sum = pool.sum(vec![deep, ab, cd]);
+        let (sum, _) = crate::program::latency::late_term_sum(&mut pool);
         assert_eq!(Program::schedule(&pool, &[sum]).lets, vec![sum]);
         let (names, timing) = (Names::new(pool.len()), Timing::new(pool.len()));
         let w = ExprWriter { pool: &pool, names: &names, timing: &timing, params: &[], ext: &[], libm: false };

@@ -167,25 +167,31 @@ pub fn program_latency(pool: &Pool, program: &Program) -> u32 {
     program.roots.iter().map(|&r| timing.ready(pool, r)).max().unwrap_or(0)
 }
 
+/// `qd1 qd2 qd3 qd4 + qd5 qd6 + qd0 qd7` and its first term, which is
+/// created first (smaller ids, so first in the pool's canonical order) but
+/// ready last (three dependent multiplications): the test case of the
+/// latency order, here and in the writer's tests.
+#[cfg(test)]
+pub(crate) fn late_term_sum(pool: &mut Pool) -> (ExprId, ExprId) {
+    let qd = |pool: &mut Pool, i| pool.var(crate::expr::Var::Qd(i));
+    let mut deep = qd(pool, 1);
+    for i in 2..5 {
+        let x = qd(pool, i);
+        deep = pool.mul(deep, x);
+    }
+    let (a, b, c, d) = (qd(pool, 5), qd(pool, 6), qd(pool, 0), qd(pool, 7));
+    let (ab, cd) = (pool.mul(a, b), pool.mul(c, d));
+    (pool.sum(vec![deep, ab, cd]), deep)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::Var;
 
     #[test]
     fn the_latest_term_joins_the_sum_last() {
         let mut pool = Pool::default();
-        let qd = |pool: &mut Pool, i| pool.var(Var::Qd(i));
-        // Created first (smaller ids, so first in the pool's canonical order),
-        // but ready last: three dependent multiplications.
-        let mut deep = qd(&mut pool, 1);
-        for i in 2..5 {
-            let x = qd(&mut pool, i);
-            deep = pool.mul(deep, x);
-        }
-        let (a, b, c, d) = (qd(&mut pool, 5), qd(&mut pool, 6), qd(&mut pool, 0), qd(&mut pool, 7));
-        let (ab, cd) = (pool.mul(a, b), pool.mul(c, d));
-        let sum = pool.sum(vec![deep, ab, cd]);
+        let (sum, deep) = late_term_sum(&mut pool);
         let program = Program::schedule(&pool, &[sum]);
         // (a b + c d) + deep: both products at 3, their sum at 6, deep at 9, the total at 12;
         // deep first would give ((deep + a b) + c d) = 15.
