@@ -34,6 +34,7 @@ pub mod error;
 pub mod escape;
 #[doc(hidden)]
 pub mod expr;
+pub mod identified;
 pub mod layout;
 pub mod model;
 #[cfg(feature = "cli")]

@@ -1,0 +1,86 @@
+//! Identified parameters: what `modelgen identify` writes to
+//! `DIR/identified.yaml`, and what `--identified FILE` /
+//! [`Builder::identified`](crate::Builder) put in place of a layout's own
+//! inertial and friction values.
+//!
+//! ## Meaning of each entry
+//! - A [`IdentifiedBody`] is the whole mass of one *moving body's rigid
+//!   group* (the body created by joint `joint` and everything welded to it by
+//!   fixed joints), or, with [`Only::Patient`], the patient's share of it.
+//!   `com` is measured from the body origin (the joint's point) and `inertia`
+//!   is about the centre of mass, both in the body frame (parallel to the
+//!   ground frame at `q = 0`), `[xx, yy, zz, xy, xz, yz]` with `xy = −∫ x y dm`,
+//!   exactly as a layout's `inertia` key; units kg, m, kg·m².
+//! - [`IdentifiedFriction`] replaces the viscous and Coulomb coefficients of one
+//!   joint's friction (its smoothing scale stays the layout's);
+//!   [`IdentifiedSkin`] those of one skin contact.
+//!
+//! ## What is replaced
+//! - [`Only::All`]: every inertia on the listed bodies (modules' links and
+//!   connectors and the `bodies:` entries) and the listed friction;
+//! - [`Only::Robot`]: the modules' inertias and the friction; the patient's
+//!   `bodies:` stay the layout's (they vary by size);
+//! - [`Only::Patient`]: only the `bodies:` entries; the robot stays the layout's.
+
+/// Which part of the model an identification estimated (`--only`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Only {
+    /// The robot's own inertias and every friction coefficient; the patient known.
+    Robot,
+    /// Only what the patient adds (the layout's `bodies:`); the robot known.
+    Patient,
+    /// Everything.
+    All,
+}
+
+/// The contents of an `identified.yaml` file (see the module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identified {
+    /// The layout's `name` it was identified for.
+    pub layout: String,
+    /// The size preset whose values were the prior and the known part.
+    pub size: String,
+    /// What was identified.
+    pub only: Only,
+    /// One entry per moving body, in body order.
+    pub bodies: Vec<IdentifiedBody>,
+    /// One entry per joint with friction, in joint order (empty for [`Only::Patient`]).
+    pub joint_friction: Vec<IdentifiedFriction>,
+    /// One entry per skin contact, in layout order (empty for [`Only::Patient`]).
+    pub skin_friction: Vec<IdentifiedSkin>,
+}
+
+/// The identified mass properties of one moving body's rigid group.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdentifiedBody {
+    /// The joint that creates the body (its point name, e.g. `A`).
+    pub joint: String,
+    /// Mass \[kg\].
+    pub mass: f64,
+    /// Centre of mass from the body origin, body frame \[m\].
+    pub com: [f64; 3],
+    /// Inertia about the centre of mass, body frame, `[xx, yy, zz, xy, xz, yz]` \[kg·m²\].
+    pub inertia: [f64; 6],
+}
+
+/// The identified friction of one joint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdentifiedFriction {
+    /// The joint's point name.
+    pub joint: String,
+    /// Viscous coefficient \[N·m·s/rad or N·s/m\].
+    pub viscous: f64,
+    /// Coulomb magnitude \[N·m or N\].
+    pub coulomb: f64,
+}
+
+/// The identified friction of one skin contact.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdentifiedSkin {
+    /// The contact's point name.
+    pub point: String,
+    /// Viscous coefficient \[N·s/m\].
+    pub viscous: f64,
+    /// Coulomb magnitude \[N\].
+    pub coulomb: f64,
+}
