@@ -35,6 +35,8 @@ pub mod escape;
 #[doc(hidden)]
 pub mod expr;
 pub mod identified;
+#[cfg(feature = "cli")]
+pub mod identify;
 pub mod layout;
 pub mod model;
 #[cfg(feature = "cli")]
