@@ -2,3 +2,4 @@
 //! and dynamics that shares no code with modelgen's symbolic path.
 pub mod adapter;
 pub mod reference;
+pub mod standard_torque;

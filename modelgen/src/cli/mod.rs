@@ -19,6 +19,7 @@ mod doc;
 mod errata;
 mod eval;
 mod finite;
+mod identify;
 mod plots;
 mod regressor_json;
 mod show;
@@ -87,6 +88,9 @@ enum Command {
     },
     /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
     Simulate(simulate::SimulateArgs),
+    /// Identify the base parameters from measured joint positions and
+    /// torques (CSV): values, standard deviations, a consistent parameter set.
+    Identify(identify::IdentifyArgs),
     /// Write a synthetic serial chain layout (mixed axes, generic inertia) for scaling studies.
     Synth(synth::SynthArgs),
     /// Write the URDF of a `serial` layout at one size preset.
@@ -158,6 +162,7 @@ pub(crate) fn run() -> i32 {
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
         Command::Simulate(args) => simulate::run(args),
+        Command::Identify(args) => identify::run(args),
         Command::Doc(args) => doc::run(args),
         Command::Synth(args) => synth::run(args),
         Command::Errata { output } => errata::run(output.as_ref()),

@@ -1,25 +1,32 @@
-//! One physically consistent standard parameter set that reproduces the
-//! identified base parameters: the point nearest the layout's own values
-//! (the prior) of the intersection of
-//! - the affine set `K_U π = γ` (the identified base parameters), and
-//! - the convex set where every body's *pseudo-inertia*
-//!   `J = [[Σ, h], [hᵀ, m]]`, `Σ = ∫ r rᵀ dm = ½ tr(I) 1 − I`, is positive
-//!   definite (a margin of 1e-9 of the prior mass) — which implies a positive
-//!   mass, a centre of mass inside the body's inertia ellipsoid and principal
-//!   moments satisfying the triangle inequalities (Wensing, Kim and Slotine
-//!   2017) — and every friction coefficient is non-negative,
+//! One physically consistent standard parameter set for the identified base
+//! parameters. *Consistent* means every body's pseudo-inertia
+//! `J = [[Σ, h], [hᵀ, m]]`, `Σ = ∫ r rᵀ dm = ½ tr(I) 1 − I`, is positive
+//! definite (a margin of 1e-9 of the prior mass) — which implies a positive
+//! mass, a centre of mass inside the body's inertia ellipsoid and principal
+//! moments satisfying the triangle inequalities (Wensing, Kim and Slotine
+//! 2017) — and every friction coefficient is non-negative.
 //!
-//! found by Dykstra's alternating projections. Distances are measured in the
-//! Frobenius norm of `S J S`, `S = diag(1/L, 1/L, 1/L, 1)` with `L` a length of
-//! the body (so masses, first moments over `L` and inertias over `L²` weigh
-//! alike), and friction coefficients relative to their prior magnitude. If
-//! the two sets do not meet (noisy data can ask for a negative friction), the
-//! result is consistent and the largest mismatch of a base parameter, in its
-//! standard deviations, is reported.
+//! Noisy data can ask for an inconsistent body (a light body's first moment
+//! beyond what its mass allows), so the base parameters are not imposed
+//! exactly: the set minimizes the weighted least-squares cost of moving the
+//! base parameters away from their estimate, `½ ‖F (K_U π − γ̂)‖²` (`FᵀF` the
+//! inverse covariance), plus a very small pull towards the layout's values
+//! that only chooses among sets the data cannot tell apart, over the
+//! consistent set — a convex problem solved by ADMM (Boyd et al. 2011) with
+//! exact projections onto the consistent set (eigenvalues of each body's
+//! `S J S` clipped, friction clipped at zero). `S = diag(1/L, 1/L, 1/L, 1)`
+//! with `L` a length of the body, so masses, first moments over `L` and
+//! inertias over `L²` weigh alike in the pull.
 
 use nalgebra::{DMatrix, DVector, Matrix4};
 
 const ITERATIONS: usize = 20_000;
+/// Relative stopping tolerance of the splitting.
+const TOLERANCE: f64 = 1e-10;
+/// Weight of the distance to the layout's values against the fit (relative
+/// to the largest curvature of the fit): it only chooses among parameter
+/// sets the data cannot tell apart.
+const PRIOR_WEIGHT: f64 = 1e-9;
 
 /// The unknown standard parameters: which ones, their prior and their geometry.
 pub struct Unknowns {
@@ -39,6 +46,9 @@ pub struct Consistent {
     pub iterations: usize,
     /// Largest `|K_U π − γ| / σ` over the identified base parameters.
     pub max_deviation: f64,
+    /// `‖F (K_U π − γ)‖`: the distance from the fit in its own uncertainty
+    /// (about √(number of base parameters) for the truth).
+    pub distance: f64,
 }
 
 /// Coordinates of one body: the entries of `S J S`, off-diagonals × √2.
@@ -102,8 +112,17 @@ fn from_matrix(j: &Matrix4<f64>, u: &mut [f64]) {
 }
 
 /// The consistent set for identified values `gamma` (standard deviations
-/// `sigma`) of the base parameters with rows `k_u` of `K`, nearest `prior`.
-pub fn project(k_u: &[Vec<f64>], gamma: &[f64], sigma: &[f64], prior: &[f64], unknowns: &Unknowns) -> Consistent {
+/// `sigma`, information factor `information`, see
+/// `least_squares::Fit::information`) of the base parameters with rows `k_u`
+/// of `K`, nearest `prior` among equally good fits.
+pub fn project(
+    k_u: &[Vec<f64>],
+    gamma: &[f64],
+    sigma: &[f64],
+    information: &DMatrix<f64>,
+    prior: &[f64],
+    unknowns: &Unknowns,
+) -> Consistent {
     let n_u = 10 * unknowns.bodies.len() + unknowns.friction.len();
     // π = T u, column by column.
     let to_standard = |u: &[f64]| {
@@ -124,6 +143,7 @@ pub fn project(k_u: &[Vec<f64>], gamma: &[f64], sigma: &[f64], prior: &[f64], un
         u0[10 * unknowns.bodies.len() + f] = prior[k] / s;
     }
     let rows = k_u.len();
+    // γ(u) = A u.
     let mut a: DMatrix<f64> = DMatrix::zeros(rows, n_u);
     let mut unit = vec![0.0; n_u];
     for c in 0..n_u {
@@ -134,9 +154,9 @@ pub fn project(k_u: &[Vec<f64>], gamma: &[f64], sigma: &[f64], prior: &[f64], un
         }
         unit[c] = 0.0;
     }
-    let b = DVector::from_column_slice(gamma);
-    let gram = (&a * a.transpose()).pseudo_inverse(1e-14).unwrap_or_else(|_| DMatrix::zeros(rows, rows));
-    let affine = |x: &DVector<f64>| x - a.transpose() * (&gram * (&a * x - &b));
+    let fa = information * &a;
+    let fb = information * DVector::from_column_slice(gamma);
+    let u0 = DVector::from_vec(u0);
     let margins: Vec<f64> = unknowns.bodies.iter().map(|&(start, _)| 1e-9 * prior[start].abs().max(1e-6)).collect();
     let cone = |x: &DVector<f64>| {
         let mut y = x.clone();
@@ -152,24 +172,47 @@ pub fn project(k_u: &[Vec<f64>], gamma: &[f64], sigma: &[f64], prior: &[f64], un
         }
         y
     };
-    let mut x = DVector::from_vec(u0);
-    let (mut p, mut q) = (DVector::zeros(n_u), DVector::zeros(n_u));
+    let gram = fa.transpose() * &fa;
+    let scale = gram.diagonal().max().max(1.0);
+    let prior_weight = PRIOR_WEIGHT * scale;
+    let linear = fa.transpose() * &fb + &u0 * prior_weight;
+    let mut rho = scale.sqrt();
+    let factor = |rho: f64| {
+        let mut h = gram.clone();
+        for i in 0..n_u {
+            h[(i, i)] += prior_weight + rho;
+        }
+        h.cholesky().expect("a positive definite system")
+    };
+    let mut solver = factor(rho);
+    let mut z = cone(&u0);
+    let mut w = DVector::zeros(n_u);
     let mut iterations = 0;
     while iterations < ITERATIONS {
         iterations += 1;
-        let y = affine(&(&x + &p));
-        p = &x + &p - &y;
-        let next = cone(&(&y + &q));
-        q = &y + &q - &next;
-        let change = (&next - &x).norm();
-        x = next;
-        if change <= 1e-13 * (1.0 + x.norm()) {
+        let u = solver.solve(&(&linear + (&z - &w) * rho));
+        let previous = z.clone();
+        z = cone(&(&u + &w));
+        w += &u - &z;
+        let primal = (&u - &z).norm();
+        let dual = rho * (&z - &previous).norm();
+        let size = 1.0 + z.norm();
+        if primal <= TOLERANCE * size && dual <= TOLERANCE * size * rho.max(1.0) {
             break;
         }
+        // Residual balancing (Boyd et al. 2011, §3.4.1).
+        if primal > 10.0 * dual || dual > 10.0 * primal {
+            let change = if primal > dual { 2.0 } else { 0.5 };
+            rho *= change;
+            w /= change;
+            solver = factor(rho);
+        }
     }
-    let residual = &a * &x - &b;
-    let max_deviation = residual.iter().zip(sigma).map(|(r, s)| r.abs() / s.max(1e-300)).fold(0.0, f64::max);
-    Consistent { standard: to_standard(x.as_slice()), iterations, max_deviation }
+    let gamma_z = &a * &z;
+    let max_deviation =
+        gamma_z.iter().zip(gamma).zip(sigma).map(|((g, e), s)| (g - e).abs() / s.max(1e-300)).fold(0.0, f64::max);
+    let distance = (&fa * &z - &fb).norm();
+    Consistent { standard: to_standard(z.as_slice()), iterations, max_deviation, distance }
 }
 
 #[cfg(test)]
@@ -195,11 +238,12 @@ mod tests {
         k[0][0] = 1.0;
         let prior = [1.0, 0.0, 0.0, -0.1, 0.02, 0.02, 0.001, 0.0, 0.0, 0.0];
         let unknowns = Unknowns { bodies: vec![(0, 0.2)], friction: vec![] };
-        let c = project(&k, &[1.5], &[0.01], &prior, &unknowns);
-        assert!((c.standard[0] - 1.5).abs() < 1e-9, "{c:?}");
+        let information = DMatrix::from_element(1, 1, 100.0);
+        let c = project(&k, &[1.5], &[0.01], &information, &prior, &unknowns);
+        assert!((c.standard[0] - 1.5).abs() < 1e-6, "{c:?}");
         assert!(c.max_deviation < 1e-6);
         // Asking for a negative mass gives the nearest consistent body and says how far it is.
-        let c = project(&k, &[-1.0], &[0.01], &prior, &unknowns);
-        assert!(c.standard[0] > 0.0 && c.max_deviation > 10.0, "{c:?}");
+        let c = project(&k, &[-1.0], &[0.01], &information, &prior, &unknowns);
+        assert!(c.standard[0] > 0.0 && c.standard[0] < 1e-6 && c.max_deviation > 10.0, "{c:?}");
     }
 }

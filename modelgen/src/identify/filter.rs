@@ -2,19 +2,24 @@
 //! zero-phase low-pass filtering, differentiation and decimation — the
 //! "parallel filtering and decimation" of Gautier (1997).
 //!
-//! - Every signal (q, and q̇ / q̈ where measured, and τ) goes through the same
-//!   filter: a second-order Butterworth low-pass at `cutoff` run forward then
-//!   backward (`filtfilt`: zero phase, fourth-order magnitude, −6 dB at the
-//!   cut-off), the signal padded at both ends by its odd reflection over
-//!   three cut-off periods so the start-up transient falls outside it.
-//!   Filtering τ like q keeps both sides of `τ = Y_B β` under the same filter.
+//! - Every measured signal (q, and q̇ / q̈ where measured, and τ) goes
+//!   through the same filter: a second-order Butterworth low-pass at
+//!   `cutoff` run forward then backward (`filtfilt`: zero phase,
+//!   fourth-order magnitude, −6 dB at the cut-off), the signal padded at both
+//!   ends by its odd reflection over three cut-off periods so the start-up
+//!   transient falls outside it.
 //! - q̇ and q̈ that the file does not have are central differences of the
 //!   filtered q (of the filtered q̇ for q̈ when q̇ is measured).
-//! - The first and last two cut-off periods are dropped (where the
-//!   differences and the filter's ends are poor), then every `decimation`-th
-//!   sample is kept; the default keeps about 2.5 samples per cut-off period,
-//!   so consecutive residuals are nearly uncorrelated, as the standard
-//!   deviations of the least squares assume.
+//! - The states are kept at an intermediate rate of at least
+//!   [`INTERMEDIATE_PER_CUTOFF`] samples per cut-off period; there the caller
+//!   evaluates the regressor and filters its columns with the same filter
+//!   ([`filtfilt`]), so that both sides of `τ = Y_B β` went through it once —
+//!   which matters where `Y_B` is sharper than the motion (the Coulomb
+//!   columns at a velocity reversal).
+//! - [`States::keep`] then drops the first and last two cut-off periods
+//!   (where the differences and the filter's ends are poor) and keeps about
+//!   2.5 samples per cut-off period, so consecutive residuals are nearly
+//!   uncorrelated, as the standard deviations of the least squares assume.
 
 use super::data::Measurements;
 use biquad::{Biquad, Coefficients, DirectForm2Transposed, ToHertz, Type, Q_BUTTERWORTH_F64};
@@ -29,6 +34,9 @@ pub const MIN_RATE_PER_CUTOFF: f64 = 5.0;
 
 /// Samples kept per cut-off period by the default decimation.
 const KEPT_PER_CUTOFF_PERIOD: f64 = 2.5;
+
+/// Samples per cut-off period at which the regressor is evaluated and filtered.
+pub const INTERMEDIATE_PER_CUTOFF: f64 = 20.0;
 
 /// How the samples are filtered and thinned.
 #[derive(Debug, Clone, Copy)]
@@ -45,9 +53,16 @@ impl Default for Filtering {
     }
 }
 
-/// Filtered, differentiated and decimated samples, one row per kept sample.
+/// Filtered and differentiated samples at the intermediate rate, one row per
+/// sample, and which of them the least squares keep.
 #[derive(Debug, Clone, Default)]
 pub struct States {
+    /// The intermediate sampling rate \[Hz\].
+    pub rate: f64,
+    /// The cut-off \[Hz\].
+    pub cutoff: f64,
+    /// Indices of the rows the least squares use.
+    pub keep: Vec<usize>,
     /// Time \[s\].
     pub t: Vec<f64>,
     /// `q[k]`: all coordinates at kept sample `k`.
@@ -58,15 +73,14 @@ pub struct States {
     pub qdd: Vec<Vec<f64>>,
     /// Filtered torques.
     pub tau: Vec<Vec<f64>>,
-    /// The decimation used.
+    /// The decimation from the file's rate to the kept samples.
     pub decimation: usize,
 }
 
 /// The number of samples a file needs for `filtering` at `rate` to leave
-/// `rows` states.
+/// `rows` kept states.
 pub fn samples_needed(filtering: &Filtering, rate: f64, rows: usize) -> usize {
-    let edge = edge(filtering.cutoff, rate);
-    2 * edge + rows * decimation(filtering, rate)
+    2 * edge(filtering.cutoff, rate) + rows * decimation(filtering, rate) + 1
 }
 
 fn edge(cutoff: f64, rate: f64) -> usize {
@@ -106,17 +120,24 @@ pub fn states(m: &Measurements, filtering: &Filtering) -> States {
         qdd.push(qddc);
     }
     let tau: Vec<Vec<f64>> = m.tau.iter().map(|x| low(x)).collect();
-    let edge = edge(filtering.cutoff, rate).min(n / 2);
-    let decimation = decimation(filtering, rate);
-    let mut out = States { decimation, ..States::default() };
+    let total = decimation(filtering, rate);
+    // The intermediate step: a divisor of the total decimation, at least
+    // INTERMEDIATE_PER_CUTOFF samples per cut-off period.
+    let wanted = ((rate / (INTERMEDIATE_PER_CUTOFF * filtering.cutoff)).floor() as usize).clamp(1, total);
+    let first = (1..=wanted).rev().find(|d| total % d == 0).unwrap_or(1);
+    let mut out =
+        States { rate: rate / first as f64, cutoff: filtering.cutoff, decimation: total, ..States::default() };
     let row = |v: &[Vec<f64>], k: usize| v.iter().map(|x| x[k]).collect::<Vec<_>>();
-    for k in (edge..n - edge).step_by(decimation) {
+    for k in (0..n).step_by(first) {
         out.t.push(m.t[k]);
         out.q.push(row(&q, k));
         out.qd.push(row(&qd, k));
         out.qdd.push(row(&qdd, k));
         out.tau.push(row(&tau, k));
     }
+    let rows = out.t.len();
+    let edge = (edge(filtering.cutoff, rate) / first).min(rows / 2);
+    out.keep = (edge..rows - edge).step_by(total / first).collect();
     out
 }
 

@@ -14,6 +14,11 @@
 //! noise `σ_j` from the ordinary residuals, `σ_j² = ‖ρ_j‖² / (n − p / DOF)`,
 //! and repeats the solve with its rows divided by `σ_j` (Gautier and Poignet
 //! 2001).
+//!
+//! The residuals of filtered samples are not quite independent: the
+//! standard deviations are multiplied by `√((1 + r) / (1 − r))`, `r` the
+//! lag-one autocorrelation of the weighted residuals along time (clipped to
+//! [0, 0.9]), the variance inflation of a first-order autoregressive noise.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -39,6 +44,11 @@ pub struct Fit {
     pub unexcited: Vec<usize>,
     /// Condition number of the scaled stacked matrix.
     pub scaled_condition: f64,
+    /// `F` with `½ ‖F (x − x̂)‖²` the least-squares cost of moving the
+    /// estimate to `x`, in standard deviations (`Fᵀ F` is the inverse covariance).
+    pub information: DMatrix<f64>,
+    /// The lag-one autocorrelation `r` of the residuals used for the inflation.
+    pub autocorrelation: f64,
 }
 
 /// Solves `a x = y` for the stacked `a` (`rows × p`, `dof` rows per sample)
@@ -124,9 +134,19 @@ fn weighted(a: &DMatrix<f64>, y: &DVector<f64>, dof: usize, scale: &[f64], sigma
     unexcited.sort_unstable();
     unexcited.dedup();
     let value: Vec<f64> = (0..p).map(|c| z[c] * scale[c]).collect();
-    let std_dev: Vec<f64> = (0..p).map(|c| std_dev[c].sqrt() * scale[c]).collect();
     let residual = y - a * DVector::from_column_slice(&value);
     let samples = rows / dof;
+    let autocorrelation = lag_one(&residual, dof, sigma);
+    let inflation = ((1.0 + autocorrelation) / (1.0 - autocorrelation)).sqrt();
+    let std_dev: Vec<f64> = (0..p).map(|c| std_dev[c].sqrt() * scale[c] * inflation).collect();
+    let deviation = variance.sqrt() * inflation;
+    let information = DMatrix::from_fn(p, p, |i, c| {
+        if s[i] > SINGULAR * max && deviation > 0.0 {
+            s[i] * vt[(i, c)] / scale[c] / deviation
+        } else {
+            0.0
+        }
+    });
     let residual_rms = (0..dof)
         .map(|j| ((0..samples).map(|k| residual[k * dof + j].powi(2)).sum::<f64>() / samples as f64).sqrt())
         .collect();
@@ -138,6 +158,29 @@ fn weighted(a: &DMatrix<f64>, y: &DVector<f64>, dof: usize, scale: &[f64], sigma
         sigma: sigma.to_vec(),
         unexcited,
         scaled_condition: if min > 0.0 { max / min } else { f64::INFINITY },
+        information,
+        autocorrelation,
+    }
+}
+
+/// The lag-one autocorrelation of `residual` (stacked `dof` per sample, each
+/// coordinate divided by its `sigma`) along time, clipped to [0, 0.9].
+fn lag_one(residual: &DVector<f64>, dof: usize, sigma: &[f64]) -> f64 {
+    let samples = residual.len() / dof;
+    let (mut lagged, mut square) = (0.0, 0.0);
+    for j in 0..dof {
+        let e = |k: usize| residual[k * dof + j] / sigma[j];
+        for k in 0..samples {
+            square += e(k) * e(k);
+            if k + 1 < samples {
+                lagged += e(k) * e(k + 1);
+            }
+        }
+    }
+    if square > 0.0 {
+        (lagged / square).clamp(0.0, 0.9)
+    } else {
+        0.0
     }
 }
 

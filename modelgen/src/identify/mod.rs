@@ -9,8 +9,8 @@
 //!    `bodies:`) is moved to the left-hand side as `Y_B K π_known`, and the
 //!    base parameters that involve an unknown standard parameter are solved
 //!    for ([`least_squares`]: OLS, then WLS with per-joint noise).
-//! 4. [`consistent`]: one physically consistent standard parameter set that
-//!    reproduces them, nearest the layout's own values, as an [`Identified`].
+//! 4. [`consistent`]: one physically consistent standard parameter set as
+//!    near them as the data allow, as an [`Identified`].
 
 pub mod consistent;
 pub mod data;
@@ -136,35 +136,53 @@ pub struct Identification {
     pub fit: Comparison,
 }
 
-/// The base regressor stacked over `states` (`dof` rows per state).
+/// The base regressor at every state, each column filtered like the
+/// torques (see [`filter`]), stacked over the kept states (`dof` rows each).
 pub fn stack(model: &Model, regressor: &Regressor, params: &[f64], states: &States) -> DMatrix<f64> {
     let dof = model.layout.dof();
     let nb = regressor.base.len();
     let roots: Vec<_> = regressor.base.rows.iter().flatten().copied().collect();
     let mut tape = Tape::new(&model.pool, &roots);
     let mut out = vec![0.0; roots.len()];
-    let mut a = DMatrix::zeros(states.t.len() * dof, nb);
-    for k in 0..states.t.len() {
+    let n = states.t.len();
+    // series[i * nb + j][k]: entry (i, j) at state k.
+    let mut series = vec![vec![0.0; n]; dof * nb];
+    for k in 0..n {
         let env = Env { params, q: &states.q[k], qd: &states.qd[k], qdd: &states.qdd[k], ext: &[] };
         tape.eval_into(&env, &mut out);
+        for (s, v) in series.iter_mut().zip(&out) {
+            s[k] = *v;
+        }
+    }
+    let filtered: Vec<Vec<f64>> = series.iter().map(|s| filter::filtfilt(s, states.rate, states.cutoff)).collect();
+    let mut a = DMatrix::zeros(states.keep.len() * dof, nb);
+    for (r, &k) in states.keep.iter().enumerate() {
         for i in 0..dof {
             for j in 0..nb {
-                a[(k * dof + i, j)] = out[i * nb + j];
+                a[(r * dof + i, j)] = filtered[i * nb + j][k];
             }
         }
     }
     a
 }
 
-/// Predicted torques `Y_B β` at `states`, compared with their filtered torques.
+/// The filtered torques at the kept states, stacked like [`stack`].
+pub fn torques(states: &States) -> DVector<f64> {
+    DVector::from_iterator(
+        states.keep.len() * states.tau.first().map_or(0, Vec::len),
+        states.keep.iter().flat_map(|&k| states.tau[k].iter().copied()),
+    )
+}
+
+/// Predicted torques `Y_B β` at the kept states, compared with their filtered torques.
 pub fn compare(model: &Model, regressor: &Regressor, params: &[f64], states: &States, beta: &[f64]) -> Comparison {
     let dof = model.layout.dof();
     let a = stack(model, regressor, params, states);
     let tau = a * DVector::from_column_slice(beta);
     Comparison {
-        t: states.t.clone(),
-        measured: states.tau.clone(),
-        predicted: (0..states.t.len()).map(|k| (0..dof).map(|c| tau[k * dof + c]).collect()).collect(),
+        t: states.keep.iter().map(|&k| states.t[k]).collect(),
+        measured: states.keep.iter().map(|&k| states.tau[k].clone()).collect(),
+        predicted: (0..states.keep.len()).map(|r| (0..dof).map(|c| tau[r * dof + c]).collect()).collect(),
     }
 }
 
@@ -210,7 +228,7 @@ pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Re
     let beta_known: Vec<f64> = k.iter().map(|row| row.iter().zip(&known).map(|(a, b)| a * b).sum()).collect();
     let states = prepare(data, &options.filtering, dof, unknown.len())?;
     let a_full = stack(model, regressor, &params, &states);
-    let tau = DVector::from_iterator(states.t.len() * dof, states.tau.iter().flatten().copied());
+    let tau = torques(&states);
     let y = &tau - &a_full * DVector::from_column_slice(&beta_known);
     let a = a_full.select_columns(&unknown);
     let column_scale: Vec<f64> = unknown.iter().map(|&j| touch(j)).collect();
@@ -261,7 +279,7 @@ pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Re
     };
     let k_u: Vec<Vec<f64>> = unknown.iter().map(|&j| k[j].clone()).collect();
     let gamma: Vec<f64> = wls.value.clone();
-    let consistent = consistent::project(&k_u, &gamma, &wls.std_dev, &prior, &unknowns);
+    let consistent = consistent::project(&k_u, &gamma, &wls.std_dev, &wls.information, &prior, &unknowns);
     let identified = to_identified(model, regressor, options, &consistent.standard, &unknowns);
     let condition_number = least_squares::condition_number(&a);
     let fit = compare(model, regressor, &params, &states, &beta);
@@ -273,7 +291,7 @@ pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Re
         scaled_condition_number: wls.scaled_condition,
         residual_rms: wls.residual_rms.clone(),
         noise: wls.sigma.clone(),
-        samples: states.t.len(),
+        samples: states.keep.len(),
         decimation: states.decimation,
         cutoff: options.filtering.cutoff,
         consistent,
