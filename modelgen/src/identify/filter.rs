@@ -2,20 +2,20 @@
 //! zero-phase low-pass filtering, differentiation and decimation — the
 //! "parallel filtering and decimation" of Gautier (1997).
 //!
-//! - Every measured signal (q, and q̇ / q̈ where measured, and τ) goes
-//!   through the same filter: a second-order Butterworth low-pass at
-//!   `cutoff` run forward then backward (`filtfilt`: zero phase,
-//!   fourth-order magnitude, −6 dB at the cut-off), the signal padded at both
-//!   ends by its odd reflection over three cut-off periods so the start-up
-//!   transient falls outside it.
+//! - The measured q (and q̇ / q̈ where measured) go through a second-order
+//!   Butterworth low-pass at `cutoff` run forward then backward (`filtfilt`:
+//!   zero phase, fourth-order magnitude, −6 dB at the cut-off), the signal
+//!   padded at both ends by its odd reflection over three cut-off periods so
+//!   the start-up transient falls outside it.
 //! - q̇ and q̈ that the file does not have are central differences of the
 //!   filtered q (of the filtered q̇ for q̈ when q̇ is measured).
 //! - The states are kept at an intermediate rate of at least
-//!   [`INTERMEDIATE_PER_CUTOFF`] samples per cut-off period; there the caller
-//!   evaluates the regressor and filters its columns with the same filter
-//!   ([`filtfilt`]), so that both sides of `τ = Y_B β` went through it once —
-//!   which matters where `Y_B` is sharper than the motion (the Coulomb
-//!   columns at a velocity reversal).
+//!   [`INTERMEDIATE_PER_CUTOFF`] samples per cut-off period. There the caller
+//!   evaluates the regressor and filters its columns with the cut-off filter
+//!   at that rate, and τ goes through the very same filter ([`like_torque`]),
+//!   so that both sides of `τ = Y_B β` went through it once — which matters
+//!   where `Y_B` is sharper than the motion (the Coulomb columns at a
+//!   velocity reversal, which are computed from every sample).
 //! - [`States::keep`] then drops the first and last two cut-off periods
 //!   (where the differences and the filter's ends are poor) and keeps about
 //!   2.5 samples per cut-off period, so consecutive residuals are nearly
@@ -36,7 +36,10 @@ pub const MIN_RATE_PER_CUTOFF: f64 = 5.0;
 const KEPT_PER_CUTOFF_PERIOD: f64 = 2.5;
 
 /// Samples per cut-off period at which the regressor is evaluated and filtered.
-pub const INTERMEDIATE_PER_CUTOFF: f64 = 20.0;
+pub const INTERMEDIATE_PER_CUTOFF: f64 = 10.0;
+
+/// The anti-alias filter before thinning τ to the intermediate rate, in cut-offs.
+const ANTI_ALIAS_PER_CUTOFF: f64 = 3.0;
 
 /// How the samples are filtered and thinned.
 #[derive(Debug, Clone, Copy)]
@@ -75,6 +78,27 @@ pub struct States {
     pub tau: Vec<Vec<f64>>,
     /// The decimation from the file's rate to the kept samples.
     pub decimation: usize,
+    /// The file's rate \[Hz\].
+    pub full_rate: f64,
+    /// Every `thinning`-th sample of the file is a row here.
+    pub thinning: usize,
+    /// `qd_full[c]`: the rate of coordinate `c` at every sample of the file,
+    /// for the regressor's discontinuous columns (see [`like_torque`]).
+    pub qd_full: Vec<Vec<f64>>,
+}
+
+/// What τ goes through, for a signal `x` at the file's `rate`: anti-aliased
+/// for the intermediate rate by a filter at three cut-offs (transparent below
+/// the cut-off), thinned to every `thinning`-th sample, then the cut-off
+/// filter at the intermediate rate — the filter `identify::stack` applies to
+/// the regressor's columns. The Coulomb columns `sign(q̇)` (or a sharp
+/// `tanh(q̇ / ε)`) go through it too, from every sample of the file: evaluated
+/// only at the intermediate rate, their steps would land up to one
+/// intermediate step off.
+pub fn like_torque(x: &[f64], rate: f64, thinning: usize, cutoff: f64) -> Vec<f64> {
+    let smooth = if thinning > 1 { filtfilt(x, rate, ANTI_ALIAS_PER_CUTOFF * cutoff) } else { x.to_vec() };
+    let thin: Vec<f64> = smooth.iter().step_by(thinning).copied().collect();
+    filtfilt(&thin, rate / thinning as f64, cutoff)
 }
 
 /// The number of samples a file needs for `filtering` at `rate` to leave
@@ -119,22 +143,33 @@ pub fn states(m: &Measurements, filtering: &Filtering) -> States {
         qd.push(qdc);
         qdd.push(qddc);
     }
-    let tau: Vec<Vec<f64>> = m.tau.iter().map(|x| low(x)).collect();
     let total = decimation(filtering, rate);
     // The intermediate step: a divisor of the total decimation, at least
     // INTERMEDIATE_PER_CUTOFF samples per cut-off period.
     let wanted = ((rate / (INTERMEDIATE_PER_CUTOFF * filtering.cutoff)).floor() as usize).clamp(1, total);
     let first = (1..=wanted).rev().find(|d| total % d == 0).unwrap_or(1);
-    let mut out =
-        States { rate: rate / first as f64, cutoff: filtering.cutoff, decimation: total, ..States::default() };
+    let intermediate = rate / first as f64;
+    // τ: anti-aliased for the intermediate rate (a filter transparent below
+    // the cut-off), thinned, then the cut-off filter at the intermediate rate
+    // — the same filter `stack` applies to the regressor's columns.
+    let tau: Vec<Vec<f64>> = m.tau.iter().map(|x| like_torque(x, rate, first, filtering.cutoff)).collect();
+    let mut out = States {
+        rate: intermediate,
+        cutoff: filtering.cutoff,
+        decimation: total,
+        full_rate: rate,
+        thinning: first,
+        ..States::default()
+    };
     let row = |v: &[Vec<f64>], k: usize| v.iter().map(|x| x[k]).collect::<Vec<_>>();
-    for k in (0..n).step_by(first) {
+    for (i, k) in (0..n).step_by(first).enumerate() {
+        out.tau.push(row(&tau, i));
         out.t.push(m.t[k]);
         out.q.push(row(&q, k));
         out.qd.push(row(&qd, k));
         out.qdd.push(row(&qdd, k));
-        out.tau.push(row(&tau, k));
     }
+    out.qd_full = qd;
     let rows = out.t.len();
     let edge = (edge(filtering.cutoff, rate) / first).min(rows / 2);
     out.keep = (edge..rows - edge).step_by(total / first).collect();

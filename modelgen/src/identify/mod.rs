@@ -154,7 +154,26 @@ pub fn stack(model: &Model, regressor: &Regressor, params: &[f64], states: &Stat
             s[k] = *v;
         }
     }
-    let filtered: Vec<Vec<f64>> = series.iter().map(|s| filter::filtfilt(s, states.rate, states.cutoff)).collect();
+    let mut filtered: Vec<Vec<f64>> = series.iter().map(|s| filter::filtfilt(s, states.rate, states.cutoff)).collect();
+    // The joint Coulomb columns, a step at each velocity reversal: from every sample.
+    for (j, &column) in regressor.base.columns.iter().enumerate() {
+        let StandardParameter::JointCoulomb { joint } = regressor.parameters[column] else { continue };
+        let layout = &model.layout;
+        let (Some(i), Some(friction)) = (layout.joints[joint].coordinate, &layout.joints[joint].friction) else {
+            continue;
+        };
+        let smooth = friction.smooth.as_ref().map(|s| s.eval(params));
+        let law: Vec<f64> = states.qd_full[i]
+            .iter()
+            .map(|&v| match smooth {
+                Some(eps) => (v / eps).tanh(),
+                None if v == 0.0 => 0.0,
+                None => v.signum(),
+            })
+            .collect();
+        let processed = filter::like_torque(&law, states.full_rate, states.thinning, states.cutoff);
+        filtered[i * nb + j] = processed;
+    }
     let mut a = DMatrix::zeros(states.keep.len() * dof, nb);
     for (r, &k) in states.keep.iter().enumerate() {
         for i in 0..dof {
@@ -176,8 +195,11 @@ pub fn torques(states: &States) -> DVector<f64> {
 
 /// Predicted torques `Y_B β` at the kept states, compared with their filtered torques.
 pub fn compare(model: &Model, regressor: &Regressor, params: &[f64], states: &States, beta: &[f64]) -> Comparison {
-    let dof = model.layout.dof();
-    let a = stack(model, regressor, params, states);
+    comparison(states, &stack(model, regressor, params, states), beta)
+}
+
+fn comparison(states: &States, a: &DMatrix<f64>, beta: &[f64]) -> Comparison {
+    let dof = states.tau.first().map_or(0, Vec::len);
     let tau = a * DVector::from_column_slice(beta);
     Comparison {
         t: states.keep.iter().map(|&k| states.t[k]).collect(),
@@ -282,7 +304,7 @@ pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Re
     let consistent = consistent::project(&k_u, &gamma, &wls.std_dev, &wls.information, &prior, &unknowns);
     let identified = to_identified(model, regressor, options, &consistent.standard, &unknowns);
     let condition_number = least_squares::condition_number(&a);
-    let fit = compare(model, regressor, &params, &states, &beta);
+    let fit = comparison(&states, &a_full, &beta);
     Ok(Identification {
         only: options.only,
         estimates,
