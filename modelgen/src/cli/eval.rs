@@ -42,6 +42,12 @@ pub(crate) struct EvalArgs {
     /// so `torque.total` is lowered by it (default: zeros).
     #[arg(long, value_name = "a,b,...", allow_hyphen_values = true)]
     lambda: Option<String>,
+    /// Combined (hybrid) dynamics, the paper's problem 3: these coordinates
+    /// (comma-separated names) take their torque from `--tau`, the others
+    /// their acceleration from `--qdd`; adds `hybrid_dynamics` {`qdd`, `tau`}
+    /// (full vectors) to the output.
+    #[arg(long, value_name = "c1,c2,...")]
+    torque_joints: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
@@ -109,6 +115,10 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         }
     }
     let tau = args.tau.as_ref().map(|t| numbers("tau", t, dof)).transpose()?;
+    let torque_joints = match &args.torque_joints {
+        Some(text) => Some(torque_joints(&layout, text, tau.is_some())?),
+        None => None,
+    };
     let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &ext };
     let eval = |ids: &[ExprId]| model.pool.eval(ids, &env);
     let mut points = Map::new();
@@ -149,9 +159,12 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
     let mut out = out;
     if !layout.inertias.is_empty() {
         dynamics(&model, &eval, tau.as_deref(), &mut out)?;
+        if let (Some(given), Some(tau)) = (&torque_joints, &tau) {
+            hybrid(&model, &eval, given, tau, &qdd, &mut out)?;
+        }
         super::regressor_json::insert(&model, &eval, &mut out);
-    } else if tau.is_some() {
-        return Err(Failure("error: --tau: the layout has no mass data, so it has no dynamics".into()));
+    } else if tau.is_some() || torque_joints.is_some() {
+        return Err(Failure("error: --tau/--torque-joints: the layout has no mass data, so it has no dynamics".into()));
     }
     let Format::Json = args.format;
     let cause = "the state or a parameter overflowed it, or a parameter divides by zero: check the --q/--qd/--qdd/--tau/--force values and the --param overrides";
@@ -205,5 +218,69 @@ fn dynamics(
             .ok_or_else(|| Failure("error: the mass matrix is not positive definite at this state".into()))?;
         o.insert("forward_dynamics".into(), json!(chol.solve(&rhs).iter().copied().collect::<Vec<f64>>()));
     }
+    Ok(())
+}
+
+/// The coordinates `--torque-joints` names, as a mask (true: torque given).
+fn torque_joints(layout: &modelgen::Layout, text: &str, have_tau: bool) -> Result<Vec<bool>, Failure> {
+    let names: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    let mut mask = vec![false; names.len()];
+    for name in text.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        let Some(i) = names.iter().position(|n| *n == name) else {
+            return Err(Failure(format!(
+                "error: --torque-joints: `{name}` is not a coordinate; the layout's coordinates are: {}",
+                names.join(", ")
+            )));
+        };
+        mask[i] = true;
+    }
+    if !have_tau {
+        return Err(Failure(
+            "error: --torque-joints needs --tau: the torques of those coordinates (one value per coordinate; the others' entries are not used)".into(),
+        ));
+    }
+    Ok(mask)
+}
+
+/// `hybrid_dynamics`: q̈ of the torque joints from their given torques, τ of
+/// the others from their given accelerations, on the whole eq. (18): with
+/// `T` the torque joints and `A` the others, `M_TT q̈_T = τ_T − b_T − M_TA q̈_A`
+/// (`b` = τ at q̈ = 0), then `τ_A = M_A q̈ + b_A`; only the `T` block is factored.
+fn hybrid(
+    model: &Model,
+    eval: &dyn Fn(&[ExprId]) -> Vec<f64>,
+    given_torque: &[bool],
+    tau: &[f64],
+    qdd_given: &[f64],
+    out: &mut Value,
+) -> Result<(), Failure> {
+    let d = &model.dynamics;
+    let n = given_torque.len();
+    let mass: Vec<Vec<f64>> = d.mass_matrix.iter().map(|r| eval(r)).collect();
+    let bias = eval(&d.bias);
+    let free: Vec<usize> = (0..n).filter(|&i| given_torque[i]).collect();
+    let mut qdd: Vec<f64> = (0..n).map(|i| if given_torque[i] { 0.0 } else { qdd_given[i] }).collect();
+    if !free.is_empty() {
+        let k = free.len();
+        let block = nalgebra::DMatrix::from_fn(k, k, |r, c| mass[free[r]][free[c]]);
+        let rhs = nalgebra::DVector::from_fn(k, |r, _| {
+            let i = free[r];
+            tau[i] - bias[i] - (0..n).filter(|&j| !given_torque[j]).map(|j| mass[i][j] * qdd[j]).sum::<f64>()
+        });
+        let names: Vec<&str> = free.iter().map(|&i| model.layout.coordinates[i].name.as_str()).collect();
+        let chol = block.cholesky().ok_or_else(|| {
+            Failure(format!(
+                "error: hybrid_dynamics: the mass matrix block of {} is singular (or not positive definite) at this state, so their accelerations are not determined\n  hint: give those coordinates' accelerations instead (leave them out of --torque-joints)",
+                names.join(", ")
+            ))
+        })?;
+        for (r, v) in chol.solve(&rhs).iter().enumerate() {
+            qdd[free[r]] = *v;
+        }
+    }
+    let torque: Vec<f64> = (0..n)
+        .map(|i| if given_torque[i] { tau[i] } else { bias[i] + (0..n).map(|j| mass[i][j] * qdd[j]).sum::<f64>() })
+        .collect();
+    out.as_object_mut().expect("an object").insert("hybrid_dynamics".into(), json!({"qdd": qdd, "tau": torque}));
     Ok(())
 }
