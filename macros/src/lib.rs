@@ -9,7 +9,10 @@
 //!
 //! The path is relative to `CARGO_MANIFEST_DIR`. Optional arguments after the
 //! path: `side = "left"` (build the mirror image), `fold = "large"` (fold that
-//! size preset's values into constants), `nalgebra = "path"` (where
+//! size preset's values into constants), `identified = "path"` (the
+//! inertial and friction parameters of a `modelgen identify` file in place of
+//! the layout's own; resolved and checked like the layout path, tracked too,
+//! its errors at this literal), `nalgebra = "path"` (where
 //! nalgebra is, default `::nalgebra`) and `cpu_dispatch = "off"` (no
 //! run-time choice of AVX2 code for the functions and the sines and cosines,
 //! hence no `unsafe` in the expansion, for crates that `forbid(unsafe_code)`). The layout file becomes a tracked
@@ -31,6 +34,7 @@ struct Args {
     side: Option<LitStr>,
     nalgebra: Option<LitStr>,
     fold: Option<LitStr>,
+    identified: Option<LitStr>,
     cpu_dispatch: Option<LitStr>,
 }
 
@@ -42,7 +46,7 @@ impl Parse for Args {
                 "expected the layout path as a string literal, e.g. `model!(\"layouts/arm.yaml\")`\n  hint: the path is relative to CARGO_MANIFEST_DIR",
             )
         })?;
-        let mut args = Args { path, side: None, nalgebra: None, fold: None, cpu_dispatch: None };
+        let mut args = Args { path, side: None, nalgebra: None, fold: None, identified: None, cpu_dispatch: None };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -55,6 +59,7 @@ impl Parse for Args {
                 "side" => &mut args.side,
                 "nalgebra" => &mut args.nalgebra,
                 "fold" => &mut args.fold,
+                "identified" => &mut args.identified,
                 "cpu_dispatch" => &mut args.cpu_dispatch,
                 other => return Err(unknown_argument(&key, other)),
             };
@@ -73,9 +78,10 @@ fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
         "size" | "preset" | "folded" => "did you mean `fold`?",
         "arm" | "sides" => "did you mean `side`?",
         "dispatch" | "simd" | "portable" => "did you mean `cpu_dispatch`?",
+        "identify" | "identification" | "parameters" => "did you mean `identified`?",
         _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
     };
-    let expected = "`side`, `fold`, `nalgebra` or `cpu_dispatch`";
+    let expected = "`side`, `fold`, `identified`, `nalgebra` or `cpu_dispatch`";
     syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
@@ -89,7 +95,7 @@ pub fn model(input: TokenStream) -> TokenStream {
 fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     let relative = args.path.value();
     let root = std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| ".".into());
-    let full = contained_path(std::path::Path::new(&root), &relative)
+    let full = contained_path(std::path::Path::new(&root), &relative, "layout")
         .map_err(|message| syn::Error::new(args.path.span(), message))?;
     // Messages name the file as written in the macro call, never the
     // machine-specific absolute path.
@@ -119,20 +125,55 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
             }
         };
     }
-    let request = modelgen::Request::file(&full, relative.as_str()).side(side);
-    let mut layout = request.layout().map_err(error)?;
-    // A fold error points at the `fold` argument, every other at the path.
-    if let Some(size) = &args.fold {
-        layout =
-            modelgen::request::fold(&layout, &size.value()).map_err(|e| syn::Error::new(size.span(), e.to_string()))?;
-    }
+    let identified = match &args.identified {
+        Some(lit) => {
+            let full = contained_path(std::path::Path::new(&root), &lit.value(), "identified")
+                .map_err(|message| syn::Error::new(lit.span(), message))?;
+            Some((full, lit.value()))
+        }
+        None => None,
+    };
+    let request = modelgen::Request::file(&full, relative.as_str())
+        .side(side)
+        .identified_named(identified.clone())
+        .fold(args.fold.as_ref().map(LitStr::value));
+    // An error of the identified file points at its literal, a fold error at
+    // the `fold` argument, every other at the layout path.
+    let layout = request.layout().map_err(|e| {
+        let span = match (&e, &args.fold, &args.identified) {
+            (modelgen::Error::UnknownFold { .. }, Some(fold), _) => fold.span(),
+            (e, _, Some(lit)) if is_identified_error(e, &lit.value()) => lit.span(),
+            _ => args.path.span(),
+        };
+        syn::Error::new(span, e.to_string())
+    })?;
     let model = modelgen::Model::try_new(&layout, &modelgen::Limits::default()).map_err(error)?;
     let items = modelgen::emit::emit_tokens(&model, &options);
-    let tracked = full.display().to_string();
+    let tracked = std::iter::once(full.display().to_string()).chain(identified.map(|(p, _)| p.display().to_string()));
     Ok(quote! {
-        const _: &str = include_str!(#tracked);
+        #(const _: &str = include_str!(#tracked);)*
         #items
     })
+}
+
+/// Whether `e` is about the identified file (named `shown` in messages)
+/// rather than the layout.
+fn is_identified_error(e: &modelgen::Error, shown: &str) -> bool {
+    use modelgen::Error as E;
+    match e {
+        E::IdentifiedRead { .. }
+        | E::IdentifiedTooLarge { .. }
+        | E::IdentifiedLayout { .. }
+        | E::IdentifiedSide { .. }
+        | E::IdentifiedFoldSize { .. }
+        | E::IdentifiedFixedJoint { .. }
+        | E::IdentifiedNoFriction { .. }
+        | E::IdentifiedNoContact { .. }
+        | E::IdentifiedMissing { .. }
+        | E::IdentifiedFrictionForPatient { .. } => true,
+        // Reader and lookup errors carry the file they are in.
+        _ => e.site().is_some_and(|site| site.file == shown),
+    }
 }
 
 /// `relative` resolved against the crate root `root`, refused when it is
@@ -141,12 +182,12 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
 /// build must not depend on files outside the sources cargo knows about.
 /// Paths to a sibling crate of the same workspace (`../layouts/arm.yaml`)
 /// stay allowed.
-fn contained_path(root: &std::path::Path, relative: &str) -> Result<std::path::PathBuf, String> {
+fn contained_path(root: &std::path::Path, relative: &str, what: &str) -> Result<std::path::PathBuf, String> {
     use std::path::{Component, Path};
     let path = Path::new(relative);
     if path.has_root() || path.components().any(|c| matches!(c, Component::Prefix(_))) {
         return Err(format!(
-            "the layout path `{relative}` is absolute\n  hint: write it relative to the crate root (CARGO_MANIFEST_DIR), e.g. `layouts/arm.yaml`"
+            "the {what} path `{relative}` is absolute\n  hint: write it relative to the crate root (CARGO_MANIFEST_DIR), e.g. `layouts/arm.yaml`"
         ));
     }
     let boundary = root
@@ -166,7 +207,7 @@ fn contained_path(root: &std::path::Path, relative: &str) -> Result<std::path::P
         }
         if depth < 0 {
             return Err(format!(
-                "the layout path `{relative}` leaves the crate's workspace\n  hint: keep the layout inside the crate (or its workspace), e.g. `layouts/arm.yaml`"
+                "the {what} path `{relative}` leaves the crate's workspace\n  hint: keep the layout inside the crate (or its workspace), e.g. `layouts/arm.yaml`"
             ));
         }
     }

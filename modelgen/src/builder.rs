@@ -11,8 +11,9 @@
 //! ```
 //!
 //! Relative layout paths are resolved against `CARGO_MANIFEST_DIR` when it is
-//! set (as in build scripts), else against the working directory. Every file
-//! read is announced with `cargo:rerun-if-changed`.
+//! set (as in build scripts), else against the working directory, and so is
+//! the [`Builder::identified`] file. Every file read is announced with
+//! `cargo:rerun-if-changed`.
 
 use crate::emit::{emit_file, write_if_changed, EmitOptions};
 use crate::error::{Error, Result};
@@ -25,6 +26,8 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Default)]
 pub struct Builder {
     layouts: Vec<(PathBuf, Option<Side>, Option<String>)>,
+    /// The identified file of each layout, by index in `layouts`.
+    identified: Vec<Option<PathBuf>>,
     out_dir: Option<PathBuf>,
     emit: EmitOptions,
     quiet: bool,
@@ -81,6 +84,22 @@ impl Builder {
         self
     }
 
+    /// Put the inertial and friction parameters of this identified file
+    /// (`DIR/identified.yaml` of `modelgen identify`; see
+    /// [`crate::identified`]) in place of the own values of the layout added
+    /// last (`.layout("arm.yaml").identified("arm_identified.yaml")`). The
+    /// file names the layout, arm and size it was identified for: a mismatch
+    /// is an error naming its line. Default: none, the layout's own values.
+    ///
+    /// # Panics
+    /// When no layout was added before.
+    pub fn identified(&mut self, path: impl AsRef<Path>) -> &mut Self {
+        assert!(!self.layouts.is_empty(), "Builder::identified applies to the layout added last: call layout() first");
+        self.identified.resize(self.layouts.len(), None);
+        self.identified[self.layouts.len() - 1] = Some(path.as_ref().to_path_buf());
+        self
+    }
+
     /// Bounds on the work per layout (file size, chain length, expression
     /// nodes, …). Default: [`Limits::default`], whose fields document their
     /// defaults; a layout over a limit is an error naming the limit.
@@ -107,13 +126,20 @@ impl Builder {
     fn requests(&self) -> Vec<Request> {
         self.layouts
             .iter()
-            .map(|(path, side, _)| {
+            .enumerate()
+            .map(|(k, (path, side, _))| {
                 let full = Self::resolve(path);
+                let identified = self.identified.get(k).cloned().flatten();
+                let identified = identified.map(|p| (Self::resolve(&p), p.display().to_string()));
                 if !self.quiet {
                     println!("cargo:rerun-if-changed={}", full.display());
+                    if let Some((full, _)) = &identified {
+                        println!("cargo:rerun-if-changed={}", full.display());
+                    }
                 }
                 Request::file(full, path.display().to_string())
                     .side(*side)
+                    .identified_named(identified)
                     .fold(self.fold.clone())
                     .emit_options(self.emit.clone())
                     .limits(self.limits)

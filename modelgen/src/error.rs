@@ -223,6 +223,106 @@ pub enum Error {
         /// What was given.
         found: String,
     },
+    /// An identified parameter file (`--identified`, `Builder::identified`,
+    /// `model!(…, identified = …)`) could not be read.
+    #[error("{file}: cannot read the identified parameters: {source}\n  hint: check the path; build.rs and macro paths are relative to CARGO_MANIFEST_DIR")]
+    IdentifiedRead {
+        /// The path as given.
+        file: String,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// An identified parameter file is larger than [`Limits::max_file_bytes`](crate::Limits::max_file_bytes).
+    #[error("{file}: the identified parameter file is over the limit of {limit} bytes\n  hint: such a file is a few KB: check that it is the one `modelgen identify` wrote")]
+    IdentifiedTooLarge {
+        /// The file as the user named it.
+        file: String,
+        /// The limit.
+        limit: usize,
+    },
+    /// An identified file was made for another layout (its `identified.layout`).
+    #[error("{site}: the parameters were identified for layout `{found}`, but `{layout_file}` is layout `{layout}`\n  hint: pass the layout the identification used, or identify `{layout}` itself")]
+    IdentifiedLayout {
+        /// Where the file names its layout.
+        site: Site,
+        /// The layout name in the file.
+        found: String,
+        /// The name of the layout it is applied to.
+        layout: String,
+        /// That layout's file.
+        layout_file: String,
+    },
+    /// An identified file was made for the other arm (its `identified.side`).
+    #[error("{site}: the parameters were identified on the {found} arm, but this build is the {building} arm\n  hint: build the {found} arm (`--side {found}`, `side = \"{found}\"`), or identify the {building} arm: a patient's two arms are not mirror images")]
+    IdentifiedSide {
+        /// Where the file names its side.
+        site: Site,
+        /// The side in the file.
+        found: &'static str,
+        /// The side being built.
+        building: &'static str,
+    },
+    /// An identified file applied to a layout whose other size preset is folded
+    /// (`--fold`): the identified values hold at the identified size's lengths.
+    #[error("{site}: the parameters were identified at size `{size}`, but size `{fold}` is folded\n  hint: fold `{size}` (`--fold {size}`), or fold nothing")]
+    IdentifiedFoldSize {
+        /// Where the file names its size.
+        site: Site,
+        /// The size in the file.
+        size: String,
+        /// The size folded.
+        fold: String,
+    },
+    /// An entry of an identified file names a fixed joint, which creates no
+    /// moving body and has no friction.
+    #[error("{site}: `{joint}` is a fixed joint: its body is welded to `{root}`'s and has no friction of its own\n  hint: put its mass into the entry of `{root}` (a body entry is a whole rigid group), or remove the entry")]
+    IdentifiedFixedJoint {
+        /// Where the entry names the joint.
+        site: Site,
+        /// The fixed joint.
+        joint: String,
+        /// The joint whose moving body it is welded to (`ground` for the ground).
+        root: String,
+    },
+    /// An identified file gives friction for a joint that has none in the layout.
+    #[error("{site}: joint `{joint}` has no friction in the layout, so there is nothing to replace\n  hint: remove the entry, or give the joint's module a `friction:` block in the layout")]
+    IdentifiedNoFriction {
+        /// Where the entry names the joint.
+        site: Site,
+        /// The joint.
+        joint: String,
+    },
+    /// An identified file gives skin friction for a point with no contact in the layout.
+    #[error("{site}: point `{point}` has no skin contact in the layout, so there is nothing to replace\n  hint: remove the entry, or add `- {{ point: {point} }}` to the layout's `contacts:`")]
+    IdentifiedNoContact {
+        /// Where the entry names the point.
+        site: Site,
+        /// The point.
+        point: String,
+    },
+    /// An identified file lacks an entry the layout needs: a moving body, a
+    /// joint with friction or a skin contact.
+    #[error("{site}: no entry for the {what} `{name}` of the layout\n  hint: {hint}")]
+    IdentifiedMissing {
+        /// Where the list is.
+        site: Site,
+        /// What is missing ("moving body", …).
+        what: &'static str,
+        /// Its name.
+        name: String,
+        /// The entry to add.
+        hint: String,
+    },
+    /// An identified file with `only: patient` lists friction, which only the
+    /// robot has.
+    #[error("{site}: `only: patient` identifies no friction, but `{key}` has entries\n  hint: remove the `{key}` entries, or write `only: all` if the friction was identified too")]
+    IdentifiedFrictionForPatient {
+        /// Where the first entry is.
+        site: Site,
+        /// The list (`joint_friction` or `skin_friction`).
+        key: &'static str,
+    },
     /// An output file could not be written.
     #[error("{file}: cannot write: {source}")]
     Write {
@@ -247,7 +347,15 @@ impl Error {
             | Error::Unsupported { site, .. }
             | Error::YamlTooLarge { site, .. }
             | Error::TooManyModules { site, .. }
-            | Error::TooManyEntries { site, .. } => Some(site),
+            | Error::TooManyEntries { site, .. }
+            | Error::IdentifiedLayout { site, .. }
+            | Error::IdentifiedSide { site, .. }
+            | Error::IdentifiedFoldSize { site, .. }
+            | Error::IdentifiedFixedJoint { site, .. }
+            | Error::IdentifiedNoFriction { site, .. }
+            | Error::IdentifiedNoContact { site, .. }
+            | Error::IdentifiedMissing { site, .. }
+            | Error::IdentifiedFrictionForPatient { site, .. } => Some(site),
             Error::Read { .. }
             | Error::Write { .. }
             | Error::FileTooLarge { .. }
@@ -255,7 +363,9 @@ impl Error {
             | Error::TooMuchWork { .. }
             | Error::NonFinite { .. }
             | Error::UnknownFold { .. }
-            | Error::UnknownSide { .. } => None,
+            | Error::UnknownSide { .. }
+            | Error::IdentifiedRead { .. }
+            | Error::IdentifiedTooLarge { .. } => None,
         }
     }
 }

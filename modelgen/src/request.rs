@@ -1,8 +1,9 @@
 //! One pipeline for every front end: the [`Builder`](crate::Builder), the
 //! `model!` proc macro and the `modelgen` CLI each describe what they want as
 //! a [`Request`] and run the same stages — read and validate the layout
-//! (within [`Limits`]), build the other [`Side`], fold a size preset, derive
-//! the [`Model`], plan and write the module.
+//! (within [`Limits`]), build the other [`Side`], put identified parameters
+//! in place of the layout's own, fold a size preset, derive the [`Model`],
+//! plan and write the module.
 
 use crate::emit::{emit_tokens, write_file, EmitOptions};
 use crate::error::{Error, Result};
@@ -26,6 +27,7 @@ enum Source {
 pub struct Request {
     source: Source,
     side: Option<Side>,
+    identified: Option<(PathBuf, String)>,
     fold: Option<String>,
     emit: EmitOptions,
     limits: Limits,
@@ -44,7 +46,14 @@ impl Request {
     }
 
     fn from_source(source: Source) -> Request {
-        Request { source, side: None, fold: None, emit: EmitOptions::default(), limits: Limits::default() }
+        Request {
+            source,
+            side: None,
+            identified: None,
+            fold: None,
+            emit: EmitOptions::default(),
+            limits: Limits::default(),
+        }
     }
 
     /// Build this arm (mirrored when the layout was written for the other).
@@ -52,6 +61,28 @@ impl Request {
     pub fn side(mut self, side: Option<Side>) -> Request {
         self.side = side;
         self
+    }
+
+    /// Put the inertial and friction parameters of this identified file
+    /// (what `modelgen identify` writes; see [`crate::identified`]) in place
+    /// of the layout's own, after building the side and before folding.
+    /// The path is read as given and named so in messages. Default: none.
+    pub fn identified(self, path: Option<PathBuf>) -> Request {
+        let shown = path.as_ref().map(|p| p.display().to_string());
+        self.identified_named(path.zip(shown))
+    }
+
+    /// [`Request::identified`] with the name messages show for the file
+    /// (e.g. the path as the user wrote it, before resolving it against a
+    /// manifest directory): `(path, shown)`.
+    pub fn identified_named(mut self, file: Option<(PathBuf, String)>) -> Request {
+        self.identified = file;
+        self
+    }
+
+    /// The files this request reads: the layout's, if any, then the identified file's.
+    pub fn paths(&self) -> Vec<&Path> {
+        self.path().into_iter().chain(self.identified.as_ref().map(|(p, _)| p.as_path())).collect()
     }
 
     /// Fold the values of this size preset into the emitted code as
@@ -81,7 +112,8 @@ impl Request {
         }
     }
 
-    /// The layout: read, validated, built for the side and folded.
+    /// The layout: read, validated, built for the side, with the identified
+    /// parameters and folded.
     pub fn layout(&self) -> Result<Layout> {
         let layout = match &self.source {
             Source::File { path, shown } => Layout::load(path, shown, &self.limits)?,
@@ -89,6 +121,12 @@ impl Request {
         };
         let layout = match self.side {
             Some(side) => layout.with_side(side),
+            None => layout,
+        };
+        let layout = match &self.identified {
+            Some((path, shown)) => {
+                crate::identified::apply_file(&layout, path, shown, &self.limits, self.fold.as_deref())?
+            }
             None => layout,
         };
         match &self.fold {

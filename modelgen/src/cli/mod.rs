@@ -51,6 +51,10 @@ struct LayoutArgs {
     /// Fold this size preset's parameter values into constants.
     #[arg(long, value_name = "SIZE")]
     fold: Option<String>,
+    /// Use the inertial and friction parameters of this identified file
+    /// (`modelgen identify`'s `identified.yaml`) in place of the layout's own.
+    #[arg(long, value_name = "FILE")]
+    identified: Option<PathBuf>,
 }
 
 #[derive(Subcommand)]
@@ -129,7 +133,7 @@ impl LayoutArgs {
             Some(path) => modelgen::Request::file(path, path.display().to_string()),
             None => modelgen::Request::built_in(),
         };
-        request.side(self.side).fold(self.fold.clone())
+        request.side(self.side).identified(self.identified.clone()).fold(self.fold.clone())
     }
 
     fn load(&self) -> Result<Layout, Failure> {

@@ -28,10 +28,37 @@ pub(super) fn describe(v: &Value) -> String {
     }
 }
 
+/// The words a YAML file format's reader errors are explained in: a layout's,
+/// or another file's the crate reads (an identified parameter set).
+pub(crate) struct Vocabulary {
+    /// What serde's names for the format's structs stand for.
+    pub(crate) struct_names: &'static [(&'static str, &'static str)],
+    /// What the key at a path takes, for a value of the wrong type.
+    pub(crate) key_hint: fn(&str) -> String,
+    /// The document, with its article (`a layout`).
+    pub(crate) document: &'static str,
+    /// Where the format is documented (`docs/layout.md`).
+    pub(crate) reference: &'static str,
+}
+
+/// The layout's vocabulary.
+const LAYOUT: Vocabulary =
+    Vocabulary { struct_names: &STRUCT_NAMES, key_hint, document: "a layout", reference: "docs/layout.md" };
+
 /// Reads the YAML and turns reader errors into [`Error::Yaml`] with a place and a hint.
 pub(super) fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> {
+    read_as(text, file, at, &LAYOUT)
+}
+
+/// [`read`] for any format: the document as a `T`, reader errors in `words`.
+pub(crate) fn read_as<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+    at: &Locations,
+    words: &Vocabulary,
+) -> Result<T> {
     let de = serde_yaml::Deserializer::from_str(text);
-    serde_path_to_error::deserialize::<_, RawLayout>(de).map_err(|err| {
+    serde_path_to_error::deserialize::<_, T>(de).map_err(|err| {
         let path = err.path().to_string();
         // serde_path_to_error writes `?` for a segment it could not name.
         let path = path.trim_end_matches(".?").trim_end_matches('?');
@@ -59,7 +86,7 @@ pub(super) fn read(text: &str, file: &str, at: &Locations) -> Result<RawLayout> 
             (line, column)
         };
         let source_line = text.lines().nth(line.saturating_sub(1)).unwrap_or("");
-        let (message, hint) = explain(&message, &path, source_line);
+        let (message, hint) = explain(&message, &path, source_line, words);
         Error::Yaml { site: Site { file: file.into(), line, column, path }, message, hint }
     })
 }
@@ -77,9 +104,9 @@ const STRUCT_NAMES: [(&str, &str); 8] = [
 ];
 
 /// A reader message in the layout's words (`expected …, found …`) and a hint.
-fn explain(message: &str, path: &str, source_line: &str) -> (String, String) {
+fn explain(message: &str, path: &str, source_line: &str, words: &Vocabulary) -> (String, String) {
     let mut message = message.to_string();
-    for (internal, readable) in STRUCT_NAMES {
+    for &(internal, readable) in words.struct_names {
         message = message.replace(internal, readable);
     }
     // serde: "invalid type: sequence, expected a string" (also "invalid value").
@@ -98,7 +125,7 @@ fn explain(message: &str, path: &str, source_line: &str) -> (String, String) {
                     "a map" => "a mapping",
                     other => other,
                 };
-                return (format!("expected {expected}, found {found}"), key_hint(path));
+                return (format!("expected {expected}, found {found}"), (words.key_hint)(path));
             }
         }
     }
@@ -124,16 +151,20 @@ fn explain(message: &str, path: &str, source_line: &str) -> (String, String) {
             .collect();
         match closest(found, expected.iter().copied()) {
             Some(k) => format!("did you mean `{k}`?"),
-            None => "remove the key, or check its spelling against docs/layout.md".into(),
+            None => format!("remove the key, or check its spelling against {}", words.reference),
         }
     } else if let Some(rest) = message.strip_prefix("missing required key `") {
-        format!("add the required key `{}` (see docs/layout.md)", rest.split('`').next().unwrap_or(""))
+        let key = rest.split('`').next().unwrap_or("");
+        format!("add the required key `{key}` (see {})", words.reference)
     } else if message.starts_with("unknown value") {
         "write one of the values listed".into()
     } else if message.contains("more than one document") {
-        "a layout is one YAML document: remove the `---` separator and what follows, or split it into files".into()
+        format!(
+            "{} is one YAML document: remove the `---` separator and what follows, or split it into files",
+            words.document
+        )
     } else if message.contains("recursion limit exceeded") {
-        "the YAML nests too deeply; a layout needs at most a few levels".into()
+        format!("the YAML nests too deeply; {} needs at most a few levels", words.document)
     } else if message.contains("repetition limit exceeded") {
         "the YAML expands its aliases too often; write the repeated values out".into()
     } else if source_line.contains('\t') {

@@ -16,8 +16,16 @@ fn vector_or_zero(ctx: &Checker<'_>, path: &str, v: &Option<Vec<raw::Scalar>>) -
     }
 }
 
-/// Reads a body's mass properties (unchecked values: see [`check_inertias`]).
-pub(super) fn inertia(ctx: &Checker<'_>, path: &str, name: &str, body: usize, raw: &RawBody) -> Result<Inertia> {
+/// Reads a body's mass properties (unchecked values: see [`check_inertias`]);
+/// `source` says whether a module or the `bodies:` list gives it.
+pub(super) fn inertia(
+    ctx: &Checker<'_>,
+    path: &str,
+    name: &str,
+    body: usize,
+    raw: &RawBody,
+    source: InertiaSource,
+) -> Result<Inertia> {
     let mass = ctx.scalar(&format!("{path}.mass"), &raw.mass)?;
     let com = vector_or_zero(ctx, &format!("{path}.com"), &raw.com)?;
     let ipath = format!("{path}.inertia");
@@ -42,7 +50,7 @@ pub(super) fn inertia(ctx: &Checker<'_>, path: &str, name: &str, body: usize, ra
             ))
         }
     };
-    Ok(Inertia { name: name.to_string(), body, mass, com, inertia })
+    Ok(Inertia { name: name.to_string(), body, mass, com, inertia, source })
 }
 
 /// Checks every body at every size preset.

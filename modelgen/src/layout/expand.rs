@@ -130,7 +130,8 @@ pub(super) fn expand(ctx: &Checker<'_>, raw: &RawLayout) -> Result<Expanded> {
         }
         let base = out.points[on].clone();
         let raw_body = RawBody { mass: b.mass.clone(), com: b.com.clone(), inertia: b.inertia.clone() };
-        let mut inertia = super::dynamics_data::inertia(ctx, &path, &b.name, base.body, &raw_body)?;
+        let mut inertia =
+            super::dynamics_data::inertia(ctx, &path, &b.name, base.body, &raw_body, InertiaSource::Body)?;
         inertia.com = add3(base.offset, inertia.com);
         out.inertias.push(inertia);
         out.inertia_paths.push(path);
@@ -255,7 +256,14 @@ fn module(
         (None, None) => None,
     };
     if let Some((bpath, b)) = body_of(&m.link_body, &ty.link_body, "link_body") {
-        out.inertias.push(super::dynamics_data::inertia(ctx, &bpath, &format!("{}.link", m.joint), moved, &b)?);
+        out.inertias.push(super::dynamics_data::inertia(
+            ctx,
+            &bpath,
+            &format!("{}.link", m.joint),
+            moved,
+            &b,
+            InertiaSource::Module,
+        )?);
         out.inertia_paths.push(bpath);
     }
     let connector_body = body_of(&m.connector_body, &ty.connector_body, "connector_body");
@@ -273,7 +281,14 @@ fn module(
             out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
             if let Some((bpath, b)) = connector_body {
                 let name = format!("{fixed}.connector");
-                out.inertias.push(super::dynamics_data::inertia(ctx, &bpath, &name, fixed_index + 1, &b)?);
+                out.inertias.push(super::dynamics_data::inertia(
+                    ctx,
+                    &bpath,
+                    &name,
+                    fixed_index + 1,
+                    &b,
+                    InertiaSource::Module,
+                )?);
                 out.inertia_paths.push(bpath);
             }
             *pending = connector;

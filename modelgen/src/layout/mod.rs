@@ -30,7 +30,7 @@
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
 mod checker;
-mod diagnostics;
+pub(crate) mod diagnostics;
 mod dynamics_data;
 mod expand;
 mod limits;
@@ -165,6 +165,22 @@ pub struct Inertia {
     pub com: [ParamExpr; 3],
     /// Inertia about the centre of mass, body frame, `[xx, yy, zz, xy, xz, yz]` \[kg·m²\].
     pub inertia: [ParamExpr; 6],
+    /// Where it comes from: a module (the robot) or the `bodies:` list (the patient).
+    pub source: InertiaSource,
+}
+
+/// What an [`Inertia`] stands for, so that identified values can replace the
+/// robot's share or the patient's share of a body alone
+/// ([`Layout::with_identified`](crate::Layout::with_identified)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InertiaSource {
+    /// A module's `link_body` or `connector_body`: part of the robot.
+    Module,
+    /// An entry of the layout's `bodies:` list (e.g. a patient's arm segment).
+    Body,
+    /// A whole moving body's rigid group (robot and bodies together), put in
+    /// place by an identified file with `only: all`.
+    Identified,
 }
 
 /// Skin friction at a point (the paper's τ_s): the force

@@ -21,6 +21,52 @@
 //! - [`Only::Robot`]: the modules' inertias and the friction; the patient's
 //!   `bodies:` stay the layout's (they vary by size);
 //! - [`Only::Patient`]: only the `bodies:` entries; the robot stays the layout's.
+//!
+//! With [`Only::Robot`] an entry is the robot's share of the group (its
+//! modules' links and connectors), with [`Only::Patient`] the share of the
+//! layout's `bodies:` on it, with [`Only::All`] the whole group. An entry with
+//! every number zero adds nothing (a group without a patient body, say).
+//!
+//! ## Applying it
+//! [`Layout::with_identified`](crate::Layout::with_identified) removes the
+//! replaced [`Inertia`](crate::layout::Inertia) items of every moving body's
+//! group (told apart by their [`InertiaSource`](crate::layout::InertiaSource))
+//! and puts one constant inertia per entry on the moving body itself; the
+//! listed friction coefficients become constants, smoothing scales stay. The
+//! file must name the layout, the arm (`side`, after `--side`) and one of its
+//! size presets, list every moving body and, unless `only: patient`, every
+//! joint with friction and every skin contact. The identified numbers hold at
+//! the lengths of that size: folding another size is refused, and evaluating
+//! another size (`eval --size`) mixes this size's masses with that size's
+//! lengths.
+//!
+//! ## The file
+//! [`Identified::to_yaml`] writes it (deterministic; every number in Rust's
+//! shortest form that reads back to the same bits), [`Identified::from_yaml`]
+//! and [`Identified::from_file`] read it strictly (unknown keys, non-finite
+//! numbers and negative masses are errors at their `file:line:column`):
+//!
+//! ```yaml
+//! identified:
+//!   layout: elbow
+//!   side: right
+//!   size: large
+//!   only: all          # robot | patient | all
+//! bodies:
+//!   - { joint: G, mass: 0.67, com: [0.07, 0.0, 0.0], inertia: [0.0004, 0.004, 0.004, 0.0, 0.0, 0.0] }
+//! joint_friction:
+//!   - { joint: G, viscous: 0.04, coulomb: 0.1 }
+//! skin_friction: []
+//! ```
+
+mod apply;
+mod prior;
+mod yaml;
+
+pub(crate) use apply::apply_file;
+pub use yaml::GENERATED_HEADER;
+
+use crate::layout::Side;
 
 /// Which part of the model an identification estimated (`--only`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,6 +84,9 @@ pub enum Only {
 pub struct Identified {
     /// The layout's `name` it was identified for.
     pub layout: String,
+    /// The arm of the layout as identified (after `--side`); applying the
+    /// file to the other arm is refused.
+    pub side: Side,
     /// The size preset whose values were the prior and the known part.
     pub size: String,
     /// What was identified.
