@@ -64,9 +64,18 @@ fn text(name: &str) -> String {
 }
 
 /// `v` in the shortest form that parses back to the same bits (`{:?}`:
-/// `0.1`, `-0.0`, `1e-7`).
+/// `0.1`, `-0.0`), an exponent written with a point and a sign (`1.0e-7`,
+/// `1.0e+17`) so that YAML 1.1 readers too take it for a number.
 fn number(v: f64) -> String {
-    format!("{v:?}")
+    let short = format!("{v:?}");
+    match short.split_once('e') {
+        Some((mantissa, exponent)) => {
+            let point = if mantissa.contains('.') { "" } else { ".0" };
+            let sign = if exponent.starts_with('-') { "" } else { "+" };
+            format!("{mantissa}{point}e{sign}{exponent}")
+        }
+        None => short,
+    }
 }
 
 fn numbers(values: &[f64]) -> String {
@@ -309,6 +318,15 @@ pub(super) fn parse(text: &str, file: &str) -> Result<(Identified, Locations)> {
             first_line: d.first_line,
         });
     }
+    if text.lines().all(|l| l.trim().is_empty() || l.trim_start().starts_with('#')) {
+        return Err(Error::Invalid {
+            site: Site { file: file.to_string(), line: 1, column: 1, path: String::new() },
+            expected: "an identified file: a mapping with `identified`, `bodies`, `joint_friction` and `skin_friction`"
+                .into(),
+            found: "an empty file".into(),
+            hint: "pass the `identified.yaml` that `modelgen identify` wrote".into(),
+        });
+    }
     let raw: RawFile = read_as(text, file, &at, &WORDS)?;
     let finite = |path: String, v: f64| -> Result<f64> {
         if v.is_finite() {
@@ -380,4 +398,55 @@ pub(super) fn parse(text: &str, file: &str) -> Result<(Identified, Locations)> {
         skin_friction,
     };
     Ok((identified, at))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_yaml_would_misread_are_quoted() {
+        assert_eq!(text("A"), "A");
+        assert_eq!(text("upper_arm_cuff"), "upper_arm_cuff");
+        for name in ["null", "True", "off", "y", "nan", "a b", "", "1x"] {
+            let quoted = text(name);
+            assert!(quoted.starts_with('"'), "{name}: {quoted}");
+            let back: String = serde_yaml::from_str(&quoted).unwrap();
+            assert_eq!(back, name);
+        }
+    }
+
+    #[test]
+    fn numbers_read_back_to_the_same_bits() {
+        for v in [0.1, -0.0, 1e-7, 5e-324, f64::MAX, -f64::MIN_POSITIVE, 1e17, 123456789.0, 1.0 / 3.0] {
+            let back: f64 = serde_yaml::from_str(&number(v)).unwrap();
+            assert!(
+                !number(v).contains('e')
+                    || number(v).contains(".") && number(v).contains("e-")
+                    || number(v).contains("e+")
+            );
+            assert_eq!(back.to_bits(), v.to_bits(), "{v:?}");
+        }
+    }
+
+    #[test]
+    fn only_is_spelled_as_in_the_file() {
+        for only in [Only::Robot, Only::Patient, Only::All] {
+            assert_eq!(only.as_str().parse::<Only>(), Ok(only));
+        }
+        assert!("both".parse::<Only>().unwrap_err().contains("found `both`"));
+    }
+
+    #[test]
+    fn an_empty_or_foreign_document_is_an_error_at_its_place() {
+        let e = Identified::from_yaml("# nothing\n", "id.yaml").unwrap_err().to_string();
+        assert!(e.starts_with("id.yaml:1:1: expected an identified file"), "{e}");
+        assert!(e.contains("found an empty file"), "{e}");
+        let e = Identified::from_yaml("name: arm\nchain: []\n", "id.yaml").unwrap_err().to_string();
+        assert!(e.starts_with("id.yaml:1:1: at `name`: unknown key `name`"), "{e}");
+        let e = Identified::from_yaml("identified: {layout: a, side: up, size: s, only: all}\nbodies: []\n", "f")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("f:1:") && e.contains("unknown value `up`"), "{e}");
+    }
 }
