@@ -420,11 +420,10 @@ mod tests {
     fn numbers_read_back_to_the_same_bits() {
         for v in [0.1, -0.0, 1e-7, 5e-324, f64::MAX, -f64::MIN_POSITIVE, 1e17, 123456789.0, 1.0 / 3.0] {
             let back: f64 = serde_yaml::from_str(&number(v)).unwrap();
-            assert!(
-                !number(v).contains('e')
-                    || number(v).contains(".") && number(v).contains("e-")
-                    || number(v).contains("e+")
-            );
+            let n = number(v);
+            if n.contains('e') {
+                assert!(n.contains('.') && (n.contains("e-") || n.contains("e+")), "{n}");
+            }
             assert_eq!(back.to_bits(), v.to_bits(), "{v:?}");
         }
     }
