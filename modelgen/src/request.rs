@@ -80,11 +80,6 @@ impl Request {
         self
     }
 
-    /// The files this request reads: the layout's, if any, then the identified file's.
-    pub fn paths(&self) -> Vec<&Path> {
-        self.path().into_iter().chain(self.identified.as_ref().map(|(p, _)| p.as_path())).collect()
-    }
-
     /// Fold the values of this size preset into the emitted code as
     /// constants. Default: none (parameters are read at run time).
     pub fn fold(mut self, size: Option<String>) -> Request {
