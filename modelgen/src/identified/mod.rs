@@ -6,7 +6,7 @@
 //! ## Meaning of each entry
 //! - A [`IdentifiedBody`] is the whole mass of one *moving body's rigid
 //!   group* (the body created by joint `joint` and everything welded to it by
-//!   fixed joints), or, with [`Only::Patient`], the patient's share of it.
+//!   fixed joints), or the robot's or the patient's share of it (below).
 //!   `com` is measured from the body origin (the joint's point) and `inertia`
 //!   is about the centre of mass, both in the body frame (parallel to the
 //!   ground frame at `q = 0`), `[xx, yy, zz, xy, xz, yz]` with `xy = −∫ x y dm`,
@@ -38,11 +38,16 @@
 //! joint with friction and every skin contact. The identified numbers hold at
 //! the lengths of that size: folding another size is refused, and evaluating
 //! another size (`eval --size`) mixes this size's masses with that size's
-//! lengths.
+//! lengths. The layout's `doc` then names the file, so the emitted module
+//! says which parameters it has.
+//!
+//! [`Identified::from_layout`] gives a layout's own values at one size, lumped
+//! per group (the prior of an identification; applied, it changes no torque).
 //!
 //! ## The file
-//! [`Identified::to_yaml`] writes it (deterministic; every number in Rust's
-//! shortest form that reads back to the same bits), [`Identified::from_yaml`]
+//! [`Identified::to_yaml`] gives it (deterministic; every number in Rust's
+//! shortest form that reads back to the same bits) and [`Identified::write`]
+//! writes it atomically; [`Identified::from_yaml`]
 //! and [`Identified::from_file`] read it strictly (unknown keys, non-finite
 //! numbers and negative masses are errors at their `file:line:column`):
 //!
