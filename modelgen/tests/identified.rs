@@ -292,6 +292,10 @@ fn a_heavier_forearm_raises_the_gravity_torque_as_m_g_x_cos_q() {
         let g = out["gravity"][0].as_f64().unwrap();
         assert!(close(g, 2.5 * 9.81 * 0.2 * q.cos(), 1e-12), "q = {q}: {g}");
     }
+    // The identified size is the default size.
+    let out = eval(&["eval", path.to_str().unwrap(), "--q", "0.3", "--identified", file.to_str().unwrap()]);
+    assert_eq!(out["size"], "large");
+    assert!(close(out["gravity"][0].as_f64().unwrap(), 2.5 * 9.81 * 0.2 * 0.3f64.cos(), 1e-12));
     // And the layout's own values give its own torque.
     let own = eval(&["eval", path.to_str().unwrap(), "--size", "large", "--q", "0"]);
     let m = &lumped(&l, size, Only::All).bodies[0];

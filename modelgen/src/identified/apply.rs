@@ -166,6 +166,8 @@ fn apply(layout: &Layout, id: &Identified, file: &str, at: &Locations, fold: Opt
         });
     }
     let mut out = layout.clone();
+    // The values hold at that size's lengths: it is the default from now on.
+    out.default_size = size;
     let what = layout.doc.trim_end().trim_end_matches('.');
     out.doc = format!(
         "{what}, with the parameters identified in `{file}` (`only: {}` at size `{}`)",

@@ -36,9 +36,10 @@
 //! file must name the layout, the arm (`side`, after `--side`) and one of its
 //! size presets, list every moving body and, unless `only: patient`, every
 //! joint with friction and every skin contact. The identified numbers hold at
-//! the lengths of that size: folding another size is refused, and evaluating
-//! another size (`eval --size`) mixes this size's masses with that size's
-//! lengths. The layout's `doc` then names the file, so the emitted module
+//! the lengths of that size: it becomes the layout's default size (of
+//! `eval`, `simulate`, `urdf` and the emitted `Params::default()`), folding
+//! another size is refused, and evaluating another size (`eval --size`)
+//! mixes this size's masses with that size's lengths. The layout's `doc` then names the file, so the emitted module
 //! says which parameters it has.
 //!
 //! [`Identified::from_layout`] gives a layout's own values at one size, lumped
