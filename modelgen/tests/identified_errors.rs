@@ -178,3 +178,26 @@ fn a_value_without_its_text_is_placed_as_to_yaml_writes_it() {
     let e = l.with_identified(&id, "id.yaml").unwrap_err().to_string();
     assert!(e.starts_with(&format!("id.yaml:{line}:{column}: at `identified.layout`: ")), "{e}");
 }
+
+#[test]
+fn a_patient_file_lists_the_bodies_that_carry_the_patient() {
+    let dir = temp_dir("patient");
+    let path = layout_path("upper_limb_serial.yaml");
+    let l = layout("upper_limb_serial.yaml");
+    let full = lumped(&l, l.size("large").unwrap(), Only::Patient);
+    // The patient's upper arm, forearm and hand are on E, G and R: the others may go.
+    let carried = |b: &modelgen::identified::IdentifiedBody| ["E", "G", "R"].contains(&b.joint.as_str());
+    let some = Identified { bodies: full.bodies.iter().filter(|b| carried(b)).cloned().collect(), ..full.clone() };
+    let args = |file: &std::path::Path| {
+        let q = "0.3,-0.4,0.5,0.9,-0.2,0.1,0.35";
+        eval(&["eval", path.to_str().unwrap(), "--q", q, "--identified", file.to_str().unwrap()])
+    };
+    let (a, b) = (args(&write(&dir, "full.yaml", &full.to_yaml())), args(&write(&dir, "some.yaml", &some.to_yaml())));
+    assert_eq!(numbers(&a["torque"]), numbers(&b["torque"]));
+    let too_few = Identified { bodies: some.bodies[1..].to_vec(), ..some };
+    let file = write(&dir, "too_few.yaml", &too_few.to_yaml());
+    let (ok, _, err) = run(&["check", path.to_str().unwrap(), "--identified", file.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains("no entry for the moving body `E`"), "{err}");
+    assert!(err.contains("a `bodies:` entry of the layout is on it"), "{err}");
+}

@@ -154,15 +154,26 @@ fn apply(layout: &Layout, id: &Identified, file: &str, at: &Locations, fold: Opt
             });
         }
     }
-    if let Some(&b) = moving.iter().find(|b| !entry_of.contains_key(b)) {
+    // Every moving body needs an entry; with `only: patient`, every one that
+    // carries a `bodies:` entry (on the others nothing is replaced).
+    let carries_patient =
+        |b: usize| layout.inertias.iter().any(|i| root[i.body] == b && i.source == InertiaSource::Body);
+    let needed = |b: &&usize| id.only != Only::Patient || carries_patient(**b);
+    if let Some(&b) = moving.iter().filter(needed).find(|b| !entry_of.contains_key(b)) {
         return Err(Error::IdentifiedMissing {
             site: site("bodies"),
             what: "moving body",
             name: joint_names[b - 1].to_string(),
-            hint: format!(
-                "add `- {{ joint: {}, mass: …, com: […], inertia: […] }}` (zeros when the group has nothing of this kind)",
-                joint_names[b - 1]
-            ),
+            hint: match id.only {
+                Only::Patient => format!(
+                    "a `bodies:` entry of the layout is on it: add `- {{ joint: {}, mass: …, com: […], inertia: […] }}`, the patient's share",
+                    joint_names[b - 1]
+                ),
+                _ => format!(
+                    "add `- {{ joint: {}, mass: …, com: […], inertia: […] }}` (zeros when the group has nothing of this kind)",
+                    joint_names[b - 1]
+                ),
+            },
         });
     }
     let mut out = layout.clone();
@@ -177,7 +188,8 @@ fn apply(layout: &Layout, id: &Identified, file: &str, at: &Locations, fold: Opt
     out.inertias.retain(|i| root[i.body] == 0 || !replaced(id.only, i.source));
     let number = ParamExpr::Number;
     for &b in &moving {
-        let e = &id.bodies[entry_of[&b]];
+        let Some(&k) = entry_of.get(&b) else { continue };
+        let e = &id.bodies[k];
         if e.mass == 0.0 && e.com.iter().chain(&e.inertia).all(|&v| v == 0.0) {
             continue;
         }

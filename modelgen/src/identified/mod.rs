@@ -34,7 +34,8 @@
 //! and puts one constant inertia per entry on the moving body itself; the
 //! listed friction coefficients become constants, smoothing scales stay. The
 //! file must name the layout, the arm (`side`, after `--side`) and one of its
-//! size presets, list every moving body and, unless `only: patient`, every
+//! size presets, list every moving body (with `only: patient`, every one
+//! with a `bodies:` entry on its group) and, unless `only: patient`, every
 //! joint with friction and every skin contact. The identified numbers hold at
 //! the lengths of that size: it becomes the layout's default size (of
 //! `eval`, `simulate`, `urdf` and the emitted `Params::default()`), folding
@@ -97,7 +98,8 @@ pub struct Identified {
     pub size: String,
     /// What was identified.
     pub only: Only,
-    /// One entry per moving body, in body order.
+    /// One entry per moving body, in body order (with [`Only::Patient`], at
+    /// least one per moving body that carries a `bodies:` entry).
     pub bodies: Vec<IdentifiedBody>,
     /// One entry per joint with friction, in joint order (empty for [`Only::Patient`]).
     pub joint_friction: Vec<IdentifiedFriction>,
