@@ -9,7 +9,7 @@ use clap::ValueEnum;
 use modelgen::expr::TextStyle;
 use modelgen::identified::Only;
 use modelgen::identify::{self, Comparison, Filtering, Identification, Measurements};
-use modelgen::layout::Inertia;
+use modelgen::layout::{Inertia, InertiaSource};
 use modelgen::model::StandardNames;
 use modelgen::Model;
 use serde_json::{json, Map, Value};
@@ -135,8 +135,8 @@ pub(crate) fn run(args: &IdentifyArgs) -> Result<(), Failure> {
 }
 
 /// Whether a mass item is the patient's: one of the layout's `bodies:`.
-fn is_patient(_inertia: &Inertia) -> bool {
-    false
+fn is_patient(inertia: &Inertia) -> bool {
+    inertia.source == InertiaSource::Body
 }
 
 fn per_coordinate(model: &Model, values: &[f64]) -> Map<String, Value> {
@@ -288,6 +288,7 @@ fn write_outputs(
             })
             .collect()
     };
+    r.identified.write(&dir.join("identified.yaml"))?;
     let columns = if model.layout.dof() > 1 { 2 } else { 1 };
     let title = format!("{}: measured and predicted joint torques", model.layout.name);
     figure(dir, "torque_fit", &title, &panels(&r.fit), columns)

@@ -422,6 +422,7 @@ fn to_identified(
     }
     Identified {
         layout: layout.name.clone(),
+        side: layout.side,
         size: layout.sizes[options.size].name.clone(),
         only: options.only,
         bodies,
