@@ -32,6 +32,9 @@ pub mod emit;
 pub mod error;
 #[doc(hidden)]
 pub mod escape;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
+pub mod excite;
 #[doc(hidden)]
 pub mod expr;
 pub mod identified;

@@ -18,6 +18,7 @@ macro_rules! outln {
 mod doc;
 mod errata;
 mod eval;
+mod excite;
 mod finite;
 mod plots;
 mod regressor_json;
@@ -87,6 +88,8 @@ enum Command {
     },
     /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
     Simulate(simulate::SimulateArgs),
+    /// Optimize an exciting trajectory for identification: CSV and exercise file.
+    Excite(excite::ExciteArgs),
     /// Write a synthetic serial chain layout (mixed axes, generic inertia) for scaling studies.
     Synth(synth::SynthArgs),
     /// Write the URDF of a `serial` layout at one size preset.
@@ -160,6 +163,7 @@ pub(crate) fn run() -> i32 {
         Command::Simulate(args) => simulate::run(args),
         Command::Doc(args) => doc::run(args),
         Command::Synth(args) => synth::run(args),
+        Command::Excite(args) => excite::run(args),
         Command::Errata { output } => errata::run(output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };

@@ -17,6 +17,7 @@
 //!   - reach: { to: reach, duration: 1.5, repetitions: 1 }                   # min-jerk out and back
 //!   - sinusoid: { coordinate: theta3, amplitude: 0.3, frequency: 0.5, cycles: 2 }
 //!   - hold: { duration: 0.5 }
+//!   - fourier: { period: 10, periods: 1, coefficients: { theta4: { q0: 0.5, a: [0.2], b: [0.0] } } }
 //! patient_force: { point: T, force: [0, 0, -5] }   # [N], ground frame, at an interaction point
 //! ```
 //!
@@ -31,7 +32,9 @@
 //!
 //! Minimum-jerk legs follow `s(τ) = 10τ³ − 15τ⁴ + 6τ⁵` (rest to rest). A
 //! sinusoid is `q = c + A sin(2π f t)` about the pose it starts from, for whole
-//! cycles, so it ends where it began. Every sampled pose is checked against
+//! cycles, so it ends where it began. A `fourier` segment is a finite Fourier
+//! series per listed coordinate for whole periods, as `modelgen excite` writes
+//! it (see [`super::fourier_segment`]). Every sampled pose is checked against
 //! `range_of_motion`.
 //!
 //! Every number is checked where it is read (file:line:column in the error):
@@ -42,7 +45,9 @@
 //! each component within ±[`MAX_FORCE`]. The total work is bounded separately,
 //! before a simulation starts (see [`crate::Limits`]).
 
+use super::fourier_segment::{Context, RawFourier};
 use crate::error::{closest, Error, Result, Site};
+use crate::excite::fourier::Series;
 use crate::layout::locate::Locations;
 use crate::layout::Layout;
 use serde::Deserialize;
@@ -104,6 +109,7 @@ enum RawSegment {
     Hold {
         duration: f64,
     },
+    Fourier(RawFourier),
 }
 
 fn one() -> u32 {
@@ -142,6 +148,16 @@ pub enum Segment {
     },
     /// Stay still \[s\].
     Hold(f64),
+    /// A finite Fourier series per listed coordinate (the others hold
+    /// still), absolute, for whole periods.
+    Fourier {
+        /// `(coordinate index, series)`.
+        series: Vec<(usize, Series)>,
+        /// Period \[s\].
+        period: f64,
+        /// Number of periods.
+        periods: u32,
+    },
 }
 
 /// A validated exercise.
@@ -331,6 +347,18 @@ impl Exercise {
                 RawSegment::Hold { duration } => {
                     Segment::Hold(positive(&format!("{path}.hold.duration"), *duration, "duration [s]")?)
                 }
+                RawSegment::Fourier(raw) => {
+                    let cx = Context {
+                        site: &site,
+                        coordinate: &coordinate,
+                        names: &names,
+                        control_rate,
+                        current: &current,
+                        range: &range,
+                    };
+                    let (series, period, periods) = raw.validate(&format!("{path}.fourier"), &cx)?;
+                    Segment::Fourier { series, period, periods }
+                }
             };
             // The extreme poses of the segment must be within range.
             let extremes: Vec<Vec<f64>> = match &seg {
@@ -341,7 +369,8 @@ impl Exercise {
                     b[*coordinate] -= amplitude;
                     vec![a, b]
                 }
-                Segment::Hold(_) => vec![],
+                // Checked on a grid where read.
+                Segment::Hold(_) | Segment::Fourier { .. } => vec![],
             };
             for pose in extremes.iter().chain(std::iter::once(&current)) {
                 for (i, (&v, &(lo, hi))) in pose.iter().zip(&range).enumerate() {
@@ -428,6 +457,7 @@ fn segment_duration(seg: &Segment) -> f64 {
         Segment::MinJerk { duration, repetitions, .. } => 2.0 * duration * f64::from(*repetitions),
         Segment::Sinusoid { frequency, cycles, .. } => f64::from(*cycles) / frequency,
         Segment::Hold(d) => *d,
+        Segment::Fourier { period, periods, .. } => period * f64::from(*periods),
     }
 }
 
@@ -459,6 +489,14 @@ fn sample(seg: &Segment, from: &[f64], t: f64) -> Desired {
             d
         }
         Segment::Hold(_) => Desired { q: from.to_vec(), qd: vec![0.0; n], qdd: vec![0.0; n] },
+        Segment::Fourier { series, period, .. } => {
+            let w = 2.0 * std::f64::consts::PI / period;
+            let mut d = Desired { q: from.to_vec(), qd: vec![0.0; n], qdd: vec![0.0; n] };
+            for (i, s) in series {
+                (d.q[*i], d.qd[*i], d.qdd[*i]) = s.eval(w, t);
+            }
+            d
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 
 pub mod bounds;
 pub mod exercise;
+pub mod fourier_segment;
 pub mod run;
 mod sample;
 
