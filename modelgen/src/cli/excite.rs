@@ -27,10 +27,10 @@ pub(crate) struct ExciteArgs {
     #[arg(long, default_value_t = 5)]
     harmonics: usize,
     /// Period [s].
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
     period: f64,
     /// Rate of the written samples [Hz].
-    #[arg(long, default_value_t = 1000.0)]
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
     rate: f64,
     /// Periods written to the CSV and the exercise.
     #[arg(long, default_value_t = 1)]
@@ -45,13 +45,13 @@ pub(crate) struct ExciteArgs {
     #[arg(long)]
     exercise: Option<PathBuf>,
     /// Velocity limit, `V` for every coordinate or `c=V` for one (repeatable) [rad/s or m/s].
-    #[arg(long = "max-velocity", value_name = "V|c=V")]
+    #[arg(long = "max-velocity", value_name = "V|c=V", allow_hyphen_values = true)]
     max_velocity: Vec<String>,
     /// Seed of the search: the same seed gives the same files.
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Objective evaluations of the search (more: slower, better conditioned).
-    #[arg(long, default_value_t = 3000)]
+    #[arg(long, default_value_t = 1000)]
     evaluations: usize,
     /// What to print: a summary, or JSON.
     #[arg(long, value_enum, default_value = "text")]

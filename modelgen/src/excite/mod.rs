@@ -300,7 +300,7 @@ impl Excitation {
                     let limit = if q < l.min { l.min } else { l.max };
                     return Err(ExciteError::LimitBroken { what: "range", name: name(), t: row[0], value: q, limit });
                 }
-                if !(qd.abs() <= l.max_velocity) {
+                if qd.is_nan() || qd.abs() > l.max_velocity {
                     return Err(ExciteError::LimitBroken {
                         what: "velocity",
                         name: name(),
