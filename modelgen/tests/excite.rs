@@ -318,3 +318,23 @@ fn fourier_segments_are_checked_where_read() {
         assert!(err.contains(place) && err.contains(fragment) && err.contains("hint:"), "{segment}: {err}");
     }
 }
+
+#[test]
+fn ranges_come_from_the_flag_then_the_exercise_then_the_default() {
+    let dir = fresh_dir("sources");
+    let exercise = root().join("generated/exercises/elbow_flexion.yaml").display().to_string();
+    let elbow = layout("elbow.yaml");
+    let limits = |extra: &[&str]| {
+        let mut args = vec!["--exercise", exercise.as_str()];
+        args.extend(extra);
+        excite(&elbow, &dir.join("traj.csv"), &args)["limits"]["theta4"].clone()
+    };
+    let from_exercise = limits(&[]);
+    assert_eq!((from_exercise["min"].as_f64(), from_exercise["max"].as_f64()), (Some(-0.1), Some(2.2)));
+    assert_eq!(from_exercise["range_from"], "exercise");
+    let from_flag = limits(&["--range", "theta4=0.2,0.9"]);
+    assert_eq!((from_flag["min"].as_f64(), from_flag["max"].as_f64()), (Some(0.2), Some(0.9)));
+    assert_eq!(from_flag["range_from"], "--range");
+    let yaml = std::fs::read_to_string(dir.join("traj.yaml")).unwrap();
+    assert!(yaml.contains("  theta4: [0.2, 0.9]\n"), "the limits are the exercise's range of motion:\n{yaml}");
+}

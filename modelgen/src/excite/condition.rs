@@ -10,7 +10,7 @@
 use super::fourier::Fourier;
 use crate::expr::{Env, Tape};
 use crate::model::Model;
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::DMatrix;
 
 /// The base regressor of a model, compiled, at one parameter vector.
 pub struct Stack {
@@ -58,16 +58,35 @@ impl Stack {
         w
     }
 
-    /// `ln(σ_max / σ_min)` of `W` from the eigenvalues of `Wᵀ W`; a rank
-    /// deficiency (or a non-finite entry) gives a large finite value, so an
-    /// optimizer can still compare candidates.
+    /// `ln(σ_max / σ_min)` of `W` from the eigenvalues of `Wᵀ W`, accumulated
+    /// row by row (its lower triangle, skipping the regressor's structural
+    /// zeros); a rank deficiency (or a non-finite entry) gives a large finite
+    /// value, so an optimizer can still compare candidates.
     pub fn log_condition(&mut self, trajectory: &Fourier, times: &[f64]) -> f64 {
-        let w = self.matrix(trajectory, times);
-        if w.iter().any(|v| !v.is_finite()) {
-            return f64::MAX;
+        let n = self.columns;
+        let mut gram = DMatrix::<f64>::zeros(n, n);
+        let g = gram.as_mut_slice();
+        let ext: [f64; 0] = [];
+        for &t in times {
+            let (q, qd, qdd) = trajectory.eval(t);
+            let env = Env { params: &self.params, q: &q, qd: &qd, qdd: &qdd, ext: &ext };
+            self.tape.eval_into(&env, &mut self.buffer);
+            if self.buffer.iter().any(|v| !v.is_finite()) {
+                return f64::MAX;
+            }
+            for row in self.buffer.chunks_exact(n) {
+                for (k, &rk) in row.iter().enumerate() {
+                    if rk != 0.0 {
+                        // Column k (column-major), rows k.. : the lower triangle.
+                        for (gl, &rl) in g[k * n + k..(k + 1) * n].iter_mut().zip(&row[k..]) {
+                            *gl += rk * rl;
+                        }
+                    }
+                }
+            }
         }
-        let gram = w.tr_mul(&w);
-        let eigen = SymmetricEigen::new(gram).eigenvalues;
+        // Reads only the lower triangle.
+        let eigen = gram.symmetric_eigenvalues();
         let max = eigen.max();
         let min = eigen.min();
         if max.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
@@ -96,4 +115,25 @@ pub fn rank(w: &DMatrix<f64>) -> usize {
     let s = w.singular_values();
     let tol = s.max() * w.nrows().max(w.ncols()) as f64 * f64::EPSILON;
     s.iter().filter(|&&v| v > tol).count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::excite::fourier::Series;
+
+    #[test]
+    fn the_gram_objective_is_the_log_of_the_condition_number() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated/layouts/scara.yaml");
+        let layout = crate::Layout::from_file(path).unwrap();
+        let model = Model::new(&layout);
+        let mut stack = Stack::new(&model, layout.parameter_values(layout.default_size)).unwrap();
+        let series = |k: f64| Series::at_rest(0.1 * k, &[0.3 * k, -0.2], &[0.1, 0.2 * k]);
+        let trajectory = Fourier { period: 2.0, series: (1..=4).map(|k| series(k as f64)).collect() };
+        let times: Vec<f64> = (0..30).map(|j| j as f64 / 15.0).collect();
+        let direct = condition_number(&stack.matrix(&trajectory, &times)).ln();
+        let gram = stack.log_condition(&trajectory, &times);
+        assert!((direct - gram).abs() < 1e-6, "{direct} vs {gram}");
+        assert_eq!(rank(&stack.matrix(&trajectory, &times)), stack.columns());
+    }
 }
