@@ -200,6 +200,7 @@ fn bad_input_names_its_flag() {
         (vec!["--rate", "inf"], "--rate: expected a positive, finite rate"),
         (vec!["--samples", "3"], "--samples: expected"),
         (vec!["--periods", "0"], "--periods"),
+        (vec!["--periods", "200"], "is 2000000 rows, expected 1 to 1000 periods and at most 1000000 rows"),
         (vec!["--evaluations", "0"], "--evaluations"),
         (vec!["--size", "giant"], "unknown size `giant`"),
         (vec!["--exercise", "/nonexistent/ex.yaml"], "cannot read"),

@@ -52,8 +52,8 @@ pub const MAX_PERIOD: f64 = 3600.0;
 pub const MAX_RATE: f64 = 1e5;
 /// Most periods written.
 pub const MAX_PERIODS: u32 = 1000;
-/// Most CSV rows written.
-pub const MAX_ROWS: u64 = 10_000_000;
+/// Most CSV rows written (16 min at 1 kHz; some 550 MB for a 7-DOF arm).
+pub const MAX_ROWS: u64 = 1_000_000;
 /// Most instants per period of the condition number.
 pub const MAX_SAMPLES: usize = 100_000;
 /// Most objective evaluations.
