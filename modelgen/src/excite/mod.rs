@@ -113,6 +113,28 @@ pub struct Options {
     pub evaluations: usize,
 }
 
+impl Default for Options {
+    /// The CLI's defaults: the layout's first size preset (set `size` to
+    /// `layout.default_size` for its default), 5 harmonics, a 10 s period,
+    /// 1 kHz, one period, 100 instants, the ranges and velocity limits of
+    /// the module doc, seed 0, 1000 evaluations.
+    fn default() -> Options {
+        Options {
+            size: 0,
+            harmonics: 5,
+            period: 10.0,
+            rate: 1000.0,
+            periods: 1,
+            samples: 100,
+            ranges: Vec::new(),
+            exercise_range: None,
+            max_velocity: Vec::new(),
+            seed: 0,
+            evaluations: 1000,
+        }
+    }
+}
+
 /// An optimized exciting trajectory.
 #[derive(Debug, Clone)]
 pub struct Excitation {
@@ -312,5 +334,24 @@ impl Excitation {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn excite_with_the_defaults_keeps_the_limits() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated/layouts/elbow.yaml");
+        let layout = crate::Layout::from_file(path).unwrap();
+        let model = Model::new(&layout);
+        let options = Options { size: layout.default_size, evaluations: 50, ..Default::default() };
+        let found = excite(&model, &options).unwrap();
+        assert!(found.condition_number <= found.initial_condition_number);
+        assert_eq!(found.times.len(), 100);
+        found.check(&layout, 1000.0, 1).unwrap();
+        let (q, qd, qdd) = found.trajectory.eval(0.0);
+        assert!(q[0].abs() <= 1.0 && qd[0].abs() < 1e-12 && qdd[0].abs() < 1e-12);
     }
 }
