@@ -64,8 +64,18 @@ fn excite(layout_file: &str, out: &Path, extra: &[&str]) -> Value {
 fn rates_are_the_derivatives_of_the_positions_and_the_limits_hold() {
     let dir = fresh_dir("derivatives");
     let csv = dir.join("traj.csv");
-    let extra =
-        ["--range", "theta1=-0.3,0.9", "--range", "P=-0.05,0.02", "--max-velocity", "0.8", "--max-velocity", "P=0.05"];
+    let extra = [
+        "--range",
+        "theta1=-0.3,0.9",
+        "--range",
+        "P=-0.05,0.02",
+        "--max-velocity",
+        "0.8",
+        "--max-velocity",
+        "P=0.05",
+        "--max-acceleration",
+        "theta4=0.7",
+    ];
     let doc = excite(&layout("scara.yaml"), &csv, &extra);
     let (header, rows) = read_csv(&csv);
     let coords = ["theta1", "theta2", "P", "theta4"];
@@ -93,6 +103,13 @@ fn rates_are_the_derivatives_of_the_positions_and_the_limits_hold() {
         let (q, qd, qdd) = (column(0), column(1), column(2));
         assert!(q.iter().all(|x| (lo..=hi).contains(x)), "{c} leaves [{lo}, {hi}]");
         assert!(qd.iter().all(|x| x.abs() <= v), "{c} is faster than {v}");
+        match limits.get("max_acceleration").and_then(Value::as_f64) {
+            Some(a) => {
+                assert_eq!((*c, a), ("theta4", 0.7));
+                assert!(qdd.iter().all(|x| x.abs() <= a), "{c} accelerates more than {a}");
+            }
+            None => assert_ne!(*c, "theta4", "no acceleration limit unless asked for"),
+        }
         assert!(qd[0].abs() < 1e-12 && qdd[0].abs() < 1e-12, "{c} starts at rest");
         // Central differences: error h²/6 |q⃛|, far below these tolerances.
         let scale = |x: &[f64]| x.iter().fold(0.0_f64, |m, y| m.max(y.abs())).max(1e-9);
@@ -192,6 +209,11 @@ fn bad_input_names_its_flag() {
         (vec!["--range", "theta1=0,1", "--range", "theta1=0,2"], "given twice"),
         (vec!["--max-velocity", "-1"], "--max-velocity: the limit of `every coordinate` must be positive"),
         (vec!["--max-velocity", "thetaa1=1"], "did you mean `theta1`?"),
+        (vec!["--max-acceleration", "theta1=0"], "--max-acceleration: the limit of `theta1` must be positive"),
+        (
+            vec!["--max-acceleration", "1", "--max-acceleration", "2"],
+            "--max-acceleration: coordinate `every coordinate` is given twice",
+        ),
         (vec!["--harmonics", "0"], "--harmonics: expected a whole number from 2"),
         (vec!["--harmonics", "1000"], "--harmonics: expected a whole number from 2 to 50"),
         (vec!["--period", "0"], "--period: expected a positive"),

@@ -47,6 +47,9 @@ pub(crate) struct ExciteArgs {
     /// Velocity limit, `V` for every coordinate or `c=V` for one (repeatable) [rad/s or m/s].
     #[arg(long = "max-velocity", value_name = "V|c=V", allow_hyphen_values = true)]
     max_velocity: Vec<String>,
+    /// Acceleration limit, `A` for every coordinate or `c=A` for one (repeatable) [rad/s² or m/s²]; default: none.
+    #[arg(long = "max-acceleration", value_name = "A|c=A", allow_hyphen_values = true)]
+    max_acceleration: Vec<String>,
     /// Seed of the search: the same seed gives the same files.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -75,10 +78,11 @@ fn range(text: &str) -> Result<(String, f64, f64), Failure> {
     Ok((name.trim().to_string(), v[0], v[1]))
 }
 
-fn velocity(text: &str) -> Result<(Option<String>, f64), Failure> {
+/// `V` or `c=V` of `--flag`.
+fn limit(flag: &str, text: &str) -> Result<(Option<String>, f64), Failure> {
     match text.split_once('=') {
-        Some((name, v)) => Ok((Some(name.trim().to_string()), super::finite::number("max-velocity", v)?)),
-        None => Ok((None, super::finite::number("max-velocity", text)?)),
+        Some((name, v)) => Ok((Some(name.trim().to_string()), super::finite::number(flag, v)?)),
+        None => Ok((None, super::finite::number(flag, text)?)),
     }
 }
 
@@ -94,7 +98,9 @@ pub(crate) fn run(args: &ExciteArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
     let size = size_index(&layout, args.size.as_deref())?;
     let ranges = args.ranges.iter().map(|r| range(r)).collect::<Result<Vec<_>, _>>()?;
-    let max_velocity = args.max_velocity.iter().map(|v| velocity(v)).collect::<Result<Vec<_>, _>>()?;
+    let max_velocity = args.max_velocity.iter().map(|v| limit("max-velocity", v)).collect::<Result<Vec<_>, _>>()?;
+    let max_acceleration =
+        args.max_acceleration.iter().map(|v| limit("max-acceleration", v)).collect::<Result<Vec<_>, _>>()?;
     let exercise_range = match &args.exercise {
         None => None,
         Some(path) => {
@@ -114,6 +120,7 @@ pub(crate) fn run(args: &ExciteArgs) -> Result<(), Failure> {
         ranges,
         exercise_range,
         max_velocity,
+        max_acceleration,
         seed: args.seed,
         evaluations: args.evaluations,
     };
@@ -165,10 +172,12 @@ pub(crate) fn run(args: &ExciteArgs) -> Result<(), Failure> {
                     RangeSource::Exercise => "exercise",
                     RangeSource::Default => "default",
                 };
-                limits.insert(
-                    c.to_string(),
-                    json!({"min": l.min, "max": l.max, "max_velocity": l.max_velocity, "range_from": source}),
-                );
+                let mut limit =
+                    json!({"min": l.min, "max": l.max, "max_velocity": l.max_velocity, "range_from": source});
+                if let Some(a) = l.max_acceleration {
+                    limit["max_acceleration"] = json!(a);
+                }
+                limits.insert(c.to_string(), limit);
             }
             let doc = json!({
                 "condition_number": result.condition_number,

@@ -117,9 +117,11 @@ pub enum ExciteError {
         /// Largest magnitude accepted.
         max_abs: f64,
     },
-    /// A velocity limit not positive or not finite.
-    #[error("--max-velocity: the limit of `{name}` must be positive and finite, found {found}\n  hint: in rad/s (m/s for a prismatic joint), e.g. --max-velocity 1.0 or --max-velocity {name}=0.5")]
-    Velocity {
+    /// A velocity or acceleration limit not positive, not finite or too large.
+    #[error("{flag}: the limit of `{name}` must be positive and finite, found {found}\n  hint: in rad/s or rad/s² (m/s, m/s² for a prismatic joint), e.g. {flag} 1.0, or {flag} c=0.5 for one coordinate")]
+    Limit {
+        /// The flag.
+        flag: &'static str,
         /// The coordinate (or `every coordinate`).
         name: String,
         /// What was given.
@@ -129,7 +131,7 @@ pub enum ExciteError {
     /// the parametrization keeps every trajectory inside).
     #[error("the trajectory breaks the {what} limit of `{name}` at t = {t} s: {value} against {limit}\n  hint: this is a bug in modelgen excite; please report it with the command line")]
     LimitBroken {
-        /// `range` or `velocity`.
+        /// `range`, `velocity` or `acceleration`.
         what: &'static str,
         /// The coordinate.
         name: String,
@@ -141,7 +143,7 @@ pub enum ExciteError {
         limit: f64,
     },
     /// No trajectory tried makes the stacked base regressor full rank.
-    #[error("no trajectory tried excites every base parameter: the stacked base regressor has rank {rank} of N_BASE = {n_base}\n  hint: widen the ranges (--range) and the velocity limit, raise --harmonics or --samples")]
+    #[error("no trajectory tried excites every base parameter: the stacked base regressor has rank {rank} of N_BASE = {n_base}\n  hint: widen the ranges (--range) and the velocity and acceleration limits, raise --harmonics or --samples")]
     Unexcited {
         /// The numeric rank reached.
         rank: usize,

@@ -17,8 +17,8 @@
 //! starts and ends at rest at `q(0)`, and repeating periods is smooth.
 //!
 //! **Bounds between samples.** [`Series::extremes`] gives the range of `q` and
-//! the largest `|q̇|` over the whole period, not only on a grid: the grid's
-//! extremes widened by `h²/8 · max|f''|` (a smooth `f` exceeds its grid
+//! the largest `|q̇|` and `|q̈|` over the whole period, not only on a grid: the
+//! grid's extremes widened by `h²/8 · max|f''|` (a smooth `f` exceeds its grid
 //! maximum by at most that between grid points `h` apart), with `max|f''|`
 //! bounded above by the sum of the harmonics' amplitudes.
 
@@ -75,7 +75,7 @@ impl Series {
         (q, qd, qdd)
     }
 
-    /// Upper bound of `|d^n/dt^n (q − q0)|` over all t, n = 0..=3.
+    /// Upper bound of `|d^n/dt^n (q − q0)|` over all t, n = 0..=4.
     fn derivative_bound(&self, omega: f64, n: i32) -> f64 {
         self.a
             .iter()
@@ -85,22 +85,24 @@ impl Series {
             .sum()
     }
 
-    /// `(min q, max q, max |q̇|)` over the whole period (see the module doc),
-    /// from a grid of `grid` points widened to bound the values between them.
-    pub fn extremes(&self, period: f64, grid: usize) -> (f64, f64, f64) {
+    /// `(min q, max q, max |q̇|, max |q̈|)` over the whole period (see the
+    /// module doc), from a grid of `grid` points widened to bound the values
+    /// between them.
+    pub fn extremes(&self, period: f64, grid: usize) -> (f64, f64, f64, f64) {
         let omega = 2.0 * PI / period;
         let grid = grid.max(2);
         let h = period / grid as f64;
-        let (mut lo, mut hi, mut v) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64);
+        let (mut lo, mut hi, mut v, mut a) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64, 0.0_f64);
         for j in 0..grid {
-            let (q, qd, _) = self.eval(omega, j as f64 * h);
+            let (q, qd, qdd) = self.eval(omega, j as f64 * h);
             lo = lo.min(q);
             hi = hi.max(q);
             v = v.max(qd.abs());
+            a = a.max(qdd.abs());
         }
         let widen = h * h / 8.0;
-        let (dq, dv) = (widen * self.derivative_bound(omega, 2), widen * self.derivative_bound(omega, 3));
-        (lo - dq, hi + dq, v + dv)
+        let bound = |n| widen * self.derivative_bound(omega, n);
+        (lo - bound(2), hi + bound(2), v + bound(3), a + bound(4))
     }
 }
 
@@ -155,9 +157,9 @@ mod tests {
     #[test]
     fn extremes_bound_a_fine_grid() {
         let s = Series::at_rest(0.0, &[0.4, -0.3, 0.2], &[0.1, 0.0, -0.2]);
-        let (lo, hi, v) = s.extremes(2.0, 16);
-        let (flo, fhi, fv) = s.extremes(2.0, 100_000);
-        assert!(lo <= flo && hi >= fhi && v >= fv);
+        let (lo, hi, v, a) = s.extremes(2.0, 16);
+        let (flo, fhi, fv, fa) = s.extremes(2.0, 100_000);
+        assert!(lo <= flo && hi >= fhi && v >= fv && a >= fa);
         assert!(fhi - hi < 0.2 * (fhi - flo));
     }
 }

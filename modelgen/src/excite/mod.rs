@@ -7,7 +7,8 @@
 //! from an exercise's `range_of_motion`, else the default ±[`DEFAULT_RANGE_REVOLUTE`]
 //! rad (±[`DEFAULT_RANGE_PRISMATIC`] m for a prismatic joint; layouts have no
 //! joint limits yet); the velocity limit from `--max-velocity`, else
-//! [`DEFAULT_MAX_VELOCITY_REVOLUTE`] rad/s ([`DEFAULT_MAX_VELOCITY_PRISMATIC`] m/s).
+//! [`DEFAULT_MAX_VELOCITY_REVOLUTE`] rad/s ([`DEFAULT_MAX_VELOCITY_PRISMATIC`] m/s);
+//! an acceleration limit only where `--max-acceleration` gives one.
 //! Every candidate keeps them by construction, and the result is checked at
 //! every written sample ([`Excitation::check`]).
 //!
@@ -81,6 +82,8 @@ pub struct JointLimit {
     pub max: f64,
     /// Largest |q̇| \[rad/s or m/s\].
     pub max_velocity: f64,
+    /// Largest |q̈| \[rad/s² or m/s²\], if limited.
+    pub max_acceleration: Option<f64>,
     /// Where the range comes from.
     pub source: RangeSource,
 }
@@ -107,6 +110,8 @@ pub struct Options {
     pub exercise_range: Option<(Vec<(f64, f64)>, String)>,
     /// `--max-velocity` entries: a coordinate name (`None`: every coordinate) and the limit.
     pub max_velocity: Vec<(Option<String>, f64)>,
+    /// `--max-acceleration` entries, as `max_velocity`.
+    pub max_acceleration: Vec<(Option<String>, f64)>,
     /// Seed of the search.
     pub seed: u64,
     /// Objective evaluations of the search.
@@ -129,6 +134,7 @@ impl Default for Options {
             ranges: Vec::new(),
             exercise_range: None,
             max_velocity: Vec::new(),
+            max_acceleration: Vec::new(),
             seed: 0,
             evaluations: 1000,
         }
@@ -178,7 +184,7 @@ pub fn limits(layout: &Layout, options: &Options) -> Result<Vec<JointLimit>, Exc
             } else {
                 (DEFAULT_RANGE_REVOLUTE, DEFAULT_MAX_VELOCITY_REVOLUTE)
             };
-            JointLimit { min: -r, max: r, max_velocity: v, source: RangeSource::Default }
+            JointLimit { min: -r, max: r, max_velocity: v, max_acceleration: None, source: RangeSource::Default }
         })
         .collect();
     if let Some((range, file)) = &options.exercise_range {
@@ -198,28 +204,44 @@ pub fn limits(layout: &Layout, options: &Options) -> Result<Vec<JointLimit>, Exc
         check_range("--range", name, *lo, *hi)?;
         out[i] = JointLimit { min: *lo, max: *hi, source: RangeSource::Flag, ..out[i] };
     }
-    // An all-coordinates limit first, then per-coordinate ones override it.
-    let mut seen = vec![false; dof];
+    let velocity = per_coordinate(layout, "--max-velocity", &options.max_velocity)?;
+    let acceleration = per_coordinate(layout, "--max-acceleration", &options.max_acceleration)?;
+    for ((l, v), a) in out.iter_mut().zip(velocity).zip(acceleration) {
+        l.max_velocity = v.unwrap_or(l.max_velocity);
+        l.max_acceleration = a;
+    }
+    Ok(out)
+}
+
+/// The per-coordinate values of a `V | c=V` flag: an all-coordinates value
+/// first, then per-coordinate ones override it; each positive and finite.
+fn per_coordinate(
+    layout: &Layout,
+    flag: &'static str,
+    entries: &[(Option<String>, f64)],
+) -> Result<Vec<Option<f64>>, ExciteError> {
+    let mut out = vec![None; layout.dof()];
+    let mut seen = vec![false; layout.dof()];
     let mut every = false;
     for pass in [false, true] {
-        for (name, v) in options.max_velocity.iter().filter(|(n, _)| n.is_some() == pass) {
+        for (name, v) in entries.iter().filter(|(n, _)| n.is_some() == pass) {
             let shown = name.clone().unwrap_or_else(|| "every coordinate".into());
             if !(v.is_finite() && *v > 0.0 && *v <= MAX_POSITION) {
-                return Err(ExciteError::Velocity { name: shown, found: *v });
+                return Err(ExciteError::Limit { flag, name: shown, found: *v });
             }
             match name {
                 None => {
                     if std::mem::replace(&mut every, true) {
-                        return Err(ExciteError::Repeated { flag: "--max-velocity", name: shown });
+                        return Err(ExciteError::Repeated { flag, name: shown });
                     }
-                    out.iter_mut().for_each(|l| l.max_velocity = *v);
+                    out.iter_mut().for_each(|l| *l = Some(*v));
                 }
                 Some(n) => {
-                    let i = coordinate(layout, "--max-velocity", n)?;
+                    let i = coordinate(layout, flag, n)?;
                     if std::mem::replace(&mut seen[i], true) {
-                        return Err(ExciteError::Repeated { flag: "--max-velocity", name: n.clone() });
+                        return Err(ExciteError::Repeated { flag, name: n.clone() });
                     }
-                    out[i].max_velocity = *v;
+                    out[i] = Some(*v);
                 }
             }
         }
@@ -330,6 +352,18 @@ impl Excitation {
                         value: qd,
                         limit: l.max_velocity,
                     });
+                }
+                let qdd = row[1 + 2 * dof + i];
+                if let Some(limit) = l.max_acceleration {
+                    if qdd.is_nan() || qdd.abs() > limit {
+                        return Err(ExciteError::LimitBroken {
+                            what: "acceleration",
+                            name: name(),
+                            t: row[0],
+                            value: qdd,
+                            limit,
+                        });
+                    }
                 }
             }
         }

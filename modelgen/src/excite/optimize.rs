@@ -94,11 +94,12 @@ impl Space<'_> {
 
 /// `s` scaled and shifted into `limit` (over the whole period, see
 /// `Series::extremes`): the oscillation shrunk by the least factor ≤ 1 that
-/// fits the range and the velocity limit, then the offset clamped.
+/// fits the range, the velocity limit and any acceleration limit, then the
+/// offset clamped.
 pub fn fit(s: Series, limit: &JointLimit, period: f64, grid: usize) -> Series {
     let q0 = s.q0;
     let oscillation = Series { q0: 0.0, ..s };
-    let (lo, hi, v) = oscillation.extremes(period, grid);
+    let (lo, hi, v, acc) = oscillation.extremes(period, grid);
     // A hair inside, so rounding never puts a sample on the wrong side.
     let (width, vmax) = ((limit.max - limit.min) * (1.0 - 1e-9), limit.max_velocity * (1.0 - 1e-9));
     let mut scale: f64 = 1.0;
@@ -107,6 +108,11 @@ pub fn fit(s: Series, limit: &JointLimit, period: f64, grid: usize) -> Series {
     }
     if v > vmax {
         scale = scale.min(vmax / v);
+    }
+    if let Some(amax) = limit.max_acceleration.map(|a| a * (1.0 - 1e-9)) {
+        if acc > amax {
+            scale = scale.min(amax / acc);
+        }
     }
     let (lo, hi) = (lo * scale, hi * scale);
     // Keep a margin from both bounds (at most 1e-9 of the range, within the
