@@ -156,11 +156,7 @@ pub(crate) fn run(args: &ExciteArgs) -> Result<(), Failure> {
                 result.initial_condition_number,
                 elapsed
             );
-            outln!(
-                "wrote {} ({rows} rows, every range and velocity limit checked at every row) and {}",
-                files[0],
-                files[1]
-            );
+            outln!("wrote {} ({rows} rows, every limit checked at every row) and {}", files[0], files[1]);
         }
         Format::Json => {
             let mut coefficients = Map::new();
