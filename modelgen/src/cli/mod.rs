@@ -18,6 +18,7 @@ macro_rules! outln {
 mod doc;
 mod errata;
 mod eval;
+mod excite;
 mod finite;
 mod identify;
 mod plots;
@@ -92,6 +93,8 @@ enum Command {
     },
     /// Simulate a rehabilitation exercise: CSV, summary JSON and figures.
     Simulate(simulate::SimulateArgs),
+    /// Optimize an exciting trajectory for identification: CSV and exercise file.
+    Excite(excite::ExciteArgs),
     /// Identify the base parameters from measured joint positions and
     /// torques (CSV): values, standard deviations, a consistent parameter set.
     Identify(identify::IdentifyArgs),
@@ -169,6 +172,7 @@ pub(crate) fn run() -> i32 {
         Command::Identify(args) => identify::run(args),
         Command::Doc(args) => doc::run(args),
         Command::Synth(args) => synth::run(args),
+        Command::Excite(args) => excite::run(args),
         Command::Errata { output } => errata::run(output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
     };
