@@ -100,9 +100,26 @@ fn json_has_the_documented_keys_and_recovers_noise_free_parameters() {
     let overall = v["validation"]["overall_relative_rms"].as_f64().unwrap();
     assert!(overall < 1e-3, "{overall}");
     assert!(v["validation"]["relative_rms"]["theta4"].as_f64().is_some());
-    for file in ["torque_fit.svg", "torque_fit.png", "torque_validation.svg", "torque_validation.png"] {
+    for file in
+        ["torque_fit.svg", "torque_fit.png", "torque_validation.svg", "torque_validation.png", "identified.yaml"]
+    {
         assert!(out.join(file).is_file(), "{file}");
     }
+    // The consistent set in use: the same torques as the layout's own values
+    // (the data came from them), through `eval --identified`.
+    let identified = out.join("identified.yaml");
+    let state = ["--q", "0.7", "--qd", "0.4", "--qdd", "-1.5"];
+    let total = |extra: &[&str]| {
+        let mut args = vec!["eval", ELBOW];
+        args.extend(state);
+        args.extend(extra);
+        let o = modelgen(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        v["torque"]["total"][0].as_f64().unwrap()
+    };
+    let (own, fitted) = (total(&[]), total(&["--identified", identified.to_str().unwrap()]));
+    assert!((own - fitted).abs() <= 1e-3 * own.abs(), "{own} vs {fitted}");
 }
 
 #[test]
