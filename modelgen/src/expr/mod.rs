@@ -21,11 +21,13 @@ mod collect;
 mod derive;
 mod eval;
 mod parse;
+mod polynomial;
 mod subst;
 mod tape;
 mod text;
 
 pub use eval::Env;
+pub use polynomial::{Monomial, Polynomial, CANCELLED};
 pub use tape::Tape;
 pub use text::{latex_identifier, Names, Printer, TextStyle};
 
