@@ -55,5 +55,5 @@ fn show_prints_the_base_parameters() {
     let text = run(&["show", "generated/layouts/scara.yaml", "--quantity", "base-parameters"]);
     assert!(text.starts_with("# 12 base parameters of 44 standard ones"), "{text}");
     assert!(text.contains("J1.IzzR = J1.Izz + d1^2*J2.m\n"), "{text}");
-    assert!(text.contains("J2.IzzR = 2*d2*J3.mx + J2.Izz + J3.Izz\n"), "{text}");
+    assert!(text.contains("J2.IzzR = J2.Izz + J3.Izz + 2*d2*J3.mx\n"), "{text}");
 }

@@ -41,6 +41,9 @@ struct Block {
     latex_title: String,
     /// `(text label, LaTeX label, root)`.
     rows: Vec<(String, String, ExprId)>,
+    /// The rows already written out `(text, LaTeX)`, printed as they are
+    /// (the base parameters, see `modelgen::model::base_parameter_formula`).
+    shown: Option<Vec<(String, String)>>,
 }
 
 /// `upper_arm_cuff` → `\text{upper\_arm\_cuff}` (a subscript-safe name).
@@ -53,7 +56,7 @@ fn tex_name(name: &str) -> String {
 }
 
 fn block(title: &str, latex_title: &str, rows: Vec<(String, String, ExprId)>) -> Block {
-    Block { title: title.into(), latex_title: latex_title.into(), rows }
+    Block { title: title.into(), latex_title: latex_title.into(), rows, shown: None }
 }
 
 const INLINE_LIMIT: f64 = 120.0;
@@ -138,7 +141,7 @@ fn blocks(model: &Model) -> Vec<Block> {
             .zip(&base.combinations)
             .map(|(n, &e)| (n.clone(), format!("\\mathrm{{{}}}", n.replace('_', "\\_")), e))
             .collect();
-        out.push(block(
+        let mut b = block(
             &format!(
                 "Base parameters: {} combinations of the {} standard ones (per moving body m, m c, I about its origin in its frame; friction), the columns of base_regressor",
                 base.len(),
@@ -146,7 +149,16 @@ fn blocks(model: &Model) -> Vec<Block> {
             ),
             &format!("Base parameters: {} combinations of the {} standard ones", base.len(), reg.len()),
             rows,
-        ));
+        );
+        b.shown = Some(
+            (0..base.len())
+                .map(|j| {
+                    let text = |style| modelgen::model::base_parameter_formula(model, j, style);
+                    (text(TextStyle::Text), text(TextStyle::Latex))
+                })
+                .collect(),
+        );
+        out.push(b);
     }
     out
 }
@@ -247,6 +259,22 @@ angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
         let _ = writeln!(w);
     }
     for block in blocks(model) {
+        if let Some(shown) = &block.shown {
+            if latex {
+                let _ = writeln!(w, "\\subsection*{{{}}}\n\\begin{{align*}}", block.latex_title);
+                for ((_, tex, _), (_, formula)) in block.rows.iter().zip(shown) {
+                    let _ = writeln!(w, "{tex} &= {} \\\\", break_lines(formula));
+                }
+                let _ = writeln!(w, "\\end{{align*}}\n");
+            } else {
+                let _ = writeln!(w, "## {}\n\n```text", block.title);
+                for ((label, _, _), (formula, _)) in block.rows.iter().zip(shown) {
+                    let _ = writeln!(w, "{label} = {formula}");
+                }
+                let _ = writeln!(w, "```\n");
+            }
+            continue;
+        }
         let roots: Vec<ExprId> = block.rows.iter().map(|(_, _, r)| *r).collect();
         let long = tree_counts(&model.pool, &roots).flops() > INLINE_LIMIT * roots.len().max(1) as f64;
         let program = Program::schedule(&model.pool, &roots);

@@ -227,7 +227,6 @@ fn base_parameters(model: &Model, format: Format) -> Result<(), Failure> {
         out!("{}", modelgen::emit::rust_snippet(model, &pairs));
         return Ok(());
     }
-    let names = modelgen::model::StandardNames { layout: &model.layout, regressor: reg };
     let latex = format == Format::Latex;
     let style = if latex { TextStyle::Latex } else { TextStyle::Text };
     let heading = format!(
@@ -239,8 +238,8 @@ fn base_parameters(model: &Model, format: Format) -> Result<(), Failure> {
     if latex {
         outln!("\\begin{{align*}}");
     }
-    for (name, &e) in base.names.iter().zip(&base.combinations) {
-        let text = model.pool.display(e, &names, style);
+    for (j, name) in base.names.iter().enumerate() {
+        let text = modelgen::model::base_parameter_formula(model, j, style);
         if latex {
             outln!("\\mathrm{{{}}} &= {text} \\\\", name.replace('_', "\\_"));
         } else {

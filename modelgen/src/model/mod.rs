@@ -18,6 +18,7 @@
 //! differentiating positions, with much smaller expression DAGs; the unit tests
 //! check one against the other.
 
+mod base_display;
 mod base_parameters;
 mod crba;
 mod dynamics;
@@ -31,6 +32,7 @@ mod regroup;
 mod rigid;
 pub(crate) mod vec3;
 
+pub use base_display::{base_parameter_formula, BaseFormula};
 pub use dynamics::{christoffel, Dynamics, External};
 pub use regressor::BaseParameters;
 pub use regressor::{Regressor, StandardNames, StandardParameter, BODY_PARAMETER_SUFFIXES};
