@@ -1,7 +1,8 @@
 //! The regressor through the CLI: `eval`'s JSON keys are consistent with its
 //! own torques (`regressor · standard_parameters = inertial + coriolis +
 //! gravity + friction`, and the base pair gives the same), and `show
-//! --quantity base-parameters` prints the SCARA's regrouped parameters.
+//! --quantity base-parameters` prints the SCARA's regrouped parameters, and
+//! the serial upper limb's as the README shows them.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -56,4 +57,18 @@ fn show_prints_the_base_parameters() {
     assert!(text.starts_with("# 12 base parameters of 44 standard ones"), "{text}");
     assert!(text.contains("J1.IzzR = J1.Izz + d1^2*J2.m\n"), "{text}");
     assert!(text.contains("J2.IzzR = J2.Izz + J3.Izz + 2*d2*J3.mx\n"), "{text}");
+}
+
+/// The README's snippet of the serial upper limb's base parameters is what
+/// `show` prints now.
+#[test]
+fn the_readme_shows_current_base_parameters() {
+    let text = run(&["show", "generated/layouts/upper_limb_serial.yaml", "--quantity", "base-parameters"]);
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    for name in ["C.IxxR", "E.IxxR"] {
+        let line = text.lines().find(|l| l.starts_with(&format!("{name} = "))).unwrap();
+        assert!(readme.lines().any(|l| l == line), "README.md should show `{line}`");
+    }
+    assert!(text.contains("\nE.IxxR = E.Ixx - E.Izz + (l6 + l7)^2*(G.m + M.m + P.m + R.m)\n"), "{text}");
 }

@@ -108,16 +108,7 @@ impl BaseFormula {
             let members: Vec<(usize, bool)> = members.iter().map(|&(k, n)| (k, n && !all_negative)).collect();
             f.term(all_negative, q, &members)
         }));
-        let mut text = String::new();
-        for (i, (negative, body)) in pieces.iter().enumerate() {
-            let sign = match (i, negative) {
-                (0, true) => "-",
-                (0, false) => "",
-                (_, true) => " - ",
-                (_, false) => " + ",
-            };
-            let _ = write!(text, "{sign}{body}");
-        }
+        let mut text = signed(&pieces);
         if text.is_empty() {
             text.push('0');
         }
@@ -172,22 +163,50 @@ fn same(a: &Polynomial, b: &Polynomial) -> bool {
     a.len() == b.len() && a.terms().zip(b.terms()).all(|((ma, ca), (mb, cb))| ma == mb && close(ca, cb))
 }
 
-/// `c` as a short decimal (≤ 6 significant digits) or a small fraction when
-/// one is within [`SAME`], else in full: `(numerator, denominator)` text.
-fn number(c: f64) -> (String, Option<String>) {
+/// A printed number.
+enum Number {
+    /// A decimal of at most six significant digits.
+    Short(String),
+    /// A fraction `p/q`, `q ≤ 100`.
+    Fraction(String, String),
+    /// Every digit.
+    Full(String),
+}
+
+fn is_short(c: f64) -> bool {
+    !matches!(number(c), Number::Full(_))
+}
+
+/// `c` as a short decimal or a small fraction when one is within [`SAME`].
+fn number(c: f64) -> Number {
     for digits in 1..=6 {
         let v: f64 = format!("{:.*e}", digits - 1, c).parse().expect("a formatted number");
         if close(v, c) {
-            return (format!("{v}"), None);
+            return Number::Short(format!("{v}"));
         }
     }
     for q in 2..=100_i64 {
         let p = (c * q as f64).round();
         if p != 0.0 && close(p / q as f64, c) {
-            return (format!("{p}"), Some(format!("{q}")));
+            return Number::Fraction(format!("{p}"), format!("{q}"));
         }
     }
-    (format!("{c}"), None)
+    Number::Full(format!("{c}"))
+}
+
+/// `a - b + c` from `[(false, a), (true, b), (false, c)]`.
+fn signed(pieces: &[(bool, String)]) -> String {
+    let mut text = String::new();
+    for (i, (negative, body)) in pieces.iter().enumerate() {
+        let sign = match (i, negative) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        };
+        let _ = write!(text, "{sign}{body}");
+    }
+    text
 }
 
 struct Format<'a> {
@@ -241,9 +260,9 @@ impl Format<'_> {
         let mut parts = Vec::new();
         if !close(c, 1.0) || m.degree() == 0 {
             parts.push(match number(c) {
-                (p, None) => p,
-                (p, Some(q)) if self.latex() => format!("\\tfrac{{{p}}}{{{q}}}"),
-                (p, Some(q)) => format!("{p}/{q}"),
+                Number::Short(p) | Number::Full(p) => p,
+                Number::Fraction(p, q) if self.latex() => format!("\\tfrac{{{p}}}{{{q}}}"),
+                Number::Fraction(p, q) => format!("{p}/{q}"),
             });
         }
         for &(v, e) in m.factors() {
@@ -257,20 +276,14 @@ impl Format<'_> {
         parts.join(if self.latex() { " " } else { "*" })
     }
 
+    /// The terms of `p` as signed pieces, in display order.
+    fn pieces(&self, p: &Polynomial) -> Vec<(bool, String)> {
+        display_order(p).into_iter().map(|(m, c)| (c < 0.0, self.join(&self.product(c.abs(), m)))).collect()
+    }
+
     /// `p` expanded, as a signed sum.
     fn sum(&self, p: &Polynomial) -> String {
-        let mut s = String::new();
-        for (i, (m, c)) in display_order(p).into_iter().enumerate() {
-            let body = self.join(&self.product(c.abs(), m));
-            let sign = match (i, c < 0.0) {
-                (0, true) => "-",
-                (0, false) => "",
-                (_, true) => " - ",
-                (_, false) => " + ",
-            };
-            let _ = write!(s, "{sign}{body}");
-        }
-        s
+        signed(&self.pieces(p))
     }
 
     /// The factors of a coefficient `q` whose first term is positive: `[]`
@@ -295,21 +308,23 @@ impl Format<'_> {
         if parts == ["1"] {
             parts.clear();
         }
-        parts.push(match self.square_root(&rest) {
-            Some(root) => self.power(&self.paren(&self.sum(&root)), 2),
+        parts.push(match self.squares(&rest) {
+            Some(pieces) if pieces.len() == 1 && !pieces[0].0 => pieces.into_iter().next().expect("one").1,
+            Some(pieces) => self.paren(&signed(&pieces)),
             None => self.paren(&self.sum(&rest)),
         });
         parts
     }
 
-    /// `r` with `r · r = p` when `p` is the square of a sum of at least two
-    /// parameters with coefficients (`l6^2 + 2*l6*l7 + l7^2`).
-    fn square_root(&self, p: &Polynomial) -> Option<Polynomial> {
+    /// `(c, r)` with `c r² = p` when `p` is `c` times the square of a sum of
+    /// at least two parameters whose coefficients (the first 1) are short
+    /// numbers: `l6^2 + 2*l6*l7 + l7^2 = (l6 + l7)^2`.
+    fn square_root(p: &Polynomial) -> Option<(f64, Polynomial)> {
         let terms: Vec<(&Monomial, f64)> = p.terms().collect();
         let squares: Vec<(Var, f64)> = terms
             .iter()
             .filter_map(|(m, c)| match m.factors() {
-                [(v, 2)] if *c > 0.0 => Some((*v, c.sqrt())),
+                [(v, 2)] => Some((*v, *c)),
                 _ => None,
             })
             .collect();
@@ -321,32 +336,77 @@ impl Format<'_> {
             let m = Monomial::var(a).times(&Monomial::var(b));
             terms.iter().find(|t| *t.0 == m).map(|t| t.1)
         };
-        let (v0, a0) = squares[0];
-        let mut root = vec![(Monomial::var(v0), a0)];
-        for &(v, a) in &squares[1..] {
-            let s = cross(v0, v)?.signum();
-            root.push((Monomial::var(v), s * a));
+        let (v0, c) = squares[0];
+        let mut root = vec![(Monomial::var(v0), 1.0)];
+        for &(v, s) in &squares[1..] {
+            let ratio = s / c;
+            if ratio <= 0.0 || !is_short((ratio).sqrt()) {
+                return None;
+            }
+            root.push((Monomial::var(v), (cross(v0, v)? / c).signum() * ratio.sqrt()));
         }
         let r = Polynomial::from_terms(root);
         let square: Vec<(Monomial, f64)> =
-            r.terms().flat_map(|(ma, ca)| r.terms().map(move |(mb, cb)| (ma.times(mb), ca * cb))).collect();
-        same(&Polynomial::from_terms(square), p).then_some(r)
+            r.terms().flat_map(|(ma, ca)| r.terms().map(move |(mb, cb)| (ma.times(mb), c * ca * cb))).collect();
+        same(&Polynomial::from_terms(square), p).then_some((c, r))
+    }
+
+    /// A quadratic form `p` (every term of degree 2) as signed pieces, one per
+    /// group of parameters that cross terms connect, when some group of two
+    /// or more is a square: `l4^2 + l8^2 + 2*l8*l9 + l9^2 → l4^2 + (l8 + l9)^2`.
+    fn squares(&self, p: &Polynomial) -> Option<Vec<(bool, String)>> {
+        if p.terms().any(|(m, _)| m.degree() != 2) {
+            return None;
+        }
+        // Connected groups of variables (each term joins its variables).
+        let mut group: Vec<(Var, usize)> = Vec::new();
+        for (m, _) in p.terms() {
+            let ids: Vec<usize> = m
+                .factors()
+                .iter()
+                .map(|&(v, _)| match group.iter().find(|g| g.0 == v) {
+                    Some(g) => g.1,
+                    None => {
+                        group.push((v, group.len()));
+                        group.len() - 1
+                    }
+                })
+                .collect();
+            let target = ids.iter().copied().min().expect("a degree-2 monomial has factors");
+            for id in ids {
+                group.iter_mut().filter(|g| g.1 == id).for_each(|g| g.1 = target);
+            }
+        }
+        let group_of = |m: &Monomial| group.iter().find(|g| g.0 == m.factors()[0].0).expect("seen").1;
+        let mut parts: BTreeMap<usize, Vec<(Monomial, f64)>> = BTreeMap::new();
+        for (m, c) in p.terms() {
+            parts.entry(group_of(m)).or_default().push((m.clone(), c));
+        }
+        let mut any = false;
+        let mut pieces = Vec::new();
+        for terms in parts.into_values() {
+            let part = Polynomial::from_terms(terms);
+            match Self::square_root(&part) {
+                Some((c, r)) => {
+                    any = true;
+                    let mut factors = self.product(c.abs(), &Monomial::one());
+                    if close(c.abs(), 1.0) {
+                        factors.clear();
+                    }
+                    factors.push(self.power(&self.paren(&self.sum(&r)), 2));
+                    pieces.push((c < 0.0, self.join(&factors)));
+                }
+                None => pieces.extend(self.pieces(&part)),
+            }
+        }
+        any.then_some(pieces)
     }
 
     /// `(negative, text)` of `q · (±π_a ± π_b …)`.
     fn term(&self, negative: bool, q: &Polynomial, members: &[(usize, bool)]) -> (bool, String) {
-        let mut inner = String::new();
-        for (i, &(k, minus)) in members.iter().enumerate() {
-            let sign = match (i, minus) {
-                (0, true) => "-",
-                (0, false) => "",
-                (_, true) => " - ",
-                (_, false) => " + ",
-            };
-            let _ = write!(inner, "{sign}{}", self.standard(k));
-        }
+        let inner: Vec<(bool, String)> = members.iter().map(|&(k, minus)| (minus, self.standard(k))).collect();
         let mut parts = self.coefficient(q);
-        parts.push(if members.len() > 1 || members[0].1 { self.paren(&inner) } else { inner });
+        parts.push(if members.len() > 1 || members[0].1 { self.paren(&signed(&inner)) } else { signed(&inner) });
         (negative, self.join(&parts))
     }
 }

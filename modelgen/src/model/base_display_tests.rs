@@ -180,3 +180,33 @@ fn the_serial_upper_limb_reads_like_symoro() {
         "\\mathrm{E.Ixx} - \\mathrm{E.Izz} + \\left(l_{6} + l_{7}\\right)^{2} \\left(\\mathrm{G.m} + \\mathrm{M.m} + \\mathrm{P.m} + \\mathrm{R.m}\\right)"
     );
 }
+
+#[test]
+fn numbers_print_short() {
+    use super::{number, Number};
+    let shown = |c: f64| match number(c) {
+        Number::Short(s) | Number::Full(s) => s,
+        Number::Fraction(p, q) => format!("{p}/{q}"),
+    };
+    assert_eq!(shown(0.1 * 0.1), "0.01");
+    assert_eq!(shown(0.1 + 0.2), "0.3");
+    assert_eq!(shown(1.0 / 12.0), "1/12");
+    assert_eq!(shown(2.0), "2");
+    assert_eq!(shown(std::f64::consts::PI), "3.141592653589793");
+}
+
+#[test]
+fn squares_of_sums_are_found() {
+    use super::Format;
+    use crate::expr::{Monomial, Polynomial};
+    let (a, b) = (Var::Param(0), Var::Param(1));
+    let m = |v: &[Var]| v.iter().fold(Monomial::one(), |m, &v| m.times(&Monomial::var(v)));
+    // 3 (a − 2 b)² = 3 a² − 12 a b + 12 b²
+    let p = Polynomial::from_terms([(m(&[a, a]), 3.0), (m(&[a, b]), -12.0), (m(&[b, b]), 12.0)]);
+    let (c, r) = Format::square_root(&p).unwrap();
+    assert_eq!(c, 3.0);
+    assert_eq!(r.terms().map(|t| t.1).collect::<Vec<_>>(), [1.0, -2.0]);
+    // a² + a b + b² is not a square.
+    let q = Polynomial::from_terms([(m(&[a, a]), 1.0), (m(&[a, b]), 1.0), (m(&[b, b]), 1.0)]);
+    assert!(Format::square_root(&q).is_none());
+}
