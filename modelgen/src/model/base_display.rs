@@ -81,7 +81,8 @@ impl BaseFormula {
         self.terms.iter().map(|(k, p)| p.eval(&value) * standard[*k]).sum()
     }
 
-    /// The formula in `style`, with `model`'s names (see the module documentation).
+    /// The formula in `style`, with `model`'s names (see the module
+    /// documentation). Panics when `model` has no regressor.
     pub fn display(&self, model: &Model, style: TextStyle) -> String {
         let reg = model.regressor.as_ref().expect("a base formula comes from a regressor");
         let f = Format { names: LayoutNames(&model.layout), standard: &reg.names, style };

@@ -108,11 +108,13 @@ fn every_shipped_base_parameter_prints_as_its_combination() {
         let n = reg.len();
         let mut tape = Tape::new(&model.pool, &reg.base.combinations);
         let mut seed = 11;
+        let start = std::time::Instant::now();
         let formulas: Vec<BaseFormula> = (0..reg.base.len())
             .map(|j| BaseFormula::new(&model, j).unwrap_or_else(|| panic!("{}: {} not polynomial", layout.name, j)))
             .collect();
         let texts: Vec<String> =
             (0..reg.base.len()).map(|j| base_parameter_formula(&model, j, TextStyle::Text)).collect();
+        println!("{}: {} base formulas built and printed in {:?}", layout.name, texts.len(), start.elapsed());
         for (j, (f, text)) in formulas.iter().zip(&texts).enumerate() {
             let name = &reg.base.names[j];
             // Canonical: the named parameter has coefficient 1, standard
@@ -209,4 +211,20 @@ fn squares_of_sums_are_found() {
     // a² + a b + b² is not a square.
     let q = Polynomial::from_terms([(m(&[a, a]), 1.0), (m(&[a, b]), 1.0), (m(&[b, b]), 1.0)]);
     assert!(Format::square_root(&q).is_none());
+}
+
+#[test]
+fn a_combination_that_is_no_polynomial_prints_as_before() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../generated/layouts/elbow.yaml");
+    let mut model = Model::new(&Layout::from_file(dir).unwrap());
+    let e = model.regressor.as_ref().unwrap().base.combinations[0];
+    let s = model.pool.sin(0);
+    let odd = model.pool.mul(s, e);
+    model.regressor.as_mut().unwrap().base.combinations[0] = odd;
+    assert!(BaseFormula::new(&model, 0).is_none());
+    let reg = model.regressor.as_ref().unwrap();
+    let names = crate::model::StandardNames { layout: &model.layout, regressor: reg };
+    let shown = base_parameter_formula(&model, 0, TextStyle::Text);
+    assert_eq!(shown, model.pool.display(odd, &names, TextStyle::Text));
+    assert!(shown.starts_with("sin("), "{shown}");
 }
