@@ -34,6 +34,12 @@ fn eval_gives_a_regressor_that_reproduces_its_torques() {
         let beta: Vec<f64> =
             v["base_parameters"].as_array().unwrap().iter().map(|p| p["value"].as_f64().unwrap()).collect();
         assert!(v["base_parameters"][0]["expression"].as_str().is_some_and(|e| !e.is_empty()), "{file}");
+        // The expressions are the ones `show` prints.
+        let shown = run(&["show", file, "--quantity", "base-parameters"]);
+        for b in v["base_parameters"].as_array().unwrap() {
+            let line = format!("{} = {}", b["name"].as_str().unwrap(), b["expression"].as_str().unwrap());
+            assert!(shown.lines().any(|l| l == line), "{file}: `{line}` is not what show prints");
+        }
         let y: Vec<Vec<f64>> = v["regressor"].as_array().unwrap().iter().map(numbers).collect();
         let yb: Vec<Vec<f64>> = v["base_regressor"].as_array().unwrap().iter().map(numbers).collect();
         assert_eq!((y.len(), yb.len()), (n, n), "{file}: one row per coordinate");
