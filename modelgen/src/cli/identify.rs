@@ -10,7 +10,6 @@ use modelgen::expr::TextStyle;
 use modelgen::identified::Only;
 use modelgen::identify::{self, Comparison, Filtering, Identification, Measurements};
 use modelgen::layout::{Inertia, InertiaSource};
-use modelgen::model::StandardNames;
 use modelgen::Model;
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
@@ -118,8 +117,7 @@ pub(crate) fn run(args: &IdentifyArgs) -> Result<(), Failure> {
         }
         None => None,
     };
-    let names = StandardNames { layout: &layout, regressor };
-    let expression = |j: usize| model.pool.display(regressor.base.combinations[j], &names, TextStyle::Text);
+    let expression = |j: usize| modelgen::model::base_parameter_formula(&model, j, TextStyle::Text);
     if let Some(dir) = &args.out {
         write_outputs(dir, &model, &result, validation.as_ref())?;
     }

@@ -147,7 +147,7 @@ pub fn states(m: &Measurements, filtering: &Filtering) -> States {
     // The intermediate step: a divisor of the total decimation, at least
     // INTERMEDIATE_PER_CUTOFF samples per cut-off period.
     let wanted = ((rate / (INTERMEDIATE_PER_CUTOFF * filtering.cutoff)).floor() as usize).clamp(1, total);
-    let first = (1..=wanted).rev().find(|d| total % d == 0).unwrap_or(1);
+    let first = (1..=wanted).rev().find(|d| total.is_multiple_of(*d)).unwrap_or(1);
     let intermediate = rate / first as f64;
     // τ: anti-aliased for the intermediate rate (a filter transparent below
     // the cut-off), thinned, then the cut-off filter at the intermediate rate
