@@ -16,7 +16,11 @@
 //! - the consistent standard set has positive masses and positive-definite
 //!   pseudo-inertias, and gives the same torques as the identified β;
 //! - with the robot known (`--only patient`), a patient whose segments are
-//!   off by 30 % is identified and the robot is not touched.
+//!   off by 30 % is identified and the robot is not touched;
+//! - the same along `modelgen excite`'s optimized trajectory instead of a
+//!   random one;
+//! - `identified.yaml` written, read back and applied gives a model whose
+//!   torques (modelgen's interpreter) are within 2 % of the true robot's.
 
 use modelgen::identified::Only;
 use modelgen::identify::{self, data, Filtering, Identification};
@@ -133,13 +137,13 @@ fn log(
     layout: &Layout,
     params: &[f64],
     truth: &Truth,
-    trajectory: &Fourier,
+    trajectory: &dyn Fn(f64) -> State,
     seconds: f64,
     rng: &mut impl Rng,
 ) -> Vec<u8> {
     let n = (seconds * RATE) as usize;
     let dof = layout.dof();
-    let states: Vec<State> = (0..n).map(|k| trajectory.at(k as f64 / RATE)).collect();
+    let states: Vec<State> = (0..n).map(|k| trajectory(k as f64 / RATE)).collect();
     let torques: Vec<DVector<f64>> = states.iter().map(|s| truth.torque(layout, params, s)).collect();
     let rms: Vec<f64> =
         (0..dof).map(|c| (torques.iter().map(|t| t[c] * t[c]).sum::<f64>() / n as f64).sqrt()).collect();
@@ -197,7 +201,12 @@ struct Run {
 /// The identified file written, read back and applied to the layout: the
 /// new model's inverse dynamics (modelgen's interpreter) against the true
 /// robot's (the reference) along `trajectory`, noise-free, as relative RMS.
-fn through_identified_file(layout: &Layout, result: &Identification, truth: &Truth, trajectory: &Fourier) -> f64 {
+fn through_identified_file(
+    layout: &Layout,
+    result: &Identification,
+    truth: &Truth,
+    trajectory: &dyn Fn(f64) -> State,
+) -> f64 {
     let text = result.identified.to_yaml();
     let file = modelgen::identified::Identified::from_yaml(&text, "identified.yaml").unwrap();
     assert_eq!(file, result.identified, "the file reads back as written");
@@ -208,7 +217,7 @@ fn through_identified_file(layout: &Layout, result: &Identification, truth: &Tru
     let d = &model.dynamics;
     let (mut error, mut size) = (0.0, 0.0);
     for k in 0..400 {
-        let s = trajectory.at(k as f64 * 0.05);
+        let s = trajectory(k as f64 * 0.05);
         let (q, qd, qdd) = (s.q.as_slice().to_vec(), s.qd.as_slice().to_vec(), s.qdd.as_slice().to_vec());
         let env = modelgen::expr::Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &[] };
         let parts: Vec<Vec<f64>> =
@@ -223,7 +232,9 @@ fn through_identified_file(layout: &Layout, result: &Identification, truth: &Tru
     (error / size).sqrt()
 }
 
-fn run(file: &str, only: Only, seed: u64) -> Run {
+/// Identifies `file` (`only`) from a log along a random Fourier trajectory,
+/// or along `modelgen excite`'s optimized one when `excite`.
+fn run(file: &str, only: Only, seed: u64, excite: bool) -> Run {
     let layout = adapter::load_layout(file, Side::Right);
     let size = layout.sizes.len() - 1;
     let params = layout.parameter_values(size);
@@ -239,8 +250,20 @@ fn run(file: &str, only: Only, seed: u64) -> Run {
     let truth =
         Truth::new(&layout, &params, &mut rng, (only == Only::Patient).then_some(&carries as &dyn Fn(usize) -> bool));
     let dof = layout.dof();
-    let excitation = Fourier::random(&mut rng, dof, 5, 10.0);
+    let random = Fourier::random(&mut rng, dof, 5, 10.0);
     let other = Fourier::random(&mut rng, dof, 4, 7.0);
+    let optimized = excite.then(|| {
+        let options = modelgen::excite::Options { size, ..Default::default() };
+        modelgen::excite::excite(&model, &options).unwrap().trajectory
+    });
+    let excitation = |t: f64| match &optimized {
+        Some(f) => {
+            let (q, qd, qdd) = f.eval(t);
+            State { q: DVector::from_vec(q), qd: DVector::from_vec(qd), qdd: DVector::from_vec(qdd) }
+        }
+        None => random.at(t),
+    };
+    let other = |t: f64| other.at(t);
     let measured = log(&layout, &params, &truth, &excitation, 60.0, &mut rng);
     let validation = log(&layout, &params, &truth, &other, 20.0, &mut rng);
     if let Some(dir) = std::env::var_os("MODELGEN_IDENTIFY_DUMP") {
@@ -273,11 +296,12 @@ fn check_within_three_sigma(r: &Run) {
         }
     }
     eprintln!(
-        "{}: worst base parameter {:.2} σ ({}), validation {:.3} %",
+        "{}: worst base parameter {:.2} σ ({}), validation {:.3} %, through identified.yaml {:.3} %",
         r.layout.name,
         worst.0,
         worst.1,
-        100.0 * r.validation_rms
+        100.0 * r.validation_rms,
+        100.0 * r.identified_rms
     );
     assert!(worst.0 <= 3.0, "{}: {:.2} standard deviations off: {}", r.layout.name, worst.0, worst.1);
 }
@@ -313,7 +337,7 @@ fn check_consistent(r: &Run) {
 
 #[test]
 fn identifies_the_serial_upper_limb_from_a_noisy_quantized_log() {
-    let r = run("upper_limb_serial.yaml", Only::All, 7);
+    let r = run("upper_limb_serial.yaml", Only::All, 7, false);
     check_within_three_sigma(&r);
     assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
     assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
@@ -322,7 +346,7 @@ fn identifies_the_serial_upper_limb_from_a_noisy_quantized_log() {
 
 #[test]
 fn identifies_the_absolute_upper_limb_from_a_noisy_quantized_log() {
-    let r = run("upper_limb.yaml", Only::All, 11);
+    let r = run("upper_limb.yaml", Only::All, 11, false);
     check_within_three_sigma(&r);
     assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
     assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
@@ -331,11 +355,22 @@ fn identifies_the_absolute_upper_limb_from_a_noisy_quantized_log() {
 
 #[test]
 fn identifies_a_new_patient_with_the_robot_known() {
-    let r = run("upper_limb_serial.yaml", Only::Patient, 3);
+    let r = run("upper_limb_serial.yaml", Only::Patient, 3, false);
     check_within_three_sigma(&r);
     assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
     assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
     assert!(r.result.identified.joint_friction.is_empty() && r.result.identified.skin_friction.is_empty());
     assert!(!r.result.identified.bodies.is_empty());
+    check_consistent(&r);
+}
+
+#[test]
+fn identifies_the_absolute_upper_limb_along_the_excite_trajectory() {
+    // The workflow of docs/identification.md: `modelgen excite`'s trajectory
+    // (six periods of its 10 s one), run on the "true" robot, identified.
+    let r = run("upper_limb.yaml", Only::All, 5, true);
+    check_within_three_sigma(&r);
+    assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
+    assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
     check_consistent(&r);
 }
