@@ -139,7 +139,7 @@ fn every_bad_log_is_named_at_its_line_and_column() {
         ("nan", with_row(7, "0.03,NaN,1.0"), ":8:2: `q_theta4` is NaN"),
         ("time", with_row(9, "0.0,0.5,1.0"), ":10:1: t = 0 does not increase"),
         ("short", rows[..40].join("\n") + "\n", "identification needs at least"),
-        ("still", elbow_log(30.0, true), "does not excite"),
+        ("still", elbow_log(30.0, true), "does not excite G.mx, G.mz, G.Iyy, G.fv "),
         ("cells", with_row(3, "0.01,0.5"), ":4:1: 2 cells, but the header has 3"),
     ];
     for (name, text, words) in cases {

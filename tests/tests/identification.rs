@@ -331,6 +331,7 @@ fn check_consistent(r: &Run) {
         c.distance, c.max_deviation, c.iterations
     );
     // The truth is consistent and about √p from the fit: the nearest consistent set is no farther.
+    assert!(c.converged, "the consistent set's splitting did not converge");
     let p = r.result.estimates.len() as f64;
     assert!(c.distance <= p.sqrt() + 3.0, "consistent set {} from the fit ({} parameters)", c.distance, p);
 }

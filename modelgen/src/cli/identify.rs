@@ -180,6 +180,7 @@ fn to_json(
         "consistent_set": {
             "method": "least-squares cost of the base parameters (their inverse covariance) minimized over positive-definite pseudo-inertias and non-negative friction, ties broken towards the layout's values (ADMM)",
             "iterations": r.consistent.iterations,
+            "converged": r.consistent.converged,
             "distance": r.consistent.distance,
             "max_deviation_std_devs": r.consistent.max_deviation,
         },

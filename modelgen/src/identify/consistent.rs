@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, DVector, Matrix4};
 
 const ITERATIONS: usize = 20_000;
 /// Relative stopping tolerance of the splitting.
-const TOLERANCE: f64 = 1e-10;
+const TOLERANCE: f64 = 1e-8;
 /// Weight of the distance to the layout's values against the fit (relative
 /// to the largest curvature of the fit): it only chooses among parameter
 /// sets the data cannot tell apart.
@@ -44,6 +44,9 @@ pub struct Consistent {
     pub standard: Vec<f64>,
     /// Iterations used.
     pub iterations: usize,
+    /// Whether the splitting met its tolerance (else it stopped at its
+    /// iteration limit: the set is consistent, its distance a little high).
+    pub converged: bool,
     /// Largest `|K_U π − γ| / σ` over the identified base parameters.
     pub max_deviation: f64,
     /// `‖F (K_U π − γ)‖`: the distance from the fit in its own uncertainty
@@ -188,6 +191,7 @@ pub fn project(
     let mut z = cone(&u0);
     let mut w = DVector::zeros(n_u);
     let mut iterations = 0;
+    let mut converged = false;
     while iterations < ITERATIONS {
         iterations += 1;
         let u = solver.solve(&(&linear + (&z - &w) * rho));
@@ -198,6 +202,7 @@ pub fn project(
         let dual = rho * (&z - &previous).norm();
         let size = 1.0 + z.norm();
         if primal <= TOLERANCE * size && dual <= TOLERANCE * size * rho.max(1.0) {
+            converged = true;
             break;
         }
         // Residual balancing (Boyd et al. 2011, §3.4.1).
@@ -212,7 +217,7 @@ pub fn project(
     let max_deviation =
         gamma_z.iter().zip(gamma).zip(sigma).map(|((g, e), s)| (g - e).abs() / s.max(1e-300)).fold(0.0, f64::max);
     let distance = (&fa * &z - &fb).norm();
-    Consistent { standard: to_standard(z.as_slice()), iterations, max_deviation, distance }
+    Consistent { standard: to_standard(z.as_slice()), iterations, converged, max_deviation, distance }
 }
 
 #[cfg(test)]

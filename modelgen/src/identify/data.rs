@@ -102,6 +102,7 @@ pub fn parse(text: &[u8], shown: &str, coordinates: &[String], min_samples: usiz
     };
     let mut record = csv::StringRecord::new();
     let mut previous: Option<(f64, u64)> = None;
+    let mut lines = Vec::new();
     loop {
         match reader.read_record(&mut record) {
             Ok(false) => break,
@@ -109,6 +110,7 @@ pub fn parse(text: &[u8], shown: &str, coordinates: &[String], min_samples: usiz
             Err(e) => return Err(csv_error(&file, &e)),
         }
         let line = record.position().map_or(0, |p| p.line());
+        lines.push(line);
         if record.len() != columns.len() {
             return Err(DataError::RowLength { at: place(line, 1), found: record.len(), expected: columns.len() });
         }
@@ -147,15 +149,8 @@ pub fn parse(text: &[u8], shown: &str, coordinates: &[String], min_samples: usiz
     if m.len() < min_samples {
         return Err(DataError::TooFewSamples { file, found: m.len(), needed: min_samples });
     }
-    check_steps(&m, &text_lines(text))?;
+    check_steps(&m, &lines)?;
     Ok(m)
-}
-
-/// The line number of each data row (1-based, header excluded), for errors
-/// found after parsing.
-fn text_lines(text: &[u8]) -> Vec<u64> {
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(text);
-    reader.records().filter_map(|r| r.ok()).map(|r| r.position().map_or(0, |p| p.line())).collect()
 }
 
 fn check_steps(m: &Measurements, lines: &[u64]) -> Result<(), DataError> {

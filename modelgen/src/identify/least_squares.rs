@@ -118,21 +118,22 @@ fn weighted(a: &DMatrix<f64>, y: &DVector<f64>, dof: usize, scale: &[f64], sigma
     }
     let variance = rss_weighted / ((rows as f64 - p as f64).max(1.0));
     let mut std_dev = vec![0.0; p];
-    let mut unexcited = Vec::new();
+    // Each unknown's share of the unexcited subspace: the length of its row
+    // of the unexcited right singular vectors (1 for a column of zeros).
+    let mut share = vec![0.0; p];
     for i in 0..p {
         let direction_std = if s[i] > SINGULAR * max { variance.sqrt() / s[i] } else { f64::INFINITY };
         if direction_std > UNEXCITED_STD {
-            let v = vt.row(i);
-            let largest = v.iter().map(|x| x.abs()).fold(0.0, f64::max);
-            unexcited.extend((0..p).filter(|&c| v[c].abs() >= 0.3 * largest));
+            for c in 0..p {
+                share[c] += vt[(i, c)].powi(2);
+            }
         }
         for c in 0..p {
             std_dev[c] +=
                 if s[i] > SINGULAR * max { (vt[(i, c)] * variance.sqrt() / s[i]).powi(2) } else { f64::INFINITY };
         }
     }
-    unexcited.sort_unstable();
-    unexcited.dedup();
+    let unexcited: Vec<usize> = (0..p).filter(|&c| share[c] >= 0.1).collect();
     let value: Vec<f64> = (0..p).map(|c| z[c] * scale[c]).collect();
     let residual = y - a * DVector::from_column_slice(&value);
     let samples = rows / dof;
