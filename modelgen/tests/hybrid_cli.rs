@@ -76,3 +76,23 @@ fn bad_masks_are_explained() {
     let e = eval(&["--q", "0,0,0,0,0,0,0", "--torque-joints", "theta1"]).unwrap_err();
     assert!(e.contains("--torque-joints needs --tau"), "{e}");
 }
+
+#[test]
+fn simulate_passive_is_checked_before_any_work() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let out = std::env::temp_dir().join(format!("modelgen-passive-{}", std::process::id()));
+    let run = |extra: &[&str]| {
+        let mut args = vec!["simulate", "--exercise", "generated/exercises/upper_limb_rehab.yaml", "--out"];
+        let dir = out.to_str().unwrap().to_string();
+        args.push(&dir);
+        args.extend_from_slice(extra);
+        let o = Command::new(env!("CARGO_BIN_EXE_modelgen")).args(&args).current_dir(&root).output().unwrap();
+        assert!(!o.status.success(), "{extra:?} accepted");
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    assert!(run(&["--mode", "impedance", "--passive", "theta9"]).contains("`theta9` is not a coordinate"));
+    assert!(run(&["--passive", "theta4"]).contains("--passive needs --mode computed-torque or impedance"));
+    let all = "theta1,theta2,theta3,theta4,theta5,theta6,theta7";
+    assert!(run(&["--mode", "impedance", "--passive", all]).contains("every coordinate is passive"));
+    assert!(!out.exists(), "nothing written");
+}

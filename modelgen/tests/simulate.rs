@@ -47,7 +47,14 @@ fn kinematic_replay_follows_the_minimum_jerk_profile() {
     let run = simulate(
         &Model::new(&l),
         &ex,
-        &Options { mode: Mode::Kinematic, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
+        &Options {
+            mode: Mode::Kinematic,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance: false,
+            passive: vec![],
+        },
         &mut |_, _| {},
     )
     .unwrap();
@@ -74,7 +81,14 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
     let exact = simulate(
         &model,
         &ex,
-        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
+        &Options {
+            mode: Mode::ComputedTorque,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance: false,
+            passive: vec![],
+        },
         &mut |_, _| {},
     )
     .unwrap();
@@ -85,7 +99,14 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
     let wrong = simulate(
         &model,
         &ex,
-        &Options { mode: Mode::ComputedTorque, size: 1, plant_size: None, plant_mass_scale: 1.2, disturbance: false },
+        &Options {
+            mode: Mode::ComputedTorque,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.2,
+            disturbance: false,
+            passive: vec![],
+        },
         &mut |_, _| {},
     )
     .unwrap();
@@ -103,7 +124,14 @@ fn impedance_mode_balances_energy() {
     let run = simulate(
         &Model::new(&l),
         &ex,
-        &Options { mode: Mode::Impedance, size: 2, plant_size: None, plant_mass_scale: 1.0, disturbance: false },
+        &Options {
+            mode: Mode::Impedance,
+            size: 2,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance: false,
+            passive: vec![],
+        },
         &mut |_, _| {},
     )
     .unwrap();
@@ -191,7 +219,7 @@ fn computed_torque_applies_the_patient_force_only_as_a_disturbance() {
     without.patient_force = None;
     let model = Model::new(&l);
     let run = |ex: &Exercise, mode: Mode, disturbance: bool| {
-        let options = Options { mode, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance };
+        let options = Options { mode, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance, passive: vec![] };
         simulate(&model, ex, &options, &mut |_, _| {})
     };
     let worst = |r: &modelgen::sim::Run| r.summary.rms_tracking_error.iter().fold(0.0f64, |m, e| m.max(*e));
@@ -288,4 +316,73 @@ fn an_energy_balance_that_drifts_warns_on_stderr() {
     let displacement = find("joint_displacement_");
     assert!(displacement.contains("[m]") && displacement.contains("[rad]"), "one panel per unit");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `--passive`: the passive joint's applied torque is zero at every sample
+/// (the plant's inverse dynamics at the simulated state, so this checks the
+/// whole loop), the patient force moves it away from the exercise, and with
+/// computed torque the combined dynamics keep the driven joints on track.
+#[test]
+fn passive_joints_get_no_motor_torque_and_the_others_still_track() {
+    let l = layout("upper_limb.yaml");
+    let text = std::fs::read_to_string(root().join("generated/exercises/upper_limb_rehab.yaml")).unwrap();
+    let mut ex = exercise(&text, &l).unwrap();
+    ex.segments.truncate(2);
+    assert!(ex.patient_force.is_some(), "the patient moves the passive joint");
+    let elbow = l.coordinates.iter().position(|c| c.name == "theta4").unwrap();
+    let mut passive = vec![false; l.dof()];
+    passive[elbow] = true;
+    let model = Model::new(&l);
+    for mode in [Mode::ComputedTorque, Mode::Impedance] {
+        let options = Options {
+            mode,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance: false,
+            passive: passive.clone(),
+        };
+        let run = simulate(&model, &ex, &options, &mut |_, _| {}).unwrap();
+        let peak: f64 = run.samples.iter().flat_map(|s| s.torque[5].iter()).fold(0.0, |m, t| m.max(t.abs()));
+        for s in &run.samples {
+            let tau = s.torque[5][elbow];
+            assert!(tau.abs() <= 1e-9 * peak, "{mode:?}: the passive elbow's torque {tau} at t = {}", s.t);
+        }
+        assert!(run.summary.rms_tracking_error[elbow] > 1e-2, "{mode:?}: the passive elbow followed the exercise");
+        if mode == Mode::ComputedTorque {
+            // Without the patient's force (which the controller cannot know)
+            // the combined dynamics keep every driven joint on its track.
+            let mut quiet = ex.clone();
+            quiet.patient_force = None;
+            let run = simulate(&model, &quiet, &options, &mut |_, _| {}).unwrap();
+            // At every sample the plant's q̈ of a driven joint is exactly the
+            // commanded q̈_d + K_d ė + K_p e (K_p = 400, K_d = 40).
+            for s in &run.samples {
+                let d = quiet.desired(s.t);
+                for i in (0..l.dof()).filter(|&i| i != elbow) {
+                    let v = d.qdd[i] + 40.0 * (d.qd[i] - s.qd[i]) + 400.0 * (d.q[i] - s.q[i]);
+                    assert!(
+                        (s.qdd[i] - v).abs() <= 1e-8 * (1.0 + v.abs()),
+                        "t = {}: joint {i}: {} vs {v}",
+                        s.t,
+                        s.qdd[i]
+                    );
+                }
+            }
+            assert!(run.summary.rms_tracking_error[elbow] > 1e-2, "the passive elbow fell under gravity");
+        }
+    }
+    let kinematic = Options {
+        mode: Mode::Kinematic,
+        passive,
+        ..Options {
+            mode: Mode::Kinematic,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance: false,
+            passive: vec![],
+        }
+    };
+    assert!(simulate(&model, &ex, &kinematic, &mut |_, _| {}).unwrap_err().contains("dynamic mode"));
 }

@@ -45,6 +45,12 @@ pub(crate) struct SimulateArgs {
     /// modes always apply it).
     #[arg(long)]
     disturbance: bool,
+    /// Passive joints (comma-separated coordinates): their motors are off,
+    /// so only the patient force (then always applied), friction and
+    /// gravity move them while the robot drives the others; with computed
+    /// torque the controller solves the combined dynamics.
+    #[arg(long, value_name = "c1,c2,...")]
+    passive: Option<String>,
     /// Output directory.
     #[arg(long)]
     out: PathBuf,
@@ -393,7 +399,9 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
             args.exercise.display()
         )));
     }
-    let applied = exercise.patient_force.is_some() && modelgen::sim::patient_force_applied(mode, args.disturbance);
+    let passive = passive_mask(&layout, args.passive.as_deref(), mode)?;
+    let applied = exercise.patient_force.is_some()
+        && (passive.iter().any(|p| *p) || modelgen::sim::patient_force_applied(mode, args.disturbance));
     if exercise.patient_force.is_some() && !applied {
         eprintln!(
             "note: computed-torque mode does not apply the exercise's patient_force; pass --disturbance to apply it to the plant as a disturbance the controller does not know about"
@@ -407,8 +415,14 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let mut runs = Vec::new();
     let mut summary = Map::new();
     for (k, &size) in sizes.iter().enumerate() {
-        let options =
-            Options { mode, size, plant_size, plant_mass_scale: args.mass_scale, disturbance: args.disturbance };
+        let options = Options {
+            mode,
+            size,
+            plant_size,
+            plant_mass_scale: args.mass_scale,
+            disturbance: args.disturbance,
+            passive: passive.clone(),
+        };
         let base = k as u64 * steps;
         let run =
             simulate_with(&model, &exercise, &options, &limits, &mut |done, _| bar.set_position(base + done as u64))
@@ -473,4 +487,32 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         args.out.display()
     );
     Ok(())
+}
+
+/// `--passive`'s coordinates as a per-coordinate mask (empty without the flag).
+fn passive_mask(layout: &Layout, text: Option<&str>, mode: Mode) -> Result<Vec<bool>, Failure> {
+    let Some(text) = text else { return Ok(Vec::new()) };
+    if mode == Mode::Kinematic {
+        return Err(Failure(
+            "error: --passive needs --mode computed-torque or impedance: a kinematic replay moves every joint exactly"
+                .into(),
+        ));
+    }
+    let names: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    let mut mask = vec![false; names.len()];
+    for name in text.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        let Some(i) = names.iter().position(|n| *n == name) else {
+            return Err(Failure(format!(
+                "error: --passive: `{name}` is not a coordinate; the layout's coordinates are: {}",
+                names.join(", ")
+            )));
+        };
+        mask[i] = true;
+    }
+    if mask.iter().all(|p| *p) {
+        return Err(Failure(
+            "error: --passive: every coordinate is passive, so the robot drives nothing; leave at least one out".into(),
+        ));
+    }
+    Ok(mask)
 }

@@ -18,6 +18,15 @@
 //!   a soft spring that assists as needed while the patient's force acts at its
 //!   point on the plant.
 //!
+//! - **passive joints** ([`Options::passive`], the CLI's `--passive`, with
+//!   computed torque or impedance): their motors are off (τ_i = 0), so only
+//!   the patient force, friction, gravity and the coupling with the other
+//!   joints move them, and the patient force is applied. With computed
+//!   torque the controller solves the combined dynamics (the paper's problem
+//!   3) on its model: the driven joints take `q̈_d + K_d ė + K_p e`, the
+//!   passive ones `τ = 0`, `M_PP q̈_P = −b_P − M_PD q̈_D`, and the driven
+//!   joints' torques are `τ_D = M_D· q̈ + b_D`.
+//!
 //! The plant is integrated with RK4 at the exercise's control rate, torques
 //! held over each step. For the dynamic modes the energy bookkeeping
 //! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
@@ -59,6 +68,9 @@ pub struct Options {
     /// computed torque then runs without it). An error in the other modes,
     /// which apply it anyway, and for an exercise without a patient force.
     pub disturbance: bool,
+    /// Per coordinate: a passive joint, its motor off (empty: none; see the
+    /// module docs). Not for kinematic mode.
+    pub passive: Vec<bool>,
 }
 
 /// Per-joint results of a run.
@@ -149,12 +161,36 @@ impl Evaluator {
 }
 
 /// Whether a run in `mode` applies the exercise's patient force (to the plant,
-/// or in kinematic mode to the replayed torques).
+/// or in kinematic mode to the replayed torques); a run with passive joints
+/// always does (the patient moves them).
 pub fn patient_force_applied(mode: Mode, disturbance: bool) -> bool {
     match mode {
         Mode::Kinematic | Mode::Impedance => true,
         Mode::ComputedTorque => disturbance,
     }
+}
+
+/// Computed torque with passive joints: the combined dynamics on the
+/// controller's model `(m, bias)` (module docs), `v` the driven joints'
+/// commanded accelerations; `None` if the passive block of M is singular.
+fn combined(m: &DMatrix<f64>, bias: &DVector<f64>, v: &DVector<f64>, passive: &[bool]) -> Option<DVector<f64>> {
+    let n = v.len();
+    let free: Vec<usize> = (0..n).filter(|&i| passive[i]).collect();
+    let mut qdd = DVector::from_fn(n, |i, _| if passive[i] { 0.0 } else { v[i] });
+    let k = free.len();
+    let block = DMatrix::from_fn(k, k, |r, c| m[(free[r], free[c])]);
+    let rhs = DVector::from_fn(k, |r, _| {
+        -bias[free[r]] - (0..n).filter(|&j| !passive[j]).map(|j| m[(free[r], j)] * qdd[j]).sum::<f64>()
+    });
+    let solved = block.cholesky()?.solve(&rhs);
+    for (r, &i) in free.iter().enumerate() {
+        qdd[i] = solved[r];
+    }
+    let mut tau = m * qdd + bias;
+    for &i in &free {
+        tau[i] = 0.0;
+    }
+    Some(tau)
 }
 
 /// The plant's layout: another preset and/or scaled masses.
@@ -213,9 +249,16 @@ pub fn simulate_with(
     if options.disturbance && exercise.patient_force.is_none() {
         return Err("a disturbance needs the exercise's `patient_force`, and this exercise has none".into());
     }
+    let passive = options.passive.iter().any(|p| *p);
+    if passive && options.mode == Mode::Kinematic {
+        return Err("passive joints need a dynamic mode (computed-torque or impedance): a kinematic replay moves every joint exactly".into());
+    }
+    if passive && options.passive.len() != dof {
+        return Err(format!("{} passive flags for {dof} coordinates", options.passive.len()));
+    }
     let mut ext = vec![0.0; controller.ext_len];
     if let Some((point, force)) =
-        exercise.patient_force.filter(|_| patient_force_applied(options.mode, options.disturbance))
+        exercise.patient_force.filter(|_| passive || patient_force_applied(options.mode, options.disturbance))
     {
         // `Exercise::from_yaml` checks the point; an `Exercise` built by hand
         // gets the same refusal instead of a force silently dropped.
@@ -263,12 +306,23 @@ pub fn simulate_with(
                 Mode::ComputedTorque => {
                     let (m, bias) = ctrl.mass_bias(q.as_slice(), qd.as_slice(), &no_ext);
                     let v = DVector::from_vec(des.qdd.clone()) + ed * gains.1 + e * gains.0;
+                    if passive {
+                        return combined(&m, &bias, &v, &options.passive).ok_or_else(|| {
+                            format!(
+                                "the passive joints' block of the controller's mass matrix is singular at q = {q:?}"
+                            )
+                        });
+                    }
                     Ok(m * v + bias)
                 }
                 Mode::Impedance => {
                     let env = Env { params: &ctrl.params, q: q.as_slice(), qd: &[], qdd: &[], ext: &no_ext };
                     let g = DVector::from_vec(ctrl.gravity.eval(&env));
-                    Ok(g + e.component_mul(&stiffness) + ed.component_mul(&damping))
+                    let mut tau = g + e.component_mul(&stiffness) + ed.component_mul(&damping);
+                    for (i, _) in options.passive.iter().enumerate().filter(|(_, p)| **p) {
+                        tau[i] = 0.0;
+                    }
+                    Ok(tau)
                 }
                 Mode::Kinematic => Ok(DVector::zeros(dof)),
             }
