@@ -364,6 +364,10 @@ macro_rules! robot {
         });
         g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::regressor(&s.q, &s.qd, &s.qdd, &pf)));
         g.finish();
+        let mut g = c.benchmark_group(format!("{r}/rigid_body_regressor"));
+        g.bench_function("emitted", |b| run(b, states, &|s: &State| $em::rigid_body_regressor(&s.q, &s.qd, &s.qdd, &pe)));
+        g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::rigid_body_regressor(&s.q, &s.qd, &s.qdd, &pf)));
+        g.finish();
         let mut g = c.benchmark_group(format!("{r}/base_regressor"));
         g.bench_function("emitted", |b| run(b, states, &|s: &State| $em::base_regressor(&s.q, &s.qd, &s.qdd, &pe)));
         g.bench_function("folded", |b| run(b, states, &|s: &State| $fo::base_regressor(&s.q, &s.qd, &s.qdd, &pf)));

@@ -777,6 +777,9 @@ pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
     "G.fv",
     "G.fc",
 ];
+/// Number of inertial standard parameters (ten per moving body): the
+/// first ones, the columns of [`rigid_body_regressor`].
+pub const N_INERTIAL: usize = 10;
 /// Number of base parameters: the rank of the regressor.
 pub const N_BASE: usize = 5;
 /// Names of the base parameters, in [`base_parameters`] order; a trailing
@@ -2607,6 +2610,53 @@ pub fn regressor_with_trig(
         }
     }
     body(trig, qd, qdd, k)
+}
+/// The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 10> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 10> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let t0 = 9.81 * c0;
+        let t1 = -9.81 * s0;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 10>::zeros();
+            m[(0, 1)] = t0;
+            m[(0, 3)] = t1;
+            m[(0, 5)] = qdd[0];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 10> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
 }
 /// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
 ///

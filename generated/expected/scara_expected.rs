@@ -811,6 +811,9 @@ pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
     "J4.fv",
     "J4.fc",
 ];
+/// Number of inertial standard parameters (ten per moving body): the
+/// first ones, the columns of [`rigid_body_regressor`].
+pub const N_INERTIAL: usize = 40;
 /// Number of base parameters: the rank of the regressor.
 pub const N_BASE: usize = 12;
 /// Names of the base parameters, in [`base_parameters`] order; a trailing
@@ -3444,6 +3447,119 @@ pub fn regressor_with_trig(
         }
     }
     body(trig, qd, qdd, k)
+}
+/// The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.
+///
+/// Cost: 35 additions, 48 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = qd[0] + qd[1];
+        let t1 = qdd[0] + qdd[1];
+        let t2 = qdd[0] * p.d1;
+        let t3 = 9.81 + qdd[2];
+        let t4 = qd[3] + t0;
+        let t5 = qdd[3] + t1;
+        let t6 = p.d1 * qd[0] * qd[0];
+        let t7 = t0 * t0;
+        let t8 = p.d2 * t1;
+        let t9 = -p.d2 * t7;
+        let t10 = t4 * t4;
+        let t11 = c3 * t5;
+        let t12 = s1 * t2 - c1 * t6;
+        let t13 = c1 * t2 + s1 * t6;
+        let t14 = -t12;
+        let t15 = s3 * t10;
+        let t16 = t9 + t12;
+        let t17 = t8 + t13;
+        let t18 = p.d1 * (c1 * t1 - s1 * t7);
+        let t19 = p.d1 * (-s1 * t1 - c1 * t7);
+        let t20 = t11 - t15;
+        let t21 = -s3 * t5 - c3 * t10;
+        let t22 = t13 + t18;
+        let t23 = t14 + t19;
+        let t24 = p.d2 * t17;
+        let t25 = t8 + t17;
+        let t26 = t9 - t16;
+        let t27 = -s3 * t16 + c3 * t17;
+        let t28 = c3 * t16 + s3 * t17;
+        let t29 = p.d1 * (s1 * t12 + c1 * t13);
+        let t30 = t18 + t25;
+        let t31 = t19 + t26;
+        let t32 = -t28;
+        let t33 = p.d2 * t20 + t27;
+        let t34 = p.d2 * t21 + t32;
+        let t35 = t24 + p.d1 * (s1 * t16 + c1 * t17);
+        let t36 = s3 * t28 + c3 * t27;
+        let t37 = t33 + p.d1 * (s1 * t21 + c1 * t20);
+        let t38 = t34 + p.d1 * (s1 * (-t11 + t15) + c1 * t21);
+        let t39 = p.d2 * t36;
+        let t40 = t39 + p.d1 * (s1 * (c3 * t28 - s3 * t27) + c1 * t36);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 40>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t29;
+            m[(0, 11)] = t22;
+            m[(0, 12)] = t23;
+            m[(0, 16)] = t1;
+            m[(0, 20)] = t35;
+            m[(0, 21)] = t30;
+            m[(0, 22)] = t31;
+            m[(0, 26)] = t1;
+            m[(0, 30)] = t40;
+            m[(0, 31)] = t37;
+            m[(0, 32)] = t38;
+            m[(0, 36)] = t5;
+            m[(1, 11)] = t13;
+            m[(1, 12)] = t14;
+            m[(1, 16)] = t1;
+            m[(1, 20)] = t24;
+            m[(1, 21)] = t25;
+            m[(1, 22)] = t26;
+            m[(1, 26)] = t1;
+            m[(1, 30)] = t39;
+            m[(1, 31)] = t33;
+            m[(1, 32)] = t34;
+            m[(1, 36)] = t5;
+            m[(2, 20)] = t3;
+            m[(2, 30)] = t3;
+            m[(3, 31)] = t27;
+            m[(3, 32)] = t32;
+            m[(3, 36)] = t5;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
 }
 /// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
 ///

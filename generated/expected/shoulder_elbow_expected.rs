@@ -957,6 +957,9 @@ pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
     "G.fv",
     "G.fc",
 ];
+/// Number of inertial standard parameters (ten per moving body): the
+/// first ones, the columns of [`rigid_body_regressor`].
+pub const N_INERTIAL: usize = 40;
 /// Number of base parameters: the rank of the regressor.
 pub const N_BASE: usize = 30;
 /// Names of the base parameters, in [`base_parameters`] order; a trailing
@@ -6632,6 +6635,364 @@ pub fn regressor_with_trig(
         }
     }
     body(trig, qd, qdd, k)
+}
+/// The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.
+///
+/// Cost: 229 additions, 317 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = qdd[0] * p.l2;
+        let t1 = qd[0] * s1;
+        let t2 = qd[0] * c1;
+        let t3 = qd[1] * qd[1];
+        let t4 = p.l6 + p.l7;
+        let t5 = p.l2 * qd[0] * qd[0];
+        let t6 = qd[1] * t2;
+        let t7 = -t6;
+        let t8 = qd[1] * t1;
+        let t9 = -t8;
+        let t10 = t1 * t1;
+        let t11 = t2 * t2;
+        let t12 = t1 * t2;
+        let t13 = qd[2] - t1;
+        let t14 = -t12;
+        let t15 = -qdd[0] * s1 + t7;
+        let t16 = -qdd[0] * c1 + t8;
+        let t17 = t3 + t11;
+        let t18 = qdd[1] + t12;
+        let t19 = qd[1] * c2 + s2 * t2;
+        let t20 = qd[1] * s2 - c2 * t2;
+        let t21 = t13 * t13;
+        let t22 = -qd[3] + t13;
+        let t23 = 9.81 * s1 + c1 * t0;
+        let t24 = 9.81 * c1 - s1 * t0;
+        let t25 = s1 * t6;
+        let t26 = c1 * t8;
+        let t27 = -t23;
+        let t28 = t10 - t11;
+        let t29 = t9 + t16;
+        let t30 = t7 - t15;
+        let t31 = qdd[2] + t15;
+        let t32 = t19 * t19;
+        let t33 = t20 * t20;
+        let t34 = t13 * t19;
+        let t35 = t19 * t20;
+        let t36 = t13 * t20;
+        let t37 = t22 * t22;
+        let t38 = s1 * t18;
+        let t39 = -(-t25 + t26);
+        let t40 = -t35;
+        let t41 = t6 + t15;
+        let t42 = t21 + t33;
+        let t43 = t31 + t35;
+        let t44 = t32 + t33;
+        let t45 = t35 - t31;
+        let t46 = t21 + t32;
+        let t47 = c3 * t19 + s3 * t20;
+        let t48 = -s3 * t19 + c3 * t20;
+        let t49 = -qdd[3] + t31;
+        let t50 = -t49;
+        let t51 = c1 * t23 - s1 * t24;
+        let t52 = -(-t26 + s1 * t15);
+        let t53 = -(t25 + c1 * t16);
+        let t54 = -(t38 + c1 * (t3 - t10));
+        let t55 = -(s1 * (-t3 + t11) + c1 * (qdd[1] + t14));
+        let t56 = s1 * t35;
+        let t57 = c2 * t34;
+        let t58 = s2 * t36;
+        let t59 = t31 + t40;
+        let t60 = -t21 + t32;
+        let t61 = t33 - t32;
+        let t62 = t21 - t33;
+        let t63 = s2 * t34;
+        let t64 = c2 * t36;
+        let t65 = qdd[1] * c2 - s2 * t16 - qd[2] * t20;
+        let t66 = qdd[1] * s2 + c2 * t16 + qd[2] * t19;
+        let t67 = t47 * t47;
+        let t68 = t48 * t48;
+        let t69 = t22 * t47;
+        let t70 = t47 * t48;
+        let t71 = t22 * t48;
+        let t72 = t23 - p.l4 * t17 + p.l5 * t29;
+        let t73 = t24 + p.l4 * t18 + p.l5 * t30;
+        let t74 = t5 - p.l5 * (t10 + t11) + p.l4 * (t9 - t16);
+        let t75 = p.l2 * t51;
+        let t76 = -(s1 * (t8 + t16) + c1 * (t7 + t15));
+        let t77 = s2 * t43;
+        let t78 = c2 * t43;
+        let t79 = -t70;
+        let t80 = t63 - t64;
+        let t81 = t34 - t66;
+        let t82 = t34 + t66;
+        let t83 = t36 - t65;
+        let t84 = t36 + t65;
+        let t85 = t37 + t68;
+        let t86 = t49 + t70;
+        let t87 = t67 + t68;
+        let t88 = t50 + t70;
+        let t89 = t37 + t67;
+        let t90 = -(-c1 * t5 - p.l2 * (-c1 * t17 - t38));
+        let t91 = s1 * t5 - p.l2 * (c1 * (-qdd[1] + t12) + s1 * (t3 + t10));
+        let t92 = -t91;
+        let t93 = s2 * t42 + c2 * t45;
+        let t94 = c2 * t72;
+        let t95 = -t77 - c2 * t46;
+        let t96 = s2 * t72;
+        let t97 = -t36 + t65;
+        let t98 = -t34 + t66;
+        let t99 = s1 * t70;
+        let t100 = s3 * t69;
+        let t101 = c3 * t69;
+        let t102 = c3 * t71;
+        let t103 = s3 * t71;
+        let t104 = t49 + t79;
+        let t105 = -t37 + t67;
+        let t106 = t68 - t67;
+        let t107 = t37 - t68;
+        let t108 = c2 * t59 + s2 * t60;
+        let t109 = t77 + c2 * t62;
+        let t110 = -t106;
+        let t111 = -s2 * t73 + c2 * t74;
+        let t112 = -(t51 - p.l2 * (c1 * t29 - s1 * t30));
+        let t113 = -(s1 * t31 + c1 * (t57 + t58));
+        let t114 = c3 * t86;
+        let t115 = s3 * t86;
+        let t116 = -t100 - t102;
+        let t117 = t101 - t103;
+        let t118 = -t63 + c2 * t65;
+        let t119 = t64 + s2 * t66;
+        let t120 = c2 * t73 + s2 * t74;
+        let t121 = -t120;
+        let t122 = qd[3] * t48 + c3 * t65 + s3 * t66;
+        let t123 = -qd[3] * t47 - s3 * t65 + c3 * t66;
+        let t124 = t72 + t4 * t83;
+        let t125 = t4 * t43 + t111;
+        let t126 = -s2 * t81 + c2 * t84;
+        let t127 = -(s1 * t84 + c1 * (-s2 * t59 + c2 * t60));
+        let t128 = -(s1 * t98 + c1 * (t78 - s2 * t62));
+        let t129 = -c3 * t85 - s3 * t88;
+        let t130 = -s3 * t85 + c3 * t88;
+        let t131 = t114 + s3 * t89;
+        let t132 = t115 - c3 * t89;
+        let t133 = c3 * t104 - s3 * t105;
+        let t134 = s3 * t104 + c3 * t105;
+        let t135 = c3 * t107 - t115;
+        let t136 = t114 + s3 * t107;
+        let t137 = t96 + p.l4 * t93;
+        let t138 = -t94 + p.l4 * t95;
+        let t139 = c2 * t82 + s2 * t97;
+        let t140 = -t4 * t46 + t120;
+        let t141 = c2 * t111;
+        let t142 = s2 * t120;
+        let t143 = t69 - t123;
+        let t144 = t69 + t123;
+        let t145 = t71 - t122;
+        let t146 = t71 + t122;
+        let t147 = -(t56 + c1 * (-t57 - s2 * t65));
+        let t148 = -(-t56 + c1 * (-t58 + c2 * t66));
+        let t149 = t4 * t124;
+        let t150 = s3 * t124;
+        let t151 = c3 * t124;
+        let t152 = -t71 + t122;
+        let t153 = -t69 + t123;
+        let t154 = c2 * t116 + s2 * t117;
+        let t155 = -t146;
+        let t156 = -t153;
+        let t157 = -s2 * t111 + c2 * t120;
+        let t158 = -(s1 * t61 + c1 * (-s2 * t82 + c2 * t97));
+        let t159 = -s2 * t129 + c2 * t130;
+        let t160 = -s2 * t131 + c2 * t132;
+        let t161 = t100 + c3 * t122;
+        let t162 = -t101 + s3 * t122;
+        let t163 = t102 - s3 * t123;
+        let t164 = t103 + c3 * t123;
+        let t165 = c2 * t133 + s2 * t134;
+        let t166 = c2 * t135 + s2 * t136;
+        let t167 = -s3 * t125 + c3 * t140;
+        let t168 = c3 * t125 + s3 * t140;
+        let t169 = c1 * (t94 - p.l4 * (-c2 * t42 + s2 * t45) + p.l5 * t82);
+        let t170 = c1 * (t96 - p.l4 * (t78 - s2 * t46) + p.l5 * t83);
+        let t171 = -t168;
+        let t172 = p.l4 * t157;
+        let t173 = p.l4 * t126 + t157;
+        let t174 = -t150 - t4 * t144;
+        let t175 = c3 * t143 - s3 * t146;
+        let t176 = s3 * t143 + c3 * t146;
+        let t177 = -t151 - t4 * t145;
+        let t178 = -(s1 * t49 + c1 * (-s2 * t116 + c2 * t117));
+        let t179 = c3 * t144 - s3 * t152;
+        let t180 = s3 * t144 + c3 * t152;
+        let t181 = -(-p.l2 * (c1 * t82 - s1 * t93) + s1 * (-p.l5 * t93 + t121) + t169);
+        let t182 = -(-p.l2 * (c1 * t83 - s1 * t95) + s1 * (t111 - p.l5 * t95) + t170);
+        let t183 = c3 * t168;
+        let t184 = s3 * t167;
+        let t185 = t4 * t129 - t167;
+        let t186 = t4 * t131 + t168;
+        let t187 = t4 * t175;
+        let t188 = -(s1 * t146 + c1 * (-s2 * t133 + c2 * t134));
+        let t189 = -(s1 * t153 + c1 * (-s2 * t135 + c2 * t136));
+        let t190 = c2 * t161 + s2 * t162;
+        let t191 = c2 * t163 + s2 * t164;
+        let t192 = t183 - t184;
+        let t193 = s3 * t168 + c3 * t167;
+        let t194 = t184 - t183;
+        let t195 = -s2 * t175 + c2 * t176;
+        let t196 = s2 * t151 + p.l4 * t159 + c2 * t174;
+        let t197 = -s2 * t150 + p.l4 * t160 + c2 * t177;
+        let t198 = c2 * t179 + s2 * t180;
+        let t199 = -s1 * p.l5 * t126
+            + c1 * (-p.l5 * t44 - t142 - t141 - p.l4 * (c2 * t81 + s2 * t84));
+        let t200 = t4 * t192;
+        let t201 = t4 * t87 + t193;
+        let t202 = -(t99 + c1 * (-s2 * t161 + c2 * t162));
+        let t203 = -(-t99 + c1 * (-s2 * t163 + c2 * t164));
+        let t204 = -s1 * p.l5 * t157 - p.l2 * (c1 * t72 - s1 * t157)
+            + c1 * (p.l5 * t72 - p.l4 * (t141 + t142));
+        let t205 = -t204;
+        let t206 = -(-p.l2 * (-c1 * t44 - s1 * t126) + t199);
+        let t207 = -s2 * t192 + c2 * t193;
+        let t208 = -(s1 * t106 + c1 * (-s2 * t179 + c2 * t180));
+        let t209 = s1 * (-p.l5 * t159 + t185)
+            + c1
+                * (c2 * t151 + p.l5 * t144 - p.l4 * (c2 * t129 + s2 * t130) - s2 * t174);
+        let t210 = s1 * (-p.l5 * t160 + t186)
+            + c1
+                * (-c2 * t150 + p.l5 * t145 - p.l4 * (c2 * t131 + s2 * t132)
+                    - s2 * t177);
+        let t211 = -(-p.l2 * (c1 * t144 - s1 * t159) + t209);
+        let t212 = -(-p.l2 * (c1 * t145 - s1 * t160) + t210);
+        let t213 = -c2 * t149 + p.l4 * t207;
+        let t214 = s2 * t194 + p.l4 * t195 + c2 * t201;
+        let t215 = s1 * (t200 - p.l5 * t207)
+            + c1 * (p.l5 * t124 + s2 * t149 - p.l4 * (c2 * t192 + s2 * t193));
+        let t216 = s1 * (t187 - p.l5 * t195)
+            + c1
+                * (-p.l5 * t87 + c2 * t194 - p.l4 * (c2 * t175 + s2 * t176) - s2 * t201);
+        let t217 = -(-p.l2 * (c1 * t124 - s1 * t207) + t215);
+        let t218 = -(-p.l2 * (-c1 * t87 - s1 * t195) + t216);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 40>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t75;
+            m[(0, 11)] = t112;
+            m[(0, 12)] = t90;
+            m[(0, 13)] = t92;
+            m[(0, 14)] = t39;
+            m[(0, 15)] = t52;
+            m[(0, 16)] = t53;
+            m[(0, 17)] = t54;
+            m[(0, 18)] = t55;
+            m[(0, 19)] = t76;
+            m[(0, 20)] = t205;
+            m[(0, 21)] = t181;
+            m[(0, 22)] = t206;
+            m[(0, 23)] = t182;
+            m[(0, 24)] = t147;
+            m[(0, 25)] = t113;
+            m[(0, 26)] = t148;
+            m[(0, 27)] = t127;
+            m[(0, 28)] = t158;
+            m[(0, 29)] = t128;
+            m[(0, 30)] = t217;
+            m[(0, 31)] = t211;
+            m[(0, 32)] = t218;
+            m[(0, 33)] = t212;
+            m[(0, 34)] = t202;
+            m[(0, 35)] = t178;
+            m[(0, 36)] = t203;
+            m[(0, 37)] = t188;
+            m[(0, 38)] = t208;
+            m[(0, 39)] = t189;
+            m[(1, 12)] = t24;
+            m[(1, 13)] = t27;
+            m[(1, 14)] = qdd[1];
+            m[(1, 15)] = t14;
+            m[(1, 16)] = t12;
+            m[(1, 17)] = t41;
+            m[(1, 18)] = t29;
+            m[(1, 19)] = t28;
+            m[(1, 20)] = t172;
+            m[(1, 21)] = t137;
+            m[(1, 22)] = t173;
+            m[(1, 23)] = t138;
+            m[(1, 24)] = t118;
+            m[(1, 25)] = t80;
+            m[(1, 26)] = t119;
+            m[(1, 27)] = t108;
+            m[(1, 28)] = t139;
+            m[(1, 29)] = t109;
+            m[(1, 30)] = t213;
+            m[(1, 31)] = t196;
+            m[(1, 32)] = t214;
+            m[(1, 33)] = t197;
+            m[(1, 34)] = t190;
+            m[(1, 35)] = t154;
+            m[(1, 36)] = t191;
+            m[(1, 37)] = t165;
+            m[(1, 38)] = t198;
+            m[(1, 39)] = t166;
+            m[(2, 21)] = t121;
+            m[(2, 23)] = t111;
+            m[(2, 24)] = t35;
+            m[(2, 25)] = t31;
+            m[(2, 26)] = t40;
+            m[(2, 27)] = t84;
+            m[(2, 28)] = t61;
+            m[(2, 29)] = t98;
+            m[(2, 30)] = t200;
+            m[(2, 31)] = t185;
+            m[(2, 32)] = t187;
+            m[(2, 33)] = t186;
+            m[(2, 34)] = t70;
+            m[(2, 35)] = t49;
+            m[(2, 36)] = t79;
+            m[(2, 37)] = t146;
+            m[(2, 38)] = t106;
+            m[(2, 39)] = t153;
+            m[(3, 31)] = t167;
+            m[(3, 33)] = t171;
+            m[(3, 34)] = t79;
+            m[(3, 35)] = t50;
+            m[(3, 36)] = t70;
+            m[(3, 37)] = t155;
+            m[(3, 38)] = t110;
+            m[(3, 39)] = t156;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 40> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
 }
 /// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
 ///

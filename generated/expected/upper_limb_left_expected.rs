@@ -1199,6 +1199,9 @@ pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
     "forearm_cuff.skin_fv",
     "forearm_cuff.skin_fc",
 ];
+/// Number of inertial standard parameters (ten per moving body): the
+/// first ones, the columns of [`rigid_body_regressor`].
+pub const N_INERTIAL: usize = 70;
 /// Number of base parameters: the rank of the regressor.
 pub const N_BASE: usize = 37;
 /// Names of the base parameters, in [`base_parameters`] order; a trailing
@@ -7405,6 +7408,281 @@ pub fn regressor_with_trig(
         }
     }
     body(trig, qd, qdd, k)
+}
+/// The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.
+///
+/// Cost: 94 additions, 211 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 70> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 70> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = p.l6 + p.l7;
+        let t17 = p.l8 + p.l9;
+        let t18 = qdd[2] * c2;
+        let t19 = qdd[3] * c3;
+        let t20 = qdd[4] * c4;
+        let t21 = qdd[5] * c5;
+        let t22 = qdd[6] * c6;
+        let t23 = s2 * t16;
+        let t24 = c2 * t16;
+        let t25 = c3 * t17;
+        let t26 = s3 * t17;
+        let t27 = qd[2] * qd[2] * s2;
+        let t28 = qd[3] * qd[3] * s3;
+        let t29 = qd[4] * qd[4] * s4;
+        let t30 = qd[5] * qd[5] * s5;
+        let t31 = qd[6] * qd[6] * s6;
+        let t32 = qdd[0] * t1 + qd[0] * qd[0] * t0;
+        let t33 = -qdd[0] * t0 + qd[0] * qd[0] * t1;
+        let t34 = qdd[1] * t2 - qd[1] * qd[1] * t3;
+        let t35 = -qdd[2] * s2 - qd[2] * qd[2] * c2;
+        let t36 = -qdd[3] * s3 - qd[3] * qd[3] * c3;
+        let t37 = -t19 + t28;
+        let t38 = -qdd[4] * s4 - qd[4] * qd[4] * c4;
+        let t39 = t20 - t29;
+        let t40 = -t21 + t30;
+        let t41 = -qdd[5] * s5 - qd[5] * qd[5] * c5;
+        let t42 = t21 - t30;
+        let t43 = -qdd[6] * s6 - qd[6] * qd[6] * c6;
+        let t44 = t22 - t31;
+        let t45 = t19 - t28;
+        let t46 = -t20 + t29;
+        let t47 = -t22 + t31;
+        let t48 = 9.81 + t34;
+        let t49 = qd[1] * qd[1] * t2 + qdd[1] * t3 + t33;
+        let t50 = t1 * t32;
+        let t51 = -t0 * (-qdd[1] * s1 - qd[1] * qd[1] * c1);
+        let t52 = -t0 * (qdd[1] * c1 - qd[1] * qd[1] * s1);
+        let t53 = t1 * t35;
+        let t54 = t1 * (t18 - t27);
+        let t55 = t1 * t36;
+        let t56 = t1 * t37;
+        let t57 = t1 * t38;
+        let t58 = t1 * t39;
+        let t59 = -t0 * t43;
+        let t60 = -t0 * t44;
+        let t61 = t2 * (-t18 + t27);
+        let t62 = t2 * t35;
+        let t63 = t2 * t45;
+        let t64 = t2 * t36;
+        let t65 = t2 * t46;
+        let t66 = t2 * t38;
+        let t67 = t3 * t40;
+        let t68 = t3 * t41;
+        let t69 = t13 * t41;
+        let t70 = t13 * t42;
+        let t71 = -t12 * t47;
+        let t72 = -t12 * t43;
+        let t73 = -t14 * t43;
+        let t74 = -t14 * t44;
+        let t75 = t24 * t41;
+        let t76 = t24 * t42;
+        let t77 = -t23 * t47;
+        let t78 = -t23 * t43;
+        let t79 = -t26 * t41;
+        let t80 = -t26 * t42;
+        let t81 = t25 * t47;
+        let t82 = t25 * t43;
+        let t83 = qd[5] * qd[5] * t15 - qdd[5] * t14 + t49;
+        let t84 = -t0 * t33 + t50;
+        let t85 = -t0 * t40 + t1 * t41;
+        let t86 = -t0 * t41 + t1 * t42;
+        let t87 = -(9.81 * c1 + s1 * t33);
+        let t88 = -(9.81 * s1 - c1 * t33);
+        let t89 = -(-t2 * t47 - t3 * t43);
+        let t90 = -(-t2 * t43 - t3 * t44);
+        let t91 = -t0 * t49;
+        let t92 = -t3 * t49;
+        let t93 = t24 * t36 - t23 * t45;
+        let t94 = t24 * t37 - t23 * t36;
+        let t95 = t24 * t38 - t23 * t46;
+        let t96 = t24 * t39 - t23 * t38;
+        let t97 = -(t26 * t38 - t25 * t46);
+        let t98 = -(t26 * t39 - t25 * t38);
+        let t99 = -qd[2] * qd[2] * t6 + qdd[2] * t7 - qd[2] * qd[2] * t4 + qdd[2] * t5
+            + t32;
+        let t100 = -qd[2] * qd[2] * t7 - qdd[2] * t6 - qd[2] * qd[2] * t5 - qdd[2] * t4
+            + t34;
+        let t101 = -s2 * t32 - c2 * t48;
+        let t102 = c2 * t32 - s2 * t48;
+        let t103 = t50 + t91;
+        let t104 = -(-t2 * t48 + t92);
+        let t105 = -qd[3] * qd[3] * t10 - qdd[3] * t11 - qd[3] * qd[3] * t8 - qdd[3] * t9
+            + t99;
+        let t106 = 9.81 + t100;
+        let t107 = 9.81 - qd[3] * qd[3] * t11 + qdd[3] * t10 - qd[3] * qd[3] * t9
+            + qdd[3] * t8 + t100;
+        let t108 = -qd[4] * qd[4] * t12 + qdd[4] * t13 + t105;
+        let t109 = -qd[4] * qd[4] * t13 - qdd[4] * t12 + t107;
+        let t110 = t91 + t1 * t99;
+        let t111 = -qd[5] * qd[5] * t14 - qdd[5] * t15 + t108;
+        let t112 = t91 + t1 * t105;
+        let t113 = -(t92 - t2 * t106);
+        let t114 = -(t92 - t2 * t107);
+        let t115 = -t2 * t109;
+        let t116 = t24 * t99 - t23 * t106;
+        let t117 = t24 * t105 - t23 * t107;
+        let t118 = -t23 * t109;
+        let t119 = -(s3 * t99 - c3 * t106);
+        let t120 = -(c3 * t99 + s3 * t106);
+        let t121 = -(t26 * t105 - t25 * t107);
+        let t122 = -t25 * t109;
+        let t123 = -s4 * t105 - c4 * t107;
+        let t124 = c4 * t105 - s4 * t107;
+        let t125 = -t12 * t109;
+        let t126 = t91 + t1 * t108;
+        let t127 = -(t92 + t115);
+        let t128 = -(-t3 * t83 + t115);
+        let t129 = t24 * t108 + t118;
+        let t130 = -(t26 * t108 + t122);
+        let t131 = t13 * t108 + t125;
+        let t132 = -(c5 * t49 + s5 * t108);
+        let t133 = -(s5 * t49 - c5 * t108);
+        let t134 = -(s6 * t83 + c6 * t109);
+        let t135 = -(-c6 * t83 + s6 * t109);
+        let t136 = -t0 * t83 + t1 * t111;
+        let t137 = t118 + t24 * t111;
+        let t138 = -(t122 + t26 * t111);
+        let t139 = t125 + t13 * t111;
+        let t140 = -(t14 * t83 + t15 * t111);
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 70>::zeros();
+            m[(0, 6)] = qdd[0];
+            m[(0, 10)] = t84;
+            m[(0, 12)] = t51;
+            m[(0, 13)] = t52;
+            m[(0, 20)] = t103;
+            m[(0, 21)] = t53;
+            m[(0, 23)] = t54;
+            m[(0, 30)] = t110;
+            m[(0, 31)] = t55;
+            m[(0, 33)] = t56;
+            m[(0, 40)] = t112;
+            m[(0, 41)] = t57;
+            m[(0, 43)] = t58;
+            m[(0, 50)] = t126;
+            m[(0, 51)] = t85;
+            m[(0, 52)] = t86;
+            m[(0, 60)] = t136;
+            m[(0, 62)] = t59;
+            m[(0, 63)] = t60;
+            m[(1, 12)] = t87;
+            m[(1, 13)] = t88;
+            m[(1, 14)] = qdd[1];
+            m[(1, 20)] = t104;
+            m[(1, 21)] = t61;
+            m[(1, 23)] = t62;
+            m[(1, 30)] = t113;
+            m[(1, 31)] = t63;
+            m[(1, 33)] = t64;
+            m[(1, 40)] = t114;
+            m[(1, 41)] = t65;
+            m[(1, 43)] = t66;
+            m[(1, 50)] = t127;
+            m[(1, 51)] = t67;
+            m[(1, 52)] = t68;
+            m[(1, 60)] = t128;
+            m[(1, 62)] = t89;
+            m[(1, 63)] = t90;
+            m[(2, 21)] = t101;
+            m[(2, 23)] = t102;
+            m[(2, 25)] = qdd[2];
+            m[(2, 30)] = t116;
+            m[(2, 31)] = t93;
+            m[(2, 33)] = t94;
+            m[(2, 40)] = t117;
+            m[(2, 41)] = t95;
+            m[(2, 43)] = t96;
+            m[(2, 50)] = t129;
+            m[(2, 51)] = t75;
+            m[(2, 52)] = t76;
+            m[(2, 60)] = t137;
+            m[(2, 62)] = t77;
+            m[(2, 63)] = t78;
+            m[(3, 31)] = t119;
+            m[(3, 33)] = t120;
+            m[(3, 35)] = qdd[3];
+            m[(3, 40)] = t121;
+            m[(3, 41)] = t97;
+            m[(3, 43)] = t98;
+            m[(3, 50)] = t130;
+            m[(3, 51)] = t79;
+            m[(3, 52)] = t80;
+            m[(3, 60)] = t138;
+            m[(3, 62)] = t81;
+            m[(3, 63)] = t82;
+            m[(4, 41)] = t123;
+            m[(4, 43)] = t124;
+            m[(4, 45)] = qdd[4];
+            m[(4, 50)] = t131;
+            m[(4, 51)] = t69;
+            m[(4, 52)] = t70;
+            m[(4, 60)] = t139;
+            m[(4, 62)] = t71;
+            m[(4, 63)] = t72;
+            m[(5, 51)] = t132;
+            m[(5, 52)] = t133;
+            m[(5, 56)] = qdd[5];
+            m[(5, 60)] = t140;
+            m[(5, 62)] = t73;
+            m[(5, 63)] = t74;
+            m[(6, 62)] = t134;
+            m[(6, 63)] = t135;
+            m[(6, 64)] = qdd[6];
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 70> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
 }
 /// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
 ///

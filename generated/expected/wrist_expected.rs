@@ -883,6 +883,9 @@ pub const STANDARD_PARAMETER_NAMES: [&str; N_STANDARD] = [
     "R.fv",
     "R.fc",
 ];
+/// Number of inertial standard parameters (ten per moving body): the
+/// first ones, the columns of [`rigid_body_regressor`].
+pub const N_INERTIAL: usize = 30;
 /// Number of base parameters: the rank of the regressor.
 pub const N_BASE: usize = 23;
 /// Names of the base parameters, in [`base_parameters`] order; a trailing
@@ -4938,6 +4941,213 @@ pub fn regressor_with_trig(
         }
     }
     body(trig, qd, qdd, k)
+}
+/// The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.
+///
+/// Cost: 114 additions, 150 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_regressor(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let t0 = qd[0] * s1;
+        let t1 = qd[0] * c1;
+        let t2 = qd[1] * qd[1];
+        let t3 = -9.81 * s0;
+        let t4 = -9.81 * c0;
+        let t5 = qd[1] * t1;
+        let t6 = qd[1] * t0;
+        let t7 = -t6;
+        let t8 = t0 * t0;
+        let t9 = t1 * t1;
+        let t10 = t0 * t1;
+        let t11 = qd[2] + t0;
+        let t12 = qdd[0] * p.l10 + t3;
+        let t13 = -t10;
+        let t14 = qdd[0] * s1 + t5;
+        let t15 = qdd[0] * c1 + t7;
+        let t16 = t2 + t9;
+        let t17 = qdd[1] + t10;
+        let t18 = qd[1] * s2 + c2 * t1;
+        let t19 = qd[1] * c2 - s2 * t1;
+        let t20 = t11 * t11;
+        let t21 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t22 = c1 * t12;
+        let t23 = s1 * t12;
+        let t24 = -t23;
+        let t25 = c1 * t6;
+        let t26 = s1 * t5;
+        let t27 = -t22;
+        let t28 = t8 - t9;
+        let t29 = t6 + t15;
+        let t30 = t5 - t14;
+        let t31 = qdd[2] + t14;
+        let t32 = t18 * t18;
+        let t33 = t19 * t19;
+        let t34 = t11 * t18;
+        let t35 = t11 * t19;
+        let t36 = t18 * t19;
+        let t37 = s1 * t17;
+        let t38 = t26 - t25;
+        let t39 = -t36;
+        let t40 = -t5 + t14;
+        let t41 = t32 + t33;
+        let t42 = t20 + t33;
+        let t43 = t36 - t31;
+        let t44 = t31 + t36;
+        let t45 = t20 + t32;
+        let t46 = c1 * t22 + s1 * t23;
+        let t47 = t25 + s1 * t14;
+        let t48 = -t26 + c1 * t15;
+        let t49 = t37 + c1 * (t2 - t8);
+        let t50 = s1 * (-t2 + t9) + c1 * (qdd[1] + t13);
+        let t51 = c2 * t35;
+        let t52 = s2 * t34;
+        let t53 = s1 * t36;
+        let t54 = t20 - t32;
+        let t55 = -t20 + t33;
+        let t56 = t31 + t39;
+        let t57 = t32 - t33;
+        let t58 = s2 * t35;
+        let t59 = c2 * t34;
+        let t60 = qdd[1] * s2 + c2 * t15 + qd[2] * t19;
+        let t61 = qdd[1] * c2 - s2 * t15 - qd[2] * t18;
+        let t62 = t22 - p.l12 * t16 + p.l13 * t29;
+        let t63 = t24 + p.l12 * t17 + p.l13 * t30;
+        let t64 = t21 - p.l13 * (t8 + t9) + p.l12 * (t6 - t15);
+        let t65 = p.l10 * t46;
+        let t66 = s1 * (t7 + t15) + c1 * (t5 + t14);
+        let t67 = s2 * t44;
+        let t68 = c2 * t44;
+        let t69 = t58 - t59;
+        let t70 = t34 - t61;
+        let t71 = t35 + t60;
+        let t72 = t34 + t61;
+        let t73 = t35 - t60;
+        let t74 = -c1 * t21 + p.l10 * (-c1 * t16 - t37);
+        let t75 = s1 * t21 + p.l10 * (c1 * (-qdd[1] + t10) + s1 * (t2 + t8));
+        let t76 = -c2 * t42 - t67;
+        let t77 = s2 * t62;
+        let t78 = c2 * t43 + s2 * t45;
+        let t79 = c2 * t62;
+        let t80 = -t35 + t60;
+        let t81 = -t34 + t61;
+        let t82 = t67 + c2 * t54;
+        let t83 = s2 * t55 + c2 * t56;
+        let t84 = -s2 * t63 + c2 * t64;
+        let t85 = c2 * t63 + s2 * t64;
+        let t86 = t46 + p.l10 * (c1 * t29 - s1 * t30);
+        let t87 = -t85;
+        let t88 = s1 * t31 + c1 * (t51 + t52);
+        let t89 = t59 + s2 * t60;
+        let t90 = -t58 + c2 * t61;
+        let t91 = s2 * t85;
+        let t92 = c2 * t84;
+        let t93 = c2 * t72 - s2 * t73;
+        let t94 = s1 * t80 + c1 * (t68 - s2 * t54);
+        let t95 = s1 * t72 + c1 * (c2 * t55 - s2 * t56);
+        let t96 = -t79 + p.l12 * t76;
+        let t97 = t77 + p.l12 * t78;
+        let t98 = s2 * t81 + c2 * t71;
+        let t99 = c2 * t85 - s2 * t84;
+        let t100 = -t53 + c1 * (-t52 + c2 * t60);
+        let t101 = t53 + c1 * (-t51 - s2 * t61);
+        let t102 = s1 * t57 + c1 * (c2 * t81 - s2 * t71);
+        let t103 = p.l12 * t99;
+        let t104 = t99 + p.l12 * t93;
+        let t105 = c1 * (t77 - p.l12 * (-s2 * t42 + t68) + p.l13 * t70);
+        let t106 = c1 * (t79 - p.l12 * (s2 * t43 - c2 * t45) + p.l13 * t71);
+        let t107 = p.l10 * (c1 * t70 - s1 * t76) + s1 * (t84 - p.l13 * t76) + t105;
+        let t108 = p.l10 * (c1 * t71 - s1 * t78) + s1 * (t87 - p.l13 * t78) + t106;
+        let t109 = -s1 * p.l13 * t93
+            + c1 * (-p.l13 * t41 - t92 - t91 - p.l12 * (s2 * t72 + c2 * t73));
+        let t110 = -s1 * p.l13 * t99 + c1 * (p.l13 * t62 - p.l12 * (t91 + t92))
+            + p.l10 * (c1 * t62 - s1 * t99);
+        let t111 = p.l10 * (-c1 * t41 - s1 * t93) + t109;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 30>::zeros();
+            m[(0, 1)] = t4;
+            m[(0, 3)] = t3;
+            m[(0, 5)] = qdd[0];
+            m[(0, 10)] = t65;
+            m[(0, 11)] = t74;
+            m[(0, 12)] = t75;
+            m[(0, 13)] = t86;
+            m[(0, 14)] = t47;
+            m[(0, 15)] = t48;
+            m[(0, 16)] = t38;
+            m[(0, 17)] = t66;
+            m[(0, 18)] = t49;
+            m[(0, 19)] = t50;
+            m[(0, 20)] = t110;
+            m[(0, 21)] = t111;
+            m[(0, 22)] = t107;
+            m[(0, 23)] = t108;
+            m[(0, 24)] = t88;
+            m[(0, 25)] = t100;
+            m[(0, 26)] = t101;
+            m[(0, 27)] = t94;
+            m[(0, 28)] = t95;
+            m[(0, 29)] = t102;
+            m[(1, 11)] = t24;
+            m[(1, 12)] = t27;
+            m[(1, 14)] = t13;
+            m[(1, 15)] = t10;
+            m[(1, 16)] = qdd[1];
+            m[(1, 17)] = t28;
+            m[(1, 18)] = t40;
+            m[(1, 19)] = t29;
+            m[(1, 20)] = t103;
+            m[(1, 21)] = t104;
+            m[(1, 22)] = t96;
+            m[(1, 23)] = t97;
+            m[(1, 24)] = t69;
+            m[(1, 25)] = t89;
+            m[(1, 26)] = t90;
+            m[(1, 27)] = t82;
+            m[(1, 28)] = t83;
+            m[(1, 29)] = t98;
+            m[(2, 22)] = t84;
+            m[(2, 23)] = t87;
+            m[(2, 24)] = t31;
+            m[(2, 25)] = t39;
+            m[(2, 26)] = t36;
+            m[(2, 27)] = t80;
+            m[(2, 28)] = t72;
+            m[(2, 29)] = t57;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SMatrix<f64, DOF, 30> {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
 }
 /// The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \[kg\], m c \[kg·m\] and the inertia about the body origin \[kg·m²\] (body frame), then the friction coefficients.
 ///

@@ -72,7 +72,8 @@ const WITH_TRIG: [&str; 9] = [
 
 /// The regressor functions, emitted after [`FUNCTIONS`]; checked against
 /// the standard-parameter reference in `regressor_reference.rs`, not here.
-const REGRESSOR: [&str; 4] = ["regressor", "standard_parameters", "base_regressor", "base_parameters"];
+const REGRESSOR: [&str; 5] =
+    ["regressor", "rigid_body_regressor", "standard_parameters", "base_regressor", "base_parameters"];
 
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;

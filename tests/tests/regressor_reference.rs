@@ -6,6 +6,8 @@
 //! - `standard_parameters(p)` equals π built here from the layout's mass
 //!   items (parallel-axis theorem onto each moving body's origin, welded
 //!   bodies lumped) and friction coefficients, in the documented order;
+//! - `rigid_body_regressor` times the inertial parameters equals the
+//!   reference's Newton–Euler torque (no friction);
 //! - `regressor · standard_parameters` equals the reference's
 //!   `M q̈ + C q̇ + g + τ_f` at `STATES_PER_LAYOUT` seeded random states, split
 //!   over the size presets (three sets of lengths), relative `TOL`, and so
@@ -38,6 +40,7 @@ const TOL: f64 = 1e-10;
 /// One emitted module's regressor functions at one preset and state.
 struct Emitted {
     regressor: DMatrix<f64>,
+    rigid_body_regressor: DMatrix<f64>,
     regressor_with_trig: DMatrix<f64>,
     standard: DVector<f64>,
     base_regressor: DMatrix<f64>,
@@ -66,6 +69,7 @@ macro_rules! module {
                 let prepared = m::Prepared::new(&p);
                 Emitted {
                     regressor: dm(m::regressor(&q, &qd, &qdd, &p).as_slice(), m::N_STANDARD),
+                    rigid_body_regressor: dm(m::rigid_body_regressor(&q, &qd, &qdd, &p).as_slice(), m::N_INERTIAL),
                     regressor_with_trig: dm(
                         m::regressor_with_trig(&trig, &qd, &qdd, &prepared).as_slice(),
                         m::N_STANDARD,
@@ -111,6 +115,11 @@ fn run(module: Module, file: &str, side: Side, seed: u64) {
             let got = &e.base_regressor * &e.base;
             worst[2].check_scaled(got.as_slice(), want.as_slice(), floor, || format!("{}: Y_B β", at()));
             assert_eq!(e.regressor, e.regressor_with_trig, "{}: regressor_with_trig", at());
+            // The rigid-body part: the reference's Newton–Euler pass, no friction.
+            let k = e.rigid_body_regressor.ncols();
+            let rigid = modelgen_tests::reference::rnea(&chain, &s.q, &s.qd, &s.qdd);
+            let got = &e.rigid_body_regressor * e.standard.rows(0, k);
+            worst[1].check_scaled(got.as_slice(), rigid.as_slice(), floor, || format!("{}: rigid Y π", at()));
             if n % COLUMN_EVERY == 0 {
                 for (k, &c) in columns.iter().enumerate() {
                     let want = column_reference(&layout, &params, &chain, c, &s);

@@ -8,7 +8,7 @@
 //! precomputed `JointTrig` instead of calling `sin_cos` (see `emit::trig`).
 
 use crate::expr::ExprId;
-use crate::model::Model;
+use crate::model::{Model, StandardParameter};
 
 /// How a function's output roots are arranged into a Rust value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -177,9 +177,11 @@ fn regressor_functions(model: &Model) -> Vec<Function> {
     let Some(reg) = &model.regressor else { return Vec::new() };
     let dof = model.layout.dof();
     let (n, nb) = (reg.len(), reg.base.len());
+    let inertial = reg.parameters.iter().filter(|p| matches!(p, StandardParameter::Body { .. })).count();
     let flat = |rows: &[Vec<ExprId>]| rows.iter().flatten().copied().collect::<Vec<_>>();
     vec![
         single("regressor", "The regressor Y(q, q̇, q̈), DOF × N_STANDARD: `regressor(q, qd, qdd, p) * standard_parameters(p)` is M q̈ + C q̇ + g + τ_f (eq. (18) without the interaction forces and λ_u); columns in [`STANDARD_PARAMETER_NAMES`] order.", Inputs::Q_QD_QDD, Shape::Matrix(dof, n), flat(&reg.rows)).trig_twin(),
+        single("rigid_body_regressor", "The rigid-body part of [`regressor`], DOF × N_INERTIAL: its first N_INERTIAL columns (ten per moving body, in [`STANDARD_PARAMETER_NAMES`] order), so that `rigid_body_regressor(q, qd, qdd, p)` times those parameters is M q̈ + C q̇ + g without friction — what a rigid-body library's joint-torque regressor returns.", Inputs::Q_QD_QDD, Shape::Matrix(dof, inertial), reg.rows.iter().flat_map(|r| r[..inertial].iter().copied()).collect()),
         single("standard_parameters", "The standard parameters π of `p`, in [`STANDARD_PARAMETER_NAMES`] order: per moving body m \\[kg\\], m c \\[kg·m\\] and the inertia about the body origin \\[kg·m²\\] (body frame), then the friction coefficients.", Inputs::PARAMS, Shape::Vector(n), reg.values.clone()),
         single("base_regressor", "The base regressor Y_B(q, q̇, q̈), DOF × N_BASE, of full column rank: `base_regressor(q, qd, qdd, p) * base_parameters(p)` equals `regressor(q, qd, qdd, p) * standard_parameters(p)`; columns in [`BASE_PARAMETER_NAMES`] order.", Inputs::Q_QD_QDD, Shape::Matrix(dof, nb), flat(&reg.base.rows)),
         single("base_parameters", "The base parameters of `p`, in [`BASE_PARAMETER_NAMES`] order: combinations of the standard parameters whose coefficients depend on the lengths in `p`.", Inputs::PARAMS, Shape::Vector(nb), reg.base.values.clone()),
