@@ -92,13 +92,12 @@ fn json_has_the_documented_keys_and_recovers_noise_free_parameters() {
         let (value, layout) = (p["value"].as_f64().unwrap(), p["layout_value"].as_f64().unwrap());
         // Noise-free data from the layout's own values: they come back (to
         // the error of differentiating q twice at 200 Hz).
-        let sigma = p["std_dev"].as_f64().unwrap();
-        assert!((value - layout).abs() <= 3.0 * sigma + 1e-3 * layout.abs(), "{p}");
+        assert!((value - layout).abs() <= 1e-4 * layout.abs() + 1e-6, "{p}");
     }
     assert!(v["condition_number"].as_f64().unwrap() >= 1.0);
     assert!(v["residual_rms"]["theta4"].as_f64().is_some());
     let overall = v["validation"]["overall_relative_rms"].as_f64().unwrap();
-    assert!(overall < 1e-3, "{overall}");
+    assert!(overall < 1e-5, "{overall}");
     assert!(v["validation"]["relative_rms"]["theta4"].as_f64().is_some());
     for file in
         ["torque_fit.svg", "torque_fit.png", "torque_validation.svg", "torque_validation.png", "identified.yaml"]

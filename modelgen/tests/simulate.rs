@@ -374,15 +374,11 @@ fn passive_joints_get_no_motor_torque_and_the_others_still_track() {
     }
     let kinematic = Options {
         mode: Mode::Kinematic,
+        size: 1,
+        plant_size: None,
+        plant_mass_scale: 1.0,
+        disturbance: false,
         passive,
-        ..Options {
-            mode: Mode::Kinematic,
-            size: 1,
-            plant_size: None,
-            plant_mass_scale: 1.0,
-            disturbance: false,
-            passive: vec![],
-        }
     };
     assert!(simulate(&model, &ex, &kinematic, &mut |_, _| {}).unwrap_err().contains("dynamic mode"));
 }

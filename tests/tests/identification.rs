@@ -24,7 +24,7 @@
 
 use modelgen::identified::Only;
 use modelgen::identify::{self, data, Filtering, Identification};
-use modelgen::layout::{Inertia, InertiaSource};
+use modelgen::layout::InertiaSource;
 use modelgen::{Layout, Model, Side};
 use modelgen_tests::adapter::{self, State};
 use modelgen_tests::reference::standard::{standard_rnea, StandardInertia};
@@ -172,20 +172,8 @@ fn log(
     text.into_bytes()
 }
 
-fn only_name(only: Only) -> &'static str {
-    match only {
-        Only::All => "all",
-        Only::Robot => "robot",
-        Only::Patient => "patient",
-    }
-}
-
 fn names(layout: &Layout) -> Vec<String> {
     layout.coordinates.iter().map(|c| c.name.clone()).collect()
-}
-
-fn is_patient(i: &Inertia) -> bool {
-    i.source == InertiaSource::Body
 }
 
 struct Run {
@@ -243,8 +231,14 @@ fn run(file: &str, only: Only, seed: u64, excite: bool) -> Run {
     let seed = std::env::var("MODELGEN_IDENTIFY_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(seed);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let patient_bodies: Vec<usize> = {
-        let (root, _) = identify::standard::welded_roots(&layout, &params);
-        layout.inertias.iter().filter(|i| is_patient(i)).map(|i| root[i.body]).collect()
+        // The moving body each patient segment rides on (up through fixed joints).
+        let mut root: Vec<usize> = (0..layout.bodies()).collect();
+        for (j, joint) in layout.joints.iter().enumerate() {
+            if joint.kind == modelgen::layout::JointKind::Fixed {
+                root[j + 1] = root[joint.parent];
+            }
+        }
+        layout.inertias.iter().filter(|i| i.source == InertiaSource::Body).map(|i| root[i.body]).collect()
     };
     let carries = |b: usize| patient_bodies.contains(&b);
     let truth =
@@ -268,13 +262,13 @@ fn run(file: &str, only: Only, seed: u64, excite: bool) -> Run {
     let validation = log(&layout, &params, &truth, &other, 20.0, &mut rng);
     if let Some(dir) = std::env::var_os("MODELGEN_IDENTIFY_DUMP") {
         // The logs for the docs and the timing in BENCHMARKS.md.
-        let dir = std::path::Path::new(&dir).join(format!("{}_{}", layout.name, only_name(only)));
+        let dir = std::path::Path::new(&dir).join(format!("{}_{}", layout.name, only.as_str()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join("excitation.csv"), &measured).unwrap();
         std::fs::write(dir.join("validation.csv"), &validation).unwrap();
     }
     let data = data::parse(&measured, "excitation.csv", &names(&layout), 3).unwrap();
-    let options = identify::Options { size, only, filtering: Filtering::default(), is_patient: &is_patient };
+    let options = identify::Options { size, only, filtering: Filtering::default() };
     let result = identify::identify(&model, &data, &options).unwrap_or_else(|e| panic!("{file}: {e}"));
     let regressor = model.regressor.as_ref().unwrap();
     let data = data::parse(&validation, "validation.csv", &names(&layout), 3).unwrap();

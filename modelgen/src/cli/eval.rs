@@ -242,10 +242,7 @@ fn torque_joints(layout: &modelgen::Layout, text: &str, have_tau: bool) -> Resul
     Ok(mask)
 }
 
-/// `hybrid_dynamics`: q̈ of the torque joints from their given torques, τ of
-/// the others from their given accelerations, on the whole eq. (18): with
-/// `T` the torque joints and `A` the others, `M_TT q̈_T = τ_T − b_T − M_TA q̈_A`
-/// (`b` = τ at q̈ = 0), then `τ_A = M_A q̈ + b_A`; only the `T` block is factored.
+/// `hybrid_dynamics` on the whole eq. (18) (see `modelgen::sim::combined`).
 fn hybrid(
     model: &Model,
     eval: &dyn Fn(&[ExprId]) -> Vec<f64>,
@@ -256,31 +253,20 @@ fn hybrid(
 ) -> Result<(), Failure> {
     let d = &model.dynamics;
     let n = given_torque.len();
-    let mass: Vec<Vec<f64>> = d.mass_matrix.iter().map(|r| eval(r)).collect();
-    let bias = eval(&d.bias);
-    let free: Vec<usize> = (0..n).filter(|&i| given_torque[i]).collect();
-    let mut qdd: Vec<f64> = (0..n).map(|i| if given_torque[i] { 0.0 } else { qdd_given[i] }).collect();
-    if !free.is_empty() {
-        let k = free.len();
-        let block = nalgebra::DMatrix::from_fn(k, k, |r, c| mass[free[r]][free[c]]);
-        let rhs = nalgebra::DVector::from_fn(k, |r, _| {
-            let i = free[r];
-            tau[i] - bias[i] - (0..n).filter(|&j| !given_torque[j]).map(|j| mass[i][j] * qdd[j]).sum::<f64>()
-        });
-        let names: Vec<&str> = free.iter().map(|&i| model.layout.coordinates[i].name.as_str()).collect();
-        let chol = block.cholesky().ok_or_else(|| {
-            Failure(format!(
-                "error: hybrid_dynamics: the mass matrix block of {} is singular (or not positive definite) at this state, so their accelerations are not determined\n  hint: give those coordinates' accelerations instead (leave them out of --torque-joints)",
-                names.join(", ")
-            ))
-        })?;
-        for (r, v) in chol.solve(&rhs).iter().enumerate() {
-            qdd[free[r]] = *v;
-        }
-    }
-    let torque: Vec<f64> = (0..n)
-        .map(|i| if given_torque[i] { tau[i] } else { bias[i] + (0..n).map(|j| mass[i][j] * qdd[j]).sum::<f64>() })
-        .collect();
-    out.as_object_mut().expect("an object").insert("hybrid_dynamics".into(), json!({"qdd": qdd, "tau": torque}));
+    let mass: Vec<f64> = d.mass_matrix.iter().flat_map(|r| eval(r)).collect();
+    let m = nalgebra::DMatrix::from_row_slice(n, n, &mass);
+    let bias = nalgebra::DVector::from_vec(eval(&d.bias));
+    let (qdd, torque) = modelgen::sim::combined::solve(&m, &bias, given_torque, tau, qdd_given).ok_or_else(|| {
+        let names: Vec<&str> =
+            (0..n).filter(|&i| given_torque[i]).map(|i| model.layout.coordinates[i].name.as_str()).collect();
+        Failure(format!(
+            "error: hybrid_dynamics: the mass matrix block of {} is singular (or not positive definite) at this state, so their accelerations are not determined\n  hint: give those coordinates' accelerations instead (leave them out of --torque-joints)",
+            names.join(", ")
+        ))
+    })?;
+    let json_vec = |v: &nalgebra::DVector<f64>| v.iter().copied().collect::<Vec<f64>>();
+    out.as_object_mut()
+        .expect("an object")
+        .insert("hybrid_dynamics".into(), json!({"qdd": json_vec(&qdd), "tau": json_vec(&torque)}));
     Ok(())
 }

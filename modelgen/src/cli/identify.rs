@@ -9,7 +9,7 @@ use clap::ValueEnum;
 use modelgen::expr::TextStyle;
 use modelgen::identified::Only;
 use modelgen::identify::{self, Comparison, Filtering, Identification, Measurements};
-use modelgen::layout::{Inertia, InertiaSource};
+use modelgen::layout::InertiaSource;
 use modelgen::Model;
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
@@ -91,19 +91,15 @@ pub(crate) fn run(args: &IdentifyArgs) -> Result<(), Failure> {
         OnlyArg::Patient => Only::Patient,
         OnlyArg::All => Only::All,
     };
-    if only == Only::Patient && !layout.inertias.iter().any(is_patient) {
+    if only == Only::Patient && !layout.inertias.iter().any(|i| i.source == InertiaSource::Body) {
         return Err(Failure(format!(
             "error: --only patient: {} has no `bodies:` (the patient's segments), so there is nothing of the patient to identify\n  hint: use --only all or --only robot",
             layout.file
         )));
     }
     let data = read(&args.data, &model)?;
-    let options = identify::Options {
-        size,
-        only,
-        filtering: Filtering { cutoff: args.cutoff, decimation: args.decimate },
-        is_patient: &is_patient,
-    };
+    let options =
+        identify::Options { size, only, filtering: Filtering { cutoff: args.cutoff, decimation: args.decimate } };
     let started = std::time::Instant::now();
     let result = identify::identify(&model, &data, &options).map_err(|e| Failure(format!("error: {e}")))?;
     let seconds = started.elapsed().as_secs_f64();
@@ -132,21 +128,8 @@ pub(crate) fn run(args: &IdentifyArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// Whether a mass item is the patient's: one of the layout's `bodies:`.
-fn is_patient(inertia: &Inertia) -> bool {
-    inertia.source == InertiaSource::Body
-}
-
 fn per_coordinate(model: &Model, values: &[f64]) -> Map<String, Value> {
     model.layout.coordinates.iter().zip(values).map(|(c, v)| (c.name.clone(), json!(v))).collect()
-}
-
-fn only_name(only: Only) -> &'static str {
-    match only {
-        Only::Robot => "robot",
-        Only::Patient => "patient",
-        Only::All => "all",
-    }
 }
 
 fn to_json(
@@ -166,7 +149,7 @@ fn to_json(
         .collect();
     let mut out = json!({
         "layout": model.layout.name,
-        "only": only_name(r.only),
+        "only": r.only.as_str(),
         "n_base": n_base,
         "n_identified": r.estimates.len(),
         "base_parameters": base,
@@ -207,7 +190,7 @@ fn print_text(
         model.layout.name,
         r.estimates.len(),
         n_base,
-        only_name(r.only),
+        r.only.as_str(),
         r.samples,
         r.cutoff,
         r.decimation,

@@ -71,6 +71,8 @@ mod prior;
 mod yaml;
 
 pub(crate) use apply::apply_file;
+#[cfg(feature = "cli")]
+pub(crate) use apply::groups;
 pub use yaml::GENERATED_HEADER;
 
 use crate::layout::Side;

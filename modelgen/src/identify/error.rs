@@ -34,7 +34,7 @@ pub enum DataError {
         source: std::io::Error,
     },
     /// The file is larger than the limit.
-    #[error("{file}: {bytes} bytes, more than the {limit} bytes accepted\n  hint: split the log, or raise the limit with --max-data-bytes")]
+    #[error("{file}: {bytes} bytes, more than the {limit} bytes accepted\n  hint: split the log into parts of at most that size and identify from one of them")]
     TooLarge {
         /// The path as given.
         file: String,

@@ -25,21 +25,19 @@ pub use filter::{Filtering, States};
 
 use crate::expr::{Env, Tape};
 use crate::identified::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedSkin, Only};
-use crate::layout::Inertia;
+use crate::layout::InertiaSource;
 use crate::model::{Regressor, StandardParameter};
 use crate::Model;
 use nalgebra::{DMatrix, DVector};
 
 /// What to identify and how.
-pub struct Options<'a> {
+pub struct Options {
     /// The size preset whose values are the prior and the known part.
     pub size: usize,
     /// What is unknown.
     pub only: Only,
     /// The filter.
     pub filtering: Filtering,
-    /// Whether a mass item is the patient's (the layout's `bodies:`).
-    pub is_patient: &'a dyn Fn(&Inertia) -> bool,
 }
 
 /// One identified base parameter.
@@ -228,20 +226,20 @@ pub fn prepare(data: &Measurements, filtering: &Filtering, dof: usize, unknowns:
 }
 
 /// Identifies `model`'s base parameters from `data` (see the module docs).
-pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Result<Identification, DataError> {
+pub fn identify(model: &Model, data: &Measurements, options: &Options) -> Result<Identification, DataError> {
     let layout = &model.layout;
     let regressor = model.regressor.as_ref().expect("the caller checks for mass data");
     let params = layout.parameter_values(options.size);
     let dof = layout.dof();
-    let is_patient = options.is_patient;
-    let patient = standard::values(layout, regressor, &params, &|i| is_patient(i), false);
-    let total = standard::values(layout, regressor, &params, &|_| true, true);
+    // The patient's share: the layout's `bodies:` (no friction).
+    let own = |only| standard::from_identified(layout, regressor, &Identified::from_layout(layout, options.size, only));
+    let (patient, total) = (own(Only::Patient), own(Only::All));
     let (known, prior): (Vec<f64>, Vec<f64>) = match options.only {
         Only::All => (vec![0.0; total.len()], total.clone()),
         Only::Robot => (patient.clone(), total.iter().zip(&patient).map(|(t, p)| t - p).collect()),
         Only::Patient => (total.iter().zip(&patient).map(|(t, p)| t - p).collect(), patient.clone()),
     };
-    let free = free_parameters(layout, regressor, options.only, is_patient);
+    let free = free_parameters(layout, regressor, options.only);
     let scale = typical_magnitudes(regressor, &prior);
     let k = standard::base_matrix(model, regressor, &params);
     let touch = |j: usize| -> f64 { (0..total.len()).filter(|&c| free[c]).map(|c| k[j][c].abs() * scale[c]).sum() };
@@ -323,15 +321,10 @@ pub fn identify(model: &Model, data: &Measurements, options: &Options<'_>) -> Re
 }
 
 /// Which standard parameters are unknown for `only`.
-fn free_parameters(
-    layout: &crate::Layout,
-    regressor: &Regressor,
-    only: Only,
-    is_patient: &dyn Fn(&Inertia) -> bool,
-) -> Vec<bool> {
-    let params = layout.parameter_values(layout.default_size);
-    let (root, _) = standard::welded_roots(layout, &params);
-    let carries_patient = |b: usize| layout.inertias.iter().any(|i| root[i.body] == b && is_patient(i));
+fn free_parameters(layout: &crate::Layout, regressor: &Regressor, only: Only) -> Vec<bool> {
+    let root = crate::identified::groups(layout);
+    let carries_patient =
+        |b: usize| layout.inertias.iter().any(|i| root[i.body] == b && i.source == InertiaSource::Body);
     regressor
         .parameters
         .iter()
@@ -386,7 +379,7 @@ fn typical_magnitudes(regressor: &Regressor, prior: &[f64]) -> Vec<f64> {
 fn to_identified(
     model: &Model,
     regressor: &Regressor,
-    options: &Options<'_>,
+    options: &Options,
     standard: &[f64],
     unknowns: &consistent::Unknowns,
 ) -> Identified {

@@ -1,6 +1,6 @@
-//! Standard parameter values computed numerically from some of a layout's
-//! mass items (the split of π into the part an identification estimates and
-//! the part it takes as known), the numeric matrix `K` of the base
+//! Standard parameter vectors π of identified values (and of a layout's
+//! own, through [`Identified::from_layout`], which splits them into the
+//! robot's and the patient's share), the numeric matrix `K` of the base
 //! parameters (`β = K π`), and conversions between a body's ten standard
 //! parameters and its mass, centre of mass and inertia about the centre.
 //!
@@ -10,65 +10,33 @@
 //! onto the moving body they hang from.
 
 use crate::expr::{Env, Tape};
-use crate::layout::{Inertia, JointKind, Layout};
+use crate::identified::Identified;
+use crate::layout::Layout;
 use crate::model::{Regressor, StandardParameter};
 use crate::Model;
 
-/// π from the layout's parameter values `params`, counting only the mass
-/// items `include` accepts and, when `friction`, the friction coefficients
-/// (else they are zero).
-pub fn values(
-    layout: &Layout,
-    regressor: &Regressor,
-    params: &[f64],
-    include: &dyn Fn(&Inertia) -> bool,
-    friction: bool,
-) -> Vec<f64> {
-    let (root, offset) = welded_roots(layout, params);
-    let mut body = vec![[0.0; 10]; layout.bodies()];
-    for inertia in layout.inertias.iter().filter(|i| include(i)) {
-        let r = root[inertia.body];
-        let c: [f64; 3] = std::array::from_fn(|a| offset[inertia.body][a] + inertia.com[a].eval(params));
-        let ic: [f64; 6] = std::array::from_fn(|a| inertia.inertia[a].eval(params));
-        let p = from_mass_properties(inertia.mass.eval(params), c, ic);
-        for (a, v) in p.iter().enumerate() {
-            body[r][a] += v;
-        }
-    }
+/// π of `identified` (a body or friction entry it does not list is zero).
+pub fn from_identified(layout: &Layout, regressor: &Regressor, identified: &Identified) -> Vec<f64> {
+    let body = |joint: &str| identified.bodies.iter().find(|b| b.joint == joint);
+    let friction = |joint: &str| identified.joint_friction.iter().find(|f| f.joint == joint);
+    let skin = |point: &str| identified.skin_friction.iter().find(|f| f.point == point);
+    let contact_point = |c: usize| layout.points[layout.contacts[c].point].name.as_str();
     regressor
         .parameters
         .iter()
         .map(|par| match *par {
-            StandardParameter::Body { body: b, component } => body[b][component],
-            _ if !friction => 0.0,
+            StandardParameter::Body { body: b, component } => body(&layout.joints[b - 1].name)
+                .map_or(0.0, |e| from_mass_properties(e.mass, e.com, e.inertia)[component]),
             StandardParameter::JointViscous { joint } => {
-                layout.joints[joint].friction.as_ref().map_or(0.0, |f| f.viscous.eval(params))
+                friction(&layout.joints[joint].name).map_or(0.0, |f| f.viscous)
             }
             StandardParameter::JointCoulomb { joint } => {
-                layout.joints[joint].friction.as_ref().map_or(0.0, |f| f.coulomb.eval(params))
+                friction(&layout.joints[joint].name).map_or(0.0, |f| f.coulomb)
             }
-            StandardParameter::ContactViscous { contact } => layout.contacts[contact].viscous.eval(params),
-            StandardParameter::ContactCoulomb { contact } => layout.contacts[contact].coulomb.eval(params),
+            StandardParameter::ContactViscous { contact } => skin(contact_point(contact)).map_or(0.0, |f| f.viscous),
+            StandardParameter::ContactCoulomb { contact } => skin(contact_point(contact)).map_or(0.0, |f| f.coulomb),
         })
         .collect()
-}
-
-/// For every body, the moving body it is welded to (itself if it moves, 0 for
-/// the ground and what is welded to it) and its origin's offset from that
-/// body's origin \[m\] (frames are parallel at `q = 0`).
-pub fn welded_roots(layout: &Layout, params: &[f64]) -> (Vec<usize>, Vec<[f64; 3]>) {
-    let mut root = vec![0; layout.bodies()];
-    let mut offset = vec![[0.0; 3]; layout.bodies()];
-    for (j, joint) in layout.joints.iter().enumerate() {
-        let b = j + 1;
-        if joint.kind == JointKind::Fixed {
-            root[b] = root[joint.parent];
-            offset[b] = std::array::from_fn(|a| offset[joint.parent][a] + joint.origin[a].eval(params));
-        } else {
-            root[b] = b;
-        }
-    }
-    (root, offset)
 }
 
 /// A body's ten standard parameters from its mass `m`, centre of mass `c`
@@ -142,7 +110,7 @@ mod tests {
     }
 
     #[test]
-    fn all_mass_items_give_the_models_standard_parameters() {
+    fn the_layouts_own_values_give_the_models_standard_parameters() {
         for file in ["upper_limb.yaml", "upper_limb_serial.yaml", "scara.yaml"] {
             let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated/layouts").join(file);
             let layout = Layout::from_file(&path).unwrap();
@@ -153,7 +121,8 @@ mod tests {
                 let zeros = vec![0.0; layout.dof()];
                 let env = Env { params: &params, q: &zeros, qd: &zeros, qdd: &zeros, ext: &[] };
                 let symbolic = model.pool.eval(&reg.values, &env);
-                let numeric = values(&layout, reg, &params, &|_| true, true);
+                let own = Identified::from_layout(&layout, size, crate::identified::Only::All);
+                let numeric = from_identified(&layout, reg, &own);
                 for (k, (a, b)) in symbolic.iter().zip(&numeric).enumerate() {
                     assert!((a - b).abs() <= 1e-12 * (1.0 + a.abs()), "{file} {}: {a} vs {b}", reg.names[k]);
                 }

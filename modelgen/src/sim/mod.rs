@@ -3,6 +3,7 @@
 //! control modes.
 
 pub mod bounds;
+pub mod combined;
 pub mod exercise;
 pub mod fourier_segment;
 pub mod run;

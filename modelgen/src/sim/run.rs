@@ -170,29 +170,6 @@ pub fn patient_force_applied(mode: Mode, disturbance: bool) -> bool {
     }
 }
 
-/// Computed torque with passive joints: the combined dynamics on the
-/// controller's model `(m, bias)` (module docs), `v` the driven joints'
-/// commanded accelerations; `None` if the passive block of M is singular.
-fn combined(m: &DMatrix<f64>, bias: &DVector<f64>, v: &DVector<f64>, passive: &[bool]) -> Option<DVector<f64>> {
-    let n = v.len();
-    let free: Vec<usize> = (0..n).filter(|&i| passive[i]).collect();
-    let mut qdd = DVector::from_fn(n, |i, _| if passive[i] { 0.0 } else { v[i] });
-    let k = free.len();
-    let block = DMatrix::from_fn(k, k, |r, c| m[(free[r], free[c])]);
-    let rhs = DVector::from_fn(k, |r, _| {
-        -bias[free[r]] - (0..n).filter(|&j| !passive[j]).map(|j| m[(free[r], j)] * qdd[j]).sum::<f64>()
-    });
-    let solved = block.cholesky()?.solve(&rhs);
-    for (r, &i) in free.iter().enumerate() {
-        qdd[i] = solved[r];
-    }
-    let mut tau = m * qdd + bias;
-    for &i in &free {
-        tau[i] = 0.0;
-    }
-    Some(tau)
-}
-
 /// The plant's layout: another preset and/or scaled masses.
 fn plant_layout(layout: &Layout, scale: f64) -> Layout {
     let mut plant = layout.clone();
@@ -307,11 +284,12 @@ pub fn simulate_with(
                     let (m, bias) = ctrl.mass_bias(q.as_slice(), qd.as_slice(), &no_ext);
                     let v = DVector::from_vec(des.qdd.clone()) + ed * gains.1 + e * gains.0;
                     if passive {
-                        return combined(&m, &bias, &v, &options.passive).ok_or_else(|| {
-                            format!(
-                                "the passive joints' block of the controller's mass matrix is singular at q = {q:?}"
-                            )
-                        });
+                        let zero = vec![0.0; dof];
+                        return super::combined::solve(&m, &bias, &options.passive, &zero, v.as_slice())
+                            .map(|(_, tau)| tau)
+                            .ok_or_else(|| {
+                                format!("the passive joints' block of the controller's mass matrix is singular at q = {q:?}")
+                            });
                     }
                     Ok(m * v + bias)
                 }
