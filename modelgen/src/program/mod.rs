@@ -11,12 +11,14 @@
 //! This folder is the planning stage between the symbolic [`Model`](crate::Model)
 //! and the writer (`emit`): the [`catalog`](mod@catalog) of functions, [`Program`]
 //! scheduling, hoisting parameter-only work ([`Hoist`]), the [`tanh_batch`],
-//! the [`latency`] model, and the [`plan`](plan()) that puts them together as data.
+//! the [`latency`] model, the order that keeps register [`pressure`] low, and
+//! the [`plan`](plan()) that puts them together as data.
 
 pub mod catalog;
 mod hoist;
 pub mod latency;
 mod plan;
+pub mod pressure;
 mod stats;
 pub mod tanh_batch;
 

@@ -21,7 +21,7 @@
 use super::catalog::{catalog, Function};
 use super::latency::{self, Timing};
 use super::stats::OpCounts;
-use super::{tanh_batch, Hoist, Program};
+use super::{pressure, tanh_batch, Hoist, Program};
 use crate::expr::ExprId;
 use crate::model::Model;
 
@@ -113,9 +113,37 @@ fn plan_function(model: &Model, hoist: &Hoist, function: Function) -> FunctionPl
     // Ties keep id order; each value is ready after its operands, so this is topological.
     let mut order: Vec<usize> = (0..lets.len()).collect();
     order.sort_by_key(|&i| (ready[i], i));
-    let lets = order.into_iter().map(|i| lets[i]).collect();
+    let by_ready: Vec<ExprId> = order.into_iter().map(|i| lets[i]).collect();
+    let lets = less_pressure(model, &function, &timing, &lets, by_ready);
     let latency = program.roots.iter().map(|&r| timing.ready(pool, r)).max().unwrap_or(0);
     FunctionPlan { function, program, hoisted, tanh_batch, lets, timing, plain_counts, per_call_counts, latency }
+}
+
+/// `by_ready`, or where it keeps more than [`pressure::SPILLING_PEAK`]
+/// values alive, the depth-first order of `lets` (outputs column by column)
+/// if that keeps at most half as many (see `pressure`: below that, the
+/// latency order's overlap of the recursions was worth more than the spills
+/// it saves, measured on the serial arm).
+fn less_pressure(
+    model: &Model,
+    function: &Function,
+    timing: &Timing,
+    lets: &[ExprId],
+    by_ready: Vec<ExprId>,
+) -> Vec<ExprId> {
+    let pool = &model.pool;
+    let peak = pressure::live_peak(pool, timing, lets, &by_ready);
+    if peak <= pressure::SPILLING_PEAK {
+        return by_ready;
+    }
+    let outputs: Vec<_> = function.outputs.iter().map(|o| (o.shape, o.roots.as_slice())).collect();
+    let deep = pressure::depth_first(pool, timing, lets, &pressure::column_major(&outputs));
+    let deep_peak = pressure::live_peak(pool, timing, lets, &deep);
+    if 2 * deep_peak <= peak {
+        deep
+    } else {
+        by_ready
+    }
 }
 
 /// [`latency::program_latency`] of the hoist program (what `Prepared::new` waits).
