@@ -1,5 +1,5 @@
 //! A low-noise A/B harness for one change of the emitter: each variant timed
-//! over 20,000 calls per round, 40 rounds interleaved, minimum, first
+//! over 20,000 calls per round, 100 rounds interleaved, minimum, first
 //! quartile and median reported. Run it at two commits to compare them:
 //!
 //! ```sh
@@ -23,7 +23,7 @@ use std::time::Instant;
 type V7 = SVector<f64, 7>;
 const STATES: usize = 64;
 const CALLS: usize = 20_000;
-const ROUNDS: usize = 40;
+const ROUNDS: usize = 100;
 
 fn main() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
@@ -49,6 +49,9 @@ fn main() {
         "serial rigid_body_torque_with_trig alone",
         "serial JointTrig::new",
         "absolute inverse_dynamics_with_trig alone",
+        "serial regressor (plain)",
+        "serial rigid_body_regressor (plain)",
+        "serial base_regressor (plain)",
     ];
     let mut times = vec![Vec::with_capacity(ROUNDS); names.len()];
     for _ in 0..ROUNDS {
@@ -79,6 +82,15 @@ fn main() {
                 &st.0,
                 black_box(&ka),
             ));
+        }));
+        times[5].push(round(|i| {
+            black_box(ser::regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
+        }));
+        times[6].push(round(|i| {
+            black_box(ser::rigid_body_regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
+        }));
+        times[7].push(round(|i| {
+            black_box(ser::base_regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
         }));
     }
     println!("{:<56} {:>8} {:>8} {:>8}  [ns per call, {ROUNDS} rounds of {CALLS}]", "case", "min", "p25", "median");
