@@ -323,6 +323,10 @@ pub enum Error {
         /// The list (`joint_friction` or `skin_friction`).
         key: &'static str,
     },
+    /// A URDF file (read by extension, `.urdf`) cannot be imported: see
+    /// [`ImportError`](crate::urdf_import::ImportError) for each cause.
+    #[error(transparent)]
+    Urdf(#[from] crate::urdf_import::ImportError),
     /// An output file could not be written.
     #[error("{file}: cannot write: {source}")]
     Write {
@@ -356,6 +360,7 @@ impl Error {
             | Error::IdentifiedNoContact { site, .. }
             | Error::IdentifiedMissing { site, .. }
             | Error::IdentifiedFrictionForPatient { site, .. } => Some(site),
+            Error::Urdf(e) => Some(e.site()),
             Error::Read { .. }
             | Error::Write { .. }
             | Error::FileTooLarge { .. }

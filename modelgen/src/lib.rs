@@ -54,6 +54,7 @@ pub mod sim;
 #[cfg(feature = "cli")]
 #[doc(hidden)]
 pub mod urdf;
+pub mod urdf_import;
 
 pub use builder::{generate, Builder};
 pub use error::{Error, Result, Site};

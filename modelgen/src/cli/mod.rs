@@ -100,6 +100,14 @@ enum Command {
     Identify(identify::IdentifyArgs),
     /// Write a synthetic serial chain layout (mixed axes, generic inertia) for scaling studies.
     Synth(synth::SynthArgs),
+    /// Import a URDF robot description as a layout YAML (see docs/urdf.md).
+    Import {
+        /// The URDF file.
+        urdf: PathBuf,
+        /// Output layout file (written atomically, only when changed); default: standard output.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
     /// Write the URDF of a `serial` layout at one size preset.
     Urdf {
         #[command(flatten)]
@@ -175,6 +183,7 @@ pub(crate) fn run() -> i32 {
         Command::Excite(args) => excite::run(args),
         Command::Errata { output } => errata::run(output.as_ref()),
         Command::Urdf { layout, size, output } => urdf(layout, size.as_deref(), output.as_ref()),
+        Command::Import { urdf, output } => import(urdf, output.as_ref()),
     };
     match result {
         Ok(()) => 0,
@@ -205,6 +214,18 @@ fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Re
             modelgen::emit::write_if_changed(path, text.as_bytes())?;
         }
         None => out!("{text}"),
+    }
+    Ok(())
+}
+
+fn import(urdf: &std::path::Path, output: Option<&PathBuf>) -> Result<(), Failure> {
+    let shown = urdf.display().to_string();
+    let yaml = modelgen::urdf_import::import_file(urdf, &shown, &modelgen::Limits::default())?;
+    match output {
+        Some(path) => {
+            modelgen::emit::write_if_changed(path, yaml.as_bytes())?;
+        }
+        None => out!("{yaml}"),
     }
     Ok(())
 }

@@ -276,9 +276,27 @@ impl Layout {
     /// Reads and validates the layout file at `path`, naming it `shown` in
     /// errors (e.g. the path as the user wrote it, before resolving it against
     /// a manifest directory). Reads at most `limits.max_file_bytes` bytes.
+    ///
+    /// A file whose name ends in `.urdf` (any case) is a URDF robot
+    /// description: it is imported ([`crate::urdf_import`]) and the layout it
+    /// gives is validated as any other.
     pub fn load(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<Layout> {
         let text = read_text(path, shown, limits)?;
+        if crate::urdf_import::is_urdf(path) {
+            return Self::from_urdf_with(&text, shown, limits);
+        }
         Self::from_yaml_with(&text, shown, limits)
+    }
+
+    /// Imports and validates the URDF document `text` within `limits`;
+    /// `file` names it in errors and is the layout's [`Layout::file`].
+    pub fn from_urdf_with(text: &str, file: &str, limits: &Limits) -> Result<Layout> {
+        let yaml = crate::urdf_import::to_layout_yaml(text, file, limits)?;
+        // The importer writes only what validation accepts; should it not,
+        // the message names the imported layout (what `modelgen import` prints).
+        let mut layout = Self::from_yaml_with(&yaml, &format!("{file} (as imported by `modelgen import`)"), limits)?;
+        layout.file = file.to_string();
+        Ok(layout)
     }
 
     /// Validates layout YAML `text` with the default [`Limits`]; `file` names it in errors.
@@ -401,7 +419,7 @@ impl Layout {
 
 /// Reads the file at `path` (named `shown` in errors) as UTF-8 text of at most
 /// `limits.max_file_bytes` bytes, never reading more than one byte past that.
-fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<String> {
+pub(crate) fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<String> {
     use std::io::Read;
     let read_error = |source| crate::Error::Read { file: shown.to_string(), source };
     let file = std::fs::File::open(path).map_err(read_error)?;

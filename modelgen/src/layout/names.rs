@@ -43,7 +43,7 @@ pub const SIZE_RESERVED: &[&str] = &["preset", "default", "clone", "clone_from",
 pub const GROUND: &str = "ground";
 
 /// Why `name` is not an identifier every edition accepts, if it is not.
-pub(super) fn identifier_problem(name: &str) -> Option<&'static str> {
+pub(crate) fn identifier_problem(name: &str) -> Option<&'static str> {
     let shaped = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !shaped {
