@@ -42,6 +42,8 @@
 //! * [`standard`] – inverse dynamics from standard inertial parameters
 //!   (mass, first moment, inertia about the body origin), any values.
 //! * [`random`] – seeded random chains and states for tests.
+//! * [`urdf_tree`] – a URDF file read by `urdf-rs`, with homogeneous
+//!   transforms and spatial RNEA in its own link frames.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -56,6 +58,7 @@ pub mod rnea;
 pub mod rotation;
 pub mod spatial;
 pub mod standard;
+pub mod urdf_tree;
 
 #[cfg(test)]
 mod closed_form;
