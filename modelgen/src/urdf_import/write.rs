@@ -105,7 +105,7 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         format!("URDF joint `{}`: origin from link `{parent}`'s", robot.joints[imported.bodies[k].joint].name)
     };
     let offsets: Vec<String> = (0..imported.bodies.len())
-        .map(|k| params.vector(&robot.joints[imported.bodies[k].joint].name, &joint_doc(k), &imported.bodies[k].offset))
+        .map(|k| params.vector(&coordinate_names[k], &joint_doc(k), &imported.bodies[k].offset))
         .collect();
     let mut chain = String::new();
     for (k, body) in imported.bodies.iter().enumerate() {
@@ -119,9 +119,9 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
             let _ = writeln!(chain, "    link: {next}");
         }
         if let Some(m) = &body.mass {
-            let owner = link_name(body.link);
+            let owner = &body_points[k];
             let from = if m.links.len() == 1 && m.links[0] == body.link {
-                format!("URDF link `{owner}`")
+                format!("URDF link `{}`", link_name(body.link))
             } else {
                 let names: Vec<&str> = m.links.iter().map(|&l| link_name(l)).collect();
                 format!("URDF links {} combined (welded by fixed joints)", names.join(" + "))
@@ -163,7 +163,7 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         let on = if w.body == 0 { &origin } else { &body_points[w.body - 1] };
         let on_link = if w.body == 0 { link_name(imported.root) } else { link_name(imported.bodies[w.body - 1].link) };
         let doc = format!("URDF link `{}`: frame origin from link `{on_link}`'s", link_name(w.link));
-        let offset = params.vector(link_name(w.link), &doc, &w.offset);
+        let offset = params.vector(name, &doc, &w.offset);
         let _ = writeln!(extra, "  - {{ name: {}, on: {}, offset: {offset} }}", quoted(name), quoted(on));
     }
 
