@@ -258,3 +258,17 @@ fn modelgen_import_writes_a_layout_that_emits_the_same_code_as_the_urdf() {
     assert!(!out_file.exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// docs/urdf.md's complete example is what the importer prints for its URDF.
+#[test]
+fn the_documented_example_is_current() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/urdf.md")).unwrap();
+    let block = |fence: &str| {
+        let start = doc.find(fence).unwrap_or_else(|| panic!("no {fence} block")) + fence.len() + 1;
+        doc[start..start + doc[start..].find("```").unwrap()].to_string()
+    };
+    let (xml, yaml) = (block("```xml"), block("```yaml"));
+    let imported = modelgen::urdf_import::to_layout_yaml(&xml, "two_link.urdf", &Limits::default()).unwrap();
+    assert_eq!(imported, yaml, "update docs/urdf.md with `modelgen import` of its example");
+    Layout::from_yaml(&yaml, "two_link.yaml").unwrap();
+}

@@ -158,18 +158,18 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
     for (j, &(parent, _)) in ends.iter().enumerate() {
         children[parent].push(j);
     }
-    // Zero pose and preorder from the root (children in document order).
-    let mut pose: Vec<Option<(Matrix3<f64>, Vector3<f64>)>> = vec![None; n];
-    pose[root] = Some((Matrix3::identity(), Vector3::zeros()));
+    // Zero-pose orientation and preorder from the root (children in document
+    // order); positions come below, relative to each link's body origin.
+    let mut pose: Vec<Option<Matrix3<f64>>> = vec![None; n];
+    pose[root] = Some(Matrix3::identity());
     let mut order = Vec::with_capacity(n);
     let mut stack = vec![root];
     while let Some(l) = stack.pop() {
         order.push(l);
-        let (r, p) = pose[l].expect("set before the push");
+        let r = pose[l].expect("set before the push");
         for &j in children[l].iter().rev() {
-            let o = &robot.joints[j].origin;
             let c = ends[j].1;
-            pose[c] = Some((r * rpy(&o.rpy), p + r * o.xyz));
+            pose[c] = Some(r * rpy(&robot.joints[j].origin.rpy));
             stack.push(c);
         }
     }
@@ -183,7 +183,7 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
             ),
         });
     }
-    let pose: Vec<(Matrix3<f64>, Vector3<f64>)> = pose.into_iter().map(|p| p.expect("checked")).collect();
+    let pose: Vec<Matrix3<f64>> = pose.into_iter().map(|p| p.expect("checked")).collect();
     // Which links have a moving joint at or below them.
     let mut moving_below = vec![false; n];
     for &l in order.iter().rev() {
@@ -205,26 +205,28 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
             });
         }
     }
-    // Bodies in preorder, which on one moving path is the chain order.
+    // Bodies in preorder, which on one moving path is the chain order; each
+    // link's position from its body's origin, `rel_L = rel_P + R_P · xyz_J`
+    // (0 for a body's own link), so that a plain chain keeps its decimals.
     let mut body_of = vec![0usize; n];
-    let mut origins = vec![Vector3::zeros()];
+    let mut rel = vec![Vector3::zeros(); n];
     let mut bodies = Vec::new();
     for &l in &order {
         if let Some(j) = parent_joint[l] {
             let (parent, _) = ends[j];
             let joint = &robot.joints[j];
+            let offset = rel[parent] + pose[parent] * joint.origin.xyz;
             if joint.kind == Kind::Fixed {
                 body_of[l] = body_of[parent];
+                rel[l] = offset;
             } else {
-                let (r, p) = pose[l];
                 bodies.push(Body {
                     joint: j,
                     link: l,
-                    offset: clean(p - origins[body_of[parent]]),
-                    axis: clean(r * joint.axis).normalize(),
+                    offset: clean(offset),
+                    axis: clean(pose[l] * joint.axis).normalize(),
                     mass: None,
                 });
-                origins.push(p);
                 body_of[l] = bodies.len();
             }
         }
@@ -233,11 +235,10 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
     let mut grounded_masses = Vec::new();
     let mut parts: Vec<Vec<(usize, f64, Vector3<f64>, Matrix3<f64>)>> = vec![Vec::new(); bodies.len() + 1];
     for (l, link) in robot.links.iter().enumerate() {
-        let b = body_of[l];
-        let (r, p) = pose[l];
+        let (b, r) = (body_of[l], pose[l]);
         let is_origin = l == root || (b > 0 && bodies[b - 1].link == l);
         if !is_origin {
-            welded.push(Welded { link: l, body: b, offset: clean(p - origins[b]) });
+            welded.push(Welded { link: l, body: b, offset: clean(rel[l]) });
         }
         let Some(inertial) = &link.inertial else { continue };
         if inertial.mass == 0.0 && inertial.inertia == Matrix3::zeros() {
@@ -256,7 +257,7 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
             });
         }
         let rc = r * rpy(&inertial.origin.rpy);
-        let com = p + r * inertial.origin.xyz - origins[b];
+        let com = rel[l] + r * inertial.origin.xyz;
         parts[b].push((l, inertial.mass, com, rc * inertial.inertia * rc.transpose()));
     }
     for (b, items) in parts.iter().enumerate().skip(1) {
