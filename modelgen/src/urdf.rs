@@ -9,8 +9,10 @@
 //!   coordinate (`theta1`, the `coordinates` of `modelgen eval`), fixed joints
 //!   after their point (`B`). Origins are the layout's joint offsets (all
 //!   frames parallel at `q = 0`, so `rpy = 0`), axes the layout's axes.
-//!   Revolute joints get wide limits (±2π) rather than `continuous`, which some
-//!   tools model with two coordinates.
+//!   `<limit>` holds the joint's `limits:` where the layout gives them; what
+//!   it does not give gets wide stand-ins (±2π or ±10 m, effort 1000,
+//!   velocity 100), revolute joints stay `revolute` rather than `continuous`,
+//!   which some tools model with two coordinates.
 //! - One frame per named point: a massless link named after the point, fixed
 //!   to its body by a joint `<point>_frame` at the point's offset.
 //!
@@ -115,12 +117,24 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
         let _ = writeln!(w, "    <origin xyz=\"{}\" rpy=\"0 0 0\"/>", xyz(&origin));
         if let Some(axis) = axis {
             let _ = writeln!(w, "    <axis xyz=\"{}\"/>", xyz(&axis));
+            // The layout's limits where it gives them; wide stand-ins otherwise
+            // (URDF requires every attribute of a revolute or prismatic joint's <limit>).
             let (lo, hi) = if kind == "revolute" {
                 (-2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI)
             } else {
                 (-10.0, 10.0)
             };
-            let _ = writeln!(w, "    <limit lower=\"{lo}\" upper=\"{hi}\" effort=\"1000\" velocity=\"100\"/>");
+            let given = joint.limits.clone().unwrap_or_default();
+            let value =
+                |e: &Option<crate::layout::ParamExpr>, default: f64| e.as_ref().map_or(default, |e| e.eval(&params));
+            let _ = writeln!(
+                w,
+                "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+                value(&given.lower, lo),
+                value(&given.upper, hi),
+                value(&given.effort, 1000.0),
+                value(&given.velocity, 100.0)
+            );
         }
         let _ = writeln!(w, "  </joint>");
     }

@@ -457,6 +457,20 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
                 );
             }
         }
+        let violations = modelgen::sim::joint_limits::violations(&layout, size, &run.samples);
+        for v in &violations {
+            eprintln!(
+                "warning: size {name}: joint `{}` passes its {} limit {} ({} samples, t = {:.3} s to {:.3} s, worst {})",
+                v.coordinate, v.quantity, v.limit, v.samples, v.first, v.last, v.worst
+            );
+        }
+        s["limit_violations"] = violations
+            .iter()
+            .map(|v| {
+                json!({"coordinate": v.coordinate, "quantity": v.quantity, "limit": v.limit, "worst": v.worst,
+                       "first_s": v.first, "last_s": v.last, "samples": v.samples})
+            })
+            .collect();
         summary.insert(name.clone(), s);
         runs.push((name, run));
     }

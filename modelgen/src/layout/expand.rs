@@ -240,6 +240,18 @@ fn module(
             ));
         }
     }
+    let limits = match &m.limits {
+        Some(_) if kind == JointKind::Fixed => {
+            return Err(ctx.invalid(
+                &format!("{path}.limits"),
+                "no limits on a fixed module",
+                "a limits block",
+                "remove `limits:`",
+            ))
+        }
+        Some(l) => Some(super::joint_limits::read(ctx, &format!("{path}.limits"), l)?),
+        None => None,
+    };
     out.joints.push(Joint {
         name: m.joint.clone(),
         parent,
@@ -247,6 +259,7 @@ fn module(
         kind,
         coordinate,
         friction,
+        limits,
     });
     let moved = joint_index + 1;
     out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
@@ -277,6 +290,7 @@ fn module(
                 kind: JointKind::Fixed,
                 coordinate: None,
                 friction: None,
+                limits: None,
             });
             out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
             if let Some((bpath, b)) = connector_body {

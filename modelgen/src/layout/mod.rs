@@ -33,6 +33,7 @@ mod checker;
 pub(crate) mod diagnostics;
 mod dynamics_data;
 mod expand;
+mod joint_limits;
 mod limits;
 pub(crate) mod locate;
 pub mod names;
@@ -137,6 +138,24 @@ pub struct Joint {
     pub coordinate: Option<usize>,
     /// Its friction, if any.
     pub friction: Option<Friction>,
+    /// Its limits (actuated joints only), if the layout gives any.
+    pub limits: Option<JointLimits>,
+}
+
+/// A joint's hardware limits, each optional: the position range
+/// `[lower, upper]` \[rad or m\], the speed `velocity` \[rad/s or m/s\] and
+/// the torque or force `effort` \[N·m or N\]. Not an exercise's
+/// `range_of_motion` (the patient's), and not [`Limits`] (bounds on work).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct JointLimits {
+    /// Lowest position.
+    pub lower: Option<ParamExpr>,
+    /// Highest position (at least `lower`).
+    pub upper: Option<ParamExpr>,
+    /// Largest speed (positive).
+    pub velocity: Option<ParamExpr>,
+    /// Largest effort (positive).
+    pub effort: Option<ParamExpr>,
 }
 
 /// Joint friction (the paper's τ_r): `viscous · q̇ + coulomb · s(q̇)` with
@@ -350,6 +369,9 @@ impl Layout {
         out.folded = Some(size);
         for j in &mut out.joints {
             j.origin.iter_mut().for_each(fold);
+            if let Some(l) = &j.limits {
+                j.limits = Some(l.map(|e| ParamExpr::Number(e.eval(&values))));
+            }
             if let Some(f) = &mut j.friction {
                 fold(&mut f.viscous);
                 fold(&mut f.coulomb);

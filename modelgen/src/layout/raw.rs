@@ -160,6 +160,28 @@ pub(crate) struct RawModule {
     /// Joint friction, overriding the type's.
     #[serde(default)]
     pub(crate) friction: Option<RawFriction>,
+    /// Joint limits (position range, speed, effort), each optional.
+    #[serde(default)]
+    pub(crate) limits: Option<RawJointLimits>,
+}
+
+/// A joint's limits: `[lower, upper]` \[rad or m\], `velocity` \[rad/s or
+/// m/s\], `effort` \[N·m or N\]; each optional.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawJointLimits {
+    /// Lowest position.
+    #[serde(default)]
+    pub(crate) lower: Option<Scalar>,
+    /// Highest position.
+    #[serde(default)]
+    pub(crate) upper: Option<Scalar>,
+    /// Largest speed, positive.
+    #[serde(default)]
+    pub(crate) velocity: Option<Scalar>,
+    /// Largest torque or force, positive.
+    #[serde(default)]
+    pub(crate) effort: Option<Scalar>,
 }
 
 /// An extra named point fixed on the body that starts at point `on`.

@@ -194,6 +194,18 @@ pub enum ImportError {
         /// The joint.
         joint: String,
     },
+    /// A `<limit>` whose `lower` is above its `upper`.
+    #[error("{site}: joint `{joint}` has the limits lower {lower} > upper {upper}\n  hint: swap them; for a joint without position limits write `type=\"continuous\"`")]
+    LimitOrder {
+        /// Where `upper` is.
+        site: Site,
+        /// The joint.
+        joint: String,
+        /// Its lower limit.
+        lower: f64,
+        /// Its upper limit.
+        upper: f64,
+    },
     /// A negative mass.
     #[error("{site}: link `{link}` has the negative mass {mass}\n  hint: masses are zero (a massless frame) or positive [kg]")]
     NegativeMass {
@@ -263,6 +275,7 @@ impl ImportError {
             | ImportError::Branching { site, .. }
             | ImportError::NoMovingJoint { site, .. }
             | ImportError::ZeroAxis { site, .. }
+            | ImportError::LimitOrder { site, .. }
             | ImportError::NegativeMass { site, .. }
             | ImportError::Inertia { site, .. }
             | ImportError::Unrepresentable { site, .. }

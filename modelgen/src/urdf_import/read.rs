@@ -70,6 +70,17 @@ pub(super) struct Joint {
     pub(super) origin: Pose,
     /// Unit axis in the joint (child) frame.
     pub(super) axis: Vector3<f64>,
+    /// Its `<limit>` as used: position range (not for `continuous`, nor
+    /// `0 0`, a common stand-in for none), positive speed and effort.
+    pub(super) limit: Limit,
+}
+
+/// The parts of a `<limit>` the importer keeps (see [`Joint::limit`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct Limit {
+    pub(super) range: Option<(f64, f64)>,
+    pub(super) velocity: Option<f64>,
+    pub(super) effort: Option<f64>,
 }
 
 /// A URDF robot as read: links and joints in document order.
@@ -365,7 +376,31 @@ fn read_joint(ctx: &Ctx<'_, '_>, node: Node<'_, '_>) -> Result<Joint, ImportErro
             v / norm
         }
     };
-    Ok(Joint { name, pos, kind, parent, parent_pos, child: child_name, child_pos, origin, axis })
+    let mut limit = Limit::default();
+    if let (false, Some(l)) = (kind == Kind::Fixed, child(node, "limit")) {
+        let lpath = format!("{path}/limit");
+        let get = |key: &str| -> Result<Option<f64>, ImportError> {
+            Ok(match l.attribute(key) {
+                Some(_) => Some(ctx.numbers(l, key, 1, None, &lpath)?[0]),
+                None => None,
+            })
+        };
+        let (lower, upper) = (get("lower")?.unwrap_or(0.0), get("upper")?.unwrap_or(0.0));
+        if ty != "continuous" && (lower, upper) != (0.0, 0.0) {
+            if lower > upper {
+                return Err(ImportError::LimitOrder {
+                    site: ctx.site(ctx.attr_pos(l, "upper"), &format!("{lpath}/@upper")),
+                    joint: name,
+                    lower,
+                    upper,
+                });
+            }
+            limit.range = Some((lower, upper));
+        }
+        limit.velocity = get("velocity")?.filter(|v| *v > 0.0);
+        limit.effort = get("effort")?.filter(|v| *v > 0.0);
+    }
+    Ok(Joint { name, pos, kind, parent, parent_pos, child: child_name, child_pos, origin, axis, limit })
 }
 
 /// The site of `pos` in `file` with key path `path`.

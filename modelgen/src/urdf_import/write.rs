@@ -118,6 +118,36 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         if let Some(next) = offsets.get(k + 1) {
             let _ = writeln!(chain, "    link: {next}");
         }
+        let limit = &robot.joints[body.joint].limit;
+        let coordinate = &coordinate_names[k];
+        let unit = if kind == "prismatic" { ["m", "m/s", "N"] } else { ["rad", "rad/s", "N m"] };
+        let mut entries = Vec::new();
+        let what = format!("URDF joint `{}`: <limit>", robot.joints[body.joint].name);
+        if let Some((lo, hi)) = limit.range {
+            entries.push(format!(
+                "lower: {}",
+                params.value(&format!("{coordinate}_lower"), format!("{what} lower"), unit[0], lo)
+            ));
+            entries.push(format!(
+                "upper: {}",
+                params.value(&format!("{coordinate}_upper"), format!("{what} upper"), unit[0], hi)
+            ));
+        }
+        if let Some(v) = limit.velocity {
+            entries.push(format!(
+                "velocity: {}",
+                params.value(&format!("{coordinate}_velocity"), format!("{what} velocity"), unit[1], v)
+            ));
+        }
+        if let Some(e) = limit.effort {
+            entries.push(format!(
+                "effort: {}",
+                params.value(&format!("{coordinate}_effort"), format!("{what} effort"), unit[2], e)
+            ));
+        }
+        if !entries.is_empty() {
+            let _ = writeln!(chain, "    limits: {{ {} }}", entries.join(", "));
+        }
         if let Some(m) = &body.mass {
             let owner = &body_points[k];
             let from = if m.links.len() == 1 && m.links[0] == body.link {
