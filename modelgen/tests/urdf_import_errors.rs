@@ -17,6 +17,8 @@ const ARM: &str = r#"  <link name="a"><inertial><mass value="1"/><inertia ixx="0
   </joint>
 "#;
 
+// Errors are cold and carry their whole diagnostic.
+#[allow(clippy::result_large_err)]
 fn import(text: &str) -> Result<Layout, Error> {
     Layout::from_urdf_with(text, "case.urdf", &Limits::default())
 }

@@ -12,7 +12,7 @@
 //!   `1 0 0`, normalized) and `parent` / `child`. `<limit>`, `<dynamics>`,
 //!   `<safety_controller>` and `<calibration>` are not used.
 //!
-//! ## How it maps onto the layout ([`tree`])
+//! ## How it maps onto the layout
 //! Every layout body frame is parallel to the ground frame at `q = 0`, so the
 //! importer composes the URDF origins at the zero pose: link `L` with parent
 //! joint `J` (origin `xyz_J`, `rpy_J`) has the ground orientation
@@ -32,7 +32,7 @@
 //! side branches are fine (lumped as above); two branches that each hold a
 //! moving joint are refused, naming the link where they part.
 //!
-//! ## Names ([`names`])
+//! ## Names
 //! Coordinates are the URDF joint names, points the URDF link names (the
 //! root link is the layout's `origin`), the model the robot's name, all made
 //! to follow the layout's name policy (non-identifier characters → `_`,

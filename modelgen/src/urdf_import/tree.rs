@@ -233,7 +233,9 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
     }
     let mut welded = Vec::new();
     let mut grounded_masses = Vec::new();
-    let mut parts: Vec<Vec<(usize, f64, Vector3<f64>, Matrix3<f64>)>> = vec![Vec::new(); bodies.len() + 1];
+    // Per body: (link, mass, centre of mass from the body origin, inertia about it), ground axes.
+    type Part = (usize, f64, Vector3<f64>, Matrix3<f64>);
+    let mut parts: Vec<Vec<Part>> = vec![Vec::new(); bodies.len() + 1];
     for (l, link) in robot.links.iter().enumerate() {
         let (b, r) = (body_of[l], pose[l]);
         let is_origin = l == root || (b > 0 && bodies[b - 1].link == l);
