@@ -11,8 +11,9 @@
 //!   frames parallel at `q = 0`, so `rpy = 0`), axes the layout's axes.
 //!   `<limit>` holds the joint's `limits:` where the layout gives them; what
 //!   it does not give gets wide stand-ins (±2π or ±10 m, effort 1000,
-//!   velocity 100), revolute joints stay `revolute` rather than `continuous`,
-//!   which some tools model with two coordinates.
+//!   velocity 100). A revolute joint is `revolute` (not `continuous`, which
+//!   some tools model with two coordinates) unless its `limits:` give a speed
+//!   or effort but no position range: then it is `continuous`.
 //! - One frame per named point: a massless link named after the point, fixed
 //!   to its body by a joint `<point>_frame` at the point's offset.
 //!
@@ -111,6 +112,11 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
             }
             _ => ("fixed", xml_text(&joint.name), None),
         };
+        // A revolute joint whose limits give no position range turns without
+        // end stops: URDF's `continuous` (and its <limit> has no lower/upper).
+        let continuous =
+            kind == "revolute" && joint.limits.as_ref().is_some_and(|l| l.lower.is_none() && l.upper.is_none());
+        let kind = if continuous { "continuous" } else { kind };
         let _ = writeln!(w, "  <joint name=\"{name}\" type=\"{kind}\">");
         let _ = writeln!(w, "    <parent link=\"{}\"/>", body_link(layout, joint.parent));
         let _ = writeln!(w, "    <child link=\"{}\"/>", body_link(layout, j + 1));
@@ -127,14 +133,17 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
             let given = joint.limits.clone().unwrap_or_default();
             let value =
                 |e: &Option<crate::layout::ParamExpr>, default: f64| e.as_ref().map_or(default, |e| e.eval(&params));
-            let _ = writeln!(
-                w,
-                "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
-                value(&given.lower, lo),
-                value(&given.upper, hi),
-                value(&given.effort, 1000.0),
-                value(&given.velocity, 100.0)
-            );
+            let (effort, velocity) = (value(&given.effort, 1000.0), value(&given.velocity, 100.0));
+            if continuous {
+                let _ = writeln!(w, "    <limit effort=\"{effort}\" velocity=\"{velocity}\"/>");
+            } else {
+                let _ = writeln!(
+                    w,
+                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"{effort}\" velocity=\"{velocity}\"/>",
+                    value(&given.lower, lo),
+                    value(&given.upper, hi),
+                );
+            }
         }
         let _ = writeln!(w, "  </joint>");
     }

@@ -183,7 +183,7 @@ fn emitted_panda_from_the_macro_matches_the_urdf_reference() {
 }
 
 /// import → `modelgen urdf` export → import: the same coordinates and the
-/// same positions of every point, `M`, `C q̇` and `g` (the export names
+/// same positions of every point, `M`, `C q̇` and `g`, the same joint limits (the export names
 /// bodies `body_<point>` and adds a frame per point, so names of bodies differ
 /// but every original point is still there).
 #[test]
@@ -195,6 +195,22 @@ fn round_trip_import_export_import_gives_the_same_model() {
             .unwrap_or_else(|e| panic!("{file}: re-import: {e}"));
         let names = |l: &Layout| l.coordinates.iter().map(|c| c.name.clone()).collect::<Vec<_>>();
         assert_eq!(names(&first), names(&second), "{file}");
+        // The joint limits survive the round trip too.
+        let limits = |l: &Layout| {
+            let p = l.parameter_values(l.default_size);
+            let get = |e: &Option<modelgen::layout::ParamExpr>| e.as_ref().map(|e| e.eval(&p));
+            l.coordinates
+                .iter()
+                .map(|c| {
+                    l.joints[c.joint]
+                        .limits
+                        .clone()
+                        .map(|x| [get(&x.lower), get(&x.upper), get(&x.velocity), get(&x.effort)])
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(limits(&first), limits(&second), "{file}: limits");
+        assert!(limits(&first).iter().all(Option::is_some), "{file}: every joint has URDF limits");
         let (a, b) = (Interpreted::new(&first), Interpreted::new(&second));
         let mut rng = ChaCha8Rng::seed_from_u64(1810 + k as u64);
         let mut worst = Worst::new(1e-12);
