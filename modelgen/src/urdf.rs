@@ -9,8 +9,11 @@
 //!   coordinate (`theta1`, the `coordinates` of `modelgen eval`), fixed joints
 //!   after their point (`B`). Origins are the layout's joint offsets (all
 //!   frames parallel at `q = 0`, so `rpy = 0`), axes the layout's axes.
-//!   Revolute joints get wide limits (±2π) rather than `continuous`, which some
-//!   tools model with two coordinates.
+//!   `<limit>` holds the joint's `limits:` where the layout gives them; what
+//!   it does not give gets wide stand-ins (±2π or ±10 m, effort 1000,
+//!   velocity 100). A revolute joint is `revolute` (not `continuous`, which
+//!   some tools model with two coordinates) unless its `limits:` give a speed
+//!   or effort but no position range: then it is `continuous`.
 //! - One frame per named point: a massless link named after the point, fixed
 //!   to its body by a joint `<point>_frame` at the point's offset.
 //!
@@ -109,18 +112,38 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
             }
             _ => ("fixed", xml_text(&joint.name), None),
         };
+        // A revolute joint whose limits give no position range turns without
+        // end stops: URDF's `continuous` (and its <limit> has no lower/upper).
+        let continuous =
+            kind == "revolute" && joint.limits.as_ref().is_some_and(|l| l.lower.is_none() && l.upper.is_none());
+        let kind = if continuous { "continuous" } else { kind };
         let _ = writeln!(w, "  <joint name=\"{name}\" type=\"{kind}\">");
         let _ = writeln!(w, "    <parent link=\"{}\"/>", body_link(layout, joint.parent));
         let _ = writeln!(w, "    <child link=\"{}\"/>", body_link(layout, j + 1));
         let _ = writeln!(w, "    <origin xyz=\"{}\" rpy=\"0 0 0\"/>", xyz(&origin));
         if let Some(axis) = axis {
             let _ = writeln!(w, "    <axis xyz=\"{}\"/>", xyz(&axis));
+            // The layout's limits where it gives them; wide stand-ins otherwise
+            // (URDF requires every attribute of a revolute or prismatic joint's <limit>).
             let (lo, hi) = if kind == "revolute" {
                 (-2.0 * std::f64::consts::PI, 2.0 * std::f64::consts::PI)
             } else {
                 (-10.0, 10.0)
             };
-            let _ = writeln!(w, "    <limit lower=\"{lo}\" upper=\"{hi}\" effort=\"1000\" velocity=\"100\"/>");
+            let given = joint.limits.clone().unwrap_or_default();
+            let value =
+                |e: &Option<crate::layout::ParamExpr>, default: f64| e.as_ref().map_or(default, |e| e.eval(&params));
+            let (effort, velocity) = (value(&given.effort, 1000.0), value(&given.velocity, 100.0));
+            if continuous {
+                let _ = writeln!(w, "    <limit effort=\"{effort}\" velocity=\"{velocity}\"/>");
+            } else {
+                let _ = writeln!(
+                    w,
+                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"{effort}\" velocity=\"{velocity}\"/>",
+                    value(&given.lower, lo),
+                    value(&given.upper, hi),
+                );
+            }
         }
         let _ = writeln!(w, "  </joint>");
     }

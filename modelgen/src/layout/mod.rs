@@ -33,6 +33,7 @@ mod checker;
 pub(crate) mod diagnostics;
 mod dynamics_data;
 mod expand;
+mod joint_limits;
 mod limits;
 pub(crate) mod locate;
 pub mod names;
@@ -137,6 +138,24 @@ pub struct Joint {
     pub coordinate: Option<usize>,
     /// Its friction, if any.
     pub friction: Option<Friction>,
+    /// Its limits (actuated joints only), if the layout gives any.
+    pub limits: Option<JointLimits>,
+}
+
+/// A joint's hardware limits, each optional: the position range
+/// `[lower, upper]` \[rad or m\], the speed `velocity` \[rad/s or m/s\] and
+/// the torque or force `effort` \[N·m or N\]. Not an exercise's
+/// `range_of_motion` (the patient's), and not [`Limits`] (bounds on work).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct JointLimits {
+    /// Lowest position.
+    pub lower: Option<ParamExpr>,
+    /// Highest position (at least `lower`).
+    pub upper: Option<ParamExpr>,
+    /// Largest speed (positive).
+    pub velocity: Option<ParamExpr>,
+    /// Largest effort (positive).
+    pub effort: Option<ParamExpr>,
 }
 
 /// Joint friction (the paper's τ_r): `viscous · q̇ + coulomb · s(q̇)` with
@@ -276,9 +295,27 @@ impl Layout {
     /// Reads and validates the layout file at `path`, naming it `shown` in
     /// errors (e.g. the path as the user wrote it, before resolving it against
     /// a manifest directory). Reads at most `limits.max_file_bytes` bytes.
+    ///
+    /// A file whose name ends in `.urdf` (any case) is a URDF robot
+    /// description: it is imported ([`crate::urdf_import`]) and the layout it
+    /// gives is validated as any other.
     pub fn load(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<Layout> {
         let text = read_text(path, shown, limits)?;
+        if crate::urdf_import::is_urdf(path) {
+            return Self::from_urdf_with(&text, shown, limits);
+        }
         Self::from_yaml_with(&text, shown, limits)
+    }
+
+    /// Imports and validates the URDF document `text` within `limits`;
+    /// `file` names it in errors and is the layout's [`Layout::file`].
+    pub fn from_urdf_with(text: &str, file: &str, limits: &Limits) -> Result<Layout> {
+        let yaml = crate::urdf_import::to_layout_yaml(text, file, limits)?;
+        // The importer writes only what validation accepts; should it not,
+        // the message names the imported layout (what `modelgen import` prints).
+        let mut layout = Self::from_yaml_with(&yaml, &format!("{file} (as imported by `modelgen import`)"), limits)?;
+        layout.file = file.to_string();
+        Ok(layout)
     }
 
     /// Validates layout YAML `text` with the default [`Limits`]; `file` names it in errors.
@@ -332,6 +369,9 @@ impl Layout {
         out.folded = Some(size);
         for j in &mut out.joints {
             j.origin.iter_mut().for_each(fold);
+            if let Some(l) = &j.limits {
+                j.limits = Some(l.map(|e| ParamExpr::Number(e.eval(&values))));
+            }
             if let Some(f) = &mut j.friction {
                 fold(&mut f.viscous);
                 fold(&mut f.coulomb);
@@ -401,7 +441,7 @@ impl Layout {
 
 /// Reads the file at `path` (named `shown` in errors) as UTF-8 text of at most
 /// `limits.max_file_bytes` bytes, never reading more than one byte past that.
-fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<String> {
+pub(crate) fn read_text(path: &std::path::Path, shown: &str, limits: &Limits) -> Result<String> {
     use std::io::Read;
     let read_error = |source| crate::Error::Read { file: shown.to_string(), source };
     let file = std::fs::File::open(path).map_err(read_error)?;
