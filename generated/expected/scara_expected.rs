@@ -89,6 +89,8 @@ pub struct Params {
     pub m3: f64,
     /// tool mass \[kg\]
     pub m4: f64,
+    /// grasped object mass \[kg\]
+    pub m_obj: f64,
 }
 impl Params {
     /// Parameters of the `nominal` preset: the layout's only size.
@@ -100,6 +102,7 @@ impl Params {
             m2: 1.5,
             m3: 0.5,
             m4: 0.2,
+            m_obj: 0.3,
         }
     }
     /// The parameters of `size`.
@@ -832,6 +835,34 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "J4.fv",
     "J4.fc",
 ];
+/// The point where the grasped object is held (the layout's `grasp.point`).
+pub const GRASP_POINT: Point = Point::E;
+/// The grasped object at one state, from [`grasp`] (the paper's eqs. 7–8).
+/// The jaw frame moves with the grasp point's body: x is the jaw normal
+/// (the left jaw pushes the object along +x with N_L, the right jaw along
+/// −x with N_R), y and z complete a right-handed frame.
+/// The jaw frame's axes in the frame of the grasp point's body: x (jaw normal) = [1.0, 0.0, 0.0], y = [0.0, 1.0, 0.0], z = [0.0, 0.0, 1.0].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grasp {
+    /// The object's acceleration \[m/s²\], jaw frame (it moves with the grasp point).
+    pub object_acceleration: ::nalgebra::Vector3<f64>,
+    /// `[F_y, F_z]` \[N\]: the tangential (friction) force each jaw supplies, jaw frame.
+    pub friction_per_jaw: ::nalgebra::SVector<f64, 2>,
+    /// `N_L − N_R` \[N\] (eq. 8's first row: m a_x less gravity's x component).
+    pub normal_force_difference: f64,
+    /// `N_min = sqrt(F_y² + F_z²) / μ_min` \[N\]: the least normal force on the
+    /// less loaded jaw that holds the object for every friction coefficient
+    /// in the layout's range.
+    pub normal_force_min: f64,
+    /// `sqrt(F_y² + F_z²) / μ_max` \[N\]: with less, the object slips for every
+    /// coefficient in the range.
+    pub normal_force_slip: f64,
+    /// `N_min / k` \[m\]: how far the contact spring (stiffness k) must be
+    /// compressed on the less loaded jaw.
+    pub squeeze_min: f64,
+    /// `J_Gᵀ m (a_G − g)`: the joint torques the object's load adds to eq. (18) (eq. 7).
+    pub joint_torque: ::nalgebra::SVector<f64, DOF>,
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 4 additions, 8 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
@@ -3765,4 +3796,198 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 12> {
         }
     }
     body(p)
+}
+/// The grasped object (the paper's eqs. 7–8) at a state: its acceleration in the jaw frame (x = jaw normal), the tangential force [F_y, F_z] each jaw supplies, N_L − N_R, the least normal force on the less loaded jaw that holds it for every friction coefficient in the layout's range (N_min = sqrt(F_y² + F_z²) / μ_min), the force below which it slips for every coefficient, the contact compression N_min / k, and the joint torques J_Gᵀ m (a_G − g) its load adds (eq. 7). See [`Grasp`].
+///
+/// Cost: 23 additions, 48 multiplications, 0 divisions, 1 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn grasp(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> Grasp {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> Grasp {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = c0 * p.d1;
+        let t1 = s0 * p.d1;
+        let t2 = c0 * s1;
+        let t3 = s0 * c1;
+        let t4 = qd[0] + qd[1];
+        let t5 = qdd[0] + qdd[1];
+        let t6 = c0 * c1 - s0 * s1;
+        let t7 = -t2 - t3;
+        let t8 = t2 + t3;
+        let t9 = p.m_obj * (9.81 + qdd[2]);
+        let t10 = p.d2 * t6;
+        let t11 = p.d2 * t8;
+        let t12 = c3 * t6;
+        let t13 = s3 * t6;
+        let t14 = 0.5 * t9;
+        let t15 = -qdd[0] * t1 - qd[0] * qd[0] * t0 - t5 * t11 - t4 * t4 * t10;
+        let t16 = qdd[0] * t0 - qd[0] * qd[0] * t1 + t5 * t10 - t4 * t4 * t11;
+        let t17 = p.m_obj * t15;
+        let t18 = p.m_obj * t16;
+        let t19 = (t12 + s3 * t7) * t15 + (t13 + c3 * t8) * t16;
+        let t20 = (-t13 + c3 * t7) * t15 + (t12 - s3 * t8) * t16;
+        let t21 = p.m_obj * t19;
+        let t22 = p.m_obj * t20;
+        let t23 = (-t1 - t11) * t17 + (t0 + t10) * t18;
+        let t24 = -t11 * t17 + t10 * t18;
+        let t25 = 0.5 * t22;
+        let t26 = (0.25 * t9 * t9 + 0.25 * t22 * t22).sqrt();
+        let t27 = 3.3333333333333335 * t26;
+        let t28 = 1.6666666666666667 * t26;
+        let t29 = 0.0001666666666666667 * t26;
+        Grasp {
+            object_acceleration: ::nalgebra::Vector3::new(t19, t20, qdd[2]),
+            friction_per_jaw: {
+                let mut m = ::nalgebra::SMatrix::<f64, 2, 1>::zeros();
+                m[(0, 0)] = t25;
+                m[(1, 0)] = t14;
+                m
+            },
+            normal_force_difference: t21,
+            normal_force_min: t27,
+            normal_force_slip: t28,
+            squeeze_min: t29,
+            joint_torque: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
+                m[(0, 0)] = t23;
+                m[(1, 0)] = t24;
+                m[(2, 0)] = t9;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> Grasp {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// Inverse dynamics of the arm holding the grasped object (the paper's eq. 7): [`inverse_dynamics`] plus the object's load J_Gᵀ m (a_G − g) at the grasp point, the object a point mass moving with the jaws.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 60 additions, 94 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_with_object(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::nalgebra::SVector<f64, DOF> {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> ::nalgebra::SVector<f64, DOF> {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let t0 = c0 * p.d1;
+        let t1 = s0 * p.d1;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qdd[0] * p.d1;
+        let t5 = p.d1 * p.m1;
+        let t6 = p.d2 * p.m2;
+        let t7 = p.m3 + p.m4;
+        let t8 = 9.81 + qdd[2];
+        let t9 = qd[3] + t2;
+        let t10 = qdd[3] + t3;
+        let t11 = p.d1 * qd[0] * qd[0];
+        let t12 = t2 * t2;
+        let t13 = -c0 * forces[0][0] - s0 * forces[0][1];
+        let t14 = s0 * forces[0][0] - c0 * forces[0][1];
+        let t15 = p.d2 * (c0 * c1 - s0 * s1);
+        let t16 = p.d2 * (c0 * s1 + s0 * c1);
+        let t17 = c1 * t13 + s1 * t14;
+        let t18 = -s1 * t13 + c1 * t14;
+        let t19 = c1 * t4 + s1 * t11;
+        let t20 = p.d2 * t3 + t19;
+        let t21 = s1 * t4 - p.d2 * t12 - c1 * t11;
+        let t22 = -forces[0][2] - lambda[2]
+            + ((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64 + 2.0 * qd[2] + t7 * t8
+            + p.m_obj * t8;
+        let t23 = -0.01 * p.m4 * t9 * t9 + c3 * t17 + s3 * t18;
+        let t24 = 0.01 * p.m4 * t10 - s3 * t17 + c3 * t18;
+        let t25 = p.m_obj
+            * (-qdd[0] * t1 - qd[0] * qd[0] * t0 - t3 * t16 - t2 * t2 * t15);
+        let t26 = p.m_obj
+            * (qdd[0] * t0 - qd[0] * qd[0] * t1 + t3 * t15 - t2 * t2 * t16);
+        let t27 = t10 * (0.00015 + 0.00009999999999999999 * p.m4)
+            + 0.01 * p.m4 * (c3 * t20 - s3 * t21);
+        let t28 = t7 * t20 + s3 * t23 + c3 * t24;
+        let t29 = 0.0001 * t3
+            + t3 * (0.08333333333333333 * p.d2 * t6 + 0.25 * p.m2 * p.d2 * p.d2)
+            + 0.5 * t6 * t19 + t27;
+        let t30 = -lambda[3] + 0.01 * qd[3] + t27;
+        let t31 = t29 + p.d2 * t28;
+        let t32 = s1 * (-0.5 * t6 * t12 + t7 * t21 - s3 * t24 + c3 * t23)
+            + c1 * (0.5 * t3 * t6 + t28);
+        let t33 = -lambda[1] - t16 * t25 + t15 * t26 + t31;
+        let t34 = qdd[0]
+            * (0.08333333333333333 * p.d1 * t5 + p.d1 * (p.d1 * p.m2 + 0.25 * t5)) + t31
+            + p.d1 * t32;
+        let t35 = -lambda[0] + (-t1 - t16) * t25 + (t0 + t15) * t26 + t34;
+        {
+            let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
+            m[(0, 0)] = t35;
+            m[(1, 0)] = t33;
+            m[(2, 0)] = t22;
+            m[(3, 0)] = t30;
+            m
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::nalgebra::SVector<f64, DOF> {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
 }

@@ -12,6 +12,7 @@ parameters:
   m2: { doc: "second link mass", unit: kg, value: 1.5 }
   m3: { doc: "quill (prismatic) mass", unit: kg, value: 0.5 }
   m4: { doc: "tool mass", unit: kg, value: 0.2 }
+  m_obj: { doc: "grasped object mass", unit: kg, value: 0.3 }
 module_types:
   rotary: { doc: "revolute joint about z", kind: revolute, axis: z }
   slider: { doc: "prismatic joint along z", kind: prismatic, axis: z }
@@ -26,3 +27,13 @@ chain:
       link_body: { mass: m4, com: [0.01, 0, -0.02], inertia: [0.0002, 0.0003, 0.00015, 0.00001, 0, 0] } }
 end: E
 interaction_points: [E]
+# The paper's grasp (eqs. 7-8): an object of mass m_obj held between two jaws
+# at the end point E, the jaws closing along the tool's x; the contact is a
+# spring of 20 kN/m, the friction coefficient unknown within [0.3, 0.6].
+grasp:
+  doc: the object between the two jaws
+  mass: m_obj
+  axis: x
+  stiffness: 20000
+  mu: [0.3, 0.6]
+  point: E

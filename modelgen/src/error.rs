@@ -102,6 +102,18 @@ pub enum Error {
         /// A suggestion.
         hint: String,
     },
+    /// The `grasp:` friction coefficient range is reversed: μ_min > μ_max.
+    #[error("{site}: expected the friction coefficient range [min, max] with min ≤ max, found min {min} > max {max}{size}\n  hint: write the smaller coefficient first, e.g. `mu: [0.3, 0.6]`")]
+    FrictionRange {
+        /// Where the range is.
+        site: Site,
+        /// The first entry's value.
+        min: f64,
+        /// The second entry's value.
+        max: f64,
+        /// ` for size `…`` when a preset's values are reversed, else empty.
+        size: String,
+    },
     /// The chain has no revolute or prismatic joint.
     #[error("{site}: the chain has no actuated joint, so the model would have no coordinate\n  hint: give at least one module type `kind: revolute` or `kind: prismatic`")]
     NoCoordinate {
@@ -343,6 +355,7 @@ impl Error {
             | Error::Duplicate { site, .. }
             | Error::NameClash { site, .. }
             | Error::Unknown { site, .. }
+            | Error::FrictionRange { site, .. }
             | Error::NoCoordinate { site }
             | Error::Unsupported { site, .. }
             | Error::YamlTooLarge { site, .. }

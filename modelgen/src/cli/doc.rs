@@ -133,6 +133,20 @@ fn blocks(model: &Model) -> Vec<Block> {
             per("tau", "\\tau", &d.total),
         ));
     }
+    if let Some(g) = super::show::grasp_roots(model) {
+        let rows = g
+            .into_iter()
+            .map(|(_, label, r)| {
+                let tex = format!("\\mathrm{{{}}}", label.replace('_', "\\_"));
+                (label, tex, r)
+            })
+            .collect();
+        out.push(block(
+            "The grasped object, eqs. (7)–(8): its acceleration in the jaw frame, the friction per jaw, N_L − N_R, the minimum grip N_min = sqrt(F_y² + F_z²)/μ_min, and the load J_Gᵀ m (a_G − g) on the joints",
+            "The grasped object, eqs.~(7)--(8): acceleration in the jaw frame, friction per jaw, $N_L - N_R$, $N_{\\min} = \\sqrt{F_y^2 + F_z^2}/\\mu_{\\min}$, and the load $J_G^T m (a_G - g)$",
+            rows,
+        ));
+    }
     if let Some(reg) = &model.regressor {
         let base = &reg.base;
         let rows = base

@@ -4,6 +4,21 @@
 
 use super::Failure;
 
+/// The SCARA part (eqs. 5, 7, 8), derived in `modelgen/src/model/grasp.rs`
+/// and checked row by row in `tests/tests/grasp.rs`.
+const GRASP_ERRATA: &str = "
+## The SCARA grasp (eqs. 5, 7, 8)
+
+Derived in `modelgen/src/model/grasp.rs` (Newton's law for the object, held at the grasp point, in the jaw frame) and checked against the independent reference in `tests/tests/grasp.rs`.
+
+| eq. | printed | derived | likely cause |
+|---|---|---|---|
+| 8 | `diag(m, m, 0) [ẍ ÿ z̈]ᵀ = [N_L − N_R, 2F_y, 2F_z − w]ᵀ` | `diag(m, m, m) [ẍ ÿ z̈]ᵀ = [N_L − N_R, 2F_y, 2F_z − w]ᵀ` | the third diagonal entry printed 0 for m: with 0 the vertical row would read 2F_z = w whatever the object's vertical acceleration (true only at rest or for z̈ = 0); `tests/tests/grasp.rs` (`eq_8_holds_row_by_row_against_the_reference_kinematics`) checks 2F_z − w = m z̈ at random states with z̈ ≠ 0 |
+| 8 | `F_y` \"along the y and z axes\" | `F_y` along y and `F_z` along z, each jaw the same (symmetric jaws) | the text names one symbol for both components |
+| 5 | `τ = H q̈ + C q̇ + τ_g + J(q) f_ext` | `τ = H q̈ + C q̇ + τ_g + J(q)ᵀ f_ext` | the transpose is missing: J maps q̇ to the point's velocity (3 × DOF), so a force maps to joint torques through Jᵀ; eq. (7) has it |
+| 7 | `T − Jᵀ(q) f_ext = M(q) q̈ + H(q)` | the same, with `f_ext = m (a_G − g)` the jaws' force on the object (ground frame) | not a typo, but f_ext's sign is fixed by reading it as the force the robot applies to the object; `inverse_dynamics_with_object` is this τ |
+";
+
 /// The errata document in Markdown.
 pub(crate) fn markdown(layout: &modelgen::Layout) -> Result<String, Failure> {
     let entries = modelgen::paper::errata(layout).map_err(|e| Failure(format!("error: {e}")))?;
@@ -46,6 +61,7 @@ paper's ω_N = θ̇_N and `thetaN_ddot` its α_N = θ̈_N.\n\n",
         .collect();
     s.push_str(&right.join(", "));
     s.push_str(" (p = position, v = velocity, a = acceleration).\n");
+    s.push_str(GRASP_ERRATA);
     Ok(s)
 }
 

@@ -48,6 +48,9 @@ pub(crate) struct EvalArgs {
     /// (full vectors) to the output.
     #[arg(long, value_name = "c1,c2,...")]
     torque_joints: Option<String>,
+    /// The grasped object (a layout with `grasp:`): adds `grasp` to the output.
+    #[command(flatten)]
+    grasp: super::grasp::GraspArgs,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     format: Format,
@@ -59,7 +62,8 @@ fn numbers(flag: &str, text: &str, dof: usize) -> Result<Vec<f64>, Failure> {
 }
 
 pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
-    let layout = args.layout.load()?;
+    let mut layout = args.layout.load()?;
+    super::grasp::apply(&mut layout, &args.grasp)?;
     let dof = layout.dof();
     let size = super::size_index(&layout, args.size.as_deref())?;
     let mut params = layout.parameter_values(size);
@@ -165,6 +169,9 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
         super::regressor_json::insert(&model, &eval, &mut out);
     } else if tau.is_some() || torque_joints.is_some() {
         return Err(Failure("error: --tau/--torque-joints: the layout has no mass data, so it has no dynamics".into()));
+    }
+    if let Some(grasp) = super::grasp::json(&model, &params, &eval) {
+        out.as_object_mut().expect("an object").insert("grasp".into(), grasp);
     }
     let Format::Json = args.format;
     let cause = "the state or a parameter overflowed it, or a parameter divides by zero: check the --q/--qd/--qdd/--tau/--force values and the --param overrides";

@@ -20,6 +20,7 @@ mod errata;
 mod eval;
 mod excite;
 mod finite;
+mod grasp;
 mod identify;
 mod plots;
 mod regressor_json;

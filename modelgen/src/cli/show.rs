@@ -28,6 +28,8 @@ pub(crate) enum Quantity {
     Energy,
     /// Each base parameter as a combination of the standard ones.
     BaseParameters,
+    /// The grasped object (eqs. 7–8; a layout with `grasp:`).
+    Grasp,
 }
 
 #[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
@@ -71,6 +73,19 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
     };
     if args.quantity == Some(Quantity::BaseParameters) {
         return base_parameters(&model, args.format);
+    }
+    if args.quantity == Some(Quantity::Grasp) {
+        let labelled = grasp_roots(&model).ok_or_else(|| {
+            Failure("error: --quantity grasp: the layout has no `grasp:` key, so it holds no object\n  hint: see docs/layout.md#grasp".into())
+        })?;
+        match args.format {
+            Format::Rust => {
+                let pairs: Vec<(String, ExprId)> = labelled.iter().map(|(_, l, r)| (l.clone(), *r)).collect();
+                out!("{}", modelgen::emit::rust_snippet(&model, &pairs));
+            }
+            Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format),
+        }
+        return Ok(());
     }
     let mut labelled: Vec<(String, String, ExprId)> = Vec::new(); // (heading, label, root)
     let mut points = points;
@@ -179,7 +194,10 @@ fn latex_label(label: &str) -> String {
 }
 
 fn dynamics_quantity(q: Quantity) -> bool {
-    !matches!(q, Quantity::Position | Quantity::Velocity | Quantity::Acceleration | Quantity::Jacobian)
+    !matches!(
+        q,
+        Quantity::Position | Quantity::Velocity | Quantity::Acceleration | Quantity::Jacobian | Quantity::Grasp
+    )
 }
 
 /// `(heading, label, root)` for a dynamics quantity; labels are identifiers.
@@ -212,6 +230,28 @@ fn dynamics_roots(model: &Model, q: Quantity) -> Vec<(String, String, ExprId)> {
         ],
         _ => Vec::new(),
     }
+}
+
+/// `(heading, label, root)` of the grasp quantities (eqs. 7–8), for a layout with `grasp:`.
+pub(crate) fn grasp_roots(model: &Model) -> Option<Vec<(String, String, ExprId)>> {
+    let g = model.grasp.as_ref()?;
+    let h = |s: &str| s.to_string();
+    let mut out = Vec::new();
+    for (axis, &r) in ["x", "y", "z"].iter().zip(&g.object_acceleration) {
+        out.push((h("object acceleration [m/s²], jaw frame (x = jaw normal)"), format!("a_obj_{axis}"), r));
+    }
+    let eq8 = "eq. (8): tangential force per jaw [N], N_L − N_R [N]";
+    out.push((h(eq8), h("F_y"), g.friction_per_jaw[0]));
+    out.push((h(eq8), h("F_z"), g.friction_per_jaw[1]));
+    out.push((h(eq8), h("N_L_minus_N_R"), g.normal_force_difference));
+    let grip = "grip: least normal force on the less loaded jaw [N] (μ_min), slip for every μ below [N] (μ_max), contact compression [m]";
+    out.push((h(grip), h("N_min"), g.normal_force_min));
+    out.push((h(grip), h("N_slip"), g.normal_force_slip));
+    out.push((h(grip), h("squeeze_min"), g.squeeze_min));
+    for (c, &r) in model.layout.coordinates.iter().zip(&g.joint_torque) {
+        out.push((h("eq. (7): the object's load on the joints J_Gᵀ m (a_G − g)"), format!("tau_obj_{}", c.name), r));
+    }
+    Some(out)
 }
 
 /// `--quantity base-parameters`: each base parameter as a combination of the

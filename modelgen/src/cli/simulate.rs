@@ -51,6 +51,14 @@ pub(crate) struct SimulateArgs {
     /// torque the controller solves the combined dynamics.
     #[arg(long, value_name = "c1,c2,...")]
     passive: Option<String>,
+    /// A layout with `grasp:`: the grip force [N] (the mean of the two jaws'
+    /// normal forces) to check along the run; the summary flags the samples
+    /// where it is too low and the object may slip.
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    grip: Option<String>,
+    /// The grasped object's mass and friction range (a layout with `grasp:`).
+    #[command(flatten)]
+    grasp: super::grasp::GraspArgs,
     /// Output directory.
     #[arg(long)]
     out: PathBuf,
@@ -78,7 +86,7 @@ fn write_csv(path: &Path, header: &[String], rows: impl Iterator<Item = Vec<f64>
 }
 
 /// The CSV files of one run, in `dir`.
-fn write_run(layout: &Layout, run: &Run, dir: &Path) -> Result<(), Failure> {
+fn write_run(layout: &Layout, run: &Run, grip: Option<f64>, dir: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(|e| Failure(format!("error: {}: {e}", dir.display())))?;
     let coords: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
     let joint_header = |rate: &str| -> Vec<String> {
@@ -121,7 +129,34 @@ fn write_run(layout: &Layout, run: &Run, dir: &Path) -> Result<(), Failure> {
             s.iter().map(|x| with_t(x.t, &x.torque[k])),
         )?;
     }
+    if layout.grasp.is_some() {
+        write_grasp_csv(run, grip, &dir.join("grasp.csv"))?;
+    }
     Ok(())
+}
+
+/// `grasp.csv`: the grasp quantities per sample, the grip needed and, with
+/// `--grip`, whether the object may slip (1) there.
+fn write_grasp_csv(run: &Run, grip: Option<f64>, path: &Path) -> Result<(), Failure> {
+    let mut header: Vec<String> = vec!["t [s]".into()];
+    header.extend(modelgen::sim::grip::GRASP_COLUMNS.iter().map(|c| c.to_string()));
+    header.push("grip_needed [N]".into());
+    if grip.is_some() {
+        header.push("may_slip".into());
+        header.push("slips".into());
+    }
+    let rows = run.samples.iter().filter_map(|s| {
+        let g = s.grasp?;
+        let mut row = vec![s.t];
+        row.extend(g.values());
+        row.push(g.grip_needed());
+        if let Some(n) = grip {
+            row.push(if n < g.grip_needed() { 1.0 } else { 0.0 });
+            row.push(if n < g.grip_slipping() { 1.0 } else { 0.0 });
+        }
+        Some(row)
+    });
+    write_csv(path, &header, rows)
 }
 
 /// Largest `--mass-scale`: a plant a thousand times heavier is no model mismatch.
@@ -147,7 +182,8 @@ fn torque_label(layout: &Layout, i: usize, what: &str) -> String {
 }
 
 /// The stems of the figures drawn for every size (`<stem>_<size>`).
-const PER_SIZE_FIGURES: [&str; 7] = [
+const PER_SIZE_FIGURES: [&str; 8] = [
+    "grip_force",
     "joint_displacement",
     "joint_velocity",
     "joint_acceleration",
@@ -245,11 +281,43 @@ fn size_figures(layout: &Layout, size: &str, run: &Run, dir: &Path) -> Result<()
     )
 }
 
+/// The grip force figure of one run with a grasp: the grip needed (and the
+/// grip below which the object slips for every μ) over time, and `--grip`.
+fn grip_figure(size: &str, run: &Run, grip: Option<f64>, dir: &Path) -> Result<(), String> {
+    let g = |f: fn(&modelgen::sim::grip::GraspSample) -> f64| {
+        move |s: &modelgen::sim::Sample| s.grasp.as_ref().map_or(f64::NAN, f)
+    };
+    let mut lines = vec![
+        Line { label: "grip needed (μ_min)".into(), xy: series(run, g(|x| x.grip_needed())) },
+        Line { label: "slips below (μ_max)".into(), xy: series(run, g(|x| x.grip_slipping())) },
+    ];
+    if let Some(n) = grip {
+        lines.push(Line { label: format!("grip {n} N"), xy: series(run, |_| n) });
+    }
+    let panels = [
+        Panel { title: format!("grip force ({size})"), x_label: "t [s]".into(), y_label: "[N]".into(), lines },
+        Panel {
+            title: format!("jaw forces ({size})"),
+            x_label: "t [s]".into(),
+            y_label: "[N]".into(),
+            lines: vec![
+                Line { label: "N_L − N_R".into(), xy: series(run, g(|x| x.normal_force_difference)) },
+                Line { label: "F_y per jaw".into(), xy: series(run, g(|x| x.friction_per_jaw[0])) },
+                Line { label: "F_z per jaw".into(), xy: series(run, g(|x| x.friction_per_jaw[1])) },
+            ],
+        },
+    ];
+    figure(dir, &format!("grip_force_{size}"), &format!("Grip force the grasped object needs, size {size}"), &panels, 2)
+}
+
 /// Every figure: the per-size ones for each run, then those comparing sizes.
-fn plots(layout: &Layout, runs: &[(String, Run)], dir: &Path) -> Result<(), String> {
+fn plots(layout: &Layout, runs: &[(String, Run)], grip: Option<f64>, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
     for (size, run) in runs {
         size_figures(layout, size, run, dir)?;
+        if layout.grasp.is_some() {
+            grip_figure(size, run, grip, dir)?;
+        }
     }
     let columns = if layout.dof() > 1 { 2 } else { 1 };
     if runs.len() > 1 {
@@ -298,6 +366,7 @@ fn run_files() -> Vec<String> {
         ["joint_desired", "joint_displacement", "joint_velocity", "joint_acceleration"].map(String::from).to_vec();
     files.extend(["position", "velocity", "acceleration"].map(|q| format!("point_{q}")));
     files.extend(["inertial", "coriolis", "gravity", "friction", "external", "total"].map(|k| format!("torque_{k}")));
+    files.push("grasp".into());
     files.into_iter().map(|f| format!("{f}.csv")).collect()
 }
 
@@ -366,7 +435,9 @@ fn remove_stale(out: &Path, layout: &Layout, sizes: &[String], plotted: bool) ->
 pub(crate) const ENERGY_DRIFT_WARNING: f64 = 1e-4;
 
 pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
-    let layout = args.layout.load()?;
+    let mut layout = args.layout.load()?;
+    super::grasp::apply(&mut layout, &args.grasp)?;
+    let grip = grip_flag(&layout, args.grip.as_deref())?;
     let text = std::fs::read_to_string(&args.exercise)
         .map_err(|source| modelgen::Error::Read { file: args.exercise.display().to_string(), source })?;
     let exercise = Exercise::from_yaml(&text, &args.exercise.display().to_string(), &layout)?;
@@ -432,7 +503,7 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
             let names: Vec<String> = sizes.iter().map(|&s| layout.sizes[s].name.clone()).collect();
             remove_stale(&args.out, &layout, &names, !args.no_plots)?;
         }
-        write_run(&layout, &run, &args.out.join(&name))?;
+        write_run(&layout, &run, grip, &args.out.join(&name))?;
         let per_joint = |v: &[f64]| -> Map<String, serde_json::Value> {
             layout.coordinates.iter().zip(v).map(|(c, x)| (c.name.clone(), json!(x))).collect()
         };
@@ -457,6 +528,9 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
                 );
             }
         }
+        if let Some(g) = grasp_summary(&run, grip, &name) {
+            s["grasp"] = g;
+        }
         summary.insert(name.clone(), s);
         runs.push((name, run));
     }
@@ -477,7 +551,7 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let text = super::finite::json_text(&doc, cause)? + "\n";
     modelgen::emit::write_if_changed(&args.out.join("summary.json"), text.as_bytes())?;
     if !args.no_plots {
-        plots(&layout, &runs, &args.out.join("figures")).map_err(|e| Failure(format!("error: figures: {e}")))?;
+        plots(&layout, &runs, grip, &args.out.join("figures")).map_err(|e| Failure(format!("error: figures: {e}")))?;
     }
     outln!(
         "wrote {} ({} size{}) to {}",
@@ -487,6 +561,53 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
         args.out.display()
     );
     Ok(())
+}
+
+/// `--grip`'s force [N]: positive, and only for a layout with `grasp:`.
+fn grip_flag(layout: &Layout, text: Option<&str>) -> Result<Option<f64>, Failure> {
+    let Some(text) = text else { return Ok(None) };
+    if layout.grasp.is_none() {
+        return Err(Failure(format!(
+            "error: --grip: the layout `{}` has no `grasp:` key, so it holds no object to grip\n  hint: add a `grasp:` section (mass, stiffness, mu; see docs/layout.md#grasp), e.g. as in generated/layouts/scara.yaml",
+            layout.file
+        )));
+    }
+    let n = super::finite::number("grip", text)?;
+    if n <= 0.0 {
+        return Err(Failure(format!(
+            "error: --grip: expected a positive grip force [N], found {n}\n  hint: the grip is the mean of the two jaws' normal forces, e.g. --grip 20"
+        )));
+    }
+    Ok(Some(n))
+}
+
+/// The summary's `grasp` object of one run, with a warning on stderr when the
+/// given grip lets the object slip.
+fn grasp_summary(run: &Run, grip: Option<f64>, size: &str) -> Option<serde_json::Value> {
+    let (peak, at) = modelgen::sim::grip::peak_grip_needed(&run.samples)?;
+    let mut out = json!({"peak_grip_needed": peak, "peak_grip_needed_t": at});
+    if let Some(report) = grip.and_then(|n| modelgen::sim::grip::check_grip(&run.samples, n)) {
+        out["grip"] = json!(report.grip);
+        out["slip"] = json!(report.slips());
+        out["may_slip_samples"] = json!(report.may_slip_samples);
+        out["first_may_slip_t"] = json!(report.first_may_slip);
+        out["slip_samples"] = json!(report.slip_samples);
+        out["first_slip_t"] = json!(report.first_slip);
+        if report.slips() {
+            eprintln!(
+                "warning: size {size}: the grip {} N is below the {peak:.4} N the object needs at t = {at:.3} s: it may slip from t = {:.3} s ({} of {} samples){}",
+                report.grip,
+                report.first_may_slip.unwrap_or(0.0),
+                report.may_slip_samples,
+                run.samples.len(),
+                match report.first_slip {
+                    Some(t) => format!(", and slips for every friction coefficient in the range from t = {t:.3} s"),
+                    None => String::new(),
+                }
+            );
+        }
+    }
+    Some(out)
 }
 
 /// `--passive`'s coordinates as a per-coordinate mask (empty without the flag).

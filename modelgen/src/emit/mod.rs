@@ -13,6 +13,7 @@
 mod dispatch;
 mod elementary;
 mod expr;
+mod grasp;
 mod hand_written;
 mod hybrid;
 mod module;

@@ -64,6 +64,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
         quote!(#hand_written #solve #hybrid #regressor)
     };
     let trig = super::elementary::items(options.cpu_dispatch);
+    let grasp = super::grasp::items(layout, &na);
     quote! {
         #header
         #params
@@ -72,6 +73,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
         #joint_trig
         #prepared
         #dynamics
+        #grasp
     }
 }
 

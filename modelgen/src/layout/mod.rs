@@ -33,6 +33,7 @@ mod checker;
 pub(crate) mod diagnostics;
 mod dynamics_data;
 mod expand;
+mod grasp;
 mod limits;
 pub(crate) mod locate;
 pub mod names;
@@ -41,6 +42,7 @@ pub mod pexpr;
 mod raw;
 mod validate;
 
+pub use grasp::Grasp;
 pub use limits::{Limits, MAX_EXPRESSION_NESTING, MAX_EXPRESSION_OPERATORS, MAX_MAGNITUDE};
 pub use pexpr::ParamExpr;
 pub(crate) use validate::camel_case;
@@ -258,6 +260,9 @@ pub struct Layout {
     /// The size preset whose values were folded into every expression, if any
     /// (see [`Layout::with_folded_parameters`]).
     pub folded: Option<usize>,
+    /// The object held between two jaws, if the layout has a `grasp:` key
+    /// (the paper's eqs. 7–8).
+    pub grasp: Option<Grasp>,
 }
 
 impl Layout {
@@ -354,6 +359,32 @@ impl Layout {
             fold(&mut c.coulomb);
             fold(&mut c.smooth);
         }
+        if let Some(g) = &mut out.grasp {
+            fold(&mut g.mass);
+            fold(&mut g.stiffness);
+            g.mu.iter_mut().for_each(fold);
+        }
+        out
+    }
+
+    /// The same layout with the grasped object (its `grasp:` key) added to
+    /// the grasp point's body as a point mass at that point — the arm holding
+    /// the object, the paper's eq. (7), whose mass matrix and torques then
+    /// include the object's. Unchanged without a grasp.
+    pub fn with_grasped_object(&self) -> Layout {
+        let mut out = self.clone();
+        if let Some(g) = &self.grasp {
+            let point = &self.points[g.point];
+            let zero = ParamExpr::Number(0.0);
+            out.inertias.push(Inertia {
+                name: "grasped_object".into(),
+                body: point.body,
+                mass: g.mass.clone(),
+                com: point.offset.clone(),
+                inertia: std::array::from_fn(|_| zero.clone()),
+                source: InertiaSource::Body,
+            });
+        }
         out
     }
 
@@ -395,6 +426,12 @@ impl Layout {
             }
         }
         mirror(&mut out.gravity);
+        if let Some(g) = &mut out.grasp {
+            // The jaw normal is a direction on the body, mirrored like an offset.
+            let mut a = g.axis.into_inner();
+            a[l] = -a[l];
+            g.axis = Unit::new_unchecked(a);
+        }
         out
     }
 }

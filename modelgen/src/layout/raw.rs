@@ -235,4 +235,29 @@ pub(crate) struct RawLayout {
     /// Points where external forces Γ act, in input order.
     #[serde(default)]
     pub(crate) interaction_points: Vec<String>,
+    /// An object held between two jaws (the paper's SCARA grasp, eqs. 7–8).
+    #[serde(default)]
+    pub(crate) grasp: Option<RawGrasp>,
+}
+
+/// An object held between two jaws at a point (the paper's eqs. 7–8).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawGrasp {
+    /// What the object is (documentation only).
+    #[serde(default)]
+    #[allow(dead_code)]
+    pub(crate) doc: String,
+    /// The object's mass \[kg\]: a number or a parameter expression.
+    pub(crate) mass: Scalar,
+    /// The jaw normal in the frame of the point's body (default `x`).
+    #[serde(default)]
+    pub(crate) axis: Option<RawAxis>,
+    /// The contact stiffness of each jaw \[N/m\] (the linearly elastic contact).
+    pub(crate) stiffness: Scalar,
+    /// The friction coefficient's range `[min, max]`.
+    pub(crate) mu: Vec<Scalar>,
+    /// Where the object is held (default: the layout's end point).
+    #[serde(default)]
+    pub(crate) point: Option<String>,
 }

@@ -133,6 +133,10 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
     check_urdf_names(&ctx, &expanded)?;
     super::dynamics_data::check_inertias(&ctx, &expanded.inertias, &expanded.inertia_paths, &parameters, &sizes)?;
     let (contacts, interaction_points) = super::dynamics_data::contacts(&ctx, &raw, &expanded.points)?;
+    let grasp = match &raw.grasp {
+        Some(g) => Some(super::grasp::grasp(&ctx, g, &expanded.points, expanded.end_point)?),
+        None => None,
+    };
     let layout = Layout {
         name: raw.name.clone(),
         doc: raw.doc.clone(),
@@ -152,6 +156,7 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
         contacts,
         interaction_points,
         folded: None,
+        grasp,
     };
     Ok(layout.with_side(side))
 }

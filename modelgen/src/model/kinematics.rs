@@ -147,6 +147,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
         joint_frames,
         dynamics: Default::default(),
         regressor: None,
+        grasp: None,
     }
 }
 

@@ -22,6 +22,7 @@ mod base_display;
 mod base_parameters;
 mod crba;
 mod dynamics;
+mod grasp;
 mod kinematics;
 mod lower;
 mod newton_euler_ground;
@@ -34,6 +35,7 @@ pub(crate) mod vec3;
 
 pub use base_display::{base_parameter_formula, BaseFormula};
 pub use dynamics::{christoffel, Dynamics, External};
+pub use grasp::GraspTerms;
 pub use regressor::BaseParameters;
 pub use regressor::{Regressor, StandardNames, StandardParameter, BODY_PARAMETER_SUFFIXES};
 pub use vec3::{M3, V3};
@@ -108,6 +110,9 @@ pub struct Model {
     /// layout with mass data (`None` without, or for a chain too large to
     /// derive its columns symbolically; see `regressor`).
     pub regressor: Option<Regressor>,
+    /// The grasped object's quantities (eqs. 7–8), for a layout with a
+    /// `grasp:` key (see `grasp`).
+    pub grasp: Option<GraspTerms>,
 }
 
 impl Model {
@@ -177,6 +182,9 @@ fn derive(layout: &Layout) -> Model {
         regressor.base = base_parameters::derive(&mut model, &regressor, &masses);
         regressor
     });
+    // Last, so that the other functions' expressions (and emitted code) do
+    // not depend on whether the layout has a grasp.
+    model.grasp = grasp::derive(&mut model);
     model
 }
 

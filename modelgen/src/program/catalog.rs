@@ -169,6 +169,42 @@ pub fn catalog(model: &Model) -> Vec<Function> {
         out.extend(dynamics_functions(model));
     }
     out.extend(regressor_functions(model));
+    out.extend(grasp_functions(model));
+    out
+}
+
+/// The grasp functions (eqs. 7–8), emitted for a layout with a `grasp:` key;
+/// `inverse_dynamics_with_object` only with mass data too.
+fn grasp_functions(model: &Model) -> Vec<Function> {
+    let Some(g) = &model.grasp else { return Vec::new() };
+    let dof = model.layout.dof();
+    let field = |field, shape, roots: Vec<ExprId>| Output { field: Some(field), shape, roots };
+    let mut out = vec![Function {
+        name: "grasp",
+        doc: "The grasped object (the paper's eqs. 7–8) at a state: its acceleration in the jaw frame (x = jaw normal), the tangential force [F_y, F_z] each jaw supplies, N_L − N_R, the least normal force on the less loaded jaw that holds it for every friction coefficient in the layout's range (N_min = sqrt(F_y² + F_z²) / μ_min), the force below which it slips for every coefficient, the contact compression N_min / k, and the joint torques J_Gᵀ m (a_G − g) its load adds (eq. 7). See [`Grasp`].".into(),
+        inputs: Inputs::Q_QD_QDD,
+        returns_struct: Some("Grasp"),
+        outputs: vec![
+            field("object_acceleration", Shape::Vector3, g.object_acceleration.to_vec()),
+            field("friction_per_jaw", Shape::Vector(2), g.friction_per_jaw.to_vec()),
+            field("normal_force_difference", Shape::Scalar, vec![g.normal_force_difference]),
+            field("normal_force_min", Shape::Scalar, vec![g.normal_force_min]),
+            field("normal_force_slip", Shape::Scalar, vec![g.normal_force_slip]),
+            field("squeeze_min", Shape::Scalar, vec![g.squeeze_min]),
+            field("joint_torque", Shape::Vector(dof), g.joint_torque.clone()),
+        ],
+        with_trig: false,
+    }];
+    if !g.inverse_dynamics_with_object.is_empty() {
+        let all = Inputs { forces: true, disturbance: true, ..Inputs::Q_QD_QDD };
+        out.push(single(
+            "inverse_dynamics_with_object",
+            "Inverse dynamics of the arm holding the grasped object (the paper's eq. 7): [`inverse_dynamics`] plus the object's load J_Gᵀ m (a_G − g) at the grasp point, the object a point mass moving with the jaws.",
+            all,
+            Shape::Vector(dof),
+            g.inverse_dynamics_with_object.clone(),
+        ));
+    }
     out
 }
 

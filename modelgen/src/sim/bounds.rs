@@ -39,7 +39,9 @@ pub fn check_work(exercise: &Exercise, layout: &Layout, runs: usize, limits: &Li
     let samples = count(exercise.sample_rate.min(exercise.control_rate));
     over("written samples per size", samples, limits.max_samples, "max_samples")?;
     let (dof, points) = (layout.dof() as u64, layout.points.len() as u64);
-    let numbers = 4 * (1 + dof) + 3 * (1 + 3 * points) + 6 * (1 + dof);
+    // grasp.csv: t, the grasp quantities, the grip needed and two slip flags.
+    let grasp = if layout.grasp.is_some() { 3 + super::grip::GRASP_COLUMNS.len() as u64 } else { 0 };
+    let numbers = 4 * (1 + dof) + 3 * (1 + 3 * points) + 6 * (1 + dof) + grasp;
     let bytes = samples.saturating_mul(numbers).saturating_mul(BYTES_PER_NUMBER).saturating_mul(runs as u64);
     over("bytes of CSV output", bytes, limits.max_output_bytes, "max_output_bytes")
 }
@@ -63,6 +65,11 @@ pub fn check_sample(layout: &Layout, sample: &Sample) -> Result<()> {
             let what = ["position", "velocity", "acceleration"][k / 3];
             quantities
                 .push((format!("the {what} of point `{}` ({})", layout.points[p].name, ["x", "y", "z"][k % 3]), x));
+        }
+    }
+    if let Some(g) = &sample.grasp {
+        for (name, x) in super::grip::GRASP_COLUMNS.iter().zip(g.values()) {
+            quantities.push((format!("grasp quantity {name}"), x));
         }
     }
     match quantities.into_iter().find(|(_, x)| !x.is_finite()) {
@@ -104,6 +111,7 @@ mod tests {
             qdd: vec![0.0; dof],
             points: vec![[0.0; 9]; n],
             torque: std::array::from_fn(|_| vec![0.0; dof]),
+            grasp: None,
         };
         check_sample(&layout, &sample).unwrap();
         let mut cases = 0;

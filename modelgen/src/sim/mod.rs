@@ -6,6 +6,7 @@ pub mod bounds;
 pub mod combined;
 pub mod exercise;
 pub mod fourier_segment;
+pub mod grip;
 pub mod run;
 mod sample;
 

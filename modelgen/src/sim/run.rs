@@ -106,6 +106,8 @@ struct Evaluator {
     gravity: Tape,
     /// τ_f then Σ JᵀΓ, for the power bookkeeping inside each RK4 stage.
     power: Tape,
+    /// The grasp quantities ([`super::grip::GraspSample::roots`]), for a layout with `grasp:`.
+    grasp: Option<Tape>,
     dof: usize,
     ext_len: usize,
 }
@@ -128,6 +130,7 @@ impl Evaluator {
             energy: Tape::new(&model.pool, &[d.kinetic_energy, d.potential_energy]),
             gravity: Tape::new(&model.pool, &d.gravity),
             power: Tape::new(&model.pool, &[d.friction.as_slice(), d.external.as_slice()].concat()),
+            grasp: model.grasp.as_ref().map(|g| Tape::new(&model.pool, &super::grip::GraspSample::roots(g))),
             dof: model.layout.dof(),
             ext_len: d.externals.len(),
         }
@@ -206,6 +209,15 @@ pub fn simulate_with(
     limits: &Limits,
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Run, String> {
+    // With a grasp, the arm carries the object (eq. 7): controller and plant
+    // are the arm with the object as a point mass at the grasp point.
+    let carried;
+    let model = if model.layout.grasp.is_some() && !model.layout.inertias.is_empty() {
+        carried = Model::new(&model.layout.with_grasped_object());
+        &carried
+    } else {
+        model
+    };
     let layout = &model.layout;
     super::bounds::check_work(exercise, layout, 1, limits, &exercise.name).map_err(|e| e.to_string())?;
     let dof = layout.dof();
@@ -335,6 +347,8 @@ pub fn simulate_with(
                 ext: &ext,
             });
             let torque: [Vec<f64>; 6] = std::array::from_fn(|k| br[k * dof..(k + 1) * dof].to_vec());
+            let env = Env { params: &ev.params, q: q.as_slice(), qd: qd.as_slice(), qdd: &qdd_v, ext: &ext };
+            let grasp = ev.grasp.as_mut().map(|t| super::grip::GraspSample::from_values(&t.eval(&env)));
             let sample = Sample {
                 t,
                 q_desired: des.q.clone(),
@@ -343,6 +357,7 @@ pub fn simulate_with(
                 qdd: qdd_v,
                 points: pts.chunks(9).map(|c| std::array::from_fn(|k| c[k])).collect(),
                 torque,
+                grasp,
             };
             super::bounds::check_sample(layout, &sample).map_err(|e| e.to_string())?;
             samples.push(sample);

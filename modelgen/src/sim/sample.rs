@@ -18,4 +18,6 @@ pub struct Sample {
     pub points: Vec<[f64; 9]>,
     /// Torque breakdown per joint: inertial, coriolis, gravity, friction, external, total.
     pub torque: [Vec<f64>; 6],
+    /// The grasped object's quantities, for a layout with `grasp:`.
+    pub grasp: Option<super::grip::GraspSample>,
 }
