@@ -762,6 +762,137 @@ fn hybrid_solve(
     }
     hybrid_checked(Hybrid { qdd, tau })
 }
+/// [`hybrid_dynamics`] unrolled for the named mask `passive_tool` (the layout's `hybrid:` key): `known[i]` is q̈_i on a motion joint and τ_i on a torque joint; the same result, bit for bit. The mask: the tool turns freely.
+///
+/// Torque joints (coordinate indices): [3]; the others are motion joints.
+#[allow(clippy::all, unused_mut)]
+#[inline]
+pub fn hybrid_dynamics_passive_tool(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    known: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let (m, b) = (&mb.mass_matrix, &mb.bias);
+    let mut r0 = {
+        let mut s = known[3] - b[3];
+        s -= m[(3, 0)] * known[0];
+        s -= m[(3, 1)] * known[1];
+        s -= m[(3, 2)] * known[2];
+        s
+    };
+    let d0 = {
+        let mut s = m[(3, 3)];
+        s
+    };
+    if !(d0 > 0.0 && d0.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    r0 /= d0;
+    let mut qdd = *known;
+    qdd[3] = r0;
+    let mut tau = *known;
+    tau[0] = {
+        let mut s = b[0];
+        s += m[(0, 0)] * qdd[0];
+        s += m[(0, 1)] * qdd[1];
+        s += m[(0, 2)] * qdd[2];
+        s += m[(0, 3)] * qdd[3];
+        s
+    };
+    tau[1] = {
+        let mut s = b[1];
+        s += m[(1, 0)] * qdd[0];
+        s += m[(1, 1)] * qdd[1];
+        s += m[(1, 2)] * qdd[2];
+        s += m[(1, 3)] * qdd[3];
+        s
+    };
+    tau[2] = {
+        let mut s = b[2];
+        s += m[(2, 0)] * qdd[0];
+        s += m[(2, 1)] * qdd[1];
+        s += m[(2, 2)] * qdd[2];
+        s += m[(2, 3)] * qdd[3];
+        s
+    };
+    hybrid_checked(Hybrid { qdd, tau })
+}
+/// [`hybrid_dynamics`] unrolled for the named mask `free_arm` (the layout's `hybrid:` key): `known[i]` is q̈_i on a motion joint and τ_i on a torque joint; the same result, bit for bit. The mask: the two arm joints back-driven.
+///
+/// Torque joints (coordinate indices): [0, 1]; the others are motion joints.
+#[allow(clippy::all, unused_mut)]
+#[inline]
+pub fn hybrid_dynamics_free_arm(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    known: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let (m, b) = (&mb.mass_matrix, &mb.bias);
+    let mut r0 = {
+        let mut s = known[0] - b[0];
+        s -= m[(0, 2)] * known[2];
+        s -= m[(0, 3)] * known[3];
+        s
+    };
+    let mut r1 = {
+        let mut s = known[1] - b[1];
+        s -= m[(1, 2)] * known[2];
+        s -= m[(1, 3)] * known[3];
+        s
+    };
+    let d0 = {
+        let mut s = m[(0, 0)];
+        s
+    };
+    if !(d0 > 0.0 && d0.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let l1_0 = {
+        let mut s = m[(1, 0)];
+        s
+    } / d0;
+    let d1 = {
+        let mut s = m[(1, 1)];
+        s -= l1_0 * l1_0 * d0;
+        s
+    };
+    if !(d1 > 0.0 && d1.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    r1 -= l1_0 * r0;
+    r1 /= d1;
+    r0 /= d0;
+    r0 -= l1_0 * r1;
+    let mut qdd = *known;
+    qdd[0] = r0;
+    qdd[1] = r1;
+    let mut tau = *known;
+    tau[2] = {
+        let mut s = b[2];
+        s += m[(2, 0)] * qdd[0];
+        s += m[(2, 1)] * qdd[1];
+        s += m[(2, 2)] * qdd[2];
+        s += m[(2, 3)] * qdd[3];
+        s
+    };
+    tau[3] = {
+        let mut s = b[3];
+        s += m[(3, 0)] * qdd[0];
+        s += m[(3, 1)] * qdd[1];
+        s += m[(3, 2)] * qdd[2];
+        s += m[(3, 3)] * qdd[3];
+        s
+    };
+    hybrid_checked(Hybrid { qdd, tau })
+}
 /// Number of standard parameters π: ten per moving body (`m`, `m c_x`,
 /// `m c_y`, `m c_z`, `I_xx`, `I_yy`, `I_zz`, `I_xy`, `I_xz`, `I_yz` of its
 /// rigid group about the body origin, body frame), then a viscous and a

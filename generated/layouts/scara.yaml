@@ -27,6 +27,11 @@ chain:
       link_body: { mass: m4, com: [0.01, 0, -0.02], inertia: [0.0002, 0.0003, 0.00015, 0.00001, 0, 0] } }
 end: E
 interaction_points: [E]
+# Named masks of the combined dynamics (the paper's problem 3), each emitted
+# as an unrolled hybrid_dynamics_<name>: the coordinates whose torque is given.
+hybrid:
+  - { name: passive_tool, doc: "the tool turns freely", torque_joints: [theta4] }
+  - { name: free_arm, doc: "the two arm joints back-driven", torque_joints: [theta1, theta2] }
 # The paper's grasp (eqs. 7-8): an object of mass m_obj held between two jaws
 # at the end point E, the jaws closing along the tool's x; the contact is a
 # spring of 20 kN/m, the friction coefficient unknown within [0.3, 0.6].

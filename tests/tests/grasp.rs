@@ -157,3 +157,39 @@ fn eq_7_the_torque_with_the_object_is_the_reference_with_its_force_at_the_grasp_
         }
     }
 }
+
+/// The emitted `grasp` is the symbolic model's, through the interpreter
+/// (`modelgen::expr::Env`), at random states: emission loses nothing.
+#[test]
+fn the_emitted_grasp_matches_the_interpreter() {
+    let layout = adapter::load_layout("scara.yaml", Side::Right);
+    let model = modelgen::Model::new(&layout);
+    let terms = model.grasp.as_ref().expect("scara has a grasp");
+    let mut rng = ChaCha8Rng::seed_from_u64(78);
+    for n in 0..STATES {
+        let (p, values, _) = params(&mut rng, &layout);
+        let (q, qd, qdd) = state(&mut rng, &layout);
+        let ext = vec![0.0; model.dynamics.externals.len()];
+        let env =
+            modelgen::expr::Env { params: &values, q: q.as_slice(), qd: qd.as_slice(), qdd: qdd.as_slice(), ext: &ext };
+        let eval = |ids: &[modelgen::expr::ExprId]| model.pool.eval(ids, &env);
+        let g = scara::grasp(&q, &qd, &qdd, &p);
+        let mut got: Vec<f64> = g.object_acceleration.iter().chain(g.friction_per_jaw.iter()).copied().collect();
+        got.extend([g.normal_force_difference, g.normal_force_min, g.normal_force_slip, g.squeeze_min]);
+        got.extend(g.joint_torque.iter());
+        let mut roots = terms.object_acceleration.to_vec();
+        roots.extend(terms.friction_per_jaw);
+        roots.extend([
+            terms.normal_force_difference,
+            terms.normal_force_min,
+            terms.normal_force_slip,
+            terms.squeeze_min,
+        ]);
+        roots.extend(&terms.joint_torque);
+        let want = eval(&roots);
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (k, (a, b)) in got.iter().zip(&want).enumerate() {
+            close(*a, *b, scale, &|| format!("root {k}, state {n}"));
+        }
+    }
+}

@@ -75,6 +75,10 @@ const WITH_TRIG: [&str; 9] = [
 const REGRESSOR: [&str; 5] =
     ["regressor", "rigid_body_regressor", "standard_parameters", "base_regressor", "base_parameters"];
 
+/// The grasp functions, emitted last for a layout with `grasp:` (the SCARA);
+/// checked against the interpreter and the reference in `grasp.rs`, not here.
+const GRASP: [&str; 2] = ["grasp", "inverse_dynamics_with_object"];
+
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;
 
@@ -95,8 +99,9 @@ fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u
     let model = Model::new(&layout);
     let mut functions = modelgen::program::catalog(&model);
     let names: Vec<&str> = functions.iter().map(|f| f.name).collect();
-    assert_eq!(names, [&FUNCTIONS[..], &REGRESSOR[..]].concat(), "{file}: the emitted function list changed");
-    functions.retain(|f| !REGRESSOR.contains(&f.name));
+    let grasp: &[&str] = if layout.grasp.is_some() { &GRASP } else { &[] };
+    assert_eq!(names, [&FUNCTIONS[..], &REGRESSOR[..], grasp].concat(), "{file}: the emitted function list changed");
+    functions.retain(|f| !REGRESSOR.contains(&f.name) && !GRASP.contains(&f.name));
     let twins: Vec<&str> = functions.iter().filter(|f| f.with_trig).map(|f| f.name).collect();
     assert_eq!(twins, WITH_TRIG, "{file}: the list of _with_trig twins changed");
     let label = format!("{} ({file}, {side:?})", layout.name);

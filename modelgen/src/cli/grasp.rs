@@ -50,7 +50,8 @@ pub(crate) fn apply(layout: &mut Layout, args: &GraspArgs) -> Result<(), Failure
         grasp.mass = ParamExpr::Number(m);
     }
     if let Some(text) = &args.mu {
-        let mu = super::finite::numbers("mu", text, 2, "the friction coefficient range MIN,MAX")?;
+        let mu = super::finite::numbers("mu", text, 2, "the friction coefficient range MIN,MAX")
+            .map_err(|e| Failure(format!("{}\n  hint: write the range as MIN,MAX, e.g. --mu 0.3,0.6", e.0)))?;
         if mu[0] <= 0.0 || mu[1] <= 0.0 {
             return Err(Failure(format!(
                 "error: --mu: expected positive friction coefficients, found {},{}\n  hint: with μ ≤ 0 no grip force holds the object; write e.g. --mu 0.3,0.6",

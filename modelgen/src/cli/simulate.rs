@@ -590,9 +590,14 @@ fn grasp_summary(run: &Run, grip: Option<f64>, size: &str) -> Option<serde_json:
         out["grip"] = json!(report.grip);
         out["slip"] = json!(report.slips());
         out["may_slip_samples"] = json!(report.may_slip_samples);
-        out["first_may_slip_t"] = json!(report.first_may_slip);
         out["slip_samples"] = json!(report.slip_samples);
-        out["first_slip_t"] = json!(report.first_slip);
+        // Times only where there is one (a JSON null would read as a non-finite number).
+        if let Some(t) = report.first_may_slip {
+            out["first_may_slip_t"] = json!(t);
+        }
+        if let Some(t) = report.first_slip {
+            out["first_slip_t"] = json!(t);
+        }
         if report.slips() {
             eprintln!(
                 "warning: size {size}: the grip {} N is below the {peak:.4} N the object needs at t = {at:.3} s: it may slip from t = {:.3} s ({} of {} samples){}",

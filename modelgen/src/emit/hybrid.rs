@@ -185,3 +185,140 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
         }
     }
 }
+
+/// `hybrid_dynamics_<name>` for each of the layout's named masks (the
+/// `hybrid:` key): [`items`]' solve unrolled for that mask at generation time
+/// — the same floating-point operations in the same order as the run-time
+/// mask's loops, so the result is bit for bit `hybrid_dynamics`' with that
+/// mask, without its branches on the mask or its loops.
+pub(super) fn named(layout: &crate::Layout, na: &syn::Path) -> TokenStream {
+    layout.hybrid_masks.iter().map(|mask| named_one(mask, na)).collect()
+}
+
+fn named_one(mask: &crate::layout::HybridMask, na: &syn::Path) -> TokenStream {
+    use proc_macro2::Literal;
+    use quote::format_ident;
+    let n = mask.torque.len();
+    let name = format_ident!("hybrid_dynamics_{}", mask.name);
+    let lit = Literal::usize_unsuffixed;
+    let free: Vec<usize> = (0..n).filter(|&i| mask.torque[i]).collect();
+    let torque_doc = if free.is_empty() {
+        " Every joint a motion joint: [`inverse_dynamics`].".to_string()
+    } else {
+        format!(" Torque joints (coordinate indices): {free:?}; the others are motion joints.")
+    };
+    let user_doc =
+        if mask.doc.is_empty() { String::new() } else { format!(" The mask: {}.", mask.doc.trim_end_matches('.')) };
+    let doc = format!(
+        " [`hybrid_dynamics`] unrolled for the named mask `{}` (the layout's `hybrid:` key): `known[i]` is q̈_i on a motion joint and τ_i on a torque joint; the same result, bit for bit.{user_doc}",
+        mask.name
+    );
+    let body = if free.is_empty() {
+        quote! {
+            let tau = inverse_dynamics(q, qd, known, forces, lambda, p);
+            hybrid_checked(Hybrid { qdd: *known, tau })
+        }
+    } else if free.len() == n {
+        quote! {
+            let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+            let qdd = solve_mass_matrix(&mb.mass_matrix, &(known - mb.bias))?;
+            hybrid_checked(Hybrid { qdd, tau: *known })
+        }
+    } else {
+        let nb = free.len();
+        let r = |a: usize| format_ident!("r{}", a);
+        let l = |a: usize, c: usize| format_ident!("l{}_{}", a, c);
+        let d = |a: usize| format_ident!("d{}", a);
+        let mut code = Vec::new();
+        // r = τ_B − b_B − M_BA q̈_A, as the loop does: j in coordinate order.
+        for (a, &i) in free.iter().enumerate() {
+            let (ra, li) = (r(a), lit(i));
+            let mut terms = Vec::new();
+            for j in (0..n).filter(|&j| !mask.torque[j]) {
+                let lj = lit(j);
+                terms.push(quote!(s -= m[(#li, #lj)] * known[#lj];));
+            }
+            code.push(quote!(let mut #ra = { let mut s = known[#li] - b[#li]; #(#terms)* s };));
+        }
+        // M_BB = L D Lᵀ, row by row.
+        for a in 0..nb {
+            for c in 0..=a {
+                let (fa, fc) = (lit(free[a]), lit(free[c]));
+                let terms: Vec<TokenStream> = (0..c)
+                    .map(|e| {
+                        let (lae, lce, de) = (l(a, e), l(c, e), d(e));
+                        quote!(s -= #lae * #lce * #de;)
+                    })
+                    .collect();
+                let value = quote!({ let mut s = m[(#fa, #fc)]; #(#terms)* s });
+                if c == a {
+                    let da = d(a);
+                    code.push(quote! {
+                        let #da = #value;
+                        if !(#da > 0.0 && #da.is_finite()) {
+                            return ::core::result::Result::Err(SingularMassMatrix);
+                        }
+                    });
+                } else {
+                    let (lac, dc) = (l(a, c), d(c));
+                    code.push(quote!(let #lac = #value / #dc;));
+                }
+            }
+        }
+        // L y = r, then Lᵀ x = D⁻¹ y.
+        for a in 0..nb {
+            let ra = r(a);
+            for e in 0..a {
+                let (lae, re) = (l(a, e), r(e));
+                code.push(quote!(#ra -= #lae * #re;));
+            }
+        }
+        for a in (0..nb).rev() {
+            let (ra, da) = (r(a), d(a));
+            code.push(quote!(#ra /= #da;));
+            for e in a + 1..nb {
+                let (lea, re) = (l(e, a), r(e));
+                code.push(quote!(#ra -= #lea * #re;));
+            }
+        }
+        let sets = free.iter().enumerate().map(|(a, &i)| {
+            let (ra, li) = (r(a), lit(i));
+            quote!(qdd[#li] = #ra;)
+        });
+        let taus = (0..n).filter(|&i| !mask.torque[i]).map(|i| {
+            let li = lit(i);
+            let terms = (0..n).map(|j| {
+                let lj = lit(j);
+                quote!(s += m[(#li, #lj)] * qdd[#lj];)
+            });
+            quote!(tau[#li] = { let mut s = b[#li]; #(#terms)* s };)
+        });
+        quote! {
+            let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+            let (m, b) = (&mb.mass_matrix, &mb.bias);
+            #(#code)*
+            let mut qdd = *known;
+            #(#sets)*
+            let mut tau = *known;
+            #(#taus)*
+            hybrid_checked(Hybrid { qdd, tau })
+        }
+    };
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #torque_doc]
+        #[allow(clippy::all, unused_mut)]
+        #[inline]
+        pub fn #name(
+            q: &#na::SVector<f64, DOF>,
+            qd: &#na::SVector<f64, DOF>,
+            known: &#na::SVector<f64, DOF>,
+            forces: &[#na::Vector3<f64>; N_INTERACTION],
+            lambda: &#na::SVector<f64, DOF>,
+            p: &Params,
+        ) -> ::core::result::Result<Hybrid, SingularMassMatrix> {
+            #body
+        }
+    }
+}

@@ -60,8 +60,9 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
         let solve = super::solve::solve_function(&super::solve::structural_zeros(model), &na);
         let hand_written = super::hand_written::items(&na);
         let hybrid = super::hybrid::items(&na);
+        let named = super::hybrid::named(layout, &na);
         let regressor = super::regressor_items::items(model);
-        quote!(#hand_written #solve #hybrid #regressor)
+        quote!(#hand_written #solve #hybrid #named #regressor)
     };
     let trig = super::elementary::items(options.cpu_dispatch);
     let grasp = super::grasp::items(layout, &na);

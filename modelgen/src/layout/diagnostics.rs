@@ -92,7 +92,7 @@ pub(crate) fn read_as<T: serde::de::DeserializeOwned>(
 }
 
 /// What serde's names for the layout's structs stand for.
-const STRUCT_NAMES: [(&str, &str); 9] = [
+const STRUCT_NAMES: [(&str, &str); 10] = [
     ("struct RawLayout", "a layout: a mapping with `name`, `module_types`, `chain` and optional keys"),
     ("struct RawModuleType", "a module type: a mapping such as `{ kind: revolute, axis: z }`"),
     ("struct RawModule", "a module instance: a mapping such as `{ module: pin_motor, joint: A }`"),
@@ -101,6 +101,7 @@ const STRUCT_NAMES: [(&str, &str); 9] = [
     ("struct RawFriction", "a friction law: a mapping such as `{ viscous: 0.1, coulomb: 0.2 }`"),
     ("struct RawContact", "a contact: a mapping such as `{ point: cuff, viscous: 0.5 }`"),
     ("struct RawPoint", "a point: a mapping such as `{ name: cuff, on: B, offset: [0, 0, 0.1] }`"),
+    ("struct RawHybridMask", "a named mask: a mapping such as `{ name: passive_wrist, torque_joints: [theta4] }`"),
     ("struct RawGrasp", "a grasp: a mapping such as `{ mass: m_obj, stiffness: 5000, mu: [0.3, 0.6] }`"),
 ];
 
@@ -200,6 +201,8 @@ fn key_hint(path: &str) -> String {
         "interaction_points" => "write a list of point names such as [cuff, T]",
         "link_body" | "connector_body" => "write mass properties such as `{ mass: 1.2, com: [0, 0, 0.1] }`",
         "friction" => "write a friction law such as `{ viscous: 0.1, coulomb: 0.2, smooth: 0.01 }`",
+        "hybrid" => "write a list of named masks such as `- { name: passive_wrist, torque_joints: [theta4] }`",
+        "torque_joints" => "write a list of coordinate names such as [theta3, theta4]",
         "grasp" => "write a grasp such as `{ mass: m_obj, stiffness: 5000, mu: [0.3, 0.6] }`",
         "mu" => "write the friction coefficient range [min, max] such as [0.3, 0.6]",
         "stiffness" | "mass" => "write a positive number or a parameter expression such as `m_obj`",

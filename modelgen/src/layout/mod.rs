@@ -263,6 +263,21 @@ pub struct Layout {
     /// The object held between two jaws, if the layout has a `grasp:` key
     /// (the paper's eqs. 7–8).
     pub grasp: Option<Grasp>,
+    /// Named masks of the combined dynamics (the `hybrid:` key), each emitted
+    /// as an unrolled `hybrid_dynamics_<name>`.
+    pub hybrid_masks: Vec<HybridMask>,
+}
+
+/// A named mask of the combined dynamics: per coordinate, whether its torque
+/// is given (a torque joint) rather than its acceleration (a motion joint).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct HybridMask {
+    /// Its name, a snake-case identifier: `hybrid_dynamics_<name>`.
+    pub name: String,
+    /// What it stands for.
+    pub doc: String,
+    /// Per coordinate, in `q` order: `true` for a torque joint.
+    pub torque: Vec<bool>,
 }
 
 impl Layout {

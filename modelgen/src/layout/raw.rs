@@ -238,6 +238,23 @@ pub(crate) struct RawLayout {
     /// An object held between two jaws (the paper's SCARA grasp, eqs. 7–8).
     #[serde(default)]
     pub(crate) grasp: Option<RawGrasp>,
+    /// Named fixed masks of the combined dynamics, each emitted unrolled.
+    #[serde(default)]
+    pub(crate) hybrid: Vec<RawHybridMask>,
+}
+
+/// A named mask of the combined dynamics: the coordinates whose torque is given.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawHybridMask {
+    /// Its name: the emitted function is `hybrid_dynamics_<name>`.
+    pub(crate) name: String,
+    /// What the mask stands for (documentation only).
+    #[serde(default)]
+    pub(crate) doc: String,
+    /// The torque joints (free, back-drivable or torque-controlled); the
+    /// other coordinates' accelerations are given.
+    pub(crate) torque_joints: Vec<String>,
 }
 
 /// An object held between two jaws at a point (the paper's eqs. 7–8).

@@ -133,6 +133,15 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
     check_urdf_names(&ctx, &expanded)?;
     super::dynamics_data::check_inertias(&ctx, &expanded.inertias, &expanded.inertia_paths, &parameters, &sizes)?;
     let (contacts, interaction_points) = super::dynamics_data::contacts(&ctx, &raw, &expanded.points)?;
+    if !raw.hybrid.is_empty() && expanded.inertias.is_empty() {
+        return Err(ctx.invalid(
+            "hybrid",
+            "a layout with mass data (a named mask solves the dynamics)",
+            "a layout without any `link_body`, `connector_body` or `bodies:`",
+            "add mass properties (see docs/layout.md#dynamics-data), or remove `hybrid:`",
+        ));
+    }
+    let hybrid_masks = hybrid_masks(&ctx, &raw, &expanded.coordinates)?;
     let grasp = match &raw.grasp {
         Some(g) => Some(super::grasp::grasp(&ctx, g, &expanded.points, expanded.end_point)?),
         None => None,
@@ -157,8 +166,54 @@ pub(super) fn validate(text: &str, file: &str, limits: &Limits) -> Result<Layout
         interaction_points,
         folded: None,
         grasp,
+        hybrid_masks,
     };
     Ok(layout.with_side(side))
+}
+
+/// The `hybrid:` list: unique snake-case names, known coordinates, each listed once.
+fn hybrid_masks(ctx: &Checker<'_>, raw: &RawLayout, coordinates: &[Coordinate]) -> Result<Vec<HybridMask>> {
+    let names: Vec<&str> = coordinates.iter().map(|c| c.name.as_str()).collect();
+    let mut out: Vec<HybridMask> = Vec::new();
+    for (k, m) in raw.hybrid.iter().enumerate() {
+        let path = format!("hybrid[{k}]");
+        ctx.snake_identifier(&format!("{path}.name"), &m.name, "mask", "the function `hybrid_dynamics_<name>`")?;
+        // `hybrid_dynamics_with_trig` is the run-time mask's twin.
+        ctx.not_reserved(
+            &format!("{path}.name"),
+            &m.name,
+            "mask",
+            &["with_trig"],
+            "the emitted `hybrid_dynamics_with_trig`",
+        )?;
+        if let Some(first) = out.iter().position(|o| o.name == m.name) {
+            return Err(Error::Duplicate {
+                site: ctx.site(&format!("{path}.name")),
+                what: "hybrid mask",
+                name: m.name.clone(),
+                first_line: ctx.site(&format!("hybrid[{first}].name")).line,
+            });
+        }
+        let mut torque = vec![false; coordinates.len()];
+        for (j, c) in m.torque_joints.iter().enumerate() {
+            let cpath = format!("{path}.torque_joints[{j}]");
+            let Some(i) = names.iter().position(|n| *n == c.as_str()) else {
+                return Err(ctx.unknown(&cpath, "coordinate", c, &names));
+            };
+            if torque[i] {
+                let first = m.torque_joints.iter().position(|x| x == c).unwrap_or(0);
+                return Err(Error::Duplicate {
+                    site: ctx.site(&cpath),
+                    what: "torque joint",
+                    name: c.clone(),
+                    first_line: ctx.site(&format!("{path}.torque_joints[{first}]")).line,
+                });
+            }
+            torque[i] = true;
+        }
+        out.push(HybridMask { name: m.name.clone(), doc: m.doc.clone(), torque });
+    }
+    Ok(out)
 }
 
 /// Every URDF link and joint name derived from the layout's names is unique

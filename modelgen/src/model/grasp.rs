@@ -165,3 +165,41 @@ pub(super) fn derive(model: &mut Model) -> Option<GraspTerms> {
         inverse_dynamics_with_object,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::expr::Env;
+    use crate::{Layout, Model};
+
+    /// `inverse_dynamics_with_object` (eq. 18 plus `J_Gᵀ m (a_G − g)`) is the
+    /// inverse dynamics of the arm with the object lumped into the grasp
+    /// point's body as a point mass ([`Layout::with_grasped_object`], what
+    /// `simulate` runs): the two ways of writing eq. (7) agree.
+    #[test]
+    fn the_load_is_the_object_as_a_point_mass() {
+        let text = include_str!("../../../generated/layouts/scara.yaml");
+        let layout = Layout::from_yaml(text, "scara.yaml").unwrap();
+        let model = Model::new(&layout);
+        let carried = Model::new(&layout.with_grasped_object());
+        let terms = model.grasp.as_ref().unwrap();
+        let params = layout.parameter_values(0);
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        for _ in 0..200 {
+            let v = |next: &mut dyn FnMut() -> f64| (0..layout.dof()).map(|_| next()).collect::<Vec<f64>>();
+            let (q, qd, qdd) = (v(&mut next), v(&mut next), v(&mut next));
+            let ext: Vec<f64> = (0..model.dynamics.externals.len()).map(|_| next()).collect();
+            let env = Env { params: &params, q: &q, qd: &qd, qdd: &qdd, ext: &ext };
+            let got = model.pool.eval(&terms.inverse_dynamics_with_object, &env);
+            let want = carried.pool.eval(&carried.dynamics.total, &env);
+            for (a, b) in got.iter().zip(&want) {
+                assert!((a - b).abs() <= 1e-12 * (1.0 + b.abs()), "{got:?} vs {want:?} at q = {q:?}");
+            }
+        }
+    }
+}

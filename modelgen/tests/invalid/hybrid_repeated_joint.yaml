@@ -1,0 +1,7 @@
+# expect: hybrid_repeated_joint.yaml; at `hybrid[0].torque_joints[1]`; duplicate torque joint `a`
+name: x
+module_types:
+  m: { kind: revolute, axis: z, link: [0.3, 0, 0], link_body: { mass: 1, com: [0.1, 0, 0] } }
+chain: [ { module: m, joint: A, coordinate: a }, { module: m, joint: B, coordinate: b } ]
+hybrid:
+  - { name: one, torque_joints: [a, a] }
