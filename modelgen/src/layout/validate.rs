@@ -38,6 +38,7 @@ fn check_counts(ctx: &Checker<'_>, raw: &RawLayout, limits: &Limits) -> Result<(
         ("bodies", "bodies", raw.bodies.len()),
         ("contacts", "contacts", raw.contacts.len()),
         ("interaction_points", "interaction points", raw.interaction_points.len()),
+        ("hybrid", "named hybrid masks", raw.hybrid.len()),
     ] {
         if count > limits.max_entries {
             return Err(Error::TooManyEntries { site: ctx.site(path), what, count, limit: limits.max_entries });
