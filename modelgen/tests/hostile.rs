@@ -241,9 +241,16 @@ fn a_byte_order_mark_changes_nothing() {
     assert!(n > 70);
     // And for exercises, through the file reader the CLI uses too.
     let elbow = Layout::from_file(root().join("generated/layouts/elbow.yaml")).unwrap();
+    let scara = Layout::from_file(root().join("generated/layouts/scara.yaml")).unwrap();
     for path in files("generated/exercises") {
         let text = std::fs::read_to_string(&path).unwrap();
-        let layout = if text.contains("theta7") { Layout::default_layout() } else { elbow.clone() };
+        let layout = if text.contains("theta7") {
+            Layout::default_layout()
+        } else if text.contains("scara.yaml") {
+            scara.clone()
+        } else {
+            elbow.clone()
+        };
         let a = modelgen::sim::Exercise::from_yaml(&text, "e.yaml", &layout).unwrap();
         let b = modelgen::sim::Exercise::from_yaml(&format!("\u{feff}{text}"), "e.yaml", &layout).unwrap();
         assert_eq!(a, b);
