@@ -764,7 +764,7 @@ fn hybrid_solve(
 }
 /// [`hybrid_dynamics`] unrolled for the named mask `passive_tool` (the layout's `hybrid:` key): `known[i]` is q̈_i on a motion joint and τ_i on a torque joint; the same result, bit for bit. The mask: the tool turns freely.
 ///
-/// Torque joints (coordinate indices): [3]; the others are motion joints.
+/// Torque joints: `theta4`; the other coordinates are motion joints.
 #[allow(clippy::all, unused_mut)]
 #[inline]
 pub fn hybrid_dynamics_passive_tool(
@@ -823,7 +823,7 @@ pub fn hybrid_dynamics_passive_tool(
 }
 /// [`hybrid_dynamics`] unrolled for the named mask `free_arm` (the layout's `hybrid:` key): `known[i]` is q̈_i on a motion joint and τ_i on a torque joint; the same result, bit for bit. The mask: the two arm joints back-driven.
 ///
-/// Torque joints (coordinate indices): [0, 1]; the others are motion joints.
+/// Torque joints: `theta1`, `theta2`; the other coordinates are motion joints.
 #[allow(clippy::all, unused_mut)]
 #[inline]
 pub fn hybrid_dynamics_free_arm(
@@ -972,7 +972,7 @@ pub const GRASP_POINT: Point = Point::E;
 /// The jaw frame moves with the grasp point's body: x is the jaw normal
 /// (the left jaw pushes the object along +x with N_L, the right jaw along
 /// −x with N_R), y and z complete a right-handed frame.
-/// The jaw frame's axes in the frame of the grasp point's body: x (jaw normal) = [1.0, 0.0, 0.0], y = [0.0, 1.0, 0.0], z = [0.0, 0.0, 1.0].
+/// The jaw frame's axes in the frame of the grasp point's body: x (jaw normal) = `[1.0, 0.0, 0.0]`, y = `[0.0, 1.0, 0.0]`, z = `[0.0, 0.0, 1.0]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grasp {
     /// The object's acceleration \[m/s²\], jaw frame (it moves with the grasp point).

@@ -10,7 +10,7 @@ pub(super) fn items(layout: &crate::Layout, na: &syn::Path) -> TokenStream {
     let point = proc_macro2::Ident::new(&layout.points[g.point].name, proc_macro2::Span::call_site());
     let axes = g.jaw_axes();
     let axis_doc = format!(
-        " The jaw frame's axes in the frame of the grasp point's body: x (jaw normal) = {:?}, y = {:?}, z = {:?}.",
+        " The jaw frame's axes in the frame of the grasp point's body: x (jaw normal) = `{:?}`, y = `{:?}`, z = `{:?}`.",
         axes[0].as_slice(),
         axes[1].as_slice(),
         axes[2].as_slice()

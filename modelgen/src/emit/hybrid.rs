@@ -192,10 +192,10 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
 /// mask's loops, so the result is bit for bit `hybrid_dynamics`' with that
 /// mask, without its branches on the mask or its loops.
 pub(super) fn named(layout: &crate::Layout, na: &syn::Path) -> TokenStream {
-    layout.hybrid_masks.iter().map(|mask| named_one(mask, na)).collect()
+    layout.hybrid_masks.iter().map(|mask| named_one(layout, mask, na)).collect()
 }
 
-fn named_one(mask: &crate::layout::HybridMask, na: &syn::Path) -> TokenStream {
+fn named_one(layout: &crate::Layout, mask: &crate::layout::HybridMask, na: &syn::Path) -> TokenStream {
     use proc_macro2::Literal;
     use quote::format_ident;
     let n = mask.torque.len();
@@ -205,7 +205,8 @@ fn named_one(mask: &crate::layout::HybridMask, na: &syn::Path) -> TokenStream {
     let torque_doc = if free.is_empty() {
         " Every joint a motion joint: [`inverse_dynamics`].".to_string()
     } else {
-        format!(" Torque joints (coordinate indices): {free:?}; the others are motion joints.")
+        let names: Vec<String> = free.iter().map(|&i| format!("`{}`", layout.coordinates[i].name)).collect();
+        format!(" Torque joints: {}; the other coordinates are motion joints.", names.join(", "))
     };
     let user_doc =
         if mask.doc.is_empty() { String::new() } else { format!(" The mask: {}.", mask.doc.trim_end_matches('.')) };
