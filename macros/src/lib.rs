@@ -15,7 +15,11 @@
 //! its errors at this literal), `nalgebra = "path"` (where
 //! nalgebra is, default `::nalgebra`) and `cpu_dispatch = "off"` (no
 //! run-time choice of AVX2 code for the functions and the sines and cosines,
-//! hence no `unsafe` in the expansion, for crates that `forbid(unsafe_code)`). The layout file becomes a tracked
+//! hence no `unsafe` in the expansion, for crates that `forbid(unsafe_code)`);
+//! for embedded targets `no_std = true` (only `core` and nalgebra with its
+//! `libm` feature), `scalar = "f32"` (every value in single precision) and
+//! `functions = ["inverse_dynamics", …]` (only those functions and what they
+//! call). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
 //! `compile_error!` at the path literal, with the file (as written in the
 //! call), line and column. The layout is read within the default
@@ -36,6 +40,10 @@ struct Args {
     fold: Option<LitStr>,
     identified: Option<LitStr>,
     cpu_dispatch: Option<LitStr>,
+    scalar: Option<LitStr>,
+    no_std: Option<syn::LitBool>,
+    /// The `functions` key (for error spans) and its names.
+    functions: Option<(syn::Ident, Vec<LitStr>)>,
 }
 
 impl Parse for Args {
@@ -46,7 +54,17 @@ impl Parse for Args {
                 "expected the layout path as a string literal, e.g. `model!(\"layouts/arm.yaml\")`\n  hint: the path is relative to CARGO_MANIFEST_DIR",
             )
         })?;
-        let mut args = Args { path, side: None, nalgebra: None, fold: None, identified: None, cpu_dispatch: None };
+        let mut args = Args {
+            path,
+            side: None,
+            nalgebra: None,
+            fold: None,
+            identified: None,
+            cpu_dispatch: None,
+            scalar: None,
+            no_std: None,
+            functions: None,
+        };
         while !input.is_empty() {
             input.parse::<Token![,]>()?;
             if input.is_empty() {
@@ -54,6 +72,33 @@ impl Parse for Args {
             }
             let key: syn::Ident = input.parse()?;
             input.parse::<Token![=]>()?;
+            let twice = || syn::Error::new(key.span(), format!("`{key}` is given twice\n  hint: remove one"));
+            match key.to_string().as_str() {
+                "no_std" => {
+                    let value: syn::LitBool = input.parse().map_err(|e| {
+                        syn::Error::new(e.span(), "expected `true` or `false`\n  hint: write `no_std = true`")
+                    })?;
+                    if args.no_std.replace(value).is_some() {
+                        return Err(twice());
+                    }
+                    continue;
+                }
+                "functions" => {
+                    let list;
+                    syn::bracketed!(list in input);
+                    let names = list.parse_terminated(<LitStr as Parse>::parse, Token![,]).map_err(|e| {
+                        syn::Error::new(
+                            e.span(),
+                            "expected a list of function names\n  hint: write e.g. `functions = [\"inverse_dynamics\", \"forward_dynamics\"]`",
+                        )
+                    })?;
+                    if args.functions.replace((key.clone(), names.into_iter().collect())).is_some() {
+                        return Err(twice());
+                    }
+                    continue;
+                }
+                _ => {}
+            }
             let value: LitStr = input.parse()?;
             let slot = match key.to_string().as_str() {
                 "side" => &mut args.side,
@@ -61,10 +106,11 @@ impl Parse for Args {
                 "fold" => &mut args.fold,
                 "identified" => &mut args.identified,
                 "cpu_dispatch" => &mut args.cpu_dispatch,
+                "scalar" => &mut args.scalar,
                 other => return Err(unknown_argument(&key, other)),
             };
             if slot.is_some() {
-                return Err(syn::Error::new(key.span(), format!("`{key}` is given twice\n  hint: remove one")));
+                return Err(twice());
             }
             *slot = Some(value);
         }
@@ -79,9 +125,12 @@ fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
         "arm" | "sides" => "did you mean `side`?",
         "dispatch" | "simd" | "portable" => "did you mean `cpu_dispatch`?",
         "identify" | "identification" | "parameters" => "did you mean `identified`?",
+        "nostd" | "std" | "embedded" => "did you mean `no_std`?",
+        "float" | "precision" | "real" | "f32" => "did you mean `scalar`?",
+        "function" | "only" | "select" => "did you mean `functions`?",
         _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
     };
-    let expected = "`side`, `fold`, `identified`, `nalgebra` or `cpu_dispatch`";
+    let expected = "`side`, `fold`, `identified`, `nalgebra`, `cpu_dispatch`, `no_std`, `scalar` or `functions`";
     syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
@@ -125,6 +174,16 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
             }
         };
     }
+    if let Some(value) = &args.no_std {
+        options.no_std = value.value;
+    }
+    if let Some(lit) = &args.scalar {
+        options.scalar =
+            lit.value().parse().map_err(|e: modelgen::Error| syn::Error::new(lit.span(), e.to_string()))?;
+    }
+    if let Some((_, names)) = &args.functions {
+        options.functions = Some(names.iter().map(LitStr::value).collect());
+    }
     let identified = match &args.identified {
         Some(lit) => {
             let full = contained_path(std::path::Path::new(&root), &lit.value(), "identified")
@@ -148,7 +207,16 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
         syn::Error::new(span, e.to_string())
     })?;
     let model = modelgen::Model::try_new(&layout, &modelgen::Limits::default()).map_err(error)?;
-    let items = modelgen::emit::emit_tokens(&model, &options);
+    // An unknown function is an error at the `functions` key.
+    let items = modelgen::emit::try_emit_tokens(&model, &options).map_err(|e| {
+        let span = match (&e, &args.functions) {
+            (modelgen::Error::UnknownFunction { name, .. }, Some((key, names))) => {
+                names.iter().find(|n| n.value() == *name).map_or(key.span(), LitStr::span)
+            }
+            _ => args.path.span(),
+        };
+        syn::Error::new(span, e.to_string())
+    })?;
     let tracked = std::iter::once(full.display().to_string()).chain(identified.map(|(p, _)| p.display().to_string()));
     Ok(quote! {
         #(const _: &str = include_str!(#tracked);)*

@@ -15,7 +15,7 @@
 //! the [`Builder::identified`] file. Every file read is announced with
 //! `cargo:rerun-if-changed`.
 
-use crate::emit::{emit_file, write_if_changed, EmitOptions};
+use crate::emit::{try_emit_file, write_if_changed, EmitOptions, Scalar};
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Limits, Side};
 use crate::model::Model;
@@ -73,6 +73,39 @@ impl Builder {
     /// function once.
     pub fn cpu_dispatch(&mut self, on: bool) -> &mut Self {
         self.emit.cpu_dispatch = on;
+        self
+    }
+
+    /// Emit a module for a `#![no_std]` crate (default `false`): only `core`
+    /// and nalgebra, which the crate then takes with `default-features =
+    /// false, features = ["libm"]` (for `sqrt` and the `sin_cos` of huge
+    /// angles); `core::error::Error` (Rust 1.81); no run-time CPU dispatch
+    /// (whatever [`Builder::cpu_dispatch`] says). In `f64` its results are
+    /// the `std` module's, bit for bit, for finite `|q| < 1e5`.
+    pub fn no_std(&mut self, on: bool) -> &mut Self {
+        self.emit.no_std = on;
+        self
+    }
+
+    /// The floating-point type of every value of the module (default
+    /// [`Scalar::F64`]; [`Scalar::F32`] for a single-precision FPU: constants
+    /// rounded once from their `f64` values, `sin`/`cos` within 1 ulp of 1
+    /// and `tanh` within 3 ulp in `f32`; see the README for the accuracy of
+    /// the dynamics).
+    pub fn scalar(&mut self, scalar: Scalar) -> &mut Self {
+        self.emit.scalar = scalar;
+        self
+    }
+
+    /// Emit only these functions and what they call (e.g.
+    /// `["inverse_dynamics", "forward_dynamics"]`: the latter brings
+    /// `mass_matrix_and_bias` and `solve_mass_matrix`); a plain name brings
+    /// its `_with_trig` twin too. Types, constants, `JointTrig` and `Prepared`
+    /// are always emitted. Default: every function. A name the module does
+    /// not have is [`Error::UnknownFunction`] from [`Builder::generate`],
+    /// listing the valid ones ([`crate::emit::available`]).
+    pub fn functions<S: Into<String>>(&mut self, names: impl IntoIterator<Item = S>) -> &mut Self {
+        self.emit.functions = Some(names.into_iter().map(Into::into).collect());
         self
     }
 
@@ -164,10 +197,14 @@ impl Builder {
         // Every layout is read and validated before any file is written.
         let requests = self.requests();
         let layouts: Vec<Layout> = requests.iter().map(Request::layout).collect::<Result<_>>()?;
-        let mut written = Vec::new();
+        // … and emitted (an unknown function is an error of the emitter).
+        let mut files = Vec::new();
         for (layout, (_, _, stem)) in layouts.iter().zip(&self.layouts) {
-            let code = emit_file(&Model::try_new(layout, &self.limits)?, &self.emit);
-            let path = out_dir.join(format!("{}.rs", stem.as_deref().unwrap_or(&layout.name)));
+            let code = try_emit_file(&Model::try_new(layout, &self.limits)?, &self.emit)?;
+            files.push((out_dir.join(format!("{}.rs", stem.as_deref().unwrap_or(&layout.name))), code));
+        }
+        let mut written = Vec::new();
+        for (path, code) in files {
             write_if_changed(&path, code.as_bytes())?;
             written.push(path);
         }

@@ -217,6 +217,26 @@ pub enum Error {
         /// A suggestion.
         hint: String,
     },
+    /// A floating-point type other than `f64` or `f32` (`emit --scalar`,
+    /// `model!(…, scalar = …)`).
+    #[error("scalar must be `f64` or `f32`, found `{found}`\n  hint: write `f32` for a single-precision FPU (Cortex-M4F/M7), `f64` otherwise")]
+    UnknownScalar {
+        /// What was asked for.
+        found: String,
+    },
+    /// A function to emit (`Builder::functions`, the macro's `functions`, the
+    /// CLI's `--functions`) that the layout's module does not have.
+    #[error("{file}: the emitted module has no function `{name}`; it has: {known}\n  hint: {hint}")]
+    UnknownFunction {
+        /// The layout file.
+        file: String,
+        /// The name asked for.
+        name: String,
+        /// The functions the module can have, comma-separated.
+        known: String,
+        /// A suggestion.
+        hint: String,
+    },
     /// A side named neither `left` nor `right` (CLI `--side`, `model!(…, side = …)`).
     #[error("side must be `left` or `right`, found `{found}`\n  hint: write `left` to build the mirror image of a layout written for the right arm")]
     UnknownSide {
@@ -363,6 +383,8 @@ impl Error {
             | Error::TooMuchWork { .. }
             | Error::NonFinite { .. }
             | Error::UnknownFold { .. }
+            | Error::UnknownScalar { .. }
+            | Error::UnknownFunction { .. }
             | Error::UnknownSide { .. }
             | Error::IdentifiedRead { .. }
             | Error::IdentifiedTooLarge { .. } => None,

@@ -5,7 +5,7 @@
 //! in place of the layout's own, fold a size preset, derive the [`Model`],
 //! plan and write the module.
 
-use crate::emit::{emit_tokens, write_file, EmitOptions};
+use crate::emit::{try_emit_file, try_emit_tokens, EmitOptions};
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Limits, Side};
 use crate::model::Model;
@@ -137,13 +137,12 @@ impl Request {
 
     /// The module's items as tokens (what the proc macro expands to).
     pub fn tokens(&self) -> Result<TokenStream> {
-        Ok(emit_tokens(&self.model()?, &self.emit))
+        try_emit_tokens(&self.model()?, &self.emit)
     }
 
     /// The formatted module with its `// @generated` header.
     pub fn code(&self) -> Result<String> {
-        let model = self.model()?;
-        Ok(write_file(&model, &self.emit, &crate::program::plan(&model)))
+        try_emit_file(&self.model()?, &self.emit)
     }
 }
 

@@ -59,6 +59,15 @@ struct LayoutArgs {
     identified: Option<PathBuf>,
 }
 
+/// `emit --scalar`.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ScalarArg {
+    /// Double precision (the default).
+    F64,
+    /// Single precision, for a single-precision FPU.
+    F32,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Validate a layout: exit 0, or exit 1 with diagnostics.
@@ -77,6 +86,18 @@ enum Command {
         /// `forbid(unsafe_code)`).
         #[arg(long)]
         no_cpu_dispatch: bool,
+        /// Emit a module for a `#![no_std]` crate: only `core` and nalgebra
+        /// (`default-features = false, features = ["libm"]`), no run-time CPU
+        /// dispatch (see README, "Embedded").
+        #[arg(long)]
+        no_std: bool,
+        /// The floating-point type of every value.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: ScalarArg,
+        /// Emit only these functions (comma-separated) and what they call,
+        /// e.g. `inverse_dynamics,forward_dynamics`; default: all.
+        #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+        functions: Option<Vec<String>>,
     },
     /// Evaluate the model through the symbolic interpreter and print JSON.
     Eval(eval::EvalArgs),
@@ -165,7 +186,19 @@ pub(crate) fn run() -> i32 {
             );
         }),
         Command::Show(args) => show::run(args),
-        Command::Emit { layout, output, no_cpu_dispatch } => emit(layout, output.as_ref(), !no_cpu_dispatch),
+        Command::Emit { layout, output, no_cpu_dispatch, no_std, scalar, functions } => {
+            let options = modelgen::emit::EmitOptions {
+                cpu_dispatch: !no_cpu_dispatch,
+                no_std: *no_std,
+                scalar: match scalar {
+                    ScalarArg::F64 => modelgen::emit::Scalar::F64,
+                    ScalarArg::F32 => modelgen::emit::Scalar::F32,
+                },
+                functions: functions.clone(),
+                ..Default::default()
+            };
+            emit(layout, output.as_ref(), options)
+        }
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
         Command::Simulate(args) => simulate::run(args),
@@ -209,8 +242,7 @@ fn urdf(layout: &LayoutArgs, size: Option<&str>, output: Option<&PathBuf>) -> Re
     Ok(())
 }
 
-fn emit(layout: &LayoutArgs, output: Option<&PathBuf>, cpu_dispatch: bool) -> Result<(), Failure> {
-    let options = modelgen::emit::EmitOptions { cpu_dispatch, ..Default::default() };
+fn emit(layout: &LayoutArgs, output: Option<&PathBuf>, options: modelgen::emit::EmitOptions) -> Result<(), Failure> {
     let code = layout.request().emit_options(options).code()?;
     match output {
         Some(path) => {

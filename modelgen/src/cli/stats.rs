@@ -213,9 +213,9 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let layout = args.layout.load()?;
     let model = Model::try_new(&layout, &modelgen::Limits::default())?;
-    let plan = modelgen::program::plan(&model);
-    let code = modelgen::emit::write_file(&model, &Default::default(), &plan);
+    let code = modelgen::emit::emit_file(&model, &Default::default());
     let seconds = start.elapsed().as_secs_f64();
+    let plan = modelgen::program::plan(&model);
     let rows = rows(&model, &plan);
     match args.format {
         Format::Json => {

@@ -26,6 +26,8 @@ pub(super) struct ExprWriter<'a> {
     /// `x.tanh()` (libm, for self-contained snippets) instead of the emitted
     /// module's `tanh_fast(x)`.
     pub(super) libm: bool,
+    /// `sqrt_core(x)` (the module's `core`-only square root) instead of `x.sqrt()`.
+    pub(super) no_std: bool,
 }
 
 /// The Rust name of each node a function reads by name, dense by id.
@@ -108,6 +110,10 @@ impl ExprWriter<'_> {
             Node::Call(f, a) => {
                 let x = self.operand(a);
                 match f {
+                    Func::Sqrt if self.no_std => {
+                        let x = self.definition_or_name(a);
+                        quote!(sqrt_core(#x))
+                    }
                     Func::Sqrt => quote!(#x.sqrt()),
                     Func::Tanh if self.libm => quote!(#x.tanh()),
                     Func::Tanh => {
@@ -213,7 +219,15 @@ mod tests {
         let (sum, _) = crate::program::latency::late_term_sum(&mut pool);
         assert_eq!(Program::schedule(&pool, &[sum]).lets, vec![sum]);
         let (names, timing) = (Names::new(pool.len()), Timing::new(pool.len()));
-        let w = ExprWriter { pool: &pool, names: &names, timing: &timing, params: &[], ext: &[], libm: false };
+        let w = ExprWriter {
+            pool: &pool,
+            names: &names,
+            timing: &timing,
+            params: &[],
+            ext: &[],
+            libm: false,
+            no_std: false,
+        };
         let text = w.definition(sum).to_string().replace(' ', "");
         assert!(text.ends_with("qd[1]*qd[2]*qd[3]*qd[4]"), "{text}");
     }

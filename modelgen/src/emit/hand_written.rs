@@ -3,6 +3,7 @@
 //! rigid-body) by the emitted `solve_mass_matrix` (`emit::solve`), and
 //! simulation steps built on it.
 
+use super::select::Selection;
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -26,9 +27,22 @@ pub(super) fn argument_docs(forces: bool, lambda: bool) -> TokenStream {
     quote!(#(#[doc = ""] #[doc = #docs])*)
 }
 
-pub(super) fn items(na: &syn::Path) -> TokenStream {
+/// The structs of the dynamics functions `selection` has, `SingularMassMatrix`
+/// (with `solve_mass_matrix`; `impl core::error::Error` when `no_std`, else
+/// `std`'s) and the hand-written functions it has. With every function the
+/// tokens are those of one `quote!` of all the items in this order.
+pub(super) fn items(na: &syn::Path, selection: &Selection, no_std: bool) -> TokenStream {
     let args = argument_docs(true, true);
-    quote! {
+    let error_trait = if no_std { quote!(::core::error::Error) } else { quote!(::std::error::Error) };
+    let mut out = TokenStream::new();
+    let mut item = |name: &str, tokens: TokenStream| {
+        if selection.has(name) {
+            out.extend(tokens);
+        }
+    };
+    item(
+        "inverse_dynamics_breakdown",
+        quote! {
         /// Joint torques split as the paper's Fig. 23 plots them; `total` is eq. (18):
         /// `inertial + coriolis + gravity + friction − external − λ_u`.
         #[derive(Debug, Clone, Copy, PartialEq)]
@@ -46,7 +60,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             /// τ.
             pub total: #na::SVector<f64, DOF>,
         }
-
+        },
+    );
+    item(
+        "mass_matrix_and_bias",
+        quote! {
         /// M(q) and the bias torques τ(q̈ = 0), from [`mass_matrix_and_bias`].
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct MassAndBias {
@@ -55,7 +73,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             /// C q̇ + g + τ_f − Σ JᵀΓ − λ_u.
             pub bias: #na::SVector<f64, DOF>,
         }
-
+        },
+    );
+    item(
+        "mass_matrix_and_rigid_bias",
+        quote! {
         /// M(q) and the rigid-body bias C q̇ + g, from [`mass_matrix_and_rigid_bias`].
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct MassAndRigidBias {
@@ -64,7 +86,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             /// C(q, q̇) q̇ + g(q).
             pub bias: #na::SVector<f64, DOF>,
         }
-
+        },
+    );
+    item(
+        "dynamics_terms",
+        quote! {
         /// M, C q̇, g and the end Jacobian, from [`dynamics_terms`].
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct DynamicsTerms {
@@ -77,7 +103,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             /// The end point's geometric Jacobian (rows 0–2 linear, 3–5 angular).
             pub end_jacobian: #na::SMatrix<f64, 6, DOF>,
         }
-
+        },
+    );
+    item(
+        "solve_mass_matrix",
+        quote! {
         /// Forward dynamics failed: M(q) is not numerically positive definite
         /// (a singular configuration, or non-finite inputs).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,8 +119,12 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             }
         }
 
-        impl ::std::error::Error for SingularMassMatrix {}
-
+        impl #error_trait for SingularMassMatrix {}
+        },
+    );
+    item(
+        "forward_dynamics",
+        quote! {
         /// Forward dynamics of the paper's eq. (18): q̈ solving
         /// M(q) q̈ = τ − bias(q, q̇, Γ, λ_u), with [`mass_matrix_and_bias`] and
         /// [`solve_mass_matrix`] (no allocation). Errors instead of returning NaN
@@ -126,7 +160,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
-
+        },
+    );
+    item(
+        "rigid_body_forward_dynamics",
+        quote! {
         /// Rigid-body forward dynamics, what numeric libraries call ABA:
         /// q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)), without friction, interaction
         /// forces or λ_u, with [`mass_matrix_and_rigid_bias`] and
@@ -157,7 +195,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
             solve_mass_matrix(&mb.mass_matrix, &(tau - mb.bias))
         }
-
+        },
+    );
+    item(
+        "step_rk4",
+        quote! {
         /// One classical Runge–Kutta (RK4) step of length `dt` \[s\] of the state
         /// `(q, q̇)` under constant `tau`, `forces` and `lambda` (the parameter-only
         /// values computed once for its four [`forward_dynamics`] evaluations).
@@ -188,7 +230,11 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             let qd_next = qd + (k1a + k2a * 2.0 + k3a * 2.0 + k4a) * (dt / 6.0);
             Ok((q_next, qd_next))
         }
-
+        },
+    );
+    item(
+        "step_semi_implicit",
+        quote! {
         /// One semi-implicit (symplectic) Euler step: `q̇ ← q̇ + dt q̈(q, q̇)`, then `q ← q + dt q̇`.
         #args
         #[inline]
@@ -205,5 +251,7 @@ pub(super) fn items(na: &syn::Path) -> TokenStream {
             let qd_next = qd + qdd * dt;
             Ok((q + qd_next * dt, qd_next))
         }
-    }
+        },
+    );
+    out
 }

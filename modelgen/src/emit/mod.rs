@@ -9,6 +9,11 @@
 //! (default `::nalgebra`). Twinned functions are written twice, over `q` and
 //! over a precomputed `JointTrig` (`trig`); forward dynamics solves with an
 //! LDLᵀ factorization unrolled for the layout's mass matrix (`solve`).
+//!
+//! For embedded targets ([`EmitOptions::no_std`], [`EmitOptions::scalar`],
+//! [`EmitOptions::functions`]): a module that needs only `core` and nalgebra
+//! without default features (its `libm` feature for `sqrt`), in `f32`
+//! (`scalar`), with only the functions a controller calls (`select`).
 
 mod dispatch;
 mod elementary;
@@ -17,21 +22,28 @@ mod hand_written;
 mod hybrid;
 mod module;
 mod regressor_items;
+mod scalar;
+mod select;
 mod snippet;
 mod solve;
 mod tanh_batch;
 mod trig;
 mod write;
 
+pub use scalar::Scalar;
+pub use select::{available, HAND_WRITTEN};
 pub use snippet::rust_snippet;
 pub use solve::solve_cost;
 pub use write::write_if_changed;
 
+use crate::error::Result;
 use crate::model::Model;
-use crate::program::{plan, FunctionPlan, Plan};
+use crate::program::{plan_only, FunctionPlan, Plan};
 use proc_macro2::TokenStream;
+use select::Selection;
 
-/// Options of the emitter.
+/// Options of the emitter. The default emits every function in `f64` for a
+/// `std` crate, with run-time CPU dispatch.
 #[derive(Debug, Clone)]
 pub struct EmitOptions {
     /// Path of the nalgebra crate in the emitted code (default `::nalgebra`).
@@ -40,19 +52,57 @@ pub struct EmitOptions {
     /// AVX2 and picks that copy at run time on x86-64 built for the baseline
     /// ISA (default `true`; same bits either way; see `dispatch`). It needs
     /// `unsafe` blocks; `false` emits a module without `unsafe`, for crates
-    /// that `forbid(unsafe_code)`.
+    /// that `forbid(unsafe_code)`. Ignored (off) with [`EmitOptions::no_std`].
     pub cpu_dispatch: bool,
+    /// Whether the module may use only `core` and nalgebra (default `false`):
+    /// `core::error::Error` (Rust 1.81), no run-time CPU detection, and the
+    /// square roots and the `sin_cos` fallback (`|q| ≥ 1e5` or non-finite)
+    /// through nalgebra's `ComplexField`, so the crate depends on nalgebra
+    /// with `default-features = false, features = ["libm"]`. In `f64`, the
+    /// same bits as the `std` module for finite `|q| < 1e5` (`sqrt` is
+    /// correctly rounded in both).
+    pub no_std: bool,
+    /// The floating-point type of every value (default [`Scalar::F64`]).
+    pub scalar: Scalar,
+    /// Emit only these functions and what they call (default `None`: all);
+    /// see [`available`] for the names. An unknown name is
+    /// [`Error::UnknownFunction`](crate::Error::UnknownFunction).
+    pub functions: Option<Vec<String>>,
 }
 
 impl Default for EmitOptions {
     fn default() -> Self {
-        EmitOptions { nalgebra: "::nalgebra".into(), cpu_dispatch: true }
+        EmitOptions {
+            nalgebra: "::nalgebra".into(),
+            cpu_dispatch: true,
+            no_std: false,
+            scalar: Scalar::F64,
+            functions: None,
+        }
+    }
+}
+
+impl EmitOptions {
+    /// Whether functions are compiled twice and chosen at run time.
+    fn dispatch(&self) -> bool {
+        self.cpu_dispatch && !self.no_std
     }
 }
 
 /// The module items for `model`, as tokens (what the proc macro expands to).
+///
+/// # Panics
+/// When `options.functions` names a function the module does not have:
+/// [`try_emit_tokens`] returns that error.
 pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
-    module::items(model, options, &plan(model))
+    try_emit_tokens(model, options).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`emit_tokens`], or the error of an unknown function in `options.functions`.
+pub fn try_emit_tokens(model: &Model, options: &EmitOptions) -> Result<TokenStream> {
+    let selection = select::select(model, options.functions.as_deref())?;
+    let plan = plan_only(model, |name| selection.has(name));
+    Ok(module::items(model, options, &selection, &plan))
 }
 
 /// The formatted file for `model`, with the `// @generated` header.
@@ -62,12 +112,23 @@ pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
 /// two parts on two threads: the prelude with the first functions, and the
 /// rest of the functions. prettyplease formats items one by one, so the
 /// concatenation is the text of the whole module formatted at once (tested).
+///
+/// # Panics
+/// When `options.functions` names a function the module does not have:
+/// [`try_emit_file`] returns that error.
 pub fn emit_file(model: &Model, options: &EmitOptions) -> String {
-    write_file(model, options, &plan(model))
+    try_emit_file(model, options).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// [`emit_file`], or the error of an unknown function in `options.functions`.
+pub fn try_emit_file(model: &Model, options: &EmitOptions) -> Result<String> {
+    let selection = select::select(model, options.functions.as_deref())?;
+    let plan = plan_only(model, |name| selection.has(name));
+    Ok(write_file(model, options, &selection, &plan))
 }
 
 /// [`emit_file`] of an already planned model.
-pub fn write_file(model: &Model, options: &EmitOptions, plan: &Plan) -> String {
+fn write_file(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> String {
     let all = &plan.functions;
     let split = split_point(model, all);
     let format = |tokens: TokenStream| {
@@ -76,7 +137,7 @@ pub fn write_file(model: &Model, options: &EmitOptions, plan: &Plan) -> String {
     };
     let (first, second) = std::thread::scope(|s| {
         let second = s.spawn(|| format(module::function_items(model, options, plan, &all[split..])));
-        let mut tokens = module::prelude(model, options, plan);
+        let mut tokens = module::prelude(model, options, selection, plan);
         tokens.extend(module::function_items(model, options, plan, &all[..split]));
         (format(tokens), second.join().expect("formatting the second part"))
     });
@@ -132,5 +193,53 @@ mod tests {
             seen += 1;
         }
         assert!(seen >= 5, "only {seen} layouts");
+    }
+
+    /// A `no_std` module names no `std` path, no run-time detection and no
+    /// libm method; in `f32` it names no `f64` at all.
+    #[test]
+    fn no_std_f32_modules_name_neither_std_nor_f64() {
+        let model = Model::new(&Layout::default_layout());
+        for scalar in [Scalar::F64, Scalar::F32] {
+            let options = EmitOptions { no_std: true, scalar, ..Default::default() };
+            let text = emit_file(&model, &options);
+            for needle in ["::std::", "is_x86_feature_detected", ".sqrt()", ".sin_cos()", ".tanh()", "unsafe"] {
+                assert!(!text.contains(needle), "{scalar}: {needle}");
+            }
+            assert!(text.contains("impl ::core::error::Error for SingularMassMatrix"), "{scalar}");
+            assert!(text.contains("sqrt_core("), "{scalar}: the paper's robot has square roots");
+            if scalar == Scalar::F32 {
+                assert!(!text.contains("f64"), "an f64 left in the f32 module");
+                assert!(text.contains("pub fn inverse_dynamics(") && text.contains("[f32; DOF]"));
+            }
+        }
+    }
+
+    /// `functions` keeps the named functions, their twins and what they
+    /// call, and nothing else; an unknown name is a typed error.
+    #[test]
+    fn a_selection_emits_only_what_it_needs() {
+        let model = Model::new(&Layout::default_layout());
+        let names = ["forward_dynamics".to_string()];
+        let options = EmitOptions { functions: Some(names.to_vec()), ..Default::default() };
+        let text = emit_file(&model, &options);
+        for kept in [
+            "fn forward_dynamics(",
+            "fn forward_dynamics_with_trig(",
+            "fn mass_matrix_and_bias(",
+            "fn solve_mass_matrix(",
+        ] {
+            assert!(text.contains(kept), "{kept}");
+        }
+        for gone in
+            ["fn inverse_dynamics(", "fn regressor(", "fn step_rk4(", "fn hybrid_dynamics(", "struct TorqueBreakdown"]
+        {
+            assert!(!text.contains(gone), "{gone}");
+        }
+        assert!(text.len() * 4 < emit_file(&model, &EmitOptions::default()).len());
+        let bad = EmitOptions { functions: Some(vec!["mass_matrx".into()]), ..Default::default() };
+        let e = try_emit_file(&model, &bad).unwrap_err();
+        assert!(matches!(e, crate::Error::UnknownFunction { .. }), "{e}");
+        assert!(e.to_string().contains("did you mean `mass_matrix`?"), "{e}");
     }
 }

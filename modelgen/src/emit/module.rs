@@ -6,6 +6,8 @@
 //! writes it.
 
 use super::expr::{literal, ExprWriter, Names};
+use super::scalar::retype;
+use super::select::Selection;
 use super::trig::{self, TrigSource};
 use super::EmitOptions;
 use crate::layout::Layout;
@@ -23,15 +25,16 @@ fn camel(name: &str) -> Ident {
 }
 
 /// Every item of the module for `model` (what the proc macro expands to).
-pub(super) fn items(model: &Model, options: &EmitOptions, plan: &Plan) -> TokenStream {
-    let mut out = prelude(model, options, plan);
+pub(super) fn items(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> TokenStream {
+    let mut out = prelude(model, options, selection, plan);
     out.extend(function_items(model, options, plan, &plan.functions));
     out
 }
 
 /// The items before the functions: constants, `Params`, the elementary
-/// functions, `PointKinematics`, `JointTrig`, `Prepared` and the solver.
-pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> TokenStream {
+/// functions, `PointKinematics`, `JointTrig`, `Prepared` and the solver
+/// (the hand-written functions `selection` has), in `options.scalar`.
+pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> TokenStream {
     let na = nalgebra_path(options);
     let layout = &model.layout;
     let header = constants(layout);
@@ -51,20 +54,24 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
             }
         }
     };
-    let atoms = Atoms::new(model);
+    let atoms = Atoms::new(model, options.no_std);
     let prepared = prepared(model, &atoms, plan);
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
     } else {
-        let solve = super::solve::solve_function(&super::solve::structural_zeros(model), &na);
-        let hand_written = super::hand_written::items(&na);
-        let hybrid = super::hybrid::items(&na);
+        let solve = if selection.has("solve_mass_matrix") {
+            super::solve::solve_function(&super::solve::structural_zeros(model), &na)
+        } else {
+            TokenStream::new()
+        };
+        let hand_written = super::hand_written::items(&na, selection, options.no_std);
+        let hybrid = if selection.has("hybrid_dynamics") { super::hybrid::items(&na) } else { TokenStream::new() };
         let regressor = super::regressor_items::items(model);
         quote!(#hand_written #solve #hybrid #regressor)
     };
-    let trig = super::elementary::items(options.cpu_dispatch);
-    quote! {
+    let trig = super::elementary::items(options, &na);
+    let items = quote! {
         #header
         #params
         #trig
@@ -72,14 +79,17 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, plan: &Plan) -> Toke
         #joint_trig
         #prepared
         #dynamics
-    }
+    };
+    retype(items, options.scalar)
 }
 
-/// The items of `fs` (each plain function and its twin), reading `plan`'s slots.
+/// The items of `fs` (each plain function and its twin), reading `plan`'s
+/// slots, in `options.scalar`.
 pub(super) fn function_items(model: &Model, options: &EmitOptions, plan: &Plan, fs: &[FunctionPlan]) -> TokenStream {
     let na = nalgebra_path(options);
-    let atoms = Atoms::new(model);
-    fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.cpu_dispatch)).collect()
+    let atoms = Atoms::new(model, options.no_std);
+    let items = fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.dispatch())).collect();
+    retype(items, options.scalar)
 }
 
 fn nalgebra_path(options: &EmitOptions) -> syn::Path {
@@ -229,16 +239,20 @@ fn params(layout: &Layout) -> TokenStream {
 struct Atoms {
     params: Vec<Ident>,
     ext: Vec<TokenStream>,
+    /// Square roots through `sqrt_core` (see `elementary`), not `f64::sqrt`.
+    no_std: bool,
 }
 
 impl Atoms {
-    fn new(model: &Model) -> Atoms {
-        Atoms { params: model.layout.parameters.iter().map(|p| ident(&p.name)).collect(), ext: external_tokens(model) }
+    fn new(model: &Model, no_std: bool) -> Atoms {
+        let params = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
+        Atoms { params, ext: external_tokens(model), no_std }
     }
 
     /// The module's writer (`tanh_fast`, not libm) over `names` and `timing`.
     fn writer<'a>(&'a self, model: &'a Model, names: &'a Names, timing: &'a Timing) -> ExprWriter<'a> {
-        ExprWriter { pool: &model.pool, names, timing, params: &self.params, ext: &self.ext, libm: false }
+        let (pool, params, ext) = (&model.pool, &self.params, &self.ext);
+        ExprWriter { pool, names, timing, params, ext, libm: false, no_std: self.no_std }
     }
 }
 

@@ -23,7 +23,7 @@ pub mod tanh_batch;
 pub use catalog::{catalog, Function, Inputs, Output, Shape, WITH_TRIG_SUFFIX};
 pub use hoist::Hoist;
 pub use latency::{program_latency, Timing};
-pub use plan::{plan, prepared_latency, FunctionPlan, Plan};
+pub use plan::{plan, plan_only, prepared_latency, FunctionPlan, Plan};
 pub use stats::{tree_counts, OpCounts};
 
 use crate::expr::{ExprId, Node, Pool};

@@ -72,8 +72,14 @@ impl FunctionPlan {
 
 /// Plans every function of `model`'s catalog.
 pub fn plan(model: &Model) -> Plan {
+    plan_only(model, |_| true)
+}
+
+/// [`plan`] of only the catalog functions `keep` accepts (by name): the
+/// hoist (`Prepared`) then holds only what their twins read.
+pub fn plan_only(model: &Model, keep: impl Fn(&str) -> bool) -> Plan {
     let pool = &model.pool;
-    let functions = catalog(model);
+    let functions: Vec<Function> = catalog(model).into_iter().filter(|f| keep(f.name)).collect();
     let twinned: Vec<Vec<ExprId>> = functions.iter().filter(|f| f.with_trig).map(Function::roots).collect();
     let hoist = Hoist::new(pool, &twinned);
     let mut hoist_timing = Timing::new(pool.len());
