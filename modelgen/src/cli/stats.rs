@@ -14,6 +14,18 @@
 //! `forward_dynamics_with_trig`) + its stage arithmetic (12 DOF
 //! multiplications, 14 DOF additions, `dt/2` and `dt/6`). Their `lets`,
 //! `depth` and `latency` are not defined (JSON `null`, text `-`).
+//!
+//! `est_bytes` (JSON `code_bytes_estimate`) estimates each function's machine
+//! code from its op counts — an estimate, not a measurement: a linear model
+//! fitted to the symbol sizes of the paper's robot's `no_std` module built
+//! for x86-64 at opt-level 3 (`nm -S`; see README, "Embedded"): in `f64`
+//! 4 bytes per flop, 40 per `let` (its spills and stores) and 2100 for the
+//! inlined `sin_cos_all` of a function that computes sines; in `f32` 3, 35
+//! and 1130. Per function it is within 15 % of the measured size for half
+//! of them and 40 % for nine in ten; the module's total within 2 %. The
+//! hand-written functions call the others (the code of what they call is in
+//! those rows): only `solve_mass_matrix`, which calls nothing, is estimated
+//! (from its flops).
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
@@ -134,6 +146,18 @@ fn hand_written(model: &Model, rows: &mut Vec<(String, Row)>) {
     rows.push(("step_semi_implicit".into(), semi));
 }
 
+/// The estimated machine-code size of `r` \[bytes\] for x86-64, `(f64, f32)`
+/// (see the module doc; `None` for the composed rows).
+fn code_bytes(name: &str, r: &Row) -> Option<(f64, f64)> {
+    let flops = r.after.flops();
+    let (lets, sines) = match r.program {
+        Some((lets, _, _)) => (lets as f64, if r.after.trig > 0.0 { 1.0 } else { 0.0 }),
+        None if name == "solve_mass_matrix" => (0.0, 0.0),
+        None => return None,
+    };
+    Some((4.0 * flops + 40.0 * lets + 2100.0 * sines, 3.0 * flops + 35.0 * lets + 1130.0 * sines))
+}
+
 /// A count as JSON: an integer when it is one (every count below 2⁵³ is),
 /// else the float (counts without sharing can be astronomically large).
 fn count(v: f64) -> Value {
@@ -153,7 +177,7 @@ fn count_text(v: f64) -> String {
     }
 }
 
-fn row_json(r: &Row) -> Value {
+fn row_json(name: &str, r: &Row) -> Value {
     let (a, b) = (r.after, r.before);
     let (lets, depth, latency) = match r.program {
         Some((l, d, t)) => (json!(l), json!(d), json!(t)),
@@ -166,13 +190,14 @@ fn row_json(r: &Row) -> Value {
         "lets": lets,
         "critical_path": depth,
         "latency_cycles": latency,
+        "code_bytes_estimate": code_bytes(name, r).map_or(Value::Null, |(d, s)| json!({"x86_64_f64": count(d), "x86_64_f32": count(s)})),
     })
 }
 
 /// The text table: a header and one line per row, every column as wide as
 /// its widest cell (names left-aligned, numbers right-aligned).
 fn table(rows: &[(String, Row)]) -> String {
-    let header = ["function", "add", "mul", "div", "trig", "flops", "depth", "latency", "flops w/o CSE"];
+    let header = ["function", "add", "mul", "div", "trig", "flops", "depth", "latency", "flops w/o CSE", "est_bytes"];
     let dash = || "-".to_string();
     let cells: Vec<Vec<String>> = rows
         .iter()
@@ -188,6 +213,7 @@ fn table(rows: &[(String, Row)]) -> String {
                 r.program.map_or_else(dash, |p| p.1.to_string()),
                 r.program.map_or_else(dash, |p| p.2.to_string()),
                 count_text(r.before.flops()),
+                code_bytes(name, r).map_or_else(dash, |(d, _)| count_text(d)),
             ]
         })
         .collect();
@@ -219,7 +245,7 @@ pub(crate) fn run(args: &StatsArgs) -> Result<(), Failure> {
     let rows = rows(&model, &plan);
     match args.format {
         Format::Json => {
-            let functions: Map<String, Value> = rows.iter().map(|(n, r)| (n.clone(), row_json(r))).collect();
+            let functions: Map<String, Value> = rows.iter().map(|(n, r)| (n.clone(), row_json(n, r))).collect();
             let out = json!({
                 "layout": layout.name,
                 "dof": layout.dof(),
@@ -270,7 +296,7 @@ mod tests {
         let edges: Vec<usize> = (0..header.len())
             .filter(|&i| header[i] != b' ' && (i + 1 == header.len() || header[i + 1..].starts_with(b"  ")))
             .collect();
-        assert_eq!(edges.len(), 9, "{}", lines[0]);
+        assert_eq!(edges.len(), 10, "{}", lines[0]);
         for line in &lines {
             assert_eq!(line.chars().count(), width, "{line:?}\n{text}");
             for &e in &edges[1..] {
@@ -306,7 +332,15 @@ mod tests {
         let [a, m, d] = modelgen::emit::solve_cost(&model);
         let stated = format!("Cost: {a} additions, {m} multiplications, {d} divisions, no square roots.");
         assert!(code.contains(&stated), "the emitted solve does not state {stated:?}");
-        let json = row_json(&rows.iter().find(|(n, _)| n == "step_rk4").unwrap().1);
+        let json = row_json("step_rk4", &rows.iter().find(|(n, _)| n == "step_rk4").unwrap().1);
         assert!(json["flops"].is_u64() && json["lets"].is_null(), "{json}");
+        assert!(json["code_bytes_estimate"].is_null(), "{json}");
+        let id = row_json("inverse_dynamics", &rows.iter().find(|(n, _)| n == "inverse_dynamics").unwrap().1);
+        // Measured (nm -S, x86-64, opt-level 3): 10276 bytes in f64, 7536 in f32.
+        let (d, s) = (
+            id["code_bytes_estimate"]["x86_64_f64"].as_f64().unwrap(),
+            id["code_bytes_estimate"]["x86_64_f32"].as_f64().unwrap(),
+        );
+        assert!((d - 10276.0).abs() < 0.4 * 10276.0 && (s - 7536.0).abs() < 0.4 * 7536.0, "{id}");
     }
 }

@@ -69,3 +69,29 @@ layout_module!(
     #[allow(rustdoc::broken_intra_doc_links)]
     upper_limb_controller_f32
 );
+
+/// The paper's robot's inverse dynamics in `f32` through the proc macro
+/// (`model!(…, no_std = true, scalar = "f32", functions = ["inverse_dynamics"])`).
+#[allow(rustdoc::broken_intra_doc_links)]
+pub mod upper_limb_macro_f32 {
+    modelgen_macros::model!(
+        "../../generated/layouts/upper_limb.yaml",
+        no_std = true,
+        scalar = "f32",
+        functions = ["inverse_dynamics"]
+    );
+}
+
+/// The README's firmware example ("Embedded (no_std, f32)"), compiled:
+/// computed-torque feedforward at one control tick, from the controller's
+/// `f32` module and its parameter-only values `k` (`Prepared::new`, once).
+pub fn feedforward(
+    q: &nalgebra::SVector<f32, { upper_limb_controller_f32::DOF }>,
+    qd: &nalgebra::SVector<f32, { upper_limb_controller_f32::DOF }>,
+    qdd: &nalgebra::SVector<f32, { upper_limb_controller_f32::DOF }>,
+    k: &upper_limb_controller_f32::Prepared,
+) -> nalgebra::SVector<f32, { upper_limb_controller_f32::DOF }> {
+    use upper_limb_controller_f32 as m;
+    let no_force = [nalgebra::Vector3::zeros(); m::N_INTERACTION];
+    m::inverse_dynamics_with_trig(&m::JointTrig::new(q), qd, qdd, &no_force, &nalgebra::SVector::zeros(), k)
+}

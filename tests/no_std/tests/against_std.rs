@@ -115,6 +115,35 @@ fn controller_subset_is_the_full_module() {
         let (q32, qd32, qdd32) = (q.cast::<f32>(), qd.cast::<f32>(), qdd.cast::<f32>());
         let forces32 = forces.map(|f| f.cast::<f32>());
         let lambda32 = SVector::<f32, DOF>::zeros();
+        let macro_tau = ns::upper_limb_macro_f32::inverse_dynamics(
+            &q32,
+            &qd32,
+            &qdd32,
+            &forces32,
+            &lambda32,
+            &ns::upper_limb_macro_f32::Params::large(),
+        );
+        let f32_tau = ns::upper_limb_f32::inverse_dynamics(
+            &q32,
+            &qd32,
+            &qdd32,
+            &forces32,
+            &lambda32,
+            &ns::upper_limb_f32::Params::large(),
+        );
+        assert_eq!(macro_tau.map(f32::to_bits), f32_tau.map(f32::to_bits), "the macro's module is the builder's");
+        let k = ns::upper_limb_controller_f32::Prepared::new(&ns::upper_limb_controller_f32::Params::large());
+        let ff = ns::feedforward(&q32, &qd32, &qdd32, &k);
+        let no_force = [Vector3::<f32>::zeros(); full::N_INTERACTION];
+        let want = ns::upper_limb_f32::inverse_dynamics(
+            &q32,
+            &qd32,
+            &qdd32,
+            &no_force,
+            &lambda32,
+            &ns::upper_limb_f32::Params::large(),
+        );
+        assert_eq!(ff.map(f32::to_bits), want.map(f32::to_bits), "the README's feedforward");
         assert_eq!(
             ns::upper_limb_controller_f32::inverse_dynamics(
                 &q32,
