@@ -64,9 +64,9 @@ pub(crate) fn select(model: &Model, names: Option<&[String]>) -> Result<Selectio
         if !known.contains(&plain) {
             let hint = match crate::error::closest(plain, known.iter().copied()) {
                 Some(k) => format!("did you mean `{k}`?"),
-                None if model.layout.inertias.is_empty() && HAND_WRITTEN.iter().any(|(n, _)| *n == plain) => {
-                    "the dynamics functions need mass data in the layout (see docs/layout.md)".into()
-                }
+                None if model.layout.inertias.is_empty() => "this layout has no mass data, so its module has no \
+                    dynamics functions (see docs/layout.md, \"Dynamics data\"); otherwise name functions of the list above"
+                    .into(),
                 None => "name functions of the list above, separated by commas".into(),
             };
             return Err(Error::UnknownFunction {

@@ -14,9 +14,11 @@
 //!
 //! Cargo unifies a dependency's features over what one build needs. Built
 //! alone (`cargo build -p modelgen-nostd`, or as a firmware's dependency),
-//! nalgebra here has no `std` (`cargo tree -e features -p modelgen-nostd
-//! -i nalgebra --edges normal` shows `libm` and no `std`), so this crate
-//! compiling proves the emitted modules need only `core` and libm. Built with
+//! the nalgebra this crate links has no `std` (`cargo tree -e
+//! normal,features,no-proc-macro -p modelgen-nostd -i nalgebra` shows only
+//! `libm`; the `std` copy the tree shows without `no-proc-macro` is the
+//! host's, which the `model!` macro's modelgen runs on at compile time), so
+//! this crate compiling proves the emitted modules need only `core` and libm. Built with
 //! its tests, or with the whole workspace, other crates (the dev-dependency
 //! `modelgen-generated`, modelgen) turn `std` on, and nalgebra's
 //! `ComplexField::sqrt` is then `f64::sqrt`: the same correctly rounded

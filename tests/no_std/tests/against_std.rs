@@ -190,9 +190,9 @@ macro_rules! f32_against_f64 {
         for (k, &size) in d::Size::ALL.iter().enumerate() {
             let (pd, ps) = (d::Params::preset(size), s::Params::preset(s::Size::ALL[k]));
             for (q, qd, qdd) in $states {
-                let q = SVector::<f64, DOF>::from_column_slice(&q);
-                let qd = SVector::<f64, DOF>::from_column_slice(&qd);
-                let qdd = SVector::<f64, DOF>::from_column_slice(&qdd);
+                let q = SVector::<f64, DOF>::from_column_slice(q);
+                let qd = SVector::<f64, DOF>::from_column_slice(qd);
+                let qdd = SVector::<f64, DOF>::from_column_slice(qdd);
                 let mut forces = [Vector3::<f64>::zeros(); d::N_INTERACTION];
                 if let Some((point, f)) = force {
                     if let Some(j) = d::INTERACTION_POINTS.iter().position(|p| p.index() == point) {
@@ -220,8 +220,12 @@ macro_rules! f32_against_f64 {
     }};
 }
 
-/// `(q, q̇, q̈)` of the exercise every `1 / sample_rate` seconds, for `layout`.
-fn exercise_states(layout: &str, file: &str) -> (Vec<(Vec<f64>, Vec<f64>, Vec<f64>)>, Option<(usize, [f64; 3])>) {
+/// States `(q, q̇, q̈)`.
+type States = Vec<(Vec<f64>, Vec<f64>, Vec<f64>)>;
+
+/// `(q, q̇, q̈)` of the exercise every `1 / sample_rate` seconds, for
+/// `layout`, and the exercise's patient force.
+fn exercise_states(layout: &str, file: &str) -> (States, Option<(usize, [f64; 3])>) {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../generated");
     let text = std::fs::read_to_string(format!("{dir}/layouts/{layout}")).unwrap();
     let layout = modelgen::Layout::from_yaml(&text, layout).unwrap();
@@ -243,7 +247,7 @@ fn exercise_states(layout: &str, file: &str) -> (Vec<(Vec<f64>, Vec<f64>, Vec<f6
 #[test]
 fn paper_robot_f32_within_1e_4_over_the_exercise() {
     let (states, force) = exercise_states("upper_limb.yaml", "upper_limb_rehab.yaml");
-    let w = f32_against_f64!(upper_limb_f32, upper_limb, states.iter().cloned(), force);
+    let w = f32_against_f64!(upper_limb_f32, upper_limb, states.iter(), force);
     eprintln!(
         "upper_limb f32 over upper_limb_rehab ({} states): inverse dynamics {:.2e} relative, positions {:.2e} mm, forward dynamics {:.2e} relative",
         w.states, w.tau_relative, w.position_mm, w.qdd_relative
@@ -258,7 +262,7 @@ fn paper_robot_f32_within_1e_4_over_the_exercise() {
 #[test]
 fn serial_twin_f32_within_1e_4_over_the_exercise() {
     let (states, force) = exercise_states("upper_limb_serial.yaml", "upper_limb_rehab.yaml");
-    let w = f32_against_f64!(upper_limb_serial_f32, upper_limb_serial, states.iter().cloned(), force);
+    let w = f32_against_f64!(upper_limb_serial_f32, upper_limb_serial, states.iter(), force);
     eprintln!(
         "upper_limb_serial f32 over upper_limb_rehab ({} states): inverse dynamics {:.2e} relative, positions {:.2e} mm, forward dynamics {:.2e} relative",
         w.states, w.tau_relative, w.position_mm, w.qdd_relative
@@ -284,7 +288,7 @@ fn scara_f32_within_1e_4_at_random_states() {
             (q, qd, qdd)
         })
         .collect();
-    let w = f32_against_f64!(scara_f32, scara, states.iter().cloned(), None);
+    let w = f32_against_f64!(scara_f32, scara, states.iter(), None);
     eprintln!(
         "scara f32 at {} random states: inverse dynamics {:.2e} relative, positions {:.2e} mm, forward dynamics {:.2e} relative",
         w.states, w.tau_relative, w.position_mm, w.qdd_relative
