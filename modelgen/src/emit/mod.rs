@@ -29,6 +29,7 @@ mod snippet;
 mod solve;
 mod tanh_batch;
 mod trig;
+mod unlink;
 mod write;
 
 pub use scalar::Scalar;
@@ -103,7 +104,8 @@ pub fn emit_tokens(model: &Model, options: &EmitOptions) -> TokenStream {
 pub fn try_emit_tokens(model: &Model, options: &EmitOptions) -> Result<TokenStream> {
     let selection = select::select(model, options.functions.as_deref())?;
     let plan = plan_only(model, |name| selection.has(name));
-    Ok(module::items(model, options, &selection, &plan))
+    let absent = unlink::absent(model, &selection);
+    Ok(unlink::unlink(module::items(model, options, &selection, &plan), &absent))
 }
 
 /// The formatted file for `model`, with the `// @generated` header.
@@ -132,8 +134,9 @@ pub fn try_emit_file(model: &Model, options: &EmitOptions) -> Result<String> {
 fn write_file(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> String {
     let all = &plan.functions;
     let split = split_point(model, all);
+    let absent = unlink::absent(model, selection);
     let format = |tokens: TokenStream| {
-        let file: syn::File = syn::parse2(tokens).expect("the emitter produces valid Rust");
+        let file: syn::File = syn::parse2(unlink::unlink(tokens, &absent)).expect("the emitter produces valid Rust");
         prettyplease::unparse(&file)
     };
     let (first, second) = std::thread::scope(|s| {

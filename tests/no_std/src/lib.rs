@@ -63,18 +63,15 @@ layout_module!(
 layout_module!(
     /// The paper's robot with only `inverse_dynamics`, `forward_dynamics` and
     /// `positions` (and what they call), `f64`.
-    #[allow(rustdoc::broken_intra_doc_links)]
     upper_limb_controller
 );
 layout_module!(
     /// [`upper_limb_controller`] in `f32`.
-    #[allow(rustdoc::broken_intra_doc_links)]
     upper_limb_controller_f32
 );
 
 /// The paper's robot's inverse dynamics in `f32` through the proc macro
 /// (`model!(…, no_std = true, scalar = "f32", functions = ["inverse_dynamics"])`).
-#[allow(rustdoc::broken_intra_doc_links)]
 pub mod upper_limb_macro_f32 {
     modelgen_macros::model!(
         "../../generated/layouts/upper_limb.yaml",
