@@ -138,13 +138,14 @@ fn less_pressure(
     by_ready: Vec<ExprId>,
 ) -> Vec<ExprId> {
     let pool = &model.pool;
-    let peak = pressure::live_peak(pool, timing, lets, &by_ready);
+    let reads = pressure::Reads::new(pool, timing, lets);
+    let peak = reads.live_peak(&by_ready);
     if peak <= pressure::SPILLING_PEAK {
         return by_ready;
     }
     let outputs: Vec<_> = function.outputs.iter().map(|o| (o.shape, o.roots.as_slice())).collect();
-    let deep = pressure::depth_first(pool, timing, lets, &pressure::column_major(&outputs));
-    let deep_peak = pressure::live_peak(pool, timing, lets, &deep);
+    let deep = reads.depth_first(pool, timing, &pressure::column_major(&outputs));
+    let deep_peak = reads.live_peak(&deep);
     if 2 * deep_peak <= peak {
         deep
     } else {

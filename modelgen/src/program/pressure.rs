@@ -13,12 +13,12 @@
 //! backend keeps the written order of a long straight-line block nearly as
 //! written, so the order is ours to choose.
 //!
-//! [`depth_first`] writes the outputs one by one, each after the `let`s it
+//! [`Reads::depth_first`] writes the outputs one by one, each after the `let`s it
 //! needs that are not written yet (children in id order), so that a value
 //! dies soon after it is made. Which output comes first matters: the
 //! regressor's columns share a body's kinematics, so column by column (all
 //! joints of one parameter) keeps 41 values alive at the peak where row by
-//! row keeps 239 and the latency order 293. [`live_peak`] measures an order;
+//! row keeps 239 and the latency order 293. [`Reads::live_peak`] measures an order;
 //! `plan` keeps the latency order unless its peak is past
 //! [`SPILLING_PEAK`] and a depth-first order's is at most half of it.
 //! Measured on the serial arm (same run, min of 300 samples of 1,000 calls),
@@ -32,7 +32,8 @@
 
 use super::latency::Timing;
 use super::Shape;
-use crate::expr::{ExprId, Node, Pool};
+use crate::expr::{ExprId, Pool};
+use std::collections::HashMap;
 
 /// Values alive at once past which the latency order is given up for a
 /// depth-first one: about three times the sixteen vector registers (the
@@ -46,112 +47,110 @@ fn read_names(pool: &Pool, timing: &Timing, id: ExprId, out: &mut Vec<ExprId>) {
     while let Some(c) = stack.pop() {
         if timing.is_bound(c) {
             out.push(c);
-        } else if !matches!(pool.node(c), Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_)) {
+        } else {
             stack.extend(pool.node(c).children());
         }
     }
 }
 
-/// For every `let` (by position in `lets`), the positions of the `let`s it
-/// reads, each once.
-fn read_lists(pool: &Pool, timing: &Timing, lets: &[ExprId]) -> Vec<Vec<usize>> {
-    let mut position = vec![usize::MAX; pool.len()];
-    for (k, id) in lets.iter().enumerate() {
-        position[id.index()] = k;
-    }
-    let mut buffer = Vec::new();
-    lets.iter()
-        .map(|&id| {
-            buffer.clear();
-            read_names(pool, timing, id, &mut buffer);
-            let mut list: Vec<usize> =
-                buffer.iter().map(|c| position[c.index()]).filter(|&k| k != usize::MAX).collect();
-            list.sort_unstable();
-            list.dedup();
-            list
-        })
-        .collect()
+/// Which `let`s each of a function's `let`s reads, built once per function
+/// and shared by [`Reads::live_peak`] and [`Reads::depth_first`].
+pub struct Reads<'a> {
+    lets: &'a [ExprId],
+    /// Position in `lets` of each `let` (a map: a function has hundreds of
+    /// `let`s, the pool tens of thousands of nodes).
+    position: HashMap<ExprId, usize>,
+    /// For every `let` (by position), the positions of the `let`s it reads, each once.
+    reads: Vec<Vec<usize>>,
 }
 
-/// The most `let` values alive at once when `order` (positions into `lets`)
-/// is written: a value lives from its `let` to its last reader among the
-/// `let`s; an output is stored as soon as it is made (the compiler sinks
-/// the stores), so being an output does not keep a value alive.
-pub fn live_peak(pool: &Pool, timing: &Timing, lets: &[ExprId], order: &[ExprId]) -> usize {
-    let reads = read_lists(pool, timing, lets);
-    let mut position = vec![usize::MAX; pool.len()];
-    for (k, id) in lets.iter().enumerate() {
-        position[id.index()] = k;
+impl<'a> Reads<'a> {
+    /// The reads of `lets`, bound as `timing` binds them.
+    pub fn new(pool: &Pool, timing: &Timing, lets: &'a [ExprId]) -> Reads<'a> {
+        let position: HashMap<ExprId, usize> = lets.iter().enumerate().map(|(k, &id)| (id, k)).collect();
+        let mut buffer = Vec::new();
+        let reads = lets
+            .iter()
+            .map(|&id| {
+                buffer.clear();
+                read_names(pool, timing, id, &mut buffer);
+                let mut list: Vec<usize> = buffer.iter().filter_map(|c| position.get(c).copied()).collect();
+                list.sort_unstable();
+                list.dedup();
+                list
+            })
+            .collect();
+        Reads { lets, position, reads }
     }
-    let mut remaining = vec![0usize; lets.len()];
-    for list in &reads {
-        for &r in list {
-            remaining[r] += 1;
-        }
-    }
-    let (mut alive, mut peak) = (0usize, 0usize);
-    for id in order {
-        let k = position[id.index()];
-        for &r in &reads[k] {
-            remaining[r] -= 1;
-            if remaining[r] == 0 {
-                alive -= 1;
-            }
-        }
-        if remaining[k] > 0 {
-            alive += 1;
-        }
-        peak = peak.max(alive);
-    }
-    peak
-}
 
-/// `lets` written output by output in `outputs` order, each output after the
-/// `let`s it needs that are not written yet, depth first, children in id
-/// order; `let`s no output needs (none, in a scheduled program) last.
-pub fn depth_first(pool: &Pool, timing: &Timing, lets: &[ExprId], outputs: &[ExprId]) -> Vec<ExprId> {
-    let reads = read_lists(pool, timing, lets);
-    let mut position = vec![usize::MAX; pool.len()];
-    for (k, id) in lets.iter().enumerate() {
-        position[id.index()] = k;
-    }
-    let mut written = vec![false; lets.len()];
-    let mut order = Vec::with_capacity(lets.len());
-    let mut buffer = Vec::new();
-    let visit = |k: usize, written: &mut Vec<bool>, order: &mut Vec<ExprId>| {
-        let mut stack = vec![(k, false)];
-        while let Some((k, children_done)) = stack.pop() {
-            if written[k] {
-                continue;
+    /// The most `let` values alive at once when `order` (a permutation of
+    /// the `let`s) is written: a value lives from its `let` to its last
+    /// reader among the `let`s; an output is stored as soon as it is made
+    /// (the compiler sinks the stores), so being an output does not keep a
+    /// value alive.
+    pub fn live_peak(&self, order: &[ExprId]) -> usize {
+        let mut remaining = vec![0usize; self.lets.len()];
+        for list in &self.reads {
+            for &r in list {
+                remaining[r] += 1;
             }
-            if children_done {
-                written[k] = true;
-                order.push(lets[k]);
-                continue;
+        }
+        let (mut alive, mut peak) = (0usize, 0usize);
+        for id in order {
+            let k = self.position[id];
+            for &r in &self.reads[k] {
+                remaining[r] -= 1;
+                if remaining[r] == 0 {
+                    alive -= 1;
+                }
             }
-            stack.push((k, true));
-            stack.extend(reads[k].iter().rev().filter(|&&r| !written[r]).map(|&r| (r, false)));
+            if remaining[k] > 0 {
+                alive += 1;
+            }
+            peak = peak.max(alive);
         }
-    };
-    for &root in outputs {
-        buffer.clear();
-        if position[root.index()] != usize::MAX {
-            buffer.push(position[root.index()]);
-        } else {
-            // An output written inline (or a leaf): the lets it reads.
-            let mut ids = Vec::new();
-            read_names(pool, timing, root, &mut ids);
-            buffer.extend(ids.iter().map(|c| position[c.index()]).filter(|&k| k != usize::MAX));
-            buffer.sort_unstable();
-        }
-        for &k in &buffer {
-            visit(k, &mut written, &mut order);
-        }
+        peak
     }
-    for k in 0..lets.len() {
-        visit(k, &mut written, &mut order);
+
+    /// The `let`s written output by output in `outputs` order, each output
+    /// after the `let`s it needs that are not written yet, depth first,
+    /// children in id order; `let`s no output needs (none, in a scheduled
+    /// program) last.
+    pub fn depth_first(&self, pool: &Pool, timing: &Timing, outputs: &[ExprId]) -> Vec<ExprId> {
+        let mut written = vec![false; self.lets.len()];
+        let mut order = Vec::with_capacity(self.lets.len());
+        let mut visit = |k: usize| {
+            let mut stack = vec![(k, false)];
+            while let Some((k, children_done)) = stack.pop() {
+                if written[k] {
+                    continue;
+                }
+                if children_done {
+                    written[k] = true;
+                    order.push(self.lets[k]);
+                    continue;
+                }
+                stack.push((k, true));
+                stack.extend(self.reads[k].iter().rev().filter(|&&r| !written[r]).map(|&r| (r, false)));
+            }
+        };
+        let mut ids = Vec::new();
+        for root in outputs {
+            match self.position.get(root) {
+                Some(&k) => visit(k),
+                None => {
+                    // An output written inline (or a leaf): the lets it reads.
+                    ids.clear();
+                    read_names(pool, timing, *root, &mut ids);
+                    let mut ks: Vec<usize> = ids.iter().filter_map(|c| self.position.get(c).copied()).collect();
+                    ks.sort_unstable();
+                    ks.into_iter().for_each(&mut visit);
+                }
+            }
+        }
+        (0..self.lets.len()).for_each(visit);
+        order
     }
-    order
 }
 
 /// The roots of outputs of `shapes`, matrices column by column (all rows of
@@ -201,15 +200,14 @@ mod tests {
         let mut by_ready: Vec<usize> = (0..program.lets.len()).collect();
         by_ready.sort_by_key(|&i| (ready[i], i));
         let latency: Vec<ExprId> = by_ready.into_iter().map(|i| program.lets[i]).collect();
-        let deep = depth_first(&pool, &timing, &program.lets, &roots);
+        let reads = Reads::new(&pool, &timing, &program.lets);
+        let deep = reads.depth_first(&pool, &timing, &roots);
         assert_eq!(deep.len(), program.lets.len());
-        let (a, b) =
-            (live_peak(&pool, &timing, &program.lets, &latency), live_peak(&pool, &timing, &program.lets, &deep));
+        let (a, b) = (reads.live_peak(&latency), reads.live_peak(&deep));
         assert!(b < a, "depth first {b}, latency order {a}");
         // Topological: every let after the lets it reads.
-        let reads = read_lists(&pool, &timing, &program.lets);
-        let at: std::collections::HashMap<ExprId, usize> = deep.iter().enumerate().map(|(k, &id)| (id, k)).collect();
-        for (k, list) in reads.iter().enumerate() {
+        let at: HashMap<ExprId, usize> = deep.iter().enumerate().map(|(k, &id)| (id, k)).collect();
+        for (k, list) in reads.reads.iter().enumerate() {
             for &r in list {
                 assert!(at[&program.lets[r]] < at[&program.lets[k]]);
             }
