@@ -166,6 +166,7 @@ pub(crate) fn run(args: &ExciteArgs) -> Result<(), Failure> {
                 let source = match l.source {
                     RangeSource::Flag => "--range",
                     RangeSource::Exercise => "exercise",
+                    RangeSource::Layout => "layout",
                     RangeSource::Default => "default",
                 };
                 let mut limit =

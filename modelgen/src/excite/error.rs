@@ -103,6 +103,20 @@ pub enum ExciteError {
         /// The coordinate.
         name: String,
     },
+    /// A range (from `--range` or the exercise) outside the layout's joint limits.
+    #[error("the range [{lo}, {hi}] of `{name}` lies outside the joint's limits [{lower}, {upper}] in the layout\n  hint: give a `--range` within the joint's `limits:`, or correct the limits in the layout")]
+    OutsideJointLimits {
+        /// The coordinate.
+        name: String,
+        /// The range asked for.
+        lo: f64,
+        /// Its upper bound.
+        hi: f64,
+        /// The joint's lower limit (−∞ without one).
+        lower: f64,
+        /// The joint's upper limit (+∞ without one).
+        upper: f64,
+    },
     /// A joint range with `min ≥ max`, or a bound not finite or too large.
     #[error("{flag}: the range of `{name}` must have min < max, both finite within ±{max_abs}, found [{lo}, {hi}]\n  hint: write e.g. --range {name}=-0.5,1.0 (radians, or metres for a prismatic joint)")]
     Range {

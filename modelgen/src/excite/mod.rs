@@ -4,11 +4,15 @@
 //! of the stacked base regressor ([`condition`]).
 //!
 //! **Limits.** Per coordinate, the range comes from `--range c=min,max`, else
-//! from an exercise's `range_of_motion`, else the default ±[`DEFAULT_RANGE_REVOLUTE`]
-//! rad (±[`DEFAULT_RANGE_PRISMATIC`] m for a prismatic joint; layouts have no
-//! joint limits yet); the velocity limit from `--max-velocity`, else
-//! [`DEFAULT_MAX_VELOCITY_REVOLUTE`] rad/s ([`DEFAULT_MAX_VELOCITY_PRISMATIC`] m/s);
-//! an acceleration limit only where `--max-acceleration` gives one.
+//! from an exercise's `range_of_motion`, else from the layout's joint limits
+//! (`limits: { lower, upper }` at the size preset, see `docs/layout.md`), else
+//! the default ±[`DEFAULT_RANGE_REVOLUTE`] rad (±[`DEFAULT_RANGE_PRISMATIC`] m
+//! for a prismatic joint); the velocity limit from `--max-velocity`, else the
+//! joint's `velocity` limit, else [`DEFAULT_MAX_VELOCITY_REVOLUTE`] rad/s
+//! ([`DEFAULT_MAX_VELOCITY_PRISMATIC`] m/s); an acceleration limit only where
+//! `--max-acceleration` gives one. The joint limits are the hardware's, so they
+//! also bound what the flags and the exercise ask for: a range is cut to
+//! `[lower, upper]` (an empty cut is an error) and a speed to `velocity`.
 //! Every candidate keeps them by construction, and the result is checked at
 //! every written sample ([`Excitation::check`]).
 //!
@@ -69,6 +73,8 @@ pub enum RangeSource {
     Flag,
     /// The exercise's `range_of_motion`.
     Exercise,
+    /// The layout's joint limits (`limits: { lower, upper }`).
+    Layout,
     /// The documented default.
     Default,
 }
@@ -195,6 +201,13 @@ pub fn limits(layout: &Layout, options: &Options) -> Result<Vec<JointLimit>, Exc
             }
         }
     }
+    let hardware = hardware_limits(layout, options.size);
+    for (i, h) in hardware.iter().enumerate() {
+        let (Some(lo), Some(hi)) = (h.lower, h.upper) else { continue };
+        if lo < hi && out[i].source == RangeSource::Default {
+            out[i] = JointLimit { min: lo, max: hi, source: RangeSource::Layout, ..out[i] };
+        }
+    }
     let mut seen = vec![false; dof];
     for (name, lo, hi) in &options.ranges {
         let i = coordinate(layout, "--range", name)?;
@@ -210,7 +223,50 @@ pub fn limits(layout: &Layout, options: &Options) -> Result<Vec<JointLimit>, Exc
         l.max_velocity = v.unwrap_or(l.max_velocity);
         l.max_acceleration = a;
     }
+    // The hardware bounds whatever the range came from.
+    for (i, (l, h)) in out.iter_mut().zip(&hardware).enumerate() {
+        let (lo, hi) = (l.min.max(h.lower.unwrap_or(f64::NEG_INFINITY)), l.max.min(h.upper.unwrap_or(f64::INFINITY)));
+        if lo >= hi {
+            return Err(ExciteError::OutsideJointLimits {
+                name: layout.coordinates[i].name.clone(),
+                lo: l.min,
+                hi: l.max,
+                lower: h.lower.unwrap_or(f64::NEG_INFINITY),
+                upper: h.upper.unwrap_or(f64::INFINITY),
+            });
+        }
+        (l.min, l.max) = (lo, hi);
+        if let Some(v) = h.velocity {
+            l.max_velocity = l.max_velocity.min(v);
+        }
+    }
     Ok(out)
+}
+
+/// A coordinate's hardware limits at one size preset.
+struct Hardware {
+    lower: Option<f64>,
+    upper: Option<f64>,
+    velocity: Option<f64>,
+}
+
+/// The joint limits of each coordinate at size `size` (of the first joint a
+/// coordinate drives that has any).
+fn hardware_limits(layout: &Layout, size: usize) -> Vec<Hardware> {
+    let values = layout.parameter_values(size.min(layout.sizes.len().saturating_sub(1)));
+    layout
+        .coordinates
+        .iter()
+        .map(|c| {
+            let limits = layout.joints[c.joint].limits.as_ref();
+            let get = |e: Option<&crate::layout::ParamExpr>| e.map(|e| e.eval(&values));
+            Hardware {
+                lower: get(limits.and_then(|l| l.lower.as_ref())),
+                upper: get(limits.and_then(|l| l.upper.as_ref())),
+                velocity: get(limits.and_then(|l| l.velocity.as_ref())),
+            }
+        })
+        .collect()
 }
 
 /// The per-coordinate values of a `V | c=V` flag: an all-coordinates value
@@ -387,5 +443,39 @@ mod tests {
         found.check(&layout, 1000.0, 1).unwrap();
         let (q, qd, qdd) = found.trajectory.eval(0.0);
         assert!(q[0].abs() <= 1.0 && qd[0].abs() < 1e-12 && qdd[0].abs() < 1e-12);
+    }
+
+    /// The elbow with hardware limits on its one joint.
+    fn limited_elbow(limits: &str) -> Layout {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated/layouts/elbow.yaml");
+        let text = std::fs::read_to_string(path).unwrap();
+        let text = text.replacen("coordinate: theta4,", &format!("coordinate: theta4, limits: {limits},"), 1);
+        assert!(text.contains("limits:"), "the elbow layout's module line changed");
+        crate::Layout::from_yaml(&text, "elbow.yaml").unwrap()
+    }
+
+    #[test]
+    fn joint_limits_are_the_default_range_and_bound_every_other() {
+        let layout = limited_elbow("{ lower: -0.5, upper: 1.2, velocity: 0.4 }");
+        let options = Options { size: layout.default_size, ..Default::default() };
+        let l = &limits(&layout, &options).unwrap()[0];
+        assert_eq!((l.min, l.max, l.max_velocity, l.source), (-0.5, 1.2, 0.4, RangeSource::Layout));
+        // A wider --range and a faster --max-velocity are cut to the hardware's.
+        let wide =
+            Options { ranges: vec![("theta4".into(), -2.0, 0.3)], max_velocity: vec![(None, 3.0)], ..options.clone() };
+        let l = &limits(&layout, &wide).unwrap()[0];
+        assert_eq!((l.min, l.max, l.max_velocity, l.source), (-0.5, 0.3, 0.4, RangeSource::Flag));
+        let outside = Options { ranges: vec![("theta4".into(), 1.5, 2.0)], ..options.clone() };
+        let e = limits(&layout, &outside).unwrap_err().to_string();
+        assert!(e.contains("outside the joint's limits [-0.5, 1.2]"), "{e}");
+        // One bound only: the other side keeps the default.
+        let layout = limited_elbow("{ upper: 0.2 }");
+        let l = &limits(&layout, &options).unwrap()[0];
+        assert_eq!((l.min, l.max), (-1.0, 0.2));
+        // And the optimized trajectory keeps them.
+        let layout = limited_elbow("{ lower: -0.5, upper: 1.2, velocity: 0.4 }");
+        let model = Model::new(&layout);
+        let found = excite(&model, &Options { evaluations: 30, ..options }).unwrap();
+        found.check(&layout, 1000.0, 1).unwrap();
     }
 }
