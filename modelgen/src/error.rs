@@ -325,6 +325,14 @@ pub enum Error {
         /// The joint.
         joint: String,
     },
+    /// An identified file gives a motor for a joint that has none in the layout.
+    #[error("{site}: joint `{joint}` has no motor in the layout, so there is nothing to replace\n  hint: remove the entry, or give the joint's module a `motor:` block in the layout")]
+    IdentifiedNoMotor {
+        /// Where the entry names the joint.
+        site: Site,
+        /// The joint.
+        joint: String,
+    },
     /// An identified file gives skin friction for a point with no contact in the layout.
     #[error("{site}: point `{point}` has no skin contact in the layout, so there is nothing to replace\n  hint: remove the entry, or add `- {{ point: {point} }}` to the layout's `contacts:`")]
     IdentifiedNoContact {
@@ -390,6 +398,7 @@ impl Error {
             | Error::IdentifiedFoldSize { site, .. }
             | Error::IdentifiedFixedJoint { site, .. }
             | Error::IdentifiedNoFriction { site, .. }
+            | Error::IdentifiedNoMotor { site, .. }
             | Error::IdentifiedNoContact { site, .. }
             | Error::IdentifiedMissing { site, .. }
             | Error::IdentifiedFrictionForPatient { site, .. } => Some(site),

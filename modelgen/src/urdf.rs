@@ -14,6 +14,11 @@
 //!   velocity 100). A revolute joint is `revolute` (not `continuous`, which
 //!   some tools model with two coordinates) unless its `limits:` give a speed
 //!   or effort but no position range: then it is `continuous`.
+//! - One `<transmission>` per joint with a motor: ROS's `SimpleTransmission`
+//!   with the gear ratio as `mechanicalReduction`, and Drake's
+//!   `drake:rotor_inertia` / `drake:gear_ratio` (Drake's armature model, the
+//!   layout's: `k² I_m` on M's diagonal). The motor-side friction has no URDF
+//!   element and is left out (a comment says so).
 //! - One frame per named point: a massless link named after the point, fixed
 //!   to its body by a joint `<point>_frame` at the point's offset.
 //!
@@ -81,7 +86,10 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
         xml_comment(&layout.file),
         xml_comment(&layout.sizes[size].name)
     );
-    let _ = writeln!(w, "<robot name=\"{}\">", xml_text(&layout.name));
+    // Drake's namespace for the motors' rotor inertia and gear ratio.
+    let motors = layout.joints.iter().any(|j| j.motor.is_some() && j.coordinate.is_some());
+    let xmlns = if motors { " xmlns:drake=\"http://drake.mit.edu\"" } else { "" };
+    let _ = writeln!(w, "<robot name=\"{}\"{xmlns}>", xml_text(&layout.name));
     for body in 0..layout.bodies() {
         let _ = writeln!(w, "  <link name=\"{}\">", body_link(layout, body));
         if let Some((m, c, i)) = combined(layout, &params, body) {
@@ -146,6 +154,25 @@ pub fn to_urdf(layout: &Layout, size: usize) -> Result<String> {
             }
         }
         let _ = writeln!(w, "  </joint>");
+    }
+    for joint in &layout.joints {
+        let (Some(i), Some(motor)) = (joint.coordinate, &joint.motor) else { continue };
+        let name = xml_text(&layout.coordinates[i].name);
+        let (ratio, rotor) = (motor.gear_ratio.eval(&params), motor.rotor_inertia.eval(&params));
+        let _ = writeln!(w, "  <transmission name=\"{name}_transmission\">");
+        let _ = writeln!(w, "    <type>transmission_interface/SimpleTransmission</type>");
+        let _ = writeln!(w, "    <joint name=\"{name}\">");
+        let _ = writeln!(w, "      <hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface>");
+        let _ = writeln!(w, "    </joint>");
+        let _ = writeln!(w, "    <actuator name=\"{name}_motor\">");
+        let _ = writeln!(w, "      <mechanicalReduction>{ratio}</mechanicalReduction>");
+        let _ = writeln!(w, "      <drake:rotor_inertia value=\"{rotor}\"/>");
+        let _ = writeln!(w, "      <drake:gear_ratio value=\"{ratio}\"/>");
+        let _ = writeln!(w, "    </actuator>");
+        if motor.friction.is_some() {
+            let _ = writeln!(w, "    <!-- the motor-side friction of the layout has no URDF element -->");
+        }
+        let _ = writeln!(w, "  </transmission>");
     }
     for point in &layout.points {
         let offset =

@@ -1,6 +1,6 @@
 //! The standard parameters π of a layout computed from its mass items and
 //! friction data in the documented order (per moving body `m, m c, I_o`,
-//! welded bodies lumped, then joint and skin friction), and the torque of
+//! welded bodies lumped, then joint friction, motors and skin friction), and the torque of
 //! each column from the independent reference: what the regressor and the
 //! identification are checked against.
 
@@ -14,11 +14,40 @@ use nalgebra::DVector;
 /// What a standard parameter is, read from the documented order.
 #[derive(Clone, Copy, Debug)]
 pub enum Column {
-    Body { body: usize, component: usize },
-    JointViscous { coordinate: usize },
-    JointCoulomb { coordinate: usize, smooth: Option<f64> },
-    SkinViscous { contact: usize },
-    SkinCoulomb { contact: usize },
+    Body {
+        body: usize,
+        component: usize,
+    },
+    JointViscous {
+        coordinate: usize,
+    },
+    JointCoulomb {
+        coordinate: usize,
+        smooth: Option<f64>,
+    },
+    /// A rotor inertia `I_m` seen through gear ratio `ratio`: `ratio² q̈`.
+    RotorInertia {
+        coordinate: usize,
+        ratio: f64,
+    },
+    /// Motor-side viscous friction: the rotor turns at `ratio q̇`, and its
+    /// torque `b ratio q̇` reaches the joint multiplied by `ratio`.
+    MotorViscous {
+        coordinate: usize,
+        ratio: f64,
+    },
+    /// Motor-side Coulomb friction `f s(ratio q̇)`, times `ratio` at the joint.
+    MotorCoulomb {
+        coordinate: usize,
+        ratio: f64,
+        smooth: Option<f64>,
+    },
+    SkinViscous {
+        contact: usize,
+    },
+    SkinCoulomb {
+        contact: usize,
+    },
 }
 
 /// The documented standard parameters of `layout` at `params`: the columns
@@ -56,6 +85,20 @@ pub fn standard_reference(layout: &Layout, params: &[f64], chain: &Chain) -> (Ve
         columns.extend([Column::JointViscous { coordinate }, Column::JointCoulomb { coordinate, smooth }]);
         pi.extend([f.viscous.eval(params), f.coulomb.eval(params)]);
     }
+    for j in &layout.joints {
+        let (Some(coordinate), Some(m)) = (j.coordinate, &j.motor) else { continue };
+        let ratio = m.gear_ratio.eval(params);
+        columns.push(Column::RotorInertia { coordinate, ratio });
+        pi.push(m.rotor_inertia.eval(params));
+        if let Some(f) = &m.friction {
+            let smooth = f.smooth.as_ref().map(|s| s.eval(params));
+            columns.extend([
+                Column::MotorViscous { coordinate, ratio },
+                Column::MotorCoulomb { coordinate, ratio, smooth },
+            ]);
+            pi.extend([f.viscous.eval(params), f.coulomb.eval(params)]);
+        }
+    }
     for (contact, c) in layout.contacts.iter().enumerate() {
         columns.extend([Column::SkinViscous { contact }, Column::SkinCoulomb { contact }]);
         pi.extend([c.viscous.eval(params), c.coulomb.eval(params)]);
@@ -83,13 +126,11 @@ pub fn column_reference(layout: &Layout, params: &[f64], chain: &Chain, column: 
             tau = standard_rnea(chain, &standard, &s.q, &s.qd, &s.qdd);
         }
         Column::JointViscous { coordinate } => tau[coordinate] = s.qd[coordinate],
-        Column::JointCoulomb { coordinate, smooth } => {
-            let v = s.qd[coordinate];
-            tau[coordinate] = match smooth {
-                Some(eps) => (v / eps).tanh(),
-                None if v == 0.0 => 0.0,
-                None => v.signum(),
-            };
+        Column::JointCoulomb { coordinate, smooth } => tau[coordinate] = coulomb(s.qd[coordinate], smooth),
+        Column::RotorInertia { coordinate, ratio } => tau[coordinate] = ratio * ratio * s.qdd[coordinate],
+        Column::MotorViscous { coordinate, ratio } => tau[coordinate] = ratio * (ratio * s.qd[coordinate]),
+        Column::MotorCoulomb { coordinate, ratio, smooth } => {
+            tau[coordinate] = ratio * coulomb(ratio * s.qd[coordinate], smooth)
         }
         Column::SkinViscous { contact } => {
             let (jt, v, _) = skin(contact);
@@ -103,7 +144,17 @@ pub fn column_reference(layout: &Layout, params: &[f64], chain: &Chain, column: 
     tau
 }
 
-/// The reference's `M q̈ + C q̇ + g + τ_f` with the layout's own mass data.
+/// The Coulomb law at velocity `v`: `tanh(v / smooth)`, or `sign(v)` (0 at rest).
+fn coulomb(v: f64, smooth: Option<f64>) -> f64 {
+    match smooth {
+        Some(eps) => (v / eps).tanh(),
+        None if v == 0.0 => 0.0,
+        None => v.signum(),
+    }
+}
+
+/// The reference's `M q̈ + C q̇ + g + τ_f` with the layout's own mass data
+/// (motors' reflected inertia and friction included, from their columns).
 pub fn torque_reference(
     layout: &Layout,
     params: &[f64],

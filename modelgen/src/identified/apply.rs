@@ -70,7 +70,7 @@ pub(crate) fn apply_file(
 }
 
 /// A did-you-mean hint among `known`, or `otherwise`.
-fn guess(name: &str, known: &[&str], otherwise: &str) -> String {
+pub(super) fn guess(name: &str, known: &[&str], otherwise: &str) -> String {
     match closest(name, known.iter().copied()) {
         Some(k) => format!("did you mean `{k}`?"),
         None => otherwise.to_string(),
@@ -210,7 +210,11 @@ fn apply(layout: &Layout, id: &Identified, file: &str, at: &Locations, fold: Opt
 
     // Friction: every joint with friction and every contact, unless only the patient was identified.
     if id.only == Only::Patient {
-        for (key, count) in [("joint_friction", id.joint_friction.len()), ("skin_friction", id.skin_friction.len())] {
+        for (key, count) in [
+            ("joint_friction", id.joint_friction.len()),
+            ("skin_friction", id.skin_friction.len()),
+            ("motors", id.motors.len()),
+        ] {
             if count > 0 {
                 return Err(Error::IdentifiedFrictionForPatient { site: site(&format!("{key}[0]")), key });
             }
@@ -304,5 +308,6 @@ fn apply(layout: &Layout, id: &Identified, file: &str, at: &Locations, fold: Opt
             hint: format!("add `- {{ point: {name}, viscous: …, coulomb: … }}`"),
         });
     }
+    super::apply_motors::apply(&mut out, id, &site)?;
     Ok(out)
 }

@@ -13,7 +13,9 @@
 //!   exactly as a layout's `inertia` key; units kg, m, kg·m².
 //! - [`IdentifiedFriction`] replaces the viscous and Coulomb coefficients of one
 //!   joint's friction (its smoothing scale stays the layout's);
-//!   [`IdentifiedSkin`] those of one skin contact.
+//!   [`IdentifiedSkin`] those of one skin contact; [`IdentifiedMotor`] the
+//!   rotor inertia and motor-side friction of one joint's motor (gear ratio
+//!   and smoothing scale stay the layout's).
 //!
 //! ## What is replaced
 //! - [`Only::All`]: every inertia on the listed bodies (modules' links and
@@ -67,6 +69,7 @@
 //! ```
 
 mod apply;
+mod apply_motors;
 mod prior;
 mod yaml;
 
@@ -107,6 +110,23 @@ pub struct Identified {
     pub joint_friction: Vec<IdentifiedFriction>,
     /// One entry per skin contact, in layout order (empty for [`Only::Patient`]).
     pub skin_friction: Vec<IdentifiedSkin>,
+    /// One entry per joint with a motor, in joint order (empty for
+    /// [`Only::Patient`]; the file's `motors:` may be left out when empty).
+    pub motors: Vec<IdentifiedMotor>,
+}
+
+/// The identified motor of one joint (its gear ratio and smoothing scale stay
+/// the layout's; see [`Motor`](crate::layout::Motor)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdentifiedMotor {
+    /// The joint's point name.
+    pub joint: String,
+    /// Rotor inertia `I_m` \[kg·m²\].
+    pub rotor_inertia: f64,
+    /// Motor-side viscous coefficient \[N·m·s/rad\] (0 without motor friction).
+    pub viscous: f64,
+    /// Motor-side Coulomb magnitude \[N·m\] (0 without motor friction).
+    pub coulomb: f64,
 }
 
 /// The identified mass properties of one moving body's rigid group.

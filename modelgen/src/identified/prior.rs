@@ -10,7 +10,7 @@
 //! (welded frames are parallel to it).
 
 use super::apply::{groups, replaced};
-use super::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedSkin, Only};
+use super::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedMotor, IdentifiedSkin, Only};
 use crate::layout::Layout;
 use nalgebra::{Matrix3, Vector3};
 
@@ -102,6 +102,23 @@ impl Identified {
                 })
                 .collect(),
         };
+        let motors = match friction {
+            false => Vec::new(),
+            true => layout
+                .joints
+                .iter()
+                .filter_map(|j| {
+                    let m = j.motor.as_ref()?;
+                    let f = |e: Option<&crate::layout::ParamExpr>| e.map_or(0.0, |e| e.eval(&values));
+                    Some(IdentifiedMotor {
+                        joint: j.name.clone(),
+                        rotor_inertia: m.rotor_inertia.eval(&values),
+                        viscous: f(m.friction.as_ref().map(|f| &f.viscous)),
+                        coulomb: f(m.friction.as_ref().map(|f| &f.coulomb)),
+                    })
+                })
+                .collect(),
+        };
         Identified {
             layout: layout.name.clone(),
             side: layout.side,
@@ -110,6 +127,7 @@ impl Identified {
             bodies,
             joint_friction,
             skin_friction,
+            motors,
         }
     }
 }

@@ -3,7 +3,7 @@
 //! `file:line:column` with the key path and a hint (the layout reader's
 //! machinery: [`Locations`] and `read_as`).
 
-use super::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedSkin, Only};
+use super::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedMotor, IdentifiedSkin, Only};
 use crate::error::{Error, Result, Site};
 use crate::layout::diagnostics::{read_as, Vocabulary};
 use crate::layout::locate::Locations;
@@ -143,6 +143,19 @@ impl Identified {
             format!("point: {}, viscous: {}, coulomb: {}", text(&s.point), number(s.viscous), number(s.coulomb))
         });
         list(&mut out, "skin_friction", skin.collect());
+        // Left out when empty, so files of layouts without motors read as before.
+        if !self.motors.is_empty() {
+            let motors = self.motors.iter().map(|m| {
+                format!(
+                    "joint: {}, rotor_inertia: {}, viscous: {}, coulomb: {}",
+                    text(&m.joint),
+                    number(m.rotor_inertia),
+                    number(m.viscous),
+                    number(m.coulomb)
+                )
+            });
+            list(&mut out, "motors", motors.collect());
+        }
         out
     }
 
@@ -202,6 +215,8 @@ struct RawFile {
     joint_friction: Vec<RawFriction>,
     #[serde(default)]
     skin_friction: Vec<RawSkin>,
+    #[serde(default)]
+    motors: Vec<RawMotor>,
 }
 
 #[derive(Deserialize)]
@@ -247,13 +262,22 @@ struct RawFriction {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawMotor {
+    joint: String,
+    rotor_inertia: f64,
+    viscous: f64,
+    coulomb: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct RawSkin {
     point: String,
     viscous: f64,
     coulomb: f64,
 }
 
-const STRUCT_NAMES: [(&str, &str); 5] = [
+const STRUCT_NAMES: [(&str, &str); 6] = [
     (
         "struct RawFile",
         "an identified file: a mapping with `identified`, `bodies`, `joint_friction` and `skin_friction`",
@@ -262,6 +286,10 @@ const STRUCT_NAMES: [(&str, &str); 5] = [
     ("struct RawBody", "a body: a mapping such as `{ joint: A, mass: 1.2, com: [0, 0, 0.1], inertia: [...] }`"),
     ("struct RawFriction", "a joint's friction: a mapping such as `{ joint: A, viscous: 0.04, coulomb: 0.1 }`"),
     ("struct RawSkin", "a contact's friction: a mapping such as `{ point: cuff, viscous: 0.5, coulomb: 0.3 }`"),
+    (
+        "struct RawMotor",
+        "a joint's motor: a mapping such as `{ joint: A, rotor_inertia: 1.2e-5, viscous: 0.0001, coulomb: 0.002 }`",
+    ),
 ];
 
 /// What the key at `path` takes, for a value of the wrong type.
@@ -276,10 +304,10 @@ fn key_hint(path: &str) -> String {
         "only" => "write `robot`, `patient` or `all`",
         "joint" => "write a joint's point name such as `A`",
         "point" => "write a skin contact's point name",
-        "mass" | "viscous" | "coulomb" => "write a number such as 0.25",
+        "mass" | "viscous" | "coulomb" | "rotor_inertia" => "write a number such as 0.25",
         "com" => "write a vector of 3 numbers such as [0, 0, -0.1]",
         "inertia" => "write 6 numbers [xx, yy, zz, xy, xz, yz]",
-        "bodies" | "joint_friction" | "skin_friction" => {
+        "bodies" | "joint_friction" | "skin_friction" | "motors" => {
             "write a list of mappings, one per entry (see modelgen's `identified` docs)"
         }
         other => return format!("see modelgen's `identified` docs for what `{other}` takes"),
@@ -380,6 +408,16 @@ pub(super) fn parse(text: &str, file: &str) -> Result<(Identified, Locations)> {
             coulomb: finite(format!("{path}.coulomb"), s.coulomb)?,
         });
     }
+    let mut motors = Vec::with_capacity(raw.motors.len());
+    for (k, m) in raw.motors.iter().enumerate() {
+        let path = format!("motors[{k}]");
+        motors.push(IdentifiedMotor {
+            joint: m.joint.clone(),
+            rotor_inertia: finite(format!("{path}.rotor_inertia"), m.rotor_inertia)?,
+            viscous: finite(format!("{path}.viscous"), m.viscous)?,
+            coulomb: finite(format!("{path}.coulomb"), m.coulomb)?,
+        });
+    }
     let h = &raw.identified;
     let identified = Identified {
         layout: h.layout.clone(),
@@ -396,6 +434,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<(Identified, Locations)> {
         bodies,
         joint_friction,
         skin_friction,
+        motors,
     };
     Ok((identified, at))
 }

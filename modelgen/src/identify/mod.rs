@@ -24,7 +24,7 @@ pub use error::{DataError, Place};
 pub use filter::{Filtering, States};
 
 use crate::expr::{Env, Tape};
-use crate::identified::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedSkin, Only};
+use crate::identified::{Identified, IdentifiedBody, IdentifiedFriction, IdentifiedMotor, IdentifiedSkin, Only};
 use crate::layout::InertiaSource;
 use crate::model::{Regressor, StandardParameter};
 use crate::Model;
@@ -396,6 +396,7 @@ fn to_identified(
         .collect();
     let mut joint_friction = Vec::new();
     let mut skin_friction = Vec::new();
+    let mut motors = Vec::new();
     if options.only != Only::Patient {
         for (c, p) in regressor.parameters.iter().enumerate() {
             match *p {
@@ -404,6 +405,16 @@ fn to_identified(
                     viscous: standard[c],
                     coulomb: standard[c + 1],
                 }),
+                StandardParameter::RotorInertia { joint } => {
+                    let friction =
+                        matches!(regressor.parameters.get(c + 1), Some(StandardParameter::MotorViscous { .. }));
+                    motors.push(IdentifiedMotor {
+                        joint: layout.joints[joint].name.clone(),
+                        rotor_inertia: standard[c],
+                        viscous: if friction { standard[c + 1] } else { 0.0 },
+                        coulomb: if friction { standard[c + 2] } else { 0.0 },
+                    })
+                }
                 StandardParameter::ContactViscous { contact } => skin_friction.push(IdentifiedSkin {
                     point: layout.points[layout.contacts[contact].point].name.clone(),
                     viscous: standard[c],
@@ -421,5 +432,6 @@ fn to_identified(
         bodies,
         joint_friction,
         skin_friction,
+        motors,
     }
 }

@@ -20,6 +20,7 @@ pub fn from_identified(layout: &Layout, regressor: &Regressor, identified: &Iden
     let body = |joint: &str| identified.bodies.iter().find(|b| b.joint == joint);
     let friction = |joint: &str| identified.joint_friction.iter().find(|f| f.joint == joint);
     let skin = |point: &str| identified.skin_friction.iter().find(|f| f.point == point);
+    let motor = |joint: &str| identified.motors.iter().find(|m| m.joint == joint);
     let contact_point = |c: usize| layout.points[layout.contacts[c].point].name.as_str();
     regressor
         .parameters
@@ -33,6 +34,11 @@ pub fn from_identified(layout: &Layout, regressor: &Regressor, identified: &Iden
             StandardParameter::JointCoulomb { joint } => {
                 friction(&layout.joints[joint].name).map_or(0.0, |f| f.coulomb)
             }
+            StandardParameter::RotorInertia { joint } => {
+                motor(&layout.joints[joint].name).map_or(0.0, |m| m.rotor_inertia)
+            }
+            StandardParameter::MotorViscous { joint } => motor(&layout.joints[joint].name).map_or(0.0, |m| m.viscous),
+            StandardParameter::MotorCoulomb { joint } => motor(&layout.joints[joint].name).map_or(0.0, |m| m.coulomb),
             StandardParameter::ContactViscous { contact } => skin(contact_point(contact)).map_or(0.0, |f| f.viscous),
             StandardParameter::ContactCoulomb { contact } => skin(contact_point(contact)).map_or(0.0, |f| f.coulomb),
         })

@@ -252,6 +252,18 @@ fn module(
         Some(l) => Some(super::joint_limits::read(ctx, &format!("{path}.limits"), l)?),
         None => None,
     };
+    let motor = match (&m.motor, &ty.motor) {
+        (Some(r), _) => Some((format!("{path}.motor"), r)),
+        (None, Some(r)) => Some((format!("module_types.{}.motor", m.module), r)),
+        (None, None) => None,
+    };
+    let motor = match motor {
+        Some((mpath, _)) if kind == JointKind::Fixed => {
+            return Err(ctx.invalid(&mpath, "no motor on a fixed module", "a motor block", "remove `motor:`"))
+        }
+        Some((mpath, r)) => Some(super::motor::read(ctx, &mpath, r)?),
+        None => None,
+    };
     out.joints.push(Joint {
         name: m.joint.clone(),
         parent,
@@ -260,6 +272,7 @@ fn module(
         coordinate,
         friction,
         limits,
+        motor,
     });
     let moved = joint_index + 1;
     out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
@@ -291,6 +304,7 @@ fn module(
                 coordinate: None,
                 friction: None,
                 limits: None,
+                motor: None,
             });
             out.name_point(ctx, &format!("{path}.fixed"), fixed, fixed_index + 1, zero3())?;
             if let Some((bpath, b)) = connector_body {
@@ -323,7 +337,7 @@ fn module(
     }
 }
 
-fn friction_of(ctx: &Checker<'_>, path: &str, f: &RawFriction) -> Result<Friction> {
+pub(super) fn friction_of(ctx: &Checker<'_>, path: &str, f: &RawFriction) -> Result<Friction> {
     let zero = ParamExpr::Number(0.0);
     let hint = "a friction coefficient is zero or positive: a negative one would feed energy into the arm";
     let get = |key: &str, v: &Option<Scalar>| {

@@ -37,6 +37,7 @@ mod grasp;
 mod joint_limits;
 mod limits;
 pub(crate) mod locate;
+mod motor;
 pub mod names;
 mod ordered;
 pub mod pexpr;
@@ -142,6 +143,32 @@ pub struct Joint {
     pub friction: Option<Friction>,
     /// Its limits (actuated joints only), if the layout gives any.
     pub limits: Option<JointLimits>,
+    /// Its motor and gearbox (actuated joints only), if the layout gives one.
+    pub motor: Option<Motor>,
+}
+
+/// A joint's motor and gearbox, as in a pin-motor module: a rotor of inertia
+/// `I_m` about its own axis drives the joint through a gear of ratio `k`
+/// (motor turns per joint turn; rad/m for a prismatic joint's screw), so the
+/// rotor turns at `k q̇`.
+///
+/// Seen from the joint (the usual "armature" model of Spong, and Pinocchio's
+/// `armature`): the reflected inertia `k² I_m` adds to M's diagonal entry of
+/// the joint's coordinate, and the motor-side friction
+/// `b_m ω_m + f_m s(ω_m)` at `ω_m = k q̇` adds `k² b_m q̇ + k f_m s(k q̇)` to
+/// τ_r (with `s = tanh(ω_m / smooth)`, or `sign` without a scale, `smooth`
+/// in rad/s at the motor). The rotor's mass belongs in the body that carries
+/// it; the gyroscopic coupling of a spinning rotor with the links' rotation
+/// (terms in `k I_m`, not `k²`) is neglected, as in those models: with the
+/// large ratios of geared modules it is smaller by the factor `1/k`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motor {
+    /// The rotor's moment of inertia about its axis `I_m` \[kg·m²\], ≥ 0.
+    pub rotor_inertia: ParamExpr,
+    /// The gear ratio `k`, > 0.
+    pub gear_ratio: ParamExpr,
+    /// Motor-side friction (motor units: N·m·s/rad, N·m, rad/s), if any.
+    pub friction: Option<Friction>,
 }
 
 /// A joint's hardware limits, each optional: the position range
@@ -392,12 +419,16 @@ impl Layout {
             if let Some(l) = &j.limits {
                 j.limits = Some(l.map(|e| ParamExpr::Number(e.eval(&values))));
             }
-            if let Some(f) = &mut j.friction {
+            let fold_friction = |f: &mut Friction| {
                 fold(&mut f.viscous);
                 fold(&mut f.coulomb);
-                if let Some(s) = &mut f.smooth {
-                    fold(s);
-                }
+                f.smooth.iter_mut().for_each(fold);
+            };
+            j.friction.iter_mut().for_each(fold_friction);
+            if let Some(m) = &mut j.motor {
+                fold(&mut m.rotor_inertia);
+                fold(&mut m.gear_ratio);
+                m.friction.iter_mut().for_each(fold_friction);
             }
         }
         for p in &mut out.points {

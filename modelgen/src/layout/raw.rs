@@ -56,6 +56,22 @@ pub(crate) struct RawModuleType {
     /// Default joint friction.
     #[serde(default)]
     pub(crate) friction: Option<RawFriction>,
+    /// Default motor and gearbox of the actuated joint.
+    #[serde(default)]
+    pub(crate) motor: Option<RawMotor>,
+}
+
+/// A joint's motor and gearbox: rotor inertia, gear ratio, motor-side friction.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawMotor {
+    /// The rotor's moment of inertia about its own axis \[kg·m²\].
+    pub(crate) rotor_inertia: Scalar,
+    /// Motor turns per joint turn (rad/m for a prismatic joint's screw), positive.
+    pub(crate) gear_ratio: Scalar,
+    /// Motor-side friction, in motor units (N·m·s/rad, N·m, rad/s).
+    #[serde(default)]
+    pub(crate) friction: Option<RawFriction>,
 }
 
 /// Mass properties of a rigid body, in its body frame.
@@ -160,6 +176,9 @@ pub(crate) struct RawModule {
     /// Joint friction, overriding the type's.
     #[serde(default)]
     pub(crate) friction: Option<RawFriction>,
+    /// Motor and gearbox, overriding the type's.
+    #[serde(default)]
+    pub(crate) motor: Option<RawMotor>,
     /// Joint limits (position range, speed, effort), each optional.
     #[serde(default)]
     pub(crate) limits: Option<RawJointLimits>,

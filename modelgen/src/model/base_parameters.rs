@@ -63,6 +63,10 @@ const DEPENDENT: f64 = 1e-8;
 const FIT: f64 = 1e-7;
 /// Parameter sets that check each fit.
 const CHECK_SETS: usize = 3;
+/// A dependency coefficient that moves less than `NOISE` of the dependent
+/// column's norm (at the default values) is zero: well below [`DEPENDENT`],
+/// so no real dependency is that small.
+const NOISE: f64 = 1e-10;
 
 /// The base parameters of `reg`, whose body atoms `masses` holds per moving body.
 pub(super) fn derive(model: &mut Model, reg: &Regressor, masses: &[Option<Group>]) -> BaseParameters {
@@ -148,7 +152,11 @@ pub(super) fn derive(model: &mut Model, reg: &Regressor, masses: &[Option<Group>
             phi.push(monomials.iter().map(|m| m.iter().map(|&i| values[i as usize]).product::<f64>()).collect());
             betas.push(dependent.iter().map(|&d| basis.coefficients(&cols[d])).collect::<Vec<_>>());
         }
-        fit(&phi, &betas, fit_sets, kept.len(), dependent.len())
+        // A coefficient whose share of the dependent column is far below what
+        // the dependency test resolves is noise of the least squares.
+        let noise: Vec<Vec<f64>> =
+            dependent.iter().map(|&d| kept.iter().map(|&j| NOISE * norm(&a[d]) / norm(&a[j])).collect()).collect();
+        fit(&phi, &betas, &noise, fit_sets, kept.len(), dependent.len())
             .into_iter()
             .zip(&dependent)
             .map(|(c, &d)| (d, c))
@@ -275,11 +283,13 @@ fn sample(
 /// the monomials `phi` was evaluated on) of its dependency coefficient: least
 /// squares over the first `fit_sets` sets, checked on the rest; `None` for a
 /// dependent column some of whose coefficients no polynomial fits, and a
-/// kept column's entry `None` when the coefficient is zero.
+/// kept column's entry `None` when the coefficient is zero or below
+/// `noise[d][j]` at every set.
 #[allow(clippy::type_complexity)]
 fn fit(
     phi: &[Vec<f64>],
     betas: &[Vec<Vec<f64>>],
+    noise: &[Vec<f64>],
     fit_sets: usize,
     kept: usize,
     dependent: usize,
@@ -294,6 +304,9 @@ fn fit(
                     let y = nalgebra::DVector::from_fn(fit_sets, |t, _| betas[t][d][j]);
                     let scale = y.amax().max(1.0);
                     if y.amax() <= 1e-12 * scale && betas[fit_sets..].iter().all(|b| b[d][j].abs() <= 1e-12) {
+                        return Some(None);
+                    }
+                    if betas.iter().all(|b| b[d][j].abs() <= noise[d][j]) {
                         return Some(None);
                     }
                     let c = svd.solve(&y, 1e-14).ok()?;

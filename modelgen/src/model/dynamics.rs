@@ -158,9 +158,21 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         Convention::Absolute => super::newton_euler_ground::pass(model, g_atoms, &loads, None),
     };
     let p = &mut model.pool;
-    let tau = pass.tau;
+    let mut tau = pass.tau;
+    let mut kinetic2 = pass.kinetic;
+    // The motors' reflected inertia `k² I_m q̈_i` joins the pass's torques
+    // before any term is split off, so M q̈, M and T carry it everywhere.
+    let armature = super::motor::armature(p, &layout);
+    for (i, a) in armature.iter().enumerate() {
+        let Some(a) = *a else { continue };
+        let (qd, qdd) = (p.var(Var::Qd(i as u32)), p.var(Var::Qdd(i as u32)));
+        let aq = p.mul(a, qdd);
+        tau[i] = p.add(tau[i], aq);
+        let w = p.mul(qd, qd);
+        kinetic2.push(p.mul(a, w));
+    }
     let half = p.constant(0.5);
-    let kinetic: Vec<ExprId> = pass.kinetic.iter().map(|&t| p.mul(half, t)).collect();
+    let kinetic: Vec<ExprId> = kinetic2.iter().map(|&t| p.mul(half, t)).collect();
     // V = −Σ m gᵀ p_c, from the ground-frame centre-of-mass positions.
     let mut potential = Vec::new();
     for item in &layout.inertias {
@@ -225,7 +237,15 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
     // (each segment's rotation is elementary there, so the pass is already
     // small); taking row min(i, j) makes both triangles one node.
     let mass_matrix = match layout.convention {
-        Convention::Serial => super::crba::mass_matrix(p, &layout),
+        Convention::Serial => {
+            let mut m = super::crba::mass_matrix(p, &layout);
+            for (i, a) in armature.iter().enumerate() {
+                if let Some(a) = *a {
+                    m[i][i] = p.add(m[i][i], a);
+                }
+            }
+            m
+        }
         Convention::Absolute => (0..dof)
             .map(|i| (0..dof).map(|j| p.partial(inertial[i.min(j)], Var::Qdd(i.max(j) as u32))).collect())
             .collect(),
@@ -244,23 +264,23 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         })
         .collect();
 
-    // Joint friction τ_r: viscous + Coulomb (smooth or sign law) per joint.
+    // Joint friction τ_r: viscous + Coulomb (smooth or sign law) per joint,
+    // and the motor-side friction of its motor seen from the joint.
     let mut joint_friction = vec![zero; dof];
     for joint in &layout.joints {
         let (Some(i), Some(fr)) = (joint.coordinate, &joint.friction) else { continue };
         let qd = p.var(Var::Qd(i as u32));
         let b = lower(p, &fr.viscous);
         let fc = lower(p, &fr.coulomb);
-        let s = match &fr.smooth {
-            Some(eps) => {
-                let eps = lower(p, eps);
-                let x = p.div(qd, eps);
-                p.tanh(x)
-            }
-            None => p.sign(qd),
-        };
+        let s = super::motor::coulomb_law(p, qd, fr.smooth.as_ref());
         let (bv, cs) = (p.mul(b, qd), p.mul(fc, s));
-        joint_friction[i] = p.add(bv, cs);
+        let t = p.add(bv, cs);
+        joint_friction[i] = p.add(joint_friction[i], t);
+    }
+    for (i, m) in super::motor::friction(p, &layout).into_iter().enumerate() {
+        if let Some(m) = m {
+            joint_friction[i] = p.add(joint_friction[i], m);
+        }
     }
     let friction: Vec<ExprId> = (0..dof).map(|i| p.add(joint_friction[i], skin_friction[i])).collect();
     // One pass for the whole of eq. (18): every load joins the wrenches.

@@ -25,6 +25,7 @@ mod dynamics;
 mod grasp;
 mod kinematics;
 mod lower;
+mod motor;
 mod newton_euler_ground;
 mod newton_euler_local;
 mod pass;

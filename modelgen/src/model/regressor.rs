@@ -19,7 +19,12 @@
 //!    (`{joint}.fv`, column `q̇_i`) and the Coulomb magnitude (`{joint}.fc`,
 //!    column `tanh(q̇_i / smooth)` or `sign(q̇_i)`), even when several joints
 //!    share one layout parameter.
-//! 3. Per skin contact, in layout order: viscous (`{point}.skin_fv`, column
+//! 3. Per joint with a motor, in joint order: the rotor inertia
+//!    (`{joint}.Im`, column `k² q̈_i`) and, when the motor has friction, its
+//!    motor-side viscous coefficient (`{joint}.motor_fv`, column `k² q̇_i`) and
+//!    Coulomb magnitude (`{joint}.motor_fc`, column `k s(k q̇_i)`); the gear
+//!    ratio `k` stays a fixed input like the lengths (see `layout::Motor`).
+//! 4. Per skin contact, in layout order: viscous (`{point}.skin_fv`, column
 //!    `J_pᵀ v_p`) and Coulomb (`{point}.skin_fc`, column
 //!    `J_pᵀ v_p / √(|v_p|² + smooth²)`). Smoothing scales stay fixed inputs.
 //!
@@ -73,6 +78,21 @@ pub enum StandardParameter {
     },
     /// The Coulomb magnitude of joint `joint`'s friction.
     JointCoulomb {
+        /// Index into the layout's joints.
+        joint: usize,
+    },
+    /// The rotor inertia `I_m` of joint `joint`'s motor.
+    RotorInertia {
+        /// Index into the layout's joints.
+        joint: usize,
+    },
+    /// The motor-side viscous coefficient of joint `joint`'s motor.
+    MotorViscous {
+        /// Index into the layout's joints.
+        joint: usize,
+    },
+    /// The motor-side Coulomb magnitude of joint `joint`'s motor.
+    MotorCoulomb {
         /// Index into the layout's joints.
         joint: usize,
     },
@@ -182,6 +202,16 @@ pub(super) fn derive(model: &mut Model) -> Option<(Regressor, Vec<Option<Group>>
         values.push(lower(p, &fr.viscous));
         values.push(lower(p, &fr.coulomb));
     }
+    for (joint, j) in layout.joints.iter().enumerate() {
+        let (Some(_), Some(motor)) = (j.coordinate, &j.motor) else { continue };
+        parameters.push(StandardParameter::RotorInertia { joint });
+        values.push(lower(p, &motor.rotor_inertia));
+        if let Some(fr) = &motor.friction {
+            parameters.extend([StandardParameter::MotorViscous { joint }, StandardParameter::MotorCoulomb { joint }]);
+            values.push(lower(p, &fr.viscous));
+            values.push(lower(p, &fr.coulomb));
+        }
+    }
     for (contact, c) in layout.contacts.iter().enumerate() {
         parameters
             .extend([StandardParameter::ContactViscous { contact }, StandardParameter::ContactCoulomb { contact }]);
@@ -225,16 +255,30 @@ pub(super) fn derive(model: &mut Model) -> Option<(Regressor, Vec<Option<Group>>
                 let j = &layout.joints[joint];
                 let (Some(i), Some(fr)) = (j.coordinate, &j.friction) else { unreachable!("listed above") };
                 let qd = p.var(Var::Qd(i as u32));
-                let s = match &fr.smooth {
-                    Some(eps) => {
-                        let eps = lower(p, eps);
-                        let x = p.div(qd, eps);
-                        p.tanh(x)
-                    }
-                    None => p.sign(qd),
-                };
+                let s = super::motor::coulomb_law(p, qd, fr.smooth.as_ref());
                 let (fv, fc) = (p.var(atom(k)), p.var(atom(k + 1)));
                 let (a, b) = (p.mul(fv, qd), p.mul(fc, s));
+                let t = p.add(tau[i], a);
+                tau[i] = p.add(t, b);
+            }
+            StandardParameter::RotorInertia { joint } => {
+                let j = &layout.joints[joint];
+                let (Some(i), Some(motor)) = (j.coordinate, &j.motor) else { unreachable!("listed above") };
+                let kr = lower(p, &motor.gear_ratio);
+                let kk = p.mul(kr, kr);
+                let qdd = p.var(Var::Qdd(i as u32));
+                let im = p.var(atom(k));
+                let col = p.mul(kk, qdd);
+                let t = p.mul(im, col);
+                tau[i] = p.add(tau[i], t);
+            }
+            StandardParameter::MotorViscous { joint } => {
+                let j = &layout.joints[joint];
+                let (Some(i), Some(motor)) = (j.coordinate, &j.motor) else { unreachable!("listed above") };
+                let Some(fr) = &motor.friction else { unreachable!("listed above") };
+                let [viscous, coulomb] = super::motor::friction_columns(p, &motor.gear_ratio, fr, i);
+                let (fv, fc) = (p.var(atom(k)), p.var(atom(k + 1)));
+                let (a, b) = (p.mul(fv, viscous), p.mul(fc, coulomb));
                 let t = p.add(tau[i], a);
                 tau[i] = p.add(t, b);
             }
@@ -315,6 +359,9 @@ fn name(layout: &crate::layout::Layout, par: &StandardParameter) -> String {
         }
         StandardParameter::JointViscous { joint } => format!("{}.fv", layout.joints[joint].name),
         StandardParameter::JointCoulomb { joint } => format!("{}.fc", layout.joints[joint].name),
+        StandardParameter::RotorInertia { joint } => format!("{}.Im", layout.joints[joint].name),
+        StandardParameter::MotorViscous { joint } => format!("{}.motor_fv", layout.joints[joint].name),
+        StandardParameter::MotorCoulomb { joint } => format!("{}.motor_fc", layout.joints[joint].name),
         StandardParameter::ContactViscous { contact } => format!("{}.skin_fv", point(contact)),
         StandardParameter::ContactCoulomb { contact } => format!("{}.skin_fc", point(contact)),
     }

@@ -115,6 +115,8 @@ pub(crate) fn lumped(layout: &Layout, size: usize, only: Only) -> Identified {
         } else {
             Vec::new()
         },
+        // The shipped layouts have no motors (tests/layouts/geared.yaml does).
+        motors: Vec::new(),
     }
 }
 
