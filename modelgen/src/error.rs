@@ -102,6 +102,47 @@ pub enum Error {
         /// A suggestion.
         hint: String,
     },
+    /// A module or branch names as its `parent` a point it defines itself.
+    #[error("{site}: `{name}` is a point of this {what} itself, so it cannot hang from it\n  hint: name as `parent` a point on the body it is mounted on, defined above it (e.g. the fixed point at the end of the trunk)")]
+    ParentIsSelf {
+        /// Where the `parent` key is.
+        site: Site,
+        /// What names it (`module`, `branch`).
+        what: &'static str,
+        /// The point as written.
+        name: String,
+    },
+    /// A module or branch hangs from a point that is defined further down,
+    /// so the body it would hang from does not exist yet.
+    #[error("{site}: the parent point `{name}` is defined later, at `{defined_at}` (line {line}); a module or branch hangs only from a point defined above it\n  hint: {hint}")]
+    ParentDefinedLater {
+        /// Where the `parent` key is.
+        site: Site,
+        /// The point as written.
+        name: String,
+        /// The key path of its definition.
+        defined_at: String,
+        /// The line of its definition.
+        line: usize,
+        /// How to reorder.
+        hint: String,
+    },
+    /// Modules or branches hang from each other in a loop, which no tree does.
+    #[error("{site}: the parents form a cycle: {cycle}\n  hint: a layout is a tree growing from the ground: let one of them hang from a point that does not depend on the others (e.g. the trunk's)")]
+    ParentCycle {
+        /// Where the first `parent` key of the loop is.
+        site: Site,
+        /// The loop, e.g. `chain[1] → chain[3] → chain[2] → chain[1]`.
+        cycle: String,
+    },
+    /// A limb under `limbs:` that no entry of `branches:` instances.
+    #[error("{site}: the limb `{name}` is not used by any branch\n  hint: add `branches: [{{ limb: {name}, parent: <point>, suffix: _r }}]`, or remove the limb")]
+    UnusedLimb {
+        /// Where the limb is defined.
+        site: Site,
+        /// Its name.
+        name: String,
+    },
     /// The `grasp:` friction coefficient range is reversed: μ_min > μ_max.
     #[error("{site}: expected the friction coefficient range [min, max] with min ≤ max, found min {min} > max {max}{size}\n  hint: write the smaller coefficient first, e.g. `mu: [0.3, 0.6]`")]
     FrictionRange {
@@ -379,6 +420,10 @@ impl Error {
             | Error::Duplicate { site, .. }
             | Error::NameClash { site, .. }
             | Error::Unknown { site, .. }
+            | Error::ParentIsSelf { site, .. }
+            | Error::ParentDefinedLater { site, .. }
+            | Error::ParentCycle { site, .. }
+            | Error::UnusedLimb { site, .. }
             | Error::FrictionRange { site, .. }
             | Error::NoCoordinate { site }
             | Error::Unsupported { site, .. }

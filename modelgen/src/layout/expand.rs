@@ -2,6 +2,7 @@
 //! actuated joint, its fixed joint and connector, its points and mass items,
 //! with offsets accumulated from the previous module (see the `layout` docs).
 
+use super::branch;
 use super::checker::Checker;
 use super::names;
 use super::pexpr::ParamExpr;
@@ -29,7 +30,7 @@ pub(super) struct Expanded {
 }
 
 impl Expanded {
-    fn name_point(
+    pub(super) fn name_point(
         &mut self,
         ctx: &Checker<'_>,
         path: &str,
@@ -50,11 +51,11 @@ impl Expanded {
     }
 }
 
-fn zero3() -> [ParamExpr; 3] {
+pub(super) fn zero3() -> [ParamExpr; 3] {
     [ParamExpr::Number(0.0), ParamExpr::Number(0.0), ParamExpr::Number(0.0)]
 }
 
-fn add3(a: [ParamExpr; 3], b: [ParamExpr; 3]) -> [ParamExpr; 3] {
+pub(super) fn add3(a: [ParamExpr; 3], b: [ParamExpr; 3]) -> [ParamExpr; 3] {
     let add = |x: ParamExpr, y: ParamExpr| match (&x, &y) {
         (ParamExpr::Number(p), _) if *p == 0.0 => y,
         (_, ParamExpr::Number(q)) if *q == 0.0 => x,
@@ -69,11 +70,10 @@ pub(super) fn expand(ctx: &Checker<'_>, raw: &RawLayout) -> Result<Expanded> {
     let mut out = Expanded::default();
     let origin = raw.origin.clone().unwrap_or_else(|| "O".into());
     out.name_point(ctx, "origin", &origin, 0, zero3())?;
-    let mut pending = match &raw.base {
+    let pending = match &raw.base {
         Some(b) => ctx.vector("base", b)?,
         None => zero3(),
     };
-    let types: Vec<&str> = raw.module_types.0.iter().map(|(k, _)| k.as_str()).collect();
     for (name, ty) in &raw.module_types.0 {
         let path = format!("module_types.{name}");
         ctx.identifier(&path, name, "module type")?;
@@ -89,58 +89,89 @@ pub(super) fn expand(ctx: &Checker<'_>, raw: &RawLayout) -> Result<Expanded> {
     if raw.chain.is_empty() {
         return Err(Error::NoCoordinate { site: ctx.site("chain") });
     }
-    let mut body = 0;
-    for (k, m) in raw.chain.iter().enumerate() {
-        let path = format!("chain[{k}]");
-        let Some((_, ty)) = raw.module_types.0.iter().find(|(n, _)| *n == m.module) else {
-            return Err(ctx.unknown(&format!("{path}.module"), "module type", &m.module, &types));
-        };
-        body = module(ctx, &mut out, &path, m, ty, body, &mut pending)?;
-    }
+    let chain = branch::List { modules: &raw.chain, path: "chain".into(), suffix: "", first_point: 0 };
+    let (body, pending) = branch::expand_list(ctx, raw, &mut out, &chain, 0, pending)?;
     if let Some(end) = &raw.end {
         out.name_point(ctx, "end", end, body, pending)?;
     }
     out.end_point = out.points.len() - 1;
-    for (k, p) in raw.points.iter().enumerate() {
-        let path = format!("points[{k}]");
-        let Some(on) = out.points.iter().position(|q| q.name == p.on) else {
-            let known: Vec<String> = out.points.iter().map(|q| q.name.clone()).collect();
-            let known: Vec<&str> = known.iter().map(String::as_str).collect();
-            return Err(ctx.unknown(&format!("{path}.on"), "point", &p.on, &known));
+    branch::branches(ctx, raw, &mut out)?;
+    extra_points(ctx, &mut out, &raw.points, "points", "", 0)?;
+    extra_bodies(ctx, &mut out, &raw.bodies, "bodies", "", 0)?;
+    if let Some(name) = &raw.end_effector {
+        let Some(i) = out.points.iter().position(|p| &p.name == name) else {
+            let known: Vec<&str> = out.points.iter().map(|p| p.name.as_str()).collect();
+            return Err(ctx.unknown("end_effector", "point", name, &known));
         };
-        let base = out.points[on].clone();
-        let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
-        out.name_point(ctx, &format!("{path}.name"), &p.name, base.body, offset)?;
-    }
-    for (k, b) in raw.bodies.iter().enumerate() {
-        let path = format!("bodies[{k}]");
-        let Some(on) = out.points.iter().position(|q| q.name == b.on) else {
-            let known: Vec<String> = out.points.iter().map(|q| q.name.clone()).collect();
-            let known: Vec<&str> = known.iter().map(String::as_str).collect();
-            return Err(ctx.unknown(&format!("{path}.on"), "point", &b.on, &known));
-        };
-        if let Some(i) = out.inertias.iter().position(|i| i.name == b.name) {
-            let first_line = ctx.site(&out.inertia_paths[i]).line;
-            return Err(Error::Duplicate {
-                site: ctx.site(&format!("{path}.name")),
-                what: "body",
-                name: b.name.clone(),
-                first_line,
-            });
-        }
-        let base = out.points[on].clone();
-        let raw_body = RawBody { mass: b.mass.clone(), com: b.com.clone(), inertia: b.inertia.clone() };
-        let mut inertia =
-            super::dynamics_data::inertia(ctx, &path, &b.name, base.body, &raw_body, InertiaSource::Body)?;
-        inertia.com = add3(base.offset, inertia.com);
-        out.inertias.push(inertia);
-        out.inertia_paths.push(path);
+        out.end_point = i;
     }
     Ok(out)
 }
 
+/// The points `on` which an extra point or body may sit: those from
+/// `first` on, renamed by `suffix` (a limb's own, or all of them).
+fn find_on(ctx: &Checker<'_>, out: &Expanded, path: &str, on: &str, suffix: &str, first: usize) -> Result<usize> {
+    let name = format!("{on}{suffix}");
+    match out.points[first..].iter().position(|q| q.name == name) {
+        Some(i) => Ok(first + i),
+        None => {
+            let known: Vec<String> =
+                out.points[first..].iter().map(|q| q.name[..q.name.len() - suffix.len()].to_string()).collect();
+            let known: Vec<&str> = known.iter().map(String::as_str).collect();
+            Err(ctx.unknown(&format!("{path}.on"), "point", on, &known))
+        }
+    }
+}
+
+/// The `points:` entries at `path` (the layout's, or a limb's with its
+/// names renamed by `suffix` and `on:` among its own points from `first`).
+pub(super) fn extra_points(
+    ctx: &Checker<'_>,
+    out: &mut Expanded,
+    points: &[super::raw::RawPoint],
+    path: &str,
+    suffix: &str,
+    first: usize,
+) -> Result<()> {
+    for (k, p) in points.iter().enumerate() {
+        let path = format!("{path}[{k}]");
+        let on = find_on(ctx, out, &path, &p.on, suffix, first)?;
+        let base = out.points[on].clone();
+        let offset = add3(base.offset, ctx.vector(&format!("{path}.offset"), &p.offset)?);
+        out.name_point(ctx, &format!("{path}.name"), &format!("{}{suffix}", p.name), base.body, offset)?;
+    }
+    Ok(())
+}
+
+/// The `bodies:` entries at `path`, as [`extra_points`].
+pub(super) fn extra_bodies(
+    ctx: &Checker<'_>,
+    out: &mut Expanded,
+    bodies: &[super::raw::RawExtraBody],
+    path: &str,
+    suffix: &str,
+    first: usize,
+) -> Result<()> {
+    for (k, b) in bodies.iter().enumerate() {
+        let path = format!("{path}[{k}]");
+        let on = find_on(ctx, out, &path, &b.on, suffix, first)?;
+        let name = format!("{}{suffix}", b.name);
+        if let Some(i) = out.inertias.iter().position(|i| i.name == name) {
+            let first_line = ctx.site(&out.inertia_paths[i]).line;
+            return Err(Error::Duplicate { site: ctx.site(&format!("{path}.name")), what: "body", name, first_line });
+        }
+        let base = out.points[on].clone();
+        let raw_body = RawBody { mass: b.mass.clone(), com: b.com.clone(), inertia: b.inertia.clone() };
+        let mut inertia = super::dynamics_data::inertia(ctx, &path, &name, base.body, &raw_body, InertiaSource::Body)?;
+        inertia.com = add3(base.offset, inertia.com);
+        out.inertias.push(inertia);
+        out.inertia_paths.push(path);
+    }
+    Ok(())
+}
+
 /// Expands one module instance; returns the body its connector is fixed on.
-fn module(
+pub(super) fn module(
     ctx: &Checker<'_>,
     out: &mut Expanded,
     path: &str,

@@ -29,6 +29,7 @@
 //! revolute axis `a → −S a`, so that the same joint angle gives the mirror-image
 //! pose (`S Rot(a, θ) S = Rot(−S a, θ)`).
 
+mod branch;
 mod checker;
 pub(crate) mod diagnostics;
 mod dynamics_data;
@@ -268,7 +269,7 @@ pub struct Layout {
     /// Named points, in definition order: origin, then each module's joint and
     /// fixed points, then the end point, then extra points.
     pub points: Vec<Point>,
-    /// Index of the end point: the `end` key's point, else the last chain point.
+    /// Index of the end point: the `end_effector` key's point, else the `end` key's, else the last chain point.
     pub end_point: usize,
     /// Mass properties, in definition order.
     pub inertias: Vec<Inertia>,
@@ -451,36 +452,10 @@ impl Layout {
         let mut out = self.clone();
         out.side = side;
         let l = self.lateral_axis;
-        let mirror = |v: &mut [ParamExpr; 3]| v[l] = v[l].clone().negated();
-        for j in &mut out.joints {
-            mirror(&mut j.origin);
-            j.kind = match j.kind {
-                JointKind::Revolute { axis } => {
-                    let mut a = -axis.into_inner();
-                    a[l] = -a[l];
-                    JointKind::Revolute { axis: Unit::new_unchecked(a) }
-                }
-                JointKind::Prismatic { axis } => {
-                    let mut a = axis.into_inner();
-                    a[l] = -a[l];
-                    JointKind::Prismatic { axis: Unit::new_unchecked(a) }
-                }
-                JointKind::Fixed => JointKind::Fixed,
-            };
-        }
-        for p in &mut out.points {
-            mirror(&mut p.offset);
-        }
-        for b in &mut out.inertias {
-            mirror(&mut b.com);
-            // I → S I S: a product of inertia with one lateral index changes sign.
-            for (k, (i, j)) in [(3, (0, 1)), (4, (0, 2)), (5, (1, 2))] {
-                if (i == l) != (j == l) {
-                    b.inertia[k] = b.inertia[k].clone().negated();
-                }
-            }
-        }
-        mirror(&mut out.gravity);
+        out.joints.iter_mut().for_each(|j| mirror_joint(j, l));
+        out.points.iter_mut().for_each(|p| mirror_vector(&mut p.offset, l));
+        out.inertias.iter_mut().for_each(|b| mirror_inertia(b, l));
+        mirror_vector(&mut out.gravity, l);
         if let Some(g) = &mut out.grasp {
             // The jaw normal is a direction on the body, mirrored like an offset.
             let mut a = g.axis.into_inner();
@@ -488,6 +463,41 @@ impl Layout {
             g.axis = Unit::new_unchecked(a);
         }
         out
+    }
+}
+
+/// `v → S v`: the reflection in the plane normal to axis `l`.
+fn mirror_vector(v: &mut [ParamExpr; 3], l: usize) {
+    v[l] = v[l].clone().negated();
+}
+
+/// A joint mirrored in the plane normal to axis `l`: its origin `o → S o`, a
+/// prismatic axis `a → S a`, a revolute axis `a → −S a` (see the module docs).
+fn mirror_joint(j: &mut Joint, l: usize) {
+    mirror_vector(&mut j.origin, l);
+    j.kind = match j.kind {
+        JointKind::Revolute { axis } => {
+            let mut a = -axis.into_inner();
+            a[l] = -a[l];
+            JointKind::Revolute { axis: Unit::new_unchecked(a) }
+        }
+        JointKind::Prismatic { axis } => {
+            let mut a = axis.into_inner();
+            a[l] = -a[l];
+            JointKind::Prismatic { axis: Unit::new_unchecked(a) }
+        }
+        JointKind::Fixed => JointKind::Fixed,
+    };
+}
+
+/// Mass properties mirrored in the plane normal to axis `l`: `c → S c`, `I → S I S`.
+fn mirror_inertia(b: &mut Inertia, l: usize) {
+    mirror_vector(&mut b.com, l);
+    // I → S I S: a product of inertia with one lateral index changes sign.
+    for (k, (i, j)) in [(3, (0, 1)), (4, (0, 2)), (5, (1, 2))] {
+        if (i == l) != (j == l) {
+            b.inertia[k] = b.inertia[k].clone().negated();
+        }
     }
 }
 

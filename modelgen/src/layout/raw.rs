@@ -163,6 +163,10 @@ pub(crate) struct RawModule {
     /// Joint limits (position range, speed, effort), each optional.
     #[serde(default)]
     pub(crate) limits: Option<RawJointLimits>,
+    /// The point this module's joint sits at (a branch): by default the end
+    /// of the previous module's connector.
+    #[serde(default)]
+    pub(crate) parent: Option<String>,
 }
 
 /// A joint's limits: `[lower, upper]` \[rad or m\], `velocity` \[rad/s or
@@ -263,6 +267,57 @@ pub(crate) struct RawLayout {
     /// Named fixed masks of the combined dynamics, each emitted unrolled.
     #[serde(default)]
     pub(crate) hybrid: Vec<RawHybridMask>,
+    /// Module lists written once, instanced by `branches` (see `limb.rs`).
+    #[serde(default)]
+    pub(crate) limbs: OrderedMap<RawLimb>,
+    /// Instances of `limbs`, each hung from a point, mirrored for its side.
+    #[serde(default)]
+    pub(crate) branches: Vec<RawBranch>,
+    /// The point of `end_jacobian` (default: `end`, else the chain's last point).
+    #[serde(default)]
+    pub(crate) end_effector: Option<String>,
+}
+
+/// A module list written once for the layout's `written_for` side, with its
+/// own end point, extra points and bodies; every name in it is local.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawLimb {
+    /// What the limb is (documentation only).
+    #[serde(default)]
+    #[allow(dead_code)]
+    pub(crate) doc: String,
+    /// Its modules, from its root outwards.
+    pub(crate) chain: Vec<RawModule>,
+    /// Name of the point at the end of its last connector.
+    #[serde(default)]
+    pub(crate) end: Option<String>,
+    /// Extra named points on its bodies.
+    #[serde(default)]
+    pub(crate) points: Vec<RawPoint>,
+    /// Extra rigid bodies on its bodies.
+    #[serde(default)]
+    pub(crate) bodies: Vec<RawExtraBody>,
+}
+
+/// One instance of a limb: where it hangs, which side it is built for and
+/// how its names are told apart from the other instances'.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawBranch {
+    /// The limb's name (a key of `limbs`).
+    pub(crate) limb: String,
+    /// The point the limb's first joint hangs from.
+    pub(crate) parent: String,
+    /// From `parent` to the first joint, in the parent body's frame, written
+    /// for `written_for` (mirrored with the limb) \[m\].
+    #[serde(default)]
+    pub(crate) base: Option<Vec<Scalar>>,
+    /// `left` or `right` (default: `written_for`): the other side mirrors it.
+    #[serde(default)]
+    pub(crate) side: Option<String>,
+    /// Appended to every name of the limb (points, coordinates, bodies).
+    pub(crate) suffix: String,
 }
 
 /// A named mask of the combined dynamics: the coordinates whose torque is given.

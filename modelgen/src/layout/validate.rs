@@ -39,10 +39,18 @@ fn check_counts(ctx: &Checker<'_>, raw: &RawLayout, limits: &Limits) -> Result<(
         ("contacts", "contacts", raw.contacts.len()),
         ("interaction_points", "interaction points", raw.interaction_points.len()),
         ("hybrid", "named hybrid masks", raw.hybrid.len()),
+        ("limbs", "limbs", raw.limbs.0.len()),
+        ("branches", "branches", raw.branches.len()),
     ] {
         if count > limits.max_entries {
             return Err(Error::TooManyEntries { site: ctx.site(path), what, count, limit: limits.max_entries });
         }
+    }
+    // Every limb's modules are expanded once per branch using it.
+    let uses = |name: &str| raw.branches.iter().filter(|b| b.limb == name).count();
+    let modules = raw.chain.len() + raw.limbs.0.iter().map(|(n, l)| l.chain.len() * uses(n)).sum::<usize>();
+    if modules > limits.max_modules {
+        return Err(Error::TooManyModules { site: ctx.site("branches"), count: modules, limit: limits.max_modules });
     }
     Ok(())
 }
