@@ -13,4 +13,5 @@ pub const SHIPPED: &[(&str, &str, &str)] = &[
     ("shoulder_elbow.yaml", "right", "shoulder_elbow"),
     ("scara.yaml", "right", "scara"),
     ("upper_limb.yaml", "left", "upper_limb_left"),
+    ("bilateral.yaml", "right", "bilateral"),
 ];

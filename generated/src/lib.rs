@@ -53,3 +53,7 @@ layout_module!(
     /// The paper's SCARA arm, RRPR (eq. 1).
     scara
 );
+layout_module!(
+    /// Two of the paper's arms on one trunk, the left mirrored from the right: a tree, 14 DOF.
+    bilateral
+);

@@ -314,6 +314,7 @@ property_tests! {
     wrist: wrist, "wrist.yaml", Right, masses [m_motor, m_conn], 50;
     shoulder_elbow: shoulder_elbow, "shoulder_elbow.yaml", Right, masses [m_motor, m_conn], 60;
     scara: scara, "scara.yaml", Right, masses [m1, m2, m3, m4], 70;
+    bilateral: bilateral, "bilateral.yaml", Right, masses [m_motor, m_conn, body_mass], 75;
 }
 
 macro_rules! simulation_tests {

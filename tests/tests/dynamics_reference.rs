@@ -129,7 +129,11 @@ impl Report {
 /// Compares every dynamics function of `module` with the reference for `file` / `side`.
 fn run(module: DynamicsModule, file: &str, side: Side, seed: u64) {
     let layout = adapter::load_layout(file, side);
-    let label = format!("{} ({file}, {side:?})", layout.name);
+    run_layout(module, &layout, &format!("{} ({file}, {side:?})", layout.name), seed);
+}
+
+/// [`run`] for a layout given as such (a test layout under `tests/layouts/`).
+fn run_layout(module: DynamicsModule, layout: &Layout, label: &str, seed: u64) {
     let per_size = STATES_PER_LAYOUT.div_ceil(layout.sizes.len());
     let mut report = Report(Vec::new());
     let mut states = 0;
@@ -269,6 +273,38 @@ dynamics_tests! {
     wrist_dynamics: wrist, [b_joint, fc_joint], "wrist.yaml", Right, 500;
     shoulder_elbow_dynamics: shoulder_elbow, [b_joint, fc_joint], "shoulder_elbow.yaml", Right, 600;
     scara_dynamics: scara, [], "scara.yaml", Right, 700;
+    bilateral_dynamics: bilateral, [b_joint, fc_joint, c_skin, f_skin], "bilateral.yaml", Right, 800;
+}
+
+#[allow(dead_code, unreachable_pub, missing_docs)]
+mod three_branch {
+    modelgen_macros::model!("layouts/three_branch.yaml");
+}
+
+#[allow(dead_code, unreachable_pub, missing_docs)]
+mod three_branch_absolute {
+    modelgen_macros::model!("layouts/three_branch_absolute.yaml");
+}
+
+/// A test layout under `tests/layouts/`.
+fn test_layout(file: &str) -> Layout {
+    let path = format!("{}/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
+    Layout::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// A tree with three branches from a turning trunk (serial convention), with
+/// friction, skin friction and interaction points on three branches.
+#[test]
+fn three_branch_dynamics() {
+    let layout = test_layout("three_branch.yaml");
+    run_layout(emitted_dynamics!(three_branch, []), &layout, "three_branch (serial)", 810);
+}
+
+/// The same tree in the absolute convention.
+#[test]
+fn three_branch_absolute_dynamics() {
+    let layout = test_layout("three_branch_absolute.yaml");
+    run_layout(emitted_dynamics!(three_branch_absolute, []), &layout, "three_branch (absolute)", 820);
 }
 
 /// The adapter's parallel-axis combination is exact: a chain where every mass

@@ -125,4 +125,5 @@ hybrid_tests! {
     wrist_hybrid: wrist, [b_joint, fc_joint], "wrist.yaml", Right, 1500;
     shoulder_elbow_hybrid: shoulder_elbow, [b_joint, fc_joint], "shoulder_elbow.yaml", Right, 1600;
     scara_hybrid: scara, [], "scara.yaml", Right, 1700;
+    bilateral_hybrid: bilateral, [b_joint, fc_joint, c_skin, f_skin], "bilateral.yaml", Right, 1800;
 }

@@ -159,6 +159,7 @@ interpreter_tests! {
     wrist_interpreter: wrist, "wrist.yaml", Right, 15;
     shoulder_elbow_interpreter: shoulder_elbow, "shoulder_elbow.yaml", Right, 16;
     scara_interpreter: scara, "scara.yaml", Right, 17;
+    bilateral_interpreter: bilateral, "bilateral.yaml", Right, 18;
 }
 
 /// Every shipped layout file is covered by a test above (a new layout must be added).
@@ -171,7 +172,14 @@ fn every_shipped_layout_is_covered() {
         .filter(|f| f.ends_with(".yaml"))
         .collect();
     files.sort();
-    let covered =
-        ["elbow.yaml", "scara.yaml", "shoulder_elbow.yaml", "upper_limb.yaml", "upper_limb_serial.yaml", "wrist.yaml"];
+    let covered = [
+        "bilateral.yaml",
+        "elbow.yaml",
+        "scara.yaml",
+        "shoulder_elbow.yaml",
+        "upper_limb.yaml",
+        "upper_limb_serial.yaml",
+        "wrist.yaml",
+    ];
     assert_eq!(files, covered);
 }

@@ -131,8 +131,13 @@ fn compare_fd(
 /// Runs both comparisons for one module over all presets and prints the worst cases.
 fn run(module: Module, file: &str, side: Side, seed: u64) {
     let layout = adapter::load_layout(file, side);
+    run_layout(module, &layout, &format!("{} ({file}, {side:?})", layout.name), seed);
+}
+
+/// [`run`] for a layout given as such (a test layout under `tests/layouts/`).
+fn run_layout(module: Module, layout: &Layout, label: &str, seed: u64) {
+    let layout = layout.clone();
     check_constants(&module.constants, &layout);
-    let label = format!("{} ({file}, {side:?})", layout.name);
     let per_size = STATES_PER_LAYOUT.div_ceil(layout.sizes.len());
     let (mut exact, mut finite) = (Worst::new(TOL), Worst::new(FD_TOL));
     let mut states = 0;
@@ -177,6 +182,36 @@ reference_tests! {
     wrist_matches_reference: wrist, "wrist.yaml", Right, 5000;
     shoulder_elbow_matches_reference: shoulder_elbow, "shoulder_elbow.yaml", Right, 6000;
     scara_matches_reference: scara, "scara.yaml", Right, 7000;
+    bilateral_matches_reference: bilateral, "bilateral.yaml", Right, 8000;
+}
+
+#[allow(dead_code, unreachable_pub, missing_docs)]
+mod three_branch {
+    modelgen_macros::model!("layouts/three_branch.yaml");
+}
+
+#[allow(dead_code, unreachable_pub, missing_docs)]
+mod three_branch_absolute {
+    modelgen_macros::model!("layouts/three_branch_absolute.yaml");
+}
+
+/// A test layout under `tests/layouts/`.
+fn test_layout(file: &str) -> Layout {
+    let path = format!("{}/layouts/{file}", env!("CARGO_MANIFEST_DIR"));
+    Layout::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// A tree with three branches from a turning trunk, serial convention.
+#[test]
+fn three_branch_matches_reference() {
+    run_layout(emitted_module!(three_branch), &test_layout("three_branch.yaml"), "three_branch (serial)", 8100);
+}
+
+/// The same tree in the absolute convention.
+#[test]
+fn three_branch_absolute_matches_reference() {
+    let layout = test_layout("three_branch_absolute.yaml");
+    run_layout(emitted_module!(three_branch_absolute), &layout, "three_branch (absolute)", 8200);
 }
 
 /// The emitted `Params::preset` of every module holds the layout's values, in
@@ -192,6 +227,7 @@ fn presets_are_the_layout_values() {
         (emitted_module!(modelgen_generated::wrist), "wrist.yaml", Side::Right),
         (emitted_module!(modelgen_generated::shoulder_elbow), "shoulder_elbow.yaml", Side::Right),
         (emitted_module!(modelgen_generated::scara), "scara.yaml", Side::Right),
+        (emitted_module!(modelgen_generated::bilateral), "bilateral.yaml", Side::Right),
     ];
     for (module, file, side) in modules {
         let layout = adapter::load_layout(file, side);

@@ -176,6 +176,7 @@ regressor_tests! {
     wrist_regressor: wrist, "wrist.yaml", Right, 1500;
     shoulder_elbow_regressor: shoulder_elbow, "shoulder_elbow.yaml", Right, 1600;
     scara_regressor: scara, "scara.yaml", Right, 1700;
+    bilateral_regressor: bilateral, "bilateral.yaml", Right, 1800;
 }
 
 /// Through modelgen's interpreter (which the emitted code equals, see
@@ -186,7 +187,14 @@ regressor_tests! {
 fn base_parameters_hold_at_random_parameter_values() {
     let mut rng = ChaCha8Rng::seed_from_u64(1900);
     let mut worst = Worst::new(TOL);
-    for file in ["upper_limb.yaml", "upper_limb_serial.yaml", "shoulder_elbow.yaml", "scara.yaml", "wrist.yaml"] {
+    for file in [
+        "upper_limb.yaml",
+        "upper_limb_serial.yaml",
+        "shoulder_elbow.yaml",
+        "scara.yaml",
+        "wrist.yaml",
+        "bilateral.yaml",
+    ] {
         let layout = adapter::load_layout(file, Side::Right);
         let model = modelgen::Model::new(&layout);
         let reg = model.regressor.as_ref().expect("a regressor");

@@ -4,8 +4,9 @@
 //! A module list (the layout's `chain`, or a limb's) expands in order; each
 //! module's joint sits at the end of the previous module's connector, unless
 //! the module names a `parent:` point defined above it, where its joint then
-//! sits (on that point's body, at that point's offset). Several modules naming
-//! one point are several chains from one body.
+//! sits (on that point's body, at that point's offset plus the module's
+//! `base:`, in that body's frame). Several modules naming one point are
+//! several chains from one body.
 //!
 //! A limb (`limbs: { arm: { chain, end, points, bodies } }`) is a module list
 //! written once for the layout's `written_for` side. Each entry of `branches:`
@@ -86,10 +87,21 @@ pub(super) fn expand_list(
                 Some(i) => {
                     let point = &out.points[list.first_point + i];
                     body = point.body;
-                    pending = point.offset.clone();
+                    pending = match &written.base {
+                        Some(v) => add3(point.offset.clone(), ctx.vector(&format!("{path}.base"), v)?),
+                        None => point.offset.clone(),
+                    };
                 }
                 None => return Err(missing_parent(ctx, raw, out, list, k, parent)),
             }
+        }
+        if written.base.is_some() && written.parent.is_none() {
+            return Err(ctx.invalid(
+                &format!("{path}.base"),
+                "`base:` only beside `parent:` (the offset from the parent point to the joint)",
+                "`base:` without `parent:`",
+                "add `parent: <point>`, or put the offset in the previous module's `connector:`",
+            ));
         }
         let m = renamed(written, list.suffix);
         body = module(ctx, out, &path, &m, ty, body, &mut pending)?;

@@ -167,6 +167,10 @@ pub(crate) struct RawModule {
     /// of the previous module's connector.
     #[serde(default)]
     pub(crate) parent: Option<String>,
+    /// With `parent:`, from that point to this module's joint, in its body's
+    /// frame (default zero) \[m\].
+    #[serde(default)]
+    pub(crate) base: Option<Vec<Scalar>>,
 }
 
 /// A joint's limits: `[lower, upper]` \[rad or m\], `velocity` \[rad/s or
