@@ -107,14 +107,6 @@ fn cases() -> Vec<(&'static str, String, &'static str, Vec<&'static str>)> {
             vec!["triangle inequality"],
         ),
         (
-            "branching",
-            arm_with(
-                "  <link name=\"b\"/><link name=\"c\"/>\n  <joint name=\"jb\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>\n  <joint name=\"jc\" type=\"prismatic\"><parent link=\"a\"/><child link=\"c\"/></joint>\n",
-            ),
-            "4:3",
-            vec!["link `a` has two children", "`jb`", "`jc`", "branching layouts are not supported yet"],
-        ),
-        (
             "zero axis",
             robot("  <link name=\"a\"/>\n  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"0 0 0\"/></joint>\n"),
             "5:79",
@@ -205,6 +197,32 @@ fn ros_semantics_massless_links_zero_inertia_and_fixed_leaves_as_points() {
     assert_eq!(layout.inertias.len(), 2);
     let tool = &layout.points[layout.point("tool_0").unwrap()];
     assert_eq!(tool.body, 1);
+}
+
+/// Two moving children of one link (and a second chain from the root) import
+/// as a tree: the second branch of each is a module with `parent:` and
+/// `base:`, the parent array is the URDF's, and the imported layout text
+/// validates on its own.
+#[test]
+fn branching_robots_import_as_trees() {
+    let text = robot(&format!(
+        "{ARM}  <link name=\"b\"><inertial><mass value=\"0.5\"/><inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"/></inertial></link>
+  <link name=\"c\"><inertial><mass value=\"0.4\"/><inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"/></inertial></link>
+  <link name=\"d\"><inertial><mass value=\"0.3\"/><inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"/></inertial></link>
+  <joint name=\"jb\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><origin xyz=\"0 0.1 0.2\"/><axis xyz=\"1 0 0\"/></joint>
+  <joint name=\"jc\" type=\"prismatic\"><parent link=\"a\"/><child link=\"c\"/><origin xyz=\"0 -0.1 0.2\"/><axis xyz=\"0 0 1\"/></joint>
+  <joint name=\"jd\" type=\"revolute\"><parent link=\"base\"/><child link=\"d\"/><origin xyz=\"0.5 0 0\"/><axis xyz=\"0 1 0\"/></joint>
+"
+    ));
+    let layout = import(&text).unwrap_or_else(|e| panic!("{e}"));
+    let coords: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(coords, ["j1", "jb", "jc", "jd"]);
+    let parents: Vec<usize> = layout.joints.iter().map(|j| j.parent).collect();
+    assert_eq!(parents, [0, 1, 1, 0], "jb and jc on link a's body, jd on the ground");
+    let yaml = modelgen::urdf_import::to_layout_yaml(&text, "case.urdf", &Limits::default()).unwrap();
+    assert!(yaml.contains("    parent: \"a\"\n") && yaml.contains("    parent: \"base\"\n"), "{yaml}");
+    let again = Layout::from_yaml(&yaml, "imported.yaml").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(again.joints, layout.joints);
 }
 
 #[test]

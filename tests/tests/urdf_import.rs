@@ -4,7 +4,7 @@
 //! through modelgen's interpreter for all three robots and through the code
 //! the `model!` macro emits from the Panda's `.urdf` — equal the independent
 //! reference `reference::urdf_tree` (urdf-rs, homogeneous transforms and
-//! spatial RNEA in the URDF's own link frames) to 1e-10 relative at seeded
+//! spatial RNEA in the URDF's own link frames; Baxter is a tree) to 1e-10 relative at seeded
 //! random states; import → `modelgen urdf` export → import gives the same
 //! numbers; and bad input is refused with the file, line and column.
 
@@ -83,9 +83,9 @@ fn reference_values(tree: &UrdfTree, s: &State) -> Vec<(&'static str, Vec<f64>)>
     ]
 }
 
-/// The imported layout of `file` against the reference at [`STATES`] states;
+/// The imported layout of `file` against the reference at `states` states;
 /// returns the number of points compared by name.
-fn check_robot(file: &str, dof: usize, seed: u64) -> usize {
+fn check_robot(file: &str, dof: usize, seed: u64, states: usize) -> usize {
     let layout = Layout::from_file(path(file)).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(layout.dof(), dof, "{file}");
     assert_eq!(layout.file, path(file), "the layout is named after the URDF file");
@@ -102,7 +102,7 @@ fn check_robot(file: &str, dof: usize, seed: u64) -> usize {
         .collect();
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut worst = Worst::new(TOL);
-    for n in 0..STATES {
+    for n in 0..states {
         let s = adapter::random_state(&mut rng, &layout);
         let positions = interpreted.eval("positions", &s);
         for (k, name) in &points {
@@ -123,13 +123,13 @@ fn check_robot(file: &str, dof: usize, seed: u64) -> usize {
 
 #[test]
 fn imported_panda_matches_the_urdf_reference() {
-    let points = check_robot("panda_arm_hand.urdf", 7, 1801);
+    let points = check_robot("panda_arm_hand.urdf", 7, 1801, STATES);
     assert_eq!(points, 11, "panda_link0..8, hand and tcp are points");
 }
 
 #[test]
 fn imported_ur5_matches_the_urdf_reference() {
-    let points = check_robot("ur5_robot.urdf", 6, 1802);
+    let points = check_robot("ur5_robot.urdf", 6, 1802, STATES);
     // `base_link` is renamed (`base_link_2`, the URDF export's ground link is `base_link`).
     assert_eq!(points, 10);
 }
@@ -137,8 +137,23 @@ fn imported_ur5_matches_the_urdf_reference() {
 #[test]
 fn imported_kinova_matches_the_urdf_reference() {
     // Continuous joints, rpy with yaw and pitch, and fixed fingers with mass lumped into link 6.
-    let points = check_robot("kinova.urdf", 6, 1803);
+    let points = check_robot("kinova.urdf", 6, 1803, STATES);
     assert_eq!(points, 13);
+}
+
+/// A fixed-base two-arm tree: Rethink Robotics' Baxter, three branches from
+/// its torso (head pan and two 7-DOF arms), 15 DOF.
+#[test]
+fn imported_baxter_tree_matches_the_urdf_reference() {
+    // Fewer states: the interpreter is slow on 15 DOF, and 100 states already
+    // cover every joint of the three branches.
+    let points = check_robot("baxter.urdf", 15, 1805, 100);
+    assert_eq!(points, 49, "every link is a point (the root `base` is the origin)");
+    let layout = Layout::from_file(path("baxter.urdf")).unwrap();
+    // Both arms and the head hang from the ground body (the torso is fixed).
+    let roots: Vec<&str> =
+        layout.coordinates.iter().filter(|c| layout.joints[c.joint].parent == 0).map(|c| c.name.as_str()).collect();
+    assert_eq!(roots, ["head_pan", "right_s0", "left_s0"]);
 }
 
 #[allow(dead_code, unreachable_pub, missing_docs, clippy::all)]
@@ -188,7 +203,7 @@ fn emitted_panda_from_the_macro_matches_the_urdf_reference() {
 /// but every original point is still there).
 #[test]
 fn round_trip_import_export_import_gives_the_same_model() {
-    for (k, file) in ["panda_arm_hand.urdf", "ur5_robot.urdf", "kinova.urdf"].iter().enumerate() {
+    for (k, file) in ["panda_arm_hand.urdf", "ur5_robot.urdf", "kinova.urdf", "baxter.urdf"].iter().enumerate() {
         let first = Layout::from_file(path(file)).unwrap();
         let exported = modelgen::urdf::to_urdf(&first, first.default_size).unwrap();
         let second = Layout::from_urdf_with(&exported, "exported.urdf", &modelgen::Limits::default())

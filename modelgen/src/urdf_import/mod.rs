@@ -28,9 +28,11 @@
 //! and each becomes a named point at its frame's origin. Masses welded to the
 //! root never move and are dropped.
 //!
-//! Only chains: the moving joints must lie on one path from the root. Fixed
-//! side branches are fine (lumped as above); two branches that each hold a
-//! moving joint are refused, naming the link where they part.
+//! Trees too: the bodies are written in preorder from the root (children in
+//! document order); a body whose parent body is not the one written just
+//! before it (a second branch, e.g. the other arm of a two-arm robot) is a
+//! module with `parent:` (its parent body's point) and `base:` (the joint's
+//! offset from that body's origin). Fixed side branches are lumped as above.
 //!
 //! ## Names
 //! Coordinates are the URDF joint names, points the URDF link names (the
@@ -166,18 +168,6 @@ pub enum ImportError {
         /// The second.
         second: String,
     },
-    /// Two branches of the tree both hold moving joints.
-    #[error("{site}: link `{link}` has two children that carry moving joints, `{first}` and `{second}`: branching layouts are not supported yet\n  hint: import one chain at a time (remove one branch, or make its joints fixed); fixed branches are fine, they move with their link")]
-    Branching {
-        /// Where the link is.
-        site: Site,
-        /// The link with two moving branches.
-        link: String,
-        /// The first child joint leading to a moving joint.
-        first: String,
-        /// The second.
-        second: String,
-    },
     /// The description has no revolute, continuous or prismatic joint.
     #[error("{site}: robot `{robot}` has no moving joint, so the model would have no coordinate\n  hint: a layout needs at least one revolute, continuous or prismatic joint")]
     NoMovingJoint {
@@ -272,7 +262,6 @@ impl ImportError {
             | ImportError::UnknownLink { site, .. }
             | ImportError::Cycle { site, .. }
             | ImportError::SeveralRoots { site, .. }
-            | ImportError::Branching { site, .. }
             | ImportError::NoMovingJoint { site, .. }
             | ImportError::ZeroAxis { site, .. }
             | ImportError::LimitOrder { site, .. }

@@ -1,4 +1,5 @@
-//! The URDF tree → the layout's chain at the zero pose.
+//! The URDF tree → the layout's modules at the zero pose (a chain, or a tree
+//! whose branches the layout writes with `parent:`).
 //!
 //! Each link `L` gets its zero-pose ground orientation and position by
 //! composing the joint origins from the root, `R_L = R_P · Rpy(rpy_J)` and
@@ -15,11 +16,14 @@ use super::read::{self, Kind, Pos, Robot};
 use super::ImportError;
 use nalgebra::{Matrix3, SymmetricEigen, Vector3};
 
-/// One moving joint and the body it creates, in chain order.
+/// One moving joint and the body it creates, in preorder from the root
+/// (children in document order), so that every parent body comes first.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Body {
     /// The moving joint (index into `Robot::joints`).
     pub(super) joint: usize,
+    /// The body it hangs from: 0 for the ground, else `1 + ` index into `Imported::bodies`.
+    pub(super) parent: usize,
     /// Its child link (index into `Robot::links`), where the body's origin is.
     pub(super) link: usize,
     /// The joint's position from its parent body's origin, ground axes \[m\].
@@ -55,7 +59,7 @@ pub(super) struct Welded {
     pub(super) offset: Vector3<f64>,
 }
 
-/// The chain the layout writer prints.
+/// The bodies the layout writer prints.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Imported {
     /// The root link (the ground).
@@ -192,21 +196,8 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
     if !moving_below[root] {
         return Err(ImportError::NoMovingJoint { site: robot_site, robot: robot.name.clone() });
     }
-    for &l in &order {
-        let mut moving =
-            children[l].iter().filter(|&&j| robot.joints[j].kind != Kind::Fixed || moving_below[ends[j].1]);
-        if let (Some(&a), Some(&b)) = (moving.next(), moving.next()) {
-            let link = &robot.links[l];
-            return Err(ImportError::Branching {
-                site: read::site(file, link.pos, &read::path_of("link", &link.name)),
-                link: link.name.clone(),
-                first: robot.joints[a].name.clone(),
-                second: robot.joints[b].name.clone(),
-            });
-        }
-    }
-    // Bodies in preorder, which on one moving path is the chain order; each
-    // link's position from its body's origin, `rel_L = rel_P + R_P · xyz_J`
+    // Bodies in preorder (each after its parent body); each link's position
+    // from its body's origin, `rel_L = rel_P + R_P · xyz_J`
     // (0 for a body's own link), so that a plain chain keeps its decimals.
     let mut body_of = vec![0usize; n];
     let mut rel = vec![Vector3::zeros(); n];
@@ -222,6 +213,7 @@ pub(super) fn build(robot: &Robot, file: &str) -> Result<Imported, ImportError> 
             } else {
                 bodies.push(Body {
                     joint: j,
+                    parent: body_of[parent],
                     link: l,
                     offset: clean(offset),
                     axis: clean(pose[l] * joint.axis).normalize(),

@@ -1,4 +1,4 @@
-//! The imported chain → layout YAML text: names from [`super::names`], every
+//! The imported chain or tree → layout YAML text: names from [`super::names`], every
 //! non-zero number a parameter (exact zeros literal `0`), numbers printed in
 //! Rust's shortest round-trip form so that the layout holds the URDF's values
 //! bit for bit (after the zero-pose composition of [`super::tree`]).
@@ -100,8 +100,9 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         imported.bodies.iter().map(|b| coordinates.fresh(&robot.joints[b.joint].name)).collect();
 
     let mut params = Params { namer: Namer::new(true), entries: Vec::new() };
+    let body_link = |b: usize| if b == 0 { imported.root } else { imported.bodies[b - 1].link };
     let joint_doc = |k: usize| {
-        let parent = if k == 0 { link_name(imported.root) } else { link_name(imported.bodies[k - 1].link) };
+        let parent = link_name(body_link(imported.bodies[k].parent));
         format!("URDF joint `{}`: origin from link `{parent}`'s", robot.joints[imported.bodies[k].joint].name)
     };
     let offsets: Vec<String> = (0..imported.bodies.len())
@@ -115,7 +116,15 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         let _ = writeln!(chain, "    joint: {}", quoted(&body_points[k]));
         let _ = writeln!(chain, "    coordinate: {}", quoted(&coordinate_names[k]));
         let _ = writeln!(chain, "    axis: [{}, {}, {}]", number(a.x), number(a.y), number(a.z));
-        if let Some(next) = offsets.get(k + 1) {
+        // The next body in preorder hangs from this one when this one has
+        // moving descendants: its offset is this module's link. A body that
+        // hangs elsewhere (a second branch) names its parent body's point.
+        if k > 0 && body.parent != k {
+            let on = if body.parent == 0 { &origin } else { &body_points[body.parent - 1] };
+            let _ = writeln!(chain, "    parent: {}", quoted(on));
+            let _ = writeln!(chain, "    base: {}", offsets[k]);
+        }
+        if let Some(next) = offsets.get(k + 1).filter(|_| imported.bodies[k + 1].parent == k + 1) {
             let _ = writeln!(chain, "    link: {next}");
         }
         let limit = &robot.joints[body.joint].limit;
