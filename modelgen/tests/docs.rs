@@ -24,6 +24,36 @@ fn the_layout_doc_example_validates() {
     assert_eq!(layout.parameter_values(layout.default_size), vec![0.2883, 0.05]);
 }
 
+/// The tree example of docs/layout.md validates and is what its text says:
+/// six coordinates in module order, both arms on the neck's body, the left
+/// arm the mirror image of the right, `end_jacobian` at the right hand.
+#[test]
+fn the_layout_doc_tree_example_validates() {
+    let doc = std::fs::read_to_string(root().join("docs/layout.md")).unwrap();
+    let section = doc.find("## Trees (branching layouts)").expect("the trees section");
+    let start = section + doc[section..].find("```yaml\n").expect("a yaml block") + 8;
+    let end = start + doc[start..].find("```").unwrap();
+    let layout = modelgen::Layout::from_yaml(&doc[start..end], "docs/layout.md").unwrap_or_else(|e| panic!("{e}"));
+    let coords: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(coords, ["psi", "lift", "shoulder_r", "elbow_r", "shoulder_l", "elbow_l"]);
+    let neck = layout.points[layout.point("neck").unwrap()].body;
+    let parent = |c: &str| layout.joints[layout.coordinates.iter().find(|x| x.name == c).unwrap().joint].parent;
+    assert_eq!([parent("lift"), parent("shoulder_r"), parent("shoulder_l")], [neck; 3]);
+    let values = layout.parameter_values(0);
+    let joint = |c: &str| &layout.joints[layout.coordinates.iter().find(|x| x.name == c).unwrap().joint];
+    let origin = |c: &str| joint(c).origin.clone().map(|e| e.eval(&values));
+    let (right, left) = (origin("shoulder_r"), origin("shoulder_l"));
+    assert_eq!(right, [0.0, 0.18, 0.0], "w along y from the neck");
+    assert_eq!([right[0], -right[1], right[2]], left, "the left shoulder is the mirror image");
+    let axis = |c: &str| match joint(c).kind {
+        modelgen::layout::JointKind::Revolute { axis } => axis.into_inner(),
+        k => panic!("{k:?}"),
+    };
+    // A revolute axis a maps to −S a: the shoulder's x (in the mirror plane) to −x.
+    assert_eq!(axis("shoulder_l"), -axis("shoulder_r"));
+    assert_eq!(layout.points[layout.end_point].name, "hand_r");
+}
+
 #[test]
 fn the_serial_twin_differs_only_in_name_doc_and_convention() {
     let read = |f: &str| std::fs::read_to_string(root().join("generated/layouts").join(f)).unwrap();

@@ -25,7 +25,7 @@ base: [0.02, -0.01, 0.1]
 chain:
   - { module: rotary, joint: waist, coordinate: psi, axis: z, link: [0, 0.01, h], fixed: neck, connector: [0, 0, 0.05],
       link_body: { mass: 6.0, com: [0.01, 0, "h/2"], inertia: [0.30, 0.28, 0.05, 0.004, -0.003, 0.002] } }
-  - { module: slider, joint: head, coordinate: lift, parent: neck, link: [0.03, 0, 0.12],
+  - { module: slider, joint: head, coordinate: lift, parent: neck, base: [0.01, 0, 0.02], link: [0.03, 0, 0.12],
       link_body: { mass: 1.3, com: [0.02, 0.01, 0.06], inertia: [0.006, 0.005, 0.004, 0.0003, 0.0002, -0.0001] } }
 limbs:
   arm:

@@ -12,7 +12,10 @@
 //! A module instance expands into its actuated joint (named `joint`, the body
 //! moved by the coordinate), then, when `fixed` names one, a fixed joint at the
 //! end of the `link` vector (its body carries the `connector`). The next
-//! module's joint sits at the end of the connector.
+//! module's joint sits at the end of the connector, unless it names a
+//! `parent:` point: then the layout is a tree, and the limbs of `branches:`
+//! hang from named points too (see `branch.rs`). Bodies are numbered in
+//! expansion order, so a joint's parent body always comes before its child.
 //!
 //! ## Conventions
 //! - [`Convention::Serial`] (URDF): `R_child = R_parent · Rot(axis, q)`.
