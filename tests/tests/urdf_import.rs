@@ -156,6 +156,40 @@ fn imported_baxter_tree_matches_the_urdf_reference() {
     assert_eq!(roots, ["head_pan", "right_s0", "left_s0"]);
 }
 
+/// The other direction for a tree: `modelgen urdf` of the three-branch test
+/// layout (serial; turning trunk, head slider, two mirrored arms with a finger
+/// branch), read by the reference with urdf-rs, has the layout's positions,
+/// `M`, `C q̇`, `g` and rigid-body torque (the layout's friction is not URDF).
+#[test]
+fn exported_tree_layout_matches_the_urdf_reference() {
+    let file = format!("{}/layouts/three_branch.yaml", env!("CARGO_MANIFEST_DIR"));
+    let layout = Layout::from_file(&file).unwrap_or_else(|e| panic!("{e}"));
+    let exported = modelgen::urdf::to_urdf(&layout, layout.default_size).unwrap();
+    let names: Vec<&str> = layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    let tree = UrdfTree::from_urdf(&exported, &names);
+    let interpreted = Interpreted::new(&layout);
+    let mut rng = ChaCha8Rng::seed_from_u64(1806);
+    let mut worst = Worst::new(TOL);
+    for n in 0..STATES {
+        let s = adapter::random_state(&mut rng, &layout);
+        let positions = interpreted.eval("positions", &s);
+        for (k, p) in layout.points.iter().enumerate().skip(1) {
+            // The export gives every point a frame link named after it.
+            let want = tree.link_position(&p.name, &s.q);
+            worst.check_scaled(&positions[3 * k..3 * k + 3], want.as_slice(), 1.0, || {
+                format!("three_branch.urdf, state #{n} ({s}): position of {}", p.name)
+            });
+        }
+        for (function, want) in reference_values(&tree, &s).into_iter().take(4) {
+            let scale = want.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let at = || format!("three_branch.urdf, state #{n} ({s}): {function}");
+            worst.check_scaled(&interpreted.eval(function, &s), &want, scale, at);
+        }
+    }
+    println!("three_branch.urdf: {}", worst.summary());
+    worst.assert_ok("the exported tree vs the URDF reference");
+}
+
 #[allow(dead_code, unreachable_pub, missing_docs, clippy::all)]
 mod panda {
     modelgen_macros::model!("urdf/panda_arm_hand.urdf");
