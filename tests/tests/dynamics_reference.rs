@@ -139,11 +139,11 @@ fn run_layout(module: DynamicsModule, layout: &Layout, label: &str, seed: u64) {
     let mut states = 0;
     for size in 0..layout.sizes.len() {
         let params = layout.parameter_values(size);
-        let chain = adapter::dynamic_chain_from_layout(&layout, &params);
-        let interaction = adapter::interaction_points_from_layout(&layout, &params);
+        let chain = adapter::dynamic_chain_from_layout(layout, &params);
+        let interaction = adapter::interaction_points_from_layout(layout, &params);
         let mut rng = ChaCha8Rng::seed_from_u64(seed + size as u64);
         for n in 0..per_size {
-            let input = adapter::random_dynamics_input(&mut rng, &layout, FORCE, TORQUE);
+            let input = adapter::random_dynamics_input(&mut rng, layout, FORCE, TORQUE);
             let (q, qd, qdd) = (&input.state.q, &input.state.qd, &input.state.qdd);
             let preset = &layout.sizes[size].name;
             let at = || format!("{label}, size {preset}, state #{n} ({input})");
@@ -157,7 +157,7 @@ fn run_layout(module: DynamicsModule, layout: &Layout, label: &str, seed: u64) {
             let g_ref = reference::gravity_torque(&chain, q);
             let id_ref = reference::rnea(&chain, q, qd, qdd);
             let bias_ref = reference::rnea(&chain, q, qd, &zero);
-            let fric_ref = friction_reference(&layout, &params, &chain, q, qd);
+            let fric_ref = friction_reference(layout, &params, &chain, q, qd);
             let ext_ref = external_reference(&chain, &interaction, q, &input.forces);
             let extra = &fric_ref - &ext_ref - &input.lambda;
 
