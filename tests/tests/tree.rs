@@ -5,7 +5,8 @@
 //!   ancestor of the other's, by the layout's parent array), the model's
 //!   `M[i][j]` is the constant 0 and the emitted `mass_matrix` returns exactly
 //!   `0.0` there — for the shipped `bilateral.yaml` and the three-branch test
-//!   layouts (serial and absolute convention).
+//!   layouts (serial and absolute convention); the bilateral's unrolled solve
+//!   costs exactly twice a single arm's.
 //! * The bilateral layout is the paper's arm twice: at `q = [q_arm, q_arm]`,
 //!   with the left arm's interaction forces the mirror images `S F` of the
 //!   right arm's, its right half is `upper_limb` moved to the right shoulder
@@ -112,12 +113,18 @@ fn emitted_zeros(layout: &Layout, pairs: &[(usize, usize)], m: impl Fn(&[f64]) -
     }
 }
 
-/// Bilateral: the two arms share no moving body, so all 2 · 7 · 7 cross entries vanish.
+/// Bilateral: the two arms share no moving body, so all 2 · 7 · 7 cross
+/// entries vanish, and the unrolled LDLᵀ skips them: it costs exactly two
+/// single arms' (no fill-in across the branches).
 #[test]
 fn bilateral_branch_zeros_are_structural() {
     let layout = adapter::load_layout("bilateral.yaml", modelgen::Side::Right);
     let pairs = structural_zeros(&layout, 2 * 7 * 7);
     emitted_zeros(&layout, &pairs, emitted_m!(bilateral), 10);
+    let single = adapter::load_layout("upper_limb.yaml", modelgen::Side::Right);
+    let one = modelgen::emit::solve_cost(&Model::new(&single));
+    let two = modelgen::emit::solve_cost(&Model::new(&layout));
+    assert_eq!(two, one.map(|c| 2 * c), "solve_mass_matrix [add, mul, div]: bilateral vs upper_limb");
 }
 
 /// Three branches on a turning trunk: head (1 coordinate) and two arms (5 each)
