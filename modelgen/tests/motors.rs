@@ -93,3 +93,43 @@ fn the_urdf_export_writes_each_motor_as_a_transmission() {
     let urdf = modelgen::urdf::to_urdf(&Layout::from_yaml(&bare, "x.yaml").unwrap(), 1).unwrap();
     assert!(!urdf.contains("drake") && !urdf.contains("transmission"), "{urdf}");
 }
+
+/// Export → import keeps the motors (Drake's rotor inertia and gear ratio in
+/// the transmission; its motor-side friction has no URDF element), and a ROS
+/// transmission without a rotor inertia adds none.
+#[test]
+fn urdf_transmissions_with_a_rotor_inertia_import_as_motors() {
+    let layout = Layout::from_yaml(LAYOUT, "geared_pin.yaml").unwrap();
+    let urdf = modelgen::urdf::to_urdf(&layout, 1).unwrap();
+    let back = Layout::from_urdf_with(&urdf, "geared_pin.urdf", &modelgen::Limits::default()).unwrap();
+    let values = back.parameter_values(back.default_size);
+    let motors: Vec<(f64, f64)> = back
+        .joints
+        .iter()
+        .filter_map(|j| j.motor.as_ref())
+        .map(|m| (m.rotor_inertia.eval(&values), m.gear_ratio.eval(&values)))
+        .collect();
+    assert_eq!(motors, [(0.00003, 100.0), (0.000002, 50.0)]);
+    let (a, b) = (modelgen::Model::new(&layout.with_folded_parameters(1)), modelgen::Model::new(&back));
+    let q = [0.4, -0.7];
+    let zero = [0.0; 2];
+    let folded = modelgen::expr::Env { params: &[], q: &q, qd: &zero, qdd: &zero, ext: &[] };
+    let imported = modelgen::expr::Env { params: &values, ..folded };
+    for i in 0..2 {
+        let x = a.pool.eval_one(a.dynamics.mass_matrix[i][i], &folded);
+        let y = b.pool.eval_one(b.dynamics.mass_matrix[i][i], &imported);
+        assert!((x - y).abs() <= 1e-12 * x.abs(), "M_{i}{i}: {x} vs {y}");
+    }
+    // ROS's own transmissions (UR5: mechanicalReduction 1, no rotor inertia) add no motor.
+    let ur5 = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/urdf/ur5_robot.urdf");
+    let ur5 = Layout::from_file(ur5).unwrap();
+    assert!(ur5.joints.iter().all(|j| j.motor.is_none()));
+    // A transmission naming no moving joint is refused at its place.
+    let bad = urdf.replacen(
+        "<joint name=\"q1\">\n      <hardwareInterface>",
+        "<joint name=\"nope\">\n      <hardwareInterface>",
+        1,
+    );
+    let e = Layout::from_urdf_with(&bad, "bad.urdf", &modelgen::Limits::default()).unwrap_err().to_string();
+    assert!(e.contains("bad.urdf:") && e.contains("nope"), "{e}");
+}

@@ -73,6 +73,9 @@ pub(super) struct Joint {
     /// Its `<limit>` as used: position range (not for `continuous`, nor
     /// `0 0`, a common stand-in for none), positive speed and effort.
     pub(super) limit: Limit,
+    /// `(rotor inertia, gear ratio)` of the motor a `<transmission>` gives it
+    /// (see [`read_transmission`]).
+    pub(super) motor: Option<(f64, f64)>,
 }
 
 /// The parts of a `<limit>` the importer keeps (see [`Joint::limit`]).
@@ -218,6 +221,7 @@ pub(super) fn read(text: &str, file: &str, limits: &Limits) -> Result<Robot, Imp
     }
     let mut links: Vec<Link> = Vec::new();
     let mut joints: Vec<Joint> = Vec::new();
+    let mut transmissions = Vec::new();
     for node in root.children().filter(|c| c.is_element()) {
         match node.tag_name().name() {
             "link" => {
@@ -244,8 +248,22 @@ pub(super) fn read(text: &str, file: &str, limits: &Limits) -> Result<Robot, Imp
                 }
                 joints.push(joint);
             }
-            // Materials, transmissions, gazebo tags, …: not part of the dynamics.
+            "transmission" => transmissions.extend(read_transmission(&ctx, node)?),
+            // Materials, gazebo tags, …: not part of the dynamics.
             _ => {}
+        }
+    }
+    // Transmissions may come before their joints: attached once all are read.
+    for (joint, pos, rotor_inertia, gear_ratio) in transmissions {
+        match joints.iter_mut().find(|j| j.name == joint) {
+            Some(j) if j.kind != Kind::Fixed => j.motor = Some((rotor_inertia, gear_ratio)),
+            _ => {
+                return Err(ImportError::Missing {
+                    site: ctx.site(pos, "/robot/transmission/joint"),
+                    what: format!("a revolute or prismatic joint `{joint}` for the transmission's motor"),
+                    hint: "name one of the robot's moving joints in the transmission's <joint name=\"…\">".into(),
+                })
+            }
         }
     }
     Ok(Robot { name, pos: ctx.pos(root), links, joints })
@@ -400,7 +418,43 @@ fn read_joint(ctx: &Ctx<'_, '_>, node: Node<'_, '_>) -> Result<Joint, ImportErro
         limit.velocity = get("velocity")?.filter(|v| *v > 0.0);
         limit.effort = get("effort")?.filter(|v| *v > 0.0);
     }
-    Ok(Joint { name, pos, kind, parent, parent_pos, child: child_name, child_pos, origin, axis, limit })
+    Ok(Joint { name, pos, kind, parent, parent_pos, child: child_name, child_pos, origin, axis, limit, motor: None })
+}
+
+/// A `<transmission>`'s motor: its joint's name and position, and `(rotor
+/// inertia, gear ratio)` when its `<actuator>` gives Drake's
+/// `<drake:rotor_inertia value>` (the gear ratio from `<drake:gear_ratio
+/// value>`, else ROS's `<mechanicalReduction>`, else 1). A ROS transmission
+/// without a rotor inertia adds nothing to the dynamics: `None`.
+#[allow(clippy::type_complexity)]
+fn read_transmission(ctx: &Ctx<'_, '_>, node: Node<'_, '_>) -> Result<Option<(String, Pos, f64, f64)>, ImportError> {
+    let name = node.attribute("name").unwrap_or("");
+    let path = named_path("transmission", name);
+    let (Some(joint), Some(actuator)) = (child(node, "joint"), child(node, "actuator")) else { return Ok(None) };
+    let Some(rotor) = child(actuator, "rotor_inertia") else { return Ok(None) };
+    let apath = format!("{path}/actuator");
+    let joint_name = ctx.required(joint, "name", &format!("{path}/joint"), "<joint name=\"…\"/>")?;
+    let rotor_inertia = ctx.numbers(rotor, "value", 1, None, &format!("{apath}/rotor_inertia"))?[0];
+    let gear_ratio = match (child(actuator, "gear_ratio"), child(actuator, "mechanicalReduction")) {
+        (Some(g), _) => ctx.numbers(g, "value", 1, None, &format!("{apath}/gear_ratio"))?[0],
+        (None, Some(m)) => {
+            let text = m.text().unwrap_or("").trim();
+            text.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| ImportError::Number {
+                site: ctx.site(ctx.pos(m), &format!("{apath}/mechanicalReduction")),
+                expected: "one finite number".into(),
+                found: text.chars().take(60).collect(),
+            })?
+        }
+        (None, None) => 1.0,
+    };
+    if rotor_inertia < 0.0 || gear_ratio <= 0.0 {
+        return Err(ImportError::Number {
+            site: ctx.site(ctx.pos(actuator), &apath),
+            expected: "a rotor inertia ≥ 0 and a gear ratio > 0".into(),
+            found: format!("rotor inertia {rotor_inertia}, gear ratio {gear_ratio}"),
+        });
+    }
+    Ok(Some((joint_name.to_string(), ctx.pos(joint), rotor_inertia, gear_ratio)))
 }
 
 /// The site of `pos` in `file` with key path `path`.

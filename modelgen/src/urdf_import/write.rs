@@ -157,6 +157,17 @@ pub(super) fn yaml(robot: &Robot, imported: &Imported, file: &str) -> String {
         if !entries.is_empty() {
             let _ = writeln!(chain, "    limits: {{ {} }}", entries.join(", "));
         }
+        if let Some((rotor_inertia, gear_ratio)) = robot.joints[body.joint].motor {
+            let what = format!("URDF joint `{}`: <transmission> motor", robot.joints[body.joint].name);
+            let rotor = params.value(
+                &format!("{coordinate}_rotor_inertia"),
+                format!("{what} rotor inertia"),
+                "kg m^2",
+                rotor_inertia,
+            );
+            let ratio = params.value(&format!("{coordinate}_gear_ratio"), format!("{what} gear ratio"), "", gear_ratio);
+            let _ = writeln!(chain, "    motor: {{ rotor_inertia: {rotor}, gear_ratio: {ratio} }}");
+        }
         if let Some(m) = &body.mass {
             let owner = &body_points[k];
             let from = if m.links.len() == 1 && m.links[0] == body.link {
