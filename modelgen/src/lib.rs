@@ -28,6 +28,8 @@
 #![allow(clippy::result_large_err)]
 
 pub mod builder;
+/// The display simplifier: short closed forms for `show` and `doc` (never emitted).
+pub mod display;
 pub mod emit;
 pub mod error;
 #[doc(hidden)]

@@ -52,6 +52,10 @@ pub(crate) struct ShowArgs {
     /// Notation.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    /// Print formulas as the model builds them (shared parts named), not
+    /// simplified for reading.
+    #[arg(long)]
+    raw: bool,
 }
 
 /// Expanded size (flops) past which a formula is printed with named shared parts.
@@ -83,7 +87,7 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
                 let pairs: Vec<(String, ExprId)> = labelled.iter().map(|(_, l, r)| (l.clone(), *r)).collect();
                 out!("{}", modelgen::emit::rust_snippet(&model, &pairs));
             }
-            Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format),
+            Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format, args.raw),
         }
         return Ok(());
     }
@@ -129,15 +133,26 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
             let pairs: Vec<(String, ExprId)> = labelled.iter().map(|(_, l, r)| (l.clone(), *r)).collect();
             out!("{}", modelgen::emit::rust_snippet(&model, &pairs));
         }
-        Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format),
+        Format::Text | Format::Latex => print_formulas(&model, &labelled, args.format, args.raw),
     }
     Ok(())
 }
 
-fn print_formulas(model: &Model, labelled: &[(String, String, ExprId)], format: Format) {
+fn print_formulas(model: &Model, labelled: &[(String, String, ExprId)], format: Format, raw: bool) {
     let names = LayoutNames(&model.layout);
     let style = if format == Format::Latex { TextStyle::Latex } else { TextStyle::Text };
     let roots: Vec<ExprId> = labelled.iter().map(|(_, _, r)| *r).collect();
+    // Simplified for reading (modelgen::display); the model's own form when
+    // asked for, or when some formula is too large to expand.
+    let simplified: Option<Vec<String>> = if raw {
+        None
+    } else {
+        roots.iter().map(|&r| modelgen::display::formula(&model.pool, r, &names, style)).collect()
+    };
+    if let Some(texts) = simplified {
+        print_lines(labelled, &texts, style);
+        return;
+    }
     let big = modelgen::program::tree_counts(&model.pool, &roots).flops() > INLINE_LIMIT * roots.len() as f64;
     let program = modelgen::program::Program::schedule(&model.pool, &roots);
     let temp_names: std::collections::HashMap<ExprId, String> = if big {
@@ -175,6 +190,29 @@ fn print_formulas(model: &Model, labelled: &[(String, String, ExprId)], format: 
             outln!("{} &= {} \\\\", latex_label(label), printer.print(*root));
         } else {
             outln!("{label} = {}", printer.print(*root));
+        }
+    }
+    if latex {
+        outln!("\\end{{align*}}");
+    }
+}
+
+/// `label = text` lines under their headings (an `align*` block in LaTeX).
+fn print_lines(labelled: &[(String, String, ExprId)], texts: &[String], style: TextStyle) {
+    let latex = style == TextStyle::Latex;
+    if latex {
+        outln!("\\begin{{align*}}");
+    }
+    let mut heading = "";
+    for ((h, label, _), text) in labelled.iter().zip(texts) {
+        if h != heading {
+            heading = h;
+            outln!("{} {h}", if latex { "%" } else { "#" });
+        }
+        if latex {
+            outln!("{} &= {text} \\\\", latex_label(label));
+        } else {
+            outln!("{label} = {text}");
         }
     }
     if latex {
