@@ -1,8 +1,11 @@
 //! `modelgen doc`: every formula of a layout as a document, as the paper's
 //! appendix prints them — each point's coordinates, velocity and acceleration,
 //! the links' angular rates, then M, C q̇, g, friction and the inverse
-//! dynamics, with shared subexpressions named — the base parameters as
-//! combinations of the standard ones, and the parameter table.
+//! dynamics — the base parameters as combinations of the standard ones, and
+//! the parameter table. Formulas are simplified for reading
+//! (`modelgen::display`: collected, cancelled, `cos(theta2 + theta4)`,
+//! `(l6 + l7)*sin(theta3)`, short numbers); a block with a formula too large
+//! to expand prints the model's own form with shared subexpressions named.
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
@@ -185,9 +188,10 @@ fn break_lines(tex: &str) -> String {
     let mut i = 0;
     while i < tex.len() {
         let rest = &tex[i..];
-        if rest.starts_with("\\left(") || rest.starts_with('{') {
+        // `\left(` counts twice (here and at its `(`), as `\right)` does: balanced.
+        if rest.starts_with("\\left(") || rest.starts_with('{') || rest.starts_with('(') {
             depth += 1;
-        } else if rest.starts_with("\\right)") || rest.starts_with('}') {
+        } else if rest.starts_with("\\right)") || rest.starts_with('}') || rest.starts_with(')') {
             depth -= 1;
         }
         if depth == 0 && line > WIDTH && (rest.starts_with(" + ") || rest.starts_with(" - ")) {
@@ -200,6 +204,27 @@ fn break_lines(tex: &str) -> String {
         i += ch.len_utf8();
     }
     out
+}
+
+/// Longest LaTeX line (after [`break_lines`]) a simplified block may have:
+/// a sum nested in one product cannot be broken, and TeX refuses a line
+/// past ~16,000 pt.
+const LONGEST_LINE: usize = 1500;
+
+/// The block's formulas simplified for reading, `(text, broken LaTeX)`, or
+/// `None` when one is too large to expand or too long to typeset unbroken
+/// (the 7-DOF inverse dynamics with skin friction), and the block prints the
+/// model's form with shared subexpressions named instead. Decided on the
+/// LaTeX so that the Markdown and LaTeX documents show the same forms.
+fn readable(model: &Model, roots: &[ExprId], names: &dyn modelgen::expr::Names) -> Option<Vec<(String, String)>> {
+    roots
+        .iter()
+        .map(|&r| {
+            let (text, tex) = modelgen::display::formula_text_and_latex(&model.pool, r, names)?;
+            let tex = break_lines(&tex);
+            (tex.lines().all(|l| l.len() <= LONGEST_LINE)).then_some((text, tex))
+        })
+        .collect()
 }
 
 fn render(model: &Model, format: DocFormat) -> String {
@@ -290,6 +315,22 @@ angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
             continue;
         }
         let roots: Vec<ExprId> = block.rows.iter().map(|(_, _, r)| *r).collect();
+        if let Some(texts) = readable(model, &roots, names) {
+            if latex {
+                let _ = writeln!(w, "\\subsection*{{{}}}\n\\begin{{align*}}", block.latex_title);
+                for ((_, tex, _), (_, text)) in block.rows.iter().zip(&texts) {
+                    let _ = writeln!(w, "{tex} &= {text} \\\\");
+                }
+                let _ = writeln!(w, "\\end{{align*}}\n");
+            } else {
+                let _ = writeln!(w, "## {}\n\n```text", block.title);
+                for ((label, _, _), (text, _)) in block.rows.iter().zip(&texts) {
+                    let _ = writeln!(w, "{label} = {text}");
+                }
+                let _ = writeln!(w, "```\n");
+            }
+            continue;
+        }
         let long = tree_counts(&model.pool, &roots).flops() > INLINE_LIMIT * roots.len().max(1) as f64;
         let program = Program::schedule(&model.pool, &roots);
         let temps: HashMap<ExprId, String> = if long {

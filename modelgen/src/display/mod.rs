@@ -168,9 +168,22 @@ const MAX_TERMS: usize = 20_000;
 /// with `names`; `None` when its expansion passes the size limit, and the
 /// caller prints the pool's own form.
 pub fn formula(pool: &Pool, id: ExprId, names: &dyn Names, style: TextStyle) -> Option<String> {
+    let tree = chosen(pool, id, names)?;
+    Some(print::Printer::new(pool, names, style).print(&tree))
+}
+
+/// [`formula`] as text and as LaTeX, simplified once.
+pub fn formula_text_and_latex(pool: &Pool, id: ExprId, names: &dyn Names) -> Option<(String, String)> {
+    let tree = chosen(pool, id, names)?;
+    let text = print::Printer::new(pool, names, TextStyle::Text).print(&tree);
+    Some((text, print::Printer::new(pool, names, TextStyle::Latex).print(&tree)))
+}
+
+/// The factored form to print: the shortest of each strategy over the exact
+/// forms, the grouped one unless it is clearly longer.
+fn chosen(pool: &Pool, id: ExprId, names: &dyn Names) -> Option<factor::Sum> {
     let terms = fourier::expand(pool, id, MAX_TERMS)?;
     let text = print::Printer::new(pool, names, TextStyle::Text);
-    // The shortest of each strategy over the exact forms.
     let mut best: [Option<(usize, factor::Sum)>; 2] = [None, None];
     for form in trig::forms(&terms) {
         for (k, tree) in factor::trees(&form).into_iter().enumerate() {
@@ -183,9 +196,5 @@ pub fn formula(pool: &Pool, id: ExprId, names: &dyn Names, style: TextStyle) -> 
     let [Some(grouped), Some(horner)] = best else { unreachable!("every form is factored both ways") };
     // The grouped form reads like a textbook; it is kept unless it is
     // clearly longer.
-    let chosen = if grouped.0 <= horner.0 + (horner.0 / 10).max(2) { grouped } else { horner };
-    Some(match style {
-        TextStyle::Text => text.print(&chosen.1),
-        _ => print::Printer::new(pool, names, style).print(&chosen.1),
-    })
+    Some(if grouped.0 <= horner.0 + (horner.0 / 10).max(2) { grouped.1 } else { horner.1 })
 }
