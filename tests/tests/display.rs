@@ -294,3 +294,54 @@ fn scara_mass_matrix_is_the_textbook_rrpr_form() {
     assert!(text.values().all(|t| !t.contains("theta1")), "θ1 enters M nowhere");
     assert_eq!(text["g_P"], "9.81*(m3 + m4)");
 }
+
+/// `show --lumped`: M, C q̇ and g written in the base parameters, read back
+/// with β from the model's base parameter values, equal the model's M, C q̇
+/// and g at random states and parameters.
+#[test]
+fn lumped_dynamics_equal_the_model() {
+    for name in ["scara", "shoulder_elbow", "wrist"] {
+        let model = load(name);
+        let lumped = modelgen::display::Lumped::new(&model).expect("the layout has mass data");
+        let layout_names = LayoutNames(&model.layout);
+        let names = modelgen::display::LumpedNames { inner: &layout_names, lumped: &lumped };
+        let d = &model.dynamics;
+        let n = model.layout.coordinates.len();
+        let mut pairs = Vec::new(); // (lumped text, model root)
+        for i in 0..n {
+            for k in 0..n {
+                pairs.push((lumped.mass_matrix[i][k], d.mass_matrix[i][k]));
+            }
+            pairs.push((lumped.coriolis[i], d.coriolis[i]));
+            pairs.push((lumped.gravity[i], d.gravity[i]));
+        }
+        let texts: Vec<String> = pairs
+            .iter()
+            .map(|&(l, _)| modelgen::display::formula(&lumped.pool, l, &names, TextStyle::Text).expect("small enough"))
+            .collect();
+        let reg = model.regressor.as_ref().unwrap();
+        let defaults = model.layout.parameter_values(model.layout.default_size);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1616);
+        for _ in 0..50 {
+            let params: Vec<f64> = defaults.iter().map(|v| v * rng.gen_range(0.5..1.5)).collect();
+            let q: Vec<f64> = (0..n).map(|_| rng.gen_range(-3.0..3.0)).collect();
+            let qd: Vec<f64> = (0..n).map(|_| rng.gen_range(-2.0..2.0)).collect();
+            let zeros = vec![0.0; n];
+            let ext = vec![0.0; 1024];
+            let env = Env { params: &params, q: &q, qd: &qd, qdd: &zeros, ext: &ext };
+            let mut vars = variables(&model, &params, &q);
+            for (c, &v) in model.layout.coordinates.iter().zip(&qd) {
+                vars.insert(format!("{}_dot", c.name), v);
+            }
+            for (j, &b) in reg.base.values.iter().enumerate() {
+                vars.insert(reg.base.names[j].clone(), model.pool.eval_one(b, &env));
+            }
+            let wants: Vec<f64> = pairs.iter().map(|&(_, m)| model.pool.eval_one(m, &env)).collect();
+            let scale = wants.iter().fold(1.0_f64, |a, v| a.max(v.abs()));
+            for ((text, want), k) in texts.iter().zip(&wants).zip(0..) {
+                let (value, _) = read(text, &vars);
+                assert!((value - want).abs() <= 1e-10 * scale, "{name} lumped #{k}: {value} vs {want}\n{text}");
+            }
+        }
+    }
+}

@@ -56,6 +56,10 @@ pub(crate) struct ShowArgs {
     /// simplified for reading.
     #[arg(long)]
     raw: bool,
+    /// M, C q̇ and g in the base parameters (SYMORO+'s form; with
+    /// `--quantity mass-matrix`, `coriolis` or `gravity`, default all three).
+    #[arg(long)]
+    lumped: bool,
 }
 
 /// Expanded size (flops) past which a formula is printed with named shared parts.
@@ -75,6 +79,9 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
         Some(q) => vec![q],
         None => vec![Quantity::Position, Quantity::Velocity, Quantity::Acceleration],
     };
+    if args.lumped {
+        return lumped(&model, args.quantity, args.format);
+    }
     if args.quantity == Some(Quantity::BaseParameters) {
         return base_parameters(&model, args.format);
     }
@@ -236,6 +243,67 @@ fn dynamics_quantity(q: Quantity) -> bool {
         q,
         Quantity::Position | Quantity::Velocity | Quantity::Acceleration | Quantity::Jacobian | Quantity::Grasp
     )
+}
+
+/// `--lumped`: M, C q̇ and g in the base parameters, simplified for reading.
+fn lumped(model: &Model, quantity: Option<Quantity>, format: Format) -> Result<(), Failure> {
+    let wanted = match quantity {
+        None => vec![Quantity::MassMatrix, Quantity::Coriolis, Quantity::Gravity],
+        Some(q @ (Quantity::MassMatrix | Quantity::Coriolis | Quantity::Gravity)) => vec![q],
+        Some(_) => {
+            return Err(Failure(
+                "error: --lumped writes M, C q̇ and g in the base parameters\n  hint: use --quantity mass-matrix, coriolis or gravity, or leave --quantity out".into(),
+            ))
+        }
+    };
+    if format == Format::Rust {
+        return Err(Failure(
+            "error: --lumped prints formulas (text or LaTeX); the emitted code has base_regressor and base_parameters\n  hint: use --format text or --format latex".into(),
+        ));
+    }
+    let Some(l) = modelgen::display::Lumped::new(model) else {
+        return Err(Failure("error: the layout has no mass data, so it has no base parameters".into()));
+    };
+    let layout_names = LayoutNames(&model.layout);
+    let names = modelgen::display::LumpedNames { inner: &layout_names, lumped: &l };
+    let style = if format == Format::Latex { TextStyle::Latex } else { TextStyle::Text };
+    let coords: Vec<&str> = model.layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    let mut labelled: Vec<(String, String, ExprId)> = Vec::new();
+    for q in wanted {
+        match q {
+            Quantity::MassMatrix => {
+                for (i, row) in l.mass_matrix.iter().enumerate() {
+                    for (j, &r) in row.iter().enumerate().skip(i) {
+                        labelled.push((
+                            "mass matrix M in the base parameters".into(),
+                            format!("M_{}_{}", i + 1, j + 1),
+                            r,
+                        ));
+                    }
+                }
+            }
+            Quantity::Coriolis => labelled.extend(
+                l.coriolis
+                    .iter()
+                    .zip(&coords)
+                    .map(|(&r, c)| ("C(q, q̇) q̇ in the base parameters".into(), format!("C_{c}"), r)),
+            ),
+            _ => labelled.extend(
+                l.gravity
+                    .iter()
+                    .zip(&coords)
+                    .map(|(&r, c)| ("g(q) in the base parameters".into(), format!("g_{c}"), r)),
+            ),
+        }
+    }
+    let texts: Vec<String> = labelled
+        .iter()
+        .map(|(_, _, r)| {
+            modelgen::display::formula(&l.pool, *r, &names, style).unwrap_or_else(|| l.pool.display(*r, &names, style))
+        })
+        .collect();
+    print_lines(&labelled, &texts, style);
+    Ok(())
 }
 
 /// `(heading, label, root)` for a dynamics quantity; labels are identifiers.

@@ -163,8 +163,8 @@ fn pull_factor(f: &Pull) -> Factor {
 }
 
 /// The numeric content worth pulling out of `terms`: the magnitude (with the
-/// sign most terms have) that leaves the cheapest coefficients, if cheaper
-/// than none.
+/// sign most terms have) of which every coefficient is an integer multiple
+/// and that leaves the cheapest coefficients, if cheaper than none.
 fn content(terms: &[(Key, f64)]) -> Option<f64> {
     let cost = |c: f64| -> usize { terms.iter().map(|t| coefficient_cost(t.1 / c)).sum() };
     let negative = terms.iter().filter(|t| t.1 < 0.0).count() * 2 > terms.len();
@@ -177,6 +177,12 @@ fn content(terms: &[(Key, f64)]) -> Option<f64> {
             continue;
         }
         seen.push(c);
+        // Only a true common factor: every coefficient an integer multiple
+        // (`9.81*(m3 + m4)`, not `2*(0.5*a + b)`).
+        let integer = |x: f64| (x - x.round()).abs() <= 1e-12 * x.abs().max(1.0);
+        if !terms.iter().all(|t| integer(t.1 / c)) {
+            continue;
+        }
         let total = cost(c) + coefficient_cost(c);
         if total < best.0 {
             best = (total, c);

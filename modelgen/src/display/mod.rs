@@ -27,6 +27,7 @@
 
 mod factor;
 mod fourier;
+mod lumped;
 mod print;
 mod trig;
 
@@ -34,6 +35,7 @@ mod trig;
 mod tests;
 
 use crate::expr::{ExprId, Names, Pool, TextStyle, Var};
+pub use lumped::{Lumped, LumpedNames};
 pub use print::operations;
 
 /// An atom of a display term: a factor that is not trigonometric.
