@@ -287,11 +287,24 @@ fn rank(p: &Product) -> (u32, Vec<Trig>, Vec<(Atom, i32)>) {
 fn order(sum: Sum) -> Sum {
     let mut out = Sum::new();
     for mut p in sum {
-        for f in &mut p.factors {
-            if let Factor::Sum(s) = f {
-                *s = order(std::mem::take(s));
+        let mut factors = Vec::new();
+        for f in std::mem::take(&mut p.factors) {
+            match f {
+                Factor::Sum(s) => {
+                    let mut s = order(s);
+                    // A sum that merged into one product is a product.
+                    if s.len() == 1 {
+                        let q = s.pop().expect("one term");
+                        p.c *= q.c;
+                        factors.extend(q.factors);
+                    } else {
+                        factors.push(Factor::Sum(s));
+                    }
+                }
+                f => factors.push(f),
             }
         }
+        p.factors = merged(factors);
         match p.factors.as_slice() {
             [Factor::Sum(inner)] if p.c.abs() == 1.0 => {
                 out.extend(inner.iter().map(|q| Product { c: p.c * q.c, factors: q.factors.clone() }))
@@ -299,7 +312,69 @@ fn order(sum: Sum) -> Sum {
             _ => out.push(p),
         }
     }
-    let mut sum = out;
+    let mut sum = common_groups(out);
     sum.sort_by_key(rank);
     sum
+}
+
+/// Equal as multisets.
+fn same_factors(a: &[Factor], b: &[Factor]) -> bool {
+    let mut used = vec![false; b.len()];
+    a.len() == b.len()
+        && a.iter().all(|f| match (0..b.len()).find(|&k| !used[k] && &b[k] == f) {
+            Some(k) => {
+                used[k] = true;
+                true
+            }
+            None => false,
+        })
+}
+
+/// Products that differ in one atom only merge into a parameter group:
+/// `l10*X + l13*X → (l10 + l13)*X`, so `l14*(l10*(m_motor + 2*m_conn) +
+/// l13*(m_motor + 2*m_conn))` prints `l14*(l10 + l13)*(m_motor + 2*m_conn)`
+/// (`X` printed once: never more operations).
+fn common_groups(mut sum: Sum) -> Sum {
+    'again: loop {
+        for i in 0..sum.len() {
+            for (at, f) in sum[i].factors.iter().enumerate() {
+                let Factor::Atom(..) = f else { continue };
+                let mut rest = sum[i].factors.clone();
+                let atom = rest.remove(at);
+                if rest.is_empty() {
+                    continue;
+                }
+                // Every other product that is `c · atom' · rest`.
+                let mut members = vec![(i, Product { c: sum[i].c, factors: vec![atom] })];
+                for (j, q) in sum.iter().enumerate().skip(i + 1) {
+                    let found = q.factors.iter().enumerate().find_map(|(k, g)| {
+                        let Factor::Atom(..) = g else { return None };
+                        let mut others = q.factors.clone();
+                        let a = others.remove(k);
+                        same_factors(&others, &rest).then_some(a)
+                    });
+                    if let Some(a) = found {
+                        members.push((j, Product { c: q.c, factors: vec![a] }));
+                    }
+                }
+                if members.len() < 2 {
+                    continue;
+                }
+                let drop: Vec<usize> = members.iter().map(|m| m.0).collect();
+                let mut group: Sum = members.into_iter().map(|m| m.1).collect();
+                group.sort_by_key(rank);
+                let negative = group.iter().all(|p| p.c < 0.0);
+                let c = if negative { -1.0 } else { 1.0 };
+                for p in &mut group {
+                    p.c *= c;
+                }
+                rest.push(Factor::Sum(group));
+                let merged = Product { c, factors: rest };
+                sum = sum.into_iter().enumerate().filter(|(k, _)| !drop.contains(k)).map(|(_, p)| p).collect();
+                sum.push(merged);
+                continue 'again;
+            }
+        }
+        return sum;
+    }
 }

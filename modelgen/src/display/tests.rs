@@ -99,3 +99,10 @@ fn counts_operations_as_the_fixture_script() {
     assert_eq!(operations("-2*x + cos(a - b)^2"), 6);
     assert_eq!(operations("m"), 0);
 }
+
+#[test]
+fn products_that_differ_in_one_parameter_merge() {
+    // l1 (m + 2 d2) sinθ1 + l2 (m + 2 d2) sinθ1 → (l1 + l2)(m + 2 d2) sinθ1.
+    let s = show("(+ (* p1 p0 (sin q0)) (* p2 p0 (sin q0)) (* 2 p1 p5 (sin q0)) (* 2 p2 p5 (sin q0)))");
+    assert_eq!(s, "(l1 + l2)*(m + 2*d2)*sin(theta1)");
+}
