@@ -4,8 +4,10 @@
 //! dynamics — the base parameters as combinations of the standard ones, and
 //! the parameter table. Formulas are simplified for reading
 //! (`modelgen::display`: collected, cancelled, `cos(theta2 + theta4)`,
-//! `(l6 + l7)*sin(theta3)`, short numbers); a block with a formula too large
-//! to expand prints the model's own form with shared subexpressions named.
+//! `(l6 + l7)*sin(theta3)`, short numbers), with square roots and `tanh`
+//! defined once where they would make a formula too long; a block still too
+//! long to typeset prints the model's own form with shared subexpressions
+//! named.
 
 use super::{Failure, LayoutArgs};
 use clap::ValueEnum;
@@ -211,20 +213,44 @@ fn break_lines(tex: &str) -> String {
 /// past ~16,000 pt.
 const LONGEST_LINE: usize = 1500;
 
-/// The block's formulas simplified for reading, `(text, broken LaTeX)`, or
-/// `None` when one is too large to expand or too long to typeset unbroken
-/// (the 7-DOF inverse dynamics with skin friction), and the block prints the
-/// model's form with shared subexpressions named instead. Decided on the
+/// Formulas simplified for reading: `(definitions, rows)`, each `(label or
+/// formula text, LaTeX)`.
+type Readable = (Vec<(String, String, String, String)>, Vec<(String, String)>);
+
+/// The block's formulas simplified for reading, or `None` when one is too
+/// large to expand or too long to typeset unbroken, and the block prints the
+/// model's form with shared subexpressions named instead. When the formulas
+/// alone are too long, the nodes they keep whole (the skin friction's square
+/// roots, `tanh`) are defined once as `s0`, `s1`, … first. Decided on the
 /// LaTeX so that the Markdown and LaTeX documents show the same forms.
-fn readable(model: &Model, roots: &[ExprId], names: &dyn modelgen::expr::Names) -> Option<Vec<(String, String)>> {
-    roots
+fn readable(model: &Model, roots: &[ExprId], names: &dyn modelgen::expr::Names) -> Option<Readable> {
+    let fits = |tex: &str| tex.lines().all(|l| l.len() <= LONGEST_LINE);
+    let rows = |named: &modelgen::display::Named| -> Option<Vec<(String, String)>> {
+        roots
+            .iter()
+            .map(|&r| {
+                let (text, tex) = modelgen::display::formula_text_and_latex(&model.pool, r, names, named)?;
+                let tex = break_lines(&tex);
+                fits(&tex).then_some((text, tex))
+            })
+            .collect()
+    };
+    if let Some(r) = rows(&Default::default()) {
+        return Some((Vec::new(), r));
+    }
+    let kept = modelgen::display::kept_whole(&model.pool, roots);
+    let named: modelgen::display::Named =
+        kept.iter().enumerate().map(|(k, &id)| (id, (format!("s{k}"), format!("s_{{{k}}}")))).collect();
+    let definitions = kept
         .iter()
-        .map(|&r| {
-            let (text, tex) = modelgen::display::formula_text_and_latex(&model.pool, r, names)?;
+        .map(|&id| {
+            let (text, tex) = modelgen::display::definition_text_and_latex(&model.pool, id, names, &named);
             let tex = break_lines(&tex);
-            (tex.lines().all(|l| l.len() <= LONGEST_LINE)).then_some((text, tex))
+            let (label, latex_label) = named[&id].clone();
+            fits(&tex).then_some((label, latex_label, text, tex))
         })
-        .collect()
+        .collect::<Option<Vec<_>>>()?;
+    Some((definitions, rows(&named)?))
 }
 
 fn render(model: &Model, format: DocFormat) -> String {
@@ -315,15 +341,21 @@ angles in rad. `thetaN_dot` and `thetaN_ddot` are the paper's ω and α.",
             continue;
         }
         let roots: Vec<ExprId> = block.rows.iter().map(|(_, _, r)| *r).collect();
-        if let Some(texts) = readable(model, &roots, names) {
+        if let Some((definitions, texts)) = readable(model, &roots, names) {
             if latex {
                 let _ = writeln!(w, "\\subsection*{{{}}}\n\\begin{{align*}}", block.latex_title);
+                for (_, label, _, tex) in &definitions {
+                    let _ = writeln!(w, "{label} &= {tex} \\\\");
+                }
                 for ((_, tex, _), (_, text)) in block.rows.iter().zip(&texts) {
                     let _ = writeln!(w, "{tex} &= {text} \\\\");
                 }
                 let _ = writeln!(w, "\\end{{align*}}\n");
             } else {
                 let _ = writeln!(w, "## {}\n\n```text", block.title);
+                for (label, _, text, _) in &definitions {
+                    let _ = writeln!(w, "{label} = {text}");
+                }
                 for ((label, _, _), (text, _)) in block.rows.iter().zip(&texts) {
                     let _ = writeln!(w, "{label} = {text}");
                 }

@@ -166,26 +166,55 @@ pub(crate) type Terms = std::collections::BTreeMap<Key, f64>;
 /// back to the pool's own form (a 7-DOF mass matrix entry stays far below).
 const MAX_TERMS: usize = 20_000;
 
+/// Names `(text, LaTeX)` for nodes kept whole (quotients, `√`, `tanh`):
+/// where a long formula repeats one, a document defines it once.
+pub type Named = std::collections::HashMap<ExprId, (String, String)>;
+
 /// `id` simplified for reading (see the module documentation), in `style`
 /// with `names`; `None` when its expansion passes the size limit, and the
 /// caller prints the pool's own form.
 pub fn formula(pool: &Pool, id: ExprId, names: &dyn Names, style: TextStyle) -> Option<String> {
-    let tree = chosen(pool, id, names)?;
-    Some(print::Printer::new(pool, names, style).print(&tree))
+    formula_named(pool, id, names, style, &Named::new())
 }
 
-/// [`formula`] as text and as LaTeX, simplified once.
-pub fn formula_text_and_latex(pool: &Pool, id: ExprId, names: &dyn Names) -> Option<(String, String)> {
-    let tree = chosen(pool, id, names)?;
-    let text = print::Printer::new(pool, names, TextStyle::Text).print(&tree);
-    Some((text, print::Printer::new(pool, names, TextStyle::Latex).print(&tree)))
+/// [`formula`], with the nodes kept whole in `named` printed by their name.
+pub fn formula_named(pool: &Pool, id: ExprId, names: &dyn Names, style: TextStyle, named: &Named) -> Option<String> {
+    let tree = chosen(pool, id, names, named)?;
+    Some(print::Printer::new(pool, names, style, named).print(&tree))
+}
+
+/// [`formula_named`] as text and as LaTeX, simplified once.
+pub fn formula_text_and_latex(pool: &Pool, id: ExprId, names: &dyn Names, named: &Named) -> Option<(String, String)> {
+    let tree = chosen(pool, id, names, named)?;
+    let text = print::Printer::new(pool, names, TextStyle::Text, named).print(&tree);
+    Some((text, print::Printer::new(pool, names, TextStyle::Latex, named).print(&tree)))
+}
+
+/// The nodes `roots` keep whole at their top (quotients other than `x/p`,
+/// `√`, `tanh`, `sign`), in id order: what [`Named`] may name.
+pub fn kept_whole(pool: &Pool, roots: &[ExprId]) -> Vec<ExprId> {
+    let whole = |e: ExprId| match pool.node(e) {
+        crate::expr::Node::Div(a, b) => {
+            !(pool.as_const(a).is_some() && matches!(pool.node(b), crate::expr::Node::Var(_)))
+        }
+        crate::expr::Node::Call(..) => true,
+        _ => false,
+    };
+    pool.reachable_above(roots.iter().copied(), &whole).into_iter().filter(|&e| whole(e)).collect()
+}
+
+/// A node kept whole as itself, `(text, LaTeX)` (`sqrt(…)` with its
+/// argument simplified), other named nodes inside it by their names.
+pub fn definition_text_and_latex(pool: &Pool, id: ExprId, names: &dyn Names, named: &Named) -> (String, String) {
+    let text = print::Printer::new(pool, names, TextStyle::Text, named).opaque_uncached(id);
+    (text, print::Printer::new(pool, names, TextStyle::Latex, named).opaque_uncached(id))
 }
 
 /// The factored form to print: the shortest of each strategy over the exact
 /// forms, the grouped one unless it is clearly longer.
-fn chosen(pool: &Pool, id: ExprId, names: &dyn Names) -> Option<factor::Sum> {
+fn chosen(pool: &Pool, id: ExprId, names: &dyn Names, named: &Named) -> Option<factor::Sum> {
     let terms = fourier::expand(pool, id, MAX_TERMS)?;
-    let text = print::Printer::new(pool, names, TextStyle::Text);
+    let text = print::Printer::new(pool, names, TextStyle::Text, named);
     let mut best: [Option<(usize, factor::Sum)>; 2] = [None, None];
     for form in trig::forms(&terms) {
         for (k, tree) in factor::trees(&form).into_iter().enumerate() {

@@ -83,6 +83,8 @@ pub(crate) struct Printer<'a> {
     pub(crate) pool: &'a Pool,
     pub(crate) names: &'a dyn Names,
     pub(crate) style: TextStyle,
+    /// Nodes kept whole that print by a name `(text, LaTeX)`.
+    pub(crate) named: &'a super::Named,
     /// Nodes kept whole, already printed (in this printer's style).
     pub(crate) kept: RefCell<HashMap<ExprId, String>>,
 }
@@ -113,8 +115,8 @@ impl<'a> Printer<'a> {
     }
 
     /// A printer with nothing printed yet.
-    pub(crate) fn new(pool: &'a Pool, names: &'a dyn Names, style: TextStyle) -> Self {
-        Printer { pool, names, style, kept: RefCell::default() }
+    pub(crate) fn new(pool: &'a Pool, names: &'a dyn Names, style: TextStyle, named: &'a super::Named) -> Self {
+        Printer { pool, names, style, named, kept: RefCell::default() }
     }
 
     fn identifier(&self, name: String) -> String {
@@ -157,6 +159,9 @@ impl<'a> Printer<'a> {
 
     /// A node kept whole, its parts simplified on their own (once).
     fn opaque(&self, id: ExprId) -> String {
+        if let Some((text, latex)) = self.named.get(&id) {
+            return if self.latex() { latex.clone() } else { text.clone() };
+        }
         if let Some(text) = self.kept.borrow().get(&id) {
             return text.clone();
         }
@@ -165,9 +170,10 @@ impl<'a> Printer<'a> {
         text
     }
 
-    fn opaque_uncached(&self, id: ExprId) -> String {
+    /// A node kept whole, printed as itself even when it has a name.
+    pub(crate) fn opaque_uncached(&self, id: ExprId) -> String {
         let part = |e| {
-            super::formula(self.pool, e, self.names, self.style)
+            super::formula_named(self.pool, e, self.names, self.style, self.named)
                 .unwrap_or_else(|| self.pool.display(e, self.names, self.style))
         };
         let wrapped = |e| {

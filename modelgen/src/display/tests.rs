@@ -106,3 +106,15 @@ fn products_that_differ_in_one_parameter_merge() {
     let s = show("(+ (* p1 p0 (sin q0)) (* p2 p0 (sin q0)) (* 2 p1 p5 (sin q0)) (* 2 p2 p5 (sin q0)))");
     assert_eq!(s, "(l1 + l2)*(m + 2*d2)*sin(theta1)");
 }
+
+#[test]
+fn kept_whole_nodes_can_be_named_and_defined_once() {
+    let mut p = Pool::new();
+    let e = p.parse("(+ (* p0 (tanh qd0)) (* p1 (tanh qd0)))").unwrap();
+    let kept = super::kept_whole(&p, &[e]);
+    assert_eq!(kept.len(), 1);
+    let named: super::Named = [(kept[0], ("s0".to_string(), "s_{0}".to_string()))].into();
+    assert_eq!(super::formula_named(&p, e, &TestNames, TextStyle::Text, &named).unwrap(), "s0*(m + l1)");
+    let (text, latex) = super::definition_text_and_latex(&p, kept[0], &TestNames, &named);
+    assert_eq!((text.as_str(), latex.as_str()), ("tanh(theta1_dot)", "\\tanh\\left(\\dot{\\theta}_1\\right)"));
+}
