@@ -183,9 +183,12 @@ fn variables(model: &Model, params: &[f64], q: &[f64]) -> HashMap<String, f64> {
     vars
 }
 
+/// The emitted `(M, g)` at joint angles `q`, default parameters.
+type Emitted = dyn Fn(&[f64]) -> (DMatrix<f64>, DVector<f64>);
+
 /// Checks every shown entry of `name` against the fixture, `emitted(q)` = (M, g)
 /// at the default parameters, and the model at random parameters.
-fn check(name: &str, emitted: &dyn Fn(&[f64]) -> (DMatrix<f64>, DVector<f64>)) {
+fn check(name: &str, emitted: &Emitted) {
     let model = load(name);
     let fixture = fixtures();
     let entries = shown(&model);
