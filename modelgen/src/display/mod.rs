@@ -3,7 +3,7 @@
 //! The pool holds each quantity the way the recursions built it — shared,
 //! CSE-friendly, with terms that cancel and like terms apart. This module
 //! rewrites one root, for printing only, into a short closed form:
-//! 1. [`fourier`]: expand into a canonical sum of products `c · Π aᵉ · t`
+//! 1. `fourier.rs`: expand into a canonical sum of products `c · Π aᵉ · t`
 //!    over atoms `a` (parameters, rates, accelerations, prismatic
 //!    coordinates, and any node that is not a sum or product, kept whole)
 //!    and at most one trigonometric factor `t = cos(k·q)` or `sin(k·q)` of an
@@ -11,14 +11,14 @@
 //!    become sums (`cos a cos b = ½ cos(a − b) + ½ cos(a + b)`), so like terms
 //!    collect, `sin² + cos² = 1` and `cos θ2 cos θ4 − sin θ2 sin θ4 =
 //!    cos(θ2 + θ4)` hold by construction, and what cancels is dropped.
-//! 2. [`trig`]: the same sum in other exact forms — powers of sines and
+//! 2. `trig.rs`: the same sum in other exact forms — powers of sines and
 //!    cosines of single angles (`sin²θ6` rather than `cos 2θ6`), with the
 //!    Pythagorean identity applied in whichever direction is shorter, and
 //!    angle sums recombined where a pair of terms matches.
-//! 3. [`factor`]: each form factored (common factors, parameter groups such
+//! 3. `factor.rs`: each form factored (common factors, parameter groups such
 //!    as `(l6 + l7)*sin(theta3)`, numeric content) and ordered like a
 //!    textbook: constant terms first, then by trigonometric degree.
-//! 4. [`print`]: text or LaTeX, numbers as the short decimals or fractions
+//! 4. `print.rs`: text or LaTeX, numbers as the short decimals or fractions
 //!    the layout wrote (`0.0001`, `1/12`); the form with the fewest
 //!    operations is shown.
 //!
