@@ -791,6 +791,204 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "G.fv",
     "G.fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 0 additions, 0 multiplications, 1 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 4 additions, 6 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
@@ -2785,4 +2983,230 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 5> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 2 additions, 6 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let u2 = p.l8 + 0.5 * p.l9;
+        let u3 = 0.5 * p.l8 * p.m_motor + p.m_conn * u2;
+        let t0 = -9.81 * s0 * u3;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t0;
+                m
+            },
+            dtau_dqd: ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros(),
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = -9.81 * s0 * h[0];
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t0;
+                m
+            },
+            dtau_dqd: ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros(),
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 2 additions, 6 multiplications, 0 divisions, 0 square roots, 2 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let u2 = p.l8 + 0.5 * p.l9;
+        let u3 = 0.5 * p.l8 * p.m_motor + p.m_conn * u2;
+        let t0 = -9.81 * s0 * u3;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t0;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 0 additions, 2 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = -9.81 * s0 * h[0];
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t0;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

@@ -966,6 +966,243 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "J4.fv",
     "J4.fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 9 additions, 15 multiplications, 4 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let d2 = m[(2, 2)];
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let x1_0 = -(l1_0);
+    let x3_0 = -(l3_0 + l3_1 * x1_0);
+    let x3_1 = -(l3_1);
+    let z1_0 = x1_0 * r1;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x3_0 * z3_0;
+    let v1_0 = z1_0 + x3_1 * z3_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x3_1 * z3_1;
+    out[(2, 2)] = r2;
+    let v3_0 = z3_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    out[(3, 3)] = r3;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// The point where the grasped object is held (the layout's `grasp.point`).
 pub const GRASP_POINT: Point = Point::E;
 /// The grasped object at one state, from [`grasp`] (the paper's eqs. 7–8).
@@ -4121,4 +4358,597 @@ pub fn inverse_dynamics_with_object(
         }
     }
     body(q, qd, qdd, forces, lambda, p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 45 additions, 91 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let u1 = p.d2 * p.m2;
+        let u6 = p.m3 + p.m4;
+        let t0 = qd[0] + qd[1];
+        let t1 = qdd[0] + qdd[1];
+        let t2 = qd[0] * p.d1;
+        let t3 = qdd[0] * p.d1;
+        let t4 = qd[3] + t0;
+        let t5 = p.d1 * qd[0] * qd[0];
+        let t6 = s1 * t2;
+        let t7 = p.d2 * t0;
+        let t8 = t0 * t0;
+        let t9 = s1 * t3;
+        let t10 = -u1 * t0;
+        let t11 = p.m4 * t4;
+        let t12 = p.m4 * (qdd[3] + t1);
+        let t13 = c1 * t5;
+        let t14 = 0.02 * p.m4 * s3 * t7;
+        let t15 = p.m4 * t4 * t4;
+        let t16 = c3 * t12;
+        let t17 = c1 * t3 + s1 * t5;
+        let t18 = -0.01 * s3 * t12;
+        let t19 = -2.0 * c1 * t2 - 2.0 * t7;
+        let t20 = s3 * t11;
+        let t21 = c3 * t11;
+        let t22 = -t9 + t13;
+        let t23 = p.d2 * t1 + t17;
+        let t24 = -0.01 * c3 * t15;
+        let t25 = s3 * t15;
+        let t26 = -0.02 * t21;
+        let t27 = -0.02 * p.d2 * t20;
+        let t28 = -0.02 * c1 * t20;
+        let t29 = t9 - p.d2 * t8 - t13;
+        let t30 = u6 * t22;
+        let t31 = t18 + t24;
+        let t32 = 2.0 * u6 * t6 - 0.02 * t20;
+        let t33 = t14 + t27;
+        let t34 = 0.01 * p.m4 * (2.0 * c3 * t6 - s3 * t19);
+        let t35 = 0.01 * p.m4 * (c3 * t22 - s3 * t17);
+        let t36 = t27 + p.d1 * (t28 - 0.02 * s1 * t21);
+        let t37 = 0.5 * u1 * t22 + p.d2 * t30 + t35;
+        let t38 = 0.01 * p.m4 * (-s3 * t23 - c3 * t29);
+        let t39 = u1 * t6 + p.d2 * t32 + t34;
+        let t40 = s1 * u6 * t17 + c1 * (-0.5 * u1 * t8 + t18 + t24 + u6 * t29);
+        let t41 = p.d2 * t31 + t38;
+        let t42 = p.d1 * (t28 + s1 * (t10 - 2.0 * u6 * t7 + t26));
+        let t43 = c1 * t30 - s1 * (0.5 * u1 * t1 + 0.01 * t16 + u6 * t23 - 0.01 * t25);
+        let t44 = t33 + t42;
+        let t45 = t41 + p.d1 * (c1 * t31 + s1 * (-0.01 * t16 + 0.01 * t25));
+        let t46 = t39 + p.d1 * (c1 * t32 + s1 * (t10 + t26 + u6 * t19));
+        let t47 = t37 + p.d1 * (t40 + t43);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t47;
+                m[(0, 3)] = t45;
+                m[(1, 1)] = t37;
+                m[(1, 3)] = t41;
+                m[(3, 1)] = t35;
+                m[(3, 3)] = t38;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t46;
+                m[(0, 1)] = t44;
+                m[(0, 3)] = t36;
+                m[(1, 0)] = t39;
+                m[(1, 1)] = t33;
+                m[(1, 3)] = t27;
+                m[(3, 0)] = t34;
+                m[(3, 1)] = t14;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 44 additions, 90 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = qd[0] + qd[1];
+        let t1 = qdd[0] + qdd[1];
+        let t2 = qd[0] * p.d1;
+        let t3 = qdd[0] * p.d1;
+        let t4 = qd[3] + t0;
+        let t5 = p.d1 * qd[0] * qd[0];
+        let t6 = s1 * t2;
+        let t7 = p.d2 * t0;
+        let t8 = t0 * t0;
+        let t9 = s1 * t3;
+        let t10 = -h[0] * t0;
+        let t11 = p.m4 * t4;
+        let t12 = p.m4 * (qdd[3] + t1);
+        let t13 = c1 * t5;
+        let t14 = 0.02 * p.m4 * s3 * t7;
+        let t15 = p.m4 * t4 * t4;
+        let t16 = c3 * t12;
+        let t17 = c1 * t3 + s1 * t5;
+        let t18 = -0.01 * s3 * t12;
+        let t19 = -2.0 * c1 * t2 - 2.0 * t7;
+        let t20 = s3 * t11;
+        let t21 = c3 * t11;
+        let t22 = -t9 + t13;
+        let t23 = p.d2 * t1 + t17;
+        let t24 = -0.01 * c3 * t15;
+        let t25 = s3 * t15;
+        let t26 = -0.02 * t21;
+        let t27 = -0.02 * p.d2 * t20;
+        let t28 = -0.02 * c1 * t20;
+        let t29 = t9 - p.d2 * t8 - t13;
+        let t30 = h[4] * t22;
+        let t31 = t18 + t24;
+        let t32 = 2.0 * h[4] * t6 - 0.02 * t20;
+        let t33 = t14 + t27;
+        let t34 = 0.01 * p.m4 * (2.0 * c3 * t6 - s3 * t19);
+        let t35 = 0.01 * p.m4 * (c3 * t22 - s3 * t17);
+        let t36 = t27 + p.d1 * (t28 - 0.02 * s1 * t21);
+        let t37 = 0.5 * h[0] * t22 + p.d2 * t30 + t35;
+        let t38 = 0.01 * p.m4 * (-s3 * t23 - c3 * t29);
+        let t39 = h[0] * t6 + p.d2 * t32 + t34;
+        let t40 = s1 * h[4] * t17 + c1 * (-0.5 * h[0] * t8 + t18 + t24 + h[4] * t29);
+        let t41 = p.d2 * t31 + t38;
+        let t42 = p.d1 * (t28 + s1 * (t10 - 2.0 * h[4] * t7 + t26));
+        let t43 = c1 * t30
+            - s1 * (0.5 * h[0] * t1 + 0.01 * t16 + h[4] * t23 - 0.01 * t25);
+        let t44 = t33 + t42;
+        let t45 = t41 + p.d1 * (c1 * t31 + s1 * (-0.01 * t16 + 0.01 * t25));
+        let t46 = t39 + p.d1 * (c1 * t32 + s1 * (t10 + t26 + h[4] * t19));
+        let t47 = t37 + p.d1 * (t40 + t43);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t47;
+                m[(0, 3)] = t45;
+                m[(1, 1)] = t37;
+                m[(1, 3)] = t41;
+                m[(3, 1)] = t35;
+                m[(3, 3)] = t38;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t46;
+                m[(0, 1)] = t44;
+                m[(0, 3)] = t36;
+                m[(1, 0)] = t39;
+                m[(1, 1)] = t33;
+                m[(1, 3)] = t27;
+                m[(3, 0)] = t34;
+                m[(3, 1)] = t14;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 88 additions, 149 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let u1 = p.d2 * p.m2;
+        let u6 = p.m3 + p.m4;
+        let t0 = c0 * s1;
+        let t1 = s0 * c1;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qd[0] * p.d1;
+        let t5 = qdd[0] * p.d1;
+        let t6 = c0 * forces[0][0];
+        let t7 = s0 * forces[0][1];
+        let t8 = -t0 - t1;
+        let t9 = t0 + t1;
+        let t10 = qd[3] + t2;
+        let t11 = p.d1 * qd[0] * qd[0];
+        let t12 = s1 * t4;
+        let t13 = p.d2 * t2;
+        let t14 = t2 * t2;
+        let t15 = -t6 - t7;
+        let t16 = s0 * forces[0][0] - c0 * forces[0][1];
+        let t17 = s1 * t5;
+        let t18 = t6 + t7;
+        let t19 = s0 * s1 - c0 * c1;
+        let t20 = p.m4 * t10;
+        let t21 = c1 * t15;
+        let t22 = s1 * t16;
+        let t23 = c1 * t16;
+        let t24 = c1 * t11;
+        let t25 = 0.02 * p.m4 * s3 * t13;
+        let t26 = -t22;
+        let t27 = c3 * t19;
+        let t28 = s3 * t19;
+        let t29 = t21 + t22;
+        let t30 = -s1 * t15 + t23;
+        let t31 = c1 * t5 + s1 * t11;
+        let t32 = -2.0 * c1 * t4 - 2.0 * t13;
+        let t33 = s3 * t20;
+        let t34 = c3 * t20;
+        let t35 = -t17 + t24;
+        let t36 = t23 + s1 * t18;
+        let t37 = t26 + c1 * t18;
+        let t38 = t26 - t21;
+        let t39 = s3 * t9 + t27;
+        let t40 = c3 * t9 - t28;
+        let t41 = c3 * t8 + t28;
+        let t42 = t27 - s3 * t8;
+        let t43 = c3 * t29;
+        let t44 = s3 * t30;
+        let t45 = c3 * t30;
+        let t46 = p.d2 * t3 + t31;
+        let t47 = -0.02 * p.d2 * t33;
+        let t48 = -0.02 * c1 * t33;
+        let t49 = t17 - p.d2 * t14 - t24;
+        let t50 = -t44;
+        let t51 = -s3 * t29 + t45;
+        let t52 = 2.0 * u6 * t12 - 0.02 * t33;
+        let t53 = t25 + t47;
+        let t54 = -u1 * t2 - 0.02 * t34;
+        let t55 = c3 * t36 + s3 * t37;
+        let t56 = -s3 * t36 + c3 * t37;
+        let t57 = t45 + s3 * t38;
+        let t58 = t50 + c3 * t38;
+        let t59 = t50 - t43;
+        let t60 = s3 * t39 + c3 * t40;
+        let t61 = s3 * t41 + c3 * t42;
+        let t62 = -0.01 * p.m4 * t10 * t10 + t43 + t44;
+        let t63 = 0.01 * p.m4 * (qdd[3] + t3) + t51;
+        let t64 = 0.01 * p.m4 * (2.0 * c3 * t12 - s3 * t32);
+        let t65 = 0.01 * p.m4 * (c3 * t35 - s3 * t31);
+        let t66 = p.d2 * t60;
+        let t67 = p.d2 * t61;
+        let t68 = c3 * t62;
+        let t69 = -s3 * t63;
+        let t70 = s3 * t62;
+        let t71 = c3 * t63;
+        let t72 = t47 + p.d1 * (t48 - 0.02 * s1 * t34);
+        let t73 = 0.01 * p.m4 * (-s3 * t46 - c3 * t49);
+        let t74 = s3 * t55 + c3 * t56;
+        let t75 = u1 * t12 + p.d2 * t52 + t64;
+        let t76 = p.d2 * t74;
+        let t77 = u6 * t35 + s3 * t57 + c3 * t58;
+        let t78 = s3 * t51 + c3 * t59 + t68 + t69;
+        let t79 = t66 + p.d1 * (c1 * t60 + s1 * (-s3 * t40 + c3 * t39));
+        let t80 = t67 + p.d1 * (c1 * t61 + s1 * (-s3 * t42 + c3 * t41));
+        let t81 = t75 + p.d1 * (c1 * t52 + s1 * (u6 * t32 + t54));
+        let t82 = t53 + p.d1 * (t48 + s1 * (-2.0 * u6 * t13 + t54));
+        let t83 = 0.5 * u1 * t35 + t65 + p.d2 * t77;
+        let t84 = t76 + p.d1 * (c1 * t74 + s1 * (-s3 * t56 + c3 * t55));
+        let t85 = s1 * (u6 * t31 - s3 * t58 + c3 * t57)
+            + c1 * (-0.5 * u1 * t14 + u6 * t49 + t69 + t68);
+        let t86 = t73 + p.d2 * t78;
+        let t87 = c1 * t77 - s1 * (0.5 * u1 * t3 + u6 * t46 + t70 + t71) + t85;
+        let t88 = p.d1 * (c1 * t78 + s1 * (c3 * t51 - t70 - (s3 * t59 + t71)));
+        let t89 = t86 + t88;
+        let t90 = t83 + p.d1 * t87;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t84;
+                m[(0, 1)] = t90;
+                m[(0, 3)] = t89;
+                m[(1, 0)] = t76;
+                m[(1, 1)] = t83;
+                m[(1, 3)] = t86;
+                m[(3, 1)] = t65;
+                m[(3, 3)] = t73;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t81;
+                m[(0, 1)] = t82;
+                m[(0, 3)] = t72;
+                m[(1, 0)] = t75;
+                m[(1, 1)] = t53;
+                m[(1, 3)] = t47;
+                m[(2, 2)] = 2.0;
+                m[(3, 0)] = t64;
+                m[(3, 1)] = t25;
+                m[(3, 3)] = 0.01;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t79;
+                    m[(0, 1)] = t80;
+                    m[(1, 0)] = t66;
+                    m[(1, 1)] = t67;
+                    m[(2, 2)] = -1.0;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 87 additions, 148 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * s1;
+        let t1 = s0 * c1;
+        let t2 = qd[0] + qd[1];
+        let t3 = qdd[0] + qdd[1];
+        let t4 = qd[0] * p.d1;
+        let t5 = qdd[0] * p.d1;
+        let t6 = c0 * forces[0][0];
+        let t7 = s0 * forces[0][1];
+        let t8 = -t0 - t1;
+        let t9 = t0 + t1;
+        let t10 = qd[3] + t2;
+        let t11 = p.d1 * qd[0] * qd[0];
+        let t12 = s1 * t4;
+        let t13 = p.d2 * t2;
+        let t14 = t2 * t2;
+        let t15 = -t6 - t7;
+        let t16 = s0 * forces[0][0] - c0 * forces[0][1];
+        let t17 = s1 * t5;
+        let t18 = t6 + t7;
+        let t19 = s0 * s1 - c0 * c1;
+        let t20 = p.m4 * t10;
+        let t21 = c1 * t15;
+        let t22 = s1 * t16;
+        let t23 = c1 * t16;
+        let t24 = c1 * t11;
+        let t25 = 0.02 * p.m4 * s3 * t13;
+        let t26 = -t22;
+        let t27 = c3 * t19;
+        let t28 = s3 * t19;
+        let t29 = t21 + t22;
+        let t30 = -s1 * t15 + t23;
+        let t31 = c1 * t5 + s1 * t11;
+        let t32 = -2.0 * c1 * t4 - 2.0 * t13;
+        let t33 = s3 * t20;
+        let t34 = c3 * t20;
+        let t35 = -t17 + t24;
+        let t36 = t23 + s1 * t18;
+        let t37 = t26 + c1 * t18;
+        let t38 = t26 - t21;
+        let t39 = s3 * t9 + t27;
+        let t40 = c3 * t9 - t28;
+        let t41 = c3 * t8 + t28;
+        let t42 = t27 - s3 * t8;
+        let t43 = c3 * t29;
+        let t44 = s3 * t30;
+        let t45 = c3 * t30;
+        let t46 = p.d2 * t3 + t31;
+        let t47 = -0.02 * p.d2 * t33;
+        let t48 = -0.02 * c1 * t33;
+        let t49 = t17 - p.d2 * t14 - t24;
+        let t50 = -t44;
+        let t51 = -s3 * t29 + t45;
+        let t52 = 2.0 * h[4] * t12 - 0.02 * t33;
+        let t53 = t25 + t47;
+        let t54 = -h[0] * t2 - 0.02 * t34;
+        let t55 = c3 * t36 + s3 * t37;
+        let t56 = -s3 * t36 + c3 * t37;
+        let t57 = t45 + s3 * t38;
+        let t58 = t50 + c3 * t38;
+        let t59 = t50 - t43;
+        let t60 = s3 * t39 + c3 * t40;
+        let t61 = s3 * t41 + c3 * t42;
+        let t62 = -0.01 * p.m4 * t10 * t10 + t43 + t44;
+        let t63 = 0.01 * p.m4 * (qdd[3] + t3) + t51;
+        let t64 = 0.01 * p.m4 * (2.0 * c3 * t12 - s3 * t32);
+        let t65 = 0.01 * p.m4 * (c3 * t35 - s3 * t31);
+        let t66 = p.d2 * t60;
+        let t67 = p.d2 * t61;
+        let t68 = c3 * t62;
+        let t69 = -s3 * t63;
+        let t70 = s3 * t62;
+        let t71 = c3 * t63;
+        let t72 = t47 + p.d1 * (t48 - 0.02 * s1 * t34);
+        let t73 = 0.01 * p.m4 * (-s3 * t46 - c3 * t49);
+        let t74 = s3 * t55 + c3 * t56;
+        let t75 = h[0] * t12 + p.d2 * t52 + t64;
+        let t76 = p.d2 * t74;
+        let t77 = h[4] * t35 + s3 * t57 + c3 * t58;
+        let t78 = s3 * t51 + c3 * t59 + t68 + t69;
+        let t79 = t66 + p.d1 * (c1 * t60 + s1 * (-s3 * t40 + c3 * t39));
+        let t80 = t67 + p.d1 * (c1 * t61 + s1 * (-s3 * t42 + c3 * t41));
+        let t81 = t75 + p.d1 * (c1 * t52 + s1 * (h[4] * t32 + t54));
+        let t82 = t53 + p.d1 * (t48 + s1 * (-2.0 * h[4] * t13 + t54));
+        let t83 = 0.5 * h[0] * t35 + t65 + p.d2 * t77;
+        let t84 = t76 + p.d1 * (c1 * t74 + s1 * (-s3 * t56 + c3 * t55));
+        let t85 = s1 * (h[4] * t31 - s3 * t58 + c3 * t57)
+            + c1 * (-0.5 * h[0] * t14 + h[4] * t49 + t69 + t68);
+        let t86 = t73 + p.d2 * t78;
+        let t87 = c1 * t77 - s1 * (0.5 * h[0] * t3 + h[4] * t46 + t70 + t71) + t85;
+        let t88 = p.d1 * (c1 * t78 + s1 * (c3 * t51 - t70 - (s3 * t59 + t71)));
+        let t89 = t86 + t88;
+        let t90 = t83 + p.d1 * t87;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t84;
+                m[(0, 1)] = t90;
+                m[(0, 3)] = t89;
+                m[(1, 0)] = t76;
+                m[(1, 1)] = t83;
+                m[(1, 3)] = t86;
+                m[(3, 1)] = t65;
+                m[(3, 3)] = t73;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t81;
+                m[(0, 1)] = t82;
+                m[(0, 3)] = t72;
+                m[(1, 0)] = t75;
+                m[(1, 1)] = t53;
+                m[(1, 3)] = t47;
+                m[(2, 2)] = 2.0;
+                m[(3, 0)] = t64;
+                m[(3, 1)] = t25;
+                m[(3, 3)] = 0.01;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t79;
+                    m[(0, 1)] = t80;
+                    m[(1, 0)] = t66;
+                    m[(1, 1)] = t67;
+                    m[(2, 2)] = -1.0;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

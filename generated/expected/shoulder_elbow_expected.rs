@@ -996,6 +996,264 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "G.fv",
     "G.fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 24 additions, 36 multiplications, 4 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let w3_2 = m[(3, 2)] - w3_0 * l2_0 - w3_1 * l2_1;
+    let l3_2 = w3_2 * r2;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1 - w3_2 * l3_2;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let x3_0 = -(l3_0 + l3_1 * x1_0 + l3_2 * x2_0);
+    let x3_1 = -(l3_1 + l3_2 * x2_1);
+    let x3_2 = -(l3_2);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let z3_2 = x3_2 * r3;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0 + x3_0 * z3_0;
+    let v1_0 = z1_0 + x2_1 * z2_0 + x3_1 * z3_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1 + x3_1 * z3_1;
+    let v2_0 = z2_0 + x3_2 * z3_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1 + x3_2 * z3_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2 + x3_2 * z3_2;
+    let v3_0 = z3_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    let v3_2 = z3_2;
+    out[(3, 2)] = v3_2;
+    out[(2, 3)] = v3_2;
+    out[(3, 3)] = r3;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 28 additions, 42 multiplications, 0 divisions, 0 square roots, 8 sin/cos.
@@ -7470,4 +7728,1746 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 30> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 500 additions, 742 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let u0 = p.l6 + p.l7;
+        let u1 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u3 = 0.25 * p.r_mod * p.r_mod;
+        let u4 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u5 = p.m_motor + p.m_conn;
+        let u6 = p.l4 * p.l4;
+        let u7 = 0.25 * p.m_motor * u6 + p.m_motor * (u3 + 0.08333333333333333 * u6);
+        let u8 = p.l5 * p.l5;
+        let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
+        let u10 = u6 + 0.25 * u8;
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let t0 = c1 * s2;
+        let t1 = c1 * c2;
+        let t2 = qd[0] * p.l2;
+        let t3 = qdd[0] * p.l2;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * p.l4;
+        let t8 = qd[1] * s2;
+        let t9 = qdd[1] * s2;
+        let t10 = qd[1] * u23;
+        let t11 = 9.81 * c1;
+        let t12 = s1 * u23;
+        let t13 = qd[1] * c1;
+        let t14 = qd[1] * s1;
+        let t15 = c1 * u33;
+        let t16 = s1 * u28;
+        let t17 = s1 * u25;
+        let t18 = c2 * u30;
+        let t19 = p.l2 * qd[0] * qd[0];
+        let t20 = qd[1] * t5;
+        let t21 = -t20;
+        let t22 = qd[1] * t4;
+        let t23 = -t22;
+        let t24 = t4 * t4;
+        let t25 = t5 * t5;
+        let t26 = t4 * t5;
+        let t27 = c2 * t5;
+        let t28 = qd[2] - t4;
+        let t29 = c1 * t3;
+        let t30 = -s1 * t3;
+        let t31 = c1 * t5;
+        let t32 = p.l4 * t4;
+        let t33 = -c2 * s3 + s2 * c3;
+        let t34 = c2 * c3 + s2 * s3;
+        let t35 = s2 * t4;
+        let t36 = c2 * t4;
+        let t37 = u23 * t5;
+        let t38 = u33 * t5;
+        let t39 = u30 * t0;
+        let t40 = u28 * t5;
+        let t41 = u25 * t5;
+        let t42 = u33 * t4;
+        let t43 = -t6 + t21;
+        let t44 = -qdd[0] * c1 + t22;
+        let t45 = -t44;
+        let t46 = qd[1] * qd[1] + t25;
+        let t47 = qdd[1] + t26;
+        let t48 = qd[1] * c2 + s2 * t5;
+        let t49 = t8 - t27;
+        let t50 = -qd[3] + t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = -s3 * t0 - c3 * t1;
+        let t53 = c3 * t0 - s3 * t1;
+        let t54 = qd[2] * t1 - s2 * t14;
+        let t55 = p.l4 * t31;
+        let t56 = qd[2] * t0 + c2 * t14;
+        let t57 = c2 * t32;
+        let t58 = -qd[2] * s2 - t35;
+        let t59 = qd[2] * c2 + t36;
+        let t60 = u18 * c3 * u0 * t28;
+        let t61 = qd[1] * u31 - u23 * t4;
+        let t62 = u28 * t28;
+        let t63 = u27 * t34;
+        let t64 = t6 + t20;
+        let t65 = u30 * t35;
+        let t66 = t25 - t24;
+        let t67 = -9.81 * s1 - t29;
+        let t68 = -t8 + t27;
+        let t69 = c2 * t44;
+        let t70 = qd[2] * t48;
+        let t71 = qdd[2] + t43;
+        let t72 = t48 * t48;
+        let t73 = c3 * t48;
+        let t74 = s3 * t49;
+        let t75 = s3 * t48;
+        let t76 = c3 * t49;
+        let t77 = u18 * t50;
+        let t78 = p.l4 * t51;
+        let t79 = c2 * t48;
+        let t80 = s2 * t28 - t58;
+        let t81 = -2.0 * t60;
+        let t82 = t5 * t61;
+        let t83 = t4 * t61;
+        let t84 = u30 * t48;
+        let t85 = t48 * t62;
+        let t86 = u25 * t50;
+        let t87 = u27 * t53;
+        let t88 = -c3 * t35 + s3 * t36;
+        let t89 = s3 * t35 + c3 * t36;
+        let t90 = u30 * t68;
+        let t91 = t48 * t68;
+        let t92 = qdd[1] * c2 - s2 * t44;
+        let t93 = t71 + t48 * t49;
+        let t94 = t28 * t28 + t72;
+        let t95 = t73 + t74;
+        let t96 = -t75 + t76;
+        let t97 = -qdd[3] + t71;
+        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
+        let t99 = -t1 * t28 - t54 - s1 * t49;
+        let t100 = c3 * t77;
+        let t101 = s3 * t77;
+        let t102 = u27 * t88;
+        let t103 = -qd[2] * t36 - s2 * t64;
+        let t104 = -qd[2] * t35 + c2 * t64;
+        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
+        let t106 = p.l4 * (t21 - t64);
+        let t107 = t75 + c3 * t68;
+        let t108 = t73 - s3 * t68;
+        let t109 = t72 + t49 * t68;
+        let t110 = -t74 - t73;
+        let t111 = -qd[2] * t49 + t92;
+        let t112 = t9 + t69 + t70;
+        let t113 = qd[3] * t96;
+        let t114 = t96 * t96;
+        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
+        let t116 = -t13 + t0 * t49 - t1 * t48;
+        let t117 = -t5 + c2 * t49 + s2 * t48;
+        let t118 = u18 * t33 * t96;
+        let t119 = u0 * t100;
+        let t120 = s2 * t100;
+        let t121 = u18 * t95;
+        let t122 = c2 * t100;
+        let t123 = u27 * t95;
+        let t124 = t86 * t96;
+        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
+        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
+        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
+        let t128 = u25 * t96;
+        let t129 = u25 * t95;
+        let t130 = u27 * t96;
+        let t131 = t28 * t36 - t5 * t49 - t103;
+        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
+        let t133 = t44 - t35 * t49 + t36 * t48;
+        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
+        let t135 = u27 * t107;
+        let t136 = -t9 - t69 - t70;
+        let t137 = qd[2] * t68 + t92;
+        let t138 = t28 * t49 - t111;
+        let t139 = c3 * t111;
+        let t140 = s3 * t112;
+        let t141 = -s2 * t115;
+        let t142 = c2 * t115;
+        let t143 = -2.0 * u20 * t28 - 2.0 * t101;
+        let t144 = u0 * t121;
+        let t145 = 2.0 * t119;
+        let t146 = c2 * t125;
+        let t147 = s2 * t125;
+        let t148 = -t128 + u27 * (t75 - t76);
+        let t149 = t128 + t130;
+        let t150 = t123 - t129;
+        let t151 = t28 * t48 - t136;
+        let t152 = u18 * t96 * t108;
+        let t153 = u18 * t96 * t110;
+        let t154 = -s3 * t111 + c3 * t112;
+        let t155 = u18 * (t50 * t50 + t114);
+        let t156 = u18 * (-t97 + t95 * t96);
+        let t157 = u18 * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
+        let t158 = u18 * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
+        let t159 = 2.0 * t60 - 2.0 * t119;
+        let t160 = 2.0 * u20 * t49 + 2.0 * t121;
+        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
+        let t162 = t141 + t146;
+        let t163 = -s2 * t78 + c2 * t127;
+        let t164 = -t50 * t63 + t34 * t86 + u18 * (-2.0 * t7 + u0 * t80);
+        let t165 = 2.0 * u18 * u0 * t49 + t129 - t123;
+        let t166 = u18 * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
+        let t167 = c2 * t106 - s2 * t134;
+        let t168 = u18 * (t96 * t107 + t95 * t108);
+        let t169 = -t142 - t147;
+        let t170 = t124 - t50 * t130;
+        let t171 = u18 * (t114 + t95 * t110);
+        let t172 = -(t52 * t86 - t17 * t96) + u27 * (qd[3] * t52 + c3 * t54 + s3 * t56);
+        let t173 = -t33 * t86 + u27 * (qd[3] * t33 + c3 * t58 + s3 * t59);
+        let t174 = c3 * t155;
+        let t175 = -s3 * t156;
+        let t176 = -s3 * t155;
+        let t177 = c3 * t156;
+        let t178 = u18 * (t13 + t53 * t96 + t52 * t95);
+        let t179 = u18 * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
+        let t180 = u18 * (t5 + t34 * t96 + t33 * t95);
+        let t181 = u20 * t80 + t158;
+        let t182 = 2.0 * t120 + c2 * t143;
+        let t183 = u0 * t93 + t162;
+        let t184 = -u0 * t94 + t142 + t147;
+        let t185 = s3 * t149 + c3 * t150;
+        let t186 = u18 * (t45 + t88 * t96 + t89 * t95);
+        let t187 = t86 * t107 - t50 * t135 + u18 * u0 * t151;
+        let t188 = u18 * (-qd[3] * t95 + t50 * t95 + t154);
+        let t189 = -t174 + t175;
+        let t190 = u20 * t99 + t179;
+        let t191 = t53 * t86 - t17 * t95 + u18 * (-2.0 * t55 + u0 * t99)
+            - (t50 * t87 - s1 * t123);
+        let t192 = u28 * t48 - t84 + s3 * t148 + c3 * t165;
+        let t193 = -s3 * t150 + 2.0 * t144 + c3 * t149;
+        let t194 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
+            + u18 * (t132 + u0 * t131);
+        let t195 = -(t86 * t89 - t41 * t96)
+            + u27 * (qd[3] * t89 + c3 * t103 + s3 * t104);
+        let t196 = u18 * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
+        let t197 = u18 * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
+        let t198 = -2.0 * c3 * t152 - s3 * t168;
+        let t199 = -2.0 * u20 * t91 - 2.0 * s3 * t152 + c3 * t168;
+        let t200 = u18 * (t50 * t96 - t113 - t139 - t140);
+        let t201 = u20 * t93 + t189;
+        let t202 = u20 * t138 + t188;
+        let t203 = -c3 * t157 - s3 * t178;
+        let t204 = -u18
+            * (c3 * (-2.0 * s2 * t32 - 2.0 * u0 * t79) - s3 * (-2.0 * t57 + u0 * t117));
+        let t205 = -2.0 * c3 * t118 - s3 * t180;
+        let t206 = -t124 + u27 * (t113 + t139 + t140);
+        let t207 = -u20 * t94 + t177 + t176;
+        let t208 = t86 * t95 - t50 * t123 + u18 * (t126 + u0 * t138);
+        let t209 = -c3 * t166 - s3 * t186;
+        let t210 = -u20 * t105 - s3 * t166 + c3 * t186;
+        let t211 = u20 * t131 + t196;
+        let t212 = -t86 * t108 + u27 * (qd[3] * t108 + c3 * t136 + s3 * t137);
+        let t213 = u20 * t109 + t198;
+        let t214 = u20 * t151 + t197;
+        let t215 = -t86 * t110 + u27 * (qd[3] * t110 + t154);
+        let t216 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
+        let t217 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
+        let t218 = 2.0 * u20 * t55 + u30 * t54 - (-t1 * t62 - t16 * t49) - u0 * t179;
+        let t219 = -u20 * t98 - s3 * t157 + c3 * t178;
+        let t220 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
+        let t221 = -2.0 * u20 * t79 - 2.0 * s3 * t118 + c3 * t180;
+        let t222 = -u28 * t49 - u30 * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
+        let t223 = c2 * t201;
+        let t224 = -s2 * t201;
+        let t225 = u20 * t116 + t203;
+        let t226 = u20 * t117 + t205;
+        let t227 = c3 * t206;
+        let t228 = s3 * t206;
+        let t229 = s2 * t207;
+        let t230 = c2 * t207;
+        let t231 = -s3 * t208;
+        let t232 = c3 * t208;
+        let t233 = -(t36 * t62 - t40 * t49) + u30 * t103 - u20 * t132 - u0 * t196;
+        let t234 = u20 * t133 + t209;
+        let t235 = u18
+            * (c3 * (-u0 * t105 + s2 * t106 + c2 * t134) - s3 * (u0 * t133 + t167));
+        let t236 = u18
+            * (-s3 * (u0 * t109 + t169) + c3 * (-2.0 * u0 * t91 + t141 + t146));
+        let t237 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t191;
+        let t238 = u18
+            * (c3 * (c2 * t78 - u0 * t98 + s2 * t127) - s3 * (u0 * t116 + t163));
+        let t239 = 2.0 * u20 * t7 - s2 * t62 + u30 * t58 - s3 * t164 + c3 * t173
+            - u0 * t158;
+        let t240 = -t41 + t63 * t96 + t33 * t123 + t204;
+        let t241 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
+            - s2 * t193;
+        let t242 = p.l4 * t161 + s2 * t185 + c2 * t193;
+        let t243 = -t240;
+        let t244 = t224 + t230;
+        let t245 = u28 * t71 + t49 * t84 + u25 * t97 + t96 * t123 + u20 * t162
+            + u0 * t189 - u18 * (-s3 * t183 + c3 * t184);
+        let t246 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t194
+            + s3 * t195;
+        let t247 = -s3 * t194 + c3 * t195 + t233;
+        let t248 = u25 * t44 + t96 * t102 + t89 * t123 - t235;
+        let t249 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t212;
+        let t250 = -t85 + u30 * t136 - s3 * t187 - u0 * t197 + c3 * t212;
+        let t251 = t108 * t123 + t96 * t135 - t236;
+        let t252 = t110 * t123 + t96 * t130 - u18 * (-c3 * t183 - s3 * t184);
+        let t253 = -s2 * t216 + c2 * t217;
+        let t254 = -t248;
+        let t255 = -t251;
+        let t256 = -t252;
+        let t257 = c3 * t172 - s3 * t191 + t218;
+        let t258 = -u25 * t13 + t87 * t96 + t52 * t123 - t238;
+        let t259 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t192
+            - s2 * t222;
+        let t260 = p.l4 * t182 + s2 * t192 + c2 * t222;
+        let t261 = -t258;
+        let t262 = -t49 * t62 - u20 * t126 + u30 * t111 - u0 * t188 + t231 + t227;
+        let t263 = t85 - t28 * t84 + t232 + t228;
+        let t264 = u28 * t44 - t49 * t65 + t36 * t84 + u20 * t167 + u0 * t209 + t248;
+        let t265 = c2 * t210 - s2 * t234;
+        let t266 = t48 * t84 + t49 * t90 + u20 * t169 + u0 * t198 + t251;
+        let t267 = c2 * t199 - t229 - (t223 + s2 * t213);
+        let t268 = u0 * t216 + t252;
+        let t269 = -u28 * t13 + t39 * t49 - t1 * t84 + u20 * t163 + u0 * t203 + t258;
+        let t270 = c2 * t219 - s2 * t225;
+        let t271 = -t40 - 2.0 * u20 * t57 + t18 * t49 + s2 * t84 + t240 + u0 * t205;
+        let t272 = c2 * t221 - s2 * t226;
+        let t273 = -s2 * t262;
+        let t274 = c2 * t263;
+        let t275 = c3 * t170 + t231 + t227 + s3 * t215;
+        let t276 = -u0 * t200 - t228 + c3 * t215 - (s3 * t170 + t232);
+        let t277 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
+            + c1 * t259;
+        let t278 = -t277;
+        let t279 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
+            + c1 * (c2 * t185 + t241);
+        let t280 = -t279;
+        let t281 = qd[1] * t10 - u22 * t19 + u33 * t44 + t83 + p.l5 * t202
+            - p.l4 * (t223 + t229) + t273;
+        let t282 = -t4 * t37 + u33 * t64 + t82 + p.l5 * t211 - s2 * t247
+            - p.l4 * (s2 * t210 + c2 * t234);
+        let t283 = -qd[1] * t42 - (-t5 * t37 - t83) + t264 - p.l5 * t265;
+        let t284 = -t4 * t10 + t5 * t38 - t4 * t42 + u22 * t67 + u23 * t44 + p.l4 * t265;
+        let t285 = -2.0 * u22 * t2 + u33 * t14 - t4 * t12 + s1 * t61 + p.l5 * t190
+            - p.l4 * (s2 * t219 + c2 * t225);
+        let t286 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t269 - p.l5 * t270;
+        let t287 = t42 + 2.0 * t10 + u31 * t4 + p.l5 * t181 + c2 * t220 - s2 * t239
+            - p.l4 * (s2 * t221 + c2 * t226);
+        let t288 = -u23 * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t237 + c2 * t257
+            + p.l4 * t270;
+        let t289 = s2 * t220 + c2 * t239 + p.l4 * t272;
+        let t290 = s2 * t246 + c2 * t247 + t284;
+        let t291 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t181) - s1 * t272);
+        let t292 = c1 * (qdd[1] * u23 + qd[1] * t38 - t82 + t245 - p.l5 * t244)
+            + s1 * t283;
+        let t293 = -s1 * (-u22 * t46 + t202) + c1 * (2.0 * u22 * t26 + t211)
+            - (c1 * (u22 * t47 + t244) + s1 * (u22 * t66 + t265));
+        let t294 = p.l5 * t214 - (s2 * t250 + c2 * t262)
+            - p.l4 * (s2 * t199 + t224 + c2 * t213 + t230);
+        let t295 = p.l5 * t200 - p.l4 * (c2 * t216 + s2 * t217) + c2 * t275 - s2 * t276;
+        let t296 = s2 * t249 + c2 * t250 + t274 + t273 + p.l4 * t267;
+        let t297 = p.l4 * t253 + s2 * t275 + c2 * t276;
+        let t298 = -p.l2 * (c1 * (-2.0 * u22 * t31 + t190) - s1 * (u22 * t51 + t270));
+        let t299 = s1 * (t38 - u31 * t5 + t271 - p.l5 * t272) + t291;
+        let t300 = -(c1 * t287 + t299);
+        let t301 = s1 * (t268 - p.l5 * t253) - p.l2 * (c1 * t200 - s1 * t253)
+            + c1 * t295;
+        let t302 = -t301;
+        let t303 = -(s1 * t286 + c1 * (c2 * t237 - s2 * t257 + t285) + t298);
+        let t304 = -(-s1 * (t274 + t281) + c1 * (c2 * t246 + t282) + t292 - p.l2 * t293);
+        let t305 = s1 * (t266 - p.l5 * t267) - p.l2 * (c1 * t214 - s1 * t267)
+            + c1 * (c2 * t249 - s2 * t263 + t294);
+        let t306 = -t305;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t304;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t302;
+                m[(1, 1)] = t290;
+                m[(1, 2)] = t296;
+                m[(1, 3)] = t297;
+                m[(2, 1)] = t264;
+                m[(2, 2)] = t266;
+                m[(2, 3)] = t268;
+                m[(3, 1)] = t254;
+                m[(3, 2)] = t255;
+                m[(3, 3)] = t256;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t300;
+                m[(0, 2)] = t278;
+                m[(0, 3)] = t280;
+                m[(1, 0)] = t288;
+                m[(1, 1)] = t289;
+                m[(1, 2)] = t260;
+                m[(1, 3)] = t242;
+                m[(2, 0)] = t269;
+                m[(2, 1)] = t271;
+                m[(2, 2)] = t159;
+                m[(2, 3)] = t145;
+                m[(3, 0)] = t261;
+                m[(3, 1)] = t243;
+                m[(3, 2)] = t81;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 452 additions, 674 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c1 * s2;
+        let t1 = c1 * c2;
+        let t2 = qd[0] * p.l2;
+        let t3 = qdd[0] * p.l2;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * p.l4;
+        let t8 = qd[1] * s2;
+        let t9 = qdd[1] * s2;
+        let t10 = qd[1] * h[4];
+        let t11 = 9.81 * c1;
+        let t12 = s1 * h[4];
+        let t13 = qd[1] * c1;
+        let t14 = qd[1] * s1;
+        let t15 = c1 * h[11];
+        let t16 = s1 * h[8];
+        let t17 = s1 * h[5];
+        let t18 = c2 * h[9];
+        let t19 = p.l2 * qd[0] * qd[0];
+        let t20 = qd[1] * t5;
+        let t21 = -t20;
+        let t22 = qd[1] * t4;
+        let t23 = -t22;
+        let t24 = t4 * t4;
+        let t25 = t5 * t5;
+        let t26 = t4 * t5;
+        let t27 = c2 * t5;
+        let t28 = qd[2] - t4;
+        let t29 = c1 * t3;
+        let t30 = -s1 * t3;
+        let t31 = c1 * t5;
+        let t32 = p.l4 * t4;
+        let t33 = -c2 * s3 + s2 * c3;
+        let t34 = c2 * c3 + s2 * s3;
+        let t35 = s2 * t4;
+        let t36 = c2 * t4;
+        let t37 = h[4] * t5;
+        let t38 = h[11] * t5;
+        let t39 = h[9] * t0;
+        let t40 = h[8] * t5;
+        let t41 = h[5] * t5;
+        let t42 = h[11] * t4;
+        let t43 = -t6 + t21;
+        let t44 = -qdd[0] * c1 + t22;
+        let t45 = -t44;
+        let t46 = qd[1] * qd[1] + t25;
+        let t47 = qdd[1] + t26;
+        let t48 = qd[1] * c2 + s2 * t5;
+        let t49 = t8 - t27;
+        let t50 = -qd[3] + t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = -s3 * t0 - c3 * t1;
+        let t53 = c3 * t0 - s3 * t1;
+        let t54 = qd[2] * t1 - s2 * t14;
+        let t55 = p.l4 * t31;
+        let t56 = qd[2] * t0 + c2 * t14;
+        let t57 = c2 * t32;
+        let t58 = -qd[2] * s2 - t35;
+        let t59 = qd[2] * c2 + t36;
+        let t60 = h[1] * c3 * h[0] * t28;
+        let t61 = qd[1] * h[10] - h[4] * t4;
+        let t62 = h[8] * t28;
+        let t63 = h[7] * t34;
+        let t64 = t6 + t20;
+        let t65 = h[9] * t35;
+        let t66 = t25 - t24;
+        let t67 = -9.81 * s1 - t29;
+        let t68 = -t8 + t27;
+        let t69 = c2 * t44;
+        let t70 = qd[2] * t48;
+        let t71 = qdd[2] + t43;
+        let t72 = t48 * t48;
+        let t73 = c3 * t48;
+        let t74 = s3 * t49;
+        let t75 = s3 * t48;
+        let t76 = c3 * t49;
+        let t77 = h[1] * t50;
+        let t78 = p.l4 * t51;
+        let t79 = c2 * t48;
+        let t80 = s2 * t28 - t58;
+        let t81 = -2.0 * t60;
+        let t82 = t5 * t61;
+        let t83 = t4 * t61;
+        let t84 = h[9] * t48;
+        let t85 = t48 * t62;
+        let t86 = h[5] * t50;
+        let t87 = h[7] * t53;
+        let t88 = -c3 * t35 + s3 * t36;
+        let t89 = s3 * t35 + c3 * t36;
+        let t90 = h[9] * t68;
+        let t91 = t48 * t68;
+        let t92 = qdd[1] * c2 - s2 * t44;
+        let t93 = t71 + t48 * t49;
+        let t94 = t28 * t28 + t72;
+        let t95 = t73 + t74;
+        let t96 = -t75 + t76;
+        let t97 = -qdd[3] + t71;
+        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
+        let t99 = -t1 * t28 - t54 - s1 * t49;
+        let t100 = c3 * t77;
+        let t101 = s3 * t77;
+        let t102 = h[7] * t88;
+        let t103 = -qd[2] * t36 - s2 * t64;
+        let t104 = -qd[2] * t35 + c2 * t64;
+        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
+        let t106 = p.l4 * (t21 - t64);
+        let t107 = t75 + c3 * t68;
+        let t108 = t73 - s3 * t68;
+        let t109 = t72 + t49 * t68;
+        let t110 = -t74 - t73;
+        let t111 = -qd[2] * t49 + t92;
+        let t112 = t9 + t69 + t70;
+        let t113 = qd[3] * t96;
+        let t114 = t96 * t96;
+        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
+        let t116 = -t13 + t0 * t49 - t1 * t48;
+        let t117 = -t5 + c2 * t49 + s2 * t48;
+        let t118 = h[1] * t33 * t96;
+        let t119 = h[0] * t100;
+        let t120 = s2 * t100;
+        let t121 = h[1] * t95;
+        let t122 = c2 * t100;
+        let t123 = h[7] * t95;
+        let t124 = t86 * t96;
+        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
+        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
+        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
+        let t128 = h[5] * t96;
+        let t129 = h[5] * t95;
+        let t130 = h[7] * t96;
+        let t131 = t28 * t36 - t5 * t49 - t103;
+        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
+        let t133 = t44 - t35 * t49 + t36 * t48;
+        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
+        let t135 = h[7] * t107;
+        let t136 = -t9 - t69 - t70;
+        let t137 = qd[2] * t68 + t92;
+        let t138 = t28 * t49 - t111;
+        let t139 = c3 * t111;
+        let t140 = s3 * t112;
+        let t141 = -s2 * t115;
+        let t142 = c2 * t115;
+        let t143 = -2.0 * h[2] * t28 - 2.0 * t101;
+        let t144 = h[0] * t121;
+        let t145 = 2.0 * t119;
+        let t146 = c2 * t125;
+        let t147 = s2 * t125;
+        let t148 = -t128 + h[7] * (t75 - t76);
+        let t149 = t128 + t130;
+        let t150 = t123 - t129;
+        let t151 = t28 * t48 - t136;
+        let t152 = h[1] * t96 * t108;
+        let t153 = h[1] * t96 * t110;
+        let t154 = -s3 * t111 + c3 * t112;
+        let t155 = h[1] * (t50 * t50 + t114);
+        let t156 = h[1] * (-t97 + t95 * t96);
+        let t157 = h[1] * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
+        let t158 = h[1] * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
+        let t159 = 2.0 * t60 - 2.0 * t119;
+        let t160 = 2.0 * h[2] * t49 + 2.0 * t121;
+        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
+        let t162 = t141 + t146;
+        let t163 = -s2 * t78 + c2 * t127;
+        let t164 = -t50 * t63 + t34 * t86 + h[1] * (-2.0 * t7 + h[0] * t80);
+        let t165 = 2.0 * h[1] * h[0] * t49 + t129 - t123;
+        let t166 = h[1] * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
+        let t167 = c2 * t106 - s2 * t134;
+        let t168 = h[1] * (t96 * t107 + t95 * t108);
+        let t169 = -t142 - t147;
+        let t170 = t124 - t50 * t130;
+        let t171 = h[1] * (t114 + t95 * t110);
+        let t172 = -(t52 * t86 - t17 * t96) + h[7] * (qd[3] * t52 + c3 * t54 + s3 * t56);
+        let t173 = -t33 * t86 + h[7] * (qd[3] * t33 + c3 * t58 + s3 * t59);
+        let t174 = c3 * t155;
+        let t175 = -s3 * t156;
+        let t176 = -s3 * t155;
+        let t177 = c3 * t156;
+        let t178 = h[1] * (t13 + t53 * t96 + t52 * t95);
+        let t179 = h[1] * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
+        let t180 = h[1] * (t5 + t34 * t96 + t33 * t95);
+        let t181 = h[2] * t80 + t158;
+        let t182 = 2.0 * t120 + c2 * t143;
+        let t183 = h[0] * t93 + t162;
+        let t184 = -h[0] * t94 + t142 + t147;
+        let t185 = s3 * t149 + c3 * t150;
+        let t186 = h[1] * (t45 + t88 * t96 + t89 * t95);
+        let t187 = t86 * t107 - t50 * t135 + h[1] * h[0] * t151;
+        let t188 = h[1] * (-qd[3] * t95 + t50 * t95 + t154);
+        let t189 = -t174 + t175;
+        let t190 = h[2] * t99 + t179;
+        let t191 = t53 * t86 - t17 * t95 + h[1] * (-2.0 * t55 + h[0] * t99)
+            - (t50 * t87 - s1 * t123);
+        let t192 = h[8] * t48 - t84 + s3 * t148 + c3 * t165;
+        let t193 = -s3 * t150 + 2.0 * t144 + c3 * t149;
+        let t194 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
+            + h[1] * (t132 + h[0] * t131);
+        let t195 = -(t86 * t89 - t41 * t96)
+            + h[7] * (qd[3] * t89 + c3 * t103 + s3 * t104);
+        let t196 = h[1] * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
+        let t197 = h[1] * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
+        let t198 = -2.0 * c3 * t152 - s3 * t168;
+        let t199 = -2.0 * h[2] * t91 - 2.0 * s3 * t152 + c3 * t168;
+        let t200 = h[1] * (t50 * t96 - t113 - t139 - t140);
+        let t201 = h[2] * t93 + t189;
+        let t202 = h[2] * t138 + t188;
+        let t203 = -c3 * t157 - s3 * t178;
+        let t204 = -h[1]
+            * (c3 * (-2.0 * s2 * t32 - 2.0 * h[0] * t79)
+                - s3 * (-2.0 * t57 + h[0] * t117));
+        let t205 = -2.0 * c3 * t118 - s3 * t180;
+        let t206 = -t124 + h[7] * (t113 + t139 + t140);
+        let t207 = -h[2] * t94 + t177 + t176;
+        let t208 = t86 * t95 - t50 * t123 + h[1] * (t126 + h[0] * t138);
+        let t209 = -c3 * t166 - s3 * t186;
+        let t210 = -h[2] * t105 - s3 * t166 + c3 * t186;
+        let t211 = h[2] * t131 + t196;
+        let t212 = -t86 * t108 + h[7] * (qd[3] * t108 + c3 * t136 + s3 * t137);
+        let t213 = h[2] * t109 + t198;
+        let t214 = h[2] * t151 + t197;
+        let t215 = -t86 * t110 + h[7] * (qd[3] * t110 + t154);
+        let t216 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
+        let t217 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
+        let t218 = 2.0 * h[2] * t55 + h[9] * t54 - (-t1 * t62 - t16 * t49) - h[0] * t179;
+        let t219 = -h[2] * t98 - s3 * t157 + c3 * t178;
+        let t220 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
+        let t221 = -2.0 * h[2] * t79 - 2.0 * s3 * t118 + c3 * t180;
+        let t222 = -h[8] * t49 - h[9] * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
+        let t223 = c2 * t201;
+        let t224 = -s2 * t201;
+        let t225 = h[2] * t116 + t203;
+        let t226 = h[2] * t117 + t205;
+        let t227 = c3 * t206;
+        let t228 = s3 * t206;
+        let t229 = s2 * t207;
+        let t230 = c2 * t207;
+        let t231 = -s3 * t208;
+        let t232 = c3 * t208;
+        let t233 = -(t36 * t62 - t40 * t49) + h[9] * t103 - h[2] * t132 - h[0] * t196;
+        let t234 = h[2] * t133 + t209;
+        let t235 = h[1]
+            * (c3 * (-h[0] * t105 + s2 * t106 + c2 * t134) - s3 * (h[0] * t133 + t167));
+        let t236 = h[1]
+            * (-s3 * (h[0] * t109 + t169) + c3 * (-2.0 * h[0] * t91 + t141 + t146));
+        let t237 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t191;
+        let t238 = h[1]
+            * (c3 * (c2 * t78 - h[0] * t98 + s2 * t127) - s3 * (h[0] * t116 + t163));
+        let t239 = 2.0 * h[2] * t7 - s2 * t62 + h[9] * t58 - s3 * t164 + c3 * t173
+            - h[0] * t158;
+        let t240 = -t41 + t63 * t96 + t33 * t123 + t204;
+        let t241 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
+            - s2 * t193;
+        let t242 = p.l4 * t161 + s2 * t185 + c2 * t193;
+        let t243 = -t240;
+        let t244 = t224 + t230;
+        let t245 = h[8] * t71 + t49 * t84 + h[5] * t97 + t96 * t123 + h[2] * t162
+            + h[0] * t189 - h[1] * (-s3 * t183 + c3 * t184);
+        let t246 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t194
+            + s3 * t195;
+        let t247 = -s3 * t194 + c3 * t195 + t233;
+        let t248 = h[5] * t44 + t96 * t102 + t89 * t123 - t235;
+        let t249 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t212;
+        let t250 = -t85 + h[9] * t136 - s3 * t187 - h[0] * t197 + c3 * t212;
+        let t251 = t108 * t123 + t96 * t135 - t236;
+        let t252 = t110 * t123 + t96 * t130 - h[1] * (-c3 * t183 - s3 * t184);
+        let t253 = -s2 * t216 + c2 * t217;
+        let t254 = -t248;
+        let t255 = -t251;
+        let t256 = -t252;
+        let t257 = c3 * t172 - s3 * t191 + t218;
+        let t258 = -h[5] * t13 + t87 * t96 + t52 * t123 - t238;
+        let t259 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t192
+            - s2 * t222;
+        let t260 = p.l4 * t182 + s2 * t192 + c2 * t222;
+        let t261 = -t258;
+        let t262 = -t49 * t62 - h[2] * t126 + h[9] * t111 - h[0] * t188 + t231 + t227;
+        let t263 = t85 - t28 * t84 + t232 + t228;
+        let t264 = h[8] * t44 - t49 * t65 + t36 * t84 + h[2] * t167 + h[0] * t209 + t248;
+        let t265 = c2 * t210 - s2 * t234;
+        let t266 = t48 * t84 + t49 * t90 + h[2] * t169 + h[0] * t198 + t251;
+        let t267 = c2 * t199 - t229 - (t223 + s2 * t213);
+        let t268 = h[0] * t216 + t252;
+        let t269 = -h[8] * t13 + t39 * t49 - t1 * t84 + h[2] * t163 + h[0] * t203 + t258;
+        let t270 = c2 * t219 - s2 * t225;
+        let t271 = -t40 - 2.0 * h[2] * t57 + t18 * t49 + s2 * t84 + t240 + h[0] * t205;
+        let t272 = c2 * t221 - s2 * t226;
+        let t273 = -s2 * t262;
+        let t274 = c2 * t263;
+        let t275 = c3 * t170 + t231 + t227 + s3 * t215;
+        let t276 = -h[0] * t200 - t228 + c3 * t215 - (s3 * t170 + t232);
+        let t277 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
+            + c1 * t259;
+        let t278 = -t277;
+        let t279 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
+            + c1 * (c2 * t185 + t241);
+        let t280 = -t279;
+        let t281 = qd[1] * t10 - h[3] * t19 + h[11] * t44 + t83 + p.l5 * t202
+            - p.l4 * (t223 + t229) + t273;
+        let t282 = -t4 * t37 + h[11] * t64 + t82 + p.l5 * t211 - s2 * t247
+            - p.l4 * (s2 * t210 + c2 * t234);
+        let t283 = -qd[1] * t42 - (-t5 * t37 - t83) + t264 - p.l5 * t265;
+        let t284 = -t4 * t10 + t5 * t38 - t4 * t42 + h[3] * t67 + h[4] * t44
+            + p.l4 * t265;
+        let t285 = -2.0 * h[3] * t2 + h[11] * t14 - t4 * t12 + s1 * t61 + p.l5 * t190
+            - p.l4 * (s2 * t219 + c2 * t225);
+        let t286 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t269 - p.l5 * t270;
+        let t287 = t42 + 2.0 * t10 + h[10] * t4 + p.l5 * t181 + c2 * t220 - s2 * t239
+            - p.l4 * (s2 * t221 + c2 * t226);
+        let t288 = -h[4] * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t237 + c2 * t257
+            + p.l4 * t270;
+        let t289 = s2 * t220 + c2 * t239 + p.l4 * t272;
+        let t290 = s2 * t246 + c2 * t247 + t284;
+        let t291 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t181) - s1 * t272);
+        let t292 = c1 * (qdd[1] * h[4] + qd[1] * t38 - t82 + t245 - p.l5 * t244)
+            + s1 * t283;
+        let t293 = -s1 * (-h[3] * t46 + t202) + c1 * (2.0 * h[3] * t26 + t211)
+            - (c1 * (h[3] * t47 + t244) + s1 * (h[3] * t66 + t265));
+        let t294 = p.l5 * t214 - (s2 * t250 + c2 * t262)
+            - p.l4 * (s2 * t199 + t224 + c2 * t213 + t230);
+        let t295 = p.l5 * t200 - p.l4 * (c2 * t216 + s2 * t217) + c2 * t275 - s2 * t276;
+        let t296 = s2 * t249 + c2 * t250 + t274 + t273 + p.l4 * t267;
+        let t297 = p.l4 * t253 + s2 * t275 + c2 * t276;
+        let t298 = -p.l2 * (c1 * (-2.0 * h[3] * t31 + t190) - s1 * (h[3] * t51 + t270));
+        let t299 = s1 * (t38 - h[10] * t5 + t271 - p.l5 * t272) + t291;
+        let t300 = -(c1 * t287 + t299);
+        let t301 = s1 * (t268 - p.l5 * t253) - p.l2 * (c1 * t200 - s1 * t253)
+            + c1 * t295;
+        let t302 = -t301;
+        let t303 = -(s1 * t286 + c1 * (c2 * t237 - s2 * t257 + t285) + t298);
+        let t304 = -(-s1 * (t274 + t281) + c1 * (c2 * t246 + t282) + t292 - p.l2 * t293);
+        let t305 = s1 * (t266 - p.l5 * t267) - p.l2 * (c1 * t214 - s1 * t267)
+            + c1 * (c2 * t249 - s2 * t263 + t294);
+        let t306 = -t305;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t304;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t302;
+                m[(1, 1)] = t290;
+                m[(1, 2)] = t296;
+                m[(1, 3)] = t297;
+                m[(2, 1)] = t264;
+                m[(2, 2)] = t266;
+                m[(2, 3)] = t268;
+                m[(3, 1)] = t254;
+                m[(3, 2)] = t255;
+                m[(3, 3)] = t256;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t300;
+                m[(0, 2)] = t278;
+                m[(0, 3)] = t280;
+                m[(1, 0)] = t288;
+                m[(1, 1)] = t289;
+                m[(1, 2)] = t260;
+                m[(1, 3)] = t242;
+                m[(2, 0)] = t269;
+                m[(2, 1)] = t271;
+                m[(2, 2)] = t159;
+                m[(2, 3)] = t145;
+                m[(3, 0)] = t261;
+                m[(3, 1)] = t243;
+                m[(3, 2)] = t81;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 503 additions, 742 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let u0 = p.l6 + p.l7;
+        let u1 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u3 = 0.25 * p.r_mod * p.r_mod;
+        let u4 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u5 = p.m_motor + p.m_conn;
+        let u6 = p.l4 * p.l4;
+        let u7 = 0.25 * p.m_motor * u6 + p.m_motor * (u3 + 0.08333333333333333 * u6);
+        let u8 = p.l5 * p.l5;
+        let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
+        let u10 = u6 + 0.25 * u8;
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let t0 = c1 * s2;
+        let t1 = c1 * c2;
+        let t2 = qd[0] * p.l2;
+        let t3 = qdd[0] * p.l2;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * p.l4;
+        let t8 = qd[1] * s2;
+        let t9 = qdd[1] * s2;
+        let t10 = qd[1] * u23;
+        let t11 = 9.81 * c1;
+        let t12 = s1 * u23;
+        let t13 = qd[1] * c1;
+        let t14 = qd[1] * s1;
+        let t15 = c1 * u33;
+        let t16 = s1 * u28;
+        let t17 = s1 * u25;
+        let t18 = c2 * u30;
+        let t19 = p.l2 * qd[0] * qd[0];
+        let t20 = qd[1] * t5;
+        let t21 = -t20;
+        let t22 = qd[1] * t4;
+        let t23 = -t22;
+        let t24 = t4 * t4;
+        let t25 = t5 * t5;
+        let t26 = t4 * t5;
+        let t27 = c2 * t5;
+        let t28 = qd[2] - t4;
+        let t29 = c1 * t3;
+        let t30 = -s1 * t3;
+        let t31 = c1 * t5;
+        let t32 = p.l4 * t4;
+        let t33 = -c2 * s3 + s2 * c3;
+        let t34 = c2 * c3 + s2 * s3;
+        let t35 = s2 * t4;
+        let t36 = c2 * t4;
+        let t37 = u23 * t5;
+        let t38 = u33 * t5;
+        let t39 = u30 * t0;
+        let t40 = u28 * t5;
+        let t41 = u25 * t5;
+        let t42 = u33 * t4;
+        let t43 = -t6 + t21;
+        let t44 = -qdd[0] * c1 + t22;
+        let t45 = -t44;
+        let t46 = qd[1] * qd[1] + t25;
+        let t47 = qdd[1] + t26;
+        let t48 = qd[1] * c2 + s2 * t5;
+        let t49 = t8 - t27;
+        let t50 = -qd[3] + t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = -s3 * t0 - c3 * t1;
+        let t53 = c3 * t0 - s3 * t1;
+        let t54 = qd[2] * t1 - s2 * t14;
+        let t55 = p.l4 * t31;
+        let t56 = qd[2] * t0 + c2 * t14;
+        let t57 = c2 * t32;
+        let t58 = -qd[2] * s2 - t35;
+        let t59 = qd[2] * c2 + t36;
+        let t60 = u18 * c3 * u0 * t28;
+        let t61 = qd[1] * u31 - u23 * t4;
+        let t62 = u28 * t28;
+        let t63 = u27 * t34;
+        let t64 = t6 + t20;
+        let t65 = u30 * t35;
+        let t66 = t25 - t24;
+        let t67 = -9.81 * s1 - t29;
+        let t68 = -t8 + t27;
+        let t69 = c2 * t44;
+        let t70 = qd[2] * t48;
+        let t71 = qdd[2] + t43;
+        let t72 = t48 * t48;
+        let t73 = c3 * t48;
+        let t74 = s3 * t49;
+        let t75 = s3 * t48;
+        let t76 = c3 * t49;
+        let t77 = u18 * t50;
+        let t78 = p.l4 * t51;
+        let t79 = c2 * t48;
+        let t80 = s2 * t28 - t58;
+        let t81 = -2.0 * t60;
+        let t82 = t5 * t61;
+        let t83 = t4 * t61;
+        let t84 = u30 * t48;
+        let t85 = t48 * t62;
+        let t86 = u25 * t50;
+        let t87 = u27 * t53;
+        let t88 = -c3 * t35 + s3 * t36;
+        let t89 = s3 * t35 + c3 * t36;
+        let t90 = u30 * t68;
+        let t91 = t48 * t68;
+        let t92 = qdd[1] * c2 - s2 * t44;
+        let t93 = t71 + t48 * t49;
+        let t94 = t28 * t28 + t72;
+        let t95 = t73 + t74;
+        let t96 = -t75 + t76;
+        let t97 = -qdd[3] + t71;
+        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
+        let t99 = -t1 * t28 - t54 - s1 * t49;
+        let t100 = c3 * t77;
+        let t101 = s3 * t77;
+        let t102 = u27 * t88;
+        let t103 = -qd[2] * t36 - s2 * t64;
+        let t104 = -qd[2] * t35 + c2 * t64;
+        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
+        let t106 = p.l4 * (t21 - t64);
+        let t107 = t75 + c3 * t68;
+        let t108 = t73 - s3 * t68;
+        let t109 = t72 + t49 * t68;
+        let t110 = -t74 - t73;
+        let t111 = -qd[2] * t49 + t92;
+        let t112 = t9 + t69 + t70;
+        let t113 = qd[3] * t96;
+        let t114 = t96 * t96;
+        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
+        let t116 = -t13 + t0 * t49 - t1 * t48;
+        let t117 = -t5 + c2 * t49 + s2 * t48;
+        let t118 = u18 * t33 * t96;
+        let t119 = u0 * t100;
+        let t120 = s2 * t100;
+        let t121 = u18 * t95;
+        let t122 = c2 * t100;
+        let t123 = u27 * t95;
+        let t124 = t86 * t96;
+        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
+        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
+        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
+        let t128 = u25 * t96;
+        let t129 = u25 * t95;
+        let t130 = u27 * t96;
+        let t131 = t28 * t36 - t5 * t49 - t103;
+        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
+        let t133 = t44 - t35 * t49 + t36 * t48;
+        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
+        let t135 = u27 * t107;
+        let t136 = -t9 - t69 - t70;
+        let t137 = qd[2] * t68 + t92;
+        let t138 = t28 * t49 - t111;
+        let t139 = c3 * t111;
+        let t140 = s3 * t112;
+        let t141 = -s2 * t115;
+        let t142 = c2 * t115;
+        let t143 = -2.0 * u20 * t28 - 2.0 * t101;
+        let t144 = u0 * t121;
+        let t145 = 2.0 * t119;
+        let t146 = c2 * t125;
+        let t147 = s2 * t125;
+        let t148 = -t128 + u27 * (t75 - t76);
+        let t149 = t128 + t130;
+        let t150 = t123 - t129;
+        let t151 = t28 * t48 - t136;
+        let t152 = u18 * t96 * t108;
+        let t153 = u18 * t96 * t110;
+        let t154 = -s3 * t111 + c3 * t112;
+        let t155 = u18 * (t50 * t50 + t114);
+        let t156 = u18 * (-t97 + t95 * t96);
+        let t157 = u18 * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
+        let t158 = u18 * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
+        let t159 = 2.0 * t60 - 2.0 * t119;
+        let t160 = 2.0 * u20 * t49 + 2.0 * t121;
+        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
+        let t162 = t141 + t146;
+        let t163 = -s2 * t78 + c2 * t127;
+        let t164 = -t50 * t63 + t34 * t86 + u18 * (-2.0 * t7 + u0 * t80);
+        let t165 = 2.0 * u18 * u0 * t49 + t129 - t123;
+        let t166 = u18 * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
+        let t167 = c2 * t106 - s2 * t134;
+        let t168 = u18 * (t96 * t107 + t95 * t108);
+        let t169 = -t142 - t147;
+        let t170 = t124 - t50 * t130;
+        let t171 = u18 * (t114 + t95 * t110);
+        let t172 = -(t52 * t86 - t17 * t96) + u27 * (qd[3] * t52 + c3 * t54 + s3 * t56);
+        let t173 = -t33 * t86 + u27 * (qd[3] * t33 + c3 * t58 + s3 * t59);
+        let t174 = c3 * t155;
+        let t175 = -s3 * t156;
+        let t176 = -s3 * t155;
+        let t177 = c3 * t156;
+        let t178 = u18 * (t13 + t53 * t96 + t52 * t95);
+        let t179 = u18 * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
+        let t180 = u18 * (t5 + t34 * t96 + t33 * t95);
+        let t181 = u20 * t80 + t158;
+        let t182 = 2.0 * t120 + c2 * t143;
+        let t183 = u0 * t93 + t162;
+        let t184 = -u0 * t94 + t142 + t147;
+        let t185 = s3 * t149 + c3 * t150;
+        let t186 = u18 * (t45 + t88 * t96 + t89 * t95);
+        let t187 = t86 * t107 - t50 * t135 + u18 * u0 * t151;
+        let t188 = p.b_joint + t159;
+        let t189 = u18 * (-qd[3] * t95 + t50 * t95 + t154);
+        let t190 = -t174 + t175;
+        let t191 = u20 * t99 + t179;
+        let t192 = t53 * t86 - t17 * t95 + u18 * (-2.0 * t55 + u0 * t99)
+            - (t50 * t87 - s1 * t123);
+        let t193 = u28 * t48 - t84 + s3 * t148 + c3 * t165;
+        let t194 = -s3 * t150 + 2.0 * t144 + c3 * t149;
+        let t195 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
+            + u18 * (t132 + u0 * t131);
+        let t196 = -(t86 * t89 - t41 * t96)
+            + u27 * (qd[3] * t89 + c3 * t103 + s3 * t104);
+        let t197 = u18 * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
+        let t198 = u18 * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
+        let t199 = -2.0 * c3 * t152 - s3 * t168;
+        let t200 = -2.0 * u20 * t91 - 2.0 * s3 * t152 + c3 * t168;
+        let t201 = u18 * (t50 * t96 - t113 - t139 - t140);
+        let t202 = u20 * t93 + t190;
+        let t203 = u20 * t138 + t189;
+        let t204 = -c3 * t157 - s3 * t178;
+        let t205 = -u18
+            * (c3 * (-2.0 * s2 * t32 - 2.0 * u0 * t79) - s3 * (-2.0 * t57 + u0 * t117));
+        let t206 = -2.0 * c3 * t118 - s3 * t180;
+        let t207 = -t124 + u27 * (t113 + t139 + t140);
+        let t208 = -u20 * t94 + t177 + t176;
+        let t209 = t86 * t95 - t50 * t123 + u18 * (t126 + u0 * t138);
+        let t210 = -c3 * t166 - s3 * t186;
+        let t211 = -u20 * t105 - s3 * t166 + c3 * t186;
+        let t212 = u20 * t131 + t197;
+        let t213 = -t86 * t108 + u27 * (qd[3] * t108 + c3 * t136 + s3 * t137);
+        let t214 = u20 * t109 + t199;
+        let t215 = u20 * t151 + t198;
+        let t216 = -t86 * t110 + u27 * (qd[3] * t110 + t154);
+        let t217 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
+        let t218 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
+        let t219 = 2.0 * u20 * t55 + u30 * t54 - (-t1 * t62 - t16 * t49) - u0 * t179;
+        let t220 = -u20 * t98 - s3 * t157 + c3 * t178;
+        let t221 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
+        let t222 = -2.0 * u20 * t79 - 2.0 * s3 * t118 + c3 * t180;
+        let t223 = -u28 * t49 - u30 * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
+        let t224 = c2 * t202;
+        let t225 = -s2 * t202;
+        let t226 = u20 * t116 + t204;
+        let t227 = u20 * t117 + t206;
+        let t228 = c3 * t207;
+        let t229 = s3 * t207;
+        let t230 = s2 * t208;
+        let t231 = c2 * t208;
+        let t232 = -s3 * t209;
+        let t233 = c3 * t209;
+        let t234 = -(t36 * t62 - t40 * t49) + u30 * t103 - u20 * t132 - u0 * t197;
+        let t235 = u20 * t133 + t210;
+        let t236 = u18
+            * (c3 * (-u0 * t105 + s2 * t106 + c2 * t134) - s3 * (u0 * t133 + t167));
+        let t237 = u18
+            * (-s3 * (u0 * t109 + t169) + c3 * (-2.0 * u0 * t91 + t141 + t146));
+        let t238 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t192;
+        let t239 = u18
+            * (c3 * (c2 * t78 - u0 * t98 + s2 * t127) - s3 * (u0 * t116 + t163));
+        let t240 = 2.0 * u20 * t7 - s2 * t62 + u30 * t58 - s3 * t164 + c3 * t173
+            - u0 * t158;
+        let t241 = -t41 + t63 * t96 + t33 * t123 + t205;
+        let t242 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
+            - s2 * t194;
+        let t243 = p.l4 * t161 + s2 * t185 + c2 * t194;
+        let t244 = -t241;
+        let t245 = t225 + t231;
+        let t246 = u28 * t71 + t49 * t84 + u25 * t97 + t96 * t123 + u20 * t162
+            + u0 * t190 - u18 * (-s3 * t183 + c3 * t184);
+        let t247 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t195
+            + s3 * t196;
+        let t248 = -s3 * t195 + c3 * t196 + t234;
+        let t249 = u25 * t44 + t96 * t102 + t89 * t123 - t236;
+        let t250 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t213;
+        let t251 = -t85 + u30 * t136 - s3 * t187 - u0 * t198 + c3 * t213;
+        let t252 = t108 * t123 + t96 * t135 - t237;
+        let t253 = t110 * t123 + t96 * t130 - u18 * (-c3 * t183 - s3 * t184);
+        let t254 = -s2 * t217 + c2 * t218;
+        let t255 = -t249;
+        let t256 = -t252;
+        let t257 = -t253;
+        let t258 = c3 * t172 - s3 * t192 + t219;
+        let t259 = -u25 * t13 + t87 * t96 + t52 * t123 - t239;
+        let t260 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t193
+            - s2 * t223;
+        let t261 = p.l4 * t182 + s2 * t193 + c2 * t223;
+        let t262 = -t259;
+        let t263 = -t49 * t62 - u20 * t126 + u30 * t111 - u0 * t189 + t232 + t228;
+        let t264 = t85 - t28 * t84 + t233 + t229;
+        let t265 = u28 * t44 - t49 * t65 + t36 * t84 + u20 * t167 + u0 * t210 + t249;
+        let t266 = c2 * t211 - s2 * t235;
+        let t267 = t48 * t84 + t49 * t90 + u20 * t169 + u0 * t199 + t252;
+        let t268 = c2 * t200 - t230 - (t224 + s2 * t214);
+        let t269 = u0 * t217 + t253;
+        let t270 = -u28 * t13 + t39 * t49 - t1 * t84 + u20 * t163 + u0 * t204 + t259;
+        let t271 = c2 * t220 - s2 * t226;
+        let t272 = -t40 - 2.0 * u20 * t57 + t18 * t49 + s2 * t84 + t241 + u0 * t206;
+        let t273 = c2 * t222 - s2 * t227;
+        let t274 = -s2 * t263;
+        let t275 = c2 * t264;
+        let t276 = c3 * t170 + t232 + t228 + s3 * t216;
+        let t277 = -u0 * t201 - t229 + c3 * t216 - (s3 * t170 + t233);
+        let t278 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
+            + c1 * t260;
+        let t279 = -t278;
+        let t280 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
+            + c1 * (c2 * t185 + t242);
+        let t281 = -t280;
+        let t282 = qd[1] * t10 - u22 * t19 + u33 * t44 + t83 + p.l5 * t203
+            - p.l4 * (t224 + t230) + t274;
+        let t283 = -t4 * t37 + u33 * t64 + t82 + p.l5 * t212 - s2 * t248
+            - p.l4 * (s2 * t211 + c2 * t235);
+        let t284 = -qd[1] * t42 - (-t5 * t37 - t83) + t265 - p.l5 * t266;
+        let t285 = -t4 * t10 + t5 * t38 - t4 * t42 + u22 * t67 + u23 * t44 + p.l4 * t266;
+        let t286 = -2.0 * u22 * t2 + u33 * t14 - t4 * t12 + s1 * t61 + p.l5 * t191
+            - p.l4 * (s2 * t220 + c2 * t226);
+        let t287 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t270 - p.l5 * t271;
+        let t288 = t42 + 2.0 * t10 + u31 * t4 + p.l5 * t181 + c2 * t221 - s2 * t240
+            - p.l4 * (s2 * t222 + c2 * t227);
+        let t289 = -u23 * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t238 + c2 * t258
+            + p.l4 * t271;
+        let t290 = p.b_joint + s2 * t221 + c2 * t240 + p.l4 * t273;
+        let t291 = s2 * t247 + c2 * t248 + t285;
+        let t292 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t181) - s1 * t273);
+        let t293 = c1 * (qdd[1] * u23 + qd[1] * t38 - t82 + t246 - p.l5 * t245)
+            + s1 * t284;
+        let t294 = -s1 * (-u22 * t46 + t203) + c1 * (2.0 * u22 * t26 + t212)
+            - (c1 * (u22 * t47 + t245) + s1 * (u22 * t66 + t266));
+        let t295 = p.l5 * t215 - (s2 * t251 + c2 * t263)
+            - p.l4 * (s2 * t200 + t225 + c2 * t214 + t231);
+        let t296 = p.l5 * t201 - p.l4 * (c2 * t217 + s2 * t218) + c2 * t276 - s2 * t277;
+        let t297 = s2 * t250 + c2 * t251 + t275 + t274 + p.l4 * t268;
+        let t298 = p.l4 * t254 + s2 * t276 + c2 * t277;
+        let t299 = -p.l2 * (c1 * (-2.0 * u22 * t31 + t191) - s1 * (u22 * t51 + t271));
+        let t300 = s1 * (t38 - u31 * t5 + t272 - p.l5 * t273) + t292;
+        let t301 = -(c1 * t288 + t300);
+        let t302 = s1 * (t269 - p.l5 * t254) - p.l2 * (c1 * t201 - s1 * t254)
+            + c1 * t296;
+        let t303 = -t302;
+        let t304 = -(s1 * t287 + c1 * (c2 * t238 - s2 * t258 + t286) + t299);
+        let t305 = -(-s1 * (t275 + t282) + c1 * (c2 * t247 + t283) + t293 - p.l2 * t294);
+        let t306 = s1 * (t267 - p.l5 * t268) - p.l2 * (c1 * t215 - s1 * t268)
+            + c1 * (c2 * t250 - s2 * t264 + t295);
+        let t307 = -t306;
+        let t308 = p.b_joint + t304;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t307;
+                m[(0, 3)] = t303;
+                m[(1, 1)] = t291;
+                m[(1, 2)] = t297;
+                m[(1, 3)] = t298;
+                m[(2, 1)] = t265;
+                m[(2, 2)] = t267;
+                m[(2, 3)] = t269;
+                m[(3, 1)] = t255;
+                m[(3, 2)] = t256;
+                m[(3, 3)] = t257;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t308;
+                m[(0, 1)] = t301;
+                m[(0, 2)] = t279;
+                m[(0, 3)] = t281;
+                m[(1, 0)] = t289;
+                m[(1, 1)] = t290;
+                m[(1, 2)] = t261;
+                m[(1, 3)] = t243;
+                m[(2, 0)] = t270;
+                m[(2, 1)] = t272;
+                m[(2, 2)] = t188;
+                m[(2, 3)] = t145;
+                m[(3, 0)] = t262;
+                m[(3, 1)] = t244;
+                m[(3, 2)] = t81;
+                m[(3, 3)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 455 additions, 674 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c1 * s2;
+        let t1 = c1 * c2;
+        let t2 = qd[0] * p.l2;
+        let t3 = qdd[0] * p.l2;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * p.l4;
+        let t8 = qd[1] * s2;
+        let t9 = qdd[1] * s2;
+        let t10 = qd[1] * h[4];
+        let t11 = 9.81 * c1;
+        let t12 = s1 * h[4];
+        let t13 = qd[1] * c1;
+        let t14 = qd[1] * s1;
+        let t15 = c1 * h[11];
+        let t16 = s1 * h[8];
+        let t17 = s1 * h[5];
+        let t18 = c2 * h[9];
+        let t19 = p.l2 * qd[0] * qd[0];
+        let t20 = qd[1] * t5;
+        let t21 = -t20;
+        let t22 = qd[1] * t4;
+        let t23 = -t22;
+        let t24 = t4 * t4;
+        let t25 = t5 * t5;
+        let t26 = t4 * t5;
+        let t27 = c2 * t5;
+        let t28 = qd[2] - t4;
+        let t29 = c1 * t3;
+        let t30 = -s1 * t3;
+        let t31 = c1 * t5;
+        let t32 = p.l4 * t4;
+        let t33 = -c2 * s3 + s2 * c3;
+        let t34 = c2 * c3 + s2 * s3;
+        let t35 = s2 * t4;
+        let t36 = c2 * t4;
+        let t37 = h[4] * t5;
+        let t38 = h[11] * t5;
+        let t39 = h[9] * t0;
+        let t40 = h[8] * t5;
+        let t41 = h[5] * t5;
+        let t42 = h[11] * t4;
+        let t43 = -t6 + t21;
+        let t44 = -qdd[0] * c1 + t22;
+        let t45 = -t44;
+        let t46 = qd[1] * qd[1] + t25;
+        let t47 = qdd[1] + t26;
+        let t48 = qd[1] * c2 + s2 * t5;
+        let t49 = t8 - t27;
+        let t50 = -qd[3] + t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = -s3 * t0 - c3 * t1;
+        let t53 = c3 * t0 - s3 * t1;
+        let t54 = qd[2] * t1 - s2 * t14;
+        let t55 = p.l4 * t31;
+        let t56 = qd[2] * t0 + c2 * t14;
+        let t57 = c2 * t32;
+        let t58 = -qd[2] * s2 - t35;
+        let t59 = qd[2] * c2 + t36;
+        let t60 = h[1] * c3 * h[0] * t28;
+        let t61 = qd[1] * h[10] - h[4] * t4;
+        let t62 = h[8] * t28;
+        let t63 = h[7] * t34;
+        let t64 = t6 + t20;
+        let t65 = h[9] * t35;
+        let t66 = t25 - t24;
+        let t67 = -9.81 * s1 - t29;
+        let t68 = -t8 + t27;
+        let t69 = c2 * t44;
+        let t70 = qd[2] * t48;
+        let t71 = qdd[2] + t43;
+        let t72 = t48 * t48;
+        let t73 = c3 * t48;
+        let t74 = s3 * t49;
+        let t75 = s3 * t48;
+        let t76 = c3 * t49;
+        let t77 = h[1] * t50;
+        let t78 = p.l4 * t51;
+        let t79 = c2 * t48;
+        let t80 = s2 * t28 - t58;
+        let t81 = -2.0 * t60;
+        let t82 = t5 * t61;
+        let t83 = t4 * t61;
+        let t84 = h[9] * t48;
+        let t85 = t48 * t62;
+        let t86 = h[5] * t50;
+        let t87 = h[7] * t53;
+        let t88 = -c3 * t35 + s3 * t36;
+        let t89 = s3 * t35 + c3 * t36;
+        let t90 = h[9] * t68;
+        let t91 = t48 * t68;
+        let t92 = qdd[1] * c2 - s2 * t44;
+        let t93 = t71 + t48 * t49;
+        let t94 = t28 * t28 + t72;
+        let t95 = t73 + t74;
+        let t96 = -t75 + t76;
+        let t97 = -qdd[3] + t71;
+        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
+        let t99 = -t1 * t28 - t54 - s1 * t49;
+        let t100 = c3 * t77;
+        let t101 = s3 * t77;
+        let t102 = h[7] * t88;
+        let t103 = -qd[2] * t36 - s2 * t64;
+        let t104 = -qd[2] * t35 + c2 * t64;
+        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
+        let t106 = p.l4 * (t21 - t64);
+        let t107 = t75 + c3 * t68;
+        let t108 = t73 - s3 * t68;
+        let t109 = t72 + t49 * t68;
+        let t110 = -t74 - t73;
+        let t111 = -qd[2] * t49 + t92;
+        let t112 = t9 + t69 + t70;
+        let t113 = qd[3] * t96;
+        let t114 = t96 * t96;
+        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
+        let t116 = -t13 + t0 * t49 - t1 * t48;
+        let t117 = -t5 + c2 * t49 + s2 * t48;
+        let t118 = h[1] * t33 * t96;
+        let t119 = h[0] * t100;
+        let t120 = s2 * t100;
+        let t121 = h[1] * t95;
+        let t122 = c2 * t100;
+        let t123 = h[7] * t95;
+        let t124 = t86 * t96;
+        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
+        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
+        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
+        let t128 = h[5] * t96;
+        let t129 = h[5] * t95;
+        let t130 = h[7] * t96;
+        let t131 = t28 * t36 - t5 * t49 - t103;
+        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
+        let t133 = t44 - t35 * t49 + t36 * t48;
+        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
+        let t135 = h[7] * t107;
+        let t136 = -t9 - t69 - t70;
+        let t137 = qd[2] * t68 + t92;
+        let t138 = t28 * t49 - t111;
+        let t139 = c3 * t111;
+        let t140 = s3 * t112;
+        let t141 = -s2 * t115;
+        let t142 = c2 * t115;
+        let t143 = -2.0 * h[2] * t28 - 2.0 * t101;
+        let t144 = h[0] * t121;
+        let t145 = 2.0 * t119;
+        let t146 = c2 * t125;
+        let t147 = s2 * t125;
+        let t148 = -t128 + h[7] * (t75 - t76);
+        let t149 = t128 + t130;
+        let t150 = t123 - t129;
+        let t151 = t28 * t48 - t136;
+        let t152 = h[1] * t96 * t108;
+        let t153 = h[1] * t96 * t110;
+        let t154 = -s3 * t111 + c3 * t112;
+        let t155 = h[1] * (t50 * t50 + t114);
+        let t156 = h[1] * (-t97 + t95 * t96);
+        let t157 = h[1] * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
+        let t158 = h[1] * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
+        let t159 = 2.0 * t60 - 2.0 * t119;
+        let t160 = 2.0 * h[2] * t49 + 2.0 * t121;
+        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
+        let t162 = t141 + t146;
+        let t163 = -s2 * t78 + c2 * t127;
+        let t164 = -t50 * t63 + t34 * t86 + h[1] * (-2.0 * t7 + h[0] * t80);
+        let t165 = 2.0 * h[1] * h[0] * t49 + t129 - t123;
+        let t166 = h[1] * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
+        let t167 = c2 * t106 - s2 * t134;
+        let t168 = h[1] * (t96 * t107 + t95 * t108);
+        let t169 = -t142 - t147;
+        let t170 = t124 - t50 * t130;
+        let t171 = h[1] * (t114 + t95 * t110);
+        let t172 = -(t52 * t86 - t17 * t96) + h[7] * (qd[3] * t52 + c3 * t54 + s3 * t56);
+        let t173 = -t33 * t86 + h[7] * (qd[3] * t33 + c3 * t58 + s3 * t59);
+        let t174 = c3 * t155;
+        let t175 = -s3 * t156;
+        let t176 = -s3 * t155;
+        let t177 = c3 * t156;
+        let t178 = h[1] * (t13 + t53 * t96 + t52 * t95);
+        let t179 = h[1] * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
+        let t180 = h[1] * (t5 + t34 * t96 + t33 * t95);
+        let t181 = h[2] * t80 + t158;
+        let t182 = 2.0 * t120 + c2 * t143;
+        let t183 = h[0] * t93 + t162;
+        let t184 = -h[0] * t94 + t142 + t147;
+        let t185 = s3 * t149 + c3 * t150;
+        let t186 = h[1] * (t45 + t88 * t96 + t89 * t95);
+        let t187 = t86 * t107 - t50 * t135 + h[1] * h[0] * t151;
+        let t188 = p.b_joint + t159;
+        let t189 = h[1] * (-qd[3] * t95 + t50 * t95 + t154);
+        let t190 = -t174 + t175;
+        let t191 = h[2] * t99 + t179;
+        let t192 = t53 * t86 - t17 * t95 + h[1] * (-2.0 * t55 + h[0] * t99)
+            - (t50 * t87 - s1 * t123);
+        let t193 = h[8] * t48 - t84 + s3 * t148 + c3 * t165;
+        let t194 = -s3 * t150 + 2.0 * t144 + c3 * t149;
+        let t195 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
+            + h[1] * (t132 + h[0] * t131);
+        let t196 = -(t86 * t89 - t41 * t96)
+            + h[7] * (qd[3] * t89 + c3 * t103 + s3 * t104);
+        let t197 = h[1] * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
+        let t198 = h[1] * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
+        let t199 = -2.0 * c3 * t152 - s3 * t168;
+        let t200 = -2.0 * h[2] * t91 - 2.0 * s3 * t152 + c3 * t168;
+        let t201 = h[1] * (t50 * t96 - t113 - t139 - t140);
+        let t202 = h[2] * t93 + t190;
+        let t203 = h[2] * t138 + t189;
+        let t204 = -c3 * t157 - s3 * t178;
+        let t205 = -h[1]
+            * (c3 * (-2.0 * s2 * t32 - 2.0 * h[0] * t79)
+                - s3 * (-2.0 * t57 + h[0] * t117));
+        let t206 = -2.0 * c3 * t118 - s3 * t180;
+        let t207 = -t124 + h[7] * (t113 + t139 + t140);
+        let t208 = -h[2] * t94 + t177 + t176;
+        let t209 = t86 * t95 - t50 * t123 + h[1] * (t126 + h[0] * t138);
+        let t210 = -c3 * t166 - s3 * t186;
+        let t211 = -h[2] * t105 - s3 * t166 + c3 * t186;
+        let t212 = h[2] * t131 + t197;
+        let t213 = -t86 * t108 + h[7] * (qd[3] * t108 + c3 * t136 + s3 * t137);
+        let t214 = h[2] * t109 + t199;
+        let t215 = h[2] * t151 + t198;
+        let t216 = -t86 * t110 + h[7] * (qd[3] * t110 + t154);
+        let t217 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
+        let t218 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
+        let t219 = 2.0 * h[2] * t55 + h[9] * t54 - (-t1 * t62 - t16 * t49) - h[0] * t179;
+        let t220 = -h[2] * t98 - s3 * t157 + c3 * t178;
+        let t221 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
+        let t222 = -2.0 * h[2] * t79 - 2.0 * s3 * t118 + c3 * t180;
+        let t223 = -h[8] * t49 - h[9] * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
+        let t224 = c2 * t202;
+        let t225 = -s2 * t202;
+        let t226 = h[2] * t116 + t204;
+        let t227 = h[2] * t117 + t206;
+        let t228 = c3 * t207;
+        let t229 = s3 * t207;
+        let t230 = s2 * t208;
+        let t231 = c2 * t208;
+        let t232 = -s3 * t209;
+        let t233 = c3 * t209;
+        let t234 = -(t36 * t62 - t40 * t49) + h[9] * t103 - h[2] * t132 - h[0] * t197;
+        let t235 = h[2] * t133 + t210;
+        let t236 = h[1]
+            * (c3 * (-h[0] * t105 + s2 * t106 + c2 * t134) - s3 * (h[0] * t133 + t167));
+        let t237 = h[1]
+            * (-s3 * (h[0] * t109 + t169) + c3 * (-2.0 * h[0] * t91 + t141 + t146));
+        let t238 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t192;
+        let t239 = h[1]
+            * (c3 * (c2 * t78 - h[0] * t98 + s2 * t127) - s3 * (h[0] * t116 + t163));
+        let t240 = 2.0 * h[2] * t7 - s2 * t62 + h[9] * t58 - s3 * t164 + c3 * t173
+            - h[0] * t158;
+        let t241 = -t41 + t63 * t96 + t33 * t123 + t205;
+        let t242 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
+            - s2 * t194;
+        let t243 = p.l4 * t161 + s2 * t185 + c2 * t194;
+        let t244 = -t241;
+        let t245 = t225 + t231;
+        let t246 = h[8] * t71 + t49 * t84 + h[5] * t97 + t96 * t123 + h[2] * t162
+            + h[0] * t190 - h[1] * (-s3 * t183 + c3 * t184);
+        let t247 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t195
+            + s3 * t196;
+        let t248 = -s3 * t195 + c3 * t196 + t234;
+        let t249 = h[5] * t44 + t96 * t102 + t89 * t123 - t236;
+        let t250 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t213;
+        let t251 = -t85 + h[9] * t136 - s3 * t187 - h[0] * t198 + c3 * t213;
+        let t252 = t108 * t123 + t96 * t135 - t237;
+        let t253 = t110 * t123 + t96 * t130 - h[1] * (-c3 * t183 - s3 * t184);
+        let t254 = -s2 * t217 + c2 * t218;
+        let t255 = -t249;
+        let t256 = -t252;
+        let t257 = -t253;
+        let t258 = c3 * t172 - s3 * t192 + t219;
+        let t259 = -h[5] * t13 + t87 * t96 + t52 * t123 - t239;
+        let t260 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t193
+            - s2 * t223;
+        let t261 = p.l4 * t182 + s2 * t193 + c2 * t223;
+        let t262 = -t259;
+        let t263 = -t49 * t62 - h[2] * t126 + h[9] * t111 - h[0] * t189 + t232 + t228;
+        let t264 = t85 - t28 * t84 + t233 + t229;
+        let t265 = h[8] * t44 - t49 * t65 + t36 * t84 + h[2] * t167 + h[0] * t210 + t249;
+        let t266 = c2 * t211 - s2 * t235;
+        let t267 = t48 * t84 + t49 * t90 + h[2] * t169 + h[0] * t199 + t252;
+        let t268 = c2 * t200 - t230 - (t224 + s2 * t214);
+        let t269 = h[0] * t217 + t253;
+        let t270 = -h[8] * t13 + t39 * t49 - t1 * t84 + h[2] * t163 + h[0] * t204 + t259;
+        let t271 = c2 * t220 - s2 * t226;
+        let t272 = -t40 - 2.0 * h[2] * t57 + t18 * t49 + s2 * t84 + t241 + h[0] * t206;
+        let t273 = c2 * t222 - s2 * t227;
+        let t274 = -s2 * t263;
+        let t275 = c2 * t264;
+        let t276 = c3 * t170 + t232 + t228 + s3 * t216;
+        let t277 = -h[0] * t201 - t229 + c3 * t216 - (s3 * t170 + t233);
+        let t278 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
+            + c1 * t260;
+        let t279 = -t278;
+        let t280 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
+            + c1 * (c2 * t185 + t242);
+        let t281 = -t280;
+        let t282 = qd[1] * t10 - h[3] * t19 + h[11] * t44 + t83 + p.l5 * t203
+            - p.l4 * (t224 + t230) + t274;
+        let t283 = -t4 * t37 + h[11] * t64 + t82 + p.l5 * t212 - s2 * t248
+            - p.l4 * (s2 * t211 + c2 * t235);
+        let t284 = -qd[1] * t42 - (-t5 * t37 - t83) + t265 - p.l5 * t266;
+        let t285 = -t4 * t10 + t5 * t38 - t4 * t42 + h[3] * t67 + h[4] * t44
+            + p.l4 * t266;
+        let t286 = -2.0 * h[3] * t2 + h[11] * t14 - t4 * t12 + s1 * t61 + p.l5 * t191
+            - p.l4 * (s2 * t220 + c2 * t226);
+        let t287 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t270 - p.l5 * t271;
+        let t288 = t42 + 2.0 * t10 + h[10] * t4 + p.l5 * t181 + c2 * t221 - s2 * t240
+            - p.l4 * (s2 * t222 + c2 * t227);
+        let t289 = -h[4] * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t238 + c2 * t258
+            + p.l4 * t271;
+        let t290 = p.b_joint + s2 * t221 + c2 * t240 + p.l4 * t273;
+        let t291 = s2 * t247 + c2 * t248 + t285;
+        let t292 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t181) - s1 * t273);
+        let t293 = c1 * (qdd[1] * h[4] + qd[1] * t38 - t82 + t246 - p.l5 * t245)
+            + s1 * t284;
+        let t294 = -s1 * (-h[3] * t46 + t203) + c1 * (2.0 * h[3] * t26 + t212)
+            - (c1 * (h[3] * t47 + t245) + s1 * (h[3] * t66 + t266));
+        let t295 = p.l5 * t215 - (s2 * t251 + c2 * t263)
+            - p.l4 * (s2 * t200 + t225 + c2 * t214 + t231);
+        let t296 = p.l5 * t201 - p.l4 * (c2 * t217 + s2 * t218) + c2 * t276 - s2 * t277;
+        let t297 = s2 * t250 + c2 * t251 + t275 + t274 + p.l4 * t268;
+        let t298 = p.l4 * t254 + s2 * t276 + c2 * t277;
+        let t299 = -p.l2 * (c1 * (-2.0 * h[3] * t31 + t191) - s1 * (h[3] * t51 + t271));
+        let t300 = s1 * (t38 - h[10] * t5 + t272 - p.l5 * t273) + t292;
+        let t301 = -(c1 * t288 + t300);
+        let t302 = s1 * (t269 - p.l5 * t254) - p.l2 * (c1 * t201 - s1 * t254)
+            + c1 * t296;
+        let t303 = -t302;
+        let t304 = -(s1 * t287 + c1 * (c2 * t238 - s2 * t258 + t286) + t299);
+        let t305 = -(-s1 * (t275 + t282) + c1 * (c2 * t247 + t283) + t293 - p.l2 * t294);
+        let t306 = s1 * (t267 - p.l5 * t268) - p.l2 * (c1 * t215 - s1 * t268)
+            + c1 * (c2 * t250 - s2 * t264 + t295);
+        let t307 = -t306;
+        let t308 = p.b_joint + t304;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t307;
+                m[(0, 3)] = t303;
+                m[(1, 1)] = t291;
+                m[(1, 2)] = t297;
+                m[(1, 3)] = t298;
+                m[(2, 1)] = t265;
+                m[(2, 2)] = t267;
+                m[(2, 3)] = t269;
+                m[(3, 1)] = t255;
+                m[(3, 2)] = t256;
+                m[(3, 3)] = t257;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t308;
+                m[(0, 1)] = t301;
+                m[(0, 2)] = t279;
+                m[(0, 3)] = t281;
+                m[(1, 0)] = t289;
+                m[(1, 1)] = t290;
+                m[(1, 2)] = t261;
+                m[(1, 3)] = t243;
+                m[(2, 0)] = t270;
+                m[(2, 1)] = t272;
+                m[(2, 2)] = t188;
+                m[(2, 3)] = t145;
+                m[(3, 0)] = t262;
+                m[(3, 1)] = t244;
+                m[(3, 2)] = t81;
+                m[(3, 3)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

@@ -1241,6 +1241,394 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "forearm_cuff.skin_fv",
     "forearm_cuff.skin_fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 147 additions, 189 multiplications, 7 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let w3_2 = m[(3, 2)] - w3_0 * l2_0 - w3_1 * l2_1;
+    let l3_2 = w3_2 * r2;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1 - w3_2 * l3_2;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let w4_0 = m[(4, 0)];
+    let l4_0 = w4_0 * r0;
+    let w4_1 = m[(4, 1)] - w4_0 * l1_0;
+    let l4_1 = w4_1 * r1;
+    let w4_2 = m[(4, 2)] - w4_0 * l2_0 - w4_1 * l2_1;
+    let l4_2 = w4_2 * r2;
+    let w4_3 = m[(4, 3)] - w4_0 * l3_0 - w4_1 * l3_1 - w4_2 * l3_2;
+    let l4_3 = w4_3 * r3;
+    let d4 = m[(4, 4)] - w4_0 * l4_0 - w4_1 * l4_1 - w4_2 * l4_2 - w4_3 * l4_3;
+    if !(d4 > 0.0 && d4 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r4 = 1.0 / d4;
+    let w5_0 = m[(5, 0)];
+    let l5_0 = w5_0 * r0;
+    let w5_1 = m[(5, 1)] - w5_0 * l1_0;
+    let l5_1 = w5_1 * r1;
+    let w5_2 = m[(5, 2)] - w5_0 * l2_0 - w5_1 * l2_1;
+    let l5_2 = w5_2 * r2;
+    let w5_3 = m[(5, 3)] - w5_0 * l3_0 - w5_1 * l3_1 - w5_2 * l3_2;
+    let l5_3 = w5_3 * r3;
+    let w5_4 = m[(5, 4)] - w5_0 * l4_0 - w5_1 * l4_1 - w5_2 * l4_2 - w5_3 * l4_3;
+    let l5_4 = w5_4 * r4;
+    let d5 = m[(5, 5)] - w5_0 * l5_0 - w5_1 * l5_1 - w5_2 * l5_2 - w5_3 * l5_3
+        - w5_4 * l5_4;
+    if !(d5 > 0.0 && d5 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r5 = 1.0 / d5;
+    let w6_0 = m[(6, 0)];
+    let l6_0 = w6_0 * r0;
+    let w6_1 = m[(6, 1)] - w6_0 * l1_0;
+    let l6_1 = w6_1 * r1;
+    let w6_2 = m[(6, 2)] - w6_0 * l2_0 - w6_1 * l2_1;
+    let l6_2 = w6_2 * r2;
+    let w6_3 = m[(6, 3)] - w6_0 * l3_0 - w6_1 * l3_1 - w6_2 * l3_2;
+    let l6_3 = w6_3 * r3;
+    let w6_4 = m[(6, 4)] - w6_0 * l4_0 - w6_1 * l4_1 - w6_2 * l4_2 - w6_3 * l4_3;
+    let l6_4 = w6_4 * r4;
+    let w6_5 = m[(6, 5)] - w6_0 * l5_0 - w6_1 * l5_1 - w6_2 * l5_2 - w6_3 * l5_3
+        - w6_4 * l5_4;
+    let l6_5 = w6_5 * r5;
+    let d6 = m[(6, 6)] - w6_0 * l6_0 - w6_1 * l6_1 - w6_2 * l6_2 - w6_3 * l6_3
+        - w6_4 * l6_4 - w6_5 * l6_5;
+    if !(d6 > 0.0 && d6 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r6 = 1.0 / d6;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let x3_0 = -(l3_0 + l3_1 * x1_0 + l3_2 * x2_0);
+    let x3_1 = -(l3_1 + l3_2 * x2_1);
+    let x3_2 = -(l3_2);
+    let x4_0 = -(l4_0 + l4_1 * x1_0 + l4_2 * x2_0 + l4_3 * x3_0);
+    let x4_1 = -(l4_1 + l4_2 * x2_1 + l4_3 * x3_1);
+    let x4_2 = -(l4_2 + l4_3 * x3_2);
+    let x4_3 = -(l4_3);
+    let x5_0 = -(l5_0 + l5_1 * x1_0 + l5_2 * x2_0 + l5_3 * x3_0 + l5_4 * x4_0);
+    let x5_1 = -(l5_1 + l5_2 * x2_1 + l5_3 * x3_1 + l5_4 * x4_1);
+    let x5_2 = -(l5_2 + l5_3 * x3_2 + l5_4 * x4_2);
+    let x5_3 = -(l5_3 + l5_4 * x4_3);
+    let x5_4 = -(l5_4);
+    let x6_0 = -(l6_0 + l6_1 * x1_0 + l6_2 * x2_0 + l6_3 * x3_0 + l6_4 * x4_0
+        + l6_5 * x5_0);
+    let x6_1 = -(l6_1 + l6_2 * x2_1 + l6_3 * x3_1 + l6_4 * x4_1 + l6_5 * x5_1);
+    let x6_2 = -(l6_2 + l6_3 * x3_2 + l6_4 * x4_2 + l6_5 * x5_2);
+    let x6_3 = -(l6_3 + l6_4 * x4_3 + l6_5 * x5_3);
+    let x6_4 = -(l6_4 + l6_5 * x5_4);
+    let x6_5 = -(l6_5);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let z3_2 = x3_2 * r3;
+    let z4_0 = x4_0 * r4;
+    let z4_1 = x4_1 * r4;
+    let z4_2 = x4_2 * r4;
+    let z4_3 = x4_3 * r4;
+    let z5_0 = x5_0 * r5;
+    let z5_1 = x5_1 * r5;
+    let z5_2 = x5_2 * r5;
+    let z5_3 = x5_3 * r5;
+    let z5_4 = x5_4 * r5;
+    let z6_0 = x6_0 * r6;
+    let z6_1 = x6_1 * r6;
+    let z6_2 = x6_2 * r6;
+    let z6_3 = x6_3 * r6;
+    let z6_4 = x6_4 * r6;
+    let z6_5 = x6_5 * r6;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0 + x3_0 * z3_0 + x4_0 * z4_0
+        + x5_0 * z5_0 + x6_0 * z6_0;
+    let v1_0 = z1_0 + x2_1 * z2_0 + x3_1 * z3_0 + x4_1 * z4_0 + x5_1 * z5_0
+        + x6_1 * z6_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1 + x3_1 * z3_1 + x4_1 * z4_1 + x5_1 * z5_1
+        + x6_1 * z6_1;
+    let v2_0 = z2_0 + x3_2 * z3_0 + x4_2 * z4_0 + x5_2 * z5_0 + x6_2 * z6_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1 + x3_2 * z3_1 + x4_2 * z4_1 + x5_2 * z5_1 + x6_2 * z6_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2 + x3_2 * z3_2 + x4_2 * z4_2 + x5_2 * z5_2 + x6_2 * z6_2;
+    let v3_0 = z3_0 + x4_3 * z4_0 + x5_3 * z5_0 + x6_3 * z6_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1 + x4_3 * z4_1 + x5_3 * z5_1 + x6_3 * z6_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    let v3_2 = z3_2 + x4_3 * z4_2 + x5_3 * z5_2 + x6_3 * z6_2;
+    out[(3, 2)] = v3_2;
+    out[(2, 3)] = v3_2;
+    out[(3, 3)] = r3 + x4_3 * z4_3 + x5_3 * z5_3 + x6_3 * z6_3;
+    let v4_0 = z4_0 + x5_4 * z5_0 + x6_4 * z6_0;
+    out[(4, 0)] = v4_0;
+    out[(0, 4)] = v4_0;
+    let v4_1 = z4_1 + x5_4 * z5_1 + x6_4 * z6_1;
+    out[(4, 1)] = v4_1;
+    out[(1, 4)] = v4_1;
+    let v4_2 = z4_2 + x5_4 * z5_2 + x6_4 * z6_2;
+    out[(4, 2)] = v4_2;
+    out[(2, 4)] = v4_2;
+    let v4_3 = z4_3 + x5_4 * z5_3 + x6_4 * z6_3;
+    out[(4, 3)] = v4_3;
+    out[(3, 4)] = v4_3;
+    out[(4, 4)] = r4 + x5_4 * z5_4 + x6_4 * z6_4;
+    let v5_0 = z5_0 + x6_5 * z6_0;
+    out[(5, 0)] = v5_0;
+    out[(0, 5)] = v5_0;
+    let v5_1 = z5_1 + x6_5 * z6_1;
+    out[(5, 1)] = v5_1;
+    out[(1, 5)] = v5_1;
+    let v5_2 = z5_2 + x6_5 * z6_2;
+    out[(5, 2)] = v5_2;
+    out[(2, 5)] = v5_2;
+    let v5_3 = z5_3 + x6_5 * z6_3;
+    out[(5, 3)] = v5_3;
+    out[(3, 5)] = v5_3;
+    let v5_4 = z5_4 + x6_5 * z6_4;
+    out[(5, 4)] = v5_4;
+    out[(4, 5)] = v5_4;
+    out[(5, 5)] = r5 + x6_5 * z6_5;
+    let v6_0 = z6_0;
+    out[(6, 0)] = v6_0;
+    out[(0, 6)] = v6_0;
+    let v6_1 = z6_1;
+    out[(6, 1)] = v6_1;
+    out[(1, 6)] = v6_1;
+    let v6_2 = z6_2;
+    out[(6, 2)] = v6_2;
+    out[(2, 6)] = v6_2;
+    let v6_3 = z6_3;
+    out[(6, 3)] = v6_3;
+    out[(3, 6)] = v6_3;
+    let v6_4 = z6_4;
+    out[(6, 4)] = v6_4;
+    out[(4, 6)] = v6_4;
+    let v6_5 = z6_5;
+    out[(6, 5)] = v6_5;
+    out[(5, 6)] = v6_5;
+    out[(6, 6)] = r6;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 27 additions, 26 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
@@ -8253,4 +8641,2365 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 37> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 285 additions, 482 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u1 = p.l6 + p.l7;
+        let u2 = p.l8 + p.l9;
+        let u5 = p.m_motor + p.m_conn;
+        let u6 = p.l4 * p.m_motor;
+        let u7 = p.l4 * p.m_conn;
+        let u8 = u7 + 0.5 * u6;
+        let u10 = p.l6 + 0.5 * p.l7;
+        let u12 = p.l8 + 0.5 * p.l9;
+        let u13 = p.l10 * p.m_motor;
+        let u14 = p.l10 * p.m_conn;
+        let u15 = u14 + 0.5 * u13;
+        let u16 = p.l12 * p.m_motor;
+        let u17 = p.l12 * p.m_conn;
+        let u18 = u17 + 0.5 * u16;
+        let u19 = p.l14 * p.m_motor;
+        let u20 = p.l14 * p.m_conn;
+        let u21 = p.body_mass * u1;
+        let u22 = u5 + 0.028 * p.body_mass;
+        let u23 = 0.5 * p.l6 * p.m_motor + p.m_conn * u10 + 0.012208 * u21;
+        let u24 = p.body_mass * u2;
+        let u25 = u5 + 0.016 * p.body_mass;
+        let u26 = 0.5 * p.l8 * p.m_motor + p.m_conn * u12 + 0.00688 * u24;
+        let u27 = p.l14 * p.body_mass;
+        let u28 = u5 + 0.006 * p.body_mass;
+        let u29 = u20 + 0.5 * u19 + 0.006072 * u27;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * u1;
+        let t17 = c2 * u1;
+        let t18 = c3 * u2;
+        let t19 = s3 * u2;
+        let t20 = c1 * u8;
+        let t21 = s1 * u8;
+        let t22 = s2 * u23;
+        let t23 = c2 * u23;
+        let t24 = c3 * u26;
+        let t25 = s3 * u26;
+        let t26 = s4 * u15;
+        let t27 = c4 * u15;
+        let t28 = c5 * u18;
+        let t29 = s5 * u18;
+        let t30 = c6 * u29;
+        let t31 = s6 * u29;
+        let t32 = qd[0] * t1;
+        let t33 = qd[0] * t0;
+        let t34 = qdd[0] * t1;
+        let t35 = qd[1] * t3;
+        let t36 = qd[1] * t2;
+        let t37 = -qdd[1] * t3;
+        let t38 = qdd[1] * t2;
+        let t39 = qd[2] * t5;
+        let t40 = qd[2] * t4;
+        let t41 = qdd[2] * t5;
+        let t42 = -qdd[2] * t4;
+        let t43 = qd[2] * t7;
+        let t44 = qd[2] * t6;
+        let t45 = qdd[2] * t7;
+        let t46 = -qdd[2] * t6;
+        let t47 = qd[3] * t9;
+        let t48 = qd[3] * t8;
+        let t49 = -qdd[3] * t9;
+        let t50 = qdd[3] * t8;
+        let t51 = qd[3] * t11;
+        let t52 = qd[3] * t10;
+        let t53 = -qdd[3] * t11;
+        let t54 = qdd[3] * t10;
+        let t55 = qd[4] * t13;
+        let t56 = qd[4] * t12;
+        let t57 = qdd[4] * t13;
+        let t58 = -qdd[4] * t12;
+        let t59 = qd[5] * t15;
+        let t60 = qd[5] * t14;
+        let t61 = -qdd[5] * t15;
+        let t62 = qdd[5] * t14;
+        let t63 = qd[1] * t20;
+        let t64 = qd[2] * t23;
+        let t65 = qd[2] * t22;
+        let t66 = qdd[2] * t23;
+        let t67 = qd[3] * t25;
+        let t68 = qd[3] * t24;
+        let t69 = qdd[3] * t24;
+        let t70 = qd[4] * t27;
+        let t71 = qd[4] * t26;
+        let t72 = qdd[4] * t27;
+        let t73 = qd[5] * t29;
+        let t74 = qd[5] * t28;
+        let t75 = qdd[5] * t28;
+        let t76 = qd[6] * t31;
+        let t77 = qd[6] * t30;
+        let t78 = qdd[6] * t30;
+        let t79 = qd[0] * t33;
+        let t80 = -qd[1] * t36;
+        let t81 = qd[1] * t35;
+        let t82 = qd[2] * t40;
+        let t83 = -qd[2] * t39;
+        let t84 = qd[2] * t44;
+        let t85 = -qd[2] * t43;
+        let t86 = -qd[3] * t48;
+        let t87 = qd[3] * t47;
+        let t88 = -qd[3] * t52;
+        let t89 = qd[3] * t51;
+        let t90 = qd[4] * t56;
+        let t91 = -qd[4] * t55;
+        let t92 = -qd[5] * t60;
+        let t93 = qd[5] * t59;
+        let t94 = qd[2] * t65;
+        let t95 = qd[3] * t67;
+        let t96 = qd[4] * t71;
+        let t97 = qd[5] * t73;
+        let t98 = qd[6] * t76;
+        let t99 = -2.0 * u5 * t32;
+        let t100 = u28 * t32;
+        let t101 = 2.0 * u5 * t33;
+        let t102 = u28 * t33;
+        let t103 = -2.0 * u5 * t36;
+        let t104 = u28 * t36;
+        let t105 = u28 * t56;
+        let t106 = u28 * t59;
+        let t107 = u28 * t60;
+        let t108 = -2.0 * t0 * t77;
+        let t109 = -2.0 * u5 * t35;
+        let t110 = 2.0 * t12 * t76;
+        let t111 = -2.0 * t14 * t77;
+        let t112 = 2.0 * t31 * t32;
+        let t113 = -2.0 * t30 * t55;
+        let t114 = 2.0 * t31 * t59;
+        let t115 = 2.0 * t16 * t76;
+        let t116 = -2.0 * t18 * t76;
+        let t117 = t34 + t79;
+        let t118 = qdd[0] * t0 - qd[0] * t32;
+        let t119 = t37 + t80;
+        let t120 = t38 - t81;
+        let t121 = t58 + t91;
+        let t122 = t61 + t92;
+        let t123 = -qdd[2] * t22 - qd[2] * t64;
+        let t124 = -qdd[3] * t25 - qd[3] * t68;
+        let t125 = -qdd[4] * t26 - qd[4] * t70;
+        let t126 = -qdd[5] * t29 - qd[5] * t74;
+        let t127 = -qdd[6] * t31 - qd[6] * t77;
+        let t128 = -2.0 * t44 - 2.0 * t40;
+        let t129 = -2.0 * t52 - 2.0 * t48;
+        let t130 = t109 - 2.0 * u28 * t35;
+        let t131 = -2.0 * t43 - 2.0 * t39;
+        let t132 = -2.0 * t51 - 2.0 * t47;
+        let t133 = -2.0 * u5 * t55 - 2.0 * u28 * t55;
+        let t134 = -2.0 * t2 * t76 + 2.0 * t3 * t77;
+        let t135 = -2.0 * t30 * t35 + 2.0 * t31 * t36;
+        let t136 = -t34 - t79;
+        let t137 = -t38 + t81;
+        let t138 = -t78 + t98;
+        let t139 = -t57 + t90;
+        let t140 = u5 * t118;
+        let t141 = 9.81 + t120;
+        let t142 = t101 + 2.0 * t102;
+        let t143 = u5 * t128;
+        let t144 = u28 * t128;
+        let t145 = u5 * t129;
+        let t146 = u28 * t129;
+        let t147 = -2.0 * u5 * t56 - 2.0 * t105;
+        let t148 = -2.0 * t73 - 2.0 * t106;
+        let t149 = -2.0 * t74 - 2.0 * t107;
+        let t150 = t109 + t130;
+        let t151 = u5 * t131;
+        let t152 = u5 * t132;
+        let t153 = -2.0 * t70 + t133;
+        let t154 = -2.0 * t28 * t36 - 2.0 * t14 * t104;
+        let t155 = 2.0 * t29 * t56 + 2.0 * t15 * t105;
+        let t156 = -2.0 * t14 * t106 + 2.0 * t15 * t107;
+        let t157 = t30 * t131;
+        let t158 = t30 * t132;
+        let t159 = t37 + t80 + t118;
+        let t160 = u28 * t118;
+        let t161 = u5 * t136;
+        let t162 = u28 * t136;
+        let t163 = u28 * t137;
+        let t164 = u5 * t137;
+        let t165 = t42 + t46 + t85 + t83;
+        let t166 = -t54 - t50 + t89 + t87;
+        let t167 = u28 * t121;
+        let t168 = u28 * (-t62 + t93);
+        let t169 = u28 * t122;
+        let t170 = t0 * t138;
+        let t171 = u5 * t119;
+        let t172 = -t45 - t41 + t84 + t82;
+        let t173 = t49 + t53 + t88 + t86;
+        let t174 = -t16 * t127;
+        let t175 = t18 * t127;
+        let t176 = -t12 * t127;
+        let t177 = t14 * t138;
+        let t178 = -t31 * t136;
+        let t179 = t30 * t139;
+        let t180 = -t31 * t122;
+        let t181 = t101 + t142;
+        let t182 = t143 + t144;
+        let t183 = t145 + t146;
+        let t184 = -2.0 * t71 + t147;
+        let t185 = -2.0 * u25 * t35 + t150;
+        let t186 = t151 + u28 * t131;
+        let t187 = t152 + u28 * t132;
+        let t188 = t2 * t153;
+        let t189 = -t3 * t148;
+        let t190 = 2.0 * t26 * t35 - t12 * t130;
+        let t191 = t13 * t149;
+        let t192 = t45 + t41 - t84 - t82 + t117;
+        let t193 = t46 + t42 + t85 + t83 + t120;
+        let t194 = t62 - t93 + t159;
+        let t195 = u5 * t159;
+        let t196 = t17 * t149;
+        let t197 = -2.0 * t28 * t32 - 2.0 * t29 * t33 - 2.0 * t15 * t102
+            - 2.0 * t14 * t100;
+        let t198 = t140 + t160;
+        let t199 = u5 * t165;
+        let t200 = u28 * t165;
+        let t201 = u5 * t166;
+        let t202 = u28 * t166;
+        let t203 = u5 * t121 + t167;
+        let t204 = -t75 + t97 + t168;
+        let t205 = t126 + t169;
+        let t206 = t171 + u28 * t119;
+        let t207 = u5 * t172;
+        let t208 = u5 * t173;
+        let t209 = u5 * t139 + u28 * t139;
+        let t210 = -t3 * t138 + t2 * t127;
+        let t211 = -t31 * t137 + t30 * t119;
+        let t212 = t30 * t172;
+        let t213 = t30 * t173;
+        let t214 = -t19 * t149;
+        let t215 = 2.0 * u25 * t33 + t181;
+        let t216 = t143 + t182;
+        let t217 = t145 + t183;
+        let t218 = t1 * t184;
+        let t219 = -(-t0 * t148 - t1 * t149);
+        let t220 = t151 + t186;
+        let t221 = t152 + t187;
+        let t222 = 2.0 * t27 * t33 + t13 * t142;
+        let t223 = -t12 * t133 + t13 * t147;
+        let t224 = -t29 * t128 - t15 * t144;
+        let t225 = -t29 * t129 - t15 * t146;
+        let t226 = t53 + t49 + t88 + t86 + t192;
+        let t227 = 9.81 + t193;
+        let t228 = 9.81 + t54 + t50 - t89 - t87 + t193;
+        let t229 = t140 + t198;
+        let t230 = t199 + t200;
+        let t231 = t201 + t202;
+        let t232 = t125 + t203;
+        let t233 = t171 + t206;
+        let t234 = t207 + u28 * t172;
+        let t235 = t208 + u28 * t173;
+        let t236 = -t72 + t96 + t209;
+        let t237 = -t3 * t205;
+        let t238 = t17 * t204;
+        let t239 = -t19 * t204;
+        let t240 = t13 * t204;
+        let t241 = t28 * t137 + t14 * t163;
+        let t242 = -t29 * t121 - t15 * t167;
+        let t243 = t99 + t99 - 2.0 * u22 * t32 - 2.0 * u25 * t32 - 2.0 * t100;
+        let t244 = t103 + t103 - 2.0 * u22 * t36 - 2.0 * u25 * t36 - 2.0 * t104;
+        let t245 = -(2.0 * t24 * t35 - t18 * t150);
+        let t246 = u25 * t128 + t216;
+        let t247 = -2.0 * t68 + t217;
+        let t248 = u25 * t131 + t220;
+        let t249 = -2.0 * t67 + t221;
+        let t250 = t57 - t90 + t226;
+        let t251 = t58 + t91 + t228;
+        let t252 = t127 + u28 * t194;
+        let t253 = 2.0 * t22 * t35 - t16 * t185;
+        let t254 = -t16 * t153 + t17 * t184;
+        let t255 = u25 * t118 + t229;
+        let t256 = t199 + t230;
+        let t257 = t201 + t231;
+        let t258 = t1 * t232;
+        let t259 = -(-t1 * t204 - t0 * t205);
+        let t260 = u25 * t119 + t233;
+        let t261 = t207 + t234;
+        let t262 = t208 + t235;
+        let t263 = t2 * t236;
+        let t264 = t27 * t118 + t13 * t198;
+        let t265 = -t26 * t119 - t12 * t206;
+        let t266 = -t29 * t118 + t28 * t136 - t15 * t160 + t14 * t162;
+        let t267 = -t29 * t165 - t15 * t200;
+        let t268 = -t29 * t166 - t15 * t202;
+        let t269 = -(2.0 * t25 * t33 + t19 * t181);
+        let t270 = -(-t18 * t153 + t19 * t184);
+        let t271 = t1 * t247;
+        let t272 = t2 * t249;
+        let t273 = 2.0 * t23 * t33 + t17 * t215;
+        let t274 = t27 * t128 - t26 * t131 - t12 * t186 + t13 * t182;
+        let t275 = t27 * t129 - t26 * t132 - t12 * t187 + t13 * t183;
+        let t276 = t162 + t161 + t161 + u22 * t136 + u25 * t136;
+        let t277 = t163 + t164 + t164 + u22 * t137 + u25 * t137;
+        let t278 = u25 * t165 + t256;
+        let t279 = -t69 + t95 + t257;
+        let t280 = u25 * t172 + t261;
+        let t281 = t124 + t262;
+        let t282 = -t16 * t236 + t17 * t232;
+        let t283 = -(t25 * t118 + t19 * t229);
+        let t284 = -(-t24 * t119 - t18 * t233);
+        let t285 = -(-t18 * t236 + t19 * t232);
+        let t286 = t0 * (-2.0 * t63 + t244);
+        let t287 = 2.0 * t21 * t32 - t3 * t243;
+        let t288 = t2 * (-2.0 * u22 * t35 + t185) - t3 * t244;
+        let t289 = -(t19 * t217 - t18 * t221);
+        let t290 = t1 * (-2.0 * t65 + t246);
+        let t291 = t2 * (-2.0 * t64 + t248);
+        let t292 = u28 * (t61 + t92 + t250);
+        let t293 = t17 * t246 - t16 * t248;
+        let t294 = t17 * t247 - t16 * t249;
+        let t295 = t1 * t279;
+        let t296 = t2 * t281;
+        let t297 = t23 * t118 + t17 * t255;
+        let t298 = -t22 * t119 - t16 * t260;
+        let t299 = -t26 * t172 + t27 * t165 - t12 * t234 + t13 * t230;
+        let t300 = -t26 * t173 + t27 * t166 - t12 * t235 + t13 * t231;
+        let t301 = -t30 * t194 - t31 * t251;
+        let t302 = -t1 * (t101 + 2.0 * u22 * t33 + t215) - t0 * (t99 + t243);
+        let t303 = -t302;
+        let t304 = -(t25 * t128 - t24 * t131 - t18 * t220 + t19 * t216);
+        let t305 = t126 + u5 * t250 + t292;
+        let t306 = t78 - t98 + u5 * t251 + u28 * t251;
+        let t307 = t75 - t97 + t195 + t195 + u22 * t159 + u25 * t159 + t252;
+        let t308 = t0 * (qd[1] * qd[1] * t21 - qdd[1] * t20 + t277);
+        let t309 = t1 * (t123 + t278);
+        let t310 = -t21 * t136 - t3 * t276;
+        let t311 = t2 * (-t66 + t94 + t280);
+        let t312 = -t16 * t281 + t17 * t279;
+        let t313 = -(-t24 * t172 + t25 * t165 - t18 * t261 + t19 * t256);
+        let t314 = t72 - t96 + u5 * t226 + t305;
+        let t315 = t125 + u5 * t228 + t306;
+        let t316 = t124 + u25 * t192 + t314;
+        let t317 = t69 - t95 + u25 * t227 + t315;
+        let t318 = -t1 * (-qdd[1] * t21 - qd[1] * t63 + t140 + t307);
+        let t319 = -t29 * t159 + t14 * t169 - t28 * t250 - t15 * t252
+            - (t15 * t168 + t14 * t292);
+        let t320 = t13 * t203 - t27 * t228 - t26 * t226 - t12 * t305
+            - (t12 * t209 + t13 * t306);
+        let t321 = -(t24 * t192 + t25 * t227 + t19 * t257 + t18 * t314
+            - (t18 * t262 - t19 * t315));
+        let t322 = t1 * (t140 + u22 * t118 + t255)
+            + t0 * (t66 - t94 + u5 * t117 + u22 * t117 + t316);
+        let t323 = -9.81 * t21 - t20 * t118 + t2 * (u22 * t119 + t260)
+            - t3 * (t123 + u22 * t141 + t317);
+        let t324 = -t22 * t117 - t23 * t141 + t17 * t278 - t16 * t316
+            - (t16 * t280 + t17 * t317);
+        let t325 = -(-(t0 * (t161 + t276) + t318) - t322);
+        let t326 = -(t3 * t277 + t2 * t307) + t323;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t325;
+                m[(0, 1)] = t308;
+                m[(0, 2)] = t309;
+                m[(0, 3)] = t295;
+                m[(0, 4)] = t258;
+                m[(0, 5)] = t259;
+                m[(0, 6)] = t170;
+                m[(1, 0)] = t310;
+                m[(1, 1)] = t326;
+                m[(1, 2)] = t311;
+                m[(1, 3)] = t296;
+                m[(1, 4)] = t263;
+                m[(1, 5)] = t237;
+                m[(1, 6)] = t210;
+                m[(2, 0)] = t297;
+                m[(2, 1)] = t298;
+                m[(2, 2)] = t324;
+                m[(2, 3)] = t312;
+                m[(2, 4)] = t282;
+                m[(2, 5)] = t238;
+                m[(2, 6)] = t174;
+                m[(3, 0)] = t283;
+                m[(3, 1)] = t284;
+                m[(3, 2)] = t313;
+                m[(3, 3)] = t321;
+                m[(3, 4)] = t285;
+                m[(3, 5)] = t239;
+                m[(3, 6)] = t175;
+                m[(4, 0)] = t264;
+                m[(4, 1)] = t265;
+                m[(4, 2)] = t299;
+                m[(4, 3)] = t300;
+                m[(4, 4)] = t320;
+                m[(4, 5)] = t240;
+                m[(4, 6)] = t176;
+                m[(5, 0)] = t266;
+                m[(5, 1)] = t241;
+                m[(5, 2)] = t267;
+                m[(5, 3)] = t268;
+                m[(5, 4)] = t242;
+                m[(5, 5)] = t319;
+                m[(5, 6)] = t177;
+                m[(6, 0)] = t178;
+                m[(6, 1)] = t211;
+                m[(6, 2)] = t212;
+                m[(6, 3)] = t213;
+                m[(6, 4)] = t179;
+                m[(6, 5)] = t180;
+                m[(6, 6)] = t301;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t286;
+                m[(0, 2)] = t290;
+                m[(0, 3)] = t271;
+                m[(0, 4)] = t218;
+                m[(0, 5)] = t219;
+                m[(0, 6)] = t108;
+                m[(1, 0)] = t287;
+                m[(1, 1)] = t288;
+                m[(1, 2)] = t291;
+                m[(1, 3)] = t272;
+                m[(1, 4)] = t188;
+                m[(1, 5)] = t189;
+                m[(1, 6)] = t134;
+                m[(2, 0)] = t273;
+                m[(2, 1)] = t253;
+                m[(2, 2)] = t293;
+                m[(2, 3)] = t294;
+                m[(2, 4)] = t254;
+                m[(2, 5)] = t196;
+                m[(2, 6)] = t115;
+                m[(3, 0)] = t269;
+                m[(3, 1)] = t245;
+                m[(3, 2)] = t304;
+                m[(3, 3)] = t289;
+                m[(3, 4)] = t270;
+                m[(3, 5)] = t214;
+                m[(3, 6)] = t116;
+                m[(4, 0)] = t222;
+                m[(4, 1)] = t190;
+                m[(4, 2)] = t274;
+                m[(4, 3)] = t275;
+                m[(4, 4)] = t223;
+                m[(4, 5)] = t191;
+                m[(4, 6)] = t110;
+                m[(5, 0)] = t197;
+                m[(5, 1)] = t154;
+                m[(5, 2)] = t224;
+                m[(5, 3)] = t225;
+                m[(5, 4)] = t155;
+                m[(5, 5)] = t156;
+                m[(5, 6)] = t111;
+                m[(6, 0)] = t112;
+                m[(6, 1)] = t135;
+                m[(6, 2)] = t157;
+                m[(6, 3)] = t158;
+                m[(6, 4)] = t113;
+                m[(6, 5)] = t114;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 268 additions, 453 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * h[1];
+        let t17 = c2 * h[1];
+        let t18 = c3 * h[2];
+        let t19 = s3 * h[2];
+        let t20 = c1 * h[4];
+        let t21 = s1 * h[4];
+        let t22 = s2 * h[8];
+        let t23 = c2 * h[8];
+        let t24 = c3 * h[10];
+        let t25 = s3 * h[10];
+        let t26 = s4 * h[5];
+        let t27 = c4 * h[5];
+        let t28 = c5 * h[6];
+        let t29 = s5 * h[6];
+        let t30 = c6 * h[12];
+        let t31 = s6 * h[12];
+        let t32 = qd[0] * t1;
+        let t33 = qd[0] * t0;
+        let t34 = qdd[0] * t1;
+        let t35 = qd[1] * t3;
+        let t36 = qd[1] * t2;
+        let t37 = -qdd[1] * t3;
+        let t38 = qdd[1] * t2;
+        let t39 = qd[2] * t5;
+        let t40 = qd[2] * t4;
+        let t41 = qdd[2] * t5;
+        let t42 = -qdd[2] * t4;
+        let t43 = qd[2] * t7;
+        let t44 = qd[2] * t6;
+        let t45 = qdd[2] * t7;
+        let t46 = -qdd[2] * t6;
+        let t47 = qd[3] * t9;
+        let t48 = qd[3] * t8;
+        let t49 = -qdd[3] * t9;
+        let t50 = qdd[3] * t8;
+        let t51 = qd[3] * t11;
+        let t52 = qd[3] * t10;
+        let t53 = -qdd[3] * t11;
+        let t54 = qdd[3] * t10;
+        let t55 = qd[4] * t13;
+        let t56 = qd[4] * t12;
+        let t57 = qdd[4] * t13;
+        let t58 = -qdd[4] * t12;
+        let t59 = qd[5] * t15;
+        let t60 = qd[5] * t14;
+        let t61 = -qdd[5] * t15;
+        let t62 = qdd[5] * t14;
+        let t63 = qd[1] * t20;
+        let t64 = qd[2] * t23;
+        let t65 = qd[2] * t22;
+        let t66 = qdd[2] * t23;
+        let t67 = qd[3] * t25;
+        let t68 = qd[3] * t24;
+        let t69 = qdd[3] * t24;
+        let t70 = qd[4] * t27;
+        let t71 = qd[4] * t26;
+        let t72 = qdd[4] * t27;
+        let t73 = qd[5] * t29;
+        let t74 = qd[5] * t28;
+        let t75 = qdd[5] * t28;
+        let t76 = qd[6] * t31;
+        let t77 = qd[6] * t30;
+        let t78 = qdd[6] * t30;
+        let t79 = qd[0] * t33;
+        let t80 = -qd[1] * t36;
+        let t81 = qd[1] * t35;
+        let t82 = qd[2] * t40;
+        let t83 = -qd[2] * t39;
+        let t84 = qd[2] * t44;
+        let t85 = -qd[2] * t43;
+        let t86 = -qd[3] * t48;
+        let t87 = qd[3] * t47;
+        let t88 = -qd[3] * t52;
+        let t89 = qd[3] * t51;
+        let t90 = qd[4] * t56;
+        let t91 = -qd[4] * t55;
+        let t92 = -qd[5] * t60;
+        let t93 = qd[5] * t59;
+        let t94 = qd[2] * t65;
+        let t95 = qd[3] * t67;
+        let t96 = qd[4] * t71;
+        let t97 = qd[5] * t73;
+        let t98 = qd[6] * t76;
+        let t99 = -2.0 * h[3] * t32;
+        let t100 = h[11] * t32;
+        let t101 = 2.0 * h[3] * t33;
+        let t102 = h[11] * t33;
+        let t103 = -2.0 * h[3] * t36;
+        let t104 = h[11] * t36;
+        let t105 = h[11] * t56;
+        let t106 = h[11] * t59;
+        let t107 = h[11] * t60;
+        let t108 = -2.0 * t0 * t77;
+        let t109 = -2.0 * h[3] * t35;
+        let t110 = 2.0 * t12 * t76;
+        let t111 = -2.0 * t14 * t77;
+        let t112 = 2.0 * t31 * t32;
+        let t113 = -2.0 * t30 * t55;
+        let t114 = 2.0 * t31 * t59;
+        let t115 = 2.0 * t16 * t76;
+        let t116 = -2.0 * t18 * t76;
+        let t117 = t34 + t79;
+        let t118 = qdd[0] * t0 - qd[0] * t32;
+        let t119 = t37 + t80;
+        let t120 = t38 - t81;
+        let t121 = t58 + t91;
+        let t122 = t61 + t92;
+        let t123 = -qdd[2] * t22 - qd[2] * t64;
+        let t124 = -qdd[3] * t25 - qd[3] * t68;
+        let t125 = -qdd[4] * t26 - qd[4] * t70;
+        let t126 = -qdd[5] * t29 - qd[5] * t74;
+        let t127 = -qdd[6] * t31 - qd[6] * t77;
+        let t128 = -2.0 * t44 - 2.0 * t40;
+        let t129 = -2.0 * t52 - 2.0 * t48;
+        let t130 = t109 - 2.0 * h[11] * t35;
+        let t131 = -2.0 * t43 - 2.0 * t39;
+        let t132 = -2.0 * t51 - 2.0 * t47;
+        let t133 = -2.0 * h[3] * t55 - 2.0 * h[11] * t55;
+        let t134 = -2.0 * t2 * t76 + 2.0 * t3 * t77;
+        let t135 = -2.0 * t30 * t35 + 2.0 * t31 * t36;
+        let t136 = -t34 - t79;
+        let t137 = -t38 + t81;
+        let t138 = -t78 + t98;
+        let t139 = -t57 + t90;
+        let t140 = h[3] * t118;
+        let t141 = 9.81 + t120;
+        let t142 = t101 + 2.0 * t102;
+        let t143 = h[3] * t128;
+        let t144 = h[11] * t128;
+        let t145 = h[3] * t129;
+        let t146 = h[11] * t129;
+        let t147 = -2.0 * h[3] * t56 - 2.0 * t105;
+        let t148 = -2.0 * t73 - 2.0 * t106;
+        let t149 = -2.0 * t74 - 2.0 * t107;
+        let t150 = t109 + t130;
+        let t151 = h[3] * t131;
+        let t152 = h[3] * t132;
+        let t153 = -2.0 * t70 + t133;
+        let t154 = -2.0 * t28 * t36 - 2.0 * t14 * t104;
+        let t155 = 2.0 * t29 * t56 + 2.0 * t15 * t105;
+        let t156 = -2.0 * t14 * t106 + 2.0 * t15 * t107;
+        let t157 = t30 * t131;
+        let t158 = t30 * t132;
+        let t159 = t37 + t80 + t118;
+        let t160 = h[11] * t118;
+        let t161 = h[3] * t136;
+        let t162 = h[11] * t136;
+        let t163 = h[11] * t137;
+        let t164 = h[3] * t137;
+        let t165 = t42 + t46 + t85 + t83;
+        let t166 = -t54 - t50 + t89 + t87;
+        let t167 = h[11] * t121;
+        let t168 = h[11] * (-t62 + t93);
+        let t169 = h[11] * t122;
+        let t170 = t0 * t138;
+        let t171 = h[3] * t119;
+        let t172 = -t45 - t41 + t84 + t82;
+        let t173 = t49 + t53 + t88 + t86;
+        let t174 = -t16 * t127;
+        let t175 = t18 * t127;
+        let t176 = -t12 * t127;
+        let t177 = t14 * t138;
+        let t178 = -t31 * t136;
+        let t179 = t30 * t139;
+        let t180 = -t31 * t122;
+        let t181 = t101 + t142;
+        let t182 = t143 + t144;
+        let t183 = t145 + t146;
+        let t184 = -2.0 * t71 + t147;
+        let t185 = -2.0 * h[9] * t35 + t150;
+        let t186 = t151 + h[11] * t131;
+        let t187 = t152 + h[11] * t132;
+        let t188 = t2 * t153;
+        let t189 = -t3 * t148;
+        let t190 = 2.0 * t26 * t35 - t12 * t130;
+        let t191 = t13 * t149;
+        let t192 = t45 + t41 - t84 - t82 + t117;
+        let t193 = t46 + t42 + t85 + t83 + t120;
+        let t194 = t62 - t93 + t159;
+        let t195 = h[3] * t159;
+        let t196 = t17 * t149;
+        let t197 = -2.0 * t28 * t32 - 2.0 * t29 * t33 - 2.0 * t15 * t102
+            - 2.0 * t14 * t100;
+        let t198 = t140 + t160;
+        let t199 = h[3] * t165;
+        let t200 = h[11] * t165;
+        let t201 = h[3] * t166;
+        let t202 = h[11] * t166;
+        let t203 = h[3] * t121 + t167;
+        let t204 = -t75 + t97 + t168;
+        let t205 = t126 + t169;
+        let t206 = t171 + h[11] * t119;
+        let t207 = h[3] * t172;
+        let t208 = h[3] * t173;
+        let t209 = h[3] * t139 + h[11] * t139;
+        let t210 = -t3 * t138 + t2 * t127;
+        let t211 = -t31 * t137 + t30 * t119;
+        let t212 = t30 * t172;
+        let t213 = t30 * t173;
+        let t214 = -t19 * t149;
+        let t215 = 2.0 * h[9] * t33 + t181;
+        let t216 = t143 + t182;
+        let t217 = t145 + t183;
+        let t218 = t1 * t184;
+        let t219 = -(-t0 * t148 - t1 * t149);
+        let t220 = t151 + t186;
+        let t221 = t152 + t187;
+        let t222 = 2.0 * t27 * t33 + t13 * t142;
+        let t223 = -t12 * t133 + t13 * t147;
+        let t224 = -t29 * t128 - t15 * t144;
+        let t225 = -t29 * t129 - t15 * t146;
+        let t226 = t53 + t49 + t88 + t86 + t192;
+        let t227 = 9.81 + t193;
+        let t228 = 9.81 + t54 + t50 - t89 - t87 + t193;
+        let t229 = t140 + t198;
+        let t230 = t199 + t200;
+        let t231 = t201 + t202;
+        let t232 = t125 + t203;
+        let t233 = t171 + t206;
+        let t234 = t207 + h[11] * t172;
+        let t235 = t208 + h[11] * t173;
+        let t236 = -t72 + t96 + t209;
+        let t237 = -t3 * t205;
+        let t238 = t17 * t204;
+        let t239 = -t19 * t204;
+        let t240 = t13 * t204;
+        let t241 = t28 * t137 + t14 * t163;
+        let t242 = -t29 * t121 - t15 * t167;
+        let t243 = t99 + t99 - 2.0 * h[7] * t32 - 2.0 * h[9] * t32 - 2.0 * t100;
+        let t244 = t103 + t103 - 2.0 * h[7] * t36 - 2.0 * h[9] * t36 - 2.0 * t104;
+        let t245 = -(2.0 * t24 * t35 - t18 * t150);
+        let t246 = h[9] * t128 + t216;
+        let t247 = -2.0 * t68 + t217;
+        let t248 = h[9] * t131 + t220;
+        let t249 = -2.0 * t67 + t221;
+        let t250 = t57 - t90 + t226;
+        let t251 = t58 + t91 + t228;
+        let t252 = t127 + h[11] * t194;
+        let t253 = 2.0 * t22 * t35 - t16 * t185;
+        let t254 = -t16 * t153 + t17 * t184;
+        let t255 = h[9] * t118 + t229;
+        let t256 = t199 + t230;
+        let t257 = t201 + t231;
+        let t258 = t1 * t232;
+        let t259 = -(-t1 * t204 - t0 * t205);
+        let t260 = h[9] * t119 + t233;
+        let t261 = t207 + t234;
+        let t262 = t208 + t235;
+        let t263 = t2 * t236;
+        let t264 = t27 * t118 + t13 * t198;
+        let t265 = -t26 * t119 - t12 * t206;
+        let t266 = -t29 * t118 + t28 * t136 - t15 * t160 + t14 * t162;
+        let t267 = -t29 * t165 - t15 * t200;
+        let t268 = -t29 * t166 - t15 * t202;
+        let t269 = -(2.0 * t25 * t33 + t19 * t181);
+        let t270 = -(-t18 * t153 + t19 * t184);
+        let t271 = t1 * t247;
+        let t272 = t2 * t249;
+        let t273 = 2.0 * t23 * t33 + t17 * t215;
+        let t274 = t27 * t128 - t26 * t131 - t12 * t186 + t13 * t182;
+        let t275 = t27 * t129 - t26 * t132 - t12 * t187 + t13 * t183;
+        let t276 = t162 + t161 + t161 + h[7] * t136 + h[9] * t136;
+        let t277 = t163 + t164 + t164 + h[7] * t137 + h[9] * t137;
+        let t278 = h[9] * t165 + t256;
+        let t279 = -t69 + t95 + t257;
+        let t280 = h[9] * t172 + t261;
+        let t281 = t124 + t262;
+        let t282 = -t16 * t236 + t17 * t232;
+        let t283 = -(t25 * t118 + t19 * t229);
+        let t284 = -(-t24 * t119 - t18 * t233);
+        let t285 = -(-t18 * t236 + t19 * t232);
+        let t286 = t0 * (-2.0 * t63 + t244);
+        let t287 = 2.0 * t21 * t32 - t3 * t243;
+        let t288 = t2 * (-2.0 * h[7] * t35 + t185) - t3 * t244;
+        let t289 = -(t19 * t217 - t18 * t221);
+        let t290 = t1 * (-2.0 * t65 + t246);
+        let t291 = t2 * (-2.0 * t64 + t248);
+        let t292 = h[11] * (t61 + t92 + t250);
+        let t293 = t17 * t246 - t16 * t248;
+        let t294 = t17 * t247 - t16 * t249;
+        let t295 = t1 * t279;
+        let t296 = t2 * t281;
+        let t297 = t23 * t118 + t17 * t255;
+        let t298 = -t22 * t119 - t16 * t260;
+        let t299 = -t26 * t172 + t27 * t165 - t12 * t234 + t13 * t230;
+        let t300 = -t26 * t173 + t27 * t166 - t12 * t235 + t13 * t231;
+        let t301 = -t30 * t194 - t31 * t251;
+        let t302 = -t1 * (t101 + 2.0 * h[7] * t33 + t215) - t0 * (t99 + t243);
+        let t303 = -t302;
+        let t304 = -(t25 * t128 - t24 * t131 - t18 * t220 + t19 * t216);
+        let t305 = t126 + h[3] * t250 + t292;
+        let t306 = t78 - t98 + h[3] * t251 + h[11] * t251;
+        let t307 = t75 - t97 + t195 + t195 + h[7] * t159 + h[9] * t159 + t252;
+        let t308 = t0 * (qd[1] * qd[1] * t21 - qdd[1] * t20 + t277);
+        let t309 = t1 * (t123 + t278);
+        let t310 = -t21 * t136 - t3 * t276;
+        let t311 = t2 * (-t66 + t94 + t280);
+        let t312 = -t16 * t281 + t17 * t279;
+        let t313 = -(-t24 * t172 + t25 * t165 - t18 * t261 + t19 * t256);
+        let t314 = t72 - t96 + h[3] * t226 + t305;
+        let t315 = t125 + h[3] * t228 + t306;
+        let t316 = t124 + h[9] * t192 + t314;
+        let t317 = t69 - t95 + h[9] * t227 + t315;
+        let t318 = -t1 * (-qdd[1] * t21 - qd[1] * t63 + t140 + t307);
+        let t319 = -t29 * t159 + t14 * t169 - t28 * t250 - t15 * t252
+            - (t15 * t168 + t14 * t292);
+        let t320 = t13 * t203 - t27 * t228 - t26 * t226 - t12 * t305
+            - (t12 * t209 + t13 * t306);
+        let t321 = -(t24 * t192 + t25 * t227 + t19 * t257 + t18 * t314
+            - (t18 * t262 - t19 * t315));
+        let t322 = t1 * (t140 + h[7] * t118 + t255)
+            + t0 * (t66 - t94 + h[3] * t117 + h[7] * t117 + t316);
+        let t323 = -9.81 * t21 - t20 * t118 + t2 * (h[7] * t119 + t260)
+            - t3 * (t123 + h[7] * t141 + t317);
+        let t324 = -t22 * t117 - t23 * t141 + t17 * t278 - t16 * t316
+            - (t16 * t280 + t17 * t317);
+        let t325 = -(-(t0 * (t161 + t276) + t318) - t322);
+        let t326 = -(t3 * t277 + t2 * t307) + t323;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t325;
+                m[(0, 1)] = t308;
+                m[(0, 2)] = t309;
+                m[(0, 3)] = t295;
+                m[(0, 4)] = t258;
+                m[(0, 5)] = t259;
+                m[(0, 6)] = t170;
+                m[(1, 0)] = t310;
+                m[(1, 1)] = t326;
+                m[(1, 2)] = t311;
+                m[(1, 3)] = t296;
+                m[(1, 4)] = t263;
+                m[(1, 5)] = t237;
+                m[(1, 6)] = t210;
+                m[(2, 0)] = t297;
+                m[(2, 1)] = t298;
+                m[(2, 2)] = t324;
+                m[(2, 3)] = t312;
+                m[(2, 4)] = t282;
+                m[(2, 5)] = t238;
+                m[(2, 6)] = t174;
+                m[(3, 0)] = t283;
+                m[(3, 1)] = t284;
+                m[(3, 2)] = t313;
+                m[(3, 3)] = t321;
+                m[(3, 4)] = t285;
+                m[(3, 5)] = t239;
+                m[(3, 6)] = t175;
+                m[(4, 0)] = t264;
+                m[(4, 1)] = t265;
+                m[(4, 2)] = t299;
+                m[(4, 3)] = t300;
+                m[(4, 4)] = t320;
+                m[(4, 5)] = t240;
+                m[(4, 6)] = t176;
+                m[(5, 0)] = t266;
+                m[(5, 1)] = t241;
+                m[(5, 2)] = t267;
+                m[(5, 3)] = t268;
+                m[(5, 4)] = t242;
+                m[(5, 5)] = t319;
+                m[(5, 6)] = t177;
+                m[(6, 0)] = t178;
+                m[(6, 1)] = t211;
+                m[(6, 2)] = t212;
+                m[(6, 3)] = t213;
+                m[(6, 4)] = t179;
+                m[(6, 5)] = t180;
+                m[(6, 6)] = t301;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t286;
+                m[(0, 2)] = t290;
+                m[(0, 3)] = t271;
+                m[(0, 4)] = t218;
+                m[(0, 5)] = t219;
+                m[(0, 6)] = t108;
+                m[(1, 0)] = t287;
+                m[(1, 1)] = t288;
+                m[(1, 2)] = t291;
+                m[(1, 3)] = t272;
+                m[(1, 4)] = t188;
+                m[(1, 5)] = t189;
+                m[(1, 6)] = t134;
+                m[(2, 0)] = t273;
+                m[(2, 1)] = t253;
+                m[(2, 2)] = t293;
+                m[(2, 3)] = t294;
+                m[(2, 4)] = t254;
+                m[(2, 5)] = t196;
+                m[(2, 6)] = t115;
+                m[(3, 0)] = t269;
+                m[(3, 1)] = t245;
+                m[(3, 2)] = t304;
+                m[(3, 3)] = t289;
+                m[(3, 4)] = t270;
+                m[(3, 5)] = t214;
+                m[(3, 6)] = t116;
+                m[(4, 0)] = t222;
+                m[(4, 1)] = t190;
+                m[(4, 2)] = t274;
+                m[(4, 3)] = t275;
+                m[(4, 4)] = t223;
+                m[(4, 5)] = t191;
+                m[(4, 6)] = t110;
+                m[(5, 0)] = t197;
+                m[(5, 1)] = t154;
+                m[(5, 2)] = t224;
+                m[(5, 3)] = t225;
+                m[(5, 4)] = t155;
+                m[(5, 5)] = t156;
+                m[(5, 6)] = t111;
+                m[(6, 0)] = t112;
+                m[(6, 1)] = t135;
+                m[(6, 2)] = t157;
+                m[(6, 3)] = t158;
+                m[(6, 4)] = t113;
+                m[(6, 5)] = t114;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 471 additions, 757 multiplications, 31 divisions, 2 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u1 = p.l6 + p.l7;
+        let u2 = p.l8 + p.l9;
+        let u5 = p.m_motor + p.m_conn;
+        let u6 = p.l4 * p.m_motor;
+        let u7 = p.l4 * p.m_conn;
+        let u8 = u7 + 0.5 * u6;
+        let u10 = p.l6 + 0.5 * p.l7;
+        let u12 = p.l8 + 0.5 * p.l9;
+        let u13 = p.l10 * p.m_motor;
+        let u14 = p.l10 * p.m_conn;
+        let u15 = u14 + 0.5 * u13;
+        let u16 = p.l12 * p.m_motor;
+        let u17 = p.l12 * p.m_conn;
+        let u18 = u17 + 0.5 * u16;
+        let u19 = p.l14 * p.m_motor;
+        let u20 = p.l14 * p.m_conn;
+        let u21 = p.body_mass * u1;
+        let u22 = u5 + 0.028 * p.body_mass;
+        let u23 = 0.5 * p.l6 * p.m_motor + p.m_conn * u10 + 0.012208 * u21;
+        let u24 = p.body_mass * u2;
+        let u25 = u5 + 0.016 * p.body_mass;
+        let u26 = 0.5 * p.l8 * p.m_motor + p.m_conn * u12 + 0.00688 * u24;
+        let u27 = p.l14 * p.body_mass;
+        let u28 = u5 + 0.006 * p.body_mass;
+        let u29 = u20 + 0.5 * u19 + 0.006072 * u27;
+        let u35 = 1.0 / p.v_joint;
+        let tanh = tanh_all([
+            qd[0] * u35,
+            qd[1] * u35,
+            qd[2] * u35,
+            qd[3] * u35,
+            qd[4] * u35,
+            qd[5] * u35,
+            qd[6] * u35,
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = -t0;
+        let t2 = s0 * p.l2;
+        let t3 = c1 * p.l4;
+        let t4 = s1 * p.l4;
+        let t5 = s2 * p.l6;
+        let t6 = c2 * p.l6;
+        let t7 = s2 * p.l7;
+        let t8 = c2 * p.l7;
+        let t9 = c3 * p.l8;
+        let t10 = s3 * p.l8;
+        let t11 = c3 * p.l9;
+        let t12 = s3 * p.l9;
+        let t13 = s4 * p.l10;
+        let t14 = c4 * p.l10;
+        let t15 = c5 * p.l12;
+        let t16 = s5 * p.l12;
+        let t17 = c6 * p.l14;
+        let t18 = s6 * p.l14;
+        let t19 = s2 * u1;
+        let t20 = c2 * u1;
+        let t21 = c3 * u2;
+        let t22 = s3 * u2;
+        let t23 = c1 * u8;
+        let t24 = s1 * u8;
+        let t25 = s2 * u23;
+        let t26 = c2 * u23;
+        let t27 = c3 * u26;
+        let t28 = s3 * u26;
+        let t29 = s4 * u15;
+        let t30 = c4 * u15;
+        let t31 = c5 * u18;
+        let t32 = s5 * u18;
+        let t33 = c6 * u29;
+        let t34 = s6 * u29;
+        let t35 = -t2;
+        let t36 = -t3;
+        let t37 = -t20;
+        let t38 = -t21;
+        let t39 = -t14;
+        let t40 = -t15;
+        let t41 = -t17;
+        let t42 = qd[0] * t2;
+        let t43 = qd[0] * t0;
+        let t44 = qdd[0] * t2;
+        let t45 = qd[1] * t4;
+        let t46 = qd[1] * t3;
+        let t47 = -qdd[1] * t4;
+        let t48 = qdd[1] * t3;
+        let t49 = qd[2] * t6;
+        let t50 = qd[2] * t5;
+        let t51 = -t50;
+        let t52 = qdd[2] * t6;
+        let t53 = -qdd[2] * t5;
+        let t54 = qd[2] * t8;
+        let t55 = qd[2] * t7;
+        let t56 = -t55;
+        let t57 = qdd[2] * t8;
+        let t58 = -qdd[2] * t7;
+        let t59 = qd[3] * t10;
+        let t60 = qd[3] * t9;
+        let t61 = -qdd[3] * t10;
+        let t62 = qdd[3] * t9;
+        let t63 = qd[3] * t12;
+        let t64 = qd[3] * t11;
+        let t65 = -qdd[3] * t12;
+        let t66 = qdd[3] * t11;
+        let t67 = qd[4] * t14;
+        let t68 = qd[4] * t13;
+        let t69 = qdd[4] * t14;
+        let t70 = -qdd[4] * t13;
+        let t71 = qd[5] * t16;
+        let t72 = qd[5] * t15;
+        let t73 = -qdd[5] * t16;
+        let t74 = qdd[5] * t15;
+        let t75 = 0.5 * t19;
+        let t76 = qd[2] * t20;
+        let t77 = qd[2] * t19;
+        let t78 = 0.5 * t22;
+        let t79 = qd[3] * t22;
+        let t80 = qd[3] * t21;
+        let t81 = t6 + t8;
+        let t82 = -t5 - t7;
+        let t83 = qd[1] * t23;
+        let t84 = qd[2] * t26;
+        let t85 = qd[2] * t25;
+        let t86 = qdd[2] * t26;
+        let t87 = qd[3] * t28;
+        let t88 = qd[3] * t27;
+        let t89 = qdd[3] * t27;
+        let t90 = qd[4] * t30;
+        let t91 = qd[4] * t29;
+        let t92 = qdd[4] * t30;
+        let t93 = qd[5] * t32;
+        let t94 = qd[5] * t31;
+        let t95 = qdd[5] * t31;
+        let t96 = qd[6] * t34;
+        let t97 = qd[6] * t33;
+        let t98 = qdd[6] * t33;
+        let t99 = -0.5 * t20;
+        let t100 = -0.5 * t21;
+        let t101 = qd[0] * t43;
+        let t102 = t43 - t45;
+        let t103 = -qd[1] * t46;
+        let t104 = qd[1] * t45;
+        let t105 = qd[2] * t50;
+        let t106 = -qd[2] * t49;
+        let t107 = qd[2] * t55;
+        let t108 = -qd[2] * t54;
+        let t109 = -qd[3] * t60;
+        let t110 = qd[3] * t59;
+        let t111 = -qd[3] * t64;
+        let t112 = qd[3] * t63;
+        let t113 = qd[4] * t68;
+        let t114 = -qd[4] * t67;
+        let t115 = -qd[5] * t72;
+        let t116 = qd[5] * t71;
+        let t117 = qd[2] * t85;
+        let t118 = qd[3] * t87;
+        let t119 = qd[4] * t91;
+        let t120 = qd[5] * t93;
+        let t121 = qd[6] * t96;
+        let t122 = -2.0 * u5 * t42;
+        let t123 = u28 * t42;
+        let t124 = 2.0 * u5 * t43;
+        let t125 = u28 * t43;
+        let t126 = -2.0 * u5 * t46;
+        let t127 = u28 * t46;
+        let t128 = u28 * t68;
+        let t129 = u28 * t71;
+        let t130 = u28 * t72;
+        let t131 = -2.0 * t0 * t97;
+        let t132 = -2.0 * u5 * t45;
+        let t133 = 2.0 * t13 * t96;
+        let t134 = -2.0 * t15 * t97;
+        let t135 = 2.0 * t34 * t42;
+        let t136 = -2.0 * t33 * t67;
+        let t137 = 2.0 * t34 * t71;
+        let t138 = 2.0 * t19 * t96;
+        let t139 = -2.0 * t21 * t96;
+        let t140 = t51 + t56;
+        let t141 = -t49 - t54;
+        let t142 = t44 + t101;
+        let t143 = qdd[0] * t0 - qd[0] * t42;
+        let t144 = t47 + t103;
+        let t145 = t48 - t104;
+        let t146 = t70 + t114;
+        let t147 = t73 + t115;
+        let t148 = t42 + 0.5 * t76;
+        let t149 = t46 - 0.5 * t77;
+        let t150 = -qdd[2] * t25 - qd[2] * t84;
+        let t151 = t102 * t102;
+        let t152 = -qdd[3] * t28 - qd[3] * t88;
+        let t153 = -qdd[4] * t29 - qd[4] * t90;
+        let t154 = -qdd[5] * t32 - qd[5] * t94;
+        let t155 = -qdd[6] * t34 - qd[6] * t97;
+        let t156 = -2.0 * t55 - 2.0 * t50;
+        let t157 = -2.0 * t64 - 2.0 * t60;
+        let t158 = t132 - 2.0 * u28 * t45;
+        let t159 = -2.0 * t54 - 2.0 * t49;
+        let t160 = -2.0 * t63 - 2.0 * t59;
+        let t161 = -2.0 * u5 * t67 - 2.0 * u28 * t67;
+        let t162 = -2.0 * t3 * t96 + 2.0 * t4 * t97;
+        let t163 = -2.0 * t33 * t45 + 2.0 * t34 * t46;
+        let t164 = -t44 - t101;
+        let t165 = -t48 + t104;
+        let t166 = -t98 + t121;
+        let t167 = -t69 + t113;
+        let t168 = -2.0 * t42 * t102;
+        let t169 = -2.0 * t46 * t102;
+        let t170 = 2.0 * t0 * t102;
+        let t171 = -2.0 * t4 * t102;
+        let t172 = t42 + t49 + t54 - 0.5 * t79;
+        let t173 = t46 + t51 + t56 + 0.5 * t80;
+        let t174 = u5 * t143;
+        let t175 = 9.81 + t145;
+        let t176 = t124 + 2.0 * t125;
+        let t177 = u5 * t156;
+        let t178 = u28 * t156;
+        let t179 = u5 * t157;
+        let t180 = u28 * t157;
+        let t181 = -2.0 * u5 * t68 - 2.0 * t128;
+        let t182 = -2.0 * t93 - 2.0 * t129;
+        let t183 = -2.0 * t94 - 2.0 * t130;
+        let t184 = t132 + t158;
+        let t185 = u5 * t159;
+        let t186 = u5 * t160;
+        let t187 = -2.0 * t90 + t161;
+        let t188 = -2.0 * t31 * t46 - 2.0 * t15 * t127;
+        let t189 = 2.0 * t32 * t68 + 2.0 * t16 * t128;
+        let t190 = t33 * t159;
+        let t191 = t33 * t160;
+        let t192 = t47 + t103 + t143;
+        let t193 = u28 * t143;
+        let t194 = u5 * t164;
+        let t195 = u28 * t164;
+        let t196 = u28 * t165;
+        let t197 = u5 * t165;
+        let t198 = t53 + t58 + t108 + t106;
+        let t199 = -t66 - t62 + t112 + t110;
+        let t200 = u28 * t146;
+        let t201 = u28 * (-t74 + t116);
+        let t202 = u28 * t147;
+        let t203 = t0 * t166;
+        let t204 = u5 * t144;
+        let t205 = -t57 - t52 + t107 + t105;
+        let t206 = t61 + t65 + t111 + t109;
+        let t207 = -t19 * t155;
+        let t208 = t21 * t155;
+        let t209 = -t13 * t155;
+        let t210 = t15 * t166;
+        let t211 = -t34 * t164;
+        let t212 = t33 * t167;
+        let t213 = -t34 * t147;
+        let t214 = t124 + t176;
+        let t215 = t177 + t178;
+        let t216 = t179 + t180;
+        let t217 = -2.0 * t91 + t181;
+        let t218 = t185 + u28 * t159;
+        let t219 = t186 + u28 * t160;
+        let t220 = t3 * t187;
+        let t221 = -t4 * t182;
+        let t222 = 2.0 * t29 * t45 - t13 * t158;
+        let t223 = t14 * t183;
+        let t224 = t57 + t52 - t107 - t105 + t142;
+        let t225 = t58 + t53 + t108 + t106 + t145;
+        let t226 = t74 - t116 + t192;
+        let t227 = u5 * t192;
+        let t228 = t20 * t183;
+        let t229 = -2.0 * t31 * t42 - 2.0 * t32 * t43 - 2.0 * t16 * t125
+            - 2.0 * t15 * t123;
+        let t230 = t174 + t193;
+        let t231 = u5 * t198;
+        let t232 = u28 * t198;
+        let t233 = u5 * t199;
+        let t234 = u28 * t199;
+        let t235 = u5 * t146 + t200;
+        let t236 = -t95 + t120 + t201;
+        let t237 = t154 + t202;
+        let t238 = t204 + u28 * t144;
+        let t239 = u5 * t205;
+        let t240 = u5 * t206;
+        let t241 = u5 * t167 + u28 * t167;
+        let t242 = -t4 * t166 + t3 * t155;
+        let t243 = -t34 * t165 + t33 * t144;
+        let t244 = t33 * t205;
+        let t245 = t33 * t206;
+        let t246 = -t22 * t183;
+        let t247 = t177 + t215;
+        let t248 = t179 + t216;
+        let t249 = t2 * t217;
+        let t250 = -(-t0 * t182 - t2 * t183);
+        let t251 = t185 + t218;
+        let t252 = t186 + t219;
+        let t253 = 2.0 * t30 * t43 + t14 * t176;
+        let t254 = -t32 * t156 - t16 * t178;
+        let t255 = -t32 * t157 - t16 * t180;
+        let t256 = t65 + t61 + t111 + t109 + t224;
+        let t257 = 9.81 + t225;
+        let t258 = 9.81 + t66 + t62 - t112 - t110 + t225;
+        let t259 = t174 + t230;
+        let t260 = t231 + t232;
+        let t261 = t233 + t234;
+        let t262 = t153 + t235;
+        let t263 = t204 + t238;
+        let t264 = t239 + u28 * t205;
+        let t265 = t240 + u28 * t206;
+        let t266 = -t92 + t119 + t241;
+        let t267 = -t4 * t237;
+        let t268 = t20 * t236;
+        let t269 = -t22 * t236;
+        let t270 = t14 * t236;
+        let t271 = t31 * t165 + t15 * t196;
+        let t272 = -t32 * t146 - t16 * t200;
+        let t273 = t69 - t113 + t256;
+        let t274 = t70 + t114 + t258;
+        let t275 = -forces[2][1] + t155 + u28 * t226;
+        let t276 = -t19 * t187 + t20 * t217;
+        let t277 = t231 + t260;
+        let t278 = t233 + t261;
+        let t279 = t2 * t262;
+        let t280 = -(-t2 * t236 - t0 * t237);
+        let t281 = t239 + t264;
+        let t282 = t240 + t265;
+        let t283 = t3 * t266;
+        let t284 = t30 * t143 + t14 * t230;
+        let t285 = -t29 * t144 - t13 * t238;
+        let t286 = -t32 * t143 + t31 * t164 - t16 * t193 + t15 * t195;
+        let t287 = -t32 * t198 - t16 * t232;
+        let t288 = -t32 * t199 - t16 * t234;
+        let t289 = -(-t21 * t187 + t22 * t217);
+        let t290 = t30 * t156 - t29 * t159 - t13 * t218 + t14 * t215;
+        let t291 = t30 * t157 - t29 * t160 - t13 * t219 + t14 * t216;
+        let t292 = -t19 * t266 + t20 * t262;
+        let t293 = -(-t21 * t266 + t22 * t262);
+        let t294 = -t29 * t205 + t30 * t198 - t13 * t264 + t14 * t260;
+        let t295 = -t29 * t206 + t30 * t199 - t13 * t265 + t14 * t261;
+        let t296 = forces[2][2] * t18 + forces[2][1] * t17 - t33 * t226 - t34 * t274;
+        let t297 = -forces[2][0] + u28 * (t73 + t115 + t273);
+        let t298 = -forces[2][2] + t98 - t121 + u28 * t274 + u5 * t274;
+        let t299 = (0.0001 + t151 + t148 * t148 + t149 * t149).sqrt();
+        let t300 = t154 + u5 * t273 + t297;
+        let t301 = t153 + u5 * t258 + t298;
+        let t302 = (0.0001 + t151 + t172 * t172 + t173 * t173).sqrt();
+        let t303 = t92 - t119 + u5 * t256 + t300;
+        let t304 = 2.0 * t299;
+        let t305 = t299 * t299;
+        let t306 = 2.0 * t302;
+        let t307 = t302 * t302;
+        let t308 = -t32 * t192 + t15 * t202 - t31 * t273 - t16 * t275
+            - (t16 * t201 + t15 * t297);
+        let t309 = t14 * t235 - t30 * t258 - t29 * t256 - (t13 * t241 + t14 * t298)
+            - t13 * t300;
+        let t310 = p.c_skin + p.f_skin / t299;
+        let t311 = t148 * t310;
+        let t312 = t149 * t310;
+        let t313 = p.c_skin + p.f_skin / t302;
+        let t314 = p.b_joint - t13 * t161 + t14 * t181
+            + p.fc_joint * u35 * (1.0 - tanh[4] * tanh[4]);
+        let t315 = p.b_joint - 2.0 * t15 * t129 + 2.0 * t16 * t130
+            + p.fc_joint * u35 * (1.0 - tanh[5] * tanh[5]);
+        let t316 = p.b_joint + p.fc_joint * u35 * (1.0 - tanh[6] * tanh[6]);
+        let t317 = t172 * t313;
+        let t318 = t173 * t313;
+        let t319 = -forces[1][0] + t152 + u25 * t224 + t303 + t317;
+        let t320 = -forces[1][2] + t89 - t118 + u25 * t257 + t301 + t318;
+        let t321 = -forces[1][1] - forces[0][1] + t227 + u25 * t192 + u22 * t192
+            + t102 * t310 + t102 * t313;
+        let t322 = t95 - t120 + t227 + t275 + t321;
+        let t323 = (p.f_skin * ((t168 + 2.0 * t43 * t148) / t304)) / t305;
+        let t324 = (p.f_skin * ((t169 - 2.0 * t45 * t149) / t304)) / t305;
+        let t325 = (p.f_skin * ((-t77 * t148 - t76 * t149) / t304)) / t305;
+        let t326 = (p.f_skin * ((t170 + 2.0 * t2 * t148) / t304)) / t305;
+        let t327 = (p.f_skin * ((t171 + 2.0 * t3 * t149) / t304)) / t305;
+        let t328 = (p.f_skin * ((t20 * t148 - t19 * t149) / t304)) / t305;
+        let t329 = -t2 * (-qdd[1] * t24 - qd[1] * t83 + t174 + t322);
+        let t330 = (p.f_skin * ((t168 + 2.0 * t43 * t172) / t306)) / t307;
+        let t331 = (p.f_skin * ((t169 - 2.0 * t45 * t173) / t306)) / t307;
+        let t332 = t148 * t324;
+        let t333 = (p.f_skin * ((2.0 * t140 * t172 + 2.0 * t141 * t173) / t306)) / t307;
+        let t334 = (p.f_skin * ((-t80 * t172 - t79 * t173) / t306)) / t307;
+        let t335 = t149 * t323;
+        let t336 = (p.f_skin * ((t170 + 2.0 * t2 * t172) / t306)) / t307;
+        let t337 = (p.f_skin * ((t171 + 2.0 * t3 * t173) / t306)) / t307;
+        let t338 = t148 * t327;
+        let t339 = (p.f_skin * ((2.0 * t81 * t172 + 2.0 * t82 * t173) / t306)) / t307;
+        let t340 = (p.f_skin * ((t21 * t173 - t22 * t172) / t306)) / t307;
+        let t341 = t149 * t326;
+        let t342 = t43 * t310 - t148 * t323;
+        let t343 = t172 * t331;
+        let t344 = -0.5 * t77 * t310 - t148 * t325;
+        let t345 = t102 * t334;
+        let t346 = t173 * t330;
+        let t347 = -t45 * t310 - t149 * t324;
+        let t348 = -0.5 * t76 * t310 - t149 * t325;
+        let t349 = t2 * t310 - t148 * t326;
+        let t350 = t172 * t337;
+        let t351 = 0.5 * t20 * t310 - t148 * t328;
+        let t352 = t102 * t340;
+        let t353 = t173 * t336;
+        let t354 = t3 * t310 - t149 * t327;
+        let t355 = -0.5 * t19 * t310 - t149 * t328;
+        let t356 = t43 * t313 - t172 * t330;
+        let t357 = t194 + u25 * t164 + u22 * t164 - t42 * t310 - t42 * t313 - t102 * t323
+            - t102 * t330;
+        let t358 = t197 + u25 * t165 + u22 * t165 - t46 * t310 - t46 * t313 - t102 * t324
+            - t102 * t331;
+        let t359 = t140 * t313 - t172 * t333;
+        let t360 = -t102 * t325 - t102 * t333;
+        let t361 = -0.5 * t80 * t313 - t172 * t334;
+        let t362 = -t45 * t313 - t173 * t331;
+        let t363 = t141 * t313 - t173 * t333;
+        let t364 = -0.5 * t79 * t313 - t173 * t334;
+        let t365 = t2 * t313 - t172 * t336;
+        let t366 = t122 - 2.0 * u25 * t42 - 2.0 * u22 * t42 + t0 * t310 + t0 * t313
+            - t102 * t326 - t102 * t336;
+        let t367 = t126 - 2.0 * u25 * t46 - 2.0 * u22 * t46 - t4 * t310 - t4 * t313
+            - t102 * t327 - t102 * t337;
+        let t368 = t81 * t313 - t172 * t339;
+        let t369 = -t102 * t328 - t102 * t339;
+        let t370 = -0.5 * t22 * t313 - t172 * t340;
+        let t371 = t3 * t313 - t173 * t337;
+        let t372 = t82 * t313 - t173 * t339;
+        let t373 = 0.5 * t21 * t313 - t173 * t340;
+        let t374 = u25 * t143 + t259 + t356;
+        let t375 = t195 + t194 + t357;
+        let t376 = t196 + t197 + t358;
+        let t377 = u25 * t198 + t277 + t359;
+        let t378 = -t89 + t118 + t278 + t361;
+        let t379 = u25 * t144 + t263 + t362;
+        let t380 = u25 * t205 + t281 + t363;
+        let t381 = t152 + t282 + t364;
+        let t382 = 2.0 * u25 * t43 + t214 + t365;
+        let t383 = t122 - 2.0 * t123 + t366;
+        let t384 = t126 - 2.0 * t127 + t367;
+        let t385 = u25 * t156 + t247 + t368;
+        let t386 = -2.0 * t88 + t248 + t370;
+        let t387 = -2.0 * u25 * t45 + t184 + t371;
+        let t388 = u25 * t159 + t251 + t372;
+        let t389 = -2.0 * t87 + t252 + t373;
+        let t390 = -(t28 * t143 + t22 * t259 + 0.5 * t21 * t346 + 0.5 * t22 * t356);
+        let t391 = -(-t27 * t144 - t21 * t263 - 0.5 * t22 * t343 - 0.5 * t21 * t362);
+        let t392 = -(2.0 * t28 * t43 + t22 * t214 + 0.5 * t21 * t353 + 0.5 * t22 * t365);
+        let t393 = -(2.0 * t27 * t45 - t21 * t184 - 0.5 * t22 * t350 - 0.5 * t21 * t371);
+        let t394 = -(t0 * t345 - t2 * t378);
+        let t395 = -t24 * t164 + t3 * (-t335 - t346) - t4 * t375;
+        let t396 = t4 * t345 + t3 * t381;
+        let t397 = t26 * t143 + 0.5 * t19 * t335 + t19 * t346 + 0.5 * t20 * t342
+            + t20 * t374;
+        let t398 = -t25 * t144 - 0.5 * t20 * t332 - t20 * t343 - 0.5 * t19 * t347
+            - t19 * t379;
+        let t399 = -t19 * t381 + t20 * t378;
+        let t400 = -(-t27 * t205 + t28 * t198 - t21 * t281 + t22 * t277
+            + 0.5 * t22 * t359 - 0.5 * t21 * t363);
+        let t401 = -(t0 * t352 - t2 * t386);
+        let t402 = 2.0 * t24 * t42 + t3 * (-t341 - t353) - t4 * t383;
+        let t403 = t4 * t352 + t3 * t389;
+        let t404 = 2.0 * t26 * t43 + 0.5 * t19 * t341 + t19 * t353 + 0.5 * t20 * t349
+            + t20 * t382;
+        let t405 = 2.0 * t25 * t45 - 0.5 * t20 * t338 - t20 * t350 - 0.5 * t19 * t354
+            - t19 * t387;
+        let t406 = -t19 * t389 + t20 * t386;
+        let t407 = -(t28 * t156 - t27 * t159 - t21 * t251 + t22 * t247 + 0.5 * t22 * t368
+            - 0.5 * t21 * t372);
+        let t408 = t0
+            * (-forces[0][0] + t86 - t117 + u22 * t142 + u5 * t142 + t311 + t319)
+            + t2 * (u22 * t143 + t174 + t342 + t374);
+        let t409 = -t2 * (-t332 - t343)
+            - t0 * (qd[1] * qd[1] * t24 - qdd[1] * t23 + t376);
+        let t410 = -t409;
+        let t411 = -(-t0 * t360 - t2 * (t150 + t344 + t377));
+        let t412 = -t4 * (-forces[0][2] + t150 + u22 * t175 + t312 + t320)
+            + t3 * (u22 * t144 + t347 + t379);
+        let t413 = -t4 * t360 + t3 * (-t86 + t117 + t348 + t380);
+        let t414 = 0.5 * forces[0][0] * t19 + 0.5 * forces[0][2] * t20 - t25 * t142
+            - t26 * t175 + 0.5 * (-t19 * t311 + t20 * t344)
+            - 0.5 * (t20 * t312 + t19 * t348);
+        let t415 = -t2 * (2.0 * u22 * t43 + t124 + t349 + t382) - t0 * (t122 + t383);
+        let t416 = -(-t2 * (-t338 - t350) - t0 * (-2.0 * t83 + t384));
+        let t417 = -(-t0 * t369 - t2 * (-2.0 * t85 + t351 + t385));
+        let t418 = p.b_joint + p.fc_joint * u35 * (1.0 - tanh[1] * tanh[1]) - t4 * t384
+            + t3 * (-2.0 * u22 * t45 + t354 + t387);
+        let t419 = -t4 * t369 + t3 * (-2.0 * t84 + t355 + t388);
+        let t420 = p.b_joint + p.fc_joint * u35 * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t20 * t351 - 0.5 * t19 * t355 - t19 * t388 + t20 * t385;
+        let t421 = p.b_joint + p.fc_joint * u35 * (1.0 - tanh[3] * tanh[3])
+            - (-t21 * t252 + t22 * t248 + 0.5 * t22 * t370 - 0.5 * t21 * t373);
+        let t422 = -(-t408 - (t329 + t0 * (t194 + t375)));
+        let t423 = -9.81 * t24 - t23 * t143 - (t3 * t322 + t4 * t376) + t412;
+        let t424 = -t19 * t319 + t20 * t377 - (t20 * t320 + t19 * t380) + t414;
+        let t425 = -0.5 * forces[1][0] * t21 - 0.5 * forces[1][2] * t22 + t27 * t224
+            + t28 * t257 + 0.5 * (t21 * t317 + t22 * t361)
+            - 0.5 * (-t22 * t318 + t21 * t364);
+        let t426 = p.b_joint + p.fc_joint * u35 * (1.0 - tanh[0] * tanh[0]) - t415;
+        let t427 = -(t22 * t278 - (t21 * t282 - t22 * t301) + t21 * t303 + t425);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t422;
+                m[(0, 1)] = t410;
+                m[(0, 2)] = t411;
+                m[(0, 3)] = t394;
+                m[(0, 4)] = t279;
+                m[(0, 5)] = t280;
+                m[(0, 6)] = t203;
+                m[(1, 0)] = t395;
+                m[(1, 1)] = t423;
+                m[(1, 2)] = t413;
+                m[(1, 3)] = t396;
+                m[(1, 4)] = t283;
+                m[(1, 5)] = t267;
+                m[(1, 6)] = t242;
+                m[(2, 0)] = t397;
+                m[(2, 1)] = t398;
+                m[(2, 2)] = t424;
+                m[(2, 3)] = t399;
+                m[(2, 4)] = t292;
+                m[(2, 5)] = t268;
+                m[(2, 6)] = t207;
+                m[(3, 0)] = t390;
+                m[(3, 1)] = t391;
+                m[(3, 2)] = t400;
+                m[(3, 3)] = t427;
+                m[(3, 4)] = t293;
+                m[(3, 5)] = t269;
+                m[(3, 6)] = t208;
+                m[(4, 0)] = t284;
+                m[(4, 1)] = t285;
+                m[(4, 2)] = t294;
+                m[(4, 3)] = t295;
+                m[(4, 4)] = t309;
+                m[(4, 5)] = t270;
+                m[(4, 6)] = t209;
+                m[(5, 0)] = t286;
+                m[(5, 1)] = t271;
+                m[(5, 2)] = t287;
+                m[(5, 3)] = t288;
+                m[(5, 4)] = t272;
+                m[(5, 5)] = t308;
+                m[(5, 6)] = t210;
+                m[(6, 0)] = t211;
+                m[(6, 1)] = t243;
+                m[(6, 2)] = t244;
+                m[(6, 3)] = t245;
+                m[(6, 4)] = t212;
+                m[(6, 5)] = t213;
+                m[(6, 6)] = t296;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t426;
+                m[(0, 1)] = t416;
+                m[(0, 2)] = t417;
+                m[(0, 3)] = t401;
+                m[(0, 4)] = t249;
+                m[(0, 5)] = t250;
+                m[(0, 6)] = t131;
+                m[(1, 0)] = t402;
+                m[(1, 1)] = t418;
+                m[(1, 2)] = t419;
+                m[(1, 3)] = t403;
+                m[(1, 4)] = t220;
+                m[(1, 5)] = t221;
+                m[(1, 6)] = t162;
+                m[(2, 0)] = t404;
+                m[(2, 1)] = t405;
+                m[(2, 2)] = t420;
+                m[(2, 3)] = t406;
+                m[(2, 4)] = t276;
+                m[(2, 5)] = t228;
+                m[(2, 6)] = t138;
+                m[(3, 0)] = t392;
+                m[(3, 1)] = t393;
+                m[(3, 2)] = t407;
+                m[(3, 3)] = t421;
+                m[(3, 4)] = t289;
+                m[(3, 5)] = t246;
+                m[(3, 6)] = t139;
+                m[(4, 0)] = t253;
+                m[(4, 1)] = t222;
+                m[(4, 2)] = t290;
+                m[(4, 3)] = t291;
+                m[(4, 4)] = t314;
+                m[(4, 5)] = t223;
+                m[(4, 6)] = t133;
+                m[(5, 0)] = t229;
+                m[(5, 1)] = t188;
+                m[(5, 2)] = t254;
+                m[(5, 3)] = t255;
+                m[(5, 4)] = t189;
+                m[(5, 5)] = t315;
+                m[(5, 6)] = t134;
+                m[(6, 0)] = t135;
+                m[(6, 1)] = t163;
+                m[(6, 2)] = t190;
+                m[(6, 3)] = t191;
+                m[(6, 4)] = t136;
+                m[(6, 5)] = t137;
+                m[(6, 6)] = t316;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t99;
+                    m[(2, 2)] = t75;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t37;
+                    m[(2, 2)] = t19;
+                    m[(3, 0)] = t78;
+                    m[(3, 2)] = t100;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t37;
+                    m[(2, 2)] = t19;
+                    m[(3, 0)] = t22;
+                    m[(3, 2)] = t38;
+                    m[(4, 0)] = t39;
+                    m[(4, 2)] = t13;
+                    m[(5, 0)] = t16;
+                    m[(5, 1)] = t40;
+                    m[(6, 1)] = t18;
+                    m[(6, 2)] = t41;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 454 additions, 728 multiplications, 30 divisions, 2 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[17],
+            qd[1] * h[17],
+            qd[2] * h[17],
+            qd[3] * h[17],
+            qd[4] * h[17],
+            qd[5] * h[17],
+            qd[6] * h[17],
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = -t0;
+        let t2 = s0 * p.l2;
+        let t3 = c1 * p.l4;
+        let t4 = s1 * p.l4;
+        let t5 = s2 * p.l6;
+        let t6 = c2 * p.l6;
+        let t7 = s2 * p.l7;
+        let t8 = c2 * p.l7;
+        let t9 = c3 * p.l8;
+        let t10 = s3 * p.l8;
+        let t11 = c3 * p.l9;
+        let t12 = s3 * p.l9;
+        let t13 = s4 * p.l10;
+        let t14 = c4 * p.l10;
+        let t15 = c5 * p.l12;
+        let t16 = s5 * p.l12;
+        let t17 = c6 * p.l14;
+        let t18 = s6 * p.l14;
+        let t19 = s2 * h[1];
+        let t20 = c2 * h[1];
+        let t21 = c3 * h[2];
+        let t22 = s3 * h[2];
+        let t23 = c1 * h[4];
+        let t24 = s1 * h[4];
+        let t25 = s2 * h[8];
+        let t26 = c2 * h[8];
+        let t27 = c3 * h[10];
+        let t28 = s3 * h[10];
+        let t29 = s4 * h[5];
+        let t30 = c4 * h[5];
+        let t31 = c5 * h[6];
+        let t32 = s5 * h[6];
+        let t33 = c6 * h[12];
+        let t34 = s6 * h[12];
+        let t35 = -t2;
+        let t36 = -t3;
+        let t37 = -t20;
+        let t38 = -t21;
+        let t39 = -t14;
+        let t40 = -t15;
+        let t41 = -t17;
+        let t42 = qd[0] * t2;
+        let t43 = qd[0] * t0;
+        let t44 = qdd[0] * t2;
+        let t45 = qd[1] * t4;
+        let t46 = qd[1] * t3;
+        let t47 = -qdd[1] * t4;
+        let t48 = qdd[1] * t3;
+        let t49 = qd[2] * t6;
+        let t50 = qd[2] * t5;
+        let t51 = -t50;
+        let t52 = qdd[2] * t6;
+        let t53 = -qdd[2] * t5;
+        let t54 = qd[2] * t8;
+        let t55 = qd[2] * t7;
+        let t56 = -t55;
+        let t57 = qdd[2] * t8;
+        let t58 = -qdd[2] * t7;
+        let t59 = qd[3] * t10;
+        let t60 = qd[3] * t9;
+        let t61 = -qdd[3] * t10;
+        let t62 = qdd[3] * t9;
+        let t63 = qd[3] * t12;
+        let t64 = qd[3] * t11;
+        let t65 = -qdd[3] * t12;
+        let t66 = qdd[3] * t11;
+        let t67 = qd[4] * t14;
+        let t68 = qd[4] * t13;
+        let t69 = qdd[4] * t14;
+        let t70 = -qdd[4] * t13;
+        let t71 = qd[5] * t16;
+        let t72 = qd[5] * t15;
+        let t73 = -qdd[5] * t16;
+        let t74 = qdd[5] * t15;
+        let t75 = 0.5 * t19;
+        let t76 = qd[2] * t20;
+        let t77 = qd[2] * t19;
+        let t78 = 0.5 * t22;
+        let t79 = qd[3] * t22;
+        let t80 = qd[3] * t21;
+        let t81 = t6 + t8;
+        let t82 = -t5 - t7;
+        let t83 = qd[1] * t23;
+        let t84 = qd[2] * t26;
+        let t85 = qd[2] * t25;
+        let t86 = qdd[2] * t26;
+        let t87 = qd[3] * t28;
+        let t88 = qd[3] * t27;
+        let t89 = qdd[3] * t27;
+        let t90 = qd[4] * t30;
+        let t91 = qd[4] * t29;
+        let t92 = qdd[4] * t30;
+        let t93 = qd[5] * t32;
+        let t94 = qd[5] * t31;
+        let t95 = qdd[5] * t31;
+        let t96 = qd[6] * t34;
+        let t97 = qd[6] * t33;
+        let t98 = qdd[6] * t33;
+        let t99 = -0.5 * t20;
+        let t100 = -0.5 * t21;
+        let t101 = qd[0] * t43;
+        let t102 = t43 - t45;
+        let t103 = -qd[1] * t46;
+        let t104 = qd[1] * t45;
+        let t105 = qd[2] * t50;
+        let t106 = -qd[2] * t49;
+        let t107 = qd[2] * t55;
+        let t108 = -qd[2] * t54;
+        let t109 = -qd[3] * t60;
+        let t110 = qd[3] * t59;
+        let t111 = -qd[3] * t64;
+        let t112 = qd[3] * t63;
+        let t113 = qd[4] * t68;
+        let t114 = -qd[4] * t67;
+        let t115 = -qd[5] * t72;
+        let t116 = qd[5] * t71;
+        let t117 = qd[2] * t85;
+        let t118 = qd[3] * t87;
+        let t119 = qd[4] * t91;
+        let t120 = qd[5] * t93;
+        let t121 = qd[6] * t96;
+        let t122 = -2.0 * h[3] * t42;
+        let t123 = h[11] * t42;
+        let t124 = 2.0 * h[3] * t43;
+        let t125 = h[11] * t43;
+        let t126 = -2.0 * h[3] * t46;
+        let t127 = h[11] * t46;
+        let t128 = h[11] * t68;
+        let t129 = h[11] * t71;
+        let t130 = h[11] * t72;
+        let t131 = -2.0 * t0 * t97;
+        let t132 = -2.0 * h[3] * t45;
+        let t133 = 2.0 * t13 * t96;
+        let t134 = -2.0 * t15 * t97;
+        let t135 = 2.0 * t34 * t42;
+        let t136 = -2.0 * t33 * t67;
+        let t137 = 2.0 * t34 * t71;
+        let t138 = 2.0 * t19 * t96;
+        let t139 = -2.0 * t21 * t96;
+        let t140 = t51 + t56;
+        let t141 = -t49 - t54;
+        let t142 = t44 + t101;
+        let t143 = qdd[0] * t0 - qd[0] * t42;
+        let t144 = t47 + t103;
+        let t145 = t48 - t104;
+        let t146 = t70 + t114;
+        let t147 = t73 + t115;
+        let t148 = t42 + 0.5 * t76;
+        let t149 = t46 - 0.5 * t77;
+        let t150 = -qdd[2] * t25 - qd[2] * t84;
+        let t151 = t102 * t102;
+        let t152 = -qdd[3] * t28 - qd[3] * t88;
+        let t153 = -qdd[4] * t29 - qd[4] * t90;
+        let t154 = -qdd[5] * t32 - qd[5] * t94;
+        let t155 = -qdd[6] * t34 - qd[6] * t97;
+        let t156 = -2.0 * t55 - 2.0 * t50;
+        let t157 = -2.0 * t64 - 2.0 * t60;
+        let t158 = t132 - 2.0 * h[11] * t45;
+        let t159 = -2.0 * t54 - 2.0 * t49;
+        let t160 = -2.0 * t63 - 2.0 * t59;
+        let t161 = -2.0 * h[3] * t67 - 2.0 * h[11] * t67;
+        let t162 = -2.0 * t3 * t96 + 2.0 * t4 * t97;
+        let t163 = -2.0 * t33 * t45 + 2.0 * t34 * t46;
+        let t164 = -t44 - t101;
+        let t165 = -t48 + t104;
+        let t166 = -t98 + t121;
+        let t167 = -t69 + t113;
+        let t168 = -2.0 * t42 * t102;
+        let t169 = -2.0 * t46 * t102;
+        let t170 = 2.0 * t0 * t102;
+        let t171 = -2.0 * t4 * t102;
+        let t172 = t42 + t49 + t54 - 0.5 * t79;
+        let t173 = t46 + t51 + t56 + 0.5 * t80;
+        let t174 = h[3] * t143;
+        let t175 = 9.81 + t145;
+        let t176 = t124 + 2.0 * t125;
+        let t177 = h[3] * t156;
+        let t178 = h[11] * t156;
+        let t179 = h[3] * t157;
+        let t180 = h[11] * t157;
+        let t181 = -2.0 * h[3] * t68 - 2.0 * t128;
+        let t182 = -2.0 * t93 - 2.0 * t129;
+        let t183 = -2.0 * t94 - 2.0 * t130;
+        let t184 = t132 + t158;
+        let t185 = h[3] * t159;
+        let t186 = h[3] * t160;
+        let t187 = -2.0 * t90 + t161;
+        let t188 = -2.0 * t31 * t46 - 2.0 * t15 * t127;
+        let t189 = 2.0 * t32 * t68 + 2.0 * t16 * t128;
+        let t190 = t33 * t159;
+        let t191 = t33 * t160;
+        let t192 = t47 + t103 + t143;
+        let t193 = h[11] * t143;
+        let t194 = h[3] * t164;
+        let t195 = h[11] * t164;
+        let t196 = h[11] * t165;
+        let t197 = h[3] * t165;
+        let t198 = t53 + t58 + t108 + t106;
+        let t199 = -t66 - t62 + t112 + t110;
+        let t200 = h[11] * t146;
+        let t201 = h[11] * (-t74 + t116);
+        let t202 = h[11] * t147;
+        let t203 = t0 * t166;
+        let t204 = h[3] * t144;
+        let t205 = -t57 - t52 + t107 + t105;
+        let t206 = t61 + t65 + t111 + t109;
+        let t207 = -t19 * t155;
+        let t208 = t21 * t155;
+        let t209 = -t13 * t155;
+        let t210 = t15 * t166;
+        let t211 = -t34 * t164;
+        let t212 = t33 * t167;
+        let t213 = -t34 * t147;
+        let t214 = t124 + t176;
+        let t215 = t177 + t178;
+        let t216 = t179 + t180;
+        let t217 = -2.0 * t91 + t181;
+        let t218 = t185 + h[11] * t159;
+        let t219 = t186 + h[11] * t160;
+        let t220 = t3 * t187;
+        let t221 = -t4 * t182;
+        let t222 = 2.0 * t29 * t45 - t13 * t158;
+        let t223 = t14 * t183;
+        let t224 = t57 + t52 - t107 - t105 + t142;
+        let t225 = t58 + t53 + t108 + t106 + t145;
+        let t226 = t74 - t116 + t192;
+        let t227 = h[3] * t192;
+        let t228 = t20 * t183;
+        let t229 = -2.0 * t31 * t42 - 2.0 * t32 * t43 - 2.0 * t16 * t125
+            - 2.0 * t15 * t123;
+        let t230 = t174 + t193;
+        let t231 = h[3] * t198;
+        let t232 = h[11] * t198;
+        let t233 = h[3] * t199;
+        let t234 = h[11] * t199;
+        let t235 = h[3] * t146 + t200;
+        let t236 = -t95 + t120 + t201;
+        let t237 = t154 + t202;
+        let t238 = t204 + h[11] * t144;
+        let t239 = h[3] * t205;
+        let t240 = h[3] * t206;
+        let t241 = h[3] * t167 + h[11] * t167;
+        let t242 = -t4 * t166 + t3 * t155;
+        let t243 = -t34 * t165 + t33 * t144;
+        let t244 = t33 * t205;
+        let t245 = t33 * t206;
+        let t246 = -t22 * t183;
+        let t247 = t177 + t215;
+        let t248 = t179 + t216;
+        let t249 = t2 * t217;
+        let t250 = -(-t0 * t182 - t2 * t183);
+        let t251 = t185 + t218;
+        let t252 = t186 + t219;
+        let t253 = 2.0 * t30 * t43 + t14 * t176;
+        let t254 = -t32 * t156 - t16 * t178;
+        let t255 = -t32 * t157 - t16 * t180;
+        let t256 = t65 + t61 + t111 + t109 + t224;
+        let t257 = 9.81 + t225;
+        let t258 = 9.81 + t66 + t62 - t112 - t110 + t225;
+        let t259 = t174 + t230;
+        let t260 = t231 + t232;
+        let t261 = t233 + t234;
+        let t262 = t153 + t235;
+        let t263 = t204 + t238;
+        let t264 = t239 + h[11] * t205;
+        let t265 = t240 + h[11] * t206;
+        let t266 = -t92 + t119 + t241;
+        let t267 = -t4 * t237;
+        let t268 = t20 * t236;
+        let t269 = -t22 * t236;
+        let t270 = t14 * t236;
+        let t271 = t31 * t165 + t15 * t196;
+        let t272 = -t32 * t146 - t16 * t200;
+        let t273 = t69 - t113 + t256;
+        let t274 = t70 + t114 + t258;
+        let t275 = -forces[2][1] + t155 + h[11] * t226;
+        let t276 = -t19 * t187 + t20 * t217;
+        let t277 = t231 + t260;
+        let t278 = t233 + t261;
+        let t279 = t2 * t262;
+        let t280 = -(-t2 * t236 - t0 * t237);
+        let t281 = t239 + t264;
+        let t282 = t240 + t265;
+        let t283 = t3 * t266;
+        let t284 = t30 * t143 + t14 * t230;
+        let t285 = -t29 * t144 - t13 * t238;
+        let t286 = -t32 * t143 + t31 * t164 - t16 * t193 + t15 * t195;
+        let t287 = -t32 * t198 - t16 * t232;
+        let t288 = -t32 * t199 - t16 * t234;
+        let t289 = -(-t21 * t187 + t22 * t217);
+        let t290 = t30 * t156 - t29 * t159 - t13 * t218 + t14 * t215;
+        let t291 = t30 * t157 - t29 * t160 - t13 * t219 + t14 * t216;
+        let t292 = -t19 * t266 + t20 * t262;
+        let t293 = -(-t21 * t266 + t22 * t262);
+        let t294 = -t29 * t205 + t30 * t198 - t13 * t264 + t14 * t260;
+        let t295 = -t29 * t206 + t30 * t199 - t13 * t265 + t14 * t261;
+        let t296 = forces[2][2] * t18 + forces[2][1] * t17 - t33 * t226 - t34 * t274;
+        let t297 = -forces[2][0] + h[11] * (t73 + t115 + t273);
+        let t298 = -forces[2][2] + t98 - t121 + h[11] * t274 + h[3] * t274;
+        let t299 = (0.0001 + t151 + t148 * t148 + t149 * t149).sqrt();
+        let t300 = t154 + h[3] * t273 + t297;
+        let t301 = t153 + h[3] * t258 + t298;
+        let t302 = (0.0001 + t151 + t172 * t172 + t173 * t173).sqrt();
+        let t303 = t92 - t119 + h[3] * t256 + t300;
+        let t304 = 2.0 * t299;
+        let t305 = t299 * t299;
+        let t306 = 2.0 * t302;
+        let t307 = t302 * t302;
+        let t308 = -t32 * t192 + t15 * t202 - t31 * t273 - t16 * t275
+            - (t16 * t201 + t15 * t297);
+        let t309 = t14 * t235 - t30 * t258 - t29 * t256 - (t13 * t241 + t14 * t298)
+            - t13 * t300;
+        let t310 = p.c_skin + p.f_skin / t299;
+        let t311 = t148 * t310;
+        let t312 = t149 * t310;
+        let t313 = p.c_skin + p.f_skin / t302;
+        let t314 = p.b_joint - t13 * t161 + t14 * t181
+            + p.fc_joint * h[17] * (1.0 - tanh[4] * tanh[4]);
+        let t315 = p.b_joint - 2.0 * t15 * t129 + 2.0 * t16 * t130
+            + p.fc_joint * h[17] * (1.0 - tanh[5] * tanh[5]);
+        let t316 = p.b_joint + p.fc_joint * h[17] * (1.0 - tanh[6] * tanh[6]);
+        let t317 = t172 * t313;
+        let t318 = t173 * t313;
+        let t319 = -forces[1][0] + t152 + h[9] * t224 + t303 + t317;
+        let t320 = -forces[1][2] + t89 - t118 + h[9] * t257 + t301 + t318;
+        let t321 = -forces[1][1] - forces[0][1] + t227 + h[9] * t192 + h[7] * t192
+            + t102 * t310 + t102 * t313;
+        let t322 = t95 - t120 + t227 + t275 + t321;
+        let t323 = (p.f_skin * ((t168 + 2.0 * t43 * t148) / t304)) / t305;
+        let t324 = (p.f_skin * ((t169 - 2.0 * t45 * t149) / t304)) / t305;
+        let t325 = (p.f_skin * ((-t77 * t148 - t76 * t149) / t304)) / t305;
+        let t326 = (p.f_skin * ((t170 + 2.0 * t2 * t148) / t304)) / t305;
+        let t327 = (p.f_skin * ((t171 + 2.0 * t3 * t149) / t304)) / t305;
+        let t328 = (p.f_skin * ((t20 * t148 - t19 * t149) / t304)) / t305;
+        let t329 = -t2 * (-qdd[1] * t24 - qd[1] * t83 + t174 + t322);
+        let t330 = (p.f_skin * ((t168 + 2.0 * t43 * t172) / t306)) / t307;
+        let t331 = (p.f_skin * ((t169 - 2.0 * t45 * t173) / t306)) / t307;
+        let t332 = t148 * t324;
+        let t333 = (p.f_skin * ((2.0 * t140 * t172 + 2.0 * t141 * t173) / t306)) / t307;
+        let t334 = (p.f_skin * ((-t80 * t172 - t79 * t173) / t306)) / t307;
+        let t335 = t149 * t323;
+        let t336 = (p.f_skin * ((t170 + 2.0 * t2 * t172) / t306)) / t307;
+        let t337 = (p.f_skin * ((t171 + 2.0 * t3 * t173) / t306)) / t307;
+        let t338 = t148 * t327;
+        let t339 = (p.f_skin * ((2.0 * t81 * t172 + 2.0 * t82 * t173) / t306)) / t307;
+        let t340 = (p.f_skin * ((t21 * t173 - t22 * t172) / t306)) / t307;
+        let t341 = t149 * t326;
+        let t342 = t43 * t310 - t148 * t323;
+        let t343 = t172 * t331;
+        let t344 = -0.5 * t77 * t310 - t148 * t325;
+        let t345 = t102 * t334;
+        let t346 = t173 * t330;
+        let t347 = -t45 * t310 - t149 * t324;
+        let t348 = -0.5 * t76 * t310 - t149 * t325;
+        let t349 = t2 * t310 - t148 * t326;
+        let t350 = t172 * t337;
+        let t351 = 0.5 * t20 * t310 - t148 * t328;
+        let t352 = t102 * t340;
+        let t353 = t173 * t336;
+        let t354 = t3 * t310 - t149 * t327;
+        let t355 = -0.5 * t19 * t310 - t149 * t328;
+        let t356 = t43 * t313 - t172 * t330;
+        let t357 = t194 + h[9] * t164 + h[7] * t164 - t42 * t310 - t42 * t313
+            - t102 * t323 - t102 * t330;
+        let t358 = t197 + h[9] * t165 + h[7] * t165 - t46 * t310 - t46 * t313
+            - t102 * t324 - t102 * t331;
+        let t359 = t140 * t313 - t172 * t333;
+        let t360 = -t102 * t325 - t102 * t333;
+        let t361 = -0.5 * t80 * t313 - t172 * t334;
+        let t362 = -t45 * t313 - t173 * t331;
+        let t363 = t141 * t313 - t173 * t333;
+        let t364 = -0.5 * t79 * t313 - t173 * t334;
+        let t365 = t2 * t313 - t172 * t336;
+        let t366 = t122 - 2.0 * h[9] * t42 - 2.0 * h[7] * t42 + t0 * t310 + t0 * t313
+            - t102 * t326 - t102 * t336;
+        let t367 = t126 - 2.0 * h[9] * t46 - 2.0 * h[7] * t46 - t4 * t310 - t4 * t313
+            - t102 * t327 - t102 * t337;
+        let t368 = t81 * t313 - t172 * t339;
+        let t369 = -t102 * t328 - t102 * t339;
+        let t370 = -0.5 * t22 * t313 - t172 * t340;
+        let t371 = t3 * t313 - t173 * t337;
+        let t372 = t82 * t313 - t173 * t339;
+        let t373 = 0.5 * t21 * t313 - t173 * t340;
+        let t374 = h[9] * t143 + t259 + t356;
+        let t375 = t195 + t194 + t357;
+        let t376 = t196 + t197 + t358;
+        let t377 = h[9] * t198 + t277 + t359;
+        let t378 = -t89 + t118 + t278 + t361;
+        let t379 = h[9] * t144 + t263 + t362;
+        let t380 = h[9] * t205 + t281 + t363;
+        let t381 = t152 + t282 + t364;
+        let t382 = 2.0 * h[9] * t43 + t214 + t365;
+        let t383 = t122 - 2.0 * t123 + t366;
+        let t384 = t126 - 2.0 * t127 + t367;
+        let t385 = h[9] * t156 + t247 + t368;
+        let t386 = -2.0 * t88 + t248 + t370;
+        let t387 = -2.0 * h[9] * t45 + t184 + t371;
+        let t388 = h[9] * t159 + t251 + t372;
+        let t389 = -2.0 * t87 + t252 + t373;
+        let t390 = -(t28 * t143 + t22 * t259 + 0.5 * t21 * t346 + 0.5 * t22 * t356);
+        let t391 = -(-t27 * t144 - t21 * t263 - 0.5 * t22 * t343 - 0.5 * t21 * t362);
+        let t392 = -(2.0 * t28 * t43 + t22 * t214 + 0.5 * t21 * t353 + 0.5 * t22 * t365);
+        let t393 = -(2.0 * t27 * t45 - t21 * t184 - 0.5 * t22 * t350 - 0.5 * t21 * t371);
+        let t394 = -(t0 * t345 - t2 * t378);
+        let t395 = -t24 * t164 + t3 * (-t335 - t346) - t4 * t375;
+        let t396 = t4 * t345 + t3 * t381;
+        let t397 = t26 * t143 + 0.5 * t19 * t335 + t19 * t346 + 0.5 * t20 * t342
+            + t20 * t374;
+        let t398 = -t25 * t144 - 0.5 * t20 * t332 - t20 * t343 - 0.5 * t19 * t347
+            - t19 * t379;
+        let t399 = -t19 * t381 + t20 * t378;
+        let t400 = -(-t27 * t205 + t28 * t198 - t21 * t281 + t22 * t277
+            + 0.5 * t22 * t359 - 0.5 * t21 * t363);
+        let t401 = -(t0 * t352 - t2 * t386);
+        let t402 = 2.0 * t24 * t42 + t3 * (-t341 - t353) - t4 * t383;
+        let t403 = t4 * t352 + t3 * t389;
+        let t404 = 2.0 * t26 * t43 + 0.5 * t19 * t341 + t19 * t353 + 0.5 * t20 * t349
+            + t20 * t382;
+        let t405 = 2.0 * t25 * t45 - 0.5 * t20 * t338 - t20 * t350 - 0.5 * t19 * t354
+            - t19 * t387;
+        let t406 = -t19 * t389 + t20 * t386;
+        let t407 = -(t28 * t156 - t27 * t159 - t21 * t251 + t22 * t247 + 0.5 * t22 * t368
+            - 0.5 * t21 * t372);
+        let t408 = t0
+            * (-forces[0][0] + t86 - t117 + h[7] * t142 + h[3] * t142 + t311 + t319)
+            + t2 * (h[7] * t143 + t174 + t342 + t374);
+        let t409 = -t2 * (-t332 - t343)
+            - t0 * (qd[1] * qd[1] * t24 - qdd[1] * t23 + t376);
+        let t410 = -t409;
+        let t411 = -(-t0 * t360 - t2 * (t150 + t344 + t377));
+        let t412 = -t4 * (-forces[0][2] + t150 + h[7] * t175 + t312 + t320)
+            + t3 * (h[7] * t144 + t347 + t379);
+        let t413 = -t4 * t360 + t3 * (-t86 + t117 + t348 + t380);
+        let t414 = 0.5 * forces[0][0] * t19 + 0.5 * forces[0][2] * t20 - t25 * t142
+            - t26 * t175 + 0.5 * (-t19 * t311 + t20 * t344)
+            - 0.5 * (t20 * t312 + t19 * t348);
+        let t415 = -t2 * (2.0 * h[7] * t43 + t124 + t349 + t382) - t0 * (t122 + t383);
+        let t416 = -(-t2 * (-t338 - t350) - t0 * (-2.0 * t83 + t384));
+        let t417 = -(-t0 * t369 - t2 * (-2.0 * t85 + t351 + t385));
+        let t418 = p.b_joint + p.fc_joint * h[17] * (1.0 - tanh[1] * tanh[1]) - t4 * t384
+            + t3 * (-2.0 * h[7] * t45 + t354 + t387);
+        let t419 = -t4 * t369 + t3 * (-2.0 * t84 + t355 + t388);
+        let t420 = p.b_joint + p.fc_joint * h[17] * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t20 * t351 - 0.5 * t19 * t355 - t19 * t388 + t20 * t385;
+        let t421 = p.b_joint + p.fc_joint * h[17] * (1.0 - tanh[3] * tanh[3])
+            - (-t21 * t252 + t22 * t248 + 0.5 * t22 * t370 - 0.5 * t21 * t373);
+        let t422 = -(-t408 - (t329 + t0 * (t194 + t375)));
+        let t423 = -9.81 * t24 - t23 * t143 - (t3 * t322 + t4 * t376) + t412;
+        let t424 = -t19 * t319 + t20 * t377 - (t20 * t320 + t19 * t380) + t414;
+        let t425 = -0.5 * forces[1][0] * t21 - 0.5 * forces[1][2] * t22 + t27 * t224
+            + t28 * t257 + 0.5 * (t21 * t317 + t22 * t361)
+            - 0.5 * (-t22 * t318 + t21 * t364);
+        let t426 = p.b_joint + p.fc_joint * h[17] * (1.0 - tanh[0] * tanh[0]) - t415;
+        let t427 = -(t22 * t278 - (t21 * t282 - t22 * t301) + t21 * t303 + t425);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t422;
+                m[(0, 1)] = t410;
+                m[(0, 2)] = t411;
+                m[(0, 3)] = t394;
+                m[(0, 4)] = t279;
+                m[(0, 5)] = t280;
+                m[(0, 6)] = t203;
+                m[(1, 0)] = t395;
+                m[(1, 1)] = t423;
+                m[(1, 2)] = t413;
+                m[(1, 3)] = t396;
+                m[(1, 4)] = t283;
+                m[(1, 5)] = t267;
+                m[(1, 6)] = t242;
+                m[(2, 0)] = t397;
+                m[(2, 1)] = t398;
+                m[(2, 2)] = t424;
+                m[(2, 3)] = t399;
+                m[(2, 4)] = t292;
+                m[(2, 5)] = t268;
+                m[(2, 6)] = t207;
+                m[(3, 0)] = t390;
+                m[(3, 1)] = t391;
+                m[(3, 2)] = t400;
+                m[(3, 3)] = t427;
+                m[(3, 4)] = t293;
+                m[(3, 5)] = t269;
+                m[(3, 6)] = t208;
+                m[(4, 0)] = t284;
+                m[(4, 1)] = t285;
+                m[(4, 2)] = t294;
+                m[(4, 3)] = t295;
+                m[(4, 4)] = t309;
+                m[(4, 5)] = t270;
+                m[(4, 6)] = t209;
+                m[(5, 0)] = t286;
+                m[(5, 1)] = t271;
+                m[(5, 2)] = t287;
+                m[(5, 3)] = t288;
+                m[(5, 4)] = t272;
+                m[(5, 5)] = t308;
+                m[(5, 6)] = t210;
+                m[(6, 0)] = t211;
+                m[(6, 1)] = t243;
+                m[(6, 2)] = t244;
+                m[(6, 3)] = t245;
+                m[(6, 4)] = t212;
+                m[(6, 5)] = t213;
+                m[(6, 6)] = t296;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t426;
+                m[(0, 1)] = t416;
+                m[(0, 2)] = t417;
+                m[(0, 3)] = t401;
+                m[(0, 4)] = t249;
+                m[(0, 5)] = t250;
+                m[(0, 6)] = t131;
+                m[(1, 0)] = t402;
+                m[(1, 1)] = t418;
+                m[(1, 2)] = t419;
+                m[(1, 3)] = t403;
+                m[(1, 4)] = t220;
+                m[(1, 5)] = t221;
+                m[(1, 6)] = t162;
+                m[(2, 0)] = t404;
+                m[(2, 1)] = t405;
+                m[(2, 2)] = t420;
+                m[(2, 3)] = t406;
+                m[(2, 4)] = t276;
+                m[(2, 5)] = t228;
+                m[(2, 6)] = t138;
+                m[(3, 0)] = t392;
+                m[(3, 1)] = t393;
+                m[(3, 2)] = t407;
+                m[(3, 3)] = t421;
+                m[(3, 4)] = t289;
+                m[(3, 5)] = t246;
+                m[(3, 6)] = t139;
+                m[(4, 0)] = t253;
+                m[(4, 1)] = t222;
+                m[(4, 2)] = t290;
+                m[(4, 3)] = t291;
+                m[(4, 4)] = t314;
+                m[(4, 5)] = t223;
+                m[(4, 6)] = t133;
+                m[(5, 0)] = t229;
+                m[(5, 1)] = t188;
+                m[(5, 2)] = t254;
+                m[(5, 3)] = t255;
+                m[(5, 4)] = t189;
+                m[(5, 5)] = t315;
+                m[(5, 6)] = t134;
+                m[(6, 0)] = t135;
+                m[(6, 1)] = t163;
+                m[(6, 2)] = t190;
+                m[(6, 3)] = t191;
+                m[(6, 4)] = t136;
+                m[(6, 5)] = t137;
+                m[(6, 6)] = t316;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t99;
+                    m[(2, 2)] = t75;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t37;
+                    m[(2, 2)] = t19;
+                    m[(3, 0)] = t78;
+                    m[(3, 2)] = t100;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t35;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t36;
+                    m[(2, 0)] = t37;
+                    m[(2, 2)] = t19;
+                    m[(3, 0)] = t22;
+                    m[(3, 2)] = t38;
+                    m[(4, 0)] = t39;
+                    m[(4, 2)] = t13;
+                    m[(5, 0)] = t16;
+                    m[(5, 1)] = t40;
+                    m[(6, 1)] = t18;
+                    m[(6, 2)] = t41;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

@@ -1245,6 +1245,394 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "forearm_cuff.skin_fv",
     "forearm_cuff.skin_fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 147 additions, 189 multiplications, 7 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let w3_2 = m[(3, 2)] - w3_0 * l2_0 - w3_1 * l2_1;
+    let l3_2 = w3_2 * r2;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1 - w3_2 * l3_2;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let w4_0 = m[(4, 0)];
+    let l4_0 = w4_0 * r0;
+    let w4_1 = m[(4, 1)] - w4_0 * l1_0;
+    let l4_1 = w4_1 * r1;
+    let w4_2 = m[(4, 2)] - w4_0 * l2_0 - w4_1 * l2_1;
+    let l4_2 = w4_2 * r2;
+    let w4_3 = m[(4, 3)] - w4_0 * l3_0 - w4_1 * l3_1 - w4_2 * l3_2;
+    let l4_3 = w4_3 * r3;
+    let d4 = m[(4, 4)] - w4_0 * l4_0 - w4_1 * l4_1 - w4_2 * l4_2 - w4_3 * l4_3;
+    if !(d4 > 0.0 && d4 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r4 = 1.0 / d4;
+    let w5_0 = m[(5, 0)];
+    let l5_0 = w5_0 * r0;
+    let w5_1 = m[(5, 1)] - w5_0 * l1_0;
+    let l5_1 = w5_1 * r1;
+    let w5_2 = m[(5, 2)] - w5_0 * l2_0 - w5_1 * l2_1;
+    let l5_2 = w5_2 * r2;
+    let w5_3 = m[(5, 3)] - w5_0 * l3_0 - w5_1 * l3_1 - w5_2 * l3_2;
+    let l5_3 = w5_3 * r3;
+    let w5_4 = m[(5, 4)] - w5_0 * l4_0 - w5_1 * l4_1 - w5_2 * l4_2 - w5_3 * l4_3;
+    let l5_4 = w5_4 * r4;
+    let d5 = m[(5, 5)] - w5_0 * l5_0 - w5_1 * l5_1 - w5_2 * l5_2 - w5_3 * l5_3
+        - w5_4 * l5_4;
+    if !(d5 > 0.0 && d5 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r5 = 1.0 / d5;
+    let w6_0 = m[(6, 0)];
+    let l6_0 = w6_0 * r0;
+    let w6_1 = m[(6, 1)] - w6_0 * l1_0;
+    let l6_1 = w6_1 * r1;
+    let w6_2 = m[(6, 2)] - w6_0 * l2_0 - w6_1 * l2_1;
+    let l6_2 = w6_2 * r2;
+    let w6_3 = m[(6, 3)] - w6_0 * l3_0 - w6_1 * l3_1 - w6_2 * l3_2;
+    let l6_3 = w6_3 * r3;
+    let w6_4 = m[(6, 4)] - w6_0 * l4_0 - w6_1 * l4_1 - w6_2 * l4_2 - w6_3 * l4_3;
+    let l6_4 = w6_4 * r4;
+    let w6_5 = m[(6, 5)] - w6_0 * l5_0 - w6_1 * l5_1 - w6_2 * l5_2 - w6_3 * l5_3
+        - w6_4 * l5_4;
+    let l6_5 = w6_5 * r5;
+    let d6 = m[(6, 6)] - w6_0 * l6_0 - w6_1 * l6_1 - w6_2 * l6_2 - w6_3 * l6_3
+        - w6_4 * l6_4 - w6_5 * l6_5;
+    if !(d6 > 0.0 && d6 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r6 = 1.0 / d6;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let x3_0 = -(l3_0 + l3_1 * x1_0 + l3_2 * x2_0);
+    let x3_1 = -(l3_1 + l3_2 * x2_1);
+    let x3_2 = -(l3_2);
+    let x4_0 = -(l4_0 + l4_1 * x1_0 + l4_2 * x2_0 + l4_3 * x3_0);
+    let x4_1 = -(l4_1 + l4_2 * x2_1 + l4_3 * x3_1);
+    let x4_2 = -(l4_2 + l4_3 * x3_2);
+    let x4_3 = -(l4_3);
+    let x5_0 = -(l5_0 + l5_1 * x1_0 + l5_2 * x2_0 + l5_3 * x3_0 + l5_4 * x4_0);
+    let x5_1 = -(l5_1 + l5_2 * x2_1 + l5_3 * x3_1 + l5_4 * x4_1);
+    let x5_2 = -(l5_2 + l5_3 * x3_2 + l5_4 * x4_2);
+    let x5_3 = -(l5_3 + l5_4 * x4_3);
+    let x5_4 = -(l5_4);
+    let x6_0 = -(l6_0 + l6_1 * x1_0 + l6_2 * x2_0 + l6_3 * x3_0 + l6_4 * x4_0
+        + l6_5 * x5_0);
+    let x6_1 = -(l6_1 + l6_2 * x2_1 + l6_3 * x3_1 + l6_4 * x4_1 + l6_5 * x5_1);
+    let x6_2 = -(l6_2 + l6_3 * x3_2 + l6_4 * x4_2 + l6_5 * x5_2);
+    let x6_3 = -(l6_3 + l6_4 * x4_3 + l6_5 * x5_3);
+    let x6_4 = -(l6_4 + l6_5 * x5_4);
+    let x6_5 = -(l6_5);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let z3_2 = x3_2 * r3;
+    let z4_0 = x4_0 * r4;
+    let z4_1 = x4_1 * r4;
+    let z4_2 = x4_2 * r4;
+    let z4_3 = x4_3 * r4;
+    let z5_0 = x5_0 * r5;
+    let z5_1 = x5_1 * r5;
+    let z5_2 = x5_2 * r5;
+    let z5_3 = x5_3 * r5;
+    let z5_4 = x5_4 * r5;
+    let z6_0 = x6_0 * r6;
+    let z6_1 = x6_1 * r6;
+    let z6_2 = x6_2 * r6;
+    let z6_3 = x6_3 * r6;
+    let z6_4 = x6_4 * r6;
+    let z6_5 = x6_5 * r6;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0 + x3_0 * z3_0 + x4_0 * z4_0
+        + x5_0 * z5_0 + x6_0 * z6_0;
+    let v1_0 = z1_0 + x2_1 * z2_0 + x3_1 * z3_0 + x4_1 * z4_0 + x5_1 * z5_0
+        + x6_1 * z6_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1 + x3_1 * z3_1 + x4_1 * z4_1 + x5_1 * z5_1
+        + x6_1 * z6_1;
+    let v2_0 = z2_0 + x3_2 * z3_0 + x4_2 * z4_0 + x5_2 * z5_0 + x6_2 * z6_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1 + x3_2 * z3_1 + x4_2 * z4_1 + x5_2 * z5_1 + x6_2 * z6_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2 + x3_2 * z3_2 + x4_2 * z4_2 + x5_2 * z5_2 + x6_2 * z6_2;
+    let v3_0 = z3_0 + x4_3 * z4_0 + x5_3 * z5_0 + x6_3 * z6_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1 + x4_3 * z4_1 + x5_3 * z5_1 + x6_3 * z6_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    let v3_2 = z3_2 + x4_3 * z4_2 + x5_3 * z5_2 + x6_3 * z6_2;
+    out[(3, 2)] = v3_2;
+    out[(2, 3)] = v3_2;
+    out[(3, 3)] = r3 + x4_3 * z4_3 + x5_3 * z5_3 + x6_3 * z6_3;
+    let v4_0 = z4_0 + x5_4 * z5_0 + x6_4 * z6_0;
+    out[(4, 0)] = v4_0;
+    out[(0, 4)] = v4_0;
+    let v4_1 = z4_1 + x5_4 * z5_1 + x6_4 * z6_1;
+    out[(4, 1)] = v4_1;
+    out[(1, 4)] = v4_1;
+    let v4_2 = z4_2 + x5_4 * z5_2 + x6_4 * z6_2;
+    out[(4, 2)] = v4_2;
+    out[(2, 4)] = v4_2;
+    let v4_3 = z4_3 + x5_4 * z5_3 + x6_4 * z6_3;
+    out[(4, 3)] = v4_3;
+    out[(3, 4)] = v4_3;
+    out[(4, 4)] = r4 + x5_4 * z5_4 + x6_4 * z6_4;
+    let v5_0 = z5_0 + x6_5 * z6_0;
+    out[(5, 0)] = v5_0;
+    out[(0, 5)] = v5_0;
+    let v5_1 = z5_1 + x6_5 * z6_1;
+    out[(5, 1)] = v5_1;
+    out[(1, 5)] = v5_1;
+    let v5_2 = z5_2 + x6_5 * z6_2;
+    out[(5, 2)] = v5_2;
+    out[(2, 5)] = v5_2;
+    let v5_3 = z5_3 + x6_5 * z6_3;
+    out[(5, 3)] = v5_3;
+    out[(3, 5)] = v5_3;
+    let v5_4 = z5_4 + x6_5 * z6_4;
+    out[(5, 4)] = v5_4;
+    out[(4, 5)] = v5_4;
+    out[(5, 5)] = r5 + x6_5 * z6_5;
+    let v6_0 = z6_0;
+    out[(6, 0)] = v6_0;
+    out[(0, 6)] = v6_0;
+    let v6_1 = z6_1;
+    out[(6, 1)] = v6_1;
+    out[(1, 6)] = v6_1;
+    let v6_2 = z6_2;
+    out[(6, 2)] = v6_2;
+    out[(2, 6)] = v6_2;
+    let v6_3 = z6_3;
+    out[(6, 3)] = v6_3;
+    out[(3, 6)] = v6_3;
+    let v6_4 = z6_4;
+    out[(6, 4)] = v6_4;
+    out[(4, 6)] = v6_4;
+    let v6_5 = z6_5;
+    out[(6, 5)] = v6_5;
+    out[(5, 6)] = v6_5;
+    out[(6, 6)] = r6;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 27 additions, 26 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
@@ -8269,4 +8657,2351 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 37> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 284 additions, 481 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u2 = p.l6 + p.l7;
+        let u3 = p.l8 + p.l9;
+        let u6 = p.m_motor + p.m_conn;
+        let u7 = p.l4 * p.m_motor;
+        let u8 = p.l4 * p.m_conn;
+        let u9 = -u8 - 0.5 * u7;
+        let u11 = p.l6 + 0.5 * p.l7;
+        let u13 = p.l8 + 0.5 * p.l9;
+        let u14 = p.l10 * p.m_motor;
+        let u15 = p.l10 * p.m_conn;
+        let u16 = u15 + 0.5 * u14;
+        let u17 = p.l12 * p.m_motor;
+        let u18 = p.l12 * p.m_conn;
+        let u19 = u18 + 0.5 * u17;
+        let u20 = p.l14 * p.m_motor;
+        let u21 = p.l14 * p.m_conn;
+        let u22 = p.body_mass * u2;
+        let u23 = u6 + 0.028 * p.body_mass;
+        let u24 = 0.5 * p.l6 * p.m_motor + p.m_conn * u11 + 0.012208 * u22;
+        let u25 = p.body_mass * u3;
+        let u26 = u6 + 0.016 * p.body_mass;
+        let u27 = 0.5 * p.l8 * p.m_motor + p.m_conn * u13 + 0.00688 * u25;
+        let u28 = p.l14 * p.body_mass;
+        let u29 = u6 + 0.006 * p.body_mass;
+        let u30 = -u21 - 0.5 * u20 - 0.006072 * u28;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * u2;
+        let t17 = c2 * u2;
+        let t18 = c3 * u3;
+        let t19 = s3 * u3;
+        let t20 = c1 * u9;
+        let t21 = s1 * u9;
+        let t22 = s2 * u24;
+        let t23 = c2 * u24;
+        let t24 = c3 * u27;
+        let t25 = s3 * u27;
+        let t26 = s4 * u16;
+        let t27 = c4 * u16;
+        let t28 = c5 * u19;
+        let t29 = s5 * u19;
+        let t30 = c6 * u30;
+        let t31 = s6 * u30;
+        let t32 = qd[0] * t1;
+        let t33 = qd[0] * t0;
+        let t34 = qdd[0] * t0;
+        let t35 = qd[1] * t3;
+        let t36 = qd[1] * t2;
+        let t37 = qdd[1] * t3;
+        let t38 = qd[2] * t5;
+        let t39 = qd[2] * t4;
+        let t40 = qdd[2] * t5;
+        let t41 = -qdd[2] * t4;
+        let t42 = qd[2] * t7;
+        let t43 = qd[2] * t6;
+        let t44 = qdd[2] * t7;
+        let t45 = -qdd[2] * t6;
+        let t46 = qd[3] * t9;
+        let t47 = qd[3] * t8;
+        let t48 = -qdd[3] * t9;
+        let t49 = qdd[3] * t8;
+        let t50 = qd[3] * t11;
+        let t51 = qd[3] * t10;
+        let t52 = -qdd[3] * t11;
+        let t53 = qdd[3] * t10;
+        let t54 = qd[4] * t13;
+        let t55 = qd[4] * t12;
+        let t56 = qdd[4] * t13;
+        let t57 = -qdd[4] * t12;
+        let t58 = qd[5] * t15;
+        let t59 = qd[5] * t14;
+        let t60 = qdd[5] * t15;
+        let t61 = -qdd[5] * t14;
+        let t62 = qd[1] * t20;
+        let t63 = qd[2] * t23;
+        let t64 = qd[2] * t22;
+        let t65 = qdd[2] * t23;
+        let t66 = qd[3] * t25;
+        let t67 = qd[3] * t24;
+        let t68 = qdd[3] * t24;
+        let t69 = qd[4] * t27;
+        let t70 = qd[4] * t26;
+        let t71 = qdd[4] * t27;
+        let t72 = qd[5] * t29;
+        let t73 = qd[5] * t28;
+        let t74 = qdd[5] * t29;
+        let t75 = qd[6] * t31;
+        let t76 = qd[6] * t30;
+        let t77 = qdd[6] * t31;
+        let t78 = qd[0] * t32;
+        let t79 = qd[1] * t36;
+        let t80 = qd[2] * t39;
+        let t81 = -qd[2] * t38;
+        let t82 = qd[2] * t43;
+        let t83 = -qd[2] * t42;
+        let t84 = -qd[3] * t47;
+        let t85 = qd[3] * t46;
+        let t86 = -qd[3] * t51;
+        let t87 = qd[3] * t50;
+        let t88 = qd[4] * t55;
+        let t89 = -qd[4] * t54;
+        let t90 = qd[5] * t59;
+        let t91 = qd[5] * t58;
+        let t92 = qd[2] * t64;
+        let t93 = qd[3] * t66;
+        let t94 = qd[4] * t70;
+        let t95 = qd[5] * t73;
+        let t96 = qd[6] * t76;
+        let t97 = 2.0 * u6 * t32;
+        let t98 = u29 * t32;
+        let t99 = 2.0 * u6 * t33;
+        let t100 = u29 * t33;
+        let t101 = 2.0 * u6 * t36;
+        let t102 = u29 * t36;
+        let t103 = u29 * t55;
+        let t104 = u29 * t58;
+        let t105 = u29 * t59;
+        let t106 = 2.0 * t0 * t76;
+        let t107 = -2.0 * u6 * t35;
+        let t108 = -2.0 * t12 * t75;
+        let t109 = 2.0 * t14 * t76;
+        let t110 = -2.0 * t31 * t32;
+        let t111 = 2.0 * t30 * t54;
+        let t112 = -2.0 * t31 * t58;
+        let t113 = -2.0 * t16 * t75;
+        let t114 = 2.0 * t18 * t75;
+        let t115 = qdd[0] * t1 + qd[0] * t33;
+        let t116 = -t34 + t78;
+        let t117 = qdd[1] * t2 - qd[1] * t35;
+        let t118 = t57 + t89;
+        let t119 = -qdd[2] * t22 - qd[2] * t63;
+        let t120 = -qdd[3] * t25 - qd[3] * t67;
+        let t121 = -qdd[4] * t26 - qd[4] * t69;
+        let t122 = -qdd[5] * t28 + qd[5] * t72;
+        let t123 = -qdd[6] * t30 + qd[6] * t75;
+        let t124 = -2.0 * t43 - 2.0 * t39;
+        let t125 = -2.0 * t51 - 2.0 * t47;
+        let t126 = t107 - 2.0 * u29 * t35;
+        let t127 = -2.0 * t42 - 2.0 * t38;
+        let t128 = -2.0 * t50 - 2.0 * t46;
+        let t129 = -2.0 * u6 * t54 - 2.0 * u29 * t54;
+        let t130 = -(-2.0 * t2 * t75 + 2.0 * t3 * t76);
+        let t131 = -(-2.0 * t30 * t35 + 2.0 * t31 * t36);
+        let t132 = t34 - t78;
+        let t133 = t60 + t90;
+        let t134 = -t37 - t79;
+        let t135 = -t56 + t88;
+        let t136 = t77 + t96;
+        let t137 = u6 * t115;
+        let t138 = 9.81 + t117;
+        let t139 = u23 * t115;
+        let t140 = t99 + 2.0 * t100;
+        let t141 = u6 * t124;
+        let t142 = u29 * t124;
+        let t143 = u6 * t125;
+        let t144 = u29 * t125;
+        let t145 = -2.0 * u6 * t55 - 2.0 * t103;
+        let t146 = 2.0 * t72 + 2.0 * t104;
+        let t147 = -2.0 * t73 - 2.0 * t105;
+        let t148 = t107 + t126;
+        let t149 = u6 * t127;
+        let t150 = u6 * t128;
+        let t151 = -2.0 * t69 + t129;
+        let t152 = -(2.0 * t28 * t36 + 2.0 * t14 * t102);
+        let t153 = -(-2.0 * t29 * t55 - 2.0 * t15 * t103);
+        let t154 = -(2.0 * t14 * t104 - 2.0 * t15 * t105);
+        let t155 = -t30 * t127;
+        let t156 = -t30 * t128;
+        let t157 = t37 + t79 + t116;
+        let t158 = u6 * t132;
+        let t159 = u29 * t132;
+        let t160 = u29 * t115;
+        let t161 = u29 * t117;
+        let t162 = u6 * t117;
+        let t163 = t41 + t45 + t83 + t81;
+        let t164 = -t53 - t49 + t87 + t85;
+        let t165 = u29 * t118;
+        let t166 = u29 * (t61 + t91);
+        let t167 = u29 * t133;
+        let t168 = -t0 * t123;
+        let t169 = u6 * t134;
+        let t170 = -t44 - t40 + t82 + t80;
+        let t171 = t48 + t52 + t86 + t84;
+        let t172 = -t16 * t136;
+        let t173 = t18 * t136;
+        let t174 = -t12 * t136;
+        let t175 = -t14 * t123;
+        let t176 = -t31 * t115;
+        let t177 = -t30 * t135;
+        let t178 = -t31 * t133;
+        let t179 = t99 + t140;
+        let t180 = t141 + t142;
+        let t181 = t143 + t144;
+        let t182 = -2.0 * t70 + t145;
+        let t183 = -2.0 * u26 * t35 + t148;
+        let t184 = t149 + u29 * t127;
+        let t185 = t150 + u29 * t128;
+        let t186 = t2 * t151;
+        let t187 = t3 * t146;
+        let t188 = 2.0 * t26 * t35 - t12 * t126;
+        let t189 = t13 * t147;
+        let t190 = t44 + t40 - t82 - t80 + t115;
+        let t191 = t45 + t41 + t83 + t81 + t117;
+        let t192 = t61 + t91 + t157;
+        let t193 = u6 * t157;
+        let t194 = t17 * t147;
+        let t195 = t158 + t159;
+        let t196 = u6 * t163;
+        let t197 = u29 * t163;
+        let t198 = u6 * t164;
+        let t199 = u29 * t164;
+        let t200 = u6 * t118 + t165;
+        let t201 = t122 + t166;
+        let t202 = t74 + t95 + t167;
+        let t203 = t169 + u29 * t134;
+        let t204 = u6 * t170;
+        let t205 = u6 * t171;
+        let t206 = u6 * t135 + u29 * t135;
+        let t207 = -(-t3 * t123 - t2 * t136);
+        let t208 = -(t31 * t117 + t30 * t134);
+        let t209 = -t30 * t170;
+        let t210 = -t30 * t171;
+        let t211 = -t19 * t147;
+        let t212 = -(2.0 * t28 * t32 + 2.0 * t29 * t33 + 2.0 * t15 * t100
+            + 2.0 * t14 * t98);
+        let t213 = 2.0 * u26 * t33 + t179;
+        let t214 = t141 + t180;
+        let t215 = t143 + t181;
+        let t216 = t1 * t182;
+        let t217 = -t0 * t146 + t1 * t147;
+        let t218 = t149 + t184;
+        let t219 = t150 + t185;
+        let t220 = 2.0 * t27 * t33 + t13 * t140;
+        let t221 = -t12 * t129 + t13 * t145;
+        let t222 = -(t29 * t124 + t15 * t142);
+        let t223 = -(t29 * t125 + t15 * t144);
+        let t224 = t52 + t48 + t86 + t84 + t190;
+        let t225 = 9.81 + t191;
+        let t226 = 9.81 + t53 + t49 - t87 - t85 + t191;
+        let t227 = t158 + t195;
+        let t228 = t196 + t197;
+        let t229 = t198 + t199;
+        let t230 = t121 + t200;
+        let t231 = t169 + t203;
+        let t232 = t204 + u29 * t170;
+        let t233 = t205 + u29 * t171;
+        let t234 = -t71 + t94 + t206;
+        let t235 = t3 * t202;
+        let t236 = t17 * t201;
+        let t237 = -t19 * t201;
+        let t238 = t13 * t201;
+        let t239 = -(t28 * t117 + t14 * t161);
+        let t240 = -(t29 * t118 + t15 * t165);
+        let t241 = t97 + t97 + 2.0 * u23 * t32 + 2.0 * u26 * t32 + 2.0 * t98;
+        let t242 = t101 + t101 + 2.0 * u23 * t36 + 2.0 * u26 * t36 + 2.0 * t102;
+        let t243 = -(2.0 * t24 * t35 - t18 * t148);
+        let t244 = u26 * t124 + t214;
+        let t245 = -2.0 * t67 + t215;
+        let t246 = u26 * t127 + t218;
+        let t247 = -2.0 * t66 + t219;
+        let t248 = t56 - t88 + t224;
+        let t249 = t57 + t89 + t226;
+        let t250 = -t77 - t96 + u29 * t192;
+        let t251 = 2.0 * t22 * t35 - t16 * t183;
+        let t252 = -t16 * t151 + t17 * t182;
+        let t253 = u26 * t132 + t227;
+        let t254 = t196 + t228;
+        let t255 = t198 + t229;
+        let t256 = t1 * t230;
+        let t257 = t1 * t201 - t0 * t202;
+        let t258 = u26 * t134 + t231;
+        let t259 = t204 + t232;
+        let t260 = t205 + t233;
+        let t261 = t2 * t234;
+        let t262 = t27 * t132 + t13 * t195;
+        let t263 = -t26 * t134 - t12 * t203;
+        let t264 = -(t29 * t132 + t28 * t115 + t15 * t159 + t14 * t160);
+        let t265 = -(t29 * t163 + t15 * t197);
+        let t266 = -(t29 * t164 + t15 * t199);
+        let t267 = -(2.0 * t25 * t33 + t19 * t179);
+        let t268 = -(-t18 * t151 + t19 * t182);
+        let t269 = t1 * t245;
+        let t270 = t2 * t247;
+        let t271 = 2.0 * t23 * t33 + t17 * t213;
+        let t272 = t27 * t124 - t26 * t127 - t12 * t184 + t13 * t180;
+        let t273 = t27 * t125 - t26 * t128 - t12 * t185 + t13 * t181;
+        let t274 = t160 + t137 + t137 + t139 + u26 * t115;
+        let t275 = t161 + t162 + t162 + u23 * t117 + u26 * t117;
+        let t276 = u26 * t163 + t254;
+        let t277 = -t68 + t93 + t255;
+        let t278 = u26 * t170 + t259;
+        let t279 = t120 + t260;
+        let t280 = -t16 * t234 + t17 * t230;
+        let t281 = -(t25 * t132 + t19 * t227);
+        let t282 = -(-t24 * t134 - t18 * t231);
+        let t283 = -(-t18 * t234 + t19 * t230);
+        let t284 = -t0 * (-2.0 * t62 + t242);
+        let t285 = -(2.0 * t21 * t32 - t3 * t241);
+        let t286 = -(-t2 * (-2.0 * u23 * t35 + t183) - t3 * t242);
+        let t287 = -(t19 * t215 - t18 * t219);
+        let t288 = t1 * (-2.0 * t64 + t244);
+        let t289 = t2 * (-2.0 * t63 + t246);
+        let t290 = u29 * (-t60 - t90 + t248);
+        let t291 = t17 * t244 - t16 * t246;
+        let t292 = t17 * t245 - t16 * t247;
+        let t293 = t1 * t277;
+        let t294 = t2 * t279;
+        let t295 = t23 * t132 + t17 * t253;
+        let t296 = -t22 * t134 - t16 * t258;
+        let t297 = -t26 * t170 + t27 * t163 - t12 * t232 + t13 * t228;
+        let t298 = -t26 * t171 + t27 * t164 - t12 * t233 + t13 * t229;
+        let t299 = -(t30 * t192 - t31 * t249);
+        let t300 = t1 * (t99 + 2.0 * u23 * t33 + t213) - t0 * (t97 + t241);
+        let t301 = -(t25 * t124 - t24 * t127 - t18 * t218 + t19 * t214);
+        let t302 = -t74 - t95 + u6 * t248 + t290;
+        let t303 = t123 + u6 * t249 + u29 * t249;
+        let t304 = t122 + t193 + t193 + u23 * t157 + u26 * t157 + t250;
+        let t305 = -t0 * (-qdd[1] * t20 + qd[1] * qd[1] * t21 + t275);
+        let t306 = t1 * (t119 + t276);
+        let t307 = -(t21 * t115 - t3 * t274);
+        let t308 = t2 * (-t65 + t92 + t278);
+        let t309 = -t16 * t279 + t17 * t277;
+        let t310 = -(-t24 * t170 + t25 * t163 - t18 * t259 + t19 * t254);
+        let t311 = t71 - t94 + u6 * t224 + t302;
+        let t312 = t121 + u6 * t226 + t303;
+        let t313 = -(t15 * t166 - t29 * t157 + t14 * t167 + t28 * t248 - t15 * t250
+            + t14 * t290);
+        let t314 = t120 + u26 * t190 + t311;
+        let t315 = t68 - t93 + u26 * t225 + t312;
+        let t316 = -t1 * (-qdd[1] * t21 - qd[1] * t62 + u6 * t116 + t304);
+        let t317 = t13 * t200 - t27 * t226 - t26 * t224 - t12 * t302
+            - (t12 * t206 + t13 * t303);
+        let t318 = -(t24 * t190 + t25 * t225 + t19 * t255 + t18 * t311
+            - (t18 * t260 - t19 * t312));
+        let t319 = t1 * (t158 + u23 * t132 + t253)
+            + t0 * (t65 - t92 + t137 + t139 + t314);
+        let t320 = -(t2 * (u23 * t134 + t258) - t3 * (t119 + u23 * t138 + t315));
+        let t321 = -t22 * t115 - t23 * t138 + t17 * t276 - t16 * t314
+            - (t16 * t278 + t17 * t315);
+        let t322 = -(t0 * (t137 + t274) + t316) + t319;
+        let t323 = -(-9.81 * t21 + t20 * t116 - (t3 * t275 + t2 * t304) + t320);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t322;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t293;
+                m[(0, 4)] = t256;
+                m[(0, 5)] = t257;
+                m[(0, 6)] = t168;
+                m[(1, 0)] = t307;
+                m[(1, 1)] = t323;
+                m[(1, 2)] = t308;
+                m[(1, 3)] = t294;
+                m[(1, 4)] = t261;
+                m[(1, 5)] = t235;
+                m[(1, 6)] = t207;
+                m[(2, 0)] = t295;
+                m[(2, 1)] = t296;
+                m[(2, 2)] = t321;
+                m[(2, 3)] = t309;
+                m[(2, 4)] = t280;
+                m[(2, 5)] = t236;
+                m[(2, 6)] = t172;
+                m[(3, 0)] = t281;
+                m[(3, 1)] = t282;
+                m[(3, 2)] = t310;
+                m[(3, 3)] = t318;
+                m[(3, 4)] = t283;
+                m[(3, 5)] = t237;
+                m[(3, 6)] = t173;
+                m[(4, 0)] = t262;
+                m[(4, 1)] = t263;
+                m[(4, 2)] = t297;
+                m[(4, 3)] = t298;
+                m[(4, 4)] = t317;
+                m[(4, 5)] = t238;
+                m[(4, 6)] = t174;
+                m[(5, 0)] = t264;
+                m[(5, 1)] = t239;
+                m[(5, 2)] = t265;
+                m[(5, 3)] = t266;
+                m[(5, 4)] = t240;
+                m[(5, 5)] = t313;
+                m[(5, 6)] = t175;
+                m[(6, 0)] = t176;
+                m[(6, 1)] = t208;
+                m[(6, 2)] = t209;
+                m[(6, 3)] = t210;
+                m[(6, 4)] = t177;
+                m[(6, 5)] = t178;
+                m[(6, 6)] = t299;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t300;
+                m[(0, 1)] = t284;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t269;
+                m[(0, 4)] = t216;
+                m[(0, 5)] = t217;
+                m[(0, 6)] = t106;
+                m[(1, 0)] = t285;
+                m[(1, 1)] = t286;
+                m[(1, 2)] = t289;
+                m[(1, 3)] = t270;
+                m[(1, 4)] = t186;
+                m[(1, 5)] = t187;
+                m[(1, 6)] = t130;
+                m[(2, 0)] = t271;
+                m[(2, 1)] = t251;
+                m[(2, 2)] = t291;
+                m[(2, 3)] = t292;
+                m[(2, 4)] = t252;
+                m[(2, 5)] = t194;
+                m[(2, 6)] = t113;
+                m[(3, 0)] = t267;
+                m[(3, 1)] = t243;
+                m[(3, 2)] = t301;
+                m[(3, 3)] = t287;
+                m[(3, 4)] = t268;
+                m[(3, 5)] = t211;
+                m[(3, 6)] = t114;
+                m[(4, 0)] = t220;
+                m[(4, 1)] = t188;
+                m[(4, 2)] = t272;
+                m[(4, 3)] = t273;
+                m[(4, 4)] = t221;
+                m[(4, 5)] = t189;
+                m[(4, 6)] = t108;
+                m[(5, 0)] = t212;
+                m[(5, 1)] = t152;
+                m[(5, 2)] = t222;
+                m[(5, 3)] = t223;
+                m[(5, 4)] = t153;
+                m[(5, 5)] = t154;
+                m[(5, 6)] = t109;
+                m[(6, 0)] = t110;
+                m[(6, 1)] = t131;
+                m[(6, 2)] = t155;
+                m[(6, 3)] = t156;
+                m[(6, 4)] = t111;
+                m[(6, 5)] = t112;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 267 additions, 452 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = s2 * h[2];
+        let t17 = c2 * h[2];
+        let t18 = c3 * h[3];
+        let t19 = s3 * h[3];
+        let t20 = c1 * h[5];
+        let t21 = s1 * h[5];
+        let t22 = s2 * h[9];
+        let t23 = c2 * h[9];
+        let t24 = c3 * h[11];
+        let t25 = s3 * h[11];
+        let t26 = s4 * h[6];
+        let t27 = c4 * h[6];
+        let t28 = c5 * h[7];
+        let t29 = s5 * h[7];
+        let t30 = c6 * h[13];
+        let t31 = s6 * h[13];
+        let t32 = qd[0] * t1;
+        let t33 = qd[0] * t0;
+        let t34 = qdd[0] * t0;
+        let t35 = qd[1] * t3;
+        let t36 = qd[1] * t2;
+        let t37 = qdd[1] * t3;
+        let t38 = qd[2] * t5;
+        let t39 = qd[2] * t4;
+        let t40 = qdd[2] * t5;
+        let t41 = -qdd[2] * t4;
+        let t42 = qd[2] * t7;
+        let t43 = qd[2] * t6;
+        let t44 = qdd[2] * t7;
+        let t45 = -qdd[2] * t6;
+        let t46 = qd[3] * t9;
+        let t47 = qd[3] * t8;
+        let t48 = -qdd[3] * t9;
+        let t49 = qdd[3] * t8;
+        let t50 = qd[3] * t11;
+        let t51 = qd[3] * t10;
+        let t52 = -qdd[3] * t11;
+        let t53 = qdd[3] * t10;
+        let t54 = qd[4] * t13;
+        let t55 = qd[4] * t12;
+        let t56 = qdd[4] * t13;
+        let t57 = -qdd[4] * t12;
+        let t58 = qd[5] * t15;
+        let t59 = qd[5] * t14;
+        let t60 = qdd[5] * t15;
+        let t61 = -qdd[5] * t14;
+        let t62 = qd[1] * t20;
+        let t63 = qd[2] * t23;
+        let t64 = qd[2] * t22;
+        let t65 = qdd[2] * t23;
+        let t66 = qd[3] * t25;
+        let t67 = qd[3] * t24;
+        let t68 = qdd[3] * t24;
+        let t69 = qd[4] * t27;
+        let t70 = qd[4] * t26;
+        let t71 = qdd[4] * t27;
+        let t72 = qd[5] * t29;
+        let t73 = qd[5] * t28;
+        let t74 = qdd[5] * t29;
+        let t75 = qd[6] * t31;
+        let t76 = qd[6] * t30;
+        let t77 = qdd[6] * t31;
+        let t78 = qd[0] * t32;
+        let t79 = qd[1] * t36;
+        let t80 = qd[2] * t39;
+        let t81 = -qd[2] * t38;
+        let t82 = qd[2] * t43;
+        let t83 = -qd[2] * t42;
+        let t84 = -qd[3] * t47;
+        let t85 = qd[3] * t46;
+        let t86 = -qd[3] * t51;
+        let t87 = qd[3] * t50;
+        let t88 = qd[4] * t55;
+        let t89 = -qd[4] * t54;
+        let t90 = qd[5] * t59;
+        let t91 = qd[5] * t58;
+        let t92 = qd[2] * t64;
+        let t93 = qd[3] * t66;
+        let t94 = qd[4] * t70;
+        let t95 = qd[5] * t73;
+        let t96 = qd[6] * t76;
+        let t97 = 2.0 * h[4] * t32;
+        let t98 = h[12] * t32;
+        let t99 = 2.0 * h[4] * t33;
+        let t100 = h[12] * t33;
+        let t101 = 2.0 * h[4] * t36;
+        let t102 = h[12] * t36;
+        let t103 = h[12] * t55;
+        let t104 = h[12] * t58;
+        let t105 = h[12] * t59;
+        let t106 = 2.0 * t0 * t76;
+        let t107 = -2.0 * h[4] * t35;
+        let t108 = -2.0 * t12 * t75;
+        let t109 = 2.0 * t14 * t76;
+        let t110 = -2.0 * t31 * t32;
+        let t111 = 2.0 * t30 * t54;
+        let t112 = -2.0 * t31 * t58;
+        let t113 = -2.0 * t16 * t75;
+        let t114 = 2.0 * t18 * t75;
+        let t115 = qdd[0] * t1 + qd[0] * t33;
+        let t116 = -t34 + t78;
+        let t117 = qdd[1] * t2 - qd[1] * t35;
+        let t118 = t57 + t89;
+        let t119 = -qdd[2] * t22 - qd[2] * t63;
+        let t120 = -qdd[3] * t25 - qd[3] * t67;
+        let t121 = -qdd[4] * t26 - qd[4] * t69;
+        let t122 = -qdd[5] * t28 + qd[5] * t72;
+        let t123 = -qdd[6] * t30 + qd[6] * t75;
+        let t124 = -2.0 * t43 - 2.0 * t39;
+        let t125 = -2.0 * t51 - 2.0 * t47;
+        let t126 = t107 - 2.0 * h[12] * t35;
+        let t127 = -2.0 * t42 - 2.0 * t38;
+        let t128 = -2.0 * t50 - 2.0 * t46;
+        let t129 = -2.0 * h[4] * t54 - 2.0 * h[12] * t54;
+        let t130 = -(-2.0 * t2 * t75 + 2.0 * t3 * t76);
+        let t131 = -(-2.0 * t30 * t35 + 2.0 * t31 * t36);
+        let t132 = t34 - t78;
+        let t133 = t60 + t90;
+        let t134 = -t37 - t79;
+        let t135 = -t56 + t88;
+        let t136 = t77 + t96;
+        let t137 = h[4] * t115;
+        let t138 = 9.81 + t117;
+        let t139 = h[8] * t115;
+        let t140 = t99 + 2.0 * t100;
+        let t141 = h[4] * t124;
+        let t142 = h[12] * t124;
+        let t143 = h[4] * t125;
+        let t144 = h[12] * t125;
+        let t145 = -2.0 * h[4] * t55 - 2.0 * t103;
+        let t146 = 2.0 * t72 + 2.0 * t104;
+        let t147 = -2.0 * t73 - 2.0 * t105;
+        let t148 = t107 + t126;
+        let t149 = h[4] * t127;
+        let t150 = h[4] * t128;
+        let t151 = -2.0 * t69 + t129;
+        let t152 = -(2.0 * t28 * t36 + 2.0 * t14 * t102);
+        let t153 = -(-2.0 * t29 * t55 - 2.0 * t15 * t103);
+        let t154 = -(2.0 * t14 * t104 - 2.0 * t15 * t105);
+        let t155 = -t30 * t127;
+        let t156 = -t30 * t128;
+        let t157 = t37 + t79 + t116;
+        let t158 = h[4] * t132;
+        let t159 = h[12] * t132;
+        let t160 = h[12] * t115;
+        let t161 = h[12] * t117;
+        let t162 = h[4] * t117;
+        let t163 = t41 + t45 + t83 + t81;
+        let t164 = -t53 - t49 + t87 + t85;
+        let t165 = h[12] * t118;
+        let t166 = h[12] * (t61 + t91);
+        let t167 = h[12] * t133;
+        let t168 = -t0 * t123;
+        let t169 = h[4] * t134;
+        let t170 = -t44 - t40 + t82 + t80;
+        let t171 = t48 + t52 + t86 + t84;
+        let t172 = -t16 * t136;
+        let t173 = t18 * t136;
+        let t174 = -t12 * t136;
+        let t175 = -t14 * t123;
+        let t176 = -t31 * t115;
+        let t177 = -t30 * t135;
+        let t178 = -t31 * t133;
+        let t179 = t99 + t140;
+        let t180 = t141 + t142;
+        let t181 = t143 + t144;
+        let t182 = -2.0 * t70 + t145;
+        let t183 = -2.0 * h[10] * t35 + t148;
+        let t184 = t149 + h[12] * t127;
+        let t185 = t150 + h[12] * t128;
+        let t186 = t2 * t151;
+        let t187 = t3 * t146;
+        let t188 = 2.0 * t26 * t35 - t12 * t126;
+        let t189 = t13 * t147;
+        let t190 = t44 + t40 - t82 - t80 + t115;
+        let t191 = t45 + t41 + t83 + t81 + t117;
+        let t192 = t61 + t91 + t157;
+        let t193 = h[4] * t157;
+        let t194 = t17 * t147;
+        let t195 = t158 + t159;
+        let t196 = h[4] * t163;
+        let t197 = h[12] * t163;
+        let t198 = h[4] * t164;
+        let t199 = h[12] * t164;
+        let t200 = h[4] * t118 + t165;
+        let t201 = t122 + t166;
+        let t202 = t74 + t95 + t167;
+        let t203 = t169 + h[12] * t134;
+        let t204 = h[4] * t170;
+        let t205 = h[4] * t171;
+        let t206 = h[4] * t135 + h[12] * t135;
+        let t207 = -(-t3 * t123 - t2 * t136);
+        let t208 = -(t31 * t117 + t30 * t134);
+        let t209 = -t30 * t170;
+        let t210 = -t30 * t171;
+        let t211 = -t19 * t147;
+        let t212 = -(2.0 * t28 * t32 + 2.0 * t29 * t33 + 2.0 * t15 * t100
+            + 2.0 * t14 * t98);
+        let t213 = 2.0 * h[10] * t33 + t179;
+        let t214 = t141 + t180;
+        let t215 = t143 + t181;
+        let t216 = t1 * t182;
+        let t217 = -t0 * t146 + t1 * t147;
+        let t218 = t149 + t184;
+        let t219 = t150 + t185;
+        let t220 = 2.0 * t27 * t33 + t13 * t140;
+        let t221 = -t12 * t129 + t13 * t145;
+        let t222 = -(t29 * t124 + t15 * t142);
+        let t223 = -(t29 * t125 + t15 * t144);
+        let t224 = t52 + t48 + t86 + t84 + t190;
+        let t225 = 9.81 + t191;
+        let t226 = 9.81 + t53 + t49 - t87 - t85 + t191;
+        let t227 = t158 + t195;
+        let t228 = t196 + t197;
+        let t229 = t198 + t199;
+        let t230 = t121 + t200;
+        let t231 = t169 + t203;
+        let t232 = t204 + h[12] * t170;
+        let t233 = t205 + h[12] * t171;
+        let t234 = -t71 + t94 + t206;
+        let t235 = t3 * t202;
+        let t236 = t17 * t201;
+        let t237 = -t19 * t201;
+        let t238 = t13 * t201;
+        let t239 = -(t28 * t117 + t14 * t161);
+        let t240 = -(t29 * t118 + t15 * t165);
+        let t241 = t97 + t97 + 2.0 * h[8] * t32 + 2.0 * h[10] * t32 + 2.0 * t98;
+        let t242 = t101 + t101 + 2.0 * h[8] * t36 + 2.0 * h[10] * t36 + 2.0 * t102;
+        let t243 = -(2.0 * t24 * t35 - t18 * t148);
+        let t244 = h[10] * t124 + t214;
+        let t245 = -2.0 * t67 + t215;
+        let t246 = h[10] * t127 + t218;
+        let t247 = -2.0 * t66 + t219;
+        let t248 = t56 - t88 + t224;
+        let t249 = t57 + t89 + t226;
+        let t250 = -t77 - t96 + h[12] * t192;
+        let t251 = 2.0 * t22 * t35 - t16 * t183;
+        let t252 = -t16 * t151 + t17 * t182;
+        let t253 = h[10] * t132 + t227;
+        let t254 = t196 + t228;
+        let t255 = t198 + t229;
+        let t256 = t1 * t230;
+        let t257 = t1 * t201 - t0 * t202;
+        let t258 = h[10] * t134 + t231;
+        let t259 = t204 + t232;
+        let t260 = t205 + t233;
+        let t261 = t2 * t234;
+        let t262 = t27 * t132 + t13 * t195;
+        let t263 = -t26 * t134 - t12 * t203;
+        let t264 = -(t29 * t132 + t28 * t115 + t15 * t159 + t14 * t160);
+        let t265 = -(t29 * t163 + t15 * t197);
+        let t266 = -(t29 * t164 + t15 * t199);
+        let t267 = -(2.0 * t25 * t33 + t19 * t179);
+        let t268 = -(-t18 * t151 + t19 * t182);
+        let t269 = t1 * t245;
+        let t270 = t2 * t247;
+        let t271 = 2.0 * t23 * t33 + t17 * t213;
+        let t272 = t27 * t124 - t26 * t127 - t12 * t184 + t13 * t180;
+        let t273 = t27 * t125 - t26 * t128 - t12 * t185 + t13 * t181;
+        let t274 = t160 + t137 + t137 + t139 + h[10] * t115;
+        let t275 = t161 + t162 + t162 + h[8] * t117 + h[10] * t117;
+        let t276 = h[10] * t163 + t254;
+        let t277 = -t68 + t93 + t255;
+        let t278 = h[10] * t170 + t259;
+        let t279 = t120 + t260;
+        let t280 = -t16 * t234 + t17 * t230;
+        let t281 = -(t25 * t132 + t19 * t227);
+        let t282 = -(-t24 * t134 - t18 * t231);
+        let t283 = -(-t18 * t234 + t19 * t230);
+        let t284 = -t0 * (-2.0 * t62 + t242);
+        let t285 = -(2.0 * t21 * t32 - t3 * t241);
+        let t286 = -(-t2 * (-2.0 * h[8] * t35 + t183) - t3 * t242);
+        let t287 = -(t19 * t215 - t18 * t219);
+        let t288 = t1 * (-2.0 * t64 + t244);
+        let t289 = t2 * (-2.0 * t63 + t246);
+        let t290 = h[12] * (-t60 - t90 + t248);
+        let t291 = t17 * t244 - t16 * t246;
+        let t292 = t17 * t245 - t16 * t247;
+        let t293 = t1 * t277;
+        let t294 = t2 * t279;
+        let t295 = t23 * t132 + t17 * t253;
+        let t296 = -t22 * t134 - t16 * t258;
+        let t297 = -t26 * t170 + t27 * t163 - t12 * t232 + t13 * t228;
+        let t298 = -t26 * t171 + t27 * t164 - t12 * t233 + t13 * t229;
+        let t299 = -(t30 * t192 - t31 * t249);
+        let t300 = t1 * (t99 + 2.0 * h[8] * t33 + t213) - t0 * (t97 + t241);
+        let t301 = -(t25 * t124 - t24 * t127 - t18 * t218 + t19 * t214);
+        let t302 = -t74 - t95 + h[4] * t248 + t290;
+        let t303 = t123 + h[4] * t249 + h[12] * t249;
+        let t304 = t122 + t193 + t193 + h[8] * t157 + h[10] * t157 + t250;
+        let t305 = -t0 * (-qdd[1] * t20 + qd[1] * qd[1] * t21 + t275);
+        let t306 = t1 * (t119 + t276);
+        let t307 = -(t21 * t115 - t3 * t274);
+        let t308 = t2 * (-t65 + t92 + t278);
+        let t309 = -t16 * t279 + t17 * t277;
+        let t310 = -(-t24 * t170 + t25 * t163 - t18 * t259 + t19 * t254);
+        let t311 = t71 - t94 + h[4] * t224 + t302;
+        let t312 = t121 + h[4] * t226 + t303;
+        let t313 = -(t15 * t166 - t29 * t157 + t14 * t167 + t28 * t248 - t15 * t250
+            + t14 * t290);
+        let t314 = t120 + h[10] * t190 + t311;
+        let t315 = t68 - t93 + h[10] * t225 + t312;
+        let t316 = -t1 * (-qdd[1] * t21 - qd[1] * t62 + h[4] * t116 + t304);
+        let t317 = t13 * t200 - t27 * t226 - t26 * t224 - t12 * t302
+            - (t12 * t206 + t13 * t303);
+        let t318 = -(t24 * t190 + t25 * t225 + t19 * t255 + t18 * t311
+            - (t18 * t260 - t19 * t312));
+        let t319 = t1 * (t158 + h[8] * t132 + t253)
+            + t0 * (t65 - t92 + t137 + t139 + t314);
+        let t320 = -(t2 * (h[8] * t134 + t258) - t3 * (t119 + h[8] * t138 + t315));
+        let t321 = -t22 * t115 - t23 * t138 + t17 * t276 - t16 * t314
+            - (t16 * t278 + t17 * t315);
+        let t322 = -(t0 * (t137 + t274) + t316) + t319;
+        let t323 = -(-9.81 * t21 + t20 * t116 - (t3 * t275 + t2 * t304) + t320);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t322;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t293;
+                m[(0, 4)] = t256;
+                m[(0, 5)] = t257;
+                m[(0, 6)] = t168;
+                m[(1, 0)] = t307;
+                m[(1, 1)] = t323;
+                m[(1, 2)] = t308;
+                m[(1, 3)] = t294;
+                m[(1, 4)] = t261;
+                m[(1, 5)] = t235;
+                m[(1, 6)] = t207;
+                m[(2, 0)] = t295;
+                m[(2, 1)] = t296;
+                m[(2, 2)] = t321;
+                m[(2, 3)] = t309;
+                m[(2, 4)] = t280;
+                m[(2, 5)] = t236;
+                m[(2, 6)] = t172;
+                m[(3, 0)] = t281;
+                m[(3, 1)] = t282;
+                m[(3, 2)] = t310;
+                m[(3, 3)] = t318;
+                m[(3, 4)] = t283;
+                m[(3, 5)] = t237;
+                m[(3, 6)] = t173;
+                m[(4, 0)] = t262;
+                m[(4, 1)] = t263;
+                m[(4, 2)] = t297;
+                m[(4, 3)] = t298;
+                m[(4, 4)] = t317;
+                m[(4, 5)] = t238;
+                m[(4, 6)] = t174;
+                m[(5, 0)] = t264;
+                m[(5, 1)] = t239;
+                m[(5, 2)] = t265;
+                m[(5, 3)] = t266;
+                m[(5, 4)] = t240;
+                m[(5, 5)] = t313;
+                m[(5, 6)] = t175;
+                m[(6, 0)] = t176;
+                m[(6, 1)] = t208;
+                m[(6, 2)] = t209;
+                m[(6, 3)] = t210;
+                m[(6, 4)] = t177;
+                m[(6, 5)] = t178;
+                m[(6, 6)] = t299;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t300;
+                m[(0, 1)] = t284;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t269;
+                m[(0, 4)] = t216;
+                m[(0, 5)] = t217;
+                m[(0, 6)] = t106;
+                m[(1, 0)] = t285;
+                m[(1, 1)] = t286;
+                m[(1, 2)] = t289;
+                m[(1, 3)] = t270;
+                m[(1, 4)] = t186;
+                m[(1, 5)] = t187;
+                m[(1, 6)] = t130;
+                m[(2, 0)] = t271;
+                m[(2, 1)] = t251;
+                m[(2, 2)] = t291;
+                m[(2, 3)] = t292;
+                m[(2, 4)] = t252;
+                m[(2, 5)] = t194;
+                m[(2, 6)] = t113;
+                m[(3, 0)] = t267;
+                m[(3, 1)] = t243;
+                m[(3, 2)] = t301;
+                m[(3, 3)] = t287;
+                m[(3, 4)] = t268;
+                m[(3, 5)] = t211;
+                m[(3, 6)] = t114;
+                m[(4, 0)] = t220;
+                m[(4, 1)] = t188;
+                m[(4, 2)] = t272;
+                m[(4, 3)] = t273;
+                m[(4, 4)] = t221;
+                m[(4, 5)] = t189;
+                m[(4, 6)] = t108;
+                m[(5, 0)] = t212;
+                m[(5, 1)] = t152;
+                m[(5, 2)] = t222;
+                m[(5, 3)] = t223;
+                m[(5, 4)] = t153;
+                m[(5, 5)] = t154;
+                m[(5, 6)] = t109;
+                m[(6, 0)] = t110;
+                m[(6, 1)] = t131;
+                m[(6, 2)] = t155;
+                m[(6, 3)] = t156;
+                m[(6, 4)] = t111;
+                m[(6, 5)] = t112;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 470 additions, 756 multiplications, 31 divisions, 2 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u2 = p.l6 + p.l7;
+        let u3 = p.l8 + p.l9;
+        let u6 = p.m_motor + p.m_conn;
+        let u7 = p.l4 * p.m_motor;
+        let u8 = p.l4 * p.m_conn;
+        let u9 = -u8 - 0.5 * u7;
+        let u11 = p.l6 + 0.5 * p.l7;
+        let u13 = p.l8 + 0.5 * p.l9;
+        let u14 = p.l10 * p.m_motor;
+        let u15 = p.l10 * p.m_conn;
+        let u16 = u15 + 0.5 * u14;
+        let u17 = p.l12 * p.m_motor;
+        let u18 = p.l12 * p.m_conn;
+        let u19 = u18 + 0.5 * u17;
+        let u20 = p.l14 * p.m_motor;
+        let u21 = p.l14 * p.m_conn;
+        let u22 = p.body_mass * u2;
+        let u23 = u6 + 0.028 * p.body_mass;
+        let u24 = 0.5 * p.l6 * p.m_motor + p.m_conn * u11 + 0.012208 * u22;
+        let u25 = p.body_mass * u3;
+        let u26 = u6 + 0.016 * p.body_mass;
+        let u27 = 0.5 * p.l8 * p.m_motor + p.m_conn * u13 + 0.00688 * u25;
+        let u28 = p.l14 * p.body_mass;
+        let u29 = u6 + 0.006 * p.body_mass;
+        let u30 = -u21 - 0.5 * u20 - 0.006072 * u28;
+        let u36 = 1.0 / p.v_joint;
+        let tanh = tanh_all([
+            qd[0] * u36,
+            qd[1] * u36,
+            qd[2] * u36,
+            qd[3] * u36,
+            qd[4] * u36,
+            qd[5] * u36,
+            qd[6] * u36,
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = -t1;
+        let t3 = c1 * p.l4;
+        let t4 = -t3;
+        let t5 = s1 * p.l4;
+        let t6 = s2 * p.l6;
+        let t7 = c2 * p.l6;
+        let t8 = s2 * p.l7;
+        let t9 = c2 * p.l7;
+        let t10 = c3 * p.l8;
+        let t11 = s3 * p.l8;
+        let t12 = c3 * p.l9;
+        let t13 = s3 * p.l9;
+        let t14 = s4 * p.l10;
+        let t15 = c4 * p.l10;
+        let t16 = c5 * p.l12;
+        let t17 = s5 * p.l12;
+        let t18 = c6 * p.l14;
+        let t19 = -t18;
+        let t20 = s6 * p.l14;
+        let t21 = s2 * u2;
+        let t22 = c2 * u2;
+        let t23 = c3 * u3;
+        let t24 = s3 * u3;
+        let t25 = c1 * u9;
+        let t26 = s1 * u9;
+        let t27 = s2 * u24;
+        let t28 = c2 * u24;
+        let t29 = c3 * u27;
+        let t30 = s3 * u27;
+        let t31 = s4 * u16;
+        let t32 = c4 * u16;
+        let t33 = c5 * u19;
+        let t34 = s5 * u19;
+        let t35 = c6 * u30;
+        let t36 = s6 * u30;
+        let t37 = -t5;
+        let t38 = -t20;
+        let t39 = -t22;
+        let t40 = -t23;
+        let t41 = -t15;
+        let t42 = qd[0] * t1;
+        let t43 = qd[0] * t0;
+        let t44 = qdd[0] * t0;
+        let t45 = qd[1] * t5;
+        let t46 = qd[1] * t3;
+        let t47 = qdd[1] * t5;
+        let t48 = qd[2] * t7;
+        let t49 = qd[2] * t6;
+        let t50 = -t49;
+        let t51 = qdd[2] * t7;
+        let t52 = -qdd[2] * t6;
+        let t53 = qd[2] * t9;
+        let t54 = qd[2] * t8;
+        let t55 = -t54;
+        let t56 = qdd[2] * t9;
+        let t57 = -qdd[2] * t8;
+        let t58 = qd[3] * t11;
+        let t59 = qd[3] * t10;
+        let t60 = -qdd[3] * t11;
+        let t61 = qdd[3] * t10;
+        let t62 = qd[3] * t13;
+        let t63 = qd[3] * t12;
+        let t64 = -qdd[3] * t13;
+        let t65 = qdd[3] * t12;
+        let t66 = qd[4] * t15;
+        let t67 = qd[4] * t14;
+        let t68 = qdd[4] * t15;
+        let t69 = -qdd[4] * t14;
+        let t70 = qd[5] * t17;
+        let t71 = qd[5] * t16;
+        let t72 = qdd[5] * t17;
+        let t73 = -qdd[5] * t16;
+        let t74 = 0.5 * t21;
+        let t75 = qd[2] * t22;
+        let t76 = qd[2] * t21;
+        let t77 = 0.5 * t24;
+        let t78 = qd[3] * t24;
+        let t79 = qd[3] * t23;
+        let t80 = t7 + t9;
+        let t81 = -t6 - t8;
+        let t82 = qd[1] * t25;
+        let t83 = qd[2] * t28;
+        let t84 = qd[2] * t27;
+        let t85 = qdd[2] * t28;
+        let t86 = qd[3] * t30;
+        let t87 = qd[3] * t29;
+        let t88 = qdd[3] * t29;
+        let t89 = qd[4] * t32;
+        let t90 = qd[4] * t31;
+        let t91 = qdd[4] * t32;
+        let t92 = qd[5] * t34;
+        let t93 = qd[5] * t33;
+        let t94 = qdd[5] * t34;
+        let t95 = qd[6] * t36;
+        let t96 = qd[6] * t35;
+        let t97 = qdd[6] * t36;
+        let t98 = -0.5 * t22;
+        let t99 = -0.5 * t23;
+        let t100 = qd[0] * t42;
+        let t101 = -t43 + t45;
+        let t102 = qd[1] * t46;
+        let t103 = qd[2] * t49;
+        let t104 = -qd[2] * t48;
+        let t105 = qd[2] * t54;
+        let t106 = -qd[2] * t53;
+        let t107 = -qd[3] * t59;
+        let t108 = qd[3] * t58;
+        let t109 = -qd[3] * t63;
+        let t110 = qd[3] * t62;
+        let t111 = qd[4] * t67;
+        let t112 = -qd[4] * t66;
+        let t113 = qd[5] * t71;
+        let t114 = qd[5] * t70;
+        let t115 = qd[2] * t84;
+        let t116 = qd[3] * t86;
+        let t117 = qd[4] * t90;
+        let t118 = qd[5] * t93;
+        let t119 = qd[6] * t96;
+        let t120 = 2.0 * u6 * t42;
+        let t121 = u29 * t42;
+        let t122 = 2.0 * u6 * t43;
+        let t123 = u29 * t43;
+        let t124 = 2.0 * u6 * t46;
+        let t125 = u29 * t46;
+        let t126 = u29 * t67;
+        let t127 = u29 * t70;
+        let t128 = u29 * t71;
+        let t129 = 2.0 * t0 * t96;
+        let t130 = -2.0 * u6 * t45;
+        let t131 = -2.0 * t14 * t95;
+        let t132 = 2.0 * t16 * t96;
+        let t133 = -2.0 * t36 * t42;
+        let t134 = 2.0 * t35 * t66;
+        let t135 = -2.0 * t36 * t70;
+        let t136 = -2.0 * t21 * t95;
+        let t137 = 2.0 * t23 * t95;
+        let t138 = t50 + t55;
+        let t139 = -t48 - t53;
+        let t140 = qdd[0] * t1 + qd[0] * t43;
+        let t141 = -t44 + t100;
+        let t142 = qdd[1] * t3 - qd[1] * t45;
+        let t143 = t69 + t112;
+        let t144 = t42 + 0.5 * t75;
+        let t145 = t46 - 0.5 * t76;
+        let t146 = -qdd[2] * t27 - qd[2] * t83;
+        let t147 = t101 * t101;
+        let t148 = -qdd[3] * t30 - qd[3] * t87;
+        let t149 = -qdd[4] * t31 - qd[4] * t89;
+        let t150 = -qdd[5] * t33 + qd[5] * t92;
+        let t151 = -qdd[6] * t35 + qd[6] * t95;
+        let t152 = -2.0 * t54 - 2.0 * t49;
+        let t153 = -2.0 * t63 - 2.0 * t59;
+        let t154 = t130 - 2.0 * u29 * t45;
+        let t155 = -2.0 * t53 - 2.0 * t48;
+        let t156 = -2.0 * t62 - 2.0 * t58;
+        let t157 = -2.0 * u6 * t66 - 2.0 * u29 * t66;
+        let t158 = -(-2.0 * t3 * t95 + 2.0 * t5 * t96);
+        let t159 = -(-2.0 * t35 * t45 + 2.0 * t36 * t46);
+        let t160 = t44 - t100;
+        let t161 = t72 + t113;
+        let t162 = -t47 - t102;
+        let t163 = -t68 + t111;
+        let t164 = t97 + t119;
+        let t165 = 2.0 * t42 * t101;
+        let t166 = 2.0 * t46 * t101;
+        let t167 = -2.0 * t0 * t101;
+        let t168 = 2.0 * t5 * t101;
+        let t169 = t42 + t48 + t53 - 0.5 * t78;
+        let t170 = t46 + t50 + t55 + 0.5 * t79;
+        let t171 = u6 * t140;
+        let t172 = 9.81 + t142;
+        let t173 = u23 * t140;
+        let t174 = t122 + 2.0 * t123;
+        let t175 = u6 * t152;
+        let t176 = u29 * t152;
+        let t177 = u6 * t153;
+        let t178 = u29 * t153;
+        let t179 = -2.0 * u6 * t67 - 2.0 * t126;
+        let t180 = 2.0 * t92 + 2.0 * t127;
+        let t181 = -2.0 * t93 - 2.0 * t128;
+        let t182 = t130 + t154;
+        let t183 = u6 * t155;
+        let t184 = u6 * t156;
+        let t185 = -2.0 * t89 + t157;
+        let t186 = -(2.0 * t33 * t46 + 2.0 * t16 * t125);
+        let t187 = -(-2.0 * t34 * t67 - 2.0 * t17 * t126);
+        let t188 = -t35 * t155;
+        let t189 = -t35 * t156;
+        let t190 = t47 + t102 + t141;
+        let t191 = u6 * t160;
+        let t192 = u29 * t160;
+        let t193 = u29 * t140;
+        let t194 = u29 * t142;
+        let t195 = u6 * t142;
+        let t196 = t52 + t57 + t106 + t104;
+        let t197 = -t65 - t61 + t110 + t108;
+        let t198 = u29 * t143;
+        let t199 = u29 * (t73 + t114);
+        let t200 = u29 * t161;
+        let t201 = -t0 * t151;
+        let t202 = u6 * t162;
+        let t203 = -t56 - t51 + t105 + t103;
+        let t204 = t60 + t64 + t109 + t107;
+        let t205 = -t21 * t164;
+        let t206 = t23 * t164;
+        let t207 = -t14 * t164;
+        let t208 = -t16 * t151;
+        let t209 = -t36 * t140;
+        let t210 = -t35 * t163;
+        let t211 = -t36 * t161;
+        let t212 = t122 + t174;
+        let t213 = t175 + t176;
+        let t214 = t177 + t178;
+        let t215 = -2.0 * t90 + t179;
+        let t216 = t183 + u29 * t155;
+        let t217 = t184 + u29 * t156;
+        let t218 = t3 * t185;
+        let t219 = t5 * t180;
+        let t220 = 2.0 * t31 * t45 - t14 * t154;
+        let t221 = t15 * t181;
+        let t222 = t56 + t51 - t105 - t103 + t140;
+        let t223 = t57 + t52 + t106 + t104 + t142;
+        let t224 = t73 + t114 + t190;
+        let t225 = u6 * t190;
+        let t226 = t22 * t181;
+        let t227 = t191 + t192;
+        let t228 = u6 * t196;
+        let t229 = u29 * t196;
+        let t230 = u6 * t197;
+        let t231 = u29 * t197;
+        let t232 = u6 * t143 + t198;
+        let t233 = t150 + t199;
+        let t234 = t94 + t118 + t200;
+        let t235 = t202 + u29 * t162;
+        let t236 = u6 * t203;
+        let t237 = u6 * t204;
+        let t238 = u6 * t163 + u29 * t163;
+        let t239 = -(-t5 * t151 - t3 * t164);
+        let t240 = -(t36 * t142 + t35 * t162);
+        let t241 = -t35 * t203;
+        let t242 = -t35 * t204;
+        let t243 = -t24 * t181;
+        let t244 = -(2.0 * t33 * t42 + 2.0 * t34 * t43 + 2.0 * t17 * t123
+            + 2.0 * t16 * t121);
+        let t245 = t175 + t213;
+        let t246 = t177 + t214;
+        let t247 = t1 * t215;
+        let t248 = -t0 * t180 + t1 * t181;
+        let t249 = t183 + t216;
+        let t250 = t184 + t217;
+        let t251 = 2.0 * t32 * t43 + t15 * t174;
+        let t252 = -(t34 * t152 + t17 * t176);
+        let t253 = -(t34 * t153 + t17 * t178);
+        let t254 = t64 + t60 + t109 + t107 + t222;
+        let t255 = 9.81 + t223;
+        let t256 = 9.81 + t65 + t61 - t110 - t108 + t223;
+        let t257 = t191 + t227;
+        let t258 = t228 + t229;
+        let t259 = t230 + t231;
+        let t260 = t149 + t232;
+        let t261 = t202 + t235;
+        let t262 = t236 + u29 * t203;
+        let t263 = t237 + u29 * t204;
+        let t264 = -t91 + t117 + t238;
+        let t265 = t5 * t234;
+        let t266 = t22 * t233;
+        let t267 = -t24 * t233;
+        let t268 = t15 * t233;
+        let t269 = -(t33 * t142 + t16 * t194);
+        let t270 = -(t34 * t143 + t17 * t198);
+        let t271 = t68 - t111 + t254;
+        let t272 = t69 + t112 + t256;
+        let t273 = -forces[2][1] - t97 - t119 + u29 * t224;
+        let t274 = -t21 * t185 + t22 * t215;
+        let t275 = t228 + t258;
+        let t276 = t230 + t259;
+        let t277 = t1 * t260;
+        let t278 = t1 * t233 - t0 * t234;
+        let t279 = t236 + t262;
+        let t280 = t237 + t263;
+        let t281 = t3 * t264;
+        let t282 = t32 * t160 + t15 * t227;
+        let t283 = -t31 * t162 - t14 * t235;
+        let t284 = -(t34 * t160 + t33 * t140 + t17 * t192 + t16 * t193);
+        let t285 = -(t34 * t196 + t17 * t229);
+        let t286 = -(t34 * t197 + t17 * t231);
+        let t287 = -(-t23 * t185 + t24 * t215);
+        let t288 = t32 * t152 - t31 * t155 - t14 * t216 + t15 * t213;
+        let t289 = t32 * t153 - t31 * t156 - t14 * t217 + t15 * t214;
+        let t290 = -t21 * t264 + t22 * t260;
+        let t291 = -(-t23 * t264 + t24 * t260);
+        let t292 = -t31 * t203 + t32 * t196 - t14 * t262 + t15 * t258;
+        let t293 = -t31 * t204 + t32 * t197 - t14 * t263 + t15 * t259;
+        let t294 = -(-forces[2][2] * t20 + forces[2][1] * t18 + t35 * t224 - t36 * t272);
+        let t295 = -forces[2][0] + u29 * (-t72 - t113 + t271);
+        let t296 = -forces[2][2] + t151 + u29 * t272 + u6 * t272;
+        let t297 = (0.0001 + t147 + t144 * t144 + t145 * t145).sqrt();
+        let t298 = -t94 - t118 + u6 * t271 + t295;
+        let t299 = t149 + u6 * t256 + t296;
+        let t300 = (0.0001 + t147 + t169 * t169 + t170 * t170).sqrt();
+        let t301 = t91 - t117 + u6 * t254 + t298;
+        let t302 = 2.0 * t297;
+        let t303 = t297 * t297;
+        let t304 = -(t17 * t199 - t34 * t190 + t16 * t200 + t33 * t271 - t17 * t273
+            + t16 * t295);
+        let t305 = 2.0 * t300;
+        let t306 = t300 * t300;
+        let t307 = t15 * t232 - t32 * t256 - t31 * t254 - (t14 * t238 + t15 * t296)
+            - t14 * t298;
+        let t308 = p.c_skin + p.f_skin / t297;
+        let t309 = t144 * t308;
+        let t310 = t145 * t308;
+        let t311 = p.c_skin + p.f_skin / t300;
+        let t312 = p.b_joint - t14 * t157 + t15 * t179
+            + p.fc_joint * u36 * (1.0 - tanh[4] * tanh[4]);
+        let t313 = p.b_joint - (2.0 * t16 * t127 - 2.0 * t17 * t128)
+            + p.fc_joint * u36 * (1.0 - tanh[5] * tanh[5]);
+        let t314 = p.b_joint + p.fc_joint * u36 * (1.0 - tanh[6] * tanh[6]);
+        let t315 = t169 * t311;
+        let t316 = t170 * t311;
+        let t317 = -forces[1][0] + t148 + u26 * t222 + t301 + t315;
+        let t318 = -forces[1][2] + t88 - t116 + u26 * t255 + t299 + t316;
+        let t319 = -forces[1][1] - forces[0][1] + t225 + u26 * t190 + u23 * t190
+            + t101 * t308 + t101 * t311;
+        let t320 = t150 + t225 + t273 + t319;
+        let t321 = (p.f_skin * ((t165 + 2.0 * t43 * t144) / t302)) / t303;
+        let t322 = (p.f_skin * ((t166 - 2.0 * t45 * t145) / t302)) / t303;
+        let t323 = (p.f_skin * ((-t76 * t144 - t75 * t145) / t302)) / t303;
+        let t324 = (p.f_skin * ((t167 + 2.0 * t1 * t144) / t302)) / t303;
+        let t325 = (p.f_skin * ((t168 + 2.0 * t3 * t145) / t302)) / t303;
+        let t326 = (p.f_skin * ((t22 * t144 - t21 * t145) / t302)) / t303;
+        let t327 = -t1 * (-qdd[1] * t26 - qd[1] * t82 + u6 * t141 + t320);
+        let t328 = (p.f_skin * ((t165 + 2.0 * t43 * t169) / t305)) / t306;
+        let t329 = (p.f_skin * ((t166 - 2.0 * t45 * t170) / t305)) / t306;
+        let t330 = t144 * t322;
+        let t331 = (p.f_skin * ((2.0 * t138 * t169 + 2.0 * t139 * t170) / t305)) / t306;
+        let t332 = (p.f_skin * ((-t79 * t169 - t78 * t170) / t305)) / t306;
+        let t333 = t145 * t321;
+        let t334 = (p.f_skin * ((t167 + 2.0 * t1 * t169) / t305)) / t306;
+        let t335 = (p.f_skin * ((t168 + 2.0 * t3 * t170) / t305)) / t306;
+        let t336 = t144 * t325;
+        let t337 = (p.f_skin * ((2.0 * t80 * t169 + 2.0 * t81 * t170) / t305)) / t306;
+        let t338 = (p.f_skin * ((t23 * t170 - t24 * t169) / t305)) / t306;
+        let t339 = t145 * t324;
+        let t340 = t43 * t308 - t144 * t321;
+        let t341 = t169 * t329;
+        let t342 = -0.5 * t76 * t308 - t144 * t323;
+        let t343 = t101 * t332;
+        let t344 = t170 * t328;
+        let t345 = -t45 * t308 - t145 * t322;
+        let t346 = -0.5 * t75 * t308 - t145 * t323;
+        let t347 = t1 * t308 - t144 * t324;
+        let t348 = t169 * t335;
+        let t349 = 0.5 * t22 * t308 - t144 * t326;
+        let t350 = t101 * t338;
+        let t351 = t170 * t334;
+        let t352 = t3 * t308 - t145 * t325;
+        let t353 = -0.5 * t21 * t308 - t145 * t326;
+        let t354 = t43 * t311 - t169 * t328;
+        let t355 = t171 + u26 * t140 + t173 + t42 * t308 + t42 * t311 - t101 * t321
+            - t101 * t328;
+        let t356 = t195 + u26 * t142 + u23 * t142 + t46 * t308 + t46 * t311 - t101 * t322
+            - t101 * t329;
+        let t357 = t138 * t311 - t169 * t331;
+        let t358 = -t101 * t323 - t101 * t331;
+        let t359 = -0.5 * t79 * t311 - t169 * t332;
+        let t360 = -t45 * t311 - t170 * t329;
+        let t361 = t139 * t311 - t170 * t331;
+        let t362 = -0.5 * t78 * t311 - t170 * t332;
+        let t363 = t1 * t311 - t169 * t334;
+        let t364 = t120 + 2.0 * u26 * t42 + 2.0 * u23 * t42 - t0 * t308 - t0 * t311
+            - t101 * t324 - t101 * t334;
+        let t365 = t124 + 2.0 * u26 * t46 + 2.0 * u23 * t46 + t5 * t308 + t5 * t311
+            - t101 * t325 - t101 * t335;
+        let t366 = t80 * t311 - t169 * t337;
+        let t367 = -t101 * t326 - t101 * t337;
+        let t368 = -0.5 * t24 * t311 - t169 * t338;
+        let t369 = t3 * t311 - t170 * t335;
+        let t370 = t81 * t311 - t170 * t337;
+        let t371 = 0.5 * t23 * t311 - t170 * t338;
+        let t372 = u26 * t160 + t257 + t354;
+        let t373 = t193 + t171 + t355;
+        let t374 = t194 + t195 + t356;
+        let t375 = u26 * t196 + t275 + t357;
+        let t376 = -t88 + t116 + t276 + t359;
+        let t377 = u26 * t162 + t261 + t360;
+        let t378 = u26 * t203 + t279 + t361;
+        let t379 = t148 + t280 + t362;
+        let t380 = 2.0 * u26 * t43 + t212 + t363;
+        let t381 = t120 + 2.0 * t121 + t364;
+        let t382 = t124 + 2.0 * t125 + t365;
+        let t383 = u26 * t152 + t245 + t366;
+        let t384 = -2.0 * t87 + t246 + t368;
+        let t385 = -2.0 * u26 * t45 + t182 + t369;
+        let t386 = u26 * t155 + t249 + t370;
+        let t387 = -2.0 * t86 + t250 + t371;
+        let t388 = -(t30 * t160 + t24 * t257 + 0.5 * t23 * t344 + 0.5 * t24 * t354);
+        let t389 = -(-t29 * t162 - t23 * t261 - 0.5 * t24 * t341 - 0.5 * t23 * t360);
+        let t390 = -(2.0 * t30 * t43 + t24 * t212 + 0.5 * t23 * t351 + 0.5 * t24 * t363);
+        let t391 = -(2.0 * t29 * t45 - t23 * t182 - 0.5 * t24 * t348 - 0.5 * t23 * t369);
+        let t392 = t0 * t343 + t1 * t376;
+        let t393 = -(t26 * t140 - t3 * (-t333 - t344) - t5 * t373);
+        let t394 = -(t5 * t343 - t3 * t379);
+        let t395 = t28 * t160 + 0.5 * t21 * t333 + t21 * t344 + 0.5 * t22 * t340
+            + t22 * t372;
+        let t396 = -t27 * t162 - 0.5 * t22 * t330 - t22 * t341 - 0.5 * t21 * t345
+            - t21 * t377;
+        let t397 = -t21 * t379 + t22 * t376;
+        let t398 = -(-t29 * t203 + t30 * t196 - t23 * t279 + t24 * t275
+            + 0.5 * t24 * t357 - 0.5 * t23 * t361);
+        let t399 = t0 * t350 + t1 * t384;
+        let t400 = -(2.0 * t26 * t42 - t3 * (-t339 - t351) - t5 * t381);
+        let t401 = -(t5 * t350 - t3 * t387);
+        let t402 = 2.0 * t28 * t43 + 0.5 * t21 * t339 + t21 * t351 + 0.5 * t22 * t347
+            + t22 * t380;
+        let t403 = 2.0 * t27 * t45 - 0.5 * t22 * t336 - t22 * t348 - 0.5 * t21 * t352
+            - t21 * t385;
+        let t404 = -t21 * t387 + t22 * t384;
+        let t405 = -(t30 * t152 - t29 * t155 - t23 * t249 + t24 * t245 + 0.5 * t24 * t366
+            - 0.5 * t23 * t370);
+        let t406 = t0 * (-forces[0][0] + t85 - t115 + t173 + t171 + t309 + t317)
+            + t1 * (u23 * t160 + t191 + t340 + t372);
+        let t407 = t1 * (-t330 - t341)
+            - t0 * (-qdd[1] * t25 + qd[1] * qd[1] * t26 + t374);
+        let t408 = -t0 * t358 + t1 * (t146 + t342 + t375);
+        let t409 = -t5 * (-forces[0][2] + t146 + u23 * t172 + t310 + t318)
+            + t3 * (u23 * t162 + t345 + t377);
+        let t410 = -t5 * t358 - t3 * (-t85 + t115 + t346 + t378);
+        let t411 = -t410;
+        let t412 = 0.5 * forces[0][0] * t21 + 0.5 * forces[0][2] * t22 - t27 * t140
+            - t28 * t172 + 0.5 * (-t21 * t309 + t22 * t342)
+            - 0.5 * (t22 * t310 + t21 * t346);
+        let t413 = t1 * (-t336 - t348) - t0 * (-2.0 * t82 + t382);
+        let t414 = -t0 * t367 + t1 * (-2.0 * t84 + t349 + t383);
+        let t415 = -t5 * t382 - t3 * (-2.0 * u23 * t45 + t352 + t385);
+        let t416 = -(-t5 * t367 - t3 * (-2.0 * t83 + t353 + t386));
+        let t417 = p.b_joint + p.fc_joint * u36 * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t22 * t349 - 0.5 * t21 * t353 - t21 * t386 + t22 * t383;
+        let t418 = p.b_joint + p.fc_joint * u36 * (1.0 - tanh[3] * tanh[3])
+            - (-t23 * t250 + t24 * t246 + 0.5 * t24 * t368 - 0.5 * t23 * t371);
+        let t419 = t406 - (t327 + t0 * (t171 + t373));
+        let t420 = -(-9.81 * t26 + t25 * t141 - (t3 * t320 + t5 * t374) - t409);
+        let t421 = -t21 * t317 + t22 * t375 - (t22 * t318 + t21 * t378) + t412;
+        let t422 = -0.5 * forces[1][0] * t23 - 0.5 * forces[1][2] * t24 + t29 * t222
+            + t30 * t255 + 0.5 * (t23 * t315 + t24 * t359)
+            - 0.5 * (-t24 * t316 + t23 * t362);
+        let t423 = p.b_joint + p.fc_joint * u36 * (1.0 - tanh[0] * tanh[0])
+            + t1 * (2.0 * u23 * t43 + t122 + t347 + t380) - t0 * (t120 + t381);
+        let t424 = p.b_joint + p.fc_joint * u36 * (1.0 - tanh[1] * tanh[1]) - t415;
+        let t425 = -(t24 * t276 - (t23 * t280 - t24 * t299) + t23 * t301 + t422);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t419;
+                m[(0, 1)] = t407;
+                m[(0, 2)] = t408;
+                m[(0, 3)] = t392;
+                m[(0, 4)] = t277;
+                m[(0, 5)] = t278;
+                m[(0, 6)] = t201;
+                m[(1, 0)] = t393;
+                m[(1, 1)] = t420;
+                m[(1, 2)] = t411;
+                m[(1, 3)] = t394;
+                m[(1, 4)] = t281;
+                m[(1, 5)] = t265;
+                m[(1, 6)] = t239;
+                m[(2, 0)] = t395;
+                m[(2, 1)] = t396;
+                m[(2, 2)] = t421;
+                m[(2, 3)] = t397;
+                m[(2, 4)] = t290;
+                m[(2, 5)] = t266;
+                m[(2, 6)] = t205;
+                m[(3, 0)] = t388;
+                m[(3, 1)] = t389;
+                m[(3, 2)] = t398;
+                m[(3, 3)] = t425;
+                m[(3, 4)] = t291;
+                m[(3, 5)] = t267;
+                m[(3, 6)] = t206;
+                m[(4, 0)] = t282;
+                m[(4, 1)] = t283;
+                m[(4, 2)] = t292;
+                m[(4, 3)] = t293;
+                m[(4, 4)] = t307;
+                m[(4, 5)] = t268;
+                m[(4, 6)] = t207;
+                m[(5, 0)] = t284;
+                m[(5, 1)] = t269;
+                m[(5, 2)] = t285;
+                m[(5, 3)] = t286;
+                m[(5, 4)] = t270;
+                m[(5, 5)] = t304;
+                m[(5, 6)] = t208;
+                m[(6, 0)] = t209;
+                m[(6, 1)] = t240;
+                m[(6, 2)] = t241;
+                m[(6, 3)] = t242;
+                m[(6, 4)] = t210;
+                m[(6, 5)] = t211;
+                m[(6, 6)] = t294;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t423;
+                m[(0, 1)] = t413;
+                m[(0, 2)] = t414;
+                m[(0, 3)] = t399;
+                m[(0, 4)] = t247;
+                m[(0, 5)] = t248;
+                m[(0, 6)] = t129;
+                m[(1, 0)] = t400;
+                m[(1, 1)] = t424;
+                m[(1, 2)] = t416;
+                m[(1, 3)] = t401;
+                m[(1, 4)] = t218;
+                m[(1, 5)] = t219;
+                m[(1, 6)] = t158;
+                m[(2, 0)] = t402;
+                m[(2, 1)] = t403;
+                m[(2, 2)] = t417;
+                m[(2, 3)] = t404;
+                m[(2, 4)] = t274;
+                m[(2, 5)] = t226;
+                m[(2, 6)] = t136;
+                m[(3, 0)] = t390;
+                m[(3, 1)] = t391;
+                m[(3, 2)] = t405;
+                m[(3, 3)] = t418;
+                m[(3, 4)] = t287;
+                m[(3, 5)] = t243;
+                m[(3, 6)] = t137;
+                m[(4, 0)] = t251;
+                m[(4, 1)] = t220;
+                m[(4, 2)] = t288;
+                m[(4, 3)] = t289;
+                m[(4, 4)] = t312;
+                m[(4, 5)] = t221;
+                m[(4, 6)] = t131;
+                m[(5, 0)] = t244;
+                m[(5, 1)] = t186;
+                m[(5, 2)] = t252;
+                m[(5, 3)] = t253;
+                m[(5, 4)] = t187;
+                m[(5, 5)] = t313;
+                m[(5, 6)] = t132;
+                m[(6, 0)] = t133;
+                m[(6, 1)] = t159;
+                m[(6, 2)] = t188;
+                m[(6, 3)] = t189;
+                m[(6, 4)] = t134;
+                m[(6, 5)] = t135;
+                m[(6, 6)] = t314;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t98;
+                    m[(2, 2)] = t74;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t39;
+                    m[(2, 2)] = t21;
+                    m[(3, 0)] = t77;
+                    m[(3, 2)] = t99;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t39;
+                    m[(2, 2)] = t21;
+                    m[(3, 0)] = t24;
+                    m[(3, 2)] = t40;
+                    m[(4, 0)] = t41;
+                    m[(4, 2)] = t14;
+                    m[(5, 0)] = t17;
+                    m[(5, 1)] = t16;
+                    m[(6, 1)] = t38;
+                    m[(6, 2)] = t19;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 453 additions, 727 multiplications, 30 divisions, 2 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[18],
+            qd[1] * h[18],
+            qd[2] * h[18],
+            qd[3] * h[18],
+            qd[4] * h[18],
+            qd[5] * h[18],
+            qd[6] * h[18],
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = -t1;
+        let t3 = c1 * p.l4;
+        let t4 = -t3;
+        let t5 = s1 * p.l4;
+        let t6 = s2 * p.l6;
+        let t7 = c2 * p.l6;
+        let t8 = s2 * p.l7;
+        let t9 = c2 * p.l7;
+        let t10 = c3 * p.l8;
+        let t11 = s3 * p.l8;
+        let t12 = c3 * p.l9;
+        let t13 = s3 * p.l9;
+        let t14 = s4 * p.l10;
+        let t15 = c4 * p.l10;
+        let t16 = c5 * p.l12;
+        let t17 = s5 * p.l12;
+        let t18 = c6 * p.l14;
+        let t19 = -t18;
+        let t20 = s6 * p.l14;
+        let t21 = s2 * h[2];
+        let t22 = c2 * h[2];
+        let t23 = c3 * h[3];
+        let t24 = s3 * h[3];
+        let t25 = c1 * h[5];
+        let t26 = s1 * h[5];
+        let t27 = s2 * h[9];
+        let t28 = c2 * h[9];
+        let t29 = c3 * h[11];
+        let t30 = s3 * h[11];
+        let t31 = s4 * h[6];
+        let t32 = c4 * h[6];
+        let t33 = c5 * h[7];
+        let t34 = s5 * h[7];
+        let t35 = c6 * h[13];
+        let t36 = s6 * h[13];
+        let t37 = -t5;
+        let t38 = -t20;
+        let t39 = -t22;
+        let t40 = -t23;
+        let t41 = -t15;
+        let t42 = qd[0] * t1;
+        let t43 = qd[0] * t0;
+        let t44 = qdd[0] * t0;
+        let t45 = qd[1] * t5;
+        let t46 = qd[1] * t3;
+        let t47 = qdd[1] * t5;
+        let t48 = qd[2] * t7;
+        let t49 = qd[2] * t6;
+        let t50 = -t49;
+        let t51 = qdd[2] * t7;
+        let t52 = -qdd[2] * t6;
+        let t53 = qd[2] * t9;
+        let t54 = qd[2] * t8;
+        let t55 = -t54;
+        let t56 = qdd[2] * t9;
+        let t57 = -qdd[2] * t8;
+        let t58 = qd[3] * t11;
+        let t59 = qd[3] * t10;
+        let t60 = -qdd[3] * t11;
+        let t61 = qdd[3] * t10;
+        let t62 = qd[3] * t13;
+        let t63 = qd[3] * t12;
+        let t64 = -qdd[3] * t13;
+        let t65 = qdd[3] * t12;
+        let t66 = qd[4] * t15;
+        let t67 = qd[4] * t14;
+        let t68 = qdd[4] * t15;
+        let t69 = -qdd[4] * t14;
+        let t70 = qd[5] * t17;
+        let t71 = qd[5] * t16;
+        let t72 = qdd[5] * t17;
+        let t73 = -qdd[5] * t16;
+        let t74 = 0.5 * t21;
+        let t75 = qd[2] * t22;
+        let t76 = qd[2] * t21;
+        let t77 = 0.5 * t24;
+        let t78 = qd[3] * t24;
+        let t79 = qd[3] * t23;
+        let t80 = t7 + t9;
+        let t81 = -t6 - t8;
+        let t82 = qd[1] * t25;
+        let t83 = qd[2] * t28;
+        let t84 = qd[2] * t27;
+        let t85 = qdd[2] * t28;
+        let t86 = qd[3] * t30;
+        let t87 = qd[3] * t29;
+        let t88 = qdd[3] * t29;
+        let t89 = qd[4] * t32;
+        let t90 = qd[4] * t31;
+        let t91 = qdd[4] * t32;
+        let t92 = qd[5] * t34;
+        let t93 = qd[5] * t33;
+        let t94 = qdd[5] * t34;
+        let t95 = qd[6] * t36;
+        let t96 = qd[6] * t35;
+        let t97 = qdd[6] * t36;
+        let t98 = -0.5 * t22;
+        let t99 = -0.5 * t23;
+        let t100 = qd[0] * t42;
+        let t101 = -t43 + t45;
+        let t102 = qd[1] * t46;
+        let t103 = qd[2] * t49;
+        let t104 = -qd[2] * t48;
+        let t105 = qd[2] * t54;
+        let t106 = -qd[2] * t53;
+        let t107 = -qd[3] * t59;
+        let t108 = qd[3] * t58;
+        let t109 = -qd[3] * t63;
+        let t110 = qd[3] * t62;
+        let t111 = qd[4] * t67;
+        let t112 = -qd[4] * t66;
+        let t113 = qd[5] * t71;
+        let t114 = qd[5] * t70;
+        let t115 = qd[2] * t84;
+        let t116 = qd[3] * t86;
+        let t117 = qd[4] * t90;
+        let t118 = qd[5] * t93;
+        let t119 = qd[6] * t96;
+        let t120 = 2.0 * h[4] * t42;
+        let t121 = h[12] * t42;
+        let t122 = 2.0 * h[4] * t43;
+        let t123 = h[12] * t43;
+        let t124 = 2.0 * h[4] * t46;
+        let t125 = h[12] * t46;
+        let t126 = h[12] * t67;
+        let t127 = h[12] * t70;
+        let t128 = h[12] * t71;
+        let t129 = 2.0 * t0 * t96;
+        let t130 = -2.0 * h[4] * t45;
+        let t131 = -2.0 * t14 * t95;
+        let t132 = 2.0 * t16 * t96;
+        let t133 = -2.0 * t36 * t42;
+        let t134 = 2.0 * t35 * t66;
+        let t135 = -2.0 * t36 * t70;
+        let t136 = -2.0 * t21 * t95;
+        let t137 = 2.0 * t23 * t95;
+        let t138 = t50 + t55;
+        let t139 = -t48 - t53;
+        let t140 = qdd[0] * t1 + qd[0] * t43;
+        let t141 = -t44 + t100;
+        let t142 = qdd[1] * t3 - qd[1] * t45;
+        let t143 = t69 + t112;
+        let t144 = t42 + 0.5 * t75;
+        let t145 = t46 - 0.5 * t76;
+        let t146 = -qdd[2] * t27 - qd[2] * t83;
+        let t147 = t101 * t101;
+        let t148 = -qdd[3] * t30 - qd[3] * t87;
+        let t149 = -qdd[4] * t31 - qd[4] * t89;
+        let t150 = -qdd[5] * t33 + qd[5] * t92;
+        let t151 = -qdd[6] * t35 + qd[6] * t95;
+        let t152 = -2.0 * t54 - 2.0 * t49;
+        let t153 = -2.0 * t63 - 2.0 * t59;
+        let t154 = t130 - 2.0 * h[12] * t45;
+        let t155 = -2.0 * t53 - 2.0 * t48;
+        let t156 = -2.0 * t62 - 2.0 * t58;
+        let t157 = -2.0 * h[4] * t66 - 2.0 * h[12] * t66;
+        let t158 = -(-2.0 * t3 * t95 + 2.0 * t5 * t96);
+        let t159 = -(-2.0 * t35 * t45 + 2.0 * t36 * t46);
+        let t160 = t44 - t100;
+        let t161 = t72 + t113;
+        let t162 = -t47 - t102;
+        let t163 = -t68 + t111;
+        let t164 = t97 + t119;
+        let t165 = 2.0 * t42 * t101;
+        let t166 = 2.0 * t46 * t101;
+        let t167 = -2.0 * t0 * t101;
+        let t168 = 2.0 * t5 * t101;
+        let t169 = t42 + t48 + t53 - 0.5 * t78;
+        let t170 = t46 + t50 + t55 + 0.5 * t79;
+        let t171 = h[4] * t140;
+        let t172 = 9.81 + t142;
+        let t173 = h[8] * t140;
+        let t174 = t122 + 2.0 * t123;
+        let t175 = h[4] * t152;
+        let t176 = h[12] * t152;
+        let t177 = h[4] * t153;
+        let t178 = h[12] * t153;
+        let t179 = -2.0 * h[4] * t67 - 2.0 * t126;
+        let t180 = 2.0 * t92 + 2.0 * t127;
+        let t181 = -2.0 * t93 - 2.0 * t128;
+        let t182 = t130 + t154;
+        let t183 = h[4] * t155;
+        let t184 = h[4] * t156;
+        let t185 = -2.0 * t89 + t157;
+        let t186 = -(2.0 * t33 * t46 + 2.0 * t16 * t125);
+        let t187 = -(-2.0 * t34 * t67 - 2.0 * t17 * t126);
+        let t188 = -t35 * t155;
+        let t189 = -t35 * t156;
+        let t190 = t47 + t102 + t141;
+        let t191 = h[4] * t160;
+        let t192 = h[12] * t160;
+        let t193 = h[12] * t140;
+        let t194 = h[12] * t142;
+        let t195 = h[4] * t142;
+        let t196 = t52 + t57 + t106 + t104;
+        let t197 = -t65 - t61 + t110 + t108;
+        let t198 = h[12] * t143;
+        let t199 = h[12] * (t73 + t114);
+        let t200 = h[12] * t161;
+        let t201 = -t0 * t151;
+        let t202 = h[4] * t162;
+        let t203 = -t56 - t51 + t105 + t103;
+        let t204 = t60 + t64 + t109 + t107;
+        let t205 = -t21 * t164;
+        let t206 = t23 * t164;
+        let t207 = -t14 * t164;
+        let t208 = -t16 * t151;
+        let t209 = -t36 * t140;
+        let t210 = -t35 * t163;
+        let t211 = -t36 * t161;
+        let t212 = t122 + t174;
+        let t213 = t175 + t176;
+        let t214 = t177 + t178;
+        let t215 = -2.0 * t90 + t179;
+        let t216 = t183 + h[12] * t155;
+        let t217 = t184 + h[12] * t156;
+        let t218 = t3 * t185;
+        let t219 = t5 * t180;
+        let t220 = 2.0 * t31 * t45 - t14 * t154;
+        let t221 = t15 * t181;
+        let t222 = t56 + t51 - t105 - t103 + t140;
+        let t223 = t57 + t52 + t106 + t104 + t142;
+        let t224 = t73 + t114 + t190;
+        let t225 = h[4] * t190;
+        let t226 = t22 * t181;
+        let t227 = t191 + t192;
+        let t228 = h[4] * t196;
+        let t229 = h[12] * t196;
+        let t230 = h[4] * t197;
+        let t231 = h[12] * t197;
+        let t232 = h[4] * t143 + t198;
+        let t233 = t150 + t199;
+        let t234 = t94 + t118 + t200;
+        let t235 = t202 + h[12] * t162;
+        let t236 = h[4] * t203;
+        let t237 = h[4] * t204;
+        let t238 = h[4] * t163 + h[12] * t163;
+        let t239 = -(-t5 * t151 - t3 * t164);
+        let t240 = -(t36 * t142 + t35 * t162);
+        let t241 = -t35 * t203;
+        let t242 = -t35 * t204;
+        let t243 = -t24 * t181;
+        let t244 = -(2.0 * t33 * t42 + 2.0 * t34 * t43 + 2.0 * t17 * t123
+            + 2.0 * t16 * t121);
+        let t245 = t175 + t213;
+        let t246 = t177 + t214;
+        let t247 = t1 * t215;
+        let t248 = -t0 * t180 + t1 * t181;
+        let t249 = t183 + t216;
+        let t250 = t184 + t217;
+        let t251 = 2.0 * t32 * t43 + t15 * t174;
+        let t252 = -(t34 * t152 + t17 * t176);
+        let t253 = -(t34 * t153 + t17 * t178);
+        let t254 = t64 + t60 + t109 + t107 + t222;
+        let t255 = 9.81 + t223;
+        let t256 = 9.81 + t65 + t61 - t110 - t108 + t223;
+        let t257 = t191 + t227;
+        let t258 = t228 + t229;
+        let t259 = t230 + t231;
+        let t260 = t149 + t232;
+        let t261 = t202 + t235;
+        let t262 = t236 + h[12] * t203;
+        let t263 = t237 + h[12] * t204;
+        let t264 = -t91 + t117 + t238;
+        let t265 = t5 * t234;
+        let t266 = t22 * t233;
+        let t267 = -t24 * t233;
+        let t268 = t15 * t233;
+        let t269 = -(t33 * t142 + t16 * t194);
+        let t270 = -(t34 * t143 + t17 * t198);
+        let t271 = t68 - t111 + t254;
+        let t272 = t69 + t112 + t256;
+        let t273 = -forces[2][1] - t97 - t119 + h[12] * t224;
+        let t274 = -t21 * t185 + t22 * t215;
+        let t275 = t228 + t258;
+        let t276 = t230 + t259;
+        let t277 = t1 * t260;
+        let t278 = t1 * t233 - t0 * t234;
+        let t279 = t236 + t262;
+        let t280 = t237 + t263;
+        let t281 = t3 * t264;
+        let t282 = t32 * t160 + t15 * t227;
+        let t283 = -t31 * t162 - t14 * t235;
+        let t284 = -(t34 * t160 + t33 * t140 + t17 * t192 + t16 * t193);
+        let t285 = -(t34 * t196 + t17 * t229);
+        let t286 = -(t34 * t197 + t17 * t231);
+        let t287 = -(-t23 * t185 + t24 * t215);
+        let t288 = t32 * t152 - t31 * t155 - t14 * t216 + t15 * t213;
+        let t289 = t32 * t153 - t31 * t156 - t14 * t217 + t15 * t214;
+        let t290 = -t21 * t264 + t22 * t260;
+        let t291 = -(-t23 * t264 + t24 * t260);
+        let t292 = -t31 * t203 + t32 * t196 - t14 * t262 + t15 * t258;
+        let t293 = -t31 * t204 + t32 * t197 - t14 * t263 + t15 * t259;
+        let t294 = -(-forces[2][2] * t20 + forces[2][1] * t18 + t35 * t224 - t36 * t272);
+        let t295 = -forces[2][0] + h[12] * (-t72 - t113 + t271);
+        let t296 = -forces[2][2] + t151 + h[12] * t272 + h[4] * t272;
+        let t297 = (0.0001 + t147 + t144 * t144 + t145 * t145).sqrt();
+        let t298 = -t94 - t118 + h[4] * t271 + t295;
+        let t299 = t149 + h[4] * t256 + t296;
+        let t300 = (0.0001 + t147 + t169 * t169 + t170 * t170).sqrt();
+        let t301 = t91 - t117 + h[4] * t254 + t298;
+        let t302 = 2.0 * t297;
+        let t303 = t297 * t297;
+        let t304 = -(t17 * t199 - t34 * t190 + t16 * t200 + t33 * t271 - t17 * t273
+            + t16 * t295);
+        let t305 = 2.0 * t300;
+        let t306 = t300 * t300;
+        let t307 = t15 * t232 - t32 * t256 - t31 * t254 - (t14 * t238 + t15 * t296)
+            - t14 * t298;
+        let t308 = p.c_skin + p.f_skin / t297;
+        let t309 = t144 * t308;
+        let t310 = t145 * t308;
+        let t311 = p.c_skin + p.f_skin / t300;
+        let t312 = p.b_joint - t14 * t157 + t15 * t179
+            + p.fc_joint * h[18] * (1.0 - tanh[4] * tanh[4]);
+        let t313 = p.b_joint - (2.0 * t16 * t127 - 2.0 * t17 * t128)
+            + p.fc_joint * h[18] * (1.0 - tanh[5] * tanh[5]);
+        let t314 = p.b_joint + p.fc_joint * h[18] * (1.0 - tanh[6] * tanh[6]);
+        let t315 = t169 * t311;
+        let t316 = t170 * t311;
+        let t317 = -forces[1][0] + t148 + h[10] * t222 + t301 + t315;
+        let t318 = -forces[1][2] + t88 - t116 + h[10] * t255 + t299 + t316;
+        let t319 = -forces[1][1] - forces[0][1] + t225 + h[10] * t190 + h[8] * t190
+            + t101 * t308 + t101 * t311;
+        let t320 = t150 + t225 + t273 + t319;
+        let t321 = (p.f_skin * ((t165 + 2.0 * t43 * t144) / t302)) / t303;
+        let t322 = (p.f_skin * ((t166 - 2.0 * t45 * t145) / t302)) / t303;
+        let t323 = (p.f_skin * ((-t76 * t144 - t75 * t145) / t302)) / t303;
+        let t324 = (p.f_skin * ((t167 + 2.0 * t1 * t144) / t302)) / t303;
+        let t325 = (p.f_skin * ((t168 + 2.0 * t3 * t145) / t302)) / t303;
+        let t326 = (p.f_skin * ((t22 * t144 - t21 * t145) / t302)) / t303;
+        let t327 = -t1 * (-qdd[1] * t26 - qd[1] * t82 + h[4] * t141 + t320);
+        let t328 = (p.f_skin * ((t165 + 2.0 * t43 * t169) / t305)) / t306;
+        let t329 = (p.f_skin * ((t166 - 2.0 * t45 * t170) / t305)) / t306;
+        let t330 = t144 * t322;
+        let t331 = (p.f_skin * ((2.0 * t138 * t169 + 2.0 * t139 * t170) / t305)) / t306;
+        let t332 = (p.f_skin * ((-t79 * t169 - t78 * t170) / t305)) / t306;
+        let t333 = t145 * t321;
+        let t334 = (p.f_skin * ((t167 + 2.0 * t1 * t169) / t305)) / t306;
+        let t335 = (p.f_skin * ((t168 + 2.0 * t3 * t170) / t305)) / t306;
+        let t336 = t144 * t325;
+        let t337 = (p.f_skin * ((2.0 * t80 * t169 + 2.0 * t81 * t170) / t305)) / t306;
+        let t338 = (p.f_skin * ((t23 * t170 - t24 * t169) / t305)) / t306;
+        let t339 = t145 * t324;
+        let t340 = t43 * t308 - t144 * t321;
+        let t341 = t169 * t329;
+        let t342 = -0.5 * t76 * t308 - t144 * t323;
+        let t343 = t101 * t332;
+        let t344 = t170 * t328;
+        let t345 = -t45 * t308 - t145 * t322;
+        let t346 = -0.5 * t75 * t308 - t145 * t323;
+        let t347 = t1 * t308 - t144 * t324;
+        let t348 = t169 * t335;
+        let t349 = 0.5 * t22 * t308 - t144 * t326;
+        let t350 = t101 * t338;
+        let t351 = t170 * t334;
+        let t352 = t3 * t308 - t145 * t325;
+        let t353 = -0.5 * t21 * t308 - t145 * t326;
+        let t354 = t43 * t311 - t169 * t328;
+        let t355 = t171 + h[10] * t140 + t173 + t42 * t308 + t42 * t311 - t101 * t321
+            - t101 * t328;
+        let t356 = t195 + h[10] * t142 + h[8] * t142 + t46 * t308 + t46 * t311
+            - t101 * t322 - t101 * t329;
+        let t357 = t138 * t311 - t169 * t331;
+        let t358 = -t101 * t323 - t101 * t331;
+        let t359 = -0.5 * t79 * t311 - t169 * t332;
+        let t360 = -t45 * t311 - t170 * t329;
+        let t361 = t139 * t311 - t170 * t331;
+        let t362 = -0.5 * t78 * t311 - t170 * t332;
+        let t363 = t1 * t311 - t169 * t334;
+        let t364 = t120 + 2.0 * h[10] * t42 + 2.0 * h[8] * t42 - t0 * t308 - t0 * t311
+            - t101 * t324 - t101 * t334;
+        let t365 = t124 + 2.0 * h[10] * t46 + 2.0 * h[8] * t46 + t5 * t308 + t5 * t311
+            - t101 * t325 - t101 * t335;
+        let t366 = t80 * t311 - t169 * t337;
+        let t367 = -t101 * t326 - t101 * t337;
+        let t368 = -0.5 * t24 * t311 - t169 * t338;
+        let t369 = t3 * t311 - t170 * t335;
+        let t370 = t81 * t311 - t170 * t337;
+        let t371 = 0.5 * t23 * t311 - t170 * t338;
+        let t372 = h[10] * t160 + t257 + t354;
+        let t373 = t193 + t171 + t355;
+        let t374 = t194 + t195 + t356;
+        let t375 = h[10] * t196 + t275 + t357;
+        let t376 = -t88 + t116 + t276 + t359;
+        let t377 = h[10] * t162 + t261 + t360;
+        let t378 = h[10] * t203 + t279 + t361;
+        let t379 = t148 + t280 + t362;
+        let t380 = 2.0 * h[10] * t43 + t212 + t363;
+        let t381 = t120 + 2.0 * t121 + t364;
+        let t382 = t124 + 2.0 * t125 + t365;
+        let t383 = h[10] * t152 + t245 + t366;
+        let t384 = -2.0 * t87 + t246 + t368;
+        let t385 = -2.0 * h[10] * t45 + t182 + t369;
+        let t386 = h[10] * t155 + t249 + t370;
+        let t387 = -2.0 * t86 + t250 + t371;
+        let t388 = -(t30 * t160 + t24 * t257 + 0.5 * t23 * t344 + 0.5 * t24 * t354);
+        let t389 = -(-t29 * t162 - t23 * t261 - 0.5 * t24 * t341 - 0.5 * t23 * t360);
+        let t390 = -(2.0 * t30 * t43 + t24 * t212 + 0.5 * t23 * t351 + 0.5 * t24 * t363);
+        let t391 = -(2.0 * t29 * t45 - t23 * t182 - 0.5 * t24 * t348 - 0.5 * t23 * t369);
+        let t392 = t0 * t343 + t1 * t376;
+        let t393 = -(t26 * t140 - t3 * (-t333 - t344) - t5 * t373);
+        let t394 = -(t5 * t343 - t3 * t379);
+        let t395 = t28 * t160 + 0.5 * t21 * t333 + t21 * t344 + 0.5 * t22 * t340
+            + t22 * t372;
+        let t396 = -t27 * t162 - 0.5 * t22 * t330 - t22 * t341 - 0.5 * t21 * t345
+            - t21 * t377;
+        let t397 = -t21 * t379 + t22 * t376;
+        let t398 = -(-t29 * t203 + t30 * t196 - t23 * t279 + t24 * t275
+            + 0.5 * t24 * t357 - 0.5 * t23 * t361);
+        let t399 = t0 * t350 + t1 * t384;
+        let t400 = -(2.0 * t26 * t42 - t3 * (-t339 - t351) - t5 * t381);
+        let t401 = -(t5 * t350 - t3 * t387);
+        let t402 = 2.0 * t28 * t43 + 0.5 * t21 * t339 + t21 * t351 + 0.5 * t22 * t347
+            + t22 * t380;
+        let t403 = 2.0 * t27 * t45 - 0.5 * t22 * t336 - t22 * t348 - 0.5 * t21 * t352
+            - t21 * t385;
+        let t404 = -t21 * t387 + t22 * t384;
+        let t405 = -(t30 * t152 - t29 * t155 - t23 * t249 + t24 * t245 + 0.5 * t24 * t366
+            - 0.5 * t23 * t370);
+        let t406 = t0 * (-forces[0][0] + t85 - t115 + t173 + t171 + t309 + t317)
+            + t1 * (h[8] * t160 + t191 + t340 + t372);
+        let t407 = t1 * (-t330 - t341)
+            - t0 * (-qdd[1] * t25 + qd[1] * qd[1] * t26 + t374);
+        let t408 = -t0 * t358 + t1 * (t146 + t342 + t375);
+        let t409 = -t5 * (-forces[0][2] + t146 + h[8] * t172 + t310 + t318)
+            + t3 * (h[8] * t162 + t345 + t377);
+        let t410 = -t5 * t358 - t3 * (-t85 + t115 + t346 + t378);
+        let t411 = -t410;
+        let t412 = 0.5 * forces[0][0] * t21 + 0.5 * forces[0][2] * t22 - t27 * t140
+            - t28 * t172 + 0.5 * (-t21 * t309 + t22 * t342)
+            - 0.5 * (t22 * t310 + t21 * t346);
+        let t413 = t1 * (-t336 - t348) - t0 * (-2.0 * t82 + t382);
+        let t414 = -t0 * t367 + t1 * (-2.0 * t84 + t349 + t383);
+        let t415 = -t5 * t382 - t3 * (-2.0 * h[8] * t45 + t352 + t385);
+        let t416 = -(-t5 * t367 - t3 * (-2.0 * t83 + t353 + t386));
+        let t417 = p.b_joint + p.fc_joint * h[18] * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t22 * t349 - 0.5 * t21 * t353 - t21 * t386 + t22 * t383;
+        let t418 = p.b_joint + p.fc_joint * h[18] * (1.0 - tanh[3] * tanh[3])
+            - (-t23 * t250 + t24 * t246 + 0.5 * t24 * t368 - 0.5 * t23 * t371);
+        let t419 = t406 - (t327 + t0 * (t171 + t373));
+        let t420 = -(-9.81 * t26 + t25 * t141 - (t3 * t320 + t5 * t374) - t409);
+        let t421 = -t21 * t317 + t22 * t375 - (t22 * t318 + t21 * t378) + t412;
+        let t422 = -0.5 * forces[1][0] * t23 - 0.5 * forces[1][2] * t24 + t29 * t222
+            + t30 * t255 + 0.5 * (t23 * t315 + t24 * t359)
+            - 0.5 * (-t24 * t316 + t23 * t362);
+        let t423 = p.b_joint + p.fc_joint * h[18] * (1.0 - tanh[0] * tanh[0])
+            + t1 * (2.0 * h[8] * t43 + t122 + t347 + t380) - t0 * (t120 + t381);
+        let t424 = p.b_joint + p.fc_joint * h[18] * (1.0 - tanh[1] * tanh[1]) - t415;
+        let t425 = -(t24 * t276 - (t23 * t280 - t24 * t299) + t23 * t301 + t422);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t419;
+                m[(0, 1)] = t407;
+                m[(0, 2)] = t408;
+                m[(0, 3)] = t392;
+                m[(0, 4)] = t277;
+                m[(0, 5)] = t278;
+                m[(0, 6)] = t201;
+                m[(1, 0)] = t393;
+                m[(1, 1)] = t420;
+                m[(1, 2)] = t411;
+                m[(1, 3)] = t394;
+                m[(1, 4)] = t281;
+                m[(1, 5)] = t265;
+                m[(1, 6)] = t239;
+                m[(2, 0)] = t395;
+                m[(2, 1)] = t396;
+                m[(2, 2)] = t421;
+                m[(2, 3)] = t397;
+                m[(2, 4)] = t290;
+                m[(2, 5)] = t266;
+                m[(2, 6)] = t205;
+                m[(3, 0)] = t388;
+                m[(3, 1)] = t389;
+                m[(3, 2)] = t398;
+                m[(3, 3)] = t425;
+                m[(3, 4)] = t291;
+                m[(3, 5)] = t267;
+                m[(3, 6)] = t206;
+                m[(4, 0)] = t282;
+                m[(4, 1)] = t283;
+                m[(4, 2)] = t292;
+                m[(4, 3)] = t293;
+                m[(4, 4)] = t307;
+                m[(4, 5)] = t268;
+                m[(4, 6)] = t207;
+                m[(5, 0)] = t284;
+                m[(5, 1)] = t269;
+                m[(5, 2)] = t285;
+                m[(5, 3)] = t286;
+                m[(5, 4)] = t270;
+                m[(5, 5)] = t304;
+                m[(5, 6)] = t208;
+                m[(6, 0)] = t209;
+                m[(6, 1)] = t240;
+                m[(6, 2)] = t241;
+                m[(6, 3)] = t242;
+                m[(6, 4)] = t210;
+                m[(6, 5)] = t211;
+                m[(6, 6)] = t294;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t423;
+                m[(0, 1)] = t413;
+                m[(0, 2)] = t414;
+                m[(0, 3)] = t399;
+                m[(0, 4)] = t247;
+                m[(0, 5)] = t248;
+                m[(0, 6)] = t129;
+                m[(1, 0)] = t400;
+                m[(1, 1)] = t424;
+                m[(1, 2)] = t416;
+                m[(1, 3)] = t401;
+                m[(1, 4)] = t218;
+                m[(1, 5)] = t219;
+                m[(1, 6)] = t158;
+                m[(2, 0)] = t402;
+                m[(2, 1)] = t403;
+                m[(2, 2)] = t417;
+                m[(2, 3)] = t404;
+                m[(2, 4)] = t274;
+                m[(2, 5)] = t226;
+                m[(2, 6)] = t136;
+                m[(3, 0)] = t390;
+                m[(3, 1)] = t391;
+                m[(3, 2)] = t405;
+                m[(3, 3)] = t418;
+                m[(3, 4)] = t287;
+                m[(3, 5)] = t243;
+                m[(3, 6)] = t137;
+                m[(4, 0)] = t251;
+                m[(4, 1)] = t220;
+                m[(4, 2)] = t288;
+                m[(4, 3)] = t289;
+                m[(4, 4)] = t312;
+                m[(4, 5)] = t221;
+                m[(4, 6)] = t131;
+                m[(5, 0)] = t244;
+                m[(5, 1)] = t186;
+                m[(5, 2)] = t252;
+                m[(5, 3)] = t253;
+                m[(5, 4)] = t187;
+                m[(5, 5)] = t313;
+                m[(5, 6)] = t132;
+                m[(6, 0)] = t133;
+                m[(6, 1)] = t159;
+                m[(6, 2)] = t188;
+                m[(6, 3)] = t189;
+                m[(6, 4)] = t134;
+                m[(6, 5)] = t135;
+                m[(6, 6)] = t314;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t98;
+                    m[(2, 2)] = t74;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t39;
+                    m[(2, 2)] = t21;
+                    m[(3, 0)] = t77;
+                    m[(3, 2)] = t99;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t2;
+                    m[(0, 1)] = t0;
+                    m[(1, 1)] = t37;
+                    m[(1, 2)] = t4;
+                    m[(2, 0)] = t39;
+                    m[(2, 2)] = t21;
+                    m[(3, 0)] = t24;
+                    m[(3, 2)] = t40;
+                    m[(4, 0)] = t41;
+                    m[(4, 2)] = t14;
+                    m[(5, 0)] = t17;
+                    m[(5, 1)] = t16;
+                    m[(6, 1)] = t38;
+                    m[(6, 2)] = t19;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

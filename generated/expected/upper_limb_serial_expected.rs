@@ -533,12 +533,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 30],
+    h: [f64; 31],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 159 additions, 191 multiplications, 1 divisions, 0 square roots, once per parameter set.
+    /// Cost: 159 additions, 192 multiplications, 1 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -654,6 +654,7 @@ impl Prepared {
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
         let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = -0.5 * u1;
         Prepared {
             params: *p,
             h: [
@@ -687,6 +688,7 @@ impl Prepared {
                 u99,
                 u100,
                 u102,
+                u103,
             ],
         }
     }
@@ -1320,6 +1322,394 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "forearm_cuff.skin_fv",
     "forearm_cuff.skin_fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 147 additions, 189 multiplications, 7 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let w3_2 = m[(3, 2)] - w3_0 * l2_0 - w3_1 * l2_1;
+    let l3_2 = w3_2 * r2;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1 - w3_2 * l3_2;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let w4_0 = m[(4, 0)];
+    let l4_0 = w4_0 * r0;
+    let w4_1 = m[(4, 1)] - w4_0 * l1_0;
+    let l4_1 = w4_1 * r1;
+    let w4_2 = m[(4, 2)] - w4_0 * l2_0 - w4_1 * l2_1;
+    let l4_2 = w4_2 * r2;
+    let w4_3 = m[(4, 3)] - w4_0 * l3_0 - w4_1 * l3_1 - w4_2 * l3_2;
+    let l4_3 = w4_3 * r3;
+    let d4 = m[(4, 4)] - w4_0 * l4_0 - w4_1 * l4_1 - w4_2 * l4_2 - w4_3 * l4_3;
+    if !(d4 > 0.0 && d4 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r4 = 1.0 / d4;
+    let w5_0 = m[(5, 0)];
+    let l5_0 = w5_0 * r0;
+    let w5_1 = m[(5, 1)] - w5_0 * l1_0;
+    let l5_1 = w5_1 * r1;
+    let w5_2 = m[(5, 2)] - w5_0 * l2_0 - w5_1 * l2_1;
+    let l5_2 = w5_2 * r2;
+    let w5_3 = m[(5, 3)] - w5_0 * l3_0 - w5_1 * l3_1 - w5_2 * l3_2;
+    let l5_3 = w5_3 * r3;
+    let w5_4 = m[(5, 4)] - w5_0 * l4_0 - w5_1 * l4_1 - w5_2 * l4_2 - w5_3 * l4_3;
+    let l5_4 = w5_4 * r4;
+    let d5 = m[(5, 5)] - w5_0 * l5_0 - w5_1 * l5_1 - w5_2 * l5_2 - w5_3 * l5_3
+        - w5_4 * l5_4;
+    if !(d5 > 0.0 && d5 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r5 = 1.0 / d5;
+    let w6_0 = m[(6, 0)];
+    let l6_0 = w6_0 * r0;
+    let w6_1 = m[(6, 1)] - w6_0 * l1_0;
+    let l6_1 = w6_1 * r1;
+    let w6_2 = m[(6, 2)] - w6_0 * l2_0 - w6_1 * l2_1;
+    let l6_2 = w6_2 * r2;
+    let w6_3 = m[(6, 3)] - w6_0 * l3_0 - w6_1 * l3_1 - w6_2 * l3_2;
+    let l6_3 = w6_3 * r3;
+    let w6_4 = m[(6, 4)] - w6_0 * l4_0 - w6_1 * l4_1 - w6_2 * l4_2 - w6_3 * l4_3;
+    let l6_4 = w6_4 * r4;
+    let w6_5 = m[(6, 5)] - w6_0 * l5_0 - w6_1 * l5_1 - w6_2 * l5_2 - w6_3 * l5_3
+        - w6_4 * l5_4;
+    let l6_5 = w6_5 * r5;
+    let d6 = m[(6, 6)] - w6_0 * l6_0 - w6_1 * l6_1 - w6_2 * l6_2 - w6_3 * l6_3
+        - w6_4 * l6_4 - w6_5 * l6_5;
+    if !(d6 > 0.0 && d6 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r6 = 1.0 / d6;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let x3_0 = -(l3_0 + l3_1 * x1_0 + l3_2 * x2_0);
+    let x3_1 = -(l3_1 + l3_2 * x2_1);
+    let x3_2 = -(l3_2);
+    let x4_0 = -(l4_0 + l4_1 * x1_0 + l4_2 * x2_0 + l4_3 * x3_0);
+    let x4_1 = -(l4_1 + l4_2 * x2_1 + l4_3 * x3_1);
+    let x4_2 = -(l4_2 + l4_3 * x3_2);
+    let x4_3 = -(l4_3);
+    let x5_0 = -(l5_0 + l5_1 * x1_0 + l5_2 * x2_0 + l5_3 * x3_0 + l5_4 * x4_0);
+    let x5_1 = -(l5_1 + l5_2 * x2_1 + l5_3 * x3_1 + l5_4 * x4_1);
+    let x5_2 = -(l5_2 + l5_3 * x3_2 + l5_4 * x4_2);
+    let x5_3 = -(l5_3 + l5_4 * x4_3);
+    let x5_4 = -(l5_4);
+    let x6_0 = -(l6_0 + l6_1 * x1_0 + l6_2 * x2_0 + l6_3 * x3_0 + l6_4 * x4_0
+        + l6_5 * x5_0);
+    let x6_1 = -(l6_1 + l6_2 * x2_1 + l6_3 * x3_1 + l6_4 * x4_1 + l6_5 * x5_1);
+    let x6_2 = -(l6_2 + l6_3 * x3_2 + l6_4 * x4_2 + l6_5 * x5_2);
+    let x6_3 = -(l6_3 + l6_4 * x4_3 + l6_5 * x5_3);
+    let x6_4 = -(l6_4 + l6_5 * x5_4);
+    let x6_5 = -(l6_5);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let z3_2 = x3_2 * r3;
+    let z4_0 = x4_0 * r4;
+    let z4_1 = x4_1 * r4;
+    let z4_2 = x4_2 * r4;
+    let z4_3 = x4_3 * r4;
+    let z5_0 = x5_0 * r5;
+    let z5_1 = x5_1 * r5;
+    let z5_2 = x5_2 * r5;
+    let z5_3 = x5_3 * r5;
+    let z5_4 = x5_4 * r5;
+    let z6_0 = x6_0 * r6;
+    let z6_1 = x6_1 * r6;
+    let z6_2 = x6_2 * r6;
+    let z6_3 = x6_3 * r6;
+    let z6_4 = x6_4 * r6;
+    let z6_5 = x6_5 * r6;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0 + x3_0 * z3_0 + x4_0 * z4_0
+        + x5_0 * z5_0 + x6_0 * z6_0;
+    let v1_0 = z1_0 + x2_1 * z2_0 + x3_1 * z3_0 + x4_1 * z4_0 + x5_1 * z5_0
+        + x6_1 * z6_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1 + x3_1 * z3_1 + x4_1 * z4_1 + x5_1 * z5_1
+        + x6_1 * z6_1;
+    let v2_0 = z2_0 + x3_2 * z3_0 + x4_2 * z4_0 + x5_2 * z5_0 + x6_2 * z6_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1 + x3_2 * z3_1 + x4_2 * z4_1 + x5_2 * z5_1 + x6_2 * z6_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2 + x3_2 * z3_2 + x4_2 * z4_2 + x5_2 * z5_2 + x6_2 * z6_2;
+    let v3_0 = z3_0 + x4_3 * z4_0 + x5_3 * z5_0 + x6_3 * z6_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1 + x4_3 * z4_1 + x5_3 * z5_1 + x6_3 * z6_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    let v3_2 = z3_2 + x4_3 * z4_2 + x5_3 * z5_2 + x6_3 * z6_2;
+    out[(3, 2)] = v3_2;
+    out[(2, 3)] = v3_2;
+    out[(3, 3)] = r3 + x4_3 * z4_3 + x5_3 * z5_3 + x6_3 * z6_3;
+    let v4_0 = z4_0 + x5_4 * z5_0 + x6_4 * z6_0;
+    out[(4, 0)] = v4_0;
+    out[(0, 4)] = v4_0;
+    let v4_1 = z4_1 + x5_4 * z5_1 + x6_4 * z6_1;
+    out[(4, 1)] = v4_1;
+    out[(1, 4)] = v4_1;
+    let v4_2 = z4_2 + x5_4 * z5_2 + x6_4 * z6_2;
+    out[(4, 2)] = v4_2;
+    out[(2, 4)] = v4_2;
+    let v4_3 = z4_3 + x5_4 * z5_3 + x6_4 * z6_3;
+    out[(4, 3)] = v4_3;
+    out[(3, 4)] = v4_3;
+    out[(4, 4)] = r4 + x5_4 * z5_4 + x6_4 * z6_4;
+    let v5_0 = z5_0 + x6_5 * z6_0;
+    out[(5, 0)] = v5_0;
+    out[(0, 5)] = v5_0;
+    let v5_1 = z5_1 + x6_5 * z6_1;
+    out[(5, 1)] = v5_1;
+    out[(1, 5)] = v5_1;
+    let v5_2 = z5_2 + x6_5 * z6_2;
+    out[(5, 2)] = v5_2;
+    out[(2, 5)] = v5_2;
+    let v5_3 = z5_3 + x6_5 * z6_3;
+    out[(5, 3)] = v5_3;
+    out[(3, 5)] = v5_3;
+    let v5_4 = z5_4 + x6_5 * z6_4;
+    out[(5, 4)] = v5_4;
+    out[(4, 5)] = v5_4;
+    out[(5, 5)] = r5 + x6_5 * z6_5;
+    let v6_0 = z6_0;
+    out[(6, 0)] = v6_0;
+    out[(0, 6)] = v6_0;
+    let v6_1 = z6_1;
+    out[(6, 1)] = v6_1;
+    out[(1, 6)] = v6_1;
+    let v6_2 = z6_2;
+    out[(6, 2)] = v6_2;
+    out[(2, 6)] = v6_2;
+    let v6_3 = z6_3;
+    out[(6, 3)] = v6_3;
+    out[(3, 6)] = v6_3;
+    let v6_4 = z6_4;
+    out[(6, 4)] = v6_4;
+    out[(4, 6)] = v6_4;
+    let v6_5 = z6_5;
+    out[(6, 5)] = v6_5;
+    out[(5, 6)] = v6_5;
+    out[(6, 6)] = r6;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 69 additions, 105 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
@@ -17274,4 +17664,7803 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 61> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 2203 additions, 2989 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u0 = p.l6 + p.l7;
+        let u1 = p.l8 + p.l9;
+        let u2 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u4 = p.r_mod * p.r_mod;
+        let u5 = 0.25 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.m_motor + p.m_conn;
+        let u8 = p.l4 * p.l4;
+        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u5 + 0.08333333333333333 * u8);
+        let u10 = p.l5 * p.l5;
+        let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
+        let u12 = u8 + 0.25 * u10;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
+        let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u73 = 0.005322688 * p.body_mass * u43 + u72;
+        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u75 = 0.0029584 * p.body_mass * u46 + u74;
+        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
+        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u77;
+        let u82 = u50 * (-u29 + u52) + u81;
+        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
+        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u80;
+        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
+        let u90 = u59 + u75;
+        let u91 = u59 + u87 + u75;
+        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
+        let u93 = u64 + u73;
+        let u94 = u17 + 0.000698992 * u42 + u91;
+        let u95 = u64 + u73 + u91 - u94;
+        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u94;
+        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
+        let t0 = qd[0] * c1;
+        let t1 = t0 * t0;
+        let t2 = qd[1] * qd[1] + t1;
+        let t3 = qd[0] * s1;
+        let t4 = t3 * t0;
+        let t5 = qdd[1] + t4;
+        let t6 = qd[1] * s2;
+        let t7 = c2 * t0;
+        let t8 = t6 - t7;
+        let t9 = qd[2] - t3;
+        let t10 = qd[1] * t3;
+        let t11 = -qdd[0] * c1 + t10;
+        let t12 = qdd[1] * c2 - s2 * t11;
+        let t13 = -qd[2] * t8 + t12;
+        let t14 = t9 * t8 - t13;
+        let t15 = qd[1] * c2 + s2 * t0;
+        let t16 = c3 * t15;
+        let t17 = s3 * t8;
+        let t18 = t16 + t17;
+        let t19 = -qd[3] + t9;
+        let t20 = qdd[1] * s2;
+        let t21 = c2 * t11;
+        let t22 = qd[2] * t15;
+        let t23 = t20 + t21 + t22;
+        let t24 = -s3 * t13 + c3 * t23;
+        let t25 = -qd[3] * t18 + t24;
+        let t26 = t19 * t18 + t25;
+        let t27 = s4 * t18;
+        let t28 = s3 * t15;
+        let t29 = c3 * t8;
+        let t30 = -t28 + t29;
+        let t31 = c4 * t30;
+        let t32 = t27 + t31;
+        let t33 = c3 * t13;
+        let t34 = s3 * t23;
+        let t35 = qd[3] * t30;
+        let t36 = t35 + t33 + t34;
+        let t37 = c4 * t36 - s4 * t25;
+        let t38 = -qd[4] * t32 + t37;
+        let t39 = qd[4] + t19;
+        let t40 = t39 * t32;
+        let t41 = t40 - t38;
+        let t42 = qd[5] + t32;
+        let t43 = c4 * t18;
+        let t44 = s4 * t30;
+        let t45 = t43 - t44;
+        let t46 = c5 * t39 - s5 * t45;
+        let t47 = t46 * t46;
+        let t48 = t42 * t42 + t47;
+        let t49 = c6 * t46;
+        let t50 = s6 * t42;
+        let t51 = t50 + t49;
+        let t52 = c5 * t45;
+        let t53 = s5 * t39;
+        let t54 = t53 + t52;
+        let t55 = qd[6] + t54;
+        let t56 = s4 * t36;
+        let t57 = c4 * t25;
+        let t58 = qd[4] * t45;
+        let t59 = t58 + t56 + t57;
+        let t60 = qdd[5] + t59;
+        let t61 = qdd[0] * s1;
+        let t62 = qd[1] * t0;
+        let t63 = -t62;
+        let t64 = -t61 + t63;
+        let t65 = qdd[2] + t64;
+        let t66 = -qdd[3] + t65;
+        let t67 = qdd[4] + t66;
+        let t68 = c5 * t67 - s5 * t38;
+        let t69 = -qd[5] * t54 + t68;
+        let t70 = c6 * t60 - s6 * t69;
+        let t71 = -qd[6] * t51 + t70;
+        let t72 = u51 * (t55 * t51 - t71);
+        let t73 = -u79 * t48 + t72;
+        let t74 = s5 * t73;
+        let t75 = t54 * t46;
+        let t76 = t75 + t60;
+        let t77 = c6 * t42 - s6 * t46;
+        let t78 = t77 * t77;
+        let t79 = u51 * (t55 * t55 + t78);
+        let t80 = c6 * t79;
+        let t81 = c5 * t38;
+        let t82 = s5 * t67;
+        let t83 = qd[5] * t46;
+        let t84 = t82 + t83 + t81;
+        let t85 = qdd[6] + t84;
+        let t86 = u51 * (t51 * t77 + t85);
+        let t87 = -s6 * t86;
+        let t88 = -t80 + t87;
+        let t89 = u79 * t76 + t88;
+        let t90 = c5 * t89;
+        let t91 = t90 + t74;
+        let t92 = u85 * t41 + t91;
+        let t93 = u63 * t26 + t92;
+        let t94 = u68 * t14 + t93;
+        let t95 = t65 + t15 * t8;
+        let t96 = t30 * t30;
+        let t97 = t19 * t19 + t96;
+        let t98 = t45 * t32;
+        let t99 = t67 + t98;
+        let t100 = c5 * t73;
+        let t101 = -s5 * t89;
+        let t102 = t101 + t100;
+        let t103 = u85 * t99 + t102;
+        let t104 = c4 * t103;
+        let t105 = t45 * t45;
+        let t106 = t39 * t39 + t105;
+        let t107 = t42 * t54;
+        let t108 = t107 - t69;
+        let t109 = -s6 * t79;
+        let t110 = c6 * t86;
+        let t111 = t109 + t110;
+        let t112 = u79 * t108 + t111;
+        let t113 = -u85 * t106 + t112;
+        let t114 = s4 * t113;
+        let t115 = -u63 * t97 + t114 + t104;
+        let t116 = c3 * t115;
+        let t117 = -t66 + t18 * t30;
+        let t118 = -s4 * t103;
+        let t119 = c4 * t113;
+        let t120 = t119 + t118;
+        let t121 = u63 * t117 + t120;
+        let t122 = -s3 * t121;
+        let t123 = t116 + t122;
+        let t124 = u68 * t95 + t123;
+        let t125 = -s2 * t124;
+        let t126 = t15 * t15;
+        let t127 = t9 * t9 + t126;
+        let t128 = s3 * t115;
+        let t129 = c3 * t121;
+        let t130 = -u68 * t127 + t128 + t129;
+        let t131 = c2 * t130;
+        let t132 = t131 + t125;
+        let t133 = c2 * t3;
+        let t134 = t61 + t62;
+        let t135 = -qd[2] * t133 - s2 * t134;
+        let t136 = t9 * t133 - t0 * t8 - t135;
+        let t137 = s2 * t3;
+        let t138 = -c3 * t137 + s3 * t133;
+        let t139 = -qd[2] * t137 + c2 * t134;
+        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
+        let t141 = t19 * t138 - t0 * t18 + t140;
+        let t142 = s3 * t137 + c3 * t133;
+        let t143 = s4 * t138 + c4 * t142;
+        let t144 = t39 * t143 - t0 * t32;
+        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
+        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
+        let t147 = t144 - t146;
+        let t148 = -c5 * t0;
+        let t149 = c4 * t138 - s4 * t142;
+        let t150 = t148 - s5 * t149;
+        let t151 = s6 * t143 + c6 * t150;
+        let t152 = -s5 * t0;
+        let t153 = t152 + c5 * t149;
+        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
+        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
+        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
+        let t157 = u51 * (t55 * t151 + t153 * t51 - t156);
+        let t158 = 2.0 * t150 * t46;
+        let t159 = 2.0 * t143 * t42 + t158;
+        let t160 = -u79 * t159 + t157;
+        let t161 = c6 * t143 - s6 * t150;
+        let t162 = u51 * (2.0 * t153 * t55 + 2.0 * t161 * t77);
+        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
+        let t164 = u51 * (t151 * t77 + t161 * t51 + t163);
+        let t165 = -c6 * t162 - s6 * t164;
+        let t166 = t153 * t46 + t150 * t54 + t155;
+        let t167 = u79 * t166 + t165;
+        let t168 = s5 * t160 + c5 * t167;
+        let t169 = u85 * t147 + t168;
+        let t170 = u63 * t141 + t169;
+        let t171 = u68 * t136 + t170;
+        let t172 = t3 * t3;
+        let t173 = t1 - t172;
+        let t174 = t11 - t137 * t8 + t133 * t15;
+        let t175 = 2.0 * t149 * t45;
+        let t176 = -2.0 * t0 * t39 + t175;
+        let t177 = -s6 * t162 + c6 * t164;
+        let t178 = t42 * t153 + t143 * t54;
+        let t179 = t178 - t154;
+        let t180 = u79 * t179 + t177;
+        let t181 = -u85 * t176 + t180;
+        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
+        let t183 = t11 + t149 * t32 + t143 * t45;
+        let t184 = c5 * t160 - s5 * t167;
+        let t185 = u85 * t183 + t184;
+        let t186 = -u63 * t182 + s4 * t181 + c4 * t185;
+        let t187 = -t11;
+        let t188 = t187 + t138 * t30 + t142 * t18;
+        let t189 = c4 * t181 - s4 * t185;
+        let t190 = u63 * t188 + t189;
+        let t191 = c3 * t186 - s3 * t190;
+        let t192 = u68 * t174 + t191;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
+        let t194 = -u68 * t193 + s3 * t186 + c3 * t190;
+        let t195 = c2 * t194 - s2 * t192;
+        let t196 = c1 * (2.0 * u96 * t4 + t171) - s1 * (-u96 * t2 + t94)
+            - (s1 * (u96 * t173 + t195) + c1 * (u96 * t5 + t132));
+        let t197 = c2 * t124;
+        let t198 = s2 * t130;
+        let t199 = p.l2 * qd[0] * qd[0];
+        let t200 = qd[1] * u99;
+        let t201 = qd[1] * u97 - u99 * t3;
+        let t202 = t3 * t201;
+        let t203 = u65 * t9;
+        let t204 = u93 * t9 - u65 * t8;
+        let t205 = -t10;
+        let t206 = qdd[0] * p.l2;
+        let t207 = c1 * t206;
+        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
+        let t209 = u90 * t19 - u60 * t18;
+        let t210 = t30 * t209;
+        let t211 = u86 * t39 + u88 * t32;
+        let t212 = u88 * t39;
+        let t213 = t208 + u0 * t14;
+        let t214 = t213 + u1 * t26;
+        let t215 = u84 * t46;
+        let t216 = u82 * t42 + u83 * t54;
+        let t217 = t46 * t216;
+        let t218 = c6 * t69;
+        let t219 = s6 * t60;
+        let t220 = qd[6] * t77;
+        let t221 = u40 * t55;
+        let t222 = u78 * t77;
+        let t223 = t42 * t46;
+        let t224 = t39 * t45;
+        let t225 = -s1 * t206;
+        let t226 = 9.81 * c1;
+        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t228 = -s2 * t227;
+        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
+        let t230 = c2 * t229;
+        let t231 = t228 + t230;
+        let t232 = u0 * t95 + t231;
+        let t233 = c3 * t232;
+        let t234 = c2 * t227;
+        let t235 = s2 * t229;
+        let t236 = -u0 * t127 + t234 + t235;
+        let t237 = s3 * t236;
+        let t238 = -u1 * t97 + t237 + t233;
+        let t239 = c4 * t238;
+        let t240 = -s3 * t232;
+        let t241 = c3 * t236;
+        let t242 = t240 + t241;
+        let t243 = u1 * t117 + t242;
+        let t244 = -s4 * t243;
+        let t245 = t239 + t244;
+        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
+        let t247 = -s5 * t246;
+        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
+        let t249 = c5 * t248;
+        let t250 = t249 + t247;
+        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
+        let t252 = s4 * t238;
+        let t253 = c4 * t243;
+        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
+        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
+        let t256 = -0.5 * t77 * t221 + t51 * t222 + u76 * t85
+            + 0.5 * u40 * (t220 + t219 + t218) + u51 * (c6 * t255 - s6 * t251);
+        let t257 = -t42 * t215 + t217 + u83 * t60 - p.l13 * t88 + t256;
+        let t258 = c5 * t257;
+        let t259 = u83 * t42;
+        let t260 = u76 * t55 + 0.5 * u40 * t51;
+        let t261 = t77 * t260;
+        let t262 = -t55 * t222 + t261 + 0.5 * u40 * t85;
+        let t263 = c6 * t262;
+        let t264 = c5 * t246;
+        let t265 = s5 * t248;
+        let t266 = -u51 * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
+        let t267 = 0.5 * t55 * t221 - t51 * t260 + u78 * t71 + t266;
+        let t268 = -s6 * t267;
+        let t269 = t42 * t259 - t54 * t216 + u84 * t69 - u79 * t254 + t263 + t268;
+        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
+        let t271 = -s5 * t270;
+        let t272 = t39 * t212 - t32 * t211 - u85 * t214 + u89 * t38 + t271 + t258;
+        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
+        let t274 = c4 * t273;
+        let t275 = u89 * t45;
+        let t276 = t45 * t211;
+        let t277 = s6 * t262;
+        let t278 = c6 * t267;
+        let t279 = -t46 * t259 + t54 * t215 + u82 * t60 + u83 * t84 + t277 + u79 * t250
+            + t278;
+        let t280 = u88 * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
+        let t281 = s4 * t280;
+        let t282 = -u60 * t66 - t210 + u92 * t36 + t281 + t274;
+        let t283 = c3 * t282;
+        let t284 = u60 * t19;
+        let t285 = -t284;
+        let t286 = t285 + u92 * t18;
+        let t287 = -s4 * t273;
+        let t288 = c4 * t280;
+        let t289 = t18 * t209 - t19 * t286 + u63 * t213 + u1 * t92 + t288 + t287;
+        let t290 = -s3 * t289;
+        let t291 = -t9 * t203 - t8 * t204 - u68 * t208 + u95 * t13 + t290 + t283;
+        let t292 = -u0 * t93 + t291;
+        let t293 = -s2 * t292;
+        let t294 = u95 * t15;
+        let t295 = t15 * t204;
+        let t296 = s3 * t282;
+        let t297 = c3 * t289;
+        let t298 = -u65 * t65 - t9 * t294 + t295 + t297 + t296;
+        let t299 = c2 * t298;
+        let t300 = qd[1] * t200 - u96 * t199 + u100 * t11 + t202 + p.l5 * t94 + t299
+            + t293;
+        let t301 = t0 * t201;
+        let t302 = -u86 * t0;
+        let t303 = t302 + u88 * t143;
+        let t304 = u89 * t149;
+        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
+        let t306 = t305 + u0 * t136;
+        let t307 = t306 + u1 * t141;
+        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
+        let t309 = -9.81 * s1 - t207;
+        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
+        let t311 = p.l4 * (t63 - t134);
+        let t312 = -u0 * t193 + s2 * t311 + c2 * t310;
+        let t313 = c2 * t311 - s2 * t310;
+        let t314 = u0 * t174 + t313;
+        let t315 = -u1 * t182 + s3 * t312 + c3 * t314;
+        let t316 = c3 * t312 - s3 * t314;
+        let t317 = u1 * t188 + t316;
+        let t318 = c4 * t315 - s4 * t317;
+        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
+        let t320 = -u51
+            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
+        let t321 = u40 * t153;
+        let t322 = u76 * t153 + 0.5 * u40 * t151;
+        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
+            + u78 * t156 + t320;
+        let t324 = c5 * t308 - s5 * t319;
+        let t325 = u84 * t150;
+        let t326 = u83 * t143;
+        let t327 = u78 * t161;
+        let t328 = t77 * t322 + 0.5 * u40 * t163 + t161 * t260
+            - (t55 * t327 + t153 * t222);
+        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + u82 * t155
+            + u83 * t163 + u79 * t324 + s6 * t328;
+        let t330 = p.l12 * t165 + t329 + c6 * t323;
+        let t331 = u88 * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
+            + t330;
+        let t332 = -p.l11 * t184 + t331;
+        let t333 = -u90 * t0;
+        let t334 = t333 - u60 * t138;
+        let t335 = u60 * t0;
+        let t336 = t335 + u92 * t138;
+        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
+        let t338 = u82 * t143 + u83 * t153;
+        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + u84 * t154
+            - u79 * t337 + c6 * t328;
+        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
+        let t341 = u88 * t0;
+        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
+        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
+        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
+            + u76 * t163 + 0.5 * u40 * (qd[6] * t161 + s6 * t155 + c6 * t154);
+        let t345 = t344 + u51 * (c6 * t343 - t342);
+        let t346 = t46 * t338 + u83 * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
+            - p.l13 * t165 + t345;
+        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - u85 * t307
+            + u89 * t146 + c5 * t346;
+        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
+        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + u63 * t306
+            - s4 * t348;
+        let t350 = u1 * t169 + c4 * t332 + t349;
+        let t351 = -u93 * t0;
+        let t352 = t351 - u65 * t133;
+        let t353 = u95 * t137;
+        let t354 = -u60 * t11 - (t30 * t334 + t142 * t209) + u92 * t145 + s4 * t332
+            + c4 * t348;
+        let t355 = -u65 * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
+            + s3 * t354;
+        let t356 = c3 * t350 + t355;
+        let t357 = u99 * t0;
+        let t358 = u65 * t0;
+        let t359 = -(-t9 * t358 - t0 * t203) + u95 * t135 - u68 * t305
+            - (t8 * t352 + t133 * t204);
+        let t360 = t359 - u0 * t170 + c3 * t354 - s3 * t350;
+        let t361 = -t3 * t357 + u100 * t134 + t301 + p.l5 * t171 + c2 * t356 - s2 * t360;
+        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
+            - s1 * (-p.l4 * (t198 + t197) + t300);
+        let t363 = u100 * t0;
+        let t364 = s5 * t257;
+        let t365 = c5 * t270;
+        let t366 = u86 * t67 - t212 * t45 + t32 * t275 + u88 * t59 + u85 * t245 + t365
+            + t364;
+        let t367 = u90 * t66 + t30 * t286 - u60 * t36 - u63 * t242 + p.l10 * t102
+            - u1 * t120 + t366;
+        let t368 = t15 * t203 + t8 * t294 + u93 * t65 - u65 * t23 + u68 * t231 + t367
+            + u0 * t123;
+        let t369 = u100 * t3;
+        let t370 = u86 * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
+            + u88 * t155 + u85 * t318;
+        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
+        let t372 = u90 * t11 + t30 * t336 + t142 * t286 - u60 * t145 - u63 * t316
+            - u1 * t189 + t371;
+        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + u93 * t11 + t133 * t294
+            - u65 * t139 + u68 * t313 + t372;
+        let t374 = u0 * t191 + t373;
+        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
+        let t376 = s1 * t375
+            + c1 * (qdd[1] * u99 + qd[1] * t363 - t301 + t368 - p.l5 * t132);
+        let t377 = -(t376 - p.l2 * t196 + t362);
+        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + u96 * t309 + u99 * t11
+            + c2 * t360;
+        let t379 = p.l4 * t195 + s2 * t356 + t378;
+        let t380 = -t372;
+        let t381 = -t20 - t21 - t22;
+        let t382 = t9 * t15 - t381;
+        let t383 = -t6 + t7;
+        let t384 = t28 + c3 * t383;
+        let t385 = qd[2] * t383 + t12;
+        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
+        let t387 = t19 * t384 + t386;
+        let t388 = t16 - s3 * t383;
+        let t389 = s4 * t384 + c4 * t388;
+        let t390 = t39 * t389;
+        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
+        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
+        let t393 = t390 - t392;
+        let t394 = c4 * t384 - s4 * t388;
+        let t395 = s5 * t394;
+        let t396 = s6 * t389 - c6 * t395;
+        let t397 = c5 * t394;
+        let t398 = -qd[5] * t397 - s5 * t392;
+        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
+        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
+        let t401 = u51 * (t55 * t396 + t397 * t51 - t400);
+        let t402 = -2.0 * t395 * t46;
+        let t403 = 2.0 * t389 * t42 + t402;
+        let t404 = -u79 * t403 + t401;
+        let t405 = c6 * t389 + s6 * t395;
+        let t406 = u51 * (2.0 * t397 * t55 + 2.0 * t405 * t77);
+        let t407 = -qd[5] * t395 + c5 * t392;
+        let t408 = u51 * (t396 * t77 + t405 * t51 + t407);
+        let t409 = -c6 * t406 - s6 * t408;
+        let t410 = t397 * t46 - t395 * t54 + t399;
+        let t411 = u79 * t410 + t409;
+        let t412 = s5 * t404 + c5 * t411;
+        let t413 = u85 * t393 + t412;
+        let t414 = u63 * t387 + t413;
+        let t415 = u68 * t382 + t414;
+        let t416 = t126 + t8 * t383;
+        let t417 = t45 * t394;
+        let t418 = -s6 * t406 + c6 * t408;
+        let t419 = t42 * t397 + t389 * t54;
+        let t420 = t419 - t398;
+        let t421 = u79 * t420 + t418;
+        let t422 = -2.0 * u85 * t417 + t421;
+        let t423 = t30 * t388;
+        let t424 = t32 * t394 + t45 * t389;
+        let t425 = c5 * t404 - s5 * t411;
+        let t426 = u85 * t424 + t425;
+        let t427 = -2.0 * u63 * t423 + s4 * t422 + c4 * t426;
+        let t428 = t30 * t384 + t18 * t388;
+        let t429 = c4 * t422 - s4 * t426;
+        let t430 = u63 * t428 + t429;
+        let t431 = c3 * t427 - s3 * t430;
+        let t432 = u68 * t416 + t431;
+        let t433 = t15 * t383;
+        let t434 = -2.0 * u68 * t433 + s3 * t427 + c3 * t430;
+        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
+        let t436 = u65 * t15;
+        let t437 = u0 * t382;
+        let t438 = u88 * t389;
+        let t439 = u89 * t394;
+        let t440 = t437 + u1 * t387;
+        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
+        let t442 = -2.0 * u0 * t433 + t228 + t230;
+        let t443 = -t234 - t235;
+        let t444 = u0 * t416 + t443;
+        let t445 = -2.0 * u1 * t423 + s3 * t442 + c3 * t444;
+        let t446 = -s3 * t444 + c3 * t442;
+        let t447 = u1 * t428 + t446;
+        let t448 = c4 * t445 - s4 * t447;
+        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
+        let t450 = -u51
+            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
+        let t451 = u40 * t397;
+        let t452 = u76 * t397 + 0.5 * u40 * t396;
+        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
+            + u78 * t400 + t450;
+        let t454 = c5 * t441 - s5 * t449;
+        let t455 = u84 * t395;
+        let t456 = u83 * t389;
+        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + u82 * t399
+            + u83 * t407 + u79 * t454;
+        let t458 = u78 * t405;
+        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
+            + 0.5 * u40 * t407;
+        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
+        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
+        let t462 = u60 * t384;
+        let t463 = u92 * t384;
+        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
+        let t465 = u82 * t389 + u83 * t397;
+        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + u84 * t398
+            - u79 * t464 + c6 * t459;
+        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
+        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
+        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
+        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
+            + u76 * t407 + 0.5 * u40 * (qd[6] * t405 + s6 * t399 + c6 * t398);
+        let t471 = t470 + u51 * (c6 * t469 - s6 * t468);
+        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + u83 * t399
+            + t471;
+        let t473 = -p.l13 * t409 + t472;
+        let t474 = -(t32 * t438 + t389 * t211) - u85 * t440 + u89 * t392 - s5 * t467
+            + c5 * t473;
+        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
+        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + u63 * t437 + c4 * t461
+            - s4 * t475;
+        let t477 = u1 * t413 + t476;
+        let t478 = u95 * t383;
+        let t479 = -(-t30 * t462 + t388 * t209) + u92 * t391 + s4 * t461 + c4 * t475;
+        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
+        let t481 = u95 * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
+        let t482 = -u0 * t414 + t481;
+        let t483 = c1
+            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
+                + c2 * t480 - (c2 * t292 + s2 * t482));
+        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + u88 * t399 + u85 * t448
+            + c5 * t467 + s5 * t473;
+        let t485 = p.l10 * t425 + t484;
+        let t486 = t30 * t463 + t388 * t286 - u60 * t391 - u63 * t446 - u1 * t429 + t485;
+        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - u65 * t385 + u68 * t443
+            + u0 * t431 + t486;
+        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
+        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
+        let t490 = -t486;
+        let t491 = -t35 - t33 - t34;
+        let t492 = t19 * t30 + t491;
+        let t493 = -t17 - t16;
+        let t494 = t44 + c4 * t493;
+        let t495 = t39 * t494;
+        let t496 = qd[3] * t493 + t24;
+        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
+        let t498 = t495 - t497;
+        let t499 = t31 - s4 * t493;
+        let t500 = s5 * t499;
+        let t501 = s6 * t494 - c6 * t500;
+        let t502 = c5 * t499;
+        let t503 = -qd[5] * t502 - s5 * t497;
+        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
+        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
+        let t506 = u51 * (t55 * t501 + t502 * t51 - t505);
+        let t507 = -2.0 * t500 * t46;
+        let t508 = 2.0 * t494 * t42 + t507;
+        let t509 = -u79 * t508 + t506;
+        let t510 = c6 * t494 + s6 * t500;
+        let t511 = u51 * (2.0 * t502 * t55 + 2.0 * t510 * t77);
+        let t512 = -qd[5] * t500 + c5 * t497;
+        let t513 = u51 * (t501 * t77 + t510 * t51 + t512);
+        let t514 = -c6 * t511 - s6 * t513;
+        let t515 = t502 * t46 - t500 * t54 + t504;
+        let t516 = u79 * t515 + t514;
+        let t517 = s5 * t509 + c5 * t516;
+        let t518 = u85 * t498 + t517;
+        let t519 = u63 * t492 + t518;
+        let t520 = t45 * t499;
+        let t521 = -s6 * t511 + c6 * t513;
+        let t522 = t42 * t502 + t494 * t54;
+        let t523 = t522 - t503;
+        let t524 = u79 * t523 + t521;
+        let t525 = -2.0 * u85 * t520 + t524;
+        let t526 = t30 * t493;
+        let t527 = t32 * t499 + t45 * t494;
+        let t528 = c5 * t509 - s5 * t516;
+        let t529 = u85 * t527 + t528;
+        let t530 = -2.0 * u63 * t526 + s4 * t525 + c4 * t529;
+        let t531 = t96 + t18 * t493;
+        let t532 = c4 * t525 - s4 * t529;
+        let t533 = u63 * t531 + t532;
+        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
+        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
+        let t536 = c2 * t535 - s2 * t534;
+        let t537 = u60 * t30;
+        let t538 = u92 * t30;
+        let t539 = u88 * t494;
+        let t540 = u89 * t499;
+        let t541 = u1 * t492;
+        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
+        let t543 = -2.0 * u1 * t526 + t241 + t240;
+        let t544 = -t233 - t237;
+        let t545 = u1 * t531 + t544;
+        let t546 = c4 * t543 - s4 * t545;
+        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
+        let t548 = -u51
+            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
+        let t549 = u40 * t502;
+        let t550 = u76 * t502 + 0.5 * u40 * t501;
+        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
+            + u78 * t505 + t548;
+        let t552 = c5 * t542 - s5 * t547;
+        let t553 = u84 * t500;
+        let t554 = u83 * t494;
+        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + u82 * t504
+            + u83 * t512 + u79 * t552;
+        let t556 = u78 * t510;
+        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
+            + 0.5 * u40 * t512;
+        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
+        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
+        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
+        let t561 = u82 * t494 + u83 * t502;
+        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + u84 * t503
+            - u79 * t560 + c6 * t557;
+        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
+        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
+        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
+        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
+            + u76 * t512 + 0.5 * u40 * (qd[6] * t510 + s6 * t504 + c6 * t503);
+        let t567 = t566 + u51 * (c6 * t565 - s6 * t564);
+        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + u83 * t504
+            + t567;
+        let t569 = -p.l13 * t514 + t568;
+        let t570 = -(t32 * t539 + t494 * t211) - u85 * t541 + u89 * t497 - s5 * t563
+            + c5 * t569;
+        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
+        let t572 = -t18 * t537 - t19 * t538 + t210 + u1 * t518 + c4 * t559 - s4 * t571;
+        let t573 = -(-t30 * t537 + t493 * t209) + u92 * t496 + s4 * t559 + c4 * t571;
+        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
+        let t575 = -u0 * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
+        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + u88 * t504 + u85 * t546
+            + c5 * t563 + s5 * t569;
+        let t577 = p.l10 * t528 + t576;
+        let t578 = t30 * t538 + t493 * t286 - u60 * t496 - u63 * t544 - u1 * t532 + t577;
+        let t579 = t578 + u0 * t534;
+        let t580 = s1 * (t579 - p.l5 * t536)
+            + c1
+                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
+        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
+        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
+        let t583 = -t578;
+        let t584 = -t58 - t56 - t57;
+        let t585 = t224 - t584;
+        let t586 = s6 * t45;
+        let t587 = -t27;
+        let t588 = t587 - t31;
+        let t589 = s5 * t588;
+        let t590 = t586 - c6 * t589;
+        let t591 = c5 * t588;
+        let t592 = -qd[5] * t591 - s5 * t584;
+        let t593 = qd[4] * t588 + t37;
+        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
+        let t595 = u51 * (t55 * t590 + t591 * t51 - t594);
+        let t596 = -2.0 * t589 * t46;
+        let t597 = 2.0 * t45 * t42 + t596;
+        let t598 = -u79 * t597 + t595;
+        let t599 = c6 * t45;
+        let t600 = t599 + s6 * t589;
+        let t601 = u51 * (2.0 * t591 * t55 + 2.0 * t600 * t77);
+        let t602 = -qd[5] * t589 + c5 * t584;
+        let t603 = u51 * (t590 * t77 + t600 * t51 + t602);
+        let t604 = -c6 * t601 - s6 * t603;
+        let t605 = t591 * t46 - t589 * t54 + t593;
+        let t606 = u79 * t605 + t604;
+        let t607 = s5 * t598 + c5 * t606;
+        let t608 = u85 * t585 + t607;
+        let t609 = t45 * t588;
+        let t610 = -s6 * t601 + c6 * t603;
+        let t611 = t42 * t591 + t45 * t54;
+        let t612 = t611 - t592;
+        let t613 = u79 * t612 + t610;
+        let t614 = -2.0 * u85 * t609 + t613;
+        let t615 = t105 + t32 * t588;
+        let t616 = c5 * t598 - s5 * t606;
+        let t617 = u85 * t615 + t616;
+        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
+        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
+        let t620 = c3 * t618 - s3 * t619;
+        let t621 = s3 * t618 + c3 * t619;
+        let t622 = -s2 * t620 + c2 * t621;
+        let t623 = u88 * t45;
+        let t624 = u89 * t588;
+        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
+        let t626 = -t252 - t253;
+        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
+        let t628 = -u51
+            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
+        let t629 = u40 * t591;
+        let t630 = u76 * t591 + 0.5 * u40 * t590;
+        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
+            + u78 * t594 + t628;
+        let t632 = u83 * t45;
+        let t633 = c5 * t625 - s5 * t627;
+        let t634 = u84 * t589;
+        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + u82 * t593
+            + u83 * t602 + u79 * t633;
+        let t636 = u78 * t600;
+        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
+            + 0.5 * u40 * t602;
+        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
+        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
+        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
+        let t641 = u82 * t45;
+        let t642 = t641 + u83 * t591;
+        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + u84 * t592
+            - u79 * t640 + c6 * t637;
+        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
+        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
+        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
+        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
+            + u76 * t602 + 0.5 * u40 * (qd[6] * t600 + s6 * t593 + c6 * t592);
+        let t648 = t647 + u51 * (c6 * t646 - s6 * t645);
+        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + u83 * t593
+            + t648;
+        let t650 = -p.l13 * t604 + t649;
+        let t651 = -(t32 * t623 + t276) + u89 * t584 + p.l11 * t613 - s5 * t644
+            + c5 * t650;
+        let t652 = -p.l10 * t607 + t651;
+        let t653 = u1 * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
+        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
+        let t655 = c3 * t653 + s3 * t654;
+        let t656 = -u0 * t608 - s3 * t653 + c3 * t654;
+        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + u88 * t593 + u85 * t626
+            + c5 * t644 + s5 * t650;
+        let t658 = p.l10 * t616 + t657;
+        let t659 = -u1 * t619 + t658;
+        let t660 = t659 + u0 * t620;
+        let t661 = s1 * (t660 - p.l5 * t622)
+            + c1
+                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
+        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
+        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
+        let t664 = -t659;
+        let t665 = -t53 - t52;
+        let t666 = c6 * t665;
+        let t667 = -t82 - t83 - t81;
+        let t668 = -qd[6] * t666 - s6 * t667;
+        let t669 = u51 * (t55 * t666 + t46 * t51 - t668);
+        let t670 = t46 * t665;
+        let t671 = -2.0 * u79 * t670 + t669;
+        let t672 = s6 * t665;
+        let t673 = u51 * (2.0 * t46 * t55 - 2.0 * t672 * t77);
+        let t674 = qd[5] * t665 + t68;
+        let t675 = u51 * (t666 * t77 - t672 * t51 + t674);
+        let t676 = -c6 * t673 - s6 * t675;
+        let t677 = t47 + t54 * t665;
+        let t678 = u79 * t677 + t676;
+        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
+        let t680 = -s6 * t673 + c6 * t675;
+        let t681 = t223 - t667;
+        let t682 = u79 * t681 + t680;
+        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
+        let t684 = s4 * t682 + c4 * t683;
+        let t685 = c4 * t682 - s4 * t683;
+        let t686 = c3 * t684 - s3 * t685;
+        let t687 = c3 * t685 + s3 * t684;
+        let t688 = -s2 * t686 + c2 * t687;
+        let t689 = u40 * t46;
+        let t690 = -u51 * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
+        let t691 = u76 * t46;
+        let t692 = t691 + 0.5 * u40 * t666;
+        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
+            + u78 * t668 + t690;
+        let t694 = -t265 - t264;
+        let t695 = u84 * t665;
+        let t696 = u78 * t672;
+        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
+            + 0.5 * u40 * t674;
+        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + u83 * t674 + s6 * t697
+            + u79 * t694 + c6 * t693;
+        let t699 = p.l12 * t676 + t698;
+        let t700 = t699 - p.l11 * t683;
+        let t701 = u83 * t46;
+        let t702 = -(t54 * t701 + t217) + u84 * t667 + c6 * t697 + p.l13 * t669
+            - s6 * t693;
+        let t703 = -p.l12 * t680 + t702;
+        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
+        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
+        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
+            + u76 * t674 + 0.5 * u40 * (-qd[6] * t672 + c6 * t667);
+        let t707 = t706 + u51 * t705;
+        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
+        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
+        let t710 = u1 * t679 + c4 * t700 - s4 * t709;
+        let t711 = s4 * t700 + c4 * t709;
+        let t712 = c3 * t710 + s3 * t711;
+        let t713 = -u0 * t679 - s3 * t710 + c3 * t711;
+        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
+        let t715 = -u1 * t685 + t714;
+        let t716 = u0 * t686 + t715;
+        let t717 = s1 * (-p.l5 * t688 + t716)
+            + c1
+                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
+        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
+        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
+        let t720 = -t715;
+        let t721 = -t220 - t219 - t218;
+        let t722 = u51 * (t55 * t77 - t721);
+        let t723 = -t50 - t49;
+        let t724 = u51 * t77 * t723;
+        let t725 = u51 * (t78 + t51 * t723);
+        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
+        let t727 = s5 * t722 + c5 * t726;
+        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
+        let t729 = c5 * t722 - s5 * t726;
+        let t730 = s4 * t728 + c4 * t729;
+        let t731 = c4 * t728 - s4 * t729;
+        let t732 = c3 * t730 - s3 * t731;
+        let t733 = c3 * t731 + s3 * t730;
+        let t734 = -s2 * t732 + c2 * t733;
+        let t735 = u40 * t77;
+        let t736 = -(0.5 * t51 * t735 + t261) + u78 * t721;
+        let t737 = u78 * t723;
+        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
+        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
+        let t740 = -p.l11 * t729 + t739;
+        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
+        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
+            + 0.5 * u40 * (qd[6] * t723 + t70) + u51 * (-s6 * t255 - c6 * t251);
+        let t743 = -p.l13 * t726 + t742;
+        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
+        let t745 = u1 * t727 + c4 * t740 - s4 * t744;
+        let t746 = s4 * t740 + c4 * t744;
+        let t747 = c3 * t745 + s3 * t746;
+        let t748 = -u0 * t727 - s3 * t745 + c3 * t746;
+        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
+        let t750 = -u1 * t731 + t749;
+        let t751 = u0 * t732 + t750;
+        let t752 = s1 * (-p.l5 * t734 + t751)
+            + c1
+                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
+        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
+        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
+        let t755 = -t750;
+        let t756 = c1 * t0;
+        let t757 = s1 * t0 + c1 * t3;
+        let t758 = c1 * c2;
+        let t759 = qd[1] * s1;
+        let t760 = qd[2] * t758 - s2 * t759;
+        let t761 = -t758 * t9 - t760 - s1 * t8;
+        let t762 = c1 * s2;
+        let t763 = c3 * t762 - s3 * t758;
+        let t764 = qd[2] * t762 + c2 * t759;
+        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
+        let t766 = t19 * t763 + t765 - s1 * t18;
+        let t767 = -s3 * t762 - c3 * t758;
+        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
+        let t769 = s4 * t763 + c4 * t767;
+        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
+        let t771 = t39 * t769 - s1 * t32;
+        let t772 = t771 - t770;
+        let t773 = c4 * t763 - s4 * t767;
+        let t774 = -s1 * c5 - s5 * t773;
+        let t775 = 2.0 * t774 * t46;
+        let t776 = 2.0 * t769 * t42 + t775;
+        let t777 = -s1 * s5 + c5 * t773;
+        let t778 = s6 * t769 + c6 * t774;
+        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
+        let t780 = qd[1] * c1;
+        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
+        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
+        let t783 = u51 * (t778 * t55 + t777 * t51 - t782);
+        let t784 = -u79 * t776 + t783;
+        let t785 = t779 + t777 * t46 + t774 * t54;
+        let t786 = c6 * t769 - s6 * t774;
+        let t787 = u51 * (2.0 * t777 * t55 + 2.0 * t786 * t77);
+        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
+        let t789 = u51 * (t788 + t778 * t77 + t786 * t51);
+        let t790 = -c6 * t787 - s6 * t789;
+        let t791 = u79 * t785 + t790;
+        let t792 = s5 * t784 + c5 * t791;
+        let t793 = u85 * t772 + t792;
+        let t794 = u63 * t766 + t793;
+        let t795 = u68 * t761 + t794;
+        let t796 = -t780;
+        let t797 = t796 + t762 * t8 - t758 * t15;
+        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
+        let t799 = 2.0 * t773 * t45;
+        let t800 = -2.0 * s1 * t39 + t799;
+        let t801 = t777 * t42 + t769 * t54;
+        let t802 = t801 - t781;
+        let t803 = -s6 * t787 + c6 * t789;
+        let t804 = u79 * t802 + t803;
+        let t805 = -u85 * t800 + t804;
+        let t806 = t796 + t773 * t32 + t769 * t45;
+        let t807 = c5 * t784 - s5 * t791;
+        let t808 = u85 * t806 + t807;
+        let t809 = -u63 * t798 + s4 * t805 + c4 * t808;
+        let t810 = t780 + t763 * t30 + t767 * t18;
+        let t811 = c4 * t805 - s4 * t808;
+        let t812 = u63 * t810 + t811;
+        let t813 = c3 * t809 - s3 * t812;
+        let t814 = u68 * t797 + t813;
+        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
+        let t816 = -u68 * t815 + s3 * t809 + c3 * t812;
+        let t817 = c2 * t816 - s2 * t814;
+        let t818 = -p.l2 * (c1 * (-2.0 * u96 * t756 + t795) - s1 * (u96 * t757 + t817));
+        let t819 = qd[0] * p.l2;
+        let t820 = s1 * u99;
+        let t821 = u89 * t773;
+        let t822 = -s1 * u86 + u88 * t769;
+        let t823 = u40 * t777;
+        let t824 = u76 * t777 + 0.5 * u40 * t778;
+        let t825 = p.l4 * t756;
+        let t826 = -2.0 * t825 + u0 * t761;
+        let t827 = t826 + u1 * t766;
+        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
+        let t829 = p.l4 * t757;
+        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
+        let t831 = c2 * t829 - u0 * t815 + s2 * t830;
+        let t832 = -s2 * t829 + c2 * t830;
+        let t833 = u0 * t797 + t832;
+        let t834 = -u1 * t798 + s3 * t831 + c3 * t833;
+        let t835 = c3 * t831 - s3 * t833;
+        let t836 = u1 * t810 + t835;
+        let t837 = c4 * t834 - s4 * t836;
+        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
+        let t839 = -u51
+            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
+        let t840 = 0.5 * (t823 * t55 + t777 * t221) + u78 * t782
+            - (t51 * t824 + t778 * t260) + t839;
+        let t841 = u84 * t774;
+        let t842 = u83 * t769;
+        let t843 = c5 * t828 - s5 * t838;
+        let t844 = u78 * t786;
+        let t845 = 0.5 * u40 * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
+            + t786 * t260;
+        let t846 = t841 * t54 + u82 * t779 - (t774 * t259 + t842 * t46) + t777 * t215
+            + u83 * t788 + s6 * t845 + u79 * t843;
+        let t847 = p.l12 * t790 + t846 + c6 * t840;
+        let t848 = -u88 * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
+            + t847;
+        let t849 = -p.l11 * t807 + t848;
+        let t850 = s1 * u60 + u92 * t763;
+        let t851 = -s1 * u90 - u60 * t763;
+        let t852 = u82 * t769 + u83 * t777;
+        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
+        let t854 = t842 * t42 + t769 * t259 + u84 * t781 - (t54 * t852 + t777 * t216)
+            - u79 * t853 + c6 * t845;
+        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
+        let t856 = s1 * u88;
+        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
+        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
+        let t859 = t844 * t51 + u76 * t788 + t778 * t222
+            - 0.5 * (t786 * t221 + t823 * t77)
+            + 0.5 * u40 * (qd[6] * t786 + s6 * t779 + c6 * t781);
+        let t860 = t859 + u51 * (c6 * t858 - t857);
+        let t861 = t46 * t852 + u83 * t779 - (t42 * t841 + t769 * t215) + t774 * t216
+            - p.l13 * t790 + t860;
+        let t862 = -t856 * t39 - s1 * t212 + u89 * t770 - u85 * t827
+            - (t32 * t822 + t769 * t211) + c5 * t861;
+        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
+        let t864 = t18 * t851 + u63 * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
+            - s4 * t863;
+        let t865 = u1 * t793 + c4 * t849 + t864;
+        let t866 = u95 * t762;
+        let t867 = -s1 * u93 + u65 * t758;
+        let t868 = u60 * t780 + u92 * t768 - (t30 * t851 + t767 * t209) + s4 * t849
+            + c4 * t863;
+        let t869 = u65 * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
+            + s3 * t868;
+        let t870 = c3 * t865 + t869;
+        let t871 = s1 * u65;
+        let t872 = 2.0 * u68 * t825 + u95 * t760 - (-t871 * t9 - s1 * t203)
+            - (t8 * t867 - t758 * t204);
+        let t873 = t872 - u0 * t794 + c3 * t868 - s3 * t865;
+        let t874 = -2.0 * u96 * t819 + u100 * t759 - t3 * t820 + s1 * t201 + c2 * t870
+            - s2 * t873;
+        let t875 = c1 * u100;
+        let t876 = -u86 * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
+            + u88 * t779 + u85 * t837;
+        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
+        let t878 = -u90 * t780 + t30 * t850 - u60 * t768 + t767 * t286 - u63 * t835
+            - u1 * t811 + t877;
+        let t879 = -u93 * t780 + t762 * t203 - t871 * t15 + t866 * t8 - u65 * t764
+            - t758 * t294 + u68 * t832 + t878;
+        let t880 = u0 * t813 + t879;
+        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
+        let t882 = s1 * t881
+            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
+        let t883 = -(t818 + t882);
+        let t884 = -u99 * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
+            + s2 * t870 + c2 * t873;
+        let t885 = -t878;
+        let t886 = -qd[2] * s2 - t137;
+        let t887 = s2 * t9 - t886;
+        let t888 = c2 * c3 + s2 * s3;
+        let t889 = qd[2] * c2 + t133;
+        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
+        let t891 = t888 * t19 + t890;
+        let t892 = -c2 * s3 + s2 * c3;
+        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
+        let t894 = s4 * t888 + c4 * t892;
+        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
+        let t896 = t39 * t894;
+        let t897 = t896 - t895;
+        let t898 = c4 * t888 - s4 * t892;
+        let t899 = s5 * t898;
+        let t900 = -2.0 * t899 * t46;
+        let t901 = 2.0 * t894 * t42 + t900;
+        let t902 = c5 * t898;
+        let t903 = s6 * t894 - c6 * t899;
+        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
+        let t905 = t148 - qd[5] * t902 - s5 * t895;
+        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
+        let t907 = u51 * (t903 * t55 + t902 * t51 - t906);
+        let t908 = -u79 * t901 + t907;
+        let t909 = t904 + t902 * t46 - t899 * t54;
+        let t910 = c6 * t894 + s6 * t899;
+        let t911 = u51 * (2.0 * t902 * t55 + 2.0 * t910 * t77);
+        let t912 = t152 - qd[5] * t899 + c5 * t895;
+        let t913 = u51 * (t912 + t903 * t77 + t910 * t51);
+        let t914 = -c6 * t911 - s6 * t913;
+        let t915 = u79 * t909 + t914;
+        let t916 = s5 * t908 + c5 * t915;
+        let t917 = u85 * t897 + t916;
+        let t918 = u63 * t891 + t917;
+        let t919 = u68 * t887 + t918;
+        let t920 = -t0;
+        let t921 = t920 + c2 * t8 + s2 * t15;
+        let t922 = t892 * t30;
+        let t923 = t898 * t45;
+        let t924 = t902 * t42 + t894 * t54;
+        let t925 = t924 - t905;
+        let t926 = -s6 * t911 + c6 * t913;
+        let t927 = u79 * t925 + t926;
+        let t928 = -2.0 * u85 * t923 + t927;
+        let t929 = t920 + t898 * t32 + t894 * t45;
+        let t930 = c5 * t908 - s5 * t915;
+        let t931 = u85 * t929 + t930;
+        let t932 = -2.0 * u63 * t922 + s4 * t928 + c4 * t931;
+        let t933 = t0 + t888 * t30 + t892 * t18;
+        let t934 = c4 * t928 - s4 * t931;
+        let t935 = u63 * t933 + t934;
+        let t936 = c3 * t932 - s3 * t935;
+        let t937 = u68 * t921 + t936;
+        let t938 = c2 * t15;
+        let t939 = -2.0 * u68 * t938 + s3 * t932 + c3 * t935;
+        let t940 = c2 * t939 - s2 * t937;
+        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t919) - s1 * t940);
+        let t942 = s2 * u65;
+        let t943 = c2 * u95;
+        let t944 = qd[1] * p.l4;
+        let t945 = -2.0 * t944 + u0 * t887;
+        let t946 = u60 * t888;
+        let t947 = u92 * t888;
+        let t948 = u89 * t898;
+        let t949 = u88 * t894;
+        let t950 = u40 * t902;
+        let t951 = u76 * t902 + 0.5 * u40 * t903;
+        let t952 = t945 + u1 * t891;
+        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
+        let t954 = p.l4 * t3;
+        let t955 = c2 * t954;
+        let t956 = -2.0 * t955 + u0 * t921;
+        let t957 = -2.0 * s2 * t954 - 2.0 * u0 * t938;
+        let t958 = c3 * t957 - s3 * t956;
+        let t959 = u1 * t933 + t958;
+        let t960 = s3 * t957 - 2.0 * u1 * t922 + c3 * t956;
+        let t961 = c4 * t960 - s4 * t959;
+        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
+        let t963 = -u51
+            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
+        let t964 = 0.5 * (t950 * t55 + t902 * t221) + u78 * t906
+            - (t951 * t51 + t903 * t260) + t963;
+        let t965 = u84 * t899;
+        let t966 = u83 * t894;
+        let t967 = c5 * t953 - s5 * t962;
+        let t968 = -t965 * t54 + u82 * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
+            + u83 * t912 + u79 * t967;
+        let t969 = u78 * t910;
+        let t970 = 0.5 * u40 * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
+            + t910 * t260;
+        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
+        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
+        let t973 = u82 * t894 + u83 * t902;
+        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
+        let t975 = t966 * t42 + t894 * t259 + u84 * t905 - (t973 * t54 + t902 * t216)
+            - u79 * t974 + c6 * t970;
+        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
+        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
+        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
+        let t979 = t969 * t51 + u76 * t912 + t903 * t222
+            - 0.5 * (t910 * t221 + t950 * t77)
+            + 0.5 * u40 * (qd[6] * t910 + s6 * t904 + c6 * t905);
+        let t980 = t979 + u51 * (c6 * t978 - s6 * t977);
+        let t981 = t973 * t46 + u83 * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
+            + t980;
+        let t982 = -p.l13 * t914 + t981;
+        let t983 = -u85 * t952 + u89 * t895 - (t949 * t32 + t894 * t211) - s5 * t976
+            + c5 * t982;
+        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
+        let t985 = -t19 * t947 - t946 * t18 + u63 * t945 + t888 * t209 + c4 * t972
+            - s4 * t984;
+        let t986 = u1 * t917 + t985;
+        let t987 = t335 + u92 * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
+            + c4 * t984;
+        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
+        let t989 = 2.0 * u68 * t944 + u95 * t886 - (-t942 * t8 + s2 * t204) + c3 * t987;
+        let t990 = -u0 * t918 - s3 * t986 + t989;
+        let t991 = t369 + 2.0 * t200 + u97 * t3 + p.l5 * t919
+            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
+        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + u88 * t904
+            + u85 * t961 + c5 * t976 + s5 * t982;
+        let t993 = p.l10 * t930 + t992;
+        let t994 = t333 + t947 * t30 - u60 * t893 + t892 * t286 - u63 * t958 - u1 * t934
+            + t993;
+        let t995 = t351 - 2.0 * u68 * t955 + c2 * t203 + t943 * t8 - u65 * t889
+            + s2 * t294 + u0 * t936 + t994;
+        let t996 = s1 * (t363 - u97 * t0 + t995 - p.l5 * t940) + c1 * t991;
+        let t997 = -(t941 + t996);
+        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
+        let t999 = -t994;
+        let t1000 = u63 * t18;
+        let t1001 = t28 - t29;
+        let t1002 = c4 * t1001 + t587;
+        let t1003 = t32 - t1002;
+        let t1004 = t43 + s4 * t1001;
+        let t1005 = s5 * t46;
+        let t1006 = c5 * t54;
+        let t1007 = t1005 + t1006;
+        let t1008 = t1004 + t1007;
+        let t1009 = s5 * t55;
+        let t1010 = c5 * s6;
+        let t1011 = t1010 * t77;
+        let t1012 = u51 * (2.0 * t1009 - 2.0 * t1011);
+        let t1013 = -c6 * t1012;
+        let t1014 = qd[5] * c5;
+        let t1015 = t1014 + c5 * t1002;
+        let t1016 = c5 * c6;
+        let t1017 = t1016 * t77;
+        let t1018 = t1010 * t51;
+        let t1019 = t1017 - t1018;
+        let t1020 = u51 * (t1015 + t1019);
+        let t1021 = t1013 - s6 * t1020;
+        let t1022 = u79 * t1008 + t1021;
+        let t1023 = qd[5] * s5;
+        let t1024 = -t1023;
+        let t1025 = t1024 - s5 * t1002;
+        let t1026 = qd[6] * t1016;
+        let t1027 = -t1026;
+        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
+        let t1029 = t1016 * t55;
+        let t1030 = s5 * t51;
+        let t1031 = t1029 + t1030;
+        let t1032 = u51 * (-t1028 + t1031);
+        let t1033 = c5 * t46;
+        let t1034 = u79 * t1033;
+        let t1035 = -2.0 * t1034;
+        let t1036 = t1035 + t1032;
+        let t1037 = s5 * t1036 + c5 * t1022;
+        let t1038 = u85 * t1003 + t1037;
+        let t1039 = 2.0 * t1000 + t1038;
+        let t1040 = 2.0 * u68 * t8 + t1039;
+        let t1041 = u63 * t19;
+        let t1042 = u85 * t39;
+        let t1043 = -2.0 * t1042;
+        let t1044 = s5 * t42;
+        let t1045 = t1044 - t1025;
+        let t1046 = -s6 * t1012;
+        let t1047 = t1046 + c6 * t1020;
+        let t1048 = u79 * t1045 + t1047;
+        let t1049 = t1043 + t1048;
+        let t1050 = c5 * t1036 - s5 * t1022;
+        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
+        let t1052 = c4 * t1049 - s4 * t1050;
+        let t1053 = c3 * t1051 - s3 * t1052;
+        let t1054 = -2.0 * u68 * t9 + c3 * t1052 + s3 * t1051;
+        let t1055 = -s2 * t1053 + c2 * t1054;
+        let t1056 = u0 * t8;
+        let t1057 = u90 * t18;
+        let t1058 = u86 * t45;
+        let t1059 = t1058 - t275;
+        let t1060 = u0 * t9;
+        let t1061 = c3 * t1060;
+        let t1062 = u1 * t19;
+        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
+        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
+        let t1065 = t1064 + p.l11 * (t45 - t1004);
+        let t1066 = u1 * t18;
+        let t1067 = 2.0 * t1056 + 2.0 * t1066;
+        let t1068 = t1067 + p.l10 * t1003;
+        let t1069 = -s5 * t1065 + c5 * t1068;
+        let t1070 = u40 * t1016;
+        let t1071 = s5 * u76;
+        let t1072 = t1071 + 0.5 * t1070;
+        let t1073 = t1010 * t260;
+        let t1074 = s5 * t222;
+        let t1075 = u78 * t1010;
+        let t1076 = t1075 * t55;
+        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
+        let t1078 = 0.5 * u40 * t1015 + t1077;
+        let t1079 = s5 * t215;
+        let t1080 = c5 * u84;
+        let t1081 = t1080 * t54;
+        let t1082 = c5 * t259;
+        let t1083 = -t1082 + t1081 + t1079;
+        let t1084 = s5 * t221;
+        let t1085 = s5 * u40;
+        let t1086 = t1085 * t55;
+        let t1087 = t1016 * t260;
+        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
+        let t1089 = p.l12 * t1033;
+        let t1090 = -2.0 * t1089;
+        let t1091 = -u51 * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
+        let t1092 = u78 * t1028 + t1091 + t1088;
+        let t1093 = u82 * t1004 + u83 * t1015 + t1083 + u79 * t1069 + p.l12 * t1021
+            + c6 * t1092 + s6 * t1078;
+        let t1094 = t1059 - p.l11 * t1050 + t1093;
+        let t1095 = u86 * t32;
+        let t1096 = 2.0 * t212 - t1095;
+        let t1097 = s5 * t216;
+        let t1098 = s5 * u83;
+        let t1099 = t1098 * t54;
+        let t1100 = -(t1099 + t1097);
+        let t1101 = p.l10 * t39;
+        let t1102 = -2.0 * t1101;
+        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
+        let t1104 = u84 * t1025 - u79 * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
+            - s6 * t1092 + c6 * t1078;
+        let t1105 = c5 * t216;
+        let t1106 = t1098 * t46;
+        let t1107 = t1080 * t42;
+        let t1108 = -t1107 + t1106 + t1105;
+        let t1109 = c5 * t42;
+        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
+        let t1111 = s5 * t54;
+        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
+        let t1113 = qd[6] * t1010;
+        let t1114 = -t1113;
+        let t1115 = t1010 * t221;
+        let t1116 = t1085 * t77;
+        let t1117 = t1016 * t222;
+        let t1118 = t1075 * t51;
+        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
+        let t1120 = u76 * t1015 + 0.5 * u40 * (t1114 + s6 * t1004 + c6 * t1025) + t1119;
+        let t1121 = t1120 + u51 * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
+        let t1122 = u83 * t1004 + t1108 - p.l13 * t1021 + t1121;
+        let t1123 = u89 * t1002 - u85 * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
+            + c5 * t1122 - s5 * t1104;
+        let t1124 = 2.0 * u63 * t1056 + t1057 - (t285 + t286) + u1 * t1038 + c4 * t1094
+            - s4 * t1123;
+        let t1125 = u90 * t30;
+        let t1126 = -t1125 + u92 * t1001 + s4 * t1094 + c4 * t1123;
+        let t1127 = u93 * t15 - t294 + c3 * t1124 + s3 * t1126;
+        let t1128 = -u95 * t8 - 2.0 * t203 - u93 * t8 - u0 * t1039 - s3 * t1124
+            + c3 * t1126;
+        let t1129 = -t623 + u88 * t1004 + u85 * t1064 + p.l10 * t1050 + s5 * t1122
+            + c5 * t1104;
+        let t1130 = 2.0 * u63 * t1061 - t537 - u60 * t1001 - u1 * t1052 + t1129;
+        let t1131 = u0 * t1053 + t1130;
+        let t1132 = s1 * (t1131 - p.l5 * t1055)
+            + c1
+                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
+                    - s2 * t1128);
+        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
+        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
+        let t1135 = -t1130;
+        let t1136 = u85 * t32;
+        let t1137 = t44 - t43;
+        let t1138 = s5 * t32;
+        let t1139 = t1023 - t1138;
+        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
+        let t1141 = u51 * (-t1029 - t1140 - t1030);
+        let t1142 = 2.0 * t1034 + t1141;
+        let t1143 = t1137 - t1005 - t1006;
+        let t1144 = u51 * (-2.0 * t1009 + 2.0 * t1011);
+        let t1145 = c5 * t32;
+        let t1146 = -t1014 + t1145;
+        let t1147 = u51 * (t1146 + t1018 - t1017);
+        let t1148 = -c6 * t1144 - s6 * t1147;
+        let t1149 = u79 * t1143 + t1148;
+        let t1150 = s5 * t1142 + c5 * t1149;
+        let t1151 = -2.0 * t1136 + t1150;
+        let t1152 = -2.0 * t1000 + t1151;
+        let t1153 = -t1044;
+        let t1154 = t1153 - t1139;
+        let t1155 = -s6 * t1144 + c6 * t1147;
+        let t1156 = u79 * t1154 + t1155;
+        let t1157 = 2.0 * t1042 + t1156;
+        let t1158 = c5 * t1142 - s5 * t1149;
+        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
+        let t1160 = c4 * t1157 - s4 * t1158;
+        let t1161 = c3 * t1159 - s3 * t1160;
+        let t1162 = c3 * t1160 + s3 * t1159;
+        let t1163 = -s2 * t1161 + c2 * t1162;
+        let t1164 = c4 * t1062;
+        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
+        let t1166 = p.l10 * t32;
+        let t1167 = -2.0 * t1066 - 2.0 * t1166;
+        let t1168 = -s5 * t1165 + c5 * t1167;
+        let t1169 = -t1071 - 0.5 * t1070;
+        let t1170 = 0.5 * u40 * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
+        let t1171 = -u51
+            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
+        let t1172 = u78 * t1140 + 0.5 * (-t1086 - t1084) + t1171 - (t1169 * t51 - t1087);
+        let t1173 = u82 * t1137 + t1082 - t1081 + u83 * t1146 - t1079 + u79 * t1168
+            + s6 * t1170 + c6 * t1172;
+        let t1174 = p.l12 * t1148 + t1173;
+        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
+        let t1176 = u89 * t32;
+        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
+        let t1178 = -u79 * t1177 + u84 * t1139 - (-t1099 - t1097) + c6 * t1170
+            - s6 * t1172;
+        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
+        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
+        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
+        let t1182 = u76 * t1146 + t1118 + 0.5 * u40 * (t1113 + s6 * t1137 + c6 * t1139)
+            - t1117 - 0.5 * (t1115 - t1116);
+        let t1183 = t1182 + u51 * (t1180 + t1181);
+        let t1184 = u83 * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
+        let t1185 = -2.0 * t212 + 2.0 * u85 * t1066 + t1176 + t1095 + p.l11 * t1156
+            - s5 * t1179 + c5 * t1184;
+        let t1186 = -p.l10 * t1150 + t1185;
+        let t1187 = -t1057 - (t284 - t286) + u1 * t1151 + c4 * t1175 - s4 * t1186;
+        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
+        let t1189 = c3 * t1187 + s3 * t1188;
+        let t1190 = -u0 * t1152 - s3 * t1187 + c3 * t1188;
+        let t1191 = 2.0 * u85 * t1164 + t623 + u88 * t1137 + p.l10 * t1158 + c5 * t1179
+            + s5 * t1184;
+        let t1192 = -u1 * t1160 + t1191;
+        let t1193 = u0 * t1161 + t1192;
+        let t1194 = s1 * (t1193 - p.l5 * t1163)
+            + c1
+                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
+                    - s2 * t1190);
+        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
+        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
+        let t1197 = -t1192;
+        let t1198 = t45 + t1007;
+        let t1199 = t1014 - t1145;
+        let t1200 = u51 * (t1199 + t1019);
+        let t1201 = t1013 - s6 * t1200;
+        let t1202 = u79 * t1198 + t1201;
+        let t1203 = t1024 + t1138;
+        let t1204 = t1027 + t599 - s6 * t1203;
+        let t1205 = u51 * (-t1204 + t1031);
+        let t1206 = t1035 + t1205;
+        let t1207 = s5 * t1206 + c5 * t1202;
+        let t1208 = 2.0 * t1136 + t1207;
+        let t1209 = t1044 - t1203;
+        let t1210 = t1046 + c6 * t1200;
+        let t1211 = u79 * t1209 + t1210;
+        let t1212 = t1043 + t1211;
+        let t1213 = c5 * t1206 - s5 * t1202;
+        let t1214 = s4 * t1212 + c4 * t1213;
+        let t1215 = c4 * t1212 - s4 * t1213;
+        let t1216 = c3 * t1214 - s3 * t1215;
+        let t1217 = c3 * t1215 + s3 * t1214;
+        let t1218 = -s2 * t1216 + c2 * t1217;
+        let t1219 = c5 * t1166;
+        let t1220 = 0.5 * u40 * t1199 + t1077;
+        let t1221 = u78 * t1204
+            - u51 * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
+        let t1222 = t641 + 2.0 * u79 * t1219 + u83 * t1199 + t1083 + p.l12 * t1201
+            + c6 * t1221 + s6 * t1220;
+        let t1223 = t1059 - p.l11 * t1213 + t1222;
+        let t1224 = 2.0 * u79 * t1101 + u84 * t1203 + t1100 + p.l13 * t1205
+            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
+        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
+        let t1226 = u76 * t1199 + 0.5 * u40 * (t1114 + t586 + c6 * t1203) + t1119;
+        let t1227 = t1226 + u51 * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
+        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
+        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
+            - s5 * t1224;
+        let t1230 = u1 * t1208 + c4 * t1223 - s4 * t1229;
+        let t1231 = s4 * t1223 + c4 * t1229;
+        let t1232 = c3 * t1230 + s3 * t1231;
+        let t1233 = -u0 * t1208 - s3 * t1230 + c3 * t1231;
+        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
+        let t1235 = -u1 * t1215 + t1234;
+        let t1236 = t1235 + u0 * t1216;
+        let t1237 = s1 * (t1236 - p.l5 * t1218)
+            + c1
+                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
+                    - s2 * t1233);
+        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
+        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
+        let t1240 = -t1235;
+        let t1241 = u51 * c6 * t77;
+        let t1242 = u51 * (t46 + s6 * t77 + c6 * t51);
+        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
+        let t1244 = -qd[6] * s6 + s6 * t54;
+        let t1245 = u51 * (s6 * t55 - t1244);
+        let t1246 = -2.0 * u79 * t42 + t1245;
+        let t1247 = s5 * t1246 + c5 * t1243;
+        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
+        let t1249 = 2.0 * u79 * t54 + t1248;
+        let t1250 = c5 * t1246 - s5 * t1243;
+        let t1251 = s4 * t1249 + c4 * t1250;
+        let t1252 = c4 * t1249 - s4 * t1250;
+        let t1253 = c3 * t1251 - s3 * t1252;
+        let t1254 = c3 * t1252 + s3 * t1251;
+        let t1255 = -s2 * t1253 + c2 * t1254;
+        let t1256 = s6 * u40;
+        let t1257 = c6 * u78;
+        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
+        let t1259 = 2.0 * p.l12 * u51 * t42 + u78 * t1244
+            - (0.5 * t1256 * t51 + s6 * t260);
+        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
+        let t1261 = t1260 - p.l11 * t1250;
+        let t1262 = -u84 * t54 + 2.0 * t259 - u82 * t54 + p.l13 * t1245 + c6 * t1258
+            - s6 * t1259;
+        let t1263 = -p.l12 * t1248 + t1262;
+        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t54) + s6 * t222;
+        let t1265 = 2.0 * u51 * c6 * p.l12 * t54 + t1264;
+        let t1266 = u82 * t46 - t215 + t1265 - p.l13 * t1243;
+        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
+        let t1268 = u1 * t1247 + c4 * t1261 - s4 * t1267;
+        let t1269 = s4 * t1261 + c4 * t1267;
+        let t1270 = c3 * t1268 + s3 * t1269;
+        let t1271 = -u0 * t1247 - s3 * t1268 + c3 * t1269;
+        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
+        let t1273 = -u1 * t1252 + t1272;
+        let t1274 = t1273 + u0 * t1253;
+        let t1275 = s1 * (t1274 - p.l5 * t1255)
+            + c1
+                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
+                    - s2 * t1271);
+        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
+        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
+        let t1278 = -t1273;
+        let t1279 = u51 * t55;
+        let t1280 = s6 * t1279;
+        let t1281 = c6 * t1279;
+        let t1282 = u51 * t51;
+        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
+        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
+        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
+        let t1286 = c3 * t1285 - s3 * t1284;
+        let t1287 = s3 * t1285 + c3 * t1284;
+        let t1288 = -s2 * t1286 + c2 * t1287;
+        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
+        let t1290 = p.l13 * t1281;
+        let t1291 = u76 * t77 - t222;
+        let t1292 = t221 - u78 * t51 - u76 * t51;
+        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
+        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
+        let t1295 = -u1 * t1284 + t1294;
+        let t1296 = u0 * t1286 + t1295;
+        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
+        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
+        let t1299 = -p.l11 * t1283 + t1298;
+        let t1300 = s4 * t1299 + c4 * t1297;
+        let t1301 = u1 * t1289 + c4 * t1299 - s4 * t1297;
+        let t1302 = -u0 * t1289 + c3 * t1300 - s3 * t1301;
+        let t1303 = s3 * t1300 + c3 * t1301;
+        let t1304 = s1 * (t1296 - p.l5 * t1288)
+            + c1
+                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
+                    - s2 * t1302);
+        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
+        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
+        let t1307 = -t1295;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t377;
+                m[(0, 2)] = t488;
+                m[(0, 3)] = t581;
+                m[(0, 4)] = t662;
+                m[(0, 5)] = t718;
+                m[(0, 6)] = t753;
+                m[(1, 1)] = t379;
+                m[(1, 2)] = t489;
+                m[(1, 3)] = t582;
+                m[(1, 4)] = t663;
+                m[(1, 5)] = t719;
+                m[(1, 6)] = t754;
+                m[(2, 1)] = t374;
+                m[(2, 2)] = t487;
+                m[(2, 3)] = t579;
+                m[(2, 4)] = t660;
+                m[(2, 5)] = t716;
+                m[(2, 6)] = t751;
+                m[(3, 1)] = t380;
+                m[(3, 2)] = t490;
+                m[(3, 3)] = t583;
+                m[(3, 4)] = t664;
+                m[(3, 5)] = t720;
+                m[(3, 6)] = t755;
+                m[(4, 1)] = t371;
+                m[(4, 2)] = t485;
+                m[(4, 3)] = t577;
+                m[(4, 4)] = t658;
+                m[(4, 5)] = t714;
+                m[(4, 6)] = t749;
+                m[(5, 1)] = t330;
+                m[(5, 2)] = t460;
+                m[(5, 3)] = t558;
+                m[(5, 4)] = t638;
+                m[(5, 5)] = t699;
+                m[(5, 6)] = t739;
+                m[(6, 1)] = t345;
+                m[(6, 2)] = t471;
+                m[(6, 3)] = t567;
+                m[(6, 4)] = t648;
+                m[(6, 5)] = t707;
+                m[(6, 6)] = t742;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t883;
+                m[(0, 1)] = t997;
+                m[(0, 2)] = t1133;
+                m[(0, 3)] = t1195;
+                m[(0, 4)] = t1238;
+                m[(0, 5)] = t1276;
+                m[(0, 6)] = t1305;
+                m[(1, 0)] = t884;
+                m[(1, 1)] = t998;
+                m[(1, 2)] = t1134;
+                m[(1, 3)] = t1196;
+                m[(1, 4)] = t1239;
+                m[(1, 5)] = t1277;
+                m[(1, 6)] = t1306;
+                m[(2, 0)] = t880;
+                m[(2, 1)] = t995;
+                m[(2, 2)] = t1131;
+                m[(2, 3)] = t1193;
+                m[(2, 4)] = t1236;
+                m[(2, 5)] = t1274;
+                m[(2, 6)] = t1296;
+                m[(3, 0)] = t885;
+                m[(3, 1)] = t999;
+                m[(3, 2)] = t1135;
+                m[(3, 3)] = t1197;
+                m[(3, 4)] = t1240;
+                m[(3, 5)] = t1278;
+                m[(3, 6)] = t1307;
+                m[(4, 0)] = t877;
+                m[(4, 1)] = t993;
+                m[(4, 2)] = t1129;
+                m[(4, 3)] = t1191;
+                m[(4, 4)] = t1234;
+                m[(4, 5)] = t1272;
+                m[(4, 6)] = t1294;
+                m[(5, 0)] = t847;
+                m[(5, 1)] = t971;
+                m[(5, 2)] = t1093;
+                m[(5, 3)] = t1174;
+                m[(5, 4)] = t1222;
+                m[(5, 5)] = t1260;
+                m[(5, 6)] = t1298;
+                m[(6, 0)] = t860;
+                m[(6, 1)] = t980;
+                m[(6, 2)] = t1121;
+                m[(6, 3)] = t1183;
+                m[(6, 4)] = t1227;
+                m[(6, 5)] = t1265;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 2053 additions, 2811 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = qd[0] * c1;
+        let t1 = t0 * t0;
+        let t2 = qd[1] * qd[1] + t1;
+        let t3 = qd[0] * s1;
+        let t4 = t3 * t0;
+        let t5 = qdd[1] + t4;
+        let t6 = qd[1] * s2;
+        let t7 = c2 * t0;
+        let t8 = t6 - t7;
+        let t9 = qd[2] - t3;
+        let t10 = qd[1] * t3;
+        let t11 = -qdd[0] * c1 + t10;
+        let t12 = qdd[1] * c2 - s2 * t11;
+        let t13 = -qd[2] * t8 + t12;
+        let t14 = t9 * t8 - t13;
+        let t15 = qd[1] * c2 + s2 * t0;
+        let t16 = c3 * t15;
+        let t17 = s3 * t8;
+        let t18 = t16 + t17;
+        let t19 = -qd[3] + t9;
+        let t20 = qdd[1] * s2;
+        let t21 = c2 * t11;
+        let t22 = qd[2] * t15;
+        let t23 = t20 + t21 + t22;
+        let t24 = -s3 * t13 + c3 * t23;
+        let t25 = -qd[3] * t18 + t24;
+        let t26 = t19 * t18 + t25;
+        let t27 = s4 * t18;
+        let t28 = s3 * t15;
+        let t29 = c3 * t8;
+        let t30 = -t28 + t29;
+        let t31 = c4 * t30;
+        let t32 = t27 + t31;
+        let t33 = c3 * t13;
+        let t34 = s3 * t23;
+        let t35 = qd[3] * t30;
+        let t36 = t35 + t33 + t34;
+        let t37 = c4 * t36 - s4 * t25;
+        let t38 = -qd[4] * t32 + t37;
+        let t39 = qd[4] + t19;
+        let t40 = t39 * t32;
+        let t41 = t40 - t38;
+        let t42 = qd[5] + t32;
+        let t43 = c4 * t18;
+        let t44 = s4 * t30;
+        let t45 = t43 - t44;
+        let t46 = c5 * t39 - s5 * t45;
+        let t47 = t46 * t46;
+        let t48 = t42 * t42 + t47;
+        let t49 = c6 * t46;
+        let t50 = s6 * t42;
+        let t51 = t50 + t49;
+        let t52 = c5 * t45;
+        let t53 = s5 * t39;
+        let t54 = t53 + t52;
+        let t55 = qd[6] + t54;
+        let t56 = s4 * t36;
+        let t57 = c4 * t25;
+        let t58 = qd[4] * t45;
+        let t59 = t58 + t56 + t57;
+        let t60 = qdd[5] + t59;
+        let t61 = qdd[0] * s1;
+        let t62 = qd[1] * t0;
+        let t63 = -t62;
+        let t64 = -t61 + t63;
+        let t65 = qdd[2] + t64;
+        let t66 = -qdd[3] + t65;
+        let t67 = qdd[4] + t66;
+        let t68 = c5 * t67 - s5 * t38;
+        let t69 = -qd[5] * t54 + t68;
+        let t70 = c6 * t60 - s6 * t69;
+        let t71 = -qd[6] * t51 + t70;
+        let t72 = h[3] * (t55 * t51 - t71);
+        let t73 = -h[13] * t48 + t72;
+        let t74 = s5 * t73;
+        let t75 = t54 * t46;
+        let t76 = t75 + t60;
+        let t77 = c6 * t42 - s6 * t46;
+        let t78 = t77 * t77;
+        let t79 = h[3] * (t55 * t55 + t78);
+        let t80 = c6 * t79;
+        let t81 = c5 * t38;
+        let t82 = s5 * t67;
+        let t83 = qd[5] * t46;
+        let t84 = t82 + t83 + t81;
+        let t85 = qdd[6] + t84;
+        let t86 = h[3] * (t51 * t77 + t85);
+        let t87 = -s6 * t86;
+        let t88 = -t80 + t87;
+        let t89 = h[13] * t76 + t88;
+        let t90 = c5 * t89;
+        let t91 = t90 + t74;
+        let t92 = h[17] * t41 + t91;
+        let t93 = h[6] * t26 + t92;
+        let t94 = h[9] * t14 + t93;
+        let t95 = t65 + t15 * t8;
+        let t96 = t30 * t30;
+        let t97 = t19 * t19 + t96;
+        let t98 = t45 * t32;
+        let t99 = t67 + t98;
+        let t100 = c5 * t73;
+        let t101 = -s5 * t89;
+        let t102 = t101 + t100;
+        let t103 = h[17] * t99 + t102;
+        let t104 = c4 * t103;
+        let t105 = t45 * t45;
+        let t106 = t39 * t39 + t105;
+        let t107 = t42 * t54;
+        let t108 = t107 - t69;
+        let t109 = -s6 * t79;
+        let t110 = c6 * t86;
+        let t111 = t109 + t110;
+        let t112 = h[13] * t108 + t111;
+        let t113 = -h[17] * t106 + t112;
+        let t114 = s4 * t113;
+        let t115 = -h[6] * t97 + t114 + t104;
+        let t116 = c3 * t115;
+        let t117 = -t66 + t18 * t30;
+        let t118 = -s4 * t103;
+        let t119 = c4 * t113;
+        let t120 = t119 + t118;
+        let t121 = h[6] * t117 + t120;
+        let t122 = -s3 * t121;
+        let t123 = t116 + t122;
+        let t124 = h[9] * t95 + t123;
+        let t125 = -s2 * t124;
+        let t126 = t15 * t15;
+        let t127 = t9 * t9 + t126;
+        let t128 = s3 * t115;
+        let t129 = c3 * t121;
+        let t130 = -h[9] * t127 + t128 + t129;
+        let t131 = c2 * t130;
+        let t132 = t131 + t125;
+        let t133 = c2 * t3;
+        let t134 = t61 + t62;
+        let t135 = -qd[2] * t133 - s2 * t134;
+        let t136 = t9 * t133 - t0 * t8 - t135;
+        let t137 = s2 * t3;
+        let t138 = -c3 * t137 + s3 * t133;
+        let t139 = -qd[2] * t137 + c2 * t134;
+        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
+        let t141 = t19 * t138 - t0 * t18 + t140;
+        let t142 = s3 * t137 + c3 * t133;
+        let t143 = s4 * t138 + c4 * t142;
+        let t144 = t39 * t143 - t0 * t32;
+        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
+        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
+        let t147 = t144 - t146;
+        let t148 = -c5 * t0;
+        let t149 = c4 * t138 - s4 * t142;
+        let t150 = t148 - s5 * t149;
+        let t151 = s6 * t143 + c6 * t150;
+        let t152 = -s5 * t0;
+        let t153 = t152 + c5 * t149;
+        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
+        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
+        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
+        let t157 = h[3] * (t55 * t151 + t153 * t51 - t156);
+        let t158 = 2.0 * t150 * t46;
+        let t159 = 2.0 * t143 * t42 + t158;
+        let t160 = -h[13] * t159 + t157;
+        let t161 = c6 * t143 - s6 * t150;
+        let t162 = h[3] * (2.0 * t153 * t55 + 2.0 * t161 * t77);
+        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
+        let t164 = h[3] * (t151 * t77 + t161 * t51 + t163);
+        let t165 = -c6 * t162 - s6 * t164;
+        let t166 = t153 * t46 + t150 * t54 + t155;
+        let t167 = h[13] * t166 + t165;
+        let t168 = s5 * t160 + c5 * t167;
+        let t169 = h[17] * t147 + t168;
+        let t170 = h[6] * t141 + t169;
+        let t171 = h[9] * t136 + t170;
+        let t172 = t3 * t3;
+        let t173 = t1 - t172;
+        let t174 = t11 - t137 * t8 + t133 * t15;
+        let t175 = 2.0 * t149 * t45;
+        let t176 = -2.0 * t0 * t39 + t175;
+        let t177 = -s6 * t162 + c6 * t164;
+        let t178 = t42 * t153 + t143 * t54;
+        let t179 = t178 - t154;
+        let t180 = h[13] * t179 + t177;
+        let t181 = -h[17] * t176 + t180;
+        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
+        let t183 = t11 + t149 * t32 + t143 * t45;
+        let t184 = c5 * t160 - s5 * t167;
+        let t185 = h[17] * t183 + t184;
+        let t186 = -h[6] * t182 + s4 * t181 + c4 * t185;
+        let t187 = -t11;
+        let t188 = t187 + t138 * t30 + t142 * t18;
+        let t189 = c4 * t181 - s4 * t185;
+        let t190 = h[6] * t188 + t189;
+        let t191 = c3 * t186 - s3 * t190;
+        let t192 = h[9] * t174 + t191;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
+        let t194 = -h[9] * t193 + s3 * t186 + c3 * t190;
+        let t195 = c2 * t194 - s2 * t192;
+        let t196 = c1 * (2.0 * h[25] * t4 + t171) - s1 * (-h[25] * t2 + t94)
+            - (s1 * (h[25] * t173 + t195) + c1 * (h[25] * t5 + t132));
+        let t197 = c2 * t124;
+        let t198 = s2 * t130;
+        let t199 = p.l2 * qd[0] * qd[0];
+        let t200 = qd[1] * h[27];
+        let t201 = qd[1] * h[26] - h[27] * t3;
+        let t202 = t3 * t201;
+        let t203 = h[7] * t9;
+        let t204 = h[23] * t9 - h[7] * t8;
+        let t205 = -t10;
+        let t206 = qdd[0] * p.l2;
+        let t207 = c1 * t206;
+        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
+        let t209 = h[21] * t19 - h[4] * t18;
+        let t210 = t30 * t209;
+        let t211 = h[18] * t39 + h[19] * t32;
+        let t212 = h[19] * t39;
+        let t213 = t208 + h[0] * t14;
+        let t214 = t213 + h[1] * t26;
+        let t215 = h[16] * t46;
+        let t216 = h[14] * t42 + h[15] * t54;
+        let t217 = t46 * t216;
+        let t218 = c6 * t69;
+        let t219 = s6 * t60;
+        let t220 = qd[6] * t77;
+        let t221 = h[2] * t55;
+        let t222 = h[12] * t77;
+        let t223 = t42 * t46;
+        let t224 = t39 * t45;
+        let t225 = -s1 * t206;
+        let t226 = 9.81 * c1;
+        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t228 = -s2 * t227;
+        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
+        let t230 = c2 * t229;
+        let t231 = t228 + t230;
+        let t232 = h[0] * t95 + t231;
+        let t233 = c3 * t232;
+        let t234 = c2 * t227;
+        let t235 = s2 * t229;
+        let t236 = -h[0] * t127 + t234 + t235;
+        let t237 = s3 * t236;
+        let t238 = -h[1] * t97 + t237 + t233;
+        let t239 = c4 * t238;
+        let t240 = -s3 * t232;
+        let t241 = c3 * t236;
+        let t242 = t240 + t241;
+        let t243 = h[1] * t117 + t242;
+        let t244 = -s4 * t243;
+        let t245 = t239 + t244;
+        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
+        let t247 = -s5 * t246;
+        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
+        let t249 = c5 * t248;
+        let t250 = t249 + t247;
+        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
+        let t252 = s4 * t238;
+        let t253 = c4 * t243;
+        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
+        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
+        let t256 = -0.5 * t77 * t221 + t51 * t222 + h[11] * t85
+            + 0.5 * h[2] * (t220 + t219 + t218) + h[3] * (c6 * t255 - s6 * t251);
+        let t257 = -t42 * t215 + t217 + h[15] * t60 - p.l13 * t88 + t256;
+        let t258 = c5 * t257;
+        let t259 = h[15] * t42;
+        let t260 = h[11] * t55 + 0.5 * h[2] * t51;
+        let t261 = t77 * t260;
+        let t262 = -t55 * t222 + t261 + 0.5 * h[2] * t85;
+        let t263 = c6 * t262;
+        let t264 = c5 * t246;
+        let t265 = s5 * t248;
+        let t266 = -h[3] * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
+        let t267 = 0.5 * t55 * t221 - t51 * t260 + h[12] * t71 + t266;
+        let t268 = -s6 * t267;
+        let t269 = t42 * t259 - t54 * t216 + h[16] * t69 - h[13] * t254 + t263 + t268;
+        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
+        let t271 = -s5 * t270;
+        let t272 = t39 * t212 - t32 * t211 - h[17] * t214 + h[20] * t38 + t271 + t258;
+        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
+        let t274 = c4 * t273;
+        let t275 = h[20] * t45;
+        let t276 = t45 * t211;
+        let t277 = s6 * t262;
+        let t278 = c6 * t267;
+        let t279 = -t46 * t259 + t54 * t215 + h[14] * t60 + h[15] * t84 + t277
+            + h[13] * t250 + t278;
+        let t280 = h[19] * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
+        let t281 = s4 * t280;
+        let t282 = -h[4] * t66 - t210 + h[22] * t36 + t281 + t274;
+        let t283 = c3 * t282;
+        let t284 = h[4] * t19;
+        let t285 = -t284;
+        let t286 = t285 + h[22] * t18;
+        let t287 = -s4 * t273;
+        let t288 = c4 * t280;
+        let t289 = t18 * t209 - t19 * t286 + h[6] * t213 + h[1] * t92 + t288 + t287;
+        let t290 = -s3 * t289;
+        let t291 = -t9 * t203 - t8 * t204 - h[9] * t208 + h[24] * t13 + t290 + t283;
+        let t292 = -h[0] * t93 + t291;
+        let t293 = -s2 * t292;
+        let t294 = h[24] * t15;
+        let t295 = t15 * t204;
+        let t296 = s3 * t282;
+        let t297 = c3 * t289;
+        let t298 = -h[7] * t65 - t9 * t294 + t295 + t297 + t296;
+        let t299 = c2 * t298;
+        let t300 = qd[1] * t200 - h[25] * t199 + h[28] * t11 + t202 + p.l5 * t94 + t299
+            + t293;
+        let t301 = t0 * t201;
+        let t302 = -h[18] * t0;
+        let t303 = t302 + h[19] * t143;
+        let t304 = h[20] * t149;
+        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
+        let t306 = t305 + h[0] * t136;
+        let t307 = t306 + h[1] * t141;
+        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
+        let t309 = -9.81 * s1 - t207;
+        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
+        let t311 = p.l4 * (t63 - t134);
+        let t312 = -h[0] * t193 + s2 * t311 + c2 * t310;
+        let t313 = c2 * t311 - s2 * t310;
+        let t314 = h[0] * t174 + t313;
+        let t315 = -h[1] * t182 + s3 * t312 + c3 * t314;
+        let t316 = c3 * t312 - s3 * t314;
+        let t317 = h[1] * t188 + t316;
+        let t318 = c4 * t315 - s4 * t317;
+        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
+        let t320 = -h[3]
+            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
+        let t321 = h[2] * t153;
+        let t322 = h[11] * t153 + 0.5 * h[2] * t151;
+        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
+            + h[12] * t156 + t320;
+        let t324 = c5 * t308 - s5 * t319;
+        let t325 = h[16] * t150;
+        let t326 = h[15] * t143;
+        let t327 = h[12] * t161;
+        let t328 = t77 * t322 + 0.5 * h[2] * t163 + t161 * t260
+            - (t55 * t327 + t153 * t222);
+        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + h[14] * t155
+            + h[15] * t163 + h[13] * t324 + s6 * t328;
+        let t330 = p.l12 * t165 + t329 + c6 * t323;
+        let t331 = h[19] * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
+            + t330;
+        let t332 = -p.l11 * t184 + t331;
+        let t333 = -h[21] * t0;
+        let t334 = t333 - h[4] * t138;
+        let t335 = h[4] * t0;
+        let t336 = t335 + h[22] * t138;
+        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
+        let t338 = h[14] * t143 + h[15] * t153;
+        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + h[16] * t154
+            - h[13] * t337 + c6 * t328;
+        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
+        let t341 = h[19] * t0;
+        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
+        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
+        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
+            + h[11] * t163 + 0.5 * h[2] * (qd[6] * t161 + s6 * t155 + c6 * t154);
+        let t345 = t344 + h[3] * (c6 * t343 - t342);
+        let t346 = t46 * t338 + h[15] * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
+            - p.l13 * t165 + t345;
+        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - h[17] * t307
+            + h[20] * t146 + c5 * t346;
+        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
+        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + h[6] * t306
+            - s4 * t348;
+        let t350 = h[1] * t169 + c4 * t332 + t349;
+        let t351 = -h[23] * t0;
+        let t352 = t351 - h[7] * t133;
+        let t353 = h[24] * t137;
+        let t354 = -h[4] * t11 - (t30 * t334 + t142 * t209) + h[22] * t145 + s4 * t332
+            + c4 * t348;
+        let t355 = -h[7] * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
+            + s3 * t354;
+        let t356 = c3 * t350 + t355;
+        let t357 = h[27] * t0;
+        let t358 = h[7] * t0;
+        let t359 = -(-t9 * t358 - t0 * t203) + h[24] * t135 - h[9] * t305
+            - (t8 * t352 + t133 * t204);
+        let t360 = t359 - h[0] * t170 + c3 * t354 - s3 * t350;
+        let t361 = -t3 * t357 + h[28] * t134 + t301 + p.l5 * t171 + c2 * t356
+            - s2 * t360;
+        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
+            - s1 * (-p.l4 * (t198 + t197) + t300);
+        let t363 = h[28] * t0;
+        let t364 = s5 * t257;
+        let t365 = c5 * t270;
+        let t366 = h[18] * t67 - t212 * t45 + t32 * t275 + h[19] * t59 + h[17] * t245
+            + t365 + t364;
+        let t367 = h[21] * t66 + t30 * t286 - h[4] * t36 - h[6] * t242 + p.l10 * t102
+            - h[1] * t120 + t366;
+        let t368 = t15 * t203 + t8 * t294 + h[23] * t65 - h[7] * t23 + h[9] * t231 + t367
+            + h[0] * t123;
+        let t369 = h[28] * t3;
+        let t370 = h[18] * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
+            + h[19] * t155 + h[17] * t318;
+        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
+        let t372 = h[21] * t11 + t30 * t336 + t142 * t286 - h[4] * t145 - h[6] * t316
+            - h[1] * t189 + t371;
+        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + h[23] * t11 + t133 * t294
+            - h[7] * t139 + h[9] * t313 + t372;
+        let t374 = h[0] * t191 + t373;
+        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
+        let t376 = s1 * t375
+            + c1 * (qdd[1] * h[27] + qd[1] * t363 - t301 + t368 - p.l5 * t132);
+        let t377 = -(t376 - p.l2 * t196 + t362);
+        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + h[25] * t309 + h[27] * t11
+            + c2 * t360;
+        let t379 = p.l4 * t195 + s2 * t356 + t378;
+        let t380 = -t372;
+        let t381 = -t20 - t21 - t22;
+        let t382 = t9 * t15 - t381;
+        let t383 = -t6 + t7;
+        let t384 = t28 + c3 * t383;
+        let t385 = qd[2] * t383 + t12;
+        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
+        let t387 = t19 * t384 + t386;
+        let t388 = t16 - s3 * t383;
+        let t389 = s4 * t384 + c4 * t388;
+        let t390 = t39 * t389;
+        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
+        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
+        let t393 = t390 - t392;
+        let t394 = c4 * t384 - s4 * t388;
+        let t395 = s5 * t394;
+        let t396 = s6 * t389 - c6 * t395;
+        let t397 = c5 * t394;
+        let t398 = -qd[5] * t397 - s5 * t392;
+        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
+        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
+        let t401 = h[3] * (t55 * t396 + t397 * t51 - t400);
+        let t402 = -2.0 * t395 * t46;
+        let t403 = 2.0 * t389 * t42 + t402;
+        let t404 = -h[13] * t403 + t401;
+        let t405 = c6 * t389 + s6 * t395;
+        let t406 = h[3] * (2.0 * t397 * t55 + 2.0 * t405 * t77);
+        let t407 = -qd[5] * t395 + c5 * t392;
+        let t408 = h[3] * (t396 * t77 + t405 * t51 + t407);
+        let t409 = -c6 * t406 - s6 * t408;
+        let t410 = t397 * t46 - t395 * t54 + t399;
+        let t411 = h[13] * t410 + t409;
+        let t412 = s5 * t404 + c5 * t411;
+        let t413 = h[17] * t393 + t412;
+        let t414 = h[6] * t387 + t413;
+        let t415 = h[9] * t382 + t414;
+        let t416 = t126 + t8 * t383;
+        let t417 = t45 * t394;
+        let t418 = -s6 * t406 + c6 * t408;
+        let t419 = t42 * t397 + t389 * t54;
+        let t420 = t419 - t398;
+        let t421 = h[13] * t420 + t418;
+        let t422 = -2.0 * h[17] * t417 + t421;
+        let t423 = t30 * t388;
+        let t424 = t32 * t394 + t45 * t389;
+        let t425 = c5 * t404 - s5 * t411;
+        let t426 = h[17] * t424 + t425;
+        let t427 = -2.0 * h[6] * t423 + s4 * t422 + c4 * t426;
+        let t428 = t30 * t384 + t18 * t388;
+        let t429 = c4 * t422 - s4 * t426;
+        let t430 = h[6] * t428 + t429;
+        let t431 = c3 * t427 - s3 * t430;
+        let t432 = h[9] * t416 + t431;
+        let t433 = t15 * t383;
+        let t434 = -2.0 * h[9] * t433 + s3 * t427 + c3 * t430;
+        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
+        let t436 = h[7] * t15;
+        let t437 = h[0] * t382;
+        let t438 = h[19] * t389;
+        let t439 = h[20] * t394;
+        let t440 = t437 + h[1] * t387;
+        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
+        let t442 = -2.0 * h[0] * t433 + t228 + t230;
+        let t443 = -t234 - t235;
+        let t444 = h[0] * t416 + t443;
+        let t445 = -2.0 * h[1] * t423 + s3 * t442 + c3 * t444;
+        let t446 = -s3 * t444 + c3 * t442;
+        let t447 = h[1] * t428 + t446;
+        let t448 = c4 * t445 - s4 * t447;
+        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
+        let t450 = -h[3]
+            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
+        let t451 = h[2] * t397;
+        let t452 = h[11] * t397 + 0.5 * h[2] * t396;
+        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
+            + h[12] * t400 + t450;
+        let t454 = c5 * t441 - s5 * t449;
+        let t455 = h[16] * t395;
+        let t456 = h[15] * t389;
+        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + h[14] * t399
+            + h[15] * t407 + h[13] * t454;
+        let t458 = h[12] * t405;
+        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
+            + 0.5 * h[2] * t407;
+        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
+        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
+        let t462 = h[4] * t384;
+        let t463 = h[22] * t384;
+        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
+        let t465 = h[14] * t389 + h[15] * t397;
+        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + h[16] * t398
+            - h[13] * t464 + c6 * t459;
+        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
+        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
+        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
+        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
+            + h[11] * t407 + 0.5 * h[2] * (qd[6] * t405 + s6 * t399 + c6 * t398);
+        let t471 = t470 + h[3] * (c6 * t469 - s6 * t468);
+        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + h[15] * t399
+            + t471;
+        let t473 = -p.l13 * t409 + t472;
+        let t474 = -(t32 * t438 + t389 * t211) - h[17] * t440 + h[20] * t392 - s5 * t467
+            + c5 * t473;
+        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
+        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + h[6] * t437 + c4 * t461
+            - s4 * t475;
+        let t477 = h[1] * t413 + t476;
+        let t478 = h[24] * t383;
+        let t479 = -(-t30 * t462 + t388 * t209) + h[22] * t391 + s4 * t461 + c4 * t475;
+        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
+        let t481 = h[24] * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
+        let t482 = -h[0] * t414 + t481;
+        let t483 = c1
+            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
+                + c2 * t480 - (c2 * t292 + s2 * t482));
+        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + h[19] * t399 + h[17] * t448
+            + c5 * t467 + s5 * t473;
+        let t485 = p.l10 * t425 + t484;
+        let t486 = t30 * t463 + t388 * t286 - h[4] * t391 - h[6] * t446 - h[1] * t429
+            + t485;
+        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - h[7] * t385 + h[9] * t443
+            + h[0] * t431 + t486;
+        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
+        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
+        let t490 = -t486;
+        let t491 = -t35 - t33 - t34;
+        let t492 = t19 * t30 + t491;
+        let t493 = -t17 - t16;
+        let t494 = t44 + c4 * t493;
+        let t495 = t39 * t494;
+        let t496 = qd[3] * t493 + t24;
+        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
+        let t498 = t495 - t497;
+        let t499 = t31 - s4 * t493;
+        let t500 = s5 * t499;
+        let t501 = s6 * t494 - c6 * t500;
+        let t502 = c5 * t499;
+        let t503 = -qd[5] * t502 - s5 * t497;
+        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
+        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
+        let t506 = h[3] * (t55 * t501 + t502 * t51 - t505);
+        let t507 = -2.0 * t500 * t46;
+        let t508 = 2.0 * t494 * t42 + t507;
+        let t509 = -h[13] * t508 + t506;
+        let t510 = c6 * t494 + s6 * t500;
+        let t511 = h[3] * (2.0 * t502 * t55 + 2.0 * t510 * t77);
+        let t512 = -qd[5] * t500 + c5 * t497;
+        let t513 = h[3] * (t501 * t77 + t510 * t51 + t512);
+        let t514 = -c6 * t511 - s6 * t513;
+        let t515 = t502 * t46 - t500 * t54 + t504;
+        let t516 = h[13] * t515 + t514;
+        let t517 = s5 * t509 + c5 * t516;
+        let t518 = h[17] * t498 + t517;
+        let t519 = h[6] * t492 + t518;
+        let t520 = t45 * t499;
+        let t521 = -s6 * t511 + c6 * t513;
+        let t522 = t42 * t502 + t494 * t54;
+        let t523 = t522 - t503;
+        let t524 = h[13] * t523 + t521;
+        let t525 = -2.0 * h[17] * t520 + t524;
+        let t526 = t30 * t493;
+        let t527 = t32 * t499 + t45 * t494;
+        let t528 = c5 * t509 - s5 * t516;
+        let t529 = h[17] * t527 + t528;
+        let t530 = -2.0 * h[6] * t526 + s4 * t525 + c4 * t529;
+        let t531 = t96 + t18 * t493;
+        let t532 = c4 * t525 - s4 * t529;
+        let t533 = h[6] * t531 + t532;
+        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
+        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
+        let t536 = c2 * t535 - s2 * t534;
+        let t537 = h[4] * t30;
+        let t538 = h[22] * t30;
+        let t539 = h[19] * t494;
+        let t540 = h[20] * t499;
+        let t541 = h[1] * t492;
+        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
+        let t543 = -2.0 * h[1] * t526 + t241 + t240;
+        let t544 = -t233 - t237;
+        let t545 = h[1] * t531 + t544;
+        let t546 = c4 * t543 - s4 * t545;
+        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
+        let t548 = -h[3]
+            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
+        let t549 = h[2] * t502;
+        let t550 = h[11] * t502 + 0.5 * h[2] * t501;
+        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
+            + h[12] * t505 + t548;
+        let t552 = c5 * t542 - s5 * t547;
+        let t553 = h[16] * t500;
+        let t554 = h[15] * t494;
+        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + h[14] * t504
+            + h[15] * t512 + h[13] * t552;
+        let t556 = h[12] * t510;
+        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
+            + 0.5 * h[2] * t512;
+        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
+        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
+        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
+        let t561 = h[14] * t494 + h[15] * t502;
+        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + h[16] * t503
+            - h[13] * t560 + c6 * t557;
+        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
+        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
+        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
+        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
+            + h[11] * t512 + 0.5 * h[2] * (qd[6] * t510 + s6 * t504 + c6 * t503);
+        let t567 = t566 + h[3] * (c6 * t565 - s6 * t564);
+        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + h[15] * t504
+            + t567;
+        let t569 = -p.l13 * t514 + t568;
+        let t570 = -(t32 * t539 + t494 * t211) - h[17] * t541 + h[20] * t497 - s5 * t563
+            + c5 * t569;
+        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
+        let t572 = -t18 * t537 - t19 * t538 + t210 + h[1] * t518 + c4 * t559 - s4 * t571;
+        let t573 = -(-t30 * t537 + t493 * t209) + h[22] * t496 + s4 * t559 + c4 * t571;
+        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
+        let t575 = -h[0] * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
+        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + h[19] * t504 + h[17] * t546
+            + c5 * t563 + s5 * t569;
+        let t577 = p.l10 * t528 + t576;
+        let t578 = t30 * t538 + t493 * t286 - h[4] * t496 - h[6] * t544 - h[1] * t532
+            + t577;
+        let t579 = t578 + h[0] * t534;
+        let t580 = s1 * (t579 - p.l5 * t536)
+            + c1
+                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
+        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
+        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
+        let t583 = -t578;
+        let t584 = -t58 - t56 - t57;
+        let t585 = t224 - t584;
+        let t586 = s6 * t45;
+        let t587 = -t27;
+        let t588 = t587 - t31;
+        let t589 = s5 * t588;
+        let t590 = t586 - c6 * t589;
+        let t591 = c5 * t588;
+        let t592 = -qd[5] * t591 - s5 * t584;
+        let t593 = qd[4] * t588 + t37;
+        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
+        let t595 = h[3] * (t55 * t590 + t591 * t51 - t594);
+        let t596 = -2.0 * t589 * t46;
+        let t597 = 2.0 * t45 * t42 + t596;
+        let t598 = -h[13] * t597 + t595;
+        let t599 = c6 * t45;
+        let t600 = t599 + s6 * t589;
+        let t601 = h[3] * (2.0 * t591 * t55 + 2.0 * t600 * t77);
+        let t602 = -qd[5] * t589 + c5 * t584;
+        let t603 = h[3] * (t590 * t77 + t600 * t51 + t602);
+        let t604 = -c6 * t601 - s6 * t603;
+        let t605 = t591 * t46 - t589 * t54 + t593;
+        let t606 = h[13] * t605 + t604;
+        let t607 = s5 * t598 + c5 * t606;
+        let t608 = h[17] * t585 + t607;
+        let t609 = t45 * t588;
+        let t610 = -s6 * t601 + c6 * t603;
+        let t611 = t42 * t591 + t45 * t54;
+        let t612 = t611 - t592;
+        let t613 = h[13] * t612 + t610;
+        let t614 = -2.0 * h[17] * t609 + t613;
+        let t615 = t105 + t32 * t588;
+        let t616 = c5 * t598 - s5 * t606;
+        let t617 = h[17] * t615 + t616;
+        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
+        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
+        let t620 = c3 * t618 - s3 * t619;
+        let t621 = s3 * t618 + c3 * t619;
+        let t622 = -s2 * t620 + c2 * t621;
+        let t623 = h[19] * t45;
+        let t624 = h[20] * t588;
+        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
+        let t626 = -t252 - t253;
+        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
+        let t628 = -h[3]
+            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
+        let t629 = h[2] * t591;
+        let t630 = h[11] * t591 + 0.5 * h[2] * t590;
+        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
+            + h[12] * t594 + t628;
+        let t632 = h[15] * t45;
+        let t633 = c5 * t625 - s5 * t627;
+        let t634 = h[16] * t589;
+        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + h[14] * t593
+            + h[15] * t602 + h[13] * t633;
+        let t636 = h[12] * t600;
+        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
+            + 0.5 * h[2] * t602;
+        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
+        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
+        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
+        let t641 = h[14] * t45;
+        let t642 = t641 + h[15] * t591;
+        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + h[16] * t592
+            - h[13] * t640 + c6 * t637;
+        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
+        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
+        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
+        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
+            + h[11] * t602 + 0.5 * h[2] * (qd[6] * t600 + s6 * t593 + c6 * t592);
+        let t648 = t647 + h[3] * (c6 * t646 - s6 * t645);
+        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + h[15] * t593
+            + t648;
+        let t650 = -p.l13 * t604 + t649;
+        let t651 = -(t32 * t623 + t276) + h[20] * t584 + p.l11 * t613 - s5 * t644
+            + c5 * t650;
+        let t652 = -p.l10 * t607 + t651;
+        let t653 = h[1] * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
+        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
+        let t655 = c3 * t653 + s3 * t654;
+        let t656 = -h[0] * t608 - s3 * t653 + c3 * t654;
+        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + h[19] * t593 + h[17] * t626
+            + c5 * t644 + s5 * t650;
+        let t658 = p.l10 * t616 + t657;
+        let t659 = -h[1] * t619 + t658;
+        let t660 = t659 + h[0] * t620;
+        let t661 = s1 * (t660 - p.l5 * t622)
+            + c1
+                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
+        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
+        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
+        let t664 = -t659;
+        let t665 = -t53 - t52;
+        let t666 = c6 * t665;
+        let t667 = -t82 - t83 - t81;
+        let t668 = -qd[6] * t666 - s6 * t667;
+        let t669 = h[3] * (t55 * t666 + t46 * t51 - t668);
+        let t670 = t46 * t665;
+        let t671 = -2.0 * h[13] * t670 + t669;
+        let t672 = s6 * t665;
+        let t673 = h[3] * (2.0 * t46 * t55 - 2.0 * t672 * t77);
+        let t674 = qd[5] * t665 + t68;
+        let t675 = h[3] * (t666 * t77 - t672 * t51 + t674);
+        let t676 = -c6 * t673 - s6 * t675;
+        let t677 = t47 + t54 * t665;
+        let t678 = h[13] * t677 + t676;
+        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
+        let t680 = -s6 * t673 + c6 * t675;
+        let t681 = t223 - t667;
+        let t682 = h[13] * t681 + t680;
+        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
+        let t684 = s4 * t682 + c4 * t683;
+        let t685 = c4 * t682 - s4 * t683;
+        let t686 = c3 * t684 - s3 * t685;
+        let t687 = c3 * t685 + s3 * t684;
+        let t688 = -s2 * t686 + c2 * t687;
+        let t689 = h[2] * t46;
+        let t690 = -h[3] * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
+        let t691 = h[11] * t46;
+        let t692 = t691 + 0.5 * h[2] * t666;
+        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
+            + h[12] * t668 + t690;
+        let t694 = -t265 - t264;
+        let t695 = h[16] * t665;
+        let t696 = h[12] * t672;
+        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
+            + 0.5 * h[2] * t674;
+        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + h[15] * t674 + s6 * t697
+            + h[13] * t694 + c6 * t693;
+        let t699 = p.l12 * t676 + t698;
+        let t700 = t699 - p.l11 * t683;
+        let t701 = h[15] * t46;
+        let t702 = -(t54 * t701 + t217) + h[16] * t667 + c6 * t697 + p.l13 * t669
+            - s6 * t693;
+        let t703 = -p.l12 * t680 + t702;
+        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
+        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
+        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
+            + h[11] * t674 + 0.5 * h[2] * (-qd[6] * t672 + c6 * t667);
+        let t707 = t706 + h[3] * t705;
+        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
+        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
+        let t710 = h[1] * t679 + c4 * t700 - s4 * t709;
+        let t711 = s4 * t700 + c4 * t709;
+        let t712 = c3 * t710 + s3 * t711;
+        let t713 = -h[0] * t679 - s3 * t710 + c3 * t711;
+        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
+        let t715 = -h[1] * t685 + t714;
+        let t716 = h[0] * t686 + t715;
+        let t717 = s1 * (-p.l5 * t688 + t716)
+            + c1
+                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
+        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
+        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
+        let t720 = -t715;
+        let t721 = -t220 - t219 - t218;
+        let t722 = h[3] * (t55 * t77 - t721);
+        let t723 = -t50 - t49;
+        let t724 = h[3] * t77 * t723;
+        let t725 = h[3] * (t78 + t51 * t723);
+        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
+        let t727 = s5 * t722 + c5 * t726;
+        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
+        let t729 = c5 * t722 - s5 * t726;
+        let t730 = s4 * t728 + c4 * t729;
+        let t731 = c4 * t728 - s4 * t729;
+        let t732 = c3 * t730 - s3 * t731;
+        let t733 = c3 * t731 + s3 * t730;
+        let t734 = -s2 * t732 + c2 * t733;
+        let t735 = h[2] * t77;
+        let t736 = -(0.5 * t51 * t735 + t261) + h[12] * t721;
+        let t737 = h[12] * t723;
+        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
+        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
+        let t740 = -p.l11 * t729 + t739;
+        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
+        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
+            + 0.5 * h[2] * (qd[6] * t723 + t70) + h[3] * (-s6 * t255 - c6 * t251);
+        let t743 = -p.l13 * t726 + t742;
+        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
+        let t745 = h[1] * t727 + c4 * t740 - s4 * t744;
+        let t746 = s4 * t740 + c4 * t744;
+        let t747 = c3 * t745 + s3 * t746;
+        let t748 = -h[0] * t727 - s3 * t745 + c3 * t746;
+        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
+        let t750 = -h[1] * t731 + t749;
+        let t751 = h[0] * t732 + t750;
+        let t752 = s1 * (-p.l5 * t734 + t751)
+            + c1
+                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
+        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
+        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
+        let t755 = -t750;
+        let t756 = c1 * t0;
+        let t757 = s1 * t0 + c1 * t3;
+        let t758 = c1 * c2;
+        let t759 = qd[1] * s1;
+        let t760 = qd[2] * t758 - s2 * t759;
+        let t761 = -t758 * t9 - t760 - s1 * t8;
+        let t762 = c1 * s2;
+        let t763 = c3 * t762 - s3 * t758;
+        let t764 = qd[2] * t762 + c2 * t759;
+        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
+        let t766 = t19 * t763 + t765 - s1 * t18;
+        let t767 = -s3 * t762 - c3 * t758;
+        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
+        let t769 = s4 * t763 + c4 * t767;
+        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
+        let t771 = t39 * t769 - s1 * t32;
+        let t772 = t771 - t770;
+        let t773 = c4 * t763 - s4 * t767;
+        let t774 = -s1 * c5 - s5 * t773;
+        let t775 = 2.0 * t774 * t46;
+        let t776 = 2.0 * t769 * t42 + t775;
+        let t777 = -s1 * s5 + c5 * t773;
+        let t778 = s6 * t769 + c6 * t774;
+        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
+        let t780 = qd[1] * c1;
+        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
+        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
+        let t783 = h[3] * (t778 * t55 + t777 * t51 - t782);
+        let t784 = -h[13] * t776 + t783;
+        let t785 = t779 + t777 * t46 + t774 * t54;
+        let t786 = c6 * t769 - s6 * t774;
+        let t787 = h[3] * (2.0 * t777 * t55 + 2.0 * t786 * t77);
+        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
+        let t789 = h[3] * (t788 + t778 * t77 + t786 * t51);
+        let t790 = -c6 * t787 - s6 * t789;
+        let t791 = h[13] * t785 + t790;
+        let t792 = s5 * t784 + c5 * t791;
+        let t793 = h[17] * t772 + t792;
+        let t794 = h[6] * t766 + t793;
+        let t795 = h[9] * t761 + t794;
+        let t796 = -t780;
+        let t797 = t796 + t762 * t8 - t758 * t15;
+        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
+        let t799 = 2.0 * t773 * t45;
+        let t800 = -2.0 * s1 * t39 + t799;
+        let t801 = t777 * t42 + t769 * t54;
+        let t802 = t801 - t781;
+        let t803 = -s6 * t787 + c6 * t789;
+        let t804 = h[13] * t802 + t803;
+        let t805 = -h[17] * t800 + t804;
+        let t806 = t796 + t773 * t32 + t769 * t45;
+        let t807 = c5 * t784 - s5 * t791;
+        let t808 = h[17] * t806 + t807;
+        let t809 = -h[6] * t798 + s4 * t805 + c4 * t808;
+        let t810 = t780 + t763 * t30 + t767 * t18;
+        let t811 = c4 * t805 - s4 * t808;
+        let t812 = h[6] * t810 + t811;
+        let t813 = c3 * t809 - s3 * t812;
+        let t814 = h[9] * t797 + t813;
+        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
+        let t816 = -h[9] * t815 + s3 * t809 + c3 * t812;
+        let t817 = c2 * t816 - s2 * t814;
+        let t818 = -p.l2
+            * (c1 * (-2.0 * h[25] * t756 + t795) - s1 * (h[25] * t757 + t817));
+        let t819 = qd[0] * p.l2;
+        let t820 = s1 * h[27];
+        let t821 = h[20] * t773;
+        let t822 = -s1 * h[18] + h[19] * t769;
+        let t823 = h[2] * t777;
+        let t824 = h[11] * t777 + 0.5 * h[2] * t778;
+        let t825 = p.l4 * t756;
+        let t826 = -2.0 * t825 + h[0] * t761;
+        let t827 = t826 + h[1] * t766;
+        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
+        let t829 = p.l4 * t757;
+        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
+        let t831 = c2 * t829 - h[0] * t815 + s2 * t830;
+        let t832 = -s2 * t829 + c2 * t830;
+        let t833 = h[0] * t797 + t832;
+        let t834 = -h[1] * t798 + s3 * t831 + c3 * t833;
+        let t835 = c3 * t831 - s3 * t833;
+        let t836 = h[1] * t810 + t835;
+        let t837 = c4 * t834 - s4 * t836;
+        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
+        let t839 = -h[3]
+            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
+        let t840 = 0.5 * (t823 * t55 + t777 * t221) + h[12] * t782
+            - (t51 * t824 + t778 * t260) + t839;
+        let t841 = h[16] * t774;
+        let t842 = h[15] * t769;
+        let t843 = c5 * t828 - s5 * t838;
+        let t844 = h[12] * t786;
+        let t845 = 0.5 * h[2] * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
+            + t786 * t260;
+        let t846 = t841 * t54 + h[14] * t779 - (t774 * t259 + t842 * t46) + t777 * t215
+            + h[15] * t788 + s6 * t845 + h[13] * t843;
+        let t847 = p.l12 * t790 + t846 + c6 * t840;
+        let t848 = -h[19] * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
+            + t847;
+        let t849 = -p.l11 * t807 + t848;
+        let t850 = s1 * h[4] + h[22] * t763;
+        let t851 = -s1 * h[21] - h[4] * t763;
+        let t852 = h[14] * t769 + h[15] * t777;
+        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
+        let t854 = t842 * t42 + t769 * t259 + h[16] * t781 - (t54 * t852 + t777 * t216)
+            - h[13] * t853 + c6 * t845;
+        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
+        let t856 = s1 * h[19];
+        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
+        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
+        let t859 = t844 * t51 + h[11] * t788 + t778 * t222
+            - 0.5 * (t786 * t221 + t823 * t77)
+            + 0.5 * h[2] * (qd[6] * t786 + s6 * t779 + c6 * t781);
+        let t860 = t859 + h[3] * (c6 * t858 - t857);
+        let t861 = t46 * t852 + h[15] * t779 - (t42 * t841 + t769 * t215) + t774 * t216
+            - p.l13 * t790 + t860;
+        let t862 = -t856 * t39 - s1 * t212 + h[20] * t770 - h[17] * t827
+            - (t32 * t822 + t769 * t211) + c5 * t861;
+        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
+        let t864 = t18 * t851 + h[6] * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
+            - s4 * t863;
+        let t865 = h[1] * t793 + c4 * t849 + t864;
+        let t866 = h[24] * t762;
+        let t867 = -s1 * h[23] + h[7] * t758;
+        let t868 = h[4] * t780 + h[22] * t768 - (t30 * t851 + t767 * t209) + s4 * t849
+            + c4 * t863;
+        let t869 = h[7] * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
+            + s3 * t868;
+        let t870 = c3 * t865 + t869;
+        let t871 = s1 * h[7];
+        let t872 = 2.0 * h[9] * t825 + h[24] * t760 - (-t871 * t9 - s1 * t203)
+            - (t8 * t867 - t758 * t204);
+        let t873 = t872 - h[0] * t794 + c3 * t868 - s3 * t865;
+        let t874 = -2.0 * h[25] * t819 + h[28] * t759 - t3 * t820 + s1 * t201 + c2 * t870
+            - s2 * t873;
+        let t875 = c1 * h[28];
+        let t876 = -h[18] * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
+            + h[19] * t779 + h[17] * t837;
+        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
+        let t878 = -h[21] * t780 + t30 * t850 - h[4] * t768 + t767 * t286 - h[6] * t835
+            - h[1] * t811 + t877;
+        let t879 = -h[23] * t780 + t762 * t203 - t871 * t15 + t866 * t8 - h[7] * t764
+            - t758 * t294 + h[9] * t832 + t878;
+        let t880 = h[0] * t813 + t879;
+        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
+        let t882 = s1 * t881
+            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
+        let t883 = -(t818 + t882);
+        let t884 = -h[27] * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
+            + s2 * t870 + c2 * t873;
+        let t885 = -t878;
+        let t886 = -qd[2] * s2 - t137;
+        let t887 = s2 * t9 - t886;
+        let t888 = c2 * c3 + s2 * s3;
+        let t889 = qd[2] * c2 + t133;
+        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
+        let t891 = t888 * t19 + t890;
+        let t892 = -c2 * s3 + s2 * c3;
+        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
+        let t894 = s4 * t888 + c4 * t892;
+        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
+        let t896 = t39 * t894;
+        let t897 = t896 - t895;
+        let t898 = c4 * t888 - s4 * t892;
+        let t899 = s5 * t898;
+        let t900 = -2.0 * t899 * t46;
+        let t901 = 2.0 * t894 * t42 + t900;
+        let t902 = c5 * t898;
+        let t903 = s6 * t894 - c6 * t899;
+        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
+        let t905 = t148 - qd[5] * t902 - s5 * t895;
+        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
+        let t907 = h[3] * (t903 * t55 + t902 * t51 - t906);
+        let t908 = -h[13] * t901 + t907;
+        let t909 = t904 + t902 * t46 - t899 * t54;
+        let t910 = c6 * t894 + s6 * t899;
+        let t911 = h[3] * (2.0 * t902 * t55 + 2.0 * t910 * t77);
+        let t912 = t152 - qd[5] * t899 + c5 * t895;
+        let t913 = h[3] * (t912 + t903 * t77 + t910 * t51);
+        let t914 = -c6 * t911 - s6 * t913;
+        let t915 = h[13] * t909 + t914;
+        let t916 = s5 * t908 + c5 * t915;
+        let t917 = h[17] * t897 + t916;
+        let t918 = h[6] * t891 + t917;
+        let t919 = h[9] * t887 + t918;
+        let t920 = -t0;
+        let t921 = t920 + c2 * t8 + s2 * t15;
+        let t922 = t892 * t30;
+        let t923 = t898 * t45;
+        let t924 = t902 * t42 + t894 * t54;
+        let t925 = t924 - t905;
+        let t926 = -s6 * t911 + c6 * t913;
+        let t927 = h[13] * t925 + t926;
+        let t928 = -2.0 * h[17] * t923 + t927;
+        let t929 = t920 + t898 * t32 + t894 * t45;
+        let t930 = c5 * t908 - s5 * t915;
+        let t931 = h[17] * t929 + t930;
+        let t932 = -2.0 * h[6] * t922 + s4 * t928 + c4 * t931;
+        let t933 = t0 + t888 * t30 + t892 * t18;
+        let t934 = c4 * t928 - s4 * t931;
+        let t935 = h[6] * t933 + t934;
+        let t936 = c3 * t932 - s3 * t935;
+        let t937 = h[9] * t921 + t936;
+        let t938 = c2 * t15;
+        let t939 = -2.0 * h[9] * t938 + s3 * t932 + c3 * t935;
+        let t940 = c2 * t939 - s2 * t937;
+        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t919) - s1 * t940);
+        let t942 = s2 * h[7];
+        let t943 = c2 * h[24];
+        let t944 = qd[1] * p.l4;
+        let t945 = -2.0 * t944 + h[0] * t887;
+        let t946 = h[4] * t888;
+        let t947 = h[22] * t888;
+        let t948 = h[20] * t898;
+        let t949 = h[19] * t894;
+        let t950 = h[2] * t902;
+        let t951 = h[11] * t902 + 0.5 * h[2] * t903;
+        let t952 = t945 + h[1] * t891;
+        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
+        let t954 = p.l4 * t3;
+        let t955 = c2 * t954;
+        let t956 = -2.0 * t955 + h[0] * t921;
+        let t957 = -2.0 * s2 * t954 - 2.0 * h[0] * t938;
+        let t958 = c3 * t957 - s3 * t956;
+        let t959 = h[1] * t933 + t958;
+        let t960 = s3 * t957 - 2.0 * h[1] * t922 + c3 * t956;
+        let t961 = c4 * t960 - s4 * t959;
+        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
+        let t963 = -h[3]
+            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
+        let t964 = 0.5 * (t950 * t55 + t902 * t221) + h[12] * t906
+            - (t951 * t51 + t903 * t260) + t963;
+        let t965 = h[16] * t899;
+        let t966 = h[15] * t894;
+        let t967 = c5 * t953 - s5 * t962;
+        let t968 = -t965 * t54 + h[14] * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
+            + h[15] * t912 + h[13] * t967;
+        let t969 = h[12] * t910;
+        let t970 = 0.5 * h[2] * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
+            + t910 * t260;
+        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
+        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
+        let t973 = h[14] * t894 + h[15] * t902;
+        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
+        let t975 = t966 * t42 + t894 * t259 + h[16] * t905 - (t973 * t54 + t902 * t216)
+            - h[13] * t974 + c6 * t970;
+        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
+        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
+        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
+        let t979 = t969 * t51 + h[11] * t912 + t903 * t222
+            - 0.5 * (t910 * t221 + t950 * t77)
+            + 0.5 * h[2] * (qd[6] * t910 + s6 * t904 + c6 * t905);
+        let t980 = t979 + h[3] * (c6 * t978 - s6 * t977);
+        let t981 = t973 * t46 + h[15] * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
+            + t980;
+        let t982 = -p.l13 * t914 + t981;
+        let t983 = -h[17] * t952 + h[20] * t895 - (t949 * t32 + t894 * t211) - s5 * t976
+            + c5 * t982;
+        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
+        let t985 = -t19 * t947 - t946 * t18 + h[6] * t945 + t888 * t209 + c4 * t972
+            - s4 * t984;
+        let t986 = h[1] * t917 + t985;
+        let t987 = t335 + h[22] * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
+            + c4 * t984;
+        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
+        let t989 = 2.0 * h[9] * t944 + h[24] * t886 - (-t942 * t8 + s2 * t204)
+            + c3 * t987;
+        let t990 = -h[0] * t918 - s3 * t986 + t989;
+        let t991 = t369 + 2.0 * t200 + h[26] * t3 + p.l5 * t919
+            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
+        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + h[19] * t904
+            + h[17] * t961 + c5 * t976 + s5 * t982;
+        let t993 = p.l10 * t930 + t992;
+        let t994 = t333 + t947 * t30 - h[4] * t893 + t892 * t286 - h[6] * t958
+            - h[1] * t934 + t993;
+        let t995 = t351 - 2.0 * h[9] * t955 + c2 * t203 + t943 * t8 - h[7] * t889
+            + s2 * t294 + h[0] * t936 + t994;
+        let t996 = s1 * (t363 - h[26] * t0 + t995 - p.l5 * t940) + c1 * t991;
+        let t997 = -(t941 + t996);
+        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
+        let t999 = -t994;
+        let t1000 = h[6] * t18;
+        let t1001 = t28 - t29;
+        let t1002 = c4 * t1001 + t587;
+        let t1003 = t32 - t1002;
+        let t1004 = t43 + s4 * t1001;
+        let t1005 = s5 * t46;
+        let t1006 = c5 * t54;
+        let t1007 = t1005 + t1006;
+        let t1008 = t1004 + t1007;
+        let t1009 = s5 * t55;
+        let t1010 = c5 * s6;
+        let t1011 = t1010 * t77;
+        let t1012 = h[3] * (2.0 * t1009 - 2.0 * t1011);
+        let t1013 = -c6 * t1012;
+        let t1014 = qd[5] * c5;
+        let t1015 = t1014 + c5 * t1002;
+        let t1016 = c5 * c6;
+        let t1017 = t1016 * t77;
+        let t1018 = t1010 * t51;
+        let t1019 = t1017 - t1018;
+        let t1020 = h[3] * (t1015 + t1019);
+        let t1021 = t1013 - s6 * t1020;
+        let t1022 = h[13] * t1008 + t1021;
+        let t1023 = qd[5] * s5;
+        let t1024 = -t1023;
+        let t1025 = t1024 - s5 * t1002;
+        let t1026 = qd[6] * t1016;
+        let t1027 = -t1026;
+        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
+        let t1029 = t1016 * t55;
+        let t1030 = s5 * t51;
+        let t1031 = t1029 + t1030;
+        let t1032 = h[3] * (-t1028 + t1031);
+        let t1033 = c5 * t46;
+        let t1034 = h[13] * t1033;
+        let t1035 = -2.0 * t1034;
+        let t1036 = t1035 + t1032;
+        let t1037 = s5 * t1036 + c5 * t1022;
+        let t1038 = h[17] * t1003 + t1037;
+        let t1039 = 2.0 * t1000 + t1038;
+        let t1040 = 2.0 * h[9] * t8 + t1039;
+        let t1041 = h[6] * t19;
+        let t1042 = h[17] * t39;
+        let t1043 = -2.0 * t1042;
+        let t1044 = s5 * t42;
+        let t1045 = t1044 - t1025;
+        let t1046 = -s6 * t1012;
+        let t1047 = t1046 + c6 * t1020;
+        let t1048 = h[13] * t1045 + t1047;
+        let t1049 = t1043 + t1048;
+        let t1050 = c5 * t1036 - s5 * t1022;
+        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
+        let t1052 = c4 * t1049 - s4 * t1050;
+        let t1053 = c3 * t1051 - s3 * t1052;
+        let t1054 = -2.0 * h[9] * t9 + c3 * t1052 + s3 * t1051;
+        let t1055 = -s2 * t1053 + c2 * t1054;
+        let t1056 = h[0] * t8;
+        let t1057 = h[21] * t18;
+        let t1058 = h[18] * t45;
+        let t1059 = t1058 - t275;
+        let t1060 = h[0] * t9;
+        let t1061 = c3 * t1060;
+        let t1062 = h[1] * t19;
+        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
+        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
+        let t1065 = t1064 + p.l11 * (t45 - t1004);
+        let t1066 = h[1] * t18;
+        let t1067 = 2.0 * t1056 + 2.0 * t1066;
+        let t1068 = t1067 + p.l10 * t1003;
+        let t1069 = -s5 * t1065 + c5 * t1068;
+        let t1070 = h[2] * t1016;
+        let t1071 = s5 * h[11];
+        let t1072 = t1071 + 0.5 * t1070;
+        let t1073 = t1010 * t260;
+        let t1074 = s5 * t222;
+        let t1075 = h[12] * t1010;
+        let t1076 = t1075 * t55;
+        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
+        let t1078 = 0.5 * h[2] * t1015 + t1077;
+        let t1079 = s5 * t215;
+        let t1080 = c5 * h[16];
+        let t1081 = t1080 * t54;
+        let t1082 = c5 * t259;
+        let t1083 = -t1082 + t1081 + t1079;
+        let t1084 = s5 * t221;
+        let t1085 = s5 * h[2];
+        let t1086 = t1085 * t55;
+        let t1087 = t1016 * t260;
+        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
+        let t1089 = p.l12 * t1033;
+        let t1090 = -2.0 * t1089;
+        let t1091 = -h[3] * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
+        let t1092 = h[12] * t1028 + t1091 + t1088;
+        let t1093 = h[14] * t1004 + h[15] * t1015 + t1083 + h[13] * t1069 + p.l12 * t1021
+            + c6 * t1092 + s6 * t1078;
+        let t1094 = t1059 - p.l11 * t1050 + t1093;
+        let t1095 = h[18] * t32;
+        let t1096 = 2.0 * t212 - t1095;
+        let t1097 = s5 * t216;
+        let t1098 = s5 * h[15];
+        let t1099 = t1098 * t54;
+        let t1100 = -(t1099 + t1097);
+        let t1101 = p.l10 * t39;
+        let t1102 = -2.0 * t1101;
+        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
+        let t1104 = h[16] * t1025 - h[13] * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
+            - s6 * t1092 + c6 * t1078;
+        let t1105 = c5 * t216;
+        let t1106 = t1098 * t46;
+        let t1107 = t1080 * t42;
+        let t1108 = -t1107 + t1106 + t1105;
+        let t1109 = c5 * t42;
+        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
+        let t1111 = s5 * t54;
+        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
+        let t1113 = qd[6] * t1010;
+        let t1114 = -t1113;
+        let t1115 = t1010 * t221;
+        let t1116 = t1085 * t77;
+        let t1117 = t1016 * t222;
+        let t1118 = t1075 * t51;
+        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
+        let t1120 = h[11] * t1015 + 0.5 * h[2] * (t1114 + s6 * t1004 + c6 * t1025)
+            + t1119;
+        let t1121 = t1120 + h[3] * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
+        let t1122 = h[15] * t1004 + t1108 - p.l13 * t1021 + t1121;
+        let t1123 = h[20] * t1002 - h[17] * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
+            + c5 * t1122 - s5 * t1104;
+        let t1124 = 2.0 * h[6] * t1056 + t1057 - (t285 + t286) + h[1] * t1038
+            + c4 * t1094 - s4 * t1123;
+        let t1125 = h[21] * t30;
+        let t1126 = -t1125 + h[22] * t1001 + s4 * t1094 + c4 * t1123;
+        let t1127 = h[23] * t15 - t294 + c3 * t1124 + s3 * t1126;
+        let t1128 = -h[24] * t8 - 2.0 * t203 - h[23] * t8 - h[0] * t1039 - s3 * t1124
+            + c3 * t1126;
+        let t1129 = -t623 + h[19] * t1004 + h[17] * t1064 + p.l10 * t1050 + s5 * t1122
+            + c5 * t1104;
+        let t1130 = 2.0 * h[6] * t1061 - t537 - h[4] * t1001 - h[1] * t1052 + t1129;
+        let t1131 = h[0] * t1053 + t1130;
+        let t1132 = s1 * (t1131 - p.l5 * t1055)
+            + c1
+                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
+                    - s2 * t1128);
+        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
+        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
+        let t1135 = -t1130;
+        let t1136 = h[17] * t32;
+        let t1137 = t44 - t43;
+        let t1138 = s5 * t32;
+        let t1139 = t1023 - t1138;
+        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
+        let t1141 = h[3] * (-t1029 - t1140 - t1030);
+        let t1142 = 2.0 * t1034 + t1141;
+        let t1143 = t1137 - t1005 - t1006;
+        let t1144 = h[3] * (-2.0 * t1009 + 2.0 * t1011);
+        let t1145 = c5 * t32;
+        let t1146 = -t1014 + t1145;
+        let t1147 = h[3] * (t1146 + t1018 - t1017);
+        let t1148 = -c6 * t1144 - s6 * t1147;
+        let t1149 = h[13] * t1143 + t1148;
+        let t1150 = s5 * t1142 + c5 * t1149;
+        let t1151 = -2.0 * t1136 + t1150;
+        let t1152 = -2.0 * t1000 + t1151;
+        let t1153 = -t1044;
+        let t1154 = t1153 - t1139;
+        let t1155 = -s6 * t1144 + c6 * t1147;
+        let t1156 = h[13] * t1154 + t1155;
+        let t1157 = 2.0 * t1042 + t1156;
+        let t1158 = c5 * t1142 - s5 * t1149;
+        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
+        let t1160 = c4 * t1157 - s4 * t1158;
+        let t1161 = c3 * t1159 - s3 * t1160;
+        let t1162 = c3 * t1160 + s3 * t1159;
+        let t1163 = -s2 * t1161 + c2 * t1162;
+        let t1164 = c4 * t1062;
+        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
+        let t1166 = p.l10 * t32;
+        let t1167 = -2.0 * t1066 - 2.0 * t1166;
+        let t1168 = -s5 * t1165 + c5 * t1167;
+        let t1169 = -t1071 - 0.5 * t1070;
+        let t1170 = 0.5 * h[2] * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
+        let t1171 = -h[3]
+            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
+        let t1172 = h[12] * t1140 + 0.5 * (-t1086 - t1084) + t1171
+            - (t1169 * t51 - t1087);
+        let t1173 = h[14] * t1137 + t1082 - t1081 + h[15] * t1146 - t1079 + h[13] * t1168
+            + s6 * t1170 + c6 * t1172;
+        let t1174 = p.l12 * t1148 + t1173;
+        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
+        let t1176 = h[20] * t32;
+        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
+        let t1178 = -h[13] * t1177 + h[16] * t1139 - (-t1099 - t1097) + c6 * t1170
+            - s6 * t1172;
+        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
+        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
+        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
+        let t1182 = h[11] * t1146 + t1118
+            + 0.5 * h[2] * (t1113 + s6 * t1137 + c6 * t1139) - t1117
+            - 0.5 * (t1115 - t1116);
+        let t1183 = t1182 + h[3] * (t1180 + t1181);
+        let t1184 = h[15] * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
+        let t1185 = -2.0 * t212 + 2.0 * h[17] * t1066 + t1176 + t1095 + p.l11 * t1156
+            - s5 * t1179 + c5 * t1184;
+        let t1186 = -p.l10 * t1150 + t1185;
+        let t1187 = -t1057 - (t284 - t286) + h[1] * t1151 + c4 * t1175 - s4 * t1186;
+        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
+        let t1189 = c3 * t1187 + s3 * t1188;
+        let t1190 = -h[0] * t1152 - s3 * t1187 + c3 * t1188;
+        let t1191 = 2.0 * h[17] * t1164 + t623 + h[19] * t1137 + p.l10 * t1158
+            + c5 * t1179 + s5 * t1184;
+        let t1192 = -h[1] * t1160 + t1191;
+        let t1193 = h[0] * t1161 + t1192;
+        let t1194 = s1 * (t1193 - p.l5 * t1163)
+            + c1
+                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
+                    - s2 * t1190);
+        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
+        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
+        let t1197 = -t1192;
+        let t1198 = t45 + t1007;
+        let t1199 = t1014 - t1145;
+        let t1200 = h[3] * (t1199 + t1019);
+        let t1201 = t1013 - s6 * t1200;
+        let t1202 = h[13] * t1198 + t1201;
+        let t1203 = t1024 + t1138;
+        let t1204 = t1027 + t599 - s6 * t1203;
+        let t1205 = h[3] * (-t1204 + t1031);
+        let t1206 = t1035 + t1205;
+        let t1207 = s5 * t1206 + c5 * t1202;
+        let t1208 = 2.0 * t1136 + t1207;
+        let t1209 = t1044 - t1203;
+        let t1210 = t1046 + c6 * t1200;
+        let t1211 = h[13] * t1209 + t1210;
+        let t1212 = t1043 + t1211;
+        let t1213 = c5 * t1206 - s5 * t1202;
+        let t1214 = s4 * t1212 + c4 * t1213;
+        let t1215 = c4 * t1212 - s4 * t1213;
+        let t1216 = c3 * t1214 - s3 * t1215;
+        let t1217 = c3 * t1215 + s3 * t1214;
+        let t1218 = -s2 * t1216 + c2 * t1217;
+        let t1219 = c5 * t1166;
+        let t1220 = 0.5 * h[2] * t1199 + t1077;
+        let t1221 = h[12] * t1204
+            - h[3] * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
+        let t1222 = t641 + 2.0 * h[13] * t1219 + h[15] * t1199 + t1083 + p.l12 * t1201
+            + c6 * t1221 + s6 * t1220;
+        let t1223 = t1059 - p.l11 * t1213 + t1222;
+        let t1224 = 2.0 * h[13] * t1101 + h[16] * t1203 + t1100 + p.l13 * t1205
+            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
+        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
+        let t1226 = h[11] * t1199 + 0.5 * h[2] * (t1114 + t586 + c6 * t1203) + t1119;
+        let t1227 = t1226 + h[3] * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
+        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
+        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
+            - s5 * t1224;
+        let t1230 = h[1] * t1208 + c4 * t1223 - s4 * t1229;
+        let t1231 = s4 * t1223 + c4 * t1229;
+        let t1232 = c3 * t1230 + s3 * t1231;
+        let t1233 = -h[0] * t1208 - s3 * t1230 + c3 * t1231;
+        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
+        let t1235 = -h[1] * t1215 + t1234;
+        let t1236 = t1235 + h[0] * t1216;
+        let t1237 = s1 * (t1236 - p.l5 * t1218)
+            + c1
+                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
+                    - s2 * t1233);
+        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
+        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
+        let t1240 = -t1235;
+        let t1241 = h[3] * c6 * t77;
+        let t1242 = h[3] * (t46 + s6 * t77 + c6 * t51);
+        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
+        let t1244 = -qd[6] * s6 + s6 * t54;
+        let t1245 = h[3] * (s6 * t55 - t1244);
+        let t1246 = -2.0 * h[13] * t42 + t1245;
+        let t1247 = s5 * t1246 + c5 * t1243;
+        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
+        let t1249 = 2.0 * h[13] * t54 + t1248;
+        let t1250 = c5 * t1246 - s5 * t1243;
+        let t1251 = s4 * t1249 + c4 * t1250;
+        let t1252 = c4 * t1249 - s4 * t1250;
+        let t1253 = c3 * t1251 - s3 * t1252;
+        let t1254 = c3 * t1252 + s3 * t1251;
+        let t1255 = -s2 * t1253 + c2 * t1254;
+        let t1256 = s6 * h[2];
+        let t1257 = c6 * h[12];
+        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
+        let t1259 = 2.0 * p.l12 * h[3] * t42 + h[12] * t1244
+            - (0.5 * t1256 * t51 + s6 * t260);
+        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
+        let t1261 = t1260 - p.l11 * t1250;
+        let t1262 = -h[16] * t54 + 2.0 * t259 - h[14] * t54 + p.l13 * t1245 + c6 * t1258
+            - s6 * t1259;
+        let t1263 = -p.l12 * t1248 + t1262;
+        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) + s6 * t222;
+        let t1265 = 2.0 * h[3] * c6 * p.l12 * t54 + t1264;
+        let t1266 = h[14] * t46 - t215 + t1265 - p.l13 * t1243;
+        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
+        let t1268 = h[1] * t1247 + c4 * t1261 - s4 * t1267;
+        let t1269 = s4 * t1261 + c4 * t1267;
+        let t1270 = c3 * t1268 + s3 * t1269;
+        let t1271 = -h[0] * t1247 - s3 * t1268 + c3 * t1269;
+        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
+        let t1273 = -h[1] * t1252 + t1272;
+        let t1274 = t1273 + h[0] * t1253;
+        let t1275 = s1 * (t1274 - p.l5 * t1255)
+            + c1
+                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
+                    - s2 * t1271);
+        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
+        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
+        let t1278 = -t1273;
+        let t1279 = h[3] * t55;
+        let t1280 = s6 * t1279;
+        let t1281 = c6 * t1279;
+        let t1282 = h[3] * t51;
+        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
+        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
+        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
+        let t1286 = c3 * t1285 - s3 * t1284;
+        let t1287 = s3 * t1285 + c3 * t1284;
+        let t1288 = -s2 * t1286 + c2 * t1287;
+        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
+        let t1290 = p.l13 * t1281;
+        let t1291 = h[11] * t77 - t222;
+        let t1292 = t221 - h[12] * t51 - h[11] * t51;
+        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
+        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
+        let t1295 = -h[1] * t1284 + t1294;
+        let t1296 = h[0] * t1286 + t1295;
+        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
+        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
+        let t1299 = -p.l11 * t1283 + t1298;
+        let t1300 = s4 * t1299 + c4 * t1297;
+        let t1301 = h[1] * t1289 + c4 * t1299 - s4 * t1297;
+        let t1302 = -h[0] * t1289 + c3 * t1300 - s3 * t1301;
+        let t1303 = s3 * t1300 + c3 * t1301;
+        let t1304 = s1 * (t1296 - p.l5 * t1288)
+            + c1
+                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
+                    - s2 * t1302);
+        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
+        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
+        let t1307 = -t1295;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 1)] = t377;
+                m[(0, 2)] = t488;
+                m[(0, 3)] = t581;
+                m[(0, 4)] = t662;
+                m[(0, 5)] = t718;
+                m[(0, 6)] = t753;
+                m[(1, 1)] = t379;
+                m[(1, 2)] = t489;
+                m[(1, 3)] = t582;
+                m[(1, 4)] = t663;
+                m[(1, 5)] = t719;
+                m[(1, 6)] = t754;
+                m[(2, 1)] = t374;
+                m[(2, 2)] = t487;
+                m[(2, 3)] = t579;
+                m[(2, 4)] = t660;
+                m[(2, 5)] = t716;
+                m[(2, 6)] = t751;
+                m[(3, 1)] = t380;
+                m[(3, 2)] = t490;
+                m[(3, 3)] = t583;
+                m[(3, 4)] = t664;
+                m[(3, 5)] = t720;
+                m[(3, 6)] = t755;
+                m[(4, 1)] = t371;
+                m[(4, 2)] = t485;
+                m[(4, 3)] = t577;
+                m[(4, 4)] = t658;
+                m[(4, 5)] = t714;
+                m[(4, 6)] = t749;
+                m[(5, 1)] = t330;
+                m[(5, 2)] = t460;
+                m[(5, 3)] = t558;
+                m[(5, 4)] = t638;
+                m[(5, 5)] = t699;
+                m[(5, 6)] = t739;
+                m[(6, 1)] = t345;
+                m[(6, 2)] = t471;
+                m[(6, 3)] = t567;
+                m[(6, 4)] = t648;
+                m[(6, 5)] = t707;
+                m[(6, 6)] = t742;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t883;
+                m[(0, 1)] = t997;
+                m[(0, 2)] = t1133;
+                m[(0, 3)] = t1195;
+                m[(0, 4)] = t1238;
+                m[(0, 5)] = t1276;
+                m[(0, 6)] = t1305;
+                m[(1, 0)] = t884;
+                m[(1, 1)] = t998;
+                m[(1, 2)] = t1134;
+                m[(1, 3)] = t1196;
+                m[(1, 4)] = t1239;
+                m[(1, 5)] = t1277;
+                m[(1, 6)] = t1306;
+                m[(2, 0)] = t880;
+                m[(2, 1)] = t995;
+                m[(2, 2)] = t1131;
+                m[(2, 3)] = t1193;
+                m[(2, 4)] = t1236;
+                m[(2, 5)] = t1274;
+                m[(2, 6)] = t1296;
+                m[(3, 0)] = t885;
+                m[(3, 1)] = t999;
+                m[(3, 2)] = t1135;
+                m[(3, 3)] = t1197;
+                m[(3, 4)] = t1240;
+                m[(3, 5)] = t1278;
+                m[(3, 6)] = t1307;
+                m[(4, 0)] = t877;
+                m[(4, 1)] = t993;
+                m[(4, 2)] = t1129;
+                m[(4, 3)] = t1191;
+                m[(4, 4)] = t1234;
+                m[(4, 5)] = t1272;
+                m[(4, 6)] = t1294;
+                m[(5, 0)] = t847;
+                m[(5, 1)] = t971;
+                m[(5, 2)] = t1093;
+                m[(5, 3)] = t1174;
+                m[(5, 4)] = t1222;
+                m[(5, 5)] = t1260;
+                m[(5, 6)] = t1298;
+                m[(6, 0)] = t860;
+                m[(6, 1)] = t980;
+                m[(6, 2)] = t1121;
+                m[(6, 3)] = t1183;
+                m[(6, 4)] = t1227;
+                m[(6, 5)] = t1265;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 2817 additions, 3954 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let u0 = p.l6 + p.l7;
+        let u1 = p.l8 + p.l9;
+        let u2 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u4 = p.r_mod * p.r_mod;
+        let u5 = 0.25 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.m_motor + p.m_conn;
+        let u8 = p.l4 * p.l4;
+        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u5 + 0.08333333333333333 * u8);
+        let u10 = p.l5 * p.l5;
+        let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
+        let u12 = u8 + 0.25 * u10;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
+        let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u71 = 1.0 / p.v_joint;
+        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u73 = 0.005322688 * p.body_mass * u43 + u72;
+        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u75 = 0.0029584 * p.body_mass * u46 + u74;
+        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
+        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u77;
+        let u82 = u50 * (-u29 + u52) + u81;
+        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
+        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u80;
+        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
+        let u90 = u59 + u75;
+        let u91 = u59 + u87 + u75;
+        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
+        let u93 = u64 + u73;
+        let u94 = u17 + 0.000698992 * u42 + u91;
+        let u95 = u64 + u73 + u91 - u94;
+        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u94;
+        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
+        let u103 = -0.5 * u1;
+        let tanh = tanh_all([
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
+        ]);
+        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t1 = c1 * t0;
+        let t2 = s0 * forces[2][0];
+        let t3 = c0 * forces[2][1];
+        let t4 = t2 + t3;
+        let t5 = -c0 * forces[2][0] + s0 * forces[2][1];
+        let t6 = s1 * t5;
+        let t7 = c2 * t4 + s2 * t6;
+        let t8 = s2 * t4 - c2 * t6;
+        let t9 = c3 * t7 + s3 * t8;
+        let t10 = -s3 * t7 + c3 * t8;
+        let t11 = c4 * t9 - s4 * t10;
+        let t12 = c1 * t5;
+        let t13 = s5 * t12 + c5 * t11;
+        let t14 = c5 * t12 - s5 * t11;
+        let t15 = s4 * t9 + c4 * t10;
+        let t16 = s6 * t15 + c6 * t14;
+        let t17 = c6 * t15 - s6 * t14;
+        let t18 = c6 * t16 - s6 * t17;
+        let t19 = s5 * t13 + c5 * t18;
+        let t20 = t1 + t19;
+        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
+        let t22 = c1 * t21;
+        let t23 = t22 + t20;
+        let t24 = s0 * forces[1][0];
+        let t25 = c0 * forces[1][1];
+        let t26 = t24 + t25;
+        let t27 = s1 * t0;
+        let t28 = c2 * t26 + s2 * t27;
+        let t29 = s2 * t26 - c2 * t27;
+        let t30 = c5 * t13 - s5 * t18;
+        let t31 = s6 * t16 + c6 * t17;
+        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
+        let t33 = -s3 * t28 + c3 * t29;
+        let t34 = c4 * t31 - s4 * t30;
+        let t35 = t33 + t34;
+        let t36 = c3 * t32 - s3 * t35;
+        let t37 = s0 * forces[0][0];
+        let t38 = c0 * forces[0][1];
+        let t39 = t37 + t38;
+        let t40 = s1 * t21;
+        let t41 = c2 * t39 + s2 * t40;
+        let t42 = t41 + t36;
+        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t44 = c2 * t43 - s2 * t42;
+        let t45 = -p.l14 * t13 - p.l15 * t16;
+        let t46 = p.l15 * t17;
+        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
+        let t48 = t47 - p.l11 * t30;
+        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
+        let t50 = p.l14 * t17;
+        let t51 = t50 - p.l13 * t18;
+        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
+        let t53 = 0.5 * u1 * t1 + u1 * t19 + c4 * t48 - s4 * t52;
+        let t54 = s4 * t48 + c4 * t52;
+        let t55 = c3 * t53 + s3 * t54;
+        let t56 = -0.5 * u0 * t22 - u0 * t20 - s3 * t53 + c3 * t54;
+        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
+        let t58 = -0.5 * u1 * t33 + t57 - u1 * t34;
+        let t59 = 0.5 * u0 * t41 + t58 + u0 * t36;
+        let t60 = s1 * (t59 - p.l5 * t44)
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
+        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
+        let t63 = -t58;
+        let t64 = qd[0] * c1;
+        let t65 = t64 * t64;
+        let t66 = qd[1] * qd[1] + t65;
+        let t67 = qd[0] * s1;
+        let t68 = t67 * t64;
+        let t69 = qdd[1] + t68;
+        let t70 = qd[1] * s2;
+        let t71 = c2 * t64;
+        let t72 = t70 - t71;
+        let t73 = qd[2] - t67;
+        let t74 = qd[1] * t67;
+        let t75 = -qdd[0] * c1 + t74;
+        let t76 = qdd[1] * c2 - s2 * t75;
+        let t77 = -qd[2] * t72 + t76;
+        let t78 = t73 * t72 - t77;
+        let t79 = -t37 - t38;
+        let t80 = c1 * t79;
+        let t81 = s1 * forces[0][2];
+        let t82 = -t81 + t80;
+        let t83 = qd[0] * p.l2;
+        let t84 = c1 * t83;
+        let t85 = p.l5 * t64;
+        let t86 = t84 - t85;
+        let t87 = qd[1] * c2 + s2 * t64;
+        let t88 = u0 * t87;
+        let t89 = t86 - 0.5 * t88;
+        let t90 = p.l4 * t64;
+        let t91 = s2 * t90;
+        let t92 = -s1 * t83;
+        let t93 = qd[1] * p.l4;
+        let t94 = p.l5 * t67;
+        let t95 = t93 + t94 + t92;
+        let t96 = c2 * t95;
+        let t97 = t91 + t96;
+        let t98 = u0 * t73;
+        let t99 = c2 * t90 - s2 * t95;
+        let t100 = 0.5 * t98 + t99;
+        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
+        let t102 = p.c_skin + p.f_skin / t101;
+        let t103 = t89 * t102;
+        let t104 = c3 * t87;
+        let t105 = s3 * t72;
+        let t106 = t104 + t105;
+        let t107 = -qd[3] + t73;
+        let t108 = qdd[1] * s2;
+        let t109 = c2 * t75;
+        let t110 = qd[2] * t87;
+        let t111 = t108 + t109 + t110;
+        let t112 = -s3 * t77 + c3 * t111;
+        let t113 = -qd[3] * t106 + t112;
+        let t114 = t107 * t106 + t113;
+        let t115 = -t24 - t25;
+        let t116 = c1 * t115;
+        let t117 = s1 * forces[1][2];
+        let t118 = -t117 + t116;
+        let t119 = s4 * t106;
+        let t120 = s3 * t87;
+        let t121 = c3 * t72;
+        let t122 = -t120 + t121;
+        let t123 = c4 * t122;
+        let t124 = t119 + t123;
+        let t125 = c3 * t77;
+        let t126 = s3 * t111;
+        let t127 = qd[3] * t122;
+        let t128 = t127 + t125 + t126;
+        let t129 = c4 * t128 - s4 * t113;
+        let t130 = -qd[4] * t124 + t129;
+        let t131 = qd[4] + t107;
+        let t132 = t131 * t124;
+        let t133 = t132 - t130;
+        let t134 = qd[5] + t124;
+        let t135 = c4 * t106;
+        let t136 = s4 * t122;
+        let t137 = t135 - t136;
+        let t138 = c5 * t131 - s5 * t137;
+        let t139 = t138 * t138;
+        let t140 = t134 * t134 + t139;
+        let t141 = c6 * t138;
+        let t142 = s6 * t134;
+        let t143 = t142 + t141;
+        let t144 = c5 * t137;
+        let t145 = s5 * t131;
+        let t146 = t145 + t144;
+        let t147 = qd[6] + t146;
+        let t148 = s4 * t128;
+        let t149 = c4 * t113;
+        let t150 = qd[4] * t137;
+        let t151 = t150 + t148 + t149;
+        let t152 = qdd[5] + t151;
+        let t153 = qdd[0] * s1;
+        let t154 = qd[1] * t64;
+        let t155 = -t154;
+        let t156 = -t153 + t155;
+        let t157 = qdd[2] + t156;
+        let t158 = -qdd[3] + t157;
+        let t159 = qdd[4] + t158;
+        let t160 = c5 * t159 - s5 * t130;
+        let t161 = -qd[5] * t146 + t160;
+        let t162 = c6 * t152 - s6 * t161;
+        let t163 = -qd[6] * t143 + t162;
+        let t164 = -t2 - t3;
+        let t165 = -c1 * forces[2][2] - s1 * t164;
+        let t166 = c2 * t5 - s2 * t165;
+        let t167 = c3 * t166;
+        let t168 = s2 * t5;
+        let t169 = c2 * t165;
+        let t170 = t168 + t169;
+        let t171 = s3 * t170;
+        let t172 = t167 + t171;
+        let t173 = s3 * t166;
+        let t174 = -t173 + c3 * t170;
+        let t175 = s4 * t174;
+        let t176 = c4 * t172 - t175;
+        let t177 = c5 * t176;
+        let t178 = c1 * t164;
+        let t179 = s1 * forces[2][2];
+        let t180 = -t179 + t178;
+        let t181 = s5 * t180;
+        let t182 = t181 + t177;
+        let t183 = t182 + u51 * (t147 * t143 - t163);
+        let t184 = -u79 * t140 + t183;
+        let t185 = s5 * t184;
+        let t186 = t146 * t138;
+        let t187 = t186 + t152;
+        let t188 = c6 * t134 - s6 * t138;
+        let t189 = t188 * t188;
+        let t190 = c5 * t180 - s5 * t176;
+        let t191 = c6 * t190;
+        let t192 = s4 * t172;
+        let t193 = c4 * t174;
+        let t194 = t192 + t193;
+        let t195 = s6 * t194;
+        let t196 = t195 + t191;
+        let t197 = -u51 * (t147 * t147 + t189) + t196;
+        let t198 = c6 * t197;
+        let t199 = c5 * t130;
+        let t200 = s5 * t159;
+        let t201 = qd[5] * t138;
+        let t202 = t200 + t201 + t199;
+        let t203 = qdd[6] + t202;
+        let t204 = c6 * t194 - s6 * t190;
+        let t205 = t204 + u51 * (t143 * t188 + t203);
+        let t206 = -s6 * t205;
+        let t207 = t198 + t206;
+        let t208 = u79 * t187 + t207;
+        let t209 = c5 * t208;
+        let t210 = t209 + t185;
+        let t211 = u85 * t133 + t210;
+        let t212 = t86 - t88 + 0.5 * u1 * t122;
+        let t213 = t98 + t99;
+        let t214 = c3 * t213;
+        let t215 = s3 * t97;
+        let t216 = t215 + t214;
+        let t217 = u1 * t107;
+        let t218 = c3 * t97 - s3 * t213;
+        let t219 = -0.5 * t217 + t218;
+        let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
+        let t221 = p.c_skin + p.f_skin / t220;
+        let t222 = t212 * t221;
+        let t223 = t118 + u63 * t114 + t222 + t211;
+        let t224 = t82 + u68 * t78 + t103 + t223;
+        let t225 = t157 + t87 * t72;
+        let t226 = -c1 * forces[0][2] - s1 * t79;
+        let t227 = c2 * t21 - s2 * t226;
+        let t228 = t100 * t102;
+        let t229 = t122 * t122;
+        let t230 = t107 * t107 + t229;
+        let t231 = -c1 * forces[1][2] - s1 * t115;
+        let t232 = c2 * t0 - s2 * t231;
+        let t233 = c3 * t232;
+        let t234 = s2 * t0;
+        let t235 = c2 * t231;
+        let t236 = t234 + t235;
+        let t237 = s3 * t236;
+        let t238 = t137 * t124;
+        let t239 = t159 + t238;
+        let t240 = c5 * t184;
+        let t241 = -s5 * t208;
+        let t242 = t241 + t240;
+        let t243 = u85 * t239 + t242;
+        let t244 = c4 * t243;
+        let t245 = t137 * t137;
+        let t246 = t131 * t131 + t245;
+        let t247 = t134 * t146;
+        let t248 = t247 - t161;
+        let t249 = s6 * t197;
+        let t250 = c6 * t205;
+        let t251 = t249 + t250;
+        let t252 = u79 * t248 + t251;
+        let t253 = -u85 * t246 + t252;
+        let t254 = s4 * t253;
+        let t255 = t233 + t237 - u63 * t230 + t254 + t216 * t221 + t244;
+        let t256 = c3 * t255;
+        let t257 = -t158 + t106 * t122;
+        let t258 = s3 * t232;
+        let t259 = -t258 + c3 * t236;
+        let t260 = -s4 * t243;
+        let t261 = c4 * t253;
+        let t262 = t261 + t260;
+        let t263 = t219 * t221;
+        let t264 = t259 + u63 * t257 + t263 + t262;
+        let t265 = -s3 * t264;
+        let t266 = t256 + t265;
+        let t267 = u68 * t225 + t227 + t228 + t266;
+        let t268 = -s2 * t267;
+        let t269 = t87 * t87;
+        let t270 = t73 * t73 + t269;
+        let t271 = s2 * t21;
+        let t272 = c2 * t226;
+        let t273 = s3 * t255;
+        let t274 = c3 * t264;
+        let t275 = t271 + t272 - u68 * t270 + t97 * t102 + t273 + t274;
+        let t276 = c2 * t275;
+        let t277 = t276 + t268;
+        let t278 = t67 * t67;
+        let t279 = t65 - t278;
+        let t280 = c2 * t67;
+        let t281 = t153 + t154;
+        let t282 = -qd[2] * t280 - s2 * t281;
+        let t283 = t73 * t280 - t64 * t72 - t282;
+        let t284 = s2 * t67;
+        let t285 = -c3 * t284 + s3 * t280;
+        let t286 = -qd[2] * t284 + c2 * t281;
+        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
+        let t288 = t107 * t285 - t64 * t106 + t287;
+        let t289 = s3 * t284 + c3 * t280;
+        let t290 = t92 + t94;
+        let t291 = u0 * t284;
+        let t292 = t290 + t291 + 0.5 * u1 * t289;
+        let t293 = 2.0 * t220;
+        let t294 = t220 * t220;
+        let t295 = u0 * t64;
+        let t296 = p.l4 * t67;
+        let t297 = c2 * t296;
+        let t298 = t85 - t84;
+        let t299 = -t297 - s2 * t298;
+        let t300 = -t295 + t299;
+        let t301 = s2 * t296;
+        let t302 = -t301 + c2 * t298;
+        let t303 = s3 * t302 + c3 * t300;
+        let t304 = 0.5 * u1 * t64 + c3 * t302 - s3 * t300;
+        let t305 = (p.f_skin
+            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
+            / t294;
+        let t306 = t292 * t221 - t212 * t305;
+        let t307 = s4 * t285 + c4 * t289;
+        let t308 = t131 * t307 - t64 * t124;
+        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
+        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
+        let t311 = t308 - t310;
+        let t312 = -c5 * t64;
+        let t313 = c4 * t285 - s4 * t289;
+        let t314 = t312 - s5 * t313;
+        let t315 = 2.0 * t314 * t138;
+        let t316 = 2.0 * t307 * t134 + t315;
+        let t317 = s6 * t307 + c6 * t314;
+        let t318 = -s5 * t64;
+        let t319 = t318 + c5 * t313;
+        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
+        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
+        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
+        let t323 = t179 - t178;
+        let t324 = s2 * t323;
+        let t325 = c2 * t323;
+        let t326 = -c3 * t324 + s3 * t325;
+        let t327 = s3 * t324 + c3 * t325;
+        let t328 = c4 * t326 - s4 * t327;
+        let t329 = s5 * t165 + c5 * t328;
+        let t330 = t329 + u51 * (t147 * t317 + t319 * t143 - t322);
+        let t331 = -u79 * t316 + t330;
+        let t332 = t319 * t138 + t314 * t146 + t321;
+        let t333 = c6 * t307 - s6 * t314;
+        let t334 = c5 * t165 - s5 * t328;
+        let t335 = s4 * t326 + c4 * t327;
+        let t336 = s6 * t335 + c6 * t334;
+        let t337 = t336 - u51 * (2.0 * t319 * t147 + 2.0 * t333 * t188);
+        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
+        let t339 = c6 * t335 - s6 * t334;
+        let t340 = t339 + u51 * (t317 * t188 + t333 * t143 + t338);
+        let t341 = c6 * t337 - s6 * t340;
+        let t342 = u79 * t332 + t341;
+        let t343 = s5 * t331 + c5 * t342;
+        let t344 = u85 * t311 + t343;
+        let t345 = t231 + u63 * t288 + t344 + t306;
+        let t346 = t290 + 0.5 * t291;
+        let t347 = 2.0 * t101;
+        let t348 = t101 * t101;
+        let t349 = -0.5 * t295 + t299;
+        let t350 = (p.f_skin
+            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
+        let t351 = t346 * t102 - t89 * t350;
+        let t352 = t226 + u68 * t283 + t351 + t345;
+        let t353 = t75 - t284 * t72 + t280 * t87;
+        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
+        let t355 = t117 - t116;
+        let t356 = s2 * t355;
+        let t357 = c2 * t355;
+        let t358 = t75 + t313 * t124 + t307 * t137;
+        let t359 = c5 * t331 - s5 * t342;
+        let t360 = u85 * t358 + t359;
+        let t361 = 2.0 * t313 * t137;
+        let t362 = -2.0 * t64 * t131 + t361;
+        let t363 = t134 * t319 + t307 * t146;
+        let t364 = t363 - t320;
+        let t365 = s6 * t337 + c6 * t340;
+        let t366 = u79 * t364 + t365;
+        let t367 = -u85 * t362 + t366;
+        let t368 = -c3 * t356 + s3 * t357 - u63 * t354 + s4 * t367 + c4 * t360
+            + t303 * t221 - t216 * t305;
+        let t369 = -t75;
+        let t370 = t369 + t285 * t122 + t289 * t106;
+        let t371 = t304 * t221 - t219 * t305;
+        let t372 = s3 * t356 + c3 * t357;
+        let t373 = c4 * t367 - s4 * t360;
+        let t374 = t372 + u63 * t370 + t373 + t371;
+        let t375 = c3 * t368 - s3 * t374;
+        let t376 = t81 - t80;
+        let t377 = s2 * t376;
+        let t378 = t349 * t102 - t100 * t350;
+        let t379 = -t377 + u68 * t353 + t378 + t375;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
+        let t381 = c2 * t376 - u68 * t380 + t302 * t102 - t97 * t350 + s3 * t368
+            + c3 * t374;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-u96 * t66 + t224) + c1 * (2.0 * u96 * t68 + t352)
+            - (c1 * (u96 * t69 + t277) + s1 * (u96 * t279 + t382));
+        let t384 = c2 * t267;
+        let t385 = s2 * t275;
+        let t386 = p.l2 * qd[0] * qd[0];
+        let t387 = qd[1] * u99;
+        let t388 = qd[1] * u97 - u99 * t67;
+        let t389 = t67 * t388;
+        let t390 = u89 * t137;
+        let t391 = u86 * t131 + u88 * t124;
+        let t392 = t137 * t391;
+        let t393 = u40 * t147;
+        let t394 = u76 * t147 + 0.5 * u40 * t143;
+        let t395 = t131 * t137;
+        let t396 = qdd[0] * p.l2;
+        let t397 = -s1 * t396;
+        let t398 = 9.81 * c1;
+        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t400 = -s2 * t399;
+        let t401 = -t74;
+        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
+        let t403 = c2 * t402;
+        let t404 = t400 + t403;
+        let t405 = u0 * t225 + t404;
+        let t406 = c3 * t405;
+        let t407 = c2 * t399;
+        let t408 = s2 * t402;
+        let t409 = -u0 * t270 + t407 + t408;
+        let t410 = s3 * t409;
+        let t411 = -u1 * t230 + t410 + t406;
+        let t412 = c4 * t411;
+        let t413 = -s3 * t405;
+        let t414 = c3 * t409;
+        let t415 = t413 + t414;
+        let t416 = u1 * t257 + t415;
+        let t417 = -s4 * t416;
+        let t418 = t412 + t417;
+        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
+        let t420 = c5 * t419;
+        let t421 = c1 * t396;
+        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
+        let t423 = t422 + u0 * t78;
+        let t424 = t423 + u1 * t114;
+        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
+        let t426 = s5 * t425;
+        let t427 = -u51 * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
+        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
+            + u78 * t163 + t427;
+        let t429 = c6 * t428;
+        let t430 = u83 * t134;
+        let t431 = u84 * t138;
+        let t432 = p.l15 * t204;
+        let t433 = u78 * t188;
+        let t434 = t188 * t394;
+        let t435 = -t147 * t433 + t434 + t432 + 0.5 * u40 * t203;
+        let t436 = s6 * t435;
+        let t437 = -s5 * t419;
+        let t438 = c5 * t425;
+        let t439 = t438 + t437;
+        let t440 = -t138 * t430 + t146 * t431 + u82 * t152 + u83 * t202 + t436
+            + u79 * t439 + p.l12 * t207;
+        let t441 = u88 * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
+        let t442 = c4 * t441;
+        let t443 = u60 * t107;
+        let t444 = -t443;
+        let t445 = t444 + u92 * t106;
+        let t446 = u90 * t107 - u60 * t106;
+        let t447 = u82 * t134 + u83 * t146;
+        let t448 = t138 * t447;
+        let t449 = c6 * t161;
+        let t450 = s6 * t152;
+        let t451 = qd[6] * t188;
+        let t452 = t134 * t138;
+        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
+        let t454 = s4 * t411;
+        let t455 = c4 * t416;
+        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
+        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
+        let t458 = -0.5 * t188 * t393 + t143 * t433 + u76 * t203
+            + 0.5 * u40 * (t451 + t450 + t449) + u51 * (c6 * t457 - s6 * t453);
+        let t459 = -t134 * t431 + t448 + u83 * t152 + p.l14 * t204 - p.l13 * t207 + t458;
+        let t460 = c5 * t459;
+        let t461 = c6 * t435;
+        let t462 = -s6 * t428;
+        let t463 = t134 * t430 - t146 * t447 + u84 * t161 - u79 * t456 - p.l12 * t251
+            + p.l13 * t183;
+        let t464 = t461 + t462 + t463;
+        let t465 = -s5 * t464;
+        let t466 = u88 * t131;
+        let t467 = t131 * t466 - t124 * t391 - u85 * t424 + u89 * t130 + p.l11 * t252
+            - p.l10 * t210;
+        let t468 = t465 + t460 + t467;
+        let t469 = -s4 * t468;
+        let t470 = 0.5 * u1 * t118 + t106 * t446 - t107 * t445 + u63 * t423
+            + 0.5 * u1 * t222 + u1 * t211 + t469;
+        let t471 = t442 + t470;
+        let t472 = -s3 * t471;
+        let t473 = u65 * t73;
+        let t474 = u93 * t73 - u65 * t72;
+        let t475 = t122 * t446;
+        let t476 = c4 * t468;
+        let t477 = s4 * t441;
+        let t478 = -u60 * t158 - t475 + u92 * t128 + t477 + t476;
+        let t479 = c3 * t478;
+        let t480 = -t73 * t473 - 0.5 * u0 * t82 - t72 * t474 - u68 * t422 + u95 * t77
+            - 0.5 * u0 * t103 + t479;
+        let t481 = -u0 * t223 + t472 + t480;
+        let t482 = -s2 * t481;
+        let t483 = u95 * t87;
+        let t484 = t87 * t474;
+        let t485 = s3 * t478;
+        let t486 = c3 * t471;
+        let t487 = -u65 * t157 - t73 * t483 + t484 + t485 + t486;
+        let t488 = c2 * t487;
+        let t489 = qd[1] * t387 - u96 * t386 + u100 * t75 + t389 + p.l5 * t224 + t488
+            + t482;
+        let t490 = t64 * t388;
+        let t491 = u99 * t64;
+        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
+        let t493 = t492 + u0 * t283;
+        let t494 = t493 + u1 * t288;
+        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
+        let t496 = -9.81 * s1 - t421;
+        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
+        let t498 = p.l4 * (t155 - t281);
+        let t499 = -u0 * t380 + s2 * t498 + c2 * t497;
+        let t500 = c2 * t498 - s2 * t497;
+        let t501 = u0 * t353 + t500;
+        let t502 = -u1 * t354 + s3 * t499 + c3 * t501;
+        let t503 = c3 * t499 - s3 * t501;
+        let t504 = u1 * t370 + t503;
+        let t505 = c4 * t502 - s4 * t504;
+        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
+        let t507 = -u51
+            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
+        let t508 = u40 * t319;
+        let t509 = u76 * t319 + 0.5 * u40 * t317;
+        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
+            - (t143 * t509 + t317 * t394) + u78 * t322 + t507;
+        let t511 = u78 * t333;
+        let t512 = t188 * t509 + 0.5 * u40 * t338 + t333 * t394
+            - (t147 * t511 + t319 * t433) + p.l15 * t339;
+        let t513 = c5 * t495 - s5 * t506;
+        let t514 = u84 * t314;
+        let t515 = u83 * t307;
+        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + u82 * t321
+            + u83 * t338 + u79 * t513 + p.l12 * t341;
+        let t517 = s6 * t512 + t516 + c6 * t510;
+        let t518 = -u86 * t64;
+        let t519 = t518 + u88 * t307;
+        let t520 = u89 * t313;
+        let t521 = u88 * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
+            - p.l11 * t359;
+        let t522 = t517 + t521;
+        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
+        let t524 = u82 * t307 + u83 * t319;
+        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + u84 * t320
+            - u79 * t523 + p.l13 * t330;
+        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
+        let t527 = s6
+            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
+        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
+        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
+            + u76 * t338 + 0.5 * u40 * (qd[6] * t333 + s6 * t321 + c6 * t320);
+        let t530 = p.l14 * t339 + t529 + u51 * (c6 * t528 - t527);
+        let t531 = t138 * t524 + u83 * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
+            - p.l13 * t341 + t530;
+        let t532 = u88 * t64;
+        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - u85 * t494
+            + u89 * t310 + p.l11 * t366;
+        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
+        let t535 = -u90 * t64;
+        let t536 = t535 - u60 * t285;
+        let t537 = u60 * t64;
+        let t538 = t537 + u92 * t285;
+        let t539 = 0.5 * u1 * t231 + t106 * t536 + t285 * t446
+            - (t107 * t538 - t64 * t445) + u63 * t493 + 0.5 * u1 * t306;
+        let t540 = u1 * t344 + c4 * t522 - s4 * t534 + t539;
+        let t541 = -u93 * t64;
+        let t542 = t541 - u65 * t280;
+        let t543 = u95 * t284;
+        let t544 = -u60 * t75 - (t122 * t536 + t289 * t446) + u92 * t309 + s4 * t522
+            + c4 * t534;
+        let t545 = -u65 * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
+            + s3 * t544;
+        let t546 = t545 + c3 * t540;
+        let t547 = u65 * t64;
+        let t548 = -(-t73 * t547 - t64 * t473) + u95 * t282 - u68 * t492
+            - (t72 * t542 + t280 * t474);
+        let t549 = -0.5 * u0 * t226 + t548 + c3 * t544 - 0.5 * u0 * t351 - u0 * t345
+            - s3 * t540;
+        let t550 = -t67 * t491 + u100 * t281 + t490 + p.l5 * t352 + c2 * t546
+            - s2 * t549;
+        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
+            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
+        let t552 = u100 * t64;
+        let t553 = c5 * t464;
+        let t554 = s5 * t459;
+        let t555 = u86 * t159 - t466 * t137 + t124 * t390 + u88 * t151 + u85 * t418
+            + t554 + p.l10 * t242;
+        let t556 = u90 * t158 + t122 * t445 - 0.5 * u1 * t259 - u60 * t128 - u63 * t415
+            - 0.5 * u1 * t263 - u1 * t262;
+        let t557 = t87 * t473 + t72 * t483 + u93 * t157 - u65 * t111 + 0.5 * u0 * t227
+            + u68 * t404 + 0.5 * u0 * t228 + t553 + t555 + t556;
+        let t558 = u100 * t67;
+        let t559 = u86 * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
+            + u88 * t321 + u85 * t505;
+        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
+        let t561 = u90 * t75 + t122 * t538 + t289 * t445 - 0.5 * u1 * t372 - u60 * t309
+            - u63 * t503 - u1 * t373 - 0.5 * u1 * t371;
+        let t562 = t560 + t561;
+        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + u93 * t75 + t280 * t483
+            - u65 * t286 - 0.5 * u0 * t377 + u68 * t500 + 0.5 * u0 * t378;
+        let t564 = t563 + t562 + u0 * t375;
+        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
+        let t566 = c1
+            * (qdd[1] * u99 + qd[1] * t552 - t490 + t557 + u0 * t266 - p.l5 * t277)
+            + s1 * t565;
+        let t567 = -(t566 - p.l2 * t383 + t551);
+        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + u96 * t496 + u99 * t75
+            + c2 * t549;
+        let t569 = s2 * t546 + p.l4 * t382 + t568;
+        let t570 = -t562;
+        let t571 = -t108 - t109 - t110;
+        let t572 = t73 * t87 - t571;
+        let t573 = -t70 + t71;
+        let t574 = t120 + c3 * t573;
+        let t575 = qd[2] * t573 + t76;
+        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
+        let t577 = t107 * t574 + t576;
+        let t578 = t104 - s3 * t573;
+        let t579 = u0 * t573;
+        let t580 = -t579 + 0.5 * u1 * t578;
+        let t581 = -t91 - t96;
+        let t582 = c3 * t581 + s3 * t99;
+        let t583 = -s3 * t581 + c3 * t99;
+        let t584 = (p.f_skin
+            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
+            / t294;
+        let t585 = t580 * t221 - t212 * t584;
+        let t586 = s4 * t574 + c4 * t578;
+        let t587 = t131 * t586;
+        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
+        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
+        let t590 = t587 - t589;
+        let t591 = c4 * t574 - s4 * t578;
+        let t592 = s5 * t591;
+        let t593 = -2.0 * t592 * t138;
+        let t594 = 2.0 * t586 * t134 + t593;
+        let t595 = s6 * t586 - c6 * t592;
+        let t596 = c5 * t591;
+        let t597 = -qd[5] * t596 - s5 * t589;
+        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
+        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
+        let t600 = -t168 - t169;
+        let t601 = t173 + c3 * t600;
+        let t602 = t167 - s3 * t600;
+        let t603 = c4 * t601 - s4 * t602;
+        let t604 = c5 * t603;
+        let t605 = t604 + u51 * (t147 * t595 + t596 * t143 - t599);
+        let t606 = -u79 * t594 + t605;
+        let t607 = t596 * t138 - t592 * t146 + t598;
+        let t608 = c6 * t586 + s6 * t592;
+        let t609 = s5 * t603;
+        let t610 = s4 * t601 + c4 * t602;
+        let t611 = s6 * t610 - c6 * t609;
+        let t612 = t611 - u51 * (2.0 * t596 * t147 + 2.0 * t608 * t188);
+        let t613 = -qd[5] * t592 + c5 * t589;
+        let t614 = c6 * t610 + s6 * t609;
+        let t615 = t614 + u51 * (t595 * t188 + t608 * t143 + t613);
+        let t616 = c6 * t612 - s6 * t615;
+        let t617 = u79 * t607 + t616;
+        let t618 = s5 * t606 + c5 * t617;
+        let t619 = u85 * t590 + t618;
+        let t620 = u63 * t577 + t619 + t585;
+        let t621 = (p.f_skin
+            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
+        let t622 = -0.5 * t579 * t102 - t89 * t621;
+        let t623 = u68 * t572 + t622 + t620;
+        let t624 = t269 + t72 * t573;
+        let t625 = t122 * t578;
+        let t626 = -t234 - t235;
+        let t627 = t124 * t591 + t137 * t586;
+        let t628 = c5 * t606 - s5 * t617;
+        let t629 = u85 * t627 + t628;
+        let t630 = t137 * t591;
+        let t631 = t134 * t596 + t586 * t146;
+        let t632 = t631 - t597;
+        let t633 = s6 * t612 + c6 * t615;
+        let t634 = u79 * t632 + t633;
+        let t635 = -2.0 * u85 * t630 + t634;
+        let t636 = -2.0 * u63 * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
+            + c4 * t629 - t216 * t584;
+        let t637 = t122 * t574 + t106 * t578;
+        let t638 = t583 * t221 - t219 * t584;
+        let t639 = t233 - s3 * t626;
+        let t640 = c4 * t635 - s4 * t629;
+        let t641 = t639 + u63 * t637 + t640 + t638;
+        let t642 = c3 * t636 - s3 * t641;
+        let t643 = -t271 - t272;
+        let t644 = t581 * t102 - t100 * t621;
+        let t645 = u68 * t624 + t643 + t644 + t642;
+        let t646 = t87 * t573;
+        let t647 = -2.0 * u68 * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
+            + c3 * t641;
+        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
+        let t649 = u65 * t87;
+        let t650 = u95 * t573;
+        let t651 = u88 * t586;
+        let t652 = u89 * t591;
+        let t653 = u0 * t572;
+        let t654 = t653 + u1 * t577;
+        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
+        let t656 = -2.0 * u0 * t646 + t400 + t403;
+        let t657 = -t407 - t408;
+        let t658 = u0 * t624 + t657;
+        let t659 = -2.0 * u1 * t625 + s3 * t656 + c3 * t658;
+        let t660 = -s3 * t658 + c3 * t656;
+        let t661 = u1 * t637 + t660;
+        let t662 = c4 * t659 - s4 * t661;
+        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
+        let t664 = c5 * t655 - s5 * t663;
+        let t665 = u84 * t592;
+        let t666 = u83 * t586;
+        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138) + u82 * t598
+            + u83 * t613 + u79 * t664;
+        let t668 = -u51
+            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
+        let t669 = u40 * t596;
+        let t670 = u76 * t596 + 0.5 * u40 * t595;
+        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
+            - (t143 * t670 + t595 * t394) + u78 * t599 + t668;
+        let t672 = u78 * t608;
+        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
+            + 0.5 * u40 * t613;
+        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
+        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
+        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
+        let t677 = u82 * t586 + u83 * t596;
+        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + u84 * t597
+            - u79 * t676 + p.l13 * t605;
+        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
+        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
+        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
+        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
+            + u76 * t613 + 0.5 * u40 * (qd[6] * t608 + s6 * t598 + c6 * t597);
+        let t683 = p.l14 * t614 + t682 + u51 * (c6 * t681 - s6 * t680);
+        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431) + u83 * t598
+            - p.l13 * t616;
+        let t685 = t684 + t683;
+        let t686 = -(t124 * t651 + t586 * t391) - u85 * t654 + u89 * t589 + p.l11 * t634
+            - p.l10 * t618;
+        let t687 = -s5 * t679 + t686 + c5 * t685;
+        let t688 = u60 * t574;
+        let t689 = u92 * t574;
+        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + u63 * t653 + u1 * t619
+            + 0.5 * u1 * t585;
+        let t691 = c4 * t675 - s4 * t687 + t690;
+        let t692 = -(-t122 * t688 + t578 * t446) + u92 * t588 + s4 * t675 + c4 * t687;
+        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
+        let t694 = u95 * t571 - (-t72 * t649 + t484) - 0.5 * u0 * t622 + c3 * t692;
+        let t695 = t694 - u0 * t620 - s3 * t691;
+        let t696 = c1
+            * (p.l5 * t623 - s2 * t487 + c2 * t693
+                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
+                - (c2 * t481 + s2 * t695));
+        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + u88 * t598 + u85 * t662
+            + p.l10 * t628 + s5 * t685;
+        let t698 = c5 * t679 + t697;
+        let t699 = t122 * t689 + t578 * t445 - 0.5 * u1 * t639 - u60 * t588 - u63 * t660
+            - u1 * t640 + t698 - 0.5 * u1 * t638;
+        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - u65 * t575 + 0.5 * u0 * t643
+            + u68 * t657 + 0.5 * u0 * t644 + t699;
+        let t701 = t700 + u0 * t642;
+        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
+        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
+        let t704 = -t699;
+        let t705 = -t127 - t125 - t126;
+        let t706 = t107 * t122 + t705;
+        let t707 = -t105 - t104;
+        let t708 = u1 * t707;
+        let t709 = -t215 - t214;
+        let t710 = (p.f_skin
+            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
+        let t711 = 0.5 * t708 * t221 - t212 * t710;
+        let t712 = t136 + c4 * t707;
+        let t713 = t131 * t712;
+        let t714 = qd[3] * t707 + t112;
+        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
+        let t716 = t713 - t715;
+        let t717 = t123 - s4 * t707;
+        let t718 = s5 * t717;
+        let t719 = -2.0 * t718 * t138;
+        let t720 = 2.0 * t712 * t134 + t719;
+        let t721 = s6 * t712 - c6 * t718;
+        let t722 = c5 * t717;
+        let t723 = -qd[5] * t722 - s5 * t715;
+        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
+        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
+        let t726 = -t167 - t171;
+        let t727 = t193 - s4 * t726;
+        let t728 = c5 * t727;
+        let t729 = t728 + u51 * (t147 * t721 + t722 * t143 - t725);
+        let t730 = -u79 * t720 + t729;
+        let t731 = t722 * t138 - t718 * t146 + t724;
+        let t732 = c6 * t712 + s6 * t718;
+        let t733 = s5 * t727;
+        let t734 = t175 + c4 * t726;
+        let t735 = s6 * t734 - c6 * t733;
+        let t736 = t735 - u51 * (2.0 * t722 * t147 + 2.0 * t732 * t188);
+        let t737 = -qd[5] * t718 + c5 * t715;
+        let t738 = c6 * t734 + s6 * t733;
+        let t739 = t738 + u51 * (t721 * t188 + t732 * t143 + t737);
+        let t740 = c6 * t736 - s6 * t739;
+        let t741 = u79 * t731 + t740;
+        let t742 = s5 * t730 + c5 * t741;
+        let t743 = u85 * t716 + t742;
+        let t744 = u63 * t706 + t743 + t711;
+        let t745 = t122 * t707;
+        let t746 = t124 * t717 + t137 * t712;
+        let t747 = c5 * t730 - s5 * t741;
+        let t748 = u85 * t746 + t747;
+        let t749 = t137 * t717;
+        let t750 = t134 * t722 + t712 * t146;
+        let t751 = t750 - t723;
+        let t752 = s6 * t736 + c6 * t739;
+        let t753 = u79 * t751 + t752;
+        let t754 = -2.0 * u85 * t749 + t753;
+        let t755 = -2.0 * u63 * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
+            - t216 * t710;
+        let t756 = t229 + t106 * t707;
+        let t757 = t709 * t221 - t219 * t710;
+        let t758 = -t233 - t237;
+        let t759 = c4 * t754 - s4 * t748;
+        let t760 = t758 + u63 * t756 + t759 + t757;
+        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
+        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
+        let t763 = c2 * t762 - s2 * t761;
+        let t764 = u88 * t712;
+        let t765 = u89 * t717;
+        let t766 = u1 * t706;
+        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
+        let t768 = -2.0 * u1 * t745 + t414 + t413;
+        let t769 = -t406 - t410;
+        let t770 = u1 * t756 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
+        let t773 = c5 * t767 - s5 * t772;
+        let t774 = u84 * t718;
+        let t775 = u83 * t712;
+        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138) + u82 * t724
+            + u83 * t737 + u79 * t773;
+        let t777 = -u51
+            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
+        let t778 = u40 * t722;
+        let t779 = u76 * t722 + 0.5 * u40 * t721;
+        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
+            - (t143 * t779 + t721 * t394) + u78 * t725 + t777;
+        let t781 = u78 * t732;
+        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
+            + 0.5 * u40 * t737;
+        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
+        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
+        let t785 = u60 * t122;
+        let t786 = u92 * t122;
+        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
+        let t788 = u82 * t712 + u83 * t722;
+        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + u84 * t723
+            - u79 * t787 + p.l13 * t729;
+        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
+        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
+        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
+        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
+            + u76 * t737 + 0.5 * u40 * (qd[6] * t732 + s6 * t724 + c6 * t723);
+        let t794 = p.l14 * t738 + t793 + u51 * (c6 * t792 - s6 * t791);
+        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431) + u83 * t724
+            - p.l13 * t740;
+        let t796 = t795 + t794;
+        let t797 = -(t124 * t764 + t712 * t391) - u85 * t766 + u89 * t715 + p.l11 * t753
+            - p.l10 * t742;
+        let t798 = -s5 * t790 + t797 + c5 * t796;
+        let t799 = -t106 * t785 - t107 * t786 + t475 + u1 * t743 - s4 * t798
+            + 0.5 * u1 * t711;
+        let t800 = c4 * t784 + t799;
+        let t801 = -(-t122 * t785 + t707 * t446) + u92 * t714 + s4 * t784 + c4 * t798;
+        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
+        let t803 = c3 * t801 - t485 - u0 * t744 - (t486 + s3 * t800);
+        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + u88 * t724 + u85 * t771
+            + p.l10 * t747 + s5 * t796;
+        let t805 = c5 * t790 + t804;
+        let t806 = t122 * t786 + t707 * t445 - 0.5 * u1 * t758 - u60 * t714 - u63 * t769
+            - u1 * t759 + t805 - 0.5 * u1 * t757;
+        let t807 = t806 + u0 * t761;
+        let t808 = s1 * (t807 - p.l5 * t763)
+            + c1
+                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
+        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
+        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
+        let t811 = -t806;
+        let t812 = -t150 - t148 - t149;
+        let t813 = t395 - t812;
+        let t814 = -t119;
+        let t815 = t814 - t123;
+        let t816 = s5 * t815;
+        let t817 = -2.0 * t816 * t138;
+        let t818 = 2.0 * t137 * t134 + t817;
+        let t819 = s6 * t137;
+        let t820 = t819 - c6 * t816;
+        let t821 = c5 * t815;
+        let t822 = -qd[5] * t821 - s5 * t812;
+        let t823 = qd[4] * t815 + t129;
+        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
+        let t825 = -t192 - t193;
+        let t826 = c5 * t825;
+        let t827 = t826 + u51 * (t147 * t820 + t821 * t143 - t824);
+        let t828 = -u79 * t818 + t827;
+        let t829 = t821 * t138 - t816 * t146 + t823;
+        let t830 = c6 * t137;
+        let t831 = t830 + s6 * t816;
+        let t832 = s5 * t825;
+        let t833 = s6 * t176 - c6 * t832;
+        let t834 = t833 - u51 * (2.0 * t821 * t147 + 2.0 * t831 * t188);
+        let t835 = -qd[5] * t816 + c5 * t812;
+        let t836 = c6 * t176 + s6 * t832;
+        let t837 = t836 + u51 * (t820 * t188 + t831 * t143 + t835);
+        let t838 = c6 * t834 - s6 * t837;
+        let t839 = u79 * t829 + t838;
+        let t840 = s5 * t828 + c5 * t839;
+        let t841 = u85 * t813 + t840;
+        let t842 = t245 + t124 * t815;
+        let t843 = c5 * t828 - s5 * t839;
+        let t844 = u85 * t842 + t843;
+        let t845 = t137 * t815;
+        let t846 = t134 * t821 + t137 * t146;
+        let t847 = t846 - t822;
+        let t848 = s6 * t834 + c6 * t837;
+        let t849 = u79 * t847 + t848;
+        let t850 = -2.0 * u85 * t845 + t849;
+        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
+        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
+        let t853 = c3 * t851 - s3 * t852;
+        let t854 = s3 * t851 + c3 * t852;
+        let t855 = -s2 * t853 + c2 * t854;
+        let t856 = u88 * t137;
+        let t857 = u89 * t815;
+        let t858 = u83 * t137;
+        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
+        let t860 = -t454 - t455;
+        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
+        let t862 = c5 * t859 - s5 * t861;
+        let t863 = u84 * t816;
+        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138) + u82 * t823
+            + u83 * t835 + u79 * t862;
+        let t865 = -u51
+            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
+        let t866 = u40 * t821;
+        let t867 = u76 * t821 + 0.5 * u40 * t820;
+        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
+            - (t143 * t867 + t820 * t394) + u78 * t824 + t865;
+        let t869 = u78 * t831;
+        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
+            + 0.5 * u40 * t835;
+        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
+        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
+        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
+        let t874 = u82 * t137;
+        let t875 = t874 + u83 * t821;
+        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + u84 * t822
+            - u79 * t873 + p.l13 * t827;
+        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
+        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
+        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
+        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
+            + u76 * t835 + 0.5 * u40 * (qd[6] * t831 + s6 * t823 + c6 * t822);
+        let t881 = p.l14 * t836 + t880 + u51 * (c6 * t879 - s6 * t878);
+        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431) + u83 * t823
+            - p.l13 * t838;
+        let t883 = t882 + t881;
+        let t884 = -(t124 * t856 + t392) + u89 * t812 + p.l11 * t849 - p.l10 * t840
+            + c5 * t883;
+        let t885 = -s5 * t877 + t884;
+        let t886 = u1 * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
+        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
+        let t888 = c3 * t886 + s3 * t887;
+        let t889 = -u0 * t841 - s3 * t886 + c3 * t887;
+        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + u88 * t823 + u85 * t860
+            + p.l10 * t843 + s5 * t883;
+        let t891 = c5 * t877 + t890;
+        let t892 = t891 - u1 * t852;
+        let t893 = t892 + u0 * t853;
+        let t894 = s1 * (t893 - p.l5 * t855)
+            + c1
+                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
+        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
+        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
+        let t897 = -t892;
+        let t898 = -t145 - t144;
+        let t899 = t138 * t898;
+        let t900 = c6 * t898;
+        let t901 = -t200 - t201 - t199;
+        let t902 = -qd[6] * t900 - s6 * t901;
+        let t903 = t190 + u51 * (t147 * t900 + t138 * t143 - t902);
+        let t904 = -2.0 * u79 * t899 + t903;
+        let t905 = t139 + t146 * t898;
+        let t906 = s6 * t898;
+        let t907 = -t181 - t177;
+        let t908 = c6 * t907;
+        let t909 = t908 - u51 * (2.0 * t138 * t147 - 2.0 * t906 * t188);
+        let t910 = qd[5] * t898 + t160;
+        let t911 = s6 * t907;
+        let t912 = -t911 + u51 * (t900 * t188 - t906 * t143 + t910);
+        let t913 = c6 * t909 - s6 * t912;
+        let t914 = u79 * t905 + t913;
+        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
+        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
+        let t917 = t452 - t901;
+        let t918 = s6 * t909 + c6 * t912;
+        let t919 = u79 * t917 + t918;
+        let t920 = s4 * t919 + c4 * t916;
+        let t921 = c4 * t919 - s4 * t916;
+        let t922 = c3 * t920 - s3 * t921;
+        let t923 = c3 * t921 + s3 * t920;
+        let t924 = -s2 * t922 + c2 * t923;
+        let t925 = u40 * t138;
+        let t926 = -u51 * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
+        let t927 = u76 * t138;
+        let t928 = t927 + 0.5 * u40 * t900;
+        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
+            - (t143 * t928 + t900 * t394) + u78 * t902 + t926;
+        let t930 = -t426 - t420;
+        let t931 = u84 * t898;
+        let t932 = u78 * t906;
+        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
+            - p.l15 * t911 + 0.5 * u40 * t910;
+        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + u83 * t910 + s6 * t933
+            + u79 * t930 + p.l12 * t913;
+        let t935 = c6 * t929 + t934;
+        let t936 = t935 - p.l11 * t916;
+        let t937 = u83 * t138;
+        let t938 = -(t146 * t937 + t448) + u84 * t901 + c6 * t933 + p.l13 * t903
+            - p.l12 * t918;
+        let t939 = -s6 * t929 + t938;
+        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
+        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
+        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
+            + u76 * t910 + 0.5 * u40 * (-qd[6] * t906 + c6 * t901);
+        let t943 = -p.l14 * t911 + t942 + u51 * t941;
+        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
+        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
+        let t946 = u1 * t915 + c4 * t936 - s4 * t945;
+        let t947 = s4 * t936 + c4 * t945;
+        let t948 = c3 * t946 + s3 * t947;
+        let t949 = -u0 * t915 - s3 * t946 + c3 * t947;
+        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
+        let t951 = -u1 * t921 + t950;
+        let t952 = u0 * t922 + t951;
+        let t953 = s1 * (t952 - p.l5 * t924)
+            + c1
+                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
+        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
+        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
+        let t956 = -t951;
+        let t957 = -t451 - t450 - t449;
+        let t958 = u51 * (t147 * t188 - t957);
+        let t959 = -t142 - t141;
+        let t960 = -2.0 * u51 * t188 * t959 + t204;
+        let t961 = -t195 - t191;
+        let t962 = u51 * (t189 + t143 * t959) + t961;
+        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
+        let t964 = s5 * t958 + c5 * t963;
+        let t965 = c5 * t958 - s5 * t963;
+        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
+        let t967 = s4 * t966 + c4 * t965;
+        let t968 = c4 * t966 - s4 * t965;
+        let t969 = c3 * t967 - s3 * t968;
+        let t970 = c3 * t968 + s3 * t967;
+        let t971 = -s2 * t969 + c2 * t970;
+        let t972 = u40 * t188;
+        let t973 = -t432 - (0.5 * t143 * t972 + t434) + u78 * t957;
+        let t974 = u78 * t959;
+        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
+        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
+        let t977 = t976 - p.l11 * t965;
+        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
+        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
+            + 0.5 * u40 * (qd[6] * t959 + t162) + u51 * (-s6 * t457 - c6 * t453);
+        let t980 = -p.l13 * t963 + t979;
+        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
+        let t982 = u1 * t964 + c4 * t977 - s4 * t981;
+        let t983 = s4 * t977 + c4 * t981;
+        let t984 = c3 * t982 + s3 * t983;
+        let t985 = -u0 * t964 - s3 * t982 + c3 * t983;
+        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
+        let t987 = -u1 * t968 + t986;
+        let t988 = u0 * t969 + t987;
+        let t989 = s1 * (t988 - p.l5 * t971)
+            + c1
+                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
+        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
+        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
+        let t992 = -t987;
+        let t993 = c1 * t64;
+        let t994 = s1 * t64 + c1 * t67;
+        let t995 = c1 * c2;
+        let t996 = qd[1] * s1;
+        let t997 = qd[2] * t995 - s2 * t996;
+        let t998 = -t995 * t73 - t997 - s1 * t72;
+        let t999 = c1 * s2;
+        let t1000 = c3 * t999 - s3 * t995;
+        let t1001 = qd[2] * t999 + c2 * t996;
+        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
+        let t1003 = t107 * t1000 + t1002 - s1 * t106;
+        let t1004 = -s3 * t999 - c3 * t995;
+        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
+        let t1006 = s4 * t1000 + c4 * t1004;
+        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
+        let t1008 = t131 * t1006 - s1 * t124;
+        let t1009 = t1008 - t1007;
+        let t1010 = c4 * t1000 - s4 * t1004;
+        let t1011 = -s1 * c5 - s5 * t1010;
+        let t1012 = 2.0 * t1011 * t138;
+        let t1013 = 2.0 * t1006 * t134 + t1012;
+        let t1014 = -s1 * s5 + c5 * t1010;
+        let t1015 = s6 * t1006 + c6 * t1011;
+        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
+        let t1017 = qd[1] * c1;
+        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
+        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
+        let t1020 = u51 * (t1015 * t147 + t1014 * t143 - t1019);
+        let t1021 = -u79 * t1013 + t1020;
+        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
+        let t1023 = c6 * t1006 - s6 * t1011;
+        let t1024 = u51 * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
+        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
+        let t1026 = u51 * (t1025 + t1015 * t188 + t1023 * t143);
+        let t1027 = -c6 * t1024 - s6 * t1026;
+        let t1028 = u79 * t1022 + t1027;
+        let t1029 = s5 * t1021 + c5 * t1028;
+        let t1030 = u85 * t1009 + t1029;
+        let t1031 = p.l2 * c1 - c1 * p.l5;
+        let t1032 = u0 * t999;
+        let t1033 = u1 * t1004;
+        let t1034 = 0.5 * t1033;
+        let t1035 = t1031 - t1032 + t1034;
+        let t1036 = s1 * u0;
+        let t1037 = c1 * p.l4;
+        let t1038 = s1 * p.l5;
+        let t1039 = t1038 - p.l2 * s1;
+        let t1040 = c2 * t1037 - s2 * t1039;
+        let t1041 = -t1036 + t1040;
+        let t1042 = s2 * t1037 + c2 * t1039;
+        let t1043 = s3 * t1042 + c3 * t1041;
+        let t1044 = s1 * u1;
+        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
+        let t1046 = (p.f_skin
+            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
+            / t294;
+        let t1047 = t1035 * t221 - t212 * t1046;
+        let t1048 = u63 * t1003 + t1030 + t1047;
+        let t1049 = t1031 - 0.5 * t1032;
+        let t1050 = -0.5 * t1036 + t1040;
+        let t1051 = (p.f_skin
+            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
+            / t348;
+        let t1052 = t1049 * t102 - t89 * t1051;
+        let t1053 = u68 * t998 + t1052 + t1048;
+        let t1054 = -t1017;
+        let t1055 = t1054 + t999 * t72 - t995 * t87;
+        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
+        let t1057 = 2.0 * t1010 * t137;
+        let t1058 = -2.0 * s1 * t131 + t1057;
+        let t1059 = t1014 * t134 + t1006 * t146;
+        let t1060 = t1059 - t1018;
+        let t1061 = -s6 * t1024 + c6 * t1026;
+        let t1062 = u79 * t1060 + t1061;
+        let t1063 = -u85 * t1058 + t1062;
+        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
+        let t1065 = c5 * t1021 - s5 * t1028;
+        let t1066 = u85 * t1064 + t1065;
+        let t1067 = -u63 * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221 - t216 * t1046;
+        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
+        let t1069 = c4 * t1063 - s4 * t1066;
+        let t1070 = t1045 * t221 - t219 * t1046;
+        let t1071 = u63 * t1068 + t1069 + t1070;
+        let t1072 = c3 * t1067 - s3 * t1071;
+        let t1073 = t1050 * t102 - t100 * t1051;
+        let t1074 = u68 * t1055 + t1073 + t1072;
+        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
+        let t1076 = -u68 * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
+        let t1077 = c2 * t1076 - s2 * t1074;
+        let t1078 = -p.l2
+            * (c1 * (-2.0 * u96 * t993 + t1053) - s1 * (u96 * t994 + t1077));
+        let t1079 = s1 * u99;
+        let t1080 = u40 * t1014;
+        let t1081 = u76 * t1014 + 0.5 * u40 * t1015;
+        let t1082 = p.l4 * t993;
+        let t1083 = -2.0 * t1082 + u0 * t998;
+        let t1084 = t1083 + u1 * t1003;
+        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
+        let t1086 = p.l4 * t994;
+        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
+        let t1088 = c2 * t1086 - u0 * t1075 + s2 * t1087;
+        let t1089 = -s2 * t1086 + c2 * t1087;
+        let t1090 = u0 * t1055 + t1089;
+        let t1091 = -u1 * t1056 + s3 * t1088 + c3 * t1090;
+        let t1092 = c3 * t1088 - s3 * t1090;
+        let t1093 = u1 * t1068 + t1092;
+        let t1094 = c4 * t1091 - s4 * t1093;
+        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
+        let t1096 = -u51
+            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
+        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + u78 * t1019
+            - (t143 * t1081 + t1015 * t394) + t1096;
+        let t1098 = u78 * t1023;
+        let t1099 = 0.5 * u40 * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
+            + t1023 * t394;
+        let t1100 = u84 * t1011;
+        let t1101 = u83 * t1006;
+        let t1102 = c5 * t1085 - s5 * t1095;
+        let t1103 = t1100 * t146 + u82 * t1016 - (t1011 * t430 + t1101 * t138)
+            + t1014 * t431 + u83 * t1025 + p.l12 * t1027 + u79 * t1102;
+        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
+        let t1105 = u89 * t1010;
+        let t1106 = -s1 * u86 + u88 * t1006;
+        let t1107 = -u88 * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
+            + t1010 * t391 - p.l11 * t1065;
+        let t1108 = t1104 + t1107;
+        let t1109 = u82 * t1006 + u83 * t1014;
+        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
+        let t1111 = t1101 * t134 + t1006 * t430 + u84 * t1018
+            - (t146 * t1109 + t1014 * t447) - u79 * t1110 + p.l13 * t1020;
+        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
+        let t1113 = s6
+            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
+        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
+        let t1115 = t1098 * t143 + u76 * t1025 + t1015 * t433
+            - 0.5 * (t1023 * t393 + t1080 * t188)
+            + 0.5 * u40 * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
+        let t1116 = t1115 + u51 * (c6 * t1114 - t1113);
+        let t1117 = t138 * t1109 + u83 * t1016 - (t134 * t1100 + t1006 * t431)
+            + t1011 * t447 - p.l13 * t1027 + t1116;
+        let t1118 = s1 * u88;
+        let t1119 = -t1118 * t131 - s1 * t466 + u89 * t1007 - u85 * t1084
+            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
+        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
+        let t1121 = s1 * u60 + u92 * t1000;
+        let t1122 = -s1 * u90 - u60 * t1000;
+        let t1123 = t106 * t1122 + u63 * t1083 + t1000 * t446
+            - (t107 * t1121 - s1 * t445) + 0.5 * u1 * t1047;
+        let t1124 = u1 * t1030 + c4 * t1108 - s4 * t1120 + t1123;
+        let t1125 = u95 * t999;
+        let t1126 = -s1 * u93 + u65 * t995;
+        let t1127 = u60 * t1017 + u92 * t1005 - (t122 * t1122 + t1004 * t446)
+            + s4 * t1108 + c4 * t1120;
+        let t1128 = u65 * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
+            + s3 * t1127;
+        let t1129 = t1128 + c3 * t1124;
+        let t1130 = s1 * u65;
+        let t1131 = 2.0 * u68 * t1082 + u95 * t997 - (-t1130 * t73 - s1 * t473)
+            - (t72 * t1126 - t995 * t474);
+        let t1132 = t1131 + c3 * t1127 - 0.5 * u0 * t1052 - u0 * t1048 - s3 * t1124;
+        let t1133 = -2.0 * u96 * t83 + u100 * t996 - t67 * t1079 + s1 * t388 + c2 * t1129
+            - s2 * t1132;
+        let t1134 = c1 * u100;
+        let t1135 = -u86 * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
+            + t1006 * t390 + u88 * t1016 + u85 * t1094;
+        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
+        let t1137 = -u90 * t1017 + t122 * t1121 - u60 * t1005 + t1004 * t445
+            - u63 * t1092 - u1 * t1069 - 0.5 * u1 * t1070;
+        let t1138 = t1136 + t1137;
+        let t1139 = -u93 * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72 - u65 * t1001
+            - t995 * t483 + u68 * t1089 + 0.5 * u0 * t1073;
+        let t1140 = t1139 + t1138 + u0 * t1072;
+        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
+        let t1142 = s1 * t1141
+            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
+        let t1143 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[0] * tanh[0])
+            - (t1078 + t1142);
+        let t1144 = -u99 * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
+            + c2 * t1132 + p.l4 * t1077;
+        let t1145 = -t1138;
+        let t1146 = -qd[2] * s2 - t284;
+        let t1147 = s2 * t73 - t1146;
+        let t1148 = c2 * c3 + s2 * s3;
+        let t1149 = qd[2] * c2 + t280;
+        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
+        let t1151 = t1148 * t107 + t1150;
+        let t1152 = -c2 * s3 + s2 * c3;
+        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
+        let t1154 = s4 * t1148 + c4 * t1152;
+        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
+        let t1156 = t131 * t1154;
+        let t1157 = t1156 - t1155;
+        let t1158 = c4 * t1148 - s4 * t1152;
+        let t1159 = s5 * t1158;
+        let t1160 = -2.0 * t1159 * t138;
+        let t1161 = 2.0 * t1154 * t134 + t1160;
+        let t1162 = c5 * t1158;
+        let t1163 = s6 * t1154 - c6 * t1159;
+        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
+        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
+        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
+        let t1167 = u51 * (t1163 * t147 + t1162 * t143 - t1166);
+        let t1168 = -u79 * t1161 + t1167;
+        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
+        let t1170 = c6 * t1154 + s6 * t1159;
+        let t1171 = u51 * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
+        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
+        let t1173 = u51 * (t1172 + t1163 * t188 + t1170 * t143);
+        let t1174 = -c6 * t1171 - s6 * t1173;
+        let t1175 = u79 * t1169 + t1174;
+        let t1176 = s5 * t1168 + c5 * t1175;
+        let t1177 = u85 * t1157 + t1176;
+        let t1178 = c2 * u0;
+        let t1179 = -t1178 + 0.5 * u1 * t1152;
+        let t1180 = p.l4 * s2;
+        let t1181 = p.l4 * c2;
+        let t1182 = -c3 * t1180 + s3 * t1181;
+        let t1183 = s3 * t1180 + c3 * t1181;
+        let t1184 = (p.f_skin
+            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
+            / t294;
+        let t1185 = t1179 * t221 - t212 * t1184;
+        let t1186 = u63 * t1151 + t1177 + t1185;
+        let t1187 = (p.f_skin
+            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
+        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
+        let t1189 = u68 * t1147 + t1188 + t1186;
+        let t1190 = -t64;
+        let t1191 = t1190 + c2 * t72 + s2 * t87;
+        let t1192 = t1152 * t122;
+        let t1193 = t1158 * t137;
+        let t1194 = t1162 * t134 + t1154 * t146;
+        let t1195 = t1194 - t1165;
+        let t1196 = -s6 * t1171 + c6 * t1173;
+        let t1197 = u79 * t1195 + t1196;
+        let t1198 = -2.0 * u85 * t1193 + t1197;
+        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
+        let t1200 = c5 * t1168 - s5 * t1175;
+        let t1201 = u85 * t1199 + t1200;
+        let t1202 = -2.0 * u63 * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
+            - t216 * t1184;
+        let t1203 = t64 + t1148 * t122 + t1152 * t106;
+        let t1204 = c4 * t1198 - s4 * t1201;
+        let t1205 = t1183 * t221 - t219 * t1184;
+        let t1206 = u63 * t1203 + t1204 + t1205;
+        let t1207 = c3 * t1202 - s3 * t1206;
+        let t1208 = -t1180 * t102 - t100 * t1187;
+        let t1209 = u68 * t1191 + t1208 + t1207;
+        let t1210 = c2 * t87;
+        let t1211 = -2.0 * u68 * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
+            + c3 * t1206;
+        let t1212 = c2 * t1211 - s2 * t1209;
+        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t1189) - s1 * t1212);
+        let t1214 = s2 * u65;
+        let t1215 = c2 * u95;
+        let t1216 = u89 * t1158;
+        let t1217 = u88 * t1154;
+        let t1218 = u40 * t1162;
+        let t1219 = u76 * t1162 + 0.5 * u40 * t1163;
+        let t1220 = -2.0 * t93 + u0 * t1147;
+        let t1221 = t1220 + u1 * t1151;
+        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
+        let t1223 = -2.0 * t297 + u0 * t1191;
+        let t1224 = -2.0 * t301 - 2.0 * u0 * t1210;
+        let t1225 = c3 * t1224 - s3 * t1223;
+        let t1226 = u1 * t1203 + t1225;
+        let t1227 = s3 * t1224 - 2.0 * u1 * t1192 + c3 * t1223;
+        let t1228 = c4 * t1227 - s4 * t1226;
+        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
+        let t1230 = -u51
+            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
+        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + u78 * t1166
+            - (t1219 * t143 + t1163 * t394) + t1230;
+        let t1232 = u84 * t1159;
+        let t1233 = u83 * t1154;
+        let t1234 = c5 * t1222 - s5 * t1229;
+        let t1235 = -t1232 * t146 + u82 * t1164 - (-t1159 * t430 + t1233 * t138)
+            + t1162 * t431 + u83 * t1172 + u79 * t1234;
+        let t1236 = u78 * t1170;
+        let t1237 = 0.5 * u40 * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
+            + t1170 * t394;
+        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
+        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
+            - p.l11 * t1200;
+        let t1240 = u82 * t1154 + u83 * t1162;
+        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
+            + c4 * t1226;
+        let t1242 = t1233 * t134 + t1154 * t430 + u84 * t1165
+            - (t1240 * t146 + t1162 * t447) - u79 * t1241 + p.l13 * t1167;
+        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
+        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
+            + t1234;
+        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
+        let t1246 = t1236 * t143 + u76 * t1172 + t1163 * t433
+            - 0.5 * (t1170 * t393 + t1218 * t188)
+            + 0.5 * u40 * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
+        let t1247 = t1246 + u51 * (c6 * t1245 - s6 * t1244);
+        let t1248 = t1240 * t138 + u83 * t1164 - (-t1232 * t134 + t1154 * t431)
+            - t1159 * t447 - p.l13 * t1174;
+        let t1249 = t1248 + t1247;
+        let t1250 = -u85 * t1221 + u89 * t1155 - (t1217 * t124 + t1154 * t391)
+            + p.l11 * t1197 - p.l10 * t1176;
+        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
+        let t1252 = u60 * t1148;
+        let t1253 = u92 * t1148;
+        let t1254 = -t107 * t1253 - t1252 * t106 + u63 * t1220 + t1148 * t446
+            + u1 * t1177 + 0.5 * u1 * t1185;
+        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
+        let t1256 = t537 + u92 * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
+            + c4 * t1251;
+        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
+            + c3 * t1255;
+        let t1258 = 2.0 * u68 * t93 + u95 * t1146 - (-t1214 * t72 + s2 * t474)
+            - 0.5 * u0 * t1188;
+        let t1259 = c3 * t1256 + t1258 - u0 * t1186 - s3 * t1255;
+        let t1260 = t558 + 2.0 * t387 + u97 * t67 + p.l5 * t1189 + c2 * t1257
+            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
+        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + u88 * t1164
+            + u85 * t1228 + p.l10 * t1200 + s5 * t1249;
+        let t1262 = c5 * t1243 + t1261;
+        let t1263 = t535 + t1253 * t122 - u60 * t1153 + t1152 * t445 - u63 * t1225
+            - u1 * t1204 - 0.5 * u1 * t1205;
+        let t1264 = t1262 + t1263;
+        let t1265 = t541 - 2.0 * u68 * t297 + c2 * t473 + t1215 * t72 - u65 * t1149
+            + s2 * t483 + 0.5 * u0 * t1208 + t1264;
+        let t1266 = u0 * t1207 + t1265;
+        let t1267 = s1 * (t552 - u97 * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
+        let t1268 = -(t1213 + t1267);
+        let t1269 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[1] * tanh[1]) + s2 * t1257
+            + c2 * t1259 + p.l4 * t1212;
+        let t1270 = -t1264;
+        let t1271 = u63 * t106;
+        let t1272 = t120 - t121;
+        let t1273 = c4 * t1272 + t814;
+        let t1274 = t124 - t1273;
+        let t1275 = t135 + s4 * t1272;
+        let t1276 = s5 * t138;
+        let t1277 = c5 * t146;
+        let t1278 = t1276 + t1277;
+        let t1279 = t1275 + t1278;
+        let t1280 = s5 * t147;
+        let t1281 = c5 * s6;
+        let t1282 = t1281 * t188;
+        let t1283 = u51 * (2.0 * t1280 - 2.0 * t1282);
+        let t1284 = -c6 * t1283;
+        let t1285 = qd[5] * c5;
+        let t1286 = t1285 + c5 * t1273;
+        let t1287 = c5 * c6;
+        let t1288 = t1287 * t188;
+        let t1289 = t1281 * t143;
+        let t1290 = t1288 - t1289;
+        let t1291 = u51 * (t1286 + t1290);
+        let t1292 = t1284 - s6 * t1291;
+        let t1293 = u79 * t1279 + t1292;
+        let t1294 = qd[5] * s5;
+        let t1295 = -t1294;
+        let t1296 = t1295 - s5 * t1273;
+        let t1297 = qd[6] * t1287;
+        let t1298 = -t1297;
+        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
+        let t1300 = t1287 * t147;
+        let t1301 = s5 * t143;
+        let t1302 = t1300 + t1301;
+        let t1303 = u51 * (-t1299 + t1302);
+        let t1304 = c5 * t138;
+        let t1305 = u79 * t1304;
+        let t1306 = -2.0 * t1305;
+        let t1307 = t1306 + t1303;
+        let t1308 = s5 * t1307 + c5 * t1293;
+        let t1309 = u85 * t1274 + t1308;
+        let t1310 = c3 * u0;
+        let t1311 = u103 - s3 * u0;
+        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
+            / t294;
+        let t1313 = t212 * t1312;
+        let t1314 = 2.0 * t1271 + t1309 - t1313;
+        let t1315 = (p.f_skin * ((u0 * t100) / t347)) / t348;
+        let t1316 = t89 * t1315;
+        let t1317 = 2.0 * u68 * t72 - t1316 + t1314;
+        let t1318 = u63 * t107;
+        let t1319 = u85 * t131;
+        let t1320 = -2.0 * t1319;
+        let t1321 = s5 * t134;
+        let t1322 = t1321 - t1296;
+        let t1323 = -s6 * t1283;
+        let t1324 = t1323 + c6 * t1291;
+        let t1325 = u79 * t1322 + t1324;
+        let t1326 = t1320 + t1325;
+        let t1327 = c5 * t1307 - s5 * t1293;
+        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
+        let t1329 = c4 * t1326 - s4 * t1327;
+        let t1330 = t1311 * t221 - t219 * t1312;
+        let t1331 = t1329 + t1330;
+        let t1332 = c3 * t1328 - s3 * t1331;
+        let t1333 = 0.5 * u0 * t102 - t100 * t1315;
+        let t1334 = t1333 + t1332;
+        let t1335 = -2.0 * u68 * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
+        let t1336 = c2 * t1335 - s2 * t1334;
+        let t1337 = u86 * t137;
+        let t1338 = t1337 - t390;
+        let t1339 = c3 * t98;
+        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
+        let t1342 = t1341 + p.l11 * (t137 - t1275);
+        let t1343 = u0 * t72;
+        let t1344 = u1 * t106;
+        let t1345 = 2.0 * t1343 + 2.0 * t1344;
+        let t1346 = t1345 + p.l10 * t1274;
+        let t1347 = -s5 * t1342 + c5 * t1346;
+        let t1348 = u40 * t1287;
+        let t1349 = s5 * u76;
+        let t1350 = t1349 + 0.5 * t1348;
+        let t1351 = t1281 * t394;
+        let t1352 = s5 * t433;
+        let t1353 = u78 * t1281;
+        let t1354 = t1353 * t147;
+        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
+        let t1356 = 0.5 * u40 * t1286 + t1355;
+        let t1357 = s5 * t431;
+        let t1358 = c5 * u84;
+        let t1359 = t1358 * t146;
+        let t1360 = c5 * t430;
+        let t1361 = -t1360 + t1359 + t1357;
+        let t1362 = s5 * t393;
+        let t1363 = s5 * u40;
+        let t1364 = t1363 * t147;
+        let t1365 = t1287 * t394;
+        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
+        let t1367 = p.l12 * t1304;
+        let t1368 = -2.0 * t1367;
+        let t1369 = -u51 * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
+        let t1370 = u78 * t1299 + t1369 + t1366;
+        let t1371 = u82 * t1275 + u83 * t1286 + t1361 + u79 * t1347 + c6 * t1370
+            + s6 * t1356 + p.l12 * t1292;
+        let t1372 = t1338 + t1371 - p.l11 * t1327;
+        let t1373 = u90 * t106;
+        let t1374 = u86 * t124;
+        let t1375 = 2.0 * t466 - t1374;
+        let t1376 = s5 * t447;
+        let t1377 = s5 * u83;
+        let t1378 = t1377 * t146;
+        let t1379 = -(t1378 + t1376);
+        let t1380 = p.l10 * t131;
+        let t1381 = -2.0 * t1380;
+        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
+        let t1383 = u84 * t1296 - u79 * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
+            + c6 * t1356 - p.l12 * t1324;
+        let t1384 = c5 * t447;
+        let t1385 = t1377 * t138;
+        let t1386 = t1358 * t134;
+        let t1387 = -t1386 + t1385 + t1384;
+        let t1388 = c5 * t134;
+        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
+        let t1390 = s5 * t146;
+        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
+        let t1392 = qd[6] * t1281;
+        let t1393 = -t1392;
+        let t1394 = t1281 * t393;
+        let t1395 = t1363 * t188;
+        let t1396 = t1287 * t433;
+        let t1397 = t1353 * t143;
+        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
+        let t1399 = u76 * t1286 + 0.5 * u40 * (t1393 + s6 * t1275 + c6 * t1296) + t1398;
+        let t1400 = t1399 + u51 * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
+        let t1401 = u83 * t1275 + t1387 + t1400 - p.l13 * t1292;
+        let t1402 = u89 * t1273 - u85 * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
+            - p.l10 * t1308 - s5 * t1383;
+        let t1403 = 2.0 * u63 * t1343 + t1373 - (t444 + t445) + u1 * t1309 - s4 * t1402
+            - 0.5 * u1 * t1313;
+        let t1404 = c4 * t1372 + t1403;
+        let t1405 = u90 * t122;
+        let t1406 = -t1405 + u92 * t1272 + s4 * t1372 + c4 * t1402;
+        let t1407 = u93 * t87 - t483 + s3 * t1406 + c3 * t1404;
+        let t1408 = -u95 * t72 - 2.0 * t473 - u93 * t72 + c3 * t1406 + 0.5 * u0 * t1316
+            - s3 * t1404;
+        let t1409 = -u0 * t1314 + t1408;
+        let t1410 = -t856 + u88 * t1275 + u85 * t1341 + s5 * t1401 + p.l10 * t1327
+            + c5 * t1383;
+        let t1411 = 2.0 * u63 * t1339 - t785 - u60 * t1272 - u1 * t1329 + t1410
+            - 0.5 * u1 * t1330;
+        let t1412 = 0.5 * u0 * t1333 + t1411 + u0 * t1332;
+        let t1413 = c1
+            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
+            + s1 * (t1412 - p.l5 * t1336);
+        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
+        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
+        let t1416 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[2] * tanh[2]) + t1412;
+        let t1417 = -t1411;
+        let t1418 = u85 * t124;
+        let t1419 = t136 - t135;
+        let t1420 = s5 * t124;
+        let t1421 = t1294 - t1420;
+        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
+        let t1423 = u51 * (-t1300 - t1422 - t1301);
+        let t1424 = 2.0 * t1305 + t1423;
+        let t1425 = t1419 - t1276 - t1277;
+        let t1426 = u51 * (-2.0 * t1280 + 2.0 * t1282);
+        let t1427 = c5 * t124;
+        let t1428 = -t1285 + t1427;
+        let t1429 = u51 * (t1428 + t1289 - t1288);
+        let t1430 = -c6 * t1426 - s6 * t1429;
+        let t1431 = u79 * t1425 + t1430;
+        let t1432 = s5 * t1424 + c5 * t1431;
+        let t1433 = -2.0 * t1418 + t1432;
+        let t1434 = (p.f_skin * ((u1 * t219) / t293)) / t294;
+        let t1435 = t212 * t1434;
+        let t1436 = -2.0 * t1271 + t1433 - t1435;
+        let t1437 = -t1321;
+        let t1438 = t1437 - t1421;
+        let t1439 = -s6 * t1426 + c6 * t1429;
+        let t1440 = u79 * t1438 + t1439;
+        let t1441 = 2.0 * t1319 + t1440;
+        let t1442 = c5 * t1424 - s5 * t1431;
+        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
+        let t1444 = c4 * t1441 - s4 * t1442;
+        let t1445 = 0.5 * u1 * t221 - t219 * t1434;
+        let t1446 = t1444 + t1445;
+        let t1447 = c3 * t1443 - s3 * t1446;
+        let t1448 = s3 * t1443 + c3 * t1446;
+        let t1449 = -s2 * t1447 + c2 * t1448;
+        let t1450 = -t1349 - 0.5 * t1348;
+        let t1451 = c4 * t217;
+        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
+        let t1453 = p.l10 * t124;
+        let t1454 = -2.0 * t1344 - 2.0 * t1453;
+        let t1455 = -u51
+            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
+        let t1456 = u78 * t1422 + 0.5 * (-t1364 - t1362) + t1455
+            - (t1450 * t143 - t1365);
+        let t1457 = -s5 * t1452 + c5 * t1454;
+        let t1458 = 0.5 * u40 * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
+        let t1459 = u82 * t1419 + t1360 - t1359 + u83 * t1428 - t1357 + u79 * t1457
+            + s6 * t1458 + p.l12 * t1430;
+        let t1460 = c6 * t1456 + t1459;
+        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
+        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
+        let t1463 = -u79 * t1462 + u84 * t1421 - (-t1378 - t1376) + p.l13 * t1423
+            - p.l12 * t1439;
+        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
+        let t1465 = u89 * t124;
+        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
+        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
+        let t1468 = u76 * t1428 + t1397 + 0.5 * u40 * (t1392 + s6 * t1419 + c6 * t1421)
+            - t1396 - 0.5 * (t1394 - t1395);
+        let t1469 = t1468 + u51 * (t1466 + t1467);
+        let t1470 = u83 * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
+        let t1471 = -2.0 * t466 + 2.0 * u85 * t1344 + t1465 + t1374 + p.l11 * t1440
+            + c5 * t1470 - p.l10 * t1432;
+        let t1472 = -s5 * t1464 + t1471;
+        let t1473 = -t1373 - (t443 - t445) + u1 * t1433 - s4 * t1472 - 0.5 * u1 * t1435;
+        let t1474 = c4 * t1461 + t1473;
+        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
+        let t1476 = s3 * t1475 + c3 * t1474;
+        let t1477 = c3 * t1475 - u0 * t1436 - s3 * t1474;
+        let t1478 = 2.0 * u85 * t1451 + t856 + u88 * t1419 + c5 * t1464 + s5 * t1470
+            + p.l10 * t1442;
+        let t1479 = -u1 * t1444 + t1478 - 0.5 * u1 * t1445;
+        let t1480 = t1479 + u0 * t1447;
+        let t1481 = s1 * (t1480 - p.l5 * t1449)
+            + c1
+                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
+                    - p.l4 * (c2 * t1447 + s2 * t1448));
+        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
+        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
+        let t1484 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[3] * tanh[3]) - t1479;
+        let t1485 = t137 + t1278;
+        let t1486 = t1285 - t1427;
+        let t1487 = u51 * (t1486 + t1290);
+        let t1488 = t1284 - s6 * t1487;
+        let t1489 = u79 * t1485 + t1488;
+        let t1490 = t1295 + t1420;
+        let t1491 = t1298 + t830 - s6 * t1490;
+        let t1492 = u51 * (-t1491 + t1302);
+        let t1493 = t1306 + t1492;
+        let t1494 = s5 * t1493 + c5 * t1489;
+        let t1495 = 2.0 * t1418 + t1494;
+        let t1496 = t1321 - t1490;
+        let t1497 = t1323 + c6 * t1487;
+        let t1498 = u79 * t1496 + t1497;
+        let t1499 = t1320 + t1498;
+        let t1500 = c5 * t1493 - s5 * t1489;
+        let t1501 = s4 * t1499 + c4 * t1500;
+        let t1502 = c4 * t1499 - s4 * t1500;
+        let t1503 = c3 * t1501 - s3 * t1502;
+        let t1504 = c3 * t1502 + s3 * t1501;
+        let t1505 = -s2 * t1503 + c2 * t1504;
+        let t1506 = c5 * t1453;
+        let t1507 = 0.5 * u40 * t1486 + t1355;
+        let t1508 = u78 * t1491
+            - u51 * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
+        let t1509 = t874 + 2.0 * u79 * t1506 + u83 * t1486 + t1361 + c6 * t1508
+            + s6 * t1507 + p.l12 * t1488;
+        let t1510 = t1338 + t1509 - p.l11 * t1500;
+        let t1511 = 2.0 * u79 * t1380 + u84 * t1490 + t1379 + p.l13 * t1492 - s6 * t1508
+            + c6 * t1507 - p.l12 * t1497;
+        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
+        let t1513 = u76 * t1486 + 0.5 * u40 * (t1393 + t819 + c6 * t1490) + t1398;
+        let t1514 = t1513 + u51 * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
+        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
+        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
+            - s5 * t1511;
+        let t1517 = u1 * t1495 + c4 * t1510 - s4 * t1516;
+        let t1518 = s4 * t1510 + c4 * t1516;
+        let t1519 = c3 * t1517 + s3 * t1518;
+        let t1520 = -u0 * t1495 - s3 * t1517 + c3 * t1518;
+        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
+        let t1522 = -u1 * t1502 + t1521;
+        let t1523 = t1522 + u0 * t1503;
+        let t1524 = s1 * (t1523 - p.l5 * t1505)
+            + c1
+                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
+                    - s2 * t1520);
+        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
+        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
+        let t1527 = -t1522;
+        let t1528 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[4] * tanh[4]) + t1521;
+        let t1529 = u51 * c6 * t188;
+        let t1530 = u51 * (t138 + s6 * t188 + c6 * t143);
+        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
+        let t1532 = -qd[6] * s6 + s6 * t146;
+        let t1533 = u51 * (s6 * t147 - t1532);
+        let t1534 = -2.0 * u79 * t134 + t1533;
+        let t1535 = s5 * t1534 + c5 * t1531;
+        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
+        let t1537 = 2.0 * u79 * t146 + t1536;
+        let t1538 = c5 * t1534 - s5 * t1531;
+        let t1539 = s4 * t1537 + c4 * t1538;
+        let t1540 = c4 * t1537 - s4 * t1538;
+        let t1541 = c3 * t1539 - s3 * t1540;
+        let t1542 = c3 * t1540 + s3 * t1539;
+        let t1543 = -s2 * t1541 + c2 * t1542;
+        let t1544 = s6 * u40;
+        let t1545 = c6 * u78;
+        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
+        let t1547 = 2.0 * p.l12 * u51 * t134 + u78 * t1532
+            - (0.5 * t1544 * t143 + s6 * t394);
+        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
+        let t1549 = t1548 - p.l11 * t1538;
+        let t1550 = -u84 * t146 + 2.0 * t430 - u82 * t146 + p.l13 * t1533 + c6 * t1546
+            - p.l12 * t1536;
+        let t1551 = -s6 * t1547 + t1550;
+        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t146) + s6 * t433;
+        let t1553 = 2.0 * u51 * c6 * p.l12 * t146 + t1552;
+        let t1554 = u82 * t138 - t431 + t1553 - p.l13 * t1531;
+        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
+        let t1556 = u1 * t1535 + c4 * t1549 - s4 * t1555;
+        let t1557 = s4 * t1549 + c4 * t1555;
+        let t1558 = c3 * t1556 + s3 * t1557;
+        let t1559 = -u0 * t1535 - s3 * t1556 + c3 * t1557;
+        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
+        let t1561 = -u1 * t1540 + t1560;
+        let t1562 = t1561 + u0 * t1541;
+        let t1563 = s1 * (t1562 - p.l5 * t1543)
+            + c1
+                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
+                    - s2 * t1559);
+        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
+        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
+        let t1566 = -t1561;
+        let t1567 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[5] * tanh[5]) + t1548;
+        let t1568 = u51 * t147;
+        let t1569 = s6 * t1568;
+        let t1570 = c6 * t1568;
+        let t1571 = u51 * t143;
+        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
+        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
+        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
+        let t1575 = c3 * t1574 - s3 * t1573;
+        let t1576 = s3 * t1574 + c3 * t1573;
+        let t1577 = -s2 * t1575 + c2 * t1576;
+        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
+        let t1579 = u76 * t188 - t433;
+        let t1580 = t393 - u78 * t143 - u76 * t143;
+        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
+        let t1582 = -p.l11 * t1572 + t1581;
+        let t1583 = p.l13 * t1570;
+        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
+        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
+        let t1586 = u1 * t1578 + c4 * t1582 - s4 * t1585;
+        let t1587 = s4 * t1582 + c4 * t1585;
+        let t1588 = c3 * t1586 + s3 * t1587;
+        let t1589 = -u0 * t1578 - s3 * t1586 + c3 * t1587;
+        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
+        let t1591 = -u1 * t1573 + t1590;
+        let t1592 = u0 * t1575 + t1591;
+        let t1593 = s1 * (t1592 - p.l5 * t1577)
+            + c1
+                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
+                    - s2 * t1589);
+        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
+        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
+        let t1596 = -t1591;
+        let t1597 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[6] * tanh[6]);
+        let t1598 = s0 * c1;
+        let t1599 = -c1 * t1598;
+        let t1600 = s0 * s1;
+        let t1601 = -c0 * c2 - s2 * t1600;
+        let t1602 = -c0 * s2 + c2 * t1600;
+        let t1603 = -s2 * t1601 + c2 * t1602;
+        let t1604 = -p.l5 * t1598;
+        let t1605 = u0 * t1598;
+        let t1606 = 0.5 * u0 * t1601;
+        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
+            + s1 * (t1606 - p.l5 * t1603);
+        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
+        let t1609 = c0 * c1;
+        let t1610 = -c1 * t1609;
+        let t1611 = c0 * s1;
+        let t1612 = s0 * c2 - s2 * t1611;
+        let t1613 = s0 * s2 + c2 * t1611;
+        let t1614 = -s2 * t1612 + c2 * t1613;
+        let t1615 = -p.l5 * t1609;
+        let t1616 = u0 * t1609;
+        let t1617 = 0.5 * u0 * t1612;
+        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
+            + s1 * (t1617 - p.l5 * t1614);
+        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
+        let t1620 = -s1 * c1;
+        let t1621 = -s2 * t999 - c2 * t995;
+        let t1622 = -t1038;
+        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
+        let t1624 = 0.5 * t1032;
+        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
+            + s1 * (t1624 - p.l5 * t1621));
+        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
+        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
+        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
+        let t1629 = c3 * t1601 + s3 * t1602;
+        let t1630 = -s3 * t1601 + c3 * t1602;
+        let t1631 = c3 * t1629 - s3 * t1630;
+        let t1632 = c3 * t1630 + s3 * t1629;
+        let t1633 = -s2 * t1631 + c2 * t1632;
+        let t1634 = u1 * t1598;
+        let t1635 = c3 * t1634;
+        let t1636 = t1605 + 0.5 * s3 * t1634;
+        let t1637 = u1 * t1630;
+        let t1638 = -0.5 * t1637 + u0 * t1631;
+        let t1639 = c1
+            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
+            + s1 * (t1638 - p.l5 * t1633);
+        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
+        let t1641 = c3 * t1612 + s3 * t1613;
+        let t1642 = -s3 * t1612 + c3 * t1613;
+        let t1643 = c3 * t1641 - s3 * t1642;
+        let t1644 = c3 * t1642 + s3 * t1641;
+        let t1645 = -s2 * t1643 + c2 * t1644;
+        let t1646 = u1 * t1609;
+        let t1647 = c3 * t1646;
+        let t1648 = t1616 + 0.5 * s3 * t1646;
+        let t1649 = u1 * t1642;
+        let t1650 = -0.5 * t1649 + u0 * t1643;
+        let t1651 = c1
+            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
+            + s1 * (t1650 - p.l5 * t1645);
+        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
+        let t1653 = c3 * t1000 - s3 * t1004;
+        let t1654 = c3 * t1004 + s3 * t1000;
+        let t1655 = -s2 * t1653 + c2 * t1654;
+        let t1656 = c3 * t1044;
+        let t1657 = t1036 + 0.5 * s3 * t1044;
+        let t1658 = -0.5 * t1033 + u0 * t1653;
+        let t1659 = c1
+            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
+            + s1 * (t1658 - p.l5 * t1655);
+        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
+        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
+        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
+        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
+        let t1664 = 0.5 * t1637;
+        let t1665 = 0.5 * t1649;
+        let t1666 = c4 * t1629 - s4 * t1630;
+        let t1667 = -s5 * t1598 + c5 * t1666;
+        let t1668 = -c5 * t1598 - s5 * t1666;
+        let t1669 = s4 * t1629 + c4 * t1630;
+        let t1670 = s6 * t1669 + c6 * t1668;
+        let t1671 = c6 * t1669 - s6 * t1668;
+        let t1672 = c6 * t1670 - s6 * t1671;
+        let t1673 = s5 * t1667 + c5 * t1672;
+        let t1674 = c5 * t1667 - s5 * t1672;
+        let t1675 = s6 * t1670 + c6 * t1671;
+        let t1676 = s4 * t1675 + c4 * t1674;
+        let t1677 = c4 * t1675 - s4 * t1674;
+        let t1678 = c3 * t1676 - s3 * t1677;
+        let t1679 = c3 * t1677 + s3 * t1676;
+        let t1680 = -s2 * t1678 + c2 * t1679;
+        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
+        let t1682 = p.l15 * t1671;
+        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
+        let t1684 = t1683 - p.l11 * t1674;
+        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
+        let t1686 = p.l14 * t1671;
+        let t1687 = t1686 - p.l13 * t1672;
+        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
+        let t1689 = u1 * t1673 + c4 * t1684 - s4 * t1688;
+        let t1690 = s4 * t1684 + c4 * t1688;
+        let t1691 = c3 * t1689 + s3 * t1690;
+        let t1692 = -u0 * t1673 - s3 * t1689 + c3 * t1690;
+        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
+        let t1694 = t1693 - u1 * t1677;
+        let t1695 = t1694 + u0 * t1678;
+        let t1696 = s1 * (t1695 - p.l5 * t1680)
+            + c1
+                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
+                    - s2 * t1692);
+        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
+        let t1698 = c4 * t1641 - s4 * t1642;
+        let t1699 = -s5 * t1609 + c5 * t1698;
+        let t1700 = -c5 * t1609 - s5 * t1698;
+        let t1701 = s4 * t1641 + c4 * t1642;
+        let t1702 = s6 * t1701 + c6 * t1700;
+        let t1703 = c6 * t1701 - s6 * t1700;
+        let t1704 = c6 * t1702 - s6 * t1703;
+        let t1705 = s5 * t1699 + c5 * t1704;
+        let t1706 = c5 * t1699 - s5 * t1704;
+        let t1707 = s6 * t1702 + c6 * t1703;
+        let t1708 = s4 * t1707 + c4 * t1706;
+        let t1709 = c4 * t1707 - s4 * t1706;
+        let t1710 = c3 * t1708 - s3 * t1709;
+        let t1711 = c3 * t1709 + s3 * t1708;
+        let t1712 = -s2 * t1710 + c2 * t1711;
+        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
+        let t1714 = p.l15 * t1703;
+        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
+        let t1716 = t1715 - p.l11 * t1706;
+        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
+        let t1718 = p.l14 * t1703;
+        let t1719 = t1718 - p.l13 * t1704;
+        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
+        let t1721 = u1 * t1705 + c4 * t1716 - s4 * t1720;
+        let t1722 = s4 * t1716 + c4 * t1720;
+        let t1723 = c3 * t1721 + s3 * t1722;
+        let t1724 = -u0 * t1705 - s3 * t1721 + c3 * t1722;
+        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
+        let t1726 = t1725 - u1 * t1709;
+        let t1727 = t1726 + u0 * t1710;
+        let t1728 = s1 * (t1727 - p.l5 * t1712)
+            + c1
+                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
+                    - s2 * t1724);
+        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
+        let t1730 = c6 * t1015 - s6 * t1023;
+        let t1731 = s5 * t1014 + c5 * t1730;
+        let t1732 = c5 * t1014 - s5 * t1730;
+        let t1733 = s6 * t1015 + c6 * t1023;
+        let t1734 = s4 * t1733 + c4 * t1732;
+        let t1735 = c4 * t1733 - s4 * t1732;
+        let t1736 = c3 * t1734 - s3 * t1735;
+        let t1737 = c3 * t1735 + s3 * t1734;
+        let t1738 = -s2 * t1736 + c2 * t1737;
+        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
+        let t1740 = p.l15 * t1023;
+        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
+        let t1742 = t1741 - p.l11 * t1732;
+        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
+        let t1744 = p.l14 * t1023;
+        let t1745 = t1744 - p.l13 * t1730;
+        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
+        let t1747 = u1 * t1731 + c4 * t1742 - s4 * t1746;
+        let t1748 = s4 * t1742 + c4 * t1746;
+        let t1749 = c3 * t1747 + s3 * t1748;
+        let t1750 = -u0 * t1731 - s3 * t1747 + c3 * t1748;
+        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
+        let t1752 = t1751 - u1 * t1735;
+        let t1753 = t1752 + u0 * t1736;
+        let t1754 = s1 * (t1753 - p.l5 * t1738)
+            + c1
+                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
+                    - s2 * t1750);
+        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
+        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
+        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
+        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
+        let t1759 = -t1694;
+        let t1760 = -t1726;
+        let t1761 = -t1752;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t61;
+                m[(0, 1)] = t567;
+                m[(0, 2)] = t702;
+                m[(0, 3)] = t809;
+                m[(0, 4)] = t895;
+                m[(0, 5)] = t954;
+                m[(0, 6)] = t990;
+                m[(1, 0)] = t62;
+                m[(1, 1)] = t569;
+                m[(1, 2)] = t703;
+                m[(1, 3)] = t810;
+                m[(1, 4)] = t896;
+                m[(1, 5)] = t955;
+                m[(1, 6)] = t991;
+                m[(2, 0)] = t59;
+                m[(2, 1)] = t564;
+                m[(2, 2)] = t701;
+                m[(2, 3)] = t807;
+                m[(2, 4)] = t893;
+                m[(2, 5)] = t952;
+                m[(2, 6)] = t988;
+                m[(3, 0)] = t63;
+                m[(3, 1)] = t570;
+                m[(3, 2)] = t704;
+                m[(3, 3)] = t811;
+                m[(3, 4)] = t897;
+                m[(3, 5)] = t956;
+                m[(3, 6)] = t992;
+                m[(4, 0)] = t57;
+                m[(4, 1)] = t560;
+                m[(4, 2)] = t698;
+                m[(4, 3)] = t805;
+                m[(4, 4)] = t891;
+                m[(4, 5)] = t950;
+                m[(4, 6)] = t986;
+                m[(5, 0)] = t47;
+                m[(5, 1)] = t517;
+                m[(5, 2)] = t674;
+                m[(5, 3)] = t783;
+                m[(5, 4)] = t871;
+                m[(5, 5)] = t935;
+                m[(5, 6)] = t976;
+                m[(6, 0)] = t50;
+                m[(6, 1)] = t530;
+                m[(6, 2)] = t683;
+                m[(6, 3)] = t794;
+                m[(6, 4)] = t881;
+                m[(6, 5)] = t943;
+                m[(6, 6)] = t979;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t1143;
+                m[(0, 1)] = t1268;
+                m[(0, 2)] = t1414;
+                m[(0, 3)] = t1482;
+                m[(0, 4)] = t1525;
+                m[(0, 5)] = t1564;
+                m[(0, 6)] = t1594;
+                m[(1, 0)] = t1144;
+                m[(1, 1)] = t1269;
+                m[(1, 2)] = t1415;
+                m[(1, 3)] = t1483;
+                m[(1, 4)] = t1526;
+                m[(1, 5)] = t1565;
+                m[(1, 6)] = t1595;
+                m[(2, 0)] = t1140;
+                m[(2, 1)] = t1266;
+                m[(2, 2)] = t1416;
+                m[(2, 3)] = t1480;
+                m[(2, 4)] = t1523;
+                m[(2, 5)] = t1562;
+                m[(2, 6)] = t1592;
+                m[(3, 0)] = t1145;
+                m[(3, 1)] = t1270;
+                m[(3, 2)] = t1417;
+                m[(3, 3)] = t1484;
+                m[(3, 4)] = t1527;
+                m[(3, 5)] = t1566;
+                m[(3, 6)] = t1596;
+                m[(4, 0)] = t1136;
+                m[(4, 1)] = t1262;
+                m[(4, 2)] = t1410;
+                m[(4, 3)] = t1478;
+                m[(4, 4)] = t1528;
+                m[(4, 5)] = t1560;
+                m[(4, 6)] = t1590;
+                m[(5, 0)] = t1104;
+                m[(5, 1)] = t1238;
+                m[(5, 2)] = t1371;
+                m[(5, 3)] = t1460;
+                m[(5, 4)] = t1509;
+                m[(5, 5)] = t1567;
+                m[(5, 6)] = t1581;
+                m[(6, 0)] = t1116;
+                m[(6, 1)] = t1247;
+                m[(6, 2)] = t1400;
+                m[(6, 3)] = t1469;
+                m[(6, 4)] = t1514;
+                m[(6, 5)] = t1553;
+                m[(6, 6)] = t1597;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1608;
+                    m[(0, 1)] = t1619;
+                    m[(0, 2)] = t1625;
+                    m[(1, 0)] = t1626;
+                    m[(1, 1)] = t1627;
+                    m[(1, 2)] = t1628;
+                    m[(2, 0)] = t1606;
+                    m[(2, 1)] = t1617;
+                    m[(2, 2)] = t1624;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1640;
+                    m[(0, 1)] = t1652;
+                    m[(0, 2)] = t1660;
+                    m[(1, 0)] = t1661;
+                    m[(1, 1)] = t1662;
+                    m[(1, 2)] = t1663;
+                    m[(2, 0)] = t1638;
+                    m[(2, 1)] = t1650;
+                    m[(2, 2)] = t1658;
+                    m[(3, 0)] = t1664;
+                    m[(3, 1)] = t1665;
+                    m[(3, 2)] = t1034;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1697;
+                    m[(0, 1)] = t1729;
+                    m[(0, 2)] = t1755;
+                    m[(1, 0)] = t1756;
+                    m[(1, 1)] = t1757;
+                    m[(1, 2)] = t1758;
+                    m[(2, 0)] = t1695;
+                    m[(2, 1)] = t1727;
+                    m[(2, 2)] = t1753;
+                    m[(3, 0)] = t1759;
+                    m[(3, 1)] = t1760;
+                    m[(3, 2)] = t1761;
+                    m[(4, 0)] = t1693;
+                    m[(4, 1)] = t1725;
+                    m[(4, 2)] = t1751;
+                    m[(5, 0)] = t1683;
+                    m[(5, 1)] = t1715;
+                    m[(5, 2)] = t1741;
+                    m[(6, 0)] = t1686;
+                    m[(6, 1)] = t1718;
+                    m[(6, 2)] = t1744;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 2667 additions, 3775 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
+        ]);
+        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t1 = c1 * t0;
+        let t2 = s0 * forces[2][0];
+        let t3 = c0 * forces[2][1];
+        let t4 = t2 + t3;
+        let t5 = -c0 * forces[2][0] + s0 * forces[2][1];
+        let t6 = s1 * t5;
+        let t7 = c2 * t4 + s2 * t6;
+        let t8 = s2 * t4 - c2 * t6;
+        let t9 = c3 * t7 + s3 * t8;
+        let t10 = -s3 * t7 + c3 * t8;
+        let t11 = c4 * t9 - s4 * t10;
+        let t12 = c1 * t5;
+        let t13 = s5 * t12 + c5 * t11;
+        let t14 = c5 * t12 - s5 * t11;
+        let t15 = s4 * t9 + c4 * t10;
+        let t16 = s6 * t15 + c6 * t14;
+        let t17 = c6 * t15 - s6 * t14;
+        let t18 = c6 * t16 - s6 * t17;
+        let t19 = s5 * t13 + c5 * t18;
+        let t20 = t1 + t19;
+        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
+        let t22 = c1 * t21;
+        let t23 = t22 + t20;
+        let t24 = s0 * forces[1][0];
+        let t25 = c0 * forces[1][1];
+        let t26 = t24 + t25;
+        let t27 = s1 * t0;
+        let t28 = c2 * t26 + s2 * t27;
+        let t29 = s2 * t26 - c2 * t27;
+        let t30 = c5 * t13 - s5 * t18;
+        let t31 = s6 * t16 + c6 * t17;
+        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
+        let t33 = -s3 * t28 + c3 * t29;
+        let t34 = c4 * t31 - s4 * t30;
+        let t35 = t33 + t34;
+        let t36 = c3 * t32 - s3 * t35;
+        let t37 = s0 * forces[0][0];
+        let t38 = c0 * forces[0][1];
+        let t39 = t37 + t38;
+        let t40 = s1 * t21;
+        let t41 = c2 * t39 + s2 * t40;
+        let t42 = t41 + t36;
+        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t44 = c2 * t43 - s2 * t42;
+        let t45 = -p.l14 * t13 - p.l15 * t16;
+        let t46 = p.l15 * t17;
+        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
+        let t48 = t47 - p.l11 * t30;
+        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
+        let t50 = p.l14 * t17;
+        let t51 = t50 - p.l13 * t18;
+        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
+        let t53 = 0.5 * h[1] * t1 + h[1] * t19 + c4 * t48 - s4 * t52;
+        let t54 = s4 * t48 + c4 * t52;
+        let t55 = c3 * t53 + s3 * t54;
+        let t56 = -0.5 * h[0] * t22 - h[0] * t20 - s3 * t53 + c3 * t54;
+        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
+        let t58 = -0.5 * h[1] * t33 + t57 - h[1] * t34;
+        let t59 = 0.5 * h[0] * t41 + t58 + h[0] * t36;
+        let t60 = s1 * (t59 - p.l5 * t44)
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
+        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
+        let t63 = -t58;
+        let t64 = qd[0] * c1;
+        let t65 = t64 * t64;
+        let t66 = qd[1] * qd[1] + t65;
+        let t67 = qd[0] * s1;
+        let t68 = t67 * t64;
+        let t69 = qdd[1] + t68;
+        let t70 = qd[1] * s2;
+        let t71 = c2 * t64;
+        let t72 = t70 - t71;
+        let t73 = qd[2] - t67;
+        let t74 = qd[1] * t67;
+        let t75 = -qdd[0] * c1 + t74;
+        let t76 = qdd[1] * c2 - s2 * t75;
+        let t77 = -qd[2] * t72 + t76;
+        let t78 = t73 * t72 - t77;
+        let t79 = -t37 - t38;
+        let t80 = c1 * t79;
+        let t81 = s1 * forces[0][2];
+        let t82 = -t81 + t80;
+        let t83 = qd[0] * p.l2;
+        let t84 = c1 * t83;
+        let t85 = p.l5 * t64;
+        let t86 = t84 - t85;
+        let t87 = qd[1] * c2 + s2 * t64;
+        let t88 = h[0] * t87;
+        let t89 = t86 - 0.5 * t88;
+        let t90 = p.l4 * t64;
+        let t91 = s2 * t90;
+        let t92 = -s1 * t83;
+        let t93 = qd[1] * p.l4;
+        let t94 = p.l5 * t67;
+        let t95 = t93 + t94 + t92;
+        let t96 = c2 * t95;
+        let t97 = t91 + t96;
+        let t98 = h[0] * t73;
+        let t99 = c2 * t90 - s2 * t95;
+        let t100 = 0.5 * t98 + t99;
+        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
+        let t102 = p.c_skin + p.f_skin / t101;
+        let t103 = t89 * t102;
+        let t104 = c3 * t87;
+        let t105 = s3 * t72;
+        let t106 = t104 + t105;
+        let t107 = -qd[3] + t73;
+        let t108 = qdd[1] * s2;
+        let t109 = c2 * t75;
+        let t110 = qd[2] * t87;
+        let t111 = t108 + t109 + t110;
+        let t112 = -s3 * t77 + c3 * t111;
+        let t113 = -qd[3] * t106 + t112;
+        let t114 = t107 * t106 + t113;
+        let t115 = -t24 - t25;
+        let t116 = c1 * t115;
+        let t117 = s1 * forces[1][2];
+        let t118 = -t117 + t116;
+        let t119 = s4 * t106;
+        let t120 = s3 * t87;
+        let t121 = c3 * t72;
+        let t122 = -t120 + t121;
+        let t123 = c4 * t122;
+        let t124 = t119 + t123;
+        let t125 = c3 * t77;
+        let t126 = s3 * t111;
+        let t127 = qd[3] * t122;
+        let t128 = t127 + t125 + t126;
+        let t129 = c4 * t128 - s4 * t113;
+        let t130 = -qd[4] * t124 + t129;
+        let t131 = qd[4] + t107;
+        let t132 = t131 * t124;
+        let t133 = t132 - t130;
+        let t134 = qd[5] + t124;
+        let t135 = c4 * t106;
+        let t136 = s4 * t122;
+        let t137 = t135 - t136;
+        let t138 = c5 * t131 - s5 * t137;
+        let t139 = t138 * t138;
+        let t140 = t134 * t134 + t139;
+        let t141 = c6 * t138;
+        let t142 = s6 * t134;
+        let t143 = t142 + t141;
+        let t144 = c5 * t137;
+        let t145 = s5 * t131;
+        let t146 = t145 + t144;
+        let t147 = qd[6] + t146;
+        let t148 = s4 * t128;
+        let t149 = c4 * t113;
+        let t150 = qd[4] * t137;
+        let t151 = t150 + t148 + t149;
+        let t152 = qdd[5] + t151;
+        let t153 = qdd[0] * s1;
+        let t154 = qd[1] * t64;
+        let t155 = -t154;
+        let t156 = -t153 + t155;
+        let t157 = qdd[2] + t156;
+        let t158 = -qdd[3] + t157;
+        let t159 = qdd[4] + t158;
+        let t160 = c5 * t159 - s5 * t130;
+        let t161 = -qd[5] * t146 + t160;
+        let t162 = c6 * t152 - s6 * t161;
+        let t163 = -qd[6] * t143 + t162;
+        let t164 = -t2 - t3;
+        let t165 = -c1 * forces[2][2] - s1 * t164;
+        let t166 = c2 * t5 - s2 * t165;
+        let t167 = c3 * t166;
+        let t168 = s2 * t5;
+        let t169 = c2 * t165;
+        let t170 = t168 + t169;
+        let t171 = s3 * t170;
+        let t172 = t167 + t171;
+        let t173 = s3 * t166;
+        let t174 = -t173 + c3 * t170;
+        let t175 = s4 * t174;
+        let t176 = c4 * t172 - t175;
+        let t177 = c5 * t176;
+        let t178 = c1 * t164;
+        let t179 = s1 * forces[2][2];
+        let t180 = -t179 + t178;
+        let t181 = s5 * t180;
+        let t182 = t181 + t177;
+        let t183 = t182 + h[3] * (t147 * t143 - t163);
+        let t184 = -h[13] * t140 + t183;
+        let t185 = s5 * t184;
+        let t186 = t146 * t138;
+        let t187 = t186 + t152;
+        let t188 = c6 * t134 - s6 * t138;
+        let t189 = t188 * t188;
+        let t190 = c5 * t180 - s5 * t176;
+        let t191 = c6 * t190;
+        let t192 = s4 * t172;
+        let t193 = c4 * t174;
+        let t194 = t192 + t193;
+        let t195 = s6 * t194;
+        let t196 = t195 + t191;
+        let t197 = -h[3] * (t147 * t147 + t189) + t196;
+        let t198 = c6 * t197;
+        let t199 = c5 * t130;
+        let t200 = s5 * t159;
+        let t201 = qd[5] * t138;
+        let t202 = t200 + t201 + t199;
+        let t203 = qdd[6] + t202;
+        let t204 = c6 * t194 - s6 * t190;
+        let t205 = t204 + h[3] * (t143 * t188 + t203);
+        let t206 = -s6 * t205;
+        let t207 = t198 + t206;
+        let t208 = h[13] * t187 + t207;
+        let t209 = c5 * t208;
+        let t210 = t209 + t185;
+        let t211 = h[17] * t133 + t210;
+        let t212 = t86 - t88 + 0.5 * h[1] * t122;
+        let t213 = t98 + t99;
+        let t214 = c3 * t213;
+        let t215 = s3 * t97;
+        let t216 = t215 + t214;
+        let t217 = h[1] * t107;
+        let t218 = c3 * t97 - s3 * t213;
+        let t219 = -0.5 * t217 + t218;
+        let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
+        let t221 = p.c_skin + p.f_skin / t220;
+        let t222 = t212 * t221;
+        let t223 = t118 + h[6] * t114 + t222 + t211;
+        let t224 = t82 + h[9] * t78 + t103 + t223;
+        let t225 = t157 + t87 * t72;
+        let t226 = -c1 * forces[0][2] - s1 * t79;
+        let t227 = c2 * t21 - s2 * t226;
+        let t228 = t100 * t102;
+        let t229 = t122 * t122;
+        let t230 = t107 * t107 + t229;
+        let t231 = -c1 * forces[1][2] - s1 * t115;
+        let t232 = c2 * t0 - s2 * t231;
+        let t233 = c3 * t232;
+        let t234 = s2 * t0;
+        let t235 = c2 * t231;
+        let t236 = t234 + t235;
+        let t237 = s3 * t236;
+        let t238 = t137 * t124;
+        let t239 = t159 + t238;
+        let t240 = c5 * t184;
+        let t241 = -s5 * t208;
+        let t242 = t241 + t240;
+        let t243 = h[17] * t239 + t242;
+        let t244 = c4 * t243;
+        let t245 = t137 * t137;
+        let t246 = t131 * t131 + t245;
+        let t247 = t134 * t146;
+        let t248 = t247 - t161;
+        let t249 = s6 * t197;
+        let t250 = c6 * t205;
+        let t251 = t249 + t250;
+        let t252 = h[13] * t248 + t251;
+        let t253 = -h[17] * t246 + t252;
+        let t254 = s4 * t253;
+        let t255 = t233 + t237 - h[6] * t230 + t254 + t216 * t221 + t244;
+        let t256 = c3 * t255;
+        let t257 = -t158 + t106 * t122;
+        let t258 = s3 * t232;
+        let t259 = -t258 + c3 * t236;
+        let t260 = -s4 * t243;
+        let t261 = c4 * t253;
+        let t262 = t261 + t260;
+        let t263 = t219 * t221;
+        let t264 = t259 + h[6] * t257 + t263 + t262;
+        let t265 = -s3 * t264;
+        let t266 = t256 + t265;
+        let t267 = h[9] * t225 + t227 + t228 + t266;
+        let t268 = -s2 * t267;
+        let t269 = t87 * t87;
+        let t270 = t73 * t73 + t269;
+        let t271 = s2 * t21;
+        let t272 = c2 * t226;
+        let t273 = s3 * t255;
+        let t274 = c3 * t264;
+        let t275 = t271 + t272 - h[9] * t270 + t97 * t102 + t273 + t274;
+        let t276 = c2 * t275;
+        let t277 = t276 + t268;
+        let t278 = t67 * t67;
+        let t279 = t65 - t278;
+        let t280 = c2 * t67;
+        let t281 = t153 + t154;
+        let t282 = -qd[2] * t280 - s2 * t281;
+        let t283 = t73 * t280 - t64 * t72 - t282;
+        let t284 = s2 * t67;
+        let t285 = -c3 * t284 + s3 * t280;
+        let t286 = -qd[2] * t284 + c2 * t281;
+        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
+        let t288 = t107 * t285 - t64 * t106 + t287;
+        let t289 = s3 * t284 + c3 * t280;
+        let t290 = t92 + t94;
+        let t291 = h[0] * t284;
+        let t292 = t290 + t291 + 0.5 * h[1] * t289;
+        let t293 = 2.0 * t220;
+        let t294 = t220 * t220;
+        let t295 = h[0] * t64;
+        let t296 = p.l4 * t67;
+        let t297 = c2 * t296;
+        let t298 = t85 - t84;
+        let t299 = -t297 - s2 * t298;
+        let t300 = -t295 + t299;
+        let t301 = s2 * t296;
+        let t302 = -t301 + c2 * t298;
+        let t303 = s3 * t302 + c3 * t300;
+        let t304 = 0.5 * h[1] * t64 + c3 * t302 - s3 * t300;
+        let t305 = (p.f_skin
+            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
+            / t294;
+        let t306 = t292 * t221 - t212 * t305;
+        let t307 = s4 * t285 + c4 * t289;
+        let t308 = t131 * t307 - t64 * t124;
+        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
+        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
+        let t311 = t308 - t310;
+        let t312 = -c5 * t64;
+        let t313 = c4 * t285 - s4 * t289;
+        let t314 = t312 - s5 * t313;
+        let t315 = 2.0 * t314 * t138;
+        let t316 = 2.0 * t307 * t134 + t315;
+        let t317 = s6 * t307 + c6 * t314;
+        let t318 = -s5 * t64;
+        let t319 = t318 + c5 * t313;
+        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
+        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
+        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
+        let t323 = t179 - t178;
+        let t324 = s2 * t323;
+        let t325 = c2 * t323;
+        let t326 = -c3 * t324 + s3 * t325;
+        let t327 = s3 * t324 + c3 * t325;
+        let t328 = c4 * t326 - s4 * t327;
+        let t329 = s5 * t165 + c5 * t328;
+        let t330 = t329 + h[3] * (t147 * t317 + t319 * t143 - t322);
+        let t331 = -h[13] * t316 + t330;
+        let t332 = t319 * t138 + t314 * t146 + t321;
+        let t333 = c6 * t307 - s6 * t314;
+        let t334 = c5 * t165 - s5 * t328;
+        let t335 = s4 * t326 + c4 * t327;
+        let t336 = s6 * t335 + c6 * t334;
+        let t337 = t336 - h[3] * (2.0 * t319 * t147 + 2.0 * t333 * t188);
+        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
+        let t339 = c6 * t335 - s6 * t334;
+        let t340 = t339 + h[3] * (t317 * t188 + t333 * t143 + t338);
+        let t341 = c6 * t337 - s6 * t340;
+        let t342 = h[13] * t332 + t341;
+        let t343 = s5 * t331 + c5 * t342;
+        let t344 = h[17] * t311 + t343;
+        let t345 = t231 + h[6] * t288 + t344 + t306;
+        let t346 = t290 + 0.5 * t291;
+        let t347 = 2.0 * t101;
+        let t348 = t101 * t101;
+        let t349 = -0.5 * t295 + t299;
+        let t350 = (p.f_skin
+            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
+        let t351 = t346 * t102 - t89 * t350;
+        let t352 = t226 + h[9] * t283 + t351 + t345;
+        let t353 = t75 - t284 * t72 + t280 * t87;
+        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
+        let t355 = t117 - t116;
+        let t356 = s2 * t355;
+        let t357 = c2 * t355;
+        let t358 = t75 + t313 * t124 + t307 * t137;
+        let t359 = c5 * t331 - s5 * t342;
+        let t360 = h[17] * t358 + t359;
+        let t361 = 2.0 * t313 * t137;
+        let t362 = -2.0 * t64 * t131 + t361;
+        let t363 = t134 * t319 + t307 * t146;
+        let t364 = t363 - t320;
+        let t365 = s6 * t337 + c6 * t340;
+        let t366 = h[13] * t364 + t365;
+        let t367 = -h[17] * t362 + t366;
+        let t368 = -c3 * t356 + s3 * t357 - h[6] * t354 + s4 * t367 + c4 * t360
+            + t303 * t221 - t216 * t305;
+        let t369 = -t75;
+        let t370 = t369 + t285 * t122 + t289 * t106;
+        let t371 = t304 * t221 - t219 * t305;
+        let t372 = s3 * t356 + c3 * t357;
+        let t373 = c4 * t367 - s4 * t360;
+        let t374 = t372 + h[6] * t370 + t373 + t371;
+        let t375 = c3 * t368 - s3 * t374;
+        let t376 = t81 - t80;
+        let t377 = s2 * t376;
+        let t378 = t349 * t102 - t100 * t350;
+        let t379 = -t377 + h[9] * t353 + t378 + t375;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
+        let t381 = c2 * t376 - h[9] * t380 + t302 * t102 - t97 * t350 + s3 * t368
+            + c3 * t374;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-h[25] * t66 + t224) + c1 * (2.0 * h[25] * t68 + t352)
+            - (c1 * (h[25] * t69 + t277) + s1 * (h[25] * t279 + t382));
+        let t384 = c2 * t267;
+        let t385 = s2 * t275;
+        let t386 = p.l2 * qd[0] * qd[0];
+        let t387 = qd[1] * h[27];
+        let t388 = qd[1] * h[26] - h[27] * t67;
+        let t389 = t67 * t388;
+        let t390 = h[20] * t137;
+        let t391 = h[18] * t131 + h[19] * t124;
+        let t392 = t137 * t391;
+        let t393 = h[2] * t147;
+        let t394 = h[11] * t147 + 0.5 * h[2] * t143;
+        let t395 = t131 * t137;
+        let t396 = qdd[0] * p.l2;
+        let t397 = -s1 * t396;
+        let t398 = 9.81 * c1;
+        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t400 = -s2 * t399;
+        let t401 = -t74;
+        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
+        let t403 = c2 * t402;
+        let t404 = t400 + t403;
+        let t405 = h[0] * t225 + t404;
+        let t406 = c3 * t405;
+        let t407 = c2 * t399;
+        let t408 = s2 * t402;
+        let t409 = -h[0] * t270 + t407 + t408;
+        let t410 = s3 * t409;
+        let t411 = -h[1] * t230 + t410 + t406;
+        let t412 = c4 * t411;
+        let t413 = -s3 * t405;
+        let t414 = c3 * t409;
+        let t415 = t413 + t414;
+        let t416 = h[1] * t257 + t415;
+        let t417 = -s4 * t416;
+        let t418 = t412 + t417;
+        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
+        let t420 = c5 * t419;
+        let t421 = c1 * t396;
+        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
+        let t423 = t422 + h[0] * t78;
+        let t424 = t423 + h[1] * t114;
+        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
+        let t426 = s5 * t425;
+        let t427 = -h[3] * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
+        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
+            + h[12] * t163 + t427;
+        let t429 = c6 * t428;
+        let t430 = h[15] * t134;
+        let t431 = h[16] * t138;
+        let t432 = p.l15 * t204;
+        let t433 = h[12] * t188;
+        let t434 = t188 * t394;
+        let t435 = -t147 * t433 + t434 + t432 + 0.5 * h[2] * t203;
+        let t436 = s6 * t435;
+        let t437 = -s5 * t419;
+        let t438 = c5 * t425;
+        let t439 = t438 + t437;
+        let t440 = -t138 * t430 + t146 * t431 + h[14] * t152 + h[15] * t202 + t436
+            + h[13] * t439 + p.l12 * t207;
+        let t441 = h[19] * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
+        let t442 = c4 * t441;
+        let t443 = h[4] * t107;
+        let t444 = -t443;
+        let t445 = t444 + h[22] * t106;
+        let t446 = h[21] * t107 - h[4] * t106;
+        let t447 = h[14] * t134 + h[15] * t146;
+        let t448 = t138 * t447;
+        let t449 = c6 * t161;
+        let t450 = s6 * t152;
+        let t451 = qd[6] * t188;
+        let t452 = t134 * t138;
+        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
+        let t454 = s4 * t411;
+        let t455 = c4 * t416;
+        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
+        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
+        let t458 = -0.5 * t188 * t393 + t143 * t433 + h[11] * t203
+            + 0.5 * h[2] * (t451 + t450 + t449) + h[3] * (c6 * t457 - s6 * t453);
+        let t459 = -t134 * t431 + t448 + h[15] * t152 + p.l14 * t204 - p.l13 * t207
+            + t458;
+        let t460 = c5 * t459;
+        let t461 = c6 * t435;
+        let t462 = -s6 * t428;
+        let t463 = t134 * t430 - t146 * t447 + h[16] * t161 - h[13] * t456 - p.l12 * t251
+            + p.l13 * t183;
+        let t464 = t461 + t462 + t463;
+        let t465 = -s5 * t464;
+        let t466 = h[19] * t131;
+        let t467 = t131 * t466 - t124 * t391 - h[17] * t424 + h[20] * t130 + p.l11 * t252
+            - p.l10 * t210;
+        let t468 = t465 + t460 + t467;
+        let t469 = -s4 * t468;
+        let t470 = 0.5 * h[1] * t118 + t106 * t446 - t107 * t445 + h[6] * t423
+            + 0.5 * h[1] * t222 + h[1] * t211 + t469;
+        let t471 = t442 + t470;
+        let t472 = -s3 * t471;
+        let t473 = h[7] * t73;
+        let t474 = h[23] * t73 - h[7] * t72;
+        let t475 = t122 * t446;
+        let t476 = c4 * t468;
+        let t477 = s4 * t441;
+        let t478 = -h[4] * t158 - t475 + h[22] * t128 + t477 + t476;
+        let t479 = c3 * t478;
+        let t480 = -t73 * t473 - 0.5 * h[0] * t82 - t72 * t474 - h[9] * t422
+            + h[24] * t77 - 0.5 * h[0] * t103 + t479;
+        let t481 = -h[0] * t223 + t472 + t480;
+        let t482 = -s2 * t481;
+        let t483 = h[24] * t87;
+        let t484 = t87 * t474;
+        let t485 = s3 * t478;
+        let t486 = c3 * t471;
+        let t487 = -h[7] * t157 - t73 * t483 + t484 + t485 + t486;
+        let t488 = c2 * t487;
+        let t489 = qd[1] * t387 - h[25] * t386 + h[28] * t75 + t389 + p.l5 * t224 + t488
+            + t482;
+        let t490 = t64 * t388;
+        let t491 = h[27] * t64;
+        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
+        let t493 = t492 + h[0] * t283;
+        let t494 = t493 + h[1] * t288;
+        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
+        let t496 = -9.81 * s1 - t421;
+        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
+        let t498 = p.l4 * (t155 - t281);
+        let t499 = -h[0] * t380 + s2 * t498 + c2 * t497;
+        let t500 = c2 * t498 - s2 * t497;
+        let t501 = h[0] * t353 + t500;
+        let t502 = -h[1] * t354 + s3 * t499 + c3 * t501;
+        let t503 = c3 * t499 - s3 * t501;
+        let t504 = h[1] * t370 + t503;
+        let t505 = c4 * t502 - s4 * t504;
+        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
+        let t507 = -h[3]
+            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
+        let t508 = h[2] * t319;
+        let t509 = h[11] * t319 + 0.5 * h[2] * t317;
+        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
+            - (t143 * t509 + t317 * t394) + h[12] * t322 + t507;
+        let t511 = h[12] * t333;
+        let t512 = t188 * t509 + 0.5 * h[2] * t338 + t333 * t394
+            - (t147 * t511 + t319 * t433) + p.l15 * t339;
+        let t513 = c5 * t495 - s5 * t506;
+        let t514 = h[16] * t314;
+        let t515 = h[15] * t307;
+        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + h[14] * t321
+            + h[15] * t338 + h[13] * t513 + p.l12 * t341;
+        let t517 = s6 * t512 + t516 + c6 * t510;
+        let t518 = -h[18] * t64;
+        let t519 = t518 + h[19] * t307;
+        let t520 = h[20] * t313;
+        let t521 = h[19] * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
+            - p.l11 * t359;
+        let t522 = t517 + t521;
+        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
+        let t524 = h[14] * t307 + h[15] * t319;
+        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + h[16] * t320
+            - h[13] * t523 + p.l13 * t330;
+        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
+        let t527 = s6
+            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
+        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
+        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
+            + h[11] * t338 + 0.5 * h[2] * (qd[6] * t333 + s6 * t321 + c6 * t320);
+        let t530 = p.l14 * t339 + t529 + h[3] * (c6 * t528 - t527);
+        let t531 = t138 * t524 + h[15] * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
+            - p.l13 * t341 + t530;
+        let t532 = h[19] * t64;
+        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - h[17] * t494
+            + h[20] * t310 + p.l11 * t366;
+        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
+        let t535 = -h[21] * t64;
+        let t536 = t535 - h[4] * t285;
+        let t537 = h[4] * t64;
+        let t538 = t537 + h[22] * t285;
+        let t539 = 0.5 * h[1] * t231 + t106 * t536 + t285 * t446
+            - (t107 * t538 - t64 * t445) + h[6] * t493 + 0.5 * h[1] * t306;
+        let t540 = h[1] * t344 + c4 * t522 - s4 * t534 + t539;
+        let t541 = -h[23] * t64;
+        let t542 = t541 - h[7] * t280;
+        let t543 = h[24] * t284;
+        let t544 = -h[4] * t75 - (t122 * t536 + t289 * t446) + h[22] * t309 + s4 * t522
+            + c4 * t534;
+        let t545 = -h[7] * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
+            + s3 * t544;
+        let t546 = t545 + c3 * t540;
+        let t547 = h[7] * t64;
+        let t548 = -(-t73 * t547 - t64 * t473) + h[24] * t282 - h[9] * t492
+            - (t72 * t542 + t280 * t474);
+        let t549 = -0.5 * h[0] * t226 + t548 + c3 * t544 - 0.5 * h[0] * t351
+            - h[0] * t345 - s3 * t540;
+        let t550 = -t67 * t491 + h[28] * t281 + t490 + p.l5 * t352 + c2 * t546
+            - s2 * t549;
+        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
+            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
+        let t552 = h[28] * t64;
+        let t553 = c5 * t464;
+        let t554 = s5 * t459;
+        let t555 = h[18] * t159 - t466 * t137 + t124 * t390 + h[19] * t151 + h[17] * t418
+            + t554 + p.l10 * t242;
+        let t556 = h[21] * t158 + t122 * t445 - 0.5 * h[1] * t259 - h[4] * t128
+            - h[6] * t415 - 0.5 * h[1] * t263 - h[1] * t262;
+        let t557 = t87 * t473 + t72 * t483 + h[23] * t157 - h[7] * t111
+            + 0.5 * h[0] * t227 + h[9] * t404 + 0.5 * h[0] * t228 + t553 + t555 + t556;
+        let t558 = h[28] * t67;
+        let t559 = h[18] * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
+            + h[19] * t321 + h[17] * t505;
+        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
+        let t561 = h[21] * t75 + t122 * t538 + t289 * t445 - 0.5 * h[1] * t372
+            - h[4] * t309 - h[6] * t503 - h[1] * t373 - 0.5 * h[1] * t371;
+        let t562 = t560 + t561;
+        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + h[23] * t75 + t280 * t483
+            - h[7] * t286 - 0.5 * h[0] * t377 + h[9] * t500 + 0.5 * h[0] * t378;
+        let t564 = t563 + t562 + h[0] * t375;
+        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
+        let t566 = c1
+            * (qdd[1] * h[27] + qd[1] * t552 - t490 + t557 + h[0] * t266 - p.l5 * t277)
+            + s1 * t565;
+        let t567 = -(t566 - p.l2 * t383 + t551);
+        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + h[25] * t496 + h[27] * t75
+            + c2 * t549;
+        let t569 = s2 * t546 + p.l4 * t382 + t568;
+        let t570 = -t562;
+        let t571 = -t108 - t109 - t110;
+        let t572 = t73 * t87 - t571;
+        let t573 = -t70 + t71;
+        let t574 = t120 + c3 * t573;
+        let t575 = qd[2] * t573 + t76;
+        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
+        let t577 = t107 * t574 + t576;
+        let t578 = t104 - s3 * t573;
+        let t579 = h[0] * t573;
+        let t580 = -t579 + 0.5 * h[1] * t578;
+        let t581 = -t91 - t96;
+        let t582 = c3 * t581 + s3 * t99;
+        let t583 = -s3 * t581 + c3 * t99;
+        let t584 = (p.f_skin
+            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
+            / t294;
+        let t585 = t580 * t221 - t212 * t584;
+        let t586 = s4 * t574 + c4 * t578;
+        let t587 = t131 * t586;
+        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
+        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
+        let t590 = t587 - t589;
+        let t591 = c4 * t574 - s4 * t578;
+        let t592 = s5 * t591;
+        let t593 = -2.0 * t592 * t138;
+        let t594 = 2.0 * t586 * t134 + t593;
+        let t595 = s6 * t586 - c6 * t592;
+        let t596 = c5 * t591;
+        let t597 = -qd[5] * t596 - s5 * t589;
+        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
+        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
+        let t600 = -t168 - t169;
+        let t601 = t173 + c3 * t600;
+        let t602 = t167 - s3 * t600;
+        let t603 = c4 * t601 - s4 * t602;
+        let t604 = c5 * t603;
+        let t605 = t604 + h[3] * (t147 * t595 + t596 * t143 - t599);
+        let t606 = -h[13] * t594 + t605;
+        let t607 = t596 * t138 - t592 * t146 + t598;
+        let t608 = c6 * t586 + s6 * t592;
+        let t609 = s5 * t603;
+        let t610 = s4 * t601 + c4 * t602;
+        let t611 = s6 * t610 - c6 * t609;
+        let t612 = t611 - h[3] * (2.0 * t596 * t147 + 2.0 * t608 * t188);
+        let t613 = -qd[5] * t592 + c5 * t589;
+        let t614 = c6 * t610 + s6 * t609;
+        let t615 = t614 + h[3] * (t595 * t188 + t608 * t143 + t613);
+        let t616 = c6 * t612 - s6 * t615;
+        let t617 = h[13] * t607 + t616;
+        let t618 = s5 * t606 + c5 * t617;
+        let t619 = h[17] * t590 + t618;
+        let t620 = h[6] * t577 + t619 + t585;
+        let t621 = (p.f_skin
+            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
+        let t622 = -0.5 * t579 * t102 - t89 * t621;
+        let t623 = h[9] * t572 + t622 + t620;
+        let t624 = t269 + t72 * t573;
+        let t625 = t122 * t578;
+        let t626 = -t234 - t235;
+        let t627 = t124 * t591 + t137 * t586;
+        let t628 = c5 * t606 - s5 * t617;
+        let t629 = h[17] * t627 + t628;
+        let t630 = t137 * t591;
+        let t631 = t134 * t596 + t586 * t146;
+        let t632 = t631 - t597;
+        let t633 = s6 * t612 + c6 * t615;
+        let t634 = h[13] * t632 + t633;
+        let t635 = -2.0 * h[17] * t630 + t634;
+        let t636 = -2.0 * h[6] * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
+            + c4 * t629 - t216 * t584;
+        let t637 = t122 * t574 + t106 * t578;
+        let t638 = t583 * t221 - t219 * t584;
+        let t639 = t233 - s3 * t626;
+        let t640 = c4 * t635 - s4 * t629;
+        let t641 = t639 + h[6] * t637 + t640 + t638;
+        let t642 = c3 * t636 - s3 * t641;
+        let t643 = -t271 - t272;
+        let t644 = t581 * t102 - t100 * t621;
+        let t645 = h[9] * t624 + t643 + t644 + t642;
+        let t646 = t87 * t573;
+        let t647 = -2.0 * h[9] * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
+            + c3 * t641;
+        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
+        let t649 = h[7] * t87;
+        let t650 = h[24] * t573;
+        let t651 = h[19] * t586;
+        let t652 = h[20] * t591;
+        let t653 = h[0] * t572;
+        let t654 = t653 + h[1] * t577;
+        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
+        let t656 = -2.0 * h[0] * t646 + t400 + t403;
+        let t657 = -t407 - t408;
+        let t658 = h[0] * t624 + t657;
+        let t659 = -2.0 * h[1] * t625 + s3 * t656 + c3 * t658;
+        let t660 = -s3 * t658 + c3 * t656;
+        let t661 = h[1] * t637 + t660;
+        let t662 = c4 * t659 - s4 * t661;
+        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
+        let t664 = c5 * t655 - s5 * t663;
+        let t665 = h[16] * t592;
+        let t666 = h[15] * t586;
+        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138)
+            + h[14] * t598 + h[15] * t613 + h[13] * t664;
+        let t668 = -h[3]
+            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
+        let t669 = h[2] * t596;
+        let t670 = h[11] * t596 + 0.5 * h[2] * t595;
+        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
+            - (t143 * t670 + t595 * t394) + h[12] * t599 + t668;
+        let t672 = h[12] * t608;
+        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
+            + 0.5 * h[2] * t613;
+        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
+        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
+        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
+        let t677 = h[14] * t586 + h[15] * t596;
+        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + h[16] * t597
+            - h[13] * t676 + p.l13 * t605;
+        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
+        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
+        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
+        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
+            + h[11] * t613 + 0.5 * h[2] * (qd[6] * t608 + s6 * t598 + c6 * t597);
+        let t683 = p.l14 * t614 + t682 + h[3] * (c6 * t681 - s6 * t680);
+        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431)
+            + h[15] * t598 - p.l13 * t616;
+        let t685 = t684 + t683;
+        let t686 = -(t124 * t651 + t586 * t391) - h[17] * t654 + h[20] * t589
+            + p.l11 * t634 - p.l10 * t618;
+        let t687 = -s5 * t679 + t686 + c5 * t685;
+        let t688 = h[4] * t574;
+        let t689 = h[22] * t574;
+        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + h[6] * t653 + h[1] * t619
+            + 0.5 * h[1] * t585;
+        let t691 = c4 * t675 - s4 * t687 + t690;
+        let t692 = -(-t122 * t688 + t578 * t446) + h[22] * t588 + s4 * t675 + c4 * t687;
+        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
+        let t694 = h[24] * t571 - (-t72 * t649 + t484) - 0.5 * h[0] * t622 + c3 * t692;
+        let t695 = t694 - h[0] * t620 - s3 * t691;
+        let t696 = c1
+            * (p.l5 * t623 - s2 * t487 + c2 * t693
+                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
+                - (c2 * t481 + s2 * t695));
+        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + h[19] * t598 + h[17] * t662
+            + p.l10 * t628 + s5 * t685;
+        let t698 = c5 * t679 + t697;
+        let t699 = t122 * t689 + t578 * t445 - 0.5 * h[1] * t639 - h[4] * t588
+            - h[6] * t660 - h[1] * t640 + t698 - 0.5 * h[1] * t638;
+        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - h[7] * t575
+            + 0.5 * h[0] * t643 + h[9] * t657 + 0.5 * h[0] * t644 + t699;
+        let t701 = t700 + h[0] * t642;
+        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
+        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
+        let t704 = -t699;
+        let t705 = -t127 - t125 - t126;
+        let t706 = t107 * t122 + t705;
+        let t707 = -t105 - t104;
+        let t708 = h[1] * t707;
+        let t709 = -t215 - t214;
+        let t710 = (p.f_skin
+            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
+        let t711 = 0.5 * t708 * t221 - t212 * t710;
+        let t712 = t136 + c4 * t707;
+        let t713 = t131 * t712;
+        let t714 = qd[3] * t707 + t112;
+        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
+        let t716 = t713 - t715;
+        let t717 = t123 - s4 * t707;
+        let t718 = s5 * t717;
+        let t719 = -2.0 * t718 * t138;
+        let t720 = 2.0 * t712 * t134 + t719;
+        let t721 = s6 * t712 - c6 * t718;
+        let t722 = c5 * t717;
+        let t723 = -qd[5] * t722 - s5 * t715;
+        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
+        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
+        let t726 = -t167 - t171;
+        let t727 = t193 - s4 * t726;
+        let t728 = c5 * t727;
+        let t729 = t728 + h[3] * (t147 * t721 + t722 * t143 - t725);
+        let t730 = -h[13] * t720 + t729;
+        let t731 = t722 * t138 - t718 * t146 + t724;
+        let t732 = c6 * t712 + s6 * t718;
+        let t733 = s5 * t727;
+        let t734 = t175 + c4 * t726;
+        let t735 = s6 * t734 - c6 * t733;
+        let t736 = t735 - h[3] * (2.0 * t722 * t147 + 2.0 * t732 * t188);
+        let t737 = -qd[5] * t718 + c5 * t715;
+        let t738 = c6 * t734 + s6 * t733;
+        let t739 = t738 + h[3] * (t721 * t188 + t732 * t143 + t737);
+        let t740 = c6 * t736 - s6 * t739;
+        let t741 = h[13] * t731 + t740;
+        let t742 = s5 * t730 + c5 * t741;
+        let t743 = h[17] * t716 + t742;
+        let t744 = h[6] * t706 + t743 + t711;
+        let t745 = t122 * t707;
+        let t746 = t124 * t717 + t137 * t712;
+        let t747 = c5 * t730 - s5 * t741;
+        let t748 = h[17] * t746 + t747;
+        let t749 = t137 * t717;
+        let t750 = t134 * t722 + t712 * t146;
+        let t751 = t750 - t723;
+        let t752 = s6 * t736 + c6 * t739;
+        let t753 = h[13] * t751 + t752;
+        let t754 = -2.0 * h[17] * t749 + t753;
+        let t755 = -2.0 * h[6] * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
+            - t216 * t710;
+        let t756 = t229 + t106 * t707;
+        let t757 = t709 * t221 - t219 * t710;
+        let t758 = -t233 - t237;
+        let t759 = c4 * t754 - s4 * t748;
+        let t760 = t758 + h[6] * t756 + t759 + t757;
+        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
+        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
+        let t763 = c2 * t762 - s2 * t761;
+        let t764 = h[19] * t712;
+        let t765 = h[20] * t717;
+        let t766 = h[1] * t706;
+        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
+        let t768 = -2.0 * h[1] * t745 + t414 + t413;
+        let t769 = -t406 - t410;
+        let t770 = h[1] * t756 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
+        let t773 = c5 * t767 - s5 * t772;
+        let t774 = h[16] * t718;
+        let t775 = h[15] * t712;
+        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138)
+            + h[14] * t724 + h[15] * t737 + h[13] * t773;
+        let t777 = -h[3]
+            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
+        let t778 = h[2] * t722;
+        let t779 = h[11] * t722 + 0.5 * h[2] * t721;
+        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
+            - (t143 * t779 + t721 * t394) + h[12] * t725 + t777;
+        let t781 = h[12] * t732;
+        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
+            + 0.5 * h[2] * t737;
+        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
+        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
+        let t785 = h[4] * t122;
+        let t786 = h[22] * t122;
+        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
+        let t788 = h[14] * t712 + h[15] * t722;
+        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + h[16] * t723
+            - h[13] * t787 + p.l13 * t729;
+        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
+        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
+        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
+        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
+            + h[11] * t737 + 0.5 * h[2] * (qd[6] * t732 + s6 * t724 + c6 * t723);
+        let t794 = p.l14 * t738 + t793 + h[3] * (c6 * t792 - s6 * t791);
+        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431)
+            + h[15] * t724 - p.l13 * t740;
+        let t796 = t795 + t794;
+        let t797 = -(t124 * t764 + t712 * t391) - h[17] * t766 + h[20] * t715
+            + p.l11 * t753 - p.l10 * t742;
+        let t798 = -s5 * t790 + t797 + c5 * t796;
+        let t799 = -t106 * t785 - t107 * t786 + t475 + h[1] * t743 - s4 * t798
+            + 0.5 * h[1] * t711;
+        let t800 = c4 * t784 + t799;
+        let t801 = -(-t122 * t785 + t707 * t446) + h[22] * t714 + s4 * t784 + c4 * t798;
+        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
+        let t803 = c3 * t801 - t485 - h[0] * t744 - (t486 + s3 * t800);
+        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + h[19] * t724 + h[17] * t771
+            + p.l10 * t747 + s5 * t796;
+        let t805 = c5 * t790 + t804;
+        let t806 = t122 * t786 + t707 * t445 - 0.5 * h[1] * t758 - h[4] * t714
+            - h[6] * t769 - h[1] * t759 + t805 - 0.5 * h[1] * t757;
+        let t807 = t806 + h[0] * t761;
+        let t808 = s1 * (t807 - p.l5 * t763)
+            + c1
+                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
+        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
+        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
+        let t811 = -t806;
+        let t812 = -t150 - t148 - t149;
+        let t813 = t395 - t812;
+        let t814 = -t119;
+        let t815 = t814 - t123;
+        let t816 = s5 * t815;
+        let t817 = -2.0 * t816 * t138;
+        let t818 = 2.0 * t137 * t134 + t817;
+        let t819 = s6 * t137;
+        let t820 = t819 - c6 * t816;
+        let t821 = c5 * t815;
+        let t822 = -qd[5] * t821 - s5 * t812;
+        let t823 = qd[4] * t815 + t129;
+        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
+        let t825 = -t192 - t193;
+        let t826 = c5 * t825;
+        let t827 = t826 + h[3] * (t147 * t820 + t821 * t143 - t824);
+        let t828 = -h[13] * t818 + t827;
+        let t829 = t821 * t138 - t816 * t146 + t823;
+        let t830 = c6 * t137;
+        let t831 = t830 + s6 * t816;
+        let t832 = s5 * t825;
+        let t833 = s6 * t176 - c6 * t832;
+        let t834 = t833 - h[3] * (2.0 * t821 * t147 + 2.0 * t831 * t188);
+        let t835 = -qd[5] * t816 + c5 * t812;
+        let t836 = c6 * t176 + s6 * t832;
+        let t837 = t836 + h[3] * (t820 * t188 + t831 * t143 + t835);
+        let t838 = c6 * t834 - s6 * t837;
+        let t839 = h[13] * t829 + t838;
+        let t840 = s5 * t828 + c5 * t839;
+        let t841 = h[17] * t813 + t840;
+        let t842 = t245 + t124 * t815;
+        let t843 = c5 * t828 - s5 * t839;
+        let t844 = h[17] * t842 + t843;
+        let t845 = t137 * t815;
+        let t846 = t134 * t821 + t137 * t146;
+        let t847 = t846 - t822;
+        let t848 = s6 * t834 + c6 * t837;
+        let t849 = h[13] * t847 + t848;
+        let t850 = -2.0 * h[17] * t845 + t849;
+        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
+        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
+        let t853 = c3 * t851 - s3 * t852;
+        let t854 = s3 * t851 + c3 * t852;
+        let t855 = -s2 * t853 + c2 * t854;
+        let t856 = h[19] * t137;
+        let t857 = h[20] * t815;
+        let t858 = h[15] * t137;
+        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
+        let t860 = -t454 - t455;
+        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
+        let t862 = c5 * t859 - s5 * t861;
+        let t863 = h[16] * t816;
+        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138)
+            + h[14] * t823 + h[15] * t835 + h[13] * t862;
+        let t865 = -h[3]
+            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
+        let t866 = h[2] * t821;
+        let t867 = h[11] * t821 + 0.5 * h[2] * t820;
+        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
+            - (t143 * t867 + t820 * t394) + h[12] * t824 + t865;
+        let t869 = h[12] * t831;
+        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
+            + 0.5 * h[2] * t835;
+        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
+        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
+        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
+        let t874 = h[14] * t137;
+        let t875 = t874 + h[15] * t821;
+        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + h[16] * t822
+            - h[13] * t873 + p.l13 * t827;
+        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
+        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
+        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
+        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
+            + h[11] * t835 + 0.5 * h[2] * (qd[6] * t831 + s6 * t823 + c6 * t822);
+        let t881 = p.l14 * t836 + t880 + h[3] * (c6 * t879 - s6 * t878);
+        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431)
+            + h[15] * t823 - p.l13 * t838;
+        let t883 = t882 + t881;
+        let t884 = -(t124 * t856 + t392) + h[20] * t812 + p.l11 * t849 - p.l10 * t840
+            + c5 * t883;
+        let t885 = -s5 * t877 + t884;
+        let t886 = h[1] * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
+        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
+        let t888 = c3 * t886 + s3 * t887;
+        let t889 = -h[0] * t841 - s3 * t886 + c3 * t887;
+        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + h[19] * t823 + h[17] * t860
+            + p.l10 * t843 + s5 * t883;
+        let t891 = c5 * t877 + t890;
+        let t892 = t891 - h[1] * t852;
+        let t893 = t892 + h[0] * t853;
+        let t894 = s1 * (t893 - p.l5 * t855)
+            + c1
+                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
+        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
+        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
+        let t897 = -t892;
+        let t898 = -t145 - t144;
+        let t899 = t138 * t898;
+        let t900 = c6 * t898;
+        let t901 = -t200 - t201 - t199;
+        let t902 = -qd[6] * t900 - s6 * t901;
+        let t903 = t190 + h[3] * (t147 * t900 + t138 * t143 - t902);
+        let t904 = -2.0 * h[13] * t899 + t903;
+        let t905 = t139 + t146 * t898;
+        let t906 = s6 * t898;
+        let t907 = -t181 - t177;
+        let t908 = c6 * t907;
+        let t909 = t908 - h[3] * (2.0 * t138 * t147 - 2.0 * t906 * t188);
+        let t910 = qd[5] * t898 + t160;
+        let t911 = s6 * t907;
+        let t912 = -t911 + h[3] * (t900 * t188 - t906 * t143 + t910);
+        let t913 = c6 * t909 - s6 * t912;
+        let t914 = h[13] * t905 + t913;
+        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
+        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
+        let t917 = t452 - t901;
+        let t918 = s6 * t909 + c6 * t912;
+        let t919 = h[13] * t917 + t918;
+        let t920 = s4 * t919 + c4 * t916;
+        let t921 = c4 * t919 - s4 * t916;
+        let t922 = c3 * t920 - s3 * t921;
+        let t923 = c3 * t921 + s3 * t920;
+        let t924 = -s2 * t922 + c2 * t923;
+        let t925 = h[2] * t138;
+        let t926 = -h[3] * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
+        let t927 = h[11] * t138;
+        let t928 = t927 + 0.5 * h[2] * t900;
+        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
+            - (t143 * t928 + t900 * t394) + h[12] * t902 + t926;
+        let t930 = -t426 - t420;
+        let t931 = h[16] * t898;
+        let t932 = h[12] * t906;
+        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
+            - p.l15 * t911 + 0.5 * h[2] * t910;
+        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + h[15] * t910 + s6 * t933
+            + h[13] * t930 + p.l12 * t913;
+        let t935 = c6 * t929 + t934;
+        let t936 = t935 - p.l11 * t916;
+        let t937 = h[15] * t138;
+        let t938 = -(t146 * t937 + t448) + h[16] * t901 + c6 * t933 + p.l13 * t903
+            - p.l12 * t918;
+        let t939 = -s6 * t929 + t938;
+        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
+        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
+        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
+            + h[11] * t910 + 0.5 * h[2] * (-qd[6] * t906 + c6 * t901);
+        let t943 = -p.l14 * t911 + t942 + h[3] * t941;
+        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
+        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
+        let t946 = h[1] * t915 + c4 * t936 - s4 * t945;
+        let t947 = s4 * t936 + c4 * t945;
+        let t948 = c3 * t946 + s3 * t947;
+        let t949 = -h[0] * t915 - s3 * t946 + c3 * t947;
+        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
+        let t951 = -h[1] * t921 + t950;
+        let t952 = h[0] * t922 + t951;
+        let t953 = s1 * (t952 - p.l5 * t924)
+            + c1
+                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
+        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
+        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
+        let t956 = -t951;
+        let t957 = -t451 - t450 - t449;
+        let t958 = h[3] * (t147 * t188 - t957);
+        let t959 = -t142 - t141;
+        let t960 = -2.0 * h[3] * t188 * t959 + t204;
+        let t961 = -t195 - t191;
+        let t962 = h[3] * (t189 + t143 * t959) + t961;
+        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
+        let t964 = s5 * t958 + c5 * t963;
+        let t965 = c5 * t958 - s5 * t963;
+        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
+        let t967 = s4 * t966 + c4 * t965;
+        let t968 = c4 * t966 - s4 * t965;
+        let t969 = c3 * t967 - s3 * t968;
+        let t970 = c3 * t968 + s3 * t967;
+        let t971 = -s2 * t969 + c2 * t970;
+        let t972 = h[2] * t188;
+        let t973 = -t432 - (0.5 * t143 * t972 + t434) + h[12] * t957;
+        let t974 = h[12] * t959;
+        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
+        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
+        let t977 = t976 - p.l11 * t965;
+        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
+        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
+            + 0.5 * h[2] * (qd[6] * t959 + t162) + h[3] * (-s6 * t457 - c6 * t453);
+        let t980 = -p.l13 * t963 + t979;
+        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
+        let t982 = h[1] * t964 + c4 * t977 - s4 * t981;
+        let t983 = s4 * t977 + c4 * t981;
+        let t984 = c3 * t982 + s3 * t983;
+        let t985 = -h[0] * t964 - s3 * t982 + c3 * t983;
+        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
+        let t987 = -h[1] * t968 + t986;
+        let t988 = h[0] * t969 + t987;
+        let t989 = s1 * (t988 - p.l5 * t971)
+            + c1
+                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
+        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
+        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
+        let t992 = -t987;
+        let t993 = c1 * t64;
+        let t994 = s1 * t64 + c1 * t67;
+        let t995 = c1 * c2;
+        let t996 = qd[1] * s1;
+        let t997 = qd[2] * t995 - s2 * t996;
+        let t998 = -t995 * t73 - t997 - s1 * t72;
+        let t999 = c1 * s2;
+        let t1000 = c3 * t999 - s3 * t995;
+        let t1001 = qd[2] * t999 + c2 * t996;
+        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
+        let t1003 = t107 * t1000 + t1002 - s1 * t106;
+        let t1004 = -s3 * t999 - c3 * t995;
+        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
+        let t1006 = s4 * t1000 + c4 * t1004;
+        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
+        let t1008 = t131 * t1006 - s1 * t124;
+        let t1009 = t1008 - t1007;
+        let t1010 = c4 * t1000 - s4 * t1004;
+        let t1011 = -s1 * c5 - s5 * t1010;
+        let t1012 = 2.0 * t1011 * t138;
+        let t1013 = 2.0 * t1006 * t134 + t1012;
+        let t1014 = -s1 * s5 + c5 * t1010;
+        let t1015 = s6 * t1006 + c6 * t1011;
+        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
+        let t1017 = qd[1] * c1;
+        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
+        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
+        let t1020 = h[3] * (t1015 * t147 + t1014 * t143 - t1019);
+        let t1021 = -h[13] * t1013 + t1020;
+        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
+        let t1023 = c6 * t1006 - s6 * t1011;
+        let t1024 = h[3] * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
+        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
+        let t1026 = h[3] * (t1025 + t1015 * t188 + t1023 * t143);
+        let t1027 = -c6 * t1024 - s6 * t1026;
+        let t1028 = h[13] * t1022 + t1027;
+        let t1029 = s5 * t1021 + c5 * t1028;
+        let t1030 = h[17] * t1009 + t1029;
+        let t1031 = p.l2 * c1 - c1 * p.l5;
+        let t1032 = h[0] * t999;
+        let t1033 = h[1] * t1004;
+        let t1034 = 0.5 * t1033;
+        let t1035 = t1031 - t1032 + t1034;
+        let t1036 = s1 * h[0];
+        let t1037 = c1 * p.l4;
+        let t1038 = s1 * p.l5;
+        let t1039 = t1038 - p.l2 * s1;
+        let t1040 = c2 * t1037 - s2 * t1039;
+        let t1041 = -t1036 + t1040;
+        let t1042 = s2 * t1037 + c2 * t1039;
+        let t1043 = s3 * t1042 + c3 * t1041;
+        let t1044 = s1 * h[1];
+        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
+        let t1046 = (p.f_skin
+            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
+            / t294;
+        let t1047 = t1035 * t221 - t212 * t1046;
+        let t1048 = h[6] * t1003 + t1030 + t1047;
+        let t1049 = t1031 - 0.5 * t1032;
+        let t1050 = -0.5 * t1036 + t1040;
+        let t1051 = (p.f_skin
+            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
+            / t348;
+        let t1052 = t1049 * t102 - t89 * t1051;
+        let t1053 = h[9] * t998 + t1052 + t1048;
+        let t1054 = -t1017;
+        let t1055 = t1054 + t999 * t72 - t995 * t87;
+        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
+        let t1057 = 2.0 * t1010 * t137;
+        let t1058 = -2.0 * s1 * t131 + t1057;
+        let t1059 = t1014 * t134 + t1006 * t146;
+        let t1060 = t1059 - t1018;
+        let t1061 = -s6 * t1024 + c6 * t1026;
+        let t1062 = h[13] * t1060 + t1061;
+        let t1063 = -h[17] * t1058 + t1062;
+        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
+        let t1065 = c5 * t1021 - s5 * t1028;
+        let t1066 = h[17] * t1064 + t1065;
+        let t1067 = -h[6] * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221
+            - t216 * t1046;
+        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
+        let t1069 = c4 * t1063 - s4 * t1066;
+        let t1070 = t1045 * t221 - t219 * t1046;
+        let t1071 = h[6] * t1068 + t1069 + t1070;
+        let t1072 = c3 * t1067 - s3 * t1071;
+        let t1073 = t1050 * t102 - t100 * t1051;
+        let t1074 = h[9] * t1055 + t1073 + t1072;
+        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
+        let t1076 = -h[9] * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
+        let t1077 = c2 * t1076 - s2 * t1074;
+        let t1078 = -p.l2
+            * (c1 * (-2.0 * h[25] * t993 + t1053) - s1 * (h[25] * t994 + t1077));
+        let t1079 = s1 * h[27];
+        let t1080 = h[2] * t1014;
+        let t1081 = h[11] * t1014 + 0.5 * h[2] * t1015;
+        let t1082 = p.l4 * t993;
+        let t1083 = -2.0 * t1082 + h[0] * t998;
+        let t1084 = t1083 + h[1] * t1003;
+        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
+        let t1086 = p.l4 * t994;
+        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
+        let t1088 = c2 * t1086 - h[0] * t1075 + s2 * t1087;
+        let t1089 = -s2 * t1086 + c2 * t1087;
+        let t1090 = h[0] * t1055 + t1089;
+        let t1091 = -h[1] * t1056 + s3 * t1088 + c3 * t1090;
+        let t1092 = c3 * t1088 - s3 * t1090;
+        let t1093 = h[1] * t1068 + t1092;
+        let t1094 = c4 * t1091 - s4 * t1093;
+        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
+        let t1096 = -h[3]
+            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
+        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + h[12] * t1019
+            - (t143 * t1081 + t1015 * t394) + t1096;
+        let t1098 = h[12] * t1023;
+        let t1099 = 0.5 * h[2] * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
+            + t1023 * t394;
+        let t1100 = h[16] * t1011;
+        let t1101 = h[15] * t1006;
+        let t1102 = c5 * t1085 - s5 * t1095;
+        let t1103 = t1100 * t146 + h[14] * t1016 - (t1011 * t430 + t1101 * t138)
+            + t1014 * t431 + h[15] * t1025 + p.l12 * t1027 + h[13] * t1102;
+        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
+        let t1105 = h[20] * t1010;
+        let t1106 = -s1 * h[18] + h[19] * t1006;
+        let t1107 = -h[19] * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
+            + t1010 * t391 - p.l11 * t1065;
+        let t1108 = t1104 + t1107;
+        let t1109 = h[14] * t1006 + h[15] * t1014;
+        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
+        let t1111 = t1101 * t134 + t1006 * t430 + h[16] * t1018
+            - (t146 * t1109 + t1014 * t447) - h[13] * t1110 + p.l13 * t1020;
+        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
+        let t1113 = s6
+            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
+        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
+        let t1115 = t1098 * t143 + h[11] * t1025 + t1015 * t433
+            - 0.5 * (t1023 * t393 + t1080 * t188)
+            + 0.5 * h[2] * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
+        let t1116 = t1115 + h[3] * (c6 * t1114 - t1113);
+        let t1117 = t138 * t1109 + h[15] * t1016 - (t134 * t1100 + t1006 * t431)
+            + t1011 * t447 - p.l13 * t1027 + t1116;
+        let t1118 = s1 * h[19];
+        let t1119 = -t1118 * t131 - s1 * t466 + h[20] * t1007 - h[17] * t1084
+            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
+        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
+        let t1121 = s1 * h[4] + h[22] * t1000;
+        let t1122 = -s1 * h[21] - h[4] * t1000;
+        let t1123 = t106 * t1122 + h[6] * t1083 + t1000 * t446
+            - (t107 * t1121 - s1 * t445) + 0.5 * h[1] * t1047;
+        let t1124 = h[1] * t1030 + c4 * t1108 - s4 * t1120 + t1123;
+        let t1125 = h[24] * t999;
+        let t1126 = -s1 * h[23] + h[7] * t995;
+        let t1127 = h[4] * t1017 + h[22] * t1005 - (t122 * t1122 + t1004 * t446)
+            + s4 * t1108 + c4 * t1120;
+        let t1128 = h[7] * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
+            + s3 * t1127;
+        let t1129 = t1128 + c3 * t1124;
+        let t1130 = s1 * h[7];
+        let t1131 = 2.0 * h[9] * t1082 + h[24] * t997 - (-t1130 * t73 - s1 * t473)
+            - (t72 * t1126 - t995 * t474);
+        let t1132 = t1131 + c3 * t1127 - 0.5 * h[0] * t1052 - h[0] * t1048 - s3 * t1124;
+        let t1133 = -2.0 * h[25] * t83 + h[28] * t996 - t67 * t1079 + s1 * t388
+            + c2 * t1129 - s2 * t1132;
+        let t1134 = c1 * h[28];
+        let t1135 = -h[18] * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
+            + t1006 * t390 + h[19] * t1016 + h[17] * t1094;
+        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
+        let t1137 = -h[21] * t1017 + t122 * t1121 - h[4] * t1005 + t1004 * t445
+            - h[6] * t1092 - h[1] * t1069 - 0.5 * h[1] * t1070;
+        let t1138 = t1136 + t1137;
+        let t1139 = -h[23] * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72
+            - h[7] * t1001 - t995 * t483 + h[9] * t1089 + 0.5 * h[0] * t1073;
+        let t1140 = t1139 + t1138 + h[0] * t1072;
+        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
+        let t1142 = s1 * t1141
+            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
+        let t1143 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[0] * tanh[0])
+            - (t1078 + t1142);
+        let t1144 = -h[27] * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
+            + c2 * t1132 + p.l4 * t1077;
+        let t1145 = -t1138;
+        let t1146 = -qd[2] * s2 - t284;
+        let t1147 = s2 * t73 - t1146;
+        let t1148 = c2 * c3 + s2 * s3;
+        let t1149 = qd[2] * c2 + t280;
+        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
+        let t1151 = t1148 * t107 + t1150;
+        let t1152 = -c2 * s3 + s2 * c3;
+        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
+        let t1154 = s4 * t1148 + c4 * t1152;
+        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
+        let t1156 = t131 * t1154;
+        let t1157 = t1156 - t1155;
+        let t1158 = c4 * t1148 - s4 * t1152;
+        let t1159 = s5 * t1158;
+        let t1160 = -2.0 * t1159 * t138;
+        let t1161 = 2.0 * t1154 * t134 + t1160;
+        let t1162 = c5 * t1158;
+        let t1163 = s6 * t1154 - c6 * t1159;
+        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
+        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
+        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
+        let t1167 = h[3] * (t1163 * t147 + t1162 * t143 - t1166);
+        let t1168 = -h[13] * t1161 + t1167;
+        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
+        let t1170 = c6 * t1154 + s6 * t1159;
+        let t1171 = h[3] * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
+        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
+        let t1173 = h[3] * (t1172 + t1163 * t188 + t1170 * t143);
+        let t1174 = -c6 * t1171 - s6 * t1173;
+        let t1175 = h[13] * t1169 + t1174;
+        let t1176 = s5 * t1168 + c5 * t1175;
+        let t1177 = h[17] * t1157 + t1176;
+        let t1178 = c2 * h[0];
+        let t1179 = -t1178 + 0.5 * h[1] * t1152;
+        let t1180 = p.l4 * s2;
+        let t1181 = p.l4 * c2;
+        let t1182 = -c3 * t1180 + s3 * t1181;
+        let t1183 = s3 * t1180 + c3 * t1181;
+        let t1184 = (p.f_skin
+            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
+            / t294;
+        let t1185 = t1179 * t221 - t212 * t1184;
+        let t1186 = h[6] * t1151 + t1177 + t1185;
+        let t1187 = (p.f_skin
+            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
+        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
+        let t1189 = h[9] * t1147 + t1188 + t1186;
+        let t1190 = -t64;
+        let t1191 = t1190 + c2 * t72 + s2 * t87;
+        let t1192 = t1152 * t122;
+        let t1193 = t1158 * t137;
+        let t1194 = t1162 * t134 + t1154 * t146;
+        let t1195 = t1194 - t1165;
+        let t1196 = -s6 * t1171 + c6 * t1173;
+        let t1197 = h[13] * t1195 + t1196;
+        let t1198 = -2.0 * h[17] * t1193 + t1197;
+        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
+        let t1200 = c5 * t1168 - s5 * t1175;
+        let t1201 = h[17] * t1199 + t1200;
+        let t1202 = -2.0 * h[6] * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
+            - t216 * t1184;
+        let t1203 = t64 + t1148 * t122 + t1152 * t106;
+        let t1204 = c4 * t1198 - s4 * t1201;
+        let t1205 = t1183 * t221 - t219 * t1184;
+        let t1206 = h[6] * t1203 + t1204 + t1205;
+        let t1207 = c3 * t1202 - s3 * t1206;
+        let t1208 = -t1180 * t102 - t100 * t1187;
+        let t1209 = h[9] * t1191 + t1208 + t1207;
+        let t1210 = c2 * t87;
+        let t1211 = -2.0 * h[9] * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
+            + c3 * t1206;
+        let t1212 = c2 * t1211 - s2 * t1209;
+        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t1189) - s1 * t1212);
+        let t1214 = s2 * h[7];
+        let t1215 = c2 * h[24];
+        let t1216 = h[20] * t1158;
+        let t1217 = h[19] * t1154;
+        let t1218 = h[2] * t1162;
+        let t1219 = h[11] * t1162 + 0.5 * h[2] * t1163;
+        let t1220 = -2.0 * t93 + h[0] * t1147;
+        let t1221 = t1220 + h[1] * t1151;
+        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
+        let t1223 = -2.0 * t297 + h[0] * t1191;
+        let t1224 = -2.0 * t301 - 2.0 * h[0] * t1210;
+        let t1225 = c3 * t1224 - s3 * t1223;
+        let t1226 = h[1] * t1203 + t1225;
+        let t1227 = s3 * t1224 - 2.0 * h[1] * t1192 + c3 * t1223;
+        let t1228 = c4 * t1227 - s4 * t1226;
+        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
+        let t1230 = -h[3]
+            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
+        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + h[12] * t1166
+            - (t1219 * t143 + t1163 * t394) + t1230;
+        let t1232 = h[16] * t1159;
+        let t1233 = h[15] * t1154;
+        let t1234 = c5 * t1222 - s5 * t1229;
+        let t1235 = -t1232 * t146 + h[14] * t1164 - (-t1159 * t430 + t1233 * t138)
+            + t1162 * t431 + h[15] * t1172 + h[13] * t1234;
+        let t1236 = h[12] * t1170;
+        let t1237 = 0.5 * h[2] * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
+            + t1170 * t394;
+        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
+        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
+            - p.l11 * t1200;
+        let t1240 = h[14] * t1154 + h[15] * t1162;
+        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
+            + c4 * t1226;
+        let t1242 = t1233 * t134 + t1154 * t430 + h[16] * t1165
+            - (t1240 * t146 + t1162 * t447) - h[13] * t1241 + p.l13 * t1167;
+        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
+        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
+            + t1234;
+        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
+        let t1246 = t1236 * t143 + h[11] * t1172 + t1163 * t433
+            - 0.5 * (t1170 * t393 + t1218 * t188)
+            + 0.5 * h[2] * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
+        let t1247 = t1246 + h[3] * (c6 * t1245 - s6 * t1244);
+        let t1248 = t1240 * t138 + h[15] * t1164 - (-t1232 * t134 + t1154 * t431)
+            - t1159 * t447 - p.l13 * t1174;
+        let t1249 = t1248 + t1247;
+        let t1250 = -h[17] * t1221 + h[20] * t1155 - (t1217 * t124 + t1154 * t391)
+            + p.l11 * t1197 - p.l10 * t1176;
+        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
+        let t1252 = h[4] * t1148;
+        let t1253 = h[22] * t1148;
+        let t1254 = -t107 * t1253 - t1252 * t106 + h[6] * t1220 + t1148 * t446
+            + h[1] * t1177 + 0.5 * h[1] * t1185;
+        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
+        let t1256 = t537 + h[22] * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
+            + c4 * t1251;
+        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
+            + c3 * t1255;
+        let t1258 = 2.0 * h[9] * t93 + h[24] * t1146 - (-t1214 * t72 + s2 * t474)
+            - 0.5 * h[0] * t1188;
+        let t1259 = c3 * t1256 + t1258 - h[0] * t1186 - s3 * t1255;
+        let t1260 = t558 + 2.0 * t387 + h[26] * t67 + p.l5 * t1189 + c2 * t1257
+            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
+        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + h[19] * t1164
+            + h[17] * t1228 + p.l10 * t1200 + s5 * t1249;
+        let t1262 = c5 * t1243 + t1261;
+        let t1263 = t535 + t1253 * t122 - h[4] * t1153 + t1152 * t445 - h[6] * t1225
+            - h[1] * t1204 - 0.5 * h[1] * t1205;
+        let t1264 = t1262 + t1263;
+        let t1265 = t541 - 2.0 * h[9] * t297 + c2 * t473 + t1215 * t72 - h[7] * t1149
+            + s2 * t483 + 0.5 * h[0] * t1208 + t1264;
+        let t1266 = h[0] * t1207 + t1265;
+        let t1267 = s1 * (t552 - h[26] * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
+        let t1268 = -(t1213 + t1267);
+        let t1269 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[1] * tanh[1])
+            + s2 * t1257 + c2 * t1259 + p.l4 * t1212;
+        let t1270 = -t1264;
+        let t1271 = h[6] * t106;
+        let t1272 = t120 - t121;
+        let t1273 = c4 * t1272 + t814;
+        let t1274 = t124 - t1273;
+        let t1275 = t135 + s4 * t1272;
+        let t1276 = s5 * t138;
+        let t1277 = c5 * t146;
+        let t1278 = t1276 + t1277;
+        let t1279 = t1275 + t1278;
+        let t1280 = s5 * t147;
+        let t1281 = c5 * s6;
+        let t1282 = t1281 * t188;
+        let t1283 = h[3] * (2.0 * t1280 - 2.0 * t1282);
+        let t1284 = -c6 * t1283;
+        let t1285 = qd[5] * c5;
+        let t1286 = t1285 + c5 * t1273;
+        let t1287 = c5 * c6;
+        let t1288 = t1287 * t188;
+        let t1289 = t1281 * t143;
+        let t1290 = t1288 - t1289;
+        let t1291 = h[3] * (t1286 + t1290);
+        let t1292 = t1284 - s6 * t1291;
+        let t1293 = h[13] * t1279 + t1292;
+        let t1294 = qd[5] * s5;
+        let t1295 = -t1294;
+        let t1296 = t1295 - s5 * t1273;
+        let t1297 = qd[6] * t1287;
+        let t1298 = -t1297;
+        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
+        let t1300 = t1287 * t147;
+        let t1301 = s5 * t143;
+        let t1302 = t1300 + t1301;
+        let t1303 = h[3] * (-t1299 + t1302);
+        let t1304 = c5 * t138;
+        let t1305 = h[13] * t1304;
+        let t1306 = -2.0 * t1305;
+        let t1307 = t1306 + t1303;
+        let t1308 = s5 * t1307 + c5 * t1293;
+        let t1309 = h[17] * t1274 + t1308;
+        let t1310 = c3 * h[0];
+        let t1311 = h[30] - s3 * h[0];
+        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
+            / t294;
+        let t1313 = t212 * t1312;
+        let t1314 = 2.0 * t1271 + t1309 - t1313;
+        let t1315 = (p.f_skin * ((h[0] * t100) / t347)) / t348;
+        let t1316 = t89 * t1315;
+        let t1317 = 2.0 * h[9] * t72 - t1316 + t1314;
+        let t1318 = h[6] * t107;
+        let t1319 = h[17] * t131;
+        let t1320 = -2.0 * t1319;
+        let t1321 = s5 * t134;
+        let t1322 = t1321 - t1296;
+        let t1323 = -s6 * t1283;
+        let t1324 = t1323 + c6 * t1291;
+        let t1325 = h[13] * t1322 + t1324;
+        let t1326 = t1320 + t1325;
+        let t1327 = c5 * t1307 - s5 * t1293;
+        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
+        let t1329 = c4 * t1326 - s4 * t1327;
+        let t1330 = t1311 * t221 - t219 * t1312;
+        let t1331 = t1329 + t1330;
+        let t1332 = c3 * t1328 - s3 * t1331;
+        let t1333 = 0.5 * h[0] * t102 - t100 * t1315;
+        let t1334 = t1333 + t1332;
+        let t1335 = -2.0 * h[9] * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
+        let t1336 = c2 * t1335 - s2 * t1334;
+        let t1337 = h[18] * t137;
+        let t1338 = t1337 - t390;
+        let t1339 = c3 * t98;
+        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
+        let t1342 = t1341 + p.l11 * (t137 - t1275);
+        let t1343 = h[0] * t72;
+        let t1344 = h[1] * t106;
+        let t1345 = 2.0 * t1343 + 2.0 * t1344;
+        let t1346 = t1345 + p.l10 * t1274;
+        let t1347 = -s5 * t1342 + c5 * t1346;
+        let t1348 = h[2] * t1287;
+        let t1349 = s5 * h[11];
+        let t1350 = t1349 + 0.5 * t1348;
+        let t1351 = t1281 * t394;
+        let t1352 = s5 * t433;
+        let t1353 = h[12] * t1281;
+        let t1354 = t1353 * t147;
+        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
+        let t1356 = 0.5 * h[2] * t1286 + t1355;
+        let t1357 = s5 * t431;
+        let t1358 = c5 * h[16];
+        let t1359 = t1358 * t146;
+        let t1360 = c5 * t430;
+        let t1361 = -t1360 + t1359 + t1357;
+        let t1362 = s5 * t393;
+        let t1363 = s5 * h[2];
+        let t1364 = t1363 * t147;
+        let t1365 = t1287 * t394;
+        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
+        let t1367 = p.l12 * t1304;
+        let t1368 = -2.0 * t1367;
+        let t1369 = -h[3] * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
+        let t1370 = h[12] * t1299 + t1369 + t1366;
+        let t1371 = h[14] * t1275 + h[15] * t1286 + t1361 + h[13] * t1347 + c6 * t1370
+            + s6 * t1356 + p.l12 * t1292;
+        let t1372 = t1338 + t1371 - p.l11 * t1327;
+        let t1373 = h[21] * t106;
+        let t1374 = h[18] * t124;
+        let t1375 = 2.0 * t466 - t1374;
+        let t1376 = s5 * t447;
+        let t1377 = s5 * h[15];
+        let t1378 = t1377 * t146;
+        let t1379 = -(t1378 + t1376);
+        let t1380 = p.l10 * t131;
+        let t1381 = -2.0 * t1380;
+        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
+        let t1383 = h[16] * t1296 - h[13] * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
+            + c6 * t1356 - p.l12 * t1324;
+        let t1384 = c5 * t447;
+        let t1385 = t1377 * t138;
+        let t1386 = t1358 * t134;
+        let t1387 = -t1386 + t1385 + t1384;
+        let t1388 = c5 * t134;
+        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
+        let t1390 = s5 * t146;
+        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
+        let t1392 = qd[6] * t1281;
+        let t1393 = -t1392;
+        let t1394 = t1281 * t393;
+        let t1395 = t1363 * t188;
+        let t1396 = t1287 * t433;
+        let t1397 = t1353 * t143;
+        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
+        let t1399 = h[11] * t1286 + 0.5 * h[2] * (t1393 + s6 * t1275 + c6 * t1296)
+            + t1398;
+        let t1400 = t1399 + h[3] * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
+        let t1401 = h[15] * t1275 + t1387 + t1400 - p.l13 * t1292;
+        let t1402 = h[20] * t1273 - h[17] * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
+            - p.l10 * t1308 - s5 * t1383;
+        let t1403 = 2.0 * h[6] * t1343 + t1373 - (t444 + t445) + h[1] * t1309
+            - s4 * t1402 - 0.5 * h[1] * t1313;
+        let t1404 = c4 * t1372 + t1403;
+        let t1405 = h[21] * t122;
+        let t1406 = -t1405 + h[22] * t1272 + s4 * t1372 + c4 * t1402;
+        let t1407 = h[23] * t87 - t483 + s3 * t1406 + c3 * t1404;
+        let t1408 = -h[24] * t72 - 2.0 * t473 - h[23] * t72 + c3 * t1406
+            + 0.5 * h[0] * t1316 - s3 * t1404;
+        let t1409 = -h[0] * t1314 + t1408;
+        let t1410 = -t856 + h[19] * t1275 + h[17] * t1341 + s5 * t1401 + p.l10 * t1327
+            + c5 * t1383;
+        let t1411 = 2.0 * h[6] * t1339 - t785 - h[4] * t1272 - h[1] * t1329 + t1410
+            - 0.5 * h[1] * t1330;
+        let t1412 = 0.5 * h[0] * t1333 + t1411 + h[0] * t1332;
+        let t1413 = c1
+            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
+            + s1 * (t1412 - p.l5 * t1336);
+        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
+        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
+        let t1416 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[2] * tanh[2]) + t1412;
+        let t1417 = -t1411;
+        let t1418 = h[17] * t124;
+        let t1419 = t136 - t135;
+        let t1420 = s5 * t124;
+        let t1421 = t1294 - t1420;
+        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
+        let t1423 = h[3] * (-t1300 - t1422 - t1301);
+        let t1424 = 2.0 * t1305 + t1423;
+        let t1425 = t1419 - t1276 - t1277;
+        let t1426 = h[3] * (-2.0 * t1280 + 2.0 * t1282);
+        let t1427 = c5 * t124;
+        let t1428 = -t1285 + t1427;
+        let t1429 = h[3] * (t1428 + t1289 - t1288);
+        let t1430 = -c6 * t1426 - s6 * t1429;
+        let t1431 = h[13] * t1425 + t1430;
+        let t1432 = s5 * t1424 + c5 * t1431;
+        let t1433 = -2.0 * t1418 + t1432;
+        let t1434 = (p.f_skin * ((h[1] * t219) / t293)) / t294;
+        let t1435 = t212 * t1434;
+        let t1436 = -2.0 * t1271 + t1433 - t1435;
+        let t1437 = -t1321;
+        let t1438 = t1437 - t1421;
+        let t1439 = -s6 * t1426 + c6 * t1429;
+        let t1440 = h[13] * t1438 + t1439;
+        let t1441 = 2.0 * t1319 + t1440;
+        let t1442 = c5 * t1424 - s5 * t1431;
+        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
+        let t1444 = c4 * t1441 - s4 * t1442;
+        let t1445 = 0.5 * h[1] * t221 - t219 * t1434;
+        let t1446 = t1444 + t1445;
+        let t1447 = c3 * t1443 - s3 * t1446;
+        let t1448 = s3 * t1443 + c3 * t1446;
+        let t1449 = -s2 * t1447 + c2 * t1448;
+        let t1450 = -t1349 - 0.5 * t1348;
+        let t1451 = c4 * t217;
+        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
+        let t1453 = p.l10 * t124;
+        let t1454 = -2.0 * t1344 - 2.0 * t1453;
+        let t1455 = -h[3]
+            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
+        let t1456 = h[12] * t1422 + 0.5 * (-t1364 - t1362) + t1455
+            - (t1450 * t143 - t1365);
+        let t1457 = -s5 * t1452 + c5 * t1454;
+        let t1458 = 0.5 * h[2] * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
+        let t1459 = h[14] * t1419 + t1360 - t1359 + h[15] * t1428 - t1357 + h[13] * t1457
+            + s6 * t1458 + p.l12 * t1430;
+        let t1460 = c6 * t1456 + t1459;
+        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
+        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
+        let t1463 = -h[13] * t1462 + h[16] * t1421 - (-t1378 - t1376) + p.l13 * t1423
+            - p.l12 * t1439;
+        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
+        let t1465 = h[20] * t124;
+        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
+        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
+        let t1468 = h[11] * t1428 + t1397
+            + 0.5 * h[2] * (t1392 + s6 * t1419 + c6 * t1421) - t1396
+            - 0.5 * (t1394 - t1395);
+        let t1469 = t1468 + h[3] * (t1466 + t1467);
+        let t1470 = h[15] * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
+        let t1471 = -2.0 * t466 + 2.0 * h[17] * t1344 + t1465 + t1374 + p.l11 * t1440
+            + c5 * t1470 - p.l10 * t1432;
+        let t1472 = -s5 * t1464 + t1471;
+        let t1473 = -t1373 - (t443 - t445) + h[1] * t1433 - s4 * t1472
+            - 0.5 * h[1] * t1435;
+        let t1474 = c4 * t1461 + t1473;
+        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
+        let t1476 = s3 * t1475 + c3 * t1474;
+        let t1477 = c3 * t1475 - h[0] * t1436 - s3 * t1474;
+        let t1478 = 2.0 * h[17] * t1451 + t856 + h[19] * t1419 + c5 * t1464 + s5 * t1470
+            + p.l10 * t1442;
+        let t1479 = -h[1] * t1444 + t1478 - 0.5 * h[1] * t1445;
+        let t1480 = t1479 + h[0] * t1447;
+        let t1481 = s1 * (t1480 - p.l5 * t1449)
+            + c1
+                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
+                    - p.l4 * (c2 * t1447 + s2 * t1448));
+        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
+        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
+        let t1484 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[3] * tanh[3]) - t1479;
+        let t1485 = t137 + t1278;
+        let t1486 = t1285 - t1427;
+        let t1487 = h[3] * (t1486 + t1290);
+        let t1488 = t1284 - s6 * t1487;
+        let t1489 = h[13] * t1485 + t1488;
+        let t1490 = t1295 + t1420;
+        let t1491 = t1298 + t830 - s6 * t1490;
+        let t1492 = h[3] * (-t1491 + t1302);
+        let t1493 = t1306 + t1492;
+        let t1494 = s5 * t1493 + c5 * t1489;
+        let t1495 = 2.0 * t1418 + t1494;
+        let t1496 = t1321 - t1490;
+        let t1497 = t1323 + c6 * t1487;
+        let t1498 = h[13] * t1496 + t1497;
+        let t1499 = t1320 + t1498;
+        let t1500 = c5 * t1493 - s5 * t1489;
+        let t1501 = s4 * t1499 + c4 * t1500;
+        let t1502 = c4 * t1499 - s4 * t1500;
+        let t1503 = c3 * t1501 - s3 * t1502;
+        let t1504 = c3 * t1502 + s3 * t1501;
+        let t1505 = -s2 * t1503 + c2 * t1504;
+        let t1506 = c5 * t1453;
+        let t1507 = 0.5 * h[2] * t1486 + t1355;
+        let t1508 = h[12] * t1491
+            - h[3] * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
+        let t1509 = t874 + 2.0 * h[13] * t1506 + h[15] * t1486 + t1361 + c6 * t1508
+            + s6 * t1507 + p.l12 * t1488;
+        let t1510 = t1338 + t1509 - p.l11 * t1500;
+        let t1511 = 2.0 * h[13] * t1380 + h[16] * t1490 + t1379 + p.l13 * t1492
+            - s6 * t1508 + c6 * t1507 - p.l12 * t1497;
+        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
+        let t1513 = h[11] * t1486 + 0.5 * h[2] * (t1393 + t819 + c6 * t1490) + t1398;
+        let t1514 = t1513 + h[3] * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
+        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
+        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
+            - s5 * t1511;
+        let t1517 = h[1] * t1495 + c4 * t1510 - s4 * t1516;
+        let t1518 = s4 * t1510 + c4 * t1516;
+        let t1519 = c3 * t1517 + s3 * t1518;
+        let t1520 = -h[0] * t1495 - s3 * t1517 + c3 * t1518;
+        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
+        let t1522 = -h[1] * t1502 + t1521;
+        let t1523 = t1522 + h[0] * t1503;
+        let t1524 = s1 * (t1523 - p.l5 * t1505)
+            + c1
+                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
+                    - s2 * t1520);
+        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
+        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
+        let t1527 = -t1522;
+        let t1528 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[4] * tanh[4]) + t1521;
+        let t1529 = h[3] * c6 * t188;
+        let t1530 = h[3] * (t138 + s6 * t188 + c6 * t143);
+        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
+        let t1532 = -qd[6] * s6 + s6 * t146;
+        let t1533 = h[3] * (s6 * t147 - t1532);
+        let t1534 = -2.0 * h[13] * t134 + t1533;
+        let t1535 = s5 * t1534 + c5 * t1531;
+        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
+        let t1537 = 2.0 * h[13] * t146 + t1536;
+        let t1538 = c5 * t1534 - s5 * t1531;
+        let t1539 = s4 * t1537 + c4 * t1538;
+        let t1540 = c4 * t1537 - s4 * t1538;
+        let t1541 = c3 * t1539 - s3 * t1540;
+        let t1542 = c3 * t1540 + s3 * t1539;
+        let t1543 = -s2 * t1541 + c2 * t1542;
+        let t1544 = s6 * h[2];
+        let t1545 = c6 * h[12];
+        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
+        let t1547 = 2.0 * p.l12 * h[3] * t134 + h[12] * t1532
+            - (0.5 * t1544 * t143 + s6 * t394);
+        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
+        let t1549 = t1548 - p.l11 * t1538;
+        let t1550 = -h[16] * t146 + 2.0 * t430 - h[14] * t146 + p.l13 * t1533
+            + c6 * t1546 - p.l12 * t1536;
+        let t1551 = -s6 * t1547 + t1550;
+        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) + s6 * t433;
+        let t1553 = 2.0 * h[3] * c6 * p.l12 * t146 + t1552;
+        let t1554 = h[14] * t138 - t431 + t1553 - p.l13 * t1531;
+        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
+        let t1556 = h[1] * t1535 + c4 * t1549 - s4 * t1555;
+        let t1557 = s4 * t1549 + c4 * t1555;
+        let t1558 = c3 * t1556 + s3 * t1557;
+        let t1559 = -h[0] * t1535 - s3 * t1556 + c3 * t1557;
+        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
+        let t1561 = -h[1] * t1540 + t1560;
+        let t1562 = t1561 + h[0] * t1541;
+        let t1563 = s1 * (t1562 - p.l5 * t1543)
+            + c1
+                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
+                    - s2 * t1559);
+        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
+        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
+        let t1566 = -t1561;
+        let t1567 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[5] * tanh[5]) + t1548;
+        let t1568 = h[3] * t147;
+        let t1569 = s6 * t1568;
+        let t1570 = c6 * t1568;
+        let t1571 = h[3] * t143;
+        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
+        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
+        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
+        let t1575 = c3 * t1574 - s3 * t1573;
+        let t1576 = s3 * t1574 + c3 * t1573;
+        let t1577 = -s2 * t1575 + c2 * t1576;
+        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
+        let t1579 = h[11] * t188 - t433;
+        let t1580 = t393 - h[12] * t143 - h[11] * t143;
+        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
+        let t1582 = -p.l11 * t1572 + t1581;
+        let t1583 = p.l13 * t1570;
+        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
+        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
+        let t1586 = h[1] * t1578 + c4 * t1582 - s4 * t1585;
+        let t1587 = s4 * t1582 + c4 * t1585;
+        let t1588 = c3 * t1586 + s3 * t1587;
+        let t1589 = -h[0] * t1578 - s3 * t1586 + c3 * t1587;
+        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
+        let t1591 = -h[1] * t1573 + t1590;
+        let t1592 = h[0] * t1575 + t1591;
+        let t1593 = s1 * (t1592 - p.l5 * t1577)
+            + c1
+                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
+                    - s2 * t1589);
+        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
+        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
+        let t1596 = -t1591;
+        let t1597 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[6] * tanh[6]);
+        let t1598 = s0 * c1;
+        let t1599 = -c1 * t1598;
+        let t1600 = s0 * s1;
+        let t1601 = -c0 * c2 - s2 * t1600;
+        let t1602 = -c0 * s2 + c2 * t1600;
+        let t1603 = -s2 * t1601 + c2 * t1602;
+        let t1604 = -p.l5 * t1598;
+        let t1605 = h[0] * t1598;
+        let t1606 = 0.5 * h[0] * t1601;
+        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
+            + s1 * (t1606 - p.l5 * t1603);
+        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
+        let t1609 = c0 * c1;
+        let t1610 = -c1 * t1609;
+        let t1611 = c0 * s1;
+        let t1612 = s0 * c2 - s2 * t1611;
+        let t1613 = s0 * s2 + c2 * t1611;
+        let t1614 = -s2 * t1612 + c2 * t1613;
+        let t1615 = -p.l5 * t1609;
+        let t1616 = h[0] * t1609;
+        let t1617 = 0.5 * h[0] * t1612;
+        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
+            + s1 * (t1617 - p.l5 * t1614);
+        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
+        let t1620 = -s1 * c1;
+        let t1621 = -s2 * t999 - c2 * t995;
+        let t1622 = -t1038;
+        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
+        let t1624 = 0.5 * t1032;
+        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
+            + s1 * (t1624 - p.l5 * t1621));
+        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
+        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
+        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
+        let t1629 = c3 * t1601 + s3 * t1602;
+        let t1630 = -s3 * t1601 + c3 * t1602;
+        let t1631 = c3 * t1629 - s3 * t1630;
+        let t1632 = c3 * t1630 + s3 * t1629;
+        let t1633 = -s2 * t1631 + c2 * t1632;
+        let t1634 = h[1] * t1598;
+        let t1635 = c3 * t1634;
+        let t1636 = t1605 + 0.5 * s3 * t1634;
+        let t1637 = h[1] * t1630;
+        let t1638 = -0.5 * t1637 + h[0] * t1631;
+        let t1639 = c1
+            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
+            + s1 * (t1638 - p.l5 * t1633);
+        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
+        let t1641 = c3 * t1612 + s3 * t1613;
+        let t1642 = -s3 * t1612 + c3 * t1613;
+        let t1643 = c3 * t1641 - s3 * t1642;
+        let t1644 = c3 * t1642 + s3 * t1641;
+        let t1645 = -s2 * t1643 + c2 * t1644;
+        let t1646 = h[1] * t1609;
+        let t1647 = c3 * t1646;
+        let t1648 = t1616 + 0.5 * s3 * t1646;
+        let t1649 = h[1] * t1642;
+        let t1650 = -0.5 * t1649 + h[0] * t1643;
+        let t1651 = c1
+            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
+            + s1 * (t1650 - p.l5 * t1645);
+        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
+        let t1653 = c3 * t1000 - s3 * t1004;
+        let t1654 = c3 * t1004 + s3 * t1000;
+        let t1655 = -s2 * t1653 + c2 * t1654;
+        let t1656 = c3 * t1044;
+        let t1657 = t1036 + 0.5 * s3 * t1044;
+        let t1658 = -0.5 * t1033 + h[0] * t1653;
+        let t1659 = c1
+            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
+            + s1 * (t1658 - p.l5 * t1655);
+        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
+        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
+        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
+        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
+        let t1664 = 0.5 * t1637;
+        let t1665 = 0.5 * t1649;
+        let t1666 = c4 * t1629 - s4 * t1630;
+        let t1667 = -s5 * t1598 + c5 * t1666;
+        let t1668 = -c5 * t1598 - s5 * t1666;
+        let t1669 = s4 * t1629 + c4 * t1630;
+        let t1670 = s6 * t1669 + c6 * t1668;
+        let t1671 = c6 * t1669 - s6 * t1668;
+        let t1672 = c6 * t1670 - s6 * t1671;
+        let t1673 = s5 * t1667 + c5 * t1672;
+        let t1674 = c5 * t1667 - s5 * t1672;
+        let t1675 = s6 * t1670 + c6 * t1671;
+        let t1676 = s4 * t1675 + c4 * t1674;
+        let t1677 = c4 * t1675 - s4 * t1674;
+        let t1678 = c3 * t1676 - s3 * t1677;
+        let t1679 = c3 * t1677 + s3 * t1676;
+        let t1680 = -s2 * t1678 + c2 * t1679;
+        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
+        let t1682 = p.l15 * t1671;
+        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
+        let t1684 = t1683 - p.l11 * t1674;
+        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
+        let t1686 = p.l14 * t1671;
+        let t1687 = t1686 - p.l13 * t1672;
+        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
+        let t1689 = h[1] * t1673 + c4 * t1684 - s4 * t1688;
+        let t1690 = s4 * t1684 + c4 * t1688;
+        let t1691 = c3 * t1689 + s3 * t1690;
+        let t1692 = -h[0] * t1673 - s3 * t1689 + c3 * t1690;
+        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
+        let t1694 = t1693 - h[1] * t1677;
+        let t1695 = t1694 + h[0] * t1678;
+        let t1696 = s1 * (t1695 - p.l5 * t1680)
+            + c1
+                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
+                    - s2 * t1692);
+        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
+        let t1698 = c4 * t1641 - s4 * t1642;
+        let t1699 = -s5 * t1609 + c5 * t1698;
+        let t1700 = -c5 * t1609 - s5 * t1698;
+        let t1701 = s4 * t1641 + c4 * t1642;
+        let t1702 = s6 * t1701 + c6 * t1700;
+        let t1703 = c6 * t1701 - s6 * t1700;
+        let t1704 = c6 * t1702 - s6 * t1703;
+        let t1705 = s5 * t1699 + c5 * t1704;
+        let t1706 = c5 * t1699 - s5 * t1704;
+        let t1707 = s6 * t1702 + c6 * t1703;
+        let t1708 = s4 * t1707 + c4 * t1706;
+        let t1709 = c4 * t1707 - s4 * t1706;
+        let t1710 = c3 * t1708 - s3 * t1709;
+        let t1711 = c3 * t1709 + s3 * t1708;
+        let t1712 = -s2 * t1710 + c2 * t1711;
+        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
+        let t1714 = p.l15 * t1703;
+        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
+        let t1716 = t1715 - p.l11 * t1706;
+        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
+        let t1718 = p.l14 * t1703;
+        let t1719 = t1718 - p.l13 * t1704;
+        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
+        let t1721 = h[1] * t1705 + c4 * t1716 - s4 * t1720;
+        let t1722 = s4 * t1716 + c4 * t1720;
+        let t1723 = c3 * t1721 + s3 * t1722;
+        let t1724 = -h[0] * t1705 - s3 * t1721 + c3 * t1722;
+        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
+        let t1726 = t1725 - h[1] * t1709;
+        let t1727 = t1726 + h[0] * t1710;
+        let t1728 = s1 * (t1727 - p.l5 * t1712)
+            + c1
+                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
+                    - s2 * t1724);
+        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
+        let t1730 = c6 * t1015 - s6 * t1023;
+        let t1731 = s5 * t1014 + c5 * t1730;
+        let t1732 = c5 * t1014 - s5 * t1730;
+        let t1733 = s6 * t1015 + c6 * t1023;
+        let t1734 = s4 * t1733 + c4 * t1732;
+        let t1735 = c4 * t1733 - s4 * t1732;
+        let t1736 = c3 * t1734 - s3 * t1735;
+        let t1737 = c3 * t1735 + s3 * t1734;
+        let t1738 = -s2 * t1736 + c2 * t1737;
+        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
+        let t1740 = p.l15 * t1023;
+        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
+        let t1742 = t1741 - p.l11 * t1732;
+        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
+        let t1744 = p.l14 * t1023;
+        let t1745 = t1744 - p.l13 * t1730;
+        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
+        let t1747 = h[1] * t1731 + c4 * t1742 - s4 * t1746;
+        let t1748 = s4 * t1742 + c4 * t1746;
+        let t1749 = c3 * t1747 + s3 * t1748;
+        let t1750 = -h[0] * t1731 - s3 * t1747 + c3 * t1748;
+        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
+        let t1752 = t1751 - h[1] * t1735;
+        let t1753 = t1752 + h[0] * t1736;
+        let t1754 = s1 * (t1753 - p.l5 * t1738)
+            + c1
+                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
+                    - s2 * t1750);
+        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
+        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
+        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
+        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
+        let t1759 = -t1694;
+        let t1760 = -t1726;
+        let t1761 = -t1752;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t61;
+                m[(0, 1)] = t567;
+                m[(0, 2)] = t702;
+                m[(0, 3)] = t809;
+                m[(0, 4)] = t895;
+                m[(0, 5)] = t954;
+                m[(0, 6)] = t990;
+                m[(1, 0)] = t62;
+                m[(1, 1)] = t569;
+                m[(1, 2)] = t703;
+                m[(1, 3)] = t810;
+                m[(1, 4)] = t896;
+                m[(1, 5)] = t955;
+                m[(1, 6)] = t991;
+                m[(2, 0)] = t59;
+                m[(2, 1)] = t564;
+                m[(2, 2)] = t701;
+                m[(2, 3)] = t807;
+                m[(2, 4)] = t893;
+                m[(2, 5)] = t952;
+                m[(2, 6)] = t988;
+                m[(3, 0)] = t63;
+                m[(3, 1)] = t570;
+                m[(3, 2)] = t704;
+                m[(3, 3)] = t811;
+                m[(3, 4)] = t897;
+                m[(3, 5)] = t956;
+                m[(3, 6)] = t992;
+                m[(4, 0)] = t57;
+                m[(4, 1)] = t560;
+                m[(4, 2)] = t698;
+                m[(4, 3)] = t805;
+                m[(4, 4)] = t891;
+                m[(4, 5)] = t950;
+                m[(4, 6)] = t986;
+                m[(5, 0)] = t47;
+                m[(5, 1)] = t517;
+                m[(5, 2)] = t674;
+                m[(5, 3)] = t783;
+                m[(5, 4)] = t871;
+                m[(5, 5)] = t935;
+                m[(5, 6)] = t976;
+                m[(6, 0)] = t50;
+                m[(6, 1)] = t530;
+                m[(6, 2)] = t683;
+                m[(6, 3)] = t794;
+                m[(6, 4)] = t881;
+                m[(6, 5)] = t943;
+                m[(6, 6)] = t979;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t1143;
+                m[(0, 1)] = t1268;
+                m[(0, 2)] = t1414;
+                m[(0, 3)] = t1482;
+                m[(0, 4)] = t1525;
+                m[(0, 5)] = t1564;
+                m[(0, 6)] = t1594;
+                m[(1, 0)] = t1144;
+                m[(1, 1)] = t1269;
+                m[(1, 2)] = t1415;
+                m[(1, 3)] = t1483;
+                m[(1, 4)] = t1526;
+                m[(1, 5)] = t1565;
+                m[(1, 6)] = t1595;
+                m[(2, 0)] = t1140;
+                m[(2, 1)] = t1266;
+                m[(2, 2)] = t1416;
+                m[(2, 3)] = t1480;
+                m[(2, 4)] = t1523;
+                m[(2, 5)] = t1562;
+                m[(2, 6)] = t1592;
+                m[(3, 0)] = t1145;
+                m[(3, 1)] = t1270;
+                m[(3, 2)] = t1417;
+                m[(3, 3)] = t1484;
+                m[(3, 4)] = t1527;
+                m[(3, 5)] = t1566;
+                m[(3, 6)] = t1596;
+                m[(4, 0)] = t1136;
+                m[(4, 1)] = t1262;
+                m[(4, 2)] = t1410;
+                m[(4, 3)] = t1478;
+                m[(4, 4)] = t1528;
+                m[(4, 5)] = t1560;
+                m[(4, 6)] = t1590;
+                m[(5, 0)] = t1104;
+                m[(5, 1)] = t1238;
+                m[(5, 2)] = t1371;
+                m[(5, 3)] = t1460;
+                m[(5, 4)] = t1509;
+                m[(5, 5)] = t1567;
+                m[(5, 6)] = t1581;
+                m[(6, 0)] = t1116;
+                m[(6, 1)] = t1247;
+                m[(6, 2)] = t1400;
+                m[(6, 3)] = t1469;
+                m[(6, 4)] = t1514;
+                m[(6, 5)] = t1553;
+                m[(6, 6)] = t1597;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1608;
+                    m[(0, 1)] = t1619;
+                    m[(0, 2)] = t1625;
+                    m[(1, 0)] = t1626;
+                    m[(1, 1)] = t1627;
+                    m[(1, 2)] = t1628;
+                    m[(2, 0)] = t1606;
+                    m[(2, 1)] = t1617;
+                    m[(2, 2)] = t1624;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1640;
+                    m[(0, 1)] = t1652;
+                    m[(0, 2)] = t1660;
+                    m[(1, 0)] = t1661;
+                    m[(1, 1)] = t1662;
+                    m[(1, 2)] = t1663;
+                    m[(2, 0)] = t1638;
+                    m[(2, 1)] = t1650;
+                    m[(2, 2)] = t1658;
+                    m[(3, 0)] = t1664;
+                    m[(3, 1)] = t1665;
+                    m[(3, 2)] = t1034;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t1697;
+                    m[(0, 1)] = t1729;
+                    m[(0, 2)] = t1755;
+                    m[(1, 0)] = t1756;
+                    m[(1, 1)] = t1757;
+                    m[(1, 2)] = t1758;
+                    m[(2, 0)] = t1695;
+                    m[(2, 1)] = t1727;
+                    m[(2, 2)] = t1753;
+                    m[(3, 0)] = t1759;
+                    m[(3, 1)] = t1760;
+                    m[(3, 2)] = t1761;
+                    m[(4, 0)] = t1693;
+                    m[(4, 1)] = t1725;
+                    m[(4, 2)] = t1751;
+                    m[(5, 0)] = t1683;
+                    m[(5, 1)] = t1715;
+                    m[(5, 2)] = t1741;
+                    m[(6, 0)] = t1686;
+                    m[(6, 1)] = t1718;
+                    m[(6, 2)] = t1744;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

@@ -915,6 +915,237 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "R.fv",
     "R.fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 9 additions, 15 multiplications, 3 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0;
+    let v1_0 = z1_0 + x2_1 * z2_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1;
+    let v2_0 = z2_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 13 additions, 22 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
@@ -5493,4 +5724,1060 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 23> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 297 additions, 483 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let u1 = p.r_mod * p.r_mod;
+        let u2 = 0.25 * u1;
+        let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u4 = p.l10 * p.m_motor;
+        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u6 = p.l10 * p.m_conn;
+        let u7 = p.m_motor + p.m_conn;
+        let u8 = p.l12 * p.l12;
+        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
+        let u10 = p.l13 * p.l13;
+        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
+        let u12 = u8 + 0.25 * u10;
+        let u13 = -u8;
+        let u14 = p.l12 * p.l13;
+        let u15 = p.l14 * p.l14;
+        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
+        let u17 = p.l15 * p.l15;
+        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
+        let u19 = p.l15 * p.m_conn;
+        let u20 = u15 + 0.25 * u17;
+        let u21 = p.m_conn * p.l14 * p.l15;
+        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u23 = u8 + u10;
+        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
+        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
+        let u27 = p.m_conn * u20 + u18 + u16 - u26;
+        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
+        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
+            + u9 + u26;
+        let u31 = u7 * (-u10 + u23) + u30;
+        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
+        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
+        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
+        let t0 = c0 * s1;
+        let t1 = c1 * c2;
+        let t2 = c1 * s2;
+        let t3 = qd[0] * p.l10;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * s2;
+        let t8 = qdd[1] * s2;
+        let t9 = s2 * u21;
+        let t10 = s1 * u21;
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * u32;
+        let t14 = c2 * u27;
+        let t15 = s1 * u32;
+        let t16 = c1 * u33;
+        let t17 = qd[1] * t5;
+        let t18 = qd[1] * t4;
+        let t19 = -t18;
+        let t20 = t4 * t4;
+        let t21 = t5 * t5;
+        let t22 = t4 * t5;
+        let t23 = c2 * t5;
+        let t24 = qd[2] + t4;
+        let t25 = qdd[0] * p.l10 - 9.81 * s0;
+        let t26 = c1 * t5;
+        let t27 = c2 * t4;
+        let t28 = u21 * t5;
+        let t29 = s2 * t4;
+        let t30 = u33 * t5;
+        let t31 = u27 * t2;
+        let t32 = u25 * t5;
+        let t33 = u33 * t4;
+        let t34 = c0 * c1 * u22;
+        let t35 = u32 * t5;
+        let t36 = t6 + t17;
+        let t37 = qdd[0] * c1 + t19;
+        let t38 = qd[1] * qd[1] + t21;
+        let t39 = qdd[1] + t22;
+        let t40 = -t37;
+        let t41 = t7 + t23;
+        let t42 = qd[1] * c2 - s2 * t5;
+        let t43 = u22 * t24;
+        let t44 = u21 * t24;
+        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t46 = c1 * t25;
+        let t47 = -s1 * t25;
+        let t48 = s1 * t5 + c1 * t4;
+        let t49 = -qd[2] * t1 + s2 * t12;
+        let t50 = -qd[2] * s2 + t29;
+        let t51 = qd[1] * u31 + u32 * t4;
+        let t52 = s1 * u25 + 0.5 * u21 * t1;
+        let t53 = -t6 - t17;
+        let t54 = u27 * t29;
+        let t55 = t21 - t20;
+        let t56 = -t7 - t23;
+        let t57 = c2 * t37;
+        let t58 = qd[2] * t42;
+        let t59 = qdd[2] + t36;
+        let t60 = t42 * t42;
+        let t61 = u22 * c2 * t42;
+        let t62 = u21 * t42;
+        let t63 = c2 * t43;
+        let t64 = u22 * t41;
+        let t65 = t5 * t51;
+        let t66 = -t4 * t51;
+        let t67 = u27 * t42;
+        let t68 = u22 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t69 = t32 - 0.5 * u21 * t27;
+        let t70 = u27 * t56;
+        let t71 = 9.81 * u28 * t0 + 9.81 * c2 * t34;
+        let t72 = qdd[1] * c2 - s2 * t37;
+        let t73 = u22 * (s2 * t24 - t50);
+        let t74 = u25 * t24 + 0.5 * u21 * t41;
+        let t75 = u25 * t42 - t67;
+        let t76 = qd[2] * t27 - s2 * t53;
+        let t77 = u22 * t42 * t56;
+        let t78 = -qd[2] * t41 + t72;
+        let t79 = u22 * (t24 * t24 + t60);
+        let t80 = u22 * (t59 + t41 * t42);
+        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
+        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
+        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
+        let t84 = u22 * (2.0 * s1 * t24 - 2.0 * t2 * t42);
+        let t85 = u22 * (t1 * t24 - t49 + s1 * t41);
+        let t86 = t42 * t74;
+        let t87 = t44 - u27 * t41 - u25 * t41;
+        let t88 = u22 * (2.0 * t5 * t24 + 2.0 * t29 * t42);
+        let t89 = -t8 - t57 - t58;
+        let t90 = u22 * (t60 + t41 * t56);
+        let t91 = c2 * t79;
+        let t92 = -s2 * t80;
+        let t93 = -s2 * t79;
+        let t94 = c2 * t80;
+        let t95 = u22 * (t11 + t1 * t42 - t2 * t41);
+        let t96 = u22 * (t5 + s2 * t42 + c2 * t41);
+        let t97 = 0.5 * u21 * t59 - t24 * t67 + t86;
+        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
+        let t99 = -9.81 * c0 * u34 + c1 * (9.81 * s0 * u28 - 9.81 * s2 * t34) + s1 * t68;
+        let t100 = u22 * (t37 - t27 * t42 + t29 * t41);
+        let t101 = u22 * (-t24 * t27 + t5 * t41 - t76);
+        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
+        let t103 = u22 * (t24 * t41 - t78);
+        let t104 = -t91 + t92;
+        let t105 = c2 * t97;
+        let t106 = 0.5 * u21 * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
+        let t107 = 2.0 * u22 * p.l12 * t26 + u27 * t49 + 0.5 * (t10 * t24 + s1 * t44)
+            - (t41 * t52 + t1 * t74);
+        let t108 = 2.0 * qd[1] * p.l12 * u22 + u27 * t50 - (0.5 * t9 * t41 + s2 * t74);
+        let t109 = 0.5 * u21 * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
+        let t110 = c2 * p.l12 * (t17 - t53)
+            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
+        let t111 = u27 * t89 - (0.5 * t41 * t62 + t86);
+        let t112 = u22 * (t24 * t42 - t89);
+        let t113 = u25 * t11 - t31 * t41 + 0.5 * u21 * (-qd[2] * t2 - c2 * t12)
+            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
+        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
+        let t115 = -c2 * t84 - s2 * t95;
+        let t116 = -2.0 * c2 * t61 - s2 * t96;
+        let t117 = 0.5 * t24 * t44 - t41 * t74
+            - u22 * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + u27 * t78;
+        let t118 = u27 * t76 + 0.5 * (t24 * t28 + t5 * t44)
+            - u22 * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
+            - (t41 * t69 - t27 * t74);
+        let t119 = -c2 * t88 - s2 * t100;
+        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
+        let t121 = t32 + 2.0 * u22 * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
+            + 0.5 * u21 * (qd[2] * c2 - t27) + s2 * t67;
+        let t122 = c1
+            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
+        let t123 = -0.5 * t42 * t44 + t41 * t67 + u25 * t59
+            + 0.5 * u21 * (t8 + t57 + t58) + u22 * (-s2 * t81 + c2 * t82);
+        let t124 = -s2 * t117;
+        let t125 = t41 * t54 + u25 * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
+            + 0.5 * u21 * (qd[2] * t29 + c2 * t53) + u22 * t110;
+        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
+        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
+            + 0.5 * u21 * (qd[2] * t56 + t72) + u22 * (-c2 * t81 - s2 * t82);
+        let t128 = t113 + u22 * (-s2 * p.l12 * t48 + c2 * t83);
+        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
+            + t122;
+        let t130 = qd[1] * t13 - u28 * t45 + u33 * t37 + t66 + t105 - p.l12 * (t93 + t94)
+            + p.l13 * t103;
+        let t131 = u33 * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
+            - p.l12 * (-s2 * t88 + c2 * t100);
+        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - u28 * t46 + u32 * t37 + p.l12 * t119;
+        let t133 = 2.0 * u28 * t3 - u33 * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
+            - p.l12 * (-s2 * t84 + c2 * t95);
+        let t134 = -t33 + 2.0 * t13 - u31 * t4 + p.l13 * t73 + c2 * t98
+            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
+        let t135 = s2 * t98 + c2 * t108 + p.l12 * t116;
+        let t136 = c1 * (qdd[1] * u32 - qd[1] * t30 + t65 - p.l13 * t104 + t123);
+        let t137 = s2 * t109 + c2 * t118 + t132;
+        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
+        let t139 = u32 * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
+            + p.l12 * t115;
+        let t140 = c1 * (2.0 * u28 * t22 + t101) - s1 * (-u28 * t38 + t103)
+            - (c1 * (u28 * t39 + t104) + s1 * (u28 * t55 + t119));
+        let t141 = s1 * (u31 * t5 - t30 + t121 - p.l13 * t116)
+            + p.l10 * (c1 * (-2.0 * qd[1] * u28 + t73) - s1 * t116);
+        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
+        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+            + c1
+                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
+                    - (s2 * t111 + c2 * t117));
+        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
+            + p.l10 * (c1 * (-2.0 * u28 * t26 + t85) - s1 * (u28 * t48 + t115));
+        let t145 = c1 * (-s2 * t108 + t134) + t141;
+        let t146 = c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
+        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t99;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t143;
+                m[(1, 0)] = t71;
+                m[(1, 1)] = t137;
+                m[(1, 2)] = t138;
+                m[(2, 0)] = t68;
+                m[(2, 1)] = t125;
+                m[(2, 2)] = t127;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t146;
+                m[(0, 1)] = t145;
+                m[(0, 2)] = t129;
+                m[(1, 0)] = t139;
+                m[(1, 1)] = t135;
+                m[(1, 2)] = t114;
+                m[(2, 0)] = t128;
+                m[(2, 1)] = t121;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 250 additions, 417 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * s1;
+        let t1 = c1 * c2;
+        let t2 = c1 * s2;
+        let t3 = qd[0] * p.l10;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * s2;
+        let t8 = qdd[1] * s2;
+        let t9 = s2 * h[0];
+        let t10 = s1 * h[0];
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * h[6];
+        let t14 = c2 * h[3];
+        let t15 = s1 * h[6];
+        let t16 = c1 * h[7];
+        let t17 = qd[1] * t5;
+        let t18 = qd[1] * t4;
+        let t19 = -t18;
+        let t20 = t4 * t4;
+        let t21 = t5 * t5;
+        let t22 = t4 * t5;
+        let t23 = c2 * t5;
+        let t24 = qd[2] + t4;
+        let t25 = qdd[0] * p.l10 - 9.81 * s0;
+        let t26 = c1 * t5;
+        let t27 = c2 * t4;
+        let t28 = h[0] * t5;
+        let t29 = s2 * t4;
+        let t30 = h[7] * t5;
+        let t31 = h[3] * t2;
+        let t32 = h[2] * t5;
+        let t33 = h[7] * t4;
+        let t34 = c0 * c1 * h[1];
+        let t35 = h[6] * t5;
+        let t36 = t6 + t17;
+        let t37 = qdd[0] * c1 + t19;
+        let t38 = qd[1] * qd[1] + t21;
+        let t39 = qdd[1] + t22;
+        let t40 = -t37;
+        let t41 = t7 + t23;
+        let t42 = qd[1] * c2 - s2 * t5;
+        let t43 = h[1] * t24;
+        let t44 = h[0] * t24;
+        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t46 = c1 * t25;
+        let t47 = -s1 * t25;
+        let t48 = s1 * t5 + c1 * t4;
+        let t49 = -qd[2] * t1 + s2 * t12;
+        let t50 = -qd[2] * s2 + t29;
+        let t51 = qd[1] * h[5] + h[6] * t4;
+        let t52 = s1 * h[2] + 0.5 * h[0] * t1;
+        let t53 = -t6 - t17;
+        let t54 = h[3] * t29;
+        let t55 = t21 - t20;
+        let t56 = -t7 - t23;
+        let t57 = c2 * t37;
+        let t58 = qd[2] * t42;
+        let t59 = qdd[2] + t36;
+        let t60 = t42 * t42;
+        let t61 = h[1] * c2 * t42;
+        let t62 = h[0] * t42;
+        let t63 = c2 * t43;
+        let t64 = h[1] * t41;
+        let t65 = t5 * t51;
+        let t66 = -t4 * t51;
+        let t67 = h[3] * t42;
+        let t68 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t69 = t32 - 0.5 * h[0] * t27;
+        let t70 = h[3] * t56;
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t34;
+        let t72 = qdd[1] * c2 - s2 * t37;
+        let t73 = h[1] * (s2 * t24 - t50);
+        let t74 = h[2] * t24 + 0.5 * h[0] * t41;
+        let t75 = h[2] * t42 - t67;
+        let t76 = qd[2] * t27 - s2 * t53;
+        let t77 = h[1] * t42 * t56;
+        let t78 = -qd[2] * t41 + t72;
+        let t79 = h[1] * (t24 * t24 + t60);
+        let t80 = h[1] * (t59 + t41 * t42);
+        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
+        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
+        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
+        let t84 = h[1] * (2.0 * s1 * t24 - 2.0 * t2 * t42);
+        let t85 = h[1] * (t1 * t24 - t49 + s1 * t41);
+        let t86 = t42 * t74;
+        let t87 = t44 - h[3] * t41 - h[2] * t41;
+        let t88 = h[1] * (2.0 * t5 * t24 + 2.0 * t29 * t42);
+        let t89 = -t8 - t57 - t58;
+        let t90 = h[1] * (t60 + t41 * t56);
+        let t91 = c2 * t79;
+        let t92 = -s2 * t80;
+        let t93 = -s2 * t79;
+        let t94 = c2 * t80;
+        let t95 = h[1] * (t11 + t1 * t42 - t2 * t41);
+        let t96 = h[1] * (t5 + s2 * t42 + c2 * t41);
+        let t97 = 0.5 * h[0] * t59 - t24 * t67 + t86;
+        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
+        let t99 = -9.81 * c0 * h[8] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t34)
+            + s1 * t68;
+        let t100 = h[1] * (t37 - t27 * t42 + t29 * t41);
+        let t101 = h[1] * (-t24 * t27 + t5 * t41 - t76);
+        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
+        let t103 = h[1] * (t24 * t41 - t78);
+        let t104 = -t91 + t92;
+        let t105 = c2 * t97;
+        let t106 = 0.5 * h[0] * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
+        let t107 = 2.0 * h[1] * p.l12 * t26 + h[3] * t49 + 0.5 * (t10 * t24 + s1 * t44)
+            - (t41 * t52 + t1 * t74);
+        let t108 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t50 - (0.5 * t9 * t41 + s2 * t74);
+        let t109 = 0.5 * h[0] * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
+        let t110 = c2 * p.l12 * (t17 - t53)
+            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
+        let t111 = h[3] * t89 - (0.5 * t41 * t62 + t86);
+        let t112 = h[1] * (t24 * t42 - t89);
+        let t113 = h[2] * t11 - t31 * t41 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12)
+            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
+        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
+        let t115 = -c2 * t84 - s2 * t95;
+        let t116 = -2.0 * c2 * t61 - s2 * t96;
+        let t117 = 0.5 * t24 * t44 - t41 * t74
+            - h[1] * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + h[3] * t78;
+        let t118 = h[3] * t76 + 0.5 * (t24 * t28 + t5 * t44)
+            - h[1] * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
+            - (t41 * t69 - t27 * t74);
+        let t119 = -c2 * t88 - s2 * t100;
+        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
+        let t121 = t32 + 2.0 * h[1] * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
+            + 0.5 * h[0] * (qd[2] * c2 - t27) + s2 * t67;
+        let t122 = c1
+            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
+        let t123 = -0.5 * t42 * t44 + t41 * t67 + h[2] * t59
+            + 0.5 * h[0] * (t8 + t57 + t58) + h[1] * (-s2 * t81 + c2 * t82);
+        let t124 = -s2 * t117;
+        let t125 = t41 * t54 + h[2] * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
+            + 0.5 * h[0] * (qd[2] * t29 + c2 * t53) + h[1] * t110;
+        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
+        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
+            + 0.5 * h[0] * (qd[2] * t56 + t72) + h[1] * (-c2 * t81 - s2 * t82);
+        let t128 = t113 + h[1] * (-s2 * p.l12 * t48 + c2 * t83);
+        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
+            + t122;
+        let t130 = qd[1] * t13 - h[4] * t45 + h[7] * t37 + t66 + t105
+            - p.l12 * (t93 + t94) + p.l13 * t103;
+        let t131 = h[7] * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
+            - p.l12 * (-s2 * t88 + c2 * t100);
+        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - h[4] * t46 + h[6] * t37
+            + p.l12 * t119;
+        let t133 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
+            - p.l12 * (-s2 * t84 + c2 * t95);
+        let t134 = -t33 + 2.0 * t13 - h[5] * t4 + p.l13 * t73 + c2 * t98
+            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
+        let t135 = s2 * t98 + c2 * t108 + p.l12 * t116;
+        let t136 = c1 * (qdd[1] * h[6] - qd[1] * t30 + t65 - p.l13 * t104 + t123);
+        let t137 = s2 * t109 + c2 * t118 + t132;
+        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
+        let t139 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
+            + p.l12 * t115;
+        let t140 = c1 * (2.0 * h[4] * t22 + t101) - s1 * (-h[4] * t38 + t103)
+            - (c1 * (h[4] * t39 + t104) + s1 * (h[4] * t55 + t119));
+        let t141 = s1 * (h[5] * t5 - t30 + t121 - p.l13 * t116)
+            + p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t73) - s1 * t116);
+        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
+        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+            + c1
+                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
+                    - (s2 * t111 + c2 * t117));
+        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
+            + p.l10 * (c1 * (-2.0 * h[4] * t26 + t85) - s1 * (h[4] * t48 + t115));
+        let t145 = c1 * (-s2 * t108 + t134) + t141;
+        let t146 = c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
+        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t99;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t143;
+                m[(1, 0)] = t71;
+                m[(1, 1)] = t137;
+                m[(1, 2)] = t138;
+                m[(2, 0)] = t68;
+                m[(2, 1)] = t125;
+                m[(2, 2)] = t127;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t146;
+                m[(0, 1)] = t145;
+                m[(0, 2)] = t129;
+                m[(1, 0)] = t139;
+                m[(1, 1)] = t135;
+                m[(1, 2)] = t114;
+                m[(2, 0)] = t128;
+                m[(2, 1)] = t121;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 299 additions, 483 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let u1 = p.r_mod * p.r_mod;
+        let u2 = 0.25 * u1;
+        let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
+        let u4 = p.l10 * p.m_motor;
+        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u6 = p.l10 * p.m_conn;
+        let u7 = p.m_motor + p.m_conn;
+        let u8 = p.l12 * p.l12;
+        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
+        let u10 = p.l13 * p.l13;
+        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
+        let u12 = u8 + 0.25 * u10;
+        let u13 = -u8;
+        let u14 = p.l12 * p.l13;
+        let u15 = p.l14 * p.l14;
+        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
+        let u17 = p.l15 * p.l15;
+        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
+        let u19 = p.l15 * p.m_conn;
+        let u20 = u15 + 0.25 * u17;
+        let u21 = p.m_conn * p.l14 * p.l15;
+        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u23 = u8 + u10;
+        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
+        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
+        let u27 = p.m_conn * u20 + u18 + u16 - u26;
+        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
+        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
+            + u9 + u26;
+        let u31 = u7 * (-u10 + u23) + u30;
+        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
+        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
+        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
+        let t0 = c0 * s1;
+        let t1 = c1 * c2;
+        let t2 = c1 * s2;
+        let t3 = qd[0] * p.l10;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * s2;
+        let t8 = qdd[1] * s2;
+        let t9 = s2 * u21;
+        let t10 = s1 * u21;
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * u32;
+        let t14 = c2 * u27;
+        let t15 = s1 * u32;
+        let t16 = c1 * u33;
+        let t17 = qd[1] * t5;
+        let t18 = qd[1] * t4;
+        let t19 = -t18;
+        let t20 = t4 * t4;
+        let t21 = t5 * t5;
+        let t22 = t4 * t5;
+        let t23 = c2 * t5;
+        let t24 = qd[2] + t4;
+        let t25 = qdd[0] * p.l10 - 9.81 * s0;
+        let t26 = c1 * t5;
+        let t27 = c2 * t4;
+        let t28 = u21 * t5;
+        let t29 = s2 * t4;
+        let t30 = u33 * t5;
+        let t31 = u27 * t2;
+        let t32 = u25 * t5;
+        let t33 = u33 * t4;
+        let t34 = c0 * c1 * u22;
+        let t35 = u32 * t5;
+        let t36 = t6 + t17;
+        let t37 = qdd[0] * c1 + t19;
+        let t38 = qd[1] * qd[1] + t21;
+        let t39 = qdd[1] + t22;
+        let t40 = -t37;
+        let t41 = t7 + t23;
+        let t42 = qd[1] * c2 - s2 * t5;
+        let t43 = u22 * t24;
+        let t44 = u21 * t24;
+        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t46 = c1 * t25;
+        let t47 = -s1 * t25;
+        let t48 = s1 * t5 + c1 * t4;
+        let t49 = -qd[2] * t1 + s2 * t12;
+        let t50 = -qd[2] * s2 + t29;
+        let t51 = qd[1] * u31 + u32 * t4;
+        let t52 = s1 * u25 + 0.5 * u21 * t1;
+        let t53 = -t6 - t17;
+        let t54 = u27 * t29;
+        let t55 = t21 - t20;
+        let t56 = -t7 - t23;
+        let t57 = c2 * t37;
+        let t58 = qd[2] * t42;
+        let t59 = qdd[2] + t36;
+        let t60 = t42 * t42;
+        let t61 = u22 * c2 * t42;
+        let t62 = u21 * t42;
+        let t63 = c2 * t43;
+        let t64 = u22 * t41;
+        let t65 = t5 * t51;
+        let t66 = -t4 * t51;
+        let t67 = u27 * t42;
+        let t68 = u22 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t69 = t32 - 0.5 * u21 * t27;
+        let t70 = u27 * t56;
+        let t71 = 9.81 * u28 * t0 + 9.81 * c2 * t34;
+        let t72 = qdd[1] * c2 - s2 * t37;
+        let t73 = u22 * (s2 * t24 - t50);
+        let t74 = u25 * t24 + 0.5 * u21 * t41;
+        let t75 = u25 * t42 - t67;
+        let t76 = qd[2] * t27 - s2 * t53;
+        let t77 = u22 * t42 * t56;
+        let t78 = -qd[2] * t41 + t72;
+        let t79 = u22 * (t24 * t24 + t60);
+        let t80 = u22 * (t59 + t41 * t42);
+        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
+        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
+        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
+        let t84 = u22 * (2.0 * s1 * t24 - 2.0 * t2 * t42);
+        let t85 = u22 * (t1 * t24 - t49 + s1 * t41);
+        let t86 = t42 * t74;
+        let t87 = t44 - u27 * t41 - u25 * t41;
+        let t88 = u22 * (2.0 * t5 * t24 + 2.0 * t29 * t42);
+        let t89 = -t8 - t57 - t58;
+        let t90 = u22 * (t60 + t41 * t56);
+        let t91 = c2 * t79;
+        let t92 = -s2 * t80;
+        let t93 = -s2 * t79;
+        let t94 = c2 * t80;
+        let t95 = u22 * (t11 + t1 * t42 - t2 * t41);
+        let t96 = u22 * (t5 + s2 * t42 + c2 * t41);
+        let t97 = 0.5 * u21 * t59 - t24 * t67 + t86;
+        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
+        let t99 = -9.81 * c0 * u34 + c1 * (9.81 * s0 * u28 - 9.81 * s2 * t34) + s1 * t68;
+        let t100 = u22 * (t37 - t27 * t42 + t29 * t41);
+        let t101 = u22 * (-t24 * t27 + t5 * t41 - t76);
+        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
+        let t103 = u22 * (t24 * t41 - t78);
+        let t104 = -t91 + t92;
+        let t105 = c2 * t97;
+        let t106 = 0.5 * u21 * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
+        let t107 = 2.0 * u22 * p.l12 * t26 + u27 * t49 + 0.5 * (t10 * t24 + s1 * t44)
+            - (t41 * t52 + t1 * t74);
+        let t108 = 2.0 * qd[1] * p.l12 * u22 + u27 * t50 - (0.5 * t9 * t41 + s2 * t74);
+        let t109 = 0.5 * u21 * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
+        let t110 = c2 * p.l12 * (t17 - t53)
+            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
+        let t111 = u27 * t89 - (0.5 * t41 * t62 + t86);
+        let t112 = u22 * (t24 * t42 - t89);
+        let t113 = u25 * t11 - t31 * t41 + 0.5 * u21 * (-qd[2] * t2 - c2 * t12)
+            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
+        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
+        let t115 = -c2 * t84 - s2 * t95;
+        let t116 = -2.0 * c2 * t61 - s2 * t96;
+        let t117 = 0.5 * t24 * t44 - t41 * t74
+            - u22 * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + u27 * t78;
+        let t118 = u27 * t76 + 0.5 * (t24 * t28 + t5 * t44)
+            - u22 * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
+            - (t41 * t69 - t27 * t74);
+        let t119 = -c2 * t88 - s2 * t100;
+        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
+        let t121 = t32 + 2.0 * u22 * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
+            + 0.5 * u21 * (qd[2] * c2 - t27) + s2 * t67;
+        let t122 = c1
+            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
+        let t123 = -0.5 * t42 * t44 + t41 * t67 + u25 * t59
+            + 0.5 * u21 * (t8 + t57 + t58) + u22 * (-s2 * t81 + c2 * t82);
+        let t124 = -s2 * t117;
+        let t125 = t41 * t54 + u25 * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
+            + 0.5 * u21 * (qd[2] * t29 + c2 * t53) + u22 * t110;
+        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
+        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
+            + 0.5 * u21 * (qd[2] * t56 + t72) + u22 * (-c2 * t81 - s2 * t82);
+        let t128 = t113 + u22 * (-s2 * p.l12 * t48 + c2 * t83);
+        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
+            + t122;
+        let t130 = qd[1] * t13 - u28 * t45 + u33 * t37 + t66 + t105 - p.l12 * (t93 + t94)
+            + p.l13 * t103;
+        let t131 = u33 * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
+            - p.l12 * (-s2 * t88 + c2 * t100);
+        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - u28 * t46 + u32 * t37 + p.l12 * t119;
+        let t133 = 2.0 * u28 * t3 - u33 * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
+            - p.l12 * (-s2 * t84 + c2 * t95);
+        let t134 = -t33 + 2.0 * t13 - u31 * t4 + p.l13 * t73 + c2 * t98
+            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
+        let t135 = p.b_joint + s2 * t98 + c2 * t108 + p.l12 * t116;
+        let t136 = c1 * (qdd[1] * u32 - qd[1] * t30 + t65 - p.l13 * t104 + t123);
+        let t137 = s2 * t109 + c2 * t118 + t132;
+        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
+        let t139 = u32 * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
+            + p.l12 * t115;
+        let t140 = c1 * (2.0 * u28 * t22 + t101) - s1 * (-u28 * t38 + t103)
+            - (c1 * (u28 * t39 + t104) + s1 * (u28 * t55 + t119));
+        let t141 = s1 * (u31 * t5 - t30 + t121 - p.l13 * t116)
+            + p.l10 * (c1 * (-2.0 * qd[1] * u28 + t73) - s1 * t116);
+        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
+        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+            + c1
+                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
+                    - (s2 * t111 + c2 * t117));
+        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
+            + p.l10 * (c1 * (-2.0 * u28 * t26 + t85) - s1 * (u28 * t48 + t115));
+        let t145 = c1 * (-s2 * t108 + t134) + t141;
+        let t146 = p.b_joint + c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
+        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t99;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t143;
+                m[(1, 0)] = t71;
+                m[(1, 1)] = t137;
+                m[(1, 2)] = t138;
+                m[(2, 0)] = t68;
+                m[(2, 1)] = t125;
+                m[(2, 2)] = t127;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t146;
+                m[(0, 1)] = t145;
+                m[(0, 2)] = t129;
+                m[(1, 0)] = t139;
+                m[(1, 1)] = t135;
+                m[(1, 2)] = t114;
+                m[(2, 0)] = t128;
+                m[(2, 1)] = t121;
+                m[(2, 2)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 252 additions, 417 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * s1;
+        let t1 = c1 * c2;
+        let t2 = c1 * s2;
+        let t3 = qd[0] * p.l10;
+        let t4 = qd[0] * s1;
+        let t5 = qd[0] * c1;
+        let t6 = qdd[0] * s1;
+        let t7 = qd[1] * s2;
+        let t8 = qdd[1] * s2;
+        let t9 = s2 * h[0];
+        let t10 = s1 * h[0];
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * h[6];
+        let t14 = c2 * h[3];
+        let t15 = s1 * h[6];
+        let t16 = c1 * h[7];
+        let t17 = qd[1] * t5;
+        let t18 = qd[1] * t4;
+        let t19 = -t18;
+        let t20 = t4 * t4;
+        let t21 = t5 * t5;
+        let t22 = t4 * t5;
+        let t23 = c2 * t5;
+        let t24 = qd[2] + t4;
+        let t25 = qdd[0] * p.l10 - 9.81 * s0;
+        let t26 = c1 * t5;
+        let t27 = c2 * t4;
+        let t28 = h[0] * t5;
+        let t29 = s2 * t4;
+        let t30 = h[7] * t5;
+        let t31 = h[3] * t2;
+        let t32 = h[2] * t5;
+        let t33 = h[7] * t4;
+        let t34 = c0 * c1 * h[1];
+        let t35 = h[6] * t5;
+        let t36 = t6 + t17;
+        let t37 = qdd[0] * c1 + t19;
+        let t38 = qd[1] * qd[1] + t21;
+        let t39 = qdd[1] + t22;
+        let t40 = -t37;
+        let t41 = t7 + t23;
+        let t42 = qd[1] * c2 - s2 * t5;
+        let t43 = h[1] * t24;
+        let t44 = h[0] * t24;
+        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t46 = c1 * t25;
+        let t47 = -s1 * t25;
+        let t48 = s1 * t5 + c1 * t4;
+        let t49 = -qd[2] * t1 + s2 * t12;
+        let t50 = -qd[2] * s2 + t29;
+        let t51 = qd[1] * h[5] + h[6] * t4;
+        let t52 = s1 * h[2] + 0.5 * h[0] * t1;
+        let t53 = -t6 - t17;
+        let t54 = h[3] * t29;
+        let t55 = t21 - t20;
+        let t56 = -t7 - t23;
+        let t57 = c2 * t37;
+        let t58 = qd[2] * t42;
+        let t59 = qdd[2] + t36;
+        let t60 = t42 * t42;
+        let t61 = h[1] * c2 * t42;
+        let t62 = h[0] * t42;
+        let t63 = c2 * t43;
+        let t64 = h[1] * t41;
+        let t65 = t5 * t51;
+        let t66 = -t4 * t51;
+        let t67 = h[3] * t42;
+        let t68 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t69 = t32 - 0.5 * h[0] * t27;
+        let t70 = h[3] * t56;
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t34;
+        let t72 = qdd[1] * c2 - s2 * t37;
+        let t73 = h[1] * (s2 * t24 - t50);
+        let t74 = h[2] * t24 + 0.5 * h[0] * t41;
+        let t75 = h[2] * t42 - t67;
+        let t76 = qd[2] * t27 - s2 * t53;
+        let t77 = h[1] * t42 * t56;
+        let t78 = -qd[2] * t41 + t72;
+        let t79 = h[1] * (t24 * t24 + t60);
+        let t80 = h[1] * (t59 + t41 * t42);
+        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
+        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
+        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
+        let t84 = h[1] * (2.0 * s1 * t24 - 2.0 * t2 * t42);
+        let t85 = h[1] * (t1 * t24 - t49 + s1 * t41);
+        let t86 = t42 * t74;
+        let t87 = t44 - h[3] * t41 - h[2] * t41;
+        let t88 = h[1] * (2.0 * t5 * t24 + 2.0 * t29 * t42);
+        let t89 = -t8 - t57 - t58;
+        let t90 = h[1] * (t60 + t41 * t56);
+        let t91 = c2 * t79;
+        let t92 = -s2 * t80;
+        let t93 = -s2 * t79;
+        let t94 = c2 * t80;
+        let t95 = h[1] * (t11 + t1 * t42 - t2 * t41);
+        let t96 = h[1] * (t5 + s2 * t42 + c2 * t41);
+        let t97 = 0.5 * h[0] * t59 - t24 * t67 + t86;
+        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
+        let t99 = -9.81 * c0 * h[8] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t34)
+            + s1 * t68;
+        let t100 = h[1] * (t37 - t27 * t42 + t29 * t41);
+        let t101 = h[1] * (-t24 * t27 + t5 * t41 - t76);
+        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
+        let t103 = h[1] * (t24 * t41 - t78);
+        let t104 = -t91 + t92;
+        let t105 = c2 * t97;
+        let t106 = 0.5 * h[0] * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
+        let t107 = 2.0 * h[1] * p.l12 * t26 + h[3] * t49 + 0.5 * (t10 * t24 + s1 * t44)
+            - (t41 * t52 + t1 * t74);
+        let t108 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t50 - (0.5 * t9 * t41 + s2 * t74);
+        let t109 = 0.5 * h[0] * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
+        let t110 = c2 * p.l12 * (t17 - t53)
+            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
+        let t111 = h[3] * t89 - (0.5 * t41 * t62 + t86);
+        let t112 = h[1] * (t24 * t42 - t89);
+        let t113 = h[2] * t11 - t31 * t41 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12)
+            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
+        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
+        let t115 = -c2 * t84 - s2 * t95;
+        let t116 = -2.0 * c2 * t61 - s2 * t96;
+        let t117 = 0.5 * t24 * t44 - t41 * t74
+            - h[1] * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + h[3] * t78;
+        let t118 = h[3] * t76 + 0.5 * (t24 * t28 + t5 * t44)
+            - h[1] * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
+            - (t41 * t69 - t27 * t74);
+        let t119 = -c2 * t88 - s2 * t100;
+        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
+        let t121 = t32 + 2.0 * h[1] * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
+            + 0.5 * h[0] * (qd[2] * c2 - t27) + s2 * t67;
+        let t122 = c1
+            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
+        let t123 = -0.5 * t42 * t44 + t41 * t67 + h[2] * t59
+            + 0.5 * h[0] * (t8 + t57 + t58) + h[1] * (-s2 * t81 + c2 * t82);
+        let t124 = -s2 * t117;
+        let t125 = t41 * t54 + h[2] * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
+            + 0.5 * h[0] * (qd[2] * t29 + c2 * t53) + h[1] * t110;
+        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
+        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
+            + 0.5 * h[0] * (qd[2] * t56 + t72) + h[1] * (-c2 * t81 - s2 * t82);
+        let t128 = t113 + h[1] * (-s2 * p.l12 * t48 + c2 * t83);
+        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
+            + t122;
+        let t130 = qd[1] * t13 - h[4] * t45 + h[7] * t37 + t66 + t105
+            - p.l12 * (t93 + t94) + p.l13 * t103;
+        let t131 = h[7] * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
+            - p.l12 * (-s2 * t88 + c2 * t100);
+        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - h[4] * t46 + h[6] * t37
+            + p.l12 * t119;
+        let t133 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
+            - p.l12 * (-s2 * t84 + c2 * t95);
+        let t134 = -t33 + 2.0 * t13 - h[5] * t4 + p.l13 * t73 + c2 * t98
+            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
+        let t135 = p.b_joint + s2 * t98 + c2 * t108 + p.l12 * t116;
+        let t136 = c1 * (qdd[1] * h[6] - qd[1] * t30 + t65 - p.l13 * t104 + t123);
+        let t137 = s2 * t109 + c2 * t118 + t132;
+        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
+        let t139 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
+            + p.l12 * t115;
+        let t140 = c1 * (2.0 * h[4] * t22 + t101) - s1 * (-h[4] * t38 + t103)
+            - (c1 * (h[4] * t39 + t104) + s1 * (h[4] * t55 + t119));
+        let t141 = s1 * (h[5] * t5 - t30 + t121 - p.l13 * t116)
+            + p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t73) - s1 * t116);
+        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
+        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+            + c1
+                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
+                    - (s2 * t111 + c2 * t117));
+        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
+            + p.l10 * (c1 * (-2.0 * h[4] * t26 + t85) - s1 * (h[4] * t48 + t115));
+        let t145 = c1 * (-s2 * t108 + t134) + t141;
+        let t146 = p.b_joint + c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
+        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t99;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t143;
+                m[(1, 0)] = t71;
+                m[(1, 1)] = t137;
+                m[(1, 2)] = t138;
+                m[(2, 0)] = t68;
+                m[(2, 1)] = t125;
+                m[(2, 2)] = t127;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t146;
+                m[(0, 1)] = t145;
+                m[(0, 2)] = t129;
+                m[(1, 0)] = t139;
+                m[(1, 1)] = t135;
+                m[(1, 2)] = t114;
+                m[(2, 0)] = t128;
+                m[(2, 1)] = t121;
+                m[(2, 2)] = p.b_joint;
+                m
+            },
+            dtau_dforces: [],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
 }

@@ -79,6 +79,10 @@ const REGRESSOR: [&str; 5] =
 /// checked against the interpreter and the reference in `grasp.rs`, not here.
 const GRASP: [&str; 2] = ["grasp", "inverse_dynamics_with_object"];
 
+/// The derivative functions, emitted after everything else; checked against
+/// finite differences and the reference in `derivatives.rs`, not here.
+const DERIVATIVES: [&str; 2] = ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives"];
+
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;
 
@@ -100,8 +104,9 @@ fn run(module: Module, dynamics: DynamicsModule, file: &str, side: Side, seed: u
     let mut functions = modelgen::program::catalog(&model);
     let names: Vec<&str> = functions.iter().map(|f| f.name).collect();
     let grasp: &[&str] = if layout.grasp.is_some() { &GRASP } else { &[] };
-    assert_eq!(names, [&FUNCTIONS[..], &REGRESSOR[..], grasp].concat(), "{file}: the emitted function list changed");
-    functions.retain(|f| !REGRESSOR.contains(&f.name) && !GRASP.contains(&f.name));
+    let expected = [&FUNCTIONS[..], &REGRESSOR[..], grasp, &DERIVATIVES[..]].concat();
+    assert_eq!(names, expected, "{file}: the emitted function list changed");
+    functions.retain(|f| !REGRESSOR.contains(&f.name) && !GRASP.contains(&f.name) && !DERIVATIVES.contains(&f.name));
     let twins: Vec<&str> = functions.iter().filter(|f| f.with_trig).map(|f| f.name).collect();
     assert_eq!(twins, WITH_TRIG, "{file}: the list of _with_trig twins changed");
     let label = format!("{} ({file}, {side:?})", layout.name);

@@ -12,7 +12,9 @@
 //! `_with_trig` variants), `step_semi_implicit` = `forward_dynamics` + 2 DOF
 //! multiply-adds, `step_rk4` = `prepared_new` + 4 × (`joint_trig_new` +
 //! `forward_dynamics_with_trig`) + its stage arithmetic (12 DOF
-//! multiplications, 14 DOF additions, `dt/2` and `dt/6`). Their `lets`,
+//! multiplications, 14 DOF additions, `dt/2` and `dt/6`);
+//! `invert_mass_matrix` (the unrolled `M⁻¹`), `mass_matrix_inverse` and the
+//! forward-dynamics derivatives likewise (see `derivative_rows`). Their `lets`,
 //! `depth` and `latency` are not defined (JSON `null`, text `-`).
 //!
 //! `est_bytes` (JSON `code_bytes_estimate`) estimates each function's machine
@@ -144,6 +146,48 @@ fn hand_written(model: &Model, rows: &mut Vec<(String, Row)>) {
     let semi = Row::composed(&[(1.0, &get(rows, "forward_dynamics"))], ops(2.0 * dof, 2.0 * dof, 0.0));
     rows.push(("step_rk4".into(), rk4));
     rows.push(("step_semi_implicit".into(), semi));
+    derivative_rows(model, rows);
+}
+
+/// The rows of the hand-written inverse and forward-dynamics derivatives:
+/// `invert_mass_matrix` (the unrolled `L D Lᵀ` inverse), `mass_matrix_inverse`
+/// = `mass_matrix` + the inverse, and each forward derivative = its
+/// `mass_matrix_and_…bias` + the inverse + `q̈ = M⁻¹ (τ − bias)` (DOF
+/// subtractions, a DOF × DOF product) + its torque derivatives at `q̈` + two
+/// DOF × DOF matrix products by M⁻¹ (the negation is a sign).
+fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
+    let n = model.layout.dof() as f64;
+    let get = |rows: &[(String, Row)], name: &str| {
+        rows.iter().find(|(r, _)| r == name).map(|(_, r)| *r).unwrap_or_else(|| panic!("stats: no row `{name}`"))
+    };
+    let ops = |add: f64, mul: f64, div: f64| OpCounts { add, mul, div, ..OpCounts::default() };
+    let [a, m, d] = modelgen::emit::inverse_cost(model).map(|c| c as f64);
+    let inverse = Row::composed(&[], ops(a, m, d));
+    rows.push(("invert_mass_matrix".into(), inverse));
+    for (name, calls) in
+        [("mass_matrix_inverse", "mass_matrix"), ("mass_matrix_inverse_with_trig", "mass_matrix_with_trig")]
+    {
+        let row = Row::composed(&[(1.0, &get(rows, calls)), (1.0, &inverse)], OpCounts::default());
+        rows.push((name.into(), row));
+    }
+    let own = ops(n + n * (n - 1.0) + 2.0 * n * n * (n - 1.0), n * n + 2.0 * n * n * n, 0.0);
+    for (name, bias, torque) in [
+        ("rigid_body_forward_dynamics_derivatives", "mass_matrix_and_rigid_bias", "rigid_body_torque_derivatives"),
+        (
+            "rigid_body_forward_dynamics_derivatives_with_trig",
+            "mass_matrix_and_rigid_bias_with_trig",
+            "rigid_body_torque_derivatives_with_trig",
+        ),
+        ("forward_dynamics_derivatives", "mass_matrix_and_bias", "inverse_dynamics_derivatives"),
+        (
+            "forward_dynamics_derivatives_with_trig",
+            "mass_matrix_and_bias_with_trig",
+            "inverse_dynamics_derivatives_with_trig",
+        ),
+    ] {
+        let parts = [(1.0, &get(rows, bias)), (1.0, &inverse), (1.0, &get(rows, torque))];
+        rows.push((name.into(), Row::composed(&parts, own)));
+    }
 }
 
 /// The estimated machine-code size of `r` \[bytes\] for x86-64, `(f64, f32)`
@@ -152,7 +196,7 @@ fn code_bytes(name: &str, r: &Row) -> Option<(f64, f64)> {
     let flops = r.after.flops();
     let (lets, sines) = match r.program {
         Some((lets, _, _)) => (lets as f64, if r.after.trig > 0.0 { 1.0 } else { 0.0 }),
-        None if name == "solve_mass_matrix" => (0.0, 0.0),
+        None if name == "solve_mass_matrix" || name == "invert_mass_matrix" => (0.0, 0.0),
         None => return None,
     };
     Some((4.0 * flops + 40.0 * lets + 2100.0 * sines, 3.0 * flops + 35.0 * lets + 1130.0 * sines))

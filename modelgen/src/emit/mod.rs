@@ -15,12 +15,14 @@
 //! without default features (its `libm` feature for `sqrt`), in `f32`
 //! (`scalar`), with only the functions a controller calls (`select`).
 
+mod derivatives;
 mod dispatch;
 mod elementary;
 mod expr;
 mod grasp;
 mod hand_written;
 mod hybrid;
+mod inverse;
 mod module;
 mod regressor_items;
 mod scalar;
@@ -32,6 +34,7 @@ mod trig;
 mod unlink;
 mod write;
 
+pub use inverse::inverse_cost;
 pub use scalar::Scalar;
 pub use select::{available, HAND_WRITTEN};
 pub use snippet::rust_snippet;

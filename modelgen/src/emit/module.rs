@@ -73,7 +73,13 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selectio
             (TokenStream::new(), TokenStream::new())
         };
         let regressor = super::regressor_items::items(model);
-        quote!(#hand_written #solve #hybrid #named #regressor)
+        let inverse = if selection.has("invert_mass_matrix") {
+            super::inverse::inverse_function(&super::solve::structural_zeros(model), &na)
+        } else {
+            TokenStream::new()
+        };
+        let derivatives = super::derivatives::items(&na, selection);
+        quote!(#hand_written #solve #hybrid #named #regressor #inverse #derivatives)
     };
     let trig = super::elementary::items(options, &na);
     let grasp = super::grasp::items(layout, &na);

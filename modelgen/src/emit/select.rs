@@ -26,6 +26,14 @@ pub const HAND_WRITTEN: &[(&str, &[&str])] = &[
     ("step_rk4", &["forward_dynamics"]),
     ("step_semi_implicit", &["forward_dynamics"]),
     ("hybrid_dynamics", &["inverse_dynamics", "mass_matrix_and_bias", "solve_mass_matrix"]),
+    // `solve_mass_matrix` for the `SingularMassMatrix` error it comes with.
+    ("invert_mass_matrix", &["solve_mass_matrix"]),
+    ("mass_matrix_inverse", &["mass_matrix", "invert_mass_matrix"]),
+    (
+        "rigid_body_forward_dynamics_derivatives",
+        &["mass_matrix_and_rigid_bias", "rigid_body_torque_derivatives", "invert_mass_matrix"],
+    ),
+    ("forward_dynamics_derivatives", &["mass_matrix_and_bias", "inverse_dynamics_derivatives", "invert_mass_matrix"]),
 ];
 
 /// The functions a module has: every one, or a closed set of names.

@@ -46,15 +46,15 @@ use quote::{format_ident, quote};
 
 /// Operation counts of the unrolled solve, stated in its doc comment.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-struct Counts {
-    add: usize,
-    mul: usize,
-    div: usize,
+pub(super) struct Counts {
+    pub(super) add: usize,
+    pub(super) mul: usize,
+    pub(super) div: usize,
 }
 
 /// The factor's non-zero pattern (strict lower triangle) for `zero`, the
 /// structural zeros of M (`zero[i][j]`, read for `j < i`).
-fn pattern(zero: &[Vec<bool>]) -> Vec<Vec<bool>> {
+pub(super) fn pattern(zero: &[Vec<bool>]) -> Vec<Vec<bool>> {
     let n = zero.len();
     let mut nz = vec![vec![false; n]; n];
     for i in 0..n {
@@ -67,7 +67,7 @@ fn pattern(zero: &[Vec<bool>]) -> Vec<Vec<bool>> {
 
 /// `first − Σ a_k b_k`, writing `first` only when there is one (`None` for a
 /// structural zero) and counting the operations.
-fn difference(first: Option<TokenStream>, products: &[(Ident, Ident)], counts: &mut Counts) -> TokenStream {
+pub(super) fn difference(first: Option<TokenStream>, products: &[(Ident, Ident)], counts: &mut Counts) -> TokenStream {
     let mut out = TokenStream::new();
     let mut empty = true;
     if let Some(first) = first {
@@ -111,36 +111,33 @@ pub(super) fn solve_function(zero: &[Vec<bool>], na: &syn::Path) -> TokenStream 
     unrolled(zero, na).0
 }
 
-/// [`solve_function`] and its operation counts.
-fn unrolled(zero: &[Vec<bool>], na: &syn::Path) -> (TokenStream, Counts) {
+/// The statements of the `L D Lᵀ` factorization of `m` (see the module
+/// documentation): `w{i}_{j}`, `l{i}_{j}`, `d{i}` and `r{i} = 1 / d{i}` for
+/// the non-zero pattern `nz` (from [`pattern`]), returning
+/// `Err(SingularMassMatrix)` at a bad pivot; shared with `emit::inverse`.
+pub(super) fn factor(zero: &[Vec<bool>], nz: &[Vec<bool>], counts: &mut Counts) -> Vec<TokenStream> {
     let n = zero.len();
-    let nz = pattern(zero);
-    let mut counts = Counts::default();
-    let lit = Literal::usize_unsuffixed;
     let w = |i: usize, j: usize| format_ident!("w{}_{}", i, j);
     let l = |i: usize, j: usize| format_ident!("l{}_{}", i, j);
     let d = |i: usize| format_ident!("d{}", i);
     let r = |i: usize| format_ident!("r{}", i);
-    let y = |i: usize| format_ident!("y{}", i);
-    let x = |i: usize| format_ident!("x{}", i);
     let entry = |i: usize, j: usize| {
-        let (li, lj) = (lit(i), lit(j));
+        let (li, lj) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
         quote!(m[(#li, #lj)])
     };
-
     let mut factor = Vec::new();
     for i in 0..n {
         for j in (0..i).filter(|&j| nz[i][j]) {
             let products: Vec<_> = (0..j).filter(|&k| nz[i][k] && nz[j][k]).map(|k| (w(i, k), l(j, k))).collect();
             let first = (!zero[i][j]).then(|| entry(i, j));
-            let value = difference(first, &products, &mut counts);
+            let value = difference(first, &products, counts);
             let (wij, lij, rj) = (w(i, j), l(i, j), r(j));
             counts.mul += 1;
             factor.push(quote!(let #wij = #value; let #lij = #wij * #rj;));
         }
         let products: Vec<_> = (0..i).filter(|&k| nz[i][k]).map(|k| (w(i, k), l(i, k))).collect();
         let first = (!zero[i][i]).then(|| entry(i, i));
-        let value = difference(first, &products, &mut counts);
+        let value = difference(first, &products, counts);
         let (di, ri) = (d(i), r(i));
         counts.div += 1;
         factor.push(quote! {
@@ -151,6 +148,21 @@ fn unrolled(zero: &[Vec<bool>], na: &syn::Path) -> (TokenStream, Counts) {
             let #ri = 1.0 / #di;
         });
     }
+    factor
+}
+
+/// [`solve_function`] and its operation counts.
+fn unrolled(zero: &[Vec<bool>], na: &syn::Path) -> (TokenStream, Counts) {
+    let n = zero.len();
+    let nz = pattern(zero);
+    let mut counts = Counts::default();
+    let lit = Literal::usize_unsuffixed;
+    let l = |i: usize, j: usize| format_ident!("l{}_{}", i, j);
+    let r = |i: usize| format_ident!("r{}", i);
+    let y = |i: usize| format_ident!("y{}", i);
+    let x = |i: usize| format_ident!("x{}", i);
+
+    let factor = factor(zero, &nz, &mut counts);
 
     let mut forward = Vec::new();
     for (i, row) in nz.iter().enumerate() {

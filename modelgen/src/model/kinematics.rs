@@ -148,6 +148,7 @@ pub(super) fn derive(layout: &Layout) -> Model {
         dynamics: Default::default(),
         regressor: None,
         grasp: None,
+        derivatives: None,
     }
 }
 

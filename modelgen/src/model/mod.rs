@@ -21,6 +21,7 @@
 mod base_display;
 mod base_parameters;
 mod crba;
+mod derivatives;
 mod dynamics;
 mod grasp;
 mod kinematics;
@@ -34,6 +35,7 @@ mod rigid;
 pub(crate) mod vec3;
 
 pub use base_display::{base_parameter_formula, BaseFormula};
+pub use derivatives::Derivatives;
 pub use dynamics::{christoffel, Dynamics, External};
 pub use grasp::GraspTerms;
 pub use regressor::BaseParameters;
@@ -113,6 +115,9 @@ pub struct Model {
     /// The grasped object's quantities (eqs. 7–8), for a layout with a
     /// `grasp:` key (see `grasp`).
     pub grasp: Option<GraspTerms>,
+    /// The partial derivatives of the inverse dynamics, for a layout with
+    /// mass data (see `derivatives`).
+    pub derivatives: Option<Derivatives>,
 }
 
 impl Model {
@@ -185,6 +190,8 @@ fn derive(layout: &Layout) -> Model {
     // Last, so that the other functions' expressions (and emitted code) do
     // not depend on whether the layout has a grasp.
     model.grasp = grasp::derive(&mut model);
+    // After the grasp, for the same reason: the derivatives' nodes come last.
+    model.derivatives = derivatives::derive(&mut model);
     model
 }
 

@@ -62,14 +62,25 @@ fn absolute_point_b_is_the_papers_eq_29() {
     assert_eq!(show(model.points[b].velocity[1]), "l2*theta1_dot*cos(theta1)");
 }
 
+/// Bound on the nodes the derivative functions reach for the default layout
+/// (1,773 now; the functions' own nodes included, as they share them).
+const DERIVATIVE_NODES: usize = 2200;
+
 #[test]
 fn model_stays_small() {
     let model = Model::new(&Layout::default_layout());
     // What the emitted functions reach (1,983 now): the arena also keeps the
     // nodes that like-term collection replaced.
     // The regressor functions are counted on their own.
+    // So are the derivative functions (`derivatives`), which come last.
     let regressor = ["regressor", "standard_parameters", "base_regressor", "base_parameters"];
-    let functions = crate::program::catalog(&model);
+    let derivatives = ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives"];
+    let mut functions = crate::program::catalog(&model);
+    let (deriv, kept): (Vec<_>, Vec<_>) = functions.drain(..).partition(|f| derivatives.contains(&f.name));
+    assert_eq!(deriv.len(), derivatives.len(), "the derivative functions are emitted");
+    let live = model.pool.dag_size(deriv.iter().flat_map(|f| f.roots()));
+    assert!(live < DERIVATIVE_NODES, "{live} nodes reached by the derivative functions");
+    let functions = kept;
     let (reg, rest): (Vec<_>, Vec<_>) = functions.iter().partition(|f| regressor.contains(&f.name));
     let live = model.pool.dag_size(rest.iter().flat_map(|f| f.roots()));
     assert!(live < 2500, "{live} nodes reached by the emitted functions (kinematics and dynamics)");

@@ -170,7 +170,45 @@ pub fn catalog(model: &Model) -> Vec<Function> {
     }
     out.extend(regressor_functions(model));
     out.extend(grasp_functions(model));
+    out.extend(derivative_functions(model));
     out
+}
+
+/// The derivatives of the inverse dynamics (`model::Derivatives`), emitted
+/// with mass data; last, so that the other functions keep their order.
+fn derivative_functions(model: &Model) -> Vec<Function> {
+    let Some(d) = &model.derivatives else { return Vec::new() };
+    let dof = model.layout.dof();
+    let n = model.layout.interaction_points.len();
+    let flat = |m: &[Vec<ExprId>]| m.iter().flatten().copied().collect::<Vec<_>>();
+    let square =
+        |field, m: &[Vec<ExprId>]| Output { field: Some(field), shape: Shape::Matrix(dof, dof), roots: flat(m) };
+    let forces: Vec<ExprId> = d.total_dforces.iter().flat_map(|rows| rows.iter().flatten().copied()).collect();
+    let all = Inputs { forces: true, disturbance: true, ..Inputs::Q_QD_QDD };
+    vec![
+        Function {
+            name: "rigid_body_torque_derivatives",
+            doc: "The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).".into(),
+            inputs: Inputs::Q_QD_QDD,
+            returns_struct: Some("TorqueDerivatives"),
+            outputs: vec![square("dtau_dq", &d.rigid_dq), square("dtau_dqd", &d.rigid_dqd)],
+            with_trig: false,
+        }
+        .trig_twin(),
+        Function {
+            name: "inverse_dynamics_derivatives",
+            doc: "The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.".into(),
+            inputs: all,
+            returns_struct: Some("InverseDynamicsDerivatives"),
+            outputs: vec![
+                square("dtau_dq", &d.total_dq),
+                square("dtau_dqd", &d.total_dqd),
+                Output { field: Some("dtau_dforces"), shape: Shape::MatrixArray(dof, 3, n), roots: forces },
+            ],
+            with_trig: false,
+        }
+        .trig_twin(),
+    ]
 }
 
 /// The grasp functions (eqs. 7–8), emitted for a layout with a `grasp:` key;

@@ -55,6 +55,7 @@ pub mod kinematics;
 pub mod projected;
 pub mod random;
 pub mod rnea;
+pub mod rnea_derivatives;
 pub mod rotation;
 pub mod spatial;
 pub mod standard;
