@@ -1633,6 +1633,50 @@ pub fn forward_dynamics_derivatives_with_trig(
         minv,
     })
 }
+/// One linearly implicit trapezoidal step (one-stage Rosenbrock, γ = ½) of
+/// length `dt` \[s\] of the state `(q, q̇)` under constant `tau`, `forces`
+/// and `lambda`, with [`forward_dynamics_derivatives`]: with
+/// `A_q = ∂q̈/∂q`, `A_v = ∂q̈/∂q̇`,
+/// `(1 − (dt/2) A_v − (dt²/4) A_q) Δv = dt q̈ + (dt²/2) A_q q̇`,
+/// `q̇' = q̇ + Δv`, `q' = q + (dt/2)(q̇ + q̇')`.
+///
+/// A-stable (a stiff decaying mode such as a sharp smooth-Coulomb law near
+/// q̇ = 0 is damped at any `dt`, where RK4 needs `dt` below 2.8 over its
+/// rate), second order, and the trapezoidal rule itself on a linear
+/// conservative system, so energy-consistent. One forward dynamics with its
+/// derivatives and one DOF × DOF LU solve per step. Errors when M or the
+/// step's matrix is singular or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn step_implicit(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    dt: f64,
+    p: &Params,
+) -> ::core::result::Result<
+    (::nalgebra::SVector<f64, DOF>, ::nalgebra::SVector<f64, DOF>),
+    SingularMassMatrix,
+> {
+    let d = forward_dynamics_derivatives(q, qd, tau, forces, lambda, p)?;
+    let h = dt / 2.0;
+    let a = <::nalgebra::SMatrix<f64, DOF, DOF>>::identity() - d.dqdd_dqd * h
+        - d.dqdd_dq * (h * h);
+    let rhs = d.qdd * dt + d.dqdd_dq * qd * (dt * h);
+    let dv = a.lu().solve(&rhs).ok_or(SingularMassMatrix)?;
+    let qd_next = qd + dv;
+    let q_next = q + (qd + qd_next) * h;
+    if q_next.iter().chain(qd_next.iter()).all(|v| v.is_finite()) {
+        ::core::result::Result::Ok((q_next, qd_next))
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 27 additions, 26 multiplications, 0 divisions, 0 square roots, 14 sin/cos.

@@ -54,6 +54,7 @@ fn kinematic_replay_follows_the_minimum_jerk_profile() {
             plant_mass_scale: 1.0,
             disturbance: false,
             passive: vec![],
+            integrator: Default::default(),
         },
         &mut |_, _| {},
     )
@@ -88,6 +89,7 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
             plant_mass_scale: 1.0,
             disturbance: false,
             passive: vec![],
+            integrator: Default::default(),
         },
         &mut |_, _| {},
     )
@@ -106,6 +108,7 @@ fn computed_torque_tracks_on_the_exact_model_and_suffers_from_mismatch() {
             plant_mass_scale: 1.2,
             disturbance: false,
             passive: vec![],
+            integrator: Default::default(),
         },
         &mut |_, _| {},
     )
@@ -131,6 +134,7 @@ fn impedance_mode_balances_energy() {
             plant_mass_scale: 1.0,
             disturbance: false,
             passive: vec![],
+            integrator: Default::default(),
         },
         &mut |_, _| {},
     )
@@ -219,7 +223,15 @@ fn computed_torque_applies_the_patient_force_only_as_a_disturbance() {
     without.patient_force = None;
     let model = Model::new(&l);
     let run = |ex: &Exercise, mode: Mode, disturbance: bool| {
-        let options = Options { mode, size: 1, plant_size: None, plant_mass_scale: 1.0, disturbance, passive: vec![] };
+        let options = Options {
+            mode,
+            size: 1,
+            plant_size: None,
+            plant_mass_scale: 1.0,
+            disturbance,
+            passive: vec![],
+            integrator: Default::default(),
+        };
         simulate(&model, ex, &options, &mut |_, _| {})
     };
     let worst = |r: &modelgen::sim::Run| r.summary.rms_tracking_error.iter().fold(0.0f64, |m, e| m.max(*e));
@@ -341,6 +353,7 @@ fn passive_joints_get_no_motor_torque_and_the_others_still_track() {
             plant_mass_scale: 1.0,
             disturbance: false,
             passive: passive.clone(),
+            integrator: Default::default(),
         };
         let run = simulate(&model, &ex, &options, &mut |_, _| {}).unwrap();
         let peak: f64 = run.samples.iter().flat_map(|s| s.torque[5].iter()).fold(0.0, |m, t| m.max(t.abs()));
@@ -379,6 +392,7 @@ fn passive_joints_get_no_motor_torque_and_the_others_still_track() {
         plant_mass_scale: 1.0,
         disturbance: false,
         passive,
+        integrator: Default::default(),
     };
     assert!(simulate(&model, &ex, &kinematic, &mut |_, _| {}).unwrap_err().contains("dynamic mode"));
 }

@@ -335,3 +335,60 @@ fn inverse_of_a_bad_matrix_is_an_error() {
     infinite[(0, 0)] = f64::INFINITY;
     assert_eq!(m::invert_mass_matrix(&infinite), Err(m::SingularMassMatrix));
 }
+
+/// `step_implicit` is a second-order step: against `step_rk4` (fourth order)
+/// from the same state (friction off), the difference shrinks ~8× when `dt`
+/// halves (local error `O(dt³)`); and where the smooth Coulomb law is sharp
+/// (`v_joint` = 0.01 rad/s, 1 kHz) it stays finite and balances energy.
+#[test]
+fn step_implicit_is_second_order_and_stable_with_sharp_friction() {
+    use modelgen_generated::upper_limb as m;
+    use nalgebra::SVector;
+    const N: usize = m::DOF;
+    let layout = adapter::load_layout("upper_limb.yaml", Side::Right);
+    // The order is the smooth regime's property: without friction, whose
+    // sharp laws (skin friction's ε = 0.01 m/s) are stiff at these steps.
+    let mut p = m::Params::medium();
+    (p.b_joint, p.fc_joint, p.c_skin, p.f_skin) = (0.0, 0.0, 0.0, 0.0);
+    let mut rng = ChaCha8Rng::seed_from_u64(1520);
+    let forces = [nalgebra::Vector3::zeros(); m::N_INTERACTION];
+    let mut ratios = Vec::new();
+    for _ in 0..200 {
+        let input = adapter::random_dynamics_input(&mut rng, &layout, FORCE, TORQUE);
+        let sv = |v: &DVector<f64>| SVector::<f64, N>::from_column_slice(v.as_slice());
+        let (q, qd, tau, lambda) = (sv(&input.state.q), sv(&input.state.qd), sv(&input.tau), sv(&input.lambda));
+        let error = |dt: f64| {
+            let (qi, vi) = m::step_implicit(&q, &qd, &tau, &forces, &lambda, dt, &p).unwrap();
+            let (qr, vr) = m::step_rk4(&q, &qd, &tau, &forces, &lambda, dt, &p).unwrap();
+            (qi - qr).amax().max((vi - vr).amax())
+        };
+        ratios.push(error(2e-3) / error(1e-3));
+    }
+    ratios.sort_by(f64::total_cmp);
+    let median = ratios[ratios.len() / 2];
+    println!("step_implicit vs step_rk4: error ratio at dt 2e-3 / 1e-3: median {median:.2}, min {:.2}", ratios[0]);
+    assert!((6.0..10.0).contains(&median), "not second order: median ratio {median}");
+
+    // Free motion (τ = 0, no forces) from a raised pose: the arm falls and
+    // swings for 2 s, friction dissipating tens of joules. The balance
+    // ΔE = −W_f (friction power by the trapezoidal rule over each step) holds
+    // to the step's second-order error, ~(dt ω)² with |q̇| up to ~10 rad/s.
+    let mut sharp = m::Params::medium();
+    sharp.v_joint = 0.01;
+    let energy =
+        |q: &SVector<f64, N>, qd: &SVector<f64, N>| m::kinetic_energy(q, qd, &sharp) + m::potential_energy(q, &sharp);
+    let zero = SVector::<f64, N>::zeros();
+    let mut q = SVector::<f64, N>::from_fn(|i, _| 0.2 * i as f64 - 0.5);
+    let mut qd = SVector::<f64, N>::from_fn(|i, _| 0.05 * (i as f64 - 3.0));
+    let (e0, mut friction) = (energy(&q, &qd), 0.0);
+    let power = |q: &SVector<f64, N>, qd: &SVector<f64, N>| m::friction_torque(q, qd, &sharp).dot(qd);
+    for _ in 0..2000 {
+        let p0 = power(&q, &qd);
+        (q, qd) = m::step_implicit(&q, &qd, &zero, &forces, &zero, 1e-3, &sharp).expect("the step stays finite");
+        friction += 0.5e-3 * (p0 + power(&q, &qd));
+    }
+    let delta = energy(&q, &qd) - e0;
+    println!("sharp friction, 2 s free motion at 1 kHz: ΔE {delta:.6} J, W_f {friction:.6} J, |q̇| ≤ {:.2}", qd.amax());
+    assert!(friction > 1.0, "friction dissipated only {friction} J");
+    assert!((delta + friction).abs() < 2e-3 * friction, "ΔE {delta} J vs −W_f {} J", -friction);
+}

@@ -5,7 +5,7 @@ use super::plots::{figure, Line, Panel};
 use super::{size_index, Failure, LayoutArgs};
 use clap::ValueEnum;
 use modelgen::layout::{JointKind, Layout};
-use modelgen::sim::{simulate_with, Exercise, Mode, Options, Run};
+use modelgen::sim::{simulate_with, Exercise, Integrator, Mode, Options, Run};
 use modelgen::Model;
 use serde_json::{json, Map};
 use std::path::{Path, PathBuf};
@@ -15,6 +15,16 @@ pub(crate) enum ModeArg {
     Kinematic,
     ComputedTorque,
     Impedance,
+}
+
+/// `--integrator`: see [`Integrator`].
+#[derive(Copy, Clone, PartialEq, Eq, ValueEnum)]
+pub(crate) enum IntegratorArg {
+    /// Classical Runge–Kutta (four forward dynamics per step).
+    Rk4,
+    /// Linearly implicit trapezoidal step with the forward-dynamics
+    /// derivatives: stable at 1 kHz however sharp the smooth Coulomb law.
+    Implicit,
 }
 
 #[derive(clap::Args)]
@@ -33,6 +43,10 @@ pub(crate) struct SimulateArgs {
     /// How the arm is driven.
     #[arg(long, value_enum, default_value = "kinematic")]
     mode: ModeArg,
+    /// How the plant is integrated: `rk4`, or `implicit` for stiff friction
+    /// (a sharp smooth-Coulomb scale, e.g. `v_joint` = 0.01 rad/s).
+    #[arg(long, value_enum, default_value = "rk4")]
+    integrator: IntegratorArg,
     /// Plant size preset, when it differs from the controller's model (model mismatch).
     #[arg(long)]
     plant_size: Option<String>,
@@ -493,6 +507,10 @@ pub(crate) fn run(args: &SimulateArgs) -> Result<(), Failure> {
             plant_mass_scale: args.mass_scale,
             disturbance: args.disturbance,
             passive: passive.clone(),
+            integrator: match args.integrator {
+                IntegratorArg::Rk4 => Integrator::Rk4,
+                IntegratorArg::Implicit => Integrator::Implicit,
+            },
         };
         let base = k as u64 * steps;
         let run =

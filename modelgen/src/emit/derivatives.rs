@@ -221,5 +221,47 @@ pub(super) fn items(na: &syn::Path, selection: &Selection) -> TokenStream {
             },
         );
     }
+    item(
+        "step_implicit",
+        quote! {
+            /// One linearly implicit trapezoidal step (one-stage Rosenbrock, γ = ½) of
+            /// length `dt` \[s\] of the state `(q, q̇)` under constant `tau`, `forces`
+            /// and `lambda`, with [`forward_dynamics_derivatives`]: with
+            /// `A_q = ∂q̈/∂q`, `A_v = ∂q̈/∂q̇`,
+            /// `(1 − (dt/2) A_v − (dt²/4) A_q) Δv = dt q̈ + (dt²/2) A_q q̇`,
+            /// `q̇' = q̇ + Δv`, `q' = q + (dt/2)(q̇ + q̇')`.
+            ///
+            /// A-stable (a stiff decaying mode such as a sharp smooth-Coulomb law near
+            /// q̇ = 0 is damped at any `dt`, where RK4 needs `dt` below 2.8 over its
+            /// rate), second order, and the trapezoidal rule itself on a linear
+            /// conservative system, so energy-consistent. One forward dynamics with its
+            /// derivatives and one DOF × DOF LU solve per step. Errors when M or the
+            /// step's matrix is singular or the inputs are not finite.
+            #args
+            #[inline]
+            pub fn step_implicit(
+                q: &#vector,
+                qd: &#vector,
+                tau: &#vector,
+                forces: &#forces,
+                lambda: &#vector,
+                dt: f64,
+                p: &Params,
+            ) -> ::core::result::Result<(#vector, #vector), SingularMassMatrix> {
+                let d = forward_dynamics_derivatives(q, qd, tau, forces, lambda, p)?;
+                let h = dt / 2.0;
+                let a = <#matrix>::identity() - d.dqdd_dqd * h - d.dqdd_dq * (h * h);
+                let rhs = d.qdd * dt + d.dqdd_dq * qd * (dt * h);
+                let dv = a.lu().solve(&rhs).ok_or(SingularMassMatrix)?;
+                let qd_next = qd + dv;
+                let q_next = q + (qd + qd_next) * h;
+                if q_next.iter().chain(qd_next.iter()).all(|v| v.is_finite()) {
+                    ::core::result::Result::Ok((q_next, qd_next))
+                } else {
+                    ::core::result::Result::Err(SingularMassMatrix)
+                }
+            }
+        },
+    );
     out
 }

@@ -34,6 +34,7 @@ pub const HAND_WRITTEN: &[(&str, &[&str])] = &[
         &["mass_matrix_and_rigid_bias", "rigid_body_torque_derivatives", "invert_mass_matrix"],
     ),
     ("forward_dynamics_derivatives", &["mass_matrix_and_bias", "inverse_dynamics_derivatives", "invert_mass_matrix"]),
+    ("step_implicit", &["forward_dynamics_derivatives"]),
 ];
 
 /// The functions a module has: every one, or a closed set of names.

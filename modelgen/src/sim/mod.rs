@@ -7,9 +7,10 @@ pub mod combined;
 pub mod exercise;
 pub mod fourier_segment;
 pub mod grip;
+mod implicit;
 pub mod joint_limits;
 pub mod run;
 mod sample;
 
 pub use exercise::Exercise;
-pub use run::{patient_force_applied, simulate, simulate_with, Mode, Options, Run, Sample, Summary};
+pub use run::{patient_force_applied, simulate, simulate_with, Integrator, Mode, Options, Run, Sample, Summary};

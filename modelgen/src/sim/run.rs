@@ -27,9 +27,14 @@
 //!   passive ones `τ = 0`, `M_PP q̈_P = −b_P − M_PD q̈_D`, and the driven
 //!   joints' torques are `τ_D = M_D· q̈ + b_D`.
 //!
-//! The plant is integrated with RK4 at the exercise's control rate, torques
-//! held over each step. For the dynamic modes the energy bookkeeping
-//! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported.
+//! The plant is integrated at the exercise's control rate, torques held over
+//! each step, by RK4 ([`Integrator::Rk4`], the default) or by the linearly
+//! implicit trapezoidal step of `implicit` ([`Integrator::Implicit`], with
+//! the forward-dynamics derivatives: stable however sharp the smooth Coulomb
+//! law). For the dynamic modes the energy bookkeeping
+//! `ΔE = W_robot + W_patient − W_friction` (with `E = T + V`) is reported,
+//! the powers integrated by Simpson's rule over the RK4 stages or by the
+//! trapezoidal rule over an implicit step.
 
 use super::exercise::Exercise;
 pub use super::sample::Sample;
@@ -52,6 +57,19 @@ pub enum Mode {
     Impedance,
 }
 
+/// How the plant's state is advanced over one control period.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// Classical Runge–Kutta, four forward-dynamics evaluations per step:
+    /// stable only while `dt` times the stiffest friction slope stays small.
+    #[default]
+    Rk4,
+    /// The linearly implicit trapezoidal (Rosenbrock, γ = ½) step of
+    /// `sim::implicit`: one forward dynamics with its derivatives per step,
+    /// A-stable, second order.
+    Implicit,
+}
+
 /// Options of one simulation.
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -71,6 +89,8 @@ pub struct Options {
     /// Per coordinate: a passive joint, its motor off (empty: none; see the
     /// module docs). Not for kinematic mode.
     pub passive: Vec<bool>,
+    /// How the plant is integrated.
+    pub integrator: Integrator,
 }
 
 /// Per-joint results of a run.
@@ -108,6 +128,10 @@ struct Evaluator {
     power: Tape,
     /// The grasp quantities ([`super::grip::GraspSample::roots`]), for a layout with `grasp:`.
     grasp: Option<Tape>,
+    /// `∂τ/∂q` then `∂τ/∂q̇` of eq. (18), row-major, for the implicit step
+    /// (compiled on first use).
+    derivatives: Option<Tape>,
+    derivative_roots: Vec<crate::expr::ExprId>,
     dof: usize,
     ext_len: usize,
 }
@@ -131,6 +155,10 @@ impl Evaluator {
             gravity: Tape::new(&model.pool, &d.gravity),
             power: Tape::new(&model.pool, &[d.friction.as_slice(), d.external.as_slice()].concat()),
             grasp: model.grasp.as_ref().map(|g| Tape::new(&model.pool, &super::grip::GraspSample::roots(g))),
+            derivatives: None,
+            derivative_roots: model.derivatives.as_ref().map_or_else(Vec::new, |d| {
+                d.total_dq.iter().flatten().chain(d.total_dqd.iter().flatten()).copied().collect()
+            }),
             dof: model.layout.dof(),
             ext_len: d.externals.len(),
         }
@@ -147,6 +175,17 @@ impl Evaluator {
     /// q̈ of the plant under τ; an error if M, the bias or τ is not finite
     /// (named as such, not as an indefinite M) or M is not positive definite.
     fn forward(&mut self, q: &[f64], qd: &[f64], tau: &DVector<f64>, ext: &[f64]) -> Result<DVector<f64>, String> {
+        self.forward_factored(q, qd, tau, ext).map(|(qdd, _)| qdd)
+    }
+
+    /// [`Evaluator::forward`] and the Cholesky factor of M it solved with.
+    fn forward_factored(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &DVector<f64>,
+        ext: &[f64],
+    ) -> Result<(DVector<f64>, nalgebra::Cholesky<f64, nalgebra::Dyn>), String> {
         let (m, bias) = self.mass_bias(q, qd, ext);
         for (what, values) in
             [("mass matrix", m.as_slice()), ("bias torque", bias.as_slice()), ("torque", tau.as_slice())]
@@ -157,9 +196,28 @@ impl Evaluator {
                 ));
             }
         }
-        m.cholesky()
-            .map(|c| c.solve(&(tau - bias)))
-            .ok_or_else(|| format!("the plant's mass matrix is not positive definite at q = {q:?}"))
+        let chol =
+            m.cholesky().ok_or_else(|| format!("the plant's mass matrix is not positive definite at q = {q:?}"))?;
+        Ok((chol.solve(&(tau - bias)), chol))
+    }
+
+    /// q̈ and its derivatives `∂q̈/∂q = −M⁻¹ ∂τ/∂q`, `∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇`
+    /// (at that q̈) for the implicit step.
+    fn linearize(
+        &mut self,
+        pool: &crate::expr::Pool,
+        q: &[f64],
+        qd: &[f64],
+        tau: &DVector<f64>,
+        ext: &[f64],
+    ) -> Result<super::implicit::Linearization, String> {
+        let n = self.dof;
+        let (qdd, chol) = self.forward_factored(q, qd, tau, ext)?;
+        let roots = &self.derivative_roots;
+        let tape = self.derivatives.get_or_insert_with(|| Tape::new(pool, roots));
+        let v = tape.eval(&Env { params: &self.params, q, qd, qdd: qdd.as_slice(), ext });
+        let (dq, dqd) = (DMatrix::from_row_slice(n, n, &v[..n * n]), DMatrix::from_row_slice(n, n, &v[n * n..]));
+        Ok((qdd, -chol.solve(&dq), -chol.solve(&dqd)))
     }
 }
 
@@ -171,6 +229,17 @@ pub fn patient_force_applied(mode: Mode, disturbance: bool) -> bool {
         Mode::Kinematic | Mode::Impedance => true,
         Mode::ComputedTorque => disturbance,
     }
+}
+
+/// `[τ · q̇, (Σ JᵀΓ) · q̇, τ_f · q̇]` at a state \[W\]: the robot's, the
+/// patient's and the friction's power.
+fn powers(plant: &mut Evaluator, q: &DVector<f64>, qd: &DVector<f64>, tau: &DVector<f64>, ext: &[f64]) -> [f64; 3] {
+    let dof = plant.dof;
+    let env = Env { params: &plant.params, q: q.as_slice(), qd: qd.as_slice(), qdd: &[], ext };
+    let b = plant.power.eval(&env);
+    let p_f: f64 = (0..dof).map(|i| b[i] * qd[i]).sum();
+    let p_e: f64 = (0..dof).map(|i| b[dof + i] * qd[i]).sum();
+    [tau.dot(qd), p_e, p_f]
 }
 
 /// The plant's layout: another preset and/or scaled masses.
@@ -225,13 +294,14 @@ pub fn simulate_with(
         return Err("the layout has no mass data: only `--mode kinematic` is possible".into());
     }
     let mut controller = Evaluator::new(model, layout.parameter_values(options.size));
-    let plant_model;
-    let mut plant = if options.plant_mass_scale != 1.0 {
-        plant_model = Model::new(&plant_layout(layout, options.plant_mass_scale));
-        Evaluator::new(&plant_model, layout.parameter_values(options.plant_size.unwrap_or(options.size)))
+    let scaled_plant;
+    let plant_model = if options.plant_mass_scale != 1.0 {
+        scaled_plant = Model::new(&plant_layout(layout, options.plant_mass_scale));
+        &scaled_plant
     } else {
-        Evaluator::new(model, layout.parameter_values(options.plant_size.unwrap_or(options.size)))
+        model
     };
+    let mut plant = Evaluator::new(plant_model, layout.parameter_values(options.plant_size.unwrap_or(options.size)));
     if options.disturbance && options.mode != Mode::ComputedTorque {
         return Err("a disturbance is for computed-torque mode; the other modes apply the patient force anyway".into());
     }
@@ -366,7 +436,21 @@ pub fn simulate_with(
         if step == steps {
             break;
         }
-        if let Some(tau) = tau_applied {
+        if let (Some(tau), Integrator::Implicit) = (&tau_applied, options.integrator) {
+            // The implicit step with τ held; work by the trapezoidal rule.
+            let lin = plant.linearize(&plant_model.pool, q.as_slice(), qd.as_slice(), tau, &ext)?;
+            let (q1, qd1) = super::implicit::step(&q, &qd, &lin, dt)
+                .ok_or_else(|| format!("the implicit step's matrix is singular at t = {t:.3} s"))?;
+            let p0 = powers(&mut plant, &q, &qd, tau, &ext);
+            let p1 = powers(&mut plant, &q1, &qd1, tau, &ext);
+            for k in 0..3 {
+                work[k] += dt / 2.0 * (p0[k] + p1[k]);
+            }
+            (q, qd) = (q1, qd1);
+            if !(q.iter().chain(qd.iter()).all(|x| x.is_finite())) {
+                return Err(format!("the simulation diverged at t = {t:.3} s"));
+            }
+        } else if let Some(tau) = tau_applied {
             // RK4 with τ held over the step; work integrated with Simpson's rule.
             let mut f = |q: &DVector<f64>, qd: &DVector<f64>| -> Result<(DVector<f64>, [f64; 3]), String> {
                 let a = plant.forward(q.as_slice(), qd.as_slice(), &tau, &ext)?;
