@@ -163,6 +163,7 @@ pub(crate) fn run(args: &EvalArgs) -> Result<(), Failure> {
     let mut out = out;
     if !layout.inertias.is_empty() {
         dynamics(&model, &eval, tau.as_deref(), &mut out)?;
+        super::derivatives_json::insert(&model, &env, tau.as_deref(), &mut out)?;
         if let (Some(given), Some(tau)) = (&torque_joints, &tau) {
             hybrid(&model, &eval, given, tau, &qdd, &mut out)?;
         }

@@ -15,6 +15,7 @@ macro_rules! outln {
     };
 }
 
+mod derivatives_json;
 mod doc;
 mod errata;
 mod eval;
