@@ -81,9 +81,9 @@ fn eval_derivatives_match_differences_of_eval() {
     }
     let (minv, mass) = (rows(&base["mass_matrix_inverse"]), rows(&base["mass_matrix"]));
     assert_eq!(minv, rows(&fwd["dqdd_dtau"]));
-    for i in 0..4 {
+    for (i, row) in minv.iter().enumerate() {
         for j in 0..4 {
-            let product: f64 = (0..4).map(|k| minv[i][k] * mass[k][j]).sum();
+            let product: f64 = row.iter().zip(&mass).map(|(a, m)| a * m[j]).sum();
             let want = if i == j { 1.0 } else { 0.0 };
             assert!((product - want).abs() < 1e-12, "(M⁻¹ M)[{i}][{j}] = {product}");
         }

@@ -60,7 +60,7 @@ fn implicit_step_is_stable_and_balances_energy_with_sharp_friction() {
             let residual = delta - (robot + patient - friction);
             println!("rk4, v_joint = 0.01: residual {residual:e}");
             assert!(
-                !(residual.abs() < 1e-3 * (robot.abs() + patient.abs() + friction.abs())),
+                residual.is_nan() || residual.abs() >= 1e-3 * (robot.abs() + patient.abs() + friction.abs()),
                 "RK4 at 1 kHz balanced energy with v_joint = 0.01: the implicit step's case is not shown"
             );
         }

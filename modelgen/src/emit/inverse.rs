@@ -89,8 +89,8 @@ fn unrolled(zero: &[Vec<bool>], na: &syn::Path) -> (TokenStream, Counts) {
         }
     }
     // Z = D⁻¹ X (the diagonal is r_k itself).
-    for k in 0..n {
-        for b in (0..k).filter(|&b| xnz[k][b]) {
+    for (k, row) in xnz.iter().enumerate() {
+        for b in (0..k).filter(|&b| row[b]) {
             let (zkb, xkb, rk) = (z(k, b), x(k, b), r(k));
             counts.mul += 1;
             body.push(quote!(let #zkb = #xkb * #rk;));
