@@ -15,7 +15,7 @@
 //!   revolute and prismatic joints alike; a unit test checks it by finite
 //!   differences.
 //! * [`Convention::Absolute`] (projected Newton–Euler): central differences
-//!   of [`super::rnea`] improved by two Richardson steps (error `O(h⁶)`, base
+//!   of [`rnea()`](super::dynamics::rnea) improved by two Richardson steps (error `O(h⁶)`, base
 //!   step [`H_ABSOLUTE`]): accurate to about 1e-11 of the torque scale, not
 //!   exact; the tests say which tolerance they use for it.
 
