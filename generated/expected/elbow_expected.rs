@@ -3254,3 +3254,37 @@ pub fn inverse_dynamics_derivatives_with_trig(
     }
     body(trig, qd, qdd, forces, lambda, k)
 }
+/// The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \[m/s per rad or per m\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)
+///
+/// Cost: 0 additions, 0 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn interaction_velocity_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> [::nalgebra::SMatrix<f64, 3, DOF>; 0] {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 0] {
+        []
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 0] {
+            body(q, qd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, p) };
+        }
+    }
+    body(q, qd, p)
+}

@@ -4996,3 +4996,54 @@ pub fn inverse_dynamics_derivatives_with_trig(
     }
     body(trig, qd, qdd, forces, lambda, k)
 }
+/// The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \[m/s per rad or per m\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)
+///
+/// Cost: 5 additions, 12 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn interaction_velocity_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> [::nalgebra::SMatrix<f64, 3, DOF>; 1] {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 1] {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let t0 = qd[0] + qd[1];
+        let t1 = -p.d2 * t0 * (c0 * c1 - s0 * s1);
+        let t2 = p.d2 * t0 * (-c0 * s1 - s0 * c1);
+        let t3 = -qd[0] * c0 * p.d1 + t1;
+        let t4 = -qd[0] * s0 * p.d1 + t2;
+        [
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 1)] = t1;
+                m[(1, 0)] = t4;
+                m[(1, 1)] = t2;
+                m
+            },
+        ]
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 1] {
+            body(q, qd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, p) };
+        }
+    }
+    body(q, qd, p)
+}

@@ -11047,3 +11047,106 @@ pub fn inverse_dynamics_derivatives_with_trig(
     }
     body(trig, qd, qdd, forces, lambda, k)
 }
+/// The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \[m/s per rad or per m\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)
+///
+/// Cost: 6 additions, 48 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn interaction_velocity_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = -qd[0] * s0 * p.l2;
+        let t3 = qd[0] * c0 * p.l2;
+        let t4 = -qd[1] * s1 * p.l4;
+        let t5 = -qd[4] * s4 * p.l10;
+        let t6 = -qd[5] * s5 * p.l12;
+        let t7 = -qd[6] * s6 * p.l14;
+        let t8 = -qd[1] * c1 * p.l4;
+        let t9 = -qd[5] * c5 * p.l12;
+        let t10 = -qd[6] * c6 * p.l14;
+        let t11 = -qd[4] * c4 * p.l10;
+        let t12 = -0.5 * qd[2] * s2 * t0;
+        let t13 = -0.5 * qd[3] * s3 * t1;
+        let t14 = -0.5 * qd[3] * c3 * t1;
+        let t15 = -qd[2] * s2 * p.l6 - qd[2] * s2 * p.l7;
+        let t16 = -qd[2] * c2 * p.l6 - qd[2] * c2 * p.l7;
+        let t17 = -0.5 * qd[2] * c2 * t0;
+        let t18 = -qd[3] * c3 * p.l8 - qd[3] * c3 * p.l9;
+        let t19 = -qd[3] * s3 * p.l8 - qd[3] * s3 * p.l9;
+        [
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t12;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t8;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t17;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t15;
+                m[(0, 3)] = t14;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t8;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t16;
+                m[(2, 3)] = t13;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t15;
+                m[(0, 3)] = t18;
+                m[(0, 4)] = t5;
+                m[(0, 5)] = t9;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t8;
+                m[(1, 5)] = t6;
+                m[(1, 6)] = t10;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t16;
+                m[(2, 3)] = t19;
+                m[(2, 4)] = t11;
+                m[(2, 6)] = t7;
+                m
+            },
+        ]
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+            body(q, qd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, p) };
+        }
+    }
+    body(q, qd, p)
+}

@@ -25508,3 +25508,613 @@ pub fn inverse_dynamics_derivatives_with_trig(
     }
     body(trig, qd, qdd, forces, lambda, k)
 }
+/// The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \[m/s per rad or per m\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)
+///
+/// Cost: 620 additions, 949 multiplications, 0 divisions, 0 square roots, 14 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn interaction_velocity_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let t0 = s0 * c1;
+        let t1 = s0 * s1;
+        let t2 = c0 * c1;
+        let t3 = c0 * s1;
+        let t4 = c0 * qd[1];
+        let t5 = s0 * qd[1];
+        let t6 = s1 * p.l4;
+        let t7 = c0 * c2;
+        let t8 = c0 * s2;
+        let t9 = s0 * s2;
+        let t10 = c1 * s2;
+        let t11 = c1 * c2;
+        let t12 = s1 * p.l11;
+        let t13 = s1 * s5;
+        let t14 = p.l6 + p.l7;
+        let t15 = p.l8 + p.l9;
+        let t16 = c1 * p.l4;
+        let t17 = s1 * c2;
+        let t18 = c1 * qd[2];
+        let t19 = s1 * s2;
+        let t20 = c1 * p.l11;
+        let t21 = p.l4 * t0;
+        let t22 = p.l4 * t2;
+        let t23 = s2 * t1;
+        let t24 = c2 * t1;
+        let t25 = c2 * t3;
+        let t26 = qd[2] * t0;
+        let t27 = -qd[0] + s1 * qd[2];
+        let t28 = p.l6 * t11;
+        let t29 = p.l7 * t11;
+        let t30 = c3 * t10;
+        let t31 = s3 * t11;
+        let t32 = s3 * t10;
+        let t33 = c3 * t11;
+        let t34 = qd[3] * t0;
+        let t35 = qd[4] * t0;
+        let t36 = p.l11 * t0;
+        let t37 = p.l11 * t2;
+        let t38 = s5 * t0;
+        let t39 = c5 * t0;
+        let t40 = s5 * t2;
+        let t41 = t11 * t14;
+        let t42 = t10 * t14;
+        let t43 = -t38;
+        let t44 = p.l4 * t3;
+        let t45 = qd[2] * t3;
+        let t46 = t14 * t17;
+        let t47 = c2 * t2;
+        let t48 = p.l4 * t1;
+        let t49 = c2 * t0;
+        let t50 = qd[2] * t1;
+        let t51 = p.l6 * t17;
+        let t52 = p.l7 * t17;
+        let t53 = t18 - c1 * qd[3];
+        let t54 = s2 * t2;
+        let t55 = p.l6 * t10;
+        let t56 = p.l7 * t10;
+        let t57 = s2 * t0;
+        let t58 = p.l11 * t3;
+        let t59 = p.l11 * t1;
+        let t60 = t7 + t23;
+        let t61 = t8 - t24;
+        let t62 = -s0 * c2 + s2 * t3;
+        let t63 = -t9 - t25;
+        let t64 = t4 + t26;
+        let t65 = -t5 + qd[2] * t2;
+        let t66 = -t30 + t31;
+        let t67 = t32 + t33;
+        let t68 = -s1 * qd[3] + t27;
+        let t69 = -t32 - t33;
+        let t70 = t30 - t31;
+        let t71 = -t7 - t23;
+        let t72 = -t8 + t24;
+        let t73 = t9 + t25;
+        let t74 = -t4 - t26;
+        let t75 = t14 * t47;
+        let t76 = t14 * t49;
+        let t77 = t5 * t22;
+        let t78 = t4 * t21;
+        let t79 = p.l6 * t47;
+        let t80 = p.l7 * t47;
+        let t81 = -t45 + qd[3] * t3;
+        let t82 = c3 * t19 - s3 * t17;
+        let t83 = p.l6 * t49;
+        let t84 = p.l7 * t49;
+        let t85 = -t50 + qd[3] * t1;
+        let t86 = -s3 * t19 - c3 * t17;
+        let t87 = c1 * qd[4] + t53;
+        let t88 = p.l6 * t61;
+        let t89 = p.l6 * t63;
+        let t90 = p.l7 * t61;
+        let t91 = p.l7 * t63;
+        let t92 = c3 * t60;
+        let t93 = s3 * t61;
+        let t94 = s3 * t60;
+        let t95 = c3 * t62;
+        let t96 = s3 * t63;
+        let t97 = s3 * t62;
+        let t98 = -t34 + t64;
+        let t99 = -qd[3] * t2 + t65;
+        let t100 = p.l8 * t66;
+        let t101 = p.l9 * t66;
+        let t102 = c4 * t66;
+        let t103 = s4 * t67;
+        let t104 = s4 * t66;
+        let t105 = c4 * t67;
+        let t106 = s1 * qd[4] + t68;
+        let t107 = t14 * t61;
+        let t108 = t14 * t63;
+        let t109 = t15 * t66;
+        let t110 = t15 * t69;
+        let t111 = s3 * t72;
+        let t112 = c3 * t72;
+        let t113 = t14 * t72;
+        let t114 = -t5 * t16 - qd[0] * t44;
+        let t115 = t14 * t62;
+        let t116 = -t4 * t16 + qd[0] * t48;
+        let t117 = t14 * t60;
+        let t118 = -t4 * t44 - t5 * t48;
+        let t119 = p.l6 * t72;
+        let t120 = p.l7 * t72;
+        let t121 = t34 + t74;
+        let t122 = t15 * t82;
+        let t123 = c3 * t54 - s3 * t47;
+        let t124 = p.l6 * t62;
+        let t125 = p.l7 * t62;
+        let t126 = t15 * t67;
+        let t127 = c3 * t57 - s3 * t49;
+        let t128 = p.l6 * t60;
+        let t129 = p.l7 * t60;
+        let t130 = p.l8 * t82;
+        let t131 = p.l9 * t82;
+        let t132 = -qd[4] * t3 + t81;
+        let t133 = -s3 * t54 - c3 * t47;
+        let t134 = p.l8 * t69;
+        let t135 = p.l9 * t69;
+        let t136 = -t104;
+        let t137 = p.l8 * t67;
+        let t138 = p.l9 * t67;
+        let t139 = -s3 * t57 - c3 * t49;
+        let t140 = -qd[4] * t1 + t85;
+        let t141 = qd[0] * c0 * p.l2 - t4 * t6 - qd[0] * c0 * p.l5 - qd[0] * t21;
+        let t142 = t92 + t93;
+        let t143 = -t94 + c3 * t61;
+        let t144 = t95 + t96;
+        let t145 = -t97 + c3 * t63;
+        let t146 = t102 - t103;
+        let t147 = t104 + t105;
+        let t148 = t35 + t98;
+        let t149 = qd[4] * t2 + t99;
+        let t150 = c3 * t71 + t111;
+        let t151 = -s3 * t71 + t112;
+        let t152 = qd[0] * s0 * p.l5 - qd[0] * s0 * p.l2 + t5 * t6 - qd[0] * t22;
+        let t153 = t65 * t108;
+        let t154 = t15 * t123;
+        let t155 = t97 + c3 * t73;
+        let t156 = t15 * t127;
+        let t157 = t94 + t112;
+        let t158 = t65 * t89;
+        let t159 = t65 * t91;
+        let t160 = -t35 + t121;
+        let t161 = p.l8 * t123;
+        let t162 = p.l9 * t123;
+        let t163 = s4 * t82 + c4 * t86;
+        let t164 = c4 * t82 - s4 * t86;
+        let t165 = t102 + s4 * t69;
+        let t166 = t95 - s3 * t73;
+        let t167 = c4 * t69 + t136;
+        let t168 = t103 + c4 * t70;
+        let t169 = -t95 - t96;
+        let t170 = t105 - s4 * t70;
+        let t171 = t136 - t105;
+        let t172 = p.l8 * t127;
+        let t173 = p.l9 * t127;
+        let t174 = t92 - t111;
+        let t175 = -t92 - t93;
+        let t176 = p.l8 * t142;
+        let t177 = p.l8 * t144;
+        let t178 = p.l9 * t142;
+        let t179 = p.l9 * t144;
+        let t180 = s4 * t143;
+        let t181 = s4 * t142;
+        let t182 = c4 * t143;
+        let t183 = s4 * t145;
+        let t184 = s4 * t144;
+        let t185 = c4 * t145;
+        let t186 = p.l10 * t147;
+        let t187 = c5 * t146;
+        let t188 = p.l13 * t147;
+        let t189 = t15 * t142;
+        let t190 = t15 * t144;
+        let t191 = -0.5 * t42 * t65 - 0.5 * t27 * t115;
+        let t192 = 0.5 * t42 * t64 + 0.5 * t27 * t117;
+        let t193 = -t77 - t78 + t77 + t78;
+        let t194 = 0.5 * t64 * t115 - 0.5 * t65 * t117;
+        let t195 = t15 * t150;
+        let t196 = t15 * t155;
+        let t197 = t15 * t145;
+        let t198 = t15 * t157;
+        let t199 = t15 * t143;
+        let t200 = p.l8 * t150;
+        let t201 = p.l9 * t150;
+        let t202 = p.l10 * t163;
+        let t203 = s4 * t123 + c4 * t133;
+        let t204 = c4 * t123 - s4 * t133;
+        let t205 = p.l13 * t163;
+        let t206 = p.l8 * t155;
+        let t207 = p.l9 * t155;
+        let t208 = p.l10 * t165;
+        let t209 = c5 * t167;
+        let t210 = qd[5] * t165;
+        let t211 = p.l13 * t165;
+        let t212 = p.l8 * t145;
+        let t213 = p.l9 * t145;
+        let t214 = p.l10 * t168;
+        let t215 = c5 * t170;
+        let t216 = qd[5] * t168;
+        let t217 = p.l13 * t168;
+        let t218 = p.l10 * t146;
+        let t219 = c5 * t171;
+        let t220 = qd[5] * t146;
+        let t221 = p.l13 * t146;
+        let t222 = s4 * t127 + c4 * t139;
+        let t223 = c4 * t127 - s4 * t139;
+        let t224 = p.l8 * t157;
+        let t225 = p.l9 * t157;
+        let t226 = p.l8 * t143;
+        let t227 = p.l9 * t143;
+        let t228 = t37 * t149;
+        let t229 = c4 * t142 - t180;
+        let t230 = t181 + t182;
+        let t231 = c4 * t144 - t183;
+        let t232 = t184 + t185;
+        let t233 = t13 + t187;
+        let t234 = s1 * c5 - s5 * t146;
+        let t235 = t106 + qd[5] * t147;
+        let t236 = c4 * t150 - s4 * t151;
+        let t237 = s4 * t150 + c4 * t151;
+        let t238 = 0.5 * t41 * t74 + t141 - 0.5 * t27 * t113;
+        let t239 = -0.5 * t41 * t65 + t152 + 0.5 * t27 * t108;
+        let t240 = -t55 * t65 - t56 * t65 - t27 * t124 - t27 * t125;
+        let t241 = t55 * t64 + t56 * t64 + t27 * t128 + t27 * t129;
+        let t242 = t99 * t190;
+        let t243 = p.l10 * t203;
+        let t244 = c1 * s5 + c5 * t164;
+        let t245 = t87 + qd[5] * t163;
+        let t246 = p.l13 * t203;
+        let t247 = s4 * t155 + c4 * t166;
+        let t248 = p.l12 * t209;
+        let t249 = c4 * t155 - s4 * t166;
+        let t250 = p.l15 * t209;
+        let t251 = t183 + c4 * t169;
+        let t252 = p.l12 * t215;
+        let t253 = t185 - s4 * t169;
+        let t254 = p.l15 * t215;
+        let t255 = p.l12 * t219;
+        let t256 = -t184 - t185;
+        let t257 = p.l15 * t219;
+        let t258 = p.l10 * t222;
+        let t259 = p.l13 * t222;
+        let t260 = s4 * t157 + c4 * t174;
+        let t261 = c4 * t157 - s4 * t174;
+        let t262 = t180 + c4 * t175;
+        let t263 = t182 - s4 * t175;
+        let t264 = -t181 - t182;
+        let t265 = t99 * t177;
+        let t266 = t99 * t179;
+        let t267 = p.l10 * t230;
+        let t268 = p.l10 * t232;
+        let t269 = c5 * t229;
+        let t270 = c5 * t231;
+        let t271 = p.l12 * t233;
+        let t272 = p.l13 * t230;
+        let t273 = p.l13 * t232;
+        let t274 = p.l15 * t233;
+        let t275 = t114 + 0.5 * (-t41 * t45 - t46 * t65)
+            - 0.5 * (-t27 * t75 + t18 * t108);
+        let t276 = t116 - 0.5 * (-t41 * t50 - t46 * t64)
+            + 0.5 * (-t27 * t76 + t18 * t107);
+        let t277 = t28 * t74 + t29 * t74 + t141 - t27 * t119 - t27 * t120;
+        let t278 = 0.5 * t99 * t126 - 0.5 * t68 * t197;
+        let t279 = -t28 * t65 - t29 * t65 + t152 + t27 * t89 + t27 * t91;
+        let t280 = -0.5 * t98 * t126 + 0.5 * t68 * t199;
+        let t281 = t64 * t124 - t65 * t128 + t64 * t125 - t65 * t129;
+        let t282 = 0.5 * t98 * t197 - 0.5 * t99 * t199;
+        let t283 = p.l10 * t237;
+        let t284 = p.l13 * t237;
+        let t285 = t132 + qd[5] * t203;
+        let t286 = p.l12 * t244;
+        let t287 = -s5 * t3 + c5 * t204;
+        let t288 = p.l15 * t244;
+        let t289 = p.l10 * t247;
+        let t290 = qd[5] * t247;
+        let t291 = c5 * t249;
+        let t292 = p.l13 * t247;
+        let t293 = p.l14 * (-c6 * s5 * t167 + s6 * t165);
+        let t294 = t210 + qd[6] * t209;
+        let t295 = p.l10 * t251;
+        let t296 = qd[5] * t251;
+        let t297 = c5 * t253;
+        let t298 = p.l13 * t251;
+        let t299 = p.l14 * (-c6 * s5 * t170 + s6 * t168);
+        let t300 = t216 + qd[6] * t215;
+        let t301 = p.l10 * t231;
+        let t302 = qd[5] * t231;
+        let t303 = c5 * t256;
+        let t304 = p.l13 * t231;
+        let t305 = p.l14 * (-c6 * s5 * t171 + s6 * t146);
+        let t306 = t220 + qd[6] * t219;
+        let t307 = p.l12 * t234;
+        let t308 = p.l14 * c6 * (-t13 - t187);
+        let t309 = qd[6] * t234;
+        let t310 = p.l15 * t234;
+        let t311 = -s5 * t1 + c5 * t223;
+        let t312 = t140 + qd[5] * t222;
+        let t313 = p.l10 * t260;
+        let t314 = c5 * t261;
+        let t315 = qd[5] * t260;
+        let t316 = p.l13 * t260;
+        let t317 = p.l10 * t262;
+        let t318 = c5 * t263;
+        let t319 = qd[5] * t262;
+        let t320 = p.l13 * t262;
+        let t321 = p.l10 * t229;
+        let t322 = c5 * t264;
+        let t323 = qd[5] * t229;
+        let t324 = p.l13 * t229;
+        let t325 = t38 + t269;
+        let t326 = t39 - s5 * t229;
+        let t327 = t40 + t270;
+        let t328 = c5 * t2 - s5 * t231;
+        let t329 = t148 + qd[5] * t230;
+        let t330 = t149 + qd[5] * t232;
+        let t331 = t235 + qd[6] * t233;
+        let t332 = t43 + c5 * t236;
+        let t333 = t193 + 0.5 * (t153 + t64 * t113) - 0.5 * (t153 + t74 * t107);
+        let t334 = t118 + 0.5 * (-t64 * t75 - t50 * t108)
+            - 0.5 * (-t65 * t76 - t45 * t107);
+        let t335 = 0.5 * t109 * t121 - 0.5 * t68 * t195 + t277;
+        let t336 = -t28 * t45 - t29 * t45 + t114 - t51 * t65 - t52 * t65
+            - (-t27 * t79 + t18 * t89) - (-t27 * t80 + t18 * t91);
+        let t337 = 0.5 * t99 * t110 + t240 - 0.5 * t68 * t196;
+        let t338 = -0.5 * t99 * t109 + 0.5 * t68 * t190 + t279;
+        let t339 = -0.5 * t98 * t110 + t241 + 0.5 * t68 * t198;
+        let t340 = 0.5 * t98 * t196 - 0.5 * t99 * t198 + t281;
+        let t341 = t160 + qd[5] * t237;
+        let t342 = p.l12 * t287;
+        let t343 = t245 + qd[6] * t244;
+        let t344 = p.l15 * t287;
+        let t345 = p.l12 * t291;
+        let t346 = p.l15 * t291;
+        let t347 = p.l12 * t297;
+        let t348 = p.l15 * t297;
+        let t349 = p.l12 * t303;
+        let t350 = p.l15 * t303;
+        let t351 = p.l12 * t311;
+        let t352 = p.l15 * t311;
+        let t353 = p.l12 * t314;
+        let t354 = p.l15 * t314;
+        let t355 = p.l12 * t318;
+        let t356 = p.l15 * t318;
+        let t357 = p.l12 * t322;
+        let t358 = p.l15 * t322;
+        let t359 = t149 * t268;
+        let t360 = p.l12 * t325;
+        let t361 = p.l12 * t327;
+        let t362 = p.l14 * (s6 * t147 + c6 * t234);
+        let t363 = p.l15 * t325;
+        let t364 = p.l15 * t327;
+        let t365 = t116 - t27 * t83 - t27 * t84 + t18 * t88 - (-t28 * t50 - t51 * t64)
+            + t18 * t90 - (-t29 * t50 - t52 * t64);
+        let t366 = t118 - t64 * t79 - t64 * t80 - t50 * t89 - t50 * t91
+            - (-t65 * t83 - t45 * t88) - (-t65 * t84 - t45 * t90);
+        let t367 = p.l12 * t332;
+        let t368 = p.l15 * t332;
+        let t369 = t285 + qd[6] * t287;
+        let t370 = p.l14 * (s6 * t163 + c6 * (c1 * c5 - s5 * t164));
+        let t371 = t290 + qd[6] * t291;
+        let t372 = p.l14 * (-c6 * s5 * t249 + s6 * t247);
+        let t373 = t296 + qd[6] * t297;
+        let t374 = p.l14 * (-c6 * s5 * t253 + s6 * t251);
+        let t375 = t302 + qd[6] * t303;
+        let t376 = p.l14 * (-c6 * s5 * t256 + s6 * t231);
+        let t377 = p.l12 * t328;
+        let t378 = qd[6] * t328;
+        let t379 = p.l14 * c6 * (-t40 - t270);
+        let t380 = p.l15 * t328;
+        let t381 = p.l14 * (c6 * t147 - s6 * t234);
+        let t382 = t312 + qd[6] * t311;
+        let t383 = p.l14 * (-c6 * s5 * t261 + s6 * t260);
+        let t384 = t315 + qd[6] * t314;
+        let t385 = p.l14 * (-c6 * s5 * t263 + s6 * t262);
+        let t386 = t319 + qd[6] * t318;
+        let t387 = p.l14 * (-c6 * s5 * t264 + s6 * t229);
+        let t388 = t323 + qd[6] * t322;
+        let t389 = p.l12 * t326;
+        let t390 = p.l14 * c6 * (t43 - t269);
+        let t391 = qd[6] * t326;
+        let t392 = p.l15 * t326;
+        let t393 = t273 * t330;
+        let t394 = t329 + qd[6] * t325;
+        let t395 = t330 + qd[6] * t327;
+        let t396 = 0.5 * (t81 * t109 + t99 * t122) + t336
+            - 0.5 * (t68 * t154 + t53 * t190);
+        let t397 = -0.5 * (t85 * t109 + t98 * t122) + 0.5 * (t68 * t156 + t53 * t189)
+            + t365;
+        let t398 = t158 + t64 * t119 + t159 + t64 * t120 + t193 - (t158 + t74 * t88)
+            - (t159 + t74 * t90);
+        let t399 = 0.5 * (t98 * t154 + t85 * t190) - 0.5 * (t99 * t156 + t81 * t189)
+            + t366;
+        let t400 = t341 + qd[6] * t332;
+        let t401 = p.l14 * (s6 * t203 + c6 * (-c5 * t3 - s5 * t204));
+        let t402 = p.l14 * (s6 * t222 + c6 * (-c5 * t1 - s5 * t223));
+        let t403 = t330 * t361;
+        let t404 = p.l14 * (s6 * t230 + c6 * t326);
+        let t405 = p.l14 * (s6 * t232 + c6 * t328);
+        let t406 = 0.5 * (t242 + t98 * t195) - 0.5 * (t242 + t121 * t189) + t398;
+        let t407 = p.l14 * (s6 * t237 + c6 * (-t39 - s5 * t236));
+        let t408 = p.l14 * (c6 * t232 - s6 * t328);
+        let t409 = p.l14 * (c6 * t230 - s6 * t326);
+        let t410 = t364 * t395;
+        let t411 = t100 * t121 + t101 * t121 + t36 * t106 + t12 * t160 - t68 * t200
+            - t68 * t201 + t160 * t186 + t277 - t106 * t283;
+        let t412 = -t99 * t100 - t99 * t101 + t37 * t106 - t12 * t149 + t68 * t177
+            + t68 * t179 - t149 * t186 + t279 + t106 * t268;
+        let t413 = t395 * t405;
+        let t414 = t81 * t100 + t99 * t130 + t81 * t101 + t99 * t131 + t132 * t186
+            + t149 * t202 - (t68 * t161 + t53 * t177) - (t68 * t162 + t53 * t179) + t336
+            - (t106 * t243 + t87 * t268);
+        let t415 = t381 * t395 - t331 * t408;
+        let t416 = -t381 * t394 + t331 * t409;
+        let t417 = t394 * t408 - t395 * t409;
+        let t418 = t12 * t132 + t20 * t149 - (t37 * t87 - t58 * t106) + t271 * t285
+            + t286 * t330 - (t235 * t342 + t245 * t361) + t414;
+        let t419 = t99 * t134 + t99 * t135 + t240 - t68 * t206 - t68 * t207 + t149 * t208
+            - t106 * t289 + t271 * t290 + t248 * t330 - (t235 * t345 + t210 * t361);
+        let t420 = t68 * t172 - (t85 * t100 + t98 * t130) + t68 * t173
+            - (t85 * t101 + t98 * t131) + t53 * t176 + t53 * t178 + t106 * t258
+            - (t140 * t186 + t148 * t202) + t87 * t267 + t365;
+        let t421 = -t98 * t134 - t98 * t135 + t241 + t68 * t224 + t68 * t225
+            - t148 * t208 + t106 * t313 + t235 * t353 + t210 * t360
+            - (t271 * t315 + t248 * t329);
+        let t422 = t98 * t161 + t98 * t162 + t85 * t177 + t85 * t179
+            - (t99 * t172 + t81 * t176) - (t99 * t173 + t81 * t178) + t148 * t243
+            + t140 * t268 + t366 - (t149 * t258 + t132 * t267);
+        let t423 = t36 * t87 - t59 * t106 - (t12 * t140 + t20 * t148) + t235 * t259
+            + t245 * t272 + t235 * t351 + t245 * t360 - (t271 * t312 + t286 * t329)
+            - (t188 * t312 + t205 * t329) + t420;
+        let t424 = t265 + t98 * t200 + t266 + t98 * t201 - (t265 + t121 * t176)
+            - (t266 + t121 * t178) + t359 + t148 * t283 - (t359 + t160 * t267) + t398;
+        let t425 = t37 * t140 - t58 * t148 - (t36 * t132 - t59 * t149) + t329 * t342
+            + t312 * t361 - (t330 * t351 + t285 * t360) + t422;
+        let t426 = t98 * t206 - t99 * t224 + t98 * t207 - t99 * t225 + t281 + t148 * t289
+            - t149 * t313 + t329 * t345 + t315 * t361 - (t330 * t353 + t290 * t360);
+        let t427 = t99 * t137 + t99 * t138 - t68 * t212 - t68 * t213 + t149 * t214
+            - t106 * t295 + t271 * t296 + t188 * t296 + t252 * t330 + t217 * t330
+            - (t216 * t273 + t235 * t298) - (t235 * t347 + t216 * t361);
+        let t428 = -t98 * t137 - t98 * t138 + t68 * t226 + t68 * t227 - t148 * t214
+            + t106 * t317 + t216 * t272 + t235 * t320 + t235 * t355 + t216 * t360
+            - (t271 * t319 + t252 * t329) - (t188 * t319 + t217 * t329);
+        let t429 = t228 - t36 * t148 - (t228 + t36 * t160) + t393 + t284 * t329 + t403
+            + t329 * t367 - (t393 + t272 * t341) - (t403 + t341 * t360) + t424;
+        let t430 = -t235 * t284 + t271 * t341 + t188 * t341 - t235 * t367 + t331 * t368
+            + t362 * t400 - t274 * t400 + t411 - t331 * t407;
+        let t431 = t331 * t348 + t362 * t373 + t300 * t364 + t299 * t395
+            - (t274 * t373 + t254 * t395) - (t331 * t374 + t300 * t405) + t427;
+        let t432 = t307 * t330 - t235 * t377 + t362 * t378 + t309 * t364 + t331 * t380
+            + t308 * t395 - (t274 * t378 + t310 * t395) - (t331 * t379 + t309 * t405);
+        let t433 = t235 * t273 - t271 * t330 - t188 * t330 + t235 * t361 - t331 * t364
+            - t362 * t395 + t274 * t395 + t412 + t331 * t405;
+        let t434 = t274 * t382 + t331 * t402 - (t331 * t352 + t343 * t363) + t288 * t394
+            + t343 * t404 - (t362 * t382 + t370 * t394) + t423;
+        let t435 = t331 * t385 + t274 * t386 - (t331 * t356 + t300 * t363) + t254 * t394
+            + t300 * t404 - (t362 * t386 + t299 * t394) + t428;
+        let t436 = -t307 * t329 + t235 * t389 + t331 * t390 + t274 * t391
+            - (t309 * t363 + t331 * t392) + t310 * t394 + t309 * t404
+            - (t362 * t391 + t308 * t394);
+        let t437 = t410 + t363 * t400 + t413 + t394 * t407 - (t410 + t368 * t394)
+            - (t413 + t400 * t404) + t429;
+        let t438 = t98 * t212 - t99 * t226 + t98 * t213 - t99 * t227 + t148 * t295
+            - t149 * t317 + t273 * t319 + t329 * t347 + t298 * t329 + t319 * t361
+            - (t272 * t296 + t320 * t330) - (t330 * t355 + t296 * t360);
+        let t439 = t329 * t377 - t330 * t389 + t363 * t378 + t379 * t394 + t392 * t395
+            + t391 * t405 - (t364 * t391 + t380 * t394) - (t390 * t395 + t378 * t404);
+        let t440 = t188 * t285 + t205 * t330 - (t235 * t246 + t245 * t273) + t331 * t344
+            + t362 * t369 + t343 * t364 + t370 * t395 - (t274 * t369 + t288 * t395)
+            - (t331 * t401 + t343 * t405) + t418;
+        let t441 = t188 * t290 + t211 * t330 - (t210 * t273 + t235 * t292) + t331 * t346
+            + t362 * t371 + t294 * t364 + t293 * t395 - (t274 * t371 + t250 * t395)
+            - (t331 * t372 + t294 * t405) + t419;
+        let t442 = t149 * t218 - t106 * t301 + t271 * t302 + t188 * t302 + t255 * t330
+            + t221 * t330 - (t220 * t273 + t235 * t304) + t362 * t375
+            - (t235 * t349 + t220 * t361) + t305 * t395 - (t331 * t376 + t306 * t405);
+        let t443 = t210 * t272 + t235 * t316 - (t188 * t315 + t211 * t329) + t331 * t383
+            + t274 * t384 - (t331 * t354 + t294 * t363) + t250 * t394 + t294 * t404
+            - (t362 * t384 + t293 * t394) + t421;
+        let t444 = -t148 * t218 + t106 * t321 + t220 * t272 + t235 * t324 + t235 * t357
+            + t220 * t360 - (t271 * t323 + t255 * t329) - (t188 * t323 + t221 * t329)
+            + t331 * t387 + t306 * t404 - (t362 * t388 + t305 * t394);
+        let t445 = t273 * t312 + t246 * t329 - (t272 * t285 + t259 * t330) + t363 * t369
+            + t394 * t401 + t352 * t395 + t382 * t405 - (t364 * t382 + t344 * t394)
+            - (t395 * t402 + t369 * t404) + t425;
+        let t446 = t273 * t315 + t292 * t329 - (t272 * t290 + t316 * t330) + t363 * t371
+            + t372 * t394 + t354 * t395 + t384 * t405 - (t364 * t384 + t346 * t394)
+            - (t383 * t395 + t371 * t404) + t426;
+        let t447 = t363 * t373 + t374 * t394 + t356 * t395 + t386 * t405
+            - (t364 * t386 + t348 * t394) - (t385 * t395 + t373 * t404) + t438;
+        let t448 = t148 * t301 - t149 * t321 + t273 * t323 + t329 * t349 + t304 * t329
+            + t323 * t361 - (t272 * t302 + t324 * t330) - (t330 * t357 + t302 * t360)
+            + t376 * t394 + t388 * t405 - (t387 * t395 + t375 * t404);
+        let t449 = t331 * t350 + t306 * t364 - (t274 * t375 + t257 * t395) + t442;
+        let t450 = t274 * t388 - (t331 * t358 + t306 * t363) + t257 * t394 + t444;
+        let t451 = t363 * t375 + t358 * t395 - (t364 * t388 + t350 * t394) + t448;
+        [
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t238;
+                m[(0, 1)] = t275;
+                m[(0, 2)] = t191;
+                m[(1, 0)] = t239;
+                m[(1, 1)] = t276;
+                m[(1, 2)] = t192;
+                m[(2, 0)] = t333;
+                m[(2, 1)] = t334;
+                m[(2, 2)] = t194;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t335;
+                m[(0, 1)] = t396;
+                m[(0, 2)] = t337;
+                m[(0, 3)] = t278;
+                m[(1, 0)] = t338;
+                m[(1, 1)] = t397;
+                m[(1, 2)] = t339;
+                m[(1, 3)] = t280;
+                m[(2, 0)] = t406;
+                m[(2, 1)] = t399;
+                m[(2, 2)] = t340;
+                m[(2, 3)] = t282;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t430;
+                m[(0, 1)] = t440;
+                m[(0, 2)] = t441;
+                m[(0, 3)] = t431;
+                m[(0, 4)] = t449;
+                m[(0, 5)] = t432;
+                m[(0, 6)] = t415;
+                m[(1, 0)] = t433;
+                m[(1, 1)] = t434;
+                m[(1, 2)] = t443;
+                m[(1, 3)] = t435;
+                m[(1, 4)] = t450;
+                m[(1, 5)] = t436;
+                m[(1, 6)] = t416;
+                m[(2, 0)] = t437;
+                m[(2, 1)] = t445;
+                m[(2, 2)] = t446;
+                m[(2, 3)] = t447;
+                m[(2, 4)] = t451;
+                m[(2, 5)] = t439;
+                m[(2, 6)] = t417;
+                m
+            },
+        ]
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 3] {
+            body(q, qd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, p) };
+        }
+    }
+    body(q, qd, p)
+}

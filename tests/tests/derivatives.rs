@@ -1,5 +1,5 @@
 //! The emitted derivatives — `rigid_body_torque_derivatives`,
-//! `inverse_dynamics_derivatives`, `mass_matrix_inverse`,
+//! `inverse_dynamics_derivatives`, `interaction_velocity_derivatives`, `mass_matrix_inverse`,
 //! `rigid_body_forward_dynamics_derivatives`, `forward_dynamics_derivatives`
 //! and their `_with_trig` twins — of every shipped module with mass data, at
 //! `STATES` seeded random states per layout (split over its size presets):
@@ -15,6 +15,8 @@
 //!   differences at `REF_TOL_ABSOLUTE`; the forward-dynamics ones against
 //!   `−M⁻¹ ∂τ/∂x` of the reference at the reference's q̈;
 //! - `∂τ/∂Γ_k` against `−J_kᵀ` of the reference's point Jacobians (`REF_TOL`);
+//! - `interaction_velocity_derivatives` (`∂v_k/∂q`) against differences of
+//!   `velocities` and, at `REF_TOL_ABSOLUTE`, of the reference's point velocities;
 //! - `M⁻¹ M = I` (`INVERSE_TOL`), `M⁻¹` exactly symmetric, the twins bit for
 //!   bit equal to their plain functions, and the forward derivatives' `q̈` and
 //!   `minv` equal to `forward_dynamics` / `mass_matrix_inverse`.
@@ -206,6 +208,23 @@ macro_rules! check_module {
                         dv(m::inverse_dynamics(&q, &qd, &qdd, &f, &lambda, &p))
                     });
                     report.check_fd("∂τ/∂Γ vs FD", &got, &fg, &at);
+                }
+
+                // ∂v/∂q of the interaction points: differences of the emitted
+                // velocities, and of the reference's (Richardson, REF_TOL_ABSOLUTE).
+                let dv_dq = m::interaction_velocity_derivatives(&q, &qd, &p);
+                for (j, (point, reference_point)) in m::INTERACTION_POINTS.iter().zip(&interaction).enumerate() {
+                    let got = DMatrix::from_column_slice(3, N, dv_dq[j].as_slice());
+                    let fd = fd_jacobian(&st.q, |x| {
+                        DVector::from_column_slice(m::velocities(&sv(x), &qd, &p)[point.index()].as_slice())
+                    });
+                    report.check_fd("∂v/∂q (interaction points) vs FD", &got, &fd, &at);
+                    let want = reference::rnea_derivatives::richardson_jacobian(&st.q, |x| {
+                        DVector::from_column_slice(
+                            reference::point_velocity(&chain, reference_point, x, &st.qd).as_slice(),
+                        )
+                    });
+                    report.check("∂v/∂q (interaction points) vs reference", REF_TOL_ABSOLUTE, &got, &want, &at);
                 }
 
                 // M⁻¹.

@@ -81,7 +81,8 @@ const GRASP: [&str; 2] = ["grasp", "inverse_dynamics_with_object"];
 
 /// The derivative functions, emitted after everything else; checked against
 /// finite differences and the reference in `derivatives.rs`, not here.
-const DERIVATIVES: [&str; 2] = ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives"];
+const DERIVATIVES: [&str; 3] =
+    ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives", "interaction_velocity_derivatives"];
 
 /// Number of kinematics functions at the head of [`FUNCTIONS`].
 const KINEMATICS: usize = 11;

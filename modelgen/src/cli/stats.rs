@@ -156,7 +156,7 @@ fn hand_written(model: &Model, rows: &mut Vec<(String, Row)>) {
 /// subtractions, a DOF × DOF product) + its torque derivatives at `q̈` + two
 /// DOF × DOF matrix products by M⁻¹ (the negation is a sign); `step_implicit`
 /// = `forward_dynamics_derivatives` + its linear algebra (approximate: an LU
-/// solve counted as ⅓ DOF³ multiply-adds).
+/// solve counted as (DOF³ − DOF)/3 multiply-adds plus the triangular solves).
 fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
     let n = model.layout.dof() as f64;
     let get = |rows: &[(String, Row)], name: &str| {
@@ -192,9 +192,10 @@ fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
     }
     // step_implicit: the forward derivatives, the step's matrix (2 DOF² each
     // way), its right-hand side (a DOF × DOF product, 2 DOF more), the LU solve
-    // without pivoting's count (⅓ DOF³ each way for the factor, DOF² for the
-    // two triangular solves, DOF divisions) and the state update (3 DOF each).
-    let lu = ops(n * n * n / 3.0 + n * n, n * n * n / 3.0 + n * n, n);
+    // without pivoting's count ((DOF³ − DOF)/3 each way for the factor, DOF²
+    // for the two triangular solves, DOF divisions) and the state update (3
+    // DOF each).
+    let lu = ops((n * n * n - n) / 3.0 + n * n, (n * n * n - n) / 3.0 + n * n, n);
     let extra = ops(2.0 * n * n + n * n + 3.0 * n, 2.0 * n * n + n * n + 3.0 * n, 0.0);
     let fwd = get(rows, "forward_dynamics_derivatives");
     rows.push(("step_implicit".into(), Row::composed(&[(1.0, &fwd)], add(lu, extra, 1.0))));

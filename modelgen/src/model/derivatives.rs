@@ -11,7 +11,10 @@
 //! - `∂τ/∂Γ_j = −J_jᵀ`, DOF × 3 per interaction point: eq. (18) subtracts
 //!   `J_jᵀ Γ_j`, so a force along a point's motion lowers the actuator torque
 //!   (the same sign as the `forces` argument everywhere); `∂τ/∂λ_u = −1` is
-//!   not formed.
+//!   not formed;
+//! - `∂v_k/∂q` of each interaction point's velocity (3 × DOF), for an
+//!   estimator or controller of the contact (`∂v_k/∂q̇` is the point's linear
+//!   Jacobian, emitted already).
 //!
 //! # Why this is forward mode over the recursion
 //!
@@ -49,6 +52,9 @@ pub struct Derivatives {
     pub total_dqd: Vec<Vec<ExprId>>,
     /// Per interaction point `j`, `∂τ/∂Γ_j = −J_jᵀ`: `[j][i][axis]`.
     pub total_dforces: Vec<Vec<[ExprId; 3]>>,
+    /// Per interaction point `k`, `∂v_k/∂q` of its ground-frame velocity:
+    /// `[k][axis][j]` (`∂v/∂q̇` is its linear Jacobian).
+    pub interaction_velocity_dq: Vec<[Vec<ExprId>; 3]>,
 }
 
 /// Jacobian `[i][j] = ∂roots_i/∂var(j)` over `dof` variables.
@@ -77,5 +83,12 @@ pub(super) fn derive(model: &mut Model) -> Option<Derivatives> {
     let total_dqd = jacobian(p, &total, dof, Var::Qd);
     let total_dforces =
         atoms.iter().map(|a| total.iter().map(|&t| a.map(|k| p.partial(t, Var::Ext(k)))).collect()).collect();
-    Some(Derivatives { rigid_dq, rigid_dqd, total_dq, total_dqd, total_dforces })
+    let velocities: Vec<[ExprId; 3]> =
+        model.layout.interaction_points.iter().map(|&point| model.points[point].velocity).collect();
+    let p = &mut model.pool;
+    let interaction_velocity_dq = velocities
+        .iter()
+        .map(|v| v.map(|axis| (0..dof).map(|j| p.partial(axis, Var::Q(j as u32))).collect()))
+        .collect();
+    Some(Derivatives { rigid_dq, rigid_dqd, total_dq, total_dqd, total_dforces, interaction_velocity_dq })
 }

@@ -74,7 +74,8 @@ fn model_stays_small() {
     // The regressor functions are counted on their own.
     // So are the derivative functions (`derivatives`), which come last.
     let regressor = ["regressor", "standard_parameters", "base_regressor", "base_parameters"];
-    let derivatives = ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives"];
+    let derivatives =
+        ["rigid_body_torque_derivatives", "inverse_dynamics_derivatives", "interaction_velocity_derivatives"];
     let mut functions = crate::program::catalog(&model);
     let (deriv, kept): (Vec<_>, Vec<_>) = functions.drain(..).partition(|f| derivatives.contains(&f.name));
     assert_eq!(deriv.len(), derivatives.len(), "the derivative functions are emitted");

@@ -208,6 +208,13 @@ fn derivative_functions(model: &Model) -> Vec<Function> {
             with_trig: false,
         }
         .trig_twin(),
+        single(
+            "interaction_velocity_derivatives",
+            "The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \\[m/s per rad or per m\\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)",
+            Inputs::Q_QD,
+            Shape::MatrixArray(3, dof, n),
+            d.interaction_velocity_dq.iter().flat_map(|rows| rows.iter().flatten().copied()).collect(),
+        ),
     ]
 }
 
