@@ -1594,6 +1594,638 @@ pub const BASE_PARAMETER_NAMES: [&str; N_BASE] = [
     "forearm_cuff_l.skin_fv",
     "forearm_cuff_l.skin_fc",
 ];
+/// The inverse of this module's mass matrix M (from [`mass_matrix`] or one
+/// of the functions that return it), from the `L D Lᵀ` factorization of
+/// [`solve_mass_matrix`] and `M⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, unrolled at generation
+/// time: straight-line code over `f64` locals, no allocation, the
+/// structural zeros of this layout's M (and of its factor) skipped. Reads
+/// only the lower triangle of `m`; the result is exactly symmetric.
+///
+/// Errors when a pivot is not positive and finite (M not numerically
+/// positive definite, or NaN / ∞ in it) or an entry of the result is not
+/// finite: never returns NaN.
+///
+/// Cost: 294 additions, 378 multiplications, 14 divisions, no square roots.
+#[allow(clippy::all)]
+#[inline]
+pub fn invert_mass_matrix(
+    m: &::nalgebra::SMatrix<f64, DOF, DOF>,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    let d0 = m[(0, 0)];
+    if !(d0 > 0.0 && d0 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r0 = 1.0 / d0;
+    let w1_0 = m[(1, 0)];
+    let l1_0 = w1_0 * r0;
+    let d1 = m[(1, 1)] - w1_0 * l1_0;
+    if !(d1 > 0.0 && d1 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r1 = 1.0 / d1;
+    let w2_0 = m[(2, 0)];
+    let l2_0 = w2_0 * r0;
+    let w2_1 = m[(2, 1)] - w2_0 * l1_0;
+    let l2_1 = w2_1 * r1;
+    let d2 = m[(2, 2)] - w2_0 * l2_0 - w2_1 * l2_1;
+    if !(d2 > 0.0 && d2 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r2 = 1.0 / d2;
+    let w3_0 = m[(3, 0)];
+    let l3_0 = w3_0 * r0;
+    let w3_1 = m[(3, 1)] - w3_0 * l1_0;
+    let l3_1 = w3_1 * r1;
+    let w3_2 = m[(3, 2)] - w3_0 * l2_0 - w3_1 * l2_1;
+    let l3_2 = w3_2 * r2;
+    let d3 = m[(3, 3)] - w3_0 * l3_0 - w3_1 * l3_1 - w3_2 * l3_2;
+    if !(d3 > 0.0 && d3 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r3 = 1.0 / d3;
+    let w4_0 = m[(4, 0)];
+    let l4_0 = w4_0 * r0;
+    let w4_1 = m[(4, 1)] - w4_0 * l1_0;
+    let l4_1 = w4_1 * r1;
+    let w4_2 = m[(4, 2)] - w4_0 * l2_0 - w4_1 * l2_1;
+    let l4_2 = w4_2 * r2;
+    let w4_3 = m[(4, 3)] - w4_0 * l3_0 - w4_1 * l3_1 - w4_2 * l3_2;
+    let l4_3 = w4_3 * r3;
+    let d4 = m[(4, 4)] - w4_0 * l4_0 - w4_1 * l4_1 - w4_2 * l4_2 - w4_3 * l4_3;
+    if !(d4 > 0.0 && d4 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r4 = 1.0 / d4;
+    let w5_0 = m[(5, 0)];
+    let l5_0 = w5_0 * r0;
+    let w5_1 = m[(5, 1)] - w5_0 * l1_0;
+    let l5_1 = w5_1 * r1;
+    let w5_2 = m[(5, 2)] - w5_0 * l2_0 - w5_1 * l2_1;
+    let l5_2 = w5_2 * r2;
+    let w5_3 = m[(5, 3)] - w5_0 * l3_0 - w5_1 * l3_1 - w5_2 * l3_2;
+    let l5_3 = w5_3 * r3;
+    let w5_4 = m[(5, 4)] - w5_0 * l4_0 - w5_1 * l4_1 - w5_2 * l4_2 - w5_3 * l4_3;
+    let l5_4 = w5_4 * r4;
+    let d5 = m[(5, 5)] - w5_0 * l5_0 - w5_1 * l5_1 - w5_2 * l5_2 - w5_3 * l5_3
+        - w5_4 * l5_4;
+    if !(d5 > 0.0 && d5 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r5 = 1.0 / d5;
+    let w6_0 = m[(6, 0)];
+    let l6_0 = w6_0 * r0;
+    let w6_1 = m[(6, 1)] - w6_0 * l1_0;
+    let l6_1 = w6_1 * r1;
+    let w6_2 = m[(6, 2)] - w6_0 * l2_0 - w6_1 * l2_1;
+    let l6_2 = w6_2 * r2;
+    let w6_3 = m[(6, 3)] - w6_0 * l3_0 - w6_1 * l3_1 - w6_2 * l3_2;
+    let l6_3 = w6_3 * r3;
+    let w6_4 = m[(6, 4)] - w6_0 * l4_0 - w6_1 * l4_1 - w6_2 * l4_2 - w6_3 * l4_3;
+    let l6_4 = w6_4 * r4;
+    let w6_5 = m[(6, 5)] - w6_0 * l5_0 - w6_1 * l5_1 - w6_2 * l5_2 - w6_3 * l5_3
+        - w6_4 * l5_4;
+    let l6_5 = w6_5 * r5;
+    let d6 = m[(6, 6)] - w6_0 * l6_0 - w6_1 * l6_1 - w6_2 * l6_2 - w6_3 * l6_3
+        - w6_4 * l6_4 - w6_5 * l6_5;
+    if !(d6 > 0.0 && d6 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r6 = 1.0 / d6;
+    let d7 = m[(7, 7)];
+    if !(d7 > 0.0 && d7 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r7 = 1.0 / d7;
+    let w8_7 = m[(8, 7)];
+    let l8_7 = w8_7 * r7;
+    let d8 = m[(8, 8)] - w8_7 * l8_7;
+    if !(d8 > 0.0 && d8 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r8 = 1.0 / d8;
+    let w9_7 = m[(9, 7)];
+    let l9_7 = w9_7 * r7;
+    let w9_8 = m[(9, 8)] - w9_7 * l8_7;
+    let l9_8 = w9_8 * r8;
+    let d9 = m[(9, 9)] - w9_7 * l9_7 - w9_8 * l9_8;
+    if !(d9 > 0.0 && d9 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r9 = 1.0 / d9;
+    let w10_7 = m[(10, 7)];
+    let l10_7 = w10_7 * r7;
+    let w10_8 = m[(10, 8)] - w10_7 * l8_7;
+    let l10_8 = w10_8 * r8;
+    let w10_9 = m[(10, 9)] - w10_7 * l9_7 - w10_8 * l9_8;
+    let l10_9 = w10_9 * r9;
+    let d10 = m[(10, 10)] - w10_7 * l10_7 - w10_8 * l10_8 - w10_9 * l10_9;
+    if !(d10 > 0.0 && d10 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r10 = 1.0 / d10;
+    let w11_7 = m[(11, 7)];
+    let l11_7 = w11_7 * r7;
+    let w11_8 = m[(11, 8)] - w11_7 * l8_7;
+    let l11_8 = w11_8 * r8;
+    let w11_9 = m[(11, 9)] - w11_7 * l9_7 - w11_8 * l9_8;
+    let l11_9 = w11_9 * r9;
+    let w11_10 = m[(11, 10)] - w11_7 * l10_7 - w11_8 * l10_8 - w11_9 * l10_9;
+    let l11_10 = w11_10 * r10;
+    let d11 = m[(11, 11)] - w11_7 * l11_7 - w11_8 * l11_8 - w11_9 * l11_9
+        - w11_10 * l11_10;
+    if !(d11 > 0.0 && d11 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r11 = 1.0 / d11;
+    let w12_7 = m[(12, 7)];
+    let l12_7 = w12_7 * r7;
+    let w12_8 = m[(12, 8)] - w12_7 * l8_7;
+    let l12_8 = w12_8 * r8;
+    let w12_9 = m[(12, 9)] - w12_7 * l9_7 - w12_8 * l9_8;
+    let l12_9 = w12_9 * r9;
+    let w12_10 = m[(12, 10)] - w12_7 * l10_7 - w12_8 * l10_8 - w12_9 * l10_9;
+    let l12_10 = w12_10 * r10;
+    let w12_11 = m[(12, 11)] - w12_7 * l11_7 - w12_8 * l11_8 - w12_9 * l11_9
+        - w12_10 * l11_10;
+    let l12_11 = w12_11 * r11;
+    let d12 = m[(12, 12)] - w12_7 * l12_7 - w12_8 * l12_8 - w12_9 * l12_9
+        - w12_10 * l12_10 - w12_11 * l12_11;
+    if !(d12 > 0.0 && d12 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r12 = 1.0 / d12;
+    let w13_7 = m[(13, 7)];
+    let l13_7 = w13_7 * r7;
+    let w13_8 = m[(13, 8)] - w13_7 * l8_7;
+    let l13_8 = w13_8 * r8;
+    let w13_9 = m[(13, 9)] - w13_7 * l9_7 - w13_8 * l9_8;
+    let l13_9 = w13_9 * r9;
+    let w13_10 = m[(13, 10)] - w13_7 * l10_7 - w13_8 * l10_8 - w13_9 * l10_9;
+    let l13_10 = w13_10 * r10;
+    let w13_11 = m[(13, 11)] - w13_7 * l11_7 - w13_8 * l11_8 - w13_9 * l11_9
+        - w13_10 * l11_10;
+    let l13_11 = w13_11 * r11;
+    let w13_12 = m[(13, 12)] - w13_7 * l12_7 - w13_8 * l12_8 - w13_9 * l12_9
+        - w13_10 * l12_10 - w13_11 * l12_11;
+    let l13_12 = w13_12 * r12;
+    let d13 = m[(13, 13)] - w13_7 * l13_7 - w13_8 * l13_8 - w13_9 * l13_9
+        - w13_10 * l13_10 - w13_11 * l13_11 - w13_12 * l13_12;
+    if !(d13 > 0.0 && d13 < f64::INFINITY) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let r13 = 1.0 / d13;
+    let x1_0 = -(l1_0);
+    let x2_0 = -(l2_0 + l2_1 * x1_0);
+    let x2_1 = -(l2_1);
+    let x3_0 = -(l3_0 + l3_1 * x1_0 + l3_2 * x2_0);
+    let x3_1 = -(l3_1 + l3_2 * x2_1);
+    let x3_2 = -(l3_2);
+    let x4_0 = -(l4_0 + l4_1 * x1_0 + l4_2 * x2_0 + l4_3 * x3_0);
+    let x4_1 = -(l4_1 + l4_2 * x2_1 + l4_3 * x3_1);
+    let x4_2 = -(l4_2 + l4_3 * x3_2);
+    let x4_3 = -(l4_3);
+    let x5_0 = -(l5_0 + l5_1 * x1_0 + l5_2 * x2_0 + l5_3 * x3_0 + l5_4 * x4_0);
+    let x5_1 = -(l5_1 + l5_2 * x2_1 + l5_3 * x3_1 + l5_4 * x4_1);
+    let x5_2 = -(l5_2 + l5_3 * x3_2 + l5_4 * x4_2);
+    let x5_3 = -(l5_3 + l5_4 * x4_3);
+    let x5_4 = -(l5_4);
+    let x6_0 = -(l6_0 + l6_1 * x1_0 + l6_2 * x2_0 + l6_3 * x3_0 + l6_4 * x4_0
+        + l6_5 * x5_0);
+    let x6_1 = -(l6_1 + l6_2 * x2_1 + l6_3 * x3_1 + l6_4 * x4_1 + l6_5 * x5_1);
+    let x6_2 = -(l6_2 + l6_3 * x3_2 + l6_4 * x4_2 + l6_5 * x5_2);
+    let x6_3 = -(l6_3 + l6_4 * x4_3 + l6_5 * x5_3);
+    let x6_4 = -(l6_4 + l6_5 * x5_4);
+    let x6_5 = -(l6_5);
+    let x8_7 = -(l8_7);
+    let x9_7 = -(l9_7 + l9_8 * x8_7);
+    let x9_8 = -(l9_8);
+    let x10_7 = -(l10_7 + l10_8 * x8_7 + l10_9 * x9_7);
+    let x10_8 = -(l10_8 + l10_9 * x9_8);
+    let x10_9 = -(l10_9);
+    let x11_7 = -(l11_7 + l11_8 * x8_7 + l11_9 * x9_7 + l11_10 * x10_7);
+    let x11_8 = -(l11_8 + l11_9 * x9_8 + l11_10 * x10_8);
+    let x11_9 = -(l11_9 + l11_10 * x10_9);
+    let x11_10 = -(l11_10);
+    let x12_7 = -(l12_7 + l12_8 * x8_7 + l12_9 * x9_7 + l12_10 * x10_7 + l12_11 * x11_7);
+    let x12_8 = -(l12_8 + l12_9 * x9_8 + l12_10 * x10_8 + l12_11 * x11_8);
+    let x12_9 = -(l12_9 + l12_10 * x10_9 + l12_11 * x11_9);
+    let x12_10 = -(l12_10 + l12_11 * x11_10);
+    let x12_11 = -(l12_11);
+    let x13_7 = -(l13_7 + l13_8 * x8_7 + l13_9 * x9_7 + l13_10 * x10_7 + l13_11 * x11_7
+        + l13_12 * x12_7);
+    let x13_8 = -(l13_8 + l13_9 * x9_8 + l13_10 * x10_8 + l13_11 * x11_8
+        + l13_12 * x12_8);
+    let x13_9 = -(l13_9 + l13_10 * x10_9 + l13_11 * x11_9 + l13_12 * x12_9);
+    let x13_10 = -(l13_10 + l13_11 * x11_10 + l13_12 * x12_10);
+    let x13_11 = -(l13_11 + l13_12 * x12_11);
+    let x13_12 = -(l13_12);
+    let z1_0 = x1_0 * r1;
+    let z2_0 = x2_0 * r2;
+    let z2_1 = x2_1 * r2;
+    let z3_0 = x3_0 * r3;
+    let z3_1 = x3_1 * r3;
+    let z3_2 = x3_2 * r3;
+    let z4_0 = x4_0 * r4;
+    let z4_1 = x4_1 * r4;
+    let z4_2 = x4_2 * r4;
+    let z4_3 = x4_3 * r4;
+    let z5_0 = x5_0 * r5;
+    let z5_1 = x5_1 * r5;
+    let z5_2 = x5_2 * r5;
+    let z5_3 = x5_3 * r5;
+    let z5_4 = x5_4 * r5;
+    let z6_0 = x6_0 * r6;
+    let z6_1 = x6_1 * r6;
+    let z6_2 = x6_2 * r6;
+    let z6_3 = x6_3 * r6;
+    let z6_4 = x6_4 * r6;
+    let z6_5 = x6_5 * r6;
+    let z8_7 = x8_7 * r8;
+    let z9_7 = x9_7 * r9;
+    let z9_8 = x9_8 * r9;
+    let z10_7 = x10_7 * r10;
+    let z10_8 = x10_8 * r10;
+    let z10_9 = x10_9 * r10;
+    let z11_7 = x11_7 * r11;
+    let z11_8 = x11_8 * r11;
+    let z11_9 = x11_9 * r11;
+    let z11_10 = x11_10 * r11;
+    let z12_7 = x12_7 * r12;
+    let z12_8 = x12_8 * r12;
+    let z12_9 = x12_9 * r12;
+    let z12_10 = x12_10 * r12;
+    let z12_11 = x12_11 * r12;
+    let z13_7 = x13_7 * r13;
+    let z13_8 = x13_8 * r13;
+    let z13_9 = x13_9 * r13;
+    let z13_10 = x13_10 * r13;
+    let z13_11 = x13_11 * r13;
+    let z13_12 = x13_12 * r13;
+    let mut out = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+    out[(0, 0)] = r0 + x1_0 * z1_0 + x2_0 * z2_0 + x3_0 * z3_0 + x4_0 * z4_0
+        + x5_0 * z5_0 + x6_0 * z6_0;
+    let v1_0 = z1_0 + x2_1 * z2_0 + x3_1 * z3_0 + x4_1 * z4_0 + x5_1 * z5_0
+        + x6_1 * z6_0;
+    out[(1, 0)] = v1_0;
+    out[(0, 1)] = v1_0;
+    out[(1, 1)] = r1 + x2_1 * z2_1 + x3_1 * z3_1 + x4_1 * z4_1 + x5_1 * z5_1
+        + x6_1 * z6_1;
+    let v2_0 = z2_0 + x3_2 * z3_0 + x4_2 * z4_0 + x5_2 * z5_0 + x6_2 * z6_0;
+    out[(2, 0)] = v2_0;
+    out[(0, 2)] = v2_0;
+    let v2_1 = z2_1 + x3_2 * z3_1 + x4_2 * z4_1 + x5_2 * z5_1 + x6_2 * z6_1;
+    out[(2, 1)] = v2_1;
+    out[(1, 2)] = v2_1;
+    out[(2, 2)] = r2 + x3_2 * z3_2 + x4_2 * z4_2 + x5_2 * z5_2 + x6_2 * z6_2;
+    let v3_0 = z3_0 + x4_3 * z4_0 + x5_3 * z5_0 + x6_3 * z6_0;
+    out[(3, 0)] = v3_0;
+    out[(0, 3)] = v3_0;
+    let v3_1 = z3_1 + x4_3 * z4_1 + x5_3 * z5_1 + x6_3 * z6_1;
+    out[(3, 1)] = v3_1;
+    out[(1, 3)] = v3_1;
+    let v3_2 = z3_2 + x4_3 * z4_2 + x5_3 * z5_2 + x6_3 * z6_2;
+    out[(3, 2)] = v3_2;
+    out[(2, 3)] = v3_2;
+    out[(3, 3)] = r3 + x4_3 * z4_3 + x5_3 * z5_3 + x6_3 * z6_3;
+    let v4_0 = z4_0 + x5_4 * z5_0 + x6_4 * z6_0;
+    out[(4, 0)] = v4_0;
+    out[(0, 4)] = v4_0;
+    let v4_1 = z4_1 + x5_4 * z5_1 + x6_4 * z6_1;
+    out[(4, 1)] = v4_1;
+    out[(1, 4)] = v4_1;
+    let v4_2 = z4_2 + x5_4 * z5_2 + x6_4 * z6_2;
+    out[(4, 2)] = v4_2;
+    out[(2, 4)] = v4_2;
+    let v4_3 = z4_3 + x5_4 * z5_3 + x6_4 * z6_3;
+    out[(4, 3)] = v4_3;
+    out[(3, 4)] = v4_3;
+    out[(4, 4)] = r4 + x5_4 * z5_4 + x6_4 * z6_4;
+    let v5_0 = z5_0 + x6_5 * z6_0;
+    out[(5, 0)] = v5_0;
+    out[(0, 5)] = v5_0;
+    let v5_1 = z5_1 + x6_5 * z6_1;
+    out[(5, 1)] = v5_1;
+    out[(1, 5)] = v5_1;
+    let v5_2 = z5_2 + x6_5 * z6_2;
+    out[(5, 2)] = v5_2;
+    out[(2, 5)] = v5_2;
+    let v5_3 = z5_3 + x6_5 * z6_3;
+    out[(5, 3)] = v5_3;
+    out[(3, 5)] = v5_3;
+    let v5_4 = z5_4 + x6_5 * z6_4;
+    out[(5, 4)] = v5_4;
+    out[(4, 5)] = v5_4;
+    out[(5, 5)] = r5 + x6_5 * z6_5;
+    let v6_0 = z6_0;
+    out[(6, 0)] = v6_0;
+    out[(0, 6)] = v6_0;
+    let v6_1 = z6_1;
+    out[(6, 1)] = v6_1;
+    out[(1, 6)] = v6_1;
+    let v6_2 = z6_2;
+    out[(6, 2)] = v6_2;
+    out[(2, 6)] = v6_2;
+    let v6_3 = z6_3;
+    out[(6, 3)] = v6_3;
+    out[(3, 6)] = v6_3;
+    let v6_4 = z6_4;
+    out[(6, 4)] = v6_4;
+    out[(4, 6)] = v6_4;
+    let v6_5 = z6_5;
+    out[(6, 5)] = v6_5;
+    out[(5, 6)] = v6_5;
+    out[(6, 6)] = r6;
+    out[(7, 7)] = r7 + x8_7 * z8_7 + x9_7 * z9_7 + x10_7 * z10_7 + x11_7 * z11_7
+        + x12_7 * z12_7 + x13_7 * z13_7;
+    let v8_7 = z8_7 + x9_8 * z9_7 + x10_8 * z10_7 + x11_8 * z11_7 + x12_8 * z12_7
+        + x13_8 * z13_7;
+    out[(8, 7)] = v8_7;
+    out[(7, 8)] = v8_7;
+    out[(8, 8)] = r8 + x9_8 * z9_8 + x10_8 * z10_8 + x11_8 * z11_8 + x12_8 * z12_8
+        + x13_8 * z13_8;
+    let v9_7 = z9_7 + x10_9 * z10_7 + x11_9 * z11_7 + x12_9 * z12_7 + x13_9 * z13_7;
+    out[(9, 7)] = v9_7;
+    out[(7, 9)] = v9_7;
+    let v9_8 = z9_8 + x10_9 * z10_8 + x11_9 * z11_8 + x12_9 * z12_8 + x13_9 * z13_8;
+    out[(9, 8)] = v9_8;
+    out[(8, 9)] = v9_8;
+    out[(9, 9)] = r9 + x10_9 * z10_9 + x11_9 * z11_9 + x12_9 * z12_9 + x13_9 * z13_9;
+    let v10_7 = z10_7 + x11_10 * z11_7 + x12_10 * z12_7 + x13_10 * z13_7;
+    out[(10, 7)] = v10_7;
+    out[(7, 10)] = v10_7;
+    let v10_8 = z10_8 + x11_10 * z11_8 + x12_10 * z12_8 + x13_10 * z13_8;
+    out[(10, 8)] = v10_8;
+    out[(8, 10)] = v10_8;
+    let v10_9 = z10_9 + x11_10 * z11_9 + x12_10 * z12_9 + x13_10 * z13_9;
+    out[(10, 9)] = v10_9;
+    out[(9, 10)] = v10_9;
+    out[(10, 10)] = r10 + x11_10 * z11_10 + x12_10 * z12_10 + x13_10 * z13_10;
+    let v11_7 = z11_7 + x12_11 * z12_7 + x13_11 * z13_7;
+    out[(11, 7)] = v11_7;
+    out[(7, 11)] = v11_7;
+    let v11_8 = z11_8 + x12_11 * z12_8 + x13_11 * z13_8;
+    out[(11, 8)] = v11_8;
+    out[(8, 11)] = v11_8;
+    let v11_9 = z11_9 + x12_11 * z12_9 + x13_11 * z13_9;
+    out[(11, 9)] = v11_9;
+    out[(9, 11)] = v11_9;
+    let v11_10 = z11_10 + x12_11 * z12_10 + x13_11 * z13_10;
+    out[(11, 10)] = v11_10;
+    out[(10, 11)] = v11_10;
+    out[(11, 11)] = r11 + x12_11 * z12_11 + x13_11 * z13_11;
+    let v12_7 = z12_7 + x13_12 * z13_7;
+    out[(12, 7)] = v12_7;
+    out[(7, 12)] = v12_7;
+    let v12_8 = z12_8 + x13_12 * z13_8;
+    out[(12, 8)] = v12_8;
+    out[(8, 12)] = v12_8;
+    let v12_9 = z12_9 + x13_12 * z13_9;
+    out[(12, 9)] = v12_9;
+    out[(9, 12)] = v12_9;
+    let v12_10 = z12_10 + x13_12 * z13_10;
+    out[(12, 10)] = v12_10;
+    out[(10, 12)] = v12_10;
+    let v12_11 = z12_11 + x13_12 * z13_11;
+    out[(12, 11)] = v12_11;
+    out[(11, 12)] = v12_11;
+    out[(12, 12)] = r12 + x13_12 * z13_12;
+    let v13_7 = z13_7;
+    out[(13, 7)] = v13_7;
+    out[(7, 13)] = v13_7;
+    let v13_8 = z13_8;
+    out[(13, 8)] = v13_8;
+    out[(8, 13)] = v13_8;
+    let v13_9 = z13_9;
+    out[(13, 9)] = v13_9;
+    out[(9, 13)] = v13_9;
+    let v13_10 = z13_10;
+    out[(13, 10)] = v13_10;
+    out[(10, 13)] = v13_10;
+    let v13_11 = z13_11;
+    out[(13, 11)] = v13_11;
+    out[(11, 13)] = v13_11;
+    let v13_12 = z13_12;
+    out[(13, 12)] = v13_12;
+    out[(12, 13)] = v13_12;
+    out[(13, 13)] = r13;
+    if out.iter().all(|v| v.is_finite()) {
+        ::core::result::Result::Ok(out)
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
+/// The partial derivatives of the rigid-body torque, from
+/// [`rigid_body_torque_derivatives`]: entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// The partial derivatives of eq. (18), from [`inverse_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂τ_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InverseDynamicsDerivatives {
+    /// ∂τ/∂q.
+    pub dtau_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂q̇.
+    pub dtau_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂τ/∂Γ_k = −J_kᵀ per interaction point k (DOF × 3, ground-frame
+    /// force components), in [`INTERACTION_POINTS`] order.
+    pub dtau_dforces: [::nalgebra::SMatrix<f64, DOF, 3>; N_INTERACTION],
+}
+/// M(q)⁻¹, by [`mass_matrix`] and the unrolled [`invert_mass_matrix`]
+/// (structural zeros skipped). Errors when M is not numerically
+/// positive definite or the inputs are not finite.
+#[inline]
+pub fn mass_matrix_inverse(
+    q: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix(q, p))
+}
+/// [`mass_matrix_inverse`] over precomputed sines and cosines `trig`
+/// ([`JointTrig::new`]) and parameter-only values `k` ([`Prepared::new`]).
+#[inline]
+pub fn mass_matrix_inverse_with_trig(
+    trig: &JointTrig,
+    k: &Prepared,
+) -> ::core::result::Result<::nalgebra::SMatrix<f64, DOF, DOF>, SingularMassMatrix> {
+    invert_mass_matrix(&mass_matrix_with_trig(trig, k))
+}
+/// Forward dynamics and its partial derivatives, from
+/// [`forward_dynamics_derivatives`] or [`rigid_body_forward_dynamics_derivatives`]:
+/// entry `(i, j)` is ∂q̈_i/∂x_j.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ForwardDerivatives {
+    /// q̈, the forward dynamics itself.
+    pub qdd: ::nalgebra::SVector<f64, DOF>,
+    /// ∂q̈/∂q = −M⁻¹ ∂τ/∂q at this q̈.
+    pub dqdd_dq: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// ∂q̈/∂q̇ = −M⁻¹ ∂τ/∂q̇ at this q̈.
+    pub dqdd_dqd: ::nalgebra::SMatrix<f64, DOF, DOF>,
+    /// M(q)⁻¹, which is also ∂q̈/∂τ.
+    pub minv: ::nalgebra::SMatrix<f64, DOF, DOF>,
+}
+/// Rigid-body forward dynamics ([`rigid_body_forward_dynamics`], no friction,
+/// interaction forces or λ_u) and its derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and
+/// ∂q̈/∂τ = M⁻¹, what numeric libraries call the ABA derivatives. From the
+/// identity ID(q, q̇, FD(q, q̇, τ)) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈,
+/// with [`rigid_body_torque_derivatives`] and [`invert_mass_matrix`].
+/// Errors when M is not positive definite or the inputs are not finite.
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias(q, qd, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
+/// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+#[inline]
+pub fn rigid_body_forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_rigid_bias_with_trig(trig, qd, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// Forward dynamics of the complete eq. (18) ([`forward_dynamics`]) and its
+/// derivatives: q̈, ∂q̈/∂q, ∂q̈/∂q̇ and ∂q̈/∂τ = M⁻¹ (then ∂q̈/∂λ_u = M⁻¹ and
+/// ∂q̈/∂Γ_k = −M⁻¹ ∂τ/∂Γ_k = M⁻¹ J_kᵀ). From the identity
+/// ID(q, q̇, FD(…), Γ, λ_u) = τ: ∂q̈/∂x = −M⁻¹ ∂τ/∂x at that q̈, with
+/// [`inverse_dynamics_derivatives`] and [`invert_mass_matrix`]. Errors when
+/// M is not positive definite or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// [`forward_dynamics_derivatives`] over precomputed sines and cosines
+/// `trig` ([`JointTrig::new`]) and parameter-only values `k`
+/// ([`Prepared::new`]).
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn forward_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
+    let mb = mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k);
+    let minv = invert_mass_matrix(&mb.mass_matrix)?;
+    let qdd = minv * (tau - mb.bias);
+    if !qdd.iter().all(|v| v.is_finite()) {
+        return ::core::result::Result::Err(SingularMassMatrix);
+    }
+    let d = inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k);
+    ::core::result::Result::Ok(ForwardDerivatives {
+        qdd,
+        dqdd_dq: -(minv * d.dtau_dq),
+        dqdd_dqd: -(minv * d.dtau_dqd),
+        minv,
+    })
+}
+/// One linearly implicit trapezoidal step (one-stage Rosenbrock, γ = ½) of
+/// length `dt` \[s\] of the state `(q, q̇)` under constant `tau`, `forces`
+/// and `lambda`, with [`forward_dynamics_derivatives`]: with
+/// `A_q = ∂q̈/∂q`, `A_v = ∂q̈/∂q̇`,
+/// `(1 − (dt/2) A_v − (dt²/4) A_q) Δv = dt q̈ + (dt²/2) A_q q̇`,
+/// `q̇' = q̇ + Δv`, `q' = q + (dt/2)(q̇ + q̇')`.
+///
+/// A-stable (a stiff decaying mode such as a sharp smooth-Coulomb law near
+/// q̇ = 0 is damped at any `dt`, where RK4 needs `dt` below 2.8 over its
+/// rate), second order, and the trapezoidal rule itself on a linear
+/// conservative system, so energy-consistent. One forward dynamics with its
+/// derivatives and one DOF × DOF LU solve per step. Errors when M or the
+/// step's matrix is singular or the inputs are not finite.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+#[inline]
+pub fn step_implicit(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    tau: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    dt: f64,
+    p: &Params,
+) -> ::core::result::Result<
+    (::nalgebra::SVector<f64, DOF>, ::nalgebra::SVector<f64, DOF>),
+    SingularMassMatrix,
+> {
+    let d = forward_dynamics_derivatives(q, qd, tau, forces, lambda, p)?;
+    let h = dt / 2.0;
+    let a = <::nalgebra::SMatrix<f64, DOF, DOF>>::identity() - d.dqdd_dqd * h
+        - d.dqdd_dq * (h * h);
+    let rhs = d.qdd * dt + d.dqdd_dq * qd * (dt * h);
+    let dv = a.lu().solve(&rhs).ok_or(SingularMassMatrix)?;
+    let qd_next = qd + dv;
+    let q_next = q + (qd + qd_next) * h;
+    if q_next.iter().chain(qd_next.iter()).all(|v| v.is_finite()) {
+        ::core::result::Result::Ok((q_next, qd_next))
+    } else {
+        ::core::result::Result::Err(SingularMassMatrix)
+    }
+}
 /// Positions of every named point \[m\], ground frame, indexed by [`Point`].
 ///
 /// Cost: 55 additions, 52 multiplications, 0 divisions, 0 square roots, 28 sin/cos.
@@ -13243,4 +13875,4617 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 74> {
         }
     }
     body(p)
+}
+/// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
+///
+/// Cost: 555 additions, 937 multiplications, 0 divisions, 0 square roots, 28 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> TorqueDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let (s7, c7) = (sin[7], cos[7]);
+        let (s8, c8) = (sin[8], cos[8]);
+        let (s9, c9) = (sin[9], cos[9]);
+        let (s10, c10) = (sin[10], cos[10]);
+        let (s11, c11) = (sin[11], cos[11]);
+        let (s12, c12) = (sin[12], cos[12]);
+        let (s13, c13) = (sin[13], cos[13]);
+        let u4 = p.l6 + p.l7;
+        let u5 = p.l8 + p.l9;
+        let u8 = p.m_motor + p.m_conn;
+        let u9 = p.l4 * p.m_motor;
+        let u10 = p.l4 * p.m_conn;
+        let u11 = u10 + 0.5 * u9;
+        let u13 = p.l6 + 0.5 * p.l7;
+        let u15 = p.l8 + 0.5 * p.l9;
+        let u16 = p.l10 * p.m_motor;
+        let u17 = p.l10 * p.m_conn;
+        let u18 = u17 + 0.5 * u16;
+        let u19 = p.l12 * p.m_motor;
+        let u20 = p.l12 * p.m_conn;
+        let u21 = u20 + 0.5 * u19;
+        let u22 = p.l14 * p.m_motor;
+        let u23 = p.l14 * p.m_conn;
+        let u24 = p.body_mass * u4;
+        let u25 = u8 + 0.028 * p.body_mass;
+        let u26 = 0.5 * p.l6 * p.m_motor + p.m_conn * u13 + 0.012208 * u24;
+        let u27 = p.body_mass * u5;
+        let u28 = u8 + 0.016 * p.body_mass;
+        let u29 = 0.5 * p.l8 * p.m_motor + p.m_conn * u15 + 0.00688 * u27;
+        let u30 = p.l14 * p.body_mass;
+        let u31 = u8 + 0.006 * p.body_mass;
+        let u32 = u23 + 0.5 * u22 + 0.006072 * u30;
+        let u33 = -u10 - 0.5 * u9;
+        let u34 = -u23 - 0.5 * u22 - 0.006072 * u30;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = p.l2 * c7;
+        let t17 = p.l2 * s7;
+        let t18 = p.l4 * c8;
+        let t19 = p.l4 * s8;
+        let t20 = p.l6 * s9;
+        let t21 = p.l6 * c9;
+        let t22 = p.l7 * s9;
+        let t23 = p.l7 * c9;
+        let t24 = p.l8 * c10;
+        let t25 = p.l8 * s10;
+        let t26 = p.l9 * c10;
+        let t27 = p.l9 * s10;
+        let t28 = p.l10 * s11;
+        let t29 = p.l10 * c11;
+        let t30 = p.l12 * c12;
+        let t31 = p.l12 * s12;
+        let t32 = s2 * u4;
+        let t33 = c2 * u4;
+        let t34 = c3 * u5;
+        let t35 = s3 * u5;
+        let t36 = s9 * u4;
+        let t37 = c9 * u4;
+        let t38 = c10 * u5;
+        let t39 = s10 * u5;
+        let t40 = c1 * u11;
+        let t41 = s1 * u11;
+        let t42 = s2 * u26;
+        let t43 = c2 * u26;
+        let t44 = c3 * u29;
+        let t45 = s3 * u29;
+        let t46 = s4 * u18;
+        let t47 = c4 * u18;
+        let t48 = c5 * u21;
+        let t49 = s5 * u21;
+        let t50 = c6 * u32;
+        let t51 = s6 * u32;
+        let t52 = c8 * u33;
+        let t53 = s8 * u33;
+        let t54 = s9 * u26;
+        let t55 = c9 * u26;
+        let t56 = c10 * u29;
+        let t57 = s10 * u29;
+        let t58 = s11 * u18;
+        let t59 = c11 * u18;
+        let t60 = c12 * u21;
+        let t61 = s12 * u21;
+        let t62 = c13 * u34;
+        let t63 = s13 * u34;
+        let t64 = qd[0] * t1;
+        let t65 = qd[0] * t0;
+        let t66 = qdd[0] * t1;
+        let t67 = qd[1] * t3;
+        let t68 = qd[1] * t2;
+        let t69 = -qdd[1] * t3;
+        let t70 = qdd[1] * t2;
+        let t71 = qd[2] * t5;
+        let t72 = qd[2] * t4;
+        let t73 = qdd[2] * t5;
+        let t74 = -qdd[2] * t4;
+        let t75 = qd[2] * t7;
+        let t76 = qd[2] * t6;
+        let t77 = qdd[2] * t7;
+        let t78 = -qdd[2] * t6;
+        let t79 = qd[3] * t9;
+        let t80 = qd[3] * t8;
+        let t81 = -qdd[3] * t9;
+        let t82 = qdd[3] * t8;
+        let t83 = qd[3] * t11;
+        let t84 = qd[3] * t10;
+        let t85 = -qdd[3] * t11;
+        let t86 = qdd[3] * t10;
+        let t87 = qd[4] * t13;
+        let t88 = qd[4] * t12;
+        let t89 = qdd[4] * t13;
+        let t90 = -qdd[4] * t12;
+        let t91 = qd[5] * t15;
+        let t92 = qd[5] * t14;
+        let t93 = -qdd[5] * t15;
+        let t94 = qdd[5] * t14;
+        let t95 = qd[7] * t17;
+        let t96 = qd[7] * t16;
+        let t97 = qdd[7] * t16;
+        let t98 = qd[8] * t19;
+        let t99 = qd[8] * t18;
+        let t100 = qdd[8] * t19;
+        let t101 = qd[9] * t21;
+        let t102 = qd[9] * t20;
+        let t103 = qdd[9] * t21;
+        let t104 = -qdd[9] * t20;
+        let t105 = qd[9] * t23;
+        let t106 = qd[9] * t22;
+        let t107 = qdd[9] * t23;
+        let t108 = -qdd[9] * t22;
+        let t109 = qd[10] * t25;
+        let t110 = qd[10] * t24;
+        let t111 = -qdd[10] * t25;
+        let t112 = qdd[10] * t24;
+        let t113 = qd[10] * t27;
+        let t114 = qd[10] * t26;
+        let t115 = -qdd[10] * t27;
+        let t116 = qdd[10] * t26;
+        let t117 = qd[11] * t29;
+        let t118 = qd[11] * t28;
+        let t119 = qdd[11] * t29;
+        let t120 = -qdd[11] * t28;
+        let t121 = qd[12] * t31;
+        let t122 = qd[12] * t30;
+        let t123 = qdd[12] * t31;
+        let t124 = -qdd[12] * t30;
+        let t125 = qd[1] * t40;
+        let t126 = qd[2] * t43;
+        let t127 = qd[2] * t42;
+        let t128 = qdd[2] * t43;
+        let t129 = qd[3] * t45;
+        let t130 = qd[3] * t44;
+        let t131 = qdd[3] * t44;
+        let t132 = qd[4] * t47;
+        let t133 = qd[4] * t46;
+        let t134 = qdd[4] * t47;
+        let t135 = qd[5] * t49;
+        let t136 = qd[5] * t48;
+        let t137 = qdd[5] * t48;
+        let t138 = qd[6] * t51;
+        let t139 = qd[6] * t50;
+        let t140 = qdd[6] * t50;
+        let t141 = qd[8] * t52;
+        let t142 = qd[9] * t55;
+        let t143 = qd[9] * t54;
+        let t144 = qdd[9] * t55;
+        let t145 = qd[10] * t57;
+        let t146 = qd[10] * t56;
+        let t147 = qdd[10] * t56;
+        let t148 = qd[11] * t59;
+        let t149 = qd[11] * t58;
+        let t150 = qdd[11] * t59;
+        let t151 = qd[12] * t61;
+        let t152 = qd[12] * t60;
+        let t153 = qdd[12] * t61;
+        let t154 = qd[13] * t63;
+        let t155 = qd[13] * t62;
+        let t156 = qdd[13] * t63;
+        let t157 = qd[0] * t65;
+        let t158 = -qd[1] * t68;
+        let t159 = qd[1] * t67;
+        let t160 = qd[2] * t72;
+        let t161 = -qd[2] * t71;
+        let t162 = qd[2] * t76;
+        let t163 = -qd[2] * t75;
+        let t164 = -qd[3] * t80;
+        let t165 = qd[3] * t79;
+        let t166 = -qd[3] * t84;
+        let t167 = qd[3] * t83;
+        let t168 = qd[4] * t88;
+        let t169 = -qd[4] * t87;
+        let t170 = -qd[5] * t92;
+        let t171 = qd[5] * t91;
+        let t172 = qd[7] * t95;
+        let t173 = qd[8] * t99;
+        let t174 = qd[9] * t102;
+        let t175 = -qd[9] * t101;
+        let t176 = qd[9] * t106;
+        let t177 = -qd[9] * t105;
+        let t178 = -qd[10] * t110;
+        let t179 = qd[10] * t109;
+        let t180 = -qd[10] * t114;
+        let t181 = qd[10] * t113;
+        let t182 = qd[11] * t118;
+        let t183 = -qd[11] * t117;
+        let t184 = qd[12] * t122;
+        let t185 = qd[12] * t121;
+        let t186 = qd[2] * t127;
+        let t187 = qd[3] * t129;
+        let t188 = qd[4] * t133;
+        let t189 = qd[5] * t135;
+        let t190 = qd[6] * t138;
+        let t191 = qd[9] * t143;
+        let t192 = qd[10] * t145;
+        let t193 = qd[11] * t149;
+        let t194 = qd[12] * t152;
+        let t195 = qd[13] * t155;
+        let t196 = -2.0 * u8 * t64;
+        let t197 = u31 * t64;
+        let t198 = 2.0 * u8 * t65;
+        let t199 = u31 * t65;
+        let t200 = -2.0 * u8 * t68;
+        let t201 = u31 * t68;
+        let t202 = u31 * t88;
+        let t203 = u31 * t91;
+        let t204 = u31 * t92;
+        let t205 = -2.0 * t0 * t139;
+        let t206 = -2.0 * u8 * t67;
+        let t207 = 2.0 * t12 * t138;
+        let t208 = -2.0 * t14 * t139;
+        let t209 = 2.0 * t51 * t64;
+        let t210 = -2.0 * t50 * t87;
+        let t211 = 2.0 * t51 * t91;
+        let t212 = 2.0 * u8 * t95;
+        let t213 = u31 * t95;
+        let t214 = 2.0 * u8 * t96;
+        let t215 = u31 * t96;
+        let t216 = 2.0 * u8 * t99;
+        let t217 = u31 * t99;
+        let t218 = u31 * t118;
+        let t219 = u31 * t121;
+        let t220 = u31 * t122;
+        let t221 = 2.0 * t16 * t155;
+        let t222 = -2.0 * u8 * t98;
+        let t223 = -2.0 * t28 * t154;
+        let t224 = 2.0 * t30 * t155;
+        let t225 = -2.0 * t63 * t95;
+        let t226 = 2.0 * t62 * t117;
+        let t227 = -2.0 * t63 * t121;
+        let t228 = 2.0 * t32 * t138;
+        let t229 = -2.0 * t34 * t138;
+        let t230 = -2.0 * t36 * t154;
+        let t231 = 2.0 * t38 * t154;
+        let t232 = t66 + t157;
+        let t233 = qdd[0] * t0 - qd[0] * t64;
+        let t234 = t69 + t158;
+        let t235 = t70 - t159;
+        let t236 = t90 + t169;
+        let t237 = t93 + t170;
+        let t238 = qdd[7] * t17 + qd[7] * t96;
+        let t239 = -t97 + t172;
+        let t240 = qdd[8] * t18 - qd[8] * t98;
+        let t241 = t120 + t183;
+        let t242 = -qdd[2] * t42 - qd[2] * t126;
+        let t243 = -qdd[3] * t45 - qd[3] * t130;
+        let t244 = -qdd[4] * t46 - qd[4] * t132;
+        let t245 = -qdd[5] * t49 - qd[5] * t136;
+        let t246 = -qdd[6] * t51 - qd[6] * t139;
+        let t247 = -qdd[9] * t54 - qd[9] * t142;
+        let t248 = -qdd[10] * t57 - qd[10] * t146;
+        let t249 = -qdd[11] * t58 - qd[11] * t148;
+        let t250 = -qdd[12] * t60 + qd[12] * t151;
+        let t251 = -qdd[13] * t62 + qd[13] * t154;
+        let t252 = -2.0 * t76 - 2.0 * t72;
+        let t253 = -2.0 * t84 - 2.0 * t80;
+        let t254 = t206 - 2.0 * u31 * t67;
+        let t255 = -2.0 * t75 - 2.0 * t71;
+        let t256 = -2.0 * t83 - 2.0 * t79;
+        let t257 = -2.0 * u8 * t87 - 2.0 * u31 * t87;
+        let t258 = -2.0 * t2 * t138 + 2.0 * t3 * t139;
+        let t259 = -2.0 * t50 * t67 + 2.0 * t51 * t68;
+        let t260 = -2.0 * t106 - 2.0 * t102;
+        let t261 = -2.0 * t114 - 2.0 * t110;
+        let t262 = t222 - 2.0 * u31 * t98;
+        let t263 = -2.0 * t105 - 2.0 * t101;
+        let t264 = -2.0 * t113 - 2.0 * t109;
+        let t265 = -2.0 * u8 * t117 - 2.0 * u31 * t117;
+        let t266 = -(-2.0 * t18 * t154 + 2.0 * t19 * t155);
+        let t267 = -(-2.0 * t62 * t98 + 2.0 * t63 * t99);
+        let t268 = -t66 - t157;
+        let t269 = -t70 + t159;
+        let t270 = -t140 + t190;
+        let t271 = -t89 + t168;
+        let t272 = t97 - t172;
+        let t273 = t123 + t184;
+        let t274 = -t100 - t173;
+        let t275 = -t119 + t182;
+        let t276 = t156 + t195;
+        let t277 = u8 * t233;
+        let t278 = 9.81 + t235;
+        let t279 = u8 * t238;
+        let t280 = 9.81 + t240;
+        let t281 = u25 * t238;
+        let t282 = t198 + 2.0 * t199;
+        let t283 = u8 * t252;
+        let t284 = u31 * t252;
+        let t285 = u8 * t253;
+        let t286 = u31 * t253;
+        let t287 = -2.0 * u8 * t88 - 2.0 * t202;
+        let t288 = -2.0 * t135 - 2.0 * t203;
+        let t289 = -2.0 * t136 - 2.0 * t204;
+        let t290 = t206 + t254;
+        let t291 = u8 * t255;
+        let t292 = u8 * t256;
+        let t293 = -2.0 * t132 + t257;
+        let t294 = -2.0 * t48 * t68 - 2.0 * t14 * t201;
+        let t295 = 2.0 * t49 * t88 + 2.0 * t15 * t202;
+        let t296 = -2.0 * t14 * t203 + 2.0 * t15 * t204;
+        let t297 = t50 * t255;
+        let t298 = t50 * t256;
+        let t299 = t214 + 2.0 * t215;
+        let t300 = u8 * t260;
+        let t301 = u31 * t260;
+        let t302 = u8 * t261;
+        let t303 = u31 * t261;
+        let t304 = -2.0 * u8 * t118 - 2.0 * t218;
+        let t305 = 2.0 * t151 + 2.0 * t219;
+        let t306 = -2.0 * t152 - 2.0 * t220;
+        let t307 = t222 + t262;
+        let t308 = u8 * t263;
+        let t309 = u8 * t264;
+        let t310 = -2.0 * t148 + t265;
+        let t311 = -(2.0 * t60 * t99 + 2.0 * t30 * t217);
+        let t312 = -(-2.0 * t61 * t118 - 2.0 * t31 * t218);
+        let t313 = -(2.0 * t30 * t219 - 2.0 * t31 * t220);
+        let t314 = -t62 * t263;
+        let t315 = -t62 * t264;
+        let t316 = t69 + t158 + t233;
+        let t317 = t100 + t173 + t239;
+        let t318 = u31 * t233;
+        let t319 = u8 * t268;
+        let t320 = u31 * t268;
+        let t321 = u31 * t269;
+        let t322 = u8 * t269;
+        let t323 = t74 + t78 + t163 + t161;
+        let t324 = -t86 - t82 + t167 + t165;
+        let t325 = u31 * t236;
+        let t326 = u31 * (-t94 + t171);
+        let t327 = u31 * t237;
+        let t328 = t0 * t270;
+        let t329 = u8 * t234;
+        let t330 = -t77 - t73 + t162 + t160;
+        let t331 = t81 + t85 + t166 + t164;
+        let t332 = -t32 * t246;
+        let t333 = t34 * t246;
+        let t334 = -t12 * t246;
+        let t335 = t14 * t270;
+        let t336 = -t51 * t268;
+        let t337 = t50 * t271;
+        let t338 = -t51 * t237;
+        let t339 = u8 * t272;
+        let t340 = u31 * t272;
+        let t341 = u31 * t238;
+        let t342 = u31 * t240;
+        let t343 = u8 * t240;
+        let t344 = t104 + t108 + t177 + t175;
+        let t345 = -t116 - t112 + t181 + t179;
+        let t346 = u31 * t241;
+        let t347 = u31 * (t124 + t185);
+        let t348 = u31 * t273;
+        let t349 = -t16 * t251;
+        let t350 = u8 * t274;
+        let t351 = -t107 - t103 + t176 + t174;
+        let t352 = t111 + t115 + t180 + t178;
+        let t353 = -t36 * t276;
+        let t354 = t38 * t276;
+        let t355 = -t28 * t276;
+        let t356 = -t30 * t251;
+        let t357 = -t63 * t238;
+        let t358 = -t62 * t275;
+        let t359 = -t63 * t273;
+        let t360 = t198 + t282;
+        let t361 = t283 + t284;
+        let t362 = t285 + t286;
+        let t363 = -2.0 * t133 + t287;
+        let t364 = -2.0 * u28 * t67 + t290;
+        let t365 = t291 + u31 * t255;
+        let t366 = t292 + u31 * t256;
+        let t367 = t2 * t293;
+        let t368 = -t3 * t288;
+        let t369 = 2.0 * t46 * t67 - t12 * t254;
+        let t370 = t13 * t289;
+        let t371 = t214 + t299;
+        let t372 = t300 + t301;
+        let t373 = t302 + t303;
+        let t374 = -2.0 * t149 + t304;
+        let t375 = -2.0 * u28 * t98 + t307;
+        let t376 = t308 + u31 * t263;
+        let t377 = t309 + u31 * t264;
+        let t378 = t18 * t310;
+        let t379 = t19 * t305;
+        let t380 = 2.0 * t58 * t98 - t28 * t262;
+        let t381 = t29 * t306;
+        let t382 = t77 + t73 - t162 - t160 + t232;
+        let t383 = t78 + t74 + t163 + t161 + t235;
+        let t384 = t94 - t171 + t316;
+        let t385 = t107 + t103 - t176 - t174 + t238;
+        let t386 = t108 + t104 + t177 + t175 + t240;
+        let t387 = t124 + t185 + t317;
+        let t388 = u8 * t316;
+        let t389 = u8 * t317;
+        let t390 = t33 * t289;
+        let t391 = -2.0 * t48 * t64 - 2.0 * t49 * t65 - 2.0 * t15 * t199
+            - 2.0 * t14 * t197;
+        let t392 = t37 * t306;
+        let t393 = t277 + t318;
+        let t394 = u8 * t323;
+        let t395 = u31 * t323;
+        let t396 = u8 * t324;
+        let t397 = u31 * t324;
+        let t398 = u8 * t236 + t325;
+        let t399 = -t137 + t189 + t326;
+        let t400 = t245 + t327;
+        let t401 = t329 + u31 * t234;
+        let t402 = u8 * t330;
+        let t403 = u8 * t331;
+        let t404 = u8 * t271 + u31 * t271;
+        let t405 = -t3 * t270 + t2 * t246;
+        let t406 = -t51 * t269 + t50 * t234;
+        let t407 = t50 * t330;
+        let t408 = t50 * t331;
+        let t409 = t339 + t340;
+        let t410 = u8 * t344;
+        let t411 = u31 * t344;
+        let t412 = u8 * t345;
+        let t413 = u31 * t345;
+        let t414 = u8 * t241 + t346;
+        let t415 = t250 + t347;
+        let t416 = t153 + t194 + t348;
+        let t417 = t350 + u31 * t274;
+        let t418 = u8 * t351;
+        let t419 = u8 * t352;
+        let t420 = u8 * t275 + u31 * t275;
+        let t421 = -(-t19 * t251 - t18 * t276);
+        let t422 = -(t63 * t240 + t62 * t274);
+        let t423 = -t62 * t351;
+        let t424 = -t62 * t352;
+        let t425 = -t35 * t289;
+        let t426 = -t39 * t306;
+        let t427 = -(2.0 * t60 * t95 + 2.0 * t61 * t96 + 2.0 * t31 * t215
+            + 2.0 * t30 * t213);
+        let t428 = 2.0 * u28 * t65 + t360;
+        let t429 = t283 + t361;
+        let t430 = t285 + t362;
+        let t431 = t1 * t363;
+        let t432 = -(-t0 * t288 - t1 * t289);
+        let t433 = t291 + t365;
+        let t434 = t292 + t366;
+        let t435 = 2.0 * t47 * t65 + t13 * t282;
+        let t436 = -t12 * t257 + t13 * t287;
+        let t437 = -t49 * t252 - t15 * t284;
+        let t438 = -t49 * t253 - t15 * t286;
+        let t439 = 2.0 * u28 * t96 + t371;
+        let t440 = t300 + t372;
+        let t441 = t302 + t373;
+        let t442 = t17 * t374;
+        let t443 = -t16 * t305 + t17 * t306;
+        let t444 = t308 + t376;
+        let t445 = t309 + t377;
+        let t446 = 2.0 * t59 * t96 + t29 * t299;
+        let t447 = -t28 * t265 + t29 * t304;
+        let t448 = -(t61 * t260 + t31 * t301);
+        let t449 = -(t61 * t261 + t31 * t303);
+        let t450 = t85 + t81 + t166 + t164 + t382;
+        let t451 = t115 + t111 + t180 + t178 + t385;
+        let t452 = 9.81 + t383;
+        let t453 = 9.81 + t86 + t82 - t167 - t165 + t383;
+        let t454 = 9.81 + t386;
+        let t455 = 9.81 + t116 + t112 - t181 - t179 + t386;
+        let t456 = t277 + t393;
+        let t457 = t394 + t395;
+        let t458 = t396 + t397;
+        let t459 = t244 + t398;
+        let t460 = t329 + t401;
+        let t461 = t402 + u31 * t330;
+        let t462 = t403 + u31 * t331;
+        let t463 = -t134 + t188 + t404;
+        let t464 = -t3 * t400;
+        let t465 = t33 * t399;
+        let t466 = -t35 * t399;
+        let t467 = t13 * t399;
+        let t468 = t48 * t269 + t14 * t321;
+        let t469 = -t49 * t236 - t15 * t325;
+        let t470 = t339 + t409;
+        let t471 = t410 + t411;
+        let t472 = t412 + t413;
+        let t473 = t249 + t414;
+        let t474 = t350 + t417;
+        let t475 = t418 + u31 * t351;
+        let t476 = t419 + u31 * t352;
+        let t477 = -t150 + t193 + t420;
+        let t478 = t19 * t416;
+        let t479 = t37 * t415;
+        let t480 = -t39 * t415;
+        let t481 = t29 * t415;
+        let t482 = -(t60 * t240 + t30 * t342);
+        let t483 = -(t61 * t241 + t31 * t346);
+        let t484 = t196 + t196 - 2.0 * u25 * t64 - 2.0 * u28 * t64 - 2.0 * t197;
+        let t485 = t200 + t200 - 2.0 * u25 * t68 - 2.0 * u28 * t68 - 2.0 * t201;
+        let t486 = -(2.0 * t44 * t67 - t34 * t290);
+        let t487 = t212 + t212 + 2.0 * u25 * t95 + 2.0 * u28 * t95 + 2.0 * t213;
+        let t488 = t216 + t216 + 2.0 * u25 * t99 + 2.0 * u28 * t99 + 2.0 * t217;
+        let t489 = -(2.0 * t56 * t98 - t38 * t307);
+        let t490 = u28 * t252 + t429;
+        let t491 = -2.0 * t130 + t430;
+        let t492 = u28 * t255 + t433;
+        let t493 = -2.0 * t129 + t434;
+        let t494 = u28 * t260 + t440;
+        let t495 = -2.0 * t146 + t441;
+        let t496 = u28 * t263 + t444;
+        let t497 = -2.0 * t145 + t445;
+        let t498 = t89 - t168 + t450;
+        let t499 = t119 - t182 + t451;
+        let t500 = t90 + t169 + t453;
+        let t501 = t246 + u31 * t384;
+        let t502 = t120 + t183 + t455;
+        let t503 = -t156 - t195 + u31 * t387;
+        let t504 = 2.0 * t42 * t67 - t32 * t364;
+        let t505 = -t32 * t293 + t33 * t363;
+        let t506 = 2.0 * t54 * t98 - t36 * t375;
+        let t507 = -t36 * t310 + t37 * t374;
+        let t508 = u28 * t233 + t456;
+        let t509 = t394 + t457;
+        let t510 = t396 + t458;
+        let t511 = t1 * t459;
+        let t512 = -(-t1 * t399 - t0 * t400);
+        let t513 = u28 * t234 + t460;
+        let t514 = t402 + t461;
+        let t515 = t403 + t462;
+        let t516 = t2 * t463;
+        let t517 = t47 * t233 + t13 * t393;
+        let t518 = -t46 * t234 - t12 * t401;
+        let t519 = -t49 * t233 + t48 * t268 - t15 * t318 + t14 * t320;
+        let t520 = -t49 * t323 - t15 * t395;
+        let t521 = -t49 * t324 - t15 * t397;
+        let t522 = u28 * t272 + t470;
+        let t523 = t410 + t471;
+        let t524 = t412 + t472;
+        let t525 = t17 * t473;
+        let t526 = t17 * t415 - t16 * t416;
+        let t527 = u28 * t274 + t474;
+        let t528 = t418 + t475;
+        let t529 = t419 + t476;
+        let t530 = t18 * t477;
+        let t531 = t59 * t272 + t29 * t409;
+        let t532 = -t58 * t274 - t28 * t417;
+        let t533 = -(t61 * t272 + t60 * t238 + t31 * t340 + t30 * t341);
+        let t534 = -(t61 * t344 + t31 * t411);
+        let t535 = -(t61 * t345 + t31 * t413);
+        let t536 = -(2.0 * t45 * t65 + t35 * t360);
+        let t537 = -(-t34 * t293 + t35 * t363);
+        let t538 = -(2.0 * t57 * t96 + t39 * t371);
+        let t539 = -(-t38 * t310 + t39 * t374);
+        let t540 = t1 * t491;
+        let t541 = t2 * t493;
+        let t542 = t17 * t495;
+        let t543 = t18 * t497;
+        let t544 = 2.0 * t43 * t65 + t33 * t428;
+        let t545 = t47 * t252 - t46 * t255 - t12 * t365 + t13 * t361;
+        let t546 = t47 * t253 - t46 * t256 - t12 * t366 + t13 * t362;
+        let t547 = 2.0 * t55 * t96 + t37 * t439;
+        let t548 = t59 * t260 - t58 * t263 - t28 * t376 + t29 * t372;
+        let t549 = t59 * t261 - t58 * t264 - t28 * t377 + t29 * t373;
+        let t550 = t320 + t319 + t319 + u25 * t268 + u28 * t268;
+        let t551 = t321 + t322 + t322 + u25 * t269 + u28 * t269;
+        let t552 = u28 * t323 + t509;
+        let t553 = -t131 + t187 + t510;
+        let t554 = u28 * t330 + t514;
+        let t555 = t243 + t515;
+        let t556 = -t32 * t463 + t33 * t459;
+        let t557 = -(t45 * t233 + t35 * t456);
+        let t558 = -(-t44 * t234 - t34 * t460);
+        let t559 = -(-t34 * t463 + t35 * t459);
+        let t560 = t341 + t279 + t279 + t281 + u28 * t238;
+        let t561 = t342 + t343 + t343 + u25 * t240 + u28 * t240;
+        let t562 = u28 * t344 + t523;
+        let t563 = -t147 + t192 + t524;
+        let t564 = u28 * t351 + t528;
+        let t565 = t248 + t529;
+        let t566 = -t36 * t477 + t37 * t473;
+        let t567 = -(t57 * t272 + t39 * t470);
+        let t568 = -(-t56 * t274 - t38 * t474);
+        let t569 = -(-t38 * t477 + t39 * t473);
+        let t570 = t0 * (-2.0 * t125 + t485);
+        let t571 = 2.0 * t41 * t64 - t3 * t484;
+        let t572 = t2 * (-2.0 * u25 * t67 + t364) - t3 * t485;
+        let t573 = -(t35 * t430 - t34 * t434);
+        let t574 = -t16 * (-2.0 * t141 + t488);
+        let t575 = -(2.0 * t53 * t95 - t19 * t487);
+        let t576 = -(-t18 * (-2.0 * u25 * t98 + t375) - t19 * t488);
+        let t577 = -(t39 * t441 - t38 * t445);
+        let t578 = t1 * (-2.0 * t127 + t490);
+        let t579 = t2 * (-2.0 * t126 + t492);
+        let t580 = t17 * (-2.0 * t143 + t494);
+        let t581 = t18 * (-2.0 * t142 + t496);
+        let t582 = u31 * (t93 + t170 + t498);
+        let t583 = u31 * (-t123 - t184 + t499);
+        let t584 = t33 * t490 - t32 * t492;
+        let t585 = t33 * t491 - t32 * t493;
+        let t586 = t37 * t494 - t36 * t496;
+        let t587 = t37 * t495 - t36 * t497;
+        let t588 = t1 * t553;
+        let t589 = t2 * t555;
+        let t590 = t43 * t233 + t33 * t508;
+        let t591 = -t42 * t234 - t32 * t513;
+        let t592 = -t46 * t330 + t47 * t323 - t12 * t461 + t13 * t457;
+        let t593 = -t46 * t331 + t47 * t324 - t12 * t462 + t13 * t458;
+        let t594 = -t50 * t384 - t51 * t500;
+        let t595 = t17 * t563;
+        let t596 = t18 * t565;
+        let t597 = t55 * t272 + t37 * t522;
+        let t598 = -t54 * t274 - t36 * t527;
+        let t599 = -t58 * t351 + t59 * t344 - t28 * t475 + t29 * t471;
+        let t600 = -t58 * t352 + t59 * t345 - t28 * t476 + t29 * t472;
+        let t601 = -(t62 * t387 - t63 * t502);
+        let t602 = -t1 * (t198 + 2.0 * u25 * t65 + t428) - t0 * (t196 + t484);
+        let t603 = -t602;
+        let t604 = -(t45 * t252 - t44 * t255 - t34 * t433 + t35 * t429);
+        let t605 = t17 * (t214 + 2.0 * u25 * t96 + t439) - t16 * (t212 + t487);
+        let t606 = -(t57 * t260 - t56 * t263 - t38 * t444 + t39 * t440);
+        let t607 = -t153 - t194 + u8 * t499 + t583;
+        let t608 = t251 + u8 * t502 + u31 * t502;
+        let t609 = t250 + t389 + t389 + u25 * t317 + u28 * t317 + t503;
+        let t610 = t245 + u8 * t498 + t582;
+        let t611 = t140 - t190 + u8 * t500 + u31 * t500;
+        let t612 = t137 - t189 + t388 + t388 + u25 * t316 + u28 * t316 + t501;
+        let t613 = t0 * (qd[1] * qd[1] * t41 - qdd[1] * t40 + t551);
+        let t614 = t1 * (t242 + t552);
+        let t615 = -t41 * t268 - t3 * t550;
+        let t616 = t2 * (-t128 + t186 + t554);
+        let t617 = -t32 * t555 + t33 * t553;
+        let t618 = -(-t44 * t330 + t45 * t323 - t34 * t514 + t35 * t509);
+        let t619 = -t16 * (-qdd[8] * t52 + qd[8] * qd[8] * t53 + t561);
+        let t620 = t17 * (t247 + t562);
+        let t621 = -(t53 * t238 - t19 * t560);
+        let t622 = t18 * (-t144 + t191 + t564);
+        let t623 = -t36 * t565 + t37 * t563;
+        let t624 = -(-t56 * t351 + t57 * t344 - t38 * t528 + t39 * t523);
+        let t625 = t150 - t193 + u8 * t451 + t607;
+        let t626 = t249 + u8 * t455 + t608;
+        let t627 = t134 - t188 + u8 * t450 + t610;
+        let t628 = t244 + u8 * t453 + t611;
+        let t629 = -(t31 * t347 - t61 * t317 + t30 * t348 + t60 * t499 - t31 * t503
+            + t30 * t583);
+        let t630 = t248 + u28 * t385 + t625;
+        let t631 = t147 - t192 + u28 * t454 + t626;
+        let t632 = t243 + u28 * t382 + t627;
+        let t633 = t131 - t187 + u28 * t452 + t628;
+        let t634 = -t1 * (-qdd[1] * t41 - qd[1] * t125 + t277 + t612);
+        let t635 = -t49 * t316 + t14 * t327 - t48 * t498 - t15 * t501
+            - (t15 * t326 + t14 * t582);
+        let t636 = -t17 * (-qdd[8] * t53 - qd[8] * t141 + u8 * t239 + t609);
+        let t637 = t13 * t398 - t47 * t453 - t46 * t450 - t12 * t610
+            - (t12 * t404 + t13 * t611);
+        let t638 = t29 * t414 - t59 * t455 - t58 * t451 - t28 * t607
+            - (t28 * t420 + t29 * t608);
+        let t639 = -(t44 * t382 + t45 * t452 + t35 * t510 + t34 * t627
+            - (t34 * t515 - t35 * t628));
+        let t640 = -(t56 * t385 + t57 * t454 + t39 * t524 + t38 * t625
+            - (t38 * t529 - t39 * t626));
+        let t641 = t1 * (t277 + u25 * t233 + t508)
+            + t0 * (t128 - t186 + u8 * t232 + u25 * t232 + t632);
+        let t642 = -9.81 * t41 - t40 * t233 + t2 * (u25 * t234 + t513)
+            - t3 * (t242 + u25 * t278 + t633);
+        let t643 = -t42 * t232 - t43 * t278 + t33 * t552 - t32 * t632
+            - (t32 * t554 + t33 * t633);
+        let t644 = t17 * (t339 + u25 * t272 + t522)
+            + t16 * (t144 - t191 + t279 + t281 + t630);
+        let t645 = -(t18 * (u25 * t274 + t527) - t19 * (t247 + u25 * t280 + t631));
+        let t646 = -t54 * t238 - t55 * t280 + t37 * t562 - t36 * t630
+            - (t36 * t564 + t37 * t631);
+        let t647 = -(-(t0 * (t319 + t550) + t634) - t641);
+        let t648 = -(t3 * t551 + t2 * t612) + t642;
+        let t649 = -(t16 * (t279 + t560) + t636) + t644;
+        let t650 = -(-9.81 * t53 + t52 * t239 - (t19 * t561 + t18 * t609) + t645);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t647;
+                m[(0, 1)] = t613;
+                m[(0, 2)] = t614;
+                m[(0, 3)] = t588;
+                m[(0, 4)] = t511;
+                m[(0, 5)] = t512;
+                m[(0, 6)] = t328;
+                m[(1, 0)] = t615;
+                m[(1, 1)] = t648;
+                m[(1, 2)] = t616;
+                m[(1, 3)] = t589;
+                m[(1, 4)] = t516;
+                m[(1, 5)] = t464;
+                m[(1, 6)] = t405;
+                m[(2, 0)] = t590;
+                m[(2, 1)] = t591;
+                m[(2, 2)] = t643;
+                m[(2, 3)] = t617;
+                m[(2, 4)] = t556;
+                m[(2, 5)] = t465;
+                m[(2, 6)] = t332;
+                m[(3, 0)] = t557;
+                m[(3, 1)] = t558;
+                m[(3, 2)] = t618;
+                m[(3, 3)] = t639;
+                m[(3, 4)] = t559;
+                m[(3, 5)] = t466;
+                m[(3, 6)] = t333;
+                m[(4, 0)] = t517;
+                m[(4, 1)] = t518;
+                m[(4, 2)] = t592;
+                m[(4, 3)] = t593;
+                m[(4, 4)] = t637;
+                m[(4, 5)] = t467;
+                m[(4, 6)] = t334;
+                m[(5, 0)] = t519;
+                m[(5, 1)] = t468;
+                m[(5, 2)] = t520;
+                m[(5, 3)] = t521;
+                m[(5, 4)] = t469;
+                m[(5, 5)] = t635;
+                m[(5, 6)] = t335;
+                m[(6, 0)] = t336;
+                m[(6, 1)] = t406;
+                m[(6, 2)] = t407;
+                m[(6, 3)] = t408;
+                m[(6, 4)] = t337;
+                m[(6, 5)] = t338;
+                m[(6, 6)] = t594;
+                m[(7, 7)] = t649;
+                m[(7, 8)] = t619;
+                m[(7, 9)] = t620;
+                m[(7, 10)] = t595;
+                m[(7, 11)] = t525;
+                m[(7, 12)] = t526;
+                m[(7, 13)] = t349;
+                m[(8, 7)] = t621;
+                m[(8, 8)] = t650;
+                m[(8, 9)] = t622;
+                m[(8, 10)] = t596;
+                m[(8, 11)] = t530;
+                m[(8, 12)] = t478;
+                m[(8, 13)] = t421;
+                m[(9, 7)] = t597;
+                m[(9, 8)] = t598;
+                m[(9, 9)] = t646;
+                m[(9, 10)] = t623;
+                m[(9, 11)] = t566;
+                m[(9, 12)] = t479;
+                m[(9, 13)] = t353;
+                m[(10, 7)] = t567;
+                m[(10, 8)] = t568;
+                m[(10, 9)] = t624;
+                m[(10, 10)] = t640;
+                m[(10, 11)] = t569;
+                m[(10, 12)] = t480;
+                m[(10, 13)] = t354;
+                m[(11, 7)] = t531;
+                m[(11, 8)] = t532;
+                m[(11, 9)] = t599;
+                m[(11, 10)] = t600;
+                m[(11, 11)] = t638;
+                m[(11, 12)] = t481;
+                m[(11, 13)] = t355;
+                m[(12, 7)] = t533;
+                m[(12, 8)] = t482;
+                m[(12, 9)] = t534;
+                m[(12, 10)] = t535;
+                m[(12, 11)] = t483;
+                m[(12, 12)] = t629;
+                m[(12, 13)] = t356;
+                m[(13, 7)] = t357;
+                m[(13, 8)] = t422;
+                m[(13, 9)] = t423;
+                m[(13, 10)] = t424;
+                m[(13, 11)] = t358;
+                m[(13, 12)] = t359;
+                m[(13, 13)] = t601;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t603;
+                m[(0, 1)] = t570;
+                m[(0, 2)] = t578;
+                m[(0, 3)] = t540;
+                m[(0, 4)] = t431;
+                m[(0, 5)] = t432;
+                m[(0, 6)] = t205;
+                m[(1, 0)] = t571;
+                m[(1, 1)] = t572;
+                m[(1, 2)] = t579;
+                m[(1, 3)] = t541;
+                m[(1, 4)] = t367;
+                m[(1, 5)] = t368;
+                m[(1, 6)] = t258;
+                m[(2, 0)] = t544;
+                m[(2, 1)] = t504;
+                m[(2, 2)] = t584;
+                m[(2, 3)] = t585;
+                m[(2, 4)] = t505;
+                m[(2, 5)] = t390;
+                m[(2, 6)] = t228;
+                m[(3, 0)] = t536;
+                m[(3, 1)] = t486;
+                m[(3, 2)] = t604;
+                m[(3, 3)] = t573;
+                m[(3, 4)] = t537;
+                m[(3, 5)] = t425;
+                m[(3, 6)] = t229;
+                m[(4, 0)] = t435;
+                m[(4, 1)] = t369;
+                m[(4, 2)] = t545;
+                m[(4, 3)] = t546;
+                m[(4, 4)] = t436;
+                m[(4, 5)] = t370;
+                m[(4, 6)] = t207;
+                m[(5, 0)] = t391;
+                m[(5, 1)] = t294;
+                m[(5, 2)] = t437;
+                m[(5, 3)] = t438;
+                m[(5, 4)] = t295;
+                m[(5, 5)] = t296;
+                m[(5, 6)] = t208;
+                m[(6, 0)] = t209;
+                m[(6, 1)] = t259;
+                m[(6, 2)] = t297;
+                m[(6, 3)] = t298;
+                m[(6, 4)] = t210;
+                m[(6, 5)] = t211;
+                m[(7, 7)] = t605;
+                m[(7, 8)] = t574;
+                m[(7, 9)] = t580;
+                m[(7, 10)] = t542;
+                m[(7, 11)] = t442;
+                m[(7, 12)] = t443;
+                m[(7, 13)] = t221;
+                m[(8, 7)] = t575;
+                m[(8, 8)] = t576;
+                m[(8, 9)] = t581;
+                m[(8, 10)] = t543;
+                m[(8, 11)] = t378;
+                m[(8, 12)] = t379;
+                m[(8, 13)] = t266;
+                m[(9, 7)] = t547;
+                m[(9, 8)] = t506;
+                m[(9, 9)] = t586;
+                m[(9, 10)] = t587;
+                m[(9, 11)] = t507;
+                m[(9, 12)] = t392;
+                m[(9, 13)] = t230;
+                m[(10, 7)] = t538;
+                m[(10, 8)] = t489;
+                m[(10, 9)] = t606;
+                m[(10, 10)] = t577;
+                m[(10, 11)] = t539;
+                m[(10, 12)] = t426;
+                m[(10, 13)] = t231;
+                m[(11, 7)] = t446;
+                m[(11, 8)] = t380;
+                m[(11, 9)] = t548;
+                m[(11, 10)] = t549;
+                m[(11, 11)] = t447;
+                m[(11, 12)] = t381;
+                m[(11, 13)] = t223;
+                m[(12, 7)] = t427;
+                m[(12, 8)] = t311;
+                m[(12, 9)] = t448;
+                m[(12, 10)] = t449;
+                m[(12, 11)] = t312;
+                m[(12, 12)] = t313;
+                m[(12, 13)] = t224;
+                m[(13, 7)] = t225;
+                m[(13, 8)] = t267;
+                m[(13, 9)] = t314;
+                m[(13, 10)] = t315;
+                m[(13, 11)] = t226;
+                m[(13, 12)] = t227;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> TorqueDerivatives {
+            body(q, qd, qdd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, p) };
+        }
+    }
+    body(q, qd, qdd, p)
+}
+/// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// Cost: 535 additions, 905 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn rigid_body_torque_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> TorqueDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> TorqueDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let (s7, c7) = (trig.sin[7], trig.cos[7]);
+        let (s8, c8) = (trig.sin[8], trig.cos[8]);
+        let (s9, c9) = (trig.sin[9], trig.cos[9]);
+        let (s10, c10) = (trig.sin[10], trig.cos[10]);
+        let (s11, c11) = (trig.sin[11], trig.cos[11]);
+        let (s12, c12) = (trig.sin[12], trig.cos[12]);
+        let (s13, c13) = (trig.sin[13], trig.cos[13]);
+        let p = &k.params;
+        let h = &k.h;
+        let t0 = c0 * p.l2;
+        let t1 = s0 * p.l2;
+        let t2 = c1 * p.l4;
+        let t3 = s1 * p.l4;
+        let t4 = s2 * p.l6;
+        let t5 = c2 * p.l6;
+        let t6 = s2 * p.l7;
+        let t7 = c2 * p.l7;
+        let t8 = c3 * p.l8;
+        let t9 = s3 * p.l8;
+        let t10 = c3 * p.l9;
+        let t11 = s3 * p.l9;
+        let t12 = s4 * p.l10;
+        let t13 = c4 * p.l10;
+        let t14 = c5 * p.l12;
+        let t15 = s5 * p.l12;
+        let t16 = p.l2 * c7;
+        let t17 = p.l2 * s7;
+        let t18 = p.l4 * c8;
+        let t19 = p.l4 * s8;
+        let t20 = p.l6 * s9;
+        let t21 = p.l6 * c9;
+        let t22 = p.l7 * s9;
+        let t23 = p.l7 * c9;
+        let t24 = p.l8 * c10;
+        let t25 = p.l8 * s10;
+        let t26 = p.l9 * c10;
+        let t27 = p.l9 * s10;
+        let t28 = p.l10 * s11;
+        let t29 = p.l10 * c11;
+        let t30 = p.l12 * c12;
+        let t31 = p.l12 * s12;
+        let t32 = s2 * h[4];
+        let t33 = c2 * h[4];
+        let t34 = c3 * h[5];
+        let t35 = s3 * h[5];
+        let t36 = s9 * h[4];
+        let t37 = c9 * h[4];
+        let t38 = c10 * h[5];
+        let t39 = s10 * h[5];
+        let t40 = c1 * h[7];
+        let t41 = s1 * h[7];
+        let t42 = s2 * h[11];
+        let t43 = c2 * h[11];
+        let t44 = c3 * h[13];
+        let t45 = s3 * h[13];
+        let t46 = s4 * h[8];
+        let t47 = c4 * h[8];
+        let t48 = c5 * h[9];
+        let t49 = s5 * h[9];
+        let t50 = c6 * h[15];
+        let t51 = s6 * h[15];
+        let t52 = c8 * h[16];
+        let t53 = s8 * h[16];
+        let t54 = s9 * h[11];
+        let t55 = c9 * h[11];
+        let t56 = c10 * h[13];
+        let t57 = s10 * h[13];
+        let t58 = s11 * h[8];
+        let t59 = c11 * h[8];
+        let t60 = c12 * h[9];
+        let t61 = s12 * h[9];
+        let t62 = c13 * h[17];
+        let t63 = s13 * h[17];
+        let t64 = qd[0] * t1;
+        let t65 = qd[0] * t0;
+        let t66 = qdd[0] * t1;
+        let t67 = qd[1] * t3;
+        let t68 = qd[1] * t2;
+        let t69 = -qdd[1] * t3;
+        let t70 = qdd[1] * t2;
+        let t71 = qd[2] * t5;
+        let t72 = qd[2] * t4;
+        let t73 = qdd[2] * t5;
+        let t74 = -qdd[2] * t4;
+        let t75 = qd[2] * t7;
+        let t76 = qd[2] * t6;
+        let t77 = qdd[2] * t7;
+        let t78 = -qdd[2] * t6;
+        let t79 = qd[3] * t9;
+        let t80 = qd[3] * t8;
+        let t81 = -qdd[3] * t9;
+        let t82 = qdd[3] * t8;
+        let t83 = qd[3] * t11;
+        let t84 = qd[3] * t10;
+        let t85 = -qdd[3] * t11;
+        let t86 = qdd[3] * t10;
+        let t87 = qd[4] * t13;
+        let t88 = qd[4] * t12;
+        let t89 = qdd[4] * t13;
+        let t90 = -qdd[4] * t12;
+        let t91 = qd[5] * t15;
+        let t92 = qd[5] * t14;
+        let t93 = -qdd[5] * t15;
+        let t94 = qdd[5] * t14;
+        let t95 = qd[7] * t17;
+        let t96 = qd[7] * t16;
+        let t97 = qdd[7] * t16;
+        let t98 = qd[8] * t19;
+        let t99 = qd[8] * t18;
+        let t100 = qdd[8] * t19;
+        let t101 = qd[9] * t21;
+        let t102 = qd[9] * t20;
+        let t103 = qdd[9] * t21;
+        let t104 = -qdd[9] * t20;
+        let t105 = qd[9] * t23;
+        let t106 = qd[9] * t22;
+        let t107 = qdd[9] * t23;
+        let t108 = -qdd[9] * t22;
+        let t109 = qd[10] * t25;
+        let t110 = qd[10] * t24;
+        let t111 = -qdd[10] * t25;
+        let t112 = qdd[10] * t24;
+        let t113 = qd[10] * t27;
+        let t114 = qd[10] * t26;
+        let t115 = -qdd[10] * t27;
+        let t116 = qdd[10] * t26;
+        let t117 = qd[11] * t29;
+        let t118 = qd[11] * t28;
+        let t119 = qdd[11] * t29;
+        let t120 = -qdd[11] * t28;
+        let t121 = qd[12] * t31;
+        let t122 = qd[12] * t30;
+        let t123 = qdd[12] * t31;
+        let t124 = -qdd[12] * t30;
+        let t125 = qd[1] * t40;
+        let t126 = qd[2] * t43;
+        let t127 = qd[2] * t42;
+        let t128 = qdd[2] * t43;
+        let t129 = qd[3] * t45;
+        let t130 = qd[3] * t44;
+        let t131 = qdd[3] * t44;
+        let t132 = qd[4] * t47;
+        let t133 = qd[4] * t46;
+        let t134 = qdd[4] * t47;
+        let t135 = qd[5] * t49;
+        let t136 = qd[5] * t48;
+        let t137 = qdd[5] * t48;
+        let t138 = qd[6] * t51;
+        let t139 = qd[6] * t50;
+        let t140 = qdd[6] * t50;
+        let t141 = qd[8] * t52;
+        let t142 = qd[9] * t55;
+        let t143 = qd[9] * t54;
+        let t144 = qdd[9] * t55;
+        let t145 = qd[10] * t57;
+        let t146 = qd[10] * t56;
+        let t147 = qdd[10] * t56;
+        let t148 = qd[11] * t59;
+        let t149 = qd[11] * t58;
+        let t150 = qdd[11] * t59;
+        let t151 = qd[12] * t61;
+        let t152 = qd[12] * t60;
+        let t153 = qdd[12] * t61;
+        let t154 = qd[13] * t63;
+        let t155 = qd[13] * t62;
+        let t156 = qdd[13] * t63;
+        let t157 = qd[0] * t65;
+        let t158 = -qd[1] * t68;
+        let t159 = qd[1] * t67;
+        let t160 = qd[2] * t72;
+        let t161 = -qd[2] * t71;
+        let t162 = qd[2] * t76;
+        let t163 = -qd[2] * t75;
+        let t164 = -qd[3] * t80;
+        let t165 = qd[3] * t79;
+        let t166 = -qd[3] * t84;
+        let t167 = qd[3] * t83;
+        let t168 = qd[4] * t88;
+        let t169 = -qd[4] * t87;
+        let t170 = -qd[5] * t92;
+        let t171 = qd[5] * t91;
+        let t172 = qd[7] * t95;
+        let t173 = qd[8] * t99;
+        let t174 = qd[9] * t102;
+        let t175 = -qd[9] * t101;
+        let t176 = qd[9] * t106;
+        let t177 = -qd[9] * t105;
+        let t178 = -qd[10] * t110;
+        let t179 = qd[10] * t109;
+        let t180 = -qd[10] * t114;
+        let t181 = qd[10] * t113;
+        let t182 = qd[11] * t118;
+        let t183 = -qd[11] * t117;
+        let t184 = qd[12] * t122;
+        let t185 = qd[12] * t121;
+        let t186 = qd[2] * t127;
+        let t187 = qd[3] * t129;
+        let t188 = qd[4] * t133;
+        let t189 = qd[5] * t135;
+        let t190 = qd[6] * t138;
+        let t191 = qd[9] * t143;
+        let t192 = qd[10] * t145;
+        let t193 = qd[11] * t149;
+        let t194 = qd[12] * t152;
+        let t195 = qd[13] * t155;
+        let t196 = -2.0 * h[6] * t64;
+        let t197 = h[14] * t64;
+        let t198 = 2.0 * h[6] * t65;
+        let t199 = h[14] * t65;
+        let t200 = -2.0 * h[6] * t68;
+        let t201 = h[14] * t68;
+        let t202 = h[14] * t88;
+        let t203 = h[14] * t91;
+        let t204 = h[14] * t92;
+        let t205 = -2.0 * t0 * t139;
+        let t206 = -2.0 * h[6] * t67;
+        let t207 = 2.0 * t12 * t138;
+        let t208 = -2.0 * t14 * t139;
+        let t209 = 2.0 * t51 * t64;
+        let t210 = -2.0 * t50 * t87;
+        let t211 = 2.0 * t51 * t91;
+        let t212 = 2.0 * h[6] * t95;
+        let t213 = h[14] * t95;
+        let t214 = 2.0 * h[6] * t96;
+        let t215 = h[14] * t96;
+        let t216 = 2.0 * h[6] * t99;
+        let t217 = h[14] * t99;
+        let t218 = h[14] * t118;
+        let t219 = h[14] * t121;
+        let t220 = h[14] * t122;
+        let t221 = 2.0 * t16 * t155;
+        let t222 = -2.0 * h[6] * t98;
+        let t223 = -2.0 * t28 * t154;
+        let t224 = 2.0 * t30 * t155;
+        let t225 = -2.0 * t63 * t95;
+        let t226 = 2.0 * t62 * t117;
+        let t227 = -2.0 * t63 * t121;
+        let t228 = 2.0 * t32 * t138;
+        let t229 = -2.0 * t34 * t138;
+        let t230 = -2.0 * t36 * t154;
+        let t231 = 2.0 * t38 * t154;
+        let t232 = t66 + t157;
+        let t233 = qdd[0] * t0 - qd[0] * t64;
+        let t234 = t69 + t158;
+        let t235 = t70 - t159;
+        let t236 = t90 + t169;
+        let t237 = t93 + t170;
+        let t238 = qdd[7] * t17 + qd[7] * t96;
+        let t239 = -t97 + t172;
+        let t240 = qdd[8] * t18 - qd[8] * t98;
+        let t241 = t120 + t183;
+        let t242 = -qdd[2] * t42 - qd[2] * t126;
+        let t243 = -qdd[3] * t45 - qd[3] * t130;
+        let t244 = -qdd[4] * t46 - qd[4] * t132;
+        let t245 = -qdd[5] * t49 - qd[5] * t136;
+        let t246 = -qdd[6] * t51 - qd[6] * t139;
+        let t247 = -qdd[9] * t54 - qd[9] * t142;
+        let t248 = -qdd[10] * t57 - qd[10] * t146;
+        let t249 = -qdd[11] * t58 - qd[11] * t148;
+        let t250 = -qdd[12] * t60 + qd[12] * t151;
+        let t251 = -qdd[13] * t62 + qd[13] * t154;
+        let t252 = -2.0 * t76 - 2.0 * t72;
+        let t253 = -2.0 * t84 - 2.0 * t80;
+        let t254 = t206 - 2.0 * h[14] * t67;
+        let t255 = -2.0 * t75 - 2.0 * t71;
+        let t256 = -2.0 * t83 - 2.0 * t79;
+        let t257 = -2.0 * h[6] * t87 - 2.0 * h[14] * t87;
+        let t258 = -2.0 * t2 * t138 + 2.0 * t3 * t139;
+        let t259 = -2.0 * t50 * t67 + 2.0 * t51 * t68;
+        let t260 = -2.0 * t106 - 2.0 * t102;
+        let t261 = -2.0 * t114 - 2.0 * t110;
+        let t262 = t222 - 2.0 * h[14] * t98;
+        let t263 = -2.0 * t105 - 2.0 * t101;
+        let t264 = -2.0 * t113 - 2.0 * t109;
+        let t265 = -2.0 * h[6] * t117 - 2.0 * h[14] * t117;
+        let t266 = -(-2.0 * t18 * t154 + 2.0 * t19 * t155);
+        let t267 = -(-2.0 * t62 * t98 + 2.0 * t63 * t99);
+        let t268 = -t66 - t157;
+        let t269 = -t70 + t159;
+        let t270 = -t140 + t190;
+        let t271 = -t89 + t168;
+        let t272 = t97 - t172;
+        let t273 = t123 + t184;
+        let t274 = -t100 - t173;
+        let t275 = -t119 + t182;
+        let t276 = t156 + t195;
+        let t277 = h[6] * t233;
+        let t278 = 9.81 + t235;
+        let t279 = h[6] * t238;
+        let t280 = 9.81 + t240;
+        let t281 = h[10] * t238;
+        let t282 = t198 + 2.0 * t199;
+        let t283 = h[6] * t252;
+        let t284 = h[14] * t252;
+        let t285 = h[6] * t253;
+        let t286 = h[14] * t253;
+        let t287 = -2.0 * h[6] * t88 - 2.0 * t202;
+        let t288 = -2.0 * t135 - 2.0 * t203;
+        let t289 = -2.0 * t136 - 2.0 * t204;
+        let t290 = t206 + t254;
+        let t291 = h[6] * t255;
+        let t292 = h[6] * t256;
+        let t293 = -2.0 * t132 + t257;
+        let t294 = -2.0 * t48 * t68 - 2.0 * t14 * t201;
+        let t295 = 2.0 * t49 * t88 + 2.0 * t15 * t202;
+        let t296 = -2.0 * t14 * t203 + 2.0 * t15 * t204;
+        let t297 = t50 * t255;
+        let t298 = t50 * t256;
+        let t299 = t214 + 2.0 * t215;
+        let t300 = h[6] * t260;
+        let t301 = h[14] * t260;
+        let t302 = h[6] * t261;
+        let t303 = h[14] * t261;
+        let t304 = -2.0 * h[6] * t118 - 2.0 * t218;
+        let t305 = 2.0 * t151 + 2.0 * t219;
+        let t306 = -2.0 * t152 - 2.0 * t220;
+        let t307 = t222 + t262;
+        let t308 = h[6] * t263;
+        let t309 = h[6] * t264;
+        let t310 = -2.0 * t148 + t265;
+        let t311 = -(2.0 * t60 * t99 + 2.0 * t30 * t217);
+        let t312 = -(-2.0 * t61 * t118 - 2.0 * t31 * t218);
+        let t313 = -(2.0 * t30 * t219 - 2.0 * t31 * t220);
+        let t314 = -t62 * t263;
+        let t315 = -t62 * t264;
+        let t316 = t69 + t158 + t233;
+        let t317 = t100 + t173 + t239;
+        let t318 = h[14] * t233;
+        let t319 = h[6] * t268;
+        let t320 = h[14] * t268;
+        let t321 = h[14] * t269;
+        let t322 = h[6] * t269;
+        let t323 = t74 + t78 + t163 + t161;
+        let t324 = -t86 - t82 + t167 + t165;
+        let t325 = h[14] * t236;
+        let t326 = h[14] * (-t94 + t171);
+        let t327 = h[14] * t237;
+        let t328 = t0 * t270;
+        let t329 = h[6] * t234;
+        let t330 = -t77 - t73 + t162 + t160;
+        let t331 = t81 + t85 + t166 + t164;
+        let t332 = -t32 * t246;
+        let t333 = t34 * t246;
+        let t334 = -t12 * t246;
+        let t335 = t14 * t270;
+        let t336 = -t51 * t268;
+        let t337 = t50 * t271;
+        let t338 = -t51 * t237;
+        let t339 = h[6] * t272;
+        let t340 = h[14] * t272;
+        let t341 = h[14] * t238;
+        let t342 = h[14] * t240;
+        let t343 = h[6] * t240;
+        let t344 = t104 + t108 + t177 + t175;
+        let t345 = -t116 - t112 + t181 + t179;
+        let t346 = h[14] * t241;
+        let t347 = h[14] * (t124 + t185);
+        let t348 = h[14] * t273;
+        let t349 = -t16 * t251;
+        let t350 = h[6] * t274;
+        let t351 = -t107 - t103 + t176 + t174;
+        let t352 = t111 + t115 + t180 + t178;
+        let t353 = -t36 * t276;
+        let t354 = t38 * t276;
+        let t355 = -t28 * t276;
+        let t356 = -t30 * t251;
+        let t357 = -t63 * t238;
+        let t358 = -t62 * t275;
+        let t359 = -t63 * t273;
+        let t360 = t198 + t282;
+        let t361 = t283 + t284;
+        let t362 = t285 + t286;
+        let t363 = -2.0 * t133 + t287;
+        let t364 = -2.0 * h[12] * t67 + t290;
+        let t365 = t291 + h[14] * t255;
+        let t366 = t292 + h[14] * t256;
+        let t367 = t2 * t293;
+        let t368 = -t3 * t288;
+        let t369 = 2.0 * t46 * t67 - t12 * t254;
+        let t370 = t13 * t289;
+        let t371 = t214 + t299;
+        let t372 = t300 + t301;
+        let t373 = t302 + t303;
+        let t374 = -2.0 * t149 + t304;
+        let t375 = -2.0 * h[12] * t98 + t307;
+        let t376 = t308 + h[14] * t263;
+        let t377 = t309 + h[14] * t264;
+        let t378 = t18 * t310;
+        let t379 = t19 * t305;
+        let t380 = 2.0 * t58 * t98 - t28 * t262;
+        let t381 = t29 * t306;
+        let t382 = t77 + t73 - t162 - t160 + t232;
+        let t383 = t78 + t74 + t163 + t161 + t235;
+        let t384 = t94 - t171 + t316;
+        let t385 = t107 + t103 - t176 - t174 + t238;
+        let t386 = t108 + t104 + t177 + t175 + t240;
+        let t387 = t124 + t185 + t317;
+        let t388 = h[6] * t316;
+        let t389 = h[6] * t317;
+        let t390 = t33 * t289;
+        let t391 = -2.0 * t48 * t64 - 2.0 * t49 * t65 - 2.0 * t15 * t199
+            - 2.0 * t14 * t197;
+        let t392 = t37 * t306;
+        let t393 = t277 + t318;
+        let t394 = h[6] * t323;
+        let t395 = h[14] * t323;
+        let t396 = h[6] * t324;
+        let t397 = h[14] * t324;
+        let t398 = h[6] * t236 + t325;
+        let t399 = -t137 + t189 + t326;
+        let t400 = t245 + t327;
+        let t401 = t329 + h[14] * t234;
+        let t402 = h[6] * t330;
+        let t403 = h[6] * t331;
+        let t404 = h[6] * t271 + h[14] * t271;
+        let t405 = -t3 * t270 + t2 * t246;
+        let t406 = -t51 * t269 + t50 * t234;
+        let t407 = t50 * t330;
+        let t408 = t50 * t331;
+        let t409 = t339 + t340;
+        let t410 = h[6] * t344;
+        let t411 = h[14] * t344;
+        let t412 = h[6] * t345;
+        let t413 = h[14] * t345;
+        let t414 = h[6] * t241 + t346;
+        let t415 = t250 + t347;
+        let t416 = t153 + t194 + t348;
+        let t417 = t350 + h[14] * t274;
+        let t418 = h[6] * t351;
+        let t419 = h[6] * t352;
+        let t420 = h[6] * t275 + h[14] * t275;
+        let t421 = -(-t19 * t251 - t18 * t276);
+        let t422 = -(t63 * t240 + t62 * t274);
+        let t423 = -t62 * t351;
+        let t424 = -t62 * t352;
+        let t425 = -t35 * t289;
+        let t426 = -t39 * t306;
+        let t427 = -(2.0 * t60 * t95 + 2.0 * t61 * t96 + 2.0 * t31 * t215
+            + 2.0 * t30 * t213);
+        let t428 = 2.0 * h[12] * t65 + t360;
+        let t429 = t283 + t361;
+        let t430 = t285 + t362;
+        let t431 = t1 * t363;
+        let t432 = -(-t0 * t288 - t1 * t289);
+        let t433 = t291 + t365;
+        let t434 = t292 + t366;
+        let t435 = 2.0 * t47 * t65 + t13 * t282;
+        let t436 = -t12 * t257 + t13 * t287;
+        let t437 = -t49 * t252 - t15 * t284;
+        let t438 = -t49 * t253 - t15 * t286;
+        let t439 = 2.0 * h[12] * t96 + t371;
+        let t440 = t300 + t372;
+        let t441 = t302 + t373;
+        let t442 = t17 * t374;
+        let t443 = -t16 * t305 + t17 * t306;
+        let t444 = t308 + t376;
+        let t445 = t309 + t377;
+        let t446 = 2.0 * t59 * t96 + t29 * t299;
+        let t447 = -t28 * t265 + t29 * t304;
+        let t448 = -(t61 * t260 + t31 * t301);
+        let t449 = -(t61 * t261 + t31 * t303);
+        let t450 = t85 + t81 + t166 + t164 + t382;
+        let t451 = t115 + t111 + t180 + t178 + t385;
+        let t452 = 9.81 + t383;
+        let t453 = 9.81 + t86 + t82 - t167 - t165 + t383;
+        let t454 = 9.81 + t386;
+        let t455 = 9.81 + t116 + t112 - t181 - t179 + t386;
+        let t456 = t277 + t393;
+        let t457 = t394 + t395;
+        let t458 = t396 + t397;
+        let t459 = t244 + t398;
+        let t460 = t329 + t401;
+        let t461 = t402 + h[14] * t330;
+        let t462 = t403 + h[14] * t331;
+        let t463 = -t134 + t188 + t404;
+        let t464 = -t3 * t400;
+        let t465 = t33 * t399;
+        let t466 = -t35 * t399;
+        let t467 = t13 * t399;
+        let t468 = t48 * t269 + t14 * t321;
+        let t469 = -t49 * t236 - t15 * t325;
+        let t470 = t339 + t409;
+        let t471 = t410 + t411;
+        let t472 = t412 + t413;
+        let t473 = t249 + t414;
+        let t474 = t350 + t417;
+        let t475 = t418 + h[14] * t351;
+        let t476 = t419 + h[14] * t352;
+        let t477 = -t150 + t193 + t420;
+        let t478 = t19 * t416;
+        let t479 = t37 * t415;
+        let t480 = -t39 * t415;
+        let t481 = t29 * t415;
+        let t482 = -(t60 * t240 + t30 * t342);
+        let t483 = -(t61 * t241 + t31 * t346);
+        let t484 = t196 + t196 - 2.0 * h[10] * t64 - 2.0 * h[12] * t64 - 2.0 * t197;
+        let t485 = t200 + t200 - 2.0 * h[10] * t68 - 2.0 * h[12] * t68 - 2.0 * t201;
+        let t486 = -(2.0 * t44 * t67 - t34 * t290);
+        let t487 = t212 + t212 + 2.0 * h[10] * t95 + 2.0 * h[12] * t95 + 2.0 * t213;
+        let t488 = t216 + t216 + 2.0 * h[10] * t99 + 2.0 * h[12] * t99 + 2.0 * t217;
+        let t489 = -(2.0 * t56 * t98 - t38 * t307);
+        let t490 = h[12] * t252 + t429;
+        let t491 = -2.0 * t130 + t430;
+        let t492 = h[12] * t255 + t433;
+        let t493 = -2.0 * t129 + t434;
+        let t494 = h[12] * t260 + t440;
+        let t495 = -2.0 * t146 + t441;
+        let t496 = h[12] * t263 + t444;
+        let t497 = -2.0 * t145 + t445;
+        let t498 = t89 - t168 + t450;
+        let t499 = t119 - t182 + t451;
+        let t500 = t90 + t169 + t453;
+        let t501 = t246 + h[14] * t384;
+        let t502 = t120 + t183 + t455;
+        let t503 = -t156 - t195 + h[14] * t387;
+        let t504 = 2.0 * t42 * t67 - t32 * t364;
+        let t505 = -t32 * t293 + t33 * t363;
+        let t506 = 2.0 * t54 * t98 - t36 * t375;
+        let t507 = -t36 * t310 + t37 * t374;
+        let t508 = h[12] * t233 + t456;
+        let t509 = t394 + t457;
+        let t510 = t396 + t458;
+        let t511 = t1 * t459;
+        let t512 = -(-t1 * t399 - t0 * t400);
+        let t513 = h[12] * t234 + t460;
+        let t514 = t402 + t461;
+        let t515 = t403 + t462;
+        let t516 = t2 * t463;
+        let t517 = t47 * t233 + t13 * t393;
+        let t518 = -t46 * t234 - t12 * t401;
+        let t519 = -t49 * t233 + t48 * t268 - t15 * t318 + t14 * t320;
+        let t520 = -t49 * t323 - t15 * t395;
+        let t521 = -t49 * t324 - t15 * t397;
+        let t522 = h[12] * t272 + t470;
+        let t523 = t410 + t471;
+        let t524 = t412 + t472;
+        let t525 = t17 * t473;
+        let t526 = t17 * t415 - t16 * t416;
+        let t527 = h[12] * t274 + t474;
+        let t528 = t418 + t475;
+        let t529 = t419 + t476;
+        let t530 = t18 * t477;
+        let t531 = t59 * t272 + t29 * t409;
+        let t532 = -t58 * t274 - t28 * t417;
+        let t533 = -(t61 * t272 + t60 * t238 + t31 * t340 + t30 * t341);
+        let t534 = -(t61 * t344 + t31 * t411);
+        let t535 = -(t61 * t345 + t31 * t413);
+        let t536 = -(2.0 * t45 * t65 + t35 * t360);
+        let t537 = -(-t34 * t293 + t35 * t363);
+        let t538 = -(2.0 * t57 * t96 + t39 * t371);
+        let t539 = -(-t38 * t310 + t39 * t374);
+        let t540 = t1 * t491;
+        let t541 = t2 * t493;
+        let t542 = t17 * t495;
+        let t543 = t18 * t497;
+        let t544 = 2.0 * t43 * t65 + t33 * t428;
+        let t545 = t47 * t252 - t46 * t255 - t12 * t365 + t13 * t361;
+        let t546 = t47 * t253 - t46 * t256 - t12 * t366 + t13 * t362;
+        let t547 = 2.0 * t55 * t96 + t37 * t439;
+        let t548 = t59 * t260 - t58 * t263 - t28 * t376 + t29 * t372;
+        let t549 = t59 * t261 - t58 * t264 - t28 * t377 + t29 * t373;
+        let t550 = t320 + t319 + t319 + h[10] * t268 + h[12] * t268;
+        let t551 = t321 + t322 + t322 + h[10] * t269 + h[12] * t269;
+        let t552 = h[12] * t323 + t509;
+        let t553 = -t131 + t187 + t510;
+        let t554 = h[12] * t330 + t514;
+        let t555 = t243 + t515;
+        let t556 = -t32 * t463 + t33 * t459;
+        let t557 = -(t45 * t233 + t35 * t456);
+        let t558 = -(-t44 * t234 - t34 * t460);
+        let t559 = -(-t34 * t463 + t35 * t459);
+        let t560 = t341 + t279 + t279 + t281 + h[12] * t238;
+        let t561 = t342 + t343 + t343 + h[10] * t240 + h[12] * t240;
+        let t562 = h[12] * t344 + t523;
+        let t563 = -t147 + t192 + t524;
+        let t564 = h[12] * t351 + t528;
+        let t565 = t248 + t529;
+        let t566 = -t36 * t477 + t37 * t473;
+        let t567 = -(t57 * t272 + t39 * t470);
+        let t568 = -(-t56 * t274 - t38 * t474);
+        let t569 = -(-t38 * t477 + t39 * t473);
+        let t570 = t0 * (-2.0 * t125 + t485);
+        let t571 = 2.0 * t41 * t64 - t3 * t484;
+        let t572 = t2 * (-2.0 * h[10] * t67 + t364) - t3 * t485;
+        let t573 = -(t35 * t430 - t34 * t434);
+        let t574 = -t16 * (-2.0 * t141 + t488);
+        let t575 = -(2.0 * t53 * t95 - t19 * t487);
+        let t576 = -(-t18 * (-2.0 * h[10] * t98 + t375) - t19 * t488);
+        let t577 = -(t39 * t441 - t38 * t445);
+        let t578 = t1 * (-2.0 * t127 + t490);
+        let t579 = t2 * (-2.0 * t126 + t492);
+        let t580 = t17 * (-2.0 * t143 + t494);
+        let t581 = t18 * (-2.0 * t142 + t496);
+        let t582 = h[14] * (t93 + t170 + t498);
+        let t583 = h[14] * (-t123 - t184 + t499);
+        let t584 = t33 * t490 - t32 * t492;
+        let t585 = t33 * t491 - t32 * t493;
+        let t586 = t37 * t494 - t36 * t496;
+        let t587 = t37 * t495 - t36 * t497;
+        let t588 = t1 * t553;
+        let t589 = t2 * t555;
+        let t590 = t43 * t233 + t33 * t508;
+        let t591 = -t42 * t234 - t32 * t513;
+        let t592 = -t46 * t330 + t47 * t323 - t12 * t461 + t13 * t457;
+        let t593 = -t46 * t331 + t47 * t324 - t12 * t462 + t13 * t458;
+        let t594 = -t50 * t384 - t51 * t500;
+        let t595 = t17 * t563;
+        let t596 = t18 * t565;
+        let t597 = t55 * t272 + t37 * t522;
+        let t598 = -t54 * t274 - t36 * t527;
+        let t599 = -t58 * t351 + t59 * t344 - t28 * t475 + t29 * t471;
+        let t600 = -t58 * t352 + t59 * t345 - t28 * t476 + t29 * t472;
+        let t601 = -(t62 * t387 - t63 * t502);
+        let t602 = -t1 * (t198 + 2.0 * h[10] * t65 + t428) - t0 * (t196 + t484);
+        let t603 = -t602;
+        let t604 = -(t45 * t252 - t44 * t255 - t34 * t433 + t35 * t429);
+        let t605 = t17 * (t214 + 2.0 * h[10] * t96 + t439) - t16 * (t212 + t487);
+        let t606 = -(t57 * t260 - t56 * t263 - t38 * t444 + t39 * t440);
+        let t607 = -t153 - t194 + h[6] * t499 + t583;
+        let t608 = t251 + h[6] * t502 + h[14] * t502;
+        let t609 = t250 + t389 + t389 + h[10] * t317 + h[12] * t317 + t503;
+        let t610 = t245 + h[6] * t498 + t582;
+        let t611 = t140 - t190 + h[6] * t500 + h[14] * t500;
+        let t612 = t137 - t189 + t388 + t388 + h[10] * t316 + h[12] * t316 + t501;
+        let t613 = t0 * (qd[1] * qd[1] * t41 - qdd[1] * t40 + t551);
+        let t614 = t1 * (t242 + t552);
+        let t615 = -t41 * t268 - t3 * t550;
+        let t616 = t2 * (-t128 + t186 + t554);
+        let t617 = -t32 * t555 + t33 * t553;
+        let t618 = -(-t44 * t330 + t45 * t323 - t34 * t514 + t35 * t509);
+        let t619 = -t16 * (-qdd[8] * t52 + qd[8] * qd[8] * t53 + t561);
+        let t620 = t17 * (t247 + t562);
+        let t621 = -(t53 * t238 - t19 * t560);
+        let t622 = t18 * (-t144 + t191 + t564);
+        let t623 = -t36 * t565 + t37 * t563;
+        let t624 = -(-t56 * t351 + t57 * t344 - t38 * t528 + t39 * t523);
+        let t625 = t150 - t193 + h[6] * t451 + t607;
+        let t626 = t249 + h[6] * t455 + t608;
+        let t627 = t134 - t188 + h[6] * t450 + t610;
+        let t628 = t244 + h[6] * t453 + t611;
+        let t629 = -(t31 * t347 - t61 * t317 + t30 * t348 + t60 * t499 - t31 * t503
+            + t30 * t583);
+        let t630 = t248 + h[12] * t385 + t625;
+        let t631 = t147 - t192 + h[12] * t454 + t626;
+        let t632 = t243 + h[12] * t382 + t627;
+        let t633 = t131 - t187 + h[12] * t452 + t628;
+        let t634 = -t1 * (-qdd[1] * t41 - qd[1] * t125 + t277 + t612);
+        let t635 = -t49 * t316 + t14 * t327 - t48 * t498 - t15 * t501
+            - (t15 * t326 + t14 * t582);
+        let t636 = -t17 * (-qdd[8] * t53 - qd[8] * t141 + h[6] * t239 + t609);
+        let t637 = t13 * t398 - t47 * t453 - t46 * t450 - t12 * t610
+            - (t12 * t404 + t13 * t611);
+        let t638 = t29 * t414 - t59 * t455 - t58 * t451 - t28 * t607
+            - (t28 * t420 + t29 * t608);
+        let t639 = -(t44 * t382 + t45 * t452 + t35 * t510 + t34 * t627
+            - (t34 * t515 - t35 * t628));
+        let t640 = -(t56 * t385 + t57 * t454 + t39 * t524 + t38 * t625
+            - (t38 * t529 - t39 * t626));
+        let t641 = t1 * (t277 + h[10] * t233 + t508)
+            + t0 * (t128 - t186 + h[6] * t232 + h[10] * t232 + t632);
+        let t642 = -9.81 * t41 - t40 * t233 + t2 * (h[10] * t234 + t513)
+            - t3 * (t242 + h[10] * t278 + t633);
+        let t643 = -t42 * t232 - t43 * t278 + t33 * t552 - t32 * t632
+            - (t32 * t554 + t33 * t633);
+        let t644 = t17 * (t339 + h[10] * t272 + t522)
+            + t16 * (t144 - t191 + t279 + t281 + t630);
+        let t645 = -(t18 * (h[10] * t274 + t527) - t19 * (t247 + h[10] * t280 + t631));
+        let t646 = -t54 * t238 - t55 * t280 + t37 * t562 - t36 * t630
+            - (t36 * t564 + t37 * t631);
+        let t647 = -(-(t0 * (t319 + t550) + t634) - t641);
+        let t648 = -(t3 * t551 + t2 * t612) + t642;
+        let t649 = -(t16 * (t279 + t560) + t636) + t644;
+        let t650 = -(-9.81 * t53 + t52 * t239 - (t19 * t561 + t18 * t609) + t645);
+        TorqueDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t647;
+                m[(0, 1)] = t613;
+                m[(0, 2)] = t614;
+                m[(0, 3)] = t588;
+                m[(0, 4)] = t511;
+                m[(0, 5)] = t512;
+                m[(0, 6)] = t328;
+                m[(1, 0)] = t615;
+                m[(1, 1)] = t648;
+                m[(1, 2)] = t616;
+                m[(1, 3)] = t589;
+                m[(1, 4)] = t516;
+                m[(1, 5)] = t464;
+                m[(1, 6)] = t405;
+                m[(2, 0)] = t590;
+                m[(2, 1)] = t591;
+                m[(2, 2)] = t643;
+                m[(2, 3)] = t617;
+                m[(2, 4)] = t556;
+                m[(2, 5)] = t465;
+                m[(2, 6)] = t332;
+                m[(3, 0)] = t557;
+                m[(3, 1)] = t558;
+                m[(3, 2)] = t618;
+                m[(3, 3)] = t639;
+                m[(3, 4)] = t559;
+                m[(3, 5)] = t466;
+                m[(3, 6)] = t333;
+                m[(4, 0)] = t517;
+                m[(4, 1)] = t518;
+                m[(4, 2)] = t592;
+                m[(4, 3)] = t593;
+                m[(4, 4)] = t637;
+                m[(4, 5)] = t467;
+                m[(4, 6)] = t334;
+                m[(5, 0)] = t519;
+                m[(5, 1)] = t468;
+                m[(5, 2)] = t520;
+                m[(5, 3)] = t521;
+                m[(5, 4)] = t469;
+                m[(5, 5)] = t635;
+                m[(5, 6)] = t335;
+                m[(6, 0)] = t336;
+                m[(6, 1)] = t406;
+                m[(6, 2)] = t407;
+                m[(6, 3)] = t408;
+                m[(6, 4)] = t337;
+                m[(6, 5)] = t338;
+                m[(6, 6)] = t594;
+                m[(7, 7)] = t649;
+                m[(7, 8)] = t619;
+                m[(7, 9)] = t620;
+                m[(7, 10)] = t595;
+                m[(7, 11)] = t525;
+                m[(7, 12)] = t526;
+                m[(7, 13)] = t349;
+                m[(8, 7)] = t621;
+                m[(8, 8)] = t650;
+                m[(8, 9)] = t622;
+                m[(8, 10)] = t596;
+                m[(8, 11)] = t530;
+                m[(8, 12)] = t478;
+                m[(8, 13)] = t421;
+                m[(9, 7)] = t597;
+                m[(9, 8)] = t598;
+                m[(9, 9)] = t646;
+                m[(9, 10)] = t623;
+                m[(9, 11)] = t566;
+                m[(9, 12)] = t479;
+                m[(9, 13)] = t353;
+                m[(10, 7)] = t567;
+                m[(10, 8)] = t568;
+                m[(10, 9)] = t624;
+                m[(10, 10)] = t640;
+                m[(10, 11)] = t569;
+                m[(10, 12)] = t480;
+                m[(10, 13)] = t354;
+                m[(11, 7)] = t531;
+                m[(11, 8)] = t532;
+                m[(11, 9)] = t599;
+                m[(11, 10)] = t600;
+                m[(11, 11)] = t638;
+                m[(11, 12)] = t481;
+                m[(11, 13)] = t355;
+                m[(12, 7)] = t533;
+                m[(12, 8)] = t482;
+                m[(12, 9)] = t534;
+                m[(12, 10)] = t535;
+                m[(12, 11)] = t483;
+                m[(12, 12)] = t629;
+                m[(12, 13)] = t356;
+                m[(13, 7)] = t357;
+                m[(13, 8)] = t422;
+                m[(13, 9)] = t423;
+                m[(13, 10)] = t424;
+                m[(13, 11)] = t358;
+                m[(13, 12)] = t359;
+                m[(13, 13)] = t601;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t603;
+                m[(0, 1)] = t570;
+                m[(0, 2)] = t578;
+                m[(0, 3)] = t540;
+                m[(0, 4)] = t431;
+                m[(0, 5)] = t432;
+                m[(0, 6)] = t205;
+                m[(1, 0)] = t571;
+                m[(1, 1)] = t572;
+                m[(1, 2)] = t579;
+                m[(1, 3)] = t541;
+                m[(1, 4)] = t367;
+                m[(1, 5)] = t368;
+                m[(1, 6)] = t258;
+                m[(2, 0)] = t544;
+                m[(2, 1)] = t504;
+                m[(2, 2)] = t584;
+                m[(2, 3)] = t585;
+                m[(2, 4)] = t505;
+                m[(2, 5)] = t390;
+                m[(2, 6)] = t228;
+                m[(3, 0)] = t536;
+                m[(3, 1)] = t486;
+                m[(3, 2)] = t604;
+                m[(3, 3)] = t573;
+                m[(3, 4)] = t537;
+                m[(3, 5)] = t425;
+                m[(3, 6)] = t229;
+                m[(4, 0)] = t435;
+                m[(4, 1)] = t369;
+                m[(4, 2)] = t545;
+                m[(4, 3)] = t546;
+                m[(4, 4)] = t436;
+                m[(4, 5)] = t370;
+                m[(4, 6)] = t207;
+                m[(5, 0)] = t391;
+                m[(5, 1)] = t294;
+                m[(5, 2)] = t437;
+                m[(5, 3)] = t438;
+                m[(5, 4)] = t295;
+                m[(5, 5)] = t296;
+                m[(5, 6)] = t208;
+                m[(6, 0)] = t209;
+                m[(6, 1)] = t259;
+                m[(6, 2)] = t297;
+                m[(6, 3)] = t298;
+                m[(6, 4)] = t210;
+                m[(6, 5)] = t211;
+                m[(7, 7)] = t605;
+                m[(7, 8)] = t574;
+                m[(7, 9)] = t580;
+                m[(7, 10)] = t542;
+                m[(7, 11)] = t442;
+                m[(7, 12)] = t443;
+                m[(7, 13)] = t221;
+                m[(8, 7)] = t575;
+                m[(8, 8)] = t576;
+                m[(8, 9)] = t581;
+                m[(8, 10)] = t543;
+                m[(8, 11)] = t378;
+                m[(8, 12)] = t379;
+                m[(8, 13)] = t266;
+                m[(9, 7)] = t547;
+                m[(9, 8)] = t506;
+                m[(9, 9)] = t586;
+                m[(9, 10)] = t587;
+                m[(9, 11)] = t507;
+                m[(9, 12)] = t392;
+                m[(9, 13)] = t230;
+                m[(10, 7)] = t538;
+                m[(10, 8)] = t489;
+                m[(10, 9)] = t606;
+                m[(10, 10)] = t577;
+                m[(10, 11)] = t539;
+                m[(10, 12)] = t426;
+                m[(10, 13)] = t231;
+                m[(11, 7)] = t446;
+                m[(11, 8)] = t380;
+                m[(11, 9)] = t548;
+                m[(11, 10)] = t549;
+                m[(11, 11)] = t447;
+                m[(11, 12)] = t381;
+                m[(11, 13)] = t223;
+                m[(12, 7)] = t427;
+                m[(12, 8)] = t311;
+                m[(12, 9)] = t448;
+                m[(12, 10)] = t449;
+                m[(12, 11)] = t312;
+                m[(12, 12)] = t313;
+                m[(12, 13)] = t224;
+                m[(13, 7)] = t225;
+                m[(13, 8)] = t267;
+                m[(13, 9)] = t314;
+                m[(13, 10)] = t315;
+                m[(13, 11)] = t226;
+                m[(13, 12)] = t227;
+                m
+            },
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> TorqueDerivatives {
+            body(trig, qd, qdd, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, k) };
+        }
+    }
+    body(trig, qd, qdd, k)
+}
+/// The partial derivatives of [`inverse_dynamics`] (the paper's complete eq. (18), friction and interaction forces included): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j, and `dtau_dforces[k]` = ∂τ/∂Γ_k = −J_kᵀ (DOF × 3, the linear Jacobian of interaction point k transposed, negated because eq. (18) subtracts Σ J_kᵀ Γ_k). ∂τ/∂q̈ is [`mass_matrix`] and ∂τ/∂λ_u is −1. The exact Coulomb law sign(q̇) counts as flat (derivative 0 away from q̇ = 0); the smooth law tanh(q̇/ε) is differentiated exactly.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 927 additions, 1487 multiplications, 61 divisions, 4 square roots, 28 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> InverseDynamicsDerivatives {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let (s7, c7) = (sin[7], cos[7]);
+        let (s8, c8) = (sin[8], cos[8]);
+        let (s9, c9) = (sin[9], cos[9]);
+        let (s10, c10) = (sin[10], cos[10]);
+        let (s11, c11) = (sin[11], cos[11]);
+        let (s12, c12) = (sin[12], cos[12]);
+        let (s13, c13) = (sin[13], cos[13]);
+        let u4 = p.l6 + p.l7;
+        let u5 = p.l8 + p.l9;
+        let u8 = p.m_motor + p.m_conn;
+        let u9 = p.l4 * p.m_motor;
+        let u10 = p.l4 * p.m_conn;
+        let u11 = u10 + 0.5 * u9;
+        let u13 = p.l6 + 0.5 * p.l7;
+        let u15 = p.l8 + 0.5 * p.l9;
+        let u16 = p.l10 * p.m_motor;
+        let u17 = p.l10 * p.m_conn;
+        let u18 = u17 + 0.5 * u16;
+        let u19 = p.l12 * p.m_motor;
+        let u20 = p.l12 * p.m_conn;
+        let u21 = u20 + 0.5 * u19;
+        let u22 = p.l14 * p.m_motor;
+        let u23 = p.l14 * p.m_conn;
+        let u24 = p.body_mass * u4;
+        let u25 = u8 + 0.028 * p.body_mass;
+        let u26 = 0.5 * p.l6 * p.m_motor + p.m_conn * u13 + 0.012208 * u24;
+        let u27 = p.body_mass * u5;
+        let u28 = u8 + 0.016 * p.body_mass;
+        let u29 = 0.5 * p.l8 * p.m_motor + p.m_conn * u15 + 0.00688 * u27;
+        let u30 = p.l14 * p.body_mass;
+        let u31 = u8 + 0.006 * p.body_mass;
+        let u32 = u23 + 0.5 * u22 + 0.006072 * u30;
+        let u33 = -u10 - 0.5 * u9;
+        let u34 = -u23 - 0.5 * u22 - 0.006072 * u30;
+        let u40 = 1.0 / p.v_joint;
+        let tanh = tanh_all([
+            qd[0] * u40,
+            qd[1] * u40,
+            qd[2] * u40,
+            qd[3] * u40,
+            qd[4] * u40,
+            qd[5] * u40,
+            qd[6] * u40,
+            qd[7] * u40,
+            qd[8] * u40,
+            qd[9] * u40,
+            qd[10] * u40,
+            qd[11] * u40,
+            qd[12] * u40,
+            qd[13] * u40,
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = -t0;
+        let t2 = s0 * p.l2;
+        let t3 = c1 * p.l4;
+        let t4 = s1 * p.l4;
+        let t5 = s2 * p.l6;
+        let t6 = c2 * p.l6;
+        let t7 = s2 * p.l7;
+        let t8 = c2 * p.l7;
+        let t9 = c3 * p.l8;
+        let t10 = s3 * p.l8;
+        let t11 = c3 * p.l9;
+        let t12 = s3 * p.l9;
+        let t13 = s4 * p.l10;
+        let t14 = c4 * p.l10;
+        let t15 = c5 * p.l12;
+        let t16 = s5 * p.l12;
+        let t17 = c6 * p.l14;
+        let t18 = s6 * p.l14;
+        let t19 = p.l2 * c7;
+        let t20 = p.l2 * s7;
+        let t21 = -t20;
+        let t22 = p.l4 * c8;
+        let t23 = -t22;
+        let t24 = p.l4 * s8;
+        let t25 = p.l6 * s9;
+        let t26 = p.l6 * c9;
+        let t27 = p.l7 * s9;
+        let t28 = p.l7 * c9;
+        let t29 = p.l8 * c10;
+        let t30 = p.l8 * s10;
+        let t31 = p.l9 * c10;
+        let t32 = p.l9 * s10;
+        let t33 = p.l10 * s11;
+        let t34 = p.l10 * c11;
+        let t35 = p.l12 * c12;
+        let t36 = p.l12 * s12;
+        let t37 = p.l14 * c13;
+        let t38 = -t37;
+        let t39 = p.l14 * s13;
+        let t40 = s2 * u4;
+        let t41 = c2 * u4;
+        let t42 = c3 * u5;
+        let t43 = s3 * u5;
+        let t44 = s9 * u4;
+        let t45 = c9 * u4;
+        let t46 = c10 * u5;
+        let t47 = s10 * u5;
+        let t48 = c1 * u11;
+        let t49 = s1 * u11;
+        let t50 = s2 * u26;
+        let t51 = c2 * u26;
+        let t52 = c3 * u29;
+        let t53 = s3 * u29;
+        let t54 = s4 * u18;
+        let t55 = c4 * u18;
+        let t56 = c5 * u21;
+        let t57 = s5 * u21;
+        let t58 = c6 * u32;
+        let t59 = s6 * u32;
+        let t60 = c8 * u33;
+        let t61 = s8 * u33;
+        let t62 = s9 * u26;
+        let t63 = c9 * u26;
+        let t64 = c10 * u29;
+        let t65 = s10 * u29;
+        let t66 = s11 * u18;
+        let t67 = c11 * u18;
+        let t68 = c12 * u21;
+        let t69 = s12 * u21;
+        let t70 = c13 * u34;
+        let t71 = s13 * u34;
+        let t72 = -t2;
+        let t73 = -t24;
+        let t74 = -t39;
+        let t75 = -t3;
+        let t76 = -t41;
+        let t77 = -t42;
+        let t78 = -t14;
+        let t79 = -t15;
+        let t80 = -t17;
+        let t81 = -t45;
+        let t82 = -t46;
+        let t83 = -t34;
+        let t84 = qd[0] * t2;
+        let t85 = qd[0] * t0;
+        let t86 = qdd[0] * t2;
+        let t87 = qd[1] * t4;
+        let t88 = qd[1] * t3;
+        let t89 = -qdd[1] * t4;
+        let t90 = qdd[1] * t3;
+        let t91 = qd[2] * t6;
+        let t92 = qd[2] * t5;
+        let t93 = -t92;
+        let t94 = qdd[2] * t6;
+        let t95 = -qdd[2] * t5;
+        let t96 = qd[2] * t8;
+        let t97 = qd[2] * t7;
+        let t98 = -t97;
+        let t99 = qdd[2] * t8;
+        let t100 = -qdd[2] * t7;
+        let t101 = qd[3] * t10;
+        let t102 = qd[3] * t9;
+        let t103 = -qdd[3] * t10;
+        let t104 = qdd[3] * t9;
+        let t105 = qd[3] * t12;
+        let t106 = qd[3] * t11;
+        let t107 = -qdd[3] * t12;
+        let t108 = qdd[3] * t11;
+        let t109 = qd[4] * t14;
+        let t110 = qd[4] * t13;
+        let t111 = qdd[4] * t14;
+        let t112 = -qdd[4] * t13;
+        let t113 = qd[5] * t16;
+        let t114 = qd[5] * t15;
+        let t115 = -qdd[5] * t16;
+        let t116 = qdd[5] * t15;
+        let t117 = qd[7] * t20;
+        let t118 = qd[7] * t19;
+        let t119 = qdd[7] * t19;
+        let t120 = qd[8] * t24;
+        let t121 = qd[8] * t22;
+        let t122 = qdd[8] * t24;
+        let t123 = qd[9] * t26;
+        let t124 = qd[9] * t25;
+        let t125 = -t124;
+        let t126 = qdd[9] * t26;
+        let t127 = -qdd[9] * t25;
+        let t128 = qd[9] * t28;
+        let t129 = qd[9] * t27;
+        let t130 = -t129;
+        let t131 = qdd[9] * t28;
+        let t132 = -qdd[9] * t27;
+        let t133 = qd[10] * t30;
+        let t134 = qd[10] * t29;
+        let t135 = -qdd[10] * t30;
+        let t136 = qdd[10] * t29;
+        let t137 = qd[10] * t32;
+        let t138 = qd[10] * t31;
+        let t139 = -qdd[10] * t32;
+        let t140 = qdd[10] * t31;
+        let t141 = qd[11] * t34;
+        let t142 = qd[11] * t33;
+        let t143 = qdd[11] * t34;
+        let t144 = -qdd[11] * t33;
+        let t145 = qd[12] * t36;
+        let t146 = qd[12] * t35;
+        let t147 = qdd[12] * t36;
+        let t148 = -qdd[12] * t35;
+        let t149 = 0.5 * t40;
+        let t150 = qd[2] * t41;
+        let t151 = qd[2] * t40;
+        let t152 = 0.5 * t43;
+        let t153 = qd[3] * t43;
+        let t154 = qd[3] * t42;
+        let t155 = 0.5 * t44;
+        let t156 = qd[9] * t45;
+        let t157 = qd[9] * t44;
+        let t158 = 0.5 * t47;
+        let t159 = qd[10] * t47;
+        let t160 = qd[10] * t46;
+        let t161 = t6 + t8;
+        let t162 = -t5 - t7;
+        let t163 = t26 + t28;
+        let t164 = -t25 - t27;
+        let t165 = qd[1] * t48;
+        let t166 = qd[2] * t51;
+        let t167 = qd[2] * t50;
+        let t168 = qdd[2] * t51;
+        let t169 = qd[3] * t53;
+        let t170 = qd[3] * t52;
+        let t171 = qdd[3] * t52;
+        let t172 = qd[4] * t55;
+        let t173 = qd[4] * t54;
+        let t174 = qdd[4] * t55;
+        let t175 = qd[5] * t57;
+        let t176 = qd[5] * t56;
+        let t177 = qdd[5] * t56;
+        let t178 = qd[6] * t59;
+        let t179 = qd[6] * t58;
+        let t180 = qdd[6] * t58;
+        let t181 = qd[8] * t60;
+        let t182 = qd[9] * t63;
+        let t183 = qd[9] * t62;
+        let t184 = qdd[9] * t63;
+        let t185 = qd[10] * t65;
+        let t186 = qd[10] * t64;
+        let t187 = qdd[10] * t64;
+        let t188 = qd[11] * t67;
+        let t189 = qd[11] * t66;
+        let t190 = qdd[11] * t67;
+        let t191 = qd[12] * t69;
+        let t192 = qd[12] * t68;
+        let t193 = qdd[12] * t69;
+        let t194 = qd[13] * t71;
+        let t195 = qd[13] * t70;
+        let t196 = qdd[13] * t71;
+        let t197 = -0.5 * t41;
+        let t198 = -0.5 * t42;
+        let t199 = -0.5 * t45;
+        let t200 = -0.5 * t46;
+        let t201 = qd[0] * t85;
+        let t202 = t85 - t87;
+        let t203 = -qd[1] * t88;
+        let t204 = qd[1] * t87;
+        let t205 = qd[2] * t92;
+        let t206 = -qd[2] * t91;
+        let t207 = qd[2] * t97;
+        let t208 = -qd[2] * t96;
+        let t209 = -qd[3] * t102;
+        let t210 = qd[3] * t101;
+        let t211 = -qd[3] * t106;
+        let t212 = qd[3] * t105;
+        let t213 = qd[4] * t110;
+        let t214 = -qd[4] * t109;
+        let t215 = -qd[5] * t114;
+        let t216 = qd[5] * t113;
+        let t217 = qd[7] * t117;
+        let t218 = -t118 + t120;
+        let t219 = qd[8] * t121;
+        let t220 = qd[9] * t124;
+        let t221 = -qd[9] * t123;
+        let t222 = qd[9] * t129;
+        let t223 = -qd[9] * t128;
+        let t224 = -qd[10] * t134;
+        let t225 = qd[10] * t133;
+        let t226 = -qd[10] * t138;
+        let t227 = qd[10] * t137;
+        let t228 = qd[11] * t142;
+        let t229 = -qd[11] * t141;
+        let t230 = qd[12] * t146;
+        let t231 = qd[12] * t145;
+        let t232 = qd[2] * t167;
+        let t233 = qd[3] * t169;
+        let t234 = qd[4] * t173;
+        let t235 = qd[5] * t175;
+        let t236 = qd[6] * t178;
+        let t237 = qd[9] * t183;
+        let t238 = qd[10] * t185;
+        let t239 = qd[11] * t189;
+        let t240 = qd[12] * t192;
+        let t241 = qd[13] * t195;
+        let t242 = -2.0 * u8 * t84;
+        let t243 = u31 * t84;
+        let t244 = 2.0 * u8 * t85;
+        let t245 = u31 * t85;
+        let t246 = -2.0 * u8 * t88;
+        let t247 = u31 * t88;
+        let t248 = u31 * t110;
+        let t249 = u31 * t113;
+        let t250 = u31 * t114;
+        let t251 = -2.0 * t0 * t179;
+        let t252 = -2.0 * u8 * t87;
+        let t253 = 2.0 * t13 * t178;
+        let t254 = -2.0 * t15 * t179;
+        let t255 = 2.0 * t59 * t84;
+        let t256 = -2.0 * t58 * t109;
+        let t257 = 2.0 * t59 * t113;
+        let t258 = 2.0 * u8 * t117;
+        let t259 = u31 * t117;
+        let t260 = 2.0 * u8 * t118;
+        let t261 = u31 * t118;
+        let t262 = 2.0 * u8 * t121;
+        let t263 = u31 * t121;
+        let t264 = u31 * t142;
+        let t265 = u31 * t145;
+        let t266 = u31 * t146;
+        let t267 = 2.0 * t19 * t195;
+        let t268 = -2.0 * u8 * t120;
+        let t269 = -2.0 * t33 * t194;
+        let t270 = 2.0 * t35 * t195;
+        let t271 = -2.0 * t71 * t117;
+        let t272 = 2.0 * t70 * t141;
+        let t273 = -2.0 * t71 * t145;
+        let t274 = 2.0 * t40 * t178;
+        let t275 = -2.0 * t42 * t178;
+        let t276 = -2.0 * t44 * t194;
+        let t277 = 2.0 * t46 * t194;
+        let t278 = t93 + t98;
+        let t279 = -t91 - t96;
+        let t280 = t125 + t130;
+        let t281 = -t123 - t128;
+        let t282 = t86 + t201;
+        let t283 = qdd[0] * t0 - qd[0] * t84;
+        let t284 = t89 + t203;
+        let t285 = t90 - t204;
+        let t286 = t112 + t214;
+        let t287 = t115 + t215;
+        let t288 = qdd[7] * t20 + qd[7] * t118;
+        let t289 = -t119 + t217;
+        let t290 = qdd[8] * t22 - qd[8] * t120;
+        let t291 = t144 + t229;
+        let t292 = t84 + 0.5 * t150;
+        let t293 = t88 - 0.5 * t151;
+        let t294 = t117 + 0.5 * t156;
+        let t295 = t121 - 0.5 * t157;
+        let t296 = -qdd[2] * t50 - qd[2] * t166;
+        let t297 = t202 * t202;
+        let t298 = -qdd[3] * t53 - qd[3] * t170;
+        let t299 = -qdd[4] * t54 - qd[4] * t172;
+        let t300 = -qdd[5] * t57 - qd[5] * t176;
+        let t301 = -qdd[6] * t59 - qd[6] * t179;
+        let t302 = -qdd[9] * t62 - qd[9] * t182;
+        let t303 = t218 * t218;
+        let t304 = -qdd[10] * t65 - qd[10] * t186;
+        let t305 = -qdd[11] * t66 - qd[11] * t188;
+        let t306 = -qdd[12] * t68 + qd[12] * t191;
+        let t307 = -qdd[13] * t70 + qd[13] * t194;
+        let t308 = -2.0 * t97 - 2.0 * t92;
+        let t309 = -2.0 * t106 - 2.0 * t102;
+        let t310 = t252 - 2.0 * u31 * t87;
+        let t311 = -2.0 * t96 - 2.0 * t91;
+        let t312 = -2.0 * t105 - 2.0 * t101;
+        let t313 = -2.0 * u8 * t109 - 2.0 * u31 * t109;
+        let t314 = -2.0 * t3 * t178 + 2.0 * t4 * t179;
+        let t315 = -2.0 * t58 * t87 + 2.0 * t59 * t88;
+        let t316 = -2.0 * t129 - 2.0 * t124;
+        let t317 = -2.0 * t138 - 2.0 * t134;
+        let t318 = t268 - 2.0 * u31 * t120;
+        let t319 = -2.0 * t128 - 2.0 * t123;
+        let t320 = -2.0 * t137 - 2.0 * t133;
+        let t321 = -2.0 * u8 * t141 - 2.0 * u31 * t141;
+        let t322 = -(-2.0 * t22 * t194 + 2.0 * t24 * t195);
+        let t323 = -(-2.0 * t70 * t120 + 2.0 * t71 * t121);
+        let t324 = -t86 - t201;
+        let t325 = -t90 + t204;
+        let t326 = -t180 + t236;
+        let t327 = -t111 + t213;
+        let t328 = t119 - t217;
+        let t329 = t147 + t230;
+        let t330 = -t122 - t219;
+        let t331 = -t143 + t228;
+        let t332 = t196 + t241;
+        let t333 = -2.0 * t84 * t202;
+        let t334 = -2.0 * t88 * t202;
+        let t335 = 2.0 * t117 * t218;
+        let t336 = 2.0 * t121 * t218;
+        let t337 = 2.0 * t0 * t202;
+        let t338 = -2.0 * t4 * t202;
+        let t339 = -2.0 * t19 * t218;
+        let t340 = 2.0 * t24 * t218;
+        let t341 = t84 + t91 + t96 - 0.5 * t153;
+        let t342 = t88 + t93 + t98 + 0.5 * t154;
+        let t343 = t117 + t123 + t128 - 0.5 * t159;
+        let t344 = t121 + t125 + t130 + 0.5 * t160;
+        let t345 = u8 * t283;
+        let t346 = 9.81 + t285;
+        let t347 = u8 * t288;
+        let t348 = 9.81 + t290;
+        let t349 = u25 * t288;
+        let t350 = t244 + 2.0 * t245;
+        let t351 = u8 * t308;
+        let t352 = u31 * t308;
+        let t353 = u8 * t309;
+        let t354 = u31 * t309;
+        let t355 = -2.0 * u8 * t110 - 2.0 * t248;
+        let t356 = -2.0 * t175 - 2.0 * t249;
+        let t357 = -2.0 * t176 - 2.0 * t250;
+        let t358 = t252 + t310;
+        let t359 = u8 * t311;
+        let t360 = u8 * t312;
+        let t361 = -2.0 * t172 + t313;
+        let t362 = -2.0 * t56 * t88 - 2.0 * t15 * t247;
+        let t363 = 2.0 * t57 * t110 + 2.0 * t16 * t248;
+        let t364 = t58 * t311;
+        let t365 = t58 * t312;
+        let t366 = t260 + 2.0 * t261;
+        let t367 = u8 * t316;
+        let t368 = u31 * t316;
+        let t369 = u8 * t317;
+        let t370 = u31 * t317;
+        let t371 = -2.0 * u8 * t142 - 2.0 * t264;
+        let t372 = 2.0 * t191 + 2.0 * t265;
+        let t373 = -2.0 * t192 - 2.0 * t266;
+        let t374 = t268 + t318;
+        let t375 = u8 * t319;
+        let t376 = u8 * t320;
+        let t377 = -2.0 * t188 + t321;
+        let t378 = -(2.0 * t68 * t121 + 2.0 * t35 * t263);
+        let t379 = -(-2.0 * t69 * t142 - 2.0 * t36 * t264);
+        let t380 = -t70 * t319;
+        let t381 = -t70 * t320;
+        let t382 = t89 + t203 + t283;
+        let t383 = t122 + t219 + t289;
+        let t384 = u31 * t283;
+        let t385 = u8 * t324;
+        let t386 = u31 * t324;
+        let t387 = u31 * t325;
+        let t388 = u8 * t325;
+        let t389 = t95 + t100 + t208 + t206;
+        let t390 = -t108 - t104 + t212 + t210;
+        let t391 = u31 * t286;
+        let t392 = u31 * (-t116 + t216);
+        let t393 = u31 * t287;
+        let t394 = t0 * t326;
+        let t395 = u8 * t284;
+        let t396 = -t99 - t94 + t207 + t205;
+        let t397 = t103 + t107 + t211 + t209;
+        let t398 = -t40 * t301;
+        let t399 = t42 * t301;
+        let t400 = -t13 * t301;
+        let t401 = t15 * t326;
+        let t402 = -t59 * t324;
+        let t403 = t58 * t327;
+        let t404 = -t59 * t287;
+        let t405 = u8 * t328;
+        let t406 = u31 * t328;
+        let t407 = u31 * t288;
+        let t408 = u31 * t290;
+        let t409 = u8 * t290;
+        let t410 = t127 + t132 + t223 + t221;
+        let t411 = -t140 - t136 + t227 + t225;
+        let t412 = u31 * t291;
+        let t413 = u31 * (t148 + t231);
+        let t414 = u31 * t329;
+        let t415 = -t19 * t307;
+        let t416 = u8 * t330;
+        let t417 = -t131 - t126 + t222 + t220;
+        let t418 = t135 + t139 + t226 + t224;
+        let t419 = -t44 * t332;
+        let t420 = t46 * t332;
+        let t421 = -t33 * t332;
+        let t422 = -t35 * t307;
+        let t423 = -t71 * t288;
+        let t424 = -t70 * t331;
+        let t425 = -t71 * t329;
+        let t426 = t244 + t350;
+        let t427 = t351 + t352;
+        let t428 = t353 + t354;
+        let t429 = -2.0 * t173 + t355;
+        let t430 = t359 + u31 * t311;
+        let t431 = t360 + u31 * t312;
+        let t432 = t3 * t361;
+        let t433 = -t4 * t356;
+        let t434 = 2.0 * t54 * t87 - t13 * t310;
+        let t435 = t14 * t357;
+        let t436 = t260 + t366;
+        let t437 = t367 + t368;
+        let t438 = t369 + t370;
+        let t439 = -2.0 * t189 + t371;
+        let t440 = t375 + u31 * t319;
+        let t441 = t376 + u31 * t320;
+        let t442 = t22 * t377;
+        let t443 = t24 * t372;
+        let t444 = 2.0 * t66 * t120 - t33 * t318;
+        let t445 = t34 * t373;
+        let t446 = t99 + t94 - t207 - t205 + t282;
+        let t447 = t100 + t95 + t208 + t206 + t285;
+        let t448 = t116 - t216 + t382;
+        let t449 = t131 + t126 - t222 - t220 + t288;
+        let t450 = t132 + t127 + t223 + t221 + t290;
+        let t451 = t148 + t231 + t383;
+        let t452 = u8 * t382;
+        let t453 = u8 * t383;
+        let t454 = t41 * t357;
+        let t455 = -2.0 * t56 * t84 - 2.0 * t57 * t85 - 2.0 * t16 * t245
+            - 2.0 * t15 * t243;
+        let t456 = t45 * t373;
+        let t457 = t345 + t384;
+        let t458 = u8 * t389;
+        let t459 = u31 * t389;
+        let t460 = u8 * t390;
+        let t461 = u31 * t390;
+        let t462 = u8 * t286 + t391;
+        let t463 = -t177 + t235 + t392;
+        let t464 = t300 + t393;
+        let t465 = t395 + u31 * t284;
+        let t466 = u8 * t396;
+        let t467 = u8 * t397;
+        let t468 = u8 * t327 + u31 * t327;
+        let t469 = -t4 * t326 + t3 * t301;
+        let t470 = -t59 * t325 + t58 * t284;
+        let t471 = t58 * t396;
+        let t472 = t58 * t397;
+        let t473 = t405 + t406;
+        let t474 = u8 * t410;
+        let t475 = u31 * t410;
+        let t476 = u8 * t411;
+        let t477 = u31 * t411;
+        let t478 = u8 * t291 + t412;
+        let t479 = t306 + t413;
+        let t480 = t193 + t240 + t414;
+        let t481 = t416 + u31 * t330;
+        let t482 = u8 * t417;
+        let t483 = u8 * t418;
+        let t484 = u8 * t331 + u31 * t331;
+        let t485 = -(-t24 * t307 - t22 * t332);
+        let t486 = -(t71 * t290 + t70 * t330);
+        let t487 = -t70 * t417;
+        let t488 = -t70 * t418;
+        let t489 = -t43 * t357;
+        let t490 = -t47 * t373;
+        let t491 = -(2.0 * t68 * t117 + 2.0 * t69 * t118 + 2.0 * t36 * t261
+            + 2.0 * t35 * t259);
+        let t492 = t351 + t427;
+        let t493 = t353 + t428;
+        let t494 = t2 * t429;
+        let t495 = -(-t0 * t356 - t2 * t357);
+        let t496 = t359 + t430;
+        let t497 = t360 + t431;
+        let t498 = 2.0 * t55 * t85 + t14 * t350;
+        let t499 = -t57 * t308 - t16 * t352;
+        let t500 = -t57 * t309 - t16 * t354;
+        let t501 = t367 + t437;
+        let t502 = t369 + t438;
+        let t503 = t20 * t439;
+        let t504 = -t19 * t372 + t20 * t373;
+        let t505 = t375 + t440;
+        let t506 = t376 + t441;
+        let t507 = 2.0 * t67 * t118 + t34 * t366;
+        let t508 = -(t69 * t316 + t36 * t368);
+        let t509 = -(t69 * t317 + t36 * t370);
+        let t510 = t107 + t103 + t211 + t209 + t446;
+        let t511 = t139 + t135 + t226 + t224 + t449;
+        let t512 = 9.81 + t447;
+        let t513 = 9.81 + t108 + t104 - t212 - t210 + t447;
+        let t514 = 9.81 + t450;
+        let t515 = 9.81 + t140 + t136 - t227 - t225 + t450;
+        let t516 = t345 + t457;
+        let t517 = t458 + t459;
+        let t518 = t460 + t461;
+        let t519 = t299 + t462;
+        let t520 = t395 + t465;
+        let t521 = t466 + u31 * t396;
+        let t522 = t467 + u31 * t397;
+        let t523 = -t174 + t234 + t468;
+        let t524 = -t4 * t464;
+        let t525 = t41 * t463;
+        let t526 = -t43 * t463;
+        let t527 = t14 * t463;
+        let t528 = t56 * t325 + t15 * t387;
+        let t529 = -t57 * t286 - t16 * t391;
+        let t530 = t405 + t473;
+        let t531 = t474 + t475;
+        let t532 = t476 + t477;
+        let t533 = t305 + t478;
+        let t534 = t416 + t481;
+        let t535 = t482 + u31 * t417;
+        let t536 = t483 + u31 * t418;
+        let t537 = -t190 + t239 + t484;
+        let t538 = t24 * t480;
+        let t539 = t45 * t479;
+        let t540 = -t47 * t479;
+        let t541 = t34 * t479;
+        let t542 = -(t68 * t290 + t35 * t408);
+        let t543 = -(t69 * t291 + t36 * t412);
+        let t544 = t111 - t213 + t510;
+        let t545 = t143 - t228 + t511;
+        let t546 = t112 + t214 + t513;
+        let t547 = t144 + t229 + t515;
+        let t548 = -forces[2][1] + t301 + u31 * t448;
+        let t549 = -forces[5][1] - t196 - t241 + u31 * t451;
+        let t550 = -t40 * t361 + t41 * t429;
+        let t551 = -t44 * t377 + t45 * t439;
+        let t552 = t458 + t517;
+        let t553 = t460 + t518;
+        let t554 = t2 * t519;
+        let t555 = -(-t2 * t463 - t0 * t464);
+        let t556 = t466 + t521;
+        let t557 = t467 + t522;
+        let t558 = t3 * t523;
+        let t559 = t55 * t283 + t14 * t457;
+        let t560 = -t54 * t284 - t13 * t465;
+        let t561 = -t57 * t283 + t56 * t324 - t16 * t384 + t15 * t386;
+        let t562 = -t57 * t389 - t16 * t459;
+        let t563 = -t57 * t390 - t16 * t461;
+        let t564 = t474 + t531;
+        let t565 = t476 + t532;
+        let t566 = t20 * t533;
+        let t567 = t20 * t479 - t19 * t480;
+        let t568 = t482 + t535;
+        let t569 = t483 + t536;
+        let t570 = t22 * t537;
+        let t571 = t67 * t328 + t34 * t473;
+        let t572 = -t66 * t330 - t33 * t481;
+        let t573 = -(t69 * t328 + t68 * t288 + t36 * t406 + t35 * t407);
+        let t574 = -(t69 * t410 + t36 * t475);
+        let t575 = -(t69 * t411 + t36 * t477);
+        let t576 = -(-t42 * t361 + t43 * t429);
+        let t577 = -(-t46 * t377 + t47 * t439);
+        let t578 = t55 * t308 - t54 * t311 - t13 * t430 + t14 * t427;
+        let t579 = t55 * t309 - t54 * t312 - t13 * t431 + t14 * t428;
+        let t580 = t67 * t316 - t66 * t319 - t33 * t440 + t34 * t437;
+        let t581 = t67 * t317 - t66 * t320 - t33 * t441 + t34 * t438;
+        let t582 = -t40 * t523 + t41 * t519;
+        let t583 = -(-t42 * t523 + t43 * t519);
+        let t584 = -t44 * t537 + t45 * t533;
+        let t585 = -(-t46 * t537 + t47 * t533);
+        let t586 = -t54 * t396 + t55 * t389 - t13 * t521 + t14 * t517;
+        let t587 = -t54 * t397 + t55 * t390 - t13 * t522 + t14 * t518;
+        let t588 = -t66 * t417 + t67 * t410 - t33 * t535 + t34 * t531;
+        let t589 = -t66 * t418 + t67 * t411 - t33 * t536 + t34 * t532;
+        let t590 = forces[2][2] * t18 + forces[2][1] * t17 - t58 * t448 - t59 * t546;
+        let t591 = -(-forces[5][2] * t39 + forces[5][1] * t37 + t70 * t451 - t71 * t547);
+        let t592 = -forces[2][0] + u31 * (t115 + t215 + t544);
+        let t593 = -forces[5][0] + u31 * (-t147 - t230 + t545);
+        let t594 = -forces[5][2] + t307 + u31 * t547 + u8 * t547;
+        let t595 = -forces[2][2] + t180 - t236 + u31 * t546 + u8 * t546;
+        let t596 = (0.0001 + t297 + t292 * t292 + t293 * t293).sqrt();
+        let t597 = (0.0001 + t303 + t294 * t294 + t295 * t295).sqrt();
+        let t598 = -t193 - t240 + u8 * t545 + t593;
+        let t599 = t305 + u8 * t515 + t594;
+        let t600 = t300 + u8 * t544 + t592;
+        let t601 = t299 + u8 * t513 + t595;
+        let t602 = (0.0001 + t297 + t341 * t341 + t342 * t342).sqrt();
+        let t603 = (0.0001 + t303 + t343 * t343 + t344 * t344).sqrt();
+        let t604 = t190 - t239 + u8 * t511 + t598;
+        let t605 = t174 - t234 + u8 * t510 + t600;
+        let t606 = 2.0 * t596;
+        let t607 = t596 * t596;
+        let t608 = 2.0 * t597;
+        let t609 = t597 * t597;
+        let t610 = -(t36 * t413 - t69 * t383 + t35 * t414 + t68 * t545 - t36 * t549
+            + t35 * t593);
+        let t611 = 2.0 * t602;
+        let t612 = t602 * t602;
+        let t613 = -t57 * t382 + t15 * t393 - t56 * t544 - t16 * t548
+            - (t16 * t392 + t15 * t592);
+        let t614 = 2.0 * t603;
+        let t615 = t603 * t603;
+        let t616 = t14 * t462 - t55 * t513 - t54 * t510 - (t13 * t468 + t14 * t595)
+            - t13 * t600;
+        let t617 = t34 * t478 - t67 * t515 - t66 * t511 - (t33 * t484 + t34 * t594)
+            - t33 * t598;
+        let t618 = p.c_skin + p.f_skin / t596;
+        let t619 = p.c_skin + p.f_skin / t597;
+        let t620 = t292 * t618;
+        let t621 = t293 * t618;
+        let t622 = p.c_skin + p.f_skin / t602;
+        let t623 = t294 * t619;
+        let t624 = t295 * t619;
+        let t625 = p.c_skin + p.f_skin / t603;
+        let t626 = p.b_joint - t13 * t313 + t14 * t355
+            + p.fc_joint * u40 * (1.0 - tanh[4] * tanh[4]);
+        let t627 = p.b_joint - 2.0 * t15 * t249 + 2.0 * t16 * t250
+            + p.fc_joint * u40 * (1.0 - tanh[5] * tanh[5]);
+        let t628 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[6] * tanh[6]);
+        let t629 = p.b_joint - t33 * t321 + t34 * t371
+            + p.fc_joint * u40 * (1.0 - tanh[11] * tanh[11]);
+        let t630 = p.b_joint - (2.0 * t35 * t265 - 2.0 * t36 * t266)
+            + p.fc_joint * u40 * (1.0 - tanh[12] * tanh[12]);
+        let t631 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[13] * tanh[13]);
+        let t632 = t341 * t622;
+        let t633 = t342 * t622;
+        let t634 = t343 * t625;
+        let t635 = t344 * t625;
+        let t636 = -forces[4][0] + t304 + u28 * t449 + t604 + t634;
+        let t637 = -forces[4][2] + t187 - t238 + u28 * t514 + t599 + t635;
+        let t638 = -forces[4][1] - forces[3][1] + t453 + u28 * t383 + u25 * t383
+            + t218 * t619 + t218 * t625;
+        let t639 = -forces[1][0] + t298 + u28 * t446 + t605 + t632;
+        let t640 = -forces[1][2] + t171 - t233 + u28 * t512 + t601 + t633;
+        let t641 = -forces[1][1] - forces[0][1] + t452 + u28 * t382 + u25 * t382
+            + t202 * t618 + t202 * t622;
+        let t642 = t306 + t453 + t549 + t638;
+        let t643 = t177 - t235 + t452 + t548 + t641;
+        let t644 = (p.f_skin * ((t333 + 2.0 * t85 * t292) / t606)) / t607;
+        let t645 = (p.f_skin * ((t334 - 2.0 * t87 * t293) / t606)) / t607;
+        let t646 = (p.f_skin * ((-t151 * t292 - t150 * t293) / t606)) / t607;
+        let t647 = (p.f_skin * ((t335 + 2.0 * t118 * t294) / t608)) / t609;
+        let t648 = (p.f_skin * ((t336 - 2.0 * t120 * t295) / t608)) / t609;
+        let t649 = (p.f_skin * ((-t157 * t294 - t156 * t295) / t608)) / t609;
+        let t650 = (p.f_skin * ((t337 + 2.0 * t2 * t292) / t606)) / t607;
+        let t651 = (p.f_skin * ((t338 + 2.0 * t3 * t293) / t606)) / t607;
+        let t652 = (p.f_skin * ((t41 * t292 - t40 * t293) / t606)) / t607;
+        let t653 = (p.f_skin * ((t339 + 2.0 * t20 * t294) / t608)) / t609;
+        let t654 = (p.f_skin * ((t340 + 2.0 * t22 * t295) / t608)) / t609;
+        let t655 = (p.f_skin * ((t45 * t294 - t44 * t295) / t608)) / t609;
+        let t656 = -t2 * (-qdd[1] * t49 - qd[1] * t165 + t345 + t643);
+        let t657 = -t20 * (-qdd[8] * t61 - qd[8] * t181 + u8 * t289 + t642);
+        let t658 = (p.f_skin * ((t333 + 2.0 * t85 * t341) / t611)) / t612;
+        let t659 = (p.f_skin * ((t334 - 2.0 * t87 * t342) / t611)) / t612;
+        let t660 = t292 * t645;
+        let t661 = (p.f_skin * ((2.0 * t278 * t341 + 2.0 * t279 * t342) / t611)) / t612;
+        let t662 = (p.f_skin * ((-t154 * t341 - t153 * t342) / t611)) / t612;
+        let t663 = t293 * t644;
+        let t664 = (p.f_skin * ((t335 + 2.0 * t118 * t343) / t614)) / t615;
+        let t665 = (p.f_skin * ((t336 - 2.0 * t120 * t344) / t614)) / t615;
+        let t666 = t294 * t648;
+        let t667 = (p.f_skin * ((2.0 * t280 * t343 + 2.0 * t281 * t344) / t614)) / t615;
+        let t668 = (p.f_skin * ((-t160 * t343 - t159 * t344) / t614)) / t615;
+        let t669 = t295 * t647;
+        let t670 = (p.f_skin * ((t337 + 2.0 * t2 * t341) / t611)) / t612;
+        let t671 = (p.f_skin * ((t338 + 2.0 * t3 * t342) / t611)) / t612;
+        let t672 = t292 * t651;
+        let t673 = (p.f_skin * ((2.0 * t161 * t341 + 2.0 * t162 * t342) / t611)) / t612;
+        let t674 = (p.f_skin * ((t42 * t342 - t43 * t341) / t611)) / t612;
+        let t675 = t293 * t650;
+        let t676 = (p.f_skin * ((t339 + 2.0 * t20 * t343) / t614)) / t615;
+        let t677 = (p.f_skin * ((t340 + 2.0 * t22 * t344) / t614)) / t615;
+        let t678 = t294 * t654;
+        let t679 = (p.f_skin * ((2.0 * t163 * t343 + 2.0 * t164 * t344) / t614)) / t615;
+        let t680 = (p.f_skin * ((t46 * t344 - t47 * t343) / t614)) / t615;
+        let t681 = t295 * t653;
+        let t682 = t85 * t618 - t292 * t644;
+        let t683 = t341 * t659;
+        let t684 = -0.5 * t151 * t618 - t292 * t646;
+        let t685 = t202 * t662;
+        let t686 = t342 * t658;
+        let t687 = -t87 * t618 - t293 * t645;
+        let t688 = -0.5 * t150 * t618 - t293 * t646;
+        let t689 = t118 * t619 - t294 * t647;
+        let t690 = t343 * t665;
+        let t691 = -0.5 * t157 * t619 - t294 * t649;
+        let t692 = t218 * t668;
+        let t693 = t344 * t664;
+        let t694 = -t120 * t619 - t295 * t648;
+        let t695 = -0.5 * t156 * t619 - t295 * t649;
+        let t696 = t2 * t618 - t292 * t650;
+        let t697 = t341 * t671;
+        let t698 = 0.5 * t41 * t618 - t292 * t652;
+        let t699 = t202 * t674;
+        let t700 = t342 * t670;
+        let t701 = t3 * t618 - t293 * t651;
+        let t702 = -0.5 * t40 * t618 - t293 * t652;
+        let t703 = t20 * t619 - t294 * t653;
+        let t704 = t343 * t677;
+        let t705 = 0.5 * t45 * t619 - t294 * t655;
+        let t706 = t218 * t680;
+        let t707 = t344 * t676;
+        let t708 = t22 * t619 - t295 * t654;
+        let t709 = -0.5 * t44 * t619 - t295 * t655;
+        let t710 = t85 * t622 - t341 * t658;
+        let t711 = t385 + u28 * t324 + u25 * t324 - t84 * t618 - t84 * t622 - t202 * t644
+            - t202 * t658;
+        let t712 = t388 + u28 * t325 + u25 * t325 - t88 * t618 - t88 * t622 - t202 * t645
+            - t202 * t659;
+        let t713 = t278 * t622 - t341 * t661;
+        let t714 = -t202 * t646 - t202 * t661;
+        let t715 = -0.5 * t154 * t622 - t341 * t662;
+        let t716 = -t87 * t622 - t342 * t659;
+        let t717 = t279 * t622 - t342 * t661;
+        let t718 = -0.5 * t153 * t622 - t342 * t662;
+        let t719 = t118 * t625 - t343 * t664;
+        let t720 = t347 + u28 * t288 + t349 + t117 * t619 + t117 * t625 - t218 * t647
+            - t218 * t664;
+        let t721 = t409 + u28 * t290 + u25 * t290 + t121 * t619 + t121 * t625
+            - t218 * t648 - t218 * t665;
+        let t722 = t280 * t625 - t343 * t667;
+        let t723 = -t218 * t649 - t218 * t667;
+        let t724 = -0.5 * t160 * t625 - t343 * t668;
+        let t725 = -t120 * t625 - t344 * t665;
+        let t726 = t281 * t625 - t344 * t667;
+        let t727 = -0.5 * t159 * t625 - t344 * t668;
+        let t728 = t2 * t622 - t341 * t670;
+        let t729 = t242 - 2.0 * u28 * t84 - 2.0 * u25 * t84 + t0 * t618 + t0 * t622
+            - t202 * t650 - t202 * t670;
+        let t730 = t246 - 2.0 * u28 * t88 - 2.0 * u25 * t88 - t4 * t618 - t4 * t622
+            - t202 * t651 - t202 * t671;
+        let t731 = t161 * t622 - t341 * t673;
+        let t732 = -t202 * t652 - t202 * t673;
+        let t733 = -0.5 * t43 * t622 - t341 * t674;
+        let t734 = t3 * t622 - t342 * t671;
+        let t735 = t162 * t622 - t342 * t673;
+        let t736 = 0.5 * t42 * t622 - t342 * t674;
+        let t737 = t20 * t625 - t343 * t676;
+        let t738 = t258 + 2.0 * u28 * t117 + 2.0 * u25 * t117 - t19 * t619 - t19 * t625
+            - t218 * t653 - t218 * t676;
+        let t739 = t262 + 2.0 * u28 * t121 + 2.0 * u25 * t121 + t24 * t619 + t24 * t625
+            - t218 * t654 - t218 * t677;
+        let t740 = t163 * t625 - t343 * t679;
+        let t741 = -t218 * t655 - t218 * t679;
+        let t742 = -0.5 * t47 * t625 - t343 * t680;
+        let t743 = t22 * t625 - t344 * t677;
+        let t744 = t164 * t625 - t344 * t679;
+        let t745 = 0.5 * t46 * t625 - t344 * t680;
+        let t746 = u28 * t283 + t516 + t710;
+        let t747 = t386 + t385 + t711;
+        let t748 = t387 + t388 + t712;
+        let t749 = u28 * t389 + t552 + t713;
+        let t750 = -t171 + t233 + t553 + t715;
+        let t751 = u28 * t284 + t520 + t716;
+        let t752 = u28 * t396 + t556 + t717;
+        let t753 = t298 + t557 + t718;
+        let t754 = u28 * t328 + t530 + t719;
+        let t755 = t407 + t347 + t720;
+        let t756 = t408 + t409 + t721;
+        let t757 = u28 * t410 + t564 + t722;
+        let t758 = -t187 + t238 + t565 + t724;
+        let t759 = u28 * t330 + t534 + t725;
+        let t760 = u28 * t417 + t568 + t726;
+        let t761 = t304 + t569 + t727;
+        let t762 = 2.0 * u28 * t85 + t426 + t728;
+        let t763 = t242 - 2.0 * t243 + t729;
+        let t764 = t246 - 2.0 * t247 + t730;
+        let t765 = u28 * t308 + t492 + t731;
+        let t766 = -2.0 * t170 + t493 + t733;
+        let t767 = -2.0 * u28 * t87 + t358 + t734;
+        let t768 = u28 * t311 + t496 + t735;
+        let t769 = -2.0 * t169 + t497 + t736;
+        let t770 = 2.0 * u28 * t118 + t436 + t737;
+        let t771 = t258 + 2.0 * t259 + t738;
+        let t772 = t262 + 2.0 * t263 + t739;
+        let t773 = u28 * t316 + t501 + t740;
+        let t774 = -2.0 * t186 + t502 + t742;
+        let t775 = -2.0 * u28 * t120 + t374 + t743;
+        let t776 = u28 * t319 + t505 + t744;
+        let t777 = -2.0 * t185 + t506 + t745;
+        let t778 = -(t53 * t283 + t43 * t516 + 0.5 * t42 * t686 + 0.5 * t43 * t710);
+        let t779 = -(-t52 * t284 - t42 * t520 - 0.5 * t43 * t683 - 0.5 * t42 * t716);
+        let t780 = -(t65 * t328 + t47 * t530 + 0.5 * t46 * t693 + 0.5 * t47 * t719);
+        let t781 = -(-t64 * t330 - t46 * t534 - 0.5 * t47 * t690 - 0.5 * t46 * t725);
+        let t782 = -(2.0 * t53 * t85 + t43 * t426 + 0.5 * t42 * t700 + 0.5 * t43 * t728);
+        let t783 = -(2.0 * t52 * t87 - t42 * t358 - 0.5 * t43 * t697 - 0.5 * t42 * t734);
+        let t784 = -(2.0 * t65 * t118 + t47 * t436 + 0.5 * t46 * t707
+            + 0.5 * t47 * t737);
+        let t785 = -(2.0 * t64 * t120 - t46 * t374 - 0.5 * t47 * t704
+            - 0.5 * t46 * t743);
+        let t786 = -(t0 * t685 - t2 * t750);
+        let t787 = -t49 * t324 + t3 * (-t663 - t686) - t4 * t747;
+        let t788 = t4 * t685 + t3 * t753;
+        let t789 = t51 * t283 + 0.5 * t40 * t663 + t40 * t686 + 0.5 * t41 * t682
+            + t41 * t746;
+        let t790 = -t50 * t284 - 0.5 * t41 * t660 - t41 * t683 - 0.5 * t40 * t687
+            - t40 * t751;
+        let t791 = -t40 * t753 + t41 * t750;
+        let t792 = -(-t52 * t396 + t53 * t389 - t42 * t556 + t43 * t552
+            + 0.5 * t43 * t713 - 0.5 * t42 * t717);
+        let t793 = t19 * t692 + t20 * t758;
+        let t794 = -(t61 * t288 - t22 * (-t669 - t693) - t24 * t755);
+        let t795 = -(t24 * t692 - t22 * t761);
+        let t796 = t63 * t328 + 0.5 * t44 * t669 + t44 * t693 + 0.5 * t45 * t689
+            + t45 * t754;
+        let t797 = -t62 * t330 - 0.5 * t45 * t666 - t45 * t690 - 0.5 * t44 * t694
+            - t44 * t759;
+        let t798 = -t44 * t761 + t45 * t758;
+        let t799 = -(-t64 * t417 + t65 * t410 - t46 * t568 + t47 * t564
+            + 0.5 * t47 * t722 - 0.5 * t46 * t726);
+        let t800 = -(t0 * t699 - t2 * t766);
+        let t801 = 2.0 * t49 * t84 + t3 * (-t675 - t700) - t4 * t763;
+        let t802 = t4 * t699 + t3 * t769;
+        let t803 = 2.0 * t51 * t85 + 0.5 * t40 * t675 + t40 * t700 + 0.5 * t41 * t696
+            + t41 * t762;
+        let t804 = 2.0 * t50 * t87 - 0.5 * t41 * t672 - t41 * t697 - 0.5 * t40 * t701
+            - t40 * t767;
+        let t805 = -t40 * t769 + t41 * t766;
+        let t806 = -(t53 * t308 - t52 * t311 - t42 * t496 + t43 * t492 + 0.5 * t43 * t731
+            - 0.5 * t42 * t735);
+        let t807 = t19 * t706 + t20 * t774;
+        let t808 = -(2.0 * t61 * t117 - t22 * (-t681 - t707) - t24 * t771);
+        let t809 = -(t24 * t706 - t22 * t777);
+        let t810 = 2.0 * t63 * t118 + 0.5 * t44 * t681 + t44 * t707 + 0.5 * t45 * t703
+            + t45 * t770;
+        let t811 = 2.0 * t62 * t120 - 0.5 * t45 * t678 - t45 * t704 - 0.5 * t44 * t708
+            - t44 * t775;
+        let t812 = -t44 * t777 + t45 * t774;
+        let t813 = -(t65 * t316 - t64 * t319 - t46 * t505 + t47 * t501 + 0.5 * t47 * t740
+            - 0.5 * t46 * t744);
+        let t814 = t0
+            * (-forces[0][0] + t168 - t232 + u25 * t282 + u8 * t282 + t620 + t639)
+            + t2 * (u25 * t283 + t345 + t682 + t746);
+        let t815 = -t2 * (-t660 - t683)
+            - t0 * (qd[1] * qd[1] * t49 - qdd[1] * t48 + t748);
+        let t816 = -t815;
+        let t817 = -(-t0 * t714 - t2 * (t296 + t684 + t749));
+        let t818 = -t4 * (-forces[0][2] + t296 + u25 * t346 + t621 + t640)
+            + t3 * (u25 * t284 + t687 + t751);
+        let t819 = -t4 * t714 + t3 * (-t168 + t232 + t688 + t752);
+        let t820 = 0.5 * forces[0][0] * t40 + 0.5 * forces[0][2] * t41 - t50 * t282
+            - t51 * t346 + 0.5 * (-t40 * t620 + t41 * t684)
+            - 0.5 * (t41 * t621 + t40 * t688);
+        let t821 = t19 * (-forces[3][0] + t184 - t237 + t349 + t347 + t623 + t636)
+            + t20 * (u25 * t328 + t405 + t689 + t754);
+        let t822 = t20 * (-t666 - t690)
+            - t19 * (-qdd[8] * t60 + qd[8] * qd[8] * t61 + t756);
+        let t823 = -t19 * t723 + t20 * (t302 + t691 + t757);
+        let t824 = -t24 * (-forces[3][2] + t302 + u25 * t348 + t624 + t637)
+            + t22 * (u25 * t330 + t694 + t759);
+        let t825 = -t24 * t723 - t22 * (-t184 + t237 + t695 + t760);
+        let t826 = -t825;
+        let t827 = 0.5 * forces[3][0] * t44 + 0.5 * forces[3][2] * t45 - t62 * t288
+            - t63 * t348 + 0.5 * (-t44 * t623 + t45 * t691)
+            - 0.5 * (t45 * t624 + t44 * t695);
+        let t828 = -t2 * (2.0 * u25 * t85 + t244 + t696 + t762) - t0 * (t242 + t763);
+        let t829 = -(-t2 * (-t672 - t697) - t0 * (-2.0 * t165 + t764));
+        let t830 = -(-t0 * t732 - t2 * (-2.0 * t167 + t698 + t765));
+        let t831 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[1] * tanh[1]) - t4 * t764
+            + t3 * (-2.0 * u25 * t87 + t701 + t767);
+        let t832 = -t4 * t732 + t3 * (-2.0 * t166 + t702 + t768);
+        let t833 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t41 * t698 - 0.5 * t40 * t702 - t40 * t768 + t41 * t765;
+        let t834 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[3] * tanh[3])
+            - (-t42 * t497 + t43 * t493 + 0.5 * t43 * t733 - 0.5 * t42 * t736);
+        let t835 = t20 * (-t678 - t704) - t19 * (-2.0 * t181 + t772);
+        let t836 = -t19 * t741 + t20 * (-2.0 * t183 + t705 + t773);
+        let t837 = -t24 * t772 - t22 * (-2.0 * u25 * t120 + t708 + t775);
+        let t838 = -(-t24 * t741 - t22 * (-2.0 * t182 + t709 + t776));
+        let t839 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[9] * tanh[9])
+            + 0.5 * t45 * t705 - 0.5 * t44 * t709 - t44 * t776 + t45 * t773;
+        let t840 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[10] * tanh[10])
+            - (-t46 * t506 + t47 * t502 + 0.5 * t47 * t742 - 0.5 * t46 * t745);
+        let t841 = -(-t814 - (t656 + t0 * (t385 + t747)));
+        let t842 = -9.81 * t49 - t48 * t283 - (t3 * t643 + t4 * t748) + t818;
+        let t843 = -t40 * t639 + t41 * t749 - (t41 * t640 + t40 * t752) + t820;
+        let t844 = -0.5 * forces[1][0] * t42 - 0.5 * forces[1][2] * t43 + t52 * t446
+            + t53 * t512 + 0.5 * (t42 * t632 + t43 * t715)
+            - 0.5 * (-t43 * t633 + t42 * t718);
+        let t845 = t821 - (t657 + t19 * (t347 + t755));
+        let t846 = -(-9.81 * t61 + t60 * t289 - (t22 * t642 + t24 * t756) - t824);
+        let t847 = -t44 * t636 + t45 * t757 - (t45 * t637 + t44 * t760) + t827;
+        let t848 = -0.5 * forces[4][0] * t46 - 0.5 * forces[4][2] * t47 + t64 * t449
+            + t65 * t514 + 0.5 * (t46 * t634 + t47 * t724)
+            - 0.5 * (-t47 * t635 + t46 * t727);
+        let t849 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[0] * tanh[0]) - t828;
+        let t850 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[7] * tanh[7])
+            + t20 * (2.0 * u25 * t118 + t260 + t703 + t770) - t19 * (t258 + t771);
+        let t851 = p.b_joint + p.fc_joint * u40 * (1.0 - tanh[8] * tanh[8]) - t837;
+        let t852 = -(t43 * t553 - (t42 * t557 - t43 * t601) + t42 * t605 + t844);
+        let t853 = -(t47 * t565 - (t46 * t569 - t47 * t599) + t46 * t604 + t848);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t841;
+                m[(0, 1)] = t816;
+                m[(0, 2)] = t817;
+                m[(0, 3)] = t786;
+                m[(0, 4)] = t554;
+                m[(0, 5)] = t555;
+                m[(0, 6)] = t394;
+                m[(1, 0)] = t787;
+                m[(1, 1)] = t842;
+                m[(1, 2)] = t819;
+                m[(1, 3)] = t788;
+                m[(1, 4)] = t558;
+                m[(1, 5)] = t524;
+                m[(1, 6)] = t469;
+                m[(2, 0)] = t789;
+                m[(2, 1)] = t790;
+                m[(2, 2)] = t843;
+                m[(2, 3)] = t791;
+                m[(2, 4)] = t582;
+                m[(2, 5)] = t525;
+                m[(2, 6)] = t398;
+                m[(3, 0)] = t778;
+                m[(3, 1)] = t779;
+                m[(3, 2)] = t792;
+                m[(3, 3)] = t852;
+                m[(3, 4)] = t583;
+                m[(3, 5)] = t526;
+                m[(3, 6)] = t399;
+                m[(4, 0)] = t559;
+                m[(4, 1)] = t560;
+                m[(4, 2)] = t586;
+                m[(4, 3)] = t587;
+                m[(4, 4)] = t616;
+                m[(4, 5)] = t527;
+                m[(4, 6)] = t400;
+                m[(5, 0)] = t561;
+                m[(5, 1)] = t528;
+                m[(5, 2)] = t562;
+                m[(5, 3)] = t563;
+                m[(5, 4)] = t529;
+                m[(5, 5)] = t613;
+                m[(5, 6)] = t401;
+                m[(6, 0)] = t402;
+                m[(6, 1)] = t470;
+                m[(6, 2)] = t471;
+                m[(6, 3)] = t472;
+                m[(6, 4)] = t403;
+                m[(6, 5)] = t404;
+                m[(6, 6)] = t590;
+                m[(7, 7)] = t845;
+                m[(7, 8)] = t822;
+                m[(7, 9)] = t823;
+                m[(7, 10)] = t793;
+                m[(7, 11)] = t566;
+                m[(7, 12)] = t567;
+                m[(7, 13)] = t415;
+                m[(8, 7)] = t794;
+                m[(8, 8)] = t846;
+                m[(8, 9)] = t826;
+                m[(8, 10)] = t795;
+                m[(8, 11)] = t570;
+                m[(8, 12)] = t538;
+                m[(8, 13)] = t485;
+                m[(9, 7)] = t796;
+                m[(9, 8)] = t797;
+                m[(9, 9)] = t847;
+                m[(9, 10)] = t798;
+                m[(9, 11)] = t584;
+                m[(9, 12)] = t539;
+                m[(9, 13)] = t419;
+                m[(10, 7)] = t780;
+                m[(10, 8)] = t781;
+                m[(10, 9)] = t799;
+                m[(10, 10)] = t853;
+                m[(10, 11)] = t585;
+                m[(10, 12)] = t540;
+                m[(10, 13)] = t420;
+                m[(11, 7)] = t571;
+                m[(11, 8)] = t572;
+                m[(11, 9)] = t588;
+                m[(11, 10)] = t589;
+                m[(11, 11)] = t617;
+                m[(11, 12)] = t541;
+                m[(11, 13)] = t421;
+                m[(12, 7)] = t573;
+                m[(12, 8)] = t542;
+                m[(12, 9)] = t574;
+                m[(12, 10)] = t575;
+                m[(12, 11)] = t543;
+                m[(12, 12)] = t610;
+                m[(12, 13)] = t422;
+                m[(13, 7)] = t423;
+                m[(13, 8)] = t486;
+                m[(13, 9)] = t487;
+                m[(13, 10)] = t488;
+                m[(13, 11)] = t424;
+                m[(13, 12)] = t425;
+                m[(13, 13)] = t591;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t849;
+                m[(0, 1)] = t829;
+                m[(0, 2)] = t830;
+                m[(0, 3)] = t800;
+                m[(0, 4)] = t494;
+                m[(0, 5)] = t495;
+                m[(0, 6)] = t251;
+                m[(1, 0)] = t801;
+                m[(1, 1)] = t831;
+                m[(1, 2)] = t832;
+                m[(1, 3)] = t802;
+                m[(1, 4)] = t432;
+                m[(1, 5)] = t433;
+                m[(1, 6)] = t314;
+                m[(2, 0)] = t803;
+                m[(2, 1)] = t804;
+                m[(2, 2)] = t833;
+                m[(2, 3)] = t805;
+                m[(2, 4)] = t550;
+                m[(2, 5)] = t454;
+                m[(2, 6)] = t274;
+                m[(3, 0)] = t782;
+                m[(3, 1)] = t783;
+                m[(3, 2)] = t806;
+                m[(3, 3)] = t834;
+                m[(3, 4)] = t576;
+                m[(3, 5)] = t489;
+                m[(3, 6)] = t275;
+                m[(4, 0)] = t498;
+                m[(4, 1)] = t434;
+                m[(4, 2)] = t578;
+                m[(4, 3)] = t579;
+                m[(4, 4)] = t626;
+                m[(4, 5)] = t435;
+                m[(4, 6)] = t253;
+                m[(5, 0)] = t455;
+                m[(5, 1)] = t362;
+                m[(5, 2)] = t499;
+                m[(5, 3)] = t500;
+                m[(5, 4)] = t363;
+                m[(5, 5)] = t627;
+                m[(5, 6)] = t254;
+                m[(6, 0)] = t255;
+                m[(6, 1)] = t315;
+                m[(6, 2)] = t364;
+                m[(6, 3)] = t365;
+                m[(6, 4)] = t256;
+                m[(6, 5)] = t257;
+                m[(6, 6)] = t628;
+                m[(7, 7)] = t850;
+                m[(7, 8)] = t835;
+                m[(7, 9)] = t836;
+                m[(7, 10)] = t807;
+                m[(7, 11)] = t503;
+                m[(7, 12)] = t504;
+                m[(7, 13)] = t267;
+                m[(8, 7)] = t808;
+                m[(8, 8)] = t851;
+                m[(8, 9)] = t838;
+                m[(8, 10)] = t809;
+                m[(8, 11)] = t442;
+                m[(8, 12)] = t443;
+                m[(8, 13)] = t322;
+                m[(9, 7)] = t810;
+                m[(9, 8)] = t811;
+                m[(9, 9)] = t839;
+                m[(9, 10)] = t812;
+                m[(9, 11)] = t551;
+                m[(9, 12)] = t456;
+                m[(9, 13)] = t276;
+                m[(10, 7)] = t784;
+                m[(10, 8)] = t785;
+                m[(10, 9)] = t813;
+                m[(10, 10)] = t840;
+                m[(10, 11)] = t577;
+                m[(10, 12)] = t490;
+                m[(10, 13)] = t277;
+                m[(11, 7)] = t507;
+                m[(11, 8)] = t444;
+                m[(11, 9)] = t580;
+                m[(11, 10)] = t581;
+                m[(11, 11)] = t629;
+                m[(11, 12)] = t445;
+                m[(11, 13)] = t269;
+                m[(12, 7)] = t491;
+                m[(12, 8)] = t378;
+                m[(12, 9)] = t508;
+                m[(12, 10)] = t509;
+                m[(12, 11)] = t379;
+                m[(12, 12)] = t630;
+                m[(12, 13)] = t270;
+                m[(13, 7)] = t271;
+                m[(13, 8)] = t323;
+                m[(13, 9)] = t380;
+                m[(13, 10)] = t381;
+                m[(13, 11)] = t272;
+                m[(13, 12)] = t273;
+                m[(13, 13)] = t631;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t197;
+                    m[(2, 2)] = t149;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t76;
+                    m[(2, 2)] = t40;
+                    m[(3, 0)] = t152;
+                    m[(3, 2)] = t198;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t76;
+                    m[(2, 2)] = t40;
+                    m[(3, 0)] = t43;
+                    m[(3, 2)] = t77;
+                    m[(4, 0)] = t78;
+                    m[(4, 2)] = t13;
+                    m[(5, 0)] = t16;
+                    m[(5, 1)] = t79;
+                    m[(6, 1)] = t18;
+                    m[(6, 2)] = t80;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t199;
+                    m[(9, 2)] = t155;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t81;
+                    m[(9, 2)] = t44;
+                    m[(10, 0)] = t158;
+                    m[(10, 2)] = t200;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t81;
+                    m[(9, 2)] = t44;
+                    m[(10, 0)] = t47;
+                    m[(10, 2)] = t82;
+                    m[(11, 0)] = t83;
+                    m[(11, 2)] = t33;
+                    m[(12, 0)] = t36;
+                    m[(12, 1)] = t35;
+                    m[(13, 1)] = t74;
+                    m[(13, 2)] = t38;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> InverseDynamicsDerivatives {
+            body(q, qd, qdd, forces, lambda, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, qdd, forces, lambda, p) };
+        }
+    }
+    body(q, qd, qdd, forces, lambda, p)
+}
+/// [`inverse_dynamics_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `inverse_dynamics_derivatives(q, …, &p)` is `inverse_dynamics_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
+///
+/// `forces[j]` is Γ_j \[N\], the force the environment (the patient, a load) exerts on the arm at the interaction point [`INTERACTION_POINTS`]`[j]`, in ground-frame coordinates. It enters eq. (18) as `− Σ_j J_jᵀ Γ_j` (J_j: that point's linear Jacobian): a force along the motion lowers the torque the actuators supply. No force: `[Vector3::zeros(); N_INTERACTION]`.
+///
+/// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
+///
+/// Cost: 907 additions, 1455 multiplications, 60 divisions, 4 square roots, 0 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn inverse_dynamics_derivatives_with_trig(
+    trig: &JointTrig,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    qdd: &::nalgebra::SVector<f64, DOF>,
+    forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+    lambda: &::nalgebra::SVector<f64, DOF>,
+    k: &Prepared,
+) -> InverseDynamicsDerivatives {
+    #[inline(always)]
+    fn body(
+        trig: &JointTrig,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        qdd: &::nalgebra::SVector<f64, DOF>,
+        forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+        lambda: &::nalgebra::SVector<f64, DOF>,
+        k: &Prepared,
+    ) -> InverseDynamicsDerivatives {
+        let q = &trig.q;
+        let (s0, c0) = (trig.sin[0], trig.cos[0]);
+        let (s1, c1) = (trig.sin[1], trig.cos[1]);
+        let (s2, c2) = (trig.sin[2], trig.cos[2]);
+        let (s3, c3) = (trig.sin[3], trig.cos[3]);
+        let (s4, c4) = (trig.sin[4], trig.cos[4]);
+        let (s5, c5) = (trig.sin[5], trig.cos[5]);
+        let (s6, c6) = (trig.sin[6], trig.cos[6]);
+        let (s7, c7) = (trig.sin[7], trig.cos[7]);
+        let (s8, c8) = (trig.sin[8], trig.cos[8]);
+        let (s9, c9) = (trig.sin[9], trig.cos[9]);
+        let (s10, c10) = (trig.sin[10], trig.cos[10]);
+        let (s11, c11) = (trig.sin[11], trig.cos[11]);
+        let (s12, c12) = (trig.sin[12], trig.cos[12]);
+        let (s13, c13) = (trig.sin[13], trig.cos[13]);
+        let p = &k.params;
+        let h = &k.h;
+        let tanh = tanh_all([
+            qd[0] * h[22],
+            qd[1] * h[22],
+            qd[2] * h[22],
+            qd[3] * h[22],
+            qd[4] * h[22],
+            qd[5] * h[22],
+            qd[6] * h[22],
+            qd[7] * h[22],
+            qd[8] * h[22],
+            qd[9] * h[22],
+            qd[10] * h[22],
+            qd[11] * h[22],
+            qd[12] * h[22],
+            qd[13] * h[22],
+        ]);
+        let t0 = c0 * p.l2;
+        let t1 = -t0;
+        let t2 = s0 * p.l2;
+        let t3 = c1 * p.l4;
+        let t4 = s1 * p.l4;
+        let t5 = s2 * p.l6;
+        let t6 = c2 * p.l6;
+        let t7 = s2 * p.l7;
+        let t8 = c2 * p.l7;
+        let t9 = c3 * p.l8;
+        let t10 = s3 * p.l8;
+        let t11 = c3 * p.l9;
+        let t12 = s3 * p.l9;
+        let t13 = s4 * p.l10;
+        let t14 = c4 * p.l10;
+        let t15 = c5 * p.l12;
+        let t16 = s5 * p.l12;
+        let t17 = c6 * p.l14;
+        let t18 = s6 * p.l14;
+        let t19 = p.l2 * c7;
+        let t20 = p.l2 * s7;
+        let t21 = -t20;
+        let t22 = p.l4 * c8;
+        let t23 = -t22;
+        let t24 = p.l4 * s8;
+        let t25 = p.l6 * s9;
+        let t26 = p.l6 * c9;
+        let t27 = p.l7 * s9;
+        let t28 = p.l7 * c9;
+        let t29 = p.l8 * c10;
+        let t30 = p.l8 * s10;
+        let t31 = p.l9 * c10;
+        let t32 = p.l9 * s10;
+        let t33 = p.l10 * s11;
+        let t34 = p.l10 * c11;
+        let t35 = p.l12 * c12;
+        let t36 = p.l12 * s12;
+        let t37 = p.l14 * c13;
+        let t38 = -t37;
+        let t39 = p.l14 * s13;
+        let t40 = s2 * h[4];
+        let t41 = c2 * h[4];
+        let t42 = c3 * h[5];
+        let t43 = s3 * h[5];
+        let t44 = s9 * h[4];
+        let t45 = c9 * h[4];
+        let t46 = c10 * h[5];
+        let t47 = s10 * h[5];
+        let t48 = c1 * h[7];
+        let t49 = s1 * h[7];
+        let t50 = s2 * h[11];
+        let t51 = c2 * h[11];
+        let t52 = c3 * h[13];
+        let t53 = s3 * h[13];
+        let t54 = s4 * h[8];
+        let t55 = c4 * h[8];
+        let t56 = c5 * h[9];
+        let t57 = s5 * h[9];
+        let t58 = c6 * h[15];
+        let t59 = s6 * h[15];
+        let t60 = c8 * h[16];
+        let t61 = s8 * h[16];
+        let t62 = s9 * h[11];
+        let t63 = c9 * h[11];
+        let t64 = c10 * h[13];
+        let t65 = s10 * h[13];
+        let t66 = s11 * h[8];
+        let t67 = c11 * h[8];
+        let t68 = c12 * h[9];
+        let t69 = s12 * h[9];
+        let t70 = c13 * h[17];
+        let t71 = s13 * h[17];
+        let t72 = -t2;
+        let t73 = -t24;
+        let t74 = -t39;
+        let t75 = -t3;
+        let t76 = -t41;
+        let t77 = -t42;
+        let t78 = -t14;
+        let t79 = -t15;
+        let t80 = -t17;
+        let t81 = -t45;
+        let t82 = -t46;
+        let t83 = -t34;
+        let t84 = qd[0] * t2;
+        let t85 = qd[0] * t0;
+        let t86 = qdd[0] * t2;
+        let t87 = qd[1] * t4;
+        let t88 = qd[1] * t3;
+        let t89 = -qdd[1] * t4;
+        let t90 = qdd[1] * t3;
+        let t91 = qd[2] * t6;
+        let t92 = qd[2] * t5;
+        let t93 = -t92;
+        let t94 = qdd[2] * t6;
+        let t95 = -qdd[2] * t5;
+        let t96 = qd[2] * t8;
+        let t97 = qd[2] * t7;
+        let t98 = -t97;
+        let t99 = qdd[2] * t8;
+        let t100 = -qdd[2] * t7;
+        let t101 = qd[3] * t10;
+        let t102 = qd[3] * t9;
+        let t103 = -qdd[3] * t10;
+        let t104 = qdd[3] * t9;
+        let t105 = qd[3] * t12;
+        let t106 = qd[3] * t11;
+        let t107 = -qdd[3] * t12;
+        let t108 = qdd[3] * t11;
+        let t109 = qd[4] * t14;
+        let t110 = qd[4] * t13;
+        let t111 = qdd[4] * t14;
+        let t112 = -qdd[4] * t13;
+        let t113 = qd[5] * t16;
+        let t114 = qd[5] * t15;
+        let t115 = -qdd[5] * t16;
+        let t116 = qdd[5] * t15;
+        let t117 = qd[7] * t20;
+        let t118 = qd[7] * t19;
+        let t119 = qdd[7] * t19;
+        let t120 = qd[8] * t24;
+        let t121 = qd[8] * t22;
+        let t122 = qdd[8] * t24;
+        let t123 = qd[9] * t26;
+        let t124 = qd[9] * t25;
+        let t125 = -t124;
+        let t126 = qdd[9] * t26;
+        let t127 = -qdd[9] * t25;
+        let t128 = qd[9] * t28;
+        let t129 = qd[9] * t27;
+        let t130 = -t129;
+        let t131 = qdd[9] * t28;
+        let t132 = -qdd[9] * t27;
+        let t133 = qd[10] * t30;
+        let t134 = qd[10] * t29;
+        let t135 = -qdd[10] * t30;
+        let t136 = qdd[10] * t29;
+        let t137 = qd[10] * t32;
+        let t138 = qd[10] * t31;
+        let t139 = -qdd[10] * t32;
+        let t140 = qdd[10] * t31;
+        let t141 = qd[11] * t34;
+        let t142 = qd[11] * t33;
+        let t143 = qdd[11] * t34;
+        let t144 = -qdd[11] * t33;
+        let t145 = qd[12] * t36;
+        let t146 = qd[12] * t35;
+        let t147 = qdd[12] * t36;
+        let t148 = -qdd[12] * t35;
+        let t149 = 0.5 * t40;
+        let t150 = qd[2] * t41;
+        let t151 = qd[2] * t40;
+        let t152 = 0.5 * t43;
+        let t153 = qd[3] * t43;
+        let t154 = qd[3] * t42;
+        let t155 = 0.5 * t44;
+        let t156 = qd[9] * t45;
+        let t157 = qd[9] * t44;
+        let t158 = 0.5 * t47;
+        let t159 = qd[10] * t47;
+        let t160 = qd[10] * t46;
+        let t161 = t6 + t8;
+        let t162 = -t5 - t7;
+        let t163 = t26 + t28;
+        let t164 = -t25 - t27;
+        let t165 = qd[1] * t48;
+        let t166 = qd[2] * t51;
+        let t167 = qd[2] * t50;
+        let t168 = qdd[2] * t51;
+        let t169 = qd[3] * t53;
+        let t170 = qd[3] * t52;
+        let t171 = qdd[3] * t52;
+        let t172 = qd[4] * t55;
+        let t173 = qd[4] * t54;
+        let t174 = qdd[4] * t55;
+        let t175 = qd[5] * t57;
+        let t176 = qd[5] * t56;
+        let t177 = qdd[5] * t56;
+        let t178 = qd[6] * t59;
+        let t179 = qd[6] * t58;
+        let t180 = qdd[6] * t58;
+        let t181 = qd[8] * t60;
+        let t182 = qd[9] * t63;
+        let t183 = qd[9] * t62;
+        let t184 = qdd[9] * t63;
+        let t185 = qd[10] * t65;
+        let t186 = qd[10] * t64;
+        let t187 = qdd[10] * t64;
+        let t188 = qd[11] * t67;
+        let t189 = qd[11] * t66;
+        let t190 = qdd[11] * t67;
+        let t191 = qd[12] * t69;
+        let t192 = qd[12] * t68;
+        let t193 = qdd[12] * t69;
+        let t194 = qd[13] * t71;
+        let t195 = qd[13] * t70;
+        let t196 = qdd[13] * t71;
+        let t197 = -0.5 * t41;
+        let t198 = -0.5 * t42;
+        let t199 = -0.5 * t45;
+        let t200 = -0.5 * t46;
+        let t201 = qd[0] * t85;
+        let t202 = t85 - t87;
+        let t203 = -qd[1] * t88;
+        let t204 = qd[1] * t87;
+        let t205 = qd[2] * t92;
+        let t206 = -qd[2] * t91;
+        let t207 = qd[2] * t97;
+        let t208 = -qd[2] * t96;
+        let t209 = -qd[3] * t102;
+        let t210 = qd[3] * t101;
+        let t211 = -qd[3] * t106;
+        let t212 = qd[3] * t105;
+        let t213 = qd[4] * t110;
+        let t214 = -qd[4] * t109;
+        let t215 = -qd[5] * t114;
+        let t216 = qd[5] * t113;
+        let t217 = qd[7] * t117;
+        let t218 = -t118 + t120;
+        let t219 = qd[8] * t121;
+        let t220 = qd[9] * t124;
+        let t221 = -qd[9] * t123;
+        let t222 = qd[9] * t129;
+        let t223 = -qd[9] * t128;
+        let t224 = -qd[10] * t134;
+        let t225 = qd[10] * t133;
+        let t226 = -qd[10] * t138;
+        let t227 = qd[10] * t137;
+        let t228 = qd[11] * t142;
+        let t229 = -qd[11] * t141;
+        let t230 = qd[12] * t146;
+        let t231 = qd[12] * t145;
+        let t232 = qd[2] * t167;
+        let t233 = qd[3] * t169;
+        let t234 = qd[4] * t173;
+        let t235 = qd[5] * t175;
+        let t236 = qd[6] * t178;
+        let t237 = qd[9] * t183;
+        let t238 = qd[10] * t185;
+        let t239 = qd[11] * t189;
+        let t240 = qd[12] * t192;
+        let t241 = qd[13] * t195;
+        let t242 = -2.0 * h[6] * t84;
+        let t243 = h[14] * t84;
+        let t244 = 2.0 * h[6] * t85;
+        let t245 = h[14] * t85;
+        let t246 = -2.0 * h[6] * t88;
+        let t247 = h[14] * t88;
+        let t248 = h[14] * t110;
+        let t249 = h[14] * t113;
+        let t250 = h[14] * t114;
+        let t251 = -2.0 * t0 * t179;
+        let t252 = -2.0 * h[6] * t87;
+        let t253 = 2.0 * t13 * t178;
+        let t254 = -2.0 * t15 * t179;
+        let t255 = 2.0 * t59 * t84;
+        let t256 = -2.0 * t58 * t109;
+        let t257 = 2.0 * t59 * t113;
+        let t258 = 2.0 * h[6] * t117;
+        let t259 = h[14] * t117;
+        let t260 = 2.0 * h[6] * t118;
+        let t261 = h[14] * t118;
+        let t262 = 2.0 * h[6] * t121;
+        let t263 = h[14] * t121;
+        let t264 = h[14] * t142;
+        let t265 = h[14] * t145;
+        let t266 = h[14] * t146;
+        let t267 = 2.0 * t19 * t195;
+        let t268 = -2.0 * h[6] * t120;
+        let t269 = -2.0 * t33 * t194;
+        let t270 = 2.0 * t35 * t195;
+        let t271 = -2.0 * t71 * t117;
+        let t272 = 2.0 * t70 * t141;
+        let t273 = -2.0 * t71 * t145;
+        let t274 = 2.0 * t40 * t178;
+        let t275 = -2.0 * t42 * t178;
+        let t276 = -2.0 * t44 * t194;
+        let t277 = 2.0 * t46 * t194;
+        let t278 = t93 + t98;
+        let t279 = -t91 - t96;
+        let t280 = t125 + t130;
+        let t281 = -t123 - t128;
+        let t282 = t86 + t201;
+        let t283 = qdd[0] * t0 - qd[0] * t84;
+        let t284 = t89 + t203;
+        let t285 = t90 - t204;
+        let t286 = t112 + t214;
+        let t287 = t115 + t215;
+        let t288 = qdd[7] * t20 + qd[7] * t118;
+        let t289 = -t119 + t217;
+        let t290 = qdd[8] * t22 - qd[8] * t120;
+        let t291 = t144 + t229;
+        let t292 = t84 + 0.5 * t150;
+        let t293 = t88 - 0.5 * t151;
+        let t294 = t117 + 0.5 * t156;
+        let t295 = t121 - 0.5 * t157;
+        let t296 = -qdd[2] * t50 - qd[2] * t166;
+        let t297 = t202 * t202;
+        let t298 = -qdd[3] * t53 - qd[3] * t170;
+        let t299 = -qdd[4] * t54 - qd[4] * t172;
+        let t300 = -qdd[5] * t57 - qd[5] * t176;
+        let t301 = -qdd[6] * t59 - qd[6] * t179;
+        let t302 = -qdd[9] * t62 - qd[9] * t182;
+        let t303 = t218 * t218;
+        let t304 = -qdd[10] * t65 - qd[10] * t186;
+        let t305 = -qdd[11] * t66 - qd[11] * t188;
+        let t306 = -qdd[12] * t68 + qd[12] * t191;
+        let t307 = -qdd[13] * t70 + qd[13] * t194;
+        let t308 = -2.0 * t97 - 2.0 * t92;
+        let t309 = -2.0 * t106 - 2.0 * t102;
+        let t310 = t252 - 2.0 * h[14] * t87;
+        let t311 = -2.0 * t96 - 2.0 * t91;
+        let t312 = -2.0 * t105 - 2.0 * t101;
+        let t313 = -2.0 * h[6] * t109 - 2.0 * h[14] * t109;
+        let t314 = -2.0 * t3 * t178 + 2.0 * t4 * t179;
+        let t315 = -2.0 * t58 * t87 + 2.0 * t59 * t88;
+        let t316 = -2.0 * t129 - 2.0 * t124;
+        let t317 = -2.0 * t138 - 2.0 * t134;
+        let t318 = t268 - 2.0 * h[14] * t120;
+        let t319 = -2.0 * t128 - 2.0 * t123;
+        let t320 = -2.0 * t137 - 2.0 * t133;
+        let t321 = -2.0 * h[6] * t141 - 2.0 * h[14] * t141;
+        let t322 = -(-2.0 * t22 * t194 + 2.0 * t24 * t195);
+        let t323 = -(-2.0 * t70 * t120 + 2.0 * t71 * t121);
+        let t324 = -t86 - t201;
+        let t325 = -t90 + t204;
+        let t326 = -t180 + t236;
+        let t327 = -t111 + t213;
+        let t328 = t119 - t217;
+        let t329 = t147 + t230;
+        let t330 = -t122 - t219;
+        let t331 = -t143 + t228;
+        let t332 = t196 + t241;
+        let t333 = -2.0 * t84 * t202;
+        let t334 = -2.0 * t88 * t202;
+        let t335 = 2.0 * t117 * t218;
+        let t336 = 2.0 * t121 * t218;
+        let t337 = 2.0 * t0 * t202;
+        let t338 = -2.0 * t4 * t202;
+        let t339 = -2.0 * t19 * t218;
+        let t340 = 2.0 * t24 * t218;
+        let t341 = t84 + t91 + t96 - 0.5 * t153;
+        let t342 = t88 + t93 + t98 + 0.5 * t154;
+        let t343 = t117 + t123 + t128 - 0.5 * t159;
+        let t344 = t121 + t125 + t130 + 0.5 * t160;
+        let t345 = h[6] * t283;
+        let t346 = 9.81 + t285;
+        let t347 = h[6] * t288;
+        let t348 = 9.81 + t290;
+        let t349 = h[10] * t288;
+        let t350 = t244 + 2.0 * t245;
+        let t351 = h[6] * t308;
+        let t352 = h[14] * t308;
+        let t353 = h[6] * t309;
+        let t354 = h[14] * t309;
+        let t355 = -2.0 * h[6] * t110 - 2.0 * t248;
+        let t356 = -2.0 * t175 - 2.0 * t249;
+        let t357 = -2.0 * t176 - 2.0 * t250;
+        let t358 = t252 + t310;
+        let t359 = h[6] * t311;
+        let t360 = h[6] * t312;
+        let t361 = -2.0 * t172 + t313;
+        let t362 = -2.0 * t56 * t88 - 2.0 * t15 * t247;
+        let t363 = 2.0 * t57 * t110 + 2.0 * t16 * t248;
+        let t364 = t58 * t311;
+        let t365 = t58 * t312;
+        let t366 = t260 + 2.0 * t261;
+        let t367 = h[6] * t316;
+        let t368 = h[14] * t316;
+        let t369 = h[6] * t317;
+        let t370 = h[14] * t317;
+        let t371 = -2.0 * h[6] * t142 - 2.0 * t264;
+        let t372 = 2.0 * t191 + 2.0 * t265;
+        let t373 = -2.0 * t192 - 2.0 * t266;
+        let t374 = t268 + t318;
+        let t375 = h[6] * t319;
+        let t376 = h[6] * t320;
+        let t377 = -2.0 * t188 + t321;
+        let t378 = -(2.0 * t68 * t121 + 2.0 * t35 * t263);
+        let t379 = -(-2.0 * t69 * t142 - 2.0 * t36 * t264);
+        let t380 = -t70 * t319;
+        let t381 = -t70 * t320;
+        let t382 = t89 + t203 + t283;
+        let t383 = t122 + t219 + t289;
+        let t384 = h[14] * t283;
+        let t385 = h[6] * t324;
+        let t386 = h[14] * t324;
+        let t387 = h[14] * t325;
+        let t388 = h[6] * t325;
+        let t389 = t95 + t100 + t208 + t206;
+        let t390 = -t108 - t104 + t212 + t210;
+        let t391 = h[14] * t286;
+        let t392 = h[14] * (-t116 + t216);
+        let t393 = h[14] * t287;
+        let t394 = t0 * t326;
+        let t395 = h[6] * t284;
+        let t396 = -t99 - t94 + t207 + t205;
+        let t397 = t103 + t107 + t211 + t209;
+        let t398 = -t40 * t301;
+        let t399 = t42 * t301;
+        let t400 = -t13 * t301;
+        let t401 = t15 * t326;
+        let t402 = -t59 * t324;
+        let t403 = t58 * t327;
+        let t404 = -t59 * t287;
+        let t405 = h[6] * t328;
+        let t406 = h[14] * t328;
+        let t407 = h[14] * t288;
+        let t408 = h[14] * t290;
+        let t409 = h[6] * t290;
+        let t410 = t127 + t132 + t223 + t221;
+        let t411 = -t140 - t136 + t227 + t225;
+        let t412 = h[14] * t291;
+        let t413 = h[14] * (t148 + t231);
+        let t414 = h[14] * t329;
+        let t415 = -t19 * t307;
+        let t416 = h[6] * t330;
+        let t417 = -t131 - t126 + t222 + t220;
+        let t418 = t135 + t139 + t226 + t224;
+        let t419 = -t44 * t332;
+        let t420 = t46 * t332;
+        let t421 = -t33 * t332;
+        let t422 = -t35 * t307;
+        let t423 = -t71 * t288;
+        let t424 = -t70 * t331;
+        let t425 = -t71 * t329;
+        let t426 = t244 + t350;
+        let t427 = t351 + t352;
+        let t428 = t353 + t354;
+        let t429 = -2.0 * t173 + t355;
+        let t430 = t359 + h[14] * t311;
+        let t431 = t360 + h[14] * t312;
+        let t432 = t3 * t361;
+        let t433 = -t4 * t356;
+        let t434 = 2.0 * t54 * t87 - t13 * t310;
+        let t435 = t14 * t357;
+        let t436 = t260 + t366;
+        let t437 = t367 + t368;
+        let t438 = t369 + t370;
+        let t439 = -2.0 * t189 + t371;
+        let t440 = t375 + h[14] * t319;
+        let t441 = t376 + h[14] * t320;
+        let t442 = t22 * t377;
+        let t443 = t24 * t372;
+        let t444 = 2.0 * t66 * t120 - t33 * t318;
+        let t445 = t34 * t373;
+        let t446 = t99 + t94 - t207 - t205 + t282;
+        let t447 = t100 + t95 + t208 + t206 + t285;
+        let t448 = t116 - t216 + t382;
+        let t449 = t131 + t126 - t222 - t220 + t288;
+        let t450 = t132 + t127 + t223 + t221 + t290;
+        let t451 = t148 + t231 + t383;
+        let t452 = h[6] * t382;
+        let t453 = h[6] * t383;
+        let t454 = t41 * t357;
+        let t455 = -2.0 * t56 * t84 - 2.0 * t57 * t85 - 2.0 * t16 * t245
+            - 2.0 * t15 * t243;
+        let t456 = t45 * t373;
+        let t457 = t345 + t384;
+        let t458 = h[6] * t389;
+        let t459 = h[14] * t389;
+        let t460 = h[6] * t390;
+        let t461 = h[14] * t390;
+        let t462 = h[6] * t286 + t391;
+        let t463 = -t177 + t235 + t392;
+        let t464 = t300 + t393;
+        let t465 = t395 + h[14] * t284;
+        let t466 = h[6] * t396;
+        let t467 = h[6] * t397;
+        let t468 = h[6] * t327 + h[14] * t327;
+        let t469 = -t4 * t326 + t3 * t301;
+        let t470 = -t59 * t325 + t58 * t284;
+        let t471 = t58 * t396;
+        let t472 = t58 * t397;
+        let t473 = t405 + t406;
+        let t474 = h[6] * t410;
+        let t475 = h[14] * t410;
+        let t476 = h[6] * t411;
+        let t477 = h[14] * t411;
+        let t478 = h[6] * t291 + t412;
+        let t479 = t306 + t413;
+        let t480 = t193 + t240 + t414;
+        let t481 = t416 + h[14] * t330;
+        let t482 = h[6] * t417;
+        let t483 = h[6] * t418;
+        let t484 = h[6] * t331 + h[14] * t331;
+        let t485 = -(-t24 * t307 - t22 * t332);
+        let t486 = -(t71 * t290 + t70 * t330);
+        let t487 = -t70 * t417;
+        let t488 = -t70 * t418;
+        let t489 = -t43 * t357;
+        let t490 = -t47 * t373;
+        let t491 = -(2.0 * t68 * t117 + 2.0 * t69 * t118 + 2.0 * t36 * t261
+            + 2.0 * t35 * t259);
+        let t492 = t351 + t427;
+        let t493 = t353 + t428;
+        let t494 = t2 * t429;
+        let t495 = -(-t0 * t356 - t2 * t357);
+        let t496 = t359 + t430;
+        let t497 = t360 + t431;
+        let t498 = 2.0 * t55 * t85 + t14 * t350;
+        let t499 = -t57 * t308 - t16 * t352;
+        let t500 = -t57 * t309 - t16 * t354;
+        let t501 = t367 + t437;
+        let t502 = t369 + t438;
+        let t503 = t20 * t439;
+        let t504 = -t19 * t372 + t20 * t373;
+        let t505 = t375 + t440;
+        let t506 = t376 + t441;
+        let t507 = 2.0 * t67 * t118 + t34 * t366;
+        let t508 = -(t69 * t316 + t36 * t368);
+        let t509 = -(t69 * t317 + t36 * t370);
+        let t510 = t107 + t103 + t211 + t209 + t446;
+        let t511 = t139 + t135 + t226 + t224 + t449;
+        let t512 = 9.81 + t447;
+        let t513 = 9.81 + t108 + t104 - t212 - t210 + t447;
+        let t514 = 9.81 + t450;
+        let t515 = 9.81 + t140 + t136 - t227 - t225 + t450;
+        let t516 = t345 + t457;
+        let t517 = t458 + t459;
+        let t518 = t460 + t461;
+        let t519 = t299 + t462;
+        let t520 = t395 + t465;
+        let t521 = t466 + h[14] * t396;
+        let t522 = t467 + h[14] * t397;
+        let t523 = -t174 + t234 + t468;
+        let t524 = -t4 * t464;
+        let t525 = t41 * t463;
+        let t526 = -t43 * t463;
+        let t527 = t14 * t463;
+        let t528 = t56 * t325 + t15 * t387;
+        let t529 = -t57 * t286 - t16 * t391;
+        let t530 = t405 + t473;
+        let t531 = t474 + t475;
+        let t532 = t476 + t477;
+        let t533 = t305 + t478;
+        let t534 = t416 + t481;
+        let t535 = t482 + h[14] * t417;
+        let t536 = t483 + h[14] * t418;
+        let t537 = -t190 + t239 + t484;
+        let t538 = t24 * t480;
+        let t539 = t45 * t479;
+        let t540 = -t47 * t479;
+        let t541 = t34 * t479;
+        let t542 = -(t68 * t290 + t35 * t408);
+        let t543 = -(t69 * t291 + t36 * t412);
+        let t544 = t111 - t213 + t510;
+        let t545 = t143 - t228 + t511;
+        let t546 = t112 + t214 + t513;
+        let t547 = t144 + t229 + t515;
+        let t548 = -forces[2][1] + t301 + h[14] * t448;
+        let t549 = -forces[5][1] - t196 - t241 + h[14] * t451;
+        let t550 = -t40 * t361 + t41 * t429;
+        let t551 = -t44 * t377 + t45 * t439;
+        let t552 = t458 + t517;
+        let t553 = t460 + t518;
+        let t554 = t2 * t519;
+        let t555 = -(-t2 * t463 - t0 * t464);
+        let t556 = t466 + t521;
+        let t557 = t467 + t522;
+        let t558 = t3 * t523;
+        let t559 = t55 * t283 + t14 * t457;
+        let t560 = -t54 * t284 - t13 * t465;
+        let t561 = -t57 * t283 + t56 * t324 - t16 * t384 + t15 * t386;
+        let t562 = -t57 * t389 - t16 * t459;
+        let t563 = -t57 * t390 - t16 * t461;
+        let t564 = t474 + t531;
+        let t565 = t476 + t532;
+        let t566 = t20 * t533;
+        let t567 = t20 * t479 - t19 * t480;
+        let t568 = t482 + t535;
+        let t569 = t483 + t536;
+        let t570 = t22 * t537;
+        let t571 = t67 * t328 + t34 * t473;
+        let t572 = -t66 * t330 - t33 * t481;
+        let t573 = -(t69 * t328 + t68 * t288 + t36 * t406 + t35 * t407);
+        let t574 = -(t69 * t410 + t36 * t475);
+        let t575 = -(t69 * t411 + t36 * t477);
+        let t576 = -(-t42 * t361 + t43 * t429);
+        let t577 = -(-t46 * t377 + t47 * t439);
+        let t578 = t55 * t308 - t54 * t311 - t13 * t430 + t14 * t427;
+        let t579 = t55 * t309 - t54 * t312 - t13 * t431 + t14 * t428;
+        let t580 = t67 * t316 - t66 * t319 - t33 * t440 + t34 * t437;
+        let t581 = t67 * t317 - t66 * t320 - t33 * t441 + t34 * t438;
+        let t582 = -t40 * t523 + t41 * t519;
+        let t583 = -(-t42 * t523 + t43 * t519);
+        let t584 = -t44 * t537 + t45 * t533;
+        let t585 = -(-t46 * t537 + t47 * t533);
+        let t586 = -t54 * t396 + t55 * t389 - t13 * t521 + t14 * t517;
+        let t587 = -t54 * t397 + t55 * t390 - t13 * t522 + t14 * t518;
+        let t588 = -t66 * t417 + t67 * t410 - t33 * t535 + t34 * t531;
+        let t589 = -t66 * t418 + t67 * t411 - t33 * t536 + t34 * t532;
+        let t590 = forces[2][2] * t18 + forces[2][1] * t17 - t58 * t448 - t59 * t546;
+        let t591 = -(-forces[5][2] * t39 + forces[5][1] * t37 + t70 * t451 - t71 * t547);
+        let t592 = -forces[2][0] + h[14] * (t115 + t215 + t544);
+        let t593 = -forces[5][0] + h[14] * (-t147 - t230 + t545);
+        let t594 = -forces[5][2] + t307 + h[14] * t547 + h[6] * t547;
+        let t595 = -forces[2][2] + t180 - t236 + h[14] * t546 + h[6] * t546;
+        let t596 = (0.0001 + t297 + t292 * t292 + t293 * t293).sqrt();
+        let t597 = (0.0001 + t303 + t294 * t294 + t295 * t295).sqrt();
+        let t598 = -t193 - t240 + h[6] * t545 + t593;
+        let t599 = t305 + h[6] * t515 + t594;
+        let t600 = t300 + h[6] * t544 + t592;
+        let t601 = t299 + h[6] * t513 + t595;
+        let t602 = (0.0001 + t297 + t341 * t341 + t342 * t342).sqrt();
+        let t603 = (0.0001 + t303 + t343 * t343 + t344 * t344).sqrt();
+        let t604 = t190 - t239 + h[6] * t511 + t598;
+        let t605 = t174 - t234 + h[6] * t510 + t600;
+        let t606 = 2.0 * t596;
+        let t607 = t596 * t596;
+        let t608 = 2.0 * t597;
+        let t609 = t597 * t597;
+        let t610 = -(t36 * t413 - t69 * t383 + t35 * t414 + t68 * t545 - t36 * t549
+            + t35 * t593);
+        let t611 = 2.0 * t602;
+        let t612 = t602 * t602;
+        let t613 = -t57 * t382 + t15 * t393 - t56 * t544 - t16 * t548
+            - (t16 * t392 + t15 * t592);
+        let t614 = 2.0 * t603;
+        let t615 = t603 * t603;
+        let t616 = t14 * t462 - t55 * t513 - t54 * t510 - (t13 * t468 + t14 * t595)
+            - t13 * t600;
+        let t617 = t34 * t478 - t67 * t515 - t66 * t511 - (t33 * t484 + t34 * t594)
+            - t33 * t598;
+        let t618 = p.c_skin + p.f_skin / t596;
+        let t619 = p.c_skin + p.f_skin / t597;
+        let t620 = t292 * t618;
+        let t621 = t293 * t618;
+        let t622 = p.c_skin + p.f_skin / t602;
+        let t623 = t294 * t619;
+        let t624 = t295 * t619;
+        let t625 = p.c_skin + p.f_skin / t603;
+        let t626 = p.b_joint - t13 * t313 + t14 * t355
+            + p.fc_joint * h[22] * (1.0 - tanh[4] * tanh[4]);
+        let t627 = p.b_joint - 2.0 * t15 * t249 + 2.0 * t16 * t250
+            + p.fc_joint * h[22] * (1.0 - tanh[5] * tanh[5]);
+        let t628 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[6] * tanh[6]);
+        let t629 = p.b_joint - t33 * t321 + t34 * t371
+            + p.fc_joint * h[22] * (1.0 - tanh[11] * tanh[11]);
+        let t630 = p.b_joint - (2.0 * t35 * t265 - 2.0 * t36 * t266)
+            + p.fc_joint * h[22] * (1.0 - tanh[12] * tanh[12]);
+        let t631 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[13] * tanh[13]);
+        let t632 = t341 * t622;
+        let t633 = t342 * t622;
+        let t634 = t343 * t625;
+        let t635 = t344 * t625;
+        let t636 = -forces[4][0] + t304 + h[12] * t449 + t604 + t634;
+        let t637 = -forces[4][2] + t187 - t238 + h[12] * t514 + t599 + t635;
+        let t638 = -forces[4][1] - forces[3][1] + t453 + h[12] * t383 + h[10] * t383
+            + t218 * t619 + t218 * t625;
+        let t639 = -forces[1][0] + t298 + h[12] * t446 + t605 + t632;
+        let t640 = -forces[1][2] + t171 - t233 + h[12] * t512 + t601 + t633;
+        let t641 = -forces[1][1] - forces[0][1] + t452 + h[12] * t382 + h[10] * t382
+            + t202 * t618 + t202 * t622;
+        let t642 = t306 + t453 + t549 + t638;
+        let t643 = t177 - t235 + t452 + t548 + t641;
+        let t644 = (p.f_skin * ((t333 + 2.0 * t85 * t292) / t606)) / t607;
+        let t645 = (p.f_skin * ((t334 - 2.0 * t87 * t293) / t606)) / t607;
+        let t646 = (p.f_skin * ((-t151 * t292 - t150 * t293) / t606)) / t607;
+        let t647 = (p.f_skin * ((t335 + 2.0 * t118 * t294) / t608)) / t609;
+        let t648 = (p.f_skin * ((t336 - 2.0 * t120 * t295) / t608)) / t609;
+        let t649 = (p.f_skin * ((-t157 * t294 - t156 * t295) / t608)) / t609;
+        let t650 = (p.f_skin * ((t337 + 2.0 * t2 * t292) / t606)) / t607;
+        let t651 = (p.f_skin * ((t338 + 2.0 * t3 * t293) / t606)) / t607;
+        let t652 = (p.f_skin * ((t41 * t292 - t40 * t293) / t606)) / t607;
+        let t653 = (p.f_skin * ((t339 + 2.0 * t20 * t294) / t608)) / t609;
+        let t654 = (p.f_skin * ((t340 + 2.0 * t22 * t295) / t608)) / t609;
+        let t655 = (p.f_skin * ((t45 * t294 - t44 * t295) / t608)) / t609;
+        let t656 = -t2 * (-qdd[1] * t49 - qd[1] * t165 + t345 + t643);
+        let t657 = -t20 * (-qdd[8] * t61 - qd[8] * t181 + h[6] * t289 + t642);
+        let t658 = (p.f_skin * ((t333 + 2.0 * t85 * t341) / t611)) / t612;
+        let t659 = (p.f_skin * ((t334 - 2.0 * t87 * t342) / t611)) / t612;
+        let t660 = t292 * t645;
+        let t661 = (p.f_skin * ((2.0 * t278 * t341 + 2.0 * t279 * t342) / t611)) / t612;
+        let t662 = (p.f_skin * ((-t154 * t341 - t153 * t342) / t611)) / t612;
+        let t663 = t293 * t644;
+        let t664 = (p.f_skin * ((t335 + 2.0 * t118 * t343) / t614)) / t615;
+        let t665 = (p.f_skin * ((t336 - 2.0 * t120 * t344) / t614)) / t615;
+        let t666 = t294 * t648;
+        let t667 = (p.f_skin * ((2.0 * t280 * t343 + 2.0 * t281 * t344) / t614)) / t615;
+        let t668 = (p.f_skin * ((-t160 * t343 - t159 * t344) / t614)) / t615;
+        let t669 = t295 * t647;
+        let t670 = (p.f_skin * ((t337 + 2.0 * t2 * t341) / t611)) / t612;
+        let t671 = (p.f_skin * ((t338 + 2.0 * t3 * t342) / t611)) / t612;
+        let t672 = t292 * t651;
+        let t673 = (p.f_skin * ((2.0 * t161 * t341 + 2.0 * t162 * t342) / t611)) / t612;
+        let t674 = (p.f_skin * ((t42 * t342 - t43 * t341) / t611)) / t612;
+        let t675 = t293 * t650;
+        let t676 = (p.f_skin * ((t339 + 2.0 * t20 * t343) / t614)) / t615;
+        let t677 = (p.f_skin * ((t340 + 2.0 * t22 * t344) / t614)) / t615;
+        let t678 = t294 * t654;
+        let t679 = (p.f_skin * ((2.0 * t163 * t343 + 2.0 * t164 * t344) / t614)) / t615;
+        let t680 = (p.f_skin * ((t46 * t344 - t47 * t343) / t614)) / t615;
+        let t681 = t295 * t653;
+        let t682 = t85 * t618 - t292 * t644;
+        let t683 = t341 * t659;
+        let t684 = -0.5 * t151 * t618 - t292 * t646;
+        let t685 = t202 * t662;
+        let t686 = t342 * t658;
+        let t687 = -t87 * t618 - t293 * t645;
+        let t688 = -0.5 * t150 * t618 - t293 * t646;
+        let t689 = t118 * t619 - t294 * t647;
+        let t690 = t343 * t665;
+        let t691 = -0.5 * t157 * t619 - t294 * t649;
+        let t692 = t218 * t668;
+        let t693 = t344 * t664;
+        let t694 = -t120 * t619 - t295 * t648;
+        let t695 = -0.5 * t156 * t619 - t295 * t649;
+        let t696 = t2 * t618 - t292 * t650;
+        let t697 = t341 * t671;
+        let t698 = 0.5 * t41 * t618 - t292 * t652;
+        let t699 = t202 * t674;
+        let t700 = t342 * t670;
+        let t701 = t3 * t618 - t293 * t651;
+        let t702 = -0.5 * t40 * t618 - t293 * t652;
+        let t703 = t20 * t619 - t294 * t653;
+        let t704 = t343 * t677;
+        let t705 = 0.5 * t45 * t619 - t294 * t655;
+        let t706 = t218 * t680;
+        let t707 = t344 * t676;
+        let t708 = t22 * t619 - t295 * t654;
+        let t709 = -0.5 * t44 * t619 - t295 * t655;
+        let t710 = t85 * t622 - t341 * t658;
+        let t711 = t385 + h[12] * t324 + h[10] * t324 - t84 * t618 - t84 * t622
+            - t202 * t644 - t202 * t658;
+        let t712 = t388 + h[12] * t325 + h[10] * t325 - t88 * t618 - t88 * t622
+            - t202 * t645 - t202 * t659;
+        let t713 = t278 * t622 - t341 * t661;
+        let t714 = -t202 * t646 - t202 * t661;
+        let t715 = -0.5 * t154 * t622 - t341 * t662;
+        let t716 = -t87 * t622 - t342 * t659;
+        let t717 = t279 * t622 - t342 * t661;
+        let t718 = -0.5 * t153 * t622 - t342 * t662;
+        let t719 = t118 * t625 - t343 * t664;
+        let t720 = t347 + h[12] * t288 + t349 + t117 * t619 + t117 * t625 - t218 * t647
+            - t218 * t664;
+        let t721 = t409 + h[12] * t290 + h[10] * t290 + t121 * t619 + t121 * t625
+            - t218 * t648 - t218 * t665;
+        let t722 = t280 * t625 - t343 * t667;
+        let t723 = -t218 * t649 - t218 * t667;
+        let t724 = -0.5 * t160 * t625 - t343 * t668;
+        let t725 = -t120 * t625 - t344 * t665;
+        let t726 = t281 * t625 - t344 * t667;
+        let t727 = -0.5 * t159 * t625 - t344 * t668;
+        let t728 = t2 * t622 - t341 * t670;
+        let t729 = t242 - 2.0 * h[12] * t84 - 2.0 * h[10] * t84 + t0 * t618 + t0 * t622
+            - t202 * t650 - t202 * t670;
+        let t730 = t246 - 2.0 * h[12] * t88 - 2.0 * h[10] * t88 - t4 * t618 - t4 * t622
+            - t202 * t651 - t202 * t671;
+        let t731 = t161 * t622 - t341 * t673;
+        let t732 = -t202 * t652 - t202 * t673;
+        let t733 = -0.5 * t43 * t622 - t341 * t674;
+        let t734 = t3 * t622 - t342 * t671;
+        let t735 = t162 * t622 - t342 * t673;
+        let t736 = 0.5 * t42 * t622 - t342 * t674;
+        let t737 = t20 * t625 - t343 * t676;
+        let t738 = t258 + 2.0 * h[12] * t117 + 2.0 * h[10] * t117 - t19 * t619
+            - t19 * t625 - t218 * t653 - t218 * t676;
+        let t739 = t262 + 2.0 * h[12] * t121 + 2.0 * h[10] * t121 + t24 * t619
+            + t24 * t625 - t218 * t654 - t218 * t677;
+        let t740 = t163 * t625 - t343 * t679;
+        let t741 = -t218 * t655 - t218 * t679;
+        let t742 = -0.5 * t47 * t625 - t343 * t680;
+        let t743 = t22 * t625 - t344 * t677;
+        let t744 = t164 * t625 - t344 * t679;
+        let t745 = 0.5 * t46 * t625 - t344 * t680;
+        let t746 = h[12] * t283 + t516 + t710;
+        let t747 = t386 + t385 + t711;
+        let t748 = t387 + t388 + t712;
+        let t749 = h[12] * t389 + t552 + t713;
+        let t750 = -t171 + t233 + t553 + t715;
+        let t751 = h[12] * t284 + t520 + t716;
+        let t752 = h[12] * t396 + t556 + t717;
+        let t753 = t298 + t557 + t718;
+        let t754 = h[12] * t328 + t530 + t719;
+        let t755 = t407 + t347 + t720;
+        let t756 = t408 + t409 + t721;
+        let t757 = h[12] * t410 + t564 + t722;
+        let t758 = -t187 + t238 + t565 + t724;
+        let t759 = h[12] * t330 + t534 + t725;
+        let t760 = h[12] * t417 + t568 + t726;
+        let t761 = t304 + t569 + t727;
+        let t762 = 2.0 * h[12] * t85 + t426 + t728;
+        let t763 = t242 - 2.0 * t243 + t729;
+        let t764 = t246 - 2.0 * t247 + t730;
+        let t765 = h[12] * t308 + t492 + t731;
+        let t766 = -2.0 * t170 + t493 + t733;
+        let t767 = -2.0 * h[12] * t87 + t358 + t734;
+        let t768 = h[12] * t311 + t496 + t735;
+        let t769 = -2.0 * t169 + t497 + t736;
+        let t770 = 2.0 * h[12] * t118 + t436 + t737;
+        let t771 = t258 + 2.0 * t259 + t738;
+        let t772 = t262 + 2.0 * t263 + t739;
+        let t773 = h[12] * t316 + t501 + t740;
+        let t774 = -2.0 * t186 + t502 + t742;
+        let t775 = -2.0 * h[12] * t120 + t374 + t743;
+        let t776 = h[12] * t319 + t505 + t744;
+        let t777 = -2.0 * t185 + t506 + t745;
+        let t778 = -(t53 * t283 + t43 * t516 + 0.5 * t42 * t686 + 0.5 * t43 * t710);
+        let t779 = -(-t52 * t284 - t42 * t520 - 0.5 * t43 * t683 - 0.5 * t42 * t716);
+        let t780 = -(t65 * t328 + t47 * t530 + 0.5 * t46 * t693 + 0.5 * t47 * t719);
+        let t781 = -(-t64 * t330 - t46 * t534 - 0.5 * t47 * t690 - 0.5 * t46 * t725);
+        let t782 = -(2.0 * t53 * t85 + t43 * t426 + 0.5 * t42 * t700 + 0.5 * t43 * t728);
+        let t783 = -(2.0 * t52 * t87 - t42 * t358 - 0.5 * t43 * t697 - 0.5 * t42 * t734);
+        let t784 = -(2.0 * t65 * t118 + t47 * t436 + 0.5 * t46 * t707
+            + 0.5 * t47 * t737);
+        let t785 = -(2.0 * t64 * t120 - t46 * t374 - 0.5 * t47 * t704
+            - 0.5 * t46 * t743);
+        let t786 = -(t0 * t685 - t2 * t750);
+        let t787 = -t49 * t324 + t3 * (-t663 - t686) - t4 * t747;
+        let t788 = t4 * t685 + t3 * t753;
+        let t789 = t51 * t283 + 0.5 * t40 * t663 + t40 * t686 + 0.5 * t41 * t682
+            + t41 * t746;
+        let t790 = -t50 * t284 - 0.5 * t41 * t660 - t41 * t683 - 0.5 * t40 * t687
+            - t40 * t751;
+        let t791 = -t40 * t753 + t41 * t750;
+        let t792 = -(-t52 * t396 + t53 * t389 - t42 * t556 + t43 * t552
+            + 0.5 * t43 * t713 - 0.5 * t42 * t717);
+        let t793 = t19 * t692 + t20 * t758;
+        let t794 = -(t61 * t288 - t22 * (-t669 - t693) - t24 * t755);
+        let t795 = -(t24 * t692 - t22 * t761);
+        let t796 = t63 * t328 + 0.5 * t44 * t669 + t44 * t693 + 0.5 * t45 * t689
+            + t45 * t754;
+        let t797 = -t62 * t330 - 0.5 * t45 * t666 - t45 * t690 - 0.5 * t44 * t694
+            - t44 * t759;
+        let t798 = -t44 * t761 + t45 * t758;
+        let t799 = -(-t64 * t417 + t65 * t410 - t46 * t568 + t47 * t564
+            + 0.5 * t47 * t722 - 0.5 * t46 * t726);
+        let t800 = -(t0 * t699 - t2 * t766);
+        let t801 = 2.0 * t49 * t84 + t3 * (-t675 - t700) - t4 * t763;
+        let t802 = t4 * t699 + t3 * t769;
+        let t803 = 2.0 * t51 * t85 + 0.5 * t40 * t675 + t40 * t700 + 0.5 * t41 * t696
+            + t41 * t762;
+        let t804 = 2.0 * t50 * t87 - 0.5 * t41 * t672 - t41 * t697 - 0.5 * t40 * t701
+            - t40 * t767;
+        let t805 = -t40 * t769 + t41 * t766;
+        let t806 = -(t53 * t308 - t52 * t311 - t42 * t496 + t43 * t492 + 0.5 * t43 * t731
+            - 0.5 * t42 * t735);
+        let t807 = t19 * t706 + t20 * t774;
+        let t808 = -(2.0 * t61 * t117 - t22 * (-t681 - t707) - t24 * t771);
+        let t809 = -(t24 * t706 - t22 * t777);
+        let t810 = 2.0 * t63 * t118 + 0.5 * t44 * t681 + t44 * t707 + 0.5 * t45 * t703
+            + t45 * t770;
+        let t811 = 2.0 * t62 * t120 - 0.5 * t45 * t678 - t45 * t704 - 0.5 * t44 * t708
+            - t44 * t775;
+        let t812 = -t44 * t777 + t45 * t774;
+        let t813 = -(t65 * t316 - t64 * t319 - t46 * t505 + t47 * t501 + 0.5 * t47 * t740
+            - 0.5 * t46 * t744);
+        let t814 = t0
+            * (-forces[0][0] + t168 - t232 + h[10] * t282 + h[6] * t282 + t620 + t639)
+            + t2 * (h[10] * t283 + t345 + t682 + t746);
+        let t815 = -t2 * (-t660 - t683)
+            - t0 * (qd[1] * qd[1] * t49 - qdd[1] * t48 + t748);
+        let t816 = -t815;
+        let t817 = -(-t0 * t714 - t2 * (t296 + t684 + t749));
+        let t818 = -t4 * (-forces[0][2] + t296 + h[10] * t346 + t621 + t640)
+            + t3 * (h[10] * t284 + t687 + t751);
+        let t819 = -t4 * t714 + t3 * (-t168 + t232 + t688 + t752);
+        let t820 = 0.5 * forces[0][0] * t40 + 0.5 * forces[0][2] * t41 - t50 * t282
+            - t51 * t346 + 0.5 * (-t40 * t620 + t41 * t684)
+            - 0.5 * (t41 * t621 + t40 * t688);
+        let t821 = t19 * (-forces[3][0] + t184 - t237 + t349 + t347 + t623 + t636)
+            + t20 * (h[10] * t328 + t405 + t689 + t754);
+        let t822 = t20 * (-t666 - t690)
+            - t19 * (-qdd[8] * t60 + qd[8] * qd[8] * t61 + t756);
+        let t823 = -t19 * t723 + t20 * (t302 + t691 + t757);
+        let t824 = -t24 * (-forces[3][2] + t302 + h[10] * t348 + t624 + t637)
+            + t22 * (h[10] * t330 + t694 + t759);
+        let t825 = -t24 * t723 - t22 * (-t184 + t237 + t695 + t760);
+        let t826 = -t825;
+        let t827 = 0.5 * forces[3][0] * t44 + 0.5 * forces[3][2] * t45 - t62 * t288
+            - t63 * t348 + 0.5 * (-t44 * t623 + t45 * t691)
+            - 0.5 * (t45 * t624 + t44 * t695);
+        let t828 = -t2 * (2.0 * h[10] * t85 + t244 + t696 + t762) - t0 * (t242 + t763);
+        let t829 = -(-t2 * (-t672 - t697) - t0 * (-2.0 * t165 + t764));
+        let t830 = -(-t0 * t732 - t2 * (-2.0 * t167 + t698 + t765));
+        let t831 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[1] * tanh[1]) - t4 * t764
+            + t3 * (-2.0 * h[10] * t87 + t701 + t767);
+        let t832 = -t4 * t732 + t3 * (-2.0 * t166 + t702 + t768);
+        let t833 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[2] * tanh[2])
+            + 0.5 * t41 * t698 - 0.5 * t40 * t702 - t40 * t768 + t41 * t765;
+        let t834 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[3] * tanh[3])
+            - (-t42 * t497 + t43 * t493 + 0.5 * t43 * t733 - 0.5 * t42 * t736);
+        let t835 = t20 * (-t678 - t704) - t19 * (-2.0 * t181 + t772);
+        let t836 = -t19 * t741 + t20 * (-2.0 * t183 + t705 + t773);
+        let t837 = -t24 * t772 - t22 * (-2.0 * h[10] * t120 + t708 + t775);
+        let t838 = -(-t24 * t741 - t22 * (-2.0 * t182 + t709 + t776));
+        let t839 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[9] * tanh[9])
+            + 0.5 * t45 * t705 - 0.5 * t44 * t709 - t44 * t776 + t45 * t773;
+        let t840 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[10] * tanh[10])
+            - (-t46 * t506 + t47 * t502 + 0.5 * t47 * t742 - 0.5 * t46 * t745);
+        let t841 = -(-t814 - (t656 + t0 * (t385 + t747)));
+        let t842 = -9.81 * t49 - t48 * t283 - (t3 * t643 + t4 * t748) + t818;
+        let t843 = -t40 * t639 + t41 * t749 - (t41 * t640 + t40 * t752) + t820;
+        let t844 = -0.5 * forces[1][0] * t42 - 0.5 * forces[1][2] * t43 + t52 * t446
+            + t53 * t512 + 0.5 * (t42 * t632 + t43 * t715)
+            - 0.5 * (-t43 * t633 + t42 * t718);
+        let t845 = t821 - (t657 + t19 * (t347 + t755));
+        let t846 = -(-9.81 * t61 + t60 * t289 - (t22 * t642 + t24 * t756) - t824);
+        let t847 = -t44 * t636 + t45 * t757 - (t45 * t637 + t44 * t760) + t827;
+        let t848 = -0.5 * forces[4][0] * t46 - 0.5 * forces[4][2] * t47 + t64 * t449
+            + t65 * t514 + 0.5 * (t46 * t634 + t47 * t724)
+            - 0.5 * (-t47 * t635 + t46 * t727);
+        let t849 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[0] * tanh[0]) - t828;
+        let t850 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[7] * tanh[7])
+            + t20 * (2.0 * h[10] * t118 + t260 + t703 + t770) - t19 * (t258 + t771);
+        let t851 = p.b_joint + p.fc_joint * h[22] * (1.0 - tanh[8] * tanh[8]) - t837;
+        let t852 = -(t43 * t553 - (t42 * t557 - t43 * t601) + t42 * t605 + t844);
+        let t853 = -(t47 * t565 - (t46 * t569 - t47 * t599) + t46 * t604 + t848);
+        InverseDynamicsDerivatives {
+            dtau_dq: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t841;
+                m[(0, 1)] = t816;
+                m[(0, 2)] = t817;
+                m[(0, 3)] = t786;
+                m[(0, 4)] = t554;
+                m[(0, 5)] = t555;
+                m[(0, 6)] = t394;
+                m[(1, 0)] = t787;
+                m[(1, 1)] = t842;
+                m[(1, 2)] = t819;
+                m[(1, 3)] = t788;
+                m[(1, 4)] = t558;
+                m[(1, 5)] = t524;
+                m[(1, 6)] = t469;
+                m[(2, 0)] = t789;
+                m[(2, 1)] = t790;
+                m[(2, 2)] = t843;
+                m[(2, 3)] = t791;
+                m[(2, 4)] = t582;
+                m[(2, 5)] = t525;
+                m[(2, 6)] = t398;
+                m[(3, 0)] = t778;
+                m[(3, 1)] = t779;
+                m[(3, 2)] = t792;
+                m[(3, 3)] = t852;
+                m[(3, 4)] = t583;
+                m[(3, 5)] = t526;
+                m[(3, 6)] = t399;
+                m[(4, 0)] = t559;
+                m[(4, 1)] = t560;
+                m[(4, 2)] = t586;
+                m[(4, 3)] = t587;
+                m[(4, 4)] = t616;
+                m[(4, 5)] = t527;
+                m[(4, 6)] = t400;
+                m[(5, 0)] = t561;
+                m[(5, 1)] = t528;
+                m[(5, 2)] = t562;
+                m[(5, 3)] = t563;
+                m[(5, 4)] = t529;
+                m[(5, 5)] = t613;
+                m[(5, 6)] = t401;
+                m[(6, 0)] = t402;
+                m[(6, 1)] = t470;
+                m[(6, 2)] = t471;
+                m[(6, 3)] = t472;
+                m[(6, 4)] = t403;
+                m[(6, 5)] = t404;
+                m[(6, 6)] = t590;
+                m[(7, 7)] = t845;
+                m[(7, 8)] = t822;
+                m[(7, 9)] = t823;
+                m[(7, 10)] = t793;
+                m[(7, 11)] = t566;
+                m[(7, 12)] = t567;
+                m[(7, 13)] = t415;
+                m[(8, 7)] = t794;
+                m[(8, 8)] = t846;
+                m[(8, 9)] = t826;
+                m[(8, 10)] = t795;
+                m[(8, 11)] = t570;
+                m[(8, 12)] = t538;
+                m[(8, 13)] = t485;
+                m[(9, 7)] = t796;
+                m[(9, 8)] = t797;
+                m[(9, 9)] = t847;
+                m[(9, 10)] = t798;
+                m[(9, 11)] = t584;
+                m[(9, 12)] = t539;
+                m[(9, 13)] = t419;
+                m[(10, 7)] = t780;
+                m[(10, 8)] = t781;
+                m[(10, 9)] = t799;
+                m[(10, 10)] = t853;
+                m[(10, 11)] = t585;
+                m[(10, 12)] = t540;
+                m[(10, 13)] = t420;
+                m[(11, 7)] = t571;
+                m[(11, 8)] = t572;
+                m[(11, 9)] = t588;
+                m[(11, 10)] = t589;
+                m[(11, 11)] = t617;
+                m[(11, 12)] = t541;
+                m[(11, 13)] = t421;
+                m[(12, 7)] = t573;
+                m[(12, 8)] = t542;
+                m[(12, 9)] = t574;
+                m[(12, 10)] = t575;
+                m[(12, 11)] = t543;
+                m[(12, 12)] = t610;
+                m[(12, 13)] = t422;
+                m[(13, 7)] = t423;
+                m[(13, 8)] = t486;
+                m[(13, 9)] = t487;
+                m[(13, 10)] = t488;
+                m[(13, 11)] = t424;
+                m[(13, 12)] = t425;
+                m[(13, 13)] = t591;
+                m
+            },
+            dtau_dqd: {
+                let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
+                m[(0, 0)] = t849;
+                m[(0, 1)] = t829;
+                m[(0, 2)] = t830;
+                m[(0, 3)] = t800;
+                m[(0, 4)] = t494;
+                m[(0, 5)] = t495;
+                m[(0, 6)] = t251;
+                m[(1, 0)] = t801;
+                m[(1, 1)] = t831;
+                m[(1, 2)] = t832;
+                m[(1, 3)] = t802;
+                m[(1, 4)] = t432;
+                m[(1, 5)] = t433;
+                m[(1, 6)] = t314;
+                m[(2, 0)] = t803;
+                m[(2, 1)] = t804;
+                m[(2, 2)] = t833;
+                m[(2, 3)] = t805;
+                m[(2, 4)] = t550;
+                m[(2, 5)] = t454;
+                m[(2, 6)] = t274;
+                m[(3, 0)] = t782;
+                m[(3, 1)] = t783;
+                m[(3, 2)] = t806;
+                m[(3, 3)] = t834;
+                m[(3, 4)] = t576;
+                m[(3, 5)] = t489;
+                m[(3, 6)] = t275;
+                m[(4, 0)] = t498;
+                m[(4, 1)] = t434;
+                m[(4, 2)] = t578;
+                m[(4, 3)] = t579;
+                m[(4, 4)] = t626;
+                m[(4, 5)] = t435;
+                m[(4, 6)] = t253;
+                m[(5, 0)] = t455;
+                m[(5, 1)] = t362;
+                m[(5, 2)] = t499;
+                m[(5, 3)] = t500;
+                m[(5, 4)] = t363;
+                m[(5, 5)] = t627;
+                m[(5, 6)] = t254;
+                m[(6, 0)] = t255;
+                m[(6, 1)] = t315;
+                m[(6, 2)] = t364;
+                m[(6, 3)] = t365;
+                m[(6, 4)] = t256;
+                m[(6, 5)] = t257;
+                m[(6, 6)] = t628;
+                m[(7, 7)] = t850;
+                m[(7, 8)] = t835;
+                m[(7, 9)] = t836;
+                m[(7, 10)] = t807;
+                m[(7, 11)] = t503;
+                m[(7, 12)] = t504;
+                m[(7, 13)] = t267;
+                m[(8, 7)] = t808;
+                m[(8, 8)] = t851;
+                m[(8, 9)] = t838;
+                m[(8, 10)] = t809;
+                m[(8, 11)] = t442;
+                m[(8, 12)] = t443;
+                m[(8, 13)] = t322;
+                m[(9, 7)] = t810;
+                m[(9, 8)] = t811;
+                m[(9, 9)] = t839;
+                m[(9, 10)] = t812;
+                m[(9, 11)] = t551;
+                m[(9, 12)] = t456;
+                m[(9, 13)] = t276;
+                m[(10, 7)] = t784;
+                m[(10, 8)] = t785;
+                m[(10, 9)] = t813;
+                m[(10, 10)] = t840;
+                m[(10, 11)] = t577;
+                m[(10, 12)] = t490;
+                m[(10, 13)] = t277;
+                m[(11, 7)] = t507;
+                m[(11, 8)] = t444;
+                m[(11, 9)] = t580;
+                m[(11, 10)] = t581;
+                m[(11, 11)] = t629;
+                m[(11, 12)] = t445;
+                m[(11, 13)] = t269;
+                m[(12, 7)] = t491;
+                m[(12, 8)] = t378;
+                m[(12, 9)] = t508;
+                m[(12, 10)] = t509;
+                m[(12, 11)] = t379;
+                m[(12, 12)] = t630;
+                m[(12, 13)] = t270;
+                m[(13, 7)] = t271;
+                m[(13, 8)] = t323;
+                m[(13, 9)] = t380;
+                m[(13, 10)] = t381;
+                m[(13, 11)] = t272;
+                m[(13, 12)] = t273;
+                m[(13, 13)] = t631;
+                m
+            },
+            dtau_dforces: [
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t197;
+                    m[(2, 2)] = t149;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t76;
+                    m[(2, 2)] = t40;
+                    m[(3, 0)] = t152;
+                    m[(3, 2)] = t198;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(0, 0)] = t72;
+                    m[(0, 1)] = t1;
+                    m[(1, 1)] = t4;
+                    m[(1, 2)] = t75;
+                    m[(2, 0)] = t76;
+                    m[(2, 2)] = t40;
+                    m[(3, 0)] = t43;
+                    m[(3, 2)] = t77;
+                    m[(4, 0)] = t78;
+                    m[(4, 2)] = t13;
+                    m[(5, 0)] = t16;
+                    m[(5, 1)] = t79;
+                    m[(6, 1)] = t18;
+                    m[(6, 2)] = t80;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t199;
+                    m[(9, 2)] = t155;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t81;
+                    m[(9, 2)] = t44;
+                    m[(10, 0)] = t158;
+                    m[(10, 2)] = t200;
+                    m
+                },
+                {
+                    let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
+                    m[(7, 0)] = t21;
+                    m[(7, 1)] = t19;
+                    m[(8, 1)] = t73;
+                    m[(8, 2)] = t23;
+                    m[(9, 0)] = t81;
+                    m[(9, 2)] = t44;
+                    m[(10, 0)] = t47;
+                    m[(10, 2)] = t82;
+                    m[(11, 0)] = t83;
+                    m[(11, 2)] = t33;
+                    m[(12, 0)] = t36;
+                    m[(12, 1)] = t35;
+                    m[(13, 1)] = t74;
+                    m[(13, 2)] = t38;
+                    m
+                },
+            ],
+        }
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            trig: &JointTrig,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            qdd: &::nalgebra::SVector<f64, DOF>,
+            forces: &[::nalgebra::Vector3<f64>; N_INTERACTION],
+            lambda: &::nalgebra::SVector<f64, DOF>,
+            k: &Prepared,
+        ) -> InverseDynamicsDerivatives {
+            body(trig, qd, qdd, forces, lambda, k)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(trig, qd, qdd, forces, lambda, k) };
+        }
+    }
+    body(trig, qd, qdd, forces, lambda, k)
+}
+/// The partial derivatives `∂v_k/∂q` of the ground-frame velocity of every interaction point k, in [`INTERACTION_POINTS`] order: 3 × DOF, rows x y z, `[(r, j)]` = ∂v_k,r/∂q_j \[m/s per rad or per m\]. (∂v_k/∂q̇ is the point's linear Jacobian, in [`linear_jacobians`].)
+///
+/// Cost: 10 additions, 96 multiplications, 0 divisions, 0 square roots, 28 sin/cos.
+#[allow(unused_variables, clippy::all)]
+#[inline]
+pub fn interaction_velocity_derivatives(
+    q: &::nalgebra::SVector<f64, DOF>,
+    qd: &::nalgebra::SVector<f64, DOF>,
+    p: &Params,
+) -> [::nalgebra::SMatrix<f64, 3, DOF>; 6] {
+    #[inline(always)]
+    fn body(
+        q: &::nalgebra::SVector<f64, DOF>,
+        qd: &::nalgebra::SVector<f64, DOF>,
+        p: &Params,
+    ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 6] {
+        let (sin, cos) = sin_cos_all::<DOF>(&(*q).into());
+        let (s0, c0) = (sin[0], cos[0]);
+        let (s1, c1) = (sin[1], cos[1]);
+        let (s2, c2) = (sin[2], cos[2]);
+        let (s3, c3) = (sin[3], cos[3]);
+        let (s4, c4) = (sin[4], cos[4]);
+        let (s5, c5) = (sin[5], cos[5]);
+        let (s6, c6) = (sin[6], cos[6]);
+        let (s7, c7) = (sin[7], cos[7]);
+        let (s8, c8) = (sin[8], cos[8]);
+        let (s9, c9) = (sin[9], cos[9]);
+        let (s10, c10) = (sin[10], cos[10]);
+        let (s11, c11) = (sin[11], cos[11]);
+        let (s12, c12) = (sin[12], cos[12]);
+        let (s13, c13) = (sin[13], cos[13]);
+        let t0 = p.l6 + p.l7;
+        let t1 = p.l8 + p.l9;
+        let t2 = -qd[0] * s0 * p.l2;
+        let t3 = qd[0] * c0 * p.l2;
+        let t4 = -qd[1] * s1 * p.l4;
+        let t5 = -qd[4] * s4 * p.l10;
+        let t6 = -qd[5] * s5 * p.l12;
+        let t7 = -qd[6] * s6 * p.l14;
+        let t8 = qd[7] * p.l2 * s7;
+        let t9 = qd[7] * p.l2 * c7;
+        let t10 = -qd[8] * p.l4 * s8;
+        let t11 = qd[8] * p.l4 * c8;
+        let t12 = -qd[11] * p.l10 * s11;
+        let t13 = qd[12] * p.l12 * s12;
+        let t14 = -qd[12] * p.l12 * c12;
+        let t15 = -qd[13] * p.l14 * s13;
+        let t16 = qd[13] * p.l14 * c13;
+        let t17 = -qd[1] * c1 * p.l4;
+        let t18 = -qd[5] * c5 * p.l12;
+        let t19 = -qd[6] * c6 * p.l14;
+        let t20 = -qd[4] * c4 * p.l10;
+        let t21 = -qd[11] * p.l10 * c11;
+        let t22 = -0.5 * qd[2] * s2 * t0;
+        let t23 = -0.5 * qd[3] * s3 * t1;
+        let t24 = -0.5 * qd[3] * c3 * t1;
+        let t25 = -0.5 * qd[9] * s9 * t0;
+        let t26 = -0.5 * qd[10] * s10 * t1;
+        let t27 = -0.5 * qd[10] * c10 * t1;
+        let t28 = -qd[2] * s2 * p.l6 - qd[2] * s2 * p.l7;
+        let t29 = -qd[2] * c2 * p.l6 - qd[2] * c2 * p.l7;
+        let t30 = -0.5 * qd[2] * c2 * t0;
+        let t31 = -qd[9] * p.l6 * s9 - qd[9] * p.l7 * s9;
+        let t32 = -qd[9] * p.l6 * c9 - qd[9] * p.l7 * c9;
+        let t33 = -0.5 * qd[9] * c9 * t0;
+        let t34 = -qd[3] * c3 * p.l8 - qd[3] * c3 * p.l9;
+        let t35 = -qd[3] * s3 * p.l8 - qd[3] * s3 * p.l9;
+        let t36 = -qd[10] * p.l8 * c10 - qd[10] * p.l9 * c10;
+        let t37 = -qd[10] * p.l8 * s10 - qd[10] * p.l9 * s10;
+        [
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t22;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t17;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t30;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t28;
+                m[(0, 3)] = t24;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t17;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t29;
+                m[(2, 3)] = t23;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 0)] = t3;
+                m[(0, 2)] = t28;
+                m[(0, 3)] = t34;
+                m[(0, 4)] = t5;
+                m[(0, 5)] = t18;
+                m[(1, 0)] = t2;
+                m[(1, 1)] = t17;
+                m[(1, 5)] = t6;
+                m[(1, 6)] = t19;
+                m[(2, 1)] = t4;
+                m[(2, 2)] = t29;
+                m[(2, 3)] = t35;
+                m[(2, 4)] = t20;
+                m[(2, 6)] = t7;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 7)] = t9;
+                m[(0, 9)] = t25;
+                m[(1, 7)] = t8;
+                m[(1, 8)] = t11;
+                m[(2, 8)] = t10;
+                m[(2, 9)] = t33;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 7)] = t9;
+                m[(0, 9)] = t31;
+                m[(0, 10)] = t27;
+                m[(1, 7)] = t8;
+                m[(1, 8)] = t11;
+                m[(2, 8)] = t10;
+                m[(2, 9)] = t32;
+                m[(2, 10)] = t26;
+                m
+            },
+            {
+                let mut m = ::nalgebra::SMatrix::<f64, 3, DOF>::zeros();
+                m[(0, 7)] = t9;
+                m[(0, 9)] = t31;
+                m[(0, 10)] = t36;
+                m[(0, 11)] = t12;
+                m[(0, 12)] = t14;
+                m[(1, 7)] = t8;
+                m[(1, 8)] = t11;
+                m[(1, 12)] = t13;
+                m[(1, 13)] = t16;
+                m[(2, 8)] = t10;
+                m[(2, 9)] = t32;
+                m[(2, 10)] = t37;
+                m[(2, 11)] = t21;
+                m[(2, 13)] = t15;
+                m
+            },
+        ]
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+    {
+        #[target_feature(enable = "avx2")]
+        unsafe fn avx2(
+            q: &::nalgebra::SVector<f64, DOF>,
+            qd: &::nalgebra::SVector<f64, DOF>,
+            p: &Params,
+        ) -> [::nalgebra::SMatrix<f64, 3, DOF>; 6] {
+            body(q, qd, p)
+        }
+        if ::std::is_x86_feature_detected!("avx2") {
+            return unsafe { avx2(q, qd, p) };
+        }
+    }
+    body(q, qd, p)
 }
