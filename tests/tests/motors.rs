@@ -16,7 +16,9 @@
 //!   `.motor_fc` after the joint friction, `Y π` equals the reference at
 //!   random states, and `N_BASE` is the numeric rank of `Y` stacked (the
 //!   vertical base axis makes `A.Im` inseparable from `A.Izz`, and a motor's
-//!   viscous coefficient from its joint's).
+//!   viscous coefficient from its joint's);
+//! - `inverse_dynamics_derivatives` equals central differences of that
+//!   reference torque (every tenth state, 1e-6).
 //!
 //! At `STATES` seeded random states per size preset, relative `TOL`.
 
@@ -88,6 +90,8 @@ struct Emitted {
     base: DVector<f64>,
     base_names: Vec<&'static str>,
     standard_names: Vec<&'static str>,
+    /// `inverse_dynamics_derivatives`: ∂τ/∂q, ∂τ/∂q̇.
+    id_derivatives: [DMatrix<f64>; 2],
 }
 
 macro_rules! module {
@@ -115,6 +119,10 @@ macro_rules! module {
                 base: DVector::from_column_slice(m::base_parameters(&p).as_slice()),
                 base_names: m::BASE_PARAMETER_NAMES.to_vec(),
                 standard_names: m::STANDARD_PARAMETER_NAMES.to_vec(),
+                id_derivatives: {
+                    let dd = m::inverse_dynamics_derivatives(&q, &qd, &qdd, &forces, &zero, &p);
+                    [dm(dd.dtau_dq.as_slice(), m::DOF), dm(dd.dtau_dqd.as_slice(), m::DOF)]
+                },
             }
         }
     };
@@ -131,6 +139,8 @@ fn rank(m: &DMatrix<f64>) -> usize {
 fn run(file: &str, eval: Eval, seed: u64) {
     let layout = load(file);
     let mut worst: Vec<Worst> = (0..8).map(|_| Worst::new(TOL)).collect();
+    // Against central differences (step 1e-6), so a looser tolerance.
+    worst.push(Worst::new(1e-6));
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     for size in 0..layout.sizes.len() {
         let params = layout.parameter_values(size);
@@ -173,9 +183,31 @@ fn run(file: &str, eval: Eval, seed: u64) {
             worst[7].check_scaled(got.as_slice(), want.as_slice(), floor, || format!("{}: Y π", at()));
             let got = &e.base_regressor * &e.base;
             worst[7].check_scaled(got.as_slice(), want.as_slice(), floor, || format!("{}: Y_B β", at()));
+            // The derivatives carry the motors too: central differences of the reference's torque.
+            if n % 10 == 0 {
+                let torque = |s: &State| {
+                    let (_, f) = motor_terms(&layout, &params, &s.qd);
+                    reference::rnea(&chain, &s.q, &s.qd, &s.qdd) + armature.component_mul(&s.qdd) + f
+                };
+                for (which, got) in e.id_derivatives.iter().enumerate() {
+                    let h = 1e-6;
+                    let mut fd = DMatrix::zeros(layout.dof(), layout.dof());
+                    for j in 0..layout.dof() {
+                        let (mut a, mut b) = (s.clone(), s.clone());
+                        let (x, y) = if which == 0 { (&mut a.q, &mut b.q) } else { (&mut a.qd, &mut b.qd) };
+                        x[j] += h;
+                        y[j] -= h;
+                        fd.set_column(j, &((torque(&a) - torque(&b)) / (2.0 * h)));
+                    }
+                    worst[8].check_scaled(got.as_slice(), fd.as_slice(), fd.amax(), || {
+                        format!("{}: ∂τ/∂{}", at(), ["q", "q̇"][which])
+                    });
+                }
+            }
         }
     }
-    let names = ["M", "inverse dynamics", "friction", "C q̇", "T", "forward dynamics", "π", "Y π, Y_B β"];
+    let names =
+        ["M", "inverse dynamics", "friction", "C q̇", "T", "forward dynamics", "π", "Y π, Y_B β", "∂τ/∂q, ∂τ/∂q̇"];
     for (name, w) in names.iter().zip(&worst) {
         println!("{file}: {name}: {}", w.summary());
     }
