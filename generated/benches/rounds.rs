@@ -14,35 +14,20 @@
 //! of the loop. The figures of BENCHMARKS.md's
 //! "levers that change time" come from this harness.
 
-use modelgen_generated::{upper_limb as abs, upper_limb_serial as ser};
-use nalgebra::{SVector, Vector3};
-use rand::{Rng, SeedableRng};
-use std::hint::black_box;
-use std::time::Instant;
+mod interleaved;
 
-type V7 = SVector<f64, 7>;
-const STATES: usize = 64;
-const CALLS: usize = 20_000;
-const ROUNDS: usize = 100;
+use modelgen_generated::{upper_limb as abs, upper_limb_serial as ser};
+use nalgebra::Vector3;
+use std::hint::black_box;
 
 fn main() {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-    let mut v = || V7::from_fn(|_, _| rng.gen_range(-2.0..2.0));
-    let states: Vec<(V7, V7, V7)> = (0..STATES).map(|_| (v(), v(), v())).collect();
+    let states = interleaved::states::<7>();
     let (ps, pa) = black_box((ser::Params::large(), abs::Params::large()));
     let (ks, ka) = black_box((ser::Prepared::new(&ps), abs::Prepared::new(&pa)));
     let ts: Vec<ser::JointTrig> = states.iter().map(|s| ser::JointTrig::new(&s.0)).collect();
     let ta: Vec<abs::JointTrig> = states.iter().map(|s| abs::JointTrig::new(&s.0)).collect();
     let forces = [Vector3::new(1.0, 2.0, 3.0); abs::N_INTERACTION];
-    let s = |i: usize| black_box(&states[i % STATES]);
-    // Generic, so each case is monomorphized and the emitted function inlined into its loop.
-    fn round(f: impl Fn(usize)) -> f64 {
-        let start = Instant::now();
-        for i in 0..CALLS {
-            f(i);
-        }
-        start.elapsed().as_secs_f64() / CALLS as f64 * 1e9
-    }
+    let s = |i: usize| black_box(&states[i % interleaved::STATES]);
     let names = [
         "serial rigid_body_torque (plain)",
         "serial rigid_body_torque_with_trig over JointTrig::new",
@@ -53,12 +38,12 @@ fn main() {
         "serial rigid_body_regressor (plain)",
         "serial base_regressor (plain)",
     ];
-    let mut times = vec![Vec::with_capacity(ROUNDS); names.len()];
-    for _ in 0..ROUNDS {
-        times[0].push(round(|i| {
+    let mut times = vec![Vec::with_capacity(interleaved::ROUNDS); names.len()];
+    for _ in 0..interleaved::ROUNDS {
+        times[0].push(interleaved::round(|i| {
             black_box(ser::rigid_body_torque(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
         }));
-        times[1].push(round(|i| {
+        times[1].push(interleaved::round(|i| {
             black_box(ser::rigid_body_torque_with_trig(
                 &ser::JointTrig::new(&s(i).0),
                 &s(i).1,
@@ -66,16 +51,21 @@ fn main() {
                 black_box(&ks),
             ));
         }));
-        times[2].push(round(|i| {
-            black_box(ser::rigid_body_torque_with_trig(black_box(&ts[i % STATES]), &s(i).1, &s(i).2, black_box(&ks)));
+        times[2].push(interleaved::round(|i| {
+            black_box(ser::rigid_body_torque_with_trig(
+                black_box(&ts[i % interleaved::STATES]),
+                &s(i).1,
+                &s(i).2,
+                black_box(&ks),
+            ));
         }));
-        times[3].push(round(|i| {
+        times[3].push(interleaved::round(|i| {
             black_box(ser::JointTrig::new(&s(i).0));
         }));
-        times[4].push(round(|i| {
+        times[4].push(interleaved::round(|i| {
             let st = s(i);
             black_box(abs::inverse_dynamics_with_trig(
-                black_box(&ta[i % STATES]),
+                black_box(&ta[i % interleaved::STATES]),
                 &st.1,
                 &st.2,
                 &forces,
@@ -83,19 +73,15 @@ fn main() {
                 black_box(&ka),
             ));
         }));
-        times[5].push(round(|i| {
+        times[5].push(interleaved::round(|i| {
             black_box(ser::regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
         }));
-        times[6].push(round(|i| {
+        times[6].push(interleaved::round(|i| {
             black_box(ser::rigid_body_regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
         }));
-        times[7].push(round(|i| {
+        times[7].push(interleaved::round(|i| {
             black_box(ser::base_regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
         }));
     }
-    println!("{:<56} {:>8} {:>8} {:>8}  [ns per call, {ROUNDS} rounds of {CALLS}]", "case", "min", "p25", "median");
-    for (name, t) in names.iter().zip(&mut times) {
-        t.sort_by(f64::total_cmp);
-        println!("{name:<56} {:>8.1} {:>8.1} {:>8.1}", t[0], t[ROUNDS / 4], t[ROUNDS / 2]);
-    }
+    interleaved::report(&names, &mut times);
 }
