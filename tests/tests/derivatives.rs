@@ -307,6 +307,13 @@ fn shoulder_elbow_derivatives() {
     check_module!(shoulder_elbow, "shoulder_elbow.yaml", 1505);
 }
 
+/// The two-arm tree (14 DOF): the derivatives of one arm's torques by the
+/// other arm's coordinates are zero, and the checks above hold for the tree.
+#[test]
+fn bilateral_derivatives() {
+    check_module!(bilateral, "bilateral.yaml", 1506);
+}
+
 #[allow(dead_code, unreachable_pub, missing_docs)]
 mod fill_in {
     modelgen_macros::model!("layouts/fill_in.yaml");
