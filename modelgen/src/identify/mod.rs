@@ -153,20 +153,32 @@ pub fn stack(model: &Model, regressor: &Regressor, params: &[f64], states: &Stat
         }
     }
     let mut filtered: Vec<Vec<f64>> = series.iter().map(|s| filter::filtfilt(s, states.rate, states.cutoff)).collect();
-    // The joint Coulomb columns, a step at each velocity reversal: from every sample.
+    // The Coulomb columns (joint and motor side), a step at each velocity
+    // reversal: from every sample. A motor's is `k s(k q̇)`.
     for (j, &column) in regressor.base.columns.iter().enumerate() {
-        let StandardParameter::JointCoulomb { joint } = regressor.parameters[column] else { continue };
         let layout = &model.layout;
-        let (Some(i), Some(friction)) = (layout.joints[joint].coordinate, &layout.joints[joint].friction) else {
+        let (joint, ratio, friction) = match regressor.parameters[column] {
+            StandardParameter::JointCoulomb { joint } => (joint, None, layout.joints[joint].friction.as_ref()),
+            StandardParameter::MotorCoulomb { joint } => {
+                let motor = layout.joints[joint].motor.as_ref();
+                (joint, motor.map(|m| m.gear_ratio.eval(params)), motor.and_then(|m| m.friction.as_ref()))
+            }
+            _ => continue,
+        };
+        let (Some(i), Some(friction)) = (layout.joints[joint].coordinate, friction) else {
             continue;
         };
         let smooth = friction.smooth.as_ref().map(|s| s.eval(params));
+        let k = ratio.unwrap_or(1.0);
         let law: Vec<f64> = states.qd_full[i]
             .iter()
-            .map(|&v| match smooth {
-                Some(eps) => (v / eps).tanh(),
-                None if v == 0.0 => 0.0,
-                None => v.signum(),
+            .map(|&qd| {
+                let v = k * qd;
+                k * match smooth {
+                    Some(eps) => (v / eps).tanh(),
+                    None if v == 0.0 => 0.0,
+                    None => v.signum(),
+                }
             })
             .collect();
         let processed = filter::like_torque(&law, states.full_rate, states.thinning, states.cutoff);
