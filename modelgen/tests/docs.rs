@@ -117,7 +117,8 @@ fn the_latex_appendix_compiles() {
 #[test]
 fn the_errata_lists_the_known_typos() {
     let layout = modelgen::Layout::default_layout();
-    let entries = modelgen::paper::errata(&layout).unwrap();
+    let errata = modelgen::paper::errata(&layout).unwrap();
+    let entries = &errata.entries;
     let wrong: Vec<u32> = entries.iter().filter(|e| !e.causes.is_empty()).map(|e| e.eq).collect();
     for eq in [29, 31, 40, 44, 55, 57, 60] {
         assert!(wrong.contains(&eq), "eq. {eq} should be listed");
@@ -129,6 +130,44 @@ fn the_errata_lists_the_known_typos() {
     assert_eq!(r.causes, vec!["missing term l13".to_string()]);
     // Every row that is not a typo is reproduced exactly by the absolute-convention layout.
     assert!(entries.iter().filter(|e| e.causes.is_empty()).count() >= 80);
+}
+
+/// Every printed form of a line is compared, and a form printed cut off is an
+/// erratum of its own (issue #16): eq. 64's first `v_xS` stops at `l10 θ̇5 cos`.
+#[test]
+fn the_errata_compares_every_printed_form_a_cut_off_one_included() {
+    let layout = modelgen::Layout::default_layout();
+    let errata = modelgen::paper::errata(&layout).unwrap();
+    let row = |eq: u32, axis: &str, form: u8| {
+        errata.entries.iter().find(|e| e.eq == eq && e.axis == axis && e.form == Some(form)).unwrap()
+    };
+    let cut = row(64, "x", 1);
+    assert_eq!(cut.truncated.as_deref(), Some("+ l10 thd5 cos"));
+    assert_eq!(
+        cut.causes,
+        [
+            "truncated: the printed line stops at `+ l10 thd5 cos`",
+            "not printed after the cut: l10*theta5_dot*cos(theta5)",
+            "not printed after the cut: -l12*theta6_dot*sin(theta6)",
+        ]
+    );
+    assert!(row(64, "x", 2).causes.is_empty(), "the second form of v_xS is right");
+    // eq. 15's v_yT has the same wrong length in both forms.
+    for form in [1, 2] {
+        assert_eq!(row(15, "y", form).causes.len(), 1);
+        assert!(row(15, "y", form).causes[0].starts_with("wrong length: l4 printed for l2"));
+    }
+    let pairs: Vec<(u32, &str, usize)> =
+        errata.forms.iter().map(|f| (f.eq, f.axis.as_str(), f.differences.len())).collect();
+    assert_eq!(pairs.len(), 7, "{pairs:?}");
+    for f in &errata.forms {
+        if f.eq == 64 {
+            assert_eq!(f.differences.len(), 2);
+            assert!(f.differences.iter().all(|d| d.starts_with("cut off from the first form:")));
+        } else {
+            assert!(f.differences.is_empty(), "eq. {} {}: {:?}", f.eq, f.axis, f.differences);
+        }
+    }
 }
 
 fn modelgen(args: &[&str]) -> std::process::Output {

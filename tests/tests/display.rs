@@ -348,3 +348,57 @@ fn lumped_dynamics_equal_the_model() {
         }
     }
 }
+
+/// `docs/appendix.md` (kept current by `modelgen/tests/docs.rs`) writes the
+/// paper robot's eq. (18) row by row in the terms it prints above (M, C q̇, g,
+/// τ_f, Σ JᵀΓ, each simplified): read back in order, every line defining a
+/// name for the lines after it, `tau_theta_i` equals the emitted
+/// `inverse_dynamics` at random states, forces and disturbances.
+#[test]
+fn the_documented_inverse_dynamics_equals_the_emitted_one() {
+    use modelgen_generated::upper_limb;
+    let doc = include_str!("../../docs/appendix.md");
+    let from = doc.find("## Mass matrix").expect("the dynamics sections");
+    let lines: Vec<(&str, &str)> = doc[from..]
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .filter_map(|l| l.split_once(" = "))
+        .take_while(|(name, _)| !name.starts_with("base_") && !name.contains('.'))
+        .collect();
+    assert!(lines.iter().any(|(n, _)| *n == "tau_theta7"), "the inverse-dynamics block is in the document");
+    let model = load("upper_limb");
+    let defaults = model.layout.parameter_values(model.layout.default_size);
+    let p = upper_limb::Params::default();
+    let n = upper_limb::DOF;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(18);
+    for _ in 0..100 {
+        let mut draw = |r: f64| -> Vec<f64> { (0..n).map(|_| rng.gen_range(-r..r)).collect() };
+        let (q, qd, qdd, lambda) = (draw(3.0), draw(2.0), draw(5.0), draw(1.0));
+        let forces: Vec<[f64; 3]> =
+            (0..upper_limb::N_INTERACTION).map(|_| std::array::from_fn(|_| rng.gen_range(-20.0..20.0))).collect();
+        let mut vars = variables(&model, &defaults, &q);
+        for (k, c) in model.layout.coordinates.iter().enumerate() {
+            vars.insert(format!("{}_dot", c.name), qd[k]);
+            vars.insert(format!("{}_ddot", c.name), qdd[k]);
+            vars.insert(format!("lambda_{}", k + 1), lambda[k]);
+        }
+        for (j, &point) in model.layout.interaction_points.iter().enumerate() {
+            for (a, axis) in ["x", "y", "z"].iter().enumerate() {
+                vars.insert(format!("F_{}_{axis}", model.layout.points[point].name), forces[j][a]);
+            }
+        }
+        for (name, text) in &lines {
+            let (value, _) = read(text, &vars);
+            vars.insert(name.to_string(), value);
+        }
+        let v = |x: &[f64]| nalgebra::SVector::<f64, { upper_limb::DOF }>::from_column_slice(x);
+        let f: [nalgebra::Vector3<f64>; upper_limb::N_INTERACTION] =
+            std::array::from_fn(|j| nalgebra::Vector3::from(forces[j]));
+        let tau = upper_limb::inverse_dynamics(&v(&q), &v(&qd), &v(&qdd), &f, &v(&lambda), &p);
+        let scale = tau.amax().max(1.0);
+        for (k, c) in model.layout.coordinates.iter().enumerate() {
+            let shown = vars[&format!("tau_{}", c.name)];
+            assert!((shown - tau[k]).abs() <= 1e-11 * scale, "tau_{}: documented {shown}, emitted {}", c.name, tau[k]);
+        }
+    }
+}

@@ -194,6 +194,9 @@ fn rows() -> Vec<Row> {
         // S
         row(63, S, Position, 'y', |s| y_e(s) + s.l(11) + s.l(12) * s.s(6) + s.l(14) * s.c(7), None),
         row(63, S, Position, 'z', |s| z_m(s) + s.l(10) * s.c(5) + s.l(13) + s.l(14) * s.s(7), None),
+        // Printed twice: first in θ̇, cut off after `+ l10 θ̇5 cos` (its complete terms are the
+        // printed row here), then whole in ω.
+        row(64, S, Velocity, 'x', vx_m, Some((|s| vx_m(s) + s.l(10) * s.w(5) * s.c(5) - s.l(12) * s.w(6) * s.s(6), "the first form is printed cut off after `l10 θ̇5 cos`"))),
         row(64, S, Velocity, 'x', |s| vx_m(s) + s.l(10) * s.w(5) * s.c(5) - s.l(12) * s.w(6) * s.s(6), None),
         row(64, S, Velocity, 'z', |s| vz_m(s) - s.l(10) * s.w(5) * s.s(5) + s.l(14) * s.w(7) * s.c(7), None),
         // T

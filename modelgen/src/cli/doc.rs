@@ -113,7 +113,7 @@ fn blocks(model: &Model) -> Vec<Block> {
         let mut m = Vec::new();
         for (i, row) in d.mass_matrix.iter().enumerate() {
             for (j, &r) in row.iter().enumerate().skip(i) {
-                m.push((format!("M_{}{}", i + 1, j + 1), format!("M_{{{},{}}}", i + 1, j + 1), r));
+                m.push((format!("M_{}_{}", i + 1, j + 1), format!("M_{{{},{}}}", i + 1, j + 1), r));
             }
         }
         out.push(block(
@@ -132,11 +132,21 @@ fn blocks(model: &Model) -> Vec<Block> {
             "Friction $\\tau_f = \\tau_r + \\tau_s$",
             per("tau_f", "\\tau_f", &d.friction),
         ));
-        out.push(block(
+        let has_external = d.external.iter().any(|&e| !model.pool.is_const(e, 0.0));
+        if has_external {
+            out.push(block(
+                "Interaction torques Σ_j J_jᵀ Γ_j (F_P_x: the force on point P along x)",
+                "Interaction torques $\\sum_j J_j^T\\Gamma_j$",
+                per("tau_ext", "\\tau_{\\mathrm{ext}}", &d.external),
+            ));
+        }
+        let mut b = block(
             "Inverse dynamics, eq. (18): τ = M q̈ + C q̇ + g + τ_f − Σ JᵀΓ − λ_u",
             "Inverse dynamics, eq.~(18): $\\tau = M\\ddot q + C\\dot q + g + \\tau_f - \\sum_j J_j^T\\Gamma_j - \\lambda_u$",
             per("tau", "\\tau", &d.total),
-        ));
+        );
+        b.shown = Some(inverse_dynamics_rows(model));
+        out.push(b);
     }
     if let Some(g) = super::show::grasp_roots(model) {
         let rows = g
@@ -180,6 +190,63 @@ fn blocks(model: &Model) -> Vec<Block> {
         out.push(b);
     }
     out
+}
+
+/// Eq. (18) row by row in the terms the blocks above print: `tau_theta1 =
+/// M_1_1*theta1_ddot + … + C_theta1 + g_theta1 + tau_f_theta1 − tau_ext_theta1
+/// − lambda_1`, `(text, LaTeX)`, M's lower triangle read from the printed upper
+/// one. A term that is the constant zero (a tree's cross-arm M entries, a
+/// joint gravity does not load) is left out. Written out whole the 7-DOF rows
+/// run to thousands of operations; in these terms each is one line, and the
+/// terms are the simplified formulas above.
+fn inverse_dynamics_rows(model: &Model) -> Vec<(String, String)> {
+    let d = &model.dynamics;
+    let names = LayoutNames(&model.layout);
+    let zero = |id: ExprId| model.pool.is_const(id, 0.0);
+    let atom = |var: modelgen::expr::Var, style| {
+        let mut pool = modelgen::expr::Pool::new();
+        let id = pool.var(var);
+        Printer::new(&pool, &names, style).print(id)
+    };
+    let coords: Vec<&str> = model.layout.coordinates.iter().map(|c| c.name.as_str()).collect();
+    let has_external = d.external.iter().any(|&e| !zero(e));
+    (0..coords.len())
+        .map(|i| {
+            let (mut text, mut tex): (Vec<String>, Vec<String>) = (Vec::new(), Vec::new());
+            for (j, &m) in d.mass_matrix[i].iter().enumerate() {
+                if zero(m) {
+                    continue;
+                }
+                let (a, b) = (i.min(j) + 1, i.max(j) + 1);
+                let qdd = modelgen::expr::Var::Qdd(j as u32);
+                text.push(format!("+ M_{a}_{b}*{}", atom(qdd, TextStyle::Text)));
+                tex.push(format!("+ M_{{{a},{b}}}\\,{}", atom(qdd, TextStyle::Latex)));
+            }
+            let c = tex_name(coords[i]);
+            let mut terms = vec![
+                (d.coriolis[i], "+", "C", format!("{{(C\\dot q)}}_{{{c}}}")),
+                (d.gravity[i], "+", "g", format!("{{g}}_{{{c}}}")),
+                (d.friction[i], "+", "tau_f", format!("{{\\tau_f}}_{{{c}}}")),
+            ];
+            if has_external {
+                terms.push((d.external[i], "-", "tau_ext", format!("{{\\tau_{{\\mathrm{{ext}}}}}}_{{{c}}}")));
+            }
+            for (id, sign, label, latex) in terms {
+                if !zero(id) {
+                    text.push(format!("{sign} {label}_{}", coords[i]));
+                    tex.push(format!("{sign} {latex}"));
+                }
+            }
+            let lambda = d.disturbance[i];
+            text.push(format!("- {}", Printer::new(&model.pool, &names, TextStyle::Text).print(lambda)));
+            tex.push(format!("- {}", Printer::new(&model.pool, &names, TextStyle::Latex).print(lambda)));
+            let join = |terms: Vec<String>| {
+                let s = terms.join(" ");
+                s.strip_prefix("+ ").map(str::to_string).unwrap_or_else(|| format!("-{}", &s[1..]))
+            };
+            (join(text), join(tex))
+        })
+        .collect()
 }
 
 /// Breaks a long LaTeX right-hand side at top-level `+`/`−` into aligned lines.

@@ -2,7 +2,11 @@
 # Upper Limb Rehabilitation" (eqs. 14-16 and 24-65), transcribed once, as
 # printed, typos included. Notation (modelgen/src/paper/formula.rs): thN is
 # theta_N, wN the paper's omega_N (= theta_N dot), alN its alpha_N (= theta_N
-# double dot); juxtaposition multiplies; `ltheta` is the misprinted l_theta.
+# double dot), and thdN / thddN the same where the paper writes theta_N dot /
+# double dot; juxtaposition multiplies; `ltheta` is the misprinted l_theta.
+# A line printed in two forms (eqs. 15, 16, 64: first in theta dots, then in
+# omega/alpha) has a row per form (`form: 1`, `form: 2`); `truncated: true`
+# marks a form printed cut off mid-term.
 # `modelgen errata` compares each row with the derivation from upper_limb.yaml.
 - { eq: 24, point: A, quantity: acceleration, axis: x, printed: "0" }
 - { eq: 25, point: A, quantity: velocity, axis: x, printed: "0" }
@@ -124,7 +128,8 @@
 - { eq: 63, point: S, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6" }
 - { eq: 63, point: S, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th6 + l14 cos th7" }
 - { eq: 63, point: S, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5 + l13 + l14 sin th7" }
-- { eq: 64, point: S, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6", note: "the second (ω) form; the first is truncated" }
+- { eq: 64, point: S, quantity: velocity, axis: x, form: 1, truncated: true, printed: "l2 thd1 sin th1 + (l6 + l7) thd3 cos th3 - (l8 + l9) thd4 sin th4 + l10 thd5 cos", note: "the first (θ̇) form, printed cut off before `= l2 ω1 sin θ1 …`" }
+- { eq: 64, point: S, quantity: velocity, axis: x, form: 2, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
 - { eq: 64, point: S, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6 - l14 w7 sin th7" }
 - { eq: 64, point: S, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5 + l14 w7 cos th7" }
 - { eq: 65, point: S, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6" }
@@ -133,9 +138,15 @@
 - { eq: 14, point: T, quantity: position, axis: x, printed: "l5 + l1 - l2 cos th2 + (l6 + l7) sin th3 + (l8 + l9) cos th4 + l10 sin th5 + l12 cos th6 - l15" }
 - { eq: 14, point: T, quantity: position, axis: y, printed: "l2 sin th1 + l4 cos th2 + l11 + l12 sin th6 + l14 cos th7" }
 - { eq: 14, point: T, quantity: position, axis: z, printed: "l3 + l4 sin th2 + (l6 + l7) cos th3 + (l8 + l9) sin th4 + l10 cos th5 + l13 + l14 sin th7" }
-- { eq: 15, point: T, quantity: velocity, axis: x, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
-- { eq: 15, point: T, quantity: velocity, axis: y, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6 - l14 w7 sin th7" }
-- { eq: 15, point: T, quantity: velocity, axis: z, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5 + l14 w7 cos th7" }
-- { eq: 16, point: T, quantity: acceleration, axis: x, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6", note: "the second (α, ω) form" }
-- { eq: 16, point: T, quantity: acceleration, axis: y, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6 - l14 al7 sin th7 - l14 w7^2 cos th7" }
-- { eq: 16, point: T, quantity: acceleration, axis: z, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 al3 sin th3 - l10 w5^2 cos th5 + l12 al6 cos th6 - l12 w6^2 sin th6" }
+- { eq: 15, point: T, quantity: velocity, axis: x, form: 1, printed: "l2 thd1 sin th1 + (l6 + l7) thd3 cos th3 - (l8 + l9) thd4 sin th4 + l10 thd5 cos th5 - l12 thd6 sin th6" }
+- { eq: 15, point: T, quantity: velocity, axis: x, form: 2, printed: "l2 w1 sin th1 + (l6 + l7) w3 cos th3 - (l8 + l9) w4 sin th4 + l10 w5 cos th5 - l12 w6 sin th6" }
+- { eq: 15, point: T, quantity: velocity, axis: y, form: 1, printed: "l4 thd1 cos th1 - l4 thd2 sin th2 + l12 thd6 cos th6 - l14 thd7 sin th7" }
+- { eq: 15, point: T, quantity: velocity, axis: y, form: 2, printed: "l4 w1 cos th1 - l4 w2 sin th2 + l12 w6 cos th6 - l14 w7 sin th7" }
+- { eq: 15, point: T, quantity: velocity, axis: z, form: 1, printed: "l4 thd2 cos th2 - (l6 + l7) thd3 sin th3 + (l8 + l9) thd4 cos th4 - l10 thd5 sin th5 + l14 thd7 cos th7" }
+- { eq: 15, point: T, quantity: velocity, axis: z, form: 2, printed: "l4 w2 cos th2 - (l6 + l7) w3 sin th3 + (l8 + l9) w4 cos th4 - l10 w5 sin th5 + l14 w7 cos th7" }
+- { eq: 16, point: T, quantity: acceleration, axis: x, form: 1, printed: "l2 thdd1 sin th1 + l2 thd1^2 cos th1 + (l6 + l7) thdd3 cos th3 - (l6 + l7) thd3^2 sin th3 - (l8 + l9) thdd4 sin th4 - (l8 + l9) thd4^2 cos th4 + l10 thdd5 cos th5 - l10 thd5^2 sin th5 - l12 thdd6 sin th6 - l12 thd6^2 cos th6" }
+- { eq: 16, point: T, quantity: acceleration, axis: x, form: 2, printed: "l2 al1 sin th1 + l2 w1^2 cos th1 + (l6 + l7) al3 cos th3 - (l6 + l7) w3^2 sin th3 - (l8 + l9) al4 sin th4 - (l8 + l9) w4^2 cos th4 + l10 al5 cos th5 - l10 w5^2 sin th5 - l12 al6 sin th6 - l12 w6^2 cos th6" }
+- { eq: 16, point: T, quantity: acceleration, axis: y, form: 1, printed: "l2 thdd1 sin th1 - l2 thd1^2 cos th1 - l4 thdd2 sin th2 - l4 thd4^2 cos th2 + l12 thdd6 cos th6 - l12 thd6^2 sin th6 - l14 thdd7 sin th7 - l14 thd7^2 cos th7" }
+- { eq: 16, point: T, quantity: acceleration, axis: y, form: 2, printed: "l2 al1 sin th1 - l2 w1^2 cos th1 - l4 al2 sin th2 - l4 w4^2 cos th2 + l12 al6 cos th6 - l12 w6^2 sin th6 - l14 al7 sin th7 - l14 w7^2 cos th7" }
+- { eq: 16, point: T, quantity: acceleration, axis: z, form: 1, printed: "ltheta thdd1 cos th1 - l2 thd1^2 sin th1 - (l6 + l7) thdd3 sin th3 - (l6 + l7) thd3^2 cos th3 + (l8 + l9) thdd4 cos th4 - (l8 + l9) thd4^2 sin th4 - l10 thdd3 sin th3 - l10 thd5^2 cos th5 + l12 thdd6 cos th6 - l12 thd6^2 sin th6" }
+- { eq: 16, point: T, quantity: acceleration, axis: z, form: 2, printed: "ltheta al1 cos th1 - l2 w1^2 sin th1 - (l6 + l7) al3 sin th3 - (l6 + l7) w3^2 cos th3 + (l8 + l9) al4 cos th4 - (l8 + l9) w4^2 sin th4 - l10 thdd3 sin th3 - l10 w5^2 cos th5 + l12 al6 cos th6 - l12 w6^2 sin th6" }

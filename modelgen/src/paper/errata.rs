@@ -8,6 +8,14 @@
 //! a *wrong length* (l4 for l2), *sin for cos*, a *dropped* or *extra square*;
 //! the same monomial with the opposite coefficient is a *sign*; what is left
 //! is a *missing* or *extra* term.
+//!
+//! Where the paper prints a line in two forms (eqs. 15, 16 and 64: first in
+//! θ̇/θ̈, then in ω/α), each form is its own row (`form: 1`, `form: 2`),
+//! compared with the derivation and with the other form: two forms that
+//! agree term by term carry their typo from the derivation, not the
+//! typesetting. A form printed cut off (`truncated: true`, eq. 64's first
+//! `v_xS` stops at `l10 θ̇5 cos`) is itself an erratum: its complete terms are
+//! compared, and the derived terms it lacks are named as not printed.
 
 use super::formula;
 use crate::expr::{ExprId, Node, Pool, Printer, TextStyle, Var};
@@ -29,6 +37,12 @@ struct Row {
     printed: String,
     #[serde(default)]
     note: String,
+    /// Which printed form of the line (1 = first), when the paper prints two.
+    #[serde(default)]
+    form: Option<u8>,
+    /// The printed form stops mid-term (see `formula::split_truncated`).
+    #[serde(default)]
+    truncated: bool,
 }
 
 /// One compared row.
@@ -48,8 +62,40 @@ pub struct Entry {
     pub derived: String,
     /// Empty when the row is right; else each difference, explained.
     pub causes: Vec<String>,
-    /// A transcription note (labels, which of two printed forms).
+    /// A transcription note (labels, notation).
     pub note: String,
+    /// Which of the line's printed forms this is (1 = first), when the paper
+    /// prints more than one.
+    pub form: Option<u8>,
+    /// For a line printed cut off, the dangling fragment (`+ l10 thd5 cos`);
+    /// `printed` is then the whole line as printed and the comparison uses
+    /// the complete terms before the fragment.
+    pub truncated: Option<String>,
+}
+
+/// Two printed forms of one line compared with each other.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FormPair {
+    /// Equation number in the paper.
+    pub eq: u32,
+    /// Point name.
+    pub point: String,
+    /// `position`, `velocity` or `acceleration`.
+    pub quantity: String,
+    /// `x`, `y` or `z`.
+    pub axis: String,
+    /// Empty when the forms agree term by term; else how the first differs
+    /// from the second (an "extra term" is in the first only).
+    pub differences: Vec<String>,
+}
+
+/// Every compared row, and every line printed in two forms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Errata {
+    /// One per transcribed row, in the transcription's order.
+    pub entries: Vec<Entry>,
+    /// One per line the paper prints in two forms.
+    pub forms: Vec<FormPair>,
 }
 
 type Monomial = Vec<ExprId>;
@@ -115,7 +161,9 @@ fn one_atom_cause(pool: &Pool, names: &Namer<'_>, printed: ExprId, derived: Expr
 /// Prints an expression in the errata's notation.
 type Namer<'a> = dyn Fn(&Pool, ExprId) -> String + 'a;
 
-fn explain(pool: &mut Pool, names: &Namer<'_>, printed: ExprId, derived: ExprId) -> Vec<String> {
+/// `missing` labels a derived term the printed side lacks ("missing term",
+/// or "not printed after the cut" for a truncated line).
+fn explain(pool: &mut Pool, names: &Namer<'_>, printed: ExprId, derived: ExprId, missing_label: &str) -> Vec<String> {
     let (p, d) = (monomials(pool, printed), monomials(pool, derived));
     let mut extra: Vec<(Monomial, f64)> = p
         .iter()
@@ -185,7 +233,7 @@ fn explain(pool: &mut Pool, names: &Namer<'_>, printed: ExprId, derived: ExprId)
         causes.push(format!("extra term {}", show(pool, m, *c)));
     }
     for (m, c) in &missing {
-        causes.push(format!("missing term {}", show(pool, m, *c)));
+        causes.push(format!("{missing_label} {}", show(pool, m, *c)));
     }
     causes
 }
@@ -249,14 +297,19 @@ impl crate::expr::Names for PaperNames<'_> {
     }
 }
 
-/// Compares every transcribed row with `layout` (the paper's robot).
-pub fn errata(layout: &Layout) -> Result<Vec<Entry>, String> {
+/// Compares every transcribed row with `layout` (the paper's robot), and
+/// the two printed forms of a line with each other.
+pub fn errata(layout: &Layout) -> Result<Errata, String> {
     let rows: Vec<Row> = serde_yaml::from_str(APPENDIX).map_err(|e| format!("appendix.yaml: {e}"))?;
     let mut model = Model::new(layout);
     let params: Vec<String> = layout.parameters.iter().map(|p| p.name.clone()).collect();
     let lookup = |n: &str| params.iter().position(|p| p == n);
     let mut unknowns: Vec<String> = Vec::new();
-    let mut out = Vec::new();
+    let paper_names = PaperNames(layout);
+    let names = |pool: &Pool, id: ExprId| Printer::new(pool, &paper_names, TextStyle::Text).print(id);
+    let mut entries = Vec::new();
+    // (eq, point, quantity, axis) → (form, printed id) of each printed form.
+    let mut forms: BTreeMap<(u32, String, String, String), Vec<(u8, ExprId, bool)>> = BTreeMap::new();
     for row in rows {
         let point = layout.point(&row.point).ok_or_else(|| format!("eq. {}: no point {}", row.eq, row.point))?;
         let axis = ["x", "y", "z"]
@@ -270,7 +323,14 @@ pub fn errata(layout: &Layout) -> Result<Vec<Entry>, String> {
             "acceleration" => k.acceleration[axis],
             q => return Err(format!("eq. {}: quantity {q}", row.eq)),
         };
-        let printed = formula::parse(&mut model.pool, &row.printed, &lookup, &mut |pool, name| {
+        let (complete, fragment) = if row.truncated {
+            let (complete, fragment) = formula::split_truncated(&row.printed)
+                .ok_or_else(|| format!("eq. {}: a truncated row needs a complete term before the cut", row.eq))?;
+            (complete, Some(fragment.to_string()))
+        } else {
+            (row.printed.as_str(), None)
+        };
+        let printed = formula::parse(&mut model.pool, complete, &lookup, &mut |pool, name| {
             let i = unknowns.iter().position(|u| u == name).unwrap_or_else(|| {
                 unknowns.push(name.to_string());
                 unknowns.len() - 1
@@ -278,11 +338,21 @@ pub fn errata(layout: &Layout) -> Result<Vec<Entry>, String> {
             pool.var(Var::Ext(i as u32))
         })
         .map_err(|e| format!("eq. {}: {e}", row.eq))?;
-        let paper_names = PaperNames(layout);
-        let names = |pool: &Pool, id: ExprId| Printer::new(pool, &paper_names, TextStyle::Text).print(id);
         let derived_text = names(&model.pool, derived);
-        let causes = if printed == derived { Vec::new() } else { explain(&mut model.pool, &names, printed, derived) };
-        out.push(Entry {
+        let causes = match &fragment {
+            Some(cut) => {
+                let mut causes = vec![format!("truncated: the printed line stops at `{cut}`")];
+                causes.extend(explain(&mut model.pool, &names, printed, derived, "not printed after the cut:"));
+                causes
+            }
+            None if printed == derived => Vec::new(),
+            None => explain(&mut model.pool, &names, printed, derived, "missing term"),
+        };
+        if let Some(form) = row.form {
+            let key = (row.eq, row.point.clone(), row.quantity.clone(), row.axis.clone());
+            forms.entry(key).or_default().push((form, printed, fragment.is_some()));
+        }
+        entries.push(Entry {
             eq: row.eq,
             point: row.point,
             quantity: row.quantity,
@@ -291,7 +361,20 @@ pub fn errata(layout: &Layout) -> Result<Vec<Entry>, String> {
             derived: derived_text,
             causes,
             note: row.note,
+            form: row.form,
+            truncated: fragment,
         });
     }
-    Ok(out)
+    let mut pairs = Vec::new();
+    for ((eq, point, quantity, axis), mut printed) in forms {
+        printed.sort_by_key(|(form, _, _)| *form);
+        let [(1, first, cut), (2, second, _)] = printed[..] else {
+            return Err(format!("eq. {eq} {quantity} {axis} of {point}: `form:` needs exactly forms 1 and 2"));
+        };
+        let only_second = if cut { "cut off from the first form:" } else { "only in the second form:" };
+        let differences =
+            if first == second { Vec::new() } else { explain(&mut model.pool, &names, first, second, only_second) };
+        pairs.push(FormPair { eq, point, quantity, axis, differences });
+    }
+    Ok(Errata { entries, forms: pairs })
 }

@@ -5,8 +5,14 @@
 //! factor | number | name ["^" integer] | ("sin"|"cos") factor | "(" expr ")"
 //! ["^" integer]`. Names: the layout's parameters (`l2`); `thN` is coordinate
 //! N (θ_N, from 1); `wN` its rate (the paper's ω_N = θ̇_N) and `alN` its
-//! acceleration (α_N = θ̈_N). Any other name (the paper's misprinted `l_θ`) is
-//! an unknown symbol, which never matches a derivation.
+//! acceleration (α_N = θ̈_N); `thdN` and `thddN` are the same rate and
+//! acceleration where the paper writes θ̇_N and θ̈_N (it prints some lines in
+//! both notations). Any other name (the paper's misprinted `l_θ`) is an
+//! unknown symbol, which never matches a derivation.
+//!
+//! A line the paper prints cut off (`… + l10 thd5 cos`, a function without
+//! its argument) is split by [`split_truncated`] into its complete terms and
+//! the dangling fragment.
 
 use crate::expr::{ExprId, Pool, Var};
 
@@ -143,9 +149,9 @@ impl Parser<'_> {
                     pool.var(Var::Param(i as u32))
                 } else if let Some(i) = coordinate(t, "th") {
                     pool.var(Var::Q(i))
-                } else if let Some(i) = coordinate(t, "w") {
+                } else if let Some(i) = coordinate(t, "thd").or_else(|| coordinate(t, "w")) {
                     pool.var(Var::Qd(i))
-                } else if let Some(i) = coordinate(t, "al") {
+                } else if let Some(i) = coordinate(t, "thdd").or_else(|| coordinate(t, "al")) {
                     pool.var(Var::Qdd(i))
                 } else {
                     (self.unknown)(pool, t)
@@ -154,6 +160,24 @@ impl Parser<'_> {
             }
         }
     }
+}
+
+/// Splits a cut-off line at its last `+`/`-` outside parentheses: the
+/// complete terms before it and the fragment from it on (`"+ l10 thd5
+/// cos"`). `None` when the line has a single term (nothing complete to
+/// compare).
+pub(crate) fn split_truncated(text: &str) -> Option<(&str, &str)> {
+    let mut depth = 0i32;
+    let mut cut = None;
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            '+' | '-' if depth == 0 && !text[..i].trim().is_empty() => cut = Some(i),
+            _ => {}
+        }
+    }
+    cut.map(|i| (text[..i].trim_end(), text[i..].trim()))
 }
 
 fn coordinate(token: &str, prefix: &str) -> Option<u32> {

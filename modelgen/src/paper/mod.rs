@@ -3,4 +3,4 @@
 pub mod errata;
 mod formula;
 
-pub use errata::{errata, Entry, APPENDIX};
+pub use errata::{errata, Entry, Errata, FormPair, APPENDIX};
