@@ -297,6 +297,11 @@ impl crate::expr::Names for PaperNames<'_> {
     }
 }
 
+/// A printed line: `(eq, point, quantity, axis)`.
+type LineKey = (u32, String, String, String);
+/// One printed form of a line: `(form, printed, truncated)`.
+type PrintedForm = (u8, ExprId, bool);
+
 /// Compares every transcribed row with `layout` (the paper's robot), and
 /// the two printed forms of a line with each other.
 pub fn errata(layout: &Layout) -> Result<Errata, String> {
@@ -309,7 +314,7 @@ pub fn errata(layout: &Layout) -> Result<Errata, String> {
     let names = |pool: &Pool, id: ExprId| Printer::new(pool, &paper_names, TextStyle::Text).print(id);
     let mut entries = Vec::new();
     // (eq, point, quantity, axis) → (form, printed id) of each printed form.
-    let mut forms: BTreeMap<(u32, String, String, String), Vec<(u8, ExprId, bool)>> = BTreeMap::new();
+    let mut forms: BTreeMap<LineKey, Vec<PrintedForm>> = BTreeMap::new();
     for row in rows {
         let point = layout.point(&row.point).ok_or_else(|| format!("eq. {}: no point {}", row.eq, row.point))?;
         let axis = ["x", "y", "z"]
