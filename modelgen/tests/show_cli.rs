@@ -76,3 +76,27 @@ fn errors_list_the_valid_values() {
     let e = fails(&["show", SCARA, "--lumped", "--format", "rust"]);
     assert!(e.contains("use --format text or --format latex"), "{e}");
 }
+
+/// `--quantity christoffel` prints the SCARA's Γ_ijk in the textbook form of an
+/// RRPR arm: only the revolute elbow θ2 and wrist θ4 angles appear, the
+/// prismatic θ3 never does, and each symbol is symmetric in its last two
+/// indices (so only `j ≤ k` is printed, the zero ones left out).
+#[test]
+fn christoffel_symbols_of_the_scara_are_short_and_complete() {
+    let text = run(&["show", SCARA, "--quantity", "christoffel"]);
+    let lines: Vec<&str> = text.lines().filter(|l| l.starts_with("Gamma_")).collect();
+    assert_eq!(lines.len(), 12, "{text}");
+    assert!(
+        lines.contains(&"Gamma_2_1_1 = d1*d2*(0.5*m2 + m3 + m4)*sin(theta2) + 0.01*d1*m4*sin(theta2 + theta4)"),
+        "{text}"
+    );
+    assert!(lines.contains(&"Gamma_4_1_2 = 0.01*d2*m4*sin(theta4)"), "{text}");
+    assert!(lines.iter().all(|l| !l.contains("theta3") && !l.contains("_3_") && !l.ends_with("_3 = 0")), "{text}");
+    for l in &lines {
+        let (name, _) = l.split_once(" = ").unwrap();
+        let ijk: Vec<usize> = name["Gamma_".len()..].split('_').map(|s| s.parse().unwrap()).collect();
+        assert!(ijk[1] <= ijk[2], "{name}: j ≤ k only");
+    }
+    let elbow = run(&["show", "generated/layouts/elbow.yaml", "--quantity", "christoffel"]);
+    assert!(elbow.starts_with("# Christoffel symbols"), "{elbow}");
+}

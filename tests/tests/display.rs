@@ -402,3 +402,62 @@ fn the_documented_inverse_dynamics_equals_the_emitted_one() {
         }
     }
 }
+
+/// `show --quantity christoffel`: every Christoffel symbol of the first kind
+/// of M, simplified for reading and read back, gives the emitted `coriolis`
+/// (C q̇) as `Σ_jk Γ_ijk q̇_j q̇_k` at random states.
+#[test]
+fn shown_christoffel_symbols_give_the_emitted_coriolis_torques() {
+    macro_rules! check {
+        ($m:ident) => {{
+            use modelgen_generated::$m;
+            let mut model = load(stringify!($m));
+            let m = model.dynamics.mass_matrix.clone();
+            let gamma = modelgen::model::christoffel_symbols(&mut model.pool, &m);
+            let names = LayoutNames(&model.layout);
+            let n = $m::DOF;
+            let text: Vec<Vec<Vec<String>>> = gamma
+                .iter()
+                .map(|plane| {
+                    plane
+                        .iter()
+                        .map(|row| {
+                            row.iter()
+                                .map(|&g| modelgen::display::formula(&model.pool, g, &names, TextStyle::Text).unwrap())
+                                .collect()
+                        })
+                        .collect()
+                })
+                .collect();
+            let defaults = model.layout.parameter_values(model.layout.default_size);
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(19);
+            for _ in 0..100 {
+                let q: Vec<f64> = (0..n).map(|_| rng.gen_range(-3.0..3.0)).collect();
+                let qd: Vec<f64> = (0..n).map(|_| rng.gen_range(-2.0..2.0)).collect();
+                let vars = variables(&model, &defaults, &q);
+                let v = |x: &[f64]| nalgebra::SVector::<f64, { $m::DOF }>::from_column_slice(x);
+                let c = $m::coriolis(&v(&q), &v(&qd), &$m::Params::default());
+                let scale = c.amax().max(1e-3);
+                for i in 0..n {
+                    let mut sum = 0.0;
+                    for j in 0..n {
+                        for k in 0..n {
+                            assert_eq!(text[i][j][k], text[i][k][j], "Γ is symmetric in j, k");
+                            sum += read(&text[i][j][k], &vars).0 * qd[j] * qd[k];
+                        }
+                    }
+                    assert!(
+                        (sum - c[i]).abs() <= 1e-11 * scale,
+                        "{} C q̇[{i}]: Σ Γ q̇ q̇ = {sum}, emitted {}",
+                        stringify!($m),
+                        c[i]
+                    );
+                }
+            }
+        }};
+    }
+    check!(elbow);
+    check!(wrist);
+    check!(shoulder_elbow);
+    check!(scara);
+}

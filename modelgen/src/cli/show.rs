@@ -16,6 +16,8 @@ pub(crate) enum Quantity {
     MassMatrix,
     /// C(q, q̇) q̇.
     Coriolis,
+    /// The Christoffel symbols of the first kind Γ_ijk of M (j ≤ k, nonzero ones).
+    Christoffel,
     /// g(q).
     Gravity,
     /// τ_f = τ_r + τ_s.
@@ -67,7 +69,13 @@ const INLINE_LIMIT: f64 = 150.0;
 
 pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
     let layout = args.layout.load()?;
-    let model = Model::try_new(&layout, &modelgen::Limits::default())?;
+    let mut model = Model::try_new(&layout, &modelgen::Limits::default())?;
+    // Formed on demand: n³ partials of M that no emitted function needs.
+    let christoffel = (args.quantity == Some(Quantity::Christoffel) && !layout.inertias.is_empty()).then(|| {
+        let m = model.dynamics.mass_matrix.clone();
+        modelgen::model::christoffel_symbols(&mut model.pool, &m)
+    });
+    let model = model;
     let points: Vec<usize> = match &args.point {
         Some(name) => vec![layout.point(name).ok_or_else(|| {
             let known: Vec<&str> = layout.points.iter().map(|p| p.name.as_str()).collect();
@@ -104,7 +112,15 @@ pub(crate) fn run(args: &ShowArgs) -> Result<(), Failure> {
         if layout.inertias.is_empty() {
             return Err(Failure("error: the layout has no mass data, so it has no dynamics".into()));
         }
-        labelled = dynamics_roots(&model, q);
+        labelled = match &christoffel {
+            Some(gamma) => christoffel_roots(&model, gamma),
+            None => dynamics_roots(&model, q),
+        };
+        if labelled.is_empty() && christoffel.is_some() {
+            let mark = if args.format == Format::Latex { "%" } else { "#" };
+            outln!("{mark} Christoffel symbols of the first kind: every Γ_ijk is zero (M does not depend on q)");
+            return Ok(());
+        }
         points.clear();
     }
     for &k in &points {
@@ -304,6 +320,27 @@ fn lumped(model: &Model, quantity: Option<Quantity>, format: Format) -> Result<(
         .collect();
     print_lines(&labelled, &texts, style);
     Ok(())
+}
+
+/// `(heading, label, root)` of the nonzero Christoffel symbols `Γ_ijk`, `j ≤ k`.
+fn christoffel_roots(model: &Model, gamma: &[Vec<Vec<ExprId>>]) -> Vec<(String, String, ExprId)> {
+    let heading = "Christoffel symbols of the first kind Γ_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i), j ≤ k \
+(Γ_ikj = Γ_ijk; (C q̇)_i = Σ_jk Γ_ijk q̇_j q̇_k); the zero ones left out";
+    let mut out = Vec::new();
+    for (i, plane) in gamma.iter().enumerate() {
+        for (j, row) in plane.iter().enumerate() {
+            for (k, &g) in row.iter().enumerate().skip(j) {
+                // Terms that cancel only after expansion are zero too.
+                let names = LayoutNames(&model.layout);
+                let zero = model.pool.is_const(g, 0.0)
+                    || modelgen::display::formula(&model.pool, g, &names, TextStyle::Text).as_deref() == Some("0");
+                if !zero {
+                    out.push((heading.to_string(), format!("Gamma_{}_{}_{}", i + 1, j + 1, k + 1), g));
+                }
+            }
+        }
+    }
+    out
 }
 
 /// `(heading, label, root)` for a dynamics quantity; labels are identifiers.

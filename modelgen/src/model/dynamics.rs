@@ -345,28 +345,47 @@ fn collect_like_terms(p: &mut Pool, d: &mut Dynamics) {
     }
 }
 
-/// `C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k`, the definition
+/// `C_ij = Σ_k Γ_ijk q̇_k` from the [`christoffel_symbols`], the definition
 /// (used by the tests to check the cheaper form above).
 pub fn christoffel(p: &mut Pool, m: &[Vec<ExprId>]) -> Vec<Vec<ExprId>> {
+    let gamma = christoffel_symbols(p, m);
     let n = m.len();
-    let half = p.constant(0.5);
     let mut c = vec![vec![p.zero(); n]; n];
     for i in 0..n {
         for j in 0..n {
-            let mut terms = Vec::new();
-            for k in 0..n {
+            let terms: Vec<ExprId> = (0..n)
+                .map(|k| {
+                    let qd = p.var(Var::Qd(k as u32));
+                    p.mul(gamma[i][j][k], qd)
+                })
+                .collect();
+            c[i][j] = p.sum(terms);
+        }
+    }
+    c
+}
+
+/// The Christoffel symbols of the first kind of the mass matrix `m`,
+/// `Γ[i][j][k] = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i)`, symmetric in `j`
+/// and `k`: `(C q̇)_i = Σ_jk Γ_ijk q̇_j q̇_k`. Only `show --quantity
+/// christoffel` and the tests form them (n³ partials; never emitted).
+pub fn christoffel_symbols(p: &mut Pool, m: &[Vec<ExprId>]) -> Vec<Vec<Vec<ExprId>>> {
+    let n = m.len();
+    let half = p.constant(0.5);
+    let mut gamma = vec![vec![vec![p.zero(); n]; n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            for k in j..n {
                 let a = p.partial(m[i][j], Var::Q(k as u32));
                 let b = p.partial(m[i][k], Var::Q(j as u32));
                 let d = p.partial(m[j][k], Var::Q(i as u32));
                 let s = p.add(a, b);
                 let s = p.sub(s, d);
-                let qd = p.var(Var::Qd(k as u32));
-                let t = p.mul(s, qd);
-                terms.push(t);
+                let g = p.mul(half, s);
+                gamma[i][j][k] = g;
+                gamma[i][k][j] = g;
             }
-            let sum = p.sum(terms);
-            c[i][j] = p.mul(half, sum);
         }
     }
-    c
+    gamma
 }

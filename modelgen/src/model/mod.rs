@@ -37,7 +37,7 @@ pub(crate) mod vec3;
 
 pub use base_display::{base_parameter_formula, BaseFormula};
 pub use derivatives::Derivatives;
-pub use dynamics::{christoffel, Dynamics, External};
+pub use dynamics::{christoffel, christoffel_symbols, Dynamics, External};
 pub use grasp::GraspTerms;
 pub use regressor::BaseParameters;
 pub use regressor::{Regressor, StandardNames, StandardParameter, BODY_PARAMETER_SUFFIXES};
