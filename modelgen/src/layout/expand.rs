@@ -170,6 +170,22 @@ pub(super) fn extra_bodies(
     Ok(())
 }
 
+/// A key a module instance shares with its type (`raw::with_module_keys`):
+/// the instance's value with its YAML path, else the type's, else `None`.
+fn inherited<'a, T>(
+    path: &str,
+    m: &RawModule,
+    own: &'a Option<T>,
+    default: &'a Option<T>,
+    key: &str,
+) -> Option<(String, &'a T)> {
+    match (own, default) {
+        (Some(v), _) => Some((format!("{path}.{key}"), v)),
+        (None, Some(v)) => Some((format!("module_types.{}.{key}", m.module), v)),
+        (None, None) => None,
+    }
+}
+
 /// Expands one module instance; returns the body its connector is fixed on.
 pub(super) fn module(
     ctx: &Checker<'_>,
@@ -201,17 +217,13 @@ pub(super) fn module(
             JointKind::Fixed
         }
         kind => {
-            let (apath, value) = match (&m.axis, &ty.axis) {
-                (Some(a), _) => (format!("{path}.axis"), a),
-                (None, Some(a)) => (format!("module_types.{}.axis", m.module), a),
-                (None, None) => {
-                    return Err(ctx.invalid(
-                        path,
-                        "an `axis:` for this joint (or a default on its module type)",
-                        "none",
-                        "add e.g. `axis: z`",
-                    ))
-                }
+            let Some((apath, value)) = inherited(path, m, &m.axis, &ty.axis, "axis") else {
+                return Err(ctx.invalid(
+                    path,
+                    "an `axis:` for this joint (or a default on its module type)",
+                    "none",
+                    "add e.g. `axis: z`",
+                ));
             };
             let axis = ctx.axis(&apath, value)?;
             if kind == RawKind::Revolute {
@@ -223,10 +235,9 @@ pub(super) fn module(
     };
     let vector_or_zero =
         |own: &Option<Vec<Scalar>>, default: &Option<Vec<Scalar>>, key: &str| -> Result<[ParamExpr; 3]> {
-            match (own, default) {
-                (Some(v), _) => ctx.vector(&format!("{path}.{key}"), v),
-                (None, Some(v)) => ctx.vector(&format!("module_types.{}.{key}", m.module), v),
-                (None, None) => Ok(zero3()),
+            match inherited(path, m, own, default, key) {
+                Some((vpath, v)) => ctx.vector(&vpath, v),
+                None => Ok(zero3()),
             }
         };
     let link = vector_or_zero(&m.link, &ty.link, "link")?;
@@ -249,12 +260,7 @@ pub(super) fn module(
         out.coordinates.push(Coordinate { name, joint: joint_index });
         Some(index)
     };
-    let friction = match (&m.friction, &ty.friction) {
-        (Some(f), _) => Some((format!("{path}.friction"), f)),
-        (None, Some(f)) => Some((format!("module_types.{}.friction", m.module), f)),
-        (None, None) => None,
-    };
-    let friction = match friction {
+    let friction = match inherited(path, m, &m.friction, &ty.friction, "friction") {
         Some((fpath, _)) if kind == JointKind::Fixed => {
             return Err(ctx.invalid(&fpath, "no friction on a fixed module", "a friction block", "remove `friction:`"))
         }
@@ -283,12 +289,7 @@ pub(super) fn module(
         Some(l) => Some(super::joint_limits::read(ctx, &format!("{path}.limits"), l)?),
         None => None,
     };
-    let motor = match (&m.motor, &ty.motor) {
-        (Some(r), _) => Some((format!("{path}.motor"), r)),
-        (None, Some(r)) => Some((format!("module_types.{}.motor", m.module), r)),
-        (None, None) => None,
-    };
-    let motor = match motor {
+    let motor = match inherited(path, m, &m.motor, &ty.motor, "motor") {
         Some((mpath, _)) if kind == JointKind::Fixed => {
             return Err(ctx.invalid(&mpath, "no motor on a fixed module", "a motor block", "remove `motor:`"))
         }
@@ -307,23 +308,18 @@ pub(super) fn module(
     });
     let moved = joint_index + 1;
     out.name_point(ctx, &format!("{path}.joint"), &m.joint, moved, zero3())?;
-    let body_of = |own: &Option<RawBody>, default: &Option<RawBody>, key: &str| match (own, default) {
-        (Some(b), _) => Some((format!("{path}.{key}"), b.clone())),
-        (None, Some(b)) => Some((format!("module_types.{}.{key}", m.module), b.clone())),
-        (None, None) => None,
-    };
-    if let Some((bpath, b)) = body_of(&m.link_body, &ty.link_body, "link_body") {
+    if let Some((bpath, b)) = inherited(path, m, &m.link_body, &ty.link_body, "link_body") {
         out.inertias.push(super::dynamics_data::inertia(
             ctx,
             &bpath,
             &format!("{}.link", m.joint),
             moved,
-            &b,
+            b,
             InertiaSource::Module,
         )?);
         out.inertia_paths.push(bpath);
     }
-    let connector_body = body_of(&m.connector_body, &ty.connector_body, "connector_body");
+    let connector_body = inherited(path, m, &m.connector_body, &ty.connector_body, "connector_body");
     match &m.fixed {
         Some(fixed) => {
             let fixed_index = out.joints.len();
@@ -345,7 +341,7 @@ pub(super) fn module(
                     &bpath,
                     &name,
                     fixed_index + 1,
-                    &b,
+                    b,
                     InertiaSource::Module,
                 )?);
                 out.inertia_paths.push(bpath);

@@ -28,37 +28,54 @@ pub(crate) enum RawKind {
     Fixed,
 }
 
-/// A reusable module type: the defaults its instances start from.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawModuleType {
-    /// What the module is (documentation only).
-    #[serde(default)]
-    #[allow(dead_code)]
-    pub(crate) doc: String,
-    /// Kind of its actuated joint.
-    pub(crate) kind: RawKind,
-    /// Default joint axis, in the module's parent frame.
-    #[serde(default)]
-    pub(crate) axis: Option<RawAxis>,
-    /// Default link vector: joint point → fixed point.
-    #[serde(default)]
-    pub(crate) link: Option<Vec<Scalar>>,
-    /// Default connector vector: fixed point → next module's joint.
-    #[serde(default)]
-    pub(crate) connector: Option<Vec<Scalar>>,
-    /// Default inertia of the body moved by the joint (the link).
-    #[serde(default)]
-    pub(crate) link_body: Option<RawBody>,
-    /// Default inertia of the fixed joint's body (the connector).
-    #[serde(default)]
-    pub(crate) connector_body: Option<RawBody>,
-    /// Default joint friction.
-    #[serde(default)]
-    pub(crate) friction: Option<RawFriction>,
-    /// Default motor and gearbox of the actuated joint.
-    #[serde(default)]
-    pub(crate) motor: Option<RawMotor>,
+/// Declares a struct with its own keys followed by the keys a module
+/// instance shares with its module type: the type's value is the default, an
+/// instance's overrides it (`expand::inherited`). One list for both, so the two
+/// cannot drift apart. Not `#[serde(flatten)]`, which serde cannot combine
+/// with `deny_unknown_fields` and which hides the struct names the
+/// diagnostics translate.
+macro_rules! with_module_keys {
+    ($(#[$meta:meta])* struct $name:ident { $($(#[$fmeta:meta])* $field:ident: $ty:ty,)* }) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub(crate) struct $name {
+            $($(#[$fmeta])* pub(crate) $field: $ty,)*
+            /// Joint axis, in the module's parent frame.
+            #[serde(default)]
+            pub(crate) axis: Option<RawAxis>,
+            /// Link vector: joint point → fixed point.
+            #[serde(default)]
+            pub(crate) link: Option<Vec<Scalar>>,
+            /// Connector vector: fixed point → next module's joint.
+            #[serde(default)]
+            pub(crate) connector: Option<Vec<Scalar>>,
+            /// Inertia of the body moved by the joint (the link).
+            #[serde(default)]
+            pub(crate) link_body: Option<RawBody>,
+            /// Inertia of the fixed joint's body (the connector).
+            #[serde(default)]
+            pub(crate) connector_body: Option<RawBody>,
+            /// Joint friction.
+            #[serde(default)]
+            pub(crate) friction: Option<RawFriction>,
+            /// Motor and gearbox of the actuated joint.
+            #[serde(default)]
+            pub(crate) motor: Option<RawMotor>,
+        }
+    };
+}
+
+with_module_keys! {
+    /// A reusable module type: the defaults its instances start from.
+    struct RawModuleType {
+        /// What the module is (documentation only).
+        #[serde(default)]
+        #[allow(dead_code)]
+        doc: String,
+        /// Kind of its actuated joint.
+        kind: RawKind,
+    }
 }
 
 /// A joint's motor and gearbox: rotor inertia, gear ratio, motor-side friction.
@@ -144,52 +161,31 @@ pub(crate) struct RawContact {
     pub(crate) smooth: Option<Scalar>,
 }
 
-/// One module instance in the chain.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawModule {
-    /// The module type's name.
-    pub(crate) module: String,
-    /// Name of the joint point (the paper's A, C, E, …).
-    pub(crate) joint: String,
-    /// Name of the joint coordinate (e.g. `theta1`); defaults to `q<k>`.
-    #[serde(default)]
-    pub(crate) coordinate: Option<String>,
-    /// Axis, overriding the type's.
-    #[serde(default)]
-    pub(crate) axis: Option<RawAxis>,
-    /// Link vector, overriding the type's.
-    #[serde(default)]
-    pub(crate) link: Option<Vec<Scalar>>,
-    /// Name of the fixed joint at the end of the link (the paper's B, D, …).
-    #[serde(default)]
-    pub(crate) fixed: Option<String>,
-    /// Connector vector, overriding the type's.
-    #[serde(default)]
-    pub(crate) connector: Option<Vec<Scalar>>,
-    /// Link inertia, overriding the type's.
-    #[serde(default)]
-    pub(crate) link_body: Option<RawBody>,
-    /// Connector inertia, overriding the type's.
-    #[serde(default)]
-    pub(crate) connector_body: Option<RawBody>,
-    /// Joint friction, overriding the type's.
-    #[serde(default)]
-    pub(crate) friction: Option<RawFriction>,
-    /// Motor and gearbox, overriding the type's.
-    #[serde(default)]
-    pub(crate) motor: Option<RawMotor>,
-    /// Joint limits (position range, speed, effort), each optional.
-    #[serde(default)]
-    pub(crate) limits: Option<RawJointLimits>,
-    /// The point this module's joint sits at (a branch): by default the end
-    /// of the previous module's connector.
-    #[serde(default)]
-    pub(crate) parent: Option<String>,
-    /// With `parent:`, from that point to this module's joint, in its body's
-    /// frame (default zero) \[m\].
-    #[serde(default)]
-    pub(crate) base: Option<Vec<Scalar>>,
+with_module_keys! {
+    /// One module instance in the chain.
+    struct RawModule {
+        /// The module type's name.
+        module: String,
+        /// Name of the joint point (the paper's A, C, E, …).
+        joint: String,
+        /// Name of the joint coordinate (e.g. `theta1`); defaults to `q<k>`.
+        #[serde(default)]
+        coordinate: Option<String>,
+        /// Name of the fixed joint at the end of the link (the paper's B, D, …).
+        #[serde(default)]
+        fixed: Option<String>,
+        /// Joint limits (position range, speed, effort), each optional.
+        #[serde(default)]
+        limits: Option<RawJointLimits>,
+        /// The point this module's joint sits at (a branch): by default the end
+        /// of the previous module's connector.
+        #[serde(default)]
+        parent: Option<String>,
+        /// With `parent:`, from that point to this module's joint, in its body's
+        /// frame (default zero) \[m\].
+        #[serde(default)]
+        base: Option<Vec<Scalar>>,
+    }
 }
 
 /// A joint's limits: `[lower, upper]` \[rad or m\], `velocity` \[rad/s or
@@ -226,101 +222,104 @@ pub(crate) struct RawPoint {
 /// A size preset: its name is the key, its value a description.
 pub(crate) type RawSizes = OrderedMap<String>;
 
-/// The whole layout file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawLayout {
-    /// Rust-identifier name of the model.
-    pub(crate) name: String,
-    /// What the layout models.
-    #[serde(default)]
-    pub(crate) doc: String,
-    /// `serial` (default) or `absolute`.
-    #[serde(default)]
-    pub(crate) convention: Option<String>,
-    /// Which arm to build: `right` (default) or `left`.
-    #[serde(default)]
-    pub(crate) side: Option<String>,
-    /// Which arm the geometry below is written for (default `right`).
-    #[serde(default)]
-    pub(crate) written_for: Option<String>,
-    /// Normal of the sagittal mirror plane: `x`, `y` or `z` (default `y`).
-    #[serde(default)]
-    pub(crate) lateral_axis: Option<String>,
-    /// Gravity acceleration in the ground frame \[m/s²\] (default `[0, 0, -9.81]`).
-    #[serde(default)]
-    pub(crate) gravity: Option<Vec<Scalar>>,
-    /// Size presets, in order, name → description.
-    #[serde(default)]
-    pub(crate) sizes: Option<RawSizes>,
-    /// The preset used when none is named.
-    #[serde(default)]
-    pub(crate) default_size: Option<String>,
-    /// Named parameters.
-    #[serde(default)]
-    pub(crate) parameters: OrderedMap<RawParameter>,
-    /// Name of the ground-fixed origin point (default `O`).
-    #[serde(default)]
-    pub(crate) origin: Option<String>,
-    /// Offset from the origin to the first module's joint, ground frame.
-    #[serde(default)]
-    pub(crate) base: Option<Vec<Scalar>>,
-    /// Module types by name.
-    pub(crate) module_types: OrderedMap<RawModuleType>,
-    /// The module instances from the ground outwards.
-    pub(crate) chain: Vec<RawModule>,
-    /// Name of the point at the end of the last connector (the paper's T).
-    #[serde(default)]
-    pub(crate) end: Option<String>,
-    /// Extra named points.
-    #[serde(default)]
-    pub(crate) points: Vec<RawPoint>,
-    /// Extra rigid bodies (the patient's arm segments, a handle, …).
-    #[serde(default)]
-    pub(crate) bodies: Vec<RawExtraBody>,
-    /// Points with skin friction.
-    #[serde(default)]
-    pub(crate) contacts: Vec<RawContact>,
-    /// Points where external forces Γ act, in input order.
-    #[serde(default)]
-    pub(crate) interaction_points: Vec<String>,
-    /// An object held between two jaws (the paper's SCARA grasp, eqs. 7–8).
-    #[serde(default)]
-    pub(crate) grasp: Option<RawGrasp>,
-    /// Named fixed masks of the combined dynamics, each emitted unrolled.
-    #[serde(default)]
-    pub(crate) hybrid: Vec<RawHybridMask>,
-    /// Module lists written once, instanced by `branches` (see `limb.rs`).
-    #[serde(default)]
-    pub(crate) limbs: OrderedMap<RawLimb>,
-    /// Instances of `limbs`, each hung from a point, mirrored for its side.
-    #[serde(default)]
-    pub(crate) branches: Vec<RawBranch>,
-    /// The point of `end_jacobian` (default: `end`, else the chain's last point).
-    #[serde(default)]
-    pub(crate) end_effector: Option<String>,
+/// Declares a struct with its own keys followed by the keys of a module
+/// list — the layout's main chain and each limb of a tree have the same:
+/// `chain`, `end`, `points`, `bodies` (see `with_module_keys` for why a macro).
+macro_rules! with_limb_keys {
+    ($(#[$meta:meta])* struct $name:ident { $($(#[$fmeta:meta])* $field:ident: $ty:ty,)* }) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub(crate) struct $name {
+            $($(#[$fmeta])* pub(crate) $field: $ty,)*
+            /// The module instances, from the root outwards.
+            pub(crate) chain: Vec<RawModule>,
+            /// Name of the point at the end of the last connector (the paper's T).
+            #[serde(default)]
+            pub(crate) end: Option<String>,
+            /// Extra named points on its bodies.
+            #[serde(default)]
+            pub(crate) points: Vec<RawPoint>,
+            /// Extra rigid bodies on its bodies (the patient's arm segments, a handle, …).
+            #[serde(default)]
+            pub(crate) bodies: Vec<RawExtraBody>,
+        }
+    };
 }
 
-/// A module list written once for the layout's `written_for` side, with its
-/// own end point, extra points and bodies; every name in it is local.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub(crate) struct RawLimb {
-    /// What the limb is (documentation only).
-    #[serde(default)]
-    #[allow(dead_code)]
-    pub(crate) doc: String,
-    /// Its modules, from its root outwards.
-    pub(crate) chain: Vec<RawModule>,
-    /// Name of the point at the end of its last connector.
-    #[serde(default)]
-    pub(crate) end: Option<String>,
-    /// Extra named points on its bodies.
-    #[serde(default)]
-    pub(crate) points: Vec<RawPoint>,
-    /// Extra rigid bodies on its bodies.
-    #[serde(default)]
-    pub(crate) bodies: Vec<RawExtraBody>,
+with_limb_keys! {
+    /// The whole layout file.
+    struct RawLayout {
+        /// Rust-identifier name of the model.
+        name: String,
+        /// What the layout models.
+        #[serde(default)]
+        doc: String,
+        /// `serial` (default) or `absolute`.
+        #[serde(default)]
+        convention: Option<String>,
+        /// Which arm to build: `right` (default) or `left`.
+        #[serde(default)]
+        side: Option<String>,
+        /// Which arm the geometry below is written for (default `right`).
+        #[serde(default)]
+        written_for: Option<String>,
+        /// Normal of the sagittal mirror plane: `x`, `y` or `z` (default `y`).
+        #[serde(default)]
+        lateral_axis: Option<String>,
+        /// Gravity acceleration in the ground frame \[m/s²\] (default `[0, 0, -9.81]`).
+        #[serde(default)]
+        gravity: Option<Vec<Scalar>>,
+        /// Size presets, in order, name → description.
+        #[serde(default)]
+        sizes: Option<RawSizes>,
+        /// The preset used when none is named.
+        #[serde(default)]
+        default_size: Option<String>,
+        /// Named parameters.
+        #[serde(default)]
+        parameters: OrderedMap<RawParameter>,
+        /// Name of the ground-fixed origin point (default `O`).
+        #[serde(default)]
+        origin: Option<String>,
+        /// Offset from the origin to the first module's joint, ground frame.
+        #[serde(default)]
+        base: Option<Vec<Scalar>>,
+        /// Module types by name.
+        module_types: OrderedMap<RawModuleType>,
+        /// Points with skin friction.
+        #[serde(default)]
+        contacts: Vec<RawContact>,
+        /// Points where external forces Γ act, in input order.
+        #[serde(default)]
+        interaction_points: Vec<String>,
+        /// An object held between two jaws (the paper's SCARA grasp, eqs. 7–8).
+        #[serde(default)]
+        grasp: Option<RawGrasp>,
+        /// Named fixed masks of the combined dynamics, each emitted unrolled.
+        #[serde(default)]
+        hybrid: Vec<RawHybridMask>,
+        /// Module lists written once, instanced by `branches` (see `limb.rs`).
+        #[serde(default)]
+        limbs: OrderedMap<RawLimb>,
+        /// Instances of `limbs`, each hung from a point, mirrored for its side.
+        #[serde(default)]
+        branches: Vec<RawBranch>,
+        /// The point of `end_jacobian` (default: `end`, else the chain's last point).
+        #[serde(default)]
+        end_effector: Option<String>,
+    }
+}
+
+with_limb_keys! {
+    /// A module list written once for the layout's `written_for` side, with its
+    /// own end point, extra points and bodies; every name in it is local.
+    struct RawLimb {
+        /// What the limb is (documentation only).
+        #[serde(default)]
+        #[allow(dead_code)]
+        doc: String,
+    }
 }
 
 /// One instance of a limb: where it hangs, which side it is built for and
