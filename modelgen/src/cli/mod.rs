@@ -27,6 +27,7 @@ mod plots;
 mod regressor_json;
 mod show;
 mod simulate;
+mod simulate_figures;
 mod stats;
 mod synth;
 
