@@ -223,7 +223,14 @@ fn through_identified_file(
 /// Identifies `file` (`only`) from a log along a random Fourier trajectory,
 /// or along `modelgen excite`'s optimized one when `excite`.
 fn run(file: &str, only: Only, seed: u64, excite: bool) -> Run {
-    let layout = adapter::load_layout(file, Side::Right);
+    // A shipped layout, or one of the tests' own (`tests/layouts/…`).
+    let layout = match file.strip_prefix("tests/") {
+        Some(own) => {
+            let path = format!("{}/{own}", env!("CARGO_MANIFEST_DIR"));
+            Layout::from_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+        }
+        None => adapter::load_layout(file, Side::Right),
+    };
     let size = layout.sizes.len() - 1;
     let params = layout.parameter_values(size);
     let model = Model::new(&layout);
@@ -367,5 +374,20 @@ fn identifies_the_absolute_upper_limb_along_the_excite_trajectory() {
     check_within_three_sigma(&r);
     assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
     assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
+    check_consistent(&r);
+}
+
+#[test]
+fn identifies_a_geared_arm_with_its_motors() {
+    // tests/layouts/geared.yaml: rotor inertias, gear ratios and motor-side
+    // friction (viscous and Coulomb, smooth and exact) on four joints, a
+    // prismatic ball screw among them. The true motors differ from the preset
+    // like the friction does; the reference adds them from their definition
+    // (`standard_torque`), and identified.yaml carries them back (`motors:`).
+    let r = run("tests/layouts/geared.yaml", Only::All, 13, false);
+    check_within_three_sigma(&r);
+    assert!(r.validation_rms < 0.02, "validation relative RMS {}", r.validation_rms);
+    assert!(r.identified_rms < 0.02, "through identified.yaml: relative RMS {}", r.identified_rms);
+    assert!(!r.result.identified.motors.is_empty(), "the identified file has the motors");
     check_consistent(&r);
 }

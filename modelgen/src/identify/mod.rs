@@ -382,6 +382,17 @@ fn typical_magnitudes(regressor: &Regressor, prior: &[f64]) -> Vec<f64> {
                     _ => m * l * l,
                 }
             }
+            // A motor's parameters act through its gear ratio (k² I_m, k² b_m,
+            // k f_m): their own magnitude is their scale, however small, or
+            // the consistent set's splitting weighs them hundreds of times
+            // too heavily and stops far from the fit.
+            StandardParameter::RotorInertia { .. }
+            | StandardParameter::MotorViscous { .. }
+            | StandardParameter::MotorCoulomb { .. }
+                if prior[c] != 0.0 =>
+            {
+                prior[c].abs()
+            }
             _ => prior[c].abs().max(0.01),
         };
     }
