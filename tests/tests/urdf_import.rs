@@ -8,7 +8,7 @@
 //! random states; import → `modelgen urdf` export → import gives the same
 //! numbers; and bad input is refused with the file, line and column.
 
-use modelgen::expr::Env;
+use modelgen::expr::{Env, Tape};
 use modelgen::model::External;
 use modelgen::{Layout, Model};
 use modelgen_tests::adapter::{self, State, Worst};
@@ -16,6 +16,8 @@ use modelgen_tests::reference::urdf_tree::UrdfTree;
 use nalgebra::{DMatrix, DVector};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use std::cell::RefCell;
+use std::collections::HashMap;
 
 /// Relative tolerance against the reference (of the largest entry of each quantity).
 const TOL: f64 = 1e-10;
@@ -34,32 +36,43 @@ fn read(file: &str) -> String {
 struct Interpreted {
     model: Model,
     params: Vec<f64>,
-    gravity: [f64; 3],
+    /// The external atoms: gravity, no forces, no disturbance.
+    ext: Vec<f64>,
+    /// Each function's roots flattened once (`Tape`): a Baxter model's pool
+    /// walked from scratch at every call made this test minutes long.
+    tapes: RefCell<HashMap<String, (Tape, usize)>>,
 }
 
 impl Interpreted {
     fn new(layout: &Layout) -> Interpreted {
         let params = layout.parameter_values(layout.default_size);
         let gravity = layout.gravity.clone().map(|g| g.eval(&params));
-        Interpreted { model: Model::new(layout), params, gravity }
-    }
-
-    fn eval(&self, function: &str, s: &State) -> Vec<f64> {
-        let functions = modelgen::program::catalog(&self.model);
-        let f = functions.iter().find(|f| f.name == function).unwrap_or_else(|| panic!("no {function}"));
-        let ext: Vec<f64> = self
-            .model
+        let model = Model::new(layout);
+        let ext = model
             .dynamics
             .externals
             .iter()
             .map(|e| match *e {
-                External::Gravity(axis) => self.gravity[axis],
+                External::Gravity(axis) => gravity[axis],
                 External::Force { .. } | External::Disturbance(_) => 0.0,
             })
             .collect();
+        Interpreted { model, params, ext, tapes: RefCell::new(HashMap::new()) }
+    }
+
+    fn eval(&self, function: &str, s: &State) -> Vec<f64> {
+        let mut tapes = self.tapes.borrow_mut();
+        let (tape, n) = tapes.entry(function.to_string()).or_insert_with(|| {
+            let functions = modelgen::program::catalog(&self.model);
+            let f = functions.iter().find(|f| f.name == function).unwrap_or_else(|| panic!("no {function}"));
+            let roots = f.roots();
+            (Tape::new(&self.model.pool, &roots), roots.len())
+        });
         let env =
-            Env { params: &self.params, q: s.q.as_slice(), qd: s.qd.as_slice(), qdd: s.qdd.as_slice(), ext: &ext };
-        self.model.pool.eval(&f.roots(), &env)
+            Env { params: &self.params, q: s.q.as_slice(), qd: s.qd.as_slice(), qdd: s.qdd.as_slice(), ext: &self.ext };
+        let mut out = vec![0.0; *n];
+        tape.eval_into(&env, &mut out);
+        out
     }
 }
 
