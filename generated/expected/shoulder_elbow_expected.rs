@@ -437,12 +437,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 14],
+    h: [f64; 20],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 57 additions, 83 multiplications, 0 divisions, 0 square roots, once per parameter set.
+    /// Cost: 79 additions, 83 multiplications, 0 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -456,41 +456,78 @@ impl Prepared {
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u21 = u19 + u20 + u17;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u29 = u26 + u27 + u24;
+        let u30 = u22 - u29;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u33 = u31 + u21;
+        let u34 = u22 + u29;
+        let u35 = u31 + u21 + u29 - u34;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u41 = u4 + u37 + u7 + u11 + u34;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
-        let u36 = u25 + u28;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u56 = u45 + u48;
         Prepared {
             params: *p,
-            h: [u0, u18, u20, u22, u23, u25, u26, u27, u28, u30, u31, u33, u35, u36],
+            h: [
+                u0,
+                u28,
+                u29,
+                u30,
+                u32,
+                u33,
+                u35,
+                u40,
+                u41,
+                u42,
+                u43,
+                u45,
+                u46,
+                u47,
+                u48,
+                u50,
+                u51,
+                u53,
+                u55,
+                u56,
+            ],
         }
     }
     /// The parameters these values were computed from.
@@ -1153,19 +1190,12 @@ pub fn rigid_body_forward_dynamics_derivatives(
     tau: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_rigid_bias(q, qd, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    rigid_body_forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        &Prepared::new(p),
+    )
 }
 /// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
 /// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -1210,19 +1240,14 @@ pub fn forward_dynamics_derivatives(
     lambda: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        forces,
+        lambda,
+        &Prepared::new(p),
+    )
 }
 /// [`forward_dynamics_derivatives`] over precomputed sines and cosines
 /// `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -2967,58 +2992,66 @@ pub fn mass_matrix(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
-        let u36 = u25 + u28;
-        let t0 = c3 * u18;
-        let t1 = s3 * u18;
-        let t2 = s1 * u22;
-        let t3 = c3 * u27;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u56 = u45 + u48;
+        let t0 = c3 * u28;
+        let t1 = s3 * u28;
+        let t2 = s1 * u40;
+        let t3 = c3 * u47;
         let t4 = u0 * t1;
-        let t5 = u20 + t1;
+        let t5 = u32 + t1;
         let t6 = c2 * t0;
         let t7 = s2 * t0;
-        let t8 = s3 * s3 * u27;
+        let t8 = s3 * s3 * u47;
         let t9 = 2.0 * t4;
         let t10 = s2 * t5;
         let t11 = t6 + s2 * t1;
         let t12 = -u0 * t0 + s3 * t3;
-        let t13 = u26 - t4;
+        let t13 = u46 - t4;
         let t14 = t6 + t10;
         let t15 = -t7 + c2 * t5;
         let t16 = -t6 - t10;
         let t17 = p.l4 * t11;
-        let t18 = u30 + c3 * t3 + t9;
-        let t19 = u36 + t9;
+        let t18 = u50 + c3 * t3 + t9;
+        let t19 = u56 + t9;
         let t20 = s2 * t12;
         let t21 = c2 * t12;
         let t22 = 2.0 * p.l5 * t14;
@@ -3030,14 +3063,14 @@ pub fn mass_matrix(
         let t28 = t20 + c2 * t18;
         let t29 = p.l3 * (t2 + t24);
         let t30 = -c1 * p.l4 * (t7 - c2 * t1) + s1 * (t13 - p.l5 * t11);
-        let t31 = u31 + s2 * t26 + c2 * t28;
-        let t32 = u33 + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
+        let t31 = u51 + s2 * t26 + c2 * t28;
+        let t32 = u53 + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
         let t33 = -(p.l2 * s1 * t16 + t27 + s1 * (t19 - p.l5 * t16));
         let t34 = -(p.l2 * s1 * t11 + t30);
-        let t35 = -p.l2 * (-t2 - t24) + s1 * (u23 - p.l4 * t14)
+        let t35 = -p.l2 * (-t2 - t24) + s1 * (u42 - p.l4 * t14)
             + c1 * (-p.l5 * t15 + c2 * t26 - s2 * t28);
         let t36 = -t35;
-        let t37 = u35 + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
+        let t37 = u55 + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
             + c1 * (-s1 * t23 + c1 * (t22 + t32));
         let t38 = -2.0 * t29 + t37;
         {
@@ -3057,7 +3090,7 @@ pub fn mass_matrix(
             m[(3, 0)] = t34;
             m[(3, 1)] = t17;
             m[(3, 2)] = t13;
-            m[(3, 3)] = u25;
+            m[(3, 3)] = u45;
             m
         }
     }
@@ -3095,24 +3128,24 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c3 * h[1];
         let t1 = s3 * h[1];
-        let t2 = s1 * h[3];
-        let t3 = c3 * h[7];
+        let t2 = s1 * h[7];
+        let t3 = c3 * h[13];
         let t4 = h[0] * t1;
-        let t5 = h[2] + t1;
+        let t5 = h[4] + t1;
         let t6 = c2 * t0;
         let t7 = s2 * t0;
-        let t8 = s3 * s3 * h[7];
+        let t8 = s3 * s3 * h[13];
         let t9 = 2.0 * t4;
         let t10 = s2 * t5;
         let t11 = t6 + s2 * t1;
         let t12 = -h[0] * t0 + s3 * t3;
-        let t13 = h[6] - t4;
+        let t13 = h[12] - t4;
         let t14 = t6 + t10;
         let t15 = -t7 + c2 * t5;
         let t16 = -t6 - t10;
         let t17 = p.l4 * t11;
-        let t18 = h[9] + c3 * t3 + t9;
-        let t19 = h[13] + t9;
+        let t18 = h[15] + c3 * t3 + t9;
+        let t19 = h[19] + t9;
         let t20 = s2 * t12;
         let t21 = c2 * t12;
         let t22 = 2.0 * p.l5 * t14;
@@ -3124,14 +3157,14 @@ pub fn mass_matrix_with_trig(
         let t28 = t20 + c2 * t18;
         let t29 = p.l3 * (t2 + t24);
         let t30 = -c1 * p.l4 * (t7 - c2 * t1) + s1 * (t13 - p.l5 * t11);
-        let t31 = h[10] + s2 * t26 + c2 * t28;
-        let t32 = h[11] + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
+        let t31 = h[16] + s2 * t26 + c2 * t28;
+        let t32 = h[17] + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
         let t33 = -(p.l2 * s1 * t16 + t27 + s1 * (t19 - p.l5 * t16));
         let t34 = -(p.l2 * s1 * t11 + t30);
-        let t35 = -p.l2 * (-t2 - t24) + s1 * (h[4] - p.l4 * t14)
+        let t35 = -p.l2 * (-t2 - t24) + s1 * (h[9] - p.l4 * t14)
             + c1 * (-p.l5 * t15 + c2 * t26 - s2 * t28);
         let t36 = -t35;
-        let t37 = h[12] + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
+        let t37 = h[18] + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
             + c1 * (-s1 * t23 + c1 * (t22 + t32));
         let t38 = -2.0 * t29 + t37;
         {
@@ -3151,7 +3184,7 @@ pub fn mass_matrix_with_trig(
             m[(3, 0)] = t34;
             m[(3, 1)] = t17;
             m[(3, 2)] = t13;
-            m[(3, 3)] = h[5];
+            m[(3, 3)] = h[11];
             m
         }
     }
@@ -3563,18 +3596,18 @@ pub fn gravity_torque(
         let (s3, c3) = (sin[3], cos[3]);
         let u0 = p.l6 + p.l7;
         let u5 = p.m_motor + p.m_conn;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
         let t0 = c1 * s2;
-        let t1 = s1 * u18;
+        let t1 = s1 * u28;
         let t2 = c3 * t1;
-        let t3 = -9.81 * s1 * u20 - 9.81 * s3 * t1;
-        let t4 = u18 * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
-        let t5 = 9.81 * c1 * u22 + 9.81 * s2 * t2 + c2 * t3;
-        let t6 = -9.81 * u20 * t0 - t4;
+        let t3 = -9.81 * s1 * u32 - 9.81 * s3 * t1;
+        let t4 = u28 * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
+        let t5 = 9.81 * c1 * u40 + 9.81 * s2 * t2 + c2 * t3;
+        let t6 = -9.81 * u32 * t0 - t4;
         let t7 = -(c1 * (9.81 * c2 * t2 - s2 * t3) + s1 * t6);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3620,10 +3653,10 @@ pub fn gravity_torque_with_trig(
         let t0 = c1 * s2;
         let t1 = s1 * h[1];
         let t2 = c3 * t1;
-        let t3 = -9.81 * s1 * h[2] - 9.81 * s3 * t1;
+        let t3 = -9.81 * s1 * h[4] - 9.81 * s3 * t1;
         let t4 = h[1] * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
-        let t5 = 9.81 * c1 * h[3] + 9.81 * s2 * t2 + c2 * t3;
-        let t6 = -9.81 * h[2] * t0 - t4;
+        let t5 = 9.81 * c1 * h[7] + 9.81 * s2 * t2 + c2 * t3;
+        let t6 = -9.81 * h[4] * t0 - t4;
         let t7 = -(c1 * (9.81 * c2 * t2 - s2 * t3) + s1 * t6);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4022,48 +4055,56 @@ pub fn rigid_body_torque(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u23;
+        let t3 = qd[1] * u42;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u33 * t2;
+        let t10 = u53 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4072,11 +4113,11 @@ pub fn rigid_body_torque(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * u31 - u23 * t1;
-        let t20 = u28 * t9;
+        let t19 = qd[1] * u51 - u42 * t1;
+        let t20 = u48 * t9;
         let t21 = qdd[2] + t11;
-        let t22 = u30 * t15;
-        let t23 = u25 * t17;
+        let t22 = u50 * t15;
+        let t23 = u45 * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4085,35 +4126,35 @@ pub fn rigid_body_torque(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = u27 * t26;
+        let t32 = u47 * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
-        let t36 = u18 * (t17 * t17 + t27 * t27);
-        let t37 = u18 * (-t28 + t26 * t27);
+        let t36 = u28 * (t17 * t17 + t27 * t27);
+        let t37 = u28 * (-t28 + t26 * t27);
         let t38 = -s2 * t31 + c2 * t33;
-        let t39 = u18 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
+        let t39 = u28 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = u20 * t24 + t40;
-        let t42 = u20 * t35 + t39;
-        let t43 = -t23 * t27 + u27 * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -u20 * t25 + c3 * t37 - s3 * t36;
-        let t45 = t23 * t26 - t17 * t32 + u18 * (t34 + u0 * t35);
-        let t46 = u18
+        let t41 = u32 * t24 + t40;
+        let t42 = u32 * t35 + t39;
+        let t43 = -t23 * t27 + u47 * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -u32 * t25 + c3 * t37 - s3 * t36;
+        let t45 = t23 * t26 - t17 * t32 + u28 * (t34 + u0 * t35);
+        let t46 = u28
             * (-s3 * (u0 * t24 + t38) + c3 * (-u0 * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = u25 * t28 + t27 * t32 - t46;
+        let t48 = u45 * t28 + t27 * t32 - t46;
         let t49 = -t48;
-        let t50 = -t16 * t20 - u20 * t34 + u30 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
-        let t51 = u28 * t21 + t16 * t22 + u20 * t38 + u0 * t40 + t48;
+        let t50 = -t16 * t20 - u32 * t34 + u50 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
+        let t51 = u48 * t21 + t16 * t22 + u32 * t38 + u0 * t40 + t48;
         let t52 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
-        let t53 = qd[1] * t3 - u22 * t4 + u33 * t12 + t1 * t19 + p.l5 * t42
+        let t53 = qd[1] * t3 - u40 * t4 + u53 * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t50;
-        let t54 = -p.l2 * (c1 * (-u22 * t13 + t42) - s1 * (u22 * t14 + t47));
-        let t55 = qdd[1] * u31 + t2 * t3 + t1 * t10 + u22 * t18 + u23 * t11 + p.l4 * t47
+        let t54 = -p.l2 * (c1 * (-u40 * t13 + t42) - s1 * (u40 * t14 + t47));
+        let t55 = qdd[1] * u51 + t2 * t3 + t1 * t10 + u40 * t18 + u42 * t11 + p.l4 * t47
             + s2 * t52 + c2 * t50;
-        let t56 = s1 * (qdd[1] * u23 + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
-        let t57 = -(-qdd[0] * u35 + t56 + t54 + c1 * (c2 * t52 + t53));
+        let t56 = s1 * (qdd[1] * u42 + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
+        let t57 = -(-qdd[0] * u55 + t56 + t54 + c1 * (c2 * t52 + t53));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t57;
@@ -4167,14 +4208,14 @@ pub fn rigid_body_torque_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[4];
+        let t3 = qd[1] * h[9];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[11] * t2;
+        let t10 = h[17] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4183,11 +4224,11 @@ pub fn rigid_body_torque_with_trig(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * h[10] - h[4] * t1;
-        let t20 = h[8] * t9;
+        let t19 = qd[1] * h[16] - h[9] * t1;
+        let t20 = h[14] * t9;
         let t21 = qdd[2] + t11;
-        let t22 = h[9] * t15;
-        let t23 = h[5] * t17;
+        let t22 = h[15] * t15;
+        let t23 = h[11] * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4196,7 +4237,7 @@ pub fn rigid_body_torque_with_trig(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = h[7] * t26;
+        let t32 = h[13] * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
@@ -4205,27 +4246,27 @@ pub fn rigid_body_torque_with_trig(
         let t38 = -s2 * t31 + c2 * t33;
         let t39 = h[1] * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = h[2] * t24 + t40;
-        let t42 = h[2] * t35 + t39;
-        let t43 = -t23 * t27 + h[7] * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -h[2] * t25 + c3 * t37 - s3 * t36;
+        let t41 = h[4] * t24 + t40;
+        let t42 = h[4] * t35 + t39;
+        let t43 = -t23 * t27 + h[13] * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -h[4] * t25 + c3 * t37 - s3 * t36;
         let t45 = t23 * t26 - t17 * t32 + h[1] * (t34 + h[0] * t35);
         let t46 = h[1]
             * (-s3 * (h[0] * t24 + t38) + c3 * (-h[0] * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = h[5] * t28 + t27 * t32 - t46;
+        let t48 = h[11] * t28 + t27 * t32 - t46;
         let t49 = -t48;
-        let t50 = -t16 * t20 - h[2] * t34 + h[9] * t29 - h[0] * t39 - s3 * t45
+        let t50 = -t16 * t20 - h[4] * t34 + h[15] * t29 - h[0] * t39 - s3 * t45
             + c3 * t43;
-        let t51 = h[8] * t21 + t16 * t22 + h[2] * t38 + h[0] * t40 + t48;
+        let t51 = h[14] * t21 + t16 * t22 + h[4] * t38 + h[0] * t40 + t48;
         let t52 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
-        let t53 = qd[1] * t3 - h[3] * t4 + h[11] * t12 + t1 * t19 + p.l5 * t42
+        let t53 = qd[1] * t3 - h[7] * t4 + h[17] * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t50;
-        let t54 = -p.l2 * (c1 * (-h[3] * t13 + t42) - s1 * (h[3] * t14 + t47));
-        let t55 = qdd[1] * h[10] + t2 * t3 + t1 * t10 + h[3] * t18 + h[4] * t11
+        let t54 = -p.l2 * (c1 * (-h[7] * t13 + t42) - s1 * (h[7] * t14 + t47));
+        let t55 = qdd[1] * h[16] + t2 * t3 + t1 * t10 + h[7] * t18 + h[9] * t11
             + p.l4 * t47 + s2 * t52 + c2 * t50;
-        let t56 = s1 * (qdd[1] * h[4] + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
-        let t57 = -(-qdd[0] * h[12] + t56 + t54 + c1 * (c2 * t52 + t53));
+        let t56 = s1 * (qdd[1] * h[9] + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
+        let t57 = -(-qdd[0] * h[18] + t56 + t54 + c1 * (c2 * t52 + t53));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t57;
@@ -4293,48 +4334,56 @@ pub fn inverse_dynamics(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u23;
+        let t3 = qd[1] * u42;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u33 * t2;
+        let t10 = u53 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4343,11 +4392,11 @@ pub fn inverse_dynamics(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * u31 - u23 * t1;
-        let t20 = u28 * t9;
+        let t19 = qd[1] * u51 - u42 * t1;
+        let t20 = u48 * t9;
         let t21 = qdd[2] + t11;
-        let t22 = u30 * t15;
-        let t23 = u25 * t17;
+        let t22 = u50 * t15;
+        let t23 = u45 * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4356,42 +4405,42 @@ pub fn inverse_dynamics(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = u27 * t26;
+        let t32 = u47 * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
-        let t36 = u18 * (t17 * t17 + t27 * t27);
-        let t37 = u18 * (-t28 + t26 * t27);
+        let t36 = u28 * (t17 * t17 + t27 * t27);
+        let t37 = u28 * (-t28 + t26 * t27);
         let t38 = -s2 * t31 + c2 * t33;
-        let t39 = u18 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
+        let t39 = u28 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = u20 * t24 + t40;
-        let t42 = u20 * t35 + t39;
-        let t43 = -t23 * t27 + u27 * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -u20 * t25 + c3 * t37 - s3 * t36;
-        let t45 = t23 * t26 - t17 * t32 + u18 * (t34 + u0 * t35);
-        let t46 = u18
+        let t41 = u32 * t24 + t40;
+        let t42 = u32 * t35 + t39;
+        let t43 = -t23 * t27 + u47 * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -u32 * t25 + c3 * t37 - s3 * t36;
+        let t45 = t23 * t26 - t17 * t32 + u28 * (t34 + u0 * t35);
+        let t46 = u28
             * (-s3 * (u0 * t24 + t38) + c3 * (-u0 * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = u25 * t28 + t27 * t32 - t46;
-        let t49 = -t16 * t20 - u20 * t34 + u30 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
-        let t50 = u28 * t21 + t16 * t22 + u20 * t38 + u0 * t40 + t48;
+        let t48 = u45 * t28 + t27 * t32 - t46;
+        let t49 = -t16 * t20 - u32 * t34 + u50 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
+        let t50 = u48 * t21 + t16 * t22 + u32 * t38 + u0 * t40 + t48;
         let t51 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
         let t52 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t48;
         let t53 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t50;
-        let t54 = qd[1] * t3 - u22 * t4 + u33 * t12 + t1 * t19 + p.l5 * t42
+        let t54 = qd[1] * t3 - u40 * t4 + u53 * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t49;
-        let t55 = -p.l2 * (c1 * (-u22 * t13 + t42) - s1 * (u22 * t14 + t47));
-        let t56 = qdd[1] * u31 + t2 * t3 + t1 * t10 + u22 * t18 + u23 * t11 + p.l4 * t47
+        let t55 = -p.l2 * (c1 * (-u40 * t13 + t42) - s1 * (u40 * t14 + t47));
+        let t56 = qdd[1] * u51 + t2 * t3 + t1 * t10 + u40 * t18 + u42 * t11 + p.l4 * t47
             + s2 * t51 + c2 * t49;
-        let t57 = s1 * (qdd[1] * u23 + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
+        let t57 = s1 * (qdd[1] * u42 + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
         let t58 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64) + t56;
         let t59 = qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
-            - (-qdd[0] * u35 + t57 + t55 + c1 * (c2 * t51 + t54));
+            - (-qdd[0] * u55 + t57 + t55 + c1 * (c2 * t51 + t54));
         let t60 = -lambda[0] + t59;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4456,14 +4505,14 @@ pub fn inverse_dynamics_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[4];
+        let t3 = qd[1] * h[9];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[11] * t2;
+        let t10 = h[17] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4472,11 +4521,11 @@ pub fn inverse_dynamics_with_trig(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * h[10] - h[4] * t1;
-        let t20 = h[8] * t9;
+        let t19 = qd[1] * h[16] - h[9] * t1;
+        let t20 = h[14] * t9;
         let t21 = qdd[2] + t11;
-        let t22 = h[9] * t15;
-        let t23 = h[5] * t17;
+        let t22 = h[15] * t15;
+        let t23 = h[11] * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4485,7 +4534,7 @@ pub fn inverse_dynamics_with_trig(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = h[7] * t26;
+        let t32 = h[13] * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
@@ -4494,34 +4543,34 @@ pub fn inverse_dynamics_with_trig(
         let t38 = -s2 * t31 + c2 * t33;
         let t39 = h[1] * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = h[2] * t24 + t40;
-        let t42 = h[2] * t35 + t39;
-        let t43 = -t23 * t27 + h[7] * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -h[2] * t25 + c3 * t37 - s3 * t36;
+        let t41 = h[4] * t24 + t40;
+        let t42 = h[4] * t35 + t39;
+        let t43 = -t23 * t27 + h[13] * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -h[4] * t25 + c3 * t37 - s3 * t36;
         let t45 = t23 * t26 - t17 * t32 + h[1] * (t34 + h[0] * t35);
         let t46 = h[1]
             * (-s3 * (h[0] * t24 + t38) + c3 * (-h[0] * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = h[5] * t28 + t27 * t32 - t46;
-        let t49 = -t16 * t20 - h[2] * t34 + h[9] * t29 - h[0] * t39 - s3 * t45
+        let t48 = h[11] * t28 + t27 * t32 - t46;
+        let t49 = -t16 * t20 - h[4] * t34 + h[15] * t29 - h[0] * t39 - s3 * t45
             + c3 * t43;
-        let t50 = h[8] * t21 + t16 * t22 + h[2] * t38 + h[0] * t40 + t48;
+        let t50 = h[14] * t21 + t16 * t22 + h[4] * t38 + h[0] * t40 + t48;
         let t51 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
         let t52 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t48;
         let t53 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t50;
-        let t54 = qd[1] * t3 - h[3] * t4 + h[11] * t12 + t1 * t19 + p.l5 * t42
+        let t54 = qd[1] * t3 - h[7] * t4 + h[17] * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t49;
-        let t55 = -p.l2 * (c1 * (-h[3] * t13 + t42) - s1 * (h[3] * t14 + t47));
-        let t56 = qdd[1] * h[10] + t2 * t3 + t1 * t10 + h[3] * t18 + h[4] * t11
+        let t55 = -p.l2 * (c1 * (-h[7] * t13 + t42) - s1 * (h[7] * t14 + t47));
+        let t56 = qdd[1] * h[16] + t2 * t3 + t1 * t10 + h[7] * t18 + h[9] * t11
             + p.l4 * t47 + s2 * t51 + c2 * t49;
-        let t57 = s1 * (qdd[1] * h[4] + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
+        let t57 = s1 * (qdd[1] * h[9] + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
         let t58 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64) + t56;
         let t59 = qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
-            - (-qdd[0] * h[12] + t57 + t55 + c1 * (c2 * t51 + t54));
+            - (-qdd[0] * h[18] + t57 + t55 + c1 * (c2 * t51 + t54));
         let t60 = -lambda[0] + t59;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4892,42 +4941,50 @@ pub fn dynamics_terms(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
-        let u36 = u25 + u28;
-        let t0 = s1 * u22;
-        let t1 = s3 * u18;
-        let t2 = u20 + t1;
-        let t3 = c3 * u18;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u56 = u45 + u48;
+        let t0 = s1 * u40;
+        let t1 = s3 * u28;
+        let t2 = u32 + t1;
+        let t3 = c3 * u28;
         let t4 = s2 * t3;
         let t5 = -t4 + c2 * t2;
         let t6 = c1 * t5;
@@ -4940,29 +4997,29 @@ pub fn dynamics_terms(
         let t13 = -c1 * t12;
         let t14 = u0 * t1;
         let t15 = 2.0 * t14;
-        let t16 = u36 + t15;
-        let t17 = s3 * s3 * u27;
-        let t18 = c3 * u27;
-        let t19 = u30 + c3 * t18 + t15;
+        let t16 = u56 + t15;
+        let t17 = s3 * s3 * u47;
+        let t18 = c3 * u47;
+        let t19 = u50 + c3 * t18 + t15;
         let t20 = -u0 * t3 + s3 * t18;
         let t21 = s2 * t20;
         let t22 = c2 * t20;
-        let t23 = u33 + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
-        let t24 = u35 + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
+        let t23 = u53 + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
+        let t24 = u55 + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
             + c1 * (-s1 * t12 + c1 * (t11 + t23));
         let t25 = -2.0 * t7 + t24;
         let t26 = t21 + c2 * t19;
         let t27 = s2 * t17 + t22;
-        let t28 = -p.l2 * (-t0 - t6) + s1 * (u23 - p.l4 * t10)
+        let t28 = -p.l2 * (-t0 - t6) + s1 * (u42 - p.l4 * t10)
             + c1 * (-p.l5 * t5 + c2 * t27 - s2 * t26);
         let t29 = -t28;
         let t30 = -t8 - t9;
         let t31 = -(p.l2 * s1 * t30 + t13 + s1 * (t16 - p.l5 * t30));
         let t32 = t8 + s2 * t1;
-        let t33 = u26 - t14;
+        let t33 = u46 - t14;
         let t34 = -c1 * p.l4 * (t4 - c2 * t1) + s1 * (t33 - p.l5 * t32);
         let t35 = -(p.l2 * s1 * t32 + t34);
-        let t36 = u31 + s2 * t27 + c2 * t26;
+        let t36 = u51 + s2 * t27 + c2 * t26;
         let t37 = p.l4 * t30;
         let t38 = p.l4 * t32;
         let t39 = qd[0] * c1;
@@ -4979,53 +5036,53 @@ pub fn dynamics_terms(
         let t50 = c3 * t49 + s3 * t44;
         let t51 = -qd[3] + t45;
         let t52 = c2 * t46 + qd[2] * t49;
-        let t53 = u18 * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
-        let t54 = u20 * t48 + t53;
+        let t53 = u28 * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
+        let t54 = u32 * t48 + t53;
         let t55 = qd[1] * t39;
         let t56 = -t55 + t49 * t44;
         let t57 = -s3 * t49 + c3 * t44;
-        let t58 = u18 * (t51 * t51 + t57 * t57);
-        let t59 = u18 * (t55 + t50 * t57);
+        let t58 = u28 * (t51 * t51 + t57 * t57);
+        let t59 = u28 * (t55 + t50 * t57);
         let t60 = -c3 * t58 - s3 * t59;
-        let t61 = u20 * t56 + t60;
+        let t61 = u32 * t56 + t60;
         let t62 = t45 * t45 + t49 * t49;
-        let t63 = -u20 * t62 + c3 * t59 - s3 * t58;
+        let t63 = -u32 * t62 + c3 * t59 - s3 * t58;
         let t64 = -s2 * t61 + c2 * t63;
-        let t65 = -p.l2 * (c1 * (-u22 * t41 + t54) - s1 * (u22 * t43 + t64));
-        let t66 = qd[1] * u31 - u23 * t42;
-        let t67 = u33 * t39;
-        let t68 = u30 * t49;
+        let t65 = -p.l2 * (c1 * (-u40 * t41 + t54) - s1 * (u40 * t43 + t64));
+        let t66 = qd[1] * u51 - u42 * t42;
+        let t67 = u53 * t39;
+        let t68 = u50 * t49;
         let t69 = p.l4 * t43;
         let t70 = p.l2 * qd[0] * qd[0];
         let t71 = t70 - 2.0 * p.l4 * t46 - p.l5 * (t42 * t42 + t40);
         let t72 = -s2 * t69 + c2 * t71;
-        let t73 = u27 * t50;
-        let t74 = u18 * (-s3 * (u0 * t56 + t72) + c3 * (c2 * t69 - u0 * t62 + s2 * t71));
-        let t75 = -u25 * t55 + t57 * t73 - t74;
-        let t76 = -u28 * t55 + t44 * t68 + u20 * t72 + u0 * t60 + t75;
-        let t77 = qd[1] * u23;
+        let t73 = u47 * t50;
+        let t74 = u28 * (-s3 * (u0 * t56 + t72) + c3 * (c2 * t69 - u0 * t62 + s2 * t71));
+        let t75 = -u45 * t55 + t57 * t73 - t74;
+        let t76 = -u48 * t55 + t44 * t68 + u32 * t72 + u0 * t60 + t75;
+        let t77 = qd[1] * u42;
         let t78 = p.l4 * t41;
-        let t79 = u28 * t45;
-        let t80 = u25 * t51;
-        let t81 = -t80 * t57 + u27 * (s3 * t52 + qd[3] * t57 + c3 * t47);
-        let t82 = t80 * t50 - t51 * t73 + u18 * (-t78 + u0 * t48);
-        let t83 = -t44 * t79 + u20 * t78 + u30 * t47 - u0 * t53 - s3 * t82 + c3 * t81;
+        let t79 = u48 * t45;
+        let t80 = u45 * t51;
+        let t81 = -t80 * t57 + u47 * (s3 * t52 + qd[3] * t57 + c3 * t47);
+        let t82 = t80 * t50 - t51 * t73 + u28 * (-t78 + u0 * t48);
+        let t83 = -t44 * t79 + u32 * t78 + u50 * t47 - u0 * t53 - s3 * t82 + c3 * t81;
         let t84 = t49 * t79 - t45 * t68 + c3 * t82 + s3 * t81;
-        let t85 = qd[1] * t77 + u33 * t46 - u22 * t70 + t42 * t66 + p.l5 * t54
+        let t85 = qd[1] * t77 + u53 * t46 - u40 * t70 + t42 * t66 + p.l5 * t54
             - p.l4 * (c2 * t61 + s2 * t63) + c2 * t84 - s2 * t83;
         let t86 = s1 * (qd[1] * t67 - t39 * t66 + t76 - p.l5 * t64) + c1 * t85;
         let t87 = -(t65 + t86);
-        let t88 = t39 * t77 - u23 * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
+        let t88 = t39 * t77 - u42 * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
         let t89 = -t75;
-        let t90 = s1 * u18;
+        let t90 = s1 * u28;
         let t91 = c3 * t90;
-        let t92 = -9.81 * s1 * u20 - 9.81 * s3 * t90;
+        let t92 = -9.81 * s1 * u32 - 9.81 * s3 * t90;
         let t93 = c1 * s2;
         let t94 = c1 * c2;
-        let t95 = u18 * (9.81 * s3 * t93 + 9.81 * c3 * t94);
-        let t96 = -9.81 * u20 * t93 - t95;
+        let t95 = u28 * (9.81 * s3 * t93 + 9.81 * c3 * t94);
+        let t96 = -9.81 * u32 * t93 - t95;
         let t97 = -(s1 * t96 + c1 * (9.81 * c2 * t91 - s2 * t92));
-        let t98 = 9.81 * c1 * u22 + 9.81 * s2 * t91 + c2 * t92;
+        let t98 = 9.81 * c1 * u40 + 9.81 * s2 * t91 + c2 * t92;
         let t99 = c0 * c1;
         let t100 = p.l4 * t99;
         let t101 = s0 * p.l5;
@@ -5102,7 +5159,7 @@ pub fn dynamics_terms(
                 m[(3, 0)] = t35;
                 m[(3, 1)] = t38;
                 m[(3, 2)] = t33;
-                m[(3, 3)] = u25;
+                m[(3, 3)] = u45;
                 m
             },
             coriolis: {
@@ -5186,9 +5243,9 @@ pub fn dynamics_terms_with_trig(
         let (s3, c3) = (trig.sin[3], trig.cos[3]);
         let p = &k.params;
         let h = &k.h;
-        let t0 = s1 * h[3];
+        let t0 = s1 * h[7];
         let t1 = s3 * h[1];
-        let t2 = h[2] + t1;
+        let t2 = h[4] + t1;
         let t3 = c3 * h[1];
         let t4 = s2 * t3;
         let t5 = -t4 + c2 * t2;
@@ -5202,29 +5259,29 @@ pub fn dynamics_terms_with_trig(
         let t13 = -c1 * t12;
         let t14 = h[0] * t1;
         let t15 = 2.0 * t14;
-        let t16 = h[13] + t15;
-        let t17 = s3 * s3 * h[7];
-        let t18 = c3 * h[7];
-        let t19 = h[9] + c3 * t18 + t15;
+        let t16 = h[19] + t15;
+        let t17 = s3 * s3 * h[13];
+        let t18 = c3 * h[13];
+        let t19 = h[15] + c3 * t18 + t15;
         let t20 = -h[0] * t3 + s3 * t18;
         let t21 = s2 * t20;
         let t22 = c2 * t20;
-        let t23 = h[11] + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
-        let t24 = h[12] + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
+        let t23 = h[17] + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
+        let t24 = h[18] + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
             + c1 * (-s1 * t12 + c1 * (t11 + t23));
         let t25 = -2.0 * t7 + t24;
         let t26 = t21 + c2 * t19;
         let t27 = s2 * t17 + t22;
-        let t28 = -p.l2 * (-t0 - t6) + s1 * (h[4] - p.l4 * t10)
+        let t28 = -p.l2 * (-t0 - t6) + s1 * (h[9] - p.l4 * t10)
             + c1 * (-p.l5 * t5 + c2 * t27 - s2 * t26);
         let t29 = -t28;
         let t30 = -t8 - t9;
         let t31 = -(p.l2 * s1 * t30 + t13 + s1 * (t16 - p.l5 * t30));
         let t32 = t8 + s2 * t1;
-        let t33 = h[6] - t14;
+        let t33 = h[12] - t14;
         let t34 = -c1 * p.l4 * (t4 - c2 * t1) + s1 * (t33 - p.l5 * t32);
         let t35 = -(p.l2 * s1 * t32 + t34);
-        let t36 = h[10] + s2 * t27 + c2 * t26;
+        let t36 = h[16] + s2 * t27 + c2 * t26;
         let t37 = p.l4 * t30;
         let t38 = p.l4 * t32;
         let t39 = qd[0] * c1;
@@ -5242,54 +5299,54 @@ pub fn dynamics_terms_with_trig(
         let t51 = -qd[3] + t45;
         let t52 = c2 * t46 + qd[2] * t49;
         let t53 = h[1] * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
-        let t54 = h[2] * t48 + t53;
+        let t54 = h[4] * t48 + t53;
         let t55 = qd[1] * t39;
         let t56 = -t55 + t49 * t44;
         let t57 = -s3 * t49 + c3 * t44;
         let t58 = h[1] * (t51 * t51 + t57 * t57);
         let t59 = h[1] * (t55 + t50 * t57);
         let t60 = -c3 * t58 - s3 * t59;
-        let t61 = h[2] * t56 + t60;
+        let t61 = h[4] * t56 + t60;
         let t62 = t45 * t45 + t49 * t49;
-        let t63 = -h[2] * t62 + c3 * t59 - s3 * t58;
+        let t63 = -h[4] * t62 + c3 * t59 - s3 * t58;
         let t64 = -s2 * t61 + c2 * t63;
-        let t65 = -p.l2 * (c1 * (-h[3] * t41 + t54) - s1 * (h[3] * t43 + t64));
-        let t66 = qd[1] * h[10] - h[4] * t42;
-        let t67 = h[11] * t39;
-        let t68 = h[9] * t49;
+        let t65 = -p.l2 * (c1 * (-h[7] * t41 + t54) - s1 * (h[7] * t43 + t64));
+        let t66 = qd[1] * h[16] - h[9] * t42;
+        let t67 = h[17] * t39;
+        let t68 = h[15] * t49;
         let t69 = p.l4 * t43;
         let t70 = p.l2 * qd[0] * qd[0];
         let t71 = t70 - 2.0 * p.l4 * t46 - p.l5 * (t42 * t42 + t40);
         let t72 = -s2 * t69 + c2 * t71;
-        let t73 = h[7] * t50;
+        let t73 = h[13] * t50;
         let t74 = h[1]
             * (-s3 * (h[0] * t56 + t72) + c3 * (c2 * t69 - h[0] * t62 + s2 * t71));
-        let t75 = -h[5] * t55 + t57 * t73 - t74;
-        let t76 = -h[8] * t55 + t44 * t68 + h[2] * t72 + h[0] * t60 + t75;
-        let t77 = qd[1] * h[4];
+        let t75 = -h[11] * t55 + t57 * t73 - t74;
+        let t76 = -h[14] * t55 + t44 * t68 + h[4] * t72 + h[0] * t60 + t75;
+        let t77 = qd[1] * h[9];
         let t78 = p.l4 * t41;
-        let t79 = h[8] * t45;
-        let t80 = h[5] * t51;
-        let t81 = -t80 * t57 + h[7] * (s3 * t52 + qd[3] * t57 + c3 * t47);
+        let t79 = h[14] * t45;
+        let t80 = h[11] * t51;
+        let t81 = -t80 * t57 + h[13] * (s3 * t52 + qd[3] * t57 + c3 * t47);
         let t82 = t80 * t50 - t51 * t73 + h[1] * (-t78 + h[0] * t48);
-        let t83 = -t44 * t79 + h[2] * t78 + h[9] * t47 - h[0] * t53 - s3 * t82
+        let t83 = -t44 * t79 + h[4] * t78 + h[15] * t47 - h[0] * t53 - s3 * t82
             + c3 * t81;
         let t84 = t49 * t79 - t45 * t68 + c3 * t82 + s3 * t81;
-        let t85 = qd[1] * t77 + h[11] * t46 - h[3] * t70 + t42 * t66 + p.l5 * t54
+        let t85 = qd[1] * t77 + h[17] * t46 - h[7] * t70 + t42 * t66 + p.l5 * t54
             - p.l4 * (c2 * t61 + s2 * t63) + c2 * t84 - s2 * t83;
         let t86 = s1 * (qd[1] * t67 - t39 * t66 + t76 - p.l5 * t64) + c1 * t85;
         let t87 = -(t65 + t86);
-        let t88 = t39 * t77 - h[4] * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
+        let t88 = t39 * t77 - h[9] * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
         let t89 = -t75;
         let t90 = s1 * h[1];
         let t91 = c3 * t90;
-        let t92 = -9.81 * s1 * h[2] - 9.81 * s3 * t90;
+        let t92 = -9.81 * s1 * h[4] - 9.81 * s3 * t90;
         let t93 = c1 * s2;
         let t94 = c1 * c2;
         let t95 = h[1] * (9.81 * s3 * t93 + 9.81 * c3 * t94);
-        let t96 = -9.81 * h[2] * t93 - t95;
+        let t96 = -9.81 * h[4] * t93 - t95;
         let t97 = -(s1 * t96 + c1 * (9.81 * c2 * t91 - s2 * t92));
-        let t98 = 9.81 * c1 * h[3] + 9.81 * s2 * t91 + c2 * t92;
+        let t98 = 9.81 * c1 * h[7] + 9.81 * s2 * t91 + c2 * t92;
         let t99 = c0 * c1;
         let t100 = p.l4 * t99;
         let t101 = s0 * p.l5;
@@ -5366,7 +5423,7 @@ pub fn dynamics_terms_with_trig(
                 m[(3, 0)] = t35;
                 m[(3, 1)] = t38;
                 m[(3, 2)] = t33;
-                m[(3, 3)] = h[5];
+                m[(3, 3)] = h[11];
                 m
             },
             coriolis: {
@@ -5466,45 +5523,53 @@ pub fn mass_matrix_and_bias(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
-        let u36 = u25 + u28;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u56 = u45 + u48;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u23;
-        let t3 = c3 * u18;
-        let t4 = s3 * u18;
-        let t5 = s1 * u22;
-        let t6 = c3 * u27;
+        let t2 = qd[1] * u42;
+        let t3 = c3 * u28;
+        let t4 = s3 * u28;
+        let t5 = s1 * u40;
+        let t6 = c3 * u47;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5512,11 +5577,11 @@ pub fn mass_matrix_and_bias(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = u0 * t4;
-        let t14 = u20 + t4;
+        let t14 = u32 + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = u33 * t1;
-        let t18 = s3 * s3 * u27;
+        let t17 = u53 * t1;
+        let t18 = s3 * s3 * u47;
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5524,19 +5589,19 @@ pub fn mass_matrix_and_bias(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * u31 - u23 * t0;
-        let t27 = u28 * t12;
+        let t26 = qd[1] * u51 - u42 * t0;
+        let t27 = u48 * t12;
         let t28 = -u0 * t3 + s3 * t6;
-        let t29 = u26 - t13;
+        let t29 = u46 - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = u30 * t20;
-        let t36 = u25 * t22;
-        let t37 = u30 + c3 * t6 + t23;
-        let t38 = u36 + t23;
+        let t35 = u50 * t20;
+        let t36 = u45 * t22;
+        let t37 = u50 + c3 * t6 + t23;
+        let t38 = u56 + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -5554,44 +5619,44 @@ pub fn mass_matrix_and_bias(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = u27 * t42;
+        let t56 = u47 * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
-        let t61 = u18 * (t22 * t22 + t43 * t43);
-        let t62 = u18 * (t8 + t42 * t43);
-        let t63 = u31 + s2 * t53 + c2 * t57;
-        let t64 = u33 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t61 = u28 * (t22 * t22 + t43 * t43);
+        let t62 = u28 * (t8 + t42 * t43);
+        let t63 = u51 + s2 * t53 + c2 * t57;
+        let t64 = u53 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
-        let t68 = u18 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + u27 * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (u23 - p.l4 * t30)
+        let t68 = u28 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
+        let t69 = -t36 * t43 + u47 * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (u42 - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
-        let t72 = t36 * t42 - t22 * t56 + u18 * (t51 + u0 * t54);
-        let t73 = u20 * t46 + t67;
-        let t74 = u20 * t54 + t68;
-        let t75 = -u20 * t41 + c3 * t62 - s3 * t61;
-        let t76 = u18 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
-        let t77 = -u25 * t8 + t43 * t56 - t76;
+        let t72 = t36 * t42 - t22 * t56 + u28 * (t51 + u0 * t54);
+        let t73 = u32 * t46 + t67;
+        let t74 = u32 * t54 + t68;
+        let t75 = -u32 * t41 + c3 * t62 - s3 * t61;
+        let t76 = u28 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
+        let t77 = -u45 * t8 + t43 * t56 - t76;
         let t78 = -s2 * t73 + c2 * t75;
-        let t79 = u35 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t79 = u55 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t80 = -u28 * t8 + t21 * t35 + u20 * t60 + u0 * t67 + t77;
+        let t80 = -u48 * t8 + t21 * t35 + u32 * t60 + u0 * t67 + t77;
         let t81 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t82 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t77;
         let t83 = -2.0 * t58 + t79;
-        let t84 = -t21 * t27 - u20 * t51 + u30 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
+        let t84 = -t21 * t27 - u32 * t51 + u50 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
         let t85 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t80;
-        let t86 = qd[1] * t2 + u33 * t9 - u22 * t7 + t0 * t26 + p.l5 * t74
+        let t86 = qd[1] * t2 + u53 * t9 - u40 * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t87 = -p.l2 * (c1 * (-u22 * t19 + t74) - s1 * (u22 * t11 + t78));
-        let t88 = 9.81 * c1 * u22 + t1 * t2 - u23 * t8 + t0 * t17 + s2 * t81 + p.l4 * t78
+        let t87 = -p.l2 * (c1 * (-u40 * t19 + t74) - s1 * (u40 * t11 + t78));
+        let t88 = 9.81 * c1 * u40 + t1 * t2 - u42 * t8 + t0 * t17 + s2 * t81 + p.l4 * t78
             + c2 * t84;
         let t89 = s1 * (qd[1] * t17 - t1 * t26 + t80 - p.l5 * t78) + t87;
         let t90 = -lambda[1] + qd[1] * p.b_joint
@@ -5617,7 +5682,7 @@ pub fn mass_matrix_and_bias(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = u25;
+                m[(3, 3)] = u45;
                 m
             },
             bias: {
@@ -5680,11 +5745,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[4];
+        let t2 = qd[1] * h[9];
         let t3 = c3 * h[1];
         let t4 = s3 * h[1];
-        let t5 = s1 * h[3];
-        let t6 = c3 * h[7];
+        let t5 = s1 * h[7];
+        let t6 = c3 * h[13];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5692,11 +5757,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = h[0] * t4;
-        let t14 = h[2] + t4;
+        let t14 = h[4] + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = h[11] * t1;
-        let t18 = s3 * s3 * h[7];
+        let t17 = h[17] * t1;
+        let t18 = s3 * s3 * h[13];
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5704,19 +5769,19 @@ pub fn mass_matrix_and_bias_with_trig(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * h[10] - h[4] * t0;
-        let t27 = h[8] * t12;
+        let t26 = qd[1] * h[16] - h[9] * t0;
+        let t27 = h[14] * t12;
         let t28 = -h[0] * t3 + s3 * t6;
-        let t29 = h[6] - t13;
+        let t29 = h[12] - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = h[9] * t20;
-        let t36 = h[5] * t22;
-        let t37 = h[9] + c3 * t6 + t23;
-        let t38 = h[13] + t23;
+        let t35 = h[15] * t20;
+        let t36 = h[11] * t22;
+        let t37 = h[15] + c3 * t6 + t23;
+        let t38 = h[19] + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -5734,46 +5799,46 @@ pub fn mass_matrix_and_bias_with_trig(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = h[7] * t42;
+        let t56 = h[13] * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
         let t61 = h[1] * (t22 * t22 + t43 * t43);
         let t62 = h[1] * (t8 + t42 * t43);
-        let t63 = h[10] + s2 * t53 + c2 * t57;
-        let t64 = h[11] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t63 = h[16] + s2 * t53 + c2 * t57;
+        let t64 = h[17] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
         let t68 = h[1] * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + h[7] * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[4] - p.l4 * t30)
+        let t69 = -t36 * t43 + h[13] * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[9] - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
         let t72 = t36 * t42 - t22 * t56 + h[1] * (t51 + h[0] * t54);
-        let t73 = h[2] * t46 + t67;
-        let t74 = h[2] * t54 + t68;
-        let t75 = -h[2] * t41 + c3 * t62 - s3 * t61;
+        let t73 = h[4] * t46 + t67;
+        let t74 = h[4] * t54 + t68;
+        let t75 = -h[4] * t41 + c3 * t62 - s3 * t61;
         let t76 = h[1]
             * (-s3 * (h[0] * t46 + t60) + c3 * (c2 * t34 - h[0] * t41 + s2 * t52));
-        let t77 = -h[5] * t8 + t43 * t56 - t76;
+        let t77 = -h[11] * t8 + t43 * t56 - t76;
         let t78 = -s2 * t73 + c2 * t75;
-        let t79 = h[12] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t79 = h[18] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t80 = -h[8] * t8 + t21 * t35 + h[2] * t60 + h[0] * t67 + t77;
+        let t80 = -h[14] * t8 + t21 * t35 + h[4] * t60 + h[0] * t67 + t77;
         let t81 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t82 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t77;
         let t83 = -2.0 * t58 + t79;
-        let t84 = -t21 * t27 - h[2] * t51 + h[9] * t44 - s3 * t72 + c3 * t69
+        let t84 = -t21 * t27 - h[4] * t51 + h[15] * t44 - s3 * t72 + c3 * t69
             - h[0] * t68;
         let t85 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t80;
-        let t86 = qd[1] * t2 + h[11] * t9 - h[3] * t7 + t0 * t26 + p.l5 * t74
+        let t86 = qd[1] * t2 + h[17] * t9 - h[7] * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t87 = -p.l2 * (c1 * (-h[3] * t19 + t74) - s1 * (h[3] * t11 + t78));
-        let t88 = 9.81 * c1 * h[3] + t1 * t2 - h[4] * t8 + t0 * t17 + s2 * t81
+        let t87 = -p.l2 * (c1 * (-h[7] * t19 + t74) - s1 * (h[7] * t11 + t78));
+        let t88 = 9.81 * c1 * h[7] + t1 * t2 - h[9] * t8 + t0 * t17 + s2 * t81
             + p.l4 * t78 + c2 * t84;
         let t89 = s1 * (qd[1] * t17 - t1 * t26 + t80 - p.l5 * t78) + t87;
         let t90 = -lambda[1] + qd[1] * p.b_joint
@@ -5799,7 +5864,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = h[5];
+                m[(3, 3)] = h[11];
                 m
             },
             bias: {
@@ -5861,45 +5926,53 @@ pub fn mass_matrix_and_rigid_bias(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
-        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u44 = u20 + u19 + u17;
+        let u45 = u27 + u26 + u24;
+        let u46 = -u45;
+        let u47 = u22 + u46;
+        let u48 = u31 + u44;
+        let u49 = u22 + u45;
+        let u50 = u31 + u44 + u45 - u49;
+        let u51 = u4 + u37 + u11 + u7 + u49;
+        let u52 = u1 + u38 + u9 + u13;
+        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
+        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u35 = 3.0 * u2 * u5 + u32 + u34;
-        let u36 = u25 + u28;
+        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u56 = u45 + u48;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u23;
-        let t3 = c3 * u18;
-        let t4 = s3 * u18;
-        let t5 = s1 * u22;
-        let t6 = c3 * u27;
+        let t2 = qd[1] * u42;
+        let t3 = c3 * u28;
+        let t4 = s3 * u28;
+        let t5 = s1 * u40;
+        let t6 = c3 * u47;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5907,11 +5980,11 @@ pub fn mass_matrix_and_rigid_bias(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = u0 * t4;
-        let t14 = u20 + t4;
+        let t14 = u32 + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = u33 * t1;
-        let t18 = s3 * s3 * u27;
+        let t17 = u53 * t1;
+        let t18 = s3 * s3 * u47;
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5919,19 +5992,19 @@ pub fn mass_matrix_and_rigid_bias(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * u31 - u23 * t0;
-        let t27 = u28 * t12;
+        let t26 = qd[1] * u51 - u42 * t0;
+        let t27 = u48 * t12;
         let t28 = -u0 * t3 + s3 * t6;
-        let t29 = u26 - t13;
+        let t29 = u46 - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = u30 * t20;
-        let t36 = u25 * t22;
-        let t37 = u30 + c3 * t6 + t23;
-        let t38 = u36 + t23;
+        let t35 = u50 * t20;
+        let t36 = u45 * t22;
+        let t37 = u50 + c3 * t6 + t23;
+        let t38 = u56 + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -5949,41 +6022,41 @@ pub fn mass_matrix_and_rigid_bias(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = u27 * t42;
+        let t56 = u47 * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
-        let t61 = u18 * (t22 * t22 + t43 * t43);
-        let t62 = u18 * (t8 + t42 * t43);
-        let t63 = u31 + s2 * t53 + c2 * t57;
-        let t64 = u33 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t61 = u28 * (t22 * t22 + t43 * t43);
+        let t62 = u28 * (t8 + t42 * t43);
+        let t63 = u51 + s2 * t53 + c2 * t57;
+        let t64 = u53 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
-        let t68 = u18 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + u27 * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (u23 - p.l4 * t30)
+        let t68 = u28 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
+        let t69 = -t36 * t43 + u47 * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (u42 - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
-        let t72 = t36 * t42 - t22 * t56 + u18 * (t51 + u0 * t54);
-        let t73 = u20 * t46 + t67;
-        let t74 = u20 * t54 + t68;
-        let t75 = -u20 * t41 + c3 * t62 - s3 * t61;
-        let t76 = u18 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
-        let t77 = -u25 * t8 + t43 * t56 - t76;
+        let t72 = t36 * t42 - t22 * t56 + u28 * (t51 + u0 * t54);
+        let t73 = u32 * t46 + t67;
+        let t74 = u32 * t54 + t68;
+        let t75 = -u32 * t41 + c3 * t62 - s3 * t61;
+        let t76 = u28 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
+        let t77 = -u45 * t8 + t43 * t56 - t76;
         let t78 = -t77;
         let t79 = -s2 * t73 + c2 * t75;
-        let t80 = u35 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t80 = u55 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t81 = -u28 * t8 + t21 * t35 + u20 * t60 + u0 * t67 + t77;
+        let t81 = -u48 * t8 + t21 * t35 + u32 * t60 + u0 * t67 + t77;
         let t82 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t83 = -2.0 * t58 + t80;
-        let t84 = -t21 * t27 - u20 * t51 + u30 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
-        let t85 = qd[1] * t2 + u33 * t9 - u22 * t7 + t0 * t26 + p.l5 * t74
+        let t84 = -t21 * t27 - u32 * t51 + u50 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
+        let t85 = qd[1] * t2 + u53 * t9 - u40 * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t86 = -p.l2 * (c1 * (-u22 * t19 + t74) - s1 * (u22 * t11 + t79));
-        let t87 = 9.81 * c1 * u22 + t1 * t2 - u23 * t8 + t0 * t17 + s2 * t82 + p.l4 * t79
+        let t86 = -p.l2 * (c1 * (-u40 * t19 + t74) - s1 * (u40 * t11 + t79));
+        let t87 = 9.81 * c1 * u40 + t1 * t2 - u42 * t8 + t0 * t17 + s2 * t82 + p.l4 * t79
             + c2 * t84;
         let t88 = s1 * (qd[1] * t17 - t1 * t26 + t81 - p.l5 * t79) + t86;
         let t89 = -(c1 * (c2 * t82 + t85) + t88);
@@ -6005,7 +6078,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = u25;
+                m[(3, 3)] = u45;
                 m
             },
             bias: {
@@ -6058,11 +6131,11 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[4];
+        let t2 = qd[1] * h[9];
         let t3 = c3 * h[1];
         let t4 = s3 * h[1];
-        let t5 = s1 * h[3];
-        let t6 = c3 * h[7];
+        let t5 = s1 * h[7];
+        let t6 = c3 * h[13];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -6070,11 +6143,11 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = h[0] * t4;
-        let t14 = h[2] + t4;
+        let t14 = h[4] + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = h[11] * t1;
-        let t18 = s3 * s3 * h[7];
+        let t17 = h[17] * t1;
+        let t18 = s3 * s3 * h[13];
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -6082,19 +6155,19 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * h[10] - h[4] * t0;
-        let t27 = h[8] * t12;
+        let t26 = qd[1] * h[16] - h[9] * t0;
+        let t27 = h[14] * t12;
         let t28 = -h[0] * t3 + s3 * t6;
-        let t29 = h[6] - t13;
+        let t29 = h[12] - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = h[9] * t20;
-        let t36 = h[5] * t22;
-        let t37 = h[9] + c3 * t6 + t23;
-        let t38 = h[13] + t23;
+        let t35 = h[15] * t20;
+        let t36 = h[11] * t22;
+        let t37 = h[15] + c3 * t6 + t23;
+        let t38 = h[19] + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -6112,43 +6185,43 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = h[7] * t42;
+        let t56 = h[13] * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
         let t61 = h[1] * (t22 * t22 + t43 * t43);
         let t62 = h[1] * (t8 + t42 * t43);
-        let t63 = h[10] + s2 * t53 + c2 * t57;
-        let t64 = h[11] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t63 = h[16] + s2 * t53 + c2 * t57;
+        let t64 = h[17] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
         let t68 = h[1] * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + h[7] * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[4] - p.l4 * t30)
+        let t69 = -t36 * t43 + h[13] * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[9] - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
         let t72 = t36 * t42 - t22 * t56 + h[1] * (t51 + h[0] * t54);
-        let t73 = h[2] * t46 + t67;
-        let t74 = h[2] * t54 + t68;
-        let t75 = -h[2] * t41 + c3 * t62 - s3 * t61;
+        let t73 = h[4] * t46 + t67;
+        let t74 = h[4] * t54 + t68;
+        let t75 = -h[4] * t41 + c3 * t62 - s3 * t61;
         let t76 = h[1]
             * (-s3 * (h[0] * t46 + t60) + c3 * (c2 * t34 - h[0] * t41 + s2 * t52));
-        let t77 = -h[5] * t8 + t43 * t56 - t76;
+        let t77 = -h[11] * t8 + t43 * t56 - t76;
         let t78 = -t77;
         let t79 = -s2 * t73 + c2 * t75;
-        let t80 = h[12] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t80 = h[18] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t81 = -h[8] * t8 + t21 * t35 + h[2] * t60 + h[0] * t67 + t77;
+        let t81 = -h[14] * t8 + t21 * t35 + h[4] * t60 + h[0] * t67 + t77;
         let t82 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t83 = -2.0 * t58 + t80;
-        let t84 = -t21 * t27 - h[2] * t51 + h[9] * t44 - s3 * t72 + c3 * t69
+        let t84 = -t21 * t27 - h[4] * t51 + h[15] * t44 - s3 * t72 + c3 * t69
             - h[0] * t68;
-        let t85 = qd[1] * t2 + h[11] * t9 - h[3] * t7 + t0 * t26 + p.l5 * t74
+        let t85 = qd[1] * t2 + h[17] * t9 - h[7] * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t86 = -p.l2 * (c1 * (-h[3] * t19 + t74) - s1 * (h[3] * t11 + t79));
-        let t87 = 9.81 * c1 * h[3] + t1 * t2 - h[4] * t8 + t0 * t17 + s2 * t82
+        let t86 = -p.l2 * (c1 * (-h[7] * t19 + t74) - s1 * (h[7] * t11 + t79));
+        let t87 = 9.81 * c1 * h[7] + t1 * t2 - h[9] * t8 + t0 * t17 + s2 * t82
             + p.l4 * t79 + c2 * t84;
         let t88 = s1 * (qd[1] * t17 - t1 * t26 + t81 - p.l5 * t79) + t86;
         let t89 = -(c1 * (c2 * t82 + t85) + t88);
@@ -6170,7 +6243,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = h[5];
+                m[(3, 3)] = h[11];
                 m
             },
             bias: {
@@ -7775,7 +7848,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 30> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 500 additions, 742 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 496 additions, 739 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -7805,33 +7878,39 @@ pub fn rigid_body_torque_derivatives(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u21 = u19 + u20 + u17;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u29 = u26 + u27 + u24;
+        let u30 = u22 - u29;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u33 = u31 + u21;
+        let u34 = u22 + u29;
+        let u35 = u31 + u21 + u29 - u34;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u41 = u4 + u37 + u7 + u11 + u34;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = qd[0] * p.l2;
@@ -7842,361 +7921,354 @@ pub fn rigid_body_torque_derivatives(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * u23;
-        let t11 = 9.81 * c1;
-        let t12 = s1 * u23;
+        let t10 = qd[1] * u42;
+        let t11 = s1 * u42;
+        let t12 = c1 * u43;
         let t13 = qd[1] * c1;
         let t14 = qd[1] * s1;
-        let t15 = c1 * u33;
-        let t16 = s1 * u28;
-        let t17 = s1 * u25;
-        let t18 = c2 * u30;
-        let t19 = p.l2 * qd[0] * qd[0];
-        let t20 = qd[1] * t5;
-        let t21 = -t20;
-        let t22 = qd[1] * t4;
-        let t23 = -t22;
-        let t24 = t4 * t4;
-        let t25 = t5 * t5;
-        let t26 = t4 * t5;
-        let t27 = c2 * t5;
-        let t28 = qd[2] - t4;
-        let t29 = c1 * t3;
-        let t30 = -s1 * t3;
-        let t31 = c1 * t5;
-        let t32 = p.l4 * t4;
-        let t33 = -c2 * s3 + s2 * c3;
-        let t34 = c2 * c3 + s2 * s3;
-        let t35 = s2 * t4;
-        let t36 = c2 * t4;
-        let t37 = u23 * t5;
-        let t38 = u33 * t5;
-        let t39 = u30 * t0;
-        let t40 = u28 * t5;
-        let t41 = u25 * t5;
-        let t42 = u33 * t4;
-        let t43 = -t6 + t21;
-        let t44 = -qdd[0] * c1 + t22;
-        let t45 = -t44;
-        let t46 = qd[1] * qd[1] + t25;
-        let t47 = qdd[1] + t26;
-        let t48 = qd[1] * c2 + s2 * t5;
-        let t49 = t8 - t27;
-        let t50 = -qd[3] + t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = -s3 * t0 - c3 * t1;
-        let t53 = c3 * t0 - s3 * t1;
-        let t54 = qd[2] * t1 - s2 * t14;
-        let t55 = p.l4 * t31;
-        let t56 = qd[2] * t0 + c2 * t14;
-        let t57 = c2 * t32;
-        let t58 = -qd[2] * s2 - t35;
-        let t59 = qd[2] * c2 + t36;
-        let t60 = u18 * c3 * u0 * t28;
-        let t61 = qd[1] * u31 - u23 * t4;
-        let t62 = u28 * t28;
-        let t63 = u27 * t34;
-        let t64 = t6 + t20;
-        let t65 = u30 * t35;
-        let t66 = t25 - t24;
-        let t67 = -9.81 * s1 - t29;
-        let t68 = -t8 + t27;
-        let t69 = c2 * t44;
-        let t70 = qd[2] * t48;
-        let t71 = qdd[2] + t43;
-        let t72 = t48 * t48;
-        let t73 = c3 * t48;
-        let t74 = s3 * t49;
-        let t75 = s3 * t48;
-        let t76 = c3 * t49;
-        let t77 = u18 * t50;
-        let t78 = p.l4 * t51;
-        let t79 = c2 * t48;
-        let t80 = s2 * t28 - t58;
-        let t81 = -2.0 * t60;
-        let t82 = t5 * t61;
-        let t83 = t4 * t61;
-        let t84 = u30 * t48;
-        let t85 = t48 * t62;
-        let t86 = u25 * t50;
-        let t87 = u27 * t53;
-        let t88 = -c3 * t35 + s3 * t36;
-        let t89 = s3 * t35 + c3 * t36;
-        let t90 = u30 * t68;
-        let t91 = t48 * t68;
-        let t92 = qdd[1] * c2 - s2 * t44;
-        let t93 = t71 + t48 * t49;
-        let t94 = t28 * t28 + t72;
-        let t95 = t73 + t74;
-        let t96 = -t75 + t76;
-        let t97 = -qdd[3] + t71;
-        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
-        let t99 = -t1 * t28 - t54 - s1 * t49;
-        let t100 = c3 * t77;
-        let t101 = s3 * t77;
-        let t102 = u27 * t88;
-        let t103 = -qd[2] * t36 - s2 * t64;
-        let t104 = -qd[2] * t35 + c2 * t64;
-        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
-        let t106 = p.l4 * (t21 - t64);
-        let t107 = t75 + c3 * t68;
-        let t108 = t73 - s3 * t68;
-        let t109 = t72 + t49 * t68;
-        let t110 = -t74 - t73;
-        let t111 = -qd[2] * t49 + t92;
-        let t112 = t9 + t69 + t70;
-        let t113 = qd[3] * t96;
-        let t114 = t96 * t96;
-        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
-        let t116 = -t13 + t0 * t49 - t1 * t48;
-        let t117 = -t5 + c2 * t49 + s2 * t48;
-        let t118 = u18 * t33 * t96;
-        let t119 = u0 * t100;
-        let t120 = s2 * t100;
-        let t121 = u18 * t95;
-        let t122 = c2 * t100;
-        let t123 = u27 * t95;
-        let t124 = t86 * t96;
-        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
-        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
-        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
-        let t128 = u25 * t96;
-        let t129 = u25 * t95;
-        let t130 = u27 * t96;
-        let t131 = t28 * t36 - t5 * t49 - t103;
-        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
-        let t133 = t44 - t35 * t49 + t36 * t48;
-        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
-        let t135 = u27 * t107;
-        let t136 = -t9 - t69 - t70;
-        let t137 = qd[2] * t68 + t92;
-        let t138 = t28 * t49 - t111;
-        let t139 = c3 * t111;
-        let t140 = s3 * t112;
-        let t141 = -s2 * t115;
-        let t142 = c2 * t115;
-        let t143 = -2.0 * u20 * t28 - 2.0 * t101;
-        let t144 = u0 * t121;
-        let t145 = 2.0 * t119;
-        let t146 = c2 * t125;
+        let t15 = s1 * u33;
+        let t16 = s1 * u29;
+        let t17 = c2 * u35;
+        let t18 = p.l2 * c1;
+        let t19 = p.l2 * s1;
+        let t20 = c1 * p.l4;
+        let t21 = p.l4 * s2;
+        let t22 = p.l4 * c2;
+        let t23 = p.l2 * qd[0] * qd[0];
+        let t24 = qd[1] * t5;
+        let t25 = -t24;
+        let t26 = qd[1] * t4;
+        let t27 = -t26;
+        let t28 = t4 * t4;
+        let t29 = t5 * t5;
+        let t30 = t4 * t5;
+        let t31 = c2 * t5;
+        let t32 = qd[2] - t4;
+        let t33 = u43 * t5;
+        let t34 = c1 * t3;
+        let t35 = u35 * t0;
+        let t36 = c1 * t5;
+        let t37 = u33 * t5;
+        let t38 = p.l4 * t4;
+        let t39 = -c2 * s3 + s2 * c3;
+        let t40 = c2 * c3 + s2 * s3;
+        let t41 = u29 * t5;
+        let t42 = u43 * t4;
+        let t43 = s2 * t4;
+        let t44 = c2 * t4;
+        let t45 = u42 * t5;
+        let t46 = t18 - c1 * p.l5;
+        let t47 = -t19 + s1 * p.l5;
+        let t48 = -t6 + t25;
+        let t49 = -qdd[0] * c1 + t26;
+        let t50 = -t49;
+        let t51 = qd[1] * qd[1] + t29;
+        let t52 = qdd[1] + t30;
+        let t53 = qd[1] * c2 + s2 * t5;
+        let t54 = t8 - t31;
+        let t55 = -qd[3] + t32;
+        let t56 = qd[1] * u41 - u42 * t4;
+        let t57 = u33 * t32;
+        let t58 = 9.81 * c1 - s1 * t3;
+        let t59 = s1 * t5 + c1 * t4;
+        let t60 = -s3 * t0 - c3 * t1;
+        let t61 = c3 * t0 - s3 * t1;
+        let t62 = qd[2] * t1 - s2 * t14;
+        let t63 = p.l4 * t36;
+        let t64 = qd[2] * t0 + c2 * t14;
+        let t65 = c2 * t38;
+        let t66 = u30 * t40;
+        let t67 = -qd[2] * s2 - t43;
+        let t68 = qd[2] * c2 + t44;
+        let t69 = u28 * c3 * u0 * t32;
+        let t70 = t6 + t24;
+        let t71 = t29 - t28;
+        let t72 = -9.81 * s1 - t34;
+        let t73 = u35 * t43;
+        let t74 = -t8 + t31;
+        let t75 = c2 * t49;
+        let t76 = qd[2] * t53;
+        let t77 = qdd[2] + t48;
+        let t78 = t53 * t53;
+        let t79 = c3 * t53;
+        let t80 = s3 * t54;
+        let t81 = s3 * t53;
+        let t82 = c3 * t54;
+        let t83 = t5 * t56;
+        let t84 = t4 * t56;
+        let t85 = u35 * t53;
+        let t86 = t53 * t57;
+        let t87 = u28 * t55;
+        let t88 = u29 * t55;
+        let t89 = p.l4 * t59;
+        let t90 = u30 * t61;
+        let t91 = c2 * t53;
+        let t92 = s2 * t32 - t67;
+        let t93 = -2.0 * t69;
+        let t94 = c2 * t20 - s2 * t47;
+        let t95 = s2 * t20 + c2 * t47;
+        let t96 = s3 * t43 + c3 * t44;
+        let t97 = -c3 * t43 + s3 * t44;
+        let t98 = t53 * t74;
+        let t99 = u35 * t74;
+        let t100 = qdd[1] * c2 - s2 * t49;
+        let t101 = t77 + t53 * t54;
+        let t102 = t32 * t32 + t78;
+        let t103 = t79 + t80;
+        let t104 = -t81 + t82;
+        let t105 = -qdd[3] + t77;
+        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
+        let t107 = -t1 * t32 - t62 - s1 * t54;
+        let t108 = c3 * t87;
+        let t109 = s3 * t87;
+        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
+        let t111 = -qd[2] * t44 - s2 * t70;
+        let t112 = -qd[2] * t43 + c2 * t70;
+        let t113 = u30 * t97;
+        let t114 = p.l4 * (t25 - t70);
+        let t115 = t78 + t54 * t74;
+        let t116 = t79 - s3 * t74;
+        let t117 = t81 + c3 * t74;
+        let t118 = -t80 - t79;
+        let t119 = -qd[2] * t54 + t100;
+        let t120 = t9 + t75 + t76;
+        let t121 = qd[3] * t104;
+        let t122 = t104 * t104;
+        let t123 = u30 * t103;
+        let t124 = t88 * t104;
+        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
+        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
+        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
+        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t129 = -t13 + t0 * t54 - t1 * t53;
+        let t130 = -t5 + c2 * t54 + s2 * t53;
+        let t131 = u28 * t39 * t104;
+        let t132 = u0 * t108;
+        let t133 = u29 * t104;
+        let t134 = u29 * t103;
+        let t135 = u28 * t103;
+        let t136 = u30 * t104;
+        let t137 = t49 - t43 * t54 + t44 * t53;
+        let t138 = t32 * t44 - t5 * t54 - t111;
+        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
+        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
+        let t141 = -t9 - t75 - t76;
+        let t142 = qd[2] * t74 + t100;
+        let t143 = u30 * t117;
+        let t144 = t32 * t54 - t119;
+        let t145 = c3 * t119;
+        let t146 = s3 * t120;
         let t147 = s2 * t125;
-        let t148 = -t128 + u27 * (t75 - t76);
-        let t149 = t128 + t130;
-        let t150 = t123 - t129;
-        let t151 = t28 * t48 - t136;
-        let t152 = u18 * t96 * t108;
-        let t153 = u18 * t96 * t110;
-        let t154 = -s3 * t111 + c3 * t112;
-        let t155 = u18 * (t50 * t50 + t114);
-        let t156 = u18 * (-t97 + t95 * t96);
-        let t157 = u18 * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
-        let t158 = u18 * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
-        let t159 = 2.0 * t60 - 2.0 * t119;
-        let t160 = 2.0 * u20 * t49 + 2.0 * t121;
-        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
-        let t162 = t141 + t146;
-        let t163 = -s2 * t78 + c2 * t127;
-        let t164 = -t50 * t63 + t34 * t86 + u18 * (-2.0 * t7 + u0 * t80);
-        let t165 = 2.0 * u18 * u0 * t49 + t129 - t123;
-        let t166 = u18 * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
-        let t167 = c2 * t106 - s2 * t134;
-        let t168 = u18 * (t96 * t107 + t95 * t108);
-        let t169 = -t142 - t147;
-        let t170 = t124 - t50 * t130;
-        let t171 = u18 * (t114 + t95 * t110);
-        let t172 = -(t52 * t86 - t17 * t96) + u27 * (qd[3] * t52 + c3 * t54 + s3 * t56);
-        let t173 = -t33 * t86 + u27 * (qd[3] * t33 + c3 * t58 + s3 * t59);
-        let t174 = c3 * t155;
-        let t175 = -s3 * t156;
-        let t176 = -s3 * t155;
-        let t177 = c3 * t156;
-        let t178 = u18 * (t13 + t53 * t96 + t52 * t95);
-        let t179 = u18 * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
-        let t180 = u18 * (t5 + t34 * t96 + t33 * t95);
-        let t181 = u20 * t80 + t158;
-        let t182 = 2.0 * t120 + c2 * t143;
-        let t183 = u0 * t93 + t162;
-        let t184 = -u0 * t94 + t142 + t147;
-        let t185 = s3 * t149 + c3 * t150;
-        let t186 = u18 * (t45 + t88 * t96 + t89 * t95);
-        let t187 = t86 * t107 - t50 * t135 + u18 * u0 * t151;
-        let t188 = u18 * (-qd[3] * t95 + t50 * t95 + t154);
-        let t189 = -t174 + t175;
-        let t190 = u20 * t99 + t179;
-        let t191 = t53 * t86 - t17 * t95 + u18 * (-2.0 * t55 + u0 * t99)
-            - (t50 * t87 - s1 * t123);
-        let t192 = u28 * t48 - t84 + s3 * t148 + c3 * t165;
-        let t193 = -s3 * t150 + 2.0 * t144 + c3 * t149;
-        let t194 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
-            + u18 * (t132 + u0 * t131);
-        let t195 = -(t86 * t89 - t41 * t96)
-            + u27 * (qd[3] * t89 + c3 * t103 + s3 * t104);
-        let t196 = u18 * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
-        let t197 = u18 * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
-        let t198 = -2.0 * c3 * t152 - s3 * t168;
-        let t199 = -2.0 * u20 * t91 - 2.0 * s3 * t152 + c3 * t168;
-        let t200 = u18 * (t50 * t96 - t113 - t139 - t140);
-        let t201 = u20 * t93 + t189;
-        let t202 = u20 * t138 + t188;
-        let t203 = -c3 * t157 - s3 * t178;
-        let t204 = -u18
-            * (c3 * (-2.0 * s2 * t32 - 2.0 * u0 * t79) - s3 * (-2.0 * t57 + u0 * t117));
-        let t205 = -2.0 * c3 * t118 - s3 * t180;
-        let t206 = -t124 + u27 * (t113 + t139 + t140);
-        let t207 = -u20 * t94 + t177 + t176;
-        let t208 = t86 * t95 - t50 * t123 + u18 * (t126 + u0 * t138);
-        let t209 = -c3 * t166 - s3 * t186;
-        let t210 = -u20 * t105 - s3 * t166 + c3 * t186;
-        let t211 = u20 * t131 + t196;
-        let t212 = -t86 * t108 + u27 * (qd[3] * t108 + c3 * t136 + s3 * t137);
-        let t213 = u20 * t109 + t198;
-        let t214 = u20 * t151 + t197;
-        let t215 = -t86 * t110 + u27 * (qd[3] * t110 + t154);
-        let t216 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
-        let t217 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
-        let t218 = 2.0 * u20 * t55 + u30 * t54 - (-t1 * t62 - t16 * t49) - u0 * t179;
-        let t219 = -u20 * t98 - s3 * t157 + c3 * t178;
-        let t220 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
-        let t221 = -2.0 * u20 * t79 - 2.0 * s3 * t118 + c3 * t180;
-        let t222 = -u28 * t49 - u30 * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
-        let t223 = c2 * t201;
-        let t224 = -s2 * t201;
-        let t225 = u20 * t116 + t203;
-        let t226 = u20 * t117 + t205;
-        let t227 = c3 * t206;
-        let t228 = s3 * t206;
-        let t229 = s2 * t207;
+        let t148 = c2 * t127;
+        let t149 = -2.0 * u32 * t32 - 2.0 * t109;
+        let t150 = -t133 + u30 * (t81 - t82);
+        let t151 = u0 * t135;
+        let t152 = 2.0 * t132;
+        let t153 = t133 + t136;
+        let t154 = t123 - t134;
+        let t155 = u28 * t104 * t116;
+        let t156 = t32 * t53 - t141;
+        let t157 = u28 * t104 * t118;
+        let t158 = -s3 * t119 + c3 * t120;
+        let t159 = u28 * (t55 * t55 + t122);
+        let t160 = u28 * (-t105 + t103 * t104);
+        let t161 = c2 * t125 - s2 * t127;
+        let t162 = -s2 * t89 + c2 * t128;
+        let t163 = u28 * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
+        let t164 = -(t60 * t88 - t16 * t104) + u30 * (qd[3] * t60 + c3 * t62 + s3 * t64);
+        let t165 = -t39 * t88 + u30 * (qd[3] * t39 + c3 * t67 + s3 * t68);
+        let t166 = -t55 * t66 + t40 * t88 + u28 * (-2.0 * t7 + u0 * t92);
+        let t167 = u28 * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
+        let t168 = 2.0 * t69 - 2.0 * t132;
+        let t169 = 2.0 * u28 * u0 * t54 + t134 - t123;
+        let t170 = 2.0 * u32 * t54 + 2.0 * t135;
+        let t171 = u28 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = c2 * t114 - s2 * t140;
+        let t173 = u28 * (t104 * t117 + t103 * t116);
+        let t174 = -t147 - t148;
+        let t175 = u28 * (t122 + t103 * t118);
+        let t176 = t124 - t55 * t136;
+        let t177 = c3 * t159;
+        let t178 = -s3 * t160;
+        let t179 = -s3 * t159;
+        let t180 = c3 * t160;
+        let t181 = u0 * t101 + t161;
+        let t182 = -u0 * t102 + t147 + t148;
+        let t183 = u28 * (t13 + t61 * t104 + t60 * t103);
+        let t184 = u28 * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
+        let t185 = u28 * (t5 + t40 * t104 + t39 * t103);
+        let t186 = u32 * t92 + t167;
+        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t188 = s3 * t153 + c3 * t154;
+        let t189 = u28 * (t50 + t97 * t104 + t96 * t103);
+        let t190 = t88 * t117 - t55 * t143 + u28 * u0 * t156;
+        let t191 = u28 * (-qd[3] * t103 + t55 * t103 + t158);
+        let t192 = -t177 + t178;
+        let t193 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
+            + u28 * (-2.0 * t63 + u0 * t107);
+        let t194 = u32 * t107 + t184;
+        let t195 = u33 * t53 - t85 + s3 * t150 + c3 * t169;
+        let t196 = 2.0 * t151 + c3 * t153 - s3 * t154;
+        let t197 = u28 * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
+        let t198 = -(t88 * t96 - t41 * t104)
+            + u30 * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t199 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
+            + u28 * (t139 + u0 * t138);
+        let t200 = -2.0 * c3 * t155 - s3 * t173;
+        let t201 = -2.0 * u32 * t98 - 2.0 * s3 * t155 + c3 * t173;
+        let t202 = u28 * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
+        let t203 = u28 * (t55 * t104 - t121 - t145 - t146);
+        let t204 = -t124 + u30 * (t121 + t145 + t146);
+        let t205 = u32 * t101 + t192;
+        let t206 = u32 * t144 + t191;
+        let t207 = -u32 * t102 + t179 + t180;
+        let t208 = t88 * t103 - t55 * t123 + u28 * (t126 + u0 * t144);
+        let t209 = -c3 * t163 - s3 * t183;
+        let t210 = -u32 * t106 - s3 * t163 + c3 * t183;
+        let t211 = -u28
+            * (c3 * (-2.0 * s2 * t38 - 2.0 * u0 * t91) - s3 * (-2.0 * t65 + u0 * t130));
+        let t212 = -2.0 * c3 * t131 - s3 * t185;
+        let t213 = -2.0 * u32 * t91 - 2.0 * s3 * t131 + c3 * t185;
+        let t214 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
+        let t215 = -u33 * t54 - u35 * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
+        let t216 = -c3 * t171 - s3 * t189;
+        let t217 = -u32 * t110 - s3 * t171 + c3 * t189;
+        let t218 = u32 * t138 + t197;
+        let t219 = u32 * t115 + t200;
+        let t220 = u32 * t156 + t202;
+        let t221 = -t88 * t116 + u30 * (qd[3] * t116 + c3 * t141 + s3 * t142);
+        let t222 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
+        let t223 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
+        let t224 = -t88 * t118 + u30 * (qd[3] * t118 + t158);
+        let t225 = c3 * t204;
+        let t226 = s3 * t204;
+        let t227 = c2 * t205;
+        let t228 = s2 * t207;
+        let t229 = -s2 * t205;
         let t230 = c2 * t207;
         let t231 = -s3 * t208;
         let t232 = c3 * t208;
-        let t233 = -(t36 * t62 - t40 * t49) + u30 * t103 - u20 * t132 - u0 * t196;
-        let t234 = u20 * t133 + t209;
-        let t235 = u18
-            * (c3 * (-u0 * t105 + s2 * t106 + c2 * t134) - s3 * (u0 * t133 + t167));
-        let t236 = u18
-            * (-s3 * (u0 * t109 + t169) + c3 * (-2.0 * u0 * t91 + t141 + t146));
-        let t237 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t191;
-        let t238 = u18
-            * (c3 * (c2 * t78 - u0 * t98 + s2 * t127) - s3 * (u0 * t116 + t163));
-        let t239 = 2.0 * u20 * t7 - s2 * t62 + u30 * t58 - s3 * t164 + c3 * t173
-            - u0 * t158;
-        let t240 = -t41 + t63 * t96 + t33 * t123 + t204;
-        let t241 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
-            - s2 * t193;
-        let t242 = p.l4 * t161 + s2 * t185 + c2 * t193;
-        let t243 = -t240;
-        let t244 = t224 + t230;
-        let t245 = u28 * t71 + t49 * t84 + u25 * t97 + t96 * t123 + u20 * t162
-            + u0 * t189 - u18 * (-s3 * t183 + c3 * t184);
-        let t246 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t194
-            + s3 * t195;
-        let t247 = -s3 * t194 + c3 * t195 + t233;
-        let t248 = u25 * t44 + t96 * t102 + t89 * t123 - t235;
-        let t249 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t212;
-        let t250 = -t85 + u30 * t136 - s3 * t187 - u0 * t197 + c3 * t212;
-        let t251 = t108 * t123 + t96 * t135 - t236;
-        let t252 = t110 * t123 + t96 * t130 - u18 * (-c3 * t183 - s3 * t184);
-        let t253 = -s2 * t216 + c2 * t217;
-        let t254 = -t248;
-        let t255 = -t251;
-        let t256 = -t252;
-        let t257 = c3 * t172 - s3 * t191 + t218;
-        let t258 = -u25 * t13 + t87 * t96 + t52 * t123 - t238;
-        let t259 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t192
-            - s2 * t222;
-        let t260 = p.l4 * t182 + s2 * t192 + c2 * t222;
-        let t261 = -t258;
-        let t262 = -t49 * t62 - u20 * t126 + u30 * t111 - u0 * t188 + t231 + t227;
-        let t263 = t85 - t28 * t84 + t232 + t228;
-        let t264 = u28 * t44 - t49 * t65 + t36 * t84 + u20 * t167 + u0 * t209 + t248;
-        let t265 = c2 * t210 - s2 * t234;
-        let t266 = t48 * t84 + t49 * t90 + u20 * t169 + u0 * t198 + t251;
-        let t267 = c2 * t199 - t229 - (t223 + s2 * t213);
-        let t268 = u0 * t216 + t252;
-        let t269 = -u28 * t13 + t39 * t49 - t1 * t84 + u20 * t163 + u0 * t203 + t258;
-        let t270 = c2 * t219 - s2 * t225;
-        let t271 = -t40 - 2.0 * u20 * t57 + t18 * t49 + s2 * t84 + t240 + u0 * t205;
-        let t272 = c2 * t221 - s2 * t226;
-        let t273 = -s2 * t262;
-        let t274 = c2 * t263;
-        let t275 = c3 * t170 + t231 + t227 + s3 * t215;
-        let t276 = -u0 * t200 - t228 + c3 * t215 - (s3 * t170 + t232);
-        let t277 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
-            + c1 * t259;
-        let t278 = -t277;
-        let t279 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
-            + c1 * (c2 * t185 + t241);
-        let t280 = -t279;
-        let t281 = qd[1] * t10 - u22 * t19 + u33 * t44 + t83 + p.l5 * t202
-            - p.l4 * (t223 + t229) + t273;
-        let t282 = -t4 * t37 + u33 * t64 + t82 + p.l5 * t211 - s2 * t247
-            - p.l4 * (s2 * t210 + c2 * t234);
-        let t283 = -qd[1] * t42 - (-t5 * t37 - t83) + t264 - p.l5 * t265;
-        let t284 = -t4 * t10 + t5 * t38 - t4 * t42 + u22 * t67 + u23 * t44 + p.l4 * t265;
-        let t285 = -2.0 * u22 * t2 + u33 * t14 - t4 * t12 + s1 * t61 + p.l5 * t190
-            - p.l4 * (s2 * t219 + c2 * t225);
-        let t286 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t269 - p.l5 * t270;
-        let t287 = t42 + 2.0 * t10 + u31 * t4 + p.l5 * t181 + c2 * t220 - s2 * t239
-            - p.l4 * (s2 * t221 + c2 * t226);
-        let t288 = -u23 * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t237 + c2 * t257
-            + p.l4 * t270;
-        let t289 = s2 * t220 + c2 * t239 + p.l4 * t272;
-        let t290 = s2 * t246 + c2 * t247 + t284;
-        let t291 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t181) - s1 * t272);
-        let t292 = c1 * (qdd[1] * u23 + qd[1] * t38 - t82 + t245 - p.l5 * t244)
-            + s1 * t283;
-        let t293 = -s1 * (-u22 * t46 + t202) + c1 * (2.0 * u22 * t26 + t211)
-            - (c1 * (u22 * t47 + t244) + s1 * (u22 * t66 + t265));
-        let t294 = p.l5 * t214 - (s2 * t250 + c2 * t262)
-            - p.l4 * (s2 * t199 + t224 + c2 * t213 + t230);
-        let t295 = p.l5 * t200 - p.l4 * (c2 * t216 + s2 * t217) + c2 * t275 - s2 * t276;
-        let t296 = s2 * t249 + c2 * t250 + t274 + t273 + p.l4 * t267;
-        let t297 = p.l4 * t253 + s2 * t275 + c2 * t276;
-        let t298 = -p.l2 * (c1 * (-2.0 * u22 * t31 + t190) - s1 * (u22 * t51 + t270));
-        let t299 = s1 * (t38 - u31 * t5 + t271 - p.l5 * t272) + t291;
-        let t300 = -(c1 * t287 + t299);
-        let t301 = s1 * (t268 - p.l5 * t253) - p.l2 * (c1 * t200 - s1 * t253)
-            + c1 * t295;
-        let t302 = -t301;
-        let t303 = -(s1 * t286 + c1 * (c2 * t237 - s2 * t257 + t285) + t298);
-        let t304 = -(-s1 * (t274 + t281) + c1 * (c2 * t246 + t282) + t292 - p.l2 * t293);
-        let t305 = s1 * (t266 - p.l5 * t267) - p.l2 * (c1 * t214 - s1 * t267)
-            + c1 * (c2 * t249 - s2 * t263 + t294);
-        let t306 = -t305;
+        let t233 = -u28
+            * (c3 * (c2 * t89 - u0 * t106 + s2 * t128) - s3 * (u0 * t129 + t162));
+        let t234 = u32 * t129 + t209;
+        let t235 = u35 * t62 + 2.0 * u32 * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
+            - u0 * t184 - s3 * t193;
+        let t236 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t193;
+        let t237 = -t41 + t66 * t104 + t39 * t123 + t211;
+        let t238 = u32 * t130 + t212;
+        let t239 = 2.0 * u32 * t7 - s2 * t57 + u35 * t67 + c3 * t165 - s3 * t166
+            - u0 * t167;
+        let t240 = -t237;
+        let t241 = u32 * t137 + t216;
+        let t242 = -u28
+            * (c3 * (-u0 * t110 + s2 * t114 + c2 * t140) - s3 * (u0 * t137 + t172));
+        let t243 = -u28 * (-s3 * (u0 * t115 + t174) + c3 * (-2.0 * u0 * t98 + t161));
+        let t244 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
+            - 2.0 * t46 * t135 - t1 * t188 + t0 * t196;
+        let t245 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t196;
+        let t246 = t229 + t230;
+        let t247 = u29 * t105 + t104 * t123 + u0 * t192 - u28 * (-s3 * t181 + c3 * t182);
+        let t248 = -u29 * t13 + t90 * t104 + t60 * t123 + t233;
+        let t249 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t195
+            - s2 * t215;
+        let t250 = p.l4 * t187 + s2 * t195 + c2 * t215;
+        let t251 = -t248;
+        let t252 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t198
+            + c3 * t199;
+        let t253 = u29 * t49 + t104 * t113 + t96 * t123 + t242;
+        let t254 = -t86 + u35 * t141 - s3 * t190 - u0 * t202 + c3 * t221;
+        let t255 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t221;
+        let t256 = t116 * t123 + t104 * t143 + t243;
+        let t257 = t118 * t123 + t104 * t136 - u28 * (-c3 * t181 - s3 * t182);
+        let t258 = -t253;
+        let t259 = -t256;
+        let t260 = -t257;
+        let t261 = -t54 * t57 + u35 * t119 - u32 * t126 - u0 * t191 + t225 + t231;
+        let t262 = t86 - t32 * t85 + t226 + t232;
+        let t263 = -u33 * t13 + t35 * t54 - t1 * t85 + u32 * t162 + u0 * t209 + t248;
+        let t264 = c2 * t210 - s2 * t234;
+        let t265 = -t37 + t17 * t54 - 2.0 * u32 * t65 + s2 * t85 + t237 + u0 * t212;
+        let t266 = c2 * t213 - s2 * t238;
+        let t267 = c2 * t217 - s2 * t241;
+        let t268 = -(t44 * t57 - t37 * t54) + u35 * t111 - u32 * t139 - u0 * t197
+            + c3 * t198 - s3 * t199;
+        let t269 = u33 * t49 - t54 * t73 + t44 * t85 + u32 * t172 + u0 * t216 + t253;
+        let t270 = c2 * t201 - t228 - (t227 + s2 * t219);
+        let t271 = t53 * t85 + t54 * t99 + u32 * t174 + u0 * t200 + t256;
+        let t272 = u0 * t222 + t257;
+        let t273 = -s2 * t261;
+        let t274 = c2 * t262;
+        let t275 = -u0 * t203 - t226 + c3 * t224 - (s3 * t176 + t232);
+        let t276 = c3 * t176 + t225 + s3 * t224 + t231;
+        let t277 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t249;
+        let t278 = -2.0 * u40 * t2 - t4 * t11 + u43 * t14 + s1 * t56 + p.l5 * t194
+            - s2 * t235 + c2 * t236 - p.l4 * (s2 * t210 + c2 * t234);
+        let t279 = 2.0 * t10 + u41 * t4 + t42 + p.l5 * t186 + c2 * t214 - s2 * t239
+            - p.l4 * (s2 * t213 + c2 * t238);
+        let t280 = t4 * t12 + c1 * t10 - u42 * t13 + s1 * t33 + c2 * t235 + s2 * t236
+            + p.l4 * t264;
+        let t281 = s2 * t214 + c2 * t239 + p.l4 * t266;
+        let t282 = c1
+            * (qdd[1] * u42 + qd[1] * t33 - t83 + u33 * t77 + t54 * t85 + u32 * t161
+                + t247 - p.l5 * t246);
+        let t283 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t263 - p.l5 * t264);
+        let t284 = -p.l2 * (c1 * (-2.0 * qd[1] * u40 + t186) - s1 * t266);
+        let t285 = -t4 * t10 + t5 * t33 - t4 * t42 + u42 * t49 + u40 * t72 + s2 * t252
+            + p.l4 * t267 + c2 * t268;
+        let t286 = -t4 * t45 + u43 * t70 + t83 + p.l5 * t218 + c2 * t252
+            - p.l4 * (s2 * t217 + c2 * t241) - s2 * t268;
+        let t287 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t269 - p.l5 * t267);
+        let t288 = -p.l2 * (c1 * (-2.0 * u40 * t36 + t194) - s1 * (u40 * t59 + t264));
+        let t289 = s1
+            * (qd[1] * t10 - u40 * t23 + u43 * t49 + t84 + p.l5 * t206
+                - p.l4 * (t227 + t228) + t273 + t274);
+        let t290 = -s1 * (-u40 * t51 + t206) + c1 * (2.0 * u40 * t30 + t218)
+            - (c1 * (u40 * t52 + t246) + s1 * (u40 * t71 + t267));
+        let t291 = c2 * t254 + s2 * t255 + p.l4 * t270 + t273 + t274;
+        let t292 = p.l5 * t220 + c2 * t255 - s2 * t262
+            - p.l4 * (s2 * t201 + t229 + c2 * t219 + t230) - (s2 * t254 + c2 * t261);
+        let t293 = t46 * t203 + t95 * t223 + t94 * t222 - s1 * t272 - t1 * t276
+            + t0 * t275;
+        let t294 = -t21 * t222 + t22 * t223 + c2 * t275 + s2 * t276;
+        let t295 = -(t283 + c1 * t278 + t288);
+        let t296 = s1 * (t33 - u41 * t5 + t265 - p.l5 * t266) + c1 * t279 + t284;
+        let t297 = -t296;
+        let t298 = t18 * t220 - t19 * t270 - s1 * (t271 - p.l5 * t270) - c1 * t292;
+        let t299 = -(t282 + t287 - t289 + c1 * t286 - p.l2 * t290);
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t304;
-                m[(0, 2)] = t306;
-                m[(0, 3)] = t302;
-                m[(1, 1)] = t290;
-                m[(1, 2)] = t296;
-                m[(1, 3)] = t297;
-                m[(2, 1)] = t264;
-                m[(2, 2)] = t266;
-                m[(2, 3)] = t268;
-                m[(3, 1)] = t254;
-                m[(3, 2)] = t255;
-                m[(3, 3)] = t256;
+                m[(0, 1)] = t299;
+                m[(0, 2)] = t298;
+                m[(0, 3)] = t293;
+                m[(1, 1)] = t285;
+                m[(1, 2)] = t291;
+                m[(1, 3)] = t294;
+                m[(2, 1)] = t269;
+                m[(2, 2)] = t271;
+                m[(2, 3)] = t272;
+                m[(3, 1)] = t258;
+                m[(3, 2)] = t259;
+                m[(3, 3)] = t260;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t303;
-                m[(0, 1)] = t300;
-                m[(0, 2)] = t278;
-                m[(0, 3)] = t280;
-                m[(1, 0)] = t288;
-                m[(1, 1)] = t289;
-                m[(1, 2)] = t260;
-                m[(1, 3)] = t242;
-                m[(2, 0)] = t269;
-                m[(2, 1)] = t271;
-                m[(2, 2)] = t159;
-                m[(2, 3)] = t145;
-                m[(3, 0)] = t261;
-                m[(3, 1)] = t243;
-                m[(3, 2)] = t81;
+                m[(0, 0)] = t295;
+                m[(0, 1)] = t297;
+                m[(0, 2)] = t277;
+                m[(0, 3)] = t244;
+                m[(1, 0)] = t280;
+                m[(1, 1)] = t281;
+                m[(1, 2)] = t250;
+                m[(1, 3)] = t245;
+                m[(2, 0)] = t263;
+                m[(2, 1)] = t265;
+                m[(2, 2)] = t168;
+                m[(2, 3)] = t152;
+                m[(3, 0)] = t251;
+                m[(3, 1)] = t240;
+                m[(3, 2)] = t93;
                 m
             },
         }
@@ -8220,7 +8292,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 452 additions, 674 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 448 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -8252,363 +8324,358 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * h[4];
-        let t11 = 9.81 * c1;
-        let t12 = s1 * h[4];
+        let t10 = qd[1] * h[9];
+        let t11 = s1 * h[9];
+        let t12 = c1 * h[10];
         let t13 = qd[1] * c1;
         let t14 = qd[1] * s1;
-        let t15 = c1 * h[11];
-        let t16 = s1 * h[8];
-        let t17 = s1 * h[5];
-        let t18 = c2 * h[9];
-        let t19 = p.l2 * qd[0] * qd[0];
-        let t20 = qd[1] * t5;
-        let t21 = -t20;
-        let t22 = qd[1] * t4;
-        let t23 = -t22;
-        let t24 = t4 * t4;
-        let t25 = t5 * t5;
-        let t26 = t4 * t5;
-        let t27 = c2 * t5;
-        let t28 = qd[2] - t4;
-        let t29 = c1 * t3;
-        let t30 = -s1 * t3;
-        let t31 = c1 * t5;
-        let t32 = p.l4 * t4;
-        let t33 = -c2 * s3 + s2 * c3;
-        let t34 = c2 * c3 + s2 * s3;
-        let t35 = s2 * t4;
-        let t36 = c2 * t4;
-        let t37 = h[4] * t5;
-        let t38 = h[11] * t5;
-        let t39 = h[9] * t0;
-        let t40 = h[8] * t5;
-        let t41 = h[5] * t5;
-        let t42 = h[11] * t4;
-        let t43 = -t6 + t21;
-        let t44 = -qdd[0] * c1 + t22;
-        let t45 = -t44;
-        let t46 = qd[1] * qd[1] + t25;
-        let t47 = qdd[1] + t26;
-        let t48 = qd[1] * c2 + s2 * t5;
-        let t49 = t8 - t27;
-        let t50 = -qd[3] + t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = -s3 * t0 - c3 * t1;
-        let t53 = c3 * t0 - s3 * t1;
-        let t54 = qd[2] * t1 - s2 * t14;
-        let t55 = p.l4 * t31;
-        let t56 = qd[2] * t0 + c2 * t14;
-        let t57 = c2 * t32;
-        let t58 = -qd[2] * s2 - t35;
-        let t59 = qd[2] * c2 + t36;
-        let t60 = h[1] * c3 * h[0] * t28;
-        let t61 = qd[1] * h[10] - h[4] * t4;
-        let t62 = h[8] * t28;
-        let t63 = h[7] * t34;
-        let t64 = t6 + t20;
-        let t65 = h[9] * t35;
-        let t66 = t25 - t24;
-        let t67 = -9.81 * s1 - t29;
-        let t68 = -t8 + t27;
-        let t69 = c2 * t44;
-        let t70 = qd[2] * t48;
-        let t71 = qdd[2] + t43;
-        let t72 = t48 * t48;
-        let t73 = c3 * t48;
-        let t74 = s3 * t49;
-        let t75 = s3 * t48;
-        let t76 = c3 * t49;
-        let t77 = h[1] * t50;
-        let t78 = p.l4 * t51;
-        let t79 = c2 * t48;
-        let t80 = s2 * t28 - t58;
-        let t81 = -2.0 * t60;
-        let t82 = t5 * t61;
-        let t83 = t4 * t61;
-        let t84 = h[9] * t48;
-        let t85 = t48 * t62;
-        let t86 = h[5] * t50;
-        let t87 = h[7] * t53;
-        let t88 = -c3 * t35 + s3 * t36;
-        let t89 = s3 * t35 + c3 * t36;
-        let t90 = h[9] * t68;
-        let t91 = t48 * t68;
-        let t92 = qdd[1] * c2 - s2 * t44;
-        let t93 = t71 + t48 * t49;
-        let t94 = t28 * t28 + t72;
-        let t95 = t73 + t74;
-        let t96 = -t75 + t76;
-        let t97 = -qdd[3] + t71;
-        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
-        let t99 = -t1 * t28 - t54 - s1 * t49;
-        let t100 = c3 * t77;
-        let t101 = s3 * t77;
-        let t102 = h[7] * t88;
-        let t103 = -qd[2] * t36 - s2 * t64;
-        let t104 = -qd[2] * t35 + c2 * t64;
-        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
-        let t106 = p.l4 * (t21 - t64);
-        let t107 = t75 + c3 * t68;
-        let t108 = t73 - s3 * t68;
-        let t109 = t72 + t49 * t68;
-        let t110 = -t74 - t73;
-        let t111 = -qd[2] * t49 + t92;
-        let t112 = t9 + t69 + t70;
-        let t113 = qd[3] * t96;
-        let t114 = t96 * t96;
-        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
-        let t116 = -t13 + t0 * t49 - t1 * t48;
-        let t117 = -t5 + c2 * t49 + s2 * t48;
-        let t118 = h[1] * t33 * t96;
-        let t119 = h[0] * t100;
-        let t120 = s2 * t100;
-        let t121 = h[1] * t95;
-        let t122 = c2 * t100;
-        let t123 = h[7] * t95;
-        let t124 = t86 * t96;
-        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
-        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
-        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
-        let t128 = h[5] * t96;
-        let t129 = h[5] * t95;
-        let t130 = h[7] * t96;
-        let t131 = t28 * t36 - t5 * t49 - t103;
-        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
-        let t133 = t44 - t35 * t49 + t36 * t48;
-        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
-        let t135 = h[7] * t107;
-        let t136 = -t9 - t69 - t70;
-        let t137 = qd[2] * t68 + t92;
-        let t138 = t28 * t49 - t111;
-        let t139 = c3 * t111;
-        let t140 = s3 * t112;
-        let t141 = -s2 * t115;
-        let t142 = c2 * t115;
-        let t143 = -2.0 * h[2] * t28 - 2.0 * t101;
-        let t144 = h[0] * t121;
-        let t145 = 2.0 * t119;
-        let t146 = c2 * t125;
+        let t15 = s1 * h[5];
+        let t16 = s1 * h[2];
+        let t17 = c2 * h[6];
+        let t18 = p.l2 * c1;
+        let t19 = p.l2 * s1;
+        let t20 = c1 * p.l4;
+        let t21 = p.l4 * s2;
+        let t22 = p.l4 * c2;
+        let t23 = p.l2 * qd[0] * qd[0];
+        let t24 = qd[1] * t5;
+        let t25 = -t24;
+        let t26 = qd[1] * t4;
+        let t27 = -t26;
+        let t28 = t4 * t4;
+        let t29 = t5 * t5;
+        let t30 = t4 * t5;
+        let t31 = c2 * t5;
+        let t32 = qd[2] - t4;
+        let t33 = h[10] * t5;
+        let t34 = c1 * t3;
+        let t35 = h[6] * t0;
+        let t36 = c1 * t5;
+        let t37 = h[5] * t5;
+        let t38 = p.l4 * t4;
+        let t39 = -c2 * s3 + s2 * c3;
+        let t40 = c2 * c3 + s2 * s3;
+        let t41 = h[2] * t5;
+        let t42 = h[10] * t4;
+        let t43 = s2 * t4;
+        let t44 = c2 * t4;
+        let t45 = h[9] * t5;
+        let t46 = t18 - c1 * p.l5;
+        let t47 = -t19 + s1 * p.l5;
+        let t48 = -t6 + t25;
+        let t49 = -qdd[0] * c1 + t26;
+        let t50 = -t49;
+        let t51 = qd[1] * qd[1] + t29;
+        let t52 = qdd[1] + t30;
+        let t53 = qd[1] * c2 + s2 * t5;
+        let t54 = t8 - t31;
+        let t55 = -qd[3] + t32;
+        let t56 = qd[1] * h[8] - h[9] * t4;
+        let t57 = h[5] * t32;
+        let t58 = 9.81 * c1 - s1 * t3;
+        let t59 = s1 * t5 + c1 * t4;
+        let t60 = -s3 * t0 - c3 * t1;
+        let t61 = c3 * t0 - s3 * t1;
+        let t62 = qd[2] * t1 - s2 * t14;
+        let t63 = p.l4 * t36;
+        let t64 = qd[2] * t0 + c2 * t14;
+        let t65 = c2 * t38;
+        let t66 = h[3] * t40;
+        let t67 = -qd[2] * s2 - t43;
+        let t68 = qd[2] * c2 + t44;
+        let t69 = h[1] * c3 * h[0] * t32;
+        let t70 = t6 + t24;
+        let t71 = t29 - t28;
+        let t72 = -9.81 * s1 - t34;
+        let t73 = h[6] * t43;
+        let t74 = -t8 + t31;
+        let t75 = c2 * t49;
+        let t76 = qd[2] * t53;
+        let t77 = qdd[2] + t48;
+        let t78 = t53 * t53;
+        let t79 = c3 * t53;
+        let t80 = s3 * t54;
+        let t81 = s3 * t53;
+        let t82 = c3 * t54;
+        let t83 = t5 * t56;
+        let t84 = t4 * t56;
+        let t85 = h[6] * t53;
+        let t86 = t53 * t57;
+        let t87 = h[1] * t55;
+        let t88 = h[2] * t55;
+        let t89 = p.l4 * t59;
+        let t90 = h[3] * t61;
+        let t91 = c2 * t53;
+        let t92 = s2 * t32 - t67;
+        let t93 = -2.0 * t69;
+        let t94 = c2 * t20 - s2 * t47;
+        let t95 = s2 * t20 + c2 * t47;
+        let t96 = s3 * t43 + c3 * t44;
+        let t97 = -c3 * t43 + s3 * t44;
+        let t98 = t53 * t74;
+        let t99 = h[6] * t74;
+        let t100 = qdd[1] * c2 - s2 * t49;
+        let t101 = t77 + t53 * t54;
+        let t102 = t32 * t32 + t78;
+        let t103 = t79 + t80;
+        let t104 = -t81 + t82;
+        let t105 = -qdd[3] + t77;
+        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
+        let t107 = -t1 * t32 - t62 - s1 * t54;
+        let t108 = c3 * t87;
+        let t109 = s3 * t87;
+        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
+        let t111 = -qd[2] * t44 - s2 * t70;
+        let t112 = -qd[2] * t43 + c2 * t70;
+        let t113 = h[3] * t97;
+        let t114 = p.l4 * (t25 - t70);
+        let t115 = t78 + t54 * t74;
+        let t116 = t79 - s3 * t74;
+        let t117 = t81 + c3 * t74;
+        let t118 = -t80 - t79;
+        let t119 = -qd[2] * t54 + t100;
+        let t120 = t9 + t75 + t76;
+        let t121 = qd[3] * t104;
+        let t122 = t104 * t104;
+        let t123 = h[3] * t103;
+        let t124 = t88 * t104;
+        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
+        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
+        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
+        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t129 = -t13 + t0 * t54 - t1 * t53;
+        let t130 = -t5 + c2 * t54 + s2 * t53;
+        let t131 = h[1] * t39 * t104;
+        let t132 = h[0] * t108;
+        let t133 = h[2] * t104;
+        let t134 = h[2] * t103;
+        let t135 = h[1] * t103;
+        let t136 = h[3] * t104;
+        let t137 = t49 - t43 * t54 + t44 * t53;
+        let t138 = t32 * t44 - t5 * t54 - t111;
+        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
+        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
+        let t141 = -t9 - t75 - t76;
+        let t142 = qd[2] * t74 + t100;
+        let t143 = h[3] * t117;
+        let t144 = t32 * t54 - t119;
+        let t145 = c3 * t119;
+        let t146 = s3 * t120;
         let t147 = s2 * t125;
-        let t148 = -t128 + h[7] * (t75 - t76);
-        let t149 = t128 + t130;
-        let t150 = t123 - t129;
-        let t151 = t28 * t48 - t136;
-        let t152 = h[1] * t96 * t108;
-        let t153 = h[1] * t96 * t110;
-        let t154 = -s3 * t111 + c3 * t112;
-        let t155 = h[1] * (t50 * t50 + t114);
-        let t156 = h[1] * (-t97 + t95 * t96);
-        let t157 = h[1] * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
-        let t158 = h[1] * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
-        let t159 = 2.0 * t60 - 2.0 * t119;
-        let t160 = 2.0 * h[2] * t49 + 2.0 * t121;
-        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
-        let t162 = t141 + t146;
-        let t163 = -s2 * t78 + c2 * t127;
-        let t164 = -t50 * t63 + t34 * t86 + h[1] * (-2.0 * t7 + h[0] * t80);
-        let t165 = 2.0 * h[1] * h[0] * t49 + t129 - t123;
-        let t166 = h[1] * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
-        let t167 = c2 * t106 - s2 * t134;
-        let t168 = h[1] * (t96 * t107 + t95 * t108);
-        let t169 = -t142 - t147;
-        let t170 = t124 - t50 * t130;
-        let t171 = h[1] * (t114 + t95 * t110);
-        let t172 = -(t52 * t86 - t17 * t96) + h[7] * (qd[3] * t52 + c3 * t54 + s3 * t56);
-        let t173 = -t33 * t86 + h[7] * (qd[3] * t33 + c3 * t58 + s3 * t59);
-        let t174 = c3 * t155;
-        let t175 = -s3 * t156;
-        let t176 = -s3 * t155;
-        let t177 = c3 * t156;
-        let t178 = h[1] * (t13 + t53 * t96 + t52 * t95);
-        let t179 = h[1] * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
-        let t180 = h[1] * (t5 + t34 * t96 + t33 * t95);
-        let t181 = h[2] * t80 + t158;
-        let t182 = 2.0 * t120 + c2 * t143;
-        let t183 = h[0] * t93 + t162;
-        let t184 = -h[0] * t94 + t142 + t147;
-        let t185 = s3 * t149 + c3 * t150;
-        let t186 = h[1] * (t45 + t88 * t96 + t89 * t95);
-        let t187 = t86 * t107 - t50 * t135 + h[1] * h[0] * t151;
-        let t188 = h[1] * (-qd[3] * t95 + t50 * t95 + t154);
-        let t189 = -t174 + t175;
-        let t190 = h[2] * t99 + t179;
-        let t191 = t53 * t86 - t17 * t95 + h[1] * (-2.0 * t55 + h[0] * t99)
-            - (t50 * t87 - s1 * t123);
-        let t192 = h[8] * t48 - t84 + s3 * t148 + c3 * t165;
-        let t193 = -s3 * t150 + 2.0 * t144 + c3 * t149;
-        let t194 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
-            + h[1] * (t132 + h[0] * t131);
-        let t195 = -(t86 * t89 - t41 * t96)
-            + h[7] * (qd[3] * t89 + c3 * t103 + s3 * t104);
-        let t196 = h[1] * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
-        let t197 = h[1] * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
-        let t198 = -2.0 * c3 * t152 - s3 * t168;
-        let t199 = -2.0 * h[2] * t91 - 2.0 * s3 * t152 + c3 * t168;
-        let t200 = h[1] * (t50 * t96 - t113 - t139 - t140);
-        let t201 = h[2] * t93 + t189;
-        let t202 = h[2] * t138 + t188;
-        let t203 = -c3 * t157 - s3 * t178;
-        let t204 = -h[1]
-            * (c3 * (-2.0 * s2 * t32 - 2.0 * h[0] * t79)
-                - s3 * (-2.0 * t57 + h[0] * t117));
-        let t205 = -2.0 * c3 * t118 - s3 * t180;
-        let t206 = -t124 + h[7] * (t113 + t139 + t140);
-        let t207 = -h[2] * t94 + t177 + t176;
-        let t208 = t86 * t95 - t50 * t123 + h[1] * (t126 + h[0] * t138);
-        let t209 = -c3 * t166 - s3 * t186;
-        let t210 = -h[2] * t105 - s3 * t166 + c3 * t186;
-        let t211 = h[2] * t131 + t196;
-        let t212 = -t86 * t108 + h[7] * (qd[3] * t108 + c3 * t136 + s3 * t137);
-        let t213 = h[2] * t109 + t198;
-        let t214 = h[2] * t151 + t197;
-        let t215 = -t86 * t110 + h[7] * (qd[3] * t110 + t154);
-        let t216 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
-        let t217 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
-        let t218 = 2.0 * h[2] * t55 + h[9] * t54 - (-t1 * t62 - t16 * t49) - h[0] * t179;
-        let t219 = -h[2] * t98 - s3 * t157 + c3 * t178;
-        let t220 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
-        let t221 = -2.0 * h[2] * t79 - 2.0 * s3 * t118 + c3 * t180;
-        let t222 = -h[8] * t49 - h[9] * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
-        let t223 = c2 * t201;
-        let t224 = -s2 * t201;
-        let t225 = h[2] * t116 + t203;
-        let t226 = h[2] * t117 + t205;
-        let t227 = c3 * t206;
-        let t228 = s3 * t206;
-        let t229 = s2 * t207;
+        let t148 = c2 * t127;
+        let t149 = -2.0 * h[4] * t32 - 2.0 * t109;
+        let t150 = -t133 + h[3] * (t81 - t82);
+        let t151 = h[0] * t135;
+        let t152 = 2.0 * t132;
+        let t153 = t133 + t136;
+        let t154 = t123 - t134;
+        let t155 = h[1] * t104 * t116;
+        let t156 = t32 * t53 - t141;
+        let t157 = h[1] * t104 * t118;
+        let t158 = -s3 * t119 + c3 * t120;
+        let t159 = h[1] * (t55 * t55 + t122);
+        let t160 = h[1] * (-t105 + t103 * t104);
+        let t161 = c2 * t125 - s2 * t127;
+        let t162 = -s2 * t89 + c2 * t128;
+        let t163 = h[1] * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
+        let t164 = -(t60 * t88 - t16 * t104)
+            + h[3] * (qd[3] * t60 + c3 * t62 + s3 * t64);
+        let t165 = -t39 * t88 + h[3] * (qd[3] * t39 + c3 * t67 + s3 * t68);
+        let t166 = -t55 * t66 + t40 * t88 + h[1] * (-2.0 * t7 + h[0] * t92);
+        let t167 = h[1] * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
+        let t168 = 2.0 * t69 - 2.0 * t132;
+        let t169 = 2.0 * h[1] * h[0] * t54 + t134 - t123;
+        let t170 = 2.0 * h[4] * t54 + 2.0 * t135;
+        let t171 = h[1] * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = c2 * t114 - s2 * t140;
+        let t173 = h[1] * (t104 * t117 + t103 * t116);
+        let t174 = -t147 - t148;
+        let t175 = h[1] * (t122 + t103 * t118);
+        let t176 = t124 - t55 * t136;
+        let t177 = c3 * t159;
+        let t178 = -s3 * t160;
+        let t179 = -s3 * t159;
+        let t180 = c3 * t160;
+        let t181 = h[0] * t101 + t161;
+        let t182 = -h[0] * t102 + t147 + t148;
+        let t183 = h[1] * (t13 + t61 * t104 + t60 * t103);
+        let t184 = h[1] * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
+        let t185 = h[1] * (t5 + t40 * t104 + t39 * t103);
+        let t186 = h[4] * t92 + t167;
+        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t188 = s3 * t153 + c3 * t154;
+        let t189 = h[1] * (t50 + t97 * t104 + t96 * t103);
+        let t190 = t88 * t117 - t55 * t143 + h[1] * h[0] * t156;
+        let t191 = h[1] * (-qd[3] * t103 + t55 * t103 + t158);
+        let t192 = -t177 + t178;
+        let t193 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
+            + h[1] * (-2.0 * t63 + h[0] * t107);
+        let t194 = h[4] * t107 + t184;
+        let t195 = h[5] * t53 - t85 + s3 * t150 + c3 * t169;
+        let t196 = 2.0 * t151 + c3 * t153 - s3 * t154;
+        let t197 = h[1] * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
+        let t198 = -(t88 * t96 - t41 * t104)
+            + h[3] * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t199 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
+            + h[1] * (t139 + h[0] * t138);
+        let t200 = -2.0 * c3 * t155 - s3 * t173;
+        let t201 = -2.0 * h[4] * t98 - 2.0 * s3 * t155 + c3 * t173;
+        let t202 = h[1] * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
+        let t203 = h[1] * (t55 * t104 - t121 - t145 - t146);
+        let t204 = -t124 + h[3] * (t121 + t145 + t146);
+        let t205 = h[4] * t101 + t192;
+        let t206 = h[4] * t144 + t191;
+        let t207 = -h[4] * t102 + t179 + t180;
+        let t208 = t88 * t103 - t55 * t123 + h[1] * (t126 + h[0] * t144);
+        let t209 = -c3 * t163 - s3 * t183;
+        let t210 = -h[4] * t106 - s3 * t163 + c3 * t183;
+        let t211 = -h[1]
+            * (c3 * (-2.0 * s2 * t38 - 2.0 * h[0] * t91)
+                - s3 * (-2.0 * t65 + h[0] * t130));
+        let t212 = -2.0 * c3 * t131 - s3 * t185;
+        let t213 = -2.0 * h[4] * t91 - 2.0 * s3 * t131 + c3 * t185;
+        let t214 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
+        let t215 = -h[5] * t54 - h[6] * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
+        let t216 = -c3 * t171 - s3 * t189;
+        let t217 = -h[4] * t110 - s3 * t171 + c3 * t189;
+        let t218 = h[4] * t138 + t197;
+        let t219 = h[4] * t115 + t200;
+        let t220 = h[4] * t156 + t202;
+        let t221 = -t88 * t116 + h[3] * (qd[3] * t116 + c3 * t141 + s3 * t142);
+        let t222 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
+        let t223 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
+        let t224 = -t88 * t118 + h[3] * (qd[3] * t118 + t158);
+        let t225 = c3 * t204;
+        let t226 = s3 * t204;
+        let t227 = c2 * t205;
+        let t228 = s2 * t207;
+        let t229 = -s2 * t205;
         let t230 = c2 * t207;
         let t231 = -s3 * t208;
         let t232 = c3 * t208;
-        let t233 = -(t36 * t62 - t40 * t49) + h[9] * t103 - h[2] * t132 - h[0] * t196;
-        let t234 = h[2] * t133 + t209;
-        let t235 = h[1]
-            * (c3 * (-h[0] * t105 + s2 * t106 + c2 * t134) - s3 * (h[0] * t133 + t167));
-        let t236 = h[1]
-            * (-s3 * (h[0] * t109 + t169) + c3 * (-2.0 * h[0] * t91 + t141 + t146));
-        let t237 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t191;
-        let t238 = h[1]
-            * (c3 * (c2 * t78 - h[0] * t98 + s2 * t127) - s3 * (h[0] * t116 + t163));
-        let t239 = 2.0 * h[2] * t7 - s2 * t62 + h[9] * t58 - s3 * t164 + c3 * t173
-            - h[0] * t158;
-        let t240 = -t41 + t63 * t96 + t33 * t123 + t204;
-        let t241 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
-            - s2 * t193;
-        let t242 = p.l4 * t161 + s2 * t185 + c2 * t193;
-        let t243 = -t240;
-        let t244 = t224 + t230;
-        let t245 = h[8] * t71 + t49 * t84 + h[5] * t97 + t96 * t123 + h[2] * t162
-            + h[0] * t189 - h[1] * (-s3 * t183 + c3 * t184);
-        let t246 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t194
-            + s3 * t195;
-        let t247 = -s3 * t194 + c3 * t195 + t233;
-        let t248 = h[5] * t44 + t96 * t102 + t89 * t123 - t235;
-        let t249 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t212;
-        let t250 = -t85 + h[9] * t136 - s3 * t187 - h[0] * t197 + c3 * t212;
-        let t251 = t108 * t123 + t96 * t135 - t236;
-        let t252 = t110 * t123 + t96 * t130 - h[1] * (-c3 * t183 - s3 * t184);
-        let t253 = -s2 * t216 + c2 * t217;
-        let t254 = -t248;
-        let t255 = -t251;
-        let t256 = -t252;
-        let t257 = c3 * t172 - s3 * t191 + t218;
-        let t258 = -h[5] * t13 + t87 * t96 + t52 * t123 - t238;
-        let t259 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t192
-            - s2 * t222;
-        let t260 = p.l4 * t182 + s2 * t192 + c2 * t222;
-        let t261 = -t258;
-        let t262 = -t49 * t62 - h[2] * t126 + h[9] * t111 - h[0] * t188 + t231 + t227;
-        let t263 = t85 - t28 * t84 + t232 + t228;
-        let t264 = h[8] * t44 - t49 * t65 + t36 * t84 + h[2] * t167 + h[0] * t209 + t248;
-        let t265 = c2 * t210 - s2 * t234;
-        let t266 = t48 * t84 + t49 * t90 + h[2] * t169 + h[0] * t198 + t251;
-        let t267 = c2 * t199 - t229 - (t223 + s2 * t213);
-        let t268 = h[0] * t216 + t252;
-        let t269 = -h[8] * t13 + t39 * t49 - t1 * t84 + h[2] * t163 + h[0] * t203 + t258;
-        let t270 = c2 * t219 - s2 * t225;
-        let t271 = -t40 - 2.0 * h[2] * t57 + t18 * t49 + s2 * t84 + t240 + h[0] * t205;
-        let t272 = c2 * t221 - s2 * t226;
-        let t273 = -s2 * t262;
-        let t274 = c2 * t263;
-        let t275 = c3 * t170 + t231 + t227 + s3 * t215;
-        let t276 = -h[0] * t200 - t228 + c3 * t215 - (s3 * t170 + t232);
-        let t277 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
-            + c1 * t259;
-        let t278 = -t277;
-        let t279 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
-            + c1 * (c2 * t185 + t241);
-        let t280 = -t279;
-        let t281 = qd[1] * t10 - h[3] * t19 + h[11] * t44 + t83 + p.l5 * t202
-            - p.l4 * (t223 + t229) + t273;
-        let t282 = -t4 * t37 + h[11] * t64 + t82 + p.l5 * t211 - s2 * t247
-            - p.l4 * (s2 * t210 + c2 * t234);
-        let t283 = -qd[1] * t42 - (-t5 * t37 - t83) + t264 - p.l5 * t265;
-        let t284 = -t4 * t10 + t5 * t38 - t4 * t42 + h[3] * t67 + h[4] * t44
-            + p.l4 * t265;
-        let t285 = -2.0 * h[3] * t2 + h[11] * t14 - t4 * t12 + s1 * t61 + p.l5 * t190
-            - p.l4 * (s2 * t219 + c2 * t225);
-        let t286 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t269 - p.l5 * t270;
-        let t287 = t42 + 2.0 * t10 + h[10] * t4 + p.l5 * t181 + c2 * t220 - s2 * t239
-            - p.l4 * (s2 * t221 + c2 * t226);
-        let t288 = -h[4] * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t237 + c2 * t257
-            + p.l4 * t270;
-        let t289 = s2 * t220 + c2 * t239 + p.l4 * t272;
-        let t290 = s2 * t246 + c2 * t247 + t284;
-        let t291 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t181) - s1 * t272);
-        let t292 = c1 * (qdd[1] * h[4] + qd[1] * t38 - t82 + t245 - p.l5 * t244)
-            + s1 * t283;
-        let t293 = -s1 * (-h[3] * t46 + t202) + c1 * (2.0 * h[3] * t26 + t211)
-            - (c1 * (h[3] * t47 + t244) + s1 * (h[3] * t66 + t265));
-        let t294 = p.l5 * t214 - (s2 * t250 + c2 * t262)
-            - p.l4 * (s2 * t199 + t224 + c2 * t213 + t230);
-        let t295 = p.l5 * t200 - p.l4 * (c2 * t216 + s2 * t217) + c2 * t275 - s2 * t276;
-        let t296 = s2 * t249 + c2 * t250 + t274 + t273 + p.l4 * t267;
-        let t297 = p.l4 * t253 + s2 * t275 + c2 * t276;
-        let t298 = -p.l2 * (c1 * (-2.0 * h[3] * t31 + t190) - s1 * (h[3] * t51 + t270));
-        let t299 = s1 * (t38 - h[10] * t5 + t271 - p.l5 * t272) + t291;
-        let t300 = -(c1 * t287 + t299);
-        let t301 = s1 * (t268 - p.l5 * t253) - p.l2 * (c1 * t200 - s1 * t253)
-            + c1 * t295;
-        let t302 = -t301;
-        let t303 = -(s1 * t286 + c1 * (c2 * t237 - s2 * t257 + t285) + t298);
-        let t304 = -(-s1 * (t274 + t281) + c1 * (c2 * t246 + t282) + t292 - p.l2 * t293);
-        let t305 = s1 * (t266 - p.l5 * t267) - p.l2 * (c1 * t214 - s1 * t267)
-            + c1 * (c2 * t249 - s2 * t263 + t294);
-        let t306 = -t305;
+        let t233 = -h[1]
+            * (c3 * (c2 * t89 - h[0] * t106 + s2 * t128) - s3 * (h[0] * t129 + t162));
+        let t234 = h[4] * t129 + t209;
+        let t235 = h[6] * t62 + 2.0 * h[4] * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
+            - h[0] * t184 - s3 * t193;
+        let t236 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t193;
+        let t237 = -t41 + t66 * t104 + t39 * t123 + t211;
+        let t238 = h[4] * t130 + t212;
+        let t239 = 2.0 * h[4] * t7 - s2 * t57 + h[6] * t67 + c3 * t165 - s3 * t166
+            - h[0] * t167;
+        let t240 = -t237;
+        let t241 = h[4] * t137 + t216;
+        let t242 = -h[1]
+            * (c3 * (-h[0] * t110 + s2 * t114 + c2 * t140) - s3 * (h[0] * t137 + t172));
+        let t243 = -h[1]
+            * (-s3 * (h[0] * t115 + t174) + c3 * (-2.0 * h[0] * t98 + t161));
+        let t244 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
+            - 2.0 * t46 * t135 - t1 * t188 + t0 * t196;
+        let t245 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t196;
+        let t246 = t229 + t230;
+        let t247 = h[2] * t105 + t104 * t123 + h[0] * t192
+            - h[1] * (-s3 * t181 + c3 * t182);
+        let t248 = -h[2] * t13 + t90 * t104 + t60 * t123 + t233;
+        let t249 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t195
+            - s2 * t215;
+        let t250 = p.l4 * t187 + s2 * t195 + c2 * t215;
+        let t251 = -t248;
+        let t252 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t198
+            + c3 * t199;
+        let t253 = h[2] * t49 + t104 * t113 + t96 * t123 + t242;
+        let t254 = -t86 + h[6] * t141 - s3 * t190 - h[0] * t202 + c3 * t221;
+        let t255 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t221;
+        let t256 = t116 * t123 + t104 * t143 + t243;
+        let t257 = t118 * t123 + t104 * t136 - h[1] * (-c3 * t181 - s3 * t182);
+        let t258 = -t253;
+        let t259 = -t256;
+        let t260 = -t257;
+        let t261 = -t54 * t57 + h[6] * t119 - h[4] * t126 - h[0] * t191 + t225 + t231;
+        let t262 = t86 - t32 * t85 + t226 + t232;
+        let t263 = -h[5] * t13 + t35 * t54 - t1 * t85 + h[4] * t162 + h[0] * t209 + t248;
+        let t264 = c2 * t210 - s2 * t234;
+        let t265 = -t37 + t17 * t54 - 2.0 * h[4] * t65 + s2 * t85 + t237 + h[0] * t212;
+        let t266 = c2 * t213 - s2 * t238;
+        let t267 = c2 * t217 - s2 * t241;
+        let t268 = -(t44 * t57 - t37 * t54) + h[6] * t111 - h[4] * t139 - h[0] * t197
+            + c3 * t198 - s3 * t199;
+        let t269 = h[5] * t49 - t54 * t73 + t44 * t85 + h[4] * t172 + h[0] * t216 + t253;
+        let t270 = c2 * t201 - t228 - (t227 + s2 * t219);
+        let t271 = t53 * t85 + t54 * t99 + h[4] * t174 + h[0] * t200 + t256;
+        let t272 = h[0] * t222 + t257;
+        let t273 = -s2 * t261;
+        let t274 = c2 * t262;
+        let t275 = -h[0] * t203 - t226 + c3 * t224 - (s3 * t176 + t232);
+        let t276 = c3 * t176 + t225 + s3 * t224 + t231;
+        let t277 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t249;
+        let t278 = -2.0 * h[7] * t2 - t4 * t11 + h[10] * t14 + s1 * t56 + p.l5 * t194
+            - s2 * t235 + c2 * t236 - p.l4 * (s2 * t210 + c2 * t234);
+        let t279 = 2.0 * t10 + h[8] * t4 + t42 + p.l5 * t186 + c2 * t214 - s2 * t239
+            - p.l4 * (s2 * t213 + c2 * t238);
+        let t280 = t4 * t12 + c1 * t10 - h[9] * t13 + s1 * t33 + c2 * t235 + s2 * t236
+            + p.l4 * t264;
+        let t281 = s2 * t214 + c2 * t239 + p.l4 * t266;
+        let t282 = c1
+            * (qdd[1] * h[9] + qd[1] * t33 - t83 + h[5] * t77 + t54 * t85 + h[4] * t161
+                + t247 - p.l5 * t246);
+        let t283 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t263 - p.l5 * t264);
+        let t284 = -p.l2 * (c1 * (-2.0 * qd[1] * h[7] + t186) - s1 * t266);
+        let t285 = -t4 * t10 + t5 * t33 - t4 * t42 + h[9] * t49 + h[7] * t72 + s2 * t252
+            + p.l4 * t267 + c2 * t268;
+        let t286 = -t4 * t45 + h[10] * t70 + t83 + p.l5 * t218 + c2 * t252
+            - p.l4 * (s2 * t217 + c2 * t241) - s2 * t268;
+        let t287 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t269 - p.l5 * t267);
+        let t288 = -p.l2 * (c1 * (-2.0 * h[7] * t36 + t194) - s1 * (h[7] * t59 + t264));
+        let t289 = s1
+            * (qd[1] * t10 - h[7] * t23 + h[10] * t49 + t84 + p.l5 * t206
+                - p.l4 * (t227 + t228) + t273 + t274);
+        let t290 = -s1 * (-h[7] * t51 + t206) + c1 * (2.0 * h[7] * t30 + t218)
+            - (c1 * (h[7] * t52 + t246) + s1 * (h[7] * t71 + t267));
+        let t291 = c2 * t254 + s2 * t255 + p.l4 * t270 + t273 + t274;
+        let t292 = p.l5 * t220 + c2 * t255 - s2 * t262
+            - p.l4 * (s2 * t201 + t229 + c2 * t219 + t230) - (s2 * t254 + c2 * t261);
+        let t293 = t46 * t203 + t95 * t223 + t94 * t222 - s1 * t272 - t1 * t276
+            + t0 * t275;
+        let t294 = -t21 * t222 + t22 * t223 + c2 * t275 + s2 * t276;
+        let t295 = -(t283 + c1 * t278 + t288);
+        let t296 = s1 * (t33 - h[8] * t5 + t265 - p.l5 * t266) + c1 * t279 + t284;
+        let t297 = -t296;
+        let t298 = t18 * t220 - t19 * t270 - s1 * (t271 - p.l5 * t270) - c1 * t292;
+        let t299 = -(t282 + t287 - t289 + c1 * t286 - p.l2 * t290);
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t304;
-                m[(0, 2)] = t306;
-                m[(0, 3)] = t302;
-                m[(1, 1)] = t290;
-                m[(1, 2)] = t296;
-                m[(1, 3)] = t297;
-                m[(2, 1)] = t264;
-                m[(2, 2)] = t266;
-                m[(2, 3)] = t268;
-                m[(3, 1)] = t254;
-                m[(3, 2)] = t255;
-                m[(3, 3)] = t256;
+                m[(0, 1)] = t299;
+                m[(0, 2)] = t298;
+                m[(0, 3)] = t293;
+                m[(1, 1)] = t285;
+                m[(1, 2)] = t291;
+                m[(1, 3)] = t294;
+                m[(2, 1)] = t269;
+                m[(2, 2)] = t271;
+                m[(2, 3)] = t272;
+                m[(3, 1)] = t258;
+                m[(3, 2)] = t259;
+                m[(3, 3)] = t260;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t303;
-                m[(0, 1)] = t300;
-                m[(0, 2)] = t278;
-                m[(0, 3)] = t280;
-                m[(1, 0)] = t288;
-                m[(1, 1)] = t289;
-                m[(1, 2)] = t260;
-                m[(1, 3)] = t242;
-                m[(2, 0)] = t269;
-                m[(2, 1)] = t271;
-                m[(2, 2)] = t159;
-                m[(2, 3)] = t145;
-                m[(3, 0)] = t261;
-                m[(3, 1)] = t243;
-                m[(3, 2)] = t81;
+                m[(0, 0)] = t295;
+                m[(0, 1)] = t297;
+                m[(0, 2)] = t277;
+                m[(0, 3)] = t244;
+                m[(1, 0)] = t280;
+                m[(1, 1)] = t281;
+                m[(1, 2)] = t250;
+                m[(1, 3)] = t245;
+                m[(2, 0)] = t263;
+                m[(2, 1)] = t265;
+                m[(2, 2)] = t168;
+                m[(2, 3)] = t152;
+                m[(3, 0)] = t251;
+                m[(3, 1)] = t240;
+                m[(3, 2)] = t93;
                 m
             },
         }
@@ -8636,7 +8703,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 503 additions, 742 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 499 additions, 739 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -8670,33 +8737,39 @@ pub fn inverse_dynamics_derivatives(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = -u6;
-        let u12 = p.l4 * p.l5;
-        let u13 = p.l6 * p.l6;
-        let u14 = p.l6 + 0.5 * p.l7;
-        let u15 = u1 + u4;
-        let u16 = p.l8 * p.l8;
-        let u17 = p.l8 + 0.5 * p.l9;
-        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
-        let u19 = u5 * u0 * u0;
-        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
-        let u21 = u6 + u8;
-        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
-        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
-            + p.m_motor * (u3 + 0.08333333333333333 * u13)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
-            + p.m_motor * (u3 + 0.08333333333333333 * u16)
-            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u26 = -u25;
-        let u27 = u15 + u26;
-        let u28 = u19 + u24;
-        let u29 = u15 + u25;
-        let u30 = u19 + u24 + u25 - u29;
-        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
-        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
-        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u11 = p.m_conn * (-0.25 * u8 + u10);
+        let u12 = -u6;
+        let u13 = p.m_conn * (u12 + u10);
+        let u14 = p.m_conn * u10;
+        let u15 = p.l4 * p.l5;
+        let u16 = p.l6 * p.l6;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
+        let u18 = p.l6 + 0.5 * p.l7;
+        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u20 = p.m_conn * u18 * u18;
+        let u21 = u19 + u20 + u17;
+        let u22 = u1 + u4;
+        let u23 = p.l8 * p.l8;
+        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
+        let u25 = p.l8 + 0.5 * p.l9;
+        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u27 = p.m_conn * u25 * u25;
+        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
+        let u29 = u26 + u27 + u24;
+        let u30 = u22 - u29;
+        let u31 = u5 * u0 * u0;
+        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
+        let u33 = u31 + u21;
+        let u34 = u22 + u29;
+        let u35 = u31 + u21 + u29 - u34;
+        let u36 = u6 + u8;
+        let u37 = 2.0 * u5 * (-u8 + u36);
+        let u38 = 2.0 * u5 * (u12 + u36);
+        let u39 = 2.0 * u5 * u36;
+        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u41 = u4 + u37 + u7 + u11 + u34;
+        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
+        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = qd[0] * p.l2;
@@ -8707,363 +8780,355 @@ pub fn inverse_dynamics_derivatives(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * u23;
-        let t11 = 9.81 * c1;
-        let t12 = s1 * u23;
+        let t10 = qd[1] * u42;
+        let t11 = s1 * u42;
+        let t12 = c1 * u43;
         let t13 = qd[1] * c1;
         let t14 = qd[1] * s1;
-        let t15 = c1 * u33;
-        let t16 = s1 * u28;
-        let t17 = s1 * u25;
-        let t18 = c2 * u30;
-        let t19 = p.l2 * qd[0] * qd[0];
-        let t20 = qd[1] * t5;
-        let t21 = -t20;
-        let t22 = qd[1] * t4;
-        let t23 = -t22;
-        let t24 = t4 * t4;
-        let t25 = t5 * t5;
-        let t26 = t4 * t5;
-        let t27 = c2 * t5;
-        let t28 = qd[2] - t4;
-        let t29 = c1 * t3;
-        let t30 = -s1 * t3;
-        let t31 = c1 * t5;
-        let t32 = p.l4 * t4;
-        let t33 = -c2 * s3 + s2 * c3;
-        let t34 = c2 * c3 + s2 * s3;
-        let t35 = s2 * t4;
-        let t36 = c2 * t4;
-        let t37 = u23 * t5;
-        let t38 = u33 * t5;
-        let t39 = u30 * t0;
-        let t40 = u28 * t5;
-        let t41 = u25 * t5;
-        let t42 = u33 * t4;
-        let t43 = -t6 + t21;
-        let t44 = -qdd[0] * c1 + t22;
-        let t45 = -t44;
-        let t46 = qd[1] * qd[1] + t25;
-        let t47 = qdd[1] + t26;
-        let t48 = qd[1] * c2 + s2 * t5;
-        let t49 = t8 - t27;
-        let t50 = -qd[3] + t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = -s3 * t0 - c3 * t1;
-        let t53 = c3 * t0 - s3 * t1;
-        let t54 = qd[2] * t1 - s2 * t14;
-        let t55 = p.l4 * t31;
-        let t56 = qd[2] * t0 + c2 * t14;
-        let t57 = c2 * t32;
-        let t58 = -qd[2] * s2 - t35;
-        let t59 = qd[2] * c2 + t36;
-        let t60 = u18 * c3 * u0 * t28;
-        let t61 = qd[1] * u31 - u23 * t4;
-        let t62 = u28 * t28;
-        let t63 = u27 * t34;
-        let t64 = t6 + t20;
-        let t65 = u30 * t35;
-        let t66 = t25 - t24;
-        let t67 = -9.81 * s1 - t29;
-        let t68 = -t8 + t27;
-        let t69 = c2 * t44;
-        let t70 = qd[2] * t48;
-        let t71 = qdd[2] + t43;
-        let t72 = t48 * t48;
-        let t73 = c3 * t48;
-        let t74 = s3 * t49;
-        let t75 = s3 * t48;
-        let t76 = c3 * t49;
-        let t77 = u18 * t50;
-        let t78 = p.l4 * t51;
-        let t79 = c2 * t48;
-        let t80 = s2 * t28 - t58;
-        let t81 = -2.0 * t60;
-        let t82 = t5 * t61;
-        let t83 = t4 * t61;
-        let t84 = u30 * t48;
-        let t85 = t48 * t62;
-        let t86 = u25 * t50;
-        let t87 = u27 * t53;
-        let t88 = -c3 * t35 + s3 * t36;
-        let t89 = s3 * t35 + c3 * t36;
-        let t90 = u30 * t68;
-        let t91 = t48 * t68;
-        let t92 = qdd[1] * c2 - s2 * t44;
-        let t93 = t71 + t48 * t49;
-        let t94 = t28 * t28 + t72;
-        let t95 = t73 + t74;
-        let t96 = -t75 + t76;
-        let t97 = -qdd[3] + t71;
-        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
-        let t99 = -t1 * t28 - t54 - s1 * t49;
-        let t100 = c3 * t77;
-        let t101 = s3 * t77;
-        let t102 = u27 * t88;
-        let t103 = -qd[2] * t36 - s2 * t64;
-        let t104 = -qd[2] * t35 + c2 * t64;
-        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
-        let t106 = p.l4 * (t21 - t64);
-        let t107 = t75 + c3 * t68;
-        let t108 = t73 - s3 * t68;
-        let t109 = t72 + t49 * t68;
-        let t110 = -t74 - t73;
-        let t111 = -qd[2] * t49 + t92;
-        let t112 = t9 + t69 + t70;
-        let t113 = qd[3] * t96;
-        let t114 = t96 * t96;
-        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
-        let t116 = -t13 + t0 * t49 - t1 * t48;
-        let t117 = -t5 + c2 * t49 + s2 * t48;
-        let t118 = u18 * t33 * t96;
-        let t119 = u0 * t100;
-        let t120 = s2 * t100;
-        let t121 = u18 * t95;
-        let t122 = c2 * t100;
-        let t123 = u27 * t95;
-        let t124 = t86 * t96;
-        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
-        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
-        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
-        let t128 = u25 * t96;
-        let t129 = u25 * t95;
-        let t130 = u27 * t96;
-        let t131 = t28 * t36 - t5 * t49 - t103;
-        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
-        let t133 = t44 - t35 * t49 + t36 * t48;
-        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
-        let t135 = u27 * t107;
-        let t136 = -t9 - t69 - t70;
-        let t137 = qd[2] * t68 + t92;
-        let t138 = t28 * t49 - t111;
-        let t139 = c3 * t111;
-        let t140 = s3 * t112;
-        let t141 = -s2 * t115;
-        let t142 = c2 * t115;
-        let t143 = -2.0 * u20 * t28 - 2.0 * t101;
-        let t144 = u0 * t121;
-        let t145 = 2.0 * t119;
-        let t146 = c2 * t125;
+        let t15 = s1 * u33;
+        let t16 = s1 * u29;
+        let t17 = c2 * u35;
+        let t18 = p.l2 * c1;
+        let t19 = p.l2 * s1;
+        let t20 = c1 * p.l4;
+        let t21 = p.l4 * s2;
+        let t22 = p.l4 * c2;
+        let t23 = p.l2 * qd[0] * qd[0];
+        let t24 = qd[1] * t5;
+        let t25 = -t24;
+        let t26 = qd[1] * t4;
+        let t27 = -t26;
+        let t28 = t4 * t4;
+        let t29 = t5 * t5;
+        let t30 = t4 * t5;
+        let t31 = c2 * t5;
+        let t32 = qd[2] - t4;
+        let t33 = u43 * t5;
+        let t34 = c1 * t3;
+        let t35 = u35 * t0;
+        let t36 = c1 * t5;
+        let t37 = u33 * t5;
+        let t38 = p.l4 * t4;
+        let t39 = -c2 * s3 + s2 * c3;
+        let t40 = c2 * c3 + s2 * s3;
+        let t41 = u29 * t5;
+        let t42 = u43 * t4;
+        let t43 = s2 * t4;
+        let t44 = c2 * t4;
+        let t45 = u42 * t5;
+        let t46 = t18 - c1 * p.l5;
+        let t47 = -t19 + s1 * p.l5;
+        let t48 = -t6 + t25;
+        let t49 = -qdd[0] * c1 + t26;
+        let t50 = -t49;
+        let t51 = qd[1] * qd[1] + t29;
+        let t52 = qdd[1] + t30;
+        let t53 = qd[1] * c2 + s2 * t5;
+        let t54 = t8 - t31;
+        let t55 = -qd[3] + t32;
+        let t56 = qd[1] * u41 - u42 * t4;
+        let t57 = u33 * t32;
+        let t58 = 9.81 * c1 - s1 * t3;
+        let t59 = s1 * t5 + c1 * t4;
+        let t60 = -s3 * t0 - c3 * t1;
+        let t61 = c3 * t0 - s3 * t1;
+        let t62 = qd[2] * t1 - s2 * t14;
+        let t63 = p.l4 * t36;
+        let t64 = qd[2] * t0 + c2 * t14;
+        let t65 = c2 * t38;
+        let t66 = u30 * t40;
+        let t67 = -qd[2] * s2 - t43;
+        let t68 = qd[2] * c2 + t44;
+        let t69 = u28 * c3 * u0 * t32;
+        let t70 = t6 + t24;
+        let t71 = t29 - t28;
+        let t72 = -9.81 * s1 - t34;
+        let t73 = u35 * t43;
+        let t74 = -t8 + t31;
+        let t75 = c2 * t49;
+        let t76 = qd[2] * t53;
+        let t77 = qdd[2] + t48;
+        let t78 = t53 * t53;
+        let t79 = c3 * t53;
+        let t80 = s3 * t54;
+        let t81 = s3 * t53;
+        let t82 = c3 * t54;
+        let t83 = t5 * t56;
+        let t84 = t4 * t56;
+        let t85 = u35 * t53;
+        let t86 = t53 * t57;
+        let t87 = u28 * t55;
+        let t88 = u29 * t55;
+        let t89 = p.l4 * t59;
+        let t90 = u30 * t61;
+        let t91 = c2 * t53;
+        let t92 = s2 * t32 - t67;
+        let t93 = -2.0 * t69;
+        let t94 = c2 * t20 - s2 * t47;
+        let t95 = s2 * t20 + c2 * t47;
+        let t96 = s3 * t43 + c3 * t44;
+        let t97 = -c3 * t43 + s3 * t44;
+        let t98 = t53 * t74;
+        let t99 = u35 * t74;
+        let t100 = qdd[1] * c2 - s2 * t49;
+        let t101 = t77 + t53 * t54;
+        let t102 = t32 * t32 + t78;
+        let t103 = t79 + t80;
+        let t104 = -t81 + t82;
+        let t105 = -qdd[3] + t77;
+        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
+        let t107 = -t1 * t32 - t62 - s1 * t54;
+        let t108 = c3 * t87;
+        let t109 = s3 * t87;
+        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
+        let t111 = -qd[2] * t44 - s2 * t70;
+        let t112 = -qd[2] * t43 + c2 * t70;
+        let t113 = u30 * t97;
+        let t114 = p.l4 * (t25 - t70);
+        let t115 = t78 + t54 * t74;
+        let t116 = t79 - s3 * t74;
+        let t117 = t81 + c3 * t74;
+        let t118 = -t80 - t79;
+        let t119 = -qd[2] * t54 + t100;
+        let t120 = t9 + t75 + t76;
+        let t121 = qd[3] * t104;
+        let t122 = t104 * t104;
+        let t123 = u30 * t103;
+        let t124 = t88 * t104;
+        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
+        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
+        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
+        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t129 = -t13 + t0 * t54 - t1 * t53;
+        let t130 = -t5 + c2 * t54 + s2 * t53;
+        let t131 = u28 * t39 * t104;
+        let t132 = u0 * t108;
+        let t133 = u29 * t104;
+        let t134 = u29 * t103;
+        let t135 = u28 * t103;
+        let t136 = u30 * t104;
+        let t137 = t49 - t43 * t54 + t44 * t53;
+        let t138 = t32 * t44 - t5 * t54 - t111;
+        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
+        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
+        let t141 = -t9 - t75 - t76;
+        let t142 = qd[2] * t74 + t100;
+        let t143 = u30 * t117;
+        let t144 = t32 * t54 - t119;
+        let t145 = c3 * t119;
+        let t146 = s3 * t120;
         let t147 = s2 * t125;
-        let t148 = -t128 + u27 * (t75 - t76);
-        let t149 = t128 + t130;
-        let t150 = t123 - t129;
-        let t151 = t28 * t48 - t136;
-        let t152 = u18 * t96 * t108;
-        let t153 = u18 * t96 * t110;
-        let t154 = -s3 * t111 + c3 * t112;
-        let t155 = u18 * (t50 * t50 + t114);
-        let t156 = u18 * (-t97 + t95 * t96);
-        let t157 = u18 * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
-        let t158 = u18 * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
-        let t159 = 2.0 * t60 - 2.0 * t119;
-        let t160 = 2.0 * u20 * t49 + 2.0 * t121;
-        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
-        let t162 = t141 + t146;
-        let t163 = -s2 * t78 + c2 * t127;
-        let t164 = -t50 * t63 + t34 * t86 + u18 * (-2.0 * t7 + u0 * t80);
-        let t165 = 2.0 * u18 * u0 * t49 + t129 - t123;
-        let t166 = u18 * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
-        let t167 = c2 * t106 - s2 * t134;
-        let t168 = u18 * (t96 * t107 + t95 * t108);
-        let t169 = -t142 - t147;
-        let t170 = t124 - t50 * t130;
-        let t171 = u18 * (t114 + t95 * t110);
-        let t172 = -(t52 * t86 - t17 * t96) + u27 * (qd[3] * t52 + c3 * t54 + s3 * t56);
-        let t173 = -t33 * t86 + u27 * (qd[3] * t33 + c3 * t58 + s3 * t59);
-        let t174 = c3 * t155;
-        let t175 = -s3 * t156;
-        let t176 = -s3 * t155;
-        let t177 = c3 * t156;
-        let t178 = u18 * (t13 + t53 * t96 + t52 * t95);
-        let t179 = u18 * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
-        let t180 = u18 * (t5 + t34 * t96 + t33 * t95);
-        let t181 = u20 * t80 + t158;
-        let t182 = 2.0 * t120 + c2 * t143;
-        let t183 = u0 * t93 + t162;
-        let t184 = -u0 * t94 + t142 + t147;
-        let t185 = s3 * t149 + c3 * t150;
-        let t186 = u18 * (t45 + t88 * t96 + t89 * t95);
-        let t187 = t86 * t107 - t50 * t135 + u18 * u0 * t151;
-        let t188 = p.b_joint + t159;
-        let t189 = u18 * (-qd[3] * t95 + t50 * t95 + t154);
-        let t190 = -t174 + t175;
-        let t191 = u20 * t99 + t179;
-        let t192 = t53 * t86 - t17 * t95 + u18 * (-2.0 * t55 + u0 * t99)
-            - (t50 * t87 - s1 * t123);
-        let t193 = u28 * t48 - t84 + s3 * t148 + c3 * t165;
-        let t194 = -s3 * t150 + 2.0 * t144 + c3 * t149;
-        let t195 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
-            + u18 * (t132 + u0 * t131);
-        let t196 = -(t86 * t89 - t41 * t96)
-            + u27 * (qd[3] * t89 + c3 * t103 + s3 * t104);
-        let t197 = u18 * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
-        let t198 = u18 * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
-        let t199 = -2.0 * c3 * t152 - s3 * t168;
-        let t200 = -2.0 * u20 * t91 - 2.0 * s3 * t152 + c3 * t168;
-        let t201 = u18 * (t50 * t96 - t113 - t139 - t140);
-        let t202 = u20 * t93 + t190;
-        let t203 = u20 * t138 + t189;
-        let t204 = -c3 * t157 - s3 * t178;
-        let t205 = -u18
-            * (c3 * (-2.0 * s2 * t32 - 2.0 * u0 * t79) - s3 * (-2.0 * t57 + u0 * t117));
-        let t206 = -2.0 * c3 * t118 - s3 * t180;
-        let t207 = -t124 + u27 * (t113 + t139 + t140);
-        let t208 = -u20 * t94 + t177 + t176;
-        let t209 = t86 * t95 - t50 * t123 + u18 * (t126 + u0 * t138);
-        let t210 = -c3 * t166 - s3 * t186;
-        let t211 = -u20 * t105 - s3 * t166 + c3 * t186;
-        let t212 = u20 * t131 + t197;
-        let t213 = -t86 * t108 + u27 * (qd[3] * t108 + c3 * t136 + s3 * t137);
-        let t214 = u20 * t109 + t199;
-        let t215 = u20 * t151 + t198;
-        let t216 = -t86 * t110 + u27 * (qd[3] * t110 + t154);
-        let t217 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
-        let t218 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
-        let t219 = 2.0 * u20 * t55 + u30 * t54 - (-t1 * t62 - t16 * t49) - u0 * t179;
-        let t220 = -u20 * t98 - s3 * t157 + c3 * t178;
-        let t221 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
-        let t222 = -2.0 * u20 * t79 - 2.0 * s3 * t118 + c3 * t180;
-        let t223 = -u28 * t49 - u30 * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
-        let t224 = c2 * t202;
-        let t225 = -s2 * t202;
-        let t226 = u20 * t116 + t204;
-        let t227 = u20 * t117 + t206;
-        let t228 = c3 * t207;
-        let t229 = s3 * t207;
-        let t230 = s2 * t208;
+        let t148 = c2 * t127;
+        let t149 = -2.0 * u32 * t32 - 2.0 * t109;
+        let t150 = -t133 + u30 * (t81 - t82);
+        let t151 = u0 * t135;
+        let t152 = 2.0 * t132;
+        let t153 = t133 + t136;
+        let t154 = t123 - t134;
+        let t155 = u28 * t104 * t116;
+        let t156 = t32 * t53 - t141;
+        let t157 = u28 * t104 * t118;
+        let t158 = -s3 * t119 + c3 * t120;
+        let t159 = u28 * (t55 * t55 + t122);
+        let t160 = u28 * (-t105 + t103 * t104);
+        let t161 = c2 * t125 - s2 * t127;
+        let t162 = -s2 * t89 + c2 * t128;
+        let t163 = u28 * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
+        let t164 = -(t60 * t88 - t16 * t104) + u30 * (qd[3] * t60 + c3 * t62 + s3 * t64);
+        let t165 = -t39 * t88 + u30 * (qd[3] * t39 + c3 * t67 + s3 * t68);
+        let t166 = -t55 * t66 + t40 * t88 + u28 * (-2.0 * t7 + u0 * t92);
+        let t167 = u28 * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
+        let t168 = 2.0 * t69 - 2.0 * t132;
+        let t169 = 2.0 * u28 * u0 * t54 + t134 - t123;
+        let t170 = 2.0 * u32 * t54 + 2.0 * t135;
+        let t171 = u28 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = c2 * t114 - s2 * t140;
+        let t173 = u28 * (t104 * t117 + t103 * t116);
+        let t174 = -t147 - t148;
+        let t175 = u28 * (t122 + t103 * t118);
+        let t176 = t124 - t55 * t136;
+        let t177 = c3 * t159;
+        let t178 = -s3 * t160;
+        let t179 = -s3 * t159;
+        let t180 = c3 * t160;
+        let t181 = u0 * t101 + t161;
+        let t182 = -u0 * t102 + t147 + t148;
+        let t183 = u28 * (t13 + t61 * t104 + t60 * t103);
+        let t184 = u28 * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
+        let t185 = u28 * (t5 + t40 * t104 + t39 * t103);
+        let t186 = u32 * t92 + t167;
+        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t188 = s3 * t153 + c3 * t154;
+        let t189 = u28 * (t50 + t97 * t104 + t96 * t103);
+        let t190 = t88 * t117 - t55 * t143 + u28 * u0 * t156;
+        let t191 = p.b_joint + t168;
+        let t192 = u28 * (-qd[3] * t103 + t55 * t103 + t158);
+        let t193 = -t177 + t178;
+        let t194 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
+            + u28 * (-2.0 * t63 + u0 * t107);
+        let t195 = u32 * t107 + t184;
+        let t196 = u33 * t53 - t85 + s3 * t150 + c3 * t169;
+        let t197 = 2.0 * t151 + c3 * t153 - s3 * t154;
+        let t198 = u28 * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
+        let t199 = -(t88 * t96 - t41 * t104)
+            + u30 * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t200 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
+            + u28 * (t139 + u0 * t138);
+        let t201 = -2.0 * c3 * t155 - s3 * t173;
+        let t202 = -2.0 * u32 * t98 - 2.0 * s3 * t155 + c3 * t173;
+        let t203 = u28 * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
+        let t204 = u28 * (t55 * t104 - t121 - t145 - t146);
+        let t205 = -t124 + u30 * (t121 + t145 + t146);
+        let t206 = u32 * t101 + t193;
+        let t207 = u32 * t144 + t192;
+        let t208 = -u32 * t102 + t179 + t180;
+        let t209 = t88 * t103 - t55 * t123 + u28 * (t126 + u0 * t144);
+        let t210 = -c3 * t163 - s3 * t183;
+        let t211 = -u32 * t106 - s3 * t163 + c3 * t183;
+        let t212 = -u28
+            * (c3 * (-2.0 * s2 * t38 - 2.0 * u0 * t91) - s3 * (-2.0 * t65 + u0 * t130));
+        let t213 = -2.0 * c3 * t131 - s3 * t185;
+        let t214 = -2.0 * u32 * t91 - 2.0 * s3 * t131 + c3 * t185;
+        let t215 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
+        let t216 = -u33 * t54 - u35 * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
+        let t217 = -c3 * t171 - s3 * t189;
+        let t218 = -u32 * t110 - s3 * t171 + c3 * t189;
+        let t219 = u32 * t138 + t198;
+        let t220 = u32 * t115 + t201;
+        let t221 = u32 * t156 + t203;
+        let t222 = -t88 * t116 + u30 * (qd[3] * t116 + c3 * t141 + s3 * t142);
+        let t223 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
+        let t224 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
+        let t225 = -t88 * t118 + u30 * (qd[3] * t118 + t158);
+        let t226 = c3 * t205;
+        let t227 = s3 * t205;
+        let t228 = c2 * t206;
+        let t229 = s2 * t208;
+        let t230 = -s2 * t206;
         let t231 = c2 * t208;
         let t232 = -s3 * t209;
         let t233 = c3 * t209;
-        let t234 = -(t36 * t62 - t40 * t49) + u30 * t103 - u20 * t132 - u0 * t197;
-        let t235 = u20 * t133 + t210;
-        let t236 = u18
-            * (c3 * (-u0 * t105 + s2 * t106 + c2 * t134) - s3 * (u0 * t133 + t167));
-        let t237 = u18
-            * (-s3 * (u0 * t109 + t169) + c3 * (-2.0 * u0 * t91 + t141 + t146));
-        let t238 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t192;
-        let t239 = u18
-            * (c3 * (c2 * t78 - u0 * t98 + s2 * t127) - s3 * (u0 * t116 + t163));
-        let t240 = 2.0 * u20 * t7 - s2 * t62 + u30 * t58 - s3 * t164 + c3 * t173
-            - u0 * t158;
-        let t241 = -t41 + t63 * t96 + t33 * t123 + t205;
-        let t242 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
-            - s2 * t194;
-        let t243 = p.l4 * t161 + s2 * t185 + c2 * t194;
-        let t244 = -t241;
-        let t245 = t225 + t231;
-        let t246 = u28 * t71 + t49 * t84 + u25 * t97 + t96 * t123 + u20 * t162
-            + u0 * t190 - u18 * (-s3 * t183 + c3 * t184);
-        let t247 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t195
-            + s3 * t196;
-        let t248 = -s3 * t195 + c3 * t196 + t234;
-        let t249 = u25 * t44 + t96 * t102 + t89 * t123 - t236;
-        let t250 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t213;
-        let t251 = -t85 + u30 * t136 - s3 * t187 - u0 * t198 + c3 * t213;
-        let t252 = t108 * t123 + t96 * t135 - t237;
-        let t253 = t110 * t123 + t96 * t130 - u18 * (-c3 * t183 - s3 * t184);
-        let t254 = -s2 * t217 + c2 * t218;
-        let t255 = -t249;
-        let t256 = -t252;
-        let t257 = -t253;
-        let t258 = c3 * t172 - s3 * t192 + t219;
-        let t259 = -u25 * t13 + t87 * t96 + t52 * t123 - t239;
-        let t260 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t193
-            - s2 * t223;
-        let t261 = p.l4 * t182 + s2 * t193 + c2 * t223;
-        let t262 = -t259;
-        let t263 = -t49 * t62 - u20 * t126 + u30 * t111 - u0 * t189 + t232 + t228;
-        let t264 = t85 - t28 * t84 + t233 + t229;
-        let t265 = u28 * t44 - t49 * t65 + t36 * t84 + u20 * t167 + u0 * t210 + t249;
-        let t266 = c2 * t211 - s2 * t235;
-        let t267 = t48 * t84 + t49 * t90 + u20 * t169 + u0 * t199 + t252;
-        let t268 = c2 * t200 - t230 - (t224 + s2 * t214);
-        let t269 = u0 * t217 + t253;
-        let t270 = -u28 * t13 + t39 * t49 - t1 * t84 + u20 * t163 + u0 * t204 + t259;
-        let t271 = c2 * t220 - s2 * t226;
-        let t272 = -t40 - 2.0 * u20 * t57 + t18 * t49 + s2 * t84 + t241 + u0 * t206;
-        let t273 = c2 * t222 - s2 * t227;
-        let t274 = -s2 * t263;
-        let t275 = c2 * t264;
-        let t276 = c3 * t170 + t232 + t228 + s3 * t216;
-        let t277 = -u0 * t201 - t229 + c3 * t216 - (s3 * t170 + t233);
-        let t278 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
-            + c1 * t260;
-        let t279 = -t278;
-        let t280 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
-            + c1 * (c2 * t185 + t242);
-        let t281 = -t280;
-        let t282 = qd[1] * t10 - u22 * t19 + u33 * t44 + t83 + p.l5 * t203
-            - p.l4 * (t224 + t230) + t274;
-        let t283 = -t4 * t37 + u33 * t64 + t82 + p.l5 * t212 - s2 * t248
-            - p.l4 * (s2 * t211 + c2 * t235);
-        let t284 = -qd[1] * t42 - (-t5 * t37 - t83) + t265 - p.l5 * t266;
-        let t285 = -t4 * t10 + t5 * t38 - t4 * t42 + u22 * t67 + u23 * t44 + p.l4 * t266;
-        let t286 = -2.0 * u22 * t2 + u33 * t14 - t4 * t12 + s1 * t61 + p.l5 * t191
-            - p.l4 * (s2 * t220 + c2 * t226);
-        let t287 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t270 - p.l5 * t271;
-        let t288 = t42 + 2.0 * t10 + u31 * t4 + p.l5 * t181 + c2 * t221 - s2 * t240
-            - p.l4 * (s2 * t222 + c2 * t227);
-        let t289 = -u23 * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t238 + c2 * t258
-            + p.l4 * t271;
-        let t290 = p.b_joint + s2 * t221 + c2 * t240 + p.l4 * t273;
-        let t291 = s2 * t247 + c2 * t248 + t285;
-        let t292 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t181) - s1 * t273);
-        let t293 = c1 * (qdd[1] * u23 + qd[1] * t38 - t82 + t246 - p.l5 * t245)
-            + s1 * t284;
-        let t294 = -s1 * (-u22 * t46 + t203) + c1 * (2.0 * u22 * t26 + t212)
-            - (c1 * (u22 * t47 + t245) + s1 * (u22 * t66 + t266));
-        let t295 = p.l5 * t215 - (s2 * t251 + c2 * t263)
-            - p.l4 * (s2 * t200 + t225 + c2 * t214 + t231);
-        let t296 = p.l5 * t201 - p.l4 * (c2 * t217 + s2 * t218) + c2 * t276 - s2 * t277;
-        let t297 = s2 * t250 + c2 * t251 + t275 + t274 + p.l4 * t268;
-        let t298 = p.l4 * t254 + s2 * t276 + c2 * t277;
-        let t299 = -p.l2 * (c1 * (-2.0 * u22 * t31 + t191) - s1 * (u22 * t51 + t271));
-        let t300 = s1 * (t38 - u31 * t5 + t272 - p.l5 * t273) + t292;
-        let t301 = -(c1 * t288 + t300);
-        let t302 = s1 * (t269 - p.l5 * t254) - p.l2 * (c1 * t201 - s1 * t254)
-            + c1 * t296;
-        let t303 = -t302;
-        let t304 = -(s1 * t287 + c1 * (c2 * t238 - s2 * t258 + t286) + t299);
-        let t305 = -(-s1 * (t275 + t282) + c1 * (c2 * t247 + t283) + t293 - p.l2 * t294);
-        let t306 = s1 * (t267 - p.l5 * t268) - p.l2 * (c1 * t215 - s1 * t268)
-            + c1 * (c2 * t250 - s2 * t264 + t295);
-        let t307 = -t306;
-        let t308 = p.b_joint + t304;
+        let t234 = -u28
+            * (c3 * (c2 * t89 - u0 * t106 + s2 * t128) - s3 * (u0 * t129 + t162));
+        let t235 = u32 * t129 + t210;
+        let t236 = u35 * t62 + 2.0 * u32 * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
+            - u0 * t184 - s3 * t194;
+        let t237 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t194;
+        let t238 = -t41 + t66 * t104 + t39 * t123 + t212;
+        let t239 = u32 * t130 + t213;
+        let t240 = 2.0 * u32 * t7 - s2 * t57 + u35 * t67 + c3 * t165 - s3 * t166
+            - u0 * t167;
+        let t241 = -t238;
+        let t242 = u32 * t137 + t217;
+        let t243 = -u28
+            * (c3 * (-u0 * t110 + s2 * t114 + c2 * t140) - s3 * (u0 * t137 + t172));
+        let t244 = -u28 * (-s3 * (u0 * t115 + t174) + c3 * (-2.0 * u0 * t98 + t161));
+        let t245 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
+            - 2.0 * t46 * t135 - t1 * t188 + t0 * t197;
+        let t246 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t197;
+        let t247 = t230 + t231;
+        let t248 = u29 * t105 + t104 * t123 + u0 * t193 - u28 * (-s3 * t181 + c3 * t182);
+        let t249 = -u29 * t13 + t90 * t104 + t60 * t123 + t234;
+        let t250 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t196
+            - s2 * t216;
+        let t251 = p.l4 * t187 + s2 * t196 + c2 * t216;
+        let t252 = -t249;
+        let t253 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t199
+            + c3 * t200;
+        let t254 = u29 * t49 + t104 * t113 + t96 * t123 + t243;
+        let t255 = -t86 + u35 * t141 - s3 * t190 - u0 * t203 + c3 * t222;
+        let t256 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t222;
+        let t257 = t116 * t123 + t104 * t143 + t244;
+        let t258 = t118 * t123 + t104 * t136 - u28 * (-c3 * t181 - s3 * t182);
+        let t259 = -t254;
+        let t260 = -t257;
+        let t261 = -t258;
+        let t262 = -t54 * t57 + u35 * t119 - u32 * t126 - u0 * t192 + t226 + t232;
+        let t263 = t86 - t32 * t85 + t227 + t233;
+        let t264 = -u33 * t13 + t35 * t54 - t1 * t85 + u32 * t162 + u0 * t210 + t249;
+        let t265 = c2 * t211 - s2 * t235;
+        let t266 = -t37 + t17 * t54 - 2.0 * u32 * t65 + s2 * t85 + t238 + u0 * t213;
+        let t267 = c2 * t214 - s2 * t239;
+        let t268 = c2 * t218 - s2 * t242;
+        let t269 = -(t44 * t57 - t37 * t54) + u35 * t111 - u32 * t139 - u0 * t198
+            + c3 * t199 - s3 * t200;
+        let t270 = u33 * t49 - t54 * t73 + t44 * t85 + u32 * t172 + u0 * t217 + t254;
+        let t271 = c2 * t202 - t229 - (t228 + s2 * t220);
+        let t272 = t53 * t85 + t54 * t99 + u32 * t174 + u0 * t201 + t257;
+        let t273 = u0 * t223 + t258;
+        let t274 = -s2 * t262;
+        let t275 = c2 * t263;
+        let t276 = -u0 * t204 - t227 + c3 * t225 - (s3 * t176 + t233);
+        let t277 = c3 * t176 + t226 + s3 * t225 + t232;
+        let t278 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t250;
+        let t279 = -2.0 * u40 * t2 - t4 * t11 + u43 * t14 + s1 * t56 + p.l5 * t195
+            - s2 * t236 + c2 * t237 - p.l4 * (s2 * t211 + c2 * t235);
+        let t280 = 2.0 * t10 + u41 * t4 + t42 + p.l5 * t186 + c2 * t215 - s2 * t240
+            - p.l4 * (s2 * t214 + c2 * t239);
+        let t281 = t4 * t12 + c1 * t10 - u42 * t13 + s1 * t33 + c2 * t236 + s2 * t237
+            + p.l4 * t265;
+        let t282 = c1
+            * (qdd[1] * u42 + qd[1] * t33 - t83 + u33 * t77 + t54 * t85 + u32 * t161
+                + t248 - p.l5 * t247);
+        let t283 = p.b_joint + s2 * t215 + c2 * t240 + p.l4 * t267;
+        let t284 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t264 - p.l5 * t265);
+        let t285 = -p.l2 * (c1 * (-2.0 * qd[1] * u40 + t186) - s1 * t267);
+        let t286 = -t4 * t10 + t5 * t33 - t4 * t42 + u42 * t49 + u40 * t72 + s2 * t253
+            + p.l4 * t268 + c2 * t269;
+        let t287 = -t4 * t45 + u43 * t70 + t83 + p.l5 * t219 + c2 * t253
+            - p.l4 * (s2 * t218 + c2 * t242) - s2 * t269;
+        let t288 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t270 - p.l5 * t268);
+        let t289 = -p.l2 * (c1 * (-2.0 * u40 * t36 + t195) - s1 * (u40 * t59 + t265));
+        let t290 = s1
+            * (qd[1] * t10 - u40 * t23 + u43 * t49 + t84 + p.l5 * t207
+                - p.l4 * (t228 + t229) + t274 + t275);
+        let t291 = -s1 * (-u40 * t51 + t207) + c1 * (2.0 * u40 * t30 + t219)
+            - (c1 * (u40 * t52 + t247) + s1 * (u40 * t71 + t268));
+        let t292 = c2 * t255 + s2 * t256 + p.l4 * t271 + t274 + t275;
+        let t293 = p.l5 * t221 + c2 * t256 - s2 * t263
+            - p.l4 * (s2 * t202 + t230 + c2 * t220 + t231) - (s2 * t255 + c2 * t262);
+        let t294 = t46 * t204 + t95 * t224 + t94 * t223 - s1 * t273 - t1 * t277
+            + t0 * t276;
+        let t295 = -t21 * t223 + t22 * t224 + c2 * t276 + s2 * t277;
+        let t296 = s1 * (t33 - u41 * t5 + t266 - p.l5 * t267) + c1 * t280 + t285;
+        let t297 = -t296;
+        let t298 = t18 * t221 - t19 * t271 - s1 * (t272 - p.l5 * t271) - c1 * t293;
+        let t299 = p.b_joint - (t284 + c1 * t279 + t289);
+        let t300 = -(t282 + t288 - t290 + c1 * t287 - p.l2 * t291);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t305;
-                m[(0, 2)] = t307;
-                m[(0, 3)] = t303;
-                m[(1, 1)] = t291;
-                m[(1, 2)] = t297;
-                m[(1, 3)] = t298;
-                m[(2, 1)] = t265;
-                m[(2, 2)] = t267;
-                m[(2, 3)] = t269;
-                m[(3, 1)] = t255;
-                m[(3, 2)] = t256;
-                m[(3, 3)] = t257;
+                m[(0, 1)] = t300;
+                m[(0, 2)] = t298;
+                m[(0, 3)] = t294;
+                m[(1, 1)] = t286;
+                m[(1, 2)] = t292;
+                m[(1, 3)] = t295;
+                m[(2, 1)] = t270;
+                m[(2, 2)] = t272;
+                m[(2, 3)] = t273;
+                m[(3, 1)] = t259;
+                m[(3, 2)] = t260;
+                m[(3, 3)] = t261;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t308;
-                m[(0, 1)] = t301;
-                m[(0, 2)] = t279;
-                m[(0, 3)] = t281;
-                m[(1, 0)] = t289;
-                m[(1, 1)] = t290;
-                m[(1, 2)] = t261;
-                m[(1, 3)] = t243;
-                m[(2, 0)] = t270;
-                m[(2, 1)] = t272;
-                m[(2, 2)] = t188;
-                m[(2, 3)] = t145;
-                m[(3, 0)] = t262;
-                m[(3, 1)] = t244;
-                m[(3, 2)] = t81;
+                m[(0, 0)] = t299;
+                m[(0, 1)] = t297;
+                m[(0, 2)] = t278;
+                m[(0, 3)] = t245;
+                m[(1, 0)] = t281;
+                m[(1, 1)] = t283;
+                m[(1, 2)] = t251;
+                m[(1, 3)] = t246;
+                m[(2, 0)] = t264;
+                m[(2, 1)] = t266;
+                m[(2, 2)] = t191;
+                m[(2, 3)] = t152;
+                m[(3, 0)] = t252;
+                m[(3, 1)] = t241;
+                m[(3, 2)] = t93;
                 m[(3, 3)] = p.b_joint;
                 m
             },
@@ -9095,7 +9160,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 455 additions, 674 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 451 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -9131,365 +9196,359 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * h[4];
-        let t11 = 9.81 * c1;
-        let t12 = s1 * h[4];
+        let t10 = qd[1] * h[9];
+        let t11 = s1 * h[9];
+        let t12 = c1 * h[10];
         let t13 = qd[1] * c1;
         let t14 = qd[1] * s1;
-        let t15 = c1 * h[11];
-        let t16 = s1 * h[8];
-        let t17 = s1 * h[5];
-        let t18 = c2 * h[9];
-        let t19 = p.l2 * qd[0] * qd[0];
-        let t20 = qd[1] * t5;
-        let t21 = -t20;
-        let t22 = qd[1] * t4;
-        let t23 = -t22;
-        let t24 = t4 * t4;
-        let t25 = t5 * t5;
-        let t26 = t4 * t5;
-        let t27 = c2 * t5;
-        let t28 = qd[2] - t4;
-        let t29 = c1 * t3;
-        let t30 = -s1 * t3;
-        let t31 = c1 * t5;
-        let t32 = p.l4 * t4;
-        let t33 = -c2 * s3 + s2 * c3;
-        let t34 = c2 * c3 + s2 * s3;
-        let t35 = s2 * t4;
-        let t36 = c2 * t4;
-        let t37 = h[4] * t5;
-        let t38 = h[11] * t5;
-        let t39 = h[9] * t0;
-        let t40 = h[8] * t5;
-        let t41 = h[5] * t5;
-        let t42 = h[11] * t4;
-        let t43 = -t6 + t21;
-        let t44 = -qdd[0] * c1 + t22;
-        let t45 = -t44;
-        let t46 = qd[1] * qd[1] + t25;
-        let t47 = qdd[1] + t26;
-        let t48 = qd[1] * c2 + s2 * t5;
-        let t49 = t8 - t27;
-        let t50 = -qd[3] + t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = -s3 * t0 - c3 * t1;
-        let t53 = c3 * t0 - s3 * t1;
-        let t54 = qd[2] * t1 - s2 * t14;
-        let t55 = p.l4 * t31;
-        let t56 = qd[2] * t0 + c2 * t14;
-        let t57 = c2 * t32;
-        let t58 = -qd[2] * s2 - t35;
-        let t59 = qd[2] * c2 + t36;
-        let t60 = h[1] * c3 * h[0] * t28;
-        let t61 = qd[1] * h[10] - h[4] * t4;
-        let t62 = h[8] * t28;
-        let t63 = h[7] * t34;
-        let t64 = t6 + t20;
-        let t65 = h[9] * t35;
-        let t66 = t25 - t24;
-        let t67 = -9.81 * s1 - t29;
-        let t68 = -t8 + t27;
-        let t69 = c2 * t44;
-        let t70 = qd[2] * t48;
-        let t71 = qdd[2] + t43;
-        let t72 = t48 * t48;
-        let t73 = c3 * t48;
-        let t74 = s3 * t49;
-        let t75 = s3 * t48;
-        let t76 = c3 * t49;
-        let t77 = h[1] * t50;
-        let t78 = p.l4 * t51;
-        let t79 = c2 * t48;
-        let t80 = s2 * t28 - t58;
-        let t81 = -2.0 * t60;
-        let t82 = t5 * t61;
-        let t83 = t4 * t61;
-        let t84 = h[9] * t48;
-        let t85 = t48 * t62;
-        let t86 = h[5] * t50;
-        let t87 = h[7] * t53;
-        let t88 = -c3 * t35 + s3 * t36;
-        let t89 = s3 * t35 + c3 * t36;
-        let t90 = h[9] * t68;
-        let t91 = t48 * t68;
-        let t92 = qdd[1] * c2 - s2 * t44;
-        let t93 = t71 + t48 * t49;
-        let t94 = t28 * t28 + t72;
-        let t95 = t73 + t74;
-        let t96 = -t75 + t76;
-        let t97 = -qdd[3] + t71;
-        let t98 = -2.0 * s1 * t28 + 2.0 * t0 * t48;
-        let t99 = -t1 * t28 - t54 - s1 * t49;
-        let t100 = c3 * t77;
-        let t101 = s3 * t77;
-        let t102 = h[7] * t88;
-        let t103 = -qd[2] * t36 - s2 * t64;
-        let t104 = -qd[2] * t35 + c2 * t64;
-        let t105 = -2.0 * t5 * t28 - 2.0 * t35 * t48;
-        let t106 = p.l4 * (t21 - t64);
-        let t107 = t75 + c3 * t68;
-        let t108 = t73 - s3 * t68;
-        let t109 = t72 + t49 * t68;
-        let t110 = -t74 - t73;
-        let t111 = -qd[2] * t49 + t92;
-        let t112 = t9 + t69 + t70;
-        let t113 = qd[3] * t96;
-        let t114 = t96 * t96;
-        let t115 = t11 + t30 + p.l4 * t47 + p.l5 * (t21 - t43);
-        let t116 = -t13 + t0 * t49 - t1 * t48;
-        let t117 = -t5 + c2 * t49 + s2 * t48;
-        let t118 = h[1] * t33 * t96;
-        let t119 = h[0] * t100;
-        let t120 = s2 * t100;
-        let t121 = h[1] * t95;
-        let t122 = c2 * t100;
-        let t123 = h[7] * t95;
-        let t124 = t86 * t96;
-        let t125 = t19 - p.l5 * (t24 + t25) + p.l4 * (t23 + t45);
-        let t126 = 9.81 * s1 + t29 - p.l4 * t46 + p.l5 * (t23 + t44);
-        let t127 = -2.0 * p.l4 * t14 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t31);
-        let t128 = h[5] * t96;
-        let t129 = h[5] * t95;
-        let t130 = h[7] * t96;
-        let t131 = t28 * t36 - t5 * t49 - t103;
-        let t132 = t11 + t30 + 2.0 * p.l4 * t26 + p.l5 * (t21 + t64);
-        let t133 = t44 - t35 * t49 + t36 * t48;
-        let t134 = t67 + p.l4 * t66 + p.l5 * (t22 + t45);
-        let t135 = h[7] * t107;
-        let t136 = -t9 - t69 - t70;
-        let t137 = qd[2] * t68 + t92;
-        let t138 = t28 * t49 - t111;
-        let t139 = c3 * t111;
-        let t140 = s3 * t112;
-        let t141 = -s2 * t115;
-        let t142 = c2 * t115;
-        let t143 = -2.0 * h[2] * t28 - 2.0 * t101;
-        let t144 = h[0] * t121;
-        let t145 = 2.0 * t119;
-        let t146 = c2 * t125;
+        let t15 = s1 * h[5];
+        let t16 = s1 * h[2];
+        let t17 = c2 * h[6];
+        let t18 = p.l2 * c1;
+        let t19 = p.l2 * s1;
+        let t20 = c1 * p.l4;
+        let t21 = p.l4 * s2;
+        let t22 = p.l4 * c2;
+        let t23 = p.l2 * qd[0] * qd[0];
+        let t24 = qd[1] * t5;
+        let t25 = -t24;
+        let t26 = qd[1] * t4;
+        let t27 = -t26;
+        let t28 = t4 * t4;
+        let t29 = t5 * t5;
+        let t30 = t4 * t5;
+        let t31 = c2 * t5;
+        let t32 = qd[2] - t4;
+        let t33 = h[10] * t5;
+        let t34 = c1 * t3;
+        let t35 = h[6] * t0;
+        let t36 = c1 * t5;
+        let t37 = h[5] * t5;
+        let t38 = p.l4 * t4;
+        let t39 = -c2 * s3 + s2 * c3;
+        let t40 = c2 * c3 + s2 * s3;
+        let t41 = h[2] * t5;
+        let t42 = h[10] * t4;
+        let t43 = s2 * t4;
+        let t44 = c2 * t4;
+        let t45 = h[9] * t5;
+        let t46 = t18 - c1 * p.l5;
+        let t47 = -t19 + s1 * p.l5;
+        let t48 = -t6 + t25;
+        let t49 = -qdd[0] * c1 + t26;
+        let t50 = -t49;
+        let t51 = qd[1] * qd[1] + t29;
+        let t52 = qdd[1] + t30;
+        let t53 = qd[1] * c2 + s2 * t5;
+        let t54 = t8 - t31;
+        let t55 = -qd[3] + t32;
+        let t56 = qd[1] * h[8] - h[9] * t4;
+        let t57 = h[5] * t32;
+        let t58 = 9.81 * c1 - s1 * t3;
+        let t59 = s1 * t5 + c1 * t4;
+        let t60 = -s3 * t0 - c3 * t1;
+        let t61 = c3 * t0 - s3 * t1;
+        let t62 = qd[2] * t1 - s2 * t14;
+        let t63 = p.l4 * t36;
+        let t64 = qd[2] * t0 + c2 * t14;
+        let t65 = c2 * t38;
+        let t66 = h[3] * t40;
+        let t67 = -qd[2] * s2 - t43;
+        let t68 = qd[2] * c2 + t44;
+        let t69 = h[1] * c3 * h[0] * t32;
+        let t70 = t6 + t24;
+        let t71 = t29 - t28;
+        let t72 = -9.81 * s1 - t34;
+        let t73 = h[6] * t43;
+        let t74 = -t8 + t31;
+        let t75 = c2 * t49;
+        let t76 = qd[2] * t53;
+        let t77 = qdd[2] + t48;
+        let t78 = t53 * t53;
+        let t79 = c3 * t53;
+        let t80 = s3 * t54;
+        let t81 = s3 * t53;
+        let t82 = c3 * t54;
+        let t83 = t5 * t56;
+        let t84 = t4 * t56;
+        let t85 = h[6] * t53;
+        let t86 = t53 * t57;
+        let t87 = h[1] * t55;
+        let t88 = h[2] * t55;
+        let t89 = p.l4 * t59;
+        let t90 = h[3] * t61;
+        let t91 = c2 * t53;
+        let t92 = s2 * t32 - t67;
+        let t93 = -2.0 * t69;
+        let t94 = c2 * t20 - s2 * t47;
+        let t95 = s2 * t20 + c2 * t47;
+        let t96 = s3 * t43 + c3 * t44;
+        let t97 = -c3 * t43 + s3 * t44;
+        let t98 = t53 * t74;
+        let t99 = h[6] * t74;
+        let t100 = qdd[1] * c2 - s2 * t49;
+        let t101 = t77 + t53 * t54;
+        let t102 = t32 * t32 + t78;
+        let t103 = t79 + t80;
+        let t104 = -t81 + t82;
+        let t105 = -qdd[3] + t77;
+        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
+        let t107 = -t1 * t32 - t62 - s1 * t54;
+        let t108 = c3 * t87;
+        let t109 = s3 * t87;
+        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
+        let t111 = -qd[2] * t44 - s2 * t70;
+        let t112 = -qd[2] * t43 + c2 * t70;
+        let t113 = h[3] * t97;
+        let t114 = p.l4 * (t25 - t70);
+        let t115 = t78 + t54 * t74;
+        let t116 = t79 - s3 * t74;
+        let t117 = t81 + c3 * t74;
+        let t118 = -t80 - t79;
+        let t119 = -qd[2] * t54 + t100;
+        let t120 = t9 + t75 + t76;
+        let t121 = qd[3] * t104;
+        let t122 = t104 * t104;
+        let t123 = h[3] * t103;
+        let t124 = t88 * t104;
+        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
+        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
+        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
+        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t129 = -t13 + t0 * t54 - t1 * t53;
+        let t130 = -t5 + c2 * t54 + s2 * t53;
+        let t131 = h[1] * t39 * t104;
+        let t132 = h[0] * t108;
+        let t133 = h[2] * t104;
+        let t134 = h[2] * t103;
+        let t135 = h[1] * t103;
+        let t136 = h[3] * t104;
+        let t137 = t49 - t43 * t54 + t44 * t53;
+        let t138 = t32 * t44 - t5 * t54 - t111;
+        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
+        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
+        let t141 = -t9 - t75 - t76;
+        let t142 = qd[2] * t74 + t100;
+        let t143 = h[3] * t117;
+        let t144 = t32 * t54 - t119;
+        let t145 = c3 * t119;
+        let t146 = s3 * t120;
         let t147 = s2 * t125;
-        let t148 = -t128 + h[7] * (t75 - t76);
-        let t149 = t128 + t130;
-        let t150 = t123 - t129;
-        let t151 = t28 * t48 - t136;
-        let t152 = h[1] * t96 * t108;
-        let t153 = h[1] * t96 * t110;
-        let t154 = -s3 * t111 + c3 * t112;
-        let t155 = h[1] * (t50 * t50 + t114);
-        let t156 = h[1] * (-t97 + t95 * t96);
-        let t157 = h[1] * (-2.0 * s1 * t50 + 2.0 * t52 * t96);
-        let t158 = h[1] * (-qd[3] * t34 + t34 * t50 - s3 * t58 + c3 * t59);
-        let t159 = 2.0 * t60 - 2.0 * t119;
-        let t160 = 2.0 * h[2] * t49 + 2.0 * t121;
-        let t161 = 2.0 * c2 * t101 - 2.0 * t120;
-        let t162 = t141 + t146;
-        let t163 = -s2 * t78 + c2 * t127;
-        let t164 = -t50 * t63 + t34 * t86 + h[1] * (-2.0 * t7 + h[0] * t80);
-        let t165 = 2.0 * h[1] * h[0] * t49 + t129 - t123;
-        let t166 = h[1] * (-2.0 * t5 * t50 + 2.0 * t89 * t96);
-        let t167 = c2 * t106 - s2 * t134;
-        let t168 = h[1] * (t96 * t107 + t95 * t108);
-        let t169 = -t142 - t147;
-        let t170 = t124 - t50 * t130;
-        let t171 = h[1] * (t114 + t95 * t110);
-        let t172 = -(t52 * t86 - t17 * t96) + h[7] * (qd[3] * t52 + c3 * t54 + s3 * t56);
-        let t173 = -t33 * t86 + h[7] * (qd[3] * t33 + c3 * t58 + s3 * t59);
-        let t174 = c3 * t155;
-        let t175 = -s3 * t156;
-        let t176 = -s3 * t155;
-        let t177 = c3 * t156;
-        let t178 = h[1] * (t13 + t53 * t96 + t52 * t95);
-        let t179 = h[1] * (t50 * t53 - qd[3] * t53 - s3 * t54 + c3 * t56 - s1 * t95);
-        let t180 = h[1] * (t5 + t34 * t96 + t33 * t95);
-        let t181 = h[2] * t80 + t158;
-        let t182 = 2.0 * t120 + c2 * t143;
-        let t183 = h[0] * t93 + t162;
-        let t184 = -h[0] * t94 + t142 + t147;
-        let t185 = s3 * t149 + c3 * t150;
-        let t186 = h[1] * (t45 + t88 * t96 + t89 * t95);
-        let t187 = t86 * t107 - t50 * t135 + h[1] * h[0] * t151;
-        let t188 = p.b_joint + t159;
-        let t189 = h[1] * (-qd[3] * t95 + t50 * t95 + t154);
-        let t190 = -t174 + t175;
-        let t191 = h[2] * t99 + t179;
-        let t192 = t53 * t86 - t17 * t95 + h[1] * (-2.0 * t55 + h[0] * t99)
-            - (t50 * t87 - s1 * t123);
-        let t193 = h[8] * t48 - t84 + s3 * t148 + c3 * t165;
-        let t194 = -s3 * t150 + 2.0 * t144 + c3 * t149;
-        let t195 = t86 * t88 - t41 * t95 - (t50 * t102 - t5 * t123)
-            + h[1] * (t132 + h[0] * t131);
-        let t196 = -(t86 * t89 - t41 * t96)
-            + h[7] * (qd[3] * t89 + c3 * t103 + s3 * t104);
-        let t197 = h[1] * (-qd[3] * t88 + t50 * t88 - s3 * t103 + c3 * t104 - t5 * t95);
-        let t198 = h[1] * (-qd[3] * t107 + t50 * t107 - s3 * t136 + c3 * t137);
-        let t199 = -2.0 * c3 * t152 - s3 * t168;
-        let t200 = -2.0 * h[2] * t91 - 2.0 * s3 * t152 + c3 * t168;
-        let t201 = h[1] * (t50 * t96 - t113 - t139 - t140);
-        let t202 = h[2] * t93 + t190;
-        let t203 = h[2] * t138 + t189;
-        let t204 = -c3 * t157 - s3 * t178;
-        let t205 = -h[1]
-            * (c3 * (-2.0 * s2 * t32 - 2.0 * h[0] * t79)
-                - s3 * (-2.0 * t57 + h[0] * t117));
-        let t206 = -2.0 * c3 * t118 - s3 * t180;
-        let t207 = -t124 + h[7] * (t113 + t139 + t140);
-        let t208 = -h[2] * t94 + t177 + t176;
-        let t209 = t86 * t95 - t50 * t123 + h[1] * (t126 + h[0] * t138);
-        let t210 = -c3 * t166 - s3 * t186;
-        let t211 = -h[2] * t105 - s3 * t166 + c3 * t186;
-        let t212 = h[2] * t131 + t197;
-        let t213 = -t86 * t108 + h[7] * (qd[3] * t108 + c3 * t136 + s3 * t137);
-        let t214 = h[2] * t109 + t199;
-        let t215 = h[2] * t151 + t198;
-        let t216 = -t86 * t110 + h[7] * (qd[3] * t110 + t154);
-        let t217 = -(2.0 * c3 * t153 + t176) - (t177 + s3 * t171);
-        let t218 = t175 + c3 * t171 - (2.0 * s3 * t153 + t174);
-        let t219 = 2.0 * h[2] * t55 + h[9] * t54 - (-t1 * t62 - t16 * t49) - h[0] * t179;
-        let t220 = -h[2] * t98 - s3 * t157 + c3 * t178;
-        let t221 = -t18 * t28 + c2 * t62 + c3 * t164 + s3 * t173;
-        let t222 = -2.0 * h[2] * t79 - 2.0 * s3 * t118 + c3 * t180;
-        let t223 = -h[8] * t49 - h[9] * t49 + c3 * t148 - 2.0 * t144 - s3 * t165;
-        let t224 = c2 * t202;
-        let t225 = -s2 * t202;
-        let t226 = h[2] * t116 + t204;
-        let t227 = h[2] * t117 + t206;
-        let t228 = c3 * t207;
-        let t229 = s3 * t207;
-        let t230 = s2 * t208;
+        let t148 = c2 * t127;
+        let t149 = -2.0 * h[4] * t32 - 2.0 * t109;
+        let t150 = -t133 + h[3] * (t81 - t82);
+        let t151 = h[0] * t135;
+        let t152 = 2.0 * t132;
+        let t153 = t133 + t136;
+        let t154 = t123 - t134;
+        let t155 = h[1] * t104 * t116;
+        let t156 = t32 * t53 - t141;
+        let t157 = h[1] * t104 * t118;
+        let t158 = -s3 * t119 + c3 * t120;
+        let t159 = h[1] * (t55 * t55 + t122);
+        let t160 = h[1] * (-t105 + t103 * t104);
+        let t161 = c2 * t125 - s2 * t127;
+        let t162 = -s2 * t89 + c2 * t128;
+        let t163 = h[1] * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
+        let t164 = -(t60 * t88 - t16 * t104)
+            + h[3] * (qd[3] * t60 + c3 * t62 + s3 * t64);
+        let t165 = -t39 * t88 + h[3] * (qd[3] * t39 + c3 * t67 + s3 * t68);
+        let t166 = -t55 * t66 + t40 * t88 + h[1] * (-2.0 * t7 + h[0] * t92);
+        let t167 = h[1] * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
+        let t168 = 2.0 * t69 - 2.0 * t132;
+        let t169 = 2.0 * h[1] * h[0] * t54 + t134 - t123;
+        let t170 = 2.0 * h[4] * t54 + 2.0 * t135;
+        let t171 = h[1] * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = c2 * t114 - s2 * t140;
+        let t173 = h[1] * (t104 * t117 + t103 * t116);
+        let t174 = -t147 - t148;
+        let t175 = h[1] * (t122 + t103 * t118);
+        let t176 = t124 - t55 * t136;
+        let t177 = c3 * t159;
+        let t178 = -s3 * t160;
+        let t179 = -s3 * t159;
+        let t180 = c3 * t160;
+        let t181 = h[0] * t101 + t161;
+        let t182 = -h[0] * t102 + t147 + t148;
+        let t183 = h[1] * (t13 + t61 * t104 + t60 * t103);
+        let t184 = h[1] * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
+        let t185 = h[1] * (t5 + t40 * t104 + t39 * t103);
+        let t186 = h[4] * t92 + t167;
+        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t188 = s3 * t153 + c3 * t154;
+        let t189 = h[1] * (t50 + t97 * t104 + t96 * t103);
+        let t190 = t88 * t117 - t55 * t143 + h[1] * h[0] * t156;
+        let t191 = p.b_joint + t168;
+        let t192 = h[1] * (-qd[3] * t103 + t55 * t103 + t158);
+        let t193 = -t177 + t178;
+        let t194 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
+            + h[1] * (-2.0 * t63 + h[0] * t107);
+        let t195 = h[4] * t107 + t184;
+        let t196 = h[5] * t53 - t85 + s3 * t150 + c3 * t169;
+        let t197 = 2.0 * t151 + c3 * t153 - s3 * t154;
+        let t198 = h[1] * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
+        let t199 = -(t88 * t96 - t41 * t104)
+            + h[3] * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t200 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
+            + h[1] * (t139 + h[0] * t138);
+        let t201 = -2.0 * c3 * t155 - s3 * t173;
+        let t202 = -2.0 * h[4] * t98 - 2.0 * s3 * t155 + c3 * t173;
+        let t203 = h[1] * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
+        let t204 = h[1] * (t55 * t104 - t121 - t145 - t146);
+        let t205 = -t124 + h[3] * (t121 + t145 + t146);
+        let t206 = h[4] * t101 + t193;
+        let t207 = h[4] * t144 + t192;
+        let t208 = -h[4] * t102 + t179 + t180;
+        let t209 = t88 * t103 - t55 * t123 + h[1] * (t126 + h[0] * t144);
+        let t210 = -c3 * t163 - s3 * t183;
+        let t211 = -h[4] * t106 - s3 * t163 + c3 * t183;
+        let t212 = -h[1]
+            * (c3 * (-2.0 * s2 * t38 - 2.0 * h[0] * t91)
+                - s3 * (-2.0 * t65 + h[0] * t130));
+        let t213 = -2.0 * c3 * t131 - s3 * t185;
+        let t214 = -2.0 * h[4] * t91 - 2.0 * s3 * t131 + c3 * t185;
+        let t215 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
+        let t216 = -h[5] * t54 - h[6] * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
+        let t217 = -c3 * t171 - s3 * t189;
+        let t218 = -h[4] * t110 - s3 * t171 + c3 * t189;
+        let t219 = h[4] * t138 + t198;
+        let t220 = h[4] * t115 + t201;
+        let t221 = h[4] * t156 + t203;
+        let t222 = -t88 * t116 + h[3] * (qd[3] * t116 + c3 * t141 + s3 * t142);
+        let t223 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
+        let t224 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
+        let t225 = -t88 * t118 + h[3] * (qd[3] * t118 + t158);
+        let t226 = c3 * t205;
+        let t227 = s3 * t205;
+        let t228 = c2 * t206;
+        let t229 = s2 * t208;
+        let t230 = -s2 * t206;
         let t231 = c2 * t208;
         let t232 = -s3 * t209;
         let t233 = c3 * t209;
-        let t234 = -(t36 * t62 - t40 * t49) + h[9] * t103 - h[2] * t132 - h[0] * t197;
-        let t235 = h[2] * t133 + t210;
-        let t236 = h[1]
-            * (c3 * (-h[0] * t105 + s2 * t106 + c2 * t134) - s3 * (h[0] * t133 + t167));
-        let t237 = h[1]
-            * (-s3 * (h[0] * t109 + t169) + c3 * (-2.0 * h[0] * t91 + t141 + t146));
-        let t238 = t0 * t62 - t16 * t48 - (t28 * t39 - s1 * t84) + s3 * t172 + c3 * t192;
-        let t239 = h[1]
-            * (c3 * (c2 * t78 - h[0] * t98 + s2 * t127) - s3 * (h[0] * t116 + t163));
-        let t240 = 2.0 * h[2] * t7 - s2 * t62 + h[9] * t58 - s3 * t164 + c3 * t173
-            - h[0] * t158;
-        let t241 = -t41 + t63 * t96 + t33 * t123 + t205;
-        let t242 = -2.0 * p.l5 * t121 - p.l4 * (2.0 * s2 * t101 + 2.0 * t122)
-            - s2 * t194;
-        let t243 = p.l4 * t161 + s2 * t185 + c2 * t194;
-        let t244 = -t241;
-        let t245 = t225 + t231;
-        let t246 = h[8] * t71 + t49 * t84 + h[5] * t97 + t96 * t123 + h[2] * t162
-            + h[0] * t190 - h[1] * (-s3 * t183 + c3 * t184);
-        let t247 = -t35 * t62 - t40 * t48 - (-t28 * t65 - t5 * t84) + c3 * t195
-            + s3 * t196;
-        let t248 = -s3 * t195 + c3 * t196 + t234;
-        let t249 = h[5] * t44 + t96 * t102 + t89 * t123 - t236;
-        let t250 = t62 * t68 - t28 * t90 + c3 * t187 + s3 * t213;
-        let t251 = -t85 + h[9] * t136 - s3 * t187 - h[0] * t198 + c3 * t213;
-        let t252 = t108 * t123 + t96 * t135 - t237;
-        let t253 = t110 * t123 + t96 * t130 - h[1] * (-c3 * t183 - s3 * t184);
-        let t254 = -s2 * t217 + c2 * t218;
-        let t255 = -t249;
-        let t256 = -t252;
-        let t257 = -t253;
-        let t258 = c3 * t172 - s3 * t192 + t219;
-        let t259 = -h[5] * t13 + t87 * t96 + t52 * t123 - t239;
-        let t260 = p.l5 * t160 - p.l4 * (-2.0 * t122 + s2 * t143) + c2 * t193
-            - s2 * t223;
-        let t261 = p.l4 * t182 + s2 * t193 + c2 * t223;
-        let t262 = -t259;
-        let t263 = -t49 * t62 - h[2] * t126 + h[9] * t111 - h[0] * t189 + t232 + t228;
-        let t264 = t85 - t28 * t84 + t233 + t229;
-        let t265 = h[8] * t44 - t49 * t65 + t36 * t84 + h[2] * t167 + h[0] * t210 + t249;
-        let t266 = c2 * t211 - s2 * t235;
-        let t267 = t48 * t84 + t49 * t90 + h[2] * t169 + h[0] * t199 + t252;
-        let t268 = c2 * t200 - t230 - (t224 + s2 * t214);
-        let t269 = h[0] * t217 + t253;
-        let t270 = -h[8] * t13 + t39 * t49 - t1 * t84 + h[2] * t163 + h[0] * t204 + t259;
-        let t271 = c2 * t220 - s2 * t226;
-        let t272 = -t40 - 2.0 * h[2] * t57 + t18 * t49 + s2 * t84 + t241 + h[0] * t206;
-        let t273 = c2 * t222 - s2 * t227;
-        let t274 = -s2 * t263;
-        let t275 = c2 * t264;
-        let t276 = c3 * t170 + t232 + t228 + s3 * t216;
-        let t277 = -h[0] * t201 - t229 + c3 * t216 - (s3 * t170 + t233);
-        let t278 = s1 * (t159 - p.l5 * t182) - p.l2 * (c1 * t160 - s1 * t182)
-            + c1 * t260;
-        let t279 = -t278;
-        let t280 = s1 * (t145 - p.l5 * t161) - p.l2 * (-2.0 * c1 * t121 - s1 * t161)
-            + c1 * (c2 * t185 + t242);
-        let t281 = -t280;
-        let t282 = qd[1] * t10 - h[3] * t19 + h[11] * t44 + t83 + p.l5 * t203
-            - p.l4 * (t224 + t230) + t274;
-        let t283 = -t4 * t37 + h[11] * t64 + t82 + p.l5 * t212 - s2 * t248
-            - p.l4 * (s2 * t211 + c2 * t235);
-        let t284 = -qd[1] * t42 - (-t5 * t37 - t83) + t265 - p.l5 * t266;
-        let t285 = -t4 * t10 + t5 * t38 - t4 * t42 + h[3] * t67 + h[4] * t44
-            + p.l4 * t266;
-        let t286 = -2.0 * h[3] * t2 + h[11] * t14 - t4 * t12 + s1 * t61 + p.l5 * t191
-            - p.l4 * (s2 * t220 + c2 * t226);
-        let t287 = qd[1] * t15 - (-t5 * t12 + c1 * t61) + t270 - p.l5 * t271;
-        let t288 = t42 + 2.0 * t10 + h[10] * t4 + p.l5 * t181 + c2 * t221 - s2 * t240
-            - p.l4 * (s2 * t222 + c2 * t227);
-        let t289 = -h[4] * t13 + c1 * t10 + t4 * t15 + s1 * t38 + s2 * t238 + c2 * t258
-            + p.l4 * t271;
-        let t290 = p.b_joint + s2 * t221 + c2 * t240 + p.l4 * t273;
-        let t291 = s2 * t247 + c2 * t248 + t285;
-        let t292 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t181) - s1 * t273);
-        let t293 = c1 * (qdd[1] * h[4] + qd[1] * t38 - t82 + t246 - p.l5 * t245)
-            + s1 * t284;
-        let t294 = -s1 * (-h[3] * t46 + t203) + c1 * (2.0 * h[3] * t26 + t212)
-            - (c1 * (h[3] * t47 + t245) + s1 * (h[3] * t66 + t266));
-        let t295 = p.l5 * t215 - (s2 * t251 + c2 * t263)
-            - p.l4 * (s2 * t200 + t225 + c2 * t214 + t231);
-        let t296 = p.l5 * t201 - p.l4 * (c2 * t217 + s2 * t218) + c2 * t276 - s2 * t277;
-        let t297 = s2 * t250 + c2 * t251 + t275 + t274 + p.l4 * t268;
-        let t298 = p.l4 * t254 + s2 * t276 + c2 * t277;
-        let t299 = -p.l2 * (c1 * (-2.0 * h[3] * t31 + t191) - s1 * (h[3] * t51 + t271));
-        let t300 = s1 * (t38 - h[10] * t5 + t272 - p.l5 * t273) + t292;
-        let t301 = -(c1 * t288 + t300);
-        let t302 = s1 * (t269 - p.l5 * t254) - p.l2 * (c1 * t201 - s1 * t254)
-            + c1 * t296;
-        let t303 = -t302;
-        let t304 = -(s1 * t287 + c1 * (c2 * t238 - s2 * t258 + t286) + t299);
-        let t305 = -(-s1 * (t275 + t282) + c1 * (c2 * t247 + t283) + t293 - p.l2 * t294);
-        let t306 = s1 * (t267 - p.l5 * t268) - p.l2 * (c1 * t215 - s1 * t268)
-            + c1 * (c2 * t250 - s2 * t264 + t295);
-        let t307 = -t306;
-        let t308 = p.b_joint + t304;
+        let t234 = -h[1]
+            * (c3 * (c2 * t89 - h[0] * t106 + s2 * t128) - s3 * (h[0] * t129 + t162));
+        let t235 = h[4] * t129 + t210;
+        let t236 = h[6] * t62 + 2.0 * h[4] * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
+            - h[0] * t184 - s3 * t194;
+        let t237 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t194;
+        let t238 = -t41 + t66 * t104 + t39 * t123 + t212;
+        let t239 = h[4] * t130 + t213;
+        let t240 = 2.0 * h[4] * t7 - s2 * t57 + h[6] * t67 + c3 * t165 - s3 * t166
+            - h[0] * t167;
+        let t241 = -t238;
+        let t242 = h[4] * t137 + t217;
+        let t243 = -h[1]
+            * (c3 * (-h[0] * t110 + s2 * t114 + c2 * t140) - s3 * (h[0] * t137 + t172));
+        let t244 = -h[1]
+            * (-s3 * (h[0] * t115 + t174) + c3 * (-2.0 * h[0] * t98 + t161));
+        let t245 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
+            - 2.0 * t46 * t135 - t1 * t188 + t0 * t197;
+        let t246 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t197;
+        let t247 = t230 + t231;
+        let t248 = h[2] * t105 + t104 * t123 + h[0] * t193
+            - h[1] * (-s3 * t181 + c3 * t182);
+        let t249 = -h[2] * t13 + t90 * t104 + t60 * t123 + t234;
+        let t250 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t196
+            - s2 * t216;
+        let t251 = p.l4 * t187 + s2 * t196 + c2 * t216;
+        let t252 = -t249;
+        let t253 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t199
+            + c3 * t200;
+        let t254 = h[2] * t49 + t104 * t113 + t96 * t123 + t243;
+        let t255 = -t86 + h[6] * t141 - s3 * t190 - h[0] * t203 + c3 * t222;
+        let t256 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t222;
+        let t257 = t116 * t123 + t104 * t143 + t244;
+        let t258 = t118 * t123 + t104 * t136 - h[1] * (-c3 * t181 - s3 * t182);
+        let t259 = -t254;
+        let t260 = -t257;
+        let t261 = -t258;
+        let t262 = -t54 * t57 + h[6] * t119 - h[4] * t126 - h[0] * t192 + t226 + t232;
+        let t263 = t86 - t32 * t85 + t227 + t233;
+        let t264 = -h[5] * t13 + t35 * t54 - t1 * t85 + h[4] * t162 + h[0] * t210 + t249;
+        let t265 = c2 * t211 - s2 * t235;
+        let t266 = -t37 + t17 * t54 - 2.0 * h[4] * t65 + s2 * t85 + t238 + h[0] * t213;
+        let t267 = c2 * t214 - s2 * t239;
+        let t268 = c2 * t218 - s2 * t242;
+        let t269 = -(t44 * t57 - t37 * t54) + h[6] * t111 - h[4] * t139 - h[0] * t198
+            + c3 * t199 - s3 * t200;
+        let t270 = h[5] * t49 - t54 * t73 + t44 * t85 + h[4] * t172 + h[0] * t217 + t254;
+        let t271 = c2 * t202 - t229 - (t228 + s2 * t220);
+        let t272 = t53 * t85 + t54 * t99 + h[4] * t174 + h[0] * t201 + t257;
+        let t273 = h[0] * t223 + t258;
+        let t274 = -s2 * t262;
+        let t275 = c2 * t263;
+        let t276 = -h[0] * t204 - t227 + c3 * t225 - (s3 * t176 + t233);
+        let t277 = c3 * t176 + t226 + s3 * t225 + t232;
+        let t278 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t250;
+        let t279 = -2.0 * h[7] * t2 - t4 * t11 + h[10] * t14 + s1 * t56 + p.l5 * t195
+            - s2 * t236 + c2 * t237 - p.l4 * (s2 * t211 + c2 * t235);
+        let t280 = 2.0 * t10 + h[8] * t4 + t42 + p.l5 * t186 + c2 * t215 - s2 * t240
+            - p.l4 * (s2 * t214 + c2 * t239);
+        let t281 = t4 * t12 + c1 * t10 - h[9] * t13 + s1 * t33 + c2 * t236 + s2 * t237
+            + p.l4 * t265;
+        let t282 = c1
+            * (qdd[1] * h[9] + qd[1] * t33 - t83 + h[5] * t77 + t54 * t85 + h[4] * t161
+                + t248 - p.l5 * t247);
+        let t283 = p.b_joint + s2 * t215 + c2 * t240 + p.l4 * t267;
+        let t284 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t264 - p.l5 * t265);
+        let t285 = -p.l2 * (c1 * (-2.0 * qd[1] * h[7] + t186) - s1 * t267);
+        let t286 = -t4 * t10 + t5 * t33 - t4 * t42 + h[9] * t49 + h[7] * t72 + s2 * t253
+            + p.l4 * t268 + c2 * t269;
+        let t287 = -t4 * t45 + h[10] * t70 + t83 + p.l5 * t219 + c2 * t253
+            - p.l4 * (s2 * t218 + c2 * t242) - s2 * t269;
+        let t288 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t270 - p.l5 * t268);
+        let t289 = -p.l2 * (c1 * (-2.0 * h[7] * t36 + t195) - s1 * (h[7] * t59 + t265));
+        let t290 = s1
+            * (qd[1] * t10 - h[7] * t23 + h[10] * t49 + t84 + p.l5 * t207
+                - p.l4 * (t228 + t229) + t274 + t275);
+        let t291 = -s1 * (-h[7] * t51 + t207) + c1 * (2.0 * h[7] * t30 + t219)
+            - (c1 * (h[7] * t52 + t247) + s1 * (h[7] * t71 + t268));
+        let t292 = c2 * t255 + s2 * t256 + p.l4 * t271 + t274 + t275;
+        let t293 = p.l5 * t221 + c2 * t256 - s2 * t263
+            - p.l4 * (s2 * t202 + t230 + c2 * t220 + t231) - (s2 * t255 + c2 * t262);
+        let t294 = t46 * t204 + t95 * t224 + t94 * t223 - s1 * t273 - t1 * t277
+            + t0 * t276;
+        let t295 = -t21 * t223 + t22 * t224 + c2 * t276 + s2 * t277;
+        let t296 = s1 * (t33 - h[8] * t5 + t266 - p.l5 * t267) + c1 * t280 + t285;
+        let t297 = -t296;
+        let t298 = t18 * t221 - t19 * t271 - s1 * (t272 - p.l5 * t271) - c1 * t293;
+        let t299 = p.b_joint - (t284 + c1 * t279 + t289);
+        let t300 = -(t282 + t288 - t290 + c1 * t287 - p.l2 * t291);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t305;
-                m[(0, 2)] = t307;
-                m[(0, 3)] = t303;
-                m[(1, 1)] = t291;
-                m[(1, 2)] = t297;
-                m[(1, 3)] = t298;
-                m[(2, 1)] = t265;
-                m[(2, 2)] = t267;
-                m[(2, 3)] = t269;
-                m[(3, 1)] = t255;
-                m[(3, 2)] = t256;
-                m[(3, 3)] = t257;
+                m[(0, 1)] = t300;
+                m[(0, 2)] = t298;
+                m[(0, 3)] = t294;
+                m[(1, 1)] = t286;
+                m[(1, 2)] = t292;
+                m[(1, 3)] = t295;
+                m[(2, 1)] = t270;
+                m[(2, 2)] = t272;
+                m[(2, 3)] = t273;
+                m[(3, 1)] = t259;
+                m[(3, 2)] = t260;
+                m[(3, 3)] = t261;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t308;
-                m[(0, 1)] = t301;
-                m[(0, 2)] = t279;
-                m[(0, 3)] = t281;
-                m[(1, 0)] = t289;
-                m[(1, 1)] = t290;
-                m[(1, 2)] = t261;
-                m[(1, 3)] = t243;
-                m[(2, 0)] = t270;
-                m[(2, 1)] = t272;
-                m[(2, 2)] = t188;
-                m[(2, 3)] = t145;
-                m[(3, 0)] = t262;
-                m[(3, 1)] = t244;
-                m[(3, 2)] = t81;
+                m[(0, 0)] = t299;
+                m[(0, 1)] = t297;
+                m[(0, 2)] = t278;
+                m[(0, 3)] = t245;
+                m[(1, 0)] = t281;
+                m[(1, 1)] = t283;
+                m[(1, 2)] = t251;
+                m[(1, 3)] = t246;
+                m[(2, 0)] = t264;
+                m[(2, 1)] = t266;
+                m[(2, 2)] = t191;
+                m[(2, 3)] = t152;
+                m[(3, 0)] = t252;
+                m[(3, 1)] = t241;
+                m[(3, 2)] = t93;
                 m[(3, 3)] = p.b_joint;
                 m
             },

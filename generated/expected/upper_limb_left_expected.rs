@@ -1532,19 +1532,12 @@ pub fn rigid_body_forward_dynamics_derivatives(
     tau: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_rigid_bias(q, qd, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    rigid_body_forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        &Prepared::new(p),
+    )
 }
 /// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
 /// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -1589,19 +1582,14 @@ pub fn forward_dynamics_derivatives(
     lambda: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        forces,
+        lambda,
+        &Prepared::new(p),
+    )
 }
 /// [`forward_dynamics_derivatives`] over precomputed sines and cosines
 /// `trig` ([`JointTrig::new`]) and parameter-only values `k`

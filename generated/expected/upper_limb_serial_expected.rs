@@ -533,12 +533,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 31],
+    h: [f64; 51],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 159 additions, 192 multiplications, 1 divisions, 0 square roots, once per parameter set.
+    /// Cost: 242 additions, 194 multiplications, 1 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -554,141 +554,228 @@ impl Prepared {
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u61 = -u60;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u66 = -u65;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u70 = u69 + u23 + u24 + u67 + u21;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u78 = u76 + u29 + u30 + u74 + u27;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u85 = u6 + u82 + u56 + u61;
+        let u86 = u2 + u81 + u58 + u62;
+        let u87 = u58 + u63 + u82 + u56 - u86;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u99 = u2 + u47 + u91 + u50;
+        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
+        let u101 = u54 + u95 + u94;
+        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u113 = u42 + u98 + u103;
+        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
+        let u115 = u2 + u34 + u108 + u39;
+        let u116 = u41 + u109 + u110;
+        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u120 = -u119;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u123 = u118 + u78;
+        let u124 = u118 + u115 + u78;
+        let u125 = u77 + u115 - u124;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u128 = -u127;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u131 = u126 + u70;
+        let u132 = u71 + u124;
+        let u133 = u126 + u70 + u124 - u132;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u142 = u19 + u112 + u134;
+        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
+        let u144 = u18 + u141 + u140;
+        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
+        let u146 = 1.0 / p.v_joint;
+        let u147 = -p.l10;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
-        let u103 = -0.5 * u1;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
+        let u177 = -u1;
+        let u178 = -0.5 * u1;
         Prepared {
             params: *p,
             h: [
                 u0,
                 u1,
-                u40,
-                u51,
-                u60,
-                u61,
-                u63,
-                u65,
-                u66,
-                u68,
-                u71,
-                u76,
-                u78,
-                u79,
-                u82,
-                u83,
+                u64,
                 u84,
                 u85,
-                u86,
-                u88,
-                u89,
-                u90,
-                u92,
-                u93,
-                u95,
-                u96,
+                u87,
                 u97,
-                u99,
                 u100,
+                u101,
                 u102,
-                u103,
+                u113,
+                u114,
+                u116,
+                u117,
+                u119,
+                u120,
+                u122,
+                u123,
+                u125,
+                u127,
+                u128,
+                u130,
+                u131,
+                u133,
+                u142,
+                u143,
+                u144,
+                u145,
+                u146,
+                u147,
+                u150,
+                u152,
+                u153,
+                u156,
+                u157,
+                u158,
+                u159,
+                u160,
+                u162,
+                u163,
+                u164,
+                u166,
+                u167,
+                u169,
+                u170,
+                u171,
+                u173,
+                u174,
+                u176,
+                u177,
+                u178,
             ],
         }
     }
@@ -1609,19 +1696,12 @@ pub fn rigid_body_forward_dynamics_derivatives(
     tau: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_rigid_bias(q, qd, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    rigid_body_forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        &Prepared::new(p),
+    )
 }
 /// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
 /// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -1666,19 +1746,14 @@ pub fn forward_dynamics_derivatives(
     lambda: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        forces,
+        lambda,
+        &Prepared::new(p),
+    )
 }
 /// [`forward_dynamics_derivatives`] over precomputed sines and cosines
 /// `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -4821,134 +4896,174 @@ pub fn mass_matrix(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u61 = -u60;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u66 = -u65;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u120 = -u119;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u128 = -u127;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
-        let t0 = c6 * u51;
-        let t1 = s6 * u51;
-        let t2 = s6 * u78;
-        let t3 = s5 * u79;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
+        let t0 = c6 * u84;
+        let t1 = s6 * u84;
+        let t2 = s6 * u152;
+        let t3 = s5 * u153;
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = u85 + t1;
+        let t9 = u159 + t1;
         let t10 = 2.0 * t4;
-        let t11 = 0.5 * c6 * u40 - p.l12 * t0;
-        let t12 = 0.5 * s6 * u40 - p.l12 * t1;
+        let t11 = 0.5 * c6 * u64 - p.l12 * t0;
+        let t12 = 0.5 * s6 * u64 - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = u82 + c6 * c6 * u78;
-        let t15 = c5 * u79 - s5 * t0;
+        let t14 = u156 + c6 * c6 * u152;
+        let t15 = c5 * u153 - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = u76 + t4;
+        let t19 = u150 + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = u76 + t10;
-        let t27 = u84 + s6 * t2 + t10;
-        let t28 = u83 + t12;
+        let t26 = u150 + t10;
+        let t27 = u158 + s6 * t2 + t10;
+        let t28 = u157 + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -4956,7 +5071,7 @@ pub fn mass_matrix(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (u96 + t16);
+        let t36 = s1 * (u170 + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -4967,7 +5082,7 @@ pub fn mass_matrix(
         let t44 = 2.0 * (t6 + t29);
         let t45 = -p.l10 * t15 - s5 * t13 + c5 * t28;
         let t46 = 2.0 * u1 * t34;
-        let t47 = u63 + t34;
+        let t47 = u122 + t34;
         let t48 = s3 * t35;
         let t49 = c3 * t35;
         let t50 = c3 * t32 + s3 * t33;
@@ -4975,7 +5090,7 @@ pub fn mass_matrix(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = u88 - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = u162 - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -4998,16 +5113,16 @@ pub fn mass_matrix(
         let t75 = -u1 * t8 + c4 * t23 - s4 * t52;
         let t76 = u0 * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = u89 + t44 - s5 * t42 + c5 * t41;
-        let t79 = u86 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
+        let t78 = u163 + t44 - s5 * t42 + c5 * t41;
+        let t79 = u160 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * u0 * t67;
-        let t82 = u68 + t67;
+        let t82 = u130 + t67;
         let t83 = c2 * t66;
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = u0 * t50 + t70;
-        let t87 = u90 + t46 + t79;
+        let t87 = u164 + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -u1 * t37 + t79;
@@ -5017,7 +5132,7 @@ pub fn mass_matrix(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = u93 + t81 + t87;
+        let t97 = u167 + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5025,7 +5140,7 @@ pub fn mass_matrix(
         let t102 = u0 * t60 + t90;
         let t103 = -u0 * t15 + c3 * t69 - s3 * t71;
         let t104 = u0 * t8 + c3 * t74 - s3 * t75;
-        let t105 = u61 - u1 * t16 + t95;
+        let t105 = u120 - u1 * t16 + t95;
         let t106 = s3 * t96;
         let t107 = -t106;
         let t108 = c3 * t96;
@@ -5033,7 +5148,7 @@ pub fn mass_matrix(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -u1 * t35 + c4 * t80 - s4 * t94;
-        let t113 = u92 + s4 * t80 + c4 * t94;
+        let t113 = u166 + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5043,7 +5158,7 @@ pub fn mass_matrix(
         let t120 = s3 * t112;
         let t121 = t107 + t114;
         let t122 = c3 * t112;
-        let t123 = u66 - u0 * t16 + t108 + t115;
+        let t123 = u128 - u0 * t16 + t108 + t115;
         let t124 = 2.0 * (t31 + t109);
         let t125 = p.l3 * (t36 + t110);
         let t126 = t106 - t114;
@@ -5063,7 +5178,7 @@ pub fn mass_matrix(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -u0 * t66 + s3 * t128 + c3 * t129;
-        let t141 = u95 + t81 - s3 * t129 + c3 * t128;
+        let t141 = u169 + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5076,12 +5191,12 @@ pub fn mass_matrix(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = u97 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = u100 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
-        let t154 = -p.l2 * (-t36 - t110) + s1 * (u99 - (p.l5 * t16 + p.l4 * t98) + t132)
+        let t152 = u171 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = u174 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t154 = -p.l2 * (-t36 - t110) + s1 * (u173 - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = u102 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = u176 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5134,7 +5249,7 @@ pub fn mass_matrix(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = u76;
+            m[(6, 6)] = u150;
             m
         }
     }
@@ -5175,33 +5290,33 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c6 * h[3];
         let t1 = s6 * h[3];
-        let t2 = s6 * h[12];
-        let t3 = s5 * h[13];
+        let t2 = s6 * h[31];
+        let t3 = s5 * h[32];
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = h[17] + t1;
+        let t9 = h[36] + t1;
         let t10 = 2.0 * t4;
         let t11 = 0.5 * c6 * h[2] - p.l12 * t0;
         let t12 = 0.5 * s6 * h[2] - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = h[14] + c6 * c6 * h[12];
-        let t15 = c5 * h[13] - s5 * t0;
+        let t14 = h[33] + c6 * c6 * h[31];
+        let t15 = c5 * h[32] - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = h[11] + t4;
+        let t19 = h[30] + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = h[11] + t10;
-        let t27 = h[16] + s6 * t2 + t10;
-        let t28 = h[15] + t12;
+        let t26 = h[30] + t10;
+        let t27 = h[35] + s6 * t2 + t10;
+        let t28 = h[34] + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -5209,7 +5324,7 @@ pub fn mass_matrix_with_trig(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (h[25] + t16);
+        let t36 = s1 * (h[44] + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -5220,7 +5335,7 @@ pub fn mass_matrix_with_trig(
         let t44 = 2.0 * (t6 + t29);
         let t45 = -p.l10 * t15 - s5 * t13 + c5 * t28;
         let t46 = 2.0 * h[1] * t34;
-        let t47 = h[6] + t34;
+        let t47 = h[16] + t34;
         let t48 = s3 * t35;
         let t49 = c3 * t35;
         let t50 = c3 * t32 + s3 * t33;
@@ -5228,7 +5343,7 @@ pub fn mass_matrix_with_trig(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = h[19] - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = h[38] - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -5251,17 +5366,17 @@ pub fn mass_matrix_with_trig(
         let t75 = -h[1] * t8 + c4 * t23 - s4 * t52;
         let t76 = h[0] * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = h[20] + t44 - s5 * t42 + c5 * t41;
-        let t79 = h[18] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
+        let t78 = h[39] + t44 - s5 * t42 + c5 * t41;
+        let t79 = h[37] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
             + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * h[0] * t67;
-        let t82 = h[9] + t67;
+        let t82 = h[21] + t67;
         let t83 = c2 * t66;
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = h[0] * t50 + t70;
-        let t87 = h[21] + t46 + t79;
+        let t87 = h[40] + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -h[1] * t37 + t79;
@@ -5271,7 +5386,7 @@ pub fn mass_matrix_with_trig(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = h[23] + t81 + t87;
+        let t97 = h[42] + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5279,7 +5394,7 @@ pub fn mass_matrix_with_trig(
         let t102 = h[0] * t60 + t90;
         let t103 = -h[0] * t15 + c3 * t69 - s3 * t71;
         let t104 = h[0] * t8 + c3 * t74 - s3 * t75;
-        let t105 = h[5] - h[1] * t16 + t95;
+        let t105 = h[15] - h[1] * t16 + t95;
         let t106 = s3 * t96;
         let t107 = -t106;
         let t108 = c3 * t96;
@@ -5287,7 +5402,7 @@ pub fn mass_matrix_with_trig(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -h[1] * t35 + c4 * t80 - s4 * t94;
-        let t113 = h[22] + s4 * t80 + c4 * t94;
+        let t113 = h[41] + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5297,7 +5412,7 @@ pub fn mass_matrix_with_trig(
         let t120 = s3 * t112;
         let t121 = t107 + t114;
         let t122 = c3 * t112;
-        let t123 = h[8] - h[0] * t16 + t108 + t115;
+        let t123 = h[20] - h[0] * t16 + t108 + t115;
         let t124 = 2.0 * (t31 + t109);
         let t125 = p.l3 * (t36 + t110);
         let t126 = t106 - t114;
@@ -5317,7 +5432,7 @@ pub fn mass_matrix_with_trig(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -h[0] * t66 + s3 * t128 + c3 * t129;
-        let t141 = h[24] + t81 - s3 * t129 + c3 * t128;
+        let t141 = h[43] + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5330,13 +5445,13 @@ pub fn mass_matrix_with_trig(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = h[26] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = h[28] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t152 = h[45] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = h[47] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
         let t154 = -p.l2 * (-t36 - t110)
-            + s1 * (h[27] - (p.l5 * t16 + p.l4 * t98) + t132)
+            + s1 * (h[46] - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = h[29] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = h[48] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5389,7 +5504,7 @@ pub fn mass_matrix_with_trig(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = h[11];
+            m[(6, 6)] = h[30];
             m
         }
     }
@@ -6619,25 +6734,30 @@ pub fn gravity_torque(
         let u0 = p.l6 + p.l7;
         let u1 = p.l8 + p.l9;
         let u7 = p.m_motor + p.m_conn;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u41 = p.body_mass * u0;
-        let u44 = p.body_mass * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u65 = p.body_mass * u0;
+        let u72 = p.body_mass * u1;
+        let u79 = p.l14 * p.body_mass;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u159 = u42 + u103 + u98;
+        let u170 = u19 + u112 + u134;
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = -9.81 * c3 * t0 + 9.81 * s3 * t1;
@@ -6645,20 +6765,20 @@ pub fn gravity_torque(
         let t4 = c4 * t2 - s4 * t3;
         let t5 = s4 * t2 + c4 * t3;
         let t6 = 9.81 * s1 * c5 - s5 * t4;
-        let t7 = u51 * (9.81 * s1 * s5 + c5 * t4);
-        let t8 = u51 * (c6 * t5 - s6 * t6);
-        let t9 = -u79 * t5 + s6 * t7;
-        let t10 = u79 * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * u85 - s5 * t9 + c5 * t8;
-        let t12 = u85 * t4 + c5 * t9 + s5 * t8;
-        let t13 = -u63 * t3 + t12;
+        let t7 = u84 * (9.81 * s1 * s5 + c5 * t4);
+        let t8 = u84 * (c6 * t5 - s6 * t6);
+        let t9 = -u153 * t5 + s6 * t7;
+        let t10 = u153 * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * u159 - s5 * t9 + c5 * t8;
+        let t12 = u159 * t4 + c5 * t9 + s5 * t8;
+        let t13 = -u122 * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
-        let t16 = 9.81 * s1 * u63 + c4 * t10 - s4 * t11;
-        let t17 = -9.81 * u68 * t0 + t13;
+        let t16 = 9.81 * s1 * u122 + c4 * t10 - s4 * t11;
+        let t17 = -9.81 * u130 * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
-        let t19 = -9.81 * s1 * u68 - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * u96 + s2 * t18 + c2 * t19;
+        let t19 = -9.81 * s1 * u130 - s3 * t16 + c3 * t15;
+        let t20 = 9.81 * c1 * u170 + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -6716,18 +6836,18 @@ pub fn gravity_torque_with_trig(
         let t6 = 9.81 * s1 * c5 - s5 * t4;
         let t7 = h[3] * (9.81 * s1 * s5 + c5 * t4);
         let t8 = h[3] * (c6 * t5 - s6 * t6);
-        let t9 = -h[13] * t5 + s6 * t7;
-        let t10 = h[13] * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * h[17] - s5 * t9 + c5 * t8;
-        let t12 = h[17] * t4 + c5 * t9 + s5 * t8;
-        let t13 = -h[6] * t3 + t12;
+        let t9 = -h[32] * t5 + s6 * t7;
+        let t10 = h[32] * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * h[36] - s5 * t9 + c5 * t8;
+        let t12 = h[36] * t4 + c5 * t9 + s5 * t8;
+        let t13 = -h[16] * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
-        let t16 = 9.81 * s1 * h[6] + c4 * t10 - s4 * t11;
-        let t17 = -9.81 * h[9] * t0 + t13;
+        let t16 = 9.81 * s1 * h[16] + c4 * t10 - s4 * t11;
+        let t17 = -9.81 * h[21] * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
-        let t19 = -9.81 * s1 * h[9] - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * h[25] + s2 * t18 + c2 * t19;
+        let t19 = -9.81 * s1 * h[21] - s3 * t16 + c3 * t15;
+        let t20 = 9.81 * c1 * h[44] + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -7533,114 +7653,154 @@ pub fn rigid_body_torque(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u99;
+        let t3 = qd[1] * u173;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u100 * t2;
+        let t10 = u174 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -7648,19 +7808,19 @@ pub fn rigid_body_torque(
         let t15 = qd[1] * c2 + s2 * t2;
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
-        let t18 = u65 * t9;
+        let t18 = u127 * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * u97 - u99 * t1;
+        let t20 = qd[1] * u171 - u173 * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = u95 * t15;
+        let t23 = u169 * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = u93 * t9 - u65 * t16;
-        let t30 = u88 * t22;
+        let t29 = u167 * t9 - u127 * t16;
+        let t30 = u162 * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -7672,12 +7832,12 @@ pub fn rigid_body_torque(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -u60 * t17 + u92 * t26;
-        let t43 = u90 * t17 - u60 * t26;
+        let t42 = -u119 * t17 + u166 * t26;
+        let t43 = u164 * t17 - u119 * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = u89 * t40;
+        let t47 = u163 * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -7685,8 +7845,8 @@ pub fn rigid_body_torque(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = u86 * t22 + u88 * t41;
-        let t56 = u83 * t46;
+        let t55 = u160 * t22 + u162 * t41;
+        let t56 = u157 * t46;
         let t57 = u0 * t24 + t48;
         let t58 = t36 + u0 * t37;
         let t59 = -u0 * t25 + c2 * t34 + s2 * t35;
@@ -7694,26 +7854,26 @@ pub fn rigid_body_torque(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = u84 * t54;
+        let t64 = u158 * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
-        let t68 = u40 * t63;
-        let t69 = u82 * t46 + u83 * t53;
+        let t68 = u64 * t63;
+        let t69 = u156 * t46 + u157 * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = u78 * t67;
+        let t73 = u152 * t67;
         let t74 = -u1 * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + u1 * t60;
         let t76 = u1 * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = u76 * t63 + 0.5 * u40 * t66;
+        let t79 = u150 * t63 + 0.5 * u64 * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
-        let t83 = u51 * (t63 * t63 + t67 * t67);
+        let t83 = u84 * (t63 * t63 + t67 * t67);
         let t84 = c4 * t74 - s4 * t76;
         let t85 = t62 - t81;
         let t86 = qdd[6] + t80;
@@ -7721,64 +7881,68 @@ pub fn rigid_body_torque(
         let t88 = -qd[6] * t66 + c6 * t78 - s6 * t81;
         let t89 = p.l10 * t51 + p.l11 * (t22 * t40 - t72) + t84;
         let t90 = -p.l10 * t52 + c4 * t76 + s4 * t74 + p.l11 * (t45 + t71);
-        let t91 = u51 * (t66 * t67 + t86);
-        let t92 = -t63 * t73 + t67 * t79 + 0.5 * u40 * t86;
-        let t93 = u51 * (t63 * t66 - t88);
+        let t91 = u84 * (t66 * t67 + t86);
+        let t92 = -t63 * t73 + t67 * t79 + 0.5 * u64 * t86;
+        let t93 = u84 * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + u76 * t86
-            + 0.5 * u40 * (qd[6] * t67 + s6 * t78 + c6 * t81);
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + u150 * t86
+            + 0.5 * u64 * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -u79 * t65 + t93;
+        let t99 = -u153 * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
-        let t101 = -u51 * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = u79 * t82 + t96;
-        let t103 = u79 * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + u78 * t88 + t101;
-        let t105 = -u85 * t52 + t103;
+        let t101 = -u84 * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
+        let t102 = u153 * t82 + t96;
+        let t103 = u153 * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + u152 * t88 + t101;
+        let t105 = -u159 * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
-        let t108 = t95 + u51 * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + u84 * t81 - u79 * t90 + c6 * t92 - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + u82 * t78 + u83 * t80 + s6 * t92 + u79 * t94
-            + c6 * t104;
-        let t111 = u85 * t51 + t106;
-        let t112 = u85 * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + u83 * t78 - p.l13 * t96 + t108;
+        let t108 = t95 + u84 * (t98 + t100);
+        let t109 = t46 * t56 - t53 * t69 + u158 * t81 - u153 * t90 + c6 * t92
+            - s6 * t104;
+        let t110 = -t54 * t56 + t53 * t64 + u156 * t78 + u157 * t80 + s6 * t92
+            + u153 * t94 + c6 * t104;
+        let t111 = u159 * t51 + t106;
+        let t112 = u159 * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + u157 * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
-        let t116 = u63 * t60 + t112;
-        let t117 = u88 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t116 = u122 * t60 + t112;
+        let t117 = u162 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
-        let t119 = -u63 * t38 + s4 * t105 + c4 * t111;
-        let t120 = u68 * t37 + t116;
-        let t121 = u63 * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - u85 * t75 + u89 * t71 - s5 * t114 + c5 * t113;
-        let t123 = u86 * t33 - t30 * t40 + t41 * t47 + u88 * t72 + u85 * t84 + c5 * t114
-            + s5 * t113;
+        let t119 = -u122 * t38 + s4 * t105 + c4 * t111;
+        let t120 = u130 * t37 + t116;
+        let t121 = u122 * t39 + t118;
+        let t122 = t22 * t30 - t41 * t55 - u159 * t75 + u163 * t71 - s5 * t114
+            + c5 * t113;
+        let t123 = u160 * t33 - t30 * t40 + t41 * t47 + u162 * t72 + u159 * t84
+            + c5 * t114 + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
-        let t127 = -u68 * t25 + s3 * t119 + c3 * t121;
-        let t128 = u90 * t28 + t27 * t42 - u60 * t49 - u63 * t70 - u1 * t118 + t125;
+        let t127 = -u130 * t25 + s3 * t119 + c3 * t121;
+        let t128 = u164 * t28 + t27 * t42 - u119 * t49 - u122 * t70 - u1 * t118 + t125;
         let t129 = -t128;
-        let t130 = u68 * t24 + t126;
-        let t131 = -u60 * t28 - t27 * t43 + u92 * t49 + s4 * t117 + c4 * t124;
-        let t132 = t26 * t43 - t17 * t42 + u63 * t58 + u1 * t112 + c4 * t117 - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + u93 * t21 - u65 * t32 + u68 * t48 + u0 * t126
-            + t128;
+        let t130 = u130 * t24 + t126;
+        let t131 = -u119 * t28 - t27 * t43 + u166 * t49 + s4 * t117 + c4 * t124;
+        let t132 = t26 * t43 - t17 * t42 + u122 * t58 + u1 * t112 + c4 * t117
+            - s4 * t124;
+        let t133 = t15 * t18 + t16 * t23 + u167 * t21 - u127 * t32 + u130 * t48
+            + u0 * t126 + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - u68 * t36 + u95 * t31 - s3 * t132 + c3 * t131;
-        let t136 = -u65 * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
+        let t135 = -t9 * t18 - t16 * t29 - u130 * t36 + u169 * t31 - s3 * t132
+            + c3 * t131;
+        let t136 = -u127 * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -u0 * t116 + t135;
-        let t138 = s1 * (qdd[1] * u99 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-u96 * t13 + t120) - s1 * (u96 * t14 + t134));
-        let t140 = qdd[1] * u97 + t2 * t3 + t1 * t10 + u96 * t19 + u99 * t11
+        let t138 = s1 * (qdd[1] * u173 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-u170 * t13 + t120) - s1 * (u170 * t14 + t134));
+        let t140 = qdd[1] * u171 + t2 * t3 + t1 * t10 + u170 * t19 + u173 * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - u96 * t4 + u100 * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - u170 * t4 + u174 * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * u102 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
+        let t142 = -qdd[0] * u176 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -7839,14 +8003,14 @@ pub fn rigid_body_torque_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[27];
+        let t3 = qd[1] * h[46];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[28] * t2;
+        let t10 = h[47] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -7854,19 +8018,19 @@ pub fn rigid_body_torque_with_trig(
         let t15 = qd[1] * c2 + s2 * t2;
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
-        let t18 = h[7] * t9;
+        let t18 = h[19] * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * h[26] - h[27] * t1;
+        let t20 = qd[1] * h[45] - h[46] * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = h[24] * t15;
+        let t23 = h[43] * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = h[23] * t9 - h[7] * t16;
-        let t30 = h[19] * t22;
+        let t29 = h[42] * t9 - h[19] * t16;
+        let t30 = h[38] * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -7878,12 +8042,12 @@ pub fn rigid_body_torque_with_trig(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -h[4] * t17 + h[22] * t26;
-        let t43 = h[21] * t17 - h[4] * t26;
+        let t42 = -h[14] * t17 + h[41] * t26;
+        let t43 = h[40] * t17 - h[14] * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = h[20] * t40;
+        let t47 = h[39] * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -7891,8 +8055,8 @@ pub fn rigid_body_torque_with_trig(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = h[18] * t22 + h[19] * t41;
-        let t56 = h[15] * t46;
+        let t55 = h[37] * t22 + h[38] * t41;
+        let t56 = h[34] * t46;
         let t57 = h[0] * t24 + t48;
         let t58 = t36 + h[0] * t37;
         let t59 = -h[0] * t25 + c2 * t34 + s2 * t35;
@@ -7900,22 +8064,22 @@ pub fn rigid_body_torque_with_trig(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = h[16] * t54;
+        let t64 = h[35] * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
         let t68 = h[2] * t63;
-        let t69 = h[14] * t46 + h[15] * t53;
+        let t69 = h[33] * t46 + h[34] * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = h[12] * t67;
+        let t73 = h[31] * t67;
         let t74 = -h[1] * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + h[1] * t60;
         let t76 = h[1] * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = h[11] * t63 + 0.5 * h[2] * t66;
+        let t79 = h[30] * t63 + 0.5 * h[2] * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
@@ -7931,65 +8095,65 @@ pub fn rigid_body_torque_with_trig(
         let t92 = -t63 * t73 + t67 * t79 + 0.5 * h[2] * t86;
         let t93 = h[3] * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[11] * t86
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[30] * t86
             + 0.5 * h[2] * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -h[13] * t65 + t93;
+        let t99 = -h[32] * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
         let t101 = -h[3] * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = h[13] * t82 + t96;
-        let t103 = h[13] * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[12] * t88 + t101;
-        let t105 = -h[17] * t52 + t103;
+        let t102 = h[32] * t82 + t96;
+        let t103 = h[32] * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[31] * t88 + t101;
+        let t105 = -h[36] * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
         let t108 = t95 + h[3] * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + h[16] * t81 - h[13] * t90 + c6 * t92
+        let t109 = t46 * t56 - t53 * t69 + h[35] * t81 - h[32] * t90 + c6 * t92
             - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + h[14] * t78 + h[15] * t80 + s6 * t92
-            + h[13] * t94 + c6 * t104;
-        let t111 = h[17] * t51 + t106;
-        let t112 = h[17] * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + h[15] * t78 - p.l13 * t96 + t108;
+        let t110 = -t54 * t56 + t53 * t64 + h[33] * t78 + h[34] * t80 + s6 * t92
+            + h[32] * t94 + c6 * t104;
+        let t111 = h[36] * t51 + t106;
+        let t112 = h[36] * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + h[34] * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
-        let t116 = h[6] * t60 + t112;
-        let t117 = h[19] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t116 = h[16] * t60 + t112;
+        let t117 = h[38] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
-        let t119 = -h[6] * t38 + s4 * t105 + c4 * t111;
-        let t120 = h[9] * t37 + t116;
-        let t121 = h[6] * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - h[17] * t75 + h[20] * t71 - s5 * t114
+        let t119 = -h[16] * t38 + s4 * t105 + c4 * t111;
+        let t120 = h[21] * t37 + t116;
+        let t121 = h[16] * t39 + t118;
+        let t122 = t22 * t30 - t41 * t55 - h[36] * t75 + h[39] * t71 - s5 * t114
             + c5 * t113;
-        let t123 = h[18] * t33 - t30 * t40 + t41 * t47 + h[19] * t72 + h[17] * t84
+        let t123 = h[37] * t33 - t30 * t40 + t41 * t47 + h[38] * t72 + h[36] * t84
             + c5 * t114 + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
-        let t127 = -h[9] * t25 + s3 * t119 + c3 * t121;
-        let t128 = h[21] * t28 + t27 * t42 - h[4] * t49 - h[6] * t70 - h[1] * t118
+        let t127 = -h[21] * t25 + s3 * t119 + c3 * t121;
+        let t128 = h[40] * t28 + t27 * t42 - h[14] * t49 - h[16] * t70 - h[1] * t118
             + t125;
         let t129 = -t128;
-        let t130 = h[9] * t24 + t126;
-        let t131 = -h[4] * t28 - t27 * t43 + h[22] * t49 + s4 * t117 + c4 * t124;
-        let t132 = t26 * t43 - t17 * t42 + h[6] * t58 + h[1] * t112 + c4 * t117
+        let t130 = h[21] * t24 + t126;
+        let t131 = -h[14] * t28 - t27 * t43 + h[41] * t49 + s4 * t117 + c4 * t124;
+        let t132 = t26 * t43 - t17 * t42 + h[16] * t58 + h[1] * t112 + c4 * t117
             - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + h[23] * t21 - h[7] * t32 + h[9] * t48
+        let t133 = t15 * t18 + t16 * t23 + h[42] * t21 - h[19] * t32 + h[21] * t48
             + h[0] * t126 + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - h[9] * t36 + h[24] * t31 - s3 * t132
+        let t135 = -t9 * t18 - t16 * t29 - h[21] * t36 + h[43] * t31 - s3 * t132
             + c3 * t131;
-        let t136 = -h[7] * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
+        let t136 = -h[19] * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -h[0] * t116 + t135;
-        let t138 = s1 * (qdd[1] * h[27] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-h[25] * t13 + t120) - s1 * (h[25] * t14 + t134));
-        let t140 = qdd[1] * h[26] + t2 * t3 + t1 * t10 + h[25] * t19 + h[27] * t11
+        let t138 = s1 * (qdd[1] * h[46] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-h[44] * t13 + t120) - s1 * (h[44] * t14 + t134));
+        let t140 = qdd[1] * h[45] + t2 * t3 + t1 * t10 + h[44] * t19 + h[46] * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - h[25] * t4 + h[28] * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - h[44] * t4 + h[47] * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * h[29] + t138
+        let t142 = -qdd[0] * h[48] + t138
             + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
@@ -8068,118 +8232,158 @@ pub fn inverse_dynamics(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u146 = 1.0 / p.v_joint;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
         let tanh = tanh_all([
-            qd[0] * u71,
-            qd[1] * u71,
-            qd[2] * u71,
-            qd[3] * u71,
-            qd[4] * u71,
-            qd[5] * u71,
-            qd[6] * u71,
+            qd[0] * u146,
+            qd[1] * u146,
+            qd[2] * u146,
+            qd[3] * u146,
+            qd[4] * u146,
+            qd[5] * u146,
+            qd[6] * u146,
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * u99;
+        let t4 = qd[1] * u173;
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8193,7 +8397,7 @@ pub fn inverse_dynamics(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = u100 * t3;
+        let t18 = u174 * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8203,9 +8407,9 @@ pub fn inverse_dynamics(
         let t25 = qd[1] * s2 - c2 * t3;
         let t26 = u0 * t11;
         let t27 = -qd[3] + t11;
-        let t28 = u65 * t11;
+        let t28 = u127 * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * u97 - u99 * t2;
+        let t30 = qd[1] * u171 - u173 * t2;
         let t31 = qdd[2] + t19;
         let t32 = u0 * t24;
         let t33 = qd[4] + t27;
@@ -8216,14 +8420,14 @@ pub fn inverse_dynamics(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = u95 * t24;
+        let t41 = u169 * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = u93 * t11 - u65 * t25;
-        let t48 = u88 * t33;
+        let t47 = u167 * t11 - u127 * t25;
+        let t48 = u162 * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8245,8 +8449,8 @@ pub fn inverse_dynamics(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * u1 * t45;
         let t69 = t26 + t59;
-        let t70 = -u60 * t27 + u92 * t44;
-        let t71 = u90 * t27 - u60 * t44;
+        let t70 = -u119 * t27 + u166 * t44;
+        let t71 = u164 * t27 - u119 * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8254,7 +8458,7 @@ pub fn inverse_dynamics(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = u89 * t66;
+        let t79 = u163 * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8263,8 +8467,8 @@ pub fn inverse_dynamics(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = u86 * t33 + u88 * t67;
-        let t89 = u83 * t75;
+        let t88 = u160 * t33 + u162 * t67;
+        let t89 = u157 * t75;
         let t90 = -0.5 * u1 * t27 + c3 * t60 - s3 * t69;
         let t91 = u0 * t42 + t80;
         let t92 = t62 + u0 * t63;
@@ -8275,24 +8479,24 @@ pub fn inverse_dynamics(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = u84 * t86;
+        let t100 = u158 * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
-        let t104 = u40 * t97;
-        let t105 = u82 * t75 + u83 * t85;
+        let t104 = u64 * t97;
+        let t105 = u156 * t75 + u157 * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = u78 * t103;
+        let t111 = u152 * t103;
         let t112 = -u1 * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + u1 * t94;
         let t114 = u1 * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = u76 * t97 + 0.5 * u40 * t102;
+        let t117 = u150 * t97 + 0.5 * u64 * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8301,91 +8505,91 @@ pub fn inverse_dynamics(
         let t123 = c4 * t112 - s4 * t114;
         let t124 = t96 - t119;
         let t125 = qdd[6] + t118;
-        let t126 = -u51 * (t97 * t97 + t103 * t103) + t121;
+        let t126 = -u84 * (t97 * t97 + t103 * t103) + t121;
         let t127 = -p.l11 * (t73 + t67 * t67) + t113 + p.l10 * t115;
         let t128 = -qd[6] * t102 + c6 * t116 - s6 * t119;
         let t129 = p.l10 * t83 + p.l11 * (t33 * t66 - t108) + t123;
         let t130 = -p.l10 * t84 + c4 * t114 + s4 * t112 + p.l11 * (t74 + t107);
-        let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * u40 * t125;
-        let t132 = t122 + u51 * (t102 * t103 + t125);
+        let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * u64 * t125;
+        let t132 = t122 + u84 * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + u76 * t125
-            + 0.5 * u40 * (qd[6] * t103 + s6 * t116 + c6 * t119);
-        let t135 = t109 + u51 * (t97 * t102 - t128);
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + u150 * t125
+            + 0.5 * u64 * (qd[6] * t103 + s6 * t116 + c6 * t119);
+        let t135 = t109 + u84 * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -u79 * t101 + t135;
+        let t139 = -u153 * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
-        let t141 = -u51 * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
+        let t141 = -u84 * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = u79 * t120 + t137;
-        let t144 = u79 * t124 + t138;
+        let t143 = u153 * t120 + t137;
+        let t144 = u153 * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + u78 * t128 + t141;
+            + u152 * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -u85 * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + u84 * t119 - u79 * t130 + p.l13 * t135
+        let t148 = -u159 * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + u158 * t119 - u153 * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + u82 * t116 + u83 * t118 + s6 * t131
-            + u79 * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + u156 * t116 + u157 * t118 + s6 * t131
+            + u153 * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
         let t153 = s5 * t139 + c5 * t143;
-        let t154 = p.l14 * t122 + t134 + u51 * (t136 + t140);
+        let t154 = p.l14 * t122 + t134 + u84 * (t136 + t140);
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = u85 * t83 + t152;
-        let t159 = u85 * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + u83 * t116 - p.l13 * t137 + t154;
+        let t158 = u159 * t83 + t152;
+        let t159 = u159 * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + u157 * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - u85 * t113 + u89 * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - u159 * t113 + u163 * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = u88 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
-        let t166 = t36 + u63 * t94 + t156 + t159;
+        let t165 = u162 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t166 = t36 + u122 * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = u86 * t51 - t48 * t66 + t67 * t79 + u88 * t108 + u85 * t123
+        let t168 = u160 * t51 - t48 * t66 + t67 * t79 + u162 * t108 + u159 * t123
             + p.l10 * t152 + s5 * t160;
-        let t169 = c3 * t54 + s3 * t55 - u63 * t64 + s4 * t148 + t87 * t151 + c4 * t158;
-        let t170 = t34 + u68 * t63 + t147 + t166;
+        let t169 = c3 * t54 + s3 * t55 - u122 * t64 + s4 * t148 + t87 * t151 + c4 * t158;
+        let t170 = t34 + u130 * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
-        let t173 = t76 + u63 * t65 + t157 + t167;
-        let t174 = u90 * t46 + t45 * t70 - 0.5 * u1 * t76 - u60 * t81 - u63 * t106
+        let t173 = t76 + u122 * t65 + t157 + t167;
+        let t174 = u164 * t46 + t45 * t70 - 0.5 * u1 * t76 - u119 * t81 - u122 * t106
             - 0.5 * u1 * t157 - u1 * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -u60 * t46 - t45 * t71 + u92 * t81 + s4 * t165 + c4 * t171;
+        let t176 = -u119 * t46 - t45 * t71 + u166 * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
-        let t178 = 0.5 * u1 * t36 + t44 * t71 - t27 * t70 + u63 * t92 + 0.5 * u1 * t156
+        let t178 = 0.5 * u1 * t36 + t44 * t71 - t27 * t70 + u122 * t92 + 0.5 * u1 * t156
             + u1 * t159 - s4 * t171;
         let t179 = c3 * t169 - s3 * t173;
-        let t180 = s2 * t12 + c2 * t35 - u68 * t43 + t60 * t142 + s3 * t169 + c3 * t173;
+        let t180 = s2 * t12 + c2 * t35 - u130 * t43 + t60 * t142 + s3 * t169 + c3 * t173;
         let t181 = c4 * t165 + t178;
-        let t182 = u68 * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + u93 * t31 - u65 * t50 + 0.5 * u0 * t53
-            + u68 * t80 + 0.5 * u0 * t146 + t177;
+        let t182 = u130 * t42 + t53 + t146 + t179;
+        let t183 = t24 * t28 + t25 * t41 + u167 * t31 - u127 * t50 + 0.5 * u0 * t53
+            + u130 * t80 + 0.5 * u0 * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u68 * t62 + u95 * t49
+        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u130 * t62 + u169 * t49
             - 0.5 * u0 * t147 + c3 * t176;
         let t186 = u0 * t179 + t183;
-        let t187 = -u65 * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
+        let t187 = -u127 * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -u0 * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - u96 * t5 + u100 * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - u170 * t5 + u174 * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * u99 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-u96 * t22 + t170) - s1 * (u96 * t23 + t188));
-        let t194 = qdd[1] * u97 + t3 * t4 + t2 * t18 + u96 * t29 + u99 * t19
+        let t192 = s1 * (qdd[1] * u173 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-u170 * t22 + t170) - s1 * (u170 * t23 + t188));
+        let t194 = qdd[1] * u171 + t3 * t4 + t2 * t18 + u170 * t29 + u173 * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * u102 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
+        let t196 = -qdd[0] * u176 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -8455,19 +8659,19 @@ pub fn inverse_dynamics_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[10],
-            qd[1] * h[10],
-            qd[2] * h[10],
-            qd[3] * h[10],
-            qd[4] * h[10],
-            qd[5] * h[10],
-            qd[6] * h[10],
+            qd[0] * h[28],
+            qd[1] * h[28],
+            qd[2] * h[28],
+            qd[3] * h[28],
+            qd[4] * h[28],
+            qd[5] * h[28],
+            qd[6] * h[28],
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * h[27];
+        let t4 = qd[1] * h[46];
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8481,7 +8685,7 @@ pub fn inverse_dynamics_with_trig(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = h[28] * t3;
+        let t18 = h[47] * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8491,9 +8695,9 @@ pub fn inverse_dynamics_with_trig(
         let t25 = qd[1] * s2 - c2 * t3;
         let t26 = h[0] * t11;
         let t27 = -qd[3] + t11;
-        let t28 = h[7] * t11;
+        let t28 = h[19] * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * h[26] - h[27] * t2;
+        let t30 = qd[1] * h[45] - h[46] * t2;
         let t31 = qdd[2] + t19;
         let t32 = h[0] * t24;
         let t33 = qd[4] + t27;
@@ -8504,14 +8708,14 @@ pub fn inverse_dynamics_with_trig(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = h[24] * t24;
+        let t41 = h[43] * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = h[23] * t11 - h[7] * t25;
-        let t48 = h[19] * t33;
+        let t47 = h[42] * t11 - h[19] * t25;
+        let t48 = h[38] * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8533,8 +8737,8 @@ pub fn inverse_dynamics_with_trig(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * h[1] * t45;
         let t69 = t26 + t59;
-        let t70 = -h[4] * t27 + h[22] * t44;
-        let t71 = h[21] * t27 - h[4] * t44;
+        let t70 = -h[14] * t27 + h[41] * t44;
+        let t71 = h[40] * t27 - h[14] * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8542,7 +8746,7 @@ pub fn inverse_dynamics_with_trig(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = h[20] * t66;
+        let t79 = h[39] * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8551,8 +8755,8 @@ pub fn inverse_dynamics_with_trig(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = h[18] * t33 + h[19] * t67;
-        let t89 = h[15] * t75;
+        let t88 = h[37] * t33 + h[38] * t67;
+        let t89 = h[34] * t75;
         let t90 = -0.5 * h[1] * t27 + c3 * t60 - s3 * t69;
         let t91 = h[0] * t42 + t80;
         let t92 = t62 + h[0] * t63;
@@ -8563,24 +8767,24 @@ pub fn inverse_dynamics_with_trig(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = h[16] * t86;
+        let t100 = h[35] * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
         let t104 = h[2] * t97;
-        let t105 = h[14] * t75 + h[15] * t85;
+        let t105 = h[33] * t75 + h[34] * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = h[12] * t103;
+        let t111 = h[31] * t103;
         let t112 = -h[1] * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + h[1] * t94;
         let t114 = h[1] * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = h[11] * t97 + 0.5 * h[2] * t102;
+        let t117 = h[30] * t97 + 0.5 * h[2] * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8597,29 +8801,29 @@ pub fn inverse_dynamics_with_trig(
         let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * h[2] * t125;
         let t132 = t122 + h[3] * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[11] * t125
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[30] * t125
             + 0.5 * h[2] * (qd[6] * t103 + s6 * t116 + c6 * t119);
         let t135 = t109 + h[3] * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -h[13] * t101 + t135;
+        let t139 = -h[32] * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
         let t141 = -h[3]
             * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = h[13] * t120 + t137;
-        let t144 = h[13] * t124 + t138;
+        let t143 = h[32] * t120 + t137;
+        let t144 = h[32] * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + h[12] * t128 + t141;
+            + h[31] * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -h[17] * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + h[16] * t119 - h[13] * t130 + p.l13 * t135
+        let t148 = -h[36] * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + h[35] * t119 - h[32] * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + h[14] * t116 + h[15] * t118 + s6 * t131
-            + h[13] * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + h[33] * t116 + h[34] * t118 + s6 * t131
+            + h[32] * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
@@ -8628,53 +8832,55 @@ pub fn inverse_dynamics_with_trig(
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = h[17] * t83 + t152;
-        let t159 = h[17] * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + h[15] * t116 - p.l13 * t137 + t154;
+        let t158 = h[36] * t83 + t152;
+        let t159 = h[36] * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + h[34] * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - h[17] * t113 + h[20] * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - h[36] * t113 + h[39] * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = h[19] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
-        let t166 = t36 + h[6] * t94 + t156 + t159;
+        let t165 = h[38] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t166 = t36 + h[16] * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = h[18] * t51 - t48 * t66 + t67 * t79 + h[19] * t108 + h[17] * t123
+        let t168 = h[37] * t51 - t48 * t66 + t67 * t79 + h[38] * t108 + h[36] * t123
             + p.l10 * t152 + s5 * t160;
-        let t169 = c3 * t54 + s3 * t55 - h[6] * t64 + s4 * t148 + t87 * t151 + c4 * t158;
-        let t170 = t34 + h[9] * t63 + t147 + t166;
+        let t169 = c3 * t54 + s3 * t55 - h[16] * t64 + s4 * t148 + t87 * t151
+            + c4 * t158;
+        let t170 = t34 + h[21] * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
-        let t173 = t76 + h[6] * t65 + t157 + t167;
-        let t174 = h[21] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[4] * t81 - h[6] * t106
-            - 0.5 * h[1] * t157 - h[1] * t167;
+        let t173 = t76 + h[16] * t65 + t157 + t167;
+        let t174 = h[40] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[14] * t81
+            - h[16] * t106 - 0.5 * h[1] * t157 - h[1] * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -h[4] * t46 - t45 * t71 + h[22] * t81 + s4 * t165 + c4 * t171;
+        let t176 = -h[14] * t46 - t45 * t71 + h[41] * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
-        let t178 = 0.5 * h[1] * t36 + t44 * t71 - t27 * t70 + h[6] * t92
+        let t178 = 0.5 * h[1] * t36 + t44 * t71 - t27 * t70 + h[16] * t92
             + 0.5 * h[1] * t156 + h[1] * t159 - s4 * t171;
         let t179 = c3 * t169 - s3 * t173;
-        let t180 = s2 * t12 + c2 * t35 - h[9] * t43 + t60 * t142 + s3 * t169 + c3 * t173;
+        let t180 = s2 * t12 + c2 * t35 - h[21] * t43 + t60 * t142 + s3 * t169
+            + c3 * t173;
         let t181 = c4 * t165 + t178;
-        let t182 = h[9] * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + h[23] * t31 - h[7] * t50 + 0.5 * h[0] * t53
-            + h[9] * t80 + 0.5 * h[0] * t146 + t177;
+        let t182 = h[21] * t42 + t53 + t146 + t179;
+        let t183 = t24 * t28 + t25 * t41 + h[42] * t31 - h[19] * t50 + 0.5 * h[0] * t53
+            + h[21] * t80 + 0.5 * h[0] * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[9] * t62 + h[24] * t49
+        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[21] * t62 + h[43] * t49
             - 0.5 * h[0] * t147 + c3 * t176;
         let t186 = h[0] * t179 + t183;
-        let t187 = -h[7] * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
+        let t187 = -h[19] * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -h[0] * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - h[25] * t5 + h[28] * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - h[44] * t5 + h[47] * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * h[27] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-h[25] * t22 + t170) - s1 * (h[25] * t23 + t188));
-        let t194 = qdd[1] * h[26] + t3 * t4 + t2 * t18 + h[25] * t29 + h[27] * t19
+        let t192 = s1 * (qdd[1] * h[46] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-h[44] * t22 + t170) - s1 * (h[44] * t23 + t188));
+        let t194 = qdd[1] * h[45] + t3 * t4 + t2 * t18 + h[44] * t29 + h[46] * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * h[29] + t192
+        let t196 = -qdd[0] * h[48] + t192
             + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
@@ -9508,113 +9714,153 @@ pub fn dynamics_terms(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u61 = -u60;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u66 = -u65;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u120 = -u119;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u128 = -u127;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
-        let t0 = c6 * u51;
-        let t1 = c5 * u79 - s5 * t0;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
+        let t0 = c6 * u84;
+        let t1 = c5 * u153 - s5 * t0;
         let t2 = c4 * t1;
-        let t3 = s6 * u51;
-        let t4 = u85 + t3;
+        let t3 = s6 * u84;
+        let t4 = u159 + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
-        let t7 = u63 + t6;
+        let t7 = u122 + t6;
         let t8 = c4 * t4 - s4 * t1;
         let t9 = s3 * t8;
         let t10 = -t9 + c3 * t7;
@@ -9622,33 +9868,33 @@ pub fn dynamics_terms(
         let t12 = s3 * t7;
         let t13 = c3 * t8;
         let t14 = t13 + t12;
-        let t15 = u68 + t14;
+        let t15 = u130 + t14;
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * u79;
+        let t19 = s5 * u153;
         let t20 = t19 + t18;
-        let t21 = s1 * (u96 + t20);
+        let t21 = s1 * (u170 + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
         let t25 = p.l3 * (t21 + t24);
-        let t26 = 0.5 * c6 * u40 - p.l12 * t0;
+        let t26 = 0.5 * c6 * u64 - p.l12 * t0;
         let t27 = s5 * t26;
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = u76 + t30;
-        let t32 = s6 * u78;
-        let t33 = u84 + s6 * t32 + t30;
+        let t31 = u150 + t30;
+        let t32 = s6 * u152;
+        let t33 = u158 + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = u86 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
+        let t37 = u160 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * u1 * t6;
-        let t39 = u90 + t38 + t37;
+        let t39 = u164 + t38 + t37;
         let t40 = 2.0 * u0 * t14;
-        let t41 = u93 + t40 + t39;
+        let t41 = u167 + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -9657,12 +9903,12 @@ pub fn dynamics_terms(
         let t47 = t28 - s5 * t33;
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
-        let t50 = 0.5 * s6 * u40 - p.l12 * t3;
-        let t51 = u83 + t50;
+        let t50 = 0.5 * s6 * u64 - p.l12 * t3;
+        let t51 = u157 + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = u88 - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = u162 - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
-        let t55 = u61 - u1 * t20 + t54;
+        let t55 = u120 - u1 * t20 + t54;
         let t56 = c3 * t55;
         let t57 = c4 * t53 - s4 * t48;
         let t58 = s3 * t57;
@@ -9670,11 +9916,11 @@ pub fn dynamics_terms(
         let t60 = t59 + t56;
         let t61 = s3 * t55;
         let t62 = c3 * t57;
-        let t63 = u66 - u0 * t20 + t62 + t61;
+        let t63 = u128 - u0 * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = u82 + c6 * c6 * u78;
+        let t65 = u156 + c6 * c6 * u152;
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = u89 + t36 - s5 * t47 + c5 * t46;
+        let t67 = u163 + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -9682,26 +9928,26 @@ pub fn dynamics_terms(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = u92 + s4 * t74 + c4 * t73;
+        let t75 = u166 + s4 * t74 + c4 * t73;
         let t76 = -u1 * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = u95 + t40 - s3 * t81 + c3 * t80;
+        let t82 = u169 + t40 - s3 * t81 + c3 * t80;
         let t83 = -u0 * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = u100 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = u174 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = u102 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = u176 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (u99 - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (u173 - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -9750,7 +9996,7 @@ pub fn dynamics_terms(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = u76 + t29;
+        let t138 = u150 + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -u1 * t130 + c4 * t137 - s4 * t139;
@@ -9764,7 +10010,7 @@ pub fn dynamics_terms(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = u97 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = u171 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -9808,113 +10054,113 @@ pub fn dynamics_terms(
         let t190 = qd[1] * t158;
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
-        let t193 = u51 * (t188 * t186 - t192);
-        let t194 = -u79 * t185 + t193;
+        let t193 = u84 * (t188 * t186 - t192);
+        let t194 = -u153 * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
-        let t197 = u51 * (t188 * t188 + t196 * t196);
+        let t197 = u84 * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
-        let t199 = u51 * (t186 * t196 + t198);
+        let t199 = u84 * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = u79 * t195 + t200;
+        let t201 = u153 * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = u85 * t180 + t202;
-        let t204 = u63 * t173 + t203;
-        let t205 = u68 * t167 + t204;
+        let t203 = u159 * t180 + t202;
+        let t204 = u122 * t173 + t203;
+        let t205 = u130 * t167 + t204;
         let t206 = -t190;
         let t207 = t206 + t168 * t163;
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = u85 * t209 + t210;
+        let t211 = u159 * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = u79 * t215 + t216;
-        let t218 = -u85 * t213 + t217;
-        let t219 = -u63 * t208 + s4 * t218 + c4 * t211;
+        let t217 = u153 * t215 + t216;
+        let t218 = -u159 * t213 + t217;
+        let t219 = -u122 * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
-        let t222 = u63 * t220 + t221;
+        let t222 = u122 * t220 + t221;
         let t223 = c3 * t219 - s3 * t222;
-        let t224 = u68 * t207 + t223;
+        let t224 = u130 * t207 + t223;
         let t225 = t164 * t164 + t168 * t168;
-        let t226 = -u68 * t225 + s3 * t219 + c3 * t222;
+        let t226 = -u130 * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-u96 * t160 + t205) - s1 * (u96 * t162 + t227));
-        let t229 = qd[1] * u97 - u99 * t161;
-        let t230 = u100 * t158;
-        let t231 = u65 * t164;
-        let t232 = u95 * t168;
+        let t228 = -p.l2 * (c1 * (-u170 * t160 + t205) - s1 * (u170 * t162 + t227));
+        let t229 = qd[1] * u171 - u173 * t161;
+        let t230 = u174 * t158;
+        let t231 = u127 * t164;
+        let t232 = u169 * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -u60 * t170 + u92 * t169;
+        let t237 = -u119 * t170 + u166 * t169;
         let t238 = u0 * t207 + t236;
         let t239 = c2 * t233 - u0 * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = u83 * t181;
-        let t242 = u82 * t181 + u83 * t187;
+        let t241 = u157 * t181;
+        let t242 = u156 * t181 + u157 * t187;
         let t243 = -u1 * t208 + s3 * t239 + c3 * t238;
         let t244 = u1 * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = u76 * t188 + 0.5 * u40 * t186;
-        let t247 = u78 * t196;
-        let t248 = -t188 * t247 + t196 * t246 + 0.5 * u40 * t198;
-        let t249 = u40 * t188;
+        let t246 = u150 * t188 + 0.5 * u64 * t186;
+        let t247 = u152 * t196;
+        let t248 = -t188 * t247 + t196 * t246 + 0.5 * u64 * t198;
+        let t249 = u64 * t188;
         let t250 = c4 * t243 - s4 * t244;
         let t251 = p.l10 * t209 + t250 + p.l11 * (t176 * t182 - t189);
         let t252 = p.l4 * t160;
         let t253 = -t252 + u0 * t167;
         let t254 = t253 + u1 * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + u78 * t192
-            - u51 * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + u84 * t191 - u79 * t245 + c6 * t248
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + u152 * t192
+            - u84 * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
+        let t257 = t181 * t241 - t187 * t242 + u158 * t191 - u153 * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = u89 * t182;
-        let t260 = u88 * t176;
-        let t261 = u84 * t183;
+        let t259 = u163 * t182;
+        let t260 = u162 * t176;
+        let t261 = u158 * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + u76 * t198
-            + 0.5 * u40 * (s6 * t189 + qd[6] * t196 + c6 * t191) + u51 * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + u83 * t189 - p.l13 * t200 + t265;
-        let t267 = -u86 * t190 - t260 * t182 + t175 * t259 + u88 * t189 + u85 * t250
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + u150 * t198
+            + 0.5 * u64 * (s6 * t189 + qd[6] * t196 + c6 * t191) + u84 * (t264 + t263);
+        let t266 = -t181 * t261 + t183 * t242 + u157 * t189 - p.l13 * t200 + t265;
+        let t267 = -u160 * t190 - t260 * t182 + t175 * t259 + u162 * t189 + u159 * t250
             + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -u90 * t190 + t174 * t237 - u60 * t178 - u63 * t240 - u1 * t221
+        let t269 = -u164 * t190 + t174 * t237 - u119 * t178 - u122 * t240 - u1 * t221
             + t268;
-        let t270 = -u93 * t190 + t168 * t231 + t163 * t232 - u65 * t171 + u68 * t236
+        let t270 = -u167 * t190 + t168 * t231 + t163 * t232 - u127 * t171 + u130 * t236
             + u0 * t223 + t269;
-        let t271 = qd[1] * u99;
-        let t272 = u93 * t164 - u65 * t163;
-        let t273 = u90 * t170 - u60 * t169;
-        let t274 = u86 * t176 + u88 * t175;
-        let t275 = t176 * t260 - t175 * t274 + u89 * t179 - u85 * t254 - s5 * t258
+        let t271 = qd[1] * u173;
+        let t272 = u167 * t164 - u127 * t163;
+        let t273 = u164 * t170 - u119 * t169;
+        let t274 = u160 * t176 + u162 * t175;
+        let t275 = t176 * t260 - t175 * t274 + u163 * t179 - u159 * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + u82 * t189 + u83 * t198 + s6 * t248
-            + u79 * t262;
+        let t277 = -t183 * t241 + t187 * t261 + u156 * t189 + u157 * t198 + s6 * t248
+            + u153 * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -u88 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = u60 * t190 - t174 * t273 + u92 * t178 + s4 * t279 + c4 * t276;
-        let t281 = t169 * t273 - t170 * t237 + u63 * t253 + u1 * t203 + c4 * t279
+        let t279 = -u162 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = u119 * t190 - t174 * t273 + u166 * t178 + s4 * t279 + c4 * t276;
+        let t281 = t169 * t273 - t170 * t237 + u122 * t253 + u1 * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + u68 * t252 - t163 * t272 + u95 * t166 - s3 * t281
+        let t282 = -t164 * t231 + u130 * t252 - t163 * t272 + u169 * t166 - s3 * t281
             + c3 * t280;
         let t283 = -u0 * t204 + t282;
-        let t284 = u65 * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + u100 * t165 - u96 * t234 + t161 * t229 + p.l5 * t205
+        let t284 = u127 * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
+        let t285 = qd[1] * t271 + u174 * t165 - u170 * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - u99 * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - u173 * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -9929,21 +10175,21 @@ pub fn dynamics_terms(
         let t299 = c4 * t295 - s4 * t298;
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
-        let t302 = u51 * (9.81 * t301 + c5 * t299);
-        let t303 = u79 * t300 - c6 * t302;
+        let t302 = u84 * (9.81 * t301 + c5 * t299);
+        let t303 = u153 * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
-        let t305 = u51 * (c6 * t304 - s6 * t300);
-        let t306 = -u79 * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * u85 - s5 * t306 + c5 * t305;
+        let t305 = u84 * (c6 * t304 - s6 * t300);
+        let t306 = -u153 * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * u159 - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
-        let t309 = 9.81 * s1 * u63 + c4 * t303 - s4 * t307;
+        let t309 = 9.81 * s1 * u122 + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
-        let t311 = -9.81 * s1 * u68 - s3 * t309 + c3 * t308;
-        let t312 = u85 * t299 + c5 * t306 + s5 * t305;
-        let t313 = -u63 * t298 + t312;
-        let t314 = -9.81 * u68 * t291 + t313;
+        let t311 = -9.81 * s1 * u130 - s3 * t309 + c3 * t308;
+        let t312 = u159 * t299 + c5 * t306 + s5 * t305;
+        let t313 = -u122 * t298 + t312;
+        let t314 = -9.81 * u130 * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * u96 + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * u170 + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -10169,7 +10415,7 @@ pub fn dynamics_terms(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u150;
                 m
             },
             coriolis: {
@@ -10281,13 +10527,13 @@ pub fn dynamics_terms_with_trig(
         let p = &k.params;
         let h = &k.h;
         let t0 = c6 * h[3];
-        let t1 = c5 * h[13] - s5 * t0;
+        let t1 = c5 * h[32] - s5 * t0;
         let t2 = c4 * t1;
         let t3 = s6 * h[3];
-        let t4 = h[17] + t3;
+        let t4 = h[36] + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
-        let t7 = h[6] + t6;
+        let t7 = h[16] + t6;
         let t8 = c4 * t4 - s4 * t1;
         let t9 = s3 * t8;
         let t10 = -t9 + c3 * t7;
@@ -10295,13 +10541,13 @@ pub fn dynamics_terms_with_trig(
         let t12 = s3 * t7;
         let t13 = c3 * t8;
         let t14 = t13 + t12;
-        let t15 = h[9] + t14;
+        let t15 = h[21] + t14;
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * h[13];
+        let t19 = s5 * h[32];
         let t20 = t19 + t18;
-        let t21 = s1 * (h[25] + t20);
+        let t21 = s1 * (h[44] + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
@@ -10311,18 +10557,18 @@ pub fn dynamics_terms_with_trig(
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = h[11] + t30;
-        let t32 = s6 * h[12];
-        let t33 = h[16] + s6 * t32 + t30;
+        let t31 = h[30] + t30;
+        let t32 = s6 * h[31];
+        let t33 = h[35] + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = h[18] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
+        let t37 = h[37] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
             + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * h[1] * t6;
-        let t39 = h[21] + t38 + t37;
+        let t39 = h[40] + t38 + t37;
         let t40 = 2.0 * h[0] * t14;
-        let t41 = h[23] + t40 + t39;
+        let t41 = h[42] + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -10332,11 +10578,11 @@ pub fn dynamics_terms_with_trig(
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
         let t50 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t51 = h[15] + t50;
+        let t51 = h[34] + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = h[19] - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = h[38] - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
-        let t55 = h[5] - h[1] * t20 + t54;
+        let t55 = h[15] - h[1] * t20 + t54;
         let t56 = c3 * t55;
         let t57 = c4 * t53 - s4 * t48;
         let t58 = s3 * t57;
@@ -10344,11 +10590,11 @@ pub fn dynamics_terms_with_trig(
         let t60 = t59 + t56;
         let t61 = s3 * t55;
         let t62 = c3 * t57;
-        let t63 = h[8] - h[0] * t20 + t62 + t61;
+        let t63 = h[20] - h[0] * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = h[14] + c6 * c6 * h[12];
+        let t65 = h[33] + c6 * c6 * h[31];
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = h[20] + t36 - s5 * t47 + c5 * t46;
+        let t67 = h[39] + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -10356,26 +10602,26 @@ pub fn dynamics_terms_with_trig(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = h[22] + s4 * t74 + c4 * t73;
+        let t75 = h[41] + s4 * t74 + c4 * t73;
         let t76 = -h[1] * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = h[24] + t40 - s3 * t81 + c3 * t80;
+        let t82 = h[43] + t40 - s3 * t81 + c3 * t80;
         let t83 = -h[0] * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = h[28] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = h[47] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = h[29] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = h[48] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[27] - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[46] - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -10424,7 +10670,7 @@ pub fn dynamics_terms_with_trig(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = h[11] + t29;
+        let t138 = h[30] + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -h[1] * t130 + c4 * t137 - s4 * t139;
@@ -10438,7 +10684,7 @@ pub fn dynamics_terms_with_trig(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = h[26] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = h[45] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -10483,60 +10729,60 @@ pub fn dynamics_terms_with_trig(
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
         let t193 = h[3] * (t188 * t186 - t192);
-        let t194 = -h[13] * t185 + t193;
+        let t194 = -h[32] * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
         let t197 = h[3] * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
         let t199 = h[3] * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = h[13] * t195 + t200;
+        let t201 = h[32] * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = h[17] * t180 + t202;
-        let t204 = h[6] * t173 + t203;
-        let t205 = h[9] * t167 + t204;
+        let t203 = h[36] * t180 + t202;
+        let t204 = h[16] * t173 + t203;
+        let t205 = h[21] * t167 + t204;
         let t206 = -t190;
         let t207 = t206 + t168 * t163;
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = h[17] * t209 + t210;
+        let t211 = h[36] * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = h[13] * t215 + t216;
-        let t218 = -h[17] * t213 + t217;
-        let t219 = -h[6] * t208 + s4 * t218 + c4 * t211;
+        let t217 = h[32] * t215 + t216;
+        let t218 = -h[36] * t213 + t217;
+        let t219 = -h[16] * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
-        let t222 = h[6] * t220 + t221;
+        let t222 = h[16] * t220 + t221;
         let t223 = c3 * t219 - s3 * t222;
-        let t224 = h[9] * t207 + t223;
+        let t224 = h[21] * t207 + t223;
         let t225 = t164 * t164 + t168 * t168;
-        let t226 = -h[9] * t225 + s3 * t219 + c3 * t222;
+        let t226 = -h[21] * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-h[25] * t160 + t205) - s1 * (h[25] * t162 + t227));
-        let t229 = qd[1] * h[26] - h[27] * t161;
-        let t230 = h[28] * t158;
-        let t231 = h[7] * t164;
-        let t232 = h[24] * t168;
+        let t228 = -p.l2 * (c1 * (-h[44] * t160 + t205) - s1 * (h[44] * t162 + t227));
+        let t229 = qd[1] * h[45] - h[46] * t161;
+        let t230 = h[47] * t158;
+        let t231 = h[19] * t164;
+        let t232 = h[43] * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -h[4] * t170 + h[22] * t169;
+        let t237 = -h[14] * t170 + h[41] * t169;
         let t238 = h[0] * t207 + t236;
         let t239 = c2 * t233 - h[0] * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = h[15] * t181;
-        let t242 = h[14] * t181 + h[15] * t187;
+        let t241 = h[34] * t181;
+        let t242 = h[33] * t181 + h[34] * t187;
         let t243 = -h[1] * t208 + s3 * t239 + c3 * t238;
         let t244 = h[1] * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = h[11] * t188 + 0.5 * h[2] * t186;
-        let t247 = h[12] * t196;
+        let t246 = h[30] * t188 + 0.5 * h[2] * t186;
+        let t247 = h[31] * t196;
         let t248 = -t188 * t247 + t196 * t246 + 0.5 * h[2] * t198;
         let t249 = h[2] * t188;
         let t250 = c4 * t243 - s4 * t244;
@@ -10545,50 +10791,50 @@ pub fn dynamics_terms_with_trig(
         let t253 = -t252 + h[0] * t167;
         let t254 = t253 + h[1] * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[12] * t192
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[31] * t192
             - h[3] * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + h[16] * t191 - h[13] * t245 + c6 * t248
+        let t257 = t181 * t241 - t187 * t242 + h[35] * t191 - h[32] * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = h[20] * t182;
-        let t260 = h[19] * t176;
-        let t261 = h[16] * t183;
+        let t259 = h[39] * t182;
+        let t260 = h[38] * t176;
+        let t261 = h[35] * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[11] * t198
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[30] * t198
             + 0.5 * h[2] * (s6 * t189 + qd[6] * t196 + c6 * t191) + h[3] * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + h[15] * t189 - p.l13 * t200 + t265;
-        let t267 = -h[18] * t190 - t260 * t182 + t175 * t259 + h[19] * t189
-            + h[17] * t250 + s5 * t266;
+        let t266 = -t181 * t261 + t183 * t242 + h[34] * t189 - p.l13 * t200 + t265;
+        let t267 = -h[37] * t190 - t260 * t182 + t175 * t259 + h[38] * t189
+            + h[36] * t250 + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -h[21] * t190 + t174 * t237 - h[4] * t178 - h[6] * t240 - h[1] * t221
-            + t268;
-        let t270 = -h[23] * t190 + t168 * t231 + t163 * t232 - h[7] * t171 + h[9] * t236
-            + h[0] * t223 + t269;
-        let t271 = qd[1] * h[27];
-        let t272 = h[23] * t164 - h[7] * t163;
-        let t273 = h[21] * t170 - h[4] * t169;
-        let t274 = h[18] * t176 + h[19] * t175;
-        let t275 = t176 * t260 - t175 * t274 + h[20] * t179 - h[17] * t254 - s5 * t258
+        let t269 = -h[40] * t190 + t174 * t237 - h[14] * t178 - h[16] * t240
+            - h[1] * t221 + t268;
+        let t270 = -h[42] * t190 + t168 * t231 + t163 * t232 - h[19] * t171
+            + h[21] * t236 + h[0] * t223 + t269;
+        let t271 = qd[1] * h[46];
+        let t272 = h[42] * t164 - h[19] * t163;
+        let t273 = h[40] * t170 - h[14] * t169;
+        let t274 = h[37] * t176 + h[38] * t175;
+        let t275 = t176 * t260 - t175 * t274 + h[39] * t179 - h[36] * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + h[14] * t189 + h[15] * t198 + s6 * t248
-            + h[13] * t262;
+        let t277 = -t183 * t241 + t187 * t261 + h[33] * t189 + h[34] * t198 + s6 * t248
+            + h[32] * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -h[19] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = h[4] * t190 - t174 * t273 + h[22] * t178 + s4 * t279 + c4 * t276;
-        let t281 = t169 * t273 - t170 * t237 + h[6] * t253 + h[1] * t203 + c4 * t279
+        let t279 = -h[38] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = h[14] * t190 - t174 * t273 + h[41] * t178 + s4 * t279 + c4 * t276;
+        let t281 = t169 * t273 - t170 * t237 + h[16] * t253 + h[1] * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + h[9] * t252 - t163 * t272 + h[24] * t166 - s3 * t281
+        let t282 = -t164 * t231 + h[21] * t252 - t163 * t272 + h[43] * t166 - s3 * t281
             + c3 * t280;
         let t283 = -h[0] * t204 + t282;
-        let t284 = h[7] * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + h[28] * t165 - h[25] * t234 + t161 * t229 + p.l5 * t205
+        let t284 = h[19] * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
+        let t285 = qd[1] * t271 + h[47] * t165 - h[44] * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - h[27] * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - h[46] * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -10604,20 +10850,20 @@ pub fn dynamics_terms_with_trig(
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
         let t302 = h[3] * (9.81 * t301 + c5 * t299);
-        let t303 = h[13] * t300 - c6 * t302;
+        let t303 = h[32] * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
         let t305 = h[3] * (c6 * t304 - s6 * t300);
-        let t306 = -h[13] * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * h[17] - s5 * t306 + c5 * t305;
+        let t306 = -h[32] * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * h[36] - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
-        let t309 = 9.81 * s1 * h[6] + c4 * t303 - s4 * t307;
+        let t309 = 9.81 * s1 * h[16] + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
-        let t311 = -9.81 * s1 * h[9] - s3 * t309 + c3 * t308;
-        let t312 = h[17] * t299 + c5 * t306 + s5 * t305;
-        let t313 = -h[6] * t298 + t312;
-        let t314 = -9.81 * h[9] * t291 + t313;
+        let t311 = -9.81 * s1 * h[21] - s3 * t309 + c3 * t308;
+        let t312 = h[36] * t299 + c5 * t306 + s5 * t305;
+        let t313 = -h[16] * t298 + t312;
+        let t314 = -9.81 * h[21] * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * h[25] + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * h[44] + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -10843,7 +11089,7 @@ pub fn dynamics_terms_with_trig(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[30];
                 m
             },
             coriolis: {
@@ -10973,123 +11219,163 @@ pub fn mass_matrix_and_bias(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u61 = -u60;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u66 = -u65;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u120 = -u119;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u128 = -u127;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u146 = 1.0 / p.v_joint;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
         let tanh = tanh_all([
-            qd[0] * u71,
-            qd[1] * u71,
-            qd[2] * u71,
-            qd[3] * u71,
-            qd[4] * u71,
-            qd[5] * u71,
-            qd[6] * u71,
+            qd[0] * u146,
+            qd[1] * u146,
+            qd[2] * u146,
+            qd[3] * u146,
+            qd[4] * u146,
+            qd[5] * u146,
+            qd[6] * u146,
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c6 * u51;
-        let t4 = s6 * u51;
-        let t5 = qd[1] * u99;
-        let t6 = s6 * u78;
-        let t7 = s5 * u79;
+        let t3 = c6 * u84;
+        let t4 = s6 * u84;
+        let t5 = qd[1] * u173;
+        let t6 = s6 * u152;
+        let t7 = s5 * u153;
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11109,26 +11395,26 @@ pub fn mass_matrix_and_bias(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = u100 * t2;
-        let t28 = u85 + t4;
+        let t27 = u174 * t2;
+        let t28 = u159 + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
         let t32 = qd[1] * s2 - c2 * t2;
         let t33 = u0 * t15;
         let t34 = -qd[3] + t15;
-        let t35 = u65 * t15;
+        let t35 = u127 * t15;
         let t36 = 2.0 * t22;
-        let t37 = 0.5 * c6 * u40 - p.l12 * t3;
-        let t38 = 0.5 * s6 * u40 - p.l12 * t4;
-        let t39 = qd[1] * u97 - u99 * t1;
+        let t37 = 0.5 * c6 * u64 - p.l12 * t3;
+        let t38 = 0.5 * s6 * u64 - p.l12 * t4;
+        let t39 = qd[1] * u171 - u173 * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = u82 + c6 * c6 * u78;
-        let t42 = c5 * u79 - s5 * t3;
+        let t41 = u156 + c6 * c6 * u152;
+        let t42 = c5 * u153 - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = u76 + t22;
+        let t46 = u150 + t22;
         let t47 = u0 * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11145,10 +11431,10 @@ pub fn mass_matrix_and_bias(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = u95 * t31;
-        let t64 = u76 + t36;
-        let t65 = u84 + s6 * t6 + t36;
-        let t66 = u83 + t38;
+        let t63 = u169 * t31;
+        let t64 = u150 + t36;
+        let t65 = u158 + s6 * t6 + t36;
+        let t66 = u157 + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11161,12 +11447,12 @@ pub fn mass_matrix_and_bias(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = u93 * t15 - u65 * t32;
-        let t80 = u88 * t48;
+        let t79 = u167 * t15 - u127 * t32;
+        let t80 = u162 * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (u96 + t43);
+        let t84 = s1 * (u170 + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11186,7 +11472,7 @@ pub fn mass_matrix_and_bias(
         let t101 = 2.0 * (t24 + t67);
         let t102 = -p.l10 * t42 - s5 * t40 + c5 * t66;
         let t103 = 2.0 * u1 * t82;
-        let t104 = u63 + t82;
+        let t104 = u122 + t82;
         let t105 = s3 * t83;
         let t106 = c3 * t83;
         let t107 = c3 * t70 + s3 * t71;
@@ -11199,11 +11485,11 @@ pub fn mass_matrix_and_bias(
         let t114 = t29 - t47 + 0.5 * u1 * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -u60 * t34 + u92 * t73;
-        let t118 = u90 * t34 - u60 * t73;
+        let t117 = -u119 * t34 + u166 * t73;
+        let t118 = u164 * t34 - u119 * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = u88 - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = u162 - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -11222,7 +11508,7 @@ pub fn mass_matrix_and_bias(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + u0 * t93;
-        let t140 = u89 * t112;
+        let t140 = u163 * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -11243,17 +11529,17 @@ pub fn mass_matrix_and_bias(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = u86 * t48 + u88 * t113;
-        let t162 = u83 * t134;
+        let t161 = u160 * t48 + u162 * t113;
+        let t162 = u157 * t134;
         let t163 = -0.5 * u1 * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = u89 + t101 - s5 * t99 + c5 * t98;
-        let t167 = u86 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = u163 + t101 - s5 * t99 + c5 * t98;
+        let t167 = u160 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * u0 * t144;
-        let t170 = u68 + t144;
+        let t170 = u130 + t144;
         let t171 = c2 * t143;
         let t172 = s2 * t143;
         let t173 = -s2 * t126 + c2 * t127;
@@ -11263,8 +11549,8 @@ pub fn mass_matrix_and_bias(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = u84 * t158;
-        let t181 = u90 + t103 + t167;
+        let t180 = u158 * t158;
+        let t181 = u164 + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -u1 * t85 + t167;
@@ -11275,14 +11561,14 @@ pub fn mass_matrix_and_bias(
         let t189 = t134 * t134 + t175;
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
-        let t192 = u40 * t177;
-        let t193 = u82 * t134 + u83 * t157;
+        let t192 = u64 * t177;
+        let t193 = u156 * t134 + u157 * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = u93 + t169 + t181;
+        let t199 = u167 + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -11295,21 +11581,21 @@ pub fn mass_matrix_and_bias(
         let t209 = u1 * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = u78 * t191;
+        let t212 = u152 * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
-        let t215 = u61 - u1 * t43 + t197;
+        let t215 = u120 - u1 * t43 + t197;
         let t216 = s3 * t198;
         let t217 = -t216;
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = u76 * t177 + 0.5 * u40 * t190;
+        let t221 = u150 * t177 + 0.5 * u64 * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -u1 * t83 + c4 * t168 - s4 * t196;
-        let t226 = u92 + s4 * t168 + c4 * t196;
+        let t226 = u166 + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -11323,13 +11609,13 @@ pub fn mass_matrix_and_bias(
         let t237 = s3 * t225;
         let t238 = t217 + t227;
         let t239 = c3 * t225;
-        let t240 = u66 - u0 * t43 + t218 + t228;
+        let t240 = u128 - u0 * t43 + t218 + t228;
         let t241 = 2.0 * (t69 + t219);
         let t242 = p.l3 * (t84 + t220);
         let t243 = t216 - t227;
         let t244 = -t218 - t228;
         let t245 = -p.l11 * (t132 + t113 * t113) + t208 + p.l10 * t213;
-        let t246 = -u51 * (t177 * t177 + t191 * t191) + t234;
+        let t246 = -u84 * (t177 * t177 + t191 * t191) + t234;
         let t247 = c6 * t195 - qd[6] * t190 - s6 * t223;
         let t248 = c3 * t226 - t237;
         let t249 = t239 - s3 * t224;
@@ -11343,19 +11629,19 @@ pub fn mass_matrix_and_bias(
         let t255 = p.l4 * t173 + c2 * t229 + s2 * t230;
         let t256 = -(-p.l2 * (c1 * t42 - s1 * t150) + t250);
         let t257 = -(-p.l2 * (-c1 * t26 - s1 * t138) + t251);
-        let t258 = t235 + u51 * (t190 * t191 + t222);
+        let t258 = t235 + u84 * (t190 * t191 + t222);
         let t259 = s3 * (t239 + s3 * t226) + c3 * (t237 + c3 * t224);
         let t260 = -p.l4 * t201 - s2 * t238 + c2 * t240;
         let t261 = p.l4 * t202 + t254;
         let t262 = p.l4 * t183 + c2 * t243 + s2 * t244;
-        let t263 = -t177 * t212 + t191 * t221 + 0.5 * u40 * t222 + p.l15 * t235;
+        let t263 = -t177 * t212 + t191 * t221 + 0.5 * u64 * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -u0 * t143 + s3 * t248 + c3 * t249;
-        let t266 = u95 + t169 - s3 * t249 + c3 * t248;
+        let t266 = u169 + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
-        let t269 = t210 + u51 * (t177 * t190 - t247);
+        let t269 = t210 + u84 * (t177 * t190 - t247);
         let t270 = c6 * t246 - s6 * t258;
         let t271 = s6 * t246 + c6 * t258;
         let t272 = c6 * (-p.l13 * (t157 * t157 + t175) + p.l12 * t236 + t253);
@@ -11365,89 +11651,90 @@ pub fn mass_matrix_and_bias(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -u79 * t189 + t269;
-        let t279 = u79 * t214 + t270;
-        let t280 = u79 * t236 + t271;
+        let t278 = -u153 * t189 + t269;
+        let t279 = u153 * t214 + t270;
+        let t280 = u153 * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
-        let t282 = -u51
+        let t282 = -u84
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -u85 * t156 + t280;
+        let t286 = -u159 * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + u78 * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + u82 * t195 + u83 * t222 + u79 * t264
+            + u152 * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + u156 * t195 + u157 * t222 + u153 * t264
             + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + u84 * t223 - u79 * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + u158 * t223 - u153 * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = u85 * t159 + t290;
-        let t296 = u85 * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + u76 * t222
-            + 0.5 * u40 * (s6 * t195 + qd[6] * t191 + c6 * t223) + u51 * (t272 + t281);
+        let t295 = u159 * t159 + t290;
+        let t296 = u159 * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + u150 * t222
+            + 0.5 * u64 * (s6 * t195 + qd[6] * t191 + c6 * t223) + u84 * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = u97 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = u100 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = u171 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = u174 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + u89 * t194 - u85 * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + u163 * t194 - u159 * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -u86 * t9 - t80 * t112 + t113 * t140 + u88 * t195 + u85 * t233
+        let t305 = -u160 * t9 - t80 * t112 + t113 * t140 + u162 * t195 + u159 * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + u83 * t195 - p.l13 * t270 + t302;
-        let t311 = -u88 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + u157 * t195 - p.l13 * t270 + t302;
+        let t311 = -u162 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
-        let t313 = t51 + u63 * t164 + t296 + t307;
-        let t314 = -p.l2 * (-t84 - t220) + s1 * (u99 - (p.l5 * t43 + p.l4 * t200) + t254)
+        let t313 = t51 + u122 * t164 + t296 + t307;
+        let t314 = -p.l2 * (-t84 - t220)
+            + s1 * (u173 - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
-        let t316 = c3 * t89 + s3 * t90 - u63 * t111 + s4 * t286 + c4 * t295
+        let t316 = c3 * t89 + s3 * t90 - u122 * t111 + s4 * t286 + c4 * t295
             + t160 * t299;
-        let t317 = u63 * t115 + t135 + t308 + t309;
-        let t318 = t49 + u68 * t93 + t294 + t313;
+        let t317 = u122 * t115 + t135 + t308 + t309;
+        let t318 = t49 + u130 * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -u90 * t9 + t74 * t117 - 0.5 * u1 * t135 - u60 * t141 - u63 * t188
+        let t321 = -u164 * t9 + t74 * t117 - 0.5 * u1 * t135 - u119 * t141 - u122 * t188
             - 0.5 * u1 * t308 - u1 * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = u102 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = u176 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = u60 * t9 - t74 * t118 + u92 * t141 + s4 * t311 + c4 * t319;
-        let t327 = 0.5 * u1 * t51 + t73 * t118 - t34 * t117 + u63 * t139 + u1 * t296
+        let t326 = u119 * t9 - t74 * t118 + u166 * t141 + s4 * t311 + c4 * t319;
+        let t327 = 0.5 * u1 * t51 + t73 * t118 - t34 * t117 + u122 * t139 + u1 * t296
             + 0.5 * u1 * t307 - s4 * t319;
-        let t328 = s2 * t16 + c2 * t50 - u68 * t72 + t97 * t289 + s3 * t316 + c3 * t317;
-        let t329 = u68 * t77 + t88 + t293 + t324;
-        let t330 = -u93 * t9 + t31 * t35 + t32 * t63 - u65 * t76 + 0.5 * u0 * t88
-            + u68 * t131 + 0.5 * u0 * t293 + t323;
+        let t328 = s2 * t16 + c2 * t50 - u130 * t72 + t97 * t289 + s3 * t316 + c3 * t317;
+        let t329 = u130 * t77 + t88 + t293 + t324;
+        let t330 = -u167 * t9 + t31 * t35 + t32 * t63 - u127 * t76 + 0.5 * u0 * t88
+            + u130 * t131 + 0.5 * u0 * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = u0 * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u68 * t78 - t32 * t79 + u95 * t75
+        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u130 * t78 - t32 * t79 + u169 * t75
             - 0.5 * u0 * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
-        let t338 = u65 * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
+        let t338 = u127 * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -u0 * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + u100 * t11 - u96 * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + u174 * t11 - u170 * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u96 + t1 * t27
-            - u99 * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-u96 * t30 + t318) - s1 * (u96 * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u170 + t1 * t27
+            - u173 * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-u170 * t30 + t318) - s1 * (u170 * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -11503,7 +11790,7 @@ pub fn mass_matrix_and_bias(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u150;
                 m
             },
             bias: {
@@ -11572,22 +11859,22 @@ pub fn mass_matrix_and_bias_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[10],
-            qd[1] * h[10],
-            qd[2] * h[10],
-            qd[3] * h[10],
-            qd[4] * h[10],
-            qd[5] * h[10],
-            qd[6] * h[10],
+            qd[0] * h[28],
+            qd[1] * h[28],
+            qd[2] * h[28],
+            qd[3] * h[28],
+            qd[4] * h[28],
+            qd[5] * h[28],
+            qd[6] * h[28],
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
         let t3 = c6 * h[3];
         let t4 = s6 * h[3];
-        let t5 = qd[1] * h[27];
-        let t6 = s6 * h[12];
-        let t7 = s5 * h[13];
+        let t5 = qd[1] * h[46];
+        let t6 = s6 * h[31];
+        let t7 = s5 * h[32];
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11607,26 +11894,26 @@ pub fn mass_matrix_and_bias_with_trig(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = h[28] * t2;
-        let t28 = h[17] + t4;
+        let t27 = h[47] * t2;
+        let t28 = h[36] + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
         let t32 = qd[1] * s2 - c2 * t2;
         let t33 = h[0] * t15;
         let t34 = -qd[3] + t15;
-        let t35 = h[7] * t15;
+        let t35 = h[19] * t15;
         let t36 = 2.0 * t22;
         let t37 = 0.5 * c6 * h[2] - p.l12 * t3;
         let t38 = 0.5 * s6 * h[2] - p.l12 * t4;
-        let t39 = qd[1] * h[26] - h[27] * t1;
+        let t39 = qd[1] * h[45] - h[46] * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = h[14] + c6 * c6 * h[12];
-        let t42 = c5 * h[13] - s5 * t3;
+        let t41 = h[33] + c6 * c6 * h[31];
+        let t42 = c5 * h[32] - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = h[11] + t22;
+        let t46 = h[30] + t22;
         let t47 = h[0] * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11643,10 +11930,10 @@ pub fn mass_matrix_and_bias_with_trig(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = h[24] * t31;
-        let t64 = h[11] + t36;
-        let t65 = h[16] + s6 * t6 + t36;
-        let t66 = h[15] + t38;
+        let t63 = h[43] * t31;
+        let t64 = h[30] + t36;
+        let t65 = h[35] + s6 * t6 + t36;
+        let t66 = h[34] + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11659,12 +11946,12 @@ pub fn mass_matrix_and_bias_with_trig(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = h[23] * t15 - h[7] * t32;
-        let t80 = h[19] * t48;
+        let t79 = h[42] * t15 - h[19] * t32;
+        let t80 = h[38] * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (h[25] + t43);
+        let t84 = s1 * (h[44] + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11684,7 +11971,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t101 = 2.0 * (t24 + t67);
         let t102 = -p.l10 * t42 - s5 * t40 + c5 * t66;
         let t103 = 2.0 * h[1] * t82;
-        let t104 = h[6] + t82;
+        let t104 = h[16] + t82;
         let t105 = s3 * t83;
         let t106 = c3 * t83;
         let t107 = c3 * t70 + s3 * t71;
@@ -11697,11 +11984,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let t114 = t29 - t47 + 0.5 * h[1] * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -h[4] * t34 + h[22] * t73;
-        let t118 = h[21] * t34 - h[4] * t73;
+        let t117 = -h[14] * t34 + h[41] * t73;
+        let t118 = h[40] * t34 - h[14] * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = h[19] - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = h[38] - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -11720,7 +12007,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + h[0] * t93;
-        let t140 = h[20] * t112;
+        let t140 = h[39] * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -11741,17 +12028,17 @@ pub fn mass_matrix_and_bias_with_trig(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = h[18] * t48 + h[19] * t113;
-        let t162 = h[15] * t134;
+        let t161 = h[37] * t48 + h[38] * t113;
+        let t162 = h[34] * t134;
         let t163 = -0.5 * h[1] * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = h[20] + t101 - s5 * t99 + c5 * t98;
-        let t167 = h[18] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = h[39] + t101 - s5 * t99 + c5 * t98;
+        let t167 = h[37] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * h[0] * t144;
-        let t170 = h[9] + t144;
+        let t170 = h[21] + t144;
         let t171 = c2 * t143;
         let t172 = s2 * t143;
         let t173 = -s2 * t126 + c2 * t127;
@@ -11761,8 +12048,8 @@ pub fn mass_matrix_and_bias_with_trig(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = h[16] * t158;
-        let t181 = h[21] + t103 + t167;
+        let t180 = h[35] * t158;
+        let t181 = h[40] + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -h[1] * t85 + t167;
@@ -11774,13 +12061,13 @@ pub fn mass_matrix_and_bias_with_trig(
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
         let t192 = h[2] * t177;
-        let t193 = h[14] * t134 + h[15] * t157;
+        let t193 = h[33] * t134 + h[34] * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = h[23] + t169 + t181;
+        let t199 = h[42] + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -11793,21 +12080,21 @@ pub fn mass_matrix_and_bias_with_trig(
         let t209 = h[1] * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = h[12] * t191;
+        let t212 = h[31] * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
-        let t215 = h[5] - h[1] * t43 + t197;
+        let t215 = h[15] - h[1] * t43 + t197;
         let t216 = s3 * t198;
         let t217 = -t216;
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = h[11] * t177 + 0.5 * h[2] * t190;
+        let t221 = h[30] * t177 + 0.5 * h[2] * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -h[1] * t83 + c4 * t168 - s4 * t196;
-        let t226 = h[22] + s4 * t168 + c4 * t196;
+        let t226 = h[41] + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -11821,7 +12108,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t237 = s3 * t225;
         let t238 = t217 + t227;
         let t239 = c3 * t225;
-        let t240 = h[8] - h[0] * t43 + t218 + t228;
+        let t240 = h[20] - h[0] * t43 + t218 + t228;
         let t241 = 2.0 * (t69 + t219);
         let t242 = p.l3 * (t84 + t220);
         let t243 = t216 - t227;
@@ -11849,7 +12136,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t263 = -t177 * t212 + t191 * t221 + 0.5 * h[2] * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -h[0] * t143 + s3 * t248 + c3 * t249;
-        let t266 = h[24] + t169 - s3 * t249 + c3 * t248;
+        let t266 = h[43] + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
@@ -11863,90 +12150,91 @@ pub fn mass_matrix_and_bias_with_trig(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -h[13] * t189 + t269;
-        let t279 = h[13] * t214 + t270;
-        let t280 = h[13] * t236 + t271;
+        let t278 = -h[32] * t189 + t269;
+        let t279 = h[32] * t214 + t270;
+        let t280 = h[32] * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
         let t282 = -h[3]
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -h[17] * t156 + t280;
+        let t286 = -h[36] * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + h[12] * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + h[14] * t195 + h[15] * t222
-            + h[13] * t264 + p.l12 * t270;
+            + h[31] * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + h[33] * t195 + h[34] * t222
+            + h[32] * t264 + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + h[16] * t223 - h[13] * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + h[35] * t223 - h[32] * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = h[17] * t159 + t290;
-        let t296 = h[17] * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[11] * t222
+        let t295 = h[36] * t159 + t290;
+        let t296 = h[36] * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[30] * t222
             + 0.5 * h[2] * (s6 * t195 + qd[6] * t191 + c6 * t223) + h[3] * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = h[26] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = h[28] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = h[45] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = h[47] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + h[20] * t194 - h[17] * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + h[39] * t194 - h[36] * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -h[18] * t9 - t80 * t112 + t113 * t140 + h[19] * t195 + h[17] * t233
+        let t305 = -h[37] * t9 - t80 * t112 + t113 * t140 + h[38] * t195 + h[36] * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + h[15] * t195 - p.l13 * t270 + t302;
-        let t311 = -h[19] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + h[34] * t195 - p.l13 * t270 + t302;
+        let t311 = -h[38] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
-        let t313 = t51 + h[6] * t164 + t296 + t307;
+        let t313 = t51 + h[16] * t164 + t296 + t307;
         let t314 = -p.l2 * (-t84 - t220)
-            + s1 * (h[27] - (p.l5 * t43 + p.l4 * t200) + t254)
+            + s1 * (h[46] - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
-        let t316 = c3 * t89 + s3 * t90 - h[6] * t111 + s4 * t286 + c4 * t295
+        let t316 = c3 * t89 + s3 * t90 - h[16] * t111 + s4 * t286 + c4 * t295
             + t160 * t299;
-        let t317 = h[6] * t115 + t135 + t308 + t309;
-        let t318 = t49 + h[9] * t93 + t294 + t313;
+        let t317 = h[16] * t115 + t135 + t308 + t309;
+        let t318 = t49 + h[21] * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -h[21] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[4] * t141
-            - h[6] * t188 - 0.5 * h[1] * t308 - h[1] * t309;
+        let t321 = -h[40] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[14] * t141
+            - h[16] * t188 - 0.5 * h[1] * t308 - h[1] * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = h[29] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = h[48] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = h[4] * t9 - t74 * t118 + h[22] * t141 + s4 * t311 + c4 * t319;
-        let t327 = 0.5 * h[1] * t51 + t73 * t118 - t34 * t117 + h[6] * t139 + h[1] * t296
-            + 0.5 * h[1] * t307 - s4 * t319;
-        let t328 = s2 * t16 + c2 * t50 - h[9] * t72 + t97 * t289 + s3 * t316 + c3 * t317;
-        let t329 = h[9] * t77 + t88 + t293 + t324;
-        let t330 = -h[23] * t9 + t31 * t35 + t32 * t63 - h[7] * t76 + 0.5 * h[0] * t88
-            + h[9] * t131 + 0.5 * h[0] * t293 + t323;
+        let t326 = h[14] * t9 - t74 * t118 + h[41] * t141 + s4 * t311 + c4 * t319;
+        let t327 = 0.5 * h[1] * t51 + t73 * t118 - t34 * t117 + h[16] * t139
+            + h[1] * t296 + 0.5 * h[1] * t307 - s4 * t319;
+        let t328 = s2 * t16 + c2 * t50 - h[21] * t72 + t97 * t289 + s3 * t316
+            + c3 * t317;
+        let t329 = h[21] * t77 + t88 + t293 + t324;
+        let t330 = -h[42] * t9 + t31 * t35 + t32 * t63 - h[19] * t76 + 0.5 * h[0] * t88
+            + h[21] * t131 + 0.5 * h[0] * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = h[0] * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[9] * t78 - t32 * t79 + h[24] * t75
+        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[21] * t78 - t32 * t79 + h[43] * t75
             - 0.5 * h[0] * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
-        let t338 = h[7] * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
+        let t338 = h[19] * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -h[0] * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + h[28] * t11 - h[25] * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + h[47] * t11 - h[44] * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[25]
-            + t1 * t27 - h[27] * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-h[25] * t30 + t318) - s1 * (h[25] * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[44]
+            + t1 * t27 - h[46] * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-h[44] * t30 + t318) - s1 * (h[44] * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -12002,7 +12290,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[30];
                 m
             },
             bias: {
@@ -12072,112 +12360,152 @@ pub fn mass_matrix_and_rigid_bias(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u61 = -u60;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u66 = -u65;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u120 = -u119;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u128 = -u127;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u148 = u69 + u67 + u24 + u23 + u21;
+        let u149 = u76 + u74 + u30 + u29 + u27;
+        let u150 = u6 + u82 + u61 + u56;
+        let u151 = u81 + u2 + u58 + u62;
+        let u152 = u82 + u63 + u58 + u56 - u151;
+        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u154 = u2 + u91 + u47 + u50;
+        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
+        let u156 = u93 + u155;
+        let u157 = u95 + u54 + u94;
+        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
+        let u159 = u42 + u103 + u98;
+        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
+        let u161 = u2 + u108 + u34 + u39;
+        let u162 = u41 + u109 + u110;
+        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
+        let u164 = u118 + u149;
+        let u165 = u118 + u161 + u149;
+        let u166 = u77 + u161 - u165;
+        let u167 = u126 + u148;
+        let u168 = u71 + u165;
+        let u169 = u126 + u148 + u165 - u168;
+        let u170 = u19 + u112 + u134;
+        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
+        let u172 = u2 + u11 + u15 + u138;
+        let u173 = u18 + u141 + u140;
+        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
+        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
+        let u176 = u3 * (u7 + u129) + u172 + u175;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = c6 * u51;
-        let t3 = s6 * u51;
-        let t4 = qd[1] * u99;
-        let t5 = s6 * u78;
-        let t6 = s5 * u79;
+        let t2 = c6 * u84;
+        let t3 = s6 * u84;
+        let t4 = qd[1] * u173;
+        let t5 = s6 * u152;
+        let t6 = s5 * u153;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12190,24 +12518,24 @@ pub fn mass_matrix_and_rigid_bias(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = u100 * t1;
-        let t20 = u85 + t3;
+        let t19 = u174 * t1;
+        let t20 = u159 + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
         let t24 = -qd[3] + t13;
-        let t25 = u65 * t13;
+        let t25 = u127 * t13;
         let t26 = 2.0 * t14;
-        let t27 = 0.5 * c6 * u40 - p.l12 * t2;
-        let t28 = 0.5 * s6 * u40 - p.l12 * t3;
-        let t29 = qd[1] * u97 - u99 * t0;
+        let t27 = 0.5 * c6 * u64 - p.l12 * t2;
+        let t28 = 0.5 * s6 * u64 - p.l12 * t3;
+        let t29 = qd[1] * u171 - u173 * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = u82 + c6 * c6 * u78;
-        let t32 = c5 * u79 - s5 * t2;
+        let t31 = u156 + c6 * c6 * u152;
+        let t32 = c5 * u153 - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = u76 + t14;
+        let t36 = u150 + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12216,10 +12544,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = u95 * t22;
-        let t46 = u76 + t26;
-        let t47 = u84 + s6 * t5 + t26;
-        let t48 = u83 + t28;
+        let t45 = u169 * t22;
+        let t46 = u150 + t26;
+        let t47 = u158 + s6 * t5 + t26;
+        let t48 = u157 + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12232,12 +12560,12 @@ pub fn mass_matrix_and_rigid_bias(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = u93 * t13 - u65 * t23;
-        let t62 = u88 * t37;
+        let t61 = u167 * t13 - u127 * t23;
+        let t62 = u162 * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (u96 + t33);
+        let t66 = s1 * (u170 + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12249,7 +12577,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t75 = 2.0 * (t16 + t49);
         let t76 = -p.l10 * t32 - s5 * t30 + c5 * t48;
         let t77 = 2.0 * u1 * t64;
-        let t78 = u63 + t64;
+        let t78 = u122 + t64;
         let t79 = s3 * t65;
         let t80 = c3 * t65;
         let t81 = c3 * t52 + s3 * t53;
@@ -12260,10 +12588,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -u60 * t24 + u92 * t55;
-        let t90 = u90 * t24 - u60 * t55;
+        let t89 = -u119 * t24 + u166 * t55;
+        let t90 = u164 * t24 - u119 * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = u88 - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = u162 - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -12279,7 +12607,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + u0 * t69;
-        let t108 = u89 * t86;
+        let t108 = u163 * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -12299,15 +12627,16 @@ pub fn mass_matrix_and_rigid_bias(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = u86 * t37 + u88 * t87;
-        let t129 = u83 * t105;
+        let t128 = u160 * t37 + u162 * t87;
+        let t129 = u157 * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = u89 + t75 - s5 * t73 + c5 * t72;
-        let t133 = u86 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47) + s5 * (t40 + s5 * t46);
+        let t132 = u163 + t75 - s5 * t73 + c5 * t72;
+        let t133 = u160 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
+            + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * u0 * t112;
-        let t136 = u68 + t112;
+        let t136 = u130 + t112;
         let t137 = c2 * t111;
         let t138 = s2 * t111;
         let t139 = -s2 * t97 + c2 * t98;
@@ -12315,8 +12644,8 @@ pub fn mass_matrix_and_rigid_bias(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = u84 * t126;
-        let t145 = u90 + t77 + t133;
+        let t144 = u158 * t126;
+        let t145 = u164 + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -u1 * t67 + t133;
@@ -12327,14 +12656,14 @@ pub fn mass_matrix_and_rigid_bias(
         let t153 = t105 * t105 + t141;
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
-        let t156 = u40 * t143;
-        let t157 = u82 * t105 + u83 * t125;
+        let t156 = u64 * t143;
+        let t157 = u156 * t105 + u157 * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = u93 + t135 + t145;
+        let t163 = u167 + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -12345,21 +12674,21 @@ pub fn mass_matrix_and_rigid_bias(
         let t171 = -u1 * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + u1 * t130;
         let t173 = u1 * t88 + t152;
-        let t174 = u78 * t155;
+        let t174 = u152 * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
-        let t177 = u61 - u1 * t33 + t161;
+        let t177 = u120 - u1 * t33 + t161;
         let t178 = s3 * t162;
         let t179 = -t178;
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = u76 * t143 + 0.5 * u40 * t154;
+        let t183 = u150 * t143 + 0.5 * u64 * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -u1 * t65 + c4 * t134 - s4 * t160;
-        let t188 = u92 + s4 * t134 + c4 * t160;
+        let t188 = u166 + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -12367,19 +12696,19 @@ pub fn mass_matrix_and_rigid_bias(
         let t193 = p.l4 * t118 + s2 * t150 + c2 * t169;
         let t194 = p.l4 * t106 + s2 * t151 + c2 * t170;
         let t195 = c4 * t171 - s4 * t173;
-        let t196 = u51 * (t143 * t143 + t155 * t155);
+        let t196 = u84 * (t143 * t143 + t155 * t155);
         let t197 = t142 - t185;
         let t198 = s3 * t187;
         let t199 = t179 + t189;
         let t200 = c3 * t187;
-        let t201 = u66 - u0 * t33 + t180 + t190;
+        let t201 = u128 - u0 * t33 + t180 + t190;
         let t202 = 2.0 * (t51 + t181);
         let t203 = p.l3 * (t66 + t182);
         let t204 = t178 - t189;
         let t205 = -t180 - t190;
         let t206 = -p.l11 * (t103 + t87 * t87) + t172 + p.l10 * t175;
         let t207 = c6 * t159 - qd[6] * t154 - s6 * t185;
-        let t208 = u51 * (t154 * t155 + t184);
+        let t208 = u84 * (t154 * t155 + t184);
         let t209 = c3 * t188 - t198;
         let t210 = t200 - s3 * t186;
         let t211 = s1 * (t140 - p.l5 * t118)
@@ -12388,12 +12717,12 @@ pub fn mass_matrix_and_rigid_bias(
             + c1 * (-p.l5 * t18 - p.l4 * (c2 * t70 + s2 * t71) + c2 * t151 - s2 * t170);
         let t213 = p.l10 * t127 + p.l11 * (t37 * t86 - t159) + t195;
         let t214 = -p.l10 * t124 + c4 * t173 + s4 * t171 + p.l11 * (t104 + t158);
-        let t215 = -t143 * t174 + t155 * t183 + 0.5 * u40 * t184;
+        let t215 = -t143 * t174 + t155 * t183 + 0.5 * u64 * t184;
         let t216 = c2 * t199 + s2 * t201;
         let t217 = p.l4 * t139 + c2 * t191 + s2 * t192;
         let t218 = -(-p.l2 * (c1 * t32 - s1 * t118) + t211);
         let t219 = -(-p.l2 * (-c1 * t18 - s1 * t106) + t212);
-        let t220 = u51 * (t143 * t154 - t207);
+        let t220 = u84 * (t143 * t154 - t207);
         let t221 = -c6 * t196 - s6 * t208;
         let t222 = -s6 * t196 + c6 * t208;
         let t223 = s3 * (t200 + s3 * t188) + c3 * (t198 + c3 * t186);
@@ -12401,16 +12730,16 @@ pub fn mass_matrix_and_rigid_bias(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -u79 * t153 + t220;
-        let t229 = u79 * t176 + t221;
-        let t230 = u79 * t197 + t222;
+        let t228 = -u153 * t153 + t220;
+        let t229 = u153 * t176 + t221;
+        let t230 = u153 * t197 + t222;
         let t231 = -u0 * t111 + s3 * t209 + c3 * t210;
-        let t232 = u95 + t135 - s3 * t210 + c3 * t209;
+        let t232 = u169 + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -u85 * t124 + t230;
+        let t236 = -u159 * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -12418,64 +12747,65 @@ pub fn mass_matrix_and_rigid_bias(
             + c1 * (-p.l4 * (t138 + c2 * t113) - s2 * t204 + c2 * t205);
         let t241 = -(p.l2 * s1 * t139 + t234);
         let t242 = -s6 * (p.l12 * t176 + p.l13 * (t105 * t126 - t184) + t227);
-        let t243 = -u51
+        let t243 = -u84
             * (-p.l12 * t153 + s5 * t206 + p.l13 * (t142 + t185) + c5 * t213);
         let t244 = c5 * t228 - s5 * t229;
         let t245 = s5 * t228 + c5 * t229;
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + u78 * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + u84 * t185 - u79 * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + u152 * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + u158 * t185 - u153 * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + u82 * t159 + u83 * t184 + p.l12 * t221
-            + u79 * t227;
-        let t252 = u85 * t127 + t244;
-        let t253 = u85 * t175 + t245;
-        let t254 = u63 * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + u76 * t184
-            + 0.5 * u40 * (s6 * t159 + qd[6] * t155 + c6 * t185) + u51 * (t235 + t242);
+        let t251 = -t126 * t129 + t125 * t144 + u156 * t159 + u157 * t184 + p.l12 * t221
+            + u153 * t227;
+        let t252 = u159 * t127 + t244;
+        let t253 = u159 * t175 + t245;
+        let t254 = u122 * t130 + t253;
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + u150 * t184
+            + 0.5 * u64 * (s6 * t159 + qd[6] * t155 + c6 * t185) + u84 * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -u86 * t8 - t62 * t86 + t87 * t108 + u88 * t159 + u85 * t195
+        let t258 = -u160 * t8 - t62 * t86 + t87 * t108 + u162 * t159 + u159 * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
-        let t260 = -u63 * t85 + s4 * t236 + c4 * t252;
-        let t261 = u68 * t69 + t254;
-        let t262 = u97 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = u100 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + u83 * t159 - p.l13 * t221 + t255;
-        let t265 = -u88 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
-        let t266 = u63 * t88 + t259;
-        let t267 = -p.l2 * (-t66 - t182) + s1 * (u99 - (p.l5 * t33 + p.l4 * t164) + t216)
+        let t260 = -u122 * t85 + s4 * t236 + c4 * t252;
+        let t261 = u130 * t69 + t254;
+        let t262 = u171 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = u174 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + u157 * t159 - p.l13 * t221 + t255;
+        let t265 = -u162 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t266 = u122 * t88 + t259;
+        let t267 = -p.l2 * (-t66 - t182)
+            + s1 * (u173 - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + u89 * t158 - u85 * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + u163 * t158 - u159 * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
-        let t272 = -u68 * t54 + s3 * t260 + c3 * t266;
+        let t272 = -u130 * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -u90 * t8 + t56 * t89 - u60 * t109 - u63 * t152 - u1 * t259 + t270;
+        let t274 = -u164 * t8 + t56 * t89 - u119 * t109 - u122 * t152 - u1 * t259 + t270;
         let t275 = -t274;
-        let t276 = u68 * t59 + t271;
-        let t277 = u102 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t276 = u130 * t59 + t271;
+        let t277 = u176 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = u60 * t8 - t56 * t90 + u92 * t109 + s4 * t265 + c4 * t273;
-        let t279 = t55 * t90 - t24 * t89 + u63 * t107 + u1 * t253 + c4 * t265
+        let t278 = u119 * t8 - t56 * t90 + u166 * t109 + s4 * t265 + c4 * t273;
+        let t279 = t55 * t90 - t24 * t89 + u122 * t107 + u1 * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -u93 * t8 + t22 * t25 + t23 * t45 - u65 * t58 + u68 * t102 + t274
+        let t280 = -u167 * t8 + t22 * t25 + t23 * t45 - u127 * t58 + u130 * t102 + t274
             + u0 * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - u68 * t60 - t23 * t61 + u95 * t57 - u0 * t254
+        let t283 = -t13 * t25 - u130 * t60 - t23 * t61 + u169 * t57 - u0 * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
-        let t285 = u65 * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-u96 * t21 + t261) - s1 * (u96 * t12 + t281));
-        let t287 = qd[1] * t4 + u100 * t10 - u96 * t7 + t0 * t29 + p.l5 * t261
+        let t285 = u127 * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
+        let t286 = -p.l2 * (c1 * (-u170 * t21 + t261) - s1 * (u170 * t12 + t281));
+        let t287 = qd[1] * t4 + u174 * t10 - u170 * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * u96 + t0 * t19 - u99 * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * u170 + t0 * t19 - u173 * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -12530,7 +12860,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u150;
                 m
             },
             bias: {
@@ -12591,9 +12921,9 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t1 = qd[0] * c1;
         let t2 = c6 * h[3];
         let t3 = s6 * h[3];
-        let t4 = qd[1] * h[27];
-        let t5 = s6 * h[12];
-        let t6 = s5 * h[13];
+        let t4 = qd[1] * h[46];
+        let t5 = s6 * h[31];
+        let t6 = s5 * h[32];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12606,24 +12936,24 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = h[28] * t1;
-        let t20 = h[17] + t3;
+        let t19 = h[47] * t1;
+        let t20 = h[36] + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
         let t24 = -qd[3] + t13;
-        let t25 = h[7] * t13;
+        let t25 = h[19] * t13;
         let t26 = 2.0 * t14;
         let t27 = 0.5 * c6 * h[2] - p.l12 * t2;
         let t28 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t29 = qd[1] * h[26] - h[27] * t0;
+        let t29 = qd[1] * h[45] - h[46] * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = h[14] + c6 * c6 * h[12];
-        let t32 = c5 * h[13] - s5 * t2;
+        let t31 = h[33] + c6 * c6 * h[31];
+        let t32 = c5 * h[32] - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = h[11] + t14;
+        let t36 = h[30] + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12632,10 +12962,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = h[24] * t22;
-        let t46 = h[11] + t26;
-        let t47 = h[16] + s6 * t5 + t26;
-        let t48 = h[15] + t28;
+        let t45 = h[43] * t22;
+        let t46 = h[30] + t26;
+        let t47 = h[35] + s6 * t5 + t26;
+        let t48 = h[34] + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12648,12 +12978,12 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = h[23] * t13 - h[7] * t23;
-        let t62 = h[19] * t37;
+        let t61 = h[42] * t13 - h[19] * t23;
+        let t62 = h[38] * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (h[25] + t33);
+        let t66 = s1 * (h[44] + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12665,7 +12995,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t75 = 2.0 * (t16 + t49);
         let t76 = -p.l10 * t32 - s5 * t30 + c5 * t48;
         let t77 = 2.0 * h[1] * t64;
-        let t78 = h[6] + t64;
+        let t78 = h[16] + t64;
         let t79 = s3 * t65;
         let t80 = c3 * t65;
         let t81 = c3 * t52 + s3 * t53;
@@ -12676,10 +13006,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -h[4] * t24 + h[22] * t55;
-        let t90 = h[21] * t24 - h[4] * t55;
+        let t89 = -h[14] * t24 + h[41] * t55;
+        let t90 = h[40] * t24 - h[14] * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = h[19] - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = h[38] - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -12695,7 +13025,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + h[0] * t69;
-        let t108 = h[20] * t86;
+        let t108 = h[39] * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -12715,16 +13045,16 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = h[18] * t37 + h[19] * t87;
-        let t129 = h[15] * t105;
+        let t128 = h[37] * t37 + h[38] * t87;
+        let t129 = h[34] * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = h[20] + t75 - s5 * t73 + c5 * t72;
-        let t133 = h[18] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
+        let t132 = h[39] + t75 - s5 * t73 + c5 * t72;
+        let t133 = h[37] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
             + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * h[0] * t112;
-        let t136 = h[9] + t112;
+        let t136 = h[21] + t112;
         let t137 = c2 * t111;
         let t138 = s2 * t111;
         let t139 = -s2 * t97 + c2 * t98;
@@ -12732,8 +13062,8 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = h[16] * t126;
-        let t145 = h[21] + t77 + t133;
+        let t144 = h[35] * t126;
+        let t145 = h[40] + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -h[1] * t67 + t133;
@@ -12745,13 +13075,13 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
         let t156 = h[2] * t143;
-        let t157 = h[14] * t105 + h[15] * t125;
+        let t157 = h[33] * t105 + h[34] * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = h[23] + t135 + t145;
+        let t163 = h[42] + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -12762,21 +13092,21 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t171 = -h[1] * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + h[1] * t130;
         let t173 = h[1] * t88 + t152;
-        let t174 = h[12] * t155;
+        let t174 = h[31] * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
-        let t177 = h[5] - h[1] * t33 + t161;
+        let t177 = h[15] - h[1] * t33 + t161;
         let t178 = s3 * t162;
         let t179 = -t178;
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = h[11] * t143 + 0.5 * h[2] * t154;
+        let t183 = h[30] * t143 + 0.5 * h[2] * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -h[1] * t65 + c4 * t134 - s4 * t160;
-        let t188 = h[22] + s4 * t134 + c4 * t160;
+        let t188 = h[41] + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -12789,7 +13119,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t198 = s3 * t187;
         let t199 = t179 + t189;
         let t200 = c3 * t187;
-        let t201 = h[8] - h[0] * t33 + t180 + t190;
+        let t201 = h[20] - h[0] * t33 + t180 + t190;
         let t202 = 2.0 * (t51 + t181);
         let t203 = p.l3 * (t66 + t182);
         let t204 = t178 - t189;
@@ -12818,16 +13148,16 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -h[13] * t153 + t220;
-        let t229 = h[13] * t176 + t221;
-        let t230 = h[13] * t197 + t222;
+        let t228 = -h[32] * t153 + t220;
+        let t229 = h[32] * t176 + t221;
+        let t230 = h[32] * t197 + t222;
         let t231 = -h[0] * t111 + s3 * t209 + c3 * t210;
-        let t232 = h[24] + t135 - s3 * t210 + c3 * t209;
+        let t232 = h[43] + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -h[17] * t124 + t230;
+        let t236 = -h[36] * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -12842,59 +13172,59 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[12] * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + h[16] * t185 - h[13] * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[31] * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + h[35] * t185 - h[32] * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + h[14] * t159 + h[15] * t184
-            + p.l12 * t221 + h[13] * t227;
-        let t252 = h[17] * t127 + t244;
-        let t253 = h[17] * t175 + t245;
-        let t254 = h[6] * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[11] * t184
+        let t251 = -t126 * t129 + t125 * t144 + h[33] * t159 + h[34] * t184
+            + p.l12 * t221 + h[32] * t227;
+        let t252 = h[36] * t127 + t244;
+        let t253 = h[36] * t175 + t245;
+        let t254 = h[16] * t130 + t253;
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[30] * t184
             + 0.5 * h[2] * (s6 * t159 + qd[6] * t155 + c6 * t185) + h[3] * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -h[18] * t8 - t62 * t86 + t87 * t108 + h[19] * t159 + h[17] * t195
+        let t258 = -h[37] * t8 - t62 * t86 + t87 * t108 + h[38] * t159 + h[36] * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
-        let t260 = -h[6] * t85 + s4 * t236 + c4 * t252;
-        let t261 = h[9] * t69 + t254;
-        let t262 = h[26] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = h[28] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + h[15] * t159 - p.l13 * t221 + t255;
-        let t265 = -h[19] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
-        let t266 = h[6] * t88 + t259;
+        let t260 = -h[16] * t85 + s4 * t236 + c4 * t252;
+        let t261 = h[21] * t69 + t254;
+        let t262 = h[45] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = h[47] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + h[34] * t159 - p.l13 * t221 + t255;
+        let t265 = -h[38] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t266 = h[16] * t88 + t259;
         let t267 = -p.l2 * (-t66 - t182)
-            + s1 * (h[27] - (p.l5 * t33 + p.l4 * t164) + t216)
+            + s1 * (h[46] - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + h[20] * t158 - h[17] * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + h[39] * t158 - h[36] * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
-        let t272 = -h[9] * t54 + s3 * t260 + c3 * t266;
+        let t272 = -h[21] * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -h[21] * t8 + t56 * t89 - h[4] * t109 - h[6] * t152 - h[1] * t259
+        let t274 = -h[40] * t8 + t56 * t89 - h[14] * t109 - h[16] * t152 - h[1] * t259
             + t270;
         let t275 = -t274;
-        let t276 = h[9] * t59 + t271;
-        let t277 = h[29] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t276 = h[21] * t59 + t271;
+        let t277 = h[48] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = h[4] * t8 - t56 * t90 + h[22] * t109 + s4 * t265 + c4 * t273;
-        let t279 = t55 * t90 - t24 * t89 + h[6] * t107 + h[1] * t253 + c4 * t265
+        let t278 = h[14] * t8 - t56 * t90 + h[41] * t109 + s4 * t265 + c4 * t273;
+        let t279 = t55 * t90 - t24 * t89 + h[16] * t107 + h[1] * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -h[23] * t8 + t22 * t25 + t23 * t45 - h[7] * t58 + h[9] * t102 + t274
-            + h[0] * t271;
+        let t280 = -h[42] * t8 + t22 * t25 + t23 * t45 - h[19] * t58 + h[21] * t102
+            + t274 + h[0] * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - h[9] * t60 - t23 * t61 + h[24] * t57 - h[0] * t254
+        let t283 = -t13 * t25 - h[21] * t60 - t23 * t61 + h[43] * t57 - h[0] * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
-        let t285 = h[7] * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-h[25] * t21 + t261) - s1 * (h[25] * t12 + t281));
-        let t287 = qd[1] * t4 + h[28] * t10 - h[25] * t7 + t0 * t29 + p.l5 * t261
+        let t285 = h[19] * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
+        let t286 = -p.l2 * (c1 * (-h[44] * t21 + t261) - s1 * (h[44] * t12 + t281));
+        let t287 = qd[1] * t4 + h[47] * t10 - h[44] * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * h[25] + t0 * t19 - h[27] * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * h[44] + t0 * t19 - h[46] * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -12949,7 +13279,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[30];
                 m
             },
             bias: {
@@ -13008,15 +13338,15 @@ pub fn regressor(
         let (s6, c6) = (sin[6], cos[6]);
         let u0 = p.l6 + p.l7;
         let u1 = p.l8 + p.l9;
-        let u71 = 1.0 / p.v_joint;
+        let u146 = 1.0 / p.v_joint;
         let tanh = tanh_all([
-            qd[0] * u71,
-            qd[1] * u71,
-            qd[2] * u71,
-            qd[3] * u71,
-            qd[4] * u71,
-            qd[5] * u71,
-            qd[6] * u71,
+            qd[0] * u146,
+            qd[1] * u146,
+            qd[2] * u146,
+            qd[3] * u146,
+            qd[4] * u146,
+            qd[5] * u146,
+            qd[6] * u146,
         ]);
         let t0 = qdd[0] * p.l2;
         let t1 = 9.81 * s1 + c1 * t0;
@@ -14208,13 +14538,13 @@ pub fn regressor_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[10],
-            qd[1] * h[10],
-            qd[2] * h[10],
-            qd[3] * h[10],
-            qd[4] * h[10],
-            qd[5] * h[10],
-            qd[6] * h[10],
+            qd[0] * h[28],
+            qd[1] * h[28],
+            qd[2] * h[28],
+            qd[3] * h[28],
+            qd[4] * h[28],
+            qd[5] * h[28],
+            qd[6] * h[28],
         ]);
         let t0 = qdd[0] * p.l2;
         let t1 = 9.81 * s1 + c1 * t0;
@@ -17711,7 +18041,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 61> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 2203 additions, 2989 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
+/// Cost: 2171 additions, 2915 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -17746,99 +18076,139 @@ pub fn rigid_body_torque_derivatives(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u70 = u69 + u23 + u24 + u67 + u21;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u78 = u76 + u29 + u30 + u74 + u27;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u85 = u6 + u82 + u56 + u61;
+        let u86 = u2 + u81 + u58 + u62;
+        let u87 = u58 + u63 + u82 + u56 - u86;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u99 = u2 + u47 + u91 + u50;
+        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
+        let u101 = u54 + u95 + u94;
+        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u113 = u42 + u98 + u103;
+        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
+        let u115 = u2 + u34 + u108 + u39;
+        let u116 = u41 + u109 + u110;
+        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u123 = u118 + u78;
+        let u124 = u118 + u115 + u78;
+        let u125 = u77 + u115 - u124;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u131 = u126 + u70;
+        let u132 = u71 + u124;
+        let u133 = u126 + u70 + u124 - u132;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u142 = u19 + u112 + u134;
+        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
+        let u144 = u18 + u141 + u140;
+        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
+        let u147 = -p.l10;
+        let u177 = -u1;
         let t0 = qd[0] * c1;
         let t1 = t0 * t0;
         let t2 = qd[1] * qd[1] + t1;
@@ -17911,29 +18281,29 @@ pub fn rigid_body_torque_derivatives(
         let t69 = -qd[5] * t54 + t68;
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
-        let t72 = u51 * (t55 * t51 - t71);
-        let t73 = -u79 * t48 + t72;
+        let t72 = u84 * (t55 * t51 - t71);
+        let t73 = -u97 * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
         let t77 = c6 * t42 - s6 * t46;
         let t78 = t77 * t77;
-        let t79 = u51 * (t55 * t55 + t78);
+        let t79 = u84 * (t55 * t55 + t78);
         let t80 = c6 * t79;
         let t81 = c5 * t38;
         let t82 = s5 * t67;
         let t83 = qd[5] * t46;
         let t84 = t82 + t83 + t81;
         let t85 = qdd[6] + t84;
-        let t86 = u51 * (t51 * t77 + t85);
+        let t86 = u84 * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = u79 * t76 + t88;
+        let t89 = u97 * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = u85 * t41 + t91;
-        let t93 = u63 * t26 + t92;
-        let t94 = u68 * t14 + t93;
+        let t92 = u113 * t41 + t91;
+        let t93 = u122 * t26 + t92;
+        let t94 = u130 * t14 + t93;
         let t95 = t65 + t15 * t8;
         let t96 = t30 * t30;
         let t97 = t19 * t19 + t96;
@@ -17942,7 +18312,7 @@ pub fn rigid_body_torque_derivatives(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = u85 * t99 + t102;
+        let t103 = u113 * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -17951,25 +18321,25 @@ pub fn rigid_body_torque_derivatives(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = u79 * t108 + t111;
-        let t113 = -u85 * t106 + t112;
+        let t112 = u97 * t108 + t111;
+        let t113 = -u113 * t106 + t112;
         let t114 = s4 * t113;
-        let t115 = -u63 * t97 + t114 + t104;
+        let t115 = -u122 * t97 + t114 + t104;
         let t116 = c3 * t115;
         let t117 = -t66 + t18 * t30;
         let t118 = -s4 * t103;
         let t119 = c4 * t113;
         let t120 = t119 + t118;
-        let t121 = u63 * t117 + t120;
+        let t121 = u122 * t117 + t120;
         let t122 = -s3 * t121;
         let t123 = t116 + t122;
-        let t124 = u68 * t95 + t123;
+        let t124 = u130 * t95 + t123;
         let t125 = -s2 * t124;
         let t126 = t15 * t15;
         let t127 = t9 * t9 + t126;
         let t128 = s3 * t115;
         let t129 = c3 * t121;
-        let t130 = -u68 * t127 + t128 + t129;
+        let t130 = -u130 * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
         let t133 = c2 * t3;
@@ -17983,1407 +18353,1329 @@ pub fn rigid_body_torque_derivatives(
         let t141 = t19 * t138 - t0 * t18 + t140;
         let t142 = s3 * t137 + c3 * t133;
         let t143 = s4 * t138 + c4 * t142;
-        let t144 = t39 * t143 - t0 * t32;
-        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
-        let t147 = t144 - t146;
+        let t144 = qd[3] * t142 + c3 * t135 + s3 * t139;
+        let t145 = -qd[4] * t143 + c4 * t144 - s4 * t140;
+        let t146 = t39 * t143 - t0 * t32;
+        let t147 = t146 - t145;
         let t148 = -c5 * t0;
         let t149 = c4 * t138 - s4 * t142;
         let t150 = t148 - s5 * t149;
-        let t151 = s6 * t143 + c6 * t150;
-        let t152 = -s5 * t0;
-        let t153 = t152 + c5 * t149;
-        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
-        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
-        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
-        let t157 = u51 * (t55 * t151 + t153 * t51 - t156);
-        let t158 = 2.0 * t150 * t46;
-        let t159 = 2.0 * t143 * t42 + t158;
-        let t160 = -u79 * t159 + t157;
-        let t161 = c6 * t143 - s6 * t150;
-        let t162 = u51 * (2.0 * t153 * t55 + 2.0 * t161 * t77);
-        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
-        let t164 = u51 * (t151 * t77 + t161 * t51 + t163);
-        let t165 = -c6 * t162 - s6 * t164;
-        let t166 = t153 * t46 + t150 * t54 + t155;
-        let t167 = u79 * t166 + t165;
+        let t151 = 2.0 * t150 * t46;
+        let t152 = 2.0 * t143 * t42 + t151;
+        let t153 = s6 * t143 + c6 * t150;
+        let t154 = -s5 * t0;
+        let t155 = t154 + c5 * t149;
+        let t156 = c5 * t11 - qd[5] * t155 - s5 * t145;
+        let t157 = qd[4] * t149 + s4 * t144 + c4 * t140;
+        let t158 = -qd[6] * t153 + c6 * t157 - s6 * t156;
+        let t159 = u84 * (t55 * t153 + t155 * t51 - t158);
+        let t160 = -u97 * t152 + t159;
+        let t161 = t155 * t46 + t150 * t54 + t157;
+        let t162 = c6 * t143 - s6 * t150;
+        let t163 = u84 * (2.0 * t155 * t55 + 2.0 * t162 * t77);
+        let t164 = s5 * t11 + qd[5] * t150 + c5 * t145;
+        let t165 = u84 * (t153 * t77 + t162 * t51 + t164);
+        let t166 = -c6 * t163 - s6 * t165;
+        let t167 = u97 * t161 + t166;
         let t168 = s5 * t160 + c5 * t167;
-        let t169 = u85 * t147 + t168;
-        let t170 = u63 * t141 + t169;
-        let t171 = u68 * t136 + t170;
+        let t169 = u113 * t147 + t168;
+        let t170 = u122 * t141 + t169;
+        let t171 = u130 * t136 + t170;
         let t172 = t3 * t3;
         let t173 = t1 - t172;
         let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = 2.0 * t149 * t45;
-        let t176 = -2.0 * t0 * t39 + t175;
-        let t177 = -s6 * t162 + c6 * t164;
-        let t178 = t42 * t153 + t143 * t54;
-        let t179 = t178 - t154;
-        let t180 = u79 * t179 + t177;
-        let t181 = -u85 * t176 + t180;
-        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t183 = t11 + t149 * t32 + t143 * t45;
-        let t184 = c5 * t160 - s5 * t167;
-        let t185 = u85 * t183 + t184;
-        let t186 = -u63 * t182 + s4 * t181 + c4 * t185;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
+        let t176 = t11 + t149 * t32 + t143 * t45;
+        let t177 = c5 * t160 - s5 * t167;
+        let t178 = u113 * t176 + t177;
+        let t179 = 2.0 * t149 * t45;
+        let t180 = -2.0 * t0 * t39 + t179;
+        let t181 = t42 * t155 + t143 * t54;
+        let t182 = t181 - t156;
+        let t183 = -s6 * t163 + c6 * t165;
+        let t184 = u97 * t182 + t183;
+        let t185 = -u113 * t180 + t184;
+        let t186 = -u122 * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
         let t188 = t187 + t138 * t30 + t142 * t18;
-        let t189 = c4 * t181 - s4 * t185;
-        let t190 = u63 * t188 + t189;
+        let t189 = c4 * t185 - s4 * t178;
+        let t190 = u122 * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
-        let t192 = u68 * t174 + t191;
+        let t192 = u130 * t174 + t191;
         let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
-        let t194 = -u68 * t193 + s3 * t186 + c3 * t190;
+        let t194 = -u130 * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * u96 * t4 + t171) - s1 * (-u96 * t2 + t94)
-            - (s1 * (u96 * t173 + t195) + c1 * (u96 * t5 + t132));
-        let t197 = c2 * t124;
-        let t198 = s2 * t130;
-        let t199 = p.l2 * qd[0] * qd[0];
-        let t200 = qd[1] * u99;
-        let t201 = qd[1] * u97 - u99 * t3;
-        let t202 = t3 * t201;
-        let t203 = u65 * t9;
-        let t204 = u93 * t9 - u65 * t8;
-        let t205 = -t10;
-        let t206 = qdd[0] * p.l2;
-        let t207 = c1 * t206;
-        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
-        let t209 = u90 * t19 - u60 * t18;
-        let t210 = t30 * t209;
-        let t211 = u86 * t39 + u88 * t32;
-        let t212 = u88 * t39;
-        let t213 = t208 + u0 * t14;
-        let t214 = t213 + u1 * t26;
-        let t215 = u84 * t46;
-        let t216 = u82 * t42 + u83 * t54;
-        let t217 = t46 * t216;
-        let t218 = c6 * t69;
-        let t219 = s6 * t60;
-        let t220 = qd[6] * t77;
-        let t221 = u40 * t55;
-        let t222 = u78 * t77;
-        let t223 = t42 * t46;
-        let t224 = t39 * t45;
-        let t225 = -s1 * t206;
-        let t226 = 9.81 * c1;
-        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t228 = -s2 * t227;
-        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
-        let t230 = c2 * t229;
-        let t231 = t228 + t230;
-        let t232 = u0 * t95 + t231;
-        let t233 = c3 * t232;
-        let t234 = c2 * t227;
-        let t235 = s2 * t229;
-        let t236 = -u0 * t127 + t234 + t235;
-        let t237 = s3 * t236;
-        let t238 = -u1 * t97 + t237 + t233;
-        let t239 = c4 * t238;
-        let t240 = -s3 * t232;
-        let t241 = c3 * t236;
-        let t242 = t240 + t241;
-        let t243 = u1 * t117 + t242;
-        let t244 = -s4 * t243;
-        let t245 = t239 + t244;
-        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
-        let t247 = -s5 * t246;
-        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
-        let t249 = c5 * t248;
-        let t250 = t249 + t247;
-        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
-        let t252 = s4 * t238;
-        let t253 = c4 * t243;
-        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
-        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
-        let t256 = -0.5 * t77 * t221 + t51 * t222 + u76 * t85
-            + 0.5 * u40 * (t220 + t219 + t218) + u51 * (c6 * t255 - s6 * t251);
-        let t257 = -t42 * t215 + t217 + u83 * t60 - p.l13 * t88 + t256;
-        let t258 = c5 * t257;
-        let t259 = u83 * t42;
-        let t260 = u76 * t55 + 0.5 * u40 * t51;
-        let t261 = t77 * t260;
-        let t262 = -t55 * t222 + t261 + 0.5 * u40 * t85;
-        let t263 = c6 * t262;
-        let t264 = c5 * t246;
-        let t265 = s5 * t248;
-        let t266 = -u51 * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
-        let t267 = 0.5 * t55 * t221 - t51 * t260 + u78 * t71 + t266;
-        let t268 = -s6 * t267;
-        let t269 = t42 * t259 - t54 * t216 + u84 * t69 - u79 * t254 + t263 + t268;
-        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
-        let t271 = -s5 * t270;
-        let t272 = t39 * t212 - t32 * t211 - u85 * t214 + u89 * t38 + t271 + t258;
-        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
+        let t196 = c1 * (2.0 * u142 * t4 + t171) - s1 * (-u142 * t2 + t94)
+            - (s1 * (u142 * t173 + t195) + c1 * (u142 * t5 + t132));
+        let t197 = u145 * t0;
+        let t198 = qd[1] * u143 - u144 * t3;
+        let t199 = t0 * t198;
+        let t200 = u133 * t15;
+        let t201 = u127 * t9;
+        let t202 = p.l2 * qd[0] * qd[0];
+        let t203 = -t10;
+        let t204 = t202 - p.l5 * (t172 + t1) + p.l4 * (t203 + t187);
+        let t205 = qdd[0] * p.l2;
+        let t206 = 9.81 * c1 - s1 * t205;
+        let t207 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t208 = c2 * t204 - s2 * t207;
+        let t209 = u119 * t19;
+        let t210 = -t209;
+        let t211 = t210 + u125 * t18;
+        let t212 = u0 * t95 + t208;
+        let t213 = s2 * t204;
+        let t214 = c2 * t207;
+        let t215 = -u0 * t127 + t213 + t214;
+        let t216 = -s3 * t212 + c3 * t215;
+        let t217 = u117 * t45;
+        let t218 = u116 * t39;
+        let t219 = c3 * t212;
+        let t220 = s3 * t215;
+        let t221 = -u1 * t97 + t219 + t220;
+        let t222 = u1 * t117 + t216;
+        let t223 = c4 * t221 - s4 * t222;
+        let t224 = u102 * t46;
+        let t225 = u100 * t42 + u101 * t54;
+        let t226 = t46 * t225;
+        let t227 = c6 * t69;
+        let t228 = s6 * t60;
+        let t229 = qd[6] * t77;
+        let t230 = u64 * t55;
+        let t231 = u87 * t77;
+        let t232 = t42 * t46;
+        let t233 = t39 * t45;
+        let t234 = p.l10 * t99 + p.l11 * (t233 - t59) + t223;
+        let t235 = c1 * t205;
+        let t236 = 9.81 * s1 + t235 - p.l4 * t2 + p.l5 * (t203 + t11);
+        let t237 = t236 + u0 * t14;
+        let t238 = t237 + u1 * t26;
+        let t239 = -p.l11 * (t105 + t32 * t32) + t238 + p.l10 * t41;
+        let t240 = c5 * t239 - s5 * t234;
+        let t241 = p.l12 * t76 + p.l13 * (t232 - t84) + t240;
+        let t242 = s4 * t221;
+        let t243 = c4 * t222;
+        let t244 = -p.l10 * t106 + t242 + t243 + p.l11 * (t40 + t38);
+        let t245 = -p.l13 * (t54 * t54 + t47) + t244 + p.l12 * t108;
+        let t246 = t51 * t231 - 0.5 * t77 * t230 + u85 * t85
+            + 0.5 * u64 * (t229 + t228 + t227) + u84 * (c6 * t245 - s6 * t241);
+        let t247 = -t42 * t224 + t226 + u101 * t60 - p.l13 * t88 + t246;
+        let t248 = s5 * t247;
+        let t249 = u101 * t42;
+        let t250 = u85 * t55 + 0.5 * u64 * t51;
+        let t251 = t77 * t250;
+        let t252 = -t55 * t231 + t251 + 0.5 * u64 * t85;
+        let t253 = c6 * t252;
+        let t254 = c5 * t234;
+        let t255 = s5 * t239;
+        let t256 = 0.5 * t55 * t230 - t51 * t250 + u87 * t71
+            - u84 * (-p.l12 * t48 + t255 + p.l13 * (t107 + t69) + t254);
+        let t257 = -s6 * t256;
+        let t258 = t42 * t249 - t54 * t225 + u102 * t69 - u97 * t244 + t253
+            - p.l12 * t111 + p.l13 * t72 + t257;
+        let t259 = c5 * t258;
+        let t260 = u114 * t67 - t218 * t45 + t32 * t217 + u116 * t59 + u113 * t223 + t259
+            + p.l10 * t102 + t248 - u1 * t120;
+        let t261 = u123 * t66 + t30 * t211 - u119 * t36 - u122 * t216 + t260 + u0 * t123;
+        let t262 = t15 * t201 + u131 * t65 + t8 * t200 - u127 * t23 + u130 * t208 + t261
+            - p.l5 * t132;
+        let t263 = qd[1] * u144;
+        let t264 = t3 * t198;
+        let t265 = c2 * t124;
+        let t266 = s2 * t130;
+        let t267 = u131 * t9 - u127 * t8;
+        let t268 = u123 * t19 - u119 * t18;
+        let t269 = t30 * t268;
+        let t270 = u114 * t39 + u116 * t32;
+        let t271 = c5 * t247;
+        let t272 = -s5 * t258;
+        let t273 = t39 * t218 - t32 * t270 + u117 * t38 - u113 * t238 + p.l11 * t112
+            + t272 - p.l10 * t91 + t271;
         let t274 = c4 * t273;
-        let t275 = u89 * t45;
-        let t276 = t45 * t211;
-        let t277 = s6 * t262;
-        let t278 = c6 * t267;
-        let t279 = -t46 * t259 + t54 * t215 + u82 * t60 + u83 * t84 + t277 + u79 * t250
-            + t278;
-        let t280 = u88 * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
-        let t281 = s4 * t280;
-        let t282 = -u60 * t66 - t210 + u92 * t36 + t281 + t274;
-        let t283 = c3 * t282;
-        let t284 = u60 * t19;
-        let t285 = -t284;
-        let t286 = t285 + u92 * t18;
-        let t287 = -s4 * t273;
-        let t288 = c4 * t280;
-        let t289 = t18 * t209 - t19 * t286 + u63 * t213 + u1 * t92 + t288 + t287;
-        let t290 = -s3 * t289;
-        let t291 = -t9 * t203 - t8 * t204 - u68 * t208 + u95 * t13 + t290 + t283;
-        let t292 = -u0 * t93 + t291;
-        let t293 = -s2 * t292;
-        let t294 = u95 * t15;
-        let t295 = t15 * t204;
-        let t296 = s3 * t282;
-        let t297 = c3 * t289;
-        let t298 = -u65 * t65 - t9 * t294 + t295 + t297 + t296;
-        let t299 = c2 * t298;
-        let t300 = qd[1] * t200 - u96 * t199 + u100 * t11 + t202 + p.l5 * t94 + t299
-            + t293;
-        let t301 = t0 * t201;
-        let t302 = -u86 * t0;
-        let t303 = t302 + u88 * t143;
-        let t304 = u89 * t149;
-        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t306 = t305 + u0 * t136;
+        let t275 = t45 * t270;
+        let t276 = s6 * t252;
+        let t277 = c6 * t256;
+        let t278 = -t46 * t249 + t54 * t224 + u100 * t60 + u101 * t84 + t276 + u97 * t240
+            + p.l12 * t88 + t277 - p.l11 * t102;
+        let t279 = u116 * t67 - t39 * t217 + t275 + t278;
+        let t280 = s4 * t279;
+        let t281 = -u119 * t66 - t269 + u125 * t36 + t280 + t274;
+        let t282 = c3 * t281;
+        let t283 = -s4 * t273;
+        let t284 = c4 * t279;
+        let t285 = t18 * t268 - t19 * t211 + u122 * t237 + u1 * t92 + t284 + t283;
+        let t286 = -s3 * t285;
+        let t287 = -t9 * t201 - t8 * t267 + u133 * t13 - u130 * t236 - u0 * t93 + t282
+            + t286;
+        let t288 = -s2 * t287;
+        let t289 = t15 * t267;
+        let t290 = s3 * t281;
+        let t291 = c3 * t285;
+        let t292 = -u127 * t65 - t9 * t200 + t289 + t290 + t291;
+        let t293 = c2 * t292;
+        let t294 = s1
+            * (qd[1] * t263 - u142 * t202 + u145 * t11 + t264 + p.l5 * t94 + t288 + t293
+                - p.l4 * (t266 + t265));
+        let t295 = u144 * t0;
+        let t296 = u127 * t0;
+        let t297 = -u131 * t0;
+        let t298 = t297 - u127 * t133;
+        let t299 = t206 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
+        let t300 = -(-t9 * t296 - t0 * t201) + u133 * t135 - (t8 * t298 + t133 * t267)
+            - u130 * t299;
+        let t301 = -u123 * t0;
+        let t302 = t301 - u119 * t138;
+        let t303 = u116 * t0;
+        let t304 = -u114 * t0;
+        let t305 = t304 + u116 * t143;
+        let t306 = t299 + u0 * t136;
         let t307 = t306 + u1 * t141;
-        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t309 = -9.81 * s1 - t207;
-        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t311 = p.l4 * (t63 - t134);
-        let t312 = -u0 * t193 + s2 * t311 + c2 * t310;
-        let t313 = c2 * t311 - s2 * t310;
-        let t314 = u0 * t174 + t313;
-        let t315 = -u1 * t182 + s3 * t312 + c3 * t314;
-        let t316 = c3 * t312 - s3 * t314;
-        let t317 = u1 * t188 + t316;
-        let t318 = c4 * t315 - s4 * t317;
-        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
-        let t320 = -u51
-            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
-        let t321 = u40 * t153;
-        let t322 = u76 * t153 + 0.5 * u40 * t151;
-        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
-            + u78 * t156 + t320;
-        let t324 = c5 * t308 - s5 * t319;
-        let t325 = u84 * t150;
-        let t326 = u83 * t143;
-        let t327 = u78 * t161;
-        let t328 = t77 * t322 + 0.5 * u40 * t163 + t161 * t260
-            - (t55 * t327 + t153 * t222);
-        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + u82 * t155
-            + u83 * t163 + u79 * t324 + s6 * t328;
-        let t330 = p.l12 * t165 + t329 + c6 * t323;
-        let t331 = u88 * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
-            + t330;
-        let t332 = -p.l11 * t184 + t331;
-        let t333 = -u90 * t0;
-        let t334 = t333 - u60 * t138;
-        let t335 = u60 * t0;
-        let t336 = t335 + u92 * t138;
-        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
-        let t338 = u82 * t143 + u83 * t153;
-        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + u84 * t154
-            - u79 * t337 + c6 * t328;
-        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
-        let t341 = u88 * t0;
-        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
-        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
-        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
-            + u76 * t163 + 0.5 * u40 * (qd[6] * t161 + s6 * t155 + c6 * t154);
-        let t345 = t344 + u51 * (c6 * t343 - t342);
-        let t346 = t46 * t338 + u83 * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
-            - p.l13 * t165 + t345;
-        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - u85 * t307
-            + u89 * t146 + c5 * t346;
-        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
-        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + u63 * t306
-            - s4 * t348;
-        let t350 = u1 * t169 + c4 * t332 + t349;
-        let t351 = -u93 * t0;
-        let t352 = t351 - u65 * t133;
-        let t353 = u95 * t137;
-        let t354 = -u60 * t11 - (t30 * t334 + t142 * t209) + u92 * t145 + s4 * t332
-            + c4 * t348;
-        let t355 = -u65 * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
-            + s3 * t354;
-        let t356 = c3 * t350 + t355;
-        let t357 = u99 * t0;
-        let t358 = u65 * t0;
-        let t359 = -(-t9 * t358 - t0 * t203) + u95 * t135 - u68 * t305
-            - (t8 * t352 + t133 * t204);
-        let t360 = t359 - u0 * t170 + c3 * t354 - s3 * t350;
-        let t361 = -t3 * t357 + u100 * t134 + t301 + p.l5 * t171 + c2 * t356 - s2 * t360;
-        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
-            - s1 * (-p.l4 * (t198 + t197) + t300);
-        let t363 = u100 * t0;
-        let t364 = s5 * t257;
-        let t365 = c5 * t270;
-        let t366 = u86 * t67 - t212 * t45 + t32 * t275 + u88 * t59 + u85 * t245 + t365
-            + t364;
-        let t367 = u90 * t66 + t30 * t286 - u60 * t36 - u63 * t242 + p.l10 * t102
-            - u1 * t120 + t366;
-        let t368 = t15 * t203 + t8 * t294 + u93 * t65 - u65 * t23 + u68 * t231 + t367
-            + u0 * t123;
-        let t369 = u100 * t3;
-        let t370 = u86 * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
-            + u88 * t155 + u85 * t318;
-        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
-        let t372 = u90 * t11 + t30 * t336 + t142 * t286 - u60 * t145 - u63 * t316
-            - u1 * t189 + t371;
-        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + u93 * t11 + t133 * t294
-            - u65 * t139 + u68 * t313 + t372;
-        let t374 = u0 * t191 + t373;
-        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
-        let t376 = s1 * t375
-            + c1 * (qdd[1] * u99 + qd[1] * t363 - t301 + t368 - p.l5 * t132);
-        let t377 = -(t376 - p.l2 * t196 + t362);
-        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + u96 * t309 + u99 * t11
-            + c2 * t360;
-        let t379 = p.l4 * t195 + s2 * t356 + t378;
-        let t380 = -t372;
-        let t381 = -t20 - t21 - t22;
-        let t382 = t9 * t15 - t381;
-        let t383 = -t6 + t7;
-        let t384 = t28 + c3 * t383;
-        let t385 = qd[2] * t383 + t12;
-        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
-        let t387 = t19 * t384 + t386;
-        let t388 = t16 - s3 * t383;
-        let t389 = s4 * t384 + c4 * t388;
-        let t390 = t39 * t389;
-        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
-        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
-        let t393 = t390 - t392;
-        let t394 = c4 * t384 - s4 * t388;
-        let t395 = s5 * t394;
-        let t396 = s6 * t389 - c6 * t395;
-        let t397 = c5 * t394;
-        let t398 = -qd[5] * t397 - s5 * t392;
-        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
-        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
-        let t401 = u51 * (t55 * t396 + t397 * t51 - t400);
-        let t402 = -2.0 * t395 * t46;
-        let t403 = 2.0 * t389 * t42 + t402;
-        let t404 = -u79 * t403 + t401;
-        let t405 = c6 * t389 + s6 * t395;
-        let t406 = u51 * (2.0 * t397 * t55 + 2.0 * t405 * t77);
-        let t407 = -qd[5] * t395 + c5 * t392;
-        let t408 = u51 * (t396 * t77 + t405 * t51 + t407);
-        let t409 = -c6 * t406 - s6 * t408;
-        let t410 = t397 * t46 - t395 * t54 + t399;
-        let t411 = u79 * t410 + t409;
-        let t412 = s5 * t404 + c5 * t411;
-        let t413 = u85 * t393 + t412;
-        let t414 = u63 * t387 + t413;
-        let t415 = u68 * t382 + t414;
-        let t416 = t126 + t8 * t383;
-        let t417 = t45 * t394;
-        let t418 = -s6 * t406 + c6 * t408;
-        let t419 = t42 * t397 + t389 * t54;
-        let t420 = t419 - t398;
-        let t421 = u79 * t420 + t418;
-        let t422 = -2.0 * u85 * t417 + t421;
-        let t423 = t30 * t388;
-        let t424 = t32 * t394 + t45 * t389;
-        let t425 = c5 * t404 - s5 * t411;
-        let t426 = u85 * t424 + t425;
-        let t427 = -2.0 * u63 * t423 + s4 * t422 + c4 * t426;
-        let t428 = t30 * t384 + t18 * t388;
-        let t429 = c4 * t422 - s4 * t426;
-        let t430 = u63 * t428 + t429;
-        let t431 = c3 * t427 - s3 * t430;
-        let t432 = u68 * t416 + t431;
-        let t433 = t15 * t383;
-        let t434 = -2.0 * u68 * t433 + s3 * t427 + c3 * t430;
-        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
-        let t436 = u65 * t15;
-        let t437 = u0 * t382;
-        let t438 = u88 * t389;
-        let t439 = u89 * t394;
-        let t440 = t437 + u1 * t387;
-        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
-        let t442 = -2.0 * u0 * t433 + t228 + t230;
-        let t443 = -t234 - t235;
-        let t444 = u0 * t416 + t443;
-        let t445 = -2.0 * u1 * t423 + s3 * t442 + c3 * t444;
-        let t446 = -s3 * t444 + c3 * t442;
-        let t447 = u1 * t428 + t446;
-        let t448 = c4 * t445 - s4 * t447;
-        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
-        let t450 = -u51
-            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
-        let t451 = u40 * t397;
-        let t452 = u76 * t397 + 0.5 * u40 * t396;
-        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
-            + u78 * t400 + t450;
-        let t454 = c5 * t441 - s5 * t449;
-        let t455 = u84 * t395;
-        let t456 = u83 * t389;
-        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + u82 * t399
-            + u83 * t407 + u79 * t454;
-        let t458 = u78 * t405;
-        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
-            + 0.5 * u40 * t407;
-        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
-        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
-        let t462 = u60 * t384;
-        let t463 = u92 * t384;
-        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
-        let t465 = u82 * t389 + u83 * t397;
-        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + u84 * t398
-            - u79 * t464 + c6 * t459;
-        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
-        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
-        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
-        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
-            + u76 * t407 + 0.5 * u40 * (qd[6] * t405 + s6 * t399 + c6 * t398);
-        let t471 = t470 + u51 * (c6 * t469 - s6 * t468);
-        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + u83 * t399
-            + t471;
-        let t473 = -p.l13 * t409 + t472;
-        let t474 = -(t32 * t438 + t389 * t211) - u85 * t440 + u89 * t392 - s5 * t467
-            + c5 * t473;
-        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
-        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + u63 * t437 + c4 * t461
-            - s4 * t475;
-        let t477 = u1 * t413 + t476;
-        let t478 = u95 * t383;
-        let t479 = -(-t30 * t462 + t388 * t209) + u92 * t391 + s4 * t461 + c4 * t475;
-        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
-        let t481 = u95 * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
-        let t482 = -u0 * t414 + t481;
-        let t483 = c1
-            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
-                + c2 * t480 - (c2 * t292 + s2 * t482));
-        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + u88 * t399 + u85 * t448
-            + c5 * t467 + s5 * t473;
-        let t485 = p.l10 * t425 + t484;
-        let t486 = t30 * t463 + t388 * t286 - u60 * t391 - u63 * t446 - u1 * t429 + t485;
-        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - u65 * t385 + u68 * t443
-            + u0 * t431 + t486;
-        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
-        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
-        let t490 = -t486;
-        let t491 = -t35 - t33 - t34;
-        let t492 = t19 * t30 + t491;
-        let t493 = -t17 - t16;
-        let t494 = t44 + c4 * t493;
-        let t495 = t39 * t494;
-        let t496 = qd[3] * t493 + t24;
-        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
-        let t498 = t495 - t497;
-        let t499 = t31 - s4 * t493;
-        let t500 = s5 * t499;
-        let t501 = s6 * t494 - c6 * t500;
-        let t502 = c5 * t499;
-        let t503 = -qd[5] * t502 - s5 * t497;
-        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
-        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
-        let t506 = u51 * (t55 * t501 + t502 * t51 - t505);
-        let t507 = -2.0 * t500 * t46;
-        let t508 = 2.0 * t494 * t42 + t507;
-        let t509 = -u79 * t508 + t506;
-        let t510 = c6 * t494 + s6 * t500;
-        let t511 = u51 * (2.0 * t502 * t55 + 2.0 * t510 * t77);
-        let t512 = -qd[5] * t500 + c5 * t497;
-        let t513 = u51 * (t501 * t77 + t510 * t51 + t512);
-        let t514 = -c6 * t511 - s6 * t513;
-        let t515 = t502 * t46 - t500 * t54 + t504;
-        let t516 = u79 * t515 + t514;
-        let t517 = s5 * t509 + c5 * t516;
-        let t518 = u85 * t498 + t517;
-        let t519 = u63 * t492 + t518;
-        let t520 = t45 * t499;
-        let t521 = -s6 * t511 + c6 * t513;
-        let t522 = t42 * t502 + t494 * t54;
-        let t523 = t522 - t503;
-        let t524 = u79 * t523 + t521;
-        let t525 = -2.0 * u85 * t520 + t524;
-        let t526 = t30 * t493;
-        let t527 = t32 * t499 + t45 * t494;
-        let t528 = c5 * t509 - s5 * t516;
-        let t529 = u85 * t527 + t528;
-        let t530 = -2.0 * u63 * t526 + s4 * t525 + c4 * t529;
-        let t531 = t96 + t18 * t493;
-        let t532 = c4 * t525 - s4 * t529;
-        let t533 = u63 * t531 + t532;
-        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
-        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
-        let t536 = c2 * t535 - s2 * t534;
-        let t537 = u60 * t30;
-        let t538 = u92 * t30;
-        let t539 = u88 * t494;
-        let t540 = u89 * t499;
-        let t541 = u1 * t492;
-        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
-        let t543 = -2.0 * u1 * t526 + t241 + t240;
-        let t544 = -t233 - t237;
-        let t545 = u1 * t531 + t544;
-        let t546 = c4 * t543 - s4 * t545;
-        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
-        let t548 = -u51
-            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
-        let t549 = u40 * t502;
-        let t550 = u76 * t502 + 0.5 * u40 * t501;
-        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
-            + u78 * t505 + t548;
-        let t552 = c5 * t542 - s5 * t547;
-        let t553 = u84 * t500;
-        let t554 = u83 * t494;
-        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + u82 * t504
-            + u83 * t512 + u79 * t552;
-        let t556 = u78 * t510;
-        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
-            + 0.5 * u40 * t512;
-        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
-        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
-        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
-        let t561 = u82 * t494 + u83 * t502;
-        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + u84 * t503
-            - u79 * t560 + c6 * t557;
-        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
-        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
-        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
-        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
-            + u76 * t512 + 0.5 * u40 * (qd[6] * t510 + s6 * t504 + c6 * t503);
-        let t567 = t566 + u51 * (c6 * t565 - s6 * t564);
-        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + u83 * t504
-            + t567;
-        let t569 = -p.l13 * t514 + t568;
-        let t570 = -(t32 * t539 + t494 * t211) - u85 * t541 + u89 * t497 - s5 * t563
-            + c5 * t569;
-        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
-        let t572 = -t18 * t537 - t19 * t538 + t210 + u1 * t518 + c4 * t559 - s4 * t571;
-        let t573 = -(-t30 * t537 + t493 * t209) + u92 * t496 + s4 * t559 + c4 * t571;
-        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
-        let t575 = -u0 * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
-        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + u88 * t504 + u85 * t546
-            + c5 * t563 + s5 * t569;
-        let t577 = p.l10 * t528 + t576;
-        let t578 = t30 * t538 + t493 * t286 - u60 * t496 - u63 * t544 - u1 * t532 + t577;
-        let t579 = t578 + u0 * t534;
-        let t580 = s1 * (t579 - p.l5 * t536)
-            + c1
-                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
-        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
-        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
-        let t583 = -t578;
-        let t584 = -t58 - t56 - t57;
-        let t585 = t224 - t584;
-        let t586 = s6 * t45;
-        let t587 = -t27;
-        let t588 = t587 - t31;
-        let t589 = s5 * t588;
-        let t590 = t586 - c6 * t589;
-        let t591 = c5 * t588;
-        let t592 = -qd[5] * t591 - s5 * t584;
-        let t593 = qd[4] * t588 + t37;
-        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
-        let t595 = u51 * (t55 * t590 + t591 * t51 - t594);
-        let t596 = -2.0 * t589 * t46;
-        let t597 = 2.0 * t45 * t42 + t596;
-        let t598 = -u79 * t597 + t595;
-        let t599 = c6 * t45;
-        let t600 = t599 + s6 * t589;
-        let t601 = u51 * (2.0 * t591 * t55 + 2.0 * t600 * t77);
-        let t602 = -qd[5] * t589 + c5 * t584;
-        let t603 = u51 * (t590 * t77 + t600 * t51 + t602);
-        let t604 = -c6 * t601 - s6 * t603;
-        let t605 = t591 * t46 - t589 * t54 + t593;
-        let t606 = u79 * t605 + t604;
-        let t607 = s5 * t598 + c5 * t606;
-        let t608 = u85 * t585 + t607;
-        let t609 = t45 * t588;
-        let t610 = -s6 * t601 + c6 * t603;
-        let t611 = t42 * t591 + t45 * t54;
-        let t612 = t611 - t592;
-        let t613 = u79 * t612 + t610;
-        let t614 = -2.0 * u85 * t609 + t613;
-        let t615 = t105 + t32 * t588;
-        let t616 = c5 * t598 - s5 * t606;
-        let t617 = u85 * t615 + t616;
-        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
-        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
-        let t620 = c3 * t618 - s3 * t619;
-        let t621 = s3 * t618 + c3 * t619;
-        let t622 = -s2 * t620 + c2 * t621;
-        let t623 = u88 * t45;
-        let t624 = u89 * t588;
-        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
-        let t626 = -t252 - t253;
-        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
-        let t628 = -u51
-            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
-        let t629 = u40 * t591;
-        let t630 = u76 * t591 + 0.5 * u40 * t590;
-        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
-            + u78 * t594 + t628;
-        let t632 = u83 * t45;
-        let t633 = c5 * t625 - s5 * t627;
-        let t634 = u84 * t589;
-        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + u82 * t593
-            + u83 * t602 + u79 * t633;
-        let t636 = u78 * t600;
-        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
-            + 0.5 * u40 * t602;
-        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
-        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
-        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
-        let t641 = u82 * t45;
-        let t642 = t641 + u83 * t591;
-        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + u84 * t592
-            - u79 * t640 + c6 * t637;
-        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
-        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
-        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
-        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
-            + u76 * t602 + 0.5 * u40 * (qd[6] * t600 + s6 * t593 + c6 * t592);
-        let t648 = t647 + u51 * (c6 * t646 - s6 * t645);
-        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + u83 * t593
-            + t648;
-        let t650 = -p.l13 * t604 + t649;
-        let t651 = -(t32 * t623 + t276) + u89 * t584 + p.l11 * t613 - s5 * t644
-            + c5 * t650;
-        let t652 = -p.l10 * t607 + t651;
-        let t653 = u1 * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
-        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
-        let t655 = c3 * t653 + s3 * t654;
-        let t656 = -u0 * t608 - s3 * t653 + c3 * t654;
-        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + u88 * t593 + u85 * t626
-            + c5 * t644 + s5 * t650;
-        let t658 = p.l10 * t616 + t657;
-        let t659 = -u1 * t619 + t658;
-        let t660 = t659 + u0 * t620;
-        let t661 = s1 * (t660 - p.l5 * t622)
-            + c1
-                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
-        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
-        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
-        let t664 = -t659;
-        let t665 = -t53 - t52;
-        let t666 = c6 * t665;
-        let t667 = -t82 - t83 - t81;
-        let t668 = -qd[6] * t666 - s6 * t667;
-        let t669 = u51 * (t55 * t666 + t46 * t51 - t668);
-        let t670 = t46 * t665;
-        let t671 = -2.0 * u79 * t670 + t669;
-        let t672 = s6 * t665;
-        let t673 = u51 * (2.0 * t46 * t55 - 2.0 * t672 * t77);
-        let t674 = qd[5] * t665 + t68;
-        let t675 = u51 * (t666 * t77 - t672 * t51 + t674);
-        let t676 = -c6 * t673 - s6 * t675;
-        let t677 = t47 + t54 * t665;
-        let t678 = u79 * t677 + t676;
-        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
-        let t680 = -s6 * t673 + c6 * t675;
-        let t681 = t223 - t667;
-        let t682 = u79 * t681 + t680;
-        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
-        let t684 = s4 * t682 + c4 * t683;
-        let t685 = c4 * t682 - s4 * t683;
-        let t686 = c3 * t684 - s3 * t685;
-        let t687 = c3 * t685 + s3 * t684;
-        let t688 = -s2 * t686 + c2 * t687;
-        let t689 = u40 * t46;
-        let t690 = -u51 * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
-        let t691 = u76 * t46;
-        let t692 = t691 + 0.5 * u40 * t666;
-        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
-            + u78 * t668 + t690;
-        let t694 = -t265 - t264;
-        let t695 = u84 * t665;
-        let t696 = u78 * t672;
-        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
-            + 0.5 * u40 * t674;
-        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + u83 * t674 + s6 * t697
-            + u79 * t694 + c6 * t693;
-        let t699 = p.l12 * t676 + t698;
-        let t700 = t699 - p.l11 * t683;
-        let t701 = u83 * t46;
-        let t702 = -(t54 * t701 + t217) + u84 * t667 + c6 * t697 + p.l13 * t669
-            - s6 * t693;
-        let t703 = -p.l12 * t680 + t702;
-        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
-        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
-        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
-            + u76 * t674 + 0.5 * u40 * (-qd[6] * t672 + c6 * t667);
-        let t707 = t706 + u51 * t705;
-        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
-        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
-        let t710 = u1 * t679 + c4 * t700 - s4 * t709;
-        let t711 = s4 * t700 + c4 * t709;
-        let t712 = c3 * t710 + s3 * t711;
-        let t713 = -u0 * t679 - s3 * t710 + c3 * t711;
-        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
-        let t715 = -u1 * t685 + t714;
-        let t716 = u0 * t686 + t715;
-        let t717 = s1 * (-p.l5 * t688 + t716)
-            + c1
-                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
-        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
-        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
-        let t720 = -t715;
-        let t721 = -t220 - t219 - t218;
-        let t722 = u51 * (t55 * t77 - t721);
-        let t723 = -t50 - t49;
-        let t724 = u51 * t77 * t723;
-        let t725 = u51 * (t78 + t51 * t723);
-        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
-        let t727 = s5 * t722 + c5 * t726;
-        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
-        let t729 = c5 * t722 - s5 * t726;
-        let t730 = s4 * t728 + c4 * t729;
-        let t731 = c4 * t728 - s4 * t729;
-        let t732 = c3 * t730 - s3 * t731;
-        let t733 = c3 * t731 + s3 * t730;
-        let t734 = -s2 * t732 + c2 * t733;
-        let t735 = u40 * t77;
-        let t736 = -(0.5 * t51 * t735 + t261) + u78 * t721;
-        let t737 = u78 * t723;
-        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
-        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
-        let t740 = -p.l11 * t729 + t739;
-        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
-        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
-            + 0.5 * u40 * (qd[6] * t723 + t70) + u51 * (-s6 * t255 - c6 * t251);
-        let t743 = -p.l13 * t726 + t742;
-        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
-        let t745 = u1 * t727 + c4 * t740 - s4 * t744;
-        let t746 = s4 * t740 + c4 * t744;
-        let t747 = c3 * t745 + s3 * t746;
-        let t748 = -u0 * t727 - s3 * t745 + c3 * t746;
-        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
-        let t750 = -u1 * t731 + t749;
-        let t751 = u0 * t732 + t750;
-        let t752 = s1 * (-p.l5 * t734 + t751)
-            + c1
-                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
-        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
-        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
-        let t755 = -t750;
-        let t756 = c1 * t0;
-        let t757 = s1 * t0 + c1 * t3;
-        let t758 = c1 * c2;
-        let t759 = qd[1] * s1;
-        let t760 = qd[2] * t758 - s2 * t759;
-        let t761 = -t758 * t9 - t760 - s1 * t8;
-        let t762 = c1 * s2;
-        let t763 = c3 * t762 - s3 * t758;
-        let t764 = qd[2] * t762 + c2 * t759;
-        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
-        let t766 = t19 * t763 + t765 - s1 * t18;
-        let t767 = -s3 * t762 - c3 * t758;
-        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
-        let t769 = s4 * t763 + c4 * t767;
-        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
-        let t771 = t39 * t769 - s1 * t32;
-        let t772 = t771 - t770;
-        let t773 = c4 * t763 - s4 * t767;
-        let t774 = -s1 * c5 - s5 * t773;
-        let t775 = 2.0 * t774 * t46;
-        let t776 = 2.0 * t769 * t42 + t775;
-        let t777 = -s1 * s5 + c5 * t773;
-        let t778 = s6 * t769 + c6 * t774;
-        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
-        let t780 = qd[1] * c1;
-        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
-        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
-        let t783 = u51 * (t778 * t55 + t777 * t51 - t782);
-        let t784 = -u79 * t776 + t783;
-        let t785 = t779 + t777 * t46 + t774 * t54;
-        let t786 = c6 * t769 - s6 * t774;
-        let t787 = u51 * (2.0 * t777 * t55 + 2.0 * t786 * t77);
-        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
-        let t789 = u51 * (t788 + t778 * t77 + t786 * t51);
-        let t790 = -c6 * t787 - s6 * t789;
-        let t791 = u79 * t785 + t790;
-        let t792 = s5 * t784 + c5 * t791;
-        let t793 = u85 * t772 + t792;
-        let t794 = u63 * t766 + t793;
-        let t795 = u68 * t761 + t794;
-        let t796 = -t780;
-        let t797 = t796 + t762 * t8 - t758 * t15;
-        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
-        let t799 = 2.0 * t773 * t45;
-        let t800 = -2.0 * s1 * t39 + t799;
-        let t801 = t777 * t42 + t769 * t54;
-        let t802 = t801 - t781;
-        let t803 = -s6 * t787 + c6 * t789;
-        let t804 = u79 * t802 + t803;
-        let t805 = -u85 * t800 + t804;
-        let t806 = t796 + t773 * t32 + t769 * t45;
-        let t807 = c5 * t784 - s5 * t791;
-        let t808 = u85 * t806 + t807;
-        let t809 = -u63 * t798 + s4 * t805 + c4 * t808;
-        let t810 = t780 + t763 * t30 + t767 * t18;
-        let t811 = c4 * t805 - s4 * t808;
-        let t812 = u63 * t810 + t811;
-        let t813 = c3 * t809 - s3 * t812;
-        let t814 = u68 * t797 + t813;
-        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
-        let t816 = -u68 * t815 + s3 * t809 + c3 * t812;
-        let t817 = c2 * t816 - s2 * t814;
-        let t818 = -p.l2 * (c1 * (-2.0 * u96 * t756 + t795) - s1 * (u96 * t757 + t817));
-        let t819 = qd[0] * p.l2;
-        let t820 = s1 * u99;
-        let t821 = u89 * t773;
-        let t822 = -s1 * u86 + u88 * t769;
-        let t823 = u40 * t777;
-        let t824 = u76 * t777 + 0.5 * u40 * t778;
-        let t825 = p.l4 * t756;
-        let t826 = -2.0 * t825 + u0 * t761;
-        let t827 = t826 + u1 * t766;
-        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
-        let t829 = p.l4 * t757;
-        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
-        let t831 = c2 * t829 - u0 * t815 + s2 * t830;
-        let t832 = -s2 * t829 + c2 * t830;
-        let t833 = u0 * t797 + t832;
-        let t834 = -u1 * t798 + s3 * t831 + c3 * t833;
-        let t835 = c3 * t831 - s3 * t833;
-        let t836 = u1 * t810 + t835;
-        let t837 = c4 * t834 - s4 * t836;
-        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
-        let t839 = -u51
-            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
-        let t840 = 0.5 * (t823 * t55 + t777 * t221) + u78 * t782
-            - (t51 * t824 + t778 * t260) + t839;
-        let t841 = u84 * t774;
-        let t842 = u83 * t769;
-        let t843 = c5 * t828 - s5 * t838;
-        let t844 = u78 * t786;
-        let t845 = 0.5 * u40 * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
-            + t786 * t260;
-        let t846 = t841 * t54 + u82 * t779 - (t774 * t259 + t842 * t46) + t777 * t215
-            + u83 * t788 + s6 * t845 + u79 * t843;
-        let t847 = p.l12 * t790 + t846 + c6 * t840;
-        let t848 = -u88 * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
-            + t847;
-        let t849 = -p.l11 * t807 + t848;
-        let t850 = s1 * u60 + u92 * t763;
-        let t851 = -s1 * u90 - u60 * t763;
-        let t852 = u82 * t769 + u83 * t777;
-        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
-        let t854 = t842 * t42 + t769 * t259 + u84 * t781 - (t54 * t852 + t777 * t216)
-            - u79 * t853 + c6 * t845;
-        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
-        let t856 = s1 * u88;
-        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
-        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
-        let t859 = t844 * t51 + u76 * t788 + t778 * t222
-            - 0.5 * (t786 * t221 + t823 * t77)
-            + 0.5 * u40 * (qd[6] * t786 + s6 * t779 + c6 * t781);
-        let t860 = t859 + u51 * (c6 * t858 - t857);
-        let t861 = t46 * t852 + u83 * t779 - (t42 * t841 + t769 * t215) + t774 * t216
-            - p.l13 * t790 + t860;
-        let t862 = -t856 * t39 - s1 * t212 + u89 * t770 - u85 * t827
-            - (t32 * t822 + t769 * t211) + c5 * t861;
-        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
-        let t864 = t18 * t851 + u63 * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
-            - s4 * t863;
-        let t865 = u1 * t793 + c4 * t849 + t864;
-        let t866 = u95 * t762;
-        let t867 = -s1 * u93 + u65 * t758;
-        let t868 = u60 * t780 + u92 * t768 - (t30 * t851 + t767 * t209) + s4 * t849
-            + c4 * t863;
-        let t869 = u65 * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
-            + s3 * t868;
-        let t870 = c3 * t865 + t869;
-        let t871 = s1 * u65;
-        let t872 = 2.0 * u68 * t825 + u95 * t760 - (-t871 * t9 - s1 * t203)
-            - (t8 * t867 - t758 * t204);
-        let t873 = t872 - u0 * t794 + c3 * t868 - s3 * t865;
-        let t874 = -2.0 * u96 * t819 + u100 * t759 - t3 * t820 + s1 * t201 + c2 * t870
-            - s2 * t873;
-        let t875 = c1 * u100;
-        let t876 = -u86 * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
-            + u88 * t779 + u85 * t837;
-        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
-        let t878 = -u90 * t780 + t30 * t850 - u60 * t768 + t767 * t286 - u63 * t835
-            - u1 * t811 + t877;
-        let t879 = -u93 * t780 + t762 * t203 - t871 * t15 + t866 * t8 - u65 * t764
-            - t758 * t294 + u68 * t832 + t878;
-        let t880 = u0 * t813 + t879;
-        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
-        let t882 = s1 * t881
-            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
-        let t883 = -(t818 + t882);
-        let t884 = -u99 * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
-            + s2 * t870 + c2 * t873;
-        let t885 = -t878;
-        let t886 = -qd[2] * s2 - t137;
-        let t887 = s2 * t9 - t886;
-        let t888 = c2 * c3 + s2 * s3;
-        let t889 = qd[2] * c2 + t133;
-        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
-        let t891 = t888 * t19 + t890;
-        let t892 = -c2 * s3 + s2 * c3;
-        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
-        let t894 = s4 * t888 + c4 * t892;
-        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
-        let t896 = t39 * t894;
-        let t897 = t896 - t895;
-        let t898 = c4 * t888 - s4 * t892;
-        let t899 = s5 * t898;
-        let t900 = -2.0 * t899 * t46;
-        let t901 = 2.0 * t894 * t42 + t900;
-        let t902 = c5 * t898;
-        let t903 = s6 * t894 - c6 * t899;
-        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
-        let t905 = t148 - qd[5] * t902 - s5 * t895;
-        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
-        let t907 = u51 * (t903 * t55 + t902 * t51 - t906);
-        let t908 = -u79 * t901 + t907;
-        let t909 = t904 + t902 * t46 - t899 * t54;
-        let t910 = c6 * t894 + s6 * t899;
-        let t911 = u51 * (2.0 * t902 * t55 + 2.0 * t910 * t77);
-        let t912 = t152 - qd[5] * t899 + c5 * t895;
-        let t913 = u51 * (t912 + t903 * t77 + t910 * t51);
-        let t914 = -c6 * t911 - s6 * t913;
-        let t915 = u79 * t909 + t914;
-        let t916 = s5 * t908 + c5 * t915;
-        let t917 = u85 * t897 + t916;
-        let t918 = u63 * t891 + t917;
-        let t919 = u68 * t887 + t918;
-        let t920 = -t0;
-        let t921 = t920 + c2 * t8 + s2 * t15;
-        let t922 = t892 * t30;
-        let t923 = t898 * t45;
-        let t924 = t902 * t42 + t894 * t54;
-        let t925 = t924 - t905;
-        let t926 = -s6 * t911 + c6 * t913;
-        let t927 = u79 * t925 + t926;
-        let t928 = -2.0 * u85 * t923 + t927;
-        let t929 = t920 + t898 * t32 + t894 * t45;
-        let t930 = c5 * t908 - s5 * t915;
-        let t931 = u85 * t929 + t930;
-        let t932 = -2.0 * u63 * t922 + s4 * t928 + c4 * t931;
-        let t933 = t0 + t888 * t30 + t892 * t18;
-        let t934 = c4 * t928 - s4 * t931;
-        let t935 = u63 * t933 + t934;
-        let t936 = c3 * t932 - s3 * t935;
-        let t937 = u68 * t921 + t936;
-        let t938 = c2 * t15;
-        let t939 = -2.0 * u68 * t938 + s3 * t932 + c3 * t935;
-        let t940 = c2 * t939 - s2 * t937;
-        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t919) - s1 * t940);
-        let t942 = s2 * u65;
-        let t943 = c2 * u95;
-        let t944 = qd[1] * p.l4;
-        let t945 = -2.0 * t944 + u0 * t887;
-        let t946 = u60 * t888;
-        let t947 = u92 * t888;
-        let t948 = u89 * t898;
-        let t949 = u88 * t894;
-        let t950 = u40 * t902;
-        let t951 = u76 * t902 + 0.5 * u40 * t903;
-        let t952 = t945 + u1 * t891;
-        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
-        let t954 = p.l4 * t3;
-        let t955 = c2 * t954;
-        let t956 = -2.0 * t955 + u0 * t921;
-        let t957 = -2.0 * s2 * t954 - 2.0 * u0 * t938;
-        let t958 = c3 * t957 - s3 * t956;
-        let t959 = u1 * t933 + t958;
-        let t960 = s3 * t957 - 2.0 * u1 * t922 + c3 * t956;
-        let t961 = c4 * t960 - s4 * t959;
-        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
-        let t963 = -u51
-            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
-        let t964 = 0.5 * (t950 * t55 + t902 * t221) + u78 * t906
-            - (t951 * t51 + t903 * t260) + t963;
-        let t965 = u84 * t899;
-        let t966 = u83 * t894;
-        let t967 = c5 * t953 - s5 * t962;
-        let t968 = -t965 * t54 + u82 * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
-            + u83 * t912 + u79 * t967;
-        let t969 = u78 * t910;
-        let t970 = 0.5 * u40 * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
-            + t910 * t260;
-        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
-        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
-        let t973 = u82 * t894 + u83 * t902;
-        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
-        let t975 = t966 * t42 + t894 * t259 + u84 * t905 - (t973 * t54 + t902 * t216)
-            - u79 * t974 + c6 * t970;
-        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
-        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
-        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
-        let t979 = t969 * t51 + u76 * t912 + t903 * t222
-            - 0.5 * (t910 * t221 + t950 * t77)
-            + 0.5 * u40 * (qd[6] * t910 + s6 * t904 + c6 * t905);
-        let t980 = t979 + u51 * (c6 * t978 - s6 * t977);
-        let t981 = t973 * t46 + u83 * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
-            + t980;
-        let t982 = -p.l13 * t914 + t981;
-        let t983 = -u85 * t952 + u89 * t895 - (t949 * t32 + t894 * t211) - s5 * t976
-            + c5 * t982;
-        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
-        let t985 = -t19 * t947 - t946 * t18 + u63 * t945 + t888 * t209 + c4 * t972
-            - s4 * t984;
-        let t986 = u1 * t917 + t985;
-        let t987 = t335 + u92 * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
-            + c4 * t984;
-        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
-        let t989 = 2.0 * u68 * t944 + u95 * t886 - (-t942 * t8 + s2 * t204) + c3 * t987;
-        let t990 = -u0 * t918 - s3 * t986 + t989;
-        let t991 = t369 + 2.0 * t200 + u97 * t3 + p.l5 * t919
-            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
-        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + u88 * t904
-            + u85 * t961 + c5 * t976 + s5 * t982;
-        let t993 = p.l10 * t930 + t992;
-        let t994 = t333 + t947 * t30 - u60 * t893 + t892 * t286 - u63 * t958 - u1 * t934
-            + t993;
-        let t995 = t351 - 2.0 * u68 * t955 + c2 * t203 + t943 * t8 - u65 * t889
-            + s2 * t294 + u0 * t936 + t994;
-        let t996 = s1 * (t363 - u97 * t0 + t995 - p.l5 * t940) + c1 * t991;
-        let t997 = -(t941 + t996);
-        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
-        let t999 = -t994;
-        let t1000 = u63 * t18;
-        let t1001 = t28 - t29;
-        let t1002 = c4 * t1001 + t587;
-        let t1003 = t32 - t1002;
-        let t1004 = t43 + s4 * t1001;
-        let t1005 = s5 * t46;
-        let t1006 = c5 * t54;
-        let t1007 = t1005 + t1006;
-        let t1008 = t1004 + t1007;
-        let t1009 = s5 * t55;
-        let t1010 = c5 * s6;
-        let t1011 = t1010 * t77;
-        let t1012 = u51 * (2.0 * t1009 - 2.0 * t1011);
-        let t1013 = -c6 * t1012;
-        let t1014 = qd[5] * c5;
-        let t1015 = t1014 + c5 * t1002;
-        let t1016 = c5 * c6;
-        let t1017 = t1016 * t77;
-        let t1018 = t1010 * t51;
-        let t1019 = t1017 - t1018;
-        let t1020 = u51 * (t1015 + t1019);
-        let t1021 = t1013 - s6 * t1020;
-        let t1022 = u79 * t1008 + t1021;
-        let t1023 = qd[5] * s5;
-        let t1024 = -t1023;
-        let t1025 = t1024 - s5 * t1002;
-        let t1026 = qd[6] * t1016;
-        let t1027 = -t1026;
-        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
-        let t1029 = t1016 * t55;
-        let t1030 = s5 * t51;
-        let t1031 = t1029 + t1030;
-        let t1032 = u51 * (-t1028 + t1031);
-        let t1033 = c5 * t46;
-        let t1034 = u79 * t1033;
-        let t1035 = -2.0 * t1034;
-        let t1036 = t1035 + t1032;
-        let t1037 = s5 * t1036 + c5 * t1022;
-        let t1038 = u85 * t1003 + t1037;
-        let t1039 = 2.0 * t1000 + t1038;
-        let t1040 = 2.0 * u68 * t8 + t1039;
-        let t1041 = u63 * t19;
-        let t1042 = u85 * t39;
-        let t1043 = -2.0 * t1042;
-        let t1044 = s5 * t42;
-        let t1045 = t1044 - t1025;
-        let t1046 = -s6 * t1012;
-        let t1047 = t1046 + c6 * t1020;
-        let t1048 = u79 * t1045 + t1047;
-        let t1049 = t1043 + t1048;
-        let t1050 = c5 * t1036 - s5 * t1022;
-        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
-        let t1052 = c4 * t1049 - s4 * t1050;
-        let t1053 = c3 * t1051 - s3 * t1052;
-        let t1054 = -2.0 * u68 * t9 + c3 * t1052 + s3 * t1051;
-        let t1055 = -s2 * t1053 + c2 * t1054;
-        let t1056 = u0 * t8;
-        let t1057 = u90 * t18;
-        let t1058 = u86 * t45;
-        let t1059 = t1058 - t275;
-        let t1060 = u0 * t9;
-        let t1061 = c3 * t1060;
-        let t1062 = u1 * t19;
-        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
-        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
-        let t1065 = t1064 + p.l11 * (t45 - t1004);
-        let t1066 = u1 * t18;
-        let t1067 = 2.0 * t1056 + 2.0 * t1066;
-        let t1068 = t1067 + p.l10 * t1003;
-        let t1069 = -s5 * t1065 + c5 * t1068;
-        let t1070 = u40 * t1016;
-        let t1071 = s5 * u76;
-        let t1072 = t1071 + 0.5 * t1070;
-        let t1073 = t1010 * t260;
-        let t1074 = s5 * t222;
-        let t1075 = u78 * t1010;
-        let t1076 = t1075 * t55;
-        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
-        let t1078 = 0.5 * u40 * t1015 + t1077;
-        let t1079 = s5 * t215;
-        let t1080 = c5 * u84;
-        let t1081 = t1080 * t54;
-        let t1082 = c5 * t259;
-        let t1083 = -t1082 + t1081 + t1079;
-        let t1084 = s5 * t221;
-        let t1085 = s5 * u40;
-        let t1086 = t1085 * t55;
-        let t1087 = t1016 * t260;
-        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
-        let t1089 = p.l12 * t1033;
-        let t1090 = -2.0 * t1089;
-        let t1091 = -u51 * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
-        let t1092 = u78 * t1028 + t1091 + t1088;
-        let t1093 = u82 * t1004 + u83 * t1015 + t1083 + u79 * t1069 + p.l12 * t1021
-            + c6 * t1092 + s6 * t1078;
-        let t1094 = t1059 - p.l11 * t1050 + t1093;
-        let t1095 = u86 * t32;
-        let t1096 = 2.0 * t212 - t1095;
-        let t1097 = s5 * t216;
-        let t1098 = s5 * u83;
-        let t1099 = t1098 * t54;
-        let t1100 = -(t1099 + t1097);
-        let t1101 = p.l10 * t39;
-        let t1102 = -2.0 * t1101;
-        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
-        let t1104 = u84 * t1025 - u79 * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
-            - s6 * t1092 + c6 * t1078;
-        let t1105 = c5 * t216;
-        let t1106 = t1098 * t46;
-        let t1107 = t1080 * t42;
-        let t1108 = -t1107 + t1106 + t1105;
-        let t1109 = c5 * t42;
-        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
-        let t1111 = s5 * t54;
-        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
-        let t1113 = qd[6] * t1010;
-        let t1114 = -t1113;
-        let t1115 = t1010 * t221;
-        let t1116 = t1085 * t77;
-        let t1117 = t1016 * t222;
-        let t1118 = t1075 * t51;
-        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
-        let t1120 = u76 * t1015 + 0.5 * u40 * (t1114 + s6 * t1004 + c6 * t1025) + t1119;
-        let t1121 = t1120 + u51 * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
-        let t1122 = u83 * t1004 + t1108 - p.l13 * t1021 + t1121;
-        let t1123 = u89 * t1002 - u85 * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
-            + c5 * t1122 - s5 * t1104;
-        let t1124 = 2.0 * u63 * t1056 + t1057 - (t285 + t286) + u1 * t1038 + c4 * t1094
-            - s4 * t1123;
-        let t1125 = u90 * t30;
-        let t1126 = -t1125 + u92 * t1001 + s4 * t1094 + c4 * t1123;
-        let t1127 = u93 * t15 - t294 + c3 * t1124 + s3 * t1126;
-        let t1128 = -u95 * t8 - 2.0 * t203 - u93 * t8 - u0 * t1039 - s3 * t1124
-            + c3 * t1126;
-        let t1129 = -t623 + u88 * t1004 + u85 * t1064 + p.l10 * t1050 + s5 * t1122
-            + c5 * t1104;
-        let t1130 = 2.0 * u63 * t1061 - t537 - u60 * t1001 - u1 * t1052 + t1129;
-        let t1131 = u0 * t1053 + t1130;
-        let t1132 = s1 * (t1131 - p.l5 * t1055)
-            + c1
-                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
-                    - s2 * t1128);
-        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
-        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
-        let t1135 = -t1130;
-        let t1136 = u85 * t32;
-        let t1137 = t44 - t43;
-        let t1138 = s5 * t32;
-        let t1139 = t1023 - t1138;
-        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
-        let t1141 = u51 * (-t1029 - t1140 - t1030);
-        let t1142 = 2.0 * t1034 + t1141;
-        let t1143 = t1137 - t1005 - t1006;
-        let t1144 = u51 * (-2.0 * t1009 + 2.0 * t1011);
-        let t1145 = c5 * t32;
-        let t1146 = -t1014 + t1145;
-        let t1147 = u51 * (t1146 + t1018 - t1017);
-        let t1148 = -c6 * t1144 - s6 * t1147;
-        let t1149 = u79 * t1143 + t1148;
-        let t1150 = s5 * t1142 + c5 * t1149;
-        let t1151 = -2.0 * t1136 + t1150;
-        let t1152 = -2.0 * t1000 + t1151;
-        let t1153 = -t1044;
-        let t1154 = t1153 - t1139;
-        let t1155 = -s6 * t1144 + c6 * t1147;
-        let t1156 = u79 * t1154 + t1155;
-        let t1157 = 2.0 * t1042 + t1156;
-        let t1158 = c5 * t1142 - s5 * t1149;
-        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
-        let t1160 = c4 * t1157 - s4 * t1158;
-        let t1161 = c3 * t1159 - s3 * t1160;
-        let t1162 = c3 * t1160 + s3 * t1159;
-        let t1163 = -s2 * t1161 + c2 * t1162;
-        let t1164 = c4 * t1062;
-        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
-        let t1166 = p.l10 * t32;
-        let t1167 = -2.0 * t1066 - 2.0 * t1166;
-        let t1168 = -s5 * t1165 + c5 * t1167;
-        let t1169 = -t1071 - 0.5 * t1070;
-        let t1170 = 0.5 * u40 * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
-        let t1171 = -u51
-            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
-        let t1172 = u78 * t1140 + 0.5 * (-t1086 - t1084) + t1171 - (t1169 * t51 - t1087);
-        let t1173 = u82 * t1137 + t1082 - t1081 + u83 * t1146 - t1079 + u79 * t1168
-            + s6 * t1170 + c6 * t1172;
-        let t1174 = p.l12 * t1148 + t1173;
-        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
-        let t1176 = u89 * t32;
-        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
-        let t1178 = -u79 * t1177 + u84 * t1139 - (-t1099 - t1097) + c6 * t1170
-            - s6 * t1172;
-        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
-        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
-        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
-        let t1182 = u76 * t1146 + t1118 + 0.5 * u40 * (t1113 + s6 * t1137 + c6 * t1139)
-            - t1117 - 0.5 * (t1115 - t1116);
-        let t1183 = t1182 + u51 * (t1180 + t1181);
-        let t1184 = u83 * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
-        let t1185 = -2.0 * t212 + 2.0 * u85 * t1066 + t1176 + t1095 + p.l11 * t1156
-            - s5 * t1179 + c5 * t1184;
-        let t1186 = -p.l10 * t1150 + t1185;
-        let t1187 = -t1057 - (t284 - t286) + u1 * t1151 + c4 * t1175 - s4 * t1186;
-        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
-        let t1189 = c3 * t1187 + s3 * t1188;
-        let t1190 = -u0 * t1152 - s3 * t1187 + c3 * t1188;
-        let t1191 = 2.0 * u85 * t1164 + t623 + u88 * t1137 + p.l10 * t1158 + c5 * t1179
-            + s5 * t1184;
-        let t1192 = -u1 * t1160 + t1191;
-        let t1193 = u0 * t1161 + t1192;
-        let t1194 = s1 * (t1193 - p.l5 * t1163)
-            + c1
-                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
-                    - s2 * t1190);
-        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
-        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
-        let t1197 = -t1192;
-        let t1198 = t45 + t1007;
-        let t1199 = t1014 - t1145;
-        let t1200 = u51 * (t1199 + t1019);
-        let t1201 = t1013 - s6 * t1200;
-        let t1202 = u79 * t1198 + t1201;
-        let t1203 = t1024 + t1138;
-        let t1204 = t1027 + t599 - s6 * t1203;
-        let t1205 = u51 * (-t1204 + t1031);
-        let t1206 = t1035 + t1205;
-        let t1207 = s5 * t1206 + c5 * t1202;
-        let t1208 = 2.0 * t1136 + t1207;
-        let t1209 = t1044 - t1203;
-        let t1210 = t1046 + c6 * t1200;
-        let t1211 = u79 * t1209 + t1210;
-        let t1212 = t1043 + t1211;
-        let t1213 = c5 * t1206 - s5 * t1202;
-        let t1214 = s4 * t1212 + c4 * t1213;
-        let t1215 = c4 * t1212 - s4 * t1213;
-        let t1216 = c3 * t1214 - s3 * t1215;
-        let t1217 = c3 * t1215 + s3 * t1214;
-        let t1218 = -s2 * t1216 + c2 * t1217;
-        let t1219 = c5 * t1166;
-        let t1220 = 0.5 * u40 * t1199 + t1077;
-        let t1221 = u78 * t1204
-            - u51 * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
-        let t1222 = t641 + 2.0 * u79 * t1219 + u83 * t1199 + t1083 + p.l12 * t1201
-            + c6 * t1221 + s6 * t1220;
-        let t1223 = t1059 - p.l11 * t1213 + t1222;
-        let t1224 = 2.0 * u79 * t1101 + u84 * t1203 + t1100 + p.l13 * t1205
-            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
-        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
-        let t1226 = u76 * t1199 + 0.5 * u40 * (t1114 + t586 + c6 * t1203) + t1119;
-        let t1227 = t1226 + u51 * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
-        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
-        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
-            - s5 * t1224;
-        let t1230 = u1 * t1208 + c4 * t1223 - s4 * t1229;
-        let t1231 = s4 * t1223 + c4 * t1229;
-        let t1232 = c3 * t1230 + s3 * t1231;
-        let t1233 = -u0 * t1208 - s3 * t1230 + c3 * t1231;
-        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
-        let t1235 = -u1 * t1215 + t1234;
-        let t1236 = t1235 + u0 * t1216;
-        let t1237 = s1 * (t1236 - p.l5 * t1218)
-            + c1
-                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
-                    - s2 * t1233);
-        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
-        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
-        let t1240 = -t1235;
-        let t1241 = u51 * c6 * t77;
-        let t1242 = u51 * (t46 + s6 * t77 + c6 * t51);
-        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
-        let t1244 = -qd[6] * s6 + s6 * t54;
-        let t1245 = u51 * (s6 * t55 - t1244);
-        let t1246 = -2.0 * u79 * t42 + t1245;
-        let t1247 = s5 * t1246 + c5 * t1243;
-        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
-        let t1249 = 2.0 * u79 * t54 + t1248;
-        let t1250 = c5 * t1246 - s5 * t1243;
-        let t1251 = s4 * t1249 + c4 * t1250;
-        let t1252 = c4 * t1249 - s4 * t1250;
-        let t1253 = c3 * t1251 - s3 * t1252;
-        let t1254 = c3 * t1252 + s3 * t1251;
-        let t1255 = -s2 * t1253 + c2 * t1254;
-        let t1256 = s6 * u40;
-        let t1257 = c6 * u78;
-        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
-        let t1259 = 2.0 * p.l12 * u51 * t42 + u78 * t1244
-            - (0.5 * t1256 * t51 + s6 * t260);
-        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
-        let t1261 = t1260 - p.l11 * t1250;
-        let t1262 = -u84 * t54 + 2.0 * t259 - u82 * t54 + p.l13 * t1245 + c6 * t1258
-            - s6 * t1259;
-        let t1263 = -p.l12 * t1248 + t1262;
-        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
-            + 0.5 * u40 * (qd[6] * c6 - c6 * t54) + s6 * t222;
-        let t1265 = 2.0 * u51 * c6 * p.l12 * t54 + t1264;
-        let t1266 = u82 * t46 - t215 + t1265 - p.l13 * t1243;
-        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
-        let t1268 = u1 * t1247 + c4 * t1261 - s4 * t1267;
-        let t1269 = s4 * t1261 + c4 * t1267;
-        let t1270 = c3 * t1268 + s3 * t1269;
-        let t1271 = -u0 * t1247 - s3 * t1268 + c3 * t1269;
-        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
-        let t1273 = -u1 * t1252 + t1272;
-        let t1274 = t1273 + u0 * t1253;
-        let t1275 = s1 * (t1274 - p.l5 * t1255)
-            + c1
-                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
-                    - s2 * t1271);
-        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
-        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
-        let t1278 = -t1273;
-        let t1279 = u51 * t55;
-        let t1280 = s6 * t1279;
-        let t1281 = c6 * t1279;
-        let t1282 = u51 * t51;
-        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
-        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
-        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
-        let t1286 = c3 * t1285 - s3 * t1284;
-        let t1287 = s3 * t1285 + c3 * t1284;
-        let t1288 = -s2 * t1286 + c2 * t1287;
-        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
-        let t1290 = p.l13 * t1281;
-        let t1291 = u76 * t77 - t222;
-        let t1292 = t221 - u78 * t51 - u76 * t51;
-        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
-        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
-        let t1295 = -u1 * t1284 + t1294;
-        let t1296 = u0 * t1286 + t1295;
-        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
-        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
-        let t1299 = -p.l11 * t1283 + t1298;
-        let t1300 = s4 * t1299 + c4 * t1297;
-        let t1301 = u1 * t1289 + c4 * t1299 - s4 * t1297;
-        let t1302 = -u0 * t1289 + c3 * t1300 - s3 * t1301;
-        let t1303 = s3 * t1300 + c3 * t1301;
-        let t1304 = s1 * (t1296 - p.l5 * t1288)
-            + c1
-                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
-                    - s2 * t1302);
-        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
-        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
-        let t1307 = -t1295;
+        let t308 = u100 * t143 + u101 * t155;
+        let t309 = u102 * t150;
+        let t310 = u87 * t162;
+        let t311 = u64 * t155;
+        let t312 = t51 * t310 + t153 * t231 + u85 * t164
+            - 0.5 * (t162 * t230 + t311 * t77)
+            + 0.5 * u64 * (qd[6] * t162 + s6 * t157 + c6 * t156);
+        let t313 = p.l4 * (t63 - t134);
+        let t314 = -9.81 * s1 - t235;
+        let t315 = t314 + p.l4 * t173 + p.l5 * (t10 + t187);
+        let t316 = c2 * t313 - s2 * t315;
+        let t317 = u0 * t174 + t316;
+        let t318 = -u0 * t193 + s2 * t313 + c2 * t315;
+        let t319 = -u1 * t175 + s3 * t318 + c3 * t317;
+        let t320 = c3 * t318 - s3 * t317;
+        let t321 = u1 * t188 + t320;
+        let t322 = c4 * t319 - s4 * t321;
+        let t323 = p.l10 * t176 + p.l11 * (t39 * t149 - t0 * t45 - t157) + t322;
+        let t324 = -p.l11 * (t179 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
+        let t325 = c5 * t324 - s5 * t323;
+        let t326 = s6 * (p.l12 * t161 + p.l13 * (t42 * t150 + t143 * t46 - t164) + t325);
+        let t327 = -p.l10 * t180 + s4 * t319 + p.l11 * (t146 + t145) + c4 * t321;
+        let t328 = -p.l13 * (t151 + 2.0 * t155 * t54) + p.l12 * t182 + t327;
+        let t329 = t312 + u84 * (c6 * t328 - t326);
+        let t330 = t46 * t308 + u101 * t157 + t150 * t225 - (t42 * t309 + t143 * t224)
+            - p.l13 * t166 + t329;
+        let t331 = u101 * t143;
+        let t332 = u85 * t155 + 0.5 * u64 * t153;
+        let t333 = t77 * t332 + 0.5 * u64 * t164 + t162 * t250
+            - (t55 * t310 + t155 * t231);
+        let t334 = 0.5 * (t311 * t55 + t155 * t230) - (t51 * t332 + t153 * t250)
+            + u87 * t158
+            - u84 * (-p.l12 * t152 + p.l13 * (t181 + t156) + s5 * t324 + c5 * t323);
+        let t335 = t331 * t42 + t143 * t249 - (t54 * t308 + t155 * t225) + u102 * t156
+            - u97 * t327 + c6 * t333 + p.l13 * t159 - p.l12 * t183 - s6 * t334;
+        let t336 = -t303 * t39 - t0 * t218 - (t32 * t305 + t143 * t270) + u117 * t145
+            - u113 * t307 + p.l11 * t184 - p.l10 * t168 - s5 * t335 + c5 * t330;
+        let t337 = u117 * t149;
+        let t338 = t54 * t309 + t155 * t224 - (t150 * t249 + t331 * t46) + u100 * t157
+            + u101 * t164 + u97 * t325 + s6 * t333 + p.l12 * t166 + c6 * t334;
+        let t339 = u116 * t11 + t45 * t305 + t149 * t270 - (t39 * t337 - t0 * t217)
+            - p.l11 * t177 + t338;
+        let t340 = -u119 * t11 + u125 * t144 - (t30 * t302 + t142 * t268) + s4 * t339
+            + c4 * t336;
+        let t341 = u119 * t0;
+        let t342 = t341 + u125 * t138;
+        let t343 = t18 * t302 + t138 * t268 - (t19 * t342 - t0 * t211) + u122 * t306
+            + u1 * t169 + c4 * t339 - s4 * t336;
+        let t344 = t300 - u0 * t170 + c3 * t340 - s3 * t343;
+        let t345 = u133 * t137;
+        let t346 = -u127 * t11 + t15 * t298 - t137 * t267 - (-t9 * t345 - t0 * t200)
+            + s3 * t340 + c3 * t343;
+        let t347 = -t3 * t295 + u145 * t134 + t199 + p.l5 * t171
+            - p.l4 * (s2 * t194 + c2 * t192) - s2 * t344 + c2 * t346;
+        let t348 = u145 * t3;
+        let t349 = u114 * t11 + t32 * t337 + t143 * t217 - (t218 * t149 - t303 * t45)
+            + u116 * t157 + u113 * t322;
+        let t350 = t349 + p.l10 * t177 + c5 * t335 + s5 * t330;
+        let t351 = u123 * t11 + t30 * t342 + t142 * t211 - u119 * t144 - u122 * t320
+            - u1 * t189 + t350;
+        let t352 = u131 * t11 - t8 * t345 - t137 * t201 - t296 * t15 + t133 * t200
+            - u127 * t139 + u130 * t316 + t351 + u0 * t191;
+        let t353 = s1 * (-qd[1] * t348 - (-t0 * t295 - t264) + t352 - p.l5 * t195);
+        let t354 = t353 + c1 * t347 + c1 * (qdd[1] * u144 + qd[1] * t197 - t199 + t262)
+            - t294;
+        let t355 = -(-p.l2 * t196 + t354);
+        let t356 = -t3 * t263 + t0 * t197 - t3 * t348 + u144 * t11 + u142 * t314
+            + p.l4 * t195 + c2 * t344 + s2 * t346;
+        let t357 = -t351;
+        let t358 = p.l2 * c1;
+        let t359 = p.l2 * s1;
+        let t360 = -t20 - t21 - t22;
+        let t361 = t9 * t15 - t360;
+        let t362 = -t6 + t7;
+        let t363 = t28 + c3 * t362;
+        let t364 = qd[2] * t362 + t12;
+        let t365 = -qd[3] * t363 - s3 * t360 + c3 * t364;
+        let t366 = t19 * t363 + t365;
+        let t367 = t16 - s3 * t362;
+        let t368 = s4 * t363 + c4 * t367;
+        let t369 = qd[3] * t367 + c3 * t360 + s3 * t364;
+        let t370 = -qd[4] * t368 + c4 * t369 - s4 * t365;
+        let t371 = t39 * t368;
+        let t372 = t371 - t370;
+        let t373 = c4 * t363 - s4 * t367;
+        let t374 = s5 * t373;
+        let t375 = -2.0 * t374 * t46;
+        let t376 = 2.0 * t368 * t42 + t375;
+        let t377 = s6 * t368 - c6 * t374;
+        let t378 = c5 * t373;
+        let t379 = -qd[5] * t378 - s5 * t370;
+        let t380 = qd[4] * t373 + s4 * t369 + c4 * t365;
+        let t381 = -qd[6] * t377 + c6 * t380 - s6 * t379;
+        let t382 = u84 * (t55 * t377 + t378 * t51 - t381);
+        let t383 = -u97 * t376 + t382;
+        let t384 = t378 * t46 - t374 * t54 + t380;
+        let t385 = c6 * t368 + s6 * t374;
+        let t386 = u84 * (2.0 * t378 * t55 + 2.0 * t385 * t77);
+        let t387 = -qd[5] * t374 + c5 * t370;
+        let t388 = u84 * (t377 * t77 + t385 * t51 + t387);
+        let t389 = -c6 * t386 - s6 * t388;
+        let t390 = u97 * t384 + t389;
+        let t391 = s5 * t383 + c5 * t390;
+        let t392 = u113 * t372 + t391;
+        let t393 = u122 * t366 + t392;
+        let t394 = u130 * t361 + t393;
+        let t395 = t126 + t8 * t362;
+        let t396 = t30 * t367;
+        let t397 = t32 * t373 + t45 * t368;
+        let t398 = c5 * t383 - s5 * t390;
+        let t399 = u113 * t397 + t398;
+        let t400 = t45 * t373;
+        let t401 = t42 * t378 + t368 * t54;
+        let t402 = t401 - t379;
+        let t403 = -s6 * t386 + c6 * t388;
+        let t404 = u97 * t402 + t403;
+        let t405 = -2.0 * u113 * t400 + t404;
+        let t406 = -2.0 * u122 * t396 + s4 * t405 + c4 * t399;
+        let t407 = t30 * t363 + t18 * t367;
+        let t408 = c4 * t405 - s4 * t399;
+        let t409 = u122 * t407 + t408;
+        let t410 = c3 * t406 - s3 * t409;
+        let t411 = u130 * t395 + t410;
+        let t412 = t15 * t362;
+        let t413 = -2.0 * u130 * t412 + s3 * t406 + c3 * t409;
+        let t414 = c2 * t413 - t266 - (s2 * t411 + t265);
+        let t415 = -t213 - t214;
+        let t416 = u133 * t362;
+        let t417 = u0 * t395 + t415;
+        let t418 = -2.0 * u0 * t412 + t208;
+        let t419 = -s3 * t417 + c3 * t418;
+        let t420 = u125 * t363;
+        let t421 = -2.0 * u1 * t396 + c3 * t417 + s3 * t418;
+        let t422 = u1 * t407 + t419;
+        let t423 = c4 * t421 - s4 * t422;
+        let t424 = u100 * t368 + u101 * t378;
+        let t425 = u102 * t374;
+        let t426 = u87 * t385;
+        let t427 = u64 * t378;
+        let t428 = t51 * t426 + t377 * t231 - 0.5 * (t385 * t230 + t427 * t77)
+            + u85 * t387 + 0.5 * u64 * (qd[6] * t385 + s6 * t380 + c6 * t379);
+        let t429 = p.l10 * t397 + p.l11 * (t39 * t373 - t380) + t423;
+        let t430 = u0 * t361;
+        let t431 = t430 + u1 * t366;
+        let t432 = -p.l11 * (2.0 * t400 + 2.0 * t32 * t368) + t431 + p.l10 * t372;
+        let t433 = c5 * t432 - s5 * t429;
+        let t434 = p.l12 * t384 + p.l13 * (-t42 * t374 + t368 * t46 - t387) + t433;
+        let t435 = -2.0 * p.l10 * t400 + s4 * t421 + c4 * t422 + p.l11 * (t371 + t370);
+        let t436 = -p.l13 * (t375 + 2.0 * t378 * t54) + p.l12 * t402 + t435;
+        let t437 = t428 + u84 * (c6 * t436 - s6 * t434);
+        let t438 = t46 * t424 - t374 * t225 - (-t42 * t425 + t368 * t224) + u101 * t380
+            - p.l13 * t389 + t437;
+        let t439 = u101 * t368;
+        let t440 = u85 * t378 + 0.5 * u64 * t377;
+        let t441 = t77 * t440 + t385 * t250 - (t55 * t426 + t378 * t231)
+            + 0.5 * u64 * t387;
+        let t442 = 0.5 * (t427 * t55 + t378 * t230) - (t51 * t440 + t377 * t250)
+            + u87 * t381
+            - u84 * (-p.l12 * t376 + p.l13 * (t401 + t379) + s5 * t432 + c5 * t429);
+        let t443 = t42 * t439 + t368 * t249 - (t54 * t424 + t378 * t225) + u102 * t379
+            - u97 * t435 + c6 * t441 + p.l13 * t382 - p.l12 * t403 - s6 * t442;
+        let t444 = u117 * t373;
+        let t445 = -t218 * t373 + t368 * t217 + t32 * t444 + u116 * t380 + u113 * t423
+            + p.l10 * t398 + c5 * t443 + s5 * t438;
+        let t446 = t30 * t420 + t367 * t211 - u119 * t369 - u122 * t419 - u1 * t408
+            + t445;
+        let t447 = t201 * t362 + t15 * t200 + t8 * t416 - u127 * t364 + u130 * t415
+            + t446 + u0 * t410;
+        let t448 = u127 * t15;
+        let t449 = u119 * t363;
+        let t450 = u116 * t368;
+        let t451 = -(t32 * t450 + t368 * t270) + u117 * t370 - u113 * t431 + p.l11 * t404
+            - p.l10 * t391 - s5 * t443 + c5 * t438;
+        let t452 = -t54 * t425 + t378 * t224 - (-t374 * t249 + t439 * t46) + u100 * t380
+            + u101 * t387 + u97 * t433;
+        let t453 = s6 * t441 + p.l12 * t389 + t452 + c6 * t442;
+        let t454 = t45 * t450 - t39 * t444 + t373 * t270 - p.l11 * t398 + t453;
+        let t455 = -(-t30 * t449 + t367 * t268) + u125 * t369 + s4 * t454 + c4 * t451;
+        let t456 = -t18 * t449 - t19 * t420 + t363 * t268 + u122 * t430 + u1 * t392
+            + c4 * t454 - s4 * t451;
+        let t457 = u133 * t360 - (-t8 * t448 + t289) - u0 * t393 + c3 * t455 - s3 * t456;
+        let t458 = -t15 * t448 - t9 * t416 + t362 * t267 + s3 * t455 + c3 * t456;
+        let t459 = p.l5 * t394 + c2 * t458 - s2 * t292
+            - p.l4 * (s2 * t413 + c2 * t411 + t131 + t125) - (s2 * t457 + c2 * t287);
+        let t460 = t358 * t394 - t359 * t414 - s1 * (t447 - p.l5 * t414) - c1 * t459;
+        let t461 = c2 * t457 + s2 * t458 + t288 + t293 + p.l4 * t414;
+        let t462 = -t446;
+        let t463 = c1 * s2;
+        let t464 = c1 * c2;
+        let t465 = t358 - c1 * p.l5;
+        let t466 = c1 * p.l4;
+        let t467 = -t359 + s1 * p.l5;
+        let t468 = c2 * t466 - s2 * t467;
+        let t469 = s2 * t466 + c2 * t467;
+        let t470 = -t17 - t16;
+        let t471 = t30 * t470;
+        let t472 = t31 - s4 * t470;
+        let t473 = t44 + c4 * t470;
+        let t474 = t32 * t472 + t45 * t473;
+        let t475 = s5 * t472;
+        let t476 = -2.0 * t475 * t46;
+        let t477 = 2.0 * t473 * t42 + t476;
+        let t478 = s6 * t473 - c6 * t475;
+        let t479 = c5 * t472;
+        let t480 = qd[3] * t470 + t24;
+        let t481 = -t35 - t33 - t34;
+        let t482 = -qd[4] * t473 + c4 * t480 - s4 * t481;
+        let t483 = -qd[5] * t479 - s5 * t482;
+        let t484 = qd[4] * t472 + s4 * t480 + c4 * t481;
+        let t485 = -qd[6] * t478 + c6 * t484 - s6 * t483;
+        let t486 = u84 * (t55 * t478 + t479 * t51 - t485);
+        let t487 = -u97 * t477 + t486;
+        let t488 = t479 * t46 - t475 * t54 + t484;
+        let t489 = c6 * t473 + s6 * t475;
+        let t490 = u84 * (2.0 * t479 * t55 + 2.0 * t489 * t77);
+        let t491 = -qd[5] * t475 + c5 * t482;
+        let t492 = u84 * (t478 * t77 + t489 * t51 + t491);
+        let t493 = -c6 * t490 - s6 * t492;
+        let t494 = u97 * t488 + t493;
+        let t495 = c5 * t487 - s5 * t494;
+        let t496 = u113 * t474 + t495;
+        let t497 = t45 * t472;
+        let t498 = t42 * t479 + t473 * t54;
+        let t499 = t498 - t483;
+        let t500 = -s6 * t490 + c6 * t492;
+        let t501 = u97 * t499 + t500;
+        let t502 = -2.0 * u113 * t497 + t501;
+        let t503 = -2.0 * u122 * t471 + s4 * t502 + c4 * t496;
+        let t504 = t96 + t18 * t470;
+        let t505 = c4 * t502 - s4 * t496;
+        let t506 = u122 * t504 + t505;
+        let t507 = c3 * t503 - t128 - (s3 * t506 + t129);
+        let t508 = t19 * t30 + t481;
+        let t509 = t39 * t473;
+        let t510 = t509 - t482;
+        let t511 = s5 * t487 + c5 * t494;
+        let t512 = u113 * t510 + t511;
+        let t513 = u122 * t508 + t512;
+        let t514 = s3 * t503 + c3 * t506 + t116 + t122;
+        let t515 = u119 * t30;
+        let t516 = u116 * t473;
+        let t517 = u1 * t508;
+        let t518 = u100 * t473 + u101 * t479;
+        let t519 = u102 * t475;
+        let t520 = u87 * t489;
+        let t521 = u64 * t479;
+        let t522 = t51 * t520 + t478 * t231 - 0.5 * (t489 * t230 + t521 * t77)
+            + u85 * t491 + 0.5 * u64 * (qd[6] * t489 + s6 * t484 + c6 * t483);
+        let t523 = -2.0 * u1 * t471 + t216;
+        let t524 = -t219 - t220;
+        let t525 = u1 * t504 + t524;
+        let t526 = c4 * t523 - s4 * t525;
+        let t527 = p.l10 * t474 + p.l11 * (t39 * t472 - t484) + t526;
+        let t528 = t517 - p.l11 * (2.0 * t497 + 2.0 * t32 * t473) + p.l10 * t510;
+        let t529 = c5 * t528 - s5 * t527;
+        let t530 = p.l12 * t488 + p.l13 * (-t42 * t475 + t473 * t46 - t491) + t529;
+        let t531 = -2.0 * p.l10 * t497 + s4 * t523 + c4 * t525 + p.l11 * (t509 + t482);
+        let t532 = -p.l13 * (t476 + 2.0 * t479 * t54) + p.l12 * t499 + t531;
+        let t533 = t522 + u84 * (c6 * t532 - s6 * t530);
+        let t534 = t46 * t518 - t475 * t225 - (-t42 * t519 + t473 * t224) + u101 * t484
+            - p.l13 * t493 + t533;
+        let t535 = u101 * t473;
+        let t536 = u85 * t479 + 0.5 * u64 * t478;
+        let t537 = t77 * t536 + t489 * t250 - (t55 * t520 + t479 * t231)
+            + 0.5 * u64 * t491;
+        let t538 = 0.5 * (t521 * t55 + t479 * t230) - (t51 * t536 + t478 * t250)
+            + u87 * t485
+            - u84 * (-p.l12 * t477 + p.l13 * (t498 + t483) + s5 * t528 + c5 * t527);
+        let t539 = t42 * t535 + t473 * t249 - (t54 * t518 + t479 * t225) + u102 * t483
+            - u97 * t531 + c6 * t537 + p.l13 * t486 - p.l12 * t500 - s6 * t538;
+        let t540 = -(t32 * t516 + t473 * t270) - u113 * t517 + u117 * t482 + p.l11 * t501
+            - p.l10 * t511 - s5 * t539 + c5 * t534;
+        let t541 = u117 * t472;
+        let t542 = -t54 * t519 + t479 * t224 - (-t475 * t249 + t535 * t46) + u100 * t484
+            + u101 * t491 + u97 * t529;
+        let t543 = s6 * t537 + p.l12 * t493 + t542 + c6 * t538;
+        let t544 = t45 * t516 - t39 * t541 + t472 * t270 - p.l11 * t495 + t543;
+        let t545 = -(-t30 * t515 + t470 * t268) + u125 * t480 + s4 * t544 + c4 * t540;
+        let t546 = u125 * t30;
+        let t547 = -t18 * t515 - t19 * t546 + t269 + u1 * t512 + c4 * t544 - s4 * t540;
+        let t548 = -u0 * t513 + c3 * t545 - t290 - (s3 * t547 + t291);
+        let t549 = -t218 * t472 + t473 * t217 + t32 * t541 + u116 * t484 + u113 * t526
+            + p.l10 * t495 + c5 * t539 + s5 * t534;
+        let t550 = t30 * t546 + t470 * t211 - u119 * t480 - u122 * t524 - u1 * t505
+            + t549;
+        let t551 = t550 + u0 * t507;
+        let t552 = s3 * t545 + c3 * t547 + t282 + t286;
+        let t553 = t465 * t513 + t469 * t514 + t468 * t507 - t464 * t552 + t463 * t548
+            - s1 * t551;
+        let t554 = p.l4 * s2;
+        let t555 = p.l4 * c2;
+        let t556 = t555 * t514 - t554 * t507 + c2 * t548 + s2 * t552;
+        let t557 = -t550;
+        let t558 = -s3 * t463 - c3 * t464;
+        let t559 = c3 * t463 - s3 * t464;
+        let t560 = t465 - u0 * t463;
+        let t561 = -s1 * u0 + t468;
+        let t562 = s3 * t469 + c3 * t561;
+        let t563 = c3 * t469 - s3 * t561;
+        let t564 = -t27;
+        let t565 = t564 - t31;
+        let t566 = t105 + t32 * t565;
+        let t567 = s5 * t565;
+        let t568 = -2.0 * t567 * t46;
+        let t569 = 2.0 * t45 * t42 + t568;
+        let t570 = s6 * t45;
+        let t571 = t570 - c6 * t567;
+        let t572 = c5 * t565;
+        let t573 = -t58 - t56 - t57;
+        let t574 = -qd[5] * t572 - s5 * t573;
+        let t575 = qd[4] * t565 + t37;
+        let t576 = -qd[6] * t571 + c6 * t575 - s6 * t574;
+        let t577 = u84 * (t55 * t571 + t572 * t51 - t576);
+        let t578 = -u97 * t569 + t577;
+        let t579 = t572 * t46 - t567 * t54 + t575;
+        let t580 = c6 * t45;
+        let t581 = t580 + s6 * t567;
+        let t582 = u84 * (2.0 * t572 * t55 + 2.0 * t581 * t77);
+        let t583 = -qd[5] * t567 + c5 * t573;
+        let t584 = u84 * (t571 * t77 + t581 * t51 + t583);
+        let t585 = -c6 * t582 - s6 * t584;
+        let t586 = u97 * t579 + t585;
+        let t587 = c5 * t578 - s5 * t586;
+        let t588 = u113 * t566 + t587;
+        let t589 = t45 * t565;
+        let t590 = t42 * t572 + t45 * t54;
+        let t591 = t590 - t574;
+        let t592 = -s6 * t582 + c6 * t584;
+        let t593 = u97 * t591 + t592;
+        let t594 = -2.0 * u113 * t589 + t593;
+        let t595 = s4 * t594 + t119 + c4 * t588 + t118;
+        let t596 = t233 - t573;
+        let t597 = s5 * t578 + c5 * t586;
+        let t598 = u113 * t596 + t597;
+        let t599 = c4 * t594 - t114 - (s4 * t588 + t104);
+        let t600 = u116 * t45;
+        let t601 = u100 * t45;
+        let t602 = t601 + u101 * t572;
+        let t603 = u102 * t567;
+        let t604 = u87 * t581;
+        let t605 = u64 * t572;
+        let t606 = t51 * t604 + t571 * t231 - 0.5 * (t581 * t230 + t605 * t77)
+            + u85 * t583 + 0.5 * u64 * (qd[6] * t581 + s6 * t575 + c6 * t574);
+        let t607 = -t242 - t243;
+        let t608 = p.l10 * t566 + p.l11 * (t39 * t565 - t575) + t607;
+        let t609 = -p.l11 * (2.0 * t589 + 2.0 * t98) + p.l10 * t596;
+        let t610 = c5 * t609 - s5 * t608;
+        let t611 = p.l12 * t579 + p.l13 * (-t42 * t567 + t45 * t46 - t583) + t610;
+        let t612 = -2.0 * p.l10 * t589 + t223 + p.l11 * (t233 + t573);
+        let t613 = -p.l13 * (t568 + 2.0 * t572 * t54) + p.l12 * t591 + t612;
+        let t614 = t606 + u84 * (c6 * t613 - s6 * t611);
+        let t615 = t46 * t602 - t567 * t225 - (-t42 * t603 + t45 * t224) + u101 * t575
+            - p.l13 * t585 + t614;
+        let t616 = u101 * t45;
+        let t617 = u85 * t572 + 0.5 * u64 * t571;
+        let t618 = t77 * t617 + t581 * t250 - (t55 * t604 + t572 * t231)
+            + 0.5 * u64 * t583;
+        let t619 = 0.5 * (t605 * t55 + t572 * t230) - (t51 * t617 + t571 * t250)
+            + u87 * t576
+            - u84 * (-p.l12 * t569 + p.l13 * (t590 + t574) + s5 * t609 + c5 * t608);
+        let t620 = t42 * t616 + t45 * t249 - (t54 * t602 + t572 * t225) + u102 * t574
+            - u97 * t612 + c6 * t618 + p.l13 * t577 - p.l12 * t592 - s6 * t619;
+        let t621 = -(t32 * t600 + t275) + u117 * t573 + p.l11 * t593 - p.l10 * t597
+            - s5 * t620 + c5 * t615;
+        let t622 = u117 * t565;
+        let t623 = -t54 * t603 + t572 * t224 - (-t567 * t249 + t616 * t46) + u100 * t575
+            + u101 * t583 + u97 * t610;
+        let t624 = s6 * t618 + p.l12 * t585 + t623 + c6 * t619;
+        let t625 = t45 * t600 - t39 * t622 + t565 * t270 - p.l11 * t587 + t624;
+        let t626 = s4 * t625 + c4 * t621 + t284 + t283;
+        let t627 = -t218 * t565 + t45 * t217 + t32 * t622 + u116 * t575 + u113 * t607
+            + p.l10 * t587 + c5 * t620 + s5 * t615;
+        let t628 = t627 - u1 * t599;
+        let t629 = u1 * t598 + c4 * t625 - t280 - (s4 * t621 + t274);
+        let t630 = t560 * t598 + t562 * t595 + t563 * t599 - s1 * t628 + t558 * t629
+            + t559 * t626;
+        let t631 = -c2 * s3 + s2 * c3;
+        let t632 = c2 * c3 + s2 * s3;
+        let t633 = c2 * u0;
+        let t634 = -c3 * t554 + s3 * t555;
+        let t635 = s3 * t554 + c3 * t555;
+        let t636 = -t633 * t598 + t634 * t595 + t635 * t599 + t632 * t626 + t631 * t629;
+        let t637 = c3 * u0;
+        let t638 = s3 * u0;
+        let t639 = t637 * t595 - t638 * t599 + t628;
+        let t640 = -t628;
+        let t641 = s4 * t559 + c4 * t558;
+        let t642 = c4 * t559 - s4 * t558;
+        let t643 = t560 + u1 * t558;
+        let t644 = s1 * u1 + t563;
+        let t645 = c4 * t562 - s4 * t644;
+        let t646 = s4 * t562 + c4 * t644;
+        let t647 = -t53 - t52;
+        let t648 = t46 * t647;
+        let t649 = c6 * t647;
+        let t650 = -t82 - t83 - t81;
+        let t651 = -qd[6] * t649 - s6 * t650;
+        let t652 = u84 * (t55 * t649 + t46 * t51 - t651);
+        let t653 = -2.0 * u97 * t648 + t652;
+        let t654 = t47 + t54 * t647;
+        let t655 = s6 * t647;
+        let t656 = u84 * (2.0 * t46 * t55 - 2.0 * t655 * t77);
+        let t657 = qd[5] * t647 + t68;
+        let t658 = u84 * (t649 * t77 - t655 * t51 + t657);
+        let t659 = -c6 * t656 - s6 * t658;
+        let t660 = u97 * t654 + t659;
+        let t661 = c5 * t653 - t74 - (t90 + s5 * t660);
+        let t662 = s5 * t653 + t101 + c5 * t660 + t100;
+        let t663 = t232 - t650;
+        let t664 = -s6 * t656 + c6 * t658;
+        let t665 = u97 * t663 + t664;
+        let t666 = u101 * t46;
+        let t667 = u102 * t647;
+        let t668 = u64 * t46;
+        let t669 = u87 * t655;
+        let t670 = -t51 * t669 + t649 * t231 - 0.5 * (-t655 * t230 + t668 * t77)
+            + u85 * t657 + 0.5 * u64 * (-qd[6] * t655 + c6 * t650);
+        let t671 = -t255 - t254;
+        let t672 = -s6 * (p.l12 * t654 + p.l13 * (t42 * t647 - t657) + t671);
+        let t673 = c6 * (-p.l13 * (2.0 * t648 + 2.0 * t75) + p.l12 * t663) + t672;
+        let t674 = t670 + u84 * t673;
+        let t675 = t46 * t666 - t42 * t667 + t647 * t225 - p.l13 * t659 + t674;
+        let t676 = u85 * t46;
+        let t677 = t676 + 0.5 * u64 * t649;
+        let t678 = t77 * t677 - t655 * t250 - (-t55 * t669 + t46 * t231)
+            + 0.5 * u64 * t657;
+        let t679 = 0.5 * (t55 * t668 + t46 * t230) - (t51 * t677 + t649 * t250)
+            + u87 * t651 - u84 * (-2.0 * p.l12 * t648 + p.l13 * (t232 + t650) + t240);
+        let t680 = -(t54 * t666 + t226) + u102 * t650 + c6 * t678 + p.l13 * t652
+            - p.l12 * t664 - s6 * t679;
+        let t681 = p.l11 * t665 - t248 + c5 * t675 - (t259 + s5 * t680) - p.l10 * t662;
+        let t682 = t272 + c5 * t680 + t271 + s5 * t675 + p.l10 * t661;
+        let t683 = -t249 * t647 + t46 * t224 + t54 * t667 + u101 * t657 + s6 * t678
+            + u97 * t671 + p.l12 * t659 + c6 * t679;
+        let t684 = t683 - p.l11 * t661;
+        let t685 = t646 * t665 + t645 * t661 + t643 * t662 + t641 * t684 - s1 * t682
+            + t642 * t681;
+        let t686 = s4 * t632 + c4 * t631;
+        let t687 = c4 * t632 - s4 * t631;
+        let t688 = -t633 + u1 * t631;
+        let t689 = c4 * t634 - s4 * t635;
+        let t690 = s4 * t634 + c4 * t635;
+        let t691 = t690 * t665 + t689 * t661 + t688 * t662 + t686 * t684 + t687 * t681;
+        let t692 = u177 - t638;
+        let t693 = c4 * t637 - s4 * t692;
+        let t694 = s4 * t637 + c4 * t692;
+        let t695 = t694 * t665 + t693 * t661 + t682;
+        let t696 = s4 * u1;
+        let t697 = c4 * u1;
+        let t698 = t697 * t665 - t696 * t661 - t682;
+        let t699 = -s1 * c5 - s5 * t642;
+        let t700 = -s1 * s5 + c5 * t642;
+        let t701 = p.l11 * t642 + t646;
+        let t702 = -s1 * p.l10 - p.l11 * t641 + t645;
+        let t703 = t643 - p.l10 * t642;
+        let t704 = s5 * t703 + c5 * t702;
+        let t705 = c5 * t703 - s5 * t702;
+        let t706 = -t229 - t228 - t227;
+        let t707 = u84 * (t55 * t77 - t706);
+        let t708 = -t50 - t49;
+        let t709 = u84 * t77 * t708;
+        let t710 = u84 * (t78 + t51 * t708);
+        let t711 = -(2.0 * c6 * t709 + t109) - (s6 * t710 + t110);
+        let t712 = c6 * t710 - (2.0 * s6 * t709 + t80) + t87;
+        let t713 = u87 * t708;
+        let t714 = t77 * t231 + t51 * t713 - 0.5 * t230 * t708
+            + 0.5 * u64 * (qd[6] * t708 + t70) + u84 * (-s6 * t245 - c6 * t241);
+        let t715 = -p.l13 * t711 + t714;
+        let t716 = u64 * t77;
+        let t717 = 0.5 * t77 * t716 - t55 * t713 + t708 * t250;
+        let t718 = -(0.5 * t51 * t716 + t251) + u87 * t706;
+        let t719 = c6 * t717 - t276 + p.l13 * t707 - p.l12 * t712 - (s6 * t718 + t277);
+        let t720 = s6 * t717 + t253 + c6 * t718 + p.l12 * t711 + t257;
+        let t721 = t701 * t712 + t704 * t707 + t705 * t711 + t641 * t720 + t700 * t715
+            + t699 * t719;
+        let t722 = s5 * t687;
+        let t723 = c5 * t687;
+        let t724 = t690 + p.l11 * t687;
+        let t725 = t689 - p.l11 * t686;
+        let t726 = t688 - p.l10 * t687;
+        let t727 = c5 * t725 + s5 * t726;
+        let t728 = -s5 * t725 + c5 * t726;
+        let t729 = t724 * t712 + t727 * t707 + t728 * t711 + t686 * t720 + t723 * t715
+            - t722 * t719;
+        let t730 = p.l10 + t693;
+        let t731 = c5 * t730;
+        let t732 = s5 * t730;
+        let t733 = s5 * t715;
+        let t734 = c5 * t719;
+        let t735 = t733 + t734;
+        let t736 = t694 * t712 + t731 * t707 - t732 * t711 + t735;
+        let t737 = u147 - t696;
+        let t738 = c5 * t737;
+        let t739 = s5 * t737;
+        let t740 = t697 * t712 + t738 * t707 - t739 * t711 - t733 - t734;
+        let t741 = p.l10 * c5;
+        let t742 = p.l10 * s5;
+        let t743 = t741 * t707 - t742 * t711 + t735;
+        let t744 = s1 * u144;
+        let t745 = c1 * u145;
+        let t746 = u133 * t463;
+        let t747 = s1 * u127;
+        let t748 = qd[1] * c1;
+        let t749 = qd[1] * s1;
+        let t750 = qd[2] * t463 + c2 * t749;
+        let t751 = qd[0] * p.l2;
+        let t752 = c1 * t0;
+        let t753 = 2.0 * t751 - 2.0 * p.l4 * t749 - p.l5 * (2.0 * s1 * t3 + 2.0 * t752);
+        let t754 = s1 * t0 + c1 * t3;
+        let t755 = p.l4 * t754;
+        let t756 = -s2 * t755 + c2 * t753;
+        let t757 = s1 * u119 + u125 * t559;
+        let t758 = qd[2] * t464 - s2 * t749;
+        let t759 = qd[3] * t558 + c3 * t758 + s3 * t750;
+        let t760 = -t748;
+        let t761 = t760 + t463 * t8 - t464 * t15;
+        let t762 = u0 * t761 + t756;
+        let t763 = -2.0 * s1 * t9 + 2.0 * t463 * t15;
+        let t764 = c2 * t755 - u0 * t763 + s2 * t753;
+        let t765 = c3 * t764 - s3 * t762;
+        let t766 = u117 * t642;
+        let t767 = s1 * u116;
+        let t768 = -qd[3] * t559 - s3 * t758 + c3 * t750;
+        let t769 = qd[4] * t642 + s4 * t759 + c4 * t768;
+        let t770 = -2.0 * s1 * t19 + 2.0 * t558 * t30;
+        let t771 = -u1 * t770 + s3 * t764 + c3 * t762;
+        let t772 = t748 + t559 * t30 + t558 * t18;
+        let t773 = u1 * t772 + t765;
+        let t774 = c4 * t771 - s4 * t773;
+        let t775 = -u114 * t748 + t766 * t32 + t641 * t217 - (t218 * t642 - t767 * t45)
+            + u116 * t769 + u113 * t774;
+        let t776 = u100 * t641 + u101 * t700;
+        let t777 = u102 * t699;
+        let t778 = s6 * t641 + c6 * t699;
+        let t779 = c6 * t641 - s6 * t699;
+        let t780 = u87 * t779;
+        let t781 = u64 * t700;
+        let t782 = -qd[4] * t641 + c4 * t759 - s4 * t768;
+        let t783 = -s5 * t748 + qd[5] * t699 + c5 * t782;
+        let t784 = -c5 * t748 - qd[5] * t700 - s5 * t782;
+        let t785 = t780 * t51 + u85 * t783 + t778 * t231
+            - 0.5 * (t779 * t230 + t781 * t77)
+            + 0.5 * u64 * (qd[6] * t779 + s6 * t769 + c6 * t784);
+        let t786 = t760 + t642 * t32 + t641 * t45;
+        let t787 = p.l11 * (t39 * t642 - s1 * t45 - t769) + p.l10 * t786 + t774;
+        let t788 = p.l4 * t752;
+        let t789 = -t464 * t9 - t758 - s1 * t8;
+        let t790 = -2.0 * t788 + u0 * t789;
+        let t791 = t19 * t559 + t768 - s1 * t18;
+        let t792 = t790 + u1 * t791;
+        let t793 = 2.0 * t642 * t45;
+        let t794 = t39 * t641 - s1 * t32;
+        let t795 = t794 - t782;
+        let t796 = t792 - p.l11 * (t793 + 2.0 * t641 * t32) + p.l10 * t795;
+        let t797 = c5 * t796 - s5 * t787;
+        let t798 = t769 + t700 * t46 + t699 * t54;
+        let t799 = s6 * (p.l12 * t798 + p.l13 * (t699 * t42 + t641 * t46 - t783) + t797);
+        let t800 = -2.0 * s1 * t39 + t793;
+        let t801 = -p.l10 * t800 + p.l11 * (t782 + t794) + s4 * t771 + c4 * t773;
+        let t802 = 2.0 * t699 * t46;
+        let t803 = t700 * t42 + t641 * t54;
+        let t804 = t803 - t784;
+        let t805 = -p.l13 * (2.0 * t700 * t54 + t802) + p.l12 * t804 + t801;
+        let t806 = t785 + u84 * (c6 * t805 - t799);
+        let t807 = u84 * (2.0 * t700 * t55 + 2.0 * t779 * t77);
+        let t808 = u84 * (t783 + t778 * t77 + t779 * t51);
+        let t809 = -c6 * t807 - s6 * t808;
+        let t810 = t46 * t776 + u101 * t769 + t699 * t225 - (t42 * t777 + t641 * t224)
+            - p.l13 * t809 + t806;
+        let t811 = u101 * t641;
+        let t812 = u85 * t700 + 0.5 * u64 * t778;
+        let t813 = t77 * t812 + 0.5 * u64 * t783 + t779 * t250
+            - (t55 * t780 + t700 * t231);
+        let t814 = -qd[6] * t778 + c6 * t769 - s6 * t784;
+        let t815 = 2.0 * t641 * t42 + t802;
+        let t816 = 0.5 * (t781 * t55 + t700 * t230) + u87 * t814
+            - (t51 * t812 + t778 * t250)
+            - u84 * (-p.l12 * t815 + s5 * t796 + p.l13 * (t784 + t803) + c5 * t787);
+        let t817 = u84 * (t778 * t55 + t700 * t51 - t814);
+        let t818 = -s6 * t807 + c6 * t808;
+        let t819 = t811 * t42 + t641 * t249 + u102 * t784 - (t54 * t776 + t700 * t225)
+            - u97 * t801 + p.l13 * t817 + c6 * t813 - p.l12 * t818 - s6 * t816;
+        let t820 = -u97 * t815 + t817;
+        let t821 = u97 * t798 + t809;
+        let t822 = c5 * t820 - s5 * t821;
+        let t823 = t775 + p.l10 * t822 + c5 * t819 + s5 * t810;
+        let t824 = u113 * t786 + t822;
+        let t825 = u97 * t804 + t818;
+        let t826 = -u113 * t800 + t825;
+        let t827 = c4 * t826 - s4 * t824;
+        let t828 = -u123 * t748 + t30 * t757 - u119 * t759 + t558 * t211 - u122 * t765
+            - u1 * t827 + t823;
+        let t829 = -u122 * t770 + s4 * t826 + c4 * t824;
+        let t830 = u122 * t772 + t827;
+        let t831 = c3 * t829 - s3 * t830;
+        let t832 = -u131 * t748 + t746 * t8 + t463 * t201 - t747 * t15 - u127 * t750
+            - t464 * t200 + u130 * t756 + t828 + u0 * t831;
+        let t833 = u130 * t761 + t831;
+        let t834 = -u130 * t763 + s3 * t829 + c3 * t830;
+        let t835 = c2 * t834 - s2 * t833;
+        let t836 = s1 * (qd[1] * t745 - (-t0 * t744 + c1 * t198) + t832 - p.l5 * t835);
+        let t837 = -s1 * u131 + u127 * t464;
+        let t838 = u133 * t758 + 2.0 * u130 * t788 - (-t747 * t9 - s1 * t201)
+            - (t8 * t837 - t464 * t267);
+        let t839 = -s1 * u123 - u119 * t559;
+        let t840 = -s1 * u114 + u116 * t641;
+        let t841 = s5 * t820 + c5 * t821;
+        let t842 = -t767 * t39 - s1 * t218 + u117 * t782 - (t32 * t840 + t641 * t270)
+            - u113 * t792 + p.l11 * t825 - p.l10 * t841 - s5 * t819 + c5 * t810;
+        let t843 = t777 * t54 + u100 * t769 + t700 * t224 - (t699 * t249 + t811 * t46)
+            + u101 * t783 + s6 * t813 + u97 * t797 + p.l12 * t809 + c6 * t816;
+        let t844 = -u116 * t748 + t45 * t840 + t642 * t270 - (t39 * t766 - s1 * t217)
+            + t843 - p.l11 * t822;
+        let t845 = u119 * t748 + u125 * t759 - (t30 * t839 + t558 * t268) + s4 * t844
+            + c4 * t842;
+        let t846 = u113 * t795 + t841;
+        let t847 = t18 * t839 + t559 * t268 + u122 * t790 - (t19 * t757 - s1 * t211)
+            + u1 * t846 + c4 * t844 - s4 * t842;
+        let t848 = u122 * t791 + t846;
+        let t849 = t838 - u0 * t848 + c3 * t845 - s3 * t847;
+        let t850 = u127 * t748 + t15 * t837 + t463 * t267 - (t9 * t746 - s1 * t200)
+            + s3 * t845 + c3 * t847;
+        let t851 = u130 * t789 + t848;
+        let t852 = -2.0 * u142 * t751 - t3 * t744 + u145 * t749 + s1 * t198 + p.l5 * t851
+            - p.l4 * (s2 * t834 + c2 * t833) - s2 * t849 + c2 * t850;
+        let t853 = -p.l2
+            * (c1 * (-2.0 * u142 * t752 + t851) - s1 * (u142 * t754 + t835));
+        let t854 = -(t836 + t853 + c1 * t852);
+        let t855 = t3 * t745 + c1 * t263 - u144 * t748 + s1 * t197 + p.l4 * t835
+            + c2 * t849 + s2 * t850;
+        let t856 = -t828;
+        let t857 = c2 * u133;
+        let t858 = qd[2] * c2 + t133;
+        let t859 = p.l4 * t3;
+        let t860 = c2 * t859;
+        let t861 = u125 * t632;
+        let t862 = -qd[2] * s2 - t137;
+        let t863 = qd[3] * t631 + c3 * t862 + s3 * t858;
+        let t864 = -t0;
+        let t865 = t864 + c2 * t8 + s2 * t15;
+        let t866 = -2.0 * t860 + u0 * t865;
+        let t867 = c2 * t15;
+        let t868 = -2.0 * s2 * t859 - 2.0 * u0 * t867;
+        let t869 = c3 * t868 - s3 * t866;
+        let t870 = u117 * t687;
+        let t871 = -qd[3] * t632 - s3 * t862 + c3 * t858;
+        let t872 = qd[4] * t687 + s4 * t863 + c4 * t871;
+        let t873 = t631 * t30;
+        let t874 = -2.0 * u1 * t873 + s3 * t868 + c3 * t866;
+        let t875 = t0 + t632 * t30 + t631 * t18;
+        let t876 = u1 * t875 + t869;
+        let t877 = c4 * t874 - s4 * t876;
+        let t878 = u100 * t686 + u101 * t723;
+        let t879 = u102 * t722;
+        let t880 = s6 * t686 - c6 * t722;
+        let t881 = c6 * t686 + s6 * t722;
+        let t882 = u87 * t881;
+        let t883 = u64 * t723;
+        let t884 = -qd[4] * t686 + c4 * t863 - s4 * t871;
+        let t885 = t154 - qd[5] * t722 + c5 * t884;
+        let t886 = t148 - qd[5] * t723 - s5 * t884;
+        let t887 = t882 * t51 + u85 * t885 + t880 * t231
+            - 0.5 * (t881 * t230 + t883 * t77)
+            + 0.5 * u64 * (qd[6] * t881 + s6 * t872 + c6 * t886);
+        let t888 = t864 + t687 * t32 + t686 * t45;
+        let t889 = p.l11 * (t39 * t687 - t872) + p.l10 * t888 + t877;
+        let t890 = qd[1] * p.l4;
+        let t891 = s2 * t9 - t862;
+        let t892 = -2.0 * t890 + u0 * t891;
+        let t893 = t632 * t19 + t871;
+        let t894 = t892 + u1 * t893;
+        let t895 = t687 * t45;
+        let t896 = t39 * t686;
+        let t897 = t896 - t884;
+        let t898 = t894 - p.l11 * (2.0 * t686 * t32 + 2.0 * t895) + p.l10 * t897;
+        let t899 = c5 * t898 - s5 * t889;
+        let t900 = t872 + t723 * t46 - t722 * t54;
+        let t901 = p.l12 * t900 + p.l13 * (-t722 * t42 + t686 * t46 - t885) + t899;
+        let t902 = -2.0 * p.l10 * t895 + s4 * t874 + p.l11 * (t896 + t884) + c4 * t876;
+        let t903 = -2.0 * t722 * t46;
+        let t904 = t723 * t42 + t686 * t54;
+        let t905 = t904 - t886;
+        let t906 = -p.l13 * (2.0 * t723 * t54 + t903) + p.l12 * t905 + t902;
+        let t907 = t887 + u84 * (c6 * t906 - s6 * t901);
+        let t908 = u84 * (2.0 * t723 * t55 + 2.0 * t881 * t77);
+        let t909 = u84 * (t885 + t880 * t77 + t881 * t51);
+        let t910 = -c6 * t908 - s6 * t909;
+        let t911 = t878 * t46 + u101 * t872 - t722 * t225 - (-t879 * t42 + t686 * t224)
+            - p.l13 * t910 + t907;
+        let t912 = u101 * t686;
+        let t913 = u85 * t723 + 0.5 * u64 * t880;
+        let t914 = t913 * t77 + 0.5 * u64 * t885 + t881 * t250
+            - (t882 * t55 + t723 * t231);
+        let t915 = -qd[6] * t880 + c6 * t872 - s6 * t886;
+        let t916 = 2.0 * t686 * t42 + t903;
+        let t917 = 0.5 * (t883 * t55 + t723 * t230) + u87 * t915
+            - (t913 * t51 + t880 * t250)
+            - u84 * (-p.l12 * t916 + p.l13 * (t886 + t904) + s5 * t898 + c5 * t889);
+        let t918 = u84 * (t880 * t55 + t723 * t51 - t915);
+        let t919 = -s6 * t908 + c6 * t909;
+        let t920 = t912 * t42 + t686 * t249 + u102 * t886 - (t878 * t54 + t723 * t225)
+            - u97 * t902 + p.l13 * t918 + c6 * t914 - p.l12 * t919 - s6 * t917;
+        let t921 = -u97 * t916 + t918;
+        let t922 = u97 * t900 + t910;
+        let t923 = c5 * t921 - s5 * t922;
+        let t924 = t304 - t687 * t218 + t870 * t32 + t686 * t217 + u116 * t872
+            + u113 * t877 + c5 * t920 + p.l10 * t923 + s5 * t911;
+        let t925 = u113 * t888 + t923;
+        let t926 = u97 * t905 + t919;
+        let t927 = -2.0 * u113 * t895 + t926;
+        let t928 = c4 * t927 - s4 * t925;
+        let t929 = t301 + t861 * t30 - u119 * t863 + t631 * t211 - u122 * t869 + t924
+            - u1 * t928;
+        let t930 = -2.0 * u122 * t873 + s4 * t927 + c4 * t925;
+        let t931 = u122 * t875 + t928;
+        let t932 = c3 * t930 - s3 * t931;
+        let t933 = t297 + t857 * t8 + c2 * t201 - u127 * t858 - 2.0 * u130 * t860
+            + s2 * t200 + t929 + u0 * t932;
+        let t934 = u130 * t865 + t932;
+        let t935 = -2.0 * u130 * t867 + s3 * t930 + c3 * t931;
+        let t936 = c2 * t935 - s2 * t934;
+        let t937 = s2 * u127;
+        let t938 = u119 * t632;
+        let t939 = u116 * t686;
+        let t940 = s5 * t921 + c5 * t922;
+        let t941 = u117 * t884 - u113 * t894 - (t939 * t32 + t686 * t270) + p.l11 * t926
+            - s5 * t920 - p.l10 * t940 + c5 * t911;
+        let t942 = -t879 * t54 + u100 * t872 + t723 * t224 - (-t722 * t249 + t912 * t46)
+            + u101 * t885 + u97 * t899;
+        let t943 = s6 * t914 + t942 + p.l12 * t910 + c6 * t917;
+        let t944 = -t303 - t39 * t870 + t939 * t45 + t687 * t270 + t943 - p.l11 * t923;
+        let t945 = t341 + u125 * t863 - (-t938 * t30 + t631 * t268) + s4 * t944
+            + c4 * t941;
+        let t946 = u113 * t897 + t940;
+        let t947 = -t19 * t861 - t938 * t18 + u122 * t892 + t632 * t268 + u1 * t946
+            + c4 * t944 - s4 * t941;
+        let t948 = u122 * t893 + t946;
+        let t949 = 2.0 * u130 * t890 + u133 * t862 - (-t937 * t8 + s2 * t267) - u0 * t948
+            + c3 * t945 - s3 * t947;
+        let t950 = t296 - t857 * t9 - t937 * t15 + c2 * t267 + s3 * t945 + c3 * t947;
+        let t951 = u130 * t891 + t948;
+        let t952 = 2.0 * t263 + u143 * t3 + t348 + p.l5 * t951 - s2 * t949 + c2 * t950
+            - p.l4 * (s2 * t935 + c2 * t934);
+        let t953 = -p.l2 * (c1 * (-2.0 * qd[1] * u142 + t951) - s1 * t936);
+        let t954 = s1 * (t197 - u143 * t0 + t933 - p.l5 * t936) + t953 + c1 * t952;
+        let t955 = -t954;
+        let t956 = c2 * t949 + s2 * t950 + p.l4 * t936;
+        let t957 = -t929;
+        let t958 = t28 - t29;
+        let t959 = u0 * t9;
+        let t960 = c3 * t959;
+        let t961 = t43 + s4 * t958;
+        let t962 = u1 * t19;
+        let t963 = -2.0 * s3 * t959 - 2.0 * t962;
+        let t964 = 2.0 * s4 * t960 + c4 * t963;
+        let t965 = c5 * t225;
+        let t966 = s5 * u101;
+        let t967 = t966 * t46;
+        let t968 = c5 * u102;
+        let t969 = t968 * t42;
+        let t970 = -t969 + t967 + t965;
+        let t971 = c5 * c6;
+        let t972 = t971 * t231;
+        let t973 = c5 * s6;
+        let t974 = u87 * t973;
+        let t975 = t974 * t51;
+        let t976 = t973 * t230;
+        let t977 = s5 * u64;
+        let t978 = t977 * t77;
+        let t979 = -t975 + t972 - 0.5 * (-t976 + t978);
+        let t980 = qd[5] * c5;
+        let t981 = c4 * t958 + t564;
+        let t982 = t980 + c5 * t981;
+        let t983 = qd[6] * t973;
+        let t984 = -t983;
+        let t985 = qd[5] * s5;
+        let t986 = -t985;
+        let t987 = t986 - s5 * t981;
+        let t988 = u85 * t982 + 0.5 * u64 * (t984 + s6 * t961 + c6 * t987) + t979;
+        let t989 = t964 + p.l11 * (t45 - t961);
+        let t990 = u0 * t8;
+        let t991 = u1 * t18;
+        let t992 = 2.0 * t990 + 2.0 * t991;
+        let t993 = t32 - t981;
+        let t994 = t992 + p.l10 * t993;
+        let t995 = -s5 * t989 + c5 * t994;
+        let t996 = s5 * t46;
+        let t997 = c5 * t54;
+        let t998 = t996 + t997;
+        let t999 = t961 + t998;
+        let t1000 = c5 * t42;
+        let t1001 = -s6 * (p.l13 * (t1000 - t982) + t995 + p.l12 * t999);
+        let t1002 = p.l10 * t39;
+        let t1003 = -2.0 * t1002;
+        let t1004 = -2.0 * c4 * t960 + t1003 + s4 * t963 + p.l11 * (t32 + t981);
+        let t1005 = s5 * t54;
+        let t1006 = c5 * t46;
+        let t1007 = -p.l13 * (2.0 * t1005 + 2.0 * t1006);
+        let t1008 = s5 * t42;
+        let t1009 = t1008 - t987;
+        let t1010 = t988 + u84 * (t1001 + c6 * (t1004 + p.l12 * t1009 + t1007));
+        let t1011 = s5 * t55;
+        let t1012 = t973 * t77;
+        let t1013 = u84 * (2.0 * t1011 - 2.0 * t1012);
+        let t1014 = -c6 * t1013;
+        let t1015 = t971 * t77;
+        let t1016 = t973 * t51;
+        let t1017 = t1015 - t1016;
+        let t1018 = u84 * (t982 + t1017);
+        let t1019 = t1014 - s6 * t1018;
+        let t1020 = u101 * t961 + t970 + t1010 - p.l13 * t1019;
+        let t1021 = s5 * t225;
+        let t1022 = t966 * t54;
+        let t1023 = -(t1022 + t1021);
+        let t1024 = s5 * u85;
+        let t1025 = u64 * t971;
+        let t1026 = t1024 + 0.5 * t1025;
+        let t1027 = t973 * t250;
+        let t1028 = s5 * t231;
+        let t1029 = t974 * t55;
+        let t1030 = t1026 * t77 - t1027 - (-t1029 + t1028);
+        let t1031 = 0.5 * u64 * t982 + t1030;
+        let t1032 = s5 * t230;
+        let t1033 = t977 * t55;
+        let t1034 = t971 * t250;
+        let t1035 = 0.5 * (t1033 + t1032) - (t1026 * t51 + t1034);
+        let t1036 = qd[6] * t971;
+        let t1037 = -t1036;
+        let t1038 = t1037 + c6 * t961 - s6 * t987;
+        let t1039 = p.l12 * t1006;
+        let t1040 = -2.0 * t1039;
+        let t1041 = u87 * t1038
+            - u84 * (c5 * t989 + s5 * t994 + p.l13 * (t987 + t1008) + t1040) + t1035;
+        let t1042 = t971 * t55;
+        let t1043 = s5 * t51;
+        let t1044 = t1042 + t1043;
+        let t1045 = u84 * (-t1038 + t1044);
+        let t1046 = -s6 * t1013;
+        let t1047 = t1046 + c6 * t1018;
+        let t1048 = u102 * t987 - u97 * t1004 + t1023 + p.l13 * t1045 + c6 * t1031
+            - s6 * t1041 - p.l12 * t1047;
+        let t1049 = u97 * t1006;
+        let t1050 = -2.0 * t1049;
+        let t1051 = t1050 + t1045;
+        let t1052 = u97 * t999 + t1019;
+        let t1053 = c5 * t1051 - s5 * t1052;
+        let t1054 = -t600 + u116 * t961 + u113 * t964 + s5 * t1020 + p.l10 * t1053
+            + c5 * t1048;
+        let t1055 = u113 * t39;
+        let t1056 = -2.0 * t1055;
+        let t1057 = u97 * t1009 + t1047;
+        let t1058 = t1056 + t1057;
+        let t1059 = c4 * t1058 - s4 * t1053;
+        let t1060 = 2.0 * u122 * t960 - t515 - u119 * t958 - u1 * t1059 + t1054;
+        let t1061 = u122 * t19;
+        let t1062 = -2.0 * t1061 + s4 * t1058 + c4 * t1053;
+        let t1063 = c3 * t1062 - s3 * t1059;
+        let t1064 = t1060 + u0 * t1063;
+        let t1065 = -2.0 * u130 * t9 + s3 * t1062 + c3 * t1059;
+        let t1066 = -s2 * t1063 + c2 * t1065;
+        let t1067 = s5 * t1051 + c5 * t1052;
+        let t1068 = u113 * t993 + t1067;
+        let t1069 = u122 * t18;
+        let t1070 = 2.0 * t1069 + t1068;
+        let t1071 = 2.0 * u130 * t8 + t1070;
+        let t1072 = u123 * t30;
+        let t1073 = u114 * t32;
+        let t1074 = 2.0 * t218 - t1073;
+        let t1075 = u117 * t981 + t1074 - u113 * t992 + p.l11 * t1057 + c5 * t1020
+            - p.l10 * t1067 - s5 * t1048;
+        let t1076 = u114 * t45;
+        let t1077 = t1076 - t217;
+        let t1078 = s5 * t224;
+        let t1079 = t968 * t54;
+        let t1080 = c5 * t249;
+        let t1081 = t1079 - t1080 + t1078;
+        let t1082 = u100 * t961 + u101 * t982 + t1081 + u97 * t995 + s6 * t1031
+            + c6 * t1041 + p.l12 * t1019;
+        let t1083 = t1077 + t1082 - p.l11 * t1053;
+        let t1084 = -t1072 + u125 * t958 + s4 * t1083 + c4 * t1075;
+        let t1085 = u123 * t18;
+        let t1086 = 2.0 * u122 * t990 + t1085 - (t210 + t211) + u1 * t1068 + c4 * t1083
+            - s4 * t1075;
+        let t1087 = -2.0 * t201 - u131 * t8 - u133 * t8 - u0 * t1070 + c3 * t1084
+            - s3 * t1086;
+        let t1088 = u131 * t15 - t200 + s3 * t1084 + c3 * t1086;
+        let t1089 = c1
+            * (p.l5 * t1071 - p.l4 * (c2 * t1063 + s2 * t1065) - s2 * t1087
+                + c2 * t1088);
+        let t1090 = t358 * t1071 - t359 * t1066 - s1 * (t1064 - p.l5 * t1066) - t1089;
+        let t1091 = p.l4 * t1066 + c2 * t1087 + s2 * t1088;
+        let t1092 = -t1060;
+        let t1093 = t44 - t43;
+        let t1094 = s5 * t32;
+        let t1095 = t985 - t1094;
+        let t1096 = t1036 + c6 * t1093 - s6 * t1095;
+        let t1097 = u84 * (-t1042 - t1096 - t1043);
+        let t1098 = 2.0 * t1049 + t1097;
+        let t1099 = t1093 - t996 - t997;
+        let t1100 = u84 * (-2.0 * t1011 + 2.0 * t1012);
+        let t1101 = c5 * t32;
+        let t1102 = -t980 + t1101;
+        let t1103 = u84 * (t1102 + t1016 - t1015);
+        let t1104 = -c6 * t1100 - s6 * t1103;
+        let t1105 = u97 * t1099 + t1104;
+        let t1106 = c5 * t1098 - s5 * t1105;
+        let t1107 = -t1008;
+        let t1108 = t1107 - t1095;
+        let t1109 = -s6 * t1100 + c6 * t1103;
+        let t1110 = u97 * t1108 + t1109;
+        let t1111 = 2.0 * t1055 + t1110;
+        let t1112 = c4 * t1111 - s4 * t1106;
+        let t1113 = 2.0 * t1061 + s4 * t1111 + c4 * t1106;
+        let t1114 = c3 * t1113 - s3 * t1112;
+        let t1115 = c4 * t962;
+        let t1116 = u85 * t1102 + t975 + 0.5 * u64 * (t983 + s6 * t1093 + c6 * t1095)
+            - t972 - 0.5 * (t976 - t978);
+        let t1117 = 2.0 * t1115 + p.l11 * (-t45 - t1093);
+        let t1118 = p.l10 * t32;
+        let t1119 = -2.0 * t991 - 2.0 * t1118;
+        let t1120 = -s5 * t1117 + c5 * t1119;
+        let t1121 = -s6 * (p.l13 * (-t1000 - t1102) + t1120 + p.l12 * t1099);
+        let t1122 = 2.0 * s4 * t962 + 2.0 * t1002;
+        let t1123 = c6 * (t1122 + p.l12 * t1108 - p.l13 * (-2.0 * t1005 - 2.0 * t1006));
+        let t1124 = t1116 + u84 * (t1121 + t1123);
+        let t1125 = u101 * t1093 + t969 - t967 - t965 + t1124 - p.l13 * t1104;
+        let t1126 = -t1024 - 0.5 * t1025;
+        let t1127 = 0.5 * u64 * t1102 + t1126 * t77 + t1027 - (t1029 - t1028);
+        let t1128 = u87 * t1096 + 0.5 * (-t1033 - t1032) - (t1126 * t51 - t1034)
+            - u84 * (c5 * t1117 + s5 * t1119 + p.l13 * (t1095 + t1107) + 2.0 * t1039);
+        let t1129 = -u97 * t1122 + u102 * t1095 - (-t1022 - t1021) + p.l13 * t1097
+            + c6 * t1127 - s6 * t1128 - p.l12 * t1109;
+        let t1130 = 2.0 * u113 * t1115 + t600 + u116 * t1093 + s5 * t1125 + c5 * t1129
+            + p.l10 * t1106;
+        let t1131 = -u1 * t1112 + t1130;
+        let t1132 = t1131 + u0 * t1114;
+        let t1133 = s3 * t1113 + c3 * t1112;
+        let t1134 = s5 * t1098 + c5 * t1105;
+        let t1135 = u113 * t32;
+        let t1136 = -2.0 * t1135 + t1134;
+        let t1137 = -2.0 * t1069 + t1136;
+        let t1138 = u117 * t32;
+        let t1139 = -2.0 * t218 + 2.0 * u113 * t991 + t1073 + t1138 + p.l11 * t1110
+            + c5 * t1125 - s5 * t1129 - p.l10 * t1134;
+        let t1140 = u100 * t1093 + t1080 - t1079 + u101 * t1102 - t1078 + u97 * t1120
+            + s6 * t1127 + c6 * t1128 + p.l12 * t1104;
+        let t1141 = t217 - t1076 + t1140 - p.l11 * t1106;
+        let t1142 = t1072 + t546 + s4 * t1141 + c4 * t1139;
+        let t1143 = -t1085 - (t209 - t211) + u1 * t1136 + c4 * t1141 - s4 * t1139;
+        let t1144 = -u0 * t1137 + c3 * t1142 - s3 * t1143;
+        let t1145 = s3 * t1142 + c3 * t1143;
+        let t1146 = t465 * t1137 + t469 * t1133 + t468 * t1114 - s1 * t1132
+            - t464 * t1145 + t463 * t1144;
+        let t1147 = -t554 * t1114 + t555 * t1133 + s2 * t1145 + c2 * t1144;
+        let t1148 = -t1131;
+        let t1149 = t986 + t1094;
+        let t1150 = t1037 + t580 - s6 * t1149;
+        let t1151 = u84 * (-t1150 + t1044);
+        let t1152 = t1050 + t1151;
+        let t1153 = t45 + t998;
+        let t1154 = t980 - t1101;
+        let t1155 = u84 * (t1154 + t1017);
+        let t1156 = t1014 - s6 * t1155;
+        let t1157 = u97 * t1153 + t1156;
+        let t1158 = c5 * t1152 - s5 * t1157;
+        let t1159 = t1008 - t1149;
+        let t1160 = t1046 + c6 * t1155;
+        let t1161 = u97 * t1159 + t1160;
+        let t1162 = t1056 + t1161;
+        let t1163 = c4 * t1162 - s4 * t1158;
+        let t1164 = u85 * t1154 + 0.5 * u64 * (t984 + t570 + c6 * t1149) + t979;
+        let t1165 = c5 * t1118;
+        let t1166 = -s6 * (2.0 * t1165 + p.l13 * (t1000 - t1154) + p.l12 * t1153);
+        let t1167 = t1164 + u84 * (t1166 + c6 * (t1003 + p.l12 * t1159 + t1007));
+        let t1168 = t616 + t970 + t1167 - p.l13 * t1156;
+        let t1169 = 0.5 * u64 * t1154 + t1030;
+        let t1170 = u87 * t1150
+            - u84 * (2.0 * s5 * t1118 + p.l13 * (t1008 + t1149) + t1040) + t1035;
+        let t1171 = 2.0 * u97 * t1002 + u102 * t1149 + t1023 + p.l13 * t1151 + c6 * t1169
+            - s6 * t1170 - p.l12 * t1160;
+        let t1172 = s5 * t1168 + p.l10 * t1158 + c5 * t1171;
+        let t1173 = t1172 - u1 * t1163;
+        let t1174 = s4 * t1162 + c4 * t1158;
+        let t1175 = s5 * t1152 + c5 * t1157;
+        let t1176 = -t1138 + t1074 + p.l11 * t1161 + c5 * t1168 - p.l10 * t1175
+            - s5 * t1171;
+        let t1177 = t601 + u101 * t1154 + 2.0 * u97 * t1165 + t1081 + s6 * t1169
+            + c6 * t1170 + p.l12 * t1156;
+        let t1178 = t1077 + t1177 - p.l11 * t1158;
+        let t1179 = s4 * t1178 + c4 * t1176;
+        let t1180 = 2.0 * t1135 + t1175;
+        let t1181 = u1 * t1180 + c4 * t1178 - s4 * t1176;
+        let t1182 = t560 * t1180 + t563 * t1163 + t562 * t1174 - s1 * t1173
+            + t558 * t1181 + t559 * t1179;
+        let t1183 = -t633 * t1180 + t635 * t1163 + t634 * t1174 + t632 * t1179
+            + t631 * t1181;
+        let t1184 = t637 * t1174 - t638 * t1163 + t1173;
+        let t1185 = -t1173;
+        let t1186 = u84 * c6 * t77;
+        let t1187 = u84 * (t46 + s6 * t77 + c6 * t51);
+        let t1188 = -2.0 * c6 * t1186 - s6 * t1187;
+        let t1189 = -qd[6] * s6 + s6 * t54;
+        let t1190 = u84 * (s6 * t55 - t1189);
+        let t1191 = -2.0 * u97 * t42 + t1190;
+        let t1192 = c5 * t1191 - s5 * t1188;
+        let t1193 = c6 * u87;
+        let t1194 = t676 + t1193 * t51 - 0.5 * c6 * t230
+            + 0.5 * u64 * (qd[6] * c6 - c6 * t54) + s6 * t231;
+        let t1195 = 2.0 * u84 * c6 * p.l12 * t54 + t1194;
+        let t1196 = u100 * t46 - t224 + t1195 - p.l13 * t1188;
+        let t1197 = s6 * u64;
+        let t1198 = -t1193 * t55 + 0.5 * t668 + 0.5 * t1197 * t77 + c6 * t250;
+        let t1199 = 2.0 * p.l12 * u84 * t42 + u87 * t1189
+            - (0.5 * t1197 * t51 + s6 * t250);
+        let t1200 = -2.0 * s6 * t1186 + c6 * t1187;
+        let t1201 = 2.0 * t249 - u100 * t54 - u102 * t54 + p.l13 * t1190 + c6 * t1198
+            - s6 * t1199 - p.l12 * t1200;
+        let t1202 = s5 * t1196 + c5 * t1201 + p.l10 * t1192;
+        let t1203 = 2.0 * u97 * t54 + t1200;
+        let t1204 = s5 * t1191 + c5 * t1188;
+        let t1205 = p.l11 * t1203 + c5 * t1196 - s5 * t1201 - p.l10 * t1204;
+        let t1206 = s6 * t1198 + c6 * t1199 + p.l12 * t1188;
+        let t1207 = t1206 - p.l11 * t1192;
+        let t1208 = t646 * t1203 + t645 * t1192 + t643 * t1204 + t641 * t1207
+            - s1 * t1202 + t642 * t1205;
+        let t1209 = t690 * t1203 + t689 * t1192 + t688 * t1204 + t686 * t1207
+            + t687 * t1205;
+        let t1210 = t694 * t1203 + t693 * t1192 + t1202;
+        let t1211 = t697 * t1203 - t696 * t1192 - t1202;
+        let t1212 = u84 * t55;
+        let t1213 = c6 * t1212;
+        let t1214 = p.l13 * t1213;
+        let t1215 = u84 * t51;
+        let t1216 = s6 * t1212;
+        let t1217 = u85 * t77 - t231;
+        let t1218 = t230 - u85 * t51 - u87 * t51;
+        let t1219 = 2.0 * p.l13 * t1215 + 2.0 * p.l12 * t1216 + c6 * t1217 - s6 * t1218;
+        let t1220 = -2.0 * p.l12 * t1213 + s6 * t1217 + c6 * t1218;
+        let t1221 = -2.0 * t701 * t1216 + 2.0 * t700 * t1214 + 2.0 * t1215 * t704
+            - 2.0 * t1213 * t705 + t641 * t1220 + t699 * t1219;
+        let t1222 = -2.0 * t724 * t1216 + 2.0 * t727 * t1215 - 2.0 * t728 * t1213
+            + 2.0 * t723 * t1214 + t686 * t1220 - t722 * t1219;
+        let t1223 = s5 * t1214;
+        let t1224 = c5 * t1219;
+        let t1225 = 2.0 * t1223 + t1224;
+        let t1226 = -2.0 * t694 * t1216 + 2.0 * t731 * t1215 + 2.0 * t732 * t1213
+            + t1225;
+        let t1227 = -2.0 * t697 * t1216 + 2.0 * t738 * t1215 + 2.0 * t739 * t1213
+            - 2.0 * t1223 - t1224;
+        let t1228 = 2.0 * t741 * t1215 + 2.0 * t742 * t1213 + t1225;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t377;
-                m[(0, 2)] = t488;
-                m[(0, 3)] = t581;
-                m[(0, 4)] = t662;
-                m[(0, 5)] = t718;
-                m[(0, 6)] = t753;
-                m[(1, 1)] = t379;
-                m[(1, 2)] = t489;
-                m[(1, 3)] = t582;
-                m[(1, 4)] = t663;
-                m[(1, 5)] = t719;
-                m[(1, 6)] = t754;
-                m[(2, 1)] = t374;
-                m[(2, 2)] = t487;
-                m[(2, 3)] = t579;
-                m[(2, 4)] = t660;
-                m[(2, 5)] = t716;
-                m[(2, 6)] = t751;
-                m[(3, 1)] = t380;
-                m[(3, 2)] = t490;
-                m[(3, 3)] = t583;
-                m[(3, 4)] = t664;
-                m[(3, 5)] = t720;
-                m[(3, 6)] = t755;
-                m[(4, 1)] = t371;
-                m[(4, 2)] = t485;
-                m[(4, 3)] = t577;
-                m[(4, 4)] = t658;
-                m[(4, 5)] = t714;
-                m[(4, 6)] = t749;
-                m[(5, 1)] = t330;
-                m[(5, 2)] = t460;
-                m[(5, 3)] = t558;
-                m[(5, 4)] = t638;
-                m[(5, 5)] = t699;
-                m[(5, 6)] = t739;
-                m[(6, 1)] = t345;
-                m[(6, 2)] = t471;
-                m[(6, 3)] = t567;
-                m[(6, 4)] = t648;
-                m[(6, 5)] = t707;
-                m[(6, 6)] = t742;
+                m[(0, 1)] = t355;
+                m[(0, 2)] = t460;
+                m[(0, 3)] = t553;
+                m[(0, 4)] = t630;
+                m[(0, 5)] = t685;
+                m[(0, 6)] = t721;
+                m[(1, 1)] = t356;
+                m[(1, 2)] = t461;
+                m[(1, 3)] = t556;
+                m[(1, 4)] = t636;
+                m[(1, 5)] = t691;
+                m[(1, 6)] = t729;
+                m[(2, 1)] = t352;
+                m[(2, 2)] = t447;
+                m[(2, 3)] = t551;
+                m[(2, 4)] = t639;
+                m[(2, 5)] = t695;
+                m[(2, 6)] = t736;
+                m[(3, 1)] = t357;
+                m[(3, 2)] = t462;
+                m[(3, 3)] = t557;
+                m[(3, 4)] = t640;
+                m[(3, 5)] = t698;
+                m[(3, 6)] = t740;
+                m[(4, 1)] = t350;
+                m[(4, 2)] = t445;
+                m[(4, 3)] = t549;
+                m[(4, 4)] = t627;
+                m[(4, 5)] = t682;
+                m[(4, 6)] = t743;
+                m[(5, 1)] = t338;
+                m[(5, 2)] = t453;
+                m[(5, 3)] = t543;
+                m[(5, 4)] = t624;
+                m[(5, 5)] = t683;
+                m[(5, 6)] = t720;
+                m[(6, 1)] = t329;
+                m[(6, 2)] = t437;
+                m[(6, 3)] = t533;
+                m[(6, 4)] = t614;
+                m[(6, 5)] = t674;
+                m[(6, 6)] = t714;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t883;
-                m[(0, 1)] = t997;
-                m[(0, 2)] = t1133;
-                m[(0, 3)] = t1195;
-                m[(0, 4)] = t1238;
-                m[(0, 5)] = t1276;
-                m[(0, 6)] = t1305;
-                m[(1, 0)] = t884;
-                m[(1, 1)] = t998;
-                m[(1, 2)] = t1134;
-                m[(1, 3)] = t1196;
-                m[(1, 4)] = t1239;
-                m[(1, 5)] = t1277;
-                m[(1, 6)] = t1306;
-                m[(2, 0)] = t880;
-                m[(2, 1)] = t995;
-                m[(2, 2)] = t1131;
-                m[(2, 3)] = t1193;
-                m[(2, 4)] = t1236;
-                m[(2, 5)] = t1274;
-                m[(2, 6)] = t1296;
-                m[(3, 0)] = t885;
-                m[(3, 1)] = t999;
-                m[(3, 2)] = t1135;
-                m[(3, 3)] = t1197;
-                m[(3, 4)] = t1240;
-                m[(3, 5)] = t1278;
-                m[(3, 6)] = t1307;
-                m[(4, 0)] = t877;
-                m[(4, 1)] = t993;
-                m[(4, 2)] = t1129;
-                m[(4, 3)] = t1191;
-                m[(4, 4)] = t1234;
-                m[(4, 5)] = t1272;
-                m[(4, 6)] = t1294;
-                m[(5, 0)] = t847;
-                m[(5, 1)] = t971;
-                m[(5, 2)] = t1093;
-                m[(5, 3)] = t1174;
-                m[(5, 4)] = t1222;
-                m[(5, 5)] = t1260;
-                m[(5, 6)] = t1298;
-                m[(6, 0)] = t860;
-                m[(6, 1)] = t980;
-                m[(6, 2)] = t1121;
-                m[(6, 3)] = t1183;
-                m[(6, 4)] = t1227;
-                m[(6, 5)] = t1265;
+                m[(0, 0)] = t854;
+                m[(0, 1)] = t955;
+                m[(0, 2)] = t1090;
+                m[(0, 3)] = t1146;
+                m[(0, 4)] = t1182;
+                m[(0, 5)] = t1208;
+                m[(0, 6)] = t1221;
+                m[(1, 0)] = t855;
+                m[(1, 1)] = t956;
+                m[(1, 2)] = t1091;
+                m[(1, 3)] = t1147;
+                m[(1, 4)] = t1183;
+                m[(1, 5)] = t1209;
+                m[(1, 6)] = t1222;
+                m[(2, 0)] = t832;
+                m[(2, 1)] = t933;
+                m[(2, 2)] = t1064;
+                m[(2, 3)] = t1132;
+                m[(2, 4)] = t1184;
+                m[(2, 5)] = t1210;
+                m[(2, 6)] = t1226;
+                m[(3, 0)] = t856;
+                m[(3, 1)] = t957;
+                m[(3, 2)] = t1092;
+                m[(3, 3)] = t1148;
+                m[(3, 4)] = t1185;
+                m[(3, 5)] = t1211;
+                m[(3, 6)] = t1227;
+                m[(4, 0)] = t823;
+                m[(4, 1)] = t924;
+                m[(4, 2)] = t1054;
+                m[(4, 3)] = t1130;
+                m[(4, 4)] = t1172;
+                m[(4, 5)] = t1202;
+                m[(4, 6)] = t1228;
+                m[(5, 0)] = t843;
+                m[(5, 1)] = t943;
+                m[(5, 2)] = t1082;
+                m[(5, 3)] = t1140;
+                m[(5, 4)] = t1177;
+                m[(5, 5)] = t1206;
+                m[(5, 6)] = t1220;
+                m[(6, 0)] = t806;
+                m[(6, 1)] = t907;
+                m[(6, 2)] = t1010;
+                m[(6, 3)] = t1124;
+                m[(6, 4)] = t1167;
+                m[(6, 5)] = t1195;
                 m
             },
         }
@@ -19407,7 +19699,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 2053 additions, 2811 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 2021 additions, 2740 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -19505,7 +19797,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
         let t72 = h[3] * (t55 * t51 - t71);
-        let t73 = -h[13] * t48 + t72;
+        let t73 = -h[6] * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
@@ -19521,12 +19813,12 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t86 = h[3] * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = h[13] * t76 + t88;
+        let t89 = h[6] * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = h[17] * t41 + t91;
-        let t93 = h[6] * t26 + t92;
-        let t94 = h[9] * t14 + t93;
+        let t92 = h[10] * t41 + t91;
+        let t93 = h[16] * t26 + t92;
+        let t94 = h[21] * t14 + t93;
         let t95 = t65 + t15 * t8;
         let t96 = t30 * t30;
         let t97 = t19 * t19 + t96;
@@ -19535,7 +19827,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = h[17] * t99 + t102;
+        let t103 = h[10] * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -19544,25 +19836,25 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = h[13] * t108 + t111;
-        let t113 = -h[17] * t106 + t112;
+        let t112 = h[6] * t108 + t111;
+        let t113 = -h[10] * t106 + t112;
         let t114 = s4 * t113;
-        let t115 = -h[6] * t97 + t114 + t104;
+        let t115 = -h[16] * t97 + t114 + t104;
         let t116 = c3 * t115;
         let t117 = -t66 + t18 * t30;
         let t118 = -s4 * t103;
         let t119 = c4 * t113;
         let t120 = t119 + t118;
-        let t121 = h[6] * t117 + t120;
+        let t121 = h[16] * t117 + t120;
         let t122 = -s3 * t121;
         let t123 = t116 + t122;
-        let t124 = h[9] * t95 + t123;
+        let t124 = h[21] * t95 + t123;
         let t125 = -s2 * t124;
         let t126 = t15 * t15;
         let t127 = t9 * t9 + t126;
         let t128 = s3 * t115;
         let t129 = c3 * t121;
-        let t130 = -h[9] * t127 + t128 + t129;
+        let t130 = -h[21] * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
         let t133 = c2 * t3;
@@ -19576,1415 +19868,1331 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t141 = t19 * t138 - t0 * t18 + t140;
         let t142 = s3 * t137 + c3 * t133;
         let t143 = s4 * t138 + c4 * t142;
-        let t144 = t39 * t143 - t0 * t32;
-        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
-        let t147 = t144 - t146;
+        let t144 = qd[3] * t142 + c3 * t135 + s3 * t139;
+        let t145 = -qd[4] * t143 + c4 * t144 - s4 * t140;
+        let t146 = t39 * t143 - t0 * t32;
+        let t147 = t146 - t145;
         let t148 = -c5 * t0;
         let t149 = c4 * t138 - s4 * t142;
         let t150 = t148 - s5 * t149;
-        let t151 = s6 * t143 + c6 * t150;
-        let t152 = -s5 * t0;
-        let t153 = t152 + c5 * t149;
-        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
-        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
-        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
-        let t157 = h[3] * (t55 * t151 + t153 * t51 - t156);
-        let t158 = 2.0 * t150 * t46;
-        let t159 = 2.0 * t143 * t42 + t158;
-        let t160 = -h[13] * t159 + t157;
-        let t161 = c6 * t143 - s6 * t150;
-        let t162 = h[3] * (2.0 * t153 * t55 + 2.0 * t161 * t77);
-        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
-        let t164 = h[3] * (t151 * t77 + t161 * t51 + t163);
-        let t165 = -c6 * t162 - s6 * t164;
-        let t166 = t153 * t46 + t150 * t54 + t155;
-        let t167 = h[13] * t166 + t165;
+        let t151 = 2.0 * t150 * t46;
+        let t152 = 2.0 * t143 * t42 + t151;
+        let t153 = s6 * t143 + c6 * t150;
+        let t154 = -s5 * t0;
+        let t155 = t154 + c5 * t149;
+        let t156 = c5 * t11 - qd[5] * t155 - s5 * t145;
+        let t157 = qd[4] * t149 + s4 * t144 + c4 * t140;
+        let t158 = -qd[6] * t153 + c6 * t157 - s6 * t156;
+        let t159 = h[3] * (t55 * t153 + t155 * t51 - t158);
+        let t160 = -h[6] * t152 + t159;
+        let t161 = t155 * t46 + t150 * t54 + t157;
+        let t162 = c6 * t143 - s6 * t150;
+        let t163 = h[3] * (2.0 * t155 * t55 + 2.0 * t162 * t77);
+        let t164 = s5 * t11 + qd[5] * t150 + c5 * t145;
+        let t165 = h[3] * (t153 * t77 + t162 * t51 + t164);
+        let t166 = -c6 * t163 - s6 * t165;
+        let t167 = h[6] * t161 + t166;
         let t168 = s5 * t160 + c5 * t167;
-        let t169 = h[17] * t147 + t168;
-        let t170 = h[6] * t141 + t169;
-        let t171 = h[9] * t136 + t170;
+        let t169 = h[10] * t147 + t168;
+        let t170 = h[16] * t141 + t169;
+        let t171 = h[21] * t136 + t170;
         let t172 = t3 * t3;
         let t173 = t1 - t172;
         let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = 2.0 * t149 * t45;
-        let t176 = -2.0 * t0 * t39 + t175;
-        let t177 = -s6 * t162 + c6 * t164;
-        let t178 = t42 * t153 + t143 * t54;
-        let t179 = t178 - t154;
-        let t180 = h[13] * t179 + t177;
-        let t181 = -h[17] * t176 + t180;
-        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t183 = t11 + t149 * t32 + t143 * t45;
-        let t184 = c5 * t160 - s5 * t167;
-        let t185 = h[17] * t183 + t184;
-        let t186 = -h[6] * t182 + s4 * t181 + c4 * t185;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
+        let t176 = t11 + t149 * t32 + t143 * t45;
+        let t177 = c5 * t160 - s5 * t167;
+        let t178 = h[10] * t176 + t177;
+        let t179 = 2.0 * t149 * t45;
+        let t180 = -2.0 * t0 * t39 + t179;
+        let t181 = t42 * t155 + t143 * t54;
+        let t182 = t181 - t156;
+        let t183 = -s6 * t163 + c6 * t165;
+        let t184 = h[6] * t182 + t183;
+        let t185 = -h[10] * t180 + t184;
+        let t186 = -h[16] * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
         let t188 = t187 + t138 * t30 + t142 * t18;
-        let t189 = c4 * t181 - s4 * t185;
-        let t190 = h[6] * t188 + t189;
+        let t189 = c4 * t185 - s4 * t178;
+        let t190 = h[16] * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
-        let t192 = h[9] * t174 + t191;
+        let t192 = h[21] * t174 + t191;
         let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
-        let t194 = -h[9] * t193 + s3 * t186 + c3 * t190;
+        let t194 = -h[21] * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * h[25] * t4 + t171) - s1 * (-h[25] * t2 + t94)
-            - (s1 * (h[25] * t173 + t195) + c1 * (h[25] * t5 + t132));
-        let t197 = c2 * t124;
-        let t198 = s2 * t130;
-        let t199 = p.l2 * qd[0] * qd[0];
-        let t200 = qd[1] * h[27];
-        let t201 = qd[1] * h[26] - h[27] * t3;
-        let t202 = t3 * t201;
-        let t203 = h[7] * t9;
-        let t204 = h[23] * t9 - h[7] * t8;
-        let t205 = -t10;
-        let t206 = qdd[0] * p.l2;
-        let t207 = c1 * t206;
-        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
-        let t209 = h[21] * t19 - h[4] * t18;
-        let t210 = t30 * t209;
-        let t211 = h[18] * t39 + h[19] * t32;
-        let t212 = h[19] * t39;
-        let t213 = t208 + h[0] * t14;
-        let t214 = t213 + h[1] * t26;
-        let t215 = h[16] * t46;
-        let t216 = h[14] * t42 + h[15] * t54;
-        let t217 = t46 * t216;
-        let t218 = c6 * t69;
-        let t219 = s6 * t60;
-        let t220 = qd[6] * t77;
-        let t221 = h[2] * t55;
-        let t222 = h[12] * t77;
-        let t223 = t42 * t46;
-        let t224 = t39 * t45;
-        let t225 = -s1 * t206;
-        let t226 = 9.81 * c1;
-        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t228 = -s2 * t227;
-        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
-        let t230 = c2 * t229;
-        let t231 = t228 + t230;
-        let t232 = h[0] * t95 + t231;
-        let t233 = c3 * t232;
-        let t234 = c2 * t227;
-        let t235 = s2 * t229;
-        let t236 = -h[0] * t127 + t234 + t235;
-        let t237 = s3 * t236;
-        let t238 = -h[1] * t97 + t237 + t233;
-        let t239 = c4 * t238;
-        let t240 = -s3 * t232;
-        let t241 = c3 * t236;
-        let t242 = t240 + t241;
-        let t243 = h[1] * t117 + t242;
-        let t244 = -s4 * t243;
-        let t245 = t239 + t244;
-        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
-        let t247 = -s5 * t246;
-        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
-        let t249 = c5 * t248;
-        let t250 = t249 + t247;
-        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
-        let t252 = s4 * t238;
-        let t253 = c4 * t243;
-        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
-        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
-        let t256 = -0.5 * t77 * t221 + t51 * t222 + h[11] * t85
-            + 0.5 * h[2] * (t220 + t219 + t218) + h[3] * (c6 * t255 - s6 * t251);
-        let t257 = -t42 * t215 + t217 + h[15] * t60 - p.l13 * t88 + t256;
-        let t258 = c5 * t257;
-        let t259 = h[15] * t42;
-        let t260 = h[11] * t55 + 0.5 * h[2] * t51;
-        let t261 = t77 * t260;
-        let t262 = -t55 * t222 + t261 + 0.5 * h[2] * t85;
-        let t263 = c6 * t262;
-        let t264 = c5 * t246;
-        let t265 = s5 * t248;
-        let t266 = -h[3] * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
-        let t267 = 0.5 * t55 * t221 - t51 * t260 + h[12] * t71 + t266;
-        let t268 = -s6 * t267;
-        let t269 = t42 * t259 - t54 * t216 + h[16] * t69 - h[13] * t254 + t263 + t268;
-        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
-        let t271 = -s5 * t270;
-        let t272 = t39 * t212 - t32 * t211 - h[17] * t214 + h[20] * t38 + t271 + t258;
-        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
-        let t274 = c4 * t273;
-        let t275 = h[20] * t45;
-        let t276 = t45 * t211;
-        let t277 = s6 * t262;
-        let t278 = c6 * t267;
-        let t279 = -t46 * t259 + t54 * t215 + h[14] * t60 + h[15] * t84 + t277
-            + h[13] * t250 + t278;
-        let t280 = h[19] * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
-        let t281 = s4 * t280;
-        let t282 = -h[4] * t66 - t210 + h[22] * t36 + t281 + t274;
-        let t283 = c3 * t282;
-        let t284 = h[4] * t19;
-        let t285 = -t284;
-        let t286 = t285 + h[22] * t18;
-        let t287 = -s4 * t273;
-        let t288 = c4 * t280;
-        let t289 = t18 * t209 - t19 * t286 + h[6] * t213 + h[1] * t92 + t288 + t287;
-        let t290 = -s3 * t289;
-        let t291 = -t9 * t203 - t8 * t204 - h[9] * t208 + h[24] * t13 + t290 + t283;
-        let t292 = -h[0] * t93 + t291;
-        let t293 = -s2 * t292;
-        let t294 = h[24] * t15;
-        let t295 = t15 * t204;
-        let t296 = s3 * t282;
-        let t297 = c3 * t289;
-        let t298 = -h[7] * t65 - t9 * t294 + t295 + t297 + t296;
-        let t299 = c2 * t298;
-        let t300 = qd[1] * t200 - h[25] * t199 + h[28] * t11 + t202 + p.l5 * t94 + t299
-            + t293;
-        let t301 = t0 * t201;
-        let t302 = -h[18] * t0;
-        let t303 = t302 + h[19] * t143;
-        let t304 = h[20] * t149;
-        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t306 = t305 + h[0] * t136;
-        let t307 = t306 + h[1] * t141;
-        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t309 = -9.81 * s1 - t207;
-        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t311 = p.l4 * (t63 - t134);
-        let t312 = -h[0] * t193 + s2 * t311 + c2 * t310;
-        let t313 = c2 * t311 - s2 * t310;
-        let t314 = h[0] * t174 + t313;
-        let t315 = -h[1] * t182 + s3 * t312 + c3 * t314;
-        let t316 = c3 * t312 - s3 * t314;
-        let t317 = h[1] * t188 + t316;
-        let t318 = c4 * t315 - s4 * t317;
-        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
-        let t320 = -h[3]
-            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
-        let t321 = h[2] * t153;
-        let t322 = h[11] * t153 + 0.5 * h[2] * t151;
-        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
-            + h[12] * t156 + t320;
-        let t324 = c5 * t308 - s5 * t319;
-        let t325 = h[16] * t150;
-        let t326 = h[15] * t143;
-        let t327 = h[12] * t161;
-        let t328 = t77 * t322 + 0.5 * h[2] * t163 + t161 * t260
-            - (t55 * t327 + t153 * t222);
-        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + h[14] * t155
-            + h[15] * t163 + h[13] * t324 + s6 * t328;
-        let t330 = p.l12 * t165 + t329 + c6 * t323;
-        let t331 = h[19] * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
-            + t330;
-        let t332 = -p.l11 * t184 + t331;
-        let t333 = -h[21] * t0;
-        let t334 = t333 - h[4] * t138;
-        let t335 = h[4] * t0;
-        let t336 = t335 + h[22] * t138;
-        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
-        let t338 = h[14] * t143 + h[15] * t153;
-        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + h[16] * t154
-            - h[13] * t337 + c6 * t328;
-        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
-        let t341 = h[19] * t0;
-        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
-        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
-        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
-            + h[11] * t163 + 0.5 * h[2] * (qd[6] * t161 + s6 * t155 + c6 * t154);
-        let t345 = t344 + h[3] * (c6 * t343 - t342);
-        let t346 = t46 * t338 + h[15] * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
-            - p.l13 * t165 + t345;
-        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - h[17] * t307
-            + h[20] * t146 + c5 * t346;
-        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
-        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + h[6] * t306
-            - s4 * t348;
-        let t350 = h[1] * t169 + c4 * t332 + t349;
-        let t351 = -h[23] * t0;
-        let t352 = t351 - h[7] * t133;
-        let t353 = h[24] * t137;
-        let t354 = -h[4] * t11 - (t30 * t334 + t142 * t209) + h[22] * t145 + s4 * t332
-            + c4 * t348;
-        let t355 = -h[7] * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
-            + s3 * t354;
-        let t356 = c3 * t350 + t355;
-        let t357 = h[27] * t0;
-        let t358 = h[7] * t0;
-        let t359 = -(-t9 * t358 - t0 * t203) + h[24] * t135 - h[9] * t305
-            - (t8 * t352 + t133 * t204);
-        let t360 = t359 - h[0] * t170 + c3 * t354 - s3 * t350;
-        let t361 = -t3 * t357 + h[28] * t134 + t301 + p.l5 * t171 + c2 * t356
-            - s2 * t360;
-        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
-            - s1 * (-p.l4 * (t198 + t197) + t300);
-        let t363 = h[28] * t0;
-        let t364 = s5 * t257;
-        let t365 = c5 * t270;
-        let t366 = h[18] * t67 - t212 * t45 + t32 * t275 + h[19] * t59 + h[17] * t245
-            + t365 + t364;
-        let t367 = h[21] * t66 + t30 * t286 - h[4] * t36 - h[6] * t242 + p.l10 * t102
-            - h[1] * t120 + t366;
-        let t368 = t15 * t203 + t8 * t294 + h[23] * t65 - h[7] * t23 + h[9] * t231 + t367
+        let t196 = c1 * (2.0 * h[24] * t4 + t171) - s1 * (-h[24] * t2 + t94)
+            - (s1 * (h[24] * t173 + t195) + c1 * (h[24] * t5 + t132));
+        let t197 = h[27] * t0;
+        let t198 = qd[1] * h[25] - h[26] * t3;
+        let t199 = t0 * t198;
+        let t200 = h[23] * t15;
+        let t201 = h[19] * t9;
+        let t202 = p.l2 * qd[0] * qd[0];
+        let t203 = -t10;
+        let t204 = t202 - p.l5 * (t172 + t1) + p.l4 * (t203 + t187);
+        let t205 = qdd[0] * p.l2;
+        let t206 = 9.81 * c1 - s1 * t205;
+        let t207 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t208 = c2 * t204 - s2 * t207;
+        let t209 = h[14] * t19;
+        let t210 = -t209;
+        let t211 = t210 + h[18] * t18;
+        let t212 = h[0] * t95 + t208;
+        let t213 = s2 * t204;
+        let t214 = c2 * t207;
+        let t215 = -h[0] * t127 + t213 + t214;
+        let t216 = -s3 * t212 + c3 * t215;
+        let t217 = h[13] * t45;
+        let t218 = h[12] * t39;
+        let t219 = c3 * t212;
+        let t220 = s3 * t215;
+        let t221 = -h[1] * t97 + t219 + t220;
+        let t222 = h[1] * t117 + t216;
+        let t223 = c4 * t221 - s4 * t222;
+        let t224 = h[9] * t46;
+        let t225 = h[7] * t42 + h[8] * t54;
+        let t226 = t46 * t225;
+        let t227 = c6 * t69;
+        let t228 = s6 * t60;
+        let t229 = qd[6] * t77;
+        let t230 = h[2] * t55;
+        let t231 = h[5] * t77;
+        let t232 = t42 * t46;
+        let t233 = t39 * t45;
+        let t234 = p.l10 * t99 + p.l11 * (t233 - t59) + t223;
+        let t235 = c1 * t205;
+        let t236 = 9.81 * s1 + t235 - p.l4 * t2 + p.l5 * (t203 + t11);
+        let t237 = t236 + h[0] * t14;
+        let t238 = t237 + h[1] * t26;
+        let t239 = -p.l11 * (t105 + t32 * t32) + t238 + p.l10 * t41;
+        let t240 = c5 * t239 - s5 * t234;
+        let t241 = p.l12 * t76 + p.l13 * (t232 - t84) + t240;
+        let t242 = s4 * t221;
+        let t243 = c4 * t222;
+        let t244 = -p.l10 * t106 + t242 + t243 + p.l11 * (t40 + t38);
+        let t245 = -p.l13 * (t54 * t54 + t47) + t244 + p.l12 * t108;
+        let t246 = t51 * t231 - 0.5 * t77 * t230 + h[4] * t85
+            + 0.5 * h[2] * (t229 + t228 + t227) + h[3] * (c6 * t245 - s6 * t241);
+        let t247 = -t42 * t224 + t226 + h[8] * t60 - p.l13 * t88 + t246;
+        let t248 = s5 * t247;
+        let t249 = h[8] * t42;
+        let t250 = h[4] * t55 + 0.5 * h[2] * t51;
+        let t251 = t77 * t250;
+        let t252 = -t55 * t231 + t251 + 0.5 * h[2] * t85;
+        let t253 = c6 * t252;
+        let t254 = c5 * t234;
+        let t255 = s5 * t239;
+        let t256 = 0.5 * t55 * t230 - t51 * t250 + h[5] * t71
+            - h[3] * (-p.l12 * t48 + t255 + p.l13 * (t107 + t69) + t254);
+        let t257 = -s6 * t256;
+        let t258 = t42 * t249 - t54 * t225 + h[9] * t69 - h[6] * t244 + t253
+            - p.l12 * t111 + p.l13 * t72 + t257;
+        let t259 = c5 * t258;
+        let t260 = h[11] * t67 - t218 * t45 + t32 * t217 + h[12] * t59 + h[10] * t223
+            + t259 + p.l10 * t102 + t248 - h[1] * t120;
+        let t261 = h[17] * t66 + t30 * t211 - h[14] * t36 - h[16] * t216 + t260
             + h[0] * t123;
-        let t369 = h[28] * t3;
-        let t370 = h[18] * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
-            + h[19] * t155 + h[17] * t318;
-        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
-        let t372 = h[21] * t11 + t30 * t336 + t142 * t286 - h[4] * t145 - h[6] * t316
-            - h[1] * t189 + t371;
-        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + h[23] * t11 + t133 * t294
-            - h[7] * t139 + h[9] * t313 + t372;
-        let t374 = h[0] * t191 + t373;
-        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
-        let t376 = s1 * t375
-            + c1 * (qdd[1] * h[27] + qd[1] * t363 - t301 + t368 - p.l5 * t132);
-        let t377 = -(t376 - p.l2 * t196 + t362);
-        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + h[25] * t309 + h[27] * t11
-            + c2 * t360;
-        let t379 = p.l4 * t195 + s2 * t356 + t378;
-        let t380 = -t372;
-        let t381 = -t20 - t21 - t22;
-        let t382 = t9 * t15 - t381;
-        let t383 = -t6 + t7;
-        let t384 = t28 + c3 * t383;
-        let t385 = qd[2] * t383 + t12;
-        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
-        let t387 = t19 * t384 + t386;
-        let t388 = t16 - s3 * t383;
-        let t389 = s4 * t384 + c4 * t388;
-        let t390 = t39 * t389;
-        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
-        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
-        let t393 = t390 - t392;
-        let t394 = c4 * t384 - s4 * t388;
-        let t395 = s5 * t394;
-        let t396 = s6 * t389 - c6 * t395;
-        let t397 = c5 * t394;
-        let t398 = -qd[5] * t397 - s5 * t392;
-        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
-        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
-        let t401 = h[3] * (t55 * t396 + t397 * t51 - t400);
-        let t402 = -2.0 * t395 * t46;
-        let t403 = 2.0 * t389 * t42 + t402;
-        let t404 = -h[13] * t403 + t401;
-        let t405 = c6 * t389 + s6 * t395;
-        let t406 = h[3] * (2.0 * t397 * t55 + 2.0 * t405 * t77);
-        let t407 = -qd[5] * t395 + c5 * t392;
-        let t408 = h[3] * (t396 * t77 + t405 * t51 + t407);
-        let t409 = -c6 * t406 - s6 * t408;
-        let t410 = t397 * t46 - t395 * t54 + t399;
-        let t411 = h[13] * t410 + t409;
-        let t412 = s5 * t404 + c5 * t411;
-        let t413 = h[17] * t393 + t412;
-        let t414 = h[6] * t387 + t413;
-        let t415 = h[9] * t382 + t414;
-        let t416 = t126 + t8 * t383;
-        let t417 = t45 * t394;
-        let t418 = -s6 * t406 + c6 * t408;
-        let t419 = t42 * t397 + t389 * t54;
-        let t420 = t419 - t398;
-        let t421 = h[13] * t420 + t418;
-        let t422 = -2.0 * h[17] * t417 + t421;
-        let t423 = t30 * t388;
-        let t424 = t32 * t394 + t45 * t389;
-        let t425 = c5 * t404 - s5 * t411;
-        let t426 = h[17] * t424 + t425;
-        let t427 = -2.0 * h[6] * t423 + s4 * t422 + c4 * t426;
-        let t428 = t30 * t384 + t18 * t388;
-        let t429 = c4 * t422 - s4 * t426;
-        let t430 = h[6] * t428 + t429;
-        let t431 = c3 * t427 - s3 * t430;
-        let t432 = h[9] * t416 + t431;
-        let t433 = t15 * t383;
-        let t434 = -2.0 * h[9] * t433 + s3 * t427 + c3 * t430;
-        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
-        let t436 = h[7] * t15;
-        let t437 = h[0] * t382;
-        let t438 = h[19] * t389;
-        let t439 = h[20] * t394;
-        let t440 = t437 + h[1] * t387;
-        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
-        let t442 = -2.0 * h[0] * t433 + t228 + t230;
-        let t443 = -t234 - t235;
-        let t444 = h[0] * t416 + t443;
-        let t445 = -2.0 * h[1] * t423 + s3 * t442 + c3 * t444;
-        let t446 = -s3 * t444 + c3 * t442;
-        let t447 = h[1] * t428 + t446;
-        let t448 = c4 * t445 - s4 * t447;
-        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
-        let t450 = -h[3]
-            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
-        let t451 = h[2] * t397;
-        let t452 = h[11] * t397 + 0.5 * h[2] * t396;
-        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
-            + h[12] * t400 + t450;
-        let t454 = c5 * t441 - s5 * t449;
-        let t455 = h[16] * t395;
-        let t456 = h[15] * t389;
-        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + h[14] * t399
-            + h[15] * t407 + h[13] * t454;
-        let t458 = h[12] * t405;
-        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
-            + 0.5 * h[2] * t407;
-        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
-        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
-        let t462 = h[4] * t384;
-        let t463 = h[22] * t384;
-        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
-        let t465 = h[14] * t389 + h[15] * t397;
-        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + h[16] * t398
-            - h[13] * t464 + c6 * t459;
-        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
-        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
-        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
-        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
-            + h[11] * t407 + 0.5 * h[2] * (qd[6] * t405 + s6 * t399 + c6 * t398);
-        let t471 = t470 + h[3] * (c6 * t469 - s6 * t468);
-        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + h[15] * t399
-            + t471;
-        let t473 = -p.l13 * t409 + t472;
-        let t474 = -(t32 * t438 + t389 * t211) - h[17] * t440 + h[20] * t392 - s5 * t467
-            + c5 * t473;
-        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
-        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + h[6] * t437 + c4 * t461
-            - s4 * t475;
-        let t477 = h[1] * t413 + t476;
-        let t478 = h[24] * t383;
-        let t479 = -(-t30 * t462 + t388 * t209) + h[22] * t391 + s4 * t461 + c4 * t475;
-        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
-        let t481 = h[24] * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
-        let t482 = -h[0] * t414 + t481;
-        let t483 = c1
-            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
-                + c2 * t480 - (c2 * t292 + s2 * t482));
-        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + h[19] * t399 + h[17] * t448
-            + c5 * t467 + s5 * t473;
-        let t485 = p.l10 * t425 + t484;
-        let t486 = t30 * t463 + t388 * t286 - h[4] * t391 - h[6] * t446 - h[1] * t429
-            + t485;
-        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - h[7] * t385 + h[9] * t443
-            + h[0] * t431 + t486;
-        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
-        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
-        let t490 = -t486;
-        let t491 = -t35 - t33 - t34;
-        let t492 = t19 * t30 + t491;
-        let t493 = -t17 - t16;
-        let t494 = t44 + c4 * t493;
-        let t495 = t39 * t494;
-        let t496 = qd[3] * t493 + t24;
-        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
-        let t498 = t495 - t497;
-        let t499 = t31 - s4 * t493;
-        let t500 = s5 * t499;
-        let t501 = s6 * t494 - c6 * t500;
-        let t502 = c5 * t499;
-        let t503 = -qd[5] * t502 - s5 * t497;
-        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
-        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
-        let t506 = h[3] * (t55 * t501 + t502 * t51 - t505);
-        let t507 = -2.0 * t500 * t46;
-        let t508 = 2.0 * t494 * t42 + t507;
-        let t509 = -h[13] * t508 + t506;
-        let t510 = c6 * t494 + s6 * t500;
-        let t511 = h[3] * (2.0 * t502 * t55 + 2.0 * t510 * t77);
-        let t512 = -qd[5] * t500 + c5 * t497;
-        let t513 = h[3] * (t501 * t77 + t510 * t51 + t512);
-        let t514 = -c6 * t511 - s6 * t513;
-        let t515 = t502 * t46 - t500 * t54 + t504;
-        let t516 = h[13] * t515 + t514;
-        let t517 = s5 * t509 + c5 * t516;
-        let t518 = h[17] * t498 + t517;
-        let t519 = h[6] * t492 + t518;
-        let t520 = t45 * t499;
-        let t521 = -s6 * t511 + c6 * t513;
-        let t522 = t42 * t502 + t494 * t54;
-        let t523 = t522 - t503;
-        let t524 = h[13] * t523 + t521;
-        let t525 = -2.0 * h[17] * t520 + t524;
-        let t526 = t30 * t493;
-        let t527 = t32 * t499 + t45 * t494;
-        let t528 = c5 * t509 - s5 * t516;
-        let t529 = h[17] * t527 + t528;
-        let t530 = -2.0 * h[6] * t526 + s4 * t525 + c4 * t529;
-        let t531 = t96 + t18 * t493;
-        let t532 = c4 * t525 - s4 * t529;
-        let t533 = h[6] * t531 + t532;
-        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
-        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
-        let t536 = c2 * t535 - s2 * t534;
-        let t537 = h[4] * t30;
-        let t538 = h[22] * t30;
-        let t539 = h[19] * t494;
-        let t540 = h[20] * t499;
-        let t541 = h[1] * t492;
-        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
-        let t543 = -2.0 * h[1] * t526 + t241 + t240;
-        let t544 = -t233 - t237;
-        let t545 = h[1] * t531 + t544;
-        let t546 = c4 * t543 - s4 * t545;
-        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
-        let t548 = -h[3]
-            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
-        let t549 = h[2] * t502;
-        let t550 = h[11] * t502 + 0.5 * h[2] * t501;
-        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
-            + h[12] * t505 + t548;
-        let t552 = c5 * t542 - s5 * t547;
-        let t553 = h[16] * t500;
-        let t554 = h[15] * t494;
-        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + h[14] * t504
-            + h[15] * t512 + h[13] * t552;
-        let t556 = h[12] * t510;
-        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
-            + 0.5 * h[2] * t512;
-        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
-        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
-        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
-        let t561 = h[14] * t494 + h[15] * t502;
-        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + h[16] * t503
-            - h[13] * t560 + c6 * t557;
-        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
-        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
-        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
-        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
-            + h[11] * t512 + 0.5 * h[2] * (qd[6] * t510 + s6 * t504 + c6 * t503);
-        let t567 = t566 + h[3] * (c6 * t565 - s6 * t564);
-        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + h[15] * t504
-            + t567;
-        let t569 = -p.l13 * t514 + t568;
-        let t570 = -(t32 * t539 + t494 * t211) - h[17] * t541 + h[20] * t497 - s5 * t563
-            + c5 * t569;
-        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
-        let t572 = -t18 * t537 - t19 * t538 + t210 + h[1] * t518 + c4 * t559 - s4 * t571;
-        let t573 = -(-t30 * t537 + t493 * t209) + h[22] * t496 + s4 * t559 + c4 * t571;
-        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
-        let t575 = -h[0] * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
-        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + h[19] * t504 + h[17] * t546
-            + c5 * t563 + s5 * t569;
-        let t577 = p.l10 * t528 + t576;
-        let t578 = t30 * t538 + t493 * t286 - h[4] * t496 - h[6] * t544 - h[1] * t532
-            + t577;
-        let t579 = t578 + h[0] * t534;
-        let t580 = s1 * (t579 - p.l5 * t536)
-            + c1
-                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
-        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
-        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
-        let t583 = -t578;
-        let t584 = -t58 - t56 - t57;
-        let t585 = t224 - t584;
-        let t586 = s6 * t45;
-        let t587 = -t27;
-        let t588 = t587 - t31;
-        let t589 = s5 * t588;
-        let t590 = t586 - c6 * t589;
-        let t591 = c5 * t588;
-        let t592 = -qd[5] * t591 - s5 * t584;
-        let t593 = qd[4] * t588 + t37;
-        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
-        let t595 = h[3] * (t55 * t590 + t591 * t51 - t594);
-        let t596 = -2.0 * t589 * t46;
-        let t597 = 2.0 * t45 * t42 + t596;
-        let t598 = -h[13] * t597 + t595;
-        let t599 = c6 * t45;
-        let t600 = t599 + s6 * t589;
-        let t601 = h[3] * (2.0 * t591 * t55 + 2.0 * t600 * t77);
-        let t602 = -qd[5] * t589 + c5 * t584;
-        let t603 = h[3] * (t590 * t77 + t600 * t51 + t602);
-        let t604 = -c6 * t601 - s6 * t603;
-        let t605 = t591 * t46 - t589 * t54 + t593;
-        let t606 = h[13] * t605 + t604;
-        let t607 = s5 * t598 + c5 * t606;
-        let t608 = h[17] * t585 + t607;
-        let t609 = t45 * t588;
-        let t610 = -s6 * t601 + c6 * t603;
-        let t611 = t42 * t591 + t45 * t54;
-        let t612 = t611 - t592;
-        let t613 = h[13] * t612 + t610;
-        let t614 = -2.0 * h[17] * t609 + t613;
-        let t615 = t105 + t32 * t588;
-        let t616 = c5 * t598 - s5 * t606;
-        let t617 = h[17] * t615 + t616;
-        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
-        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
-        let t620 = c3 * t618 - s3 * t619;
-        let t621 = s3 * t618 + c3 * t619;
-        let t622 = -s2 * t620 + c2 * t621;
-        let t623 = h[19] * t45;
-        let t624 = h[20] * t588;
-        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
-        let t626 = -t252 - t253;
-        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
-        let t628 = -h[3]
-            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
-        let t629 = h[2] * t591;
-        let t630 = h[11] * t591 + 0.5 * h[2] * t590;
-        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
-            + h[12] * t594 + t628;
-        let t632 = h[15] * t45;
-        let t633 = c5 * t625 - s5 * t627;
-        let t634 = h[16] * t589;
-        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + h[14] * t593
-            + h[15] * t602 + h[13] * t633;
-        let t636 = h[12] * t600;
-        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
-            + 0.5 * h[2] * t602;
-        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
-        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
-        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
-        let t641 = h[14] * t45;
-        let t642 = t641 + h[15] * t591;
-        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + h[16] * t592
-            - h[13] * t640 + c6 * t637;
-        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
-        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
-        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
-        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
-            + h[11] * t602 + 0.5 * h[2] * (qd[6] * t600 + s6 * t593 + c6 * t592);
-        let t648 = t647 + h[3] * (c6 * t646 - s6 * t645);
-        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + h[15] * t593
-            + t648;
-        let t650 = -p.l13 * t604 + t649;
-        let t651 = -(t32 * t623 + t276) + h[20] * t584 + p.l11 * t613 - s5 * t644
-            + c5 * t650;
-        let t652 = -p.l10 * t607 + t651;
-        let t653 = h[1] * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
-        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
-        let t655 = c3 * t653 + s3 * t654;
-        let t656 = -h[0] * t608 - s3 * t653 + c3 * t654;
-        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + h[19] * t593 + h[17] * t626
-            + c5 * t644 + s5 * t650;
-        let t658 = p.l10 * t616 + t657;
-        let t659 = -h[1] * t619 + t658;
-        let t660 = t659 + h[0] * t620;
-        let t661 = s1 * (t660 - p.l5 * t622)
-            + c1
-                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
-        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
-        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
-        let t664 = -t659;
-        let t665 = -t53 - t52;
-        let t666 = c6 * t665;
-        let t667 = -t82 - t83 - t81;
-        let t668 = -qd[6] * t666 - s6 * t667;
-        let t669 = h[3] * (t55 * t666 + t46 * t51 - t668);
-        let t670 = t46 * t665;
-        let t671 = -2.0 * h[13] * t670 + t669;
-        let t672 = s6 * t665;
-        let t673 = h[3] * (2.0 * t46 * t55 - 2.0 * t672 * t77);
-        let t674 = qd[5] * t665 + t68;
-        let t675 = h[3] * (t666 * t77 - t672 * t51 + t674);
-        let t676 = -c6 * t673 - s6 * t675;
-        let t677 = t47 + t54 * t665;
-        let t678 = h[13] * t677 + t676;
-        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
-        let t680 = -s6 * t673 + c6 * t675;
-        let t681 = t223 - t667;
-        let t682 = h[13] * t681 + t680;
-        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
-        let t684 = s4 * t682 + c4 * t683;
-        let t685 = c4 * t682 - s4 * t683;
-        let t686 = c3 * t684 - s3 * t685;
-        let t687 = c3 * t685 + s3 * t684;
-        let t688 = -s2 * t686 + c2 * t687;
-        let t689 = h[2] * t46;
-        let t690 = -h[3] * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
-        let t691 = h[11] * t46;
-        let t692 = t691 + 0.5 * h[2] * t666;
-        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
-            + h[12] * t668 + t690;
-        let t694 = -t265 - t264;
-        let t695 = h[16] * t665;
-        let t696 = h[12] * t672;
-        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
-            + 0.5 * h[2] * t674;
-        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + h[15] * t674 + s6 * t697
-            + h[13] * t694 + c6 * t693;
-        let t699 = p.l12 * t676 + t698;
-        let t700 = t699 - p.l11 * t683;
-        let t701 = h[15] * t46;
-        let t702 = -(t54 * t701 + t217) + h[16] * t667 + c6 * t697 + p.l13 * t669
-            - s6 * t693;
-        let t703 = -p.l12 * t680 + t702;
-        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
-        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
-        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
-            + h[11] * t674 + 0.5 * h[2] * (-qd[6] * t672 + c6 * t667);
-        let t707 = t706 + h[3] * t705;
-        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
-        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
-        let t710 = h[1] * t679 + c4 * t700 - s4 * t709;
-        let t711 = s4 * t700 + c4 * t709;
-        let t712 = c3 * t710 + s3 * t711;
-        let t713 = -h[0] * t679 - s3 * t710 + c3 * t711;
-        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
-        let t715 = -h[1] * t685 + t714;
-        let t716 = h[0] * t686 + t715;
-        let t717 = s1 * (-p.l5 * t688 + t716)
-            + c1
-                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
-        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
-        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
-        let t720 = -t715;
-        let t721 = -t220 - t219 - t218;
-        let t722 = h[3] * (t55 * t77 - t721);
-        let t723 = -t50 - t49;
-        let t724 = h[3] * t77 * t723;
-        let t725 = h[3] * (t78 + t51 * t723);
-        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
-        let t727 = s5 * t722 + c5 * t726;
-        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
-        let t729 = c5 * t722 - s5 * t726;
-        let t730 = s4 * t728 + c4 * t729;
-        let t731 = c4 * t728 - s4 * t729;
-        let t732 = c3 * t730 - s3 * t731;
-        let t733 = c3 * t731 + s3 * t730;
-        let t734 = -s2 * t732 + c2 * t733;
-        let t735 = h[2] * t77;
-        let t736 = -(0.5 * t51 * t735 + t261) + h[12] * t721;
-        let t737 = h[12] * t723;
-        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
-        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
-        let t740 = -p.l11 * t729 + t739;
-        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
-        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
-            + 0.5 * h[2] * (qd[6] * t723 + t70) + h[3] * (-s6 * t255 - c6 * t251);
-        let t743 = -p.l13 * t726 + t742;
-        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
-        let t745 = h[1] * t727 + c4 * t740 - s4 * t744;
-        let t746 = s4 * t740 + c4 * t744;
-        let t747 = c3 * t745 + s3 * t746;
-        let t748 = -h[0] * t727 - s3 * t745 + c3 * t746;
-        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
-        let t750 = -h[1] * t731 + t749;
-        let t751 = h[0] * t732 + t750;
-        let t752 = s1 * (-p.l5 * t734 + t751)
-            + c1
-                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
-        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
-        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
-        let t755 = -t750;
-        let t756 = c1 * t0;
-        let t757 = s1 * t0 + c1 * t3;
-        let t758 = c1 * c2;
-        let t759 = qd[1] * s1;
-        let t760 = qd[2] * t758 - s2 * t759;
-        let t761 = -t758 * t9 - t760 - s1 * t8;
-        let t762 = c1 * s2;
-        let t763 = c3 * t762 - s3 * t758;
-        let t764 = qd[2] * t762 + c2 * t759;
-        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
-        let t766 = t19 * t763 + t765 - s1 * t18;
-        let t767 = -s3 * t762 - c3 * t758;
-        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
-        let t769 = s4 * t763 + c4 * t767;
-        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
-        let t771 = t39 * t769 - s1 * t32;
-        let t772 = t771 - t770;
-        let t773 = c4 * t763 - s4 * t767;
-        let t774 = -s1 * c5 - s5 * t773;
-        let t775 = 2.0 * t774 * t46;
-        let t776 = 2.0 * t769 * t42 + t775;
-        let t777 = -s1 * s5 + c5 * t773;
-        let t778 = s6 * t769 + c6 * t774;
-        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
-        let t780 = qd[1] * c1;
-        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
-        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
-        let t783 = h[3] * (t778 * t55 + t777 * t51 - t782);
-        let t784 = -h[13] * t776 + t783;
-        let t785 = t779 + t777 * t46 + t774 * t54;
-        let t786 = c6 * t769 - s6 * t774;
-        let t787 = h[3] * (2.0 * t777 * t55 + 2.0 * t786 * t77);
-        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
-        let t789 = h[3] * (t788 + t778 * t77 + t786 * t51);
-        let t790 = -c6 * t787 - s6 * t789;
-        let t791 = h[13] * t785 + t790;
-        let t792 = s5 * t784 + c5 * t791;
-        let t793 = h[17] * t772 + t792;
-        let t794 = h[6] * t766 + t793;
-        let t795 = h[9] * t761 + t794;
-        let t796 = -t780;
-        let t797 = t796 + t762 * t8 - t758 * t15;
-        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
-        let t799 = 2.0 * t773 * t45;
-        let t800 = -2.0 * s1 * t39 + t799;
-        let t801 = t777 * t42 + t769 * t54;
-        let t802 = t801 - t781;
-        let t803 = -s6 * t787 + c6 * t789;
-        let t804 = h[13] * t802 + t803;
-        let t805 = -h[17] * t800 + t804;
-        let t806 = t796 + t773 * t32 + t769 * t45;
-        let t807 = c5 * t784 - s5 * t791;
-        let t808 = h[17] * t806 + t807;
-        let t809 = -h[6] * t798 + s4 * t805 + c4 * t808;
-        let t810 = t780 + t763 * t30 + t767 * t18;
-        let t811 = c4 * t805 - s4 * t808;
-        let t812 = h[6] * t810 + t811;
-        let t813 = c3 * t809 - s3 * t812;
-        let t814 = h[9] * t797 + t813;
-        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
-        let t816 = -h[9] * t815 + s3 * t809 + c3 * t812;
-        let t817 = c2 * t816 - s2 * t814;
-        let t818 = -p.l2
-            * (c1 * (-2.0 * h[25] * t756 + t795) - s1 * (h[25] * t757 + t817));
-        let t819 = qd[0] * p.l2;
-        let t820 = s1 * h[27];
-        let t821 = h[20] * t773;
-        let t822 = -s1 * h[18] + h[19] * t769;
-        let t823 = h[2] * t777;
-        let t824 = h[11] * t777 + 0.5 * h[2] * t778;
-        let t825 = p.l4 * t756;
-        let t826 = -2.0 * t825 + h[0] * t761;
-        let t827 = t826 + h[1] * t766;
-        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
-        let t829 = p.l4 * t757;
-        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
-        let t831 = c2 * t829 - h[0] * t815 + s2 * t830;
-        let t832 = -s2 * t829 + c2 * t830;
-        let t833 = h[0] * t797 + t832;
-        let t834 = -h[1] * t798 + s3 * t831 + c3 * t833;
-        let t835 = c3 * t831 - s3 * t833;
-        let t836 = h[1] * t810 + t835;
-        let t837 = c4 * t834 - s4 * t836;
-        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
-        let t839 = -h[3]
-            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
-        let t840 = 0.5 * (t823 * t55 + t777 * t221) + h[12] * t782
-            - (t51 * t824 + t778 * t260) + t839;
-        let t841 = h[16] * t774;
-        let t842 = h[15] * t769;
-        let t843 = c5 * t828 - s5 * t838;
-        let t844 = h[12] * t786;
-        let t845 = 0.5 * h[2] * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
-            + t786 * t260;
-        let t846 = t841 * t54 + h[14] * t779 - (t774 * t259 + t842 * t46) + t777 * t215
-            + h[15] * t788 + s6 * t845 + h[13] * t843;
-        let t847 = p.l12 * t790 + t846 + c6 * t840;
-        let t848 = -h[19] * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
-            + t847;
-        let t849 = -p.l11 * t807 + t848;
-        let t850 = s1 * h[4] + h[22] * t763;
-        let t851 = -s1 * h[21] - h[4] * t763;
-        let t852 = h[14] * t769 + h[15] * t777;
-        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
-        let t854 = t842 * t42 + t769 * t259 + h[16] * t781 - (t54 * t852 + t777 * t216)
-            - h[13] * t853 + c6 * t845;
-        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
-        let t856 = s1 * h[19];
-        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
-        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
-        let t859 = t844 * t51 + h[11] * t788 + t778 * t222
-            - 0.5 * (t786 * t221 + t823 * t77)
-            + 0.5 * h[2] * (qd[6] * t786 + s6 * t779 + c6 * t781);
-        let t860 = t859 + h[3] * (c6 * t858 - t857);
-        let t861 = t46 * t852 + h[15] * t779 - (t42 * t841 + t769 * t215) + t774 * t216
-            - p.l13 * t790 + t860;
-        let t862 = -t856 * t39 - s1 * t212 + h[20] * t770 - h[17] * t827
-            - (t32 * t822 + t769 * t211) + c5 * t861;
-        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
-        let t864 = t18 * t851 + h[6] * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
-            - s4 * t863;
-        let t865 = h[1] * t793 + c4 * t849 + t864;
-        let t866 = h[24] * t762;
-        let t867 = -s1 * h[23] + h[7] * t758;
-        let t868 = h[4] * t780 + h[22] * t768 - (t30 * t851 + t767 * t209) + s4 * t849
-            + c4 * t863;
-        let t869 = h[7] * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
-            + s3 * t868;
-        let t870 = c3 * t865 + t869;
-        let t871 = s1 * h[7];
-        let t872 = 2.0 * h[9] * t825 + h[24] * t760 - (-t871 * t9 - s1 * t203)
-            - (t8 * t867 - t758 * t204);
-        let t873 = t872 - h[0] * t794 + c3 * t868 - s3 * t865;
-        let t874 = -2.0 * h[25] * t819 + h[28] * t759 - t3 * t820 + s1 * t201 + c2 * t870
-            - s2 * t873;
-        let t875 = c1 * h[28];
-        let t876 = -h[18] * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
-            + h[19] * t779 + h[17] * t837;
-        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
-        let t878 = -h[21] * t780 + t30 * t850 - h[4] * t768 + t767 * t286 - h[6] * t835
-            - h[1] * t811 + t877;
-        let t879 = -h[23] * t780 + t762 * t203 - t871 * t15 + t866 * t8 - h[7] * t764
-            - t758 * t294 + h[9] * t832 + t878;
-        let t880 = h[0] * t813 + t879;
-        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
-        let t882 = s1 * t881
-            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
-        let t883 = -(t818 + t882);
-        let t884 = -h[27] * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
-            + s2 * t870 + c2 * t873;
-        let t885 = -t878;
-        let t886 = -qd[2] * s2 - t137;
-        let t887 = s2 * t9 - t886;
-        let t888 = c2 * c3 + s2 * s3;
-        let t889 = qd[2] * c2 + t133;
-        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
-        let t891 = t888 * t19 + t890;
-        let t892 = -c2 * s3 + s2 * c3;
-        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
-        let t894 = s4 * t888 + c4 * t892;
-        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
-        let t896 = t39 * t894;
-        let t897 = t896 - t895;
-        let t898 = c4 * t888 - s4 * t892;
-        let t899 = s5 * t898;
-        let t900 = -2.0 * t899 * t46;
-        let t901 = 2.0 * t894 * t42 + t900;
-        let t902 = c5 * t898;
-        let t903 = s6 * t894 - c6 * t899;
-        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
-        let t905 = t148 - qd[5] * t902 - s5 * t895;
-        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
-        let t907 = h[3] * (t903 * t55 + t902 * t51 - t906);
-        let t908 = -h[13] * t901 + t907;
-        let t909 = t904 + t902 * t46 - t899 * t54;
-        let t910 = c6 * t894 + s6 * t899;
-        let t911 = h[3] * (2.0 * t902 * t55 + 2.0 * t910 * t77);
-        let t912 = t152 - qd[5] * t899 + c5 * t895;
-        let t913 = h[3] * (t912 + t903 * t77 + t910 * t51);
-        let t914 = -c6 * t911 - s6 * t913;
-        let t915 = h[13] * t909 + t914;
-        let t916 = s5 * t908 + c5 * t915;
-        let t917 = h[17] * t897 + t916;
-        let t918 = h[6] * t891 + t917;
-        let t919 = h[9] * t887 + t918;
-        let t920 = -t0;
-        let t921 = t920 + c2 * t8 + s2 * t15;
-        let t922 = t892 * t30;
-        let t923 = t898 * t45;
-        let t924 = t902 * t42 + t894 * t54;
-        let t925 = t924 - t905;
-        let t926 = -s6 * t911 + c6 * t913;
-        let t927 = h[13] * t925 + t926;
-        let t928 = -2.0 * h[17] * t923 + t927;
-        let t929 = t920 + t898 * t32 + t894 * t45;
-        let t930 = c5 * t908 - s5 * t915;
-        let t931 = h[17] * t929 + t930;
-        let t932 = -2.0 * h[6] * t922 + s4 * t928 + c4 * t931;
-        let t933 = t0 + t888 * t30 + t892 * t18;
-        let t934 = c4 * t928 - s4 * t931;
-        let t935 = h[6] * t933 + t934;
-        let t936 = c3 * t932 - s3 * t935;
-        let t937 = h[9] * t921 + t936;
-        let t938 = c2 * t15;
-        let t939 = -2.0 * h[9] * t938 + s3 * t932 + c3 * t935;
-        let t940 = c2 * t939 - s2 * t937;
-        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t919) - s1 * t940);
-        let t942 = s2 * h[7];
-        let t943 = c2 * h[24];
-        let t944 = qd[1] * p.l4;
-        let t945 = -2.0 * t944 + h[0] * t887;
-        let t946 = h[4] * t888;
-        let t947 = h[22] * t888;
-        let t948 = h[20] * t898;
-        let t949 = h[19] * t894;
-        let t950 = h[2] * t902;
-        let t951 = h[11] * t902 + 0.5 * h[2] * t903;
-        let t952 = t945 + h[1] * t891;
-        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
-        let t954 = p.l4 * t3;
-        let t955 = c2 * t954;
-        let t956 = -2.0 * t955 + h[0] * t921;
-        let t957 = -2.0 * s2 * t954 - 2.0 * h[0] * t938;
-        let t958 = c3 * t957 - s3 * t956;
-        let t959 = h[1] * t933 + t958;
-        let t960 = s3 * t957 - 2.0 * h[1] * t922 + c3 * t956;
-        let t961 = c4 * t960 - s4 * t959;
-        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
-        let t963 = -h[3]
-            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
-        let t964 = 0.5 * (t950 * t55 + t902 * t221) + h[12] * t906
-            - (t951 * t51 + t903 * t260) + t963;
-        let t965 = h[16] * t899;
-        let t966 = h[15] * t894;
-        let t967 = c5 * t953 - s5 * t962;
-        let t968 = -t965 * t54 + h[14] * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
-            + h[15] * t912 + h[13] * t967;
-        let t969 = h[12] * t910;
-        let t970 = 0.5 * h[2] * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
-            + t910 * t260;
-        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
-        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
-        let t973 = h[14] * t894 + h[15] * t902;
-        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
-        let t975 = t966 * t42 + t894 * t259 + h[16] * t905 - (t973 * t54 + t902 * t216)
-            - h[13] * t974 + c6 * t970;
-        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
-        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
-        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
-        let t979 = t969 * t51 + h[11] * t912 + t903 * t222
-            - 0.5 * (t910 * t221 + t950 * t77)
-            + 0.5 * h[2] * (qd[6] * t910 + s6 * t904 + c6 * t905);
-        let t980 = t979 + h[3] * (c6 * t978 - s6 * t977);
-        let t981 = t973 * t46 + h[15] * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
-            + t980;
-        let t982 = -p.l13 * t914 + t981;
-        let t983 = -h[17] * t952 + h[20] * t895 - (t949 * t32 + t894 * t211) - s5 * t976
-            + c5 * t982;
-        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
-        let t985 = -t19 * t947 - t946 * t18 + h[6] * t945 + t888 * t209 + c4 * t972
-            - s4 * t984;
-        let t986 = h[1] * t917 + t985;
-        let t987 = t335 + h[22] * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
-            + c4 * t984;
-        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
-        let t989 = 2.0 * h[9] * t944 + h[24] * t886 - (-t942 * t8 + s2 * t204)
-            + c3 * t987;
-        let t990 = -h[0] * t918 - s3 * t986 + t989;
-        let t991 = t369 + 2.0 * t200 + h[26] * t3 + p.l5 * t919
-            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
-        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + h[19] * t904
-            + h[17] * t961 + c5 * t976 + s5 * t982;
-        let t993 = p.l10 * t930 + t992;
-        let t994 = t333 + t947 * t30 - h[4] * t893 + t892 * t286 - h[6] * t958
-            - h[1] * t934 + t993;
-        let t995 = t351 - 2.0 * h[9] * t955 + c2 * t203 + t943 * t8 - h[7] * t889
-            + s2 * t294 + h[0] * t936 + t994;
-        let t996 = s1 * (t363 - h[26] * t0 + t995 - p.l5 * t940) + c1 * t991;
-        let t997 = -(t941 + t996);
-        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
-        let t999 = -t994;
-        let t1000 = h[6] * t18;
-        let t1001 = t28 - t29;
-        let t1002 = c4 * t1001 + t587;
-        let t1003 = t32 - t1002;
-        let t1004 = t43 + s4 * t1001;
-        let t1005 = s5 * t46;
-        let t1006 = c5 * t54;
-        let t1007 = t1005 + t1006;
-        let t1008 = t1004 + t1007;
-        let t1009 = s5 * t55;
-        let t1010 = c5 * s6;
-        let t1011 = t1010 * t77;
-        let t1012 = h[3] * (2.0 * t1009 - 2.0 * t1011);
-        let t1013 = -c6 * t1012;
-        let t1014 = qd[5] * c5;
-        let t1015 = t1014 + c5 * t1002;
-        let t1016 = c5 * c6;
-        let t1017 = t1016 * t77;
-        let t1018 = t1010 * t51;
-        let t1019 = t1017 - t1018;
-        let t1020 = h[3] * (t1015 + t1019);
-        let t1021 = t1013 - s6 * t1020;
-        let t1022 = h[13] * t1008 + t1021;
-        let t1023 = qd[5] * s5;
-        let t1024 = -t1023;
-        let t1025 = t1024 - s5 * t1002;
-        let t1026 = qd[6] * t1016;
-        let t1027 = -t1026;
-        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
-        let t1029 = t1016 * t55;
-        let t1030 = s5 * t51;
-        let t1031 = t1029 + t1030;
-        let t1032 = h[3] * (-t1028 + t1031);
-        let t1033 = c5 * t46;
-        let t1034 = h[13] * t1033;
-        let t1035 = -2.0 * t1034;
-        let t1036 = t1035 + t1032;
-        let t1037 = s5 * t1036 + c5 * t1022;
-        let t1038 = h[17] * t1003 + t1037;
-        let t1039 = 2.0 * t1000 + t1038;
-        let t1040 = 2.0 * h[9] * t8 + t1039;
-        let t1041 = h[6] * t19;
-        let t1042 = h[17] * t39;
-        let t1043 = -2.0 * t1042;
-        let t1044 = s5 * t42;
-        let t1045 = t1044 - t1025;
-        let t1046 = -s6 * t1012;
-        let t1047 = t1046 + c6 * t1020;
-        let t1048 = h[13] * t1045 + t1047;
-        let t1049 = t1043 + t1048;
-        let t1050 = c5 * t1036 - s5 * t1022;
-        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
-        let t1052 = c4 * t1049 - s4 * t1050;
-        let t1053 = c3 * t1051 - s3 * t1052;
-        let t1054 = -2.0 * h[9] * t9 + c3 * t1052 + s3 * t1051;
-        let t1055 = -s2 * t1053 + c2 * t1054;
-        let t1056 = h[0] * t8;
-        let t1057 = h[21] * t18;
-        let t1058 = h[18] * t45;
-        let t1059 = t1058 - t275;
-        let t1060 = h[0] * t9;
-        let t1061 = c3 * t1060;
-        let t1062 = h[1] * t19;
-        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
-        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
-        let t1065 = t1064 + p.l11 * (t45 - t1004);
-        let t1066 = h[1] * t18;
-        let t1067 = 2.0 * t1056 + 2.0 * t1066;
-        let t1068 = t1067 + p.l10 * t1003;
-        let t1069 = -s5 * t1065 + c5 * t1068;
-        let t1070 = h[2] * t1016;
-        let t1071 = s5 * h[11];
-        let t1072 = t1071 + 0.5 * t1070;
-        let t1073 = t1010 * t260;
-        let t1074 = s5 * t222;
-        let t1075 = h[12] * t1010;
-        let t1076 = t1075 * t55;
-        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
-        let t1078 = 0.5 * h[2] * t1015 + t1077;
-        let t1079 = s5 * t215;
-        let t1080 = c5 * h[16];
-        let t1081 = t1080 * t54;
-        let t1082 = c5 * t259;
-        let t1083 = -t1082 + t1081 + t1079;
-        let t1084 = s5 * t221;
-        let t1085 = s5 * h[2];
-        let t1086 = t1085 * t55;
-        let t1087 = t1016 * t260;
-        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
-        let t1089 = p.l12 * t1033;
-        let t1090 = -2.0 * t1089;
-        let t1091 = -h[3] * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
-        let t1092 = h[12] * t1028 + t1091 + t1088;
-        let t1093 = h[14] * t1004 + h[15] * t1015 + t1083 + h[13] * t1069 + p.l12 * t1021
-            + c6 * t1092 + s6 * t1078;
-        let t1094 = t1059 - p.l11 * t1050 + t1093;
-        let t1095 = h[18] * t32;
-        let t1096 = 2.0 * t212 - t1095;
-        let t1097 = s5 * t216;
-        let t1098 = s5 * h[15];
-        let t1099 = t1098 * t54;
-        let t1100 = -(t1099 + t1097);
-        let t1101 = p.l10 * t39;
-        let t1102 = -2.0 * t1101;
-        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
-        let t1104 = h[16] * t1025 - h[13] * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
-            - s6 * t1092 + c6 * t1078;
-        let t1105 = c5 * t216;
-        let t1106 = t1098 * t46;
-        let t1107 = t1080 * t42;
-        let t1108 = -t1107 + t1106 + t1105;
-        let t1109 = c5 * t42;
-        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
-        let t1111 = s5 * t54;
-        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
-        let t1113 = qd[6] * t1010;
-        let t1114 = -t1113;
-        let t1115 = t1010 * t221;
-        let t1116 = t1085 * t77;
-        let t1117 = t1016 * t222;
-        let t1118 = t1075 * t51;
-        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
-        let t1120 = h[11] * t1015 + 0.5 * h[2] * (t1114 + s6 * t1004 + c6 * t1025)
-            + t1119;
-        let t1121 = t1120 + h[3] * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
-        let t1122 = h[15] * t1004 + t1108 - p.l13 * t1021 + t1121;
-        let t1123 = h[20] * t1002 - h[17] * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
-            + c5 * t1122 - s5 * t1104;
-        let t1124 = 2.0 * h[6] * t1056 + t1057 - (t285 + t286) + h[1] * t1038
-            + c4 * t1094 - s4 * t1123;
-        let t1125 = h[21] * t30;
-        let t1126 = -t1125 + h[22] * t1001 + s4 * t1094 + c4 * t1123;
-        let t1127 = h[23] * t15 - t294 + c3 * t1124 + s3 * t1126;
-        let t1128 = -h[24] * t8 - 2.0 * t203 - h[23] * t8 - h[0] * t1039 - s3 * t1124
-            + c3 * t1126;
-        let t1129 = -t623 + h[19] * t1004 + h[17] * t1064 + p.l10 * t1050 + s5 * t1122
-            + c5 * t1104;
-        let t1130 = 2.0 * h[6] * t1061 - t537 - h[4] * t1001 - h[1] * t1052 + t1129;
-        let t1131 = h[0] * t1053 + t1130;
-        let t1132 = s1 * (t1131 - p.l5 * t1055)
-            + c1
-                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
-                    - s2 * t1128);
-        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
-        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
-        let t1135 = -t1130;
-        let t1136 = h[17] * t32;
-        let t1137 = t44 - t43;
-        let t1138 = s5 * t32;
-        let t1139 = t1023 - t1138;
-        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
-        let t1141 = h[3] * (-t1029 - t1140 - t1030);
-        let t1142 = 2.0 * t1034 + t1141;
-        let t1143 = t1137 - t1005 - t1006;
-        let t1144 = h[3] * (-2.0 * t1009 + 2.0 * t1011);
-        let t1145 = c5 * t32;
-        let t1146 = -t1014 + t1145;
-        let t1147 = h[3] * (t1146 + t1018 - t1017);
-        let t1148 = -c6 * t1144 - s6 * t1147;
-        let t1149 = h[13] * t1143 + t1148;
-        let t1150 = s5 * t1142 + c5 * t1149;
-        let t1151 = -2.0 * t1136 + t1150;
-        let t1152 = -2.0 * t1000 + t1151;
-        let t1153 = -t1044;
-        let t1154 = t1153 - t1139;
-        let t1155 = -s6 * t1144 + c6 * t1147;
-        let t1156 = h[13] * t1154 + t1155;
-        let t1157 = 2.0 * t1042 + t1156;
-        let t1158 = c5 * t1142 - s5 * t1149;
-        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
-        let t1160 = c4 * t1157 - s4 * t1158;
-        let t1161 = c3 * t1159 - s3 * t1160;
-        let t1162 = c3 * t1160 + s3 * t1159;
-        let t1163 = -s2 * t1161 + c2 * t1162;
-        let t1164 = c4 * t1062;
-        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
-        let t1166 = p.l10 * t32;
-        let t1167 = -2.0 * t1066 - 2.0 * t1166;
-        let t1168 = -s5 * t1165 + c5 * t1167;
-        let t1169 = -t1071 - 0.5 * t1070;
-        let t1170 = 0.5 * h[2] * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
-        let t1171 = -h[3]
-            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
-        let t1172 = h[12] * t1140 + 0.5 * (-t1086 - t1084) + t1171
-            - (t1169 * t51 - t1087);
-        let t1173 = h[14] * t1137 + t1082 - t1081 + h[15] * t1146 - t1079 + h[13] * t1168
-            + s6 * t1170 + c6 * t1172;
-        let t1174 = p.l12 * t1148 + t1173;
-        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
-        let t1176 = h[20] * t32;
-        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
-        let t1178 = -h[13] * t1177 + h[16] * t1139 - (-t1099 - t1097) + c6 * t1170
-            - s6 * t1172;
-        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
-        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
-        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
-        let t1182 = h[11] * t1146 + t1118
-            + 0.5 * h[2] * (t1113 + s6 * t1137 + c6 * t1139) - t1117
-            - 0.5 * (t1115 - t1116);
-        let t1183 = t1182 + h[3] * (t1180 + t1181);
-        let t1184 = h[15] * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
-        let t1185 = -2.0 * t212 + 2.0 * h[17] * t1066 + t1176 + t1095 + p.l11 * t1156
-            - s5 * t1179 + c5 * t1184;
-        let t1186 = -p.l10 * t1150 + t1185;
-        let t1187 = -t1057 - (t284 - t286) + h[1] * t1151 + c4 * t1175 - s4 * t1186;
-        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
-        let t1189 = c3 * t1187 + s3 * t1188;
-        let t1190 = -h[0] * t1152 - s3 * t1187 + c3 * t1188;
-        let t1191 = 2.0 * h[17] * t1164 + t623 + h[19] * t1137 + p.l10 * t1158
-            + c5 * t1179 + s5 * t1184;
-        let t1192 = -h[1] * t1160 + t1191;
-        let t1193 = h[0] * t1161 + t1192;
-        let t1194 = s1 * (t1193 - p.l5 * t1163)
-            + c1
-                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
-                    - s2 * t1190);
-        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
-        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
-        let t1197 = -t1192;
-        let t1198 = t45 + t1007;
-        let t1199 = t1014 - t1145;
-        let t1200 = h[3] * (t1199 + t1019);
-        let t1201 = t1013 - s6 * t1200;
-        let t1202 = h[13] * t1198 + t1201;
-        let t1203 = t1024 + t1138;
-        let t1204 = t1027 + t599 - s6 * t1203;
-        let t1205 = h[3] * (-t1204 + t1031);
-        let t1206 = t1035 + t1205;
-        let t1207 = s5 * t1206 + c5 * t1202;
-        let t1208 = 2.0 * t1136 + t1207;
-        let t1209 = t1044 - t1203;
-        let t1210 = t1046 + c6 * t1200;
-        let t1211 = h[13] * t1209 + t1210;
-        let t1212 = t1043 + t1211;
-        let t1213 = c5 * t1206 - s5 * t1202;
-        let t1214 = s4 * t1212 + c4 * t1213;
-        let t1215 = c4 * t1212 - s4 * t1213;
-        let t1216 = c3 * t1214 - s3 * t1215;
-        let t1217 = c3 * t1215 + s3 * t1214;
-        let t1218 = -s2 * t1216 + c2 * t1217;
-        let t1219 = c5 * t1166;
-        let t1220 = 0.5 * h[2] * t1199 + t1077;
-        let t1221 = h[12] * t1204
-            - h[3] * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
-        let t1222 = t641 + 2.0 * h[13] * t1219 + h[15] * t1199 + t1083 + p.l12 * t1201
-            + c6 * t1221 + s6 * t1220;
-        let t1223 = t1059 - p.l11 * t1213 + t1222;
-        let t1224 = 2.0 * h[13] * t1101 + h[16] * t1203 + t1100 + p.l13 * t1205
-            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
-        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
-        let t1226 = h[11] * t1199 + 0.5 * h[2] * (t1114 + t586 + c6 * t1203) + t1119;
-        let t1227 = t1226 + h[3] * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
-        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
-        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
-            - s5 * t1224;
-        let t1230 = h[1] * t1208 + c4 * t1223 - s4 * t1229;
-        let t1231 = s4 * t1223 + c4 * t1229;
-        let t1232 = c3 * t1230 + s3 * t1231;
-        let t1233 = -h[0] * t1208 - s3 * t1230 + c3 * t1231;
-        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
-        let t1235 = -h[1] * t1215 + t1234;
-        let t1236 = t1235 + h[0] * t1216;
-        let t1237 = s1 * (t1236 - p.l5 * t1218)
-            + c1
-                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
-                    - s2 * t1233);
-        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
-        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
-        let t1240 = -t1235;
-        let t1241 = h[3] * c6 * t77;
-        let t1242 = h[3] * (t46 + s6 * t77 + c6 * t51);
-        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
-        let t1244 = -qd[6] * s6 + s6 * t54;
-        let t1245 = h[3] * (s6 * t55 - t1244);
-        let t1246 = -2.0 * h[13] * t42 + t1245;
-        let t1247 = s5 * t1246 + c5 * t1243;
-        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
-        let t1249 = 2.0 * h[13] * t54 + t1248;
-        let t1250 = c5 * t1246 - s5 * t1243;
-        let t1251 = s4 * t1249 + c4 * t1250;
-        let t1252 = c4 * t1249 - s4 * t1250;
-        let t1253 = c3 * t1251 - s3 * t1252;
-        let t1254 = c3 * t1252 + s3 * t1251;
-        let t1255 = -s2 * t1253 + c2 * t1254;
-        let t1256 = s6 * h[2];
-        let t1257 = c6 * h[12];
-        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
-        let t1259 = 2.0 * p.l12 * h[3] * t42 + h[12] * t1244
-            - (0.5 * t1256 * t51 + s6 * t260);
-        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
-        let t1261 = t1260 - p.l11 * t1250;
-        let t1262 = -h[16] * t54 + 2.0 * t259 - h[14] * t54 + p.l13 * t1245 + c6 * t1258
-            - s6 * t1259;
-        let t1263 = -p.l12 * t1248 + t1262;
-        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) + s6 * t222;
-        let t1265 = 2.0 * h[3] * c6 * p.l12 * t54 + t1264;
-        let t1266 = h[14] * t46 - t215 + t1265 - p.l13 * t1243;
-        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
-        let t1268 = h[1] * t1247 + c4 * t1261 - s4 * t1267;
-        let t1269 = s4 * t1261 + c4 * t1267;
-        let t1270 = c3 * t1268 + s3 * t1269;
-        let t1271 = -h[0] * t1247 - s3 * t1268 + c3 * t1269;
-        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
-        let t1273 = -h[1] * t1252 + t1272;
-        let t1274 = t1273 + h[0] * t1253;
-        let t1275 = s1 * (t1274 - p.l5 * t1255)
-            + c1
-                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
-                    - s2 * t1271);
-        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
-        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
-        let t1278 = -t1273;
-        let t1279 = h[3] * t55;
-        let t1280 = s6 * t1279;
-        let t1281 = c6 * t1279;
-        let t1282 = h[3] * t51;
-        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
-        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
-        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
-        let t1286 = c3 * t1285 - s3 * t1284;
-        let t1287 = s3 * t1285 + c3 * t1284;
-        let t1288 = -s2 * t1286 + c2 * t1287;
-        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
-        let t1290 = p.l13 * t1281;
-        let t1291 = h[11] * t77 - t222;
-        let t1292 = t221 - h[12] * t51 - h[11] * t51;
-        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
-        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
-        let t1295 = -h[1] * t1284 + t1294;
-        let t1296 = h[0] * t1286 + t1295;
-        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
-        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
-        let t1299 = -p.l11 * t1283 + t1298;
-        let t1300 = s4 * t1299 + c4 * t1297;
-        let t1301 = h[1] * t1289 + c4 * t1299 - s4 * t1297;
-        let t1302 = -h[0] * t1289 + c3 * t1300 - s3 * t1301;
-        let t1303 = s3 * t1300 + c3 * t1301;
-        let t1304 = s1 * (t1296 - p.l5 * t1288)
-            + c1
-                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
-                    - s2 * t1302);
-        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
-        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
-        let t1307 = -t1295;
+        let t262 = t15 * t201 + h[22] * t65 + t8 * t200 - h[19] * t23 + h[21] * t208
+            + t261 - p.l5 * t132;
+        let t263 = qd[1] * h[26];
+        let t264 = t3 * t198;
+        let t265 = c2 * t124;
+        let t266 = s2 * t130;
+        let t267 = h[22] * t9 - h[19] * t8;
+        let t268 = h[17] * t19 - h[14] * t18;
+        let t269 = t30 * t268;
+        let t270 = h[11] * t39 + h[12] * t32;
+        let t271 = c5 * t247;
+        let t272 = -s5 * t258;
+        let t273 = t39 * t218 - t32 * t270 + h[13] * t38 - h[10] * t238 + p.l11 * t112
+            + t272 - p.l10 * t91 + t271;
+        let t274 = c4 * t273;
+        let t275 = t45 * t270;
+        let t276 = s6 * t252;
+        let t277 = c6 * t256;
+        let t278 = -t46 * t249 + t54 * t224 + h[7] * t60 + h[8] * t84 + t276
+            + h[6] * t240 + p.l12 * t88 + t277 - p.l11 * t102;
+        let t279 = h[12] * t67 - t39 * t217 + t275 + t278;
+        let t280 = s4 * t279;
+        let t281 = -h[14] * t66 - t269 + h[18] * t36 + t280 + t274;
+        let t282 = c3 * t281;
+        let t283 = -s4 * t273;
+        let t284 = c4 * t279;
+        let t285 = t18 * t268 - t19 * t211 + h[16] * t237 + h[1] * t92 + t284 + t283;
+        let t286 = -s3 * t285;
+        let t287 = -t9 * t201 - t8 * t267 + h[23] * t13 - h[21] * t236 - h[0] * t93
+            + t282 + t286;
+        let t288 = -s2 * t287;
+        let t289 = t15 * t267;
+        let t290 = s3 * t281;
+        let t291 = c3 * t285;
+        let t292 = -h[19] * t65 - t9 * t200 + t289 + t290 + t291;
+        let t293 = c2 * t292;
+        let t294 = s1
+            * (qd[1] * t263 - h[24] * t202 + h[27] * t11 + t264 + p.l5 * t94 + t288
+                + t293 - p.l4 * (t266 + t265));
+        let t295 = h[26] * t0;
+        let t296 = h[19] * t0;
+        let t297 = -h[22] * t0;
+        let t298 = t297 - h[19] * t133;
+        let t299 = t206 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
+        let t300 = -(-t9 * t296 - t0 * t201) + h[23] * t135 - (t8 * t298 + t133 * t267)
+            - h[21] * t299;
+        let t301 = -h[17] * t0;
+        let t302 = t301 - h[14] * t138;
+        let t303 = h[12] * t0;
+        let t304 = -h[11] * t0;
+        let t305 = t304 + h[12] * t143;
+        let t306 = t299 + h[0] * t136;
+        let t307 = t306 + h[1] * t141;
+        let t308 = h[7] * t143 + h[8] * t155;
+        let t309 = h[9] * t150;
+        let t310 = h[5] * t162;
+        let t311 = h[2] * t155;
+        let t312 = t51 * t310 + t153 * t231 + h[4] * t164
+            - 0.5 * (t162 * t230 + t311 * t77)
+            + 0.5 * h[2] * (qd[6] * t162 + s6 * t157 + c6 * t156);
+        let t313 = p.l4 * (t63 - t134);
+        let t314 = -9.81 * s1 - t235;
+        let t315 = t314 + p.l4 * t173 + p.l5 * (t10 + t187);
+        let t316 = c2 * t313 - s2 * t315;
+        let t317 = h[0] * t174 + t316;
+        let t318 = -h[0] * t193 + s2 * t313 + c2 * t315;
+        let t319 = -h[1] * t175 + s3 * t318 + c3 * t317;
+        let t320 = c3 * t318 - s3 * t317;
+        let t321 = h[1] * t188 + t320;
+        let t322 = c4 * t319 - s4 * t321;
+        let t323 = p.l10 * t176 + p.l11 * (t39 * t149 - t0 * t45 - t157) + t322;
+        let t324 = -p.l11 * (t179 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
+        let t325 = c5 * t324 - s5 * t323;
+        let t326 = s6 * (p.l12 * t161 + p.l13 * (t42 * t150 + t143 * t46 - t164) + t325);
+        let t327 = -p.l10 * t180 + s4 * t319 + p.l11 * (t146 + t145) + c4 * t321;
+        let t328 = -p.l13 * (t151 + 2.0 * t155 * t54) + p.l12 * t182 + t327;
+        let t329 = t312 + h[3] * (c6 * t328 - t326);
+        let t330 = t46 * t308 + h[8] * t157 + t150 * t225 - (t42 * t309 + t143 * t224)
+            - p.l13 * t166 + t329;
+        let t331 = h[8] * t143;
+        let t332 = h[4] * t155 + 0.5 * h[2] * t153;
+        let t333 = t77 * t332 + 0.5 * h[2] * t164 + t162 * t250
+            - (t55 * t310 + t155 * t231);
+        let t334 = 0.5 * (t311 * t55 + t155 * t230) - (t51 * t332 + t153 * t250)
+            + h[5] * t158
+            - h[3] * (-p.l12 * t152 + p.l13 * (t181 + t156) + s5 * t324 + c5 * t323);
+        let t335 = t331 * t42 + t143 * t249 - (t54 * t308 + t155 * t225) + h[9] * t156
+            - h[6] * t327 + c6 * t333 + p.l13 * t159 - p.l12 * t183 - s6 * t334;
+        let t336 = -t303 * t39 - t0 * t218 - (t32 * t305 + t143 * t270) + h[13] * t145
+            - h[10] * t307 + p.l11 * t184 - p.l10 * t168 - s5 * t335 + c5 * t330;
+        let t337 = h[13] * t149;
+        let t338 = t54 * t309 + t155 * t224 - (t150 * t249 + t331 * t46) + h[7] * t157
+            + h[8] * t164 + h[6] * t325 + s6 * t333 + p.l12 * t166 + c6 * t334;
+        let t339 = h[12] * t11 + t45 * t305 + t149 * t270 - (t39 * t337 - t0 * t217)
+            - p.l11 * t177 + t338;
+        let t340 = -h[14] * t11 + h[18] * t144 - (t30 * t302 + t142 * t268) + s4 * t339
+            + c4 * t336;
+        let t341 = h[14] * t0;
+        let t342 = t341 + h[18] * t138;
+        let t343 = t18 * t302 + t138 * t268 - (t19 * t342 - t0 * t211) + h[16] * t306
+            + h[1] * t169 + c4 * t339 - s4 * t336;
+        let t344 = t300 - h[0] * t170 + c3 * t340 - s3 * t343;
+        let t345 = h[23] * t137;
+        let t346 = -h[19] * t11 + t15 * t298 - t137 * t267 - (-t9 * t345 - t0 * t200)
+            + s3 * t340 + c3 * t343;
+        let t347 = -t3 * t295 + h[27] * t134 + t199 + p.l5 * t171
+            - p.l4 * (s2 * t194 + c2 * t192) - s2 * t344 + c2 * t346;
+        let t348 = h[27] * t3;
+        let t349 = h[11] * t11 + t32 * t337 + t143 * t217 - (t218 * t149 - t303 * t45)
+            + h[12] * t157 + h[10] * t322;
+        let t350 = t349 + p.l10 * t177 + c5 * t335 + s5 * t330;
+        let t351 = h[17] * t11 + t30 * t342 + t142 * t211 - h[14] * t144 - h[16] * t320
+            - h[1] * t189 + t350;
+        let t352 = h[22] * t11 - t8 * t345 - t137 * t201 - t296 * t15 + t133 * t200
+            - h[19] * t139 + h[21] * t316 + t351 + h[0] * t191;
+        let t353 = s1 * (-qd[1] * t348 - (-t0 * t295 - t264) + t352 - p.l5 * t195);
+        let t354 = t353 + c1 * t347 + c1 * (qdd[1] * h[26] + qd[1] * t197 - t199 + t262)
+            - t294;
+        let t355 = -(-p.l2 * t196 + t354);
+        let t356 = -t3 * t263 + t0 * t197 - t3 * t348 + h[26] * t11 + h[24] * t314
+            + p.l4 * t195 + c2 * t344 + s2 * t346;
+        let t357 = -t351;
+        let t358 = p.l2 * c1;
+        let t359 = p.l2 * s1;
+        let t360 = -t20 - t21 - t22;
+        let t361 = t9 * t15 - t360;
+        let t362 = -t6 + t7;
+        let t363 = t28 + c3 * t362;
+        let t364 = qd[2] * t362 + t12;
+        let t365 = -qd[3] * t363 - s3 * t360 + c3 * t364;
+        let t366 = t19 * t363 + t365;
+        let t367 = t16 - s3 * t362;
+        let t368 = s4 * t363 + c4 * t367;
+        let t369 = qd[3] * t367 + c3 * t360 + s3 * t364;
+        let t370 = -qd[4] * t368 + c4 * t369 - s4 * t365;
+        let t371 = t39 * t368;
+        let t372 = t371 - t370;
+        let t373 = c4 * t363 - s4 * t367;
+        let t374 = s5 * t373;
+        let t375 = -2.0 * t374 * t46;
+        let t376 = 2.0 * t368 * t42 + t375;
+        let t377 = s6 * t368 - c6 * t374;
+        let t378 = c5 * t373;
+        let t379 = -qd[5] * t378 - s5 * t370;
+        let t380 = qd[4] * t373 + s4 * t369 + c4 * t365;
+        let t381 = -qd[6] * t377 + c6 * t380 - s6 * t379;
+        let t382 = h[3] * (t55 * t377 + t378 * t51 - t381);
+        let t383 = -h[6] * t376 + t382;
+        let t384 = t378 * t46 - t374 * t54 + t380;
+        let t385 = c6 * t368 + s6 * t374;
+        let t386 = h[3] * (2.0 * t378 * t55 + 2.0 * t385 * t77);
+        let t387 = -qd[5] * t374 + c5 * t370;
+        let t388 = h[3] * (t377 * t77 + t385 * t51 + t387);
+        let t389 = -c6 * t386 - s6 * t388;
+        let t390 = h[6] * t384 + t389;
+        let t391 = s5 * t383 + c5 * t390;
+        let t392 = h[10] * t372 + t391;
+        let t393 = h[16] * t366 + t392;
+        let t394 = h[21] * t361 + t393;
+        let t395 = t126 + t8 * t362;
+        let t396 = t30 * t367;
+        let t397 = t32 * t373 + t45 * t368;
+        let t398 = c5 * t383 - s5 * t390;
+        let t399 = h[10] * t397 + t398;
+        let t400 = t45 * t373;
+        let t401 = t42 * t378 + t368 * t54;
+        let t402 = t401 - t379;
+        let t403 = -s6 * t386 + c6 * t388;
+        let t404 = h[6] * t402 + t403;
+        let t405 = -2.0 * h[10] * t400 + t404;
+        let t406 = -2.0 * h[16] * t396 + s4 * t405 + c4 * t399;
+        let t407 = t30 * t363 + t18 * t367;
+        let t408 = c4 * t405 - s4 * t399;
+        let t409 = h[16] * t407 + t408;
+        let t410 = c3 * t406 - s3 * t409;
+        let t411 = h[21] * t395 + t410;
+        let t412 = t15 * t362;
+        let t413 = -2.0 * h[21] * t412 + s3 * t406 + c3 * t409;
+        let t414 = c2 * t413 - t266 - (s2 * t411 + t265);
+        let t415 = -t213 - t214;
+        let t416 = h[23] * t362;
+        let t417 = h[0] * t395 + t415;
+        let t418 = -2.0 * h[0] * t412 + t208;
+        let t419 = -s3 * t417 + c3 * t418;
+        let t420 = h[18] * t363;
+        let t421 = -2.0 * h[1] * t396 + c3 * t417 + s3 * t418;
+        let t422 = h[1] * t407 + t419;
+        let t423 = c4 * t421 - s4 * t422;
+        let t424 = h[7] * t368 + h[8] * t378;
+        let t425 = h[9] * t374;
+        let t426 = h[5] * t385;
+        let t427 = h[2] * t378;
+        let t428 = t51 * t426 + t377 * t231 - 0.5 * (t385 * t230 + t427 * t77)
+            + h[4] * t387 + 0.5 * h[2] * (qd[6] * t385 + s6 * t380 + c6 * t379);
+        let t429 = p.l10 * t397 + p.l11 * (t39 * t373 - t380) + t423;
+        let t430 = h[0] * t361;
+        let t431 = t430 + h[1] * t366;
+        let t432 = -p.l11 * (2.0 * t400 + 2.0 * t32 * t368) + t431 + p.l10 * t372;
+        let t433 = c5 * t432 - s5 * t429;
+        let t434 = p.l12 * t384 + p.l13 * (-t42 * t374 + t368 * t46 - t387) + t433;
+        let t435 = -2.0 * p.l10 * t400 + s4 * t421 + c4 * t422 + p.l11 * (t371 + t370);
+        let t436 = -p.l13 * (t375 + 2.0 * t378 * t54) + p.l12 * t402 + t435;
+        let t437 = t428 + h[3] * (c6 * t436 - s6 * t434);
+        let t438 = t46 * t424 - t374 * t225 - (-t42 * t425 + t368 * t224) + h[8] * t380
+            - p.l13 * t389 + t437;
+        let t439 = h[8] * t368;
+        let t440 = h[4] * t378 + 0.5 * h[2] * t377;
+        let t441 = t77 * t440 + t385 * t250 - (t55 * t426 + t378 * t231)
+            + 0.5 * h[2] * t387;
+        let t442 = 0.5 * (t427 * t55 + t378 * t230) - (t51 * t440 + t377 * t250)
+            + h[5] * t381
+            - h[3] * (-p.l12 * t376 + p.l13 * (t401 + t379) + s5 * t432 + c5 * t429);
+        let t443 = t42 * t439 + t368 * t249 - (t54 * t424 + t378 * t225) + h[9] * t379
+            - h[6] * t435 + c6 * t441 + p.l13 * t382 - p.l12 * t403 - s6 * t442;
+        let t444 = h[13] * t373;
+        let t445 = -t218 * t373 + t368 * t217 + t32 * t444 + h[12] * t380 + h[10] * t423
+            + p.l10 * t398 + c5 * t443 + s5 * t438;
+        let t446 = t30 * t420 + t367 * t211 - h[14] * t369 - h[16] * t419 - h[1] * t408
+            + t445;
+        let t447 = t201 * t362 + t15 * t200 + t8 * t416 - h[19] * t364 + h[21] * t415
+            + t446 + h[0] * t410;
+        let t448 = h[19] * t15;
+        let t449 = h[14] * t363;
+        let t450 = h[12] * t368;
+        let t451 = -(t32 * t450 + t368 * t270) + h[13] * t370 - h[10] * t431
+            + p.l11 * t404 - p.l10 * t391 - s5 * t443 + c5 * t438;
+        let t452 = -t54 * t425 + t378 * t224 - (-t374 * t249 + t439 * t46) + h[7] * t380
+            + h[8] * t387 + h[6] * t433;
+        let t453 = s6 * t441 + p.l12 * t389 + t452 + c6 * t442;
+        let t454 = t45 * t450 - t39 * t444 + t373 * t270 - p.l11 * t398 + t453;
+        let t455 = -(-t30 * t449 + t367 * t268) + h[18] * t369 + s4 * t454 + c4 * t451;
+        let t456 = -t18 * t449 - t19 * t420 + t363 * t268 + h[16] * t430 + h[1] * t392
+            + c4 * t454 - s4 * t451;
+        let t457 = h[23] * t360 - (-t8 * t448 + t289) - h[0] * t393 + c3 * t455
+            - s3 * t456;
+        let t458 = -t15 * t448 - t9 * t416 + t362 * t267 + s3 * t455 + c3 * t456;
+        let t459 = p.l5 * t394 + c2 * t458 - s2 * t292
+            - p.l4 * (s2 * t413 + c2 * t411 + t131 + t125) - (s2 * t457 + c2 * t287);
+        let t460 = t358 * t394 - t359 * t414 - s1 * (t447 - p.l5 * t414) - c1 * t459;
+        let t461 = c2 * t457 + s2 * t458 + t288 + t293 + p.l4 * t414;
+        let t462 = -t446;
+        let t463 = c1 * s2;
+        let t464 = c1 * c2;
+        let t465 = t358 - c1 * p.l5;
+        let t466 = c1 * p.l4;
+        let t467 = -t359 + s1 * p.l5;
+        let t468 = c2 * t466 - s2 * t467;
+        let t469 = s2 * t466 + c2 * t467;
+        let t470 = -t17 - t16;
+        let t471 = t30 * t470;
+        let t472 = t31 - s4 * t470;
+        let t473 = t44 + c4 * t470;
+        let t474 = t32 * t472 + t45 * t473;
+        let t475 = s5 * t472;
+        let t476 = -2.0 * t475 * t46;
+        let t477 = 2.0 * t473 * t42 + t476;
+        let t478 = s6 * t473 - c6 * t475;
+        let t479 = c5 * t472;
+        let t480 = qd[3] * t470 + t24;
+        let t481 = -t35 - t33 - t34;
+        let t482 = -qd[4] * t473 + c4 * t480 - s4 * t481;
+        let t483 = -qd[5] * t479 - s5 * t482;
+        let t484 = qd[4] * t472 + s4 * t480 + c4 * t481;
+        let t485 = -qd[6] * t478 + c6 * t484 - s6 * t483;
+        let t486 = h[3] * (t55 * t478 + t479 * t51 - t485);
+        let t487 = -h[6] * t477 + t486;
+        let t488 = t479 * t46 - t475 * t54 + t484;
+        let t489 = c6 * t473 + s6 * t475;
+        let t490 = h[3] * (2.0 * t479 * t55 + 2.0 * t489 * t77);
+        let t491 = -qd[5] * t475 + c5 * t482;
+        let t492 = h[3] * (t478 * t77 + t489 * t51 + t491);
+        let t493 = -c6 * t490 - s6 * t492;
+        let t494 = h[6] * t488 + t493;
+        let t495 = c5 * t487 - s5 * t494;
+        let t496 = h[10] * t474 + t495;
+        let t497 = t45 * t472;
+        let t498 = t42 * t479 + t473 * t54;
+        let t499 = t498 - t483;
+        let t500 = -s6 * t490 + c6 * t492;
+        let t501 = h[6] * t499 + t500;
+        let t502 = -2.0 * h[10] * t497 + t501;
+        let t503 = -2.0 * h[16] * t471 + s4 * t502 + c4 * t496;
+        let t504 = t96 + t18 * t470;
+        let t505 = c4 * t502 - s4 * t496;
+        let t506 = h[16] * t504 + t505;
+        let t507 = c3 * t503 - t128 - (s3 * t506 + t129);
+        let t508 = t19 * t30 + t481;
+        let t509 = t39 * t473;
+        let t510 = t509 - t482;
+        let t511 = s5 * t487 + c5 * t494;
+        let t512 = h[10] * t510 + t511;
+        let t513 = h[16] * t508 + t512;
+        let t514 = s3 * t503 + c3 * t506 + t116 + t122;
+        let t515 = h[14] * t30;
+        let t516 = h[12] * t473;
+        let t517 = h[1] * t508;
+        let t518 = h[7] * t473 + h[8] * t479;
+        let t519 = h[9] * t475;
+        let t520 = h[5] * t489;
+        let t521 = h[2] * t479;
+        let t522 = t51 * t520 + t478 * t231 - 0.5 * (t489 * t230 + t521 * t77)
+            + h[4] * t491 + 0.5 * h[2] * (qd[6] * t489 + s6 * t484 + c6 * t483);
+        let t523 = -2.0 * h[1] * t471 + t216;
+        let t524 = -t219 - t220;
+        let t525 = h[1] * t504 + t524;
+        let t526 = c4 * t523 - s4 * t525;
+        let t527 = p.l10 * t474 + p.l11 * (t39 * t472 - t484) + t526;
+        let t528 = t517 - p.l11 * (2.0 * t497 + 2.0 * t32 * t473) + p.l10 * t510;
+        let t529 = c5 * t528 - s5 * t527;
+        let t530 = p.l12 * t488 + p.l13 * (-t42 * t475 + t473 * t46 - t491) + t529;
+        let t531 = -2.0 * p.l10 * t497 + s4 * t523 + c4 * t525 + p.l11 * (t509 + t482);
+        let t532 = -p.l13 * (t476 + 2.0 * t479 * t54) + p.l12 * t499 + t531;
+        let t533 = t522 + h[3] * (c6 * t532 - s6 * t530);
+        let t534 = t46 * t518 - t475 * t225 - (-t42 * t519 + t473 * t224) + h[8] * t484
+            - p.l13 * t493 + t533;
+        let t535 = h[8] * t473;
+        let t536 = h[4] * t479 + 0.5 * h[2] * t478;
+        let t537 = t77 * t536 + t489 * t250 - (t55 * t520 + t479 * t231)
+            + 0.5 * h[2] * t491;
+        let t538 = 0.5 * (t521 * t55 + t479 * t230) - (t51 * t536 + t478 * t250)
+            + h[5] * t485
+            - h[3] * (-p.l12 * t477 + p.l13 * (t498 + t483) + s5 * t528 + c5 * t527);
+        let t539 = t42 * t535 + t473 * t249 - (t54 * t518 + t479 * t225) + h[9] * t483
+            - h[6] * t531 + c6 * t537 + p.l13 * t486 - p.l12 * t500 - s6 * t538;
+        let t540 = -(t32 * t516 + t473 * t270) - h[10] * t517 + h[13] * t482
+            + p.l11 * t501 - p.l10 * t511 - s5 * t539 + c5 * t534;
+        let t541 = h[13] * t472;
+        let t542 = -t54 * t519 + t479 * t224 - (-t475 * t249 + t535 * t46) + h[7] * t484
+            + h[8] * t491 + h[6] * t529;
+        let t543 = s6 * t537 + p.l12 * t493 + t542 + c6 * t538;
+        let t544 = t45 * t516 - t39 * t541 + t472 * t270 - p.l11 * t495 + t543;
+        let t545 = -(-t30 * t515 + t470 * t268) + h[18] * t480 + s4 * t544 + c4 * t540;
+        let t546 = h[18] * t30;
+        let t547 = -t18 * t515 - t19 * t546 + t269 + h[1] * t512 + c4 * t544 - s4 * t540;
+        let t548 = -h[0] * t513 + c3 * t545 - t290 - (s3 * t547 + t291);
+        let t549 = -t218 * t472 + t473 * t217 + t32 * t541 + h[12] * t484 + h[10] * t526
+            + p.l10 * t495 + c5 * t539 + s5 * t534;
+        let t550 = t30 * t546 + t470 * t211 - h[14] * t480 - h[16] * t524 - h[1] * t505
+            + t549;
+        let t551 = t550 + h[0] * t507;
+        let t552 = s3 * t545 + c3 * t547 + t282 + t286;
+        let t553 = t465 * t513 + t469 * t514 + t468 * t507 - t464 * t552 + t463 * t548
+            - s1 * t551;
+        let t554 = p.l4 * s2;
+        let t555 = p.l4 * c2;
+        let t556 = t555 * t514 - t554 * t507 + c2 * t548 + s2 * t552;
+        let t557 = -t550;
+        let t558 = -s3 * t463 - c3 * t464;
+        let t559 = c3 * t463 - s3 * t464;
+        let t560 = t465 - h[0] * t463;
+        let t561 = -s1 * h[0] + t468;
+        let t562 = s3 * t469 + c3 * t561;
+        let t563 = c3 * t469 - s3 * t561;
+        let t564 = -t27;
+        let t565 = t564 - t31;
+        let t566 = t105 + t32 * t565;
+        let t567 = s5 * t565;
+        let t568 = -2.0 * t567 * t46;
+        let t569 = 2.0 * t45 * t42 + t568;
+        let t570 = s6 * t45;
+        let t571 = t570 - c6 * t567;
+        let t572 = c5 * t565;
+        let t573 = -t58 - t56 - t57;
+        let t574 = -qd[5] * t572 - s5 * t573;
+        let t575 = qd[4] * t565 + t37;
+        let t576 = -qd[6] * t571 + c6 * t575 - s6 * t574;
+        let t577 = h[3] * (t55 * t571 + t572 * t51 - t576);
+        let t578 = -h[6] * t569 + t577;
+        let t579 = t572 * t46 - t567 * t54 + t575;
+        let t580 = c6 * t45;
+        let t581 = t580 + s6 * t567;
+        let t582 = h[3] * (2.0 * t572 * t55 + 2.0 * t581 * t77);
+        let t583 = -qd[5] * t567 + c5 * t573;
+        let t584 = h[3] * (t571 * t77 + t581 * t51 + t583);
+        let t585 = -c6 * t582 - s6 * t584;
+        let t586 = h[6] * t579 + t585;
+        let t587 = c5 * t578 - s5 * t586;
+        let t588 = h[10] * t566 + t587;
+        let t589 = t45 * t565;
+        let t590 = t42 * t572 + t45 * t54;
+        let t591 = t590 - t574;
+        let t592 = -s6 * t582 + c6 * t584;
+        let t593 = h[6] * t591 + t592;
+        let t594 = -2.0 * h[10] * t589 + t593;
+        let t595 = s4 * t594 + t119 + c4 * t588 + t118;
+        let t596 = t233 - t573;
+        let t597 = s5 * t578 + c5 * t586;
+        let t598 = h[10] * t596 + t597;
+        let t599 = c4 * t594 - t114 - (s4 * t588 + t104);
+        let t600 = h[12] * t45;
+        let t601 = h[7] * t45;
+        let t602 = t601 + h[8] * t572;
+        let t603 = h[9] * t567;
+        let t604 = h[5] * t581;
+        let t605 = h[2] * t572;
+        let t606 = t51 * t604 + t571 * t231 - 0.5 * (t581 * t230 + t605 * t77)
+            + h[4] * t583 + 0.5 * h[2] * (qd[6] * t581 + s6 * t575 + c6 * t574);
+        let t607 = -t242 - t243;
+        let t608 = p.l10 * t566 + p.l11 * (t39 * t565 - t575) + t607;
+        let t609 = -p.l11 * (2.0 * t589 + 2.0 * t98) + p.l10 * t596;
+        let t610 = c5 * t609 - s5 * t608;
+        let t611 = p.l12 * t579 + p.l13 * (-t42 * t567 + t45 * t46 - t583) + t610;
+        let t612 = -2.0 * p.l10 * t589 + t223 + p.l11 * (t233 + t573);
+        let t613 = -p.l13 * (t568 + 2.0 * t572 * t54) + p.l12 * t591 + t612;
+        let t614 = t606 + h[3] * (c6 * t613 - s6 * t611);
+        let t615 = t46 * t602 - t567 * t225 - (-t42 * t603 + t45 * t224) + h[8] * t575
+            - p.l13 * t585 + t614;
+        let t616 = h[8] * t45;
+        let t617 = h[4] * t572 + 0.5 * h[2] * t571;
+        let t618 = t77 * t617 + t581 * t250 - (t55 * t604 + t572 * t231)
+            + 0.5 * h[2] * t583;
+        let t619 = 0.5 * (t605 * t55 + t572 * t230) - (t51 * t617 + t571 * t250)
+            + h[5] * t576
+            - h[3] * (-p.l12 * t569 + p.l13 * (t590 + t574) + s5 * t609 + c5 * t608);
+        let t620 = t42 * t616 + t45 * t249 - (t54 * t602 + t572 * t225) + h[9] * t574
+            - h[6] * t612 + c6 * t618 + p.l13 * t577 - p.l12 * t592 - s6 * t619;
+        let t621 = -(t32 * t600 + t275) + h[13] * t573 + p.l11 * t593 - p.l10 * t597
+            - s5 * t620 + c5 * t615;
+        let t622 = h[13] * t565;
+        let t623 = -t54 * t603 + t572 * t224 - (-t567 * t249 + t616 * t46) + h[7] * t575
+            + h[8] * t583 + h[6] * t610;
+        let t624 = s6 * t618 + p.l12 * t585 + t623 + c6 * t619;
+        let t625 = t45 * t600 - t39 * t622 + t565 * t270 - p.l11 * t587 + t624;
+        let t626 = s4 * t625 + c4 * t621 + t284 + t283;
+        let t627 = -t218 * t565 + t45 * t217 + t32 * t622 + h[12] * t575 + h[10] * t607
+            + p.l10 * t587 + c5 * t620 + s5 * t615;
+        let t628 = t627 - h[1] * t599;
+        let t629 = h[1] * t598 + c4 * t625 - t280 - (s4 * t621 + t274);
+        let t630 = t560 * t598 + t562 * t595 + t563 * t599 - s1 * t628 + t558 * t629
+            + t559 * t626;
+        let t631 = -c2 * s3 + s2 * c3;
+        let t632 = c2 * c3 + s2 * s3;
+        let t633 = c2 * h[0];
+        let t634 = -c3 * t554 + s3 * t555;
+        let t635 = s3 * t554 + c3 * t555;
+        let t636 = -t633 * t598 + t634 * t595 + t635 * t599 + t632 * t626 + t631 * t629;
+        let t637 = c3 * h[0];
+        let t638 = s3 * h[0];
+        let t639 = t637 * t595 - t638 * t599 + t628;
+        let t640 = -t628;
+        let t641 = s4 * t559 + c4 * t558;
+        let t642 = c4 * t559 - s4 * t558;
+        let t643 = t560 + h[1] * t558;
+        let t644 = s1 * h[1] + t563;
+        let t645 = c4 * t562 - s4 * t644;
+        let t646 = s4 * t562 + c4 * t644;
+        let t647 = -t53 - t52;
+        let t648 = t46 * t647;
+        let t649 = c6 * t647;
+        let t650 = -t82 - t83 - t81;
+        let t651 = -qd[6] * t649 - s6 * t650;
+        let t652 = h[3] * (t55 * t649 + t46 * t51 - t651);
+        let t653 = -2.0 * h[6] * t648 + t652;
+        let t654 = t47 + t54 * t647;
+        let t655 = s6 * t647;
+        let t656 = h[3] * (2.0 * t46 * t55 - 2.0 * t655 * t77);
+        let t657 = qd[5] * t647 + t68;
+        let t658 = h[3] * (t649 * t77 - t655 * t51 + t657);
+        let t659 = -c6 * t656 - s6 * t658;
+        let t660 = h[6] * t654 + t659;
+        let t661 = c5 * t653 - t74 - (t90 + s5 * t660);
+        let t662 = s5 * t653 + t101 + c5 * t660 + t100;
+        let t663 = t232 - t650;
+        let t664 = -s6 * t656 + c6 * t658;
+        let t665 = h[6] * t663 + t664;
+        let t666 = h[8] * t46;
+        let t667 = h[9] * t647;
+        let t668 = h[2] * t46;
+        let t669 = h[5] * t655;
+        let t670 = -t51 * t669 + t649 * t231 - 0.5 * (-t655 * t230 + t668 * t77)
+            + h[4] * t657 + 0.5 * h[2] * (-qd[6] * t655 + c6 * t650);
+        let t671 = -t255 - t254;
+        let t672 = -s6 * (p.l12 * t654 + p.l13 * (t42 * t647 - t657) + t671);
+        let t673 = c6 * (-p.l13 * (2.0 * t648 + 2.0 * t75) + p.l12 * t663) + t672;
+        let t674 = t670 + h[3] * t673;
+        let t675 = t46 * t666 - t42 * t667 + t647 * t225 - p.l13 * t659 + t674;
+        let t676 = h[4] * t46;
+        let t677 = t676 + 0.5 * h[2] * t649;
+        let t678 = t77 * t677 - t655 * t250 - (-t55 * t669 + t46 * t231)
+            + 0.5 * h[2] * t657;
+        let t679 = 0.5 * (t55 * t668 + t46 * t230) - (t51 * t677 + t649 * t250)
+            + h[5] * t651 - h[3] * (-2.0 * p.l12 * t648 + p.l13 * (t232 + t650) + t240);
+        let t680 = -(t54 * t666 + t226) + h[9] * t650 + c6 * t678 + p.l13 * t652
+            - p.l12 * t664 - s6 * t679;
+        let t681 = p.l11 * t665 - t248 + c5 * t675 - (t259 + s5 * t680) - p.l10 * t662;
+        let t682 = t272 + c5 * t680 + t271 + s5 * t675 + p.l10 * t661;
+        let t683 = -t249 * t647 + t46 * t224 + t54 * t667 + h[8] * t657 + s6 * t678
+            + h[6] * t671 + p.l12 * t659 + c6 * t679;
+        let t684 = t683 - p.l11 * t661;
+        let t685 = t646 * t665 + t645 * t661 + t643 * t662 + t641 * t684 - s1 * t682
+            + t642 * t681;
+        let t686 = s4 * t632 + c4 * t631;
+        let t687 = c4 * t632 - s4 * t631;
+        let t688 = -t633 + h[1] * t631;
+        let t689 = c4 * t634 - s4 * t635;
+        let t690 = s4 * t634 + c4 * t635;
+        let t691 = t690 * t665 + t689 * t661 + t688 * t662 + t686 * t684 + t687 * t681;
+        let t692 = h[49] - t638;
+        let t693 = c4 * t637 - s4 * t692;
+        let t694 = s4 * t637 + c4 * t692;
+        let t695 = t694 * t665 + t693 * t661 + t682;
+        let t696 = s4 * h[1];
+        let t697 = c4 * h[1];
+        let t698 = t697 * t665 - t696 * t661 - t682;
+        let t699 = -s1 * c5 - s5 * t642;
+        let t700 = -s1 * s5 + c5 * t642;
+        let t701 = p.l11 * t642 + t646;
+        let t702 = -s1 * p.l10 - p.l11 * t641 + t645;
+        let t703 = t643 - p.l10 * t642;
+        let t704 = s5 * t703 + c5 * t702;
+        let t705 = c5 * t703 - s5 * t702;
+        let t706 = -t229 - t228 - t227;
+        let t707 = h[3] * (t55 * t77 - t706);
+        let t708 = -t50 - t49;
+        let t709 = h[3] * t77 * t708;
+        let t710 = h[3] * (t78 + t51 * t708);
+        let t711 = -(2.0 * c6 * t709 + t109) - (s6 * t710 + t110);
+        let t712 = c6 * t710 - (2.0 * s6 * t709 + t80) + t87;
+        let t713 = h[5] * t708;
+        let t714 = t77 * t231 + t51 * t713 - 0.5 * t230 * t708
+            + 0.5 * h[2] * (qd[6] * t708 + t70) + h[3] * (-s6 * t245 - c6 * t241);
+        let t715 = -p.l13 * t711 + t714;
+        let t716 = h[2] * t77;
+        let t717 = 0.5 * t77 * t716 - t55 * t713 + t708 * t250;
+        let t718 = -(0.5 * t51 * t716 + t251) + h[5] * t706;
+        let t719 = c6 * t717 - t276 + p.l13 * t707 - p.l12 * t712 - (s6 * t718 + t277);
+        let t720 = s6 * t717 + t253 + c6 * t718 + p.l12 * t711 + t257;
+        let t721 = t701 * t712 + t704 * t707 + t705 * t711 + t641 * t720 + t700 * t715
+            + t699 * t719;
+        let t722 = s5 * t687;
+        let t723 = c5 * t687;
+        let t724 = t690 + p.l11 * t687;
+        let t725 = t689 - p.l11 * t686;
+        let t726 = t688 - p.l10 * t687;
+        let t727 = c5 * t725 + s5 * t726;
+        let t728 = -s5 * t725 + c5 * t726;
+        let t729 = t724 * t712 + t727 * t707 + t728 * t711 + t686 * t720 + t723 * t715
+            - t722 * t719;
+        let t730 = p.l10 + t693;
+        let t731 = c5 * t730;
+        let t732 = s5 * t730;
+        let t733 = s5 * t715;
+        let t734 = c5 * t719;
+        let t735 = t733 + t734;
+        let t736 = t694 * t712 + t731 * t707 - t732 * t711 + t735;
+        let t737 = h[29] - t696;
+        let t738 = c5 * t737;
+        let t739 = s5 * t737;
+        let t740 = t697 * t712 + t738 * t707 - t739 * t711 - t733 - t734;
+        let t741 = p.l10 * c5;
+        let t742 = p.l10 * s5;
+        let t743 = t741 * t707 - t742 * t711 + t735;
+        let t744 = s1 * h[26];
+        let t745 = c1 * h[27];
+        let t746 = h[23] * t463;
+        let t747 = s1 * h[19];
+        let t748 = qd[1] * c1;
+        let t749 = qd[1] * s1;
+        let t750 = qd[2] * t463 + c2 * t749;
+        let t751 = qd[0] * p.l2;
+        let t752 = c1 * t0;
+        let t753 = 2.0 * t751 - 2.0 * p.l4 * t749 - p.l5 * (2.0 * s1 * t3 + 2.0 * t752);
+        let t754 = s1 * t0 + c1 * t3;
+        let t755 = p.l4 * t754;
+        let t756 = -s2 * t755 + c2 * t753;
+        let t757 = s1 * h[14] + h[18] * t559;
+        let t758 = qd[2] * t464 - s2 * t749;
+        let t759 = qd[3] * t558 + c3 * t758 + s3 * t750;
+        let t760 = -t748;
+        let t761 = t760 + t463 * t8 - t464 * t15;
+        let t762 = h[0] * t761 + t756;
+        let t763 = -2.0 * s1 * t9 + 2.0 * t463 * t15;
+        let t764 = c2 * t755 - h[0] * t763 + s2 * t753;
+        let t765 = c3 * t764 - s3 * t762;
+        let t766 = h[13] * t642;
+        let t767 = s1 * h[12];
+        let t768 = -qd[3] * t559 - s3 * t758 + c3 * t750;
+        let t769 = qd[4] * t642 + s4 * t759 + c4 * t768;
+        let t770 = -2.0 * s1 * t19 + 2.0 * t558 * t30;
+        let t771 = -h[1] * t770 + s3 * t764 + c3 * t762;
+        let t772 = t748 + t559 * t30 + t558 * t18;
+        let t773 = h[1] * t772 + t765;
+        let t774 = c4 * t771 - s4 * t773;
+        let t775 = -h[11] * t748 + t766 * t32 + t641 * t217 - (t218 * t642 - t767 * t45)
+            + h[12] * t769 + h[10] * t774;
+        let t776 = h[7] * t641 + h[8] * t700;
+        let t777 = h[9] * t699;
+        let t778 = s6 * t641 + c6 * t699;
+        let t779 = c6 * t641 - s6 * t699;
+        let t780 = h[5] * t779;
+        let t781 = h[2] * t700;
+        let t782 = -qd[4] * t641 + c4 * t759 - s4 * t768;
+        let t783 = -s5 * t748 + qd[5] * t699 + c5 * t782;
+        let t784 = -c5 * t748 - qd[5] * t700 - s5 * t782;
+        let t785 = t780 * t51 + h[4] * t783 + t778 * t231
+            - 0.5 * (t779 * t230 + t781 * t77)
+            + 0.5 * h[2] * (qd[6] * t779 + s6 * t769 + c6 * t784);
+        let t786 = t760 + t642 * t32 + t641 * t45;
+        let t787 = p.l11 * (t39 * t642 - s1 * t45 - t769) + p.l10 * t786 + t774;
+        let t788 = p.l4 * t752;
+        let t789 = -t464 * t9 - t758 - s1 * t8;
+        let t790 = -2.0 * t788 + h[0] * t789;
+        let t791 = t19 * t559 + t768 - s1 * t18;
+        let t792 = t790 + h[1] * t791;
+        let t793 = 2.0 * t642 * t45;
+        let t794 = t39 * t641 - s1 * t32;
+        let t795 = t794 - t782;
+        let t796 = t792 - p.l11 * (t793 + 2.0 * t641 * t32) + p.l10 * t795;
+        let t797 = c5 * t796 - s5 * t787;
+        let t798 = t769 + t700 * t46 + t699 * t54;
+        let t799 = s6 * (p.l12 * t798 + p.l13 * (t699 * t42 + t641 * t46 - t783) + t797);
+        let t800 = -2.0 * s1 * t39 + t793;
+        let t801 = -p.l10 * t800 + p.l11 * (t782 + t794) + s4 * t771 + c4 * t773;
+        let t802 = 2.0 * t699 * t46;
+        let t803 = t700 * t42 + t641 * t54;
+        let t804 = t803 - t784;
+        let t805 = -p.l13 * (2.0 * t700 * t54 + t802) + p.l12 * t804 + t801;
+        let t806 = t785 + h[3] * (c6 * t805 - t799);
+        let t807 = h[3] * (2.0 * t700 * t55 + 2.0 * t779 * t77);
+        let t808 = h[3] * (t783 + t778 * t77 + t779 * t51);
+        let t809 = -c6 * t807 - s6 * t808;
+        let t810 = t46 * t776 + h[8] * t769 + t699 * t225 - (t42 * t777 + t641 * t224)
+            - p.l13 * t809 + t806;
+        let t811 = h[8] * t641;
+        let t812 = h[4] * t700 + 0.5 * h[2] * t778;
+        let t813 = t77 * t812 + 0.5 * h[2] * t783 + t779 * t250
+            - (t55 * t780 + t700 * t231);
+        let t814 = -qd[6] * t778 + c6 * t769 - s6 * t784;
+        let t815 = 2.0 * t641 * t42 + t802;
+        let t816 = 0.5 * (t781 * t55 + t700 * t230) + h[5] * t814
+            - (t51 * t812 + t778 * t250)
+            - h[3] * (-p.l12 * t815 + s5 * t796 + p.l13 * (t784 + t803) + c5 * t787);
+        let t817 = h[3] * (t778 * t55 + t700 * t51 - t814);
+        let t818 = -s6 * t807 + c6 * t808;
+        let t819 = t811 * t42 + t641 * t249 + h[9] * t784 - (t54 * t776 + t700 * t225)
+            - h[6] * t801 + p.l13 * t817 + c6 * t813 - p.l12 * t818 - s6 * t816;
+        let t820 = -h[6] * t815 + t817;
+        let t821 = h[6] * t798 + t809;
+        let t822 = c5 * t820 - s5 * t821;
+        let t823 = t775 + p.l10 * t822 + c5 * t819 + s5 * t810;
+        let t824 = h[10] * t786 + t822;
+        let t825 = h[6] * t804 + t818;
+        let t826 = -h[10] * t800 + t825;
+        let t827 = c4 * t826 - s4 * t824;
+        let t828 = -h[17] * t748 + t30 * t757 - h[14] * t759 + t558 * t211 - h[16] * t765
+            - h[1] * t827 + t823;
+        let t829 = -h[16] * t770 + s4 * t826 + c4 * t824;
+        let t830 = h[16] * t772 + t827;
+        let t831 = c3 * t829 - s3 * t830;
+        let t832 = -h[22] * t748 + t746 * t8 + t463 * t201 - t747 * t15 - h[19] * t750
+            - t464 * t200 + h[21] * t756 + t828 + h[0] * t831;
+        let t833 = h[21] * t761 + t831;
+        let t834 = -h[21] * t763 + s3 * t829 + c3 * t830;
+        let t835 = c2 * t834 - s2 * t833;
+        let t836 = s1 * (qd[1] * t745 - (-t0 * t744 + c1 * t198) + t832 - p.l5 * t835);
+        let t837 = -s1 * h[22] + h[19] * t464;
+        let t838 = h[23] * t758 + 2.0 * h[21] * t788 - (-t747 * t9 - s1 * t201)
+            - (t8 * t837 - t464 * t267);
+        let t839 = -s1 * h[17] - h[14] * t559;
+        let t840 = -s1 * h[11] + h[12] * t641;
+        let t841 = s5 * t820 + c5 * t821;
+        let t842 = -t767 * t39 - s1 * t218 + h[13] * t782 - (t32 * t840 + t641 * t270)
+            - h[10] * t792 + p.l11 * t825 - p.l10 * t841 - s5 * t819 + c5 * t810;
+        let t843 = t777 * t54 + h[7] * t769 + t700 * t224 - (t699 * t249 + t811 * t46)
+            + h[8] * t783 + s6 * t813 + h[6] * t797 + p.l12 * t809 + c6 * t816;
+        let t844 = -h[12] * t748 + t45 * t840 + t642 * t270 - (t39 * t766 - s1 * t217)
+            + t843 - p.l11 * t822;
+        let t845 = h[14] * t748 + h[18] * t759 - (t30 * t839 + t558 * t268) + s4 * t844
+            + c4 * t842;
+        let t846 = h[10] * t795 + t841;
+        let t847 = t18 * t839 + t559 * t268 + h[16] * t790 - (t19 * t757 - s1 * t211)
+            + h[1] * t846 + c4 * t844 - s4 * t842;
+        let t848 = h[16] * t791 + t846;
+        let t849 = t838 - h[0] * t848 + c3 * t845 - s3 * t847;
+        let t850 = h[19] * t748 + t15 * t837 + t463 * t267 - (t9 * t746 - s1 * t200)
+            + s3 * t845 + c3 * t847;
+        let t851 = h[21] * t789 + t848;
+        let t852 = -2.0 * h[24] * t751 - t3 * t744 + h[27] * t749 + s1 * t198
+            + p.l5 * t851 - p.l4 * (s2 * t834 + c2 * t833) - s2 * t849 + c2 * t850;
+        let t853 = -p.l2
+            * (c1 * (-2.0 * h[24] * t752 + t851) - s1 * (h[24] * t754 + t835));
+        let t854 = -(t836 + t853 + c1 * t852);
+        let t855 = t3 * t745 + c1 * t263 - h[26] * t748 + s1 * t197 + p.l4 * t835
+            + c2 * t849 + s2 * t850;
+        let t856 = -t828;
+        let t857 = c2 * h[23];
+        let t858 = qd[2] * c2 + t133;
+        let t859 = p.l4 * t3;
+        let t860 = c2 * t859;
+        let t861 = h[18] * t632;
+        let t862 = -qd[2] * s2 - t137;
+        let t863 = qd[3] * t631 + c3 * t862 + s3 * t858;
+        let t864 = -t0;
+        let t865 = t864 + c2 * t8 + s2 * t15;
+        let t866 = -2.0 * t860 + h[0] * t865;
+        let t867 = c2 * t15;
+        let t868 = -2.0 * s2 * t859 - 2.0 * h[0] * t867;
+        let t869 = c3 * t868 - s3 * t866;
+        let t870 = h[13] * t687;
+        let t871 = -qd[3] * t632 - s3 * t862 + c3 * t858;
+        let t872 = qd[4] * t687 + s4 * t863 + c4 * t871;
+        let t873 = t631 * t30;
+        let t874 = -2.0 * h[1] * t873 + s3 * t868 + c3 * t866;
+        let t875 = t0 + t632 * t30 + t631 * t18;
+        let t876 = h[1] * t875 + t869;
+        let t877 = c4 * t874 - s4 * t876;
+        let t878 = h[7] * t686 + h[8] * t723;
+        let t879 = h[9] * t722;
+        let t880 = s6 * t686 - c6 * t722;
+        let t881 = c6 * t686 + s6 * t722;
+        let t882 = h[5] * t881;
+        let t883 = h[2] * t723;
+        let t884 = -qd[4] * t686 + c4 * t863 - s4 * t871;
+        let t885 = t154 - qd[5] * t722 + c5 * t884;
+        let t886 = t148 - qd[5] * t723 - s5 * t884;
+        let t887 = t882 * t51 + h[4] * t885 + t880 * t231
+            - 0.5 * (t881 * t230 + t883 * t77)
+            + 0.5 * h[2] * (qd[6] * t881 + s6 * t872 + c6 * t886);
+        let t888 = t864 + t687 * t32 + t686 * t45;
+        let t889 = p.l11 * (t39 * t687 - t872) + p.l10 * t888 + t877;
+        let t890 = qd[1] * p.l4;
+        let t891 = s2 * t9 - t862;
+        let t892 = -2.0 * t890 + h[0] * t891;
+        let t893 = t632 * t19 + t871;
+        let t894 = t892 + h[1] * t893;
+        let t895 = t687 * t45;
+        let t896 = t39 * t686;
+        let t897 = t896 - t884;
+        let t898 = t894 - p.l11 * (2.0 * t686 * t32 + 2.0 * t895) + p.l10 * t897;
+        let t899 = c5 * t898 - s5 * t889;
+        let t900 = t872 + t723 * t46 - t722 * t54;
+        let t901 = p.l12 * t900 + p.l13 * (-t722 * t42 + t686 * t46 - t885) + t899;
+        let t902 = -2.0 * p.l10 * t895 + s4 * t874 + p.l11 * (t896 + t884) + c4 * t876;
+        let t903 = -2.0 * t722 * t46;
+        let t904 = t723 * t42 + t686 * t54;
+        let t905 = t904 - t886;
+        let t906 = -p.l13 * (2.0 * t723 * t54 + t903) + p.l12 * t905 + t902;
+        let t907 = t887 + h[3] * (c6 * t906 - s6 * t901);
+        let t908 = h[3] * (2.0 * t723 * t55 + 2.0 * t881 * t77);
+        let t909 = h[3] * (t885 + t880 * t77 + t881 * t51);
+        let t910 = -c6 * t908 - s6 * t909;
+        let t911 = t878 * t46 + h[8] * t872 - t722 * t225 - (-t879 * t42 + t686 * t224)
+            - p.l13 * t910 + t907;
+        let t912 = h[8] * t686;
+        let t913 = h[4] * t723 + 0.5 * h[2] * t880;
+        let t914 = t913 * t77 + 0.5 * h[2] * t885 + t881 * t250
+            - (t882 * t55 + t723 * t231);
+        let t915 = -qd[6] * t880 + c6 * t872 - s6 * t886;
+        let t916 = 2.0 * t686 * t42 + t903;
+        let t917 = 0.5 * (t883 * t55 + t723 * t230) + h[5] * t915
+            - (t913 * t51 + t880 * t250)
+            - h[3] * (-p.l12 * t916 + p.l13 * (t886 + t904) + s5 * t898 + c5 * t889);
+        let t918 = h[3] * (t880 * t55 + t723 * t51 - t915);
+        let t919 = -s6 * t908 + c6 * t909;
+        let t920 = t912 * t42 + t686 * t249 + h[9] * t886 - (t878 * t54 + t723 * t225)
+            - h[6] * t902 + p.l13 * t918 + c6 * t914 - p.l12 * t919 - s6 * t917;
+        let t921 = -h[6] * t916 + t918;
+        let t922 = h[6] * t900 + t910;
+        let t923 = c5 * t921 - s5 * t922;
+        let t924 = t304 - t687 * t218 + t870 * t32 + t686 * t217 + h[12] * t872
+            + h[10] * t877 + c5 * t920 + p.l10 * t923 + s5 * t911;
+        let t925 = h[10] * t888 + t923;
+        let t926 = h[6] * t905 + t919;
+        let t927 = -2.0 * h[10] * t895 + t926;
+        let t928 = c4 * t927 - s4 * t925;
+        let t929 = t301 + t861 * t30 - h[14] * t863 + t631 * t211 - h[16] * t869 + t924
+            - h[1] * t928;
+        let t930 = -2.0 * h[16] * t873 + s4 * t927 + c4 * t925;
+        let t931 = h[16] * t875 + t928;
+        let t932 = c3 * t930 - s3 * t931;
+        let t933 = t297 + t857 * t8 + c2 * t201 - h[19] * t858 - 2.0 * h[21] * t860
+            + s2 * t200 + t929 + h[0] * t932;
+        let t934 = h[21] * t865 + t932;
+        let t935 = -2.0 * h[21] * t867 + s3 * t930 + c3 * t931;
+        let t936 = c2 * t935 - s2 * t934;
+        let t937 = s2 * h[19];
+        let t938 = h[14] * t632;
+        let t939 = h[12] * t686;
+        let t940 = s5 * t921 + c5 * t922;
+        let t941 = h[13] * t884 - h[10] * t894 - (t939 * t32 + t686 * t270)
+            + p.l11 * t926 - s5 * t920 - p.l10 * t940 + c5 * t911;
+        let t942 = -t879 * t54 + h[7] * t872 + t723 * t224 - (-t722 * t249 + t912 * t46)
+            + h[8] * t885 + h[6] * t899;
+        let t943 = s6 * t914 + t942 + p.l12 * t910 + c6 * t917;
+        let t944 = -t303 - t39 * t870 + t939 * t45 + t687 * t270 + t943 - p.l11 * t923;
+        let t945 = t341 + h[18] * t863 - (-t938 * t30 + t631 * t268) + s4 * t944
+            + c4 * t941;
+        let t946 = h[10] * t897 + t940;
+        let t947 = -t19 * t861 - t938 * t18 + h[16] * t892 + t632 * t268 + h[1] * t946
+            + c4 * t944 - s4 * t941;
+        let t948 = h[16] * t893 + t946;
+        let t949 = 2.0 * h[21] * t890 + h[23] * t862 - (-t937 * t8 + s2 * t267)
+            - h[0] * t948 + c3 * t945 - s3 * t947;
+        let t950 = t296 - t857 * t9 - t937 * t15 + c2 * t267 + s3 * t945 + c3 * t947;
+        let t951 = h[21] * t891 + t948;
+        let t952 = 2.0 * t263 + h[25] * t3 + t348 + p.l5 * t951 - s2 * t949 + c2 * t950
+            - p.l4 * (s2 * t935 + c2 * t934);
+        let t953 = -p.l2 * (c1 * (-2.0 * qd[1] * h[24] + t951) - s1 * t936);
+        let t954 = s1 * (t197 - h[25] * t0 + t933 - p.l5 * t936) + t953 + c1 * t952;
+        let t955 = -t954;
+        let t956 = c2 * t949 + s2 * t950 + p.l4 * t936;
+        let t957 = -t929;
+        let t958 = t28 - t29;
+        let t959 = h[0] * t9;
+        let t960 = c3 * t959;
+        let t961 = t43 + s4 * t958;
+        let t962 = h[1] * t19;
+        let t963 = -2.0 * s3 * t959 - 2.0 * t962;
+        let t964 = 2.0 * s4 * t960 + c4 * t963;
+        let t965 = c5 * t225;
+        let t966 = s5 * h[8];
+        let t967 = t966 * t46;
+        let t968 = c5 * h[9];
+        let t969 = t968 * t42;
+        let t970 = -t969 + t967 + t965;
+        let t971 = c5 * c6;
+        let t972 = t971 * t231;
+        let t973 = c5 * s6;
+        let t974 = h[5] * t973;
+        let t975 = t974 * t51;
+        let t976 = t973 * t230;
+        let t977 = s5 * h[2];
+        let t978 = t977 * t77;
+        let t979 = -t975 + t972 - 0.5 * (-t976 + t978);
+        let t980 = qd[5] * c5;
+        let t981 = c4 * t958 + t564;
+        let t982 = t980 + c5 * t981;
+        let t983 = qd[6] * t973;
+        let t984 = -t983;
+        let t985 = qd[5] * s5;
+        let t986 = -t985;
+        let t987 = t986 - s5 * t981;
+        let t988 = h[4] * t982 + 0.5 * h[2] * (t984 + s6 * t961 + c6 * t987) + t979;
+        let t989 = t964 + p.l11 * (t45 - t961);
+        let t990 = h[0] * t8;
+        let t991 = h[1] * t18;
+        let t992 = 2.0 * t990 + 2.0 * t991;
+        let t993 = t32 - t981;
+        let t994 = t992 + p.l10 * t993;
+        let t995 = -s5 * t989 + c5 * t994;
+        let t996 = s5 * t46;
+        let t997 = c5 * t54;
+        let t998 = t996 + t997;
+        let t999 = t961 + t998;
+        let t1000 = c5 * t42;
+        let t1001 = -s6 * (p.l13 * (t1000 - t982) + t995 + p.l12 * t999);
+        let t1002 = p.l10 * t39;
+        let t1003 = -2.0 * t1002;
+        let t1004 = -2.0 * c4 * t960 + t1003 + s4 * t963 + p.l11 * (t32 + t981);
+        let t1005 = s5 * t54;
+        let t1006 = c5 * t46;
+        let t1007 = -p.l13 * (2.0 * t1005 + 2.0 * t1006);
+        let t1008 = s5 * t42;
+        let t1009 = t1008 - t987;
+        let t1010 = t988 + h[3] * (t1001 + c6 * (t1004 + p.l12 * t1009 + t1007));
+        let t1011 = s5 * t55;
+        let t1012 = t973 * t77;
+        let t1013 = h[3] * (2.0 * t1011 - 2.0 * t1012);
+        let t1014 = -c6 * t1013;
+        let t1015 = t971 * t77;
+        let t1016 = t973 * t51;
+        let t1017 = t1015 - t1016;
+        let t1018 = h[3] * (t982 + t1017);
+        let t1019 = t1014 - s6 * t1018;
+        let t1020 = h[8] * t961 + t970 + t1010 - p.l13 * t1019;
+        let t1021 = s5 * t225;
+        let t1022 = t966 * t54;
+        let t1023 = -(t1022 + t1021);
+        let t1024 = s5 * h[4];
+        let t1025 = h[2] * t971;
+        let t1026 = t1024 + 0.5 * t1025;
+        let t1027 = t973 * t250;
+        let t1028 = s5 * t231;
+        let t1029 = t974 * t55;
+        let t1030 = t1026 * t77 - t1027 - (-t1029 + t1028);
+        let t1031 = 0.5 * h[2] * t982 + t1030;
+        let t1032 = s5 * t230;
+        let t1033 = t977 * t55;
+        let t1034 = t971 * t250;
+        let t1035 = 0.5 * (t1033 + t1032) - (t1026 * t51 + t1034);
+        let t1036 = qd[6] * t971;
+        let t1037 = -t1036;
+        let t1038 = t1037 + c6 * t961 - s6 * t987;
+        let t1039 = p.l12 * t1006;
+        let t1040 = -2.0 * t1039;
+        let t1041 = h[5] * t1038
+            - h[3] * (c5 * t989 + s5 * t994 + p.l13 * (t987 + t1008) + t1040) + t1035;
+        let t1042 = t971 * t55;
+        let t1043 = s5 * t51;
+        let t1044 = t1042 + t1043;
+        let t1045 = h[3] * (-t1038 + t1044);
+        let t1046 = -s6 * t1013;
+        let t1047 = t1046 + c6 * t1018;
+        let t1048 = h[9] * t987 - h[6] * t1004 + t1023 + p.l13 * t1045 + c6 * t1031
+            - s6 * t1041 - p.l12 * t1047;
+        let t1049 = h[6] * t1006;
+        let t1050 = -2.0 * t1049;
+        let t1051 = t1050 + t1045;
+        let t1052 = h[6] * t999 + t1019;
+        let t1053 = c5 * t1051 - s5 * t1052;
+        let t1054 = -t600 + h[12] * t961 + h[10] * t964 + s5 * t1020 + p.l10 * t1053
+            + c5 * t1048;
+        let t1055 = h[10] * t39;
+        let t1056 = -2.0 * t1055;
+        let t1057 = h[6] * t1009 + t1047;
+        let t1058 = t1056 + t1057;
+        let t1059 = c4 * t1058 - s4 * t1053;
+        let t1060 = 2.0 * h[16] * t960 - t515 - h[14] * t958 - h[1] * t1059 + t1054;
+        let t1061 = h[16] * t19;
+        let t1062 = -2.0 * t1061 + s4 * t1058 + c4 * t1053;
+        let t1063 = c3 * t1062 - s3 * t1059;
+        let t1064 = t1060 + h[0] * t1063;
+        let t1065 = -2.0 * h[21] * t9 + s3 * t1062 + c3 * t1059;
+        let t1066 = -s2 * t1063 + c2 * t1065;
+        let t1067 = s5 * t1051 + c5 * t1052;
+        let t1068 = h[10] * t993 + t1067;
+        let t1069 = h[16] * t18;
+        let t1070 = 2.0 * t1069 + t1068;
+        let t1071 = 2.0 * h[21] * t8 + t1070;
+        let t1072 = h[17] * t30;
+        let t1073 = h[11] * t32;
+        let t1074 = 2.0 * t218 - t1073;
+        let t1075 = h[13] * t981 + t1074 - h[10] * t992 + p.l11 * t1057 + c5 * t1020
+            - p.l10 * t1067 - s5 * t1048;
+        let t1076 = h[11] * t45;
+        let t1077 = t1076 - t217;
+        let t1078 = s5 * t224;
+        let t1079 = t968 * t54;
+        let t1080 = c5 * t249;
+        let t1081 = t1079 - t1080 + t1078;
+        let t1082 = h[7] * t961 + h[8] * t982 + t1081 + h[6] * t995 + s6 * t1031
+            + c6 * t1041 + p.l12 * t1019;
+        let t1083 = t1077 + t1082 - p.l11 * t1053;
+        let t1084 = -t1072 + h[18] * t958 + s4 * t1083 + c4 * t1075;
+        let t1085 = h[17] * t18;
+        let t1086 = 2.0 * h[16] * t990 + t1085 - (t210 + t211) + h[1] * t1068
+            + c4 * t1083 - s4 * t1075;
+        let t1087 = -2.0 * t201 - h[22] * t8 - h[23] * t8 - h[0] * t1070 + c3 * t1084
+            - s3 * t1086;
+        let t1088 = h[22] * t15 - t200 + s3 * t1084 + c3 * t1086;
+        let t1089 = c1
+            * (p.l5 * t1071 - p.l4 * (c2 * t1063 + s2 * t1065) - s2 * t1087
+                + c2 * t1088);
+        let t1090 = t358 * t1071 - t359 * t1066 - s1 * (t1064 - p.l5 * t1066) - t1089;
+        let t1091 = p.l4 * t1066 + c2 * t1087 + s2 * t1088;
+        let t1092 = -t1060;
+        let t1093 = t44 - t43;
+        let t1094 = s5 * t32;
+        let t1095 = t985 - t1094;
+        let t1096 = t1036 + c6 * t1093 - s6 * t1095;
+        let t1097 = h[3] * (-t1042 - t1096 - t1043);
+        let t1098 = 2.0 * t1049 + t1097;
+        let t1099 = t1093 - t996 - t997;
+        let t1100 = h[3] * (-2.0 * t1011 + 2.0 * t1012);
+        let t1101 = c5 * t32;
+        let t1102 = -t980 + t1101;
+        let t1103 = h[3] * (t1102 + t1016 - t1015);
+        let t1104 = -c6 * t1100 - s6 * t1103;
+        let t1105 = h[6] * t1099 + t1104;
+        let t1106 = c5 * t1098 - s5 * t1105;
+        let t1107 = -t1008;
+        let t1108 = t1107 - t1095;
+        let t1109 = -s6 * t1100 + c6 * t1103;
+        let t1110 = h[6] * t1108 + t1109;
+        let t1111 = 2.0 * t1055 + t1110;
+        let t1112 = c4 * t1111 - s4 * t1106;
+        let t1113 = 2.0 * t1061 + s4 * t1111 + c4 * t1106;
+        let t1114 = c3 * t1113 - s3 * t1112;
+        let t1115 = c4 * t962;
+        let t1116 = h[4] * t1102 + t975 + 0.5 * h[2] * (t983 + s6 * t1093 + c6 * t1095)
+            - t972 - 0.5 * (t976 - t978);
+        let t1117 = 2.0 * t1115 + p.l11 * (-t45 - t1093);
+        let t1118 = p.l10 * t32;
+        let t1119 = -2.0 * t991 - 2.0 * t1118;
+        let t1120 = -s5 * t1117 + c5 * t1119;
+        let t1121 = -s6 * (p.l13 * (-t1000 - t1102) + t1120 + p.l12 * t1099);
+        let t1122 = 2.0 * s4 * t962 + 2.0 * t1002;
+        let t1123 = c6 * (t1122 + p.l12 * t1108 - p.l13 * (-2.0 * t1005 - 2.0 * t1006));
+        let t1124 = t1116 + h[3] * (t1121 + t1123);
+        let t1125 = h[8] * t1093 + t969 - t967 - t965 + t1124 - p.l13 * t1104;
+        let t1126 = -t1024 - 0.5 * t1025;
+        let t1127 = 0.5 * h[2] * t1102 + t1126 * t77 + t1027 - (t1029 - t1028);
+        let t1128 = h[5] * t1096 + 0.5 * (-t1033 - t1032) - (t1126 * t51 - t1034)
+            - h[3] * (c5 * t1117 + s5 * t1119 + p.l13 * (t1095 + t1107) + 2.0 * t1039);
+        let t1129 = -h[6] * t1122 + h[9] * t1095 - (-t1022 - t1021) + p.l13 * t1097
+            + c6 * t1127 - s6 * t1128 - p.l12 * t1109;
+        let t1130 = 2.0 * h[10] * t1115 + t600 + h[12] * t1093 + s5 * t1125 + c5 * t1129
+            + p.l10 * t1106;
+        let t1131 = -h[1] * t1112 + t1130;
+        let t1132 = t1131 + h[0] * t1114;
+        let t1133 = s3 * t1113 + c3 * t1112;
+        let t1134 = s5 * t1098 + c5 * t1105;
+        let t1135 = h[10] * t32;
+        let t1136 = -2.0 * t1135 + t1134;
+        let t1137 = -2.0 * t1069 + t1136;
+        let t1138 = h[13] * t32;
+        let t1139 = -2.0 * t218 + 2.0 * h[10] * t991 + t1073 + t1138 + p.l11 * t1110
+            + c5 * t1125 - s5 * t1129 - p.l10 * t1134;
+        let t1140 = h[7] * t1093 + t1080 - t1079 + h[8] * t1102 - t1078 + h[6] * t1120
+            + s6 * t1127 + c6 * t1128 + p.l12 * t1104;
+        let t1141 = t217 - t1076 + t1140 - p.l11 * t1106;
+        let t1142 = t1072 + t546 + s4 * t1141 + c4 * t1139;
+        let t1143 = -t1085 - (t209 - t211) + h[1] * t1136 + c4 * t1141 - s4 * t1139;
+        let t1144 = -h[0] * t1137 + c3 * t1142 - s3 * t1143;
+        let t1145 = s3 * t1142 + c3 * t1143;
+        let t1146 = t465 * t1137 + t469 * t1133 + t468 * t1114 - s1 * t1132
+            - t464 * t1145 + t463 * t1144;
+        let t1147 = -t554 * t1114 + t555 * t1133 + s2 * t1145 + c2 * t1144;
+        let t1148 = -t1131;
+        let t1149 = t986 + t1094;
+        let t1150 = t1037 + t580 - s6 * t1149;
+        let t1151 = h[3] * (-t1150 + t1044);
+        let t1152 = t1050 + t1151;
+        let t1153 = t45 + t998;
+        let t1154 = t980 - t1101;
+        let t1155 = h[3] * (t1154 + t1017);
+        let t1156 = t1014 - s6 * t1155;
+        let t1157 = h[6] * t1153 + t1156;
+        let t1158 = c5 * t1152 - s5 * t1157;
+        let t1159 = t1008 - t1149;
+        let t1160 = t1046 + c6 * t1155;
+        let t1161 = h[6] * t1159 + t1160;
+        let t1162 = t1056 + t1161;
+        let t1163 = c4 * t1162 - s4 * t1158;
+        let t1164 = h[4] * t1154 + 0.5 * h[2] * (t984 + t570 + c6 * t1149) + t979;
+        let t1165 = c5 * t1118;
+        let t1166 = -s6 * (2.0 * t1165 + p.l13 * (t1000 - t1154) + p.l12 * t1153);
+        let t1167 = t1164 + h[3] * (t1166 + c6 * (t1003 + p.l12 * t1159 + t1007));
+        let t1168 = t616 + t970 + t1167 - p.l13 * t1156;
+        let t1169 = 0.5 * h[2] * t1154 + t1030;
+        let t1170 = h[5] * t1150
+            - h[3] * (2.0 * s5 * t1118 + p.l13 * (t1008 + t1149) + t1040) + t1035;
+        let t1171 = 2.0 * h[6] * t1002 + h[9] * t1149 + t1023 + p.l13 * t1151
+            + c6 * t1169 - s6 * t1170 - p.l12 * t1160;
+        let t1172 = s5 * t1168 + p.l10 * t1158 + c5 * t1171;
+        let t1173 = t1172 - h[1] * t1163;
+        let t1174 = s4 * t1162 + c4 * t1158;
+        let t1175 = s5 * t1152 + c5 * t1157;
+        let t1176 = -t1138 + t1074 + p.l11 * t1161 + c5 * t1168 - p.l10 * t1175
+            - s5 * t1171;
+        let t1177 = t601 + h[8] * t1154 + 2.0 * h[6] * t1165 + t1081 + s6 * t1169
+            + c6 * t1170 + p.l12 * t1156;
+        let t1178 = t1077 + t1177 - p.l11 * t1158;
+        let t1179 = s4 * t1178 + c4 * t1176;
+        let t1180 = 2.0 * t1135 + t1175;
+        let t1181 = h[1] * t1180 + c4 * t1178 - s4 * t1176;
+        let t1182 = t560 * t1180 + t563 * t1163 + t562 * t1174 - s1 * t1173
+            + t558 * t1181 + t559 * t1179;
+        let t1183 = -t633 * t1180 + t635 * t1163 + t634 * t1174 + t632 * t1179
+            + t631 * t1181;
+        let t1184 = t637 * t1174 - t638 * t1163 + t1173;
+        let t1185 = -t1173;
+        let t1186 = h[3] * c6 * t77;
+        let t1187 = h[3] * (t46 + s6 * t77 + c6 * t51);
+        let t1188 = -2.0 * c6 * t1186 - s6 * t1187;
+        let t1189 = -qd[6] * s6 + s6 * t54;
+        let t1190 = h[3] * (s6 * t55 - t1189);
+        let t1191 = -2.0 * h[6] * t42 + t1190;
+        let t1192 = c5 * t1191 - s5 * t1188;
+        let t1193 = c6 * h[5];
+        let t1194 = t676 + t1193 * t51 - 0.5 * c6 * t230
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) + s6 * t231;
+        let t1195 = 2.0 * h[3] * c6 * p.l12 * t54 + t1194;
+        let t1196 = h[7] * t46 - t224 + t1195 - p.l13 * t1188;
+        let t1197 = s6 * h[2];
+        let t1198 = -t1193 * t55 + 0.5 * t668 + 0.5 * t1197 * t77 + c6 * t250;
+        let t1199 = 2.0 * p.l12 * h[3] * t42 + h[5] * t1189
+            - (0.5 * t1197 * t51 + s6 * t250);
+        let t1200 = -2.0 * s6 * t1186 + c6 * t1187;
+        let t1201 = 2.0 * t249 - h[7] * t54 - h[9] * t54 + p.l13 * t1190 + c6 * t1198
+            - s6 * t1199 - p.l12 * t1200;
+        let t1202 = s5 * t1196 + c5 * t1201 + p.l10 * t1192;
+        let t1203 = 2.0 * h[6] * t54 + t1200;
+        let t1204 = s5 * t1191 + c5 * t1188;
+        let t1205 = p.l11 * t1203 + c5 * t1196 - s5 * t1201 - p.l10 * t1204;
+        let t1206 = s6 * t1198 + c6 * t1199 + p.l12 * t1188;
+        let t1207 = t1206 - p.l11 * t1192;
+        let t1208 = t646 * t1203 + t645 * t1192 + t643 * t1204 + t641 * t1207
+            - s1 * t1202 + t642 * t1205;
+        let t1209 = t690 * t1203 + t689 * t1192 + t688 * t1204 + t686 * t1207
+            + t687 * t1205;
+        let t1210 = t694 * t1203 + t693 * t1192 + t1202;
+        let t1211 = t697 * t1203 - t696 * t1192 - t1202;
+        let t1212 = h[3] * t55;
+        let t1213 = c6 * t1212;
+        let t1214 = p.l13 * t1213;
+        let t1215 = h[3] * t51;
+        let t1216 = s6 * t1212;
+        let t1217 = h[4] * t77 - t231;
+        let t1218 = t230 - h[4] * t51 - h[5] * t51;
+        let t1219 = 2.0 * p.l13 * t1215 + 2.0 * p.l12 * t1216 + c6 * t1217 - s6 * t1218;
+        let t1220 = -2.0 * p.l12 * t1213 + s6 * t1217 + c6 * t1218;
+        let t1221 = -2.0 * t701 * t1216 + 2.0 * t700 * t1214 + 2.0 * t1215 * t704
+            - 2.0 * t1213 * t705 + t641 * t1220 + t699 * t1219;
+        let t1222 = -2.0 * t724 * t1216 + 2.0 * t727 * t1215 - 2.0 * t728 * t1213
+            + 2.0 * t723 * t1214 + t686 * t1220 - t722 * t1219;
+        let t1223 = s5 * t1214;
+        let t1224 = c5 * t1219;
+        let t1225 = 2.0 * t1223 + t1224;
+        let t1226 = -2.0 * t694 * t1216 + 2.0 * t731 * t1215 + 2.0 * t732 * t1213
+            + t1225;
+        let t1227 = -2.0 * t697 * t1216 + 2.0 * t738 * t1215 + 2.0 * t739 * t1213
+            - 2.0 * t1223 - t1224;
+        let t1228 = 2.0 * t741 * t1215 + 2.0 * t742 * t1213 + t1225;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t377;
-                m[(0, 2)] = t488;
-                m[(0, 3)] = t581;
-                m[(0, 4)] = t662;
-                m[(0, 5)] = t718;
-                m[(0, 6)] = t753;
-                m[(1, 1)] = t379;
-                m[(1, 2)] = t489;
-                m[(1, 3)] = t582;
-                m[(1, 4)] = t663;
-                m[(1, 5)] = t719;
-                m[(1, 6)] = t754;
-                m[(2, 1)] = t374;
-                m[(2, 2)] = t487;
-                m[(2, 3)] = t579;
-                m[(2, 4)] = t660;
-                m[(2, 5)] = t716;
-                m[(2, 6)] = t751;
-                m[(3, 1)] = t380;
-                m[(3, 2)] = t490;
-                m[(3, 3)] = t583;
-                m[(3, 4)] = t664;
-                m[(3, 5)] = t720;
-                m[(3, 6)] = t755;
-                m[(4, 1)] = t371;
-                m[(4, 2)] = t485;
-                m[(4, 3)] = t577;
-                m[(4, 4)] = t658;
-                m[(4, 5)] = t714;
-                m[(4, 6)] = t749;
-                m[(5, 1)] = t330;
-                m[(5, 2)] = t460;
-                m[(5, 3)] = t558;
-                m[(5, 4)] = t638;
-                m[(5, 5)] = t699;
-                m[(5, 6)] = t739;
-                m[(6, 1)] = t345;
-                m[(6, 2)] = t471;
-                m[(6, 3)] = t567;
-                m[(6, 4)] = t648;
-                m[(6, 5)] = t707;
-                m[(6, 6)] = t742;
+                m[(0, 1)] = t355;
+                m[(0, 2)] = t460;
+                m[(0, 3)] = t553;
+                m[(0, 4)] = t630;
+                m[(0, 5)] = t685;
+                m[(0, 6)] = t721;
+                m[(1, 1)] = t356;
+                m[(1, 2)] = t461;
+                m[(1, 3)] = t556;
+                m[(1, 4)] = t636;
+                m[(1, 5)] = t691;
+                m[(1, 6)] = t729;
+                m[(2, 1)] = t352;
+                m[(2, 2)] = t447;
+                m[(2, 3)] = t551;
+                m[(2, 4)] = t639;
+                m[(2, 5)] = t695;
+                m[(2, 6)] = t736;
+                m[(3, 1)] = t357;
+                m[(3, 2)] = t462;
+                m[(3, 3)] = t557;
+                m[(3, 4)] = t640;
+                m[(3, 5)] = t698;
+                m[(3, 6)] = t740;
+                m[(4, 1)] = t350;
+                m[(4, 2)] = t445;
+                m[(4, 3)] = t549;
+                m[(4, 4)] = t627;
+                m[(4, 5)] = t682;
+                m[(4, 6)] = t743;
+                m[(5, 1)] = t338;
+                m[(5, 2)] = t453;
+                m[(5, 3)] = t543;
+                m[(5, 4)] = t624;
+                m[(5, 5)] = t683;
+                m[(5, 6)] = t720;
+                m[(6, 1)] = t329;
+                m[(6, 2)] = t437;
+                m[(6, 3)] = t533;
+                m[(6, 4)] = t614;
+                m[(6, 5)] = t674;
+                m[(6, 6)] = t714;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t883;
-                m[(0, 1)] = t997;
-                m[(0, 2)] = t1133;
-                m[(0, 3)] = t1195;
-                m[(0, 4)] = t1238;
-                m[(0, 5)] = t1276;
-                m[(0, 6)] = t1305;
-                m[(1, 0)] = t884;
-                m[(1, 1)] = t998;
-                m[(1, 2)] = t1134;
-                m[(1, 3)] = t1196;
-                m[(1, 4)] = t1239;
-                m[(1, 5)] = t1277;
-                m[(1, 6)] = t1306;
-                m[(2, 0)] = t880;
-                m[(2, 1)] = t995;
-                m[(2, 2)] = t1131;
-                m[(2, 3)] = t1193;
-                m[(2, 4)] = t1236;
-                m[(2, 5)] = t1274;
-                m[(2, 6)] = t1296;
-                m[(3, 0)] = t885;
-                m[(3, 1)] = t999;
-                m[(3, 2)] = t1135;
-                m[(3, 3)] = t1197;
-                m[(3, 4)] = t1240;
-                m[(3, 5)] = t1278;
-                m[(3, 6)] = t1307;
-                m[(4, 0)] = t877;
-                m[(4, 1)] = t993;
-                m[(4, 2)] = t1129;
-                m[(4, 3)] = t1191;
-                m[(4, 4)] = t1234;
-                m[(4, 5)] = t1272;
-                m[(4, 6)] = t1294;
-                m[(5, 0)] = t847;
-                m[(5, 1)] = t971;
-                m[(5, 2)] = t1093;
-                m[(5, 3)] = t1174;
-                m[(5, 4)] = t1222;
-                m[(5, 5)] = t1260;
-                m[(5, 6)] = t1298;
-                m[(6, 0)] = t860;
-                m[(6, 1)] = t980;
-                m[(6, 2)] = t1121;
-                m[(6, 3)] = t1183;
-                m[(6, 4)] = t1227;
-                m[(6, 5)] = t1265;
+                m[(0, 0)] = t854;
+                m[(0, 1)] = t955;
+                m[(0, 2)] = t1090;
+                m[(0, 3)] = t1146;
+                m[(0, 4)] = t1182;
+                m[(0, 5)] = t1208;
+                m[(0, 6)] = t1221;
+                m[(1, 0)] = t855;
+                m[(1, 1)] = t956;
+                m[(1, 2)] = t1091;
+                m[(1, 3)] = t1147;
+                m[(1, 4)] = t1183;
+                m[(1, 5)] = t1209;
+                m[(1, 6)] = t1222;
+                m[(2, 0)] = t832;
+                m[(2, 1)] = t933;
+                m[(2, 2)] = t1064;
+                m[(2, 3)] = t1132;
+                m[(2, 4)] = t1184;
+                m[(2, 5)] = t1210;
+                m[(2, 6)] = t1226;
+                m[(3, 0)] = t856;
+                m[(3, 1)] = t957;
+                m[(3, 2)] = t1092;
+                m[(3, 3)] = t1148;
+                m[(3, 4)] = t1185;
+                m[(3, 5)] = t1211;
+                m[(3, 6)] = t1227;
+                m[(4, 0)] = t823;
+                m[(4, 1)] = t924;
+                m[(4, 2)] = t1054;
+                m[(4, 3)] = t1130;
+                m[(4, 4)] = t1172;
+                m[(4, 5)] = t1202;
+                m[(4, 6)] = t1228;
+                m[(5, 0)] = t843;
+                m[(5, 1)] = t943;
+                m[(5, 2)] = t1082;
+                m[(5, 3)] = t1140;
+                m[(5, 4)] = t1177;
+                m[(5, 5)] = t1206;
+                m[(5, 6)] = t1220;
+                m[(6, 0)] = t806;
+                m[(6, 1)] = t907;
+                m[(6, 2)] = t1010;
+                m[(6, 3)] = t1124;
+                m[(6, 4)] = t1167;
+                m[(6, 5)] = t1195;
                 m
             },
         }
@@ -21012,7 +21220,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2817 additions, 3954 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
+/// Cost: 2775 additions, 3853 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -21052,111 +21260,151 @@ pub fn inverse_dynamics_derivatives(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l4 * p.l5;
-        let u15 = p.l6 * p.l6;
-        let u16 = p.l6 + 0.5 * p.l7;
-        let u17 = u2 + u6;
-        let u18 = p.l8 * p.l8;
-        let u19 = p.l8 + 0.5 * p.l9;
-        let u20 = p.l10 * p.l10;
+        let u13 = p.m_conn * (-0.25 * u10 + u12);
+        let u14 = -u8;
+        let u15 = p.m_conn * (u14 + u12);
+        let u16 = p.m_conn * u12;
+        let u17 = p.l4 * p.l5;
+        let u18 = -0.5 * p.m_conn * u17;
+        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
+        let u20 = p.l6 * p.l6;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l11 * p.l11;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
-        let u24 = u20 + 0.25 * u22;
-        let u25 = -u20;
-        let u26 = p.l10 * p.l11;
-        let u27 = p.l12 * p.l12;
-        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
-        let u29 = p.l13 * p.l13;
-        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
-        let u31 = u27 + 0.25 * u29;
-        let u32 = -u27;
-        let u33 = p.l12 * p.l13;
-        let u34 = p.l14 * p.l14;
-        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
-        let u36 = p.l15 * p.l15;
-        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
-        let u38 = p.l15 * p.m_conn;
-        let u39 = u34 + 0.25 * u36;
-        let u40 = p.m_conn * p.l14 * p.l15;
-        let u41 = p.body_mass * u0;
-        let u42 = u0 * u41;
-        let u43 = u0 * u0;
-        let u44 = p.body_mass * u1;
-        let u45 = u1 * u44;
-        let u46 = u1 * u1;
-        let u47 = p.l14 * p.body_mass;
-        let u48 = p.l14 * u47;
-        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
-        let u50 = u7 + 0.006 * p.body_mass;
-        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
-        let u52 = u27 + u29;
-        let u53 = u7 + u50;
-        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
-        let u55 = u20 + u22;
-        let u56 = 2.0 * p.l10 * u54;
-        let u57 = u7 + u53;
-        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
-        let u59 = u46 * u57;
-        let u60 = u1 * u58;
-        let u62 = u7 + 0.016 * p.body_mass + u57;
-        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
-        let u64 = u43 * u62;
-        let u65 = u0 * u58;
-        let u67 = u7 + 0.028 * p.body_mass + u62;
-        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u69 = u8 + u10;
-        let u70 = 2.0 * p.l4 * u58;
-        let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
-            + p.m_motor * (u5 + 0.08333333333333333 * u15)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
-            + p.m_motor * (u5 + 0.08333333333333333 * u18)
-            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u103 = -0.5 * u1;
+        let u22 = p.l6 + 0.5 * p.l7;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u24 = p.m_conn * u22 * u22;
+        let u25 = u2 + u6;
+        let u26 = p.l8 * p.l8;
+        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
+        let u28 = p.l8 + 0.5 * p.l9;
+        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u30 = p.m_conn * u28 * u28;
+        let u31 = p.l10 * p.l10;
+        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
+        let u33 = p.l11 * p.l11;
+        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
+        let u35 = u31 + 0.25 * u33;
+        let u36 = p.m_conn * u35;
+        let u37 = p.m_conn * (-0.25 * u33 + u35);
+        let u38 = -u31;
+        let u39 = p.m_conn * (u38 + u35);
+        let u40 = p.l10 * p.l11;
+        let u41 = -0.5 * p.m_conn * u40;
+        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
+        let u43 = p.l12 * p.l12;
+        let u44 = 0.5 * p.l12 * p.m_motor;
+        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
+        let u46 = p.l13 * p.l13;
+        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
+        let u48 = u43 + 0.25 * u46;
+        let u49 = -u43;
+        let u50 = p.m_conn * (u49 + u48);
+        let u51 = p.m_conn * u48;
+        let u52 = p.m_conn * (-0.25 * u46 + u48);
+        let u53 = p.l12 * p.l13;
+        let u54 = -0.5 * p.m_conn * u53;
+        let u55 = p.l14 * p.l14;
+        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
+        let u57 = p.l15 * p.l15;
+        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
+        let u59 = p.l15 * p.m_conn;
+        let u60 = u55 + 0.25 * u57;
+        let u61 = p.m_conn * (-0.25 * u57 + u60);
+        let u62 = p.m_conn * (-u55 + u60);
+        let u63 = p.m_conn * u60;
+        let u64 = p.m_conn * p.l14 * p.l15;
+        let u65 = p.body_mass * u0;
+        let u66 = u0 * u65;
+        let u67 = 0.002903152 * u66;
+        let u68 = u0 * u0;
+        let u69 = 0.005322688 * p.body_mass * u68;
+        let u70 = u69 + u23 + u24 + u67 + u21;
+        let u71 = u25 + 0.000698992 * u66;
+        let u72 = p.body_mass * u1;
+        let u73 = u1 * u72;
+        let u74 = 0.001468944 * u73;
+        let u75 = u1 * u1;
+        let u76 = 0.0029584 * p.body_mass * u75;
+        let u77 = u25 + 0.000234256 * u73;
+        let u78 = u76 + u29 + u30 + u74 + u27;
+        let u79 = p.l14 * p.body_mass;
+        let u80 = p.l14 * u79;
+        let u81 = 0.0038592240000000005 * u80;
+        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
+        let u83 = u7 + 0.006 * p.body_mass;
+        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
+        let u85 = u6 + u82 + u56 + u61;
+        let u86 = u2 + u81 + u58 + u62;
+        let u87 = u58 + u63 + u82 + u56 - u86;
+        let u88 = p.l12 * u83;
+        let u89 = u43 + u46;
+        let u90 = -p.l12 * u59;
+        let u91 = u83 * (u49 + u89);
+        let u92 = u83 * u89;
+        let u93 = u83 * (-u46 + u89);
+        let u94 = -u53 * u83;
+        let u95 = 0.5 * p.l13 * u59;
+        let u96 = u7 + u83;
+        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
+        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
+        let u99 = u2 + u47 + u91 + u50;
+        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
+        let u101 = u54 + u95 + u94;
+        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
+        let u103 = p.l10 * u96;
+        let u104 = u31 + u33;
+        let u105 = 2.0 * p.l10 * u98;
+        let u106 = u104 * u96;
+        let u107 = u96 * (-u33 + u104);
+        let u108 = u96 * (u38 + u104);
+        let u109 = -u40 * u96;
+        let u110 = -p.l11 * u98;
+        let u111 = u7 + u96;
+        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
+        let u113 = u42 + u98 + u103;
+        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
+        let u115 = u2 + u34 + u108 + u39;
+        let u116 = u41 + u109 + u110;
+        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
+        let u118 = u75 * u111;
+        let u119 = u1 * u112;
+        let u121 = u7 + 0.016 * p.body_mass + u111;
+        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
+        let u123 = u118 + u78;
+        let u124 = u118 + u115 + u78;
+        let u125 = u77 + u115 - u124;
+        let u126 = u68 * u121;
+        let u127 = u0 * u112;
+        let u129 = u7 + 0.028 * p.body_mass + u121;
+        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
+        let u131 = u126 + u70;
+        let u132 = u71 + u124;
+        let u133 = u126 + u70 + u124 - u132;
+        let u134 = p.l4 * u129;
+        let u135 = u8 + u10;
+        let u136 = 2.0 * p.l4 * u112;
+        let u137 = (-u10 + u135) * u129;
+        let u138 = (u14 + u135) * u129;
+        let u139 = u135 * u129;
+        let u140 = -u17 * u129;
+        let u141 = -p.l5 * u112;
+        let u142 = u19 + u112 + u134;
+        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
+        let u144 = u18 + u141 + u140;
+        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
+        let u146 = 1.0 / p.v_joint;
+        let u147 = -p.l10;
+        let u177 = -u1;
+        let u178 = -0.5 * u1;
         let tanh = tanh_all([
-            qd[0] * u71,
-            qd[1] * u71,
-            qd[2] * u71,
-            qd[3] * u71,
-            qd[4] * u71,
-            qd[5] * u71,
-            qd[6] * u71,
+            qd[0] * u146,
+            qd[1] * u146,
+            qd[2] * u146,
+            qd[3] * u146,
+            qd[4] * u146,
+            qd[5] * u146,
+            qd[6] * u146,
         ]);
-        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
         let t2 = s0 * forces[2][0];
         let t3 = c0 * forces[2][1];
@@ -21176,109 +21424,108 @@ pub fn inverse_dynamics_derivatives(
         let t17 = c6 * t15 - s6 * t14;
         let t18 = c6 * t16 - s6 * t17;
         let t19 = s5 * t13 + c5 * t18;
-        let t20 = t1 + t19;
-        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
-        let t22 = c1 * t21;
-        let t23 = t22 + t20;
-        let t24 = s0 * forces[1][0];
-        let t25 = c0 * forces[1][1];
+        let t20 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t21 = c1 * t20;
+        let t22 = t21 + t19;
+        let t23 = t1 + t22;
+        let t24 = s0 * forces[0][0];
+        let t25 = c0 * forces[0][1];
         let t26 = t24 + t25;
         let t27 = s1 * t0;
         let t28 = c2 * t26 + s2 * t27;
-        let t29 = s2 * t26 - c2 * t27;
-        let t30 = c5 * t13 - s5 * t18;
-        let t31 = s6 * t16 + c6 * t17;
-        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
-        let t33 = -s3 * t28 + c3 * t29;
-        let t34 = c4 * t31 - s4 * t30;
-        let t35 = t33 + t34;
-        let t36 = c3 * t32 - s3 * t35;
-        let t37 = s0 * forces[0][0];
-        let t38 = c0 * forces[0][1];
-        let t39 = t37 + t38;
-        let t40 = s1 * t21;
-        let t41 = c2 * t39 + s2 * t40;
-        let t42 = t41 + t36;
-        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t29 = c5 * t13 - s5 * t18;
+        let t30 = s6 * t16 + c6 * t17;
+        let t31 = s0 * forces[1][0];
+        let t32 = c0 * forces[1][1];
+        let t33 = t31 + t32;
+        let t34 = s1 * t20;
+        let t35 = c2 * t33 + s2 * t34;
+        let t36 = s2 * t33 - c2 * t34;
+        let t37 = c3 * t35 + s3 * t36 + s4 * t30 + c4 * t29;
+        let t38 = c4 * t30 - s4 * t29;
+        let t39 = -s3 * t35 + c3 * t36;
+        let t40 = t39 + t38;
+        let t41 = c3 * t37 - s3 * t40;
+        let t42 = t28 + t41;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t37 + c3 * t40;
         let t44 = c2 * t43 - s2 * t42;
-        let t45 = -p.l14 * t13 - p.l15 * t16;
-        let t46 = p.l15 * t17;
-        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
-        let t48 = t47 - p.l11 * t30;
-        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
-        let t50 = p.l14 * t17;
-        let t51 = t50 - p.l13 * t18;
-        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
-        let t53 = 0.5 * u1 * t1 + u1 * t19 + c4 * t48 - s4 * t52;
-        let t54 = s4 * t48 + c4 * t52;
-        let t55 = c3 * t53 + s3 * t54;
-        let t56 = -0.5 * u0 * t22 - u0 * t20 - s3 * t53 + c3 * t54;
-        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
-        let t58 = -0.5 * u1 * t33 + t57 - u1 * t34;
-        let t59 = 0.5 * u0 * t41 + t58 + u0 * t36;
-        let t60 = s1 * (t59 - p.l5 * t44)
-            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
-        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
-        let t63 = -t58;
-        let t64 = qd[0] * c1;
-        let t65 = t64 * t64;
-        let t66 = qd[1] * qd[1] + t65;
-        let t67 = qd[0] * s1;
-        let t68 = t67 * t64;
-        let t69 = qdd[1] + t68;
-        let t70 = qd[1] * s2;
-        let t71 = c2 * t64;
-        let t72 = t70 - t71;
-        let t73 = qd[2] - t67;
-        let t74 = qd[1] * t67;
-        let t75 = -qdd[0] * c1 + t74;
-        let t76 = qdd[1] * c2 - s2 * t75;
-        let t77 = -qd[2] * t72 + t76;
-        let t78 = t73 * t72 - t77;
-        let t79 = -t37 - t38;
+        let t45 = p.l14 * t17;
+        let t46 = t45 - p.l13 * t18;
+        let t47 = p.l15 * t17;
+        let t48 = -p.l14 * t13 - p.l15 * t16;
+        let t49 = p.l13 * t13 + c6 * t47 - p.l12 * t30 - s6 * t48;
+        let t50 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t51 = -0.5 * u1 * t39 - u1 * t38 + t50;
+        let t52 = 0.5 * u0 * t28 + t51 + u0 * t41;
+        let t53 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t54 = s6 * t47 + p.l12 * t18 + c6 * t48;
+        let t55 = -p.l11 * t29 + t54;
+        let t56 = s4 * t55 + c4 * t53;
+        let t57 = 0.5 * u1 * t21 + u1 * t19 + c4 * t55 - s4 * t53;
+        let t58 = -0.5 * u0 * t1 - u0 * t22 + c3 * t56 - s3 * t57;
+        let t59 = s3 * t56 + c3 * t57;
+        let t60 = c1 * (p.l5 * t23 + c2 * t59 - p.l4 * (s2 * t43 + c2 * t42) - s2 * t58);
+        let t61 = -(s1 * (t52 - p.l5 * t44) - p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = s2 * t59 + p.l4 * t44 + c2 * t58;
+        let t63 = -t51;
+        let t64 = p.l2 * qd[0] * qd[0];
+        let t65 = qd[0] * s1;
+        let t66 = qd[1] * t65;
+        let t67 = -qdd[0] * c1 + t66;
+        let t68 = qd[1] * u144;
+        let t69 = qd[1] * u143 - u144 * t65;
+        let t70 = t65 * t69;
+        let t71 = qd[1] * s2;
+        let t72 = qd[0] * c1;
+        let t73 = c2 * t72;
+        let t74 = t71 - t73;
+        let t75 = qd[2] - t65;
+        let t76 = qdd[1] * c2 - s2 * t67;
+        let t77 = -qd[2] * t74 + t76;
+        let t78 = t75 * t74 - t77;
+        let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
         let t83 = qd[0] * p.l2;
         let t84 = c1 * t83;
-        let t85 = p.l5 * t64;
+        let t85 = p.l5 * t72;
         let t86 = t84 - t85;
-        let t87 = qd[1] * c2 + s2 * t64;
+        let t87 = qd[1] * c2 + s2 * t72;
         let t88 = u0 * t87;
         let t89 = t86 - 0.5 * t88;
-        let t90 = p.l4 * t64;
+        let t90 = p.l4 * t72;
         let t91 = s2 * t90;
         let t92 = -s1 * t83;
         let t93 = qd[1] * p.l4;
-        let t94 = p.l5 * t67;
-        let t95 = t93 + t94 + t92;
+        let t94 = p.l5 * t65;
+        let t95 = t93 + t92 + t94;
         let t96 = c2 * t95;
         let t97 = t91 + t96;
-        let t98 = u0 * t73;
-        let t99 = c2 * t90 - s2 * t95;
-        let t100 = 0.5 * t98 + t99;
-        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
+        let t98 = c2 * t90 - s2 * t95;
+        let t99 = u0 * t75;
+        let t100 = 0.5 * t99 + t98;
+        let t101 = (0.0001 + t97 * t97 + t89 * t89 + t100 * t100).sqrt();
         let t102 = p.c_skin + p.f_skin / t101;
         let t103 = t89 * t102;
         let t104 = c3 * t87;
-        let t105 = s3 * t72;
+        let t105 = s3 * t74;
         let t106 = t104 + t105;
-        let t107 = -qd[3] + t73;
+        let t107 = -qd[3] + t75;
         let t108 = qdd[1] * s2;
-        let t109 = c2 * t75;
+        let t109 = c2 * t67;
         let t110 = qd[2] * t87;
         let t111 = t108 + t109 + t110;
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t24 - t25;
+        let t115 = -t31 - t32;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
         let t119 = s4 * t106;
         let t120 = s3 * t87;
-        let t121 = c3 * t72;
+        let t121 = c3 * t74;
         let t122 = -t120 + t121;
         let t123 = c4 * t122;
         let t124 = t119 + t123;
@@ -21311,7 +21558,7 @@ pub fn inverse_dynamics_derivatives(
         let t151 = t150 + t148 + t149;
         let t152 = qdd[5] + t151;
         let t153 = qdd[0] * s1;
-        let t154 = qd[1] * t64;
+        let t154 = qd[1] * t72;
         let t155 = -t154;
         let t156 = -t153 + t155;
         let t157 = qdd[2] + t156;
@@ -21340,8 +21587,8 @@ pub fn inverse_dynamics_derivatives(
         let t180 = -t179 + t178;
         let t181 = s5 * t180;
         let t182 = t181 + t177;
-        let t183 = t182 + u51 * (t147 * t143 - t163);
-        let t184 = -u79 * t140 + t183;
+        let t183 = t182 + u84 * (t147 * t143 - t163);
+        let t184 = -u97 * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -21354,7 +21601,7 @@ pub fn inverse_dynamics_derivatives(
         let t194 = t192 + t193;
         let t195 = s6 * t194;
         let t196 = t195 + t191;
-        let t197 = -u51 * (t147 * t147 + t189) + t196;
+        let t197 = -u84 * (t147 * t147 + t189) + t196;
         let t198 = c6 * t197;
         let t199 = c5 * t130;
         let t200 = s5 * t159;
@@ -21362,36 +21609,36 @@ pub fn inverse_dynamics_derivatives(
         let t202 = t200 + t201 + t199;
         let t203 = qdd[6] + t202;
         let t204 = c6 * t194 - s6 * t190;
-        let t205 = t204 + u51 * (t143 * t188 + t203);
+        let t205 = t204 + u84 * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = u79 * t187 + t207;
+        let t208 = u97 * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = u85 * t133 + t210;
+        let t211 = u113 * t133 + t210;
         let t212 = t86 - t88 + 0.5 * u1 * t122;
-        let t213 = t98 + t99;
+        let t213 = t99 + t98;
         let t214 = c3 * t213;
         let t215 = s3 * t97;
         let t216 = t215 + t214;
-        let t217 = u1 * t107;
-        let t218 = c3 * t97 - s3 * t213;
-        let t219 = -0.5 * t217 + t218;
+        let t217 = c3 * t97 - s3 * t213;
+        let t218 = u1 * t107;
+        let t219 = -0.5 * t218 + t217;
         let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
         let t221 = p.c_skin + p.f_skin / t220;
         let t222 = t212 * t221;
-        let t223 = t118 + u63 * t114 + t222 + t211;
-        let t224 = t82 + u68 * t78 + t103 + t223;
-        let t225 = t157 + t87 * t72;
+        let t223 = t118 + u122 * t114 + t222 + t211;
+        let t224 = t82 + u130 * t78 + t103 + t223;
+        let t225 = t157 + t87 * t74;
         let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t21 - s2 * t226;
+        let t227 = c2 * t0 - s2 * t226;
         let t228 = t100 * t102;
         let t229 = t122 * t122;
         let t230 = t107 * t107 + t229;
         let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t0 - s2 * t231;
+        let t232 = c2 * t20 - s2 * t231;
         let t233 = c3 * t232;
-        let t234 = s2 * t0;
+        let t234 = s2 * t20;
         let t235 = c2 * t231;
         let t236 = t234 + t235;
         let t237 = s3 * t236;
@@ -21400,7 +21647,7 @@ pub fn inverse_dynamics_derivatives(
         let t240 = c5 * t184;
         let t241 = -s5 * t208;
         let t242 = t241 + t240;
-        let t243 = u85 * t239 + t242;
+        let t243 = u113 * t239 + t242;
         let t244 = c4 * t243;
         let t245 = t137 * t137;
         let t246 = t131 * t131 + t245;
@@ -21409,10 +21656,10 @@ pub fn inverse_dynamics_derivatives(
         let t249 = s6 * t197;
         let t250 = c6 * t205;
         let t251 = t249 + t250;
-        let t252 = u79 * t248 + t251;
-        let t253 = -u85 * t246 + t252;
+        let t252 = u97 * t248 + t251;
+        let t253 = -u113 * t246 + t252;
         let t254 = s4 * t253;
-        let t255 = t233 + t237 - u63 * t230 + t254 + t216 * t221 + t244;
+        let t255 = t233 + t237 - u122 * t230 + t254 + t216 * t221 + t244;
         let t256 = c3 * t255;
         let t257 = -t158 + t106 * t122;
         let t258 = s3 * t232;
@@ -21421,1868 +21668,1782 @@ pub fn inverse_dynamics_derivatives(
         let t261 = c4 * t253;
         let t262 = t261 + t260;
         let t263 = t219 * t221;
-        let t264 = t259 + u63 * t257 + t263 + t262;
+        let t264 = u122 * t257 + t259 + t263 + t262;
         let t265 = -s3 * t264;
         let t266 = t256 + t265;
-        let t267 = u68 * t225 + t227 + t228 + t266;
-        let t268 = -s2 * t267;
+        let t267 = u130 * t225 + t227 + t228 + t266;
+        let t268 = c2 * t267;
         let t269 = t87 * t87;
-        let t270 = t73 * t73 + t269;
-        let t271 = s2 * t21;
+        let t270 = t75 * t75 + t269;
+        let t271 = s2 * t0;
         let t272 = c2 * t226;
         let t273 = s3 * t255;
         let t274 = c3 * t264;
-        let t275 = t271 + t272 - u68 * t270 + t97 * t102 + t273 + t274;
-        let t276 = c2 * t275;
-        let t277 = t276 + t268;
-        let t278 = t67 * t67;
-        let t279 = t65 - t278;
-        let t280 = c2 * t67;
-        let t281 = t153 + t154;
-        let t282 = -qd[2] * t280 - s2 * t281;
-        let t283 = t73 * t280 - t64 * t72 - t282;
-        let t284 = s2 * t67;
-        let t285 = -c3 * t284 + s3 * t280;
-        let t286 = -qd[2] * t284 + c2 * t281;
-        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
-        let t288 = t107 * t285 - t64 * t106 + t287;
-        let t289 = s3 * t284 + c3 * t280;
-        let t290 = t92 + t94;
-        let t291 = u0 * t284;
-        let t292 = t290 + t291 + 0.5 * u1 * t289;
-        let t293 = 2.0 * t220;
-        let t294 = t220 * t220;
-        let t295 = u0 * t64;
-        let t296 = p.l4 * t67;
-        let t297 = c2 * t296;
-        let t298 = t85 - t84;
-        let t299 = -t297 - s2 * t298;
-        let t300 = -t295 + t299;
-        let t301 = s2 * t296;
-        let t302 = -t301 + c2 * t298;
-        let t303 = s3 * t302 + c3 * t300;
-        let t304 = 0.5 * u1 * t64 + c3 * t302 - s3 * t300;
-        let t305 = (p.f_skin
-            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
-            / t294;
-        let t306 = t292 * t221 - t212 * t305;
-        let t307 = s4 * t285 + c4 * t289;
-        let t308 = t131 * t307 - t64 * t124;
-        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
-        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
-        let t311 = t308 - t310;
-        let t312 = -c5 * t64;
-        let t313 = c4 * t285 - s4 * t289;
-        let t314 = t312 - s5 * t313;
-        let t315 = 2.0 * t314 * t138;
-        let t316 = 2.0 * t307 * t134 + t315;
-        let t317 = s6 * t307 + c6 * t314;
-        let t318 = -s5 * t64;
-        let t319 = t318 + c5 * t313;
-        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
-        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
-        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
-        let t323 = t179 - t178;
-        let t324 = s2 * t323;
-        let t325 = c2 * t323;
-        let t326 = -c3 * t324 + s3 * t325;
-        let t327 = s3 * t324 + c3 * t325;
-        let t328 = c4 * t326 - s4 * t327;
-        let t329 = s5 * t165 + c5 * t328;
-        let t330 = t329 + u51 * (t147 * t317 + t319 * t143 - t322);
-        let t331 = -u79 * t316 + t330;
-        let t332 = t319 * t138 + t314 * t146 + t321;
-        let t333 = c6 * t307 - s6 * t314;
-        let t334 = c5 * t165 - s5 * t328;
-        let t335 = s4 * t326 + c4 * t327;
-        let t336 = s6 * t335 + c6 * t334;
-        let t337 = t336 - u51 * (2.0 * t319 * t147 + 2.0 * t333 * t188);
-        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
-        let t339 = c6 * t335 - s6 * t334;
-        let t340 = t339 + u51 * (t317 * t188 + t333 * t143 + t338);
-        let t341 = c6 * t337 - s6 * t340;
-        let t342 = u79 * t332 + t341;
-        let t343 = s5 * t331 + c5 * t342;
-        let t344 = u85 * t311 + t343;
-        let t345 = t231 + u63 * t288 + t344 + t306;
-        let t346 = t290 + 0.5 * t291;
-        let t347 = 2.0 * t101;
-        let t348 = t101 * t101;
-        let t349 = -0.5 * t295 + t299;
-        let t350 = (p.f_skin
-            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
-        let t351 = t346 * t102 - t89 * t350;
-        let t352 = t226 + u68 * t283 + t351 + t345;
-        let t353 = t75 - t284 * t72 + t280 * t87;
-        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
-        let t355 = t117 - t116;
-        let t356 = s2 * t355;
-        let t357 = c2 * t355;
-        let t358 = t75 + t313 * t124 + t307 * t137;
-        let t359 = c5 * t331 - s5 * t342;
-        let t360 = u85 * t358 + t359;
-        let t361 = 2.0 * t313 * t137;
-        let t362 = -2.0 * t64 * t131 + t361;
-        let t363 = t134 * t319 + t307 * t146;
-        let t364 = t363 - t320;
-        let t365 = s6 * t337 + c6 * t340;
-        let t366 = u79 * t364 + t365;
-        let t367 = -u85 * t362 + t366;
-        let t368 = -c3 * t356 + s3 * t357 - u63 * t354 + s4 * t367 + c4 * t360
-            + t303 * t221 - t216 * t305;
-        let t369 = -t75;
-        let t370 = t369 + t285 * t122 + t289 * t106;
-        let t371 = t304 * t221 - t219 * t305;
-        let t372 = s3 * t356 + c3 * t357;
-        let t373 = c4 * t367 - s4 * t360;
-        let t374 = t372 + u63 * t370 + t373 + t371;
-        let t375 = c3 * t368 - s3 * t374;
-        let t376 = t81 - t80;
-        let t377 = s2 * t376;
-        let t378 = t349 * t102 - t100 * t350;
-        let t379 = -t377 + u68 * t353 + t378 + t375;
-        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
-        let t381 = c2 * t376 - u68 * t380 + t302 * t102 - t97 * t350 + s3 * t368
-            + c3 * t374;
-        let t382 = c2 * t381 - s2 * t379;
-        let t383 = -s1 * (-u96 * t66 + t224) + c1 * (2.0 * u96 * t68 + t352)
-            - (c1 * (u96 * t69 + t277) + s1 * (u96 * t279 + t382));
-        let t384 = c2 * t267;
-        let t385 = s2 * t275;
-        let t386 = p.l2 * qd[0] * qd[0];
-        let t387 = qd[1] * u99;
-        let t388 = qd[1] * u97 - u99 * t67;
-        let t389 = t67 * t388;
-        let t390 = u89 * t137;
-        let t391 = u86 * t131 + u88 * t124;
-        let t392 = t137 * t391;
-        let t393 = u40 * t147;
-        let t394 = u76 * t147 + 0.5 * u40 * t143;
-        let t395 = t131 * t137;
-        let t396 = qdd[0] * p.l2;
-        let t397 = -s1 * t396;
-        let t398 = 9.81 * c1;
-        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
-        let t400 = -s2 * t399;
-        let t401 = -t74;
-        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
-        let t403 = c2 * t402;
-        let t404 = t400 + t403;
-        let t405 = u0 * t225 + t404;
-        let t406 = c3 * t405;
-        let t407 = c2 * t399;
-        let t408 = s2 * t402;
-        let t409 = -u0 * t270 + t407 + t408;
-        let t410 = s3 * t409;
-        let t411 = -u1 * t230 + t410 + t406;
-        let t412 = c4 * t411;
-        let t413 = -s3 * t405;
-        let t414 = c3 * t409;
-        let t415 = t413 + t414;
-        let t416 = u1 * t257 + t415;
-        let t417 = -s4 * t416;
-        let t418 = t412 + t417;
-        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
-        let t420 = c5 * t419;
-        let t421 = c1 * t396;
-        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
-        let t423 = t422 + u0 * t78;
-        let t424 = t423 + u1 * t114;
-        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
-        let t426 = s5 * t425;
-        let t427 = -u51 * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
-        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
-            + u78 * t163 + t427;
-        let t429 = c6 * t428;
-        let t430 = u83 * t134;
-        let t431 = u84 * t138;
-        let t432 = p.l15 * t204;
-        let t433 = u78 * t188;
-        let t434 = t188 * t394;
-        let t435 = -t147 * t433 + t434 + t432 + 0.5 * u40 * t203;
-        let t436 = s6 * t435;
-        let t437 = -s5 * t419;
-        let t438 = c5 * t425;
-        let t439 = t438 + t437;
-        let t440 = -t138 * t430 + t146 * t431 + u82 * t152 + u83 * t202 + t436
-            + u79 * t439 + p.l12 * t207;
-        let t441 = u88 * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
-        let t442 = c4 * t441;
-        let t443 = u60 * t107;
-        let t444 = -t443;
-        let t445 = t444 + u92 * t106;
-        let t446 = u90 * t107 - u60 * t106;
-        let t447 = u82 * t134 + u83 * t146;
-        let t448 = t138 * t447;
-        let t449 = c6 * t161;
-        let t450 = s6 * t152;
-        let t451 = qd[6] * t188;
-        let t452 = t134 * t138;
-        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
-        let t454 = s4 * t411;
-        let t455 = c4 * t416;
-        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
-        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
-        let t458 = -0.5 * t188 * t393 + t143 * t433 + u76 * t203
-            + 0.5 * u40 * (t451 + t450 + t449) + u51 * (c6 * t457 - s6 * t453);
-        let t459 = -t134 * t431 + t448 + u83 * t152 + p.l14 * t204 - p.l13 * t207 + t458;
-        let t460 = c5 * t459;
-        let t461 = c6 * t435;
-        let t462 = -s6 * t428;
-        let t463 = t134 * t430 - t146 * t447 + u84 * t161 - u79 * t456 - p.l12 * t251
-            + p.l13 * t183;
-        let t464 = t461 + t462 + t463;
-        let t465 = -s5 * t464;
-        let t466 = u88 * t131;
-        let t467 = t131 * t466 - t124 * t391 - u85 * t424 + u89 * t130 + p.l11 * t252
-            - p.l10 * t210;
-        let t468 = t465 + t460 + t467;
-        let t469 = -s4 * t468;
-        let t470 = 0.5 * u1 * t118 + t106 * t446 - t107 * t445 + u63 * t423
-            + 0.5 * u1 * t222 + u1 * t211 + t469;
-        let t471 = t442 + t470;
-        let t472 = -s3 * t471;
-        let t473 = u65 * t73;
-        let t474 = u93 * t73 - u65 * t72;
-        let t475 = t122 * t446;
-        let t476 = c4 * t468;
-        let t477 = s4 * t441;
-        let t478 = -u60 * t158 - t475 + u92 * t128 + t477 + t476;
-        let t479 = c3 * t478;
-        let t480 = -t73 * t473 - 0.5 * u0 * t82 - t72 * t474 - u68 * t422 + u95 * t77
-            - 0.5 * u0 * t103 + t479;
-        let t481 = -u0 * t223 + t472 + t480;
-        let t482 = -s2 * t481;
-        let t483 = u95 * t87;
-        let t484 = t87 * t474;
-        let t485 = s3 * t478;
-        let t486 = c3 * t471;
-        let t487 = -u65 * t157 - t73 * t483 + t484 + t485 + t486;
-        let t488 = c2 * t487;
-        let t489 = qd[1] * t387 - u96 * t386 + u100 * t75 + t389 + p.l5 * t224 + t488
-            + t482;
-        let t490 = t64 * t388;
-        let t491 = u99 * t64;
-        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
-        let t493 = t492 + u0 * t283;
-        let t494 = t493 + u1 * t288;
-        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
-        let t496 = -9.81 * s1 - t421;
-        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
-        let t498 = p.l4 * (t155 - t281);
-        let t499 = -u0 * t380 + s2 * t498 + c2 * t497;
-        let t500 = c2 * t498 - s2 * t497;
-        let t501 = u0 * t353 + t500;
-        let t502 = -u1 * t354 + s3 * t499 + c3 * t501;
-        let t503 = c3 * t499 - s3 * t501;
-        let t504 = u1 * t370 + t503;
-        let t505 = c4 * t502 - s4 * t504;
-        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
-        let t507 = -u51
-            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
-        let t508 = u40 * t319;
-        let t509 = u76 * t319 + 0.5 * u40 * t317;
-        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
-            - (t143 * t509 + t317 * t394) + u78 * t322 + t507;
-        let t511 = u78 * t333;
-        let t512 = t188 * t509 + 0.5 * u40 * t338 + t333 * t394
-            - (t147 * t511 + t319 * t433) + p.l15 * t339;
-        let t513 = c5 * t495 - s5 * t506;
-        let t514 = u84 * t314;
-        let t515 = u83 * t307;
-        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + u82 * t321
-            + u83 * t338 + u79 * t513 + p.l12 * t341;
-        let t517 = s6 * t512 + t516 + c6 * t510;
-        let t518 = -u86 * t64;
-        let t519 = t518 + u88 * t307;
-        let t520 = u89 * t313;
-        let t521 = u88 * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
-            - p.l11 * t359;
-        let t522 = t517 + t521;
-        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
-        let t524 = u82 * t307 + u83 * t319;
-        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + u84 * t320
-            - u79 * t523 + p.l13 * t330;
-        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
-        let t527 = s6
-            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
-        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
-        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
-            + u76 * t338 + 0.5 * u40 * (qd[6] * t333 + s6 * t321 + c6 * t320);
-        let t530 = p.l14 * t339 + t529 + u51 * (c6 * t528 - t527);
-        let t531 = t138 * t524 + u83 * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
-            - p.l13 * t341 + t530;
-        let t532 = u88 * t64;
-        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - u85 * t494
-            + u89 * t310 + p.l11 * t366;
-        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
-        let t535 = -u90 * t64;
-        let t536 = t535 - u60 * t285;
-        let t537 = u60 * t64;
-        let t538 = t537 + u92 * t285;
-        let t539 = 0.5 * u1 * t231 + t106 * t536 + t285 * t446
-            - (t107 * t538 - t64 * t445) + u63 * t493 + 0.5 * u1 * t306;
-        let t540 = u1 * t344 + c4 * t522 - s4 * t534 + t539;
-        let t541 = -u93 * t64;
-        let t542 = t541 - u65 * t280;
-        let t543 = u95 * t284;
-        let t544 = -u60 * t75 - (t122 * t536 + t289 * t446) + u92 * t309 + s4 * t522
-            + c4 * t534;
-        let t545 = -u65 * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
-            + s3 * t544;
-        let t546 = t545 + c3 * t540;
-        let t547 = u65 * t64;
-        let t548 = -(-t73 * t547 - t64 * t473) + u95 * t282 - u68 * t492
-            - (t72 * t542 + t280 * t474);
-        let t549 = -0.5 * u0 * t226 + t548 + c3 * t544 - 0.5 * u0 * t351 - u0 * t345
-            - s3 * t540;
-        let t550 = -t67 * t491 + u100 * t281 + t490 + p.l5 * t352 + c2 * t546
-            - s2 * t549;
-        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
-            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
-        let t552 = u100 * t64;
-        let t553 = c5 * t464;
-        let t554 = s5 * t459;
-        let t555 = u86 * t159 - t466 * t137 + t124 * t390 + u88 * t151 + u85 * t418
-            + t554 + p.l10 * t242;
-        let t556 = u90 * t158 + t122 * t445 - 0.5 * u1 * t259 - u60 * t128 - u63 * t415
-            - 0.5 * u1 * t263 - u1 * t262;
-        let t557 = t87 * t473 + t72 * t483 + u93 * t157 - u65 * t111 + 0.5 * u0 * t227
-            + u68 * t404 + 0.5 * u0 * t228 + t553 + t555 + t556;
-        let t558 = u100 * t67;
-        let t559 = u86 * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
-            + u88 * t321 + u85 * t505;
-        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
-        let t561 = u90 * t75 + t122 * t538 + t289 * t445 - 0.5 * u1 * t372 - u60 * t309
-            - u63 * t503 - u1 * t373 - 0.5 * u1 * t371;
-        let t562 = t560 + t561;
-        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + u93 * t75 + t280 * t483
-            - u65 * t286 - 0.5 * u0 * t377 + u68 * t500 + 0.5 * u0 * t378;
-        let t564 = t563 + t562 + u0 * t375;
-        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
-        let t566 = c1
-            * (qdd[1] * u99 + qd[1] * t552 - t490 + t557 + u0 * t266 - p.l5 * t277)
-            + s1 * t565;
-        let t567 = -(t566 - p.l2 * t383 + t551);
-        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + u96 * t496 + u99 * t75
-            + c2 * t549;
-        let t569 = s2 * t546 + p.l4 * t382 + t568;
-        let t570 = -t562;
-        let t571 = -t108 - t109 - t110;
-        let t572 = t73 * t87 - t571;
-        let t573 = -t70 + t71;
-        let t574 = t120 + c3 * t573;
-        let t575 = qd[2] * t573 + t76;
-        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
-        let t577 = t107 * t574 + t576;
-        let t578 = t104 - s3 * t573;
-        let t579 = u0 * t573;
-        let t580 = -t579 + 0.5 * u1 * t578;
-        let t581 = -t91 - t96;
-        let t582 = c3 * t581 + s3 * t99;
-        let t583 = -s3 * t581 + c3 * t99;
-        let t584 = (p.f_skin
-            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
-            / t294;
-        let t585 = t580 * t221 - t212 * t584;
-        let t586 = s4 * t574 + c4 * t578;
-        let t587 = t131 * t586;
-        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
-        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
-        let t590 = t587 - t589;
-        let t591 = c4 * t574 - s4 * t578;
-        let t592 = s5 * t591;
-        let t593 = -2.0 * t592 * t138;
-        let t594 = 2.0 * t586 * t134 + t593;
-        let t595 = s6 * t586 - c6 * t592;
-        let t596 = c5 * t591;
-        let t597 = -qd[5] * t596 - s5 * t589;
-        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
-        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
-        let t600 = -t168 - t169;
-        let t601 = t173 + c3 * t600;
-        let t602 = t167 - s3 * t600;
-        let t603 = c4 * t601 - s4 * t602;
-        let t604 = c5 * t603;
-        let t605 = t604 + u51 * (t147 * t595 + t596 * t143 - t599);
-        let t606 = -u79 * t594 + t605;
-        let t607 = t596 * t138 - t592 * t146 + t598;
-        let t608 = c6 * t586 + s6 * t592;
-        let t609 = s5 * t603;
-        let t610 = s4 * t601 + c4 * t602;
-        let t611 = s6 * t610 - c6 * t609;
-        let t612 = t611 - u51 * (2.0 * t596 * t147 + 2.0 * t608 * t188);
-        let t613 = -qd[5] * t592 + c5 * t589;
-        let t614 = c6 * t610 + s6 * t609;
-        let t615 = t614 + u51 * (t595 * t188 + t608 * t143 + t613);
-        let t616 = c6 * t612 - s6 * t615;
-        let t617 = u79 * t607 + t616;
-        let t618 = s5 * t606 + c5 * t617;
-        let t619 = u85 * t590 + t618;
-        let t620 = u63 * t577 + t619 + t585;
-        let t621 = (p.f_skin
-            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
-        let t622 = -0.5 * t579 * t102 - t89 * t621;
-        let t623 = u68 * t572 + t622 + t620;
-        let t624 = t269 + t72 * t573;
-        let t625 = t122 * t578;
-        let t626 = -t234 - t235;
-        let t627 = t124 * t591 + t137 * t586;
-        let t628 = c5 * t606 - s5 * t617;
-        let t629 = u85 * t627 + t628;
-        let t630 = t137 * t591;
-        let t631 = t134 * t596 + t586 * t146;
-        let t632 = t631 - t597;
-        let t633 = s6 * t612 + c6 * t615;
-        let t634 = u79 * t632 + t633;
-        let t635 = -2.0 * u85 * t630 + t634;
-        let t636 = -2.0 * u63 * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
-            + c4 * t629 - t216 * t584;
-        let t637 = t122 * t574 + t106 * t578;
-        let t638 = t583 * t221 - t219 * t584;
-        let t639 = t233 - s3 * t626;
-        let t640 = c4 * t635 - s4 * t629;
-        let t641 = t639 + u63 * t637 + t640 + t638;
-        let t642 = c3 * t636 - s3 * t641;
-        let t643 = -t271 - t272;
-        let t644 = t581 * t102 - t100 * t621;
-        let t645 = u68 * t624 + t643 + t644 + t642;
-        let t646 = t87 * t573;
-        let t647 = -2.0 * u68 * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
-            + c3 * t641;
-        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
-        let t649 = u65 * t87;
-        let t650 = u95 * t573;
-        let t651 = u88 * t586;
-        let t652 = u89 * t591;
-        let t653 = u0 * t572;
-        let t654 = t653 + u1 * t577;
-        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
-        let t656 = -2.0 * u0 * t646 + t400 + t403;
-        let t657 = -t407 - t408;
-        let t658 = u0 * t624 + t657;
-        let t659 = -2.0 * u1 * t625 + s3 * t656 + c3 * t658;
-        let t660 = -s3 * t658 + c3 * t656;
-        let t661 = u1 * t637 + t660;
-        let t662 = c4 * t659 - s4 * t661;
-        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
-        let t664 = c5 * t655 - s5 * t663;
-        let t665 = u84 * t592;
-        let t666 = u83 * t586;
-        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138) + u82 * t598
-            + u83 * t613 + u79 * t664;
-        let t668 = -u51
-            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
-        let t669 = u40 * t596;
-        let t670 = u76 * t596 + 0.5 * u40 * t595;
-        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
-            - (t143 * t670 + t595 * t394) + u78 * t599 + t668;
-        let t672 = u78 * t608;
-        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
-            + 0.5 * u40 * t613;
-        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
-        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
-        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
-        let t677 = u82 * t586 + u83 * t596;
-        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + u84 * t597
-            - u79 * t676 + p.l13 * t605;
-        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
-        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
-        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
-        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
-            + u76 * t613 + 0.5 * u40 * (qd[6] * t608 + s6 * t598 + c6 * t597);
-        let t683 = p.l14 * t614 + t682 + u51 * (c6 * t681 - s6 * t680);
-        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431) + u83 * t598
-            - p.l13 * t616;
-        let t685 = t684 + t683;
-        let t686 = -(t124 * t651 + t586 * t391) - u85 * t654 + u89 * t589 + p.l11 * t634
-            - p.l10 * t618;
-        let t687 = -s5 * t679 + t686 + c5 * t685;
-        let t688 = u60 * t574;
-        let t689 = u92 * t574;
-        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + u63 * t653 + u1 * t619
-            + 0.5 * u1 * t585;
-        let t691 = c4 * t675 - s4 * t687 + t690;
-        let t692 = -(-t122 * t688 + t578 * t446) + u92 * t588 + s4 * t675 + c4 * t687;
-        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
-        let t694 = u95 * t571 - (-t72 * t649 + t484) - 0.5 * u0 * t622 + c3 * t692;
-        let t695 = t694 - u0 * t620 - s3 * t691;
-        let t696 = c1
-            * (p.l5 * t623 - s2 * t487 + c2 * t693
-                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
-                - (c2 * t481 + s2 * t695));
-        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + u88 * t598 + u85 * t662
-            + p.l10 * t628 + s5 * t685;
-        let t698 = c5 * t679 + t697;
-        let t699 = t122 * t689 + t578 * t445 - 0.5 * u1 * t639 - u60 * t588 - u63 * t660
-            - u1 * t640 + t698 - 0.5 * u1 * t638;
-        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - u65 * t575 + 0.5 * u0 * t643
-            + u68 * t657 + 0.5 * u0 * t644 + t699;
-        let t701 = t700 + u0 * t642;
-        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
-        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
-        let t704 = -t699;
-        let t705 = -t127 - t125 - t126;
-        let t706 = t107 * t122 + t705;
-        let t707 = -t105 - t104;
-        let t708 = u1 * t707;
-        let t709 = -t215 - t214;
-        let t710 = (p.f_skin
-            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
-        let t711 = 0.5 * t708 * t221 - t212 * t710;
-        let t712 = t136 + c4 * t707;
-        let t713 = t131 * t712;
-        let t714 = qd[3] * t707 + t112;
-        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
-        let t716 = t713 - t715;
-        let t717 = t123 - s4 * t707;
-        let t718 = s5 * t717;
-        let t719 = -2.0 * t718 * t138;
-        let t720 = 2.0 * t712 * t134 + t719;
-        let t721 = s6 * t712 - c6 * t718;
-        let t722 = c5 * t717;
-        let t723 = -qd[5] * t722 - s5 * t715;
-        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
-        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
-        let t726 = -t167 - t171;
-        let t727 = t193 - s4 * t726;
-        let t728 = c5 * t727;
-        let t729 = t728 + u51 * (t147 * t721 + t722 * t143 - t725);
-        let t730 = -u79 * t720 + t729;
-        let t731 = t722 * t138 - t718 * t146 + t724;
-        let t732 = c6 * t712 + s6 * t718;
-        let t733 = s5 * t727;
-        let t734 = t175 + c4 * t726;
-        let t735 = s6 * t734 - c6 * t733;
-        let t736 = t735 - u51 * (2.0 * t722 * t147 + 2.0 * t732 * t188);
-        let t737 = -qd[5] * t718 + c5 * t715;
-        let t738 = c6 * t734 + s6 * t733;
-        let t739 = t738 + u51 * (t721 * t188 + t732 * t143 + t737);
-        let t740 = c6 * t736 - s6 * t739;
-        let t741 = u79 * t731 + t740;
-        let t742 = s5 * t730 + c5 * t741;
-        let t743 = u85 * t716 + t742;
-        let t744 = u63 * t706 + t743 + t711;
-        let t745 = t122 * t707;
-        let t746 = t124 * t717 + t137 * t712;
-        let t747 = c5 * t730 - s5 * t741;
-        let t748 = u85 * t746 + t747;
-        let t749 = t137 * t717;
-        let t750 = t134 * t722 + t712 * t146;
-        let t751 = t750 - t723;
-        let t752 = s6 * t736 + c6 * t739;
-        let t753 = u79 * t751 + t752;
-        let t754 = -2.0 * u85 * t749 + t753;
-        let t755 = -2.0 * u63 * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
-            - t216 * t710;
-        let t756 = t229 + t106 * t707;
-        let t757 = t709 * t221 - t219 * t710;
-        let t758 = -t233 - t237;
-        let t759 = c4 * t754 - s4 * t748;
-        let t760 = t758 + u63 * t756 + t759 + t757;
-        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
-        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
-        let t763 = c2 * t762 - s2 * t761;
-        let t764 = u88 * t712;
-        let t765 = u89 * t717;
-        let t766 = u1 * t706;
-        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
-        let t768 = -2.0 * u1 * t745 + t414 + t413;
-        let t769 = -t406 - t410;
-        let t770 = u1 * t756 + t769;
-        let t771 = c4 * t768 - s4 * t770;
-        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
-        let t773 = c5 * t767 - s5 * t772;
-        let t774 = u84 * t718;
-        let t775 = u83 * t712;
-        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138) + u82 * t724
-            + u83 * t737 + u79 * t773;
-        let t777 = -u51
-            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
-        let t778 = u40 * t722;
-        let t779 = u76 * t722 + 0.5 * u40 * t721;
-        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
-            - (t143 * t779 + t721 * t394) + u78 * t725 + t777;
-        let t781 = u78 * t732;
-        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
-            + 0.5 * u40 * t737;
-        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
-        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
-        let t785 = u60 * t122;
-        let t786 = u92 * t122;
-        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
-        let t788 = u82 * t712 + u83 * t722;
-        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + u84 * t723
-            - u79 * t787 + p.l13 * t729;
-        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
-        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
-        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
-        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
-            + u76 * t737 + 0.5 * u40 * (qd[6] * t732 + s6 * t724 + c6 * t723);
-        let t794 = p.l14 * t738 + t793 + u51 * (c6 * t792 - s6 * t791);
-        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431) + u83 * t724
-            - p.l13 * t740;
-        let t796 = t795 + t794;
-        let t797 = -(t124 * t764 + t712 * t391) - u85 * t766 + u89 * t715 + p.l11 * t753
-            - p.l10 * t742;
-        let t798 = -s5 * t790 + t797 + c5 * t796;
-        let t799 = -t106 * t785 - t107 * t786 + t475 + u1 * t743 - s4 * t798
-            + 0.5 * u1 * t711;
-        let t800 = c4 * t784 + t799;
-        let t801 = -(-t122 * t785 + t707 * t446) + u92 * t714 + s4 * t784 + c4 * t798;
-        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
-        let t803 = c3 * t801 - t485 - u0 * t744 - (t486 + s3 * t800);
-        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + u88 * t724 + u85 * t771
-            + p.l10 * t747 + s5 * t796;
-        let t805 = c5 * t790 + t804;
-        let t806 = t122 * t786 + t707 * t445 - 0.5 * u1 * t758 - u60 * t714 - u63 * t769
-            - u1 * t759 + t805 - 0.5 * u1 * t757;
-        let t807 = t806 + u0 * t761;
-        let t808 = s1 * (t807 - p.l5 * t763)
-            + c1
-                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
-        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
-        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
-        let t811 = -t806;
-        let t812 = -t150 - t148 - t149;
-        let t813 = t395 - t812;
-        let t814 = -t119;
-        let t815 = t814 - t123;
-        let t816 = s5 * t815;
-        let t817 = -2.0 * t816 * t138;
-        let t818 = 2.0 * t137 * t134 + t817;
-        let t819 = s6 * t137;
-        let t820 = t819 - c6 * t816;
-        let t821 = c5 * t815;
-        let t822 = -qd[5] * t821 - s5 * t812;
-        let t823 = qd[4] * t815 + t129;
-        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
-        let t825 = -t192 - t193;
-        let t826 = c5 * t825;
-        let t827 = t826 + u51 * (t147 * t820 + t821 * t143 - t824);
-        let t828 = -u79 * t818 + t827;
-        let t829 = t821 * t138 - t816 * t146 + t823;
-        let t830 = c6 * t137;
-        let t831 = t830 + s6 * t816;
-        let t832 = s5 * t825;
-        let t833 = s6 * t176 - c6 * t832;
-        let t834 = t833 - u51 * (2.0 * t821 * t147 + 2.0 * t831 * t188);
-        let t835 = -qd[5] * t816 + c5 * t812;
-        let t836 = c6 * t176 + s6 * t832;
-        let t837 = t836 + u51 * (t820 * t188 + t831 * t143 + t835);
-        let t838 = c6 * t834 - s6 * t837;
-        let t839 = u79 * t829 + t838;
-        let t840 = s5 * t828 + c5 * t839;
-        let t841 = u85 * t813 + t840;
-        let t842 = t245 + t124 * t815;
-        let t843 = c5 * t828 - s5 * t839;
-        let t844 = u85 * t842 + t843;
-        let t845 = t137 * t815;
-        let t846 = t134 * t821 + t137 * t146;
-        let t847 = t846 - t822;
-        let t848 = s6 * t834 + c6 * t837;
-        let t849 = u79 * t847 + t848;
-        let t850 = -2.0 * u85 * t845 + t849;
-        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
-        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
-        let t853 = c3 * t851 - s3 * t852;
-        let t854 = s3 * t851 + c3 * t852;
-        let t855 = -s2 * t853 + c2 * t854;
-        let t856 = u88 * t137;
-        let t857 = u89 * t815;
-        let t858 = u83 * t137;
-        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
-        let t860 = -t454 - t455;
-        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
-        let t862 = c5 * t859 - s5 * t861;
-        let t863 = u84 * t816;
-        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138) + u82 * t823
-            + u83 * t835 + u79 * t862;
-        let t865 = -u51
-            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
-        let t866 = u40 * t821;
-        let t867 = u76 * t821 + 0.5 * u40 * t820;
-        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
-            - (t143 * t867 + t820 * t394) + u78 * t824 + t865;
-        let t869 = u78 * t831;
-        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
-            + 0.5 * u40 * t835;
-        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
-        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
-        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
-        let t874 = u82 * t137;
-        let t875 = t874 + u83 * t821;
-        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + u84 * t822
-            - u79 * t873 + p.l13 * t827;
-        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
-        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
-        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
-        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
-            + u76 * t835 + 0.5 * u40 * (qd[6] * t831 + s6 * t823 + c6 * t822);
-        let t881 = p.l14 * t836 + t880 + u51 * (c6 * t879 - s6 * t878);
-        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431) + u83 * t823
-            - p.l13 * t838;
-        let t883 = t882 + t881;
-        let t884 = -(t124 * t856 + t392) + u89 * t812 + p.l11 * t849 - p.l10 * t840
-            + c5 * t883;
-        let t885 = -s5 * t877 + t884;
-        let t886 = u1 * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
-        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
-        let t888 = c3 * t886 + s3 * t887;
-        let t889 = -u0 * t841 - s3 * t886 + c3 * t887;
-        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + u88 * t823 + u85 * t860
-            + p.l10 * t843 + s5 * t883;
-        let t891 = c5 * t877 + t890;
-        let t892 = t891 - u1 * t852;
-        let t893 = t892 + u0 * t853;
-        let t894 = s1 * (t893 - p.l5 * t855)
-            + c1
-                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
-        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
-        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
-        let t897 = -t892;
-        let t898 = -t145 - t144;
-        let t899 = t138 * t898;
-        let t900 = c6 * t898;
-        let t901 = -t200 - t201 - t199;
-        let t902 = -qd[6] * t900 - s6 * t901;
-        let t903 = t190 + u51 * (t147 * t900 + t138 * t143 - t902);
-        let t904 = -2.0 * u79 * t899 + t903;
-        let t905 = t139 + t146 * t898;
-        let t906 = s6 * t898;
-        let t907 = -t181 - t177;
-        let t908 = c6 * t907;
-        let t909 = t908 - u51 * (2.0 * t138 * t147 - 2.0 * t906 * t188);
-        let t910 = qd[5] * t898 + t160;
-        let t911 = s6 * t907;
-        let t912 = -t911 + u51 * (t900 * t188 - t906 * t143 + t910);
-        let t913 = c6 * t909 - s6 * t912;
-        let t914 = u79 * t905 + t913;
-        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
-        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
-        let t917 = t452 - t901;
-        let t918 = s6 * t909 + c6 * t912;
-        let t919 = u79 * t917 + t918;
-        let t920 = s4 * t919 + c4 * t916;
-        let t921 = c4 * t919 - s4 * t916;
-        let t922 = c3 * t920 - s3 * t921;
-        let t923 = c3 * t921 + s3 * t920;
-        let t924 = -s2 * t922 + c2 * t923;
-        let t925 = u40 * t138;
-        let t926 = -u51 * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
-        let t927 = u76 * t138;
-        let t928 = t927 + 0.5 * u40 * t900;
-        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
-            - (t143 * t928 + t900 * t394) + u78 * t902 + t926;
-        let t930 = -t426 - t420;
-        let t931 = u84 * t898;
-        let t932 = u78 * t906;
-        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
-            - p.l15 * t911 + 0.5 * u40 * t910;
-        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + u83 * t910 + s6 * t933
-            + u79 * t930 + p.l12 * t913;
-        let t935 = c6 * t929 + t934;
-        let t936 = t935 - p.l11 * t916;
-        let t937 = u83 * t138;
-        let t938 = -(t146 * t937 + t448) + u84 * t901 + c6 * t933 + p.l13 * t903
-            - p.l12 * t918;
-        let t939 = -s6 * t929 + t938;
-        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
-        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
-        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
-            + u76 * t910 + 0.5 * u40 * (-qd[6] * t906 + c6 * t901);
-        let t943 = -p.l14 * t911 + t942 + u51 * t941;
-        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
-        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
-        let t946 = u1 * t915 + c4 * t936 - s4 * t945;
-        let t947 = s4 * t936 + c4 * t945;
-        let t948 = c3 * t946 + s3 * t947;
-        let t949 = -u0 * t915 - s3 * t946 + c3 * t947;
-        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
-        let t951 = -u1 * t921 + t950;
-        let t952 = u0 * t922 + t951;
-        let t953 = s1 * (t952 - p.l5 * t924)
-            + c1
-                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
-        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
-        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
-        let t956 = -t951;
-        let t957 = -t451 - t450 - t449;
-        let t958 = u51 * (t147 * t188 - t957);
+        let t275 = t271 + t272 - u130 * t270 + t97 * t102 + t273 + t274;
+        let t276 = s2 * t275;
+        let t277 = u131 * t75 - u127 * t74;
+        let t278 = u127 * t75;
+        let t279 = -t66;
+        let t280 = t72 * t72;
+        let t281 = qd[1] * qd[1] + t280;
+        let t282 = qdd[0] * p.l2;
+        let t283 = c1 * t282;
+        let t284 = 9.81 * s1 + t283 - p.l4 * t281 + p.l5 * (t279 + t67);
+        let t285 = -t75 * t278 - 0.5 * u0 * t82 - t74 * t277 + u133 * t77 - u130 * t284
+            - 0.5 * u0 * t103;
+        let t286 = u123 * t107 - u119 * t106;
+        let t287 = t122 * t286;
+        let t288 = u114 * t131 + u116 * t124;
+        let t289 = u116 * t131;
+        let t290 = t284 + u0 * t78;
+        let t291 = t290 + u1 * t114;
+        let t292 = u102 * t138;
+        let t293 = u100 * t134 + u101 * t146;
+        let t294 = t138 * t293;
+        let t295 = c6 * t161;
+        let t296 = s6 * t152;
+        let t297 = qd[6] * t188;
+        let t298 = u64 * t147;
+        let t299 = u87 * t188;
+        let t300 = t134 * t138;
+        let t301 = t131 * t137;
+        let t302 = t65 * t65;
+        let t303 = -t67;
+        let t304 = t64 - p.l5 * (t302 + t280) + p.l4 * (t279 + t303);
+        let t305 = t65 * t72;
+        let t306 = qdd[1] + t305;
+        let t307 = 9.81 * c1 - s1 * t282;
+        let t308 = t307 + p.l4 * t306 + p.l5 * (t155 - t156);
+        let t309 = c2 * t304 - s2 * t308;
+        let t310 = u0 * t225 + t309;
+        let t311 = c3 * t310;
+        let t312 = s2 * t304;
+        let t313 = c2 * t308;
+        let t314 = -u0 * t270 + t312 + t313;
+        let t315 = s3 * t314;
+        let t316 = -u1 * t230 + t311 + t315;
+        let t317 = -s3 * t310 + c3 * t314;
+        let t318 = u1 * t257 + t317;
+        let t319 = c4 * t316 - s4 * t318;
+        let t320 = p.l10 * t239 + p.l11 * (t301 - t151) + t319;
+        let t321 = -p.l11 * (t245 + t124 * t124) + t291 + p.l10 * t133;
+        let t322 = c5 * t321 - s5 * t320;
+        let t323 = p.l12 * t187 + p.l13 * (t300 - t202) + t322;
+        let t324 = s4 * t316;
+        let t325 = c4 * t318;
+        let t326 = -p.l10 * t246 + t324 + t325 + p.l11 * (t132 + t130);
+        let t327 = -p.l13 * (t146 * t146 + t139) + t326 + p.l12 * t248;
+        let t328 = t143 * t299 - 0.5 * t188 * t298 + u85 * t203
+            + 0.5 * u64 * (t297 + t296 + t295) + u84 * (c6 * t327 - s6 * t323);
+        let t329 = -t134 * t292 + t294 + u101 * t152 + p.l14 * t204 - p.l13 * t207
+            + t328;
+        let t330 = c5 * t329;
+        let t331 = u101 * t134;
+        let t332 = u85 * t147 + 0.5 * u64 * t143;
+        let t333 = t188 * t332;
+        let t334 = p.l15 * t204;
+        let t335 = -t147 * t299 + t333 + t334 + 0.5 * u64 * t203;
+        let t336 = c6 * t335;
+        let t337 = c5 * t320;
+        let t338 = s5 * t321;
+        let t339 = 0.5 * t147 * t298 - t143 * t332 + u87 * t163
+            - u84 * (-p.l12 * t140 + t338 + p.l13 * (t247 + t161) + t337);
+        let t340 = -p.l14 * t182 - p.l15 * t196 + t339;
+        let t341 = -s6 * t340;
+        let t342 = t134 * t331 - t146 * t293 + u102 * t161 - u97 * t326 + t336
+            - p.l12 * t251 + p.l13 * t183 + t341;
+        let t343 = -s5 * t342;
+        let t344 = t131 * t289 - t124 * t288 + u117 * t130 - u113 * t291 + p.l11 * t252
+            - p.l10 * t210 + t330 + t343;
+        let t345 = c4 * t344;
+        let t346 = u117 * t137;
+        let t347 = t137 * t288;
+        let t348 = s6 * t335;
+        let t349 = c6 * t340;
+        let t350 = -t138 * t331 + t146 * t292 + u100 * t152 + u101 * t202 + t348
+            + u97 * t322 + p.l12 * t207 + t349 - p.l11 * t242;
+        let t351 = u116 * t159 - t131 * t346 + t347 + t350;
+        let t352 = s4 * t351;
+        let t353 = -u119 * t158 - t287 + u125 * t128 + t352 + t345;
+        let t354 = c3 * t353;
+        let t355 = u119 * t107;
+        let t356 = -t355;
+        let t357 = t356 + u125 * t106;
+        let t358 = -s4 * t344;
+        let t359 = c4 * t351;
+        let t360 = 0.5 * u1 * t118 + t106 * t286 - t107 * t357 + u122 * t290
+            + 0.5 * u1 * t222 + u1 * t211 + t359 + t358;
+        let t361 = -s3 * t360;
+        let t362 = t285 - u0 * t223 + t354 + t361;
+        let t363 = -s2 * t362;
+        let t364 = u133 * t87;
+        let t365 = t87 * t277;
+        let t366 = s3 * t353;
+        let t367 = c3 * t360;
+        let t368 = -u127 * t157 - t75 * t364 + t365 + t366 + t367;
+        let t369 = c2 * t368;
+        let t370 = s1
+            * (qd[1] * t68 - u142 * t64 + u145 * t67 + t70 + p.l5 * t224 + t363 + t369
+                - p.l4 * (t276 + t268));
+        let t371 = -s2 * t267;
+        let t372 = c2 * t275;
+        let t373 = t372 + t371;
+        let t374 = t280 - t302;
+        let t375 = c2 * t65;
+        let t376 = t153 + t154;
+        let t377 = -qd[2] * t375 - s2 * t376;
+        let t378 = t75 * t375 - t72 * t74 - t377;
+        let t379 = t92 + t94;
+        let t380 = s2 * t65;
+        let t381 = u0 * t380;
+        let t382 = t379 + 0.5 * t381;
+        let t383 = 2.0 * t101;
+        let t384 = t101 * t101;
+        let t385 = p.l4 * t65;
+        let t386 = c2 * t385;
+        let t387 = t85 - t84;
+        let t388 = -t386 - s2 * t387;
+        let t389 = u0 * t72;
+        let t390 = -0.5 * t389 + t388;
+        let t391 = s2 * t385;
+        let t392 = -t391 + c2 * t387;
+        let t393 = (p.f_skin
+            * ((2.0 * t392 * t97 + 2.0 * t382 * t89 + 2.0 * t390 * t100) / t383)) / t384;
+        let t394 = t382 * t102 - t89 * t393;
+        let t395 = -c3 * t380 + s3 * t375;
+        let t396 = -qd[2] * t380 + c2 * t376;
+        let t397 = -qd[3] * t395 - s3 * t377 + c3 * t396;
+        let t398 = t107 * t395 - t72 * t106 + t397;
+        let t399 = s3 * t380 + c3 * t375;
+        let t400 = s4 * t395 + c4 * t399;
+        let t401 = qd[3] * t399 + c3 * t377 + s3 * t396;
+        let t402 = -qd[4] * t400 + c4 * t401 - s4 * t397;
+        let t403 = t131 * t400 - t72 * t124;
+        let t404 = t403 - t402;
+        let t405 = -c5 * t72;
+        let t406 = c4 * t395 - s4 * t399;
+        let t407 = t405 - s5 * t406;
+        let t408 = 2.0 * t407 * t138;
+        let t409 = 2.0 * t400 * t134 + t408;
+        let t410 = s6 * t400 + c6 * t407;
+        let t411 = -s5 * t72;
+        let t412 = t411 + c5 * t406;
+        let t413 = c5 * t67 - qd[5] * t412 - s5 * t402;
+        let t414 = qd[4] * t406 + s4 * t401 + c4 * t397;
+        let t415 = -qd[6] * t410 + c6 * t414 - s6 * t413;
+        let t416 = t179 - t178;
+        let t417 = s2 * t416;
+        let t418 = c2 * t416;
+        let t419 = -c3 * t417 + s3 * t418;
+        let t420 = s3 * t417 + c3 * t418;
+        let t421 = c4 * t419 - s4 * t420;
+        let t422 = s5 * t165 + c5 * t421;
+        let t423 = t422 + u84 * (t147 * t410 + t412 * t143 - t415);
+        let t424 = -u97 * t409 + t423;
+        let t425 = t412 * t138 + t407 * t146 + t414;
+        let t426 = c6 * t400 - s6 * t407;
+        let t427 = c5 * t165 - s5 * t421;
+        let t428 = s4 * t419 + c4 * t420;
+        let t429 = s6 * t428 + c6 * t427;
+        let t430 = t429 - u84 * (2.0 * t412 * t147 + 2.0 * t426 * t188);
+        let t431 = s5 * t67 + qd[5] * t407 + c5 * t402;
+        let t432 = c6 * t428 - s6 * t427;
+        let t433 = t432 + u84 * (t410 * t188 + t426 * t143 + t431);
+        let t434 = c6 * t430 - s6 * t433;
+        let t435 = u97 * t425 + t434;
+        let t436 = s5 * t424 + c5 * t435;
+        let t437 = u113 * t404 + t436;
+        let t438 = t379 + t381 + 0.5 * u1 * t399;
+        let t439 = 2.0 * t220;
+        let t440 = t220 * t220;
+        let t441 = -t389 + t388;
+        let t442 = s3 * t392 + c3 * t441;
+        let t443 = 0.5 * u1 * t72 + c3 * t392 - s3 * t441;
+        let t444 = (p.f_skin
+            * ((2.0 * t438 * t212 + 2.0 * t442 * t216 + 2.0 * t443 * t219) / t439))
+            / t440;
+        let t445 = t438 * t221 - t212 * t444;
+        let t446 = t231 + u122 * t398 + t437 + t445;
+        let t447 = t226 + u130 * t378 + t394 + t446;
+        let t448 = t67 - t380 * t74 + t375 * t87;
+        let t449 = t81 - t80;
+        let t450 = s2 * t449;
+        let t451 = t390 * t102 - t100 * t393;
+        let t452 = -2.0 * t72 * t107 + 2.0 * t399 * t122;
+        let t453 = t67 + t406 * t124 + t400 * t137;
+        let t454 = c5 * t424 - s5 * t435;
+        let t455 = u113 * t453 + t454;
+        let t456 = 2.0 * t406 * t137;
+        let t457 = -2.0 * t72 * t131 + t456;
+        let t458 = t134 * t412 + t400 * t146;
+        let t459 = t458 - t413;
+        let t460 = s6 * t430 + c6 * t433;
+        let t461 = u97 * t459 + t460;
+        let t462 = -u113 * t457 + t461;
+        let t463 = t117 - t116;
+        let t464 = s2 * t463;
+        let t465 = c2 * t463;
+        let t466 = -c3 * t464 + s3 * t465 - u122 * t452 + s4 * t462 + c4 * t455
+            + t442 * t221 - t216 * t444;
+        let t467 = t303 + t395 * t122 + t399 * t106;
+        let t468 = c4 * t462 - s4 * t455;
+        let t469 = s3 * t464 + c3 * t465;
+        let t470 = t443 * t221 - t219 * t444;
+        let t471 = t469 + u122 * t467 + t468 + t470;
+        let t472 = c3 * t466 - s3 * t471;
+        let t473 = -t450 + u130 * t448 + t451 + t472;
+        let t474 = -2.0 * t72 * t75 - 2.0 * t380 * t87;
+        let t475 = c2 * t449 - u130 * t474 + t392 * t102 - t97 * t393 + s3 * t466
+            + c3 * t471;
+        let t476 = c2 * t475 - s2 * t473;
+        let t477 = -s1 * (-u142 * t281 + t224) + c1 * (2.0 * u142 * t305 + t447)
+            - (c1 * (u142 * t306 + t373) + s1 * (u142 * t374 + t476));
+        let t478 = t72 * t69;
+        let t479 = u144 * t72;
+        let t480 = u127 * t72;
+        let t481 = -u131 * t72;
+        let t482 = t481 - u127 * t375;
+        let t483 = t307 + 2.0 * p.l4 * t305 + p.l5 * (t155 + t376);
+        let t484 = -(-t75 * t480 - t72 * t278) + u133 * t377 - (t74 * t482 + t375 * t277)
+            - u130 * t483;
+        let t485 = -u123 * t72;
+        let t486 = t485 - u119 * t395;
+        let t487 = u116 * t72;
+        let t488 = -u114 * t72;
+        let t489 = t488 + u116 * t400;
+        let t490 = t483 + u0 * t378;
+        let t491 = t490 + u1 * t398;
+        let t492 = u100 * t400 + u101 * t412;
+        let t493 = u102 * t407;
+        let t494 = u87 * t426;
+        let t495 = u64 * t412;
+        let t496 = t143 * t494 + t410 * t299 + u85 * t431
+            - 0.5 * (t426 * t298 + t495 * t188)
+            + 0.5 * u64 * (qd[6] * t426 + s6 * t414 + c6 * t413);
+        let t497 = p.l4 * (t155 - t376);
+        let t498 = -9.81 * s1 - t283;
+        let t499 = t498 + p.l4 * t374 + p.l5 * (t66 + t303);
+        let t500 = c2 * t497 - s2 * t499;
+        let t501 = u0 * t448 + t500;
+        let t502 = -u0 * t474 + s2 * t497 + c2 * t499;
+        let t503 = -u1 * t452 + s3 * t502 + c3 * t501;
+        let t504 = c3 * t502 - s3 * t501;
+        let t505 = u1 * t467 + t504;
+        let t506 = c4 * t503 - s4 * t505;
+        let t507 = p.l10 * t453 + p.l11 * (t131 * t406 - t72 * t137 - t414) + t506;
+        let t508 = -p.l11 * (t456 + 2.0 * t400 * t124) + t491 + p.l10 * t404;
+        let t509 = c5 * t508 - s5 * t507;
+        let t510 = s6
+            * (p.l12 * t425 + p.l13 * (t134 * t407 + t400 * t138 - t431) + t509);
+        let t511 = -p.l10 * t457 + s4 * t503 + p.l11 * (t403 + t402) + c4 * t505;
+        let t512 = -p.l13 * (t408 + 2.0 * t412 * t146) + p.l12 * t459 + t511;
+        let t513 = p.l14 * t432 + t496 + u84 * (c6 * t512 - t510);
+        let t514 = t138 * t492 + u101 * t414 + t407 * t293 - (t134 * t493 + t400 * t292)
+            - p.l13 * t434 + t513;
+        let t515 = u101 * t400;
+        let t516 = u85 * t412 + 0.5 * u64 * t410;
+        let t517 = t188 * t516 + 0.5 * u64 * t431 + t426 * t332
+            - (t147 * t494 + t412 * t299) + p.l15 * t432;
+        let t518 = 0.5 * (t495 * t147 + t412 * t298) - (t143 * t516 + t410 * t332)
+            + u87 * t415
+            - u84 * (-p.l12 * t409 + p.l13 * (t458 + t413) + s5 * t508 + c5 * t507);
+        let t519 = -p.l14 * t422 - p.l15 * t429 + t518;
+        let t520 = t515 * t134 + t400 * t331 - (t146 * t492 + t412 * t293) + u102 * t413
+            - u97 * t511 + p.l13 * t423 - p.l12 * t460 + c6 * t517 - s6 * t519;
+        let t521 = -t487 * t131 - t72 * t289 - (t124 * t489 + t400 * t288) + u117 * t402
+            - u113 * t491 + p.l11 * t461 - p.l10 * t436 + c5 * t514 - s5 * t520;
+        let t522 = u117 * t406;
+        let t523 = t146 * t493 + t412 * t292 - (t407 * t331 + t515 * t138) + u100 * t414
+            + u101 * t431 + u97 * t509 + p.l12 * t434 + s6 * t517 + c6 * t519;
+        let t524 = u116 * t67 + t137 * t489 + t406 * t288 - (t131 * t522 - t72 * t346)
+            - p.l11 * t454 + t523;
+        let t525 = -u119 * t67 + u125 * t401 - (t122 * t486 + t399 * t286) + s4 * t524
+            + c4 * t521;
+        let t526 = u119 * t72;
+        let t527 = t526 + u125 * t395;
+        let t528 = 0.5 * u1 * t231 + t106 * t486 + t395 * t286
+            - (t107 * t527 - t72 * t357) + u122 * t490;
+        let t529 = t528 + u1 * t437 + c4 * t524 - s4 * t521 + 0.5 * u1 * t445;
+        let t530 = -0.5 * u0 * t226 + t484 - 0.5 * u0 * t394 + c3 * t525 - u0 * t446
+            - s3 * t529;
+        let t531 = u133 * t380;
+        let t532 = -u127 * t67 + t87 * t482 - t380 * t277 - (-t75 * t531 - t72 * t364)
+            + s3 * t525 + c3 * t529;
+        let t533 = -t65 * t479 + u145 * t376 + t478 + p.l5 * t447 - s2 * t530 + c2 * t532
+            - p.l4 * (s2 * t475 + c2 * t473);
+        let t534 = u145 * t72;
+        let t535 = t87 * t278 + u131 * t157 + t74 * t364 + 0.5 * u0 * t227 - u127 * t111
+            + u130 * t309 + 0.5 * u0 * t228;
+        let t536 = u123 * t158 + t122 * t357 - 0.5 * u1 * t259 - u119 * t128
+            - u122 * t317 - 0.5 * u1 * t263;
+        let t537 = s5 * t329;
+        let t538 = c5 * t342;
+        let t539 = u114 * t159 - t289 * t137 + t124 * t346 + u116 * t151 + u113 * t319
+            + p.l10 * t242 + t537 + t538 - u1 * t262;
+        let t540 = u145 * t65;
+        let t541 = u131 * t67 - t74 * t531 - t380 * t278 - t480 * t87 + t375 * t364
+            - u127 * t396 - 0.5 * u0 * t450 + u130 * t500;
+        let t542 = u123 * t67 + t122 * t527 + t399 * t357 - 0.5 * u1 * t469 - u119 * t401
+            - u122 * t504 - 0.5 * u1 * t470;
+        let t543 = u114 * t67 + t124 * t522 + t400 * t346 - (t289 * t406 - t487 * t137)
+            + u116 * t414 + u113 * t506;
+        let t544 = t543 + p.l10 * t454 + s5 * t514 + c5 * t520;
+        let t545 = -u1 * t468 + t544 + t542;
+        let t546 = t541 + 0.5 * u0 * t451 + t545 + u0 * t472;
+        let t547 = s1 * (-qd[1] * t540 - (-t72 * t479 - t70) + t546 - p.l5 * t476);
+        let t548 = c1
+            * (qdd[1] * u144 + qd[1] * t534 - t478 + t535 + t536 + t539 + u0 * t266
+                - p.l5 * t373) + t547;
+        let t549 = -(-t370 + c1 * t533 + t548 - p.l2 * t477);
+        let t550 = -t65 * t68 + t72 * t534 - t65 * t540 + u144 * t67 + u142 * t498
+            + c2 * t530 + s2 * t532 + p.l4 * t476;
+        let t551 = -t545;
+        let t552 = p.l2 * c1;
+        let t553 = p.l2 * s1;
+        let t554 = -t108 - t109 - t110;
+        let t555 = t75 * t87 - t554;
+        let t556 = -t71 + t73;
+        let t557 = u0 * t556;
+        let t558 = -t91 - t96;
+        let t559 = (p.f_skin
+            * ((-t557 * t89 + 2.0 * t98 * t97 + 2.0 * t558 * t100) / t383)) / t384;
+        let t560 = -0.5 * t557 * t102 - t89 * t559;
+        let t561 = t120 + c3 * t556;
+        let t562 = qd[2] * t556 + t76;
+        let t563 = -qd[3] * t561 - s3 * t554 + c3 * t562;
+        let t564 = t107 * t561 + t563;
+        let t565 = t104 - s3 * t556;
+        let t566 = s4 * t561 + c4 * t565;
+        let t567 = qd[3] * t565 + c3 * t554 + s3 * t562;
+        let t568 = -qd[4] * t566 + c4 * t567 - s4 * t563;
+        let t569 = t131 * t566;
+        let t570 = t569 - t568;
+        let t571 = c4 * t561 - s4 * t565;
+        let t572 = s5 * t571;
+        let t573 = -2.0 * t572 * t138;
+        let t574 = 2.0 * t566 * t134 + t573;
+        let t575 = s6 * t566 - c6 * t572;
+        let t576 = c5 * t571;
+        let t577 = -qd[5] * t576 - s5 * t568;
+        let t578 = qd[4] * t571 + s4 * t567 + c4 * t563;
+        let t579 = -qd[6] * t575 + c6 * t578 - s6 * t577;
+        let t580 = -t168 - t169;
+        let t581 = t173 + c3 * t580;
+        let t582 = t167 - s3 * t580;
+        let t583 = c4 * t581 - s4 * t582;
+        let t584 = c5 * t583;
+        let t585 = t584 + u84 * (t147 * t575 + t576 * t143 - t579);
+        let t586 = -u97 * t574 + t585;
+        let t587 = t576 * t138 - t572 * t146 + t578;
+        let t588 = c6 * t566 + s6 * t572;
+        let t589 = s5 * t583;
+        let t590 = s4 * t581 + c4 * t582;
+        let t591 = s6 * t590 - c6 * t589;
+        let t592 = t591 - u84 * (2.0 * t576 * t147 + 2.0 * t588 * t188);
+        let t593 = -qd[5] * t572 + c5 * t568;
+        let t594 = c6 * t590 + s6 * t589;
+        let t595 = t594 + u84 * (t575 * t188 + t588 * t143 + t593);
+        let t596 = c6 * t592 - s6 * t595;
+        let t597 = u97 * t587 + t596;
+        let t598 = s5 * t586 + c5 * t597;
+        let t599 = u113 * t570 + t598;
+        let t600 = -t557 + 0.5 * u1 * t565;
+        let t601 = c3 * t558 + s3 * t98;
+        let t602 = -s3 * t558 + c3 * t98;
+        let t603 = (p.f_skin
+            * ((2.0 * t212 * t600 + 2.0 * t601 * t216 + 2.0 * t602 * t219) / t439))
+            / t440;
+        let t604 = t600 * t221 - t212 * t603;
+        let t605 = u122 * t564 + t599 + t604;
+        let t606 = u130 * t555 + t560 + t605;
+        let t607 = t269 + t74 * t556;
+        let t608 = -t271 - t272;
+        let t609 = t558 * t102 - t100 * t559;
+        let t610 = t122 * t565;
+        let t611 = t124 * t571 + t137 * t566;
+        let t612 = c5 * t586 - s5 * t597;
+        let t613 = u113 * t611 + t612;
+        let t614 = t137 * t571;
+        let t615 = t134 * t576 + t566 * t146;
+        let t616 = t615 - t577;
+        let t617 = s6 * t592 + c6 * t595;
+        let t618 = u97 * t616 + t617;
+        let t619 = -2.0 * u113 * t614 + t618;
+        let t620 = -t234 - t235;
+        let t621 = -2.0 * u122 * t610 + t258 + c3 * t620 + s4 * t619 + t601 * t221
+            + c4 * t613 - t216 * t603;
+        let t622 = t122 * t561 + t106 * t565;
+        let t623 = c4 * t619 - s4 * t613;
+        let t624 = t233 - s3 * t620;
+        let t625 = t602 * t221 - t219 * t603;
+        let t626 = u122 * t622 + t624 + t623 + t625;
+        let t627 = c3 * t621 - s3 * t626;
+        let t628 = u130 * t607 + t608 + t609 + t627;
+        let t629 = t87 * t556;
+        let t630 = -2.0 * u130 * t629 + t227 + t98 * t102 - t97 * t559 + s3 * t621
+            + c3 * t626;
+        let t631 = -t276 + c2 * t630 - (t268 + s2 * t628);
+        let t632 = -t312 - t313;
+        let t633 = u133 * t556;
+        let t634 = t278 * t556 + t87 * t364 + t74 * t633 - u127 * t562 + 0.5 * u0 * t608
+            + u130 * t632 + 0.5 * u0 * t609;
+        let t635 = u0 * t607 + t632;
+        let t636 = -2.0 * u0 * t629 + t309;
+        let t637 = -s3 * t635 + c3 * t636;
+        let t638 = u125 * t561;
+        let t639 = -2.0 * u1 * t610 + c3 * t635 + s3 * t636;
+        let t640 = u1 * t622 + t637;
+        let t641 = c4 * t639 - s4 * t640;
+        let t642 = u117 * t571;
+        let t643 = u100 * t566 + u101 * t576;
+        let t644 = u102 * t572;
+        let t645 = u87 * t588;
+        let t646 = u64 * t576;
+        let t647 = t143 * t645 + t575 * t299 - 0.5 * (t588 * t298 + t646 * t188)
+            + u85 * t593 + 0.5 * u64 * (qd[6] * t588 + s6 * t578 + c6 * t577);
+        let t648 = p.l10 * t611 + p.l11 * (t131 * t571 - t578) + t641;
+        let t649 = u0 * t555;
+        let t650 = t649 + u1 * t564;
+        let t651 = -p.l11 * (2.0 * t614 + 2.0 * t124 * t566) + t650 + p.l10 * t570;
+        let t652 = c5 * t651 - s5 * t648;
+        let t653 = p.l12 * t587 + p.l13 * (-t134 * t572 + t566 * t138 - t593) + t652;
+        let t654 = -2.0 * p.l10 * t614 + s4 * t639 + c4 * t640 + p.l11 * (t569 + t568);
+        let t655 = -p.l13 * (t573 + 2.0 * t576 * t146) + p.l12 * t616 + t654;
+        let t656 = p.l14 * t594 + t647 + u84 * (c6 * t655 - s6 * t653);
+        let t657 = t138 * t643 - t572 * t293 - (-t134 * t644 + t566 * t292) + u101 * t578
+            - p.l13 * t596 + t656;
+        let t658 = u101 * t566;
+        let t659 = u85 * t576 + 0.5 * u64 * t575;
+        let t660 = t188 * t659 + t588 * t332 - (t147 * t645 + t576 * t299) + p.l15 * t594
+            + 0.5 * u64 * t593;
+        let t661 = 0.5 * (t646 * t147 + t576 * t298) - (t143 * t659 + t575 * t332)
+            + u87 * t579
+            - u84 * (-p.l12 * t574 + p.l13 * (t615 + t577) + s5 * t651 + c5 * t648);
+        let t662 = -p.l14 * t584 - p.l15 * t591 + t661;
+        let t663 = t134 * t658 + t566 * t331 - (t146 * t643 + t576 * t293) + u102 * t577
+            - u97 * t654 + c6 * t660 + p.l13 * t585 - p.l12 * t617 - s6 * t662;
+        let t664 = -t289 * t571 + t566 * t346 + t124 * t642 + u116 * t578 + u113 * t641
+            + p.l10 * t612 + s5 * t657 + c5 * t663;
+        let t665 = t122 * t638 + t565 * t357 - 0.5 * u1 * t624 - u119 * t567
+            - u122 * t637 - u1 * t623 + t664 - 0.5 * u1 * t625;
+        let t666 = t634 + t665 + u0 * t627;
+        let t667 = u127 * t87;
+        let t668 = u119 * t561;
+        let t669 = u116 * t566;
+        let t670 = -(t124 * t669 + t566 * t288) + u117 * t568 - u113 * t650
+            + p.l11 * t618 - p.l10 * t598 + c5 * t657 - s5 * t663;
+        let t671 = -t146 * t644 + t576 * t292 - (-t572 * t331 + t658 * t138)
+            + u100 * t578 + u101 * t593 + u97 * t652;
+        let t672 = s6 * t660 + t671 + p.l12 * t596 + c6 * t662;
+        let t673 = t137 * t669 - t131 * t642 + t571 * t288 - p.l11 * t612 + t672;
+        let t674 = -(-t122 * t668 + t565 * t286) + u125 * t567 + s4 * t673 + c4 * t670;
+        let t675 = -t106 * t668 - t107 * t638 + t561 * t286 + u122 * t649 + u1 * t599
+            + c4 * t673 - s4 * t670 + 0.5 * u1 * t604;
+        let t676 = u133 * t554 - (-t74 * t667 + t365) - 0.5 * u0 * t560 + c3 * t674
+            - u0 * t605 - s3 * t675;
+        let t677 = -t87 * t667 - t75 * t633 + t556 * t277 + s3 * t674 + c3 * t675;
+        let t678 = p.l5 * t606 - s2 * t368 + c2 * t677 - (c2 * t362 + s2 * t676)
+            - p.l4 * (t372 + t371 + s2 * t630 + c2 * t628);
+        let t679 = t552 * t606 - t553 * t631 - c1 * t678 - s1 * (t666 - p.l5 * t631);
+        let t680 = t363 + t369 + c2 * t676 + s2 * t677 + p.l4 * t631;
+        let t681 = -t665;
+        let t682 = c1 * s2;
+        let t683 = c1 * c2;
+        let t684 = t552 - c1 * p.l5;
+        let t685 = c1 * p.l4;
+        let t686 = s1 * p.l5;
+        let t687 = -t553 + t686;
+        let t688 = c2 * t685 - s2 * t687;
+        let t689 = s2 * t685 + c2 * t687;
+        let t690 = -t105 - t104;
+        let t691 = t122 * t690;
+        let t692 = t123 - s4 * t690;
+        let t693 = t136 + c4 * t690;
+        let t694 = t124 * t692 + t137 * t693;
+        let t695 = s5 * t692;
+        let t696 = -2.0 * t695 * t138;
+        let t697 = 2.0 * t693 * t134 + t696;
+        let t698 = s6 * t693 - c6 * t695;
+        let t699 = c5 * t692;
+        let t700 = qd[3] * t690 + t112;
+        let t701 = -t127 - t125 - t126;
+        let t702 = -qd[4] * t693 + c4 * t700 - s4 * t701;
+        let t703 = -qd[5] * t699 - s5 * t702;
+        let t704 = qd[4] * t692 + s4 * t700 + c4 * t701;
+        let t705 = -qd[6] * t698 + c6 * t704 - s6 * t703;
+        let t706 = -t167 - t171;
+        let t707 = t193 - s4 * t706;
+        let t708 = c5 * t707;
+        let t709 = t708 + u84 * (t147 * t698 + t699 * t143 - t705);
+        let t710 = -u97 * t697 + t709;
+        let t711 = t699 * t138 - t695 * t146 + t704;
+        let t712 = c6 * t693 + s6 * t695;
+        let t713 = s5 * t707;
+        let t714 = t175 + c4 * t706;
+        let t715 = s6 * t714 - c6 * t713;
+        let t716 = t715 - u84 * (2.0 * t699 * t147 + 2.0 * t712 * t188);
+        let t717 = -qd[5] * t695 + c5 * t702;
+        let t718 = c6 * t714 + s6 * t713;
+        let t719 = t718 + u84 * (t698 * t188 + t712 * t143 + t717);
+        let t720 = c6 * t716 - s6 * t719;
+        let t721 = u97 * t711 + t720;
+        let t722 = c5 * t710 - s5 * t721;
+        let t723 = u113 * t694 + t722;
+        let t724 = t137 * t692;
+        let t725 = t134 * t699 + t693 * t146;
+        let t726 = t725 - t703;
+        let t727 = s6 * t716 + c6 * t719;
+        let t728 = u97 * t726 + t727;
+        let t729 = -2.0 * u113 * t724 + t728;
+        let t730 = -t215 - t214;
+        let t731 = u1 * t690;
+        let t732 = (p.f_skin
+            * ((t731 * t212 + 2.0 * t730 * t219 + 2.0 * t216 * t217) / t439)) / t440;
+        let t733 = -2.0 * u122 * t691 + t259 + s4 * t729 + t217 * t221 + c4 * t723
+            - t216 * t732;
+        let t734 = t229 + t106 * t690;
+        let t735 = c4 * t729 - s4 * t723;
+        let t736 = -t233 - t237;
+        let t737 = t730 * t221 - t219 * t732;
+        let t738 = u122 * t734 + t736 + t735 + t737;
+        let t739 = -t273 + c3 * t733 - (t274 + s3 * t738);
+        let t740 = t107 * t122 + t701;
+        let t741 = t131 * t693;
+        let t742 = t741 - t702;
+        let t743 = s5 * t710 + c5 * t721;
+        let t744 = u113 * t742 + t743;
+        let t745 = 0.5 * t731 * t221 - t212 * t732;
+        let t746 = u122 * t740 + t744 + t745;
+        let t747 = t256 + t265 + s3 * t733 + c3 * t738;
+        let t748 = u119 * t122;
+        let t749 = u116 * t693;
+        let t750 = u1 * t740;
+        let t751 = u100 * t693 + u101 * t699;
+        let t752 = u102 * t695;
+        let t753 = u87 * t712;
+        let t754 = u64 * t699;
+        let t755 = t143 * t753 + t698 * t299 - 0.5 * (t712 * t298 + t754 * t188)
+            + u85 * t717 + 0.5 * u64 * (qd[6] * t712 + s6 * t704 + c6 * t703);
+        let t756 = -2.0 * u1 * t691 + t317;
+        let t757 = -t311 - t315;
+        let t758 = u1 * t734 + t757;
+        let t759 = c4 * t756 - s4 * t758;
+        let t760 = p.l10 * t694 + p.l11 * (t131 * t692 - t704) + t759;
+        let t761 = t750 - p.l11 * (2.0 * t724 + 2.0 * t124 * t693) + p.l10 * t742;
+        let t762 = c5 * t761 - s5 * t760;
+        let t763 = p.l12 * t711 + p.l13 * (-t134 * t695 + t693 * t138 - t717) + t762;
+        let t764 = -2.0 * p.l10 * t724 + s4 * t756 + c4 * t758 + p.l11 * (t741 + t702);
+        let t765 = -p.l13 * (t696 + 2.0 * t699 * t146) + p.l12 * t726 + t764;
+        let t766 = p.l14 * t718 + t755 + u84 * (c6 * t765 - s6 * t763);
+        let t767 = t138 * t751 - t695 * t293 - (-t134 * t752 + t693 * t292) + u101 * t704
+            - p.l13 * t720 + t766;
+        let t768 = u101 * t693;
+        let t769 = u85 * t699 + 0.5 * u64 * t698;
+        let t770 = t188 * t769 + t712 * t332 - (t147 * t753 + t699 * t299) + p.l15 * t718
+            + 0.5 * u64 * t717;
+        let t771 = 0.5 * (t754 * t147 + t699 * t298) - (t143 * t769 + t698 * t332)
+            + u87 * t705
+            - u84 * (-p.l12 * t697 + p.l13 * (t725 + t703) + s5 * t761 + c5 * t760);
+        let t772 = -p.l14 * t708 - p.l15 * t715 + t771;
+        let t773 = t134 * t768 + t693 * t331 - (t146 * t751 + t699 * t293) + u102 * t703
+            - u97 * t764 + c6 * t770 + p.l13 * t709 - p.l12 * t727 - s6 * t772;
+        let t774 = -(t124 * t749 + t693 * t288) - u113 * t750 + u117 * t702
+            + p.l11 * t728 - p.l10 * t743 + c5 * t767 - s5 * t773;
+        let t775 = u117 * t692;
+        let t776 = -t146 * t752 + t699 * t292 - (-t695 * t331 + t768 * t138)
+            + u100 * t704 + u101 * t717 + u97 * t762;
+        let t777 = s6 * t770 + t776 + p.l12 * t720 + c6 * t772;
+        let t778 = t137 * t749 - t131 * t775 + t692 * t288 - p.l11 * t722 + t777;
+        let t779 = -(-t122 * t748 + t690 * t286) + u125 * t700 + s4 * t778 + c4 * t774;
+        let t780 = u125 * t122;
+        let t781 = -t106 * t748 - t107 * t780 + t287 + u1 * t744 + c4 * t778 - s4 * t774
+            + 0.5 * u1 * t745;
+        let t782 = c3 * t779 - t366 - u0 * t746 - (t367 + s3 * t781);
+        let t783 = -t289 * t692 + t693 * t346 + t124 * t775 + u116 * t704 + u113 * t759
+            + p.l10 * t722 + s5 * t767 + c5 * t773;
+        let t784 = t122 * t780 + t690 * t357 - 0.5 * u1 * t736 - u119 * t700
+            - u122 * t757 - u1 * t735 + t783 - 0.5 * u1 * t737;
+        let t785 = t784 + u0 * t739;
+        let t786 = s3 * t779 + t354 + t361 + c3 * t781;
+        let t787 = t684 * t746 + t689 * t747 + t688 * t739 - t683 * t786 + t682 * t782
+            - s1 * t785;
+        let t788 = p.l4 * s2;
+        let t789 = p.l4 * c2;
+        let t790 = t789 * t747 - t788 * t739 + s2 * t786 + c2 * t782;
+        let t791 = -t784;
+        let t792 = -s3 * t682 - c3 * t683;
+        let t793 = c3 * t682 - s3 * t683;
+        let t794 = u0 * t682;
+        let t795 = t684 - t794;
+        let t796 = s1 * u0;
+        let t797 = -t796 + t688;
+        let t798 = s3 * t689 + c3 * t797;
+        let t799 = c3 * t689 - s3 * t797;
+        let t800 = -t119;
+        let t801 = t800 - t123;
+        let t802 = t245 + t124 * t801;
+        let t803 = s5 * t801;
+        let t804 = -2.0 * t803 * t138;
+        let t805 = 2.0 * t137 * t134 + t804;
+        let t806 = s6 * t137;
+        let t807 = t806 - c6 * t803;
+        let t808 = c5 * t801;
+        let t809 = -t150 - t148 - t149;
+        let t810 = -qd[5] * t808 - s5 * t809;
+        let t811 = qd[4] * t801 + t129;
+        let t812 = -qd[6] * t807 + c6 * t811 - s6 * t810;
+        let t813 = -t192 - t193;
+        let t814 = c5 * t813;
+        let t815 = t814 + u84 * (t147 * t807 + t808 * t143 - t812);
+        let t816 = -u97 * t805 + t815;
+        let t817 = t808 * t138 - t803 * t146 + t811;
+        let t818 = c6 * t137;
+        let t819 = t818 + s6 * t803;
+        let t820 = s5 * t813;
+        let t821 = s6 * t176 - c6 * t820;
+        let t822 = t821 - u84 * (2.0 * t808 * t147 + 2.0 * t819 * t188);
+        let t823 = -qd[5] * t803 + c5 * t809;
+        let t824 = c6 * t176 + s6 * t820;
+        let t825 = t824 + u84 * (t807 * t188 + t819 * t143 + t823);
+        let t826 = c6 * t822 - s6 * t825;
+        let t827 = u97 * t817 + t826;
+        let t828 = c5 * t816 - s5 * t827;
+        let t829 = u113 * t802 + t828;
+        let t830 = t137 * t801;
+        let t831 = t134 * t808 + t137 * t146;
+        let t832 = t831 - t810;
+        let t833 = s6 * t822 + c6 * t825;
+        let t834 = u97 * t832 + t833;
+        let t835 = -2.0 * u113 * t830 + t834;
+        let t836 = s4 * t835 + t261 + c4 * t829 + t260;
+        let t837 = t301 - t809;
+        let t838 = s5 * t816 + c5 * t827;
+        let t839 = u113 * t837 + t838;
+        let t840 = c4 * t835 - t254 - (s4 * t829 + t244);
+        let t841 = u116 * t137;
+        let t842 = u100 * t137;
+        let t843 = t842 + u101 * t808;
+        let t844 = u102 * t803;
+        let t845 = u87 * t819;
+        let t846 = u64 * t808;
+        let t847 = t143 * t845 + t807 * t299 - 0.5 * (t819 * t298 + t846 * t188)
+            + u85 * t823 + 0.5 * u64 * (qd[6] * t819 + s6 * t811 + c6 * t810);
+        let t848 = -t324 - t325;
+        let t849 = p.l10 * t802 + p.l11 * (t131 * t801 - t811) + t848;
+        let t850 = -p.l11 * (2.0 * t830 + 2.0 * t238) + p.l10 * t837;
+        let t851 = c5 * t850 - s5 * t849;
+        let t852 = p.l12 * t817 + p.l13 * (-t134 * t803 + t137 * t138 - t823) + t851;
+        let t853 = -2.0 * p.l10 * t830 + t319 + p.l11 * (t301 + t809);
+        let t854 = -p.l13 * (t804 + 2.0 * t808 * t146) + p.l12 * t832 + t853;
+        let t855 = p.l14 * t824 + t847 + u84 * (c6 * t854 - s6 * t852);
+        let t856 = t138 * t843 - t803 * t293 - (-t134 * t844 + t137 * t292) + u101 * t811
+            - p.l13 * t826 + t855;
+        let t857 = u101 * t137;
+        let t858 = u85 * t808 + 0.5 * u64 * t807;
+        let t859 = t188 * t858 + t819 * t332 - (t147 * t845 + t808 * t299) + p.l15 * t824
+            + 0.5 * u64 * t823;
+        let t860 = 0.5 * (t846 * t147 + t808 * t298) - (t143 * t858 + t807 * t332)
+            + u87 * t812
+            - u84 * (-p.l12 * t805 + p.l13 * (t831 + t810) + s5 * t850 + c5 * t849);
+        let t861 = -p.l14 * t814 - p.l15 * t821 + t860;
+        let t862 = t134 * t857 + t137 * t331 - (t146 * t843 + t808 * t293) + u102 * t810
+            - u97 * t853 + c6 * t859 + p.l13 * t815 - p.l12 * t833 - s6 * t861;
+        let t863 = -(t124 * t841 + t347) + u117 * t809 + p.l11 * t834 - p.l10 * t838
+            + c5 * t856 - s5 * t862;
+        let t864 = u117 * t801;
+        let t865 = -t146 * t844 + t808 * t292 - (-t803 * t331 + t857 * t138)
+            + u100 * t811 + u101 * t823 + u97 * t851;
+        let t866 = s6 * t859 + t865 + p.l12 * t826 + c6 * t861;
+        let t867 = t137 * t841 - t131 * t864 + t801 * t288 - p.l11 * t828 + t866;
+        let t868 = s4 * t867 + c4 * t863 + t359 + t358;
+        let t869 = -t289 * t801 + t137 * t346 + t124 * t864 + u116 * t811 + u113 * t848
+            + p.l10 * t828 + s5 * t856 + c5 * t862;
+        let t870 = t869 - u1 * t840;
+        let t871 = u1 * t839 + c4 * t867 - t352 - (s4 * t863 + t345);
+        let t872 = t795 * t839 + t798 * t836 + t799 * t840 - s1 * t870 + t792 * t871
+            + t793 * t868;
+        let t873 = -c2 * s3 + s2 * c3;
+        let t874 = c2 * c3 + s2 * s3;
+        let t875 = c2 * u0;
+        let t876 = -c3 * t788 + s3 * t789;
+        let t877 = s3 * t788 + c3 * t789;
+        let t878 = -t875 * t839 + t876 * t836 + t877 * t840 + t874 * t868 + t873 * t871;
+        let t879 = c3 * u0;
+        let t880 = s3 * u0;
+        let t881 = t879 * t836 - t880 * t840 + t870;
+        let t882 = -t870;
+        let t883 = s4 * t793 + c4 * t792;
+        let t884 = c4 * t793 - s4 * t792;
+        let t885 = u1 * t792;
+        let t886 = t795 + t885;
+        let t887 = s1 * u1;
+        let t888 = t887 + t799;
+        let t889 = c4 * t798 - s4 * t888;
+        let t890 = s4 * t798 + c4 * t888;
+        let t891 = -t145 - t144;
+        let t892 = t138 * t891;
+        let t893 = c6 * t891;
+        let t894 = -t200 - t201 - t199;
+        let t895 = -qd[6] * t893 - s6 * t894;
+        let t896 = t190 + u84 * (t147 * t893 + t138 * t143 - t895);
+        let t897 = -2.0 * u97 * t892 + t896;
+        let t898 = t139 + t146 * t891;
+        let t899 = s6 * t891;
+        let t900 = -t181 - t177;
+        let t901 = c6 * t900;
+        let t902 = t901 - u84 * (2.0 * t138 * t147 - 2.0 * t899 * t188);
+        let t903 = qd[5] * t891 + t160;
+        let t904 = s6 * t900;
+        let t905 = -t904 + u84 * (t893 * t188 - t899 * t143 + t903);
+        let t906 = c6 * t902 - s6 * t905;
+        let t907 = u97 * t898 + t906;
+        let t908 = c5 * t897 - t185 - (t209 + s5 * t907);
+        let t909 = s5 * t897 + t241 + c5 * t907 + t240;
+        let t910 = t300 - t894;
+        let t911 = s6 * t902 + c6 * t905;
+        let t912 = u97 * t910 + t911;
+        let t913 = u101 * t138;
+        let t914 = u102 * t891;
+        let t915 = u64 * t138;
+        let t916 = u87 * t899;
+        let t917 = -t143 * t916 + t893 * t299 - 0.5 * (-t899 * t298 + t915 * t188)
+            + u85 * t903 + 0.5 * u64 * (-qd[6] * t899 + c6 * t894);
+        let t918 = -t338 - t337;
+        let t919 = -s6 * (p.l12 * t898 + p.l13 * (t134 * t891 - t903) + t918);
+        let t920 = c6 * (-p.l13 * (2.0 * t892 + 2.0 * t186) + p.l12 * t910) + t919;
+        let t921 = -p.l14 * t904 + t917 + u84 * t920;
+        let t922 = t138 * t913 - t134 * t914 + t891 * t293 - p.l13 * t906 + t921;
+        let t923 = u85 * t138;
+        let t924 = t923 + 0.5 * u64 * t893;
+        let t925 = t188 * t924 - t899 * t332 - (-t147 * t916 + t138 * t299)
+            - p.l15 * t904 + 0.5 * u64 * t903;
+        let t926 = 0.5 * (t147 * t915 + t138 * t298) - (t143 * t924 + t893 * t332)
+            + u87 * t895 - u84 * (-2.0 * p.l12 * t892 + p.l13 * (t300 + t894) + t322);
+        let t927 = -p.l14 * t190 - p.l15 * t901 + t926;
+        let t928 = -(t146 * t913 + t294) + u102 * t894 + c6 * t925 + p.l13 * t896
+            - p.l12 * t911 - s6 * t927;
+        let t929 = p.l11 * t912 - t537 + c5 * t922 - p.l10 * t909 - (t538 + s5 * t928);
+        let t930 = t330 + s5 * t922 + t343 + c5 * t928 + p.l10 * t908;
+        let t931 = -t331 * t891 + t138 * t292 + t146 * t914 + u101 * t903 + u97 * t918
+            + s6 * t925 + p.l12 * t906 + c6 * t927;
+        let t932 = t931 - p.l11 * t908;
+        let t933 = t890 * t912 + t889 * t908 + t886 * t909 + t883 * t932 + t884 * t929
+            - s1 * t930;
+        let t934 = s4 * t874 + c4 * t873;
+        let t935 = c4 * t874 - s4 * t873;
+        let t936 = -t875;
+        let t937 = u1 * t873;
+        let t938 = t936 + t937;
+        let t939 = c4 * t876 - s4 * t877;
+        let t940 = s4 * t876 + c4 * t877;
+        let t941 = t940 * t912 + t939 * t908 + t938 * t909 + t934 * t932 + t935 * t929;
+        let t942 = -t880;
+        let t943 = u177 + t942;
+        let t944 = c4 * t879 - s4 * t943;
+        let t945 = s4 * t879 + c4 * t943;
+        let t946 = t945 * t912 + t944 * t908 + t930;
+        let t947 = s4 * u1;
+        let t948 = c4 * u1;
+        let t949 = t948 * t912 - t947 * t908 - t930;
+        let t950 = -s1 * c5 - s5 * t884;
+        let t951 = -s1 * s5 + c5 * t884;
+        let t952 = p.l11 * t884 + t890;
+        let t953 = -s1 * p.l10 - p.l11 * t883 + t889;
+        let t954 = t886 - p.l10 * t884;
+        let t955 = s5 * t954 + c5 * t953;
+        let t956 = c5 * t954 - s5 * t953;
+        let t957 = -t297 - t296 - t295;
+        let t958 = u84 * (t147 * t188 - t957);
         let t959 = -t142 - t141;
-        let t960 = -2.0 * u51 * t188 * t959 + t204;
+        let t960 = -2.0 * u84 * t188 * t959 + t204;
         let t961 = -t195 - t191;
-        let t962 = u51 * (t189 + t143 * t959) + t961;
+        let t962 = u84 * (t189 + t143 * t959) + t961;
         let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = s5 * t958 + c5 * t963;
-        let t965 = c5 * t958 - s5 * t963;
-        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t967 = s4 * t966 + c4 * t965;
-        let t968 = c4 * t966 - s4 * t965;
-        let t969 = c3 * t967 - s3 * t968;
-        let t970 = c3 * t968 + s3 * t967;
-        let t971 = -s2 * t969 + c2 * t970;
-        let t972 = u40 * t188;
-        let t973 = -t432 - (0.5 * t143 * t972 + t434) + u78 * t957;
-        let t974 = u78 * t959;
-        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
-        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
-        let t977 = t976 - p.l11 * t965;
-        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
-        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
-            + 0.5 * u40 * (qd[6] * t959 + t162) + u51 * (-s6 * t457 - c6 * t453);
-        let t980 = -p.l13 * t963 + t979;
-        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
-        let t982 = u1 * t964 + c4 * t977 - s4 * t981;
-        let t983 = s4 * t977 + c4 * t981;
-        let t984 = c3 * t982 + s3 * t983;
-        let t985 = -u0 * t964 - s3 * t982 + c3 * t983;
-        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
-        let t987 = -u1 * t968 + t986;
-        let t988 = u0 * t969 + t987;
-        let t989 = s1 * (t988 - p.l5 * t971)
-            + c1
-                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
-        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
-        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
-        let t992 = -t987;
-        let t993 = c1 * t64;
-        let t994 = s1 * t64 + c1 * t67;
-        let t995 = c1 * c2;
-        let t996 = qd[1] * s1;
-        let t997 = qd[2] * t995 - s2 * t996;
-        let t998 = -t995 * t73 - t997 - s1 * t72;
-        let t999 = c1 * s2;
-        let t1000 = c3 * t999 - s3 * t995;
-        let t1001 = qd[2] * t999 + c2 * t996;
-        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
-        let t1003 = t107 * t1000 + t1002 - s1 * t106;
-        let t1004 = -s3 * t999 - c3 * t995;
-        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
-        let t1006 = s4 * t1000 + c4 * t1004;
-        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
-        let t1008 = t131 * t1006 - s1 * t124;
-        let t1009 = t1008 - t1007;
-        let t1010 = c4 * t1000 - s4 * t1004;
-        let t1011 = -s1 * c5 - s5 * t1010;
-        let t1012 = 2.0 * t1011 * t138;
-        let t1013 = 2.0 * t1006 * t134 + t1012;
-        let t1014 = -s1 * s5 + c5 * t1010;
-        let t1015 = s6 * t1006 + c6 * t1011;
-        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
-        let t1017 = qd[1] * c1;
-        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
-        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
-        let t1020 = u51 * (t1015 * t147 + t1014 * t143 - t1019);
-        let t1021 = -u79 * t1013 + t1020;
-        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
-        let t1023 = c6 * t1006 - s6 * t1011;
-        let t1024 = u51 * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
-        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
-        let t1026 = u51 * (t1025 + t1015 * t188 + t1023 * t143);
-        let t1027 = -c6 * t1024 - s6 * t1026;
-        let t1028 = u79 * t1022 + t1027;
-        let t1029 = s5 * t1021 + c5 * t1028;
-        let t1030 = u85 * t1009 + t1029;
-        let t1031 = p.l2 * c1 - c1 * p.l5;
-        let t1032 = u0 * t999;
-        let t1033 = u1 * t1004;
-        let t1034 = 0.5 * t1033;
-        let t1035 = t1031 - t1032 + t1034;
-        let t1036 = s1 * u0;
-        let t1037 = c1 * p.l4;
-        let t1038 = s1 * p.l5;
-        let t1039 = t1038 - p.l2 * s1;
-        let t1040 = c2 * t1037 - s2 * t1039;
-        let t1041 = -t1036 + t1040;
-        let t1042 = s2 * t1037 + c2 * t1039;
-        let t1043 = s3 * t1042 + c3 * t1041;
-        let t1044 = s1 * u1;
-        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
-        let t1046 = (p.f_skin
-            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
-            / t294;
-        let t1047 = t1035 * t221 - t212 * t1046;
-        let t1048 = u63 * t1003 + t1030 + t1047;
-        let t1049 = t1031 - 0.5 * t1032;
-        let t1050 = -0.5 * t1036 + t1040;
-        let t1051 = (p.f_skin
-            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
-            / t348;
-        let t1052 = t1049 * t102 - t89 * t1051;
-        let t1053 = u68 * t998 + t1052 + t1048;
-        let t1054 = -t1017;
-        let t1055 = t1054 + t999 * t72 - t995 * t87;
-        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
-        let t1057 = 2.0 * t1010 * t137;
-        let t1058 = -2.0 * s1 * t131 + t1057;
-        let t1059 = t1014 * t134 + t1006 * t146;
-        let t1060 = t1059 - t1018;
-        let t1061 = -s6 * t1024 + c6 * t1026;
-        let t1062 = u79 * t1060 + t1061;
-        let t1063 = -u85 * t1058 + t1062;
-        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
-        let t1065 = c5 * t1021 - s5 * t1028;
-        let t1066 = u85 * t1064 + t1065;
-        let t1067 = -u63 * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221 - t216 * t1046;
-        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
-        let t1069 = c4 * t1063 - s4 * t1066;
-        let t1070 = t1045 * t221 - t219 * t1046;
-        let t1071 = u63 * t1068 + t1069 + t1070;
-        let t1072 = c3 * t1067 - s3 * t1071;
-        let t1073 = t1050 * t102 - t100 * t1051;
-        let t1074 = u68 * t1055 + t1073 + t1072;
-        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
-        let t1076 = -u68 * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
-        let t1077 = c2 * t1076 - s2 * t1074;
-        let t1078 = -p.l2
-            * (c1 * (-2.0 * u96 * t993 + t1053) - s1 * (u96 * t994 + t1077));
-        let t1079 = s1 * u99;
-        let t1080 = u40 * t1014;
-        let t1081 = u76 * t1014 + 0.5 * u40 * t1015;
-        let t1082 = p.l4 * t993;
-        let t1083 = -2.0 * t1082 + u0 * t998;
-        let t1084 = t1083 + u1 * t1003;
-        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
-        let t1086 = p.l4 * t994;
-        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
-            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
-        let t1088 = c2 * t1086 - u0 * t1075 + s2 * t1087;
-        let t1089 = -s2 * t1086 + c2 * t1087;
-        let t1090 = u0 * t1055 + t1089;
-        let t1091 = -u1 * t1056 + s3 * t1088 + c3 * t1090;
-        let t1092 = c3 * t1088 - s3 * t1090;
-        let t1093 = u1 * t1068 + t1092;
-        let t1094 = c4 * t1091 - s4 * t1093;
-        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
-        let t1096 = -u51
-            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
-        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + u78 * t1019
-            - (t143 * t1081 + t1015 * t394) + t1096;
-        let t1098 = u78 * t1023;
-        let t1099 = 0.5 * u40 * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
-            + t1023 * t394;
-        let t1100 = u84 * t1011;
-        let t1101 = u83 * t1006;
-        let t1102 = c5 * t1085 - s5 * t1095;
-        let t1103 = t1100 * t146 + u82 * t1016 - (t1011 * t430 + t1101 * t138)
-            + t1014 * t431 + u83 * t1025 + p.l12 * t1027 + u79 * t1102;
-        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
-        let t1105 = u89 * t1010;
-        let t1106 = -s1 * u86 + u88 * t1006;
-        let t1107 = -u88 * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
-            + t1010 * t391 - p.l11 * t1065;
-        let t1108 = t1104 + t1107;
-        let t1109 = u82 * t1006 + u83 * t1014;
-        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
-        let t1111 = t1101 * t134 + t1006 * t430 + u84 * t1018
-            - (t146 * t1109 + t1014 * t447) - u79 * t1110 + p.l13 * t1020;
-        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
-        let t1113 = s6
-            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
-        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
-        let t1115 = t1098 * t143 + u76 * t1025 + t1015 * t433
-            - 0.5 * (t1023 * t393 + t1080 * t188)
-            + 0.5 * u40 * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
-        let t1116 = t1115 + u51 * (c6 * t1114 - t1113);
-        let t1117 = t138 * t1109 + u83 * t1016 - (t134 * t1100 + t1006 * t431)
-            + t1011 * t447 - p.l13 * t1027 + t1116;
-        let t1118 = s1 * u88;
-        let t1119 = -t1118 * t131 - s1 * t466 + u89 * t1007 - u85 * t1084
-            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
-        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
-        let t1121 = s1 * u60 + u92 * t1000;
-        let t1122 = -s1 * u90 - u60 * t1000;
-        let t1123 = t106 * t1122 + u63 * t1083 + t1000 * t446
-            - (t107 * t1121 - s1 * t445) + 0.5 * u1 * t1047;
-        let t1124 = u1 * t1030 + c4 * t1108 - s4 * t1120 + t1123;
-        let t1125 = u95 * t999;
-        let t1126 = -s1 * u93 + u65 * t995;
-        let t1127 = u60 * t1017 + u92 * t1005 - (t122 * t1122 + t1004 * t446)
-            + s4 * t1108 + c4 * t1120;
-        let t1128 = u65 * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
-            + s3 * t1127;
-        let t1129 = t1128 + c3 * t1124;
-        let t1130 = s1 * u65;
-        let t1131 = 2.0 * u68 * t1082 + u95 * t997 - (-t1130 * t73 - s1 * t473)
-            - (t72 * t1126 - t995 * t474);
-        let t1132 = t1131 + c3 * t1127 - 0.5 * u0 * t1052 - u0 * t1048 - s3 * t1124;
-        let t1133 = -2.0 * u96 * t83 + u100 * t996 - t67 * t1079 + s1 * t388 + c2 * t1129
-            - s2 * t1132;
-        let t1134 = c1 * u100;
-        let t1135 = -u86 * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
-            + t1006 * t390 + u88 * t1016 + u85 * t1094;
-        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
-        let t1137 = -u90 * t1017 + t122 * t1121 - u60 * t1005 + t1004 * t445
-            - u63 * t1092 - u1 * t1069 - 0.5 * u1 * t1070;
-        let t1138 = t1136 + t1137;
-        let t1139 = -u93 * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72 - u65 * t1001
-            - t995 * t483 + u68 * t1089 + 0.5 * u0 * t1073;
-        let t1140 = t1139 + t1138 + u0 * t1072;
-        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
-        let t1142 = s1 * t1141
-            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
-        let t1143 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[0] * tanh[0])
-            - (t1078 + t1142);
-        let t1144 = -u99 * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
-            + c2 * t1132 + p.l4 * t1077;
-        let t1145 = -t1138;
-        let t1146 = -qd[2] * s2 - t284;
-        let t1147 = s2 * t73 - t1146;
-        let t1148 = c2 * c3 + s2 * s3;
-        let t1149 = qd[2] * c2 + t280;
-        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
-        let t1151 = t1148 * t107 + t1150;
-        let t1152 = -c2 * s3 + s2 * c3;
-        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
-        let t1154 = s4 * t1148 + c4 * t1152;
-        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
-        let t1156 = t131 * t1154;
-        let t1157 = t1156 - t1155;
-        let t1158 = c4 * t1148 - s4 * t1152;
-        let t1159 = s5 * t1158;
-        let t1160 = -2.0 * t1159 * t138;
-        let t1161 = 2.0 * t1154 * t134 + t1160;
-        let t1162 = c5 * t1158;
-        let t1163 = s6 * t1154 - c6 * t1159;
-        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
-        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
-        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
-        let t1167 = u51 * (t1163 * t147 + t1162 * t143 - t1166);
-        let t1168 = -u79 * t1161 + t1167;
-        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
-        let t1170 = c6 * t1154 + s6 * t1159;
-        let t1171 = u51 * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
-        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
-        let t1173 = u51 * (t1172 + t1163 * t188 + t1170 * t143);
-        let t1174 = -c6 * t1171 - s6 * t1173;
-        let t1175 = u79 * t1169 + t1174;
-        let t1176 = s5 * t1168 + c5 * t1175;
-        let t1177 = u85 * t1157 + t1176;
-        let t1178 = c2 * u0;
-        let t1179 = -t1178 + 0.5 * u1 * t1152;
-        let t1180 = p.l4 * s2;
-        let t1181 = p.l4 * c2;
-        let t1182 = -c3 * t1180 + s3 * t1181;
-        let t1183 = s3 * t1180 + c3 * t1181;
-        let t1184 = (p.f_skin
-            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
-            / t294;
-        let t1185 = t1179 * t221 - t212 * t1184;
-        let t1186 = u63 * t1151 + t1177 + t1185;
-        let t1187 = (p.f_skin
-            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
-        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
-        let t1189 = u68 * t1147 + t1188 + t1186;
-        let t1190 = -t64;
-        let t1191 = t1190 + c2 * t72 + s2 * t87;
-        let t1192 = t1152 * t122;
-        let t1193 = t1158 * t137;
-        let t1194 = t1162 * t134 + t1154 * t146;
-        let t1195 = t1194 - t1165;
-        let t1196 = -s6 * t1171 + c6 * t1173;
-        let t1197 = u79 * t1195 + t1196;
-        let t1198 = -2.0 * u85 * t1193 + t1197;
-        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
-        let t1200 = c5 * t1168 - s5 * t1175;
-        let t1201 = u85 * t1199 + t1200;
-        let t1202 = -2.0 * u63 * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
-            - t216 * t1184;
-        let t1203 = t64 + t1148 * t122 + t1152 * t106;
-        let t1204 = c4 * t1198 - s4 * t1201;
-        let t1205 = t1183 * t221 - t219 * t1184;
-        let t1206 = u63 * t1203 + t1204 + t1205;
-        let t1207 = c3 * t1202 - s3 * t1206;
-        let t1208 = -t1180 * t102 - t100 * t1187;
-        let t1209 = u68 * t1191 + t1208 + t1207;
-        let t1210 = c2 * t87;
-        let t1211 = -2.0 * u68 * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
-            + c3 * t1206;
-        let t1212 = c2 * t1211 - s2 * t1209;
-        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t1189) - s1 * t1212);
-        let t1214 = s2 * u65;
-        let t1215 = c2 * u95;
-        let t1216 = u89 * t1158;
-        let t1217 = u88 * t1154;
-        let t1218 = u40 * t1162;
-        let t1219 = u76 * t1162 + 0.5 * u40 * t1163;
-        let t1220 = -2.0 * t93 + u0 * t1147;
-        let t1221 = t1220 + u1 * t1151;
-        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
-        let t1223 = -2.0 * t297 + u0 * t1191;
-        let t1224 = -2.0 * t301 - 2.0 * u0 * t1210;
-        let t1225 = c3 * t1224 - s3 * t1223;
-        let t1226 = u1 * t1203 + t1225;
-        let t1227 = s3 * t1224 - 2.0 * u1 * t1192 + c3 * t1223;
-        let t1228 = c4 * t1227 - s4 * t1226;
-        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
-        let t1230 = -u51
-            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
-        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + u78 * t1166
-            - (t1219 * t143 + t1163 * t394) + t1230;
-        let t1232 = u84 * t1159;
-        let t1233 = u83 * t1154;
-        let t1234 = c5 * t1222 - s5 * t1229;
-        let t1235 = -t1232 * t146 + u82 * t1164 - (-t1159 * t430 + t1233 * t138)
-            + t1162 * t431 + u83 * t1172 + u79 * t1234;
-        let t1236 = u78 * t1170;
-        let t1237 = 0.5 * u40 * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
-            + t1170 * t394;
-        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
-        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
-            - p.l11 * t1200;
-        let t1240 = u82 * t1154 + u83 * t1162;
-        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
-            + c4 * t1226;
-        let t1242 = t1233 * t134 + t1154 * t430 + u84 * t1165
-            - (t1240 * t146 + t1162 * t447) - u79 * t1241 + p.l13 * t1167;
-        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
-        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
-            + t1234;
-        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
-        let t1246 = t1236 * t143 + u76 * t1172 + t1163 * t433
-            - 0.5 * (t1170 * t393 + t1218 * t188)
-            + 0.5 * u40 * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
-        let t1247 = t1246 + u51 * (c6 * t1245 - s6 * t1244);
-        let t1248 = t1240 * t138 + u83 * t1164 - (-t1232 * t134 + t1154 * t431)
-            - t1159 * t447 - p.l13 * t1174;
-        let t1249 = t1248 + t1247;
-        let t1250 = -u85 * t1221 + u89 * t1155 - (t1217 * t124 + t1154 * t391)
-            + p.l11 * t1197 - p.l10 * t1176;
-        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
-        let t1252 = u60 * t1148;
-        let t1253 = u92 * t1148;
-        let t1254 = -t107 * t1253 - t1252 * t106 + u63 * t1220 + t1148 * t446
-            + u1 * t1177 + 0.5 * u1 * t1185;
-        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
-        let t1256 = t537 + u92 * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
-            + c4 * t1251;
-        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
-            + c3 * t1255;
-        let t1258 = 2.0 * u68 * t93 + u95 * t1146 - (-t1214 * t72 + s2 * t474)
-            - 0.5 * u0 * t1188;
-        let t1259 = c3 * t1256 + t1258 - u0 * t1186 - s3 * t1255;
-        let t1260 = t558 + 2.0 * t387 + u97 * t67 + p.l5 * t1189 + c2 * t1257
-            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
-        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + u88 * t1164
-            + u85 * t1228 + p.l10 * t1200 + s5 * t1249;
-        let t1262 = c5 * t1243 + t1261;
-        let t1263 = t535 + t1253 * t122 - u60 * t1153 + t1152 * t445 - u63 * t1225
-            - u1 * t1204 - 0.5 * u1 * t1205;
-        let t1264 = t1262 + t1263;
-        let t1265 = t541 - 2.0 * u68 * t297 + c2 * t473 + t1215 * t72 - u65 * t1149
-            + s2 * t483 + 0.5 * u0 * t1208 + t1264;
-        let t1266 = u0 * t1207 + t1265;
-        let t1267 = s1 * (t552 - u97 * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
-        let t1268 = -(t1213 + t1267);
-        let t1269 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[1] * tanh[1]) + s2 * t1257
-            + c2 * t1259 + p.l4 * t1212;
-        let t1270 = -t1264;
-        let t1271 = u63 * t106;
-        let t1272 = t120 - t121;
-        let t1273 = c4 * t1272 + t814;
-        let t1274 = t124 - t1273;
-        let t1275 = t135 + s4 * t1272;
-        let t1276 = s5 * t138;
-        let t1277 = c5 * t146;
-        let t1278 = t1276 + t1277;
-        let t1279 = t1275 + t1278;
-        let t1280 = s5 * t147;
-        let t1281 = c5 * s6;
-        let t1282 = t1281 * t188;
-        let t1283 = u51 * (2.0 * t1280 - 2.0 * t1282);
-        let t1284 = -c6 * t1283;
-        let t1285 = qd[5] * c5;
-        let t1286 = t1285 + c5 * t1273;
-        let t1287 = c5 * c6;
-        let t1288 = t1287 * t188;
-        let t1289 = t1281 * t143;
-        let t1290 = t1288 - t1289;
-        let t1291 = u51 * (t1286 + t1290);
-        let t1292 = t1284 - s6 * t1291;
-        let t1293 = u79 * t1279 + t1292;
-        let t1294 = qd[5] * s5;
-        let t1295 = -t1294;
-        let t1296 = t1295 - s5 * t1273;
-        let t1297 = qd[6] * t1287;
-        let t1298 = -t1297;
-        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
-        let t1300 = t1287 * t147;
-        let t1301 = s5 * t143;
-        let t1302 = t1300 + t1301;
-        let t1303 = u51 * (-t1299 + t1302);
-        let t1304 = c5 * t138;
-        let t1305 = u79 * t1304;
-        let t1306 = -2.0 * t1305;
-        let t1307 = t1306 + t1303;
-        let t1308 = s5 * t1307 + c5 * t1293;
-        let t1309 = u85 * t1274 + t1308;
-        let t1310 = c3 * u0;
-        let t1311 = u103 - s3 * u0;
-        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
-            / t294;
-        let t1313 = t212 * t1312;
-        let t1314 = 2.0 * t1271 + t1309 - t1313;
-        let t1315 = (p.f_skin * ((u0 * t100) / t347)) / t348;
-        let t1316 = t89 * t1315;
-        let t1317 = 2.0 * u68 * t72 - t1316 + t1314;
-        let t1318 = u63 * t107;
-        let t1319 = u85 * t131;
+        let t964 = t198 + s6 * t960 + c6 * t962 + t206;
+        let t965 = u87 * t959;
+        let t966 = t188 * t299 + t143 * t965 - 0.5 * t298 * t959 + p.l14 * t961
+            + 0.5 * u64 * (qd[6] * t959 + t162) + u84 * (-s6 * t327 - c6 * t323);
+        let t967 = -p.l13 * t963 + t966;
+        let t968 = u64 * t188;
+        let t969 = 0.5 * t188 * t968 - t147 * t965 + t959 * t332 + p.l15 * t961;
+        let t970 = -t334 - (0.5 * t143 * t968 + t333) + u87 * t957;
+        let t971 = c6 * t969 - t348 + p.l13 * t958 - p.l12 * t964 - (s6 * t970 + t349);
+        let t972 = s6 * t969 + t336 + c6 * t970 + p.l12 * t963 + t341;
+        let t973 = t955 * t958 + t952 * t964 + t956 * t963 + t883 * t972 + t951 * t967
+            + t950 * t971;
+        let t974 = s5 * t935;
+        let t975 = c5 * t935;
+        let t976 = t940 + p.l11 * t935;
+        let t977 = t939 - p.l11 * t934;
+        let t978 = t938 - p.l10 * t935;
+        let t979 = c5 * t977 + s5 * t978;
+        let t980 = -s5 * t977 + c5 * t978;
+        let t981 = t979 * t958 + t976 * t964 + t980 * t963 + t934 * t972 + t975 * t967
+            - t974 * t971;
+        let t982 = p.l10 + t944;
+        let t983 = c5 * t982;
+        let t984 = s5 * t982;
+        let t985 = s5 * t967;
+        let t986 = c5 * t971;
+        let t987 = t985 + t986;
+        let t988 = t983 * t958 + t945 * t964 - t984 * t963 + t987;
+        let t989 = u147 - t947;
+        let t990 = c5 * t989;
+        let t991 = s5 * t989;
+        let t992 = t990 * t958 + t948 * t964 - t991 * t963 - t985 - t986;
+        let t993 = p.l10 * c5;
+        let t994 = p.l10 * s5;
+        let t995 = t993 * t958 - t994 * t963 + t987;
+        let t996 = s1 * u144;
+        let t997 = qd[1] * s1;
+        let t998 = qd[1] * c1;
+        let t999 = -t998;
+        let t1000 = t999 + t682 * t74 - t683 * t87;
+        let t1001 = -0.5 * t796 + t688;
+        let t1002 = t684 - 0.5 * t794;
+        let t1003 = (p.f_skin
+            * ((2.0 * t689 * t97 + 2.0 * t1002 * t89 + 2.0 * t1001 * t100) / t383))
+            / t384;
+        let t1004 = t1001 * t102 - t100 * t1003;
+        let t1005 = -2.0 * s1 * t107 + 2.0 * t792 * t122;
+        let t1006 = t999 + t884 * t124 + t883 * t137;
+        let t1007 = 2.0 * t950 * t138;
+        let t1008 = 2.0 * t883 * t134 + t1007;
+        let t1009 = s6 * t883 + c6 * t950;
+        let t1010 = qd[2] * t682 + c2 * t997;
+        let t1011 = qd[2] * t683 - s2 * t997;
+        let t1012 = qd[3] * t792 + c3 * t1011 + s3 * t1010;
+        let t1013 = -qd[3] * t793 - s3 * t1011 + c3 * t1010;
+        let t1014 = qd[4] * t884 + s4 * t1012 + c4 * t1013;
+        let t1015 = -qd[4] * t883 + c4 * t1012 - s4 * t1013;
+        let t1016 = -c5 * t998 - qd[5] * t951 - s5 * t1015;
+        let t1017 = -qd[6] * t1009 + c6 * t1014 - s6 * t1016;
+        let t1018 = u84 * (t1009 * t147 + t951 * t143 - t1017);
+        let t1019 = -u97 * t1008 + t1018;
+        let t1020 = t1014 + t951 * t138 + t950 * t146;
+        let t1021 = c6 * t883 - s6 * t950;
+        let t1022 = u84 * (2.0 * t951 * t147 + 2.0 * t1021 * t188);
+        let t1023 = -s5 * t998 + qd[5] * t950 + c5 * t1015;
+        let t1024 = u84 * (t1023 + t1009 * t188 + t1021 * t143);
+        let t1025 = -c6 * t1022 - s6 * t1024;
+        let t1026 = u97 * t1020 + t1025;
+        let t1027 = c5 * t1019 - s5 * t1026;
+        let t1028 = u113 * t1006 + t1027;
+        let t1029 = 2.0 * t884 * t137;
+        let t1030 = -2.0 * s1 * t131 + t1029;
+        let t1031 = t951 * t134 + t883 * t146;
+        let t1032 = t1031 - t1016;
+        let t1033 = -s6 * t1022 + c6 * t1024;
+        let t1034 = u97 * t1032 + t1033;
+        let t1035 = -u113 * t1030 + t1034;
+        let t1036 = 0.5 * t887 + t799;
+        let t1037 = 0.5 * t885;
+        let t1038 = t795 + t1037;
+        let t1039 = (p.f_skin
+            * ((2.0 * t1038 * t212 + 2.0 * t798 * t216 + 2.0 * t1036 * t219) / t439))
+            / t440;
+        let t1040 = -u122 * t1005 + s4 * t1035 + c4 * t1028 + t798 * t221 - t216 * t1039;
+        let t1041 = t998 + t793 * t122 + t792 * t106;
+        let t1042 = c4 * t1035 - s4 * t1028;
+        let t1043 = t1036 * t221 - t219 * t1039;
+        let t1044 = u122 * t1041 + t1042 + t1043;
+        let t1045 = c3 * t1040 - s3 * t1044;
+        let t1046 = u130 * t1000 + t1004 + t1045;
+        let t1047 = -2.0 * s1 * t75 + 2.0 * t682 * t87;
+        let t1048 = -u130 * t1047 + t689 * t102 - t97 * t1003 + s3 * t1040 + c3 * t1044;
+        let t1049 = -t683 * t75 - t1011 - s1 * t74;
+        let t1050 = t1002 * t102 - t89 * t1003;
+        let t1051 = t107 * t793 + t1013 - s1 * t106;
+        let t1052 = t131 * t883 - s1 * t124;
+        let t1053 = t1052 - t1015;
+        let t1054 = s5 * t1019 + c5 * t1026;
+        let t1055 = u113 * t1053 + t1054;
+        let t1056 = t1038 * t221 - t212 * t1039;
+        let t1057 = u122 * t1051 + t1055 + t1056;
+        let t1058 = u130 * t1049 + t1050 + t1057;
+        let t1059 = s1 * u127;
+        let t1060 = c1 * t72;
+        let t1061 = p.l4 * t1060;
+        let t1062 = -s1 * u131 + u127 * t683;
+        let t1063 = u133 * t1011 + 2.0 * u130 * t1061 - (-t1059 * t75 - s1 * t278)
+            - (t74 * t1062 - t683 * t277);
+        let t1064 = -s1 * u123 - u119 * t793;
+        let t1065 = s1 * u116;
+        let t1066 = -2.0 * t1061 + u0 * t1049;
+        let t1067 = t1066 + u1 * t1051;
+        let t1068 = u100 * t883 + u101 * t951;
+        let t1069 = u102 * t950;
+        let t1070 = u87 * t1021;
+        let t1071 = u64 * t951;
+        let t1072 = t1070 * t143 + u85 * t1023 + t1009 * t299
+            - 0.5 * (t1021 * t298 + t1071 * t188)
+            + 0.5 * u64 * (qd[6] * t1021 + s6 * t1014 + c6 * t1016);
+        let t1073 = 2.0 * t83 - 2.0 * p.l4 * t997
+            - p.l5 * (2.0 * s1 * t65 + 2.0 * t1060);
+        let t1074 = s1 * t72 + c1 * t65;
+        let t1075 = p.l4 * t1074;
+        let t1076 = -s2 * t1075 + c2 * t1073;
+        let t1077 = u0 * t1000 + t1076;
+        let t1078 = c2 * t1075 - u0 * t1047 + s2 * t1073;
+        let t1079 = -u1 * t1005 + s3 * t1078 + c3 * t1077;
+        let t1080 = c3 * t1078 - s3 * t1077;
+        let t1081 = u1 * t1041 + t1080;
+        let t1082 = c4 * t1079 - s4 * t1081;
+        let t1083 = p.l11 * (t131 * t884 - s1 * t137 - t1014) + p.l10 * t1006 + t1082;
+        let t1084 = t1067 - p.l11 * (t1029 + 2.0 * t883 * t124) + p.l10 * t1053;
+        let t1085 = c5 * t1084 - s5 * t1083;
+        let t1086 = s6
+            * (p.l12 * t1020 + p.l13 * (t950 * t134 + t883 * t138 - t1023) + t1085);
+        let t1087 = -p.l10 * t1030 + p.l11 * (t1015 + t1052) + s4 * t1079 + c4 * t1081;
+        let t1088 = -p.l13 * (2.0 * t951 * t146 + t1007) + p.l12 * t1032 + t1087;
+        let t1089 = t1072 + u84 * (c6 * t1088 - t1086);
+        let t1090 = t138 * t1068 + u101 * t1014 + t950 * t293
+            - (t134 * t1069 + t883 * t292) - p.l13 * t1025 + t1089;
+        let t1091 = u101 * t883;
+        let t1092 = u85 * t951 + 0.5 * u64 * t1009;
+        let t1093 = t188 * t1092 + 0.5 * u64 * t1023 + t1021 * t332
+            - (t147 * t1070 + t951 * t299);
+        let t1094 = 0.5 * (t1071 * t147 + t951 * t298) + u87 * t1017
+            - (t143 * t1092 + t1009 * t332)
+            - u84 * (-p.l12 * t1008 + s5 * t1084 + p.l13 * (t1016 + t1031) + c5 * t1083);
+        let t1095 = t1091 * t134 + t883 * t331 + u102 * t1016
+            - (t146 * t1068 + t951 * t293) - u97 * t1087 + p.l13 * t1018 + c6 * t1093
+            - p.l12 * t1033 - s6 * t1094;
+        let t1096 = -s1 * u114 + u116 * t883;
+        let t1097 = -t1065 * t131 - s1 * t289 + u117 * t1015
+            - (t124 * t1096 + t883 * t288) - u113 * t1067 + p.l11 * t1034 - p.l10 * t1054
+            - s5 * t1095 + c5 * t1090;
+        let t1098 = u117 * t884;
+        let t1099 = t1069 * t146 + u100 * t1014 + t951 * t292
+            - (t950 * t331 + t1091 * t138) + u101 * t1023 + s6 * t1093 + u97 * t1085
+            + p.l12 * t1025 + c6 * t1094;
+        let t1100 = -u116 * t998 + t137 * t1096 + t884 * t288
+            - (t131 * t1098 - s1 * t346) + t1099 - p.l11 * t1027;
+        let t1101 = u119 * t998 + u125 * t1012 - (t122 * t1064 + t792 * t286)
+            + s4 * t1100 + c4 * t1097;
+        let t1102 = s1 * u119 + u125 * t793;
+        let t1103 = t106 * t1064 + t793 * t286 + u122 * t1066
+            - (t107 * t1102 - s1 * t357) + 0.5 * u1 * t1056;
+        let t1104 = u1 * t1055 + c4 * t1100 - s4 * t1097 + t1103;
+        let t1105 = t1063 + c3 * t1101 - 0.5 * u0 * t1050 - u0 * t1057 - s3 * t1104;
+        let t1106 = u133 * t682;
+        let t1107 = u127 * t998 + t87 * t1062 + t682 * t277 - (t75 * t1106 - s1 * t364)
+            + s3 * t1101 + c3 * t1104;
+        let t1108 = -2.0 * u142 * t83 - t65 * t996 + u145 * t997 + s1 * t69
+            + p.l5 * t1058 - s2 * t1105 + c2 * t1107 - p.l4 * (s2 * t1048 + c2 * t1046);
+        let t1109 = c1 * u145;
+        let t1110 = c2 * t1048 - s2 * t1046;
+        let t1111 = -u131 * t998 + t1106 * t74 + t682 * t278 - t1059 * t87 - u127 * t1010
+            - t683 * t364 + u130 * t1076 + 0.5 * u0 * t1004;
+        let t1112 = -u114 * t998 + t1098 * t124 + t883 * t346
+            - (t289 * t884 - t1065 * t137) + u116 * t1014 + u113 * t1082;
+        let t1113 = t1112 + p.l10 * t1027 + c5 * t1095 + s5 * t1090;
+        let t1114 = -u123 * t998 + t122 * t1102 - u119 * t1012 + t792 * t357
+            - u122 * t1080 - u1 * t1042 + t1113 - 0.5 * u1 * t1043;
+        let t1115 = t1111 + t1114 + u0 * t1045;
+        let t1116 = s1
+            * (qd[1] * t1109 - (-t72 * t996 + c1 * t69) + t1115 - p.l5 * t1110);
+        let t1117 = -p.l2
+            * (c1 * (-2.0 * u142 * t1060 + t1058) - s1 * (u142 * t1074 + t1110));
+        let t1118 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[0] * tanh[0])
+            - (t1116 + c1 * t1108 + t1117);
+        let t1119 = t65 * t1109 + c1 * t68 - u144 * t998 + s1 * t534 + c2 * t1105
+            + s2 * t1107 + p.l4 * t1110;
+        let t1120 = -t1114;
+        let t1121 = -t72;
+        let t1122 = t1121 + c2 * t74 + s2 * t87;
+        let t1123 = (p.f_skin
+            * ((2.0 * t789 * t97 - t875 * t89 - 2.0 * t788 * t100) / t383)) / t384;
+        let t1124 = -t788 * t102 - t100 * t1123;
+        let t1125 = t873 * t122;
+        let t1126 = t1121 + t935 * t124 + t934 * t137;
+        let t1127 = -2.0 * t974 * t138;
+        let t1128 = 2.0 * t934 * t134 + t1127;
+        let t1129 = s6 * t934 - c6 * t974;
+        let t1130 = qd[2] * c2 + t375;
+        let t1131 = -qd[2] * s2 - t380;
+        let t1132 = qd[3] * t873 + c3 * t1131 + s3 * t1130;
+        let t1133 = -qd[3] * t874 - s3 * t1131 + c3 * t1130;
+        let t1134 = qd[4] * t935 + s4 * t1132 + c4 * t1133;
+        let t1135 = -qd[4] * t934 + c4 * t1132 - s4 * t1133;
+        let t1136 = t405 - qd[5] * t975 - s5 * t1135;
+        let t1137 = -qd[6] * t1129 + c6 * t1134 - s6 * t1136;
+        let t1138 = u84 * (t1129 * t147 + t975 * t143 - t1137);
+        let t1139 = -u97 * t1128 + t1138;
+        let t1140 = t1134 + t975 * t138 - t974 * t146;
+        let t1141 = c6 * t934 + s6 * t974;
+        let t1142 = u84 * (2.0 * t975 * t147 + 2.0 * t1141 * t188);
+        let t1143 = t411 - qd[5] * t974 + c5 * t1135;
+        let t1144 = u84 * (t1143 + t1129 * t188 + t1141 * t143);
+        let t1145 = -c6 * t1142 - s6 * t1144;
+        let t1146 = u97 * t1140 + t1145;
+        let t1147 = c5 * t1139 - s5 * t1146;
+        let t1148 = u113 * t1126 + t1147;
+        let t1149 = t935 * t137;
+        let t1150 = t975 * t134 + t934 * t146;
+        let t1151 = t1150 - t1136;
+        let t1152 = -s6 * t1142 + c6 * t1144;
+        let t1153 = u97 * t1151 + t1152;
+        let t1154 = -2.0 * u113 * t1149 + t1153;
+        let t1155 = t936 + 0.5 * t937;
+        let t1156 = (p.f_skin
+            * ((2.0 * t1155 * t212 + 2.0 * t876 * t216 + 2.0 * t877 * t219) / t439))
+            / t440;
+        let t1157 = -2.0 * u122 * t1125 + s4 * t1154 + c4 * t1148 + t876 * t221
+            - t216 * t1156;
+        let t1158 = t72 + t874 * t122 + t873 * t106;
+        let t1159 = c4 * t1154 - s4 * t1148;
+        let t1160 = t877 * t221 - t219 * t1156;
+        let t1161 = u122 * t1158 + t1159 + t1160;
+        let t1162 = c3 * t1157 - s3 * t1161;
+        let t1163 = u130 * t1122 + t1124 + t1162;
+        let t1164 = c2 * t87;
+        let t1165 = -2.0 * u130 * t1164 + t789 * t102 - t97 * t1123 + s3 * t1157
+            + c3 * t1161;
+        let t1166 = c2 * t1165 - s2 * t1163;
+        let t1167 = c2 * u133;
+        let t1168 = u125 * t874;
+        let t1169 = -2.0 * t386 + u0 * t1122;
+        let t1170 = -2.0 * t391 - 2.0 * u0 * t1164;
+        let t1171 = c3 * t1170 - s3 * t1169;
+        let t1172 = u117 * t935;
+        let t1173 = -2.0 * u1 * t1125 + s3 * t1170 + c3 * t1169;
+        let t1174 = u1 * t1158 + t1171;
+        let t1175 = c4 * t1173 - s4 * t1174;
+        let t1176 = u100 * t934 + u101 * t975;
+        let t1177 = u102 * t974;
+        let t1178 = u87 * t1141;
+        let t1179 = u64 * t975;
+        let t1180 = t1178 * t143 + u85 * t1143 + t1129 * t299
+            - 0.5 * (t1141 * t298 + t1179 * t188)
+            + 0.5 * u64 * (qd[6] * t1141 + s6 * t1134 + c6 * t1136);
+        let t1181 = p.l11 * (t131 * t935 - t1134) + p.l10 * t1126 + t1175;
+        let t1182 = s2 * t75 - t1131;
+        let t1183 = -2.0 * t93 + u0 * t1182;
+        let t1184 = t874 * t107 + t1133;
+        let t1185 = t1183 + u1 * t1184;
+        let t1186 = t131 * t934;
+        let t1187 = t1186 - t1135;
+        let t1188 = t1185 - p.l11 * (2.0 * t934 * t124 + 2.0 * t1149) + p.l10 * t1187;
+        let t1189 = c5 * t1188 - s5 * t1181;
+        let t1190 = p.l12 * t1140 + p.l13 * (-t974 * t134 + t934 * t138 - t1143) + t1189;
+        let t1191 = -2.0 * p.l10 * t1149 + s4 * t1173 + p.l11 * (t1186 + t1135)
+            + c4 * t1174;
+        let t1192 = -p.l13 * (2.0 * t975 * t146 + t1127) + p.l12 * t1151 + t1191;
+        let t1193 = t1180 + u84 * (c6 * t1192 - s6 * t1190);
+        let t1194 = t1176 * t138 + u101 * t1134 - t974 * t293
+            - (-t1177 * t134 + t934 * t292) - p.l13 * t1145 + t1193;
+        let t1195 = u101 * t934;
+        let t1196 = u85 * t975 + 0.5 * u64 * t1129;
+        let t1197 = t1196 * t188 + 0.5 * u64 * t1143 + t1141 * t332
+            - (t1178 * t147 + t975 * t299);
+        let t1198 = 0.5 * (t1179 * t147 + t975 * t298) + u87 * t1137
+            - (t1196 * t143 + t1129 * t332)
+            - u84 * (-p.l12 * t1128 + p.l13 * (t1136 + t1150) + s5 * t1188 + c5 * t1181);
+        let t1199 = t1195 * t134 + t934 * t331 + u102 * t1136
+            - (t1176 * t146 + t975 * t293) - u97 * t1191 + p.l13 * t1138 + c6 * t1197
+            - p.l12 * t1152 - s6 * t1198;
+        let t1200 = t488 - t935 * t289 + t1172 * t124 + t934 * t346 + u116 * t1134
+            + u113 * t1175 + c5 * t1199 + p.l10 * t1147 + s5 * t1194;
+        let t1201 = t485 + t1168 * t122 - u119 * t1132 + t873 * t357 - u122 * t1171
+            + t1200 - u1 * t1159 - 0.5 * u1 * t1160;
+        let t1202 = t481 + t1167 * t74 + c2 * t278 - u127 * t1130 - 2.0 * u130 * t386
+            + s2 * t364 + 0.5 * u0 * t1124 + t1201 + u0 * t1162;
+        let t1203 = -0.5 * t875 * t102 - t89 * t1123;
+        let t1204 = s5 * t1139 + c5 * t1146;
+        let t1205 = u113 * t1187 + t1204;
+        let t1206 = t1155 * t221 - t212 * t1156;
+        let t1207 = u122 * t1184 + t1205 + t1206;
+        let t1208 = u130 * t1182 + t1203 + t1207;
+        let t1209 = u119 * t874;
+        let t1210 = u116 * t934;
+        let t1211 = u117 * t1135 - u113 * t1185 - (t1210 * t124 + t934 * t288)
+            + p.l11 * t1153 - s5 * t1199 - p.l10 * t1204 + c5 * t1194;
+        let t1212 = -t1177 * t146 + u100 * t1134 + t975 * t292
+            - (-t974 * t331 + t1195 * t138) + u101 * t1143 + u97 * t1189;
+        let t1213 = s6 * t1197 + t1212 + p.l12 * t1145 + c6 * t1198;
+        let t1214 = -t487 - t131 * t1172 + t1210 * t137 + t935 * t288 + t1213
+            - p.l11 * t1147;
+        let t1215 = t526 + u125 * t1132 - (-t1209 * t122 + t873 * t286) + s4 * t1214
+            + c4 * t1211;
+        let t1216 = s2 * u127;
+        let t1217 = 2.0 * u130 * t93 + u133 * t1131 - (-t1216 * t74 + s2 * t277)
+            - 0.5 * u0 * t1203;
+        let t1218 = -t107 * t1168 - t1209 * t106 + u122 * t1183 + t874 * t286
+            + u1 * t1205 + c4 * t1214 - s4 * t1211 + 0.5 * u1 * t1206;
+        let t1219 = c3 * t1215 + t1217 - u0 * t1207 - s3 * t1218;
+        let t1220 = t480 - t1167 * t75 - t1216 * t87 + c2 * t277 + s3 * t1215
+            + c3 * t1218;
+        let t1221 = 2.0 * t68 + u143 * t65 + t540 + p.l5 * t1208 - s2 * t1219
+            + c2 * t1220 - p.l4 * (s2 * t1165 + c2 * t1163);
+        let t1222 = -p.l2 * (c1 * (-2.0 * qd[1] * u142 + t1208) - s1 * t1166);
+        let t1223 = s1 * (t534 - u143 * t72 + t1202 - p.l5 * t1166) + c1 * t1221 + t1222;
+        let t1224 = -t1223;
+        let t1225 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[1] * tanh[1])
+            + c2 * t1219 + s2 * t1220 + p.l4 * t1166;
+        let t1226 = -t1201;
+        let t1227 = (p.f_skin * ((u0 * t100) / t383)) / t384;
+        let t1228 = t89 * t1227;
+        let t1229 = t120 - t121;
+        let t1230 = c4 * t1229 + t800;
+        let t1231 = t124 - t1230;
+        let t1232 = t135 + s4 * t1229;
+        let t1233 = qd[5] * s5;
+        let t1234 = -t1233;
+        let t1235 = t1234 - s5 * t1230;
+        let t1236 = c5 * c6;
+        let t1237 = qd[6] * t1236;
+        let t1238 = -t1237;
+        let t1239 = t1238 + c6 * t1232 - s6 * t1235;
+        let t1240 = t1236 * t147;
+        let t1241 = s5 * t143;
+        let t1242 = t1240 + t1241;
+        let t1243 = u84 * (-t1239 + t1242);
+        let t1244 = c5 * t138;
+        let t1245 = u97 * t1244;
+        let t1246 = -2.0 * t1245;
+        let t1247 = t1246 + t1243;
+        let t1248 = s5 * t138;
+        let t1249 = c5 * t146;
+        let t1250 = t1248 + t1249;
+        let t1251 = t1232 + t1250;
+        let t1252 = s5 * t147;
+        let t1253 = c5 * s6;
+        let t1254 = t1253 * t188;
+        let t1255 = u84 * (2.0 * t1252 - 2.0 * t1254);
+        let t1256 = -c6 * t1255;
+        let t1257 = qd[5] * c5;
+        let t1258 = t1257 + c5 * t1230;
+        let t1259 = t1236 * t188;
+        let t1260 = t1253 * t143;
+        let t1261 = t1259 - t1260;
+        let t1262 = u84 * (t1258 + t1261);
+        let t1263 = t1256 - s6 * t1262;
+        let t1264 = u97 * t1251 + t1263;
+        let t1265 = s5 * t1247 + c5 * t1264;
+        let t1266 = u113 * t1231 + t1265;
+        let t1267 = u122 * t106;
+        let t1268 = u178 + t942;
+        let t1269 = (p.f_skin * ((2.0 * t879 * t216 + 2.0 * t1268 * t219) / t439))
+            / t440;
+        let t1270 = t212 * t1269;
+        let t1271 = 2.0 * t1267 + t1266 - t1270;
+        let t1272 = 2.0 * u130 * t74 - t1228 + t1271;
+        let t1273 = 0.5 * u0 * t102 - t100 * t1227;
+        let t1274 = u122 * t107;
+        let t1275 = c5 * t1247 - s5 * t1264;
+        let t1276 = u113 * t131;
+        let t1277 = -2.0 * t1276;
+        let t1278 = s5 * t134;
+        let t1279 = t1278 - t1235;
+        let t1280 = -s6 * t1255;
+        let t1281 = t1280 + c6 * t1262;
+        let t1282 = u97 * t1279 + t1281;
+        let t1283 = t1277 + t1282;
+        let t1284 = -2.0 * t1274 + s4 * t1283 + c4 * t1275 + t879 * t221 - t216 * t1269;
+        let t1285 = c4 * t1283 - s4 * t1275;
+        let t1286 = t1268 * t221 - t219 * t1269;
+        let t1287 = t1285 + t1286;
+        let t1288 = c3 * t1284 - s3 * t1287;
+        let t1289 = t1273 + t1288;
+        let t1290 = -2.0 * u130 * t75 - t97 * t1227 + s3 * t1284 + c3 * t1287;
+        let t1291 = c2 * t1290 - s2 * t1289;
+        let t1292 = c3 * t99;
+        let t1293 = -2.0 * s3 * t99 - 2.0 * t218;
+        let t1294 = 2.0 * s4 * t1292 + c4 * t1293;
+        let t1295 = c5 * t293;
+        let t1296 = s5 * u101;
+        let t1297 = t1296 * t138;
+        let t1298 = c5 * u102;
+        let t1299 = t1298 * t134;
+        let t1300 = -t1299 + t1297 + t1295;
+        let t1301 = t1236 * t299;
+        let t1302 = u87 * t1253;
+        let t1303 = t1302 * t143;
+        let t1304 = t1253 * t298;
+        let t1305 = s5 * u64;
+        let t1306 = t1305 * t188;
+        let t1307 = -t1303 + t1301 - 0.5 * (-t1304 + t1306);
+        let t1308 = qd[6] * t1253;
+        let t1309 = -t1308;
+        let t1310 = u85 * t1258 + 0.5 * u64 * (t1309 + s6 * t1232 + c6 * t1235) + t1307;
+        let t1311 = t1294 + p.l11 * (t137 - t1232);
+        let t1312 = u0 * t74;
+        let t1313 = u1 * t106;
+        let t1314 = 2.0 * t1312 + 2.0 * t1313;
+        let t1315 = t1314 + p.l10 * t1231;
+        let t1316 = -s5 * t1311 + c5 * t1315;
+        let t1317 = c5 * t134;
+        let t1318 = -s6 * (p.l13 * (t1317 - t1258) + t1316 + p.l12 * t1251);
+        let t1319 = p.l10 * t131;
         let t1320 = -2.0 * t1319;
-        let t1321 = s5 * t134;
-        let t1322 = t1321 - t1296;
-        let t1323 = -s6 * t1283;
-        let t1324 = t1323 + c6 * t1291;
-        let t1325 = u79 * t1322 + t1324;
-        let t1326 = t1320 + t1325;
-        let t1327 = c5 * t1307 - s5 * t1293;
-        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
-        let t1329 = c4 * t1326 - s4 * t1327;
-        let t1330 = t1311 * t221 - t219 * t1312;
-        let t1331 = t1329 + t1330;
-        let t1332 = c3 * t1328 - s3 * t1331;
-        let t1333 = 0.5 * u0 * t102 - t100 * t1315;
-        let t1334 = t1333 + t1332;
-        let t1335 = -2.0 * u68 * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
-        let t1336 = c2 * t1335 - s2 * t1334;
-        let t1337 = u86 * t137;
-        let t1338 = t1337 - t390;
-        let t1339 = c3 * t98;
-        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
-        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
-        let t1342 = t1341 + p.l11 * (t137 - t1275);
-        let t1343 = u0 * t72;
-        let t1344 = u1 * t106;
-        let t1345 = 2.0 * t1343 + 2.0 * t1344;
-        let t1346 = t1345 + p.l10 * t1274;
-        let t1347 = -s5 * t1342 + c5 * t1346;
-        let t1348 = u40 * t1287;
-        let t1349 = s5 * u76;
-        let t1350 = t1349 + 0.5 * t1348;
-        let t1351 = t1281 * t394;
-        let t1352 = s5 * t433;
-        let t1353 = u78 * t1281;
-        let t1354 = t1353 * t147;
-        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
-        let t1356 = 0.5 * u40 * t1286 + t1355;
-        let t1357 = s5 * t431;
-        let t1358 = c5 * u84;
-        let t1359 = t1358 * t146;
-        let t1360 = c5 * t430;
-        let t1361 = -t1360 + t1359 + t1357;
-        let t1362 = s5 * t393;
-        let t1363 = s5 * u40;
-        let t1364 = t1363 * t147;
-        let t1365 = t1287 * t394;
-        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
-        let t1367 = p.l12 * t1304;
-        let t1368 = -2.0 * t1367;
-        let t1369 = -u51 * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
-        let t1370 = u78 * t1299 + t1369 + t1366;
-        let t1371 = u82 * t1275 + u83 * t1286 + t1361 + u79 * t1347 + c6 * t1370
-            + s6 * t1356 + p.l12 * t1292;
-        let t1372 = t1338 + t1371 - p.l11 * t1327;
-        let t1373 = u90 * t106;
-        let t1374 = u86 * t124;
-        let t1375 = 2.0 * t466 - t1374;
-        let t1376 = s5 * t447;
-        let t1377 = s5 * u83;
-        let t1378 = t1377 * t146;
-        let t1379 = -(t1378 + t1376);
-        let t1380 = p.l10 * t131;
-        let t1381 = -2.0 * t1380;
-        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
-        let t1383 = u84 * t1296 - u79 * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
-            + c6 * t1356 - p.l12 * t1324;
-        let t1384 = c5 * t447;
-        let t1385 = t1377 * t138;
-        let t1386 = t1358 * t134;
-        let t1387 = -t1386 + t1385 + t1384;
-        let t1388 = c5 * t134;
-        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
-        let t1390 = s5 * t146;
-        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
-        let t1392 = qd[6] * t1281;
-        let t1393 = -t1392;
-        let t1394 = t1281 * t393;
-        let t1395 = t1363 * t188;
-        let t1396 = t1287 * t433;
-        let t1397 = t1353 * t143;
-        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
-        let t1399 = u76 * t1286 + 0.5 * u40 * (t1393 + s6 * t1275 + c6 * t1296) + t1398;
-        let t1400 = t1399 + u51 * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
-        let t1401 = u83 * t1275 + t1387 + t1400 - p.l13 * t1292;
-        let t1402 = u89 * t1273 - u85 * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
-            - p.l10 * t1308 - s5 * t1383;
-        let t1403 = 2.0 * u63 * t1343 + t1373 - (t444 + t445) + u1 * t1309 - s4 * t1402
-            - 0.5 * u1 * t1313;
-        let t1404 = c4 * t1372 + t1403;
-        let t1405 = u90 * t122;
-        let t1406 = -t1405 + u92 * t1272 + s4 * t1372 + c4 * t1402;
-        let t1407 = u93 * t87 - t483 + s3 * t1406 + c3 * t1404;
-        let t1408 = -u95 * t72 - 2.0 * t473 - u93 * t72 + c3 * t1406 + 0.5 * u0 * t1316
-            - s3 * t1404;
-        let t1409 = -u0 * t1314 + t1408;
-        let t1410 = -t856 + u88 * t1275 + u85 * t1341 + s5 * t1401 + p.l10 * t1327
-            + c5 * t1383;
-        let t1411 = 2.0 * u63 * t1339 - t785 - u60 * t1272 - u1 * t1329 + t1410
-            - 0.5 * u1 * t1330;
-        let t1412 = 0.5 * u0 * t1333 + t1411 + u0 * t1332;
-        let t1413 = c1
-            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
-            + s1 * (t1412 - p.l5 * t1336);
-        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
-        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
-        let t1416 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[2] * tanh[2]) + t1412;
-        let t1417 = -t1411;
-        let t1418 = u85 * t124;
-        let t1419 = t136 - t135;
-        let t1420 = s5 * t124;
-        let t1421 = t1294 - t1420;
-        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
-        let t1423 = u51 * (-t1300 - t1422 - t1301);
-        let t1424 = 2.0 * t1305 + t1423;
-        let t1425 = t1419 - t1276 - t1277;
-        let t1426 = u51 * (-2.0 * t1280 + 2.0 * t1282);
-        let t1427 = c5 * t124;
-        let t1428 = -t1285 + t1427;
-        let t1429 = u51 * (t1428 + t1289 - t1288);
-        let t1430 = -c6 * t1426 - s6 * t1429;
-        let t1431 = u79 * t1425 + t1430;
-        let t1432 = s5 * t1424 + c5 * t1431;
-        let t1433 = -2.0 * t1418 + t1432;
-        let t1434 = (p.f_skin * ((u1 * t219) / t293)) / t294;
-        let t1435 = t212 * t1434;
-        let t1436 = -2.0 * t1271 + t1433 - t1435;
-        let t1437 = -t1321;
-        let t1438 = t1437 - t1421;
-        let t1439 = -s6 * t1426 + c6 * t1429;
-        let t1440 = u79 * t1438 + t1439;
-        let t1441 = 2.0 * t1319 + t1440;
-        let t1442 = c5 * t1424 - s5 * t1431;
-        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
-        let t1444 = c4 * t1441 - s4 * t1442;
-        let t1445 = 0.5 * u1 * t221 - t219 * t1434;
-        let t1446 = t1444 + t1445;
-        let t1447 = c3 * t1443 - s3 * t1446;
-        let t1448 = s3 * t1443 + c3 * t1446;
-        let t1449 = -s2 * t1447 + c2 * t1448;
-        let t1450 = -t1349 - 0.5 * t1348;
-        let t1451 = c4 * t217;
-        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
-        let t1453 = p.l10 * t124;
-        let t1454 = -2.0 * t1344 - 2.0 * t1453;
-        let t1455 = -u51
-            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
-        let t1456 = u78 * t1422 + 0.5 * (-t1364 - t1362) + t1455
-            - (t1450 * t143 - t1365);
-        let t1457 = -s5 * t1452 + c5 * t1454;
-        let t1458 = 0.5 * u40 * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
-        let t1459 = u82 * t1419 + t1360 - t1359 + u83 * t1428 - t1357 + u79 * t1457
-            + s6 * t1458 + p.l12 * t1430;
-        let t1460 = c6 * t1456 + t1459;
-        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
-        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
-        let t1463 = -u79 * t1462 + u84 * t1421 - (-t1378 - t1376) + p.l13 * t1423
-            - p.l12 * t1439;
-        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
-        let t1465 = u89 * t124;
-        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
-        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
-        let t1468 = u76 * t1428 + t1397 + 0.5 * u40 * (t1392 + s6 * t1419 + c6 * t1421)
-            - t1396 - 0.5 * (t1394 - t1395);
-        let t1469 = t1468 + u51 * (t1466 + t1467);
-        let t1470 = u83 * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
-        let t1471 = -2.0 * t466 + 2.0 * u85 * t1344 + t1465 + t1374 + p.l11 * t1440
-            + c5 * t1470 - p.l10 * t1432;
-        let t1472 = -s5 * t1464 + t1471;
-        let t1473 = -t1373 - (t443 - t445) + u1 * t1433 - s4 * t1472 - 0.5 * u1 * t1435;
-        let t1474 = c4 * t1461 + t1473;
-        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
-        let t1476 = s3 * t1475 + c3 * t1474;
-        let t1477 = c3 * t1475 - u0 * t1436 - s3 * t1474;
-        let t1478 = 2.0 * u85 * t1451 + t856 + u88 * t1419 + c5 * t1464 + s5 * t1470
-            + p.l10 * t1442;
-        let t1479 = -u1 * t1444 + t1478 - 0.5 * u1 * t1445;
-        let t1480 = t1479 + u0 * t1447;
-        let t1481 = s1 * (t1480 - p.l5 * t1449)
+        let t1321 = -2.0 * c4 * t1292 + t1320 + s4 * t1293 + p.l11 * (t124 + t1230);
+        let t1322 = s5 * t146;
+        let t1323 = -p.l13 * (2.0 * t1322 + 2.0 * t1244);
+        let t1324 = t1310 + u84 * (t1318 + c6 * (t1321 + p.l12 * t1279 + t1323));
+        let t1325 = u101 * t1232 + t1300 + t1324 - p.l13 * t1263;
+        let t1326 = s5 * t293;
+        let t1327 = t1296 * t146;
+        let t1328 = -(t1327 + t1326);
+        let t1329 = s5 * u85;
+        let t1330 = u64 * t1236;
+        let t1331 = t1329 + 0.5 * t1330;
+        let t1332 = t1253 * t332;
+        let t1333 = s5 * t299;
+        let t1334 = t1302 * t147;
+        let t1335 = t1331 * t188 - t1332 - (-t1334 + t1333);
+        let t1336 = 0.5 * u64 * t1258 + t1335;
+        let t1337 = s5 * t298;
+        let t1338 = t1305 * t147;
+        let t1339 = t1236 * t332;
+        let t1340 = 0.5 * (t1338 + t1337) - (t1331 * t143 + t1339);
+        let t1341 = p.l12 * t1244;
+        let t1342 = -2.0 * t1341;
+        let t1343 = u87 * t1239
+            - u84 * (c5 * t1311 + s5 * t1315 + p.l13 * (t1235 + t1278) + t1342) + t1340;
+        let t1344 = u102 * t1235 - u97 * t1321 + t1328 + p.l13 * t1243 + c6 * t1336
+            - s6 * t1343 - p.l12 * t1281;
+        let t1345 = -t841 + u116 * t1232 + u113 * t1294 + s5 * t1325 + p.l10 * t1275
+            + c5 * t1344;
+        let t1346 = 2.0 * u122 * t1292 - t748 - u119 * t1229 - u1 * t1285 + t1345
+            - 0.5 * u1 * t1286;
+        let t1347 = 0.5 * u0 * t1273 + t1346 + u0 * t1288;
+        let t1348 = u123 * t122;
+        let t1349 = u114 * t124;
+        let t1350 = 2.0 * t289 - t1349;
+        let t1351 = u117 * t1230 + t1350 - u113 * t1314 + p.l11 * t1282 + c5 * t1325
+            - p.l10 * t1265 - s5 * t1344;
+        let t1352 = u114 * t137;
+        let t1353 = t1352 - t346;
+        let t1354 = s5 * t292;
+        let t1355 = t1298 * t146;
+        let t1356 = c5 * t331;
+        let t1357 = t1355 - t1356 + t1354;
+        let t1358 = u100 * t1232 + u101 * t1258 + t1357 + u97 * t1316 + s6 * t1336
+            + c6 * t1343 + p.l12 * t1263;
+        let t1359 = t1353 + t1358 - p.l11 * t1275;
+        let t1360 = -t1348 + u125 * t1229 + s4 * t1359 + c4 * t1351;
+        let t1361 = u123 * t106;
+        let t1362 = 2.0 * u122 * t1312 + t1361 - (t356 + t357) + u1 * t1266 + c4 * t1359
+            - s4 * t1351 - 0.5 * u1 * t1270;
+        let t1363 = -2.0 * t278 - u131 * t74 - u133 * t74 + c3 * t1360 + 0.5 * u0 * t1228
+            - u0 * t1271 - s3 * t1362;
+        let t1364 = u131 * t87 - t364 + s3 * t1360 + c3 * t1362;
+        let t1365 = c1
+            * (p.l5 * t1272 - s2 * t1363 + c2 * t1364
+                - p.l4 * (s2 * t1290 + c2 * t1289));
+        let t1366 = t552 * t1272 - t553 * t1291 - s1 * (t1347 - p.l5 * t1291) - t1365;
+        let t1367 = c2 * t1363 + s2 * t1364 + p.l4 * t1291;
+        let t1368 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[2] * tanh[2]) + t1347;
+        let t1369 = -t1346;
+        let t1370 = t136 - t135;
+        let t1371 = s5 * t124;
+        let t1372 = t1233 - t1371;
+        let t1373 = t1237 + c6 * t1370 - s6 * t1372;
+        let t1374 = u84 * (-t1240 - t1373 - t1241);
+        let t1375 = 2.0 * t1245 + t1374;
+        let t1376 = t1370 - t1248 - t1249;
+        let t1377 = u84 * (-2.0 * t1252 + 2.0 * t1254);
+        let t1378 = c5 * t124;
+        let t1379 = -t1257 + t1378;
+        let t1380 = u84 * (t1379 + t1260 - t1259);
+        let t1381 = -c6 * t1377 - s6 * t1380;
+        let t1382 = u97 * t1376 + t1381;
+        let t1383 = c5 * t1375 - s5 * t1382;
+        let t1384 = -t1278;
+        let t1385 = t1384 - t1372;
+        let t1386 = -s6 * t1377 + c6 * t1380;
+        let t1387 = u97 * t1385 + t1386;
+        let t1388 = 2.0 * t1276 + t1387;
+        let t1389 = (p.f_skin * ((u1 * t219) / t439)) / t440;
+        let t1390 = 2.0 * t1274 + s4 * t1388 + c4 * t1383 - t216 * t1389;
+        let t1391 = c4 * t1388 - s4 * t1383;
+        let t1392 = 0.5 * u1 * t221 - t219 * t1389;
+        let t1393 = t1391 + t1392;
+        let t1394 = c3 * t1390 - s3 * t1393;
+        let t1395 = s5 * t1375 + c5 * t1382;
+        let t1396 = u113 * t124;
+        let t1397 = -2.0 * t1396 + t1395;
+        let t1398 = t212 * t1389;
+        let t1399 = -2.0 * t1267 + t1397 - t1398;
+        let t1400 = s3 * t1390 + c3 * t1393;
+        let t1401 = u85 * t1379 + t1303 + 0.5 * u64 * (t1308 + s6 * t1370 + c6 * t1372)
+            - t1301 - 0.5 * (t1304 - t1306);
+        let t1402 = c4 * t218;
+        let t1403 = 2.0 * t1402 + p.l11 * (-t137 - t1370);
+        let t1404 = p.l10 * t124;
+        let t1405 = -2.0 * t1313 - 2.0 * t1404;
+        let t1406 = -s5 * t1403 + c5 * t1405;
+        let t1407 = -s6 * (p.l13 * (-t1317 - t1379) + t1406 + p.l12 * t1376);
+        let t1408 = 2.0 * s4 * t218 + 2.0 * t1319;
+        let t1409 = c6 * (t1408 + p.l12 * t1385 - p.l13 * (-2.0 * t1322 - 2.0 * t1244));
+        let t1410 = t1401 + u84 * (t1407 + t1409);
+        let t1411 = u101 * t1370 + t1299 - t1297 - t1295 + t1410 - p.l13 * t1381;
+        let t1412 = -t1329 - 0.5 * t1330;
+        let t1413 = 0.5 * u64 * t1379 + t1412 * t188 + t1332 - (t1334 - t1333);
+        let t1414 = u87 * t1373 + 0.5 * (-t1338 - t1337) - (t1412 * t143 - t1339)
+            - u84 * (c5 * t1403 + s5 * t1405 + p.l13 * (t1372 + t1384) + 2.0 * t1341);
+        let t1415 = -u97 * t1408 + u102 * t1372 - (-t1327 - t1326) + p.l13 * t1374
+            + c6 * t1413 - s6 * t1414 - p.l12 * t1386;
+        let t1416 = u117 * t124;
+        let t1417 = -2.0 * t289 + 2.0 * u113 * t1313 + t1349 + t1416 + p.l11 * t1387
+            + c5 * t1411 - s5 * t1415 - p.l10 * t1395;
+        let t1418 = u100 * t1370 + t1356 - t1355 + u101 * t1379 - t1354 + u97 * t1406
+            + s6 * t1413 + c6 * t1414 + p.l12 * t1381;
+        let t1419 = t346 - t1352 + t1418 - p.l11 * t1383;
+        let t1420 = t1348 + t780 + s4 * t1419 + c4 * t1417;
+        let t1421 = -t1361 - (t355 - t357) + u1 * t1397 + c4 * t1419 - s4 * t1417
+            - 0.5 * u1 * t1398;
+        let t1422 = c3 * t1420 - u0 * t1399 - s3 * t1421;
+        let t1423 = 2.0 * u113 * t1402 + t841 + u116 * t1370 + s5 * t1411 + c5 * t1415
+            + p.l10 * t1383;
+        let t1424 = -u1 * t1391 + t1423 - 0.5 * u1 * t1392;
+        let t1425 = t1424 + u0 * t1394;
+        let t1426 = s3 * t1420 + c3 * t1421;
+        let t1427 = t684 * t1399 - t683 * t1426 + t682 * t1422 + t689 * t1400
+            + t688 * t1394 - s1 * t1425;
+        let t1428 = c2 * t1422 + s2 * t1426 - t788 * t1394 + t789 * t1400;
+        let t1429 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[3] * tanh[3]) - t1424;
+        let t1430 = t1234 + t1371;
+        let t1431 = t1238 + t818 - s6 * t1430;
+        let t1432 = u84 * (-t1431 + t1242);
+        let t1433 = t1246 + t1432;
+        let t1434 = t137 + t1250;
+        let t1435 = t1257 - t1378;
+        let t1436 = u84 * (t1435 + t1261);
+        let t1437 = t1256 - s6 * t1436;
+        let t1438 = u97 * t1434 + t1437;
+        let t1439 = c5 * t1433 - s5 * t1438;
+        let t1440 = t1278 - t1430;
+        let t1441 = t1280 + c6 * t1436;
+        let t1442 = u97 * t1440 + t1441;
+        let t1443 = t1277 + t1442;
+        let t1444 = c4 * t1443 - s4 * t1439;
+        let t1445 = u85 * t1435 + 0.5 * u64 * (t1309 + t806 + c6 * t1430) + t1307;
+        let t1446 = c5 * t1404;
+        let t1447 = -s6 * (2.0 * t1446 + p.l13 * (t1317 - t1435) + p.l12 * t1434);
+        let t1448 = t1445 + u84 * (t1447 + c6 * (t1320 + p.l12 * t1440 + t1323));
+        let t1449 = t857 + t1300 + t1448 - p.l13 * t1437;
+        let t1450 = 0.5 * u64 * t1435 + t1335;
+        let t1451 = u87 * t1431
+            - u84 * (2.0 * s5 * t1404 + p.l13 * (t1278 + t1430) + t1342) + t1340;
+        let t1452 = 2.0 * u97 * t1319 + u102 * t1430 + t1328 + p.l13 * t1432 + c6 * t1450
+            - s6 * t1451 - p.l12 * t1441;
+        let t1453 = s5 * t1449 + p.l10 * t1439 + c5 * t1452;
+        let t1454 = t1453 - u1 * t1444;
+        let t1455 = s4 * t1443 + c4 * t1439;
+        let t1456 = s5 * t1433 + c5 * t1438;
+        let t1457 = -t1416 + t1350 + p.l11 * t1442 + c5 * t1449 - p.l10 * t1456
+            - s5 * t1452;
+        let t1458 = t842 + u101 * t1435 + 2.0 * u97 * t1446 + t1357 + s6 * t1450
+            + c6 * t1451 + p.l12 * t1437;
+        let t1459 = t1353 + t1458 - p.l11 * t1439;
+        let t1460 = s4 * t1459 + c4 * t1457;
+        let t1461 = 2.0 * t1396 + t1456;
+        let t1462 = u1 * t1461 + c4 * t1459 - s4 * t1457;
+        let t1463 = t795 * t1461 + t799 * t1444 + t798 * t1455 - s1 * t1454
+            + t792 * t1462 + t793 * t1460;
+        let t1464 = -t875 * t1461 + t877 * t1444 + t876 * t1455 + t874 * t1460
+            + t873 * t1462;
+        let t1465 = t879 * t1455 - t880 * t1444 + t1454;
+        let t1466 = -t1454;
+        let t1467 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[4] * tanh[4]) + t1453;
+        let t1468 = u84 * c6 * t188;
+        let t1469 = u84 * (t138 + s6 * t188 + c6 * t143);
+        let t1470 = -2.0 * c6 * t1468 - s6 * t1469;
+        let t1471 = -qd[6] * s6 + s6 * t146;
+        let t1472 = u84 * (s6 * t147 - t1471);
+        let t1473 = -2.0 * u97 * t134 + t1472;
+        let t1474 = c5 * t1473 - s5 * t1470;
+        let t1475 = c6 * u87;
+        let t1476 = t923 + t1475 * t143 - 0.5 * c6 * t298
+            + 0.5 * u64 * (qd[6] * c6 - c6 * t146) + s6 * t299;
+        let t1477 = 2.0 * u84 * c6 * p.l12 * t146 + t1476;
+        let t1478 = u100 * t138 - t292 + t1477 - p.l13 * t1470;
+        let t1479 = s6 * u64;
+        let t1480 = -t1475 * t147 + 0.5 * t915 + 0.5 * t1479 * t188 + c6 * t332;
+        let t1481 = 2.0 * p.l12 * u84 * t134 + u87 * t1471
+            - (0.5 * t1479 * t143 + s6 * t332);
+        let t1482 = -2.0 * s6 * t1468 + c6 * t1469;
+        let t1483 = 2.0 * t331 - u100 * t146 - u102 * t146 + p.l13 * t1472 + c6 * t1480
+            - s6 * t1481 - p.l12 * t1482;
+        let t1484 = s5 * t1478 + c5 * t1483 + p.l10 * t1474;
+        let t1485 = 2.0 * u97 * t146 + t1482;
+        let t1486 = s5 * t1473 + c5 * t1470;
+        let t1487 = p.l11 * t1485 + c5 * t1478 - s5 * t1483 - p.l10 * t1486;
+        let t1488 = s6 * t1480 + c6 * t1481 + p.l12 * t1470;
+        let t1489 = t1488 - p.l11 * t1474;
+        let t1490 = t890 * t1485 + t889 * t1474 + t886 * t1486 + t883 * t1489
+            - s1 * t1484 + t884 * t1487;
+        let t1491 = t940 * t1485 + t939 * t1474 + t938 * t1486 + t934 * t1489
+            + t935 * t1487;
+        let t1492 = t945 * t1485 + t944 * t1474 + t1484;
+        let t1493 = t948 * t1485 - t947 * t1474 - t1484;
+        let t1494 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[5] * tanh[5]) + t1488;
+        let t1495 = u84 * t147;
+        let t1496 = c6 * t1495;
+        let t1497 = p.l13 * t1496;
+        let t1498 = u84 * t143;
+        let t1499 = s6 * t1495;
+        let t1500 = u85 * t188 - t299;
+        let t1501 = t298 - u85 * t143 - u87 * t143;
+        let t1502 = 2.0 * p.l13 * t1498 + 2.0 * p.l12 * t1499 + c6 * t1500 - s6 * t1501;
+        let t1503 = -2.0 * p.l12 * t1496 + s6 * t1500 + c6 * t1501;
+        let t1504 = -2.0 * t952 * t1499 + 2.0 * t951 * t1497 + 2.0 * t1498 * t955
+            - 2.0 * t1496 * t956 + t883 * t1503 + t950 * t1502;
+        let t1505 = -2.0 * t976 * t1499 + 2.0 * t979 * t1498 - 2.0 * t980 * t1496
+            + 2.0 * t975 * t1497 + t934 * t1503 - t974 * t1502;
+        let t1506 = s5 * t1497;
+        let t1507 = c5 * t1502;
+        let t1508 = 2.0 * t1506 + t1507;
+        let t1509 = -2.0 * t945 * t1499 + 2.0 * t983 * t1498 + 2.0 * t984 * t1496
+            + t1508;
+        let t1510 = -2.0 * t948 * t1499 + 2.0 * t990 * t1498 + 2.0 * t991 * t1496
+            - 2.0 * t1506 - t1507;
+        let t1511 = 2.0 * t993 * t1498 + 2.0 * t994 * t1496 + t1508;
+        let t1512 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[6] * tanh[6]);
+        let t1513 = s0 * c1;
+        let t1514 = -c1 * t1513;
+        let t1515 = s0 * s1;
+        let t1516 = -c0 * c2 - s2 * t1515;
+        let t1517 = -c0 * s2 + c2 * t1515;
+        let t1518 = -s2 * t1516 + c2 * t1517;
+        let t1519 = -p.l5 * t1513;
+        let t1520 = u0 * t1513;
+        let t1521 = 0.5 * u0 * t1516;
+        let t1522 = c1 * (t1519 - 0.5 * s2 * t1520 - p.l4 * (c2 * t1516 + s2 * t1517))
+            + s1 * (t1521 - p.l5 * t1518);
+        let t1523 = -(-p.l2 * (t1514 - s1 * t1518) + t1522);
+        let t1524 = c0 * c1;
+        let t1525 = -c1 * t1524;
+        let t1526 = c0 * s1;
+        let t1527 = s0 * c2 - s2 * t1526;
+        let t1528 = s0 * s2 + c2 * t1526;
+        let t1529 = -s2 * t1527 + c2 * t1528;
+        let t1530 = -p.l5 * t1524;
+        let t1531 = u0 * t1524;
+        let t1532 = 0.5 * u0 * t1527;
+        let t1533 = c1 * (t1530 - 0.5 * s2 * t1531 - p.l4 * (c2 * t1527 + s2 * t1528))
+            + s1 * (t1532 - p.l5 * t1529);
+        let t1534 = -(-p.l2 * (t1525 - s1 * t1529) + t1533);
+        let t1535 = -s1 * c1;
+        let t1536 = -s2 * t682 - c2 * t683;
+        let t1537 = -t686;
+        let t1538 = c1 * (t1537 - 0.5 * s2 * t796 - p.l4 * (c2 * t682 - s2 * t683));
+        let t1539 = 0.5 * t794;
+        let t1540 = -(-p.l2 * (t1535 - s1 * t1536) + t1538
+            + s1 * (t1539 - p.l5 * t1536));
+        let t1541 = 0.5 * c2 * t1520 + p.l4 * t1518;
+        let t1542 = 0.5 * c2 * t1531 + p.l4 * t1529;
+        let t1543 = 0.5 * c2 * t796 + p.l4 * t1536;
+        let t1544 = c3 * t1516 + s3 * t1517;
+        let t1545 = -s3 * t1516 + c3 * t1517;
+        let t1546 = c3 * t1544 - s3 * t1545;
+        let t1547 = c3 * t1545 + s3 * t1544;
+        let t1548 = -s2 * t1546 + c2 * t1547;
+        let t1549 = u1 * t1513;
+        let t1550 = c3 * t1549;
+        let t1551 = t1520 + 0.5 * s3 * t1549;
+        let t1552 = u1 * t1545;
+        let t1553 = -0.5 * t1552 + u0 * t1546;
+        let t1554 = c1
+            * (t1519 - 0.5 * c2 * t1550 - s2 * t1551 - p.l4 * (c2 * t1546 + s2 * t1547))
+            + s1 * (t1553 - p.l5 * t1548);
+        let t1555 = -(-p.l2 * (t1514 - s1 * t1548) + t1554);
+        let t1556 = c3 * t1527 + s3 * t1528;
+        let t1557 = -s3 * t1527 + c3 * t1528;
+        let t1558 = c3 * t1556 - s3 * t1557;
+        let t1559 = c3 * t1557 + s3 * t1556;
+        let t1560 = -s2 * t1558 + c2 * t1559;
+        let t1561 = u1 * t1524;
+        let t1562 = c3 * t1561;
+        let t1563 = t1531 + 0.5 * s3 * t1561;
+        let t1564 = u1 * t1557;
+        let t1565 = -0.5 * t1564 + u0 * t1558;
+        let t1566 = c1
+            * (t1530 - 0.5 * c2 * t1562 - s2 * t1563 - p.l4 * (c2 * t1558 + s2 * t1559))
+            + s1 * (t1565 - p.l5 * t1560);
+        let t1567 = -(-p.l2 * (t1525 - s1 * t1560) + t1566);
+        let t1568 = c3 * t793 - s3 * t792;
+        let t1569 = c3 * t792 + s3 * t793;
+        let t1570 = -s2 * t1568 + c2 * t1569;
+        let t1571 = c3 * t887;
+        let t1572 = t796 + 0.5 * s3 * t887;
+        let t1573 = -0.5 * t885 + u0 * t1568;
+        let t1574 = c1
+            * (t1537 - 0.5 * c2 * t1571 - s2 * t1572 - p.l4 * (c2 * t1568 + s2 * t1569))
+            + s1 * (t1573 - p.l5 * t1570);
+        let t1575 = -(-p.l2 * (t1535 - s1 * t1570) + t1574);
+        let t1576 = -0.5 * s2 * t1550 + c2 * t1551 + p.l4 * t1548;
+        let t1577 = -0.5 * s2 * t1562 + c2 * t1563 + p.l4 * t1560;
+        let t1578 = -0.5 * s2 * t1571 + c2 * t1572 + p.l4 * t1570;
+        let t1579 = 0.5 * t1552;
+        let t1580 = 0.5 * t1564;
+        let t1581 = c4 * t1544 - s4 * t1545;
+        let t1582 = -s5 * t1513 + c5 * t1581;
+        let t1583 = -c5 * t1513 - s5 * t1581;
+        let t1584 = s4 * t1544 + c4 * t1545;
+        let t1585 = s6 * t1584 + c6 * t1583;
+        let t1586 = c6 * t1584 - s6 * t1583;
+        let t1587 = c6 * t1585 - s6 * t1586;
+        let t1588 = s5 * t1582 + c5 * t1587;
+        let t1589 = c5 * t1582 - s5 * t1587;
+        let t1590 = s6 * t1585 + c6 * t1586;
+        let t1591 = s4 * t1590 + c4 * t1589;
+        let t1592 = c4 * t1590 - s4 * t1589;
+        let t1593 = c3 * t1591 - s3 * t1592;
+        let t1594 = c3 * t1592 + s3 * t1591;
+        let t1595 = -s2 * t1593 + c2 * t1594;
+        let t1596 = -p.l14 * t1582 - p.l15 * t1585;
+        let t1597 = p.l15 * t1586;
+        let t1598 = s6 * t1597 + c6 * t1596 + p.l12 * t1587;
+        let t1599 = t1598 - p.l11 * t1589;
+        let t1600 = p.l13 * t1582 + c6 * t1597 - s6 * t1596 - p.l12 * t1590;
+        let t1601 = p.l14 * t1586;
+        let t1602 = t1601 - p.l13 * t1587;
+        let t1603 = p.l11 * t1590 + c5 * t1602 - p.l10 * t1588 - s5 * t1600;
+        let t1604 = u1 * t1588 + c4 * t1599 - s4 * t1603;
+        let t1605 = s4 * t1599 + c4 * t1603;
+        let t1606 = c3 * t1604 + s3 * t1605;
+        let t1607 = -u0 * t1588 - s3 * t1604 + c3 * t1605;
+        let t1608 = s5 * t1602 + p.l10 * t1589 + c5 * t1600;
+        let t1609 = t1608 - u1 * t1592;
+        let t1610 = t1609 + u0 * t1593;
+        let t1611 = s1 * (t1610 - p.l5 * t1595)
             + c1
-                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
-                    - p.l4 * (c2 * t1447 + s2 * t1448));
-        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
-        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
-        let t1484 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[3] * tanh[3]) - t1479;
-        let t1485 = t137 + t1278;
-        let t1486 = t1285 - t1427;
-        let t1487 = u51 * (t1486 + t1290);
-        let t1488 = t1284 - s6 * t1487;
-        let t1489 = u79 * t1485 + t1488;
-        let t1490 = t1295 + t1420;
-        let t1491 = t1298 + t830 - s6 * t1490;
-        let t1492 = u51 * (-t1491 + t1302);
-        let t1493 = t1306 + t1492;
-        let t1494 = s5 * t1493 + c5 * t1489;
-        let t1495 = 2.0 * t1418 + t1494;
-        let t1496 = t1321 - t1490;
-        let t1497 = t1323 + c6 * t1487;
-        let t1498 = u79 * t1496 + t1497;
-        let t1499 = t1320 + t1498;
-        let t1500 = c5 * t1493 - s5 * t1489;
-        let t1501 = s4 * t1499 + c4 * t1500;
-        let t1502 = c4 * t1499 - s4 * t1500;
-        let t1503 = c3 * t1501 - s3 * t1502;
-        let t1504 = c3 * t1502 + s3 * t1501;
-        let t1505 = -s2 * t1503 + c2 * t1504;
-        let t1506 = c5 * t1453;
-        let t1507 = 0.5 * u40 * t1486 + t1355;
-        let t1508 = u78 * t1491
-            - u51 * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
-        let t1509 = t874 + 2.0 * u79 * t1506 + u83 * t1486 + t1361 + c6 * t1508
-            + s6 * t1507 + p.l12 * t1488;
-        let t1510 = t1338 + t1509 - p.l11 * t1500;
-        let t1511 = 2.0 * u79 * t1380 + u84 * t1490 + t1379 + p.l13 * t1492 - s6 * t1508
-            + c6 * t1507 - p.l12 * t1497;
-        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
-        let t1513 = u76 * t1486 + 0.5 * u40 * (t1393 + t819 + c6 * t1490) + t1398;
-        let t1514 = t1513 + u51 * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
-        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
-        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
-            - s5 * t1511;
-        let t1517 = u1 * t1495 + c4 * t1510 - s4 * t1516;
-        let t1518 = s4 * t1510 + c4 * t1516;
-        let t1519 = c3 * t1517 + s3 * t1518;
-        let t1520 = -u0 * t1495 - s3 * t1517 + c3 * t1518;
-        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
-        let t1522 = -u1 * t1502 + t1521;
-        let t1523 = t1522 + u0 * t1503;
-        let t1524 = s1 * (t1523 - p.l5 * t1505)
+                * (p.l5 * t1588 - p.l4 * (c2 * t1593 + s2 * t1594) + c2 * t1606
+                    - s2 * t1607);
+        let t1612 = -(-p.l2 * (c1 * t1588 - s1 * t1595) + t1611);
+        let t1613 = c4 * t1556 - s4 * t1557;
+        let t1614 = -s5 * t1524 + c5 * t1613;
+        let t1615 = -c5 * t1524 - s5 * t1613;
+        let t1616 = s4 * t1556 + c4 * t1557;
+        let t1617 = s6 * t1616 + c6 * t1615;
+        let t1618 = c6 * t1616 - s6 * t1615;
+        let t1619 = c6 * t1617 - s6 * t1618;
+        let t1620 = s5 * t1614 + c5 * t1619;
+        let t1621 = c5 * t1614 - s5 * t1619;
+        let t1622 = s6 * t1617 + c6 * t1618;
+        let t1623 = s4 * t1622 + c4 * t1621;
+        let t1624 = c4 * t1622 - s4 * t1621;
+        let t1625 = c3 * t1623 - s3 * t1624;
+        let t1626 = c3 * t1624 + s3 * t1623;
+        let t1627 = -s2 * t1625 + c2 * t1626;
+        let t1628 = -p.l14 * t1614 - p.l15 * t1617;
+        let t1629 = p.l15 * t1618;
+        let t1630 = s6 * t1629 + c6 * t1628 + p.l12 * t1619;
+        let t1631 = t1630 - p.l11 * t1621;
+        let t1632 = p.l13 * t1614 + c6 * t1629 - s6 * t1628 - p.l12 * t1622;
+        let t1633 = p.l14 * t1618;
+        let t1634 = t1633 - p.l13 * t1619;
+        let t1635 = p.l11 * t1622 + c5 * t1634 - p.l10 * t1620 - s5 * t1632;
+        let t1636 = u1 * t1620 + c4 * t1631 - s4 * t1635;
+        let t1637 = s4 * t1631 + c4 * t1635;
+        let t1638 = c3 * t1636 + s3 * t1637;
+        let t1639 = -u0 * t1620 - s3 * t1636 + c3 * t1637;
+        let t1640 = s5 * t1634 + p.l10 * t1621 + c5 * t1632;
+        let t1641 = t1640 - u1 * t1624;
+        let t1642 = t1641 + u0 * t1625;
+        let t1643 = s1 * (t1642 - p.l5 * t1627)
             + c1
-                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
-                    - s2 * t1520);
-        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
-        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
-        let t1527 = -t1522;
-        let t1528 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[4] * tanh[4]) + t1521;
-        let t1529 = u51 * c6 * t188;
-        let t1530 = u51 * (t138 + s6 * t188 + c6 * t143);
-        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
-        let t1532 = -qd[6] * s6 + s6 * t146;
-        let t1533 = u51 * (s6 * t147 - t1532);
-        let t1534 = -2.0 * u79 * t134 + t1533;
-        let t1535 = s5 * t1534 + c5 * t1531;
-        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
-        let t1537 = 2.0 * u79 * t146 + t1536;
-        let t1538 = c5 * t1534 - s5 * t1531;
-        let t1539 = s4 * t1537 + c4 * t1538;
-        let t1540 = c4 * t1537 - s4 * t1538;
-        let t1541 = c3 * t1539 - s3 * t1540;
-        let t1542 = c3 * t1540 + s3 * t1539;
-        let t1543 = -s2 * t1541 + c2 * t1542;
-        let t1544 = s6 * u40;
-        let t1545 = c6 * u78;
-        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
-        let t1547 = 2.0 * p.l12 * u51 * t134 + u78 * t1532
-            - (0.5 * t1544 * t143 + s6 * t394);
-        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
-        let t1549 = t1548 - p.l11 * t1538;
-        let t1550 = -u84 * t146 + 2.0 * t430 - u82 * t146 + p.l13 * t1533 + c6 * t1546
-            - p.l12 * t1536;
-        let t1551 = -s6 * t1547 + t1550;
-        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
-            + 0.5 * u40 * (qd[6] * c6 - c6 * t146) + s6 * t433;
-        let t1553 = 2.0 * u51 * c6 * p.l12 * t146 + t1552;
-        let t1554 = u82 * t138 - t431 + t1553 - p.l13 * t1531;
-        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
-        let t1556 = u1 * t1535 + c4 * t1549 - s4 * t1555;
-        let t1557 = s4 * t1549 + c4 * t1555;
-        let t1558 = c3 * t1556 + s3 * t1557;
-        let t1559 = -u0 * t1535 - s3 * t1556 + c3 * t1557;
-        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
-        let t1561 = -u1 * t1540 + t1560;
-        let t1562 = t1561 + u0 * t1541;
-        let t1563 = s1 * (t1562 - p.l5 * t1543)
+                * (p.l5 * t1620 - p.l4 * (c2 * t1625 + s2 * t1626) + c2 * t1638
+                    - s2 * t1639);
+        let t1644 = -(-p.l2 * (c1 * t1620 - s1 * t1627) + t1643);
+        let t1645 = c6 * t1009 - s6 * t1021;
+        let t1646 = s5 * t951 + c5 * t1645;
+        let t1647 = c5 * t951 - s5 * t1645;
+        let t1648 = s6 * t1009 + c6 * t1021;
+        let t1649 = s4 * t1648 + c4 * t1647;
+        let t1650 = c4 * t1648 - s4 * t1647;
+        let t1651 = c3 * t1649 - s3 * t1650;
+        let t1652 = c3 * t1650 + s3 * t1649;
+        let t1653 = -s2 * t1651 + c2 * t1652;
+        let t1654 = -p.l14 * t951 - p.l15 * t1009;
+        let t1655 = p.l15 * t1021;
+        let t1656 = s6 * t1655 + c6 * t1654 + p.l12 * t1645;
+        let t1657 = t1656 - p.l11 * t1647;
+        let t1658 = p.l13 * t951 + c6 * t1655 - s6 * t1654 - p.l12 * t1648;
+        let t1659 = p.l14 * t1021;
+        let t1660 = t1659 - p.l13 * t1645;
+        let t1661 = p.l11 * t1648 + c5 * t1660 - p.l10 * t1646 - s5 * t1658;
+        let t1662 = u1 * t1646 + c4 * t1657 - s4 * t1661;
+        let t1663 = s4 * t1657 + c4 * t1661;
+        let t1664 = c3 * t1662 + s3 * t1663;
+        let t1665 = -u0 * t1646 - s3 * t1662 + c3 * t1663;
+        let t1666 = s5 * t1660 + p.l10 * t1647 + c5 * t1658;
+        let t1667 = t1666 - u1 * t1650;
+        let t1668 = t1667 + u0 * t1651;
+        let t1669 = s1 * (t1668 - p.l5 * t1653)
             + c1
-                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
-                    - s2 * t1559);
-        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
-        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
-        let t1566 = -t1561;
-        let t1567 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[5] * tanh[5]) + t1548;
-        let t1568 = u51 * t147;
-        let t1569 = s6 * t1568;
-        let t1570 = c6 * t1568;
-        let t1571 = u51 * t143;
-        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
-        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
-        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
-        let t1575 = c3 * t1574 - s3 * t1573;
-        let t1576 = s3 * t1574 + c3 * t1573;
-        let t1577 = -s2 * t1575 + c2 * t1576;
-        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
-        let t1579 = u76 * t188 - t433;
-        let t1580 = t393 - u78 * t143 - u76 * t143;
-        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
-        let t1582 = -p.l11 * t1572 + t1581;
-        let t1583 = p.l13 * t1570;
-        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
-        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
-        let t1586 = u1 * t1578 + c4 * t1582 - s4 * t1585;
-        let t1587 = s4 * t1582 + c4 * t1585;
-        let t1588 = c3 * t1586 + s3 * t1587;
-        let t1589 = -u0 * t1578 - s3 * t1586 + c3 * t1587;
-        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
-        let t1591 = -u1 * t1573 + t1590;
-        let t1592 = u0 * t1575 + t1591;
-        let t1593 = s1 * (t1592 - p.l5 * t1577)
-            + c1
-                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
-                    - s2 * t1589);
-        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
-        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
-        let t1596 = -t1591;
-        let t1597 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[6] * tanh[6]);
-        let t1598 = s0 * c1;
-        let t1599 = -c1 * t1598;
-        let t1600 = s0 * s1;
-        let t1601 = -c0 * c2 - s2 * t1600;
-        let t1602 = -c0 * s2 + c2 * t1600;
-        let t1603 = -s2 * t1601 + c2 * t1602;
-        let t1604 = -p.l5 * t1598;
-        let t1605 = u0 * t1598;
-        let t1606 = 0.5 * u0 * t1601;
-        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
-            + s1 * (t1606 - p.l5 * t1603);
-        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
-        let t1609 = c0 * c1;
-        let t1610 = -c1 * t1609;
-        let t1611 = c0 * s1;
-        let t1612 = s0 * c2 - s2 * t1611;
-        let t1613 = s0 * s2 + c2 * t1611;
-        let t1614 = -s2 * t1612 + c2 * t1613;
-        let t1615 = -p.l5 * t1609;
-        let t1616 = u0 * t1609;
-        let t1617 = 0.5 * u0 * t1612;
-        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
-            + s1 * (t1617 - p.l5 * t1614);
-        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
-        let t1620 = -s1 * c1;
-        let t1621 = -s2 * t999 - c2 * t995;
-        let t1622 = -t1038;
-        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
-        let t1624 = 0.5 * t1032;
-        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
-            + s1 * (t1624 - p.l5 * t1621));
-        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
-        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
-        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
-        let t1629 = c3 * t1601 + s3 * t1602;
-        let t1630 = -s3 * t1601 + c3 * t1602;
-        let t1631 = c3 * t1629 - s3 * t1630;
-        let t1632 = c3 * t1630 + s3 * t1629;
-        let t1633 = -s2 * t1631 + c2 * t1632;
-        let t1634 = u1 * t1598;
-        let t1635 = c3 * t1634;
-        let t1636 = t1605 + 0.5 * s3 * t1634;
-        let t1637 = u1 * t1630;
-        let t1638 = -0.5 * t1637 + u0 * t1631;
-        let t1639 = c1
-            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
-            + s1 * (t1638 - p.l5 * t1633);
-        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
-        let t1641 = c3 * t1612 + s3 * t1613;
-        let t1642 = -s3 * t1612 + c3 * t1613;
-        let t1643 = c3 * t1641 - s3 * t1642;
-        let t1644 = c3 * t1642 + s3 * t1641;
-        let t1645 = -s2 * t1643 + c2 * t1644;
-        let t1646 = u1 * t1609;
-        let t1647 = c3 * t1646;
-        let t1648 = t1616 + 0.5 * s3 * t1646;
-        let t1649 = u1 * t1642;
-        let t1650 = -0.5 * t1649 + u0 * t1643;
-        let t1651 = c1
-            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
-            + s1 * (t1650 - p.l5 * t1645);
-        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
-        let t1653 = c3 * t1000 - s3 * t1004;
-        let t1654 = c3 * t1004 + s3 * t1000;
-        let t1655 = -s2 * t1653 + c2 * t1654;
-        let t1656 = c3 * t1044;
-        let t1657 = t1036 + 0.5 * s3 * t1044;
-        let t1658 = -0.5 * t1033 + u0 * t1653;
-        let t1659 = c1
-            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
-            + s1 * (t1658 - p.l5 * t1655);
-        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
-        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
-        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
-        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
-        let t1664 = 0.5 * t1637;
-        let t1665 = 0.5 * t1649;
-        let t1666 = c4 * t1629 - s4 * t1630;
-        let t1667 = -s5 * t1598 + c5 * t1666;
-        let t1668 = -c5 * t1598 - s5 * t1666;
-        let t1669 = s4 * t1629 + c4 * t1630;
-        let t1670 = s6 * t1669 + c6 * t1668;
-        let t1671 = c6 * t1669 - s6 * t1668;
-        let t1672 = c6 * t1670 - s6 * t1671;
-        let t1673 = s5 * t1667 + c5 * t1672;
-        let t1674 = c5 * t1667 - s5 * t1672;
-        let t1675 = s6 * t1670 + c6 * t1671;
-        let t1676 = s4 * t1675 + c4 * t1674;
-        let t1677 = c4 * t1675 - s4 * t1674;
-        let t1678 = c3 * t1676 - s3 * t1677;
-        let t1679 = c3 * t1677 + s3 * t1676;
-        let t1680 = -s2 * t1678 + c2 * t1679;
-        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
-        let t1682 = p.l15 * t1671;
-        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
-        let t1684 = t1683 - p.l11 * t1674;
-        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
-        let t1686 = p.l14 * t1671;
-        let t1687 = t1686 - p.l13 * t1672;
-        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
-        let t1689 = u1 * t1673 + c4 * t1684 - s4 * t1688;
-        let t1690 = s4 * t1684 + c4 * t1688;
-        let t1691 = c3 * t1689 + s3 * t1690;
-        let t1692 = -u0 * t1673 - s3 * t1689 + c3 * t1690;
-        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
-        let t1694 = t1693 - u1 * t1677;
-        let t1695 = t1694 + u0 * t1678;
-        let t1696 = s1 * (t1695 - p.l5 * t1680)
-            + c1
-                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
-                    - s2 * t1692);
-        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
-        let t1698 = c4 * t1641 - s4 * t1642;
-        let t1699 = -s5 * t1609 + c5 * t1698;
-        let t1700 = -c5 * t1609 - s5 * t1698;
-        let t1701 = s4 * t1641 + c4 * t1642;
-        let t1702 = s6 * t1701 + c6 * t1700;
-        let t1703 = c6 * t1701 - s6 * t1700;
-        let t1704 = c6 * t1702 - s6 * t1703;
-        let t1705 = s5 * t1699 + c5 * t1704;
-        let t1706 = c5 * t1699 - s5 * t1704;
-        let t1707 = s6 * t1702 + c6 * t1703;
-        let t1708 = s4 * t1707 + c4 * t1706;
-        let t1709 = c4 * t1707 - s4 * t1706;
-        let t1710 = c3 * t1708 - s3 * t1709;
-        let t1711 = c3 * t1709 + s3 * t1708;
-        let t1712 = -s2 * t1710 + c2 * t1711;
-        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
-        let t1714 = p.l15 * t1703;
-        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
-        let t1716 = t1715 - p.l11 * t1706;
-        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
-        let t1718 = p.l14 * t1703;
-        let t1719 = t1718 - p.l13 * t1704;
-        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
-        let t1721 = u1 * t1705 + c4 * t1716 - s4 * t1720;
-        let t1722 = s4 * t1716 + c4 * t1720;
-        let t1723 = c3 * t1721 + s3 * t1722;
-        let t1724 = -u0 * t1705 - s3 * t1721 + c3 * t1722;
-        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
-        let t1726 = t1725 - u1 * t1709;
-        let t1727 = t1726 + u0 * t1710;
-        let t1728 = s1 * (t1727 - p.l5 * t1712)
-            + c1
-                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
-                    - s2 * t1724);
-        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
-        let t1730 = c6 * t1015 - s6 * t1023;
-        let t1731 = s5 * t1014 + c5 * t1730;
-        let t1732 = c5 * t1014 - s5 * t1730;
-        let t1733 = s6 * t1015 + c6 * t1023;
-        let t1734 = s4 * t1733 + c4 * t1732;
-        let t1735 = c4 * t1733 - s4 * t1732;
-        let t1736 = c3 * t1734 - s3 * t1735;
-        let t1737 = c3 * t1735 + s3 * t1734;
-        let t1738 = -s2 * t1736 + c2 * t1737;
-        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
-        let t1740 = p.l15 * t1023;
-        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
-        let t1742 = t1741 - p.l11 * t1732;
-        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
-        let t1744 = p.l14 * t1023;
-        let t1745 = t1744 - p.l13 * t1730;
-        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
-        let t1747 = u1 * t1731 + c4 * t1742 - s4 * t1746;
-        let t1748 = s4 * t1742 + c4 * t1746;
-        let t1749 = c3 * t1747 + s3 * t1748;
-        let t1750 = -u0 * t1731 - s3 * t1747 + c3 * t1748;
-        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
-        let t1752 = t1751 - u1 * t1735;
-        let t1753 = t1752 + u0 * t1736;
-        let t1754 = s1 * (t1753 - p.l5 * t1738)
-            + c1
-                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
-                    - s2 * t1750);
-        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
-        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
-        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
-        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
-        let t1759 = -t1694;
-        let t1760 = -t1726;
-        let t1761 = -t1752;
+                * (p.l5 * t1646 - p.l4 * (c2 * t1651 + s2 * t1652) + c2 * t1664
+                    - s2 * t1665);
+        let t1670 = -(-p.l2 * (c1 * t1646 - s1 * t1653) + t1669);
+        let t1671 = p.l4 * t1595 + s2 * t1606 + c2 * t1607;
+        let t1672 = p.l4 * t1627 + s2 * t1638 + c2 * t1639;
+        let t1673 = p.l4 * t1653 + s2 * t1664 + c2 * t1665;
+        let t1674 = -t1609;
+        let t1675 = -t1641;
+        let t1676 = -t1667;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t567;
-                m[(0, 2)] = t702;
-                m[(0, 3)] = t809;
-                m[(0, 4)] = t895;
-                m[(0, 5)] = t954;
-                m[(0, 6)] = t990;
+                m[(0, 1)] = t549;
+                m[(0, 2)] = t679;
+                m[(0, 3)] = t787;
+                m[(0, 4)] = t872;
+                m[(0, 5)] = t933;
+                m[(0, 6)] = t973;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t569;
-                m[(1, 2)] = t703;
-                m[(1, 3)] = t810;
-                m[(1, 4)] = t896;
-                m[(1, 5)] = t955;
-                m[(1, 6)] = t991;
-                m[(2, 0)] = t59;
-                m[(2, 1)] = t564;
-                m[(2, 2)] = t701;
-                m[(2, 3)] = t807;
-                m[(2, 4)] = t893;
-                m[(2, 5)] = t952;
+                m[(1, 1)] = t550;
+                m[(1, 2)] = t680;
+                m[(1, 3)] = t790;
+                m[(1, 4)] = t878;
+                m[(1, 5)] = t941;
+                m[(1, 6)] = t981;
+                m[(2, 0)] = t52;
+                m[(2, 1)] = t546;
+                m[(2, 2)] = t666;
+                m[(2, 3)] = t785;
+                m[(2, 4)] = t881;
+                m[(2, 5)] = t946;
                 m[(2, 6)] = t988;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t570;
-                m[(3, 2)] = t704;
-                m[(3, 3)] = t811;
-                m[(3, 4)] = t897;
-                m[(3, 5)] = t956;
+                m[(3, 1)] = t551;
+                m[(3, 2)] = t681;
+                m[(3, 3)] = t791;
+                m[(3, 4)] = t882;
+                m[(3, 5)] = t949;
                 m[(3, 6)] = t992;
-                m[(4, 0)] = t57;
-                m[(4, 1)] = t560;
-                m[(4, 2)] = t698;
-                m[(4, 3)] = t805;
-                m[(4, 4)] = t891;
-                m[(4, 5)] = t950;
-                m[(4, 6)] = t986;
-                m[(5, 0)] = t47;
-                m[(5, 1)] = t517;
-                m[(5, 2)] = t674;
-                m[(5, 3)] = t783;
-                m[(5, 4)] = t871;
-                m[(5, 5)] = t935;
-                m[(5, 6)] = t976;
-                m[(6, 0)] = t50;
-                m[(6, 1)] = t530;
-                m[(6, 2)] = t683;
-                m[(6, 3)] = t794;
-                m[(6, 4)] = t881;
-                m[(6, 5)] = t943;
-                m[(6, 6)] = t979;
+                m[(4, 0)] = t50;
+                m[(4, 1)] = t544;
+                m[(4, 2)] = t664;
+                m[(4, 3)] = t783;
+                m[(4, 4)] = t869;
+                m[(4, 5)] = t930;
+                m[(4, 6)] = t995;
+                m[(5, 0)] = t54;
+                m[(5, 1)] = t523;
+                m[(5, 2)] = t672;
+                m[(5, 3)] = t777;
+                m[(5, 4)] = t866;
+                m[(5, 5)] = t931;
+                m[(5, 6)] = t972;
+                m[(6, 0)] = t45;
+                m[(6, 1)] = t513;
+                m[(6, 2)] = t656;
+                m[(6, 3)] = t766;
+                m[(6, 4)] = t855;
+                m[(6, 5)] = t921;
+                m[(6, 6)] = t966;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1143;
-                m[(0, 1)] = t1268;
-                m[(0, 2)] = t1414;
-                m[(0, 3)] = t1482;
-                m[(0, 4)] = t1525;
-                m[(0, 5)] = t1564;
-                m[(0, 6)] = t1594;
-                m[(1, 0)] = t1144;
-                m[(1, 1)] = t1269;
-                m[(1, 2)] = t1415;
-                m[(1, 3)] = t1483;
-                m[(1, 4)] = t1526;
-                m[(1, 5)] = t1565;
-                m[(1, 6)] = t1595;
-                m[(2, 0)] = t1140;
-                m[(2, 1)] = t1266;
-                m[(2, 2)] = t1416;
-                m[(2, 3)] = t1480;
-                m[(2, 4)] = t1523;
-                m[(2, 5)] = t1562;
-                m[(2, 6)] = t1592;
-                m[(3, 0)] = t1145;
-                m[(3, 1)] = t1270;
-                m[(3, 2)] = t1417;
-                m[(3, 3)] = t1484;
-                m[(3, 4)] = t1527;
-                m[(3, 5)] = t1566;
-                m[(3, 6)] = t1596;
-                m[(4, 0)] = t1136;
-                m[(4, 1)] = t1262;
-                m[(4, 2)] = t1410;
-                m[(4, 3)] = t1478;
-                m[(4, 4)] = t1528;
-                m[(4, 5)] = t1560;
-                m[(4, 6)] = t1590;
-                m[(5, 0)] = t1104;
-                m[(5, 1)] = t1238;
-                m[(5, 2)] = t1371;
-                m[(5, 3)] = t1460;
-                m[(5, 4)] = t1509;
-                m[(5, 5)] = t1567;
-                m[(5, 6)] = t1581;
-                m[(6, 0)] = t1116;
-                m[(6, 1)] = t1247;
-                m[(6, 2)] = t1400;
-                m[(6, 3)] = t1469;
-                m[(6, 4)] = t1514;
-                m[(6, 5)] = t1553;
-                m[(6, 6)] = t1597;
+                m[(0, 0)] = t1118;
+                m[(0, 1)] = t1224;
+                m[(0, 2)] = t1366;
+                m[(0, 3)] = t1427;
+                m[(0, 4)] = t1463;
+                m[(0, 5)] = t1490;
+                m[(0, 6)] = t1504;
+                m[(1, 0)] = t1119;
+                m[(1, 1)] = t1225;
+                m[(1, 2)] = t1367;
+                m[(1, 3)] = t1428;
+                m[(1, 4)] = t1464;
+                m[(1, 5)] = t1491;
+                m[(1, 6)] = t1505;
+                m[(2, 0)] = t1115;
+                m[(2, 1)] = t1202;
+                m[(2, 2)] = t1368;
+                m[(2, 3)] = t1425;
+                m[(2, 4)] = t1465;
+                m[(2, 5)] = t1492;
+                m[(2, 6)] = t1509;
+                m[(3, 0)] = t1120;
+                m[(3, 1)] = t1226;
+                m[(3, 2)] = t1369;
+                m[(3, 3)] = t1429;
+                m[(3, 4)] = t1466;
+                m[(3, 5)] = t1493;
+                m[(3, 6)] = t1510;
+                m[(4, 0)] = t1113;
+                m[(4, 1)] = t1200;
+                m[(4, 2)] = t1345;
+                m[(4, 3)] = t1423;
+                m[(4, 4)] = t1467;
+                m[(4, 5)] = t1484;
+                m[(4, 6)] = t1511;
+                m[(5, 0)] = t1099;
+                m[(5, 1)] = t1213;
+                m[(5, 2)] = t1358;
+                m[(5, 3)] = t1418;
+                m[(5, 4)] = t1458;
+                m[(5, 5)] = t1494;
+                m[(5, 6)] = t1503;
+                m[(6, 0)] = t1089;
+                m[(6, 1)] = t1193;
+                m[(6, 2)] = t1324;
+                m[(6, 3)] = t1410;
+                m[(6, 4)] = t1448;
+                m[(6, 5)] = t1477;
+                m[(6, 6)] = t1512;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1608;
-                    m[(0, 1)] = t1619;
-                    m[(0, 2)] = t1625;
-                    m[(1, 0)] = t1626;
-                    m[(1, 1)] = t1627;
-                    m[(1, 2)] = t1628;
-                    m[(2, 0)] = t1606;
-                    m[(2, 1)] = t1617;
-                    m[(2, 2)] = t1624;
+                    m[(0, 0)] = t1523;
+                    m[(0, 1)] = t1534;
+                    m[(0, 2)] = t1540;
+                    m[(1, 0)] = t1541;
+                    m[(1, 1)] = t1542;
+                    m[(1, 2)] = t1543;
+                    m[(2, 0)] = t1521;
+                    m[(2, 1)] = t1532;
+                    m[(2, 2)] = t1539;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1640;
-                    m[(0, 1)] = t1652;
-                    m[(0, 2)] = t1660;
-                    m[(1, 0)] = t1661;
-                    m[(1, 1)] = t1662;
-                    m[(1, 2)] = t1663;
-                    m[(2, 0)] = t1638;
-                    m[(2, 1)] = t1650;
-                    m[(2, 2)] = t1658;
-                    m[(3, 0)] = t1664;
-                    m[(3, 1)] = t1665;
-                    m[(3, 2)] = t1034;
+                    m[(0, 0)] = t1555;
+                    m[(0, 1)] = t1567;
+                    m[(0, 2)] = t1575;
+                    m[(1, 0)] = t1576;
+                    m[(1, 1)] = t1577;
+                    m[(1, 2)] = t1578;
+                    m[(2, 0)] = t1553;
+                    m[(2, 1)] = t1565;
+                    m[(2, 2)] = t1573;
+                    m[(3, 0)] = t1579;
+                    m[(3, 1)] = t1580;
+                    m[(3, 2)] = t1037;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1697;
-                    m[(0, 1)] = t1729;
-                    m[(0, 2)] = t1755;
-                    m[(1, 0)] = t1756;
-                    m[(1, 1)] = t1757;
-                    m[(1, 2)] = t1758;
-                    m[(2, 0)] = t1695;
-                    m[(2, 1)] = t1727;
-                    m[(2, 2)] = t1753;
-                    m[(3, 0)] = t1759;
-                    m[(3, 1)] = t1760;
-                    m[(3, 2)] = t1761;
-                    m[(4, 0)] = t1693;
-                    m[(4, 1)] = t1725;
-                    m[(4, 2)] = t1751;
-                    m[(5, 0)] = t1683;
-                    m[(5, 1)] = t1715;
-                    m[(5, 2)] = t1741;
-                    m[(6, 0)] = t1686;
-                    m[(6, 1)] = t1718;
-                    m[(6, 2)] = t1744;
+                    m[(0, 0)] = t1612;
+                    m[(0, 1)] = t1644;
+                    m[(0, 2)] = t1670;
+                    m[(1, 0)] = t1671;
+                    m[(1, 1)] = t1672;
+                    m[(1, 2)] = t1673;
+                    m[(2, 0)] = t1610;
+                    m[(2, 1)] = t1642;
+                    m[(2, 2)] = t1668;
+                    m[(3, 0)] = t1674;
+                    m[(3, 1)] = t1675;
+                    m[(3, 2)] = t1676;
+                    m[(4, 0)] = t1608;
+                    m[(4, 1)] = t1640;
+                    m[(4, 2)] = t1666;
+                    m[(5, 0)] = t1598;
+                    m[(5, 1)] = t1630;
+                    m[(5, 2)] = t1656;
+                    m[(6, 0)] = t1601;
+                    m[(6, 1)] = t1633;
+                    m[(6, 2)] = t1659;
                     m
                 },
             ],
@@ -23313,7 +23474,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2667 additions, 3775 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
+/// Cost: 2625 additions, 3677 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -23344,15 +23505,15 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[10],
-            qd[1] * h[10],
-            qd[2] * h[10],
-            qd[3] * h[10],
-            qd[4] * h[10],
-            qd[5] * h[10],
-            qd[6] * h[10],
+            qd[0] * h[28],
+            qd[1] * h[28],
+            qd[2] * h[28],
+            qd[3] * h[28],
+            qd[4] * h[28],
+            qd[5] * h[28],
+            qd[6] * h[28],
         ]);
-        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
         let t2 = s0 * forces[2][0];
         let t3 = c0 * forces[2][1];
@@ -23372,109 +23533,108 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t17 = c6 * t15 - s6 * t14;
         let t18 = c6 * t16 - s6 * t17;
         let t19 = s5 * t13 + c5 * t18;
-        let t20 = t1 + t19;
-        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
-        let t22 = c1 * t21;
-        let t23 = t22 + t20;
-        let t24 = s0 * forces[1][0];
-        let t25 = c0 * forces[1][1];
+        let t20 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t21 = c1 * t20;
+        let t22 = t21 + t19;
+        let t23 = t1 + t22;
+        let t24 = s0 * forces[0][0];
+        let t25 = c0 * forces[0][1];
         let t26 = t24 + t25;
         let t27 = s1 * t0;
         let t28 = c2 * t26 + s2 * t27;
-        let t29 = s2 * t26 - c2 * t27;
-        let t30 = c5 * t13 - s5 * t18;
-        let t31 = s6 * t16 + c6 * t17;
-        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
-        let t33 = -s3 * t28 + c3 * t29;
-        let t34 = c4 * t31 - s4 * t30;
-        let t35 = t33 + t34;
-        let t36 = c3 * t32 - s3 * t35;
-        let t37 = s0 * forces[0][0];
-        let t38 = c0 * forces[0][1];
-        let t39 = t37 + t38;
-        let t40 = s1 * t21;
-        let t41 = c2 * t39 + s2 * t40;
-        let t42 = t41 + t36;
-        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t29 = c5 * t13 - s5 * t18;
+        let t30 = s6 * t16 + c6 * t17;
+        let t31 = s0 * forces[1][0];
+        let t32 = c0 * forces[1][1];
+        let t33 = t31 + t32;
+        let t34 = s1 * t20;
+        let t35 = c2 * t33 + s2 * t34;
+        let t36 = s2 * t33 - c2 * t34;
+        let t37 = c3 * t35 + s3 * t36 + s4 * t30 + c4 * t29;
+        let t38 = c4 * t30 - s4 * t29;
+        let t39 = -s3 * t35 + c3 * t36;
+        let t40 = t39 + t38;
+        let t41 = c3 * t37 - s3 * t40;
+        let t42 = t28 + t41;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t37 + c3 * t40;
         let t44 = c2 * t43 - s2 * t42;
-        let t45 = -p.l14 * t13 - p.l15 * t16;
-        let t46 = p.l15 * t17;
-        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
-        let t48 = t47 - p.l11 * t30;
-        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
-        let t50 = p.l14 * t17;
-        let t51 = t50 - p.l13 * t18;
-        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
-        let t53 = 0.5 * h[1] * t1 + h[1] * t19 + c4 * t48 - s4 * t52;
-        let t54 = s4 * t48 + c4 * t52;
-        let t55 = c3 * t53 + s3 * t54;
-        let t56 = -0.5 * h[0] * t22 - h[0] * t20 - s3 * t53 + c3 * t54;
-        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
-        let t58 = -0.5 * h[1] * t33 + t57 - h[1] * t34;
-        let t59 = 0.5 * h[0] * t41 + t58 + h[0] * t36;
-        let t60 = s1 * (t59 - p.l5 * t44)
-            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
-        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
-        let t63 = -t58;
-        let t64 = qd[0] * c1;
-        let t65 = t64 * t64;
-        let t66 = qd[1] * qd[1] + t65;
-        let t67 = qd[0] * s1;
-        let t68 = t67 * t64;
-        let t69 = qdd[1] + t68;
-        let t70 = qd[1] * s2;
-        let t71 = c2 * t64;
-        let t72 = t70 - t71;
-        let t73 = qd[2] - t67;
-        let t74 = qd[1] * t67;
-        let t75 = -qdd[0] * c1 + t74;
-        let t76 = qdd[1] * c2 - s2 * t75;
-        let t77 = -qd[2] * t72 + t76;
-        let t78 = t73 * t72 - t77;
-        let t79 = -t37 - t38;
+        let t45 = p.l14 * t17;
+        let t46 = t45 - p.l13 * t18;
+        let t47 = p.l15 * t17;
+        let t48 = -p.l14 * t13 - p.l15 * t16;
+        let t49 = p.l13 * t13 + c6 * t47 - p.l12 * t30 - s6 * t48;
+        let t50 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t51 = -0.5 * h[1] * t39 - h[1] * t38 + t50;
+        let t52 = 0.5 * h[0] * t28 + t51 + h[0] * t41;
+        let t53 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t54 = s6 * t47 + p.l12 * t18 + c6 * t48;
+        let t55 = -p.l11 * t29 + t54;
+        let t56 = s4 * t55 + c4 * t53;
+        let t57 = 0.5 * h[1] * t21 + h[1] * t19 + c4 * t55 - s4 * t53;
+        let t58 = -0.5 * h[0] * t1 - h[0] * t22 + c3 * t56 - s3 * t57;
+        let t59 = s3 * t56 + c3 * t57;
+        let t60 = c1 * (p.l5 * t23 + c2 * t59 - p.l4 * (s2 * t43 + c2 * t42) - s2 * t58);
+        let t61 = -(s1 * (t52 - p.l5 * t44) - p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = s2 * t59 + p.l4 * t44 + c2 * t58;
+        let t63 = -t51;
+        let t64 = p.l2 * qd[0] * qd[0];
+        let t65 = qd[0] * s1;
+        let t66 = qd[1] * t65;
+        let t67 = -qdd[0] * c1 + t66;
+        let t68 = qd[1] * h[26];
+        let t69 = qd[1] * h[25] - h[26] * t65;
+        let t70 = t65 * t69;
+        let t71 = qd[1] * s2;
+        let t72 = qd[0] * c1;
+        let t73 = c2 * t72;
+        let t74 = t71 - t73;
+        let t75 = qd[2] - t65;
+        let t76 = qdd[1] * c2 - s2 * t67;
+        let t77 = -qd[2] * t74 + t76;
+        let t78 = t75 * t74 - t77;
+        let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
         let t83 = qd[0] * p.l2;
         let t84 = c1 * t83;
-        let t85 = p.l5 * t64;
+        let t85 = p.l5 * t72;
         let t86 = t84 - t85;
-        let t87 = qd[1] * c2 + s2 * t64;
+        let t87 = qd[1] * c2 + s2 * t72;
         let t88 = h[0] * t87;
         let t89 = t86 - 0.5 * t88;
-        let t90 = p.l4 * t64;
+        let t90 = p.l4 * t72;
         let t91 = s2 * t90;
         let t92 = -s1 * t83;
         let t93 = qd[1] * p.l4;
-        let t94 = p.l5 * t67;
-        let t95 = t93 + t94 + t92;
+        let t94 = p.l5 * t65;
+        let t95 = t93 + t92 + t94;
         let t96 = c2 * t95;
         let t97 = t91 + t96;
-        let t98 = h[0] * t73;
-        let t99 = c2 * t90 - s2 * t95;
-        let t100 = 0.5 * t98 + t99;
-        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
+        let t98 = c2 * t90 - s2 * t95;
+        let t99 = h[0] * t75;
+        let t100 = 0.5 * t99 + t98;
+        let t101 = (0.0001 + t97 * t97 + t89 * t89 + t100 * t100).sqrt();
         let t102 = p.c_skin + p.f_skin / t101;
         let t103 = t89 * t102;
         let t104 = c3 * t87;
-        let t105 = s3 * t72;
+        let t105 = s3 * t74;
         let t106 = t104 + t105;
-        let t107 = -qd[3] + t73;
+        let t107 = -qd[3] + t75;
         let t108 = qdd[1] * s2;
-        let t109 = c2 * t75;
+        let t109 = c2 * t67;
         let t110 = qd[2] * t87;
         let t111 = t108 + t109 + t110;
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t24 - t25;
+        let t115 = -t31 - t32;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
         let t119 = s4 * t106;
         let t120 = s3 * t87;
-        let t121 = c3 * t72;
+        let t121 = c3 * t74;
         let t122 = -t120 + t121;
         let t123 = c4 * t122;
         let t124 = t119 + t123;
@@ -23507,7 +23667,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t151 = t150 + t148 + t149;
         let t152 = qdd[5] + t151;
         let t153 = qdd[0] * s1;
-        let t154 = qd[1] * t64;
+        let t154 = qd[1] * t72;
         let t155 = -t154;
         let t156 = -t153 + t155;
         let t157 = qdd[2] + t156;
@@ -23537,7 +23697,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t181 = s5 * t180;
         let t182 = t181 + t177;
         let t183 = t182 + h[3] * (t147 * t143 - t163);
-        let t184 = -h[13] * t140 + t183;
+        let t184 = -h[6] * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -23561,33 +23721,33 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t205 = t204 + h[3] * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = h[13] * t187 + t207;
+        let t208 = h[6] * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = h[17] * t133 + t210;
+        let t211 = h[10] * t133 + t210;
         let t212 = t86 - t88 + 0.5 * h[1] * t122;
-        let t213 = t98 + t99;
+        let t213 = t99 + t98;
         let t214 = c3 * t213;
         let t215 = s3 * t97;
         let t216 = t215 + t214;
-        let t217 = h[1] * t107;
-        let t218 = c3 * t97 - s3 * t213;
-        let t219 = -0.5 * t217 + t218;
+        let t217 = c3 * t97 - s3 * t213;
+        let t218 = h[1] * t107;
+        let t219 = -0.5 * t218 + t217;
         let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
         let t221 = p.c_skin + p.f_skin / t220;
         let t222 = t212 * t221;
-        let t223 = t118 + h[6] * t114 + t222 + t211;
-        let t224 = t82 + h[9] * t78 + t103 + t223;
-        let t225 = t157 + t87 * t72;
+        let t223 = t118 + h[16] * t114 + t222 + t211;
+        let t224 = t82 + h[21] * t78 + t103 + t223;
+        let t225 = t157 + t87 * t74;
         let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t21 - s2 * t226;
+        let t227 = c2 * t0 - s2 * t226;
         let t228 = t100 * t102;
         let t229 = t122 * t122;
         let t230 = t107 * t107 + t229;
         let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t0 - s2 * t231;
+        let t232 = c2 * t20 - s2 * t231;
         let t233 = c3 * t232;
-        let t234 = s2 * t0;
+        let t234 = s2 * t20;
         let t235 = c2 * t231;
         let t236 = t234 + t235;
         let t237 = s3 * t236;
@@ -23596,7 +23756,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t240 = c5 * t184;
         let t241 = -s5 * t208;
         let t242 = t241 + t240;
-        let t243 = h[17] * t239 + t242;
+        let t243 = h[10] * t239 + t242;
         let t244 = c4 * t243;
         let t245 = t137 * t137;
         let t246 = t131 * t131 + t245;
@@ -23605,10 +23765,10 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t249 = s6 * t197;
         let t250 = c6 * t205;
         let t251 = t249 + t250;
-        let t252 = h[13] * t248 + t251;
-        let t253 = -h[17] * t246 + t252;
+        let t252 = h[6] * t248 + t251;
+        let t253 = -h[10] * t246 + t252;
         let t254 = s4 * t253;
-        let t255 = t233 + t237 - h[6] * t230 + t254 + t216 * t221 + t244;
+        let t255 = t233 + t237 - h[16] * t230 + t254 + t216 * t221 + t244;
         let t256 = c3 * t255;
         let t257 = -t158 + t106 * t122;
         let t258 = s3 * t232;
@@ -23617,1873 +23777,1787 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t261 = c4 * t253;
         let t262 = t261 + t260;
         let t263 = t219 * t221;
-        let t264 = t259 + h[6] * t257 + t263 + t262;
+        let t264 = h[16] * t257 + t259 + t263 + t262;
         let t265 = -s3 * t264;
         let t266 = t256 + t265;
-        let t267 = h[9] * t225 + t227 + t228 + t266;
-        let t268 = -s2 * t267;
+        let t267 = h[21] * t225 + t227 + t228 + t266;
+        let t268 = c2 * t267;
         let t269 = t87 * t87;
-        let t270 = t73 * t73 + t269;
-        let t271 = s2 * t21;
+        let t270 = t75 * t75 + t269;
+        let t271 = s2 * t0;
         let t272 = c2 * t226;
         let t273 = s3 * t255;
         let t274 = c3 * t264;
-        let t275 = t271 + t272 - h[9] * t270 + t97 * t102 + t273 + t274;
-        let t276 = c2 * t275;
-        let t277 = t276 + t268;
-        let t278 = t67 * t67;
-        let t279 = t65 - t278;
-        let t280 = c2 * t67;
-        let t281 = t153 + t154;
-        let t282 = -qd[2] * t280 - s2 * t281;
-        let t283 = t73 * t280 - t64 * t72 - t282;
-        let t284 = s2 * t67;
-        let t285 = -c3 * t284 + s3 * t280;
-        let t286 = -qd[2] * t284 + c2 * t281;
-        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
-        let t288 = t107 * t285 - t64 * t106 + t287;
-        let t289 = s3 * t284 + c3 * t280;
-        let t290 = t92 + t94;
-        let t291 = h[0] * t284;
-        let t292 = t290 + t291 + 0.5 * h[1] * t289;
-        let t293 = 2.0 * t220;
-        let t294 = t220 * t220;
-        let t295 = h[0] * t64;
-        let t296 = p.l4 * t67;
-        let t297 = c2 * t296;
-        let t298 = t85 - t84;
-        let t299 = -t297 - s2 * t298;
-        let t300 = -t295 + t299;
-        let t301 = s2 * t296;
-        let t302 = -t301 + c2 * t298;
-        let t303 = s3 * t302 + c3 * t300;
-        let t304 = 0.5 * h[1] * t64 + c3 * t302 - s3 * t300;
-        let t305 = (p.f_skin
-            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
-            / t294;
-        let t306 = t292 * t221 - t212 * t305;
-        let t307 = s4 * t285 + c4 * t289;
-        let t308 = t131 * t307 - t64 * t124;
-        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
-        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
-        let t311 = t308 - t310;
-        let t312 = -c5 * t64;
-        let t313 = c4 * t285 - s4 * t289;
-        let t314 = t312 - s5 * t313;
-        let t315 = 2.0 * t314 * t138;
-        let t316 = 2.0 * t307 * t134 + t315;
-        let t317 = s6 * t307 + c6 * t314;
-        let t318 = -s5 * t64;
-        let t319 = t318 + c5 * t313;
-        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
-        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
-        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
-        let t323 = t179 - t178;
-        let t324 = s2 * t323;
-        let t325 = c2 * t323;
-        let t326 = -c3 * t324 + s3 * t325;
-        let t327 = s3 * t324 + c3 * t325;
-        let t328 = c4 * t326 - s4 * t327;
-        let t329 = s5 * t165 + c5 * t328;
-        let t330 = t329 + h[3] * (t147 * t317 + t319 * t143 - t322);
-        let t331 = -h[13] * t316 + t330;
-        let t332 = t319 * t138 + t314 * t146 + t321;
-        let t333 = c6 * t307 - s6 * t314;
-        let t334 = c5 * t165 - s5 * t328;
-        let t335 = s4 * t326 + c4 * t327;
-        let t336 = s6 * t335 + c6 * t334;
-        let t337 = t336 - h[3] * (2.0 * t319 * t147 + 2.0 * t333 * t188);
-        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
-        let t339 = c6 * t335 - s6 * t334;
-        let t340 = t339 + h[3] * (t317 * t188 + t333 * t143 + t338);
-        let t341 = c6 * t337 - s6 * t340;
-        let t342 = h[13] * t332 + t341;
-        let t343 = s5 * t331 + c5 * t342;
-        let t344 = h[17] * t311 + t343;
-        let t345 = t231 + h[6] * t288 + t344 + t306;
-        let t346 = t290 + 0.5 * t291;
-        let t347 = 2.0 * t101;
-        let t348 = t101 * t101;
-        let t349 = -0.5 * t295 + t299;
-        let t350 = (p.f_skin
-            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
-        let t351 = t346 * t102 - t89 * t350;
-        let t352 = t226 + h[9] * t283 + t351 + t345;
-        let t353 = t75 - t284 * t72 + t280 * t87;
-        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
-        let t355 = t117 - t116;
-        let t356 = s2 * t355;
-        let t357 = c2 * t355;
-        let t358 = t75 + t313 * t124 + t307 * t137;
-        let t359 = c5 * t331 - s5 * t342;
-        let t360 = h[17] * t358 + t359;
-        let t361 = 2.0 * t313 * t137;
-        let t362 = -2.0 * t64 * t131 + t361;
-        let t363 = t134 * t319 + t307 * t146;
-        let t364 = t363 - t320;
-        let t365 = s6 * t337 + c6 * t340;
-        let t366 = h[13] * t364 + t365;
-        let t367 = -h[17] * t362 + t366;
-        let t368 = -c3 * t356 + s3 * t357 - h[6] * t354 + s4 * t367 + c4 * t360
-            + t303 * t221 - t216 * t305;
-        let t369 = -t75;
-        let t370 = t369 + t285 * t122 + t289 * t106;
-        let t371 = t304 * t221 - t219 * t305;
-        let t372 = s3 * t356 + c3 * t357;
-        let t373 = c4 * t367 - s4 * t360;
-        let t374 = t372 + h[6] * t370 + t373 + t371;
-        let t375 = c3 * t368 - s3 * t374;
-        let t376 = t81 - t80;
-        let t377 = s2 * t376;
-        let t378 = t349 * t102 - t100 * t350;
-        let t379 = -t377 + h[9] * t353 + t378 + t375;
-        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
-        let t381 = c2 * t376 - h[9] * t380 + t302 * t102 - t97 * t350 + s3 * t368
-            + c3 * t374;
-        let t382 = c2 * t381 - s2 * t379;
-        let t383 = -s1 * (-h[25] * t66 + t224) + c1 * (2.0 * h[25] * t68 + t352)
-            - (c1 * (h[25] * t69 + t277) + s1 * (h[25] * t279 + t382));
-        let t384 = c2 * t267;
-        let t385 = s2 * t275;
-        let t386 = p.l2 * qd[0] * qd[0];
-        let t387 = qd[1] * h[27];
-        let t388 = qd[1] * h[26] - h[27] * t67;
-        let t389 = t67 * t388;
-        let t390 = h[20] * t137;
-        let t391 = h[18] * t131 + h[19] * t124;
-        let t392 = t137 * t391;
-        let t393 = h[2] * t147;
-        let t394 = h[11] * t147 + 0.5 * h[2] * t143;
-        let t395 = t131 * t137;
-        let t396 = qdd[0] * p.l2;
-        let t397 = -s1 * t396;
-        let t398 = 9.81 * c1;
-        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
-        let t400 = -s2 * t399;
-        let t401 = -t74;
-        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
-        let t403 = c2 * t402;
-        let t404 = t400 + t403;
-        let t405 = h[0] * t225 + t404;
-        let t406 = c3 * t405;
-        let t407 = c2 * t399;
-        let t408 = s2 * t402;
-        let t409 = -h[0] * t270 + t407 + t408;
-        let t410 = s3 * t409;
-        let t411 = -h[1] * t230 + t410 + t406;
-        let t412 = c4 * t411;
-        let t413 = -s3 * t405;
-        let t414 = c3 * t409;
-        let t415 = t413 + t414;
-        let t416 = h[1] * t257 + t415;
-        let t417 = -s4 * t416;
-        let t418 = t412 + t417;
-        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
-        let t420 = c5 * t419;
-        let t421 = c1 * t396;
-        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
-        let t423 = t422 + h[0] * t78;
-        let t424 = t423 + h[1] * t114;
-        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
-        let t426 = s5 * t425;
-        let t427 = -h[3] * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
-        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
-            + h[12] * t163 + t427;
-        let t429 = c6 * t428;
-        let t430 = h[15] * t134;
-        let t431 = h[16] * t138;
-        let t432 = p.l15 * t204;
-        let t433 = h[12] * t188;
-        let t434 = t188 * t394;
-        let t435 = -t147 * t433 + t434 + t432 + 0.5 * h[2] * t203;
-        let t436 = s6 * t435;
-        let t437 = -s5 * t419;
-        let t438 = c5 * t425;
-        let t439 = t438 + t437;
-        let t440 = -t138 * t430 + t146 * t431 + h[14] * t152 + h[15] * t202 + t436
-            + h[13] * t439 + p.l12 * t207;
-        let t441 = h[19] * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
-        let t442 = c4 * t441;
-        let t443 = h[4] * t107;
-        let t444 = -t443;
-        let t445 = t444 + h[22] * t106;
-        let t446 = h[21] * t107 - h[4] * t106;
-        let t447 = h[14] * t134 + h[15] * t146;
-        let t448 = t138 * t447;
-        let t449 = c6 * t161;
-        let t450 = s6 * t152;
-        let t451 = qd[6] * t188;
-        let t452 = t134 * t138;
-        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
-        let t454 = s4 * t411;
-        let t455 = c4 * t416;
-        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
-        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
-        let t458 = -0.5 * t188 * t393 + t143 * t433 + h[11] * t203
-            + 0.5 * h[2] * (t451 + t450 + t449) + h[3] * (c6 * t457 - s6 * t453);
-        let t459 = -t134 * t431 + t448 + h[15] * t152 + p.l14 * t204 - p.l13 * t207
-            + t458;
-        let t460 = c5 * t459;
-        let t461 = c6 * t435;
-        let t462 = -s6 * t428;
-        let t463 = t134 * t430 - t146 * t447 + h[16] * t161 - h[13] * t456 - p.l12 * t251
-            + p.l13 * t183;
-        let t464 = t461 + t462 + t463;
-        let t465 = -s5 * t464;
-        let t466 = h[19] * t131;
-        let t467 = t131 * t466 - t124 * t391 - h[17] * t424 + h[20] * t130 + p.l11 * t252
-            - p.l10 * t210;
-        let t468 = t465 + t460 + t467;
-        let t469 = -s4 * t468;
-        let t470 = 0.5 * h[1] * t118 + t106 * t446 - t107 * t445 + h[6] * t423
-            + 0.5 * h[1] * t222 + h[1] * t211 + t469;
-        let t471 = t442 + t470;
-        let t472 = -s3 * t471;
-        let t473 = h[7] * t73;
-        let t474 = h[23] * t73 - h[7] * t72;
-        let t475 = t122 * t446;
-        let t476 = c4 * t468;
-        let t477 = s4 * t441;
-        let t478 = -h[4] * t158 - t475 + h[22] * t128 + t477 + t476;
-        let t479 = c3 * t478;
-        let t480 = -t73 * t473 - 0.5 * h[0] * t82 - t72 * t474 - h[9] * t422
-            + h[24] * t77 - 0.5 * h[0] * t103 + t479;
-        let t481 = -h[0] * t223 + t472 + t480;
-        let t482 = -s2 * t481;
-        let t483 = h[24] * t87;
-        let t484 = t87 * t474;
-        let t485 = s3 * t478;
-        let t486 = c3 * t471;
-        let t487 = -h[7] * t157 - t73 * t483 + t484 + t485 + t486;
-        let t488 = c2 * t487;
-        let t489 = qd[1] * t387 - h[25] * t386 + h[28] * t75 + t389 + p.l5 * t224 + t488
-            + t482;
-        let t490 = t64 * t388;
-        let t491 = h[27] * t64;
-        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
-        let t493 = t492 + h[0] * t283;
-        let t494 = t493 + h[1] * t288;
-        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
-        let t496 = -9.81 * s1 - t421;
-        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
-        let t498 = p.l4 * (t155 - t281);
-        let t499 = -h[0] * t380 + s2 * t498 + c2 * t497;
-        let t500 = c2 * t498 - s2 * t497;
-        let t501 = h[0] * t353 + t500;
-        let t502 = -h[1] * t354 + s3 * t499 + c3 * t501;
-        let t503 = c3 * t499 - s3 * t501;
-        let t504 = h[1] * t370 + t503;
-        let t505 = c4 * t502 - s4 * t504;
-        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
-        let t507 = -h[3]
-            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
-        let t508 = h[2] * t319;
-        let t509 = h[11] * t319 + 0.5 * h[2] * t317;
-        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
-            - (t143 * t509 + t317 * t394) + h[12] * t322 + t507;
-        let t511 = h[12] * t333;
-        let t512 = t188 * t509 + 0.5 * h[2] * t338 + t333 * t394
-            - (t147 * t511 + t319 * t433) + p.l15 * t339;
-        let t513 = c5 * t495 - s5 * t506;
-        let t514 = h[16] * t314;
-        let t515 = h[15] * t307;
-        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + h[14] * t321
-            + h[15] * t338 + h[13] * t513 + p.l12 * t341;
-        let t517 = s6 * t512 + t516 + c6 * t510;
-        let t518 = -h[18] * t64;
-        let t519 = t518 + h[19] * t307;
-        let t520 = h[20] * t313;
-        let t521 = h[19] * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
-            - p.l11 * t359;
-        let t522 = t517 + t521;
-        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
-        let t524 = h[14] * t307 + h[15] * t319;
-        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + h[16] * t320
-            - h[13] * t523 + p.l13 * t330;
-        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
-        let t527 = s6
-            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
-        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
-        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
-            + h[11] * t338 + 0.5 * h[2] * (qd[6] * t333 + s6 * t321 + c6 * t320);
-        let t530 = p.l14 * t339 + t529 + h[3] * (c6 * t528 - t527);
-        let t531 = t138 * t524 + h[15] * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
-            - p.l13 * t341 + t530;
-        let t532 = h[19] * t64;
-        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - h[17] * t494
-            + h[20] * t310 + p.l11 * t366;
-        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
-        let t535 = -h[21] * t64;
-        let t536 = t535 - h[4] * t285;
-        let t537 = h[4] * t64;
-        let t538 = t537 + h[22] * t285;
-        let t539 = 0.5 * h[1] * t231 + t106 * t536 + t285 * t446
-            - (t107 * t538 - t64 * t445) + h[6] * t493 + 0.5 * h[1] * t306;
-        let t540 = h[1] * t344 + c4 * t522 - s4 * t534 + t539;
-        let t541 = -h[23] * t64;
-        let t542 = t541 - h[7] * t280;
-        let t543 = h[24] * t284;
-        let t544 = -h[4] * t75 - (t122 * t536 + t289 * t446) + h[22] * t309 + s4 * t522
-            + c4 * t534;
-        let t545 = -h[7] * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
-            + s3 * t544;
-        let t546 = t545 + c3 * t540;
-        let t547 = h[7] * t64;
-        let t548 = -(-t73 * t547 - t64 * t473) + h[24] * t282 - h[9] * t492
-            - (t72 * t542 + t280 * t474);
-        let t549 = -0.5 * h[0] * t226 + t548 + c3 * t544 - 0.5 * h[0] * t351
-            - h[0] * t345 - s3 * t540;
-        let t550 = -t67 * t491 + h[28] * t281 + t490 + p.l5 * t352 + c2 * t546
-            - s2 * t549;
-        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
-            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
-        let t552 = h[28] * t64;
-        let t553 = c5 * t464;
-        let t554 = s5 * t459;
-        let t555 = h[18] * t159 - t466 * t137 + t124 * t390 + h[19] * t151 + h[17] * t418
-            + t554 + p.l10 * t242;
-        let t556 = h[21] * t158 + t122 * t445 - 0.5 * h[1] * t259 - h[4] * t128
-            - h[6] * t415 - 0.5 * h[1] * t263 - h[1] * t262;
-        let t557 = t87 * t473 + t72 * t483 + h[23] * t157 - h[7] * t111
-            + 0.5 * h[0] * t227 + h[9] * t404 + 0.5 * h[0] * t228 + t553 + t555 + t556;
-        let t558 = h[28] * t67;
-        let t559 = h[18] * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
-            + h[19] * t321 + h[17] * t505;
-        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
-        let t561 = h[21] * t75 + t122 * t538 + t289 * t445 - 0.5 * h[1] * t372
-            - h[4] * t309 - h[6] * t503 - h[1] * t373 - 0.5 * h[1] * t371;
-        let t562 = t560 + t561;
-        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + h[23] * t75 + t280 * t483
-            - h[7] * t286 - 0.5 * h[0] * t377 + h[9] * t500 + 0.5 * h[0] * t378;
-        let t564 = t563 + t562 + h[0] * t375;
-        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
-        let t566 = c1
-            * (qdd[1] * h[27] + qd[1] * t552 - t490 + t557 + h[0] * t266 - p.l5 * t277)
-            + s1 * t565;
-        let t567 = -(t566 - p.l2 * t383 + t551);
-        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + h[25] * t496 + h[27] * t75
-            + c2 * t549;
-        let t569 = s2 * t546 + p.l4 * t382 + t568;
-        let t570 = -t562;
-        let t571 = -t108 - t109 - t110;
-        let t572 = t73 * t87 - t571;
-        let t573 = -t70 + t71;
-        let t574 = t120 + c3 * t573;
-        let t575 = qd[2] * t573 + t76;
-        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
-        let t577 = t107 * t574 + t576;
-        let t578 = t104 - s3 * t573;
-        let t579 = h[0] * t573;
-        let t580 = -t579 + 0.5 * h[1] * t578;
-        let t581 = -t91 - t96;
-        let t582 = c3 * t581 + s3 * t99;
-        let t583 = -s3 * t581 + c3 * t99;
-        let t584 = (p.f_skin
-            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
-            / t294;
-        let t585 = t580 * t221 - t212 * t584;
-        let t586 = s4 * t574 + c4 * t578;
-        let t587 = t131 * t586;
-        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
-        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
-        let t590 = t587 - t589;
-        let t591 = c4 * t574 - s4 * t578;
-        let t592 = s5 * t591;
-        let t593 = -2.0 * t592 * t138;
-        let t594 = 2.0 * t586 * t134 + t593;
-        let t595 = s6 * t586 - c6 * t592;
-        let t596 = c5 * t591;
-        let t597 = -qd[5] * t596 - s5 * t589;
-        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
-        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
-        let t600 = -t168 - t169;
-        let t601 = t173 + c3 * t600;
-        let t602 = t167 - s3 * t600;
-        let t603 = c4 * t601 - s4 * t602;
-        let t604 = c5 * t603;
-        let t605 = t604 + h[3] * (t147 * t595 + t596 * t143 - t599);
-        let t606 = -h[13] * t594 + t605;
-        let t607 = t596 * t138 - t592 * t146 + t598;
-        let t608 = c6 * t586 + s6 * t592;
-        let t609 = s5 * t603;
-        let t610 = s4 * t601 + c4 * t602;
-        let t611 = s6 * t610 - c6 * t609;
-        let t612 = t611 - h[3] * (2.0 * t596 * t147 + 2.0 * t608 * t188);
-        let t613 = -qd[5] * t592 + c5 * t589;
-        let t614 = c6 * t610 + s6 * t609;
-        let t615 = t614 + h[3] * (t595 * t188 + t608 * t143 + t613);
-        let t616 = c6 * t612 - s6 * t615;
-        let t617 = h[13] * t607 + t616;
-        let t618 = s5 * t606 + c5 * t617;
-        let t619 = h[17] * t590 + t618;
-        let t620 = h[6] * t577 + t619 + t585;
-        let t621 = (p.f_skin
-            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
-        let t622 = -0.5 * t579 * t102 - t89 * t621;
-        let t623 = h[9] * t572 + t622 + t620;
-        let t624 = t269 + t72 * t573;
-        let t625 = t122 * t578;
-        let t626 = -t234 - t235;
-        let t627 = t124 * t591 + t137 * t586;
-        let t628 = c5 * t606 - s5 * t617;
-        let t629 = h[17] * t627 + t628;
-        let t630 = t137 * t591;
-        let t631 = t134 * t596 + t586 * t146;
-        let t632 = t631 - t597;
-        let t633 = s6 * t612 + c6 * t615;
-        let t634 = h[13] * t632 + t633;
-        let t635 = -2.0 * h[17] * t630 + t634;
-        let t636 = -2.0 * h[6] * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
-            + c4 * t629 - t216 * t584;
-        let t637 = t122 * t574 + t106 * t578;
-        let t638 = t583 * t221 - t219 * t584;
-        let t639 = t233 - s3 * t626;
-        let t640 = c4 * t635 - s4 * t629;
-        let t641 = t639 + h[6] * t637 + t640 + t638;
-        let t642 = c3 * t636 - s3 * t641;
-        let t643 = -t271 - t272;
-        let t644 = t581 * t102 - t100 * t621;
-        let t645 = h[9] * t624 + t643 + t644 + t642;
-        let t646 = t87 * t573;
-        let t647 = -2.0 * h[9] * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
-            + c3 * t641;
-        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
-        let t649 = h[7] * t87;
-        let t650 = h[24] * t573;
-        let t651 = h[19] * t586;
-        let t652 = h[20] * t591;
-        let t653 = h[0] * t572;
-        let t654 = t653 + h[1] * t577;
-        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
-        let t656 = -2.0 * h[0] * t646 + t400 + t403;
-        let t657 = -t407 - t408;
-        let t658 = h[0] * t624 + t657;
-        let t659 = -2.0 * h[1] * t625 + s3 * t656 + c3 * t658;
-        let t660 = -s3 * t658 + c3 * t656;
-        let t661 = h[1] * t637 + t660;
-        let t662 = c4 * t659 - s4 * t661;
-        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
-        let t664 = c5 * t655 - s5 * t663;
-        let t665 = h[16] * t592;
-        let t666 = h[15] * t586;
-        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138)
-            + h[14] * t598 + h[15] * t613 + h[13] * t664;
-        let t668 = -h[3]
-            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
-        let t669 = h[2] * t596;
-        let t670 = h[11] * t596 + 0.5 * h[2] * t595;
-        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
-            - (t143 * t670 + t595 * t394) + h[12] * t599 + t668;
-        let t672 = h[12] * t608;
-        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
-            + 0.5 * h[2] * t613;
-        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
-        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
-        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
-        let t677 = h[14] * t586 + h[15] * t596;
-        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + h[16] * t597
-            - h[13] * t676 + p.l13 * t605;
-        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
-        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
-        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
-        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
-            + h[11] * t613 + 0.5 * h[2] * (qd[6] * t608 + s6 * t598 + c6 * t597);
-        let t683 = p.l14 * t614 + t682 + h[3] * (c6 * t681 - s6 * t680);
-        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431)
-            + h[15] * t598 - p.l13 * t616;
-        let t685 = t684 + t683;
-        let t686 = -(t124 * t651 + t586 * t391) - h[17] * t654 + h[20] * t589
-            + p.l11 * t634 - p.l10 * t618;
-        let t687 = -s5 * t679 + t686 + c5 * t685;
-        let t688 = h[4] * t574;
-        let t689 = h[22] * t574;
-        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + h[6] * t653 + h[1] * t619
-            + 0.5 * h[1] * t585;
-        let t691 = c4 * t675 - s4 * t687 + t690;
-        let t692 = -(-t122 * t688 + t578 * t446) + h[22] * t588 + s4 * t675 + c4 * t687;
-        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
-        let t694 = h[24] * t571 - (-t72 * t649 + t484) - 0.5 * h[0] * t622 + c3 * t692;
-        let t695 = t694 - h[0] * t620 - s3 * t691;
-        let t696 = c1
-            * (p.l5 * t623 - s2 * t487 + c2 * t693
-                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
-                - (c2 * t481 + s2 * t695));
-        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + h[19] * t598 + h[17] * t662
-            + p.l10 * t628 + s5 * t685;
-        let t698 = c5 * t679 + t697;
-        let t699 = t122 * t689 + t578 * t445 - 0.5 * h[1] * t639 - h[4] * t588
-            - h[6] * t660 - h[1] * t640 + t698 - 0.5 * h[1] * t638;
-        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - h[7] * t575
-            + 0.5 * h[0] * t643 + h[9] * t657 + 0.5 * h[0] * t644 + t699;
-        let t701 = t700 + h[0] * t642;
-        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
-        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
-        let t704 = -t699;
-        let t705 = -t127 - t125 - t126;
-        let t706 = t107 * t122 + t705;
-        let t707 = -t105 - t104;
-        let t708 = h[1] * t707;
-        let t709 = -t215 - t214;
-        let t710 = (p.f_skin
-            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
-        let t711 = 0.5 * t708 * t221 - t212 * t710;
-        let t712 = t136 + c4 * t707;
-        let t713 = t131 * t712;
-        let t714 = qd[3] * t707 + t112;
-        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
-        let t716 = t713 - t715;
-        let t717 = t123 - s4 * t707;
-        let t718 = s5 * t717;
-        let t719 = -2.0 * t718 * t138;
-        let t720 = 2.0 * t712 * t134 + t719;
-        let t721 = s6 * t712 - c6 * t718;
-        let t722 = c5 * t717;
-        let t723 = -qd[5] * t722 - s5 * t715;
-        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
-        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
-        let t726 = -t167 - t171;
-        let t727 = t193 - s4 * t726;
-        let t728 = c5 * t727;
-        let t729 = t728 + h[3] * (t147 * t721 + t722 * t143 - t725);
-        let t730 = -h[13] * t720 + t729;
-        let t731 = t722 * t138 - t718 * t146 + t724;
-        let t732 = c6 * t712 + s6 * t718;
-        let t733 = s5 * t727;
-        let t734 = t175 + c4 * t726;
-        let t735 = s6 * t734 - c6 * t733;
-        let t736 = t735 - h[3] * (2.0 * t722 * t147 + 2.0 * t732 * t188);
-        let t737 = -qd[5] * t718 + c5 * t715;
-        let t738 = c6 * t734 + s6 * t733;
-        let t739 = t738 + h[3] * (t721 * t188 + t732 * t143 + t737);
-        let t740 = c6 * t736 - s6 * t739;
-        let t741 = h[13] * t731 + t740;
-        let t742 = s5 * t730 + c5 * t741;
-        let t743 = h[17] * t716 + t742;
-        let t744 = h[6] * t706 + t743 + t711;
-        let t745 = t122 * t707;
-        let t746 = t124 * t717 + t137 * t712;
-        let t747 = c5 * t730 - s5 * t741;
-        let t748 = h[17] * t746 + t747;
-        let t749 = t137 * t717;
-        let t750 = t134 * t722 + t712 * t146;
-        let t751 = t750 - t723;
-        let t752 = s6 * t736 + c6 * t739;
-        let t753 = h[13] * t751 + t752;
-        let t754 = -2.0 * h[17] * t749 + t753;
-        let t755 = -2.0 * h[6] * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
-            - t216 * t710;
-        let t756 = t229 + t106 * t707;
-        let t757 = t709 * t221 - t219 * t710;
-        let t758 = -t233 - t237;
-        let t759 = c4 * t754 - s4 * t748;
-        let t760 = t758 + h[6] * t756 + t759 + t757;
-        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
-        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
-        let t763 = c2 * t762 - s2 * t761;
-        let t764 = h[19] * t712;
-        let t765 = h[20] * t717;
-        let t766 = h[1] * t706;
-        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
-        let t768 = -2.0 * h[1] * t745 + t414 + t413;
-        let t769 = -t406 - t410;
-        let t770 = h[1] * t756 + t769;
-        let t771 = c4 * t768 - s4 * t770;
-        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
-        let t773 = c5 * t767 - s5 * t772;
-        let t774 = h[16] * t718;
-        let t775 = h[15] * t712;
-        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138)
-            + h[14] * t724 + h[15] * t737 + h[13] * t773;
-        let t777 = -h[3]
-            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
-        let t778 = h[2] * t722;
-        let t779 = h[11] * t722 + 0.5 * h[2] * t721;
-        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
-            - (t143 * t779 + t721 * t394) + h[12] * t725 + t777;
-        let t781 = h[12] * t732;
-        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
-            + 0.5 * h[2] * t737;
-        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
-        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
-        let t785 = h[4] * t122;
-        let t786 = h[22] * t122;
-        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
-        let t788 = h[14] * t712 + h[15] * t722;
-        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + h[16] * t723
-            - h[13] * t787 + p.l13 * t729;
-        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
-        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
-        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
-        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
-            + h[11] * t737 + 0.5 * h[2] * (qd[6] * t732 + s6 * t724 + c6 * t723);
-        let t794 = p.l14 * t738 + t793 + h[3] * (c6 * t792 - s6 * t791);
-        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431)
-            + h[15] * t724 - p.l13 * t740;
-        let t796 = t795 + t794;
-        let t797 = -(t124 * t764 + t712 * t391) - h[17] * t766 + h[20] * t715
-            + p.l11 * t753 - p.l10 * t742;
-        let t798 = -s5 * t790 + t797 + c5 * t796;
-        let t799 = -t106 * t785 - t107 * t786 + t475 + h[1] * t743 - s4 * t798
-            + 0.5 * h[1] * t711;
-        let t800 = c4 * t784 + t799;
-        let t801 = -(-t122 * t785 + t707 * t446) + h[22] * t714 + s4 * t784 + c4 * t798;
-        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
-        let t803 = c3 * t801 - t485 - h[0] * t744 - (t486 + s3 * t800);
-        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + h[19] * t724 + h[17] * t771
-            + p.l10 * t747 + s5 * t796;
-        let t805 = c5 * t790 + t804;
-        let t806 = t122 * t786 + t707 * t445 - 0.5 * h[1] * t758 - h[4] * t714
-            - h[6] * t769 - h[1] * t759 + t805 - 0.5 * h[1] * t757;
-        let t807 = t806 + h[0] * t761;
-        let t808 = s1 * (t807 - p.l5 * t763)
-            + c1
-                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
-        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
-        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
-        let t811 = -t806;
-        let t812 = -t150 - t148 - t149;
-        let t813 = t395 - t812;
-        let t814 = -t119;
-        let t815 = t814 - t123;
-        let t816 = s5 * t815;
-        let t817 = -2.0 * t816 * t138;
-        let t818 = 2.0 * t137 * t134 + t817;
-        let t819 = s6 * t137;
-        let t820 = t819 - c6 * t816;
-        let t821 = c5 * t815;
-        let t822 = -qd[5] * t821 - s5 * t812;
-        let t823 = qd[4] * t815 + t129;
-        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
-        let t825 = -t192 - t193;
-        let t826 = c5 * t825;
-        let t827 = t826 + h[3] * (t147 * t820 + t821 * t143 - t824);
-        let t828 = -h[13] * t818 + t827;
-        let t829 = t821 * t138 - t816 * t146 + t823;
-        let t830 = c6 * t137;
-        let t831 = t830 + s6 * t816;
-        let t832 = s5 * t825;
-        let t833 = s6 * t176 - c6 * t832;
-        let t834 = t833 - h[3] * (2.0 * t821 * t147 + 2.0 * t831 * t188);
-        let t835 = -qd[5] * t816 + c5 * t812;
-        let t836 = c6 * t176 + s6 * t832;
-        let t837 = t836 + h[3] * (t820 * t188 + t831 * t143 + t835);
-        let t838 = c6 * t834 - s6 * t837;
-        let t839 = h[13] * t829 + t838;
-        let t840 = s5 * t828 + c5 * t839;
-        let t841 = h[17] * t813 + t840;
-        let t842 = t245 + t124 * t815;
-        let t843 = c5 * t828 - s5 * t839;
-        let t844 = h[17] * t842 + t843;
-        let t845 = t137 * t815;
-        let t846 = t134 * t821 + t137 * t146;
-        let t847 = t846 - t822;
-        let t848 = s6 * t834 + c6 * t837;
-        let t849 = h[13] * t847 + t848;
-        let t850 = -2.0 * h[17] * t845 + t849;
-        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
-        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
-        let t853 = c3 * t851 - s3 * t852;
-        let t854 = s3 * t851 + c3 * t852;
-        let t855 = -s2 * t853 + c2 * t854;
-        let t856 = h[19] * t137;
-        let t857 = h[20] * t815;
-        let t858 = h[15] * t137;
-        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
-        let t860 = -t454 - t455;
-        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
-        let t862 = c5 * t859 - s5 * t861;
-        let t863 = h[16] * t816;
-        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138)
-            + h[14] * t823 + h[15] * t835 + h[13] * t862;
-        let t865 = -h[3]
-            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
-        let t866 = h[2] * t821;
-        let t867 = h[11] * t821 + 0.5 * h[2] * t820;
-        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
-            - (t143 * t867 + t820 * t394) + h[12] * t824 + t865;
-        let t869 = h[12] * t831;
-        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
-            + 0.5 * h[2] * t835;
-        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
-        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
-        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
-        let t874 = h[14] * t137;
-        let t875 = t874 + h[15] * t821;
-        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + h[16] * t822
-            - h[13] * t873 + p.l13 * t827;
-        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
-        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
-        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
-        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
-            + h[11] * t835 + 0.5 * h[2] * (qd[6] * t831 + s6 * t823 + c6 * t822);
-        let t881 = p.l14 * t836 + t880 + h[3] * (c6 * t879 - s6 * t878);
-        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431)
-            + h[15] * t823 - p.l13 * t838;
-        let t883 = t882 + t881;
-        let t884 = -(t124 * t856 + t392) + h[20] * t812 + p.l11 * t849 - p.l10 * t840
-            + c5 * t883;
-        let t885 = -s5 * t877 + t884;
-        let t886 = h[1] * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
-        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
-        let t888 = c3 * t886 + s3 * t887;
-        let t889 = -h[0] * t841 - s3 * t886 + c3 * t887;
-        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + h[19] * t823 + h[17] * t860
-            + p.l10 * t843 + s5 * t883;
-        let t891 = c5 * t877 + t890;
-        let t892 = t891 - h[1] * t852;
-        let t893 = t892 + h[0] * t853;
-        let t894 = s1 * (t893 - p.l5 * t855)
-            + c1
-                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
-        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
-        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
-        let t897 = -t892;
-        let t898 = -t145 - t144;
-        let t899 = t138 * t898;
-        let t900 = c6 * t898;
-        let t901 = -t200 - t201 - t199;
-        let t902 = -qd[6] * t900 - s6 * t901;
-        let t903 = t190 + h[3] * (t147 * t900 + t138 * t143 - t902);
-        let t904 = -2.0 * h[13] * t899 + t903;
-        let t905 = t139 + t146 * t898;
-        let t906 = s6 * t898;
-        let t907 = -t181 - t177;
-        let t908 = c6 * t907;
-        let t909 = t908 - h[3] * (2.0 * t138 * t147 - 2.0 * t906 * t188);
-        let t910 = qd[5] * t898 + t160;
-        let t911 = s6 * t907;
-        let t912 = -t911 + h[3] * (t900 * t188 - t906 * t143 + t910);
-        let t913 = c6 * t909 - s6 * t912;
-        let t914 = h[13] * t905 + t913;
-        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
-        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
-        let t917 = t452 - t901;
-        let t918 = s6 * t909 + c6 * t912;
-        let t919 = h[13] * t917 + t918;
-        let t920 = s4 * t919 + c4 * t916;
-        let t921 = c4 * t919 - s4 * t916;
-        let t922 = c3 * t920 - s3 * t921;
-        let t923 = c3 * t921 + s3 * t920;
-        let t924 = -s2 * t922 + c2 * t923;
-        let t925 = h[2] * t138;
-        let t926 = -h[3] * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
-        let t927 = h[11] * t138;
-        let t928 = t927 + 0.5 * h[2] * t900;
-        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
-            - (t143 * t928 + t900 * t394) + h[12] * t902 + t926;
-        let t930 = -t426 - t420;
-        let t931 = h[16] * t898;
-        let t932 = h[12] * t906;
-        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
-            - p.l15 * t911 + 0.5 * h[2] * t910;
-        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + h[15] * t910 + s6 * t933
-            + h[13] * t930 + p.l12 * t913;
-        let t935 = c6 * t929 + t934;
-        let t936 = t935 - p.l11 * t916;
-        let t937 = h[15] * t138;
-        let t938 = -(t146 * t937 + t448) + h[16] * t901 + c6 * t933 + p.l13 * t903
-            - p.l12 * t918;
-        let t939 = -s6 * t929 + t938;
-        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
-        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
-        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
-            + h[11] * t910 + 0.5 * h[2] * (-qd[6] * t906 + c6 * t901);
-        let t943 = -p.l14 * t911 + t942 + h[3] * t941;
-        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
-        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
-        let t946 = h[1] * t915 + c4 * t936 - s4 * t945;
-        let t947 = s4 * t936 + c4 * t945;
-        let t948 = c3 * t946 + s3 * t947;
-        let t949 = -h[0] * t915 - s3 * t946 + c3 * t947;
-        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
-        let t951 = -h[1] * t921 + t950;
-        let t952 = h[0] * t922 + t951;
-        let t953 = s1 * (t952 - p.l5 * t924)
-            + c1
-                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
-        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
-        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
-        let t956 = -t951;
-        let t957 = -t451 - t450 - t449;
+        let t275 = t271 + t272 - h[21] * t270 + t97 * t102 + t273 + t274;
+        let t276 = s2 * t275;
+        let t277 = h[22] * t75 - h[19] * t74;
+        let t278 = h[19] * t75;
+        let t279 = -t66;
+        let t280 = t72 * t72;
+        let t281 = qd[1] * qd[1] + t280;
+        let t282 = qdd[0] * p.l2;
+        let t283 = c1 * t282;
+        let t284 = 9.81 * s1 + t283 - p.l4 * t281 + p.l5 * (t279 + t67);
+        let t285 = -t75 * t278 - 0.5 * h[0] * t82 - t74 * t277 + h[23] * t77
+            - h[21] * t284 - 0.5 * h[0] * t103;
+        let t286 = h[17] * t107 - h[14] * t106;
+        let t287 = t122 * t286;
+        let t288 = h[11] * t131 + h[12] * t124;
+        let t289 = h[12] * t131;
+        let t290 = t284 + h[0] * t78;
+        let t291 = t290 + h[1] * t114;
+        let t292 = h[9] * t138;
+        let t293 = h[7] * t134 + h[8] * t146;
+        let t294 = t138 * t293;
+        let t295 = c6 * t161;
+        let t296 = s6 * t152;
+        let t297 = qd[6] * t188;
+        let t298 = h[2] * t147;
+        let t299 = h[5] * t188;
+        let t300 = t134 * t138;
+        let t301 = t131 * t137;
+        let t302 = t65 * t65;
+        let t303 = -t67;
+        let t304 = t64 - p.l5 * (t302 + t280) + p.l4 * (t279 + t303);
+        let t305 = t65 * t72;
+        let t306 = qdd[1] + t305;
+        let t307 = 9.81 * c1 - s1 * t282;
+        let t308 = t307 + p.l4 * t306 + p.l5 * (t155 - t156);
+        let t309 = c2 * t304 - s2 * t308;
+        let t310 = h[0] * t225 + t309;
+        let t311 = c3 * t310;
+        let t312 = s2 * t304;
+        let t313 = c2 * t308;
+        let t314 = -h[0] * t270 + t312 + t313;
+        let t315 = s3 * t314;
+        let t316 = -h[1] * t230 + t311 + t315;
+        let t317 = -s3 * t310 + c3 * t314;
+        let t318 = h[1] * t257 + t317;
+        let t319 = c4 * t316 - s4 * t318;
+        let t320 = p.l10 * t239 + p.l11 * (t301 - t151) + t319;
+        let t321 = -p.l11 * (t245 + t124 * t124) + t291 + p.l10 * t133;
+        let t322 = c5 * t321 - s5 * t320;
+        let t323 = p.l12 * t187 + p.l13 * (t300 - t202) + t322;
+        let t324 = s4 * t316;
+        let t325 = c4 * t318;
+        let t326 = -p.l10 * t246 + t324 + t325 + p.l11 * (t132 + t130);
+        let t327 = -p.l13 * (t146 * t146 + t139) + t326 + p.l12 * t248;
+        let t328 = t143 * t299 - 0.5 * t188 * t298 + h[4] * t203
+            + 0.5 * h[2] * (t297 + t296 + t295) + h[3] * (c6 * t327 - s6 * t323);
+        let t329 = -t134 * t292 + t294 + h[8] * t152 + p.l14 * t204 - p.l13 * t207
+            + t328;
+        let t330 = c5 * t329;
+        let t331 = h[8] * t134;
+        let t332 = h[4] * t147 + 0.5 * h[2] * t143;
+        let t333 = t188 * t332;
+        let t334 = p.l15 * t204;
+        let t335 = -t147 * t299 + t333 + t334 + 0.5 * h[2] * t203;
+        let t336 = c6 * t335;
+        let t337 = c5 * t320;
+        let t338 = s5 * t321;
+        let t339 = 0.5 * t147 * t298 - t143 * t332 + h[5] * t163
+            - h[3] * (-p.l12 * t140 + t338 + p.l13 * (t247 + t161) + t337);
+        let t340 = -p.l14 * t182 - p.l15 * t196 + t339;
+        let t341 = -s6 * t340;
+        let t342 = t134 * t331 - t146 * t293 + h[9] * t161 - h[6] * t326 + t336
+            - p.l12 * t251 + p.l13 * t183 + t341;
+        let t343 = -s5 * t342;
+        let t344 = t131 * t289 - t124 * t288 + h[13] * t130 - h[10] * t291 + p.l11 * t252
+            - p.l10 * t210 + t330 + t343;
+        let t345 = c4 * t344;
+        let t346 = h[13] * t137;
+        let t347 = t137 * t288;
+        let t348 = s6 * t335;
+        let t349 = c6 * t340;
+        let t350 = -t138 * t331 + t146 * t292 + h[7] * t152 + h[8] * t202 + t348
+            + h[6] * t322 + p.l12 * t207 + t349 - p.l11 * t242;
+        let t351 = h[12] * t159 - t131 * t346 + t347 + t350;
+        let t352 = s4 * t351;
+        let t353 = -h[14] * t158 - t287 + h[18] * t128 + t352 + t345;
+        let t354 = c3 * t353;
+        let t355 = h[14] * t107;
+        let t356 = -t355;
+        let t357 = t356 + h[18] * t106;
+        let t358 = -s4 * t344;
+        let t359 = c4 * t351;
+        let t360 = 0.5 * h[1] * t118 + t106 * t286 - t107 * t357 + h[16] * t290
+            + 0.5 * h[1] * t222 + h[1] * t211 + t359 + t358;
+        let t361 = -s3 * t360;
+        let t362 = t285 - h[0] * t223 + t354 + t361;
+        let t363 = -s2 * t362;
+        let t364 = h[23] * t87;
+        let t365 = t87 * t277;
+        let t366 = s3 * t353;
+        let t367 = c3 * t360;
+        let t368 = -h[19] * t157 - t75 * t364 + t365 + t366 + t367;
+        let t369 = c2 * t368;
+        let t370 = s1
+            * (qd[1] * t68 - h[24] * t64 + h[27] * t67 + t70 + p.l5 * t224 + t363 + t369
+                - p.l4 * (t276 + t268));
+        let t371 = -s2 * t267;
+        let t372 = c2 * t275;
+        let t373 = t372 + t371;
+        let t374 = t280 - t302;
+        let t375 = c2 * t65;
+        let t376 = t153 + t154;
+        let t377 = -qd[2] * t375 - s2 * t376;
+        let t378 = t75 * t375 - t72 * t74 - t377;
+        let t379 = t92 + t94;
+        let t380 = s2 * t65;
+        let t381 = h[0] * t380;
+        let t382 = t379 + 0.5 * t381;
+        let t383 = 2.0 * t101;
+        let t384 = t101 * t101;
+        let t385 = p.l4 * t65;
+        let t386 = c2 * t385;
+        let t387 = t85 - t84;
+        let t388 = -t386 - s2 * t387;
+        let t389 = h[0] * t72;
+        let t390 = -0.5 * t389 + t388;
+        let t391 = s2 * t385;
+        let t392 = -t391 + c2 * t387;
+        let t393 = (p.f_skin
+            * ((2.0 * t392 * t97 + 2.0 * t382 * t89 + 2.0 * t390 * t100) / t383)) / t384;
+        let t394 = t382 * t102 - t89 * t393;
+        let t395 = -c3 * t380 + s3 * t375;
+        let t396 = -qd[2] * t380 + c2 * t376;
+        let t397 = -qd[3] * t395 - s3 * t377 + c3 * t396;
+        let t398 = t107 * t395 - t72 * t106 + t397;
+        let t399 = s3 * t380 + c3 * t375;
+        let t400 = s4 * t395 + c4 * t399;
+        let t401 = qd[3] * t399 + c3 * t377 + s3 * t396;
+        let t402 = -qd[4] * t400 + c4 * t401 - s4 * t397;
+        let t403 = t131 * t400 - t72 * t124;
+        let t404 = t403 - t402;
+        let t405 = -c5 * t72;
+        let t406 = c4 * t395 - s4 * t399;
+        let t407 = t405 - s5 * t406;
+        let t408 = 2.0 * t407 * t138;
+        let t409 = 2.0 * t400 * t134 + t408;
+        let t410 = s6 * t400 + c6 * t407;
+        let t411 = -s5 * t72;
+        let t412 = t411 + c5 * t406;
+        let t413 = c5 * t67 - qd[5] * t412 - s5 * t402;
+        let t414 = qd[4] * t406 + s4 * t401 + c4 * t397;
+        let t415 = -qd[6] * t410 + c6 * t414 - s6 * t413;
+        let t416 = t179 - t178;
+        let t417 = s2 * t416;
+        let t418 = c2 * t416;
+        let t419 = -c3 * t417 + s3 * t418;
+        let t420 = s3 * t417 + c3 * t418;
+        let t421 = c4 * t419 - s4 * t420;
+        let t422 = s5 * t165 + c5 * t421;
+        let t423 = t422 + h[3] * (t147 * t410 + t412 * t143 - t415);
+        let t424 = -h[6] * t409 + t423;
+        let t425 = t412 * t138 + t407 * t146 + t414;
+        let t426 = c6 * t400 - s6 * t407;
+        let t427 = c5 * t165 - s5 * t421;
+        let t428 = s4 * t419 + c4 * t420;
+        let t429 = s6 * t428 + c6 * t427;
+        let t430 = t429 - h[3] * (2.0 * t412 * t147 + 2.0 * t426 * t188);
+        let t431 = s5 * t67 + qd[5] * t407 + c5 * t402;
+        let t432 = c6 * t428 - s6 * t427;
+        let t433 = t432 + h[3] * (t410 * t188 + t426 * t143 + t431);
+        let t434 = c6 * t430 - s6 * t433;
+        let t435 = h[6] * t425 + t434;
+        let t436 = s5 * t424 + c5 * t435;
+        let t437 = h[10] * t404 + t436;
+        let t438 = t379 + t381 + 0.5 * h[1] * t399;
+        let t439 = 2.0 * t220;
+        let t440 = t220 * t220;
+        let t441 = -t389 + t388;
+        let t442 = s3 * t392 + c3 * t441;
+        let t443 = 0.5 * h[1] * t72 + c3 * t392 - s3 * t441;
+        let t444 = (p.f_skin
+            * ((2.0 * t438 * t212 + 2.0 * t442 * t216 + 2.0 * t443 * t219) / t439))
+            / t440;
+        let t445 = t438 * t221 - t212 * t444;
+        let t446 = t231 + h[16] * t398 + t437 + t445;
+        let t447 = t226 + h[21] * t378 + t394 + t446;
+        let t448 = t67 - t380 * t74 + t375 * t87;
+        let t449 = t81 - t80;
+        let t450 = s2 * t449;
+        let t451 = t390 * t102 - t100 * t393;
+        let t452 = -2.0 * t72 * t107 + 2.0 * t399 * t122;
+        let t453 = t67 + t406 * t124 + t400 * t137;
+        let t454 = c5 * t424 - s5 * t435;
+        let t455 = h[10] * t453 + t454;
+        let t456 = 2.0 * t406 * t137;
+        let t457 = -2.0 * t72 * t131 + t456;
+        let t458 = t134 * t412 + t400 * t146;
+        let t459 = t458 - t413;
+        let t460 = s6 * t430 + c6 * t433;
+        let t461 = h[6] * t459 + t460;
+        let t462 = -h[10] * t457 + t461;
+        let t463 = t117 - t116;
+        let t464 = s2 * t463;
+        let t465 = c2 * t463;
+        let t466 = -c3 * t464 + s3 * t465 - h[16] * t452 + s4 * t462 + c4 * t455
+            + t442 * t221 - t216 * t444;
+        let t467 = t303 + t395 * t122 + t399 * t106;
+        let t468 = c4 * t462 - s4 * t455;
+        let t469 = s3 * t464 + c3 * t465;
+        let t470 = t443 * t221 - t219 * t444;
+        let t471 = t469 + h[16] * t467 + t468 + t470;
+        let t472 = c3 * t466 - s3 * t471;
+        let t473 = -t450 + h[21] * t448 + t451 + t472;
+        let t474 = -2.0 * t72 * t75 - 2.0 * t380 * t87;
+        let t475 = c2 * t449 - h[21] * t474 + t392 * t102 - t97 * t393 + s3 * t466
+            + c3 * t471;
+        let t476 = c2 * t475 - s2 * t473;
+        let t477 = -s1 * (-h[24] * t281 + t224) + c1 * (2.0 * h[24] * t305 + t447)
+            - (c1 * (h[24] * t306 + t373) + s1 * (h[24] * t374 + t476));
+        let t478 = t72 * t69;
+        let t479 = h[26] * t72;
+        let t480 = h[19] * t72;
+        let t481 = -h[22] * t72;
+        let t482 = t481 - h[19] * t375;
+        let t483 = t307 + 2.0 * p.l4 * t305 + p.l5 * (t155 + t376);
+        let t484 = -(-t75 * t480 - t72 * t278) + h[23] * t377
+            - (t74 * t482 + t375 * t277) - h[21] * t483;
+        let t485 = -h[17] * t72;
+        let t486 = t485 - h[14] * t395;
+        let t487 = h[12] * t72;
+        let t488 = -h[11] * t72;
+        let t489 = t488 + h[12] * t400;
+        let t490 = t483 + h[0] * t378;
+        let t491 = t490 + h[1] * t398;
+        let t492 = h[7] * t400 + h[8] * t412;
+        let t493 = h[9] * t407;
+        let t494 = h[5] * t426;
+        let t495 = h[2] * t412;
+        let t496 = t143 * t494 + t410 * t299 + h[4] * t431
+            - 0.5 * (t426 * t298 + t495 * t188)
+            + 0.5 * h[2] * (qd[6] * t426 + s6 * t414 + c6 * t413);
+        let t497 = p.l4 * (t155 - t376);
+        let t498 = -9.81 * s1 - t283;
+        let t499 = t498 + p.l4 * t374 + p.l5 * (t66 + t303);
+        let t500 = c2 * t497 - s2 * t499;
+        let t501 = h[0] * t448 + t500;
+        let t502 = -h[0] * t474 + s2 * t497 + c2 * t499;
+        let t503 = -h[1] * t452 + s3 * t502 + c3 * t501;
+        let t504 = c3 * t502 - s3 * t501;
+        let t505 = h[1] * t467 + t504;
+        let t506 = c4 * t503 - s4 * t505;
+        let t507 = p.l10 * t453 + p.l11 * (t131 * t406 - t72 * t137 - t414) + t506;
+        let t508 = -p.l11 * (t456 + 2.0 * t400 * t124) + t491 + p.l10 * t404;
+        let t509 = c5 * t508 - s5 * t507;
+        let t510 = s6
+            * (p.l12 * t425 + p.l13 * (t134 * t407 + t400 * t138 - t431) + t509);
+        let t511 = -p.l10 * t457 + s4 * t503 + p.l11 * (t403 + t402) + c4 * t505;
+        let t512 = -p.l13 * (t408 + 2.0 * t412 * t146) + p.l12 * t459 + t511;
+        let t513 = p.l14 * t432 + t496 + h[3] * (c6 * t512 - t510);
+        let t514 = t138 * t492 + h[8] * t414 + t407 * t293 - (t134 * t493 + t400 * t292)
+            - p.l13 * t434 + t513;
+        let t515 = h[8] * t400;
+        let t516 = h[4] * t412 + 0.5 * h[2] * t410;
+        let t517 = t188 * t516 + 0.5 * h[2] * t431 + t426 * t332
+            - (t147 * t494 + t412 * t299) + p.l15 * t432;
+        let t518 = 0.5 * (t495 * t147 + t412 * t298) - (t143 * t516 + t410 * t332)
+            + h[5] * t415
+            - h[3] * (-p.l12 * t409 + p.l13 * (t458 + t413) + s5 * t508 + c5 * t507);
+        let t519 = -p.l14 * t422 - p.l15 * t429 + t518;
+        let t520 = t515 * t134 + t400 * t331 - (t146 * t492 + t412 * t293) + h[9] * t413
+            - h[6] * t511 + p.l13 * t423 - p.l12 * t460 + c6 * t517 - s6 * t519;
+        let t521 = -t487 * t131 - t72 * t289 - (t124 * t489 + t400 * t288) + h[13] * t402
+            - h[10] * t491 + p.l11 * t461 - p.l10 * t436 + c5 * t514 - s5 * t520;
+        let t522 = h[13] * t406;
+        let t523 = t146 * t493 + t412 * t292 - (t407 * t331 + t515 * t138) + h[7] * t414
+            + h[8] * t431 + h[6] * t509 + p.l12 * t434 + s6 * t517 + c6 * t519;
+        let t524 = h[12] * t67 + t137 * t489 + t406 * t288 - (t131 * t522 - t72 * t346)
+            - p.l11 * t454 + t523;
+        let t525 = -h[14] * t67 + h[18] * t401 - (t122 * t486 + t399 * t286) + s4 * t524
+            + c4 * t521;
+        let t526 = h[14] * t72;
+        let t527 = t526 + h[18] * t395;
+        let t528 = 0.5 * h[1] * t231 + t106 * t486 + t395 * t286
+            - (t107 * t527 - t72 * t357) + h[16] * t490;
+        let t529 = t528 + h[1] * t437 + c4 * t524 - s4 * t521 + 0.5 * h[1] * t445;
+        let t530 = -0.5 * h[0] * t226 + t484 - 0.5 * h[0] * t394 + c3 * t525
+            - h[0] * t446 - s3 * t529;
+        let t531 = h[23] * t380;
+        let t532 = -h[19] * t67 + t87 * t482 - t380 * t277 - (-t75 * t531 - t72 * t364)
+            + s3 * t525 + c3 * t529;
+        let t533 = -t65 * t479 + h[27] * t376 + t478 + p.l5 * t447 - s2 * t530
+            + c2 * t532 - p.l4 * (s2 * t475 + c2 * t473);
+        let t534 = h[27] * t72;
+        let t535 = t87 * t278 + h[22] * t157 + t74 * t364 + 0.5 * h[0] * t227
+            - h[19] * t111 + h[21] * t309 + 0.5 * h[0] * t228;
+        let t536 = h[17] * t158 + t122 * t357 - 0.5 * h[1] * t259 - h[14] * t128
+            - h[16] * t317 - 0.5 * h[1] * t263;
+        let t537 = s5 * t329;
+        let t538 = c5 * t342;
+        let t539 = h[11] * t159 - t289 * t137 + t124 * t346 + h[12] * t151 + h[10] * t319
+            + p.l10 * t242 + t537 + t538 - h[1] * t262;
+        let t540 = h[27] * t65;
+        let t541 = h[22] * t67 - t74 * t531 - t380 * t278 - t480 * t87 + t375 * t364
+            - h[19] * t396 - 0.5 * h[0] * t450 + h[21] * t500;
+        let t542 = h[17] * t67 + t122 * t527 + t399 * t357 - 0.5 * h[1] * t469
+            - h[14] * t401 - h[16] * t504 - 0.5 * h[1] * t470;
+        let t543 = h[11] * t67 + t124 * t522 + t400 * t346 - (t289 * t406 - t487 * t137)
+            + h[12] * t414 + h[10] * t506;
+        let t544 = t543 + p.l10 * t454 + s5 * t514 + c5 * t520;
+        let t545 = -h[1] * t468 + t544 + t542;
+        let t546 = t541 + 0.5 * h[0] * t451 + t545 + h[0] * t472;
+        let t547 = s1 * (-qd[1] * t540 - (-t72 * t479 - t70) + t546 - p.l5 * t476);
+        let t548 = c1
+            * (qdd[1] * h[26] + qd[1] * t534 - t478 + t535 + t536 + t539 + h[0] * t266
+                - p.l5 * t373) + t547;
+        let t549 = -(-t370 + c1 * t533 + t548 - p.l2 * t477);
+        let t550 = -t65 * t68 + t72 * t534 - t65 * t540 + h[26] * t67 + h[24] * t498
+            + c2 * t530 + s2 * t532 + p.l4 * t476;
+        let t551 = -t545;
+        let t552 = p.l2 * c1;
+        let t553 = p.l2 * s1;
+        let t554 = -t108 - t109 - t110;
+        let t555 = t75 * t87 - t554;
+        let t556 = -t71 + t73;
+        let t557 = h[0] * t556;
+        let t558 = -t91 - t96;
+        let t559 = (p.f_skin
+            * ((-t557 * t89 + 2.0 * t98 * t97 + 2.0 * t558 * t100) / t383)) / t384;
+        let t560 = -0.5 * t557 * t102 - t89 * t559;
+        let t561 = t120 + c3 * t556;
+        let t562 = qd[2] * t556 + t76;
+        let t563 = -qd[3] * t561 - s3 * t554 + c3 * t562;
+        let t564 = t107 * t561 + t563;
+        let t565 = t104 - s3 * t556;
+        let t566 = s4 * t561 + c4 * t565;
+        let t567 = qd[3] * t565 + c3 * t554 + s3 * t562;
+        let t568 = -qd[4] * t566 + c4 * t567 - s4 * t563;
+        let t569 = t131 * t566;
+        let t570 = t569 - t568;
+        let t571 = c4 * t561 - s4 * t565;
+        let t572 = s5 * t571;
+        let t573 = -2.0 * t572 * t138;
+        let t574 = 2.0 * t566 * t134 + t573;
+        let t575 = s6 * t566 - c6 * t572;
+        let t576 = c5 * t571;
+        let t577 = -qd[5] * t576 - s5 * t568;
+        let t578 = qd[4] * t571 + s4 * t567 + c4 * t563;
+        let t579 = -qd[6] * t575 + c6 * t578 - s6 * t577;
+        let t580 = -t168 - t169;
+        let t581 = t173 + c3 * t580;
+        let t582 = t167 - s3 * t580;
+        let t583 = c4 * t581 - s4 * t582;
+        let t584 = c5 * t583;
+        let t585 = t584 + h[3] * (t147 * t575 + t576 * t143 - t579);
+        let t586 = -h[6] * t574 + t585;
+        let t587 = t576 * t138 - t572 * t146 + t578;
+        let t588 = c6 * t566 + s6 * t572;
+        let t589 = s5 * t583;
+        let t590 = s4 * t581 + c4 * t582;
+        let t591 = s6 * t590 - c6 * t589;
+        let t592 = t591 - h[3] * (2.0 * t576 * t147 + 2.0 * t588 * t188);
+        let t593 = -qd[5] * t572 + c5 * t568;
+        let t594 = c6 * t590 + s6 * t589;
+        let t595 = t594 + h[3] * (t575 * t188 + t588 * t143 + t593);
+        let t596 = c6 * t592 - s6 * t595;
+        let t597 = h[6] * t587 + t596;
+        let t598 = s5 * t586 + c5 * t597;
+        let t599 = h[10] * t570 + t598;
+        let t600 = -t557 + 0.5 * h[1] * t565;
+        let t601 = c3 * t558 + s3 * t98;
+        let t602 = -s3 * t558 + c3 * t98;
+        let t603 = (p.f_skin
+            * ((2.0 * t212 * t600 + 2.0 * t601 * t216 + 2.0 * t602 * t219) / t439))
+            / t440;
+        let t604 = t600 * t221 - t212 * t603;
+        let t605 = h[16] * t564 + t599 + t604;
+        let t606 = h[21] * t555 + t560 + t605;
+        let t607 = t269 + t74 * t556;
+        let t608 = -t271 - t272;
+        let t609 = t558 * t102 - t100 * t559;
+        let t610 = t122 * t565;
+        let t611 = t124 * t571 + t137 * t566;
+        let t612 = c5 * t586 - s5 * t597;
+        let t613 = h[10] * t611 + t612;
+        let t614 = t137 * t571;
+        let t615 = t134 * t576 + t566 * t146;
+        let t616 = t615 - t577;
+        let t617 = s6 * t592 + c6 * t595;
+        let t618 = h[6] * t616 + t617;
+        let t619 = -2.0 * h[10] * t614 + t618;
+        let t620 = -t234 - t235;
+        let t621 = -2.0 * h[16] * t610 + t258 + c3 * t620 + s4 * t619 + t601 * t221
+            + c4 * t613 - t216 * t603;
+        let t622 = t122 * t561 + t106 * t565;
+        let t623 = c4 * t619 - s4 * t613;
+        let t624 = t233 - s3 * t620;
+        let t625 = t602 * t221 - t219 * t603;
+        let t626 = h[16] * t622 + t624 + t623 + t625;
+        let t627 = c3 * t621 - s3 * t626;
+        let t628 = h[21] * t607 + t608 + t609 + t627;
+        let t629 = t87 * t556;
+        let t630 = -2.0 * h[21] * t629 + t227 + t98 * t102 - t97 * t559 + s3 * t621
+            + c3 * t626;
+        let t631 = -t276 + c2 * t630 - (t268 + s2 * t628);
+        let t632 = -t312 - t313;
+        let t633 = h[23] * t556;
+        let t634 = t278 * t556 + t87 * t364 + t74 * t633 - h[19] * t562
+            + 0.5 * h[0] * t608 + h[21] * t632 + 0.5 * h[0] * t609;
+        let t635 = h[0] * t607 + t632;
+        let t636 = -2.0 * h[0] * t629 + t309;
+        let t637 = -s3 * t635 + c3 * t636;
+        let t638 = h[18] * t561;
+        let t639 = -2.0 * h[1] * t610 + c3 * t635 + s3 * t636;
+        let t640 = h[1] * t622 + t637;
+        let t641 = c4 * t639 - s4 * t640;
+        let t642 = h[13] * t571;
+        let t643 = h[7] * t566 + h[8] * t576;
+        let t644 = h[9] * t572;
+        let t645 = h[5] * t588;
+        let t646 = h[2] * t576;
+        let t647 = t143 * t645 + t575 * t299 - 0.5 * (t588 * t298 + t646 * t188)
+            + h[4] * t593 + 0.5 * h[2] * (qd[6] * t588 + s6 * t578 + c6 * t577);
+        let t648 = p.l10 * t611 + p.l11 * (t131 * t571 - t578) + t641;
+        let t649 = h[0] * t555;
+        let t650 = t649 + h[1] * t564;
+        let t651 = -p.l11 * (2.0 * t614 + 2.0 * t124 * t566) + t650 + p.l10 * t570;
+        let t652 = c5 * t651 - s5 * t648;
+        let t653 = p.l12 * t587 + p.l13 * (-t134 * t572 + t566 * t138 - t593) + t652;
+        let t654 = -2.0 * p.l10 * t614 + s4 * t639 + c4 * t640 + p.l11 * (t569 + t568);
+        let t655 = -p.l13 * (t573 + 2.0 * t576 * t146) + p.l12 * t616 + t654;
+        let t656 = p.l14 * t594 + t647 + h[3] * (c6 * t655 - s6 * t653);
+        let t657 = t138 * t643 - t572 * t293 - (-t134 * t644 + t566 * t292) + h[8] * t578
+            - p.l13 * t596 + t656;
+        let t658 = h[8] * t566;
+        let t659 = h[4] * t576 + 0.5 * h[2] * t575;
+        let t660 = t188 * t659 + t588 * t332 - (t147 * t645 + t576 * t299) + p.l15 * t594
+            + 0.5 * h[2] * t593;
+        let t661 = 0.5 * (t646 * t147 + t576 * t298) - (t143 * t659 + t575 * t332)
+            + h[5] * t579
+            - h[3] * (-p.l12 * t574 + p.l13 * (t615 + t577) + s5 * t651 + c5 * t648);
+        let t662 = -p.l14 * t584 - p.l15 * t591 + t661;
+        let t663 = t134 * t658 + t566 * t331 - (t146 * t643 + t576 * t293) + h[9] * t577
+            - h[6] * t654 + c6 * t660 + p.l13 * t585 - p.l12 * t617 - s6 * t662;
+        let t664 = -t289 * t571 + t566 * t346 + t124 * t642 + h[12] * t578 + h[10] * t641
+            + p.l10 * t612 + s5 * t657 + c5 * t663;
+        let t665 = t122 * t638 + t565 * t357 - 0.5 * h[1] * t624 - h[14] * t567
+            - h[16] * t637 - h[1] * t623 + t664 - 0.5 * h[1] * t625;
+        let t666 = t634 + t665 + h[0] * t627;
+        let t667 = h[19] * t87;
+        let t668 = h[14] * t561;
+        let t669 = h[12] * t566;
+        let t670 = -(t124 * t669 + t566 * t288) + h[13] * t568 - h[10] * t650
+            + p.l11 * t618 - p.l10 * t598 + c5 * t657 - s5 * t663;
+        let t671 = -t146 * t644 + t576 * t292 - (-t572 * t331 + t658 * t138)
+            + h[7] * t578 + h[8] * t593 + h[6] * t652;
+        let t672 = s6 * t660 + t671 + p.l12 * t596 + c6 * t662;
+        let t673 = t137 * t669 - t131 * t642 + t571 * t288 - p.l11 * t612 + t672;
+        let t674 = -(-t122 * t668 + t565 * t286) + h[18] * t567 + s4 * t673 + c4 * t670;
+        let t675 = -t106 * t668 - t107 * t638 + t561 * t286 + h[16] * t649 + h[1] * t599
+            + c4 * t673 - s4 * t670 + 0.5 * h[1] * t604;
+        let t676 = h[23] * t554 - (-t74 * t667 + t365) - 0.5 * h[0] * t560 + c3 * t674
+            - h[0] * t605 - s3 * t675;
+        let t677 = -t87 * t667 - t75 * t633 + t556 * t277 + s3 * t674 + c3 * t675;
+        let t678 = p.l5 * t606 - s2 * t368 + c2 * t677 - (c2 * t362 + s2 * t676)
+            - p.l4 * (t372 + t371 + s2 * t630 + c2 * t628);
+        let t679 = t552 * t606 - t553 * t631 - c1 * t678 - s1 * (t666 - p.l5 * t631);
+        let t680 = t363 + t369 + c2 * t676 + s2 * t677 + p.l4 * t631;
+        let t681 = -t665;
+        let t682 = c1 * s2;
+        let t683 = c1 * c2;
+        let t684 = t552 - c1 * p.l5;
+        let t685 = c1 * p.l4;
+        let t686 = s1 * p.l5;
+        let t687 = -t553 + t686;
+        let t688 = c2 * t685 - s2 * t687;
+        let t689 = s2 * t685 + c2 * t687;
+        let t690 = -t105 - t104;
+        let t691 = t122 * t690;
+        let t692 = t123 - s4 * t690;
+        let t693 = t136 + c4 * t690;
+        let t694 = t124 * t692 + t137 * t693;
+        let t695 = s5 * t692;
+        let t696 = -2.0 * t695 * t138;
+        let t697 = 2.0 * t693 * t134 + t696;
+        let t698 = s6 * t693 - c6 * t695;
+        let t699 = c5 * t692;
+        let t700 = qd[3] * t690 + t112;
+        let t701 = -t127 - t125 - t126;
+        let t702 = -qd[4] * t693 + c4 * t700 - s4 * t701;
+        let t703 = -qd[5] * t699 - s5 * t702;
+        let t704 = qd[4] * t692 + s4 * t700 + c4 * t701;
+        let t705 = -qd[6] * t698 + c6 * t704 - s6 * t703;
+        let t706 = -t167 - t171;
+        let t707 = t193 - s4 * t706;
+        let t708 = c5 * t707;
+        let t709 = t708 + h[3] * (t147 * t698 + t699 * t143 - t705);
+        let t710 = -h[6] * t697 + t709;
+        let t711 = t699 * t138 - t695 * t146 + t704;
+        let t712 = c6 * t693 + s6 * t695;
+        let t713 = s5 * t707;
+        let t714 = t175 + c4 * t706;
+        let t715 = s6 * t714 - c6 * t713;
+        let t716 = t715 - h[3] * (2.0 * t699 * t147 + 2.0 * t712 * t188);
+        let t717 = -qd[5] * t695 + c5 * t702;
+        let t718 = c6 * t714 + s6 * t713;
+        let t719 = t718 + h[3] * (t698 * t188 + t712 * t143 + t717);
+        let t720 = c6 * t716 - s6 * t719;
+        let t721 = h[6] * t711 + t720;
+        let t722 = c5 * t710 - s5 * t721;
+        let t723 = h[10] * t694 + t722;
+        let t724 = t137 * t692;
+        let t725 = t134 * t699 + t693 * t146;
+        let t726 = t725 - t703;
+        let t727 = s6 * t716 + c6 * t719;
+        let t728 = h[6] * t726 + t727;
+        let t729 = -2.0 * h[10] * t724 + t728;
+        let t730 = -t215 - t214;
+        let t731 = h[1] * t690;
+        let t732 = (p.f_skin
+            * ((t731 * t212 + 2.0 * t730 * t219 + 2.0 * t216 * t217) / t439)) / t440;
+        let t733 = -2.0 * h[16] * t691 + t259 + s4 * t729 + t217 * t221 + c4 * t723
+            - t216 * t732;
+        let t734 = t229 + t106 * t690;
+        let t735 = c4 * t729 - s4 * t723;
+        let t736 = -t233 - t237;
+        let t737 = t730 * t221 - t219 * t732;
+        let t738 = h[16] * t734 + t736 + t735 + t737;
+        let t739 = -t273 + c3 * t733 - (t274 + s3 * t738);
+        let t740 = t107 * t122 + t701;
+        let t741 = t131 * t693;
+        let t742 = t741 - t702;
+        let t743 = s5 * t710 + c5 * t721;
+        let t744 = h[10] * t742 + t743;
+        let t745 = 0.5 * t731 * t221 - t212 * t732;
+        let t746 = h[16] * t740 + t744 + t745;
+        let t747 = t256 + t265 + s3 * t733 + c3 * t738;
+        let t748 = h[14] * t122;
+        let t749 = h[12] * t693;
+        let t750 = h[1] * t740;
+        let t751 = h[7] * t693 + h[8] * t699;
+        let t752 = h[9] * t695;
+        let t753 = h[5] * t712;
+        let t754 = h[2] * t699;
+        let t755 = t143 * t753 + t698 * t299 - 0.5 * (t712 * t298 + t754 * t188)
+            + h[4] * t717 + 0.5 * h[2] * (qd[6] * t712 + s6 * t704 + c6 * t703);
+        let t756 = -2.0 * h[1] * t691 + t317;
+        let t757 = -t311 - t315;
+        let t758 = h[1] * t734 + t757;
+        let t759 = c4 * t756 - s4 * t758;
+        let t760 = p.l10 * t694 + p.l11 * (t131 * t692 - t704) + t759;
+        let t761 = t750 - p.l11 * (2.0 * t724 + 2.0 * t124 * t693) + p.l10 * t742;
+        let t762 = c5 * t761 - s5 * t760;
+        let t763 = p.l12 * t711 + p.l13 * (-t134 * t695 + t693 * t138 - t717) + t762;
+        let t764 = -2.0 * p.l10 * t724 + s4 * t756 + c4 * t758 + p.l11 * (t741 + t702);
+        let t765 = -p.l13 * (t696 + 2.0 * t699 * t146) + p.l12 * t726 + t764;
+        let t766 = p.l14 * t718 + t755 + h[3] * (c6 * t765 - s6 * t763);
+        let t767 = t138 * t751 - t695 * t293 - (-t134 * t752 + t693 * t292) + h[8] * t704
+            - p.l13 * t720 + t766;
+        let t768 = h[8] * t693;
+        let t769 = h[4] * t699 + 0.5 * h[2] * t698;
+        let t770 = t188 * t769 + t712 * t332 - (t147 * t753 + t699 * t299) + p.l15 * t718
+            + 0.5 * h[2] * t717;
+        let t771 = 0.5 * (t754 * t147 + t699 * t298) - (t143 * t769 + t698 * t332)
+            + h[5] * t705
+            - h[3] * (-p.l12 * t697 + p.l13 * (t725 + t703) + s5 * t761 + c5 * t760);
+        let t772 = -p.l14 * t708 - p.l15 * t715 + t771;
+        let t773 = t134 * t768 + t693 * t331 - (t146 * t751 + t699 * t293) + h[9] * t703
+            - h[6] * t764 + c6 * t770 + p.l13 * t709 - p.l12 * t727 - s6 * t772;
+        let t774 = -(t124 * t749 + t693 * t288) - h[10] * t750 + h[13] * t702
+            + p.l11 * t728 - p.l10 * t743 + c5 * t767 - s5 * t773;
+        let t775 = h[13] * t692;
+        let t776 = -t146 * t752 + t699 * t292 - (-t695 * t331 + t768 * t138)
+            + h[7] * t704 + h[8] * t717 + h[6] * t762;
+        let t777 = s6 * t770 + t776 + p.l12 * t720 + c6 * t772;
+        let t778 = t137 * t749 - t131 * t775 + t692 * t288 - p.l11 * t722 + t777;
+        let t779 = -(-t122 * t748 + t690 * t286) + h[18] * t700 + s4 * t778 + c4 * t774;
+        let t780 = h[18] * t122;
+        let t781 = -t106 * t748 - t107 * t780 + t287 + h[1] * t744 + c4 * t778
+            - s4 * t774 + 0.5 * h[1] * t745;
+        let t782 = c3 * t779 - t366 - h[0] * t746 - (t367 + s3 * t781);
+        let t783 = -t289 * t692 + t693 * t346 + t124 * t775 + h[12] * t704 + h[10] * t759
+            + p.l10 * t722 + s5 * t767 + c5 * t773;
+        let t784 = t122 * t780 + t690 * t357 - 0.5 * h[1] * t736 - h[14] * t700
+            - h[16] * t757 - h[1] * t735 + t783 - 0.5 * h[1] * t737;
+        let t785 = t784 + h[0] * t739;
+        let t786 = s3 * t779 + t354 + t361 + c3 * t781;
+        let t787 = t684 * t746 + t689 * t747 + t688 * t739 - t683 * t786 + t682 * t782
+            - s1 * t785;
+        let t788 = p.l4 * s2;
+        let t789 = p.l4 * c2;
+        let t790 = t789 * t747 - t788 * t739 + s2 * t786 + c2 * t782;
+        let t791 = -t784;
+        let t792 = -s3 * t682 - c3 * t683;
+        let t793 = c3 * t682 - s3 * t683;
+        let t794 = h[0] * t682;
+        let t795 = t684 - t794;
+        let t796 = s1 * h[0];
+        let t797 = -t796 + t688;
+        let t798 = s3 * t689 + c3 * t797;
+        let t799 = c3 * t689 - s3 * t797;
+        let t800 = -t119;
+        let t801 = t800 - t123;
+        let t802 = t245 + t124 * t801;
+        let t803 = s5 * t801;
+        let t804 = -2.0 * t803 * t138;
+        let t805 = 2.0 * t137 * t134 + t804;
+        let t806 = s6 * t137;
+        let t807 = t806 - c6 * t803;
+        let t808 = c5 * t801;
+        let t809 = -t150 - t148 - t149;
+        let t810 = -qd[5] * t808 - s5 * t809;
+        let t811 = qd[4] * t801 + t129;
+        let t812 = -qd[6] * t807 + c6 * t811 - s6 * t810;
+        let t813 = -t192 - t193;
+        let t814 = c5 * t813;
+        let t815 = t814 + h[3] * (t147 * t807 + t808 * t143 - t812);
+        let t816 = -h[6] * t805 + t815;
+        let t817 = t808 * t138 - t803 * t146 + t811;
+        let t818 = c6 * t137;
+        let t819 = t818 + s6 * t803;
+        let t820 = s5 * t813;
+        let t821 = s6 * t176 - c6 * t820;
+        let t822 = t821 - h[3] * (2.0 * t808 * t147 + 2.0 * t819 * t188);
+        let t823 = -qd[5] * t803 + c5 * t809;
+        let t824 = c6 * t176 + s6 * t820;
+        let t825 = t824 + h[3] * (t807 * t188 + t819 * t143 + t823);
+        let t826 = c6 * t822 - s6 * t825;
+        let t827 = h[6] * t817 + t826;
+        let t828 = c5 * t816 - s5 * t827;
+        let t829 = h[10] * t802 + t828;
+        let t830 = t137 * t801;
+        let t831 = t134 * t808 + t137 * t146;
+        let t832 = t831 - t810;
+        let t833 = s6 * t822 + c6 * t825;
+        let t834 = h[6] * t832 + t833;
+        let t835 = -2.0 * h[10] * t830 + t834;
+        let t836 = s4 * t835 + t261 + c4 * t829 + t260;
+        let t837 = t301 - t809;
+        let t838 = s5 * t816 + c5 * t827;
+        let t839 = h[10] * t837 + t838;
+        let t840 = c4 * t835 - t254 - (s4 * t829 + t244);
+        let t841 = h[12] * t137;
+        let t842 = h[7] * t137;
+        let t843 = t842 + h[8] * t808;
+        let t844 = h[9] * t803;
+        let t845 = h[5] * t819;
+        let t846 = h[2] * t808;
+        let t847 = t143 * t845 + t807 * t299 - 0.5 * (t819 * t298 + t846 * t188)
+            + h[4] * t823 + 0.5 * h[2] * (qd[6] * t819 + s6 * t811 + c6 * t810);
+        let t848 = -t324 - t325;
+        let t849 = p.l10 * t802 + p.l11 * (t131 * t801 - t811) + t848;
+        let t850 = -p.l11 * (2.0 * t830 + 2.0 * t238) + p.l10 * t837;
+        let t851 = c5 * t850 - s5 * t849;
+        let t852 = p.l12 * t817 + p.l13 * (-t134 * t803 + t137 * t138 - t823) + t851;
+        let t853 = -2.0 * p.l10 * t830 + t319 + p.l11 * (t301 + t809);
+        let t854 = -p.l13 * (t804 + 2.0 * t808 * t146) + p.l12 * t832 + t853;
+        let t855 = p.l14 * t824 + t847 + h[3] * (c6 * t854 - s6 * t852);
+        let t856 = t138 * t843 - t803 * t293 - (-t134 * t844 + t137 * t292) + h[8] * t811
+            - p.l13 * t826 + t855;
+        let t857 = h[8] * t137;
+        let t858 = h[4] * t808 + 0.5 * h[2] * t807;
+        let t859 = t188 * t858 + t819 * t332 - (t147 * t845 + t808 * t299) + p.l15 * t824
+            + 0.5 * h[2] * t823;
+        let t860 = 0.5 * (t846 * t147 + t808 * t298) - (t143 * t858 + t807 * t332)
+            + h[5] * t812
+            - h[3] * (-p.l12 * t805 + p.l13 * (t831 + t810) + s5 * t850 + c5 * t849);
+        let t861 = -p.l14 * t814 - p.l15 * t821 + t860;
+        let t862 = t134 * t857 + t137 * t331 - (t146 * t843 + t808 * t293) + h[9] * t810
+            - h[6] * t853 + c6 * t859 + p.l13 * t815 - p.l12 * t833 - s6 * t861;
+        let t863 = -(t124 * t841 + t347) + h[13] * t809 + p.l11 * t834 - p.l10 * t838
+            + c5 * t856 - s5 * t862;
+        let t864 = h[13] * t801;
+        let t865 = -t146 * t844 + t808 * t292 - (-t803 * t331 + t857 * t138)
+            + h[7] * t811 + h[8] * t823 + h[6] * t851;
+        let t866 = s6 * t859 + t865 + p.l12 * t826 + c6 * t861;
+        let t867 = t137 * t841 - t131 * t864 + t801 * t288 - p.l11 * t828 + t866;
+        let t868 = s4 * t867 + c4 * t863 + t359 + t358;
+        let t869 = -t289 * t801 + t137 * t346 + t124 * t864 + h[12] * t811 + h[10] * t848
+            + p.l10 * t828 + s5 * t856 + c5 * t862;
+        let t870 = t869 - h[1] * t840;
+        let t871 = h[1] * t839 + c4 * t867 - t352 - (s4 * t863 + t345);
+        let t872 = t795 * t839 + t798 * t836 + t799 * t840 - s1 * t870 + t792 * t871
+            + t793 * t868;
+        let t873 = -c2 * s3 + s2 * c3;
+        let t874 = c2 * c3 + s2 * s3;
+        let t875 = c2 * h[0];
+        let t876 = -c3 * t788 + s3 * t789;
+        let t877 = s3 * t788 + c3 * t789;
+        let t878 = -t875 * t839 + t876 * t836 + t877 * t840 + t874 * t868 + t873 * t871;
+        let t879 = c3 * h[0];
+        let t880 = s3 * h[0];
+        let t881 = t879 * t836 - t880 * t840 + t870;
+        let t882 = -t870;
+        let t883 = s4 * t793 + c4 * t792;
+        let t884 = c4 * t793 - s4 * t792;
+        let t885 = h[1] * t792;
+        let t886 = t795 + t885;
+        let t887 = s1 * h[1];
+        let t888 = t887 + t799;
+        let t889 = c4 * t798 - s4 * t888;
+        let t890 = s4 * t798 + c4 * t888;
+        let t891 = -t145 - t144;
+        let t892 = t138 * t891;
+        let t893 = c6 * t891;
+        let t894 = -t200 - t201 - t199;
+        let t895 = -qd[6] * t893 - s6 * t894;
+        let t896 = t190 + h[3] * (t147 * t893 + t138 * t143 - t895);
+        let t897 = -2.0 * h[6] * t892 + t896;
+        let t898 = t139 + t146 * t891;
+        let t899 = s6 * t891;
+        let t900 = -t181 - t177;
+        let t901 = c6 * t900;
+        let t902 = t901 - h[3] * (2.0 * t138 * t147 - 2.0 * t899 * t188);
+        let t903 = qd[5] * t891 + t160;
+        let t904 = s6 * t900;
+        let t905 = -t904 + h[3] * (t893 * t188 - t899 * t143 + t903);
+        let t906 = c6 * t902 - s6 * t905;
+        let t907 = h[6] * t898 + t906;
+        let t908 = c5 * t897 - t185 - (t209 + s5 * t907);
+        let t909 = s5 * t897 + t241 + c5 * t907 + t240;
+        let t910 = t300 - t894;
+        let t911 = s6 * t902 + c6 * t905;
+        let t912 = h[6] * t910 + t911;
+        let t913 = h[8] * t138;
+        let t914 = h[9] * t891;
+        let t915 = h[2] * t138;
+        let t916 = h[5] * t899;
+        let t917 = -t143 * t916 + t893 * t299 - 0.5 * (-t899 * t298 + t915 * t188)
+            + h[4] * t903 + 0.5 * h[2] * (-qd[6] * t899 + c6 * t894);
+        let t918 = -t338 - t337;
+        let t919 = -s6 * (p.l12 * t898 + p.l13 * (t134 * t891 - t903) + t918);
+        let t920 = c6 * (-p.l13 * (2.0 * t892 + 2.0 * t186) + p.l12 * t910) + t919;
+        let t921 = -p.l14 * t904 + t917 + h[3] * t920;
+        let t922 = t138 * t913 - t134 * t914 + t891 * t293 - p.l13 * t906 + t921;
+        let t923 = h[4] * t138;
+        let t924 = t923 + 0.5 * h[2] * t893;
+        let t925 = t188 * t924 - t899 * t332 - (-t147 * t916 + t138 * t299)
+            - p.l15 * t904 + 0.5 * h[2] * t903;
+        let t926 = 0.5 * (t147 * t915 + t138 * t298) - (t143 * t924 + t893 * t332)
+            + h[5] * t895 - h[3] * (-2.0 * p.l12 * t892 + p.l13 * (t300 + t894) + t322);
+        let t927 = -p.l14 * t190 - p.l15 * t901 + t926;
+        let t928 = -(t146 * t913 + t294) + h[9] * t894 + c6 * t925 + p.l13 * t896
+            - p.l12 * t911 - s6 * t927;
+        let t929 = p.l11 * t912 - t537 + c5 * t922 - p.l10 * t909 - (t538 + s5 * t928);
+        let t930 = t330 + s5 * t922 + t343 + c5 * t928 + p.l10 * t908;
+        let t931 = -t331 * t891 + t138 * t292 + t146 * t914 + h[8] * t903 + h[6] * t918
+            + s6 * t925 + p.l12 * t906 + c6 * t927;
+        let t932 = t931 - p.l11 * t908;
+        let t933 = t890 * t912 + t889 * t908 + t886 * t909 + t883 * t932 + t884 * t929
+            - s1 * t930;
+        let t934 = s4 * t874 + c4 * t873;
+        let t935 = c4 * t874 - s4 * t873;
+        let t936 = -t875;
+        let t937 = h[1] * t873;
+        let t938 = t936 + t937;
+        let t939 = c4 * t876 - s4 * t877;
+        let t940 = s4 * t876 + c4 * t877;
+        let t941 = t940 * t912 + t939 * t908 + t938 * t909 + t934 * t932 + t935 * t929;
+        let t942 = -t880;
+        let t943 = h[49] + t942;
+        let t944 = c4 * t879 - s4 * t943;
+        let t945 = s4 * t879 + c4 * t943;
+        let t946 = t945 * t912 + t944 * t908 + t930;
+        let t947 = s4 * h[1];
+        let t948 = c4 * h[1];
+        let t949 = t948 * t912 - t947 * t908 - t930;
+        let t950 = -s1 * c5 - s5 * t884;
+        let t951 = -s1 * s5 + c5 * t884;
+        let t952 = p.l11 * t884 + t890;
+        let t953 = -s1 * p.l10 - p.l11 * t883 + t889;
+        let t954 = t886 - p.l10 * t884;
+        let t955 = s5 * t954 + c5 * t953;
+        let t956 = c5 * t954 - s5 * t953;
+        let t957 = -t297 - t296 - t295;
         let t958 = h[3] * (t147 * t188 - t957);
         let t959 = -t142 - t141;
         let t960 = -2.0 * h[3] * t188 * t959 + t204;
         let t961 = -t195 - t191;
         let t962 = h[3] * (t189 + t143 * t959) + t961;
         let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = s5 * t958 + c5 * t963;
-        let t965 = c5 * t958 - s5 * t963;
-        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t967 = s4 * t966 + c4 * t965;
-        let t968 = c4 * t966 - s4 * t965;
-        let t969 = c3 * t967 - s3 * t968;
-        let t970 = c3 * t968 + s3 * t967;
-        let t971 = -s2 * t969 + c2 * t970;
-        let t972 = h[2] * t188;
-        let t973 = -t432 - (0.5 * t143 * t972 + t434) + h[12] * t957;
-        let t974 = h[12] * t959;
-        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
-        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
-        let t977 = t976 - p.l11 * t965;
-        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
-        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
-            + 0.5 * h[2] * (qd[6] * t959 + t162) + h[3] * (-s6 * t457 - c6 * t453);
-        let t980 = -p.l13 * t963 + t979;
-        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
-        let t982 = h[1] * t964 + c4 * t977 - s4 * t981;
-        let t983 = s4 * t977 + c4 * t981;
-        let t984 = c3 * t982 + s3 * t983;
-        let t985 = -h[0] * t964 - s3 * t982 + c3 * t983;
-        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
-        let t987 = -h[1] * t968 + t986;
-        let t988 = h[0] * t969 + t987;
-        let t989 = s1 * (t988 - p.l5 * t971)
-            + c1
-                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
-        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
-        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
-        let t992 = -t987;
-        let t993 = c1 * t64;
-        let t994 = s1 * t64 + c1 * t67;
-        let t995 = c1 * c2;
-        let t996 = qd[1] * s1;
-        let t997 = qd[2] * t995 - s2 * t996;
-        let t998 = -t995 * t73 - t997 - s1 * t72;
-        let t999 = c1 * s2;
-        let t1000 = c3 * t999 - s3 * t995;
-        let t1001 = qd[2] * t999 + c2 * t996;
-        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
-        let t1003 = t107 * t1000 + t1002 - s1 * t106;
-        let t1004 = -s3 * t999 - c3 * t995;
-        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
-        let t1006 = s4 * t1000 + c4 * t1004;
-        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
-        let t1008 = t131 * t1006 - s1 * t124;
-        let t1009 = t1008 - t1007;
-        let t1010 = c4 * t1000 - s4 * t1004;
-        let t1011 = -s1 * c5 - s5 * t1010;
-        let t1012 = 2.0 * t1011 * t138;
-        let t1013 = 2.0 * t1006 * t134 + t1012;
-        let t1014 = -s1 * s5 + c5 * t1010;
-        let t1015 = s6 * t1006 + c6 * t1011;
-        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
-        let t1017 = qd[1] * c1;
-        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
-        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
-        let t1020 = h[3] * (t1015 * t147 + t1014 * t143 - t1019);
-        let t1021 = -h[13] * t1013 + t1020;
-        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
-        let t1023 = c6 * t1006 - s6 * t1011;
-        let t1024 = h[3] * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
-        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
-        let t1026 = h[3] * (t1025 + t1015 * t188 + t1023 * t143);
-        let t1027 = -c6 * t1024 - s6 * t1026;
-        let t1028 = h[13] * t1022 + t1027;
-        let t1029 = s5 * t1021 + c5 * t1028;
-        let t1030 = h[17] * t1009 + t1029;
-        let t1031 = p.l2 * c1 - c1 * p.l5;
-        let t1032 = h[0] * t999;
-        let t1033 = h[1] * t1004;
-        let t1034 = 0.5 * t1033;
-        let t1035 = t1031 - t1032 + t1034;
-        let t1036 = s1 * h[0];
-        let t1037 = c1 * p.l4;
-        let t1038 = s1 * p.l5;
-        let t1039 = t1038 - p.l2 * s1;
-        let t1040 = c2 * t1037 - s2 * t1039;
-        let t1041 = -t1036 + t1040;
-        let t1042 = s2 * t1037 + c2 * t1039;
-        let t1043 = s3 * t1042 + c3 * t1041;
-        let t1044 = s1 * h[1];
-        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
-        let t1046 = (p.f_skin
-            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
-            / t294;
-        let t1047 = t1035 * t221 - t212 * t1046;
-        let t1048 = h[6] * t1003 + t1030 + t1047;
-        let t1049 = t1031 - 0.5 * t1032;
-        let t1050 = -0.5 * t1036 + t1040;
-        let t1051 = (p.f_skin
-            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
-            / t348;
-        let t1052 = t1049 * t102 - t89 * t1051;
-        let t1053 = h[9] * t998 + t1052 + t1048;
-        let t1054 = -t1017;
-        let t1055 = t1054 + t999 * t72 - t995 * t87;
-        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
-        let t1057 = 2.0 * t1010 * t137;
-        let t1058 = -2.0 * s1 * t131 + t1057;
-        let t1059 = t1014 * t134 + t1006 * t146;
-        let t1060 = t1059 - t1018;
-        let t1061 = -s6 * t1024 + c6 * t1026;
-        let t1062 = h[13] * t1060 + t1061;
-        let t1063 = -h[17] * t1058 + t1062;
-        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
-        let t1065 = c5 * t1021 - s5 * t1028;
-        let t1066 = h[17] * t1064 + t1065;
-        let t1067 = -h[6] * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221
-            - t216 * t1046;
-        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
-        let t1069 = c4 * t1063 - s4 * t1066;
-        let t1070 = t1045 * t221 - t219 * t1046;
-        let t1071 = h[6] * t1068 + t1069 + t1070;
-        let t1072 = c3 * t1067 - s3 * t1071;
-        let t1073 = t1050 * t102 - t100 * t1051;
-        let t1074 = h[9] * t1055 + t1073 + t1072;
-        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
-        let t1076 = -h[9] * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
-        let t1077 = c2 * t1076 - s2 * t1074;
-        let t1078 = -p.l2
-            * (c1 * (-2.0 * h[25] * t993 + t1053) - s1 * (h[25] * t994 + t1077));
-        let t1079 = s1 * h[27];
-        let t1080 = h[2] * t1014;
-        let t1081 = h[11] * t1014 + 0.5 * h[2] * t1015;
-        let t1082 = p.l4 * t993;
-        let t1083 = -2.0 * t1082 + h[0] * t998;
-        let t1084 = t1083 + h[1] * t1003;
-        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
-        let t1086 = p.l4 * t994;
-        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
-            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
-        let t1088 = c2 * t1086 - h[0] * t1075 + s2 * t1087;
-        let t1089 = -s2 * t1086 + c2 * t1087;
-        let t1090 = h[0] * t1055 + t1089;
-        let t1091 = -h[1] * t1056 + s3 * t1088 + c3 * t1090;
-        let t1092 = c3 * t1088 - s3 * t1090;
-        let t1093 = h[1] * t1068 + t1092;
-        let t1094 = c4 * t1091 - s4 * t1093;
-        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
-        let t1096 = -h[3]
-            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
-        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + h[12] * t1019
-            - (t143 * t1081 + t1015 * t394) + t1096;
-        let t1098 = h[12] * t1023;
-        let t1099 = 0.5 * h[2] * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
-            + t1023 * t394;
-        let t1100 = h[16] * t1011;
-        let t1101 = h[15] * t1006;
-        let t1102 = c5 * t1085 - s5 * t1095;
-        let t1103 = t1100 * t146 + h[14] * t1016 - (t1011 * t430 + t1101 * t138)
-            + t1014 * t431 + h[15] * t1025 + p.l12 * t1027 + h[13] * t1102;
-        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
-        let t1105 = h[20] * t1010;
-        let t1106 = -s1 * h[18] + h[19] * t1006;
-        let t1107 = -h[19] * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
-            + t1010 * t391 - p.l11 * t1065;
-        let t1108 = t1104 + t1107;
-        let t1109 = h[14] * t1006 + h[15] * t1014;
-        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
-        let t1111 = t1101 * t134 + t1006 * t430 + h[16] * t1018
-            - (t146 * t1109 + t1014 * t447) - h[13] * t1110 + p.l13 * t1020;
-        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
-        let t1113 = s6
-            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
-        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
-        let t1115 = t1098 * t143 + h[11] * t1025 + t1015 * t433
-            - 0.5 * (t1023 * t393 + t1080 * t188)
-            + 0.5 * h[2] * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
-        let t1116 = t1115 + h[3] * (c6 * t1114 - t1113);
-        let t1117 = t138 * t1109 + h[15] * t1016 - (t134 * t1100 + t1006 * t431)
-            + t1011 * t447 - p.l13 * t1027 + t1116;
-        let t1118 = s1 * h[19];
-        let t1119 = -t1118 * t131 - s1 * t466 + h[20] * t1007 - h[17] * t1084
-            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
-        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
-        let t1121 = s1 * h[4] + h[22] * t1000;
-        let t1122 = -s1 * h[21] - h[4] * t1000;
-        let t1123 = t106 * t1122 + h[6] * t1083 + t1000 * t446
-            - (t107 * t1121 - s1 * t445) + 0.5 * h[1] * t1047;
-        let t1124 = h[1] * t1030 + c4 * t1108 - s4 * t1120 + t1123;
-        let t1125 = h[24] * t999;
-        let t1126 = -s1 * h[23] + h[7] * t995;
-        let t1127 = h[4] * t1017 + h[22] * t1005 - (t122 * t1122 + t1004 * t446)
-            + s4 * t1108 + c4 * t1120;
-        let t1128 = h[7] * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
-            + s3 * t1127;
-        let t1129 = t1128 + c3 * t1124;
-        let t1130 = s1 * h[7];
-        let t1131 = 2.0 * h[9] * t1082 + h[24] * t997 - (-t1130 * t73 - s1 * t473)
-            - (t72 * t1126 - t995 * t474);
-        let t1132 = t1131 + c3 * t1127 - 0.5 * h[0] * t1052 - h[0] * t1048 - s3 * t1124;
-        let t1133 = -2.0 * h[25] * t83 + h[28] * t996 - t67 * t1079 + s1 * t388
-            + c2 * t1129 - s2 * t1132;
-        let t1134 = c1 * h[28];
-        let t1135 = -h[18] * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
-            + t1006 * t390 + h[19] * t1016 + h[17] * t1094;
-        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
-        let t1137 = -h[21] * t1017 + t122 * t1121 - h[4] * t1005 + t1004 * t445
-            - h[6] * t1092 - h[1] * t1069 - 0.5 * h[1] * t1070;
-        let t1138 = t1136 + t1137;
-        let t1139 = -h[23] * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72
-            - h[7] * t1001 - t995 * t483 + h[9] * t1089 + 0.5 * h[0] * t1073;
-        let t1140 = t1139 + t1138 + h[0] * t1072;
-        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
-        let t1142 = s1 * t1141
-            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
-        let t1143 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[0] * tanh[0])
-            - (t1078 + t1142);
-        let t1144 = -h[27] * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
-            + c2 * t1132 + p.l4 * t1077;
-        let t1145 = -t1138;
-        let t1146 = -qd[2] * s2 - t284;
-        let t1147 = s2 * t73 - t1146;
-        let t1148 = c2 * c3 + s2 * s3;
-        let t1149 = qd[2] * c2 + t280;
-        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
-        let t1151 = t1148 * t107 + t1150;
-        let t1152 = -c2 * s3 + s2 * c3;
-        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
-        let t1154 = s4 * t1148 + c4 * t1152;
-        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
-        let t1156 = t131 * t1154;
-        let t1157 = t1156 - t1155;
-        let t1158 = c4 * t1148 - s4 * t1152;
-        let t1159 = s5 * t1158;
-        let t1160 = -2.0 * t1159 * t138;
-        let t1161 = 2.0 * t1154 * t134 + t1160;
-        let t1162 = c5 * t1158;
-        let t1163 = s6 * t1154 - c6 * t1159;
-        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
-        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
-        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
-        let t1167 = h[3] * (t1163 * t147 + t1162 * t143 - t1166);
-        let t1168 = -h[13] * t1161 + t1167;
-        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
-        let t1170 = c6 * t1154 + s6 * t1159;
-        let t1171 = h[3] * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
-        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
-        let t1173 = h[3] * (t1172 + t1163 * t188 + t1170 * t143);
-        let t1174 = -c6 * t1171 - s6 * t1173;
-        let t1175 = h[13] * t1169 + t1174;
-        let t1176 = s5 * t1168 + c5 * t1175;
-        let t1177 = h[17] * t1157 + t1176;
-        let t1178 = c2 * h[0];
-        let t1179 = -t1178 + 0.5 * h[1] * t1152;
-        let t1180 = p.l4 * s2;
-        let t1181 = p.l4 * c2;
-        let t1182 = -c3 * t1180 + s3 * t1181;
-        let t1183 = s3 * t1180 + c3 * t1181;
-        let t1184 = (p.f_skin
-            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
-            / t294;
-        let t1185 = t1179 * t221 - t212 * t1184;
-        let t1186 = h[6] * t1151 + t1177 + t1185;
-        let t1187 = (p.f_skin
-            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
-        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
-        let t1189 = h[9] * t1147 + t1188 + t1186;
-        let t1190 = -t64;
-        let t1191 = t1190 + c2 * t72 + s2 * t87;
-        let t1192 = t1152 * t122;
-        let t1193 = t1158 * t137;
-        let t1194 = t1162 * t134 + t1154 * t146;
-        let t1195 = t1194 - t1165;
-        let t1196 = -s6 * t1171 + c6 * t1173;
-        let t1197 = h[13] * t1195 + t1196;
-        let t1198 = -2.0 * h[17] * t1193 + t1197;
-        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
-        let t1200 = c5 * t1168 - s5 * t1175;
-        let t1201 = h[17] * t1199 + t1200;
-        let t1202 = -2.0 * h[6] * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
-            - t216 * t1184;
-        let t1203 = t64 + t1148 * t122 + t1152 * t106;
-        let t1204 = c4 * t1198 - s4 * t1201;
-        let t1205 = t1183 * t221 - t219 * t1184;
-        let t1206 = h[6] * t1203 + t1204 + t1205;
-        let t1207 = c3 * t1202 - s3 * t1206;
-        let t1208 = -t1180 * t102 - t100 * t1187;
-        let t1209 = h[9] * t1191 + t1208 + t1207;
-        let t1210 = c2 * t87;
-        let t1211 = -2.0 * h[9] * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
-            + c3 * t1206;
-        let t1212 = c2 * t1211 - s2 * t1209;
-        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t1189) - s1 * t1212);
-        let t1214 = s2 * h[7];
-        let t1215 = c2 * h[24];
-        let t1216 = h[20] * t1158;
-        let t1217 = h[19] * t1154;
-        let t1218 = h[2] * t1162;
-        let t1219 = h[11] * t1162 + 0.5 * h[2] * t1163;
-        let t1220 = -2.0 * t93 + h[0] * t1147;
-        let t1221 = t1220 + h[1] * t1151;
-        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
-        let t1223 = -2.0 * t297 + h[0] * t1191;
-        let t1224 = -2.0 * t301 - 2.0 * h[0] * t1210;
-        let t1225 = c3 * t1224 - s3 * t1223;
-        let t1226 = h[1] * t1203 + t1225;
-        let t1227 = s3 * t1224 - 2.0 * h[1] * t1192 + c3 * t1223;
-        let t1228 = c4 * t1227 - s4 * t1226;
-        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
-        let t1230 = -h[3]
-            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
-        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + h[12] * t1166
-            - (t1219 * t143 + t1163 * t394) + t1230;
-        let t1232 = h[16] * t1159;
-        let t1233 = h[15] * t1154;
-        let t1234 = c5 * t1222 - s5 * t1229;
-        let t1235 = -t1232 * t146 + h[14] * t1164 - (-t1159 * t430 + t1233 * t138)
-            + t1162 * t431 + h[15] * t1172 + h[13] * t1234;
-        let t1236 = h[12] * t1170;
-        let t1237 = 0.5 * h[2] * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
-            + t1170 * t394;
-        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
-        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
-            - p.l11 * t1200;
-        let t1240 = h[14] * t1154 + h[15] * t1162;
-        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
-            + c4 * t1226;
-        let t1242 = t1233 * t134 + t1154 * t430 + h[16] * t1165
-            - (t1240 * t146 + t1162 * t447) - h[13] * t1241 + p.l13 * t1167;
-        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
-        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
-            + t1234;
-        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
-        let t1246 = t1236 * t143 + h[11] * t1172 + t1163 * t433
-            - 0.5 * (t1170 * t393 + t1218 * t188)
-            + 0.5 * h[2] * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
-        let t1247 = t1246 + h[3] * (c6 * t1245 - s6 * t1244);
-        let t1248 = t1240 * t138 + h[15] * t1164 - (-t1232 * t134 + t1154 * t431)
-            - t1159 * t447 - p.l13 * t1174;
-        let t1249 = t1248 + t1247;
-        let t1250 = -h[17] * t1221 + h[20] * t1155 - (t1217 * t124 + t1154 * t391)
-            + p.l11 * t1197 - p.l10 * t1176;
-        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
-        let t1252 = h[4] * t1148;
-        let t1253 = h[22] * t1148;
-        let t1254 = -t107 * t1253 - t1252 * t106 + h[6] * t1220 + t1148 * t446
-            + h[1] * t1177 + 0.5 * h[1] * t1185;
-        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
-        let t1256 = t537 + h[22] * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
-            + c4 * t1251;
-        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
-            + c3 * t1255;
-        let t1258 = 2.0 * h[9] * t93 + h[24] * t1146 - (-t1214 * t72 + s2 * t474)
-            - 0.5 * h[0] * t1188;
-        let t1259 = c3 * t1256 + t1258 - h[0] * t1186 - s3 * t1255;
-        let t1260 = t558 + 2.0 * t387 + h[26] * t67 + p.l5 * t1189 + c2 * t1257
-            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
-        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + h[19] * t1164
-            + h[17] * t1228 + p.l10 * t1200 + s5 * t1249;
-        let t1262 = c5 * t1243 + t1261;
-        let t1263 = t535 + t1253 * t122 - h[4] * t1153 + t1152 * t445 - h[6] * t1225
-            - h[1] * t1204 - 0.5 * h[1] * t1205;
-        let t1264 = t1262 + t1263;
-        let t1265 = t541 - 2.0 * h[9] * t297 + c2 * t473 + t1215 * t72 - h[7] * t1149
-            + s2 * t483 + 0.5 * h[0] * t1208 + t1264;
-        let t1266 = h[0] * t1207 + t1265;
-        let t1267 = s1 * (t552 - h[26] * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
-        let t1268 = -(t1213 + t1267);
-        let t1269 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[1] * tanh[1])
-            + s2 * t1257 + c2 * t1259 + p.l4 * t1212;
-        let t1270 = -t1264;
-        let t1271 = h[6] * t106;
-        let t1272 = t120 - t121;
-        let t1273 = c4 * t1272 + t814;
-        let t1274 = t124 - t1273;
-        let t1275 = t135 + s4 * t1272;
-        let t1276 = s5 * t138;
-        let t1277 = c5 * t146;
-        let t1278 = t1276 + t1277;
-        let t1279 = t1275 + t1278;
-        let t1280 = s5 * t147;
-        let t1281 = c5 * s6;
-        let t1282 = t1281 * t188;
-        let t1283 = h[3] * (2.0 * t1280 - 2.0 * t1282);
-        let t1284 = -c6 * t1283;
-        let t1285 = qd[5] * c5;
-        let t1286 = t1285 + c5 * t1273;
-        let t1287 = c5 * c6;
-        let t1288 = t1287 * t188;
-        let t1289 = t1281 * t143;
-        let t1290 = t1288 - t1289;
-        let t1291 = h[3] * (t1286 + t1290);
-        let t1292 = t1284 - s6 * t1291;
-        let t1293 = h[13] * t1279 + t1292;
-        let t1294 = qd[5] * s5;
-        let t1295 = -t1294;
-        let t1296 = t1295 - s5 * t1273;
-        let t1297 = qd[6] * t1287;
-        let t1298 = -t1297;
-        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
-        let t1300 = t1287 * t147;
-        let t1301 = s5 * t143;
-        let t1302 = t1300 + t1301;
-        let t1303 = h[3] * (-t1299 + t1302);
-        let t1304 = c5 * t138;
-        let t1305 = h[13] * t1304;
-        let t1306 = -2.0 * t1305;
-        let t1307 = t1306 + t1303;
-        let t1308 = s5 * t1307 + c5 * t1293;
-        let t1309 = h[17] * t1274 + t1308;
-        let t1310 = c3 * h[0];
-        let t1311 = h[30] - s3 * h[0];
-        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
-            / t294;
-        let t1313 = t212 * t1312;
-        let t1314 = 2.0 * t1271 + t1309 - t1313;
-        let t1315 = (p.f_skin * ((h[0] * t100) / t347)) / t348;
-        let t1316 = t89 * t1315;
-        let t1317 = 2.0 * h[9] * t72 - t1316 + t1314;
-        let t1318 = h[6] * t107;
-        let t1319 = h[17] * t131;
+        let t964 = t198 + s6 * t960 + c6 * t962 + t206;
+        let t965 = h[5] * t959;
+        let t966 = t188 * t299 + t143 * t965 - 0.5 * t298 * t959 + p.l14 * t961
+            + 0.5 * h[2] * (qd[6] * t959 + t162) + h[3] * (-s6 * t327 - c6 * t323);
+        let t967 = -p.l13 * t963 + t966;
+        let t968 = h[2] * t188;
+        let t969 = 0.5 * t188 * t968 - t147 * t965 + t959 * t332 + p.l15 * t961;
+        let t970 = -t334 - (0.5 * t143 * t968 + t333) + h[5] * t957;
+        let t971 = c6 * t969 - t348 + p.l13 * t958 - p.l12 * t964 - (s6 * t970 + t349);
+        let t972 = s6 * t969 + t336 + c6 * t970 + p.l12 * t963 + t341;
+        let t973 = t955 * t958 + t952 * t964 + t956 * t963 + t883 * t972 + t951 * t967
+            + t950 * t971;
+        let t974 = s5 * t935;
+        let t975 = c5 * t935;
+        let t976 = t940 + p.l11 * t935;
+        let t977 = t939 - p.l11 * t934;
+        let t978 = t938 - p.l10 * t935;
+        let t979 = c5 * t977 + s5 * t978;
+        let t980 = -s5 * t977 + c5 * t978;
+        let t981 = t979 * t958 + t976 * t964 + t980 * t963 + t934 * t972 + t975 * t967
+            - t974 * t971;
+        let t982 = p.l10 + t944;
+        let t983 = c5 * t982;
+        let t984 = s5 * t982;
+        let t985 = s5 * t967;
+        let t986 = c5 * t971;
+        let t987 = t985 + t986;
+        let t988 = t983 * t958 + t945 * t964 - t984 * t963 + t987;
+        let t989 = h[29] - t947;
+        let t990 = c5 * t989;
+        let t991 = s5 * t989;
+        let t992 = t990 * t958 + t948 * t964 - t991 * t963 - t985 - t986;
+        let t993 = p.l10 * c5;
+        let t994 = p.l10 * s5;
+        let t995 = t993 * t958 - t994 * t963 + t987;
+        let t996 = s1 * h[26];
+        let t997 = qd[1] * s1;
+        let t998 = qd[1] * c1;
+        let t999 = -t998;
+        let t1000 = t999 + t682 * t74 - t683 * t87;
+        let t1001 = -0.5 * t796 + t688;
+        let t1002 = t684 - 0.5 * t794;
+        let t1003 = (p.f_skin
+            * ((2.0 * t689 * t97 + 2.0 * t1002 * t89 + 2.0 * t1001 * t100) / t383))
+            / t384;
+        let t1004 = t1001 * t102 - t100 * t1003;
+        let t1005 = -2.0 * s1 * t107 + 2.0 * t792 * t122;
+        let t1006 = t999 + t884 * t124 + t883 * t137;
+        let t1007 = 2.0 * t950 * t138;
+        let t1008 = 2.0 * t883 * t134 + t1007;
+        let t1009 = s6 * t883 + c6 * t950;
+        let t1010 = qd[2] * t682 + c2 * t997;
+        let t1011 = qd[2] * t683 - s2 * t997;
+        let t1012 = qd[3] * t792 + c3 * t1011 + s3 * t1010;
+        let t1013 = -qd[3] * t793 - s3 * t1011 + c3 * t1010;
+        let t1014 = qd[4] * t884 + s4 * t1012 + c4 * t1013;
+        let t1015 = -qd[4] * t883 + c4 * t1012 - s4 * t1013;
+        let t1016 = -c5 * t998 - qd[5] * t951 - s5 * t1015;
+        let t1017 = -qd[6] * t1009 + c6 * t1014 - s6 * t1016;
+        let t1018 = h[3] * (t1009 * t147 + t951 * t143 - t1017);
+        let t1019 = -h[6] * t1008 + t1018;
+        let t1020 = t1014 + t951 * t138 + t950 * t146;
+        let t1021 = c6 * t883 - s6 * t950;
+        let t1022 = h[3] * (2.0 * t951 * t147 + 2.0 * t1021 * t188);
+        let t1023 = -s5 * t998 + qd[5] * t950 + c5 * t1015;
+        let t1024 = h[3] * (t1023 + t1009 * t188 + t1021 * t143);
+        let t1025 = -c6 * t1022 - s6 * t1024;
+        let t1026 = h[6] * t1020 + t1025;
+        let t1027 = c5 * t1019 - s5 * t1026;
+        let t1028 = h[10] * t1006 + t1027;
+        let t1029 = 2.0 * t884 * t137;
+        let t1030 = -2.0 * s1 * t131 + t1029;
+        let t1031 = t951 * t134 + t883 * t146;
+        let t1032 = t1031 - t1016;
+        let t1033 = -s6 * t1022 + c6 * t1024;
+        let t1034 = h[6] * t1032 + t1033;
+        let t1035 = -h[10] * t1030 + t1034;
+        let t1036 = 0.5 * t887 + t799;
+        let t1037 = 0.5 * t885;
+        let t1038 = t795 + t1037;
+        let t1039 = (p.f_skin
+            * ((2.0 * t1038 * t212 + 2.0 * t798 * t216 + 2.0 * t1036 * t219) / t439))
+            / t440;
+        let t1040 = -h[16] * t1005 + s4 * t1035 + c4 * t1028 + t798 * t221
+            - t216 * t1039;
+        let t1041 = t998 + t793 * t122 + t792 * t106;
+        let t1042 = c4 * t1035 - s4 * t1028;
+        let t1043 = t1036 * t221 - t219 * t1039;
+        let t1044 = h[16] * t1041 + t1042 + t1043;
+        let t1045 = c3 * t1040 - s3 * t1044;
+        let t1046 = h[21] * t1000 + t1004 + t1045;
+        let t1047 = -2.0 * s1 * t75 + 2.0 * t682 * t87;
+        let t1048 = -h[21] * t1047 + t689 * t102 - t97 * t1003 + s3 * t1040 + c3 * t1044;
+        let t1049 = -t683 * t75 - t1011 - s1 * t74;
+        let t1050 = t1002 * t102 - t89 * t1003;
+        let t1051 = t107 * t793 + t1013 - s1 * t106;
+        let t1052 = t131 * t883 - s1 * t124;
+        let t1053 = t1052 - t1015;
+        let t1054 = s5 * t1019 + c5 * t1026;
+        let t1055 = h[10] * t1053 + t1054;
+        let t1056 = t1038 * t221 - t212 * t1039;
+        let t1057 = h[16] * t1051 + t1055 + t1056;
+        let t1058 = h[21] * t1049 + t1050 + t1057;
+        let t1059 = s1 * h[19];
+        let t1060 = c1 * t72;
+        let t1061 = p.l4 * t1060;
+        let t1062 = -s1 * h[22] + h[19] * t683;
+        let t1063 = h[23] * t1011 + 2.0 * h[21] * t1061 - (-t1059 * t75 - s1 * t278)
+            - (t74 * t1062 - t683 * t277);
+        let t1064 = -s1 * h[17] - h[14] * t793;
+        let t1065 = s1 * h[12];
+        let t1066 = -2.0 * t1061 + h[0] * t1049;
+        let t1067 = t1066 + h[1] * t1051;
+        let t1068 = h[7] * t883 + h[8] * t951;
+        let t1069 = h[9] * t950;
+        let t1070 = h[5] * t1021;
+        let t1071 = h[2] * t951;
+        let t1072 = t1070 * t143 + h[4] * t1023 + t1009 * t299
+            - 0.5 * (t1021 * t298 + t1071 * t188)
+            + 0.5 * h[2] * (qd[6] * t1021 + s6 * t1014 + c6 * t1016);
+        let t1073 = 2.0 * t83 - 2.0 * p.l4 * t997
+            - p.l5 * (2.0 * s1 * t65 + 2.0 * t1060);
+        let t1074 = s1 * t72 + c1 * t65;
+        let t1075 = p.l4 * t1074;
+        let t1076 = -s2 * t1075 + c2 * t1073;
+        let t1077 = h[0] * t1000 + t1076;
+        let t1078 = c2 * t1075 - h[0] * t1047 + s2 * t1073;
+        let t1079 = -h[1] * t1005 + s3 * t1078 + c3 * t1077;
+        let t1080 = c3 * t1078 - s3 * t1077;
+        let t1081 = h[1] * t1041 + t1080;
+        let t1082 = c4 * t1079 - s4 * t1081;
+        let t1083 = p.l11 * (t131 * t884 - s1 * t137 - t1014) + p.l10 * t1006 + t1082;
+        let t1084 = t1067 - p.l11 * (t1029 + 2.0 * t883 * t124) + p.l10 * t1053;
+        let t1085 = c5 * t1084 - s5 * t1083;
+        let t1086 = s6
+            * (p.l12 * t1020 + p.l13 * (t950 * t134 + t883 * t138 - t1023) + t1085);
+        let t1087 = -p.l10 * t1030 + p.l11 * (t1015 + t1052) + s4 * t1079 + c4 * t1081;
+        let t1088 = -p.l13 * (2.0 * t951 * t146 + t1007) + p.l12 * t1032 + t1087;
+        let t1089 = t1072 + h[3] * (c6 * t1088 - t1086);
+        let t1090 = t138 * t1068 + h[8] * t1014 + t950 * t293
+            - (t134 * t1069 + t883 * t292) - p.l13 * t1025 + t1089;
+        let t1091 = h[8] * t883;
+        let t1092 = h[4] * t951 + 0.5 * h[2] * t1009;
+        let t1093 = t188 * t1092 + 0.5 * h[2] * t1023 + t1021 * t332
+            - (t147 * t1070 + t951 * t299);
+        let t1094 = 0.5 * (t1071 * t147 + t951 * t298) + h[5] * t1017
+            - (t143 * t1092 + t1009 * t332)
+            - h[3]
+                * (-p.l12 * t1008 + s5 * t1084 + p.l13 * (t1016 + t1031) + c5 * t1083);
+        let t1095 = t1091 * t134 + t883 * t331 + h[9] * t1016
+            - (t146 * t1068 + t951 * t293) - h[6] * t1087 + p.l13 * t1018 + c6 * t1093
+            - p.l12 * t1033 - s6 * t1094;
+        let t1096 = -s1 * h[11] + h[12] * t883;
+        let t1097 = -t1065 * t131 - s1 * t289 + h[13] * t1015
+            - (t124 * t1096 + t883 * t288) - h[10] * t1067 + p.l11 * t1034
+            - p.l10 * t1054 - s5 * t1095 + c5 * t1090;
+        let t1098 = h[13] * t884;
+        let t1099 = t1069 * t146 + h[7] * t1014 + t951 * t292
+            - (t950 * t331 + t1091 * t138) + h[8] * t1023 + s6 * t1093 + h[6] * t1085
+            + p.l12 * t1025 + c6 * t1094;
+        let t1100 = -h[12] * t998 + t137 * t1096 + t884 * t288
+            - (t131 * t1098 - s1 * t346) + t1099 - p.l11 * t1027;
+        let t1101 = h[14] * t998 + h[18] * t1012 - (t122 * t1064 + t792 * t286)
+            + s4 * t1100 + c4 * t1097;
+        let t1102 = s1 * h[14] + h[18] * t793;
+        let t1103 = t106 * t1064 + t793 * t286 + h[16] * t1066
+            - (t107 * t1102 - s1 * t357) + 0.5 * h[1] * t1056;
+        let t1104 = h[1] * t1055 + c4 * t1100 - s4 * t1097 + t1103;
+        let t1105 = t1063 + c3 * t1101 - 0.5 * h[0] * t1050 - h[0] * t1057 - s3 * t1104;
+        let t1106 = h[23] * t682;
+        let t1107 = h[19] * t998 + t87 * t1062 + t682 * t277 - (t75 * t1106 - s1 * t364)
+            + s3 * t1101 + c3 * t1104;
+        let t1108 = -2.0 * h[24] * t83 - t65 * t996 + h[27] * t997 + s1 * t69
+            + p.l5 * t1058 - s2 * t1105 + c2 * t1107 - p.l4 * (s2 * t1048 + c2 * t1046);
+        let t1109 = c1 * h[27];
+        let t1110 = c2 * t1048 - s2 * t1046;
+        let t1111 = -h[22] * t998 + t1106 * t74 + t682 * t278 - t1059 * t87
+            - h[19] * t1010 - t683 * t364 + h[21] * t1076 + 0.5 * h[0] * t1004;
+        let t1112 = -h[11] * t998 + t1098 * t124 + t883 * t346
+            - (t289 * t884 - t1065 * t137) + h[12] * t1014 + h[10] * t1082;
+        let t1113 = t1112 + p.l10 * t1027 + c5 * t1095 + s5 * t1090;
+        let t1114 = -h[17] * t998 + t122 * t1102 - h[14] * t1012 + t792 * t357
+            - h[16] * t1080 - h[1] * t1042 + t1113 - 0.5 * h[1] * t1043;
+        let t1115 = t1111 + t1114 + h[0] * t1045;
+        let t1116 = s1
+            * (qd[1] * t1109 - (-t72 * t996 + c1 * t69) + t1115 - p.l5 * t1110);
+        let t1117 = -p.l2
+            * (c1 * (-2.0 * h[24] * t1060 + t1058) - s1 * (h[24] * t1074 + t1110));
+        let t1118 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[0] * tanh[0])
+            - (t1116 + c1 * t1108 + t1117);
+        let t1119 = t65 * t1109 + c1 * t68 - h[26] * t998 + s1 * t534 + c2 * t1105
+            + s2 * t1107 + p.l4 * t1110;
+        let t1120 = -t1114;
+        let t1121 = -t72;
+        let t1122 = t1121 + c2 * t74 + s2 * t87;
+        let t1123 = (p.f_skin
+            * ((2.0 * t789 * t97 - t875 * t89 - 2.0 * t788 * t100) / t383)) / t384;
+        let t1124 = -t788 * t102 - t100 * t1123;
+        let t1125 = t873 * t122;
+        let t1126 = t1121 + t935 * t124 + t934 * t137;
+        let t1127 = -2.0 * t974 * t138;
+        let t1128 = 2.0 * t934 * t134 + t1127;
+        let t1129 = s6 * t934 - c6 * t974;
+        let t1130 = qd[2] * c2 + t375;
+        let t1131 = -qd[2] * s2 - t380;
+        let t1132 = qd[3] * t873 + c3 * t1131 + s3 * t1130;
+        let t1133 = -qd[3] * t874 - s3 * t1131 + c3 * t1130;
+        let t1134 = qd[4] * t935 + s4 * t1132 + c4 * t1133;
+        let t1135 = -qd[4] * t934 + c4 * t1132 - s4 * t1133;
+        let t1136 = t405 - qd[5] * t975 - s5 * t1135;
+        let t1137 = -qd[6] * t1129 + c6 * t1134 - s6 * t1136;
+        let t1138 = h[3] * (t1129 * t147 + t975 * t143 - t1137);
+        let t1139 = -h[6] * t1128 + t1138;
+        let t1140 = t1134 + t975 * t138 - t974 * t146;
+        let t1141 = c6 * t934 + s6 * t974;
+        let t1142 = h[3] * (2.0 * t975 * t147 + 2.0 * t1141 * t188);
+        let t1143 = t411 - qd[5] * t974 + c5 * t1135;
+        let t1144 = h[3] * (t1143 + t1129 * t188 + t1141 * t143);
+        let t1145 = -c6 * t1142 - s6 * t1144;
+        let t1146 = h[6] * t1140 + t1145;
+        let t1147 = c5 * t1139 - s5 * t1146;
+        let t1148 = h[10] * t1126 + t1147;
+        let t1149 = t935 * t137;
+        let t1150 = t975 * t134 + t934 * t146;
+        let t1151 = t1150 - t1136;
+        let t1152 = -s6 * t1142 + c6 * t1144;
+        let t1153 = h[6] * t1151 + t1152;
+        let t1154 = -2.0 * h[10] * t1149 + t1153;
+        let t1155 = t936 + 0.5 * t937;
+        let t1156 = (p.f_skin
+            * ((2.0 * t1155 * t212 + 2.0 * t876 * t216 + 2.0 * t877 * t219) / t439))
+            / t440;
+        let t1157 = -2.0 * h[16] * t1125 + s4 * t1154 + c4 * t1148 + t876 * t221
+            - t216 * t1156;
+        let t1158 = t72 + t874 * t122 + t873 * t106;
+        let t1159 = c4 * t1154 - s4 * t1148;
+        let t1160 = t877 * t221 - t219 * t1156;
+        let t1161 = h[16] * t1158 + t1159 + t1160;
+        let t1162 = c3 * t1157 - s3 * t1161;
+        let t1163 = h[21] * t1122 + t1124 + t1162;
+        let t1164 = c2 * t87;
+        let t1165 = -2.0 * h[21] * t1164 + t789 * t102 - t97 * t1123 + s3 * t1157
+            + c3 * t1161;
+        let t1166 = c2 * t1165 - s2 * t1163;
+        let t1167 = c2 * h[23];
+        let t1168 = h[18] * t874;
+        let t1169 = -2.0 * t386 + h[0] * t1122;
+        let t1170 = -2.0 * t391 - 2.0 * h[0] * t1164;
+        let t1171 = c3 * t1170 - s3 * t1169;
+        let t1172 = h[13] * t935;
+        let t1173 = -2.0 * h[1] * t1125 + s3 * t1170 + c3 * t1169;
+        let t1174 = h[1] * t1158 + t1171;
+        let t1175 = c4 * t1173 - s4 * t1174;
+        let t1176 = h[7] * t934 + h[8] * t975;
+        let t1177 = h[9] * t974;
+        let t1178 = h[5] * t1141;
+        let t1179 = h[2] * t975;
+        let t1180 = t1178 * t143 + h[4] * t1143 + t1129 * t299
+            - 0.5 * (t1141 * t298 + t1179 * t188)
+            + 0.5 * h[2] * (qd[6] * t1141 + s6 * t1134 + c6 * t1136);
+        let t1181 = p.l11 * (t131 * t935 - t1134) + p.l10 * t1126 + t1175;
+        let t1182 = s2 * t75 - t1131;
+        let t1183 = -2.0 * t93 + h[0] * t1182;
+        let t1184 = t874 * t107 + t1133;
+        let t1185 = t1183 + h[1] * t1184;
+        let t1186 = t131 * t934;
+        let t1187 = t1186 - t1135;
+        let t1188 = t1185 - p.l11 * (2.0 * t934 * t124 + 2.0 * t1149) + p.l10 * t1187;
+        let t1189 = c5 * t1188 - s5 * t1181;
+        let t1190 = p.l12 * t1140 + p.l13 * (-t974 * t134 + t934 * t138 - t1143) + t1189;
+        let t1191 = -2.0 * p.l10 * t1149 + s4 * t1173 + p.l11 * (t1186 + t1135)
+            + c4 * t1174;
+        let t1192 = -p.l13 * (2.0 * t975 * t146 + t1127) + p.l12 * t1151 + t1191;
+        let t1193 = t1180 + h[3] * (c6 * t1192 - s6 * t1190);
+        let t1194 = t1176 * t138 + h[8] * t1134 - t974 * t293
+            - (-t1177 * t134 + t934 * t292) - p.l13 * t1145 + t1193;
+        let t1195 = h[8] * t934;
+        let t1196 = h[4] * t975 + 0.5 * h[2] * t1129;
+        let t1197 = t1196 * t188 + 0.5 * h[2] * t1143 + t1141 * t332
+            - (t1178 * t147 + t975 * t299);
+        let t1198 = 0.5 * (t1179 * t147 + t975 * t298) + h[5] * t1137
+            - (t1196 * t143 + t1129 * t332)
+            - h[3]
+                * (-p.l12 * t1128 + p.l13 * (t1136 + t1150) + s5 * t1188 + c5 * t1181);
+        let t1199 = t1195 * t134 + t934 * t331 + h[9] * t1136
+            - (t1176 * t146 + t975 * t293) - h[6] * t1191 + p.l13 * t1138 + c6 * t1197
+            - p.l12 * t1152 - s6 * t1198;
+        let t1200 = t488 - t935 * t289 + t1172 * t124 + t934 * t346 + h[12] * t1134
+            + h[10] * t1175 + c5 * t1199 + p.l10 * t1147 + s5 * t1194;
+        let t1201 = t485 + t1168 * t122 - h[14] * t1132 + t873 * t357 - h[16] * t1171
+            + t1200 - h[1] * t1159 - 0.5 * h[1] * t1160;
+        let t1202 = t481 + t1167 * t74 + c2 * t278 - h[19] * t1130 - 2.0 * h[21] * t386
+            + s2 * t364 + 0.5 * h[0] * t1124 + t1201 + h[0] * t1162;
+        let t1203 = -0.5 * t875 * t102 - t89 * t1123;
+        let t1204 = s5 * t1139 + c5 * t1146;
+        let t1205 = h[10] * t1187 + t1204;
+        let t1206 = t1155 * t221 - t212 * t1156;
+        let t1207 = h[16] * t1184 + t1205 + t1206;
+        let t1208 = h[21] * t1182 + t1203 + t1207;
+        let t1209 = h[14] * t874;
+        let t1210 = h[12] * t934;
+        let t1211 = h[13] * t1135 - h[10] * t1185 - (t1210 * t124 + t934 * t288)
+            + p.l11 * t1153 - s5 * t1199 - p.l10 * t1204 + c5 * t1194;
+        let t1212 = -t1177 * t146 + h[7] * t1134 + t975 * t292
+            - (-t974 * t331 + t1195 * t138) + h[8] * t1143 + h[6] * t1189;
+        let t1213 = s6 * t1197 + t1212 + p.l12 * t1145 + c6 * t1198;
+        let t1214 = -t487 - t131 * t1172 + t1210 * t137 + t935 * t288 + t1213
+            - p.l11 * t1147;
+        let t1215 = t526 + h[18] * t1132 - (-t1209 * t122 + t873 * t286) + s4 * t1214
+            + c4 * t1211;
+        let t1216 = s2 * h[19];
+        let t1217 = 2.0 * h[21] * t93 + h[23] * t1131 - (-t1216 * t74 + s2 * t277)
+            - 0.5 * h[0] * t1203;
+        let t1218 = -t107 * t1168 - t1209 * t106 + h[16] * t1183 + t874 * t286
+            + h[1] * t1205 + c4 * t1214 - s4 * t1211 + 0.5 * h[1] * t1206;
+        let t1219 = c3 * t1215 + t1217 - h[0] * t1207 - s3 * t1218;
+        let t1220 = t480 - t1167 * t75 - t1216 * t87 + c2 * t277 + s3 * t1215
+            + c3 * t1218;
+        let t1221 = 2.0 * t68 + h[25] * t65 + t540 + p.l5 * t1208 - s2 * t1219
+            + c2 * t1220 - p.l4 * (s2 * t1165 + c2 * t1163);
+        let t1222 = -p.l2 * (c1 * (-2.0 * qd[1] * h[24] + t1208) - s1 * t1166);
+        let t1223 = s1 * (t534 - h[25] * t72 + t1202 - p.l5 * t1166) + c1 * t1221
+            + t1222;
+        let t1224 = -t1223;
+        let t1225 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[1] * tanh[1])
+            + c2 * t1219 + s2 * t1220 + p.l4 * t1166;
+        let t1226 = -t1201;
+        let t1227 = (p.f_skin * ((h[0] * t100) / t383)) / t384;
+        let t1228 = t89 * t1227;
+        let t1229 = t120 - t121;
+        let t1230 = c4 * t1229 + t800;
+        let t1231 = t124 - t1230;
+        let t1232 = t135 + s4 * t1229;
+        let t1233 = qd[5] * s5;
+        let t1234 = -t1233;
+        let t1235 = t1234 - s5 * t1230;
+        let t1236 = c5 * c6;
+        let t1237 = qd[6] * t1236;
+        let t1238 = -t1237;
+        let t1239 = t1238 + c6 * t1232 - s6 * t1235;
+        let t1240 = t1236 * t147;
+        let t1241 = s5 * t143;
+        let t1242 = t1240 + t1241;
+        let t1243 = h[3] * (-t1239 + t1242);
+        let t1244 = c5 * t138;
+        let t1245 = h[6] * t1244;
+        let t1246 = -2.0 * t1245;
+        let t1247 = t1246 + t1243;
+        let t1248 = s5 * t138;
+        let t1249 = c5 * t146;
+        let t1250 = t1248 + t1249;
+        let t1251 = t1232 + t1250;
+        let t1252 = s5 * t147;
+        let t1253 = c5 * s6;
+        let t1254 = t1253 * t188;
+        let t1255 = h[3] * (2.0 * t1252 - 2.0 * t1254);
+        let t1256 = -c6 * t1255;
+        let t1257 = qd[5] * c5;
+        let t1258 = t1257 + c5 * t1230;
+        let t1259 = t1236 * t188;
+        let t1260 = t1253 * t143;
+        let t1261 = t1259 - t1260;
+        let t1262 = h[3] * (t1258 + t1261);
+        let t1263 = t1256 - s6 * t1262;
+        let t1264 = h[6] * t1251 + t1263;
+        let t1265 = s5 * t1247 + c5 * t1264;
+        let t1266 = h[10] * t1231 + t1265;
+        let t1267 = h[16] * t106;
+        let t1268 = h[50] + t942;
+        let t1269 = (p.f_skin * ((2.0 * t879 * t216 + 2.0 * t1268 * t219) / t439))
+            / t440;
+        let t1270 = t212 * t1269;
+        let t1271 = 2.0 * t1267 + t1266 - t1270;
+        let t1272 = 2.0 * h[21] * t74 - t1228 + t1271;
+        let t1273 = 0.5 * h[0] * t102 - t100 * t1227;
+        let t1274 = h[16] * t107;
+        let t1275 = c5 * t1247 - s5 * t1264;
+        let t1276 = h[10] * t131;
+        let t1277 = -2.0 * t1276;
+        let t1278 = s5 * t134;
+        let t1279 = t1278 - t1235;
+        let t1280 = -s6 * t1255;
+        let t1281 = t1280 + c6 * t1262;
+        let t1282 = h[6] * t1279 + t1281;
+        let t1283 = t1277 + t1282;
+        let t1284 = -2.0 * t1274 + s4 * t1283 + c4 * t1275 + t879 * t221 - t216 * t1269;
+        let t1285 = c4 * t1283 - s4 * t1275;
+        let t1286 = t1268 * t221 - t219 * t1269;
+        let t1287 = t1285 + t1286;
+        let t1288 = c3 * t1284 - s3 * t1287;
+        let t1289 = t1273 + t1288;
+        let t1290 = -2.0 * h[21] * t75 - t97 * t1227 + s3 * t1284 + c3 * t1287;
+        let t1291 = c2 * t1290 - s2 * t1289;
+        let t1292 = c3 * t99;
+        let t1293 = -2.0 * s3 * t99 - 2.0 * t218;
+        let t1294 = 2.0 * s4 * t1292 + c4 * t1293;
+        let t1295 = c5 * t293;
+        let t1296 = s5 * h[8];
+        let t1297 = t1296 * t138;
+        let t1298 = c5 * h[9];
+        let t1299 = t1298 * t134;
+        let t1300 = -t1299 + t1297 + t1295;
+        let t1301 = t1236 * t299;
+        let t1302 = h[5] * t1253;
+        let t1303 = t1302 * t143;
+        let t1304 = t1253 * t298;
+        let t1305 = s5 * h[2];
+        let t1306 = t1305 * t188;
+        let t1307 = -t1303 + t1301 - 0.5 * (-t1304 + t1306);
+        let t1308 = qd[6] * t1253;
+        let t1309 = -t1308;
+        let t1310 = h[4] * t1258 + 0.5 * h[2] * (t1309 + s6 * t1232 + c6 * t1235)
+            + t1307;
+        let t1311 = t1294 + p.l11 * (t137 - t1232);
+        let t1312 = h[0] * t74;
+        let t1313 = h[1] * t106;
+        let t1314 = 2.0 * t1312 + 2.0 * t1313;
+        let t1315 = t1314 + p.l10 * t1231;
+        let t1316 = -s5 * t1311 + c5 * t1315;
+        let t1317 = c5 * t134;
+        let t1318 = -s6 * (p.l13 * (t1317 - t1258) + t1316 + p.l12 * t1251);
+        let t1319 = p.l10 * t131;
         let t1320 = -2.0 * t1319;
-        let t1321 = s5 * t134;
-        let t1322 = t1321 - t1296;
-        let t1323 = -s6 * t1283;
-        let t1324 = t1323 + c6 * t1291;
-        let t1325 = h[13] * t1322 + t1324;
-        let t1326 = t1320 + t1325;
-        let t1327 = c5 * t1307 - s5 * t1293;
-        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
-        let t1329 = c4 * t1326 - s4 * t1327;
-        let t1330 = t1311 * t221 - t219 * t1312;
-        let t1331 = t1329 + t1330;
-        let t1332 = c3 * t1328 - s3 * t1331;
-        let t1333 = 0.5 * h[0] * t102 - t100 * t1315;
-        let t1334 = t1333 + t1332;
-        let t1335 = -2.0 * h[9] * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
-        let t1336 = c2 * t1335 - s2 * t1334;
-        let t1337 = h[18] * t137;
-        let t1338 = t1337 - t390;
-        let t1339 = c3 * t98;
-        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
-        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
-        let t1342 = t1341 + p.l11 * (t137 - t1275);
-        let t1343 = h[0] * t72;
-        let t1344 = h[1] * t106;
-        let t1345 = 2.0 * t1343 + 2.0 * t1344;
-        let t1346 = t1345 + p.l10 * t1274;
-        let t1347 = -s5 * t1342 + c5 * t1346;
-        let t1348 = h[2] * t1287;
-        let t1349 = s5 * h[11];
-        let t1350 = t1349 + 0.5 * t1348;
-        let t1351 = t1281 * t394;
-        let t1352 = s5 * t433;
-        let t1353 = h[12] * t1281;
-        let t1354 = t1353 * t147;
-        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
-        let t1356 = 0.5 * h[2] * t1286 + t1355;
-        let t1357 = s5 * t431;
-        let t1358 = c5 * h[16];
-        let t1359 = t1358 * t146;
-        let t1360 = c5 * t430;
-        let t1361 = -t1360 + t1359 + t1357;
-        let t1362 = s5 * t393;
-        let t1363 = s5 * h[2];
-        let t1364 = t1363 * t147;
-        let t1365 = t1287 * t394;
-        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
-        let t1367 = p.l12 * t1304;
-        let t1368 = -2.0 * t1367;
-        let t1369 = -h[3] * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
-        let t1370 = h[12] * t1299 + t1369 + t1366;
-        let t1371 = h[14] * t1275 + h[15] * t1286 + t1361 + h[13] * t1347 + c6 * t1370
-            + s6 * t1356 + p.l12 * t1292;
-        let t1372 = t1338 + t1371 - p.l11 * t1327;
-        let t1373 = h[21] * t106;
-        let t1374 = h[18] * t124;
-        let t1375 = 2.0 * t466 - t1374;
-        let t1376 = s5 * t447;
-        let t1377 = s5 * h[15];
-        let t1378 = t1377 * t146;
-        let t1379 = -(t1378 + t1376);
-        let t1380 = p.l10 * t131;
-        let t1381 = -2.0 * t1380;
-        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
-        let t1383 = h[16] * t1296 - h[13] * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
-            + c6 * t1356 - p.l12 * t1324;
-        let t1384 = c5 * t447;
-        let t1385 = t1377 * t138;
-        let t1386 = t1358 * t134;
-        let t1387 = -t1386 + t1385 + t1384;
-        let t1388 = c5 * t134;
-        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
-        let t1390 = s5 * t146;
-        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
-        let t1392 = qd[6] * t1281;
-        let t1393 = -t1392;
-        let t1394 = t1281 * t393;
-        let t1395 = t1363 * t188;
-        let t1396 = t1287 * t433;
-        let t1397 = t1353 * t143;
-        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
-        let t1399 = h[11] * t1286 + 0.5 * h[2] * (t1393 + s6 * t1275 + c6 * t1296)
-            + t1398;
-        let t1400 = t1399 + h[3] * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
-        let t1401 = h[15] * t1275 + t1387 + t1400 - p.l13 * t1292;
-        let t1402 = h[20] * t1273 - h[17] * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
-            - p.l10 * t1308 - s5 * t1383;
-        let t1403 = 2.0 * h[6] * t1343 + t1373 - (t444 + t445) + h[1] * t1309
-            - s4 * t1402 - 0.5 * h[1] * t1313;
-        let t1404 = c4 * t1372 + t1403;
-        let t1405 = h[21] * t122;
-        let t1406 = -t1405 + h[22] * t1272 + s4 * t1372 + c4 * t1402;
-        let t1407 = h[23] * t87 - t483 + s3 * t1406 + c3 * t1404;
-        let t1408 = -h[24] * t72 - 2.0 * t473 - h[23] * t72 + c3 * t1406
-            + 0.5 * h[0] * t1316 - s3 * t1404;
-        let t1409 = -h[0] * t1314 + t1408;
-        let t1410 = -t856 + h[19] * t1275 + h[17] * t1341 + s5 * t1401 + p.l10 * t1327
-            + c5 * t1383;
-        let t1411 = 2.0 * h[6] * t1339 - t785 - h[4] * t1272 - h[1] * t1329 + t1410
-            - 0.5 * h[1] * t1330;
-        let t1412 = 0.5 * h[0] * t1333 + t1411 + h[0] * t1332;
-        let t1413 = c1
-            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
-            + s1 * (t1412 - p.l5 * t1336);
-        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
-        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
-        let t1416 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[2] * tanh[2]) + t1412;
-        let t1417 = -t1411;
-        let t1418 = h[17] * t124;
-        let t1419 = t136 - t135;
-        let t1420 = s5 * t124;
-        let t1421 = t1294 - t1420;
-        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
-        let t1423 = h[3] * (-t1300 - t1422 - t1301);
-        let t1424 = 2.0 * t1305 + t1423;
-        let t1425 = t1419 - t1276 - t1277;
-        let t1426 = h[3] * (-2.0 * t1280 + 2.0 * t1282);
-        let t1427 = c5 * t124;
-        let t1428 = -t1285 + t1427;
-        let t1429 = h[3] * (t1428 + t1289 - t1288);
-        let t1430 = -c6 * t1426 - s6 * t1429;
-        let t1431 = h[13] * t1425 + t1430;
-        let t1432 = s5 * t1424 + c5 * t1431;
-        let t1433 = -2.0 * t1418 + t1432;
-        let t1434 = (p.f_skin * ((h[1] * t219) / t293)) / t294;
-        let t1435 = t212 * t1434;
-        let t1436 = -2.0 * t1271 + t1433 - t1435;
-        let t1437 = -t1321;
-        let t1438 = t1437 - t1421;
-        let t1439 = -s6 * t1426 + c6 * t1429;
-        let t1440 = h[13] * t1438 + t1439;
-        let t1441 = 2.0 * t1319 + t1440;
-        let t1442 = c5 * t1424 - s5 * t1431;
-        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
-        let t1444 = c4 * t1441 - s4 * t1442;
-        let t1445 = 0.5 * h[1] * t221 - t219 * t1434;
-        let t1446 = t1444 + t1445;
-        let t1447 = c3 * t1443 - s3 * t1446;
-        let t1448 = s3 * t1443 + c3 * t1446;
-        let t1449 = -s2 * t1447 + c2 * t1448;
-        let t1450 = -t1349 - 0.5 * t1348;
-        let t1451 = c4 * t217;
-        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
-        let t1453 = p.l10 * t124;
-        let t1454 = -2.0 * t1344 - 2.0 * t1453;
-        let t1455 = -h[3]
-            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
-        let t1456 = h[12] * t1422 + 0.5 * (-t1364 - t1362) + t1455
-            - (t1450 * t143 - t1365);
-        let t1457 = -s5 * t1452 + c5 * t1454;
-        let t1458 = 0.5 * h[2] * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
-        let t1459 = h[14] * t1419 + t1360 - t1359 + h[15] * t1428 - t1357 + h[13] * t1457
-            + s6 * t1458 + p.l12 * t1430;
-        let t1460 = c6 * t1456 + t1459;
-        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
-        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
-        let t1463 = -h[13] * t1462 + h[16] * t1421 - (-t1378 - t1376) + p.l13 * t1423
-            - p.l12 * t1439;
-        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
-        let t1465 = h[20] * t124;
-        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
-        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
-        let t1468 = h[11] * t1428 + t1397
-            + 0.5 * h[2] * (t1392 + s6 * t1419 + c6 * t1421) - t1396
-            - 0.5 * (t1394 - t1395);
-        let t1469 = t1468 + h[3] * (t1466 + t1467);
-        let t1470 = h[15] * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
-        let t1471 = -2.0 * t466 + 2.0 * h[17] * t1344 + t1465 + t1374 + p.l11 * t1440
-            + c5 * t1470 - p.l10 * t1432;
-        let t1472 = -s5 * t1464 + t1471;
-        let t1473 = -t1373 - (t443 - t445) + h[1] * t1433 - s4 * t1472
-            - 0.5 * h[1] * t1435;
-        let t1474 = c4 * t1461 + t1473;
-        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
-        let t1476 = s3 * t1475 + c3 * t1474;
-        let t1477 = c3 * t1475 - h[0] * t1436 - s3 * t1474;
-        let t1478 = 2.0 * h[17] * t1451 + t856 + h[19] * t1419 + c5 * t1464 + s5 * t1470
-            + p.l10 * t1442;
-        let t1479 = -h[1] * t1444 + t1478 - 0.5 * h[1] * t1445;
-        let t1480 = t1479 + h[0] * t1447;
-        let t1481 = s1 * (t1480 - p.l5 * t1449)
+        let t1321 = -2.0 * c4 * t1292 + t1320 + s4 * t1293 + p.l11 * (t124 + t1230);
+        let t1322 = s5 * t146;
+        let t1323 = -p.l13 * (2.0 * t1322 + 2.0 * t1244);
+        let t1324 = t1310 + h[3] * (t1318 + c6 * (t1321 + p.l12 * t1279 + t1323));
+        let t1325 = h[8] * t1232 + t1300 + t1324 - p.l13 * t1263;
+        let t1326 = s5 * t293;
+        let t1327 = t1296 * t146;
+        let t1328 = -(t1327 + t1326);
+        let t1329 = s5 * h[4];
+        let t1330 = h[2] * t1236;
+        let t1331 = t1329 + 0.5 * t1330;
+        let t1332 = t1253 * t332;
+        let t1333 = s5 * t299;
+        let t1334 = t1302 * t147;
+        let t1335 = t1331 * t188 - t1332 - (-t1334 + t1333);
+        let t1336 = 0.5 * h[2] * t1258 + t1335;
+        let t1337 = s5 * t298;
+        let t1338 = t1305 * t147;
+        let t1339 = t1236 * t332;
+        let t1340 = 0.5 * (t1338 + t1337) - (t1331 * t143 + t1339);
+        let t1341 = p.l12 * t1244;
+        let t1342 = -2.0 * t1341;
+        let t1343 = h[5] * t1239
+            - h[3] * (c5 * t1311 + s5 * t1315 + p.l13 * (t1235 + t1278) + t1342) + t1340;
+        let t1344 = h[9] * t1235 - h[6] * t1321 + t1328 + p.l13 * t1243 + c6 * t1336
+            - s6 * t1343 - p.l12 * t1281;
+        let t1345 = -t841 + h[12] * t1232 + h[10] * t1294 + s5 * t1325 + p.l10 * t1275
+            + c5 * t1344;
+        let t1346 = 2.0 * h[16] * t1292 - t748 - h[14] * t1229 - h[1] * t1285 + t1345
+            - 0.5 * h[1] * t1286;
+        let t1347 = 0.5 * h[0] * t1273 + t1346 + h[0] * t1288;
+        let t1348 = h[17] * t122;
+        let t1349 = h[11] * t124;
+        let t1350 = 2.0 * t289 - t1349;
+        let t1351 = h[13] * t1230 + t1350 - h[10] * t1314 + p.l11 * t1282 + c5 * t1325
+            - p.l10 * t1265 - s5 * t1344;
+        let t1352 = h[11] * t137;
+        let t1353 = t1352 - t346;
+        let t1354 = s5 * t292;
+        let t1355 = t1298 * t146;
+        let t1356 = c5 * t331;
+        let t1357 = t1355 - t1356 + t1354;
+        let t1358 = h[7] * t1232 + h[8] * t1258 + t1357 + h[6] * t1316 + s6 * t1336
+            + c6 * t1343 + p.l12 * t1263;
+        let t1359 = t1353 + t1358 - p.l11 * t1275;
+        let t1360 = -t1348 + h[18] * t1229 + s4 * t1359 + c4 * t1351;
+        let t1361 = h[17] * t106;
+        let t1362 = 2.0 * h[16] * t1312 + t1361 - (t356 + t357) + h[1] * t1266
+            + c4 * t1359 - s4 * t1351 - 0.5 * h[1] * t1270;
+        let t1363 = -2.0 * t278 - h[22] * t74 - h[23] * t74 + c3 * t1360
+            + 0.5 * h[0] * t1228 - h[0] * t1271 - s3 * t1362;
+        let t1364 = h[22] * t87 - t364 + s3 * t1360 + c3 * t1362;
+        let t1365 = c1
+            * (p.l5 * t1272 - s2 * t1363 + c2 * t1364
+                - p.l4 * (s2 * t1290 + c2 * t1289));
+        let t1366 = t552 * t1272 - t553 * t1291 - s1 * (t1347 - p.l5 * t1291) - t1365;
+        let t1367 = c2 * t1363 + s2 * t1364 + p.l4 * t1291;
+        let t1368 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[2] * tanh[2]) + t1347;
+        let t1369 = -t1346;
+        let t1370 = t136 - t135;
+        let t1371 = s5 * t124;
+        let t1372 = t1233 - t1371;
+        let t1373 = t1237 + c6 * t1370 - s6 * t1372;
+        let t1374 = h[3] * (-t1240 - t1373 - t1241);
+        let t1375 = 2.0 * t1245 + t1374;
+        let t1376 = t1370 - t1248 - t1249;
+        let t1377 = h[3] * (-2.0 * t1252 + 2.0 * t1254);
+        let t1378 = c5 * t124;
+        let t1379 = -t1257 + t1378;
+        let t1380 = h[3] * (t1379 + t1260 - t1259);
+        let t1381 = -c6 * t1377 - s6 * t1380;
+        let t1382 = h[6] * t1376 + t1381;
+        let t1383 = c5 * t1375 - s5 * t1382;
+        let t1384 = -t1278;
+        let t1385 = t1384 - t1372;
+        let t1386 = -s6 * t1377 + c6 * t1380;
+        let t1387 = h[6] * t1385 + t1386;
+        let t1388 = 2.0 * t1276 + t1387;
+        let t1389 = (p.f_skin * ((h[1] * t219) / t439)) / t440;
+        let t1390 = 2.0 * t1274 + s4 * t1388 + c4 * t1383 - t216 * t1389;
+        let t1391 = c4 * t1388 - s4 * t1383;
+        let t1392 = 0.5 * h[1] * t221 - t219 * t1389;
+        let t1393 = t1391 + t1392;
+        let t1394 = c3 * t1390 - s3 * t1393;
+        let t1395 = s5 * t1375 + c5 * t1382;
+        let t1396 = h[10] * t124;
+        let t1397 = -2.0 * t1396 + t1395;
+        let t1398 = t212 * t1389;
+        let t1399 = -2.0 * t1267 + t1397 - t1398;
+        let t1400 = s3 * t1390 + c3 * t1393;
+        let t1401 = h[4] * t1379 + t1303 + 0.5 * h[2] * (t1308 + s6 * t1370 + c6 * t1372)
+            - t1301 - 0.5 * (t1304 - t1306);
+        let t1402 = c4 * t218;
+        let t1403 = 2.0 * t1402 + p.l11 * (-t137 - t1370);
+        let t1404 = p.l10 * t124;
+        let t1405 = -2.0 * t1313 - 2.0 * t1404;
+        let t1406 = -s5 * t1403 + c5 * t1405;
+        let t1407 = -s6 * (p.l13 * (-t1317 - t1379) + t1406 + p.l12 * t1376);
+        let t1408 = 2.0 * s4 * t218 + 2.0 * t1319;
+        let t1409 = c6 * (t1408 + p.l12 * t1385 - p.l13 * (-2.0 * t1322 - 2.0 * t1244));
+        let t1410 = t1401 + h[3] * (t1407 + t1409);
+        let t1411 = h[8] * t1370 + t1299 - t1297 - t1295 + t1410 - p.l13 * t1381;
+        let t1412 = -t1329 - 0.5 * t1330;
+        let t1413 = 0.5 * h[2] * t1379 + t1412 * t188 + t1332 - (t1334 - t1333);
+        let t1414 = h[5] * t1373 + 0.5 * (-t1338 - t1337) - (t1412 * t143 - t1339)
+            - h[3] * (c5 * t1403 + s5 * t1405 + p.l13 * (t1372 + t1384) + 2.0 * t1341);
+        let t1415 = -h[6] * t1408 + h[9] * t1372 - (-t1327 - t1326) + p.l13 * t1374
+            + c6 * t1413 - s6 * t1414 - p.l12 * t1386;
+        let t1416 = h[13] * t124;
+        let t1417 = -2.0 * t289 + 2.0 * h[10] * t1313 + t1349 + t1416 + p.l11 * t1387
+            + c5 * t1411 - s5 * t1415 - p.l10 * t1395;
+        let t1418 = h[7] * t1370 + t1356 - t1355 + h[8] * t1379 - t1354 + h[6] * t1406
+            + s6 * t1413 + c6 * t1414 + p.l12 * t1381;
+        let t1419 = t346 - t1352 + t1418 - p.l11 * t1383;
+        let t1420 = t1348 + t780 + s4 * t1419 + c4 * t1417;
+        let t1421 = -t1361 - (t355 - t357) + h[1] * t1397 + c4 * t1419 - s4 * t1417
+            - 0.5 * h[1] * t1398;
+        let t1422 = c3 * t1420 - h[0] * t1399 - s3 * t1421;
+        let t1423 = 2.0 * h[10] * t1402 + t841 + h[12] * t1370 + s5 * t1411 + c5 * t1415
+            + p.l10 * t1383;
+        let t1424 = -h[1] * t1391 + t1423 - 0.5 * h[1] * t1392;
+        let t1425 = t1424 + h[0] * t1394;
+        let t1426 = s3 * t1420 + c3 * t1421;
+        let t1427 = t684 * t1399 - t683 * t1426 + t682 * t1422 + t689 * t1400
+            + t688 * t1394 - s1 * t1425;
+        let t1428 = c2 * t1422 + s2 * t1426 - t788 * t1394 + t789 * t1400;
+        let t1429 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[3] * tanh[3]) - t1424;
+        let t1430 = t1234 + t1371;
+        let t1431 = t1238 + t818 - s6 * t1430;
+        let t1432 = h[3] * (-t1431 + t1242);
+        let t1433 = t1246 + t1432;
+        let t1434 = t137 + t1250;
+        let t1435 = t1257 - t1378;
+        let t1436 = h[3] * (t1435 + t1261);
+        let t1437 = t1256 - s6 * t1436;
+        let t1438 = h[6] * t1434 + t1437;
+        let t1439 = c5 * t1433 - s5 * t1438;
+        let t1440 = t1278 - t1430;
+        let t1441 = t1280 + c6 * t1436;
+        let t1442 = h[6] * t1440 + t1441;
+        let t1443 = t1277 + t1442;
+        let t1444 = c4 * t1443 - s4 * t1439;
+        let t1445 = h[4] * t1435 + 0.5 * h[2] * (t1309 + t806 + c6 * t1430) + t1307;
+        let t1446 = c5 * t1404;
+        let t1447 = -s6 * (2.0 * t1446 + p.l13 * (t1317 - t1435) + p.l12 * t1434);
+        let t1448 = t1445 + h[3] * (t1447 + c6 * (t1320 + p.l12 * t1440 + t1323));
+        let t1449 = t857 + t1300 + t1448 - p.l13 * t1437;
+        let t1450 = 0.5 * h[2] * t1435 + t1335;
+        let t1451 = h[5] * t1431
+            - h[3] * (2.0 * s5 * t1404 + p.l13 * (t1278 + t1430) + t1342) + t1340;
+        let t1452 = 2.0 * h[6] * t1319 + h[9] * t1430 + t1328 + p.l13 * t1432
+            + c6 * t1450 - s6 * t1451 - p.l12 * t1441;
+        let t1453 = s5 * t1449 + p.l10 * t1439 + c5 * t1452;
+        let t1454 = t1453 - h[1] * t1444;
+        let t1455 = s4 * t1443 + c4 * t1439;
+        let t1456 = s5 * t1433 + c5 * t1438;
+        let t1457 = -t1416 + t1350 + p.l11 * t1442 + c5 * t1449 - p.l10 * t1456
+            - s5 * t1452;
+        let t1458 = t842 + h[8] * t1435 + 2.0 * h[6] * t1446 + t1357 + s6 * t1450
+            + c6 * t1451 + p.l12 * t1437;
+        let t1459 = t1353 + t1458 - p.l11 * t1439;
+        let t1460 = s4 * t1459 + c4 * t1457;
+        let t1461 = 2.0 * t1396 + t1456;
+        let t1462 = h[1] * t1461 + c4 * t1459 - s4 * t1457;
+        let t1463 = t795 * t1461 + t799 * t1444 + t798 * t1455 - s1 * t1454
+            + t792 * t1462 + t793 * t1460;
+        let t1464 = -t875 * t1461 + t877 * t1444 + t876 * t1455 + t874 * t1460
+            + t873 * t1462;
+        let t1465 = t879 * t1455 - t880 * t1444 + t1454;
+        let t1466 = -t1454;
+        let t1467 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[4] * tanh[4]) + t1453;
+        let t1468 = h[3] * c6 * t188;
+        let t1469 = h[3] * (t138 + s6 * t188 + c6 * t143);
+        let t1470 = -2.0 * c6 * t1468 - s6 * t1469;
+        let t1471 = -qd[6] * s6 + s6 * t146;
+        let t1472 = h[3] * (s6 * t147 - t1471);
+        let t1473 = -2.0 * h[6] * t134 + t1472;
+        let t1474 = c5 * t1473 - s5 * t1470;
+        let t1475 = c6 * h[5];
+        let t1476 = t923 + t1475 * t143 - 0.5 * c6 * t298
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) + s6 * t299;
+        let t1477 = 2.0 * h[3] * c6 * p.l12 * t146 + t1476;
+        let t1478 = h[7] * t138 - t292 + t1477 - p.l13 * t1470;
+        let t1479 = s6 * h[2];
+        let t1480 = -t1475 * t147 + 0.5 * t915 + 0.5 * t1479 * t188 + c6 * t332;
+        let t1481 = 2.0 * p.l12 * h[3] * t134 + h[5] * t1471
+            - (0.5 * t1479 * t143 + s6 * t332);
+        let t1482 = -2.0 * s6 * t1468 + c6 * t1469;
+        let t1483 = 2.0 * t331 - h[7] * t146 - h[9] * t146 + p.l13 * t1472 + c6 * t1480
+            - s6 * t1481 - p.l12 * t1482;
+        let t1484 = s5 * t1478 + c5 * t1483 + p.l10 * t1474;
+        let t1485 = 2.0 * h[6] * t146 + t1482;
+        let t1486 = s5 * t1473 + c5 * t1470;
+        let t1487 = p.l11 * t1485 + c5 * t1478 - s5 * t1483 - p.l10 * t1486;
+        let t1488 = s6 * t1480 + c6 * t1481 + p.l12 * t1470;
+        let t1489 = t1488 - p.l11 * t1474;
+        let t1490 = t890 * t1485 + t889 * t1474 + t886 * t1486 + t883 * t1489
+            - s1 * t1484 + t884 * t1487;
+        let t1491 = t940 * t1485 + t939 * t1474 + t938 * t1486 + t934 * t1489
+            + t935 * t1487;
+        let t1492 = t945 * t1485 + t944 * t1474 + t1484;
+        let t1493 = t948 * t1485 - t947 * t1474 - t1484;
+        let t1494 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[5] * tanh[5]) + t1488;
+        let t1495 = h[3] * t147;
+        let t1496 = c6 * t1495;
+        let t1497 = p.l13 * t1496;
+        let t1498 = h[3] * t143;
+        let t1499 = s6 * t1495;
+        let t1500 = h[4] * t188 - t299;
+        let t1501 = t298 - h[4] * t143 - h[5] * t143;
+        let t1502 = 2.0 * p.l13 * t1498 + 2.0 * p.l12 * t1499 + c6 * t1500 - s6 * t1501;
+        let t1503 = -2.0 * p.l12 * t1496 + s6 * t1500 + c6 * t1501;
+        let t1504 = -2.0 * t952 * t1499 + 2.0 * t951 * t1497 + 2.0 * t1498 * t955
+            - 2.0 * t1496 * t956 + t883 * t1503 + t950 * t1502;
+        let t1505 = -2.0 * t976 * t1499 + 2.0 * t979 * t1498 - 2.0 * t980 * t1496
+            + 2.0 * t975 * t1497 + t934 * t1503 - t974 * t1502;
+        let t1506 = s5 * t1497;
+        let t1507 = c5 * t1502;
+        let t1508 = 2.0 * t1506 + t1507;
+        let t1509 = -2.0 * t945 * t1499 + 2.0 * t983 * t1498 + 2.0 * t984 * t1496
+            + t1508;
+        let t1510 = -2.0 * t948 * t1499 + 2.0 * t990 * t1498 + 2.0 * t991 * t1496
+            - 2.0 * t1506 - t1507;
+        let t1511 = 2.0 * t993 * t1498 + 2.0 * t994 * t1496 + t1508;
+        let t1512 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[6] * tanh[6]);
+        let t1513 = s0 * c1;
+        let t1514 = -c1 * t1513;
+        let t1515 = s0 * s1;
+        let t1516 = -c0 * c2 - s2 * t1515;
+        let t1517 = -c0 * s2 + c2 * t1515;
+        let t1518 = -s2 * t1516 + c2 * t1517;
+        let t1519 = -p.l5 * t1513;
+        let t1520 = h[0] * t1513;
+        let t1521 = 0.5 * h[0] * t1516;
+        let t1522 = c1 * (t1519 - 0.5 * s2 * t1520 - p.l4 * (c2 * t1516 + s2 * t1517))
+            + s1 * (t1521 - p.l5 * t1518);
+        let t1523 = -(-p.l2 * (t1514 - s1 * t1518) + t1522);
+        let t1524 = c0 * c1;
+        let t1525 = -c1 * t1524;
+        let t1526 = c0 * s1;
+        let t1527 = s0 * c2 - s2 * t1526;
+        let t1528 = s0 * s2 + c2 * t1526;
+        let t1529 = -s2 * t1527 + c2 * t1528;
+        let t1530 = -p.l5 * t1524;
+        let t1531 = h[0] * t1524;
+        let t1532 = 0.5 * h[0] * t1527;
+        let t1533 = c1 * (t1530 - 0.5 * s2 * t1531 - p.l4 * (c2 * t1527 + s2 * t1528))
+            + s1 * (t1532 - p.l5 * t1529);
+        let t1534 = -(-p.l2 * (t1525 - s1 * t1529) + t1533);
+        let t1535 = -s1 * c1;
+        let t1536 = -s2 * t682 - c2 * t683;
+        let t1537 = -t686;
+        let t1538 = c1 * (t1537 - 0.5 * s2 * t796 - p.l4 * (c2 * t682 - s2 * t683));
+        let t1539 = 0.5 * t794;
+        let t1540 = -(-p.l2 * (t1535 - s1 * t1536) + t1538
+            + s1 * (t1539 - p.l5 * t1536));
+        let t1541 = 0.5 * c2 * t1520 + p.l4 * t1518;
+        let t1542 = 0.5 * c2 * t1531 + p.l4 * t1529;
+        let t1543 = 0.5 * c2 * t796 + p.l4 * t1536;
+        let t1544 = c3 * t1516 + s3 * t1517;
+        let t1545 = -s3 * t1516 + c3 * t1517;
+        let t1546 = c3 * t1544 - s3 * t1545;
+        let t1547 = c3 * t1545 + s3 * t1544;
+        let t1548 = -s2 * t1546 + c2 * t1547;
+        let t1549 = h[1] * t1513;
+        let t1550 = c3 * t1549;
+        let t1551 = t1520 + 0.5 * s3 * t1549;
+        let t1552 = h[1] * t1545;
+        let t1553 = -0.5 * t1552 + h[0] * t1546;
+        let t1554 = c1
+            * (t1519 - 0.5 * c2 * t1550 - s2 * t1551 - p.l4 * (c2 * t1546 + s2 * t1547))
+            + s1 * (t1553 - p.l5 * t1548);
+        let t1555 = -(-p.l2 * (t1514 - s1 * t1548) + t1554);
+        let t1556 = c3 * t1527 + s3 * t1528;
+        let t1557 = -s3 * t1527 + c3 * t1528;
+        let t1558 = c3 * t1556 - s3 * t1557;
+        let t1559 = c3 * t1557 + s3 * t1556;
+        let t1560 = -s2 * t1558 + c2 * t1559;
+        let t1561 = h[1] * t1524;
+        let t1562 = c3 * t1561;
+        let t1563 = t1531 + 0.5 * s3 * t1561;
+        let t1564 = h[1] * t1557;
+        let t1565 = -0.5 * t1564 + h[0] * t1558;
+        let t1566 = c1
+            * (t1530 - 0.5 * c2 * t1562 - s2 * t1563 - p.l4 * (c2 * t1558 + s2 * t1559))
+            + s1 * (t1565 - p.l5 * t1560);
+        let t1567 = -(-p.l2 * (t1525 - s1 * t1560) + t1566);
+        let t1568 = c3 * t793 - s3 * t792;
+        let t1569 = c3 * t792 + s3 * t793;
+        let t1570 = -s2 * t1568 + c2 * t1569;
+        let t1571 = c3 * t887;
+        let t1572 = t796 + 0.5 * s3 * t887;
+        let t1573 = -0.5 * t885 + h[0] * t1568;
+        let t1574 = c1
+            * (t1537 - 0.5 * c2 * t1571 - s2 * t1572 - p.l4 * (c2 * t1568 + s2 * t1569))
+            + s1 * (t1573 - p.l5 * t1570);
+        let t1575 = -(-p.l2 * (t1535 - s1 * t1570) + t1574);
+        let t1576 = -0.5 * s2 * t1550 + c2 * t1551 + p.l4 * t1548;
+        let t1577 = -0.5 * s2 * t1562 + c2 * t1563 + p.l4 * t1560;
+        let t1578 = -0.5 * s2 * t1571 + c2 * t1572 + p.l4 * t1570;
+        let t1579 = 0.5 * t1552;
+        let t1580 = 0.5 * t1564;
+        let t1581 = c4 * t1544 - s4 * t1545;
+        let t1582 = -s5 * t1513 + c5 * t1581;
+        let t1583 = -c5 * t1513 - s5 * t1581;
+        let t1584 = s4 * t1544 + c4 * t1545;
+        let t1585 = s6 * t1584 + c6 * t1583;
+        let t1586 = c6 * t1584 - s6 * t1583;
+        let t1587 = c6 * t1585 - s6 * t1586;
+        let t1588 = s5 * t1582 + c5 * t1587;
+        let t1589 = c5 * t1582 - s5 * t1587;
+        let t1590 = s6 * t1585 + c6 * t1586;
+        let t1591 = s4 * t1590 + c4 * t1589;
+        let t1592 = c4 * t1590 - s4 * t1589;
+        let t1593 = c3 * t1591 - s3 * t1592;
+        let t1594 = c3 * t1592 + s3 * t1591;
+        let t1595 = -s2 * t1593 + c2 * t1594;
+        let t1596 = -p.l14 * t1582 - p.l15 * t1585;
+        let t1597 = p.l15 * t1586;
+        let t1598 = s6 * t1597 + c6 * t1596 + p.l12 * t1587;
+        let t1599 = t1598 - p.l11 * t1589;
+        let t1600 = p.l13 * t1582 + c6 * t1597 - s6 * t1596 - p.l12 * t1590;
+        let t1601 = p.l14 * t1586;
+        let t1602 = t1601 - p.l13 * t1587;
+        let t1603 = p.l11 * t1590 + c5 * t1602 - p.l10 * t1588 - s5 * t1600;
+        let t1604 = h[1] * t1588 + c4 * t1599 - s4 * t1603;
+        let t1605 = s4 * t1599 + c4 * t1603;
+        let t1606 = c3 * t1604 + s3 * t1605;
+        let t1607 = -h[0] * t1588 - s3 * t1604 + c3 * t1605;
+        let t1608 = s5 * t1602 + p.l10 * t1589 + c5 * t1600;
+        let t1609 = t1608 - h[1] * t1592;
+        let t1610 = t1609 + h[0] * t1593;
+        let t1611 = s1 * (t1610 - p.l5 * t1595)
             + c1
-                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
-                    - p.l4 * (c2 * t1447 + s2 * t1448));
-        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
-        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
-        let t1484 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[3] * tanh[3]) - t1479;
-        let t1485 = t137 + t1278;
-        let t1486 = t1285 - t1427;
-        let t1487 = h[3] * (t1486 + t1290);
-        let t1488 = t1284 - s6 * t1487;
-        let t1489 = h[13] * t1485 + t1488;
-        let t1490 = t1295 + t1420;
-        let t1491 = t1298 + t830 - s6 * t1490;
-        let t1492 = h[3] * (-t1491 + t1302);
-        let t1493 = t1306 + t1492;
-        let t1494 = s5 * t1493 + c5 * t1489;
-        let t1495 = 2.0 * t1418 + t1494;
-        let t1496 = t1321 - t1490;
-        let t1497 = t1323 + c6 * t1487;
-        let t1498 = h[13] * t1496 + t1497;
-        let t1499 = t1320 + t1498;
-        let t1500 = c5 * t1493 - s5 * t1489;
-        let t1501 = s4 * t1499 + c4 * t1500;
-        let t1502 = c4 * t1499 - s4 * t1500;
-        let t1503 = c3 * t1501 - s3 * t1502;
-        let t1504 = c3 * t1502 + s3 * t1501;
-        let t1505 = -s2 * t1503 + c2 * t1504;
-        let t1506 = c5 * t1453;
-        let t1507 = 0.5 * h[2] * t1486 + t1355;
-        let t1508 = h[12] * t1491
-            - h[3] * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
-        let t1509 = t874 + 2.0 * h[13] * t1506 + h[15] * t1486 + t1361 + c6 * t1508
-            + s6 * t1507 + p.l12 * t1488;
-        let t1510 = t1338 + t1509 - p.l11 * t1500;
-        let t1511 = 2.0 * h[13] * t1380 + h[16] * t1490 + t1379 + p.l13 * t1492
-            - s6 * t1508 + c6 * t1507 - p.l12 * t1497;
-        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
-        let t1513 = h[11] * t1486 + 0.5 * h[2] * (t1393 + t819 + c6 * t1490) + t1398;
-        let t1514 = t1513 + h[3] * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
-        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
-        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
-            - s5 * t1511;
-        let t1517 = h[1] * t1495 + c4 * t1510 - s4 * t1516;
-        let t1518 = s4 * t1510 + c4 * t1516;
-        let t1519 = c3 * t1517 + s3 * t1518;
-        let t1520 = -h[0] * t1495 - s3 * t1517 + c3 * t1518;
-        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
-        let t1522 = -h[1] * t1502 + t1521;
-        let t1523 = t1522 + h[0] * t1503;
-        let t1524 = s1 * (t1523 - p.l5 * t1505)
+                * (p.l5 * t1588 - p.l4 * (c2 * t1593 + s2 * t1594) + c2 * t1606
+                    - s2 * t1607);
+        let t1612 = -(-p.l2 * (c1 * t1588 - s1 * t1595) + t1611);
+        let t1613 = c4 * t1556 - s4 * t1557;
+        let t1614 = -s5 * t1524 + c5 * t1613;
+        let t1615 = -c5 * t1524 - s5 * t1613;
+        let t1616 = s4 * t1556 + c4 * t1557;
+        let t1617 = s6 * t1616 + c6 * t1615;
+        let t1618 = c6 * t1616 - s6 * t1615;
+        let t1619 = c6 * t1617 - s6 * t1618;
+        let t1620 = s5 * t1614 + c5 * t1619;
+        let t1621 = c5 * t1614 - s5 * t1619;
+        let t1622 = s6 * t1617 + c6 * t1618;
+        let t1623 = s4 * t1622 + c4 * t1621;
+        let t1624 = c4 * t1622 - s4 * t1621;
+        let t1625 = c3 * t1623 - s3 * t1624;
+        let t1626 = c3 * t1624 + s3 * t1623;
+        let t1627 = -s2 * t1625 + c2 * t1626;
+        let t1628 = -p.l14 * t1614 - p.l15 * t1617;
+        let t1629 = p.l15 * t1618;
+        let t1630 = s6 * t1629 + c6 * t1628 + p.l12 * t1619;
+        let t1631 = t1630 - p.l11 * t1621;
+        let t1632 = p.l13 * t1614 + c6 * t1629 - s6 * t1628 - p.l12 * t1622;
+        let t1633 = p.l14 * t1618;
+        let t1634 = t1633 - p.l13 * t1619;
+        let t1635 = p.l11 * t1622 + c5 * t1634 - p.l10 * t1620 - s5 * t1632;
+        let t1636 = h[1] * t1620 + c4 * t1631 - s4 * t1635;
+        let t1637 = s4 * t1631 + c4 * t1635;
+        let t1638 = c3 * t1636 + s3 * t1637;
+        let t1639 = -h[0] * t1620 - s3 * t1636 + c3 * t1637;
+        let t1640 = s5 * t1634 + p.l10 * t1621 + c5 * t1632;
+        let t1641 = t1640 - h[1] * t1624;
+        let t1642 = t1641 + h[0] * t1625;
+        let t1643 = s1 * (t1642 - p.l5 * t1627)
             + c1
-                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
-                    - s2 * t1520);
-        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
-        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
-        let t1527 = -t1522;
-        let t1528 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[4] * tanh[4]) + t1521;
-        let t1529 = h[3] * c6 * t188;
-        let t1530 = h[3] * (t138 + s6 * t188 + c6 * t143);
-        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
-        let t1532 = -qd[6] * s6 + s6 * t146;
-        let t1533 = h[3] * (s6 * t147 - t1532);
-        let t1534 = -2.0 * h[13] * t134 + t1533;
-        let t1535 = s5 * t1534 + c5 * t1531;
-        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
-        let t1537 = 2.0 * h[13] * t146 + t1536;
-        let t1538 = c5 * t1534 - s5 * t1531;
-        let t1539 = s4 * t1537 + c4 * t1538;
-        let t1540 = c4 * t1537 - s4 * t1538;
-        let t1541 = c3 * t1539 - s3 * t1540;
-        let t1542 = c3 * t1540 + s3 * t1539;
-        let t1543 = -s2 * t1541 + c2 * t1542;
-        let t1544 = s6 * h[2];
-        let t1545 = c6 * h[12];
-        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
-        let t1547 = 2.0 * p.l12 * h[3] * t134 + h[12] * t1532
-            - (0.5 * t1544 * t143 + s6 * t394);
-        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
-        let t1549 = t1548 - p.l11 * t1538;
-        let t1550 = -h[16] * t146 + 2.0 * t430 - h[14] * t146 + p.l13 * t1533
-            + c6 * t1546 - p.l12 * t1536;
-        let t1551 = -s6 * t1547 + t1550;
-        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) + s6 * t433;
-        let t1553 = 2.0 * h[3] * c6 * p.l12 * t146 + t1552;
-        let t1554 = h[14] * t138 - t431 + t1553 - p.l13 * t1531;
-        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
-        let t1556 = h[1] * t1535 + c4 * t1549 - s4 * t1555;
-        let t1557 = s4 * t1549 + c4 * t1555;
-        let t1558 = c3 * t1556 + s3 * t1557;
-        let t1559 = -h[0] * t1535 - s3 * t1556 + c3 * t1557;
-        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
-        let t1561 = -h[1] * t1540 + t1560;
-        let t1562 = t1561 + h[0] * t1541;
-        let t1563 = s1 * (t1562 - p.l5 * t1543)
+                * (p.l5 * t1620 - p.l4 * (c2 * t1625 + s2 * t1626) + c2 * t1638
+                    - s2 * t1639);
+        let t1644 = -(-p.l2 * (c1 * t1620 - s1 * t1627) + t1643);
+        let t1645 = c6 * t1009 - s6 * t1021;
+        let t1646 = s5 * t951 + c5 * t1645;
+        let t1647 = c5 * t951 - s5 * t1645;
+        let t1648 = s6 * t1009 + c6 * t1021;
+        let t1649 = s4 * t1648 + c4 * t1647;
+        let t1650 = c4 * t1648 - s4 * t1647;
+        let t1651 = c3 * t1649 - s3 * t1650;
+        let t1652 = c3 * t1650 + s3 * t1649;
+        let t1653 = -s2 * t1651 + c2 * t1652;
+        let t1654 = -p.l14 * t951 - p.l15 * t1009;
+        let t1655 = p.l15 * t1021;
+        let t1656 = s6 * t1655 + c6 * t1654 + p.l12 * t1645;
+        let t1657 = t1656 - p.l11 * t1647;
+        let t1658 = p.l13 * t951 + c6 * t1655 - s6 * t1654 - p.l12 * t1648;
+        let t1659 = p.l14 * t1021;
+        let t1660 = t1659 - p.l13 * t1645;
+        let t1661 = p.l11 * t1648 + c5 * t1660 - p.l10 * t1646 - s5 * t1658;
+        let t1662 = h[1] * t1646 + c4 * t1657 - s4 * t1661;
+        let t1663 = s4 * t1657 + c4 * t1661;
+        let t1664 = c3 * t1662 + s3 * t1663;
+        let t1665 = -h[0] * t1646 - s3 * t1662 + c3 * t1663;
+        let t1666 = s5 * t1660 + p.l10 * t1647 + c5 * t1658;
+        let t1667 = t1666 - h[1] * t1650;
+        let t1668 = t1667 + h[0] * t1651;
+        let t1669 = s1 * (t1668 - p.l5 * t1653)
             + c1
-                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
-                    - s2 * t1559);
-        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
-        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
-        let t1566 = -t1561;
-        let t1567 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[5] * tanh[5]) + t1548;
-        let t1568 = h[3] * t147;
-        let t1569 = s6 * t1568;
-        let t1570 = c6 * t1568;
-        let t1571 = h[3] * t143;
-        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
-        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
-        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
-        let t1575 = c3 * t1574 - s3 * t1573;
-        let t1576 = s3 * t1574 + c3 * t1573;
-        let t1577 = -s2 * t1575 + c2 * t1576;
-        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
-        let t1579 = h[11] * t188 - t433;
-        let t1580 = t393 - h[12] * t143 - h[11] * t143;
-        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
-        let t1582 = -p.l11 * t1572 + t1581;
-        let t1583 = p.l13 * t1570;
-        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
-        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
-        let t1586 = h[1] * t1578 + c4 * t1582 - s4 * t1585;
-        let t1587 = s4 * t1582 + c4 * t1585;
-        let t1588 = c3 * t1586 + s3 * t1587;
-        let t1589 = -h[0] * t1578 - s3 * t1586 + c3 * t1587;
-        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
-        let t1591 = -h[1] * t1573 + t1590;
-        let t1592 = h[0] * t1575 + t1591;
-        let t1593 = s1 * (t1592 - p.l5 * t1577)
-            + c1
-                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
-                    - s2 * t1589);
-        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
-        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
-        let t1596 = -t1591;
-        let t1597 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[6] * tanh[6]);
-        let t1598 = s0 * c1;
-        let t1599 = -c1 * t1598;
-        let t1600 = s0 * s1;
-        let t1601 = -c0 * c2 - s2 * t1600;
-        let t1602 = -c0 * s2 + c2 * t1600;
-        let t1603 = -s2 * t1601 + c2 * t1602;
-        let t1604 = -p.l5 * t1598;
-        let t1605 = h[0] * t1598;
-        let t1606 = 0.5 * h[0] * t1601;
-        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
-            + s1 * (t1606 - p.l5 * t1603);
-        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
-        let t1609 = c0 * c1;
-        let t1610 = -c1 * t1609;
-        let t1611 = c0 * s1;
-        let t1612 = s0 * c2 - s2 * t1611;
-        let t1613 = s0 * s2 + c2 * t1611;
-        let t1614 = -s2 * t1612 + c2 * t1613;
-        let t1615 = -p.l5 * t1609;
-        let t1616 = h[0] * t1609;
-        let t1617 = 0.5 * h[0] * t1612;
-        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
-            + s1 * (t1617 - p.l5 * t1614);
-        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
-        let t1620 = -s1 * c1;
-        let t1621 = -s2 * t999 - c2 * t995;
-        let t1622 = -t1038;
-        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
-        let t1624 = 0.5 * t1032;
-        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
-            + s1 * (t1624 - p.l5 * t1621));
-        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
-        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
-        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
-        let t1629 = c3 * t1601 + s3 * t1602;
-        let t1630 = -s3 * t1601 + c3 * t1602;
-        let t1631 = c3 * t1629 - s3 * t1630;
-        let t1632 = c3 * t1630 + s3 * t1629;
-        let t1633 = -s2 * t1631 + c2 * t1632;
-        let t1634 = h[1] * t1598;
-        let t1635 = c3 * t1634;
-        let t1636 = t1605 + 0.5 * s3 * t1634;
-        let t1637 = h[1] * t1630;
-        let t1638 = -0.5 * t1637 + h[0] * t1631;
-        let t1639 = c1
-            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
-            + s1 * (t1638 - p.l5 * t1633);
-        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
-        let t1641 = c3 * t1612 + s3 * t1613;
-        let t1642 = -s3 * t1612 + c3 * t1613;
-        let t1643 = c3 * t1641 - s3 * t1642;
-        let t1644 = c3 * t1642 + s3 * t1641;
-        let t1645 = -s2 * t1643 + c2 * t1644;
-        let t1646 = h[1] * t1609;
-        let t1647 = c3 * t1646;
-        let t1648 = t1616 + 0.5 * s3 * t1646;
-        let t1649 = h[1] * t1642;
-        let t1650 = -0.5 * t1649 + h[0] * t1643;
-        let t1651 = c1
-            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
-            + s1 * (t1650 - p.l5 * t1645);
-        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
-        let t1653 = c3 * t1000 - s3 * t1004;
-        let t1654 = c3 * t1004 + s3 * t1000;
-        let t1655 = -s2 * t1653 + c2 * t1654;
-        let t1656 = c3 * t1044;
-        let t1657 = t1036 + 0.5 * s3 * t1044;
-        let t1658 = -0.5 * t1033 + h[0] * t1653;
-        let t1659 = c1
-            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
-            + s1 * (t1658 - p.l5 * t1655);
-        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
-        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
-        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
-        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
-        let t1664 = 0.5 * t1637;
-        let t1665 = 0.5 * t1649;
-        let t1666 = c4 * t1629 - s4 * t1630;
-        let t1667 = -s5 * t1598 + c5 * t1666;
-        let t1668 = -c5 * t1598 - s5 * t1666;
-        let t1669 = s4 * t1629 + c4 * t1630;
-        let t1670 = s6 * t1669 + c6 * t1668;
-        let t1671 = c6 * t1669 - s6 * t1668;
-        let t1672 = c6 * t1670 - s6 * t1671;
-        let t1673 = s5 * t1667 + c5 * t1672;
-        let t1674 = c5 * t1667 - s5 * t1672;
-        let t1675 = s6 * t1670 + c6 * t1671;
-        let t1676 = s4 * t1675 + c4 * t1674;
-        let t1677 = c4 * t1675 - s4 * t1674;
-        let t1678 = c3 * t1676 - s3 * t1677;
-        let t1679 = c3 * t1677 + s3 * t1676;
-        let t1680 = -s2 * t1678 + c2 * t1679;
-        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
-        let t1682 = p.l15 * t1671;
-        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
-        let t1684 = t1683 - p.l11 * t1674;
-        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
-        let t1686 = p.l14 * t1671;
-        let t1687 = t1686 - p.l13 * t1672;
-        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
-        let t1689 = h[1] * t1673 + c4 * t1684 - s4 * t1688;
-        let t1690 = s4 * t1684 + c4 * t1688;
-        let t1691 = c3 * t1689 + s3 * t1690;
-        let t1692 = -h[0] * t1673 - s3 * t1689 + c3 * t1690;
-        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
-        let t1694 = t1693 - h[1] * t1677;
-        let t1695 = t1694 + h[0] * t1678;
-        let t1696 = s1 * (t1695 - p.l5 * t1680)
-            + c1
-                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
-                    - s2 * t1692);
-        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
-        let t1698 = c4 * t1641 - s4 * t1642;
-        let t1699 = -s5 * t1609 + c5 * t1698;
-        let t1700 = -c5 * t1609 - s5 * t1698;
-        let t1701 = s4 * t1641 + c4 * t1642;
-        let t1702 = s6 * t1701 + c6 * t1700;
-        let t1703 = c6 * t1701 - s6 * t1700;
-        let t1704 = c6 * t1702 - s6 * t1703;
-        let t1705 = s5 * t1699 + c5 * t1704;
-        let t1706 = c5 * t1699 - s5 * t1704;
-        let t1707 = s6 * t1702 + c6 * t1703;
-        let t1708 = s4 * t1707 + c4 * t1706;
-        let t1709 = c4 * t1707 - s4 * t1706;
-        let t1710 = c3 * t1708 - s3 * t1709;
-        let t1711 = c3 * t1709 + s3 * t1708;
-        let t1712 = -s2 * t1710 + c2 * t1711;
-        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
-        let t1714 = p.l15 * t1703;
-        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
-        let t1716 = t1715 - p.l11 * t1706;
-        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
-        let t1718 = p.l14 * t1703;
-        let t1719 = t1718 - p.l13 * t1704;
-        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
-        let t1721 = h[1] * t1705 + c4 * t1716 - s4 * t1720;
-        let t1722 = s4 * t1716 + c4 * t1720;
-        let t1723 = c3 * t1721 + s3 * t1722;
-        let t1724 = -h[0] * t1705 - s3 * t1721 + c3 * t1722;
-        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
-        let t1726 = t1725 - h[1] * t1709;
-        let t1727 = t1726 + h[0] * t1710;
-        let t1728 = s1 * (t1727 - p.l5 * t1712)
-            + c1
-                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
-                    - s2 * t1724);
-        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
-        let t1730 = c6 * t1015 - s6 * t1023;
-        let t1731 = s5 * t1014 + c5 * t1730;
-        let t1732 = c5 * t1014 - s5 * t1730;
-        let t1733 = s6 * t1015 + c6 * t1023;
-        let t1734 = s4 * t1733 + c4 * t1732;
-        let t1735 = c4 * t1733 - s4 * t1732;
-        let t1736 = c3 * t1734 - s3 * t1735;
-        let t1737 = c3 * t1735 + s3 * t1734;
-        let t1738 = -s2 * t1736 + c2 * t1737;
-        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
-        let t1740 = p.l15 * t1023;
-        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
-        let t1742 = t1741 - p.l11 * t1732;
-        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
-        let t1744 = p.l14 * t1023;
-        let t1745 = t1744 - p.l13 * t1730;
-        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
-        let t1747 = h[1] * t1731 + c4 * t1742 - s4 * t1746;
-        let t1748 = s4 * t1742 + c4 * t1746;
-        let t1749 = c3 * t1747 + s3 * t1748;
-        let t1750 = -h[0] * t1731 - s3 * t1747 + c3 * t1748;
-        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
-        let t1752 = t1751 - h[1] * t1735;
-        let t1753 = t1752 + h[0] * t1736;
-        let t1754 = s1 * (t1753 - p.l5 * t1738)
-            + c1
-                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
-                    - s2 * t1750);
-        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
-        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
-        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
-        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
-        let t1759 = -t1694;
-        let t1760 = -t1726;
-        let t1761 = -t1752;
+                * (p.l5 * t1646 - p.l4 * (c2 * t1651 + s2 * t1652) + c2 * t1664
+                    - s2 * t1665);
+        let t1670 = -(-p.l2 * (c1 * t1646 - s1 * t1653) + t1669);
+        let t1671 = p.l4 * t1595 + s2 * t1606 + c2 * t1607;
+        let t1672 = p.l4 * t1627 + s2 * t1638 + c2 * t1639;
+        let t1673 = p.l4 * t1653 + s2 * t1664 + c2 * t1665;
+        let t1674 = -t1609;
+        let t1675 = -t1641;
+        let t1676 = -t1667;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t567;
-                m[(0, 2)] = t702;
-                m[(0, 3)] = t809;
-                m[(0, 4)] = t895;
-                m[(0, 5)] = t954;
-                m[(0, 6)] = t990;
+                m[(0, 1)] = t549;
+                m[(0, 2)] = t679;
+                m[(0, 3)] = t787;
+                m[(0, 4)] = t872;
+                m[(0, 5)] = t933;
+                m[(0, 6)] = t973;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t569;
-                m[(1, 2)] = t703;
-                m[(1, 3)] = t810;
-                m[(1, 4)] = t896;
-                m[(1, 5)] = t955;
-                m[(1, 6)] = t991;
-                m[(2, 0)] = t59;
-                m[(2, 1)] = t564;
-                m[(2, 2)] = t701;
-                m[(2, 3)] = t807;
-                m[(2, 4)] = t893;
-                m[(2, 5)] = t952;
+                m[(1, 1)] = t550;
+                m[(1, 2)] = t680;
+                m[(1, 3)] = t790;
+                m[(1, 4)] = t878;
+                m[(1, 5)] = t941;
+                m[(1, 6)] = t981;
+                m[(2, 0)] = t52;
+                m[(2, 1)] = t546;
+                m[(2, 2)] = t666;
+                m[(2, 3)] = t785;
+                m[(2, 4)] = t881;
+                m[(2, 5)] = t946;
                 m[(2, 6)] = t988;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t570;
-                m[(3, 2)] = t704;
-                m[(3, 3)] = t811;
-                m[(3, 4)] = t897;
-                m[(3, 5)] = t956;
+                m[(3, 1)] = t551;
+                m[(3, 2)] = t681;
+                m[(3, 3)] = t791;
+                m[(3, 4)] = t882;
+                m[(3, 5)] = t949;
                 m[(3, 6)] = t992;
-                m[(4, 0)] = t57;
-                m[(4, 1)] = t560;
-                m[(4, 2)] = t698;
-                m[(4, 3)] = t805;
-                m[(4, 4)] = t891;
-                m[(4, 5)] = t950;
-                m[(4, 6)] = t986;
-                m[(5, 0)] = t47;
-                m[(5, 1)] = t517;
-                m[(5, 2)] = t674;
-                m[(5, 3)] = t783;
-                m[(5, 4)] = t871;
-                m[(5, 5)] = t935;
-                m[(5, 6)] = t976;
-                m[(6, 0)] = t50;
-                m[(6, 1)] = t530;
-                m[(6, 2)] = t683;
-                m[(6, 3)] = t794;
-                m[(6, 4)] = t881;
-                m[(6, 5)] = t943;
-                m[(6, 6)] = t979;
+                m[(4, 0)] = t50;
+                m[(4, 1)] = t544;
+                m[(4, 2)] = t664;
+                m[(4, 3)] = t783;
+                m[(4, 4)] = t869;
+                m[(4, 5)] = t930;
+                m[(4, 6)] = t995;
+                m[(5, 0)] = t54;
+                m[(5, 1)] = t523;
+                m[(5, 2)] = t672;
+                m[(5, 3)] = t777;
+                m[(5, 4)] = t866;
+                m[(5, 5)] = t931;
+                m[(5, 6)] = t972;
+                m[(6, 0)] = t45;
+                m[(6, 1)] = t513;
+                m[(6, 2)] = t656;
+                m[(6, 3)] = t766;
+                m[(6, 4)] = t855;
+                m[(6, 5)] = t921;
+                m[(6, 6)] = t966;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1143;
-                m[(0, 1)] = t1268;
-                m[(0, 2)] = t1414;
-                m[(0, 3)] = t1482;
-                m[(0, 4)] = t1525;
-                m[(0, 5)] = t1564;
-                m[(0, 6)] = t1594;
-                m[(1, 0)] = t1144;
-                m[(1, 1)] = t1269;
-                m[(1, 2)] = t1415;
-                m[(1, 3)] = t1483;
-                m[(1, 4)] = t1526;
-                m[(1, 5)] = t1565;
-                m[(1, 6)] = t1595;
-                m[(2, 0)] = t1140;
-                m[(2, 1)] = t1266;
-                m[(2, 2)] = t1416;
-                m[(2, 3)] = t1480;
-                m[(2, 4)] = t1523;
-                m[(2, 5)] = t1562;
-                m[(2, 6)] = t1592;
-                m[(3, 0)] = t1145;
-                m[(3, 1)] = t1270;
-                m[(3, 2)] = t1417;
-                m[(3, 3)] = t1484;
-                m[(3, 4)] = t1527;
-                m[(3, 5)] = t1566;
-                m[(3, 6)] = t1596;
-                m[(4, 0)] = t1136;
-                m[(4, 1)] = t1262;
-                m[(4, 2)] = t1410;
-                m[(4, 3)] = t1478;
-                m[(4, 4)] = t1528;
-                m[(4, 5)] = t1560;
-                m[(4, 6)] = t1590;
-                m[(5, 0)] = t1104;
-                m[(5, 1)] = t1238;
-                m[(5, 2)] = t1371;
-                m[(5, 3)] = t1460;
-                m[(5, 4)] = t1509;
-                m[(5, 5)] = t1567;
-                m[(5, 6)] = t1581;
-                m[(6, 0)] = t1116;
-                m[(6, 1)] = t1247;
-                m[(6, 2)] = t1400;
-                m[(6, 3)] = t1469;
-                m[(6, 4)] = t1514;
-                m[(6, 5)] = t1553;
-                m[(6, 6)] = t1597;
+                m[(0, 0)] = t1118;
+                m[(0, 1)] = t1224;
+                m[(0, 2)] = t1366;
+                m[(0, 3)] = t1427;
+                m[(0, 4)] = t1463;
+                m[(0, 5)] = t1490;
+                m[(0, 6)] = t1504;
+                m[(1, 0)] = t1119;
+                m[(1, 1)] = t1225;
+                m[(1, 2)] = t1367;
+                m[(1, 3)] = t1428;
+                m[(1, 4)] = t1464;
+                m[(1, 5)] = t1491;
+                m[(1, 6)] = t1505;
+                m[(2, 0)] = t1115;
+                m[(2, 1)] = t1202;
+                m[(2, 2)] = t1368;
+                m[(2, 3)] = t1425;
+                m[(2, 4)] = t1465;
+                m[(2, 5)] = t1492;
+                m[(2, 6)] = t1509;
+                m[(3, 0)] = t1120;
+                m[(3, 1)] = t1226;
+                m[(3, 2)] = t1369;
+                m[(3, 3)] = t1429;
+                m[(3, 4)] = t1466;
+                m[(3, 5)] = t1493;
+                m[(3, 6)] = t1510;
+                m[(4, 0)] = t1113;
+                m[(4, 1)] = t1200;
+                m[(4, 2)] = t1345;
+                m[(4, 3)] = t1423;
+                m[(4, 4)] = t1467;
+                m[(4, 5)] = t1484;
+                m[(4, 6)] = t1511;
+                m[(5, 0)] = t1099;
+                m[(5, 1)] = t1213;
+                m[(5, 2)] = t1358;
+                m[(5, 3)] = t1418;
+                m[(5, 4)] = t1458;
+                m[(5, 5)] = t1494;
+                m[(5, 6)] = t1503;
+                m[(6, 0)] = t1089;
+                m[(6, 1)] = t1193;
+                m[(6, 2)] = t1324;
+                m[(6, 3)] = t1410;
+                m[(6, 4)] = t1448;
+                m[(6, 5)] = t1477;
+                m[(6, 6)] = t1512;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1608;
-                    m[(0, 1)] = t1619;
-                    m[(0, 2)] = t1625;
-                    m[(1, 0)] = t1626;
-                    m[(1, 1)] = t1627;
-                    m[(1, 2)] = t1628;
-                    m[(2, 0)] = t1606;
-                    m[(2, 1)] = t1617;
-                    m[(2, 2)] = t1624;
+                    m[(0, 0)] = t1523;
+                    m[(0, 1)] = t1534;
+                    m[(0, 2)] = t1540;
+                    m[(1, 0)] = t1541;
+                    m[(1, 1)] = t1542;
+                    m[(1, 2)] = t1543;
+                    m[(2, 0)] = t1521;
+                    m[(2, 1)] = t1532;
+                    m[(2, 2)] = t1539;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1640;
-                    m[(0, 1)] = t1652;
-                    m[(0, 2)] = t1660;
-                    m[(1, 0)] = t1661;
-                    m[(1, 1)] = t1662;
-                    m[(1, 2)] = t1663;
-                    m[(2, 0)] = t1638;
-                    m[(2, 1)] = t1650;
-                    m[(2, 2)] = t1658;
-                    m[(3, 0)] = t1664;
-                    m[(3, 1)] = t1665;
-                    m[(3, 2)] = t1034;
+                    m[(0, 0)] = t1555;
+                    m[(0, 1)] = t1567;
+                    m[(0, 2)] = t1575;
+                    m[(1, 0)] = t1576;
+                    m[(1, 1)] = t1577;
+                    m[(1, 2)] = t1578;
+                    m[(2, 0)] = t1553;
+                    m[(2, 1)] = t1565;
+                    m[(2, 2)] = t1573;
+                    m[(3, 0)] = t1579;
+                    m[(3, 1)] = t1580;
+                    m[(3, 2)] = t1037;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1697;
-                    m[(0, 1)] = t1729;
-                    m[(0, 2)] = t1755;
-                    m[(1, 0)] = t1756;
-                    m[(1, 1)] = t1757;
-                    m[(1, 2)] = t1758;
-                    m[(2, 0)] = t1695;
-                    m[(2, 1)] = t1727;
-                    m[(2, 2)] = t1753;
-                    m[(3, 0)] = t1759;
-                    m[(3, 1)] = t1760;
-                    m[(3, 2)] = t1761;
-                    m[(4, 0)] = t1693;
-                    m[(4, 1)] = t1725;
-                    m[(4, 2)] = t1751;
-                    m[(5, 0)] = t1683;
-                    m[(5, 1)] = t1715;
-                    m[(5, 2)] = t1741;
-                    m[(6, 0)] = t1686;
-                    m[(6, 1)] = t1718;
-                    m[(6, 2)] = t1744;
+                    m[(0, 0)] = t1612;
+                    m[(0, 1)] = t1644;
+                    m[(0, 2)] = t1670;
+                    m[(1, 0)] = t1671;
+                    m[(1, 1)] = t1672;
+                    m[(1, 2)] = t1673;
+                    m[(2, 0)] = t1610;
+                    m[(2, 1)] = t1642;
+                    m[(2, 2)] = t1668;
+                    m[(3, 0)] = t1674;
+                    m[(3, 1)] = t1675;
+                    m[(3, 2)] = t1676;
+                    m[(4, 0)] = t1608;
+                    m[(4, 1)] = t1640;
+                    m[(4, 2)] = t1666;
+                    m[(5, 0)] = t1598;
+                    m[(5, 1)] = t1630;
+                    m[(5, 2)] = t1656;
+                    m[(6, 0)] = t1601;
+                    m[(6, 1)] = t1633;
+                    m[(6, 2)] = t1659;
                     m
                 },
             ],

@@ -391,12 +391,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 10],
+    h: [f64; 17],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 54 additions, 75 multiplications, 0 divisions, 0 square roots, once per parameter set.
+    /// Cost: 82 additions, 77 multiplications, 0 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l10 * p.l10;
@@ -407,41 +407,82 @@ impl Prepared {
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u32 = u5 + u22 + u27;
+        let u33 = u3 + u24 + u28;
+        let u34 = u24 + u29 + u22 - u33;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
+        let u46 = u20 + u41 + u42;
+        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
+        let u48 = 2.0 * p.l10 * u7;
+        let u49 = u48 + u8 + u44;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         Prepared {
             params: *p,
-            h: [u21, u22, u25, u27, u28, u31, u32, u33, u34, u36],
+            h: [
+                u30,
+                u31,
+                u32,
+                u34,
+                u43,
+                u45,
+                u46,
+                u47,
+                u49,
+                u50,
+                u52,
+                u53,
+                u56,
+                u57,
+                u58,
+                u59,
+                u61,
+            ],
         }
     }
     /// The parameters these values were computed from.
@@ -1045,19 +1086,12 @@ pub fn rigid_body_forward_dynamics_derivatives(
     tau: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_rigid_bias(q, qd, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    rigid_body_forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        &Prepared::new(p),
+    )
 }
 /// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
 /// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -1102,19 +1136,14 @@ pub fn forward_dynamics_derivatives(
     lambda: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        forces,
+        lambda,
+        &Prepared::new(p),
+    )
 }
 /// [`forward_dynamics_derivatives`] over precomputed sines and cosines
 /// `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -2322,53 +2351,66 @@ pub fn mass_matrix(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
-        let t0 = c2 * u22;
-        let t1 = s2 * u22;
-        let t2 = s2 * u27;
-        let t3 = s1 * u28;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
+        let t0 = c2 * u31;
+        let t1 = s2 * u31;
+        let t2 = s2 * u52;
+        let t3 = s1 * u53;
         let t4 = p.l13 * t1;
         let t5 = c1 * t0;
         let t6 = 2.0 * t4;
-        let t7 = 0.5 * c2 * u21 - p.l12 * t0;
-        let t8 = 0.5 * s2 * u21 - p.l12 * t1;
-        let t9 = u31 + c2 * c2 * u27;
+        let t7 = 0.5 * c2 * u30 - p.l12 * t0;
+        let t8 = 0.5 * s2 * u30 - p.l12 * t1;
+        let t9 = u56 + c2 * c2 * u52;
         let t10 = c1 * t7;
         let t11 = p.l11 * (t3 + t5);
-        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (u32 + t8);
-        let t13 = p.l10 * s1 * t1 + t10 + s1 * (u25 + t4);
-        let t14 = u36 + c1 * (s1 * t7 + c1 * (u33 + s2 * t2 + t6))
-            + s1 * (t10 + s1 * (u25 + t6));
+        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (u57 + t8);
+        let t13 = p.l10 * s1 * t1 + t10 + s1 * (u50 + t4);
+        let t14 = u61 + c1 * (s1 * t7 + c1 * (u58 + s2 * t2 + t6))
+            + s1 * (t10 + s1 * (u50 + t6));
         let t15 = -2.0 * t11 + 2.0 * (p.l10 * t1 + t11) + t14;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -2380,7 +2422,7 @@ pub fn mass_matrix(
             m[(1, 2)] = t8;
             m[(2, 0)] = t13;
             m[(2, 1)] = t8;
-            m[(2, 2)] = u25;
+            m[(2, 2)] = u50;
             m
         }
     }
@@ -2417,20 +2459,20 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c2 * h[1];
         let t1 = s2 * h[1];
-        let t2 = s2 * h[3];
-        let t3 = s1 * h[4];
+        let t2 = s2 * h[10];
+        let t3 = s1 * h[11];
         let t4 = p.l13 * t1;
         let t5 = c1 * t0;
         let t6 = 2.0 * t4;
         let t7 = 0.5 * c2 * h[0] - p.l12 * t0;
         let t8 = 0.5 * s2 * h[0] - p.l12 * t1;
-        let t9 = h[5] + c2 * c2 * h[3];
+        let t9 = h[12] + c2 * c2 * h[10];
         let t10 = c1 * t7;
         let t11 = p.l11 * (t3 + t5);
-        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (h[6] + t8);
-        let t13 = p.l10 * s1 * t1 + t10 + s1 * (h[2] + t4);
-        let t14 = h[9] + c1 * (s1 * t7 + c1 * (h[7] + s2 * t2 + t6))
-            + s1 * (t10 + s1 * (h[2] + t6));
+        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (h[13] + t8);
+        let t13 = p.l10 * s1 * t1 + t10 + s1 * (h[9] + t4);
+        let t14 = h[16] + c1 * (s1 * t7 + c1 * (h[14] + s2 * t2 + t6))
+            + s1 * (t10 + s1 * (h[9] + t6));
         let t15 = -2.0 * t11 + 2.0 * (p.l10 * t1 + t11) + t14;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -2442,7 +2484,7 @@ pub fn mass_matrix_with_trig(
             m[(1, 2)] = t8;
             m[(2, 0)] = t13;
             m[(2, 1)] = t8;
-            m[(2, 2)] = h[2];
+            m[(2, 2)] = h[9];
             m
         }
     }
@@ -2740,16 +2782,19 @@ pub fn gravity_torque(
         let u4 = p.l10 * p.m_motor;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
+        let u8 = u6 + 0.5 * u4;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u59 = u48 + u8 + u44;
         let t0 = s0 * s1;
-        let t1 = s0 * c1 * u22;
-        let t2 = u22 * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
-        let t3 = 9.81 * u28 * t0 + 9.81 * c2 * t1;
-        let t4 = -9.81 * s0 * u34 + c1 * (-9.81 * c0 * u28 - 9.81 * s2 * t1) + s1 * t2;
+        let t1 = s0 * c1 * u31;
+        let t2 = u31 * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
+        let t3 = 9.81 * u53 * t0 + 9.81 * c2 * t1;
+        let t4 = -9.81 * s0 * u59 + c1 * (-9.81 * c0 * u53 - 9.81 * s2 * t1) + s1 * t2;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t4;
@@ -2793,8 +2838,9 @@ pub fn gravity_torque_with_trig(
         let t0 = s0 * s1;
         let t1 = s0 * c1 * h[1];
         let t2 = h[1] * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
-        let t3 = 9.81 * h[4] * t0 + 9.81 * c2 * t1;
-        let t4 = -9.81 * s0 * h[8] + c1 * (-9.81 * c0 * h[4] - 9.81 * s2 * t1) + s1 * t2;
+        let t3 = 9.81 * h[11] * t0 + 9.81 * c2 * t1;
+        let t4 = -9.81 * s0 * h[15] + c1 * (-9.81 * c0 * h[11] - 9.81 * s2 * t1)
+            + s1 * t2;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t4;
@@ -3154,81 +3200,96 @@ pub fn rigid_body_torque(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u32;
+        let t2 = qd[1] * u57;
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = u33 * t1;
+        let t8 = u58 * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
         let t12 = qdd[1] + t0 * t1;
         let t13 = qd[1] * s2 + c2 * t1;
         let t14 = qd[1] * c2 - s2 * t1;
-        let t15 = u21 * t6;
+        let t15 = u30 * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * u31 + u32 * t0;
+        let t18 = qd[1] * u56 + u57 * t0;
         let t19 = qdd[2] + t9;
-        let t20 = u27 * t14;
-        let t21 = u25 * t6 + 0.5 * u21 * t13;
+        let t20 = u52 * t14;
+        let t21 = u50 * t6 + 0.5 * u30 * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
-        let t23 = u22 * (t6 * t6 + t14 * t14);
-        let t24 = u22 * (t19 + t13 * t14);
+        let t23 = u31 * (t6 * t6 + t14 * t14);
+        let t24 = u31 * (t19 + t13 * t14);
         let t25 = -s2 * (-t17 + p.l12 * t12 + p.l13 * (t3 - t9));
         let t26 = c2 * (t16 - p.l13 * (t0 * t0 + t5) + p.l12 * (t4 - t10));
-        let t27 = 0.5 * u21 * t19 - t6 * t20 + t14 * t21;
-        let t28 = u22 * (t6 * t13 - t22);
+        let t27 = 0.5 * u30 * t19 - t6 * t20 + t14 * t21;
+        let t28 = u31 * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + u25 * t19
-            + 0.5 * u21 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + u50 * t19
+            + 0.5 * u30 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - u22 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u27 * t22;
-        let t32 = t30 + u22 * (t25 + t26);
-        let t33 = qdd[1] * u31 - t1 * t2 + t0 * t8 - u28 * t17 + u32 * t9 + s2 * t27
+            - u31 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u52 * t22;
+        let t32 = t30 + u31 * (t25 + t26);
+        let t33 = qdd[1] * u56 - t1 * t2 + t0 * t8 - u53 * t17 + u57 * t9 + s2 * t27
             + p.l12 * t29;
-        let t34 = qd[1] * t2 - u28 * t16 + u33 * t10 - t0 * t18
+        let t34 = qd[1] * t2 - u53 * t16 + u58 * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = c2 * t31 + t33;
-        let t36 = s1 * (qdd[1] * u32 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
-        let t37 = qdd[0] * u36 - 9.81 * s0 * u34
-            + p.l10 * (c1 * (-u28 * t11 + t28) - s1 * (u28 * t12 + t29));
+        let t36 = s1 * (qdd[1] * u57 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t37 = qdd[0] * u61 - 9.81 * s0 * u59
+            + p.l10 * (c1 * (-u53 * t11 + t28) - s1 * (u53 * t12 + t29));
         let t38 = t36 + c1 * (c2 * t27 - s2 * t31 + t34) + t37;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3281,13 +3342,13 @@ pub fn rigid_body_torque_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[6];
+        let t2 = qd[1] * h[13];
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = h[7] * t1;
+        let t8 = h[14] * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
@@ -3297,10 +3358,10 @@ pub fn rigid_body_torque_with_trig(
         let t15 = h[0] * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * h[5] + h[6] * t0;
+        let t18 = qd[1] * h[12] + h[13] * t0;
         let t19 = qdd[2] + t9;
-        let t20 = h[3] * t14;
-        let t21 = h[2] * t6 + 0.5 * h[0] * t13;
+        let t20 = h[10] * t14;
+        let t21 = h[9] * t6 + 0.5 * h[0] * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
         let t23 = h[1] * (t6 * t6 + t14 * t14);
         let t24 = h[1] * (t19 + t13 * t14);
@@ -3309,19 +3370,19 @@ pub fn rigid_body_torque_with_trig(
         let t27 = 0.5 * h[0] * t19 - t6 * t20 + t14 * t21;
         let t28 = h[1] * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[2] * t19
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[9] * t19
             + 0.5 * h[0] * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[3] * t22;
+            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[10] * t22;
         let t32 = t30 + h[1] * (t25 + t26);
-        let t33 = qdd[1] * h[5] - t1 * t2 + t0 * t8 - h[4] * t17 + h[6] * t9 + s2 * t27
-            + p.l12 * t29;
-        let t34 = qd[1] * t2 - h[4] * t16 + h[7] * t10 - t0 * t18
+        let t33 = qdd[1] * h[12] - t1 * t2 + t0 * t8 - h[11] * t17 + h[13] * t9
+            + s2 * t27 + p.l12 * t29;
+        let t34 = qd[1] * t2 - h[11] * t16 + h[14] * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = c2 * t31 + t33;
-        let t36 = s1 * (qdd[1] * h[6] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
-        let t37 = qdd[0] * h[9] - 9.81 * s0 * h[8]
-            + p.l10 * (c1 * (-h[4] * t11 + t28) - s1 * (h[4] * t12 + t29));
+        let t36 = s1 * (qdd[1] * h[13] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t37 = qdd[0] * h[16] - 9.81 * s0 * h[15]
+            + p.l10 * (c1 * (-h[11] * t11 + t28) - s1 * (h[11] * t12 + t29));
         let t38 = t36 + c1 * (c2 * t27 - s2 * t31 + t34) + t37;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3386,85 +3447,100 @@ pub fn inverse_dynamics(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u32;
+        let t2 = qd[1] * u57;
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = u33 * t1;
+        let t8 = u58 * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
         let t12 = qdd[1] + t0 * t1;
         let t13 = qd[1] * s2 + c2 * t1;
         let t14 = qd[1] * c2 - s2 * t1;
-        let t15 = u21 * t6;
+        let t15 = u30 * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * u31 + u32 * t0;
+        let t18 = qd[1] * u56 + u57 * t0;
         let t19 = qdd[2] + t9;
-        let t20 = u27 * t14;
-        let t21 = u25 * t6 + 0.5 * u21 * t13;
+        let t20 = u52 * t14;
+        let t21 = u50 * t6 + 0.5 * u30 * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
-        let t23 = u22 * (t6 * t6 + t14 * t14);
-        let t24 = u22 * (t19 + t13 * t14);
+        let t23 = u31 * (t6 * t6 + t14 * t14);
+        let t24 = u31 * (t19 + t13 * t14);
         let t25 = -s2 * (-t17 + p.l12 * t12 + p.l13 * (t3 - t9));
         let t26 = c2 * (t16 - p.l13 * (t0 * t0 + t5) + p.l12 * (t4 - t10));
-        let t27 = 0.5 * u21 * t19 - t6 * t20 + t14 * t21;
-        let t28 = u22 * (t6 * t13 - t22);
+        let t27 = 0.5 * u30 * t19 - t6 * t20 + t14 * t21;
+        let t28 = u31 * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + u25 * t19
-            + 0.5 * u21 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + u50 * t19
+            + 0.5 * u30 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - u22 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u27 * t22;
-        let t32 = t30 + u22 * (t25 + t26);
-        let t33 = qdd[1] * u31 - t1 * t2 + t0 * t8 - u28 * t17 + u32 * t9 + s2 * t27
+            - u31 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u52 * t22;
+        let t32 = t30 + u31 * (t25 + t26);
+        let t33 = qdd[1] * u56 - t1 * t2 + t0 * t8 - u53 * t17 + u57 * t9 + s2 * t27
             + p.l12 * t29;
-        let t34 = qd[1] * t2 - u28 * t16 + u33 * t10 - t0 * t18
+        let t34 = qd[1] * t2 - u53 * t16 + u58 * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t32;
-        let t36 = s1 * (qdd[1] * u32 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t36 = s1 * (qdd[1] * u57 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
         let t37 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t31 + t33;
-        let t38 = qdd[0] * u36 - 9.81 * s0 * u34
-            + p.l10 * (c1 * (-u28 * t11 + t28) - s1 * (u28 * t12 + t29));
+        let t38 = qdd[0] * u61 - 9.81 * s0 * u59
+            + p.l10 * (c1 * (-u53 * t11 + t28) - s1 * (u53 * t12 + t29));
         let t39 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64) + t36
             + c1 * (c2 * t27 - s2 * t31 + t34) + t38;
@@ -3529,13 +3605,13 @@ pub fn inverse_dynamics_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[6];
+        let t2 = qd[1] * h[13];
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = h[7] * t1;
+        let t8 = h[14] * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
@@ -3545,10 +3621,10 @@ pub fn inverse_dynamics_with_trig(
         let t15 = h[0] * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * h[5] + h[6] * t0;
+        let t18 = qd[1] * h[12] + h[13] * t0;
         let t19 = qdd[2] + t9;
-        let t20 = h[3] * t14;
-        let t21 = h[2] * t6 + 0.5 * h[0] * t13;
+        let t20 = h[10] * t14;
+        let t21 = h[9] * t6 + 0.5 * h[0] * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
         let t23 = h[1] * (t6 * t6 + t14 * t14);
         let t24 = h[1] * (t19 + t13 * t14);
@@ -3557,23 +3633,23 @@ pub fn inverse_dynamics_with_trig(
         let t27 = 0.5 * h[0] * t19 - t6 * t20 + t14 * t21;
         let t28 = h[1] * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[2] * t19
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[9] * t19
             + 0.5 * h[0] * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[3] * t22;
+            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[10] * t22;
         let t32 = t30 + h[1] * (t25 + t26);
-        let t33 = qdd[1] * h[5] - t1 * t2 + t0 * t8 - h[4] * t17 + h[6] * t9 + s2 * t27
-            + p.l12 * t29;
-        let t34 = qd[1] * t2 - h[4] * t16 + h[7] * t10 - t0 * t18
+        let t33 = qdd[1] * h[12] - t1 * t2 + t0 * t8 - h[11] * t17 + h[13] * t9
+            + s2 * t27 + p.l12 * t29;
+        let t34 = qd[1] * t2 - h[11] * t16 + h[14] * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t32;
-        let t36 = s1 * (qdd[1] * h[6] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t36 = s1 * (qdd[1] * h[13] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
         let t37 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t31 + t33;
-        let t38 = qdd[0] * h[9] - 9.81 * s0 * h[8]
-            + p.l10 * (c1 * (-h[4] * t11 + t28) - s1 * (h[4] * t12 + t29));
+        let t38 = qdd[0] * h[16] - 9.81 * s0 * h[15]
+            + p.l10 * (c1 * (-h[11] * t11 + t28) - s1 * (h[11] * t12 + t29));
         let t39 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64) + t36
             + c1 * (c2 * t27 - s2 * t31 + t34) + t38;
@@ -3867,38 +3943,53 @@ pub fn dynamics_terms(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         let t0 = c0 * c1;
         let t1 = s0 * c1;
         let t2 = -t1;
@@ -3909,11 +4000,11 @@ pub fn dynamics_terms(
         let t7 = s1 * p.l15;
         let t8 = qd[0] * s1;
         let t9 = qd[0] * c1;
-        let t10 = c2 * u22;
-        let t11 = s2 * u22;
-        let t12 = qd[1] * u32;
-        let t13 = s2 * u27;
-        let t14 = s1 * u28;
+        let t10 = c2 * u31;
+        let t11 = s2 * u31;
+        let t12 = qd[1] * u57;
+        let t13 = s2 * u52;
+        let t14 = s1 * u53;
         let t15 = p.l12 * t0;
         let t16 = p.l12 * t1;
         let t17 = c1 * c2 * p.l14;
@@ -3925,59 +4016,59 @@ pub fn dynamics_terms(
         let t23 = t9 * t9;
         let t24 = t8 * t9;
         let t25 = qd[2] + t8;
-        let t26 = u22 * t1;
+        let t26 = u31 * t1;
         let t27 = p.l13 * t11;
         let t28 = c1 * t10;
-        let t29 = u33 * t9;
+        let t29 = u58 * t9;
         let t30 = qd[1] * qd[1] + t23;
         let t31 = qd[1] * s2 + c2 * t9;
         let t32 = qd[1] * c2 - s2 * t9;
-        let t33 = u21 * t25;
+        let t33 = u30 * t25;
         let t34 = 2.0 * t27;
-        let t35 = 0.5 * c2 * u21 - p.l12 * t10;
-        let t36 = 0.5 * s2 * u21 - p.l12 * t11;
-        let t37 = qd[1] * u31 + u32 * t8;
-        let t38 = u31 + c2 * c2 * u27;
+        let t35 = 0.5 * c2 * u30 - p.l12 * t10;
+        let t36 = 0.5 * s2 * u30 - p.l12 * t11;
+        let t37 = qd[1] * u56 + u57 * t8;
+        let t38 = u56 + c2 * c2 * u52;
         let t39 = p.l14 * (s0 * s2 - c0 * s1 * c2);
         let t40 = p.l14 * (c0 * s2 + c2 * t3);
         let t41 = -c0 * t4 + c0 * t7 - c0 * t17;
         let t42 = s0 * t4 - s0 * t7 + s0 * t17;
-        let t43 = u22 * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
+        let t43 = u31 * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
         let t44 = c1 * t35;
-        let t45 = u27 * t32;
-        let t46 = 9.81 * u28 * t3 + 9.81 * c2 * t26;
+        let t45 = u52 * t32;
+        let t46 = 9.81 * u53 * t3 + 9.81 * c2 * t26;
         let t47 = p.l11 * (t14 + t28);
         let t48 = c0 * p.l10 + t6 - t16 + t19 + t40;
         let t49 = -s0 * p.l10 - t5 + t18 - t15 - t39;
         let t50 = s2 * t22 - qd[2] * t31;
-        let t51 = u25 * t25 + 0.5 * u21 * t31;
+        let t51 = u50 * t25 + 0.5 * u30 * t31;
         let t52 = -t1 * t7 + t1 * t17 + s1 * t19 + s1 * t40;
         let t53 = -t0 * t7 + t0 * t17 + s1 * t18 - s1 * t39;
-        let t54 = u22 * (t25 * t25 + t32 * t32);
+        let t54 = u31 * (t25 * t25 + t32 * t32);
         let t55 = c2 * (-t20 + 2.0 * p.l12 * t22 - p.l13 * (t8 * t8 + t23));
-        let t56 = u22 * (t21 + t31 * t32);
+        let t56 = u31 * (t21 + t31 * t32);
         let t57 = p.l10 * (-t14 - t28) + c1 * (-p.l13 * t10 - c2 * t13)
-            + s1 * (u32 + t36);
-        let t58 = p.l10 * s1 * t11 + t44 + s1 * (u25 + t27);
+            + s1 * (u57 + t36);
+        let t58 = p.l10 * s1 * t11 + t44 + s1 * (u50 + t27);
         let t59 = t1 * t18 - t0 * t19 - t1 * t39 - t0 * t40;
-        let t60 = u22 * (t25 * t31 - t50);
-        let t61 = 0.5 * u21 * t21 - t25 * t45 + t32 * t51;
-        let t62 = -9.81 * s0 * u34 + c1 * (-9.81 * c0 * u28 - 9.81 * s2 * t26)
+        let t60 = u31 * (t25 * t31 - t50);
+        let t61 = 0.5 * u30 * t21 - t25 * t45 + t32 * t51;
+        let t62 = -9.81 * s0 * u59 + c1 * (-9.81 * c0 * u53 - 9.81 * s2 * t26)
             + s1 * t43;
         let t63 = -c2 * t54 - s2 * t56;
-        let t64 = p.l12 * u22 * t30 + 0.5 * t25 * t33 - t31 * t51 + u27 * t50;
+        let t64 = p.l12 * u31 * t30 + 0.5 * t25 * t33 - t31 * t51 + u52 * t50;
         let t65 = c0 * t5 - s0 * t6 + c0 * t15 + s0 * t16 - c0 * t18 - s0 * t19
             + c0 * t39 - s0 * t40;
-        let t66 = u25 * t21 - 0.5 * t32 * t33 + t31 * t45
-            + 0.5 * u21 * (-c2 * t22 + qd[2] * t32) + u22 * (-s2 * p.l12 * t24 + t55);
-        let t67 = u36 + c1 * (s1 * t35 + c1 * (u33 + s2 * t13 + t34))
-            + s1 * (t44 + s1 * (u25 + t34));
-        let t68 = qd[1] * t12 - u33 * t22 + u28 * t20 - t8 * t37 + c2 * t61 - s2 * t64;
+        let t66 = u50 * t21 - 0.5 * t32 * t33 + t31 * t45
+            + 0.5 * u30 * (-c2 * t22 + qd[2] * t32) + u31 * (-s2 * p.l12 * t24 + t55);
+        let t67 = u61 + c1 * (s1 * t35 + c1 * (u58 + s2 * t13 + t34))
+            + s1 * (t44 + s1 * (u50 + t34));
+        let t68 = qd[1] * t12 - u58 * t22 + u53 * t20 - t8 * t37 + c2 * t61 - s2 * t64;
         let t69 = -2.0 * t47 + 2.0 * (p.l10 * t11 + t47) + t67;
         let t70 = p.l13 * t60 - p.l12 * (-s2 * t54 + c2 * t56) + t68;
-        let t71 = -t9 * t12 + t8 * t29 + u32 * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
+        let t71 = -t9 * t12 + t8 * t29 + u57 * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
         let t72 = s1 * (-qd[1] * t29 + t9 * t37 - p.l13 * t63 + t66) + c1 * t70;
-        let t73 = p.l10 * (c1 * (-u28 * t30 + t60) - s1 * (u28 * t24 + t63)) + t72;
+        let t73 = p.l10 * (c1 * (-u53 * t30 + t60) - s1 * (u53 * t24 + t63)) + t72;
         DynamicsTerms {
             mass_matrix: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -3989,7 +4080,7 @@ pub fn dynamics_terms(
                 m[(1, 2)] = t36;
                 m[(2, 0)] = t58;
                 m[(2, 1)] = t36;
-                m[(2, 2)] = u25;
+                m[(2, 2)] = u50;
                 m
             },
             coriolis: {
@@ -4076,9 +4167,9 @@ pub fn dynamics_terms_with_trig(
         let t9 = qd[0] * c1;
         let t10 = c2 * h[1];
         let t11 = s2 * h[1];
-        let t12 = qd[1] * h[6];
-        let t13 = s2 * h[3];
-        let t14 = s1 * h[4];
+        let t12 = qd[1] * h[13];
+        let t13 = s2 * h[10];
+        let t14 = s1 * h[11];
         let t15 = p.l12 * t0;
         let t16 = p.l12 * t1;
         let t17 = c1 * c2 * p.l14;
@@ -4093,7 +4184,7 @@ pub fn dynamics_terms_with_trig(
         let t26 = h[1] * t1;
         let t27 = p.l13 * t11;
         let t28 = c1 * t10;
-        let t29 = h[7] * t9;
+        let t29 = h[14] * t9;
         let t30 = qd[1] * qd[1] + t23;
         let t31 = qd[1] * s2 + c2 * t9;
         let t32 = qd[1] * c2 - s2 * t9;
@@ -4101,48 +4192,49 @@ pub fn dynamics_terms_with_trig(
         let t34 = 2.0 * t27;
         let t35 = 0.5 * c2 * h[0] - p.l12 * t10;
         let t36 = 0.5 * s2 * h[0] - p.l12 * t11;
-        let t37 = qd[1] * h[5] + h[6] * t8;
-        let t38 = h[5] + c2 * c2 * h[3];
+        let t37 = qd[1] * h[12] + h[13] * t8;
+        let t38 = h[12] + c2 * c2 * h[10];
         let t39 = p.l14 * (s0 * s2 - c0 * s1 * c2);
         let t40 = p.l14 * (c0 * s2 + c2 * t3);
         let t41 = -c0 * t4 + c0 * t7 - c0 * t17;
         let t42 = s0 * t4 - s0 * t7 + s0 * t17;
         let t43 = h[1] * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
         let t44 = c1 * t35;
-        let t45 = h[3] * t32;
-        let t46 = 9.81 * h[4] * t3 + 9.81 * c2 * t26;
+        let t45 = h[10] * t32;
+        let t46 = 9.81 * h[11] * t3 + 9.81 * c2 * t26;
         let t47 = p.l11 * (t14 + t28);
         let t48 = c0 * p.l10 + t6 - t16 + t19 + t40;
         let t49 = -s0 * p.l10 - t5 + t18 - t15 - t39;
         let t50 = s2 * t22 - qd[2] * t31;
-        let t51 = h[2] * t25 + 0.5 * h[0] * t31;
+        let t51 = h[9] * t25 + 0.5 * h[0] * t31;
         let t52 = -t1 * t7 + t1 * t17 + s1 * t19 + s1 * t40;
         let t53 = -t0 * t7 + t0 * t17 + s1 * t18 - s1 * t39;
         let t54 = h[1] * (t25 * t25 + t32 * t32);
         let t55 = c2 * (-t20 + 2.0 * p.l12 * t22 - p.l13 * (t8 * t8 + t23));
         let t56 = h[1] * (t21 + t31 * t32);
         let t57 = p.l10 * (-t14 - t28) + c1 * (-p.l13 * t10 - c2 * t13)
-            + s1 * (h[6] + t36);
-        let t58 = p.l10 * s1 * t11 + t44 + s1 * (h[2] + t27);
+            + s1 * (h[13] + t36);
+        let t58 = p.l10 * s1 * t11 + t44 + s1 * (h[9] + t27);
         let t59 = t1 * t18 - t0 * t19 - t1 * t39 - t0 * t40;
         let t60 = h[1] * (t25 * t31 - t50);
         let t61 = 0.5 * h[0] * t21 - t25 * t45 + t32 * t51;
-        let t62 = -9.81 * s0 * h[8] + c1 * (-9.81 * c0 * h[4] - 9.81 * s2 * t26)
+        let t62 = -9.81 * s0 * h[15] + c1 * (-9.81 * c0 * h[11] - 9.81 * s2 * t26)
             + s1 * t43;
         let t63 = -c2 * t54 - s2 * t56;
-        let t64 = p.l12 * h[1] * t30 + 0.5 * t25 * t33 - t31 * t51 + h[3] * t50;
+        let t64 = p.l12 * h[1] * t30 + 0.5 * t25 * t33 - t31 * t51 + h[10] * t50;
         let t65 = c0 * t5 - s0 * t6 + c0 * t15 + s0 * t16 - c0 * t18 - s0 * t19
             + c0 * t39 - s0 * t40;
-        let t66 = h[2] * t21 - 0.5 * t32 * t33 + t31 * t45
+        let t66 = h[9] * t21 - 0.5 * t32 * t33 + t31 * t45
             + 0.5 * h[0] * (-c2 * t22 + qd[2] * t32) + h[1] * (-s2 * p.l12 * t24 + t55);
-        let t67 = h[9] + c1 * (s1 * t35 + c1 * (h[7] + s2 * t13 + t34))
-            + s1 * (t44 + s1 * (h[2] + t34));
-        let t68 = qd[1] * t12 - h[7] * t22 + h[4] * t20 - t8 * t37 + c2 * t61 - s2 * t64;
+        let t67 = h[16] + c1 * (s1 * t35 + c1 * (h[14] + s2 * t13 + t34))
+            + s1 * (t44 + s1 * (h[9] + t34));
+        let t68 = qd[1] * t12 - h[14] * t22 + h[11] * t20 - t8 * t37 + c2 * t61
+            - s2 * t64;
         let t69 = -2.0 * t47 + 2.0 * (p.l10 * t11 + t47) + t67;
         let t70 = p.l13 * t60 - p.l12 * (-s2 * t54 + c2 * t56) + t68;
-        let t71 = -t9 * t12 + t8 * t29 + h[6] * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
+        let t71 = -t9 * t12 + t8 * t29 + h[13] * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
         let t72 = s1 * (-qd[1] * t29 + t9 * t37 - p.l13 * t63 + t66) + c1 * t70;
-        let t73 = p.l10 * (c1 * (-h[4] * t30 + t60) - s1 * (h[4] * t24 + t63)) + t72;
+        let t73 = p.l10 * (c1 * (-h[11] * t30 + t60) - s1 * (h[11] * t24 + t63)) + t72;
         DynamicsTerms {
             mass_matrix: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -4154,7 +4246,7 @@ pub fn dynamics_terms_with_trig(
                 m[(1, 2)] = t36;
                 m[(2, 0)] = t58;
                 m[(2, 1)] = t36;
-                m[(2, 2)] = h[2];
+                m[(2, 2)] = h[9];
                 m
             },
             coriolis: {
@@ -4243,46 +4335,61 @@ pub fn mass_matrix_and_bias(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         let t0 = s0 * s1;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c2 * u22;
-        let t4 = s2 * u22;
-        let t5 = qd[1] * u32;
-        let t6 = s2 * u27;
-        let t7 = s1 * u28;
+        let t3 = c2 * u31;
+        let t4 = s2 * u31;
+        let t5 = qd[1] * u57;
+        let t6 = s2 * u52;
+        let t7 = s1 * u53;
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4290,49 +4397,49 @@ pub fn mass_matrix_and_bias(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = u33 * t2;
+        let t15 = u58 * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
-        let t19 = u21 * t12;
+        let t19 = u30 * t12;
         let t20 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t21 = 2.0 * t13;
-        let t22 = 0.5 * c2 * u21 - p.l12 * t3;
-        let t23 = 0.5 * s2 * u21 - p.l12 * t4;
-        let t24 = qd[1] * u31 + u32 * t1;
-        let t25 = u31 + c2 * c2 * u27;
+        let t22 = 0.5 * c2 * u30 - p.l12 * t3;
+        let t23 = 0.5 * s2 * u30 - p.l12 * t4;
+        let t24 = qd[1] * u56 + u57 * t1;
+        let t25 = u56 + c2 * c2 * u52;
         let t26 = c1 * t22;
-        let t27 = u27 * t18;
+        let t27 = u52 * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = u25 * t12 + 0.5 * u21 * t17;
-        let t31 = u22 * (t12 * t12 + t18 * t18);
-        let t32 = u22 * (t8 + t17 * t18);
+        let t30 = u50 * t12 + 0.5 * u30 * t17;
+        let t31 = u31 * (t12 * t12 + t18 * t18);
+        let t32 = u31 * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u32 + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u25 + t13);
-        let t36 = u22 * (t12 * t17 - t29);
-        let t37 = 0.5 * u21 * t8 - t12 * t27 + t18 * t30;
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u57 + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u50 + t13);
+        let t36 = u31 * (t12 * t17 - t29);
+        let t37 = 0.5 * u30 * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = u36 + c1 * (s1 * t22 + c1 * (u33 + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (u25 + t21));
-        let t40 = u25 * t8 - 0.5 * t18 * t19 + t17 * t27
-            + 0.5 * u21 * (-c2 * t9 + qd[2] * t18)
-            + u22 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
-        let t41 = 0.5 * t12 * t19 - u22 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + u27 * t29;
+        let t39 = u61 + c1 * (s1 * t22 + c1 * (u58 + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (u50 + t21));
+        let t40 = u50 * t8 - 0.5 * t18 * t19 + t17 * t27
+            + 0.5 * u30 * (-c2 * t9 + qd[2] * t18)
+            + u31 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
+        let t41 = 0.5 * t12 * t19 - u31 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
+            + u52 * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - u33 * t9 - u28 * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - u58 * t9 - u53 * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * u28 * t0 + t1 * t15 + u32 * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * u53 * t0 + t1 * t15 + u57 * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t40;
         let t46 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t41 + t44;
-        let t47 = -9.81 * s0 * u34
-            + p.l10 * (c1 * (-u28 * t16 + t36) - s1 * (u28 * t11 + t38));
+        let t47 = -9.81 * s0 * u59
+            + p.l10 * (c1 * (-u53 * t16 + t36) - s1 * (u53 * t11 + t38));
         let t48 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t47;
         let t49 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
@@ -4348,7 +4455,7 @@ pub fn mass_matrix_and_bias(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = u25;
+                m[(2, 2)] = u50;
                 m
             },
             bias: {
@@ -4413,9 +4520,9 @@ pub fn mass_matrix_and_bias_with_trig(
         let t2 = qd[0] * c1;
         let t3 = c2 * h[1];
         let t4 = s2 * h[1];
-        let t5 = qd[1] * h[6];
-        let t6 = s2 * h[3];
-        let t7 = s1 * h[4];
+        let t5 = qd[1] * h[13];
+        let t6 = s2 * h[10];
+        let t7 = s1 * h[11];
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4423,7 +4530,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = h[7] * t2;
+        let t15 = h[14] * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
@@ -4432,40 +4539,41 @@ pub fn mass_matrix_and_bias_with_trig(
         let t21 = 2.0 * t13;
         let t22 = 0.5 * c2 * h[0] - p.l12 * t3;
         let t23 = 0.5 * s2 * h[0] - p.l12 * t4;
-        let t24 = qd[1] * h[5] + h[6] * t1;
-        let t25 = h[5] + c2 * c2 * h[3];
+        let t24 = qd[1] * h[12] + h[13] * t1;
+        let t25 = h[12] + c2 * c2 * h[10];
         let t26 = c1 * t22;
-        let t27 = h[3] * t18;
+        let t27 = h[10] * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = h[2] * t12 + 0.5 * h[0] * t17;
+        let t30 = h[9] * t12 + 0.5 * h[0] * t17;
         let t31 = h[1] * (t12 * t12 + t18 * t18);
         let t32 = h[1] * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (h[6] + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[2] + t13);
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6)
+            + s1 * (h[13] + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[9] + t13);
         let t36 = h[1] * (t12 * t17 - t29);
         let t37 = 0.5 * h[0] * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = h[9] + c1 * (s1 * t22 + c1 * (h[7] + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (h[2] + t21));
-        let t40 = h[2] * t8 - 0.5 * t18 * t19 + t17 * t27
+        let t39 = h[16] + c1 * (s1 * t22 + c1 * (h[14] + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (h[9] + t21));
+        let t40 = h[9] * t8 - 0.5 * t18 * t19 + t17 * t27
             + 0.5 * h[0] * (-c2 * t9 + qd[2] * t18)
             + h[1] * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
         let t41 = 0.5 * t12 * t19 - h[1] * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + h[3] * t29;
+            + h[10] * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - h[7] * t9 - h[4] * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - h[14] * t9 - h[11] * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * h[4] * t0 + t1 * t15 + h[6] * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * h[11] * t0 + t1 * t15 + h[13] * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t40;
         let t46 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t41 + t44;
-        let t47 = -9.81 * s0 * h[8]
-            + p.l10 * (c1 * (-h[4] * t16 + t36) - s1 * (h[4] * t11 + t38));
+        let t47 = -9.81 * s0 * h[15]
+            + p.l10 * (c1 * (-h[11] * t16 + t36) - s1 * (h[11] * t11 + t38));
         let t48 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t47;
         let t49 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
@@ -4481,7 +4589,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = h[2];
+                m[(2, 2)] = h[9];
                 m
             },
             bias: {
@@ -4539,46 +4647,61 @@ pub fn mass_matrix_and_rigid_bias(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
-        let u35 = u5 + 2.0 * p.l10 * u24 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u29;
-        let u36 = 2.0 * u0 * u7 + u35;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u48 = 2.0 * p.l10 * u7;
+        let u50 = u5 + u27 + u22;
+        let u51 = u3 + u24 + u28;
+        let u52 = u29 + u24 + u22 - u51;
+        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u54 = u3 + u38 + u13 + u16;
+        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
+        let u56 = u40 + u55;
+        let u57 = u42 + u20 + u41;
+        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
+        let u59 = u48 + u8 + u44;
+        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u6 + 0.25 * u4) + u54;
+        let u61 = 2.0 * u0 * u7 + u60;
         let t0 = s0 * s1;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c2 * u22;
-        let t4 = s2 * u22;
-        let t5 = qd[1] * u32;
-        let t6 = s2 * u27;
-        let t7 = s1 * u28;
+        let t3 = c2 * u31;
+        let t4 = s2 * u31;
+        let t5 = qd[1] * u57;
+        let t6 = s2 * u52;
+        let t7 = s1 * u53;
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4586,45 +4709,45 @@ pub fn mass_matrix_and_rigid_bias(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = u33 * t2;
+        let t15 = u58 * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
-        let t19 = u21 * t12;
+        let t19 = u30 * t12;
         let t20 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t21 = 2.0 * t13;
-        let t22 = 0.5 * c2 * u21 - p.l12 * t3;
-        let t23 = 0.5 * s2 * u21 - p.l12 * t4;
-        let t24 = qd[1] * u31 + u32 * t1;
-        let t25 = u31 + c2 * c2 * u27;
+        let t22 = 0.5 * c2 * u30 - p.l12 * t3;
+        let t23 = 0.5 * s2 * u30 - p.l12 * t4;
+        let t24 = qd[1] * u56 + u57 * t1;
+        let t25 = u56 + c2 * c2 * u52;
         let t26 = c1 * t22;
-        let t27 = u27 * t18;
+        let t27 = u52 * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = u25 * t12 + 0.5 * u21 * t17;
-        let t31 = u22 * (t12 * t12 + t18 * t18);
-        let t32 = u22 * (t8 + t17 * t18);
+        let t30 = u50 * t12 + 0.5 * u30 * t17;
+        let t31 = u31 * (t12 * t12 + t18 * t18);
+        let t32 = u31 * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u32 + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u25 + t13);
-        let t36 = u22 * (t12 * t17 - t29);
-        let t37 = 0.5 * u21 * t8 - t12 * t27 + t18 * t30;
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u57 + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u50 + t13);
+        let t36 = u31 * (t12 * t17 - t29);
+        let t37 = 0.5 * u30 * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = u36 + c1 * (s1 * t22 + c1 * (u33 + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (u25 + t21));
-        let t40 = u25 * t8 - 0.5 * t18 * t19 + t17 * t27
-            + 0.5 * u21 * (-c2 * t9 + qd[2] * t18)
-            + u22 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
-        let t41 = 0.5 * t12 * t19 - u22 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + u27 * t29;
+        let t39 = u61 + c1 * (s1 * t22 + c1 * (u58 + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (u50 + t21));
+        let t40 = u50 * t8 - 0.5 * t18 * t19 + t17 * t27
+            + 0.5 * u30 * (-c2 * t9 + qd[2] * t18)
+            + u31 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
+        let t41 = 0.5 * t12 * t19 - u31 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
+            + u52 * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - u33 * t9 - u28 * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - u58 * t9 - u53 * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * u28 * t0 + t1 * t15 + u32 * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * u53 * t0 + t1 * t15 + u57 * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = c2 * t41 + t44;
-        let t46 = -9.81 * s0 * u34
-            + p.l10 * (c1 * (-u28 * t16 + t36) - s1 * (u28 * t11 + t38));
+        let t46 = -9.81 * s0 * u59
+            + p.l10 * (c1 * (-u53 * t16 + t36) - s1 * (u53 * t11 + t38));
         let t47 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t46;
         let t48 = c1 * (c2 * t37 - s2 * t41 + t43) + t47;
         MassAndRigidBias {
@@ -4638,7 +4761,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = u25;
+                m[(2, 2)] = u50;
                 m
             },
             bias: {
@@ -4693,9 +4816,9 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t2 = qd[0] * c1;
         let t3 = c2 * h[1];
         let t4 = s2 * h[1];
-        let t5 = qd[1] * h[6];
-        let t6 = s2 * h[3];
-        let t7 = s1 * h[4];
+        let t5 = qd[1] * h[13];
+        let t6 = s2 * h[10];
+        let t7 = s1 * h[11];
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4703,7 +4826,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = h[7] * t2;
+        let t15 = h[14] * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
@@ -4712,36 +4835,37 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t21 = 2.0 * t13;
         let t22 = 0.5 * c2 * h[0] - p.l12 * t3;
         let t23 = 0.5 * s2 * h[0] - p.l12 * t4;
-        let t24 = qd[1] * h[5] + h[6] * t1;
-        let t25 = h[5] + c2 * c2 * h[3];
+        let t24 = qd[1] * h[12] + h[13] * t1;
+        let t25 = h[12] + c2 * c2 * h[10];
         let t26 = c1 * t22;
-        let t27 = h[3] * t18;
+        let t27 = h[10] * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = h[2] * t12 + 0.5 * h[0] * t17;
+        let t30 = h[9] * t12 + 0.5 * h[0] * t17;
         let t31 = h[1] * (t12 * t12 + t18 * t18);
         let t32 = h[1] * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (h[6] + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[2] + t13);
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6)
+            + s1 * (h[13] + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[9] + t13);
         let t36 = h[1] * (t12 * t17 - t29);
         let t37 = 0.5 * h[0] * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = h[9] + c1 * (s1 * t22 + c1 * (h[7] + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (h[2] + t21));
-        let t40 = h[2] * t8 - 0.5 * t18 * t19 + t17 * t27
+        let t39 = h[16] + c1 * (s1 * t22 + c1 * (h[14] + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (h[9] + t21));
+        let t40 = h[9] * t8 - 0.5 * t18 * t19 + t17 * t27
             + 0.5 * h[0] * (-c2 * t9 + qd[2] * t18)
             + h[1] * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
         let t41 = 0.5 * t12 * t19 - h[1] * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + h[3] * t29;
+            + h[10] * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - h[7] * t9 - h[4] * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - h[14] * t9 - h[11] * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * h[4] * t0 + t1 * t15 + h[6] * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * h[11] * t0 + t1 * t15 + h[13] * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = c2 * t41 + t44;
-        let t46 = -9.81 * s0 * h[8]
-            + p.l10 * (c1 * (-h[4] * t16 + t36) - s1 * (h[4] * t11 + t38));
+        let t46 = -9.81 * s0 * h[15]
+            + p.l10 * (c1 * (-h[11] * t16 + t36) - s1 * (h[11] * t11 + t38));
         let t47 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t46;
         let t48 = c1 * (c2 * t37 - s2 * t41 + t43) + t47;
         MassAndRigidBias {
@@ -4755,7 +4879,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = h[2];
+                m[(2, 2)] = h[9];
                 m
             },
             bias: {
@@ -5771,7 +5895,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 23> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 297 additions, 483 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 297 additions, 480 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -5798,35 +5922,48 @@ pub fn rigid_body_torque_derivatives(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u32 = u5 + u22 + u27;
+        let u33 = u3 + u24 + u28;
+        let u34 = u24 + u29 + u22 - u33;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
+        let u46 = u20 + u41 + u42;
+        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
+        let u48 = 2.0 * p.l10 * u7;
+        let u49 = u48 + u8 + u44;
         let t0 = c0 * s1;
         let t1 = c1 * c2;
         let t2 = c1 * s2;
@@ -5836,192 +5973,196 @@ pub fn rigid_body_torque_derivatives(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = s2 * u21;
-        let t10 = s1 * u21;
-        let t11 = qd[1] * c1;
-        let t12 = qd[1] * s1;
-        let t13 = qd[1] * u32;
-        let t14 = c2 * u27;
-        let t15 = s1 * u32;
-        let t16 = c1 * u33;
-        let t17 = qd[1] * t5;
-        let t18 = qd[1] * t4;
-        let t19 = -t18;
-        let t20 = t4 * t4;
-        let t21 = t5 * t5;
-        let t22 = t4 * t5;
-        let t23 = c2 * t5;
-        let t24 = qd[2] + t4;
-        let t25 = qdd[0] * p.l10 - 9.81 * s0;
-        let t26 = c1 * t5;
-        let t27 = c2 * t4;
-        let t28 = u21 * t5;
-        let t29 = s2 * t4;
-        let t30 = u33 * t5;
-        let t31 = u27 * t2;
-        let t32 = u25 * t5;
-        let t33 = u33 * t4;
-        let t34 = c0 * c1 * u22;
-        let t35 = u32 * t5;
-        let t36 = t6 + t17;
-        let t37 = qdd[0] * c1 + t19;
-        let t38 = qd[1] * qd[1] + t21;
-        let t39 = qdd[1] + t22;
-        let t40 = -t37;
-        let t41 = t7 + t23;
-        let t42 = qd[1] * c2 - s2 * t5;
-        let t43 = u22 * t24;
-        let t44 = u21 * t24;
-        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t46 = c1 * t25;
-        let t47 = -s1 * t25;
-        let t48 = s1 * t5 + c1 * t4;
-        let t49 = -qd[2] * t1 + s2 * t12;
-        let t50 = -qd[2] * s2 + t29;
-        let t51 = qd[1] * u31 + u32 * t4;
-        let t52 = s1 * u25 + 0.5 * u21 * t1;
-        let t53 = -t6 - t17;
-        let t54 = u27 * t29;
-        let t55 = t21 - t20;
-        let t56 = -t7 - t23;
-        let t57 = c2 * t37;
-        let t58 = qd[2] * t42;
-        let t59 = qdd[2] + t36;
-        let t60 = t42 * t42;
-        let t61 = u22 * c2 * t42;
-        let t62 = u21 * t42;
-        let t63 = c2 * t43;
-        let t64 = u22 * t41;
-        let t65 = t5 * t51;
-        let t66 = -t4 * t51;
-        let t67 = u27 * t42;
-        let t68 = u22 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t69 = t32 - 0.5 * u21 * t27;
-        let t70 = u27 * t56;
-        let t71 = 9.81 * u28 * t0 + 9.81 * c2 * t34;
-        let t72 = qdd[1] * c2 - s2 * t37;
-        let t73 = u22 * (s2 * t24 - t50);
-        let t74 = u25 * t24 + 0.5 * u21 * t41;
-        let t75 = u25 * t42 - t67;
-        let t76 = qd[2] * t27 - s2 * t53;
-        let t77 = u22 * t42 * t56;
-        let t78 = -qd[2] * t41 + t72;
-        let t79 = u22 * (t24 * t24 + t60);
-        let t80 = u22 * (t59 + t41 * t42);
-        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
-        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
-        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
-        let t84 = u22 * (2.0 * s1 * t24 - 2.0 * t2 * t42);
-        let t85 = u22 * (t1 * t24 - t49 + s1 * t41);
-        let t86 = t42 * t74;
-        let t87 = t44 - u27 * t41 - u25 * t41;
-        let t88 = u22 * (2.0 * t5 * t24 + 2.0 * t29 * t42);
-        let t89 = -t8 - t57 - t58;
-        let t90 = u22 * (t60 + t41 * t56);
-        let t91 = c2 * t79;
-        let t92 = -s2 * t80;
-        let t93 = -s2 * t79;
-        let t94 = c2 * t80;
-        let t95 = u22 * (t11 + t1 * t42 - t2 * t41);
-        let t96 = u22 * (t5 + s2 * t42 + c2 * t41);
-        let t97 = 0.5 * u21 * t59 - t24 * t67 + t86;
-        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
-        let t99 = -9.81 * c0 * u34 + c1 * (9.81 * s0 * u28 - 9.81 * s2 * t34) + s1 * t68;
-        let t100 = u22 * (t37 - t27 * t42 + t29 * t41);
-        let t101 = u22 * (-t24 * t27 + t5 * t41 - t76);
-        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
-        let t103 = u22 * (t24 * t41 - t78);
-        let t104 = -t91 + t92;
-        let t105 = c2 * t97;
-        let t106 = 0.5 * u21 * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
-        let t107 = 2.0 * u22 * p.l12 * t26 + u27 * t49 + 0.5 * (t10 * t24 + s1 * t44)
-            - (t41 * t52 + t1 * t74);
-        let t108 = 2.0 * qd[1] * p.l12 * u22 + u27 * t50 - (0.5 * t9 * t41 + s2 * t74);
-        let t109 = 0.5 * u21 * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
-        let t110 = c2 * p.l12 * (t17 - t53)
-            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
-        let t111 = u27 * t89 - (0.5 * t41 * t62 + t86);
-        let t112 = u22 * (t24 * t42 - t89);
-        let t113 = u25 * t11 - t31 * t41 + 0.5 * u21 * (-qd[2] * t2 - c2 * t12)
-            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
-        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
-        let t115 = -c2 * t84 - s2 * t95;
-        let t116 = -2.0 * c2 * t61 - s2 * t96;
-        let t117 = 0.5 * t24 * t44 - t41 * t74
-            - u22 * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + u27 * t78;
-        let t118 = u27 * t76 + 0.5 * (t24 * t28 + t5 * t44)
-            - u22 * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
-            - (t41 * t69 - t27 * t74);
-        let t119 = -c2 * t88 - s2 * t100;
-        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
-        let t121 = t32 + 2.0 * u22 * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
-            + 0.5 * u21 * (qd[2] * c2 - t27) + s2 * t67;
-        let t122 = c1
-            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
-        let t123 = -0.5 * t42 * t44 + t41 * t67 + u25 * t59
-            + 0.5 * u21 * (t8 + t57 + t58) + u22 * (-s2 * t81 + c2 * t82);
-        let t124 = -s2 * t117;
-        let t125 = t41 * t54 + u25 * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
-            + 0.5 * u21 * (qd[2] * t29 + c2 * t53) + u22 * t110;
-        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
-        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
-            + 0.5 * u21 * (qd[2] * t56 + t72) + u22 * (-c2 * t81 - s2 * t82);
-        let t128 = t113 + u22 * (-s2 * p.l12 * t48 + c2 * t83);
-        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
-            + t122;
-        let t130 = qd[1] * t13 - u28 * t45 + u33 * t37 + t66 + t105 - p.l12 * (t93 + t94)
-            + p.l13 * t103;
-        let t131 = u33 * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
-            - p.l12 * (-s2 * t88 + c2 * t100);
-        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - u28 * t46 + u32 * t37 + p.l12 * t119;
-        let t133 = 2.0 * u28 * t3 - u33 * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
-            - p.l12 * (-s2 * t84 + c2 * t95);
-        let t134 = -t33 + 2.0 * t13 - u31 * t4 + p.l13 * t73 + c2 * t98
-            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
-        let t135 = s2 * t98 + c2 * t108 + p.l12 * t116;
-        let t136 = c1 * (qdd[1] * u32 - qd[1] * t30 + t65 - p.l13 * t104 + t123);
-        let t137 = s2 * t109 + c2 * t118 + t132;
-        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
-        let t139 = u32 * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
-            + p.l12 * t115;
-        let t140 = c1 * (2.0 * u28 * t22 + t101) - s1 * (-u28 * t38 + t103)
-            - (c1 * (u28 * t39 + t104) + s1 * (u28 * t55 + t119));
-        let t141 = s1 * (u31 * t5 - t30 + t121 - p.l13 * t116)
-            + p.l10 * (c1 * (-2.0 * qd[1] * u28 + t73) - s1 * t116);
-        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
-        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+        let t9 = qd[1] * u46;
+        let t10 = s2 * u30;
+        let t11 = c2 * u34;
+        let t12 = s1 * u46;
+        let t13 = c1 * u47;
+        let t14 = s1 * u30;
+        let t15 = qd[1] * c1;
+        let t16 = qd[1] * s1;
+        let t17 = p.l10 * c1;
+        let t18 = p.l10 * s1;
+        let t19 = qd[1] * t5;
+        let t20 = qd[1] * t4;
+        let t21 = -t20;
+        let t22 = t4 * t4;
+        let t23 = t5 * t5;
+        let t24 = t4 * t5;
+        let t25 = c2 * t5;
+        let t26 = qd[2] + t4;
+        let t27 = u47 * t5;
+        let t28 = qdd[0] * p.l10 - 9.81 * s0;
+        let t29 = u34 * t2;
+        let t30 = c1 * t5;
+        let t31 = u32 * t5;
+        let t32 = c2 * t4;
+        let t33 = u47 * t4;
+        let t34 = u30 * t5;
+        let t35 = s2 * t4;
+        let t36 = u46 * t5;
+        let t37 = c0 * c1 * u31;
+        let t38 = t6 + t19;
+        let t39 = qdd[0] * c1 + t21;
+        let t40 = qd[1] * qd[1] + t23;
+        let t41 = qdd[1] + t24;
+        let t42 = -t39;
+        let t43 = t7 + t25;
+        let t44 = qd[1] * c2 - s2 * t5;
+        let t45 = qd[1] * u45 + u46 * t4;
+        let t46 = u31 * t26;
+        let t47 = u30 * t26;
+        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t49 = c1 * t28;
+        let t50 = -s1 * t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = s1 * u32 + 0.5 * u30 * t1;
+        let t53 = -qd[2] * t1 + s2 * t16;
+        let t54 = -qd[2] * s2 + t35;
+        let t55 = -t6 - t19;
+        let t56 = t23 - t22;
+        let t57 = u34 * t35;
+        let t58 = -t7 - t25;
+        let t59 = c2 * t39;
+        let t60 = qd[2] * t44;
+        let t61 = qdd[2] + t38;
+        let t62 = t5 * t45;
+        let t63 = -t4 * t45;
+        let t64 = t44 * t44;
+        let t65 = u34 * t44;
+        let t66 = u31 * c2 * t44;
+        let t67 = u30 * t44;
+        let t68 = c2 * t46;
+        let t69 = u31 * t43;
+        let t70 = u31 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * u43 * t0 + 9.81 * c2 * t37;
+        let t72 = t31 - 0.5 * u30 * t32;
+        let t73 = u34 * t58;
+        let t74 = qdd[1] * c2 - s2 * t39;
+        let t75 = u32 * t26 + 0.5 * u30 * t43;
+        let t76 = u31 * (s2 * t26 - t54);
+        let t77 = u32 * t44 - t65;
+        let t78 = qd[2] * t32 - s2 * t55;
+        let t79 = u31 * t44 * t58;
+        let t80 = -qd[2] * t43 + t74;
+        let t81 = u31 * (t26 * t26 + t64);
+        let t82 = u31 * (t61 + t43 * t44);
+        let t83 = t44 * t75;
+        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
+        let t87 = u31 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t88 = u31 * (t1 * t26 - t53 + s1 * t43);
+        let t89 = t47 - u32 * t43 - u34 * t43;
+        let t90 = u31 * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t91 = -t8 - t59 - t60;
+        let t92 = u31 * (t64 + t43 * t58);
+        let t93 = 0.5 * u30 * t61 - t26 * t65 + t83;
+        let t94 = c2 * t81;
+        let t95 = -s2 * t82;
+        let t96 = -s2 * t81;
+        let t97 = c2 * t82;
+        let t98 = u31 * (t15 + t1 * t44 - t2 * t43);
+        let t99 = u31 * (t5 + s2 * t44 + c2 * t43);
+        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
+        let t101 = -9.81 * c0 * u49 + s1 * t70
+            + c1 * (9.81 * s0 * u43 - 9.81 * s2 * t37);
+        let t102 = u31 * (-t26 * t32 + t5 * t43 - t78);
+        let t103 = u31 * (t39 - t32 * t44 + t35 * t43);
+        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
+        let t105 = u31 * (t26 * t43 - t80);
+        let t106 = -t94 + t95;
+        let t107 = c2 * t93;
+        let t108 = u32 * t15 - t29 * t43 + 0.5 * u30 * (-qd[2] * t2 - c2 * t16)
+            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
+        let t109 = 0.5 * u30 * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
+        let t110 = 2.0 * u31 * p.l12 * t30 + u34 * t53 + 0.5 * (t14 * t26 + s1 * t47)
+            - (t43 * t52 + t1 * t75);
+        let t111 = 2.0 * qd[1] * p.l12 * u31 + u34 * t54 - (0.5 * t10 * t43 + s2 * t75);
+        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
+        let t113 = c2 * p.l12 * (t19 - t55)
+            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
+        let t114 = 0.5 * u30 * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
+        let t115 = u31 * (t26 * t44 - t91);
+        let t116 = u34 * t91 - (0.5 * t43 * t67 + t83);
+        let t117 = 0.5 * t26 * t47 - t43 * t75 + u34 * t80
+            - u31 * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
+        let t118 = -c2 * t87 - s2 * t98;
+        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * u30 * (qd[2] * c2 - t32)
+            + 2.0 * u31 * c2 * p.l12 * t4 + s2 * t65;
+        let t120 = -2.0 * c2 * t66 - s2 * t99;
+        let t121 = -c2 * t90 - s2 * t103;
+        let t122 = u34 * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
+            - u31 * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
+        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
+        let t124 = u32 * t61 + t43 * t65 - 0.5 * t44 * t47 + 0.5 * u30 * (t8 + t59 + t60)
+            + u31 * (-s2 * t84 + c2 * t85);
+        let t125 = -s2 * t117;
+        let t126 = t108 + u31 * (-s2 * p.l12 * t51 + c2 * t86);
+        let t127 = 2.0 * s1 * p.l13 * t68
+            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
+        let t128 = u32 * t39 + t43 * t57 - t32 * t65
+            + 0.5 * u30 * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
+            + u31 * t113;
+        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
+            + 0.5 * u30 * (qd[2] * t58 + t74) + u31 * (-c2 * t84 - s2 * t85);
+        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
+        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
+            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
+        let t132 = s2 * t100 + c2 * t111 + p.l12 * t120;
+        let t133 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
+        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
+        let t135 = t4 * t13 - c1 * t9 + u46 * t15 + s1 * t27 + s2 * t109 + c2 * t110
+            + p.l12 * t118;
+        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
+            - s2 * t122;
+        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + u46 * t39 - u43 * t49 + s2 * t114
+            + p.l12 * t121 + c2 * t122;
+        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
+        let t139 = s1
+            * (qd[1] * t9 + u47 * t39 + t63 - u43 * t48 + t107 + p.l13 * t105
+                - p.l12 * (t96 + t97) + t125);
+        let t140 = c1 * (2.0 * u43 * t24 + t102) - s1 * (-u43 * t40 + t105)
+            - (c1 * (u43 * t41 + t106) + s1 * (u43 * t56 + t121));
+        let t141 = c1 * (-u47 * t16 + 2.0 * u43 * t3 - (t4 * t12 + s1 * t45) + t134);
+        let t142 = s1 * (u45 * t5 - t27 + t119 - p.l13 * t120)
+            + c1 * (2.0 * t9 - u45 * t4 - t33 + t131);
+        let t143 = c1 * (qdd[1] * u46 - qd[1] * t27 + t62 - p.l13 * t106 + t124)
+            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
+        let t144 = s1 * (-p.l13 * t123 + t129)
             + c1
-                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
-                    - (s2 * t111 + c2 * t117));
-        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
-            + p.l10 * (c1 * (-2.0 * u28 * t26 + t85) - s1 * (u28 * t48 + t115));
-        let t145 = c1 * (-s2 * t108 + t134) + t141;
-        let t146 = c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
-        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
+                    - (s2 * t116 + c2 * t117));
+        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
+            + p.l10 * (c1 * (-2.0 * u43 * t30 + t88) - s1 * (u43 * t51 + t118)) + t141;
+        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * u43 + t76) - s1 * t120) + t142;
+        let t147 = -t139 + c1 * (u47 * t55 - (t4 * t36 + t62) + t136);
+        let t148 = t17 * t115 - t18 * t123 + t144;
+        let t149 = p.l10 * t140 + t143 + t147;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t99;
-                m[(0, 1)] = t147;
-                m[(0, 2)] = t143;
+                m[(0, 0)] = t101;
+                m[(0, 1)] = t149;
+                m[(0, 2)] = t148;
                 m[(1, 0)] = t71;
                 m[(1, 1)] = t137;
                 m[(1, 2)] = t138;
-                m[(2, 0)] = t68;
-                m[(2, 1)] = t125;
-                m[(2, 2)] = t127;
+                m[(2, 0)] = t70;
+                m[(2, 1)] = t128;
+                m[(2, 2)] = t129;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t146;
-                m[(0, 1)] = t145;
-                m[(0, 2)] = t129;
-                m[(1, 0)] = t139;
-                m[(1, 1)] = t135;
-                m[(1, 2)] = t114;
-                m[(2, 0)] = t128;
-                m[(2, 1)] = t121;
+                m[(0, 0)] = t145;
+                m[(0, 1)] = t146;
+                m[(0, 2)] = t133;
+                m[(1, 0)] = t135;
+                m[(1, 1)] = t132;
+                m[(1, 2)] = t112;
+                m[(2, 0)] = t126;
+                m[(2, 1)] = t119;
                 m
             },
         }
@@ -6076,194 +6217,197 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = s2 * h[0];
-        let t10 = s1 * h[0];
-        let t11 = qd[1] * c1;
-        let t12 = qd[1] * s1;
-        let t13 = qd[1] * h[6];
-        let t14 = c2 * h[3];
-        let t15 = s1 * h[6];
-        let t16 = c1 * h[7];
-        let t17 = qd[1] * t5;
-        let t18 = qd[1] * t4;
-        let t19 = -t18;
-        let t20 = t4 * t4;
-        let t21 = t5 * t5;
-        let t22 = t4 * t5;
-        let t23 = c2 * t5;
-        let t24 = qd[2] + t4;
-        let t25 = qdd[0] * p.l10 - 9.81 * s0;
-        let t26 = c1 * t5;
-        let t27 = c2 * t4;
-        let t28 = h[0] * t5;
-        let t29 = s2 * t4;
-        let t30 = h[7] * t5;
-        let t31 = h[3] * t2;
-        let t32 = h[2] * t5;
+        let t9 = qd[1] * h[6];
+        let t10 = s2 * h[0];
+        let t11 = c2 * h[3];
+        let t12 = s1 * h[6];
+        let t13 = c1 * h[7];
+        let t14 = s1 * h[0];
+        let t15 = qd[1] * c1;
+        let t16 = qd[1] * s1;
+        let t17 = p.l10 * c1;
+        let t18 = p.l10 * s1;
+        let t19 = qd[1] * t5;
+        let t20 = qd[1] * t4;
+        let t21 = -t20;
+        let t22 = t4 * t4;
+        let t23 = t5 * t5;
+        let t24 = t4 * t5;
+        let t25 = c2 * t5;
+        let t26 = qd[2] + t4;
+        let t27 = h[7] * t5;
+        let t28 = qdd[0] * p.l10 - 9.81 * s0;
+        let t29 = h[3] * t2;
+        let t30 = c1 * t5;
+        let t31 = h[2] * t5;
+        let t32 = c2 * t4;
         let t33 = h[7] * t4;
-        let t34 = c0 * c1 * h[1];
-        let t35 = h[6] * t5;
-        let t36 = t6 + t17;
-        let t37 = qdd[0] * c1 + t19;
-        let t38 = qd[1] * qd[1] + t21;
-        let t39 = qdd[1] + t22;
-        let t40 = -t37;
-        let t41 = t7 + t23;
-        let t42 = qd[1] * c2 - s2 * t5;
-        let t43 = h[1] * t24;
-        let t44 = h[0] * t24;
-        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t46 = c1 * t25;
-        let t47 = -s1 * t25;
-        let t48 = s1 * t5 + c1 * t4;
-        let t49 = -qd[2] * t1 + s2 * t12;
-        let t50 = -qd[2] * s2 + t29;
-        let t51 = qd[1] * h[5] + h[6] * t4;
+        let t34 = h[0] * t5;
+        let t35 = s2 * t4;
+        let t36 = h[6] * t5;
+        let t37 = c0 * c1 * h[1];
+        let t38 = t6 + t19;
+        let t39 = qdd[0] * c1 + t21;
+        let t40 = qd[1] * qd[1] + t23;
+        let t41 = qdd[1] + t24;
+        let t42 = -t39;
+        let t43 = t7 + t25;
+        let t44 = qd[1] * c2 - s2 * t5;
+        let t45 = qd[1] * h[5] + h[6] * t4;
+        let t46 = h[1] * t26;
+        let t47 = h[0] * t26;
+        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t49 = c1 * t28;
+        let t50 = -s1 * t28;
+        let t51 = s1 * t5 + c1 * t4;
         let t52 = s1 * h[2] + 0.5 * h[0] * t1;
-        let t53 = -t6 - t17;
-        let t54 = h[3] * t29;
-        let t55 = t21 - t20;
-        let t56 = -t7 - t23;
-        let t57 = c2 * t37;
-        let t58 = qd[2] * t42;
-        let t59 = qdd[2] + t36;
-        let t60 = t42 * t42;
-        let t61 = h[1] * c2 * t42;
-        let t62 = h[0] * t42;
-        let t63 = c2 * t43;
-        let t64 = h[1] * t41;
-        let t65 = t5 * t51;
-        let t66 = -t4 * t51;
-        let t67 = h[3] * t42;
-        let t68 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t69 = t32 - 0.5 * h[0] * t27;
-        let t70 = h[3] * t56;
-        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t34;
-        let t72 = qdd[1] * c2 - s2 * t37;
-        let t73 = h[1] * (s2 * t24 - t50);
-        let t74 = h[2] * t24 + 0.5 * h[0] * t41;
-        let t75 = h[2] * t42 - t67;
-        let t76 = qd[2] * t27 - s2 * t53;
-        let t77 = h[1] * t42 * t56;
-        let t78 = -qd[2] * t41 + t72;
-        let t79 = h[1] * (t24 * t24 + t60);
-        let t80 = h[1] * (t59 + t41 * t42);
-        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
-        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
-        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
-        let t84 = h[1] * (2.0 * s1 * t24 - 2.0 * t2 * t42);
-        let t85 = h[1] * (t1 * t24 - t49 + s1 * t41);
-        let t86 = t42 * t74;
-        let t87 = t44 - h[3] * t41 - h[2] * t41;
-        let t88 = h[1] * (2.0 * t5 * t24 + 2.0 * t29 * t42);
-        let t89 = -t8 - t57 - t58;
-        let t90 = h[1] * (t60 + t41 * t56);
-        let t91 = c2 * t79;
-        let t92 = -s2 * t80;
-        let t93 = -s2 * t79;
-        let t94 = c2 * t80;
-        let t95 = h[1] * (t11 + t1 * t42 - t2 * t41);
-        let t96 = h[1] * (t5 + s2 * t42 + c2 * t41);
-        let t97 = 0.5 * h[0] * t59 - t24 * t67 + t86;
-        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
-        let t99 = -9.81 * c0 * h[8] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t34)
-            + s1 * t68;
-        let t100 = h[1] * (t37 - t27 * t42 + t29 * t41);
-        let t101 = h[1] * (-t24 * t27 + t5 * t41 - t76);
-        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
-        let t103 = h[1] * (t24 * t41 - t78);
-        let t104 = -t91 + t92;
-        let t105 = c2 * t97;
-        let t106 = 0.5 * h[0] * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
-        let t107 = 2.0 * h[1] * p.l12 * t26 + h[3] * t49 + 0.5 * (t10 * t24 + s1 * t44)
-            - (t41 * t52 + t1 * t74);
-        let t108 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t50 - (0.5 * t9 * t41 + s2 * t74);
-        let t109 = 0.5 * h[0] * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
-        let t110 = c2 * p.l12 * (t17 - t53)
-            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
-        let t111 = h[3] * t89 - (0.5 * t41 * t62 + t86);
-        let t112 = h[1] * (t24 * t42 - t89);
-        let t113 = h[2] * t11 - t31 * t41 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12)
-            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
-        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
-        let t115 = -c2 * t84 - s2 * t95;
-        let t116 = -2.0 * c2 * t61 - s2 * t96;
-        let t117 = 0.5 * t24 * t44 - t41 * t74
-            - h[1] * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + h[3] * t78;
-        let t118 = h[3] * t76 + 0.5 * (t24 * t28 + t5 * t44)
-            - h[1] * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
-            - (t41 * t69 - t27 * t74);
-        let t119 = -c2 * t88 - s2 * t100;
-        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
-        let t121 = t32 + 2.0 * h[1] * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
-            + 0.5 * h[0] * (qd[2] * c2 - t27) + s2 * t67;
-        let t122 = c1
-            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
-        let t123 = -0.5 * t42 * t44 + t41 * t67 + h[2] * t59
-            + 0.5 * h[0] * (t8 + t57 + t58) + h[1] * (-s2 * t81 + c2 * t82);
-        let t124 = -s2 * t117;
-        let t125 = t41 * t54 + h[2] * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
-            + 0.5 * h[0] * (qd[2] * t29 + c2 * t53) + h[1] * t110;
-        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
-        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
-            + 0.5 * h[0] * (qd[2] * t56 + t72) + h[1] * (-c2 * t81 - s2 * t82);
-        let t128 = t113 + h[1] * (-s2 * p.l12 * t48 + c2 * t83);
-        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
-            + t122;
-        let t130 = qd[1] * t13 - h[4] * t45 + h[7] * t37 + t66 + t105
-            - p.l12 * (t93 + t94) + p.l13 * t103;
-        let t131 = h[7] * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
-            - p.l12 * (-s2 * t88 + c2 * t100);
-        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - h[4] * t46 + h[6] * t37
-            + p.l12 * t119;
-        let t133 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
-            - p.l12 * (-s2 * t84 + c2 * t95);
-        let t134 = -t33 + 2.0 * t13 - h[5] * t4 + p.l13 * t73 + c2 * t98
-            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
-        let t135 = s2 * t98 + c2 * t108 + p.l12 * t116;
-        let t136 = c1 * (qdd[1] * h[6] - qd[1] * t30 + t65 - p.l13 * t104 + t123);
-        let t137 = s2 * t109 + c2 * t118 + t132;
-        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
-        let t139 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
-            + p.l12 * t115;
-        let t140 = c1 * (2.0 * h[4] * t22 + t101) - s1 * (-h[4] * t38 + t103)
-            - (c1 * (h[4] * t39 + t104) + s1 * (h[4] * t55 + t119));
-        let t141 = s1 * (h[5] * t5 - t30 + t121 - p.l13 * t116)
-            + p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t73) - s1 * t116);
-        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
-        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+        let t53 = -qd[2] * t1 + s2 * t16;
+        let t54 = -qd[2] * s2 + t35;
+        let t55 = -t6 - t19;
+        let t56 = t23 - t22;
+        let t57 = h[3] * t35;
+        let t58 = -t7 - t25;
+        let t59 = c2 * t39;
+        let t60 = qd[2] * t44;
+        let t61 = qdd[2] + t38;
+        let t62 = t5 * t45;
+        let t63 = -t4 * t45;
+        let t64 = t44 * t44;
+        let t65 = h[3] * t44;
+        let t66 = h[1] * c2 * t44;
+        let t67 = h[0] * t44;
+        let t68 = c2 * t46;
+        let t69 = h[1] * t43;
+        let t70 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t37;
+        let t72 = t31 - 0.5 * h[0] * t32;
+        let t73 = h[3] * t58;
+        let t74 = qdd[1] * c2 - s2 * t39;
+        let t75 = h[2] * t26 + 0.5 * h[0] * t43;
+        let t76 = h[1] * (s2 * t26 - t54);
+        let t77 = h[2] * t44 - t65;
+        let t78 = qd[2] * t32 - s2 * t55;
+        let t79 = h[1] * t44 * t58;
+        let t80 = -qd[2] * t43 + t74;
+        let t81 = h[1] * (t26 * t26 + t64);
+        let t82 = h[1] * (t61 + t43 * t44);
+        let t83 = t44 * t75;
+        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
+        let t87 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t88 = h[1] * (t1 * t26 - t53 + s1 * t43);
+        let t89 = t47 - h[2] * t43 - h[3] * t43;
+        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t91 = -t8 - t59 - t60;
+        let t92 = h[1] * (t64 + t43 * t58);
+        let t93 = 0.5 * h[0] * t61 - t26 * t65 + t83;
+        let t94 = c2 * t81;
+        let t95 = -s2 * t82;
+        let t96 = -s2 * t81;
+        let t97 = c2 * t82;
+        let t98 = h[1] * (t15 + t1 * t44 - t2 * t43);
+        let t99 = h[1] * (t5 + s2 * t44 + c2 * t43);
+        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
+        let t101 = -9.81 * c0 * h[8] + s1 * t70
+            + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t37);
+        let t102 = h[1] * (-t26 * t32 + t5 * t43 - t78);
+        let t103 = h[1] * (t39 - t32 * t44 + t35 * t43);
+        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
+        let t105 = h[1] * (t26 * t43 - t80);
+        let t106 = -t94 + t95;
+        let t107 = c2 * t93;
+        let t108 = h[2] * t15 - t29 * t43 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t16)
+            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
+        let t109 = 0.5 * h[0] * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
+        let t110 = 2.0 * h[1] * p.l12 * t30 + h[3] * t53 + 0.5 * (t14 * t26 + s1 * t47)
+            - (t43 * t52 + t1 * t75);
+        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t54
+            - (0.5 * t10 * t43 + s2 * t75);
+        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
+        let t113 = c2 * p.l12 * (t19 - t55)
+            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
+        let t114 = 0.5 * h[0] * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
+        let t115 = h[1] * (t26 * t44 - t91);
+        let t116 = h[3] * t91 - (0.5 * t43 * t67 + t83);
+        let t117 = 0.5 * t26 * t47 - t43 * t75 + h[3] * t80
+            - h[1] * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
+        let t118 = -c2 * t87 - s2 * t98;
+        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * h[0] * (qd[2] * c2 - t32)
+            + 2.0 * h[1] * c2 * p.l12 * t4 + s2 * t65;
+        let t120 = -2.0 * c2 * t66 - s2 * t99;
+        let t121 = -c2 * t90 - s2 * t103;
+        let t122 = h[3] * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
+            - h[1] * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
+        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
+        let t124 = h[2] * t61 + t43 * t65 - 0.5 * t44 * t47
+            + 0.5 * h[0] * (t8 + t59 + t60) + h[1] * (-s2 * t84 + c2 * t85);
+        let t125 = -s2 * t117;
+        let t126 = t108 + h[1] * (-s2 * p.l12 * t51 + c2 * t86);
+        let t127 = 2.0 * s1 * p.l13 * t68
+            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
+        let t128 = h[2] * t39 + t43 * t57 - t32 * t65
+            + 0.5 * h[0] * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
+            + h[1] * t113;
+        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
+            + 0.5 * h[0] * (qd[2] * t58 + t74) + h[1] * (-c2 * t84 - s2 * t85);
+        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
+        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
+            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
+        let t132 = s2 * t100 + c2 * t111 + p.l12 * t120;
+        let t133 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
+        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
+        let t135 = t4 * t13 - c1 * t9 + h[6] * t15 + s1 * t27 + s2 * t109 + c2 * t110
+            + p.l12 * t118;
+        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
+            - s2 * t122;
+        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + h[6] * t39 - h[4] * t49 + s2 * t114
+            + p.l12 * t121 + c2 * t122;
+        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
+        let t139 = s1
+            * (qd[1] * t9 + h[7] * t39 + t63 - h[4] * t48 + t107 + p.l13 * t105
+                - p.l12 * (t96 + t97) + t125);
+        let t140 = c1 * (2.0 * h[4] * t24 + t102) - s1 * (-h[4] * t40 + t105)
+            - (c1 * (h[4] * t41 + t106) + s1 * (h[4] * t56 + t121));
+        let t141 = c1 * (-h[7] * t16 + 2.0 * h[4] * t3 - (t4 * t12 + s1 * t45) + t134);
+        let t142 = s1 * (h[5] * t5 - t27 + t119 - p.l13 * t120)
+            + c1 * (2.0 * t9 - h[5] * t4 - t33 + t131);
+        let t143 = c1 * (qdd[1] * h[6] - qd[1] * t27 + t62 - p.l13 * t106 + t124)
+            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
+        let t144 = s1 * (-p.l13 * t123 + t129)
             + c1
-                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
-                    - (s2 * t111 + c2 * t117));
-        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
-            + p.l10 * (c1 * (-2.0 * h[4] * t26 + t85) - s1 * (h[4] * t48 + t115));
-        let t145 = c1 * (-s2 * t108 + t134) + t141;
-        let t146 = c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
-        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
+                    - (s2 * t116 + c2 * t117));
+        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
+            + p.l10 * (c1 * (-2.0 * h[4] * t30 + t88) - s1 * (h[4] * t51 + t118)) + t141;
+        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t76) - s1 * t120) + t142;
+        let t147 = -t139 + c1 * (h[7] * t55 - (t4 * t36 + t62) + t136);
+        let t148 = t17 * t115 - t18 * t123 + t144;
+        let t149 = p.l10 * t140 + t143 + t147;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t99;
-                m[(0, 1)] = t147;
-                m[(0, 2)] = t143;
+                m[(0, 0)] = t101;
+                m[(0, 1)] = t149;
+                m[(0, 2)] = t148;
                 m[(1, 0)] = t71;
                 m[(1, 1)] = t137;
                 m[(1, 2)] = t138;
-                m[(2, 0)] = t68;
-                m[(2, 1)] = t125;
-                m[(2, 2)] = t127;
+                m[(2, 0)] = t70;
+                m[(2, 1)] = t128;
+                m[(2, 2)] = t129;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t146;
-                m[(0, 1)] = t145;
-                m[(0, 2)] = t129;
-                m[(1, 0)] = t139;
-                m[(1, 1)] = t135;
-                m[(1, 2)] = t114;
-                m[(2, 0)] = t128;
-                m[(2, 1)] = t121;
+                m[(0, 0)] = t145;
+                m[(0, 1)] = t146;
+                m[(0, 2)] = t133;
+                m[(1, 0)] = t135;
+                m[(1, 1)] = t132;
+                m[(1, 2)] = t112;
+                m[(2, 0)] = t126;
+                m[(2, 1)] = t119;
                 m
             },
         }
@@ -6291,7 +6435,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 299 additions, 483 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 299 additions, 480 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -6322,35 +6466,48 @@ pub fn inverse_dynamics_derivatives(
         let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
         let u6 = p.l10 * p.m_conn;
         let u7 = p.m_motor + p.m_conn;
-        let u8 = p.l12 * p.l12;
-        let u9 = 0.25 * p.m_motor * u8 + p.m_motor * (u2 + 0.08333333333333333 * u8);
-        let u10 = p.l13 * p.l13;
-        let u11 = p.m_conn * (u2 + 0.08333333333333333 * u10);
-        let u12 = u8 + 0.25 * u10;
-        let u13 = -u8;
-        let u14 = p.l12 * p.l13;
-        let u15 = p.l14 * p.l14;
-        let u16 = 0.25 * p.m_motor * u15 + p.m_motor * (u2 + 0.08333333333333333 * u15);
-        let u17 = p.l15 * p.l15;
-        let u18 = p.m_conn * (u2 + 0.08333333333333333 * u17);
-        let u19 = p.l15 * p.m_conn;
-        let u20 = u15 + 0.25 * u17;
-        let u21 = p.m_conn * p.l14 * p.l15;
-        let u22 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u23 = u8 + u10;
-        let u24 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u25 = u5 + p.m_conn * (-0.25 * u17 + u20) + u16;
-        let u26 = u3 + u18 + p.m_conn * (-u15 + u20);
-        let u27 = p.m_conn * u20 + u18 + u16 - u26;
-        let u28 = p.l12 * u7 + 0.5 * p.l12 * p.m_motor
-            + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u29 = u3 + u7 * (u13 + u23) + u11 + p.m_conn * (u13 + u12);
-        let u30 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u10 + u12)
-            + u9 + u26;
-        let u31 = u7 * (-u10 + u23) + u30;
-        let u32 = 0.5 * p.l13 * u19 - 0.5 * p.m_conn * u14 - u7 * u14;
-        let u33 = -p.l12 * u19 + u7 * u23 + p.m_conn * u12 + u11 + u9 + u26 - u29;
-        let u34 = u6 + 2.0 * p.l10 * u7 + 0.5 * u4 + u24;
+        let u8 = u6 + 0.5 * u4;
+        let u9 = p.l12 * p.l12;
+        let u10 = 0.5 * p.l12 * p.m_motor;
+        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u12 = p.l13 * p.l13;
+        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
+        let u14 = u9 + 0.25 * u12;
+        let u15 = -u9;
+        let u16 = p.m_conn * (u15 + u14);
+        let u17 = p.m_conn * u14;
+        let u18 = p.m_conn * (-0.25 * u12 + u14);
+        let u19 = p.l12 * p.l13;
+        let u20 = -0.5 * p.m_conn * u19;
+        let u21 = p.l14 * p.l14;
+        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
+        let u23 = p.l15 * p.l15;
+        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
+        let u25 = p.l15 * p.m_conn;
+        let u26 = u21 + 0.25 * u23;
+        let u27 = p.m_conn * (-0.25 * u23 + u26);
+        let u28 = p.m_conn * (-u21 + u26);
+        let u29 = p.m_conn * u26;
+        let u30 = p.m_conn * p.l14 * p.l15;
+        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u32 = u5 + u22 + u27;
+        let u33 = u3 + u24 + u28;
+        let u34 = u24 + u29 + u22 - u33;
+        let u35 = p.l12 * u7;
+        let u36 = u9 + u12;
+        let u37 = -p.l12 * u25;
+        let u38 = u7 * (u15 + u36);
+        let u39 = u7 * u36;
+        let u40 = u7 * (-u12 + u36);
+        let u41 = -u7 * u19;
+        let u42 = 0.5 * p.l13 * u25;
+        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
+        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
+        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
+        let u46 = u20 + u41 + u42;
+        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
+        let u48 = 2.0 * p.l10 * u7;
+        let u49 = u48 + u8 + u44;
         let t0 = c0 * s1;
         let t1 = c1 * c2;
         let t2 = c1 * s2;
@@ -6360,192 +6517,197 @@ pub fn inverse_dynamics_derivatives(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = s2 * u21;
-        let t10 = s1 * u21;
-        let t11 = qd[1] * c1;
-        let t12 = qd[1] * s1;
-        let t13 = qd[1] * u32;
-        let t14 = c2 * u27;
-        let t15 = s1 * u32;
-        let t16 = c1 * u33;
-        let t17 = qd[1] * t5;
-        let t18 = qd[1] * t4;
-        let t19 = -t18;
-        let t20 = t4 * t4;
-        let t21 = t5 * t5;
-        let t22 = t4 * t5;
-        let t23 = c2 * t5;
-        let t24 = qd[2] + t4;
-        let t25 = qdd[0] * p.l10 - 9.81 * s0;
-        let t26 = c1 * t5;
-        let t27 = c2 * t4;
-        let t28 = u21 * t5;
-        let t29 = s2 * t4;
-        let t30 = u33 * t5;
-        let t31 = u27 * t2;
-        let t32 = u25 * t5;
-        let t33 = u33 * t4;
-        let t34 = c0 * c1 * u22;
-        let t35 = u32 * t5;
-        let t36 = t6 + t17;
-        let t37 = qdd[0] * c1 + t19;
-        let t38 = qd[1] * qd[1] + t21;
-        let t39 = qdd[1] + t22;
-        let t40 = -t37;
-        let t41 = t7 + t23;
-        let t42 = qd[1] * c2 - s2 * t5;
-        let t43 = u22 * t24;
-        let t44 = u21 * t24;
-        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t46 = c1 * t25;
-        let t47 = -s1 * t25;
-        let t48 = s1 * t5 + c1 * t4;
-        let t49 = -qd[2] * t1 + s2 * t12;
-        let t50 = -qd[2] * s2 + t29;
-        let t51 = qd[1] * u31 + u32 * t4;
-        let t52 = s1 * u25 + 0.5 * u21 * t1;
-        let t53 = -t6 - t17;
-        let t54 = u27 * t29;
-        let t55 = t21 - t20;
-        let t56 = -t7 - t23;
-        let t57 = c2 * t37;
-        let t58 = qd[2] * t42;
-        let t59 = qdd[2] + t36;
-        let t60 = t42 * t42;
-        let t61 = u22 * c2 * t42;
-        let t62 = u21 * t42;
-        let t63 = c2 * t43;
-        let t64 = u22 * t41;
-        let t65 = t5 * t51;
-        let t66 = -t4 * t51;
-        let t67 = u27 * t42;
-        let t68 = u22 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t69 = t32 - 0.5 * u21 * t27;
-        let t70 = u27 * t56;
-        let t71 = 9.81 * u28 * t0 + 9.81 * c2 * t34;
-        let t72 = qdd[1] * c2 - s2 * t37;
-        let t73 = u22 * (s2 * t24 - t50);
-        let t74 = u25 * t24 + 0.5 * u21 * t41;
-        let t75 = u25 * t42 - t67;
-        let t76 = qd[2] * t27 - s2 * t53;
-        let t77 = u22 * t42 * t56;
-        let t78 = -qd[2] * t41 + t72;
-        let t79 = u22 * (t24 * t24 + t60);
-        let t80 = u22 * (t59 + t41 * t42);
-        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
-        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
-        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
-        let t84 = u22 * (2.0 * s1 * t24 - 2.0 * t2 * t42);
-        let t85 = u22 * (t1 * t24 - t49 + s1 * t41);
-        let t86 = t42 * t74;
-        let t87 = t44 - u27 * t41 - u25 * t41;
-        let t88 = u22 * (2.0 * t5 * t24 + 2.0 * t29 * t42);
-        let t89 = -t8 - t57 - t58;
-        let t90 = u22 * (t60 + t41 * t56);
-        let t91 = c2 * t79;
-        let t92 = -s2 * t80;
-        let t93 = -s2 * t79;
-        let t94 = c2 * t80;
-        let t95 = u22 * (t11 + t1 * t42 - t2 * t41);
-        let t96 = u22 * (t5 + s2 * t42 + c2 * t41);
-        let t97 = 0.5 * u21 * t59 - t24 * t67 + t86;
-        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
-        let t99 = -9.81 * c0 * u34 + c1 * (9.81 * s0 * u28 - 9.81 * s2 * t34) + s1 * t68;
-        let t100 = u22 * (t37 - t27 * t42 + t29 * t41);
-        let t101 = u22 * (-t24 * t27 + t5 * t41 - t76);
-        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
-        let t103 = u22 * (t24 * t41 - t78);
-        let t104 = -t91 + t92;
-        let t105 = c2 * t97;
-        let t106 = 0.5 * u21 * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
-        let t107 = 2.0 * u22 * p.l12 * t26 + u27 * t49 + 0.5 * (t10 * t24 + s1 * t44)
-            - (t41 * t52 + t1 * t74);
-        let t108 = 2.0 * qd[1] * p.l12 * u22 + u27 * t50 - (0.5 * t9 * t41 + s2 * t74);
-        let t109 = 0.5 * u21 * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
-        let t110 = c2 * p.l12 * (t17 - t53)
-            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
-        let t111 = u27 * t89 - (0.5 * t41 * t62 + t86);
-        let t112 = u22 * (t24 * t42 - t89);
-        let t113 = u25 * t11 - t31 * t41 + 0.5 * u21 * (-qd[2] * t2 - c2 * t12)
-            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
-        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
-        let t115 = -c2 * t84 - s2 * t95;
-        let t116 = -2.0 * c2 * t61 - s2 * t96;
-        let t117 = 0.5 * t24 * t44 - t41 * t74
-            - u22 * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + u27 * t78;
-        let t118 = u27 * t76 + 0.5 * (t24 * t28 + t5 * t44)
-            - u22 * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
-            - (t41 * t69 - t27 * t74);
-        let t119 = -c2 * t88 - s2 * t100;
-        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
-        let t121 = t32 + 2.0 * u22 * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
-            + 0.5 * u21 * (qd[2] * c2 - t27) + s2 * t67;
-        let t122 = c1
-            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
-        let t123 = -0.5 * t42 * t44 + t41 * t67 + u25 * t59
-            + 0.5 * u21 * (t8 + t57 + t58) + u22 * (-s2 * t81 + c2 * t82);
-        let t124 = -s2 * t117;
-        let t125 = t41 * t54 + u25 * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
-            + 0.5 * u21 * (qd[2] * t29 + c2 * t53) + u22 * t110;
-        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
-        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
-            + 0.5 * u21 * (qd[2] * t56 + t72) + u22 * (-c2 * t81 - s2 * t82);
-        let t128 = t113 + u22 * (-s2 * p.l12 * t48 + c2 * t83);
-        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
-            + t122;
-        let t130 = qd[1] * t13 - u28 * t45 + u33 * t37 + t66 + t105 - p.l12 * (t93 + t94)
-            + p.l13 * t103;
-        let t131 = u33 * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
-            - p.l12 * (-s2 * t88 + c2 * t100);
-        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - u28 * t46 + u32 * t37 + p.l12 * t119;
-        let t133 = 2.0 * u28 * t3 - u33 * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
-            - p.l12 * (-s2 * t84 + c2 * t95);
-        let t134 = -t33 + 2.0 * t13 - u31 * t4 + p.l13 * t73 + c2 * t98
-            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
-        let t135 = p.b_joint + s2 * t98 + c2 * t108 + p.l12 * t116;
-        let t136 = c1 * (qdd[1] * u32 - qd[1] * t30 + t65 - p.l13 * t104 + t123);
-        let t137 = s2 * t109 + c2 * t118 + t132;
-        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
-        let t139 = u32 * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
-            + p.l12 * t115;
-        let t140 = c1 * (2.0 * u28 * t22 + t101) - s1 * (-u28 * t38 + t103)
-            - (c1 * (u28 * t39 + t104) + s1 * (u28 * t55 + t119));
-        let t141 = s1 * (u31 * t5 - t30 + t121 - p.l13 * t116)
-            + p.l10 * (c1 * (-2.0 * qd[1] * u28 + t73) - s1 * t116);
-        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
-        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+        let t9 = qd[1] * u46;
+        let t10 = s2 * u30;
+        let t11 = c2 * u34;
+        let t12 = s1 * u46;
+        let t13 = c1 * u47;
+        let t14 = s1 * u30;
+        let t15 = qd[1] * c1;
+        let t16 = qd[1] * s1;
+        let t17 = p.l10 * c1;
+        let t18 = p.l10 * s1;
+        let t19 = qd[1] * t5;
+        let t20 = qd[1] * t4;
+        let t21 = -t20;
+        let t22 = t4 * t4;
+        let t23 = t5 * t5;
+        let t24 = t4 * t5;
+        let t25 = c2 * t5;
+        let t26 = qd[2] + t4;
+        let t27 = u47 * t5;
+        let t28 = qdd[0] * p.l10 - 9.81 * s0;
+        let t29 = u34 * t2;
+        let t30 = c1 * t5;
+        let t31 = u32 * t5;
+        let t32 = c2 * t4;
+        let t33 = u47 * t4;
+        let t34 = u30 * t5;
+        let t35 = s2 * t4;
+        let t36 = u46 * t5;
+        let t37 = c0 * c1 * u31;
+        let t38 = t6 + t19;
+        let t39 = qdd[0] * c1 + t21;
+        let t40 = qd[1] * qd[1] + t23;
+        let t41 = qdd[1] + t24;
+        let t42 = -t39;
+        let t43 = t7 + t25;
+        let t44 = qd[1] * c2 - s2 * t5;
+        let t45 = qd[1] * u45 + u46 * t4;
+        let t46 = u31 * t26;
+        let t47 = u30 * t26;
+        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t49 = c1 * t28;
+        let t50 = -s1 * t28;
+        let t51 = s1 * t5 + c1 * t4;
+        let t52 = s1 * u32 + 0.5 * u30 * t1;
+        let t53 = -qd[2] * t1 + s2 * t16;
+        let t54 = -qd[2] * s2 + t35;
+        let t55 = -t6 - t19;
+        let t56 = t23 - t22;
+        let t57 = u34 * t35;
+        let t58 = -t7 - t25;
+        let t59 = c2 * t39;
+        let t60 = qd[2] * t44;
+        let t61 = qdd[2] + t38;
+        let t62 = t5 * t45;
+        let t63 = -t4 * t45;
+        let t64 = t44 * t44;
+        let t65 = u34 * t44;
+        let t66 = u31 * c2 * t44;
+        let t67 = u30 * t44;
+        let t68 = c2 * t46;
+        let t69 = u31 * t43;
+        let t70 = u31 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * u43 * t0 + 9.81 * c2 * t37;
+        let t72 = t31 - 0.5 * u30 * t32;
+        let t73 = u34 * t58;
+        let t74 = qdd[1] * c2 - s2 * t39;
+        let t75 = u32 * t26 + 0.5 * u30 * t43;
+        let t76 = u31 * (s2 * t26 - t54);
+        let t77 = u32 * t44 - t65;
+        let t78 = qd[2] * t32 - s2 * t55;
+        let t79 = u31 * t44 * t58;
+        let t80 = -qd[2] * t43 + t74;
+        let t81 = u31 * (t26 * t26 + t64);
+        let t82 = u31 * (t61 + t43 * t44);
+        let t83 = t44 * t75;
+        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
+        let t87 = u31 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t88 = u31 * (t1 * t26 - t53 + s1 * t43);
+        let t89 = t47 - u32 * t43 - u34 * t43;
+        let t90 = u31 * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t91 = -t8 - t59 - t60;
+        let t92 = u31 * (t64 + t43 * t58);
+        let t93 = 0.5 * u30 * t61 - t26 * t65 + t83;
+        let t94 = c2 * t81;
+        let t95 = -s2 * t82;
+        let t96 = -s2 * t81;
+        let t97 = c2 * t82;
+        let t98 = u31 * (t15 + t1 * t44 - t2 * t43);
+        let t99 = u31 * (t5 + s2 * t44 + c2 * t43);
+        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
+        let t101 = -9.81 * c0 * u49 + s1 * t70
+            + c1 * (9.81 * s0 * u43 - 9.81 * s2 * t37);
+        let t102 = u31 * (-t26 * t32 + t5 * t43 - t78);
+        let t103 = u31 * (t39 - t32 * t44 + t35 * t43);
+        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
+        let t105 = u31 * (t26 * t43 - t80);
+        let t106 = -t94 + t95;
+        let t107 = c2 * t93;
+        let t108 = u32 * t15 - t29 * t43 + 0.5 * u30 * (-qd[2] * t2 - c2 * t16)
+            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
+        let t109 = 0.5 * u30 * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
+        let t110 = 2.0 * u31 * p.l12 * t30 + u34 * t53 + 0.5 * (t14 * t26 + s1 * t47)
+            - (t43 * t52 + t1 * t75);
+        let t111 = 2.0 * qd[1] * p.l12 * u31 + u34 * t54 - (0.5 * t10 * t43 + s2 * t75);
+        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
+        let t113 = c2 * p.l12 * (t19 - t55)
+            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
+        let t114 = 0.5 * u30 * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
+        let t115 = u31 * (t26 * t44 - t91);
+        let t116 = u34 * t91 - (0.5 * t43 * t67 + t83);
+        let t117 = 0.5 * t26 * t47 - t43 * t75 + u34 * t80
+            - u31 * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
+        let t118 = -c2 * t87 - s2 * t98;
+        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * u30 * (qd[2] * c2 - t32)
+            + 2.0 * u31 * c2 * p.l12 * t4 + s2 * t65;
+        let t120 = -2.0 * c2 * t66 - s2 * t99;
+        let t121 = -c2 * t90 - s2 * t103;
+        let t122 = u34 * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
+            - u31 * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
+        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
+        let t124 = u32 * t61 + t43 * t65 - 0.5 * t44 * t47 + 0.5 * u30 * (t8 + t59 + t60)
+            + u31 * (-s2 * t84 + c2 * t85);
+        let t125 = -s2 * t117;
+        let t126 = t108 + u31 * (-s2 * p.l12 * t51 + c2 * t86);
+        let t127 = 2.0 * s1 * p.l13 * t68
+            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
+        let t128 = u32 * t39 + t43 * t57 - t32 * t65
+            + 0.5 * u30 * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
+            + u31 * t113;
+        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
+            + 0.5 * u30 * (qd[2] * t58 + t74) + u31 * (-c2 * t84 - s2 * t85);
+        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
+        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
+            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
+        let t132 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
+        let t133 = p.b_joint + s2 * t100 + c2 * t111 + p.l12 * t120;
+        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
+        let t135 = t4 * t13 - c1 * t9 + u46 * t15 + s1 * t27 + s2 * t109 + c2 * t110
+            + p.l12 * t118;
+        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
+            - s2 * t122;
+        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + u46 * t39 - u43 * t49 + s2 * t114
+            + p.l12 * t121 + c2 * t122;
+        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
+        let t139 = s1
+            * (qd[1] * t9 + u47 * t39 + t63 - u43 * t48 + t107 + p.l13 * t105
+                - p.l12 * (t96 + t97) + t125);
+        let t140 = c1 * (2.0 * u43 * t24 + t102) - s1 * (-u43 * t40 + t105)
+            - (c1 * (u43 * t41 + t106) + s1 * (u43 * t56 + t121));
+        let t141 = c1 * (-u47 * t16 + 2.0 * u43 * t3 - (t4 * t12 + s1 * t45) + t134);
+        let t142 = s1 * (u45 * t5 - t27 + t119 - p.l13 * t120)
+            + c1 * (2.0 * t9 - u45 * t4 - t33 + t131);
+        let t143 = c1 * (qdd[1] * u46 - qd[1] * t27 + t62 - p.l13 * t106 + t124)
+            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
+        let t144 = s1 * (-p.l13 * t123 + t129)
             + c1
-                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
-                    - (s2 * t111 + c2 * t117));
-        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
-            + p.l10 * (c1 * (-2.0 * u28 * t26 + t85) - s1 * (u28 * t48 + t115));
-        let t145 = c1 * (-s2 * t108 + t134) + t141;
-        let t146 = p.b_joint + c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
-        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
+                    - (s2 * t116 + c2 * t117));
+        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
+            + p.l10 * (c1 * (-2.0 * u43 * t30 + t88) - s1 * (u43 * t51 + t118)) + t141;
+        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * u43 + t76) - s1 * t120) + t142;
+        let t147 = -t139 + c1 * (u47 * t55 - (t4 * t36 + t62) + t136);
+        let t148 = t17 * t115 - t18 * t123 + t144;
+        let t149 = p.l10 * t140 + t143 + t147;
+        let t150 = p.b_joint + t145;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t99;
-                m[(0, 1)] = t147;
-                m[(0, 2)] = t143;
+                m[(0, 0)] = t101;
+                m[(0, 1)] = t149;
+                m[(0, 2)] = t148;
                 m[(1, 0)] = t71;
                 m[(1, 1)] = t137;
                 m[(1, 2)] = t138;
-                m[(2, 0)] = t68;
-                m[(2, 1)] = t125;
-                m[(2, 2)] = t127;
+                m[(2, 0)] = t70;
+                m[(2, 1)] = t128;
+                m[(2, 2)] = t129;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t146;
-                m[(0, 1)] = t145;
-                m[(0, 2)] = t129;
-                m[(1, 0)] = t139;
-                m[(1, 1)] = t135;
-                m[(1, 2)] = t114;
-                m[(2, 0)] = t128;
-                m[(2, 1)] = t121;
+                m[(0, 0)] = t150;
+                m[(0, 1)] = t146;
+                m[(0, 2)] = t132;
+                m[(1, 0)] = t135;
+                m[(1, 1)] = t133;
+                m[(1, 2)] = t112;
+                m[(2, 0)] = t126;
+                m[(2, 1)] = t119;
                 m[(2, 2)] = p.b_joint;
                 m
             },
@@ -6612,194 +6774,198 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = s2 * h[0];
-        let t10 = s1 * h[0];
-        let t11 = qd[1] * c1;
-        let t12 = qd[1] * s1;
-        let t13 = qd[1] * h[6];
-        let t14 = c2 * h[3];
-        let t15 = s1 * h[6];
-        let t16 = c1 * h[7];
-        let t17 = qd[1] * t5;
-        let t18 = qd[1] * t4;
-        let t19 = -t18;
-        let t20 = t4 * t4;
-        let t21 = t5 * t5;
-        let t22 = t4 * t5;
-        let t23 = c2 * t5;
-        let t24 = qd[2] + t4;
-        let t25 = qdd[0] * p.l10 - 9.81 * s0;
-        let t26 = c1 * t5;
-        let t27 = c2 * t4;
-        let t28 = h[0] * t5;
-        let t29 = s2 * t4;
-        let t30 = h[7] * t5;
-        let t31 = h[3] * t2;
-        let t32 = h[2] * t5;
+        let t9 = qd[1] * h[6];
+        let t10 = s2 * h[0];
+        let t11 = c2 * h[3];
+        let t12 = s1 * h[6];
+        let t13 = c1 * h[7];
+        let t14 = s1 * h[0];
+        let t15 = qd[1] * c1;
+        let t16 = qd[1] * s1;
+        let t17 = p.l10 * c1;
+        let t18 = p.l10 * s1;
+        let t19 = qd[1] * t5;
+        let t20 = qd[1] * t4;
+        let t21 = -t20;
+        let t22 = t4 * t4;
+        let t23 = t5 * t5;
+        let t24 = t4 * t5;
+        let t25 = c2 * t5;
+        let t26 = qd[2] + t4;
+        let t27 = h[7] * t5;
+        let t28 = qdd[0] * p.l10 - 9.81 * s0;
+        let t29 = h[3] * t2;
+        let t30 = c1 * t5;
+        let t31 = h[2] * t5;
+        let t32 = c2 * t4;
         let t33 = h[7] * t4;
-        let t34 = c0 * c1 * h[1];
-        let t35 = h[6] * t5;
-        let t36 = t6 + t17;
-        let t37 = qdd[0] * c1 + t19;
-        let t38 = qd[1] * qd[1] + t21;
-        let t39 = qdd[1] + t22;
-        let t40 = -t37;
-        let t41 = t7 + t23;
-        let t42 = qd[1] * c2 - s2 * t5;
-        let t43 = h[1] * t24;
-        let t44 = h[0] * t24;
-        let t45 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t46 = c1 * t25;
-        let t47 = -s1 * t25;
-        let t48 = s1 * t5 + c1 * t4;
-        let t49 = -qd[2] * t1 + s2 * t12;
-        let t50 = -qd[2] * s2 + t29;
-        let t51 = qd[1] * h[5] + h[6] * t4;
+        let t34 = h[0] * t5;
+        let t35 = s2 * t4;
+        let t36 = h[6] * t5;
+        let t37 = c0 * c1 * h[1];
+        let t38 = t6 + t19;
+        let t39 = qdd[0] * c1 + t21;
+        let t40 = qd[1] * qd[1] + t23;
+        let t41 = qdd[1] + t24;
+        let t42 = -t39;
+        let t43 = t7 + t25;
+        let t44 = qd[1] * c2 - s2 * t5;
+        let t45 = qd[1] * h[5] + h[6] * t4;
+        let t46 = h[1] * t26;
+        let t47 = h[0] * t26;
+        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t49 = c1 * t28;
+        let t50 = -s1 * t28;
+        let t51 = s1 * t5 + c1 * t4;
         let t52 = s1 * h[2] + 0.5 * h[0] * t1;
-        let t53 = -t6 - t17;
-        let t54 = h[3] * t29;
-        let t55 = t21 - t20;
-        let t56 = -t7 - t23;
-        let t57 = c2 * t37;
-        let t58 = qd[2] * t42;
-        let t59 = qdd[2] + t36;
-        let t60 = t42 * t42;
-        let t61 = h[1] * c2 * t42;
-        let t62 = h[0] * t42;
-        let t63 = c2 * t43;
-        let t64 = h[1] * t41;
-        let t65 = t5 * t51;
-        let t66 = -t4 * t51;
-        let t67 = h[3] * t42;
-        let t68 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t69 = t32 - 0.5 * h[0] * t27;
-        let t70 = h[3] * t56;
-        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t34;
-        let t72 = qdd[1] * c2 - s2 * t37;
-        let t73 = h[1] * (s2 * t24 - t50);
-        let t74 = h[2] * t24 + 0.5 * h[0] * t41;
-        let t75 = h[2] * t42 - t67;
-        let t76 = qd[2] * t27 - s2 * t53;
-        let t77 = h[1] * t42 * t56;
-        let t78 = -qd[2] * t41 + t72;
-        let t79 = h[1] * (t24 * t24 + t60);
-        let t80 = h[1] * (t59 + t41 * t42);
-        let t81 = t47 + p.l12 * t39 + p.l13 * (t17 - t36);
-        let t82 = t45 - p.l13 * (t20 + t21) + p.l12 * (t18 + t40);
-        let t83 = -2.0 * t3 + 2.0 * p.l12 * t12 - p.l13 * (2.0 * s1 * t4 + 2.0 * t26);
-        let t84 = h[1] * (2.0 * s1 * t24 - 2.0 * t2 * t42);
-        let t85 = h[1] * (t1 * t24 - t49 + s1 * t41);
-        let t86 = t42 * t74;
-        let t87 = t44 - h[3] * t41 - h[2] * t41;
-        let t88 = h[1] * (2.0 * t5 * t24 + 2.0 * t29 * t42);
-        let t89 = -t8 - t57 - t58;
-        let t90 = h[1] * (t60 + t41 * t56);
-        let t91 = c2 * t79;
-        let t92 = -s2 * t80;
-        let t93 = -s2 * t79;
-        let t94 = c2 * t80;
-        let t95 = h[1] * (t11 + t1 * t42 - t2 * t41);
-        let t96 = h[1] * (t5 + s2 * t42 + c2 * t41);
-        let t97 = 0.5 * h[0] * t59 - t24 * t67 + t86;
-        let t98 = 0.5 * t28 - t14 * t24 + 0.5 * t9 * t42 + c2 * t74;
-        let t99 = -9.81 * c0 * h[8] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t34)
-            + s1 * t68;
-        let t100 = h[1] * (t37 - t27 * t42 + t29 * t41);
-        let t101 = h[1] * (-t24 * t27 + t5 * t41 - t76);
-        let t102 = 0.5 * t42 * t62 - t24 * t70 + t56 * t74;
-        let t103 = h[1] * (t24 * t41 - t78);
-        let t104 = -t91 + t92;
-        let t105 = c2 * t97;
-        let t106 = 0.5 * h[0] * t11 + t42 * t52 - (-t24 * t31 + s1 * t67) - t2 * t74;
-        let t107 = 2.0 * h[1] * p.l12 * t26 + h[3] * t49 + 0.5 * (t10 * t24 + s1 * t44)
-            - (t41 * t52 + t1 * t74);
-        let t108 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t50 - (0.5 * t9 * t41 + s2 * t74);
-        let t109 = 0.5 * h[0] * t37 + t42 * t69 + t29 * t74 - (t24 * t54 + t5 * t67);
-        let t110 = c2 * p.l12 * (t17 - t53)
-            - s2 * (-t46 + p.l12 * t55 + p.l13 * (t19 + t40));
-        let t111 = h[3] * t89 - (0.5 * t41 * t62 + t86);
-        let t112 = h[1] * (t24 * t42 - t89);
-        let t113 = h[2] * t11 - t31 * t41 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12)
-            + t1 * t67 - 0.5 * (-t2 * t44 + t10 * t42);
-        let t114 = -2.0 * p.l12 * t63 + s2 * t75 + c2 * t87;
-        let t115 = -c2 * t84 - s2 * t95;
-        let t116 = -2.0 * c2 * t61 - s2 * t96;
-        let t117 = 0.5 * t24 * t44 - t41 * t74
-            - h[1] * (t46 - p.l12 * t38 + p.l13 * (t18 + t37)) + h[3] * t78;
-        let t118 = h[3] * t76 + 0.5 * (t24 * t28 + t5 * t44)
-            - h[1] * (t47 + 2.0 * p.l12 * t22 + p.l13 * (t17 + t53))
-            - (t41 * t69 - t27 * t74);
-        let t119 = -c2 * t88 - s2 * t100;
-        let t120 = -(2.0 * c2 * t77 + t93) - (t94 + s2 * t90);
-        let t121 = t32 + 2.0 * h[1] * c2 * p.l12 * t4 - 0.5 * c2 * t44 + t14 * t41
-            + 0.5 * h[0] * (qd[2] * c2 - t27) + s2 * t67;
-        let t122 = c1
-            * (2.0 * p.l12 * s2 * t43 + 2.0 * p.l13 * t64 + c2 * t75 - s2 * t87);
-        let t123 = -0.5 * t42 * t44 + t41 * t67 + h[2] * t59
-            + 0.5 * h[0] * (t8 + t57 + t58) + h[1] * (-s2 * t81 + c2 * t82);
-        let t124 = -s2 * t117;
-        let t125 = t41 * t54 + h[2] * t37 - t27 * t67 - 0.5 * (t29 * t44 + t28 * t42)
-            + 0.5 * h[0] * (qd[2] * t29 + c2 * t53) + h[1] * t110;
-        let t126 = -p.l12 * (t92 + c2 * t90 - (2.0 * s2 * t77 + t91));
-        let t127 = -0.5 * t44 * t56 + t42 * t67 + t41 * t70
-            + 0.5 * h[0] * (qd[2] * t56 + t72) + h[1] * (-c2 * t81 - s2 * t82);
-        let t128 = t113 + h[1] * (-s2 * p.l12 * t48 + c2 * t83);
-        let t129 = 2.0 * s1 * p.l13 * t63 + p.l10 * (2.0 * c1 * t64 + 2.0 * s1 * t63)
-            + t122;
-        let t130 = qd[1] * t13 - h[4] * t45 + h[7] * t37 + t66 + t105
-            - p.l12 * (t93 + t94) + p.l13 * t103;
-        let t131 = h[7] * t53 - (t4 * t35 + t65) + p.l13 * t101 + c2 * t109
-            - p.l12 * (-s2 * t88 + c2 * t100);
-        let t132 = t4 * t13 + t5 * t30 - t4 * t33 - h[4] * t46 + h[6] * t37
-            + p.l12 * t119;
-        let t133 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t51) + p.l13 * t85
-            - p.l12 * (-s2 * t84 + c2 * t95);
-        let t134 = -t33 + 2.0 * t13 - h[5] * t4 + p.l13 * t73 + c2 * t98
-            - p.l12 * (-2.0 * s2 * t61 + c2 * t96);
-        let t135 = p.b_joint + s2 * t98 + c2 * t108 + p.l12 * t116;
-        let t136 = c1 * (qdd[1] * h[6] - qd[1] * t30 + t65 - p.l13 * t104 + t123);
-        let t137 = s2 * t109 + c2 * t118 + t132;
-        let t138 = t105 + s2 * t102 + c2 * t111 + t124 + p.l12 * t120;
-        let t139 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t30 + c2 * t107 + s2 * t106
-            + p.l12 * t115;
-        let t140 = c1 * (2.0 * h[4] * t22 + t101) - s1 * (-h[4] * t38 + t103)
-            - (c1 * (h[4] * t39 + t104) + s1 * (h[4] * t55 + t119));
-        let t141 = s1 * (h[5] * t5 - t30 + t121 - p.l13 * t116)
-            + p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t73) - s1 * t116);
-        let t142 = t136 + s1 * (t5 * t35 + qd[1] * t33 + t66 + t125 - p.l13 * t119);
-        let t143 = s1 * (t127 - p.l13 * t120) + p.l10 * (c1 * t112 - s1 * t120)
+        let t53 = -qd[2] * t1 + s2 * t16;
+        let t54 = -qd[2] * s2 + t35;
+        let t55 = -t6 - t19;
+        let t56 = t23 - t22;
+        let t57 = h[3] * t35;
+        let t58 = -t7 - t25;
+        let t59 = c2 * t39;
+        let t60 = qd[2] * t44;
+        let t61 = qdd[2] + t38;
+        let t62 = t5 * t45;
+        let t63 = -t4 * t45;
+        let t64 = t44 * t44;
+        let t65 = h[3] * t44;
+        let t66 = h[1] * c2 * t44;
+        let t67 = h[0] * t44;
+        let t68 = c2 * t46;
+        let t69 = h[1] * t43;
+        let t70 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t37;
+        let t72 = t31 - 0.5 * h[0] * t32;
+        let t73 = h[3] * t58;
+        let t74 = qdd[1] * c2 - s2 * t39;
+        let t75 = h[2] * t26 + 0.5 * h[0] * t43;
+        let t76 = h[1] * (s2 * t26 - t54);
+        let t77 = h[2] * t44 - t65;
+        let t78 = qd[2] * t32 - s2 * t55;
+        let t79 = h[1] * t44 * t58;
+        let t80 = -qd[2] * t43 + t74;
+        let t81 = h[1] * (t26 * t26 + t64);
+        let t82 = h[1] * (t61 + t43 * t44);
+        let t83 = t44 * t75;
+        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
+        let t87 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t88 = h[1] * (t1 * t26 - t53 + s1 * t43);
+        let t89 = t47 - h[2] * t43 - h[3] * t43;
+        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t91 = -t8 - t59 - t60;
+        let t92 = h[1] * (t64 + t43 * t58);
+        let t93 = 0.5 * h[0] * t61 - t26 * t65 + t83;
+        let t94 = c2 * t81;
+        let t95 = -s2 * t82;
+        let t96 = -s2 * t81;
+        let t97 = c2 * t82;
+        let t98 = h[1] * (t15 + t1 * t44 - t2 * t43);
+        let t99 = h[1] * (t5 + s2 * t44 + c2 * t43);
+        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
+        let t101 = -9.81 * c0 * h[8] + s1 * t70
+            + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t37);
+        let t102 = h[1] * (-t26 * t32 + t5 * t43 - t78);
+        let t103 = h[1] * (t39 - t32 * t44 + t35 * t43);
+        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
+        let t105 = h[1] * (t26 * t43 - t80);
+        let t106 = -t94 + t95;
+        let t107 = c2 * t93;
+        let t108 = h[2] * t15 - t29 * t43 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t16)
+            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
+        let t109 = 0.5 * h[0] * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
+        let t110 = 2.0 * h[1] * p.l12 * t30 + h[3] * t53 + 0.5 * (t14 * t26 + s1 * t47)
+            - (t43 * t52 + t1 * t75);
+        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t54
+            - (0.5 * t10 * t43 + s2 * t75);
+        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
+        let t113 = c2 * p.l12 * (t19 - t55)
+            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
+        let t114 = 0.5 * h[0] * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
+        let t115 = h[1] * (t26 * t44 - t91);
+        let t116 = h[3] * t91 - (0.5 * t43 * t67 + t83);
+        let t117 = 0.5 * t26 * t47 - t43 * t75 + h[3] * t80
+            - h[1] * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
+        let t118 = -c2 * t87 - s2 * t98;
+        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * h[0] * (qd[2] * c2 - t32)
+            + 2.0 * h[1] * c2 * p.l12 * t4 + s2 * t65;
+        let t120 = -2.0 * c2 * t66 - s2 * t99;
+        let t121 = -c2 * t90 - s2 * t103;
+        let t122 = h[3] * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
+            - h[1] * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
+        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
+        let t124 = h[2] * t61 + t43 * t65 - 0.5 * t44 * t47
+            + 0.5 * h[0] * (t8 + t59 + t60) + h[1] * (-s2 * t84 + c2 * t85);
+        let t125 = -s2 * t117;
+        let t126 = t108 + h[1] * (-s2 * p.l12 * t51 + c2 * t86);
+        let t127 = 2.0 * s1 * p.l13 * t68
+            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
+        let t128 = h[2] * t39 + t43 * t57 - t32 * t65
+            + 0.5 * h[0] * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
+            + h[1] * t113;
+        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
+            + 0.5 * h[0] * (qd[2] * t58 + t74) + h[1] * (-c2 * t84 - s2 * t85);
+        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
+        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
+            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
+        let t132 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
+        let t133 = p.b_joint + s2 * t100 + c2 * t111 + p.l12 * t120;
+        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
+        let t135 = t4 * t13 - c1 * t9 + h[6] * t15 + s1 * t27 + s2 * t109 + c2 * t110
+            + p.l12 * t118;
+        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
+            - s2 * t122;
+        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + h[6] * t39 - h[4] * t49 + s2 * t114
+            + p.l12 * t121 + c2 * t122;
+        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
+        let t139 = s1
+            * (qd[1] * t9 + h[7] * t39 + t63 - h[4] * t48 + t107 + p.l13 * t105
+                - p.l12 * (t96 + t97) + t125);
+        let t140 = c1 * (2.0 * h[4] * t24 + t102) - s1 * (-h[4] * t40 + t105)
+            - (c1 * (h[4] * t41 + t106) + s1 * (h[4] * t56 + t121));
+        let t141 = c1 * (-h[7] * t16 + 2.0 * h[4] * t3 - (t4 * t12 + s1 * t45) + t134);
+        let t142 = s1 * (h[5] * t5 - t27 + t119 - p.l13 * t120)
+            + c1 * (2.0 * t9 - h[5] * t4 - t33 + t131);
+        let t143 = c1 * (qdd[1] * h[6] - qd[1] * t27 + t62 - p.l13 * t106 + t124)
+            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
+        let t144 = s1 * (-p.l13 * t123 + t129)
             + c1
-                * (-s2 * t97 + c2 * t102 + p.l13 * t112 + t126
-                    - (s2 * t111 + c2 * t117));
-        let t144 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t51 + t128 - p.l13 * t115)
-            + p.l10 * (c1 * (-2.0 * h[4] * t26 + t85) - s1 * (h[4] * t48 + t115));
-        let t145 = c1 * (-s2 * t108 + t134) + t141;
-        let t146 = p.b_joint + c1 * (-s2 * t107 + c2 * t106 + t133) + t144;
-        let t147 = -s1 * (t124 + t130) + c1 * (-s2 * t118 + t131) + t142 + p.l10 * t140;
+                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
+                    - (s2 * t116 + c2 * t117));
+        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
+            + p.l10 * (c1 * (-2.0 * h[4] * t30 + t88) - s1 * (h[4] * t51 + t118)) + t141;
+        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t76) - s1 * t120) + t142;
+        let t147 = -t139 + c1 * (h[7] * t55 - (t4 * t36 + t62) + t136);
+        let t148 = t17 * t115 - t18 * t123 + t144;
+        let t149 = p.l10 * t140 + t143 + t147;
+        let t150 = p.b_joint + t145;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t99;
-                m[(0, 1)] = t147;
-                m[(0, 2)] = t143;
+                m[(0, 0)] = t101;
+                m[(0, 1)] = t149;
+                m[(0, 2)] = t148;
                 m[(1, 0)] = t71;
                 m[(1, 1)] = t137;
                 m[(1, 2)] = t138;
-                m[(2, 0)] = t68;
-                m[(2, 1)] = t125;
-                m[(2, 2)] = t127;
+                m[(2, 0)] = t70;
+                m[(2, 1)] = t128;
+                m[(2, 2)] = t129;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t146;
-                m[(0, 1)] = t145;
-                m[(0, 2)] = t129;
-                m[(1, 0)] = t139;
-                m[(1, 1)] = t135;
-                m[(1, 2)] = t114;
-                m[(2, 0)] = t128;
-                m[(2, 1)] = t121;
+                m[(0, 0)] = t150;
+                m[(0, 1)] = t146;
+                m[(0, 2)] = t132;
+                m[(1, 0)] = t135;
+                m[(1, 1)] = t133;
+                m[(1, 2)] = t112;
+                m[(2, 0)] = t126;
+                m[(2, 1)] = t119;
                 m[(2, 2)] = p.b_joint;
                 m
             },

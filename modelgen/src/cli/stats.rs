@@ -151,10 +151,11 @@ fn hand_written(model: &Model, rows: &mut Vec<(String, Row)>) {
 
 /// The rows of the hand-written inverse and forward-dynamics derivatives:
 /// `invert_mass_matrix` (the unrolled `L D Lᵀ` inverse), `mass_matrix_inverse`
-/// = `mass_matrix` + the inverse, and each forward derivative = its
-/// `mass_matrix_and_…bias` + the inverse + `q̈ = M⁻¹ (τ − bias)` (DOF
-/// subtractions, a DOF × DOF product) + its torque derivatives at `q̈` + two
-/// DOF × DOF matrix products by M⁻¹ (the negation is a sign); `step_implicit`
+/// = `mass_matrix` + the inverse, and each forward derivative's twin = its
+/// `mass_matrix_and_…bias_with_trig` + the inverse + `q̈ = M⁻¹ (τ − bias)` (DOF
+/// subtractions, a DOF × DOF product) + its torque derivatives' twin at `q̈` +
+/// two DOF × DOF matrix products by M⁻¹ (the negation is a sign), the plain
+/// function = `JointTrig::new` + `Prepared::new` + the twin; `step_implicit`
 /// = `forward_dynamics_derivatives` + its linear algebra (approximate: an LU
 /// solve counted as (DOF³ − DOF)/3 multiply-adds plus the triangular solves).
 fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
@@ -173,14 +174,15 @@ fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
         rows.push((name.into(), row));
     }
     let own = ops(n + n * (n - 1.0) + 2.0 * n * n * (n - 1.0), n * n + 2.0 * n * n * n, 0.0);
+    // The plain forward derivatives are their twins over one `JointTrig::new`
+    // and one `Prepared::new` (see `emit::derivatives`).
+    let (trig, prepared) = (get(rows, "joint_trig_new"), get(rows, "prepared_new"));
     for (name, bias, torque) in [
-        ("rigid_body_forward_dynamics_derivatives", "mass_matrix_and_rigid_bias", "rigid_body_torque_derivatives"),
         (
             "rigid_body_forward_dynamics_derivatives_with_trig",
             "mass_matrix_and_rigid_bias_with_trig",
             "rigid_body_torque_derivatives_with_trig",
         ),
-        ("forward_dynamics_derivatives", "mass_matrix_and_bias", "inverse_dynamics_derivatives"),
         (
             "forward_dynamics_derivatives_with_trig",
             "mass_matrix_and_bias_with_trig",
@@ -188,7 +190,10 @@ fn derivative_rows(model: &Model, rows: &mut Vec<(String, Row)>) {
         ),
     ] {
         let parts = [(1.0, &get(rows, bias)), (1.0, &inverse), (1.0, &get(rows, torque))];
-        rows.push((name.into(), Row::composed(&parts, own)));
+        let twin = Row::composed(&parts, own);
+        let plain = Row::composed(&[(1.0, &trig), (1.0, &prepared), (1.0, &twin)], OpCounts::default());
+        rows.push((name.strip_suffix("_with_trig").expect("a twin's name").into(), plain));
+        rows.push((name.into(), twin));
     }
     // step_implicit: the forward derivatives, the step's matrix (2 DOF² each
     // way), its right-hand side (a DOF × DOF product, 2 DOF more), the LU solve
@@ -379,6 +384,10 @@ mod tests {
             flops("mass_matrix_and_rigid_bias_with_trig") + solve + dof
         );
         assert_eq!(flops("step_semi_implicit"), flops("forward_dynamics") + 4.0 * dof);
+        for name in ["rigid_body_forward_dynamics_derivatives", "forward_dynamics_derivatives"] {
+            let twin = format!("{name}_with_trig");
+            assert_eq!(flops(name), flops("prepared_new") + flops(&twin), "{name}");
+        }
         assert_eq!(
             flops("step_rk4"),
             flops("prepared_new") + 4.0 * flops("forward_dynamics_with_trig") + 26.0 * dof + 2.0

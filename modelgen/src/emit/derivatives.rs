@@ -17,6 +17,15 @@
 //! the identity Carpentier and Mansard's ABA derivatives use. The emitted
 //! functions form M and the bias in one pass, M⁻¹ once, `q̈ = M⁻¹ (τ − bias)`,
 //! then the inverse-dynamics derivatives at that `q̈` and two products by M⁻¹.
+//! The plain functions run their `_with_trig` twins over one `JointTrig` and
+//! one `Prepared`, so the two symbolic calls share the sines, cosines and
+//! parameter-only values.
+//!
+//! The products stay dense `M⁻¹ · ∂τ/∂x`: `M⁻¹` is returned anyway (it is
+//! `∂q̈/∂τ`), and solving with the `L D Lᵀ` factors instead costs the same,
+//! `DOF² (2 DOF − 1)` flops per matrix (a forward and a back substitution of
+//! `DOF (DOF − 1)` flops and `DOF` products per column), so reusing the
+//! factors would not save work.
 
 use super::select::Selection;
 use proc_macro2::TokenStream;
@@ -129,8 +138,12 @@ pub(super) fn items(na: &syn::Path, selection: &Selection) -> TokenStream {
     };
     if selection.has("rigid_body_forward_dynamics_derivatives") {
         let s = take_struct();
+        // The plain function is its twin over `JointTrig::new` and `Prepared::new`:
+        // the bias and the derivatives would otherwise each compute the sines,
+        // cosines and parameter-only values (12 sin/cos and 326 flops more on the
+        // serial upper limb); bit for bit the same result.
         let plain =
-            body(quote!(mass_matrix_and_rigid_bias(q, qd, p)), quote!(rigid_body_torque_derivatives(q, qd, &qdd, p)));
+            quote!(rigid_body_forward_dynamics_derivatives_with_trig(&JointTrig::new(q), qd, tau, &Prepared::new(p)));
         let twin = body(
             quote!(mass_matrix_and_rigid_bias_with_trig(trig, qd, k)),
             quote!(rigid_body_torque_derivatives_with_trig(trig, qd, &qdd, k)),
@@ -172,10 +185,15 @@ pub(super) fn items(na: &syn::Path, selection: &Selection) -> TokenStream {
     }
     if selection.has("forward_dynamics_derivatives") {
         let s = take_struct();
-        let plain = body(
-            quote!(mass_matrix_and_bias(q, qd, forces, lambda, p)),
-            quote!(inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p)),
-        );
+        // As for the rigid-body one: one `JointTrig` and one `Prepared` for both calls.
+        let plain = quote!(forward_dynamics_derivatives_with_trig(
+            &JointTrig::new(q),
+            qd,
+            tau,
+            forces,
+            lambda,
+            &Prepared::new(p)
+        ));
         let twin = body(
             quote!(mass_matrix_and_bias_with_trig(trig, qd, forces, lambda, k)),
             quote!(inverse_dynamics_derivatives_with_trig(trig, qd, &qdd, forces, lambda, k)),

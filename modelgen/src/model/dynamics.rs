@@ -101,6 +101,56 @@ pub struct Dynamics {
     pub kinetic_energy: ExprId,
     /// Potential energy V = −Σ m gᵀ p_c \[J\].
     pub potential_energy: ExprId,
+    /// The body-frame pass before substitution, for the serial derivatives.
+    pub(crate) raw: RawPass,
+}
+
+/// The body-frame Newton–Euler pass as it left `newton_euler_local` (with the
+/// motors' armature), before its atoms are substituted and like terms
+/// collected: what `derivatives_local` differentiates, as it needs the
+/// wrench carried across each joint, which collecting like terms flattens
+/// into the torques' sums. Empty for the ground-frame pass. Nodes already in
+/// the pool: storing them adds none.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct RawPass {
+    /// The torques, with atoms.
+    pub(crate) tau: Vec<ExprId>,
+    /// Per joint, the wrench carried across it (see `pass::Pass::carried`).
+    pub(crate) carried: Vec<Option<[V3; 2]>>,
+    /// Gravity, for the gravity atoms.
+    gravity: V3,
+    /// Per skin-friction contact, its drag force in the pass's frame.
+    drag: Vec<ExprId>,
+    /// The first placeholder atom of the drag forces.
+    drag_base: u32,
+}
+
+impl RawPass {
+    /// `roots` (nodes of the raw pass) with the substitutions of the rigid
+    /// body's torque (`loaded = false`: `q̇`, `q̈` and gravity kept, the
+    /// forces and drag zero) or of eq. (18)'s pass (every atom kept).
+    pub(crate) fn substitute(&self, p: &mut Pool, roots: &[ExprId], loaded: bool) -> Vec<ExprId> {
+        let keep = if loaded {
+            Keep { qd: true, qdd: true, gravity: true, forces: true, drag: true }
+        } else {
+            Keep { qd: true, qdd: true, gravity: true, ..NONE }
+        };
+        substitute(p, roots, keep, self.gravity, &self.drag, self.drag_base)
+    }
+}
+
+/// `roots` with the atoms `keep` does not keep zeroed, gravity's replaced by
+/// `gravity` and the drag placeholders (from `drag_base`) by `drag`.
+fn substitute(p: &mut Pool, roots: &[ExprId], keep: Keep, gravity: V3, drag: &[ExprId], drag_base: u32) -> Vec<ExprId> {
+    let zero = p.zero();
+    p.substitute(roots, |_, n| match n {
+        Node::Var(Var::Qd(_)) if !keep.qd => Some(zero),
+        Node::Var(Var::Qdd(_)) if !keep.qdd => Some(zero),
+        Node::Var(Var::Ext(k)) if k < 3 => Some(if keep.gravity { gravity[k as usize] } else { zero }),
+        Node::Var(Var::Ext(k)) if k >= drag_base => Some(if keep.drag { drag[(k - drag_base) as usize] } else { zero }),
+        Node::Var(Var::Ext(_)) if !keep.forces => Some(zero),
+        _ => None,
+    })
 }
 
 impl Dynamics {
@@ -207,18 +257,7 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
 
     let gravity_exprs = model.gravity;
     let zero = p.zero();
-    let sub = |p: &mut Pool, roots: &[ExprId], keep: Keep| {
-        p.substitute(roots, |_, n| match n {
-            Node::Var(Var::Qd(_)) if !keep.qd => Some(zero),
-            Node::Var(Var::Qdd(_)) if !keep.qdd => Some(zero),
-            Node::Var(Var::Ext(k)) if k < 3 => Some(if keep.gravity { gravity_exprs[k as usize] } else { zero }),
-            Node::Var(Var::Ext(k)) if k >= drag_base => {
-                Some(if keep.drag { drag[(k - drag_base) as usize] } else { zero })
-            }
-            Node::Var(Var::Ext(_)) if !keep.forces => Some(zero),
-            _ => None,
-        })
-    };
+    let sub = |p: &mut Pool, roots: &[ExprId], keep: Keep| substitute(p, roots, keep, gravity_exprs, &drag, drag_base);
     let rigid_body = sub(p, &tau, Keep { qd: true, qdd: true, gravity: true, ..NONE });
     let inertial = sub(p, &tau, Keep { qdd: true, ..NONE });
     let coriolis = sub(p, &tau, Keep { qd: true, ..NONE });
@@ -292,7 +331,14 @@ pub(super) fn derive(model: &mut Model) -> Dynamics {
         .collect();
     let bias = p.substitute(&total, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
     let rigid_bias = p.substitute(&rigid_body, |_, n| matches!(n, Node::Var(Var::Qdd(_))).then_some(zero));
+    let raw = match layout.convention {
+        Convention::Serial => {
+            RawPass { tau: tau.clone(), carried: pass.carried, gravity: gravity_exprs, drag, drag_base }
+        }
+        Convention::Absolute => RawPass::default(),
+    };
     let mut d = Dynamics {
+        raw,
         externals,
         inertial,
         coriolis,

@@ -22,6 +22,7 @@ mod base_display;
 mod base_parameters;
 mod crba;
 mod derivatives;
+mod derivatives_local;
 mod dynamics;
 mod grasp;
 mod kinematics;
@@ -217,5 +218,7 @@ fn derive_on_large_stack(layout: &Layout) -> Model {
     })
 }
 
+#[cfg(test)]
+mod derivatives_tests;
 #[cfg(test)]
 mod tests;

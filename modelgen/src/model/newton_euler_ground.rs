@@ -87,5 +87,5 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
         let f = force[child];
         add_wrench(p, &mut force, &mut moment, parent, f, carried);
     }
-    Pass { tau, kinetic, load_velocity }
+    Pass { tau, kinetic, load_velocity, carried: Vec::new() }
 }

@@ -163,6 +163,7 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
     }
 
     let mut tau = vec![p.zero(); layout.dof()];
+    let mut carried = vec![None; layout.joints.len()];
     for (j, joint) in layout.joints.iter().enumerate().rev() {
         if joint.kind == JointKind::Fixed {
             continue;
@@ -180,9 +181,10 @@ pub(super) fn pass(model: &mut Model, g_atoms: V3, loads: &[Load], masses: Optio
             None => (force[child], moment[child]),
         };
         let lever = vec3::cross(p, r, f);
-        let carried = vec3::add(p, n, lever);
+        let n = vec3::add(p, n, lever);
+        carried[j] = Some([f, n]);
         let parent = root[joint.parent];
-        add_wrench(p, &mut force, &mut moment, parent, f, carried);
+        add_wrench(p, &mut force, &mut moment, parent, f, n);
     }
-    Pass { tau, kinetic, load_velocity }
+    Pass { tau, kinetic, load_velocity, carried }
 }

@@ -12,6 +12,12 @@ pub(super) struct Pass {
     pub(super) kinetic: Vec<ExprId>,
     /// Per load, its point's velocity in the pass's frame.
     pub(super) load_velocity: Vec<V3>,
+    /// Per joint, the wrench its child's subtree exerts across it, as carried
+    /// into the parent group's frame: `[force, moment about the parent
+    /// group's origin]` (body-frame pass only; `None` for fixed joints, and
+    /// empty for the ground-frame pass). The serial derivatives read the
+    /// rows above a joint off it (see `derivatives`).
+    pub(super) carried: Vec<Option<[V3; 2]>>,
 }
 
 /// A force the actuators must supply at a named point, on top of the inertial
