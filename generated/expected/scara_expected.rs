@@ -4393,7 +4393,7 @@ pub fn inverse_dynamics_with_object(
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 44 additions, 93 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
+/// Cost: 43 additions, 93 multiplications, 0 divisions, 0 square roots, 4 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -4425,63 +4425,61 @@ pub fn rigid_body_torque_derivatives(
         let t8 = p.d2 * t0;
         let t9 = t0 * t0;
         let t10 = s1 * t3;
-        let t11 = -u1 * t0;
-        let t12 = p.d2 + p.d1 * c1;
-        let t13 = p.m4 * t5;
-        let t14 = p.m4 * (qdd[3] + t1);
-        let t15 = c1 * t6;
-        let t16 = 0.02 * p.m4 * s3 * t8;
-        let t17 = p.m4 * t5 * t5;
-        let t18 = c3 * t14;
-        let t19 = c1 * t3 + s1 * t6;
-        let t20 = -2.0 * c1 * t2 - 2.0 * t8;
-        let t21 = s3 * t13;
-        let t22 = c3 * t13;
-        let t23 = -t10 + t15;
-        let t24 = t10 - p.d2 * t9 - t15;
-        let t25 = p.d2 * t1 + t19;
-        let t26 = s3 * t17;
-        let t27 = -0.02 * t22;
-        let t28 = -0.02 * p.d2 * t21;
-        let t29 = u6 * t23;
-        let t30 = -0.01 * s3 * t14 - 0.01 * c3 * t17;
-        let t31 = 2.0 * u6 * t7 - 0.02 * t21;
-        let t32 = t16 + t28;
-        let t33 = -0.02 * t4 * t22 - 0.02 * t12 * t21;
-        let t34 = 0.01 * p.m4 * (2.0 * c3 * t7 - s3 * t20);
-        let t35 = 0.01 * p.m4 * (-s3 * t19 + c3 * t23);
-        let t36 = 0.5 * u1 * t23 + p.d2 * t29 + t35;
-        let t37 = 0.01 * p.m4 * (-c3 * t24 - s3 * t25);
-        let t38 = u1 * t7 + t34 + p.d2 * t31;
-        let t39 = p.d1 * (-0.02 * c1 * t21 + s1 * (t11 - 2.0 * u6 * t8 + t27));
-        let t40 = p.d2 * t30 + t37;
-        let t41 = t32 + t39;
-        let t42 = c1 * t29 - s1 * (0.5 * u1 * t1 + 0.01 * t18 + u6 * t25 - 0.01 * t26);
-        let t43 = t12 * t30 + t37 + t4 * (-0.01 * t18 + 0.01 * t26);
-        let t44 = t38 + p.d1 * (c1 * t31 + s1 * (t11 + t27 + u6 * t20));
-        let t45 = p.d1 * (s1 * u6 * t19 + c1 * (-0.5 * u1 * t9 + u6 * t24 + t30) + t42);
-        let t46 = t36 + t45;
+        let t11 = p.d2 + p.d1 * c1;
+        let t12 = p.m4 * t5;
+        let t13 = p.m4 * (qdd[3] + t1);
+        let t14 = c1 * t6;
+        let t15 = 0.02 * p.m4 * s3 * t8;
+        let t16 = p.m4 * t5 * t5;
+        let t17 = c3 * t13;
+        let t18 = c1 * t3 + s1 * t6;
+        let t19 = -2.0 * c1 * t2 - 2.0 * t8;
+        let t20 = s3 * t12;
+        let t21 = c3 * t12;
+        let t22 = -t10 + t14;
+        let t23 = p.d2 * t1 + t18;
+        let t24 = s3 * t16;
+        let t25 = -0.02 * p.d2 * t20;
+        let t26 = t10 - p.d2 * t9 - t14;
+        let t27 = u6 * t22;
+        let t28 = -0.01 * s3 * t13 - 0.01 * c3 * t16;
+        let t29 = 2.0 * u6 * t7 - 0.02 * t20;
+        let t30 = t15 + t25;
+        let t31 = -u1 * t0 - 0.02 * t21;
+        let t32 = -0.02 * t4 * t21 - 0.02 * t11 * t20;
+        let t33 = 0.01 * p.m4 * (2.0 * c3 * t7 - s3 * t19);
+        let t34 = 0.01 * p.m4 * (-s3 * t18 + c3 * t22);
+        let t35 = 0.5 * u1 * t22 + p.d2 * t27 + t34;
+        let t36 = 0.01 * p.m4 * (-s3 * t23 - c3 * t26);
+        let t37 = u1 * t7 + p.d2 * t29 + t33;
+        let t38 = -s1 * (0.5 * u1 * t1 + 0.01 * t17 - 0.01 * t24 + u6 * t23);
+        let t39 = p.d2 * t28 + t36;
+        let t40 = t11 * t28 + t4 * (-0.01 * t17 + 0.01 * t24) + t36;
+        let t41 = t37 + p.d1 * (c1 * t29 + s1 * (u6 * t19 + t31));
+        let t42 = t30 + p.d1 * (-0.02 * c1 * t20 + s1 * (-2.0 * u6 * t8 + t31));
+        let t43 = s1 * u6 * t18 + t38 + c1 * (-0.5 * u1 * t9 + t28 + u6 * t26);
+        let t44 = t35 + p.d1 * (c1 * t27 + t43);
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t46;
-                m[(0, 3)] = t43;
-                m[(1, 1)] = t36;
-                m[(1, 3)] = t40;
-                m[(3, 1)] = t35;
-                m[(3, 3)] = t37;
+                m[(0, 1)] = t44;
+                m[(0, 3)] = t40;
+                m[(1, 1)] = t35;
+                m[(1, 3)] = t39;
+                m[(3, 1)] = t34;
+                m[(3, 3)] = t36;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t44;
-                m[(0, 1)] = t41;
-                m[(0, 3)] = t33;
-                m[(1, 0)] = t38;
-                m[(1, 1)] = t32;
-                m[(1, 3)] = t28;
-                m[(3, 0)] = t34;
-                m[(3, 1)] = t16;
+                m[(0, 0)] = t41;
+                m[(0, 1)] = t42;
+                m[(0, 3)] = t32;
+                m[(1, 0)] = t37;
+                m[(1, 1)] = t30;
+                m[(1, 3)] = t25;
+                m[(3, 0)] = t33;
+                m[(3, 1)] = t15;
                 m
             },
         }
@@ -4505,7 +4503,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 43 additions, 92 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 42 additions, 92 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -4537,65 +4535,61 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t8 = p.d2 * t0;
         let t9 = t0 * t0;
         let t10 = s1 * t3;
-        let t11 = -h[0] * t0;
-        let t12 = p.d2 + p.d1 * c1;
-        let t13 = p.m4 * t5;
-        let t14 = p.m4 * (qdd[3] + t1);
-        let t15 = c1 * t6;
-        let t16 = 0.02 * p.m4 * s3 * t8;
-        let t17 = p.m4 * t5 * t5;
-        let t18 = c3 * t14;
-        let t19 = c1 * t3 + s1 * t6;
-        let t20 = -2.0 * c1 * t2 - 2.0 * t8;
-        let t21 = s3 * t13;
-        let t22 = c3 * t13;
-        let t23 = -t10 + t15;
-        let t24 = t10 - p.d2 * t9 - t15;
-        let t25 = p.d2 * t1 + t19;
-        let t26 = s3 * t17;
-        let t27 = -0.02 * t22;
-        let t28 = -0.02 * p.d2 * t21;
-        let t29 = h[4] * t23;
-        let t30 = -0.01 * s3 * t14 - 0.01 * c3 * t17;
-        let t31 = 2.0 * h[4] * t7 - 0.02 * t21;
-        let t32 = t16 + t28;
-        let t33 = -0.02 * t4 * t22 - 0.02 * t12 * t21;
-        let t34 = 0.01 * p.m4 * (2.0 * c3 * t7 - s3 * t20);
-        let t35 = 0.01 * p.m4 * (-s3 * t19 + c3 * t23);
-        let t36 = 0.5 * h[0] * t23 + p.d2 * t29 + t35;
-        let t37 = 0.01 * p.m4 * (-c3 * t24 - s3 * t25);
-        let t38 = h[0] * t7 + t34 + p.d2 * t31;
-        let t39 = p.d1 * (-0.02 * c1 * t21 + s1 * (t11 - 2.0 * h[4] * t8 + t27));
-        let t40 = p.d2 * t30 + t37;
-        let t41 = t32 + t39;
-        let t42 = c1 * t29
-            - s1 * (0.5 * h[0] * t1 + 0.01 * t18 + h[4] * t25 - 0.01 * t26);
-        let t43 = t12 * t30 + t37 + t4 * (-0.01 * t18 + 0.01 * t26);
-        let t44 = t38 + p.d1 * (c1 * t31 + s1 * (t11 + t27 + h[4] * t20));
-        let t45 = p.d1
-            * (s1 * h[4] * t19 + c1 * (-0.5 * h[0] * t9 + h[4] * t24 + t30) + t42);
-        let t46 = t36 + t45;
+        let t11 = p.d2 + p.d1 * c1;
+        let t12 = p.m4 * t5;
+        let t13 = p.m4 * (qdd[3] + t1);
+        let t14 = c1 * t6;
+        let t15 = 0.02 * p.m4 * s3 * t8;
+        let t16 = p.m4 * t5 * t5;
+        let t17 = c3 * t13;
+        let t18 = c1 * t3 + s1 * t6;
+        let t19 = -2.0 * c1 * t2 - 2.0 * t8;
+        let t20 = s3 * t12;
+        let t21 = c3 * t12;
+        let t22 = -t10 + t14;
+        let t23 = p.d2 * t1 + t18;
+        let t24 = s3 * t16;
+        let t25 = -0.02 * p.d2 * t20;
+        let t26 = t10 - p.d2 * t9 - t14;
+        let t27 = h[4] * t22;
+        let t28 = -0.01 * s3 * t13 - 0.01 * c3 * t16;
+        let t29 = 2.0 * h[4] * t7 - 0.02 * t20;
+        let t30 = t15 + t25;
+        let t31 = -h[0] * t0 - 0.02 * t21;
+        let t32 = -0.02 * t4 * t21 - 0.02 * t11 * t20;
+        let t33 = 0.01 * p.m4 * (2.0 * c3 * t7 - s3 * t19);
+        let t34 = 0.01 * p.m4 * (-s3 * t18 + c3 * t22);
+        let t35 = 0.5 * h[0] * t22 + p.d2 * t27 + t34;
+        let t36 = 0.01 * p.m4 * (-s3 * t23 - c3 * t26);
+        let t37 = h[0] * t7 + p.d2 * t29 + t33;
+        let t38 = -s1 * (0.5 * h[0] * t1 + 0.01 * t17 - 0.01 * t24 + h[4] * t23);
+        let t39 = p.d2 * t28 + t36;
+        let t40 = t11 * t28 + t4 * (-0.01 * t17 + 0.01 * t24) + t36;
+        let t41 = t37 + p.d1 * (c1 * t29 + s1 * (h[4] * t19 + t31));
+        let t42 = t30 + p.d1 * (-0.02 * c1 * t20 + s1 * (-2.0 * h[4] * t8 + t31));
+        let t43 = s1 * h[4] * t18 + t38 + c1 * (-0.5 * h[0] * t9 + t28 + h[4] * t26);
+        let t44 = t35 + p.d1 * (c1 * t27 + t43);
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t46;
-                m[(0, 3)] = t43;
-                m[(1, 1)] = t36;
-                m[(1, 3)] = t40;
-                m[(3, 1)] = t35;
-                m[(3, 3)] = t37;
+                m[(0, 1)] = t44;
+                m[(0, 3)] = t40;
+                m[(1, 1)] = t35;
+                m[(1, 3)] = t39;
+                m[(3, 1)] = t34;
+                m[(3, 3)] = t36;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t44;
-                m[(0, 1)] = t41;
-                m[(0, 3)] = t33;
-                m[(1, 0)] = t38;
-                m[(1, 1)] = t32;
-                m[(1, 3)] = t28;
-                m[(3, 0)] = t34;
-                m[(3, 1)] = t16;
+                m[(0, 0)] = t41;
+                m[(0, 1)] = t42;
+                m[(0, 3)] = t32;
+                m[(1, 0)] = t37;
+                m[(1, 1)] = t30;
+                m[(1, 3)] = t25;
+                m[(3, 0)] = t33;
+                m[(3, 1)] = t15;
                 m
             },
         }
@@ -4623,7 +4617,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 89 additions, 151 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 88 additions, 151 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -4668,115 +4662,113 @@ pub fn inverse_dynamics_derivatives(
         let t16 = -t6 - t7;
         let t17 = s0 * forces[0][0] - c0 * forces[0][1];
         let t18 = s1 * t5;
-        let t19 = -u1 * t2;
-        let t20 = p.d2 + p.d1 * c1;
-        let t21 = t6 + t7;
-        let t22 = s0 * s1 - c0 * c1;
-        let t23 = p.m4 * t11;
-        let t24 = c1 * t16;
-        let t25 = s1 * t17;
-        let t26 = c1 * t17;
-        let t27 = c1 * t12;
-        let t28 = 0.02 * p.m4 * s3 * t14;
-        let t29 = -t25;
-        let t30 = c3 * t22;
-        let t31 = s3 * t22;
-        let t32 = t24 + t25;
-        let t33 = -s1 * t16 + t26;
-        let t34 = c1 * t5 + s1 * t12;
-        let t35 = -2.0 * c1 * t4 - 2.0 * t14;
-        let t36 = s3 * t23;
-        let t37 = c3 * t23;
-        let t38 = -t18 + t27;
-        let t39 = t26 + s1 * t21;
-        let t40 = t29 + c1 * t21;
-        let t41 = t29 - t24;
-        let t42 = s3 * t10 + t30;
-        let t43 = c3 * t10 - t31;
-        let t44 = c3 * t9 + t31;
-        let t45 = t30 - s3 * t9;
-        let t46 = c3 * t32;
-        let t47 = s3 * t33;
-        let t48 = c3 * t33;
-        let t49 = t18 - p.d2 * t15 - t27;
-        let t50 = p.d2 * t3 + t34;
-        let t51 = -0.02 * t37;
-        let t52 = -0.02 * p.d2 * t36;
-        let t53 = -t47;
-        let t54 = -s3 * t32 + t48;
-        let t55 = 2.0 * u6 * t13 - 0.02 * t36;
-        let t56 = t28 + t52;
-        let t57 = -0.02 * t8 * t37 - 0.02 * t20 * t36;
-        let t58 = c3 * t39 + s3 * t40;
-        let t59 = -s3 * t39 + c3 * t40;
-        let t60 = t48 + s3 * t41;
-        let t61 = t53 + c3 * t41;
-        let t62 = t53 - t46;
-        let t63 = s3 * t42 + c3 * t43;
-        let t64 = s3 * t44 + c3 * t45;
-        let t65 = -0.01 * p.m4 * t11 * t11 + t46 + t47;
-        let t66 = 0.01 * p.m4 * (qdd[3] + t3) + t54;
-        let t67 = 0.01 * p.m4 * (2.0 * c3 * t13 - s3 * t35);
-        let t68 = 0.01 * p.m4 * (-s3 * t34 + c3 * t38);
+        let t19 = p.d2 + p.d1 * c1;
+        let t20 = t6 + t7;
+        let t21 = s0 * s1 - c0 * c1;
+        let t22 = p.m4 * t11;
+        let t23 = c1 * t16;
+        let t24 = s1 * t17;
+        let t25 = c1 * t17;
+        let t26 = c1 * t12;
+        let t27 = 0.02 * p.m4 * s3 * t14;
+        let t28 = -t24;
+        let t29 = c3 * t21;
+        let t30 = s3 * t21;
+        let t31 = t23 + t24;
+        let t32 = -s1 * t16 + t25;
+        let t33 = c1 * t5 + s1 * t12;
+        let t34 = -2.0 * c1 * t4 - 2.0 * t14;
+        let t35 = s3 * t22;
+        let t36 = c3 * t22;
+        let t37 = -t18 + t26;
+        let t38 = t25 + s1 * t20;
+        let t39 = t28 + c1 * t20;
+        let t40 = t28 - t23;
+        let t41 = s3 * t10 + t29;
+        let t42 = c3 * t10 - t30;
+        let t43 = c3 * t9 + t30;
+        let t44 = t29 - s3 * t9;
+        let t45 = c3 * t31;
+        let t46 = s3 * t32;
+        let t47 = c3 * t32;
+        let t48 = p.d2 * t3 + t33;
+        let t49 = -0.02 * p.d2 * t35;
+        let t50 = t18 - p.d2 * t15 - t26;
+        let t51 = -t46;
+        let t52 = -s3 * t31 + t47;
+        let t53 = 2.0 * u6 * t13 - 0.02 * t35;
+        let t54 = t27 + t49;
+        let t55 = -u1 * t2 - 0.02 * t36;
+        let t56 = -0.02 * t8 * t36 - 0.02 * t19 * t35;
+        let t57 = c3 * t38 + s3 * t39;
+        let t58 = -s3 * t38 + c3 * t39;
+        let t59 = t47 + s3 * t40;
+        let t60 = t51 + c3 * t40;
+        let t61 = t51 - t45;
+        let t62 = s3 * t41 + c3 * t42;
+        let t63 = s3 * t43 + c3 * t44;
+        let t64 = 0.01 * p.m4 * (qdd[3] + t3) + t52;
+        let t65 = 0.01 * p.m4 * (2.0 * c3 * t13 - s3 * t34);
+        let t66 = 0.01 * p.m4 * (-s3 * t33 + c3 * t37);
+        let t67 = -0.01 * p.m4 * t11 * t11 + t46 + t45;
+        let t68 = p.d2 * t62;
         let t69 = p.d2 * t63;
-        let t70 = p.d2 * t64;
-        let t71 = c3 * t65;
-        let t72 = -s3 * t66;
-        let t73 = s3 * t65;
-        let t74 = c3 * t66;
-        let t75 = 0.01 * p.m4 * (-c3 * t49 - s3 * t50);
-        let t76 = s3 * t58 + c3 * t59;
-        let t77 = u1 * t13 + t67 + p.d2 * t55;
-        let t78 = p.d1 * (-0.02 * c1 * t36 + s1 * (t19 - 2.0 * u6 * t14 + t51));
-        let t79 = p.d2 * t76;
-        let t80 = u6 * t38 + s3 * t60 + c3 * t61;
-        let t81 = t56 + t78;
-        let t82 = s3 * t54 + c3 * t62 + t71 + t72;
-        let t83 = t69 + p.d1 * (c1 * t63 + s1 * (-s3 * t43 + c3 * t42));
-        let t84 = t70 + p.d1 * (c1 * t64 + s1 * (-s3 * t45 + c3 * t44));
-        let t85 = t77 + p.d1 * (c1 * t55 + s1 * (t19 + t51 + u6 * t35));
-        let t86 = 0.5 * u1 * t38 + t68 + p.d2 * t80;
-        let t87 = t79 + p.d1 * (s1 * (c3 * t58 - s3 * t59) + c1 * t76);
-        let t88 = t75 + p.d2 * t82;
-        let t89 = s1 * (u6 * t34 + c3 * t60 - s3 * t61) + c1 * t80
-            + c1 * (-0.5 * u1 * t15 + u6 * t49 + t71 + t72)
-            - s1 * (0.5 * u1 * t3 + u6 * t50 + t73 + t74);
-        let t90 = t75 + t8 * (c3 * t54 - t73 - (s3 * t62 + t74)) + t20 * t82;
-        let t91 = t86 + p.d1 * t89;
+        let t70 = -s3 * t64;
+        let t71 = c3 * t64;
+        let t72 = s3 * t57 + c3 * t58;
+        let t73 = c3 * t67;
+        let t74 = s3 * t67;
+        let t75 = 0.01 * p.m4 * (-s3 * t48 - c3 * t50);
+        let t76 = u1 * t13 + p.d2 * t53 + t65;
+        let t77 = p.d2 * t72;
+        let t78 = u6 * t37 + c3 * t60 + s3 * t59;
+        let t79 = c3 * t61 + s3 * t52 + t70 + t73;
+        let t80 = t68 + p.d1 * (c1 * t62 + s1 * (-s3 * t42 + c3 * t41));
+        let t81 = t69 + p.d1 * (c1 * t63 + s1 * (-s3 * t44 + c3 * t43));
+        let t82 = t76 + p.d1 * (c1 * t53 + s1 * (u6 * t34 + t55));
+        let t83 = t54 + p.d1 * (-0.02 * c1 * t35 + s1 * (-2.0 * u6 * t14 + t55));
+        let t84 = -s1 * (0.5 * u1 * t3 + u6 * t48 + t71 + t74);
+        let t85 = 0.5 * u1 * t37 + t66 + p.d2 * t78;
+        let t86 = t77 + p.d1 * (s1 * (c3 * t57 - s3 * t58) + c1 * t72);
+        let t87 = s1 * (u6 * t33 - s3 * t60 + c3 * t59)
+            + c1 * (-0.5 * u1 * t15 + u6 * t50 + t70 + t73);
+        let t88 = t75 + p.d2 * t79;
+        let t89 = t75 + t19 * t79 + t8 * (c3 * t52 - t74 - (s3 * t61 + t71));
+        let t90 = t85 + p.d1 * (c1 * t78 + t84 + t87);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t87;
-                m[(0, 1)] = t91;
-                m[(0, 3)] = t90;
-                m[(1, 0)] = t79;
-                m[(1, 1)] = t86;
+                m[(0, 0)] = t86;
+                m[(0, 1)] = t90;
+                m[(0, 3)] = t89;
+                m[(1, 0)] = t77;
+                m[(1, 1)] = t85;
                 m[(1, 3)] = t88;
-                m[(3, 1)] = t68;
+                m[(3, 1)] = t66;
                 m[(3, 3)] = t75;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t85;
-                m[(0, 1)] = t81;
-                m[(0, 3)] = t57;
-                m[(1, 0)] = t77;
-                m[(1, 1)] = t56;
-                m[(1, 3)] = t52;
+                m[(0, 0)] = t82;
+                m[(0, 1)] = t83;
+                m[(0, 3)] = t56;
+                m[(1, 0)] = t76;
+                m[(1, 1)] = t54;
+                m[(1, 3)] = t49;
                 m[(2, 2)] = 2.0;
-                m[(3, 0)] = t67;
-                m[(3, 1)] = t28;
+                m[(3, 0)] = t65;
+                m[(3, 1)] = t27;
                 m[(3, 3)] = 0.01;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t83;
-                    m[(0, 1)] = t84;
-                    m[(1, 0)] = t69;
-                    m[(1, 1)] = t70;
+                    m[(0, 0)] = t80;
+                    m[(0, 1)] = t81;
+                    m[(1, 0)] = t68;
+                    m[(1, 1)] = t69;
                     m[(2, 2)] = -1.0;
                     m
                 },
@@ -4808,7 +4800,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 88 additions, 150 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 87 additions, 150 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -4853,115 +4845,113 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t16 = -t6 - t7;
         let t17 = s0 * forces[0][0] - c0 * forces[0][1];
         let t18 = s1 * t5;
-        let t19 = -h[0] * t2;
-        let t20 = p.d2 + p.d1 * c1;
-        let t21 = t6 + t7;
-        let t22 = s0 * s1 - c0 * c1;
-        let t23 = p.m4 * t11;
-        let t24 = c1 * t16;
-        let t25 = s1 * t17;
-        let t26 = c1 * t17;
-        let t27 = c1 * t12;
-        let t28 = 0.02 * p.m4 * s3 * t14;
-        let t29 = -t25;
-        let t30 = c3 * t22;
-        let t31 = s3 * t22;
-        let t32 = t24 + t25;
-        let t33 = -s1 * t16 + t26;
-        let t34 = c1 * t5 + s1 * t12;
-        let t35 = -2.0 * c1 * t4 - 2.0 * t14;
-        let t36 = s3 * t23;
-        let t37 = c3 * t23;
-        let t38 = -t18 + t27;
-        let t39 = t26 + s1 * t21;
-        let t40 = t29 + c1 * t21;
-        let t41 = t29 - t24;
-        let t42 = s3 * t10 + t30;
-        let t43 = c3 * t10 - t31;
-        let t44 = c3 * t9 + t31;
-        let t45 = t30 - s3 * t9;
-        let t46 = c3 * t32;
-        let t47 = s3 * t33;
-        let t48 = c3 * t33;
-        let t49 = t18 - p.d2 * t15 - t27;
-        let t50 = p.d2 * t3 + t34;
-        let t51 = -0.02 * t37;
-        let t52 = -0.02 * p.d2 * t36;
-        let t53 = -t47;
-        let t54 = -s3 * t32 + t48;
-        let t55 = 2.0 * h[4] * t13 - 0.02 * t36;
-        let t56 = t28 + t52;
-        let t57 = -0.02 * t8 * t37 - 0.02 * t20 * t36;
-        let t58 = c3 * t39 + s3 * t40;
-        let t59 = -s3 * t39 + c3 * t40;
-        let t60 = t48 + s3 * t41;
-        let t61 = t53 + c3 * t41;
-        let t62 = t53 - t46;
-        let t63 = s3 * t42 + c3 * t43;
-        let t64 = s3 * t44 + c3 * t45;
-        let t65 = -0.01 * p.m4 * t11 * t11 + t46 + t47;
-        let t66 = 0.01 * p.m4 * (qdd[3] + t3) + t54;
-        let t67 = 0.01 * p.m4 * (2.0 * c3 * t13 - s3 * t35);
-        let t68 = 0.01 * p.m4 * (-s3 * t34 + c3 * t38);
+        let t19 = p.d2 + p.d1 * c1;
+        let t20 = t6 + t7;
+        let t21 = s0 * s1 - c0 * c1;
+        let t22 = p.m4 * t11;
+        let t23 = c1 * t16;
+        let t24 = s1 * t17;
+        let t25 = c1 * t17;
+        let t26 = c1 * t12;
+        let t27 = 0.02 * p.m4 * s3 * t14;
+        let t28 = -t24;
+        let t29 = c3 * t21;
+        let t30 = s3 * t21;
+        let t31 = t23 + t24;
+        let t32 = -s1 * t16 + t25;
+        let t33 = c1 * t5 + s1 * t12;
+        let t34 = -2.0 * c1 * t4 - 2.0 * t14;
+        let t35 = s3 * t22;
+        let t36 = c3 * t22;
+        let t37 = -t18 + t26;
+        let t38 = t25 + s1 * t20;
+        let t39 = t28 + c1 * t20;
+        let t40 = t28 - t23;
+        let t41 = s3 * t10 + t29;
+        let t42 = c3 * t10 - t30;
+        let t43 = c3 * t9 + t30;
+        let t44 = t29 - s3 * t9;
+        let t45 = c3 * t31;
+        let t46 = s3 * t32;
+        let t47 = c3 * t32;
+        let t48 = p.d2 * t3 + t33;
+        let t49 = -0.02 * p.d2 * t35;
+        let t50 = t18 - p.d2 * t15 - t26;
+        let t51 = -t46;
+        let t52 = -s3 * t31 + t47;
+        let t53 = 2.0 * h[4] * t13 - 0.02 * t35;
+        let t54 = t27 + t49;
+        let t55 = -h[0] * t2 - 0.02 * t36;
+        let t56 = -0.02 * t8 * t36 - 0.02 * t19 * t35;
+        let t57 = c3 * t38 + s3 * t39;
+        let t58 = -s3 * t38 + c3 * t39;
+        let t59 = t47 + s3 * t40;
+        let t60 = t51 + c3 * t40;
+        let t61 = t51 - t45;
+        let t62 = s3 * t41 + c3 * t42;
+        let t63 = s3 * t43 + c3 * t44;
+        let t64 = 0.01 * p.m4 * (qdd[3] + t3) + t52;
+        let t65 = 0.01 * p.m4 * (2.0 * c3 * t13 - s3 * t34);
+        let t66 = 0.01 * p.m4 * (-s3 * t33 + c3 * t37);
+        let t67 = -0.01 * p.m4 * t11 * t11 + t46 + t45;
+        let t68 = p.d2 * t62;
         let t69 = p.d2 * t63;
-        let t70 = p.d2 * t64;
-        let t71 = c3 * t65;
-        let t72 = -s3 * t66;
-        let t73 = s3 * t65;
-        let t74 = c3 * t66;
-        let t75 = 0.01 * p.m4 * (-c3 * t49 - s3 * t50);
-        let t76 = s3 * t58 + c3 * t59;
-        let t77 = h[0] * t13 + t67 + p.d2 * t55;
-        let t78 = p.d1 * (-0.02 * c1 * t36 + s1 * (t19 - 2.0 * h[4] * t14 + t51));
-        let t79 = p.d2 * t76;
-        let t80 = h[4] * t38 + s3 * t60 + c3 * t61;
-        let t81 = t56 + t78;
-        let t82 = s3 * t54 + c3 * t62 + t71 + t72;
-        let t83 = t69 + p.d1 * (c1 * t63 + s1 * (-s3 * t43 + c3 * t42));
-        let t84 = t70 + p.d1 * (c1 * t64 + s1 * (-s3 * t45 + c3 * t44));
-        let t85 = t77 + p.d1 * (c1 * t55 + s1 * (t19 + t51 + h[4] * t35));
-        let t86 = 0.5 * h[0] * t38 + t68 + p.d2 * t80;
-        let t87 = t79 + p.d1 * (s1 * (c3 * t58 - s3 * t59) + c1 * t76);
-        let t88 = t75 + p.d2 * t82;
-        let t89 = s1 * (h[4] * t34 + c3 * t60 - s3 * t61) + c1 * t80
-            + c1 * (-0.5 * h[0] * t15 + h[4] * t49 + t71 + t72)
-            - s1 * (0.5 * h[0] * t3 + h[4] * t50 + t73 + t74);
-        let t90 = t75 + t8 * (c3 * t54 - t73 - (s3 * t62 + t74)) + t20 * t82;
-        let t91 = t86 + p.d1 * t89;
+        let t70 = -s3 * t64;
+        let t71 = c3 * t64;
+        let t72 = s3 * t57 + c3 * t58;
+        let t73 = c3 * t67;
+        let t74 = s3 * t67;
+        let t75 = 0.01 * p.m4 * (-s3 * t48 - c3 * t50);
+        let t76 = h[0] * t13 + p.d2 * t53 + t65;
+        let t77 = p.d2 * t72;
+        let t78 = h[4] * t37 + c3 * t60 + s3 * t59;
+        let t79 = c3 * t61 + s3 * t52 + t70 + t73;
+        let t80 = t68 + p.d1 * (c1 * t62 + s1 * (-s3 * t42 + c3 * t41));
+        let t81 = t69 + p.d1 * (c1 * t63 + s1 * (-s3 * t44 + c3 * t43));
+        let t82 = t76 + p.d1 * (c1 * t53 + s1 * (h[4] * t34 + t55));
+        let t83 = t54 + p.d1 * (-0.02 * c1 * t35 + s1 * (-2.0 * h[4] * t14 + t55));
+        let t84 = -s1 * (0.5 * h[0] * t3 + h[4] * t48 + t71 + t74);
+        let t85 = 0.5 * h[0] * t37 + t66 + p.d2 * t78;
+        let t86 = t77 + p.d1 * (s1 * (c3 * t57 - s3 * t58) + c1 * t72);
+        let t87 = s1 * (h[4] * t33 - s3 * t60 + c3 * t59)
+            + c1 * (-0.5 * h[0] * t15 + h[4] * t50 + t70 + t73);
+        let t88 = t75 + p.d2 * t79;
+        let t89 = t75 + t19 * t79 + t8 * (c3 * t52 - t74 - (s3 * t61 + t71));
+        let t90 = t85 + p.d1 * (c1 * t78 + t84 + t87);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t87;
-                m[(0, 1)] = t91;
-                m[(0, 3)] = t90;
-                m[(1, 0)] = t79;
-                m[(1, 1)] = t86;
+                m[(0, 0)] = t86;
+                m[(0, 1)] = t90;
+                m[(0, 3)] = t89;
+                m[(1, 0)] = t77;
+                m[(1, 1)] = t85;
                 m[(1, 3)] = t88;
-                m[(3, 1)] = t68;
+                m[(3, 1)] = t66;
                 m[(3, 3)] = t75;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t85;
-                m[(0, 1)] = t81;
-                m[(0, 3)] = t57;
-                m[(1, 0)] = t77;
-                m[(1, 1)] = t56;
-                m[(1, 3)] = t52;
+                m[(0, 0)] = t82;
+                m[(0, 1)] = t83;
+                m[(0, 3)] = t56;
+                m[(1, 0)] = t76;
+                m[(1, 1)] = t54;
+                m[(1, 3)] = t49;
                 m[(2, 2)] = 2.0;
-                m[(3, 0)] = t67;
-                m[(3, 1)] = t28;
+                m[(3, 0)] = t65;
+                m[(3, 1)] = t27;
                 m[(3, 3)] = 0.01;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t83;
-                    m[(0, 1)] = t84;
-                    m[(1, 0)] = t69;
-                    m[(1, 1)] = t70;
+                    m[(0, 0)] = t80;
+                    m[(0, 1)] = t81;
+                    m[(1, 0)] = t68;
+                    m[(1, 1)] = t69;
                     m[(2, 2)] = -1.0;
                     m
                 },

@@ -437,12 +437,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 20],
+    h: [f64; 16],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 79 additions, 83 multiplications, 0 divisions, 0 square roots, once per parameter set.
+    /// Cost: 59 additions, 83 multiplications, 0 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -456,77 +456,59 @@ impl Prepared {
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u21 = u19 + u20 + u17;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u29 = u26 + u27 + u24;
-        let u30 = u22 - u29;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u33 = u31 + u21;
-        let u34 = u22 + u29;
-        let u35 = u31 + u21 + u29 - u34;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u41 = u4 + u37 + u7 + u11 + u34;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
-        let u56 = u45 + u48;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u36 = u25 + u28;
+        let u37 = p.l2 - p.l5;
+        let u38 = -p.l2 + p.l5;
         Prepared {
             params: *p,
             h: [
                 u0,
+                u18,
+                u20,
+                u22,
+                u23,
+                u25,
+                u26,
+                u27,
                 u28,
-                u29,
                 u30,
-                u32,
+                u31,
                 u33,
                 u35,
-                u40,
-                u41,
-                u42,
-                u43,
-                u45,
-                u46,
-                u47,
-                u48,
-                u50,
-                u51,
-                u53,
-                u55,
-                u56,
+                u36,
+                u37,
+                u38,
             ],
         }
     }
@@ -2992,66 +2974,58 @@ pub fn mass_matrix(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
-        let u56 = u45 + u48;
-        let t0 = c3 * u28;
-        let t1 = s3 * u28;
-        let t2 = s1 * u40;
-        let t3 = c3 * u47;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u36 = u25 + u28;
+        let t0 = c3 * u18;
+        let t1 = s3 * u18;
+        let t2 = s1 * u22;
+        let t3 = c3 * u27;
         let t4 = u0 * t1;
-        let t5 = u32 + t1;
+        let t5 = u20 + t1;
         let t6 = c2 * t0;
         let t7 = s2 * t0;
-        let t8 = s3 * s3 * u47;
+        let t8 = s3 * s3 * u27;
         let t9 = 2.0 * t4;
         let t10 = s2 * t5;
         let t11 = t6 + s2 * t1;
         let t12 = -u0 * t0 + s3 * t3;
-        let t13 = u46 - t4;
+        let t13 = u26 - t4;
         let t14 = t6 + t10;
         let t15 = -t7 + c2 * t5;
         let t16 = -t6 - t10;
         let t17 = p.l4 * t11;
-        let t18 = u50 + c3 * t3 + t9;
-        let t19 = u56 + t9;
+        let t18 = u30 + c3 * t3 + t9;
+        let t19 = u36 + t9;
         let t20 = s2 * t12;
         let t21 = c2 * t12;
         let t22 = 2.0 * p.l5 * t14;
@@ -3063,14 +3037,14 @@ pub fn mass_matrix(
         let t28 = t20 + c2 * t18;
         let t29 = p.l3 * (t2 + t24);
         let t30 = -c1 * p.l4 * (t7 - c2 * t1) + s1 * (t13 - p.l5 * t11);
-        let t31 = u51 + s2 * t26 + c2 * t28;
-        let t32 = u53 + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
+        let t31 = u31 + s2 * t26 + c2 * t28;
+        let t32 = u33 + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
         let t33 = -(p.l2 * s1 * t16 + t27 + s1 * (t19 - p.l5 * t16));
         let t34 = -(p.l2 * s1 * t11 + t30);
-        let t35 = -p.l2 * (-t2 - t24) + s1 * (u42 - p.l4 * t14)
+        let t35 = -p.l2 * (-t2 - t24) + s1 * (u23 - p.l4 * t14)
             + c1 * (-p.l5 * t15 + c2 * t26 - s2 * t28);
         let t36 = -t35;
-        let t37 = u55 + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
+        let t37 = u35 + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
             + c1 * (-s1 * t23 + c1 * (t22 + t32));
         let t38 = -2.0 * t29 + t37;
         {
@@ -3090,7 +3064,7 @@ pub fn mass_matrix(
             m[(3, 0)] = t34;
             m[(3, 1)] = t17;
             m[(3, 2)] = t13;
-            m[(3, 3)] = u45;
+            m[(3, 3)] = u25;
             m
         }
     }
@@ -3128,24 +3102,24 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c3 * h[1];
         let t1 = s3 * h[1];
-        let t2 = s1 * h[7];
-        let t3 = c3 * h[13];
+        let t2 = s1 * h[3];
+        let t3 = c3 * h[7];
         let t4 = h[0] * t1;
-        let t5 = h[4] + t1;
+        let t5 = h[2] + t1;
         let t6 = c2 * t0;
         let t7 = s2 * t0;
-        let t8 = s3 * s3 * h[13];
+        let t8 = s3 * s3 * h[7];
         let t9 = 2.0 * t4;
         let t10 = s2 * t5;
         let t11 = t6 + s2 * t1;
         let t12 = -h[0] * t0 + s3 * t3;
-        let t13 = h[12] - t4;
+        let t13 = h[6] - t4;
         let t14 = t6 + t10;
         let t15 = -t7 + c2 * t5;
         let t16 = -t6 - t10;
         let t17 = p.l4 * t11;
-        let t18 = h[15] + c3 * t3 + t9;
-        let t19 = h[19] + t9;
+        let t18 = h[9] + c3 * t3 + t9;
+        let t19 = h[13] + t9;
         let t20 = s2 * t12;
         let t21 = c2 * t12;
         let t22 = 2.0 * p.l5 * t14;
@@ -3157,14 +3131,14 @@ pub fn mass_matrix_with_trig(
         let t28 = t20 + c2 * t18;
         let t29 = p.l3 * (t2 + t24);
         let t30 = -c1 * p.l4 * (t7 - c2 * t1) + s1 * (t13 - p.l5 * t11);
-        let t31 = h[16] + s2 * t26 + c2 * t28;
-        let t32 = h[17] + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
+        let t31 = h[10] + s2 * t26 + c2 * t28;
+        let t32 = h[11] + c2 * (c2 * t8 - t20) - s2 * (t21 - s2 * t18);
         let t33 = -(p.l2 * s1 * t16 + t27 + s1 * (t19 - p.l5 * t16));
         let t34 = -(p.l2 * s1 * t11 + t30);
-        let t35 = -p.l2 * (-t2 - t24) + s1 * (h[9] - p.l4 * t14)
+        let t35 = -p.l2 * (-t2 - t24) + s1 * (h[4] - p.l4 * t14)
             + c1 * (-p.l5 * t15 + c2 * t26 - s2 * t28);
         let t36 = -t35;
-        let t37 = h[18] + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
+        let t37 = h[12] + 2.0 * (-p.l2 * t14 + t29) + s1 * (t27 + s1 * (t19 + t22))
             + c1 * (-s1 * t23 + c1 * (t22 + t32));
         let t38 = -2.0 * t29 + t37;
         {
@@ -3184,7 +3158,7 @@ pub fn mass_matrix_with_trig(
             m[(3, 0)] = t34;
             m[(3, 1)] = t17;
             m[(3, 2)] = t13;
-            m[(3, 3)] = h[11];
+            m[(3, 3)] = h[5];
             m
         }
     }
@@ -3596,18 +3570,18 @@ pub fn gravity_torque(
         let (s3, c3) = (sin[3], cos[3]);
         let u0 = p.l6 + p.l7;
         let u5 = p.m_motor + p.m_conn;
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
         let t0 = c1 * s2;
-        let t1 = s1 * u28;
+        let t1 = s1 * u18;
         let t2 = c3 * t1;
-        let t3 = -9.81 * s1 * u32 - 9.81 * s3 * t1;
-        let t4 = u28 * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
-        let t5 = 9.81 * c1 * u40 + 9.81 * s2 * t2 + c2 * t3;
-        let t6 = -9.81 * u32 * t0 - t4;
+        let t3 = -9.81 * s1 * u20 - 9.81 * s3 * t1;
+        let t4 = u18 * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
+        let t5 = 9.81 * c1 * u22 + 9.81 * s2 * t2 + c2 * t3;
+        let t6 = -9.81 * u20 * t0 - t4;
         let t7 = -(c1 * (9.81 * c2 * t2 - s2 * t3) + s1 * t6);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3653,10 +3627,10 @@ pub fn gravity_torque_with_trig(
         let t0 = c1 * s2;
         let t1 = s1 * h[1];
         let t2 = c3 * t1;
-        let t3 = -9.81 * s1 * h[4] - 9.81 * s3 * t1;
+        let t3 = -9.81 * s1 * h[2] - 9.81 * s3 * t1;
         let t4 = h[1] * (9.81 * s3 * t0 + 9.81 * c1 * c2 * c3);
-        let t5 = 9.81 * c1 * h[7] + 9.81 * s2 * t2 + c2 * t3;
-        let t6 = -9.81 * h[4] * t0 - t4;
+        let t5 = 9.81 * c1 * h[3] + 9.81 * s2 * t2 + c2 * t3;
+        let t6 = -9.81 * h[2] * t0 - t4;
         let t7 = -(c1 * (9.81 * c2 * t2 - s2 * t3) + s1 * t6);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4055,56 +4029,48 @@ pub fn rigid_body_torque(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u42;
+        let t3 = qd[1] * u23;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u53 * t2;
+        let t10 = u33 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4113,11 +4079,11 @@ pub fn rigid_body_torque(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * u51 - u42 * t1;
-        let t20 = u48 * t9;
+        let t19 = qd[1] * u31 - u23 * t1;
+        let t20 = u28 * t9;
         let t21 = qdd[2] + t11;
-        let t22 = u50 * t15;
-        let t23 = u45 * t17;
+        let t22 = u30 * t15;
+        let t23 = u25 * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4126,35 +4092,35 @@ pub fn rigid_body_torque(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = u47 * t26;
+        let t32 = u27 * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
-        let t36 = u28 * (t17 * t17 + t27 * t27);
-        let t37 = u28 * (-t28 + t26 * t27);
+        let t36 = u18 * (t17 * t17 + t27 * t27);
+        let t37 = u18 * (-t28 + t26 * t27);
         let t38 = -s2 * t31 + c2 * t33;
-        let t39 = u28 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
+        let t39 = u18 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = u32 * t24 + t40;
-        let t42 = u32 * t35 + t39;
-        let t43 = -t23 * t27 + u47 * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -u32 * t25 + c3 * t37 - s3 * t36;
-        let t45 = t23 * t26 - t17 * t32 + u28 * (t34 + u0 * t35);
-        let t46 = u28
+        let t41 = u20 * t24 + t40;
+        let t42 = u20 * t35 + t39;
+        let t43 = -t23 * t27 + u27 * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -u20 * t25 + c3 * t37 - s3 * t36;
+        let t45 = t23 * t26 - t17 * t32 + u18 * (t34 + u0 * t35);
+        let t46 = u18
             * (-s3 * (u0 * t24 + t38) + c3 * (-u0 * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = u45 * t28 + t27 * t32 - t46;
+        let t48 = u25 * t28 + t27 * t32 - t46;
         let t49 = -t48;
-        let t50 = -t16 * t20 - u32 * t34 + u50 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
-        let t51 = u48 * t21 + t16 * t22 + u32 * t38 + u0 * t40 + t48;
+        let t50 = -t16 * t20 - u20 * t34 + u30 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
+        let t51 = u28 * t21 + t16 * t22 + u20 * t38 + u0 * t40 + t48;
         let t52 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
-        let t53 = qd[1] * t3 - u40 * t4 + u53 * t12 + t1 * t19 + p.l5 * t42
+        let t53 = qd[1] * t3 - u22 * t4 + u33 * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t50;
-        let t54 = -p.l2 * (c1 * (-u40 * t13 + t42) - s1 * (u40 * t14 + t47));
-        let t55 = qdd[1] * u51 + t2 * t3 + t1 * t10 + u40 * t18 + u42 * t11 + p.l4 * t47
+        let t54 = -p.l2 * (c1 * (-u22 * t13 + t42) - s1 * (u22 * t14 + t47));
+        let t55 = qdd[1] * u31 + t2 * t3 + t1 * t10 + u22 * t18 + u23 * t11 + p.l4 * t47
             + s2 * t52 + c2 * t50;
-        let t56 = s1 * (qdd[1] * u42 + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
-        let t57 = -(-qdd[0] * u55 + t56 + t54 + c1 * (c2 * t52 + t53));
+        let t56 = s1 * (qdd[1] * u23 + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
+        let t57 = -(-qdd[0] * u35 + t56 + t54 + c1 * (c2 * t52 + t53));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t57;
@@ -4208,14 +4174,14 @@ pub fn rigid_body_torque_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[9];
+        let t3 = qd[1] * h[4];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[17] * t2;
+        let t10 = h[11] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4224,11 +4190,11 @@ pub fn rigid_body_torque_with_trig(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * h[16] - h[9] * t1;
-        let t20 = h[14] * t9;
+        let t19 = qd[1] * h[10] - h[4] * t1;
+        let t20 = h[8] * t9;
         let t21 = qdd[2] + t11;
-        let t22 = h[15] * t15;
-        let t23 = h[11] * t17;
+        let t22 = h[9] * t15;
+        let t23 = h[5] * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4237,7 +4203,7 @@ pub fn rigid_body_torque_with_trig(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = h[13] * t26;
+        let t32 = h[7] * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
@@ -4246,27 +4212,27 @@ pub fn rigid_body_torque_with_trig(
         let t38 = -s2 * t31 + c2 * t33;
         let t39 = h[1] * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = h[4] * t24 + t40;
-        let t42 = h[4] * t35 + t39;
-        let t43 = -t23 * t27 + h[13] * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -h[4] * t25 + c3 * t37 - s3 * t36;
+        let t41 = h[2] * t24 + t40;
+        let t42 = h[2] * t35 + t39;
+        let t43 = -t23 * t27 + h[7] * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -h[2] * t25 + c3 * t37 - s3 * t36;
         let t45 = t23 * t26 - t17 * t32 + h[1] * (t34 + h[0] * t35);
         let t46 = h[1]
             * (-s3 * (h[0] * t24 + t38) + c3 * (-h[0] * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = h[11] * t28 + t27 * t32 - t46;
+        let t48 = h[5] * t28 + t27 * t32 - t46;
         let t49 = -t48;
-        let t50 = -t16 * t20 - h[4] * t34 + h[15] * t29 - h[0] * t39 - s3 * t45
+        let t50 = -t16 * t20 - h[2] * t34 + h[9] * t29 - h[0] * t39 - s3 * t45
             + c3 * t43;
-        let t51 = h[14] * t21 + t16 * t22 + h[4] * t38 + h[0] * t40 + t48;
+        let t51 = h[8] * t21 + t16 * t22 + h[2] * t38 + h[0] * t40 + t48;
         let t52 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
-        let t53 = qd[1] * t3 - h[7] * t4 + h[17] * t12 + t1 * t19 + p.l5 * t42
+        let t53 = qd[1] * t3 - h[3] * t4 + h[11] * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t50;
-        let t54 = -p.l2 * (c1 * (-h[7] * t13 + t42) - s1 * (h[7] * t14 + t47));
-        let t55 = qdd[1] * h[16] + t2 * t3 + t1 * t10 + h[7] * t18 + h[9] * t11
+        let t54 = -p.l2 * (c1 * (-h[3] * t13 + t42) - s1 * (h[3] * t14 + t47));
+        let t55 = qdd[1] * h[10] + t2 * t3 + t1 * t10 + h[3] * t18 + h[4] * t11
             + p.l4 * t47 + s2 * t52 + c2 * t50;
-        let t56 = s1 * (qdd[1] * h[9] + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
-        let t57 = -(-qdd[0] * h[18] + t56 + t54 + c1 * (c2 * t52 + t53));
+        let t56 = s1 * (qdd[1] * h[4] + qd[1] * t10 - t2 * t19 + t51 - p.l5 * t47);
+        let t57 = -(-qdd[0] * h[12] + t56 + t54 + c1 * (c2 * t52 + t53));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t57;
@@ -4334,56 +4300,48 @@ pub fn inverse_dynamics(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u42;
+        let t3 = qd[1] * u23;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u53 * t2;
+        let t10 = u33 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4392,11 +4350,11 @@ pub fn inverse_dynamics(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * u51 - u42 * t1;
-        let t20 = u48 * t9;
+        let t19 = qd[1] * u31 - u23 * t1;
+        let t20 = u28 * t9;
         let t21 = qdd[2] + t11;
-        let t22 = u50 * t15;
-        let t23 = u45 * t17;
+        let t22 = u30 * t15;
+        let t23 = u25 * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4405,42 +4363,42 @@ pub fn inverse_dynamics(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = u47 * t26;
+        let t32 = u27 * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
-        let t36 = u28 * (t17 * t17 + t27 * t27);
-        let t37 = u28 * (-t28 + t26 * t27);
+        let t36 = u18 * (t17 * t17 + t27 * t27);
+        let t37 = u18 * (-t28 + t26 * t27);
         let t38 = -s2 * t31 + c2 * t33;
-        let t39 = u28 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
+        let t39 = u18 * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = u32 * t24 + t40;
-        let t42 = u32 * t35 + t39;
-        let t43 = -t23 * t27 + u47 * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -u32 * t25 + c3 * t37 - s3 * t36;
-        let t45 = t23 * t26 - t17 * t32 + u28 * (t34 + u0 * t35);
-        let t46 = u28
+        let t41 = u20 * t24 + t40;
+        let t42 = u20 * t35 + t39;
+        let t43 = -t23 * t27 + u27 * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -u20 * t25 + c3 * t37 - s3 * t36;
+        let t45 = t23 * t26 - t17 * t32 + u18 * (t34 + u0 * t35);
+        let t46 = u18
             * (-s3 * (u0 * t24 + t38) + c3 * (-u0 * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = u45 * t28 + t27 * t32 - t46;
-        let t49 = -t16 * t20 - u32 * t34 + u50 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
-        let t50 = u48 * t21 + t16 * t22 + u32 * t38 + u0 * t40 + t48;
+        let t48 = u25 * t28 + t27 * t32 - t46;
+        let t49 = -t16 * t20 - u20 * t34 + u30 * t29 - u0 * t39 - s3 * t45 + c3 * t43;
+        let t50 = u28 * t21 + t16 * t22 + u20 * t38 + u0 * t40 + t48;
         let t51 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
         let t52 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t48;
         let t53 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t50;
-        let t54 = qd[1] * t3 - u40 * t4 + u53 * t12 + t1 * t19 + p.l5 * t42
+        let t54 = qd[1] * t3 - u22 * t4 + u33 * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t49;
-        let t55 = -p.l2 * (c1 * (-u40 * t13 + t42) - s1 * (u40 * t14 + t47));
-        let t56 = qdd[1] * u51 + t2 * t3 + t1 * t10 + u40 * t18 + u42 * t11 + p.l4 * t47
+        let t55 = -p.l2 * (c1 * (-u22 * t13 + t42) - s1 * (u22 * t14 + t47));
+        let t56 = qdd[1] * u31 + t2 * t3 + t1 * t10 + u22 * t18 + u23 * t11 + p.l4 * t47
             + s2 * t51 + c2 * t49;
-        let t57 = s1 * (qdd[1] * u42 + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
+        let t57 = s1 * (qdd[1] * u23 + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
         let t58 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64) + t56;
         let t59 = qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
-            - (-qdd[0] * u55 + t57 + t55 + c1 * (c2 * t51 + t54));
+            - (-qdd[0] * u35 + t57 + t55 + c1 * (c2 * t51 + t54));
         let t60 = -lambda[0] + t59;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4505,14 +4463,14 @@ pub fn inverse_dynamics_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[9];
+        let t3 = qd[1] * h[4];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[17] * t2;
+        let t10 = h[11] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -4521,11 +4479,11 @@ pub fn inverse_dynamics_with_trig(
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
         let t18 = 9.81 * c1 - s1 * t0;
-        let t19 = qd[1] * h[16] - h[9] * t1;
-        let t20 = h[14] * t9;
+        let t19 = qd[1] * h[10] - h[4] * t1;
+        let t20 = h[8] * t9;
         let t21 = qdd[2] + t11;
-        let t22 = h[15] * t15;
-        let t23 = h[11] * t17;
+        let t22 = h[9] * t15;
+        let t23 = h[5] * t17;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
@@ -4534,7 +4492,7 @@ pub fn inverse_dynamics_with_trig(
         let t29 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t30 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t31 = t18 + p.l4 * t14 + p.l5 * (t5 - t11);
-        let t32 = h[13] * t26;
+        let t32 = h[7] * t26;
         let t33 = t4 - p.l5 * (t1 * t1 + t8) + p.l4 * (t7 - t12);
         let t34 = 9.81 * s1 + c1 * t0 - p.l4 * t13 + p.l5 * (t7 + t12);
         let t35 = t9 * t16 - t29;
@@ -4543,34 +4501,34 @@ pub fn inverse_dynamics_with_trig(
         let t38 = -s2 * t31 + c2 * t33;
         let t39 = h[1] * (-qd[3] * t26 + t17 * t26 - s3 * t29 + c3 * t30);
         let t40 = -c3 * t36 - s3 * t37;
-        let t41 = h[4] * t24 + t40;
-        let t42 = h[4] * t35 + t39;
-        let t43 = -t23 * t27 + h[13] * (qd[3] * t27 + c3 * t29 + s3 * t30);
-        let t44 = -h[4] * t25 + c3 * t37 - s3 * t36;
+        let t41 = h[2] * t24 + t40;
+        let t42 = h[2] * t35 + t39;
+        let t43 = -t23 * t27 + h[7] * (qd[3] * t27 + c3 * t29 + s3 * t30);
+        let t44 = -h[2] * t25 + c3 * t37 - s3 * t36;
         let t45 = t23 * t26 - t17 * t32 + h[1] * (t34 + h[0] * t35);
         let t46 = h[1]
             * (-s3 * (h[0] * t24 + t38) + c3 * (-h[0] * t25 + c2 * t31 + s2 * t33));
         let t47 = -s2 * t41 + c2 * t44;
-        let t48 = h[11] * t28 + t27 * t32 - t46;
-        let t49 = -t16 * t20 - h[4] * t34 + h[15] * t29 - h[0] * t39 - s3 * t45
+        let t48 = h[5] * t28 + t27 * t32 - t46;
+        let t49 = -t16 * t20 - h[2] * t34 + h[9] * t29 - h[0] * t39 - s3 * t45
             + c3 * t43;
-        let t50 = h[14] * t21 + t16 * t22 + h[4] * t38 + h[0] * t40 + t48;
+        let t50 = h[8] * t21 + t16 * t22 + h[2] * t38 + h[0] * t40 + t48;
         let t51 = t15 * t20 - t9 * t22 + c3 * t45 + s3 * t43;
         let t52 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t48;
         let t53 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t50;
-        let t54 = qd[1] * t3 - h[7] * t4 + h[17] * t12 + t1 * t19 + p.l5 * t42
+        let t54 = qd[1] * t3 - h[3] * t4 + h[11] * t12 + t1 * t19 + p.l5 * t42
             - p.l4 * (c2 * t41 + s2 * t44) - s2 * t49;
-        let t55 = -p.l2 * (c1 * (-h[7] * t13 + t42) - s1 * (h[7] * t14 + t47));
-        let t56 = qdd[1] * h[16] + t2 * t3 + t1 * t10 + h[7] * t18 + h[9] * t11
+        let t55 = -p.l2 * (c1 * (-h[3] * t13 + t42) - s1 * (h[3] * t14 + t47));
+        let t56 = qdd[1] * h[10] + t2 * t3 + t1 * t10 + h[3] * t18 + h[4] * t11
             + p.l4 * t47 + s2 * t51 + c2 * t49;
-        let t57 = s1 * (qdd[1] * h[9] + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
+        let t57 = s1 * (qdd[1] * h[4] + qd[1] * t10 - t2 * t19 + t50 - p.l5 * t47);
         let t58 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64) + t56;
         let t59 = qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
-            - (-qdd[0] * h[18] + t57 + t55 + c1 * (c2 * t51 + t54));
+            - (-qdd[0] * h[12] + t57 + t55 + c1 * (c2 * t51 + t54));
         let t60 = -lambda[0] + t59;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -4941,50 +4899,42 @@ pub fn dynamics_terms(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
-        let u56 = u45 + u48;
-        let t0 = s1 * u40;
-        let t1 = s3 * u28;
-        let t2 = u32 + t1;
-        let t3 = c3 * u28;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u36 = u25 + u28;
+        let t0 = s1 * u22;
+        let t1 = s3 * u18;
+        let t2 = u20 + t1;
+        let t3 = c3 * u18;
         let t4 = s2 * t3;
         let t5 = -t4 + c2 * t2;
         let t6 = c1 * t5;
@@ -4997,29 +4947,29 @@ pub fn dynamics_terms(
         let t13 = -c1 * t12;
         let t14 = u0 * t1;
         let t15 = 2.0 * t14;
-        let t16 = u56 + t15;
-        let t17 = s3 * s3 * u47;
-        let t18 = c3 * u47;
-        let t19 = u50 + c3 * t18 + t15;
+        let t16 = u36 + t15;
+        let t17 = s3 * s3 * u27;
+        let t18 = c3 * u27;
+        let t19 = u30 + c3 * t18 + t15;
         let t20 = -u0 * t3 + s3 * t18;
         let t21 = s2 * t20;
         let t22 = c2 * t20;
-        let t23 = u53 + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
-        let t24 = u55 + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
+        let t23 = u33 + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
+        let t24 = u35 + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
             + c1 * (-s1 * t12 + c1 * (t11 + t23));
         let t25 = -2.0 * t7 + t24;
         let t26 = t21 + c2 * t19;
         let t27 = s2 * t17 + t22;
-        let t28 = -p.l2 * (-t0 - t6) + s1 * (u42 - p.l4 * t10)
+        let t28 = -p.l2 * (-t0 - t6) + s1 * (u23 - p.l4 * t10)
             + c1 * (-p.l5 * t5 + c2 * t27 - s2 * t26);
         let t29 = -t28;
         let t30 = -t8 - t9;
         let t31 = -(p.l2 * s1 * t30 + t13 + s1 * (t16 - p.l5 * t30));
         let t32 = t8 + s2 * t1;
-        let t33 = u46 - t14;
+        let t33 = u26 - t14;
         let t34 = -c1 * p.l4 * (t4 - c2 * t1) + s1 * (t33 - p.l5 * t32);
         let t35 = -(p.l2 * s1 * t32 + t34);
-        let t36 = u51 + s2 * t27 + c2 * t26;
+        let t36 = u31 + s2 * t27 + c2 * t26;
         let t37 = p.l4 * t30;
         let t38 = p.l4 * t32;
         let t39 = qd[0] * c1;
@@ -5036,53 +4986,53 @@ pub fn dynamics_terms(
         let t50 = c3 * t49 + s3 * t44;
         let t51 = -qd[3] + t45;
         let t52 = c2 * t46 + qd[2] * t49;
-        let t53 = u28 * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
-        let t54 = u32 * t48 + t53;
+        let t53 = u18 * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
+        let t54 = u20 * t48 + t53;
         let t55 = qd[1] * t39;
         let t56 = -t55 + t49 * t44;
         let t57 = -s3 * t49 + c3 * t44;
-        let t58 = u28 * (t51 * t51 + t57 * t57);
-        let t59 = u28 * (t55 + t50 * t57);
+        let t58 = u18 * (t51 * t51 + t57 * t57);
+        let t59 = u18 * (t55 + t50 * t57);
         let t60 = -c3 * t58 - s3 * t59;
-        let t61 = u32 * t56 + t60;
+        let t61 = u20 * t56 + t60;
         let t62 = t45 * t45 + t49 * t49;
-        let t63 = -u32 * t62 + c3 * t59 - s3 * t58;
+        let t63 = -u20 * t62 + c3 * t59 - s3 * t58;
         let t64 = -s2 * t61 + c2 * t63;
-        let t65 = -p.l2 * (c1 * (-u40 * t41 + t54) - s1 * (u40 * t43 + t64));
-        let t66 = qd[1] * u51 - u42 * t42;
-        let t67 = u53 * t39;
-        let t68 = u50 * t49;
+        let t65 = -p.l2 * (c1 * (-u22 * t41 + t54) - s1 * (u22 * t43 + t64));
+        let t66 = qd[1] * u31 - u23 * t42;
+        let t67 = u33 * t39;
+        let t68 = u30 * t49;
         let t69 = p.l4 * t43;
         let t70 = p.l2 * qd[0] * qd[0];
         let t71 = t70 - 2.0 * p.l4 * t46 - p.l5 * (t42 * t42 + t40);
         let t72 = -s2 * t69 + c2 * t71;
-        let t73 = u47 * t50;
-        let t74 = u28 * (-s3 * (u0 * t56 + t72) + c3 * (c2 * t69 - u0 * t62 + s2 * t71));
-        let t75 = -u45 * t55 + t57 * t73 - t74;
-        let t76 = -u48 * t55 + t44 * t68 + u32 * t72 + u0 * t60 + t75;
-        let t77 = qd[1] * u42;
+        let t73 = u27 * t50;
+        let t74 = u18 * (-s3 * (u0 * t56 + t72) + c3 * (c2 * t69 - u0 * t62 + s2 * t71));
+        let t75 = -u25 * t55 + t57 * t73 - t74;
+        let t76 = -u28 * t55 + t44 * t68 + u20 * t72 + u0 * t60 + t75;
+        let t77 = qd[1] * u23;
         let t78 = p.l4 * t41;
-        let t79 = u48 * t45;
-        let t80 = u45 * t51;
-        let t81 = -t80 * t57 + u47 * (s3 * t52 + qd[3] * t57 + c3 * t47);
-        let t82 = t80 * t50 - t51 * t73 + u28 * (-t78 + u0 * t48);
-        let t83 = -t44 * t79 + u32 * t78 + u50 * t47 - u0 * t53 - s3 * t82 + c3 * t81;
+        let t79 = u28 * t45;
+        let t80 = u25 * t51;
+        let t81 = -t80 * t57 + u27 * (s3 * t52 + qd[3] * t57 + c3 * t47);
+        let t82 = t80 * t50 - t51 * t73 + u18 * (-t78 + u0 * t48);
+        let t83 = -t44 * t79 + u20 * t78 + u30 * t47 - u0 * t53 - s3 * t82 + c3 * t81;
         let t84 = t49 * t79 - t45 * t68 + c3 * t82 + s3 * t81;
-        let t85 = qd[1] * t77 + u53 * t46 - u40 * t70 + t42 * t66 + p.l5 * t54
+        let t85 = qd[1] * t77 + u33 * t46 - u22 * t70 + t42 * t66 + p.l5 * t54
             - p.l4 * (c2 * t61 + s2 * t63) + c2 * t84 - s2 * t83;
         let t86 = s1 * (qd[1] * t67 - t39 * t66 + t76 - p.l5 * t64) + c1 * t85;
         let t87 = -(t65 + t86);
-        let t88 = t39 * t77 - u42 * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
+        let t88 = t39 * t77 - u23 * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
         let t89 = -t75;
-        let t90 = s1 * u28;
+        let t90 = s1 * u18;
         let t91 = c3 * t90;
-        let t92 = -9.81 * s1 * u32 - 9.81 * s3 * t90;
+        let t92 = -9.81 * s1 * u20 - 9.81 * s3 * t90;
         let t93 = c1 * s2;
         let t94 = c1 * c2;
-        let t95 = u28 * (9.81 * s3 * t93 + 9.81 * c3 * t94);
-        let t96 = -9.81 * u32 * t93 - t95;
+        let t95 = u18 * (9.81 * s3 * t93 + 9.81 * c3 * t94);
+        let t96 = -9.81 * u20 * t93 - t95;
         let t97 = -(s1 * t96 + c1 * (9.81 * c2 * t91 - s2 * t92));
-        let t98 = 9.81 * c1 * u40 + 9.81 * s2 * t91 + c2 * t92;
+        let t98 = 9.81 * c1 * u22 + 9.81 * s2 * t91 + c2 * t92;
         let t99 = c0 * c1;
         let t100 = p.l4 * t99;
         let t101 = s0 * p.l5;
@@ -5159,7 +5109,7 @@ pub fn dynamics_terms(
                 m[(3, 0)] = t35;
                 m[(3, 1)] = t38;
                 m[(3, 2)] = t33;
-                m[(3, 3)] = u45;
+                m[(3, 3)] = u25;
                 m
             },
             coriolis: {
@@ -5243,9 +5193,9 @@ pub fn dynamics_terms_with_trig(
         let (s3, c3) = (trig.sin[3], trig.cos[3]);
         let p = &k.params;
         let h = &k.h;
-        let t0 = s1 * h[7];
+        let t0 = s1 * h[3];
         let t1 = s3 * h[1];
-        let t2 = h[4] + t1;
+        let t2 = h[2] + t1;
         let t3 = c3 * h[1];
         let t4 = s2 * t3;
         let t5 = -t4 + c2 * t2;
@@ -5259,29 +5209,29 @@ pub fn dynamics_terms_with_trig(
         let t13 = -c1 * t12;
         let t14 = h[0] * t1;
         let t15 = 2.0 * t14;
-        let t16 = h[19] + t15;
-        let t17 = s3 * s3 * h[13];
-        let t18 = c3 * h[13];
-        let t19 = h[15] + c3 * t18 + t15;
+        let t16 = h[13] + t15;
+        let t17 = s3 * s3 * h[7];
+        let t18 = c3 * h[7];
+        let t19 = h[9] + c3 * t18 + t15;
         let t20 = -h[0] * t3 + s3 * t18;
         let t21 = s2 * t20;
         let t22 = c2 * t20;
-        let t23 = h[17] + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
-        let t24 = h[18] + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
+        let t23 = h[11] + c2 * (c2 * t17 - t21) - s2 * (t22 - s2 * t19);
+        let t24 = h[12] + 2.0 * (-p.l2 * t10 + t7) + s1 * (t13 + s1 * (t16 + t11))
             + c1 * (-s1 * t12 + c1 * (t11 + t23));
         let t25 = -2.0 * t7 + t24;
         let t26 = t21 + c2 * t19;
         let t27 = s2 * t17 + t22;
-        let t28 = -p.l2 * (-t0 - t6) + s1 * (h[9] - p.l4 * t10)
+        let t28 = -p.l2 * (-t0 - t6) + s1 * (h[4] - p.l4 * t10)
             + c1 * (-p.l5 * t5 + c2 * t27 - s2 * t26);
         let t29 = -t28;
         let t30 = -t8 - t9;
         let t31 = -(p.l2 * s1 * t30 + t13 + s1 * (t16 - p.l5 * t30));
         let t32 = t8 + s2 * t1;
-        let t33 = h[12] - t14;
+        let t33 = h[6] - t14;
         let t34 = -c1 * p.l4 * (t4 - c2 * t1) + s1 * (t33 - p.l5 * t32);
         let t35 = -(p.l2 * s1 * t32 + t34);
-        let t36 = h[16] + s2 * t27 + c2 * t26;
+        let t36 = h[10] + s2 * t27 + c2 * t26;
         let t37 = p.l4 * t30;
         let t38 = p.l4 * t32;
         let t39 = qd[0] * c1;
@@ -5299,54 +5249,54 @@ pub fn dynamics_terms_with_trig(
         let t51 = -qd[3] + t45;
         let t52 = c2 * t46 + qd[2] * t49;
         let t53 = h[1] * (c3 * t52 - s3 * t47 - qd[3] * t50 + t51 * t50);
-        let t54 = h[4] * t48 + t53;
+        let t54 = h[2] * t48 + t53;
         let t55 = qd[1] * t39;
         let t56 = -t55 + t49 * t44;
         let t57 = -s3 * t49 + c3 * t44;
         let t58 = h[1] * (t51 * t51 + t57 * t57);
         let t59 = h[1] * (t55 + t50 * t57);
         let t60 = -c3 * t58 - s3 * t59;
-        let t61 = h[4] * t56 + t60;
+        let t61 = h[2] * t56 + t60;
         let t62 = t45 * t45 + t49 * t49;
-        let t63 = -h[4] * t62 + c3 * t59 - s3 * t58;
+        let t63 = -h[2] * t62 + c3 * t59 - s3 * t58;
         let t64 = -s2 * t61 + c2 * t63;
-        let t65 = -p.l2 * (c1 * (-h[7] * t41 + t54) - s1 * (h[7] * t43 + t64));
-        let t66 = qd[1] * h[16] - h[9] * t42;
-        let t67 = h[17] * t39;
-        let t68 = h[15] * t49;
+        let t65 = -p.l2 * (c1 * (-h[3] * t41 + t54) - s1 * (h[3] * t43 + t64));
+        let t66 = qd[1] * h[10] - h[4] * t42;
+        let t67 = h[11] * t39;
+        let t68 = h[9] * t49;
         let t69 = p.l4 * t43;
         let t70 = p.l2 * qd[0] * qd[0];
         let t71 = t70 - 2.0 * p.l4 * t46 - p.l5 * (t42 * t42 + t40);
         let t72 = -s2 * t69 + c2 * t71;
-        let t73 = h[13] * t50;
+        let t73 = h[7] * t50;
         let t74 = h[1]
             * (-s3 * (h[0] * t56 + t72) + c3 * (c2 * t69 - h[0] * t62 + s2 * t71));
-        let t75 = -h[11] * t55 + t57 * t73 - t74;
-        let t76 = -h[14] * t55 + t44 * t68 + h[4] * t72 + h[0] * t60 + t75;
-        let t77 = qd[1] * h[9];
+        let t75 = -h[5] * t55 + t57 * t73 - t74;
+        let t76 = -h[8] * t55 + t44 * t68 + h[2] * t72 + h[0] * t60 + t75;
+        let t77 = qd[1] * h[4];
         let t78 = p.l4 * t41;
-        let t79 = h[14] * t45;
-        let t80 = h[11] * t51;
-        let t81 = -t80 * t57 + h[13] * (s3 * t52 + qd[3] * t57 + c3 * t47);
+        let t79 = h[8] * t45;
+        let t80 = h[5] * t51;
+        let t81 = -t80 * t57 + h[7] * (s3 * t52 + qd[3] * t57 + c3 * t47);
         let t82 = t80 * t50 - t51 * t73 + h[1] * (-t78 + h[0] * t48);
-        let t83 = -t44 * t79 + h[4] * t78 + h[15] * t47 - h[0] * t53 - s3 * t82
+        let t83 = -t44 * t79 + h[2] * t78 + h[9] * t47 - h[0] * t53 - s3 * t82
             + c3 * t81;
         let t84 = t49 * t79 - t45 * t68 + c3 * t82 + s3 * t81;
-        let t85 = qd[1] * t77 + h[17] * t46 - h[7] * t70 + t42 * t66 + p.l5 * t54
+        let t85 = qd[1] * t77 + h[11] * t46 - h[3] * t70 + t42 * t66 + p.l5 * t54
             - p.l4 * (c2 * t61 + s2 * t63) + c2 * t84 - s2 * t83;
         let t86 = s1 * (qd[1] * t67 - t39 * t66 + t76 - p.l5 * t64) + c1 * t85;
         let t87 = -(t65 + t86);
-        let t88 = t39 * t77 - h[9] * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
+        let t88 = t39 * t77 - h[4] * t55 + t42 * t67 + p.l4 * t64 + s2 * t84 + c2 * t83;
         let t89 = -t75;
         let t90 = s1 * h[1];
         let t91 = c3 * t90;
-        let t92 = -9.81 * s1 * h[4] - 9.81 * s3 * t90;
+        let t92 = -9.81 * s1 * h[2] - 9.81 * s3 * t90;
         let t93 = c1 * s2;
         let t94 = c1 * c2;
         let t95 = h[1] * (9.81 * s3 * t93 + 9.81 * c3 * t94);
-        let t96 = -9.81 * h[4] * t93 - t95;
+        let t96 = -9.81 * h[2] * t93 - t95;
         let t97 = -(s1 * t96 + c1 * (9.81 * c2 * t91 - s2 * t92));
-        let t98 = 9.81 * c1 * h[7] + 9.81 * s2 * t91 + c2 * t92;
+        let t98 = 9.81 * c1 * h[3] + 9.81 * s2 * t91 + c2 * t92;
         let t99 = c0 * c1;
         let t100 = p.l4 * t99;
         let t101 = s0 * p.l5;
@@ -5423,7 +5373,7 @@ pub fn dynamics_terms_with_trig(
                 m[(3, 0)] = t35;
                 m[(3, 1)] = t38;
                 m[(3, 2)] = t33;
-                m[(3, 3)] = h[11];
+                m[(3, 3)] = h[5];
                 m
             },
             coriolis: {
@@ -5523,53 +5473,45 @@ pub fn mass_matrix_and_bias(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
-        let u56 = u45 + u48;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u36 = u25 + u28;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u42;
-        let t3 = c3 * u28;
-        let t4 = s3 * u28;
-        let t5 = s1 * u40;
-        let t6 = c3 * u47;
+        let t2 = qd[1] * u23;
+        let t3 = c3 * u18;
+        let t4 = s3 * u18;
+        let t5 = s1 * u22;
+        let t6 = c3 * u27;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5577,11 +5519,11 @@ pub fn mass_matrix_and_bias(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = u0 * t4;
-        let t14 = u32 + t4;
+        let t14 = u20 + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = u53 * t1;
-        let t18 = s3 * s3 * u47;
+        let t17 = u33 * t1;
+        let t18 = s3 * s3 * u27;
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5589,19 +5531,19 @@ pub fn mass_matrix_and_bias(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * u51 - u42 * t0;
-        let t27 = u48 * t12;
+        let t26 = qd[1] * u31 - u23 * t0;
+        let t27 = u28 * t12;
         let t28 = -u0 * t3 + s3 * t6;
-        let t29 = u46 - t13;
+        let t29 = u26 - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = u50 * t20;
-        let t36 = u45 * t22;
-        let t37 = u50 + c3 * t6 + t23;
-        let t38 = u56 + t23;
+        let t35 = u30 * t20;
+        let t36 = u25 * t22;
+        let t37 = u30 + c3 * t6 + t23;
+        let t38 = u36 + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -5619,44 +5561,44 @@ pub fn mass_matrix_and_bias(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = u47 * t42;
+        let t56 = u27 * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
-        let t61 = u28 * (t22 * t22 + t43 * t43);
-        let t62 = u28 * (t8 + t42 * t43);
-        let t63 = u51 + s2 * t53 + c2 * t57;
-        let t64 = u53 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t61 = u18 * (t22 * t22 + t43 * t43);
+        let t62 = u18 * (t8 + t42 * t43);
+        let t63 = u31 + s2 * t53 + c2 * t57;
+        let t64 = u33 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
-        let t68 = u28 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + u47 * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (u42 - p.l4 * t30)
+        let t68 = u18 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
+        let t69 = -t36 * t43 + u27 * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (u23 - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
-        let t72 = t36 * t42 - t22 * t56 + u28 * (t51 + u0 * t54);
-        let t73 = u32 * t46 + t67;
-        let t74 = u32 * t54 + t68;
-        let t75 = -u32 * t41 + c3 * t62 - s3 * t61;
-        let t76 = u28 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
-        let t77 = -u45 * t8 + t43 * t56 - t76;
+        let t72 = t36 * t42 - t22 * t56 + u18 * (t51 + u0 * t54);
+        let t73 = u20 * t46 + t67;
+        let t74 = u20 * t54 + t68;
+        let t75 = -u20 * t41 + c3 * t62 - s3 * t61;
+        let t76 = u18 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
+        let t77 = -u25 * t8 + t43 * t56 - t76;
         let t78 = -s2 * t73 + c2 * t75;
-        let t79 = u55 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t79 = u35 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t80 = -u48 * t8 + t21 * t35 + u32 * t60 + u0 * t67 + t77;
+        let t80 = -u28 * t8 + t21 * t35 + u20 * t60 + u0 * t67 + t77;
         let t81 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t82 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t77;
         let t83 = -2.0 * t58 + t79;
-        let t84 = -t21 * t27 - u32 * t51 + u50 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
+        let t84 = -t21 * t27 - u20 * t51 + u30 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
         let t85 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t80;
-        let t86 = qd[1] * t2 + u53 * t9 - u40 * t7 + t0 * t26 + p.l5 * t74
+        let t86 = qd[1] * t2 + u33 * t9 - u22 * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t87 = -p.l2 * (c1 * (-u40 * t19 + t74) - s1 * (u40 * t11 + t78));
-        let t88 = 9.81 * c1 * u40 + t1 * t2 - u42 * t8 + t0 * t17 + s2 * t81 + p.l4 * t78
+        let t87 = -p.l2 * (c1 * (-u22 * t19 + t74) - s1 * (u22 * t11 + t78));
+        let t88 = 9.81 * c1 * u22 + t1 * t2 - u23 * t8 + t0 * t17 + s2 * t81 + p.l4 * t78
             + c2 * t84;
         let t89 = s1 * (qd[1] * t17 - t1 * t26 + t80 - p.l5 * t78) + t87;
         let t90 = -lambda[1] + qd[1] * p.b_joint
@@ -5682,7 +5624,7 @@ pub fn mass_matrix_and_bias(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = u45;
+                m[(3, 3)] = u25;
                 m
             },
             bias: {
@@ -5745,11 +5687,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[9];
+        let t2 = qd[1] * h[4];
         let t3 = c3 * h[1];
         let t4 = s3 * h[1];
-        let t5 = s1 * h[7];
-        let t6 = c3 * h[13];
+        let t5 = s1 * h[3];
+        let t6 = c3 * h[7];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5757,11 +5699,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = h[0] * t4;
-        let t14 = h[4] + t4;
+        let t14 = h[2] + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = h[17] * t1;
-        let t18 = s3 * s3 * h[13];
+        let t17 = h[11] * t1;
+        let t18 = s3 * s3 * h[7];
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5769,19 +5711,19 @@ pub fn mass_matrix_and_bias_with_trig(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * h[16] - h[9] * t0;
-        let t27 = h[14] * t12;
+        let t26 = qd[1] * h[10] - h[4] * t0;
+        let t27 = h[8] * t12;
         let t28 = -h[0] * t3 + s3 * t6;
-        let t29 = h[12] - t13;
+        let t29 = h[6] - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = h[15] * t20;
-        let t36 = h[11] * t22;
-        let t37 = h[15] + c3 * t6 + t23;
-        let t38 = h[19] + t23;
+        let t35 = h[9] * t20;
+        let t36 = h[5] * t22;
+        let t37 = h[9] + c3 * t6 + t23;
+        let t38 = h[13] + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -5799,46 +5741,46 @@ pub fn mass_matrix_and_bias_with_trig(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = h[13] * t42;
+        let t56 = h[7] * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
         let t61 = h[1] * (t22 * t22 + t43 * t43);
         let t62 = h[1] * (t8 + t42 * t43);
-        let t63 = h[16] + s2 * t53 + c2 * t57;
-        let t64 = h[17] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t63 = h[10] + s2 * t53 + c2 * t57;
+        let t64 = h[11] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
         let t68 = h[1] * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + h[13] * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[9] - p.l4 * t30)
+        let t69 = -t36 * t43 + h[7] * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[4] - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
         let t72 = t36 * t42 - t22 * t56 + h[1] * (t51 + h[0] * t54);
-        let t73 = h[4] * t46 + t67;
-        let t74 = h[4] * t54 + t68;
-        let t75 = -h[4] * t41 + c3 * t62 - s3 * t61;
+        let t73 = h[2] * t46 + t67;
+        let t74 = h[2] * t54 + t68;
+        let t75 = -h[2] * t41 + c3 * t62 - s3 * t61;
         let t76 = h[1]
             * (-s3 * (h[0] * t46 + t60) + c3 * (c2 * t34 - h[0] * t41 + s2 * t52));
-        let t77 = -h[11] * t8 + t43 * t56 - t76;
+        let t77 = -h[5] * t8 + t43 * t56 - t76;
         let t78 = -s2 * t73 + c2 * t75;
-        let t79 = h[18] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t79 = h[12] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t80 = -h[14] * t8 + t21 * t35 + h[4] * t60 + h[0] * t67 + t77;
+        let t80 = -h[8] * t8 + t21 * t35 + h[2] * t60 + h[0] * t67 + t77;
         let t81 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t82 = -lambda[3] + qd[3] * p.b_joint
             + p.fc_joint * (((qd[3] > 0.0) as i8 - (qd[3] < 0.0) as i8) as f64) - t77;
         let t83 = -2.0 * t58 + t79;
-        let t84 = -t21 * t27 - h[4] * t51 + h[15] * t44 - s3 * t72 + c3 * t69
+        let t84 = -t21 * t27 - h[2] * t51 + h[9] * t44 - s3 * t72 + c3 * t69
             - h[0] * t68;
         let t85 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t80;
-        let t86 = qd[1] * t2 + h[17] * t9 - h[7] * t7 + t0 * t26 + p.l5 * t74
+        let t86 = qd[1] * t2 + h[11] * t9 - h[3] * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t87 = -p.l2 * (c1 * (-h[7] * t19 + t74) - s1 * (h[7] * t11 + t78));
-        let t88 = 9.81 * c1 * h[7] + t1 * t2 - h[9] * t8 + t0 * t17 + s2 * t81
+        let t87 = -p.l2 * (c1 * (-h[3] * t19 + t74) - s1 * (h[3] * t11 + t78));
+        let t88 = 9.81 * c1 * h[3] + t1 * t2 - h[4] * t8 + t0 * t17 + s2 * t81
             + p.l4 * t78 + c2 * t84;
         let t89 = s1 * (qd[1] * t17 - t1 * t26 + t80 - p.l5 * t78) + t87;
         let t90 = -lambda[1] + qd[1] * p.b_joint
@@ -5864,7 +5806,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = h[11];
+                m[(3, 3)] = h[5];
                 m
             },
             bias: {
@@ -5926,53 +5868,45 @@ pub fn mass_matrix_and_rigid_bias(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u44 = u20 + u19 + u17;
-        let u45 = u27 + u26 + u24;
-        let u46 = -u45;
-        let u47 = u22 + u46;
-        let u48 = u31 + u44;
-        let u49 = u22 + u45;
-        let u50 = u31 + u44 + u45 - u49;
-        let u51 = u4 + u37 + u11 + u7 + u49;
-        let u52 = u1 + u38 + u9 + u13;
-        let u53 = u39 + u14 + u9 + u7 - u52 + u49;
-        let u54 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u34 = u4 - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + 2.0 * p.l5 * u5)
             + p.m_motor * (0.08333333333333333 * u2 + u3)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor);
-        let u55 = 3.0 * u2 * u5 + u52 + u54;
-        let u56 = u45 + u48;
+        let u35 = 3.0 * u2 * u5 + u32 + u34;
+        let u36 = u25 + u28;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u42;
-        let t3 = c3 * u28;
-        let t4 = s3 * u28;
-        let t5 = s1 * u40;
-        let t6 = c3 * u47;
+        let t2 = qd[1] * u23;
+        let t3 = c3 * u18;
+        let t4 = s3 * u18;
+        let t5 = s1 * u22;
+        let t6 = c3 * u27;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -5980,11 +5914,11 @@ pub fn mass_matrix_and_rigid_bias(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = u0 * t4;
-        let t14 = u32 + t4;
+        let t14 = u20 + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = u53 * t1;
-        let t18 = s3 * s3 * u47;
+        let t17 = u33 * t1;
+        let t18 = s3 * s3 * u27;
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -5992,19 +5926,19 @@ pub fn mass_matrix_and_rigid_bias(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * u51 - u42 * t0;
-        let t27 = u48 * t12;
+        let t26 = qd[1] * u31 - u23 * t0;
+        let t27 = u28 * t12;
         let t28 = -u0 * t3 + s3 * t6;
-        let t29 = u46 - t13;
+        let t29 = u26 - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = u50 * t20;
-        let t36 = u45 * t22;
-        let t37 = u50 + c3 * t6 + t23;
-        let t38 = u56 + t23;
+        let t35 = u30 * t20;
+        let t36 = u25 * t22;
+        let t37 = u30 + c3 * t6 + t23;
+        let t38 = u36 + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -6022,41 +5956,41 @@ pub fn mass_matrix_and_rigid_bias(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = u47 * t42;
+        let t56 = u27 * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
-        let t61 = u28 * (t22 * t22 + t43 * t43);
-        let t62 = u28 * (t8 + t42 * t43);
-        let t63 = u51 + s2 * t53 + c2 * t57;
-        let t64 = u53 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t61 = u18 * (t22 * t22 + t43 * t43);
+        let t62 = u18 * (t8 + t42 * t43);
+        let t63 = u31 + s2 * t53 + c2 * t57;
+        let t64 = u33 + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
-        let t68 = u28 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + u47 * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (u42 - p.l4 * t30)
+        let t68 = u18 * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
+        let t69 = -t36 * t43 + u27 * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (u23 - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
-        let t72 = t36 * t42 - t22 * t56 + u28 * (t51 + u0 * t54);
-        let t73 = u32 * t46 + t67;
-        let t74 = u32 * t54 + t68;
-        let t75 = -u32 * t41 + c3 * t62 - s3 * t61;
-        let t76 = u28 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
-        let t77 = -u45 * t8 + t43 * t56 - t76;
+        let t72 = t36 * t42 - t22 * t56 + u18 * (t51 + u0 * t54);
+        let t73 = u20 * t46 + t67;
+        let t74 = u20 * t54 + t68;
+        let t75 = -u20 * t41 + c3 * t62 - s3 * t61;
+        let t76 = u18 * (-s3 * (u0 * t46 + t60) + c3 * (c2 * t34 - u0 * t41 + s2 * t52));
+        let t77 = -u25 * t8 + t43 * t56 - t76;
         let t78 = -t77;
         let t79 = -s2 * t73 + c2 * t75;
-        let t80 = u55 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t80 = u35 + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t81 = -u48 * t8 + t21 * t35 + u32 * t60 + u0 * t67 + t77;
+        let t81 = -u28 * t8 + t21 * t35 + u20 * t60 + u0 * t67 + t77;
         let t82 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t83 = -2.0 * t58 + t80;
-        let t84 = -t21 * t27 - u32 * t51 + u50 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
-        let t85 = qd[1] * t2 + u53 * t9 - u40 * t7 + t0 * t26 + p.l5 * t74
+        let t84 = -t21 * t27 - u20 * t51 + u30 * t44 - s3 * t72 + c3 * t69 - u0 * t68;
+        let t85 = qd[1] * t2 + u33 * t9 - u22 * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t86 = -p.l2 * (c1 * (-u40 * t19 + t74) - s1 * (u40 * t11 + t79));
-        let t87 = 9.81 * c1 * u40 + t1 * t2 - u42 * t8 + t0 * t17 + s2 * t82 + p.l4 * t79
+        let t86 = -p.l2 * (c1 * (-u22 * t19 + t74) - s1 * (u22 * t11 + t79));
+        let t87 = 9.81 * c1 * u22 + t1 * t2 - u23 * t8 + t0 * t17 + s2 * t82 + p.l4 * t79
             + c2 * t84;
         let t88 = s1 * (qd[1] * t17 - t1 * t26 + t81 - p.l5 * t79) + t86;
         let t89 = -(c1 * (c2 * t82 + t85) + t88);
@@ -6078,7 +6012,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = u45;
+                m[(3, 3)] = u25;
                 m
             },
             bias: {
@@ -6131,11 +6065,11 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[9];
+        let t2 = qd[1] * h[4];
         let t3 = c3 * h[1];
         let t4 = s3 * h[1];
-        let t5 = s1 * h[7];
-        let t6 = c3 * h[13];
+        let t5 = s1 * h[3];
+        let t6 = c3 * h[7];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = qd[1] * t0;
@@ -6143,11 +6077,11 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t11 = t0 * t1;
         let t12 = qd[2] - t0;
         let t13 = h[0] * t4;
-        let t14 = h[4] + t4;
+        let t14 = h[2] + t4;
         let t15 = c2 * t3;
         let t16 = s2 * t3;
-        let t17 = h[17] * t1;
-        let t18 = s3 * s3 * h[13];
+        let t17 = h[11] * t1;
+        let t18 = s3 * s3 * h[7];
         let t19 = qd[1] * qd[1] + t10;
         let t20 = qd[1] * c2 + s2 * t1;
         let t21 = qd[1] * s2 - c2 * t1;
@@ -6155,19 +6089,19 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t23 = 2.0 * t13;
         let t24 = s2 * t14;
         let t25 = t15 + s2 * t4;
-        let t26 = qd[1] * h[16] - h[9] * t0;
-        let t27 = h[14] * t12;
+        let t26 = qd[1] * h[10] - h[4] * t0;
+        let t27 = h[8] * t12;
         let t28 = -h[0] * t3 + s3 * t6;
-        let t29 = h[12] - t13;
+        let t29 = h[6] - t13;
         let t30 = t15 + t24;
         let t31 = -t16 + c2 * t14;
         let t32 = -t15 - t24;
         let t33 = p.l4 * t25;
         let t34 = 9.81 * c1 + p.l4 * t11;
-        let t35 = h[15] * t20;
-        let t36 = h[11] * t22;
-        let t37 = h[15] + c3 * t6 + t23;
-        let t38 = h[19] + t23;
+        let t35 = h[9] * t20;
+        let t36 = h[5] * t22;
+        let t37 = h[9] + c3 * t6 + t23;
+        let t38 = h[13] + t23;
         let t39 = s2 * t28;
         let t40 = c2 * t28;
         let t41 = t12 * t12 + t20 * t20;
@@ -6185,43 +6119,43 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t53 = s2 * t18 + t40;
         let t54 = t12 * t21 - t44;
         let t55 = -c1 * t48;
-        let t56 = h[13] * t42;
+        let t56 = h[7] * t42;
         let t57 = t39 + c2 * t37;
         let t58 = p.l3 * (t5 + t49);
         let t59 = -c1 * p.l4 * (t16 - c2 * t4) + s1 * (t29 - p.l5 * t25);
         let t60 = -s2 * t34 + c2 * t52;
         let t61 = h[1] * (t22 * t22 + t43 * t43);
         let t62 = h[1] * (t8 + t42 * t43);
-        let t63 = h[16] + s2 * t53 + c2 * t57;
-        let t64 = h[17] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
+        let t63 = h[10] + s2 * t53 + c2 * t57;
+        let t64 = h[11] + c2 * (c2 * t18 - t39) - s2 * (t40 - s2 * t37);
         let t65 = -(p.l2 * s1 * t32 + t55 + s1 * (t38 - p.l5 * t32));
         let t66 = -(p.l2 * s1 * t25 + t59);
         let t67 = -c3 * t61 - s3 * t62;
         let t68 = h[1] * (c3 * t45 - s3 * t44 - qd[3] * t42 + t22 * t42);
-        let t69 = -t36 * t43 + h[13] * (s3 * t45 + qd[3] * t43 + c3 * t44);
-        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[9] - p.l4 * t30)
+        let t69 = -t36 * t43 + h[7] * (s3 * t45 + qd[3] * t43 + c3 * t44);
+        let t70 = -p.l2 * (-t5 - t49) + s1 * (h[4] - p.l4 * t30)
             + c1 * (-p.l5 * t31 + c2 * t53 - s2 * t57);
         let t71 = -t70;
         let t72 = t36 * t42 - t22 * t56 + h[1] * (t51 + h[0] * t54);
-        let t73 = h[4] * t46 + t67;
-        let t74 = h[4] * t54 + t68;
-        let t75 = -h[4] * t41 + c3 * t62 - s3 * t61;
+        let t73 = h[2] * t46 + t67;
+        let t74 = h[2] * t54 + t68;
+        let t75 = -h[2] * t41 + c3 * t62 - s3 * t61;
         let t76 = h[1]
             * (-s3 * (h[0] * t46 + t60) + c3 * (c2 * t34 - h[0] * t41 + s2 * t52));
-        let t77 = -h[11] * t8 + t43 * t56 - t76;
+        let t77 = -h[5] * t8 + t43 * t56 - t76;
         let t78 = -t77;
         let t79 = -s2 * t73 + c2 * t75;
-        let t80 = h[18] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
+        let t80 = h[12] + 2.0 * (-p.l2 * t30 + t58) + s1 * (t55 + s1 * (t38 + t47))
             + c1 * (-s1 * t48 + c1 * (t47 + t64));
-        let t81 = -h[14] * t8 + t21 * t35 + h[4] * t60 + h[0] * t67 + t77;
+        let t81 = -h[8] * t8 + t21 * t35 + h[2] * t60 + h[0] * t67 + t77;
         let t82 = t20 * t27 - t12 * t35 + s3 * t69 + c3 * t72;
         let t83 = -2.0 * t58 + t80;
-        let t84 = -t21 * t27 - h[4] * t51 + h[15] * t44 - s3 * t72 + c3 * t69
+        let t84 = -t21 * t27 - h[2] * t51 + h[9] * t44 - s3 * t72 + c3 * t69
             - h[0] * t68;
-        let t85 = qd[1] * t2 + h[17] * t9 - h[7] * t7 + t0 * t26 + p.l5 * t74
+        let t85 = qd[1] * t2 + h[11] * t9 - h[3] * t7 + t0 * t26 + p.l5 * t74
             - p.l4 * (c2 * t73 + s2 * t75) - s2 * t84;
-        let t86 = -p.l2 * (c1 * (-h[7] * t19 + t74) - s1 * (h[7] * t11 + t79));
-        let t87 = 9.81 * c1 * h[7] + t1 * t2 - h[9] * t8 + t0 * t17 + s2 * t82
+        let t86 = -p.l2 * (c1 * (-h[3] * t19 + t74) - s1 * (h[3] * t11 + t79));
+        let t87 = 9.81 * c1 * h[3] + t1 * t2 - h[4] * t8 + t0 * t17 + s2 * t82
             + p.l4 * t79 + c2 * t84;
         let t88 = s1 * (qd[1] * t17 - t1 * t26 + t81 - p.l5 * t79) + t86;
         let t89 = -(c1 * (c2 * t82 + t85) + t88);
@@ -6243,7 +6177,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(3, 0)] = t66;
                 m[(3, 1)] = t33;
                 m[(3, 2)] = t29;
-                m[(3, 3)] = h[11];
+                m[(3, 3)] = h[5];
                 m
             },
             bias: {
@@ -7878,39 +7812,35 @@ pub fn rigid_body_torque_derivatives(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u21 = u19 + u20 + u17;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u29 = u26 + u27 + u24;
-        let u30 = u22 - u29;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u33 = u31 + u21;
-        let u34 = u22 + u29;
-        let u35 = u31 + u21 + u29 - u34;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u41 = u4 + u37 + u7 + u11 + u34;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u37 = p.l2 - p.l5;
+        let u38 = -p.l2 + p.l5;
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = qd[0] * p.l2;
@@ -7921,354 +7851,359 @@ pub fn rigid_body_torque_derivatives(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * u42;
-        let t11 = s1 * u42;
-        let t12 = c1 * u43;
-        let t13 = qd[1] * c1;
-        let t14 = qd[1] * s1;
-        let t15 = s1 * u33;
-        let t16 = s1 * u29;
-        let t17 = c2 * u35;
+        let t10 = qd[1] * u23;
+        let t11 = s1 * u23;
+        let t12 = qd[1] * c1;
+        let t13 = qd[1] * s1;
+        let t14 = c1 * u33;
+        let t15 = s1 * u28;
+        let t16 = s1 * u25;
+        let t17 = c2 * u30;
         let t18 = p.l2 * c1;
         let t19 = p.l2 * s1;
         let t20 = c1 * p.l4;
         let t21 = p.l4 * s2;
         let t22 = p.l4 * c2;
-        let t23 = p.l2 * qd[0] * qd[0];
-        let t24 = qd[1] * t5;
-        let t25 = -t24;
-        let t26 = qd[1] * t4;
+        let t23 = c1 * u37;
+        let t24 = s1 * u38;
+        let t25 = p.l2 * qd[0] * qd[0];
+        let t26 = qd[1] * t5;
         let t27 = -t26;
-        let t28 = t4 * t4;
-        let t29 = t5 * t5;
-        let t30 = t4 * t5;
-        let t31 = c2 * t5;
-        let t32 = qd[2] - t4;
-        let t33 = u43 * t5;
-        let t34 = c1 * t3;
-        let t35 = u35 * t0;
+        let t28 = qd[1] * t4;
+        let t29 = -t28;
+        let t30 = t4 * t4;
+        let t31 = t5 * t5;
+        let t32 = t4 * t5;
+        let t33 = c2 * t5;
+        let t34 = qd[2] - t4;
+        let t35 = c1 * t3;
         let t36 = c1 * t5;
-        let t37 = u33 * t5;
-        let t38 = p.l4 * t4;
-        let t39 = -c2 * s3 + s2 * c3;
-        let t40 = c2 * c3 + s2 * s3;
-        let t41 = u29 * t5;
-        let t42 = u43 * t4;
-        let t43 = s2 * t4;
-        let t44 = c2 * t4;
-        let t45 = u42 * t5;
-        let t46 = t18 - c1 * p.l5;
-        let t47 = -t19 + s1 * p.l5;
-        let t48 = -t6 + t25;
-        let t49 = -qdd[0] * c1 + t26;
+        let t37 = p.l4 * t4;
+        let t38 = -c2 * s3 + s2 * c3;
+        let t39 = c2 * c3 + s2 * s3;
+        let t40 = s2 * t4;
+        let t41 = c2 * t4;
+        let t42 = u23 * t5;
+        let t43 = u33 * t5;
+        let t44 = u30 * t0;
+        let t45 = u28 * t5;
+        let t46 = u25 * t5;
+        let t47 = u33 * t4;
+        let t48 = -t6 + t27;
+        let t49 = -qdd[0] * c1 + t28;
         let t50 = -t49;
-        let t51 = qd[1] * qd[1] + t29;
-        let t52 = qdd[1] + t30;
+        let t51 = qd[1] * qd[1] + t31;
+        let t52 = qdd[1] + t32;
         let t53 = qd[1] * c2 + s2 * t5;
-        let t54 = t8 - t31;
-        let t55 = -qd[3] + t32;
-        let t56 = qd[1] * u41 - u42 * t4;
-        let t57 = u33 * t32;
-        let t58 = 9.81 * c1 - s1 * t3;
-        let t59 = s1 * t5 + c1 * t4;
-        let t60 = -s3 * t0 - c3 * t1;
-        let t61 = c3 * t0 - s3 * t1;
-        let t62 = qd[2] * t1 - s2 * t14;
-        let t63 = p.l4 * t36;
-        let t64 = qd[2] * t0 + c2 * t14;
-        let t65 = c2 * t38;
-        let t66 = u30 * t40;
-        let t67 = -qd[2] * s2 - t43;
-        let t68 = qd[2] * c2 + t44;
-        let t69 = u28 * c3 * u0 * t32;
-        let t70 = t6 + t24;
-        let t71 = t29 - t28;
-        let t72 = -9.81 * s1 - t34;
-        let t73 = u35 * t43;
-        let t74 = -t8 + t31;
-        let t75 = c2 * t49;
-        let t76 = qd[2] * t53;
-        let t77 = qdd[2] + t48;
-        let t78 = t53 * t53;
-        let t79 = c3 * t53;
-        let t80 = s3 * t54;
-        let t81 = s3 * t53;
-        let t82 = c3 * t54;
-        let t83 = t5 * t56;
-        let t84 = t4 * t56;
-        let t85 = u35 * t53;
-        let t86 = t53 * t57;
-        let t87 = u28 * t55;
-        let t88 = u29 * t55;
-        let t89 = p.l4 * t59;
-        let t90 = u30 * t61;
-        let t91 = c2 * t53;
-        let t92 = s2 * t32 - t67;
-        let t93 = -2.0 * t69;
-        let t94 = c2 * t20 - s2 * t47;
-        let t95 = s2 * t20 + c2 * t47;
-        let t96 = s3 * t43 + c3 * t44;
-        let t97 = -c3 * t43 + s3 * t44;
-        let t98 = t53 * t74;
-        let t99 = u35 * t74;
+        let t54 = t8 - t33;
+        let t55 = -qd[3] + t34;
+        let t56 = 9.81 * c1 - s1 * t3;
+        let t57 = s1 * t5 + c1 * t4;
+        let t58 = -s3 * t0 - c3 * t1;
+        let t59 = c3 * t0 - s3 * t1;
+        let t60 = qd[2] * t1 - s2 * t13;
+        let t61 = p.l4 * t36;
+        let t62 = qd[2] * t0 + c2 * t13;
+        let t63 = c2 * t37;
+        let t64 = -qd[2] * s2 - t40;
+        let t65 = qd[2] * c2 + t41;
+        let t66 = u18 * c3 * u0 * t34;
+        let t67 = qd[1] * u31 - u23 * t4;
+        let t68 = u28 * t34;
+        let t69 = u27 * t39;
+        let t70 = t6 + t26;
+        let t71 = t31 - t30;
+        let t72 = -9.81 * s1 - t35;
+        let t73 = -t8 + t33;
+        let t74 = c2 * t20 - s2 * t24;
+        let t75 = s2 * t20 + c2 * t24;
+        let t76 = u30 * t40;
+        let t77 = c2 * t49;
+        let t78 = qd[2] * t53;
+        let t79 = qdd[2] + t48;
+        let t80 = t53 * t53;
+        let t81 = c3 * t53;
+        let t82 = s3 * t54;
+        let t83 = s3 * t53;
+        let t84 = c3 * t54;
+        let t85 = u18 * t55;
+        let t86 = p.l4 * t57;
+        let t87 = c2 * t53;
+        let t88 = s2 * t34 - t64;
+        let t89 = -2.0 * t66;
+        let t90 = t5 * t67;
+        let t91 = t4 * t67;
+        let t92 = u30 * t53;
+        let t93 = t53 * t68;
+        let t94 = u25 * t55;
+        let t95 = u27 * t59;
+        let t96 = s3 * t40 + c3 * t41;
+        let t97 = -c3 * t40 + s3 * t41;
+        let t98 = t53 * t73;
+        let t99 = u30 * t73;
         let t100 = qdd[1] * c2 - s2 * t49;
-        let t101 = t77 + t53 * t54;
-        let t102 = t32 * t32 + t78;
-        let t103 = t79 + t80;
-        let t104 = -t81 + t82;
-        let t105 = -qdd[3] + t77;
-        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
-        let t107 = -t1 * t32 - t62 - s1 * t54;
-        let t108 = c3 * t87;
-        let t109 = s3 * t87;
-        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
-        let t111 = -qd[2] * t44 - s2 * t70;
-        let t112 = -qd[2] * t43 + c2 * t70;
-        let t113 = u30 * t97;
-        let t114 = p.l4 * (t25 - t70);
-        let t115 = t78 + t54 * t74;
-        let t116 = t79 - s3 * t74;
-        let t117 = t81 + c3 * t74;
-        let t118 = -t80 - t79;
+        let t101 = t79 + t53 * t54;
+        let t102 = t34 * t34 + t80;
+        let t103 = t81 + t82;
+        let t104 = -t83 + t84;
+        let t105 = -qdd[3] + t79;
+        let t106 = -2.0 * s1 * t34 + 2.0 * t0 * t53;
+        let t107 = -t1 * t34 - t60 - s1 * t54;
+        let t108 = c3 * t85;
+        let t109 = s3 * t85;
+        let t110 = -2.0 * t5 * t34 - 2.0 * t40 * t53;
+        let t111 = -qd[2] * t41 - s2 * t70;
+        let t112 = -qd[2] * t40 + c2 * t70;
+        let t113 = p.l4 * (t27 - t70);
+        let t114 = t80 + t54 * t73;
+        let t115 = t81 - s3 * t73;
+        let t116 = t83 + c3 * t73;
+        let t117 = -t82 - t81;
+        let t118 = u27 * t97;
         let t119 = -qd[2] * t54 + t100;
-        let t120 = t9 + t75 + t76;
+        let t120 = t9 + t77 + t78;
         let t121 = qd[3] * t104;
         let t122 = t104 * t104;
-        let t123 = u30 * t103;
-        let t124 = t88 * t104;
-        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
-        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
-        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
-        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
-        let t129 = -t13 + t0 * t54 - t1 * t53;
-        let t130 = -t5 + c2 * t54 + s2 * t53;
-        let t131 = u28 * t39 * t104;
-        let t132 = u0 * t108;
-        let t133 = u29 * t104;
-        let t134 = u29 * t103;
-        let t135 = u28 * t103;
-        let t136 = u30 * t104;
-        let t137 = t49 - t43 * t54 + t44 * t53;
-        let t138 = t32 * t44 - t5 * t54 - t111;
-        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
-        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
-        let t141 = -t9 - t75 - t76;
-        let t142 = qd[2] * t74 + t100;
-        let t143 = u30 * t117;
-        let t144 = t32 * t54 - t119;
+        let t123 = t56 + p.l4 * t52 + p.l5 * (t27 - t48);
+        let t124 = u18 * t38 * t104;
+        let t125 = u0 * t108;
+        let t126 = u18 * t103;
+        let t127 = u27 * t103;
+        let t128 = t94 * t104;
+        let t129 = t25 - p.l5 * (t30 + t31) + p.l4 * (t29 + t50);
+        let t130 = 9.81 * s1 + t35 - p.l4 * t51 + p.l5 * (t29 + t49);
+        let t131 = -2.0 * p.l4 * t13 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t132 = -t12 - t1 * t53 + t0 * t54;
+        let t133 = -t5 + s2 * t53 + c2 * t54;
+        let t134 = u25 * t104;
+        let t135 = u25 * t103;
+        let t136 = u27 * t104;
+        let t137 = t34 * t41 - t5 * t54 - t111;
+        let t138 = -t9 - t77 - t78;
+        let t139 = qd[2] * t73 + t100;
+        let t140 = t49 + t41 * t53 - t40 * t54;
+        let t141 = 2.0 * p.l4 * t32 + t56 + p.l5 * (t27 + t70);
+        let t142 = t72 + p.l4 * t71 + p.l5 * (t28 + t50);
+        let t143 = u27 * t116;
+        let t144 = t34 * t54 - t119;
         let t145 = c3 * t119;
         let t146 = s3 * t120;
-        let t147 = s2 * t125;
-        let t148 = c2 * t127;
-        let t149 = -2.0 * u32 * t32 - 2.0 * t109;
-        let t150 = -t133 + u30 * (t81 - t82);
-        let t151 = u0 * t135;
-        let t152 = 2.0 * t132;
-        let t153 = t133 + t136;
-        let t154 = t123 - t134;
-        let t155 = u28 * t104 * t116;
-        let t156 = t32 * t53 - t141;
-        let t157 = u28 * t104 * t118;
+        let t147 = c2 * t123;
+        let t148 = -2.0 * u20 * t34 - 2.0 * t109;
+        let t149 = u0 * t126;
+        let t150 = 2.0 * t125;
+        let t151 = s2 * t129;
+        let t152 = -t134 + u27 * (t83 - t84);
+        let t153 = t134 + t136;
+        let t154 = t127 - t135;
+        let t155 = u18 * t104 * t115;
+        let t156 = t34 * t53 - t138;
+        let t157 = u18 * t104 * t117;
         let t158 = -s3 * t119 + c3 * t120;
-        let t159 = u28 * (t55 * t55 + t122);
-        let t160 = u28 * (-t105 + t103 * t104);
-        let t161 = c2 * t125 - s2 * t127;
-        let t162 = -s2 * t89 + c2 * t128;
-        let t163 = u28 * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
-        let t164 = -(t60 * t88 - t16 * t104) + u30 * (qd[3] * t60 + c3 * t62 + s3 * t64);
-        let t165 = -t39 * t88 + u30 * (qd[3] * t39 + c3 * t67 + s3 * t68);
-        let t166 = -t55 * t66 + t40 * t88 + u28 * (-2.0 * t7 + u0 * t92);
-        let t167 = u28 * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
-        let t168 = 2.0 * t69 - 2.0 * t132;
-        let t169 = 2.0 * u28 * u0 * t54 + t134 - t123;
-        let t170 = 2.0 * u32 * t54 + 2.0 * t135;
-        let t171 = u28 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
-        let t172 = c2 * t114 - s2 * t140;
-        let t173 = u28 * (t104 * t117 + t103 * t116);
-        let t174 = -t147 - t148;
-        let t175 = u28 * (t122 + t103 * t118);
-        let t176 = t124 - t55 * t136;
+        let t159 = u18 * (t55 * t55 + t122);
+        let t160 = u18 * (-t105 + t103 * t104);
+        let t161 = u18 * (-2.0 * s1 * t55 + 2.0 * t58 * t104);
+        let t162 = 2.0 * t66 - 2.0 * t125;
+        let t163 = 2.0 * u20 * t54 + 2.0 * t126;
+        let t164 = -s2 * t123 + c2 * t129;
+        let t165 = -s2 * t86 + c2 * t131;
+        let t166 = -(t58 * t94 - t16 * t104) + u27 * (s3 * t62 + qd[3] * t58 + c3 * t60);
+        let t167 = -t38 * t94 + u27 * (qd[3] * t38 + s3 * t65 + c3 * t64);
+        let t168 = -t55 * t69 + t39 * t94 + u18 * (-2.0 * t7 + u0 * t88);
+        let t169 = u18 * (-qd[3] * t39 + c3 * t65 - s3 * t64 + t39 * t55);
+        let t170 = 2.0 * u18 * u0 * t54 + t135 - t127;
+        let t171 = u18 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = u18 * (t104 * t116 + t103 * t115);
+        let t173 = u18 * (t122 + t103 * t117);
+        let t174 = c2 * t113 - s2 * t142;
+        let t175 = -t147 - t151;
+        let t176 = t128 - t55 * t136;
         let t177 = c3 * t159;
         let t178 = -s3 * t160;
         let t179 = -s3 * t159;
         let t180 = c3 * t160;
-        let t181 = u0 * t101 + t161;
-        let t182 = -u0 * t102 + t147 + t148;
-        let t183 = u28 * (t13 + t61 * t104 + t60 * t103);
-        let t184 = u28 * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
-        let t185 = u28 * (t5 + t40 * t104 + t39 * t103);
-        let t186 = u32 * t92 + t167;
-        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t181 = 2.0 * s2 * t108 + c2 * t148;
+        let t182 = u0 * t101 + t164;
+        let t183 = -u0 * t102 + t147 + t151;
+        let t184 = u18 * (t12 + t58 * t103 + t59 * t104);
+        let t185 = u18 * (c3 * t62 - s3 * t60 + t55 * t59 - qd[3] * t59 - s1 * t103);
+        let t186 = u18 * (t5 + t38 * t103 + t39 * t104);
+        let t187 = u20 * t88 + t169;
         let t188 = s3 * t153 + c3 * t154;
-        let t189 = u28 * (t50 + t97 * t104 + t96 * t103);
-        let t190 = t88 * t117 - t55 * t143 + u28 * u0 * t156;
-        let t191 = u28 * (-qd[3] * t103 + t55 * t103 + t158);
+        let t189 = u18 * (t50 + t96 * t103 + t97 * t104);
+        let t190 = t94 * t116 - t55 * t143 + u18 * u0 * t156;
+        let t191 = u18 * (-qd[3] * t103 + t55 * t103 + t158);
         let t192 = -t177 + t178;
-        let t193 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
-            + u28 * (-2.0 * t63 + u0 * t107);
-        let t194 = u32 * t107 + t184;
-        let t195 = u33 * t53 - t85 + s3 * t150 + c3 * t169;
-        let t196 = 2.0 * t151 + c3 * t153 - s3 * t154;
-        let t197 = u28 * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
-        let t198 = -(t88 * t96 - t41 * t104)
-            + u30 * (qd[3] * t96 + c3 * t111 + s3 * t112);
-        let t199 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
-            + u28 * (t139 + u0 * t138);
-        let t200 = -2.0 * c3 * t155 - s3 * t173;
-        let t201 = -2.0 * u32 * t98 - 2.0 * s3 * t155 + c3 * t173;
-        let t202 = u28 * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
-        let t203 = u28 * (t55 * t104 - t121 - t145 - t146);
-        let t204 = -t124 + u30 * (t121 + t145 + t146);
-        let t205 = u32 * t101 + t192;
-        let t206 = u32 * t144 + t191;
-        let t207 = -u32 * t102 + t179 + t180;
-        let t208 = t88 * t103 - t55 * t123 + u28 * (t126 + u0 * t144);
-        let t209 = -c3 * t163 - s3 * t183;
-        let t210 = -u32 * t106 - s3 * t163 + c3 * t183;
-        let t211 = -u28
-            * (c3 * (-2.0 * s2 * t38 - 2.0 * u0 * t91) - s3 * (-2.0 * t65 + u0 * t130));
-        let t212 = -2.0 * c3 * t131 - s3 * t185;
-        let t213 = -2.0 * u32 * t91 - 2.0 * s3 * t131 + c3 * t185;
-        let t214 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
-        let t215 = -u33 * t54 - u35 * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
-        let t216 = -c3 * t171 - s3 * t189;
-        let t217 = -u32 * t110 - s3 * t171 + c3 * t189;
-        let t218 = u32 * t138 + t197;
-        let t219 = u32 * t115 + t200;
-        let t220 = u32 * t156 + t202;
-        let t221 = -t88 * t116 + u30 * (qd[3] * t116 + c3 * t141 + s3 * t142);
-        let t222 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
-        let t223 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
-        let t224 = -t88 * t118 + u30 * (qd[3] * t118 + t158);
-        let t225 = c3 * t204;
-        let t226 = s3 * t204;
-        let t227 = c2 * t205;
-        let t228 = s2 * t207;
-        let t229 = -s2 * t205;
-        let t230 = c2 * t207;
-        let t231 = -s3 * t208;
-        let t232 = c3 * t208;
-        let t233 = -u28
-            * (c3 * (c2 * t89 - u0 * t106 + s2 * t128) - s3 * (u0 * t129 + t162));
-        let t234 = u32 * t129 + t209;
-        let t235 = u35 * t62 + 2.0 * u32 * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
-            - u0 * t184 - s3 * t193;
-        let t236 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t193;
-        let t237 = -t41 + t66 * t104 + t39 * t123 + t211;
-        let t238 = u32 * t130 + t212;
-        let t239 = 2.0 * u32 * t7 - s2 * t57 + u35 * t67 + c3 * t165 - s3 * t166
-            - u0 * t167;
-        let t240 = -t237;
-        let t241 = u32 * t137 + t216;
-        let t242 = -u28
-            * (c3 * (-u0 * t110 + s2 * t114 + c2 * t140) - s3 * (u0 * t137 + t172));
-        let t243 = -u28 * (-s3 * (u0 * t115 + t174) + c3 * (-2.0 * u0 * t98 + t161));
-        let t244 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
-            - 2.0 * t46 * t135 - t1 * t188 + t0 * t196;
-        let t245 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t196;
-        let t246 = t229 + t230;
-        let t247 = u29 * t105 + t104 * t123 + u0 * t192 - u28 * (-s3 * t181 + c3 * t182);
-        let t248 = -u29 * t13 + t90 * t104 + t60 * t123 + t233;
-        let t249 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t195
-            - s2 * t215;
-        let t250 = p.l4 * t187 + s2 * t195 + c2 * t215;
-        let t251 = -t248;
-        let t252 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t198
-            + c3 * t199;
-        let t253 = u29 * t49 + t104 * t113 + t96 * t123 + t242;
-        let t254 = -t86 + u35 * t141 - s3 * t190 - u0 * t202 + c3 * t221;
-        let t255 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t221;
-        let t256 = t116 * t123 + t104 * t143 + t243;
-        let t257 = t118 * t123 + t104 * t136 - u28 * (-c3 * t181 - s3 * t182);
-        let t258 = -t253;
-        let t259 = -t256;
+        let t193 = t59 * t94 - t16 * t103 + u18 * (-2.0 * t61 + u0 * t107)
+            - (t55 * t95 - s1 * t127);
+        let t194 = 2.0 * u20 * t61 + u30 * t60 - (-t1 * t68 - t15 * t54) + c3 * t166;
+        let t195 = u20 * t107 + t185;
+        let t196 = u28 * t53 - t92 + s3 * t152 + c3 * t170;
+        let t197 = -s3 * t154 + 2.0 * t149 + c3 * t153;
+        let t198 = -2.0 * c3 * t155 - s3 * t172;
+        let t199 = u18 * (-qd[3] * t116 + t55 * t116 - s3 * t138 + c3 * t139);
+        let t200 = u18 * (-qd[3] * t97 + t55 * t97 - t5 * t103 - s3 * t111 + c3 * t112);
+        let t201 = -(t94 * t96 - t46 * t104)
+            + u27 * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t202 = t94 * t97 - t46 * t103 - (t55 * t118 - t5 * t127)
+            + u18 * (t141 + u0 * t137);
+        let t203 = -2.0 * u20 * t98 - 2.0 * s3 * t155 + c3 * t172;
+        let t204 = u18 * (-t121 + t55 * t104 - t146 - t145);
+        let t205 = u20 * t101 + t192;
+        let t206 = u20 * t144 + t191;
+        let t207 = -t128 + u27 * (t121 + t145 + t146);
+        let t208 = -u20 * t102 + t180 + t179;
+        let t209 = t94 * t103 - t55 * t127 + u18 * (t130 + u0 * t144);
+        let t210 = -c3 * t161 - s3 * t184;
+        let t211 = -u20 * t106 - s3 * t161 + c3 * t184;
+        let t212 = -u18
+            * (c3 * (-2.0 * s2 * t37 - 2.0 * u0 * t87) - s3 * (-2.0 * t63 + u0 * t133));
+        let t213 = -2.0 * c3 * t124 - s3 * t186;
+        let t214 = -2.0 * u20 * t87 - 2.0 * s3 * t124 + c3 * t186;
+        let t215 = -t17 * t34 + c2 * t68 + c3 * t168 + s3 * t167;
+        let t216 = -u28 * t54 - u30 * t54 - 2.0 * t149 + c3 * t152 - s3 * t170;
+        let t217 = u20 * t114 + t198;
+        let t218 = u20 * t156 + t199;
+        let t219 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t173);
+        let t220 = -c3 * t171 - s3 * t189;
+        let t221 = -u20 * t110 - s3 * t171 + c3 * t189;
+        let t222 = u20 * t137 + t200;
+        let t223 = -t94 * t115 + u27 * (qd[3] * t115 + c3 * t138 + s3 * t139);
+        let t224 = c3 * t173 + t178 - (2.0 * s3 * t157 + t177);
+        let t225 = -t94 * t117 + u27 * (qd[3] * t117 + t158);
+        let t226 = c2 * t205;
+        let t227 = -s2 * t205;
+        let t228 = c3 * t207;
+        let t229 = s3 * t207;
+        let t230 = s2 * t208;
+        let t231 = c2 * t208;
+        let t232 = -s3 * t209;
+        let t233 = c3 * t209;
+        let t234 = u18
+            * (c3 * (c2 * t86 - u0 * t106 + s2 * t131) - s3 * (u0 * t132 + t165));
+        let t235 = u20 * t132 + t210;
+        let t236 = -u0 * t185 + t194 - s3 * t193;
+        let t237 = t0 * t68 - t15 * t53 - (t34 * t44 - s1 * t92) + s3 * t166 + c3 * t193;
+        let t238 = -t46 + t69 * t104 + t38 * t127 + t212;
+        let t239 = u20 * t133 + t213;
+        let t240 = 2.0 * u20 * t7 - s2 * t68 + u30 * t64 - u0 * t169 - s3 * t168
+            + c3 * t167;
+        let t241 = -t238;
+        let t242 = u20 * t140 + t220;
+        let t243 = -(t41 * t68 - t45 * t54) + u30 * t111 - u20 * t141 - u0 * t200;
+        let t244 = u18
+            * (c3 * (-u0 * t110 + s2 * t113 + c2 * t142) - s3 * (u0 * t140 + t174));
+        let t245 = -u18 * (-s3 * (u0 * t114 + t175) + c3 * (-2.0 * u0 * t98 + t164));
+        let t246 = 2.0 * t74 * t108 + 2.0 * t75 * t109 - 2.0 * t23 * t126
+            - 2.0 * s1 * t125 - t1 * t188 + t0 * t197;
+        let t247 = 2.0 * t22 * t109 - 2.0 * t21 * t108 + s2 * t188 + c2 * t197;
+        let t248 = t227 + t231;
+        let t249 = -u25 * t12 + t95 * t104 + t58 * t127 - t234;
+        let t250 = p.l4 * t181 + s2 * t196 + c2 * t216;
+        let t251 = -t249;
+        let t252 = -s3 * t202 + c3 * t201 + t243;
+        let t253 = -t40 * t68 - t45 * t53 - (-t34 * t76 - t5 * t92) + c3 * t202
+            + s3 * t201;
+        let t254 = u25 * t49 + t104 * t118 + t96 * t127 - t244;
+        let t255 = -t93 + u30 * t138 - s3 * t190 - u0 * t199 + c3 * t223;
+        let t256 = t68 * t73 - t34 * t99 + c3 * t190 + s3 * t223;
+        let t257 = t115 * t127 + t104 * t143 + t245;
+        let t258 = t117 * t127 + t104 * t136 - u18 * (-c3 * t182 - s3 * t183);
+        let t259 = -t254;
         let t260 = -t257;
-        let t261 = -t54 * t57 + u35 * t119 - u32 * t126 - u0 * t191 + t225 + t231;
-        let t262 = t86 - t32 * t85 + t226 + t232;
-        let t263 = -u33 * t13 + t35 * t54 - t1 * t85 + u32 * t162 + u0 * t209 + t248;
-        let t264 = c2 * t210 - s2 * t234;
-        let t265 = -t37 + t17 * t54 - 2.0 * u32 * t65 + s2 * t85 + t237 + u0 * t212;
-        let t266 = c2 * t213 - s2 * t238;
-        let t267 = c2 * t217 - s2 * t241;
-        let t268 = -(t44 * t57 - t37 * t54) + u35 * t111 - u32 * t139 - u0 * t197
-            + c3 * t198 - s3 * t199;
-        let t269 = u33 * t49 - t54 * t73 + t44 * t85 + u32 * t172 + u0 * t216 + t253;
-        let t270 = c2 * t201 - t228 - (t227 + s2 * t219);
-        let t271 = t53 * t85 + t54 * t99 + u32 * t174 + u0 * t200 + t256;
-        let t272 = u0 * t222 + t257;
-        let t273 = -s2 * t261;
-        let t274 = c2 * t262;
-        let t275 = -u0 * t203 - t226 + c3 * t224 - (s3 * t176 + t232);
-        let t276 = c3 * t176 + t225 + s3 * t224 + t231;
-        let t277 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t249;
-        let t278 = -2.0 * u40 * t2 - t4 * t11 + u43 * t14 + s1 * t56 + p.l5 * t194
-            - s2 * t235 + c2 * t236 - p.l4 * (s2 * t210 + c2 * t234);
-        let t279 = 2.0 * t10 + u41 * t4 + t42 + p.l5 * t186 + c2 * t214 - s2 * t239
-            - p.l4 * (s2 * t213 + c2 * t238);
-        let t280 = t4 * t12 + c1 * t10 - u42 * t13 + s1 * t33 + c2 * t235 + s2 * t236
-            + p.l4 * t264;
-        let t281 = s2 * t214 + c2 * t239 + p.l4 * t266;
-        let t282 = c1
-            * (qdd[1] * u42 + qd[1] * t33 - t83 + u33 * t77 + t54 * t85 + u32 * t161
-                + t247 - p.l5 * t246);
-        let t283 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t263 - p.l5 * t264);
-        let t284 = -p.l2 * (c1 * (-2.0 * qd[1] * u40 + t186) - s1 * t266);
-        let t285 = -t4 * t10 + t5 * t33 - t4 * t42 + u42 * t49 + u40 * t72 + s2 * t252
-            + p.l4 * t267 + c2 * t268;
-        let t286 = -t4 * t45 + u43 * t70 + t83 + p.l5 * t218 + c2 * t252
-            - p.l4 * (s2 * t217 + c2 * t241) - s2 * t268;
-        let t287 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t269 - p.l5 * t267);
-        let t288 = -p.l2 * (c1 * (-2.0 * u40 * t36 + t194) - s1 * (u40 * t59 + t264));
-        let t289 = s1
-            * (qd[1] * t10 - u40 * t23 + u43 * t49 + t84 + p.l5 * t206
-                - p.l4 * (t227 + t228) + t273 + t274);
-        let t290 = -s1 * (-u40 * t51 + t206) + c1 * (2.0 * u40 * t30 + t218)
-            - (c1 * (u40 * t52 + t246) + s1 * (u40 * t71 + t267));
-        let t291 = c2 * t254 + s2 * t255 + p.l4 * t270 + t273 + t274;
-        let t292 = p.l5 * t220 + c2 * t255 - s2 * t262
-            - p.l4 * (s2 * t201 + t229 + c2 * t219 + t230) - (s2 * t254 + c2 * t261);
-        let t293 = t46 * t203 + t95 * t223 + t94 * t222 - s1 * t272 - t1 * t276
-            + t0 * t275;
-        let t294 = -t21 * t222 + t22 * t223 + c2 * t275 + s2 * t276;
-        let t295 = -(t283 + c1 * t278 + t288);
-        let t296 = s1 * (t33 - u41 * t5 + t265 - p.l5 * t266) + c1 * t279 + t284;
-        let t297 = -t296;
-        let t298 = t18 * t220 - t19 * t270 - s1 * (t271 - p.l5 * t270) - c1 * t292;
-        let t299 = -(t282 + t287 - t289 + c1 * t286 - p.l2 * t290);
+        let t261 = -t258;
+        let t262 = -t54 * t68 - u20 * t130 + u30 * t119 - u0 * t191 + t232 + t228;
+        let t263 = t93 - t34 * t92 + t233 + t229;
+        let t264 = -u28 * t12 + t44 * t54 - t1 * t92 + u20 * t165 + u0 * t210 + t249;
+        let t265 = c2 * t211 - s2 * t235;
+        let t266 = -t45 - 2.0 * u20 * t63 + t17 * t54 + s2 * t92 + u0 * t213 + t238;
+        let t267 = c2 * t214 - s2 * t239;
+        let t268 = c1
+            * (p.l5 * t163 - p.l4 * (-2.0 * c2 * t108 + s2 * t148) + c2 * t196
+                - s2 * t216);
+        let t269 = c2 * t221 - s2 * t242;
+        let t270 = -t54 * t76 + u28 * t49 + t41 * t92 + u20 * t174 + u0 * t220 + t254;
+        let t271 = c2 * t203 - t230 - (t226 + s2 * t217);
+        let t272 = t53 * t92 + t54 * t99 + u20 * t175 + u0 * t198 + t257;
+        let t273 = u0 * t219 + t258;
+        let t274 = -s2 * t262;
+        let t275 = c2 * t263;
+        let t276 = u33 * t13 - t4 * t11 - 2.0 * u22 * t2 + s1 * t67 + c2 * t237
+            - s2 * t236;
+        let t277 = qdd[1] * u23 + qd[1] * t43 - t90 + t54 * t92 + u28 * t79 + u20 * t164
+            - p.l5 * t248;
+        let t278 = -u0 * t204 + c3 * t225 - t229 - (s3 * t176 + t233);
+        let t279 = c3 * t176 + t232 + t228 + s3 * t225;
+        let t280 = t18 * t163 - s1 * (t162 - p.l5 * t181) - t268;
+        let t281 = qd[1] * t14 - (-t5 * t11 + c1 * t67) + t264 - p.l5 * t265;
+        let t282 = t47 + 2.0 * t10 + u31 * t4 + p.l5 * t187 + c2 * t215 - s2 * t240
+            - p.l4 * (s2 * t214 + c2 * t239);
+        let t283 = -u23 * t12 + c1 * t10 + t4 * t14 + s1 * t43 + s2 * t237 + c2 * t236
+            + p.l4 * t265;
+        let t284 = s2 * t215 + c2 * t240 + p.l4 * t267;
+        let t285 = qd[1] * t10 - u22 * t25 + t91 + u33 * t49 + p.l5 * t206
+            - p.l4 * (t226 + t230) + t274;
+        let t286 = -t4 * t10 - t4 * t47 + t5 * t43 + u22 * t72 + u23 * t49 + p.l4 * t269;
+        let t287 = -qd[1] * t47 - (-t5 * t42 - t91) + t270 - p.l5 * t269;
+        let t288 = -t19 * t181 + t280;
+        let t289 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t187) - s1 * t267);
+        let t290 = c1
+            * (u25 * t105 + t104 * t127 + u0 * t192 - u18 * (-s3 * t182 + c3 * t183)
+                + t277);
+        let t291 = s2 * t253 + c2 * t252 + t286;
+        let t292 = -t4 * t42 + t90 + u33 * t70 + p.l5 * t222 + c2 * t253 - s2 * t252
+            - p.l4 * (s2 * t221 + c2 * t242);
+        let t293 = p.l5 * t218 - p.l4 * (s2 * t203 + t231 + t227 + c2 * t217);
+        let t294 = -p.l2 * (c1 * (-2.0 * u22 * t36 + t195) - s1 * (u22 * t57 + t265));
+        let t295 = s1 * (t43 - u31 * t5 + t266 - p.l5 * t267) + c1 * t282;
+        let t296 = -s1 * (-u22 * t51 + t206) + c1 * (2.0 * u22 * t32 + t222)
+            - (c1 * (u22 * t52 + t248) + s1 * (u22 * t71 + t269));
+        let t297 = s2 * t256 + c2 * t255 + t275 + t274 + p.l4 * t271;
+        let t298 = t23 * t204 + t74 * t219 + t75 * t224 - s1 * t273 + t0 * t278
+            - t1 * t279;
+        let t299 = t22 * t224 - t21 * t219 + c2 * t278 + s2 * t279;
+        let t300 = s1 * t281
+            + c1 * (p.l5 * t195 - p.l4 * (s2 * t211 + c2 * t235) + t276);
+        let t301 = -(t289 + t295);
+        let t302 = c1 * (c2 * t256 - s2 * t263 - (s2 * t255 + c2 * t262) + t293);
+        let t303 = -(t294 + t300);
+        let t304 = t18 * t218 - s1 * (t272 - p.l5 * t271) - t302;
+        let t305 = -(s1 * t287 + t290 + c1 * t292 - s1 * (t275 + t285) - p.l2 * t296);
+        let t306 = -t19 * t271 + t304;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t299;
-                m[(0, 2)] = t298;
-                m[(0, 3)] = t293;
-                m[(1, 1)] = t285;
-                m[(1, 2)] = t291;
-                m[(1, 3)] = t294;
-                m[(2, 1)] = t269;
-                m[(2, 2)] = t271;
-                m[(2, 3)] = t272;
-                m[(3, 1)] = t258;
-                m[(3, 2)] = t259;
-                m[(3, 3)] = t260;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t298;
+                m[(1, 1)] = t291;
+                m[(1, 2)] = t297;
+                m[(1, 3)] = t299;
+                m[(2, 1)] = t270;
+                m[(2, 2)] = t272;
+                m[(2, 3)] = t273;
+                m[(3, 1)] = t259;
+                m[(3, 2)] = t260;
+                m[(3, 3)] = t261;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t295;
-                m[(0, 1)] = t297;
-                m[(0, 2)] = t277;
-                m[(0, 3)] = t244;
-                m[(1, 0)] = t280;
-                m[(1, 1)] = t281;
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t301;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t246;
+                m[(1, 0)] = t283;
+                m[(1, 1)] = t284;
                 m[(1, 2)] = t250;
-                m[(1, 3)] = t245;
-                m[(2, 0)] = t263;
-                m[(2, 1)] = t265;
-                m[(2, 2)] = t168;
-                m[(2, 3)] = t152;
+                m[(1, 3)] = t247;
+                m[(2, 0)] = t264;
+                m[(2, 1)] = t266;
+                m[(2, 2)] = t162;
+                m[(2, 3)] = t150;
                 m[(3, 0)] = t251;
-                m[(3, 1)] = t240;
-                m[(3, 2)] = t93;
+                m[(3, 1)] = t241;
+                m[(3, 2)] = t89;
                 m
             },
         }
@@ -8292,7 +8227,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 448 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 446 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -8324,358 +8259,364 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * h[9];
-        let t11 = s1 * h[9];
-        let t12 = c1 * h[10];
-        let t13 = qd[1] * c1;
-        let t14 = qd[1] * s1;
-        let t15 = s1 * h[5];
-        let t16 = s1 * h[2];
-        let t17 = c2 * h[6];
+        let t10 = qd[1] * h[4];
+        let t11 = s1 * h[4];
+        let t12 = qd[1] * c1;
+        let t13 = qd[1] * s1;
+        let t14 = c1 * h[11];
+        let t15 = s1 * h[8];
+        let t16 = s1 * h[5];
+        let t17 = c2 * h[9];
         let t18 = p.l2 * c1;
         let t19 = p.l2 * s1;
         let t20 = c1 * p.l4;
         let t21 = p.l4 * s2;
         let t22 = p.l4 * c2;
-        let t23 = p.l2 * qd[0] * qd[0];
-        let t24 = qd[1] * t5;
-        let t25 = -t24;
-        let t26 = qd[1] * t4;
+        let t23 = c1 * h[14];
+        let t24 = s1 * h[15];
+        let t25 = p.l2 * qd[0] * qd[0];
+        let t26 = qd[1] * t5;
         let t27 = -t26;
-        let t28 = t4 * t4;
-        let t29 = t5 * t5;
-        let t30 = t4 * t5;
-        let t31 = c2 * t5;
-        let t32 = qd[2] - t4;
-        let t33 = h[10] * t5;
-        let t34 = c1 * t3;
-        let t35 = h[6] * t0;
+        let t28 = qd[1] * t4;
+        let t29 = -t28;
+        let t30 = t4 * t4;
+        let t31 = t5 * t5;
+        let t32 = t4 * t5;
+        let t33 = c2 * t5;
+        let t34 = qd[2] - t4;
+        let t35 = c1 * t3;
         let t36 = c1 * t5;
-        let t37 = h[5] * t5;
-        let t38 = p.l4 * t4;
-        let t39 = -c2 * s3 + s2 * c3;
-        let t40 = c2 * c3 + s2 * s3;
-        let t41 = h[2] * t5;
-        let t42 = h[10] * t4;
-        let t43 = s2 * t4;
-        let t44 = c2 * t4;
-        let t45 = h[9] * t5;
-        let t46 = t18 - c1 * p.l5;
-        let t47 = -t19 + s1 * p.l5;
-        let t48 = -t6 + t25;
-        let t49 = -qdd[0] * c1 + t26;
+        let t37 = p.l4 * t4;
+        let t38 = -c2 * s3 + s2 * c3;
+        let t39 = c2 * c3 + s2 * s3;
+        let t40 = s2 * t4;
+        let t41 = c2 * t4;
+        let t42 = h[4] * t5;
+        let t43 = h[11] * t5;
+        let t44 = h[9] * t0;
+        let t45 = h[8] * t5;
+        let t46 = h[5] * t5;
+        let t47 = h[11] * t4;
+        let t48 = -t6 + t27;
+        let t49 = -qdd[0] * c1 + t28;
         let t50 = -t49;
-        let t51 = qd[1] * qd[1] + t29;
-        let t52 = qdd[1] + t30;
+        let t51 = qd[1] * qd[1] + t31;
+        let t52 = qdd[1] + t32;
         let t53 = qd[1] * c2 + s2 * t5;
-        let t54 = t8 - t31;
-        let t55 = -qd[3] + t32;
-        let t56 = qd[1] * h[8] - h[9] * t4;
-        let t57 = h[5] * t32;
-        let t58 = 9.81 * c1 - s1 * t3;
-        let t59 = s1 * t5 + c1 * t4;
-        let t60 = -s3 * t0 - c3 * t1;
-        let t61 = c3 * t0 - s3 * t1;
-        let t62 = qd[2] * t1 - s2 * t14;
-        let t63 = p.l4 * t36;
-        let t64 = qd[2] * t0 + c2 * t14;
-        let t65 = c2 * t38;
-        let t66 = h[3] * t40;
-        let t67 = -qd[2] * s2 - t43;
-        let t68 = qd[2] * c2 + t44;
-        let t69 = h[1] * c3 * h[0] * t32;
-        let t70 = t6 + t24;
-        let t71 = t29 - t28;
-        let t72 = -9.81 * s1 - t34;
-        let t73 = h[6] * t43;
-        let t74 = -t8 + t31;
-        let t75 = c2 * t49;
-        let t76 = qd[2] * t53;
-        let t77 = qdd[2] + t48;
-        let t78 = t53 * t53;
-        let t79 = c3 * t53;
-        let t80 = s3 * t54;
-        let t81 = s3 * t53;
-        let t82 = c3 * t54;
-        let t83 = t5 * t56;
-        let t84 = t4 * t56;
-        let t85 = h[6] * t53;
-        let t86 = t53 * t57;
-        let t87 = h[1] * t55;
-        let t88 = h[2] * t55;
-        let t89 = p.l4 * t59;
-        let t90 = h[3] * t61;
-        let t91 = c2 * t53;
-        let t92 = s2 * t32 - t67;
-        let t93 = -2.0 * t69;
-        let t94 = c2 * t20 - s2 * t47;
-        let t95 = s2 * t20 + c2 * t47;
-        let t96 = s3 * t43 + c3 * t44;
-        let t97 = -c3 * t43 + s3 * t44;
-        let t98 = t53 * t74;
-        let t99 = h[6] * t74;
+        let t54 = t8 - t33;
+        let t55 = -qd[3] + t34;
+        let t56 = 9.81 * c1 - s1 * t3;
+        let t57 = s1 * t5 + c1 * t4;
+        let t58 = -s3 * t0 - c3 * t1;
+        let t59 = c3 * t0 - s3 * t1;
+        let t60 = qd[2] * t1 - s2 * t13;
+        let t61 = p.l4 * t36;
+        let t62 = qd[2] * t0 + c2 * t13;
+        let t63 = c2 * t37;
+        let t64 = -qd[2] * s2 - t40;
+        let t65 = qd[2] * c2 + t41;
+        let t66 = h[1] * c3 * h[0] * t34;
+        let t67 = qd[1] * h[10] - h[4] * t4;
+        let t68 = h[8] * t34;
+        let t69 = h[7] * t39;
+        let t70 = t6 + t26;
+        let t71 = t31 - t30;
+        let t72 = -9.81 * s1 - t35;
+        let t73 = -t8 + t33;
+        let t74 = c2 * t20 - s2 * t24;
+        let t75 = s2 * t20 + c2 * t24;
+        let t76 = h[9] * t40;
+        let t77 = c2 * t49;
+        let t78 = qd[2] * t53;
+        let t79 = qdd[2] + t48;
+        let t80 = t53 * t53;
+        let t81 = c3 * t53;
+        let t82 = s3 * t54;
+        let t83 = s3 * t53;
+        let t84 = c3 * t54;
+        let t85 = h[1] * t55;
+        let t86 = p.l4 * t57;
+        let t87 = c2 * t53;
+        let t88 = s2 * t34 - t64;
+        let t89 = -2.0 * t66;
+        let t90 = t5 * t67;
+        let t91 = t4 * t67;
+        let t92 = h[9] * t53;
+        let t93 = t53 * t68;
+        let t94 = h[5] * t55;
+        let t95 = h[7] * t59;
+        let t96 = s3 * t40 + c3 * t41;
+        let t97 = -c3 * t40 + s3 * t41;
+        let t98 = t53 * t73;
+        let t99 = h[9] * t73;
         let t100 = qdd[1] * c2 - s2 * t49;
-        let t101 = t77 + t53 * t54;
-        let t102 = t32 * t32 + t78;
-        let t103 = t79 + t80;
-        let t104 = -t81 + t82;
-        let t105 = -qdd[3] + t77;
-        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
-        let t107 = -t1 * t32 - t62 - s1 * t54;
-        let t108 = c3 * t87;
-        let t109 = s3 * t87;
-        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
-        let t111 = -qd[2] * t44 - s2 * t70;
-        let t112 = -qd[2] * t43 + c2 * t70;
-        let t113 = h[3] * t97;
-        let t114 = p.l4 * (t25 - t70);
-        let t115 = t78 + t54 * t74;
-        let t116 = t79 - s3 * t74;
-        let t117 = t81 + c3 * t74;
-        let t118 = -t80 - t79;
+        let t101 = t79 + t53 * t54;
+        let t102 = t34 * t34 + t80;
+        let t103 = t81 + t82;
+        let t104 = -t83 + t84;
+        let t105 = -qdd[3] + t79;
+        let t106 = -2.0 * s1 * t34 + 2.0 * t0 * t53;
+        let t107 = -t1 * t34 - t60 - s1 * t54;
+        let t108 = c3 * t85;
+        let t109 = s3 * t85;
+        let t110 = -2.0 * t5 * t34 - 2.0 * t40 * t53;
+        let t111 = -qd[2] * t41 - s2 * t70;
+        let t112 = -qd[2] * t40 + c2 * t70;
+        let t113 = p.l4 * (t27 - t70);
+        let t114 = t80 + t54 * t73;
+        let t115 = t81 - s3 * t73;
+        let t116 = t83 + c3 * t73;
+        let t117 = -t82 - t81;
+        let t118 = h[7] * t97;
         let t119 = -qd[2] * t54 + t100;
-        let t120 = t9 + t75 + t76;
+        let t120 = t9 + t77 + t78;
         let t121 = qd[3] * t104;
         let t122 = t104 * t104;
-        let t123 = h[3] * t103;
-        let t124 = t88 * t104;
-        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
-        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
-        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
-        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
-        let t129 = -t13 + t0 * t54 - t1 * t53;
-        let t130 = -t5 + c2 * t54 + s2 * t53;
-        let t131 = h[1] * t39 * t104;
-        let t132 = h[0] * t108;
-        let t133 = h[2] * t104;
-        let t134 = h[2] * t103;
-        let t135 = h[1] * t103;
-        let t136 = h[3] * t104;
-        let t137 = t49 - t43 * t54 + t44 * t53;
-        let t138 = t32 * t44 - t5 * t54 - t111;
-        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
-        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
-        let t141 = -t9 - t75 - t76;
-        let t142 = qd[2] * t74 + t100;
-        let t143 = h[3] * t117;
-        let t144 = t32 * t54 - t119;
+        let t123 = t56 + p.l4 * t52 + p.l5 * (t27 - t48);
+        let t124 = h[1] * t38 * t104;
+        let t125 = h[0] * t108;
+        let t126 = h[1] * t103;
+        let t127 = h[7] * t103;
+        let t128 = t94 * t104;
+        let t129 = t25 - p.l5 * (t30 + t31) + p.l4 * (t29 + t50);
+        let t130 = 9.81 * s1 + t35 - p.l4 * t51 + p.l5 * (t29 + t49);
+        let t131 = -2.0 * p.l4 * t13 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t132 = -t12 - t1 * t53 + t0 * t54;
+        let t133 = -t5 + s2 * t53 + c2 * t54;
+        let t134 = h[5] * t104;
+        let t135 = h[5] * t103;
+        let t136 = h[7] * t104;
+        let t137 = t34 * t41 - t5 * t54 - t111;
+        let t138 = -t9 - t77 - t78;
+        let t139 = qd[2] * t73 + t100;
+        let t140 = t49 + t41 * t53 - t40 * t54;
+        let t141 = 2.0 * p.l4 * t32 + t56 + p.l5 * (t27 + t70);
+        let t142 = t72 + p.l4 * t71 + p.l5 * (t28 + t50);
+        let t143 = h[7] * t116;
+        let t144 = t34 * t54 - t119;
         let t145 = c3 * t119;
         let t146 = s3 * t120;
-        let t147 = s2 * t125;
-        let t148 = c2 * t127;
-        let t149 = -2.0 * h[4] * t32 - 2.0 * t109;
-        let t150 = -t133 + h[3] * (t81 - t82);
-        let t151 = h[0] * t135;
-        let t152 = 2.0 * t132;
-        let t153 = t133 + t136;
-        let t154 = t123 - t134;
-        let t155 = h[1] * t104 * t116;
-        let t156 = t32 * t53 - t141;
-        let t157 = h[1] * t104 * t118;
+        let t147 = c2 * t123;
+        let t148 = -2.0 * h[2] * t34 - 2.0 * t109;
+        let t149 = h[0] * t126;
+        let t150 = 2.0 * t125;
+        let t151 = s2 * t129;
+        let t152 = -t134 + h[7] * (t83 - t84);
+        let t153 = t134 + t136;
+        let t154 = t127 - t135;
+        let t155 = h[1] * t104 * t115;
+        let t156 = t34 * t53 - t138;
+        let t157 = h[1] * t104 * t117;
         let t158 = -s3 * t119 + c3 * t120;
         let t159 = h[1] * (t55 * t55 + t122);
         let t160 = h[1] * (-t105 + t103 * t104);
-        let t161 = c2 * t125 - s2 * t127;
-        let t162 = -s2 * t89 + c2 * t128;
-        let t163 = h[1] * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
-        let t164 = -(t60 * t88 - t16 * t104)
-            + h[3] * (qd[3] * t60 + c3 * t62 + s3 * t64);
-        let t165 = -t39 * t88 + h[3] * (qd[3] * t39 + c3 * t67 + s3 * t68);
-        let t166 = -t55 * t66 + t40 * t88 + h[1] * (-2.0 * t7 + h[0] * t92);
-        let t167 = h[1] * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
-        let t168 = 2.0 * t69 - 2.0 * t132;
-        let t169 = 2.0 * h[1] * h[0] * t54 + t134 - t123;
-        let t170 = 2.0 * h[4] * t54 + 2.0 * t135;
+        let t161 = h[1] * (-2.0 * s1 * t55 + 2.0 * t58 * t104);
+        let t162 = 2.0 * t66 - 2.0 * t125;
+        let t163 = 2.0 * h[2] * t54 + 2.0 * t126;
+        let t164 = -s2 * t123 + c2 * t129;
+        let t165 = -s2 * t86 + c2 * t131;
+        let t166 = -(t58 * t94 - t16 * t104)
+            + h[7] * (s3 * t62 + qd[3] * t58 + c3 * t60);
+        let t167 = -t38 * t94 + h[7] * (qd[3] * t38 + s3 * t65 + c3 * t64);
+        let t168 = -t55 * t69 + t39 * t94 + h[1] * (-2.0 * t7 + h[0] * t88);
+        let t169 = h[1] * (-qd[3] * t39 + c3 * t65 - s3 * t64 + t39 * t55);
+        let t170 = 2.0 * h[1] * h[0] * t54 + t135 - t127;
         let t171 = h[1] * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
-        let t172 = c2 * t114 - s2 * t140;
-        let t173 = h[1] * (t104 * t117 + t103 * t116);
-        let t174 = -t147 - t148;
-        let t175 = h[1] * (t122 + t103 * t118);
-        let t176 = t124 - t55 * t136;
+        let t172 = h[1] * (t104 * t116 + t103 * t115);
+        let t173 = h[1] * (t122 + t103 * t117);
+        let t174 = c2 * t113 - s2 * t142;
+        let t175 = -t147 - t151;
+        let t176 = t128 - t55 * t136;
         let t177 = c3 * t159;
         let t178 = -s3 * t160;
         let t179 = -s3 * t159;
         let t180 = c3 * t160;
-        let t181 = h[0] * t101 + t161;
-        let t182 = -h[0] * t102 + t147 + t148;
-        let t183 = h[1] * (t13 + t61 * t104 + t60 * t103);
-        let t184 = h[1] * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
-        let t185 = h[1] * (t5 + t40 * t104 + t39 * t103);
-        let t186 = h[4] * t92 + t167;
-        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t181 = 2.0 * s2 * t108 + c2 * t148;
+        let t182 = h[0] * t101 + t164;
+        let t183 = -h[0] * t102 + t147 + t151;
+        let t184 = h[1] * (t12 + t58 * t103 + t59 * t104);
+        let t185 = h[1] * (c3 * t62 - s3 * t60 + t55 * t59 - qd[3] * t59 - s1 * t103);
+        let t186 = h[1] * (t5 + t38 * t103 + t39 * t104);
+        let t187 = h[2] * t88 + t169;
         let t188 = s3 * t153 + c3 * t154;
-        let t189 = h[1] * (t50 + t97 * t104 + t96 * t103);
-        let t190 = t88 * t117 - t55 * t143 + h[1] * h[0] * t156;
+        let t189 = h[1] * (t50 + t96 * t103 + t97 * t104);
+        let t190 = t94 * t116 - t55 * t143 + h[1] * h[0] * t156;
         let t191 = h[1] * (-qd[3] * t103 + t55 * t103 + t158);
         let t192 = -t177 + t178;
-        let t193 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
-            + h[1] * (-2.0 * t63 + h[0] * t107);
-        let t194 = h[4] * t107 + t184;
-        let t195 = h[5] * t53 - t85 + s3 * t150 + c3 * t169;
-        let t196 = 2.0 * t151 + c3 * t153 - s3 * t154;
-        let t197 = h[1] * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
-        let t198 = -(t88 * t96 - t41 * t104)
-            + h[3] * (qd[3] * t96 + c3 * t111 + s3 * t112);
-        let t199 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
-            + h[1] * (t139 + h[0] * t138);
-        let t200 = -2.0 * c3 * t155 - s3 * t173;
-        let t201 = -2.0 * h[4] * t98 - 2.0 * s3 * t155 + c3 * t173;
-        let t202 = h[1] * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
-        let t203 = h[1] * (t55 * t104 - t121 - t145 - t146);
-        let t204 = -t124 + h[3] * (t121 + t145 + t146);
-        let t205 = h[4] * t101 + t192;
-        let t206 = h[4] * t144 + t191;
-        let t207 = -h[4] * t102 + t179 + t180;
-        let t208 = t88 * t103 - t55 * t123 + h[1] * (t126 + h[0] * t144);
-        let t209 = -c3 * t163 - s3 * t183;
-        let t210 = -h[4] * t106 - s3 * t163 + c3 * t183;
-        let t211 = -h[1]
-            * (c3 * (-2.0 * s2 * t38 - 2.0 * h[0] * t91)
-                - s3 * (-2.0 * t65 + h[0] * t130));
-        let t212 = -2.0 * c3 * t131 - s3 * t185;
-        let t213 = -2.0 * h[4] * t91 - 2.0 * s3 * t131 + c3 * t185;
-        let t214 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
-        let t215 = -h[5] * t54 - h[6] * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
-        let t216 = -c3 * t171 - s3 * t189;
-        let t217 = -h[4] * t110 - s3 * t171 + c3 * t189;
-        let t218 = h[4] * t138 + t197;
-        let t219 = h[4] * t115 + t200;
-        let t220 = h[4] * t156 + t202;
-        let t221 = -t88 * t116 + h[3] * (qd[3] * t116 + c3 * t141 + s3 * t142);
-        let t222 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
-        let t223 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
-        let t224 = -t88 * t118 + h[3] * (qd[3] * t118 + t158);
-        let t225 = c3 * t204;
-        let t226 = s3 * t204;
-        let t227 = c2 * t205;
-        let t228 = s2 * t207;
-        let t229 = -s2 * t205;
-        let t230 = c2 * t207;
-        let t231 = -s3 * t208;
-        let t232 = c3 * t208;
-        let t233 = -h[1]
-            * (c3 * (c2 * t89 - h[0] * t106 + s2 * t128) - s3 * (h[0] * t129 + t162));
-        let t234 = h[4] * t129 + t209;
-        let t235 = h[6] * t62 + 2.0 * h[4] * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
-            - h[0] * t184 - s3 * t193;
-        let t236 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t193;
-        let t237 = -t41 + t66 * t104 + t39 * t123 + t211;
-        let t238 = h[4] * t130 + t212;
-        let t239 = 2.0 * h[4] * t7 - s2 * t57 + h[6] * t67 + c3 * t165 - s3 * t166
-            - h[0] * t167;
-        let t240 = -t237;
-        let t241 = h[4] * t137 + t216;
-        let t242 = -h[1]
-            * (c3 * (-h[0] * t110 + s2 * t114 + c2 * t140) - s3 * (h[0] * t137 + t172));
-        let t243 = -h[1]
-            * (-s3 * (h[0] * t115 + t174) + c3 * (-2.0 * h[0] * t98 + t161));
-        let t244 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
-            - 2.0 * t46 * t135 - t1 * t188 + t0 * t196;
-        let t245 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t196;
-        let t246 = t229 + t230;
-        let t247 = h[2] * t105 + t104 * t123 + h[0] * t192
-            - h[1] * (-s3 * t181 + c3 * t182);
-        let t248 = -h[2] * t13 + t90 * t104 + t60 * t123 + t233;
-        let t249 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t195
-            - s2 * t215;
-        let t250 = p.l4 * t187 + s2 * t195 + c2 * t215;
-        let t251 = -t248;
-        let t252 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t198
-            + c3 * t199;
-        let t253 = h[2] * t49 + t104 * t113 + t96 * t123 + t242;
-        let t254 = -t86 + h[6] * t141 - s3 * t190 - h[0] * t202 + c3 * t221;
-        let t255 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t221;
-        let t256 = t116 * t123 + t104 * t143 + t243;
-        let t257 = t118 * t123 + t104 * t136 - h[1] * (-c3 * t181 - s3 * t182);
-        let t258 = -t253;
-        let t259 = -t256;
+        let t193 = t59 * t94 - t16 * t103 + h[1] * (-2.0 * t61 + h[0] * t107)
+            - (t55 * t95 - s1 * t127);
+        let t194 = 2.0 * h[2] * t61 + h[9] * t60 - (-t1 * t68 - t15 * t54) + c3 * t166;
+        let t195 = h[2] * t107 + t185;
+        let t196 = h[8] * t53 - t92 + s3 * t152 + c3 * t170;
+        let t197 = -s3 * t154 + 2.0 * t149 + c3 * t153;
+        let t198 = -2.0 * c3 * t155 - s3 * t172;
+        let t199 = h[1] * (-qd[3] * t116 + t55 * t116 - s3 * t138 + c3 * t139);
+        let t200 = h[1] * (-qd[3] * t97 + t55 * t97 - t5 * t103 - s3 * t111 + c3 * t112);
+        let t201 = -(t94 * t96 - t46 * t104)
+            + h[7] * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t202 = t94 * t97 - t46 * t103 - (t55 * t118 - t5 * t127)
+            + h[1] * (t141 + h[0] * t137);
+        let t203 = -2.0 * h[2] * t98 - 2.0 * s3 * t155 + c3 * t172;
+        let t204 = h[1] * (-t121 + t55 * t104 - t146 - t145);
+        let t205 = h[2] * t101 + t192;
+        let t206 = h[2] * t144 + t191;
+        let t207 = -t128 + h[7] * (t121 + t145 + t146);
+        let t208 = -h[2] * t102 + t180 + t179;
+        let t209 = t94 * t103 - t55 * t127 + h[1] * (t130 + h[0] * t144);
+        let t210 = -c3 * t161 - s3 * t184;
+        let t211 = -h[2] * t106 - s3 * t161 + c3 * t184;
+        let t212 = -h[1]
+            * (c3 * (-2.0 * s2 * t37 - 2.0 * h[0] * t87)
+                - s3 * (-2.0 * t63 + h[0] * t133));
+        let t213 = -2.0 * c3 * t124 - s3 * t186;
+        let t214 = -2.0 * h[2] * t87 - 2.0 * s3 * t124 + c3 * t186;
+        let t215 = -t17 * t34 + c2 * t68 + c3 * t168 + s3 * t167;
+        let t216 = -h[8] * t54 - h[9] * t54 - 2.0 * t149 + c3 * t152 - s3 * t170;
+        let t217 = h[2] * t114 + t198;
+        let t218 = h[2] * t156 + t199;
+        let t219 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t173);
+        let t220 = -c3 * t171 - s3 * t189;
+        let t221 = -h[2] * t110 - s3 * t171 + c3 * t189;
+        let t222 = h[2] * t137 + t200;
+        let t223 = -t94 * t115 + h[7] * (qd[3] * t115 + c3 * t138 + s3 * t139);
+        let t224 = c3 * t173 + t178 - (2.0 * s3 * t157 + t177);
+        let t225 = -t94 * t117 + h[7] * (qd[3] * t117 + t158);
+        let t226 = c2 * t205;
+        let t227 = -s2 * t205;
+        let t228 = c3 * t207;
+        let t229 = s3 * t207;
+        let t230 = s2 * t208;
+        let t231 = c2 * t208;
+        let t232 = -s3 * t209;
+        let t233 = c3 * t209;
+        let t234 = h[1]
+            * (c3 * (c2 * t86 - h[0] * t106 + s2 * t131) - s3 * (h[0] * t132 + t165));
+        let t235 = h[2] * t132 + t210;
+        let t236 = -h[0] * t185 + t194 - s3 * t193;
+        let t237 = t0 * t68 - t15 * t53 - (t34 * t44 - s1 * t92) + s3 * t166 + c3 * t193;
+        let t238 = -t46 + t69 * t104 + t38 * t127 + t212;
+        let t239 = h[2] * t133 + t213;
+        let t240 = 2.0 * h[2] * t7 - s2 * t68 + h[9] * t64 - h[0] * t169 - s3 * t168
+            + c3 * t167;
+        let t241 = -t238;
+        let t242 = h[2] * t140 + t220;
+        let t243 = -(t41 * t68 - t45 * t54) + h[9] * t111 - h[2] * t141 - h[0] * t200;
+        let t244 = h[1]
+            * (c3 * (-h[0] * t110 + s2 * t113 + c2 * t142) - s3 * (h[0] * t140 + t174));
+        let t245 = -h[1]
+            * (-s3 * (h[0] * t114 + t175) + c3 * (-2.0 * h[0] * t98 + t164));
+        let t246 = 2.0 * t74 * t108 + 2.0 * t75 * t109 - 2.0 * t23 * t126
+            - 2.0 * s1 * t125 - t1 * t188 + t0 * t197;
+        let t247 = 2.0 * t22 * t109 - 2.0 * t21 * t108 + s2 * t188 + c2 * t197;
+        let t248 = t227 + t231;
+        let t249 = -h[5] * t12 + t95 * t104 + t58 * t127 - t234;
+        let t250 = p.l4 * t181 + s2 * t196 + c2 * t216;
+        let t251 = -t249;
+        let t252 = -s3 * t202 + c3 * t201 + t243;
+        let t253 = -t40 * t68 - t45 * t53 - (-t34 * t76 - t5 * t92) + c3 * t202
+            + s3 * t201;
+        let t254 = h[5] * t49 + t104 * t118 + t96 * t127 - t244;
+        let t255 = -t93 + h[9] * t138 - s3 * t190 - h[0] * t199 + c3 * t223;
+        let t256 = t68 * t73 - t34 * t99 + c3 * t190 + s3 * t223;
+        let t257 = t115 * t127 + t104 * t143 + t245;
+        let t258 = t117 * t127 + t104 * t136 - h[1] * (-c3 * t182 - s3 * t183);
+        let t259 = -t254;
         let t260 = -t257;
-        let t261 = -t54 * t57 + h[6] * t119 - h[4] * t126 - h[0] * t191 + t225 + t231;
-        let t262 = t86 - t32 * t85 + t226 + t232;
-        let t263 = -h[5] * t13 + t35 * t54 - t1 * t85 + h[4] * t162 + h[0] * t209 + t248;
-        let t264 = c2 * t210 - s2 * t234;
-        let t265 = -t37 + t17 * t54 - 2.0 * h[4] * t65 + s2 * t85 + t237 + h[0] * t212;
-        let t266 = c2 * t213 - s2 * t238;
-        let t267 = c2 * t217 - s2 * t241;
-        let t268 = -(t44 * t57 - t37 * t54) + h[6] * t111 - h[4] * t139 - h[0] * t197
-            + c3 * t198 - s3 * t199;
-        let t269 = h[5] * t49 - t54 * t73 + t44 * t85 + h[4] * t172 + h[0] * t216 + t253;
-        let t270 = c2 * t201 - t228 - (t227 + s2 * t219);
-        let t271 = t53 * t85 + t54 * t99 + h[4] * t174 + h[0] * t200 + t256;
-        let t272 = h[0] * t222 + t257;
-        let t273 = -s2 * t261;
-        let t274 = c2 * t262;
-        let t275 = -h[0] * t203 - t226 + c3 * t224 - (s3 * t176 + t232);
-        let t276 = c3 * t176 + t225 + s3 * t224 + t231;
-        let t277 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t249;
-        let t278 = -2.0 * h[7] * t2 - t4 * t11 + h[10] * t14 + s1 * t56 + p.l5 * t194
-            - s2 * t235 + c2 * t236 - p.l4 * (s2 * t210 + c2 * t234);
-        let t279 = 2.0 * t10 + h[8] * t4 + t42 + p.l5 * t186 + c2 * t214 - s2 * t239
-            - p.l4 * (s2 * t213 + c2 * t238);
-        let t280 = t4 * t12 + c1 * t10 - h[9] * t13 + s1 * t33 + c2 * t235 + s2 * t236
-            + p.l4 * t264;
-        let t281 = s2 * t214 + c2 * t239 + p.l4 * t266;
-        let t282 = c1
-            * (qdd[1] * h[9] + qd[1] * t33 - t83 + h[5] * t77 + t54 * t85 + h[4] * t161
-                + t247 - p.l5 * t246);
-        let t283 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t263 - p.l5 * t264);
-        let t284 = -p.l2 * (c1 * (-2.0 * qd[1] * h[7] + t186) - s1 * t266);
-        let t285 = -t4 * t10 + t5 * t33 - t4 * t42 + h[9] * t49 + h[7] * t72 + s2 * t252
-            + p.l4 * t267 + c2 * t268;
-        let t286 = -t4 * t45 + h[10] * t70 + t83 + p.l5 * t218 + c2 * t252
-            - p.l4 * (s2 * t217 + c2 * t241) - s2 * t268;
-        let t287 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t269 - p.l5 * t267);
-        let t288 = -p.l2 * (c1 * (-2.0 * h[7] * t36 + t194) - s1 * (h[7] * t59 + t264));
-        let t289 = s1
-            * (qd[1] * t10 - h[7] * t23 + h[10] * t49 + t84 + p.l5 * t206
-                - p.l4 * (t227 + t228) + t273 + t274);
-        let t290 = -s1 * (-h[7] * t51 + t206) + c1 * (2.0 * h[7] * t30 + t218)
-            - (c1 * (h[7] * t52 + t246) + s1 * (h[7] * t71 + t267));
-        let t291 = c2 * t254 + s2 * t255 + p.l4 * t270 + t273 + t274;
-        let t292 = p.l5 * t220 + c2 * t255 - s2 * t262
-            - p.l4 * (s2 * t201 + t229 + c2 * t219 + t230) - (s2 * t254 + c2 * t261);
-        let t293 = t46 * t203 + t95 * t223 + t94 * t222 - s1 * t272 - t1 * t276
-            + t0 * t275;
-        let t294 = -t21 * t222 + t22 * t223 + c2 * t275 + s2 * t276;
-        let t295 = -(t283 + c1 * t278 + t288);
-        let t296 = s1 * (t33 - h[8] * t5 + t265 - p.l5 * t266) + c1 * t279 + t284;
-        let t297 = -t296;
-        let t298 = t18 * t220 - t19 * t270 - s1 * (t271 - p.l5 * t270) - c1 * t292;
-        let t299 = -(t282 + t287 - t289 + c1 * t286 - p.l2 * t290);
+        let t261 = -t258;
+        let t262 = -t54 * t68 - h[2] * t130 + h[9] * t119 - h[0] * t191 + t232 + t228;
+        let t263 = t93 - t34 * t92 + t233 + t229;
+        let t264 = -h[8] * t12 + t44 * t54 - t1 * t92 + h[2] * t165 + h[0] * t210 + t249;
+        let t265 = c2 * t211 - s2 * t235;
+        let t266 = -t45 - 2.0 * h[2] * t63 + t17 * t54 + s2 * t92 + h[0] * t213 + t238;
+        let t267 = c2 * t214 - s2 * t239;
+        let t268 = c1
+            * (p.l5 * t163 - p.l4 * (-2.0 * c2 * t108 + s2 * t148) + c2 * t196
+                - s2 * t216);
+        let t269 = c2 * t221 - s2 * t242;
+        let t270 = -t54 * t76 + h[8] * t49 + t41 * t92 + h[2] * t174 + h[0] * t220
+            + t254;
+        let t271 = c2 * t203 - t230 - (t226 + s2 * t217);
+        let t272 = t53 * t92 + t54 * t99 + h[2] * t175 + h[0] * t198 + t257;
+        let t273 = h[0] * t219 + t258;
+        let t274 = -s2 * t262;
+        let t275 = c2 * t263;
+        let t276 = h[11] * t13 - t4 * t11 - 2.0 * h[3] * t2 + s1 * t67 + c2 * t237
+            - s2 * t236;
+        let t277 = qdd[1] * h[4] + qd[1] * t43 - t90 + t54 * t92 + h[8] * t79
+            + h[2] * t164 - p.l5 * t248;
+        let t278 = -h[0] * t204 + c3 * t225 - t229 - (s3 * t176 + t233);
+        let t279 = c3 * t176 + t232 + t228 + s3 * t225;
+        let t280 = t18 * t163 - s1 * (t162 - p.l5 * t181) - t268;
+        let t281 = qd[1] * t14 - (-t5 * t11 + c1 * t67) + t264 - p.l5 * t265;
+        let t282 = t47 + 2.0 * t10 + h[10] * t4 + p.l5 * t187 + c2 * t215 - s2 * t240
+            - p.l4 * (s2 * t214 + c2 * t239);
+        let t283 = -h[4] * t12 + c1 * t10 + t4 * t14 + s1 * t43 + s2 * t237 + c2 * t236
+            + p.l4 * t265;
+        let t284 = s2 * t215 + c2 * t240 + p.l4 * t267;
+        let t285 = qd[1] * t10 - h[3] * t25 + t91 + h[11] * t49 + p.l5 * t206
+            - p.l4 * (t226 + t230) + t274;
+        let t286 = -t4 * t10 - t4 * t47 + t5 * t43 + h[3] * t72 + h[4] * t49
+            + p.l4 * t269;
+        let t287 = -qd[1] * t47 - (-t5 * t42 - t91) + t270 - p.l5 * t269;
+        let t288 = -t19 * t181 + t280;
+        let t289 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t187) - s1 * t267);
+        let t290 = c1
+            * (h[5] * t105 + t104 * t127 + h[0] * t192 - h[1] * (-s3 * t182 + c3 * t183)
+                + t277);
+        let t291 = s2 * t253 + c2 * t252 + t286;
+        let t292 = -t4 * t42 + t90 + h[11] * t70 + p.l5 * t222 + c2 * t253 - s2 * t252
+            - p.l4 * (s2 * t221 + c2 * t242);
+        let t293 = p.l5 * t218 - p.l4 * (s2 * t203 + t231 + t227 + c2 * t217);
+        let t294 = -p.l2 * (c1 * (-2.0 * h[3] * t36 + t195) - s1 * (h[3] * t57 + t265));
+        let t295 = s1 * (t43 - h[10] * t5 + t266 - p.l5 * t267) + c1 * t282;
+        let t296 = -s1 * (-h[3] * t51 + t206) + c1 * (2.0 * h[3] * t32 + t222)
+            - (c1 * (h[3] * t52 + t248) + s1 * (h[3] * t71 + t269));
+        let t297 = s2 * t256 + c2 * t255 + t275 + t274 + p.l4 * t271;
+        let t298 = t23 * t204 + t74 * t219 + t75 * t224 - s1 * t273 + t0 * t278
+            - t1 * t279;
+        let t299 = t22 * t224 - t21 * t219 + c2 * t278 + s2 * t279;
+        let t300 = s1 * t281
+            + c1 * (p.l5 * t195 - p.l4 * (s2 * t211 + c2 * t235) + t276);
+        let t301 = -(t289 + t295);
+        let t302 = c1 * (c2 * t256 - s2 * t263 - (s2 * t255 + c2 * t262) + t293);
+        let t303 = -(t294 + t300);
+        let t304 = t18 * t218 - s1 * (t272 - p.l5 * t271) - t302;
+        let t305 = -(s1 * t287 + t290 + c1 * t292 - s1 * (t275 + t285) - p.l2 * t296);
+        let t306 = -t19 * t271 + t304;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t299;
-                m[(0, 2)] = t298;
-                m[(0, 3)] = t293;
-                m[(1, 1)] = t285;
-                m[(1, 2)] = t291;
-                m[(1, 3)] = t294;
-                m[(2, 1)] = t269;
-                m[(2, 2)] = t271;
-                m[(2, 3)] = t272;
-                m[(3, 1)] = t258;
-                m[(3, 2)] = t259;
-                m[(3, 3)] = t260;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t298;
+                m[(1, 1)] = t291;
+                m[(1, 2)] = t297;
+                m[(1, 3)] = t299;
+                m[(2, 1)] = t270;
+                m[(2, 2)] = t272;
+                m[(2, 3)] = t273;
+                m[(3, 1)] = t259;
+                m[(3, 2)] = t260;
+                m[(3, 3)] = t261;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t295;
-                m[(0, 1)] = t297;
-                m[(0, 2)] = t277;
-                m[(0, 3)] = t244;
-                m[(1, 0)] = t280;
-                m[(1, 1)] = t281;
+                m[(0, 0)] = t303;
+                m[(0, 1)] = t301;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t246;
+                m[(1, 0)] = t283;
+                m[(1, 1)] = t284;
                 m[(1, 2)] = t250;
-                m[(1, 3)] = t245;
-                m[(2, 0)] = t263;
-                m[(2, 1)] = t265;
-                m[(2, 2)] = t168;
-                m[(2, 3)] = t152;
+                m[(1, 3)] = t247;
+                m[(2, 0)] = t264;
+                m[(2, 1)] = t266;
+                m[(2, 2)] = t162;
+                m[(2, 3)] = t150;
                 m[(3, 0)] = t251;
-                m[(3, 1)] = t240;
-                m[(3, 2)] = t93;
+                m[(3, 1)] = t241;
+                m[(3, 2)] = t89;
                 m
             },
         }
@@ -8737,39 +8678,35 @@ pub fn inverse_dynamics_derivatives(
         let u8 = p.l5 * p.l5;
         let u9 = p.m_conn * (u3 + 0.08333333333333333 * u8);
         let u10 = u6 + 0.25 * u8;
-        let u11 = p.m_conn * (-0.25 * u8 + u10);
-        let u12 = -u6;
-        let u13 = p.m_conn * (u12 + u10);
-        let u14 = p.m_conn * u10;
-        let u15 = p.l4 * p.l5;
-        let u16 = p.l6 * p.l6;
-        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u3 + 0.08333333333333333 * u16);
-        let u18 = p.l6 + 0.5 * p.l7;
-        let u19 = p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
-        let u20 = p.m_conn * u18 * u18;
-        let u21 = u19 + u20 + u17;
-        let u22 = u1 + u4;
-        let u23 = p.l8 * p.l8;
-        let u24 = 0.25 * p.m_motor * u23 + p.m_motor * (u3 + 0.08333333333333333 * u23);
-        let u25 = p.l8 + 0.5 * p.l9;
-        let u26 = p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
-        let u27 = p.m_conn * u25 * u25;
-        let u28 = 0.5 * p.l8 * p.m_motor + p.m_conn * u25;
-        let u29 = u26 + u27 + u24;
-        let u30 = u22 - u29;
-        let u31 = u5 * u0 * u0;
-        let u32 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u18;
-        let u33 = u31 + u21;
-        let u34 = u22 + u29;
-        let u35 = u31 + u21 + u29 - u34;
-        let u36 = u6 + u8;
-        let u37 = 2.0 * u5 * (-u8 + u36);
-        let u38 = 2.0 * u5 * (u12 + u36);
-        let u39 = 2.0 * u5 * u36;
-        let u40 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
-        let u41 = u4 + u37 + u7 + u11 + u34;
-        let u42 = -0.5 * p.m_conn * u15 - 2.0 * u5 * u15;
-        let u43 = u39 + u9 + u14 + u7 + u34 - (u1 + u9 + u38 + u13);
+        let u11 = -u6;
+        let u12 = p.l4 * p.l5;
+        let u13 = p.l6 * p.l6;
+        let u14 = p.l6 + 0.5 * p.l7;
+        let u15 = u1 + u4;
+        let u16 = p.l8 * p.l8;
+        let u17 = p.l8 + 0.5 * p.l9;
+        let u18 = 0.5 * p.l8 * p.m_motor + p.m_conn * u17;
+        let u19 = u5 * u0 * u0;
+        let u20 = 0.5 * p.l6 * p.m_motor + u0 * u5 + p.m_conn * u14;
+        let u21 = u6 + u8;
+        let u22 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + 2.0 * p.l4 * u5;
+        let u23 = -0.5 * p.m_conn * u12 - 2.0 * u5 * u12;
+        let u24 = 0.25 * p.m_motor * u13 + p.m_conn * u14 * u14
+            + p.m_motor * (u3 + 0.08333333333333333 * u13)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l7 * p.l7);
+        let u25 = 0.25 * p.m_motor * u16 + p.m_conn * u17 * u17
+            + p.m_motor * (u3 + 0.08333333333333333 * u16)
+            + p.m_conn * (u3 + 0.08333333333333333 * p.l9 * p.l9);
+        let u26 = -u25;
+        let u27 = u15 + u26;
+        let u28 = u19 + u24;
+        let u29 = u15 + u25;
+        let u30 = u19 + u24 + u25 - u29;
+        let u31 = u4 + 2.0 * u5 * (-u8 + u21) + p.m_conn * (-0.25 * u8 + u10) + u7 + u29;
+        let u32 = u1 + 2.0 * u5 * (u11 + u21) + u9 + p.m_conn * (u11 + u10);
+        let u33 = 2.0 * u5 * u21 + p.m_conn * u10 + u9 + u7 - u32 + u29;
+        let u37 = p.l2 - p.l5;
+        let u38 = -p.l2 + p.l5;
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = qd[0] * p.l2;
@@ -8780,355 +8717,360 @@ pub fn inverse_dynamics_derivatives(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * u42;
-        let t11 = s1 * u42;
-        let t12 = c1 * u43;
-        let t13 = qd[1] * c1;
-        let t14 = qd[1] * s1;
-        let t15 = s1 * u33;
-        let t16 = s1 * u29;
-        let t17 = c2 * u35;
+        let t10 = qd[1] * u23;
+        let t11 = s1 * u23;
+        let t12 = qd[1] * c1;
+        let t13 = qd[1] * s1;
+        let t14 = c1 * u33;
+        let t15 = s1 * u28;
+        let t16 = s1 * u25;
+        let t17 = c2 * u30;
         let t18 = p.l2 * c1;
         let t19 = p.l2 * s1;
         let t20 = c1 * p.l4;
         let t21 = p.l4 * s2;
         let t22 = p.l4 * c2;
-        let t23 = p.l2 * qd[0] * qd[0];
-        let t24 = qd[1] * t5;
-        let t25 = -t24;
-        let t26 = qd[1] * t4;
+        let t23 = c1 * u37;
+        let t24 = s1 * u38;
+        let t25 = p.l2 * qd[0] * qd[0];
+        let t26 = qd[1] * t5;
         let t27 = -t26;
-        let t28 = t4 * t4;
-        let t29 = t5 * t5;
-        let t30 = t4 * t5;
-        let t31 = c2 * t5;
-        let t32 = qd[2] - t4;
-        let t33 = u43 * t5;
-        let t34 = c1 * t3;
-        let t35 = u35 * t0;
+        let t28 = qd[1] * t4;
+        let t29 = -t28;
+        let t30 = t4 * t4;
+        let t31 = t5 * t5;
+        let t32 = t4 * t5;
+        let t33 = c2 * t5;
+        let t34 = qd[2] - t4;
+        let t35 = c1 * t3;
         let t36 = c1 * t5;
-        let t37 = u33 * t5;
-        let t38 = p.l4 * t4;
-        let t39 = -c2 * s3 + s2 * c3;
-        let t40 = c2 * c3 + s2 * s3;
-        let t41 = u29 * t5;
-        let t42 = u43 * t4;
-        let t43 = s2 * t4;
-        let t44 = c2 * t4;
-        let t45 = u42 * t5;
-        let t46 = t18 - c1 * p.l5;
-        let t47 = -t19 + s1 * p.l5;
-        let t48 = -t6 + t25;
-        let t49 = -qdd[0] * c1 + t26;
+        let t37 = p.l4 * t4;
+        let t38 = -c2 * s3 + s2 * c3;
+        let t39 = c2 * c3 + s2 * s3;
+        let t40 = s2 * t4;
+        let t41 = c2 * t4;
+        let t42 = u23 * t5;
+        let t43 = u33 * t5;
+        let t44 = u30 * t0;
+        let t45 = u28 * t5;
+        let t46 = u25 * t5;
+        let t47 = u33 * t4;
+        let t48 = -t6 + t27;
+        let t49 = -qdd[0] * c1 + t28;
         let t50 = -t49;
-        let t51 = qd[1] * qd[1] + t29;
-        let t52 = qdd[1] + t30;
+        let t51 = qd[1] * qd[1] + t31;
+        let t52 = qdd[1] + t32;
         let t53 = qd[1] * c2 + s2 * t5;
-        let t54 = t8 - t31;
-        let t55 = -qd[3] + t32;
-        let t56 = qd[1] * u41 - u42 * t4;
-        let t57 = u33 * t32;
-        let t58 = 9.81 * c1 - s1 * t3;
-        let t59 = s1 * t5 + c1 * t4;
-        let t60 = -s3 * t0 - c3 * t1;
-        let t61 = c3 * t0 - s3 * t1;
-        let t62 = qd[2] * t1 - s2 * t14;
-        let t63 = p.l4 * t36;
-        let t64 = qd[2] * t0 + c2 * t14;
-        let t65 = c2 * t38;
-        let t66 = u30 * t40;
-        let t67 = -qd[2] * s2 - t43;
-        let t68 = qd[2] * c2 + t44;
-        let t69 = u28 * c3 * u0 * t32;
-        let t70 = t6 + t24;
-        let t71 = t29 - t28;
-        let t72 = -9.81 * s1 - t34;
-        let t73 = u35 * t43;
-        let t74 = -t8 + t31;
-        let t75 = c2 * t49;
-        let t76 = qd[2] * t53;
-        let t77 = qdd[2] + t48;
-        let t78 = t53 * t53;
-        let t79 = c3 * t53;
-        let t80 = s3 * t54;
-        let t81 = s3 * t53;
-        let t82 = c3 * t54;
-        let t83 = t5 * t56;
-        let t84 = t4 * t56;
-        let t85 = u35 * t53;
-        let t86 = t53 * t57;
-        let t87 = u28 * t55;
-        let t88 = u29 * t55;
-        let t89 = p.l4 * t59;
-        let t90 = u30 * t61;
-        let t91 = c2 * t53;
-        let t92 = s2 * t32 - t67;
-        let t93 = -2.0 * t69;
-        let t94 = c2 * t20 - s2 * t47;
-        let t95 = s2 * t20 + c2 * t47;
-        let t96 = s3 * t43 + c3 * t44;
-        let t97 = -c3 * t43 + s3 * t44;
-        let t98 = t53 * t74;
-        let t99 = u35 * t74;
+        let t54 = t8 - t33;
+        let t55 = -qd[3] + t34;
+        let t56 = 9.81 * c1 - s1 * t3;
+        let t57 = s1 * t5 + c1 * t4;
+        let t58 = -s3 * t0 - c3 * t1;
+        let t59 = c3 * t0 - s3 * t1;
+        let t60 = qd[2] * t1 - s2 * t13;
+        let t61 = p.l4 * t36;
+        let t62 = qd[2] * t0 + c2 * t13;
+        let t63 = c2 * t37;
+        let t64 = -qd[2] * s2 - t40;
+        let t65 = qd[2] * c2 + t41;
+        let t66 = u18 * c3 * u0 * t34;
+        let t67 = qd[1] * u31 - u23 * t4;
+        let t68 = u28 * t34;
+        let t69 = u27 * t39;
+        let t70 = t6 + t26;
+        let t71 = t31 - t30;
+        let t72 = -9.81 * s1 - t35;
+        let t73 = -t8 + t33;
+        let t74 = c2 * t20 - s2 * t24;
+        let t75 = s2 * t20 + c2 * t24;
+        let t76 = u30 * t40;
+        let t77 = c2 * t49;
+        let t78 = qd[2] * t53;
+        let t79 = qdd[2] + t48;
+        let t80 = t53 * t53;
+        let t81 = c3 * t53;
+        let t82 = s3 * t54;
+        let t83 = s3 * t53;
+        let t84 = c3 * t54;
+        let t85 = u18 * t55;
+        let t86 = p.l4 * t57;
+        let t87 = c2 * t53;
+        let t88 = s2 * t34 - t64;
+        let t89 = -2.0 * t66;
+        let t90 = t5 * t67;
+        let t91 = t4 * t67;
+        let t92 = u30 * t53;
+        let t93 = t53 * t68;
+        let t94 = u25 * t55;
+        let t95 = u27 * t59;
+        let t96 = s3 * t40 + c3 * t41;
+        let t97 = -c3 * t40 + s3 * t41;
+        let t98 = t53 * t73;
+        let t99 = u30 * t73;
         let t100 = qdd[1] * c2 - s2 * t49;
-        let t101 = t77 + t53 * t54;
-        let t102 = t32 * t32 + t78;
-        let t103 = t79 + t80;
-        let t104 = -t81 + t82;
-        let t105 = -qdd[3] + t77;
-        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
-        let t107 = -t1 * t32 - t62 - s1 * t54;
-        let t108 = c3 * t87;
-        let t109 = s3 * t87;
-        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
-        let t111 = -qd[2] * t44 - s2 * t70;
-        let t112 = -qd[2] * t43 + c2 * t70;
-        let t113 = u30 * t97;
-        let t114 = p.l4 * (t25 - t70);
-        let t115 = t78 + t54 * t74;
-        let t116 = t79 - s3 * t74;
-        let t117 = t81 + c3 * t74;
-        let t118 = -t80 - t79;
+        let t101 = t79 + t53 * t54;
+        let t102 = t34 * t34 + t80;
+        let t103 = t81 + t82;
+        let t104 = -t83 + t84;
+        let t105 = -qdd[3] + t79;
+        let t106 = -2.0 * s1 * t34 + 2.0 * t0 * t53;
+        let t107 = -t1 * t34 - t60 - s1 * t54;
+        let t108 = c3 * t85;
+        let t109 = s3 * t85;
+        let t110 = -2.0 * t5 * t34 - 2.0 * t40 * t53;
+        let t111 = -qd[2] * t41 - s2 * t70;
+        let t112 = -qd[2] * t40 + c2 * t70;
+        let t113 = p.l4 * (t27 - t70);
+        let t114 = t80 + t54 * t73;
+        let t115 = t81 - s3 * t73;
+        let t116 = t83 + c3 * t73;
+        let t117 = -t82 - t81;
+        let t118 = u27 * t97;
         let t119 = -qd[2] * t54 + t100;
-        let t120 = t9 + t75 + t76;
+        let t120 = t9 + t77 + t78;
         let t121 = qd[3] * t104;
         let t122 = t104 * t104;
-        let t123 = u30 * t103;
-        let t124 = t88 * t104;
-        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
-        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
-        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
-        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
-        let t129 = -t13 + t0 * t54 - t1 * t53;
-        let t130 = -t5 + c2 * t54 + s2 * t53;
-        let t131 = u28 * t39 * t104;
-        let t132 = u0 * t108;
-        let t133 = u29 * t104;
-        let t134 = u29 * t103;
-        let t135 = u28 * t103;
-        let t136 = u30 * t104;
-        let t137 = t49 - t43 * t54 + t44 * t53;
-        let t138 = t32 * t44 - t5 * t54 - t111;
-        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
-        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
-        let t141 = -t9 - t75 - t76;
-        let t142 = qd[2] * t74 + t100;
-        let t143 = u30 * t117;
-        let t144 = t32 * t54 - t119;
+        let t123 = t56 + p.l4 * t52 + p.l5 * (t27 - t48);
+        let t124 = u18 * t38 * t104;
+        let t125 = u0 * t108;
+        let t126 = u18 * t103;
+        let t127 = u27 * t103;
+        let t128 = t94 * t104;
+        let t129 = t25 - p.l5 * (t30 + t31) + p.l4 * (t29 + t50);
+        let t130 = 9.81 * s1 + t35 - p.l4 * t51 + p.l5 * (t29 + t49);
+        let t131 = -2.0 * p.l4 * t13 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t132 = -t12 - t1 * t53 + t0 * t54;
+        let t133 = -t5 + s2 * t53 + c2 * t54;
+        let t134 = u25 * t104;
+        let t135 = u25 * t103;
+        let t136 = u27 * t104;
+        let t137 = t34 * t41 - t5 * t54 - t111;
+        let t138 = -t9 - t77 - t78;
+        let t139 = qd[2] * t73 + t100;
+        let t140 = t49 + t41 * t53 - t40 * t54;
+        let t141 = 2.0 * p.l4 * t32 + t56 + p.l5 * (t27 + t70);
+        let t142 = t72 + p.l4 * t71 + p.l5 * (t28 + t50);
+        let t143 = u27 * t116;
+        let t144 = t34 * t54 - t119;
         let t145 = c3 * t119;
         let t146 = s3 * t120;
-        let t147 = s2 * t125;
-        let t148 = c2 * t127;
-        let t149 = -2.0 * u32 * t32 - 2.0 * t109;
-        let t150 = -t133 + u30 * (t81 - t82);
-        let t151 = u0 * t135;
-        let t152 = 2.0 * t132;
-        let t153 = t133 + t136;
-        let t154 = t123 - t134;
-        let t155 = u28 * t104 * t116;
-        let t156 = t32 * t53 - t141;
-        let t157 = u28 * t104 * t118;
+        let t147 = c2 * t123;
+        let t148 = -2.0 * u20 * t34 - 2.0 * t109;
+        let t149 = u0 * t126;
+        let t150 = 2.0 * t125;
+        let t151 = s2 * t129;
+        let t152 = -t134 + u27 * (t83 - t84);
+        let t153 = t134 + t136;
+        let t154 = t127 - t135;
+        let t155 = u18 * t104 * t115;
+        let t156 = t34 * t53 - t138;
+        let t157 = u18 * t104 * t117;
         let t158 = -s3 * t119 + c3 * t120;
-        let t159 = u28 * (t55 * t55 + t122);
-        let t160 = u28 * (-t105 + t103 * t104);
-        let t161 = c2 * t125 - s2 * t127;
-        let t162 = -s2 * t89 + c2 * t128;
-        let t163 = u28 * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
-        let t164 = -(t60 * t88 - t16 * t104) + u30 * (qd[3] * t60 + c3 * t62 + s3 * t64);
-        let t165 = -t39 * t88 + u30 * (qd[3] * t39 + c3 * t67 + s3 * t68);
-        let t166 = -t55 * t66 + t40 * t88 + u28 * (-2.0 * t7 + u0 * t92);
-        let t167 = u28 * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
-        let t168 = 2.0 * t69 - 2.0 * t132;
-        let t169 = 2.0 * u28 * u0 * t54 + t134 - t123;
-        let t170 = 2.0 * u32 * t54 + 2.0 * t135;
-        let t171 = u28 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
-        let t172 = c2 * t114 - s2 * t140;
-        let t173 = u28 * (t104 * t117 + t103 * t116);
-        let t174 = -t147 - t148;
-        let t175 = u28 * (t122 + t103 * t118);
-        let t176 = t124 - t55 * t136;
+        let t159 = u18 * (t55 * t55 + t122);
+        let t160 = u18 * (-t105 + t103 * t104);
+        let t161 = u18 * (-2.0 * s1 * t55 + 2.0 * t58 * t104);
+        let t162 = 2.0 * t66 - 2.0 * t125;
+        let t163 = 2.0 * u20 * t54 + 2.0 * t126;
+        let t164 = -s2 * t123 + c2 * t129;
+        let t165 = -s2 * t86 + c2 * t131;
+        let t166 = -(t58 * t94 - t16 * t104) + u27 * (s3 * t62 + qd[3] * t58 + c3 * t60);
+        let t167 = -t38 * t94 + u27 * (qd[3] * t38 + s3 * t65 + c3 * t64);
+        let t168 = -t55 * t69 + t39 * t94 + u18 * (-2.0 * t7 + u0 * t88);
+        let t169 = u18 * (-qd[3] * t39 + c3 * t65 - s3 * t64 + t39 * t55);
+        let t170 = 2.0 * u18 * u0 * t54 + t135 - t127;
+        let t171 = u18 * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
+        let t172 = u18 * (t104 * t116 + t103 * t115);
+        let t173 = u18 * (t122 + t103 * t117);
+        let t174 = c2 * t113 - s2 * t142;
+        let t175 = -t147 - t151;
+        let t176 = t128 - t55 * t136;
         let t177 = c3 * t159;
         let t178 = -s3 * t160;
         let t179 = -s3 * t159;
         let t180 = c3 * t160;
-        let t181 = u0 * t101 + t161;
-        let t182 = -u0 * t102 + t147 + t148;
-        let t183 = u28 * (t13 + t61 * t104 + t60 * t103);
-        let t184 = u28 * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
-        let t185 = u28 * (t5 + t40 * t104 + t39 * t103);
-        let t186 = u32 * t92 + t167;
-        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t181 = 2.0 * s2 * t108 + c2 * t148;
+        let t182 = u0 * t101 + t164;
+        let t183 = -u0 * t102 + t147 + t151;
+        let t184 = u18 * (t12 + t58 * t103 + t59 * t104);
+        let t185 = u18 * (c3 * t62 - s3 * t60 + t55 * t59 - qd[3] * t59 - s1 * t103);
+        let t186 = u18 * (t5 + t38 * t103 + t39 * t104);
+        let t187 = u20 * t88 + t169;
         let t188 = s3 * t153 + c3 * t154;
-        let t189 = u28 * (t50 + t97 * t104 + t96 * t103);
-        let t190 = t88 * t117 - t55 * t143 + u28 * u0 * t156;
-        let t191 = p.b_joint + t168;
-        let t192 = u28 * (-qd[3] * t103 + t55 * t103 + t158);
+        let t189 = p.b_joint + t162;
+        let t190 = u18 * (t50 + t96 * t103 + t97 * t104);
+        let t191 = t94 * t116 - t55 * t143 + u18 * u0 * t156;
+        let t192 = u18 * (-qd[3] * t103 + t55 * t103 + t158);
         let t193 = -t177 + t178;
-        let t194 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
-            + u28 * (-2.0 * t63 + u0 * t107);
-        let t195 = u32 * t107 + t184;
-        let t196 = u33 * t53 - t85 + s3 * t150 + c3 * t169;
-        let t197 = 2.0 * t151 + c3 * t153 - s3 * t154;
-        let t198 = u28 * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
-        let t199 = -(t88 * t96 - t41 * t104)
-            + u30 * (qd[3] * t96 + c3 * t111 + s3 * t112);
-        let t200 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
-            + u28 * (t139 + u0 * t138);
-        let t201 = -2.0 * c3 * t155 - s3 * t173;
-        let t202 = -2.0 * u32 * t98 - 2.0 * s3 * t155 + c3 * t173;
-        let t203 = u28 * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
-        let t204 = u28 * (t55 * t104 - t121 - t145 - t146);
-        let t205 = -t124 + u30 * (t121 + t145 + t146);
-        let t206 = u32 * t101 + t193;
-        let t207 = u32 * t144 + t192;
-        let t208 = -u32 * t102 + t179 + t180;
-        let t209 = t88 * t103 - t55 * t123 + u28 * (t126 + u0 * t144);
-        let t210 = -c3 * t163 - s3 * t183;
-        let t211 = -u32 * t106 - s3 * t163 + c3 * t183;
-        let t212 = -u28
-            * (c3 * (-2.0 * s2 * t38 - 2.0 * u0 * t91) - s3 * (-2.0 * t65 + u0 * t130));
-        let t213 = -2.0 * c3 * t131 - s3 * t185;
-        let t214 = -2.0 * u32 * t91 - 2.0 * s3 * t131 + c3 * t185;
-        let t215 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
-        let t216 = -u33 * t54 - u35 * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
-        let t217 = -c3 * t171 - s3 * t189;
-        let t218 = -u32 * t110 - s3 * t171 + c3 * t189;
-        let t219 = u32 * t138 + t198;
-        let t220 = u32 * t115 + t201;
-        let t221 = u32 * t156 + t203;
-        let t222 = -t88 * t116 + u30 * (qd[3] * t116 + c3 * t141 + s3 * t142);
-        let t223 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
-        let t224 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
-        let t225 = -t88 * t118 + u30 * (qd[3] * t118 + t158);
-        let t226 = c3 * t205;
-        let t227 = s3 * t205;
-        let t228 = c2 * t206;
-        let t229 = s2 * t208;
-        let t230 = -s2 * t206;
-        let t231 = c2 * t208;
-        let t232 = -s3 * t209;
-        let t233 = c3 * t209;
-        let t234 = -u28
-            * (c3 * (c2 * t89 - u0 * t106 + s2 * t128) - s3 * (u0 * t129 + t162));
-        let t235 = u32 * t129 + t210;
-        let t236 = u35 * t62 + 2.0 * u32 * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
-            - u0 * t184 - s3 * t194;
-        let t237 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t194;
-        let t238 = -t41 + t66 * t104 + t39 * t123 + t212;
-        let t239 = u32 * t130 + t213;
-        let t240 = 2.0 * u32 * t7 - s2 * t57 + u35 * t67 + c3 * t165 - s3 * t166
-            - u0 * t167;
-        let t241 = -t238;
-        let t242 = u32 * t137 + t217;
-        let t243 = -u28
-            * (c3 * (-u0 * t110 + s2 * t114 + c2 * t140) - s3 * (u0 * t137 + t172));
-        let t244 = -u28 * (-s3 * (u0 * t115 + t174) + c3 * (-2.0 * u0 * t98 + t161));
-        let t245 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
-            - 2.0 * t46 * t135 - t1 * t188 + t0 * t197;
-        let t246 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t197;
-        let t247 = t230 + t231;
-        let t248 = u29 * t105 + t104 * t123 + u0 * t193 - u28 * (-s3 * t181 + c3 * t182);
-        let t249 = -u29 * t13 + t90 * t104 + t60 * t123 + t234;
-        let t250 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t196
-            - s2 * t216;
-        let t251 = p.l4 * t187 + s2 * t196 + c2 * t216;
-        let t252 = -t249;
-        let t253 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t199
-            + c3 * t200;
-        let t254 = u29 * t49 + t104 * t113 + t96 * t123 + t243;
-        let t255 = -t86 + u35 * t141 - s3 * t190 - u0 * t203 + c3 * t222;
-        let t256 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t222;
-        let t257 = t116 * t123 + t104 * t143 + t244;
-        let t258 = t118 * t123 + t104 * t136 - u28 * (-c3 * t181 - s3 * t182);
-        let t259 = -t254;
-        let t260 = -t257;
+        let t194 = t59 * t94 - t16 * t103 + u18 * (-2.0 * t61 + u0 * t107)
+            - (t55 * t95 - s1 * t127);
+        let t195 = 2.0 * u20 * t61 + u30 * t60 - (-t1 * t68 - t15 * t54) + c3 * t166;
+        let t196 = u20 * t107 + t185;
+        let t197 = u28 * t53 - t92 + s3 * t152 + c3 * t170;
+        let t198 = -s3 * t154 + 2.0 * t149 + c3 * t153;
+        let t199 = -2.0 * c3 * t155 - s3 * t172;
+        let t200 = u18 * (-qd[3] * t116 + t55 * t116 - s3 * t138 + c3 * t139);
+        let t201 = u18 * (-qd[3] * t97 + t55 * t97 - t5 * t103 - s3 * t111 + c3 * t112);
+        let t202 = -(t94 * t96 - t46 * t104)
+            + u27 * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t203 = t94 * t97 - t46 * t103 - (t55 * t118 - t5 * t127)
+            + u18 * (t141 + u0 * t137);
+        let t204 = -2.0 * u20 * t98 - 2.0 * s3 * t155 + c3 * t172;
+        let t205 = u18 * (-t121 + t55 * t104 - t146 - t145);
+        let t206 = u20 * t101 + t193;
+        let t207 = u20 * t144 + t192;
+        let t208 = -t128 + u27 * (t121 + t145 + t146);
+        let t209 = -u20 * t102 + t180 + t179;
+        let t210 = t94 * t103 - t55 * t127 + u18 * (t130 + u0 * t144);
+        let t211 = -c3 * t161 - s3 * t184;
+        let t212 = -u20 * t106 - s3 * t161 + c3 * t184;
+        let t213 = -u18
+            * (c3 * (-2.0 * s2 * t37 - 2.0 * u0 * t87) - s3 * (-2.0 * t63 + u0 * t133));
+        let t214 = -2.0 * c3 * t124 - s3 * t186;
+        let t215 = -2.0 * u20 * t87 - 2.0 * s3 * t124 + c3 * t186;
+        let t216 = -t17 * t34 + c2 * t68 + c3 * t168 + s3 * t167;
+        let t217 = -u28 * t54 - u30 * t54 - 2.0 * t149 + c3 * t152 - s3 * t170;
+        let t218 = u20 * t114 + t199;
+        let t219 = u20 * t156 + t200;
+        let t220 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t173);
+        let t221 = -c3 * t171 - s3 * t190;
+        let t222 = -u20 * t110 - s3 * t171 + c3 * t190;
+        let t223 = u20 * t137 + t201;
+        let t224 = -t94 * t115 + u27 * (qd[3] * t115 + c3 * t138 + s3 * t139);
+        let t225 = c3 * t173 + t178 - (2.0 * s3 * t157 + t177);
+        let t226 = -t94 * t117 + u27 * (qd[3] * t117 + t158);
+        let t227 = c2 * t206;
+        let t228 = -s2 * t206;
+        let t229 = c3 * t208;
+        let t230 = s3 * t208;
+        let t231 = s2 * t209;
+        let t232 = c2 * t209;
+        let t233 = -s3 * t210;
+        let t234 = c3 * t210;
+        let t235 = u18
+            * (c3 * (c2 * t86 - u0 * t106 + s2 * t131) - s3 * (u0 * t132 + t165));
+        let t236 = u20 * t132 + t211;
+        let t237 = -u0 * t185 + t195 - s3 * t194;
+        let t238 = t0 * t68 - t15 * t53 - (t34 * t44 - s1 * t92) + s3 * t166 + c3 * t194;
+        let t239 = -t46 + t69 * t104 + t38 * t127 + t213;
+        let t240 = u20 * t133 + t214;
+        let t241 = 2.0 * u20 * t7 - s2 * t68 + u30 * t64 - u0 * t169 - s3 * t168
+            + c3 * t167;
+        let t242 = -t239;
+        let t243 = u20 * t140 + t221;
+        let t244 = -(t41 * t68 - t45 * t54) + u30 * t111 - u20 * t141 - u0 * t201;
+        let t245 = u18
+            * (c3 * (-u0 * t110 + s2 * t113 + c2 * t142) - s3 * (u0 * t140 + t174));
+        let t246 = -u18 * (-s3 * (u0 * t114 + t175) + c3 * (-2.0 * u0 * t98 + t164));
+        let t247 = 2.0 * t74 * t108 + 2.0 * t75 * t109 - 2.0 * t23 * t126
+            - 2.0 * s1 * t125 - t1 * t188 + t0 * t198;
+        let t248 = 2.0 * t22 * t109 - 2.0 * t21 * t108 + s2 * t188 + c2 * t198;
+        let t249 = t228 + t232;
+        let t250 = -u25 * t12 + t95 * t104 + t58 * t127 - t235;
+        let t251 = p.l4 * t181 + s2 * t197 + c2 * t217;
+        let t252 = -t250;
+        let t253 = -s3 * t203 + c3 * t202 + t244;
+        let t254 = -t40 * t68 - t45 * t53 - (-t34 * t76 - t5 * t92) + c3 * t203
+            + s3 * t202;
+        let t255 = u25 * t49 + t104 * t118 + t96 * t127 - t245;
+        let t256 = -t93 + u30 * t138 - s3 * t191 - u0 * t200 + c3 * t224;
+        let t257 = t68 * t73 - t34 * t99 + c3 * t191 + s3 * t224;
+        let t258 = t115 * t127 + t104 * t143 + t246;
+        let t259 = t117 * t127 + t104 * t136 - u18 * (-c3 * t182 - s3 * t183);
+        let t260 = -t255;
         let t261 = -t258;
-        let t262 = -t54 * t57 + u35 * t119 - u32 * t126 - u0 * t192 + t226 + t232;
-        let t263 = t86 - t32 * t85 + t227 + t233;
-        let t264 = -u33 * t13 + t35 * t54 - t1 * t85 + u32 * t162 + u0 * t210 + t249;
-        let t265 = c2 * t211 - s2 * t235;
-        let t266 = -t37 + t17 * t54 - 2.0 * u32 * t65 + s2 * t85 + t238 + u0 * t213;
-        let t267 = c2 * t214 - s2 * t239;
-        let t268 = c2 * t218 - s2 * t242;
-        let t269 = -(t44 * t57 - t37 * t54) + u35 * t111 - u32 * t139 - u0 * t198
-            + c3 * t199 - s3 * t200;
-        let t270 = u33 * t49 - t54 * t73 + t44 * t85 + u32 * t172 + u0 * t217 + t254;
-        let t271 = c2 * t202 - t229 - (t228 + s2 * t220);
-        let t272 = t53 * t85 + t54 * t99 + u32 * t174 + u0 * t201 + t257;
-        let t273 = u0 * t223 + t258;
-        let t274 = -s2 * t262;
-        let t275 = c2 * t263;
-        let t276 = -u0 * t204 - t227 + c3 * t225 - (s3 * t176 + t233);
-        let t277 = c3 * t176 + t226 + s3 * t225 + t232;
-        let t278 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t250;
-        let t279 = -2.0 * u40 * t2 - t4 * t11 + u43 * t14 + s1 * t56 + p.l5 * t195
-            - s2 * t236 + c2 * t237 - p.l4 * (s2 * t211 + c2 * t235);
-        let t280 = 2.0 * t10 + u41 * t4 + t42 + p.l5 * t186 + c2 * t215 - s2 * t240
-            - p.l4 * (s2 * t214 + c2 * t239);
-        let t281 = t4 * t12 + c1 * t10 - u42 * t13 + s1 * t33 + c2 * t236 + s2 * t237
-            + p.l4 * t265;
-        let t282 = c1
-            * (qdd[1] * u42 + qd[1] * t33 - t83 + u33 * t77 + t54 * t85 + u32 * t161
-                + t248 - p.l5 * t247);
-        let t283 = p.b_joint + s2 * t215 + c2 * t240 + p.l4 * t267;
-        let t284 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t264 - p.l5 * t265);
-        let t285 = -p.l2 * (c1 * (-2.0 * qd[1] * u40 + t186) - s1 * t267);
-        let t286 = -t4 * t10 + t5 * t33 - t4 * t42 + u42 * t49 + u40 * t72 + s2 * t253
-            + p.l4 * t268 + c2 * t269;
-        let t287 = -t4 * t45 + u43 * t70 + t83 + p.l5 * t219 + c2 * t253
-            - p.l4 * (s2 * t218 + c2 * t242) - s2 * t269;
-        let t288 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t270 - p.l5 * t268);
-        let t289 = -p.l2 * (c1 * (-2.0 * u40 * t36 + t195) - s1 * (u40 * t59 + t265));
-        let t290 = s1
-            * (qd[1] * t10 - u40 * t23 + u43 * t49 + t84 + p.l5 * t207
-                - p.l4 * (t228 + t229) + t274 + t275);
-        let t291 = -s1 * (-u40 * t51 + t207) + c1 * (2.0 * u40 * t30 + t219)
-            - (c1 * (u40 * t52 + t247) + s1 * (u40 * t71 + t268));
-        let t292 = c2 * t255 + s2 * t256 + p.l4 * t271 + t274 + t275;
-        let t293 = p.l5 * t221 + c2 * t256 - s2 * t263
-            - p.l4 * (s2 * t202 + t230 + c2 * t220 + t231) - (s2 * t255 + c2 * t262);
-        let t294 = t46 * t204 + t95 * t224 + t94 * t223 - s1 * t273 - t1 * t277
-            + t0 * t276;
-        let t295 = -t21 * t223 + t22 * t224 + c2 * t276 + s2 * t277;
-        let t296 = s1 * (t33 - u41 * t5 + t266 - p.l5 * t267) + c1 * t280 + t285;
-        let t297 = -t296;
-        let t298 = t18 * t221 - t19 * t271 - s1 * (t272 - p.l5 * t271) - c1 * t293;
-        let t299 = p.b_joint - (t284 + c1 * t279 + t289);
-        let t300 = -(t282 + t288 - t290 + c1 * t287 - p.l2 * t291);
+        let t262 = -t259;
+        let t263 = -t54 * t68 - u20 * t130 + u30 * t119 - u0 * t192 + t233 + t229;
+        let t264 = t93 - t34 * t92 + t234 + t230;
+        let t265 = -u28 * t12 + t44 * t54 - t1 * t92 + u20 * t165 + u0 * t211 + t250;
+        let t266 = c2 * t212 - s2 * t236;
+        let t267 = -t45 - 2.0 * u20 * t63 + t17 * t54 + s2 * t92 + u0 * t214 + t239;
+        let t268 = c2 * t215 - s2 * t240;
+        let t269 = c1
+            * (p.l5 * t163 - p.l4 * (-2.0 * c2 * t108 + s2 * t148) + c2 * t197
+                - s2 * t217);
+        let t270 = c2 * t222 - s2 * t243;
+        let t271 = -t54 * t76 + u28 * t49 + t41 * t92 + u20 * t174 + u0 * t221 + t255;
+        let t272 = c2 * t204 - t231 - (t227 + s2 * t218);
+        let t273 = t53 * t92 + t54 * t99 + u20 * t175 + u0 * t199 + t258;
+        let t274 = u0 * t220 + t259;
+        let t275 = -s2 * t263;
+        let t276 = c2 * t264;
+        let t277 = u33 * t13 - t4 * t11 - 2.0 * u22 * t2 + s1 * t67 + c2 * t238
+            - s2 * t237;
+        let t278 = qdd[1] * u23 + qd[1] * t43 - t90 + t54 * t92 + u28 * t79 + u20 * t164
+            - p.l5 * t249;
+        let t279 = -u0 * t205 + c3 * t226 - t230 - (s3 * t176 + t234);
+        let t280 = c3 * t176 + t233 + t229 + s3 * t226;
+        let t281 = t18 * t163 - s1 * (t162 - p.l5 * t181) - t269;
+        let t282 = qd[1] * t14 - (-t5 * t11 + c1 * t67) + t265 - p.l5 * t266;
+        let t283 = t47 + 2.0 * t10 + u31 * t4 + p.l5 * t187 + c2 * t216 - s2 * t241
+            - p.l4 * (s2 * t215 + c2 * t240);
+        let t284 = -u23 * t12 + c1 * t10 + t4 * t14 + s1 * t43 + s2 * t238 + c2 * t237
+            + p.l4 * t266;
+        let t285 = qd[1] * t10 - u22 * t25 + t91 + u33 * t49 + p.l5 * t207
+            - p.l4 * (t227 + t231) + t275;
+        let t286 = -t4 * t10 - t4 * t47 + t5 * t43 + u22 * t72 + u23 * t49 + p.l4 * t270;
+        let t287 = -qd[1] * t47 - (-t5 * t42 - t91) + t271 - p.l5 * t270;
+        let t288 = -t19 * t181 + t281;
+        let t289 = p.b_joint + s2 * t216 + c2 * t241 + p.l4 * t268;
+        let t290 = -p.l2 * (c1 * (-2.0 * qd[1] * u22 + t187) - s1 * t268);
+        let t291 = c1
+            * (u25 * t105 + t104 * t127 + u0 * t193 - u18 * (-s3 * t182 + c3 * t183)
+                + t278);
+        let t292 = s2 * t254 + c2 * t253 + t286;
+        let t293 = -t4 * t42 + t90 + u33 * t70 + p.l5 * t223 + c2 * t254 - s2 * t253
+            - p.l4 * (s2 * t222 + c2 * t243);
+        let t294 = p.l5 * t219 - p.l4 * (s2 * t204 + t232 + t228 + c2 * t218);
+        let t295 = -p.l2 * (c1 * (-2.0 * u22 * t36 + t196) - s1 * (u22 * t57 + t266));
+        let t296 = s1 * (t43 - u31 * t5 + t267 - p.l5 * t268) + c1 * t283;
+        let t297 = -s1 * (-u22 * t51 + t207) + c1 * (2.0 * u22 * t32 + t223)
+            - (c1 * (u22 * t52 + t249) + s1 * (u22 * t71 + t270));
+        let t298 = s2 * t257 + c2 * t256 + t276 + t275 + p.l4 * t272;
+        let t299 = t23 * t205 + t74 * t220 + t75 * t225 - s1 * t274 + t0 * t279
+            - t1 * t280;
+        let t300 = t22 * t225 - t21 * t220 + c2 * t279 + s2 * t280;
+        let t301 = s1 * t282
+            + c1 * (p.l5 * t196 - p.l4 * (s2 * t212 + c2 * t236) + t277);
+        let t302 = -(t290 + t296);
+        let t303 = c1 * (c2 * t257 - s2 * t264 - (s2 * t256 + c2 * t263) + t294);
+        let t304 = t18 * t219 - s1 * (t273 - p.l5 * t272) - t303;
+        let t305 = -(s1 * t287 + t291 + c1 * t293 - s1 * (t276 + t285) - p.l2 * t297);
+        let t306 = -t19 * t272 + t304;
+        let t307 = p.b_joint - (t295 + t301);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t300;
-                m[(0, 2)] = t298;
-                m[(0, 3)] = t294;
-                m[(1, 1)] = t286;
-                m[(1, 2)] = t292;
-                m[(1, 3)] = t295;
-                m[(2, 1)] = t270;
-                m[(2, 2)] = t272;
-                m[(2, 3)] = t273;
-                m[(3, 1)] = t259;
-                m[(3, 2)] = t260;
-                m[(3, 3)] = t261;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t299;
+                m[(1, 1)] = t292;
+                m[(1, 2)] = t298;
+                m[(1, 3)] = t300;
+                m[(2, 1)] = t271;
+                m[(2, 2)] = t273;
+                m[(2, 3)] = t274;
+                m[(3, 1)] = t260;
+                m[(3, 2)] = t261;
+                m[(3, 3)] = t262;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t299;
-                m[(0, 1)] = t297;
-                m[(0, 2)] = t278;
-                m[(0, 3)] = t245;
-                m[(1, 0)] = t281;
-                m[(1, 1)] = t283;
+                m[(0, 0)] = t307;
+                m[(0, 1)] = t302;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t247;
+                m[(1, 0)] = t284;
+                m[(1, 1)] = t289;
                 m[(1, 2)] = t251;
-                m[(1, 3)] = t246;
-                m[(2, 0)] = t264;
-                m[(2, 1)] = t266;
-                m[(2, 2)] = t191;
-                m[(2, 3)] = t152;
+                m[(1, 3)] = t248;
+                m[(2, 0)] = t265;
+                m[(2, 1)] = t267;
+                m[(2, 2)] = t189;
+                m[(2, 3)] = t150;
                 m[(3, 0)] = t252;
-                m[(3, 1)] = t241;
-                m[(3, 2)] = t93;
+                m[(3, 1)] = t242;
+                m[(3, 2)] = t89;
                 m[(3, 3)] = p.b_joint;
                 m
             },
@@ -9160,7 +9102,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 451 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 449 additions, 671 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -9196,359 +9138,365 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t7 = qd[1] * p.l4;
         let t8 = qd[1] * s2;
         let t9 = qdd[1] * s2;
-        let t10 = qd[1] * h[9];
-        let t11 = s1 * h[9];
-        let t12 = c1 * h[10];
-        let t13 = qd[1] * c1;
-        let t14 = qd[1] * s1;
-        let t15 = s1 * h[5];
-        let t16 = s1 * h[2];
-        let t17 = c2 * h[6];
+        let t10 = qd[1] * h[4];
+        let t11 = s1 * h[4];
+        let t12 = qd[1] * c1;
+        let t13 = qd[1] * s1;
+        let t14 = c1 * h[11];
+        let t15 = s1 * h[8];
+        let t16 = s1 * h[5];
+        let t17 = c2 * h[9];
         let t18 = p.l2 * c1;
         let t19 = p.l2 * s1;
         let t20 = c1 * p.l4;
         let t21 = p.l4 * s2;
         let t22 = p.l4 * c2;
-        let t23 = p.l2 * qd[0] * qd[0];
-        let t24 = qd[1] * t5;
-        let t25 = -t24;
-        let t26 = qd[1] * t4;
+        let t23 = c1 * h[14];
+        let t24 = s1 * h[15];
+        let t25 = p.l2 * qd[0] * qd[0];
+        let t26 = qd[1] * t5;
         let t27 = -t26;
-        let t28 = t4 * t4;
-        let t29 = t5 * t5;
-        let t30 = t4 * t5;
-        let t31 = c2 * t5;
-        let t32 = qd[2] - t4;
-        let t33 = h[10] * t5;
-        let t34 = c1 * t3;
-        let t35 = h[6] * t0;
+        let t28 = qd[1] * t4;
+        let t29 = -t28;
+        let t30 = t4 * t4;
+        let t31 = t5 * t5;
+        let t32 = t4 * t5;
+        let t33 = c2 * t5;
+        let t34 = qd[2] - t4;
+        let t35 = c1 * t3;
         let t36 = c1 * t5;
-        let t37 = h[5] * t5;
-        let t38 = p.l4 * t4;
-        let t39 = -c2 * s3 + s2 * c3;
-        let t40 = c2 * c3 + s2 * s3;
-        let t41 = h[2] * t5;
-        let t42 = h[10] * t4;
-        let t43 = s2 * t4;
-        let t44 = c2 * t4;
-        let t45 = h[9] * t5;
-        let t46 = t18 - c1 * p.l5;
-        let t47 = -t19 + s1 * p.l5;
-        let t48 = -t6 + t25;
-        let t49 = -qdd[0] * c1 + t26;
+        let t37 = p.l4 * t4;
+        let t38 = -c2 * s3 + s2 * c3;
+        let t39 = c2 * c3 + s2 * s3;
+        let t40 = s2 * t4;
+        let t41 = c2 * t4;
+        let t42 = h[4] * t5;
+        let t43 = h[11] * t5;
+        let t44 = h[9] * t0;
+        let t45 = h[8] * t5;
+        let t46 = h[5] * t5;
+        let t47 = h[11] * t4;
+        let t48 = -t6 + t27;
+        let t49 = -qdd[0] * c1 + t28;
         let t50 = -t49;
-        let t51 = qd[1] * qd[1] + t29;
-        let t52 = qdd[1] + t30;
+        let t51 = qd[1] * qd[1] + t31;
+        let t52 = qdd[1] + t32;
         let t53 = qd[1] * c2 + s2 * t5;
-        let t54 = t8 - t31;
-        let t55 = -qd[3] + t32;
-        let t56 = qd[1] * h[8] - h[9] * t4;
-        let t57 = h[5] * t32;
-        let t58 = 9.81 * c1 - s1 * t3;
-        let t59 = s1 * t5 + c1 * t4;
-        let t60 = -s3 * t0 - c3 * t1;
-        let t61 = c3 * t0 - s3 * t1;
-        let t62 = qd[2] * t1 - s2 * t14;
-        let t63 = p.l4 * t36;
-        let t64 = qd[2] * t0 + c2 * t14;
-        let t65 = c2 * t38;
-        let t66 = h[3] * t40;
-        let t67 = -qd[2] * s2 - t43;
-        let t68 = qd[2] * c2 + t44;
-        let t69 = h[1] * c3 * h[0] * t32;
-        let t70 = t6 + t24;
-        let t71 = t29 - t28;
-        let t72 = -9.81 * s1 - t34;
-        let t73 = h[6] * t43;
-        let t74 = -t8 + t31;
-        let t75 = c2 * t49;
-        let t76 = qd[2] * t53;
-        let t77 = qdd[2] + t48;
-        let t78 = t53 * t53;
-        let t79 = c3 * t53;
-        let t80 = s3 * t54;
-        let t81 = s3 * t53;
-        let t82 = c3 * t54;
-        let t83 = t5 * t56;
-        let t84 = t4 * t56;
-        let t85 = h[6] * t53;
-        let t86 = t53 * t57;
-        let t87 = h[1] * t55;
-        let t88 = h[2] * t55;
-        let t89 = p.l4 * t59;
-        let t90 = h[3] * t61;
-        let t91 = c2 * t53;
-        let t92 = s2 * t32 - t67;
-        let t93 = -2.0 * t69;
-        let t94 = c2 * t20 - s2 * t47;
-        let t95 = s2 * t20 + c2 * t47;
-        let t96 = s3 * t43 + c3 * t44;
-        let t97 = -c3 * t43 + s3 * t44;
-        let t98 = t53 * t74;
-        let t99 = h[6] * t74;
+        let t54 = t8 - t33;
+        let t55 = -qd[3] + t34;
+        let t56 = 9.81 * c1 - s1 * t3;
+        let t57 = s1 * t5 + c1 * t4;
+        let t58 = -s3 * t0 - c3 * t1;
+        let t59 = c3 * t0 - s3 * t1;
+        let t60 = qd[2] * t1 - s2 * t13;
+        let t61 = p.l4 * t36;
+        let t62 = qd[2] * t0 + c2 * t13;
+        let t63 = c2 * t37;
+        let t64 = -qd[2] * s2 - t40;
+        let t65 = qd[2] * c2 + t41;
+        let t66 = h[1] * c3 * h[0] * t34;
+        let t67 = qd[1] * h[10] - h[4] * t4;
+        let t68 = h[8] * t34;
+        let t69 = h[7] * t39;
+        let t70 = t6 + t26;
+        let t71 = t31 - t30;
+        let t72 = -9.81 * s1 - t35;
+        let t73 = -t8 + t33;
+        let t74 = c2 * t20 - s2 * t24;
+        let t75 = s2 * t20 + c2 * t24;
+        let t76 = h[9] * t40;
+        let t77 = c2 * t49;
+        let t78 = qd[2] * t53;
+        let t79 = qdd[2] + t48;
+        let t80 = t53 * t53;
+        let t81 = c3 * t53;
+        let t82 = s3 * t54;
+        let t83 = s3 * t53;
+        let t84 = c3 * t54;
+        let t85 = h[1] * t55;
+        let t86 = p.l4 * t57;
+        let t87 = c2 * t53;
+        let t88 = s2 * t34 - t64;
+        let t89 = -2.0 * t66;
+        let t90 = t5 * t67;
+        let t91 = t4 * t67;
+        let t92 = h[9] * t53;
+        let t93 = t53 * t68;
+        let t94 = h[5] * t55;
+        let t95 = h[7] * t59;
+        let t96 = s3 * t40 + c3 * t41;
+        let t97 = -c3 * t40 + s3 * t41;
+        let t98 = t53 * t73;
+        let t99 = h[9] * t73;
         let t100 = qdd[1] * c2 - s2 * t49;
-        let t101 = t77 + t53 * t54;
-        let t102 = t32 * t32 + t78;
-        let t103 = t79 + t80;
-        let t104 = -t81 + t82;
-        let t105 = -qdd[3] + t77;
-        let t106 = -2.0 * s1 * t32 + 2.0 * t0 * t53;
-        let t107 = -t1 * t32 - t62 - s1 * t54;
-        let t108 = c3 * t87;
-        let t109 = s3 * t87;
-        let t110 = -2.0 * t5 * t32 - 2.0 * t43 * t53;
-        let t111 = -qd[2] * t44 - s2 * t70;
-        let t112 = -qd[2] * t43 + c2 * t70;
-        let t113 = h[3] * t97;
-        let t114 = p.l4 * (t25 - t70);
-        let t115 = t78 + t54 * t74;
-        let t116 = t79 - s3 * t74;
-        let t117 = t81 + c3 * t74;
-        let t118 = -t80 - t79;
+        let t101 = t79 + t53 * t54;
+        let t102 = t34 * t34 + t80;
+        let t103 = t81 + t82;
+        let t104 = -t83 + t84;
+        let t105 = -qdd[3] + t79;
+        let t106 = -2.0 * s1 * t34 + 2.0 * t0 * t53;
+        let t107 = -t1 * t34 - t60 - s1 * t54;
+        let t108 = c3 * t85;
+        let t109 = s3 * t85;
+        let t110 = -2.0 * t5 * t34 - 2.0 * t40 * t53;
+        let t111 = -qd[2] * t41 - s2 * t70;
+        let t112 = -qd[2] * t40 + c2 * t70;
+        let t113 = p.l4 * (t27 - t70);
+        let t114 = t80 + t54 * t73;
+        let t115 = t81 - s3 * t73;
+        let t116 = t83 + c3 * t73;
+        let t117 = -t82 - t81;
+        let t118 = h[7] * t97;
         let t119 = -qd[2] * t54 + t100;
-        let t120 = t9 + t75 + t76;
+        let t120 = t9 + t77 + t78;
         let t121 = qd[3] * t104;
         let t122 = t104 * t104;
-        let t123 = h[3] * t103;
-        let t124 = t88 * t104;
-        let t125 = t23 - p.l5 * (t28 + t29) + p.l4 * (t27 + t50);
-        let t126 = 9.81 * s1 + t34 - p.l4 * t51 + p.l5 * (t27 + t49);
-        let t127 = t58 + p.l4 * t52 + p.l5 * (t25 - t48);
-        let t128 = 2.0 * t2 - 2.0 * p.l4 * t14 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
-        let t129 = -t13 + t0 * t54 - t1 * t53;
-        let t130 = -t5 + c2 * t54 + s2 * t53;
-        let t131 = h[1] * t39 * t104;
-        let t132 = h[0] * t108;
-        let t133 = h[2] * t104;
-        let t134 = h[2] * t103;
-        let t135 = h[1] * t103;
-        let t136 = h[3] * t104;
-        let t137 = t49 - t43 * t54 + t44 * t53;
-        let t138 = t32 * t44 - t5 * t54 - t111;
-        let t139 = t58 + 2.0 * p.l4 * t30 + p.l5 * (t25 + t70);
-        let t140 = t72 + p.l4 * t71 + p.l5 * (t26 + t50);
-        let t141 = -t9 - t75 - t76;
-        let t142 = qd[2] * t74 + t100;
-        let t143 = h[3] * t117;
-        let t144 = t32 * t54 - t119;
+        let t123 = t56 + p.l4 * t52 + p.l5 * (t27 - t48);
+        let t124 = h[1] * t38 * t104;
+        let t125 = h[0] * t108;
+        let t126 = h[1] * t103;
+        let t127 = h[7] * t103;
+        let t128 = t94 * t104;
+        let t129 = t25 - p.l5 * (t30 + t31) + p.l4 * (t29 + t50);
+        let t130 = 9.81 * s1 + t35 - p.l4 * t51 + p.l5 * (t29 + t49);
+        let t131 = -2.0 * p.l4 * t13 + 2.0 * t2 - p.l5 * (2.0 * s1 * t4 + 2.0 * t36);
+        let t132 = -t12 - t1 * t53 + t0 * t54;
+        let t133 = -t5 + s2 * t53 + c2 * t54;
+        let t134 = h[5] * t104;
+        let t135 = h[5] * t103;
+        let t136 = h[7] * t104;
+        let t137 = t34 * t41 - t5 * t54 - t111;
+        let t138 = -t9 - t77 - t78;
+        let t139 = qd[2] * t73 + t100;
+        let t140 = t49 + t41 * t53 - t40 * t54;
+        let t141 = 2.0 * p.l4 * t32 + t56 + p.l5 * (t27 + t70);
+        let t142 = t72 + p.l4 * t71 + p.l5 * (t28 + t50);
+        let t143 = h[7] * t116;
+        let t144 = t34 * t54 - t119;
         let t145 = c3 * t119;
         let t146 = s3 * t120;
-        let t147 = s2 * t125;
-        let t148 = c2 * t127;
-        let t149 = -2.0 * h[4] * t32 - 2.0 * t109;
-        let t150 = -t133 + h[3] * (t81 - t82);
-        let t151 = h[0] * t135;
-        let t152 = 2.0 * t132;
-        let t153 = t133 + t136;
-        let t154 = t123 - t134;
-        let t155 = h[1] * t104 * t116;
-        let t156 = t32 * t53 - t141;
-        let t157 = h[1] * t104 * t118;
+        let t147 = c2 * t123;
+        let t148 = -2.0 * h[2] * t34 - 2.0 * t109;
+        let t149 = h[0] * t126;
+        let t150 = 2.0 * t125;
+        let t151 = s2 * t129;
+        let t152 = -t134 + h[7] * (t83 - t84);
+        let t153 = t134 + t136;
+        let t154 = t127 - t135;
+        let t155 = h[1] * t104 * t115;
+        let t156 = t34 * t53 - t138;
+        let t157 = h[1] * t104 * t117;
         let t158 = -s3 * t119 + c3 * t120;
         let t159 = h[1] * (t55 * t55 + t122);
         let t160 = h[1] * (-t105 + t103 * t104);
-        let t161 = c2 * t125 - s2 * t127;
-        let t162 = -s2 * t89 + c2 * t128;
-        let t163 = h[1] * (-2.0 * s1 * t55 + 2.0 * t60 * t104);
-        let t164 = -(t60 * t88 - t16 * t104)
-            + h[3] * (qd[3] * t60 + c3 * t62 + s3 * t64);
-        let t165 = -t39 * t88 + h[3] * (qd[3] * t39 + c3 * t67 + s3 * t68);
-        let t166 = -t55 * t66 + t40 * t88 + h[1] * (-2.0 * t7 + h[0] * t92);
-        let t167 = h[1] * (-qd[3] * t40 + t40 * t55 - s3 * t67 + c3 * t68);
-        let t168 = 2.0 * t69 - 2.0 * t132;
-        let t169 = 2.0 * h[1] * h[0] * t54 + t134 - t123;
-        let t170 = 2.0 * h[4] * t54 + 2.0 * t135;
+        let t161 = h[1] * (-2.0 * s1 * t55 + 2.0 * t58 * t104);
+        let t162 = 2.0 * t66 - 2.0 * t125;
+        let t163 = 2.0 * h[2] * t54 + 2.0 * t126;
+        let t164 = -s2 * t123 + c2 * t129;
+        let t165 = -s2 * t86 + c2 * t131;
+        let t166 = -(t58 * t94 - t16 * t104)
+            + h[7] * (s3 * t62 + qd[3] * t58 + c3 * t60);
+        let t167 = -t38 * t94 + h[7] * (qd[3] * t38 + s3 * t65 + c3 * t64);
+        let t168 = -t55 * t69 + t39 * t94 + h[1] * (-2.0 * t7 + h[0] * t88);
+        let t169 = h[1] * (-qd[3] * t39 + c3 * t65 - s3 * t64 + t39 * t55);
+        let t170 = 2.0 * h[1] * h[0] * t54 + t135 - t127;
         let t171 = h[1] * (-2.0 * t5 * t55 + 2.0 * t96 * t104);
-        let t172 = c2 * t114 - s2 * t140;
-        let t173 = h[1] * (t104 * t117 + t103 * t116);
-        let t174 = -t147 - t148;
-        let t175 = h[1] * (t122 + t103 * t118);
-        let t176 = t124 - t55 * t136;
+        let t172 = h[1] * (t104 * t116 + t103 * t115);
+        let t173 = h[1] * (t122 + t103 * t117);
+        let t174 = c2 * t113 - s2 * t142;
+        let t175 = -t147 - t151;
+        let t176 = t128 - t55 * t136;
         let t177 = c3 * t159;
         let t178 = -s3 * t160;
         let t179 = -s3 * t159;
         let t180 = c3 * t160;
-        let t181 = h[0] * t101 + t161;
-        let t182 = -h[0] * t102 + t147 + t148;
-        let t183 = h[1] * (t13 + t61 * t104 + t60 * t103);
-        let t184 = h[1] * (t55 * t61 - qd[3] * t61 - s3 * t62 + c3 * t64 - s1 * t103);
-        let t185 = h[1] * (t5 + t40 * t104 + t39 * t103);
-        let t186 = h[4] * t92 + t167;
-        let t187 = 2.0 * s2 * t108 + c2 * t149;
+        let t181 = 2.0 * s2 * t108 + c2 * t148;
+        let t182 = h[0] * t101 + t164;
+        let t183 = -h[0] * t102 + t147 + t151;
+        let t184 = h[1] * (t12 + t58 * t103 + t59 * t104);
+        let t185 = h[1] * (c3 * t62 - s3 * t60 + t55 * t59 - qd[3] * t59 - s1 * t103);
+        let t186 = h[1] * (t5 + t38 * t103 + t39 * t104);
+        let t187 = h[2] * t88 + t169;
         let t188 = s3 * t153 + c3 * t154;
-        let t189 = h[1] * (t50 + t97 * t104 + t96 * t103);
-        let t190 = t88 * t117 - t55 * t143 + h[1] * h[0] * t156;
-        let t191 = p.b_joint + t168;
+        let t189 = p.b_joint + t162;
+        let t190 = h[1] * (t50 + t96 * t103 + t97 * t104);
+        let t191 = t94 * t116 - t55 * t143 + h[1] * h[0] * t156;
         let t192 = h[1] * (-qd[3] * t103 + t55 * t103 + t158);
         let t193 = -t177 + t178;
-        let t194 = t61 * t88 - t16 * t103 - (t55 * t90 - s1 * t123)
-            + h[1] * (-2.0 * t63 + h[0] * t107);
-        let t195 = h[4] * t107 + t184;
-        let t196 = h[5] * t53 - t85 + s3 * t150 + c3 * t169;
-        let t197 = 2.0 * t151 + c3 * t153 - s3 * t154;
-        let t198 = h[1] * (-qd[3] * t97 + t55 * t97 - s3 * t111 + c3 * t112 - t5 * t103);
-        let t199 = -(t88 * t96 - t41 * t104)
-            + h[3] * (qd[3] * t96 + c3 * t111 + s3 * t112);
-        let t200 = t88 * t97 - t41 * t103 - (t55 * t113 - t5 * t123)
-            + h[1] * (t139 + h[0] * t138);
-        let t201 = -2.0 * c3 * t155 - s3 * t173;
-        let t202 = -2.0 * h[4] * t98 - 2.0 * s3 * t155 + c3 * t173;
-        let t203 = h[1] * (-qd[3] * t117 + t55 * t117 - s3 * t141 + c3 * t142);
-        let t204 = h[1] * (t55 * t104 - t121 - t145 - t146);
-        let t205 = -t124 + h[3] * (t121 + t145 + t146);
-        let t206 = h[4] * t101 + t193;
-        let t207 = h[4] * t144 + t192;
-        let t208 = -h[4] * t102 + t179 + t180;
-        let t209 = t88 * t103 - t55 * t123 + h[1] * (t126 + h[0] * t144);
-        let t210 = -c3 * t163 - s3 * t183;
-        let t211 = -h[4] * t106 - s3 * t163 + c3 * t183;
-        let t212 = -h[1]
-            * (c3 * (-2.0 * s2 * t38 - 2.0 * h[0] * t91)
-                - s3 * (-2.0 * t65 + h[0] * t130));
-        let t213 = -2.0 * c3 * t131 - s3 * t185;
-        let t214 = -2.0 * h[4] * t91 - 2.0 * s3 * t131 + c3 * t185;
-        let t215 = -t17 * t32 + c2 * t57 + s3 * t165 + c3 * t166;
-        let t216 = -h[5] * t54 - h[6] * t54 + c3 * t150 - 2.0 * t151 - s3 * t169;
-        let t217 = -c3 * t171 - s3 * t189;
-        let t218 = -h[4] * t110 - s3 * t171 + c3 * t189;
-        let t219 = h[4] * t138 + t198;
-        let t220 = h[4] * t115 + t201;
-        let t221 = h[4] * t156 + t203;
-        let t222 = -t88 * t116 + h[3] * (qd[3] * t116 + c3 * t141 + s3 * t142);
-        let t223 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t175);
-        let t224 = t178 + c3 * t175 - (2.0 * s3 * t157 + t177);
-        let t225 = -t88 * t118 + h[3] * (qd[3] * t118 + t158);
-        let t226 = c3 * t205;
-        let t227 = s3 * t205;
-        let t228 = c2 * t206;
-        let t229 = s2 * t208;
-        let t230 = -s2 * t206;
-        let t231 = c2 * t208;
-        let t232 = -s3 * t209;
-        let t233 = c3 * t209;
-        let t234 = -h[1]
-            * (c3 * (c2 * t89 - h[0] * t106 + s2 * t128) - s3 * (h[0] * t129 + t162));
-        let t235 = h[4] * t129 + t210;
-        let t236 = h[6] * t62 + 2.0 * h[4] * t63 - (-t1 * t57 - t15 * t54) + c3 * t164
-            - h[0] * t184 - s3 * t194;
-        let t237 = t0 * t57 - t15 * t53 - (t32 * t35 - s1 * t85) + s3 * t164 + c3 * t194;
-        let t238 = -t41 + t66 * t104 + t39 * t123 + t212;
-        let t239 = h[4] * t130 + t213;
-        let t240 = 2.0 * h[4] * t7 - s2 * t57 + h[6] * t67 + c3 * t165 - s3 * t166
-            - h[0] * t167;
-        let t241 = -t238;
-        let t242 = h[4] * t137 + t217;
-        let t243 = -h[1]
-            * (c3 * (-h[0] * t110 + s2 * t114 + c2 * t140) - s3 * (h[0] * t137 + t172));
-        let t244 = -h[1]
-            * (-s3 * (h[0] * t115 + t174) + c3 * (-2.0 * h[0] * t98 + t161));
-        let t245 = 2.0 * t95 * t109 + 2.0 * t94 * t108 - 2.0 * s1 * t132
-            - 2.0 * t46 * t135 - t1 * t188 + t0 * t197;
-        let t246 = -2.0 * t21 * t108 + 2.0 * t22 * t109 + s2 * t188 + c2 * t197;
-        let t247 = t230 + t231;
-        let t248 = h[2] * t105 + t104 * t123 + h[0] * t193
-            - h[1] * (-s3 * t181 + c3 * t182);
-        let t249 = -h[2] * t13 + t90 * t104 + t60 * t123 + t234;
-        let t250 = p.l5 * t170 - p.l4 * (-2.0 * c2 * t108 + s2 * t149) + c2 * t196
-            - s2 * t216;
-        let t251 = p.l4 * t187 + s2 * t196 + c2 * t216;
-        let t252 = -t249;
-        let t253 = -t43 * t57 - t37 * t53 - (-t32 * t73 - t5 * t85) + s3 * t199
-            + c3 * t200;
-        let t254 = h[2] * t49 + t104 * t113 + t96 * t123 + t243;
-        let t255 = -t86 + h[6] * t141 - s3 * t190 - h[0] * t203 + c3 * t222;
-        let t256 = t57 * t74 - t32 * t99 + c3 * t190 + s3 * t222;
-        let t257 = t116 * t123 + t104 * t143 + t244;
-        let t258 = t118 * t123 + t104 * t136 - h[1] * (-c3 * t181 - s3 * t182);
-        let t259 = -t254;
-        let t260 = -t257;
+        let t194 = t59 * t94 - t16 * t103 + h[1] * (-2.0 * t61 + h[0] * t107)
+            - (t55 * t95 - s1 * t127);
+        let t195 = 2.0 * h[2] * t61 + h[9] * t60 - (-t1 * t68 - t15 * t54) + c3 * t166;
+        let t196 = h[2] * t107 + t185;
+        let t197 = h[8] * t53 - t92 + s3 * t152 + c3 * t170;
+        let t198 = -s3 * t154 + 2.0 * t149 + c3 * t153;
+        let t199 = -2.0 * c3 * t155 - s3 * t172;
+        let t200 = h[1] * (-qd[3] * t116 + t55 * t116 - s3 * t138 + c3 * t139);
+        let t201 = h[1] * (-qd[3] * t97 + t55 * t97 - t5 * t103 - s3 * t111 + c3 * t112);
+        let t202 = -(t94 * t96 - t46 * t104)
+            + h[7] * (qd[3] * t96 + c3 * t111 + s3 * t112);
+        let t203 = t94 * t97 - t46 * t103 - (t55 * t118 - t5 * t127)
+            + h[1] * (t141 + h[0] * t137);
+        let t204 = -2.0 * h[2] * t98 - 2.0 * s3 * t155 + c3 * t172;
+        let t205 = h[1] * (-t121 + t55 * t104 - t146 - t145);
+        let t206 = h[2] * t101 + t193;
+        let t207 = h[2] * t144 + t192;
+        let t208 = -t128 + h[7] * (t121 + t145 + t146);
+        let t209 = -h[2] * t102 + t180 + t179;
+        let t210 = t94 * t103 - t55 * t127 + h[1] * (t130 + h[0] * t144);
+        let t211 = -c3 * t161 - s3 * t184;
+        let t212 = -h[2] * t106 - s3 * t161 + c3 * t184;
+        let t213 = -h[1]
+            * (c3 * (-2.0 * s2 * t37 - 2.0 * h[0] * t87)
+                - s3 * (-2.0 * t63 + h[0] * t133));
+        let t214 = -2.0 * c3 * t124 - s3 * t186;
+        let t215 = -2.0 * h[2] * t87 - 2.0 * s3 * t124 + c3 * t186;
+        let t216 = -t17 * t34 + c2 * t68 + c3 * t168 + s3 * t167;
+        let t217 = -h[8] * t54 - h[9] * t54 - 2.0 * t149 + c3 * t152 - s3 * t170;
+        let t218 = h[2] * t114 + t199;
+        let t219 = h[2] * t156 + t200;
+        let t220 = -(2.0 * c3 * t157 + t179) - (t180 + s3 * t173);
+        let t221 = -c3 * t171 - s3 * t190;
+        let t222 = -h[2] * t110 - s3 * t171 + c3 * t190;
+        let t223 = h[2] * t137 + t201;
+        let t224 = -t94 * t115 + h[7] * (qd[3] * t115 + c3 * t138 + s3 * t139);
+        let t225 = c3 * t173 + t178 - (2.0 * s3 * t157 + t177);
+        let t226 = -t94 * t117 + h[7] * (qd[3] * t117 + t158);
+        let t227 = c2 * t206;
+        let t228 = -s2 * t206;
+        let t229 = c3 * t208;
+        let t230 = s3 * t208;
+        let t231 = s2 * t209;
+        let t232 = c2 * t209;
+        let t233 = -s3 * t210;
+        let t234 = c3 * t210;
+        let t235 = h[1]
+            * (c3 * (c2 * t86 - h[0] * t106 + s2 * t131) - s3 * (h[0] * t132 + t165));
+        let t236 = h[2] * t132 + t211;
+        let t237 = -h[0] * t185 + t195 - s3 * t194;
+        let t238 = t0 * t68 - t15 * t53 - (t34 * t44 - s1 * t92) + s3 * t166 + c3 * t194;
+        let t239 = -t46 + t69 * t104 + t38 * t127 + t213;
+        let t240 = h[2] * t133 + t214;
+        let t241 = 2.0 * h[2] * t7 - s2 * t68 + h[9] * t64 - h[0] * t169 - s3 * t168
+            + c3 * t167;
+        let t242 = -t239;
+        let t243 = h[2] * t140 + t221;
+        let t244 = -(t41 * t68 - t45 * t54) + h[9] * t111 - h[2] * t141 - h[0] * t201;
+        let t245 = h[1]
+            * (c3 * (-h[0] * t110 + s2 * t113 + c2 * t142) - s3 * (h[0] * t140 + t174));
+        let t246 = -h[1]
+            * (-s3 * (h[0] * t114 + t175) + c3 * (-2.0 * h[0] * t98 + t164));
+        let t247 = 2.0 * t74 * t108 + 2.0 * t75 * t109 - 2.0 * t23 * t126
+            - 2.0 * s1 * t125 - t1 * t188 + t0 * t198;
+        let t248 = 2.0 * t22 * t109 - 2.0 * t21 * t108 + s2 * t188 + c2 * t198;
+        let t249 = t228 + t232;
+        let t250 = -h[5] * t12 + t95 * t104 + t58 * t127 - t235;
+        let t251 = p.l4 * t181 + s2 * t197 + c2 * t217;
+        let t252 = -t250;
+        let t253 = -s3 * t203 + c3 * t202 + t244;
+        let t254 = -t40 * t68 - t45 * t53 - (-t34 * t76 - t5 * t92) + c3 * t203
+            + s3 * t202;
+        let t255 = h[5] * t49 + t104 * t118 + t96 * t127 - t245;
+        let t256 = -t93 + h[9] * t138 - s3 * t191 - h[0] * t200 + c3 * t224;
+        let t257 = t68 * t73 - t34 * t99 + c3 * t191 + s3 * t224;
+        let t258 = t115 * t127 + t104 * t143 + t246;
+        let t259 = t117 * t127 + t104 * t136 - h[1] * (-c3 * t182 - s3 * t183);
+        let t260 = -t255;
         let t261 = -t258;
-        let t262 = -t54 * t57 + h[6] * t119 - h[4] * t126 - h[0] * t192 + t226 + t232;
-        let t263 = t86 - t32 * t85 + t227 + t233;
-        let t264 = -h[5] * t13 + t35 * t54 - t1 * t85 + h[4] * t162 + h[0] * t210 + t249;
-        let t265 = c2 * t211 - s2 * t235;
-        let t266 = -t37 + t17 * t54 - 2.0 * h[4] * t65 + s2 * t85 + t238 + h[0] * t213;
-        let t267 = c2 * t214 - s2 * t239;
-        let t268 = c2 * t218 - s2 * t242;
-        let t269 = -(t44 * t57 - t37 * t54) + h[6] * t111 - h[4] * t139 - h[0] * t198
-            + c3 * t199 - s3 * t200;
-        let t270 = h[5] * t49 - t54 * t73 + t44 * t85 + h[4] * t172 + h[0] * t217 + t254;
-        let t271 = c2 * t202 - t229 - (t228 + s2 * t220);
-        let t272 = t53 * t85 + t54 * t99 + h[4] * t174 + h[0] * t201 + t257;
-        let t273 = h[0] * t223 + t258;
-        let t274 = -s2 * t262;
-        let t275 = c2 * t263;
-        let t276 = -h[0] * t204 - t227 + c3 * t225 - (s3 * t176 + t233);
-        let t277 = c3 * t176 + t226 + s3 * t225 + t232;
-        let t278 = t18 * t170 - t19 * t187 - s1 * (t168 - p.l5 * t187) - c1 * t250;
-        let t279 = -2.0 * h[7] * t2 - t4 * t11 + h[10] * t14 + s1 * t56 + p.l5 * t195
-            - s2 * t236 + c2 * t237 - p.l4 * (s2 * t211 + c2 * t235);
-        let t280 = 2.0 * t10 + h[8] * t4 + t42 + p.l5 * t186 + c2 * t215 - s2 * t240
-            - p.l4 * (s2 * t214 + c2 * t239);
-        let t281 = t4 * t12 + c1 * t10 - h[9] * t13 + s1 * t33 + c2 * t236 + s2 * t237
-            + p.l4 * t265;
-        let t282 = c1
-            * (qdd[1] * h[9] + qd[1] * t33 - t83 + h[5] * t77 + t54 * t85 + h[4] * t161
-                + t248 - p.l5 * t247);
-        let t283 = p.b_joint + s2 * t215 + c2 * t240 + p.l4 * t267;
-        let t284 = s1 * (qd[1] * t12 - (-t5 * t11 + c1 * t56) + t264 - p.l5 * t265);
-        let t285 = -p.l2 * (c1 * (-2.0 * qd[1] * h[7] + t186) - s1 * t267);
-        let t286 = -t4 * t10 + t5 * t33 - t4 * t42 + h[9] * t49 + h[7] * t72 + s2 * t253
-            + p.l4 * t268 + c2 * t269;
-        let t287 = -t4 * t45 + h[10] * t70 + t83 + p.l5 * t219 + c2 * t253
-            - p.l4 * (s2 * t218 + c2 * t242) - s2 * t269;
-        let t288 = s1 * (-qd[1] * t42 - (-t5 * t45 - t84) + t270 - p.l5 * t268);
-        let t289 = -p.l2 * (c1 * (-2.0 * h[7] * t36 + t195) - s1 * (h[7] * t59 + t265));
-        let t290 = s1
-            * (qd[1] * t10 - h[7] * t23 + h[10] * t49 + t84 + p.l5 * t207
-                - p.l4 * (t228 + t229) + t274 + t275);
-        let t291 = -s1 * (-h[7] * t51 + t207) + c1 * (2.0 * h[7] * t30 + t219)
-            - (c1 * (h[7] * t52 + t247) + s1 * (h[7] * t71 + t268));
-        let t292 = c2 * t255 + s2 * t256 + p.l4 * t271 + t274 + t275;
-        let t293 = p.l5 * t221 + c2 * t256 - s2 * t263
-            - p.l4 * (s2 * t202 + t230 + c2 * t220 + t231) - (s2 * t255 + c2 * t262);
-        let t294 = t46 * t204 + t95 * t224 + t94 * t223 - s1 * t273 - t1 * t277
-            + t0 * t276;
-        let t295 = -t21 * t223 + t22 * t224 + c2 * t276 + s2 * t277;
-        let t296 = s1 * (t33 - h[8] * t5 + t266 - p.l5 * t267) + c1 * t280 + t285;
-        let t297 = -t296;
-        let t298 = t18 * t221 - t19 * t271 - s1 * (t272 - p.l5 * t271) - c1 * t293;
-        let t299 = p.b_joint - (t284 + c1 * t279 + t289);
-        let t300 = -(t282 + t288 - t290 + c1 * t287 - p.l2 * t291);
+        let t262 = -t259;
+        let t263 = -t54 * t68 - h[2] * t130 + h[9] * t119 - h[0] * t192 + t233 + t229;
+        let t264 = t93 - t34 * t92 + t234 + t230;
+        let t265 = -h[8] * t12 + t44 * t54 - t1 * t92 + h[2] * t165 + h[0] * t211 + t250;
+        let t266 = c2 * t212 - s2 * t236;
+        let t267 = -t45 - 2.0 * h[2] * t63 + t17 * t54 + s2 * t92 + h[0] * t214 + t239;
+        let t268 = c2 * t215 - s2 * t240;
+        let t269 = c1
+            * (p.l5 * t163 - p.l4 * (-2.0 * c2 * t108 + s2 * t148) + c2 * t197
+                - s2 * t217);
+        let t270 = c2 * t222 - s2 * t243;
+        let t271 = -t54 * t76 + h[8] * t49 + t41 * t92 + h[2] * t174 + h[0] * t221
+            + t255;
+        let t272 = c2 * t204 - t231 - (t227 + s2 * t218);
+        let t273 = t53 * t92 + t54 * t99 + h[2] * t175 + h[0] * t199 + t258;
+        let t274 = h[0] * t220 + t259;
+        let t275 = -s2 * t263;
+        let t276 = c2 * t264;
+        let t277 = h[11] * t13 - t4 * t11 - 2.0 * h[3] * t2 + s1 * t67 + c2 * t238
+            - s2 * t237;
+        let t278 = qdd[1] * h[4] + qd[1] * t43 - t90 + t54 * t92 + h[8] * t79
+            + h[2] * t164 - p.l5 * t249;
+        let t279 = -h[0] * t205 + c3 * t226 - t230 - (s3 * t176 + t234);
+        let t280 = c3 * t176 + t233 + t229 + s3 * t226;
+        let t281 = t18 * t163 - s1 * (t162 - p.l5 * t181) - t269;
+        let t282 = qd[1] * t14 - (-t5 * t11 + c1 * t67) + t265 - p.l5 * t266;
+        let t283 = t47 + 2.0 * t10 + h[10] * t4 + p.l5 * t187 + c2 * t216 - s2 * t241
+            - p.l4 * (s2 * t215 + c2 * t240);
+        let t284 = -h[4] * t12 + c1 * t10 + t4 * t14 + s1 * t43 + s2 * t238 + c2 * t237
+            + p.l4 * t266;
+        let t285 = qd[1] * t10 - h[3] * t25 + t91 + h[11] * t49 + p.l5 * t207
+            - p.l4 * (t227 + t231) + t275;
+        let t286 = -t4 * t10 - t4 * t47 + t5 * t43 + h[3] * t72 + h[4] * t49
+            + p.l4 * t270;
+        let t287 = -qd[1] * t47 - (-t5 * t42 - t91) + t271 - p.l5 * t270;
+        let t288 = -t19 * t181 + t281;
+        let t289 = p.b_joint + s2 * t216 + c2 * t241 + p.l4 * t268;
+        let t290 = -p.l2 * (c1 * (-2.0 * qd[1] * h[3] + t187) - s1 * t268);
+        let t291 = c1
+            * (h[5] * t105 + t104 * t127 + h[0] * t193 - h[1] * (-s3 * t182 + c3 * t183)
+                + t278);
+        let t292 = s2 * t254 + c2 * t253 + t286;
+        let t293 = -t4 * t42 + t90 + h[11] * t70 + p.l5 * t223 + c2 * t254 - s2 * t253
+            - p.l4 * (s2 * t222 + c2 * t243);
+        let t294 = p.l5 * t219 - p.l4 * (s2 * t204 + t232 + t228 + c2 * t218);
+        let t295 = -p.l2 * (c1 * (-2.0 * h[3] * t36 + t196) - s1 * (h[3] * t57 + t266));
+        let t296 = s1 * (t43 - h[10] * t5 + t267 - p.l5 * t268) + c1 * t283;
+        let t297 = -s1 * (-h[3] * t51 + t207) + c1 * (2.0 * h[3] * t32 + t223)
+            - (c1 * (h[3] * t52 + t249) + s1 * (h[3] * t71 + t270));
+        let t298 = s2 * t257 + c2 * t256 + t276 + t275 + p.l4 * t272;
+        let t299 = t23 * t205 + t74 * t220 + t75 * t225 - s1 * t274 + t0 * t279
+            - t1 * t280;
+        let t300 = t22 * t225 - t21 * t220 + c2 * t279 + s2 * t280;
+        let t301 = s1 * t282
+            + c1 * (p.l5 * t196 - p.l4 * (s2 * t212 + c2 * t236) + t277);
+        let t302 = -(t290 + t296);
+        let t303 = c1 * (c2 * t257 - s2 * t264 - (s2 * t256 + c2 * t263) + t294);
+        let t304 = t18 * t219 - s1 * (t273 - p.l5 * t272) - t303;
+        let t305 = -(s1 * t287 + t291 + c1 * t293 - s1 * (t276 + t285) - p.l2 * t297);
+        let t306 = -t19 * t272 + t304;
+        let t307 = p.b_joint - (t295 + t301);
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t300;
-                m[(0, 2)] = t298;
-                m[(0, 3)] = t294;
-                m[(1, 1)] = t286;
-                m[(1, 2)] = t292;
-                m[(1, 3)] = t295;
-                m[(2, 1)] = t270;
-                m[(2, 2)] = t272;
-                m[(2, 3)] = t273;
-                m[(3, 1)] = t259;
-                m[(3, 2)] = t260;
-                m[(3, 3)] = t261;
+                m[(0, 1)] = t305;
+                m[(0, 2)] = t306;
+                m[(0, 3)] = t299;
+                m[(1, 1)] = t292;
+                m[(1, 2)] = t298;
+                m[(1, 3)] = t300;
+                m[(2, 1)] = t271;
+                m[(2, 2)] = t273;
+                m[(2, 3)] = t274;
+                m[(3, 1)] = t260;
+                m[(3, 2)] = t261;
+                m[(3, 3)] = t262;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t299;
-                m[(0, 1)] = t297;
-                m[(0, 2)] = t278;
-                m[(0, 3)] = t245;
-                m[(1, 0)] = t281;
-                m[(1, 1)] = t283;
+                m[(0, 0)] = t307;
+                m[(0, 1)] = t302;
+                m[(0, 2)] = t288;
+                m[(0, 3)] = t247;
+                m[(1, 0)] = t284;
+                m[(1, 1)] = t289;
                 m[(1, 2)] = t251;
-                m[(1, 3)] = t246;
-                m[(2, 0)] = t264;
-                m[(2, 1)] = t266;
-                m[(2, 2)] = t191;
-                m[(2, 3)] = t152;
+                m[(1, 3)] = t248;
+                m[(2, 0)] = t265;
+                m[(2, 1)] = t267;
+                m[(2, 2)] = t189;
+                m[(2, 3)] = t150;
                 m[(3, 0)] = t252;
-                m[(3, 1)] = t241;
-                m[(3, 2)] = t93;
+                m[(3, 1)] = t242;
+                m[(3, 2)] = t89;
                 m[(3, 3)] = p.b_joint;
                 m
             },

@@ -533,12 +533,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 51],
+    h: [f64; 35],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 242 additions, 194 multiplications, 1 divisions, 0 square roots, once per parameter set.
+    /// Cost: 161 additions, 192 multiplications, 1 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -554,228 +554,149 @@ impl Prepared {
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u70 = u69 + u23 + u24 + u67 + u21;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u78 = u76 + u29 + u30 + u74 + u27;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u85 = u6 + u82 + u56 + u61;
-        let u86 = u2 + u81 + u58 + u62;
-        let u87 = u58 + u63 + u82 + u56 - u86;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u99 = u2 + u47 + u91 + u50;
-        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
-        let u101 = u54 + u95 + u94;
-        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u113 = u42 + u98 + u103;
-        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
-        let u115 = u2 + u34 + u108 + u39;
-        let u116 = u41 + u109 + u110;
-        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u120 = -u119;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u123 = u118 + u78;
-        let u124 = u118 + u115 + u78;
-        let u125 = u77 + u115 - u124;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u128 = -u127;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u131 = u126 + u70;
-        let u132 = u71 + u124;
-        let u133 = u126 + u70 + u124 - u132;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u142 = u19 + u112 + u134;
-        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
-        let u144 = u18 + u141 + u140;
-        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
-        let u146 = 1.0 / p.v_joint;
-        let u147 = -p.l10;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u61 = -u60;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u66 = -u65;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u71 = 1.0 / p.v_joint;
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
-        let u177 = -u1;
-        let u178 = -0.5 * u1;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
+        let u104 = -u1;
+        let u105 = -0.5 * u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         Prepared {
             params: *p,
             h: [
                 u0,
                 u1,
-                u64,
+                u40,
+                u51,
+                u60,
+                u61,
+                u63,
+                u65,
+                u66,
+                u68,
+                u71,
+                u72,
+                u77,
+                u79,
+                u80,
+                u83,
                 u84,
                 u85,
+                u86,
                 u87,
+                u89,
+                u90,
+                u91,
+                u93,
+                u94,
+                u96,
                 u97,
+                u98,
                 u100,
                 u101,
-                u102,
-                u113,
-                u114,
-                u116,
-                u117,
-                u119,
-                u120,
-                u122,
-                u123,
-                u125,
-                u127,
-                u128,
-                u130,
-                u131,
-                u133,
-                u142,
-                u143,
-                u144,
-                u145,
-                u146,
-                u147,
-                u150,
-                u152,
-                u153,
-                u156,
-                u157,
-                u158,
-                u159,
-                u160,
-                u162,
-                u163,
-                u164,
-                u166,
-                u167,
-                u169,
-                u170,
-                u171,
-                u173,
-                u174,
-                u176,
-                u177,
-                u178,
+                u103,
+                u104,
+                u105,
+                u106,
+                u107,
             ],
         }
     }
@@ -4896,174 +4817,134 @@ pub fn mass_matrix(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u120 = -u119;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u128 = -u127;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u61 = -u60;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u66 = -u65;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
-        let t0 = c6 * u84;
-        let t1 = s6 * u84;
-        let t2 = s6 * u152;
-        let t3 = s5 * u153;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
+        let t0 = c6 * u51;
+        let t1 = s6 * u51;
+        let t2 = s6 * u79;
+        let t3 = s5 * u80;
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = u159 + t1;
+        let t9 = u86 + t1;
         let t10 = 2.0 * t4;
-        let t11 = 0.5 * c6 * u64 - p.l12 * t0;
-        let t12 = 0.5 * s6 * u64 - p.l12 * t1;
+        let t11 = 0.5 * c6 * u40 - p.l12 * t0;
+        let t12 = 0.5 * s6 * u40 - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = u156 + c6 * c6 * u152;
-        let t15 = c5 * u153 - s5 * t0;
+        let t14 = u83 + c6 * c6 * u79;
+        let t15 = c5 * u80 - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = u150 + t4;
+        let t19 = u77 + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = u150 + t10;
-        let t27 = u158 + s6 * t2 + t10;
-        let t28 = u157 + t12;
+        let t26 = u77 + t10;
+        let t27 = u85 + s6 * t2 + t10;
+        let t28 = u84 + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -5071,7 +4952,7 @@ pub fn mass_matrix(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (u170 + t16);
+        let t36 = s1 * (u97 + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -5082,7 +4963,7 @@ pub fn mass_matrix(
         let t44 = 2.0 * (t6 + t29);
         let t45 = -p.l10 * t15 - s5 * t13 + c5 * t28;
         let t46 = 2.0 * u1 * t34;
-        let t47 = u122 + t34;
+        let t47 = u63 + t34;
         let t48 = s3 * t35;
         let t49 = c3 * t35;
         let t50 = c3 * t32 + s3 * t33;
@@ -5090,7 +4971,7 @@ pub fn mass_matrix(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = u162 - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = u89 - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -5113,16 +4994,16 @@ pub fn mass_matrix(
         let t75 = -u1 * t8 + c4 * t23 - s4 * t52;
         let t76 = u0 * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = u163 + t44 - s5 * t42 + c5 * t41;
-        let t79 = u160 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
+        let t78 = u90 + t44 - s5 * t42 + c5 * t41;
+        let t79 = u87 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * u0 * t67;
-        let t82 = u130 + t67;
+        let t82 = u68 + t67;
         let t83 = c2 * t66;
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = u0 * t50 + t70;
-        let t87 = u164 + t46 + t79;
+        let t87 = u91 + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -u1 * t37 + t79;
@@ -5132,7 +5013,7 @@ pub fn mass_matrix(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = u167 + t81 + t87;
+        let t97 = u94 + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5140,7 +5021,7 @@ pub fn mass_matrix(
         let t102 = u0 * t60 + t90;
         let t103 = -u0 * t15 + c3 * t69 - s3 * t71;
         let t104 = u0 * t8 + c3 * t74 - s3 * t75;
-        let t105 = u120 - u1 * t16 + t95;
+        let t105 = u61 - u1 * t16 + t95;
         let t106 = s3 * t96;
         let t107 = -t106;
         let t108 = c3 * t96;
@@ -5148,7 +5029,7 @@ pub fn mass_matrix(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -u1 * t35 + c4 * t80 - s4 * t94;
-        let t113 = u166 + s4 * t80 + c4 * t94;
+        let t113 = u93 + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5158,7 +5039,7 @@ pub fn mass_matrix(
         let t120 = s3 * t112;
         let t121 = t107 + t114;
         let t122 = c3 * t112;
-        let t123 = u128 - u0 * t16 + t108 + t115;
+        let t123 = u66 - u0 * t16 + t108 + t115;
         let t124 = 2.0 * (t31 + t109);
         let t125 = p.l3 * (t36 + t110);
         let t126 = t106 - t114;
@@ -5178,7 +5059,7 @@ pub fn mass_matrix(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -u0 * t66 + s3 * t128 + c3 * t129;
-        let t141 = u169 + t81 - s3 * t129 + c3 * t128;
+        let t141 = u96 + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5191,12 +5072,12 @@ pub fn mass_matrix(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = u171 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = u174 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
-        let t154 = -p.l2 * (-t36 - t110) + s1 * (u173 - (p.l5 * t16 + p.l4 * t98) + t132)
+        let t152 = u98 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = u101 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t154 = -p.l2 * (-t36 - t110) + s1 * (u100 - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = u176 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = u103 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5249,7 +5130,7 @@ pub fn mass_matrix(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = u150;
+            m[(6, 6)] = u77;
             m
         }
     }
@@ -5290,33 +5171,33 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c6 * h[3];
         let t1 = s6 * h[3];
-        let t2 = s6 * h[31];
-        let t3 = s5 * h[32];
+        let t2 = s6 * h[13];
+        let t3 = s5 * h[14];
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = h[36] + t1;
+        let t9 = h[18] + t1;
         let t10 = 2.0 * t4;
         let t11 = 0.5 * c6 * h[2] - p.l12 * t0;
         let t12 = 0.5 * s6 * h[2] - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = h[33] + c6 * c6 * h[31];
-        let t15 = c5 * h[32] - s5 * t0;
+        let t14 = h[15] + c6 * c6 * h[13];
+        let t15 = c5 * h[14] - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = h[30] + t4;
+        let t19 = h[12] + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = h[30] + t10;
-        let t27 = h[35] + s6 * t2 + t10;
-        let t28 = h[34] + t12;
+        let t26 = h[12] + t10;
+        let t27 = h[17] + s6 * t2 + t10;
+        let t28 = h[16] + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -5324,7 +5205,7 @@ pub fn mass_matrix_with_trig(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (h[44] + t16);
+        let t36 = s1 * (h[26] + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -5335,7 +5216,7 @@ pub fn mass_matrix_with_trig(
         let t44 = 2.0 * (t6 + t29);
         let t45 = -p.l10 * t15 - s5 * t13 + c5 * t28;
         let t46 = 2.0 * h[1] * t34;
-        let t47 = h[16] + t34;
+        let t47 = h[6] + t34;
         let t48 = s3 * t35;
         let t49 = c3 * t35;
         let t50 = c3 * t32 + s3 * t33;
@@ -5343,7 +5224,7 @@ pub fn mass_matrix_with_trig(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = h[38] - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = h[20] - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -5366,17 +5247,17 @@ pub fn mass_matrix_with_trig(
         let t75 = -h[1] * t8 + c4 * t23 - s4 * t52;
         let t76 = h[0] * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = h[39] + t44 - s5 * t42 + c5 * t41;
-        let t79 = h[37] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
+        let t78 = h[21] + t44 - s5 * t42 + c5 * t41;
+        let t79 = h[19] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
             + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * h[0] * t67;
-        let t82 = h[21] + t67;
+        let t82 = h[9] + t67;
         let t83 = c2 * t66;
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = h[0] * t50 + t70;
-        let t87 = h[40] + t46 + t79;
+        let t87 = h[22] + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -h[1] * t37 + t79;
@@ -5386,7 +5267,7 @@ pub fn mass_matrix_with_trig(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = h[42] + t81 + t87;
+        let t97 = h[24] + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5394,7 +5275,7 @@ pub fn mass_matrix_with_trig(
         let t102 = h[0] * t60 + t90;
         let t103 = -h[0] * t15 + c3 * t69 - s3 * t71;
         let t104 = h[0] * t8 + c3 * t74 - s3 * t75;
-        let t105 = h[15] - h[1] * t16 + t95;
+        let t105 = h[5] - h[1] * t16 + t95;
         let t106 = s3 * t96;
         let t107 = -t106;
         let t108 = c3 * t96;
@@ -5402,7 +5283,7 @@ pub fn mass_matrix_with_trig(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -h[1] * t35 + c4 * t80 - s4 * t94;
-        let t113 = h[41] + s4 * t80 + c4 * t94;
+        let t113 = h[23] + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5412,7 +5293,7 @@ pub fn mass_matrix_with_trig(
         let t120 = s3 * t112;
         let t121 = t107 + t114;
         let t122 = c3 * t112;
-        let t123 = h[20] - h[0] * t16 + t108 + t115;
+        let t123 = h[8] - h[0] * t16 + t108 + t115;
         let t124 = 2.0 * (t31 + t109);
         let t125 = p.l3 * (t36 + t110);
         let t126 = t106 - t114;
@@ -5432,7 +5313,7 @@ pub fn mass_matrix_with_trig(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -h[0] * t66 + s3 * t128 + c3 * t129;
-        let t141 = h[43] + t81 - s3 * t129 + c3 * t128;
+        let t141 = h[25] + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5445,13 +5326,13 @@ pub fn mass_matrix_with_trig(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = h[45] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = h[47] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t152 = h[27] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = h[29] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
         let t154 = -p.l2 * (-t36 - t110)
-            + s1 * (h[46] - (p.l5 * t16 + p.l4 * t98) + t132)
+            + s1 * (h[28] - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = h[48] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = h[30] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5504,7 +5385,7 @@ pub fn mass_matrix_with_trig(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = h[30];
+            m[(6, 6)] = h[12];
             m
         }
     }
@@ -6734,30 +6615,25 @@ pub fn gravity_torque(
         let u0 = p.l6 + p.l7;
         let u1 = p.l8 + p.l9;
         let u7 = p.m_motor + p.m_conn;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u65 = p.body_mass * u0;
-        let u72 = p.body_mass * u1;
-        let u79 = p.l14 * p.body_mass;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u159 = u42 + u103 + u98;
-        let u170 = u19 + u112 + u134;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u41 = p.body_mass * u0;
+        let u44 = p.body_mass * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = -9.81 * c3 * t0 + 9.81 * s3 * t1;
@@ -6765,20 +6641,20 @@ pub fn gravity_torque(
         let t4 = c4 * t2 - s4 * t3;
         let t5 = s4 * t2 + c4 * t3;
         let t6 = 9.81 * s1 * c5 - s5 * t4;
-        let t7 = u84 * (9.81 * s1 * s5 + c5 * t4);
-        let t8 = u84 * (c6 * t5 - s6 * t6);
-        let t9 = -u153 * t5 + s6 * t7;
-        let t10 = u153 * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * u159 - s5 * t9 + c5 * t8;
-        let t12 = u159 * t4 + c5 * t9 + s5 * t8;
-        let t13 = -u122 * t3 + t12;
+        let t7 = u51 * (9.81 * s1 * s5 + c5 * t4);
+        let t8 = u51 * (c6 * t5 - s6 * t6);
+        let t9 = -u80 * t5 + s6 * t7;
+        let t10 = u80 * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * u86 - s5 * t9 + c5 * t8;
+        let t12 = u86 * t4 + c5 * t9 + s5 * t8;
+        let t13 = -u63 * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
-        let t16 = 9.81 * s1 * u122 + c4 * t10 - s4 * t11;
-        let t17 = -9.81 * u130 * t0 + t13;
+        let t16 = 9.81 * s1 * u63 + c4 * t10 - s4 * t11;
+        let t17 = -9.81 * u68 * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
-        let t19 = -9.81 * s1 * u130 - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * u170 + s2 * t18 + c2 * t19;
+        let t19 = -9.81 * s1 * u68 - s3 * t16 + c3 * t15;
+        let t20 = 9.81 * c1 * u97 + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -6836,18 +6712,18 @@ pub fn gravity_torque_with_trig(
         let t6 = 9.81 * s1 * c5 - s5 * t4;
         let t7 = h[3] * (9.81 * s1 * s5 + c5 * t4);
         let t8 = h[3] * (c6 * t5 - s6 * t6);
-        let t9 = -h[32] * t5 + s6 * t7;
-        let t10 = h[32] * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * h[36] - s5 * t9 + c5 * t8;
-        let t12 = h[36] * t4 + c5 * t9 + s5 * t8;
-        let t13 = -h[16] * t3 + t12;
+        let t9 = -h[14] * t5 + s6 * t7;
+        let t10 = h[14] * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * h[18] - s5 * t9 + c5 * t8;
+        let t12 = h[18] * t4 + c5 * t9 + s5 * t8;
+        let t13 = -h[6] * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
-        let t16 = 9.81 * s1 * h[16] + c4 * t10 - s4 * t11;
-        let t17 = -9.81 * h[21] * t0 + t13;
+        let t16 = 9.81 * s1 * h[6] + c4 * t10 - s4 * t11;
+        let t17 = -9.81 * h[9] * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
-        let t19 = -9.81 * s1 * h[21] - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * h[44] + s2 * t18 + c2 * t19;
+        let t19 = -9.81 * s1 * h[9] - s3 * t16 + c3 * t15;
+        let t20 = 9.81 * c1 * h[26] + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -7653,154 +7529,114 @@ pub fn rigid_body_torque(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u173;
+        let t3 = qd[1] * u100;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u174 * t2;
+        let t10 = u101 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -7808,19 +7644,19 @@ pub fn rigid_body_torque(
         let t15 = qd[1] * c2 + s2 * t2;
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
-        let t18 = u127 * t9;
+        let t18 = u65 * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * u171 - u173 * t1;
+        let t20 = qd[1] * u98 - u100 * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = u169 * t15;
+        let t23 = u96 * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = u167 * t9 - u127 * t16;
-        let t30 = u162 * t22;
+        let t29 = u94 * t9 - u65 * t16;
+        let t30 = u89 * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -7832,12 +7668,12 @@ pub fn rigid_body_torque(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -u119 * t17 + u166 * t26;
-        let t43 = u164 * t17 - u119 * t26;
+        let t42 = -u60 * t17 + u93 * t26;
+        let t43 = u91 * t17 - u60 * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = u163 * t40;
+        let t47 = u90 * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -7845,8 +7681,8 @@ pub fn rigid_body_torque(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = u160 * t22 + u162 * t41;
-        let t56 = u157 * t46;
+        let t55 = u87 * t22 + u89 * t41;
+        let t56 = u84 * t46;
         let t57 = u0 * t24 + t48;
         let t58 = t36 + u0 * t37;
         let t59 = -u0 * t25 + c2 * t34 + s2 * t35;
@@ -7854,26 +7690,26 @@ pub fn rigid_body_torque(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = u158 * t54;
+        let t64 = u85 * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
-        let t68 = u64 * t63;
-        let t69 = u156 * t46 + u157 * t53;
+        let t68 = u40 * t63;
+        let t69 = u83 * t46 + u84 * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = u152 * t67;
+        let t73 = u79 * t67;
         let t74 = -u1 * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + u1 * t60;
         let t76 = u1 * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = u150 * t63 + 0.5 * u64 * t66;
+        let t79 = u77 * t63 + 0.5 * u40 * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
-        let t83 = u84 * (t63 * t63 + t67 * t67);
+        let t83 = u51 * (t63 * t63 + t67 * t67);
         let t84 = c4 * t74 - s4 * t76;
         let t85 = t62 - t81;
         let t86 = qdd[6] + t80;
@@ -7881,68 +7717,64 @@ pub fn rigid_body_torque(
         let t88 = -qd[6] * t66 + c6 * t78 - s6 * t81;
         let t89 = p.l10 * t51 + p.l11 * (t22 * t40 - t72) + t84;
         let t90 = -p.l10 * t52 + c4 * t76 + s4 * t74 + p.l11 * (t45 + t71);
-        let t91 = u84 * (t66 * t67 + t86);
-        let t92 = -t63 * t73 + t67 * t79 + 0.5 * u64 * t86;
-        let t93 = u84 * (t63 * t66 - t88);
+        let t91 = u51 * (t66 * t67 + t86);
+        let t92 = -t63 * t73 + t67 * t79 + 0.5 * u40 * t86;
+        let t93 = u51 * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + u150 * t86
-            + 0.5 * u64 * (qd[6] * t67 + s6 * t78 + c6 * t81);
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + u77 * t86
+            + 0.5 * u40 * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -u153 * t65 + t93;
+        let t99 = -u80 * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
-        let t101 = -u84 * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = u153 * t82 + t96;
-        let t103 = u153 * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + u152 * t88 + t101;
-        let t105 = -u159 * t52 + t103;
+        let t101 = -u51 * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
+        let t102 = u80 * t82 + t96;
+        let t103 = u80 * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + u79 * t88 + t101;
+        let t105 = -u86 * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
-        let t108 = t95 + u84 * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + u158 * t81 - u153 * t90 + c6 * t92
-            - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + u156 * t78 + u157 * t80 + s6 * t92
-            + u153 * t94 + c6 * t104;
-        let t111 = u159 * t51 + t106;
-        let t112 = u159 * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + u157 * t78 - p.l13 * t96 + t108;
+        let t108 = t95 + u51 * (t98 + t100);
+        let t109 = t46 * t56 - t53 * t69 + u85 * t81 - u80 * t90 + c6 * t92 - s6 * t104;
+        let t110 = -t54 * t56 + t53 * t64 + u83 * t78 + u84 * t80 + s6 * t92 + u80 * t94
+            + c6 * t104;
+        let t111 = u86 * t51 + t106;
+        let t112 = u86 * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + u84 * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
-        let t116 = u122 * t60 + t112;
-        let t117 = u162 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t116 = u63 * t60 + t112;
+        let t117 = u89 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
-        let t119 = -u122 * t38 + s4 * t105 + c4 * t111;
-        let t120 = u130 * t37 + t116;
-        let t121 = u122 * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - u159 * t75 + u163 * t71 - s5 * t114
-            + c5 * t113;
-        let t123 = u160 * t33 - t30 * t40 + t41 * t47 + u162 * t72 + u159 * t84
-            + c5 * t114 + s5 * t113;
+        let t119 = -u63 * t38 + s4 * t105 + c4 * t111;
+        let t120 = u68 * t37 + t116;
+        let t121 = u63 * t39 + t118;
+        let t122 = t22 * t30 - t41 * t55 - u86 * t75 + u90 * t71 - s5 * t114 + c5 * t113;
+        let t123 = u87 * t33 - t30 * t40 + t41 * t47 + u89 * t72 + u86 * t84 + c5 * t114
+            + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
-        let t127 = -u130 * t25 + s3 * t119 + c3 * t121;
-        let t128 = u164 * t28 + t27 * t42 - u119 * t49 - u122 * t70 - u1 * t118 + t125;
+        let t127 = -u68 * t25 + s3 * t119 + c3 * t121;
+        let t128 = u91 * t28 + t27 * t42 - u60 * t49 - u63 * t70 - u1 * t118 + t125;
         let t129 = -t128;
-        let t130 = u130 * t24 + t126;
-        let t131 = -u119 * t28 - t27 * t43 + u166 * t49 + s4 * t117 + c4 * t124;
-        let t132 = t26 * t43 - t17 * t42 + u122 * t58 + u1 * t112 + c4 * t117
-            - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + u167 * t21 - u127 * t32 + u130 * t48
-            + u0 * t126 + t128;
+        let t130 = u68 * t24 + t126;
+        let t131 = -u60 * t28 - t27 * t43 + u93 * t49 + s4 * t117 + c4 * t124;
+        let t132 = t26 * t43 - t17 * t42 + u63 * t58 + u1 * t112 + c4 * t117 - s4 * t124;
+        let t133 = t15 * t18 + t16 * t23 + u94 * t21 - u65 * t32 + u68 * t48 + u0 * t126
+            + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - u130 * t36 + u169 * t31 - s3 * t132
-            + c3 * t131;
-        let t136 = -u127 * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
+        let t135 = -t9 * t18 - t16 * t29 - u68 * t36 + u96 * t31 - s3 * t132 + c3 * t131;
+        let t136 = -u65 * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -u0 * t116 + t135;
-        let t138 = s1 * (qdd[1] * u173 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-u170 * t13 + t120) - s1 * (u170 * t14 + t134));
-        let t140 = qdd[1] * u171 + t2 * t3 + t1 * t10 + u170 * t19 + u173 * t11
+        let t138 = s1 * (qdd[1] * u100 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-u97 * t13 + t120) - s1 * (u97 * t14 + t134));
+        let t140 = qdd[1] * u98 + t2 * t3 + t1 * t10 + u97 * t19 + u100 * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - u170 * t4 + u174 * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - u97 * t4 + u101 * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * u176 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
+        let t142 = -qdd[0] * u103 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -8003,14 +7835,14 @@ pub fn rigid_body_torque_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[46];
+        let t3 = qd[1] * h[28];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[47] * t2;
+        let t10 = h[29] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -8018,19 +7850,19 @@ pub fn rigid_body_torque_with_trig(
         let t15 = qd[1] * c2 + s2 * t2;
         let t16 = qd[1] * s2 - c2 * t2;
         let t17 = -qd[3] + t9;
-        let t18 = h[19] * t9;
+        let t18 = h[7] * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * h[45] - h[46] * t1;
+        let t20 = qd[1] * h[27] - h[28] * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = h[43] * t15;
+        let t23 = h[25] * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = h[42] * t9 - h[19] * t16;
-        let t30 = h[38] * t22;
+        let t29 = h[24] * t9 - h[7] * t16;
+        let t30 = h[20] * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -8042,12 +7874,12 @@ pub fn rigid_body_torque_with_trig(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -h[14] * t17 + h[41] * t26;
-        let t43 = h[40] * t17 - h[14] * t26;
+        let t42 = -h[4] * t17 + h[23] * t26;
+        let t43 = h[22] * t17 - h[4] * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = h[39] * t40;
+        let t47 = h[21] * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -8055,8 +7887,8 @@ pub fn rigid_body_torque_with_trig(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = h[37] * t22 + h[38] * t41;
-        let t56 = h[34] * t46;
+        let t55 = h[19] * t22 + h[20] * t41;
+        let t56 = h[16] * t46;
         let t57 = h[0] * t24 + t48;
         let t58 = t36 + h[0] * t37;
         let t59 = -h[0] * t25 + c2 * t34 + s2 * t35;
@@ -8064,22 +7896,22 @@ pub fn rigid_body_torque_with_trig(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = h[35] * t54;
+        let t64 = h[17] * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
         let t68 = h[2] * t63;
-        let t69 = h[33] * t46 + h[34] * t53;
+        let t69 = h[15] * t46 + h[16] * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = h[31] * t67;
+        let t73 = h[13] * t67;
         let t74 = -h[1] * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + h[1] * t60;
         let t76 = h[1] * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = h[30] * t63 + 0.5 * h[2] * t66;
+        let t79 = h[12] * t63 + 0.5 * h[2] * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
@@ -8095,65 +7927,65 @@ pub fn rigid_body_torque_with_trig(
         let t92 = -t63 * t73 + t67 * t79 + 0.5 * h[2] * t86;
         let t93 = h[3] * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[30] * t86
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[12] * t86
             + 0.5 * h[2] * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -h[32] * t65 + t93;
+        let t99 = -h[14] * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
         let t101 = -h[3] * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = h[32] * t82 + t96;
-        let t103 = h[32] * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[31] * t88 + t101;
-        let t105 = -h[36] * t52 + t103;
+        let t102 = h[14] * t82 + t96;
+        let t103 = h[14] * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[13] * t88 + t101;
+        let t105 = -h[18] * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
         let t108 = t95 + h[3] * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + h[35] * t81 - h[32] * t90 + c6 * t92
+        let t109 = t46 * t56 - t53 * t69 + h[17] * t81 - h[14] * t90 + c6 * t92
             - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + h[33] * t78 + h[34] * t80 + s6 * t92
-            + h[32] * t94 + c6 * t104;
-        let t111 = h[36] * t51 + t106;
-        let t112 = h[36] * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + h[34] * t78 - p.l13 * t96 + t108;
+        let t110 = -t54 * t56 + t53 * t64 + h[15] * t78 + h[16] * t80 + s6 * t92
+            + h[14] * t94 + c6 * t104;
+        let t111 = h[18] * t51 + t106;
+        let t112 = h[18] * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + h[16] * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
-        let t116 = h[16] * t60 + t112;
-        let t117 = h[38] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t116 = h[6] * t60 + t112;
+        let t117 = h[20] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
-        let t119 = -h[16] * t38 + s4 * t105 + c4 * t111;
-        let t120 = h[21] * t37 + t116;
-        let t121 = h[16] * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - h[36] * t75 + h[39] * t71 - s5 * t114
+        let t119 = -h[6] * t38 + s4 * t105 + c4 * t111;
+        let t120 = h[9] * t37 + t116;
+        let t121 = h[6] * t39 + t118;
+        let t122 = t22 * t30 - t41 * t55 - h[18] * t75 + h[21] * t71 - s5 * t114
             + c5 * t113;
-        let t123 = h[37] * t33 - t30 * t40 + t41 * t47 + h[38] * t72 + h[36] * t84
+        let t123 = h[19] * t33 - t30 * t40 + t41 * t47 + h[20] * t72 + h[18] * t84
             + c5 * t114 + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
-        let t127 = -h[21] * t25 + s3 * t119 + c3 * t121;
-        let t128 = h[40] * t28 + t27 * t42 - h[14] * t49 - h[16] * t70 - h[1] * t118
+        let t127 = -h[9] * t25 + s3 * t119 + c3 * t121;
+        let t128 = h[22] * t28 + t27 * t42 - h[4] * t49 - h[6] * t70 - h[1] * t118
             + t125;
         let t129 = -t128;
-        let t130 = h[21] * t24 + t126;
-        let t131 = -h[14] * t28 - t27 * t43 + h[41] * t49 + s4 * t117 + c4 * t124;
-        let t132 = t26 * t43 - t17 * t42 + h[16] * t58 + h[1] * t112 + c4 * t117
+        let t130 = h[9] * t24 + t126;
+        let t131 = -h[4] * t28 - t27 * t43 + h[23] * t49 + s4 * t117 + c4 * t124;
+        let t132 = t26 * t43 - t17 * t42 + h[6] * t58 + h[1] * t112 + c4 * t117
             - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + h[42] * t21 - h[19] * t32 + h[21] * t48
+        let t133 = t15 * t18 + t16 * t23 + h[24] * t21 - h[7] * t32 + h[9] * t48
             + h[0] * t126 + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - h[21] * t36 + h[43] * t31 - s3 * t132
+        let t135 = -t9 * t18 - t16 * t29 - h[9] * t36 + h[25] * t31 - s3 * t132
             + c3 * t131;
-        let t136 = -h[19] * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
+        let t136 = -h[7] * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -h[0] * t116 + t135;
-        let t138 = s1 * (qdd[1] * h[46] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-h[44] * t13 + t120) - s1 * (h[44] * t14 + t134));
-        let t140 = qdd[1] * h[45] + t2 * t3 + t1 * t10 + h[44] * t19 + h[46] * t11
+        let t138 = s1 * (qdd[1] * h[28] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-h[26] * t13 + t120) - s1 * (h[26] * t14 + t134));
+        let t140 = qdd[1] * h[27] + t2 * t3 + t1 * t10 + h[26] * t19 + h[28] * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - h[44] * t4 + h[47] * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - h[26] * t4 + h[29] * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * h[48] + t138
+        let t142 = -qdd[0] * h[30] + t138
             + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
@@ -8232,158 +8064,118 @@ pub fn inverse_dynamics(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u146 = 1.0 / p.v_joint;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u71 = 1.0 / p.v_joint;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let tanh = tanh_all([
-            qd[0] * u146,
-            qd[1] * u146,
-            qd[2] * u146,
-            qd[3] * u146,
-            qd[4] * u146,
-            qd[5] * u146,
-            qd[6] * u146,
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * u173;
+        let t4 = qd[1] * u100;
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8397,7 +8189,7 @@ pub fn inverse_dynamics(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = u174 * t3;
+        let t18 = u101 * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8407,9 +8199,9 @@ pub fn inverse_dynamics(
         let t25 = qd[1] * s2 - c2 * t3;
         let t26 = u0 * t11;
         let t27 = -qd[3] + t11;
-        let t28 = u127 * t11;
+        let t28 = u65 * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * u171 - u173 * t2;
+        let t30 = qd[1] * u98 - u100 * t2;
         let t31 = qdd[2] + t19;
         let t32 = u0 * t24;
         let t33 = qd[4] + t27;
@@ -8420,14 +8212,14 @@ pub fn inverse_dynamics(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = u169 * t24;
+        let t41 = u96 * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = u167 * t11 - u127 * t25;
-        let t48 = u162 * t33;
+        let t47 = u94 * t11 - u65 * t25;
+        let t48 = u89 * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8449,8 +8241,8 @@ pub fn inverse_dynamics(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * u1 * t45;
         let t69 = t26 + t59;
-        let t70 = -u119 * t27 + u166 * t44;
-        let t71 = u164 * t27 - u119 * t44;
+        let t70 = -u60 * t27 + u93 * t44;
+        let t71 = u91 * t27 - u60 * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8458,7 +8250,7 @@ pub fn inverse_dynamics(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = u163 * t66;
+        let t79 = u90 * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8467,8 +8259,8 @@ pub fn inverse_dynamics(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = u160 * t33 + u162 * t67;
-        let t89 = u157 * t75;
+        let t88 = u87 * t33 + u89 * t67;
+        let t89 = u84 * t75;
         let t90 = -0.5 * u1 * t27 + c3 * t60 - s3 * t69;
         let t91 = u0 * t42 + t80;
         let t92 = t62 + u0 * t63;
@@ -8479,24 +8271,24 @@ pub fn inverse_dynamics(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = u158 * t86;
+        let t100 = u85 * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
-        let t104 = u64 * t97;
-        let t105 = u156 * t75 + u157 * t85;
+        let t104 = u40 * t97;
+        let t105 = u83 * t75 + u84 * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = u152 * t103;
+        let t111 = u79 * t103;
         let t112 = -u1 * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + u1 * t94;
         let t114 = u1 * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = u150 * t97 + 0.5 * u64 * t102;
+        let t117 = u77 * t97 + 0.5 * u40 * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8505,91 +8297,91 @@ pub fn inverse_dynamics(
         let t123 = c4 * t112 - s4 * t114;
         let t124 = t96 - t119;
         let t125 = qdd[6] + t118;
-        let t126 = -u84 * (t97 * t97 + t103 * t103) + t121;
+        let t126 = -u51 * (t97 * t97 + t103 * t103) + t121;
         let t127 = -p.l11 * (t73 + t67 * t67) + t113 + p.l10 * t115;
         let t128 = -qd[6] * t102 + c6 * t116 - s6 * t119;
         let t129 = p.l10 * t83 + p.l11 * (t33 * t66 - t108) + t123;
         let t130 = -p.l10 * t84 + c4 * t114 + s4 * t112 + p.l11 * (t74 + t107);
-        let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * u64 * t125;
-        let t132 = t122 + u84 * (t102 * t103 + t125);
+        let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * u40 * t125;
+        let t132 = t122 + u51 * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + u150 * t125
-            + 0.5 * u64 * (qd[6] * t103 + s6 * t116 + c6 * t119);
-        let t135 = t109 + u84 * (t97 * t102 - t128);
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + u77 * t125
+            + 0.5 * u40 * (qd[6] * t103 + s6 * t116 + c6 * t119);
+        let t135 = t109 + u51 * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -u153 * t101 + t135;
+        let t139 = -u80 * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
-        let t141 = -u84 * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
+        let t141 = -u51 * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = u153 * t120 + t137;
-        let t144 = u153 * t124 + t138;
+        let t143 = u80 * t120 + t137;
+        let t144 = u80 * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + u152 * t128 + t141;
+            + u79 * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -u159 * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + u158 * t119 - u153 * t130 + p.l13 * t135
+        let t148 = -u86 * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + u85 * t119 - u80 * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + u156 * t116 + u157 * t118 + s6 * t131
-            + u153 * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + u83 * t116 + u84 * t118 + s6 * t131
+            + u80 * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
         let t153 = s5 * t139 + c5 * t143;
-        let t154 = p.l14 * t122 + t134 + u84 * (t136 + t140);
+        let t154 = p.l14 * t122 + t134 + u51 * (t136 + t140);
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = u159 * t83 + t152;
-        let t159 = u159 * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + u157 * t116 - p.l13 * t137 + t154;
+        let t158 = u86 * t83 + t152;
+        let t159 = u86 * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + u84 * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - u159 * t113 + u163 * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - u86 * t113 + u90 * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = u162 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
-        let t166 = t36 + u122 * t94 + t156 + t159;
+        let t165 = u89 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t166 = t36 + u63 * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = u160 * t51 - t48 * t66 + t67 * t79 + u162 * t108 + u159 * t123
+        let t168 = u87 * t51 - t48 * t66 + t67 * t79 + u89 * t108 + u86 * t123
             + p.l10 * t152 + s5 * t160;
-        let t169 = c3 * t54 + s3 * t55 - u122 * t64 + s4 * t148 + t87 * t151 + c4 * t158;
-        let t170 = t34 + u130 * t63 + t147 + t166;
+        let t169 = c3 * t54 + s3 * t55 - u63 * t64 + s4 * t148 + t87 * t151 + c4 * t158;
+        let t170 = t34 + u68 * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
-        let t173 = t76 + u122 * t65 + t157 + t167;
-        let t174 = u164 * t46 + t45 * t70 - 0.5 * u1 * t76 - u119 * t81 - u122 * t106
+        let t173 = t76 + u63 * t65 + t157 + t167;
+        let t174 = u91 * t46 + t45 * t70 - 0.5 * u1 * t76 - u60 * t81 - u63 * t106
             - 0.5 * u1 * t157 - u1 * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -u119 * t46 - t45 * t71 + u166 * t81 + s4 * t165 + c4 * t171;
+        let t176 = -u60 * t46 - t45 * t71 + u93 * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
-        let t178 = 0.5 * u1 * t36 + t44 * t71 - t27 * t70 + u122 * t92 + 0.5 * u1 * t156
+        let t178 = 0.5 * u1 * t36 + t44 * t71 - t27 * t70 + u63 * t92 + 0.5 * u1 * t156
             + u1 * t159 - s4 * t171;
         let t179 = c3 * t169 - s3 * t173;
-        let t180 = s2 * t12 + c2 * t35 - u130 * t43 + t60 * t142 + s3 * t169 + c3 * t173;
+        let t180 = s2 * t12 + c2 * t35 - u68 * t43 + t60 * t142 + s3 * t169 + c3 * t173;
         let t181 = c4 * t165 + t178;
-        let t182 = u130 * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + u167 * t31 - u127 * t50 + 0.5 * u0 * t53
-            + u130 * t80 + 0.5 * u0 * t146 + t177;
+        let t182 = u68 * t42 + t53 + t146 + t179;
+        let t183 = t24 * t28 + t25 * t41 + u94 * t31 - u65 * t50 + 0.5 * u0 * t53
+            + u68 * t80 + 0.5 * u0 * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u130 * t62 + u169 * t49
+        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u68 * t62 + u96 * t49
             - 0.5 * u0 * t147 + c3 * t176;
         let t186 = u0 * t179 + t183;
-        let t187 = -u127 * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
+        let t187 = -u65 * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -u0 * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - u170 * t5 + u174 * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - u97 * t5 + u101 * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * u173 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-u170 * t22 + t170) - s1 * (u170 * t23 + t188));
-        let t194 = qdd[1] * u171 + t3 * t4 + t2 * t18 + u170 * t29 + u173 * t19
+        let t192 = s1 * (qdd[1] * u100 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-u97 * t22 + t170) - s1 * (u97 * t23 + t188));
+        let t194 = qdd[1] * u98 + t3 * t4 + t2 * t18 + u97 * t29 + u100 * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * u176 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
+        let t196 = -qdd[0] * u103 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -8659,19 +8451,19 @@ pub fn inverse_dynamics_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[28],
-            qd[1] * h[28],
-            qd[2] * h[28],
-            qd[3] * h[28],
-            qd[4] * h[28],
-            qd[5] * h[28],
-            qd[6] * h[28],
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * h[46];
+        let t4 = qd[1] * h[28];
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8685,7 +8477,7 @@ pub fn inverse_dynamics_with_trig(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = h[47] * t3;
+        let t18 = h[29] * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8695,9 +8487,9 @@ pub fn inverse_dynamics_with_trig(
         let t25 = qd[1] * s2 - c2 * t3;
         let t26 = h[0] * t11;
         let t27 = -qd[3] + t11;
-        let t28 = h[19] * t11;
+        let t28 = h[7] * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * h[45] - h[46] * t2;
+        let t30 = qd[1] * h[27] - h[28] * t2;
         let t31 = qdd[2] + t19;
         let t32 = h[0] * t24;
         let t33 = qd[4] + t27;
@@ -8708,14 +8500,14 @@ pub fn inverse_dynamics_with_trig(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = h[43] * t24;
+        let t41 = h[25] * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = h[42] * t11 - h[19] * t25;
-        let t48 = h[38] * t33;
+        let t47 = h[24] * t11 - h[7] * t25;
+        let t48 = h[20] * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8737,8 +8529,8 @@ pub fn inverse_dynamics_with_trig(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * h[1] * t45;
         let t69 = t26 + t59;
-        let t70 = -h[14] * t27 + h[41] * t44;
-        let t71 = h[40] * t27 - h[14] * t44;
+        let t70 = -h[4] * t27 + h[23] * t44;
+        let t71 = h[22] * t27 - h[4] * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8746,7 +8538,7 @@ pub fn inverse_dynamics_with_trig(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = h[39] * t66;
+        let t79 = h[21] * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8755,8 +8547,8 @@ pub fn inverse_dynamics_with_trig(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = h[37] * t33 + h[38] * t67;
-        let t89 = h[34] * t75;
+        let t88 = h[19] * t33 + h[20] * t67;
+        let t89 = h[16] * t75;
         let t90 = -0.5 * h[1] * t27 + c3 * t60 - s3 * t69;
         let t91 = h[0] * t42 + t80;
         let t92 = t62 + h[0] * t63;
@@ -8767,24 +8559,24 @@ pub fn inverse_dynamics_with_trig(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = h[35] * t86;
+        let t100 = h[17] * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
         let t104 = h[2] * t97;
-        let t105 = h[33] * t75 + h[34] * t85;
+        let t105 = h[15] * t75 + h[16] * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = h[31] * t103;
+        let t111 = h[13] * t103;
         let t112 = -h[1] * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + h[1] * t94;
         let t114 = h[1] * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = h[30] * t97 + 0.5 * h[2] * t102;
+        let t117 = h[12] * t97 + 0.5 * h[2] * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8801,29 +8593,29 @@ pub fn inverse_dynamics_with_trig(
         let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * h[2] * t125;
         let t132 = t122 + h[3] * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[30] * t125
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[12] * t125
             + 0.5 * h[2] * (qd[6] * t103 + s6 * t116 + c6 * t119);
         let t135 = t109 + h[3] * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -h[32] * t101 + t135;
+        let t139 = -h[14] * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
         let t141 = -h[3]
             * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = h[32] * t120 + t137;
-        let t144 = h[32] * t124 + t138;
+        let t143 = h[14] * t120 + t137;
+        let t144 = h[14] * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + h[31] * t128 + t141;
+            + h[13] * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -h[36] * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + h[35] * t119 - h[32] * t130 + p.l13 * t135
+        let t148 = -h[18] * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + h[17] * t119 - h[14] * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + h[33] * t116 + h[34] * t118 + s6 * t131
-            + h[32] * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + h[15] * t116 + h[16] * t118 + s6 * t131
+            + h[14] * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
@@ -8832,55 +8624,53 @@ pub fn inverse_dynamics_with_trig(
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = h[36] * t83 + t152;
-        let t159 = h[36] * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + h[34] * t116 - p.l13 * t137 + t154;
+        let t158 = h[18] * t83 + t152;
+        let t159 = h[18] * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + h[16] * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - h[36] * t113 + h[39] * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - h[18] * t113 + h[21] * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = h[38] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
-        let t166 = t36 + h[16] * t94 + t156 + t159;
+        let t165 = h[20] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t166 = t36 + h[6] * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = h[37] * t51 - t48 * t66 + t67 * t79 + h[38] * t108 + h[36] * t123
+        let t168 = h[19] * t51 - t48 * t66 + t67 * t79 + h[20] * t108 + h[18] * t123
             + p.l10 * t152 + s5 * t160;
-        let t169 = c3 * t54 + s3 * t55 - h[16] * t64 + s4 * t148 + t87 * t151
-            + c4 * t158;
-        let t170 = t34 + h[21] * t63 + t147 + t166;
+        let t169 = c3 * t54 + s3 * t55 - h[6] * t64 + s4 * t148 + t87 * t151 + c4 * t158;
+        let t170 = t34 + h[9] * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
-        let t173 = t76 + h[16] * t65 + t157 + t167;
-        let t174 = h[40] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[14] * t81
-            - h[16] * t106 - 0.5 * h[1] * t157 - h[1] * t167;
+        let t173 = t76 + h[6] * t65 + t157 + t167;
+        let t174 = h[22] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[4] * t81 - h[6] * t106
+            - 0.5 * h[1] * t157 - h[1] * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -h[14] * t46 - t45 * t71 + h[41] * t81 + s4 * t165 + c4 * t171;
+        let t176 = -h[4] * t46 - t45 * t71 + h[23] * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
-        let t178 = 0.5 * h[1] * t36 + t44 * t71 - t27 * t70 + h[16] * t92
+        let t178 = 0.5 * h[1] * t36 + t44 * t71 - t27 * t70 + h[6] * t92
             + 0.5 * h[1] * t156 + h[1] * t159 - s4 * t171;
         let t179 = c3 * t169 - s3 * t173;
-        let t180 = s2 * t12 + c2 * t35 - h[21] * t43 + t60 * t142 + s3 * t169
-            + c3 * t173;
+        let t180 = s2 * t12 + c2 * t35 - h[9] * t43 + t60 * t142 + s3 * t169 + c3 * t173;
         let t181 = c4 * t165 + t178;
-        let t182 = h[21] * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + h[42] * t31 - h[19] * t50 + 0.5 * h[0] * t53
-            + h[21] * t80 + 0.5 * h[0] * t146 + t177;
+        let t182 = h[9] * t42 + t53 + t146 + t179;
+        let t183 = t24 * t28 + t25 * t41 + h[24] * t31 - h[7] * t50 + 0.5 * h[0] * t53
+            + h[9] * t80 + 0.5 * h[0] * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[21] * t62 + h[43] * t49
+        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[9] * t62 + h[25] * t49
             - 0.5 * h[0] * t147 + c3 * t176;
         let t186 = h[0] * t179 + t183;
-        let t187 = -h[19] * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
+        let t187 = -h[7] * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -h[0] * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - h[44] * t5 + h[47] * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - h[26] * t5 + h[29] * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * h[46] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-h[44] * t22 + t170) - s1 * (h[44] * t23 + t188));
-        let t194 = qdd[1] * h[45] + t3 * t4 + t2 * t18 + h[44] * t29 + h[46] * t19
+        let t192 = s1 * (qdd[1] * h[28] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-h[26] * t22 + t170) - s1 * (h[26] * t23 + t188));
+        let t194 = qdd[1] * h[27] + t3 * t4 + t2 * t18 + h[26] * t29 + h[28] * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * h[48] + t192
+        let t196 = -qdd[0] * h[30] + t192
             + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
@@ -9714,153 +9504,113 @@ pub fn dynamics_terms(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u120 = -u119;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u128 = -u127;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u61 = -u60;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u66 = -u65;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
-        let t0 = c6 * u84;
-        let t1 = c5 * u153 - s5 * t0;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
+        let t0 = c6 * u51;
+        let t1 = c5 * u80 - s5 * t0;
         let t2 = c4 * t1;
-        let t3 = s6 * u84;
-        let t4 = u159 + t3;
+        let t3 = s6 * u51;
+        let t4 = u86 + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
-        let t7 = u122 + t6;
+        let t7 = u63 + t6;
         let t8 = c4 * t4 - s4 * t1;
         let t9 = s3 * t8;
         let t10 = -t9 + c3 * t7;
@@ -9868,33 +9618,33 @@ pub fn dynamics_terms(
         let t12 = s3 * t7;
         let t13 = c3 * t8;
         let t14 = t13 + t12;
-        let t15 = u130 + t14;
+        let t15 = u68 + t14;
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * u153;
+        let t19 = s5 * u80;
         let t20 = t19 + t18;
-        let t21 = s1 * (u170 + t20);
+        let t21 = s1 * (u97 + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
         let t25 = p.l3 * (t21 + t24);
-        let t26 = 0.5 * c6 * u64 - p.l12 * t0;
+        let t26 = 0.5 * c6 * u40 - p.l12 * t0;
         let t27 = s5 * t26;
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = u150 + t30;
-        let t32 = s6 * u152;
-        let t33 = u158 + s6 * t32 + t30;
+        let t31 = u77 + t30;
+        let t32 = s6 * u79;
+        let t33 = u85 + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = u160 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
+        let t37 = u87 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * u1 * t6;
-        let t39 = u164 + t38 + t37;
+        let t39 = u91 + t38 + t37;
         let t40 = 2.0 * u0 * t14;
-        let t41 = u167 + t40 + t39;
+        let t41 = u94 + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -9903,12 +9653,12 @@ pub fn dynamics_terms(
         let t47 = t28 - s5 * t33;
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
-        let t50 = 0.5 * s6 * u64 - p.l12 * t3;
-        let t51 = u157 + t50;
+        let t50 = 0.5 * s6 * u40 - p.l12 * t3;
+        let t51 = u84 + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = u162 - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = u89 - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
-        let t55 = u120 - u1 * t20 + t54;
+        let t55 = u61 - u1 * t20 + t54;
         let t56 = c3 * t55;
         let t57 = c4 * t53 - s4 * t48;
         let t58 = s3 * t57;
@@ -9916,11 +9666,11 @@ pub fn dynamics_terms(
         let t60 = t59 + t56;
         let t61 = s3 * t55;
         let t62 = c3 * t57;
-        let t63 = u128 - u0 * t20 + t62 + t61;
+        let t63 = u66 - u0 * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = u156 + c6 * c6 * u152;
+        let t65 = u83 + c6 * c6 * u79;
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = u163 + t36 - s5 * t47 + c5 * t46;
+        let t67 = u90 + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -9928,26 +9678,26 @@ pub fn dynamics_terms(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = u166 + s4 * t74 + c4 * t73;
+        let t75 = u93 + s4 * t74 + c4 * t73;
         let t76 = -u1 * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = u169 + t40 - s3 * t81 + c3 * t80;
+        let t82 = u96 + t40 - s3 * t81 + c3 * t80;
         let t83 = -u0 * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = u174 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = u101 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = u176 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = u103 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (u173 - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (u100 - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -9996,7 +9746,7 @@ pub fn dynamics_terms(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = u150 + t29;
+        let t138 = u77 + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -u1 * t130 + c4 * t137 - s4 * t139;
@@ -10010,7 +9760,7 @@ pub fn dynamics_terms(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = u171 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = u98 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -10054,113 +9804,113 @@ pub fn dynamics_terms(
         let t190 = qd[1] * t158;
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
-        let t193 = u84 * (t188 * t186 - t192);
-        let t194 = -u153 * t185 + t193;
+        let t193 = u51 * (t188 * t186 - t192);
+        let t194 = -u80 * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
-        let t197 = u84 * (t188 * t188 + t196 * t196);
+        let t197 = u51 * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
-        let t199 = u84 * (t186 * t196 + t198);
+        let t199 = u51 * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = u153 * t195 + t200;
+        let t201 = u80 * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = u159 * t180 + t202;
-        let t204 = u122 * t173 + t203;
-        let t205 = u130 * t167 + t204;
+        let t203 = u86 * t180 + t202;
+        let t204 = u63 * t173 + t203;
+        let t205 = u68 * t167 + t204;
         let t206 = -t190;
         let t207 = t206 + t168 * t163;
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = u159 * t209 + t210;
+        let t211 = u86 * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = u153 * t215 + t216;
-        let t218 = -u159 * t213 + t217;
-        let t219 = -u122 * t208 + s4 * t218 + c4 * t211;
+        let t217 = u80 * t215 + t216;
+        let t218 = -u86 * t213 + t217;
+        let t219 = -u63 * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
-        let t222 = u122 * t220 + t221;
+        let t222 = u63 * t220 + t221;
         let t223 = c3 * t219 - s3 * t222;
-        let t224 = u130 * t207 + t223;
+        let t224 = u68 * t207 + t223;
         let t225 = t164 * t164 + t168 * t168;
-        let t226 = -u130 * t225 + s3 * t219 + c3 * t222;
+        let t226 = -u68 * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-u170 * t160 + t205) - s1 * (u170 * t162 + t227));
-        let t229 = qd[1] * u171 - u173 * t161;
-        let t230 = u174 * t158;
-        let t231 = u127 * t164;
-        let t232 = u169 * t168;
+        let t228 = -p.l2 * (c1 * (-u97 * t160 + t205) - s1 * (u97 * t162 + t227));
+        let t229 = qd[1] * u98 - u100 * t161;
+        let t230 = u101 * t158;
+        let t231 = u65 * t164;
+        let t232 = u96 * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -u119 * t170 + u166 * t169;
+        let t237 = -u60 * t170 + u93 * t169;
         let t238 = u0 * t207 + t236;
         let t239 = c2 * t233 - u0 * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = u157 * t181;
-        let t242 = u156 * t181 + u157 * t187;
+        let t241 = u84 * t181;
+        let t242 = u83 * t181 + u84 * t187;
         let t243 = -u1 * t208 + s3 * t239 + c3 * t238;
         let t244 = u1 * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = u150 * t188 + 0.5 * u64 * t186;
-        let t247 = u152 * t196;
-        let t248 = -t188 * t247 + t196 * t246 + 0.5 * u64 * t198;
-        let t249 = u64 * t188;
+        let t246 = u77 * t188 + 0.5 * u40 * t186;
+        let t247 = u79 * t196;
+        let t248 = -t188 * t247 + t196 * t246 + 0.5 * u40 * t198;
+        let t249 = u40 * t188;
         let t250 = c4 * t243 - s4 * t244;
         let t251 = p.l10 * t209 + t250 + p.l11 * (t176 * t182 - t189);
         let t252 = p.l4 * t160;
         let t253 = -t252 + u0 * t167;
         let t254 = t253 + u1 * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + u152 * t192
-            - u84 * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + u158 * t191 - u153 * t245 + c6 * t248
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + u79 * t192
+            - u51 * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
+        let t257 = t181 * t241 - t187 * t242 + u85 * t191 - u80 * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = u163 * t182;
-        let t260 = u162 * t176;
-        let t261 = u158 * t183;
+        let t259 = u90 * t182;
+        let t260 = u89 * t176;
+        let t261 = u85 * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + u150 * t198
-            + 0.5 * u64 * (s6 * t189 + qd[6] * t196 + c6 * t191) + u84 * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + u157 * t189 - p.l13 * t200 + t265;
-        let t267 = -u160 * t190 - t260 * t182 + t175 * t259 + u162 * t189 + u159 * t250
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + u77 * t198
+            + 0.5 * u40 * (s6 * t189 + qd[6] * t196 + c6 * t191) + u51 * (t264 + t263);
+        let t266 = -t181 * t261 + t183 * t242 + u84 * t189 - p.l13 * t200 + t265;
+        let t267 = -u87 * t190 - t260 * t182 + t175 * t259 + u89 * t189 + u86 * t250
             + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -u164 * t190 + t174 * t237 - u119 * t178 - u122 * t240 - u1 * t221
+        let t269 = -u91 * t190 + t174 * t237 - u60 * t178 - u63 * t240 - u1 * t221
             + t268;
-        let t270 = -u167 * t190 + t168 * t231 + t163 * t232 - u127 * t171 + u130 * t236
+        let t270 = -u94 * t190 + t168 * t231 + t163 * t232 - u65 * t171 + u68 * t236
             + u0 * t223 + t269;
-        let t271 = qd[1] * u173;
-        let t272 = u167 * t164 - u127 * t163;
-        let t273 = u164 * t170 - u119 * t169;
-        let t274 = u160 * t176 + u162 * t175;
-        let t275 = t176 * t260 - t175 * t274 + u163 * t179 - u159 * t254 - s5 * t258
+        let t271 = qd[1] * u100;
+        let t272 = u94 * t164 - u65 * t163;
+        let t273 = u91 * t170 - u60 * t169;
+        let t274 = u87 * t176 + u89 * t175;
+        let t275 = t176 * t260 - t175 * t274 + u90 * t179 - u86 * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + u156 * t189 + u157 * t198 + s6 * t248
-            + u153 * t262;
+        let t277 = -t183 * t241 + t187 * t261 + u83 * t189 + u84 * t198 + s6 * t248
+            + u80 * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -u162 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = u119 * t190 - t174 * t273 + u166 * t178 + s4 * t279 + c4 * t276;
-        let t281 = t169 * t273 - t170 * t237 + u122 * t253 + u1 * t203 + c4 * t279
+        let t279 = -u89 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = u60 * t190 - t174 * t273 + u93 * t178 + s4 * t279 + c4 * t276;
+        let t281 = t169 * t273 - t170 * t237 + u63 * t253 + u1 * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + u130 * t252 - t163 * t272 + u169 * t166 - s3 * t281
+        let t282 = -t164 * t231 + u68 * t252 - t163 * t272 + u96 * t166 - s3 * t281
             + c3 * t280;
         let t283 = -u0 * t204 + t282;
-        let t284 = u127 * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + u174 * t165 - u170 * t234 + t161 * t229 + p.l5 * t205
+        let t284 = u65 * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
+        let t285 = qd[1] * t271 + u101 * t165 - u97 * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - u173 * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - u100 * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -10175,21 +9925,21 @@ pub fn dynamics_terms(
         let t299 = c4 * t295 - s4 * t298;
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
-        let t302 = u84 * (9.81 * t301 + c5 * t299);
-        let t303 = u153 * t300 - c6 * t302;
+        let t302 = u51 * (9.81 * t301 + c5 * t299);
+        let t303 = u80 * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
-        let t305 = u84 * (c6 * t304 - s6 * t300);
-        let t306 = -u153 * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * u159 - s5 * t306 + c5 * t305;
+        let t305 = u51 * (c6 * t304 - s6 * t300);
+        let t306 = -u80 * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * u86 - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
-        let t309 = 9.81 * s1 * u122 + c4 * t303 - s4 * t307;
+        let t309 = 9.81 * s1 * u63 + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
-        let t311 = -9.81 * s1 * u130 - s3 * t309 + c3 * t308;
-        let t312 = u159 * t299 + c5 * t306 + s5 * t305;
-        let t313 = -u122 * t298 + t312;
-        let t314 = -9.81 * u130 * t291 + t313;
+        let t311 = -9.81 * s1 * u68 - s3 * t309 + c3 * t308;
+        let t312 = u86 * t299 + c5 * t306 + s5 * t305;
+        let t313 = -u63 * t298 + t312;
+        let t314 = -9.81 * u68 * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * u170 + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * u97 + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -10415,7 +10165,7 @@ pub fn dynamics_terms(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = u150;
+                m[(6, 6)] = u77;
                 m
             },
             coriolis: {
@@ -10527,13 +10277,13 @@ pub fn dynamics_terms_with_trig(
         let p = &k.params;
         let h = &k.h;
         let t0 = c6 * h[3];
-        let t1 = c5 * h[32] - s5 * t0;
+        let t1 = c5 * h[14] - s5 * t0;
         let t2 = c4 * t1;
         let t3 = s6 * h[3];
-        let t4 = h[36] + t3;
+        let t4 = h[18] + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
-        let t7 = h[16] + t6;
+        let t7 = h[6] + t6;
         let t8 = c4 * t4 - s4 * t1;
         let t9 = s3 * t8;
         let t10 = -t9 + c3 * t7;
@@ -10541,13 +10291,13 @@ pub fn dynamics_terms_with_trig(
         let t12 = s3 * t7;
         let t13 = c3 * t8;
         let t14 = t13 + t12;
-        let t15 = h[21] + t14;
+        let t15 = h[9] + t14;
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * h[32];
+        let t19 = s5 * h[14];
         let t20 = t19 + t18;
-        let t21 = s1 * (h[44] + t20);
+        let t21 = s1 * (h[26] + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
@@ -10557,18 +10307,18 @@ pub fn dynamics_terms_with_trig(
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = h[30] + t30;
-        let t32 = s6 * h[31];
-        let t33 = h[35] + s6 * t32 + t30;
+        let t31 = h[12] + t30;
+        let t32 = s6 * h[13];
+        let t33 = h[17] + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = h[37] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
+        let t37 = h[19] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
             + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * h[1] * t6;
-        let t39 = h[40] + t38 + t37;
+        let t39 = h[22] + t38 + t37;
         let t40 = 2.0 * h[0] * t14;
-        let t41 = h[42] + t40 + t39;
+        let t41 = h[24] + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -10578,11 +10328,11 @@ pub fn dynamics_terms_with_trig(
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
         let t50 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t51 = h[34] + t50;
+        let t51 = h[16] + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = h[38] - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = h[20] - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
-        let t55 = h[15] - h[1] * t20 + t54;
+        let t55 = h[5] - h[1] * t20 + t54;
         let t56 = c3 * t55;
         let t57 = c4 * t53 - s4 * t48;
         let t58 = s3 * t57;
@@ -10590,11 +10340,11 @@ pub fn dynamics_terms_with_trig(
         let t60 = t59 + t56;
         let t61 = s3 * t55;
         let t62 = c3 * t57;
-        let t63 = h[20] - h[0] * t20 + t62 + t61;
+        let t63 = h[8] - h[0] * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = h[33] + c6 * c6 * h[31];
+        let t65 = h[15] + c6 * c6 * h[13];
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = h[39] + t36 - s5 * t47 + c5 * t46;
+        let t67 = h[21] + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -10602,26 +10352,26 @@ pub fn dynamics_terms_with_trig(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = h[41] + s4 * t74 + c4 * t73;
+        let t75 = h[23] + s4 * t74 + c4 * t73;
         let t76 = -h[1] * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = h[43] + t40 - s3 * t81 + c3 * t80;
+        let t82 = h[25] + t40 - s3 * t81 + c3 * t80;
         let t83 = -h[0] * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = h[47] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = h[29] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = h[48] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = h[30] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[46] - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[28] - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -10670,7 +10420,7 @@ pub fn dynamics_terms_with_trig(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = h[30] + t29;
+        let t138 = h[12] + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -h[1] * t130 + c4 * t137 - s4 * t139;
@@ -10684,7 +10434,7 @@ pub fn dynamics_terms_with_trig(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = h[45] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = h[27] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -10729,60 +10479,60 @@ pub fn dynamics_terms_with_trig(
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
         let t193 = h[3] * (t188 * t186 - t192);
-        let t194 = -h[32] * t185 + t193;
+        let t194 = -h[14] * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
         let t197 = h[3] * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
         let t199 = h[3] * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = h[32] * t195 + t200;
+        let t201 = h[14] * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = h[36] * t180 + t202;
-        let t204 = h[16] * t173 + t203;
-        let t205 = h[21] * t167 + t204;
+        let t203 = h[18] * t180 + t202;
+        let t204 = h[6] * t173 + t203;
+        let t205 = h[9] * t167 + t204;
         let t206 = -t190;
         let t207 = t206 + t168 * t163;
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = h[36] * t209 + t210;
+        let t211 = h[18] * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = h[32] * t215 + t216;
-        let t218 = -h[36] * t213 + t217;
-        let t219 = -h[16] * t208 + s4 * t218 + c4 * t211;
+        let t217 = h[14] * t215 + t216;
+        let t218 = -h[18] * t213 + t217;
+        let t219 = -h[6] * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
-        let t222 = h[16] * t220 + t221;
+        let t222 = h[6] * t220 + t221;
         let t223 = c3 * t219 - s3 * t222;
-        let t224 = h[21] * t207 + t223;
+        let t224 = h[9] * t207 + t223;
         let t225 = t164 * t164 + t168 * t168;
-        let t226 = -h[21] * t225 + s3 * t219 + c3 * t222;
+        let t226 = -h[9] * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-h[44] * t160 + t205) - s1 * (h[44] * t162 + t227));
-        let t229 = qd[1] * h[45] - h[46] * t161;
-        let t230 = h[47] * t158;
-        let t231 = h[19] * t164;
-        let t232 = h[43] * t168;
+        let t228 = -p.l2 * (c1 * (-h[26] * t160 + t205) - s1 * (h[26] * t162 + t227));
+        let t229 = qd[1] * h[27] - h[28] * t161;
+        let t230 = h[29] * t158;
+        let t231 = h[7] * t164;
+        let t232 = h[25] * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -h[14] * t170 + h[41] * t169;
+        let t237 = -h[4] * t170 + h[23] * t169;
         let t238 = h[0] * t207 + t236;
         let t239 = c2 * t233 - h[0] * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = h[34] * t181;
-        let t242 = h[33] * t181 + h[34] * t187;
+        let t241 = h[16] * t181;
+        let t242 = h[15] * t181 + h[16] * t187;
         let t243 = -h[1] * t208 + s3 * t239 + c3 * t238;
         let t244 = h[1] * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = h[30] * t188 + 0.5 * h[2] * t186;
-        let t247 = h[31] * t196;
+        let t246 = h[12] * t188 + 0.5 * h[2] * t186;
+        let t247 = h[13] * t196;
         let t248 = -t188 * t247 + t196 * t246 + 0.5 * h[2] * t198;
         let t249 = h[2] * t188;
         let t250 = c4 * t243 - s4 * t244;
@@ -10791,50 +10541,50 @@ pub fn dynamics_terms_with_trig(
         let t253 = -t252 + h[0] * t167;
         let t254 = t253 + h[1] * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[31] * t192
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[13] * t192
             - h[3] * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + h[35] * t191 - h[32] * t245 + c6 * t248
+        let t257 = t181 * t241 - t187 * t242 + h[17] * t191 - h[14] * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = h[39] * t182;
-        let t260 = h[38] * t176;
-        let t261 = h[35] * t183;
+        let t259 = h[21] * t182;
+        let t260 = h[20] * t176;
+        let t261 = h[17] * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[30] * t198
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[12] * t198
             + 0.5 * h[2] * (s6 * t189 + qd[6] * t196 + c6 * t191) + h[3] * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + h[34] * t189 - p.l13 * t200 + t265;
-        let t267 = -h[37] * t190 - t260 * t182 + t175 * t259 + h[38] * t189
-            + h[36] * t250 + s5 * t266;
+        let t266 = -t181 * t261 + t183 * t242 + h[16] * t189 - p.l13 * t200 + t265;
+        let t267 = -h[19] * t190 - t260 * t182 + t175 * t259 + h[20] * t189
+            + h[18] * t250 + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -h[40] * t190 + t174 * t237 - h[14] * t178 - h[16] * t240
-            - h[1] * t221 + t268;
-        let t270 = -h[42] * t190 + t168 * t231 + t163 * t232 - h[19] * t171
-            + h[21] * t236 + h[0] * t223 + t269;
-        let t271 = qd[1] * h[46];
-        let t272 = h[42] * t164 - h[19] * t163;
-        let t273 = h[40] * t170 - h[14] * t169;
-        let t274 = h[37] * t176 + h[38] * t175;
-        let t275 = t176 * t260 - t175 * t274 + h[39] * t179 - h[36] * t254 - s5 * t258
+        let t269 = -h[22] * t190 + t174 * t237 - h[4] * t178 - h[6] * t240 - h[1] * t221
+            + t268;
+        let t270 = -h[24] * t190 + t168 * t231 + t163 * t232 - h[7] * t171 + h[9] * t236
+            + h[0] * t223 + t269;
+        let t271 = qd[1] * h[28];
+        let t272 = h[24] * t164 - h[7] * t163;
+        let t273 = h[22] * t170 - h[4] * t169;
+        let t274 = h[19] * t176 + h[20] * t175;
+        let t275 = t176 * t260 - t175 * t274 + h[21] * t179 - h[18] * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + h[33] * t189 + h[34] * t198 + s6 * t248
-            + h[32] * t262;
+        let t277 = -t183 * t241 + t187 * t261 + h[15] * t189 + h[16] * t198 + s6 * t248
+            + h[14] * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -h[38] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = h[14] * t190 - t174 * t273 + h[41] * t178 + s4 * t279 + c4 * t276;
-        let t281 = t169 * t273 - t170 * t237 + h[16] * t253 + h[1] * t203 + c4 * t279
+        let t279 = -h[20] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = h[4] * t190 - t174 * t273 + h[23] * t178 + s4 * t279 + c4 * t276;
+        let t281 = t169 * t273 - t170 * t237 + h[6] * t253 + h[1] * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + h[21] * t252 - t163 * t272 + h[43] * t166 - s3 * t281
+        let t282 = -t164 * t231 + h[9] * t252 - t163 * t272 + h[25] * t166 - s3 * t281
             + c3 * t280;
         let t283 = -h[0] * t204 + t282;
-        let t284 = h[19] * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + h[47] * t165 - h[44] * t234 + t161 * t229 + p.l5 * t205
+        let t284 = h[7] * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
+        let t285 = qd[1] * t271 + h[29] * t165 - h[26] * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - h[46] * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - h[28] * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -10850,20 +10600,20 @@ pub fn dynamics_terms_with_trig(
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
         let t302 = h[3] * (9.81 * t301 + c5 * t299);
-        let t303 = h[32] * t300 - c6 * t302;
+        let t303 = h[14] * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
         let t305 = h[3] * (c6 * t304 - s6 * t300);
-        let t306 = -h[32] * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * h[36] - s5 * t306 + c5 * t305;
+        let t306 = -h[14] * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * h[18] - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
-        let t309 = 9.81 * s1 * h[16] + c4 * t303 - s4 * t307;
+        let t309 = 9.81 * s1 * h[6] + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
-        let t311 = -9.81 * s1 * h[21] - s3 * t309 + c3 * t308;
-        let t312 = h[36] * t299 + c5 * t306 + s5 * t305;
-        let t313 = -h[16] * t298 + t312;
-        let t314 = -9.81 * h[21] * t291 + t313;
+        let t311 = -9.81 * s1 * h[9] - s3 * t309 + c3 * t308;
+        let t312 = h[18] * t299 + c5 * t306 + s5 * t305;
+        let t313 = -h[6] * t298 + t312;
+        let t314 = -9.81 * h[9] * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * h[44] + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * h[26] + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -11089,7 +10839,7 @@ pub fn dynamics_terms_with_trig(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = h[30];
+                m[(6, 6)] = h[12];
                 m
             },
             coriolis: {
@@ -11219,163 +10969,123 @@ pub fn mass_matrix_and_bias(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u120 = -u119;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u128 = -u127;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u146 = 1.0 / p.v_joint;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u61 = -u60;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u66 = -u65;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u71 = 1.0 / p.v_joint;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let tanh = tanh_all([
-            qd[0] * u146,
-            qd[1] * u146,
-            qd[2] * u146,
-            qd[3] * u146,
-            qd[4] * u146,
-            qd[5] * u146,
-            qd[6] * u146,
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c6 * u84;
-        let t4 = s6 * u84;
-        let t5 = qd[1] * u173;
-        let t6 = s6 * u152;
-        let t7 = s5 * u153;
+        let t3 = c6 * u51;
+        let t4 = s6 * u51;
+        let t5 = qd[1] * u100;
+        let t6 = s6 * u79;
+        let t7 = s5 * u80;
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11395,26 +11105,26 @@ pub fn mass_matrix_and_bias(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = u174 * t2;
-        let t28 = u159 + t4;
+        let t27 = u101 * t2;
+        let t28 = u86 + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
         let t32 = qd[1] * s2 - c2 * t2;
         let t33 = u0 * t15;
         let t34 = -qd[3] + t15;
-        let t35 = u127 * t15;
+        let t35 = u65 * t15;
         let t36 = 2.0 * t22;
-        let t37 = 0.5 * c6 * u64 - p.l12 * t3;
-        let t38 = 0.5 * s6 * u64 - p.l12 * t4;
-        let t39 = qd[1] * u171 - u173 * t1;
+        let t37 = 0.5 * c6 * u40 - p.l12 * t3;
+        let t38 = 0.5 * s6 * u40 - p.l12 * t4;
+        let t39 = qd[1] * u98 - u100 * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = u156 + c6 * c6 * u152;
-        let t42 = c5 * u153 - s5 * t3;
+        let t41 = u83 + c6 * c6 * u79;
+        let t42 = c5 * u80 - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = u150 + t22;
+        let t46 = u77 + t22;
         let t47 = u0 * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11431,10 +11141,10 @@ pub fn mass_matrix_and_bias(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = u169 * t31;
-        let t64 = u150 + t36;
-        let t65 = u158 + s6 * t6 + t36;
-        let t66 = u157 + t38;
+        let t63 = u96 * t31;
+        let t64 = u77 + t36;
+        let t65 = u85 + s6 * t6 + t36;
+        let t66 = u84 + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11447,12 +11157,12 @@ pub fn mass_matrix_and_bias(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = u167 * t15 - u127 * t32;
-        let t80 = u162 * t48;
+        let t79 = u94 * t15 - u65 * t32;
+        let t80 = u89 * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (u170 + t43);
+        let t84 = s1 * (u97 + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11472,7 +11182,7 @@ pub fn mass_matrix_and_bias(
         let t101 = 2.0 * (t24 + t67);
         let t102 = -p.l10 * t42 - s5 * t40 + c5 * t66;
         let t103 = 2.0 * u1 * t82;
-        let t104 = u122 + t82;
+        let t104 = u63 + t82;
         let t105 = s3 * t83;
         let t106 = c3 * t83;
         let t107 = c3 * t70 + s3 * t71;
@@ -11485,11 +11195,11 @@ pub fn mass_matrix_and_bias(
         let t114 = t29 - t47 + 0.5 * u1 * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -u119 * t34 + u166 * t73;
-        let t118 = u164 * t34 - u119 * t73;
+        let t117 = -u60 * t34 + u93 * t73;
+        let t118 = u91 * t34 - u60 * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = u162 - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = u89 - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -11508,7 +11218,7 @@ pub fn mass_matrix_and_bias(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + u0 * t93;
-        let t140 = u163 * t112;
+        let t140 = u90 * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -11529,17 +11239,17 @@ pub fn mass_matrix_and_bias(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = u160 * t48 + u162 * t113;
-        let t162 = u157 * t134;
+        let t161 = u87 * t48 + u89 * t113;
+        let t162 = u84 * t134;
         let t163 = -0.5 * u1 * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = u163 + t101 - s5 * t99 + c5 * t98;
-        let t167 = u160 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = u90 + t101 - s5 * t99 + c5 * t98;
+        let t167 = u87 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * u0 * t144;
-        let t170 = u130 + t144;
+        let t170 = u68 + t144;
         let t171 = c2 * t143;
         let t172 = s2 * t143;
         let t173 = -s2 * t126 + c2 * t127;
@@ -11549,8 +11259,8 @@ pub fn mass_matrix_and_bias(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = u158 * t158;
-        let t181 = u164 + t103 + t167;
+        let t180 = u85 * t158;
+        let t181 = u91 + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -u1 * t85 + t167;
@@ -11561,14 +11271,14 @@ pub fn mass_matrix_and_bias(
         let t189 = t134 * t134 + t175;
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
-        let t192 = u64 * t177;
-        let t193 = u156 * t134 + u157 * t157;
+        let t192 = u40 * t177;
+        let t193 = u83 * t134 + u84 * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = u167 + t169 + t181;
+        let t199 = u94 + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -11581,21 +11291,21 @@ pub fn mass_matrix_and_bias(
         let t209 = u1 * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = u152 * t191;
+        let t212 = u79 * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
-        let t215 = u120 - u1 * t43 + t197;
+        let t215 = u61 - u1 * t43 + t197;
         let t216 = s3 * t198;
         let t217 = -t216;
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = u150 * t177 + 0.5 * u64 * t190;
+        let t221 = u77 * t177 + 0.5 * u40 * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -u1 * t83 + c4 * t168 - s4 * t196;
-        let t226 = u166 + s4 * t168 + c4 * t196;
+        let t226 = u93 + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -11609,13 +11319,13 @@ pub fn mass_matrix_and_bias(
         let t237 = s3 * t225;
         let t238 = t217 + t227;
         let t239 = c3 * t225;
-        let t240 = u128 - u0 * t43 + t218 + t228;
+        let t240 = u66 - u0 * t43 + t218 + t228;
         let t241 = 2.0 * (t69 + t219);
         let t242 = p.l3 * (t84 + t220);
         let t243 = t216 - t227;
         let t244 = -t218 - t228;
         let t245 = -p.l11 * (t132 + t113 * t113) + t208 + p.l10 * t213;
-        let t246 = -u84 * (t177 * t177 + t191 * t191) + t234;
+        let t246 = -u51 * (t177 * t177 + t191 * t191) + t234;
         let t247 = c6 * t195 - qd[6] * t190 - s6 * t223;
         let t248 = c3 * t226 - t237;
         let t249 = t239 - s3 * t224;
@@ -11629,19 +11339,19 @@ pub fn mass_matrix_and_bias(
         let t255 = p.l4 * t173 + c2 * t229 + s2 * t230;
         let t256 = -(-p.l2 * (c1 * t42 - s1 * t150) + t250);
         let t257 = -(-p.l2 * (-c1 * t26 - s1 * t138) + t251);
-        let t258 = t235 + u84 * (t190 * t191 + t222);
+        let t258 = t235 + u51 * (t190 * t191 + t222);
         let t259 = s3 * (t239 + s3 * t226) + c3 * (t237 + c3 * t224);
         let t260 = -p.l4 * t201 - s2 * t238 + c2 * t240;
         let t261 = p.l4 * t202 + t254;
         let t262 = p.l4 * t183 + c2 * t243 + s2 * t244;
-        let t263 = -t177 * t212 + t191 * t221 + 0.5 * u64 * t222 + p.l15 * t235;
+        let t263 = -t177 * t212 + t191 * t221 + 0.5 * u40 * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -u0 * t143 + s3 * t248 + c3 * t249;
-        let t266 = u169 + t169 - s3 * t249 + c3 * t248;
+        let t266 = u96 + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
-        let t269 = t210 + u84 * (t177 * t190 - t247);
+        let t269 = t210 + u51 * (t177 * t190 - t247);
         let t270 = c6 * t246 - s6 * t258;
         let t271 = s6 * t246 + c6 * t258;
         let t272 = c6 * (-p.l13 * (t157 * t157 + t175) + p.l12 * t236 + t253);
@@ -11651,90 +11361,90 @@ pub fn mass_matrix_and_bias(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -u153 * t189 + t269;
-        let t279 = u153 * t214 + t270;
-        let t280 = u153 * t236 + t271;
+        let t278 = -u80 * t189 + t269;
+        let t279 = u80 * t214 + t270;
+        let t280 = u80 * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
-        let t282 = -u84
+        let t282 = -u51
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -u159 * t156 + t280;
+        let t286 = -u86 * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + u152 * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + u156 * t195 + u157 * t222 + u153 * t264
+            + u79 * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + u83 * t195 + u84 * t222 + u80 * t264
             + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + u158 * t223 - u153 * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + u85 * t223 - u80 * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = u159 * t159 + t290;
-        let t296 = u159 * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + u150 * t222
-            + 0.5 * u64 * (s6 * t195 + qd[6] * t191 + c6 * t223) + u84 * (t272 + t281);
+        let t295 = u86 * t159 + t290;
+        let t296 = u86 * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + u77 * t222
+            + 0.5 * u40 * (s6 * t195 + qd[6] * t191 + c6 * t223) + u51 * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = u171 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = u174 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = u98 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = u101 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + u163 * t194 - u159 * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + u90 * t194 - u86 * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -u160 * t9 - t80 * t112 + t113 * t140 + u162 * t195 + u159 * t233
+        let t305 = -u87 * t9 - t80 * t112 + t113 * t140 + u89 * t195 + u86 * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + u157 * t195 - p.l13 * t270 + t302;
-        let t311 = -u162 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + u84 * t195 - p.l13 * t270 + t302;
+        let t311 = -u89 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
-        let t313 = t51 + u122 * t164 + t296 + t307;
+        let t313 = t51 + u63 * t164 + t296 + t307;
         let t314 = -p.l2 * (-t84 - t220)
-            + s1 * (u173 - (p.l5 * t43 + p.l4 * t200) + t254)
+            + s1 * (u100 - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
-        let t316 = c3 * t89 + s3 * t90 - u122 * t111 + s4 * t286 + c4 * t295
+        let t316 = c3 * t89 + s3 * t90 - u63 * t111 + s4 * t286 + c4 * t295
             + t160 * t299;
-        let t317 = u122 * t115 + t135 + t308 + t309;
-        let t318 = t49 + u130 * t93 + t294 + t313;
+        let t317 = u63 * t115 + t135 + t308 + t309;
+        let t318 = t49 + u68 * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -u164 * t9 + t74 * t117 - 0.5 * u1 * t135 - u119 * t141 - u122 * t188
+        let t321 = -u91 * t9 + t74 * t117 - 0.5 * u1 * t135 - u60 * t141 - u63 * t188
             - 0.5 * u1 * t308 - u1 * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = u176 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = u103 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = u119 * t9 - t74 * t118 + u166 * t141 + s4 * t311 + c4 * t319;
-        let t327 = 0.5 * u1 * t51 + t73 * t118 - t34 * t117 + u122 * t139 + u1 * t296
+        let t326 = u60 * t9 - t74 * t118 + u93 * t141 + s4 * t311 + c4 * t319;
+        let t327 = 0.5 * u1 * t51 + t73 * t118 - t34 * t117 + u63 * t139 + u1 * t296
             + 0.5 * u1 * t307 - s4 * t319;
-        let t328 = s2 * t16 + c2 * t50 - u130 * t72 + t97 * t289 + s3 * t316 + c3 * t317;
-        let t329 = u130 * t77 + t88 + t293 + t324;
-        let t330 = -u167 * t9 + t31 * t35 + t32 * t63 - u127 * t76 + 0.5 * u0 * t88
-            + u130 * t131 + 0.5 * u0 * t293 + t323;
+        let t328 = s2 * t16 + c2 * t50 - u68 * t72 + t97 * t289 + s3 * t316 + c3 * t317;
+        let t329 = u68 * t77 + t88 + t293 + t324;
+        let t330 = -u94 * t9 + t31 * t35 + t32 * t63 - u65 * t76 + 0.5 * u0 * t88
+            + u68 * t131 + 0.5 * u0 * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = u0 * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u130 * t78 - t32 * t79 + u169 * t75
+        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u68 * t78 - t32 * t79 + u96 * t75
             - 0.5 * u0 * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
-        let t338 = u127 * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
+        let t338 = u65 * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -u0 * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + u174 * t11 - u170 * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + u101 * t11 - u97 * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u170 + t1 * t27
-            - u173 * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-u170 * t30 + t318) - s1 * (u170 * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u97 + t1 * t27
+            - u100 * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-u97 * t30 + t318) - s1 * (u97 * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -11790,7 +11500,7 @@ pub fn mass_matrix_and_bias(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = u150;
+                m[(6, 6)] = u77;
                 m
             },
             bias: {
@@ -11859,22 +11569,22 @@ pub fn mass_matrix_and_bias_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[28],
-            qd[1] * h[28],
-            qd[2] * h[28],
-            qd[3] * h[28],
-            qd[4] * h[28],
-            qd[5] * h[28],
-            qd[6] * h[28],
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
         ]);
         let t0 = qd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
         let t3 = c6 * h[3];
         let t4 = s6 * h[3];
-        let t5 = qd[1] * h[46];
-        let t6 = s6 * h[31];
-        let t7 = s5 * h[32];
+        let t5 = qd[1] * h[28];
+        let t6 = s6 * h[13];
+        let t7 = s5 * h[14];
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11894,26 +11604,26 @@ pub fn mass_matrix_and_bias_with_trig(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = h[47] * t2;
-        let t28 = h[36] + t4;
+        let t27 = h[29] * t2;
+        let t28 = h[18] + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
         let t32 = qd[1] * s2 - c2 * t2;
         let t33 = h[0] * t15;
         let t34 = -qd[3] + t15;
-        let t35 = h[19] * t15;
+        let t35 = h[7] * t15;
         let t36 = 2.0 * t22;
         let t37 = 0.5 * c6 * h[2] - p.l12 * t3;
         let t38 = 0.5 * s6 * h[2] - p.l12 * t4;
-        let t39 = qd[1] * h[45] - h[46] * t1;
+        let t39 = qd[1] * h[27] - h[28] * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = h[33] + c6 * c6 * h[31];
-        let t42 = c5 * h[32] - s5 * t3;
+        let t41 = h[15] + c6 * c6 * h[13];
+        let t42 = c5 * h[14] - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = h[30] + t22;
+        let t46 = h[12] + t22;
         let t47 = h[0] * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11930,10 +11640,10 @@ pub fn mass_matrix_and_bias_with_trig(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = h[43] * t31;
-        let t64 = h[30] + t36;
-        let t65 = h[35] + s6 * t6 + t36;
-        let t66 = h[34] + t38;
+        let t63 = h[25] * t31;
+        let t64 = h[12] + t36;
+        let t65 = h[17] + s6 * t6 + t36;
+        let t66 = h[16] + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11946,12 +11656,12 @@ pub fn mass_matrix_and_bias_with_trig(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = h[42] * t15 - h[19] * t32;
-        let t80 = h[38] * t48;
+        let t79 = h[24] * t15 - h[7] * t32;
+        let t80 = h[20] * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (h[44] + t43);
+        let t84 = s1 * (h[26] + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11971,7 +11681,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t101 = 2.0 * (t24 + t67);
         let t102 = -p.l10 * t42 - s5 * t40 + c5 * t66;
         let t103 = 2.0 * h[1] * t82;
-        let t104 = h[16] + t82;
+        let t104 = h[6] + t82;
         let t105 = s3 * t83;
         let t106 = c3 * t83;
         let t107 = c3 * t70 + s3 * t71;
@@ -11984,11 +11694,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let t114 = t29 - t47 + 0.5 * h[1] * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -h[14] * t34 + h[41] * t73;
-        let t118 = h[40] * t34 - h[14] * t73;
+        let t117 = -h[4] * t34 + h[23] * t73;
+        let t118 = h[22] * t34 - h[4] * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = h[38] - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = h[20] - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -12007,7 +11717,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + h[0] * t93;
-        let t140 = h[39] * t112;
+        let t140 = h[21] * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -12028,17 +11738,17 @@ pub fn mass_matrix_and_bias_with_trig(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = h[37] * t48 + h[38] * t113;
-        let t162 = h[34] * t134;
+        let t161 = h[19] * t48 + h[20] * t113;
+        let t162 = h[16] * t134;
         let t163 = -0.5 * h[1] * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = h[39] + t101 - s5 * t99 + c5 * t98;
-        let t167 = h[37] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = h[21] + t101 - s5 * t99 + c5 * t98;
+        let t167 = h[19] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * h[0] * t144;
-        let t170 = h[21] + t144;
+        let t170 = h[9] + t144;
         let t171 = c2 * t143;
         let t172 = s2 * t143;
         let t173 = -s2 * t126 + c2 * t127;
@@ -12048,8 +11758,8 @@ pub fn mass_matrix_and_bias_with_trig(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = h[35] * t158;
-        let t181 = h[40] + t103 + t167;
+        let t180 = h[17] * t158;
+        let t181 = h[22] + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -h[1] * t85 + t167;
@@ -12061,13 +11771,13 @@ pub fn mass_matrix_and_bias_with_trig(
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
         let t192 = h[2] * t177;
-        let t193 = h[33] * t134 + h[34] * t157;
+        let t193 = h[15] * t134 + h[16] * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = h[42] + t169 + t181;
+        let t199 = h[24] + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -12080,21 +11790,21 @@ pub fn mass_matrix_and_bias_with_trig(
         let t209 = h[1] * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = h[31] * t191;
+        let t212 = h[13] * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
-        let t215 = h[15] - h[1] * t43 + t197;
+        let t215 = h[5] - h[1] * t43 + t197;
         let t216 = s3 * t198;
         let t217 = -t216;
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = h[30] * t177 + 0.5 * h[2] * t190;
+        let t221 = h[12] * t177 + 0.5 * h[2] * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -h[1] * t83 + c4 * t168 - s4 * t196;
-        let t226 = h[41] + s4 * t168 + c4 * t196;
+        let t226 = h[23] + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -12108,7 +11818,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t237 = s3 * t225;
         let t238 = t217 + t227;
         let t239 = c3 * t225;
-        let t240 = h[20] - h[0] * t43 + t218 + t228;
+        let t240 = h[8] - h[0] * t43 + t218 + t228;
         let t241 = 2.0 * (t69 + t219);
         let t242 = p.l3 * (t84 + t220);
         let t243 = t216 - t227;
@@ -12136,7 +11846,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t263 = -t177 * t212 + t191 * t221 + 0.5 * h[2] * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -h[0] * t143 + s3 * t248 + c3 * t249;
-        let t266 = h[43] + t169 - s3 * t249 + c3 * t248;
+        let t266 = h[25] + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
@@ -12150,91 +11860,90 @@ pub fn mass_matrix_and_bias_with_trig(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -h[32] * t189 + t269;
-        let t279 = h[32] * t214 + t270;
-        let t280 = h[32] * t236 + t271;
+        let t278 = -h[14] * t189 + t269;
+        let t279 = h[14] * t214 + t270;
+        let t280 = h[14] * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
         let t282 = -h[3]
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -h[36] * t156 + t280;
+        let t286 = -h[18] * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + h[31] * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + h[33] * t195 + h[34] * t222
-            + h[32] * t264 + p.l12 * t270;
+            + h[13] * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + h[15] * t195 + h[16] * t222
+            + h[14] * t264 + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + h[35] * t223 - h[32] * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + h[17] * t223 - h[14] * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = h[36] * t159 + t290;
-        let t296 = h[36] * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[30] * t222
+        let t295 = h[18] * t159 + t290;
+        let t296 = h[18] * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[12] * t222
             + 0.5 * h[2] * (s6 * t195 + qd[6] * t191 + c6 * t223) + h[3] * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = h[45] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = h[47] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = h[27] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = h[29] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + h[39] * t194 - h[36] * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + h[21] * t194 - h[18] * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -h[37] * t9 - t80 * t112 + t113 * t140 + h[38] * t195 + h[36] * t233
+        let t305 = -h[19] * t9 - t80 * t112 + t113 * t140 + h[20] * t195 + h[18] * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + h[34] * t195 - p.l13 * t270 + t302;
-        let t311 = -h[38] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + h[16] * t195 - p.l13 * t270 + t302;
+        let t311 = -h[20] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
-        let t313 = t51 + h[16] * t164 + t296 + t307;
+        let t313 = t51 + h[6] * t164 + t296 + t307;
         let t314 = -p.l2 * (-t84 - t220)
-            + s1 * (h[46] - (p.l5 * t43 + p.l4 * t200) + t254)
+            + s1 * (h[28] - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
-        let t316 = c3 * t89 + s3 * t90 - h[16] * t111 + s4 * t286 + c4 * t295
+        let t316 = c3 * t89 + s3 * t90 - h[6] * t111 + s4 * t286 + c4 * t295
             + t160 * t299;
-        let t317 = h[16] * t115 + t135 + t308 + t309;
-        let t318 = t49 + h[21] * t93 + t294 + t313;
+        let t317 = h[6] * t115 + t135 + t308 + t309;
+        let t318 = t49 + h[9] * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -h[40] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[14] * t141
-            - h[16] * t188 - 0.5 * h[1] * t308 - h[1] * t309;
+        let t321 = -h[22] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[4] * t141
+            - h[6] * t188 - 0.5 * h[1] * t308 - h[1] * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = h[48] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = h[30] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = h[14] * t9 - t74 * t118 + h[41] * t141 + s4 * t311 + c4 * t319;
-        let t327 = 0.5 * h[1] * t51 + t73 * t118 - t34 * t117 + h[16] * t139
-            + h[1] * t296 + 0.5 * h[1] * t307 - s4 * t319;
-        let t328 = s2 * t16 + c2 * t50 - h[21] * t72 + t97 * t289 + s3 * t316
-            + c3 * t317;
-        let t329 = h[21] * t77 + t88 + t293 + t324;
-        let t330 = -h[42] * t9 + t31 * t35 + t32 * t63 - h[19] * t76 + 0.5 * h[0] * t88
-            + h[21] * t131 + 0.5 * h[0] * t293 + t323;
+        let t326 = h[4] * t9 - t74 * t118 + h[23] * t141 + s4 * t311 + c4 * t319;
+        let t327 = 0.5 * h[1] * t51 + t73 * t118 - t34 * t117 + h[6] * t139 + h[1] * t296
+            + 0.5 * h[1] * t307 - s4 * t319;
+        let t328 = s2 * t16 + c2 * t50 - h[9] * t72 + t97 * t289 + s3 * t316 + c3 * t317;
+        let t329 = h[9] * t77 + t88 + t293 + t324;
+        let t330 = -h[24] * t9 + t31 * t35 + t32 * t63 - h[7] * t76 + 0.5 * h[0] * t88
+            + h[9] * t131 + 0.5 * h[0] * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = h[0] * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[21] * t78 - t32 * t79 + h[43] * t75
+        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[9] * t78 - t32 * t79 + h[25] * t75
             - 0.5 * h[0] * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
-        let t338 = h[19] * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
+        let t338 = h[7] * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -h[0] * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + h[47] * t11 - h[44] * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + h[29] * t11 - h[26] * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[44]
-            + t1 * t27 - h[46] * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-h[44] * t30 + t318) - s1 * (h[44] * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[26]
+            + t1 * t27 - h[28] * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-h[26] * t30 + t318) - s1 * (h[26] * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -12290,7 +11999,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = h[30];
+                m[(6, 6)] = h[12];
                 m
             },
             bias: {
@@ -12360,152 +12069,112 @@ pub fn mass_matrix_and_rigid_bias(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u120 = -u119;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u128 = -u127;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u148 = u69 + u67 + u24 + u23 + u21;
-        let u149 = u76 + u74 + u30 + u29 + u27;
-        let u150 = u6 + u82 + u61 + u56;
-        let u151 = u81 + u2 + u58 + u62;
-        let u152 = u82 + u63 + u58 + u56 - u151;
-        let u153 = u44 + u88 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u154 = u2 + u91 + u47 + u50;
-        let u155 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + u52 + u45 + u151;
-        let u156 = u93 + u155;
-        let u157 = u95 + u54 + u94;
-        let u158 = u90 + u92 + u51 + u47 + u45 + u151 - u154;
-        let u159 = u42 + u103 + u98;
-        let u160 = u6 + u107 + u105 + u37 + u32 + u154;
-        let u161 = u2 + u108 + u34 + u39;
-        let u162 = u41 + u109 + u110;
-        let u163 = u106 + u36 + u34 + u105 + u32 - u161 + u154;
-        let u164 = u118 + u149;
-        let u165 = u118 + u161 + u149;
-        let u166 = u77 + u161 - u165;
-        let u167 = u126 + u148;
-        let u168 = u71 + u165;
-        let u169 = u126 + u148 + u165 - u168;
-        let u170 = u19 + u112 + u134;
-        let u171 = u6 + u13 + u9 + u136 + u137 + u168;
-        let u172 = u2 + u11 + u15 + u138;
-        let u173 = u18 + u141 + u140;
-        let u174 = u16 + u11 + u9 + u136 + u139 - u172 + u168;
-        let u175 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u61 = -u60;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u66 = -u65;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
-            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u129);
-        let u176 = u3 * (u7 + u129) + u172 + u175;
+            - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = c6 * u84;
-        let t3 = s6 * u84;
-        let t4 = qd[1] * u173;
-        let t5 = s6 * u152;
-        let t6 = s5 * u153;
+        let t2 = c6 * u51;
+        let t3 = s6 * u51;
+        let t4 = qd[1] * u100;
+        let t5 = s6 * u79;
+        let t6 = s5 * u80;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12518,24 +12187,24 @@ pub fn mass_matrix_and_rigid_bias(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = u174 * t1;
-        let t20 = u159 + t3;
+        let t19 = u101 * t1;
+        let t20 = u86 + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
         let t24 = -qd[3] + t13;
-        let t25 = u127 * t13;
+        let t25 = u65 * t13;
         let t26 = 2.0 * t14;
-        let t27 = 0.5 * c6 * u64 - p.l12 * t2;
-        let t28 = 0.5 * s6 * u64 - p.l12 * t3;
-        let t29 = qd[1] * u171 - u173 * t0;
+        let t27 = 0.5 * c6 * u40 - p.l12 * t2;
+        let t28 = 0.5 * s6 * u40 - p.l12 * t3;
+        let t29 = qd[1] * u98 - u100 * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = u156 + c6 * c6 * u152;
-        let t32 = c5 * u153 - s5 * t2;
+        let t31 = u83 + c6 * c6 * u79;
+        let t32 = c5 * u80 - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = u150 + t14;
+        let t36 = u77 + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12544,10 +12213,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = u169 * t22;
-        let t46 = u150 + t26;
-        let t47 = u158 + s6 * t5 + t26;
-        let t48 = u157 + t28;
+        let t45 = u96 * t22;
+        let t46 = u77 + t26;
+        let t47 = u85 + s6 * t5 + t26;
+        let t48 = u84 + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12560,12 +12229,12 @@ pub fn mass_matrix_and_rigid_bias(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = u167 * t13 - u127 * t23;
-        let t62 = u162 * t37;
+        let t61 = u94 * t13 - u65 * t23;
+        let t62 = u89 * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (u170 + t33);
+        let t66 = s1 * (u97 + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12577,7 +12246,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t75 = 2.0 * (t16 + t49);
         let t76 = -p.l10 * t32 - s5 * t30 + c5 * t48;
         let t77 = 2.0 * u1 * t64;
-        let t78 = u122 + t64;
+        let t78 = u63 + t64;
         let t79 = s3 * t65;
         let t80 = c3 * t65;
         let t81 = c3 * t52 + s3 * t53;
@@ -12588,10 +12257,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -u119 * t24 + u166 * t55;
-        let t90 = u164 * t24 - u119 * t55;
+        let t89 = -u60 * t24 + u93 * t55;
+        let t90 = u91 * t24 - u60 * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = u162 - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = u89 - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -12607,7 +12276,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + u0 * t69;
-        let t108 = u163 * t86;
+        let t108 = u90 * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -12627,16 +12296,15 @@ pub fn mass_matrix_and_rigid_bias(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = u160 * t37 + u162 * t87;
-        let t129 = u157 * t105;
+        let t128 = u87 * t37 + u89 * t87;
+        let t129 = u84 * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = u163 + t75 - s5 * t73 + c5 * t72;
-        let t133 = u160 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
-            + s5 * (t40 + s5 * t46);
+        let t132 = u90 + t75 - s5 * t73 + c5 * t72;
+        let t133 = u87 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47) + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * u0 * t112;
-        let t136 = u130 + t112;
+        let t136 = u68 + t112;
         let t137 = c2 * t111;
         let t138 = s2 * t111;
         let t139 = -s2 * t97 + c2 * t98;
@@ -12644,8 +12312,8 @@ pub fn mass_matrix_and_rigid_bias(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = u158 * t126;
-        let t145 = u164 + t77 + t133;
+        let t144 = u85 * t126;
+        let t145 = u91 + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -u1 * t67 + t133;
@@ -12656,14 +12324,14 @@ pub fn mass_matrix_and_rigid_bias(
         let t153 = t105 * t105 + t141;
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
-        let t156 = u64 * t143;
-        let t157 = u156 * t105 + u157 * t125;
+        let t156 = u40 * t143;
+        let t157 = u83 * t105 + u84 * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = u167 + t135 + t145;
+        let t163 = u94 + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -12674,21 +12342,21 @@ pub fn mass_matrix_and_rigid_bias(
         let t171 = -u1 * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + u1 * t130;
         let t173 = u1 * t88 + t152;
-        let t174 = u152 * t155;
+        let t174 = u79 * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
-        let t177 = u120 - u1 * t33 + t161;
+        let t177 = u61 - u1 * t33 + t161;
         let t178 = s3 * t162;
         let t179 = -t178;
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = u150 * t143 + 0.5 * u64 * t154;
+        let t183 = u77 * t143 + 0.5 * u40 * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -u1 * t65 + c4 * t134 - s4 * t160;
-        let t188 = u166 + s4 * t134 + c4 * t160;
+        let t188 = u93 + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -12696,19 +12364,19 @@ pub fn mass_matrix_and_rigid_bias(
         let t193 = p.l4 * t118 + s2 * t150 + c2 * t169;
         let t194 = p.l4 * t106 + s2 * t151 + c2 * t170;
         let t195 = c4 * t171 - s4 * t173;
-        let t196 = u84 * (t143 * t143 + t155 * t155);
+        let t196 = u51 * (t143 * t143 + t155 * t155);
         let t197 = t142 - t185;
         let t198 = s3 * t187;
         let t199 = t179 + t189;
         let t200 = c3 * t187;
-        let t201 = u128 - u0 * t33 + t180 + t190;
+        let t201 = u66 - u0 * t33 + t180 + t190;
         let t202 = 2.0 * (t51 + t181);
         let t203 = p.l3 * (t66 + t182);
         let t204 = t178 - t189;
         let t205 = -t180 - t190;
         let t206 = -p.l11 * (t103 + t87 * t87) + t172 + p.l10 * t175;
         let t207 = c6 * t159 - qd[6] * t154 - s6 * t185;
-        let t208 = u84 * (t154 * t155 + t184);
+        let t208 = u51 * (t154 * t155 + t184);
         let t209 = c3 * t188 - t198;
         let t210 = t200 - s3 * t186;
         let t211 = s1 * (t140 - p.l5 * t118)
@@ -12717,12 +12385,12 @@ pub fn mass_matrix_and_rigid_bias(
             + c1 * (-p.l5 * t18 - p.l4 * (c2 * t70 + s2 * t71) + c2 * t151 - s2 * t170);
         let t213 = p.l10 * t127 + p.l11 * (t37 * t86 - t159) + t195;
         let t214 = -p.l10 * t124 + c4 * t173 + s4 * t171 + p.l11 * (t104 + t158);
-        let t215 = -t143 * t174 + t155 * t183 + 0.5 * u64 * t184;
+        let t215 = -t143 * t174 + t155 * t183 + 0.5 * u40 * t184;
         let t216 = c2 * t199 + s2 * t201;
         let t217 = p.l4 * t139 + c2 * t191 + s2 * t192;
         let t218 = -(-p.l2 * (c1 * t32 - s1 * t118) + t211);
         let t219 = -(-p.l2 * (-c1 * t18 - s1 * t106) + t212);
-        let t220 = u84 * (t143 * t154 - t207);
+        let t220 = u51 * (t143 * t154 - t207);
         let t221 = -c6 * t196 - s6 * t208;
         let t222 = -s6 * t196 + c6 * t208;
         let t223 = s3 * (t200 + s3 * t188) + c3 * (t198 + c3 * t186);
@@ -12730,16 +12398,16 @@ pub fn mass_matrix_and_rigid_bias(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -u153 * t153 + t220;
-        let t229 = u153 * t176 + t221;
-        let t230 = u153 * t197 + t222;
+        let t228 = -u80 * t153 + t220;
+        let t229 = u80 * t176 + t221;
+        let t230 = u80 * t197 + t222;
         let t231 = -u0 * t111 + s3 * t209 + c3 * t210;
-        let t232 = u169 + t135 - s3 * t210 + c3 * t209;
+        let t232 = u96 + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -u159 * t124 + t230;
+        let t236 = -u86 * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -12747,65 +12415,65 @@ pub fn mass_matrix_and_rigid_bias(
             + c1 * (-p.l4 * (t138 + c2 * t113) - s2 * t204 + c2 * t205);
         let t241 = -(p.l2 * s1 * t139 + t234);
         let t242 = -s6 * (p.l12 * t176 + p.l13 * (t105 * t126 - t184) + t227);
-        let t243 = -u84
+        let t243 = -u51
             * (-p.l12 * t153 + s5 * t206 + p.l13 * (t142 + t185) + c5 * t213);
         let t244 = c5 * t228 - s5 * t229;
         let t245 = s5 * t228 + c5 * t229;
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + u152 * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + u158 * t185 - u153 * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + u79 * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + u85 * t185 - u80 * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + u156 * t159 + u157 * t184 + p.l12 * t221
-            + u153 * t227;
-        let t252 = u159 * t127 + t244;
-        let t253 = u159 * t175 + t245;
-        let t254 = u122 * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + u150 * t184
-            + 0.5 * u64 * (s6 * t159 + qd[6] * t155 + c6 * t185) + u84 * (t235 + t242);
+        let t251 = -t126 * t129 + t125 * t144 + u83 * t159 + u84 * t184 + p.l12 * t221
+            + u80 * t227;
+        let t252 = u86 * t127 + t244;
+        let t253 = u86 * t175 + t245;
+        let t254 = u63 * t130 + t253;
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + u77 * t184
+            + 0.5 * u40 * (s6 * t159 + qd[6] * t155 + c6 * t185) + u51 * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -u160 * t8 - t62 * t86 + t87 * t108 + u162 * t159 + u159 * t195
+        let t258 = -u87 * t8 - t62 * t86 + t87 * t108 + u89 * t159 + u86 * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
-        let t260 = -u122 * t85 + s4 * t236 + c4 * t252;
-        let t261 = u130 * t69 + t254;
-        let t262 = u171 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = u174 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + u157 * t159 - p.l13 * t221 + t255;
-        let t265 = -u162 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
-        let t266 = u122 * t88 + t259;
+        let t260 = -u63 * t85 + s4 * t236 + c4 * t252;
+        let t261 = u68 * t69 + t254;
+        let t262 = u98 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = u101 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + u84 * t159 - p.l13 * t221 + t255;
+        let t265 = -u89 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t266 = u63 * t88 + t259;
         let t267 = -p.l2 * (-t66 - t182)
-            + s1 * (u173 - (p.l5 * t33 + p.l4 * t164) + t216)
+            + s1 * (u100 - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + u163 * t158 - u159 * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + u90 * t158 - u86 * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
-        let t272 = -u130 * t54 + s3 * t260 + c3 * t266;
+        let t272 = -u68 * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -u164 * t8 + t56 * t89 - u119 * t109 - u122 * t152 - u1 * t259 + t270;
+        let t274 = -u91 * t8 + t56 * t89 - u60 * t109 - u63 * t152 - u1 * t259 + t270;
         let t275 = -t274;
-        let t276 = u130 * t59 + t271;
-        let t277 = u176 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t276 = u68 * t59 + t271;
+        let t277 = u103 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = u119 * t8 - t56 * t90 + u166 * t109 + s4 * t265 + c4 * t273;
-        let t279 = t55 * t90 - t24 * t89 + u122 * t107 + u1 * t253 + c4 * t265
+        let t278 = u60 * t8 - t56 * t90 + u93 * t109 + s4 * t265 + c4 * t273;
+        let t279 = t55 * t90 - t24 * t89 + u63 * t107 + u1 * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -u167 * t8 + t22 * t25 + t23 * t45 - u127 * t58 + u130 * t102 + t274
+        let t280 = -u94 * t8 + t22 * t25 + t23 * t45 - u65 * t58 + u68 * t102 + t274
             + u0 * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - u130 * t60 - t23 * t61 + u169 * t57 - u0 * t254
+        let t283 = -t13 * t25 - u68 * t60 - t23 * t61 + u96 * t57 - u0 * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
-        let t285 = u127 * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-u170 * t21 + t261) - s1 * (u170 * t12 + t281));
-        let t287 = qd[1] * t4 + u174 * t10 - u170 * t7 + t0 * t29 + p.l5 * t261
+        let t285 = u65 * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
+        let t286 = -p.l2 * (c1 * (-u97 * t21 + t261) - s1 * (u97 * t12 + t281));
+        let t287 = qd[1] * t4 + u101 * t10 - u97 * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * u170 + t0 * t19 - u173 * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * u97 + t0 * t19 - u100 * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -12860,7 +12528,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = u150;
+                m[(6, 6)] = u77;
                 m
             },
             bias: {
@@ -12921,9 +12589,9 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t1 = qd[0] * c1;
         let t2 = c6 * h[3];
         let t3 = s6 * h[3];
-        let t4 = qd[1] * h[46];
-        let t5 = s6 * h[31];
-        let t6 = s5 * h[32];
+        let t4 = qd[1] * h[28];
+        let t5 = s6 * h[13];
+        let t6 = s5 * h[14];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12936,24 +12604,24 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = h[47] * t1;
-        let t20 = h[36] + t3;
+        let t19 = h[29] * t1;
+        let t20 = h[18] + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
         let t24 = -qd[3] + t13;
-        let t25 = h[19] * t13;
+        let t25 = h[7] * t13;
         let t26 = 2.0 * t14;
         let t27 = 0.5 * c6 * h[2] - p.l12 * t2;
         let t28 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t29 = qd[1] * h[45] - h[46] * t0;
+        let t29 = qd[1] * h[27] - h[28] * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = h[33] + c6 * c6 * h[31];
-        let t32 = c5 * h[32] - s5 * t2;
+        let t31 = h[15] + c6 * c6 * h[13];
+        let t32 = c5 * h[14] - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = h[30] + t14;
+        let t36 = h[12] + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12962,10 +12630,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = h[43] * t22;
-        let t46 = h[30] + t26;
-        let t47 = h[35] + s6 * t5 + t26;
-        let t48 = h[34] + t28;
+        let t45 = h[25] * t22;
+        let t46 = h[12] + t26;
+        let t47 = h[17] + s6 * t5 + t26;
+        let t48 = h[16] + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12978,12 +12646,12 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = h[42] * t13 - h[19] * t23;
-        let t62 = h[38] * t37;
+        let t61 = h[24] * t13 - h[7] * t23;
+        let t62 = h[20] * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (h[44] + t33);
+        let t66 = s1 * (h[26] + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12995,7 +12663,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t75 = 2.0 * (t16 + t49);
         let t76 = -p.l10 * t32 - s5 * t30 + c5 * t48;
         let t77 = 2.0 * h[1] * t64;
-        let t78 = h[16] + t64;
+        let t78 = h[6] + t64;
         let t79 = s3 * t65;
         let t80 = c3 * t65;
         let t81 = c3 * t52 + s3 * t53;
@@ -13006,10 +12674,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -h[14] * t24 + h[41] * t55;
-        let t90 = h[40] * t24 - h[14] * t55;
+        let t89 = -h[4] * t24 + h[23] * t55;
+        let t90 = h[22] * t24 - h[4] * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = h[38] - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = h[20] - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -13025,7 +12693,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + h[0] * t69;
-        let t108 = h[39] * t86;
+        let t108 = h[21] * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -13045,16 +12713,16 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = h[37] * t37 + h[38] * t87;
-        let t129 = h[34] * t105;
+        let t128 = h[19] * t37 + h[20] * t87;
+        let t129 = h[16] * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = h[39] + t75 - s5 * t73 + c5 * t72;
-        let t133 = h[37] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
+        let t132 = h[21] + t75 - s5 * t73 + c5 * t72;
+        let t133 = h[19] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
             + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * h[0] * t112;
-        let t136 = h[21] + t112;
+        let t136 = h[9] + t112;
         let t137 = c2 * t111;
         let t138 = s2 * t111;
         let t139 = -s2 * t97 + c2 * t98;
@@ -13062,8 +12730,8 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = h[35] * t126;
-        let t145 = h[40] + t77 + t133;
+        let t144 = h[17] * t126;
+        let t145 = h[22] + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -h[1] * t67 + t133;
@@ -13075,13 +12743,13 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
         let t156 = h[2] * t143;
-        let t157 = h[33] * t105 + h[34] * t125;
+        let t157 = h[15] * t105 + h[16] * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = h[42] + t135 + t145;
+        let t163 = h[24] + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -13092,21 +12760,21 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t171 = -h[1] * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + h[1] * t130;
         let t173 = h[1] * t88 + t152;
-        let t174 = h[31] * t155;
+        let t174 = h[13] * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
-        let t177 = h[15] - h[1] * t33 + t161;
+        let t177 = h[5] - h[1] * t33 + t161;
         let t178 = s3 * t162;
         let t179 = -t178;
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = h[30] * t143 + 0.5 * h[2] * t154;
+        let t183 = h[12] * t143 + 0.5 * h[2] * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -h[1] * t65 + c4 * t134 - s4 * t160;
-        let t188 = h[41] + s4 * t134 + c4 * t160;
+        let t188 = h[23] + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -13119,7 +12787,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t198 = s3 * t187;
         let t199 = t179 + t189;
         let t200 = c3 * t187;
-        let t201 = h[20] - h[0] * t33 + t180 + t190;
+        let t201 = h[8] - h[0] * t33 + t180 + t190;
         let t202 = 2.0 * (t51 + t181);
         let t203 = p.l3 * (t66 + t182);
         let t204 = t178 - t189;
@@ -13148,16 +12816,16 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -h[32] * t153 + t220;
-        let t229 = h[32] * t176 + t221;
-        let t230 = h[32] * t197 + t222;
+        let t228 = -h[14] * t153 + t220;
+        let t229 = h[14] * t176 + t221;
+        let t230 = h[14] * t197 + t222;
         let t231 = -h[0] * t111 + s3 * t209 + c3 * t210;
-        let t232 = h[43] + t135 - s3 * t210 + c3 * t209;
+        let t232 = h[25] + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -h[36] * t124 + t230;
+        let t236 = -h[18] * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -13172,59 +12840,59 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[31] * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + h[35] * t185 - h[32] * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[13] * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + h[17] * t185 - h[14] * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + h[33] * t159 + h[34] * t184
-            + p.l12 * t221 + h[32] * t227;
-        let t252 = h[36] * t127 + t244;
-        let t253 = h[36] * t175 + t245;
-        let t254 = h[16] * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[30] * t184
+        let t251 = -t126 * t129 + t125 * t144 + h[15] * t159 + h[16] * t184
+            + p.l12 * t221 + h[14] * t227;
+        let t252 = h[18] * t127 + t244;
+        let t253 = h[18] * t175 + t245;
+        let t254 = h[6] * t130 + t253;
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[12] * t184
             + 0.5 * h[2] * (s6 * t159 + qd[6] * t155 + c6 * t185) + h[3] * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -h[37] * t8 - t62 * t86 + t87 * t108 + h[38] * t159 + h[36] * t195
+        let t258 = -h[19] * t8 - t62 * t86 + t87 * t108 + h[20] * t159 + h[18] * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
-        let t260 = -h[16] * t85 + s4 * t236 + c4 * t252;
-        let t261 = h[21] * t69 + t254;
-        let t262 = h[45] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = h[47] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + h[34] * t159 - p.l13 * t221 + t255;
-        let t265 = -h[38] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
-        let t266 = h[16] * t88 + t259;
+        let t260 = -h[6] * t85 + s4 * t236 + c4 * t252;
+        let t261 = h[9] * t69 + t254;
+        let t262 = h[27] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = h[29] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + h[16] * t159 - p.l13 * t221 + t255;
+        let t265 = -h[20] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t266 = h[6] * t88 + t259;
         let t267 = -p.l2 * (-t66 - t182)
-            + s1 * (h[46] - (p.l5 * t33 + p.l4 * t164) + t216)
+            + s1 * (h[28] - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + h[39] * t158 - h[36] * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + h[21] * t158 - h[18] * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
-        let t272 = -h[21] * t54 + s3 * t260 + c3 * t266;
+        let t272 = -h[9] * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -h[40] * t8 + t56 * t89 - h[14] * t109 - h[16] * t152 - h[1] * t259
+        let t274 = -h[22] * t8 + t56 * t89 - h[4] * t109 - h[6] * t152 - h[1] * t259
             + t270;
         let t275 = -t274;
-        let t276 = h[21] * t59 + t271;
-        let t277 = h[48] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t276 = h[9] * t59 + t271;
+        let t277 = h[30] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = h[14] * t8 - t56 * t90 + h[41] * t109 + s4 * t265 + c4 * t273;
-        let t279 = t55 * t90 - t24 * t89 + h[16] * t107 + h[1] * t253 + c4 * t265
+        let t278 = h[4] * t8 - t56 * t90 + h[23] * t109 + s4 * t265 + c4 * t273;
+        let t279 = t55 * t90 - t24 * t89 + h[6] * t107 + h[1] * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -h[42] * t8 + t22 * t25 + t23 * t45 - h[19] * t58 + h[21] * t102
-            + t274 + h[0] * t271;
+        let t280 = -h[24] * t8 + t22 * t25 + t23 * t45 - h[7] * t58 + h[9] * t102 + t274
+            + h[0] * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - h[21] * t60 - t23 * t61 + h[43] * t57 - h[0] * t254
+        let t283 = -t13 * t25 - h[9] * t60 - t23 * t61 + h[25] * t57 - h[0] * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
-        let t285 = h[19] * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-h[44] * t21 + t261) - s1 * (h[44] * t12 + t281));
-        let t287 = qd[1] * t4 + h[47] * t10 - h[44] * t7 + t0 * t29 + p.l5 * t261
+        let t285 = h[7] * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
+        let t286 = -p.l2 * (c1 * (-h[26] * t21 + t261) - s1 * (h[26] * t12 + t281));
+        let t287 = qd[1] * t4 + h[29] * t10 - h[26] * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * h[44] + t0 * t19 - h[46] * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * h[26] + t0 * t19 - h[28] * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -13279,7 +12947,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = h[30];
+                m[(6, 6)] = h[12];
                 m
             },
             bias: {
@@ -13338,15 +13006,15 @@ pub fn regressor(
         let (s6, c6) = (sin[6], cos[6]);
         let u0 = p.l6 + p.l7;
         let u1 = p.l8 + p.l9;
-        let u146 = 1.0 / p.v_joint;
+        let u71 = 1.0 / p.v_joint;
         let tanh = tanh_all([
-            qd[0] * u146,
-            qd[1] * u146,
-            qd[2] * u146,
-            qd[3] * u146,
-            qd[4] * u146,
-            qd[5] * u146,
-            qd[6] * u146,
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
         ]);
         let t0 = qdd[0] * p.l2;
         let t1 = 9.81 * s1 + c1 * t0;
@@ -14538,13 +14206,13 @@ pub fn regressor_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[28],
-            qd[1] * h[28],
-            qd[2] * h[28],
-            qd[3] * h[28],
-            qd[4] * h[28],
-            qd[5] * h[28],
-            qd[6] * h[28],
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
         ]);
         let t0 = qdd[0] * p.l2;
         let t1 = 9.81 * s1 + c1 * t0;
@@ -18041,7 +17709,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 61> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 2171 additions, 2915 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
+/// Cost: 2171 additions, 2918 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -18076,139 +17744,103 @@ pub fn rigid_body_torque_derivatives(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u70 = u69 + u23 + u24 + u67 + u21;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u78 = u76 + u29 + u30 + u74 + u27;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u85 = u6 + u82 + u56 + u61;
-        let u86 = u2 + u81 + u58 + u62;
-        let u87 = u58 + u63 + u82 + u56 - u86;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u99 = u2 + u47 + u91 + u50;
-        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
-        let u101 = u54 + u95 + u94;
-        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u113 = u42 + u98 + u103;
-        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
-        let u115 = u2 + u34 + u108 + u39;
-        let u116 = u41 + u109 + u110;
-        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u123 = u118 + u78;
-        let u124 = u118 + u115 + u78;
-        let u125 = u77 + u115 - u124;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u131 = u126 + u70;
-        let u132 = u71 + u124;
-        let u133 = u126 + u70 + u124 - u132;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u142 = u19 + u112 + u134;
-        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
-        let u144 = u18 + u141 + u140;
-        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
-        let u147 = -p.l10;
-        let u177 = -u1;
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u104 = -u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         let t0 = qd[0] * c1;
         let t1 = t0 * t0;
         let t2 = qd[1] * qd[1] + t1;
@@ -18281,29 +17913,29 @@ pub fn rigid_body_torque_derivatives(
         let t69 = -qd[5] * t54 + t68;
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
-        let t72 = u84 * (t55 * t51 - t71);
-        let t73 = -u97 * t48 + t72;
+        let t72 = u51 * (t55 * t51 - t71);
+        let t73 = -u80 * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
         let t77 = c6 * t42 - s6 * t46;
         let t78 = t77 * t77;
-        let t79 = u84 * (t55 * t55 + t78);
+        let t79 = u51 * (t55 * t55 + t78);
         let t80 = c6 * t79;
         let t81 = c5 * t38;
         let t82 = s5 * t67;
         let t83 = qd[5] * t46;
         let t84 = t82 + t83 + t81;
         let t85 = qdd[6] + t84;
-        let t86 = u84 * (t51 * t77 + t85);
+        let t86 = u51 * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = u97 * t76 + t88;
+        let t89 = u80 * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = u113 * t41 + t91;
-        let t93 = u122 * t26 + t92;
-        let t94 = u130 * t14 + t93;
+        let t92 = u86 * t41 + t91;
+        let t93 = u63 * t26 + t92;
+        let t94 = u68 * t14 + t93;
         let t95 = t65 + t15 * t8;
         let t96 = t30 * t30;
         let t97 = t19 * t19 + t96;
@@ -18312,7 +17944,7 @@ pub fn rigid_body_torque_derivatives(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = u113 * t99 + t102;
+        let t103 = u86 * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -18321,1361 +17953,1406 @@ pub fn rigid_body_torque_derivatives(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = u97 * t108 + t111;
-        let t113 = -u113 * t106 + t112;
+        let t112 = u80 * t108 + t111;
+        let t113 = -u86 * t106 + t112;
         let t114 = s4 * t113;
-        let t115 = -u122 * t97 + t114 + t104;
+        let t115 = -u63 * t97 + t114 + t104;
         let t116 = c3 * t115;
         let t117 = -t66 + t18 * t30;
         let t118 = -s4 * t103;
         let t119 = c4 * t113;
         let t120 = t119 + t118;
-        let t121 = u122 * t117 + t120;
+        let t121 = u63 * t117 + t120;
         let t122 = -s3 * t121;
         let t123 = t116 + t122;
-        let t124 = u130 * t95 + t123;
+        let t124 = u68 * t95 + t123;
         let t125 = -s2 * t124;
         let t126 = t15 * t15;
         let t127 = t9 * t9 + t126;
         let t128 = s3 * t115;
         let t129 = c3 * t121;
-        let t130 = -u130 * t127 + t128 + t129;
+        let t130 = -u68 * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
-        let t133 = c2 * t3;
-        let t134 = t61 + t62;
-        let t135 = -qd[2] * t133 - s2 * t134;
-        let t136 = t9 * t133 - t0 * t8 - t135;
-        let t137 = s2 * t3;
-        let t138 = -c3 * t137 + s3 * t133;
-        let t139 = -qd[2] * t137 + c2 * t134;
-        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
-        let t141 = t19 * t138 - t0 * t18 + t140;
-        let t142 = s3 * t137 + c3 * t133;
-        let t143 = s4 * t138 + c4 * t142;
-        let t144 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t145 = -qd[4] * t143 + c4 * t144 - s4 * t140;
-        let t146 = t39 * t143 - t0 * t32;
-        let t147 = t146 - t145;
-        let t148 = -c5 * t0;
-        let t149 = c4 * t138 - s4 * t142;
-        let t150 = t148 - s5 * t149;
-        let t151 = 2.0 * t150 * t46;
-        let t152 = 2.0 * t143 * t42 + t151;
-        let t153 = s6 * t143 + c6 * t150;
-        let t154 = -s5 * t0;
-        let t155 = t154 + c5 * t149;
-        let t156 = c5 * t11 - qd[5] * t155 - s5 * t145;
-        let t157 = qd[4] * t149 + s4 * t144 + c4 * t140;
-        let t158 = -qd[6] * t153 + c6 * t157 - s6 * t156;
-        let t159 = u84 * (t55 * t153 + t155 * t51 - t158);
-        let t160 = -u97 * t152 + t159;
-        let t161 = t155 * t46 + t150 * t54 + t157;
-        let t162 = c6 * t143 - s6 * t150;
-        let t163 = u84 * (2.0 * t155 * t55 + 2.0 * t162 * t77);
-        let t164 = s5 * t11 + qd[5] * t150 + c5 * t145;
-        let t165 = u84 * (t153 * t77 + t162 * t51 + t164);
-        let t166 = -c6 * t163 - s6 * t165;
-        let t167 = u97 * t161 + t166;
-        let t168 = s5 * t160 + c5 * t167;
-        let t169 = u113 * t147 + t168;
-        let t170 = u122 * t141 + t169;
-        let t171 = u130 * t136 + t170;
-        let t172 = t3 * t3;
-        let t173 = t1 - t172;
-        let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t176 = t11 + t149 * t32 + t143 * t45;
-        let t177 = c5 * t160 - s5 * t167;
-        let t178 = u113 * t176 + t177;
-        let t179 = 2.0 * t149 * t45;
+        let t133 = t3 * t3;
+        let t134 = t1 - t133;
+        let t135 = c2 * t3;
+        let t136 = t61 + t62;
+        let t137 = -qd[2] * t135 - s2 * t136;
+        let t138 = t9 * t135 - t0 * t8 - t137;
+        let t139 = s2 * t3;
+        let t140 = -c3 * t139 + s3 * t135;
+        let t141 = -qd[2] * t139 + c2 * t136;
+        let t142 = -qd[3] * t140 - s3 * t137 + c3 * t141;
+        let t143 = t19 * t140 - t0 * t18 + t142;
+        let t144 = s3 * t139 + c3 * t135;
+        let t145 = s4 * t140 + c4 * t144;
+        let t146 = qd[3] * t144 + c3 * t137 + s3 * t141;
+        let t147 = -qd[4] * t145 + c4 * t146 - s4 * t142;
+        let t148 = t39 * t145 - t0 * t32;
+        let t149 = t148 - t147;
+        let t150 = -c5 * t0;
+        let t151 = c4 * t140 - s4 * t144;
+        let t152 = t150 - s5 * t151;
+        let t153 = 2.0 * t152 * t46;
+        let t154 = 2.0 * t145 * t42 + t153;
+        let t155 = s6 * t145 + c6 * t152;
+        let t156 = -s5 * t0;
+        let t157 = t156 + c5 * t151;
+        let t158 = c5 * t11 - qd[5] * t157 - s5 * t147;
+        let t159 = qd[4] * t151 + s4 * t146 + c4 * t142;
+        let t160 = -qd[6] * t155 + c6 * t159 - s6 * t158;
+        let t161 = u51 * (t55 * t155 + t157 * t51 - t160);
+        let t162 = -u80 * t154 + t161;
+        let t163 = t152 * t54 + t157 * t46 + t159;
+        let t164 = c6 * t145 - s6 * t152;
+        let t165 = u51 * (2.0 * t157 * t55 + 2.0 * t164 * t77);
+        let t166 = s5 * t11 + qd[5] * t152 + c5 * t147;
+        let t167 = u51 * (t164 * t51 + t155 * t77 + t166);
+        let t168 = -c6 * t165 - s6 * t167;
+        let t169 = u80 * t163 + t168;
+        let t170 = s5 * t162 + c5 * t169;
+        let t171 = u86 * t149 + t170;
+        let t172 = u63 * t143 + t171;
+        let t173 = u68 * t138 + t172;
+        let t174 = t11 + t135 * t15 - t139 * t8;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t144 * t30;
+        let t176 = t11 + t145 * t45 + t151 * t32;
+        let t177 = c5 * t162 - s5 * t169;
+        let t178 = u86 * t176 + t177;
+        let t179 = 2.0 * t151 * t45;
         let t180 = -2.0 * t0 * t39 + t179;
-        let t181 = t42 * t155 + t143 * t54;
-        let t182 = t181 - t156;
-        let t183 = -s6 * t163 + c6 * t165;
-        let t184 = u97 * t182 + t183;
-        let t185 = -u113 * t180 + t184;
-        let t186 = -u122 * t175 + s4 * t185 + c4 * t178;
+        let t181 = t42 * t157 + t145 * t54;
+        let t182 = t181 - t158;
+        let t183 = -s6 * t165 + c6 * t167;
+        let t184 = u80 * t182 + t183;
+        let t185 = -u86 * t180 + t184;
+        let t186 = -u63 * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
-        let t188 = t187 + t138 * t30 + t142 * t18;
+        let t188 = t187 + t144 * t18 + t140 * t30;
         let t189 = c4 * t185 - s4 * t178;
-        let t190 = u122 * t188 + t189;
+        let t190 = u63 * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
-        let t192 = u130 * t174 + t191;
-        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
-        let t194 = -u130 * t193 + s3 * t186 + c3 * t190;
+        let t192 = u68 * t174 + t191;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t139 * t15;
+        let t194 = -u68 * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * u142 * t4 + t171) - s1 * (-u142 * t2 + t94)
-            - (s1 * (u142 * t173 + t195) + c1 * (u142 * t5 + t132));
-        let t197 = u145 * t0;
-        let t198 = qd[1] * u143 - u144 * t3;
-        let t199 = t0 * t198;
-        let t200 = u133 * t15;
-        let t201 = u127 * t9;
-        let t202 = p.l2 * qd[0] * qd[0];
-        let t203 = -t10;
-        let t204 = t202 - p.l5 * (t172 + t1) + p.l4 * (t203 + t187);
+        let t196 = c1 * (2.0 * u97 * t4 + t173) - s1 * (-u97 * t2 + t94)
+            - (s1 * (u97 * t134 + t195) + c1 * (u97 * t5 + t132));
+        let t197 = qd[1] * u98 - u100 * t3;
+        let t198 = t0 * t197;
+        let t199 = u100 * t0;
+        let t200 = u65 * t9;
+        let t201 = u65 * t0;
+        let t202 = u94 * t9 - u65 * t8;
+        let t203 = -u94 * t0;
+        let t204 = t203 - u65 * t135;
         let t205 = qdd[0] * p.l2;
         let t206 = 9.81 * c1 - s1 * t205;
-        let t207 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t208 = c2 * t204 - s2 * t207;
-        let t209 = u119 * t19;
-        let t210 = -t209;
-        let t211 = t210 + u125 * t18;
-        let t212 = u0 * t95 + t208;
-        let t213 = s2 * t204;
-        let t214 = c2 * t207;
-        let t215 = -u0 * t127 + t213 + t214;
-        let t216 = -s3 * t212 + c3 * t215;
-        let t217 = u117 * t45;
-        let t218 = u116 * t39;
-        let t219 = c3 * t212;
-        let t220 = s3 * t215;
-        let t221 = -u1 * t97 + t219 + t220;
-        let t222 = u1 * t117 + t216;
-        let t223 = c4 * t221 - s4 * t222;
-        let t224 = u102 * t46;
-        let t225 = u100 * t42 + u101 * t54;
-        let t226 = t46 * t225;
-        let t227 = c6 * t69;
-        let t228 = s6 * t60;
-        let t229 = qd[6] * t77;
-        let t230 = u64 * t55;
-        let t231 = u87 * t77;
-        let t232 = t42 * t46;
-        let t233 = t39 * t45;
-        let t234 = p.l10 * t99 + p.l11 * (t233 - t59) + t223;
-        let t235 = c1 * t205;
-        let t236 = 9.81 * s1 + t235 - p.l4 * t2 + p.l5 * (t203 + t11);
-        let t237 = t236 + u0 * t14;
-        let t238 = t237 + u1 * t26;
-        let t239 = -p.l11 * (t105 + t32 * t32) + t238 + p.l10 * t41;
-        let t240 = c5 * t239 - s5 * t234;
-        let t241 = p.l12 * t76 + p.l13 * (t232 - t84) + t240;
-        let t242 = s4 * t221;
-        let t243 = c4 * t222;
-        let t244 = -p.l10 * t106 + t242 + t243 + p.l11 * (t40 + t38);
-        let t245 = -p.l13 * (t54 * t54 + t47) + t244 + p.l12 * t108;
-        let t246 = t51 * t231 - 0.5 * t77 * t230 + u85 * t85
-            + 0.5 * u64 * (t229 + t228 + t227) + u84 * (c6 * t245 - s6 * t241);
-        let t247 = -t42 * t224 + t226 + u101 * t60 - p.l13 * t88 + t246;
-        let t248 = s5 * t247;
-        let t249 = u101 * t42;
-        let t250 = u85 * t55 + 0.5 * u64 * t51;
-        let t251 = t77 * t250;
-        let t252 = -t55 * t231 + t251 + 0.5 * u64 * t85;
-        let t253 = c6 * t252;
-        let t254 = c5 * t234;
-        let t255 = s5 * t239;
-        let t256 = 0.5 * t55 * t230 - t51 * t250 + u87 * t71
-            - u84 * (-p.l12 * t48 + t255 + p.l13 * (t107 + t69) + t254);
-        let t257 = -s6 * t256;
-        let t258 = t42 * t249 - t54 * t225 + u102 * t69 - u97 * t244 + t253
-            - p.l12 * t111 + p.l13 * t72 + t257;
-        let t259 = c5 * t258;
-        let t260 = u114 * t67 - t218 * t45 + t32 * t217 + u116 * t59 + u113 * t223 + t259
-            + p.l10 * t102 + t248 - u1 * t120;
-        let t261 = u123 * t66 + t30 * t211 - u119 * t36 - u122 * t216 + t260 + u0 * t123;
-        let t262 = t15 * t201 + u131 * t65 + t8 * t200 - u127 * t23 + u130 * t208 + t261
-            - p.l5 * t132;
-        let t263 = qd[1] * u144;
-        let t264 = t3 * t198;
-        let t265 = c2 * t124;
-        let t266 = s2 * t130;
-        let t267 = u131 * t9 - u127 * t8;
-        let t268 = u123 * t19 - u119 * t18;
-        let t269 = t30 * t268;
-        let t270 = u114 * t39 + u116 * t32;
-        let t271 = c5 * t247;
-        let t272 = -s5 * t258;
-        let t273 = t39 * t218 - t32 * t270 + u117 * t38 - u113 * t238 + p.l11 * t112
-            + t272 - p.l10 * t91 + t271;
-        let t274 = c4 * t273;
-        let t275 = t45 * t270;
-        let t276 = s6 * t252;
-        let t277 = c6 * t256;
-        let t278 = -t46 * t249 + t54 * t224 + u100 * t60 + u101 * t84 + t276 + u97 * t240
-            + p.l12 * t88 + t277 - p.l11 * t102;
-        let t279 = u116 * t67 - t39 * t217 + t275 + t278;
-        let t280 = s4 * t279;
-        let t281 = -u119 * t66 - t269 + u125 * t36 + t280 + t274;
-        let t282 = c3 * t281;
-        let t283 = -s4 * t273;
-        let t284 = c4 * t279;
-        let t285 = t18 * t268 - t19 * t211 + u122 * t237 + u1 * t92 + t284 + t283;
-        let t286 = -s3 * t285;
-        let t287 = -t9 * t201 - t8 * t267 + u133 * t13 - u130 * t236 - u0 * t93 + t282
-            + t286;
-        let t288 = -s2 * t287;
-        let t289 = t15 * t267;
-        let t290 = s3 * t281;
-        let t291 = c3 * t285;
-        let t292 = -u127 * t65 - t9 * t200 + t289 + t290 + t291;
-        let t293 = c2 * t292;
-        let t294 = s1
-            * (qd[1] * t263 - u142 * t202 + u145 * t11 + t264 + p.l5 * t94 + t288 + t293
-                - p.l4 * (t266 + t265));
-        let t295 = u144 * t0;
-        let t296 = u127 * t0;
-        let t297 = -u131 * t0;
-        let t298 = t297 - u127 * t133;
-        let t299 = t206 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t300 = -(-t9 * t296 - t0 * t201) + u133 * t135 - (t8 * t298 + t133 * t267)
-            - u130 * t299;
-        let t301 = -u123 * t0;
-        let t302 = t301 - u119 * t138;
-        let t303 = u116 * t0;
-        let t304 = -u114 * t0;
-        let t305 = t304 + u116 * t143;
-        let t306 = t299 + u0 * t136;
-        let t307 = t306 + u1 * t141;
-        let t308 = u100 * t143 + u101 * t155;
-        let t309 = u102 * t150;
-        let t310 = u87 * t162;
-        let t311 = u64 * t155;
-        let t312 = t51 * t310 + t153 * t231 + u85 * t164
-            - 0.5 * (t162 * t230 + t311 * t77)
-            + 0.5 * u64 * (qd[6] * t162 + s6 * t157 + c6 * t156);
-        let t313 = p.l4 * (t63 - t134);
-        let t314 = -9.81 * s1 - t235;
-        let t315 = t314 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t316 = c2 * t313 - s2 * t315;
-        let t317 = u0 * t174 + t316;
-        let t318 = -u0 * t193 + s2 * t313 + c2 * t315;
-        let t319 = -u1 * t175 + s3 * t318 + c3 * t317;
-        let t320 = c3 * t318 - s3 * t317;
-        let t321 = u1 * t188 + t320;
-        let t322 = c4 * t319 - s4 * t321;
-        let t323 = p.l10 * t176 + p.l11 * (t39 * t149 - t0 * t45 - t157) + t322;
-        let t324 = -p.l11 * (t179 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t325 = c5 * t324 - s5 * t323;
-        let t326 = s6 * (p.l12 * t161 + p.l13 * (t42 * t150 + t143 * t46 - t164) + t325);
-        let t327 = -p.l10 * t180 + s4 * t319 + p.l11 * (t146 + t145) + c4 * t321;
-        let t328 = -p.l13 * (t151 + 2.0 * t155 * t54) + p.l12 * t182 + t327;
-        let t329 = t312 + u84 * (c6 * t328 - t326);
-        let t330 = t46 * t308 + u101 * t157 + t150 * t225 - (t42 * t309 + t143 * t224)
-            - p.l13 * t166 + t329;
-        let t331 = u101 * t143;
-        let t332 = u85 * t155 + 0.5 * u64 * t153;
-        let t333 = t77 * t332 + 0.5 * u64 * t164 + t162 * t250
-            - (t55 * t310 + t155 * t231);
-        let t334 = 0.5 * (t311 * t55 + t155 * t230) - (t51 * t332 + t153 * t250)
-            + u87 * t158
-            - u84 * (-p.l12 * t152 + p.l13 * (t181 + t156) + s5 * t324 + c5 * t323);
-        let t335 = t331 * t42 + t143 * t249 - (t54 * t308 + t155 * t225) + u102 * t156
-            - u97 * t327 + c6 * t333 + p.l13 * t159 - p.l12 * t183 - s6 * t334;
-        let t336 = -t303 * t39 - t0 * t218 - (t32 * t305 + t143 * t270) + u117 * t145
-            - u113 * t307 + p.l11 * t184 - p.l10 * t168 - s5 * t335 + c5 * t330;
-        let t337 = u117 * t149;
-        let t338 = t54 * t309 + t155 * t224 - (t150 * t249 + t331 * t46) + u100 * t157
-            + u101 * t164 + u97 * t325 + s6 * t333 + p.l12 * t166 + c6 * t334;
-        let t339 = u116 * t11 + t45 * t305 + t149 * t270 - (t39 * t337 - t0 * t217)
-            - p.l11 * t177 + t338;
-        let t340 = -u119 * t11 + u125 * t144 - (t30 * t302 + t142 * t268) + s4 * t339
-            + c4 * t336;
-        let t341 = u119 * t0;
-        let t342 = t341 + u125 * t138;
-        let t343 = t18 * t302 + t138 * t268 - (t19 * t342 - t0 * t211) + u122 * t306
-            + u1 * t169 + c4 * t339 - s4 * t336;
-        let t344 = t300 - u0 * t170 + c3 * t340 - s3 * t343;
-        let t345 = u133 * t137;
-        let t346 = -u127 * t11 + t15 * t298 - t137 * t267 - (-t9 * t345 - t0 * t200)
-            + s3 * t340 + c3 * t343;
-        let t347 = -t3 * t295 + u145 * t134 + t199 + p.l5 * t171
-            - p.l4 * (s2 * t194 + c2 * t192) - s2 * t344 + c2 * t346;
-        let t348 = u145 * t3;
-        let t349 = u114 * t11 + t32 * t337 + t143 * t217 - (t218 * t149 - t303 * t45)
-            + u116 * t157 + u113 * t322;
-        let t350 = t349 + p.l10 * t177 + c5 * t335 + s5 * t330;
-        let t351 = u123 * t11 + t30 * t342 + t142 * t211 - u119 * t144 - u122 * t320
-            - u1 * t189 + t350;
-        let t352 = u131 * t11 - t8 * t345 - t137 * t201 - t296 * t15 + t133 * t200
-            - u127 * t139 + u130 * t316 + t351 + u0 * t191;
-        let t353 = s1 * (-qd[1] * t348 - (-t0 * t295 - t264) + t352 - p.l5 * t195);
-        let t354 = t353 + c1 * t347 + c1 * (qdd[1] * u144 + qd[1] * t197 - t199 + t262)
-            - t294;
-        let t355 = -(-p.l2 * t196 + t354);
-        let t356 = -t3 * t263 + t0 * t197 - t3 * t348 + u144 * t11 + u142 * t314
-            + p.l4 * t195 + c2 * t344 + s2 * t346;
-        let t357 = -t351;
-        let t358 = p.l2 * c1;
-        let t359 = p.l2 * s1;
-        let t360 = -t20 - t21 - t22;
-        let t361 = t9 * t15 - t360;
-        let t362 = -t6 + t7;
-        let t363 = t28 + c3 * t362;
-        let t364 = qd[2] * t362 + t12;
-        let t365 = -qd[3] * t363 - s3 * t360 + c3 * t364;
-        let t366 = t19 * t363 + t365;
-        let t367 = t16 - s3 * t362;
-        let t368 = s4 * t363 + c4 * t367;
-        let t369 = qd[3] * t367 + c3 * t360 + s3 * t364;
-        let t370 = -qd[4] * t368 + c4 * t369 - s4 * t365;
-        let t371 = t39 * t368;
-        let t372 = t371 - t370;
-        let t373 = c4 * t363 - s4 * t367;
-        let t374 = s5 * t373;
-        let t375 = -2.0 * t374 * t46;
-        let t376 = 2.0 * t368 * t42 + t375;
-        let t377 = s6 * t368 - c6 * t374;
-        let t378 = c5 * t373;
-        let t379 = -qd[5] * t378 - s5 * t370;
-        let t380 = qd[4] * t373 + s4 * t369 + c4 * t365;
-        let t381 = -qd[6] * t377 + c6 * t380 - s6 * t379;
-        let t382 = u84 * (t55 * t377 + t378 * t51 - t381);
-        let t383 = -u97 * t376 + t382;
-        let t384 = t378 * t46 - t374 * t54 + t380;
-        let t385 = c6 * t368 + s6 * t374;
-        let t386 = u84 * (2.0 * t378 * t55 + 2.0 * t385 * t77);
-        let t387 = -qd[5] * t374 + c5 * t370;
-        let t388 = u84 * (t377 * t77 + t385 * t51 + t387);
-        let t389 = -c6 * t386 - s6 * t388;
-        let t390 = u97 * t384 + t389;
-        let t391 = s5 * t383 + c5 * t390;
-        let t392 = u113 * t372 + t391;
-        let t393 = u122 * t366 + t392;
-        let t394 = u130 * t361 + t393;
-        let t395 = t126 + t8 * t362;
-        let t396 = t30 * t367;
-        let t397 = t32 * t373 + t45 * t368;
-        let t398 = c5 * t383 - s5 * t390;
-        let t399 = u113 * t397 + t398;
-        let t400 = t45 * t373;
-        let t401 = t42 * t378 + t368 * t54;
-        let t402 = t401 - t379;
-        let t403 = -s6 * t386 + c6 * t388;
-        let t404 = u97 * t402 + t403;
-        let t405 = -2.0 * u113 * t400 + t404;
-        let t406 = -2.0 * u122 * t396 + s4 * t405 + c4 * t399;
-        let t407 = t30 * t363 + t18 * t367;
-        let t408 = c4 * t405 - s4 * t399;
-        let t409 = u122 * t407 + t408;
-        let t410 = c3 * t406 - s3 * t409;
-        let t411 = u130 * t395 + t410;
-        let t412 = t15 * t362;
-        let t413 = -2.0 * u130 * t412 + s3 * t406 + c3 * t409;
-        let t414 = c2 * t413 - t266 - (s2 * t411 + t265);
-        let t415 = -t213 - t214;
-        let t416 = u133 * t362;
-        let t417 = u0 * t395 + t415;
-        let t418 = -2.0 * u0 * t412 + t208;
-        let t419 = -s3 * t417 + c3 * t418;
-        let t420 = u125 * t363;
-        let t421 = -2.0 * u1 * t396 + c3 * t417 + s3 * t418;
-        let t422 = u1 * t407 + t419;
-        let t423 = c4 * t421 - s4 * t422;
-        let t424 = u100 * t368 + u101 * t378;
-        let t425 = u102 * t374;
-        let t426 = u87 * t385;
-        let t427 = u64 * t378;
-        let t428 = t51 * t426 + t377 * t231 - 0.5 * (t385 * t230 + t427 * t77)
-            + u85 * t387 + 0.5 * u64 * (qd[6] * t385 + s6 * t380 + c6 * t379);
-        let t429 = p.l10 * t397 + p.l11 * (t39 * t373 - t380) + t423;
-        let t430 = u0 * t361;
-        let t431 = t430 + u1 * t366;
-        let t432 = -p.l11 * (2.0 * t400 + 2.0 * t32 * t368) + t431 + p.l10 * t372;
-        let t433 = c5 * t432 - s5 * t429;
-        let t434 = p.l12 * t384 + p.l13 * (-t42 * t374 + t368 * t46 - t387) + t433;
-        let t435 = -2.0 * p.l10 * t400 + s4 * t421 + c4 * t422 + p.l11 * (t371 + t370);
-        let t436 = -p.l13 * (t375 + 2.0 * t378 * t54) + p.l12 * t402 + t435;
-        let t437 = t428 + u84 * (c6 * t436 - s6 * t434);
-        let t438 = t46 * t424 - t374 * t225 - (-t42 * t425 + t368 * t224) + u101 * t380
-            - p.l13 * t389 + t437;
-        let t439 = u101 * t368;
-        let t440 = u85 * t378 + 0.5 * u64 * t377;
-        let t441 = t77 * t440 + t385 * t250 - (t55 * t426 + t378 * t231)
-            + 0.5 * u64 * t387;
-        let t442 = 0.5 * (t427 * t55 + t378 * t230) - (t51 * t440 + t377 * t250)
-            + u87 * t381
-            - u84 * (-p.l12 * t376 + p.l13 * (t401 + t379) + s5 * t432 + c5 * t429);
-        let t443 = t42 * t439 + t368 * t249 - (t54 * t424 + t378 * t225) + u102 * t379
-            - u97 * t435 + c6 * t441 + p.l13 * t382 - p.l12 * t403 - s6 * t442;
-        let t444 = u117 * t373;
-        let t445 = -t218 * t373 + t368 * t217 + t32 * t444 + u116 * t380 + u113 * t423
-            + p.l10 * t398 + c5 * t443 + s5 * t438;
-        let t446 = t30 * t420 + t367 * t211 - u119 * t369 - u122 * t419 - u1 * t408
-            + t445;
-        let t447 = t201 * t362 + t15 * t200 + t8 * t416 - u127 * t364 + u130 * t415
-            + t446 + u0 * t410;
-        let t448 = u127 * t15;
-        let t449 = u119 * t363;
-        let t450 = u116 * t368;
-        let t451 = -(t32 * t450 + t368 * t270) + u117 * t370 - u113 * t431 + p.l11 * t404
-            - p.l10 * t391 - s5 * t443 + c5 * t438;
-        let t452 = -t54 * t425 + t378 * t224 - (-t374 * t249 + t439 * t46) + u100 * t380
-            + u101 * t387 + u97 * t433;
-        let t453 = s6 * t441 + p.l12 * t389 + t452 + c6 * t442;
-        let t454 = t45 * t450 - t39 * t444 + t373 * t270 - p.l11 * t398 + t453;
-        let t455 = -(-t30 * t449 + t367 * t268) + u125 * t369 + s4 * t454 + c4 * t451;
-        let t456 = -t18 * t449 - t19 * t420 + t363 * t268 + u122 * t430 + u1 * t392
-            + c4 * t454 - s4 * t451;
-        let t457 = u133 * t360 - (-t8 * t448 + t289) - u0 * t393 + c3 * t455 - s3 * t456;
-        let t458 = -t15 * t448 - t9 * t416 + t362 * t267 + s3 * t455 + c3 * t456;
-        let t459 = p.l5 * t394 + c2 * t458 - s2 * t292
-            - p.l4 * (s2 * t413 + c2 * t411 + t131 + t125) - (s2 * t457 + c2 * t287);
-        let t460 = t358 * t394 - t359 * t414 - s1 * (t447 - p.l5 * t414) - c1 * t459;
-        let t461 = c2 * t457 + s2 * t458 + t288 + t293 + p.l4 * t414;
-        let t462 = -t446;
-        let t463 = c1 * s2;
-        let t464 = c1 * c2;
-        let t465 = t358 - c1 * p.l5;
-        let t466 = c1 * p.l4;
-        let t467 = -t359 + s1 * p.l5;
-        let t468 = c2 * t466 - s2 * t467;
-        let t469 = s2 * t466 + c2 * t467;
-        let t470 = -t17 - t16;
-        let t471 = t30 * t470;
-        let t472 = t31 - s4 * t470;
-        let t473 = t44 + c4 * t470;
-        let t474 = t32 * t472 + t45 * t473;
-        let t475 = s5 * t472;
-        let t476 = -2.0 * t475 * t46;
-        let t477 = 2.0 * t473 * t42 + t476;
-        let t478 = s6 * t473 - c6 * t475;
-        let t479 = c5 * t472;
-        let t480 = qd[3] * t470 + t24;
-        let t481 = -t35 - t33 - t34;
-        let t482 = -qd[4] * t473 + c4 * t480 - s4 * t481;
-        let t483 = -qd[5] * t479 - s5 * t482;
-        let t484 = qd[4] * t472 + s4 * t480 + c4 * t481;
-        let t485 = -qd[6] * t478 + c6 * t484 - s6 * t483;
-        let t486 = u84 * (t55 * t478 + t479 * t51 - t485);
-        let t487 = -u97 * t477 + t486;
-        let t488 = t479 * t46 - t475 * t54 + t484;
-        let t489 = c6 * t473 + s6 * t475;
-        let t490 = u84 * (2.0 * t479 * t55 + 2.0 * t489 * t77);
-        let t491 = -qd[5] * t475 + c5 * t482;
-        let t492 = u84 * (t478 * t77 + t489 * t51 + t491);
-        let t493 = -c6 * t490 - s6 * t492;
-        let t494 = u97 * t488 + t493;
-        let t495 = c5 * t487 - s5 * t494;
-        let t496 = u113 * t474 + t495;
-        let t497 = t45 * t472;
-        let t498 = t42 * t479 + t473 * t54;
-        let t499 = t498 - t483;
-        let t500 = -s6 * t490 + c6 * t492;
-        let t501 = u97 * t499 + t500;
-        let t502 = -2.0 * u113 * t497 + t501;
-        let t503 = -2.0 * u122 * t471 + s4 * t502 + c4 * t496;
-        let t504 = t96 + t18 * t470;
-        let t505 = c4 * t502 - s4 * t496;
-        let t506 = u122 * t504 + t505;
-        let t507 = c3 * t503 - t128 - (s3 * t506 + t129);
-        let t508 = t19 * t30 + t481;
-        let t509 = t39 * t473;
-        let t510 = t509 - t482;
-        let t511 = s5 * t487 + c5 * t494;
-        let t512 = u113 * t510 + t511;
-        let t513 = u122 * t508 + t512;
-        let t514 = s3 * t503 + c3 * t506 + t116 + t122;
-        let t515 = u119 * t30;
-        let t516 = u116 * t473;
-        let t517 = u1 * t508;
-        let t518 = u100 * t473 + u101 * t479;
-        let t519 = u102 * t475;
-        let t520 = u87 * t489;
-        let t521 = u64 * t479;
-        let t522 = t51 * t520 + t478 * t231 - 0.5 * (t489 * t230 + t521 * t77)
-            + u85 * t491 + 0.5 * u64 * (qd[6] * t489 + s6 * t484 + c6 * t483);
-        let t523 = -2.0 * u1 * t471 + t216;
-        let t524 = -t219 - t220;
-        let t525 = u1 * t504 + t524;
-        let t526 = c4 * t523 - s4 * t525;
-        let t527 = p.l10 * t474 + p.l11 * (t39 * t472 - t484) + t526;
-        let t528 = t517 - p.l11 * (2.0 * t497 + 2.0 * t32 * t473) + p.l10 * t510;
-        let t529 = c5 * t528 - s5 * t527;
-        let t530 = p.l12 * t488 + p.l13 * (-t42 * t475 + t473 * t46 - t491) + t529;
-        let t531 = -2.0 * p.l10 * t497 + s4 * t523 + c4 * t525 + p.l11 * (t509 + t482);
-        let t532 = -p.l13 * (t476 + 2.0 * t479 * t54) + p.l12 * t499 + t531;
-        let t533 = t522 + u84 * (c6 * t532 - s6 * t530);
-        let t534 = t46 * t518 - t475 * t225 - (-t42 * t519 + t473 * t224) + u101 * t484
-            - p.l13 * t493 + t533;
-        let t535 = u101 * t473;
-        let t536 = u85 * t479 + 0.5 * u64 * t478;
-        let t537 = t77 * t536 + t489 * t250 - (t55 * t520 + t479 * t231)
-            + 0.5 * u64 * t491;
-        let t538 = 0.5 * (t521 * t55 + t479 * t230) - (t51 * t536 + t478 * t250)
-            + u87 * t485
-            - u84 * (-p.l12 * t477 + p.l13 * (t498 + t483) + s5 * t528 + c5 * t527);
-        let t539 = t42 * t535 + t473 * t249 - (t54 * t518 + t479 * t225) + u102 * t483
-            - u97 * t531 + c6 * t537 + p.l13 * t486 - p.l12 * t500 - s6 * t538;
-        let t540 = -(t32 * t516 + t473 * t270) - u113 * t517 + u117 * t482 + p.l11 * t501
-            - p.l10 * t511 - s5 * t539 + c5 * t534;
-        let t541 = u117 * t472;
-        let t542 = -t54 * t519 + t479 * t224 - (-t475 * t249 + t535 * t46) + u100 * t484
-            + u101 * t491 + u97 * t529;
-        let t543 = s6 * t537 + p.l12 * t493 + t542 + c6 * t538;
-        let t544 = t45 * t516 - t39 * t541 + t472 * t270 - p.l11 * t495 + t543;
-        let t545 = -(-t30 * t515 + t470 * t268) + u125 * t480 + s4 * t544 + c4 * t540;
-        let t546 = u125 * t30;
-        let t547 = -t18 * t515 - t19 * t546 + t269 + u1 * t512 + c4 * t544 - s4 * t540;
-        let t548 = -u0 * t513 + c3 * t545 - t290 - (s3 * t547 + t291);
-        let t549 = -t218 * t472 + t473 * t217 + t32 * t541 + u116 * t484 + u113 * t526
-            + p.l10 * t495 + c5 * t539 + s5 * t534;
-        let t550 = t30 * t546 + t470 * t211 - u119 * t480 - u122 * t524 - u1 * t505
-            + t549;
-        let t551 = t550 + u0 * t507;
-        let t552 = s3 * t545 + c3 * t547 + t282 + t286;
-        let t553 = t465 * t513 + t469 * t514 + t468 * t507 - t464 * t552 + t463 * t548
-            - s1 * t551;
-        let t554 = p.l4 * s2;
-        let t555 = p.l4 * c2;
-        let t556 = t555 * t514 - t554 * t507 + c2 * t548 + s2 * t552;
-        let t557 = -t550;
-        let t558 = -s3 * t463 - c3 * t464;
-        let t559 = c3 * t463 - s3 * t464;
-        let t560 = t465 - u0 * t463;
-        let t561 = -s1 * u0 + t468;
-        let t562 = s3 * t469 + c3 * t561;
-        let t563 = c3 * t469 - s3 * t561;
-        let t564 = -t27;
-        let t565 = t564 - t31;
-        let t566 = t105 + t32 * t565;
-        let t567 = s5 * t565;
-        let t568 = -2.0 * t567 * t46;
-        let t569 = 2.0 * t45 * t42 + t568;
-        let t570 = s6 * t45;
-        let t571 = t570 - c6 * t567;
-        let t572 = c5 * t565;
-        let t573 = -t58 - t56 - t57;
-        let t574 = -qd[5] * t572 - s5 * t573;
-        let t575 = qd[4] * t565 + t37;
-        let t576 = -qd[6] * t571 + c6 * t575 - s6 * t574;
-        let t577 = u84 * (t55 * t571 + t572 * t51 - t576);
-        let t578 = -u97 * t569 + t577;
-        let t579 = t572 * t46 - t567 * t54 + t575;
-        let t580 = c6 * t45;
-        let t581 = t580 + s6 * t567;
-        let t582 = u84 * (2.0 * t572 * t55 + 2.0 * t581 * t77);
-        let t583 = -qd[5] * t567 + c5 * t573;
-        let t584 = u84 * (t571 * t77 + t581 * t51 + t583);
-        let t585 = -c6 * t582 - s6 * t584;
-        let t586 = u97 * t579 + t585;
-        let t587 = c5 * t578 - s5 * t586;
-        let t588 = u113 * t566 + t587;
-        let t589 = t45 * t565;
-        let t590 = t42 * t572 + t45 * t54;
-        let t591 = t590 - t574;
-        let t592 = -s6 * t582 + c6 * t584;
-        let t593 = u97 * t591 + t592;
-        let t594 = -2.0 * u113 * t589 + t593;
-        let t595 = s4 * t594 + t119 + c4 * t588 + t118;
-        let t596 = t233 - t573;
-        let t597 = s5 * t578 + c5 * t586;
-        let t598 = u113 * t596 + t597;
-        let t599 = c4 * t594 - t114 - (s4 * t588 + t104);
-        let t600 = u116 * t45;
-        let t601 = u100 * t45;
-        let t602 = t601 + u101 * t572;
-        let t603 = u102 * t567;
-        let t604 = u87 * t581;
-        let t605 = u64 * t572;
-        let t606 = t51 * t604 + t571 * t231 - 0.5 * (t581 * t230 + t605 * t77)
-            + u85 * t583 + 0.5 * u64 * (qd[6] * t581 + s6 * t575 + c6 * t574);
-        let t607 = -t242 - t243;
-        let t608 = p.l10 * t566 + p.l11 * (t39 * t565 - t575) + t607;
-        let t609 = -p.l11 * (2.0 * t589 + 2.0 * t98) + p.l10 * t596;
-        let t610 = c5 * t609 - s5 * t608;
-        let t611 = p.l12 * t579 + p.l13 * (-t42 * t567 + t45 * t46 - t583) + t610;
-        let t612 = -2.0 * p.l10 * t589 + t223 + p.l11 * (t233 + t573);
-        let t613 = -p.l13 * (t568 + 2.0 * t572 * t54) + p.l12 * t591 + t612;
-        let t614 = t606 + u84 * (c6 * t613 - s6 * t611);
-        let t615 = t46 * t602 - t567 * t225 - (-t42 * t603 + t45 * t224) + u101 * t575
-            - p.l13 * t585 + t614;
-        let t616 = u101 * t45;
-        let t617 = u85 * t572 + 0.5 * u64 * t571;
-        let t618 = t77 * t617 + t581 * t250 - (t55 * t604 + t572 * t231)
-            + 0.5 * u64 * t583;
-        let t619 = 0.5 * (t605 * t55 + t572 * t230) - (t51 * t617 + t571 * t250)
-            + u87 * t576
-            - u84 * (-p.l12 * t569 + p.l13 * (t590 + t574) + s5 * t609 + c5 * t608);
-        let t620 = t42 * t616 + t45 * t249 - (t54 * t602 + t572 * t225) + u102 * t574
-            - u97 * t612 + c6 * t618 + p.l13 * t577 - p.l12 * t592 - s6 * t619;
-        let t621 = -(t32 * t600 + t275) + u117 * t573 + p.l11 * t593 - p.l10 * t597
-            - s5 * t620 + c5 * t615;
-        let t622 = u117 * t565;
-        let t623 = -t54 * t603 + t572 * t224 - (-t567 * t249 + t616 * t46) + u100 * t575
-            + u101 * t583 + u97 * t610;
-        let t624 = s6 * t618 + p.l12 * t585 + t623 + c6 * t619;
-        let t625 = t45 * t600 - t39 * t622 + t565 * t270 - p.l11 * t587 + t624;
-        let t626 = s4 * t625 + c4 * t621 + t284 + t283;
-        let t627 = -t218 * t565 + t45 * t217 + t32 * t622 + u116 * t575 + u113 * t607
-            + p.l10 * t587 + c5 * t620 + s5 * t615;
-        let t628 = t627 - u1 * t599;
-        let t629 = u1 * t598 + c4 * t625 - t280 - (s4 * t621 + t274);
-        let t630 = t560 * t598 + t562 * t595 + t563 * t599 - s1 * t628 + t558 * t629
-            + t559 * t626;
-        let t631 = -c2 * s3 + s2 * c3;
-        let t632 = c2 * c3 + s2 * s3;
-        let t633 = c2 * u0;
-        let t634 = -c3 * t554 + s3 * t555;
-        let t635 = s3 * t554 + c3 * t555;
-        let t636 = -t633 * t598 + t634 * t595 + t635 * t599 + t632 * t626 + t631 * t629;
-        let t637 = c3 * u0;
-        let t638 = s3 * u0;
-        let t639 = t637 * t595 - t638 * t599 + t628;
-        let t640 = -t628;
-        let t641 = s4 * t559 + c4 * t558;
-        let t642 = c4 * t559 - s4 * t558;
-        let t643 = t560 + u1 * t558;
-        let t644 = s1 * u1 + t563;
-        let t645 = c4 * t562 - s4 * t644;
-        let t646 = s4 * t562 + c4 * t644;
-        let t647 = -t53 - t52;
-        let t648 = t46 * t647;
-        let t649 = c6 * t647;
-        let t650 = -t82 - t83 - t81;
-        let t651 = -qd[6] * t649 - s6 * t650;
-        let t652 = u84 * (t55 * t649 + t46 * t51 - t651);
-        let t653 = -2.0 * u97 * t648 + t652;
-        let t654 = t47 + t54 * t647;
-        let t655 = s6 * t647;
-        let t656 = u84 * (2.0 * t46 * t55 - 2.0 * t655 * t77);
-        let t657 = qd[5] * t647 + t68;
-        let t658 = u84 * (t649 * t77 - t655 * t51 + t657);
-        let t659 = -c6 * t656 - s6 * t658;
-        let t660 = u97 * t654 + t659;
-        let t661 = c5 * t653 - t74 - (t90 + s5 * t660);
-        let t662 = s5 * t653 + t101 + c5 * t660 + t100;
-        let t663 = t232 - t650;
-        let t664 = -s6 * t656 + c6 * t658;
-        let t665 = u97 * t663 + t664;
-        let t666 = u101 * t46;
-        let t667 = u102 * t647;
-        let t668 = u64 * t46;
-        let t669 = u87 * t655;
-        let t670 = -t51 * t669 + t649 * t231 - 0.5 * (-t655 * t230 + t668 * t77)
-            + u85 * t657 + 0.5 * u64 * (-qd[6] * t655 + c6 * t650);
-        let t671 = -t255 - t254;
-        let t672 = -s6 * (p.l12 * t654 + p.l13 * (t42 * t647 - t657) + t671);
-        let t673 = c6 * (-p.l13 * (2.0 * t648 + 2.0 * t75) + p.l12 * t663) + t672;
-        let t674 = t670 + u84 * t673;
-        let t675 = t46 * t666 - t42 * t667 + t647 * t225 - p.l13 * t659 + t674;
-        let t676 = u85 * t46;
-        let t677 = t676 + 0.5 * u64 * t649;
-        let t678 = t77 * t677 - t655 * t250 - (-t55 * t669 + t46 * t231)
-            + 0.5 * u64 * t657;
-        let t679 = 0.5 * (t55 * t668 + t46 * t230) - (t51 * t677 + t649 * t250)
-            + u87 * t651 - u84 * (-2.0 * p.l12 * t648 + p.l13 * (t232 + t650) + t240);
-        let t680 = -(t54 * t666 + t226) + u102 * t650 + c6 * t678 + p.l13 * t652
-            - p.l12 * t664 - s6 * t679;
-        let t681 = p.l11 * t665 - t248 + c5 * t675 - (t259 + s5 * t680) - p.l10 * t662;
-        let t682 = t272 + c5 * t680 + t271 + s5 * t675 + p.l10 * t661;
-        let t683 = -t249 * t647 + t46 * t224 + t54 * t667 + u101 * t657 + s6 * t678
-            + u97 * t671 + p.l12 * t659 + c6 * t679;
-        let t684 = t683 - p.l11 * t661;
-        let t685 = t646 * t665 + t645 * t661 + t643 * t662 + t641 * t684 - s1 * t682
-            + t642 * t681;
-        let t686 = s4 * t632 + c4 * t631;
-        let t687 = c4 * t632 - s4 * t631;
-        let t688 = -t633 + u1 * t631;
-        let t689 = c4 * t634 - s4 * t635;
-        let t690 = s4 * t634 + c4 * t635;
-        let t691 = t690 * t665 + t689 * t661 + t688 * t662 + t686 * t684 + t687 * t681;
-        let t692 = u177 - t638;
-        let t693 = c4 * t637 - s4 * t692;
-        let t694 = s4 * t637 + c4 * t692;
-        let t695 = t694 * t665 + t693 * t661 + t682;
-        let t696 = s4 * u1;
-        let t697 = c4 * u1;
-        let t698 = t697 * t665 - t696 * t661 - t682;
-        let t699 = -s1 * c5 - s5 * t642;
-        let t700 = -s1 * s5 + c5 * t642;
-        let t701 = p.l11 * t642 + t646;
-        let t702 = -s1 * p.l10 - p.l11 * t641 + t645;
-        let t703 = t643 - p.l10 * t642;
-        let t704 = s5 * t703 + c5 * t702;
-        let t705 = c5 * t703 - s5 * t702;
-        let t706 = -t229 - t228 - t227;
-        let t707 = u84 * (t55 * t77 - t706);
-        let t708 = -t50 - t49;
-        let t709 = u84 * t77 * t708;
-        let t710 = u84 * (t78 + t51 * t708);
-        let t711 = -(2.0 * c6 * t709 + t109) - (s6 * t710 + t110);
-        let t712 = c6 * t710 - (2.0 * s6 * t709 + t80) + t87;
-        let t713 = u87 * t708;
-        let t714 = t77 * t231 + t51 * t713 - 0.5 * t230 * t708
-            + 0.5 * u64 * (qd[6] * t708 + t70) + u84 * (-s6 * t245 - c6 * t241);
-        let t715 = -p.l13 * t711 + t714;
-        let t716 = u64 * t77;
-        let t717 = 0.5 * t77 * t716 - t55 * t713 + t708 * t250;
-        let t718 = -(0.5 * t51 * t716 + t251) + u87 * t706;
-        let t719 = c6 * t717 - t276 + p.l13 * t707 - p.l12 * t712 - (s6 * t718 + t277);
-        let t720 = s6 * t717 + t253 + c6 * t718 + p.l12 * t711 + t257;
-        let t721 = t701 * t712 + t704 * t707 + t705 * t711 + t641 * t720 + t700 * t715
-            + t699 * t719;
-        let t722 = s5 * t687;
-        let t723 = c5 * t687;
-        let t724 = t690 + p.l11 * t687;
-        let t725 = t689 - p.l11 * t686;
-        let t726 = t688 - p.l10 * t687;
-        let t727 = c5 * t725 + s5 * t726;
-        let t728 = -s5 * t725 + c5 * t726;
-        let t729 = t724 * t712 + t727 * t707 + t728 * t711 + t686 * t720 + t723 * t715
-            - t722 * t719;
-        let t730 = p.l10 + t693;
-        let t731 = c5 * t730;
-        let t732 = s5 * t730;
-        let t733 = s5 * t715;
-        let t734 = c5 * t719;
-        let t735 = t733 + t734;
-        let t736 = t694 * t712 + t731 * t707 - t732 * t711 + t735;
-        let t737 = u147 - t696;
-        let t738 = c5 * t737;
-        let t739 = s5 * t737;
-        let t740 = t697 * t712 + t738 * t707 - t739 * t711 - t733 - t734;
-        let t741 = p.l10 * c5;
-        let t742 = p.l10 * s5;
-        let t743 = t741 * t707 - t742 * t711 + t735;
-        let t744 = s1 * u144;
-        let t745 = c1 * u145;
-        let t746 = u133 * t463;
-        let t747 = s1 * u127;
-        let t748 = qd[1] * c1;
-        let t749 = qd[1] * s1;
-        let t750 = qd[2] * t463 + c2 * t749;
-        let t751 = qd[0] * p.l2;
-        let t752 = c1 * t0;
-        let t753 = 2.0 * t751 - 2.0 * p.l4 * t749 - p.l5 * (2.0 * s1 * t3 + 2.0 * t752);
-        let t754 = s1 * t0 + c1 * t3;
-        let t755 = p.l4 * t754;
-        let t756 = -s2 * t755 + c2 * t753;
-        let t757 = s1 * u119 + u125 * t559;
-        let t758 = qd[2] * t464 - s2 * t749;
-        let t759 = qd[3] * t558 + c3 * t758 + s3 * t750;
-        let t760 = -t748;
-        let t761 = t760 + t463 * t8 - t464 * t15;
-        let t762 = u0 * t761 + t756;
-        let t763 = -2.0 * s1 * t9 + 2.0 * t463 * t15;
-        let t764 = c2 * t755 - u0 * t763 + s2 * t753;
-        let t765 = c3 * t764 - s3 * t762;
-        let t766 = u117 * t642;
-        let t767 = s1 * u116;
-        let t768 = -qd[3] * t559 - s3 * t758 + c3 * t750;
-        let t769 = qd[4] * t642 + s4 * t759 + c4 * t768;
-        let t770 = -2.0 * s1 * t19 + 2.0 * t558 * t30;
-        let t771 = -u1 * t770 + s3 * t764 + c3 * t762;
-        let t772 = t748 + t559 * t30 + t558 * t18;
-        let t773 = u1 * t772 + t765;
-        let t774 = c4 * t771 - s4 * t773;
-        let t775 = -u114 * t748 + t766 * t32 + t641 * t217 - (t218 * t642 - t767 * t45)
-            + u116 * t769 + u113 * t774;
-        let t776 = u100 * t641 + u101 * t700;
-        let t777 = u102 * t699;
-        let t778 = s6 * t641 + c6 * t699;
-        let t779 = c6 * t641 - s6 * t699;
-        let t780 = u87 * t779;
-        let t781 = u64 * t700;
-        let t782 = -qd[4] * t641 + c4 * t759 - s4 * t768;
-        let t783 = -s5 * t748 + qd[5] * t699 + c5 * t782;
-        let t784 = -c5 * t748 - qd[5] * t700 - s5 * t782;
-        let t785 = t780 * t51 + u85 * t783 + t778 * t231
-            - 0.5 * (t779 * t230 + t781 * t77)
-            + 0.5 * u64 * (qd[6] * t779 + s6 * t769 + c6 * t784);
-        let t786 = t760 + t642 * t32 + t641 * t45;
-        let t787 = p.l11 * (t39 * t642 - s1 * t45 - t769) + p.l10 * t786 + t774;
-        let t788 = p.l4 * t752;
-        let t789 = -t464 * t9 - t758 - s1 * t8;
-        let t790 = -2.0 * t788 + u0 * t789;
-        let t791 = t19 * t559 + t768 - s1 * t18;
-        let t792 = t790 + u1 * t791;
-        let t793 = 2.0 * t642 * t45;
-        let t794 = t39 * t641 - s1 * t32;
-        let t795 = t794 - t782;
-        let t796 = t792 - p.l11 * (t793 + 2.0 * t641 * t32) + p.l10 * t795;
-        let t797 = c5 * t796 - s5 * t787;
-        let t798 = t769 + t700 * t46 + t699 * t54;
-        let t799 = s6 * (p.l12 * t798 + p.l13 * (t699 * t42 + t641 * t46 - t783) + t797);
-        let t800 = -2.0 * s1 * t39 + t793;
-        let t801 = -p.l10 * t800 + p.l11 * (t782 + t794) + s4 * t771 + c4 * t773;
-        let t802 = 2.0 * t699 * t46;
-        let t803 = t700 * t42 + t641 * t54;
-        let t804 = t803 - t784;
-        let t805 = -p.l13 * (2.0 * t700 * t54 + t802) + p.l12 * t804 + t801;
-        let t806 = t785 + u84 * (c6 * t805 - t799);
-        let t807 = u84 * (2.0 * t700 * t55 + 2.0 * t779 * t77);
-        let t808 = u84 * (t783 + t778 * t77 + t779 * t51);
-        let t809 = -c6 * t807 - s6 * t808;
-        let t810 = t46 * t776 + u101 * t769 + t699 * t225 - (t42 * t777 + t641 * t224)
-            - p.l13 * t809 + t806;
-        let t811 = u101 * t641;
-        let t812 = u85 * t700 + 0.5 * u64 * t778;
-        let t813 = t77 * t812 + 0.5 * u64 * t783 + t779 * t250
-            - (t55 * t780 + t700 * t231);
-        let t814 = -qd[6] * t778 + c6 * t769 - s6 * t784;
-        let t815 = 2.0 * t641 * t42 + t802;
-        let t816 = 0.5 * (t781 * t55 + t700 * t230) + u87 * t814
-            - (t51 * t812 + t778 * t250)
-            - u84 * (-p.l12 * t815 + s5 * t796 + p.l13 * (t784 + t803) + c5 * t787);
-        let t817 = u84 * (t778 * t55 + t700 * t51 - t814);
-        let t818 = -s6 * t807 + c6 * t808;
-        let t819 = t811 * t42 + t641 * t249 + u102 * t784 - (t54 * t776 + t700 * t225)
-            - u97 * t801 + p.l13 * t817 + c6 * t813 - p.l12 * t818 - s6 * t816;
-        let t820 = -u97 * t815 + t817;
-        let t821 = u97 * t798 + t809;
-        let t822 = c5 * t820 - s5 * t821;
-        let t823 = t775 + p.l10 * t822 + c5 * t819 + s5 * t810;
-        let t824 = u113 * t786 + t822;
-        let t825 = u97 * t804 + t818;
-        let t826 = -u113 * t800 + t825;
-        let t827 = c4 * t826 - s4 * t824;
-        let t828 = -u123 * t748 + t30 * t757 - u119 * t759 + t558 * t211 - u122 * t765
-            - u1 * t827 + t823;
-        let t829 = -u122 * t770 + s4 * t826 + c4 * t824;
-        let t830 = u122 * t772 + t827;
-        let t831 = c3 * t829 - s3 * t830;
-        let t832 = -u131 * t748 + t746 * t8 + t463 * t201 - t747 * t15 - u127 * t750
-            - t464 * t200 + u130 * t756 + t828 + u0 * t831;
-        let t833 = u130 * t761 + t831;
-        let t834 = -u130 * t763 + s3 * t829 + c3 * t830;
-        let t835 = c2 * t834 - s2 * t833;
-        let t836 = s1 * (qd[1] * t745 - (-t0 * t744 + c1 * t198) + t832 - p.l5 * t835);
-        let t837 = -s1 * u131 + u127 * t464;
-        let t838 = u133 * t758 + 2.0 * u130 * t788 - (-t747 * t9 - s1 * t201)
-            - (t8 * t837 - t464 * t267);
-        let t839 = -s1 * u123 - u119 * t559;
-        let t840 = -s1 * u114 + u116 * t641;
-        let t841 = s5 * t820 + c5 * t821;
-        let t842 = -t767 * t39 - s1 * t218 + u117 * t782 - (t32 * t840 + t641 * t270)
-            - u113 * t792 + p.l11 * t825 - p.l10 * t841 - s5 * t819 + c5 * t810;
-        let t843 = t777 * t54 + u100 * t769 + t700 * t224 - (t699 * t249 + t811 * t46)
-            + u101 * t783 + s6 * t813 + u97 * t797 + p.l12 * t809 + c6 * t816;
-        let t844 = -u116 * t748 + t45 * t840 + t642 * t270 - (t39 * t766 - s1 * t217)
-            + t843 - p.l11 * t822;
-        let t845 = u119 * t748 + u125 * t759 - (t30 * t839 + t558 * t268) + s4 * t844
-            + c4 * t842;
-        let t846 = u113 * t795 + t841;
-        let t847 = t18 * t839 + t559 * t268 + u122 * t790 - (t19 * t757 - s1 * t211)
-            + u1 * t846 + c4 * t844 - s4 * t842;
-        let t848 = u122 * t791 + t846;
-        let t849 = t838 - u0 * t848 + c3 * t845 - s3 * t847;
-        let t850 = u127 * t748 + t15 * t837 + t463 * t267 - (t9 * t746 - s1 * t200)
-            + s3 * t845 + c3 * t847;
-        let t851 = u130 * t789 + t848;
-        let t852 = -2.0 * u142 * t751 - t3 * t744 + u145 * t749 + s1 * t198 + p.l5 * t851
-            - p.l4 * (s2 * t834 + c2 * t833) - s2 * t849 + c2 * t850;
-        let t853 = -p.l2
-            * (c1 * (-2.0 * u142 * t752 + t851) - s1 * (u142 * t754 + t835));
-        let t854 = -(t836 + t853 + c1 * t852);
-        let t855 = t3 * t745 + c1 * t263 - u144 * t748 + s1 * t197 + p.l4 * t835
-            + c2 * t849 + s2 * t850;
-        let t856 = -t828;
-        let t857 = c2 * u133;
-        let t858 = qd[2] * c2 + t133;
-        let t859 = p.l4 * t3;
-        let t860 = c2 * t859;
-        let t861 = u125 * t632;
-        let t862 = -qd[2] * s2 - t137;
-        let t863 = qd[3] * t631 + c3 * t862 + s3 * t858;
-        let t864 = -t0;
-        let t865 = t864 + c2 * t8 + s2 * t15;
-        let t866 = -2.0 * t860 + u0 * t865;
-        let t867 = c2 * t15;
-        let t868 = -2.0 * s2 * t859 - 2.0 * u0 * t867;
-        let t869 = c3 * t868 - s3 * t866;
-        let t870 = u117 * t687;
-        let t871 = -qd[3] * t632 - s3 * t862 + c3 * t858;
-        let t872 = qd[4] * t687 + s4 * t863 + c4 * t871;
-        let t873 = t631 * t30;
-        let t874 = -2.0 * u1 * t873 + s3 * t868 + c3 * t866;
-        let t875 = t0 + t632 * t30 + t631 * t18;
-        let t876 = u1 * t875 + t869;
-        let t877 = c4 * t874 - s4 * t876;
-        let t878 = u100 * t686 + u101 * t723;
-        let t879 = u102 * t722;
-        let t880 = s6 * t686 - c6 * t722;
-        let t881 = c6 * t686 + s6 * t722;
-        let t882 = u87 * t881;
-        let t883 = u64 * t723;
-        let t884 = -qd[4] * t686 + c4 * t863 - s4 * t871;
-        let t885 = t154 - qd[5] * t722 + c5 * t884;
-        let t886 = t148 - qd[5] * t723 - s5 * t884;
-        let t887 = t882 * t51 + u85 * t885 + t880 * t231
-            - 0.5 * (t881 * t230 + t883 * t77)
-            + 0.5 * u64 * (qd[6] * t881 + s6 * t872 + c6 * t886);
-        let t888 = t864 + t687 * t32 + t686 * t45;
-        let t889 = p.l11 * (t39 * t687 - t872) + p.l10 * t888 + t877;
-        let t890 = qd[1] * p.l4;
-        let t891 = s2 * t9 - t862;
-        let t892 = -2.0 * t890 + u0 * t891;
-        let t893 = t632 * t19 + t871;
-        let t894 = t892 + u1 * t893;
-        let t895 = t687 * t45;
-        let t896 = t39 * t686;
-        let t897 = t896 - t884;
-        let t898 = t894 - p.l11 * (2.0 * t686 * t32 + 2.0 * t895) + p.l10 * t897;
-        let t899 = c5 * t898 - s5 * t889;
-        let t900 = t872 + t723 * t46 - t722 * t54;
-        let t901 = p.l12 * t900 + p.l13 * (-t722 * t42 + t686 * t46 - t885) + t899;
-        let t902 = -2.0 * p.l10 * t895 + s4 * t874 + p.l11 * (t896 + t884) + c4 * t876;
-        let t903 = -2.0 * t722 * t46;
-        let t904 = t723 * t42 + t686 * t54;
-        let t905 = t904 - t886;
-        let t906 = -p.l13 * (2.0 * t723 * t54 + t903) + p.l12 * t905 + t902;
-        let t907 = t887 + u84 * (c6 * t906 - s6 * t901);
-        let t908 = u84 * (2.0 * t723 * t55 + 2.0 * t881 * t77);
-        let t909 = u84 * (t885 + t880 * t77 + t881 * t51);
-        let t910 = -c6 * t908 - s6 * t909;
-        let t911 = t878 * t46 + u101 * t872 - t722 * t225 - (-t879 * t42 + t686 * t224)
-            - p.l13 * t910 + t907;
-        let t912 = u101 * t686;
-        let t913 = u85 * t723 + 0.5 * u64 * t880;
-        let t914 = t913 * t77 + 0.5 * u64 * t885 + t881 * t250
-            - (t882 * t55 + t723 * t231);
-        let t915 = -qd[6] * t880 + c6 * t872 - s6 * t886;
-        let t916 = 2.0 * t686 * t42 + t903;
-        let t917 = 0.5 * (t883 * t55 + t723 * t230) + u87 * t915
-            - (t913 * t51 + t880 * t250)
-            - u84 * (-p.l12 * t916 + p.l13 * (t886 + t904) + s5 * t898 + c5 * t889);
-        let t918 = u84 * (t880 * t55 + t723 * t51 - t915);
-        let t919 = -s6 * t908 + c6 * t909;
-        let t920 = t912 * t42 + t686 * t249 + u102 * t886 - (t878 * t54 + t723 * t225)
-            - u97 * t902 + p.l13 * t918 + c6 * t914 - p.l12 * t919 - s6 * t917;
-        let t921 = -u97 * t916 + t918;
-        let t922 = u97 * t900 + t910;
-        let t923 = c5 * t921 - s5 * t922;
-        let t924 = t304 - t687 * t218 + t870 * t32 + t686 * t217 + u116 * t872
-            + u113 * t877 + c5 * t920 + p.l10 * t923 + s5 * t911;
-        let t925 = u113 * t888 + t923;
-        let t926 = u97 * t905 + t919;
-        let t927 = -2.0 * u113 * t895 + t926;
-        let t928 = c4 * t927 - s4 * t925;
-        let t929 = t301 + t861 * t30 - u119 * t863 + t631 * t211 - u122 * t869 + t924
-            - u1 * t928;
-        let t930 = -2.0 * u122 * t873 + s4 * t927 + c4 * t925;
-        let t931 = u122 * t875 + t928;
-        let t932 = c3 * t930 - s3 * t931;
-        let t933 = t297 + t857 * t8 + c2 * t201 - u127 * t858 - 2.0 * u130 * t860
-            + s2 * t200 + t929 + u0 * t932;
-        let t934 = u130 * t865 + t932;
-        let t935 = -2.0 * u130 * t867 + s3 * t930 + c3 * t931;
-        let t936 = c2 * t935 - s2 * t934;
-        let t937 = s2 * u127;
-        let t938 = u119 * t632;
-        let t939 = u116 * t686;
-        let t940 = s5 * t921 + c5 * t922;
-        let t941 = u117 * t884 - u113 * t894 - (t939 * t32 + t686 * t270) + p.l11 * t926
-            - s5 * t920 - p.l10 * t940 + c5 * t911;
-        let t942 = -t879 * t54 + u100 * t872 + t723 * t224 - (-t722 * t249 + t912 * t46)
-            + u101 * t885 + u97 * t899;
-        let t943 = s6 * t914 + t942 + p.l12 * t910 + c6 * t917;
-        let t944 = -t303 - t39 * t870 + t939 * t45 + t687 * t270 + t943 - p.l11 * t923;
-        let t945 = t341 + u125 * t863 - (-t938 * t30 + t631 * t268) + s4 * t944
-            + c4 * t941;
-        let t946 = u113 * t897 + t940;
-        let t947 = -t19 * t861 - t938 * t18 + u122 * t892 + t632 * t268 + u1 * t946
-            + c4 * t944 - s4 * t941;
-        let t948 = u122 * t893 + t946;
-        let t949 = 2.0 * u130 * t890 + u133 * t862 - (-t937 * t8 + s2 * t267) - u0 * t948
-            + c3 * t945 - s3 * t947;
-        let t950 = t296 - t857 * t9 - t937 * t15 + c2 * t267 + s3 * t945 + c3 * t947;
-        let t951 = u130 * t891 + t948;
-        let t952 = 2.0 * t263 + u143 * t3 + t348 + p.l5 * t951 - s2 * t949 + c2 * t950
-            - p.l4 * (s2 * t935 + c2 * t934);
-        let t953 = -p.l2 * (c1 * (-2.0 * qd[1] * u142 + t951) - s1 * t936);
-        let t954 = s1 * (t197 - u143 * t0 + t933 - p.l5 * t936) + t953 + c1 * t952;
-        let t955 = -t954;
-        let t956 = c2 * t949 + s2 * t950 + p.l4 * t936;
-        let t957 = -t929;
-        let t958 = t28 - t29;
-        let t959 = u0 * t9;
-        let t960 = c3 * t959;
-        let t961 = t43 + s4 * t958;
-        let t962 = u1 * t19;
-        let t963 = -2.0 * s3 * t959 - 2.0 * t962;
-        let t964 = 2.0 * s4 * t960 + c4 * t963;
-        let t965 = c5 * t225;
-        let t966 = s5 * u101;
-        let t967 = t966 * t46;
-        let t968 = c5 * u102;
-        let t969 = t968 * t42;
-        let t970 = -t969 + t967 + t965;
-        let t971 = c5 * c6;
-        let t972 = t971 * t231;
-        let t973 = c5 * s6;
-        let t974 = u87 * t973;
-        let t975 = t974 * t51;
-        let t976 = t973 * t230;
-        let t977 = s5 * u64;
-        let t978 = t977 * t77;
-        let t979 = -t975 + t972 - 0.5 * (-t976 + t978);
-        let t980 = qd[5] * c5;
-        let t981 = c4 * t958 + t564;
-        let t982 = t980 + c5 * t981;
-        let t983 = qd[6] * t973;
-        let t984 = -t983;
-        let t985 = qd[5] * s5;
-        let t986 = -t985;
-        let t987 = t986 - s5 * t981;
-        let t988 = u85 * t982 + 0.5 * u64 * (t984 + s6 * t961 + c6 * t987) + t979;
-        let t989 = t964 + p.l11 * (t45 - t961);
-        let t990 = u0 * t8;
-        let t991 = u1 * t18;
-        let t992 = 2.0 * t990 + 2.0 * t991;
-        let t993 = t32 - t981;
-        let t994 = t992 + p.l10 * t993;
-        let t995 = -s5 * t989 + c5 * t994;
-        let t996 = s5 * t46;
-        let t997 = c5 * t54;
-        let t998 = t996 + t997;
-        let t999 = t961 + t998;
-        let t1000 = c5 * t42;
-        let t1001 = -s6 * (p.l13 * (t1000 - t982) + t995 + p.l12 * t999);
-        let t1002 = p.l10 * t39;
-        let t1003 = -2.0 * t1002;
-        let t1004 = -2.0 * c4 * t960 + t1003 + s4 * t963 + p.l11 * (t32 + t981);
-        let t1005 = s5 * t54;
-        let t1006 = c5 * t46;
-        let t1007 = -p.l13 * (2.0 * t1005 + 2.0 * t1006);
-        let t1008 = s5 * t42;
-        let t1009 = t1008 - t987;
-        let t1010 = t988 + u84 * (t1001 + c6 * (t1004 + p.l12 * t1009 + t1007));
-        let t1011 = s5 * t55;
-        let t1012 = t973 * t77;
-        let t1013 = u84 * (2.0 * t1011 - 2.0 * t1012);
-        let t1014 = -c6 * t1013;
-        let t1015 = t971 * t77;
-        let t1016 = t973 * t51;
-        let t1017 = t1015 - t1016;
-        let t1018 = u84 * (t982 + t1017);
-        let t1019 = t1014 - s6 * t1018;
-        let t1020 = u101 * t961 + t970 + t1010 - p.l13 * t1019;
-        let t1021 = s5 * t225;
-        let t1022 = t966 * t54;
-        let t1023 = -(t1022 + t1021);
-        let t1024 = s5 * u85;
-        let t1025 = u64 * t971;
-        let t1026 = t1024 + 0.5 * t1025;
-        let t1027 = t973 * t250;
-        let t1028 = s5 * t231;
-        let t1029 = t974 * t55;
-        let t1030 = t1026 * t77 - t1027 - (-t1029 + t1028);
-        let t1031 = 0.5 * u64 * t982 + t1030;
-        let t1032 = s5 * t230;
-        let t1033 = t977 * t55;
-        let t1034 = t971 * t250;
-        let t1035 = 0.5 * (t1033 + t1032) - (t1026 * t51 + t1034);
-        let t1036 = qd[6] * t971;
-        let t1037 = -t1036;
-        let t1038 = t1037 + c6 * t961 - s6 * t987;
-        let t1039 = p.l12 * t1006;
-        let t1040 = -2.0 * t1039;
-        let t1041 = u87 * t1038
-            - u84 * (c5 * t989 + s5 * t994 + p.l13 * (t987 + t1008) + t1040) + t1035;
-        let t1042 = t971 * t55;
-        let t1043 = s5 * t51;
-        let t1044 = t1042 + t1043;
-        let t1045 = u84 * (-t1038 + t1044);
-        let t1046 = -s6 * t1013;
-        let t1047 = t1046 + c6 * t1018;
-        let t1048 = u102 * t987 - u97 * t1004 + t1023 + p.l13 * t1045 + c6 * t1031
-            - s6 * t1041 - p.l12 * t1047;
-        let t1049 = u97 * t1006;
-        let t1050 = -2.0 * t1049;
-        let t1051 = t1050 + t1045;
-        let t1052 = u97 * t999 + t1019;
-        let t1053 = c5 * t1051 - s5 * t1052;
-        let t1054 = -t600 + u116 * t961 + u113 * t964 + s5 * t1020 + p.l10 * t1053
-            + c5 * t1048;
-        let t1055 = u113 * t39;
-        let t1056 = -2.0 * t1055;
-        let t1057 = u97 * t1009 + t1047;
-        let t1058 = t1056 + t1057;
-        let t1059 = c4 * t1058 - s4 * t1053;
-        let t1060 = 2.0 * u122 * t960 - t515 - u119 * t958 - u1 * t1059 + t1054;
-        let t1061 = u122 * t19;
-        let t1062 = -2.0 * t1061 + s4 * t1058 + c4 * t1053;
-        let t1063 = c3 * t1062 - s3 * t1059;
-        let t1064 = t1060 + u0 * t1063;
-        let t1065 = -2.0 * u130 * t9 + s3 * t1062 + c3 * t1059;
-        let t1066 = -s2 * t1063 + c2 * t1065;
-        let t1067 = s5 * t1051 + c5 * t1052;
-        let t1068 = u113 * t993 + t1067;
-        let t1069 = u122 * t18;
-        let t1070 = 2.0 * t1069 + t1068;
-        let t1071 = 2.0 * u130 * t8 + t1070;
-        let t1072 = u123 * t30;
-        let t1073 = u114 * t32;
-        let t1074 = 2.0 * t218 - t1073;
-        let t1075 = u117 * t981 + t1074 - u113 * t992 + p.l11 * t1057 + c5 * t1020
-            - p.l10 * t1067 - s5 * t1048;
-        let t1076 = u114 * t45;
-        let t1077 = t1076 - t217;
-        let t1078 = s5 * t224;
-        let t1079 = t968 * t54;
-        let t1080 = c5 * t249;
-        let t1081 = t1079 - t1080 + t1078;
-        let t1082 = u100 * t961 + u101 * t982 + t1081 + u97 * t995 + s6 * t1031
-            + c6 * t1041 + p.l12 * t1019;
-        let t1083 = t1077 + t1082 - p.l11 * t1053;
-        let t1084 = -t1072 + u125 * t958 + s4 * t1083 + c4 * t1075;
-        let t1085 = u123 * t18;
-        let t1086 = 2.0 * u122 * t990 + t1085 - (t210 + t211) + u1 * t1068 + c4 * t1083
-            - s4 * t1075;
-        let t1087 = -2.0 * t201 - u131 * t8 - u133 * t8 - u0 * t1070 + c3 * t1084
-            - s3 * t1086;
-        let t1088 = u131 * t15 - t200 + s3 * t1084 + c3 * t1086;
-        let t1089 = c1
-            * (p.l5 * t1071 - p.l4 * (c2 * t1063 + s2 * t1065) - s2 * t1087
-                + c2 * t1088);
-        let t1090 = t358 * t1071 - t359 * t1066 - s1 * (t1064 - p.l5 * t1066) - t1089;
-        let t1091 = p.l4 * t1066 + c2 * t1087 + s2 * t1088;
-        let t1092 = -t1060;
-        let t1093 = t44 - t43;
-        let t1094 = s5 * t32;
-        let t1095 = t985 - t1094;
-        let t1096 = t1036 + c6 * t1093 - s6 * t1095;
-        let t1097 = u84 * (-t1042 - t1096 - t1043);
-        let t1098 = 2.0 * t1049 + t1097;
-        let t1099 = t1093 - t996 - t997;
-        let t1100 = u84 * (-2.0 * t1011 + 2.0 * t1012);
-        let t1101 = c5 * t32;
-        let t1102 = -t980 + t1101;
-        let t1103 = u84 * (t1102 + t1016 - t1015);
-        let t1104 = -c6 * t1100 - s6 * t1103;
-        let t1105 = u97 * t1099 + t1104;
-        let t1106 = c5 * t1098 - s5 * t1105;
-        let t1107 = -t1008;
-        let t1108 = t1107 - t1095;
-        let t1109 = -s6 * t1100 + c6 * t1103;
-        let t1110 = u97 * t1108 + t1109;
-        let t1111 = 2.0 * t1055 + t1110;
-        let t1112 = c4 * t1111 - s4 * t1106;
-        let t1113 = 2.0 * t1061 + s4 * t1111 + c4 * t1106;
-        let t1114 = c3 * t1113 - s3 * t1112;
-        let t1115 = c4 * t962;
-        let t1116 = u85 * t1102 + t975 + 0.5 * u64 * (t983 + s6 * t1093 + c6 * t1095)
-            - t972 - 0.5 * (t976 - t978);
-        let t1117 = 2.0 * t1115 + p.l11 * (-t45 - t1093);
-        let t1118 = p.l10 * t32;
-        let t1119 = -2.0 * t991 - 2.0 * t1118;
-        let t1120 = -s5 * t1117 + c5 * t1119;
-        let t1121 = -s6 * (p.l13 * (-t1000 - t1102) + t1120 + p.l12 * t1099);
-        let t1122 = 2.0 * s4 * t962 + 2.0 * t1002;
-        let t1123 = c6 * (t1122 + p.l12 * t1108 - p.l13 * (-2.0 * t1005 - 2.0 * t1006));
-        let t1124 = t1116 + u84 * (t1121 + t1123);
-        let t1125 = u101 * t1093 + t969 - t967 - t965 + t1124 - p.l13 * t1104;
-        let t1126 = -t1024 - 0.5 * t1025;
-        let t1127 = 0.5 * u64 * t1102 + t1126 * t77 + t1027 - (t1029 - t1028);
-        let t1128 = u87 * t1096 + 0.5 * (-t1033 - t1032) - (t1126 * t51 - t1034)
-            - u84 * (c5 * t1117 + s5 * t1119 + p.l13 * (t1095 + t1107) + 2.0 * t1039);
-        let t1129 = -u97 * t1122 + u102 * t1095 - (-t1022 - t1021) + p.l13 * t1097
-            + c6 * t1127 - s6 * t1128 - p.l12 * t1109;
-        let t1130 = 2.0 * u113 * t1115 + t600 + u116 * t1093 + s5 * t1125 + c5 * t1129
-            + p.l10 * t1106;
-        let t1131 = -u1 * t1112 + t1130;
-        let t1132 = t1131 + u0 * t1114;
-        let t1133 = s3 * t1113 + c3 * t1112;
-        let t1134 = s5 * t1098 + c5 * t1105;
-        let t1135 = u113 * t32;
-        let t1136 = -2.0 * t1135 + t1134;
-        let t1137 = -2.0 * t1069 + t1136;
-        let t1138 = u117 * t32;
-        let t1139 = -2.0 * t218 + 2.0 * u113 * t991 + t1073 + t1138 + p.l11 * t1110
-            + c5 * t1125 - s5 * t1129 - p.l10 * t1134;
-        let t1140 = u100 * t1093 + t1080 - t1079 + u101 * t1102 - t1078 + u97 * t1120
-            + s6 * t1127 + c6 * t1128 + p.l12 * t1104;
-        let t1141 = t217 - t1076 + t1140 - p.l11 * t1106;
-        let t1142 = t1072 + t546 + s4 * t1141 + c4 * t1139;
-        let t1143 = -t1085 - (t209 - t211) + u1 * t1136 + c4 * t1141 - s4 * t1139;
-        let t1144 = -u0 * t1137 + c3 * t1142 - s3 * t1143;
-        let t1145 = s3 * t1142 + c3 * t1143;
-        let t1146 = t465 * t1137 + t469 * t1133 + t468 * t1114 - s1 * t1132
-            - t464 * t1145 + t463 * t1144;
-        let t1147 = -t554 * t1114 + t555 * t1133 + s2 * t1145 + c2 * t1144;
-        let t1148 = -t1131;
-        let t1149 = t986 + t1094;
-        let t1150 = t1037 + t580 - s6 * t1149;
-        let t1151 = u84 * (-t1150 + t1044);
-        let t1152 = t1050 + t1151;
-        let t1153 = t45 + t998;
-        let t1154 = t980 - t1101;
-        let t1155 = u84 * (t1154 + t1017);
-        let t1156 = t1014 - s6 * t1155;
-        let t1157 = u97 * t1153 + t1156;
-        let t1158 = c5 * t1152 - s5 * t1157;
-        let t1159 = t1008 - t1149;
-        let t1160 = t1046 + c6 * t1155;
-        let t1161 = u97 * t1159 + t1160;
-        let t1162 = t1056 + t1161;
-        let t1163 = c4 * t1162 - s4 * t1158;
-        let t1164 = u85 * t1154 + 0.5 * u64 * (t984 + t570 + c6 * t1149) + t979;
-        let t1165 = c5 * t1118;
-        let t1166 = -s6 * (2.0 * t1165 + p.l13 * (t1000 - t1154) + p.l12 * t1153);
-        let t1167 = t1164 + u84 * (t1166 + c6 * (t1003 + p.l12 * t1159 + t1007));
-        let t1168 = t616 + t970 + t1167 - p.l13 * t1156;
-        let t1169 = 0.5 * u64 * t1154 + t1030;
-        let t1170 = u87 * t1150
-            - u84 * (2.0 * s5 * t1118 + p.l13 * (t1008 + t1149) + t1040) + t1035;
-        let t1171 = 2.0 * u97 * t1002 + u102 * t1149 + t1023 + p.l13 * t1151 + c6 * t1169
-            - s6 * t1170 - p.l12 * t1160;
-        let t1172 = s5 * t1168 + p.l10 * t1158 + c5 * t1171;
-        let t1173 = t1172 - u1 * t1163;
-        let t1174 = s4 * t1162 + c4 * t1158;
-        let t1175 = s5 * t1152 + c5 * t1157;
-        let t1176 = -t1138 + t1074 + p.l11 * t1161 + c5 * t1168 - p.l10 * t1175
-            - s5 * t1171;
-        let t1177 = t601 + u101 * t1154 + 2.0 * u97 * t1165 + t1081 + s6 * t1169
-            + c6 * t1170 + p.l12 * t1156;
-        let t1178 = t1077 + t1177 - p.l11 * t1158;
-        let t1179 = s4 * t1178 + c4 * t1176;
-        let t1180 = 2.0 * t1135 + t1175;
-        let t1181 = u1 * t1180 + c4 * t1178 - s4 * t1176;
-        let t1182 = t560 * t1180 + t563 * t1163 + t562 * t1174 - s1 * t1173
-            + t558 * t1181 + t559 * t1179;
-        let t1183 = -t633 * t1180 + t635 * t1163 + t634 * t1174 + t632 * t1179
-            + t631 * t1181;
-        let t1184 = t637 * t1174 - t638 * t1163 + t1173;
-        let t1185 = -t1173;
-        let t1186 = u84 * c6 * t77;
-        let t1187 = u84 * (t46 + s6 * t77 + c6 * t51);
-        let t1188 = -2.0 * c6 * t1186 - s6 * t1187;
-        let t1189 = -qd[6] * s6 + s6 * t54;
-        let t1190 = u84 * (s6 * t55 - t1189);
-        let t1191 = -2.0 * u97 * t42 + t1190;
-        let t1192 = c5 * t1191 - s5 * t1188;
-        let t1193 = c6 * u87;
-        let t1194 = t676 + t1193 * t51 - 0.5 * c6 * t230
-            + 0.5 * u64 * (qd[6] * c6 - c6 * t54) + s6 * t231;
-        let t1195 = 2.0 * u84 * c6 * p.l12 * t54 + t1194;
-        let t1196 = u100 * t46 - t224 + t1195 - p.l13 * t1188;
-        let t1197 = s6 * u64;
-        let t1198 = -t1193 * t55 + 0.5 * t668 + 0.5 * t1197 * t77 + c6 * t250;
-        let t1199 = 2.0 * p.l12 * u84 * t42 + u87 * t1189
-            - (0.5 * t1197 * t51 + s6 * t250);
-        let t1200 = -2.0 * s6 * t1186 + c6 * t1187;
-        let t1201 = 2.0 * t249 - u100 * t54 - u102 * t54 + p.l13 * t1190 + c6 * t1198
-            - s6 * t1199 - p.l12 * t1200;
-        let t1202 = s5 * t1196 + c5 * t1201 + p.l10 * t1192;
-        let t1203 = 2.0 * u97 * t54 + t1200;
-        let t1204 = s5 * t1191 + c5 * t1188;
-        let t1205 = p.l11 * t1203 + c5 * t1196 - s5 * t1201 - p.l10 * t1204;
-        let t1206 = s6 * t1198 + c6 * t1199 + p.l12 * t1188;
-        let t1207 = t1206 - p.l11 * t1192;
-        let t1208 = t646 * t1203 + t645 * t1192 + t643 * t1204 + t641 * t1207
-            - s1 * t1202 + t642 * t1205;
-        let t1209 = t690 * t1203 + t689 * t1192 + t688 * t1204 + t686 * t1207
-            + t687 * t1205;
-        let t1210 = t694 * t1203 + t693 * t1192 + t1202;
-        let t1211 = t697 * t1203 - t696 * t1192 - t1202;
-        let t1212 = u84 * t55;
-        let t1213 = c6 * t1212;
-        let t1214 = p.l13 * t1213;
-        let t1215 = u84 * t51;
-        let t1216 = s6 * t1212;
-        let t1217 = u85 * t77 - t231;
-        let t1218 = t230 - u85 * t51 - u87 * t51;
-        let t1219 = 2.0 * p.l13 * t1215 + 2.0 * p.l12 * t1216 + c6 * t1217 - s6 * t1218;
-        let t1220 = -2.0 * p.l12 * t1213 + s6 * t1217 + c6 * t1218;
-        let t1221 = -2.0 * t701 * t1216 + 2.0 * t700 * t1214 + 2.0 * t1215 * t704
-            - 2.0 * t1213 * t705 + t641 * t1220 + t699 * t1219;
-        let t1222 = -2.0 * t724 * t1216 + 2.0 * t727 * t1215 - 2.0 * t728 * t1213
-            + 2.0 * t723 * t1214 + t686 * t1220 - t722 * t1219;
-        let t1223 = s5 * t1214;
-        let t1224 = c5 * t1219;
-        let t1225 = 2.0 * t1223 + t1224;
-        let t1226 = -2.0 * t694 * t1216 + 2.0 * t731 * t1215 + 2.0 * t732 * t1213
-            + t1225;
-        let t1227 = -2.0 * t697 * t1216 + 2.0 * t738 * t1215 + 2.0 * t739 * t1213
-            - 2.0 * t1223 - t1224;
-        let t1228 = 2.0 * t741 * t1215 + 2.0 * t742 * t1213 + t1225;
+        let t207 = 2.0 * p.l4 * t4 + t206 + p.l5 * (t63 + t136);
+        let t208 = -(-t9 * t201 - t0 * t200) + u96 * t137 - u68 * t207
+            - (t8 * t204 + t135 * t202);
+        let t209 = u91 * t19 - u60 * t18;
+        let t210 = -u91 * t0;
+        let t211 = t210 - u60 * t140;
+        let t212 = u84 * t42;
+        let t213 = u83 * t42 + u84 * t54;
+        let t214 = u83 * t145 + u84 * t157;
+        let t215 = p.l4 * (t63 - t136);
+        let t216 = c1 * t205;
+        let t217 = -9.81 * s1 - t216;
+        let t218 = t217 + p.l4 * t134 + p.l5 * (t10 + t187);
+        let t219 = c2 * t215 - s2 * t218;
+        let t220 = u0 * t174 + t219;
+        let t221 = -u0 * t193 + s2 * t215 + c2 * t218;
+        let t222 = -u1 * t175 + s3 * t221 + c3 * t220;
+        let t223 = c3 * t221 - s3 * t220;
+        let t224 = u1 * t188 + t223;
+        let t225 = -p.l10 * t180 + s4 * t222 + c4 * t224 + p.l11 * (t148 + t147);
+        let t226 = u84 * t145;
+        let t227 = u77 * t55 + 0.5 * u40 * t51;
+        let t228 = u79 * t77;
+        let t229 = u79 * t164;
+        let t230 = u77 * t157 + 0.5 * u40 * t155;
+        let t231 = t77 * t230 - (t55 * t229 + t157 * t228) + 0.5 * u40 * t166
+            + t164 * t227;
+        let t232 = u40 * t55;
+        let t233 = u40 * t157;
+        let t234 = c4 * t222 - s4 * t224;
+        let t235 = p.l10 * t176 + p.l11 * (t39 * t151 - t0 * t45 - t159) + t234;
+        let t236 = t207 + u0 * t138;
+        let t237 = t236 + u1 * t143;
+        let t238 = -p.l11 * (t179 + 2.0 * t145 * t32) + t237 + p.l10 * t149;
+        let t239 = -u51
+            * (-p.l12 * t154 + s5 * t238 + p.l13 * (t181 + t158) + c5 * t235);
+        let t240 = 0.5 * (t233 * t55 + t157 * t232) - (t51 * t230 + t155 * t227)
+            + u79 * t160 + t239;
+        let t241 = t226 * t42 + t145 * t212 - (t54 * t214 + t157 * t213) + u85 * t158
+            - u80 * t225 + c6 * t231 - s6 * t240;
+        let t242 = -p.l12 * t183 + p.l13 * t161 + t241;
+        let t243 = u87 * t39 + u89 * t32;
+        let t244 = u89 * t39;
+        let t245 = u89 * t0;
+        let t246 = -u87 * t0;
+        let t247 = t246 + u89 * t145;
+        let t248 = u85 * t46;
+        let t249 = u85 * t152;
+        let t250 = c5 * t238 - s5 * t235;
+        let t251 = s6 * (p.l12 * t163 + p.l13 * (t42 * t152 + t145 * t46 - t166) + t250);
+        let t252 = -p.l13 * (t153 + 2.0 * t157 * t54) + p.l12 * t182 + t225;
+        let t253 = t155 * t228 + u77 * t166
+            + 0.5 * u40 * (qd[6] * t164 + s6 * t159 + c6 * t158);
+        let t254 = t51 * t229 - 0.5 * (t164 * t232 + t233 * t77) + t253
+            + u51 * (c6 * t252 - t251);
+        let t255 = t46 * t214 - (t42 * t249 + t145 * t248) + u84 * t159 + t152 * t213
+            - p.l13 * t168 + t254;
+        let t256 = -t245 * t39 - t0 * t244 - (t32 * t247 + t145 * t243) - u86 * t237
+            + u90 * t147 + c5 * t255;
+        let t257 = p.l11 * t184 - p.l10 * t170 - s5 * t242 + t256;
+        let t258 = u90 * t45;
+        let t259 = u90 * t151;
+        let t260 = t54 * t249 - (t152 * t212 + t226 * t46) + t157 * t248 + u83 * t159
+            + u84 * t166 + u80 * t250 + s6 * t231;
+        let t261 = p.l12 * t168 + t260 + c6 * t240;
+        let t262 = u89 * t11 + t45 * t247 - (t39 * t259 - t0 * t258) + t151 * t243
+            - p.l11 * t177 + t261;
+        let t263 = -u60 * t11 - (t30 * t211 + t144 * t209) + u93 * t146 + s4 * t262
+            + c4 * t257;
+        let t264 = u60 * t19;
+        let t265 = -t264;
+        let t266 = t265 + u93 * t18;
+        let t267 = u60 * t0;
+        let t268 = t267 + u93 * t140;
+        let t269 = t18 * t211 + t140 * t209 + u63 * t236 - (t19 * t268 - t0 * t266)
+            - s4 * t257;
+        let t270 = u1 * t171 + c4 * t262 + t269;
+        let t271 = t208 - u0 * t172 + c3 * t263 - s3 * t270;
+        let t272 = u96 * t15;
+        let t273 = u96 * t139;
+        let t274 = -u65 * t11 + t15 * t204 - (-t9 * t273 - t0 * t272) - t139 * t202
+            + s3 * t263 + c3 * t270;
+        let t275 = -t3 * t199 + t198 + u101 * t136 + p.l5 * t173
+            - p.l4 * (s2 * t194 + c2 * t192) + c2 * t274 - s2 * t271;
+        let t276 = c2 * t124;
+        let t277 = s2 * t130;
+        let t278 = p.l2 * qd[0] * qd[0];
+        let t279 = qd[1] * u100;
+        let t280 = t3 * t197;
+        let t281 = -t10;
+        let t282 = 9.81 * s1 + t216 - p.l4 * t2 + p.l5 * (t281 + t11);
+        let t283 = t30 * t209;
+        let t284 = t282 + u0 * t14;
+        let t285 = t284 + u1 * t26;
+        let t286 = t46 * t213;
+        let t287 = t42 * t46;
+        let t288 = t39 * t45;
+        let t289 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t290 = t278 - p.l5 * (t133 + t1) + p.l4 * (t281 + t187);
+        let t291 = -s2 * t289 + c2 * t290;
+        let t292 = u0 * t95 + t291;
+        let t293 = c3 * t292;
+        let t294 = c2 * t289;
+        let t295 = s2 * t290;
+        let t296 = -u0 * t127 + t294 + t295;
+        let t297 = s3 * t296;
+        let t298 = -u1 * t97 + t297 + t293;
+        let t299 = -s3 * t292 + c3 * t296;
+        let t300 = u1 * t117 + t299;
+        let t301 = c4 * t298 - s4 * t300;
+        let t302 = p.l10 * t99 + p.l11 * (t288 - t59) + t301;
+        let t303 = -p.l11 * (t105 + t32 * t32) + t285 + p.l10 * t41;
+        let t304 = c5 * t303 - s5 * t302;
+        let t305 = p.l12 * t76 + p.l13 * (t287 - t84) + t304;
+        let t306 = s4 * t298;
+        let t307 = c4 * t300;
+        let t308 = -p.l10 * t106 + t307 + t306 + p.l11 * (t40 + t38);
+        let t309 = -p.l13 * (t54 * t54 + t47) + t308 + p.l12 * t108;
+        let t310 = c6 * t69;
+        let t311 = s6 * t60;
+        let t312 = qd[6] * t77;
+        let t313 = -0.5 * t77 * t232 + t51 * t228 + u77 * t85
+            + 0.5 * u40 * (t312 + t311 + t310);
+        let t314 = -t42 * t248 + t286 + u84 * t60 + t313 - p.l13 * t88
+            + u51 * (c6 * t309 - s6 * t305);
+        let t315 = c5 * t314;
+        let t316 = t77 * t227;
+        let t317 = -t55 * t228 + t316 + 0.5 * u40 * t85;
+        let t318 = c6 * t317;
+        let t319 = c5 * t302;
+        let t320 = s5 * t303;
+        let t321 = -u51 * (-p.l12 * t48 + t320 + p.l13 * (t107 + t69) + t319);
+        let t322 = 0.5 * t55 * t232 - t51 * t227 + u79 * t71 + t321;
+        let t323 = -s6 * t322;
+        let t324 = t42 * t212 - t54 * t213 + u85 * t69 - u80 * t308 + t318 + p.l13 * t72
+            + t323;
+        let t325 = -p.l12 * t111 + t324;
+        let t326 = -s5 * t325;
+        let t327 = t39 * t244 - t32 * t243 - u86 * t285 + u90 * t38 + p.l11 * t112 + t315
+            + t326;
+        let t328 = -p.l10 * t91 + t327;
+        let t329 = c4 * t328;
+        let t330 = c6 * t322;
+        let t331 = t45 * t243;
+        let t332 = s6 * t317;
+        let t333 = u89 * t67 - t39 * t258 + t331 - t46 * t212 + t54 * t248 + u83 * t60
+            + u84 * t84 + t332 + u80 * t304;
+        let t334 = p.l12 * t88 + t333 + t330 - p.l11 * t102;
+        let t335 = s4 * t334;
+        let t336 = -u60 * t66 - t283 + u93 * t36 + t335 + t329;
+        let t337 = c3 * t336;
+        let t338 = -s4 * t328;
+        let t339 = c4 * t334;
+        let t340 = t18 * t209 - t19 * t266 + u63 * t284 + u1 * t92 + t339 + t338;
+        let t341 = -s3 * t340;
+        let t342 = -t9 * t200 - t8 * t202 - u68 * t282 + u96 * t13 + t341 + t337;
+        let t343 = -u0 * t93 + t342;
+        let t344 = -s2 * t343;
+        let t345 = t15 * t202;
+        let t346 = s3 * t336;
+        let t347 = c3 * t340;
+        let t348 = -t9 * t272 - u65 * t65 + t345 + t347 + t346;
+        let t349 = c2 * t348;
+        let t350 = qd[1] * t279 - u97 * t278 + t280 + u101 * t11 + p.l5 * t94 + t349
+            + t344;
+        let t351 = s5 * t314;
+        let t352 = c5 * t325;
+        let t353 = u101 * t0;
+        let t354 = qdd[1] * u100 + qd[1] * t353 - t198 + t15 * t200 + t8 * t272
+            + u94 * t65 - u65 * t23 + u68 * t291;
+        let t355 = u91 * t66 + u87 * t67 - t244 * t45 + t30 * t266 + t32 * t258
+            - u60 * t36 + t354 - u63 * t299 + u89 * t59 + u86 * t301;
+        let t356 = c1
+            * (t355 + p.l10 * t102 + t351 + t352 - u1 * t120 + u0 * t123 - p.l5 * t132);
+        let t357 = u101 * t3;
+        let t358 = -t201 * t15 - t139 * t200 - t8 * t273 + u94 * t11 + t135 * t272
+            - u65 * t141;
+        let t359 = u87 * t11 + t32 * t259 - (t244 * t151 - t245 * t45) + t145 * t258
+            + u89 * t159 + u86 * t234 + s5 * t255;
+        let t360 = p.l10 * t177 + c5 * t242 + t359;
+        let t361 = u91 * t11 + t30 * t268 + t144 * t266 - u60 * t146 - u63 * t223 + t360;
+        let t362 = -u1 * t189 + t361;
+        let t363 = u68 * t219 + t358 + u0 * t191 + t362;
+        let t364 = -qd[1] * t357 - (-t0 * t199 - t280) + t363 - p.l5 * t195;
+        let t365 = s1 * t364 + t356 - s1 * (-p.l4 * (t277 + t276) + t350);
+        let t366 = -(c1 * t275 - p.l2 * t196 + t365);
+        let t367 = -t3 * t279 - t3 * t357 + t0 * t353 + u97 * t217 + u100 * t11
+            + c2 * t271;
+        let t368 = p.l4 * t195 + s2 * t274 + t367;
+        let t369 = -t362;
+        let t370 = p.l2 * s1;
+        let t371 = -t6 + t7;
+        let t372 = t126 + t8 * t371;
+        let t373 = t16 - s3 * t371;
+        let t374 = t30 * t373;
+        let t375 = t28 + c3 * t371;
+        let t376 = c4 * t375 - s4 * t373;
+        let t377 = s4 * t375 + c4 * t373;
+        let t378 = t32 * t376 + t45 * t377;
+        let t379 = s5 * t376;
+        let t380 = -2.0 * t379 * t46;
+        let t381 = 2.0 * t377 * t42 + t380;
+        let t382 = s6 * t377 - c6 * t379;
+        let t383 = c5 * t376;
+        let t384 = -t20 - t21 - t22;
+        let t385 = qd[2] * t371 + t12;
+        let t386 = qd[3] * t373 + c3 * t384 + s3 * t385;
+        let t387 = -qd[3] * t375 - s3 * t384 + c3 * t385;
+        let t388 = -qd[4] * t377 + c4 * t386 - s4 * t387;
+        let t389 = -qd[5] * t383 - s5 * t388;
+        let t390 = qd[4] * t376 + s4 * t386 + c4 * t387;
+        let t391 = -qd[6] * t382 + c6 * t390 - s6 * t389;
+        let t392 = u51 * (t55 * t382 + t383 * t51 - t391);
+        let t393 = -u80 * t381 + t392;
+        let t394 = -t379 * t54 + t383 * t46 + t390;
+        let t395 = c6 * t377 + s6 * t379;
+        let t396 = u51 * (2.0 * t383 * t55 + 2.0 * t395 * t77);
+        let t397 = -qd[5] * t379 + c5 * t388;
+        let t398 = u51 * (t395 * t51 + t382 * t77 + t397);
+        let t399 = -c6 * t396 - s6 * t398;
+        let t400 = u80 * t394 + t399;
+        let t401 = c5 * t393 - s5 * t400;
+        let t402 = u86 * t378 + t401;
+        let t403 = t45 * t376;
+        let t404 = t42 * t383 + t377 * t54;
+        let t405 = t404 - t389;
+        let t406 = -s6 * t396 + c6 * t398;
+        let t407 = u80 * t405 + t406;
+        let t408 = -2.0 * u86 * t403 + t407;
+        let t409 = -2.0 * u63 * t374 + s4 * t408 + c4 * t402;
+        let t410 = t30 * t375 + t18 * t373;
+        let t411 = c4 * t408 - s4 * t402;
+        let t412 = u63 * t410 + t411;
+        let t413 = c3 * t409 - s3 * t412;
+        let t414 = u68 * t372 + t413;
+        let t415 = t15 * t371;
+        let t416 = -2.0 * u68 * t415 + s3 * t409 + c3 * t412;
+        let t417 = c2 * t416 - t277 - (s2 * t414 + t276);
+        let t418 = p.l2 * c1;
+        let t419 = t9 * t15 - t384;
+        let t420 = t19 * t375 + t387;
+        let t421 = t39 * t377;
+        let t422 = t421 - t388;
+        let t423 = s5 * t393 + c5 * t400;
+        let t424 = u86 * t422 + t423;
+        let t425 = u63 * t420 + t424;
+        let t426 = u68 * t419 + t425;
+        let t427 = -t294 - t295;
+        let t428 = u96 * t371;
+        let t429 = u0 * t372 + t427;
+        let t430 = -2.0 * u0 * t415 + t291;
+        let t431 = -s3 * t429 + c3 * t430;
+        let t432 = u93 * t375;
+        let t433 = -2.0 * u1 * t374 + s3 * t430 + c3 * t429;
+        let t434 = u1 * t410 + t431;
+        let t435 = c4 * t433 - s4 * t434;
+        let t436 = u83 * t377 + u84 * t383;
+        let t437 = u85 * t379;
+        let t438 = u40 * t383;
+        let t439 = u79 * t395;
+        let t440 = p.l10 * t378 + p.l11 * (t39 * t376 - t390) + t435;
+        let t441 = u0 * t419;
+        let t442 = t441 + u1 * t420;
+        let t443 = -p.l11 * (2.0 * t403 + 2.0 * t32 * t377) + t442 + p.l10 * t422;
+        let t444 = c5 * t443 - s5 * t440;
+        let t445 = p.l12 * t394 + p.l13 * (-t42 * t379 + t377 * t46 - t397) + t444;
+        let t446 = -2.0 * p.l10 * t403 + c4 * t434 + s4 * t433 + p.l11 * (t421 + t388);
+        let t447 = -p.l13 * (t380 + 2.0 * t383 * t54) + p.l12 * t405 + t446;
+        let t448 = t382 * t228 + u77 * t397
+            + 0.5 * u40 * (qd[6] * t395 + s6 * t390 + c6 * t389);
+        let t449 = t51 * t439 - 0.5 * (t395 * t232 + t438 * t77) + t448
+            + u51 * (c6 * t447 - s6 * t445);
+        let t450 = t46 * t436 - (-t42 * t437 + t377 * t248) - t379 * t213 + u84 * t390
+            - p.l13 * t399 + t449;
+        let t451 = u84 * t377;
+        let t452 = u77 * t383 + 0.5 * u40 * t382;
+        let t453 = t77 * t452 - (t55 * t439 + t383 * t228) + t395 * t227
+            + 0.5 * u40 * t397;
+        let t454 = -u51
+            * (-p.l12 * t381 + s5 * t443 + p.l13 * (t404 + t389) + c5 * t440);
+        let t455 = 0.5 * (t438 * t55 + t383 * t232) - (t51 * t452 + t382 * t227)
+            + u79 * t391 + t454;
+        let t456 = t42 * t451 + t377 * t212 - (t54 * t436 + t383 * t213) + u85 * t389
+            - u80 * t446 + c6 * t453 - s6 * t455;
+        let t457 = -p.l12 * t406 + p.l13 * t392 + t456;
+        let t458 = u90 * t376;
+        let t459 = -t244 * t376 + t32 * t458 + t377 * t258 + u89 * t390 + u86 * t435
+            + c5 * t457 + s5 * t450;
+        let t460 = p.l10 * t401 + t459;
+        let t461 = t30 * t432 + t373 * t266 - u60 * t386 - u63 * t431 - u1 * t411 + t460;
+        let t462 = t200 * t371 + t8 * t428 + t15 * t272 - u65 * t385 + u68 * t427 + t461;
+        let t463 = u0 * t413 + t462;
+        let t464 = u65 * t15;
+        let t465 = u60 * t375;
+        let t466 = u89 * t377;
+        let t467 = -(t32 * t466 + t377 * t243) - u86 * t442 + u90 * t388 - s5 * t457
+            + c5 * t450;
+        let t468 = p.l11 * t407 - p.l10 * t423 + t467;
+        let t469 = -t54 * t437 - (-t379 * t212 + t451 * t46) + t383 * t248 + u83 * t390
+            + u84 * t397 + s6 * t453 + u80 * t444;
+        let t470 = p.l12 * t399 + t469 + c6 * t455;
+        let t471 = -t39 * t458 + t45 * t466 + t376 * t243 - p.l11 * t401 + t470;
+        let t472 = -(-t30 * t465 + t373 * t209) + u93 * t386 + s4 * t471 + c4 * t468;
+        let t473 = -t19 * t432 - t18 * t465 + t375 * t209 + u63 * t441 + c4 * t471
+            - s4 * t468;
+        let t474 = u1 * t424 + t473;
+        let t475 = u96 * t384 - (-t8 * t464 + t345) + c3 * t472 - s3 * t474;
+        let t476 = -u0 * t425 + t475;
+        let t477 = -t9 * t428 - t15 * t464 + t371 * t202 + s3 * t472 + c3 * t474;
+        let t478 = p.l5 * t426 - p.l4 * (s2 * t416 + c2 * t414 + t131 + t125) - s2 * t348
+            + c2 * t477 - (c2 * t343 + s2 * t476);
+        let t479 = t418 * t426 - s1 * (t463 - p.l5 * t417) - c1 * t478;
+        let t480 = -t370 * t417 + t479;
+        let t481 = t349 + p.l4 * t417 + s2 * t477 + t344 + c2 * t476;
+        let t482 = -t461;
+        let t483 = c1 * s2;
+        let t484 = c1 * c2;
+        let t485 = c1 * u106;
+        let t486 = c1 * p.l4;
+        let t487 = s1 * u107;
+        let t488 = c2 * t486 - s2 * t487;
+        let t489 = s2 * t486 + c2 * t487;
+        let t490 = -t17 - t16;
+        let t491 = t30 * t490;
+        let t492 = t31 - s4 * t490;
+        let t493 = t44 + c4 * t490;
+        let t494 = t32 * t492 + t45 * t493;
+        let t495 = s5 * t492;
+        let t496 = -2.0 * t495 * t46;
+        let t497 = 2.0 * t493 * t42 + t496;
+        let t498 = s6 * t493 - c6 * t495;
+        let t499 = c5 * t492;
+        let t500 = qd[3] * t490 + t24;
+        let t501 = -t35 - t34 - t33;
+        let t502 = -qd[4] * t493 + c4 * t500 - s4 * t501;
+        let t503 = -qd[5] * t499 - s5 * t502;
+        let t504 = qd[4] * t492 + s4 * t500 + c4 * t501;
+        let t505 = -qd[6] * t498 + c6 * t504 - s6 * t503;
+        let t506 = u51 * (t55 * t498 + t499 * t51 - t505);
+        let t507 = -u80 * t497 + t506;
+        let t508 = -t495 * t54 + t499 * t46 + t504;
+        let t509 = c6 * t493 + s6 * t495;
+        let t510 = u51 * (2.0 * t499 * t55 + 2.0 * t509 * t77);
+        let t511 = -qd[5] * t495 + c5 * t502;
+        let t512 = u51 * (t509 * t51 + t498 * t77 + t511);
+        let t513 = -c6 * t510 - s6 * t512;
+        let t514 = u80 * t508 + t513;
+        let t515 = c5 * t507 - s5 * t514;
+        let t516 = u86 * t494 + t515;
+        let t517 = t45 * t492;
+        let t518 = t42 * t499 + t493 * t54;
+        let t519 = t518 - t503;
+        let t520 = -s6 * t510 + c6 * t512;
+        let t521 = u80 * t519 + t520;
+        let t522 = -2.0 * u86 * t517 + t521;
+        let t523 = -2.0 * u63 * t491 + s4 * t522 + c4 * t516;
+        let t524 = t96 + t18 * t490;
+        let t525 = c4 * t522 - s4 * t516;
+        let t526 = u63 * t524 + t525;
+        let t527 = c3 * t523 - t128 - (s3 * t526 + t129);
+        let t528 = t19 * t30 + t501;
+        let t529 = t39 * t493;
+        let t530 = t529 - t502;
+        let t531 = s5 * t507 + c5 * t514;
+        let t532 = u86 * t530 + t531;
+        let t533 = u63 * t528 + t532;
+        let t534 = s3 * t523 + c3 * t526 + t116 + t122;
+        let t535 = u60 * t30;
+        let t536 = u89 * t493;
+        let t537 = u1 * t528;
+        let t538 = u83 * t493 + u84 * t499;
+        let t539 = u85 * t495;
+        let t540 = u40 * t499;
+        let t541 = u79 * t509;
+        let t542 = -2.0 * u1 * t491 + t299;
+        let t543 = -t293 - t297;
+        let t544 = u1 * t524 + t543;
+        let t545 = c4 * t542 - s4 * t544;
+        let t546 = p.l10 * t494 + t545 + p.l11 * (t39 * t492 - t504);
+        let t547 = -p.l11 * (2.0 * t517 + 2.0 * t32 * t493) + t537 + p.l10 * t530;
+        let t548 = c5 * t547 - s5 * t546;
+        let t549 = p.l12 * t508 + p.l13 * (-t42 * t495 + t493 * t46 - t511) + t548;
+        let t550 = -2.0 * p.l10 * t517 + c4 * t544 + s4 * t542 + p.l11 * (t529 + t502);
+        let t551 = -p.l13 * (t496 + 2.0 * t499 * t54) + t550 + p.l12 * t519;
+        let t552 = t498 * t228 + u77 * t511
+            + 0.5 * u40 * (qd[6] * t509 + s6 * t504 + c6 * t503);
+        let t553 = t51 * t541 - 0.5 * (t509 * t232 + t540 * t77) + t552
+            + u51 * (c6 * t551 - s6 * t549);
+        let t554 = t46 * t538 - (-t42 * t539 + t493 * t248) - t495 * t213 + u84 * t504
+            - p.l13 * t513 + t553;
+        let t555 = u84 * t493;
+        let t556 = u77 * t499 + 0.5 * u40 * t498;
+        let t557 = t77 * t556 - (t55 * t541 + t499 * t228) + t509 * t227
+            + 0.5 * u40 * t511;
+        let t558 = -u51
+            * (-p.l12 * t497 + s5 * t547 + p.l13 * (t518 + t503) + c5 * t546);
+        let t559 = 0.5 * (t540 * t55 + t499 * t232) - (t51 * t556 + t498 * t227)
+            + u79 * t505 + t558;
+        let t560 = t42 * t555 + t493 * t212 - (t54 * t538 + t499 * t213) + u85 * t503
+            - u80 * t550 + c6 * t557 - s6 * t559;
+        let t561 = -p.l12 * t520 + p.l13 * t506 + t560;
+        let t562 = -(t32 * t536 + t493 * t243) - u86 * t537 + u90 * t502 - s5 * t561
+            + c5 * t554;
+        let t563 = p.l11 * t521 - p.l10 * t531 + t562;
+        let t564 = u90 * t492;
+        let t565 = -t54 * t539 - (-t495 * t212 + t555 * t46) + t499 * t248 + u83 * t504
+            + u84 * t511 + s6 * t557 + u80 * t548;
+        let t566 = p.l12 * t513 + t565 + c6 * t559;
+        let t567 = -t39 * t564 + t45 * t536 + t492 * t243 - p.l11 * t515 + t566;
+        let t568 = -(-t30 * t535 + t490 * t209) + u93 * t500 + s4 * t567 + c4 * t563;
+        let t569 = u93 * t30;
+        let t570 = -t19 * t569 - t18 * t535 + t283 + u1 * t532 + c4 * t567 - s4 * t563;
+        let t571 = -u0 * t533 - t346 + c3 * t568 - (t347 + s3 * t570);
+        let t572 = -t244 * t492 + t32 * t564 + t493 * t258 + u89 * t504 + u86 * t545
+            + c5 * t561 + s5 * t554;
+        let t573 = p.l10 * t515 + t572;
+        let t574 = t30 * t569 + t490 * t266 - u60 * t500 - u63 * t543 - u1 * t525 + t573;
+        let t575 = t574 + u0 * t527;
+        let t576 = t341 + t337 + c3 * t570 + s3 * t568;
+        let t577 = t485 * t533 + t489 * t534 + t488 * t527 - s1 * t575 + t483 * t571
+            - t484 * t576;
+        let t578 = p.l4 * s2;
+        let t579 = p.l4 * c2;
+        let t580 = t579 * t534 - t578 * t527 + c2 * t571 + s2 * t576;
+        let t581 = -t574;
+        let t582 = -s3 * t483 - c3 * t484;
+        let t583 = c3 * t483 - s3 * t484;
+        let t584 = t485 - u0 * t483;
+        let t585 = -s1 * u0 + t488;
+        let t586 = s3 * t489 + c3 * t585;
+        let t587 = c3 * t489 - s3 * t585;
+        let t588 = -t27;
+        let t589 = t588 - t31;
+        let t590 = t105 + t32 * t589;
+        let t591 = s5 * t589;
+        let t592 = -2.0 * t591 * t46;
+        let t593 = 2.0 * t45 * t42 + t592;
+        let t594 = s6 * t45;
+        let t595 = t594 - c6 * t591;
+        let t596 = c5 * t589;
+        let t597 = -t58 - t56 - t57;
+        let t598 = -qd[5] * t596 - s5 * t597;
+        let t599 = qd[4] * t589 + t37;
+        let t600 = -qd[6] * t595 + c6 * t599 - s6 * t598;
+        let t601 = u51 * (t55 * t595 + t596 * t51 - t600);
+        let t602 = -u80 * t593 + t601;
+        let t603 = -t591 * t54 + t596 * t46 + t599;
+        let t604 = c6 * t45;
+        let t605 = t604 + s6 * t591;
+        let t606 = u51 * (2.0 * t596 * t55 + 2.0 * t605 * t77);
+        let t607 = -qd[5] * t591 + c5 * t597;
+        let t608 = u51 * (t605 * t51 + t595 * t77 + t607);
+        let t609 = -c6 * t606 - s6 * t608;
+        let t610 = u80 * t603 + t609;
+        let t611 = c5 * t602 - s5 * t610;
+        let t612 = u86 * t590 + t611;
+        let t613 = t45 * t589;
+        let t614 = t42 * t596 + t45 * t54;
+        let t615 = t614 - t598;
+        let t616 = -s6 * t606 + c6 * t608;
+        let t617 = u80 * t615 + t616;
+        let t618 = -2.0 * u86 * t613 + t617;
+        let t619 = s4 * t618 + t119 + c4 * t612 + t118;
+        let t620 = t288 - t597;
+        let t621 = s5 * t602 + c5 * t610;
+        let t622 = u86 * t620 + t621;
+        let t623 = c4 * t618 - t114 - (s4 * t612 + t104);
+        let t624 = u89 * t45;
+        let t625 = u83 * t45;
+        let t626 = t625 + u84 * t596;
+        let t627 = u85 * t591;
+        let t628 = u40 * t596;
+        let t629 = u79 * t605;
+        let t630 = -p.l11 * (2.0 * t613 + 2.0 * t98) + p.l10 * t620;
+        let t631 = -t306 - t307;
+        let t632 = p.l10 * t590 + p.l11 * (t39 * t589 - t599) + t631;
+        let t633 = c5 * t630 - s5 * t632;
+        let t634 = p.l12 * t603 + p.l13 * (-t42 * t591 + t45 * t46 - t607) + t633;
+        let t635 = -2.0 * p.l10 * t613 + t301 + p.l11 * (t288 + t597);
+        let t636 = -p.l13 * (t592 + 2.0 * t596 * t54) + p.l12 * t615 + t635;
+        let t637 = t595 * t228 + u77 * t607
+            + 0.5 * u40 * (qd[6] * t605 + s6 * t599 + c6 * t598);
+        let t638 = t51 * t629 - 0.5 * (t605 * t232 + t628 * t77) + t637
+            + u51 * (c6 * t636 - s6 * t634);
+        let t639 = t46 * t626 - (-t42 * t627 + t45 * t248) - t591 * t213 + u84 * t599
+            - p.l13 * t609 + t638;
+        let t640 = u84 * t45;
+        let t641 = u77 * t596 + 0.5 * u40 * t595;
+        let t642 = t77 * t641 - (t55 * t629 + t596 * t228) + t605 * t227
+            + 0.5 * u40 * t607;
+        let t643 = -u51
+            * (-p.l12 * t593 + s5 * t630 + p.l13 * (t614 + t598) + c5 * t632);
+        let t644 = 0.5 * (t628 * t55 + t596 * t232) - (t51 * t641 + t595 * t227)
+            + u79 * t600 + t643;
+        let t645 = t42 * t640 + t45 * t212 - (t54 * t626 + t596 * t213) + u85 * t598
+            - u80 * t635 + c6 * t642 - s6 * t644;
+        let t646 = -p.l12 * t616 + p.l13 * t601 + t645;
+        let t647 = -(t32 * t624 + t331) + u90 * t597 + p.l11 * t617 - s5 * t646
+            + c5 * t639;
+        let t648 = -p.l10 * t621 + t647;
+        let t649 = u90 * t589;
+        let t650 = -t54 * t627 - (-t591 * t212 + t640 * t46) + t596 * t248 + u83 * t599
+            + u84 * t607 + s6 * t642 + u80 * t633;
+        let t651 = p.l12 * t609 + t650 + c6 * t644;
+        let t652 = -t39 * t649 + t45 * t624 + t589 * t243 - p.l11 * t611 + t651;
+        let t653 = s4 * t652 + t339 + t338 + c4 * t648;
+        let t654 = -t244 * t589 + t32 * t649 + t45 * t258 + u89 * t599 + u86 * t631
+            + c5 * t646 + s5 * t639;
+        let t655 = p.l10 * t611 + t654;
+        let t656 = t655 - u1 * t623;
+        let t657 = u1 * t622 + c4 * t652 - t335 - (t329 + s4 * t648);
+        let t658 = t584 * t622 + t586 * t619 + t587 * t623 - s1 * t656 + t583 * t653
+            + t582 * t657;
+        let t659 = -c2 * s3 + s2 * c3;
+        let t660 = c2 * c3 + s2 * s3;
+        let t661 = c2 * u0;
+        let t662 = -c3 * t578 + s3 * t579;
+        let t663 = s3 * t578 + c3 * t579;
+        let t664 = -t661 * t622 + t662 * t619 + t663 * t623 + t660 * t653 + t659 * t657;
+        let t665 = c3 * u0;
+        let t666 = s3 * u0;
+        let t667 = t665 * t619 - t666 * t623 + t656;
+        let t668 = -t656;
+        let t669 = s4 * t583 + c4 * t582;
+        let t670 = c4 * t583 - s4 * t582;
+        let t671 = t584 + u1 * t582;
+        let t672 = s1 * u1 + t587;
+        let t673 = c4 * t586 - s4 * t672;
+        let t674 = s4 * t586 + c4 * t672;
+        let t675 = -t53 - t52;
+        let t676 = t46 * t675;
+        let t677 = c6 * t675;
+        let t678 = -t82 - t83 - t81;
+        let t679 = -qd[6] * t677 - s6 * t678;
+        let t680 = u51 * (t55 * t677 + t46 * t51 - t679);
+        let t681 = -2.0 * u80 * t676 + t680;
+        let t682 = t47 + t54 * t675;
+        let t683 = s6 * t675;
+        let t684 = u51 * (2.0 * t46 * t55 - 2.0 * t683 * t77);
+        let t685 = qd[5] * t675 + t68;
+        let t686 = u51 * (-t683 * t51 + t677 * t77 + t685);
+        let t687 = -c6 * t684 - s6 * t686;
+        let t688 = u80 * t682 + t687;
+        let t689 = c5 * t681 - (t90 + s5 * t688) - t74;
+        let t690 = s5 * t681 + c5 * t688 + t101 + t100;
+        let t691 = t287 - t678;
+        let t692 = -s6 * t684 + c6 * t686;
+        let t693 = u80 * t691 + t692;
+        let t694 = u84 * t46;
+        let t695 = u85 * t675;
+        let t696 = u40 * t46;
+        let t697 = u79 * t683;
+        let t698 = -t320 - t319;
+        let t699 = -s6 * (p.l12 * t682 + p.l13 * (t42 * t675 - t685) + t698);
+        let t700 = c6 * (-p.l13 * (2.0 * t676 + 2.0 * t75) + p.l12 * t691) + t699;
+        let t701 = t677 * t228 + u77 * t685 + 0.5 * u40 * (-qd[6] * t683 + c6 * t678);
+        let t702 = -t51 * t697 - 0.5 * (-t683 * t232 + t696 * t77) + t701 + u51 * t700;
+        let t703 = -t42 * t695 + t46 * t694 + t675 * t213 - p.l13 * t687 + t702;
+        let t704 = u77 * t46;
+        let t705 = t704 + 0.5 * u40 * t677;
+        let t706 = t77 * t705 - (-t55 * t697 + t46 * t228) - t683 * t227
+            + 0.5 * u40 * t685;
+        let t707 = 0.5 * (t55 * t696 + t46 * t232) - (t51 * t705 + t677 * t227)
+            + u79 * t679 - u51 * (-2.0 * p.l12 * t676 + p.l13 * (t287 + t678) + t304);
+        let t708 = -(t54 * t694 + t286) + u85 * t678 + c6 * t706 + p.l13 * t680
+            - s6 * t707;
+        let t709 = -p.l12 * t692 + t708;
+        let t710 = p.l11 * t693 - t351 - p.l10 * t690 + c5 * t703 - (t352 + s5 * t709);
+        let t711 = t315 + p.l10 * t689 + c5 * t709 + t326 + s5 * t703;
+        let t712 = -t212 * t675 + t54 * t695 + t46 * t248 + u84 * t685 + s6 * t706
+            + u80 * t698 + c6 * t707;
+        let t713 = p.l12 * t687 + t712;
+        let t714 = t713 - p.l11 * t689;
+        let t715 = t674 * t693 + t671 * t690 + t673 * t689 + t669 * t714 + t670 * t710
+            - s1 * t711;
+        let t716 = s4 * t660 + c4 * t659;
+        let t717 = c4 * t660 - s4 * t659;
+        let t718 = -t661 + u1 * t659;
+        let t719 = c4 * t662 - s4 * t663;
+        let t720 = s4 * t662 + c4 * t663;
+        let t721 = t720 * t693 + t718 * t690 + t719 * t689 + t716 * t714 + t717 * t710;
+        let t722 = u104 - t666;
+        let t723 = c4 * t665 - s4 * t722;
+        let t724 = s4 * t665 + c4 * t722;
+        let t725 = t724 * t693 + t723 * t689 + t711;
+        let t726 = s4 * u1;
+        let t727 = c4 * u1;
+        let t728 = t727 * t693 - t726 * t689 - t711;
+        let t729 = -s1 * c5 - s5 * t670;
+        let t730 = -s1 * s5 + c5 * t670;
+        let t731 = -t312 - t311 - t310;
+        let t732 = u51 * (t55 * t77 - t731);
+        let t733 = -t50 - t49;
+        let t734 = u51 * t77 * t733;
+        let t735 = u51 * (t78 + t51 * t733);
+        let t736 = -(2.0 * c6 * t734 + t109) - (s6 * t735 + t110);
+        let t737 = p.l11 * t670 + t674;
+        let t738 = -s1 * p.l10 - p.l11 * t669 + t673;
+        let t739 = t671 - p.l10 * t670;
+        let t740 = s5 * t739 + c5 * t738;
+        let t741 = c5 * t739 - s5 * t738;
+        let t742 = c6 * t735 - (2.0 * s6 * t734 + t80) + t87;
+        let t743 = u79 * t733;
+        let t744 = -0.5 * t232 * t733 + t51 * t743 + t77 * t228
+            + 0.5 * u40 * (qd[6] * t733 + t70);
+        let t745 = t744 + u51 * (-s6 * t309 - c6 * t305);
+        let t746 = -p.l13 * t736 + t745;
+        let t747 = u40 * t77;
+        let t748 = -t55 * t743 + 0.5 * t77 * t747 + t733 * t227;
+        let t749 = -(0.5 * t51 * t747 + t316) + u79 * t731;
+        let t750 = c6 * t748 - t332 - p.l12 * t742 + p.l13 * t732 - (s6 * t749 + t330);
+        let t751 = s6 * t748 + t318 + c6 * t749 + p.l12 * t736 + t323;
+        let t752 = t740 * t732 + t737 * t742 + t741 * t736 + t669 * t751 + t729 * t750
+            + t730 * t746;
+        let t753 = s5 * t717;
+        let t754 = c5 * t717;
+        let t755 = t720 + p.l11 * t717;
+        let t756 = t719 - p.l11 * t716;
+        let t757 = t718 - p.l10 * t717;
+        let t758 = c5 * t756 + s5 * t757;
+        let t759 = -s5 * t756 + c5 * t757;
+        let t760 = t758 * t732 + t755 * t742 + t759 * t736 + t716 * t751 - t753 * t750
+            + t754 * t746;
+        let t761 = p.l10 + t723;
+        let t762 = c5 * t761;
+        let t763 = s5 * t761;
+        let t764 = s5 * t746;
+        let t765 = c5 * t750;
+        let t766 = t764 + t765;
+        let t767 = t762 * t732 + t724 * t742 - t763 * t736 + t766;
+        let t768 = u72 - t726;
+        let t769 = c5 * t768;
+        let t770 = s5 * t768;
+        let t771 = t769 * t732 + t727 * t742 - t770 * t736 - t764 - t765;
+        let t772 = p.l10 * c5;
+        let t773 = p.l10 * s5;
+        let t774 = t772 * t732 - t773 * t736 + t766;
+        let t775 = c1 * t0;
+        let t776 = s1 * t0 + c1 * t3;
+        let t777 = qd[1] * s1;
+        let t778 = qd[2] * t484 - s2 * t777;
+        let t779 = -t484 * t9 - t778 - s1 * t8;
+        let t780 = qd[2] * t483 + c2 * t777;
+        let t781 = c3 * t780 - qd[3] * t583 - s3 * t778;
+        let t782 = t19 * t583 - s1 * t18 + t781;
+        let t783 = t39 * t669 - s1 * t32;
+        let t784 = s3 * t780 + qd[3] * t582 + c3 * t778;
+        let t785 = -qd[4] * t669 - s4 * t781 + c4 * t784;
+        let t786 = t783 - t785;
+        let t787 = 2.0 * t729 * t46;
+        let t788 = 2.0 * t669 * t42 + t787;
+        let t789 = s6 * t669 + c6 * t729;
+        let t790 = qd[4] * t670 + c4 * t781 + s4 * t784;
+        let t791 = qd[1] * c1;
+        let t792 = -c5 * t791 - qd[5] * t730 - s5 * t785;
+        let t793 = c6 * t790 - qd[6] * t789 - s6 * t792;
+        let t794 = u51 * (t789 * t55 + t730 * t51 - t793);
+        let t795 = -u80 * t788 + t794;
+        let t796 = t790 + t729 * t54 + t730 * t46;
+        let t797 = c6 * t669 - s6 * t729;
+        let t798 = u51 * (2.0 * t730 * t55 + 2.0 * t797 * t77);
+        let t799 = -s5 * t791 + qd[5] * t729 + c5 * t785;
+        let t800 = u51 * (t799 + t797 * t51 + t789 * t77);
+        let t801 = -c6 * t798 - s6 * t800;
+        let t802 = u80 * t796 + t801;
+        let t803 = s5 * t795 + c5 * t802;
+        let t804 = u86 * t786 + t803;
+        let t805 = u63 * t782 + t804;
+        let t806 = u68 * t779 + t805;
+        let t807 = -t791;
+        let t808 = t807 - t484 * t15 + t483 * t8;
+        let t809 = t791 + t582 * t18 + t583 * t30;
+        let t810 = t807 + t669 * t45 + t670 * t32;
+        let t811 = c5 * t795 - s5 * t802;
+        let t812 = u86 * t810 + t811;
+        let t813 = 2.0 * t670 * t45;
+        let t814 = -2.0 * s1 * t39 + t813;
+        let t815 = t730 * t42 + t669 * t54;
+        let t816 = t815 - t792;
+        let t817 = -s6 * t798 + c6 * t800;
+        let t818 = u80 * t816 + t817;
+        let t819 = -u86 * t814 + t818;
+        let t820 = c4 * t819 - s4 * t812;
+        let t821 = u63 * t809 + t820;
+        let t822 = -2.0 * s1 * t19 + 2.0 * t582 * t30;
+        let t823 = -u63 * t822 + s4 * t819 + c4 * t812;
+        let t824 = c3 * t823 - s3 * t821;
+        let t825 = u68 * t808 + t824;
+        let t826 = -2.0 * s1 * t9 + 2.0 * t483 * t15;
+        let t827 = -u68 * t826 + s3 * t823 + c3 * t821;
+        let t828 = c2 * t827 - s2 * t825;
+        let t829 = -p.l2 * (c1 * (-2.0 * u97 * t775 + t806) - s1 * (u97 * t776 + t828));
+        let t830 = s1 * u100;
+        let t831 = c1 * u101;
+        let t832 = p.l4 * t776;
+        let t833 = qd[0] * p.l2;
+        let t834 = -2.0 * p.l4 * t777 + 2.0 * t833 - p.l5 * (2.0 * s1 * t3 + 2.0 * t775);
+        let t835 = -s2 * t832 + c2 * t834;
+        let t836 = s1 * u65;
+        let t837 = u96 * t483;
+        let t838 = -u94 * t791 - u65 * t780 - t836 * t15 + t483 * t200 + t837 * t8
+            - t484 * t272;
+        let t839 = s1 * u60 + u93 * t583;
+        let t840 = u0 * t808 + t835;
+        let t841 = c2 * t832 - u0 * t826 + s2 * t834;
+        let t842 = c3 * t841 - s3 * t840;
+        let t843 = -u1 * t822 + s3 * t841 + c3 * t840;
+        let t844 = u1 * t809 + t842;
+        let t845 = c4 * t843 - s4 * t844;
+        let t846 = u83 * t669 + u84 * t730;
+        let t847 = u85 * t729;
+        let t848 = u40 * t730;
+        let t849 = u79 * t797;
+        let t850 = p.l10 * t810 + p.l11 * (t39 * t670 - s1 * t45 - t790) + t845;
+        let t851 = p.l4 * t775;
+        let t852 = -2.0 * t851 + u0 * t779;
+        let t853 = t852 + u1 * t782;
+        let t854 = -p.l11 * (t813 + 2.0 * t669 * t32) + t853 + p.l10 * t786;
+        let t855 = c5 * t854 - s5 * t850;
+        let t856 = -s6
+            * (p.l13 * (t729 * t42 + t669 * t46 - t799) + p.l12 * t796 + t855);
+        let t857 = -p.l10 * t814 + p.l11 * (t783 + t785) + s4 * t843 + c4 * t844;
+        let t858 = -p.l13 * (2.0 * t730 * t54 + t787) + p.l12 * t816 + t857;
+        let t859 = u77 * t799 + t849 * t51 + t789 * t228
+            + 0.5 * u40 * (s6 * t790 + qd[6] * t797 + c6 * t792)
+            - 0.5 * (t797 * t232 + t848 * t77) + u51 * (c6 * t858 + t856);
+        let t860 = u84 * t790 + t46 * t846 - (t42 * t847 + t669 * t248) + t729 * t213
+            - p.l13 * t801 + t859;
+        let t861 = u77 * t730 + 0.5 * u40 * t789;
+        let t862 = u79 * t793 + 0.5 * (t848 * t55 + t730 * t232)
+            - (t51 * t861 + t789 * t227)
+            - u51 * (-p.l12 * t788 + p.l13 * (t815 + t792) + s5 * t854 + c5 * t850);
+        let t863 = u84 * t669;
+        let t864 = 0.5 * u40 * t799 + t77 * t861 - (t55 * t849 + t730 * t228)
+            + t797 * t227;
+        let t865 = t863 * t42 + t669 * t212 + u85 * t792 - (t54 * t846 + t730 * t213)
+            - u80 * t857 + c6 * t864;
+        let t866 = p.l13 * t794 - p.l12 * t817 + t865 - s6 * t862;
+        let t867 = u90 * t670;
+        let t868 = s1 * u89;
+        let t869 = -u87 * t791 + t867 * t32 - (t670 * t244 - t868 * t45) + t669 * t258
+            + u89 * t790;
+        let t870 = t869 + u86 * t845 + p.l10 * t811 + c5 * t866 + s5 * t860;
+        let t871 = -u91 * t791 + t30 * t839 - u60 * t784 + t582 * t266 - u63 * t842
+            - u1 * t820 + t870;
+        let t872 = u68 * t835 + t838 + t871 + u0 * t824;
+        let t873 = qd[1] * t831 - (-t0 * t830 + c1 * t197) + t872 - p.l5 * t828;
+        let t874 = -s1 * u91 - u60 * t583;
+        let t875 = -s1 * u87 + u89 * t669;
+        let t876 = -t868 * t39 - s1 * t244 + u90 * t785 - u86 * t853
+            - (t32 * t875 + t669 * t243) + c5 * t860;
+        let t877 = p.l11 * t818 - p.l10 * t803 - s5 * t866 + t876;
+        let t878 = u83 * t790 + t847 * t54 - (t729 * t212 + t863 * t46) + t730 * t248
+            + u84 * t799 + u80 * t855;
+        let t879 = s6 * t864 + p.l12 * t801 + t878 + c6 * t862;
+        let t880 = -u89 * t791 + t45 * t875 - (t39 * t867 - s1 * t258) + t670 * t243
+            + t879;
+        let t881 = -p.l11 * t811 + t880;
+        let t882 = u60 * t791 + u93 * t784 - (t30 * t874 + t582 * t209) + s4 * t881
+            + c4 * t877;
+        let t883 = -s1 * u94 + u65 * t484;
+        let t884 = 2.0 * u68 * t851 + u96 * t778 - (-t836 * t9 - s1 * t200)
+            - (t8 * t883 - t484 * t202);
+        let t885 = t18 * t874 + u63 * t852 + t583 * t209 - (t19 * t839 - s1 * t266)
+            + u1 * t804 + c4 * t881 - s4 * t877;
+        let t886 = t884 - u0 * t805 + c3 * t882 - s3 * t885;
+        let t887 = u65 * t791 + t15 * t883 - (t9 * t837 - s1 * t272) + t483 * t202
+            + s3 * t882;
+        let t888 = c3 * t885 + t887;
+        let t889 = u101 * t777 - t3 * t830 - 2.0 * u97 * t833 + s1 * t197 + c2 * t888
+            - s2 * t886;
+        let t890 = s1 * t873
+            + c1 * (p.l5 * t806 - p.l4 * (s2 * t827 + c2 * t825) + t889);
+        let t891 = -(t829 + t890);
+        let t892 = -u100 * t791 + c1 * t279 + t3 * t831 + s1 * t353 + p.l4 * t828
+            + s2 * t888 + c2 * t886;
+        let t893 = -t871;
+        let t894 = -qd[2] * s2 - t139;
+        let t895 = s2 * t9 - t894;
+        let t896 = qd[2] * c2 + t135;
+        let t897 = -qd[3] * t660 + c3 * t896 - s3 * t894;
+        let t898 = t660 * t19 + t897;
+        let t899 = t39 * t716;
+        let t900 = qd[3] * t659 + s3 * t896 + c3 * t894;
+        let t901 = -qd[4] * t716 - s4 * t897 + c4 * t900;
+        let t902 = t899 - t901;
+        let t903 = -2.0 * t753 * t46;
+        let t904 = 2.0 * t716 * t42 + t903;
+        let t905 = s6 * t716 - c6 * t753;
+        let t906 = qd[4] * t717 + c4 * t897 + s4 * t900;
+        let t907 = t150 - qd[5] * t754 - s5 * t901;
+        let t908 = -qd[6] * t905 + c6 * t906 - s6 * t907;
+        let t909 = u51 * (t905 * t55 + t754 * t51 - t908);
+        let t910 = -u80 * t904 + t909;
+        let t911 = t906 - t753 * t54 + t754 * t46;
+        let t912 = c6 * t716 + s6 * t753;
+        let t913 = u51 * (2.0 * t754 * t55 + 2.0 * t912 * t77);
+        let t914 = t156 - qd[5] * t753 + c5 * t901;
+        let t915 = u51 * (t914 + t912 * t51 + t905 * t77);
+        let t916 = -c6 * t913 - s6 * t915;
+        let t917 = u80 * t911 + t916;
+        let t918 = s5 * t910 + c5 * t917;
+        let t919 = u86 * t902 + t918;
+        let t920 = u63 * t898 + t919;
+        let t921 = u68 * t895 + t920;
+        let t922 = -t0;
+        let t923 = t922 + s2 * t15 + c2 * t8;
+        let t924 = t0 + t659 * t18 + t660 * t30;
+        let t925 = t922 + t716 * t45 + t717 * t32;
+        let t926 = c5 * t910 - s5 * t917;
+        let t927 = u86 * t925 + t926;
+        let t928 = t717 * t45;
+        let t929 = t754 * t42 + t716 * t54;
+        let t930 = t929 - t907;
+        let t931 = -s6 * t913 + c6 * t915;
+        let t932 = u80 * t930 + t931;
+        let t933 = -2.0 * u86 * t928 + t932;
+        let t934 = c4 * t933 - s4 * t927;
+        let t935 = u63 * t924 + t934;
+        let t936 = t659 * t30;
+        let t937 = -2.0 * u63 * t936 + s4 * t933 + c4 * t927;
+        let t938 = c3 * t937 - s3 * t935;
+        let t939 = u68 * t923 + t938;
+        let t940 = c2 * t15;
+        let t941 = -2.0 * u68 * t940 + s3 * t937 + c3 * t935;
+        let t942 = c2 * t941 - s2 * t939;
+        let t943 = -p.l2 * (c1 * (-2.0 * qd[1] * u97 + t921) - s1 * t942);
+        let t944 = p.l4 * t3;
+        let t945 = c2 * t944;
+        let t946 = c2 * u96;
+        let t947 = u93 * t660;
+        let t948 = -2.0 * s2 * t944 - 2.0 * u0 * t940;
+        let t949 = -2.0 * t945 + u0 * t923;
+        let t950 = c3 * t948 - s3 * t949;
+        let t951 = u40 * t754;
+        let t952 = s3 * t948 - 2.0 * u1 * t936 + c3 * t949;
+        let t953 = u1 * t924 + t950;
+        let t954 = c4 * t952 - s4 * t953;
+        let t955 = p.l10 * t925 + p.l11 * (t39 * t717 - t906) + t954;
+        let t956 = qd[1] * p.l4;
+        let t957 = -2.0 * t956 + u0 * t895;
+        let t958 = t957 + u1 * t898;
+        let t959 = t958 + p.l10 * t902 - p.l11 * (2.0 * t716 * t32 + 2.0 * t928);
+        let t960 = u77 * t754 + 0.5 * u40 * t905;
+        let t961 = u79 * t908 + 0.5 * (t951 * t55 + t754 * t232)
+            - (t960 * t51 + t905 * t227)
+            - u51 * (-p.l12 * t904 + p.l13 * (t929 + t907) + s5 * t959 + c5 * t955);
+        let t962 = u83 * t716 + u84 * t754;
+        let t963 = -2.0 * p.l10 * t928 + p.l11 * (t899 + t901) + s4 * t952 + c4 * t953;
+        let t964 = u84 * t716;
+        let t965 = u79 * t912;
+        let t966 = 0.5 * u40 * t914 + t960 * t77 - (t965 * t55 + t754 * t228)
+            + t912 * t227;
+        let t967 = t964 * t42 + t716 * t212 + u85 * t907 - (t962 * t54 + t754 * t213)
+            - u80 * t963 + c6 * t966;
+        let t968 = p.l13 * t909 - p.l12 * t931 + t967 - s6 * t961;
+        let t969 = u90 * t717;
+        let t970 = u85 * t753;
+        let t971 = c5 * t959 - s5 * t955;
+        let t972 = s6
+            * (p.l13 * (-t753 * t42 + t716 * t46 - t914) + p.l12 * t911 + t971);
+        let t973 = -p.l13 * (2.0 * t754 * t54 + t903) + p.l12 * t930 + t963;
+        let t974 = u77 * t914 + t965 * t51 + t905 * t228
+            + 0.5 * u40 * (qd[6] * t912 + s6 * t906 + c6 * t907)
+            - 0.5 * (t912 * t232 + t951 * t77) + u51 * (c6 * t973 - t972);
+        let t975 = u84 * t906 + t962 * t46 - (-t970 * t42 + t716 * t248) - t753 * t213
+            + t974;
+        let t976 = -p.l13 * t916 + t975;
+        let t977 = t246 - t717 * t244 + t969 * t32 + t716 * t258 + u89 * t906
+            + u86 * t954 + s5 * t976;
+        let t978 = p.l10 * t926 + c5 * t968 + t977;
+        let t979 = t210 + t947 * t30 - u60 * t900 + t659 * t266 - u63 * t950 - u1 * t934
+            + t978;
+        let t980 = t203 - 2.0 * u68 * t945 - u65 * t896 + c2 * t200 + t946 * t8
+            + s2 * t272 + t979;
+        let t981 = u0 * t938 + t980;
+        let t982 = s2 * u65;
+        let t983 = u89 * t716;
+        let t984 = u83 * t906 - t970 * t54 - (-t753 * t212 + t964 * t46) + t754 * t248
+            + u84 * t914;
+        let t985 = t984 + s6 * t966 + u80 * t971 + p.l12 * t916 + c6 * t961;
+        let t986 = -t245 - t39 * t969 + t983 * t45 + t717 * t243 - p.l11 * t926 + t985;
+        let t987 = u60 * t660;
+        let t988 = -u86 * t958 + u90 * t901 - (t983 * t32 + t716 * t243) - s5 * t968
+            + c5 * t976;
+        let t989 = p.l11 * t932 - p.l10 * t918 + t988;
+        let t990 = t267 + u93 * t900 - (-t987 * t30 + t659 * t209) + c4 * t989;
+        let t991 = s4 * t986 + t990;
+        let t992 = 2.0 * u68 * t956 + u96 * t894 - (-t982 * t8 + s2 * t202) + c3 * t991;
+        let t993 = -t19 * t947 - t987 * t18 + u63 * t957 + t660 * t209 + u1 * t919
+            + c4 * t986 - s4 * t989;
+        let t994 = -u0 * t920 - s3 * t993 + t992;
+        let t995 = t201 - t946 * t9 - t982 * t15 + c2 * t202 + c3 * t993 + s3 * t991;
+        let t996 = t357 + 2.0 * t279 + u98 * t3 + p.l5 * t921
+            - p.l4 * (s2 * t941 + c2 * t939) + c2 * t995 - s2 * t994;
+        let t997 = s1 * (t353 - u98 * t0 + t981 - p.l5 * t942) + c1 * t996;
+        let t998 = -(t943 + t997);
+        let t999 = p.l4 * t942 + s2 * t995 + c2 * t994;
+        let t1000 = -t979;
+        let t1001 = c5 * c6;
+        let t1002 = t1001 * t55;
+        let t1003 = s5 * t51;
+        let t1004 = t1002 + t1003;
+        let t1005 = t28 - t29;
+        let t1006 = t43 + s4 * t1005;
+        let t1007 = c4 * t1005 + t588;
+        let t1008 = qd[5] * s5;
+        let t1009 = -t1008;
+        let t1010 = t1009 - s5 * t1007;
+        let t1011 = qd[6] * t1001;
+        let t1012 = -t1011;
+        let t1013 = t1012 + c6 * t1006 - s6 * t1010;
+        let t1014 = u51 * (-t1013 + t1004);
+        let t1015 = c5 * t46;
+        let t1016 = u80 * t1015;
+        let t1017 = -2.0 * t1016;
+        let t1018 = t1017 + t1014;
+        let t1019 = s5 * t46;
+        let t1020 = c5 * t54;
+        let t1021 = t1019 + t1020;
+        let t1022 = t1006 + t1021;
+        let t1023 = s5 * t55;
+        let t1024 = c5 * s6;
+        let t1025 = t1024 * t77;
+        let t1026 = u51 * (2.0 * t1023 - 2.0 * t1025);
+        let t1027 = -c6 * t1026;
+        let t1028 = qd[5] * c5;
+        let t1029 = t1028 + c5 * t1007;
+        let t1030 = t1001 * t77;
+        let t1031 = t1024 * t51;
+        let t1032 = t1030 - t1031;
+        let t1033 = u51 * (t1029 + t1032);
+        let t1034 = t1027 - s6 * t1033;
+        let t1035 = u80 * t1022 + t1034;
+        let t1036 = c5 * t1018 - s5 * t1035;
+        let t1037 = u86 * t39;
+        let t1038 = -2.0 * t1037;
+        let t1039 = s5 * t42;
+        let t1040 = t1039 - t1010;
+        let t1041 = -s6 * t1026;
+        let t1042 = t1041 + c6 * t1033;
+        let t1043 = u80 * t1040 + t1042;
+        let t1044 = t1038 + t1043;
+        let t1045 = c4 * t1044 - s4 * t1036;
+        let t1046 = u63 * t19;
+        let t1047 = -2.0 * t1046 + s4 * t1044 + c4 * t1036;
+        let t1048 = -s3 * t1045 + c3 * t1047;
+        let t1049 = -2.0 * u68 * t9 + c3 * t1045 + s3 * t1047;
+        let t1050 = -s2 * t1048 + c2 * t1049;
+        let t1051 = u63 * t18;
+        let t1052 = t32 - t1007;
+        let t1053 = s5 * t1018 + c5 * t1035;
+        let t1054 = u86 * t1052 + t1053;
+        let t1055 = 2.0 * t1051 + t1054;
+        let t1056 = 2.0 * u68 * t8 + t1055;
+        let t1057 = u0 * t9;
+        let t1058 = c3 * t1057;
+        let t1059 = u1 * t19;
+        let t1060 = -2.0 * s3 * t1057 - 2.0 * t1059;
+        let t1061 = 2.0 * s4 * t1058 + c4 * t1060;
+        let t1062 = c5 * t213;
+        let t1063 = s5 * u84;
+        let t1064 = t1063 * t46;
+        let t1065 = c5 * u85;
+        let t1066 = t1065 * t42;
+        let t1067 = -t1066 + t1064 + t1062;
+        let t1068 = qd[6] * t1024;
+        let t1069 = -t1068;
+        let t1070 = t1024 * t232;
+        let t1071 = s5 * u40;
+        let t1072 = t1071 * t77;
+        let t1073 = t1001 * t228;
+        let t1074 = u79 * t1024;
+        let t1075 = t1074 * t51;
+        let t1076 = -t1075 + t1073 - 0.5 * (-t1070 + t1072);
+        let t1077 = t1061 + p.l11 * (t45 - t1006);
+        let t1078 = u0 * t8;
+        let t1079 = u1 * t18;
+        let t1080 = 2.0 * t1078 + 2.0 * t1079;
+        let t1081 = t1080 + p.l10 * t1052;
+        let t1082 = -s5 * t1077 + c5 * t1081;
+        let t1083 = c5 * t42;
+        let t1084 = s5 * t54;
+        let t1085 = -p.l13 * (2.0 * t1084 + 2.0 * t1015);
+        let t1086 = p.l10 * t39;
+        let t1087 = -2.0 * t1086;
+        let t1088 = -2.0 * c4 * t1058 + t1087 + s4 * t1060 + p.l11 * (t32 + t1007);
+        let t1089 = -s6 * (p.l13 * (t1083 - t1029) + t1082 + p.l12 * t1022)
+            + c6 * (t1088 + p.l12 * t1040 + t1085);
+        let t1090 = u77 * t1029 + 0.5 * u40 * (t1069 + s6 * t1006 + c6 * t1010) + t1076
+            + u51 * t1089;
+        let t1091 = u84 * t1006 + t1067 - p.l13 * t1034 + t1090;
+        let t1092 = s5 * t213;
+        let t1093 = t1063 * t54;
+        let t1094 = -(t1093 + t1092);
+        let t1095 = u40 * t1001;
+        let t1096 = s5 * u77;
+        let t1097 = t1096 + 0.5 * t1095;
+        let t1098 = t1024 * t227;
+        let t1099 = s5 * t228;
+        let t1100 = t1074 * t55;
+        let t1101 = t1097 * t77 - (-t1100 + t1099) - t1098;
+        let t1102 = 0.5 * u40 * t1029 + t1101;
+        let t1103 = p.l12 * t1015;
+        let t1104 = -2.0 * t1103;
+        let t1105 = s5 * t232;
+        let t1106 = t1071 * t55;
+        let t1107 = t1001 * t227;
+        let t1108 = 0.5 * (t1106 + t1105) - (t1097 * t51 + t1107);
+        let t1109 = u79 * t1013
+            - u51 * (p.l13 * (t1010 + t1039) + c5 * t1077 + s5 * t1081 + t1104) + t1108;
+        let t1110 = u85 * t1010 - u80 * t1088 + t1094 + p.l13 * t1014 - p.l12 * t1042
+            - s6 * t1109 + c6 * t1102;
+        let t1111 = -t624 + u89 * t1006 + u86 * t1061 + p.l10 * t1036 + s5 * t1091
+            + c5 * t1110;
+        let t1112 = 2.0 * u63 * t1058 - t535 - u60 * t1005 - u1 * t1045 + t1111;
+        let t1113 = t1112 + u0 * t1048;
+        let t1114 = u91 * t30;
+        let t1115 = u87 * t32;
+        let t1116 = 2.0 * t244 - t1115;
+        let t1117 = u90 * t1007 - u86 * t1080 + t1116 + p.l11 * t1043 - p.l10 * t1053
+            + c5 * t1091 - s5 * t1110;
+        let t1118 = u87 * t45;
+        let t1119 = t1118 - t258;
+        let t1120 = s5 * t248;
+        let t1121 = t1065 * t54;
+        let t1122 = c5 * t212;
+        let t1123 = -t1122 + t1121 + t1120;
+        let t1124 = u83 * t1006 + u84 * t1029 + t1123 + u80 * t1082 + p.l12 * t1034
+            + c6 * t1109 + s6 * t1102;
+        let t1125 = t1119 - p.l11 * t1036 + t1124;
+        let t1126 = -t1114 + u93 * t1005 + s4 * t1125 + c4 * t1117;
+        let t1127 = u91 * t18;
+        let t1128 = 2.0 * u63 * t1078 + t1127 - (t265 + t266) + u1 * t1054 + c4 * t1125
+            - s4 * t1117;
+        let t1129 = -u96 * t8 - 2.0 * t200 - u94 * t8 - u0 * t1055 + c3 * t1126
+            - s3 * t1128;
+        let t1130 = u94 * t15 - t272 + s3 * t1126 + c3 * t1128;
+        let t1131 = -c1
+            * (p.l5 * t1056 - p.l4 * (c2 * t1048 + s2 * t1049) - s2 * t1129
+                + c2 * t1130);
+        let t1132 = t418 * t1056 - s1 * (t1113 - p.l5 * t1050) + t1131;
+        let t1133 = -t370 * t1050 + t1132;
+        let t1134 = p.l4 * t1050 + c2 * t1129 + s2 * t1130;
+        let t1135 = -t1112;
+        let t1136 = t44 - t43;
+        let t1137 = s5 * t32;
+        let t1138 = t1008 - t1137;
+        let t1139 = t1011 + c6 * t1136 - s6 * t1138;
+        let t1140 = u51 * (-t1002 - t1139 - t1003);
+        let t1141 = 2.0 * t1016 + t1140;
+        let t1142 = t1136 - t1020 - t1019;
+        let t1143 = u51 * (-2.0 * t1023 + 2.0 * t1025);
+        let t1144 = c5 * t32;
+        let t1145 = -t1028 + t1144;
+        let t1146 = u51 * (t1145 - t1030 + t1031);
+        let t1147 = -c6 * t1143 - s6 * t1146;
+        let t1148 = u80 * t1142 + t1147;
+        let t1149 = s5 * t1141 + c5 * t1148;
+        let t1150 = u86 * t32;
+        let t1151 = -2.0 * t1150 + t1149;
+        let t1152 = -2.0 * t1051 + t1151;
+        let t1153 = c5 * t1141 - s5 * t1148;
+        let t1154 = -t1039;
+        let t1155 = t1154 - t1138;
+        let t1156 = -s6 * t1143 + c6 * t1146;
+        let t1157 = u80 * t1155 + t1156;
+        let t1158 = 2.0 * t1037 + t1157;
+        let t1159 = c4 * t1158 - s4 * t1153;
+        let t1160 = 2.0 * t1046 + s4 * t1158 + c4 * t1153;
+        let t1161 = -s3 * t1159 + c3 * t1160;
+        let t1162 = c4 * t1059;
+        let t1163 = 2.0 * t1162 + p.l11 * (-t45 - t1136);
+        let t1164 = p.l10 * t32;
+        let t1165 = -2.0 * t1079 - 2.0 * t1164;
+        let t1166 = -s5 * t1163 + c5 * t1165;
+        let t1167 = 2.0 * s4 * t1059 + 2.0 * t1086;
+        let t1168 = c6 * (t1167 + p.l12 * t1155 - p.l13 * (-2.0 * t1084 - 2.0 * t1015));
+        let t1169 = -s6 * (p.l13 * (-t1083 - t1145) + t1166 + p.l12 * t1142) + t1168;
+        let t1170 = u77 * t1145 + 0.5 * u40 * (t1068 + s6 * t1136 + c6 * t1138) + t1075
+            - t1073 - 0.5 * (t1070 - t1072) + u51 * t1169;
+        let t1171 = u84 * t1136 + t1066 - t1064 - t1062 - p.l13 * t1147 + t1170;
+        let t1172 = -t1096 - 0.5 * t1095;
+        let t1173 = 0.5 * u40 * t1145 + t1172 * t77 - (t1100 - t1099) + t1098;
+        let t1174 = u79 * t1139 + 0.5 * (-t1106 - t1105)
+            - u51 * (p.l13 * (t1138 + t1154) + c5 * t1163 + s5 * t1165 + 2.0 * t1103)
+            - (t1172 * t51 - t1107);
+        let t1175 = -u80 * t1167 + u85 * t1138 - (-t1093 - t1092) + c6 * t1173
+            - s6 * t1174;
+        let t1176 = p.l13 * t1140 - p.l12 * t1156 + t1175;
+        let t1177 = 2.0 * u86 * t1162 + t624 + u89 * t1136 + p.l10 * t1153 + c5 * t1176
+            + s5 * t1171;
+        let t1178 = -u1 * t1159 + t1177;
+        let t1179 = t1178 + u0 * t1161;
+        let t1180 = c3 * t1159 + s3 * t1160;
+        let t1181 = u90 * t32;
+        let t1182 = -2.0 * t244 + 2.0 * u86 * t1079 + t1181 + t1115 + p.l11 * t1157
+            - s5 * t1176 + c5 * t1171;
+        let t1183 = -p.l10 * t1149 + t1182;
+        let t1184 = u83 * t1136 + u84 * t1145 - t1121 + t1122 - t1120 + u80 * t1166
+            + s6 * t1173;
+        let t1185 = p.l12 * t1147 + c6 * t1174 + t1184;
+        let t1186 = t258 - t1118 + t1185 - p.l11 * t1153;
+        let t1187 = t1114 + t569 + s4 * t1186 + c4 * t1183;
+        let t1188 = -t1127 - (t264 - t266) + u1 * t1151 + c4 * t1186 - s4 * t1183;
+        let t1189 = -u0 * t1152 + c3 * t1187 - s3 * t1188;
+        let t1190 = s3 * t1187 + c3 * t1188;
+        let t1191 = t485 * t1152 + t488 * t1161 + t489 * t1180 - s1 * t1179
+            - t484 * t1190 + t483 * t1189;
+        let t1192 = t579 * t1180 - t578 * t1161 + s2 * t1190 + c2 * t1189;
+        let t1193 = -t1178;
+        let t1194 = t1009 + t1137;
+        let t1195 = t1012 + t604 - s6 * t1194;
+        let t1196 = u51 * (-t1195 + t1004);
+        let t1197 = t1017 + t1196;
+        let t1198 = t45 + t1021;
+        let t1199 = t1028 - t1144;
+        let t1200 = u51 * (t1199 + t1032);
+        let t1201 = t1027 - s6 * t1200;
+        let t1202 = u80 * t1198 + t1201;
+        let t1203 = c5 * t1197 - s5 * t1202;
+        let t1204 = t1039 - t1194;
+        let t1205 = t1041 + c6 * t1200;
+        let t1206 = u80 * t1204 + t1205;
+        let t1207 = t1038 + t1206;
+        let t1208 = c4 * t1207 - s4 * t1203;
+        let t1209 = c5 * t1164;
+        let t1210 = -s6 * (2.0 * t1209 + p.l13 * (t1083 - t1199) + p.l12 * t1198)
+            + c6 * (t1087 + p.l12 * t1204 + t1085);
+        let t1211 = u77 * t1199 + 0.5 * u40 * (t1069 + t594 + c6 * t1194) + t1076
+            + u51 * t1210;
+        let t1212 = t640 + t1067 - p.l13 * t1201 + t1211;
+        let t1213 = 0.5 * u40 * t1199 + t1101;
+        let t1214 = u79 * t1195
+            - u51 * (2.0 * s5 * t1164 + p.l13 * (t1039 + t1194) + t1104) + t1108;
+        let t1215 = 2.0 * u80 * t1086 + u85 * t1194 + t1094 + p.l13 * t1196
+            - p.l12 * t1205 - s6 * t1214 + c6 * t1213;
+        let t1216 = p.l10 * t1203 + s5 * t1212 + c5 * t1215;
+        let t1217 = t1216 - u1 * t1208;
+        let t1218 = s4 * t1207 + c4 * t1203;
+        let t1219 = s5 * t1197 + c5 * t1202;
+        let t1220 = -t1181 + t1116 + p.l11 * t1206 - p.l10 * t1219 + c5 * t1212
+            - s5 * t1215;
+        let t1221 = t625 + 2.0 * u80 * t1209 + u84 * t1199 + t1123 + p.l12 * t1201
+            + c6 * t1214 + s6 * t1213;
+        let t1222 = t1119 - p.l11 * t1203 + t1221;
+        let t1223 = s4 * t1222 + c4 * t1220;
+        let t1224 = 2.0 * t1150 + t1219;
+        let t1225 = u1 * t1224 + c4 * t1222 - s4 * t1220;
+        let t1226 = t584 * t1224 + t586 * t1218 + t587 * t1208 - s1 * t1217
+            + t583 * t1223 + t582 * t1225;
+        let t1227 = -t661 * t1224 + t662 * t1218 + t663 * t1208 + t660 * t1223
+            + t659 * t1225;
+        let t1228 = -t666 * t1208 + t665 * t1218 + t1217;
+        let t1229 = -t1217;
+        let t1230 = u51 * c6 * t77;
+        let t1231 = u51 * (t46 + c6 * t51 + s6 * t77);
+        let t1232 = -2.0 * c6 * t1230 - s6 * t1231;
+        let t1233 = -qd[6] * s6 + s6 * t54;
+        let t1234 = u51 * (s6 * t55 - t1233);
+        let t1235 = -2.0 * u80 * t42 + t1234;
+        let t1236 = c5 * t1235 - s5 * t1232;
+        let t1237 = c6 * u79;
+        let t1238 = 2.0 * u51 * c6 * p.l12 * t54 + t704
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t54) - 0.5 * c6 * t232 + t1237 * t51
+            + s6 * t228;
+        let t1239 = u83 * t46 - t248 + t1238 - p.l13 * t1232;
+        let t1240 = -2.0 * s6 * t1230 + c6 * t1231;
+        let t1241 = s6 * u40;
+        let t1242 = 0.5 * t696 - t1237 * t55 + 0.5 * t1241 * t77 + c6 * t227;
+        let t1243 = 2.0 * p.l12 * u51 * t42 + u79 * t1233
+            - (0.5 * t1241 * t51 + s6 * t227);
+        let t1244 = -u85 * t54 + 2.0 * t212 - u83 * t54 + p.l13 * t1234 + c6 * t1242
+            - s6 * t1243;
+        let t1245 = -p.l12 * t1240 + t1244;
+        let t1246 = p.l10 * t1236 + s5 * t1239 + c5 * t1245;
+        let t1247 = 2.0 * u80 * t54 + t1240;
+        let t1248 = s5 * t1235 + c5 * t1232;
+        let t1249 = p.l11 * t1247 - p.l10 * t1248 + c5 * t1239 - s5 * t1245;
+        let t1250 = s6 * t1242 + c6 * t1243 + p.l12 * t1232;
+        let t1251 = t1250 - p.l11 * t1236;
+        let t1252 = t674 * t1247 + t671 * t1248 + t673 * t1236 + t669 * t1251
+            - s1 * t1246 + t670 * t1249;
+        let t1253 = t720 * t1247 + t718 * t1248 + t719 * t1236 + t716 * t1251
+            + t717 * t1249;
+        let t1254 = t724 * t1247 + t723 * t1236 + t1246;
+        let t1255 = t727 * t1247 - t726 * t1236 - t1246;
+        let t1256 = u51 * t55;
+        let t1257 = c6 * t1256;
+        let t1258 = p.l13 * t1257;
+        let t1259 = u51 * t51;
+        let t1260 = s6 * t1256;
+        let t1261 = u77 * t77 - t228;
+        let t1262 = t232 - u79 * t51 - u77 * t51;
+        let t1263 = 2.0 * p.l12 * t1260 + 2.0 * p.l13 * t1259 + c6 * t1261 - s6 * t1262;
+        let t1264 = -2.0 * p.l12 * t1257 + s6 * t1261 + c6 * t1262;
+        let t1265 = -2.0 * t737 * t1260 - 2.0 * t1257 * t741 + 2.0 * t1259 * t740
+            + 2.0 * t730 * t1258 + t729 * t1263 + t669 * t1264;
+        let t1266 = -2.0 * t759 * t1257 + 2.0 * t758 * t1259 - 2.0 * t755 * t1260
+            + 2.0 * t754 * t1258 - t753 * t1263 + t716 * t1264;
+        let t1267 = s5 * t1258;
+        let t1268 = c5 * t1263;
+        let t1269 = 2.0 * t1267 + t1268;
+        let t1270 = 2.0 * t763 * t1257 + 2.0 * t762 * t1259 - 2.0 * t724 * t1260 + t1269;
+        let t1271 = 2.0 * t770 * t1257 + 2.0 * t769 * t1259 - 2.0 * t727 * t1260
+            - 2.0 * t1267 - t1268;
+        let t1272 = 2.0 * t773 * t1257 + 2.0 * t772 * t1259 + t1269;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t355;
-                m[(0, 2)] = t460;
-                m[(0, 3)] = t553;
-                m[(0, 4)] = t630;
-                m[(0, 5)] = t685;
-                m[(0, 6)] = t721;
-                m[(1, 1)] = t356;
-                m[(1, 2)] = t461;
-                m[(1, 3)] = t556;
-                m[(1, 4)] = t636;
-                m[(1, 5)] = t691;
-                m[(1, 6)] = t729;
-                m[(2, 1)] = t352;
-                m[(2, 2)] = t447;
-                m[(2, 3)] = t551;
-                m[(2, 4)] = t639;
-                m[(2, 5)] = t695;
-                m[(2, 6)] = t736;
-                m[(3, 1)] = t357;
-                m[(3, 2)] = t462;
-                m[(3, 3)] = t557;
-                m[(3, 4)] = t640;
-                m[(3, 5)] = t698;
-                m[(3, 6)] = t740;
-                m[(4, 1)] = t350;
-                m[(4, 2)] = t445;
-                m[(4, 3)] = t549;
-                m[(4, 4)] = t627;
-                m[(4, 5)] = t682;
-                m[(4, 6)] = t743;
-                m[(5, 1)] = t338;
-                m[(5, 2)] = t453;
-                m[(5, 3)] = t543;
-                m[(5, 4)] = t624;
-                m[(5, 5)] = t683;
-                m[(5, 6)] = t720;
-                m[(6, 1)] = t329;
-                m[(6, 2)] = t437;
-                m[(6, 3)] = t533;
-                m[(6, 4)] = t614;
-                m[(6, 5)] = t674;
-                m[(6, 6)] = t714;
+                m[(0, 1)] = t366;
+                m[(0, 2)] = t480;
+                m[(0, 3)] = t577;
+                m[(0, 4)] = t658;
+                m[(0, 5)] = t715;
+                m[(0, 6)] = t752;
+                m[(1, 1)] = t368;
+                m[(1, 2)] = t481;
+                m[(1, 3)] = t580;
+                m[(1, 4)] = t664;
+                m[(1, 5)] = t721;
+                m[(1, 6)] = t760;
+                m[(2, 1)] = t363;
+                m[(2, 2)] = t463;
+                m[(2, 3)] = t575;
+                m[(2, 4)] = t667;
+                m[(2, 5)] = t725;
+                m[(2, 6)] = t767;
+                m[(3, 1)] = t369;
+                m[(3, 2)] = t482;
+                m[(3, 3)] = t581;
+                m[(3, 4)] = t668;
+                m[(3, 5)] = t728;
+                m[(3, 6)] = t771;
+                m[(4, 1)] = t360;
+                m[(4, 2)] = t460;
+                m[(4, 3)] = t573;
+                m[(4, 4)] = t655;
+                m[(4, 5)] = t711;
+                m[(4, 6)] = t774;
+                m[(5, 1)] = t261;
+                m[(5, 2)] = t470;
+                m[(5, 3)] = t566;
+                m[(5, 4)] = t651;
+                m[(5, 5)] = t713;
+                m[(5, 6)] = t751;
+                m[(6, 1)] = t254;
+                m[(6, 2)] = t449;
+                m[(6, 3)] = t553;
+                m[(6, 4)] = t638;
+                m[(6, 5)] = t702;
+                m[(6, 6)] = t745;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t854;
-                m[(0, 1)] = t955;
-                m[(0, 2)] = t1090;
-                m[(0, 3)] = t1146;
-                m[(0, 4)] = t1182;
-                m[(0, 5)] = t1208;
-                m[(0, 6)] = t1221;
-                m[(1, 0)] = t855;
-                m[(1, 1)] = t956;
-                m[(1, 2)] = t1091;
-                m[(1, 3)] = t1147;
-                m[(1, 4)] = t1183;
-                m[(1, 5)] = t1209;
-                m[(1, 6)] = t1222;
-                m[(2, 0)] = t832;
-                m[(2, 1)] = t933;
-                m[(2, 2)] = t1064;
-                m[(2, 3)] = t1132;
-                m[(2, 4)] = t1184;
-                m[(2, 5)] = t1210;
-                m[(2, 6)] = t1226;
-                m[(3, 0)] = t856;
-                m[(3, 1)] = t957;
-                m[(3, 2)] = t1092;
-                m[(3, 3)] = t1148;
-                m[(3, 4)] = t1185;
-                m[(3, 5)] = t1211;
-                m[(3, 6)] = t1227;
-                m[(4, 0)] = t823;
-                m[(4, 1)] = t924;
-                m[(4, 2)] = t1054;
-                m[(4, 3)] = t1130;
-                m[(4, 4)] = t1172;
-                m[(4, 5)] = t1202;
-                m[(4, 6)] = t1228;
-                m[(5, 0)] = t843;
-                m[(5, 1)] = t943;
-                m[(5, 2)] = t1082;
-                m[(5, 3)] = t1140;
-                m[(5, 4)] = t1177;
-                m[(5, 5)] = t1206;
-                m[(5, 6)] = t1220;
-                m[(6, 0)] = t806;
-                m[(6, 1)] = t907;
-                m[(6, 2)] = t1010;
-                m[(6, 3)] = t1124;
-                m[(6, 4)] = t1167;
-                m[(6, 5)] = t1195;
+                m[(0, 0)] = t891;
+                m[(0, 1)] = t998;
+                m[(0, 2)] = t1133;
+                m[(0, 3)] = t1191;
+                m[(0, 4)] = t1226;
+                m[(0, 5)] = t1252;
+                m[(0, 6)] = t1265;
+                m[(1, 0)] = t892;
+                m[(1, 1)] = t999;
+                m[(1, 2)] = t1134;
+                m[(1, 3)] = t1192;
+                m[(1, 4)] = t1227;
+                m[(1, 5)] = t1253;
+                m[(1, 6)] = t1266;
+                m[(2, 0)] = t872;
+                m[(2, 1)] = t981;
+                m[(2, 2)] = t1113;
+                m[(2, 3)] = t1179;
+                m[(2, 4)] = t1228;
+                m[(2, 5)] = t1254;
+                m[(2, 6)] = t1270;
+                m[(3, 0)] = t893;
+                m[(3, 1)] = t1000;
+                m[(3, 2)] = t1135;
+                m[(3, 3)] = t1193;
+                m[(3, 4)] = t1229;
+                m[(3, 5)] = t1255;
+                m[(3, 6)] = t1271;
+                m[(4, 0)] = t870;
+                m[(4, 1)] = t978;
+                m[(4, 2)] = t1111;
+                m[(4, 3)] = t1177;
+                m[(4, 4)] = t1216;
+                m[(4, 5)] = t1246;
+                m[(4, 6)] = t1272;
+                m[(5, 0)] = t879;
+                m[(5, 1)] = t985;
+                m[(5, 2)] = t1124;
+                m[(5, 3)] = t1185;
+                m[(5, 4)] = t1221;
+                m[(5, 5)] = t1250;
+                m[(5, 6)] = t1264;
+                m[(6, 0)] = t859;
+                m[(6, 1)] = t974;
+                m[(6, 2)] = t1090;
+                m[(6, 3)] = t1170;
+                m[(6, 4)] = t1211;
+                m[(6, 5)] = t1238;
                 m
             },
         }
@@ -19699,7 +19376,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 2021 additions, 2740 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 2019 additions, 2740 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -19797,7 +19474,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
         let t72 = h[3] * (t55 * t51 - t71);
-        let t73 = -h[6] * t48 + t72;
+        let t73 = -h[14] * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
@@ -19813,12 +19490,12 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t86 = h[3] * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = h[6] * t76 + t88;
+        let t89 = h[14] * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = h[10] * t41 + t91;
-        let t93 = h[16] * t26 + t92;
-        let t94 = h[21] * t14 + t93;
+        let t92 = h[18] * t41 + t91;
+        let t93 = h[6] * t26 + t92;
+        let t94 = h[9] * t14 + t93;
         let t95 = t65 + t15 * t8;
         let t96 = t30 * t30;
         let t97 = t19 * t19 + t96;
@@ -19827,7 +19504,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = h[10] * t99 + t102;
+        let t103 = h[18] * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -19836,1363 +19513,1413 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = h[6] * t108 + t111;
-        let t113 = -h[10] * t106 + t112;
+        let t112 = h[14] * t108 + t111;
+        let t113 = -h[18] * t106 + t112;
         let t114 = s4 * t113;
-        let t115 = -h[16] * t97 + t114 + t104;
+        let t115 = -h[6] * t97 + t114 + t104;
         let t116 = c3 * t115;
         let t117 = -t66 + t18 * t30;
         let t118 = -s4 * t103;
         let t119 = c4 * t113;
         let t120 = t119 + t118;
-        let t121 = h[16] * t117 + t120;
+        let t121 = h[6] * t117 + t120;
         let t122 = -s3 * t121;
         let t123 = t116 + t122;
-        let t124 = h[21] * t95 + t123;
+        let t124 = h[9] * t95 + t123;
         let t125 = -s2 * t124;
         let t126 = t15 * t15;
         let t127 = t9 * t9 + t126;
         let t128 = s3 * t115;
         let t129 = c3 * t121;
-        let t130 = -h[21] * t127 + t128 + t129;
+        let t130 = -h[9] * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
-        let t133 = c2 * t3;
-        let t134 = t61 + t62;
-        let t135 = -qd[2] * t133 - s2 * t134;
-        let t136 = t9 * t133 - t0 * t8 - t135;
-        let t137 = s2 * t3;
-        let t138 = -c3 * t137 + s3 * t133;
-        let t139 = -qd[2] * t137 + c2 * t134;
-        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
-        let t141 = t19 * t138 - t0 * t18 + t140;
-        let t142 = s3 * t137 + c3 * t133;
-        let t143 = s4 * t138 + c4 * t142;
-        let t144 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t145 = -qd[4] * t143 + c4 * t144 - s4 * t140;
-        let t146 = t39 * t143 - t0 * t32;
-        let t147 = t146 - t145;
-        let t148 = -c5 * t0;
-        let t149 = c4 * t138 - s4 * t142;
-        let t150 = t148 - s5 * t149;
-        let t151 = 2.0 * t150 * t46;
-        let t152 = 2.0 * t143 * t42 + t151;
-        let t153 = s6 * t143 + c6 * t150;
-        let t154 = -s5 * t0;
-        let t155 = t154 + c5 * t149;
-        let t156 = c5 * t11 - qd[5] * t155 - s5 * t145;
-        let t157 = qd[4] * t149 + s4 * t144 + c4 * t140;
-        let t158 = -qd[6] * t153 + c6 * t157 - s6 * t156;
-        let t159 = h[3] * (t55 * t153 + t155 * t51 - t158);
-        let t160 = -h[6] * t152 + t159;
-        let t161 = t155 * t46 + t150 * t54 + t157;
-        let t162 = c6 * t143 - s6 * t150;
-        let t163 = h[3] * (2.0 * t155 * t55 + 2.0 * t162 * t77);
-        let t164 = s5 * t11 + qd[5] * t150 + c5 * t145;
-        let t165 = h[3] * (t153 * t77 + t162 * t51 + t164);
-        let t166 = -c6 * t163 - s6 * t165;
-        let t167 = h[6] * t161 + t166;
-        let t168 = s5 * t160 + c5 * t167;
-        let t169 = h[10] * t147 + t168;
-        let t170 = h[16] * t141 + t169;
-        let t171 = h[21] * t136 + t170;
-        let t172 = t3 * t3;
-        let t173 = t1 - t172;
-        let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t176 = t11 + t149 * t32 + t143 * t45;
-        let t177 = c5 * t160 - s5 * t167;
-        let t178 = h[10] * t176 + t177;
-        let t179 = 2.0 * t149 * t45;
+        let t133 = t3 * t3;
+        let t134 = t1 - t133;
+        let t135 = c2 * t3;
+        let t136 = t61 + t62;
+        let t137 = -qd[2] * t135 - s2 * t136;
+        let t138 = t9 * t135 - t0 * t8 - t137;
+        let t139 = s2 * t3;
+        let t140 = -c3 * t139 + s3 * t135;
+        let t141 = -qd[2] * t139 + c2 * t136;
+        let t142 = -qd[3] * t140 - s3 * t137 + c3 * t141;
+        let t143 = t19 * t140 - t0 * t18 + t142;
+        let t144 = s3 * t139 + c3 * t135;
+        let t145 = s4 * t140 + c4 * t144;
+        let t146 = qd[3] * t144 + c3 * t137 + s3 * t141;
+        let t147 = -qd[4] * t145 + c4 * t146 - s4 * t142;
+        let t148 = t39 * t145 - t0 * t32;
+        let t149 = t148 - t147;
+        let t150 = -c5 * t0;
+        let t151 = c4 * t140 - s4 * t144;
+        let t152 = t150 - s5 * t151;
+        let t153 = 2.0 * t152 * t46;
+        let t154 = 2.0 * t145 * t42 + t153;
+        let t155 = s6 * t145 + c6 * t152;
+        let t156 = -s5 * t0;
+        let t157 = t156 + c5 * t151;
+        let t158 = c5 * t11 - qd[5] * t157 - s5 * t147;
+        let t159 = qd[4] * t151 + s4 * t146 + c4 * t142;
+        let t160 = -qd[6] * t155 + c6 * t159 - s6 * t158;
+        let t161 = h[3] * (t55 * t155 + t157 * t51 - t160);
+        let t162 = -h[14] * t154 + t161;
+        let t163 = t152 * t54 + t157 * t46 + t159;
+        let t164 = c6 * t145 - s6 * t152;
+        let t165 = h[3] * (2.0 * t157 * t55 + 2.0 * t164 * t77);
+        let t166 = s5 * t11 + qd[5] * t152 + c5 * t147;
+        let t167 = h[3] * (t164 * t51 + t155 * t77 + t166);
+        let t168 = -c6 * t165 - s6 * t167;
+        let t169 = h[14] * t163 + t168;
+        let t170 = s5 * t162 + c5 * t169;
+        let t171 = h[18] * t149 + t170;
+        let t172 = h[6] * t143 + t171;
+        let t173 = h[9] * t138 + t172;
+        let t174 = t11 + t135 * t15 - t139 * t8;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t144 * t30;
+        let t176 = t11 + t145 * t45 + t151 * t32;
+        let t177 = c5 * t162 - s5 * t169;
+        let t178 = h[18] * t176 + t177;
+        let t179 = 2.0 * t151 * t45;
         let t180 = -2.0 * t0 * t39 + t179;
-        let t181 = t42 * t155 + t143 * t54;
-        let t182 = t181 - t156;
-        let t183 = -s6 * t163 + c6 * t165;
-        let t184 = h[6] * t182 + t183;
-        let t185 = -h[10] * t180 + t184;
-        let t186 = -h[16] * t175 + s4 * t185 + c4 * t178;
+        let t181 = t42 * t157 + t145 * t54;
+        let t182 = t181 - t158;
+        let t183 = -s6 * t165 + c6 * t167;
+        let t184 = h[14] * t182 + t183;
+        let t185 = -h[18] * t180 + t184;
+        let t186 = -h[6] * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
-        let t188 = t187 + t138 * t30 + t142 * t18;
+        let t188 = t187 + t144 * t18 + t140 * t30;
         let t189 = c4 * t185 - s4 * t178;
-        let t190 = h[16] * t188 + t189;
+        let t190 = h[6] * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
-        let t192 = h[21] * t174 + t191;
-        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
-        let t194 = -h[21] * t193 + s3 * t186 + c3 * t190;
+        let t192 = h[9] * t174 + t191;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t139 * t15;
+        let t194 = -h[9] * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * h[24] * t4 + t171) - s1 * (-h[24] * t2 + t94)
-            - (s1 * (h[24] * t173 + t195) + c1 * (h[24] * t5 + t132));
-        let t197 = h[27] * t0;
-        let t198 = qd[1] * h[25] - h[26] * t3;
-        let t199 = t0 * t198;
-        let t200 = h[23] * t15;
-        let t201 = h[19] * t9;
-        let t202 = p.l2 * qd[0] * qd[0];
-        let t203 = -t10;
-        let t204 = t202 - p.l5 * (t172 + t1) + p.l4 * (t203 + t187);
+        let t196 = c1 * (2.0 * h[26] * t4 + t173) - s1 * (-h[26] * t2 + t94)
+            - (s1 * (h[26] * t134 + t195) + c1 * (h[26] * t5 + t132));
+        let t197 = qd[1] * h[27] - h[28] * t3;
+        let t198 = t0 * t197;
+        let t199 = h[28] * t0;
+        let t200 = h[7] * t9;
+        let t201 = h[7] * t0;
+        let t202 = h[24] * t9 - h[7] * t8;
+        let t203 = -h[24] * t0;
+        let t204 = t203 - h[7] * t135;
         let t205 = qdd[0] * p.l2;
         let t206 = 9.81 * c1 - s1 * t205;
-        let t207 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t208 = c2 * t204 - s2 * t207;
-        let t209 = h[14] * t19;
-        let t210 = -t209;
-        let t211 = t210 + h[18] * t18;
-        let t212 = h[0] * t95 + t208;
-        let t213 = s2 * t204;
-        let t214 = c2 * t207;
-        let t215 = -h[0] * t127 + t213 + t214;
-        let t216 = -s3 * t212 + c3 * t215;
-        let t217 = h[13] * t45;
-        let t218 = h[12] * t39;
-        let t219 = c3 * t212;
-        let t220 = s3 * t215;
-        let t221 = -h[1] * t97 + t219 + t220;
-        let t222 = h[1] * t117 + t216;
-        let t223 = c4 * t221 - s4 * t222;
-        let t224 = h[9] * t46;
-        let t225 = h[7] * t42 + h[8] * t54;
-        let t226 = t46 * t225;
-        let t227 = c6 * t69;
-        let t228 = s6 * t60;
-        let t229 = qd[6] * t77;
-        let t230 = h[2] * t55;
-        let t231 = h[5] * t77;
-        let t232 = t42 * t46;
-        let t233 = t39 * t45;
-        let t234 = p.l10 * t99 + p.l11 * (t233 - t59) + t223;
-        let t235 = c1 * t205;
-        let t236 = 9.81 * s1 + t235 - p.l4 * t2 + p.l5 * (t203 + t11);
-        let t237 = t236 + h[0] * t14;
-        let t238 = t237 + h[1] * t26;
-        let t239 = -p.l11 * (t105 + t32 * t32) + t238 + p.l10 * t41;
-        let t240 = c5 * t239 - s5 * t234;
-        let t241 = p.l12 * t76 + p.l13 * (t232 - t84) + t240;
-        let t242 = s4 * t221;
-        let t243 = c4 * t222;
-        let t244 = -p.l10 * t106 + t242 + t243 + p.l11 * (t40 + t38);
-        let t245 = -p.l13 * (t54 * t54 + t47) + t244 + p.l12 * t108;
-        let t246 = t51 * t231 - 0.5 * t77 * t230 + h[4] * t85
-            + 0.5 * h[2] * (t229 + t228 + t227) + h[3] * (c6 * t245 - s6 * t241);
-        let t247 = -t42 * t224 + t226 + h[8] * t60 - p.l13 * t88 + t246;
-        let t248 = s5 * t247;
-        let t249 = h[8] * t42;
-        let t250 = h[4] * t55 + 0.5 * h[2] * t51;
-        let t251 = t77 * t250;
-        let t252 = -t55 * t231 + t251 + 0.5 * h[2] * t85;
-        let t253 = c6 * t252;
-        let t254 = c5 * t234;
-        let t255 = s5 * t239;
-        let t256 = 0.5 * t55 * t230 - t51 * t250 + h[5] * t71
-            - h[3] * (-p.l12 * t48 + t255 + p.l13 * (t107 + t69) + t254);
-        let t257 = -s6 * t256;
-        let t258 = t42 * t249 - t54 * t225 + h[9] * t69 - h[6] * t244 + t253
-            - p.l12 * t111 + p.l13 * t72 + t257;
-        let t259 = c5 * t258;
-        let t260 = h[11] * t67 - t218 * t45 + t32 * t217 + h[12] * t59 + h[10] * t223
-            + t259 + p.l10 * t102 + t248 - h[1] * t120;
-        let t261 = h[17] * t66 + t30 * t211 - h[14] * t36 - h[16] * t216 + t260
-            + h[0] * t123;
-        let t262 = t15 * t201 + h[22] * t65 + t8 * t200 - h[19] * t23 + h[21] * t208
-            + t261 - p.l5 * t132;
-        let t263 = qd[1] * h[26];
-        let t264 = t3 * t198;
-        let t265 = c2 * t124;
-        let t266 = s2 * t130;
-        let t267 = h[22] * t9 - h[19] * t8;
-        let t268 = h[17] * t19 - h[14] * t18;
-        let t269 = t30 * t268;
-        let t270 = h[11] * t39 + h[12] * t32;
-        let t271 = c5 * t247;
-        let t272 = -s5 * t258;
-        let t273 = t39 * t218 - t32 * t270 + h[13] * t38 - h[10] * t238 + p.l11 * t112
-            + t272 - p.l10 * t91 + t271;
-        let t274 = c4 * t273;
-        let t275 = t45 * t270;
-        let t276 = s6 * t252;
-        let t277 = c6 * t256;
-        let t278 = -t46 * t249 + t54 * t224 + h[7] * t60 + h[8] * t84 + t276
-            + h[6] * t240 + p.l12 * t88 + t277 - p.l11 * t102;
-        let t279 = h[12] * t67 - t39 * t217 + t275 + t278;
-        let t280 = s4 * t279;
-        let t281 = -h[14] * t66 - t269 + h[18] * t36 + t280 + t274;
-        let t282 = c3 * t281;
-        let t283 = -s4 * t273;
-        let t284 = c4 * t279;
-        let t285 = t18 * t268 - t19 * t211 + h[16] * t237 + h[1] * t92 + t284 + t283;
-        let t286 = -s3 * t285;
-        let t287 = -t9 * t201 - t8 * t267 + h[23] * t13 - h[21] * t236 - h[0] * t93
-            + t282 + t286;
-        let t288 = -s2 * t287;
-        let t289 = t15 * t267;
-        let t290 = s3 * t281;
-        let t291 = c3 * t285;
-        let t292 = -h[19] * t65 - t9 * t200 + t289 + t290 + t291;
-        let t293 = c2 * t292;
-        let t294 = s1
-            * (qd[1] * t263 - h[24] * t202 + h[27] * t11 + t264 + p.l5 * t94 + t288
-                + t293 - p.l4 * (t266 + t265));
-        let t295 = h[26] * t0;
-        let t296 = h[19] * t0;
-        let t297 = -h[22] * t0;
-        let t298 = t297 - h[19] * t133;
-        let t299 = t206 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t300 = -(-t9 * t296 - t0 * t201) + h[23] * t135 - (t8 * t298 + t133 * t267)
-            - h[21] * t299;
-        let t301 = -h[17] * t0;
-        let t302 = t301 - h[14] * t138;
-        let t303 = h[12] * t0;
-        let t304 = -h[11] * t0;
-        let t305 = t304 + h[12] * t143;
-        let t306 = t299 + h[0] * t136;
-        let t307 = t306 + h[1] * t141;
-        let t308 = h[7] * t143 + h[8] * t155;
-        let t309 = h[9] * t150;
-        let t310 = h[5] * t162;
-        let t311 = h[2] * t155;
-        let t312 = t51 * t310 + t153 * t231 + h[4] * t164
-            - 0.5 * (t162 * t230 + t311 * t77)
-            + 0.5 * h[2] * (qd[6] * t162 + s6 * t157 + c6 * t156);
-        let t313 = p.l4 * (t63 - t134);
-        let t314 = -9.81 * s1 - t235;
-        let t315 = t314 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t316 = c2 * t313 - s2 * t315;
-        let t317 = h[0] * t174 + t316;
-        let t318 = -h[0] * t193 + s2 * t313 + c2 * t315;
-        let t319 = -h[1] * t175 + s3 * t318 + c3 * t317;
-        let t320 = c3 * t318 - s3 * t317;
-        let t321 = h[1] * t188 + t320;
-        let t322 = c4 * t319 - s4 * t321;
-        let t323 = p.l10 * t176 + p.l11 * (t39 * t149 - t0 * t45 - t157) + t322;
-        let t324 = -p.l11 * (t179 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t325 = c5 * t324 - s5 * t323;
-        let t326 = s6 * (p.l12 * t161 + p.l13 * (t42 * t150 + t143 * t46 - t164) + t325);
-        let t327 = -p.l10 * t180 + s4 * t319 + p.l11 * (t146 + t145) + c4 * t321;
-        let t328 = -p.l13 * (t151 + 2.0 * t155 * t54) + p.l12 * t182 + t327;
-        let t329 = t312 + h[3] * (c6 * t328 - t326);
-        let t330 = t46 * t308 + h[8] * t157 + t150 * t225 - (t42 * t309 + t143 * t224)
-            - p.l13 * t166 + t329;
-        let t331 = h[8] * t143;
-        let t332 = h[4] * t155 + 0.5 * h[2] * t153;
-        let t333 = t77 * t332 + 0.5 * h[2] * t164 + t162 * t250
-            - (t55 * t310 + t155 * t231);
-        let t334 = 0.5 * (t311 * t55 + t155 * t230) - (t51 * t332 + t153 * t250)
-            + h[5] * t158
-            - h[3] * (-p.l12 * t152 + p.l13 * (t181 + t156) + s5 * t324 + c5 * t323);
-        let t335 = t331 * t42 + t143 * t249 - (t54 * t308 + t155 * t225) + h[9] * t156
-            - h[6] * t327 + c6 * t333 + p.l13 * t159 - p.l12 * t183 - s6 * t334;
-        let t336 = -t303 * t39 - t0 * t218 - (t32 * t305 + t143 * t270) + h[13] * t145
-            - h[10] * t307 + p.l11 * t184 - p.l10 * t168 - s5 * t335 + c5 * t330;
-        let t337 = h[13] * t149;
-        let t338 = t54 * t309 + t155 * t224 - (t150 * t249 + t331 * t46) + h[7] * t157
-            + h[8] * t164 + h[6] * t325 + s6 * t333 + p.l12 * t166 + c6 * t334;
-        let t339 = h[12] * t11 + t45 * t305 + t149 * t270 - (t39 * t337 - t0 * t217)
-            - p.l11 * t177 + t338;
-        let t340 = -h[14] * t11 + h[18] * t144 - (t30 * t302 + t142 * t268) + s4 * t339
-            + c4 * t336;
-        let t341 = h[14] * t0;
-        let t342 = t341 + h[18] * t138;
-        let t343 = t18 * t302 + t138 * t268 - (t19 * t342 - t0 * t211) + h[16] * t306
-            + h[1] * t169 + c4 * t339 - s4 * t336;
-        let t344 = t300 - h[0] * t170 + c3 * t340 - s3 * t343;
-        let t345 = h[23] * t137;
-        let t346 = -h[19] * t11 + t15 * t298 - t137 * t267 - (-t9 * t345 - t0 * t200)
-            + s3 * t340 + c3 * t343;
-        let t347 = -t3 * t295 + h[27] * t134 + t199 + p.l5 * t171
-            - p.l4 * (s2 * t194 + c2 * t192) - s2 * t344 + c2 * t346;
-        let t348 = h[27] * t3;
-        let t349 = h[11] * t11 + t32 * t337 + t143 * t217 - (t218 * t149 - t303 * t45)
-            + h[12] * t157 + h[10] * t322;
-        let t350 = t349 + p.l10 * t177 + c5 * t335 + s5 * t330;
-        let t351 = h[17] * t11 + t30 * t342 + t142 * t211 - h[14] * t144 - h[16] * t320
-            - h[1] * t189 + t350;
-        let t352 = h[22] * t11 - t8 * t345 - t137 * t201 - t296 * t15 + t133 * t200
-            - h[19] * t139 + h[21] * t316 + t351 + h[0] * t191;
-        let t353 = s1 * (-qd[1] * t348 - (-t0 * t295 - t264) + t352 - p.l5 * t195);
-        let t354 = t353 + c1 * t347 + c1 * (qdd[1] * h[26] + qd[1] * t197 - t199 + t262)
-            - t294;
-        let t355 = -(-p.l2 * t196 + t354);
-        let t356 = -t3 * t263 + t0 * t197 - t3 * t348 + h[26] * t11 + h[24] * t314
-            + p.l4 * t195 + c2 * t344 + s2 * t346;
-        let t357 = -t351;
-        let t358 = p.l2 * c1;
-        let t359 = p.l2 * s1;
-        let t360 = -t20 - t21 - t22;
-        let t361 = t9 * t15 - t360;
-        let t362 = -t6 + t7;
-        let t363 = t28 + c3 * t362;
-        let t364 = qd[2] * t362 + t12;
-        let t365 = -qd[3] * t363 - s3 * t360 + c3 * t364;
-        let t366 = t19 * t363 + t365;
-        let t367 = t16 - s3 * t362;
-        let t368 = s4 * t363 + c4 * t367;
-        let t369 = qd[3] * t367 + c3 * t360 + s3 * t364;
-        let t370 = -qd[4] * t368 + c4 * t369 - s4 * t365;
-        let t371 = t39 * t368;
-        let t372 = t371 - t370;
-        let t373 = c4 * t363 - s4 * t367;
-        let t374 = s5 * t373;
-        let t375 = -2.0 * t374 * t46;
-        let t376 = 2.0 * t368 * t42 + t375;
-        let t377 = s6 * t368 - c6 * t374;
-        let t378 = c5 * t373;
-        let t379 = -qd[5] * t378 - s5 * t370;
-        let t380 = qd[4] * t373 + s4 * t369 + c4 * t365;
-        let t381 = -qd[6] * t377 + c6 * t380 - s6 * t379;
-        let t382 = h[3] * (t55 * t377 + t378 * t51 - t381);
-        let t383 = -h[6] * t376 + t382;
-        let t384 = t378 * t46 - t374 * t54 + t380;
-        let t385 = c6 * t368 + s6 * t374;
-        let t386 = h[3] * (2.0 * t378 * t55 + 2.0 * t385 * t77);
-        let t387 = -qd[5] * t374 + c5 * t370;
-        let t388 = h[3] * (t377 * t77 + t385 * t51 + t387);
-        let t389 = -c6 * t386 - s6 * t388;
-        let t390 = h[6] * t384 + t389;
-        let t391 = s5 * t383 + c5 * t390;
-        let t392 = h[10] * t372 + t391;
-        let t393 = h[16] * t366 + t392;
-        let t394 = h[21] * t361 + t393;
-        let t395 = t126 + t8 * t362;
-        let t396 = t30 * t367;
-        let t397 = t32 * t373 + t45 * t368;
-        let t398 = c5 * t383 - s5 * t390;
-        let t399 = h[10] * t397 + t398;
-        let t400 = t45 * t373;
-        let t401 = t42 * t378 + t368 * t54;
-        let t402 = t401 - t379;
-        let t403 = -s6 * t386 + c6 * t388;
-        let t404 = h[6] * t402 + t403;
-        let t405 = -2.0 * h[10] * t400 + t404;
-        let t406 = -2.0 * h[16] * t396 + s4 * t405 + c4 * t399;
-        let t407 = t30 * t363 + t18 * t367;
-        let t408 = c4 * t405 - s4 * t399;
-        let t409 = h[16] * t407 + t408;
-        let t410 = c3 * t406 - s3 * t409;
-        let t411 = h[21] * t395 + t410;
-        let t412 = t15 * t362;
-        let t413 = -2.0 * h[21] * t412 + s3 * t406 + c3 * t409;
-        let t414 = c2 * t413 - t266 - (s2 * t411 + t265);
-        let t415 = -t213 - t214;
-        let t416 = h[23] * t362;
-        let t417 = h[0] * t395 + t415;
-        let t418 = -2.0 * h[0] * t412 + t208;
-        let t419 = -s3 * t417 + c3 * t418;
-        let t420 = h[18] * t363;
-        let t421 = -2.0 * h[1] * t396 + c3 * t417 + s3 * t418;
-        let t422 = h[1] * t407 + t419;
-        let t423 = c4 * t421 - s4 * t422;
-        let t424 = h[7] * t368 + h[8] * t378;
-        let t425 = h[9] * t374;
-        let t426 = h[5] * t385;
-        let t427 = h[2] * t378;
-        let t428 = t51 * t426 + t377 * t231 - 0.5 * (t385 * t230 + t427 * t77)
-            + h[4] * t387 + 0.5 * h[2] * (qd[6] * t385 + s6 * t380 + c6 * t379);
-        let t429 = p.l10 * t397 + p.l11 * (t39 * t373 - t380) + t423;
-        let t430 = h[0] * t361;
-        let t431 = t430 + h[1] * t366;
-        let t432 = -p.l11 * (2.0 * t400 + 2.0 * t32 * t368) + t431 + p.l10 * t372;
-        let t433 = c5 * t432 - s5 * t429;
-        let t434 = p.l12 * t384 + p.l13 * (-t42 * t374 + t368 * t46 - t387) + t433;
-        let t435 = -2.0 * p.l10 * t400 + s4 * t421 + c4 * t422 + p.l11 * (t371 + t370);
-        let t436 = -p.l13 * (t375 + 2.0 * t378 * t54) + p.l12 * t402 + t435;
-        let t437 = t428 + h[3] * (c6 * t436 - s6 * t434);
-        let t438 = t46 * t424 - t374 * t225 - (-t42 * t425 + t368 * t224) + h[8] * t380
-            - p.l13 * t389 + t437;
-        let t439 = h[8] * t368;
-        let t440 = h[4] * t378 + 0.5 * h[2] * t377;
-        let t441 = t77 * t440 + t385 * t250 - (t55 * t426 + t378 * t231)
-            + 0.5 * h[2] * t387;
-        let t442 = 0.5 * (t427 * t55 + t378 * t230) - (t51 * t440 + t377 * t250)
-            + h[5] * t381
-            - h[3] * (-p.l12 * t376 + p.l13 * (t401 + t379) + s5 * t432 + c5 * t429);
-        let t443 = t42 * t439 + t368 * t249 - (t54 * t424 + t378 * t225) + h[9] * t379
-            - h[6] * t435 + c6 * t441 + p.l13 * t382 - p.l12 * t403 - s6 * t442;
-        let t444 = h[13] * t373;
-        let t445 = -t218 * t373 + t368 * t217 + t32 * t444 + h[12] * t380 + h[10] * t423
-            + p.l10 * t398 + c5 * t443 + s5 * t438;
-        let t446 = t30 * t420 + t367 * t211 - h[14] * t369 - h[16] * t419 - h[1] * t408
-            + t445;
-        let t447 = t201 * t362 + t15 * t200 + t8 * t416 - h[19] * t364 + h[21] * t415
-            + t446 + h[0] * t410;
-        let t448 = h[19] * t15;
-        let t449 = h[14] * t363;
-        let t450 = h[12] * t368;
-        let t451 = -(t32 * t450 + t368 * t270) + h[13] * t370 - h[10] * t431
-            + p.l11 * t404 - p.l10 * t391 - s5 * t443 + c5 * t438;
-        let t452 = -t54 * t425 + t378 * t224 - (-t374 * t249 + t439 * t46) + h[7] * t380
-            + h[8] * t387 + h[6] * t433;
-        let t453 = s6 * t441 + p.l12 * t389 + t452 + c6 * t442;
-        let t454 = t45 * t450 - t39 * t444 + t373 * t270 - p.l11 * t398 + t453;
-        let t455 = -(-t30 * t449 + t367 * t268) + h[18] * t369 + s4 * t454 + c4 * t451;
-        let t456 = -t18 * t449 - t19 * t420 + t363 * t268 + h[16] * t430 + h[1] * t392
-            + c4 * t454 - s4 * t451;
-        let t457 = h[23] * t360 - (-t8 * t448 + t289) - h[0] * t393 + c3 * t455
-            - s3 * t456;
-        let t458 = -t15 * t448 - t9 * t416 + t362 * t267 + s3 * t455 + c3 * t456;
-        let t459 = p.l5 * t394 + c2 * t458 - s2 * t292
-            - p.l4 * (s2 * t413 + c2 * t411 + t131 + t125) - (s2 * t457 + c2 * t287);
-        let t460 = t358 * t394 - t359 * t414 - s1 * (t447 - p.l5 * t414) - c1 * t459;
-        let t461 = c2 * t457 + s2 * t458 + t288 + t293 + p.l4 * t414;
-        let t462 = -t446;
-        let t463 = c1 * s2;
-        let t464 = c1 * c2;
-        let t465 = t358 - c1 * p.l5;
-        let t466 = c1 * p.l4;
-        let t467 = -t359 + s1 * p.l5;
-        let t468 = c2 * t466 - s2 * t467;
-        let t469 = s2 * t466 + c2 * t467;
-        let t470 = -t17 - t16;
-        let t471 = t30 * t470;
-        let t472 = t31 - s4 * t470;
-        let t473 = t44 + c4 * t470;
-        let t474 = t32 * t472 + t45 * t473;
-        let t475 = s5 * t472;
-        let t476 = -2.0 * t475 * t46;
-        let t477 = 2.0 * t473 * t42 + t476;
-        let t478 = s6 * t473 - c6 * t475;
-        let t479 = c5 * t472;
-        let t480 = qd[3] * t470 + t24;
-        let t481 = -t35 - t33 - t34;
-        let t482 = -qd[4] * t473 + c4 * t480 - s4 * t481;
-        let t483 = -qd[5] * t479 - s5 * t482;
-        let t484 = qd[4] * t472 + s4 * t480 + c4 * t481;
-        let t485 = -qd[6] * t478 + c6 * t484 - s6 * t483;
-        let t486 = h[3] * (t55 * t478 + t479 * t51 - t485);
-        let t487 = -h[6] * t477 + t486;
-        let t488 = t479 * t46 - t475 * t54 + t484;
-        let t489 = c6 * t473 + s6 * t475;
-        let t490 = h[3] * (2.0 * t479 * t55 + 2.0 * t489 * t77);
-        let t491 = -qd[5] * t475 + c5 * t482;
-        let t492 = h[3] * (t478 * t77 + t489 * t51 + t491);
-        let t493 = -c6 * t490 - s6 * t492;
-        let t494 = h[6] * t488 + t493;
-        let t495 = c5 * t487 - s5 * t494;
-        let t496 = h[10] * t474 + t495;
-        let t497 = t45 * t472;
-        let t498 = t42 * t479 + t473 * t54;
-        let t499 = t498 - t483;
-        let t500 = -s6 * t490 + c6 * t492;
-        let t501 = h[6] * t499 + t500;
-        let t502 = -2.0 * h[10] * t497 + t501;
-        let t503 = -2.0 * h[16] * t471 + s4 * t502 + c4 * t496;
-        let t504 = t96 + t18 * t470;
-        let t505 = c4 * t502 - s4 * t496;
-        let t506 = h[16] * t504 + t505;
-        let t507 = c3 * t503 - t128 - (s3 * t506 + t129);
-        let t508 = t19 * t30 + t481;
-        let t509 = t39 * t473;
-        let t510 = t509 - t482;
-        let t511 = s5 * t487 + c5 * t494;
-        let t512 = h[10] * t510 + t511;
-        let t513 = h[16] * t508 + t512;
-        let t514 = s3 * t503 + c3 * t506 + t116 + t122;
-        let t515 = h[14] * t30;
-        let t516 = h[12] * t473;
-        let t517 = h[1] * t508;
-        let t518 = h[7] * t473 + h[8] * t479;
-        let t519 = h[9] * t475;
-        let t520 = h[5] * t489;
-        let t521 = h[2] * t479;
-        let t522 = t51 * t520 + t478 * t231 - 0.5 * (t489 * t230 + t521 * t77)
-            + h[4] * t491 + 0.5 * h[2] * (qd[6] * t489 + s6 * t484 + c6 * t483);
-        let t523 = -2.0 * h[1] * t471 + t216;
-        let t524 = -t219 - t220;
-        let t525 = h[1] * t504 + t524;
-        let t526 = c4 * t523 - s4 * t525;
-        let t527 = p.l10 * t474 + p.l11 * (t39 * t472 - t484) + t526;
-        let t528 = t517 - p.l11 * (2.0 * t497 + 2.0 * t32 * t473) + p.l10 * t510;
-        let t529 = c5 * t528 - s5 * t527;
-        let t530 = p.l12 * t488 + p.l13 * (-t42 * t475 + t473 * t46 - t491) + t529;
-        let t531 = -2.0 * p.l10 * t497 + s4 * t523 + c4 * t525 + p.l11 * (t509 + t482);
-        let t532 = -p.l13 * (t476 + 2.0 * t479 * t54) + p.l12 * t499 + t531;
-        let t533 = t522 + h[3] * (c6 * t532 - s6 * t530);
-        let t534 = t46 * t518 - t475 * t225 - (-t42 * t519 + t473 * t224) + h[8] * t484
-            - p.l13 * t493 + t533;
-        let t535 = h[8] * t473;
-        let t536 = h[4] * t479 + 0.5 * h[2] * t478;
-        let t537 = t77 * t536 + t489 * t250 - (t55 * t520 + t479 * t231)
-            + 0.5 * h[2] * t491;
-        let t538 = 0.5 * (t521 * t55 + t479 * t230) - (t51 * t536 + t478 * t250)
-            + h[5] * t485
-            - h[3] * (-p.l12 * t477 + p.l13 * (t498 + t483) + s5 * t528 + c5 * t527);
-        let t539 = t42 * t535 + t473 * t249 - (t54 * t518 + t479 * t225) + h[9] * t483
-            - h[6] * t531 + c6 * t537 + p.l13 * t486 - p.l12 * t500 - s6 * t538;
-        let t540 = -(t32 * t516 + t473 * t270) - h[10] * t517 + h[13] * t482
-            + p.l11 * t501 - p.l10 * t511 - s5 * t539 + c5 * t534;
-        let t541 = h[13] * t472;
-        let t542 = -t54 * t519 + t479 * t224 - (-t475 * t249 + t535 * t46) + h[7] * t484
-            + h[8] * t491 + h[6] * t529;
-        let t543 = s6 * t537 + p.l12 * t493 + t542 + c6 * t538;
-        let t544 = t45 * t516 - t39 * t541 + t472 * t270 - p.l11 * t495 + t543;
-        let t545 = -(-t30 * t515 + t470 * t268) + h[18] * t480 + s4 * t544 + c4 * t540;
-        let t546 = h[18] * t30;
-        let t547 = -t18 * t515 - t19 * t546 + t269 + h[1] * t512 + c4 * t544 - s4 * t540;
-        let t548 = -h[0] * t513 + c3 * t545 - t290 - (s3 * t547 + t291);
-        let t549 = -t218 * t472 + t473 * t217 + t32 * t541 + h[12] * t484 + h[10] * t526
-            + p.l10 * t495 + c5 * t539 + s5 * t534;
-        let t550 = t30 * t546 + t470 * t211 - h[14] * t480 - h[16] * t524 - h[1] * t505
-            + t549;
-        let t551 = t550 + h[0] * t507;
-        let t552 = s3 * t545 + c3 * t547 + t282 + t286;
-        let t553 = t465 * t513 + t469 * t514 + t468 * t507 - t464 * t552 + t463 * t548
-            - s1 * t551;
-        let t554 = p.l4 * s2;
-        let t555 = p.l4 * c2;
-        let t556 = t555 * t514 - t554 * t507 + c2 * t548 + s2 * t552;
-        let t557 = -t550;
-        let t558 = -s3 * t463 - c3 * t464;
-        let t559 = c3 * t463 - s3 * t464;
-        let t560 = t465 - h[0] * t463;
-        let t561 = -s1 * h[0] + t468;
-        let t562 = s3 * t469 + c3 * t561;
-        let t563 = c3 * t469 - s3 * t561;
-        let t564 = -t27;
-        let t565 = t564 - t31;
-        let t566 = t105 + t32 * t565;
-        let t567 = s5 * t565;
-        let t568 = -2.0 * t567 * t46;
-        let t569 = 2.0 * t45 * t42 + t568;
-        let t570 = s6 * t45;
-        let t571 = t570 - c6 * t567;
-        let t572 = c5 * t565;
-        let t573 = -t58 - t56 - t57;
-        let t574 = -qd[5] * t572 - s5 * t573;
-        let t575 = qd[4] * t565 + t37;
-        let t576 = -qd[6] * t571 + c6 * t575 - s6 * t574;
-        let t577 = h[3] * (t55 * t571 + t572 * t51 - t576);
-        let t578 = -h[6] * t569 + t577;
-        let t579 = t572 * t46 - t567 * t54 + t575;
-        let t580 = c6 * t45;
-        let t581 = t580 + s6 * t567;
-        let t582 = h[3] * (2.0 * t572 * t55 + 2.0 * t581 * t77);
-        let t583 = -qd[5] * t567 + c5 * t573;
-        let t584 = h[3] * (t571 * t77 + t581 * t51 + t583);
-        let t585 = -c6 * t582 - s6 * t584;
-        let t586 = h[6] * t579 + t585;
-        let t587 = c5 * t578 - s5 * t586;
-        let t588 = h[10] * t566 + t587;
-        let t589 = t45 * t565;
-        let t590 = t42 * t572 + t45 * t54;
-        let t591 = t590 - t574;
-        let t592 = -s6 * t582 + c6 * t584;
-        let t593 = h[6] * t591 + t592;
-        let t594 = -2.0 * h[10] * t589 + t593;
-        let t595 = s4 * t594 + t119 + c4 * t588 + t118;
-        let t596 = t233 - t573;
-        let t597 = s5 * t578 + c5 * t586;
-        let t598 = h[10] * t596 + t597;
-        let t599 = c4 * t594 - t114 - (s4 * t588 + t104);
-        let t600 = h[12] * t45;
-        let t601 = h[7] * t45;
-        let t602 = t601 + h[8] * t572;
-        let t603 = h[9] * t567;
-        let t604 = h[5] * t581;
-        let t605 = h[2] * t572;
-        let t606 = t51 * t604 + t571 * t231 - 0.5 * (t581 * t230 + t605 * t77)
-            + h[4] * t583 + 0.5 * h[2] * (qd[6] * t581 + s6 * t575 + c6 * t574);
-        let t607 = -t242 - t243;
-        let t608 = p.l10 * t566 + p.l11 * (t39 * t565 - t575) + t607;
-        let t609 = -p.l11 * (2.0 * t589 + 2.0 * t98) + p.l10 * t596;
-        let t610 = c5 * t609 - s5 * t608;
-        let t611 = p.l12 * t579 + p.l13 * (-t42 * t567 + t45 * t46 - t583) + t610;
-        let t612 = -2.0 * p.l10 * t589 + t223 + p.l11 * (t233 + t573);
-        let t613 = -p.l13 * (t568 + 2.0 * t572 * t54) + p.l12 * t591 + t612;
-        let t614 = t606 + h[3] * (c6 * t613 - s6 * t611);
-        let t615 = t46 * t602 - t567 * t225 - (-t42 * t603 + t45 * t224) + h[8] * t575
-            - p.l13 * t585 + t614;
-        let t616 = h[8] * t45;
-        let t617 = h[4] * t572 + 0.5 * h[2] * t571;
-        let t618 = t77 * t617 + t581 * t250 - (t55 * t604 + t572 * t231)
-            + 0.5 * h[2] * t583;
-        let t619 = 0.5 * (t605 * t55 + t572 * t230) - (t51 * t617 + t571 * t250)
-            + h[5] * t576
-            - h[3] * (-p.l12 * t569 + p.l13 * (t590 + t574) + s5 * t609 + c5 * t608);
-        let t620 = t42 * t616 + t45 * t249 - (t54 * t602 + t572 * t225) + h[9] * t574
-            - h[6] * t612 + c6 * t618 + p.l13 * t577 - p.l12 * t592 - s6 * t619;
-        let t621 = -(t32 * t600 + t275) + h[13] * t573 + p.l11 * t593 - p.l10 * t597
-            - s5 * t620 + c5 * t615;
-        let t622 = h[13] * t565;
-        let t623 = -t54 * t603 + t572 * t224 - (-t567 * t249 + t616 * t46) + h[7] * t575
-            + h[8] * t583 + h[6] * t610;
-        let t624 = s6 * t618 + p.l12 * t585 + t623 + c6 * t619;
-        let t625 = t45 * t600 - t39 * t622 + t565 * t270 - p.l11 * t587 + t624;
-        let t626 = s4 * t625 + c4 * t621 + t284 + t283;
-        let t627 = -t218 * t565 + t45 * t217 + t32 * t622 + h[12] * t575 + h[10] * t607
-            + p.l10 * t587 + c5 * t620 + s5 * t615;
-        let t628 = t627 - h[1] * t599;
-        let t629 = h[1] * t598 + c4 * t625 - t280 - (s4 * t621 + t274);
-        let t630 = t560 * t598 + t562 * t595 + t563 * t599 - s1 * t628 + t558 * t629
-            + t559 * t626;
-        let t631 = -c2 * s3 + s2 * c3;
-        let t632 = c2 * c3 + s2 * s3;
-        let t633 = c2 * h[0];
-        let t634 = -c3 * t554 + s3 * t555;
-        let t635 = s3 * t554 + c3 * t555;
-        let t636 = -t633 * t598 + t634 * t595 + t635 * t599 + t632 * t626 + t631 * t629;
-        let t637 = c3 * h[0];
-        let t638 = s3 * h[0];
-        let t639 = t637 * t595 - t638 * t599 + t628;
-        let t640 = -t628;
-        let t641 = s4 * t559 + c4 * t558;
-        let t642 = c4 * t559 - s4 * t558;
-        let t643 = t560 + h[1] * t558;
-        let t644 = s1 * h[1] + t563;
-        let t645 = c4 * t562 - s4 * t644;
-        let t646 = s4 * t562 + c4 * t644;
-        let t647 = -t53 - t52;
-        let t648 = t46 * t647;
-        let t649 = c6 * t647;
-        let t650 = -t82 - t83 - t81;
-        let t651 = -qd[6] * t649 - s6 * t650;
-        let t652 = h[3] * (t55 * t649 + t46 * t51 - t651);
-        let t653 = -2.0 * h[6] * t648 + t652;
-        let t654 = t47 + t54 * t647;
-        let t655 = s6 * t647;
-        let t656 = h[3] * (2.0 * t46 * t55 - 2.0 * t655 * t77);
-        let t657 = qd[5] * t647 + t68;
-        let t658 = h[3] * (t649 * t77 - t655 * t51 + t657);
-        let t659 = -c6 * t656 - s6 * t658;
-        let t660 = h[6] * t654 + t659;
-        let t661 = c5 * t653 - t74 - (t90 + s5 * t660);
-        let t662 = s5 * t653 + t101 + c5 * t660 + t100;
-        let t663 = t232 - t650;
-        let t664 = -s6 * t656 + c6 * t658;
-        let t665 = h[6] * t663 + t664;
-        let t666 = h[8] * t46;
-        let t667 = h[9] * t647;
-        let t668 = h[2] * t46;
-        let t669 = h[5] * t655;
-        let t670 = -t51 * t669 + t649 * t231 - 0.5 * (-t655 * t230 + t668 * t77)
-            + h[4] * t657 + 0.5 * h[2] * (-qd[6] * t655 + c6 * t650);
-        let t671 = -t255 - t254;
-        let t672 = -s6 * (p.l12 * t654 + p.l13 * (t42 * t647 - t657) + t671);
-        let t673 = c6 * (-p.l13 * (2.0 * t648 + 2.0 * t75) + p.l12 * t663) + t672;
-        let t674 = t670 + h[3] * t673;
-        let t675 = t46 * t666 - t42 * t667 + t647 * t225 - p.l13 * t659 + t674;
-        let t676 = h[4] * t46;
-        let t677 = t676 + 0.5 * h[2] * t649;
-        let t678 = t77 * t677 - t655 * t250 - (-t55 * t669 + t46 * t231)
-            + 0.5 * h[2] * t657;
-        let t679 = 0.5 * (t55 * t668 + t46 * t230) - (t51 * t677 + t649 * t250)
-            + h[5] * t651 - h[3] * (-2.0 * p.l12 * t648 + p.l13 * (t232 + t650) + t240);
-        let t680 = -(t54 * t666 + t226) + h[9] * t650 + c6 * t678 + p.l13 * t652
-            - p.l12 * t664 - s6 * t679;
-        let t681 = p.l11 * t665 - t248 + c5 * t675 - (t259 + s5 * t680) - p.l10 * t662;
-        let t682 = t272 + c5 * t680 + t271 + s5 * t675 + p.l10 * t661;
-        let t683 = -t249 * t647 + t46 * t224 + t54 * t667 + h[8] * t657 + s6 * t678
-            + h[6] * t671 + p.l12 * t659 + c6 * t679;
-        let t684 = t683 - p.l11 * t661;
-        let t685 = t646 * t665 + t645 * t661 + t643 * t662 + t641 * t684 - s1 * t682
-            + t642 * t681;
-        let t686 = s4 * t632 + c4 * t631;
-        let t687 = c4 * t632 - s4 * t631;
-        let t688 = -t633 + h[1] * t631;
-        let t689 = c4 * t634 - s4 * t635;
-        let t690 = s4 * t634 + c4 * t635;
-        let t691 = t690 * t665 + t689 * t661 + t688 * t662 + t686 * t684 + t687 * t681;
-        let t692 = h[49] - t638;
-        let t693 = c4 * t637 - s4 * t692;
-        let t694 = s4 * t637 + c4 * t692;
-        let t695 = t694 * t665 + t693 * t661 + t682;
-        let t696 = s4 * h[1];
-        let t697 = c4 * h[1];
-        let t698 = t697 * t665 - t696 * t661 - t682;
-        let t699 = -s1 * c5 - s5 * t642;
-        let t700 = -s1 * s5 + c5 * t642;
-        let t701 = p.l11 * t642 + t646;
-        let t702 = -s1 * p.l10 - p.l11 * t641 + t645;
-        let t703 = t643 - p.l10 * t642;
-        let t704 = s5 * t703 + c5 * t702;
-        let t705 = c5 * t703 - s5 * t702;
-        let t706 = -t229 - t228 - t227;
-        let t707 = h[3] * (t55 * t77 - t706);
-        let t708 = -t50 - t49;
-        let t709 = h[3] * t77 * t708;
-        let t710 = h[3] * (t78 + t51 * t708);
-        let t711 = -(2.0 * c6 * t709 + t109) - (s6 * t710 + t110);
-        let t712 = c6 * t710 - (2.0 * s6 * t709 + t80) + t87;
-        let t713 = h[5] * t708;
-        let t714 = t77 * t231 + t51 * t713 - 0.5 * t230 * t708
-            + 0.5 * h[2] * (qd[6] * t708 + t70) + h[3] * (-s6 * t245 - c6 * t241);
-        let t715 = -p.l13 * t711 + t714;
-        let t716 = h[2] * t77;
-        let t717 = 0.5 * t77 * t716 - t55 * t713 + t708 * t250;
-        let t718 = -(0.5 * t51 * t716 + t251) + h[5] * t706;
-        let t719 = c6 * t717 - t276 + p.l13 * t707 - p.l12 * t712 - (s6 * t718 + t277);
-        let t720 = s6 * t717 + t253 + c6 * t718 + p.l12 * t711 + t257;
-        let t721 = t701 * t712 + t704 * t707 + t705 * t711 + t641 * t720 + t700 * t715
-            + t699 * t719;
-        let t722 = s5 * t687;
-        let t723 = c5 * t687;
-        let t724 = t690 + p.l11 * t687;
-        let t725 = t689 - p.l11 * t686;
-        let t726 = t688 - p.l10 * t687;
-        let t727 = c5 * t725 + s5 * t726;
-        let t728 = -s5 * t725 + c5 * t726;
-        let t729 = t724 * t712 + t727 * t707 + t728 * t711 + t686 * t720 + t723 * t715
-            - t722 * t719;
-        let t730 = p.l10 + t693;
-        let t731 = c5 * t730;
-        let t732 = s5 * t730;
-        let t733 = s5 * t715;
-        let t734 = c5 * t719;
-        let t735 = t733 + t734;
-        let t736 = t694 * t712 + t731 * t707 - t732 * t711 + t735;
-        let t737 = h[29] - t696;
-        let t738 = c5 * t737;
-        let t739 = s5 * t737;
-        let t740 = t697 * t712 + t738 * t707 - t739 * t711 - t733 - t734;
-        let t741 = p.l10 * c5;
-        let t742 = p.l10 * s5;
-        let t743 = t741 * t707 - t742 * t711 + t735;
-        let t744 = s1 * h[26];
-        let t745 = c1 * h[27];
-        let t746 = h[23] * t463;
-        let t747 = s1 * h[19];
-        let t748 = qd[1] * c1;
-        let t749 = qd[1] * s1;
-        let t750 = qd[2] * t463 + c2 * t749;
-        let t751 = qd[0] * p.l2;
-        let t752 = c1 * t0;
-        let t753 = 2.0 * t751 - 2.0 * p.l4 * t749 - p.l5 * (2.0 * s1 * t3 + 2.0 * t752);
-        let t754 = s1 * t0 + c1 * t3;
-        let t755 = p.l4 * t754;
-        let t756 = -s2 * t755 + c2 * t753;
-        let t757 = s1 * h[14] + h[18] * t559;
-        let t758 = qd[2] * t464 - s2 * t749;
-        let t759 = qd[3] * t558 + c3 * t758 + s3 * t750;
-        let t760 = -t748;
-        let t761 = t760 + t463 * t8 - t464 * t15;
-        let t762 = h[0] * t761 + t756;
-        let t763 = -2.0 * s1 * t9 + 2.0 * t463 * t15;
-        let t764 = c2 * t755 - h[0] * t763 + s2 * t753;
-        let t765 = c3 * t764 - s3 * t762;
-        let t766 = h[13] * t642;
-        let t767 = s1 * h[12];
-        let t768 = -qd[3] * t559 - s3 * t758 + c3 * t750;
-        let t769 = qd[4] * t642 + s4 * t759 + c4 * t768;
-        let t770 = -2.0 * s1 * t19 + 2.0 * t558 * t30;
-        let t771 = -h[1] * t770 + s3 * t764 + c3 * t762;
-        let t772 = t748 + t559 * t30 + t558 * t18;
-        let t773 = h[1] * t772 + t765;
-        let t774 = c4 * t771 - s4 * t773;
-        let t775 = -h[11] * t748 + t766 * t32 + t641 * t217 - (t218 * t642 - t767 * t45)
-            + h[12] * t769 + h[10] * t774;
-        let t776 = h[7] * t641 + h[8] * t700;
-        let t777 = h[9] * t699;
-        let t778 = s6 * t641 + c6 * t699;
-        let t779 = c6 * t641 - s6 * t699;
-        let t780 = h[5] * t779;
-        let t781 = h[2] * t700;
-        let t782 = -qd[4] * t641 + c4 * t759 - s4 * t768;
-        let t783 = -s5 * t748 + qd[5] * t699 + c5 * t782;
-        let t784 = -c5 * t748 - qd[5] * t700 - s5 * t782;
-        let t785 = t780 * t51 + h[4] * t783 + t778 * t231
-            - 0.5 * (t779 * t230 + t781 * t77)
-            + 0.5 * h[2] * (qd[6] * t779 + s6 * t769 + c6 * t784);
-        let t786 = t760 + t642 * t32 + t641 * t45;
-        let t787 = p.l11 * (t39 * t642 - s1 * t45 - t769) + p.l10 * t786 + t774;
-        let t788 = p.l4 * t752;
-        let t789 = -t464 * t9 - t758 - s1 * t8;
-        let t790 = -2.0 * t788 + h[0] * t789;
-        let t791 = t19 * t559 + t768 - s1 * t18;
-        let t792 = t790 + h[1] * t791;
-        let t793 = 2.0 * t642 * t45;
-        let t794 = t39 * t641 - s1 * t32;
-        let t795 = t794 - t782;
-        let t796 = t792 - p.l11 * (t793 + 2.0 * t641 * t32) + p.l10 * t795;
-        let t797 = c5 * t796 - s5 * t787;
-        let t798 = t769 + t700 * t46 + t699 * t54;
-        let t799 = s6 * (p.l12 * t798 + p.l13 * (t699 * t42 + t641 * t46 - t783) + t797);
-        let t800 = -2.0 * s1 * t39 + t793;
-        let t801 = -p.l10 * t800 + p.l11 * (t782 + t794) + s4 * t771 + c4 * t773;
-        let t802 = 2.0 * t699 * t46;
-        let t803 = t700 * t42 + t641 * t54;
-        let t804 = t803 - t784;
-        let t805 = -p.l13 * (2.0 * t700 * t54 + t802) + p.l12 * t804 + t801;
-        let t806 = t785 + h[3] * (c6 * t805 - t799);
-        let t807 = h[3] * (2.0 * t700 * t55 + 2.0 * t779 * t77);
-        let t808 = h[3] * (t783 + t778 * t77 + t779 * t51);
-        let t809 = -c6 * t807 - s6 * t808;
-        let t810 = t46 * t776 + h[8] * t769 + t699 * t225 - (t42 * t777 + t641 * t224)
-            - p.l13 * t809 + t806;
-        let t811 = h[8] * t641;
-        let t812 = h[4] * t700 + 0.5 * h[2] * t778;
-        let t813 = t77 * t812 + 0.5 * h[2] * t783 + t779 * t250
-            - (t55 * t780 + t700 * t231);
-        let t814 = -qd[6] * t778 + c6 * t769 - s6 * t784;
-        let t815 = 2.0 * t641 * t42 + t802;
-        let t816 = 0.5 * (t781 * t55 + t700 * t230) + h[5] * t814
-            - (t51 * t812 + t778 * t250)
-            - h[3] * (-p.l12 * t815 + s5 * t796 + p.l13 * (t784 + t803) + c5 * t787);
-        let t817 = h[3] * (t778 * t55 + t700 * t51 - t814);
-        let t818 = -s6 * t807 + c6 * t808;
-        let t819 = t811 * t42 + t641 * t249 + h[9] * t784 - (t54 * t776 + t700 * t225)
-            - h[6] * t801 + p.l13 * t817 + c6 * t813 - p.l12 * t818 - s6 * t816;
-        let t820 = -h[6] * t815 + t817;
-        let t821 = h[6] * t798 + t809;
-        let t822 = c5 * t820 - s5 * t821;
-        let t823 = t775 + p.l10 * t822 + c5 * t819 + s5 * t810;
-        let t824 = h[10] * t786 + t822;
-        let t825 = h[6] * t804 + t818;
-        let t826 = -h[10] * t800 + t825;
-        let t827 = c4 * t826 - s4 * t824;
-        let t828 = -h[17] * t748 + t30 * t757 - h[14] * t759 + t558 * t211 - h[16] * t765
-            - h[1] * t827 + t823;
-        let t829 = -h[16] * t770 + s4 * t826 + c4 * t824;
-        let t830 = h[16] * t772 + t827;
-        let t831 = c3 * t829 - s3 * t830;
-        let t832 = -h[22] * t748 + t746 * t8 + t463 * t201 - t747 * t15 - h[19] * t750
-            - t464 * t200 + h[21] * t756 + t828 + h[0] * t831;
-        let t833 = h[21] * t761 + t831;
-        let t834 = -h[21] * t763 + s3 * t829 + c3 * t830;
-        let t835 = c2 * t834 - s2 * t833;
-        let t836 = s1 * (qd[1] * t745 - (-t0 * t744 + c1 * t198) + t832 - p.l5 * t835);
-        let t837 = -s1 * h[22] + h[19] * t464;
-        let t838 = h[23] * t758 + 2.0 * h[21] * t788 - (-t747 * t9 - s1 * t201)
-            - (t8 * t837 - t464 * t267);
-        let t839 = -s1 * h[17] - h[14] * t559;
-        let t840 = -s1 * h[11] + h[12] * t641;
-        let t841 = s5 * t820 + c5 * t821;
-        let t842 = -t767 * t39 - s1 * t218 + h[13] * t782 - (t32 * t840 + t641 * t270)
-            - h[10] * t792 + p.l11 * t825 - p.l10 * t841 - s5 * t819 + c5 * t810;
-        let t843 = t777 * t54 + h[7] * t769 + t700 * t224 - (t699 * t249 + t811 * t46)
-            + h[8] * t783 + s6 * t813 + h[6] * t797 + p.l12 * t809 + c6 * t816;
-        let t844 = -h[12] * t748 + t45 * t840 + t642 * t270 - (t39 * t766 - s1 * t217)
-            + t843 - p.l11 * t822;
-        let t845 = h[14] * t748 + h[18] * t759 - (t30 * t839 + t558 * t268) + s4 * t844
-            + c4 * t842;
-        let t846 = h[10] * t795 + t841;
-        let t847 = t18 * t839 + t559 * t268 + h[16] * t790 - (t19 * t757 - s1 * t211)
-            + h[1] * t846 + c4 * t844 - s4 * t842;
-        let t848 = h[16] * t791 + t846;
-        let t849 = t838 - h[0] * t848 + c3 * t845 - s3 * t847;
-        let t850 = h[19] * t748 + t15 * t837 + t463 * t267 - (t9 * t746 - s1 * t200)
-            + s3 * t845 + c3 * t847;
-        let t851 = h[21] * t789 + t848;
-        let t852 = -2.0 * h[24] * t751 - t3 * t744 + h[27] * t749 + s1 * t198
-            + p.l5 * t851 - p.l4 * (s2 * t834 + c2 * t833) - s2 * t849 + c2 * t850;
-        let t853 = -p.l2
-            * (c1 * (-2.0 * h[24] * t752 + t851) - s1 * (h[24] * t754 + t835));
-        let t854 = -(t836 + t853 + c1 * t852);
-        let t855 = t3 * t745 + c1 * t263 - h[26] * t748 + s1 * t197 + p.l4 * t835
-            + c2 * t849 + s2 * t850;
-        let t856 = -t828;
-        let t857 = c2 * h[23];
-        let t858 = qd[2] * c2 + t133;
-        let t859 = p.l4 * t3;
-        let t860 = c2 * t859;
-        let t861 = h[18] * t632;
-        let t862 = -qd[2] * s2 - t137;
-        let t863 = qd[3] * t631 + c3 * t862 + s3 * t858;
-        let t864 = -t0;
-        let t865 = t864 + c2 * t8 + s2 * t15;
-        let t866 = -2.0 * t860 + h[0] * t865;
-        let t867 = c2 * t15;
-        let t868 = -2.0 * s2 * t859 - 2.0 * h[0] * t867;
-        let t869 = c3 * t868 - s3 * t866;
-        let t870 = h[13] * t687;
-        let t871 = -qd[3] * t632 - s3 * t862 + c3 * t858;
-        let t872 = qd[4] * t687 + s4 * t863 + c4 * t871;
-        let t873 = t631 * t30;
-        let t874 = -2.0 * h[1] * t873 + s3 * t868 + c3 * t866;
-        let t875 = t0 + t632 * t30 + t631 * t18;
-        let t876 = h[1] * t875 + t869;
-        let t877 = c4 * t874 - s4 * t876;
-        let t878 = h[7] * t686 + h[8] * t723;
-        let t879 = h[9] * t722;
-        let t880 = s6 * t686 - c6 * t722;
-        let t881 = c6 * t686 + s6 * t722;
-        let t882 = h[5] * t881;
-        let t883 = h[2] * t723;
-        let t884 = -qd[4] * t686 + c4 * t863 - s4 * t871;
-        let t885 = t154 - qd[5] * t722 + c5 * t884;
-        let t886 = t148 - qd[5] * t723 - s5 * t884;
-        let t887 = t882 * t51 + h[4] * t885 + t880 * t231
-            - 0.5 * (t881 * t230 + t883 * t77)
-            + 0.5 * h[2] * (qd[6] * t881 + s6 * t872 + c6 * t886);
-        let t888 = t864 + t687 * t32 + t686 * t45;
-        let t889 = p.l11 * (t39 * t687 - t872) + p.l10 * t888 + t877;
-        let t890 = qd[1] * p.l4;
-        let t891 = s2 * t9 - t862;
-        let t892 = -2.0 * t890 + h[0] * t891;
-        let t893 = t632 * t19 + t871;
-        let t894 = t892 + h[1] * t893;
-        let t895 = t687 * t45;
-        let t896 = t39 * t686;
-        let t897 = t896 - t884;
-        let t898 = t894 - p.l11 * (2.0 * t686 * t32 + 2.0 * t895) + p.l10 * t897;
-        let t899 = c5 * t898 - s5 * t889;
-        let t900 = t872 + t723 * t46 - t722 * t54;
-        let t901 = p.l12 * t900 + p.l13 * (-t722 * t42 + t686 * t46 - t885) + t899;
-        let t902 = -2.0 * p.l10 * t895 + s4 * t874 + p.l11 * (t896 + t884) + c4 * t876;
-        let t903 = -2.0 * t722 * t46;
-        let t904 = t723 * t42 + t686 * t54;
-        let t905 = t904 - t886;
-        let t906 = -p.l13 * (2.0 * t723 * t54 + t903) + p.l12 * t905 + t902;
-        let t907 = t887 + h[3] * (c6 * t906 - s6 * t901);
-        let t908 = h[3] * (2.0 * t723 * t55 + 2.0 * t881 * t77);
-        let t909 = h[3] * (t885 + t880 * t77 + t881 * t51);
-        let t910 = -c6 * t908 - s6 * t909;
-        let t911 = t878 * t46 + h[8] * t872 - t722 * t225 - (-t879 * t42 + t686 * t224)
-            - p.l13 * t910 + t907;
-        let t912 = h[8] * t686;
-        let t913 = h[4] * t723 + 0.5 * h[2] * t880;
-        let t914 = t913 * t77 + 0.5 * h[2] * t885 + t881 * t250
-            - (t882 * t55 + t723 * t231);
-        let t915 = -qd[6] * t880 + c6 * t872 - s6 * t886;
-        let t916 = 2.0 * t686 * t42 + t903;
-        let t917 = 0.5 * (t883 * t55 + t723 * t230) + h[5] * t915
-            - (t913 * t51 + t880 * t250)
-            - h[3] * (-p.l12 * t916 + p.l13 * (t886 + t904) + s5 * t898 + c5 * t889);
-        let t918 = h[3] * (t880 * t55 + t723 * t51 - t915);
-        let t919 = -s6 * t908 + c6 * t909;
-        let t920 = t912 * t42 + t686 * t249 + h[9] * t886 - (t878 * t54 + t723 * t225)
-            - h[6] * t902 + p.l13 * t918 + c6 * t914 - p.l12 * t919 - s6 * t917;
-        let t921 = -h[6] * t916 + t918;
-        let t922 = h[6] * t900 + t910;
-        let t923 = c5 * t921 - s5 * t922;
-        let t924 = t304 - t687 * t218 + t870 * t32 + t686 * t217 + h[12] * t872
-            + h[10] * t877 + c5 * t920 + p.l10 * t923 + s5 * t911;
-        let t925 = h[10] * t888 + t923;
-        let t926 = h[6] * t905 + t919;
-        let t927 = -2.0 * h[10] * t895 + t926;
-        let t928 = c4 * t927 - s4 * t925;
-        let t929 = t301 + t861 * t30 - h[14] * t863 + t631 * t211 - h[16] * t869 + t924
-            - h[1] * t928;
-        let t930 = -2.0 * h[16] * t873 + s4 * t927 + c4 * t925;
-        let t931 = h[16] * t875 + t928;
-        let t932 = c3 * t930 - s3 * t931;
-        let t933 = t297 + t857 * t8 + c2 * t201 - h[19] * t858 - 2.0 * h[21] * t860
-            + s2 * t200 + t929 + h[0] * t932;
-        let t934 = h[21] * t865 + t932;
-        let t935 = -2.0 * h[21] * t867 + s3 * t930 + c3 * t931;
-        let t936 = c2 * t935 - s2 * t934;
-        let t937 = s2 * h[19];
-        let t938 = h[14] * t632;
-        let t939 = h[12] * t686;
-        let t940 = s5 * t921 + c5 * t922;
-        let t941 = h[13] * t884 - h[10] * t894 - (t939 * t32 + t686 * t270)
-            + p.l11 * t926 - s5 * t920 - p.l10 * t940 + c5 * t911;
-        let t942 = -t879 * t54 + h[7] * t872 + t723 * t224 - (-t722 * t249 + t912 * t46)
-            + h[8] * t885 + h[6] * t899;
-        let t943 = s6 * t914 + t942 + p.l12 * t910 + c6 * t917;
-        let t944 = -t303 - t39 * t870 + t939 * t45 + t687 * t270 + t943 - p.l11 * t923;
-        let t945 = t341 + h[18] * t863 - (-t938 * t30 + t631 * t268) + s4 * t944
-            + c4 * t941;
-        let t946 = h[10] * t897 + t940;
-        let t947 = -t19 * t861 - t938 * t18 + h[16] * t892 + t632 * t268 + h[1] * t946
-            + c4 * t944 - s4 * t941;
-        let t948 = h[16] * t893 + t946;
-        let t949 = 2.0 * h[21] * t890 + h[23] * t862 - (-t937 * t8 + s2 * t267)
-            - h[0] * t948 + c3 * t945 - s3 * t947;
-        let t950 = t296 - t857 * t9 - t937 * t15 + c2 * t267 + s3 * t945 + c3 * t947;
-        let t951 = h[21] * t891 + t948;
-        let t952 = 2.0 * t263 + h[25] * t3 + t348 + p.l5 * t951 - s2 * t949 + c2 * t950
-            - p.l4 * (s2 * t935 + c2 * t934);
-        let t953 = -p.l2 * (c1 * (-2.0 * qd[1] * h[24] + t951) - s1 * t936);
-        let t954 = s1 * (t197 - h[25] * t0 + t933 - p.l5 * t936) + t953 + c1 * t952;
-        let t955 = -t954;
-        let t956 = c2 * t949 + s2 * t950 + p.l4 * t936;
-        let t957 = -t929;
-        let t958 = t28 - t29;
-        let t959 = h[0] * t9;
-        let t960 = c3 * t959;
-        let t961 = t43 + s4 * t958;
-        let t962 = h[1] * t19;
-        let t963 = -2.0 * s3 * t959 - 2.0 * t962;
-        let t964 = 2.0 * s4 * t960 + c4 * t963;
-        let t965 = c5 * t225;
-        let t966 = s5 * h[8];
-        let t967 = t966 * t46;
-        let t968 = c5 * h[9];
-        let t969 = t968 * t42;
-        let t970 = -t969 + t967 + t965;
-        let t971 = c5 * c6;
-        let t972 = t971 * t231;
-        let t973 = c5 * s6;
-        let t974 = h[5] * t973;
-        let t975 = t974 * t51;
-        let t976 = t973 * t230;
-        let t977 = s5 * h[2];
-        let t978 = t977 * t77;
-        let t979 = -t975 + t972 - 0.5 * (-t976 + t978);
-        let t980 = qd[5] * c5;
-        let t981 = c4 * t958 + t564;
-        let t982 = t980 + c5 * t981;
-        let t983 = qd[6] * t973;
-        let t984 = -t983;
-        let t985 = qd[5] * s5;
-        let t986 = -t985;
-        let t987 = t986 - s5 * t981;
-        let t988 = h[4] * t982 + 0.5 * h[2] * (t984 + s6 * t961 + c6 * t987) + t979;
-        let t989 = t964 + p.l11 * (t45 - t961);
-        let t990 = h[0] * t8;
-        let t991 = h[1] * t18;
-        let t992 = 2.0 * t990 + 2.0 * t991;
-        let t993 = t32 - t981;
-        let t994 = t992 + p.l10 * t993;
-        let t995 = -s5 * t989 + c5 * t994;
-        let t996 = s5 * t46;
-        let t997 = c5 * t54;
-        let t998 = t996 + t997;
-        let t999 = t961 + t998;
-        let t1000 = c5 * t42;
-        let t1001 = -s6 * (p.l13 * (t1000 - t982) + t995 + p.l12 * t999);
-        let t1002 = p.l10 * t39;
-        let t1003 = -2.0 * t1002;
-        let t1004 = -2.0 * c4 * t960 + t1003 + s4 * t963 + p.l11 * (t32 + t981);
-        let t1005 = s5 * t54;
-        let t1006 = c5 * t46;
-        let t1007 = -p.l13 * (2.0 * t1005 + 2.0 * t1006);
-        let t1008 = s5 * t42;
-        let t1009 = t1008 - t987;
-        let t1010 = t988 + h[3] * (t1001 + c6 * (t1004 + p.l12 * t1009 + t1007));
-        let t1011 = s5 * t55;
-        let t1012 = t973 * t77;
-        let t1013 = h[3] * (2.0 * t1011 - 2.0 * t1012);
-        let t1014 = -c6 * t1013;
-        let t1015 = t971 * t77;
-        let t1016 = t973 * t51;
-        let t1017 = t1015 - t1016;
-        let t1018 = h[3] * (t982 + t1017);
-        let t1019 = t1014 - s6 * t1018;
-        let t1020 = h[8] * t961 + t970 + t1010 - p.l13 * t1019;
-        let t1021 = s5 * t225;
-        let t1022 = t966 * t54;
-        let t1023 = -(t1022 + t1021);
-        let t1024 = s5 * h[4];
-        let t1025 = h[2] * t971;
-        let t1026 = t1024 + 0.5 * t1025;
-        let t1027 = t973 * t250;
-        let t1028 = s5 * t231;
-        let t1029 = t974 * t55;
-        let t1030 = t1026 * t77 - t1027 - (-t1029 + t1028);
-        let t1031 = 0.5 * h[2] * t982 + t1030;
-        let t1032 = s5 * t230;
-        let t1033 = t977 * t55;
-        let t1034 = t971 * t250;
-        let t1035 = 0.5 * (t1033 + t1032) - (t1026 * t51 + t1034);
-        let t1036 = qd[6] * t971;
-        let t1037 = -t1036;
-        let t1038 = t1037 + c6 * t961 - s6 * t987;
-        let t1039 = p.l12 * t1006;
-        let t1040 = -2.0 * t1039;
-        let t1041 = h[5] * t1038
-            - h[3] * (c5 * t989 + s5 * t994 + p.l13 * (t987 + t1008) + t1040) + t1035;
-        let t1042 = t971 * t55;
-        let t1043 = s5 * t51;
-        let t1044 = t1042 + t1043;
-        let t1045 = h[3] * (-t1038 + t1044);
-        let t1046 = -s6 * t1013;
-        let t1047 = t1046 + c6 * t1018;
-        let t1048 = h[9] * t987 - h[6] * t1004 + t1023 + p.l13 * t1045 + c6 * t1031
-            - s6 * t1041 - p.l12 * t1047;
-        let t1049 = h[6] * t1006;
-        let t1050 = -2.0 * t1049;
-        let t1051 = t1050 + t1045;
-        let t1052 = h[6] * t999 + t1019;
-        let t1053 = c5 * t1051 - s5 * t1052;
-        let t1054 = -t600 + h[12] * t961 + h[10] * t964 + s5 * t1020 + p.l10 * t1053
-            + c5 * t1048;
-        let t1055 = h[10] * t39;
-        let t1056 = -2.0 * t1055;
-        let t1057 = h[6] * t1009 + t1047;
-        let t1058 = t1056 + t1057;
-        let t1059 = c4 * t1058 - s4 * t1053;
-        let t1060 = 2.0 * h[16] * t960 - t515 - h[14] * t958 - h[1] * t1059 + t1054;
-        let t1061 = h[16] * t19;
-        let t1062 = -2.0 * t1061 + s4 * t1058 + c4 * t1053;
-        let t1063 = c3 * t1062 - s3 * t1059;
-        let t1064 = t1060 + h[0] * t1063;
-        let t1065 = -2.0 * h[21] * t9 + s3 * t1062 + c3 * t1059;
-        let t1066 = -s2 * t1063 + c2 * t1065;
-        let t1067 = s5 * t1051 + c5 * t1052;
-        let t1068 = h[10] * t993 + t1067;
-        let t1069 = h[16] * t18;
-        let t1070 = 2.0 * t1069 + t1068;
-        let t1071 = 2.0 * h[21] * t8 + t1070;
-        let t1072 = h[17] * t30;
-        let t1073 = h[11] * t32;
-        let t1074 = 2.0 * t218 - t1073;
-        let t1075 = h[13] * t981 + t1074 - h[10] * t992 + p.l11 * t1057 + c5 * t1020
-            - p.l10 * t1067 - s5 * t1048;
-        let t1076 = h[11] * t45;
-        let t1077 = t1076 - t217;
-        let t1078 = s5 * t224;
-        let t1079 = t968 * t54;
-        let t1080 = c5 * t249;
-        let t1081 = t1079 - t1080 + t1078;
-        let t1082 = h[7] * t961 + h[8] * t982 + t1081 + h[6] * t995 + s6 * t1031
-            + c6 * t1041 + p.l12 * t1019;
-        let t1083 = t1077 + t1082 - p.l11 * t1053;
-        let t1084 = -t1072 + h[18] * t958 + s4 * t1083 + c4 * t1075;
-        let t1085 = h[17] * t18;
-        let t1086 = 2.0 * h[16] * t990 + t1085 - (t210 + t211) + h[1] * t1068
-            + c4 * t1083 - s4 * t1075;
-        let t1087 = -2.0 * t201 - h[22] * t8 - h[23] * t8 - h[0] * t1070 + c3 * t1084
-            - s3 * t1086;
-        let t1088 = h[22] * t15 - t200 + s3 * t1084 + c3 * t1086;
-        let t1089 = c1
-            * (p.l5 * t1071 - p.l4 * (c2 * t1063 + s2 * t1065) - s2 * t1087
-                + c2 * t1088);
-        let t1090 = t358 * t1071 - t359 * t1066 - s1 * (t1064 - p.l5 * t1066) - t1089;
-        let t1091 = p.l4 * t1066 + c2 * t1087 + s2 * t1088;
-        let t1092 = -t1060;
-        let t1093 = t44 - t43;
-        let t1094 = s5 * t32;
-        let t1095 = t985 - t1094;
-        let t1096 = t1036 + c6 * t1093 - s6 * t1095;
-        let t1097 = h[3] * (-t1042 - t1096 - t1043);
-        let t1098 = 2.0 * t1049 + t1097;
-        let t1099 = t1093 - t996 - t997;
-        let t1100 = h[3] * (-2.0 * t1011 + 2.0 * t1012);
-        let t1101 = c5 * t32;
-        let t1102 = -t980 + t1101;
-        let t1103 = h[3] * (t1102 + t1016 - t1015);
-        let t1104 = -c6 * t1100 - s6 * t1103;
-        let t1105 = h[6] * t1099 + t1104;
-        let t1106 = c5 * t1098 - s5 * t1105;
-        let t1107 = -t1008;
-        let t1108 = t1107 - t1095;
-        let t1109 = -s6 * t1100 + c6 * t1103;
-        let t1110 = h[6] * t1108 + t1109;
-        let t1111 = 2.0 * t1055 + t1110;
-        let t1112 = c4 * t1111 - s4 * t1106;
-        let t1113 = 2.0 * t1061 + s4 * t1111 + c4 * t1106;
-        let t1114 = c3 * t1113 - s3 * t1112;
-        let t1115 = c4 * t962;
-        let t1116 = h[4] * t1102 + t975 + 0.5 * h[2] * (t983 + s6 * t1093 + c6 * t1095)
-            - t972 - 0.5 * (t976 - t978);
-        let t1117 = 2.0 * t1115 + p.l11 * (-t45 - t1093);
-        let t1118 = p.l10 * t32;
-        let t1119 = -2.0 * t991 - 2.0 * t1118;
-        let t1120 = -s5 * t1117 + c5 * t1119;
-        let t1121 = -s6 * (p.l13 * (-t1000 - t1102) + t1120 + p.l12 * t1099);
-        let t1122 = 2.0 * s4 * t962 + 2.0 * t1002;
-        let t1123 = c6 * (t1122 + p.l12 * t1108 - p.l13 * (-2.0 * t1005 - 2.0 * t1006));
-        let t1124 = t1116 + h[3] * (t1121 + t1123);
-        let t1125 = h[8] * t1093 + t969 - t967 - t965 + t1124 - p.l13 * t1104;
-        let t1126 = -t1024 - 0.5 * t1025;
-        let t1127 = 0.5 * h[2] * t1102 + t1126 * t77 + t1027 - (t1029 - t1028);
-        let t1128 = h[5] * t1096 + 0.5 * (-t1033 - t1032) - (t1126 * t51 - t1034)
-            - h[3] * (c5 * t1117 + s5 * t1119 + p.l13 * (t1095 + t1107) + 2.0 * t1039);
-        let t1129 = -h[6] * t1122 + h[9] * t1095 - (-t1022 - t1021) + p.l13 * t1097
-            + c6 * t1127 - s6 * t1128 - p.l12 * t1109;
-        let t1130 = 2.0 * h[10] * t1115 + t600 + h[12] * t1093 + s5 * t1125 + c5 * t1129
-            + p.l10 * t1106;
-        let t1131 = -h[1] * t1112 + t1130;
-        let t1132 = t1131 + h[0] * t1114;
-        let t1133 = s3 * t1113 + c3 * t1112;
-        let t1134 = s5 * t1098 + c5 * t1105;
-        let t1135 = h[10] * t32;
-        let t1136 = -2.0 * t1135 + t1134;
-        let t1137 = -2.0 * t1069 + t1136;
-        let t1138 = h[13] * t32;
-        let t1139 = -2.0 * t218 + 2.0 * h[10] * t991 + t1073 + t1138 + p.l11 * t1110
-            + c5 * t1125 - s5 * t1129 - p.l10 * t1134;
-        let t1140 = h[7] * t1093 + t1080 - t1079 + h[8] * t1102 - t1078 + h[6] * t1120
-            + s6 * t1127 + c6 * t1128 + p.l12 * t1104;
-        let t1141 = t217 - t1076 + t1140 - p.l11 * t1106;
-        let t1142 = t1072 + t546 + s4 * t1141 + c4 * t1139;
-        let t1143 = -t1085 - (t209 - t211) + h[1] * t1136 + c4 * t1141 - s4 * t1139;
-        let t1144 = -h[0] * t1137 + c3 * t1142 - s3 * t1143;
-        let t1145 = s3 * t1142 + c3 * t1143;
-        let t1146 = t465 * t1137 + t469 * t1133 + t468 * t1114 - s1 * t1132
-            - t464 * t1145 + t463 * t1144;
-        let t1147 = -t554 * t1114 + t555 * t1133 + s2 * t1145 + c2 * t1144;
-        let t1148 = -t1131;
-        let t1149 = t986 + t1094;
-        let t1150 = t1037 + t580 - s6 * t1149;
-        let t1151 = h[3] * (-t1150 + t1044);
-        let t1152 = t1050 + t1151;
-        let t1153 = t45 + t998;
-        let t1154 = t980 - t1101;
-        let t1155 = h[3] * (t1154 + t1017);
-        let t1156 = t1014 - s6 * t1155;
-        let t1157 = h[6] * t1153 + t1156;
-        let t1158 = c5 * t1152 - s5 * t1157;
-        let t1159 = t1008 - t1149;
-        let t1160 = t1046 + c6 * t1155;
-        let t1161 = h[6] * t1159 + t1160;
-        let t1162 = t1056 + t1161;
-        let t1163 = c4 * t1162 - s4 * t1158;
-        let t1164 = h[4] * t1154 + 0.5 * h[2] * (t984 + t570 + c6 * t1149) + t979;
-        let t1165 = c5 * t1118;
-        let t1166 = -s6 * (2.0 * t1165 + p.l13 * (t1000 - t1154) + p.l12 * t1153);
-        let t1167 = t1164 + h[3] * (t1166 + c6 * (t1003 + p.l12 * t1159 + t1007));
-        let t1168 = t616 + t970 + t1167 - p.l13 * t1156;
-        let t1169 = 0.5 * h[2] * t1154 + t1030;
-        let t1170 = h[5] * t1150
-            - h[3] * (2.0 * s5 * t1118 + p.l13 * (t1008 + t1149) + t1040) + t1035;
-        let t1171 = 2.0 * h[6] * t1002 + h[9] * t1149 + t1023 + p.l13 * t1151
-            + c6 * t1169 - s6 * t1170 - p.l12 * t1160;
-        let t1172 = s5 * t1168 + p.l10 * t1158 + c5 * t1171;
-        let t1173 = t1172 - h[1] * t1163;
-        let t1174 = s4 * t1162 + c4 * t1158;
-        let t1175 = s5 * t1152 + c5 * t1157;
-        let t1176 = -t1138 + t1074 + p.l11 * t1161 + c5 * t1168 - p.l10 * t1175
-            - s5 * t1171;
-        let t1177 = t601 + h[8] * t1154 + 2.0 * h[6] * t1165 + t1081 + s6 * t1169
-            + c6 * t1170 + p.l12 * t1156;
-        let t1178 = t1077 + t1177 - p.l11 * t1158;
-        let t1179 = s4 * t1178 + c4 * t1176;
-        let t1180 = 2.0 * t1135 + t1175;
-        let t1181 = h[1] * t1180 + c4 * t1178 - s4 * t1176;
-        let t1182 = t560 * t1180 + t563 * t1163 + t562 * t1174 - s1 * t1173
-            + t558 * t1181 + t559 * t1179;
-        let t1183 = -t633 * t1180 + t635 * t1163 + t634 * t1174 + t632 * t1179
-            + t631 * t1181;
-        let t1184 = t637 * t1174 - t638 * t1163 + t1173;
-        let t1185 = -t1173;
-        let t1186 = h[3] * c6 * t77;
-        let t1187 = h[3] * (t46 + s6 * t77 + c6 * t51);
-        let t1188 = -2.0 * c6 * t1186 - s6 * t1187;
-        let t1189 = -qd[6] * s6 + s6 * t54;
-        let t1190 = h[3] * (s6 * t55 - t1189);
-        let t1191 = -2.0 * h[6] * t42 + t1190;
-        let t1192 = c5 * t1191 - s5 * t1188;
-        let t1193 = c6 * h[5];
-        let t1194 = t676 + t1193 * t51 - 0.5 * c6 * t230
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) + s6 * t231;
-        let t1195 = 2.0 * h[3] * c6 * p.l12 * t54 + t1194;
-        let t1196 = h[7] * t46 - t224 + t1195 - p.l13 * t1188;
-        let t1197 = s6 * h[2];
-        let t1198 = -t1193 * t55 + 0.5 * t668 + 0.5 * t1197 * t77 + c6 * t250;
-        let t1199 = 2.0 * p.l12 * h[3] * t42 + h[5] * t1189
-            - (0.5 * t1197 * t51 + s6 * t250);
-        let t1200 = -2.0 * s6 * t1186 + c6 * t1187;
-        let t1201 = 2.0 * t249 - h[7] * t54 - h[9] * t54 + p.l13 * t1190 + c6 * t1198
-            - s6 * t1199 - p.l12 * t1200;
-        let t1202 = s5 * t1196 + c5 * t1201 + p.l10 * t1192;
-        let t1203 = 2.0 * h[6] * t54 + t1200;
-        let t1204 = s5 * t1191 + c5 * t1188;
-        let t1205 = p.l11 * t1203 + c5 * t1196 - s5 * t1201 - p.l10 * t1204;
-        let t1206 = s6 * t1198 + c6 * t1199 + p.l12 * t1188;
-        let t1207 = t1206 - p.l11 * t1192;
-        let t1208 = t646 * t1203 + t645 * t1192 + t643 * t1204 + t641 * t1207
-            - s1 * t1202 + t642 * t1205;
-        let t1209 = t690 * t1203 + t689 * t1192 + t688 * t1204 + t686 * t1207
-            + t687 * t1205;
-        let t1210 = t694 * t1203 + t693 * t1192 + t1202;
-        let t1211 = t697 * t1203 - t696 * t1192 - t1202;
-        let t1212 = h[3] * t55;
-        let t1213 = c6 * t1212;
-        let t1214 = p.l13 * t1213;
-        let t1215 = h[3] * t51;
-        let t1216 = s6 * t1212;
-        let t1217 = h[4] * t77 - t231;
-        let t1218 = t230 - h[4] * t51 - h[5] * t51;
-        let t1219 = 2.0 * p.l13 * t1215 + 2.0 * p.l12 * t1216 + c6 * t1217 - s6 * t1218;
-        let t1220 = -2.0 * p.l12 * t1213 + s6 * t1217 + c6 * t1218;
-        let t1221 = -2.0 * t701 * t1216 + 2.0 * t700 * t1214 + 2.0 * t1215 * t704
-            - 2.0 * t1213 * t705 + t641 * t1220 + t699 * t1219;
-        let t1222 = -2.0 * t724 * t1216 + 2.0 * t727 * t1215 - 2.0 * t728 * t1213
-            + 2.0 * t723 * t1214 + t686 * t1220 - t722 * t1219;
-        let t1223 = s5 * t1214;
-        let t1224 = c5 * t1219;
-        let t1225 = 2.0 * t1223 + t1224;
-        let t1226 = -2.0 * t694 * t1216 + 2.0 * t731 * t1215 + 2.0 * t732 * t1213
-            + t1225;
-        let t1227 = -2.0 * t697 * t1216 + 2.0 * t738 * t1215 + 2.0 * t739 * t1213
-            - 2.0 * t1223 - t1224;
-        let t1228 = 2.0 * t741 * t1215 + 2.0 * t742 * t1213 + t1225;
+        let t207 = 2.0 * p.l4 * t4 + t206 + p.l5 * (t63 + t136);
+        let t208 = -(-t9 * t201 - t0 * t200) + h[25] * t137 - h[9] * t207
+            - (t8 * t204 + t135 * t202);
+        let t209 = h[22] * t19 - h[4] * t18;
+        let t210 = -h[22] * t0;
+        let t211 = t210 - h[4] * t140;
+        let t212 = h[16] * t42;
+        let t213 = h[15] * t42 + h[16] * t54;
+        let t214 = h[15] * t145 + h[16] * t157;
+        let t215 = p.l4 * (t63 - t136);
+        let t216 = c1 * t205;
+        let t217 = -9.81 * s1 - t216;
+        let t218 = t217 + p.l4 * t134 + p.l5 * (t10 + t187);
+        let t219 = c2 * t215 - s2 * t218;
+        let t220 = h[0] * t174 + t219;
+        let t221 = -h[0] * t193 + s2 * t215 + c2 * t218;
+        let t222 = -h[1] * t175 + s3 * t221 + c3 * t220;
+        let t223 = c3 * t221 - s3 * t220;
+        let t224 = h[1] * t188 + t223;
+        let t225 = -p.l10 * t180 + s4 * t222 + c4 * t224 + p.l11 * (t148 + t147);
+        let t226 = h[16] * t145;
+        let t227 = h[12] * t55 + 0.5 * h[2] * t51;
+        let t228 = h[13] * t77;
+        let t229 = h[13] * t164;
+        let t230 = h[12] * t157 + 0.5 * h[2] * t155;
+        let t231 = t77 * t230 - (t55 * t229 + t157 * t228) + 0.5 * h[2] * t166
+            + t164 * t227;
+        let t232 = h[2] * t55;
+        let t233 = h[2] * t157;
+        let t234 = c4 * t222 - s4 * t224;
+        let t235 = p.l10 * t176 + p.l11 * (t39 * t151 - t0 * t45 - t159) + t234;
+        let t236 = t207 + h[0] * t138;
+        let t237 = t236 + h[1] * t143;
+        let t238 = -p.l11 * (t179 + 2.0 * t145 * t32) + t237 + p.l10 * t149;
+        let t239 = -h[3]
+            * (-p.l12 * t154 + s5 * t238 + p.l13 * (t181 + t158) + c5 * t235);
+        let t240 = 0.5 * (t233 * t55 + t157 * t232) - (t51 * t230 + t155 * t227)
+            + h[13] * t160 + t239;
+        let t241 = t226 * t42 + t145 * t212 - (t54 * t214 + t157 * t213) + h[17] * t158
+            - h[14] * t225 + c6 * t231 - s6 * t240;
+        let t242 = -p.l12 * t183 + p.l13 * t161 + t241;
+        let t243 = h[19] * t39 + h[20] * t32;
+        let t244 = h[20] * t39;
+        let t245 = h[20] * t0;
+        let t246 = -h[19] * t0;
+        let t247 = t246 + h[20] * t145;
+        let t248 = h[17] * t46;
+        let t249 = h[17] * t152;
+        let t250 = c5 * t238 - s5 * t235;
+        let t251 = s6 * (p.l12 * t163 + p.l13 * (t42 * t152 + t145 * t46 - t166) + t250);
+        let t252 = -p.l13 * (t153 + 2.0 * t157 * t54) + p.l12 * t182 + t225;
+        let t253 = t155 * t228 + h[12] * t166
+            + 0.5 * h[2] * (qd[6] * t164 + s6 * t159 + c6 * t158);
+        let t254 = t51 * t229 - 0.5 * (t164 * t232 + t233 * t77) + t253
+            + h[3] * (c6 * t252 - t251);
+        let t255 = t46 * t214 - (t42 * t249 + t145 * t248) + h[16] * t159 + t152 * t213
+            - p.l13 * t168 + t254;
+        let t256 = -t245 * t39 - t0 * t244 - (t32 * t247 + t145 * t243) - h[18] * t237
+            + h[21] * t147 + c5 * t255;
+        let t257 = p.l11 * t184 - p.l10 * t170 - s5 * t242 + t256;
+        let t258 = h[21] * t45;
+        let t259 = h[21] * t151;
+        let t260 = t54 * t249 - (t152 * t212 + t226 * t46) + t157 * t248 + h[15] * t159
+            + h[16] * t166 + h[14] * t250 + s6 * t231;
+        let t261 = p.l12 * t168 + t260 + c6 * t240;
+        let t262 = h[20] * t11 + t45 * t247 - (t39 * t259 - t0 * t258) + t151 * t243
+            - p.l11 * t177 + t261;
+        let t263 = -h[4] * t11 - (t30 * t211 + t144 * t209) + h[23] * t146 + s4 * t262
+            + c4 * t257;
+        let t264 = h[4] * t19;
+        let t265 = -t264;
+        let t266 = t265 + h[23] * t18;
+        let t267 = h[4] * t0;
+        let t268 = t267 + h[23] * t140;
+        let t269 = t18 * t211 + t140 * t209 + h[6] * t236 - (t19 * t268 - t0 * t266)
+            - s4 * t257;
+        let t270 = h[1] * t171 + c4 * t262 + t269;
+        let t271 = t208 - h[0] * t172 + c3 * t263 - s3 * t270;
+        let t272 = h[25] * t15;
+        let t273 = h[25] * t139;
+        let t274 = -h[7] * t11 + t15 * t204 - (-t9 * t273 - t0 * t272) - t139 * t202
+            + s3 * t263 + c3 * t270;
+        let t275 = -t3 * t199 + t198 + h[29] * t136 + p.l5 * t173
+            - p.l4 * (s2 * t194 + c2 * t192) + c2 * t274 - s2 * t271;
+        let t276 = c2 * t124;
+        let t277 = s2 * t130;
+        let t278 = p.l2 * qd[0] * qd[0];
+        let t279 = qd[1] * h[28];
+        let t280 = t3 * t197;
+        let t281 = -t10;
+        let t282 = 9.81 * s1 + t216 - p.l4 * t2 + p.l5 * (t281 + t11);
+        let t283 = t30 * t209;
+        let t284 = t282 + h[0] * t14;
+        let t285 = t284 + h[1] * t26;
+        let t286 = t46 * t213;
+        let t287 = t42 * t46;
+        let t288 = t39 * t45;
+        let t289 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t290 = t278 - p.l5 * (t133 + t1) + p.l4 * (t281 + t187);
+        let t291 = -s2 * t289 + c2 * t290;
+        let t292 = h[0] * t95 + t291;
+        let t293 = c3 * t292;
+        let t294 = c2 * t289;
+        let t295 = s2 * t290;
+        let t296 = -h[0] * t127 + t294 + t295;
+        let t297 = s3 * t296;
+        let t298 = -h[1] * t97 + t297 + t293;
+        let t299 = -s3 * t292 + c3 * t296;
+        let t300 = h[1] * t117 + t299;
+        let t301 = c4 * t298 - s4 * t300;
+        let t302 = p.l10 * t99 + p.l11 * (t288 - t59) + t301;
+        let t303 = -p.l11 * (t105 + t32 * t32) + t285 + p.l10 * t41;
+        let t304 = c5 * t303 - s5 * t302;
+        let t305 = p.l12 * t76 + p.l13 * (t287 - t84) + t304;
+        let t306 = s4 * t298;
+        let t307 = c4 * t300;
+        let t308 = -p.l10 * t106 + t307 + t306 + p.l11 * (t40 + t38);
+        let t309 = -p.l13 * (t54 * t54 + t47) + t308 + p.l12 * t108;
+        let t310 = c6 * t69;
+        let t311 = s6 * t60;
+        let t312 = qd[6] * t77;
+        let t313 = -0.5 * t77 * t232 + t51 * t228 + h[12] * t85
+            + 0.5 * h[2] * (t312 + t311 + t310);
+        let t314 = -t42 * t248 + t286 + h[16] * t60 + t313 - p.l13 * t88
+            + h[3] * (c6 * t309 - s6 * t305);
+        let t315 = c5 * t314;
+        let t316 = t77 * t227;
+        let t317 = -t55 * t228 + t316 + 0.5 * h[2] * t85;
+        let t318 = c6 * t317;
+        let t319 = c5 * t302;
+        let t320 = s5 * t303;
+        let t321 = -h[3] * (-p.l12 * t48 + t320 + p.l13 * (t107 + t69) + t319);
+        let t322 = 0.5 * t55 * t232 - t51 * t227 + h[13] * t71 + t321;
+        let t323 = -s6 * t322;
+        let t324 = t42 * t212 - t54 * t213 + h[17] * t69 - h[14] * t308 + t318
+            + p.l13 * t72 + t323;
+        let t325 = -p.l12 * t111 + t324;
+        let t326 = -s5 * t325;
+        let t327 = t39 * t244 - t32 * t243 - h[18] * t285 + h[21] * t38 + p.l11 * t112
+            + t315 + t326;
+        let t328 = -p.l10 * t91 + t327;
+        let t329 = c4 * t328;
+        let t330 = c6 * t322;
+        let t331 = t45 * t243;
+        let t332 = s6 * t317;
+        let t333 = h[20] * t67 - t39 * t258 + t331 - t46 * t212 + t54 * t248
+            + h[15] * t60 + h[16] * t84 + t332 + h[14] * t304;
+        let t334 = p.l12 * t88 + t333 + t330 - p.l11 * t102;
+        let t335 = s4 * t334;
+        let t336 = -h[4] * t66 - t283 + h[23] * t36 + t335 + t329;
+        let t337 = c3 * t336;
+        let t338 = -s4 * t328;
+        let t339 = c4 * t334;
+        let t340 = t18 * t209 - t19 * t266 + h[6] * t284 + h[1] * t92 + t339 + t338;
+        let t341 = -s3 * t340;
+        let t342 = -t9 * t200 - t8 * t202 - h[9] * t282 + h[25] * t13 + t341 + t337;
+        let t343 = -h[0] * t93 + t342;
+        let t344 = -s2 * t343;
+        let t345 = t15 * t202;
+        let t346 = s3 * t336;
+        let t347 = c3 * t340;
+        let t348 = -t9 * t272 - h[7] * t65 + t345 + t347 + t346;
+        let t349 = c2 * t348;
+        let t350 = qd[1] * t279 - h[26] * t278 + t280 + h[29] * t11 + p.l5 * t94 + t349
+            + t344;
+        let t351 = s5 * t314;
+        let t352 = c5 * t325;
+        let t353 = h[29] * t0;
+        let t354 = qdd[1] * h[28] + qd[1] * t353 - t198 + t15 * t200 + t8 * t272
+            + h[24] * t65 - h[7] * t23 + h[9] * t291;
+        let t355 = h[22] * t66 + h[19] * t67 - t244 * t45 + t30 * t266 + t32 * t258
+            - h[4] * t36 + t354 - h[6] * t299 + h[20] * t59 + h[18] * t301;
+        let t356 = c1
+            * (t355 + p.l10 * t102 + t351 + t352 - h[1] * t120 + h[0] * t123
+                - p.l5 * t132);
+        let t357 = h[29] * t3;
+        let t358 = -t201 * t15 - t139 * t200 - t8 * t273 + h[24] * t11 + t135 * t272
+            - h[7] * t141;
+        let t359 = h[19] * t11 + t32 * t259 - (t244 * t151 - t245 * t45) + t145 * t258
+            + h[20] * t159 + h[18] * t234 + s5 * t255;
+        let t360 = p.l10 * t177 + c5 * t242 + t359;
+        let t361 = h[22] * t11 + t30 * t268 + t144 * t266 - h[4] * t146 - h[6] * t223
+            + t360;
+        let t362 = -h[1] * t189 + t361;
+        let t363 = h[9] * t219 + t358 + h[0] * t191 + t362;
+        let t364 = -qd[1] * t357 - (-t0 * t199 - t280) + t363 - p.l5 * t195;
+        let t365 = s1 * t364 + t356 - s1 * (-p.l4 * (t277 + t276) + t350);
+        let t366 = -(c1 * t275 - p.l2 * t196 + t365);
+        let t367 = -t3 * t279 - t3 * t357 + t0 * t353 + h[26] * t217 + h[28] * t11
+            + c2 * t271;
+        let t368 = p.l4 * t195 + s2 * t274 + t367;
+        let t369 = -t362;
+        let t370 = p.l2 * s1;
+        let t371 = -t6 + t7;
+        let t372 = t126 + t8 * t371;
+        let t373 = t16 - s3 * t371;
+        let t374 = t30 * t373;
+        let t375 = t28 + c3 * t371;
+        let t376 = c4 * t375 - s4 * t373;
+        let t377 = s4 * t375 + c4 * t373;
+        let t378 = t32 * t376 + t45 * t377;
+        let t379 = s5 * t376;
+        let t380 = -2.0 * t379 * t46;
+        let t381 = 2.0 * t377 * t42 + t380;
+        let t382 = s6 * t377 - c6 * t379;
+        let t383 = c5 * t376;
+        let t384 = -t20 - t21 - t22;
+        let t385 = qd[2] * t371 + t12;
+        let t386 = qd[3] * t373 + c3 * t384 + s3 * t385;
+        let t387 = -qd[3] * t375 - s3 * t384 + c3 * t385;
+        let t388 = -qd[4] * t377 + c4 * t386 - s4 * t387;
+        let t389 = -qd[5] * t383 - s5 * t388;
+        let t390 = qd[4] * t376 + s4 * t386 + c4 * t387;
+        let t391 = -qd[6] * t382 + c6 * t390 - s6 * t389;
+        let t392 = h[3] * (t55 * t382 + t383 * t51 - t391);
+        let t393 = -h[14] * t381 + t392;
+        let t394 = -t379 * t54 + t383 * t46 + t390;
+        let t395 = c6 * t377 + s6 * t379;
+        let t396 = h[3] * (2.0 * t383 * t55 + 2.0 * t395 * t77);
+        let t397 = -qd[5] * t379 + c5 * t388;
+        let t398 = h[3] * (t395 * t51 + t382 * t77 + t397);
+        let t399 = -c6 * t396 - s6 * t398;
+        let t400 = h[14] * t394 + t399;
+        let t401 = c5 * t393 - s5 * t400;
+        let t402 = h[18] * t378 + t401;
+        let t403 = t45 * t376;
+        let t404 = t42 * t383 + t377 * t54;
+        let t405 = t404 - t389;
+        let t406 = -s6 * t396 + c6 * t398;
+        let t407 = h[14] * t405 + t406;
+        let t408 = -2.0 * h[18] * t403 + t407;
+        let t409 = -2.0 * h[6] * t374 + s4 * t408 + c4 * t402;
+        let t410 = t30 * t375 + t18 * t373;
+        let t411 = c4 * t408 - s4 * t402;
+        let t412 = h[6] * t410 + t411;
+        let t413 = c3 * t409 - s3 * t412;
+        let t414 = h[9] * t372 + t413;
+        let t415 = t15 * t371;
+        let t416 = -2.0 * h[9] * t415 + s3 * t409 + c3 * t412;
+        let t417 = c2 * t416 - t277 - (s2 * t414 + t276);
+        let t418 = p.l2 * c1;
+        let t419 = t9 * t15 - t384;
+        let t420 = t19 * t375 + t387;
+        let t421 = t39 * t377;
+        let t422 = t421 - t388;
+        let t423 = s5 * t393 + c5 * t400;
+        let t424 = h[18] * t422 + t423;
+        let t425 = h[6] * t420 + t424;
+        let t426 = h[9] * t419 + t425;
+        let t427 = -t294 - t295;
+        let t428 = h[25] * t371;
+        let t429 = h[0] * t372 + t427;
+        let t430 = -2.0 * h[0] * t415 + t291;
+        let t431 = -s3 * t429 + c3 * t430;
+        let t432 = h[23] * t375;
+        let t433 = -2.0 * h[1] * t374 + s3 * t430 + c3 * t429;
+        let t434 = h[1] * t410 + t431;
+        let t435 = c4 * t433 - s4 * t434;
+        let t436 = h[15] * t377 + h[16] * t383;
+        let t437 = h[17] * t379;
+        let t438 = h[2] * t383;
+        let t439 = h[13] * t395;
+        let t440 = p.l10 * t378 + p.l11 * (t39 * t376 - t390) + t435;
+        let t441 = h[0] * t419;
+        let t442 = t441 + h[1] * t420;
+        let t443 = -p.l11 * (2.0 * t403 + 2.0 * t32 * t377) + t442 + p.l10 * t422;
+        let t444 = c5 * t443 - s5 * t440;
+        let t445 = p.l12 * t394 + p.l13 * (-t42 * t379 + t377 * t46 - t397) + t444;
+        let t446 = -2.0 * p.l10 * t403 + c4 * t434 + s4 * t433 + p.l11 * (t421 + t388);
+        let t447 = -p.l13 * (t380 + 2.0 * t383 * t54) + p.l12 * t405 + t446;
+        let t448 = t382 * t228 + h[12] * t397
+            + 0.5 * h[2] * (qd[6] * t395 + s6 * t390 + c6 * t389);
+        let t449 = t51 * t439 - 0.5 * (t395 * t232 + t438 * t77) + t448
+            + h[3] * (c6 * t447 - s6 * t445);
+        let t450 = t46 * t436 - (-t42 * t437 + t377 * t248) - t379 * t213 + h[16] * t390
+            - p.l13 * t399 + t449;
+        let t451 = h[16] * t377;
+        let t452 = h[12] * t383 + 0.5 * h[2] * t382;
+        let t453 = t77 * t452 - (t55 * t439 + t383 * t228) + t395 * t227
+            + 0.5 * h[2] * t397;
+        let t454 = -h[3]
+            * (-p.l12 * t381 + s5 * t443 + p.l13 * (t404 + t389) + c5 * t440);
+        let t455 = 0.5 * (t438 * t55 + t383 * t232) - (t51 * t452 + t382 * t227)
+            + h[13] * t391 + t454;
+        let t456 = t42 * t451 + t377 * t212 - (t54 * t436 + t383 * t213) + h[17] * t389
+            - h[14] * t446 + c6 * t453 - s6 * t455;
+        let t457 = -p.l12 * t406 + p.l13 * t392 + t456;
+        let t458 = h[21] * t376;
+        let t459 = -t244 * t376 + t32 * t458 + t377 * t258 + h[20] * t390 + h[18] * t435
+            + c5 * t457 + s5 * t450;
+        let t460 = p.l10 * t401 + t459;
+        let t461 = t30 * t432 + t373 * t266 - h[4] * t386 - h[6] * t431 - h[1] * t411
+            + t460;
+        let t462 = t200 * t371 + t8 * t428 + t15 * t272 - h[7] * t385 + h[9] * t427
+            + t461;
+        let t463 = h[0] * t413 + t462;
+        let t464 = h[7] * t15;
+        let t465 = h[4] * t375;
+        let t466 = h[20] * t377;
+        let t467 = -(t32 * t466 + t377 * t243) - h[18] * t442 + h[21] * t388 - s5 * t457
+            + c5 * t450;
+        let t468 = p.l11 * t407 - p.l10 * t423 + t467;
+        let t469 = -t54 * t437 - (-t379 * t212 + t451 * t46) + t383 * t248 + h[15] * t390
+            + h[16] * t397 + s6 * t453 + h[14] * t444;
+        let t470 = p.l12 * t399 + t469 + c6 * t455;
+        let t471 = -t39 * t458 + t45 * t466 + t376 * t243 - p.l11 * t401 + t470;
+        let t472 = -(-t30 * t465 + t373 * t209) + h[23] * t386 + s4 * t471 + c4 * t468;
+        let t473 = -t19 * t432 - t18 * t465 + t375 * t209 + h[6] * t441 + c4 * t471
+            - s4 * t468;
+        let t474 = h[1] * t424 + t473;
+        let t475 = h[25] * t384 - (-t8 * t464 + t345) + c3 * t472 - s3 * t474;
+        let t476 = -h[0] * t425 + t475;
+        let t477 = -t9 * t428 - t15 * t464 + t371 * t202 + s3 * t472 + c3 * t474;
+        let t478 = p.l5 * t426 - p.l4 * (s2 * t416 + c2 * t414 + t131 + t125) - s2 * t348
+            + c2 * t477 - (c2 * t343 + s2 * t476);
+        let t479 = t418 * t426 - s1 * (t463 - p.l5 * t417) - c1 * t478;
+        let t480 = -t370 * t417 + t479;
+        let t481 = t349 + p.l4 * t417 + s2 * t477 + t344 + c2 * t476;
+        let t482 = -t461;
+        let t483 = c1 * s2;
+        let t484 = c1 * c2;
+        let t485 = c1 * h[33];
+        let t486 = c1 * p.l4;
+        let t487 = s1 * h[34];
+        let t488 = c2 * t486 - s2 * t487;
+        let t489 = s2 * t486 + c2 * t487;
+        let t490 = -t17 - t16;
+        let t491 = t30 * t490;
+        let t492 = t31 - s4 * t490;
+        let t493 = t44 + c4 * t490;
+        let t494 = t32 * t492 + t45 * t493;
+        let t495 = s5 * t492;
+        let t496 = -2.0 * t495 * t46;
+        let t497 = 2.0 * t493 * t42 + t496;
+        let t498 = s6 * t493 - c6 * t495;
+        let t499 = c5 * t492;
+        let t500 = qd[3] * t490 + t24;
+        let t501 = -t35 - t34 - t33;
+        let t502 = -qd[4] * t493 + c4 * t500 - s4 * t501;
+        let t503 = -qd[5] * t499 - s5 * t502;
+        let t504 = qd[4] * t492 + s4 * t500 + c4 * t501;
+        let t505 = -qd[6] * t498 + c6 * t504 - s6 * t503;
+        let t506 = h[3] * (t55 * t498 + t499 * t51 - t505);
+        let t507 = -h[14] * t497 + t506;
+        let t508 = -t495 * t54 + t499 * t46 + t504;
+        let t509 = c6 * t493 + s6 * t495;
+        let t510 = h[3] * (2.0 * t499 * t55 + 2.0 * t509 * t77);
+        let t511 = -qd[5] * t495 + c5 * t502;
+        let t512 = h[3] * (t509 * t51 + t498 * t77 + t511);
+        let t513 = -c6 * t510 - s6 * t512;
+        let t514 = h[14] * t508 + t513;
+        let t515 = c5 * t507 - s5 * t514;
+        let t516 = h[18] * t494 + t515;
+        let t517 = t45 * t492;
+        let t518 = t42 * t499 + t493 * t54;
+        let t519 = t518 - t503;
+        let t520 = -s6 * t510 + c6 * t512;
+        let t521 = h[14] * t519 + t520;
+        let t522 = -2.0 * h[18] * t517 + t521;
+        let t523 = -2.0 * h[6] * t491 + s4 * t522 + c4 * t516;
+        let t524 = t96 + t18 * t490;
+        let t525 = c4 * t522 - s4 * t516;
+        let t526 = h[6] * t524 + t525;
+        let t527 = c3 * t523 - t128 - (s3 * t526 + t129);
+        let t528 = t19 * t30 + t501;
+        let t529 = t39 * t493;
+        let t530 = t529 - t502;
+        let t531 = s5 * t507 + c5 * t514;
+        let t532 = h[18] * t530 + t531;
+        let t533 = h[6] * t528 + t532;
+        let t534 = s3 * t523 + c3 * t526 + t116 + t122;
+        let t535 = h[4] * t30;
+        let t536 = h[20] * t493;
+        let t537 = h[1] * t528;
+        let t538 = h[15] * t493 + h[16] * t499;
+        let t539 = h[17] * t495;
+        let t540 = h[2] * t499;
+        let t541 = h[13] * t509;
+        let t542 = -2.0 * h[1] * t491 + t299;
+        let t543 = -t293 - t297;
+        let t544 = h[1] * t524 + t543;
+        let t545 = c4 * t542 - s4 * t544;
+        let t546 = p.l10 * t494 + t545 + p.l11 * (t39 * t492 - t504);
+        let t547 = -p.l11 * (2.0 * t517 + 2.0 * t32 * t493) + t537 + p.l10 * t530;
+        let t548 = c5 * t547 - s5 * t546;
+        let t549 = p.l12 * t508 + p.l13 * (-t42 * t495 + t493 * t46 - t511) + t548;
+        let t550 = -2.0 * p.l10 * t517 + c4 * t544 + s4 * t542 + p.l11 * (t529 + t502);
+        let t551 = -p.l13 * (t496 + 2.0 * t499 * t54) + t550 + p.l12 * t519;
+        let t552 = t498 * t228 + h[12] * t511
+            + 0.5 * h[2] * (qd[6] * t509 + s6 * t504 + c6 * t503);
+        let t553 = t51 * t541 - 0.5 * (t509 * t232 + t540 * t77) + t552
+            + h[3] * (c6 * t551 - s6 * t549);
+        let t554 = t46 * t538 - (-t42 * t539 + t493 * t248) - t495 * t213 + h[16] * t504
+            - p.l13 * t513 + t553;
+        let t555 = h[16] * t493;
+        let t556 = h[12] * t499 + 0.5 * h[2] * t498;
+        let t557 = t77 * t556 - (t55 * t541 + t499 * t228) + t509 * t227
+            + 0.5 * h[2] * t511;
+        let t558 = -h[3]
+            * (-p.l12 * t497 + s5 * t547 + p.l13 * (t518 + t503) + c5 * t546);
+        let t559 = 0.5 * (t540 * t55 + t499 * t232) - (t51 * t556 + t498 * t227)
+            + h[13] * t505 + t558;
+        let t560 = t42 * t555 + t493 * t212 - (t54 * t538 + t499 * t213) + h[17] * t503
+            - h[14] * t550 + c6 * t557 - s6 * t559;
+        let t561 = -p.l12 * t520 + p.l13 * t506 + t560;
+        let t562 = -(t32 * t536 + t493 * t243) - h[18] * t537 + h[21] * t502 - s5 * t561
+            + c5 * t554;
+        let t563 = p.l11 * t521 - p.l10 * t531 + t562;
+        let t564 = h[21] * t492;
+        let t565 = -t54 * t539 - (-t495 * t212 + t555 * t46) + t499 * t248 + h[15] * t504
+            + h[16] * t511 + s6 * t557 + h[14] * t548;
+        let t566 = p.l12 * t513 + t565 + c6 * t559;
+        let t567 = -t39 * t564 + t45 * t536 + t492 * t243 - p.l11 * t515 + t566;
+        let t568 = -(-t30 * t535 + t490 * t209) + h[23] * t500 + s4 * t567 + c4 * t563;
+        let t569 = h[23] * t30;
+        let t570 = -t19 * t569 - t18 * t535 + t283 + h[1] * t532 + c4 * t567 - s4 * t563;
+        let t571 = -h[0] * t533 - t346 + c3 * t568 - (t347 + s3 * t570);
+        let t572 = -t244 * t492 + t32 * t564 + t493 * t258 + h[20] * t504 + h[18] * t545
+            + c5 * t561 + s5 * t554;
+        let t573 = p.l10 * t515 + t572;
+        let t574 = t30 * t569 + t490 * t266 - h[4] * t500 - h[6] * t543 - h[1] * t525
+            + t573;
+        let t575 = t574 + h[0] * t527;
+        let t576 = t341 + t337 + c3 * t570 + s3 * t568;
+        let t577 = t485 * t533 + t489 * t534 + t488 * t527 - s1 * t575 + t483 * t571
+            - t484 * t576;
+        let t578 = p.l4 * s2;
+        let t579 = p.l4 * c2;
+        let t580 = t579 * t534 - t578 * t527 + c2 * t571 + s2 * t576;
+        let t581 = -t574;
+        let t582 = -s3 * t483 - c3 * t484;
+        let t583 = c3 * t483 - s3 * t484;
+        let t584 = t485 - h[0] * t483;
+        let t585 = -s1 * h[0] + t488;
+        let t586 = s3 * t489 + c3 * t585;
+        let t587 = c3 * t489 - s3 * t585;
+        let t588 = -t27;
+        let t589 = t588 - t31;
+        let t590 = t105 + t32 * t589;
+        let t591 = s5 * t589;
+        let t592 = -2.0 * t591 * t46;
+        let t593 = 2.0 * t45 * t42 + t592;
+        let t594 = s6 * t45;
+        let t595 = t594 - c6 * t591;
+        let t596 = c5 * t589;
+        let t597 = -t58 - t56 - t57;
+        let t598 = -qd[5] * t596 - s5 * t597;
+        let t599 = qd[4] * t589 + t37;
+        let t600 = -qd[6] * t595 + c6 * t599 - s6 * t598;
+        let t601 = h[3] * (t55 * t595 + t596 * t51 - t600);
+        let t602 = -h[14] * t593 + t601;
+        let t603 = -t591 * t54 + t596 * t46 + t599;
+        let t604 = c6 * t45;
+        let t605 = t604 + s6 * t591;
+        let t606 = h[3] * (2.0 * t596 * t55 + 2.0 * t605 * t77);
+        let t607 = -qd[5] * t591 + c5 * t597;
+        let t608 = h[3] * (t605 * t51 + t595 * t77 + t607);
+        let t609 = -c6 * t606 - s6 * t608;
+        let t610 = h[14] * t603 + t609;
+        let t611 = c5 * t602 - s5 * t610;
+        let t612 = h[18] * t590 + t611;
+        let t613 = t45 * t589;
+        let t614 = t42 * t596 + t45 * t54;
+        let t615 = t614 - t598;
+        let t616 = -s6 * t606 + c6 * t608;
+        let t617 = h[14] * t615 + t616;
+        let t618 = -2.0 * h[18] * t613 + t617;
+        let t619 = s4 * t618 + t119 + c4 * t612 + t118;
+        let t620 = t288 - t597;
+        let t621 = s5 * t602 + c5 * t610;
+        let t622 = h[18] * t620 + t621;
+        let t623 = c4 * t618 - t114 - (s4 * t612 + t104);
+        let t624 = h[20] * t45;
+        let t625 = h[15] * t45;
+        let t626 = t625 + h[16] * t596;
+        let t627 = h[17] * t591;
+        let t628 = h[2] * t596;
+        let t629 = h[13] * t605;
+        let t630 = -p.l11 * (2.0 * t613 + 2.0 * t98) + p.l10 * t620;
+        let t631 = -t306 - t307;
+        let t632 = p.l10 * t590 + p.l11 * (t39 * t589 - t599) + t631;
+        let t633 = c5 * t630 - s5 * t632;
+        let t634 = p.l12 * t603 + p.l13 * (-t42 * t591 + t45 * t46 - t607) + t633;
+        let t635 = -2.0 * p.l10 * t613 + t301 + p.l11 * (t288 + t597);
+        let t636 = -p.l13 * (t592 + 2.0 * t596 * t54) + p.l12 * t615 + t635;
+        let t637 = t595 * t228 + h[12] * t607
+            + 0.5 * h[2] * (qd[6] * t605 + s6 * t599 + c6 * t598);
+        let t638 = t51 * t629 - 0.5 * (t605 * t232 + t628 * t77) + t637
+            + h[3] * (c6 * t636 - s6 * t634);
+        let t639 = t46 * t626 - (-t42 * t627 + t45 * t248) - t591 * t213 + h[16] * t599
+            - p.l13 * t609 + t638;
+        let t640 = h[16] * t45;
+        let t641 = h[12] * t596 + 0.5 * h[2] * t595;
+        let t642 = t77 * t641 - (t55 * t629 + t596 * t228) + t605 * t227
+            + 0.5 * h[2] * t607;
+        let t643 = -h[3]
+            * (-p.l12 * t593 + s5 * t630 + p.l13 * (t614 + t598) + c5 * t632);
+        let t644 = 0.5 * (t628 * t55 + t596 * t232) - (t51 * t641 + t595 * t227)
+            + h[13] * t600 + t643;
+        let t645 = t42 * t640 + t45 * t212 - (t54 * t626 + t596 * t213) + h[17] * t598
+            - h[14] * t635 + c6 * t642 - s6 * t644;
+        let t646 = -p.l12 * t616 + p.l13 * t601 + t645;
+        let t647 = -(t32 * t624 + t331) + h[21] * t597 + p.l11 * t617 - s5 * t646
+            + c5 * t639;
+        let t648 = -p.l10 * t621 + t647;
+        let t649 = h[21] * t589;
+        let t650 = -t54 * t627 - (-t591 * t212 + t640 * t46) + t596 * t248 + h[15] * t599
+            + h[16] * t607 + s6 * t642 + h[14] * t633;
+        let t651 = p.l12 * t609 + t650 + c6 * t644;
+        let t652 = -t39 * t649 + t45 * t624 + t589 * t243 - p.l11 * t611 + t651;
+        let t653 = s4 * t652 + t339 + t338 + c4 * t648;
+        let t654 = -t244 * t589 + t32 * t649 + t45 * t258 + h[20] * t599 + h[18] * t631
+            + c5 * t646 + s5 * t639;
+        let t655 = p.l10 * t611 + t654;
+        let t656 = t655 - h[1] * t623;
+        let t657 = h[1] * t622 + c4 * t652 - t335 - (t329 + s4 * t648);
+        let t658 = t584 * t622 + t586 * t619 + t587 * t623 - s1 * t656 + t583 * t653
+            + t582 * t657;
+        let t659 = -c2 * s3 + s2 * c3;
+        let t660 = c2 * c3 + s2 * s3;
+        let t661 = c2 * h[0];
+        let t662 = -c3 * t578 + s3 * t579;
+        let t663 = s3 * t578 + c3 * t579;
+        let t664 = -t661 * t622 + t662 * t619 + t663 * t623 + t660 * t653 + t659 * t657;
+        let t665 = c3 * h[0];
+        let t666 = s3 * h[0];
+        let t667 = t665 * t619 - t666 * t623 + t656;
+        let t668 = -t656;
+        let t669 = s4 * t583 + c4 * t582;
+        let t670 = c4 * t583 - s4 * t582;
+        let t671 = t584 + h[1] * t582;
+        let t672 = s1 * h[1] + t587;
+        let t673 = c4 * t586 - s4 * t672;
+        let t674 = s4 * t586 + c4 * t672;
+        let t675 = -t53 - t52;
+        let t676 = t46 * t675;
+        let t677 = c6 * t675;
+        let t678 = -t82 - t83 - t81;
+        let t679 = -qd[6] * t677 - s6 * t678;
+        let t680 = h[3] * (t55 * t677 + t46 * t51 - t679);
+        let t681 = -2.0 * h[14] * t676 + t680;
+        let t682 = t47 + t54 * t675;
+        let t683 = s6 * t675;
+        let t684 = h[3] * (2.0 * t46 * t55 - 2.0 * t683 * t77);
+        let t685 = qd[5] * t675 + t68;
+        let t686 = h[3] * (-t683 * t51 + t677 * t77 + t685);
+        let t687 = -c6 * t684 - s6 * t686;
+        let t688 = h[14] * t682 + t687;
+        let t689 = c5 * t681 - (t90 + s5 * t688) - t74;
+        let t690 = s5 * t681 + c5 * t688 + t101 + t100;
+        let t691 = t287 - t678;
+        let t692 = -s6 * t684 + c6 * t686;
+        let t693 = h[14] * t691 + t692;
+        let t694 = h[16] * t46;
+        let t695 = h[17] * t675;
+        let t696 = h[2] * t46;
+        let t697 = h[13] * t683;
+        let t698 = -t320 - t319;
+        let t699 = -s6 * (p.l12 * t682 + p.l13 * (t42 * t675 - t685) + t698);
+        let t700 = c6 * (-p.l13 * (2.0 * t676 + 2.0 * t75) + p.l12 * t691) + t699;
+        let t701 = t677 * t228 + h[12] * t685 + 0.5 * h[2] * (-qd[6] * t683 + c6 * t678);
+        let t702 = -t51 * t697 - 0.5 * (-t683 * t232 + t696 * t77) + t701 + h[3] * t700;
+        let t703 = -t42 * t695 + t46 * t694 + t675 * t213 - p.l13 * t687 + t702;
+        let t704 = h[12] * t46;
+        let t705 = t704 + 0.5 * h[2] * t677;
+        let t706 = t77 * t705 - (-t55 * t697 + t46 * t228) - t683 * t227
+            + 0.5 * h[2] * t685;
+        let t707 = 0.5 * (t55 * t696 + t46 * t232) - (t51 * t705 + t677 * t227)
+            + h[13] * t679 - h[3] * (-2.0 * p.l12 * t676 + p.l13 * (t287 + t678) + t304);
+        let t708 = -(t54 * t694 + t286) + h[17] * t678 + c6 * t706 + p.l13 * t680
+            - s6 * t707;
+        let t709 = -p.l12 * t692 + t708;
+        let t710 = p.l11 * t693 - t351 - p.l10 * t690 + c5 * t703 - (t352 + s5 * t709);
+        let t711 = t315 + p.l10 * t689 + c5 * t709 + t326 + s5 * t703;
+        let t712 = -t212 * t675 + t54 * t695 + t46 * t248 + h[16] * t685 + s6 * t706
+            + h[14] * t698 + c6 * t707;
+        let t713 = p.l12 * t687 + t712;
+        let t714 = t713 - p.l11 * t689;
+        let t715 = t674 * t693 + t671 * t690 + t673 * t689 + t669 * t714 + t670 * t710
+            - s1 * t711;
+        let t716 = s4 * t660 + c4 * t659;
+        let t717 = c4 * t660 - s4 * t659;
+        let t718 = -t661 + h[1] * t659;
+        let t719 = c4 * t662 - s4 * t663;
+        let t720 = s4 * t662 + c4 * t663;
+        let t721 = t720 * t693 + t718 * t690 + t719 * t689 + t716 * t714 + t717 * t710;
+        let t722 = h[31] - t666;
+        let t723 = c4 * t665 - s4 * t722;
+        let t724 = s4 * t665 + c4 * t722;
+        let t725 = t724 * t693 + t723 * t689 + t711;
+        let t726 = s4 * h[1];
+        let t727 = c4 * h[1];
+        let t728 = t727 * t693 - t726 * t689 - t711;
+        let t729 = -s1 * c5 - s5 * t670;
+        let t730 = -s1 * s5 + c5 * t670;
+        let t731 = -t312 - t311 - t310;
+        let t732 = h[3] * (t55 * t77 - t731);
+        let t733 = -t50 - t49;
+        let t734 = h[3] * t77 * t733;
+        let t735 = h[3] * (t78 + t51 * t733);
+        let t736 = -(2.0 * c6 * t734 + t109) - (s6 * t735 + t110);
+        let t737 = p.l11 * t670 + t674;
+        let t738 = -s1 * p.l10 - p.l11 * t669 + t673;
+        let t739 = t671 - p.l10 * t670;
+        let t740 = s5 * t739 + c5 * t738;
+        let t741 = c5 * t739 - s5 * t738;
+        let t742 = c6 * t735 - (2.0 * s6 * t734 + t80) + t87;
+        let t743 = h[13] * t733;
+        let t744 = -0.5 * t232 * t733 + t51 * t743 + t77 * t228
+            + 0.5 * h[2] * (qd[6] * t733 + t70);
+        let t745 = t744 + h[3] * (-s6 * t309 - c6 * t305);
+        let t746 = -p.l13 * t736 + t745;
+        let t747 = h[2] * t77;
+        let t748 = -t55 * t743 + 0.5 * t77 * t747 + t733 * t227;
+        let t749 = -(0.5 * t51 * t747 + t316) + h[13] * t731;
+        let t750 = c6 * t748 - t332 - p.l12 * t742 + p.l13 * t732 - (s6 * t749 + t330);
+        let t751 = s6 * t748 + t318 + c6 * t749 + p.l12 * t736 + t323;
+        let t752 = t740 * t732 + t737 * t742 + t741 * t736 + t669 * t751 + t729 * t750
+            + t730 * t746;
+        let t753 = s5 * t717;
+        let t754 = c5 * t717;
+        let t755 = t720 + p.l11 * t717;
+        let t756 = t719 - p.l11 * t716;
+        let t757 = t718 - p.l10 * t717;
+        let t758 = c5 * t756 + s5 * t757;
+        let t759 = -s5 * t756 + c5 * t757;
+        let t760 = t758 * t732 + t755 * t742 + t759 * t736 + t716 * t751 - t753 * t750
+            + t754 * t746;
+        let t761 = p.l10 + t723;
+        let t762 = c5 * t761;
+        let t763 = s5 * t761;
+        let t764 = s5 * t746;
+        let t765 = c5 * t750;
+        let t766 = t764 + t765;
+        let t767 = t762 * t732 + t724 * t742 - t763 * t736 + t766;
+        let t768 = h[11] - t726;
+        let t769 = c5 * t768;
+        let t770 = s5 * t768;
+        let t771 = t769 * t732 + t727 * t742 - t770 * t736 - t764 - t765;
+        let t772 = p.l10 * c5;
+        let t773 = p.l10 * s5;
+        let t774 = t772 * t732 - t773 * t736 + t766;
+        let t775 = c1 * t0;
+        let t776 = s1 * t0 + c1 * t3;
+        let t777 = qd[1] * s1;
+        let t778 = qd[2] * t484 - s2 * t777;
+        let t779 = -t484 * t9 - t778 - s1 * t8;
+        let t780 = qd[2] * t483 + c2 * t777;
+        let t781 = c3 * t780 - qd[3] * t583 - s3 * t778;
+        let t782 = t19 * t583 - s1 * t18 + t781;
+        let t783 = t39 * t669 - s1 * t32;
+        let t784 = s3 * t780 + qd[3] * t582 + c3 * t778;
+        let t785 = -qd[4] * t669 - s4 * t781 + c4 * t784;
+        let t786 = t783 - t785;
+        let t787 = 2.0 * t729 * t46;
+        let t788 = 2.0 * t669 * t42 + t787;
+        let t789 = s6 * t669 + c6 * t729;
+        let t790 = qd[4] * t670 + c4 * t781 + s4 * t784;
+        let t791 = qd[1] * c1;
+        let t792 = -c5 * t791 - qd[5] * t730 - s5 * t785;
+        let t793 = c6 * t790 - qd[6] * t789 - s6 * t792;
+        let t794 = h[3] * (t789 * t55 + t730 * t51 - t793);
+        let t795 = -h[14] * t788 + t794;
+        let t796 = t790 + t729 * t54 + t730 * t46;
+        let t797 = c6 * t669 - s6 * t729;
+        let t798 = h[3] * (2.0 * t730 * t55 + 2.0 * t797 * t77);
+        let t799 = -s5 * t791 + qd[5] * t729 + c5 * t785;
+        let t800 = h[3] * (t799 + t797 * t51 + t789 * t77);
+        let t801 = -c6 * t798 - s6 * t800;
+        let t802 = h[14] * t796 + t801;
+        let t803 = s5 * t795 + c5 * t802;
+        let t804 = h[18] * t786 + t803;
+        let t805 = h[6] * t782 + t804;
+        let t806 = h[9] * t779 + t805;
+        let t807 = -t791;
+        let t808 = t807 - t484 * t15 + t483 * t8;
+        let t809 = t791 + t582 * t18 + t583 * t30;
+        let t810 = t807 + t669 * t45 + t670 * t32;
+        let t811 = c5 * t795 - s5 * t802;
+        let t812 = h[18] * t810 + t811;
+        let t813 = 2.0 * t670 * t45;
+        let t814 = -2.0 * s1 * t39 + t813;
+        let t815 = t730 * t42 + t669 * t54;
+        let t816 = t815 - t792;
+        let t817 = -s6 * t798 + c6 * t800;
+        let t818 = h[14] * t816 + t817;
+        let t819 = -h[18] * t814 + t818;
+        let t820 = c4 * t819 - s4 * t812;
+        let t821 = h[6] * t809 + t820;
+        let t822 = -2.0 * s1 * t19 + 2.0 * t582 * t30;
+        let t823 = -h[6] * t822 + s4 * t819 + c4 * t812;
+        let t824 = c3 * t823 - s3 * t821;
+        let t825 = h[9] * t808 + t824;
+        let t826 = -2.0 * s1 * t9 + 2.0 * t483 * t15;
+        let t827 = -h[9] * t826 + s3 * t823 + c3 * t821;
+        let t828 = c2 * t827 - s2 * t825;
+        let t829 = -p.l2
+            * (c1 * (-2.0 * h[26] * t775 + t806) - s1 * (h[26] * t776 + t828));
+        let t830 = s1 * h[28];
+        let t831 = c1 * h[29];
+        let t832 = p.l4 * t776;
+        let t833 = qd[0] * p.l2;
+        let t834 = -2.0 * p.l4 * t777 + 2.0 * t833 - p.l5 * (2.0 * s1 * t3 + 2.0 * t775);
+        let t835 = -s2 * t832 + c2 * t834;
+        let t836 = s1 * h[7];
+        let t837 = h[25] * t483;
+        let t838 = -h[24] * t791 - h[7] * t780 - t836 * t15 + t483 * t200 + t837 * t8
+            - t484 * t272;
+        let t839 = s1 * h[4] + h[23] * t583;
+        let t840 = h[0] * t808 + t835;
+        let t841 = c2 * t832 - h[0] * t826 + s2 * t834;
+        let t842 = c3 * t841 - s3 * t840;
+        let t843 = -h[1] * t822 + s3 * t841 + c3 * t840;
+        let t844 = h[1] * t809 + t842;
+        let t845 = c4 * t843 - s4 * t844;
+        let t846 = h[15] * t669 + h[16] * t730;
+        let t847 = h[17] * t729;
+        let t848 = h[2] * t730;
+        let t849 = h[13] * t797;
+        let t850 = p.l10 * t810 + p.l11 * (t39 * t670 - s1 * t45 - t790) + t845;
+        let t851 = p.l4 * t775;
+        let t852 = -2.0 * t851 + h[0] * t779;
+        let t853 = t852 + h[1] * t782;
+        let t854 = -p.l11 * (t813 + 2.0 * t669 * t32) + t853 + p.l10 * t786;
+        let t855 = c5 * t854 - s5 * t850;
+        let t856 = -s6
+            * (p.l13 * (t729 * t42 + t669 * t46 - t799) + p.l12 * t796 + t855);
+        let t857 = -p.l10 * t814 + p.l11 * (t783 + t785) + s4 * t843 + c4 * t844;
+        let t858 = -p.l13 * (2.0 * t730 * t54 + t787) + p.l12 * t816 + t857;
+        let t859 = h[12] * t799 + t849 * t51 + t789 * t228
+            + 0.5 * h[2] * (s6 * t790 + qd[6] * t797 + c6 * t792)
+            - 0.5 * (t797 * t232 + t848 * t77) + h[3] * (c6 * t858 + t856);
+        let t860 = h[16] * t790 + t46 * t846 - (t42 * t847 + t669 * t248) + t729 * t213
+            - p.l13 * t801 + t859;
+        let t861 = h[12] * t730 + 0.5 * h[2] * t789;
+        let t862 = h[13] * t793 + 0.5 * (t848 * t55 + t730 * t232)
+            - (t51 * t861 + t789 * t227)
+            - h[3] * (-p.l12 * t788 + p.l13 * (t815 + t792) + s5 * t854 + c5 * t850);
+        let t863 = h[16] * t669;
+        let t864 = 0.5 * h[2] * t799 + t77 * t861 - (t55 * t849 + t730 * t228)
+            + t797 * t227;
+        let t865 = t863 * t42 + t669 * t212 + h[17] * t792 - (t54 * t846 + t730 * t213)
+            - h[14] * t857 + c6 * t864;
+        let t866 = p.l13 * t794 - p.l12 * t817 + t865 - s6 * t862;
+        let t867 = h[21] * t670;
+        let t868 = s1 * h[20];
+        let t869 = -h[19] * t791 + t867 * t32 - (t670 * t244 - t868 * t45) + t669 * t258
+            + h[20] * t790;
+        let t870 = t869 + h[18] * t845 + p.l10 * t811 + c5 * t866 + s5 * t860;
+        let t871 = -h[22] * t791 + t30 * t839 - h[4] * t784 + t582 * t266 - h[6] * t842
+            - h[1] * t820 + t870;
+        let t872 = h[9] * t835 + t838 + t871 + h[0] * t824;
+        let t873 = qd[1] * t831 - (-t0 * t830 + c1 * t197) + t872 - p.l5 * t828;
+        let t874 = -s1 * h[22] - h[4] * t583;
+        let t875 = -s1 * h[19] + h[20] * t669;
+        let t876 = -t868 * t39 - s1 * t244 + h[21] * t785 - h[18] * t853
+            - (t32 * t875 + t669 * t243) + c5 * t860;
+        let t877 = p.l11 * t818 - p.l10 * t803 - s5 * t866 + t876;
+        let t878 = h[15] * t790 + t847 * t54 - (t729 * t212 + t863 * t46) + t730 * t248
+            + h[16] * t799 + h[14] * t855;
+        let t879 = s6 * t864 + p.l12 * t801 + t878 + c6 * t862;
+        let t880 = -h[20] * t791 + t45 * t875 - (t39 * t867 - s1 * t258) + t670 * t243
+            + t879;
+        let t881 = -p.l11 * t811 + t880;
+        let t882 = h[4] * t791 + h[23] * t784 - (t30 * t874 + t582 * t209) + s4 * t881
+            + c4 * t877;
+        let t883 = -s1 * h[24] + h[7] * t484;
+        let t884 = 2.0 * h[9] * t851 + h[25] * t778 - (-t836 * t9 - s1 * t200)
+            - (t8 * t883 - t484 * t202);
+        let t885 = t18 * t874 + h[6] * t852 + t583 * t209 - (t19 * t839 - s1 * t266)
+            + h[1] * t804 + c4 * t881 - s4 * t877;
+        let t886 = t884 - h[0] * t805 + c3 * t882 - s3 * t885;
+        let t887 = h[7] * t791 + t15 * t883 - (t9 * t837 - s1 * t272) + t483 * t202
+            + s3 * t882;
+        let t888 = c3 * t885 + t887;
+        let t889 = h[29] * t777 - t3 * t830 - 2.0 * h[26] * t833 + s1 * t197 + c2 * t888
+            - s2 * t886;
+        let t890 = s1 * t873
+            + c1 * (p.l5 * t806 - p.l4 * (s2 * t827 + c2 * t825) + t889);
+        let t891 = -(t829 + t890);
+        let t892 = -h[28] * t791 + c1 * t279 + t3 * t831 + s1 * t353 + p.l4 * t828
+            + s2 * t888 + c2 * t886;
+        let t893 = -t871;
+        let t894 = -qd[2] * s2 - t139;
+        let t895 = s2 * t9 - t894;
+        let t896 = qd[2] * c2 + t135;
+        let t897 = -qd[3] * t660 + c3 * t896 - s3 * t894;
+        let t898 = t660 * t19 + t897;
+        let t899 = t39 * t716;
+        let t900 = qd[3] * t659 + s3 * t896 + c3 * t894;
+        let t901 = -qd[4] * t716 - s4 * t897 + c4 * t900;
+        let t902 = t899 - t901;
+        let t903 = -2.0 * t753 * t46;
+        let t904 = 2.0 * t716 * t42 + t903;
+        let t905 = s6 * t716 - c6 * t753;
+        let t906 = qd[4] * t717 + c4 * t897 + s4 * t900;
+        let t907 = t150 - qd[5] * t754 - s5 * t901;
+        let t908 = -qd[6] * t905 + c6 * t906 - s6 * t907;
+        let t909 = h[3] * (t905 * t55 + t754 * t51 - t908);
+        let t910 = -h[14] * t904 + t909;
+        let t911 = t906 - t753 * t54 + t754 * t46;
+        let t912 = c6 * t716 + s6 * t753;
+        let t913 = h[3] * (2.0 * t754 * t55 + 2.0 * t912 * t77);
+        let t914 = t156 - qd[5] * t753 + c5 * t901;
+        let t915 = h[3] * (t914 + t912 * t51 + t905 * t77);
+        let t916 = -c6 * t913 - s6 * t915;
+        let t917 = h[14] * t911 + t916;
+        let t918 = s5 * t910 + c5 * t917;
+        let t919 = h[18] * t902 + t918;
+        let t920 = h[6] * t898 + t919;
+        let t921 = h[9] * t895 + t920;
+        let t922 = -t0;
+        let t923 = t922 + s2 * t15 + c2 * t8;
+        let t924 = t0 + t659 * t18 + t660 * t30;
+        let t925 = t922 + t716 * t45 + t717 * t32;
+        let t926 = c5 * t910 - s5 * t917;
+        let t927 = h[18] * t925 + t926;
+        let t928 = t717 * t45;
+        let t929 = t754 * t42 + t716 * t54;
+        let t930 = t929 - t907;
+        let t931 = -s6 * t913 + c6 * t915;
+        let t932 = h[14] * t930 + t931;
+        let t933 = -2.0 * h[18] * t928 + t932;
+        let t934 = c4 * t933 - s4 * t927;
+        let t935 = h[6] * t924 + t934;
+        let t936 = t659 * t30;
+        let t937 = -2.0 * h[6] * t936 + s4 * t933 + c4 * t927;
+        let t938 = c3 * t937 - s3 * t935;
+        let t939 = h[9] * t923 + t938;
+        let t940 = c2 * t15;
+        let t941 = -2.0 * h[9] * t940 + s3 * t937 + c3 * t935;
+        let t942 = c2 * t941 - s2 * t939;
+        let t943 = -p.l2 * (c1 * (-2.0 * qd[1] * h[26] + t921) - s1 * t942);
+        let t944 = p.l4 * t3;
+        let t945 = c2 * t944;
+        let t946 = c2 * h[25];
+        let t947 = h[23] * t660;
+        let t948 = -2.0 * s2 * t944 - 2.0 * h[0] * t940;
+        let t949 = -2.0 * t945 + h[0] * t923;
+        let t950 = c3 * t948 - s3 * t949;
+        let t951 = h[2] * t754;
+        let t952 = s3 * t948 - 2.0 * h[1] * t936 + c3 * t949;
+        let t953 = h[1] * t924 + t950;
+        let t954 = c4 * t952 - s4 * t953;
+        let t955 = p.l10 * t925 + p.l11 * (t39 * t717 - t906) + t954;
+        let t956 = qd[1] * p.l4;
+        let t957 = -2.0 * t956 + h[0] * t895;
+        let t958 = t957 + h[1] * t898;
+        let t959 = t958 + p.l10 * t902 - p.l11 * (2.0 * t716 * t32 + 2.0 * t928);
+        let t960 = h[12] * t754 + 0.5 * h[2] * t905;
+        let t961 = h[13] * t908 + 0.5 * (t951 * t55 + t754 * t232)
+            - (t960 * t51 + t905 * t227)
+            - h[3] * (-p.l12 * t904 + p.l13 * (t929 + t907) + s5 * t959 + c5 * t955);
+        let t962 = h[15] * t716 + h[16] * t754;
+        let t963 = -2.0 * p.l10 * t928 + p.l11 * (t899 + t901) + s4 * t952 + c4 * t953;
+        let t964 = h[16] * t716;
+        let t965 = h[13] * t912;
+        let t966 = 0.5 * h[2] * t914 + t960 * t77 - (t965 * t55 + t754 * t228)
+            + t912 * t227;
+        let t967 = t964 * t42 + t716 * t212 + h[17] * t907 - (t962 * t54 + t754 * t213)
+            - h[14] * t963 + c6 * t966;
+        let t968 = p.l13 * t909 - p.l12 * t931 + t967 - s6 * t961;
+        let t969 = h[21] * t717;
+        let t970 = h[17] * t753;
+        let t971 = c5 * t959 - s5 * t955;
+        let t972 = s6
+            * (p.l13 * (-t753 * t42 + t716 * t46 - t914) + p.l12 * t911 + t971);
+        let t973 = -p.l13 * (2.0 * t754 * t54 + t903) + p.l12 * t930 + t963;
+        let t974 = h[12] * t914 + t965 * t51 + t905 * t228
+            + 0.5 * h[2] * (qd[6] * t912 + s6 * t906 + c6 * t907)
+            - 0.5 * (t912 * t232 + t951 * t77) + h[3] * (c6 * t973 - t972);
+        let t975 = h[16] * t906 + t962 * t46 - (-t970 * t42 + t716 * t248) - t753 * t213
+            + t974;
+        let t976 = -p.l13 * t916 + t975;
+        let t977 = t246 - t717 * t244 + t969 * t32 + t716 * t258 + h[20] * t906
+            + h[18] * t954 + s5 * t976;
+        let t978 = p.l10 * t926 + c5 * t968 + t977;
+        let t979 = t210 + t947 * t30 - h[4] * t900 + t659 * t266 - h[6] * t950
+            - h[1] * t934 + t978;
+        let t980 = t203 - 2.0 * h[9] * t945 - h[7] * t896 + c2 * t200 + t946 * t8
+            + s2 * t272 + t979;
+        let t981 = h[0] * t938 + t980;
+        let t982 = s2 * h[7];
+        let t983 = h[20] * t716;
+        let t984 = h[15] * t906 - t970 * t54 - (-t753 * t212 + t964 * t46) + t754 * t248
+            + h[16] * t914;
+        let t985 = t984 + s6 * t966 + h[14] * t971 + p.l12 * t916 + c6 * t961;
+        let t986 = -t245 - t39 * t969 + t983 * t45 + t717 * t243 - p.l11 * t926 + t985;
+        let t987 = h[4] * t660;
+        let t988 = -h[18] * t958 + h[21] * t901 - (t983 * t32 + t716 * t243) - s5 * t968
+            + c5 * t976;
+        let t989 = p.l11 * t932 - p.l10 * t918 + t988;
+        let t990 = t267 + h[23] * t900 - (-t987 * t30 + t659 * t209) + c4 * t989;
+        let t991 = s4 * t986 + t990;
+        let t992 = 2.0 * h[9] * t956 + h[25] * t894 - (-t982 * t8 + s2 * t202)
+            + c3 * t991;
+        let t993 = -t19 * t947 - t987 * t18 + h[6] * t957 + t660 * t209 + h[1] * t919
+            + c4 * t986 - s4 * t989;
+        let t994 = -h[0] * t920 - s3 * t993 + t992;
+        let t995 = t201 - t946 * t9 - t982 * t15 + c2 * t202 + c3 * t993 + s3 * t991;
+        let t996 = t357 + 2.0 * t279 + h[27] * t3 + p.l5 * t921
+            - p.l4 * (s2 * t941 + c2 * t939) + c2 * t995 - s2 * t994;
+        let t997 = s1 * (t353 - h[27] * t0 + t981 - p.l5 * t942) + c1 * t996;
+        let t998 = -(t943 + t997);
+        let t999 = p.l4 * t942 + s2 * t995 + c2 * t994;
+        let t1000 = -t979;
+        let t1001 = c5 * c6;
+        let t1002 = t1001 * t55;
+        let t1003 = s5 * t51;
+        let t1004 = t1002 + t1003;
+        let t1005 = t28 - t29;
+        let t1006 = t43 + s4 * t1005;
+        let t1007 = c4 * t1005 + t588;
+        let t1008 = qd[5] * s5;
+        let t1009 = -t1008;
+        let t1010 = t1009 - s5 * t1007;
+        let t1011 = qd[6] * t1001;
+        let t1012 = -t1011;
+        let t1013 = t1012 + c6 * t1006 - s6 * t1010;
+        let t1014 = h[3] * (-t1013 + t1004);
+        let t1015 = c5 * t46;
+        let t1016 = h[14] * t1015;
+        let t1017 = -2.0 * t1016;
+        let t1018 = t1017 + t1014;
+        let t1019 = s5 * t46;
+        let t1020 = c5 * t54;
+        let t1021 = t1019 + t1020;
+        let t1022 = t1006 + t1021;
+        let t1023 = s5 * t55;
+        let t1024 = c5 * s6;
+        let t1025 = t1024 * t77;
+        let t1026 = h[3] * (2.0 * t1023 - 2.0 * t1025);
+        let t1027 = -c6 * t1026;
+        let t1028 = qd[5] * c5;
+        let t1029 = t1028 + c5 * t1007;
+        let t1030 = t1001 * t77;
+        let t1031 = t1024 * t51;
+        let t1032 = t1030 - t1031;
+        let t1033 = h[3] * (t1029 + t1032);
+        let t1034 = t1027 - s6 * t1033;
+        let t1035 = h[14] * t1022 + t1034;
+        let t1036 = c5 * t1018 - s5 * t1035;
+        let t1037 = h[18] * t39;
+        let t1038 = -2.0 * t1037;
+        let t1039 = s5 * t42;
+        let t1040 = t1039 - t1010;
+        let t1041 = -s6 * t1026;
+        let t1042 = t1041 + c6 * t1033;
+        let t1043 = h[14] * t1040 + t1042;
+        let t1044 = t1038 + t1043;
+        let t1045 = c4 * t1044 - s4 * t1036;
+        let t1046 = h[6] * t19;
+        let t1047 = -2.0 * t1046 + s4 * t1044 + c4 * t1036;
+        let t1048 = -s3 * t1045 + c3 * t1047;
+        let t1049 = -2.0 * h[9] * t9 + c3 * t1045 + s3 * t1047;
+        let t1050 = -s2 * t1048 + c2 * t1049;
+        let t1051 = h[6] * t18;
+        let t1052 = t32 - t1007;
+        let t1053 = s5 * t1018 + c5 * t1035;
+        let t1054 = h[18] * t1052 + t1053;
+        let t1055 = 2.0 * t1051 + t1054;
+        let t1056 = 2.0 * h[9] * t8 + t1055;
+        let t1057 = h[0] * t9;
+        let t1058 = c3 * t1057;
+        let t1059 = h[1] * t19;
+        let t1060 = -2.0 * s3 * t1057 - 2.0 * t1059;
+        let t1061 = 2.0 * s4 * t1058 + c4 * t1060;
+        let t1062 = c5 * t213;
+        let t1063 = s5 * h[16];
+        let t1064 = t1063 * t46;
+        let t1065 = c5 * h[17];
+        let t1066 = t1065 * t42;
+        let t1067 = -t1066 + t1064 + t1062;
+        let t1068 = qd[6] * t1024;
+        let t1069 = -t1068;
+        let t1070 = t1024 * t232;
+        let t1071 = s5 * h[2];
+        let t1072 = t1071 * t77;
+        let t1073 = t1001 * t228;
+        let t1074 = h[13] * t1024;
+        let t1075 = t1074 * t51;
+        let t1076 = -t1075 + t1073 - 0.5 * (-t1070 + t1072);
+        let t1077 = t1061 + p.l11 * (t45 - t1006);
+        let t1078 = h[0] * t8;
+        let t1079 = h[1] * t18;
+        let t1080 = 2.0 * t1078 + 2.0 * t1079;
+        let t1081 = t1080 + p.l10 * t1052;
+        let t1082 = -s5 * t1077 + c5 * t1081;
+        let t1083 = c5 * t42;
+        let t1084 = s5 * t54;
+        let t1085 = -p.l13 * (2.0 * t1084 + 2.0 * t1015);
+        let t1086 = p.l10 * t39;
+        let t1087 = -2.0 * t1086;
+        let t1088 = -2.0 * c4 * t1058 + t1087 + s4 * t1060 + p.l11 * (t32 + t1007);
+        let t1089 = -s6 * (p.l13 * (t1083 - t1029) + t1082 + p.l12 * t1022)
+            + c6 * (t1088 + p.l12 * t1040 + t1085);
+        let t1090 = h[12] * t1029 + 0.5 * h[2] * (t1069 + s6 * t1006 + c6 * t1010)
+            + t1076 + h[3] * t1089;
+        let t1091 = h[16] * t1006 + t1067 - p.l13 * t1034 + t1090;
+        let t1092 = s5 * t213;
+        let t1093 = t1063 * t54;
+        let t1094 = -(t1093 + t1092);
+        let t1095 = h[2] * t1001;
+        let t1096 = s5 * h[12];
+        let t1097 = t1096 + 0.5 * t1095;
+        let t1098 = t1024 * t227;
+        let t1099 = s5 * t228;
+        let t1100 = t1074 * t55;
+        let t1101 = t1097 * t77 - (-t1100 + t1099) - t1098;
+        let t1102 = 0.5 * h[2] * t1029 + t1101;
+        let t1103 = p.l12 * t1015;
+        let t1104 = -2.0 * t1103;
+        let t1105 = s5 * t232;
+        let t1106 = t1071 * t55;
+        let t1107 = t1001 * t227;
+        let t1108 = 0.5 * (t1106 + t1105) - (t1097 * t51 + t1107);
+        let t1109 = h[13] * t1013
+            - h[3] * (p.l13 * (t1010 + t1039) + c5 * t1077 + s5 * t1081 + t1104) + t1108;
+        let t1110 = h[17] * t1010 - h[14] * t1088 + t1094 + p.l13 * t1014 - p.l12 * t1042
+            - s6 * t1109 + c6 * t1102;
+        let t1111 = -t624 + h[20] * t1006 + h[18] * t1061 + p.l10 * t1036 + s5 * t1091
+            + c5 * t1110;
+        let t1112 = 2.0 * h[6] * t1058 - t535 - h[4] * t1005 - h[1] * t1045 + t1111;
+        let t1113 = t1112 + h[0] * t1048;
+        let t1114 = h[22] * t30;
+        let t1115 = h[19] * t32;
+        let t1116 = 2.0 * t244 - t1115;
+        let t1117 = h[21] * t1007 - h[18] * t1080 + t1116 + p.l11 * t1043 - p.l10 * t1053
+            + c5 * t1091 - s5 * t1110;
+        let t1118 = h[19] * t45;
+        let t1119 = t1118 - t258;
+        let t1120 = s5 * t248;
+        let t1121 = t1065 * t54;
+        let t1122 = c5 * t212;
+        let t1123 = -t1122 + t1121 + t1120;
+        let t1124 = h[15] * t1006 + h[16] * t1029 + t1123 + h[14] * t1082 + p.l12 * t1034
+            + c6 * t1109 + s6 * t1102;
+        let t1125 = t1119 - p.l11 * t1036 + t1124;
+        let t1126 = -t1114 + h[23] * t1005 + s4 * t1125 + c4 * t1117;
+        let t1127 = h[22] * t18;
+        let t1128 = 2.0 * h[6] * t1078 + t1127 - (t265 + t266) + h[1] * t1054
+            + c4 * t1125 - s4 * t1117;
+        let t1129 = -h[25] * t8 - 2.0 * t200 - h[24] * t8 - h[0] * t1055 + c3 * t1126
+            - s3 * t1128;
+        let t1130 = h[24] * t15 - t272 + s3 * t1126 + c3 * t1128;
+        let t1131 = -c1
+            * (p.l5 * t1056 - p.l4 * (c2 * t1048 + s2 * t1049) - s2 * t1129
+                + c2 * t1130);
+        let t1132 = t418 * t1056 - s1 * (t1113 - p.l5 * t1050) + t1131;
+        let t1133 = -t370 * t1050 + t1132;
+        let t1134 = p.l4 * t1050 + c2 * t1129 + s2 * t1130;
+        let t1135 = -t1112;
+        let t1136 = t44 - t43;
+        let t1137 = s5 * t32;
+        let t1138 = t1008 - t1137;
+        let t1139 = t1011 + c6 * t1136 - s6 * t1138;
+        let t1140 = h[3] * (-t1002 - t1139 - t1003);
+        let t1141 = 2.0 * t1016 + t1140;
+        let t1142 = t1136 - t1020 - t1019;
+        let t1143 = h[3] * (-2.0 * t1023 + 2.0 * t1025);
+        let t1144 = c5 * t32;
+        let t1145 = -t1028 + t1144;
+        let t1146 = h[3] * (t1145 - t1030 + t1031);
+        let t1147 = -c6 * t1143 - s6 * t1146;
+        let t1148 = h[14] * t1142 + t1147;
+        let t1149 = s5 * t1141 + c5 * t1148;
+        let t1150 = h[18] * t32;
+        let t1151 = -2.0 * t1150 + t1149;
+        let t1152 = -2.0 * t1051 + t1151;
+        let t1153 = c5 * t1141 - s5 * t1148;
+        let t1154 = -t1039;
+        let t1155 = t1154 - t1138;
+        let t1156 = -s6 * t1143 + c6 * t1146;
+        let t1157 = h[14] * t1155 + t1156;
+        let t1158 = 2.0 * t1037 + t1157;
+        let t1159 = c4 * t1158 - s4 * t1153;
+        let t1160 = 2.0 * t1046 + s4 * t1158 + c4 * t1153;
+        let t1161 = -s3 * t1159 + c3 * t1160;
+        let t1162 = c4 * t1059;
+        let t1163 = 2.0 * t1162 + p.l11 * (-t45 - t1136);
+        let t1164 = p.l10 * t32;
+        let t1165 = -2.0 * t1079 - 2.0 * t1164;
+        let t1166 = -s5 * t1163 + c5 * t1165;
+        let t1167 = 2.0 * s4 * t1059 + 2.0 * t1086;
+        let t1168 = c6 * (t1167 + p.l12 * t1155 - p.l13 * (-2.0 * t1084 - 2.0 * t1015));
+        let t1169 = -s6 * (p.l13 * (-t1083 - t1145) + t1166 + p.l12 * t1142) + t1168;
+        let t1170 = h[12] * t1145 + 0.5 * h[2] * (t1068 + s6 * t1136 + c6 * t1138)
+            + t1075 - t1073 - 0.5 * (t1070 - t1072) + h[3] * t1169;
+        let t1171 = h[16] * t1136 + t1066 - t1064 - t1062 - p.l13 * t1147 + t1170;
+        let t1172 = -t1096 - 0.5 * t1095;
+        let t1173 = 0.5 * h[2] * t1145 + t1172 * t77 - (t1100 - t1099) + t1098;
+        let t1174 = h[13] * t1139 + 0.5 * (-t1106 - t1105)
+            - h[3] * (p.l13 * (t1138 + t1154) + c5 * t1163 + s5 * t1165 + 2.0 * t1103)
+            - (t1172 * t51 - t1107);
+        let t1175 = -h[14] * t1167 + h[17] * t1138 - (-t1093 - t1092) + c6 * t1173
+            - s6 * t1174;
+        let t1176 = p.l13 * t1140 - p.l12 * t1156 + t1175;
+        let t1177 = 2.0 * h[18] * t1162 + t624 + h[20] * t1136 + p.l10 * t1153
+            + c5 * t1176 + s5 * t1171;
+        let t1178 = -h[1] * t1159 + t1177;
+        let t1179 = t1178 + h[0] * t1161;
+        let t1180 = c3 * t1159 + s3 * t1160;
+        let t1181 = h[21] * t32;
+        let t1182 = -2.0 * t244 + 2.0 * h[18] * t1079 + t1181 + t1115 + p.l11 * t1157
+            - s5 * t1176 + c5 * t1171;
+        let t1183 = -p.l10 * t1149 + t1182;
+        let t1184 = h[15] * t1136 + h[16] * t1145 - t1121 + t1122 - t1120 + h[14] * t1166
+            + s6 * t1173;
+        let t1185 = p.l12 * t1147 + c6 * t1174 + t1184;
+        let t1186 = t258 - t1118 + t1185 - p.l11 * t1153;
+        let t1187 = t1114 + t569 + s4 * t1186 + c4 * t1183;
+        let t1188 = -t1127 - (t264 - t266) + h[1] * t1151 + c4 * t1186 - s4 * t1183;
+        let t1189 = -h[0] * t1152 + c3 * t1187 - s3 * t1188;
+        let t1190 = s3 * t1187 + c3 * t1188;
+        let t1191 = t485 * t1152 + t488 * t1161 + t489 * t1180 - s1 * t1179
+            - t484 * t1190 + t483 * t1189;
+        let t1192 = t579 * t1180 - t578 * t1161 + s2 * t1190 + c2 * t1189;
+        let t1193 = -t1178;
+        let t1194 = t1009 + t1137;
+        let t1195 = t1012 + t604 - s6 * t1194;
+        let t1196 = h[3] * (-t1195 + t1004);
+        let t1197 = t1017 + t1196;
+        let t1198 = t45 + t1021;
+        let t1199 = t1028 - t1144;
+        let t1200 = h[3] * (t1199 + t1032);
+        let t1201 = t1027 - s6 * t1200;
+        let t1202 = h[14] * t1198 + t1201;
+        let t1203 = c5 * t1197 - s5 * t1202;
+        let t1204 = t1039 - t1194;
+        let t1205 = t1041 + c6 * t1200;
+        let t1206 = h[14] * t1204 + t1205;
+        let t1207 = t1038 + t1206;
+        let t1208 = c4 * t1207 - s4 * t1203;
+        let t1209 = c5 * t1164;
+        let t1210 = -s6 * (2.0 * t1209 + p.l13 * (t1083 - t1199) + p.l12 * t1198)
+            + c6 * (t1087 + p.l12 * t1204 + t1085);
+        let t1211 = h[12] * t1199 + 0.5 * h[2] * (t1069 + t594 + c6 * t1194) + t1076
+            + h[3] * t1210;
+        let t1212 = t640 + t1067 - p.l13 * t1201 + t1211;
+        let t1213 = 0.5 * h[2] * t1199 + t1101;
+        let t1214 = h[13] * t1195
+            - h[3] * (2.0 * s5 * t1164 + p.l13 * (t1039 + t1194) + t1104) + t1108;
+        let t1215 = 2.0 * h[14] * t1086 + h[17] * t1194 + t1094 + p.l13 * t1196
+            - p.l12 * t1205 - s6 * t1214 + c6 * t1213;
+        let t1216 = p.l10 * t1203 + s5 * t1212 + c5 * t1215;
+        let t1217 = t1216 - h[1] * t1208;
+        let t1218 = s4 * t1207 + c4 * t1203;
+        let t1219 = s5 * t1197 + c5 * t1202;
+        let t1220 = -t1181 + t1116 + p.l11 * t1206 - p.l10 * t1219 + c5 * t1212
+            - s5 * t1215;
+        let t1221 = t625 + 2.0 * h[14] * t1209 + h[16] * t1199 + t1123 + p.l12 * t1201
+            + c6 * t1214 + s6 * t1213;
+        let t1222 = t1119 - p.l11 * t1203 + t1221;
+        let t1223 = s4 * t1222 + c4 * t1220;
+        let t1224 = 2.0 * t1150 + t1219;
+        let t1225 = h[1] * t1224 + c4 * t1222 - s4 * t1220;
+        let t1226 = t584 * t1224 + t586 * t1218 + t587 * t1208 - s1 * t1217
+            + t583 * t1223 + t582 * t1225;
+        let t1227 = -t661 * t1224 + t662 * t1218 + t663 * t1208 + t660 * t1223
+            + t659 * t1225;
+        let t1228 = -t666 * t1208 + t665 * t1218 + t1217;
+        let t1229 = -t1217;
+        let t1230 = h[3] * c6 * t77;
+        let t1231 = h[3] * (t46 + c6 * t51 + s6 * t77);
+        let t1232 = -2.0 * c6 * t1230 - s6 * t1231;
+        let t1233 = -qd[6] * s6 + s6 * t54;
+        let t1234 = h[3] * (s6 * t55 - t1233);
+        let t1235 = -2.0 * h[14] * t42 + t1234;
+        let t1236 = c5 * t1235 - s5 * t1232;
+        let t1237 = c6 * h[13];
+        let t1238 = 2.0 * h[3] * c6 * p.l12 * t54 + t704
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) - 0.5 * c6 * t232 + t1237 * t51
+            + s6 * t228;
+        let t1239 = h[15] * t46 - t248 + t1238 - p.l13 * t1232;
+        let t1240 = -2.0 * s6 * t1230 + c6 * t1231;
+        let t1241 = s6 * h[2];
+        let t1242 = 0.5 * t696 - t1237 * t55 + 0.5 * t1241 * t77 + c6 * t227;
+        let t1243 = 2.0 * p.l12 * h[3] * t42 + h[13] * t1233
+            - (0.5 * t1241 * t51 + s6 * t227);
+        let t1244 = -h[17] * t54 + 2.0 * t212 - h[15] * t54 + p.l13 * t1234 + c6 * t1242
+            - s6 * t1243;
+        let t1245 = -p.l12 * t1240 + t1244;
+        let t1246 = p.l10 * t1236 + s5 * t1239 + c5 * t1245;
+        let t1247 = 2.0 * h[14] * t54 + t1240;
+        let t1248 = s5 * t1235 + c5 * t1232;
+        let t1249 = p.l11 * t1247 - p.l10 * t1248 + c5 * t1239 - s5 * t1245;
+        let t1250 = s6 * t1242 + c6 * t1243 + p.l12 * t1232;
+        let t1251 = t1250 - p.l11 * t1236;
+        let t1252 = t674 * t1247 + t671 * t1248 + t673 * t1236 + t669 * t1251
+            - s1 * t1246 + t670 * t1249;
+        let t1253 = t720 * t1247 + t718 * t1248 + t719 * t1236 + t716 * t1251
+            + t717 * t1249;
+        let t1254 = t724 * t1247 + t723 * t1236 + t1246;
+        let t1255 = t727 * t1247 - t726 * t1236 - t1246;
+        let t1256 = h[3] * t55;
+        let t1257 = c6 * t1256;
+        let t1258 = p.l13 * t1257;
+        let t1259 = h[3] * t51;
+        let t1260 = s6 * t1256;
+        let t1261 = h[12] * t77 - t228;
+        let t1262 = t232 - h[13] * t51 - h[12] * t51;
+        let t1263 = 2.0 * p.l12 * t1260 + 2.0 * p.l13 * t1259 + c6 * t1261 - s6 * t1262;
+        let t1264 = -2.0 * p.l12 * t1257 + s6 * t1261 + c6 * t1262;
+        let t1265 = -2.0 * t737 * t1260 - 2.0 * t1257 * t741 + 2.0 * t1259 * t740
+            + 2.0 * t730 * t1258 + t729 * t1263 + t669 * t1264;
+        let t1266 = -2.0 * t759 * t1257 + 2.0 * t758 * t1259 - 2.0 * t755 * t1260
+            + 2.0 * t754 * t1258 - t753 * t1263 + t716 * t1264;
+        let t1267 = s5 * t1258;
+        let t1268 = c5 * t1263;
+        let t1269 = 2.0 * t1267 + t1268;
+        let t1270 = 2.0 * t763 * t1257 + 2.0 * t762 * t1259 - 2.0 * t724 * t1260 + t1269;
+        let t1271 = 2.0 * t770 * t1257 + 2.0 * t769 * t1259 - 2.0 * t727 * t1260
+            - 2.0 * t1267 - t1268;
+        let t1272 = 2.0 * t773 * t1257 + 2.0 * t772 * t1259 + t1269;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t355;
-                m[(0, 2)] = t460;
-                m[(0, 3)] = t553;
-                m[(0, 4)] = t630;
-                m[(0, 5)] = t685;
-                m[(0, 6)] = t721;
-                m[(1, 1)] = t356;
-                m[(1, 2)] = t461;
-                m[(1, 3)] = t556;
-                m[(1, 4)] = t636;
-                m[(1, 5)] = t691;
-                m[(1, 6)] = t729;
-                m[(2, 1)] = t352;
-                m[(2, 2)] = t447;
-                m[(2, 3)] = t551;
-                m[(2, 4)] = t639;
-                m[(2, 5)] = t695;
-                m[(2, 6)] = t736;
-                m[(3, 1)] = t357;
-                m[(3, 2)] = t462;
-                m[(3, 3)] = t557;
-                m[(3, 4)] = t640;
-                m[(3, 5)] = t698;
-                m[(3, 6)] = t740;
-                m[(4, 1)] = t350;
-                m[(4, 2)] = t445;
-                m[(4, 3)] = t549;
-                m[(4, 4)] = t627;
-                m[(4, 5)] = t682;
-                m[(4, 6)] = t743;
-                m[(5, 1)] = t338;
-                m[(5, 2)] = t453;
-                m[(5, 3)] = t543;
-                m[(5, 4)] = t624;
-                m[(5, 5)] = t683;
-                m[(5, 6)] = t720;
-                m[(6, 1)] = t329;
-                m[(6, 2)] = t437;
-                m[(6, 3)] = t533;
-                m[(6, 4)] = t614;
-                m[(6, 5)] = t674;
-                m[(6, 6)] = t714;
+                m[(0, 1)] = t366;
+                m[(0, 2)] = t480;
+                m[(0, 3)] = t577;
+                m[(0, 4)] = t658;
+                m[(0, 5)] = t715;
+                m[(0, 6)] = t752;
+                m[(1, 1)] = t368;
+                m[(1, 2)] = t481;
+                m[(1, 3)] = t580;
+                m[(1, 4)] = t664;
+                m[(1, 5)] = t721;
+                m[(1, 6)] = t760;
+                m[(2, 1)] = t363;
+                m[(2, 2)] = t463;
+                m[(2, 3)] = t575;
+                m[(2, 4)] = t667;
+                m[(2, 5)] = t725;
+                m[(2, 6)] = t767;
+                m[(3, 1)] = t369;
+                m[(3, 2)] = t482;
+                m[(3, 3)] = t581;
+                m[(3, 4)] = t668;
+                m[(3, 5)] = t728;
+                m[(3, 6)] = t771;
+                m[(4, 1)] = t360;
+                m[(4, 2)] = t460;
+                m[(4, 3)] = t573;
+                m[(4, 4)] = t655;
+                m[(4, 5)] = t711;
+                m[(4, 6)] = t774;
+                m[(5, 1)] = t261;
+                m[(5, 2)] = t470;
+                m[(5, 3)] = t566;
+                m[(5, 4)] = t651;
+                m[(5, 5)] = t713;
+                m[(5, 6)] = t751;
+                m[(6, 1)] = t254;
+                m[(6, 2)] = t449;
+                m[(6, 3)] = t553;
+                m[(6, 4)] = t638;
+                m[(6, 5)] = t702;
+                m[(6, 6)] = t745;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t854;
-                m[(0, 1)] = t955;
-                m[(0, 2)] = t1090;
-                m[(0, 3)] = t1146;
-                m[(0, 4)] = t1182;
-                m[(0, 5)] = t1208;
-                m[(0, 6)] = t1221;
-                m[(1, 0)] = t855;
-                m[(1, 1)] = t956;
-                m[(1, 2)] = t1091;
-                m[(1, 3)] = t1147;
-                m[(1, 4)] = t1183;
-                m[(1, 5)] = t1209;
-                m[(1, 6)] = t1222;
-                m[(2, 0)] = t832;
-                m[(2, 1)] = t933;
-                m[(2, 2)] = t1064;
-                m[(2, 3)] = t1132;
-                m[(2, 4)] = t1184;
-                m[(2, 5)] = t1210;
-                m[(2, 6)] = t1226;
-                m[(3, 0)] = t856;
-                m[(3, 1)] = t957;
-                m[(3, 2)] = t1092;
-                m[(3, 3)] = t1148;
-                m[(3, 4)] = t1185;
-                m[(3, 5)] = t1211;
-                m[(3, 6)] = t1227;
-                m[(4, 0)] = t823;
-                m[(4, 1)] = t924;
-                m[(4, 2)] = t1054;
-                m[(4, 3)] = t1130;
-                m[(4, 4)] = t1172;
-                m[(4, 5)] = t1202;
-                m[(4, 6)] = t1228;
-                m[(5, 0)] = t843;
-                m[(5, 1)] = t943;
-                m[(5, 2)] = t1082;
-                m[(5, 3)] = t1140;
-                m[(5, 4)] = t1177;
-                m[(5, 5)] = t1206;
-                m[(5, 6)] = t1220;
-                m[(6, 0)] = t806;
-                m[(6, 1)] = t907;
-                m[(6, 2)] = t1010;
-                m[(6, 3)] = t1124;
-                m[(6, 4)] = t1167;
-                m[(6, 5)] = t1195;
+                m[(0, 0)] = t891;
+                m[(0, 1)] = t998;
+                m[(0, 2)] = t1133;
+                m[(0, 3)] = t1191;
+                m[(0, 4)] = t1226;
+                m[(0, 5)] = t1252;
+                m[(0, 6)] = t1265;
+                m[(1, 0)] = t892;
+                m[(1, 1)] = t999;
+                m[(1, 2)] = t1134;
+                m[(1, 3)] = t1192;
+                m[(1, 4)] = t1227;
+                m[(1, 5)] = t1253;
+                m[(1, 6)] = t1266;
+                m[(2, 0)] = t872;
+                m[(2, 1)] = t981;
+                m[(2, 2)] = t1113;
+                m[(2, 3)] = t1179;
+                m[(2, 4)] = t1228;
+                m[(2, 5)] = t1254;
+                m[(2, 6)] = t1270;
+                m[(3, 0)] = t893;
+                m[(3, 1)] = t1000;
+                m[(3, 2)] = t1135;
+                m[(3, 3)] = t1193;
+                m[(3, 4)] = t1229;
+                m[(3, 5)] = t1255;
+                m[(3, 6)] = t1271;
+                m[(4, 0)] = t870;
+                m[(4, 1)] = t978;
+                m[(4, 2)] = t1111;
+                m[(4, 3)] = t1177;
+                m[(4, 4)] = t1216;
+                m[(4, 5)] = t1246;
+                m[(4, 6)] = t1272;
+                m[(5, 0)] = t879;
+                m[(5, 1)] = t985;
+                m[(5, 2)] = t1124;
+                m[(5, 3)] = t1185;
+                m[(5, 4)] = t1221;
+                m[(5, 5)] = t1250;
+                m[(5, 6)] = t1264;
+                m[(6, 0)] = t859;
+                m[(6, 1)] = t974;
+                m[(6, 2)] = t1090;
+                m[(6, 3)] = t1170;
+                m[(6, 4)] = t1211;
+                m[(6, 5)] = t1238;
                 m
             },
         }
@@ -21220,7 +20947,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2775 additions, 3853 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
+/// Cost: 2775 additions, 3857 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -21260,149 +20987,113 @@ pub fn inverse_dynamics_derivatives(
         let u10 = p.l5 * p.l5;
         let u11 = p.m_conn * (u5 + 0.08333333333333333 * u10);
         let u12 = u8 + 0.25 * u10;
-        let u13 = p.m_conn * (-0.25 * u10 + u12);
-        let u14 = -u8;
-        let u15 = p.m_conn * (u14 + u12);
-        let u16 = p.m_conn * u12;
-        let u17 = p.l4 * p.l5;
-        let u18 = -0.5 * p.m_conn * u17;
-        let u19 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor;
-        let u20 = p.l6 * p.l6;
+        let u13 = -u8;
+        let u14 = p.l4 * p.l5;
+        let u15 = p.l6 * p.l6;
+        let u16 = p.l6 + 0.5 * p.l7;
+        let u17 = u2 + u6;
+        let u18 = p.l8 * p.l8;
+        let u19 = p.l8 + 0.5 * p.l9;
+        let u20 = p.l10 * p.l10;
         let u21 = 0.25 * p.m_motor * u20 + p.m_motor * (u5 + 0.08333333333333333 * u20);
-        let u22 = p.l6 + 0.5 * p.l7;
-        let u23 = p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u24 = p.m_conn * u22 * u22;
-        let u25 = u2 + u6;
-        let u26 = p.l8 * p.l8;
-        let u27 = 0.25 * p.m_motor * u26 + p.m_motor * (u5 + 0.08333333333333333 * u26);
-        let u28 = p.l8 + 0.5 * p.l9;
-        let u29 = p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u30 = p.m_conn * u28 * u28;
-        let u31 = p.l10 * p.l10;
-        let u32 = 0.25 * p.m_motor * u31 + p.m_motor * (u5 + 0.08333333333333333 * u31);
-        let u33 = p.l11 * p.l11;
-        let u34 = p.m_conn * (u5 + 0.08333333333333333 * u33);
-        let u35 = u31 + 0.25 * u33;
-        let u36 = p.m_conn * u35;
-        let u37 = p.m_conn * (-0.25 * u33 + u35);
-        let u38 = -u31;
-        let u39 = p.m_conn * (u38 + u35);
-        let u40 = p.l10 * p.l11;
-        let u41 = -0.5 * p.m_conn * u40;
-        let u42 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor;
-        let u43 = p.l12 * p.l12;
-        let u44 = 0.5 * p.l12 * p.m_motor;
-        let u45 = 0.25 * p.m_motor * u43 + p.m_motor * (u5 + 0.08333333333333333 * u43);
-        let u46 = p.l13 * p.l13;
-        let u47 = p.m_conn * (u5 + 0.08333333333333333 * u46);
-        let u48 = u43 + 0.25 * u46;
-        let u49 = -u43;
-        let u50 = p.m_conn * (u49 + u48);
-        let u51 = p.m_conn * u48;
-        let u52 = p.m_conn * (-0.25 * u46 + u48);
-        let u53 = p.l12 * p.l13;
-        let u54 = -0.5 * p.m_conn * u53;
-        let u55 = p.l14 * p.l14;
-        let u56 = 0.25 * p.m_motor * u55 + p.m_motor * (u5 + 0.08333333333333333 * u55);
-        let u57 = p.l15 * p.l15;
-        let u58 = p.m_conn * (u5 + 0.08333333333333333 * u57);
-        let u59 = p.l15 * p.m_conn;
-        let u60 = u55 + 0.25 * u57;
-        let u61 = p.m_conn * (-0.25 * u57 + u60);
-        let u62 = p.m_conn * (-u55 + u60);
-        let u63 = p.m_conn * u60;
-        let u64 = p.m_conn * p.l14 * p.l15;
-        let u65 = p.body_mass * u0;
-        let u66 = u0 * u65;
-        let u67 = 0.002903152 * u66;
-        let u68 = u0 * u0;
-        let u69 = 0.005322688 * p.body_mass * u68;
-        let u70 = u69 + u23 + u24 + u67 + u21;
-        let u71 = u25 + 0.000698992 * u66;
-        let u72 = p.body_mass * u1;
-        let u73 = u1 * u72;
-        let u74 = 0.001468944 * u73;
-        let u75 = u1 * u1;
-        let u76 = 0.0029584 * p.body_mass * u75;
-        let u77 = u25 + 0.000234256 * u73;
-        let u78 = u76 + u29 + u30 + u74 + u27;
-        let u79 = p.l14 * p.body_mass;
-        let u80 = p.l14 * u79;
-        let u81 = 0.0038592240000000005 * u80;
-        let u82 = 0.006144864 * p.body_mass * u55 + 0.0021170159999999998 * u80;
-        let u83 = u7 + 0.006 * p.body_mass;
-        let u84 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u79;
-        let u85 = u6 + u82 + u56 + u61;
-        let u86 = u2 + u81 + u58 + u62;
-        let u87 = u58 + u63 + u82 + u56 - u86;
-        let u88 = p.l12 * u83;
-        let u89 = u43 + u46;
-        let u90 = -p.l12 * u59;
-        let u91 = u83 * (u49 + u89);
-        let u92 = u83 * u89;
-        let u93 = u83 * (-u46 + u89);
-        let u94 = -u53 * u83;
-        let u95 = 0.5 * p.l13 * u59;
-        let u96 = u7 + u83;
-        let u97 = p.l12 * p.m_conn + u44 - 0.5 * u59 + u88;
-        let u98 = 0.5 * p.l13 * p.m_conn + p.l13 * u83;
-        let u99 = u2 + u47 + u91 + u50;
-        let u100 = u90 + u6 + u93 + u45 + u52 + u86;
-        let u101 = u54 + u95 + u94;
-        let u102 = u90 + u92 + u47 + u51 + u45 + u86 - u99;
-        let u103 = p.l10 * u96;
-        let u104 = u31 + u33;
-        let u105 = 2.0 * p.l10 * u98;
-        let u106 = u104 * u96;
-        let u107 = u96 * (-u33 + u104);
-        let u108 = u96 * (u38 + u104);
-        let u109 = -u40 * u96;
-        let u110 = -p.l11 * u98;
-        let u111 = u7 + u96;
-        let u112 = 0.5 * p.l11 * p.m_conn + p.l11 * u96;
-        let u113 = u42 + u98 + u103;
-        let u114 = u6 + u107 + u32 + u37 + u105 + u99;
-        let u115 = u2 + u34 + u108 + u39;
-        let u116 = u41 + u109 + u110;
-        let u117 = u34 + u36 + u106 + u32 + u105 + u99 - u115;
-        let u118 = u75 * u111;
-        let u119 = u1 * u112;
-        let u121 = u7 + 0.016 * p.body_mass + u111;
-        let u122 = 0.5 * p.l8 * p.m_motor + p.m_conn * u28 + 0.00688 * u72 + u1 * u111;
-        let u123 = u118 + u78;
-        let u124 = u118 + u115 + u78;
-        let u125 = u77 + u115 - u124;
-        let u126 = u68 * u121;
-        let u127 = u0 * u112;
-        let u129 = u7 + 0.028 * p.body_mass + u121;
-        let u130 = 0.5 * p.l6 * p.m_motor + p.m_conn * u22 + 0.012208 * u65 + u0 * u121;
-        let u131 = u126 + u70;
-        let u132 = u71 + u124;
-        let u133 = u126 + u70 + u124 - u132;
-        let u134 = p.l4 * u129;
-        let u135 = u8 + u10;
-        let u136 = 2.0 * p.l4 * u112;
-        let u137 = (-u10 + u135) * u129;
-        let u138 = (u14 + u135) * u129;
-        let u139 = u135 * u129;
-        let u140 = -u17 * u129;
-        let u141 = -p.l5 * u112;
-        let u142 = u19 + u112 + u134;
-        let u143 = u6 + u9 + u13 + u136 + u137 + u132;
-        let u144 = u18 + u141 + u140;
-        let u145 = u11 + u16 + u9 + u136 + u139 - (u2 + u11 + u15 + u138) + u132;
-        let u146 = 1.0 / p.v_joint;
-        let u147 = -p.l10;
-        let u177 = -u1;
-        let u178 = -0.5 * u1;
+        let u22 = p.l11 * p.l11;
+        let u23 = p.m_conn * (u5 + 0.08333333333333333 * u22);
+        let u24 = u20 + 0.25 * u22;
+        let u25 = -u20;
+        let u26 = p.l10 * p.l11;
+        let u27 = p.l12 * p.l12;
+        let u28 = 0.25 * p.m_motor * u27 + p.m_motor * (u5 + 0.08333333333333333 * u27);
+        let u29 = p.l13 * p.l13;
+        let u30 = p.m_conn * (u5 + 0.08333333333333333 * u29);
+        let u31 = u27 + 0.25 * u29;
+        let u32 = -u27;
+        let u33 = p.l12 * p.l13;
+        let u34 = p.l14 * p.l14;
+        let u35 = 0.25 * p.m_motor * u34 + p.m_motor * (u5 + 0.08333333333333333 * u34);
+        let u36 = p.l15 * p.l15;
+        let u37 = p.m_conn * (u5 + 0.08333333333333333 * u36);
+        let u38 = p.l15 * p.m_conn;
+        let u39 = u34 + 0.25 * u36;
+        let u40 = p.m_conn * p.l14 * p.l15;
+        let u41 = p.body_mass * u0;
+        let u42 = u0 * u41;
+        let u43 = u0 * u0;
+        let u44 = p.body_mass * u1;
+        let u45 = u1 * u44;
+        let u46 = u1 * u1;
+        let u47 = p.l14 * p.body_mass;
+        let u48 = p.l14 * u47;
+        let u49 = 0.006144864 * p.body_mass * u34 + 0.0021170159999999998 * u48;
+        let u50 = u7 + 0.006 * p.body_mass;
+        let u51 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor + 0.006072 * u47;
+        let u52 = u27 + u29;
+        let u53 = u7 + u50;
+        let u54 = 0.5 * p.l13 * p.m_conn + p.l13 * u50;
+        let u55 = u20 + u22;
+        let u56 = 2.0 * p.l10 * u54;
+        let u57 = u7 + u53;
+        let u58 = 0.5 * p.l11 * p.m_conn + p.l11 * u53;
+        let u59 = u46 * u57;
+        let u60 = u1 * u58;
+        let u62 = u7 + 0.016 * p.body_mass + u57;
+        let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
+        let u64 = u43 * u62;
+        let u65 = u0 * u58;
+        let u67 = u7 + 0.028 * p.body_mass + u62;
+        let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
+        let u69 = u8 + u10;
+        let u70 = 2.0 * p.l4 * u58;
+        let u71 = 1.0 / p.v_joint;
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+            + p.m_motor * (u5 + 0.08333333333333333 * u15)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+            + p.m_motor * (u5 + 0.08333333333333333 * u18)
+            + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u104 = -u1;
+        let u105 = -0.5 * u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         let tanh = tanh_all([
-            qd[0] * u146,
-            qd[1] * u146,
-            qd[2] * u146,
-            qd[3] * u146,
-            qd[4] * u146,
-            qd[5] * u146,
-            qd[6] * u146,
+            qd[0] * u71,
+            qd[1] * u71,
+            qd[2] * u71,
+            qd[3] * u71,
+            qd[4] * u71,
+            qd[5] * u71,
+            qd[6] * u71,
         ]);
         let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
@@ -21435,97 +21126,98 @@ pub fn inverse_dynamics_derivatives(
         let t28 = c2 * t26 + s2 * t27;
         let t29 = c5 * t13 - s5 * t18;
         let t30 = s6 * t16 + c6 * t17;
-        let t31 = s0 * forces[1][0];
-        let t32 = c0 * forces[1][1];
-        let t33 = t31 + t32;
-        let t34 = s1 * t20;
-        let t35 = c2 * t33 + s2 * t34;
-        let t36 = s2 * t33 - c2 * t34;
-        let t37 = c3 * t35 + s3 * t36 + s4 * t30 + c4 * t29;
-        let t38 = c4 * t30 - s4 * t29;
-        let t39 = -s3 * t35 + c3 * t36;
-        let t40 = t39 + t38;
-        let t41 = c3 * t37 - s3 * t40;
+        let t31 = c4 * t30 - s4 * t29;
+        let t32 = s0 * forces[1][0];
+        let t33 = c0 * forces[1][1];
+        let t34 = t32 + t33;
+        let t35 = s1 * t20;
+        let t36 = c2 * t34 + s2 * t35;
+        let t37 = s2 * t34 - c2 * t35;
+        let t38 = -s3 * t36 + c3 * t37;
+        let t39 = t38 + t31;
+        let t40 = s3 * t37 + c3 * t36 + s4 * t30 + c4 * t29;
+        let t41 = c3 * t40 - s3 * t39;
         let t42 = t28 + t41;
-        let t43 = s2 * t26 - c2 * t27 + s3 * t37 + c3 * t40;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t40 + c3 * t39;
         let t44 = c2 * t43 - s2 * t42;
         let t45 = p.l14 * t17;
         let t46 = t45 - p.l13 * t18;
         let t47 = p.l15 * t17;
         let t48 = -p.l14 * t13 - p.l15 * t16;
-        let t49 = p.l13 * t13 + c6 * t47 - p.l12 * t30 - s6 * t48;
-        let t50 = p.l10 * t29 + s5 * t46 + c5 * t49;
-        let t51 = -0.5 * u1 * t39 - u1 * t38 + t50;
-        let t52 = 0.5 * u0 * t28 + t51 + u0 * t41;
-        let t53 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
-        let t54 = s6 * t47 + p.l12 * t18 + c6 * t48;
-        let t55 = -p.l11 * t29 + t54;
-        let t56 = s4 * t55 + c4 * t53;
-        let t57 = 0.5 * u1 * t21 + u1 * t19 + c4 * t55 - s4 * t53;
-        let t58 = -0.5 * u0 * t1 - u0 * t22 + c3 * t56 - s3 * t57;
-        let t59 = s3 * t56 + c3 * t57;
-        let t60 = c1 * (p.l5 * t23 + c2 * t59 - p.l4 * (s2 * t43 + c2 * t42) - s2 * t58);
-        let t61 = -(s1 * (t52 - p.l5 * t44) - p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = s2 * t59 + p.l4 * t44 + c2 * t58;
-        let t63 = -t51;
-        let t64 = p.l2 * qd[0] * qd[0];
-        let t65 = qd[0] * s1;
-        let t66 = qd[1] * t65;
-        let t67 = -qdd[0] * c1 + t66;
-        let t68 = qd[1] * u144;
-        let t69 = qd[1] * u143 - u144 * t65;
-        let t70 = t65 * t69;
-        let t71 = qd[1] * s2;
-        let t72 = qd[0] * c1;
-        let t73 = c2 * t72;
-        let t74 = t71 - t73;
-        let t75 = qd[2] - t65;
-        let t76 = qdd[1] * c2 - s2 * t67;
-        let t77 = -qd[2] * t74 + t76;
-        let t78 = t75 * t74 - t77;
+        let t49 = p.l13 * t13 + c6 * t47 - s6 * t48 - p.l12 * t30;
+        let t50 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t51 = s6 * t47 + c6 * t48 + p.l12 * t18;
+        let t52 = -p.l11 * t29 + t51;
+        let t53 = s4 * t52 + c4 * t50;
+        let t54 = 0.5 * u1 * t21 + u1 * t19 + c4 * t52 - s4 * t50;
+        let t55 = -0.5 * u0 * t1 - u0 * t22 - s3 * t54 + c3 * t53;
+        let t56 = s3 * t53 + c3 * t54;
+        let t57 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t58 = -0.5 * u1 * t38 + t57 - u1 * t31;
+        let t59 = 0.5 * u0 * t28 + t58 + u0 * t41;
+        let t60 = s1 * (t59 - p.l5 * t44)
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t56 - s2 * t55);
+        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = p.l4 * t44 + s2 * t56 + c2 * t55;
+        let t63 = -t58;
+        let t64 = qd[0] * c1;
+        let t65 = t64 * t64;
+        let t66 = qd[1] * qd[1] + t65;
+        let t67 = qd[0] * s1;
+        let t68 = t67 * t64;
+        let t69 = qdd[1] + t68;
+        let t70 = qd[1] * s2;
+        let t71 = c2 * t64;
+        let t72 = t70 - t71;
+        let t73 = qd[2] - t67;
+        let t74 = qd[1] * t67;
+        let t75 = -qdd[0] * c1 + t74;
+        let t76 = qdd[1] * c2 - s2 * t75;
+        let t77 = -qd[2] * t72 + t76;
+        let t78 = t73 * t72 - t77;
         let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
         let t83 = qd[0] * p.l2;
         let t84 = c1 * t83;
-        let t85 = p.l5 * t72;
+        let t85 = p.l5 * t64;
         let t86 = t84 - t85;
-        let t87 = qd[1] * c2 + s2 * t72;
+        let t87 = qd[1] * c2 + s2 * t64;
         let t88 = u0 * t87;
         let t89 = t86 - 0.5 * t88;
-        let t90 = p.l4 * t72;
+        let t90 = p.l4 * t64;
         let t91 = s2 * t90;
         let t92 = -s1 * t83;
         let t93 = qd[1] * p.l4;
-        let t94 = p.l5 * t65;
-        let t95 = t93 + t92 + t94;
+        let t94 = p.l5 * t67;
+        let t95 = t93 + t94 + t92;
         let t96 = c2 * t95;
         let t97 = t91 + t96;
-        let t98 = c2 * t90 - s2 * t95;
-        let t99 = u0 * t75;
-        let t100 = 0.5 * t99 + t98;
-        let t101 = (0.0001 + t97 * t97 + t89 * t89 + t100 * t100).sqrt();
+        let t98 = u0 * t73;
+        let t99 = c2 * t90 - s2 * t95;
+        let t100 = 0.5 * t98 + t99;
+        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
         let t102 = p.c_skin + p.f_skin / t101;
         let t103 = t89 * t102;
         let t104 = c3 * t87;
-        let t105 = s3 * t74;
+        let t105 = s3 * t72;
         let t106 = t104 + t105;
-        let t107 = -qd[3] + t75;
+        let t107 = -qd[3] + t73;
         let t108 = qdd[1] * s2;
-        let t109 = c2 * t67;
+        let t109 = c2 * t75;
         let t110 = qd[2] * t87;
         let t111 = t108 + t109 + t110;
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t31 - t32;
+        let t115 = -t32 - t33;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
         let t119 = s4 * t106;
         let t120 = s3 * t87;
-        let t121 = c3 * t74;
+        let t121 = c3 * t72;
         let t122 = -t120 + t121;
         let t123 = c4 * t122;
         let t124 = t119 + t123;
@@ -21558,7 +21250,7 @@ pub fn inverse_dynamics_derivatives(
         let t151 = t150 + t148 + t149;
         let t152 = qdd[5] + t151;
         let t153 = qdd[0] * s1;
-        let t154 = qd[1] * t72;
+        let t154 = qd[1] * t64;
         let t155 = -t154;
         let t156 = -t153 + t155;
         let t157 = qdd[2] + t156;
@@ -21587,8 +21279,8 @@ pub fn inverse_dynamics_derivatives(
         let t180 = -t179 + t178;
         let t181 = s5 * t180;
         let t182 = t181 + t177;
-        let t183 = t182 + u84 * (t147 * t143 - t163);
-        let t184 = -u97 * t140 + t183;
+        let t183 = t182 + u51 * (t147 * t143 - t163);
+        let t184 = -u80 * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -21601,7 +21293,7 @@ pub fn inverse_dynamics_derivatives(
         let t194 = t192 + t193;
         let t195 = s6 * t194;
         let t196 = t195 + t191;
-        let t197 = -u84 * (t147 * t147 + t189) + t196;
+        let t197 = -u51 * (t147 * t147 + t189) + t196;
         let t198 = c6 * t197;
         let t199 = c5 * t130;
         let t200 = s5 * t159;
@@ -21609,1841 +21301,1884 @@ pub fn inverse_dynamics_derivatives(
         let t202 = t200 + t201 + t199;
         let t203 = qdd[6] + t202;
         let t204 = c6 * t194 - s6 * t190;
-        let t205 = t204 + u84 * (t143 * t188 + t203);
+        let t205 = t204 + u51 * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = u97 * t187 + t207;
+        let t208 = u80 * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = u113 * t133 + t210;
+        let t211 = u86 * t133 + t210;
         let t212 = t86 - t88 + 0.5 * u1 * t122;
-        let t213 = t99 + t98;
+        let t213 = t98 + t99;
         let t214 = c3 * t213;
         let t215 = s3 * t97;
         let t216 = t215 + t214;
-        let t217 = c3 * t97 - s3 * t213;
-        let t218 = u1 * t107;
-        let t219 = -0.5 * t218 + t217;
+        let t217 = u1 * t107;
+        let t218 = c3 * t97 - s3 * t213;
+        let t219 = -0.5 * t217 + t218;
         let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
         let t221 = p.c_skin + p.f_skin / t220;
         let t222 = t212 * t221;
-        let t223 = t118 + u122 * t114 + t222 + t211;
-        let t224 = t82 + u130 * t78 + t103 + t223;
-        let t225 = t157 + t87 * t74;
-        let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t0 - s2 * t226;
-        let t228 = t100 * t102;
-        let t229 = t122 * t122;
-        let t230 = t107 * t107 + t229;
-        let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t20 - s2 * t231;
-        let t233 = c3 * t232;
-        let t234 = s2 * t20;
-        let t235 = c2 * t231;
-        let t236 = t234 + t235;
+        let t223 = t118 + u63 * t114 + t222 + t211;
+        let t224 = t82 + u68 * t78 + t103 + t223;
+        let t225 = t67 * t67;
+        let t226 = t65 - t225;
+        let t227 = t157 + t87 * t72;
+        let t228 = -c1 * forces[0][2] - s1 * t79;
+        let t229 = c2 * t0 - s2 * t228;
+        let t230 = t100 * t102;
+        let t231 = -t158 + t106 * t122;
+        let t232 = s2 * t20;
+        let t233 = -c1 * forces[1][2] - s1 * t115;
+        let t234 = c2 * t233;
+        let t235 = t232 + t234;
+        let t236 = c2 * t20 - s2 * t233;
         let t237 = s3 * t236;
-        let t238 = t137 * t124;
-        let t239 = t159 + t238;
-        let t240 = c5 * t184;
-        let t241 = -s5 * t208;
-        let t242 = t241 + t240;
-        let t243 = u113 * t239 + t242;
-        let t244 = c4 * t243;
-        let t245 = t137 * t137;
-        let t246 = t131 * t131 + t245;
-        let t247 = t134 * t146;
-        let t248 = t247 - t161;
-        let t249 = s6 * t197;
-        let t250 = c6 * t205;
-        let t251 = t249 + t250;
-        let t252 = u97 * t248 + t251;
-        let t253 = -u113 * t246 + t252;
-        let t254 = s4 * t253;
-        let t255 = t233 + t237 - u122 * t230 + t254 + t216 * t221 + t244;
-        let t256 = c3 * t255;
-        let t257 = -t158 + t106 * t122;
-        let t258 = s3 * t232;
-        let t259 = -t258 + c3 * t236;
-        let t260 = -s4 * t243;
-        let t261 = c4 * t253;
-        let t262 = t261 + t260;
-        let t263 = t219 * t221;
-        let t264 = u122 * t257 + t259 + t263 + t262;
-        let t265 = -s3 * t264;
-        let t266 = t256 + t265;
-        let t267 = u130 * t225 + t227 + t228 + t266;
-        let t268 = c2 * t267;
-        let t269 = t87 * t87;
-        let t270 = t75 * t75 + t269;
-        let t271 = s2 * t0;
-        let t272 = c2 * t226;
-        let t273 = s3 * t255;
-        let t274 = c3 * t264;
-        let t275 = t271 + t272 - u130 * t270 + t97 * t102 + t273 + t274;
-        let t276 = s2 * t275;
-        let t277 = u131 * t75 - u127 * t74;
-        let t278 = u127 * t75;
-        let t279 = -t66;
-        let t280 = t72 * t72;
-        let t281 = qd[1] * qd[1] + t280;
-        let t282 = qdd[0] * p.l2;
-        let t283 = c1 * t282;
-        let t284 = 9.81 * s1 + t283 - p.l4 * t281 + p.l5 * (t279 + t67);
-        let t285 = -t75 * t278 - 0.5 * u0 * t82 - t74 * t277 + u133 * t77 - u130 * t284
-            - 0.5 * u0 * t103;
-        let t286 = u123 * t107 - u119 * t106;
-        let t287 = t122 * t286;
-        let t288 = u114 * t131 + u116 * t124;
-        let t289 = u116 * t131;
-        let t290 = t284 + u0 * t78;
-        let t291 = t290 + u1 * t114;
-        let t292 = u102 * t138;
-        let t293 = u100 * t134 + u101 * t146;
-        let t294 = t138 * t293;
-        let t295 = c6 * t161;
-        let t296 = s6 * t152;
-        let t297 = qd[6] * t188;
-        let t298 = u64 * t147;
-        let t299 = u87 * t188;
-        let t300 = t134 * t138;
-        let t301 = t131 * t137;
-        let t302 = t65 * t65;
-        let t303 = -t67;
-        let t304 = t64 - p.l5 * (t302 + t280) + p.l4 * (t279 + t303);
-        let t305 = t65 * t72;
-        let t306 = qdd[1] + t305;
-        let t307 = 9.81 * c1 - s1 * t282;
-        let t308 = t307 + p.l4 * t306 + p.l5 * (t155 - t156);
-        let t309 = c2 * t304 - s2 * t308;
-        let t310 = u0 * t225 + t309;
-        let t311 = c3 * t310;
-        let t312 = s2 * t304;
-        let t313 = c2 * t308;
-        let t314 = -u0 * t270 + t312 + t313;
-        let t315 = s3 * t314;
-        let t316 = -u1 * t230 + t311 + t315;
-        let t317 = -s3 * t310 + c3 * t314;
-        let t318 = u1 * t257 + t317;
-        let t319 = c4 * t316 - s4 * t318;
-        let t320 = p.l10 * t239 + p.l11 * (t301 - t151) + t319;
-        let t321 = -p.l11 * (t245 + t124 * t124) + t291 + p.l10 * t133;
-        let t322 = c5 * t321 - s5 * t320;
-        let t323 = p.l12 * t187 + p.l13 * (t300 - t202) + t322;
-        let t324 = s4 * t316;
-        let t325 = c4 * t318;
-        let t326 = -p.l10 * t246 + t324 + t325 + p.l11 * (t132 + t130);
-        let t327 = -p.l13 * (t146 * t146 + t139) + t326 + p.l12 * t248;
-        let t328 = t143 * t299 - 0.5 * t188 * t298 + u85 * t203
-            + 0.5 * u64 * (t297 + t296 + t295) + u84 * (c6 * t327 - s6 * t323);
-        let t329 = -t134 * t292 + t294 + u101 * t152 + p.l14 * t204 - p.l13 * t207
-            + t328;
-        let t330 = c5 * t329;
-        let t331 = u101 * t134;
-        let t332 = u85 * t147 + 0.5 * u64 * t143;
-        let t333 = t188 * t332;
-        let t334 = p.l15 * t204;
-        let t335 = -t147 * t299 + t333 + t334 + 0.5 * u64 * t203;
-        let t336 = c6 * t335;
-        let t337 = c5 * t320;
-        let t338 = s5 * t321;
-        let t339 = 0.5 * t147 * t298 - t143 * t332 + u87 * t163
-            - u84 * (-p.l12 * t140 + t338 + p.l13 * (t247 + t161) + t337);
-        let t340 = -p.l14 * t182 - p.l15 * t196 + t339;
-        let t341 = -s6 * t340;
-        let t342 = t134 * t331 - t146 * t293 + u102 * t161 - u97 * t326 + t336
-            - p.l12 * t251 + p.l13 * t183 + t341;
-        let t343 = -s5 * t342;
-        let t344 = t131 * t289 - t124 * t288 + u117 * t130 - u113 * t291 + p.l11 * t252
-            - p.l10 * t210 + t330 + t343;
-        let t345 = c4 * t344;
-        let t346 = u117 * t137;
-        let t347 = t137 * t288;
-        let t348 = s6 * t335;
-        let t349 = c6 * t340;
-        let t350 = -t138 * t331 + t146 * t292 + u100 * t152 + u101 * t202 + t348
-            + u97 * t322 + p.l12 * t207 + t349 - p.l11 * t242;
-        let t351 = u116 * t159 - t131 * t346 + t347 + t350;
-        let t352 = s4 * t351;
-        let t353 = -u119 * t158 - t287 + u125 * t128 + t352 + t345;
-        let t354 = c3 * t353;
-        let t355 = u119 * t107;
-        let t356 = -t355;
-        let t357 = t356 + u125 * t106;
-        let t358 = -s4 * t344;
-        let t359 = c4 * t351;
-        let t360 = 0.5 * u1 * t118 + t106 * t286 - t107 * t357 + u122 * t290
-            + 0.5 * u1 * t222 + u1 * t211 + t359 + t358;
-        let t361 = -s3 * t360;
-        let t362 = t285 - u0 * t223 + t354 + t361;
-        let t363 = -s2 * t362;
-        let t364 = u133 * t87;
-        let t365 = t87 * t277;
-        let t366 = s3 * t353;
-        let t367 = c3 * t360;
-        let t368 = -u127 * t157 - t75 * t364 + t365 + t366 + t367;
-        let t369 = c2 * t368;
-        let t370 = s1
-            * (qd[1] * t68 - u142 * t64 + u145 * t67 + t70 + p.l5 * t224 + t363 + t369
-                - p.l4 * (t276 + t268));
-        let t371 = -s2 * t267;
-        let t372 = c2 * t275;
-        let t373 = t372 + t371;
-        let t374 = t280 - t302;
-        let t375 = c2 * t65;
-        let t376 = t153 + t154;
-        let t377 = -qd[2] * t375 - s2 * t376;
-        let t378 = t75 * t375 - t72 * t74 - t377;
-        let t379 = t92 + t94;
-        let t380 = s2 * t65;
-        let t381 = u0 * t380;
-        let t382 = t379 + 0.5 * t381;
-        let t383 = 2.0 * t101;
-        let t384 = t101 * t101;
-        let t385 = p.l4 * t65;
-        let t386 = c2 * t385;
-        let t387 = t85 - t84;
-        let t388 = -t386 - s2 * t387;
-        let t389 = u0 * t72;
-        let t390 = -0.5 * t389 + t388;
-        let t391 = s2 * t385;
-        let t392 = -t391 + c2 * t387;
-        let t393 = (p.f_skin
-            * ((2.0 * t392 * t97 + 2.0 * t382 * t89 + 2.0 * t390 * t100) / t383)) / t384;
-        let t394 = t382 * t102 - t89 * t393;
-        let t395 = -c3 * t380 + s3 * t375;
-        let t396 = -qd[2] * t380 + c2 * t376;
-        let t397 = -qd[3] * t395 - s3 * t377 + c3 * t396;
-        let t398 = t107 * t395 - t72 * t106 + t397;
-        let t399 = s3 * t380 + c3 * t375;
-        let t400 = s4 * t395 + c4 * t399;
-        let t401 = qd[3] * t399 + c3 * t377 + s3 * t396;
-        let t402 = -qd[4] * t400 + c4 * t401 - s4 * t397;
-        let t403 = t131 * t400 - t72 * t124;
-        let t404 = t403 - t402;
-        let t405 = -c5 * t72;
-        let t406 = c4 * t395 - s4 * t399;
-        let t407 = t405 - s5 * t406;
-        let t408 = 2.0 * t407 * t138;
-        let t409 = 2.0 * t400 * t134 + t408;
-        let t410 = s6 * t400 + c6 * t407;
-        let t411 = -s5 * t72;
-        let t412 = t411 + c5 * t406;
-        let t413 = c5 * t67 - qd[5] * t412 - s5 * t402;
-        let t414 = qd[4] * t406 + s4 * t401 + c4 * t397;
-        let t415 = -qd[6] * t410 + c6 * t414 - s6 * t413;
-        let t416 = t179 - t178;
-        let t417 = s2 * t416;
-        let t418 = c2 * t416;
-        let t419 = -c3 * t417 + s3 * t418;
-        let t420 = s3 * t417 + c3 * t418;
-        let t421 = c4 * t419 - s4 * t420;
-        let t422 = s5 * t165 + c5 * t421;
-        let t423 = t422 + u84 * (t147 * t410 + t412 * t143 - t415);
-        let t424 = -u97 * t409 + t423;
-        let t425 = t412 * t138 + t407 * t146 + t414;
-        let t426 = c6 * t400 - s6 * t407;
-        let t427 = c5 * t165 - s5 * t421;
-        let t428 = s4 * t419 + c4 * t420;
-        let t429 = s6 * t428 + c6 * t427;
-        let t430 = t429 - u84 * (2.0 * t412 * t147 + 2.0 * t426 * t188);
-        let t431 = s5 * t67 + qd[5] * t407 + c5 * t402;
-        let t432 = c6 * t428 - s6 * t427;
-        let t433 = t432 + u84 * (t410 * t188 + t426 * t143 + t431);
-        let t434 = c6 * t430 - s6 * t433;
-        let t435 = u97 * t425 + t434;
-        let t436 = s5 * t424 + c5 * t435;
-        let t437 = u113 * t404 + t436;
-        let t438 = t379 + t381 + 0.5 * u1 * t399;
-        let t439 = 2.0 * t220;
-        let t440 = t220 * t220;
-        let t441 = -t389 + t388;
-        let t442 = s3 * t392 + c3 * t441;
-        let t443 = 0.5 * u1 * t72 + c3 * t392 - s3 * t441;
-        let t444 = (p.f_skin
-            * ((2.0 * t438 * t212 + 2.0 * t442 * t216 + 2.0 * t443 * t219) / t439))
-            / t440;
-        let t445 = t438 * t221 - t212 * t444;
-        let t446 = t231 + u122 * t398 + t437 + t445;
-        let t447 = t226 + u130 * t378 + t394 + t446;
-        let t448 = t67 - t380 * t74 + t375 * t87;
-        let t449 = t81 - t80;
-        let t450 = s2 * t449;
-        let t451 = t390 * t102 - t100 * t393;
-        let t452 = -2.0 * t72 * t107 + 2.0 * t399 * t122;
-        let t453 = t67 + t406 * t124 + t400 * t137;
-        let t454 = c5 * t424 - s5 * t435;
-        let t455 = u113 * t453 + t454;
-        let t456 = 2.0 * t406 * t137;
-        let t457 = -2.0 * t72 * t131 + t456;
-        let t458 = t134 * t412 + t400 * t146;
-        let t459 = t458 - t413;
-        let t460 = s6 * t430 + c6 * t433;
-        let t461 = u97 * t459 + t460;
-        let t462 = -u113 * t457 + t461;
-        let t463 = t117 - t116;
-        let t464 = s2 * t463;
-        let t465 = c2 * t463;
-        let t466 = -c3 * t464 + s3 * t465 - u122 * t452 + s4 * t462 + c4 * t455
-            + t442 * t221 - t216 * t444;
-        let t467 = t303 + t395 * t122 + t399 * t106;
-        let t468 = c4 * t462 - s4 * t455;
-        let t469 = s3 * t464 + c3 * t465;
-        let t470 = t443 * t221 - t219 * t444;
-        let t471 = t469 + u122 * t467 + t468 + t470;
-        let t472 = c3 * t466 - s3 * t471;
-        let t473 = -t450 + u130 * t448 + t451 + t472;
-        let t474 = -2.0 * t72 * t75 - 2.0 * t380 * t87;
-        let t475 = c2 * t449 - u130 * t474 + t392 * t102 - t97 * t393 + s3 * t466
-            + c3 * t471;
-        let t476 = c2 * t475 - s2 * t473;
-        let t477 = -s1 * (-u142 * t281 + t224) + c1 * (2.0 * u142 * t305 + t447)
-            - (c1 * (u142 * t306 + t373) + s1 * (u142 * t374 + t476));
-        let t478 = t72 * t69;
-        let t479 = u144 * t72;
-        let t480 = u127 * t72;
-        let t481 = -u131 * t72;
-        let t482 = t481 - u127 * t375;
-        let t483 = t307 + 2.0 * p.l4 * t305 + p.l5 * (t155 + t376);
-        let t484 = -(-t75 * t480 - t72 * t278) + u133 * t377 - (t74 * t482 + t375 * t277)
-            - u130 * t483;
-        let t485 = -u123 * t72;
-        let t486 = t485 - u119 * t395;
-        let t487 = u116 * t72;
-        let t488 = -u114 * t72;
-        let t489 = t488 + u116 * t400;
-        let t490 = t483 + u0 * t378;
-        let t491 = t490 + u1 * t398;
-        let t492 = u100 * t400 + u101 * t412;
-        let t493 = u102 * t407;
-        let t494 = u87 * t426;
-        let t495 = u64 * t412;
-        let t496 = t143 * t494 + t410 * t299 + u85 * t431
-            - 0.5 * (t426 * t298 + t495 * t188)
-            + 0.5 * u64 * (qd[6] * t426 + s6 * t414 + c6 * t413);
-        let t497 = p.l4 * (t155 - t376);
-        let t498 = -9.81 * s1 - t283;
-        let t499 = t498 + p.l4 * t374 + p.l5 * (t66 + t303);
-        let t500 = c2 * t497 - s2 * t499;
-        let t501 = u0 * t448 + t500;
-        let t502 = -u0 * t474 + s2 * t497 + c2 * t499;
-        let t503 = -u1 * t452 + s3 * t502 + c3 * t501;
-        let t504 = c3 * t502 - s3 * t501;
-        let t505 = u1 * t467 + t504;
-        let t506 = c4 * t503 - s4 * t505;
-        let t507 = p.l10 * t453 + p.l11 * (t131 * t406 - t72 * t137 - t414) + t506;
-        let t508 = -p.l11 * (t456 + 2.0 * t400 * t124) + t491 + p.l10 * t404;
-        let t509 = c5 * t508 - s5 * t507;
-        let t510 = s6
-            * (p.l12 * t425 + p.l13 * (t134 * t407 + t400 * t138 - t431) + t509);
-        let t511 = -p.l10 * t457 + s4 * t503 + p.l11 * (t403 + t402) + c4 * t505;
-        let t512 = -p.l13 * (t408 + 2.0 * t412 * t146) + p.l12 * t459 + t511;
-        let t513 = p.l14 * t432 + t496 + u84 * (c6 * t512 - t510);
-        let t514 = t138 * t492 + u101 * t414 + t407 * t293 - (t134 * t493 + t400 * t292)
-            - p.l13 * t434 + t513;
-        let t515 = u101 * t400;
-        let t516 = u85 * t412 + 0.5 * u64 * t410;
-        let t517 = t188 * t516 + 0.5 * u64 * t431 + t426 * t332
-            - (t147 * t494 + t412 * t299) + p.l15 * t432;
-        let t518 = 0.5 * (t495 * t147 + t412 * t298) - (t143 * t516 + t410 * t332)
-            + u87 * t415
-            - u84 * (-p.l12 * t409 + p.l13 * (t458 + t413) + s5 * t508 + c5 * t507);
-        let t519 = -p.l14 * t422 - p.l15 * t429 + t518;
-        let t520 = t515 * t134 + t400 * t331 - (t146 * t492 + t412 * t293) + u102 * t413
-            - u97 * t511 + p.l13 * t423 - p.l12 * t460 + c6 * t517 - s6 * t519;
-        let t521 = -t487 * t131 - t72 * t289 - (t124 * t489 + t400 * t288) + u117 * t402
-            - u113 * t491 + p.l11 * t461 - p.l10 * t436 + c5 * t514 - s5 * t520;
-        let t522 = u117 * t406;
-        let t523 = t146 * t493 + t412 * t292 - (t407 * t331 + t515 * t138) + u100 * t414
-            + u101 * t431 + u97 * t509 + p.l12 * t434 + s6 * t517 + c6 * t519;
-        let t524 = u116 * t67 + t137 * t489 + t406 * t288 - (t131 * t522 - t72 * t346)
-            - p.l11 * t454 + t523;
-        let t525 = -u119 * t67 + u125 * t401 - (t122 * t486 + t399 * t286) + s4 * t524
-            + c4 * t521;
-        let t526 = u119 * t72;
-        let t527 = t526 + u125 * t395;
-        let t528 = 0.5 * u1 * t231 + t106 * t486 + t395 * t286
-            - (t107 * t527 - t72 * t357) + u122 * t490;
-        let t529 = t528 + u1 * t437 + c4 * t524 - s4 * t521 + 0.5 * u1 * t445;
-        let t530 = -0.5 * u0 * t226 + t484 - 0.5 * u0 * t394 + c3 * t525 - u0 * t446
-            - s3 * t529;
-        let t531 = u133 * t380;
-        let t532 = -u127 * t67 + t87 * t482 - t380 * t277 - (-t75 * t531 - t72 * t364)
-            + s3 * t525 + c3 * t529;
-        let t533 = -t65 * t479 + u145 * t376 + t478 + p.l5 * t447 - s2 * t530 + c2 * t532
-            - p.l4 * (s2 * t475 + c2 * t473);
-        let t534 = u145 * t72;
-        let t535 = t87 * t278 + u131 * t157 + t74 * t364 + 0.5 * u0 * t227 - u127 * t111
-            + u130 * t309 + 0.5 * u0 * t228;
-        let t536 = u123 * t158 + t122 * t357 - 0.5 * u1 * t259 - u119 * t128
-            - u122 * t317 - 0.5 * u1 * t263;
-        let t537 = s5 * t329;
-        let t538 = c5 * t342;
-        let t539 = u114 * t159 - t289 * t137 + t124 * t346 + u116 * t151 + u113 * t319
-            + p.l10 * t242 + t537 + t538 - u1 * t262;
-        let t540 = u145 * t65;
-        let t541 = u131 * t67 - t74 * t531 - t380 * t278 - t480 * t87 + t375 * t364
-            - u127 * t396 - 0.5 * u0 * t450 + u130 * t500;
-        let t542 = u123 * t67 + t122 * t527 + t399 * t357 - 0.5 * u1 * t469 - u119 * t401
-            - u122 * t504 - 0.5 * u1 * t470;
-        let t543 = u114 * t67 + t124 * t522 + t400 * t346 - (t289 * t406 - t487 * t137)
-            + u116 * t414 + u113 * t506;
-        let t544 = t543 + p.l10 * t454 + s5 * t514 + c5 * t520;
-        let t545 = -u1 * t468 + t544 + t542;
-        let t546 = t541 + 0.5 * u0 * t451 + t545 + u0 * t472;
-        let t547 = s1 * (-qd[1] * t540 - (-t72 * t479 - t70) + t546 - p.l5 * t476);
-        let t548 = c1
-            * (qdd[1] * u144 + qd[1] * t534 - t478 + t535 + t536 + t539 + u0 * t266
-                - p.l5 * t373) + t547;
-        let t549 = -(-t370 + c1 * t533 + t548 - p.l2 * t477);
-        let t550 = -t65 * t68 + t72 * t534 - t65 * t540 + u144 * t67 + u142 * t498
-            + c2 * t530 + s2 * t532 + p.l4 * t476;
-        let t551 = -t545;
-        let t552 = p.l2 * c1;
-        let t553 = p.l2 * s1;
-        let t554 = -t108 - t109 - t110;
-        let t555 = t75 * t87 - t554;
-        let t556 = -t71 + t73;
-        let t557 = u0 * t556;
-        let t558 = -t91 - t96;
-        let t559 = (p.f_skin
-            * ((-t557 * t89 + 2.0 * t98 * t97 + 2.0 * t558 * t100) / t383)) / t384;
-        let t560 = -0.5 * t557 * t102 - t89 * t559;
-        let t561 = t120 + c3 * t556;
-        let t562 = qd[2] * t556 + t76;
-        let t563 = -qd[3] * t561 - s3 * t554 + c3 * t562;
-        let t564 = t107 * t561 + t563;
-        let t565 = t104 - s3 * t556;
-        let t566 = s4 * t561 + c4 * t565;
-        let t567 = qd[3] * t565 + c3 * t554 + s3 * t562;
-        let t568 = -qd[4] * t566 + c4 * t567 - s4 * t563;
-        let t569 = t131 * t566;
-        let t570 = t569 - t568;
-        let t571 = c4 * t561 - s4 * t565;
-        let t572 = s5 * t571;
-        let t573 = -2.0 * t572 * t138;
-        let t574 = 2.0 * t566 * t134 + t573;
-        let t575 = s6 * t566 - c6 * t572;
-        let t576 = c5 * t571;
-        let t577 = -qd[5] * t576 - s5 * t568;
-        let t578 = qd[4] * t571 + s4 * t567 + c4 * t563;
-        let t579 = -qd[6] * t575 + c6 * t578 - s6 * t577;
-        let t580 = -t168 - t169;
-        let t581 = t173 + c3 * t580;
-        let t582 = t167 - s3 * t580;
-        let t583 = c4 * t581 - s4 * t582;
-        let t584 = c5 * t583;
-        let t585 = t584 + u84 * (t147 * t575 + t576 * t143 - t579);
-        let t586 = -u97 * t574 + t585;
-        let t587 = t576 * t138 - t572 * t146 + t578;
-        let t588 = c6 * t566 + s6 * t572;
-        let t589 = s5 * t583;
-        let t590 = s4 * t581 + c4 * t582;
-        let t591 = s6 * t590 - c6 * t589;
-        let t592 = t591 - u84 * (2.0 * t576 * t147 + 2.0 * t588 * t188);
-        let t593 = -qd[5] * t572 + c5 * t568;
-        let t594 = c6 * t590 + s6 * t589;
-        let t595 = t594 + u84 * (t575 * t188 + t588 * t143 + t593);
-        let t596 = c6 * t592 - s6 * t595;
-        let t597 = u97 * t587 + t596;
-        let t598 = s5 * t586 + c5 * t597;
-        let t599 = u113 * t570 + t598;
-        let t600 = -t557 + 0.5 * u1 * t565;
-        let t601 = c3 * t558 + s3 * t98;
-        let t602 = -s3 * t558 + c3 * t98;
-        let t603 = (p.f_skin
-            * ((2.0 * t212 * t600 + 2.0 * t601 * t216 + 2.0 * t602 * t219) / t439))
-            / t440;
-        let t604 = t600 * t221 - t212 * t603;
-        let t605 = u122 * t564 + t599 + t604;
-        let t606 = u130 * t555 + t560 + t605;
-        let t607 = t269 + t74 * t556;
-        let t608 = -t271 - t272;
-        let t609 = t558 * t102 - t100 * t559;
-        let t610 = t122 * t565;
-        let t611 = t124 * t571 + t137 * t566;
-        let t612 = c5 * t586 - s5 * t597;
-        let t613 = u113 * t611 + t612;
-        let t614 = t137 * t571;
-        let t615 = t134 * t576 + t566 * t146;
-        let t616 = t615 - t577;
-        let t617 = s6 * t592 + c6 * t595;
-        let t618 = u97 * t616 + t617;
-        let t619 = -2.0 * u113 * t614 + t618;
-        let t620 = -t234 - t235;
-        let t621 = -2.0 * u122 * t610 + t258 + c3 * t620 + s4 * t619 + t601 * t221
-            + c4 * t613 - t216 * t603;
-        let t622 = t122 * t561 + t106 * t565;
-        let t623 = c4 * t619 - s4 * t613;
-        let t624 = t233 - s3 * t620;
-        let t625 = t602 * t221 - t219 * t603;
-        let t626 = u122 * t622 + t624 + t623 + t625;
-        let t627 = c3 * t621 - s3 * t626;
-        let t628 = u130 * t607 + t608 + t609 + t627;
-        let t629 = t87 * t556;
-        let t630 = -2.0 * u130 * t629 + t227 + t98 * t102 - t97 * t559 + s3 * t621
-            + c3 * t626;
-        let t631 = -t276 + c2 * t630 - (t268 + s2 * t628);
-        let t632 = -t312 - t313;
-        let t633 = u133 * t556;
-        let t634 = t278 * t556 + t87 * t364 + t74 * t633 - u127 * t562 + 0.5 * u0 * t608
-            + u130 * t632 + 0.5 * u0 * t609;
-        let t635 = u0 * t607 + t632;
-        let t636 = -2.0 * u0 * t629 + t309;
-        let t637 = -s3 * t635 + c3 * t636;
-        let t638 = u125 * t561;
-        let t639 = -2.0 * u1 * t610 + c3 * t635 + s3 * t636;
-        let t640 = u1 * t622 + t637;
-        let t641 = c4 * t639 - s4 * t640;
-        let t642 = u117 * t571;
-        let t643 = u100 * t566 + u101 * t576;
-        let t644 = u102 * t572;
-        let t645 = u87 * t588;
-        let t646 = u64 * t576;
-        let t647 = t143 * t645 + t575 * t299 - 0.5 * (t588 * t298 + t646 * t188)
-            + u85 * t593 + 0.5 * u64 * (qd[6] * t588 + s6 * t578 + c6 * t577);
-        let t648 = p.l10 * t611 + p.l11 * (t131 * t571 - t578) + t641;
-        let t649 = u0 * t555;
-        let t650 = t649 + u1 * t564;
-        let t651 = -p.l11 * (2.0 * t614 + 2.0 * t124 * t566) + t650 + p.l10 * t570;
-        let t652 = c5 * t651 - s5 * t648;
-        let t653 = p.l12 * t587 + p.l13 * (-t134 * t572 + t566 * t138 - t593) + t652;
-        let t654 = -2.0 * p.l10 * t614 + s4 * t639 + c4 * t640 + p.l11 * (t569 + t568);
-        let t655 = -p.l13 * (t573 + 2.0 * t576 * t146) + p.l12 * t616 + t654;
-        let t656 = p.l14 * t594 + t647 + u84 * (c6 * t655 - s6 * t653);
-        let t657 = t138 * t643 - t572 * t293 - (-t134 * t644 + t566 * t292) + u101 * t578
-            - p.l13 * t596 + t656;
-        let t658 = u101 * t566;
-        let t659 = u85 * t576 + 0.5 * u64 * t575;
-        let t660 = t188 * t659 + t588 * t332 - (t147 * t645 + t576 * t299) + p.l15 * t594
-            + 0.5 * u64 * t593;
-        let t661 = 0.5 * (t646 * t147 + t576 * t298) - (t143 * t659 + t575 * t332)
-            + u87 * t579
-            - u84 * (-p.l12 * t574 + p.l13 * (t615 + t577) + s5 * t651 + c5 * t648);
-        let t662 = -p.l14 * t584 - p.l15 * t591 + t661;
-        let t663 = t134 * t658 + t566 * t331 - (t146 * t643 + t576 * t293) + u102 * t577
-            - u97 * t654 + c6 * t660 + p.l13 * t585 - p.l12 * t617 - s6 * t662;
-        let t664 = -t289 * t571 + t566 * t346 + t124 * t642 + u116 * t578 + u113 * t641
-            + p.l10 * t612 + s5 * t657 + c5 * t663;
-        let t665 = t122 * t638 + t565 * t357 - 0.5 * u1 * t624 - u119 * t567
-            - u122 * t637 - u1 * t623 + t664 - 0.5 * u1 * t625;
-        let t666 = t634 + t665 + u0 * t627;
-        let t667 = u127 * t87;
-        let t668 = u119 * t561;
-        let t669 = u116 * t566;
-        let t670 = -(t124 * t669 + t566 * t288) + u117 * t568 - u113 * t650
-            + p.l11 * t618 - p.l10 * t598 + c5 * t657 - s5 * t663;
-        let t671 = -t146 * t644 + t576 * t292 - (-t572 * t331 + t658 * t138)
-            + u100 * t578 + u101 * t593 + u97 * t652;
-        let t672 = s6 * t660 + t671 + p.l12 * t596 + c6 * t662;
-        let t673 = t137 * t669 - t131 * t642 + t571 * t288 - p.l11 * t612 + t672;
-        let t674 = -(-t122 * t668 + t565 * t286) + u125 * t567 + s4 * t673 + c4 * t670;
-        let t675 = -t106 * t668 - t107 * t638 + t561 * t286 + u122 * t649 + u1 * t599
-            + c4 * t673 - s4 * t670 + 0.5 * u1 * t604;
-        let t676 = u133 * t554 - (-t74 * t667 + t365) - 0.5 * u0 * t560 + c3 * t674
-            - u0 * t605 - s3 * t675;
-        let t677 = -t87 * t667 - t75 * t633 + t556 * t277 + s3 * t674 + c3 * t675;
-        let t678 = p.l5 * t606 - s2 * t368 + c2 * t677 - (c2 * t362 + s2 * t676)
-            - p.l4 * (t372 + t371 + s2 * t630 + c2 * t628);
-        let t679 = t552 * t606 - t553 * t631 - c1 * t678 - s1 * (t666 - p.l5 * t631);
-        let t680 = t363 + t369 + c2 * t676 + s2 * t677 + p.l4 * t631;
-        let t681 = -t665;
-        let t682 = c1 * s2;
-        let t683 = c1 * c2;
-        let t684 = t552 - c1 * p.l5;
-        let t685 = c1 * p.l4;
-        let t686 = s1 * p.l5;
-        let t687 = -t553 + t686;
-        let t688 = c2 * t685 - s2 * t687;
-        let t689 = s2 * t685 + c2 * t687;
-        let t690 = -t105 - t104;
-        let t691 = t122 * t690;
-        let t692 = t123 - s4 * t690;
-        let t693 = t136 + c4 * t690;
-        let t694 = t124 * t692 + t137 * t693;
-        let t695 = s5 * t692;
-        let t696 = -2.0 * t695 * t138;
-        let t697 = 2.0 * t693 * t134 + t696;
-        let t698 = s6 * t693 - c6 * t695;
-        let t699 = c5 * t692;
-        let t700 = qd[3] * t690 + t112;
-        let t701 = -t127 - t125 - t126;
-        let t702 = -qd[4] * t693 + c4 * t700 - s4 * t701;
-        let t703 = -qd[5] * t699 - s5 * t702;
-        let t704 = qd[4] * t692 + s4 * t700 + c4 * t701;
-        let t705 = -qd[6] * t698 + c6 * t704 - s6 * t703;
-        let t706 = -t167 - t171;
-        let t707 = t193 - s4 * t706;
-        let t708 = c5 * t707;
-        let t709 = t708 + u84 * (t147 * t698 + t699 * t143 - t705);
-        let t710 = -u97 * t697 + t709;
-        let t711 = t699 * t138 - t695 * t146 + t704;
-        let t712 = c6 * t693 + s6 * t695;
-        let t713 = s5 * t707;
-        let t714 = t175 + c4 * t706;
-        let t715 = s6 * t714 - c6 * t713;
-        let t716 = t715 - u84 * (2.0 * t699 * t147 + 2.0 * t712 * t188);
-        let t717 = -qd[5] * t695 + c5 * t702;
-        let t718 = c6 * t714 + s6 * t713;
-        let t719 = t718 + u84 * (t698 * t188 + t712 * t143 + t717);
-        let t720 = c6 * t716 - s6 * t719;
-        let t721 = u97 * t711 + t720;
-        let t722 = c5 * t710 - s5 * t721;
-        let t723 = u113 * t694 + t722;
-        let t724 = t137 * t692;
-        let t725 = t134 * t699 + t693 * t146;
-        let t726 = t725 - t703;
-        let t727 = s6 * t716 + c6 * t719;
-        let t728 = u97 * t726 + t727;
-        let t729 = -2.0 * u113 * t724 + t728;
-        let t730 = -t215 - t214;
-        let t731 = u1 * t690;
-        let t732 = (p.f_skin
-            * ((t731 * t212 + 2.0 * t730 * t219 + 2.0 * t216 * t217) / t439)) / t440;
-        let t733 = -2.0 * u122 * t691 + t259 + s4 * t729 + t217 * t221 + c4 * t723
-            - t216 * t732;
-        let t734 = t229 + t106 * t690;
-        let t735 = c4 * t729 - s4 * t723;
-        let t736 = -t233 - t237;
-        let t737 = t730 * t221 - t219 * t732;
-        let t738 = u122 * t734 + t736 + t735 + t737;
-        let t739 = -t273 + c3 * t733 - (t274 + s3 * t738);
-        let t740 = t107 * t122 + t701;
-        let t741 = t131 * t693;
-        let t742 = t741 - t702;
-        let t743 = s5 * t710 + c5 * t721;
-        let t744 = u113 * t742 + t743;
-        let t745 = 0.5 * t731 * t221 - t212 * t732;
-        let t746 = u122 * t740 + t744 + t745;
-        let t747 = t256 + t265 + s3 * t733 + c3 * t738;
-        let t748 = u119 * t122;
-        let t749 = u116 * t693;
-        let t750 = u1 * t740;
-        let t751 = u100 * t693 + u101 * t699;
-        let t752 = u102 * t695;
-        let t753 = u87 * t712;
-        let t754 = u64 * t699;
-        let t755 = t143 * t753 + t698 * t299 - 0.5 * (t712 * t298 + t754 * t188)
-            + u85 * t717 + 0.5 * u64 * (qd[6] * t712 + s6 * t704 + c6 * t703);
-        let t756 = -2.0 * u1 * t691 + t317;
-        let t757 = -t311 - t315;
-        let t758 = u1 * t734 + t757;
-        let t759 = c4 * t756 - s4 * t758;
-        let t760 = p.l10 * t694 + p.l11 * (t131 * t692 - t704) + t759;
-        let t761 = t750 - p.l11 * (2.0 * t724 + 2.0 * t124 * t693) + p.l10 * t742;
-        let t762 = c5 * t761 - s5 * t760;
-        let t763 = p.l12 * t711 + p.l13 * (-t134 * t695 + t693 * t138 - t717) + t762;
-        let t764 = -2.0 * p.l10 * t724 + s4 * t756 + c4 * t758 + p.l11 * (t741 + t702);
-        let t765 = -p.l13 * (t696 + 2.0 * t699 * t146) + p.l12 * t726 + t764;
-        let t766 = p.l14 * t718 + t755 + u84 * (c6 * t765 - s6 * t763);
-        let t767 = t138 * t751 - t695 * t293 - (-t134 * t752 + t693 * t292) + u101 * t704
-            - p.l13 * t720 + t766;
-        let t768 = u101 * t693;
-        let t769 = u85 * t699 + 0.5 * u64 * t698;
-        let t770 = t188 * t769 + t712 * t332 - (t147 * t753 + t699 * t299) + p.l15 * t718
-            + 0.5 * u64 * t717;
-        let t771 = 0.5 * (t754 * t147 + t699 * t298) - (t143 * t769 + t698 * t332)
-            + u87 * t705
-            - u84 * (-p.l12 * t697 + p.l13 * (t725 + t703) + s5 * t761 + c5 * t760);
-        let t772 = -p.l14 * t708 - p.l15 * t715 + t771;
-        let t773 = t134 * t768 + t693 * t331 - (t146 * t751 + t699 * t293) + u102 * t703
-            - u97 * t764 + c6 * t770 + p.l13 * t709 - p.l12 * t727 - s6 * t772;
-        let t774 = -(t124 * t749 + t693 * t288) - u113 * t750 + u117 * t702
-            + p.l11 * t728 - p.l10 * t743 + c5 * t767 - s5 * t773;
-        let t775 = u117 * t692;
-        let t776 = -t146 * t752 + t699 * t292 - (-t695 * t331 + t768 * t138)
-            + u100 * t704 + u101 * t717 + u97 * t762;
-        let t777 = s6 * t770 + t776 + p.l12 * t720 + c6 * t772;
-        let t778 = t137 * t749 - t131 * t775 + t692 * t288 - p.l11 * t722 + t777;
-        let t779 = -(-t122 * t748 + t690 * t286) + u125 * t700 + s4 * t778 + c4 * t774;
-        let t780 = u125 * t122;
-        let t781 = -t106 * t748 - t107 * t780 + t287 + u1 * t744 + c4 * t778 - s4 * t774
-            + 0.5 * u1 * t745;
-        let t782 = c3 * t779 - t366 - u0 * t746 - (t367 + s3 * t781);
-        let t783 = -t289 * t692 + t693 * t346 + t124 * t775 + u116 * t704 + u113 * t759
-            + p.l10 * t722 + s5 * t767 + c5 * t773;
-        let t784 = t122 * t780 + t690 * t357 - 0.5 * u1 * t736 - u119 * t700
-            - u122 * t757 - u1 * t735 + t783 - 0.5 * u1 * t737;
-        let t785 = t784 + u0 * t739;
-        let t786 = s3 * t779 + t354 + t361 + c3 * t781;
-        let t787 = t684 * t746 + t689 * t747 + t688 * t739 - t683 * t786 + t682 * t782
-            - s1 * t785;
-        let t788 = p.l4 * s2;
-        let t789 = p.l4 * c2;
-        let t790 = t789 * t747 - t788 * t739 + s2 * t786 + c2 * t782;
-        let t791 = -t784;
-        let t792 = -s3 * t682 - c3 * t683;
-        let t793 = c3 * t682 - s3 * t683;
-        let t794 = u0 * t682;
-        let t795 = t684 - t794;
-        let t796 = s1 * u0;
-        let t797 = -t796 + t688;
-        let t798 = s3 * t689 + c3 * t797;
-        let t799 = c3 * t689 - s3 * t797;
-        let t800 = -t119;
-        let t801 = t800 - t123;
-        let t802 = t245 + t124 * t801;
-        let t803 = s5 * t801;
-        let t804 = -2.0 * t803 * t138;
-        let t805 = 2.0 * t137 * t134 + t804;
-        let t806 = s6 * t137;
-        let t807 = t806 - c6 * t803;
-        let t808 = c5 * t801;
-        let t809 = -t150 - t148 - t149;
-        let t810 = -qd[5] * t808 - s5 * t809;
-        let t811 = qd[4] * t801 + t129;
-        let t812 = -qd[6] * t807 + c6 * t811 - s6 * t810;
-        let t813 = -t192 - t193;
-        let t814 = c5 * t813;
-        let t815 = t814 + u84 * (t147 * t807 + t808 * t143 - t812);
-        let t816 = -u97 * t805 + t815;
-        let t817 = t808 * t138 - t803 * t146 + t811;
-        let t818 = c6 * t137;
-        let t819 = t818 + s6 * t803;
-        let t820 = s5 * t813;
-        let t821 = s6 * t176 - c6 * t820;
-        let t822 = t821 - u84 * (2.0 * t808 * t147 + 2.0 * t819 * t188);
-        let t823 = -qd[5] * t803 + c5 * t809;
-        let t824 = c6 * t176 + s6 * t820;
-        let t825 = t824 + u84 * (t807 * t188 + t819 * t143 + t823);
-        let t826 = c6 * t822 - s6 * t825;
-        let t827 = u97 * t817 + t826;
-        let t828 = c5 * t816 - s5 * t827;
-        let t829 = u113 * t802 + t828;
-        let t830 = t137 * t801;
-        let t831 = t134 * t808 + t137 * t146;
-        let t832 = t831 - t810;
-        let t833 = s6 * t822 + c6 * t825;
-        let t834 = u97 * t832 + t833;
-        let t835 = -2.0 * u113 * t830 + t834;
-        let t836 = s4 * t835 + t261 + c4 * t829 + t260;
-        let t837 = t301 - t809;
-        let t838 = s5 * t816 + c5 * t827;
-        let t839 = u113 * t837 + t838;
-        let t840 = c4 * t835 - t254 - (s4 * t829 + t244);
-        let t841 = u116 * t137;
-        let t842 = u100 * t137;
-        let t843 = t842 + u101 * t808;
-        let t844 = u102 * t803;
-        let t845 = u87 * t819;
-        let t846 = u64 * t808;
-        let t847 = t143 * t845 + t807 * t299 - 0.5 * (t819 * t298 + t846 * t188)
-            + u85 * t823 + 0.5 * u64 * (qd[6] * t819 + s6 * t811 + c6 * t810);
-        let t848 = -t324 - t325;
-        let t849 = p.l10 * t802 + p.l11 * (t131 * t801 - t811) + t848;
-        let t850 = -p.l11 * (2.0 * t830 + 2.0 * t238) + p.l10 * t837;
-        let t851 = c5 * t850 - s5 * t849;
-        let t852 = p.l12 * t817 + p.l13 * (-t134 * t803 + t137 * t138 - t823) + t851;
-        let t853 = -2.0 * p.l10 * t830 + t319 + p.l11 * (t301 + t809);
-        let t854 = -p.l13 * (t804 + 2.0 * t808 * t146) + p.l12 * t832 + t853;
-        let t855 = p.l14 * t824 + t847 + u84 * (c6 * t854 - s6 * t852);
-        let t856 = t138 * t843 - t803 * t293 - (-t134 * t844 + t137 * t292) + u101 * t811
-            - p.l13 * t826 + t855;
-        let t857 = u101 * t137;
-        let t858 = u85 * t808 + 0.5 * u64 * t807;
-        let t859 = t188 * t858 + t819 * t332 - (t147 * t845 + t808 * t299) + p.l15 * t824
-            + 0.5 * u64 * t823;
-        let t860 = 0.5 * (t846 * t147 + t808 * t298) - (t143 * t858 + t807 * t332)
-            + u87 * t812
-            - u84 * (-p.l12 * t805 + p.l13 * (t831 + t810) + s5 * t850 + c5 * t849);
-        let t861 = -p.l14 * t814 - p.l15 * t821 + t860;
-        let t862 = t134 * t857 + t137 * t331 - (t146 * t843 + t808 * t293) + u102 * t810
-            - u97 * t853 + c6 * t859 + p.l13 * t815 - p.l12 * t833 - s6 * t861;
-        let t863 = -(t124 * t841 + t347) + u117 * t809 + p.l11 * t834 - p.l10 * t838
-            + c5 * t856 - s5 * t862;
-        let t864 = u117 * t801;
-        let t865 = -t146 * t844 + t808 * t292 - (-t803 * t331 + t857 * t138)
-            + u100 * t811 + u101 * t823 + u97 * t851;
-        let t866 = s6 * t859 + t865 + p.l12 * t826 + c6 * t861;
-        let t867 = t137 * t841 - t131 * t864 + t801 * t288 - p.l11 * t828 + t866;
-        let t868 = s4 * t867 + c4 * t863 + t359 + t358;
-        let t869 = -t289 * t801 + t137 * t346 + t124 * t864 + u116 * t811 + u113 * t848
-            + p.l10 * t828 + s5 * t856 + c5 * t862;
-        let t870 = t869 - u1 * t840;
-        let t871 = u1 * t839 + c4 * t867 - t352 - (s4 * t863 + t345);
-        let t872 = t795 * t839 + t798 * t836 + t799 * t840 - s1 * t870 + t792 * t871
-            + t793 * t868;
-        let t873 = -c2 * s3 + s2 * c3;
-        let t874 = c2 * c3 + s2 * s3;
-        let t875 = c2 * u0;
-        let t876 = -c3 * t788 + s3 * t789;
-        let t877 = s3 * t788 + c3 * t789;
-        let t878 = -t875 * t839 + t876 * t836 + t877 * t840 + t874 * t868 + t873 * t871;
-        let t879 = c3 * u0;
-        let t880 = s3 * u0;
-        let t881 = t879 * t836 - t880 * t840 + t870;
-        let t882 = -t870;
-        let t883 = s4 * t793 + c4 * t792;
-        let t884 = c4 * t793 - s4 * t792;
-        let t885 = u1 * t792;
-        let t886 = t795 + t885;
-        let t887 = s1 * u1;
-        let t888 = t887 + t799;
-        let t889 = c4 * t798 - s4 * t888;
-        let t890 = s4 * t798 + c4 * t888;
-        let t891 = -t145 - t144;
-        let t892 = t138 * t891;
-        let t893 = c6 * t891;
-        let t894 = -t200 - t201 - t199;
-        let t895 = -qd[6] * t893 - s6 * t894;
-        let t896 = t190 + u84 * (t147 * t893 + t138 * t143 - t895);
-        let t897 = -2.0 * u97 * t892 + t896;
-        let t898 = t139 + t146 * t891;
-        let t899 = s6 * t891;
-        let t900 = -t181 - t177;
-        let t901 = c6 * t900;
-        let t902 = t901 - u84 * (2.0 * t138 * t147 - 2.0 * t899 * t188);
-        let t903 = qd[5] * t891 + t160;
-        let t904 = s6 * t900;
-        let t905 = -t904 + u84 * (t893 * t188 - t899 * t143 + t903);
-        let t906 = c6 * t902 - s6 * t905;
-        let t907 = u97 * t898 + t906;
-        let t908 = c5 * t897 - t185 - (t209 + s5 * t907);
-        let t909 = s5 * t897 + t241 + c5 * t907 + t240;
-        let t910 = t300 - t894;
-        let t911 = s6 * t902 + c6 * t905;
-        let t912 = u97 * t910 + t911;
-        let t913 = u101 * t138;
-        let t914 = u102 * t891;
-        let t915 = u64 * t138;
-        let t916 = u87 * t899;
-        let t917 = -t143 * t916 + t893 * t299 - 0.5 * (-t899 * t298 + t915 * t188)
-            + u85 * t903 + 0.5 * u64 * (-qd[6] * t899 + c6 * t894);
-        let t918 = -t338 - t337;
-        let t919 = -s6 * (p.l12 * t898 + p.l13 * (t134 * t891 - t903) + t918);
-        let t920 = c6 * (-p.l13 * (2.0 * t892 + 2.0 * t186) + p.l12 * t910) + t919;
-        let t921 = -p.l14 * t904 + t917 + u84 * t920;
-        let t922 = t138 * t913 - t134 * t914 + t891 * t293 - p.l13 * t906 + t921;
-        let t923 = u85 * t138;
-        let t924 = t923 + 0.5 * u64 * t893;
-        let t925 = t188 * t924 - t899 * t332 - (-t147 * t916 + t138 * t299)
-            - p.l15 * t904 + 0.5 * u64 * t903;
-        let t926 = 0.5 * (t147 * t915 + t138 * t298) - (t143 * t924 + t893 * t332)
-            + u87 * t895 - u84 * (-2.0 * p.l12 * t892 + p.l13 * (t300 + t894) + t322);
-        let t927 = -p.l14 * t190 - p.l15 * t901 + t926;
-        let t928 = -(t146 * t913 + t294) + u102 * t894 + c6 * t925 + p.l13 * t896
-            - p.l12 * t911 - s6 * t927;
-        let t929 = p.l11 * t912 - t537 + c5 * t922 - p.l10 * t909 - (t538 + s5 * t928);
-        let t930 = t330 + s5 * t922 + t343 + c5 * t928 + p.l10 * t908;
-        let t931 = -t331 * t891 + t138 * t292 + t146 * t914 + u101 * t903 + u97 * t918
-            + s6 * t925 + p.l12 * t906 + c6 * t927;
-        let t932 = t931 - p.l11 * t908;
-        let t933 = t890 * t912 + t889 * t908 + t886 * t909 + t883 * t932 + t884 * t929
-            - s1 * t930;
-        let t934 = s4 * t874 + c4 * t873;
-        let t935 = c4 * t874 - s4 * t873;
-        let t936 = -t875;
-        let t937 = u1 * t873;
-        let t938 = t936 + t937;
-        let t939 = c4 * t876 - s4 * t877;
-        let t940 = s4 * t876 + c4 * t877;
-        let t941 = t940 * t912 + t939 * t908 + t938 * t909 + t934 * t932 + t935 * t929;
-        let t942 = -t880;
-        let t943 = u177 + t942;
-        let t944 = c4 * t879 - s4 * t943;
-        let t945 = s4 * t879 + c4 * t943;
-        let t946 = t945 * t912 + t944 * t908 + t930;
-        let t947 = s4 * u1;
-        let t948 = c4 * u1;
-        let t949 = t948 * t912 - t947 * t908 - t930;
-        let t950 = -s1 * c5 - s5 * t884;
-        let t951 = -s1 * s5 + c5 * t884;
-        let t952 = p.l11 * t884 + t890;
-        let t953 = -s1 * p.l10 - p.l11 * t883 + t889;
-        let t954 = t886 - p.l10 * t884;
-        let t955 = s5 * t954 + c5 * t953;
-        let t956 = c5 * t954 - s5 * t953;
-        let t957 = -t297 - t296 - t295;
-        let t958 = u84 * (t147 * t188 - t957);
-        let t959 = -t142 - t141;
-        let t960 = -2.0 * u84 * t188 * t959 + t204;
-        let t961 = -t195 - t191;
-        let t962 = u84 * (t189 + t143 * t959) + t961;
-        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t965 = u87 * t959;
-        let t966 = t188 * t299 + t143 * t965 - 0.5 * t298 * t959 + p.l14 * t961
-            + 0.5 * u64 * (qd[6] * t959 + t162) + u84 * (-s6 * t327 - c6 * t323);
-        let t967 = -p.l13 * t963 + t966;
-        let t968 = u64 * t188;
-        let t969 = 0.5 * t188 * t968 - t147 * t965 + t959 * t332 + p.l15 * t961;
-        let t970 = -t334 - (0.5 * t143 * t968 + t333) + u87 * t957;
-        let t971 = c6 * t969 - t348 + p.l13 * t958 - p.l12 * t964 - (s6 * t970 + t349);
-        let t972 = s6 * t969 + t336 + c6 * t970 + p.l12 * t963 + t341;
-        let t973 = t955 * t958 + t952 * t964 + t956 * t963 + t883 * t972 + t951 * t967
-            + t950 * t971;
-        let t974 = s5 * t935;
-        let t975 = c5 * t935;
-        let t976 = t940 + p.l11 * t935;
-        let t977 = t939 - p.l11 * t934;
-        let t978 = t938 - p.l10 * t935;
-        let t979 = c5 * t977 + s5 * t978;
-        let t980 = -s5 * t977 + c5 * t978;
-        let t981 = t979 * t958 + t976 * t964 + t980 * t963 + t934 * t972 + t975 * t967
-            - t974 * t971;
-        let t982 = p.l10 + t944;
-        let t983 = c5 * t982;
-        let t984 = s5 * t982;
-        let t985 = s5 * t967;
-        let t986 = c5 * t971;
-        let t987 = t985 + t986;
-        let t988 = t983 * t958 + t945 * t964 - t984 * t963 + t987;
-        let t989 = u147 - t947;
-        let t990 = c5 * t989;
-        let t991 = s5 * t989;
-        let t992 = t990 * t958 + t948 * t964 - t991 * t963 - t985 - t986;
-        let t993 = p.l10 * c5;
-        let t994 = p.l10 * s5;
-        let t995 = t993 * t958 - t994 * t963 + t987;
-        let t996 = s1 * u144;
-        let t997 = qd[1] * s1;
-        let t998 = qd[1] * c1;
-        let t999 = -t998;
-        let t1000 = t999 + t682 * t74 - t683 * t87;
-        let t1001 = -0.5 * t796 + t688;
-        let t1002 = t684 - 0.5 * t794;
-        let t1003 = (p.f_skin
-            * ((2.0 * t689 * t97 + 2.0 * t1002 * t89 + 2.0 * t1001 * t100) / t383))
-            / t384;
-        let t1004 = t1001 * t102 - t100 * t1003;
-        let t1005 = -2.0 * s1 * t107 + 2.0 * t792 * t122;
-        let t1006 = t999 + t884 * t124 + t883 * t137;
-        let t1007 = 2.0 * t950 * t138;
-        let t1008 = 2.0 * t883 * t134 + t1007;
-        let t1009 = s6 * t883 + c6 * t950;
-        let t1010 = qd[2] * t682 + c2 * t997;
-        let t1011 = qd[2] * t683 - s2 * t997;
-        let t1012 = qd[3] * t792 + c3 * t1011 + s3 * t1010;
-        let t1013 = -qd[3] * t793 - s3 * t1011 + c3 * t1010;
-        let t1014 = qd[4] * t884 + s4 * t1012 + c4 * t1013;
-        let t1015 = -qd[4] * t883 + c4 * t1012 - s4 * t1013;
-        let t1016 = -c5 * t998 - qd[5] * t951 - s5 * t1015;
-        let t1017 = -qd[6] * t1009 + c6 * t1014 - s6 * t1016;
-        let t1018 = u84 * (t1009 * t147 + t951 * t143 - t1017);
-        let t1019 = -u97 * t1008 + t1018;
-        let t1020 = t1014 + t951 * t138 + t950 * t146;
-        let t1021 = c6 * t883 - s6 * t950;
-        let t1022 = u84 * (2.0 * t951 * t147 + 2.0 * t1021 * t188);
-        let t1023 = -s5 * t998 + qd[5] * t950 + c5 * t1015;
-        let t1024 = u84 * (t1023 + t1009 * t188 + t1021 * t143);
-        let t1025 = -c6 * t1022 - s6 * t1024;
-        let t1026 = u97 * t1020 + t1025;
-        let t1027 = c5 * t1019 - s5 * t1026;
-        let t1028 = u113 * t1006 + t1027;
-        let t1029 = 2.0 * t884 * t137;
-        let t1030 = -2.0 * s1 * t131 + t1029;
-        let t1031 = t951 * t134 + t883 * t146;
-        let t1032 = t1031 - t1016;
-        let t1033 = -s6 * t1022 + c6 * t1024;
-        let t1034 = u97 * t1032 + t1033;
-        let t1035 = -u113 * t1030 + t1034;
-        let t1036 = 0.5 * t887 + t799;
-        let t1037 = 0.5 * t885;
-        let t1038 = t795 + t1037;
-        let t1039 = (p.f_skin
-            * ((2.0 * t1038 * t212 + 2.0 * t798 * t216 + 2.0 * t1036 * t219) / t439))
-            / t440;
-        let t1040 = -u122 * t1005 + s4 * t1035 + c4 * t1028 + t798 * t221 - t216 * t1039;
-        let t1041 = t998 + t793 * t122 + t792 * t106;
-        let t1042 = c4 * t1035 - s4 * t1028;
-        let t1043 = t1036 * t221 - t219 * t1039;
-        let t1044 = u122 * t1041 + t1042 + t1043;
-        let t1045 = c3 * t1040 - s3 * t1044;
-        let t1046 = u130 * t1000 + t1004 + t1045;
-        let t1047 = -2.0 * s1 * t75 + 2.0 * t682 * t87;
-        let t1048 = -u130 * t1047 + t689 * t102 - t97 * t1003 + s3 * t1040 + c3 * t1044;
-        let t1049 = -t683 * t75 - t1011 - s1 * t74;
-        let t1050 = t1002 * t102 - t89 * t1003;
-        let t1051 = t107 * t793 + t1013 - s1 * t106;
-        let t1052 = t131 * t883 - s1 * t124;
-        let t1053 = t1052 - t1015;
-        let t1054 = s5 * t1019 + c5 * t1026;
-        let t1055 = u113 * t1053 + t1054;
-        let t1056 = t1038 * t221 - t212 * t1039;
-        let t1057 = u122 * t1051 + t1055 + t1056;
-        let t1058 = u130 * t1049 + t1050 + t1057;
-        let t1059 = s1 * u127;
-        let t1060 = c1 * t72;
-        let t1061 = p.l4 * t1060;
-        let t1062 = -s1 * u131 + u127 * t683;
-        let t1063 = u133 * t1011 + 2.0 * u130 * t1061 - (-t1059 * t75 - s1 * t278)
-            - (t74 * t1062 - t683 * t277);
-        let t1064 = -s1 * u123 - u119 * t793;
-        let t1065 = s1 * u116;
-        let t1066 = -2.0 * t1061 + u0 * t1049;
-        let t1067 = t1066 + u1 * t1051;
-        let t1068 = u100 * t883 + u101 * t951;
-        let t1069 = u102 * t950;
-        let t1070 = u87 * t1021;
-        let t1071 = u64 * t951;
-        let t1072 = t1070 * t143 + u85 * t1023 + t1009 * t299
-            - 0.5 * (t1021 * t298 + t1071 * t188)
-            + 0.5 * u64 * (qd[6] * t1021 + s6 * t1014 + c6 * t1016);
-        let t1073 = 2.0 * t83 - 2.0 * p.l4 * t997
-            - p.l5 * (2.0 * s1 * t65 + 2.0 * t1060);
-        let t1074 = s1 * t72 + c1 * t65;
-        let t1075 = p.l4 * t1074;
-        let t1076 = -s2 * t1075 + c2 * t1073;
-        let t1077 = u0 * t1000 + t1076;
-        let t1078 = c2 * t1075 - u0 * t1047 + s2 * t1073;
-        let t1079 = -u1 * t1005 + s3 * t1078 + c3 * t1077;
-        let t1080 = c3 * t1078 - s3 * t1077;
-        let t1081 = u1 * t1041 + t1080;
-        let t1082 = c4 * t1079 - s4 * t1081;
-        let t1083 = p.l11 * (t131 * t884 - s1 * t137 - t1014) + p.l10 * t1006 + t1082;
-        let t1084 = t1067 - p.l11 * (t1029 + 2.0 * t883 * t124) + p.l10 * t1053;
-        let t1085 = c5 * t1084 - s5 * t1083;
-        let t1086 = s6
-            * (p.l12 * t1020 + p.l13 * (t950 * t134 + t883 * t138 - t1023) + t1085);
-        let t1087 = -p.l10 * t1030 + p.l11 * (t1015 + t1052) + s4 * t1079 + c4 * t1081;
-        let t1088 = -p.l13 * (2.0 * t951 * t146 + t1007) + p.l12 * t1032 + t1087;
-        let t1089 = t1072 + u84 * (c6 * t1088 - t1086);
-        let t1090 = t138 * t1068 + u101 * t1014 + t950 * t293
-            - (t134 * t1069 + t883 * t292) - p.l13 * t1025 + t1089;
-        let t1091 = u101 * t883;
-        let t1092 = u85 * t951 + 0.5 * u64 * t1009;
-        let t1093 = t188 * t1092 + 0.5 * u64 * t1023 + t1021 * t332
-            - (t147 * t1070 + t951 * t299);
-        let t1094 = 0.5 * (t1071 * t147 + t951 * t298) + u87 * t1017
-            - (t143 * t1092 + t1009 * t332)
-            - u84 * (-p.l12 * t1008 + s5 * t1084 + p.l13 * (t1016 + t1031) + c5 * t1083);
-        let t1095 = t1091 * t134 + t883 * t331 + u102 * t1016
-            - (t146 * t1068 + t951 * t293) - u97 * t1087 + p.l13 * t1018 + c6 * t1093
-            - p.l12 * t1033 - s6 * t1094;
-        let t1096 = -s1 * u114 + u116 * t883;
-        let t1097 = -t1065 * t131 - s1 * t289 + u117 * t1015
-            - (t124 * t1096 + t883 * t288) - u113 * t1067 + p.l11 * t1034 - p.l10 * t1054
-            - s5 * t1095 + c5 * t1090;
-        let t1098 = u117 * t884;
-        let t1099 = t1069 * t146 + u100 * t1014 + t951 * t292
-            - (t950 * t331 + t1091 * t138) + u101 * t1023 + s6 * t1093 + u97 * t1085
-            + p.l12 * t1025 + c6 * t1094;
-        let t1100 = -u116 * t998 + t137 * t1096 + t884 * t288
-            - (t131 * t1098 - s1 * t346) + t1099 - p.l11 * t1027;
-        let t1101 = u119 * t998 + u125 * t1012 - (t122 * t1064 + t792 * t286)
-            + s4 * t1100 + c4 * t1097;
-        let t1102 = s1 * u119 + u125 * t793;
-        let t1103 = t106 * t1064 + t793 * t286 + u122 * t1066
-            - (t107 * t1102 - s1 * t357) + 0.5 * u1 * t1056;
-        let t1104 = u1 * t1055 + c4 * t1100 - s4 * t1097 + t1103;
-        let t1105 = t1063 + c3 * t1101 - 0.5 * u0 * t1050 - u0 * t1057 - s3 * t1104;
-        let t1106 = u133 * t682;
-        let t1107 = u127 * t998 + t87 * t1062 + t682 * t277 - (t75 * t1106 - s1 * t364)
-            + s3 * t1101 + c3 * t1104;
-        let t1108 = -2.0 * u142 * t83 - t65 * t996 + u145 * t997 + s1 * t69
-            + p.l5 * t1058 - s2 * t1105 + c2 * t1107 - p.l4 * (s2 * t1048 + c2 * t1046);
-        let t1109 = c1 * u145;
-        let t1110 = c2 * t1048 - s2 * t1046;
-        let t1111 = -u131 * t998 + t1106 * t74 + t682 * t278 - t1059 * t87 - u127 * t1010
-            - t683 * t364 + u130 * t1076 + 0.5 * u0 * t1004;
-        let t1112 = -u114 * t998 + t1098 * t124 + t883 * t346
-            - (t289 * t884 - t1065 * t137) + u116 * t1014 + u113 * t1082;
-        let t1113 = t1112 + p.l10 * t1027 + c5 * t1095 + s5 * t1090;
-        let t1114 = -u123 * t998 + t122 * t1102 - u119 * t1012 + t792 * t357
-            - u122 * t1080 - u1 * t1042 + t1113 - 0.5 * u1 * t1043;
-        let t1115 = t1111 + t1114 + u0 * t1045;
-        let t1116 = s1
-            * (qd[1] * t1109 - (-t72 * t996 + c1 * t69) + t1115 - p.l5 * t1110);
-        let t1117 = -p.l2
-            * (c1 * (-2.0 * u142 * t1060 + t1058) - s1 * (u142 * t1074 + t1110));
-        let t1118 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[0] * tanh[0])
-            - (t1116 + c1 * t1108 + t1117);
-        let t1119 = t65 * t1109 + c1 * t68 - u144 * t998 + s1 * t534 + c2 * t1105
-            + s2 * t1107 + p.l4 * t1110;
-        let t1120 = -t1114;
-        let t1121 = -t72;
-        let t1122 = t1121 + c2 * t74 + s2 * t87;
-        let t1123 = (p.f_skin
-            * ((2.0 * t789 * t97 - t875 * t89 - 2.0 * t788 * t100) / t383)) / t384;
-        let t1124 = -t788 * t102 - t100 * t1123;
-        let t1125 = t873 * t122;
-        let t1126 = t1121 + t935 * t124 + t934 * t137;
-        let t1127 = -2.0 * t974 * t138;
-        let t1128 = 2.0 * t934 * t134 + t1127;
-        let t1129 = s6 * t934 - c6 * t974;
-        let t1130 = qd[2] * c2 + t375;
-        let t1131 = -qd[2] * s2 - t380;
-        let t1132 = qd[3] * t873 + c3 * t1131 + s3 * t1130;
-        let t1133 = -qd[3] * t874 - s3 * t1131 + c3 * t1130;
-        let t1134 = qd[4] * t935 + s4 * t1132 + c4 * t1133;
-        let t1135 = -qd[4] * t934 + c4 * t1132 - s4 * t1133;
-        let t1136 = t405 - qd[5] * t975 - s5 * t1135;
-        let t1137 = -qd[6] * t1129 + c6 * t1134 - s6 * t1136;
-        let t1138 = u84 * (t1129 * t147 + t975 * t143 - t1137);
-        let t1139 = -u97 * t1128 + t1138;
-        let t1140 = t1134 + t975 * t138 - t974 * t146;
-        let t1141 = c6 * t934 + s6 * t974;
-        let t1142 = u84 * (2.0 * t975 * t147 + 2.0 * t1141 * t188);
-        let t1143 = t411 - qd[5] * t974 + c5 * t1135;
-        let t1144 = u84 * (t1143 + t1129 * t188 + t1141 * t143);
-        let t1145 = -c6 * t1142 - s6 * t1144;
-        let t1146 = u97 * t1140 + t1145;
-        let t1147 = c5 * t1139 - s5 * t1146;
-        let t1148 = u113 * t1126 + t1147;
-        let t1149 = t935 * t137;
-        let t1150 = t975 * t134 + t934 * t146;
-        let t1151 = t1150 - t1136;
-        let t1152 = -s6 * t1142 + c6 * t1144;
-        let t1153 = u97 * t1151 + t1152;
-        let t1154 = -2.0 * u113 * t1149 + t1153;
-        let t1155 = t936 + 0.5 * t937;
+        let t238 = -t237 + c3 * t235;
+        let t239 = t137 * t124;
+        let t240 = t159 + t239;
+        let t241 = c5 * t184;
+        let t242 = -s5 * t208;
+        let t243 = t242 + t241;
+        let t244 = u86 * t240 + t243;
+        let t245 = -s4 * t244;
+        let t246 = t137 * t137;
+        let t247 = t131 * t131 + t246;
+        let t248 = t134 * t146;
+        let t249 = t248 - t161;
+        let t250 = s6 * t197;
+        let t251 = c6 * t205;
+        let t252 = t250 + t251;
+        let t253 = u80 * t249 + t252;
+        let t254 = -u86 * t247 + t253;
+        let t255 = c4 * t254;
+        let t256 = t255 + t245;
+        let t257 = t219 * t221;
+        let t258 = t238 + u63 * t231 + t257 + t256;
+        let t259 = -s3 * t258;
+        let t260 = t122 * t122;
+        let t261 = t107 * t107 + t260;
+        let t262 = c3 * t236;
+        let t263 = s3 * t235;
+        let t264 = c4 * t244;
+        let t265 = s4 * t254;
+        let t266 = t263 + t262 - u63 * t261 + t265 + t216 * t221 + t264;
+        let t267 = c3 * t266;
+        let t268 = t267 + t259;
+        let t269 = u68 * t227 + t229 + t230 + t268;
+        let t270 = -s2 * t269;
+        let t271 = t87 * t87;
+        let t272 = t73 * t73 + t271;
+        let t273 = s2 * t0;
+        let t274 = c2 * t228;
+        let t275 = c3 * t258;
+        let t276 = s3 * t266;
+        let t277 = t273 + t274 - u68 * t272 + t97 * t102 + t276 + t275;
+        let t278 = c2 * t277;
+        let t279 = t278 + t270;
+        let t280 = c2 * t67;
+        let t281 = t153 + t154;
+        let t282 = -qd[2] * t280 - s2 * t281;
+        let t283 = t73 * t280 - t64 * t72 - t282;
+        let t284 = t92 + t94;
+        let t285 = s2 * t67;
+        let t286 = u0 * t285;
+        let t287 = t284 + 0.5 * t286;
+        let t288 = p.l4 * t67;
+        let t289 = c2 * t288;
+        let t290 = t85 - t84;
+        let t291 = -t289 - s2 * t290;
+        let t292 = u0 * t64;
+        let t293 = -0.5 * t292 + t291;
+        let t294 = s2 * t288;
+        let t295 = -t294 + c2 * t290;
+        let t296 = 2.0 * t101;
+        let t297 = t101 * t101;
+        let t298 = (p.f_skin
+            * ((2.0 * t287 * t89 + 2.0 * t295 * t97 + 2.0 * t293 * t100) / t296)) / t297;
+        let t299 = t287 * t102 - t89 * t298;
+        let t300 = -c3 * t285 + s3 * t280;
+        let t301 = -qd[2] * t285 + c2 * t281;
+        let t302 = -qd[3] * t300 - s3 * t282 + c3 * t301;
+        let t303 = t107 * t300 - t64 * t106 + t302;
+        let t304 = s3 * t285 + c3 * t280;
+        let t305 = s4 * t300 + c4 * t304;
+        let t306 = qd[3] * t304 + c3 * t282 + s3 * t301;
+        let t307 = -qd[4] * t305 + c4 * t306 - s4 * t302;
+        let t308 = t131 * t305 - t64 * t124;
+        let t309 = t308 - t307;
+        let t310 = -c5 * t64;
+        let t311 = c4 * t300 - s4 * t304;
+        let t312 = t310 - s5 * t311;
+        let t313 = 2.0 * t312 * t138;
+        let t314 = 2.0 * t305 * t134 + t313;
+        let t315 = s6 * t305 + c6 * t312;
+        let t316 = -s5 * t64;
+        let t317 = t316 + c5 * t311;
+        let t318 = c5 * t75 - qd[5] * t317 - s5 * t307;
+        let t319 = qd[4] * t311 + s4 * t306 + c4 * t302;
+        let t320 = -qd[6] * t315 + c6 * t319 - s6 * t318;
+        let t321 = t179 - t178;
+        let t322 = s2 * t321;
+        let t323 = c2 * t321;
+        let t324 = -c3 * t322 + s3 * t323;
+        let t325 = s3 * t322 + c3 * t323;
+        let t326 = c4 * t324 - s4 * t325;
+        let t327 = s5 * t165 + c5 * t326;
+        let t328 = t327 + u51 * (t147 * t315 + t317 * t143 - t320);
+        let t329 = -u80 * t314 + t328;
+        let t330 = t312 * t146 + t317 * t138 + t319;
+        let t331 = c6 * t305 - s6 * t312;
+        let t332 = c5 * t165 - s5 * t326;
+        let t333 = s4 * t324 + c4 * t325;
+        let t334 = s6 * t333 + c6 * t332;
+        let t335 = t334 - u51 * (2.0 * t317 * t147 + 2.0 * t331 * t188);
+        let t336 = s5 * t75 + qd[5] * t312 + c5 * t307;
+        let t337 = c6 * t333 - s6 * t332;
+        let t338 = t337 + u51 * (t331 * t143 + t315 * t188 + t336);
+        let t339 = c6 * t335 - s6 * t338;
+        let t340 = u80 * t330 + t339;
+        let t341 = s5 * t329 + c5 * t340;
+        let t342 = u86 * t309 + t341;
+        let t343 = t284 + t286 + 0.5 * u1 * t304;
+        let t344 = -t292 + t291;
+        let t345 = s3 * t295 + c3 * t344;
+        let t346 = 0.5 * u1 * t64 + c3 * t295 - s3 * t344;
+        let t347 = 2.0 * t220;
+        let t348 = t220 * t220;
+        let t349 = (p.f_skin
+            * ((2.0 * t343 * t212 + 2.0 * t345 * t216 + 2.0 * t346 * t219) / t347))
+            / t348;
+        let t350 = t343 * t221 - t212 * t349;
+        let t351 = t233 + u63 * t303 + t342 + t350;
+        let t352 = t228 + u68 * t283 + t299 + t351;
+        let t353 = t81 - t80;
+        let t354 = s2 * t353;
+        let t355 = t75 + t280 * t87 - t285 * t72;
+        let t356 = t293 * t102 - t100 * t298;
+        let t357 = -2.0 * t64 * t107 + 2.0 * t304 * t122;
+        let t358 = t117 - t116;
+        let t359 = s2 * t358;
+        let t360 = c2 * t358;
+        let t361 = t75 + t305 * t137 + t311 * t124;
+        let t362 = c5 * t329 - s5 * t340;
+        let t363 = u86 * t361 + t362;
+        let t364 = 2.0 * t311 * t137;
+        let t365 = -2.0 * t64 * t131 + t364;
+        let t366 = t134 * t317 + t305 * t146;
+        let t367 = t366 - t318;
+        let t368 = s6 * t335 + c6 * t338;
+        let t369 = u80 * t367 + t368;
+        let t370 = -u86 * t365 + t369;
+        let t371 = s3 * t360 - c3 * t359 - u63 * t357 + s4 * t370 + c4 * t363
+            + t345 * t221 - t216 * t349;
+        let t372 = s3 * t359 + c3 * t360;
+        let t373 = -t75;
+        let t374 = t373 + t304 * t106 + t300 * t122;
+        let t375 = c4 * t370 - s4 * t363;
+        let t376 = t346 * t221 - t219 * t349;
+        let t377 = t372 + u63 * t374 + t375 + t376;
+        let t378 = c3 * t371 - s3 * t377;
+        let t379 = -t354 + u68 * t355 + t356 + t378;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t285 * t87;
+        let t381 = c2 * t353 - u68 * t380 + t295 * t102 - t97 * t298 + s3 * t371
+            + c3 * t377;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-u97 * t66 + t224) + c1 * (2.0 * u97 * t68 + t352)
+            - (c1 * (u97 * t69 + t279) + s1 * (u97 * t226 + t382));
+        let t384 = qd[1] * u98 - u100 * t67;
+        let t385 = t64 * t384;
+        let t386 = u100 * t64;
+        let t387 = u65 * t73;
+        let t388 = u65 * t64;
+        let t389 = u94 * t73 - u65 * t72;
+        let t390 = -u94 * t64;
+        let t391 = t390 - u65 * t280;
+        let t392 = qdd[0] * p.l2;
+        let t393 = 9.81 * c1 - s1 * t392;
+        let t394 = 2.0 * p.l4 * t68 + t393 + p.l5 * (t155 + t281);
+        let t395 = -(-t73 * t388 - t64 * t387) + u96 * t282 - u68 * t394
+            - (t72 * t391 + t280 * t389);
+        let t396 = u91 * t107 - u60 * t106;
+        let t397 = -u91 * t64;
+        let t398 = t397 - u60 * t300;
+        let t399 = u85 * t138;
+        let t400 = u83 * t134 + u84 * t146;
+        let t401 = u83 * t305 + u84 * t317;
+        let t402 = u85 * t312;
+        let t403 = u40 * t147;
+        let t404 = u40 * t317;
+        let t405 = u79 * t331;
+        let t406 = p.l4 * (t155 - t281);
+        let t407 = c1 * t392;
+        let t408 = -9.81 * s1 - t407;
+        let t409 = t408 + p.l4 * t226 + p.l5 * (t74 + t373);
+        let t410 = c2 * t406 - s2 * t409;
+        let t411 = u0 * t355 + t410;
+        let t412 = -u0 * t380 + s2 * t406 + c2 * t409;
+        let t413 = -u1 * t357 + s3 * t412 + c3 * t411;
+        let t414 = c3 * t412 - s3 * t411;
+        let t415 = u1 * t374 + t414;
+        let t416 = c4 * t413 - s4 * t415;
+        let t417 = p.l10 * t361 + p.l11 * (t131 * t311 - t64 * t137 - t319) + t416;
+        let t418 = t394 + u0 * t283;
+        let t419 = t418 + u1 * t303;
+        let t420 = -p.l11 * (t364 + 2.0 * t305 * t124) + t419 + p.l10 * t309;
+        let t421 = c5 * t420 - s5 * t417;
+        let t422 = s6
+            * (p.l12 * t330 + p.l13 * (t134 * t312 + t305 * t138 - t336) + t421);
+        let t423 = -p.l10 * t365 + s4 * t413 + c4 * t415 + p.l11 * (t308 + t307);
+        let t424 = -p.l13 * (t313 + 2.0 * t317 * t146) + p.l12 * t367 + t423;
+        let t425 = u79 * t188;
+        let t426 = t315 * t425 + u77 * t336
+            + 0.5 * u40 * (qd[6] * t331 + s6 * t319 + c6 * t318);
+        let t427 = t143 * t405 + p.l14 * t337 - 0.5 * (t331 * t403 + t404 * t188) + t426
+            + u51 * (c6 * t424 - t422);
+        let t428 = t138 * t401 - (t134 * t402 + t305 * t399) + u84 * t319 + t312 * t400
+            - p.l13 * t339 + t427;
+        let t429 = u77 * t147 + 0.5 * u40 * t143;
+        let t430 = u77 * t317 + 0.5 * u40 * t315;
+        let t431 = t188 * t430 + p.l15 * t337 - (t147 * t405 + t317 * t425)
+            + 0.5 * u40 * t336 + t331 * t429;
+        let t432 = -u51
+            * (-p.l12 * t314 + s5 * t420 + p.l13 * (t366 + t318) + c5 * t417);
+        let t433 = -p.l15 * t334 + 0.5 * (t404 * t147 + t317 * t403)
+            - (t143 * t430 + t315 * t429) + u79 * t320 + t432;
+        let t434 = -p.l14 * t327 + t433;
+        let t435 = u84 * t134;
+        let t436 = u84 * t305;
+        let t437 = t436 * t134 + t305 * t435 - (t146 * t401 + t317 * t400) + u85 * t318
+            - u80 * t423 - p.l12 * t368 + p.l13 * t328;
+        let t438 = c6 * t431 + t437 - s6 * t434;
+        let t439 = u87 * t131 + u89 * t124;
+        let t440 = u89 * t131;
+        let t441 = u89 * t64;
+        let t442 = -u87 * t64;
+        let t443 = t442 + u89 * t305;
+        let t444 = -t441 * t131 - t64 * t440 - (t124 * t443 + t305 * t439) - u86 * t419
+            + u90 * t307 + p.l11 * t369;
+        let t445 = t444 - p.l10 * t341 - s5 * t438 + c5 * t428;
+        let t446 = u90 * t137;
+        let t447 = u90 * t311;
+        let t448 = t146 * t402 - (t312 * t435 + t436 * t138) + t317 * t399 + u83 * t319
+            + u84 * t336 + u80 * t421 + p.l12 * t339;
+        let t449 = s6 * t431 + t448 + c6 * t434;
+        let t450 = u89 * t75 + t137 * t443 - (t131 * t447 - t64 * t446) + t311 * t439
+            - p.l11 * t362 + t449;
+        let t451 = -u60 * t75 - (t122 * t398 + t304 * t396) + u93 * t306 + s4 * t450
+            + c4 * t445;
+        let t452 = u60 * t107;
+        let t453 = -t452;
+        let t454 = t453 + u93 * t106;
+        let t455 = u60 * t64;
+        let t456 = t455 + u93 * t300;
+        let t457 = t106 * t398 + t300 * t396 + u63 * t418 - (t107 * t456 - t64 * t454)
+            + 0.5 * u1 * t350;
+        let t458 = 0.5 * u1 * t233 + u1 * t342 + c4 * t450 - s4 * t445 + t457;
+        let t459 = -0.5 * u0 * t228 + t395 - 0.5 * u0 * t299 + c3 * t451 - u0 * t351
+            - s3 * t458;
+        let t460 = u96 * t87;
+        let t461 = u96 * t285;
+        let t462 = -u65 * t75 + t87 * t391 - (-t73 * t461 - t64 * t460) - t285 * t389
+            + s3 * t451 + c3 * t458;
+        let t463 = -t67 * t386 + t385 + u101 * t281 + p.l5 * t352 + c2 * t462 - s2 * t459
+            - p.l4 * (s2 * t381 + c2 * t379);
+        let t464 = t138 * t400;
+        let t465 = t134 * t138;
+        let t466 = t131 * t137;
+        let t467 = t393 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t468 = p.l2 * qd[0] * qd[0];
+        let t469 = -t74;
+        let t470 = t468 - p.l5 * (t225 + t65) + p.l4 * (t469 + t373);
+        let t471 = -s2 * t467 + c2 * t470;
+        let t472 = u0 * t227 + t471;
+        let t473 = c3 * t472;
+        let t474 = c2 * t467;
+        let t475 = s2 * t470;
+        let t476 = -u0 * t272 + t474 + t475;
+        let t477 = s3 * t476;
+        let t478 = -u1 * t261 + t477 + t473;
+        let t479 = -s3 * t472 + c3 * t476;
+        let t480 = u1 * t231 + t479;
+        let t481 = c4 * t478 - s4 * t480;
+        let t482 = p.l10 * t240 + p.l11 * (t466 - t151) + t481;
+        let t483 = 9.81 * s1 + t407 - p.l4 * t66 + p.l5 * (t469 + t75);
+        let t484 = t483 + u0 * t78;
+        let t485 = t484 + u1 * t114;
+        let t486 = -p.l11 * (t246 + t124 * t124) + t485 + p.l10 * t133;
+        let t487 = c5 * t486 - s5 * t482;
+        let t488 = p.l12 * t187 + p.l13 * (t465 - t202) + t487;
+        let t489 = s4 * t478;
+        let t490 = c4 * t480;
+        let t491 = -p.l10 * t247 + t490 + t489 + p.l11 * (t132 + t130);
+        let t492 = -p.l13 * (t146 * t146 + t139) + t491 + p.l12 * t249;
+        let t493 = c6 * t161;
+        let t494 = s6 * t152;
+        let t495 = qd[6] * t188;
+        let t496 = -0.5 * t188 * t403 + t143 * t425 + u77 * t203
+            + 0.5 * u40 * (t495 + t494 + t493);
+        let t497 = -t134 * t399 + t464 + u84 * t152 + p.l14 * t204 + t496 - p.l13 * t207
+            + u51 * (c6 * t492 - s6 * t488);
+        let t498 = s5 * t497;
+        let t499 = c5 * t482;
+        let t500 = s5 * t486;
+        let t501 = -u51 * (-p.l12 * t140 + t500 + p.l13 * (t248 + t161) + t499);
+        let t502 = 0.5 * t147 * t403 - p.l14 * t182 - t143 * t429 - p.l15 * t196
+            + u79 * t163 + t501;
+        let t503 = -s6 * t502;
+        let t504 = p.l15 * t204;
+        let t505 = t188 * t429;
+        let t506 = -t147 * t425 + t505 + t504 + 0.5 * u40 * t203;
+        let t507 = c6 * t506;
+        let t508 = t134 * t435 - t146 * t400 + u85 * t161 - u80 * t491 + t507
+            - p.l12 * t252 + p.l13 * t183;
+        let t509 = t503 + t508;
+        let t510 = c5 * t509;
+        let t511 = c2 * t269;
+        let t512 = s2 * t277;
+        let t513 = u101 * t64;
+        let t514 = qdd[1] * u100 + qd[1] * t513 + t87 * t387 - t385 + t72 * t460
+            + u94 * t157 - u65 * t111 + 0.5 * u0 * t229 + u68 * t471 + 0.5 * u0 * t230;
+        let t515 = u91 * t158 + t122 * t454 - 0.5 * u1 * t238 - u60 * t128 - u63 * t479
+            + t514 - 0.5 * u1 * t257 - u1 * t256;
+        let t516 = u87 * t159 - t440 * t137 + t124 * t446 + u89 * t151 + u86 * t481
+            + p.l10 * t243 + t515;
+        let t517 = qd[1] * u100;
+        let t518 = t67 * t384;
+        let t519 = s6 * t506;
+        let t520 = c6 * t502;
+        let t521 = t137 * t439;
+        let t522 = u89 * t159 - t131 * t446 - t138 * t435 + t521 + t146 * t399
+            + u83 * t152 + u84 * t202 + u80 * t487 + p.l12 * t207 - p.l11 * t243;
+        let t523 = t519 + t520 + t522;
+        let t524 = c4 * t523;
+        let t525 = -s5 * t509;
+        let t526 = c5 * t497;
+        let t527 = t131 * t440 - t124 * t439 - u86 * t485 + u90 * t130 + p.l11 * t253
+            + t526 - p.l10 * t210;
+        let t528 = t525 + t527;
+        let t529 = -s4 * t528;
+        let t530 = 0.5 * u1 * t118 + t106 * t396 - t107 * t454 + u63 * t484
+            + 0.5 * u1 * t222 + u1 * t211 + t529;
+        let t531 = t524 + t530;
+        let t532 = -s3 * t531;
+        let t533 = t122 * t396;
+        let t534 = c4 * t528;
+        let t535 = s4 * t523;
+        let t536 = -u60 * t158 - t533 + u93 * t128 + t535 + t534;
+        let t537 = c3 * t536;
+        let t538 = -t73 * t387 - 0.5 * u0 * t82 - t72 * t389 - u68 * t483 + u96 * t77
+            - 0.5 * u0 * t103 + t537;
+        let t539 = -u0 * t223 + t532 + t538;
+        let t540 = -s2 * t539;
+        let t541 = t87 * t389;
+        let t542 = s3 * t536;
+        let t543 = c3 * t531;
+        let t544 = -t73 * t460 - u65 * t157 + t541 + t543 + t542;
+        let t545 = c2 * t544;
+        let t546 = qd[1] * t517 - u97 * t468 + t518 + u101 * t75 + p.l5 * t224 + t545
+            + t540;
+        let t547 = u101 * t67;
+        let t548 = -t388 * t87 - t285 * t387 - t72 * t461 + u94 * t75 + t280 * t460
+            - u65 * t301;
+        let t549 = u87 * t75 + t124 * t447 - (t440 * t311 - t441 * t137) + t305 * t446
+            + u89 * t319 + u86 * t416 + p.l10 * t362;
+        let t550 = t549 + c5 * t438 + s5 * t428;
+        let t551 = u91 * t75 + t122 * t456 + t304 * t454 - u60 * t306 - u63 * t414
+            - 0.5 * u1 * t376;
+        let t552 = -0.5 * u1 * t372 - u1 * t375 + t550 + t551;
+        let t553 = -0.5 * u0 * t354 + u68 * t410 + t548 + 0.5 * u0 * t356 + t552
+            + u0 * t378;
+        let t554 = -qd[1] * t547 - (-t64 * t386 - t518) + t553 - p.l5 * t382;
+        let t555 = c1 * (t498 + t510 + t516 + u0 * t268 - p.l5 * t279)
+            - s1 * (-p.l4 * (t512 + t511) + t546) + s1 * t554;
+        let t556 = -(c1 * t463 + t555 - p.l2 * t383);
+        let t557 = -t67 * t517 - t67 * t547 + t64 * t513 + u97 * t408 + u100 * t75
+            + c2 * t459;
+        let t558 = s2 * t462 + p.l4 * t382 + t557;
+        let t559 = -t552;
+        let t560 = p.l2 * s1;
+        let t561 = -t70 + t71;
+        let t562 = t271 + t72 * t561;
+        let t563 = -t273 - t274;
+        let t564 = -t91 - t96;
+        let t565 = u0 * t561;
+        let t566 = (p.f_skin
+            * ((-t565 * t89 + 2.0 * t99 * t97 + 2.0 * t564 * t100) / t296)) / t297;
+        let t567 = t564 * t102 - t100 * t566;
+        let t568 = t104 - s3 * t561;
+        let t569 = t122 * t568;
+        let t570 = -t232 - t234;
+        let t571 = t120 + c3 * t561;
+        let t572 = c4 * t571 - s4 * t568;
+        let t573 = s4 * t571 + c4 * t568;
+        let t574 = t124 * t572 + t137 * t573;
+        let t575 = s5 * t572;
+        let t576 = -2.0 * t575 * t138;
+        let t577 = 2.0 * t573 * t134 + t576;
+        let t578 = s6 * t573 - c6 * t575;
+        let t579 = c5 * t572;
+        let t580 = -t108 - t109 - t110;
+        let t581 = qd[2] * t561 + t76;
+        let t582 = qd[3] * t568 + c3 * t580 + s3 * t581;
+        let t583 = -qd[3] * t571 - s3 * t580 + c3 * t581;
+        let t584 = -qd[4] * t573 + c4 * t582 - s4 * t583;
+        let t585 = -qd[5] * t579 - s5 * t584;
+        let t586 = qd[4] * t572 + s4 * t582 + c4 * t583;
+        let t587 = -qd[6] * t578 + c6 * t586 - s6 * t585;
+        let t588 = -t168 - t169;
+        let t589 = t173 + c3 * t588;
+        let t590 = t167 - s3 * t588;
+        let t591 = c4 * t589 - s4 * t590;
+        let t592 = c5 * t591;
+        let t593 = t592 + u51 * (t147 * t578 + t579 * t143 - t587);
+        let t594 = -u80 * t577 + t593;
+        let t595 = -t575 * t146 + t579 * t138 + t586;
+        let t596 = c6 * t573 + s6 * t575;
+        let t597 = s5 * t591;
+        let t598 = s4 * t589 + c4 * t590;
+        let t599 = s6 * t598 - c6 * t597;
+        let t600 = t599 - u51 * (2.0 * t579 * t147 + 2.0 * t596 * t188);
+        let t601 = -qd[5] * t575 + c5 * t584;
+        let t602 = c6 * t598 + s6 * t597;
+        let t603 = t602 + u51 * (t596 * t143 + t578 * t188 + t601);
+        let t604 = c6 * t600 - s6 * t603;
+        let t605 = u80 * t595 + t604;
+        let t606 = c5 * t594 - s5 * t605;
+        let t607 = u86 * t574 + t606;
+        let t608 = t137 * t572;
+        let t609 = t134 * t579 + t573 * t146;
+        let t610 = t609 - t585;
+        let t611 = s6 * t600 + c6 * t603;
+        let t612 = u80 * t610 + t611;
+        let t613 = -2.0 * u86 * t608 + t612;
+        let t614 = c3 * t564 + s3 * t99;
+        let t615 = -t565 + 0.5 * u1 * t568;
+        let t616 = -s3 * t564 + c3 * t99;
+        let t617 = (p.f_skin
+            * ((2.0 * t212 * t615 + 2.0 * t614 * t216 + 2.0 * t616 * t219) / t347))
+            / t348;
+        let t618 = c3 * t570 + t237 - 2.0 * u63 * t569 + s4 * t613 + t614 * t221
+            + c4 * t607 - t216 * t617;
+        let t619 = t122 * t571 + t106 * t568;
+        let t620 = t262 - s3 * t570;
+        let t621 = c4 * t613 - s4 * t607;
+        let t622 = t616 * t221 - t219 * t617;
+        let t623 = t620 + u63 * t619 + t621 + t622;
+        let t624 = c3 * t618 - s3 * t623;
+        let t625 = u68 * t562 + t563 + t567 + t624;
+        let t626 = t87 * t561;
+        let t627 = -2.0 * u68 * t626 + t229 + t99 * t102 - t97 * t566 + s3 * t618
+            + c3 * t623;
+        let t628 = -t512 + c2 * t627 - (t511 + s2 * t625);
+        let t629 = p.l2 * c1;
+        let t630 = t73 * t87 - t580;
+        let t631 = -0.5 * t565 * t102 - t89 * t566;
+        let t632 = t107 * t571 + t583;
+        let t633 = t131 * t573;
+        let t634 = t633 - t584;
+        let t635 = s5 * t594 + c5 * t605;
+        let t636 = u86 * t634 + t635;
+        let t637 = t615 * t221 - t212 * t617;
+        let t638 = u63 * t632 + t636 + t637;
+        let t639 = u68 * t630 + t631 + t638;
+        let t640 = u79 * t596;
+        let t641 = u77 * t579 + 0.5 * u40 * t578;
+        let t642 = t188 * t641 + p.l15 * t602 - (t147 * t640 + t579 * t425) + t596 * t429
+            + 0.5 * u40 * t601;
+        let t643 = u40 * t579;
+        let t644 = -t474 - t475;
+        let t645 = u0 * t562 + t644;
+        let t646 = -2.0 * u0 * t626 + t471;
+        let t647 = -2.0 * u1 * t569 + s3 * t646 + c3 * t645;
+        let t648 = -s3 * t645 + c3 * t646;
+        let t649 = u1 * t619 + t648;
+        let t650 = c4 * t647 - s4 * t649;
+        let t651 = p.l10 * t574 + p.l11 * (t131 * t572 - t586) + t650;
+        let t652 = u0 * t630;
+        let t653 = t652 + u1 * t632;
+        let t654 = -p.l11 * (2.0 * t608 + 2.0 * t124 * t573) + t653 + p.l10 * t634;
+        let t655 = -u51
+            * (-p.l12 * t577 + s5 * t654 + p.l13 * (t609 + t585) + c5 * t651);
+        let t656 = -p.l15 * t599 + 0.5 * (t643 * t147 + t579 * t403)
+            - (t143 * t641 + t578 * t429) + u79 * t587 + t655;
+        let t657 = -p.l14 * t592 + t656;
+        let t658 = u83 * t573 + u84 * t579;
+        let t659 = -2.0 * p.l10 * t608 + c4 * t649 + s4 * t647 + p.l11 * (t633 + t584);
+        let t660 = u84 * t573;
+        let t661 = t134 * t660 + t573 * t435 - (t146 * t658 + t579 * t400) + u85 * t585
+            - u80 * t659 - p.l12 * t611 + p.l13 * t593;
+        let t662 = c6 * t642 + t661 - s6 * t657;
+        let t663 = u90 * t572;
+        let t664 = u85 * t575;
+        let t665 = c5 * t654 - s5 * t651;
+        let t666 = p.l12 * t595 + p.l13 * (-t134 * t575 + t573 * t138 - t601) + t665;
+        let t667 = -p.l13 * (t576 + 2.0 * t579 * t146) + p.l12 * t610 + t659;
+        let t668 = t578 * t425 + u77 * t601
+            + 0.5 * u40 * (qd[6] * t596 + s6 * t586 + c6 * t585);
+        let t669 = t143 * t640 + p.l14 * t602 - 0.5 * (t596 * t403 + t643 * t188) + t668
+            + u51 * (c6 * t667 - s6 * t666);
+        let t670 = t138 * t658 - (-t134 * t664 + t573 * t399) - t575 * t400 + u84 * t586
+            - p.l13 * t604 + t669;
+        let t671 = -t440 * t572 + t124 * t663 + t573 * t446 + u89 * t586 + u86 * t650
+            + p.l10 * t606 + s5 * t670;
+        let t672 = c5 * t662 + t671;
+        let t673 = u93 * t571;
+        let t674 = t122 * t673 + t568 * t454 - 0.5 * u1 * t620 - u60 * t582 - u63 * t648
+            - 0.5 * u1 * t622;
+        let t675 = -u1 * t621 + t672 + t674;
+        let t676 = u96 * t561;
+        let t677 = t387 * t561 + t72 * t676 + t87 * t460 - u65 * t581 + u68 * t644
+            + 0.5 * u0 * t567;
+        let t678 = 0.5 * u0 * t563 + t677 + t675 + u0 * t624;
+        let t679 = u89 * t573;
+        let t680 = -(t124 * t679 + t573 * t439) - u86 * t653 + u90 * t584 + p.l11 * t612
+            - p.l10 * t635;
+        let t681 = t680 - s5 * t662 + c5 * t670;
+        let t682 = -t146 * t664 - (-t575 * t435 + t660 * t138) + t579 * t399 + u83 * t586
+            + u84 * t601 + u80 * t665 + p.l12 * t604;
+        let t683 = s6 * t642 + t682 + c6 * t657;
+        let t684 = -t131 * t663 + t137 * t679 + t572 * t439 - p.l11 * t606 + t683;
+        let t685 = u60 * t571;
+        let t686 = -t107 * t673 - t106 * t685 + t571 * t396 + u63 * t652 + u1 * t636
+            + 0.5 * u1 * t637;
+        let t687 = c4 * t684 - s4 * t681 + t686;
+        let t688 = u65 * t87;
+        let t689 = -(-t122 * t685 + t568 * t396) + u93 * t582 + s4 * t684 + c4 * t681;
+        let t690 = u96 * t580 - (-t72 * t688 + t541) - 0.5 * u0 * t631 + c3 * t689;
+        let t691 = t690 - u0 * t638 - s3 * t687;
+        let t692 = -t73 * t676 - t87 * t688 + t561 * t389 + s3 * t689 + c3 * t687;
+        let t693 = p.l5 * t639 - s2 * t544 + c2 * t692
+            - p.l4 * (t278 + t270 + s2 * t627 + c2 * t625) - (c2 * t539 + s2 * t691);
+        let t694 = t629 * t639 - s1 * (t678 - p.l5 * t628) - c1 * t693;
+        let t695 = -t560 * t628 + t694;
+        let t696 = t545 + t540 + s2 * t692 + c2 * t691 + p.l4 * t628;
+        let t697 = -t675;
+        let t698 = c1 * s2;
+        let t699 = c1 * c2;
+        let t700 = c1 * u106;
+        let t701 = c1 * p.l4;
+        let t702 = s1 * u107;
+        let t703 = c2 * t701 - s2 * t702;
+        let t704 = s2 * t701 + c2 * t702;
+        let t705 = -t105 - t104;
+        let t706 = t122 * t705;
+        let t707 = t123 - s4 * t705;
+        let t708 = t136 + c4 * t705;
+        let t709 = t124 * t707 + t137 * t708;
+        let t710 = s5 * t707;
+        let t711 = -2.0 * t710 * t138;
+        let t712 = 2.0 * t708 * t134 + t711;
+        let t713 = s6 * t708 - c6 * t710;
+        let t714 = c5 * t707;
+        let t715 = -t167 - t171;
+        let t716 = t193 - s4 * t715;
+        let t717 = c5 * t716;
+        let t718 = qd[3] * t705 + t112;
+        let t719 = -t127 - t126 - t125;
+        let t720 = -qd[4] * t708 + c4 * t718 - s4 * t719;
+        let t721 = -qd[5] * t714 - s5 * t720;
+        let t722 = qd[4] * t707 + s4 * t718 + c4 * t719;
+        let t723 = -qd[6] * t713 + c6 * t722 - s6 * t721;
+        let t724 = t717 + u51 * (t147 * t713 + t714 * t143 - t723);
+        let t725 = -u80 * t712 + t724;
+        let t726 = -t710 * t146 + t714 * t138 + t722;
+        let t727 = c6 * t708 + s6 * t710;
+        let t728 = s5 * t716;
+        let t729 = t175 + c4 * t715;
+        let t730 = s6 * t729 - c6 * t728;
+        let t731 = t730 - u51 * (2.0 * t714 * t147 + 2.0 * t727 * t188);
+        let t732 = c6 * t729 + s6 * t728;
+        let t733 = -qd[5] * t710 + c5 * t720;
+        let t734 = t732 + u51 * (t727 * t143 + t713 * t188 + t733);
+        let t735 = c6 * t731 - s6 * t734;
+        let t736 = u80 * t726 + t735;
+        let t737 = c5 * t725 - s5 * t736;
+        let t738 = u86 * t709 + t737;
+        let t739 = t137 * t707;
+        let t740 = t134 * t714 + t708 * t146;
+        let t741 = t740 - t721;
+        let t742 = s6 * t731 + c6 * t734;
+        let t743 = u80 * t741 + t742;
+        let t744 = -2.0 * u86 * t739 + t743;
+        let t745 = u1 * t705;
+        let t746 = -t215 - t214;
+        let t747 = (p.f_skin
+            * ((t745 * t212 + 2.0 * t746 * t219 + 2.0 * t216 * t218) / t347)) / t348;
+        let t748 = -2.0 * u63 * t706 + t238 + s4 * t744 + t218 * t221 + c4 * t738
+            - t216 * t747;
+        let t749 = t260 + t106 * t705;
+        let t750 = -t262 - t263;
+        let t751 = c4 * t744 - s4 * t738;
+        let t752 = t746 * t221 - t219 * t747;
+        let t753 = t750 + u63 * t749 + t751 + t752;
+        let t754 = -t276 + c3 * t748 - (t275 + s3 * t753);
+        let t755 = t107 * t122 + t719;
+        let t756 = t131 * t708;
+        let t757 = t756 - t720;
+        let t758 = s5 * t725 + c5 * t736;
+        let t759 = u86 * t757 + t758;
+        let t760 = 0.5 * t745 * t221 - t212 * t747;
+        let t761 = u63 * t755 + t759 + t760;
+        let t762 = t267 + t259 + s3 * t748 + c3 * t753;
+        let t763 = u60 * t122;
+        let t764 = u83 * t708 + u84 * t714;
+        let t765 = u85 * t710;
+        let t766 = u40 * t714;
+        let t767 = u79 * t727;
+        let t768 = -2.0 * u1 * t706 + t479;
+        let t769 = -t473 - t477;
+        let t770 = u1 * t749 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t709 + t771 + p.l11 * (t131 * t707 - t722);
+        let t773 = u1 * t755;
+        let t774 = -p.l11 * (2.0 * t739 + 2.0 * t124 * t708) + t773 + p.l10 * t757;
+        let t775 = c5 * t774 - s5 * t772;
+        let t776 = p.l12 * t726 + p.l13 * (-t134 * t710 + t708 * t138 - t733) + t775;
+        let t777 = -2.0 * p.l10 * t739 + c4 * t770 + s4 * t768 + p.l11 * (t756 + t720);
+        let t778 = -p.l13 * (t711 + 2.0 * t714 * t146) + t777 + p.l12 * t741;
+        let t779 = t713 * t425 + u77 * t733
+            + 0.5 * u40 * (qd[6] * t727 + s6 * t722 + c6 * t721);
+        let t780 = t143 * t767 + p.l14 * t732 - 0.5 * (t727 * t403 + t766 * t188) + t779
+            + u51 * (c6 * t778 - s6 * t776);
+        let t781 = t138 * t764 - (-t134 * t765 + t708 * t399) - t710 * t400 + u84 * t722
+            - p.l13 * t735 + t780;
+        let t782 = u77 * t714 + 0.5 * u40 * t713;
+        let t783 = t188 * t782 + p.l15 * t732 - (t147 * t767 + t714 * t425) + t727 * t429
+            + 0.5 * u40 * t733;
+        let t784 = -u51
+            * (-p.l12 * t712 + s5 * t774 + p.l13 * (t740 + t721) + c5 * t772);
+        let t785 = -p.l15 * t730 + 0.5 * (t766 * t147 + t714 * t403)
+            - (t143 * t782 + t713 * t429) + u79 * t723 + t784;
+        let t786 = -p.l14 * t717 + t785;
+        let t787 = u84 * t708;
+        let t788 = t134 * t787 + t708 * t435 - (t146 * t764 + t714 * t400) + u85 * t721
+            - u80 * t777 - p.l12 * t742 + p.l13 * t724;
+        let t789 = c6 * t783 + t788 - s6 * t786;
+        let t790 = u89 * t708;
+        let t791 = -(t124 * t790 + t708 * t439) - u86 * t773 + u90 * t720 + p.l11 * t743
+            - p.l10 * t758;
+        let t792 = t791 - s5 * t789 + c5 * t781;
+        let t793 = u90 * t707;
+        let t794 = -t146 * t765 - (-t710 * t435 + t787 * t138) + t714 * t399 + u83 * t722
+            + u84 * t733 + u80 * t775 + p.l12 * t735;
+        let t795 = s6 * t783 + t794 + c6 * t786;
+        let t796 = -t131 * t793 + t137 * t790 + t707 * t439 - p.l11 * t737 + t795;
+        let t797 = -(-t122 * t763 + t705 * t396) + u93 * t718 + s4 * t796 + c4 * t792;
+        let t798 = u93 * t122;
+        let t799 = -t107 * t798 - t106 * t763 + t533 + u1 * t759 - s4 * t792
+            + 0.5 * u1 * t760;
+        let t800 = c4 * t796 + t799;
+        let t801 = c3 * t797 - t542 - u0 * t761 - (t543 + s3 * t800);
+        let t802 = -t440 * t707 + t124 * t793 + t708 * t446 + u89 * t722 + u86 * t771
+            + p.l10 * t737 + s5 * t781;
+        let t803 = c5 * t789 + t802;
+        let t804 = t122 * t798 + t705 * t454 - 0.5 * u1 * t750 - u60 * t718 - u63 * t769
+            - 0.5 * u1 * t752;
+        let t805 = -u1 * t751 + t803 + t804;
+        let t806 = t805 + u0 * t754;
+        let t807 = s3 * t797 + t532 + t537 + c3 * t800;
+        let t808 = t700 * t761 + t704 * t762 + t703 * t754 - t699 * t807 - s1 * t806
+            + t698 * t801;
+        let t809 = p.l4 * s2;
+        let t810 = p.l4 * c2;
+        let t811 = t810 * t762 - t809 * t754 + s2 * t807 + c2 * t801;
+        let t812 = -t805;
+        let t813 = -s3 * t698 - c3 * t699;
+        let t814 = c3 * t698 - s3 * t699;
+        let t815 = u0 * t698;
+        let t816 = t700 - t815;
+        let t817 = s1 * u0;
+        let t818 = -t817 + t703;
+        let t819 = s3 * t704 + c3 * t818;
+        let t820 = c3 * t704 - s3 * t818;
+        let t821 = -t119;
+        let t822 = t821 - t123;
+        let t823 = t246 + t124 * t822;
+        let t824 = s5 * t822;
+        let t825 = -2.0 * t824 * t138;
+        let t826 = 2.0 * t137 * t134 + t825;
+        let t827 = s6 * t137;
+        let t828 = t827 - c6 * t824;
+        let t829 = c5 * t822;
+        let t830 = -t150 - t148 - t149;
+        let t831 = -qd[5] * t829 - s5 * t830;
+        let t832 = qd[4] * t822 + t129;
+        let t833 = -qd[6] * t828 + c6 * t832 - s6 * t831;
+        let t834 = -t192 - t193;
+        let t835 = c5 * t834;
+        let t836 = t835 + u51 * (t147 * t828 + t829 * t143 - t833);
+        let t837 = -u80 * t826 + t836;
+        let t838 = -t824 * t146 + t829 * t138 + t832;
+        let t839 = c6 * t137;
+        let t840 = t839 + s6 * t824;
+        let t841 = s5 * t834;
+        let t842 = s6 * t176 - c6 * t841;
+        let t843 = t842 - u51 * (2.0 * t829 * t147 + 2.0 * t840 * t188);
+        let t844 = -qd[5] * t824 + c5 * t830;
+        let t845 = c6 * t176 + s6 * t841;
+        let t846 = t845 + u51 * (t840 * t143 + t828 * t188 + t844);
+        let t847 = c6 * t843 - s6 * t846;
+        let t848 = u80 * t838 + t847;
+        let t849 = c5 * t837 - s5 * t848;
+        let t850 = u86 * t823 + t849;
+        let t851 = t137 * t822;
+        let t852 = t134 * t829 + t137 * t146;
+        let t853 = t852 - t831;
+        let t854 = s6 * t843 + c6 * t846;
+        let t855 = u80 * t853 + t854;
+        let t856 = -2.0 * u86 * t851 + t855;
+        let t857 = s4 * t856 + t255 + c4 * t850 + t245;
+        let t858 = t466 - t830;
+        let t859 = s5 * t837 + c5 * t848;
+        let t860 = u86 * t858 + t859;
+        let t861 = c4 * t856 - t265 - (s4 * t850 + t264);
+        let t862 = u79 * t840;
+        let t863 = u77 * t829 + 0.5 * u40 * t828;
+        let t864 = t188 * t863 + p.l15 * t845 - (t147 * t862 + t829 * t425) + t840 * t429
+            + 0.5 * u40 * t844;
+        let t865 = u40 * t829;
+        let t866 = -p.l11 * (2.0 * t851 + 2.0 * t239) + p.l10 * t858;
+        let t867 = -t489 - t490;
+        let t868 = p.l10 * t823 + p.l11 * (t131 * t822 - t832) + t867;
+        let t869 = -u51
+            * (-p.l12 * t826 + s5 * t866 + p.l13 * (t852 + t831) + c5 * t868);
+        let t870 = -p.l15 * t842 + 0.5 * (t865 * t147 + t829 * t403)
+            - (t143 * t863 + t828 * t429) + u79 * t833 + t869;
+        let t871 = -p.l14 * t835 + t870;
+        let t872 = u84 * t137;
+        let t873 = u83 * t137;
+        let t874 = t873 + u84 * t829;
+        let t875 = -2.0 * p.l10 * t851 + t481 + p.l11 * (t466 + t830);
+        let t876 = t134 * t872 + t137 * t435 - (t146 * t874 + t829 * t400) + u85 * t831
+            - u80 * t875 - p.l12 * t854 + p.l13 * t836;
+        let t877 = c6 * t864 + t876 - s6 * t871;
+        let t878 = u89 * t137;
+        let t879 = u85 * t824;
+        let t880 = c5 * t866 - s5 * t868;
+        let t881 = p.l12 * t838 + p.l13 * (-t134 * t824 + t137 * t138 - t844) + t880;
+        let t882 = -p.l13 * (t825 + 2.0 * t829 * t146) + p.l12 * t853 + t875;
+        let t883 = t828 * t425 + u77 * t844
+            + 0.5 * u40 * (qd[6] * t840 + s6 * t832 + c6 * t831);
+        let t884 = t143 * t862 + p.l14 * t845 - 0.5 * (t840 * t403 + t865 * t188) + t883
+            + u51 * (c6 * t882 - s6 * t881);
+        let t885 = t138 * t874 - (-t134 * t879 + t137 * t399) - t824 * t400 + u84 * t832
+            - p.l13 * t847 + t884;
+        let t886 = -(t124 * t878 + t521) + u90 * t830 + p.l11 * t855 - p.l10 * t859
+            + c5 * t885;
+        let t887 = -s5 * t877 + t886;
+        let t888 = u90 * t822;
+        let t889 = -t146 * t879 - (-t824 * t435 + t872 * t138) + t829 * t399 + u83 * t832
+            + u84 * t844 + u80 * t880 + p.l12 * t847;
+        let t890 = s6 * t864 + t889 + c6 * t871;
+        let t891 = -t131 * t888 + t137 * t878 + t822 * t439 - p.l11 * t849 + t890;
+        let t892 = s4 * t891 + t524 + t529 + c4 * t887;
+        let t893 = -t440 * t822 + t124 * t888 + t137 * t446 + u89 * t832 + u86 * t867
+            + p.l10 * t849 + s5 * t885;
+        let t894 = c5 * t877 + t893;
+        let t895 = t894 - u1 * t861;
+        let t896 = u1 * t860 + c4 * t891 - t535 - (t534 + s4 * t887);
+        let t897 = t816 * t860 + t819 * t857 + t820 * t861 - s1 * t895 + t813 * t896
+            + t814 * t892;
+        let t898 = -c2 * s3 + s2 * c3;
+        let t899 = c2 * c3 + s2 * s3;
+        let t900 = c2 * u0;
+        let t901 = -c3 * t809 + s3 * t810;
+        let t902 = s3 * t809 + c3 * t810;
+        let t903 = -t900 * t860 + t901 * t857 + t902 * t861 + t898 * t896 + t899 * t892;
+        let t904 = c3 * u0;
+        let t905 = s3 * u0;
+        let t906 = t904 * t857 - t905 * t861 + t895;
+        let t907 = -t895;
+        let t908 = s4 * t814 + c4 * t813;
+        let t909 = c4 * t814 - s4 * t813;
+        let t910 = u1 * t813;
+        let t911 = t816 + t910;
+        let t912 = s1 * u1;
+        let t913 = t912 + t820;
+        let t914 = c4 * t819 - s4 * t913;
+        let t915 = s4 * t819 + c4 * t913;
+        let t916 = -t145 - t144;
+        let t917 = t138 * t916;
+        let t918 = c6 * t916;
+        let t919 = -t200 - t201 - t199;
+        let t920 = -qd[6] * t918 - s6 * t919;
+        let t921 = t190 + u51 * (t147 * t918 + t138 * t143 - t920);
+        let t922 = -2.0 * u80 * t917 + t921;
+        let t923 = t139 + t146 * t916;
+        let t924 = s6 * t916;
+        let t925 = -t181 - t177;
+        let t926 = c6 * t925;
+        let t927 = t926 - u51 * (2.0 * t138 * t147 - 2.0 * t924 * t188);
+        let t928 = qd[5] * t916 + t160;
+        let t929 = s6 * t925;
+        let t930 = -t929 + u51 * (-t924 * t143 + t918 * t188 + t928);
+        let t931 = c6 * t927 - s6 * t930;
+        let t932 = u80 * t923 + t931;
+        let t933 = c5 * t922 - (t209 + s5 * t932) - t185;
+        let t934 = s5 * t922 + c5 * t932 + t242 + t241;
+        let t935 = t465 - t919;
+        let t936 = s6 * t927 + c6 * t930;
+        let t937 = u80 * t935 + t936;
+        let t938 = u84 * t138;
+        let t939 = u85 * t916;
+        let t940 = u40 * t138;
+        let t941 = u79 * t924;
+        let t942 = -t500 - t499;
+        let t943 = -s6 * (p.l12 * t923 + p.l13 * (t134 * t916 - t928) + t942);
+        let t944 = c6 * (-p.l13 * (2.0 * t917 + 2.0 * t186) + p.l12 * t935) + t943;
+        let t945 = t918 * t425 + u77 * t928 + 0.5 * u40 * (-qd[6] * t924 + c6 * t919);
+        let t946 = -t143 * t941 - p.l14 * t929 - 0.5 * (-t924 * t403 + t940 * t188)
+            + t945 + u51 * t944;
+        let t947 = -t134 * t939 + t138 * t938 + t916 * t400 - p.l13 * t931 + t946;
+        let t948 = u77 * t138;
+        let t949 = t948 + 0.5 * u40 * t918;
+        let t950 = 0.5 * (t147 * t940 + t138 * t403) - (t143 * t949 + t918 * t429)
+            + u79 * t920 - u51 * (-2.0 * p.l12 * t917 + p.l13 * (t465 + t919) + t487);
+        let t951 = -p.l14 * t190 - p.l15 * t926 + t950;
+        let t952 = t188 * t949 - p.l15 * t929 - (-t147 * t941 + t138 * t425)
+            - t924 * t429 + 0.5 * u40 * t928;
+        let t953 = -(t146 * t938 + t464) + u85 * t919 + c6 * t952 + p.l13 * t921
+            - p.l12 * t936;
+        let t954 = t953 - s6 * t951;
+        let t955 = p.l11 * t937 - t498 + c5 * t947 - (t510 + s5 * t954) - p.l10 * t934;
+        let t956 = t526 + c5 * t954 + t525 + s5 * t947 + p.l10 * t933;
+        let t957 = -t435 * t916 + t146 * t939 + t138 * t399 + u84 * t928 + s6 * t952
+            + u80 * t942 + p.l12 * t931;
+        let t958 = t957 + c6 * t951;
+        let t959 = t958 - p.l11 * t933;
+        let t960 = t915 * t937 + t911 * t934 + t914 * t933 + t908 * t959 + t909 * t955
+            - s1 * t956;
+        let t961 = s4 * t899 + c4 * t898;
+        let t962 = c4 * t899 - s4 * t898;
+        let t963 = -t900;
+        let t964 = u1 * t898;
+        let t965 = t963 + t964;
+        let t966 = c4 * t901 - s4 * t902;
+        let t967 = s4 * t901 + c4 * t902;
+        let t968 = t967 * t937 + t965 * t934 + t966 * t933 + t961 * t959 + t962 * t955;
+        let t969 = -t905;
+        let t970 = u104 + t969;
+        let t971 = c4 * t904 - s4 * t970;
+        let t972 = s4 * t904 + c4 * t970;
+        let t973 = t972 * t937 + t971 * t933 + t956;
+        let t974 = s4 * u1;
+        let t975 = c4 * u1;
+        let t976 = t975 * t937 - t974 * t933 - t956;
+        let t977 = -s1 * c5 - s5 * t909;
+        let t978 = -s1 * s5 + c5 * t909;
+        let t979 = -t495 - t494 - t493;
+        let t980 = u51 * (t147 * t188 - t979);
+        let t981 = -t142 - t141;
+        let t982 = -2.0 * u51 * t188 * t981 + t204;
+        let t983 = -t195 - t191;
+        let t984 = u51 * (t189 + t143 * t981) + t983;
+        let t985 = -t250 + c6 * t982 - (s6 * t984 + t251);
+        let t986 = p.l11 * t909 + t915;
+        let t987 = -s1 * p.l10 - p.l11 * t908 + t914;
+        let t988 = t911 - p.l10 * t909;
+        let t989 = s5 * t988 + c5 * t987;
+        let t990 = c5 * t988 - s5 * t987;
+        let t991 = c6 * t984 + t198 + s6 * t982 + t206;
+        let t992 = u79 * t981;
+        let t993 = -0.5 * t403 * t981 + t143 * t992 + t188 * t425
+            + 0.5 * u40 * (qd[6] * t981 + t162);
+        let t994 = p.l14 * t983 + t993 + u51 * (-s6 * t492 - c6 * t488);
+        let t995 = -p.l13 * t985 + t994;
+        let t996 = u40 * t188;
+        let t997 = -t147 * t992 + 0.5 * t188 * t996 + t981 * t429 + p.l15 * t983;
+        let t998 = -t504 - (0.5 * t143 * t996 + t505) + u79 * t979;
+        let t999 = c6 * t997 - t519 + p.l13 * t980 - p.l12 * t991 - (s6 * t998 + t520);
+        let t1000 = s6 * t997 + t507 + c6 * t998 + t503 + p.l12 * t985;
+        let t1001 = t989 * t980 + t986 * t991 + t990 * t985 + t977 * t999 + t978 * t995
+            + t908 * t1000;
+        let t1002 = s5 * t962;
+        let t1003 = c5 * t962;
+        let t1004 = t967 + p.l11 * t962;
+        let t1005 = t966 - p.l11 * t961;
+        let t1006 = t965 - p.l10 * t962;
+        let t1007 = c5 * t1005 + s5 * t1006;
+        let t1008 = -s5 * t1005 + c5 * t1006;
+        let t1009 = t1007 * t980 + t1004 * t991 + t1008 * t985 - t1002 * t999
+            + t1003 * t995 + t961 * t1000;
+        let t1010 = p.l10 + t971;
+        let t1011 = c5 * t1010;
+        let t1012 = s5 * t1010;
+        let t1013 = s5 * t995;
+        let t1014 = c5 * t999;
+        let t1015 = t1013 + t1014;
+        let t1016 = t1011 * t980 + t972 * t991 - t1012 * t985 + t1015;
+        let t1017 = u72 - t974;
+        let t1018 = c5 * t1017;
+        let t1019 = s5 * t1017;
+        let t1020 = t1018 * t980 + t975 * t991 - t1019 * t985 - t1013 - t1014;
+        let t1021 = p.l10 * c5;
+        let t1022 = p.l10 * s5;
+        let t1023 = t1021 * t980 - t1022 * t985 + t1015;
+        let t1024 = c1 * t64;
+        let t1025 = s1 * t64 + c1 * t67;
+        let t1026 = qd[1] * s1;
+        let t1027 = qd[2] * t699 - s2 * t1026;
+        let t1028 = -t699 * t73 - t1027 - s1 * t72;
+        let t1029 = t700 - 0.5 * t815;
+        let t1030 = -0.5 * t817 + t703;
+        let t1031 = (p.f_skin
+            * ((2.0 * t1029 * t89 + 2.0 * t704 * t97 + 2.0 * t1030 * t100) / t296))
+            / t297;
+        let t1032 = t1029 * t102 - t89 * t1031;
+        let t1033 = qd[2] * t698 + c2 * t1026;
+        let t1034 = c3 * t1033 - qd[3] * t814 - s3 * t1027;
+        let t1035 = t107 * t814 - s1 * t106 + t1034;
+        let t1036 = t131 * t908 - s1 * t124;
+        let t1037 = s3 * t1033 + qd[3] * t813 + c3 * t1027;
+        let t1038 = -qd[4] * t908 - s4 * t1034 + c4 * t1037;
+        let t1039 = t1036 - t1038;
+        let t1040 = 2.0 * t977 * t138;
+        let t1041 = 2.0 * t908 * t134 + t1040;
+        let t1042 = s6 * t908 + c6 * t977;
+        let t1043 = qd[4] * t909 + c4 * t1034 + s4 * t1037;
+        let t1044 = qd[1] * c1;
+        let t1045 = -c5 * t1044 - qd[5] * t978 - s5 * t1038;
+        let t1046 = c6 * t1043 - qd[6] * t1042 - s6 * t1045;
+        let t1047 = u51 * (t1042 * t147 + t978 * t143 - t1046);
+        let t1048 = -u80 * t1041 + t1047;
+        let t1049 = t1043 + t977 * t146 + t978 * t138;
+        let t1050 = c6 * t908 - s6 * t977;
+        let t1051 = u51 * (2.0 * t978 * t147 + 2.0 * t1050 * t188);
+        let t1052 = -s5 * t1044 + qd[5] * t977 + c5 * t1038;
+        let t1053 = u51 * (t1052 + t1050 * t143 + t1042 * t188);
+        let t1054 = -c6 * t1051 - s6 * t1053;
+        let t1055 = u80 * t1049 + t1054;
+        let t1056 = s5 * t1048 + c5 * t1055;
+        let t1057 = u86 * t1039 + t1056;
+        let t1058 = 0.5 * t910;
+        let t1059 = t816 + t1058;
+        let t1060 = 0.5 * t912 + t820;
+        let t1061 = (p.f_skin
+            * ((2.0 * t1059 * t212 + 2.0 * t819 * t216 + 2.0 * t1060 * t219) / t347))
+            / t348;
+        let t1062 = t1059 * t221 - t212 * t1061;
+        let t1063 = u63 * t1035 + t1057 + t1062;
+        let t1064 = u68 * t1028 + t1032 + t1063;
+        let t1065 = -t1044;
+        let t1066 = t1065 - t699 * t87 + t698 * t72;
+        let t1067 = t1030 * t102 - t100 * t1031;
+        let t1068 = -2.0 * s1 * t107 + 2.0 * t813 * t122;
+        let t1069 = t1065 + t908 * t137 + t909 * t124;
+        let t1070 = c5 * t1048 - s5 * t1055;
+        let t1071 = u86 * t1069 + t1070;
+        let t1072 = 2.0 * t909 * t137;
+        let t1073 = -2.0 * s1 * t131 + t1072;
+        let t1074 = t978 * t134 + t908 * t146;
+        let t1075 = t1074 - t1045;
+        let t1076 = -s6 * t1051 + c6 * t1053;
+        let t1077 = u80 * t1075 + t1076;
+        let t1078 = -u86 * t1073 + t1077;
+        let t1079 = -u63 * t1068 + s4 * t1078 + c4 * t1071 + t819 * t221 - t216 * t1061;
+        let t1080 = t1044 + t813 * t106 + t814 * t122;
+        let t1081 = c4 * t1078 - s4 * t1071;
+        let t1082 = t1060 * t221 - t219 * t1061;
+        let t1083 = u63 * t1080 + t1081 + t1082;
+        let t1084 = c3 * t1079 - s3 * t1083;
+        let t1085 = u68 * t1066 + t1067 + t1084;
+        let t1086 = -2.0 * s1 * t73 + 2.0 * t698 * t87;
+        let t1087 = -u68 * t1086 + t704 * t102 - t97 * t1031 + s3 * t1079 + c3 * t1083;
+        let t1088 = c2 * t1087 - s2 * t1085;
+        let t1089 = -p.l2
+            * (c1 * (-2.0 * u97 * t1024 + t1064) - s1 * (u97 * t1025 + t1088));
+        let t1090 = s1 * u100;
+        let t1091 = c1 * u101;
+        let t1092 = p.l4 * t1025;
+        let t1093 = -2.0 * p.l4 * t1026 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t1024);
+        let t1094 = -s2 * t1092 + c2 * t1093;
+        let t1095 = s1 * u65;
+        let t1096 = u96 * t698;
+        let t1097 = -u94 * t1044 - u65 * t1033 - t1095 * t87 + t698 * t387 + t1096 * t72
+            - t699 * t460;
+        let t1098 = s1 * u60 + u93 * t814;
+        let t1099 = u0 * t1066 + t1094;
+        let t1100 = c2 * t1092 - u0 * t1086 + s2 * t1093;
+        let t1101 = c3 * t1100 - s3 * t1099;
+        let t1102 = -u1 * t1068 + s3 * t1100 + c3 * t1099;
+        let t1103 = u1 * t1080 + t1101;
+        let t1104 = c4 * t1102 - s4 * t1103;
+        let t1105 = u83 * t908 + u84 * t978;
+        let t1106 = u85 * t977;
+        let t1107 = u40 * t978;
+        let t1108 = u79 * t1050;
+        let t1109 = p.l10 * t1069 + p.l11 * (t131 * t909 - s1 * t137 - t1043) + t1104;
+        let t1110 = p.l4 * t1024;
+        let t1111 = -2.0 * t1110 + u0 * t1028;
+        let t1112 = t1111 + u1 * t1035;
+        let t1113 = -p.l11 * (t1072 + 2.0 * t908 * t124) + t1112 + p.l10 * t1039;
+        let t1114 = c5 * t1113 - s5 * t1109;
+        let t1115 = -s6
+            * (p.l13 * (t977 * t134 + t908 * t138 - t1052) + p.l12 * t1049 + t1114);
+        let t1116 = -p.l10 * t1073 + p.l11 * (t1036 + t1038) + s4 * t1102 + c4 * t1103;
+        let t1117 = -p.l13 * (2.0 * t978 * t146 + t1040) + p.l12 * t1075 + t1116;
+        let t1118 = u77 * t1052 + t1108 * t143 + t1042 * t425
+            + 0.5 * u40 * (s6 * t1043 + qd[6] * t1050 + c6 * t1045)
+            - 0.5 * (t1050 * t403 + t1107 * t188) + u51 * (c6 * t1117 + t1115);
+        let t1119 = u84 * t1043 + t138 * t1105 - (t134 * t1106 + t908 * t399)
+            + t977 * t400 - p.l13 * t1054 + t1118;
+        let t1120 = u77 * t978 + 0.5 * u40 * t1042;
+        let t1121 = u79 * t1046 + 0.5 * (t1107 * t147 + t978 * t403)
+            - (t143 * t1120 + t1042 * t429)
+            - u51 * (-p.l12 * t1041 + p.l13 * (t1074 + t1045) + s5 * t1113 + c5 * t1109);
+        let t1122 = u84 * t908;
+        let t1123 = 0.5 * u40 * t1052 + t188 * t1120 - (t147 * t1108 + t978 * t425)
+            + t1050 * t429;
+        let t1124 = t1122 * t134 + t908 * t435 + u85 * t1045
+            - (t146 * t1105 + t978 * t400) - u80 * t1116 + c6 * t1123;
+        let t1125 = p.l13 * t1047 - p.l12 * t1076 + t1124 - s6 * t1121;
+        let t1126 = u90 * t909;
+        let t1127 = s1 * u89;
+        let t1128 = -u87 * t1044 + t1126 * t124 - (t909 * t440 - t1127 * t137)
+            + t908 * t446 + u89 * t1043;
+        let t1129 = t1128 + u86 * t1104 + p.l10 * t1070 + c5 * t1125 + s5 * t1119;
+        let t1130 = -u91 * t1044 + t122 * t1098 - u60 * t1037 + t813 * t454 - u63 * t1101
+            - u1 * t1081 + t1129 - 0.5 * u1 * t1082;
+        let t1131 = u68 * t1094 + t1097 + 0.5 * u0 * t1067 + t1130 + u0 * t1084;
+        let t1132 = qd[1] * t1091 - (-t64 * t1090 + c1 * t384) + t1131 - p.l5 * t1088;
+        let t1133 = -s1 * u91 - u60 * t814;
+        let t1134 = -s1 * u87 + u89 * t908;
+        let t1135 = -t1127 * t131 - s1 * t440 + u90 * t1038 - u86 * t1112
+            - (t124 * t1134 + t908 * t439) + c5 * t1119;
+        let t1136 = p.l11 * t1077 - p.l10 * t1056 - s5 * t1125 + t1135;
+        let t1137 = u83 * t1043 + t1106 * t146 - (t977 * t435 + t1122 * t138)
+            + t978 * t399 + u84 * t1052 + u80 * t1114;
+        let t1138 = s6 * t1123 + p.l12 * t1054 + t1137 + c6 * t1121;
+        let t1139 = -u89 * t1044 + t137 * t1134 - (t131 * t1126 - s1 * t446)
+            + t909 * t439 + t1138;
+        let t1140 = -p.l11 * t1070 + t1139;
+        let t1141 = u60 * t1044 + u93 * t1037 - (t122 * t1133 + t813 * t396) + s4 * t1140
+            + c4 * t1136;
+        let t1142 = -s1 * u94 + u65 * t699;
+        let t1143 = 2.0 * u68 * t1110 + u96 * t1027 - (-t1095 * t73 - s1 * t387)
+            - (t72 * t1142 - t699 * t389);
+        let t1144 = t106 * t1133 + u63 * t1111 + t814 * t396 - (t107 * t1098 - s1 * t454)
+            + u1 * t1057 + c4 * t1140 - s4 * t1136;
+        let t1145 = t1144 + 0.5 * u1 * t1062;
+        let t1146 = t1143 - 0.5 * u0 * t1032 + c3 * t1141 - u0 * t1063 - s3 * t1145;
+        let t1147 = u65 * t1044 + t87 * t1142 - (t73 * t1096 - s1 * t460) + t698 * t389
+            + s3 * t1141;
+        let t1148 = t1147 + c3 * t1145;
+        let t1149 = u101 * t1026 - t67 * t1090 - 2.0 * u97 * t83 + s1 * t384 + c2 * t1148
+            - s2 * t1146;
+        let t1150 = s1 * t1132
+            + c1 * (p.l5 * t1064 - p.l4 * (s2 * t1087 + c2 * t1085) + t1149);
+        let t1151 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[0] * tanh[0])
+            - (t1089 + t1150);
+        let t1152 = -u100 * t1044 + c1 * t517 + t67 * t1091 + s1 * t513 + s2 * t1148
+            + c2 * t1146 + p.l4 * t1088;
+        let t1153 = -t1130;
+        let t1154 = -qd[2] * s2 - t285;
+        let t1155 = s2 * t73 - t1154;
         let t1156 = (p.f_skin
-            * ((2.0 * t1155 * t212 + 2.0 * t876 * t216 + 2.0 * t877 * t219) / t439))
-            / t440;
-        let t1157 = -2.0 * u122 * t1125 + s4 * t1154 + c4 * t1148 + t876 * t221
-            - t216 * t1156;
-        let t1158 = t72 + t874 * t122 + t873 * t106;
-        let t1159 = c4 * t1154 - s4 * t1148;
-        let t1160 = t877 * t221 - t219 * t1156;
-        let t1161 = u122 * t1158 + t1159 + t1160;
-        let t1162 = c3 * t1157 - s3 * t1161;
-        let t1163 = u130 * t1122 + t1124 + t1162;
-        let t1164 = c2 * t87;
-        let t1165 = -2.0 * u130 * t1164 + t789 * t102 - t97 * t1123 + s3 * t1157
-            + c3 * t1161;
-        let t1166 = c2 * t1165 - s2 * t1163;
-        let t1167 = c2 * u133;
-        let t1168 = u125 * t874;
-        let t1169 = -2.0 * t386 + u0 * t1122;
-        let t1170 = -2.0 * t391 - 2.0 * u0 * t1164;
-        let t1171 = c3 * t1170 - s3 * t1169;
-        let t1172 = u117 * t935;
-        let t1173 = -2.0 * u1 * t1125 + s3 * t1170 + c3 * t1169;
-        let t1174 = u1 * t1158 + t1171;
-        let t1175 = c4 * t1173 - s4 * t1174;
-        let t1176 = u100 * t934 + u101 * t975;
-        let t1177 = u102 * t974;
-        let t1178 = u87 * t1141;
-        let t1179 = u64 * t975;
-        let t1180 = t1178 * t143 + u85 * t1143 + t1129 * t299
-            - 0.5 * (t1141 * t298 + t1179 * t188)
-            + 0.5 * u64 * (qd[6] * t1141 + s6 * t1134 + c6 * t1136);
-        let t1181 = p.l11 * (t131 * t935 - t1134) + p.l10 * t1126 + t1175;
-        let t1182 = s2 * t75 - t1131;
-        let t1183 = -2.0 * t93 + u0 * t1182;
-        let t1184 = t874 * t107 + t1133;
-        let t1185 = t1183 + u1 * t1184;
-        let t1186 = t131 * t934;
-        let t1187 = t1186 - t1135;
-        let t1188 = t1185 - p.l11 * (2.0 * t934 * t124 + 2.0 * t1149) + p.l10 * t1187;
-        let t1189 = c5 * t1188 - s5 * t1181;
-        let t1190 = p.l12 * t1140 + p.l13 * (-t974 * t134 + t934 * t138 - t1143) + t1189;
-        let t1191 = -2.0 * p.l10 * t1149 + s4 * t1173 + p.l11 * (t1186 + t1135)
-            + c4 * t1174;
-        let t1192 = -p.l13 * (2.0 * t975 * t146 + t1127) + p.l12 * t1151 + t1191;
-        let t1193 = t1180 + u84 * (c6 * t1192 - s6 * t1190);
-        let t1194 = t1176 * t138 + u101 * t1134 - t974 * t293
-            - (-t1177 * t134 + t934 * t292) - p.l13 * t1145 + t1193;
-        let t1195 = u101 * t934;
-        let t1196 = u85 * t975 + 0.5 * u64 * t1129;
-        let t1197 = t1196 * t188 + 0.5 * u64 * t1143 + t1141 * t332
-            - (t1178 * t147 + t975 * t299);
-        let t1198 = 0.5 * (t1179 * t147 + t975 * t298) + u87 * t1137
-            - (t1196 * t143 + t1129 * t332)
-            - u84 * (-p.l12 * t1128 + p.l13 * (t1136 + t1150) + s5 * t1188 + c5 * t1181);
-        let t1199 = t1195 * t134 + t934 * t331 + u102 * t1136
-            - (t1176 * t146 + t975 * t293) - u97 * t1191 + p.l13 * t1138 + c6 * t1197
-            - p.l12 * t1152 - s6 * t1198;
-        let t1200 = t488 - t935 * t289 + t1172 * t124 + t934 * t346 + u116 * t1134
-            + u113 * t1175 + c5 * t1199 + p.l10 * t1147 + s5 * t1194;
-        let t1201 = t485 + t1168 * t122 - u119 * t1132 + t873 * t357 - u122 * t1171
-            + t1200 - u1 * t1159 - 0.5 * u1 * t1160;
-        let t1202 = t481 + t1167 * t74 + c2 * t278 - u127 * t1130 - 2.0 * u130 * t386
-            + s2 * t364 + 0.5 * u0 * t1124 + t1201 + u0 * t1162;
-        let t1203 = -0.5 * t875 * t102 - t89 * t1123;
-        let t1204 = s5 * t1139 + c5 * t1146;
-        let t1205 = u113 * t1187 + t1204;
-        let t1206 = t1155 * t221 - t212 * t1156;
-        let t1207 = u122 * t1184 + t1205 + t1206;
-        let t1208 = u130 * t1182 + t1203 + t1207;
-        let t1209 = u119 * t874;
-        let t1210 = u116 * t934;
-        let t1211 = u117 * t1135 - u113 * t1185 - (t1210 * t124 + t934 * t288)
-            + p.l11 * t1153 - s5 * t1199 - p.l10 * t1204 + c5 * t1194;
-        let t1212 = -t1177 * t146 + u100 * t1134 + t975 * t292
-            - (-t974 * t331 + t1195 * t138) + u101 * t1143 + u97 * t1189;
-        let t1213 = s6 * t1197 + t1212 + p.l12 * t1145 + c6 * t1198;
-        let t1214 = -t487 - t131 * t1172 + t1210 * t137 + t935 * t288 + t1213
-            - p.l11 * t1147;
-        let t1215 = t526 + u125 * t1132 - (-t1209 * t122 + t873 * t286) + s4 * t1214
-            + c4 * t1211;
-        let t1216 = s2 * u127;
-        let t1217 = 2.0 * u130 * t93 + u133 * t1131 - (-t1216 * t74 + s2 * t277)
-            - 0.5 * u0 * t1203;
-        let t1218 = -t107 * t1168 - t1209 * t106 + u122 * t1183 + t874 * t286
-            + u1 * t1205 + c4 * t1214 - s4 * t1211 + 0.5 * u1 * t1206;
-        let t1219 = c3 * t1215 + t1217 - u0 * t1207 - s3 * t1218;
-        let t1220 = t480 - t1167 * t75 - t1216 * t87 + c2 * t277 + s3 * t1215
-            + c3 * t1218;
-        let t1221 = 2.0 * t68 + u143 * t65 + t540 + p.l5 * t1208 - s2 * t1219
-            + c2 * t1220 - p.l4 * (s2 * t1165 + c2 * t1163);
-        let t1222 = -p.l2 * (c1 * (-2.0 * qd[1] * u142 + t1208) - s1 * t1166);
-        let t1223 = s1 * (t534 - u143 * t72 + t1202 - p.l5 * t1166) + c1 * t1221 + t1222;
-        let t1224 = -t1223;
-        let t1225 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[1] * tanh[1])
-            + c2 * t1219 + s2 * t1220 + p.l4 * t1166;
-        let t1226 = -t1201;
-        let t1227 = (p.f_skin * ((u0 * t100) / t383)) / t384;
-        let t1228 = t89 * t1227;
-        let t1229 = t120 - t121;
-        let t1230 = c4 * t1229 + t800;
-        let t1231 = t124 - t1230;
-        let t1232 = t135 + s4 * t1229;
-        let t1233 = qd[5] * s5;
-        let t1234 = -t1233;
-        let t1235 = t1234 - s5 * t1230;
-        let t1236 = c5 * c6;
-        let t1237 = qd[6] * t1236;
-        let t1238 = -t1237;
-        let t1239 = t1238 + c6 * t1232 - s6 * t1235;
-        let t1240 = t1236 * t147;
-        let t1241 = s5 * t143;
-        let t1242 = t1240 + t1241;
-        let t1243 = u84 * (-t1239 + t1242);
-        let t1244 = c5 * t138;
-        let t1245 = u97 * t1244;
-        let t1246 = -2.0 * t1245;
-        let t1247 = t1246 + t1243;
-        let t1248 = s5 * t138;
-        let t1249 = c5 * t146;
-        let t1250 = t1248 + t1249;
-        let t1251 = t1232 + t1250;
-        let t1252 = s5 * t147;
-        let t1253 = c5 * s6;
-        let t1254 = t1253 * t188;
-        let t1255 = u84 * (2.0 * t1252 - 2.0 * t1254);
-        let t1256 = -c6 * t1255;
-        let t1257 = qd[5] * c5;
-        let t1258 = t1257 + c5 * t1230;
-        let t1259 = t1236 * t188;
-        let t1260 = t1253 * t143;
-        let t1261 = t1259 - t1260;
-        let t1262 = u84 * (t1258 + t1261);
-        let t1263 = t1256 - s6 * t1262;
-        let t1264 = u97 * t1251 + t1263;
-        let t1265 = s5 * t1247 + c5 * t1264;
-        let t1266 = u113 * t1231 + t1265;
-        let t1267 = u122 * t106;
-        let t1268 = u178 + t942;
-        let t1269 = (p.f_skin * ((2.0 * t879 * t216 + 2.0 * t1268 * t219) / t439))
-            / t440;
-        let t1270 = t212 * t1269;
-        let t1271 = 2.0 * t1267 + t1266 - t1270;
-        let t1272 = 2.0 * u130 * t74 - t1228 + t1271;
-        let t1273 = 0.5 * u0 * t102 - t100 * t1227;
-        let t1274 = u122 * t107;
-        let t1275 = c5 * t1247 - s5 * t1264;
-        let t1276 = u113 * t131;
-        let t1277 = -2.0 * t1276;
-        let t1278 = s5 * t134;
-        let t1279 = t1278 - t1235;
-        let t1280 = -s6 * t1255;
-        let t1281 = t1280 + c6 * t1262;
-        let t1282 = u97 * t1279 + t1281;
-        let t1283 = t1277 + t1282;
-        let t1284 = -2.0 * t1274 + s4 * t1283 + c4 * t1275 + t879 * t221 - t216 * t1269;
-        let t1285 = c4 * t1283 - s4 * t1275;
-        let t1286 = t1268 * t221 - t219 * t1269;
-        let t1287 = t1285 + t1286;
-        let t1288 = c3 * t1284 - s3 * t1287;
+            * ((-t900 * t89 + 2.0 * t810 * t97 - 2.0 * t809 * t100) / t296)) / t297;
+        let t1157 = -0.5 * t900 * t102 - t89 * t1156;
+        let t1158 = qd[2] * c2 + t280;
+        let t1159 = -qd[3] * t899 + c3 * t1158 - s3 * t1154;
+        let t1160 = t899 * t107 + t1159;
+        let t1161 = t131 * t961;
+        let t1162 = qd[3] * t898 + s3 * t1158 + c3 * t1154;
+        let t1163 = -qd[4] * t961 - s4 * t1159 + c4 * t1162;
+        let t1164 = t1161 - t1163;
+        let t1165 = -2.0 * t1002 * t138;
+        let t1166 = 2.0 * t961 * t134 + t1165;
+        let t1167 = s6 * t961 - c6 * t1002;
+        let t1168 = qd[4] * t962 + c4 * t1159 + s4 * t1162;
+        let t1169 = t310 - qd[5] * t1003 - s5 * t1163;
+        let t1170 = -qd[6] * t1167 + c6 * t1168 - s6 * t1169;
+        let t1171 = u51 * (t1167 * t147 + t1003 * t143 - t1170);
+        let t1172 = -u80 * t1166 + t1171;
+        let t1173 = t1168 - t1002 * t146 + t1003 * t138;
+        let t1174 = c6 * t961 + s6 * t1002;
+        let t1175 = u51 * (2.0 * t1003 * t147 + 2.0 * t1174 * t188);
+        let t1176 = t316 - qd[5] * t1002 + c5 * t1163;
+        let t1177 = u51 * (t1176 + t1174 * t143 + t1167 * t188);
+        let t1178 = -c6 * t1175 - s6 * t1177;
+        let t1179 = u80 * t1173 + t1178;
+        let t1180 = s5 * t1172 + c5 * t1179;
+        let t1181 = u86 * t1164 + t1180;
+        let t1182 = t963 + 0.5 * t964;
+        let t1183 = (p.f_skin
+            * ((2.0 * t1182 * t212 + 2.0 * t901 * t216 + 2.0 * t902 * t219) / t347))
+            / t348;
+        let t1184 = t1182 * t221 - t212 * t1183;
+        let t1185 = u63 * t1160 + t1181 + t1184;
+        let t1186 = u68 * t1155 + t1157 + t1185;
+        let t1187 = -t64;
+        let t1188 = t1187 + s2 * t87 + c2 * t72;
+        let t1189 = -t809 * t102 - t100 * t1156;
+        let t1190 = t898 * t122;
+        let t1191 = t1187 + t961 * t137 + t962 * t124;
+        let t1192 = c5 * t1172 - s5 * t1179;
+        let t1193 = u86 * t1191 + t1192;
+        let t1194 = t962 * t137;
+        let t1195 = t1003 * t134 + t961 * t146;
+        let t1196 = t1195 - t1169;
+        let t1197 = -s6 * t1175 + c6 * t1177;
+        let t1198 = u80 * t1196 + t1197;
+        let t1199 = -2.0 * u86 * t1194 + t1198;
+        let t1200 = -2.0 * u63 * t1190 + s4 * t1199 + c4 * t1193 + t901 * t221
+            - t216 * t1183;
+        let t1201 = t64 + t898 * t106 + t899 * t122;
+        let t1202 = c4 * t1199 - s4 * t1193;
+        let t1203 = t902 * t221 - t219 * t1183;
+        let t1204 = u63 * t1201 + t1202 + t1203;
+        let t1205 = c3 * t1200 - s3 * t1204;
+        let t1206 = u68 * t1188 + t1189 + t1205;
+        let t1207 = c2 * t87;
+        let t1208 = -2.0 * u68 * t1207 + t810 * t102 - t97 * t1156 + s3 * t1200
+            + c3 * t1204;
+        let t1209 = c2 * t1208 - s2 * t1206;
+        let t1210 = -p.l2 * (c1 * (-2.0 * qd[1] * u97 + t1186) - s1 * t1209);
+        let t1211 = u93 * t899;
+        let t1212 = -2.0 * t294 - 2.0 * u0 * t1207;
+        let t1213 = -2.0 * t289 + u0 * t1188;
+        let t1214 = c3 * t1212 - s3 * t1213;
+        let t1215 = u40 * t1003;
+        let t1216 = s3 * t1212 - 2.0 * u1 * t1190 + c3 * t1213;
+        let t1217 = u1 * t1201 + t1214;
+        let t1218 = c4 * t1216 - s4 * t1217;
+        let t1219 = p.l10 * t1191 + p.l11 * (t131 * t962 - t1168) + t1218;
+        let t1220 = -2.0 * t93 + u0 * t1155;
+        let t1221 = t1220 + u1 * t1160;
+        let t1222 = t1221 + p.l10 * t1164 - p.l11 * (2.0 * t961 * t124 + 2.0 * t1194);
+        let t1223 = u77 * t1003 + 0.5 * u40 * t1167;
+        let t1224 = u79 * t1170 + 0.5 * (t1215 * t147 + t1003 * t403)
+            - (t1223 * t143 + t1167 * t429)
+            - u51 * (-p.l12 * t1166 + p.l13 * (t1195 + t1169) + s5 * t1222 + c5 * t1219);
+        let t1225 = u83 * t961 + u84 * t1003;
+        let t1226 = -2.0 * p.l10 * t1194 + p.l11 * (t1161 + t1163) + s4 * t1216
+            + c4 * t1217;
+        let t1227 = u84 * t961;
+        let t1228 = u79 * t1174;
+        let t1229 = 0.5 * u40 * t1176 + t1223 * t188 - (t1228 * t147 + t1003 * t425)
+            + t1174 * t429;
+        let t1230 = t1227 * t134 + t961 * t435 + u85 * t1169
+            - (t1225 * t146 + t1003 * t400) - u80 * t1226 + c6 * t1229;
+        let t1231 = p.l13 * t1171 - p.l12 * t1197 + t1230 - s6 * t1224;
+        let t1232 = u90 * t962;
+        let t1233 = u85 * t1002;
+        let t1234 = c5 * t1222 - s5 * t1219;
+        let t1235 = s6
+            * (p.l13 * (-t1002 * t134 + t961 * t138 - t1176) + p.l12 * t1173 + t1234);
+        let t1236 = -p.l13 * (2.0 * t1003 * t146 + t1165) + p.l12 * t1196 + t1226;
+        let t1237 = u77 * t1176 + t1228 * t143 + t1167 * t425
+            + 0.5 * u40 * (qd[6] * t1174 + s6 * t1168 + c6 * t1169)
+            - 0.5 * (t1174 * t403 + t1215 * t188) + u51 * (c6 * t1236 - t1235);
+        let t1238 = u84 * t1168 + t1225 * t138 - (-t1233 * t134 + t961 * t399)
+            - t1002 * t400 + t1237;
+        let t1239 = -p.l13 * t1178 + t1238;
+        let t1240 = t442 - t962 * t440 + t1232 * t124 + t961 * t446 + u89 * t1168
+            + u86 * t1218 + s5 * t1239;
+        let t1241 = p.l10 * t1192 + c5 * t1231 + t1240;
+        let t1242 = t397 + t1211 * t122 - u60 * t1162 + t898 * t454 - u63 * t1214
+            - u1 * t1202 + t1241 - 0.5 * u1 * t1203;
+        let t1243 = c2 * u96;
+        let t1244 = t390 - 2.0 * u68 * t289 - u65 * t1158 + c2 * t387 + t1243 * t72
+            + s2 * t460 + 0.5 * u0 * t1189;
+        let t1245 = t1244 + t1242 + u0 * t1205;
+        let t1246 = u89 * t961;
+        let t1247 = u83 * t1168 - t1233 * t146 - (-t1002 * t435 + t1227 * t138)
+            + t1003 * t399 + u84 * t1176;
+        let t1248 = t1247 + s6 * t1229 + u80 * t1234 + p.l12 * t1178 + c6 * t1224;
+        let t1249 = -t441 - t131 * t1232 + t1246 * t137 + t962 * t439 - p.l11 * t1192
+            + t1248;
+        let t1250 = u60 * t899;
+        let t1251 = -u86 * t1221 + u90 * t1163 - (t1246 * t124 + t961 * t439)
+            - s5 * t1231 + c5 * t1239;
+        let t1252 = p.l11 * t1198 - p.l10 * t1180 + t1251;
+        let t1253 = t455 + u93 * t1162 - (-t1250 * t122 + t898 * t396) + c4 * t1252;
+        let t1254 = s4 * t1249 + t1253;
+        let t1255 = -t107 * t1211 - t1250 * t106 + u63 * t1220 + t899 * t396 + u1 * t1181
+            + c4 * t1249 - s4 * t1252 + 0.5 * u1 * t1184;
+        let t1256 = s2 * u65;
+        let t1257 = 2.0 * u68 * t93 + u96 * t1154 - (-t1256 * t72 + s2 * t389)
+            - 0.5 * u0 * t1157;
+        let t1258 = t1257 + c3 * t1254 - u0 * t1185 - s3 * t1255;
+        let t1259 = t388 - t1243 * t73 - t1256 * t87 + c2 * t389 + s3 * t1254
+            + c3 * t1255;
+        let t1260 = t547 + 2.0 * t517 + u98 * t67 + p.l5 * t1186 + c2 * t1259
+            - s2 * t1258 - p.l4 * (s2 * t1208 + c2 * t1206);
+        let t1261 = s1 * (t513 - u98 * t64 + t1245 - p.l5 * t1209) + c1 * t1260;
+        let t1262 = -(t1210 + t1261);
+        let t1263 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[1] * tanh[1]) + c2 * t1258
+            + s2 * t1259 + p.l4 * t1209;
+        let t1264 = -t1242;
+        let t1265 = (p.f_skin * ((u0 * t100) / t296)) / t297;
+        let t1266 = 0.5 * u0 * t102 - t100 * t1265;
+        let t1267 = u63 * t107;
+        let t1268 = c5 * c6;
+        let t1269 = t1268 * t147;
+        let t1270 = s5 * t143;
+        let t1271 = t1269 + t1270;
+        let t1272 = t120 - t121;
+        let t1273 = t135 + s4 * t1272;
+        let t1274 = c4 * t1272 + t821;
+        let t1275 = qd[5] * s5;
+        let t1276 = -t1275;
+        let t1277 = t1276 - s5 * t1274;
+        let t1278 = qd[6] * t1268;
+        let t1279 = -t1278;
+        let t1280 = t1279 + c6 * t1273 - s6 * t1277;
+        let t1281 = u51 * (-t1280 + t1271);
+        let t1282 = c5 * t138;
+        let t1283 = u80 * t1282;
+        let t1284 = -2.0 * t1283;
+        let t1285 = t1284 + t1281;
+        let t1286 = s5 * t138;
+        let t1287 = c5 * t146;
+        let t1288 = t1286 + t1287;
         let t1289 = t1273 + t1288;
-        let t1290 = -2.0 * u130 * t75 - t97 * t1227 + s3 * t1284 + c3 * t1287;
-        let t1291 = c2 * t1290 - s2 * t1289;
-        let t1292 = c3 * t99;
-        let t1293 = -2.0 * s3 * t99 - 2.0 * t218;
-        let t1294 = 2.0 * s4 * t1292 + c4 * t1293;
-        let t1295 = c5 * t293;
-        let t1296 = s5 * u101;
-        let t1297 = t1296 * t138;
-        let t1298 = c5 * u102;
-        let t1299 = t1298 * t134;
-        let t1300 = -t1299 + t1297 + t1295;
-        let t1301 = t1236 * t299;
-        let t1302 = u87 * t1253;
-        let t1303 = t1302 * t143;
-        let t1304 = t1253 * t298;
-        let t1305 = s5 * u64;
-        let t1306 = t1305 * t188;
-        let t1307 = -t1303 + t1301 - 0.5 * (-t1304 + t1306);
-        let t1308 = qd[6] * t1253;
-        let t1309 = -t1308;
-        let t1310 = u85 * t1258 + 0.5 * u64 * (t1309 + s6 * t1232 + c6 * t1235) + t1307;
-        let t1311 = t1294 + p.l11 * (t137 - t1232);
-        let t1312 = u0 * t74;
-        let t1313 = u1 * t106;
-        let t1314 = 2.0 * t1312 + 2.0 * t1313;
-        let t1315 = t1314 + p.l10 * t1231;
-        let t1316 = -s5 * t1311 + c5 * t1315;
-        let t1317 = c5 * t134;
-        let t1318 = -s6 * (p.l13 * (t1317 - t1258) + t1316 + p.l12 * t1251);
-        let t1319 = p.l10 * t131;
-        let t1320 = -2.0 * t1319;
-        let t1321 = -2.0 * c4 * t1292 + t1320 + s4 * t1293 + p.l11 * (t124 + t1230);
-        let t1322 = s5 * t146;
-        let t1323 = -p.l13 * (2.0 * t1322 + 2.0 * t1244);
-        let t1324 = t1310 + u84 * (t1318 + c6 * (t1321 + p.l12 * t1279 + t1323));
-        let t1325 = u101 * t1232 + t1300 + t1324 - p.l13 * t1263;
-        let t1326 = s5 * t293;
-        let t1327 = t1296 * t146;
-        let t1328 = -(t1327 + t1326);
-        let t1329 = s5 * u85;
-        let t1330 = u64 * t1236;
-        let t1331 = t1329 + 0.5 * t1330;
-        let t1332 = t1253 * t332;
-        let t1333 = s5 * t299;
-        let t1334 = t1302 * t147;
-        let t1335 = t1331 * t188 - t1332 - (-t1334 + t1333);
-        let t1336 = 0.5 * u64 * t1258 + t1335;
-        let t1337 = s5 * t298;
-        let t1338 = t1305 * t147;
-        let t1339 = t1236 * t332;
-        let t1340 = 0.5 * (t1338 + t1337) - (t1331 * t143 + t1339);
-        let t1341 = p.l12 * t1244;
-        let t1342 = -2.0 * t1341;
-        let t1343 = u87 * t1239
-            - u84 * (c5 * t1311 + s5 * t1315 + p.l13 * (t1235 + t1278) + t1342) + t1340;
-        let t1344 = u102 * t1235 - u97 * t1321 + t1328 + p.l13 * t1243 + c6 * t1336
-            - s6 * t1343 - p.l12 * t1281;
-        let t1345 = -t841 + u116 * t1232 + u113 * t1294 + s5 * t1325 + p.l10 * t1275
-            + c5 * t1344;
-        let t1346 = 2.0 * u122 * t1292 - t748 - u119 * t1229 - u1 * t1285 + t1345
-            - 0.5 * u1 * t1286;
-        let t1347 = 0.5 * u0 * t1273 + t1346 + u0 * t1288;
-        let t1348 = u123 * t122;
-        let t1349 = u114 * t124;
-        let t1350 = 2.0 * t289 - t1349;
-        let t1351 = u117 * t1230 + t1350 - u113 * t1314 + p.l11 * t1282 + c5 * t1325
-            - p.l10 * t1265 - s5 * t1344;
-        let t1352 = u114 * t137;
-        let t1353 = t1352 - t346;
-        let t1354 = s5 * t292;
-        let t1355 = t1298 * t146;
-        let t1356 = c5 * t331;
-        let t1357 = t1355 - t1356 + t1354;
-        let t1358 = u100 * t1232 + u101 * t1258 + t1357 + u97 * t1316 + s6 * t1336
-            + c6 * t1343 + p.l12 * t1263;
-        let t1359 = t1353 + t1358 - p.l11 * t1275;
-        let t1360 = -t1348 + u125 * t1229 + s4 * t1359 + c4 * t1351;
-        let t1361 = u123 * t106;
-        let t1362 = 2.0 * u122 * t1312 + t1361 - (t356 + t357) + u1 * t1266 + c4 * t1359
-            - s4 * t1351 - 0.5 * u1 * t1270;
-        let t1363 = -2.0 * t278 - u131 * t74 - u133 * t74 + c3 * t1360 + 0.5 * u0 * t1228
-            - u0 * t1271 - s3 * t1362;
-        let t1364 = u131 * t87 - t364 + s3 * t1360 + c3 * t1362;
-        let t1365 = c1
-            * (p.l5 * t1272 - s2 * t1363 + c2 * t1364
-                - p.l4 * (s2 * t1290 + c2 * t1289));
-        let t1366 = t552 * t1272 - t553 * t1291 - s1 * (t1347 - p.l5 * t1291) - t1365;
-        let t1367 = c2 * t1363 + s2 * t1364 + p.l4 * t1291;
-        let t1368 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[2] * tanh[2]) + t1347;
-        let t1369 = -t1346;
-        let t1370 = t136 - t135;
-        let t1371 = s5 * t124;
-        let t1372 = t1233 - t1371;
-        let t1373 = t1237 + c6 * t1370 - s6 * t1372;
-        let t1374 = u84 * (-t1240 - t1373 - t1241);
-        let t1375 = 2.0 * t1245 + t1374;
-        let t1376 = t1370 - t1248 - t1249;
-        let t1377 = u84 * (-2.0 * t1252 + 2.0 * t1254);
-        let t1378 = c5 * t124;
-        let t1379 = -t1257 + t1378;
-        let t1380 = u84 * (t1379 + t1260 - t1259);
-        let t1381 = -c6 * t1377 - s6 * t1380;
-        let t1382 = u97 * t1376 + t1381;
-        let t1383 = c5 * t1375 - s5 * t1382;
-        let t1384 = -t1278;
-        let t1385 = t1384 - t1372;
-        let t1386 = -s6 * t1377 + c6 * t1380;
-        let t1387 = u97 * t1385 + t1386;
-        let t1388 = 2.0 * t1276 + t1387;
-        let t1389 = (p.f_skin * ((u1 * t219) / t439)) / t440;
-        let t1390 = 2.0 * t1274 + s4 * t1388 + c4 * t1383 - t216 * t1389;
-        let t1391 = c4 * t1388 - s4 * t1383;
-        let t1392 = 0.5 * u1 * t221 - t219 * t1389;
-        let t1393 = t1391 + t1392;
-        let t1394 = c3 * t1390 - s3 * t1393;
-        let t1395 = s5 * t1375 + c5 * t1382;
-        let t1396 = u113 * t124;
-        let t1397 = -2.0 * t1396 + t1395;
-        let t1398 = t212 * t1389;
-        let t1399 = -2.0 * t1267 + t1397 - t1398;
-        let t1400 = s3 * t1390 + c3 * t1393;
-        let t1401 = u85 * t1379 + t1303 + 0.5 * u64 * (t1308 + s6 * t1370 + c6 * t1372)
-            - t1301 - 0.5 * (t1304 - t1306);
-        let t1402 = c4 * t218;
-        let t1403 = 2.0 * t1402 + p.l11 * (-t137 - t1370);
-        let t1404 = p.l10 * t124;
-        let t1405 = -2.0 * t1313 - 2.0 * t1404;
-        let t1406 = -s5 * t1403 + c5 * t1405;
-        let t1407 = -s6 * (p.l13 * (-t1317 - t1379) + t1406 + p.l12 * t1376);
-        let t1408 = 2.0 * s4 * t218 + 2.0 * t1319;
-        let t1409 = c6 * (t1408 + p.l12 * t1385 - p.l13 * (-2.0 * t1322 - 2.0 * t1244));
-        let t1410 = t1401 + u84 * (t1407 + t1409);
-        let t1411 = u101 * t1370 + t1299 - t1297 - t1295 + t1410 - p.l13 * t1381;
-        let t1412 = -t1329 - 0.5 * t1330;
-        let t1413 = 0.5 * u64 * t1379 + t1412 * t188 + t1332 - (t1334 - t1333);
-        let t1414 = u87 * t1373 + 0.5 * (-t1338 - t1337) - (t1412 * t143 - t1339)
-            - u84 * (c5 * t1403 + s5 * t1405 + p.l13 * (t1372 + t1384) + 2.0 * t1341);
-        let t1415 = -u97 * t1408 + u102 * t1372 - (-t1327 - t1326) + p.l13 * t1374
-            + c6 * t1413 - s6 * t1414 - p.l12 * t1386;
-        let t1416 = u117 * t124;
-        let t1417 = -2.0 * t289 + 2.0 * u113 * t1313 + t1349 + t1416 + p.l11 * t1387
-            + c5 * t1411 - s5 * t1415 - p.l10 * t1395;
-        let t1418 = u100 * t1370 + t1356 - t1355 + u101 * t1379 - t1354 + u97 * t1406
-            + s6 * t1413 + c6 * t1414 + p.l12 * t1381;
-        let t1419 = t346 - t1352 + t1418 - p.l11 * t1383;
-        let t1420 = t1348 + t780 + s4 * t1419 + c4 * t1417;
-        let t1421 = -t1361 - (t355 - t357) + u1 * t1397 + c4 * t1419 - s4 * t1417
-            - 0.5 * u1 * t1398;
-        let t1422 = c3 * t1420 - u0 * t1399 - s3 * t1421;
-        let t1423 = 2.0 * u113 * t1402 + t841 + u116 * t1370 + s5 * t1411 + c5 * t1415
-            + p.l10 * t1383;
-        let t1424 = -u1 * t1391 + t1423 - 0.5 * u1 * t1392;
-        let t1425 = t1424 + u0 * t1394;
-        let t1426 = s3 * t1420 + c3 * t1421;
-        let t1427 = t684 * t1399 - t683 * t1426 + t682 * t1422 + t689 * t1400
-            + t688 * t1394 - s1 * t1425;
-        let t1428 = c2 * t1422 + s2 * t1426 - t788 * t1394 + t789 * t1400;
-        let t1429 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[3] * tanh[3]) - t1424;
-        let t1430 = t1234 + t1371;
-        let t1431 = t1238 + t818 - s6 * t1430;
-        let t1432 = u84 * (-t1431 + t1242);
-        let t1433 = t1246 + t1432;
-        let t1434 = t137 + t1250;
-        let t1435 = t1257 - t1378;
-        let t1436 = u84 * (t1435 + t1261);
-        let t1437 = t1256 - s6 * t1436;
-        let t1438 = u97 * t1434 + t1437;
-        let t1439 = c5 * t1433 - s5 * t1438;
-        let t1440 = t1278 - t1430;
-        let t1441 = t1280 + c6 * t1436;
-        let t1442 = u97 * t1440 + t1441;
-        let t1443 = t1277 + t1442;
-        let t1444 = c4 * t1443 - s4 * t1439;
-        let t1445 = u85 * t1435 + 0.5 * u64 * (t1309 + t806 + c6 * t1430) + t1307;
-        let t1446 = c5 * t1404;
-        let t1447 = -s6 * (2.0 * t1446 + p.l13 * (t1317 - t1435) + p.l12 * t1434);
-        let t1448 = t1445 + u84 * (t1447 + c6 * (t1320 + p.l12 * t1440 + t1323));
-        let t1449 = t857 + t1300 + t1448 - p.l13 * t1437;
-        let t1450 = 0.5 * u64 * t1435 + t1335;
-        let t1451 = u87 * t1431
-            - u84 * (2.0 * s5 * t1404 + p.l13 * (t1278 + t1430) + t1342) + t1340;
-        let t1452 = 2.0 * u97 * t1319 + u102 * t1430 + t1328 + p.l13 * t1432 + c6 * t1450
-            - s6 * t1451 - p.l12 * t1441;
-        let t1453 = s5 * t1449 + p.l10 * t1439 + c5 * t1452;
-        let t1454 = t1453 - u1 * t1444;
-        let t1455 = s4 * t1443 + c4 * t1439;
-        let t1456 = s5 * t1433 + c5 * t1438;
-        let t1457 = -t1416 + t1350 + p.l11 * t1442 + c5 * t1449 - p.l10 * t1456
-            - s5 * t1452;
-        let t1458 = t842 + u101 * t1435 + 2.0 * u97 * t1446 + t1357 + s6 * t1450
-            + c6 * t1451 + p.l12 * t1437;
-        let t1459 = t1353 + t1458 - p.l11 * t1439;
-        let t1460 = s4 * t1459 + c4 * t1457;
-        let t1461 = 2.0 * t1396 + t1456;
-        let t1462 = u1 * t1461 + c4 * t1459 - s4 * t1457;
-        let t1463 = t795 * t1461 + t799 * t1444 + t798 * t1455 - s1 * t1454
-            + t792 * t1462 + t793 * t1460;
-        let t1464 = -t875 * t1461 + t877 * t1444 + t876 * t1455 + t874 * t1460
-            + t873 * t1462;
-        let t1465 = t879 * t1455 - t880 * t1444 + t1454;
-        let t1466 = -t1454;
-        let t1467 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[4] * tanh[4]) + t1453;
-        let t1468 = u84 * c6 * t188;
-        let t1469 = u84 * (t138 + s6 * t188 + c6 * t143);
-        let t1470 = -2.0 * c6 * t1468 - s6 * t1469;
-        let t1471 = -qd[6] * s6 + s6 * t146;
-        let t1472 = u84 * (s6 * t147 - t1471);
-        let t1473 = -2.0 * u97 * t134 + t1472;
-        let t1474 = c5 * t1473 - s5 * t1470;
-        let t1475 = c6 * u87;
-        let t1476 = t923 + t1475 * t143 - 0.5 * c6 * t298
-            + 0.5 * u64 * (qd[6] * c6 - c6 * t146) + s6 * t299;
-        let t1477 = 2.0 * u84 * c6 * p.l12 * t146 + t1476;
-        let t1478 = u100 * t138 - t292 + t1477 - p.l13 * t1470;
-        let t1479 = s6 * u64;
-        let t1480 = -t1475 * t147 + 0.5 * t915 + 0.5 * t1479 * t188 + c6 * t332;
-        let t1481 = 2.0 * p.l12 * u84 * t134 + u87 * t1471
-            - (0.5 * t1479 * t143 + s6 * t332);
-        let t1482 = -2.0 * s6 * t1468 + c6 * t1469;
-        let t1483 = 2.0 * t331 - u100 * t146 - u102 * t146 + p.l13 * t1472 + c6 * t1480
-            - s6 * t1481 - p.l12 * t1482;
-        let t1484 = s5 * t1478 + c5 * t1483 + p.l10 * t1474;
-        let t1485 = 2.0 * u97 * t146 + t1482;
-        let t1486 = s5 * t1473 + c5 * t1470;
-        let t1487 = p.l11 * t1485 + c5 * t1478 - s5 * t1483 - p.l10 * t1486;
-        let t1488 = s6 * t1480 + c6 * t1481 + p.l12 * t1470;
-        let t1489 = t1488 - p.l11 * t1474;
-        let t1490 = t890 * t1485 + t889 * t1474 + t886 * t1486 + t883 * t1489
-            - s1 * t1484 + t884 * t1487;
-        let t1491 = t940 * t1485 + t939 * t1474 + t938 * t1486 + t934 * t1489
-            + t935 * t1487;
-        let t1492 = t945 * t1485 + t944 * t1474 + t1484;
-        let t1493 = t948 * t1485 - t947 * t1474 - t1484;
-        let t1494 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[5] * tanh[5]) + t1488;
-        let t1495 = u84 * t147;
-        let t1496 = c6 * t1495;
-        let t1497 = p.l13 * t1496;
-        let t1498 = u84 * t143;
-        let t1499 = s6 * t1495;
-        let t1500 = u85 * t188 - t299;
-        let t1501 = t298 - u85 * t143 - u87 * t143;
-        let t1502 = 2.0 * p.l13 * t1498 + 2.0 * p.l12 * t1499 + c6 * t1500 - s6 * t1501;
-        let t1503 = -2.0 * p.l12 * t1496 + s6 * t1500 + c6 * t1501;
-        let t1504 = -2.0 * t952 * t1499 + 2.0 * t951 * t1497 + 2.0 * t1498 * t955
-            - 2.0 * t1496 * t956 + t883 * t1503 + t950 * t1502;
-        let t1505 = -2.0 * t976 * t1499 + 2.0 * t979 * t1498 - 2.0 * t980 * t1496
-            + 2.0 * t975 * t1497 + t934 * t1503 - t974 * t1502;
-        let t1506 = s5 * t1497;
-        let t1507 = c5 * t1502;
-        let t1508 = 2.0 * t1506 + t1507;
-        let t1509 = -2.0 * t945 * t1499 + 2.0 * t983 * t1498 + 2.0 * t984 * t1496
-            + t1508;
-        let t1510 = -2.0 * t948 * t1499 + 2.0 * t990 * t1498 + 2.0 * t991 * t1496
-            - 2.0 * t1506 - t1507;
-        let t1511 = 2.0 * t993 * t1498 + 2.0 * t994 * t1496 + t1508;
-        let t1512 = p.b_joint + p.fc_joint * u146 * (1.0 - tanh[6] * tanh[6]);
-        let t1513 = s0 * c1;
-        let t1514 = -c1 * t1513;
-        let t1515 = s0 * s1;
-        let t1516 = -c0 * c2 - s2 * t1515;
-        let t1517 = -c0 * s2 + c2 * t1515;
-        let t1518 = -s2 * t1516 + c2 * t1517;
-        let t1519 = -p.l5 * t1513;
-        let t1520 = u0 * t1513;
-        let t1521 = 0.5 * u0 * t1516;
-        let t1522 = c1 * (t1519 - 0.5 * s2 * t1520 - p.l4 * (c2 * t1516 + s2 * t1517))
-            + s1 * (t1521 - p.l5 * t1518);
-        let t1523 = -(-p.l2 * (t1514 - s1 * t1518) + t1522);
-        let t1524 = c0 * c1;
-        let t1525 = -c1 * t1524;
-        let t1526 = c0 * s1;
-        let t1527 = s0 * c2 - s2 * t1526;
-        let t1528 = s0 * s2 + c2 * t1526;
-        let t1529 = -s2 * t1527 + c2 * t1528;
-        let t1530 = -p.l5 * t1524;
-        let t1531 = u0 * t1524;
-        let t1532 = 0.5 * u0 * t1527;
-        let t1533 = c1 * (t1530 - 0.5 * s2 * t1531 - p.l4 * (c2 * t1527 + s2 * t1528))
-            + s1 * (t1532 - p.l5 * t1529);
-        let t1534 = -(-p.l2 * (t1525 - s1 * t1529) + t1533);
-        let t1535 = -s1 * c1;
-        let t1536 = -s2 * t682 - c2 * t683;
-        let t1537 = -t686;
-        let t1538 = c1 * (t1537 - 0.5 * s2 * t796 - p.l4 * (c2 * t682 - s2 * t683));
-        let t1539 = 0.5 * t794;
-        let t1540 = -(-p.l2 * (t1535 - s1 * t1536) + t1538
-            + s1 * (t1539 - p.l5 * t1536));
-        let t1541 = 0.5 * c2 * t1520 + p.l4 * t1518;
-        let t1542 = 0.5 * c2 * t1531 + p.l4 * t1529;
-        let t1543 = 0.5 * c2 * t796 + p.l4 * t1536;
-        let t1544 = c3 * t1516 + s3 * t1517;
-        let t1545 = -s3 * t1516 + c3 * t1517;
-        let t1546 = c3 * t1544 - s3 * t1545;
-        let t1547 = c3 * t1545 + s3 * t1544;
-        let t1548 = -s2 * t1546 + c2 * t1547;
-        let t1549 = u1 * t1513;
-        let t1550 = c3 * t1549;
-        let t1551 = t1520 + 0.5 * s3 * t1549;
-        let t1552 = u1 * t1545;
-        let t1553 = -0.5 * t1552 + u0 * t1546;
-        let t1554 = c1
-            * (t1519 - 0.5 * c2 * t1550 - s2 * t1551 - p.l4 * (c2 * t1546 + s2 * t1547))
-            + s1 * (t1553 - p.l5 * t1548);
-        let t1555 = -(-p.l2 * (t1514 - s1 * t1548) + t1554);
-        let t1556 = c3 * t1527 + s3 * t1528;
-        let t1557 = -s3 * t1527 + c3 * t1528;
-        let t1558 = c3 * t1556 - s3 * t1557;
-        let t1559 = c3 * t1557 + s3 * t1556;
-        let t1560 = -s2 * t1558 + c2 * t1559;
-        let t1561 = u1 * t1524;
-        let t1562 = c3 * t1561;
-        let t1563 = t1531 + 0.5 * s3 * t1561;
-        let t1564 = u1 * t1557;
-        let t1565 = -0.5 * t1564 + u0 * t1558;
-        let t1566 = c1
-            * (t1530 - 0.5 * c2 * t1562 - s2 * t1563 - p.l4 * (c2 * t1558 + s2 * t1559))
-            + s1 * (t1565 - p.l5 * t1560);
-        let t1567 = -(-p.l2 * (t1525 - s1 * t1560) + t1566);
-        let t1568 = c3 * t793 - s3 * t792;
-        let t1569 = c3 * t792 + s3 * t793;
-        let t1570 = -s2 * t1568 + c2 * t1569;
-        let t1571 = c3 * t887;
-        let t1572 = t796 + 0.5 * s3 * t887;
-        let t1573 = -0.5 * t885 + u0 * t1568;
-        let t1574 = c1
-            * (t1537 - 0.5 * c2 * t1571 - s2 * t1572 - p.l4 * (c2 * t1568 + s2 * t1569))
-            + s1 * (t1573 - p.l5 * t1570);
-        let t1575 = -(-p.l2 * (t1535 - s1 * t1570) + t1574);
-        let t1576 = -0.5 * s2 * t1550 + c2 * t1551 + p.l4 * t1548;
-        let t1577 = -0.5 * s2 * t1562 + c2 * t1563 + p.l4 * t1560;
-        let t1578 = -0.5 * s2 * t1571 + c2 * t1572 + p.l4 * t1570;
-        let t1579 = 0.5 * t1552;
-        let t1580 = 0.5 * t1564;
-        let t1581 = c4 * t1544 - s4 * t1545;
-        let t1582 = -s5 * t1513 + c5 * t1581;
-        let t1583 = -c5 * t1513 - s5 * t1581;
-        let t1584 = s4 * t1544 + c4 * t1545;
-        let t1585 = s6 * t1584 + c6 * t1583;
-        let t1586 = c6 * t1584 - s6 * t1583;
-        let t1587 = c6 * t1585 - s6 * t1586;
-        let t1588 = s5 * t1582 + c5 * t1587;
-        let t1589 = c5 * t1582 - s5 * t1587;
-        let t1590 = s6 * t1585 + c6 * t1586;
-        let t1591 = s4 * t1590 + c4 * t1589;
-        let t1592 = c4 * t1590 - s4 * t1589;
-        let t1593 = c3 * t1591 - s3 * t1592;
-        let t1594 = c3 * t1592 + s3 * t1591;
-        let t1595 = -s2 * t1593 + c2 * t1594;
-        let t1596 = -p.l14 * t1582 - p.l15 * t1585;
-        let t1597 = p.l15 * t1586;
-        let t1598 = s6 * t1597 + c6 * t1596 + p.l12 * t1587;
-        let t1599 = t1598 - p.l11 * t1589;
-        let t1600 = p.l13 * t1582 + c6 * t1597 - s6 * t1596 - p.l12 * t1590;
-        let t1601 = p.l14 * t1586;
-        let t1602 = t1601 - p.l13 * t1587;
-        let t1603 = p.l11 * t1590 + c5 * t1602 - p.l10 * t1588 - s5 * t1600;
-        let t1604 = u1 * t1588 + c4 * t1599 - s4 * t1603;
-        let t1605 = s4 * t1599 + c4 * t1603;
-        let t1606 = c3 * t1604 + s3 * t1605;
-        let t1607 = -u0 * t1588 - s3 * t1604 + c3 * t1605;
-        let t1608 = s5 * t1602 + p.l10 * t1589 + c5 * t1600;
-        let t1609 = t1608 - u1 * t1592;
-        let t1610 = t1609 + u0 * t1593;
-        let t1611 = s1 * (t1610 - p.l5 * t1595)
+        let t1290 = s5 * t147;
+        let t1291 = c5 * s6;
+        let t1292 = t1291 * t188;
+        let t1293 = u51 * (2.0 * t1290 - 2.0 * t1292);
+        let t1294 = -c6 * t1293;
+        let t1295 = qd[5] * c5;
+        let t1296 = t1295 + c5 * t1274;
+        let t1297 = t1268 * t188;
+        let t1298 = t1291 * t143;
+        let t1299 = t1297 - t1298;
+        let t1300 = u51 * (t1296 + t1299);
+        let t1301 = t1294 - s6 * t1300;
+        let t1302 = u80 * t1289 + t1301;
+        let t1303 = c5 * t1285 - s5 * t1302;
+        let t1304 = u86 * t131;
+        let t1305 = -2.0 * t1304;
+        let t1306 = s5 * t134;
+        let t1307 = t1306 - t1277;
+        let t1308 = -s6 * t1293;
+        let t1309 = t1308 + c6 * t1300;
+        let t1310 = u80 * t1307 + t1309;
+        let t1311 = t1305 + t1310;
+        let t1312 = u105 + t969;
+        let t1313 = (p.f_skin * ((2.0 * t904 * t216 + 2.0 * t1312 * t219) / t347))
+            / t348;
+        let t1314 = -2.0 * t1267 + s4 * t1311 + c4 * t1303 + t904 * t221 - t216 * t1313;
+        let t1315 = c4 * t1311 - s4 * t1303;
+        let t1316 = t1312 * t221 - t219 * t1313;
+        let t1317 = t1315 + t1316;
+        let t1318 = c3 * t1314 - s3 * t1317;
+        let t1319 = t1266 + t1318;
+        let t1320 = -2.0 * u68 * t73 - t97 * t1265 + s3 * t1314 + c3 * t1317;
+        let t1321 = c2 * t1320 - s2 * t1319;
+        let t1322 = t89 * t1265;
+        let t1323 = u63 * t106;
+        let t1324 = t124 - t1274;
+        let t1325 = s5 * t1285 + c5 * t1302;
+        let t1326 = u86 * t1324 + t1325;
+        let t1327 = t212 * t1313;
+        let t1328 = 2.0 * t1323 + t1326 - t1327;
+        let t1329 = 2.0 * u68 * t72 - t1322 + t1328;
+        let t1330 = c3 * t98;
+        let t1331 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1332 = 2.0 * s4 * t1330 + c4 * t1331;
+        let t1333 = c5 * t400;
+        let t1334 = s5 * u84;
+        let t1335 = t1334 * t138;
+        let t1336 = c5 * u85;
+        let t1337 = t1336 * t134;
+        let t1338 = -t1337 + t1335 + t1333;
+        let t1339 = qd[6] * t1291;
+        let t1340 = -t1339;
+        let t1341 = t1291 * t403;
+        let t1342 = s5 * u40;
+        let t1343 = t1342 * t188;
+        let t1344 = t1268 * t425;
+        let t1345 = u79 * t1291;
+        let t1346 = t1345 * t143;
+        let t1347 = -t1346 + t1344 - 0.5 * (-t1341 + t1343);
+        let t1348 = t1332 + p.l11 * (t137 - t1273);
+        let t1349 = u0 * t72;
+        let t1350 = u1 * t106;
+        let t1351 = 2.0 * t1349 + 2.0 * t1350;
+        let t1352 = t1351 + p.l10 * t1324;
+        let t1353 = -s5 * t1348 + c5 * t1352;
+        let t1354 = c5 * t134;
+        let t1355 = s5 * t146;
+        let t1356 = -p.l13 * (2.0 * t1355 + 2.0 * t1282);
+        let t1357 = p.l10 * t131;
+        let t1358 = -2.0 * t1357;
+        let t1359 = -2.0 * c4 * t1330 + t1358 + s4 * t1331 + p.l11 * (t124 + t1274);
+        let t1360 = -s6 * (p.l13 * (t1354 - t1296) + t1353 + p.l12 * t1289)
+            + c6 * (t1359 + p.l12 * t1307 + t1356);
+        let t1361 = u77 * t1296 + 0.5 * u40 * (t1340 + s6 * t1273 + c6 * t1277) + t1347
+            + u51 * t1360;
+        let t1362 = u84 * t1273 + t1338 - p.l13 * t1301 + t1361;
+        let t1363 = s5 * t400;
+        let t1364 = t1334 * t146;
+        let t1365 = -(t1364 + t1363);
+        let t1366 = u40 * t1268;
+        let t1367 = s5 * u77;
+        let t1368 = t1367 + 0.5 * t1366;
+        let t1369 = t1291 * t429;
+        let t1370 = s5 * t425;
+        let t1371 = t1345 * t147;
+        let t1372 = t1368 * t188 - (-t1371 + t1370) - t1369;
+        let t1373 = 0.5 * u40 * t1296 + t1372;
+        let t1374 = p.l12 * t1282;
+        let t1375 = -2.0 * t1374;
+        let t1376 = s5 * t403;
+        let t1377 = t1342 * t147;
+        let t1378 = t1268 * t429;
+        let t1379 = 0.5 * (t1377 + t1376) - (t1368 * t143 + t1378);
+        let t1380 = u79 * t1280
+            - u51 * (p.l13 * (t1277 + t1306) + c5 * t1348 + s5 * t1352 + t1375) + t1379;
+        let t1381 = u85 * t1277 - u80 * t1359 + t1365 + p.l13 * t1281 - p.l12 * t1309
+            - s6 * t1380 + c6 * t1373;
+        let t1382 = -t878 + u89 * t1273 + u86 * t1332 + p.l10 * t1303 + s5 * t1362
+            + c5 * t1381;
+        let t1383 = 2.0 * u63 * t1330 - t763 - u60 * t1272 - u1 * t1315 + t1382
+            - 0.5 * u1 * t1316;
+        let t1384 = 0.5 * u0 * t1266 + t1383 + u0 * t1318;
+        let t1385 = u91 * t122;
+        let t1386 = u87 * t124;
+        let t1387 = 2.0 * t440 - t1386;
+        let t1388 = u90 * t1274 - u86 * t1351 + t1387 + p.l11 * t1310 - p.l10 * t1325
+            + c5 * t1362 - s5 * t1381;
+        let t1389 = u87 * t137;
+        let t1390 = t1389 - t446;
+        let t1391 = s5 * t399;
+        let t1392 = t1336 * t146;
+        let t1393 = c5 * t435;
+        let t1394 = -t1393 + t1392 + t1391;
+        let t1395 = u83 * t1273 + u84 * t1296 + t1394 + u80 * t1353 + p.l12 * t1301
+            + c6 * t1380 + s6 * t1373;
+        let t1396 = t1390 - p.l11 * t1303 + t1395;
+        let t1397 = -t1385 + u93 * t1272 + s4 * t1396 + c4 * t1388;
+        let t1398 = u91 * t106;
+        let t1399 = 2.0 * u63 * t1349 + t1398 - (t453 + t454) + u1 * t1326 + c4 * t1396
+            - s4 * t1388 - 0.5 * u1 * t1327;
+        let t1400 = -u96 * t72 - 2.0 * t387 - u94 * t72 + c3 * t1397 + 0.5 * u0 * t1322
+            - s3 * t1399;
+        let t1401 = -u0 * t1328 + t1400;
+        let t1402 = u94 * t87 - t460 + s3 * t1397 + c3 * t1399;
+        let t1403 = -c1
+            * (p.l5 * t1329 + c2 * t1402 - s2 * t1401
+                - p.l4 * (s2 * t1320 + c2 * t1319));
+        let t1404 = t629 * t1329 - s1 * (t1384 - p.l5 * t1321) + t1403;
+        let t1405 = -t560 * t1321 + t1404;
+        let t1406 = s2 * t1402 + c2 * t1401 + p.l4 * t1321;
+        let t1407 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[2] * tanh[2]) + t1384;
+        let t1408 = -t1383;
+        let t1409 = t136 - t135;
+        let t1410 = s5 * t124;
+        let t1411 = t1275 - t1410;
+        let t1412 = t1278 + c6 * t1409 - s6 * t1411;
+        let t1413 = u51 * (-t1269 - t1412 - t1270);
+        let t1414 = 2.0 * t1283 + t1413;
+        let t1415 = t1409 - t1287 - t1286;
+        let t1416 = u51 * (-2.0 * t1290 + 2.0 * t1292);
+        let t1417 = c5 * t124;
+        let t1418 = -t1295 + t1417;
+        let t1419 = u51 * (t1418 - t1297 + t1298);
+        let t1420 = -c6 * t1416 - s6 * t1419;
+        let t1421 = u80 * t1415 + t1420;
+        let t1422 = c5 * t1414 - s5 * t1421;
+        let t1423 = -t1306;
+        let t1424 = t1423 - t1411;
+        let t1425 = -s6 * t1416 + c6 * t1419;
+        let t1426 = u80 * t1424 + t1425;
+        let t1427 = 2.0 * t1304 + t1426;
+        let t1428 = (p.f_skin * ((u1 * t219) / t347)) / t348;
+        let t1429 = 2.0 * t1267 + s4 * t1427 + c4 * t1422 - t216 * t1428;
+        let t1430 = c4 * t1427 - s4 * t1422;
+        let t1431 = 0.5 * u1 * t221 - t219 * t1428;
+        let t1432 = t1430 + t1431;
+        let t1433 = c3 * t1429 - s3 * t1432;
+        let t1434 = s5 * t1414 + c5 * t1421;
+        let t1435 = u86 * t124;
+        let t1436 = -2.0 * t1435 + t1434;
+        let t1437 = t212 * t1428;
+        let t1438 = -2.0 * t1323 + t1436 - t1437;
+        let t1439 = s3 * t1429 + c3 * t1432;
+        let t1440 = c4 * t217;
+        let t1441 = 2.0 * t1440 + p.l11 * (-t137 - t1409);
+        let t1442 = p.l10 * t124;
+        let t1443 = -2.0 * t1350 - 2.0 * t1442;
+        let t1444 = -s5 * t1441 + c5 * t1443;
+        let t1445 = 2.0 * s4 * t217 + 2.0 * t1357;
+        let t1446 = c6 * (t1445 + p.l12 * t1424 - p.l13 * (-2.0 * t1355 - 2.0 * t1282));
+        let t1447 = -s6 * (p.l13 * (-t1354 - t1418) + t1444 + p.l12 * t1415) + t1446;
+        let t1448 = u77 * t1418 + 0.5 * u40 * (t1339 + s6 * t1409 + c6 * t1411) + t1346
+            - t1344 - 0.5 * (t1341 - t1343) + u51 * t1447;
+        let t1449 = u84 * t1409 + t1337 - t1335 - t1333 - p.l13 * t1420 + t1448;
+        let t1450 = -t1367 - 0.5 * t1366;
+        let t1451 = 0.5 * u40 * t1418 + t1450 * t188 - (t1371 - t1370) + t1369;
+        let t1452 = u79 * t1412 + 0.5 * (-t1377 - t1376)
+            - u51 * (p.l13 * (t1411 + t1423) + c5 * t1441 + s5 * t1443 + 2.0 * t1374)
+            - (t1450 * t143 - t1378);
+        let t1453 = -u80 * t1445 + u85 * t1411 - (-t1364 - t1363) + c6 * t1451
+            - s6 * t1452;
+        let t1454 = p.l13 * t1413 - p.l12 * t1425 + t1453;
+        let t1455 = u90 * t124;
+        let t1456 = -2.0 * t440 + 2.0 * u86 * t1350 + t1455 + t1386 + p.l11 * t1426
+            - s5 * t1454 + c5 * t1449;
+        let t1457 = -p.l10 * t1434 + t1456;
+        let t1458 = u83 * t1409 + u84 * t1418 - t1392 + t1393 - t1391 + u80 * t1444
+            + s6 * t1451;
+        let t1459 = p.l12 * t1420 + c6 * t1452 + t1458;
+        let t1460 = t446 - t1389 + t1459 - p.l11 * t1422;
+        let t1461 = t1385 + t798 + s4 * t1460 + c4 * t1457;
+        let t1462 = -t1398 - (t452 - t454) + u1 * t1436 + c4 * t1460 - s4 * t1457
+            - 0.5 * u1 * t1437;
+        let t1463 = c3 * t1461 - u0 * t1438 - s3 * t1462;
+        let t1464 = 2.0 * u86 * t1440 + t878 + u89 * t1409 + p.l10 * t1422 + c5 * t1454
+            + s5 * t1449;
+        let t1465 = -u1 * t1430 + t1464 - 0.5 * u1 * t1431;
+        let t1466 = t1465 + u0 * t1433;
+        let t1467 = s3 * t1461 + c3 * t1462;
+        let t1468 = t700 * t1438 + t703 * t1433 + t704 * t1439 + t698 * t1463
+            - t699 * t1467 - s1 * t1466;
+        let t1469 = t810 * t1439 - t809 * t1433 + c2 * t1463 + s2 * t1467;
+        let t1470 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[3] * tanh[3]) - t1465;
+        let t1471 = t1276 + t1410;
+        let t1472 = t1279 + t839 - s6 * t1471;
+        let t1473 = u51 * (-t1472 + t1271);
+        let t1474 = t1284 + t1473;
+        let t1475 = t137 + t1288;
+        let t1476 = t1295 - t1417;
+        let t1477 = u51 * (t1476 + t1299);
+        let t1478 = t1294 - s6 * t1477;
+        let t1479 = u80 * t1475 + t1478;
+        let t1480 = c5 * t1474 - s5 * t1479;
+        let t1481 = t1306 - t1471;
+        let t1482 = t1308 + c6 * t1477;
+        let t1483 = u80 * t1481 + t1482;
+        let t1484 = t1305 + t1483;
+        let t1485 = c4 * t1484 - s4 * t1480;
+        let t1486 = c5 * t1442;
+        let t1487 = -s6 * (2.0 * t1486 + p.l13 * (t1354 - t1476) + p.l12 * t1475)
+            + c6 * (t1358 + p.l12 * t1481 + t1356);
+        let t1488 = u77 * t1476 + 0.5 * u40 * (t1340 + t827 + c6 * t1471) + t1347
+            + u51 * t1487;
+        let t1489 = t872 + t1338 - p.l13 * t1478 + t1488;
+        let t1490 = 0.5 * u40 * t1476 + t1372;
+        let t1491 = u79 * t1472
+            - u51 * (2.0 * s5 * t1442 + p.l13 * (t1306 + t1471) + t1375) + t1379;
+        let t1492 = 2.0 * u80 * t1357 + u85 * t1471 + t1365 + p.l13 * t1473
+            - p.l12 * t1482 - s6 * t1491 + c6 * t1490;
+        let t1493 = p.l10 * t1480 + s5 * t1489 + c5 * t1492;
+        let t1494 = t1493 - u1 * t1485;
+        let t1495 = s4 * t1484 + c4 * t1480;
+        let t1496 = s5 * t1474 + c5 * t1479;
+        let t1497 = -t1455 + t1387 + p.l11 * t1483 - p.l10 * t1496 + c5 * t1489
+            - s5 * t1492;
+        let t1498 = t873 + 2.0 * u80 * t1486 + u84 * t1476 + t1394 + p.l12 * t1478
+            + c6 * t1491 + s6 * t1490;
+        let t1499 = t1390 - p.l11 * t1480 + t1498;
+        let t1500 = s4 * t1499 + c4 * t1497;
+        let t1501 = 2.0 * t1435 + t1496;
+        let t1502 = u1 * t1501 + c4 * t1499 - s4 * t1497;
+        let t1503 = t816 * t1501 + t819 * t1495 + t820 * t1485 - s1 * t1494
+            + t814 * t1500 + t813 * t1502;
+        let t1504 = -t900 * t1501 + t901 * t1495 + t902 * t1485 + t899 * t1500
+            + t898 * t1502;
+        let t1505 = -t905 * t1485 + t904 * t1495 + t1494;
+        let t1506 = -t1494;
+        let t1507 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[4] * tanh[4]) + t1493;
+        let t1508 = u51 * c6 * t188;
+        let t1509 = u51 * (t138 + c6 * t143 + s6 * t188);
+        let t1510 = -2.0 * c6 * t1508 - s6 * t1509;
+        let t1511 = -qd[6] * s6 + s6 * t146;
+        let t1512 = u51 * (s6 * t147 - t1511);
+        let t1513 = -2.0 * u80 * t134 + t1512;
+        let t1514 = c5 * t1513 - s5 * t1510;
+        let t1515 = c6 * u79;
+        let t1516 = 2.0 * u51 * c6 * p.l12 * t146 + t948
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t146) - 0.5 * c6 * t403 + t1515 * t143
+            + s6 * t425;
+        let t1517 = u83 * t138 - t399 + t1516 - p.l13 * t1510;
+        let t1518 = -2.0 * s6 * t1508 + c6 * t1509;
+        let t1519 = s6 * u40;
+        let t1520 = 0.5 * t940 - t1515 * t147 + 0.5 * t1519 * t188 + c6 * t429;
+        let t1521 = 2.0 * p.l12 * u51 * t134 + u79 * t1511
+            - (0.5 * t1519 * t143 + s6 * t429);
+        let t1522 = -u85 * t146 + 2.0 * t435 - u83 * t146 + p.l13 * t1512 + c6 * t1520
+            - s6 * t1521;
+        let t1523 = -p.l12 * t1518 + t1522;
+        let t1524 = p.l10 * t1514 + s5 * t1517 + c5 * t1523;
+        let t1525 = 2.0 * u80 * t146 + t1518;
+        let t1526 = s5 * t1513 + c5 * t1510;
+        let t1527 = p.l11 * t1525 - p.l10 * t1526 + c5 * t1517 - s5 * t1523;
+        let t1528 = s6 * t1520 + c6 * t1521 + p.l12 * t1510;
+        let t1529 = t1528 - p.l11 * t1514;
+        let t1530 = t915 * t1525 + t911 * t1526 + t914 * t1514 + t908 * t1529
+            - s1 * t1524 + t909 * t1527;
+        let t1531 = t967 * t1525 + t965 * t1526 + t966 * t1514 + t961 * t1529
+            + t962 * t1527;
+        let t1532 = t972 * t1525 + t971 * t1514 + t1524;
+        let t1533 = t975 * t1525 - t974 * t1514 - t1524;
+        let t1534 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[5] * tanh[5]) + t1528;
+        let t1535 = u51 * t147;
+        let t1536 = c6 * t1535;
+        let t1537 = p.l13 * t1536;
+        let t1538 = u51 * t143;
+        let t1539 = s6 * t1535;
+        let t1540 = u77 * t188 - t425;
+        let t1541 = t403 - u79 * t143 - u77 * t143;
+        let t1542 = 2.0 * p.l12 * t1539 + 2.0 * p.l13 * t1538 + c6 * t1540 - s6 * t1541;
+        let t1543 = -2.0 * p.l12 * t1536 + s6 * t1540 + c6 * t1541;
+        let t1544 = -2.0 * t986 * t1539 - 2.0 * t1536 * t990 + 2.0 * t1538 * t989
+            + 2.0 * t978 * t1537 + t977 * t1542 + t908 * t1543;
+        let t1545 = -2.0 * t1008 * t1536 + 2.0 * t1007 * t1538 - 2.0 * t1004 * t1539
+            + 2.0 * t1003 * t1537 - t1002 * t1542 + t961 * t1543;
+        let t1546 = s5 * t1537;
+        let t1547 = c5 * t1542;
+        let t1548 = 2.0 * t1546 + t1547;
+        let t1549 = 2.0 * t1012 * t1536 + 2.0 * t1011 * t1538 - 2.0 * t972 * t1539
+            + t1548;
+        let t1550 = 2.0 * t1019 * t1536 + 2.0 * t1018 * t1538 - 2.0 * t975 * t1539
+            - 2.0 * t1546 - t1547;
+        let t1551 = 2.0 * t1022 * t1536 + 2.0 * t1021 * t1538 + t1548;
+        let t1552 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[6] * tanh[6]);
+        let t1553 = s0 * c1;
+        let t1554 = -c1 * t1553;
+        let t1555 = s0 * s1;
+        let t1556 = -c0 * c2 - s2 * t1555;
+        let t1557 = -c0 * s2 + c2 * t1555;
+        let t1558 = -s2 * t1556 + c2 * t1557;
+        let t1559 = -p.l5 * t1553;
+        let t1560 = u0 * t1553;
+        let t1561 = 0.5 * u0 * t1556;
+        let t1562 = c1 * (t1559 - 0.5 * s2 * t1560 - p.l4 * (c2 * t1556 + s2 * t1557))
+            + s1 * (t1561 - p.l5 * t1558);
+        let t1563 = -(-p.l2 * (t1554 - s1 * t1558) + t1562);
+        let t1564 = c0 * c1;
+        let t1565 = -c1 * t1564;
+        let t1566 = c0 * s1;
+        let t1567 = s0 * c2 - s2 * t1566;
+        let t1568 = s0 * s2 + c2 * t1566;
+        let t1569 = -s2 * t1567 + c2 * t1568;
+        let t1570 = -p.l5 * t1564;
+        let t1571 = u0 * t1564;
+        let t1572 = 0.5 * u0 * t1567;
+        let t1573 = c1 * (t1570 - 0.5 * s2 * t1571 - p.l4 * (c2 * t1567 + s2 * t1568))
+            + s1 * (t1572 - p.l5 * t1569);
+        let t1574 = -(-p.l2 * (t1565 - s1 * t1569) + t1573);
+        let t1575 = -s1 * c1;
+        let t1576 = -s2 * t698 - c2 * t699;
+        let t1577 = -s1 * p.l5;
+        let t1578 = c1 * (t1577 - 0.5 * s2 * t817 - p.l4 * (c2 * t698 - s2 * t699));
+        let t1579 = 0.5 * t815;
+        let t1580 = -(-p.l2 * (t1575 - s1 * t1576) + t1578
+            + s1 * (t1579 - p.l5 * t1576));
+        let t1581 = 0.5 * c2 * t1560 + p.l4 * t1558;
+        let t1582 = 0.5 * c2 * t1571 + p.l4 * t1569;
+        let t1583 = 0.5 * c2 * t817 + p.l4 * t1576;
+        let t1584 = c3 * t1556 + s3 * t1557;
+        let t1585 = -s3 * t1556 + c3 * t1557;
+        let t1586 = c3 * t1584 - s3 * t1585;
+        let t1587 = c3 * t1585 + s3 * t1584;
+        let t1588 = -s2 * t1586 + c2 * t1587;
+        let t1589 = u1 * t1553;
+        let t1590 = c3 * t1589;
+        let t1591 = t1560 + 0.5 * s3 * t1589;
+        let t1592 = u1 * t1585;
+        let t1593 = -0.5 * t1592 + u0 * t1586;
+        let t1594 = c1
+            * (t1559 - 0.5 * c2 * t1590 - s2 * t1591 - p.l4 * (c2 * t1586 + s2 * t1587))
+            + s1 * (t1593 - p.l5 * t1588);
+        let t1595 = -(-p.l2 * (t1554 - s1 * t1588) + t1594);
+        let t1596 = c3 * t1567 + s3 * t1568;
+        let t1597 = -s3 * t1567 + c3 * t1568;
+        let t1598 = c3 * t1596 - s3 * t1597;
+        let t1599 = c3 * t1597 + s3 * t1596;
+        let t1600 = -s2 * t1598 + c2 * t1599;
+        let t1601 = u1 * t1564;
+        let t1602 = c3 * t1601;
+        let t1603 = t1571 + 0.5 * s3 * t1601;
+        let t1604 = u1 * t1597;
+        let t1605 = -0.5 * t1604 + u0 * t1598;
+        let t1606 = c1
+            * (t1570 - 0.5 * c2 * t1602 - s2 * t1603 - p.l4 * (c2 * t1598 + s2 * t1599))
+            + s1 * (t1605 - p.l5 * t1600);
+        let t1607 = -(-p.l2 * (t1565 - s1 * t1600) + t1606);
+        let t1608 = c3 * t814 - s3 * t813;
+        let t1609 = c3 * t813 + s3 * t814;
+        let t1610 = -s2 * t1608 + c2 * t1609;
+        let t1611 = c3 * t912;
+        let t1612 = t817 + 0.5 * s3 * t912;
+        let t1613 = -0.5 * t910 + u0 * t1608;
+        let t1614 = c1
+            * (t1577 - 0.5 * c2 * t1611 - s2 * t1612 - p.l4 * (c2 * t1608 + s2 * t1609))
+            + s1 * (t1613 - p.l5 * t1610);
+        let t1615 = -(-p.l2 * (t1575 - s1 * t1610) + t1614);
+        let t1616 = -0.5 * s2 * t1590 + c2 * t1591 + p.l4 * t1588;
+        let t1617 = -0.5 * s2 * t1602 + c2 * t1603 + p.l4 * t1600;
+        let t1618 = -0.5 * s2 * t1611 + c2 * t1612 + p.l4 * t1610;
+        let t1619 = 0.5 * t1592;
+        let t1620 = 0.5 * t1604;
+        let t1621 = c4 * t1584 - s4 * t1585;
+        let t1622 = -s5 * t1553 + c5 * t1621;
+        let t1623 = -c5 * t1553 - s5 * t1621;
+        let t1624 = s4 * t1584 + c4 * t1585;
+        let t1625 = s6 * t1624 + c6 * t1623;
+        let t1626 = c6 * t1624 - s6 * t1623;
+        let t1627 = c6 * t1625 - s6 * t1626;
+        let t1628 = s5 * t1622 + c5 * t1627;
+        let t1629 = c5 * t1622 - s5 * t1627;
+        let t1630 = s6 * t1625 + c6 * t1626;
+        let t1631 = s4 * t1630 + c4 * t1629;
+        let t1632 = c4 * t1630 - s4 * t1629;
+        let t1633 = c3 * t1631 - s3 * t1632;
+        let t1634 = c3 * t1632 + s3 * t1631;
+        let t1635 = -s2 * t1633 + c2 * t1634;
+        let t1636 = -p.l14 * t1622 - p.l15 * t1625;
+        let t1637 = p.l15 * t1626;
+        let t1638 = s6 * t1637 + c6 * t1636 + p.l12 * t1627;
+        let t1639 = t1638 - p.l11 * t1629;
+        let t1640 = p.l13 * t1622 + c6 * t1637 - s6 * t1636 - p.l12 * t1630;
+        let t1641 = p.l14 * t1626;
+        let t1642 = t1641 - p.l13 * t1627;
+        let t1643 = p.l11 * t1630 + c5 * t1642 - p.l10 * t1628 - s5 * t1640;
+        let t1644 = u1 * t1628 + c4 * t1639 - s4 * t1643;
+        let t1645 = s4 * t1639 + c4 * t1643;
+        let t1646 = c3 * t1644 + s3 * t1645;
+        let t1647 = -u0 * t1628 - s3 * t1644 + c3 * t1645;
+        let t1648 = s5 * t1642 + p.l10 * t1629 + c5 * t1640;
+        let t1649 = t1648 - u1 * t1632;
+        let t1650 = t1649 + u0 * t1633;
+        let t1651 = s1 * (t1650 - p.l5 * t1635)
             + c1
-                * (p.l5 * t1588 - p.l4 * (c2 * t1593 + s2 * t1594) + c2 * t1606
-                    - s2 * t1607);
-        let t1612 = -(-p.l2 * (c1 * t1588 - s1 * t1595) + t1611);
-        let t1613 = c4 * t1556 - s4 * t1557;
-        let t1614 = -s5 * t1524 + c5 * t1613;
-        let t1615 = -c5 * t1524 - s5 * t1613;
-        let t1616 = s4 * t1556 + c4 * t1557;
-        let t1617 = s6 * t1616 + c6 * t1615;
-        let t1618 = c6 * t1616 - s6 * t1615;
-        let t1619 = c6 * t1617 - s6 * t1618;
-        let t1620 = s5 * t1614 + c5 * t1619;
-        let t1621 = c5 * t1614 - s5 * t1619;
-        let t1622 = s6 * t1617 + c6 * t1618;
-        let t1623 = s4 * t1622 + c4 * t1621;
-        let t1624 = c4 * t1622 - s4 * t1621;
-        let t1625 = c3 * t1623 - s3 * t1624;
-        let t1626 = c3 * t1624 + s3 * t1623;
-        let t1627 = -s2 * t1625 + c2 * t1626;
-        let t1628 = -p.l14 * t1614 - p.l15 * t1617;
-        let t1629 = p.l15 * t1618;
-        let t1630 = s6 * t1629 + c6 * t1628 + p.l12 * t1619;
-        let t1631 = t1630 - p.l11 * t1621;
-        let t1632 = p.l13 * t1614 + c6 * t1629 - s6 * t1628 - p.l12 * t1622;
-        let t1633 = p.l14 * t1618;
-        let t1634 = t1633 - p.l13 * t1619;
-        let t1635 = p.l11 * t1622 + c5 * t1634 - p.l10 * t1620 - s5 * t1632;
-        let t1636 = u1 * t1620 + c4 * t1631 - s4 * t1635;
-        let t1637 = s4 * t1631 + c4 * t1635;
-        let t1638 = c3 * t1636 + s3 * t1637;
-        let t1639 = -u0 * t1620 - s3 * t1636 + c3 * t1637;
-        let t1640 = s5 * t1634 + p.l10 * t1621 + c5 * t1632;
-        let t1641 = t1640 - u1 * t1624;
-        let t1642 = t1641 + u0 * t1625;
-        let t1643 = s1 * (t1642 - p.l5 * t1627)
+                * (p.l5 * t1628 - p.l4 * (c2 * t1633 + s2 * t1634) + c2 * t1646
+                    - s2 * t1647);
+        let t1652 = -(-p.l2 * (c1 * t1628 - s1 * t1635) + t1651);
+        let t1653 = c4 * t1596 - s4 * t1597;
+        let t1654 = -s5 * t1564 + c5 * t1653;
+        let t1655 = -c5 * t1564 - s5 * t1653;
+        let t1656 = s4 * t1596 + c4 * t1597;
+        let t1657 = s6 * t1656 + c6 * t1655;
+        let t1658 = c6 * t1656 - s6 * t1655;
+        let t1659 = c6 * t1657 - s6 * t1658;
+        let t1660 = s5 * t1654 + c5 * t1659;
+        let t1661 = c5 * t1654 - s5 * t1659;
+        let t1662 = s6 * t1657 + c6 * t1658;
+        let t1663 = s4 * t1662 + c4 * t1661;
+        let t1664 = c4 * t1662 - s4 * t1661;
+        let t1665 = c3 * t1663 - s3 * t1664;
+        let t1666 = c3 * t1664 + s3 * t1663;
+        let t1667 = -s2 * t1665 + c2 * t1666;
+        let t1668 = -p.l14 * t1654 - p.l15 * t1657;
+        let t1669 = p.l15 * t1658;
+        let t1670 = s6 * t1669 + c6 * t1668 + p.l12 * t1659;
+        let t1671 = t1670 - p.l11 * t1661;
+        let t1672 = p.l13 * t1654 + c6 * t1669 - s6 * t1668 - p.l12 * t1662;
+        let t1673 = p.l14 * t1658;
+        let t1674 = t1673 - p.l13 * t1659;
+        let t1675 = p.l11 * t1662 + c5 * t1674 - p.l10 * t1660 - s5 * t1672;
+        let t1676 = u1 * t1660 + c4 * t1671 - s4 * t1675;
+        let t1677 = s4 * t1671 + c4 * t1675;
+        let t1678 = c3 * t1676 + s3 * t1677;
+        let t1679 = -u0 * t1660 - s3 * t1676 + c3 * t1677;
+        let t1680 = s5 * t1674 + p.l10 * t1661 + c5 * t1672;
+        let t1681 = t1680 - u1 * t1664;
+        let t1682 = t1681 + u0 * t1665;
+        let t1683 = s1 * (t1682 - p.l5 * t1667)
             + c1
-                * (p.l5 * t1620 - p.l4 * (c2 * t1625 + s2 * t1626) + c2 * t1638
-                    - s2 * t1639);
-        let t1644 = -(-p.l2 * (c1 * t1620 - s1 * t1627) + t1643);
-        let t1645 = c6 * t1009 - s6 * t1021;
-        let t1646 = s5 * t951 + c5 * t1645;
-        let t1647 = c5 * t951 - s5 * t1645;
-        let t1648 = s6 * t1009 + c6 * t1021;
-        let t1649 = s4 * t1648 + c4 * t1647;
-        let t1650 = c4 * t1648 - s4 * t1647;
-        let t1651 = c3 * t1649 - s3 * t1650;
-        let t1652 = c3 * t1650 + s3 * t1649;
-        let t1653 = -s2 * t1651 + c2 * t1652;
-        let t1654 = -p.l14 * t951 - p.l15 * t1009;
-        let t1655 = p.l15 * t1021;
-        let t1656 = s6 * t1655 + c6 * t1654 + p.l12 * t1645;
-        let t1657 = t1656 - p.l11 * t1647;
-        let t1658 = p.l13 * t951 + c6 * t1655 - s6 * t1654 - p.l12 * t1648;
-        let t1659 = p.l14 * t1021;
-        let t1660 = t1659 - p.l13 * t1645;
-        let t1661 = p.l11 * t1648 + c5 * t1660 - p.l10 * t1646 - s5 * t1658;
-        let t1662 = u1 * t1646 + c4 * t1657 - s4 * t1661;
-        let t1663 = s4 * t1657 + c4 * t1661;
-        let t1664 = c3 * t1662 + s3 * t1663;
-        let t1665 = -u0 * t1646 - s3 * t1662 + c3 * t1663;
-        let t1666 = s5 * t1660 + p.l10 * t1647 + c5 * t1658;
-        let t1667 = t1666 - u1 * t1650;
-        let t1668 = t1667 + u0 * t1651;
-        let t1669 = s1 * (t1668 - p.l5 * t1653)
+                * (p.l5 * t1660 - p.l4 * (c2 * t1665 + s2 * t1666) + c2 * t1678
+                    - s2 * t1679);
+        let t1684 = -(-p.l2 * (c1 * t1660 - s1 * t1667) + t1683);
+        let t1685 = c6 * t1042 - s6 * t1050;
+        let t1686 = s5 * t978 + c5 * t1685;
+        let t1687 = c5 * t978 - s5 * t1685;
+        let t1688 = s6 * t1042 + c6 * t1050;
+        let t1689 = s4 * t1688 + c4 * t1687;
+        let t1690 = c4 * t1688 - s4 * t1687;
+        let t1691 = c3 * t1689 - s3 * t1690;
+        let t1692 = c3 * t1690 + s3 * t1689;
+        let t1693 = -s2 * t1691 + c2 * t1692;
+        let t1694 = -p.l14 * t978 - p.l15 * t1042;
+        let t1695 = p.l15 * t1050;
+        let t1696 = s6 * t1695 + c6 * t1694 + p.l12 * t1685;
+        let t1697 = t1696 - p.l11 * t1687;
+        let t1698 = p.l13 * t978 + c6 * t1695 - s6 * t1694 - p.l12 * t1688;
+        let t1699 = p.l14 * t1050;
+        let t1700 = t1699 - p.l13 * t1685;
+        let t1701 = p.l11 * t1688 + c5 * t1700 - p.l10 * t1686 - s5 * t1698;
+        let t1702 = u1 * t1686 + c4 * t1697 - s4 * t1701;
+        let t1703 = s4 * t1697 + c4 * t1701;
+        let t1704 = c3 * t1702 + s3 * t1703;
+        let t1705 = -u0 * t1686 - s3 * t1702 + c3 * t1703;
+        let t1706 = s5 * t1700 + p.l10 * t1687 + c5 * t1698;
+        let t1707 = t1706 - u1 * t1690;
+        let t1708 = t1707 + u0 * t1691;
+        let t1709 = s1 * (t1708 - p.l5 * t1693)
             + c1
-                * (p.l5 * t1646 - p.l4 * (c2 * t1651 + s2 * t1652) + c2 * t1664
-                    - s2 * t1665);
-        let t1670 = -(-p.l2 * (c1 * t1646 - s1 * t1653) + t1669);
-        let t1671 = p.l4 * t1595 + s2 * t1606 + c2 * t1607;
-        let t1672 = p.l4 * t1627 + s2 * t1638 + c2 * t1639;
-        let t1673 = p.l4 * t1653 + s2 * t1664 + c2 * t1665;
-        let t1674 = -t1609;
-        let t1675 = -t1641;
-        let t1676 = -t1667;
+                * (p.l5 * t1686 - p.l4 * (c2 * t1691 + s2 * t1692) + c2 * t1704
+                    - s2 * t1705);
+        let t1710 = -(-p.l2 * (c1 * t1686 - s1 * t1693) + t1709);
+        let t1711 = p.l4 * t1635 + s2 * t1646 + c2 * t1647;
+        let t1712 = p.l4 * t1667 + s2 * t1678 + c2 * t1679;
+        let t1713 = p.l4 * t1693 + s2 * t1704 + c2 * t1705;
+        let t1714 = -t1649;
+        let t1715 = -t1681;
+        let t1716 = -t1707;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t549;
-                m[(0, 2)] = t679;
-                m[(0, 3)] = t787;
-                m[(0, 4)] = t872;
-                m[(0, 5)] = t933;
-                m[(0, 6)] = t973;
+                m[(0, 1)] = t556;
+                m[(0, 2)] = t695;
+                m[(0, 3)] = t808;
+                m[(0, 4)] = t897;
+                m[(0, 5)] = t960;
+                m[(0, 6)] = t1001;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t550;
-                m[(1, 2)] = t680;
-                m[(1, 3)] = t790;
-                m[(1, 4)] = t878;
-                m[(1, 5)] = t941;
-                m[(1, 6)] = t981;
-                m[(2, 0)] = t52;
-                m[(2, 1)] = t546;
-                m[(2, 2)] = t666;
-                m[(2, 3)] = t785;
-                m[(2, 4)] = t881;
-                m[(2, 5)] = t946;
-                m[(2, 6)] = t988;
+                m[(1, 1)] = t558;
+                m[(1, 2)] = t696;
+                m[(1, 3)] = t811;
+                m[(1, 4)] = t903;
+                m[(1, 5)] = t968;
+                m[(1, 6)] = t1009;
+                m[(2, 0)] = t59;
+                m[(2, 1)] = t553;
+                m[(2, 2)] = t678;
+                m[(2, 3)] = t806;
+                m[(2, 4)] = t906;
+                m[(2, 5)] = t973;
+                m[(2, 6)] = t1016;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t551;
-                m[(3, 2)] = t681;
-                m[(3, 3)] = t791;
-                m[(3, 4)] = t882;
-                m[(3, 5)] = t949;
-                m[(3, 6)] = t992;
-                m[(4, 0)] = t50;
-                m[(4, 1)] = t544;
-                m[(4, 2)] = t664;
-                m[(4, 3)] = t783;
-                m[(4, 4)] = t869;
-                m[(4, 5)] = t930;
-                m[(4, 6)] = t995;
-                m[(5, 0)] = t54;
-                m[(5, 1)] = t523;
-                m[(5, 2)] = t672;
-                m[(5, 3)] = t777;
-                m[(5, 4)] = t866;
-                m[(5, 5)] = t931;
-                m[(5, 6)] = t972;
+                m[(3, 1)] = t559;
+                m[(3, 2)] = t697;
+                m[(3, 3)] = t812;
+                m[(3, 4)] = t907;
+                m[(3, 5)] = t976;
+                m[(3, 6)] = t1020;
+                m[(4, 0)] = t57;
+                m[(4, 1)] = t550;
+                m[(4, 2)] = t672;
+                m[(4, 3)] = t803;
+                m[(4, 4)] = t894;
+                m[(4, 5)] = t956;
+                m[(4, 6)] = t1023;
+                m[(5, 0)] = t51;
+                m[(5, 1)] = t449;
+                m[(5, 2)] = t683;
+                m[(5, 3)] = t795;
+                m[(5, 4)] = t890;
+                m[(5, 5)] = t958;
+                m[(5, 6)] = t1000;
                 m[(6, 0)] = t45;
-                m[(6, 1)] = t513;
-                m[(6, 2)] = t656;
-                m[(6, 3)] = t766;
-                m[(6, 4)] = t855;
-                m[(6, 5)] = t921;
-                m[(6, 6)] = t966;
+                m[(6, 1)] = t427;
+                m[(6, 2)] = t669;
+                m[(6, 3)] = t780;
+                m[(6, 4)] = t884;
+                m[(6, 5)] = t946;
+                m[(6, 6)] = t994;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1118;
-                m[(0, 1)] = t1224;
-                m[(0, 2)] = t1366;
-                m[(0, 3)] = t1427;
-                m[(0, 4)] = t1463;
-                m[(0, 5)] = t1490;
-                m[(0, 6)] = t1504;
-                m[(1, 0)] = t1119;
-                m[(1, 1)] = t1225;
-                m[(1, 2)] = t1367;
-                m[(1, 3)] = t1428;
-                m[(1, 4)] = t1464;
-                m[(1, 5)] = t1491;
-                m[(1, 6)] = t1505;
-                m[(2, 0)] = t1115;
-                m[(2, 1)] = t1202;
-                m[(2, 2)] = t1368;
-                m[(2, 3)] = t1425;
-                m[(2, 4)] = t1465;
-                m[(2, 5)] = t1492;
-                m[(2, 6)] = t1509;
-                m[(3, 0)] = t1120;
-                m[(3, 1)] = t1226;
-                m[(3, 2)] = t1369;
-                m[(3, 3)] = t1429;
-                m[(3, 4)] = t1466;
-                m[(3, 5)] = t1493;
-                m[(3, 6)] = t1510;
-                m[(4, 0)] = t1113;
-                m[(4, 1)] = t1200;
-                m[(4, 2)] = t1345;
-                m[(4, 3)] = t1423;
-                m[(4, 4)] = t1467;
-                m[(4, 5)] = t1484;
-                m[(4, 6)] = t1511;
-                m[(5, 0)] = t1099;
-                m[(5, 1)] = t1213;
-                m[(5, 2)] = t1358;
-                m[(5, 3)] = t1418;
-                m[(5, 4)] = t1458;
-                m[(5, 5)] = t1494;
-                m[(5, 6)] = t1503;
-                m[(6, 0)] = t1089;
-                m[(6, 1)] = t1193;
-                m[(6, 2)] = t1324;
-                m[(6, 3)] = t1410;
-                m[(6, 4)] = t1448;
-                m[(6, 5)] = t1477;
-                m[(6, 6)] = t1512;
+                m[(0, 0)] = t1151;
+                m[(0, 1)] = t1262;
+                m[(0, 2)] = t1405;
+                m[(0, 3)] = t1468;
+                m[(0, 4)] = t1503;
+                m[(0, 5)] = t1530;
+                m[(0, 6)] = t1544;
+                m[(1, 0)] = t1152;
+                m[(1, 1)] = t1263;
+                m[(1, 2)] = t1406;
+                m[(1, 3)] = t1469;
+                m[(1, 4)] = t1504;
+                m[(1, 5)] = t1531;
+                m[(1, 6)] = t1545;
+                m[(2, 0)] = t1131;
+                m[(2, 1)] = t1245;
+                m[(2, 2)] = t1407;
+                m[(2, 3)] = t1466;
+                m[(2, 4)] = t1505;
+                m[(2, 5)] = t1532;
+                m[(2, 6)] = t1549;
+                m[(3, 0)] = t1153;
+                m[(3, 1)] = t1264;
+                m[(3, 2)] = t1408;
+                m[(3, 3)] = t1470;
+                m[(3, 4)] = t1506;
+                m[(3, 5)] = t1533;
+                m[(3, 6)] = t1550;
+                m[(4, 0)] = t1129;
+                m[(4, 1)] = t1241;
+                m[(4, 2)] = t1382;
+                m[(4, 3)] = t1464;
+                m[(4, 4)] = t1507;
+                m[(4, 5)] = t1524;
+                m[(4, 6)] = t1551;
+                m[(5, 0)] = t1138;
+                m[(5, 1)] = t1248;
+                m[(5, 2)] = t1395;
+                m[(5, 3)] = t1459;
+                m[(5, 4)] = t1498;
+                m[(5, 5)] = t1534;
+                m[(5, 6)] = t1543;
+                m[(6, 0)] = t1118;
+                m[(6, 1)] = t1237;
+                m[(6, 2)] = t1361;
+                m[(6, 3)] = t1448;
+                m[(6, 4)] = t1488;
+                m[(6, 5)] = t1516;
+                m[(6, 6)] = t1552;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1523;
-                    m[(0, 1)] = t1534;
-                    m[(0, 2)] = t1540;
-                    m[(1, 0)] = t1541;
-                    m[(1, 1)] = t1542;
-                    m[(1, 2)] = t1543;
-                    m[(2, 0)] = t1521;
-                    m[(2, 1)] = t1532;
-                    m[(2, 2)] = t1539;
+                    m[(0, 0)] = t1563;
+                    m[(0, 1)] = t1574;
+                    m[(0, 2)] = t1580;
+                    m[(1, 0)] = t1581;
+                    m[(1, 1)] = t1582;
+                    m[(1, 2)] = t1583;
+                    m[(2, 0)] = t1561;
+                    m[(2, 1)] = t1572;
+                    m[(2, 2)] = t1579;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1555;
-                    m[(0, 1)] = t1567;
-                    m[(0, 2)] = t1575;
-                    m[(1, 0)] = t1576;
-                    m[(1, 1)] = t1577;
-                    m[(1, 2)] = t1578;
-                    m[(2, 0)] = t1553;
-                    m[(2, 1)] = t1565;
-                    m[(2, 2)] = t1573;
-                    m[(3, 0)] = t1579;
-                    m[(3, 1)] = t1580;
-                    m[(3, 2)] = t1037;
+                    m[(0, 0)] = t1595;
+                    m[(0, 1)] = t1607;
+                    m[(0, 2)] = t1615;
+                    m[(1, 0)] = t1616;
+                    m[(1, 1)] = t1617;
+                    m[(1, 2)] = t1618;
+                    m[(2, 0)] = t1593;
+                    m[(2, 1)] = t1605;
+                    m[(2, 2)] = t1613;
+                    m[(3, 0)] = t1619;
+                    m[(3, 1)] = t1620;
+                    m[(3, 2)] = t1058;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1612;
-                    m[(0, 1)] = t1644;
-                    m[(0, 2)] = t1670;
-                    m[(1, 0)] = t1671;
-                    m[(1, 1)] = t1672;
-                    m[(1, 2)] = t1673;
-                    m[(2, 0)] = t1610;
-                    m[(2, 1)] = t1642;
-                    m[(2, 2)] = t1668;
-                    m[(3, 0)] = t1674;
-                    m[(3, 1)] = t1675;
-                    m[(3, 2)] = t1676;
-                    m[(4, 0)] = t1608;
-                    m[(4, 1)] = t1640;
-                    m[(4, 2)] = t1666;
-                    m[(5, 0)] = t1598;
-                    m[(5, 1)] = t1630;
-                    m[(5, 2)] = t1656;
-                    m[(6, 0)] = t1601;
-                    m[(6, 1)] = t1633;
-                    m[(6, 2)] = t1659;
+                    m[(0, 0)] = t1652;
+                    m[(0, 1)] = t1684;
+                    m[(0, 2)] = t1710;
+                    m[(1, 0)] = t1711;
+                    m[(1, 1)] = t1712;
+                    m[(1, 2)] = t1713;
+                    m[(2, 0)] = t1650;
+                    m[(2, 1)] = t1682;
+                    m[(2, 2)] = t1708;
+                    m[(3, 0)] = t1714;
+                    m[(3, 1)] = t1715;
+                    m[(3, 2)] = t1716;
+                    m[(4, 0)] = t1648;
+                    m[(4, 1)] = t1680;
+                    m[(4, 2)] = t1706;
+                    m[(5, 0)] = t1638;
+                    m[(5, 1)] = t1670;
+                    m[(5, 2)] = t1696;
+                    m[(6, 0)] = t1641;
+                    m[(6, 1)] = t1673;
+                    m[(6, 2)] = t1699;
                     m
                 },
             ],
@@ -23474,7 +23209,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2625 additions, 3677 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
+/// Cost: 2623 additions, 3678 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -23505,13 +23240,13 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let p = &k.params;
         let h = &k.h;
         let tanh = tanh_all([
-            qd[0] * h[28],
-            qd[1] * h[28],
-            qd[2] * h[28],
-            qd[3] * h[28],
-            qd[4] * h[28],
-            qd[5] * h[28],
-            qd[6] * h[28],
+            qd[0] * h[10],
+            qd[1] * h[10],
+            qd[2] * h[10],
+            qd[3] * h[10],
+            qd[4] * h[10],
+            qd[5] * h[10],
+            qd[6] * h[10],
         ]);
         let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
@@ -23544,97 +23279,98 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t28 = c2 * t26 + s2 * t27;
         let t29 = c5 * t13 - s5 * t18;
         let t30 = s6 * t16 + c6 * t17;
-        let t31 = s0 * forces[1][0];
-        let t32 = c0 * forces[1][1];
-        let t33 = t31 + t32;
-        let t34 = s1 * t20;
-        let t35 = c2 * t33 + s2 * t34;
-        let t36 = s2 * t33 - c2 * t34;
-        let t37 = c3 * t35 + s3 * t36 + s4 * t30 + c4 * t29;
-        let t38 = c4 * t30 - s4 * t29;
-        let t39 = -s3 * t35 + c3 * t36;
-        let t40 = t39 + t38;
-        let t41 = c3 * t37 - s3 * t40;
+        let t31 = c4 * t30 - s4 * t29;
+        let t32 = s0 * forces[1][0];
+        let t33 = c0 * forces[1][1];
+        let t34 = t32 + t33;
+        let t35 = s1 * t20;
+        let t36 = c2 * t34 + s2 * t35;
+        let t37 = s2 * t34 - c2 * t35;
+        let t38 = -s3 * t36 + c3 * t37;
+        let t39 = t38 + t31;
+        let t40 = s3 * t37 + c3 * t36 + s4 * t30 + c4 * t29;
+        let t41 = c3 * t40 - s3 * t39;
         let t42 = t28 + t41;
-        let t43 = s2 * t26 - c2 * t27 + s3 * t37 + c3 * t40;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t40 + c3 * t39;
         let t44 = c2 * t43 - s2 * t42;
         let t45 = p.l14 * t17;
         let t46 = t45 - p.l13 * t18;
         let t47 = p.l15 * t17;
         let t48 = -p.l14 * t13 - p.l15 * t16;
-        let t49 = p.l13 * t13 + c6 * t47 - p.l12 * t30 - s6 * t48;
-        let t50 = p.l10 * t29 + s5 * t46 + c5 * t49;
-        let t51 = -0.5 * h[1] * t39 - h[1] * t38 + t50;
-        let t52 = 0.5 * h[0] * t28 + t51 + h[0] * t41;
-        let t53 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
-        let t54 = s6 * t47 + p.l12 * t18 + c6 * t48;
-        let t55 = -p.l11 * t29 + t54;
-        let t56 = s4 * t55 + c4 * t53;
-        let t57 = 0.5 * h[1] * t21 + h[1] * t19 + c4 * t55 - s4 * t53;
-        let t58 = -0.5 * h[0] * t1 - h[0] * t22 + c3 * t56 - s3 * t57;
-        let t59 = s3 * t56 + c3 * t57;
-        let t60 = c1 * (p.l5 * t23 + c2 * t59 - p.l4 * (s2 * t43 + c2 * t42) - s2 * t58);
-        let t61 = -(s1 * (t52 - p.l5 * t44) - p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = s2 * t59 + p.l4 * t44 + c2 * t58;
-        let t63 = -t51;
-        let t64 = p.l2 * qd[0] * qd[0];
-        let t65 = qd[0] * s1;
-        let t66 = qd[1] * t65;
-        let t67 = -qdd[0] * c1 + t66;
-        let t68 = qd[1] * h[26];
-        let t69 = qd[1] * h[25] - h[26] * t65;
-        let t70 = t65 * t69;
-        let t71 = qd[1] * s2;
-        let t72 = qd[0] * c1;
-        let t73 = c2 * t72;
-        let t74 = t71 - t73;
-        let t75 = qd[2] - t65;
-        let t76 = qdd[1] * c2 - s2 * t67;
-        let t77 = -qd[2] * t74 + t76;
-        let t78 = t75 * t74 - t77;
+        let t49 = p.l13 * t13 + c6 * t47 - s6 * t48 - p.l12 * t30;
+        let t50 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t51 = s6 * t47 + c6 * t48 + p.l12 * t18;
+        let t52 = -p.l11 * t29 + t51;
+        let t53 = s4 * t52 + c4 * t50;
+        let t54 = 0.5 * h[1] * t21 + h[1] * t19 + c4 * t52 - s4 * t50;
+        let t55 = -0.5 * h[0] * t1 - h[0] * t22 - s3 * t54 + c3 * t53;
+        let t56 = s3 * t53 + c3 * t54;
+        let t57 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t58 = -0.5 * h[1] * t38 + t57 - h[1] * t31;
+        let t59 = 0.5 * h[0] * t28 + t58 + h[0] * t41;
+        let t60 = s1 * (t59 - p.l5 * t44)
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t56 - s2 * t55);
+        let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
+        let t62 = p.l4 * t44 + s2 * t56 + c2 * t55;
+        let t63 = -t58;
+        let t64 = qd[0] * c1;
+        let t65 = t64 * t64;
+        let t66 = qd[1] * qd[1] + t65;
+        let t67 = qd[0] * s1;
+        let t68 = t67 * t64;
+        let t69 = qdd[1] + t68;
+        let t70 = qd[1] * s2;
+        let t71 = c2 * t64;
+        let t72 = t70 - t71;
+        let t73 = qd[2] - t67;
+        let t74 = qd[1] * t67;
+        let t75 = -qdd[0] * c1 + t74;
+        let t76 = qdd[1] * c2 - s2 * t75;
+        let t77 = -qd[2] * t72 + t76;
+        let t78 = t73 * t72 - t77;
         let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
         let t83 = qd[0] * p.l2;
         let t84 = c1 * t83;
-        let t85 = p.l5 * t72;
+        let t85 = p.l5 * t64;
         let t86 = t84 - t85;
-        let t87 = qd[1] * c2 + s2 * t72;
+        let t87 = qd[1] * c2 + s2 * t64;
         let t88 = h[0] * t87;
         let t89 = t86 - 0.5 * t88;
-        let t90 = p.l4 * t72;
+        let t90 = p.l4 * t64;
         let t91 = s2 * t90;
         let t92 = -s1 * t83;
         let t93 = qd[1] * p.l4;
-        let t94 = p.l5 * t65;
-        let t95 = t93 + t92 + t94;
+        let t94 = p.l5 * t67;
+        let t95 = t93 + t94 + t92;
         let t96 = c2 * t95;
         let t97 = t91 + t96;
-        let t98 = c2 * t90 - s2 * t95;
-        let t99 = h[0] * t75;
-        let t100 = 0.5 * t99 + t98;
-        let t101 = (0.0001 + t97 * t97 + t89 * t89 + t100 * t100).sqrt();
+        let t98 = h[0] * t73;
+        let t99 = c2 * t90 - s2 * t95;
+        let t100 = 0.5 * t98 + t99;
+        let t101 = (0.0001 + t89 * t89 + t97 * t97 + t100 * t100).sqrt();
         let t102 = p.c_skin + p.f_skin / t101;
         let t103 = t89 * t102;
         let t104 = c3 * t87;
-        let t105 = s3 * t74;
+        let t105 = s3 * t72;
         let t106 = t104 + t105;
-        let t107 = -qd[3] + t75;
+        let t107 = -qd[3] + t73;
         let t108 = qdd[1] * s2;
-        let t109 = c2 * t67;
+        let t109 = c2 * t75;
         let t110 = qd[2] * t87;
         let t111 = t108 + t109 + t110;
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t31 - t32;
+        let t115 = -t32 - t33;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
         let t119 = s4 * t106;
         let t120 = s3 * t87;
-        let t121 = c3 * t74;
+        let t121 = c3 * t72;
         let t122 = -t120 + t121;
         let t123 = c4 * t122;
         let t124 = t119 + t123;
@@ -23667,7 +23403,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t151 = t150 + t148 + t149;
         let t152 = qdd[5] + t151;
         let t153 = qdd[0] * s1;
-        let t154 = qd[1] * t72;
+        let t154 = qd[1] * t64;
         let t155 = -t154;
         let t156 = -t153 + t155;
         let t157 = qdd[2] + t156;
@@ -23697,7 +23433,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t181 = s5 * t180;
         let t182 = t181 + t177;
         let t183 = t182 + h[3] * (t147 * t143 - t163);
-        let t184 = -h[6] * t140 + t183;
+        let t184 = -h[14] * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -23721,1843 +23457,1884 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t205 = t204 + h[3] * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = h[6] * t187 + t207;
+        let t208 = h[14] * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = h[10] * t133 + t210;
+        let t211 = h[18] * t133 + t210;
         let t212 = t86 - t88 + 0.5 * h[1] * t122;
-        let t213 = t99 + t98;
+        let t213 = t98 + t99;
         let t214 = c3 * t213;
         let t215 = s3 * t97;
         let t216 = t215 + t214;
-        let t217 = c3 * t97 - s3 * t213;
-        let t218 = h[1] * t107;
-        let t219 = -0.5 * t218 + t217;
+        let t217 = h[1] * t107;
+        let t218 = c3 * t97 - s3 * t213;
+        let t219 = -0.5 * t217 + t218;
         let t220 = (0.0001 + t212 * t212 + t216 * t216 + t219 * t219).sqrt();
         let t221 = p.c_skin + p.f_skin / t220;
         let t222 = t212 * t221;
-        let t223 = t118 + h[16] * t114 + t222 + t211;
-        let t224 = t82 + h[21] * t78 + t103 + t223;
-        let t225 = t157 + t87 * t74;
-        let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t0 - s2 * t226;
-        let t228 = t100 * t102;
-        let t229 = t122 * t122;
-        let t230 = t107 * t107 + t229;
-        let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t20 - s2 * t231;
-        let t233 = c3 * t232;
-        let t234 = s2 * t20;
-        let t235 = c2 * t231;
-        let t236 = t234 + t235;
+        let t223 = t118 + h[6] * t114 + t222 + t211;
+        let t224 = t82 + h[9] * t78 + t103 + t223;
+        let t225 = t67 * t67;
+        let t226 = t65 - t225;
+        let t227 = t157 + t87 * t72;
+        let t228 = -c1 * forces[0][2] - s1 * t79;
+        let t229 = c2 * t0 - s2 * t228;
+        let t230 = t100 * t102;
+        let t231 = -t158 + t106 * t122;
+        let t232 = s2 * t20;
+        let t233 = -c1 * forces[1][2] - s1 * t115;
+        let t234 = c2 * t233;
+        let t235 = t232 + t234;
+        let t236 = c2 * t20 - s2 * t233;
         let t237 = s3 * t236;
-        let t238 = t137 * t124;
-        let t239 = t159 + t238;
-        let t240 = c5 * t184;
-        let t241 = -s5 * t208;
-        let t242 = t241 + t240;
-        let t243 = h[10] * t239 + t242;
-        let t244 = c4 * t243;
-        let t245 = t137 * t137;
-        let t246 = t131 * t131 + t245;
-        let t247 = t134 * t146;
-        let t248 = t247 - t161;
-        let t249 = s6 * t197;
-        let t250 = c6 * t205;
-        let t251 = t249 + t250;
-        let t252 = h[6] * t248 + t251;
-        let t253 = -h[10] * t246 + t252;
-        let t254 = s4 * t253;
-        let t255 = t233 + t237 - h[16] * t230 + t254 + t216 * t221 + t244;
-        let t256 = c3 * t255;
-        let t257 = -t158 + t106 * t122;
-        let t258 = s3 * t232;
-        let t259 = -t258 + c3 * t236;
-        let t260 = -s4 * t243;
-        let t261 = c4 * t253;
-        let t262 = t261 + t260;
-        let t263 = t219 * t221;
-        let t264 = h[16] * t257 + t259 + t263 + t262;
-        let t265 = -s3 * t264;
-        let t266 = t256 + t265;
-        let t267 = h[21] * t225 + t227 + t228 + t266;
-        let t268 = c2 * t267;
-        let t269 = t87 * t87;
-        let t270 = t75 * t75 + t269;
-        let t271 = s2 * t0;
-        let t272 = c2 * t226;
-        let t273 = s3 * t255;
-        let t274 = c3 * t264;
-        let t275 = t271 + t272 - h[21] * t270 + t97 * t102 + t273 + t274;
-        let t276 = s2 * t275;
-        let t277 = h[22] * t75 - h[19] * t74;
-        let t278 = h[19] * t75;
-        let t279 = -t66;
-        let t280 = t72 * t72;
-        let t281 = qd[1] * qd[1] + t280;
-        let t282 = qdd[0] * p.l2;
-        let t283 = c1 * t282;
-        let t284 = 9.81 * s1 + t283 - p.l4 * t281 + p.l5 * (t279 + t67);
-        let t285 = -t75 * t278 - 0.5 * h[0] * t82 - t74 * t277 + h[23] * t77
-            - h[21] * t284 - 0.5 * h[0] * t103;
-        let t286 = h[17] * t107 - h[14] * t106;
-        let t287 = t122 * t286;
-        let t288 = h[11] * t131 + h[12] * t124;
-        let t289 = h[12] * t131;
-        let t290 = t284 + h[0] * t78;
-        let t291 = t290 + h[1] * t114;
-        let t292 = h[9] * t138;
-        let t293 = h[7] * t134 + h[8] * t146;
-        let t294 = t138 * t293;
-        let t295 = c6 * t161;
-        let t296 = s6 * t152;
-        let t297 = qd[6] * t188;
-        let t298 = h[2] * t147;
-        let t299 = h[5] * t188;
-        let t300 = t134 * t138;
-        let t301 = t131 * t137;
-        let t302 = t65 * t65;
-        let t303 = -t67;
-        let t304 = t64 - p.l5 * (t302 + t280) + p.l4 * (t279 + t303);
-        let t305 = t65 * t72;
-        let t306 = qdd[1] + t305;
-        let t307 = 9.81 * c1 - s1 * t282;
-        let t308 = t307 + p.l4 * t306 + p.l5 * (t155 - t156);
-        let t309 = c2 * t304 - s2 * t308;
-        let t310 = h[0] * t225 + t309;
-        let t311 = c3 * t310;
-        let t312 = s2 * t304;
-        let t313 = c2 * t308;
-        let t314 = -h[0] * t270 + t312 + t313;
-        let t315 = s3 * t314;
-        let t316 = -h[1] * t230 + t311 + t315;
-        let t317 = -s3 * t310 + c3 * t314;
-        let t318 = h[1] * t257 + t317;
-        let t319 = c4 * t316 - s4 * t318;
-        let t320 = p.l10 * t239 + p.l11 * (t301 - t151) + t319;
-        let t321 = -p.l11 * (t245 + t124 * t124) + t291 + p.l10 * t133;
-        let t322 = c5 * t321 - s5 * t320;
-        let t323 = p.l12 * t187 + p.l13 * (t300 - t202) + t322;
-        let t324 = s4 * t316;
-        let t325 = c4 * t318;
-        let t326 = -p.l10 * t246 + t324 + t325 + p.l11 * (t132 + t130);
-        let t327 = -p.l13 * (t146 * t146 + t139) + t326 + p.l12 * t248;
-        let t328 = t143 * t299 - 0.5 * t188 * t298 + h[4] * t203
-            + 0.5 * h[2] * (t297 + t296 + t295) + h[3] * (c6 * t327 - s6 * t323);
-        let t329 = -t134 * t292 + t294 + h[8] * t152 + p.l14 * t204 - p.l13 * t207
-            + t328;
-        let t330 = c5 * t329;
-        let t331 = h[8] * t134;
-        let t332 = h[4] * t147 + 0.5 * h[2] * t143;
-        let t333 = t188 * t332;
-        let t334 = p.l15 * t204;
-        let t335 = -t147 * t299 + t333 + t334 + 0.5 * h[2] * t203;
-        let t336 = c6 * t335;
-        let t337 = c5 * t320;
-        let t338 = s5 * t321;
-        let t339 = 0.5 * t147 * t298 - t143 * t332 + h[5] * t163
-            - h[3] * (-p.l12 * t140 + t338 + p.l13 * (t247 + t161) + t337);
-        let t340 = -p.l14 * t182 - p.l15 * t196 + t339;
-        let t341 = -s6 * t340;
-        let t342 = t134 * t331 - t146 * t293 + h[9] * t161 - h[6] * t326 + t336
-            - p.l12 * t251 + p.l13 * t183 + t341;
-        let t343 = -s5 * t342;
-        let t344 = t131 * t289 - t124 * t288 + h[13] * t130 - h[10] * t291 + p.l11 * t252
-            - p.l10 * t210 + t330 + t343;
-        let t345 = c4 * t344;
-        let t346 = h[13] * t137;
-        let t347 = t137 * t288;
-        let t348 = s6 * t335;
-        let t349 = c6 * t340;
-        let t350 = -t138 * t331 + t146 * t292 + h[7] * t152 + h[8] * t202 + t348
-            + h[6] * t322 + p.l12 * t207 + t349 - p.l11 * t242;
-        let t351 = h[12] * t159 - t131 * t346 + t347 + t350;
-        let t352 = s4 * t351;
-        let t353 = -h[14] * t158 - t287 + h[18] * t128 + t352 + t345;
-        let t354 = c3 * t353;
-        let t355 = h[14] * t107;
-        let t356 = -t355;
-        let t357 = t356 + h[18] * t106;
-        let t358 = -s4 * t344;
-        let t359 = c4 * t351;
-        let t360 = 0.5 * h[1] * t118 + t106 * t286 - t107 * t357 + h[16] * t290
-            + 0.5 * h[1] * t222 + h[1] * t211 + t359 + t358;
-        let t361 = -s3 * t360;
-        let t362 = t285 - h[0] * t223 + t354 + t361;
-        let t363 = -s2 * t362;
-        let t364 = h[23] * t87;
-        let t365 = t87 * t277;
-        let t366 = s3 * t353;
-        let t367 = c3 * t360;
-        let t368 = -h[19] * t157 - t75 * t364 + t365 + t366 + t367;
-        let t369 = c2 * t368;
-        let t370 = s1
-            * (qd[1] * t68 - h[24] * t64 + h[27] * t67 + t70 + p.l5 * t224 + t363 + t369
-                - p.l4 * (t276 + t268));
-        let t371 = -s2 * t267;
-        let t372 = c2 * t275;
-        let t373 = t372 + t371;
-        let t374 = t280 - t302;
-        let t375 = c2 * t65;
-        let t376 = t153 + t154;
-        let t377 = -qd[2] * t375 - s2 * t376;
-        let t378 = t75 * t375 - t72 * t74 - t377;
-        let t379 = t92 + t94;
-        let t380 = s2 * t65;
-        let t381 = h[0] * t380;
-        let t382 = t379 + 0.5 * t381;
-        let t383 = 2.0 * t101;
-        let t384 = t101 * t101;
-        let t385 = p.l4 * t65;
-        let t386 = c2 * t385;
-        let t387 = t85 - t84;
-        let t388 = -t386 - s2 * t387;
-        let t389 = h[0] * t72;
-        let t390 = -0.5 * t389 + t388;
-        let t391 = s2 * t385;
-        let t392 = -t391 + c2 * t387;
-        let t393 = (p.f_skin
-            * ((2.0 * t392 * t97 + 2.0 * t382 * t89 + 2.0 * t390 * t100) / t383)) / t384;
-        let t394 = t382 * t102 - t89 * t393;
-        let t395 = -c3 * t380 + s3 * t375;
-        let t396 = -qd[2] * t380 + c2 * t376;
-        let t397 = -qd[3] * t395 - s3 * t377 + c3 * t396;
-        let t398 = t107 * t395 - t72 * t106 + t397;
-        let t399 = s3 * t380 + c3 * t375;
-        let t400 = s4 * t395 + c4 * t399;
-        let t401 = qd[3] * t399 + c3 * t377 + s3 * t396;
-        let t402 = -qd[4] * t400 + c4 * t401 - s4 * t397;
-        let t403 = t131 * t400 - t72 * t124;
-        let t404 = t403 - t402;
-        let t405 = -c5 * t72;
-        let t406 = c4 * t395 - s4 * t399;
-        let t407 = t405 - s5 * t406;
-        let t408 = 2.0 * t407 * t138;
-        let t409 = 2.0 * t400 * t134 + t408;
-        let t410 = s6 * t400 + c6 * t407;
-        let t411 = -s5 * t72;
-        let t412 = t411 + c5 * t406;
-        let t413 = c5 * t67 - qd[5] * t412 - s5 * t402;
-        let t414 = qd[4] * t406 + s4 * t401 + c4 * t397;
-        let t415 = -qd[6] * t410 + c6 * t414 - s6 * t413;
-        let t416 = t179 - t178;
-        let t417 = s2 * t416;
-        let t418 = c2 * t416;
-        let t419 = -c3 * t417 + s3 * t418;
-        let t420 = s3 * t417 + c3 * t418;
-        let t421 = c4 * t419 - s4 * t420;
-        let t422 = s5 * t165 + c5 * t421;
-        let t423 = t422 + h[3] * (t147 * t410 + t412 * t143 - t415);
-        let t424 = -h[6] * t409 + t423;
-        let t425 = t412 * t138 + t407 * t146 + t414;
-        let t426 = c6 * t400 - s6 * t407;
-        let t427 = c5 * t165 - s5 * t421;
-        let t428 = s4 * t419 + c4 * t420;
-        let t429 = s6 * t428 + c6 * t427;
-        let t430 = t429 - h[3] * (2.0 * t412 * t147 + 2.0 * t426 * t188);
-        let t431 = s5 * t67 + qd[5] * t407 + c5 * t402;
-        let t432 = c6 * t428 - s6 * t427;
-        let t433 = t432 + h[3] * (t410 * t188 + t426 * t143 + t431);
-        let t434 = c6 * t430 - s6 * t433;
-        let t435 = h[6] * t425 + t434;
-        let t436 = s5 * t424 + c5 * t435;
-        let t437 = h[10] * t404 + t436;
-        let t438 = t379 + t381 + 0.5 * h[1] * t399;
-        let t439 = 2.0 * t220;
-        let t440 = t220 * t220;
-        let t441 = -t389 + t388;
-        let t442 = s3 * t392 + c3 * t441;
-        let t443 = 0.5 * h[1] * t72 + c3 * t392 - s3 * t441;
-        let t444 = (p.f_skin
-            * ((2.0 * t438 * t212 + 2.0 * t442 * t216 + 2.0 * t443 * t219) / t439))
-            / t440;
-        let t445 = t438 * t221 - t212 * t444;
-        let t446 = t231 + h[16] * t398 + t437 + t445;
-        let t447 = t226 + h[21] * t378 + t394 + t446;
-        let t448 = t67 - t380 * t74 + t375 * t87;
-        let t449 = t81 - t80;
-        let t450 = s2 * t449;
-        let t451 = t390 * t102 - t100 * t393;
-        let t452 = -2.0 * t72 * t107 + 2.0 * t399 * t122;
-        let t453 = t67 + t406 * t124 + t400 * t137;
-        let t454 = c5 * t424 - s5 * t435;
-        let t455 = h[10] * t453 + t454;
-        let t456 = 2.0 * t406 * t137;
-        let t457 = -2.0 * t72 * t131 + t456;
-        let t458 = t134 * t412 + t400 * t146;
-        let t459 = t458 - t413;
-        let t460 = s6 * t430 + c6 * t433;
-        let t461 = h[6] * t459 + t460;
-        let t462 = -h[10] * t457 + t461;
-        let t463 = t117 - t116;
-        let t464 = s2 * t463;
-        let t465 = c2 * t463;
-        let t466 = -c3 * t464 + s3 * t465 - h[16] * t452 + s4 * t462 + c4 * t455
-            + t442 * t221 - t216 * t444;
-        let t467 = t303 + t395 * t122 + t399 * t106;
-        let t468 = c4 * t462 - s4 * t455;
-        let t469 = s3 * t464 + c3 * t465;
-        let t470 = t443 * t221 - t219 * t444;
-        let t471 = t469 + h[16] * t467 + t468 + t470;
-        let t472 = c3 * t466 - s3 * t471;
-        let t473 = -t450 + h[21] * t448 + t451 + t472;
-        let t474 = -2.0 * t72 * t75 - 2.0 * t380 * t87;
-        let t475 = c2 * t449 - h[21] * t474 + t392 * t102 - t97 * t393 + s3 * t466
-            + c3 * t471;
-        let t476 = c2 * t475 - s2 * t473;
-        let t477 = -s1 * (-h[24] * t281 + t224) + c1 * (2.0 * h[24] * t305 + t447)
-            - (c1 * (h[24] * t306 + t373) + s1 * (h[24] * t374 + t476));
-        let t478 = t72 * t69;
-        let t479 = h[26] * t72;
-        let t480 = h[19] * t72;
-        let t481 = -h[22] * t72;
-        let t482 = t481 - h[19] * t375;
-        let t483 = t307 + 2.0 * p.l4 * t305 + p.l5 * (t155 + t376);
-        let t484 = -(-t75 * t480 - t72 * t278) + h[23] * t377
-            - (t74 * t482 + t375 * t277) - h[21] * t483;
-        let t485 = -h[17] * t72;
-        let t486 = t485 - h[14] * t395;
-        let t487 = h[12] * t72;
-        let t488 = -h[11] * t72;
-        let t489 = t488 + h[12] * t400;
-        let t490 = t483 + h[0] * t378;
-        let t491 = t490 + h[1] * t398;
-        let t492 = h[7] * t400 + h[8] * t412;
-        let t493 = h[9] * t407;
-        let t494 = h[5] * t426;
-        let t495 = h[2] * t412;
-        let t496 = t143 * t494 + t410 * t299 + h[4] * t431
-            - 0.5 * (t426 * t298 + t495 * t188)
-            + 0.5 * h[2] * (qd[6] * t426 + s6 * t414 + c6 * t413);
-        let t497 = p.l4 * (t155 - t376);
-        let t498 = -9.81 * s1 - t283;
-        let t499 = t498 + p.l4 * t374 + p.l5 * (t66 + t303);
-        let t500 = c2 * t497 - s2 * t499;
-        let t501 = h[0] * t448 + t500;
-        let t502 = -h[0] * t474 + s2 * t497 + c2 * t499;
-        let t503 = -h[1] * t452 + s3 * t502 + c3 * t501;
-        let t504 = c3 * t502 - s3 * t501;
-        let t505 = h[1] * t467 + t504;
-        let t506 = c4 * t503 - s4 * t505;
-        let t507 = p.l10 * t453 + p.l11 * (t131 * t406 - t72 * t137 - t414) + t506;
-        let t508 = -p.l11 * (t456 + 2.0 * t400 * t124) + t491 + p.l10 * t404;
-        let t509 = c5 * t508 - s5 * t507;
-        let t510 = s6
-            * (p.l12 * t425 + p.l13 * (t134 * t407 + t400 * t138 - t431) + t509);
-        let t511 = -p.l10 * t457 + s4 * t503 + p.l11 * (t403 + t402) + c4 * t505;
-        let t512 = -p.l13 * (t408 + 2.0 * t412 * t146) + p.l12 * t459 + t511;
-        let t513 = p.l14 * t432 + t496 + h[3] * (c6 * t512 - t510);
-        let t514 = t138 * t492 + h[8] * t414 + t407 * t293 - (t134 * t493 + t400 * t292)
-            - p.l13 * t434 + t513;
-        let t515 = h[8] * t400;
-        let t516 = h[4] * t412 + 0.5 * h[2] * t410;
-        let t517 = t188 * t516 + 0.5 * h[2] * t431 + t426 * t332
-            - (t147 * t494 + t412 * t299) + p.l15 * t432;
-        let t518 = 0.5 * (t495 * t147 + t412 * t298) - (t143 * t516 + t410 * t332)
-            + h[5] * t415
-            - h[3] * (-p.l12 * t409 + p.l13 * (t458 + t413) + s5 * t508 + c5 * t507);
-        let t519 = -p.l14 * t422 - p.l15 * t429 + t518;
-        let t520 = t515 * t134 + t400 * t331 - (t146 * t492 + t412 * t293) + h[9] * t413
-            - h[6] * t511 + p.l13 * t423 - p.l12 * t460 + c6 * t517 - s6 * t519;
-        let t521 = -t487 * t131 - t72 * t289 - (t124 * t489 + t400 * t288) + h[13] * t402
-            - h[10] * t491 + p.l11 * t461 - p.l10 * t436 + c5 * t514 - s5 * t520;
-        let t522 = h[13] * t406;
-        let t523 = t146 * t493 + t412 * t292 - (t407 * t331 + t515 * t138) + h[7] * t414
-            + h[8] * t431 + h[6] * t509 + p.l12 * t434 + s6 * t517 + c6 * t519;
-        let t524 = h[12] * t67 + t137 * t489 + t406 * t288 - (t131 * t522 - t72 * t346)
-            - p.l11 * t454 + t523;
-        let t525 = -h[14] * t67 + h[18] * t401 - (t122 * t486 + t399 * t286) + s4 * t524
-            + c4 * t521;
-        let t526 = h[14] * t72;
-        let t527 = t526 + h[18] * t395;
-        let t528 = 0.5 * h[1] * t231 + t106 * t486 + t395 * t286
-            - (t107 * t527 - t72 * t357) + h[16] * t490;
-        let t529 = t528 + h[1] * t437 + c4 * t524 - s4 * t521 + 0.5 * h[1] * t445;
-        let t530 = -0.5 * h[0] * t226 + t484 - 0.5 * h[0] * t394 + c3 * t525
-            - h[0] * t446 - s3 * t529;
-        let t531 = h[23] * t380;
-        let t532 = -h[19] * t67 + t87 * t482 - t380 * t277 - (-t75 * t531 - t72 * t364)
-            + s3 * t525 + c3 * t529;
-        let t533 = -t65 * t479 + h[27] * t376 + t478 + p.l5 * t447 - s2 * t530
-            + c2 * t532 - p.l4 * (s2 * t475 + c2 * t473);
-        let t534 = h[27] * t72;
-        let t535 = t87 * t278 + h[22] * t157 + t74 * t364 + 0.5 * h[0] * t227
-            - h[19] * t111 + h[21] * t309 + 0.5 * h[0] * t228;
-        let t536 = h[17] * t158 + t122 * t357 - 0.5 * h[1] * t259 - h[14] * t128
-            - h[16] * t317 - 0.5 * h[1] * t263;
-        let t537 = s5 * t329;
-        let t538 = c5 * t342;
-        let t539 = h[11] * t159 - t289 * t137 + t124 * t346 + h[12] * t151 + h[10] * t319
-            + p.l10 * t242 + t537 + t538 - h[1] * t262;
-        let t540 = h[27] * t65;
-        let t541 = h[22] * t67 - t74 * t531 - t380 * t278 - t480 * t87 + t375 * t364
-            - h[19] * t396 - 0.5 * h[0] * t450 + h[21] * t500;
-        let t542 = h[17] * t67 + t122 * t527 + t399 * t357 - 0.5 * h[1] * t469
-            - h[14] * t401 - h[16] * t504 - 0.5 * h[1] * t470;
-        let t543 = h[11] * t67 + t124 * t522 + t400 * t346 - (t289 * t406 - t487 * t137)
-            + h[12] * t414 + h[10] * t506;
-        let t544 = t543 + p.l10 * t454 + s5 * t514 + c5 * t520;
-        let t545 = -h[1] * t468 + t544 + t542;
-        let t546 = t541 + 0.5 * h[0] * t451 + t545 + h[0] * t472;
-        let t547 = s1 * (-qd[1] * t540 - (-t72 * t479 - t70) + t546 - p.l5 * t476);
-        let t548 = c1
-            * (qdd[1] * h[26] + qd[1] * t534 - t478 + t535 + t536 + t539 + h[0] * t266
-                - p.l5 * t373) + t547;
-        let t549 = -(-t370 + c1 * t533 + t548 - p.l2 * t477);
-        let t550 = -t65 * t68 + t72 * t534 - t65 * t540 + h[26] * t67 + h[24] * t498
-            + c2 * t530 + s2 * t532 + p.l4 * t476;
-        let t551 = -t545;
-        let t552 = p.l2 * c1;
-        let t553 = p.l2 * s1;
-        let t554 = -t108 - t109 - t110;
-        let t555 = t75 * t87 - t554;
-        let t556 = -t71 + t73;
-        let t557 = h[0] * t556;
-        let t558 = -t91 - t96;
-        let t559 = (p.f_skin
-            * ((-t557 * t89 + 2.0 * t98 * t97 + 2.0 * t558 * t100) / t383)) / t384;
-        let t560 = -0.5 * t557 * t102 - t89 * t559;
-        let t561 = t120 + c3 * t556;
-        let t562 = qd[2] * t556 + t76;
-        let t563 = -qd[3] * t561 - s3 * t554 + c3 * t562;
-        let t564 = t107 * t561 + t563;
-        let t565 = t104 - s3 * t556;
-        let t566 = s4 * t561 + c4 * t565;
-        let t567 = qd[3] * t565 + c3 * t554 + s3 * t562;
-        let t568 = -qd[4] * t566 + c4 * t567 - s4 * t563;
-        let t569 = t131 * t566;
-        let t570 = t569 - t568;
-        let t571 = c4 * t561 - s4 * t565;
-        let t572 = s5 * t571;
-        let t573 = -2.0 * t572 * t138;
-        let t574 = 2.0 * t566 * t134 + t573;
-        let t575 = s6 * t566 - c6 * t572;
-        let t576 = c5 * t571;
-        let t577 = -qd[5] * t576 - s5 * t568;
-        let t578 = qd[4] * t571 + s4 * t567 + c4 * t563;
-        let t579 = -qd[6] * t575 + c6 * t578 - s6 * t577;
-        let t580 = -t168 - t169;
-        let t581 = t173 + c3 * t580;
-        let t582 = t167 - s3 * t580;
-        let t583 = c4 * t581 - s4 * t582;
-        let t584 = c5 * t583;
-        let t585 = t584 + h[3] * (t147 * t575 + t576 * t143 - t579);
-        let t586 = -h[6] * t574 + t585;
-        let t587 = t576 * t138 - t572 * t146 + t578;
-        let t588 = c6 * t566 + s6 * t572;
-        let t589 = s5 * t583;
-        let t590 = s4 * t581 + c4 * t582;
-        let t591 = s6 * t590 - c6 * t589;
-        let t592 = t591 - h[3] * (2.0 * t576 * t147 + 2.0 * t588 * t188);
-        let t593 = -qd[5] * t572 + c5 * t568;
-        let t594 = c6 * t590 + s6 * t589;
-        let t595 = t594 + h[3] * (t575 * t188 + t588 * t143 + t593);
-        let t596 = c6 * t592 - s6 * t595;
-        let t597 = h[6] * t587 + t596;
-        let t598 = s5 * t586 + c5 * t597;
-        let t599 = h[10] * t570 + t598;
-        let t600 = -t557 + 0.5 * h[1] * t565;
-        let t601 = c3 * t558 + s3 * t98;
-        let t602 = -s3 * t558 + c3 * t98;
-        let t603 = (p.f_skin
-            * ((2.0 * t212 * t600 + 2.0 * t601 * t216 + 2.0 * t602 * t219) / t439))
-            / t440;
-        let t604 = t600 * t221 - t212 * t603;
-        let t605 = h[16] * t564 + t599 + t604;
-        let t606 = h[21] * t555 + t560 + t605;
-        let t607 = t269 + t74 * t556;
-        let t608 = -t271 - t272;
-        let t609 = t558 * t102 - t100 * t559;
-        let t610 = t122 * t565;
-        let t611 = t124 * t571 + t137 * t566;
-        let t612 = c5 * t586 - s5 * t597;
-        let t613 = h[10] * t611 + t612;
-        let t614 = t137 * t571;
-        let t615 = t134 * t576 + t566 * t146;
-        let t616 = t615 - t577;
-        let t617 = s6 * t592 + c6 * t595;
-        let t618 = h[6] * t616 + t617;
-        let t619 = -2.0 * h[10] * t614 + t618;
-        let t620 = -t234 - t235;
-        let t621 = -2.0 * h[16] * t610 + t258 + c3 * t620 + s4 * t619 + t601 * t221
-            + c4 * t613 - t216 * t603;
-        let t622 = t122 * t561 + t106 * t565;
-        let t623 = c4 * t619 - s4 * t613;
-        let t624 = t233 - s3 * t620;
-        let t625 = t602 * t221 - t219 * t603;
-        let t626 = h[16] * t622 + t624 + t623 + t625;
-        let t627 = c3 * t621 - s3 * t626;
-        let t628 = h[21] * t607 + t608 + t609 + t627;
-        let t629 = t87 * t556;
-        let t630 = -2.0 * h[21] * t629 + t227 + t98 * t102 - t97 * t559 + s3 * t621
-            + c3 * t626;
-        let t631 = -t276 + c2 * t630 - (t268 + s2 * t628);
-        let t632 = -t312 - t313;
-        let t633 = h[23] * t556;
-        let t634 = t278 * t556 + t87 * t364 + t74 * t633 - h[19] * t562
-            + 0.5 * h[0] * t608 + h[21] * t632 + 0.5 * h[0] * t609;
-        let t635 = h[0] * t607 + t632;
-        let t636 = -2.0 * h[0] * t629 + t309;
-        let t637 = -s3 * t635 + c3 * t636;
-        let t638 = h[18] * t561;
-        let t639 = -2.0 * h[1] * t610 + c3 * t635 + s3 * t636;
-        let t640 = h[1] * t622 + t637;
-        let t641 = c4 * t639 - s4 * t640;
-        let t642 = h[13] * t571;
-        let t643 = h[7] * t566 + h[8] * t576;
-        let t644 = h[9] * t572;
-        let t645 = h[5] * t588;
-        let t646 = h[2] * t576;
-        let t647 = t143 * t645 + t575 * t299 - 0.5 * (t588 * t298 + t646 * t188)
-            + h[4] * t593 + 0.5 * h[2] * (qd[6] * t588 + s6 * t578 + c6 * t577);
-        let t648 = p.l10 * t611 + p.l11 * (t131 * t571 - t578) + t641;
-        let t649 = h[0] * t555;
-        let t650 = t649 + h[1] * t564;
-        let t651 = -p.l11 * (2.0 * t614 + 2.0 * t124 * t566) + t650 + p.l10 * t570;
-        let t652 = c5 * t651 - s5 * t648;
-        let t653 = p.l12 * t587 + p.l13 * (-t134 * t572 + t566 * t138 - t593) + t652;
-        let t654 = -2.0 * p.l10 * t614 + s4 * t639 + c4 * t640 + p.l11 * (t569 + t568);
-        let t655 = -p.l13 * (t573 + 2.0 * t576 * t146) + p.l12 * t616 + t654;
-        let t656 = p.l14 * t594 + t647 + h[3] * (c6 * t655 - s6 * t653);
-        let t657 = t138 * t643 - t572 * t293 - (-t134 * t644 + t566 * t292) + h[8] * t578
-            - p.l13 * t596 + t656;
-        let t658 = h[8] * t566;
-        let t659 = h[4] * t576 + 0.5 * h[2] * t575;
-        let t660 = t188 * t659 + t588 * t332 - (t147 * t645 + t576 * t299) + p.l15 * t594
-            + 0.5 * h[2] * t593;
-        let t661 = 0.5 * (t646 * t147 + t576 * t298) - (t143 * t659 + t575 * t332)
-            + h[5] * t579
-            - h[3] * (-p.l12 * t574 + p.l13 * (t615 + t577) + s5 * t651 + c5 * t648);
-        let t662 = -p.l14 * t584 - p.l15 * t591 + t661;
-        let t663 = t134 * t658 + t566 * t331 - (t146 * t643 + t576 * t293) + h[9] * t577
-            - h[6] * t654 + c6 * t660 + p.l13 * t585 - p.l12 * t617 - s6 * t662;
-        let t664 = -t289 * t571 + t566 * t346 + t124 * t642 + h[12] * t578 + h[10] * t641
-            + p.l10 * t612 + s5 * t657 + c5 * t663;
-        let t665 = t122 * t638 + t565 * t357 - 0.5 * h[1] * t624 - h[14] * t567
-            - h[16] * t637 - h[1] * t623 + t664 - 0.5 * h[1] * t625;
-        let t666 = t634 + t665 + h[0] * t627;
-        let t667 = h[19] * t87;
-        let t668 = h[14] * t561;
-        let t669 = h[12] * t566;
-        let t670 = -(t124 * t669 + t566 * t288) + h[13] * t568 - h[10] * t650
-            + p.l11 * t618 - p.l10 * t598 + c5 * t657 - s5 * t663;
-        let t671 = -t146 * t644 + t576 * t292 - (-t572 * t331 + t658 * t138)
-            + h[7] * t578 + h[8] * t593 + h[6] * t652;
-        let t672 = s6 * t660 + t671 + p.l12 * t596 + c6 * t662;
-        let t673 = t137 * t669 - t131 * t642 + t571 * t288 - p.l11 * t612 + t672;
-        let t674 = -(-t122 * t668 + t565 * t286) + h[18] * t567 + s4 * t673 + c4 * t670;
-        let t675 = -t106 * t668 - t107 * t638 + t561 * t286 + h[16] * t649 + h[1] * t599
-            + c4 * t673 - s4 * t670 + 0.5 * h[1] * t604;
-        let t676 = h[23] * t554 - (-t74 * t667 + t365) - 0.5 * h[0] * t560 + c3 * t674
-            - h[0] * t605 - s3 * t675;
-        let t677 = -t87 * t667 - t75 * t633 + t556 * t277 + s3 * t674 + c3 * t675;
-        let t678 = p.l5 * t606 - s2 * t368 + c2 * t677 - (c2 * t362 + s2 * t676)
-            - p.l4 * (t372 + t371 + s2 * t630 + c2 * t628);
-        let t679 = t552 * t606 - t553 * t631 - c1 * t678 - s1 * (t666 - p.l5 * t631);
-        let t680 = t363 + t369 + c2 * t676 + s2 * t677 + p.l4 * t631;
-        let t681 = -t665;
-        let t682 = c1 * s2;
-        let t683 = c1 * c2;
-        let t684 = t552 - c1 * p.l5;
-        let t685 = c1 * p.l4;
-        let t686 = s1 * p.l5;
-        let t687 = -t553 + t686;
-        let t688 = c2 * t685 - s2 * t687;
-        let t689 = s2 * t685 + c2 * t687;
-        let t690 = -t105 - t104;
-        let t691 = t122 * t690;
-        let t692 = t123 - s4 * t690;
-        let t693 = t136 + c4 * t690;
-        let t694 = t124 * t692 + t137 * t693;
-        let t695 = s5 * t692;
-        let t696 = -2.0 * t695 * t138;
-        let t697 = 2.0 * t693 * t134 + t696;
-        let t698 = s6 * t693 - c6 * t695;
-        let t699 = c5 * t692;
-        let t700 = qd[3] * t690 + t112;
-        let t701 = -t127 - t125 - t126;
-        let t702 = -qd[4] * t693 + c4 * t700 - s4 * t701;
-        let t703 = -qd[5] * t699 - s5 * t702;
-        let t704 = qd[4] * t692 + s4 * t700 + c4 * t701;
-        let t705 = -qd[6] * t698 + c6 * t704 - s6 * t703;
-        let t706 = -t167 - t171;
-        let t707 = t193 - s4 * t706;
-        let t708 = c5 * t707;
-        let t709 = t708 + h[3] * (t147 * t698 + t699 * t143 - t705);
-        let t710 = -h[6] * t697 + t709;
-        let t711 = t699 * t138 - t695 * t146 + t704;
-        let t712 = c6 * t693 + s6 * t695;
-        let t713 = s5 * t707;
-        let t714 = t175 + c4 * t706;
-        let t715 = s6 * t714 - c6 * t713;
-        let t716 = t715 - h[3] * (2.0 * t699 * t147 + 2.0 * t712 * t188);
-        let t717 = -qd[5] * t695 + c5 * t702;
-        let t718 = c6 * t714 + s6 * t713;
-        let t719 = t718 + h[3] * (t698 * t188 + t712 * t143 + t717);
-        let t720 = c6 * t716 - s6 * t719;
-        let t721 = h[6] * t711 + t720;
-        let t722 = c5 * t710 - s5 * t721;
-        let t723 = h[10] * t694 + t722;
-        let t724 = t137 * t692;
-        let t725 = t134 * t699 + t693 * t146;
-        let t726 = t725 - t703;
-        let t727 = s6 * t716 + c6 * t719;
-        let t728 = h[6] * t726 + t727;
-        let t729 = -2.0 * h[10] * t724 + t728;
-        let t730 = -t215 - t214;
-        let t731 = h[1] * t690;
-        let t732 = (p.f_skin
-            * ((t731 * t212 + 2.0 * t730 * t219 + 2.0 * t216 * t217) / t439)) / t440;
-        let t733 = -2.0 * h[16] * t691 + t259 + s4 * t729 + t217 * t221 + c4 * t723
-            - t216 * t732;
-        let t734 = t229 + t106 * t690;
-        let t735 = c4 * t729 - s4 * t723;
-        let t736 = -t233 - t237;
-        let t737 = t730 * t221 - t219 * t732;
-        let t738 = h[16] * t734 + t736 + t735 + t737;
-        let t739 = -t273 + c3 * t733 - (t274 + s3 * t738);
-        let t740 = t107 * t122 + t701;
-        let t741 = t131 * t693;
-        let t742 = t741 - t702;
-        let t743 = s5 * t710 + c5 * t721;
-        let t744 = h[10] * t742 + t743;
-        let t745 = 0.5 * t731 * t221 - t212 * t732;
-        let t746 = h[16] * t740 + t744 + t745;
-        let t747 = t256 + t265 + s3 * t733 + c3 * t738;
-        let t748 = h[14] * t122;
-        let t749 = h[12] * t693;
-        let t750 = h[1] * t740;
-        let t751 = h[7] * t693 + h[8] * t699;
-        let t752 = h[9] * t695;
-        let t753 = h[5] * t712;
-        let t754 = h[2] * t699;
-        let t755 = t143 * t753 + t698 * t299 - 0.5 * (t712 * t298 + t754 * t188)
-            + h[4] * t717 + 0.5 * h[2] * (qd[6] * t712 + s6 * t704 + c6 * t703);
-        let t756 = -2.0 * h[1] * t691 + t317;
-        let t757 = -t311 - t315;
-        let t758 = h[1] * t734 + t757;
-        let t759 = c4 * t756 - s4 * t758;
-        let t760 = p.l10 * t694 + p.l11 * (t131 * t692 - t704) + t759;
-        let t761 = t750 - p.l11 * (2.0 * t724 + 2.0 * t124 * t693) + p.l10 * t742;
-        let t762 = c5 * t761 - s5 * t760;
-        let t763 = p.l12 * t711 + p.l13 * (-t134 * t695 + t693 * t138 - t717) + t762;
-        let t764 = -2.0 * p.l10 * t724 + s4 * t756 + c4 * t758 + p.l11 * (t741 + t702);
-        let t765 = -p.l13 * (t696 + 2.0 * t699 * t146) + p.l12 * t726 + t764;
-        let t766 = p.l14 * t718 + t755 + h[3] * (c6 * t765 - s6 * t763);
-        let t767 = t138 * t751 - t695 * t293 - (-t134 * t752 + t693 * t292) + h[8] * t704
-            - p.l13 * t720 + t766;
-        let t768 = h[8] * t693;
-        let t769 = h[4] * t699 + 0.5 * h[2] * t698;
-        let t770 = t188 * t769 + t712 * t332 - (t147 * t753 + t699 * t299) + p.l15 * t718
-            + 0.5 * h[2] * t717;
-        let t771 = 0.5 * (t754 * t147 + t699 * t298) - (t143 * t769 + t698 * t332)
-            + h[5] * t705
-            - h[3] * (-p.l12 * t697 + p.l13 * (t725 + t703) + s5 * t761 + c5 * t760);
-        let t772 = -p.l14 * t708 - p.l15 * t715 + t771;
-        let t773 = t134 * t768 + t693 * t331 - (t146 * t751 + t699 * t293) + h[9] * t703
-            - h[6] * t764 + c6 * t770 + p.l13 * t709 - p.l12 * t727 - s6 * t772;
-        let t774 = -(t124 * t749 + t693 * t288) - h[10] * t750 + h[13] * t702
-            + p.l11 * t728 - p.l10 * t743 + c5 * t767 - s5 * t773;
-        let t775 = h[13] * t692;
-        let t776 = -t146 * t752 + t699 * t292 - (-t695 * t331 + t768 * t138)
-            + h[7] * t704 + h[8] * t717 + h[6] * t762;
-        let t777 = s6 * t770 + t776 + p.l12 * t720 + c6 * t772;
-        let t778 = t137 * t749 - t131 * t775 + t692 * t288 - p.l11 * t722 + t777;
-        let t779 = -(-t122 * t748 + t690 * t286) + h[18] * t700 + s4 * t778 + c4 * t774;
-        let t780 = h[18] * t122;
-        let t781 = -t106 * t748 - t107 * t780 + t287 + h[1] * t744 + c4 * t778
-            - s4 * t774 + 0.5 * h[1] * t745;
-        let t782 = c3 * t779 - t366 - h[0] * t746 - (t367 + s3 * t781);
-        let t783 = -t289 * t692 + t693 * t346 + t124 * t775 + h[12] * t704 + h[10] * t759
-            + p.l10 * t722 + s5 * t767 + c5 * t773;
-        let t784 = t122 * t780 + t690 * t357 - 0.5 * h[1] * t736 - h[14] * t700
-            - h[16] * t757 - h[1] * t735 + t783 - 0.5 * h[1] * t737;
-        let t785 = t784 + h[0] * t739;
-        let t786 = s3 * t779 + t354 + t361 + c3 * t781;
-        let t787 = t684 * t746 + t689 * t747 + t688 * t739 - t683 * t786 + t682 * t782
-            - s1 * t785;
-        let t788 = p.l4 * s2;
-        let t789 = p.l4 * c2;
-        let t790 = t789 * t747 - t788 * t739 + s2 * t786 + c2 * t782;
-        let t791 = -t784;
-        let t792 = -s3 * t682 - c3 * t683;
-        let t793 = c3 * t682 - s3 * t683;
-        let t794 = h[0] * t682;
-        let t795 = t684 - t794;
-        let t796 = s1 * h[0];
-        let t797 = -t796 + t688;
-        let t798 = s3 * t689 + c3 * t797;
-        let t799 = c3 * t689 - s3 * t797;
-        let t800 = -t119;
-        let t801 = t800 - t123;
-        let t802 = t245 + t124 * t801;
-        let t803 = s5 * t801;
-        let t804 = -2.0 * t803 * t138;
-        let t805 = 2.0 * t137 * t134 + t804;
-        let t806 = s6 * t137;
-        let t807 = t806 - c6 * t803;
-        let t808 = c5 * t801;
-        let t809 = -t150 - t148 - t149;
-        let t810 = -qd[5] * t808 - s5 * t809;
-        let t811 = qd[4] * t801 + t129;
-        let t812 = -qd[6] * t807 + c6 * t811 - s6 * t810;
-        let t813 = -t192 - t193;
-        let t814 = c5 * t813;
-        let t815 = t814 + h[3] * (t147 * t807 + t808 * t143 - t812);
-        let t816 = -h[6] * t805 + t815;
-        let t817 = t808 * t138 - t803 * t146 + t811;
-        let t818 = c6 * t137;
-        let t819 = t818 + s6 * t803;
-        let t820 = s5 * t813;
-        let t821 = s6 * t176 - c6 * t820;
-        let t822 = t821 - h[3] * (2.0 * t808 * t147 + 2.0 * t819 * t188);
-        let t823 = -qd[5] * t803 + c5 * t809;
-        let t824 = c6 * t176 + s6 * t820;
-        let t825 = t824 + h[3] * (t807 * t188 + t819 * t143 + t823);
-        let t826 = c6 * t822 - s6 * t825;
-        let t827 = h[6] * t817 + t826;
-        let t828 = c5 * t816 - s5 * t827;
-        let t829 = h[10] * t802 + t828;
-        let t830 = t137 * t801;
-        let t831 = t134 * t808 + t137 * t146;
-        let t832 = t831 - t810;
-        let t833 = s6 * t822 + c6 * t825;
-        let t834 = h[6] * t832 + t833;
-        let t835 = -2.0 * h[10] * t830 + t834;
-        let t836 = s4 * t835 + t261 + c4 * t829 + t260;
-        let t837 = t301 - t809;
-        let t838 = s5 * t816 + c5 * t827;
-        let t839 = h[10] * t837 + t838;
-        let t840 = c4 * t835 - t254 - (s4 * t829 + t244);
-        let t841 = h[12] * t137;
-        let t842 = h[7] * t137;
-        let t843 = t842 + h[8] * t808;
-        let t844 = h[9] * t803;
-        let t845 = h[5] * t819;
-        let t846 = h[2] * t808;
-        let t847 = t143 * t845 + t807 * t299 - 0.5 * (t819 * t298 + t846 * t188)
-            + h[4] * t823 + 0.5 * h[2] * (qd[6] * t819 + s6 * t811 + c6 * t810);
-        let t848 = -t324 - t325;
-        let t849 = p.l10 * t802 + p.l11 * (t131 * t801 - t811) + t848;
-        let t850 = -p.l11 * (2.0 * t830 + 2.0 * t238) + p.l10 * t837;
-        let t851 = c5 * t850 - s5 * t849;
-        let t852 = p.l12 * t817 + p.l13 * (-t134 * t803 + t137 * t138 - t823) + t851;
-        let t853 = -2.0 * p.l10 * t830 + t319 + p.l11 * (t301 + t809);
-        let t854 = -p.l13 * (t804 + 2.0 * t808 * t146) + p.l12 * t832 + t853;
-        let t855 = p.l14 * t824 + t847 + h[3] * (c6 * t854 - s6 * t852);
-        let t856 = t138 * t843 - t803 * t293 - (-t134 * t844 + t137 * t292) + h[8] * t811
-            - p.l13 * t826 + t855;
-        let t857 = h[8] * t137;
-        let t858 = h[4] * t808 + 0.5 * h[2] * t807;
-        let t859 = t188 * t858 + t819 * t332 - (t147 * t845 + t808 * t299) + p.l15 * t824
-            + 0.5 * h[2] * t823;
-        let t860 = 0.5 * (t846 * t147 + t808 * t298) - (t143 * t858 + t807 * t332)
-            + h[5] * t812
-            - h[3] * (-p.l12 * t805 + p.l13 * (t831 + t810) + s5 * t850 + c5 * t849);
-        let t861 = -p.l14 * t814 - p.l15 * t821 + t860;
-        let t862 = t134 * t857 + t137 * t331 - (t146 * t843 + t808 * t293) + h[9] * t810
-            - h[6] * t853 + c6 * t859 + p.l13 * t815 - p.l12 * t833 - s6 * t861;
-        let t863 = -(t124 * t841 + t347) + h[13] * t809 + p.l11 * t834 - p.l10 * t838
-            + c5 * t856 - s5 * t862;
-        let t864 = h[13] * t801;
-        let t865 = -t146 * t844 + t808 * t292 - (-t803 * t331 + t857 * t138)
-            + h[7] * t811 + h[8] * t823 + h[6] * t851;
-        let t866 = s6 * t859 + t865 + p.l12 * t826 + c6 * t861;
-        let t867 = t137 * t841 - t131 * t864 + t801 * t288 - p.l11 * t828 + t866;
-        let t868 = s4 * t867 + c4 * t863 + t359 + t358;
-        let t869 = -t289 * t801 + t137 * t346 + t124 * t864 + h[12] * t811 + h[10] * t848
-            + p.l10 * t828 + s5 * t856 + c5 * t862;
-        let t870 = t869 - h[1] * t840;
-        let t871 = h[1] * t839 + c4 * t867 - t352 - (s4 * t863 + t345);
-        let t872 = t795 * t839 + t798 * t836 + t799 * t840 - s1 * t870 + t792 * t871
-            + t793 * t868;
-        let t873 = -c2 * s3 + s2 * c3;
-        let t874 = c2 * c3 + s2 * s3;
-        let t875 = c2 * h[0];
-        let t876 = -c3 * t788 + s3 * t789;
-        let t877 = s3 * t788 + c3 * t789;
-        let t878 = -t875 * t839 + t876 * t836 + t877 * t840 + t874 * t868 + t873 * t871;
-        let t879 = c3 * h[0];
-        let t880 = s3 * h[0];
-        let t881 = t879 * t836 - t880 * t840 + t870;
-        let t882 = -t870;
-        let t883 = s4 * t793 + c4 * t792;
-        let t884 = c4 * t793 - s4 * t792;
-        let t885 = h[1] * t792;
-        let t886 = t795 + t885;
-        let t887 = s1 * h[1];
-        let t888 = t887 + t799;
-        let t889 = c4 * t798 - s4 * t888;
-        let t890 = s4 * t798 + c4 * t888;
-        let t891 = -t145 - t144;
-        let t892 = t138 * t891;
-        let t893 = c6 * t891;
-        let t894 = -t200 - t201 - t199;
-        let t895 = -qd[6] * t893 - s6 * t894;
-        let t896 = t190 + h[3] * (t147 * t893 + t138 * t143 - t895);
-        let t897 = -2.0 * h[6] * t892 + t896;
-        let t898 = t139 + t146 * t891;
-        let t899 = s6 * t891;
-        let t900 = -t181 - t177;
-        let t901 = c6 * t900;
-        let t902 = t901 - h[3] * (2.0 * t138 * t147 - 2.0 * t899 * t188);
-        let t903 = qd[5] * t891 + t160;
-        let t904 = s6 * t900;
-        let t905 = -t904 + h[3] * (t893 * t188 - t899 * t143 + t903);
-        let t906 = c6 * t902 - s6 * t905;
-        let t907 = h[6] * t898 + t906;
-        let t908 = c5 * t897 - t185 - (t209 + s5 * t907);
-        let t909 = s5 * t897 + t241 + c5 * t907 + t240;
-        let t910 = t300 - t894;
-        let t911 = s6 * t902 + c6 * t905;
-        let t912 = h[6] * t910 + t911;
-        let t913 = h[8] * t138;
-        let t914 = h[9] * t891;
-        let t915 = h[2] * t138;
-        let t916 = h[5] * t899;
-        let t917 = -t143 * t916 + t893 * t299 - 0.5 * (-t899 * t298 + t915 * t188)
-            + h[4] * t903 + 0.5 * h[2] * (-qd[6] * t899 + c6 * t894);
-        let t918 = -t338 - t337;
-        let t919 = -s6 * (p.l12 * t898 + p.l13 * (t134 * t891 - t903) + t918);
-        let t920 = c6 * (-p.l13 * (2.0 * t892 + 2.0 * t186) + p.l12 * t910) + t919;
-        let t921 = -p.l14 * t904 + t917 + h[3] * t920;
-        let t922 = t138 * t913 - t134 * t914 + t891 * t293 - p.l13 * t906 + t921;
-        let t923 = h[4] * t138;
-        let t924 = t923 + 0.5 * h[2] * t893;
-        let t925 = t188 * t924 - t899 * t332 - (-t147 * t916 + t138 * t299)
-            - p.l15 * t904 + 0.5 * h[2] * t903;
-        let t926 = 0.5 * (t147 * t915 + t138 * t298) - (t143 * t924 + t893 * t332)
-            + h[5] * t895 - h[3] * (-2.0 * p.l12 * t892 + p.l13 * (t300 + t894) + t322);
-        let t927 = -p.l14 * t190 - p.l15 * t901 + t926;
-        let t928 = -(t146 * t913 + t294) + h[9] * t894 + c6 * t925 + p.l13 * t896
-            - p.l12 * t911 - s6 * t927;
-        let t929 = p.l11 * t912 - t537 + c5 * t922 - p.l10 * t909 - (t538 + s5 * t928);
-        let t930 = t330 + s5 * t922 + t343 + c5 * t928 + p.l10 * t908;
-        let t931 = -t331 * t891 + t138 * t292 + t146 * t914 + h[8] * t903 + h[6] * t918
-            + s6 * t925 + p.l12 * t906 + c6 * t927;
-        let t932 = t931 - p.l11 * t908;
-        let t933 = t890 * t912 + t889 * t908 + t886 * t909 + t883 * t932 + t884 * t929
-            - s1 * t930;
-        let t934 = s4 * t874 + c4 * t873;
-        let t935 = c4 * t874 - s4 * t873;
-        let t936 = -t875;
-        let t937 = h[1] * t873;
-        let t938 = t936 + t937;
-        let t939 = c4 * t876 - s4 * t877;
-        let t940 = s4 * t876 + c4 * t877;
-        let t941 = t940 * t912 + t939 * t908 + t938 * t909 + t934 * t932 + t935 * t929;
-        let t942 = -t880;
-        let t943 = h[49] + t942;
-        let t944 = c4 * t879 - s4 * t943;
-        let t945 = s4 * t879 + c4 * t943;
-        let t946 = t945 * t912 + t944 * t908 + t930;
-        let t947 = s4 * h[1];
-        let t948 = c4 * h[1];
-        let t949 = t948 * t912 - t947 * t908 - t930;
-        let t950 = -s1 * c5 - s5 * t884;
-        let t951 = -s1 * s5 + c5 * t884;
-        let t952 = p.l11 * t884 + t890;
-        let t953 = -s1 * p.l10 - p.l11 * t883 + t889;
-        let t954 = t886 - p.l10 * t884;
-        let t955 = s5 * t954 + c5 * t953;
-        let t956 = c5 * t954 - s5 * t953;
-        let t957 = -t297 - t296 - t295;
-        let t958 = h[3] * (t147 * t188 - t957);
-        let t959 = -t142 - t141;
-        let t960 = -2.0 * h[3] * t188 * t959 + t204;
-        let t961 = -t195 - t191;
-        let t962 = h[3] * (t189 + t143 * t959) + t961;
-        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t965 = h[5] * t959;
-        let t966 = t188 * t299 + t143 * t965 - 0.5 * t298 * t959 + p.l14 * t961
-            + 0.5 * h[2] * (qd[6] * t959 + t162) + h[3] * (-s6 * t327 - c6 * t323);
-        let t967 = -p.l13 * t963 + t966;
-        let t968 = h[2] * t188;
-        let t969 = 0.5 * t188 * t968 - t147 * t965 + t959 * t332 + p.l15 * t961;
-        let t970 = -t334 - (0.5 * t143 * t968 + t333) + h[5] * t957;
-        let t971 = c6 * t969 - t348 + p.l13 * t958 - p.l12 * t964 - (s6 * t970 + t349);
-        let t972 = s6 * t969 + t336 + c6 * t970 + p.l12 * t963 + t341;
-        let t973 = t955 * t958 + t952 * t964 + t956 * t963 + t883 * t972 + t951 * t967
-            + t950 * t971;
-        let t974 = s5 * t935;
-        let t975 = c5 * t935;
-        let t976 = t940 + p.l11 * t935;
-        let t977 = t939 - p.l11 * t934;
-        let t978 = t938 - p.l10 * t935;
-        let t979 = c5 * t977 + s5 * t978;
-        let t980 = -s5 * t977 + c5 * t978;
-        let t981 = t979 * t958 + t976 * t964 + t980 * t963 + t934 * t972 + t975 * t967
-            - t974 * t971;
-        let t982 = p.l10 + t944;
-        let t983 = c5 * t982;
-        let t984 = s5 * t982;
-        let t985 = s5 * t967;
-        let t986 = c5 * t971;
-        let t987 = t985 + t986;
-        let t988 = t983 * t958 + t945 * t964 - t984 * t963 + t987;
-        let t989 = h[29] - t947;
-        let t990 = c5 * t989;
-        let t991 = s5 * t989;
-        let t992 = t990 * t958 + t948 * t964 - t991 * t963 - t985 - t986;
-        let t993 = p.l10 * c5;
-        let t994 = p.l10 * s5;
-        let t995 = t993 * t958 - t994 * t963 + t987;
-        let t996 = s1 * h[26];
-        let t997 = qd[1] * s1;
-        let t998 = qd[1] * c1;
-        let t999 = -t998;
-        let t1000 = t999 + t682 * t74 - t683 * t87;
-        let t1001 = -0.5 * t796 + t688;
-        let t1002 = t684 - 0.5 * t794;
-        let t1003 = (p.f_skin
-            * ((2.0 * t689 * t97 + 2.0 * t1002 * t89 + 2.0 * t1001 * t100) / t383))
-            / t384;
-        let t1004 = t1001 * t102 - t100 * t1003;
-        let t1005 = -2.0 * s1 * t107 + 2.0 * t792 * t122;
-        let t1006 = t999 + t884 * t124 + t883 * t137;
-        let t1007 = 2.0 * t950 * t138;
-        let t1008 = 2.0 * t883 * t134 + t1007;
-        let t1009 = s6 * t883 + c6 * t950;
-        let t1010 = qd[2] * t682 + c2 * t997;
-        let t1011 = qd[2] * t683 - s2 * t997;
-        let t1012 = qd[3] * t792 + c3 * t1011 + s3 * t1010;
-        let t1013 = -qd[3] * t793 - s3 * t1011 + c3 * t1010;
-        let t1014 = qd[4] * t884 + s4 * t1012 + c4 * t1013;
-        let t1015 = -qd[4] * t883 + c4 * t1012 - s4 * t1013;
-        let t1016 = -c5 * t998 - qd[5] * t951 - s5 * t1015;
-        let t1017 = -qd[6] * t1009 + c6 * t1014 - s6 * t1016;
-        let t1018 = h[3] * (t1009 * t147 + t951 * t143 - t1017);
-        let t1019 = -h[6] * t1008 + t1018;
-        let t1020 = t1014 + t951 * t138 + t950 * t146;
-        let t1021 = c6 * t883 - s6 * t950;
-        let t1022 = h[3] * (2.0 * t951 * t147 + 2.0 * t1021 * t188);
-        let t1023 = -s5 * t998 + qd[5] * t950 + c5 * t1015;
-        let t1024 = h[3] * (t1023 + t1009 * t188 + t1021 * t143);
-        let t1025 = -c6 * t1022 - s6 * t1024;
-        let t1026 = h[6] * t1020 + t1025;
-        let t1027 = c5 * t1019 - s5 * t1026;
-        let t1028 = h[10] * t1006 + t1027;
-        let t1029 = 2.0 * t884 * t137;
-        let t1030 = -2.0 * s1 * t131 + t1029;
-        let t1031 = t951 * t134 + t883 * t146;
-        let t1032 = t1031 - t1016;
-        let t1033 = -s6 * t1022 + c6 * t1024;
-        let t1034 = h[6] * t1032 + t1033;
-        let t1035 = -h[10] * t1030 + t1034;
-        let t1036 = 0.5 * t887 + t799;
-        let t1037 = 0.5 * t885;
-        let t1038 = t795 + t1037;
-        let t1039 = (p.f_skin
-            * ((2.0 * t1038 * t212 + 2.0 * t798 * t216 + 2.0 * t1036 * t219) / t439))
-            / t440;
-        let t1040 = -h[16] * t1005 + s4 * t1035 + c4 * t1028 + t798 * t221
-            - t216 * t1039;
-        let t1041 = t998 + t793 * t122 + t792 * t106;
-        let t1042 = c4 * t1035 - s4 * t1028;
-        let t1043 = t1036 * t221 - t219 * t1039;
-        let t1044 = h[16] * t1041 + t1042 + t1043;
-        let t1045 = c3 * t1040 - s3 * t1044;
-        let t1046 = h[21] * t1000 + t1004 + t1045;
-        let t1047 = -2.0 * s1 * t75 + 2.0 * t682 * t87;
-        let t1048 = -h[21] * t1047 + t689 * t102 - t97 * t1003 + s3 * t1040 + c3 * t1044;
-        let t1049 = -t683 * t75 - t1011 - s1 * t74;
-        let t1050 = t1002 * t102 - t89 * t1003;
-        let t1051 = t107 * t793 + t1013 - s1 * t106;
-        let t1052 = t131 * t883 - s1 * t124;
-        let t1053 = t1052 - t1015;
-        let t1054 = s5 * t1019 + c5 * t1026;
-        let t1055 = h[10] * t1053 + t1054;
-        let t1056 = t1038 * t221 - t212 * t1039;
-        let t1057 = h[16] * t1051 + t1055 + t1056;
-        let t1058 = h[21] * t1049 + t1050 + t1057;
-        let t1059 = s1 * h[19];
-        let t1060 = c1 * t72;
-        let t1061 = p.l4 * t1060;
-        let t1062 = -s1 * h[22] + h[19] * t683;
-        let t1063 = h[23] * t1011 + 2.0 * h[21] * t1061 - (-t1059 * t75 - s1 * t278)
-            - (t74 * t1062 - t683 * t277);
-        let t1064 = -s1 * h[17] - h[14] * t793;
-        let t1065 = s1 * h[12];
-        let t1066 = -2.0 * t1061 + h[0] * t1049;
-        let t1067 = t1066 + h[1] * t1051;
-        let t1068 = h[7] * t883 + h[8] * t951;
-        let t1069 = h[9] * t950;
-        let t1070 = h[5] * t1021;
-        let t1071 = h[2] * t951;
-        let t1072 = t1070 * t143 + h[4] * t1023 + t1009 * t299
-            - 0.5 * (t1021 * t298 + t1071 * t188)
-            + 0.5 * h[2] * (qd[6] * t1021 + s6 * t1014 + c6 * t1016);
-        let t1073 = 2.0 * t83 - 2.0 * p.l4 * t997
-            - p.l5 * (2.0 * s1 * t65 + 2.0 * t1060);
-        let t1074 = s1 * t72 + c1 * t65;
-        let t1075 = p.l4 * t1074;
-        let t1076 = -s2 * t1075 + c2 * t1073;
-        let t1077 = h[0] * t1000 + t1076;
-        let t1078 = c2 * t1075 - h[0] * t1047 + s2 * t1073;
-        let t1079 = -h[1] * t1005 + s3 * t1078 + c3 * t1077;
-        let t1080 = c3 * t1078 - s3 * t1077;
-        let t1081 = h[1] * t1041 + t1080;
-        let t1082 = c4 * t1079 - s4 * t1081;
-        let t1083 = p.l11 * (t131 * t884 - s1 * t137 - t1014) + p.l10 * t1006 + t1082;
-        let t1084 = t1067 - p.l11 * (t1029 + 2.0 * t883 * t124) + p.l10 * t1053;
-        let t1085 = c5 * t1084 - s5 * t1083;
-        let t1086 = s6
-            * (p.l12 * t1020 + p.l13 * (t950 * t134 + t883 * t138 - t1023) + t1085);
-        let t1087 = -p.l10 * t1030 + p.l11 * (t1015 + t1052) + s4 * t1079 + c4 * t1081;
-        let t1088 = -p.l13 * (2.0 * t951 * t146 + t1007) + p.l12 * t1032 + t1087;
-        let t1089 = t1072 + h[3] * (c6 * t1088 - t1086);
-        let t1090 = t138 * t1068 + h[8] * t1014 + t950 * t293
-            - (t134 * t1069 + t883 * t292) - p.l13 * t1025 + t1089;
-        let t1091 = h[8] * t883;
-        let t1092 = h[4] * t951 + 0.5 * h[2] * t1009;
-        let t1093 = t188 * t1092 + 0.5 * h[2] * t1023 + t1021 * t332
-            - (t147 * t1070 + t951 * t299);
-        let t1094 = 0.5 * (t1071 * t147 + t951 * t298) + h[5] * t1017
-            - (t143 * t1092 + t1009 * t332)
+        let t238 = -t237 + c3 * t235;
+        let t239 = t137 * t124;
+        let t240 = t159 + t239;
+        let t241 = c5 * t184;
+        let t242 = -s5 * t208;
+        let t243 = t242 + t241;
+        let t244 = h[18] * t240 + t243;
+        let t245 = -s4 * t244;
+        let t246 = t137 * t137;
+        let t247 = t131 * t131 + t246;
+        let t248 = t134 * t146;
+        let t249 = t248 - t161;
+        let t250 = s6 * t197;
+        let t251 = c6 * t205;
+        let t252 = t250 + t251;
+        let t253 = h[14] * t249 + t252;
+        let t254 = -h[18] * t247 + t253;
+        let t255 = c4 * t254;
+        let t256 = t255 + t245;
+        let t257 = t219 * t221;
+        let t258 = t238 + h[6] * t231 + t257 + t256;
+        let t259 = -s3 * t258;
+        let t260 = t122 * t122;
+        let t261 = t107 * t107 + t260;
+        let t262 = c3 * t236;
+        let t263 = s3 * t235;
+        let t264 = c4 * t244;
+        let t265 = s4 * t254;
+        let t266 = t263 + t262 - h[6] * t261 + t265 + t216 * t221 + t264;
+        let t267 = c3 * t266;
+        let t268 = t267 + t259;
+        let t269 = h[9] * t227 + t229 + t230 + t268;
+        let t270 = -s2 * t269;
+        let t271 = t87 * t87;
+        let t272 = t73 * t73 + t271;
+        let t273 = s2 * t0;
+        let t274 = c2 * t228;
+        let t275 = c3 * t258;
+        let t276 = s3 * t266;
+        let t277 = t273 + t274 - h[9] * t272 + t97 * t102 + t276 + t275;
+        let t278 = c2 * t277;
+        let t279 = t278 + t270;
+        let t280 = c2 * t67;
+        let t281 = t153 + t154;
+        let t282 = -qd[2] * t280 - s2 * t281;
+        let t283 = t73 * t280 - t64 * t72 - t282;
+        let t284 = t92 + t94;
+        let t285 = s2 * t67;
+        let t286 = h[0] * t285;
+        let t287 = t284 + 0.5 * t286;
+        let t288 = p.l4 * t67;
+        let t289 = c2 * t288;
+        let t290 = t85 - t84;
+        let t291 = -t289 - s2 * t290;
+        let t292 = h[0] * t64;
+        let t293 = -0.5 * t292 + t291;
+        let t294 = s2 * t288;
+        let t295 = -t294 + c2 * t290;
+        let t296 = 2.0 * t101;
+        let t297 = t101 * t101;
+        let t298 = (p.f_skin
+            * ((2.0 * t287 * t89 + 2.0 * t295 * t97 + 2.0 * t293 * t100) / t296)) / t297;
+        let t299 = t287 * t102 - t89 * t298;
+        let t300 = -c3 * t285 + s3 * t280;
+        let t301 = -qd[2] * t285 + c2 * t281;
+        let t302 = -qd[3] * t300 - s3 * t282 + c3 * t301;
+        let t303 = t107 * t300 - t64 * t106 + t302;
+        let t304 = s3 * t285 + c3 * t280;
+        let t305 = s4 * t300 + c4 * t304;
+        let t306 = qd[3] * t304 + c3 * t282 + s3 * t301;
+        let t307 = -qd[4] * t305 + c4 * t306 - s4 * t302;
+        let t308 = t131 * t305 - t64 * t124;
+        let t309 = t308 - t307;
+        let t310 = -c5 * t64;
+        let t311 = c4 * t300 - s4 * t304;
+        let t312 = t310 - s5 * t311;
+        let t313 = 2.0 * t312 * t138;
+        let t314 = 2.0 * t305 * t134 + t313;
+        let t315 = s6 * t305 + c6 * t312;
+        let t316 = -s5 * t64;
+        let t317 = t316 + c5 * t311;
+        let t318 = c5 * t75 - qd[5] * t317 - s5 * t307;
+        let t319 = qd[4] * t311 + s4 * t306 + c4 * t302;
+        let t320 = -qd[6] * t315 + c6 * t319 - s6 * t318;
+        let t321 = t179 - t178;
+        let t322 = s2 * t321;
+        let t323 = c2 * t321;
+        let t324 = -c3 * t322 + s3 * t323;
+        let t325 = s3 * t322 + c3 * t323;
+        let t326 = c4 * t324 - s4 * t325;
+        let t327 = s5 * t165 + c5 * t326;
+        let t328 = t327 + h[3] * (t147 * t315 + t317 * t143 - t320);
+        let t329 = -h[14] * t314 + t328;
+        let t330 = t312 * t146 + t317 * t138 + t319;
+        let t331 = c6 * t305 - s6 * t312;
+        let t332 = c5 * t165 - s5 * t326;
+        let t333 = s4 * t324 + c4 * t325;
+        let t334 = s6 * t333 + c6 * t332;
+        let t335 = t334 - h[3] * (2.0 * t317 * t147 + 2.0 * t331 * t188);
+        let t336 = s5 * t75 + qd[5] * t312 + c5 * t307;
+        let t337 = c6 * t333 - s6 * t332;
+        let t338 = t337 + h[3] * (t331 * t143 + t315 * t188 + t336);
+        let t339 = c6 * t335 - s6 * t338;
+        let t340 = h[14] * t330 + t339;
+        let t341 = s5 * t329 + c5 * t340;
+        let t342 = h[18] * t309 + t341;
+        let t343 = t284 + t286 + 0.5 * h[1] * t304;
+        let t344 = -t292 + t291;
+        let t345 = s3 * t295 + c3 * t344;
+        let t346 = 0.5 * h[1] * t64 + c3 * t295 - s3 * t344;
+        let t347 = 2.0 * t220;
+        let t348 = t220 * t220;
+        let t349 = (p.f_skin
+            * ((2.0 * t343 * t212 + 2.0 * t345 * t216 + 2.0 * t346 * t219) / t347))
+            / t348;
+        let t350 = t343 * t221 - t212 * t349;
+        let t351 = t233 + h[6] * t303 + t342 + t350;
+        let t352 = t228 + h[9] * t283 + t299 + t351;
+        let t353 = t81 - t80;
+        let t354 = s2 * t353;
+        let t355 = t75 + t280 * t87 - t285 * t72;
+        let t356 = t293 * t102 - t100 * t298;
+        let t357 = -2.0 * t64 * t107 + 2.0 * t304 * t122;
+        let t358 = t117 - t116;
+        let t359 = s2 * t358;
+        let t360 = c2 * t358;
+        let t361 = t75 + t305 * t137 + t311 * t124;
+        let t362 = c5 * t329 - s5 * t340;
+        let t363 = h[18] * t361 + t362;
+        let t364 = 2.0 * t311 * t137;
+        let t365 = -2.0 * t64 * t131 + t364;
+        let t366 = t134 * t317 + t305 * t146;
+        let t367 = t366 - t318;
+        let t368 = s6 * t335 + c6 * t338;
+        let t369 = h[14] * t367 + t368;
+        let t370 = -h[18] * t365 + t369;
+        let t371 = s3 * t360 - c3 * t359 - h[6] * t357 + s4 * t370 + c4 * t363
+            + t345 * t221 - t216 * t349;
+        let t372 = s3 * t359 + c3 * t360;
+        let t373 = -t75;
+        let t374 = t373 + t304 * t106 + t300 * t122;
+        let t375 = c4 * t370 - s4 * t363;
+        let t376 = t346 * t221 - t219 * t349;
+        let t377 = t372 + h[6] * t374 + t375 + t376;
+        let t378 = c3 * t371 - s3 * t377;
+        let t379 = -t354 + h[9] * t355 + t356 + t378;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t285 * t87;
+        let t381 = c2 * t353 - h[9] * t380 + t295 * t102 - t97 * t298 + s3 * t371
+            + c3 * t377;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-h[26] * t66 + t224) + c1 * (2.0 * h[26] * t68 + t352)
+            - (c1 * (h[26] * t69 + t279) + s1 * (h[26] * t226 + t382));
+        let t384 = qd[1] * h[27] - h[28] * t67;
+        let t385 = t64 * t384;
+        let t386 = h[28] * t64;
+        let t387 = h[7] * t73;
+        let t388 = h[7] * t64;
+        let t389 = h[24] * t73 - h[7] * t72;
+        let t390 = -h[24] * t64;
+        let t391 = t390 - h[7] * t280;
+        let t392 = qdd[0] * p.l2;
+        let t393 = 9.81 * c1 - s1 * t392;
+        let t394 = 2.0 * p.l4 * t68 + t393 + p.l5 * (t155 + t281);
+        let t395 = -(-t73 * t388 - t64 * t387) + h[25] * t282 - h[9] * t394
+            - (t72 * t391 + t280 * t389);
+        let t396 = h[22] * t107 - h[4] * t106;
+        let t397 = -h[22] * t64;
+        let t398 = t397 - h[4] * t300;
+        let t399 = h[17] * t138;
+        let t400 = h[15] * t134 + h[16] * t146;
+        let t401 = h[15] * t305 + h[16] * t317;
+        let t402 = h[17] * t312;
+        let t403 = h[2] * t147;
+        let t404 = h[2] * t317;
+        let t405 = h[13] * t331;
+        let t406 = p.l4 * (t155 - t281);
+        let t407 = c1 * t392;
+        let t408 = -9.81 * s1 - t407;
+        let t409 = t408 + p.l4 * t226 + p.l5 * (t74 + t373);
+        let t410 = c2 * t406 - s2 * t409;
+        let t411 = h[0] * t355 + t410;
+        let t412 = -h[0] * t380 + s2 * t406 + c2 * t409;
+        let t413 = -h[1] * t357 + s3 * t412 + c3 * t411;
+        let t414 = c3 * t412 - s3 * t411;
+        let t415 = h[1] * t374 + t414;
+        let t416 = c4 * t413 - s4 * t415;
+        let t417 = p.l10 * t361 + p.l11 * (t131 * t311 - t64 * t137 - t319) + t416;
+        let t418 = t394 + h[0] * t283;
+        let t419 = t418 + h[1] * t303;
+        let t420 = -p.l11 * (t364 + 2.0 * t305 * t124) + t419 + p.l10 * t309;
+        let t421 = c5 * t420 - s5 * t417;
+        let t422 = s6
+            * (p.l12 * t330 + p.l13 * (t134 * t312 + t305 * t138 - t336) + t421);
+        let t423 = -p.l10 * t365 + s4 * t413 + c4 * t415 + p.l11 * (t308 + t307);
+        let t424 = -p.l13 * (t313 + 2.0 * t317 * t146) + p.l12 * t367 + t423;
+        let t425 = h[13] * t188;
+        let t426 = t315 * t425 + h[12] * t336
+            + 0.5 * h[2] * (qd[6] * t331 + s6 * t319 + c6 * t318);
+        let t427 = t143 * t405 + p.l14 * t337 - 0.5 * (t331 * t403 + t404 * t188) + t426
+            + h[3] * (c6 * t424 - t422);
+        let t428 = t138 * t401 - (t134 * t402 + t305 * t399) + h[16] * t319 + t312 * t400
+            - p.l13 * t339 + t427;
+        let t429 = h[12] * t147 + 0.5 * h[2] * t143;
+        let t430 = h[12] * t317 + 0.5 * h[2] * t315;
+        let t431 = t188 * t430 + p.l15 * t337 - (t147 * t405 + t317 * t425)
+            + 0.5 * h[2] * t336 + t331 * t429;
+        let t432 = -h[3]
+            * (-p.l12 * t314 + s5 * t420 + p.l13 * (t366 + t318) + c5 * t417);
+        let t433 = -p.l15 * t334 + 0.5 * (t404 * t147 + t317 * t403)
+            - (t143 * t430 + t315 * t429) + h[13] * t320 + t432;
+        let t434 = -p.l14 * t327 + t433;
+        let t435 = h[16] * t134;
+        let t436 = h[16] * t305;
+        let t437 = t436 * t134 + t305 * t435 - (t146 * t401 + t317 * t400) + h[17] * t318
+            - h[14] * t423 - p.l12 * t368 + p.l13 * t328;
+        let t438 = c6 * t431 + t437 - s6 * t434;
+        let t439 = h[19] * t131 + h[20] * t124;
+        let t440 = h[20] * t131;
+        let t441 = h[20] * t64;
+        let t442 = -h[19] * t64;
+        let t443 = t442 + h[20] * t305;
+        let t444 = -t441 * t131 - t64 * t440 - (t124 * t443 + t305 * t439) - h[18] * t419
+            + h[21] * t307 + p.l11 * t369;
+        let t445 = t444 - p.l10 * t341 - s5 * t438 + c5 * t428;
+        let t446 = h[21] * t137;
+        let t447 = h[21] * t311;
+        let t448 = t146 * t402 - (t312 * t435 + t436 * t138) + t317 * t399 + h[15] * t319
+            + h[16] * t336 + h[14] * t421 + p.l12 * t339;
+        let t449 = s6 * t431 + t448 + c6 * t434;
+        let t450 = h[20] * t75 + t137 * t443 - (t131 * t447 - t64 * t446) + t311 * t439
+            - p.l11 * t362 + t449;
+        let t451 = -h[4] * t75 - (t122 * t398 + t304 * t396) + h[23] * t306 + s4 * t450
+            + c4 * t445;
+        let t452 = h[4] * t107;
+        let t453 = -t452;
+        let t454 = t453 + h[23] * t106;
+        let t455 = h[4] * t64;
+        let t456 = t455 + h[23] * t300;
+        let t457 = t106 * t398 + t300 * t396 + h[6] * t418 - (t107 * t456 - t64 * t454)
+            + 0.5 * h[1] * t350;
+        let t458 = 0.5 * h[1] * t233 + h[1] * t342 + c4 * t450 - s4 * t445 + t457;
+        let t459 = -0.5 * h[0] * t228 + t395 - 0.5 * h[0] * t299 + c3 * t451
+            - h[0] * t351 - s3 * t458;
+        let t460 = h[25] * t87;
+        let t461 = h[25] * t285;
+        let t462 = -h[7] * t75 + t87 * t391 - (-t73 * t461 - t64 * t460) - t285 * t389
+            + s3 * t451 + c3 * t458;
+        let t463 = -t67 * t386 + t385 + h[29] * t281 + p.l5 * t352 + c2 * t462
+            - s2 * t459 - p.l4 * (s2 * t381 + c2 * t379);
+        let t464 = t138 * t400;
+        let t465 = t134 * t138;
+        let t466 = t131 * t137;
+        let t467 = t393 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t468 = p.l2 * qd[0] * qd[0];
+        let t469 = -t74;
+        let t470 = t468 - p.l5 * (t225 + t65) + p.l4 * (t469 + t373);
+        let t471 = -s2 * t467 + c2 * t470;
+        let t472 = h[0] * t227 + t471;
+        let t473 = c3 * t472;
+        let t474 = c2 * t467;
+        let t475 = s2 * t470;
+        let t476 = -h[0] * t272 + t474 + t475;
+        let t477 = s3 * t476;
+        let t478 = -h[1] * t261 + t477 + t473;
+        let t479 = -s3 * t472 + c3 * t476;
+        let t480 = h[1] * t231 + t479;
+        let t481 = c4 * t478 - s4 * t480;
+        let t482 = p.l10 * t240 + p.l11 * (t466 - t151) + t481;
+        let t483 = 9.81 * s1 + t407 - p.l4 * t66 + p.l5 * (t469 + t75);
+        let t484 = t483 + h[0] * t78;
+        let t485 = t484 + h[1] * t114;
+        let t486 = -p.l11 * (t246 + t124 * t124) + t485 + p.l10 * t133;
+        let t487 = c5 * t486 - s5 * t482;
+        let t488 = p.l12 * t187 + p.l13 * (t465 - t202) + t487;
+        let t489 = s4 * t478;
+        let t490 = c4 * t480;
+        let t491 = -p.l10 * t247 + t490 + t489 + p.l11 * (t132 + t130);
+        let t492 = -p.l13 * (t146 * t146 + t139) + t491 + p.l12 * t249;
+        let t493 = c6 * t161;
+        let t494 = s6 * t152;
+        let t495 = qd[6] * t188;
+        let t496 = -0.5 * t188 * t403 + t143 * t425 + h[12] * t203
+            + 0.5 * h[2] * (t495 + t494 + t493);
+        let t497 = -t134 * t399 + t464 + h[16] * t152 + p.l14 * t204 + t496
+            - p.l13 * t207 + h[3] * (c6 * t492 - s6 * t488);
+        let t498 = s5 * t497;
+        let t499 = c5 * t482;
+        let t500 = s5 * t486;
+        let t501 = -h[3] * (-p.l12 * t140 + t500 + p.l13 * (t248 + t161) + t499);
+        let t502 = 0.5 * t147 * t403 - p.l14 * t182 - t143 * t429 - p.l15 * t196
+            + h[13] * t163 + t501;
+        let t503 = -s6 * t502;
+        let t504 = p.l15 * t204;
+        let t505 = t188 * t429;
+        let t506 = -t147 * t425 + t505 + t504 + 0.5 * h[2] * t203;
+        let t507 = c6 * t506;
+        let t508 = t134 * t435 - t146 * t400 + h[17] * t161 - h[14] * t491 + t507
+            - p.l12 * t252 + p.l13 * t183;
+        let t509 = t503 + t508;
+        let t510 = c5 * t509;
+        let t511 = c2 * t269;
+        let t512 = s2 * t277;
+        let t513 = h[29] * t64;
+        let t514 = qdd[1] * h[28] + qd[1] * t513 + t87 * t387 - t385 + t72 * t460
+            + h[24] * t157 - h[7] * t111 + 0.5 * h[0] * t229 + h[9] * t471
+            + 0.5 * h[0] * t230;
+        let t515 = h[22] * t158 + t122 * t454 - 0.5 * h[1] * t238 - h[4] * t128
+            - h[6] * t479 + t514 - 0.5 * h[1] * t257 - h[1] * t256;
+        let t516 = h[19] * t159 - t440 * t137 + t124 * t446 + h[20] * t151 + h[18] * t481
+            + p.l10 * t243 + t515;
+        let t517 = qd[1] * h[28];
+        let t518 = t67 * t384;
+        let t519 = s6 * t506;
+        let t520 = c6 * t502;
+        let t521 = t137 * t439;
+        let t522 = h[20] * t159 - t131 * t446 - t138 * t435 + t521 + t146 * t399
+            + h[15] * t152 + h[16] * t202 + h[14] * t487 + p.l12 * t207 - p.l11 * t243;
+        let t523 = t519 + t520 + t522;
+        let t524 = c4 * t523;
+        let t525 = -s5 * t509;
+        let t526 = c5 * t497;
+        let t527 = t131 * t440 - t124 * t439 - h[18] * t485 + h[21] * t130 + p.l11 * t253
+            + t526 - p.l10 * t210;
+        let t528 = t525 + t527;
+        let t529 = -s4 * t528;
+        let t530 = 0.5 * h[1] * t118 + t106 * t396 - t107 * t454 + h[6] * t484
+            + 0.5 * h[1] * t222 + h[1] * t211 + t529;
+        let t531 = t524 + t530;
+        let t532 = -s3 * t531;
+        let t533 = t122 * t396;
+        let t534 = c4 * t528;
+        let t535 = s4 * t523;
+        let t536 = -h[4] * t158 - t533 + h[23] * t128 + t535 + t534;
+        let t537 = c3 * t536;
+        let t538 = -t73 * t387 - 0.5 * h[0] * t82 - t72 * t389 - h[9] * t483
+            + h[25] * t77 - 0.5 * h[0] * t103 + t537;
+        let t539 = -h[0] * t223 + t532 + t538;
+        let t540 = -s2 * t539;
+        let t541 = t87 * t389;
+        let t542 = s3 * t536;
+        let t543 = c3 * t531;
+        let t544 = -t73 * t460 - h[7] * t157 + t541 + t543 + t542;
+        let t545 = c2 * t544;
+        let t546 = qd[1] * t517 - h[26] * t468 + t518 + h[29] * t75 + p.l5 * t224 + t545
+            + t540;
+        let t547 = h[29] * t67;
+        let t548 = -t388 * t87 - t285 * t387 - t72 * t461 + h[24] * t75 + t280 * t460
+            - h[7] * t301;
+        let t549 = h[19] * t75 + t124 * t447 - (t440 * t311 - t441 * t137) + t305 * t446
+            + h[20] * t319 + h[18] * t416 + p.l10 * t362;
+        let t550 = t549 + c5 * t438 + s5 * t428;
+        let t551 = h[22] * t75 + t122 * t456 + t304 * t454 - h[4] * t306 - h[6] * t414
+            - 0.5 * h[1] * t376;
+        let t552 = -0.5 * h[1] * t372 - h[1] * t375 + t550 + t551;
+        let t553 = -0.5 * h[0] * t354 + h[9] * t410 + t548 + 0.5 * h[0] * t356 + t552
+            + h[0] * t378;
+        let t554 = -qd[1] * t547 - (-t64 * t386 - t518) + t553 - p.l5 * t382;
+        let t555 = c1 * (t498 + t510 + t516 + h[0] * t268 - p.l5 * t279)
+            - s1 * (-p.l4 * (t512 + t511) + t546) + s1 * t554;
+        let t556 = -(c1 * t463 + t555 - p.l2 * t383);
+        let t557 = -t67 * t517 - t67 * t547 + t64 * t513 + h[26] * t408 + h[28] * t75
+            + c2 * t459;
+        let t558 = s2 * t462 + p.l4 * t382 + t557;
+        let t559 = -t552;
+        let t560 = p.l2 * s1;
+        let t561 = -t70 + t71;
+        let t562 = t271 + t72 * t561;
+        let t563 = -t273 - t274;
+        let t564 = -t91 - t96;
+        let t565 = h[0] * t561;
+        let t566 = (p.f_skin
+            * ((-t565 * t89 + 2.0 * t99 * t97 + 2.0 * t564 * t100) / t296)) / t297;
+        let t567 = t564 * t102 - t100 * t566;
+        let t568 = t104 - s3 * t561;
+        let t569 = t122 * t568;
+        let t570 = -t232 - t234;
+        let t571 = t120 + c3 * t561;
+        let t572 = c4 * t571 - s4 * t568;
+        let t573 = s4 * t571 + c4 * t568;
+        let t574 = t124 * t572 + t137 * t573;
+        let t575 = s5 * t572;
+        let t576 = -2.0 * t575 * t138;
+        let t577 = 2.0 * t573 * t134 + t576;
+        let t578 = s6 * t573 - c6 * t575;
+        let t579 = c5 * t572;
+        let t580 = -t108 - t109 - t110;
+        let t581 = qd[2] * t561 + t76;
+        let t582 = qd[3] * t568 + c3 * t580 + s3 * t581;
+        let t583 = -qd[3] * t571 - s3 * t580 + c3 * t581;
+        let t584 = -qd[4] * t573 + c4 * t582 - s4 * t583;
+        let t585 = -qd[5] * t579 - s5 * t584;
+        let t586 = qd[4] * t572 + s4 * t582 + c4 * t583;
+        let t587 = -qd[6] * t578 + c6 * t586 - s6 * t585;
+        let t588 = -t168 - t169;
+        let t589 = t173 + c3 * t588;
+        let t590 = t167 - s3 * t588;
+        let t591 = c4 * t589 - s4 * t590;
+        let t592 = c5 * t591;
+        let t593 = t592 + h[3] * (t147 * t578 + t579 * t143 - t587);
+        let t594 = -h[14] * t577 + t593;
+        let t595 = -t575 * t146 + t579 * t138 + t586;
+        let t596 = c6 * t573 + s6 * t575;
+        let t597 = s5 * t591;
+        let t598 = s4 * t589 + c4 * t590;
+        let t599 = s6 * t598 - c6 * t597;
+        let t600 = t599 - h[3] * (2.0 * t579 * t147 + 2.0 * t596 * t188);
+        let t601 = -qd[5] * t575 + c5 * t584;
+        let t602 = c6 * t598 + s6 * t597;
+        let t603 = t602 + h[3] * (t596 * t143 + t578 * t188 + t601);
+        let t604 = c6 * t600 - s6 * t603;
+        let t605 = h[14] * t595 + t604;
+        let t606 = c5 * t594 - s5 * t605;
+        let t607 = h[18] * t574 + t606;
+        let t608 = t137 * t572;
+        let t609 = t134 * t579 + t573 * t146;
+        let t610 = t609 - t585;
+        let t611 = s6 * t600 + c6 * t603;
+        let t612 = h[14] * t610 + t611;
+        let t613 = -2.0 * h[18] * t608 + t612;
+        let t614 = c3 * t564 + s3 * t99;
+        let t615 = -t565 + 0.5 * h[1] * t568;
+        let t616 = -s3 * t564 + c3 * t99;
+        let t617 = (p.f_skin
+            * ((2.0 * t212 * t615 + 2.0 * t614 * t216 + 2.0 * t616 * t219) / t347))
+            / t348;
+        let t618 = c3 * t570 + t237 - 2.0 * h[6] * t569 + s4 * t613 + t614 * t221
+            + c4 * t607 - t216 * t617;
+        let t619 = t122 * t571 + t106 * t568;
+        let t620 = t262 - s3 * t570;
+        let t621 = c4 * t613 - s4 * t607;
+        let t622 = t616 * t221 - t219 * t617;
+        let t623 = t620 + h[6] * t619 + t621 + t622;
+        let t624 = c3 * t618 - s3 * t623;
+        let t625 = h[9] * t562 + t563 + t567 + t624;
+        let t626 = t87 * t561;
+        let t627 = -2.0 * h[9] * t626 + t229 + t99 * t102 - t97 * t566 + s3 * t618
+            + c3 * t623;
+        let t628 = -t512 + c2 * t627 - (t511 + s2 * t625);
+        let t629 = p.l2 * c1;
+        let t630 = t73 * t87 - t580;
+        let t631 = -0.5 * t565 * t102 - t89 * t566;
+        let t632 = t107 * t571 + t583;
+        let t633 = t131 * t573;
+        let t634 = t633 - t584;
+        let t635 = s5 * t594 + c5 * t605;
+        let t636 = h[18] * t634 + t635;
+        let t637 = t615 * t221 - t212 * t617;
+        let t638 = h[6] * t632 + t636 + t637;
+        let t639 = h[9] * t630 + t631 + t638;
+        let t640 = h[13] * t596;
+        let t641 = h[12] * t579 + 0.5 * h[2] * t578;
+        let t642 = t188 * t641 + p.l15 * t602 - (t147 * t640 + t579 * t425) + t596 * t429
+            + 0.5 * h[2] * t601;
+        let t643 = h[2] * t579;
+        let t644 = -t474 - t475;
+        let t645 = h[0] * t562 + t644;
+        let t646 = -2.0 * h[0] * t626 + t471;
+        let t647 = -2.0 * h[1] * t569 + s3 * t646 + c3 * t645;
+        let t648 = -s3 * t645 + c3 * t646;
+        let t649 = h[1] * t619 + t648;
+        let t650 = c4 * t647 - s4 * t649;
+        let t651 = p.l10 * t574 + p.l11 * (t131 * t572 - t586) + t650;
+        let t652 = h[0] * t630;
+        let t653 = t652 + h[1] * t632;
+        let t654 = -p.l11 * (2.0 * t608 + 2.0 * t124 * t573) + t653 + p.l10 * t634;
+        let t655 = -h[3]
+            * (-p.l12 * t577 + s5 * t654 + p.l13 * (t609 + t585) + c5 * t651);
+        let t656 = -p.l15 * t599 + 0.5 * (t643 * t147 + t579 * t403)
+            - (t143 * t641 + t578 * t429) + h[13] * t587 + t655;
+        let t657 = -p.l14 * t592 + t656;
+        let t658 = h[15] * t573 + h[16] * t579;
+        let t659 = -2.0 * p.l10 * t608 + c4 * t649 + s4 * t647 + p.l11 * (t633 + t584);
+        let t660 = h[16] * t573;
+        let t661 = t134 * t660 + t573 * t435 - (t146 * t658 + t579 * t400) + h[17] * t585
+            - h[14] * t659 - p.l12 * t611 + p.l13 * t593;
+        let t662 = c6 * t642 + t661 - s6 * t657;
+        let t663 = h[21] * t572;
+        let t664 = h[17] * t575;
+        let t665 = c5 * t654 - s5 * t651;
+        let t666 = p.l12 * t595 + p.l13 * (-t134 * t575 + t573 * t138 - t601) + t665;
+        let t667 = -p.l13 * (t576 + 2.0 * t579 * t146) + p.l12 * t610 + t659;
+        let t668 = t578 * t425 + h[12] * t601
+            + 0.5 * h[2] * (qd[6] * t596 + s6 * t586 + c6 * t585);
+        let t669 = t143 * t640 + p.l14 * t602 - 0.5 * (t596 * t403 + t643 * t188) + t668
+            + h[3] * (c6 * t667 - s6 * t666);
+        let t670 = t138 * t658 - (-t134 * t664 + t573 * t399) - t575 * t400
+            + h[16] * t586 - p.l13 * t604 + t669;
+        let t671 = -t440 * t572 + t124 * t663 + t573 * t446 + h[20] * t586 + h[18] * t650
+            + p.l10 * t606 + s5 * t670;
+        let t672 = c5 * t662 + t671;
+        let t673 = h[23] * t571;
+        let t674 = t122 * t673 + t568 * t454 - 0.5 * h[1] * t620 - h[4] * t582
+            - h[6] * t648 - 0.5 * h[1] * t622;
+        let t675 = -h[1] * t621 + t672 + t674;
+        let t676 = h[25] * t561;
+        let t677 = t387 * t561 + t72 * t676 + t87 * t460 - h[7] * t581 + h[9] * t644
+            + 0.5 * h[0] * t567;
+        let t678 = 0.5 * h[0] * t563 + t677 + t675 + h[0] * t624;
+        let t679 = h[20] * t573;
+        let t680 = -(t124 * t679 + t573 * t439) - h[18] * t653 + h[21] * t584
+            + p.l11 * t612 - p.l10 * t635;
+        let t681 = t680 - s5 * t662 + c5 * t670;
+        let t682 = -t146 * t664 - (-t575 * t435 + t660 * t138) + t579 * t399
+            + h[15] * t586 + h[16] * t601 + h[14] * t665 + p.l12 * t604;
+        let t683 = s6 * t642 + t682 + c6 * t657;
+        let t684 = -t131 * t663 + t137 * t679 + t572 * t439 - p.l11 * t606 + t683;
+        let t685 = h[4] * t571;
+        let t686 = -t107 * t673 - t106 * t685 + t571 * t396 + h[6] * t652 + h[1] * t636
+            + 0.5 * h[1] * t637;
+        let t687 = c4 * t684 - s4 * t681 + t686;
+        let t688 = h[7] * t87;
+        let t689 = -(-t122 * t685 + t568 * t396) + h[23] * t582 + s4 * t684 + c4 * t681;
+        let t690 = h[25] * t580 - (-t72 * t688 + t541) - 0.5 * h[0] * t631 + c3 * t689;
+        let t691 = t690 - h[0] * t638 - s3 * t687;
+        let t692 = -t73 * t676 - t87 * t688 + t561 * t389 + s3 * t689 + c3 * t687;
+        let t693 = p.l5 * t639 - s2 * t544 + c2 * t692
+            - p.l4 * (t278 + t270 + s2 * t627 + c2 * t625) - (c2 * t539 + s2 * t691);
+        let t694 = t629 * t639 - s1 * (t678 - p.l5 * t628) - c1 * t693;
+        let t695 = -t560 * t628 + t694;
+        let t696 = t545 + t540 + s2 * t692 + c2 * t691 + p.l4 * t628;
+        let t697 = -t675;
+        let t698 = c1 * s2;
+        let t699 = c1 * c2;
+        let t700 = c1 * h[33];
+        let t701 = c1 * p.l4;
+        let t702 = s1 * h[34];
+        let t703 = c2 * t701 - s2 * t702;
+        let t704 = s2 * t701 + c2 * t702;
+        let t705 = -t105 - t104;
+        let t706 = t122 * t705;
+        let t707 = t123 - s4 * t705;
+        let t708 = t136 + c4 * t705;
+        let t709 = t124 * t707 + t137 * t708;
+        let t710 = s5 * t707;
+        let t711 = -2.0 * t710 * t138;
+        let t712 = 2.0 * t708 * t134 + t711;
+        let t713 = s6 * t708 - c6 * t710;
+        let t714 = c5 * t707;
+        let t715 = -t167 - t171;
+        let t716 = t193 - s4 * t715;
+        let t717 = c5 * t716;
+        let t718 = qd[3] * t705 + t112;
+        let t719 = -t127 - t126 - t125;
+        let t720 = -qd[4] * t708 + c4 * t718 - s4 * t719;
+        let t721 = -qd[5] * t714 - s5 * t720;
+        let t722 = qd[4] * t707 + s4 * t718 + c4 * t719;
+        let t723 = -qd[6] * t713 + c6 * t722 - s6 * t721;
+        let t724 = t717 + h[3] * (t147 * t713 + t714 * t143 - t723);
+        let t725 = -h[14] * t712 + t724;
+        let t726 = -t710 * t146 + t714 * t138 + t722;
+        let t727 = c6 * t708 + s6 * t710;
+        let t728 = s5 * t716;
+        let t729 = t175 + c4 * t715;
+        let t730 = s6 * t729 - c6 * t728;
+        let t731 = t730 - h[3] * (2.0 * t714 * t147 + 2.0 * t727 * t188);
+        let t732 = c6 * t729 + s6 * t728;
+        let t733 = -qd[5] * t710 + c5 * t720;
+        let t734 = t732 + h[3] * (t727 * t143 + t713 * t188 + t733);
+        let t735 = c6 * t731 - s6 * t734;
+        let t736 = h[14] * t726 + t735;
+        let t737 = c5 * t725 - s5 * t736;
+        let t738 = h[18] * t709 + t737;
+        let t739 = t137 * t707;
+        let t740 = t134 * t714 + t708 * t146;
+        let t741 = t740 - t721;
+        let t742 = s6 * t731 + c6 * t734;
+        let t743 = h[14] * t741 + t742;
+        let t744 = -2.0 * h[18] * t739 + t743;
+        let t745 = h[1] * t705;
+        let t746 = -t215 - t214;
+        let t747 = (p.f_skin
+            * ((t745 * t212 + 2.0 * t746 * t219 + 2.0 * t216 * t218) / t347)) / t348;
+        let t748 = -2.0 * h[6] * t706 + t238 + s4 * t744 + t218 * t221 + c4 * t738
+            - t216 * t747;
+        let t749 = t260 + t106 * t705;
+        let t750 = -t262 - t263;
+        let t751 = c4 * t744 - s4 * t738;
+        let t752 = t746 * t221 - t219 * t747;
+        let t753 = t750 + h[6] * t749 + t751 + t752;
+        let t754 = -t276 + c3 * t748 - (t275 + s3 * t753);
+        let t755 = t107 * t122 + t719;
+        let t756 = t131 * t708;
+        let t757 = t756 - t720;
+        let t758 = s5 * t725 + c5 * t736;
+        let t759 = h[18] * t757 + t758;
+        let t760 = 0.5 * t745 * t221 - t212 * t747;
+        let t761 = h[6] * t755 + t759 + t760;
+        let t762 = t267 + t259 + s3 * t748 + c3 * t753;
+        let t763 = h[4] * t122;
+        let t764 = h[15] * t708 + h[16] * t714;
+        let t765 = h[17] * t710;
+        let t766 = h[2] * t714;
+        let t767 = h[13] * t727;
+        let t768 = -2.0 * h[1] * t706 + t479;
+        let t769 = -t473 - t477;
+        let t770 = h[1] * t749 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t709 + t771 + p.l11 * (t131 * t707 - t722);
+        let t773 = h[1] * t755;
+        let t774 = -p.l11 * (2.0 * t739 + 2.0 * t124 * t708) + t773 + p.l10 * t757;
+        let t775 = c5 * t774 - s5 * t772;
+        let t776 = p.l12 * t726 + p.l13 * (-t134 * t710 + t708 * t138 - t733) + t775;
+        let t777 = -2.0 * p.l10 * t739 + c4 * t770 + s4 * t768 + p.l11 * (t756 + t720);
+        let t778 = -p.l13 * (t711 + 2.0 * t714 * t146) + t777 + p.l12 * t741;
+        let t779 = t713 * t425 + h[12] * t733
+            + 0.5 * h[2] * (qd[6] * t727 + s6 * t722 + c6 * t721);
+        let t780 = t143 * t767 + p.l14 * t732 - 0.5 * (t727 * t403 + t766 * t188) + t779
+            + h[3] * (c6 * t778 - s6 * t776);
+        let t781 = t138 * t764 - (-t134 * t765 + t708 * t399) - t710 * t400
+            + h[16] * t722 - p.l13 * t735 + t780;
+        let t782 = h[12] * t714 + 0.5 * h[2] * t713;
+        let t783 = t188 * t782 + p.l15 * t732 - (t147 * t767 + t714 * t425) + t727 * t429
+            + 0.5 * h[2] * t733;
+        let t784 = -h[3]
+            * (-p.l12 * t712 + s5 * t774 + p.l13 * (t740 + t721) + c5 * t772);
+        let t785 = -p.l15 * t730 + 0.5 * (t766 * t147 + t714 * t403)
+            - (t143 * t782 + t713 * t429) + h[13] * t723 + t784;
+        let t786 = -p.l14 * t717 + t785;
+        let t787 = h[16] * t708;
+        let t788 = t134 * t787 + t708 * t435 - (t146 * t764 + t714 * t400) + h[17] * t721
+            - h[14] * t777 - p.l12 * t742 + p.l13 * t724;
+        let t789 = c6 * t783 + t788 - s6 * t786;
+        let t790 = h[20] * t708;
+        let t791 = -(t124 * t790 + t708 * t439) - h[18] * t773 + h[21] * t720
+            + p.l11 * t743 - p.l10 * t758;
+        let t792 = t791 - s5 * t789 + c5 * t781;
+        let t793 = h[21] * t707;
+        let t794 = -t146 * t765 - (-t710 * t435 + t787 * t138) + t714 * t399
+            + h[15] * t722 + h[16] * t733 + h[14] * t775 + p.l12 * t735;
+        let t795 = s6 * t783 + t794 + c6 * t786;
+        let t796 = -t131 * t793 + t137 * t790 + t707 * t439 - p.l11 * t737 + t795;
+        let t797 = -(-t122 * t763 + t705 * t396) + h[23] * t718 + s4 * t796 + c4 * t792;
+        let t798 = h[23] * t122;
+        let t799 = -t107 * t798 - t106 * t763 + t533 + h[1] * t759 - s4 * t792
+            + 0.5 * h[1] * t760;
+        let t800 = c4 * t796 + t799;
+        let t801 = c3 * t797 - t542 - h[0] * t761 - (t543 + s3 * t800);
+        let t802 = -t440 * t707 + t124 * t793 + t708 * t446 + h[20] * t722 + h[18] * t771
+            + p.l10 * t737 + s5 * t781;
+        let t803 = c5 * t789 + t802;
+        let t804 = t122 * t798 + t705 * t454 - 0.5 * h[1] * t750 - h[4] * t718
+            - h[6] * t769 - 0.5 * h[1] * t752;
+        let t805 = -h[1] * t751 + t803 + t804;
+        let t806 = t805 + h[0] * t754;
+        let t807 = s3 * t797 + t532 + t537 + c3 * t800;
+        let t808 = t700 * t761 + t704 * t762 + t703 * t754 - t699 * t807 - s1 * t806
+            + t698 * t801;
+        let t809 = p.l4 * s2;
+        let t810 = p.l4 * c2;
+        let t811 = t810 * t762 - t809 * t754 + s2 * t807 + c2 * t801;
+        let t812 = -t805;
+        let t813 = -s3 * t698 - c3 * t699;
+        let t814 = c3 * t698 - s3 * t699;
+        let t815 = h[0] * t698;
+        let t816 = t700 - t815;
+        let t817 = s1 * h[0];
+        let t818 = -t817 + t703;
+        let t819 = s3 * t704 + c3 * t818;
+        let t820 = c3 * t704 - s3 * t818;
+        let t821 = -t119;
+        let t822 = t821 - t123;
+        let t823 = t246 + t124 * t822;
+        let t824 = s5 * t822;
+        let t825 = -2.0 * t824 * t138;
+        let t826 = 2.0 * t137 * t134 + t825;
+        let t827 = s6 * t137;
+        let t828 = t827 - c6 * t824;
+        let t829 = c5 * t822;
+        let t830 = -t150 - t148 - t149;
+        let t831 = -qd[5] * t829 - s5 * t830;
+        let t832 = qd[4] * t822 + t129;
+        let t833 = -qd[6] * t828 + c6 * t832 - s6 * t831;
+        let t834 = -t192 - t193;
+        let t835 = c5 * t834;
+        let t836 = t835 + h[3] * (t147 * t828 + t829 * t143 - t833);
+        let t837 = -h[14] * t826 + t836;
+        let t838 = -t824 * t146 + t829 * t138 + t832;
+        let t839 = c6 * t137;
+        let t840 = t839 + s6 * t824;
+        let t841 = s5 * t834;
+        let t842 = s6 * t176 - c6 * t841;
+        let t843 = t842 - h[3] * (2.0 * t829 * t147 + 2.0 * t840 * t188);
+        let t844 = -qd[5] * t824 + c5 * t830;
+        let t845 = c6 * t176 + s6 * t841;
+        let t846 = t845 + h[3] * (t840 * t143 + t828 * t188 + t844);
+        let t847 = c6 * t843 - s6 * t846;
+        let t848 = h[14] * t838 + t847;
+        let t849 = c5 * t837 - s5 * t848;
+        let t850 = h[18] * t823 + t849;
+        let t851 = t137 * t822;
+        let t852 = t134 * t829 + t137 * t146;
+        let t853 = t852 - t831;
+        let t854 = s6 * t843 + c6 * t846;
+        let t855 = h[14] * t853 + t854;
+        let t856 = -2.0 * h[18] * t851 + t855;
+        let t857 = s4 * t856 + t255 + c4 * t850 + t245;
+        let t858 = t466 - t830;
+        let t859 = s5 * t837 + c5 * t848;
+        let t860 = h[18] * t858 + t859;
+        let t861 = c4 * t856 - t265 - (s4 * t850 + t264);
+        let t862 = h[13] * t840;
+        let t863 = h[12] * t829 + 0.5 * h[2] * t828;
+        let t864 = t188 * t863 + p.l15 * t845 - (t147 * t862 + t829 * t425) + t840 * t429
+            + 0.5 * h[2] * t844;
+        let t865 = h[2] * t829;
+        let t866 = -p.l11 * (2.0 * t851 + 2.0 * t239) + p.l10 * t858;
+        let t867 = -t489 - t490;
+        let t868 = p.l10 * t823 + p.l11 * (t131 * t822 - t832) + t867;
+        let t869 = -h[3]
+            * (-p.l12 * t826 + s5 * t866 + p.l13 * (t852 + t831) + c5 * t868);
+        let t870 = -p.l15 * t842 + 0.5 * (t865 * t147 + t829 * t403)
+            - (t143 * t863 + t828 * t429) + h[13] * t833 + t869;
+        let t871 = -p.l14 * t835 + t870;
+        let t872 = h[16] * t137;
+        let t873 = h[15] * t137;
+        let t874 = t873 + h[16] * t829;
+        let t875 = -2.0 * p.l10 * t851 + t481 + p.l11 * (t466 + t830);
+        let t876 = t134 * t872 + t137 * t435 - (t146 * t874 + t829 * t400) + h[17] * t831
+            - h[14] * t875 - p.l12 * t854 + p.l13 * t836;
+        let t877 = c6 * t864 + t876 - s6 * t871;
+        let t878 = h[20] * t137;
+        let t879 = h[17] * t824;
+        let t880 = c5 * t866 - s5 * t868;
+        let t881 = p.l12 * t838 + p.l13 * (-t134 * t824 + t137 * t138 - t844) + t880;
+        let t882 = -p.l13 * (t825 + 2.0 * t829 * t146) + p.l12 * t853 + t875;
+        let t883 = t828 * t425 + h[12] * t844
+            + 0.5 * h[2] * (qd[6] * t840 + s6 * t832 + c6 * t831);
+        let t884 = t143 * t862 + p.l14 * t845 - 0.5 * (t840 * t403 + t865 * t188) + t883
+            + h[3] * (c6 * t882 - s6 * t881);
+        let t885 = t138 * t874 - (-t134 * t879 + t137 * t399) - t824 * t400
+            + h[16] * t832 - p.l13 * t847 + t884;
+        let t886 = -(t124 * t878 + t521) + h[21] * t830 + p.l11 * t855 - p.l10 * t859
+            + c5 * t885;
+        let t887 = -s5 * t877 + t886;
+        let t888 = h[21] * t822;
+        let t889 = -t146 * t879 - (-t824 * t435 + t872 * t138) + t829 * t399
+            + h[15] * t832 + h[16] * t844 + h[14] * t880 + p.l12 * t847;
+        let t890 = s6 * t864 + t889 + c6 * t871;
+        let t891 = -t131 * t888 + t137 * t878 + t822 * t439 - p.l11 * t849 + t890;
+        let t892 = s4 * t891 + t524 + t529 + c4 * t887;
+        let t893 = -t440 * t822 + t124 * t888 + t137 * t446 + h[20] * t832 + h[18] * t867
+            + p.l10 * t849 + s5 * t885;
+        let t894 = c5 * t877 + t893;
+        let t895 = t894 - h[1] * t861;
+        let t896 = h[1] * t860 + c4 * t891 - t535 - (t534 + s4 * t887);
+        let t897 = t816 * t860 + t819 * t857 + t820 * t861 - s1 * t895 + t813 * t896
+            + t814 * t892;
+        let t898 = -c2 * s3 + s2 * c3;
+        let t899 = c2 * c3 + s2 * s3;
+        let t900 = c2 * h[0];
+        let t901 = -c3 * t809 + s3 * t810;
+        let t902 = s3 * t809 + c3 * t810;
+        let t903 = -t900 * t860 + t901 * t857 + t902 * t861 + t898 * t896 + t899 * t892;
+        let t904 = c3 * h[0];
+        let t905 = s3 * h[0];
+        let t906 = t904 * t857 - t905 * t861 + t895;
+        let t907 = -t895;
+        let t908 = s4 * t814 + c4 * t813;
+        let t909 = c4 * t814 - s4 * t813;
+        let t910 = h[1] * t813;
+        let t911 = t816 + t910;
+        let t912 = s1 * h[1];
+        let t913 = t912 + t820;
+        let t914 = c4 * t819 - s4 * t913;
+        let t915 = s4 * t819 + c4 * t913;
+        let t916 = -t145 - t144;
+        let t917 = t138 * t916;
+        let t918 = c6 * t916;
+        let t919 = -t200 - t201 - t199;
+        let t920 = -qd[6] * t918 - s6 * t919;
+        let t921 = t190 + h[3] * (t147 * t918 + t138 * t143 - t920);
+        let t922 = -2.0 * h[14] * t917 + t921;
+        let t923 = t139 + t146 * t916;
+        let t924 = s6 * t916;
+        let t925 = -t181 - t177;
+        let t926 = c6 * t925;
+        let t927 = t926 - h[3] * (2.0 * t138 * t147 - 2.0 * t924 * t188);
+        let t928 = qd[5] * t916 + t160;
+        let t929 = s6 * t925;
+        let t930 = -t929 + h[3] * (-t924 * t143 + t918 * t188 + t928);
+        let t931 = c6 * t927 - s6 * t930;
+        let t932 = h[14] * t923 + t931;
+        let t933 = c5 * t922 - (t209 + s5 * t932) - t185;
+        let t934 = s5 * t922 + c5 * t932 + t242 + t241;
+        let t935 = t465 - t919;
+        let t936 = s6 * t927 + c6 * t930;
+        let t937 = h[14] * t935 + t936;
+        let t938 = h[16] * t138;
+        let t939 = h[17] * t916;
+        let t940 = h[2] * t138;
+        let t941 = h[13] * t924;
+        let t942 = -t500 - t499;
+        let t943 = -s6 * (p.l12 * t923 + p.l13 * (t134 * t916 - t928) + t942);
+        let t944 = c6 * (-p.l13 * (2.0 * t917 + 2.0 * t186) + p.l12 * t935) + t943;
+        let t945 = t918 * t425 + h[12] * t928 + 0.5 * h[2] * (-qd[6] * t924 + c6 * t919);
+        let t946 = -t143 * t941 - p.l14 * t929 - 0.5 * (-t924 * t403 + t940 * t188)
+            + t945 + h[3] * t944;
+        let t947 = -t134 * t939 + t138 * t938 + t916 * t400 - p.l13 * t931 + t946;
+        let t948 = h[12] * t138;
+        let t949 = t948 + 0.5 * h[2] * t918;
+        let t950 = 0.5 * (t147 * t940 + t138 * t403) - (t143 * t949 + t918 * t429)
+            + h[13] * t920 - h[3] * (-2.0 * p.l12 * t917 + p.l13 * (t465 + t919) + t487);
+        let t951 = -p.l14 * t190 - p.l15 * t926 + t950;
+        let t952 = t188 * t949 - p.l15 * t929 - (-t147 * t941 + t138 * t425)
+            - t924 * t429 + 0.5 * h[2] * t928;
+        let t953 = -(t146 * t938 + t464) + h[17] * t919 + c6 * t952 + p.l13 * t921
+            - p.l12 * t936;
+        let t954 = t953 - s6 * t951;
+        let t955 = p.l11 * t937 - t498 + c5 * t947 - (t510 + s5 * t954) - p.l10 * t934;
+        let t956 = t526 + c5 * t954 + t525 + s5 * t947 + p.l10 * t933;
+        let t957 = -t435 * t916 + t146 * t939 + t138 * t399 + h[16] * t928 + s6 * t952
+            + h[14] * t942 + p.l12 * t931;
+        let t958 = t957 + c6 * t951;
+        let t959 = t958 - p.l11 * t933;
+        let t960 = t915 * t937 + t911 * t934 + t914 * t933 + t908 * t959 + t909 * t955
+            - s1 * t956;
+        let t961 = s4 * t899 + c4 * t898;
+        let t962 = c4 * t899 - s4 * t898;
+        let t963 = -t900;
+        let t964 = h[1] * t898;
+        let t965 = t963 + t964;
+        let t966 = c4 * t901 - s4 * t902;
+        let t967 = s4 * t901 + c4 * t902;
+        let t968 = t967 * t937 + t965 * t934 + t966 * t933 + t961 * t959 + t962 * t955;
+        let t969 = -t905;
+        let t970 = h[31] + t969;
+        let t971 = c4 * t904 - s4 * t970;
+        let t972 = s4 * t904 + c4 * t970;
+        let t973 = t972 * t937 + t971 * t933 + t956;
+        let t974 = s4 * h[1];
+        let t975 = c4 * h[1];
+        let t976 = t975 * t937 - t974 * t933 - t956;
+        let t977 = -s1 * c5 - s5 * t909;
+        let t978 = -s1 * s5 + c5 * t909;
+        let t979 = -t495 - t494 - t493;
+        let t980 = h[3] * (t147 * t188 - t979);
+        let t981 = -t142 - t141;
+        let t982 = -2.0 * h[3] * t188 * t981 + t204;
+        let t983 = -t195 - t191;
+        let t984 = h[3] * (t189 + t143 * t981) + t983;
+        let t985 = -t250 + c6 * t982 - (s6 * t984 + t251);
+        let t986 = p.l11 * t909 + t915;
+        let t987 = -s1 * p.l10 - p.l11 * t908 + t914;
+        let t988 = t911 - p.l10 * t909;
+        let t989 = s5 * t988 + c5 * t987;
+        let t990 = c5 * t988 - s5 * t987;
+        let t991 = c6 * t984 + t198 + s6 * t982 + t206;
+        let t992 = h[13] * t981;
+        let t993 = -0.5 * t403 * t981 + t143 * t992 + t188 * t425
+            + 0.5 * h[2] * (qd[6] * t981 + t162);
+        let t994 = p.l14 * t983 + t993 + h[3] * (-s6 * t492 - c6 * t488);
+        let t995 = -p.l13 * t985 + t994;
+        let t996 = h[2] * t188;
+        let t997 = -t147 * t992 + 0.5 * t188 * t996 + t981 * t429 + p.l15 * t983;
+        let t998 = -t504 - (0.5 * t143 * t996 + t505) + h[13] * t979;
+        let t999 = c6 * t997 - t519 + p.l13 * t980 - p.l12 * t991 - (s6 * t998 + t520);
+        let t1000 = s6 * t997 + t507 + c6 * t998 + t503 + p.l12 * t985;
+        let t1001 = t989 * t980 + t986 * t991 + t990 * t985 + t977 * t999 + t978 * t995
+            + t908 * t1000;
+        let t1002 = s5 * t962;
+        let t1003 = c5 * t962;
+        let t1004 = t967 + p.l11 * t962;
+        let t1005 = t966 - p.l11 * t961;
+        let t1006 = t965 - p.l10 * t962;
+        let t1007 = c5 * t1005 + s5 * t1006;
+        let t1008 = -s5 * t1005 + c5 * t1006;
+        let t1009 = t1007 * t980 + t1004 * t991 + t1008 * t985 - t1002 * t999
+            + t1003 * t995 + t961 * t1000;
+        let t1010 = p.l10 + t971;
+        let t1011 = c5 * t1010;
+        let t1012 = s5 * t1010;
+        let t1013 = s5 * t995;
+        let t1014 = c5 * t999;
+        let t1015 = t1013 + t1014;
+        let t1016 = t1011 * t980 + t972 * t991 - t1012 * t985 + t1015;
+        let t1017 = h[11] - t974;
+        let t1018 = c5 * t1017;
+        let t1019 = s5 * t1017;
+        let t1020 = t1018 * t980 + t975 * t991 - t1019 * t985 - t1013 - t1014;
+        let t1021 = p.l10 * c5;
+        let t1022 = p.l10 * s5;
+        let t1023 = t1021 * t980 - t1022 * t985 + t1015;
+        let t1024 = c1 * t64;
+        let t1025 = s1 * t64 + c1 * t67;
+        let t1026 = qd[1] * s1;
+        let t1027 = qd[2] * t699 - s2 * t1026;
+        let t1028 = -t699 * t73 - t1027 - s1 * t72;
+        let t1029 = t700 - 0.5 * t815;
+        let t1030 = -0.5 * t817 + t703;
+        let t1031 = (p.f_skin
+            * ((2.0 * t1029 * t89 + 2.0 * t704 * t97 + 2.0 * t1030 * t100) / t296))
+            / t297;
+        let t1032 = t1029 * t102 - t89 * t1031;
+        let t1033 = qd[2] * t698 + c2 * t1026;
+        let t1034 = c3 * t1033 - qd[3] * t814 - s3 * t1027;
+        let t1035 = t107 * t814 - s1 * t106 + t1034;
+        let t1036 = t131 * t908 - s1 * t124;
+        let t1037 = s3 * t1033 + qd[3] * t813 + c3 * t1027;
+        let t1038 = -qd[4] * t908 - s4 * t1034 + c4 * t1037;
+        let t1039 = t1036 - t1038;
+        let t1040 = 2.0 * t977 * t138;
+        let t1041 = 2.0 * t908 * t134 + t1040;
+        let t1042 = s6 * t908 + c6 * t977;
+        let t1043 = qd[4] * t909 + c4 * t1034 + s4 * t1037;
+        let t1044 = qd[1] * c1;
+        let t1045 = -c5 * t1044 - qd[5] * t978 - s5 * t1038;
+        let t1046 = c6 * t1043 - qd[6] * t1042 - s6 * t1045;
+        let t1047 = h[3] * (t1042 * t147 + t978 * t143 - t1046);
+        let t1048 = -h[14] * t1041 + t1047;
+        let t1049 = t1043 + t977 * t146 + t978 * t138;
+        let t1050 = c6 * t908 - s6 * t977;
+        let t1051 = h[3] * (2.0 * t978 * t147 + 2.0 * t1050 * t188);
+        let t1052 = -s5 * t1044 + qd[5] * t977 + c5 * t1038;
+        let t1053 = h[3] * (t1052 + t1050 * t143 + t1042 * t188);
+        let t1054 = -c6 * t1051 - s6 * t1053;
+        let t1055 = h[14] * t1049 + t1054;
+        let t1056 = s5 * t1048 + c5 * t1055;
+        let t1057 = h[18] * t1039 + t1056;
+        let t1058 = 0.5 * t910;
+        let t1059 = t816 + t1058;
+        let t1060 = 0.5 * t912 + t820;
+        let t1061 = (p.f_skin
+            * ((2.0 * t1059 * t212 + 2.0 * t819 * t216 + 2.0 * t1060 * t219) / t347))
+            / t348;
+        let t1062 = t1059 * t221 - t212 * t1061;
+        let t1063 = h[6] * t1035 + t1057 + t1062;
+        let t1064 = h[9] * t1028 + t1032 + t1063;
+        let t1065 = -t1044;
+        let t1066 = t1065 - t699 * t87 + t698 * t72;
+        let t1067 = t1030 * t102 - t100 * t1031;
+        let t1068 = -2.0 * s1 * t107 + 2.0 * t813 * t122;
+        let t1069 = t1065 + t908 * t137 + t909 * t124;
+        let t1070 = c5 * t1048 - s5 * t1055;
+        let t1071 = h[18] * t1069 + t1070;
+        let t1072 = 2.0 * t909 * t137;
+        let t1073 = -2.0 * s1 * t131 + t1072;
+        let t1074 = t978 * t134 + t908 * t146;
+        let t1075 = t1074 - t1045;
+        let t1076 = -s6 * t1051 + c6 * t1053;
+        let t1077 = h[14] * t1075 + t1076;
+        let t1078 = -h[18] * t1073 + t1077;
+        let t1079 = -h[6] * t1068 + s4 * t1078 + c4 * t1071 + t819 * t221 - t216 * t1061;
+        let t1080 = t1044 + t813 * t106 + t814 * t122;
+        let t1081 = c4 * t1078 - s4 * t1071;
+        let t1082 = t1060 * t221 - t219 * t1061;
+        let t1083 = h[6] * t1080 + t1081 + t1082;
+        let t1084 = c3 * t1079 - s3 * t1083;
+        let t1085 = h[9] * t1066 + t1067 + t1084;
+        let t1086 = -2.0 * s1 * t73 + 2.0 * t698 * t87;
+        let t1087 = -h[9] * t1086 + t704 * t102 - t97 * t1031 + s3 * t1079 + c3 * t1083;
+        let t1088 = c2 * t1087 - s2 * t1085;
+        let t1089 = -p.l2
+            * (c1 * (-2.0 * h[26] * t1024 + t1064) - s1 * (h[26] * t1025 + t1088));
+        let t1090 = s1 * h[28];
+        let t1091 = c1 * h[29];
+        let t1092 = p.l4 * t1025;
+        let t1093 = -2.0 * p.l4 * t1026 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t1024);
+        let t1094 = -s2 * t1092 + c2 * t1093;
+        let t1095 = s1 * h[7];
+        let t1096 = h[25] * t698;
+        let t1097 = -h[24] * t1044 - h[7] * t1033 - t1095 * t87 + t698 * t387
+            + t1096 * t72 - t699 * t460;
+        let t1098 = s1 * h[4] + h[23] * t814;
+        let t1099 = h[0] * t1066 + t1094;
+        let t1100 = c2 * t1092 - h[0] * t1086 + s2 * t1093;
+        let t1101 = c3 * t1100 - s3 * t1099;
+        let t1102 = -h[1] * t1068 + s3 * t1100 + c3 * t1099;
+        let t1103 = h[1] * t1080 + t1101;
+        let t1104 = c4 * t1102 - s4 * t1103;
+        let t1105 = h[15] * t908 + h[16] * t978;
+        let t1106 = h[17] * t977;
+        let t1107 = h[2] * t978;
+        let t1108 = h[13] * t1050;
+        let t1109 = p.l10 * t1069 + p.l11 * (t131 * t909 - s1 * t137 - t1043) + t1104;
+        let t1110 = p.l4 * t1024;
+        let t1111 = -2.0 * t1110 + h[0] * t1028;
+        let t1112 = t1111 + h[1] * t1035;
+        let t1113 = -p.l11 * (t1072 + 2.0 * t908 * t124) + t1112 + p.l10 * t1039;
+        let t1114 = c5 * t1113 - s5 * t1109;
+        let t1115 = -s6
+            * (p.l13 * (t977 * t134 + t908 * t138 - t1052) + p.l12 * t1049 + t1114);
+        let t1116 = -p.l10 * t1073 + p.l11 * (t1036 + t1038) + s4 * t1102 + c4 * t1103;
+        let t1117 = -p.l13 * (2.0 * t978 * t146 + t1040) + p.l12 * t1075 + t1116;
+        let t1118 = h[12] * t1052 + t1108 * t143 + t1042 * t425
+            + 0.5 * h[2] * (s6 * t1043 + qd[6] * t1050 + c6 * t1045)
+            - 0.5 * (t1050 * t403 + t1107 * t188) + h[3] * (c6 * t1117 + t1115);
+        let t1119 = h[16] * t1043 + t138 * t1105 - (t134 * t1106 + t908 * t399)
+            + t977 * t400 - p.l13 * t1054 + t1118;
+        let t1120 = h[12] * t978 + 0.5 * h[2] * t1042;
+        let t1121 = h[13] * t1046 + 0.5 * (t1107 * t147 + t978 * t403)
+            - (t143 * t1120 + t1042 * t429)
             - h[3]
-                * (-p.l12 * t1008 + s5 * t1084 + p.l13 * (t1016 + t1031) + c5 * t1083);
-        let t1095 = t1091 * t134 + t883 * t331 + h[9] * t1016
-            - (t146 * t1068 + t951 * t293) - h[6] * t1087 + p.l13 * t1018 + c6 * t1093
-            - p.l12 * t1033 - s6 * t1094;
-        let t1096 = -s1 * h[11] + h[12] * t883;
-        let t1097 = -t1065 * t131 - s1 * t289 + h[13] * t1015
-            - (t124 * t1096 + t883 * t288) - h[10] * t1067 + p.l11 * t1034
-            - p.l10 * t1054 - s5 * t1095 + c5 * t1090;
-        let t1098 = h[13] * t884;
-        let t1099 = t1069 * t146 + h[7] * t1014 + t951 * t292
-            - (t950 * t331 + t1091 * t138) + h[8] * t1023 + s6 * t1093 + h[6] * t1085
-            + p.l12 * t1025 + c6 * t1094;
-        let t1100 = -h[12] * t998 + t137 * t1096 + t884 * t288
-            - (t131 * t1098 - s1 * t346) + t1099 - p.l11 * t1027;
-        let t1101 = h[14] * t998 + h[18] * t1012 - (t122 * t1064 + t792 * t286)
-            + s4 * t1100 + c4 * t1097;
-        let t1102 = s1 * h[14] + h[18] * t793;
-        let t1103 = t106 * t1064 + t793 * t286 + h[16] * t1066
-            - (t107 * t1102 - s1 * t357) + 0.5 * h[1] * t1056;
-        let t1104 = h[1] * t1055 + c4 * t1100 - s4 * t1097 + t1103;
-        let t1105 = t1063 + c3 * t1101 - 0.5 * h[0] * t1050 - h[0] * t1057 - s3 * t1104;
-        let t1106 = h[23] * t682;
-        let t1107 = h[19] * t998 + t87 * t1062 + t682 * t277 - (t75 * t1106 - s1 * t364)
-            + s3 * t1101 + c3 * t1104;
-        let t1108 = -2.0 * h[24] * t83 - t65 * t996 + h[27] * t997 + s1 * t69
-            + p.l5 * t1058 - s2 * t1105 + c2 * t1107 - p.l4 * (s2 * t1048 + c2 * t1046);
-        let t1109 = c1 * h[27];
-        let t1110 = c2 * t1048 - s2 * t1046;
-        let t1111 = -h[22] * t998 + t1106 * t74 + t682 * t278 - t1059 * t87
-            - h[19] * t1010 - t683 * t364 + h[21] * t1076 + 0.5 * h[0] * t1004;
-        let t1112 = -h[11] * t998 + t1098 * t124 + t883 * t346
-            - (t289 * t884 - t1065 * t137) + h[12] * t1014 + h[10] * t1082;
-        let t1113 = t1112 + p.l10 * t1027 + c5 * t1095 + s5 * t1090;
-        let t1114 = -h[17] * t998 + t122 * t1102 - h[14] * t1012 + t792 * t357
-            - h[16] * t1080 - h[1] * t1042 + t1113 - 0.5 * h[1] * t1043;
-        let t1115 = t1111 + t1114 + h[0] * t1045;
-        let t1116 = s1
-            * (qd[1] * t1109 - (-t72 * t996 + c1 * t69) + t1115 - p.l5 * t1110);
-        let t1117 = -p.l2
-            * (c1 * (-2.0 * h[24] * t1060 + t1058) - s1 * (h[24] * t1074 + t1110));
-        let t1118 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[0] * tanh[0])
-            - (t1116 + c1 * t1108 + t1117);
-        let t1119 = t65 * t1109 + c1 * t68 - h[26] * t998 + s1 * t534 + c2 * t1105
-            + s2 * t1107 + p.l4 * t1110;
-        let t1120 = -t1114;
-        let t1121 = -t72;
-        let t1122 = t1121 + c2 * t74 + s2 * t87;
-        let t1123 = (p.f_skin
-            * ((2.0 * t789 * t97 - t875 * t89 - 2.0 * t788 * t100) / t383)) / t384;
-        let t1124 = -t788 * t102 - t100 * t1123;
-        let t1125 = t873 * t122;
-        let t1126 = t1121 + t935 * t124 + t934 * t137;
-        let t1127 = -2.0 * t974 * t138;
-        let t1128 = 2.0 * t934 * t134 + t1127;
-        let t1129 = s6 * t934 - c6 * t974;
-        let t1130 = qd[2] * c2 + t375;
-        let t1131 = -qd[2] * s2 - t380;
-        let t1132 = qd[3] * t873 + c3 * t1131 + s3 * t1130;
-        let t1133 = -qd[3] * t874 - s3 * t1131 + c3 * t1130;
-        let t1134 = qd[4] * t935 + s4 * t1132 + c4 * t1133;
-        let t1135 = -qd[4] * t934 + c4 * t1132 - s4 * t1133;
-        let t1136 = t405 - qd[5] * t975 - s5 * t1135;
-        let t1137 = -qd[6] * t1129 + c6 * t1134 - s6 * t1136;
-        let t1138 = h[3] * (t1129 * t147 + t975 * t143 - t1137);
-        let t1139 = -h[6] * t1128 + t1138;
-        let t1140 = t1134 + t975 * t138 - t974 * t146;
-        let t1141 = c6 * t934 + s6 * t974;
-        let t1142 = h[3] * (2.0 * t975 * t147 + 2.0 * t1141 * t188);
-        let t1143 = t411 - qd[5] * t974 + c5 * t1135;
-        let t1144 = h[3] * (t1143 + t1129 * t188 + t1141 * t143);
-        let t1145 = -c6 * t1142 - s6 * t1144;
-        let t1146 = h[6] * t1140 + t1145;
-        let t1147 = c5 * t1139 - s5 * t1146;
-        let t1148 = h[10] * t1126 + t1147;
-        let t1149 = t935 * t137;
-        let t1150 = t975 * t134 + t934 * t146;
-        let t1151 = t1150 - t1136;
-        let t1152 = -s6 * t1142 + c6 * t1144;
-        let t1153 = h[6] * t1151 + t1152;
-        let t1154 = -2.0 * h[10] * t1149 + t1153;
-        let t1155 = t936 + 0.5 * t937;
+                * (-p.l12 * t1041 + p.l13 * (t1074 + t1045) + s5 * t1113 + c5 * t1109);
+        let t1122 = h[16] * t908;
+        let t1123 = 0.5 * h[2] * t1052 + t188 * t1120 - (t147 * t1108 + t978 * t425)
+            + t1050 * t429;
+        let t1124 = t1122 * t134 + t908 * t435 + h[17] * t1045
+            - (t146 * t1105 + t978 * t400) - h[14] * t1116 + c6 * t1123;
+        let t1125 = p.l13 * t1047 - p.l12 * t1076 + t1124 - s6 * t1121;
+        let t1126 = h[21] * t909;
+        let t1127 = s1 * h[20];
+        let t1128 = -h[19] * t1044 + t1126 * t124 - (t909 * t440 - t1127 * t137)
+            + t908 * t446 + h[20] * t1043;
+        let t1129 = t1128 + h[18] * t1104 + p.l10 * t1070 + c5 * t1125 + s5 * t1119;
+        let t1130 = -h[22] * t1044 + t122 * t1098 - h[4] * t1037 + t813 * t454
+            - h[6] * t1101 - h[1] * t1081 + t1129 - 0.5 * h[1] * t1082;
+        let t1131 = h[9] * t1094 + t1097 + 0.5 * h[0] * t1067 + t1130 + h[0] * t1084;
+        let t1132 = qd[1] * t1091 - (-t64 * t1090 + c1 * t384) + t1131 - p.l5 * t1088;
+        let t1133 = -s1 * h[22] - h[4] * t814;
+        let t1134 = -s1 * h[19] + h[20] * t908;
+        let t1135 = -t1127 * t131 - s1 * t440 + h[21] * t1038 - h[18] * t1112
+            - (t124 * t1134 + t908 * t439) + c5 * t1119;
+        let t1136 = p.l11 * t1077 - p.l10 * t1056 - s5 * t1125 + t1135;
+        let t1137 = h[15] * t1043 + t1106 * t146 - (t977 * t435 + t1122 * t138)
+            + t978 * t399 + h[16] * t1052 + h[14] * t1114;
+        let t1138 = s6 * t1123 + p.l12 * t1054 + t1137 + c6 * t1121;
+        let t1139 = -h[20] * t1044 + t137 * t1134 - (t131 * t1126 - s1 * t446)
+            + t909 * t439 + t1138;
+        let t1140 = -p.l11 * t1070 + t1139;
+        let t1141 = h[4] * t1044 + h[23] * t1037 - (t122 * t1133 + t813 * t396)
+            + s4 * t1140 + c4 * t1136;
+        let t1142 = -s1 * h[24] + h[7] * t699;
+        let t1143 = 2.0 * h[9] * t1110 + h[25] * t1027 - (-t1095 * t73 - s1 * t387)
+            - (t72 * t1142 - t699 * t389);
+        let t1144 = t106 * t1133 + h[6] * t1111 + t814 * t396
+            - (t107 * t1098 - s1 * t454) + h[1] * t1057 + c4 * t1140 - s4 * t1136;
+        let t1145 = t1144 + 0.5 * h[1] * t1062;
+        let t1146 = t1143 - 0.5 * h[0] * t1032 + c3 * t1141 - h[0] * t1063 - s3 * t1145;
+        let t1147 = h[7] * t1044 + t87 * t1142 - (t73 * t1096 - s1 * t460) + t698 * t389
+            + s3 * t1141;
+        let t1148 = t1147 + c3 * t1145;
+        let t1149 = h[29] * t1026 - t67 * t1090 - 2.0 * h[26] * t83 + s1 * t384
+            + c2 * t1148 - s2 * t1146;
+        let t1150 = s1 * t1132
+            + c1 * (p.l5 * t1064 - p.l4 * (s2 * t1087 + c2 * t1085) + t1149);
+        let t1151 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[0] * tanh[0])
+            - (t1089 + t1150);
+        let t1152 = -h[28] * t1044 + c1 * t517 + t67 * t1091 + s1 * t513 + s2 * t1148
+            + c2 * t1146 + p.l4 * t1088;
+        let t1153 = -t1130;
+        let t1154 = -qd[2] * s2 - t285;
+        let t1155 = s2 * t73 - t1154;
         let t1156 = (p.f_skin
-            * ((2.0 * t1155 * t212 + 2.0 * t876 * t216 + 2.0 * t877 * t219) / t439))
-            / t440;
-        let t1157 = -2.0 * h[16] * t1125 + s4 * t1154 + c4 * t1148 + t876 * t221
-            - t216 * t1156;
-        let t1158 = t72 + t874 * t122 + t873 * t106;
-        let t1159 = c4 * t1154 - s4 * t1148;
-        let t1160 = t877 * t221 - t219 * t1156;
-        let t1161 = h[16] * t1158 + t1159 + t1160;
-        let t1162 = c3 * t1157 - s3 * t1161;
-        let t1163 = h[21] * t1122 + t1124 + t1162;
-        let t1164 = c2 * t87;
-        let t1165 = -2.0 * h[21] * t1164 + t789 * t102 - t97 * t1123 + s3 * t1157
-            + c3 * t1161;
-        let t1166 = c2 * t1165 - s2 * t1163;
-        let t1167 = c2 * h[23];
-        let t1168 = h[18] * t874;
-        let t1169 = -2.0 * t386 + h[0] * t1122;
-        let t1170 = -2.0 * t391 - 2.0 * h[0] * t1164;
-        let t1171 = c3 * t1170 - s3 * t1169;
-        let t1172 = h[13] * t935;
-        let t1173 = -2.0 * h[1] * t1125 + s3 * t1170 + c3 * t1169;
-        let t1174 = h[1] * t1158 + t1171;
-        let t1175 = c4 * t1173 - s4 * t1174;
-        let t1176 = h[7] * t934 + h[8] * t975;
-        let t1177 = h[9] * t974;
-        let t1178 = h[5] * t1141;
-        let t1179 = h[2] * t975;
-        let t1180 = t1178 * t143 + h[4] * t1143 + t1129 * t299
-            - 0.5 * (t1141 * t298 + t1179 * t188)
-            + 0.5 * h[2] * (qd[6] * t1141 + s6 * t1134 + c6 * t1136);
-        let t1181 = p.l11 * (t131 * t935 - t1134) + p.l10 * t1126 + t1175;
-        let t1182 = s2 * t75 - t1131;
-        let t1183 = -2.0 * t93 + h[0] * t1182;
-        let t1184 = t874 * t107 + t1133;
-        let t1185 = t1183 + h[1] * t1184;
-        let t1186 = t131 * t934;
-        let t1187 = t1186 - t1135;
-        let t1188 = t1185 - p.l11 * (2.0 * t934 * t124 + 2.0 * t1149) + p.l10 * t1187;
-        let t1189 = c5 * t1188 - s5 * t1181;
-        let t1190 = p.l12 * t1140 + p.l13 * (-t974 * t134 + t934 * t138 - t1143) + t1189;
-        let t1191 = -2.0 * p.l10 * t1149 + s4 * t1173 + p.l11 * (t1186 + t1135)
-            + c4 * t1174;
-        let t1192 = -p.l13 * (2.0 * t975 * t146 + t1127) + p.l12 * t1151 + t1191;
-        let t1193 = t1180 + h[3] * (c6 * t1192 - s6 * t1190);
-        let t1194 = t1176 * t138 + h[8] * t1134 - t974 * t293
-            - (-t1177 * t134 + t934 * t292) - p.l13 * t1145 + t1193;
-        let t1195 = h[8] * t934;
-        let t1196 = h[4] * t975 + 0.5 * h[2] * t1129;
-        let t1197 = t1196 * t188 + 0.5 * h[2] * t1143 + t1141 * t332
-            - (t1178 * t147 + t975 * t299);
-        let t1198 = 0.5 * (t1179 * t147 + t975 * t298) + h[5] * t1137
-            - (t1196 * t143 + t1129 * t332)
+            * ((-t900 * t89 + 2.0 * t810 * t97 - 2.0 * t809 * t100) / t296)) / t297;
+        let t1157 = -0.5 * t900 * t102 - t89 * t1156;
+        let t1158 = qd[2] * c2 + t280;
+        let t1159 = -qd[3] * t899 + c3 * t1158 - s3 * t1154;
+        let t1160 = t899 * t107 + t1159;
+        let t1161 = t131 * t961;
+        let t1162 = qd[3] * t898 + s3 * t1158 + c3 * t1154;
+        let t1163 = -qd[4] * t961 - s4 * t1159 + c4 * t1162;
+        let t1164 = t1161 - t1163;
+        let t1165 = -2.0 * t1002 * t138;
+        let t1166 = 2.0 * t961 * t134 + t1165;
+        let t1167 = s6 * t961 - c6 * t1002;
+        let t1168 = qd[4] * t962 + c4 * t1159 + s4 * t1162;
+        let t1169 = t310 - qd[5] * t1003 - s5 * t1163;
+        let t1170 = -qd[6] * t1167 + c6 * t1168 - s6 * t1169;
+        let t1171 = h[3] * (t1167 * t147 + t1003 * t143 - t1170);
+        let t1172 = -h[14] * t1166 + t1171;
+        let t1173 = t1168 - t1002 * t146 + t1003 * t138;
+        let t1174 = c6 * t961 + s6 * t1002;
+        let t1175 = h[3] * (2.0 * t1003 * t147 + 2.0 * t1174 * t188);
+        let t1176 = t316 - qd[5] * t1002 + c5 * t1163;
+        let t1177 = h[3] * (t1176 + t1174 * t143 + t1167 * t188);
+        let t1178 = -c6 * t1175 - s6 * t1177;
+        let t1179 = h[14] * t1173 + t1178;
+        let t1180 = s5 * t1172 + c5 * t1179;
+        let t1181 = h[18] * t1164 + t1180;
+        let t1182 = t963 + 0.5 * t964;
+        let t1183 = (p.f_skin
+            * ((2.0 * t1182 * t212 + 2.0 * t901 * t216 + 2.0 * t902 * t219) / t347))
+            / t348;
+        let t1184 = t1182 * t221 - t212 * t1183;
+        let t1185 = h[6] * t1160 + t1181 + t1184;
+        let t1186 = h[9] * t1155 + t1157 + t1185;
+        let t1187 = -t64;
+        let t1188 = t1187 + s2 * t87 + c2 * t72;
+        let t1189 = -t809 * t102 - t100 * t1156;
+        let t1190 = t898 * t122;
+        let t1191 = t1187 + t961 * t137 + t962 * t124;
+        let t1192 = c5 * t1172 - s5 * t1179;
+        let t1193 = h[18] * t1191 + t1192;
+        let t1194 = t962 * t137;
+        let t1195 = t1003 * t134 + t961 * t146;
+        let t1196 = t1195 - t1169;
+        let t1197 = -s6 * t1175 + c6 * t1177;
+        let t1198 = h[14] * t1196 + t1197;
+        let t1199 = -2.0 * h[18] * t1194 + t1198;
+        let t1200 = -2.0 * h[6] * t1190 + s4 * t1199 + c4 * t1193 + t901 * t221
+            - t216 * t1183;
+        let t1201 = t64 + t898 * t106 + t899 * t122;
+        let t1202 = c4 * t1199 - s4 * t1193;
+        let t1203 = t902 * t221 - t219 * t1183;
+        let t1204 = h[6] * t1201 + t1202 + t1203;
+        let t1205 = c3 * t1200 - s3 * t1204;
+        let t1206 = h[9] * t1188 + t1189 + t1205;
+        let t1207 = c2 * t87;
+        let t1208 = -2.0 * h[9] * t1207 + t810 * t102 - t97 * t1156 + s3 * t1200
+            + c3 * t1204;
+        let t1209 = c2 * t1208 - s2 * t1206;
+        let t1210 = -p.l2 * (c1 * (-2.0 * qd[1] * h[26] + t1186) - s1 * t1209);
+        let t1211 = h[23] * t899;
+        let t1212 = -2.0 * t294 - 2.0 * h[0] * t1207;
+        let t1213 = -2.0 * t289 + h[0] * t1188;
+        let t1214 = c3 * t1212 - s3 * t1213;
+        let t1215 = h[2] * t1003;
+        let t1216 = s3 * t1212 - 2.0 * h[1] * t1190 + c3 * t1213;
+        let t1217 = h[1] * t1201 + t1214;
+        let t1218 = c4 * t1216 - s4 * t1217;
+        let t1219 = p.l10 * t1191 + p.l11 * (t131 * t962 - t1168) + t1218;
+        let t1220 = -2.0 * t93 + h[0] * t1155;
+        let t1221 = t1220 + h[1] * t1160;
+        let t1222 = t1221 + p.l10 * t1164 - p.l11 * (2.0 * t961 * t124 + 2.0 * t1194);
+        let t1223 = h[12] * t1003 + 0.5 * h[2] * t1167;
+        let t1224 = h[13] * t1170 + 0.5 * (t1215 * t147 + t1003 * t403)
+            - (t1223 * t143 + t1167 * t429)
             - h[3]
-                * (-p.l12 * t1128 + p.l13 * (t1136 + t1150) + s5 * t1188 + c5 * t1181);
-        let t1199 = t1195 * t134 + t934 * t331 + h[9] * t1136
-            - (t1176 * t146 + t975 * t293) - h[6] * t1191 + p.l13 * t1138 + c6 * t1197
-            - p.l12 * t1152 - s6 * t1198;
-        let t1200 = t488 - t935 * t289 + t1172 * t124 + t934 * t346 + h[12] * t1134
-            + h[10] * t1175 + c5 * t1199 + p.l10 * t1147 + s5 * t1194;
-        let t1201 = t485 + t1168 * t122 - h[14] * t1132 + t873 * t357 - h[16] * t1171
-            + t1200 - h[1] * t1159 - 0.5 * h[1] * t1160;
-        let t1202 = t481 + t1167 * t74 + c2 * t278 - h[19] * t1130 - 2.0 * h[21] * t386
-            + s2 * t364 + 0.5 * h[0] * t1124 + t1201 + h[0] * t1162;
-        let t1203 = -0.5 * t875 * t102 - t89 * t1123;
-        let t1204 = s5 * t1139 + c5 * t1146;
-        let t1205 = h[10] * t1187 + t1204;
-        let t1206 = t1155 * t221 - t212 * t1156;
-        let t1207 = h[16] * t1184 + t1205 + t1206;
-        let t1208 = h[21] * t1182 + t1203 + t1207;
-        let t1209 = h[14] * t874;
-        let t1210 = h[12] * t934;
-        let t1211 = h[13] * t1135 - h[10] * t1185 - (t1210 * t124 + t934 * t288)
-            + p.l11 * t1153 - s5 * t1199 - p.l10 * t1204 + c5 * t1194;
-        let t1212 = -t1177 * t146 + h[7] * t1134 + t975 * t292
-            - (-t974 * t331 + t1195 * t138) + h[8] * t1143 + h[6] * t1189;
-        let t1213 = s6 * t1197 + t1212 + p.l12 * t1145 + c6 * t1198;
-        let t1214 = -t487 - t131 * t1172 + t1210 * t137 + t935 * t288 + t1213
-            - p.l11 * t1147;
-        let t1215 = t526 + h[18] * t1132 - (-t1209 * t122 + t873 * t286) + s4 * t1214
-            + c4 * t1211;
-        let t1216 = s2 * h[19];
-        let t1217 = 2.0 * h[21] * t93 + h[23] * t1131 - (-t1216 * t74 + s2 * t277)
-            - 0.5 * h[0] * t1203;
-        let t1218 = -t107 * t1168 - t1209 * t106 + h[16] * t1183 + t874 * t286
-            + h[1] * t1205 + c4 * t1214 - s4 * t1211 + 0.5 * h[1] * t1206;
-        let t1219 = c3 * t1215 + t1217 - h[0] * t1207 - s3 * t1218;
-        let t1220 = t480 - t1167 * t75 - t1216 * t87 + c2 * t277 + s3 * t1215
-            + c3 * t1218;
-        let t1221 = 2.0 * t68 + h[25] * t65 + t540 + p.l5 * t1208 - s2 * t1219
-            + c2 * t1220 - p.l4 * (s2 * t1165 + c2 * t1163);
-        let t1222 = -p.l2 * (c1 * (-2.0 * qd[1] * h[24] + t1208) - s1 * t1166);
-        let t1223 = s1 * (t534 - h[25] * t72 + t1202 - p.l5 * t1166) + c1 * t1221
-            + t1222;
-        let t1224 = -t1223;
-        let t1225 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[1] * tanh[1])
-            + c2 * t1219 + s2 * t1220 + p.l4 * t1166;
-        let t1226 = -t1201;
-        let t1227 = (p.f_skin * ((h[0] * t100) / t383)) / t384;
-        let t1228 = t89 * t1227;
-        let t1229 = t120 - t121;
-        let t1230 = c4 * t1229 + t800;
-        let t1231 = t124 - t1230;
-        let t1232 = t135 + s4 * t1229;
-        let t1233 = qd[5] * s5;
-        let t1234 = -t1233;
-        let t1235 = t1234 - s5 * t1230;
-        let t1236 = c5 * c6;
-        let t1237 = qd[6] * t1236;
-        let t1238 = -t1237;
-        let t1239 = t1238 + c6 * t1232 - s6 * t1235;
-        let t1240 = t1236 * t147;
-        let t1241 = s5 * t143;
-        let t1242 = t1240 + t1241;
-        let t1243 = h[3] * (-t1239 + t1242);
-        let t1244 = c5 * t138;
-        let t1245 = h[6] * t1244;
-        let t1246 = -2.0 * t1245;
-        let t1247 = t1246 + t1243;
-        let t1248 = s5 * t138;
-        let t1249 = c5 * t146;
-        let t1250 = t1248 + t1249;
-        let t1251 = t1232 + t1250;
-        let t1252 = s5 * t147;
-        let t1253 = c5 * s6;
-        let t1254 = t1253 * t188;
-        let t1255 = h[3] * (2.0 * t1252 - 2.0 * t1254);
-        let t1256 = -c6 * t1255;
-        let t1257 = qd[5] * c5;
-        let t1258 = t1257 + c5 * t1230;
-        let t1259 = t1236 * t188;
-        let t1260 = t1253 * t143;
-        let t1261 = t1259 - t1260;
-        let t1262 = h[3] * (t1258 + t1261);
-        let t1263 = t1256 - s6 * t1262;
-        let t1264 = h[6] * t1251 + t1263;
-        let t1265 = s5 * t1247 + c5 * t1264;
-        let t1266 = h[10] * t1231 + t1265;
-        let t1267 = h[16] * t106;
-        let t1268 = h[50] + t942;
-        let t1269 = (p.f_skin * ((2.0 * t879 * t216 + 2.0 * t1268 * t219) / t439))
-            / t440;
-        let t1270 = t212 * t1269;
-        let t1271 = 2.0 * t1267 + t1266 - t1270;
-        let t1272 = 2.0 * h[21] * t74 - t1228 + t1271;
-        let t1273 = 0.5 * h[0] * t102 - t100 * t1227;
-        let t1274 = h[16] * t107;
-        let t1275 = c5 * t1247 - s5 * t1264;
-        let t1276 = h[10] * t131;
-        let t1277 = -2.0 * t1276;
-        let t1278 = s5 * t134;
-        let t1279 = t1278 - t1235;
-        let t1280 = -s6 * t1255;
-        let t1281 = t1280 + c6 * t1262;
-        let t1282 = h[6] * t1279 + t1281;
-        let t1283 = t1277 + t1282;
-        let t1284 = -2.0 * t1274 + s4 * t1283 + c4 * t1275 + t879 * t221 - t216 * t1269;
-        let t1285 = c4 * t1283 - s4 * t1275;
-        let t1286 = t1268 * t221 - t219 * t1269;
-        let t1287 = t1285 + t1286;
-        let t1288 = c3 * t1284 - s3 * t1287;
+                * (-p.l12 * t1166 + p.l13 * (t1195 + t1169) + s5 * t1222 + c5 * t1219);
+        let t1225 = h[15] * t961 + h[16] * t1003;
+        let t1226 = -2.0 * p.l10 * t1194 + p.l11 * (t1161 + t1163) + s4 * t1216
+            + c4 * t1217;
+        let t1227 = h[16] * t961;
+        let t1228 = h[13] * t1174;
+        let t1229 = 0.5 * h[2] * t1176 + t1223 * t188 - (t1228 * t147 + t1003 * t425)
+            + t1174 * t429;
+        let t1230 = t1227 * t134 + t961 * t435 + h[17] * t1169
+            - (t1225 * t146 + t1003 * t400) - h[14] * t1226 + c6 * t1229;
+        let t1231 = p.l13 * t1171 - p.l12 * t1197 + t1230 - s6 * t1224;
+        let t1232 = h[21] * t962;
+        let t1233 = h[17] * t1002;
+        let t1234 = c5 * t1222 - s5 * t1219;
+        let t1235 = s6
+            * (p.l13 * (-t1002 * t134 + t961 * t138 - t1176) + p.l12 * t1173 + t1234);
+        let t1236 = -p.l13 * (2.0 * t1003 * t146 + t1165) + p.l12 * t1196 + t1226;
+        let t1237 = h[12] * t1176 + t1228 * t143 + t1167 * t425
+            + 0.5 * h[2] * (qd[6] * t1174 + s6 * t1168 + c6 * t1169)
+            - 0.5 * (t1174 * t403 + t1215 * t188) + h[3] * (c6 * t1236 - t1235);
+        let t1238 = h[16] * t1168 + t1225 * t138 - (-t1233 * t134 + t961 * t399)
+            - t1002 * t400 + t1237;
+        let t1239 = -p.l13 * t1178 + t1238;
+        let t1240 = t442 - t962 * t440 + t1232 * t124 + t961 * t446 + h[20] * t1168
+            + h[18] * t1218 + s5 * t1239;
+        let t1241 = p.l10 * t1192 + c5 * t1231 + t1240;
+        let t1242 = t397 + t1211 * t122 - h[4] * t1162 + t898 * t454 - h[6] * t1214
+            - h[1] * t1202 + t1241 - 0.5 * h[1] * t1203;
+        let t1243 = c2 * h[25];
+        let t1244 = t390 - 2.0 * h[9] * t289 - h[7] * t1158 + c2 * t387 + t1243 * t72
+            + s2 * t460 + 0.5 * h[0] * t1189;
+        let t1245 = t1244 + t1242 + h[0] * t1205;
+        let t1246 = h[20] * t961;
+        let t1247 = h[15] * t1168 - t1233 * t146 - (-t1002 * t435 + t1227 * t138)
+            + t1003 * t399 + h[16] * t1176;
+        let t1248 = t1247 + s6 * t1229 + h[14] * t1234 + p.l12 * t1178 + c6 * t1224;
+        let t1249 = -t441 - t131 * t1232 + t1246 * t137 + t962 * t439 - p.l11 * t1192
+            + t1248;
+        let t1250 = h[4] * t899;
+        let t1251 = -h[18] * t1221 + h[21] * t1163 - (t1246 * t124 + t961 * t439)
+            - s5 * t1231 + c5 * t1239;
+        let t1252 = p.l11 * t1198 - p.l10 * t1180 + t1251;
+        let t1253 = t455 + h[23] * t1162 - (-t1250 * t122 + t898 * t396) + c4 * t1252;
+        let t1254 = s4 * t1249 + t1253;
+        let t1255 = -t107 * t1211 - t1250 * t106 + h[6] * t1220 + t899 * t396
+            + h[1] * t1181 + c4 * t1249 - s4 * t1252 + 0.5 * h[1] * t1184;
+        let t1256 = s2 * h[7];
+        let t1257 = 2.0 * h[9] * t93 + h[25] * t1154 - (-t1256 * t72 + s2 * t389)
+            - 0.5 * h[0] * t1157;
+        let t1258 = t1257 + c3 * t1254 - h[0] * t1185 - s3 * t1255;
+        let t1259 = t388 - t1243 * t73 - t1256 * t87 + c2 * t389 + s3 * t1254
+            + c3 * t1255;
+        let t1260 = t547 + 2.0 * t517 + h[27] * t67 + p.l5 * t1186 + c2 * t1259
+            - s2 * t1258 - p.l4 * (s2 * t1208 + c2 * t1206);
+        let t1261 = s1 * (t513 - h[27] * t64 + t1245 - p.l5 * t1209) + c1 * t1260;
+        let t1262 = -(t1210 + t1261);
+        let t1263 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[1] * tanh[1])
+            + c2 * t1258 + s2 * t1259 + p.l4 * t1209;
+        let t1264 = -t1242;
+        let t1265 = (p.f_skin * ((h[0] * t100) / t296)) / t297;
+        let t1266 = 0.5 * h[0] * t102 - t100 * t1265;
+        let t1267 = h[6] * t107;
+        let t1268 = c5 * c6;
+        let t1269 = t1268 * t147;
+        let t1270 = s5 * t143;
+        let t1271 = t1269 + t1270;
+        let t1272 = t120 - t121;
+        let t1273 = t135 + s4 * t1272;
+        let t1274 = c4 * t1272 + t821;
+        let t1275 = qd[5] * s5;
+        let t1276 = -t1275;
+        let t1277 = t1276 - s5 * t1274;
+        let t1278 = qd[6] * t1268;
+        let t1279 = -t1278;
+        let t1280 = t1279 + c6 * t1273 - s6 * t1277;
+        let t1281 = h[3] * (-t1280 + t1271);
+        let t1282 = c5 * t138;
+        let t1283 = h[14] * t1282;
+        let t1284 = -2.0 * t1283;
+        let t1285 = t1284 + t1281;
+        let t1286 = s5 * t138;
+        let t1287 = c5 * t146;
+        let t1288 = t1286 + t1287;
         let t1289 = t1273 + t1288;
-        let t1290 = -2.0 * h[21] * t75 - t97 * t1227 + s3 * t1284 + c3 * t1287;
-        let t1291 = c2 * t1290 - s2 * t1289;
-        let t1292 = c3 * t99;
-        let t1293 = -2.0 * s3 * t99 - 2.0 * t218;
-        let t1294 = 2.0 * s4 * t1292 + c4 * t1293;
-        let t1295 = c5 * t293;
-        let t1296 = s5 * h[8];
-        let t1297 = t1296 * t138;
-        let t1298 = c5 * h[9];
-        let t1299 = t1298 * t134;
-        let t1300 = -t1299 + t1297 + t1295;
-        let t1301 = t1236 * t299;
-        let t1302 = h[5] * t1253;
-        let t1303 = t1302 * t143;
-        let t1304 = t1253 * t298;
-        let t1305 = s5 * h[2];
-        let t1306 = t1305 * t188;
-        let t1307 = -t1303 + t1301 - 0.5 * (-t1304 + t1306);
-        let t1308 = qd[6] * t1253;
-        let t1309 = -t1308;
-        let t1310 = h[4] * t1258 + 0.5 * h[2] * (t1309 + s6 * t1232 + c6 * t1235)
-            + t1307;
-        let t1311 = t1294 + p.l11 * (t137 - t1232);
-        let t1312 = h[0] * t74;
-        let t1313 = h[1] * t106;
-        let t1314 = 2.0 * t1312 + 2.0 * t1313;
-        let t1315 = t1314 + p.l10 * t1231;
-        let t1316 = -s5 * t1311 + c5 * t1315;
-        let t1317 = c5 * t134;
-        let t1318 = -s6 * (p.l13 * (t1317 - t1258) + t1316 + p.l12 * t1251);
-        let t1319 = p.l10 * t131;
-        let t1320 = -2.0 * t1319;
-        let t1321 = -2.0 * c4 * t1292 + t1320 + s4 * t1293 + p.l11 * (t124 + t1230);
-        let t1322 = s5 * t146;
-        let t1323 = -p.l13 * (2.0 * t1322 + 2.0 * t1244);
-        let t1324 = t1310 + h[3] * (t1318 + c6 * (t1321 + p.l12 * t1279 + t1323));
-        let t1325 = h[8] * t1232 + t1300 + t1324 - p.l13 * t1263;
-        let t1326 = s5 * t293;
-        let t1327 = t1296 * t146;
-        let t1328 = -(t1327 + t1326);
-        let t1329 = s5 * h[4];
-        let t1330 = h[2] * t1236;
-        let t1331 = t1329 + 0.5 * t1330;
-        let t1332 = t1253 * t332;
-        let t1333 = s5 * t299;
-        let t1334 = t1302 * t147;
-        let t1335 = t1331 * t188 - t1332 - (-t1334 + t1333);
-        let t1336 = 0.5 * h[2] * t1258 + t1335;
-        let t1337 = s5 * t298;
-        let t1338 = t1305 * t147;
-        let t1339 = t1236 * t332;
-        let t1340 = 0.5 * (t1338 + t1337) - (t1331 * t143 + t1339);
-        let t1341 = p.l12 * t1244;
-        let t1342 = -2.0 * t1341;
-        let t1343 = h[5] * t1239
-            - h[3] * (c5 * t1311 + s5 * t1315 + p.l13 * (t1235 + t1278) + t1342) + t1340;
-        let t1344 = h[9] * t1235 - h[6] * t1321 + t1328 + p.l13 * t1243 + c6 * t1336
-            - s6 * t1343 - p.l12 * t1281;
-        let t1345 = -t841 + h[12] * t1232 + h[10] * t1294 + s5 * t1325 + p.l10 * t1275
-            + c5 * t1344;
-        let t1346 = 2.0 * h[16] * t1292 - t748 - h[14] * t1229 - h[1] * t1285 + t1345
-            - 0.5 * h[1] * t1286;
-        let t1347 = 0.5 * h[0] * t1273 + t1346 + h[0] * t1288;
-        let t1348 = h[17] * t122;
-        let t1349 = h[11] * t124;
-        let t1350 = 2.0 * t289 - t1349;
-        let t1351 = h[13] * t1230 + t1350 - h[10] * t1314 + p.l11 * t1282 + c5 * t1325
-            - p.l10 * t1265 - s5 * t1344;
-        let t1352 = h[11] * t137;
-        let t1353 = t1352 - t346;
-        let t1354 = s5 * t292;
-        let t1355 = t1298 * t146;
-        let t1356 = c5 * t331;
-        let t1357 = t1355 - t1356 + t1354;
-        let t1358 = h[7] * t1232 + h[8] * t1258 + t1357 + h[6] * t1316 + s6 * t1336
-            + c6 * t1343 + p.l12 * t1263;
-        let t1359 = t1353 + t1358 - p.l11 * t1275;
-        let t1360 = -t1348 + h[18] * t1229 + s4 * t1359 + c4 * t1351;
-        let t1361 = h[17] * t106;
-        let t1362 = 2.0 * h[16] * t1312 + t1361 - (t356 + t357) + h[1] * t1266
-            + c4 * t1359 - s4 * t1351 - 0.5 * h[1] * t1270;
-        let t1363 = -2.0 * t278 - h[22] * t74 - h[23] * t74 + c3 * t1360
-            + 0.5 * h[0] * t1228 - h[0] * t1271 - s3 * t1362;
-        let t1364 = h[22] * t87 - t364 + s3 * t1360 + c3 * t1362;
-        let t1365 = c1
-            * (p.l5 * t1272 - s2 * t1363 + c2 * t1364
-                - p.l4 * (s2 * t1290 + c2 * t1289));
-        let t1366 = t552 * t1272 - t553 * t1291 - s1 * (t1347 - p.l5 * t1291) - t1365;
-        let t1367 = c2 * t1363 + s2 * t1364 + p.l4 * t1291;
-        let t1368 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[2] * tanh[2]) + t1347;
-        let t1369 = -t1346;
-        let t1370 = t136 - t135;
-        let t1371 = s5 * t124;
-        let t1372 = t1233 - t1371;
-        let t1373 = t1237 + c6 * t1370 - s6 * t1372;
-        let t1374 = h[3] * (-t1240 - t1373 - t1241);
-        let t1375 = 2.0 * t1245 + t1374;
-        let t1376 = t1370 - t1248 - t1249;
-        let t1377 = h[3] * (-2.0 * t1252 + 2.0 * t1254);
-        let t1378 = c5 * t124;
-        let t1379 = -t1257 + t1378;
-        let t1380 = h[3] * (t1379 + t1260 - t1259);
-        let t1381 = -c6 * t1377 - s6 * t1380;
-        let t1382 = h[6] * t1376 + t1381;
-        let t1383 = c5 * t1375 - s5 * t1382;
-        let t1384 = -t1278;
-        let t1385 = t1384 - t1372;
-        let t1386 = -s6 * t1377 + c6 * t1380;
-        let t1387 = h[6] * t1385 + t1386;
-        let t1388 = 2.0 * t1276 + t1387;
-        let t1389 = (p.f_skin * ((h[1] * t219) / t439)) / t440;
-        let t1390 = 2.0 * t1274 + s4 * t1388 + c4 * t1383 - t216 * t1389;
-        let t1391 = c4 * t1388 - s4 * t1383;
-        let t1392 = 0.5 * h[1] * t221 - t219 * t1389;
-        let t1393 = t1391 + t1392;
-        let t1394 = c3 * t1390 - s3 * t1393;
-        let t1395 = s5 * t1375 + c5 * t1382;
-        let t1396 = h[10] * t124;
-        let t1397 = -2.0 * t1396 + t1395;
-        let t1398 = t212 * t1389;
-        let t1399 = -2.0 * t1267 + t1397 - t1398;
-        let t1400 = s3 * t1390 + c3 * t1393;
-        let t1401 = h[4] * t1379 + t1303 + 0.5 * h[2] * (t1308 + s6 * t1370 + c6 * t1372)
-            - t1301 - 0.5 * (t1304 - t1306);
-        let t1402 = c4 * t218;
-        let t1403 = 2.0 * t1402 + p.l11 * (-t137 - t1370);
-        let t1404 = p.l10 * t124;
-        let t1405 = -2.0 * t1313 - 2.0 * t1404;
-        let t1406 = -s5 * t1403 + c5 * t1405;
-        let t1407 = -s6 * (p.l13 * (-t1317 - t1379) + t1406 + p.l12 * t1376);
-        let t1408 = 2.0 * s4 * t218 + 2.0 * t1319;
-        let t1409 = c6 * (t1408 + p.l12 * t1385 - p.l13 * (-2.0 * t1322 - 2.0 * t1244));
-        let t1410 = t1401 + h[3] * (t1407 + t1409);
-        let t1411 = h[8] * t1370 + t1299 - t1297 - t1295 + t1410 - p.l13 * t1381;
-        let t1412 = -t1329 - 0.5 * t1330;
-        let t1413 = 0.5 * h[2] * t1379 + t1412 * t188 + t1332 - (t1334 - t1333);
-        let t1414 = h[5] * t1373 + 0.5 * (-t1338 - t1337) - (t1412 * t143 - t1339)
-            - h[3] * (c5 * t1403 + s5 * t1405 + p.l13 * (t1372 + t1384) + 2.0 * t1341);
-        let t1415 = -h[6] * t1408 + h[9] * t1372 - (-t1327 - t1326) + p.l13 * t1374
-            + c6 * t1413 - s6 * t1414 - p.l12 * t1386;
-        let t1416 = h[13] * t124;
-        let t1417 = -2.0 * t289 + 2.0 * h[10] * t1313 + t1349 + t1416 + p.l11 * t1387
-            + c5 * t1411 - s5 * t1415 - p.l10 * t1395;
-        let t1418 = h[7] * t1370 + t1356 - t1355 + h[8] * t1379 - t1354 + h[6] * t1406
-            + s6 * t1413 + c6 * t1414 + p.l12 * t1381;
-        let t1419 = t346 - t1352 + t1418 - p.l11 * t1383;
-        let t1420 = t1348 + t780 + s4 * t1419 + c4 * t1417;
-        let t1421 = -t1361 - (t355 - t357) + h[1] * t1397 + c4 * t1419 - s4 * t1417
-            - 0.5 * h[1] * t1398;
-        let t1422 = c3 * t1420 - h[0] * t1399 - s3 * t1421;
-        let t1423 = 2.0 * h[10] * t1402 + t841 + h[12] * t1370 + s5 * t1411 + c5 * t1415
-            + p.l10 * t1383;
-        let t1424 = -h[1] * t1391 + t1423 - 0.5 * h[1] * t1392;
-        let t1425 = t1424 + h[0] * t1394;
-        let t1426 = s3 * t1420 + c3 * t1421;
-        let t1427 = t684 * t1399 - t683 * t1426 + t682 * t1422 + t689 * t1400
-            + t688 * t1394 - s1 * t1425;
-        let t1428 = c2 * t1422 + s2 * t1426 - t788 * t1394 + t789 * t1400;
-        let t1429 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[3] * tanh[3]) - t1424;
-        let t1430 = t1234 + t1371;
-        let t1431 = t1238 + t818 - s6 * t1430;
-        let t1432 = h[3] * (-t1431 + t1242);
-        let t1433 = t1246 + t1432;
-        let t1434 = t137 + t1250;
-        let t1435 = t1257 - t1378;
-        let t1436 = h[3] * (t1435 + t1261);
-        let t1437 = t1256 - s6 * t1436;
-        let t1438 = h[6] * t1434 + t1437;
-        let t1439 = c5 * t1433 - s5 * t1438;
-        let t1440 = t1278 - t1430;
-        let t1441 = t1280 + c6 * t1436;
-        let t1442 = h[6] * t1440 + t1441;
-        let t1443 = t1277 + t1442;
-        let t1444 = c4 * t1443 - s4 * t1439;
-        let t1445 = h[4] * t1435 + 0.5 * h[2] * (t1309 + t806 + c6 * t1430) + t1307;
-        let t1446 = c5 * t1404;
-        let t1447 = -s6 * (2.0 * t1446 + p.l13 * (t1317 - t1435) + p.l12 * t1434);
-        let t1448 = t1445 + h[3] * (t1447 + c6 * (t1320 + p.l12 * t1440 + t1323));
-        let t1449 = t857 + t1300 + t1448 - p.l13 * t1437;
-        let t1450 = 0.5 * h[2] * t1435 + t1335;
-        let t1451 = h[5] * t1431
-            - h[3] * (2.0 * s5 * t1404 + p.l13 * (t1278 + t1430) + t1342) + t1340;
-        let t1452 = 2.0 * h[6] * t1319 + h[9] * t1430 + t1328 + p.l13 * t1432
-            + c6 * t1450 - s6 * t1451 - p.l12 * t1441;
-        let t1453 = s5 * t1449 + p.l10 * t1439 + c5 * t1452;
-        let t1454 = t1453 - h[1] * t1444;
-        let t1455 = s4 * t1443 + c4 * t1439;
-        let t1456 = s5 * t1433 + c5 * t1438;
-        let t1457 = -t1416 + t1350 + p.l11 * t1442 + c5 * t1449 - p.l10 * t1456
-            - s5 * t1452;
-        let t1458 = t842 + h[8] * t1435 + 2.0 * h[6] * t1446 + t1357 + s6 * t1450
-            + c6 * t1451 + p.l12 * t1437;
-        let t1459 = t1353 + t1458 - p.l11 * t1439;
-        let t1460 = s4 * t1459 + c4 * t1457;
-        let t1461 = 2.0 * t1396 + t1456;
-        let t1462 = h[1] * t1461 + c4 * t1459 - s4 * t1457;
-        let t1463 = t795 * t1461 + t799 * t1444 + t798 * t1455 - s1 * t1454
-            + t792 * t1462 + t793 * t1460;
-        let t1464 = -t875 * t1461 + t877 * t1444 + t876 * t1455 + t874 * t1460
-            + t873 * t1462;
-        let t1465 = t879 * t1455 - t880 * t1444 + t1454;
-        let t1466 = -t1454;
-        let t1467 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[4] * tanh[4]) + t1453;
-        let t1468 = h[3] * c6 * t188;
-        let t1469 = h[3] * (t138 + s6 * t188 + c6 * t143);
-        let t1470 = -2.0 * c6 * t1468 - s6 * t1469;
-        let t1471 = -qd[6] * s6 + s6 * t146;
-        let t1472 = h[3] * (s6 * t147 - t1471);
-        let t1473 = -2.0 * h[6] * t134 + t1472;
-        let t1474 = c5 * t1473 - s5 * t1470;
-        let t1475 = c6 * h[5];
-        let t1476 = t923 + t1475 * t143 - 0.5 * c6 * t298
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) + s6 * t299;
-        let t1477 = 2.0 * h[3] * c6 * p.l12 * t146 + t1476;
-        let t1478 = h[7] * t138 - t292 + t1477 - p.l13 * t1470;
-        let t1479 = s6 * h[2];
-        let t1480 = -t1475 * t147 + 0.5 * t915 + 0.5 * t1479 * t188 + c6 * t332;
-        let t1481 = 2.0 * p.l12 * h[3] * t134 + h[5] * t1471
-            - (0.5 * t1479 * t143 + s6 * t332);
-        let t1482 = -2.0 * s6 * t1468 + c6 * t1469;
-        let t1483 = 2.0 * t331 - h[7] * t146 - h[9] * t146 + p.l13 * t1472 + c6 * t1480
-            - s6 * t1481 - p.l12 * t1482;
-        let t1484 = s5 * t1478 + c5 * t1483 + p.l10 * t1474;
-        let t1485 = 2.0 * h[6] * t146 + t1482;
-        let t1486 = s5 * t1473 + c5 * t1470;
-        let t1487 = p.l11 * t1485 + c5 * t1478 - s5 * t1483 - p.l10 * t1486;
-        let t1488 = s6 * t1480 + c6 * t1481 + p.l12 * t1470;
-        let t1489 = t1488 - p.l11 * t1474;
-        let t1490 = t890 * t1485 + t889 * t1474 + t886 * t1486 + t883 * t1489
-            - s1 * t1484 + t884 * t1487;
-        let t1491 = t940 * t1485 + t939 * t1474 + t938 * t1486 + t934 * t1489
-            + t935 * t1487;
-        let t1492 = t945 * t1485 + t944 * t1474 + t1484;
-        let t1493 = t948 * t1485 - t947 * t1474 - t1484;
-        let t1494 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[5] * tanh[5]) + t1488;
-        let t1495 = h[3] * t147;
-        let t1496 = c6 * t1495;
-        let t1497 = p.l13 * t1496;
-        let t1498 = h[3] * t143;
-        let t1499 = s6 * t1495;
-        let t1500 = h[4] * t188 - t299;
-        let t1501 = t298 - h[4] * t143 - h[5] * t143;
-        let t1502 = 2.0 * p.l13 * t1498 + 2.0 * p.l12 * t1499 + c6 * t1500 - s6 * t1501;
-        let t1503 = -2.0 * p.l12 * t1496 + s6 * t1500 + c6 * t1501;
-        let t1504 = -2.0 * t952 * t1499 + 2.0 * t951 * t1497 + 2.0 * t1498 * t955
-            - 2.0 * t1496 * t956 + t883 * t1503 + t950 * t1502;
-        let t1505 = -2.0 * t976 * t1499 + 2.0 * t979 * t1498 - 2.0 * t980 * t1496
-            + 2.0 * t975 * t1497 + t934 * t1503 - t974 * t1502;
-        let t1506 = s5 * t1497;
-        let t1507 = c5 * t1502;
-        let t1508 = 2.0 * t1506 + t1507;
-        let t1509 = -2.0 * t945 * t1499 + 2.0 * t983 * t1498 + 2.0 * t984 * t1496
-            + t1508;
-        let t1510 = -2.0 * t948 * t1499 + 2.0 * t990 * t1498 + 2.0 * t991 * t1496
-            - 2.0 * t1506 - t1507;
-        let t1511 = 2.0 * t993 * t1498 + 2.0 * t994 * t1496 + t1508;
-        let t1512 = p.b_joint + p.fc_joint * h[28] * (1.0 - tanh[6] * tanh[6]);
-        let t1513 = s0 * c1;
-        let t1514 = -c1 * t1513;
-        let t1515 = s0 * s1;
-        let t1516 = -c0 * c2 - s2 * t1515;
-        let t1517 = -c0 * s2 + c2 * t1515;
-        let t1518 = -s2 * t1516 + c2 * t1517;
-        let t1519 = -p.l5 * t1513;
-        let t1520 = h[0] * t1513;
-        let t1521 = 0.5 * h[0] * t1516;
-        let t1522 = c1 * (t1519 - 0.5 * s2 * t1520 - p.l4 * (c2 * t1516 + s2 * t1517))
-            + s1 * (t1521 - p.l5 * t1518);
-        let t1523 = -(-p.l2 * (t1514 - s1 * t1518) + t1522);
-        let t1524 = c0 * c1;
-        let t1525 = -c1 * t1524;
-        let t1526 = c0 * s1;
-        let t1527 = s0 * c2 - s2 * t1526;
-        let t1528 = s0 * s2 + c2 * t1526;
-        let t1529 = -s2 * t1527 + c2 * t1528;
-        let t1530 = -p.l5 * t1524;
-        let t1531 = h[0] * t1524;
-        let t1532 = 0.5 * h[0] * t1527;
-        let t1533 = c1 * (t1530 - 0.5 * s2 * t1531 - p.l4 * (c2 * t1527 + s2 * t1528))
-            + s1 * (t1532 - p.l5 * t1529);
-        let t1534 = -(-p.l2 * (t1525 - s1 * t1529) + t1533);
-        let t1535 = -s1 * c1;
-        let t1536 = -s2 * t682 - c2 * t683;
-        let t1537 = -t686;
-        let t1538 = c1 * (t1537 - 0.5 * s2 * t796 - p.l4 * (c2 * t682 - s2 * t683));
-        let t1539 = 0.5 * t794;
-        let t1540 = -(-p.l2 * (t1535 - s1 * t1536) + t1538
-            + s1 * (t1539 - p.l5 * t1536));
-        let t1541 = 0.5 * c2 * t1520 + p.l4 * t1518;
-        let t1542 = 0.5 * c2 * t1531 + p.l4 * t1529;
-        let t1543 = 0.5 * c2 * t796 + p.l4 * t1536;
-        let t1544 = c3 * t1516 + s3 * t1517;
-        let t1545 = -s3 * t1516 + c3 * t1517;
-        let t1546 = c3 * t1544 - s3 * t1545;
-        let t1547 = c3 * t1545 + s3 * t1544;
-        let t1548 = -s2 * t1546 + c2 * t1547;
-        let t1549 = h[1] * t1513;
-        let t1550 = c3 * t1549;
-        let t1551 = t1520 + 0.5 * s3 * t1549;
-        let t1552 = h[1] * t1545;
-        let t1553 = -0.5 * t1552 + h[0] * t1546;
-        let t1554 = c1
-            * (t1519 - 0.5 * c2 * t1550 - s2 * t1551 - p.l4 * (c2 * t1546 + s2 * t1547))
-            + s1 * (t1553 - p.l5 * t1548);
-        let t1555 = -(-p.l2 * (t1514 - s1 * t1548) + t1554);
-        let t1556 = c3 * t1527 + s3 * t1528;
-        let t1557 = -s3 * t1527 + c3 * t1528;
-        let t1558 = c3 * t1556 - s3 * t1557;
-        let t1559 = c3 * t1557 + s3 * t1556;
-        let t1560 = -s2 * t1558 + c2 * t1559;
-        let t1561 = h[1] * t1524;
-        let t1562 = c3 * t1561;
-        let t1563 = t1531 + 0.5 * s3 * t1561;
-        let t1564 = h[1] * t1557;
-        let t1565 = -0.5 * t1564 + h[0] * t1558;
-        let t1566 = c1
-            * (t1530 - 0.5 * c2 * t1562 - s2 * t1563 - p.l4 * (c2 * t1558 + s2 * t1559))
-            + s1 * (t1565 - p.l5 * t1560);
-        let t1567 = -(-p.l2 * (t1525 - s1 * t1560) + t1566);
-        let t1568 = c3 * t793 - s3 * t792;
-        let t1569 = c3 * t792 + s3 * t793;
-        let t1570 = -s2 * t1568 + c2 * t1569;
-        let t1571 = c3 * t887;
-        let t1572 = t796 + 0.5 * s3 * t887;
-        let t1573 = -0.5 * t885 + h[0] * t1568;
-        let t1574 = c1
-            * (t1537 - 0.5 * c2 * t1571 - s2 * t1572 - p.l4 * (c2 * t1568 + s2 * t1569))
-            + s1 * (t1573 - p.l5 * t1570);
-        let t1575 = -(-p.l2 * (t1535 - s1 * t1570) + t1574);
-        let t1576 = -0.5 * s2 * t1550 + c2 * t1551 + p.l4 * t1548;
-        let t1577 = -0.5 * s2 * t1562 + c2 * t1563 + p.l4 * t1560;
-        let t1578 = -0.5 * s2 * t1571 + c2 * t1572 + p.l4 * t1570;
-        let t1579 = 0.5 * t1552;
-        let t1580 = 0.5 * t1564;
-        let t1581 = c4 * t1544 - s4 * t1545;
-        let t1582 = -s5 * t1513 + c5 * t1581;
-        let t1583 = -c5 * t1513 - s5 * t1581;
-        let t1584 = s4 * t1544 + c4 * t1545;
-        let t1585 = s6 * t1584 + c6 * t1583;
-        let t1586 = c6 * t1584 - s6 * t1583;
-        let t1587 = c6 * t1585 - s6 * t1586;
-        let t1588 = s5 * t1582 + c5 * t1587;
-        let t1589 = c5 * t1582 - s5 * t1587;
-        let t1590 = s6 * t1585 + c6 * t1586;
-        let t1591 = s4 * t1590 + c4 * t1589;
-        let t1592 = c4 * t1590 - s4 * t1589;
-        let t1593 = c3 * t1591 - s3 * t1592;
-        let t1594 = c3 * t1592 + s3 * t1591;
-        let t1595 = -s2 * t1593 + c2 * t1594;
-        let t1596 = -p.l14 * t1582 - p.l15 * t1585;
-        let t1597 = p.l15 * t1586;
-        let t1598 = s6 * t1597 + c6 * t1596 + p.l12 * t1587;
-        let t1599 = t1598 - p.l11 * t1589;
-        let t1600 = p.l13 * t1582 + c6 * t1597 - s6 * t1596 - p.l12 * t1590;
-        let t1601 = p.l14 * t1586;
-        let t1602 = t1601 - p.l13 * t1587;
-        let t1603 = p.l11 * t1590 + c5 * t1602 - p.l10 * t1588 - s5 * t1600;
-        let t1604 = h[1] * t1588 + c4 * t1599 - s4 * t1603;
-        let t1605 = s4 * t1599 + c4 * t1603;
-        let t1606 = c3 * t1604 + s3 * t1605;
-        let t1607 = -h[0] * t1588 - s3 * t1604 + c3 * t1605;
-        let t1608 = s5 * t1602 + p.l10 * t1589 + c5 * t1600;
-        let t1609 = t1608 - h[1] * t1592;
-        let t1610 = t1609 + h[0] * t1593;
-        let t1611 = s1 * (t1610 - p.l5 * t1595)
+        let t1290 = s5 * t147;
+        let t1291 = c5 * s6;
+        let t1292 = t1291 * t188;
+        let t1293 = h[3] * (2.0 * t1290 - 2.0 * t1292);
+        let t1294 = -c6 * t1293;
+        let t1295 = qd[5] * c5;
+        let t1296 = t1295 + c5 * t1274;
+        let t1297 = t1268 * t188;
+        let t1298 = t1291 * t143;
+        let t1299 = t1297 - t1298;
+        let t1300 = h[3] * (t1296 + t1299);
+        let t1301 = t1294 - s6 * t1300;
+        let t1302 = h[14] * t1289 + t1301;
+        let t1303 = c5 * t1285 - s5 * t1302;
+        let t1304 = h[18] * t131;
+        let t1305 = -2.0 * t1304;
+        let t1306 = s5 * t134;
+        let t1307 = t1306 - t1277;
+        let t1308 = -s6 * t1293;
+        let t1309 = t1308 + c6 * t1300;
+        let t1310 = h[14] * t1307 + t1309;
+        let t1311 = t1305 + t1310;
+        let t1312 = h[32] + t969;
+        let t1313 = (p.f_skin * ((2.0 * t904 * t216 + 2.0 * t1312 * t219) / t347))
+            / t348;
+        let t1314 = -2.0 * t1267 + s4 * t1311 + c4 * t1303 + t904 * t221 - t216 * t1313;
+        let t1315 = c4 * t1311 - s4 * t1303;
+        let t1316 = t1312 * t221 - t219 * t1313;
+        let t1317 = t1315 + t1316;
+        let t1318 = c3 * t1314 - s3 * t1317;
+        let t1319 = t1266 + t1318;
+        let t1320 = -2.0 * h[9] * t73 - t97 * t1265 + s3 * t1314 + c3 * t1317;
+        let t1321 = c2 * t1320 - s2 * t1319;
+        let t1322 = t89 * t1265;
+        let t1323 = h[6] * t106;
+        let t1324 = t124 - t1274;
+        let t1325 = s5 * t1285 + c5 * t1302;
+        let t1326 = h[18] * t1324 + t1325;
+        let t1327 = t212 * t1313;
+        let t1328 = 2.0 * t1323 + t1326 - t1327;
+        let t1329 = 2.0 * h[9] * t72 - t1322 + t1328;
+        let t1330 = c3 * t98;
+        let t1331 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1332 = 2.0 * s4 * t1330 + c4 * t1331;
+        let t1333 = c5 * t400;
+        let t1334 = s5 * h[16];
+        let t1335 = t1334 * t138;
+        let t1336 = c5 * h[17];
+        let t1337 = t1336 * t134;
+        let t1338 = -t1337 + t1335 + t1333;
+        let t1339 = qd[6] * t1291;
+        let t1340 = -t1339;
+        let t1341 = t1291 * t403;
+        let t1342 = s5 * h[2];
+        let t1343 = t1342 * t188;
+        let t1344 = t1268 * t425;
+        let t1345 = h[13] * t1291;
+        let t1346 = t1345 * t143;
+        let t1347 = -t1346 + t1344 - 0.5 * (-t1341 + t1343);
+        let t1348 = t1332 + p.l11 * (t137 - t1273);
+        let t1349 = h[0] * t72;
+        let t1350 = h[1] * t106;
+        let t1351 = 2.0 * t1349 + 2.0 * t1350;
+        let t1352 = t1351 + p.l10 * t1324;
+        let t1353 = -s5 * t1348 + c5 * t1352;
+        let t1354 = c5 * t134;
+        let t1355 = s5 * t146;
+        let t1356 = -p.l13 * (2.0 * t1355 + 2.0 * t1282);
+        let t1357 = p.l10 * t131;
+        let t1358 = -2.0 * t1357;
+        let t1359 = -2.0 * c4 * t1330 + t1358 + s4 * t1331 + p.l11 * (t124 + t1274);
+        let t1360 = -s6 * (p.l13 * (t1354 - t1296) + t1353 + p.l12 * t1289)
+            + c6 * (t1359 + p.l12 * t1307 + t1356);
+        let t1361 = h[12] * t1296 + 0.5 * h[2] * (t1340 + s6 * t1273 + c6 * t1277)
+            + t1347 + h[3] * t1360;
+        let t1362 = h[16] * t1273 + t1338 - p.l13 * t1301 + t1361;
+        let t1363 = s5 * t400;
+        let t1364 = t1334 * t146;
+        let t1365 = -(t1364 + t1363);
+        let t1366 = h[2] * t1268;
+        let t1367 = s5 * h[12];
+        let t1368 = t1367 + 0.5 * t1366;
+        let t1369 = t1291 * t429;
+        let t1370 = s5 * t425;
+        let t1371 = t1345 * t147;
+        let t1372 = t1368 * t188 - (-t1371 + t1370) - t1369;
+        let t1373 = 0.5 * h[2] * t1296 + t1372;
+        let t1374 = p.l12 * t1282;
+        let t1375 = -2.0 * t1374;
+        let t1376 = s5 * t403;
+        let t1377 = t1342 * t147;
+        let t1378 = t1268 * t429;
+        let t1379 = 0.5 * (t1377 + t1376) - (t1368 * t143 + t1378);
+        let t1380 = h[13] * t1280
+            - h[3] * (p.l13 * (t1277 + t1306) + c5 * t1348 + s5 * t1352 + t1375) + t1379;
+        let t1381 = h[17] * t1277 - h[14] * t1359 + t1365 + p.l13 * t1281 - p.l12 * t1309
+            - s6 * t1380 + c6 * t1373;
+        let t1382 = -t878 + h[20] * t1273 + h[18] * t1332 + p.l10 * t1303 + s5 * t1362
+            + c5 * t1381;
+        let t1383 = 2.0 * h[6] * t1330 - t763 - h[4] * t1272 - h[1] * t1315 + t1382
+            - 0.5 * h[1] * t1316;
+        let t1384 = 0.5 * h[0] * t1266 + t1383 + h[0] * t1318;
+        let t1385 = h[22] * t122;
+        let t1386 = h[19] * t124;
+        let t1387 = 2.0 * t440 - t1386;
+        let t1388 = h[21] * t1274 - h[18] * t1351 + t1387 + p.l11 * t1310 - p.l10 * t1325
+            + c5 * t1362 - s5 * t1381;
+        let t1389 = h[19] * t137;
+        let t1390 = t1389 - t446;
+        let t1391 = s5 * t399;
+        let t1392 = t1336 * t146;
+        let t1393 = c5 * t435;
+        let t1394 = -t1393 + t1392 + t1391;
+        let t1395 = h[15] * t1273 + h[16] * t1296 + t1394 + h[14] * t1353 + p.l12 * t1301
+            + c6 * t1380 + s6 * t1373;
+        let t1396 = t1390 - p.l11 * t1303 + t1395;
+        let t1397 = -t1385 + h[23] * t1272 + s4 * t1396 + c4 * t1388;
+        let t1398 = h[22] * t106;
+        let t1399 = 2.0 * h[6] * t1349 + t1398 - (t453 + t454) + h[1] * t1326
+            + c4 * t1396 - s4 * t1388 - 0.5 * h[1] * t1327;
+        let t1400 = -h[25] * t72 - 2.0 * t387 - h[24] * t72 + c3 * t1397
+            + 0.5 * h[0] * t1322 - s3 * t1399;
+        let t1401 = -h[0] * t1328 + t1400;
+        let t1402 = h[24] * t87 - t460 + s3 * t1397 + c3 * t1399;
+        let t1403 = -c1
+            * (p.l5 * t1329 + c2 * t1402 - s2 * t1401
+                - p.l4 * (s2 * t1320 + c2 * t1319));
+        let t1404 = t629 * t1329 - s1 * (t1384 - p.l5 * t1321) + t1403;
+        let t1405 = -t560 * t1321 + t1404;
+        let t1406 = s2 * t1402 + c2 * t1401 + p.l4 * t1321;
+        let t1407 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[2] * tanh[2]) + t1384;
+        let t1408 = -t1383;
+        let t1409 = t136 - t135;
+        let t1410 = s5 * t124;
+        let t1411 = t1275 - t1410;
+        let t1412 = t1278 + c6 * t1409 - s6 * t1411;
+        let t1413 = h[3] * (-t1269 - t1412 - t1270);
+        let t1414 = 2.0 * t1283 + t1413;
+        let t1415 = t1409 - t1287 - t1286;
+        let t1416 = h[3] * (-2.0 * t1290 + 2.0 * t1292);
+        let t1417 = c5 * t124;
+        let t1418 = -t1295 + t1417;
+        let t1419 = h[3] * (t1418 - t1297 + t1298);
+        let t1420 = -c6 * t1416 - s6 * t1419;
+        let t1421 = h[14] * t1415 + t1420;
+        let t1422 = c5 * t1414 - s5 * t1421;
+        let t1423 = -t1306;
+        let t1424 = t1423 - t1411;
+        let t1425 = -s6 * t1416 + c6 * t1419;
+        let t1426 = h[14] * t1424 + t1425;
+        let t1427 = 2.0 * t1304 + t1426;
+        let t1428 = (p.f_skin * ((h[1] * t219) / t347)) / t348;
+        let t1429 = 2.0 * t1267 + s4 * t1427 + c4 * t1422 - t216 * t1428;
+        let t1430 = c4 * t1427 - s4 * t1422;
+        let t1431 = 0.5 * h[1] * t221 - t219 * t1428;
+        let t1432 = t1430 + t1431;
+        let t1433 = c3 * t1429 - s3 * t1432;
+        let t1434 = s5 * t1414 + c5 * t1421;
+        let t1435 = h[18] * t124;
+        let t1436 = -2.0 * t1435 + t1434;
+        let t1437 = t212 * t1428;
+        let t1438 = -2.0 * t1323 + t1436 - t1437;
+        let t1439 = s3 * t1429 + c3 * t1432;
+        let t1440 = c4 * t217;
+        let t1441 = 2.0 * t1440 + p.l11 * (-t137 - t1409);
+        let t1442 = p.l10 * t124;
+        let t1443 = -2.0 * t1350 - 2.0 * t1442;
+        let t1444 = -s5 * t1441 + c5 * t1443;
+        let t1445 = 2.0 * s4 * t217 + 2.0 * t1357;
+        let t1446 = c6 * (t1445 + p.l12 * t1424 - p.l13 * (-2.0 * t1355 - 2.0 * t1282));
+        let t1447 = -s6 * (p.l13 * (-t1354 - t1418) + t1444 + p.l12 * t1415) + t1446;
+        let t1448 = h[12] * t1418 + 0.5 * h[2] * (t1339 + s6 * t1409 + c6 * t1411)
+            + t1346 - t1344 - 0.5 * (t1341 - t1343) + h[3] * t1447;
+        let t1449 = h[16] * t1409 + t1337 - t1335 - t1333 - p.l13 * t1420 + t1448;
+        let t1450 = -t1367 - 0.5 * t1366;
+        let t1451 = 0.5 * h[2] * t1418 + t1450 * t188 - (t1371 - t1370) + t1369;
+        let t1452 = h[13] * t1412 + 0.5 * (-t1377 - t1376)
+            - h[3] * (p.l13 * (t1411 + t1423) + c5 * t1441 + s5 * t1443 + 2.0 * t1374)
+            - (t1450 * t143 - t1378);
+        let t1453 = -h[14] * t1445 + h[17] * t1411 - (-t1364 - t1363) + c6 * t1451
+            - s6 * t1452;
+        let t1454 = p.l13 * t1413 - p.l12 * t1425 + t1453;
+        let t1455 = h[21] * t124;
+        let t1456 = -2.0 * t440 + 2.0 * h[18] * t1350 + t1455 + t1386 + p.l11 * t1426
+            - s5 * t1454 + c5 * t1449;
+        let t1457 = -p.l10 * t1434 + t1456;
+        let t1458 = h[15] * t1409 + h[16] * t1418 - t1392 + t1393 - t1391 + h[14] * t1444
+            + s6 * t1451;
+        let t1459 = p.l12 * t1420 + c6 * t1452 + t1458;
+        let t1460 = t446 - t1389 + t1459 - p.l11 * t1422;
+        let t1461 = t1385 + t798 + s4 * t1460 + c4 * t1457;
+        let t1462 = -t1398 - (t452 - t454) + h[1] * t1436 + c4 * t1460 - s4 * t1457
+            - 0.5 * h[1] * t1437;
+        let t1463 = c3 * t1461 - h[0] * t1438 - s3 * t1462;
+        let t1464 = 2.0 * h[18] * t1440 + t878 + h[20] * t1409 + p.l10 * t1422
+            + c5 * t1454 + s5 * t1449;
+        let t1465 = -h[1] * t1430 + t1464 - 0.5 * h[1] * t1431;
+        let t1466 = t1465 + h[0] * t1433;
+        let t1467 = s3 * t1461 + c3 * t1462;
+        let t1468 = t700 * t1438 + t703 * t1433 + t704 * t1439 + t698 * t1463
+            - t699 * t1467 - s1 * t1466;
+        let t1469 = t810 * t1439 - t809 * t1433 + c2 * t1463 + s2 * t1467;
+        let t1470 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[3] * tanh[3]) - t1465;
+        let t1471 = t1276 + t1410;
+        let t1472 = t1279 + t839 - s6 * t1471;
+        let t1473 = h[3] * (-t1472 + t1271);
+        let t1474 = t1284 + t1473;
+        let t1475 = t137 + t1288;
+        let t1476 = t1295 - t1417;
+        let t1477 = h[3] * (t1476 + t1299);
+        let t1478 = t1294 - s6 * t1477;
+        let t1479 = h[14] * t1475 + t1478;
+        let t1480 = c5 * t1474 - s5 * t1479;
+        let t1481 = t1306 - t1471;
+        let t1482 = t1308 + c6 * t1477;
+        let t1483 = h[14] * t1481 + t1482;
+        let t1484 = t1305 + t1483;
+        let t1485 = c4 * t1484 - s4 * t1480;
+        let t1486 = c5 * t1442;
+        let t1487 = -s6 * (2.0 * t1486 + p.l13 * (t1354 - t1476) + p.l12 * t1475)
+            + c6 * (t1358 + p.l12 * t1481 + t1356);
+        let t1488 = h[12] * t1476 + 0.5 * h[2] * (t1340 + t827 + c6 * t1471) + t1347
+            + h[3] * t1487;
+        let t1489 = t872 + t1338 - p.l13 * t1478 + t1488;
+        let t1490 = 0.5 * h[2] * t1476 + t1372;
+        let t1491 = h[13] * t1472
+            - h[3] * (2.0 * s5 * t1442 + p.l13 * (t1306 + t1471) + t1375) + t1379;
+        let t1492 = 2.0 * h[14] * t1357 + h[17] * t1471 + t1365 + p.l13 * t1473
+            - p.l12 * t1482 - s6 * t1491 + c6 * t1490;
+        let t1493 = p.l10 * t1480 + s5 * t1489 + c5 * t1492;
+        let t1494 = t1493 - h[1] * t1485;
+        let t1495 = s4 * t1484 + c4 * t1480;
+        let t1496 = s5 * t1474 + c5 * t1479;
+        let t1497 = -t1455 + t1387 + p.l11 * t1483 - p.l10 * t1496 + c5 * t1489
+            - s5 * t1492;
+        let t1498 = t873 + 2.0 * h[14] * t1486 + h[16] * t1476 + t1394 + p.l12 * t1478
+            + c6 * t1491 + s6 * t1490;
+        let t1499 = t1390 - p.l11 * t1480 + t1498;
+        let t1500 = s4 * t1499 + c4 * t1497;
+        let t1501 = 2.0 * t1435 + t1496;
+        let t1502 = h[1] * t1501 + c4 * t1499 - s4 * t1497;
+        let t1503 = t816 * t1501 + t819 * t1495 + t820 * t1485 - s1 * t1494
+            + t814 * t1500 + t813 * t1502;
+        let t1504 = -t900 * t1501 + t901 * t1495 + t902 * t1485 + t899 * t1500
+            + t898 * t1502;
+        let t1505 = -t905 * t1485 + t904 * t1495 + t1494;
+        let t1506 = -t1494;
+        let t1507 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[4] * tanh[4]) + t1493;
+        let t1508 = h[3] * c6 * t188;
+        let t1509 = h[3] * (t138 + c6 * t143 + s6 * t188);
+        let t1510 = -2.0 * c6 * t1508 - s6 * t1509;
+        let t1511 = -qd[6] * s6 + s6 * t146;
+        let t1512 = h[3] * (s6 * t147 - t1511);
+        let t1513 = -2.0 * h[14] * t134 + t1512;
+        let t1514 = c5 * t1513 - s5 * t1510;
+        let t1515 = c6 * h[13];
+        let t1516 = 2.0 * h[3] * c6 * p.l12 * t146 + t948
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) - 0.5 * c6 * t403 + t1515 * t143
+            + s6 * t425;
+        let t1517 = h[15] * t138 - t399 + t1516 - p.l13 * t1510;
+        let t1518 = -2.0 * s6 * t1508 + c6 * t1509;
+        let t1519 = s6 * h[2];
+        let t1520 = 0.5 * t940 - t1515 * t147 + 0.5 * t1519 * t188 + c6 * t429;
+        let t1521 = 2.0 * p.l12 * h[3] * t134 + h[13] * t1511
+            - (0.5 * t1519 * t143 + s6 * t429);
+        let t1522 = -h[17] * t146 + 2.0 * t435 - h[15] * t146 + p.l13 * t1512
+            + c6 * t1520 - s6 * t1521;
+        let t1523 = -p.l12 * t1518 + t1522;
+        let t1524 = p.l10 * t1514 + s5 * t1517 + c5 * t1523;
+        let t1525 = 2.0 * h[14] * t146 + t1518;
+        let t1526 = s5 * t1513 + c5 * t1510;
+        let t1527 = p.l11 * t1525 - p.l10 * t1526 + c5 * t1517 - s5 * t1523;
+        let t1528 = s6 * t1520 + c6 * t1521 + p.l12 * t1510;
+        let t1529 = t1528 - p.l11 * t1514;
+        let t1530 = t915 * t1525 + t911 * t1526 + t914 * t1514 + t908 * t1529
+            - s1 * t1524 + t909 * t1527;
+        let t1531 = t967 * t1525 + t965 * t1526 + t966 * t1514 + t961 * t1529
+            + t962 * t1527;
+        let t1532 = t972 * t1525 + t971 * t1514 + t1524;
+        let t1533 = t975 * t1525 - t974 * t1514 - t1524;
+        let t1534 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[5] * tanh[5]) + t1528;
+        let t1535 = h[3] * t147;
+        let t1536 = c6 * t1535;
+        let t1537 = p.l13 * t1536;
+        let t1538 = h[3] * t143;
+        let t1539 = s6 * t1535;
+        let t1540 = h[12] * t188 - t425;
+        let t1541 = t403 - h[13] * t143 - h[12] * t143;
+        let t1542 = 2.0 * p.l12 * t1539 + 2.0 * p.l13 * t1538 + c6 * t1540 - s6 * t1541;
+        let t1543 = -2.0 * p.l12 * t1536 + s6 * t1540 + c6 * t1541;
+        let t1544 = -2.0 * t986 * t1539 - 2.0 * t1536 * t990 + 2.0 * t1538 * t989
+            + 2.0 * t978 * t1537 + t977 * t1542 + t908 * t1543;
+        let t1545 = -2.0 * t1008 * t1536 + 2.0 * t1007 * t1538 - 2.0 * t1004 * t1539
+            + 2.0 * t1003 * t1537 - t1002 * t1542 + t961 * t1543;
+        let t1546 = s5 * t1537;
+        let t1547 = c5 * t1542;
+        let t1548 = 2.0 * t1546 + t1547;
+        let t1549 = 2.0 * t1012 * t1536 + 2.0 * t1011 * t1538 - 2.0 * t972 * t1539
+            + t1548;
+        let t1550 = 2.0 * t1019 * t1536 + 2.0 * t1018 * t1538 - 2.0 * t975 * t1539
+            - 2.0 * t1546 - t1547;
+        let t1551 = 2.0 * t1022 * t1536 + 2.0 * t1021 * t1538 + t1548;
+        let t1552 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[6] * tanh[6]);
+        let t1553 = s0 * c1;
+        let t1554 = -c1 * t1553;
+        let t1555 = s0 * s1;
+        let t1556 = -c0 * c2 - s2 * t1555;
+        let t1557 = -c0 * s2 + c2 * t1555;
+        let t1558 = -s2 * t1556 + c2 * t1557;
+        let t1559 = -p.l5 * t1553;
+        let t1560 = h[0] * t1553;
+        let t1561 = 0.5 * h[0] * t1556;
+        let t1562 = c1 * (t1559 - 0.5 * s2 * t1560 - p.l4 * (c2 * t1556 + s2 * t1557))
+            + s1 * (t1561 - p.l5 * t1558);
+        let t1563 = -(-p.l2 * (t1554 - s1 * t1558) + t1562);
+        let t1564 = c0 * c1;
+        let t1565 = -c1 * t1564;
+        let t1566 = c0 * s1;
+        let t1567 = s0 * c2 - s2 * t1566;
+        let t1568 = s0 * s2 + c2 * t1566;
+        let t1569 = -s2 * t1567 + c2 * t1568;
+        let t1570 = -p.l5 * t1564;
+        let t1571 = h[0] * t1564;
+        let t1572 = 0.5 * h[0] * t1567;
+        let t1573 = c1 * (t1570 - 0.5 * s2 * t1571 - p.l4 * (c2 * t1567 + s2 * t1568))
+            + s1 * (t1572 - p.l5 * t1569);
+        let t1574 = -(-p.l2 * (t1565 - s1 * t1569) + t1573);
+        let t1575 = -s1 * c1;
+        let t1576 = -s2 * t698 - c2 * t699;
+        let t1577 = -s1 * p.l5;
+        let t1578 = c1 * (t1577 - 0.5 * s2 * t817 - p.l4 * (c2 * t698 - s2 * t699));
+        let t1579 = 0.5 * t815;
+        let t1580 = -(-p.l2 * (t1575 - s1 * t1576) + t1578
+            + s1 * (t1579 - p.l5 * t1576));
+        let t1581 = 0.5 * c2 * t1560 + p.l4 * t1558;
+        let t1582 = 0.5 * c2 * t1571 + p.l4 * t1569;
+        let t1583 = 0.5 * c2 * t817 + p.l4 * t1576;
+        let t1584 = c3 * t1556 + s3 * t1557;
+        let t1585 = -s3 * t1556 + c3 * t1557;
+        let t1586 = c3 * t1584 - s3 * t1585;
+        let t1587 = c3 * t1585 + s3 * t1584;
+        let t1588 = -s2 * t1586 + c2 * t1587;
+        let t1589 = h[1] * t1553;
+        let t1590 = c3 * t1589;
+        let t1591 = t1560 + 0.5 * s3 * t1589;
+        let t1592 = h[1] * t1585;
+        let t1593 = -0.5 * t1592 + h[0] * t1586;
+        let t1594 = c1
+            * (t1559 - 0.5 * c2 * t1590 - s2 * t1591 - p.l4 * (c2 * t1586 + s2 * t1587))
+            + s1 * (t1593 - p.l5 * t1588);
+        let t1595 = -(-p.l2 * (t1554 - s1 * t1588) + t1594);
+        let t1596 = c3 * t1567 + s3 * t1568;
+        let t1597 = -s3 * t1567 + c3 * t1568;
+        let t1598 = c3 * t1596 - s3 * t1597;
+        let t1599 = c3 * t1597 + s3 * t1596;
+        let t1600 = -s2 * t1598 + c2 * t1599;
+        let t1601 = h[1] * t1564;
+        let t1602 = c3 * t1601;
+        let t1603 = t1571 + 0.5 * s3 * t1601;
+        let t1604 = h[1] * t1597;
+        let t1605 = -0.5 * t1604 + h[0] * t1598;
+        let t1606 = c1
+            * (t1570 - 0.5 * c2 * t1602 - s2 * t1603 - p.l4 * (c2 * t1598 + s2 * t1599))
+            + s1 * (t1605 - p.l5 * t1600);
+        let t1607 = -(-p.l2 * (t1565 - s1 * t1600) + t1606);
+        let t1608 = c3 * t814 - s3 * t813;
+        let t1609 = c3 * t813 + s3 * t814;
+        let t1610 = -s2 * t1608 + c2 * t1609;
+        let t1611 = c3 * t912;
+        let t1612 = t817 + 0.5 * s3 * t912;
+        let t1613 = -0.5 * t910 + h[0] * t1608;
+        let t1614 = c1
+            * (t1577 - 0.5 * c2 * t1611 - s2 * t1612 - p.l4 * (c2 * t1608 + s2 * t1609))
+            + s1 * (t1613 - p.l5 * t1610);
+        let t1615 = -(-p.l2 * (t1575 - s1 * t1610) + t1614);
+        let t1616 = -0.5 * s2 * t1590 + c2 * t1591 + p.l4 * t1588;
+        let t1617 = -0.5 * s2 * t1602 + c2 * t1603 + p.l4 * t1600;
+        let t1618 = -0.5 * s2 * t1611 + c2 * t1612 + p.l4 * t1610;
+        let t1619 = 0.5 * t1592;
+        let t1620 = 0.5 * t1604;
+        let t1621 = c4 * t1584 - s4 * t1585;
+        let t1622 = -s5 * t1553 + c5 * t1621;
+        let t1623 = -c5 * t1553 - s5 * t1621;
+        let t1624 = s4 * t1584 + c4 * t1585;
+        let t1625 = s6 * t1624 + c6 * t1623;
+        let t1626 = c6 * t1624 - s6 * t1623;
+        let t1627 = c6 * t1625 - s6 * t1626;
+        let t1628 = s5 * t1622 + c5 * t1627;
+        let t1629 = c5 * t1622 - s5 * t1627;
+        let t1630 = s6 * t1625 + c6 * t1626;
+        let t1631 = s4 * t1630 + c4 * t1629;
+        let t1632 = c4 * t1630 - s4 * t1629;
+        let t1633 = c3 * t1631 - s3 * t1632;
+        let t1634 = c3 * t1632 + s3 * t1631;
+        let t1635 = -s2 * t1633 + c2 * t1634;
+        let t1636 = -p.l14 * t1622 - p.l15 * t1625;
+        let t1637 = p.l15 * t1626;
+        let t1638 = s6 * t1637 + c6 * t1636 + p.l12 * t1627;
+        let t1639 = t1638 - p.l11 * t1629;
+        let t1640 = p.l13 * t1622 + c6 * t1637 - s6 * t1636 - p.l12 * t1630;
+        let t1641 = p.l14 * t1626;
+        let t1642 = t1641 - p.l13 * t1627;
+        let t1643 = p.l11 * t1630 + c5 * t1642 - p.l10 * t1628 - s5 * t1640;
+        let t1644 = h[1] * t1628 + c4 * t1639 - s4 * t1643;
+        let t1645 = s4 * t1639 + c4 * t1643;
+        let t1646 = c3 * t1644 + s3 * t1645;
+        let t1647 = -h[0] * t1628 - s3 * t1644 + c3 * t1645;
+        let t1648 = s5 * t1642 + p.l10 * t1629 + c5 * t1640;
+        let t1649 = t1648 - h[1] * t1632;
+        let t1650 = t1649 + h[0] * t1633;
+        let t1651 = s1 * (t1650 - p.l5 * t1635)
             + c1
-                * (p.l5 * t1588 - p.l4 * (c2 * t1593 + s2 * t1594) + c2 * t1606
-                    - s2 * t1607);
-        let t1612 = -(-p.l2 * (c1 * t1588 - s1 * t1595) + t1611);
-        let t1613 = c4 * t1556 - s4 * t1557;
-        let t1614 = -s5 * t1524 + c5 * t1613;
-        let t1615 = -c5 * t1524 - s5 * t1613;
-        let t1616 = s4 * t1556 + c4 * t1557;
-        let t1617 = s6 * t1616 + c6 * t1615;
-        let t1618 = c6 * t1616 - s6 * t1615;
-        let t1619 = c6 * t1617 - s6 * t1618;
-        let t1620 = s5 * t1614 + c5 * t1619;
-        let t1621 = c5 * t1614 - s5 * t1619;
-        let t1622 = s6 * t1617 + c6 * t1618;
-        let t1623 = s4 * t1622 + c4 * t1621;
-        let t1624 = c4 * t1622 - s4 * t1621;
-        let t1625 = c3 * t1623 - s3 * t1624;
-        let t1626 = c3 * t1624 + s3 * t1623;
-        let t1627 = -s2 * t1625 + c2 * t1626;
-        let t1628 = -p.l14 * t1614 - p.l15 * t1617;
-        let t1629 = p.l15 * t1618;
-        let t1630 = s6 * t1629 + c6 * t1628 + p.l12 * t1619;
-        let t1631 = t1630 - p.l11 * t1621;
-        let t1632 = p.l13 * t1614 + c6 * t1629 - s6 * t1628 - p.l12 * t1622;
-        let t1633 = p.l14 * t1618;
-        let t1634 = t1633 - p.l13 * t1619;
-        let t1635 = p.l11 * t1622 + c5 * t1634 - p.l10 * t1620 - s5 * t1632;
-        let t1636 = h[1] * t1620 + c4 * t1631 - s4 * t1635;
-        let t1637 = s4 * t1631 + c4 * t1635;
-        let t1638 = c3 * t1636 + s3 * t1637;
-        let t1639 = -h[0] * t1620 - s3 * t1636 + c3 * t1637;
-        let t1640 = s5 * t1634 + p.l10 * t1621 + c5 * t1632;
-        let t1641 = t1640 - h[1] * t1624;
-        let t1642 = t1641 + h[0] * t1625;
-        let t1643 = s1 * (t1642 - p.l5 * t1627)
+                * (p.l5 * t1628 - p.l4 * (c2 * t1633 + s2 * t1634) + c2 * t1646
+                    - s2 * t1647);
+        let t1652 = -(-p.l2 * (c1 * t1628 - s1 * t1635) + t1651);
+        let t1653 = c4 * t1596 - s4 * t1597;
+        let t1654 = -s5 * t1564 + c5 * t1653;
+        let t1655 = -c5 * t1564 - s5 * t1653;
+        let t1656 = s4 * t1596 + c4 * t1597;
+        let t1657 = s6 * t1656 + c6 * t1655;
+        let t1658 = c6 * t1656 - s6 * t1655;
+        let t1659 = c6 * t1657 - s6 * t1658;
+        let t1660 = s5 * t1654 + c5 * t1659;
+        let t1661 = c5 * t1654 - s5 * t1659;
+        let t1662 = s6 * t1657 + c6 * t1658;
+        let t1663 = s4 * t1662 + c4 * t1661;
+        let t1664 = c4 * t1662 - s4 * t1661;
+        let t1665 = c3 * t1663 - s3 * t1664;
+        let t1666 = c3 * t1664 + s3 * t1663;
+        let t1667 = -s2 * t1665 + c2 * t1666;
+        let t1668 = -p.l14 * t1654 - p.l15 * t1657;
+        let t1669 = p.l15 * t1658;
+        let t1670 = s6 * t1669 + c6 * t1668 + p.l12 * t1659;
+        let t1671 = t1670 - p.l11 * t1661;
+        let t1672 = p.l13 * t1654 + c6 * t1669 - s6 * t1668 - p.l12 * t1662;
+        let t1673 = p.l14 * t1658;
+        let t1674 = t1673 - p.l13 * t1659;
+        let t1675 = p.l11 * t1662 + c5 * t1674 - p.l10 * t1660 - s5 * t1672;
+        let t1676 = h[1] * t1660 + c4 * t1671 - s4 * t1675;
+        let t1677 = s4 * t1671 + c4 * t1675;
+        let t1678 = c3 * t1676 + s3 * t1677;
+        let t1679 = -h[0] * t1660 - s3 * t1676 + c3 * t1677;
+        let t1680 = s5 * t1674 + p.l10 * t1661 + c5 * t1672;
+        let t1681 = t1680 - h[1] * t1664;
+        let t1682 = t1681 + h[0] * t1665;
+        let t1683 = s1 * (t1682 - p.l5 * t1667)
             + c1
-                * (p.l5 * t1620 - p.l4 * (c2 * t1625 + s2 * t1626) + c2 * t1638
-                    - s2 * t1639);
-        let t1644 = -(-p.l2 * (c1 * t1620 - s1 * t1627) + t1643);
-        let t1645 = c6 * t1009 - s6 * t1021;
-        let t1646 = s5 * t951 + c5 * t1645;
-        let t1647 = c5 * t951 - s5 * t1645;
-        let t1648 = s6 * t1009 + c6 * t1021;
-        let t1649 = s4 * t1648 + c4 * t1647;
-        let t1650 = c4 * t1648 - s4 * t1647;
-        let t1651 = c3 * t1649 - s3 * t1650;
-        let t1652 = c3 * t1650 + s3 * t1649;
-        let t1653 = -s2 * t1651 + c2 * t1652;
-        let t1654 = -p.l14 * t951 - p.l15 * t1009;
-        let t1655 = p.l15 * t1021;
-        let t1656 = s6 * t1655 + c6 * t1654 + p.l12 * t1645;
-        let t1657 = t1656 - p.l11 * t1647;
-        let t1658 = p.l13 * t951 + c6 * t1655 - s6 * t1654 - p.l12 * t1648;
-        let t1659 = p.l14 * t1021;
-        let t1660 = t1659 - p.l13 * t1645;
-        let t1661 = p.l11 * t1648 + c5 * t1660 - p.l10 * t1646 - s5 * t1658;
-        let t1662 = h[1] * t1646 + c4 * t1657 - s4 * t1661;
-        let t1663 = s4 * t1657 + c4 * t1661;
-        let t1664 = c3 * t1662 + s3 * t1663;
-        let t1665 = -h[0] * t1646 - s3 * t1662 + c3 * t1663;
-        let t1666 = s5 * t1660 + p.l10 * t1647 + c5 * t1658;
-        let t1667 = t1666 - h[1] * t1650;
-        let t1668 = t1667 + h[0] * t1651;
-        let t1669 = s1 * (t1668 - p.l5 * t1653)
+                * (p.l5 * t1660 - p.l4 * (c2 * t1665 + s2 * t1666) + c2 * t1678
+                    - s2 * t1679);
+        let t1684 = -(-p.l2 * (c1 * t1660 - s1 * t1667) + t1683);
+        let t1685 = c6 * t1042 - s6 * t1050;
+        let t1686 = s5 * t978 + c5 * t1685;
+        let t1687 = c5 * t978 - s5 * t1685;
+        let t1688 = s6 * t1042 + c6 * t1050;
+        let t1689 = s4 * t1688 + c4 * t1687;
+        let t1690 = c4 * t1688 - s4 * t1687;
+        let t1691 = c3 * t1689 - s3 * t1690;
+        let t1692 = c3 * t1690 + s3 * t1689;
+        let t1693 = -s2 * t1691 + c2 * t1692;
+        let t1694 = -p.l14 * t978 - p.l15 * t1042;
+        let t1695 = p.l15 * t1050;
+        let t1696 = s6 * t1695 + c6 * t1694 + p.l12 * t1685;
+        let t1697 = t1696 - p.l11 * t1687;
+        let t1698 = p.l13 * t978 + c6 * t1695 - s6 * t1694 - p.l12 * t1688;
+        let t1699 = p.l14 * t1050;
+        let t1700 = t1699 - p.l13 * t1685;
+        let t1701 = p.l11 * t1688 + c5 * t1700 - p.l10 * t1686 - s5 * t1698;
+        let t1702 = h[1] * t1686 + c4 * t1697 - s4 * t1701;
+        let t1703 = s4 * t1697 + c4 * t1701;
+        let t1704 = c3 * t1702 + s3 * t1703;
+        let t1705 = -h[0] * t1686 - s3 * t1702 + c3 * t1703;
+        let t1706 = s5 * t1700 + p.l10 * t1687 + c5 * t1698;
+        let t1707 = t1706 - h[1] * t1690;
+        let t1708 = t1707 + h[0] * t1691;
+        let t1709 = s1 * (t1708 - p.l5 * t1693)
             + c1
-                * (p.l5 * t1646 - p.l4 * (c2 * t1651 + s2 * t1652) + c2 * t1664
-                    - s2 * t1665);
-        let t1670 = -(-p.l2 * (c1 * t1646 - s1 * t1653) + t1669);
-        let t1671 = p.l4 * t1595 + s2 * t1606 + c2 * t1607;
-        let t1672 = p.l4 * t1627 + s2 * t1638 + c2 * t1639;
-        let t1673 = p.l4 * t1653 + s2 * t1664 + c2 * t1665;
-        let t1674 = -t1609;
-        let t1675 = -t1641;
-        let t1676 = -t1667;
+                * (p.l5 * t1686 - p.l4 * (c2 * t1691 + s2 * t1692) + c2 * t1704
+                    - s2 * t1705);
+        let t1710 = -(-p.l2 * (c1 * t1686 - s1 * t1693) + t1709);
+        let t1711 = p.l4 * t1635 + s2 * t1646 + c2 * t1647;
+        let t1712 = p.l4 * t1667 + s2 * t1678 + c2 * t1679;
+        let t1713 = p.l4 * t1693 + s2 * t1704 + c2 * t1705;
+        let t1714 = -t1649;
+        let t1715 = -t1681;
+        let t1716 = -t1707;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t549;
-                m[(0, 2)] = t679;
-                m[(0, 3)] = t787;
-                m[(0, 4)] = t872;
-                m[(0, 5)] = t933;
-                m[(0, 6)] = t973;
+                m[(0, 1)] = t556;
+                m[(0, 2)] = t695;
+                m[(0, 3)] = t808;
+                m[(0, 4)] = t897;
+                m[(0, 5)] = t960;
+                m[(0, 6)] = t1001;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t550;
-                m[(1, 2)] = t680;
-                m[(1, 3)] = t790;
-                m[(1, 4)] = t878;
-                m[(1, 5)] = t941;
-                m[(1, 6)] = t981;
-                m[(2, 0)] = t52;
-                m[(2, 1)] = t546;
-                m[(2, 2)] = t666;
-                m[(2, 3)] = t785;
-                m[(2, 4)] = t881;
-                m[(2, 5)] = t946;
-                m[(2, 6)] = t988;
+                m[(1, 1)] = t558;
+                m[(1, 2)] = t696;
+                m[(1, 3)] = t811;
+                m[(1, 4)] = t903;
+                m[(1, 5)] = t968;
+                m[(1, 6)] = t1009;
+                m[(2, 0)] = t59;
+                m[(2, 1)] = t553;
+                m[(2, 2)] = t678;
+                m[(2, 3)] = t806;
+                m[(2, 4)] = t906;
+                m[(2, 5)] = t973;
+                m[(2, 6)] = t1016;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t551;
-                m[(3, 2)] = t681;
-                m[(3, 3)] = t791;
-                m[(3, 4)] = t882;
-                m[(3, 5)] = t949;
-                m[(3, 6)] = t992;
-                m[(4, 0)] = t50;
-                m[(4, 1)] = t544;
-                m[(4, 2)] = t664;
-                m[(4, 3)] = t783;
-                m[(4, 4)] = t869;
-                m[(4, 5)] = t930;
-                m[(4, 6)] = t995;
-                m[(5, 0)] = t54;
-                m[(5, 1)] = t523;
-                m[(5, 2)] = t672;
-                m[(5, 3)] = t777;
-                m[(5, 4)] = t866;
-                m[(5, 5)] = t931;
-                m[(5, 6)] = t972;
+                m[(3, 1)] = t559;
+                m[(3, 2)] = t697;
+                m[(3, 3)] = t812;
+                m[(3, 4)] = t907;
+                m[(3, 5)] = t976;
+                m[(3, 6)] = t1020;
+                m[(4, 0)] = t57;
+                m[(4, 1)] = t550;
+                m[(4, 2)] = t672;
+                m[(4, 3)] = t803;
+                m[(4, 4)] = t894;
+                m[(4, 5)] = t956;
+                m[(4, 6)] = t1023;
+                m[(5, 0)] = t51;
+                m[(5, 1)] = t449;
+                m[(5, 2)] = t683;
+                m[(5, 3)] = t795;
+                m[(5, 4)] = t890;
+                m[(5, 5)] = t958;
+                m[(5, 6)] = t1000;
                 m[(6, 0)] = t45;
-                m[(6, 1)] = t513;
-                m[(6, 2)] = t656;
-                m[(6, 3)] = t766;
-                m[(6, 4)] = t855;
-                m[(6, 5)] = t921;
-                m[(6, 6)] = t966;
+                m[(6, 1)] = t427;
+                m[(6, 2)] = t669;
+                m[(6, 3)] = t780;
+                m[(6, 4)] = t884;
+                m[(6, 5)] = t946;
+                m[(6, 6)] = t994;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1118;
-                m[(0, 1)] = t1224;
-                m[(0, 2)] = t1366;
-                m[(0, 3)] = t1427;
-                m[(0, 4)] = t1463;
-                m[(0, 5)] = t1490;
-                m[(0, 6)] = t1504;
-                m[(1, 0)] = t1119;
-                m[(1, 1)] = t1225;
-                m[(1, 2)] = t1367;
-                m[(1, 3)] = t1428;
-                m[(1, 4)] = t1464;
-                m[(1, 5)] = t1491;
-                m[(1, 6)] = t1505;
-                m[(2, 0)] = t1115;
-                m[(2, 1)] = t1202;
-                m[(2, 2)] = t1368;
-                m[(2, 3)] = t1425;
-                m[(2, 4)] = t1465;
-                m[(2, 5)] = t1492;
-                m[(2, 6)] = t1509;
-                m[(3, 0)] = t1120;
-                m[(3, 1)] = t1226;
-                m[(3, 2)] = t1369;
-                m[(3, 3)] = t1429;
-                m[(3, 4)] = t1466;
-                m[(3, 5)] = t1493;
-                m[(3, 6)] = t1510;
-                m[(4, 0)] = t1113;
-                m[(4, 1)] = t1200;
-                m[(4, 2)] = t1345;
-                m[(4, 3)] = t1423;
-                m[(4, 4)] = t1467;
-                m[(4, 5)] = t1484;
-                m[(4, 6)] = t1511;
-                m[(5, 0)] = t1099;
-                m[(5, 1)] = t1213;
-                m[(5, 2)] = t1358;
-                m[(5, 3)] = t1418;
-                m[(5, 4)] = t1458;
-                m[(5, 5)] = t1494;
-                m[(5, 6)] = t1503;
-                m[(6, 0)] = t1089;
-                m[(6, 1)] = t1193;
-                m[(6, 2)] = t1324;
-                m[(6, 3)] = t1410;
-                m[(6, 4)] = t1448;
-                m[(6, 5)] = t1477;
-                m[(6, 6)] = t1512;
+                m[(0, 0)] = t1151;
+                m[(0, 1)] = t1262;
+                m[(0, 2)] = t1405;
+                m[(0, 3)] = t1468;
+                m[(0, 4)] = t1503;
+                m[(0, 5)] = t1530;
+                m[(0, 6)] = t1544;
+                m[(1, 0)] = t1152;
+                m[(1, 1)] = t1263;
+                m[(1, 2)] = t1406;
+                m[(1, 3)] = t1469;
+                m[(1, 4)] = t1504;
+                m[(1, 5)] = t1531;
+                m[(1, 6)] = t1545;
+                m[(2, 0)] = t1131;
+                m[(2, 1)] = t1245;
+                m[(2, 2)] = t1407;
+                m[(2, 3)] = t1466;
+                m[(2, 4)] = t1505;
+                m[(2, 5)] = t1532;
+                m[(2, 6)] = t1549;
+                m[(3, 0)] = t1153;
+                m[(3, 1)] = t1264;
+                m[(3, 2)] = t1408;
+                m[(3, 3)] = t1470;
+                m[(3, 4)] = t1506;
+                m[(3, 5)] = t1533;
+                m[(3, 6)] = t1550;
+                m[(4, 0)] = t1129;
+                m[(4, 1)] = t1241;
+                m[(4, 2)] = t1382;
+                m[(4, 3)] = t1464;
+                m[(4, 4)] = t1507;
+                m[(4, 5)] = t1524;
+                m[(4, 6)] = t1551;
+                m[(5, 0)] = t1138;
+                m[(5, 1)] = t1248;
+                m[(5, 2)] = t1395;
+                m[(5, 3)] = t1459;
+                m[(5, 4)] = t1498;
+                m[(5, 5)] = t1534;
+                m[(5, 6)] = t1543;
+                m[(6, 0)] = t1118;
+                m[(6, 1)] = t1237;
+                m[(6, 2)] = t1361;
+                m[(6, 3)] = t1448;
+                m[(6, 4)] = t1488;
+                m[(6, 5)] = t1516;
+                m[(6, 6)] = t1552;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1523;
-                    m[(0, 1)] = t1534;
-                    m[(0, 2)] = t1540;
-                    m[(1, 0)] = t1541;
-                    m[(1, 1)] = t1542;
-                    m[(1, 2)] = t1543;
-                    m[(2, 0)] = t1521;
-                    m[(2, 1)] = t1532;
-                    m[(2, 2)] = t1539;
+                    m[(0, 0)] = t1563;
+                    m[(0, 1)] = t1574;
+                    m[(0, 2)] = t1580;
+                    m[(1, 0)] = t1581;
+                    m[(1, 1)] = t1582;
+                    m[(1, 2)] = t1583;
+                    m[(2, 0)] = t1561;
+                    m[(2, 1)] = t1572;
+                    m[(2, 2)] = t1579;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1555;
-                    m[(0, 1)] = t1567;
-                    m[(0, 2)] = t1575;
-                    m[(1, 0)] = t1576;
-                    m[(1, 1)] = t1577;
-                    m[(1, 2)] = t1578;
-                    m[(2, 0)] = t1553;
-                    m[(2, 1)] = t1565;
-                    m[(2, 2)] = t1573;
-                    m[(3, 0)] = t1579;
-                    m[(3, 1)] = t1580;
-                    m[(3, 2)] = t1037;
+                    m[(0, 0)] = t1595;
+                    m[(0, 1)] = t1607;
+                    m[(0, 2)] = t1615;
+                    m[(1, 0)] = t1616;
+                    m[(1, 1)] = t1617;
+                    m[(1, 2)] = t1618;
+                    m[(2, 0)] = t1593;
+                    m[(2, 1)] = t1605;
+                    m[(2, 2)] = t1613;
+                    m[(3, 0)] = t1619;
+                    m[(3, 1)] = t1620;
+                    m[(3, 2)] = t1058;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1612;
-                    m[(0, 1)] = t1644;
-                    m[(0, 2)] = t1670;
-                    m[(1, 0)] = t1671;
-                    m[(1, 1)] = t1672;
-                    m[(1, 2)] = t1673;
-                    m[(2, 0)] = t1610;
-                    m[(2, 1)] = t1642;
-                    m[(2, 2)] = t1668;
-                    m[(3, 0)] = t1674;
-                    m[(3, 1)] = t1675;
-                    m[(3, 2)] = t1676;
-                    m[(4, 0)] = t1608;
-                    m[(4, 1)] = t1640;
-                    m[(4, 2)] = t1666;
-                    m[(5, 0)] = t1598;
-                    m[(5, 1)] = t1630;
-                    m[(5, 2)] = t1656;
-                    m[(6, 0)] = t1601;
-                    m[(6, 1)] = t1633;
-                    m[(6, 2)] = t1659;
+                    m[(0, 0)] = t1652;
+                    m[(0, 1)] = t1684;
+                    m[(0, 2)] = t1710;
+                    m[(1, 0)] = t1711;
+                    m[(1, 1)] = t1712;
+                    m[(1, 2)] = t1713;
+                    m[(2, 0)] = t1650;
+                    m[(2, 1)] = t1682;
+                    m[(2, 2)] = t1708;
+                    m[(3, 0)] = t1714;
+                    m[(3, 1)] = t1715;
+                    m[(3, 2)] = t1716;
+                    m[(4, 0)] = t1648;
+                    m[(4, 1)] = t1680;
+                    m[(4, 2)] = t1706;
+                    m[(5, 0)] = t1638;
+                    m[(5, 1)] = t1670;
+                    m[(5, 2)] = t1696;
+                    m[(6, 0)] = t1641;
+                    m[(6, 1)] = t1673;
+                    m[(6, 2)] = t1699;
                     m
                 },
             ],

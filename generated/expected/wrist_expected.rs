@@ -391,12 +391,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 17],
+    h: [f64; 11],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 82 additions, 77 multiplications, 0 divisions, 0 square roots, once per parameter set.
+    /// Cost: 58 additions, 79 multiplications, 0 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l10 * p.l10;
@@ -404,85 +404,46 @@ impl Prepared {
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u32 = u5 + u22 + u27;
-        let u33 = u3 + u24 + u28;
-        let u34 = u24 + u29 + u22 - u33;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
-        let u46 = u20 + u41 + u42;
-        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
-        let u48 = 2.0 * p.l10 * u7;
-        let u49 = u48 + u8 + u44;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
+        let u38 = u5 + p.m_conn * (p.l10 + 0.5 * p.l13) + u8 * (p.l13 + 2.0 * p.l10);
         Prepared {
             params: *p,
-            h: [
-                u30,
-                u31,
-                u32,
-                u34,
-                u43,
-                u45,
-                u46,
-                u47,
-                u49,
-                u50,
-                u52,
-                u53,
-                u56,
-                u57,
-                u58,
-                u59,
-                u61,
-            ],
+            h: [u22, u23, u26, u28, u29, u32, u33, u34, u35, u37, u38],
         }
     }
     /// The parameters these values were computed from.
@@ -2348,69 +2309,56 @@ pub fn mass_matrix(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
-        let t0 = c2 * u31;
-        let t1 = s2 * u31;
-        let t2 = s2 * u52;
-        let t3 = s1 * u53;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
+        let t0 = c2 * u23;
+        let t1 = s2 * u23;
+        let t2 = s2 * u28;
+        let t3 = s1 * u29;
         let t4 = p.l13 * t1;
         let t5 = c1 * t0;
         let t6 = 2.0 * t4;
-        let t7 = 0.5 * c2 * u30 - p.l12 * t0;
-        let t8 = 0.5 * s2 * u30 - p.l12 * t1;
-        let t9 = u56 + c2 * c2 * u52;
+        let t7 = 0.5 * c2 * u22 - p.l12 * t0;
+        let t8 = 0.5 * s2 * u22 - p.l12 * t1;
+        let t9 = u32 + c2 * c2 * u28;
         let t10 = c1 * t7;
         let t11 = p.l11 * (t3 + t5);
-        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (u57 + t8);
-        let t13 = p.l10 * s1 * t1 + t10 + s1 * (u50 + t4);
-        let t14 = u61 + c1 * (s1 * t7 + c1 * (u58 + s2 * t2 + t6))
-            + s1 * (t10 + s1 * (u50 + t6));
+        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (u33 + t8);
+        let t13 = p.l10 * s1 * t1 + t10 + s1 * (u26 + t4);
+        let t14 = u37 + c1 * (s1 * t7 + c1 * (u34 + s2 * t2 + t6))
+            + s1 * (t10 + s1 * (u26 + t6));
         let t15 = -2.0 * t11 + 2.0 * (p.l10 * t1 + t11) + t14;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -2422,7 +2370,7 @@ pub fn mass_matrix(
             m[(1, 2)] = t8;
             m[(2, 0)] = t13;
             m[(2, 1)] = t8;
-            m[(2, 2)] = u50;
+            m[(2, 2)] = u26;
             m
         }
     }
@@ -2459,20 +2407,20 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c2 * h[1];
         let t1 = s2 * h[1];
-        let t2 = s2 * h[10];
-        let t3 = s1 * h[11];
+        let t2 = s2 * h[3];
+        let t3 = s1 * h[4];
         let t4 = p.l13 * t1;
         let t5 = c1 * t0;
         let t6 = 2.0 * t4;
         let t7 = 0.5 * c2 * h[0] - p.l12 * t0;
         let t8 = 0.5 * s2 * h[0] - p.l12 * t1;
-        let t9 = h[12] + c2 * c2 * h[10];
+        let t9 = h[5] + c2 * c2 * h[3];
         let t10 = c1 * t7;
         let t11 = p.l11 * (t3 + t5);
-        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (h[13] + t8);
-        let t13 = p.l10 * s1 * t1 + t10 + s1 * (h[9] + t4);
-        let t14 = h[16] + c1 * (s1 * t7 + c1 * (h[14] + s2 * t2 + t6))
-            + s1 * (t10 + s1 * (h[9] + t6));
+        let t12 = p.l10 * (-t3 - t5) + c1 * (-p.l13 * t0 - c2 * t2) + s1 * (h[6] + t8);
+        let t13 = p.l10 * s1 * t1 + t10 + s1 * (h[2] + t4);
+        let t14 = h[9] + c1 * (s1 * t7 + c1 * (h[7] + s2 * t2 + t6))
+            + s1 * (t10 + s1 * (h[2] + t6));
         let t15 = -2.0 * t11 + 2.0 * (p.l10 * t1 + t11) + t14;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -2484,7 +2432,7 @@ pub fn mass_matrix_with_trig(
             m[(1, 2)] = t8;
             m[(2, 0)] = t13;
             m[(2, 1)] = t8;
-            m[(2, 2)] = h[9];
+            m[(2, 2)] = h[2];
             m
         }
     }
@@ -2780,21 +2728,19 @@ pub fn gravity_torque(
         let (s1, c1) = (sin[1], cos[1]);
         let (s2, c2) = (sin[2], cos[2]);
         let u4 = p.l10 * p.m_motor;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u59 = u48 + u8 + u44;
+        let u5 = 0.5 * u4;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
         let t0 = s0 * s1;
-        let t1 = s0 * c1 * u31;
-        let t2 = u31 * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
-        let t3 = 9.81 * u53 * t0 + 9.81 * c2 * t1;
-        let t4 = -9.81 * s0 * u59 + c1 * (-9.81 * c0 * u53 - 9.81 * s2 * t1) + s1 * t2;
+        let t1 = s0 * c1 * u23;
+        let t2 = u23 * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
+        let t3 = 9.81 * u29 * t0 + 9.81 * c2 * t1;
+        let t4 = -9.81 * s0 * u35 + c1 * (-9.81 * c0 * u29 - 9.81 * s2 * t1) + s1 * t2;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t4;
@@ -2838,9 +2784,8 @@ pub fn gravity_torque_with_trig(
         let t0 = s0 * s1;
         let t1 = s0 * c1 * h[1];
         let t2 = h[1] * (-9.81 * s2 * t0 + 9.81 * c0 * c2);
-        let t3 = 9.81 * h[11] * t0 + 9.81 * c2 * t1;
-        let t4 = -9.81 * s0 * h[15] + c1 * (-9.81 * c0 * h[11] - 9.81 * s2 * t1)
-            + s1 * t2;
+        let t3 = 9.81 * h[4] * t0 + 9.81 * c2 * t1;
+        let t4 = -9.81 * s0 * h[8] + c1 * (-9.81 * c0 * h[4] - 9.81 * s2 * t1) + s1 * t2;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
             m[(0, 0)] = t4;
@@ -3197,99 +3142,85 @@ pub fn rigid_body_torque(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u57;
+        let t2 = qd[1] * u33;
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = u58 * t1;
+        let t8 = u34 * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
         let t12 = qdd[1] + t0 * t1;
         let t13 = qd[1] * s2 + c2 * t1;
         let t14 = qd[1] * c2 - s2 * t1;
-        let t15 = u30 * t6;
+        let t15 = u22 * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * u56 + u57 * t0;
+        let t18 = qd[1] * u32 + u33 * t0;
         let t19 = qdd[2] + t9;
-        let t20 = u52 * t14;
-        let t21 = u50 * t6 + 0.5 * u30 * t13;
+        let t20 = u28 * t14;
+        let t21 = u26 * t6 + 0.5 * u22 * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
-        let t23 = u31 * (t6 * t6 + t14 * t14);
-        let t24 = u31 * (t19 + t13 * t14);
+        let t23 = u23 * (t6 * t6 + t14 * t14);
+        let t24 = u23 * (t19 + t13 * t14);
         let t25 = -s2 * (-t17 + p.l12 * t12 + p.l13 * (t3 - t9));
         let t26 = c2 * (t16 - p.l13 * (t0 * t0 + t5) + p.l12 * (t4 - t10));
-        let t27 = 0.5 * u30 * t19 - t6 * t20 + t14 * t21;
-        let t28 = u31 * (t6 * t13 - t22);
+        let t27 = 0.5 * u22 * t19 - t6 * t20 + t14 * t21;
+        let t28 = u23 * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + u50 * t19
-            + 0.5 * u30 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + u26 * t19
+            + 0.5 * u22 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - u31 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u52 * t22;
-        let t32 = t30 + u31 * (t25 + t26);
-        let t33 = qdd[1] * u56 - t1 * t2 + t0 * t8 - u53 * t17 + u57 * t9 + s2 * t27
+            - u23 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u28 * t22;
+        let t32 = t30 + u23 * (t25 + t26);
+        let t33 = qdd[1] * u32 - t1 * t2 + t0 * t8 - u29 * t17 + u33 * t9 + s2 * t27
             + p.l12 * t29;
-        let t34 = qd[1] * t2 - u53 * t16 + u58 * t10 - t0 * t18
+        let t34 = qd[1] * t2 - u29 * t16 + u34 * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = c2 * t31 + t33;
-        let t36 = s1 * (qdd[1] * u57 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
-        let t37 = qdd[0] * u61 - 9.81 * s0 * u59
-            + p.l10 * (c1 * (-u53 * t11 + t28) - s1 * (u53 * t12 + t29));
+        let t36 = s1 * (qdd[1] * u33 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t37 = qdd[0] * u37 - 9.81 * s0 * u35
+            + p.l10 * (c1 * (-u29 * t11 + t28) - s1 * (u29 * t12 + t29));
         let t38 = t36 + c1 * (c2 * t27 - s2 * t31 + t34) + t37;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3342,13 +3273,13 @@ pub fn rigid_body_torque_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[13];
+        let t2 = qd[1] * h[6];
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = h[14] * t1;
+        let t8 = h[7] * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
@@ -3358,10 +3289,10 @@ pub fn rigid_body_torque_with_trig(
         let t15 = h[0] * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * h[12] + h[13] * t0;
+        let t18 = qd[1] * h[5] + h[6] * t0;
         let t19 = qdd[2] + t9;
-        let t20 = h[10] * t14;
-        let t21 = h[9] * t6 + 0.5 * h[0] * t13;
+        let t20 = h[3] * t14;
+        let t21 = h[2] * t6 + 0.5 * h[0] * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
         let t23 = h[1] * (t6 * t6 + t14 * t14);
         let t24 = h[1] * (t19 + t13 * t14);
@@ -3370,19 +3301,19 @@ pub fn rigid_body_torque_with_trig(
         let t27 = 0.5 * h[0] * t19 - t6 * t20 + t14 * t21;
         let t28 = h[1] * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[9] * t19
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[2] * t19
             + 0.5 * h[0] * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[10] * t22;
+            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[3] * t22;
         let t32 = t30 + h[1] * (t25 + t26);
-        let t33 = qdd[1] * h[12] - t1 * t2 + t0 * t8 - h[11] * t17 + h[13] * t9
-            + s2 * t27 + p.l12 * t29;
-        let t34 = qd[1] * t2 - h[11] * t16 + h[14] * t10 - t0 * t18
+        let t33 = qdd[1] * h[5] - t1 * t2 + t0 * t8 - h[4] * t17 + h[6] * t9 + s2 * t27
+            + p.l12 * t29;
+        let t34 = qd[1] * t2 - h[4] * t16 + h[7] * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = c2 * t31 + t33;
-        let t36 = s1 * (qdd[1] * h[13] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
-        let t37 = qdd[0] * h[16] - 9.81 * s0 * h[15]
-            + p.l10 * (c1 * (-h[11] * t11 + t28) - s1 * (h[11] * t12 + t29));
+        let t36 = s1 * (qdd[1] * h[6] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t37 = qdd[0] * h[9] - 9.81 * s0 * h[8]
+            + p.l10 * (c1 * (-h[4] * t11 + t28) - s1 * (h[4] * t12 + t29));
         let t38 = t36 + c1 * (c2 * t27 - s2 * t31 + t34) + t37;
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -3444,103 +3375,89 @@ pub fn inverse_dynamics(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * u57;
+        let t2 = qd[1] * u33;
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = u58 * t1;
+        let t8 = u34 * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
         let t12 = qdd[1] + t0 * t1;
         let t13 = qd[1] * s2 + c2 * t1;
         let t14 = qd[1] * c2 - s2 * t1;
-        let t15 = u30 * t6;
+        let t15 = u22 * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * u56 + u57 * t0;
+        let t18 = qd[1] * u32 + u33 * t0;
         let t19 = qdd[2] + t9;
-        let t20 = u52 * t14;
-        let t21 = u50 * t6 + 0.5 * u30 * t13;
+        let t20 = u28 * t14;
+        let t21 = u26 * t6 + 0.5 * u22 * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
-        let t23 = u31 * (t6 * t6 + t14 * t14);
-        let t24 = u31 * (t19 + t13 * t14);
+        let t23 = u23 * (t6 * t6 + t14 * t14);
+        let t24 = u23 * (t19 + t13 * t14);
         let t25 = -s2 * (-t17 + p.l12 * t12 + p.l13 * (t3 - t9));
         let t26 = c2 * (t16 - p.l13 * (t0 * t0 + t5) + p.l12 * (t4 - t10));
-        let t27 = 0.5 * u30 * t19 - t6 * t20 + t14 * t21;
-        let t28 = u31 * (t6 * t13 - t22);
+        let t27 = 0.5 * u22 * t19 - t6 * t20 + t14 * t21;
+        let t28 = u23 * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + u50 * t19
-            + 0.5 * u30 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + u26 * t19
+            + 0.5 * u22 * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - u31 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u52 * t22;
-        let t32 = t30 + u31 * (t25 + t26);
-        let t33 = qdd[1] * u56 - t1 * t2 + t0 * t8 - u53 * t17 + u57 * t9 + s2 * t27
+            - u23 * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + u28 * t22;
+        let t32 = t30 + u23 * (t25 + t26);
+        let t33 = qdd[1] * u32 - t1 * t2 + t0 * t8 - u29 * t17 + u33 * t9 + s2 * t27
             + p.l12 * t29;
-        let t34 = qd[1] * t2 - u53 * t16 + u58 * t10 - t0 * t18
+        let t34 = qd[1] * t2 - u29 * t16 + u34 * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t32;
-        let t36 = s1 * (qdd[1] * u57 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t36 = s1 * (qdd[1] * u33 - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
         let t37 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t31 + t33;
-        let t38 = qdd[0] * u61 - 9.81 * s0 * u59
-            + p.l10 * (c1 * (-u53 * t11 + t28) - s1 * (u53 * t12 + t29));
+        let t38 = qdd[0] * u37 - 9.81 * s0 * u35
+            + p.l10 * (c1 * (-u29 * t11 + t28) - s1 * (u29 * t12 + t29));
         let t39 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64) + t36
             + c1 * (c2 * t27 - s2 * t31 + t34) + t38;
@@ -3605,13 +3522,13 @@ pub fn inverse_dynamics_with_trig(
         let h = &k.h;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
-        let t2 = qd[1] * h[13];
+        let t2 = qd[1] * h[6];
         let t3 = qd[1] * t1;
         let t4 = qd[1] * t0;
         let t5 = t1 * t1;
         let t6 = qd[2] + t0;
         let t7 = qdd[0] * p.l10 - 9.81 * s0;
-        let t8 = h[14] * t1;
+        let t8 = h[7] * t1;
         let t9 = qdd[0] * s1 + t3;
         let t10 = qdd[0] * c1 - t4;
         let t11 = qd[1] * qd[1] + t5;
@@ -3621,10 +3538,10 @@ pub fn inverse_dynamics_with_trig(
         let t15 = h[0] * t6;
         let t16 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t17 = s1 * t7;
-        let t18 = qd[1] * h[12] + h[13] * t0;
+        let t18 = qd[1] * h[5] + h[6] * t0;
         let t19 = qdd[2] + t9;
-        let t20 = h[10] * t14;
-        let t21 = h[9] * t6 + 0.5 * h[0] * t13;
+        let t20 = h[3] * t14;
+        let t21 = h[2] * t6 + 0.5 * h[0] * t13;
         let t22 = qdd[1] * c2 - s2 * t10 - qd[2] * t13;
         let t23 = h[1] * (t6 * t6 + t14 * t14);
         let t24 = h[1] * (t19 + t13 * t14);
@@ -3633,23 +3550,23 @@ pub fn inverse_dynamics_with_trig(
         let t27 = 0.5 * h[0] * t19 - t6 * t20 + t14 * t21;
         let t28 = h[1] * (t6 * t13 - t22);
         let t29 = -c2 * t23 - s2 * t24;
-        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[9] * t19
+        let t30 = -0.5 * t14 * t15 + t13 * t20 + h[2] * t19
             + 0.5 * h[0] * (qdd[1] * s2 + c2 * t10 + qd[2] * t14);
         let t31 = 0.5 * t6 * t15 - t13 * t21
-            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[10] * t22;
+            - h[1] * (c1 * t7 - p.l12 * t11 + p.l13 * (t4 + t10)) + h[3] * t22;
         let t32 = t30 + h[1] * (t25 + t26);
-        let t33 = qdd[1] * h[12] - t1 * t2 + t0 * t8 - h[11] * t17 + h[13] * t9
-            + s2 * t27 + p.l12 * t29;
-        let t34 = qd[1] * t2 - h[11] * t16 + h[14] * t10 - t0 * t18
+        let t33 = qdd[1] * h[5] - t1 * t2 + t0 * t8 - h[4] * t17 + h[6] * t9 + s2 * t27
+            + p.l12 * t29;
+        let t34 = qd[1] * t2 - h[4] * t16 + h[7] * t10 - t0 * t18
             - p.l12 * (-s2 * t23 + c2 * t24) + p.l13 * t28;
         let t35 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t32;
-        let t36 = s1 * (qdd[1] * h[13] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
+        let t36 = s1 * (qdd[1] * h[6] - qd[1] * t8 + t1 * t18 - p.l13 * t29 + t32);
         let t37 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t31 + t33;
-        let t38 = qdd[0] * h[16] - 9.81 * s0 * h[15]
-            + p.l10 * (c1 * (-h[11] * t11 + t28) - s1 * (h[11] * t12 + t29));
+        let t38 = qdd[0] * h[9] - 9.81 * s0 * h[8]
+            + p.l10 * (c1 * (-h[4] * t11 + t28) - s1 * (h[4] * t12 + t29));
         let t39 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64) + t36
             + c1 * (c2 * t27 - s2 * t31 + t34) + t38;
@@ -3940,56 +3857,42 @@ pub fn dynamics_terms(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
         let t0 = c0 * c1;
         let t1 = s0 * c1;
         let t2 = -t1;
@@ -4000,11 +3903,11 @@ pub fn dynamics_terms(
         let t7 = s1 * p.l15;
         let t8 = qd[0] * s1;
         let t9 = qd[0] * c1;
-        let t10 = c2 * u31;
-        let t11 = s2 * u31;
-        let t12 = qd[1] * u57;
-        let t13 = s2 * u52;
-        let t14 = s1 * u53;
+        let t10 = c2 * u23;
+        let t11 = s2 * u23;
+        let t12 = qd[1] * u33;
+        let t13 = s2 * u28;
+        let t14 = s1 * u29;
         let t15 = p.l12 * t0;
         let t16 = p.l12 * t1;
         let t17 = c1 * c2 * p.l14;
@@ -4016,59 +3919,59 @@ pub fn dynamics_terms(
         let t23 = t9 * t9;
         let t24 = t8 * t9;
         let t25 = qd[2] + t8;
-        let t26 = u31 * t1;
+        let t26 = u23 * t1;
         let t27 = p.l13 * t11;
         let t28 = c1 * t10;
-        let t29 = u58 * t9;
+        let t29 = u34 * t9;
         let t30 = qd[1] * qd[1] + t23;
         let t31 = qd[1] * s2 + c2 * t9;
         let t32 = qd[1] * c2 - s2 * t9;
-        let t33 = u30 * t25;
+        let t33 = u22 * t25;
         let t34 = 2.0 * t27;
-        let t35 = 0.5 * c2 * u30 - p.l12 * t10;
-        let t36 = 0.5 * s2 * u30 - p.l12 * t11;
-        let t37 = qd[1] * u56 + u57 * t8;
-        let t38 = u56 + c2 * c2 * u52;
+        let t35 = 0.5 * c2 * u22 - p.l12 * t10;
+        let t36 = 0.5 * s2 * u22 - p.l12 * t11;
+        let t37 = qd[1] * u32 + u33 * t8;
+        let t38 = u32 + c2 * c2 * u28;
         let t39 = p.l14 * (s0 * s2 - c0 * s1 * c2);
         let t40 = p.l14 * (c0 * s2 + c2 * t3);
         let t41 = -c0 * t4 + c0 * t7 - c0 * t17;
         let t42 = s0 * t4 - s0 * t7 + s0 * t17;
-        let t43 = u31 * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
+        let t43 = u23 * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
         let t44 = c1 * t35;
-        let t45 = u52 * t32;
-        let t46 = 9.81 * u53 * t3 + 9.81 * c2 * t26;
+        let t45 = u28 * t32;
+        let t46 = 9.81 * u29 * t3 + 9.81 * c2 * t26;
         let t47 = p.l11 * (t14 + t28);
         let t48 = c0 * p.l10 + t6 - t16 + t19 + t40;
         let t49 = -s0 * p.l10 - t5 + t18 - t15 - t39;
         let t50 = s2 * t22 - qd[2] * t31;
-        let t51 = u50 * t25 + 0.5 * u30 * t31;
+        let t51 = u26 * t25 + 0.5 * u22 * t31;
         let t52 = -t1 * t7 + t1 * t17 + s1 * t19 + s1 * t40;
         let t53 = -t0 * t7 + t0 * t17 + s1 * t18 - s1 * t39;
-        let t54 = u31 * (t25 * t25 + t32 * t32);
+        let t54 = u23 * (t25 * t25 + t32 * t32);
         let t55 = c2 * (-t20 + 2.0 * p.l12 * t22 - p.l13 * (t8 * t8 + t23));
-        let t56 = u31 * (t21 + t31 * t32);
+        let t56 = u23 * (t21 + t31 * t32);
         let t57 = p.l10 * (-t14 - t28) + c1 * (-p.l13 * t10 - c2 * t13)
-            + s1 * (u57 + t36);
-        let t58 = p.l10 * s1 * t11 + t44 + s1 * (u50 + t27);
+            + s1 * (u33 + t36);
+        let t58 = p.l10 * s1 * t11 + t44 + s1 * (u26 + t27);
         let t59 = t1 * t18 - t0 * t19 - t1 * t39 - t0 * t40;
-        let t60 = u31 * (t25 * t31 - t50);
-        let t61 = 0.5 * u30 * t21 - t25 * t45 + t32 * t51;
-        let t62 = -9.81 * s0 * u59 + c1 * (-9.81 * c0 * u53 - 9.81 * s2 * t26)
+        let t60 = u23 * (t25 * t31 - t50);
+        let t61 = 0.5 * u22 * t21 - t25 * t45 + t32 * t51;
+        let t62 = -9.81 * s0 * u35 + c1 * (-9.81 * c0 * u29 - 9.81 * s2 * t26)
             + s1 * t43;
         let t63 = -c2 * t54 - s2 * t56;
-        let t64 = p.l12 * u31 * t30 + 0.5 * t25 * t33 - t31 * t51 + u52 * t50;
+        let t64 = p.l12 * u23 * t30 + 0.5 * t25 * t33 - t31 * t51 + u28 * t50;
         let t65 = c0 * t5 - s0 * t6 + c0 * t15 + s0 * t16 - c0 * t18 - s0 * t19
             + c0 * t39 - s0 * t40;
-        let t66 = u50 * t21 - 0.5 * t32 * t33 + t31 * t45
-            + 0.5 * u30 * (-c2 * t22 + qd[2] * t32) + u31 * (-s2 * p.l12 * t24 + t55);
-        let t67 = u61 + c1 * (s1 * t35 + c1 * (u58 + s2 * t13 + t34))
-            + s1 * (t44 + s1 * (u50 + t34));
-        let t68 = qd[1] * t12 - u58 * t22 + u53 * t20 - t8 * t37 + c2 * t61 - s2 * t64;
+        let t66 = u26 * t21 - 0.5 * t32 * t33 + t31 * t45
+            + 0.5 * u22 * (-c2 * t22 + qd[2] * t32) + u23 * (-s2 * p.l12 * t24 + t55);
+        let t67 = u37 + c1 * (s1 * t35 + c1 * (u34 + s2 * t13 + t34))
+            + s1 * (t44 + s1 * (u26 + t34));
+        let t68 = qd[1] * t12 - u34 * t22 + u29 * t20 - t8 * t37 + c2 * t61 - s2 * t64;
         let t69 = -2.0 * t47 + 2.0 * (p.l10 * t11 + t47) + t67;
         let t70 = p.l13 * t60 - p.l12 * (-s2 * t54 + c2 * t56) + t68;
-        let t71 = -t9 * t12 + t8 * t29 + u57 * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
+        let t71 = -t9 * t12 + t8 * t29 + u33 * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
         let t72 = s1 * (-qd[1] * t29 + t9 * t37 - p.l13 * t63 + t66) + c1 * t70;
-        let t73 = p.l10 * (c1 * (-u53 * t30 + t60) - s1 * (u53 * t24 + t63)) + t72;
+        let t73 = p.l10 * (c1 * (-u29 * t30 + t60) - s1 * (u29 * t24 + t63)) + t72;
         DynamicsTerms {
             mass_matrix: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -4080,7 +3983,7 @@ pub fn dynamics_terms(
                 m[(1, 2)] = t36;
                 m[(2, 0)] = t58;
                 m[(2, 1)] = t36;
-                m[(2, 2)] = u50;
+                m[(2, 2)] = u26;
                 m
             },
             coriolis: {
@@ -4167,9 +4070,9 @@ pub fn dynamics_terms_with_trig(
         let t9 = qd[0] * c1;
         let t10 = c2 * h[1];
         let t11 = s2 * h[1];
-        let t12 = qd[1] * h[13];
-        let t13 = s2 * h[10];
-        let t14 = s1 * h[11];
+        let t12 = qd[1] * h[6];
+        let t13 = s2 * h[3];
+        let t14 = s1 * h[4];
         let t15 = p.l12 * t0;
         let t16 = p.l12 * t1;
         let t17 = c1 * c2 * p.l14;
@@ -4184,7 +4087,7 @@ pub fn dynamics_terms_with_trig(
         let t26 = h[1] * t1;
         let t27 = p.l13 * t11;
         let t28 = c1 * t10;
-        let t29 = h[14] * t9;
+        let t29 = h[7] * t9;
         let t30 = qd[1] * qd[1] + t23;
         let t31 = qd[1] * s2 + c2 * t9;
         let t32 = qd[1] * c2 - s2 * t9;
@@ -4192,49 +4095,48 @@ pub fn dynamics_terms_with_trig(
         let t34 = 2.0 * t27;
         let t35 = 0.5 * c2 * h[0] - p.l12 * t10;
         let t36 = 0.5 * s2 * h[0] - p.l12 * t11;
-        let t37 = qd[1] * h[12] + h[13] * t8;
-        let t38 = h[12] + c2 * c2 * h[10];
+        let t37 = qd[1] * h[5] + h[6] * t8;
+        let t38 = h[5] + c2 * c2 * h[3];
         let t39 = p.l14 * (s0 * s2 - c0 * s1 * c2);
         let t40 = p.l14 * (c0 * s2 + c2 * t3);
         let t41 = -c0 * t4 + c0 * t7 - c0 * t17;
         let t42 = s0 * t4 - s0 * t7 + s0 * t17;
         let t43 = h[1] * (-9.81 * s2 * t3 + 9.81 * c0 * c2);
         let t44 = c1 * t35;
-        let t45 = h[10] * t32;
-        let t46 = 9.81 * h[11] * t3 + 9.81 * c2 * t26;
+        let t45 = h[3] * t32;
+        let t46 = 9.81 * h[4] * t3 + 9.81 * c2 * t26;
         let t47 = p.l11 * (t14 + t28);
         let t48 = c0 * p.l10 + t6 - t16 + t19 + t40;
         let t49 = -s0 * p.l10 - t5 + t18 - t15 - t39;
         let t50 = s2 * t22 - qd[2] * t31;
-        let t51 = h[9] * t25 + 0.5 * h[0] * t31;
+        let t51 = h[2] * t25 + 0.5 * h[0] * t31;
         let t52 = -t1 * t7 + t1 * t17 + s1 * t19 + s1 * t40;
         let t53 = -t0 * t7 + t0 * t17 + s1 * t18 - s1 * t39;
         let t54 = h[1] * (t25 * t25 + t32 * t32);
         let t55 = c2 * (-t20 + 2.0 * p.l12 * t22 - p.l13 * (t8 * t8 + t23));
         let t56 = h[1] * (t21 + t31 * t32);
         let t57 = p.l10 * (-t14 - t28) + c1 * (-p.l13 * t10 - c2 * t13)
-            + s1 * (h[13] + t36);
-        let t58 = p.l10 * s1 * t11 + t44 + s1 * (h[9] + t27);
+            + s1 * (h[6] + t36);
+        let t58 = p.l10 * s1 * t11 + t44 + s1 * (h[2] + t27);
         let t59 = t1 * t18 - t0 * t19 - t1 * t39 - t0 * t40;
         let t60 = h[1] * (t25 * t31 - t50);
         let t61 = 0.5 * h[0] * t21 - t25 * t45 + t32 * t51;
-        let t62 = -9.81 * s0 * h[15] + c1 * (-9.81 * c0 * h[11] - 9.81 * s2 * t26)
+        let t62 = -9.81 * s0 * h[8] + c1 * (-9.81 * c0 * h[4] - 9.81 * s2 * t26)
             + s1 * t43;
         let t63 = -c2 * t54 - s2 * t56;
-        let t64 = p.l12 * h[1] * t30 + 0.5 * t25 * t33 - t31 * t51 + h[10] * t50;
+        let t64 = p.l12 * h[1] * t30 + 0.5 * t25 * t33 - t31 * t51 + h[3] * t50;
         let t65 = c0 * t5 - s0 * t6 + c0 * t15 + s0 * t16 - c0 * t18 - s0 * t19
             + c0 * t39 - s0 * t40;
-        let t66 = h[9] * t21 - 0.5 * t32 * t33 + t31 * t45
+        let t66 = h[2] * t21 - 0.5 * t32 * t33 + t31 * t45
             + 0.5 * h[0] * (-c2 * t22 + qd[2] * t32) + h[1] * (-s2 * p.l12 * t24 + t55);
-        let t67 = h[16] + c1 * (s1 * t35 + c1 * (h[14] + s2 * t13 + t34))
-            + s1 * (t44 + s1 * (h[9] + t34));
-        let t68 = qd[1] * t12 - h[14] * t22 + h[11] * t20 - t8 * t37 + c2 * t61
-            - s2 * t64;
+        let t67 = h[9] + c1 * (s1 * t35 + c1 * (h[7] + s2 * t13 + t34))
+            + s1 * (t44 + s1 * (h[2] + t34));
+        let t68 = qd[1] * t12 - h[7] * t22 + h[4] * t20 - t8 * t37 + c2 * t61 - s2 * t64;
         let t69 = -2.0 * t47 + 2.0 * (p.l10 * t11 + t47) + t67;
         let t70 = p.l13 * t60 - p.l12 * (-s2 * t54 + c2 * t56) + t68;
-        let t71 = -t9 * t12 + t8 * t29 + h[13] * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
+        let t71 = -t9 * t12 + t8 * t29 + h[6] * t21 + s2 * t61 + p.l12 * t63 + c2 * t64;
         let t72 = s1 * (-qd[1] * t29 + t9 * t37 - p.l13 * t63 + t66) + c1 * t70;
-        let t73 = p.l10 * (c1 * (-h[11] * t30 + t60) - s1 * (h[11] * t24 + t63)) + t72;
+        let t73 = p.l10 * (c1 * (-h[4] * t30 + t60) - s1 * (h[4] * t24 + t63)) + t72;
         DynamicsTerms {
             mass_matrix: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
@@ -4246,7 +4148,7 @@ pub fn dynamics_terms_with_trig(
                 m[(1, 2)] = t36;
                 m[(2, 0)] = t58;
                 m[(2, 1)] = t36;
-                m[(2, 2)] = h[9];
+                m[(2, 2)] = h[2];
                 m
             },
             coriolis: {
@@ -4332,64 +4234,50 @@ pub fn mass_matrix_and_bias(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
         let t0 = s0 * s1;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c2 * u31;
-        let t4 = s2 * u31;
-        let t5 = qd[1] * u57;
-        let t6 = s2 * u52;
-        let t7 = s1 * u53;
+        let t3 = c2 * u23;
+        let t4 = s2 * u23;
+        let t5 = qd[1] * u33;
+        let t6 = s2 * u28;
+        let t7 = s1 * u29;
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4397,49 +4285,49 @@ pub fn mass_matrix_and_bias(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = u58 * t2;
+        let t15 = u34 * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
-        let t19 = u30 * t12;
+        let t19 = u22 * t12;
         let t20 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t21 = 2.0 * t13;
-        let t22 = 0.5 * c2 * u30 - p.l12 * t3;
-        let t23 = 0.5 * s2 * u30 - p.l12 * t4;
-        let t24 = qd[1] * u56 + u57 * t1;
-        let t25 = u56 + c2 * c2 * u52;
+        let t22 = 0.5 * c2 * u22 - p.l12 * t3;
+        let t23 = 0.5 * s2 * u22 - p.l12 * t4;
+        let t24 = qd[1] * u32 + u33 * t1;
+        let t25 = u32 + c2 * c2 * u28;
         let t26 = c1 * t22;
-        let t27 = u52 * t18;
+        let t27 = u28 * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = u50 * t12 + 0.5 * u30 * t17;
-        let t31 = u31 * (t12 * t12 + t18 * t18);
-        let t32 = u31 * (t8 + t17 * t18);
+        let t30 = u26 * t12 + 0.5 * u22 * t17;
+        let t31 = u23 * (t12 * t12 + t18 * t18);
+        let t32 = u23 * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u57 + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u50 + t13);
-        let t36 = u31 * (t12 * t17 - t29);
-        let t37 = 0.5 * u30 * t8 - t12 * t27 + t18 * t30;
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u33 + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u26 + t13);
+        let t36 = u23 * (t12 * t17 - t29);
+        let t37 = 0.5 * u22 * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = u61 + c1 * (s1 * t22 + c1 * (u58 + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (u50 + t21));
-        let t40 = u50 * t8 - 0.5 * t18 * t19 + t17 * t27
-            + 0.5 * u30 * (-c2 * t9 + qd[2] * t18)
-            + u31 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
-        let t41 = 0.5 * t12 * t19 - u31 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + u52 * t29;
+        let t39 = u37 + c1 * (s1 * t22 + c1 * (u34 + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (u26 + t21));
+        let t40 = u26 * t8 - 0.5 * t18 * t19 + t17 * t27
+            + 0.5 * u22 * (-c2 * t9 + qd[2] * t18)
+            + u23 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
+        let t41 = 0.5 * t12 * t19 - u23 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
+            + u28 * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - u58 * t9 - u53 * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - u34 * t9 - u29 * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * u53 * t0 + t1 * t15 + u57 * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * u29 * t0 + t1 * t15 + u33 * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t40;
         let t46 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t41 + t44;
-        let t47 = -9.81 * s0 * u59
-            + p.l10 * (c1 * (-u53 * t16 + t36) - s1 * (u53 * t11 + t38));
+        let t47 = -9.81 * s0 * u35
+            + p.l10 * (c1 * (-u29 * t16 + t36) - s1 * (u29 * t11 + t38));
         let t48 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t47;
         let t49 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
@@ -4455,7 +4343,7 @@ pub fn mass_matrix_and_bias(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = u50;
+                m[(2, 2)] = u26;
                 m
             },
             bias: {
@@ -4520,9 +4408,9 @@ pub fn mass_matrix_and_bias_with_trig(
         let t2 = qd[0] * c1;
         let t3 = c2 * h[1];
         let t4 = s2 * h[1];
-        let t5 = qd[1] * h[13];
-        let t6 = s2 * h[10];
-        let t7 = s1 * h[11];
+        let t5 = qd[1] * h[6];
+        let t6 = s2 * h[3];
+        let t7 = s1 * h[4];
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4530,7 +4418,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = h[14] * t2;
+        let t15 = h[7] * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
@@ -4539,41 +4427,40 @@ pub fn mass_matrix_and_bias_with_trig(
         let t21 = 2.0 * t13;
         let t22 = 0.5 * c2 * h[0] - p.l12 * t3;
         let t23 = 0.5 * s2 * h[0] - p.l12 * t4;
-        let t24 = qd[1] * h[12] + h[13] * t1;
-        let t25 = h[12] + c2 * c2 * h[10];
+        let t24 = qd[1] * h[5] + h[6] * t1;
+        let t25 = h[5] + c2 * c2 * h[3];
         let t26 = c1 * t22;
-        let t27 = h[10] * t18;
+        let t27 = h[3] * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = h[9] * t12 + 0.5 * h[0] * t17;
+        let t30 = h[2] * t12 + 0.5 * h[0] * t17;
         let t31 = h[1] * (t12 * t12 + t18 * t18);
         let t32 = h[1] * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6)
-            + s1 * (h[13] + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[9] + t13);
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (h[6] + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[2] + t13);
         let t36 = h[1] * (t12 * t17 - t29);
         let t37 = 0.5 * h[0] * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = h[16] + c1 * (s1 * t22 + c1 * (h[14] + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (h[9] + t21));
-        let t40 = h[9] * t8 - 0.5 * t18 * t19 + t17 * t27
+        let t39 = h[9] + c1 * (s1 * t22 + c1 * (h[7] + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (h[2] + t21));
+        let t40 = h[2] * t8 - 0.5 * t18 * t19 + t17 * t27
             + 0.5 * h[0] * (-c2 * t9 + qd[2] * t18)
             + h[1] * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
         let t41 = 0.5 * t12 * t19 - h[1] * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + h[10] * t29;
+            + h[3] * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - h[14] * t9 - h[11] * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - h[7] * t9 - h[4] * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * h[11] * t0 + t1 * t15 + h[13] * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * h[4] * t0 + t1 * t15 + h[6] * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = -lambda[2] + qd[2] * p.b_joint
             + p.fc_joint * (((qd[2] > 0.0) as i8 - (qd[2] < 0.0) as i8) as f64) + t40;
         let t46 = -lambda[1] + qd[1] * p.b_joint
             + p.fc_joint * (((qd[1] > 0.0) as i8 - (qd[1] < 0.0) as i8) as f64)
             + c2 * t41 + t44;
-        let t47 = -9.81 * s0 * h[15]
-            + p.l10 * (c1 * (-h[11] * t16 + t36) - s1 * (h[11] * t11 + t38));
+        let t47 = -9.81 * s0 * h[8]
+            + p.l10 * (c1 * (-h[4] * t16 + t36) - s1 * (h[4] * t11 + t38));
         let t48 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t47;
         let t49 = -lambda[0] + qd[0] * p.b_joint
             + p.fc_joint * (((qd[0] > 0.0) as i8 - (qd[0] < 0.0) as i8) as f64)
@@ -4589,7 +4476,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = h[9];
+                m[(2, 2)] = h[2];
                 m
             },
             bias: {
@@ -4644,64 +4531,50 @@ pub fn mass_matrix_and_rigid_bias(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u7 = p.l10 * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u48 = 2.0 * p.l10 * u7;
-        let u50 = u5 + u27 + u22;
-        let u51 = u3 + u24 + u28;
-        let u52 = u29 + u24 + u22 - u51;
-        let u53 = u35 + u10 + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u54 = u3 + u38 + u13 + u16;
-        let u55 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + u18 + u11 + u51;
-        let u56 = u40 + u55;
-        let u57 = u42 + u20 + u41;
-        let u58 = u37 + u39 + u17 + u13 + u11 + u51 - u54;
-        let u59 = u48 + u8 + u44;
-        let u60 = u5 + 2.0 * p.l10 * u44 + p.m_motor * (0.08333333333333333 * u0 + u2)
-            + p.l10 * (u6 + 0.25 * u4) + u54;
-        let u61 = 2.0 * u0 * u7 + u60;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u25 = 0.5 * p.l13 * p.m_conn + p.l13 * u8;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u35 = u7 + 2.0 * p.l10 * u8 + u5 + u25;
+        let u36 = u6 + 2.0 * p.l10 * u25 + p.m_motor * (0.08333333333333333 * u0 + u2)
+            + p.l10 * (u7 + 0.25 * u4) + u30;
+        let u37 = 2.0 * u0 * u8 + u36;
         let t0 = s0 * s1;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = c2 * u31;
-        let t4 = s2 * u31;
-        let t5 = qd[1] * u57;
-        let t6 = s2 * u52;
-        let t7 = s1 * u53;
+        let t3 = c2 * u23;
+        let t4 = s2 * u23;
+        let t5 = qd[1] * u33;
+        let t6 = s2 * u28;
+        let t7 = s1 * u29;
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4709,45 +4582,45 @@ pub fn mass_matrix_and_rigid_bias(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = u58 * t2;
+        let t15 = u34 * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
-        let t19 = u30 * t12;
+        let t19 = u22 * t12;
         let t20 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
         let t21 = 2.0 * t13;
-        let t22 = 0.5 * c2 * u30 - p.l12 * t3;
-        let t23 = 0.5 * s2 * u30 - p.l12 * t4;
-        let t24 = qd[1] * u56 + u57 * t1;
-        let t25 = u56 + c2 * c2 * u52;
+        let t22 = 0.5 * c2 * u22 - p.l12 * t3;
+        let t23 = 0.5 * s2 * u22 - p.l12 * t4;
+        let t24 = qd[1] * u32 + u33 * t1;
+        let t25 = u32 + c2 * c2 * u28;
         let t26 = c1 * t22;
-        let t27 = u52 * t18;
+        let t27 = u28 * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = u50 * t12 + 0.5 * u30 * t17;
-        let t31 = u31 * (t12 * t12 + t18 * t18);
-        let t32 = u31 * (t8 + t17 * t18);
+        let t30 = u26 * t12 + 0.5 * u22 * t17;
+        let t31 = u23 * (t12 * t12 + t18 * t18);
+        let t32 = u23 * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u57 + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u50 + t13);
-        let t36 = u31 * (t12 * t17 - t29);
-        let t37 = 0.5 * u30 * t8 - t12 * t27 + t18 * t30;
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (u33 + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (u26 + t13);
+        let t36 = u23 * (t12 * t17 - t29);
+        let t37 = 0.5 * u22 * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = u61 + c1 * (s1 * t22 + c1 * (u58 + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (u50 + t21));
-        let t40 = u50 * t8 - 0.5 * t18 * t19 + t17 * t27
-            + 0.5 * u30 * (-c2 * t9 + qd[2] * t18)
-            + u31 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
-        let t41 = 0.5 * t12 * t19 - u31 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + u52 * t29;
+        let t39 = u37 + c1 * (s1 * t22 + c1 * (u34 + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (u26 + t21));
+        let t40 = u26 * t8 - 0.5 * t18 * t19 + t17 * t27
+            + 0.5 * u22 * (-c2 * t9 + qd[2] * t18)
+            + u23 * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
+        let t41 = 0.5 * t12 * t19 - u23 * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
+            + u28 * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - u58 * t9 - u53 * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - u34 * t9 - u29 * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * u53 * t0 + t1 * t15 + u57 * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * u29 * t0 + t1 * t15 + u33 * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = c2 * t41 + t44;
-        let t46 = -9.81 * s0 * u59
-            + p.l10 * (c1 * (-u53 * t16 + t36) - s1 * (u53 * t11 + t38));
+        let t46 = -9.81 * s0 * u35
+            + p.l10 * (c1 * (-u29 * t16 + t36) - s1 * (u29 * t11 + t38));
         let t47 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t46;
         let t48 = c1 * (c2 * t37 - s2 * t41 + t43) + t47;
         MassAndRigidBias {
@@ -4761,7 +4634,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = u50;
+                m[(2, 2)] = u26;
                 m
             },
             bias: {
@@ -4816,9 +4689,9 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t2 = qd[0] * c1;
         let t3 = c2 * h[1];
         let t4 = s2 * h[1];
-        let t5 = qd[1] * h[13];
-        let t6 = s2 * h[10];
-        let t7 = s1 * h[11];
+        let t5 = qd[1] * h[6];
+        let t6 = s2 * h[3];
+        let t7 = s1 * h[4];
         let t8 = qd[1] * t2;
         let t9 = qd[1] * t1;
         let t10 = t2 * t2;
@@ -4826,7 +4699,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t12 = qd[2] + t1;
         let t13 = p.l13 * t4;
         let t14 = c1 * t3;
-        let t15 = h[14] * t2;
+        let t15 = h[7] * t2;
         let t16 = qd[1] * qd[1] + t10;
         let t17 = qd[1] * s2 + c2 * t2;
         let t18 = qd[1] * c2 - s2 * t2;
@@ -4835,37 +4708,36 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t21 = 2.0 * t13;
         let t22 = 0.5 * c2 * h[0] - p.l12 * t3;
         let t23 = 0.5 * s2 * h[0] - p.l12 * t4;
-        let t24 = qd[1] * h[12] + h[13] * t1;
-        let t25 = h[12] + c2 * c2 * h[10];
+        let t24 = qd[1] * h[5] + h[6] * t1;
+        let t25 = h[5] + c2 * c2 * h[3];
         let t26 = c1 * t22;
-        let t27 = h[10] * t18;
+        let t27 = h[3] * t18;
         let t28 = p.l11 * (t7 + t14);
         let t29 = s2 * t9 - qd[2] * t17;
-        let t30 = h[9] * t12 + 0.5 * h[0] * t17;
+        let t30 = h[2] * t12 + 0.5 * h[0] * t17;
         let t31 = h[1] * (t12 * t12 + t18 * t18);
         let t32 = h[1] * (t8 + t17 * t18);
         let t33 = c2 * (t20 + 2.0 * p.l12 * t9 - p.l13 * (t1 * t1 + t10));
-        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6)
-            + s1 * (h[13] + t23);
-        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[9] + t13);
+        let t34 = p.l10 * (-t7 - t14) + c1 * (-p.l13 * t3 - c2 * t6) + s1 * (h[6] + t23);
+        let t35 = p.l10 * s1 * t4 + t26 + s1 * (h[2] + t13);
         let t36 = h[1] * (t12 * t17 - t29);
         let t37 = 0.5 * h[0] * t8 - t12 * t27 + t18 * t30;
         let t38 = -c2 * t31 - s2 * t32;
-        let t39 = h[16] + c1 * (s1 * t22 + c1 * (h[14] + s2 * t6 + t21))
-            + s1 * (t26 + s1 * (h[9] + t21));
-        let t40 = h[9] * t8 - 0.5 * t18 * t19 + t17 * t27
+        let t39 = h[9] + c1 * (s1 * t22 + c1 * (h[7] + s2 * t6 + t21))
+            + s1 * (t26 + s1 * (h[2] + t21));
+        let t40 = h[2] * t8 - 0.5 * t18 * t19 + t17 * t27
             + 0.5 * h[0] * (-c2 * t9 + qd[2] * t18)
             + h[1] * (-s2 * (9.81 * t0 + p.l12 * t11) + t33);
         let t41 = 0.5 * t12 * t19 - h[1] * (-9.81 * s0 * c1 - p.l12 * t16) - t17 * t30
-            + h[10] * t29;
+            + h[3] * t29;
         let t42 = -2.0 * t28 + 2.0 * (p.l10 * t4 + t28) + t39;
-        let t43 = qd[1] * t5 - h[14] * t9 - h[11] * t20 - t1 * t24 + p.l13 * t36
+        let t43 = qd[1] * t5 - h[7] * t9 - h[4] * t20 - t1 * t24 + p.l13 * t36
             - p.l12 * (-s2 * t31 + c2 * t32);
-        let t44 = -t2 * t5 + 9.81 * h[11] * t0 + t1 * t15 + h[13] * t8 + s2 * t37
+        let t44 = -t2 * t5 + 9.81 * h[4] * t0 + t1 * t15 + h[6] * t8 + s2 * t37
             + p.l12 * t38;
         let t45 = c2 * t41 + t44;
-        let t46 = -9.81 * s0 * h[15]
-            + p.l10 * (c1 * (-h[11] * t16 + t36) - s1 * (h[11] * t11 + t38));
+        let t46 = -9.81 * s0 * h[8]
+            + p.l10 * (c1 * (-h[4] * t16 + t36) - s1 * (h[4] * t11 + t38));
         let t47 = s1 * (-qd[1] * t15 + t2 * t24 + t40 - p.l13 * t38) + t46;
         let t48 = c1 * (c2 * t37 - s2 * t41 + t43) + t47;
         MassAndRigidBias {
@@ -4879,7 +4751,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(1, 2)] = t23;
                 m[(2, 0)] = t35;
                 m[(2, 1)] = t23;
-                m[(2, 2)] = h[9];
+                m[(2, 2)] = h[2];
                 m
             },
             bias: {
@@ -5895,7 +5767,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 23> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 297 additions, 480 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 297 additions, 481 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -5919,51 +5791,37 @@ pub fn rigid_body_torque_derivatives(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u32 = u5 + u22 + u27;
-        let u33 = u3 + u24 + u28;
-        let u34 = u24 + u29 + u22 - u33;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
-        let u46 = u20 + u41 + u42;
-        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
-        let u48 = 2.0 * p.l10 * u7;
-        let u49 = u48 + u8 + u44;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u38 = u5 + p.m_conn * (p.l10 + 0.5 * p.l13) + u8 * (p.l13 + 2.0 * p.l10);
         let t0 = c0 * s1;
         let t1 = c1 * c2;
         let t2 = c1 * s2;
@@ -5973,14 +5831,14 @@ pub fn rigid_body_torque_derivatives(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = qd[1] * u46;
-        let t10 = s2 * u30;
-        let t11 = c2 * u34;
-        let t12 = s1 * u46;
-        let t13 = c1 * u47;
-        let t14 = s1 * u30;
-        let t15 = qd[1] * c1;
-        let t16 = qd[1] * s1;
+        let t9 = s2 * u22;
+        let t10 = s1 * u22;
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * u33;
+        let t14 = c2 * u28;
+        let t15 = s1 * u33;
+        let t16 = c1 * u34;
         let t17 = p.l10 * c1;
         let t18 = p.l10 * s1;
         let t19 = qd[1] * t5;
@@ -5991,17 +5849,17 @@ pub fn rigid_body_torque_derivatives(
         let t24 = t4 * t5;
         let t25 = c2 * t5;
         let t26 = qd[2] + t4;
-        let t27 = u47 * t5;
-        let t28 = qdd[0] * p.l10 - 9.81 * s0;
-        let t29 = u34 * t2;
-        let t30 = c1 * t5;
-        let t31 = u32 * t5;
-        let t32 = c2 * t4;
-        let t33 = u47 * t4;
-        let t34 = u30 * t5;
-        let t35 = s2 * t4;
-        let t36 = u46 * t5;
-        let t37 = c0 * c1 * u31;
+        let t27 = qdd[0] * p.l10 - 9.81 * s0;
+        let t28 = c1 * t5;
+        let t29 = c2 * t4;
+        let t30 = u22 * t5;
+        let t31 = s2 * t4;
+        let t32 = u34 * t5;
+        let t33 = u28 * t2;
+        let t34 = u26 * t5;
+        let t35 = u34 * t4;
+        let t36 = c0 * c1 * u23;
+        let t37 = u33 * t5;
         let t38 = t6 + t19;
         let t39 = qdd[0] * c1 + t21;
         let t40 = qd[1] * qd[1] + t23;
@@ -6009,157 +5867,162 @@ pub fn rigid_body_torque_derivatives(
         let t42 = -t39;
         let t43 = t7 + t25;
         let t44 = qd[1] * c2 - s2 * t5;
-        let t45 = qd[1] * u45 + u46 * t4;
-        let t46 = u31 * t26;
-        let t47 = u30 * t26;
-        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t49 = c1 * t28;
-        let t50 = -s1 * t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = s1 * u32 + 0.5 * u30 * t1;
-        let t53 = -qd[2] * t1 + s2 * t16;
-        let t54 = -qd[2] * s2 + t35;
+        let t45 = u23 * t26;
+        let t46 = u22 * t26;
+        let t47 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t48 = c1 * t27;
+        let t49 = -s1 * t27;
+        let t50 = s1 * t5 + c1 * t4;
+        let t51 = -qd[2] * t1 + s2 * t12;
+        let t52 = -qd[2] * s2 + t31;
+        let t53 = qd[1] * u32 + u33 * t4;
+        let t54 = s1 * u26 + 0.5 * u22 * t1;
         let t55 = -t6 - t19;
         let t56 = t23 - t22;
-        let t57 = u34 * t35;
-        let t58 = -t7 - t25;
+        let t57 = -t7 - t25;
+        let t58 = u28 * t31;
         let t59 = c2 * t39;
         let t60 = qd[2] * t44;
         let t61 = qdd[2] + t38;
-        let t62 = t5 * t45;
-        let t63 = -t4 * t45;
-        let t64 = t44 * t44;
-        let t65 = u34 * t44;
-        let t66 = u31 * c2 * t44;
-        let t67 = u30 * t44;
-        let t68 = c2 * t46;
-        let t69 = u31 * t43;
-        let t70 = u31 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t71 = 9.81 * u43 * t0 + 9.81 * c2 * t37;
-        let t72 = t31 - 0.5 * u30 * t32;
-        let t73 = u34 * t58;
+        let t62 = t44 * t44;
+        let t63 = u23 * c2 * t44;
+        let t64 = u22 * t44;
+        let t65 = c2 * t45;
+        let t66 = u23 * t43;
+        let t67 = t5 * t53;
+        let t68 = -t4 * t53;
+        let t69 = u28 * t44;
+        let t70 = u23 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * u29 * t0 + 9.81 * c2 * t36;
+        let t72 = t34 - 0.5 * u22 * t29;
+        let t73 = u28 * t57;
         let t74 = qdd[1] * c2 - s2 * t39;
-        let t75 = u32 * t26 + 0.5 * u30 * t43;
-        let t76 = u31 * (s2 * t26 - t54);
-        let t77 = u32 * t44 - t65;
-        let t78 = qd[2] * t32 - s2 * t55;
-        let t79 = u31 * t44 * t58;
+        let t75 = u23 * (s2 * t26 - t52);
+        let t76 = u26 * t26 + 0.5 * u22 * t43;
+        let t77 = u26 * t44 - t69;
+        let t78 = qd[2] * t29 - s2 * t55;
+        let t79 = u23 * t44 * t57;
         let t80 = -qd[2] * t43 + t74;
-        let t81 = u31 * (t26 * t26 + t64);
-        let t82 = u31 * (t61 + t43 * t44);
-        let t83 = t44 * t75;
-        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
-        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
-        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
-        let t87 = u31 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
-        let t88 = u31 * (t1 * t26 - t53 + s1 * t43);
-        let t89 = t47 - u32 * t43 - u34 * t43;
-        let t90 = u31 * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t81 = u23 * (t26 * t26 + t62);
+        let t82 = u23 * (t61 + t43 * t44);
+        let t83 = t49 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t84 = t47 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t85 = u23 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t86 = u23 * (t1 * t26 - t51 + s1 * t43);
+        let t87 = t44 * t76;
+        let t88 = 2.0 * p.l12 * t12 - 2.0 * t3 - p.l13 * (2.0 * s1 * t4 + 2.0 * t28);
+        let t89 = t46 - u28 * t43 - u26 * t43;
+        let t90 = u23 * (2.0 * t5 * t26 + 2.0 * t31 * t44);
         let t91 = -t8 - t59 - t60;
-        let t92 = u31 * (t64 + t43 * t58);
-        let t93 = 0.5 * u30 * t61 - t26 * t65 + t83;
-        let t94 = c2 * t81;
-        let t95 = -s2 * t82;
-        let t96 = -s2 * t81;
-        let t97 = c2 * t82;
-        let t98 = u31 * (t15 + t1 * t44 - t2 * t43);
-        let t99 = u31 * (t5 + s2 * t44 + c2 * t43);
-        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
-        let t101 = -9.81 * c0 * u49 + s1 * t70
-            + c1 * (9.81 * s0 * u43 - 9.81 * s2 * t37);
-        let t102 = u31 * (-t26 * t32 + t5 * t43 - t78);
-        let t103 = u31 * (t39 - t32 * t44 + t35 * t43);
-        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
-        let t105 = u31 * (t26 * t43 - t80);
-        let t106 = -t94 + t95;
-        let t107 = c2 * t93;
-        let t108 = u32 * t15 - t29 * t43 + 0.5 * u30 * (-qd[2] * t2 - c2 * t16)
-            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
-        let t109 = 0.5 * u30 * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
-        let t110 = 2.0 * u31 * p.l12 * t30 + u34 * t53 + 0.5 * (t14 * t26 + s1 * t47)
-            - (t43 * t52 + t1 * t75);
-        let t111 = 2.0 * qd[1] * p.l12 * u31 + u34 * t54 - (0.5 * t10 * t43 + s2 * t75);
-        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
-        let t113 = c2 * p.l12 * (t19 - t55)
-            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
-        let t114 = 0.5 * u30 * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
-        let t115 = u31 * (t26 * t44 - t91);
-        let t116 = u34 * t91 - (0.5 * t43 * t67 + t83);
-        let t117 = 0.5 * t26 * t47 - t43 * t75 + u34 * t80
-            - u31 * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
-        let t118 = -c2 * t87 - s2 * t98;
-        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * u30 * (qd[2] * c2 - t32)
-            + 2.0 * u31 * c2 * p.l12 * t4 + s2 * t65;
-        let t120 = -2.0 * c2 * t66 - s2 * t99;
-        let t121 = -c2 * t90 - s2 * t103;
-        let t122 = u34 * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
-            - u31 * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
-        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
-        let t124 = u32 * t61 + t43 * t65 - 0.5 * t44 * t47 + 0.5 * u30 * (t8 + t59 + t60)
-            + u31 * (-s2 * t84 + c2 * t85);
-        let t125 = -s2 * t117;
-        let t126 = t108 + u31 * (-s2 * p.l12 * t51 + c2 * t86);
-        let t127 = 2.0 * s1 * p.l13 * t68
-            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
-        let t128 = u32 * t39 + t43 * t57 - t32 * t65
-            + 0.5 * u30 * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
-            + u31 * t113;
-        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
-            + 0.5 * u30 * (qd[2] * t58 + t74) + u31 * (-c2 * t84 - s2 * t85);
-        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
-        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
-            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
-        let t132 = s2 * t100 + c2 * t111 + p.l12 * t120;
-        let t133 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
-        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
-        let t135 = t4 * t13 - c1 * t9 + u46 * t15 + s1 * t27 + s2 * t109 + c2 * t110
+        let t92 = u23 * (t62 + t43 * t57);
+        let t93 = c2 * t81;
+        let t94 = -s2 * t82;
+        let t95 = -s2 * t81;
+        let t96 = c2 * t82;
+        let t97 = u23 * (t11 - t2 * t43 + t1 * t44);
+        let t98 = u23 * (t5 + c2 * t43 + s2 * t44);
+        let t99 = 0.5 * t30 - t14 * t26 + 0.5 * t9 * t44 + c2 * t76;
+        let t100 = u23 * (-t26 * t29 + t5 * t43 - t78);
+        let t101 = -t26 * t69 + 0.5 * u22 * t61 + t87;
+        let t102 = -9.81 * c0 * u38 + c1 * (9.81 * s0 * u29 - 9.81 * s2 * t36)
+            + s1 * t70;
+        let t103 = u23 * (t39 + t31 * t43 - t29 * t44);
+        let t104 = t43 * t58 + u26 * t39 - t29 * t69
+            + 0.5 * u22 * (qd[2] * t31 + c2 * t55);
+        let t105 = -t26 * t73 + 0.5 * t44 * t64 + t57 * t76;
+        let t106 = u23 * (t26 * t43 - t80);
+        let t107 = -t93 + t94;
+        let t108 = u26 * t11 + 0.5 * u22 * (-qd[2] * t2 - c2 * t12) - t33 * t43
+            + t1 * t69 - 0.5 * (-t2 * t46 + t10 * t44);
+        let t109 = 0.5 * u22 * t11 + t44 * t54 - (-t26 * t33 + s1 * t69) - t2 * t76;
+        let t110 = 2.0 * u23 * p.l12 * t28 + u28 * t51 + 0.5 * (t10 * t26 + s1 * t46)
+            - (t43 * t54 + t1 * t76);
+        let t111 = 2.0 * qd[1] * p.l12 * u23 + u28 * t52 - (0.5 * t9 * t43 + s2 * t76);
+        let t112 = -2.0 * p.l12 * t65 + s2 * t77 + c2 * t89;
+        let t113 = u23 * (t26 * t44 - t91);
+        let t114 = c2 * t101;
+        let t115 = 0.5 * u22 * t39 + t44 * t72 - (t26 * t58 + t5 * t69) + t31 * t76;
+        let t116 = -0.5 * t46 * t57 + t43 * t73 + t44 * t69
+            + 0.5 * u22 * (qd[2] * t57 + t74);
+        let t117 = u28 * t91 - (0.5 * t43 * t64 + t87);
+        let t118 = -c2 * t85 - s2 * t97;
+        let t119 = t34 + 2.0 * u23 * c2 * p.l12 * t4 + 0.5 * u22 * (qd[2] * c2 - t29)
+            - 0.5 * c2 * t46 + t14 * t43 + s2 * t69;
+        let t120 = -2.0 * c2 * t63 - s2 * t98;
+        let t121 = -(2.0 * c2 * t79 + t95) - (t96 + s2 * t92);
+        let t122 = 0.5 * t26 * t46 - t43 * t76
+            - u23 * (t48 - p.l12 * t40 + p.l13 * (t20 + t39)) + u28 * t80;
+        let t123 = -c2 * t90 - s2 * t103;
+        let t124 = u23
+            * (c2 * p.l12 * (t19 - t55)
+                - s2 * (-t48 + p.l12 * t56 + p.l13 * (t21 + t42)));
+        let t125 = 0.5 * (t26 * t30 + t5 * t46) + u28 * t78
+            - u23 * (t49 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55))
+            - (t43 * t72 - t29 * t76);
+        let t126 = t108 + u23 * (-s2 * p.l12 * t50 + c2 * t88);
+        let t127 = -t35 + 2.0 * t13 - u32 * t4 + p.l13 * t75 + c2 * t99 - s2 * t111;
+        let t128 = 2.0 * s1 * p.l13 * t65
+            + c1 * (2.0 * p.l12 * s2 * t45 + 2.0 * p.l13 * t66 + c2 * t77 - s2 * t89);
+        let t129 = -s2 * t122;
+        let t130 = qdd[1] * u33 - qd[1] * t32 + t67 + t43 * t69 + u26 * t61
+            + 0.5 * u22 * (t8 + t59 + t60) - p.l13 * t107;
+        let t131 = -0.5 * (t31 * t46 + t30 * t44) + t104 + t124;
+        let t132 = t116 + u23 * (-c2 * t83 - s2 * t84);
+        let t133 = p.l12 * (c2 * t92 + t94 - (2.0 * s2 * t79 + t93));
+        let t134 = 2.0 * u29 * t3 - u34 * t12 - (t4 * t15 + s1 * t53) - s2 * t110
+            + c2 * t109;
+        let t135 = s2 * t99 + c2 * t111 + p.l12 * t120;
+        let t136 = qd[1] * t13 - u29 * t47 + t68 + u34 * t39 + t114 - p.l12 * (t95 + t96)
+            + p.l13 * t106;
+        let t137 = u34 * t55 - (t4 * t37 + t67) + p.l13 * t100 + c2 * t115
+            - p.l12 * (-s2 * t90 + c2 * t103);
+        let t138 = t4 * t13 - t4 * t35 + t5 * t32 - u29 * t48 + u33 * t39 + s2 * t115
+            + p.l12 * t123;
+        let t139 = 2.0 * t18 * t65 + 2.0 * t17 * t66 + t128;
+        let t140 = c1 * (-p.l12 * (-2.0 * s2 * t63 + c2 * t98) + t127);
+        let t141 = u33 * t11 - c1 * t13 + t4 * t16 + s1 * t32 + c2 * t110 + s2 * t109
             + p.l12 * t118;
-        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
-            - s2 * t122;
-        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + u46 * t39 - u43 * t49 + s2 * t114
-            + p.l12 * t121 + c2 * t122;
-        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
-        let t139 = s1
-            * (qd[1] * t9 + u47 * t39 + t63 - u43 * t48 + t107 + p.l13 * t105
-                - p.l12 * (t96 + t97) + t125);
-        let t140 = c1 * (2.0 * u43 * t24 + t102) - s1 * (-u43 * t40 + t105)
-            - (c1 * (u43 * t41 + t106) + s1 * (u43 * t56 + t121));
-        let t141 = c1 * (-u47 * t16 + 2.0 * u43 * t3 - (t4 * t12 + s1 * t45) + t134);
-        let t142 = s1 * (u45 * t5 - t27 + t119 - p.l13 * t120)
-            + c1 * (2.0 * t9 - u45 * t4 - t33 + t131);
-        let t143 = c1 * (qdd[1] * u46 - qd[1] * t27 + t62 - p.l13 * t106 + t124)
-            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
-        let t144 = s1 * (-p.l13 * t123 + t129)
+        let t142 = c2 * t125 + t138;
+        let t143 = s2 * t105 + t114 + c2 * t117 + t129 + p.l12 * t121;
+        let t144 = c1 * (p.l13 * t86 - p.l12 * (-s2 * t85 + c2 * t97) + t134);
+        let t145 = c1 * (2.0 * u29 * t24 + t100) - s1 * (-u29 * t40 + t106)
+            - (c1 * (u29 * t41 + t107) + s1 * (u29 * t56 + t123));
+        let t146 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t53 - p.l13 * t118 + t126)
+            + t144;
+        let t147 = p.l10 * (c1 * (-2.0 * qd[1] * u29 + t75) - s1 * t120)
+            + s1 * (u32 * t5 - t32 + t119 - p.l13 * t120) + t140;
+        let t148 = s1 * (-p.l13 * t121 + t132)
             + c1
-                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
-                    - (s2 * t116 + c2 * t117));
-        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
-            + p.l10 * (c1 * (-2.0 * u43 * t30 + t88) - s1 * (u43 * t51 + t118)) + t141;
-        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * u43 + t76) - s1 * t120) + t142;
-        let t147 = -t139 + c1 * (u47 * t55 - (t4 * t36 + t62) + t136);
-        let t148 = t17 * t115 - t18 * t123 + t144;
-        let t149 = p.l10 * t140 + t143 + t147;
+                * (c2 * t105 - s2 * t101 + p.l13 * t113 - t133
+                    - (s2 * t117 + c2 * t122));
+        let t149 = p.l10 * (c1 * (-2.0 * u29 * t28 + t86) - s1 * (u29 * t50 + t118))
+            + t146;
+        let t150 = c1 * (-0.5 * t44 * t46 + u23 * (-s2 * t83 + c2 * t84) + t130)
+            + p.l10 * t145;
+        let t151 = t17 * t113 - t18 * t121 + t148;
+        let t152 = s1 * (qd[1] * t35 + t5 * t37 + t68 + t131 - p.l13 * t123) + t150;
+        let t153 = c1 * (-s2 * t125 + t137) - s1 * (t129 + t136) + t152;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t101;
-                m[(0, 1)] = t149;
-                m[(0, 2)] = t148;
+                m[(0, 0)] = t102;
+                m[(0, 1)] = t153;
+                m[(0, 2)] = t151;
                 m[(1, 0)] = t71;
-                m[(1, 1)] = t137;
-                m[(1, 2)] = t138;
+                m[(1, 1)] = t142;
+                m[(1, 2)] = t143;
                 m[(2, 0)] = t70;
-                m[(2, 1)] = t128;
-                m[(2, 2)] = t129;
+                m[(2, 1)] = t131;
+                m[(2, 2)] = t132;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t145;
-                m[(0, 1)] = t146;
-                m[(0, 2)] = t133;
-                m[(1, 0)] = t135;
-                m[(1, 1)] = t132;
+                m[(0, 0)] = t149;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t139;
+                m[(1, 0)] = t141;
+                m[(1, 1)] = t135;
                 m[(1, 2)] = t112;
                 m[(2, 0)] = t126;
                 m[(2, 1)] = t119;
@@ -6217,14 +6080,14 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = qd[1] * h[6];
-        let t10 = s2 * h[0];
-        let t11 = c2 * h[3];
-        let t12 = s1 * h[6];
-        let t13 = c1 * h[7];
-        let t14 = s1 * h[0];
-        let t15 = qd[1] * c1;
-        let t16 = qd[1] * s1;
+        let t9 = s2 * h[0];
+        let t10 = s1 * h[0];
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * h[6];
+        let t14 = c2 * h[3];
+        let t15 = s1 * h[6];
+        let t16 = c1 * h[7];
         let t17 = p.l10 * c1;
         let t18 = p.l10 * s1;
         let t19 = qd[1] * t5;
@@ -6235,17 +6098,17 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t24 = t4 * t5;
         let t25 = c2 * t5;
         let t26 = qd[2] + t4;
-        let t27 = h[7] * t5;
-        let t28 = qdd[0] * p.l10 - 9.81 * s0;
-        let t29 = h[3] * t2;
-        let t30 = c1 * t5;
-        let t31 = h[2] * t5;
-        let t32 = c2 * t4;
-        let t33 = h[7] * t4;
-        let t34 = h[0] * t5;
-        let t35 = s2 * t4;
-        let t36 = h[6] * t5;
-        let t37 = c0 * c1 * h[1];
+        let t27 = qdd[0] * p.l10 - 9.81 * s0;
+        let t28 = c1 * t5;
+        let t29 = c2 * t4;
+        let t30 = h[0] * t5;
+        let t31 = s2 * t4;
+        let t32 = h[7] * t5;
+        let t33 = h[3] * t2;
+        let t34 = h[2] * t5;
+        let t35 = h[7] * t4;
+        let t36 = c0 * c1 * h[1];
+        let t37 = h[6] * t5;
         let t38 = t6 + t19;
         let t39 = qdd[0] * c1 + t21;
         let t40 = qd[1] * qd[1] + t23;
@@ -6253,158 +6116,162 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t42 = -t39;
         let t43 = t7 + t25;
         let t44 = qd[1] * c2 - s2 * t5;
-        let t45 = qd[1] * h[5] + h[6] * t4;
-        let t46 = h[1] * t26;
-        let t47 = h[0] * t26;
-        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t49 = c1 * t28;
-        let t50 = -s1 * t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = s1 * h[2] + 0.5 * h[0] * t1;
-        let t53 = -qd[2] * t1 + s2 * t16;
-        let t54 = -qd[2] * s2 + t35;
+        let t45 = h[1] * t26;
+        let t46 = h[0] * t26;
+        let t47 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t48 = c1 * t27;
+        let t49 = -s1 * t27;
+        let t50 = s1 * t5 + c1 * t4;
+        let t51 = -qd[2] * t1 + s2 * t12;
+        let t52 = -qd[2] * s2 + t31;
+        let t53 = qd[1] * h[5] + h[6] * t4;
+        let t54 = s1 * h[2] + 0.5 * h[0] * t1;
         let t55 = -t6 - t19;
         let t56 = t23 - t22;
-        let t57 = h[3] * t35;
-        let t58 = -t7 - t25;
+        let t57 = -t7 - t25;
+        let t58 = h[3] * t31;
         let t59 = c2 * t39;
         let t60 = qd[2] * t44;
         let t61 = qdd[2] + t38;
-        let t62 = t5 * t45;
-        let t63 = -t4 * t45;
-        let t64 = t44 * t44;
-        let t65 = h[3] * t44;
-        let t66 = h[1] * c2 * t44;
-        let t67 = h[0] * t44;
-        let t68 = c2 * t46;
-        let t69 = h[1] * t43;
+        let t62 = t44 * t44;
+        let t63 = h[1] * c2 * t44;
+        let t64 = h[0] * t44;
+        let t65 = c2 * t45;
+        let t66 = h[1] * t43;
+        let t67 = t5 * t53;
+        let t68 = -t4 * t53;
+        let t69 = h[3] * t44;
         let t70 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t37;
-        let t72 = t31 - 0.5 * h[0] * t32;
-        let t73 = h[3] * t58;
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t36;
+        let t72 = t34 - 0.5 * h[0] * t29;
+        let t73 = h[3] * t57;
         let t74 = qdd[1] * c2 - s2 * t39;
-        let t75 = h[2] * t26 + 0.5 * h[0] * t43;
-        let t76 = h[1] * (s2 * t26 - t54);
-        let t77 = h[2] * t44 - t65;
-        let t78 = qd[2] * t32 - s2 * t55;
-        let t79 = h[1] * t44 * t58;
+        let t75 = h[1] * (s2 * t26 - t52);
+        let t76 = h[2] * t26 + 0.5 * h[0] * t43;
+        let t77 = h[2] * t44 - t69;
+        let t78 = qd[2] * t29 - s2 * t55;
+        let t79 = h[1] * t44 * t57;
         let t80 = -qd[2] * t43 + t74;
-        let t81 = h[1] * (t26 * t26 + t64);
+        let t81 = h[1] * (t26 * t26 + t62);
         let t82 = h[1] * (t61 + t43 * t44);
-        let t83 = t44 * t75;
-        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
-        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
-        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
-        let t87 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
-        let t88 = h[1] * (t1 * t26 - t53 + s1 * t43);
-        let t89 = t47 - h[2] * t43 - h[3] * t43;
-        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t83 = t49 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t84 = t47 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t85 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t86 = h[1] * (t1 * t26 - t51 + s1 * t43);
+        let t87 = t44 * t76;
+        let t88 = 2.0 * p.l12 * t12 - 2.0 * t3 - p.l13 * (2.0 * s1 * t4 + 2.0 * t28);
+        let t89 = t46 - h[3] * t43 - h[2] * t43;
+        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t31 * t44);
         let t91 = -t8 - t59 - t60;
-        let t92 = h[1] * (t64 + t43 * t58);
-        let t93 = 0.5 * h[0] * t61 - t26 * t65 + t83;
-        let t94 = c2 * t81;
-        let t95 = -s2 * t82;
-        let t96 = -s2 * t81;
-        let t97 = c2 * t82;
-        let t98 = h[1] * (t15 + t1 * t44 - t2 * t43);
-        let t99 = h[1] * (t5 + s2 * t44 + c2 * t43);
-        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
-        let t101 = -9.81 * c0 * h[8] + s1 * t70
-            + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t37);
-        let t102 = h[1] * (-t26 * t32 + t5 * t43 - t78);
-        let t103 = h[1] * (t39 - t32 * t44 + t35 * t43);
-        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
-        let t105 = h[1] * (t26 * t43 - t80);
-        let t106 = -t94 + t95;
-        let t107 = c2 * t93;
-        let t108 = h[2] * t15 - t29 * t43 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t16)
-            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
-        let t109 = 0.5 * h[0] * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
-        let t110 = 2.0 * h[1] * p.l12 * t30 + h[3] * t53 + 0.5 * (t14 * t26 + s1 * t47)
-            - (t43 * t52 + t1 * t75);
-        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t54
-            - (0.5 * t10 * t43 + s2 * t75);
-        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
-        let t113 = c2 * p.l12 * (t19 - t55)
-            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
-        let t114 = 0.5 * h[0] * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
-        let t115 = h[1] * (t26 * t44 - t91);
-        let t116 = h[3] * t91 - (0.5 * t43 * t67 + t83);
-        let t117 = 0.5 * t26 * t47 - t43 * t75 + h[3] * t80
-            - h[1] * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
-        let t118 = -c2 * t87 - s2 * t98;
-        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * h[0] * (qd[2] * c2 - t32)
-            + 2.0 * h[1] * c2 * p.l12 * t4 + s2 * t65;
-        let t120 = -2.0 * c2 * t66 - s2 * t99;
-        let t121 = -c2 * t90 - s2 * t103;
-        let t122 = h[3] * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
-            - h[1] * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
-        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
-        let t124 = h[2] * t61 + t43 * t65 - 0.5 * t44 * t47
-            + 0.5 * h[0] * (t8 + t59 + t60) + h[1] * (-s2 * t84 + c2 * t85);
-        let t125 = -s2 * t117;
-        let t126 = t108 + h[1] * (-s2 * p.l12 * t51 + c2 * t86);
-        let t127 = 2.0 * s1 * p.l13 * t68
-            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
-        let t128 = h[2] * t39 + t43 * t57 - t32 * t65
-            + 0.5 * h[0] * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
-            + h[1] * t113;
-        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
-            + 0.5 * h[0] * (qd[2] * t58 + t74) + h[1] * (-c2 * t84 - s2 * t85);
-        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
-        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
-            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
-        let t132 = s2 * t100 + c2 * t111 + p.l12 * t120;
-        let t133 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
-        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
-        let t135 = t4 * t13 - c1 * t9 + h[6] * t15 + s1 * t27 + s2 * t109 + c2 * t110
+        let t92 = h[1] * (t62 + t43 * t57);
+        let t93 = c2 * t81;
+        let t94 = -s2 * t82;
+        let t95 = -s2 * t81;
+        let t96 = c2 * t82;
+        let t97 = h[1] * (t11 - t2 * t43 + t1 * t44);
+        let t98 = h[1] * (t5 + c2 * t43 + s2 * t44);
+        let t99 = 0.5 * t30 - t14 * t26 + 0.5 * t9 * t44 + c2 * t76;
+        let t100 = h[1] * (-t26 * t29 + t5 * t43 - t78);
+        let t101 = -t26 * t69 + 0.5 * h[0] * t61 + t87;
+        let t102 = -9.81 * c0 * h[10] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t36)
+            + s1 * t70;
+        let t103 = h[1] * (t39 + t31 * t43 - t29 * t44);
+        let t104 = t43 * t58 + h[2] * t39 - t29 * t69
+            + 0.5 * h[0] * (qd[2] * t31 + c2 * t55);
+        let t105 = -t26 * t73 + 0.5 * t44 * t64 + t57 * t76;
+        let t106 = h[1] * (t26 * t43 - t80);
+        let t107 = -t93 + t94;
+        let t108 = h[2] * t11 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12) - t33 * t43
+            + t1 * t69 - 0.5 * (-t2 * t46 + t10 * t44);
+        let t109 = 0.5 * h[0] * t11 + t44 * t54 - (-t26 * t33 + s1 * t69) - t2 * t76;
+        let t110 = 2.0 * h[1] * p.l12 * t28 + h[3] * t51 + 0.5 * (t10 * t26 + s1 * t46)
+            - (t43 * t54 + t1 * t76);
+        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t52 - (0.5 * t9 * t43 + s2 * t76);
+        let t112 = -2.0 * p.l12 * t65 + s2 * t77 + c2 * t89;
+        let t113 = h[1] * (t26 * t44 - t91);
+        let t114 = c2 * t101;
+        let t115 = 0.5 * h[0] * t39 + t44 * t72 - (t26 * t58 + t5 * t69) + t31 * t76;
+        let t116 = -0.5 * t46 * t57 + t43 * t73 + t44 * t69
+            + 0.5 * h[0] * (qd[2] * t57 + t74);
+        let t117 = h[3] * t91 - (0.5 * t43 * t64 + t87);
+        let t118 = -c2 * t85 - s2 * t97;
+        let t119 = t34 + 2.0 * h[1] * c2 * p.l12 * t4 + 0.5 * h[0] * (qd[2] * c2 - t29)
+            - 0.5 * c2 * t46 + t14 * t43 + s2 * t69;
+        let t120 = -2.0 * c2 * t63 - s2 * t98;
+        let t121 = -(2.0 * c2 * t79 + t95) - (t96 + s2 * t92);
+        let t122 = 0.5 * t26 * t46 - t43 * t76
+            - h[1] * (t48 - p.l12 * t40 + p.l13 * (t20 + t39)) + h[3] * t80;
+        let t123 = -c2 * t90 - s2 * t103;
+        let t124 = h[1]
+            * (c2 * p.l12 * (t19 - t55)
+                - s2 * (-t48 + p.l12 * t56 + p.l13 * (t21 + t42)));
+        let t125 = 0.5 * (t26 * t30 + t5 * t46) + h[3] * t78
+            - h[1] * (t49 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55))
+            - (t43 * t72 - t29 * t76);
+        let t126 = t108 + h[1] * (-s2 * p.l12 * t50 + c2 * t88);
+        let t127 = -t35 + 2.0 * t13 - h[5] * t4 + p.l13 * t75 + c2 * t99 - s2 * t111;
+        let t128 = 2.0 * s1 * p.l13 * t65
+            + c1 * (2.0 * p.l12 * s2 * t45 + 2.0 * p.l13 * t66 + c2 * t77 - s2 * t89);
+        let t129 = -s2 * t122;
+        let t130 = qdd[1] * h[6] - qd[1] * t32 + t67 + t43 * t69 + h[2] * t61
+            + 0.5 * h[0] * (t8 + t59 + t60) - p.l13 * t107;
+        let t131 = -0.5 * (t31 * t46 + t30 * t44) + t104 + t124;
+        let t132 = t116 + h[1] * (-c2 * t83 - s2 * t84);
+        let t133 = p.l12 * (c2 * t92 + t94 - (2.0 * s2 * t79 + t93));
+        let t134 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t53) - s2 * t110
+            + c2 * t109;
+        let t135 = s2 * t99 + c2 * t111 + p.l12 * t120;
+        let t136 = qd[1] * t13 - h[4] * t47 + t68 + h[7] * t39 + t114
+            - p.l12 * (t95 + t96) + p.l13 * t106;
+        let t137 = h[7] * t55 - (t4 * t37 + t67) + p.l13 * t100 + c2 * t115
+            - p.l12 * (-s2 * t90 + c2 * t103);
+        let t138 = t4 * t13 - t4 * t35 + t5 * t32 - h[4] * t48 + h[6] * t39 + s2 * t115
+            + p.l12 * t123;
+        let t139 = 2.0 * t18 * t65 + 2.0 * t17 * t66 + t128;
+        let t140 = c1 * (-p.l12 * (-2.0 * s2 * t63 + c2 * t98) + t127);
+        let t141 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t32 + c2 * t110 + s2 * t109
             + p.l12 * t118;
-        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
-            - s2 * t122;
-        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + h[6] * t39 - h[4] * t49 + s2 * t114
-            + p.l12 * t121 + c2 * t122;
-        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
-        let t139 = s1
-            * (qd[1] * t9 + h[7] * t39 + t63 - h[4] * t48 + t107 + p.l13 * t105
-                - p.l12 * (t96 + t97) + t125);
-        let t140 = c1 * (2.0 * h[4] * t24 + t102) - s1 * (-h[4] * t40 + t105)
-            - (c1 * (h[4] * t41 + t106) + s1 * (h[4] * t56 + t121));
-        let t141 = c1 * (-h[7] * t16 + 2.0 * h[4] * t3 - (t4 * t12 + s1 * t45) + t134);
-        let t142 = s1 * (h[5] * t5 - t27 + t119 - p.l13 * t120)
-            + c1 * (2.0 * t9 - h[5] * t4 - t33 + t131);
-        let t143 = c1 * (qdd[1] * h[6] - qd[1] * t27 + t62 - p.l13 * t106 + t124)
-            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
-        let t144 = s1 * (-p.l13 * t123 + t129)
+        let t142 = c2 * t125 + t138;
+        let t143 = s2 * t105 + t114 + c2 * t117 + t129 + p.l12 * t121;
+        let t144 = c1 * (p.l13 * t86 - p.l12 * (-s2 * t85 + c2 * t97) + t134);
+        let t145 = c1 * (2.0 * h[4] * t24 + t100) - s1 * (-h[4] * t40 + t106)
+            - (c1 * (h[4] * t41 + t107) + s1 * (h[4] * t56 + t123));
+        let t146 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t53 - p.l13 * t118 + t126)
+            + t144;
+        let t147 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t75) - s1 * t120)
+            + s1 * (h[5] * t5 - t32 + t119 - p.l13 * t120) + t140;
+        let t148 = s1 * (-p.l13 * t121 + t132)
             + c1
-                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
-                    - (s2 * t116 + c2 * t117));
-        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
-            + p.l10 * (c1 * (-2.0 * h[4] * t30 + t88) - s1 * (h[4] * t51 + t118)) + t141;
-        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t76) - s1 * t120) + t142;
-        let t147 = -t139 + c1 * (h[7] * t55 - (t4 * t36 + t62) + t136);
-        let t148 = t17 * t115 - t18 * t123 + t144;
-        let t149 = p.l10 * t140 + t143 + t147;
+                * (c2 * t105 - s2 * t101 + p.l13 * t113 - t133
+                    - (s2 * t117 + c2 * t122));
+        let t149 = p.l10 * (c1 * (-2.0 * h[4] * t28 + t86) - s1 * (h[4] * t50 + t118))
+            + t146;
+        let t150 = c1 * (-0.5 * t44 * t46 + h[1] * (-s2 * t83 + c2 * t84) + t130)
+            + p.l10 * t145;
+        let t151 = t17 * t113 - t18 * t121 + t148;
+        let t152 = s1 * (qd[1] * t35 + t5 * t37 + t68 + t131 - p.l13 * t123) + t150;
+        let t153 = c1 * (-s2 * t125 + t137) - s1 * (t129 + t136) + t152;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t101;
-                m[(0, 1)] = t149;
-                m[(0, 2)] = t148;
+                m[(0, 0)] = t102;
+                m[(0, 1)] = t153;
+                m[(0, 2)] = t151;
                 m[(1, 0)] = t71;
-                m[(1, 1)] = t137;
-                m[(1, 2)] = t138;
+                m[(1, 1)] = t142;
+                m[(1, 2)] = t143;
                 m[(2, 0)] = t70;
-                m[(2, 1)] = t128;
-                m[(2, 2)] = t129;
+                m[(2, 1)] = t131;
+                m[(2, 2)] = t132;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t145;
-                m[(0, 1)] = t146;
-                m[(0, 2)] = t133;
-                m[(1, 0)] = t135;
-                m[(1, 1)] = t132;
+                m[(0, 0)] = t149;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t139;
+                m[(1, 0)] = t141;
+                m[(1, 1)] = t135;
                 m[(1, 2)] = t112;
                 m[(2, 0)] = t126;
                 m[(2, 1)] = t119;
@@ -6435,7 +6302,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 299 additions, 480 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
+/// Cost: 299 additions, 481 multiplications, 0 divisions, 0 square roots, 6 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -6463,51 +6330,37 @@ pub fn inverse_dynamics_derivatives(
         let u2 = 0.25 * u1;
         let u3 = 0.5 * p.r_mod * p.m_motor * p.r_mod;
         let u4 = p.l10 * p.m_motor;
-        let u5 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
-        let u6 = p.l10 * p.m_conn;
-        let u7 = p.m_motor + p.m_conn;
-        let u8 = u6 + 0.5 * u4;
+        let u5 = 0.5 * u4;
+        let u6 = 0.5 * p.r_mod * p.r_mod * p.m_conn;
+        let u8 = p.m_motor + p.m_conn;
         let u9 = p.l12 * p.l12;
-        let u10 = 0.5 * p.l12 * p.m_motor;
-        let u11 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
-        let u12 = p.l13 * p.l13;
-        let u13 = p.m_conn * (u2 + 0.08333333333333333 * u12);
-        let u14 = u9 + 0.25 * u12;
-        let u15 = -u9;
-        let u16 = p.m_conn * (u15 + u14);
-        let u17 = p.m_conn * u14;
-        let u18 = p.m_conn * (-0.25 * u12 + u14);
-        let u19 = p.l12 * p.l13;
-        let u20 = -0.5 * p.m_conn * u19;
-        let u21 = p.l14 * p.l14;
-        let u22 = 0.25 * p.m_motor * u21 + p.m_motor * (u2 + 0.08333333333333333 * u21);
-        let u23 = p.l15 * p.l15;
-        let u24 = p.m_conn * (u2 + 0.08333333333333333 * u23);
-        let u25 = p.l15 * p.m_conn;
-        let u26 = u21 + 0.25 * u23;
-        let u27 = p.m_conn * (-0.25 * u23 + u26);
-        let u28 = p.m_conn * (-u21 + u26);
-        let u29 = p.m_conn * u26;
-        let u30 = p.m_conn * p.l14 * p.l15;
-        let u31 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
-        let u32 = u5 + u22 + u27;
-        let u33 = u3 + u24 + u28;
-        let u34 = u24 + u29 + u22 - u33;
-        let u35 = p.l12 * u7;
-        let u36 = u9 + u12;
-        let u37 = -p.l12 * u25;
-        let u38 = u7 * (u15 + u36);
-        let u39 = u7 * u36;
-        let u40 = u7 * (-u12 + u36);
-        let u41 = -u7 * u19;
-        let u42 = 0.5 * p.l13 * u25;
-        let u43 = p.l12 * p.m_conn + u10 - 0.5 * u25 + u35;
-        let u44 = 0.5 * p.l13 * p.m_conn + p.l13 * u7;
-        let u45 = u37 + u5 + u40 + u11 + u18 + u33;
-        let u46 = u20 + u41 + u42;
-        let u47 = u37 + u39 + u13 + u17 + u11 + u33 - (u3 + u13 + u38 + u16);
-        let u48 = 2.0 * p.l10 * u7;
-        let u49 = u48 + u8 + u44;
+        let u10 = 0.25 * p.m_motor * u9 + p.m_motor * (u2 + 0.08333333333333333 * u9);
+        let u11 = p.l13 * p.l13;
+        let u12 = p.m_conn * (u2 + 0.08333333333333333 * u11);
+        let u13 = u9 + 0.25 * u11;
+        let u14 = -u9;
+        let u15 = p.l12 * p.l13;
+        let u16 = p.l14 * p.l14;
+        let u17 = 0.25 * p.m_motor * u16 + p.m_motor * (u2 + 0.08333333333333333 * u16);
+        let u18 = p.l15 * p.l15;
+        let u19 = p.m_conn * (u2 + 0.08333333333333333 * u18);
+        let u20 = p.l15 * p.m_conn;
+        let u21 = u16 + 0.25 * u18;
+        let u22 = p.m_conn * p.l14 * p.l15;
+        let u23 = p.l14 * p.m_conn + 0.5 * p.l14 * p.m_motor;
+        let u24 = u9 + u11;
+        let u26 = u6 + p.m_conn * (-0.25 * u18 + u21) + u17;
+        let u27 = u3 + u19 + p.m_conn * (-u16 + u21);
+        let u28 = p.m_conn * u21 + u19 + u17 - u27;
+        let u29 = p.l12 * u8 + 0.5 * p.l12 * p.m_motor
+            + p.m_conn * (p.l12 - 0.5 * p.l15);
+        let u30 = u3 + u8 * (u14 + u24) + u12 + p.m_conn * (u14 + u13);
+        let u31 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u1) + p.m_conn * (-0.25 * u11 + u13)
+            + u10 + u27;
+        let u32 = u8 * (-u11 + u24) + u31;
+        let u33 = 0.5 * p.l13 * u20 - 0.5 * p.m_conn * u15 - u8 * u15;
+        let u34 = -p.l12 * u20 + u8 * u24 + p.m_conn * u13 + u12 + u10 + u27 - u30;
+        let u38 = u5 + p.m_conn * (p.l10 + 0.5 * p.l13) + u8 * (p.l13 + 2.0 * p.l10);
         let t0 = c0 * s1;
         let t1 = c1 * c2;
         let t2 = c1 * s2;
@@ -6517,14 +6370,14 @@ pub fn inverse_dynamics_derivatives(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = qd[1] * u46;
-        let t10 = s2 * u30;
-        let t11 = c2 * u34;
-        let t12 = s1 * u46;
-        let t13 = c1 * u47;
-        let t14 = s1 * u30;
-        let t15 = qd[1] * c1;
-        let t16 = qd[1] * s1;
+        let t9 = s2 * u22;
+        let t10 = s1 * u22;
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * u33;
+        let t14 = c2 * u28;
+        let t15 = s1 * u33;
+        let t16 = c1 * u34;
         let t17 = p.l10 * c1;
         let t18 = p.l10 * s1;
         let t19 = qd[1] * t5;
@@ -6535,17 +6388,17 @@ pub fn inverse_dynamics_derivatives(
         let t24 = t4 * t5;
         let t25 = c2 * t5;
         let t26 = qd[2] + t4;
-        let t27 = u47 * t5;
-        let t28 = qdd[0] * p.l10 - 9.81 * s0;
-        let t29 = u34 * t2;
-        let t30 = c1 * t5;
-        let t31 = u32 * t5;
-        let t32 = c2 * t4;
-        let t33 = u47 * t4;
-        let t34 = u30 * t5;
-        let t35 = s2 * t4;
-        let t36 = u46 * t5;
-        let t37 = c0 * c1 * u31;
+        let t27 = qdd[0] * p.l10 - 9.81 * s0;
+        let t28 = c1 * t5;
+        let t29 = c2 * t4;
+        let t30 = u22 * t5;
+        let t31 = s2 * t4;
+        let t32 = u34 * t5;
+        let t33 = u28 * t2;
+        let t34 = u26 * t5;
+        let t35 = u34 * t4;
+        let t36 = c0 * c1 * u23;
+        let t37 = u33 * t5;
         let t38 = t6 + t19;
         let t39 = qdd[0] * c1 + t21;
         let t40 = qd[1] * qd[1] + t23;
@@ -6553,158 +6406,163 @@ pub fn inverse_dynamics_derivatives(
         let t42 = -t39;
         let t43 = t7 + t25;
         let t44 = qd[1] * c2 - s2 * t5;
-        let t45 = qd[1] * u45 + u46 * t4;
-        let t46 = u31 * t26;
-        let t47 = u30 * t26;
-        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t49 = c1 * t28;
-        let t50 = -s1 * t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = s1 * u32 + 0.5 * u30 * t1;
-        let t53 = -qd[2] * t1 + s2 * t16;
-        let t54 = -qd[2] * s2 + t35;
+        let t45 = u23 * t26;
+        let t46 = u22 * t26;
+        let t47 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t48 = c1 * t27;
+        let t49 = -s1 * t27;
+        let t50 = s1 * t5 + c1 * t4;
+        let t51 = -qd[2] * t1 + s2 * t12;
+        let t52 = -qd[2] * s2 + t31;
+        let t53 = qd[1] * u32 + u33 * t4;
+        let t54 = s1 * u26 + 0.5 * u22 * t1;
         let t55 = -t6 - t19;
         let t56 = t23 - t22;
-        let t57 = u34 * t35;
-        let t58 = -t7 - t25;
+        let t57 = -t7 - t25;
+        let t58 = u28 * t31;
         let t59 = c2 * t39;
         let t60 = qd[2] * t44;
         let t61 = qdd[2] + t38;
-        let t62 = t5 * t45;
-        let t63 = -t4 * t45;
-        let t64 = t44 * t44;
-        let t65 = u34 * t44;
-        let t66 = u31 * c2 * t44;
-        let t67 = u30 * t44;
-        let t68 = c2 * t46;
-        let t69 = u31 * t43;
-        let t70 = u31 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t71 = 9.81 * u43 * t0 + 9.81 * c2 * t37;
-        let t72 = t31 - 0.5 * u30 * t32;
-        let t73 = u34 * t58;
+        let t62 = t44 * t44;
+        let t63 = u23 * c2 * t44;
+        let t64 = u22 * t44;
+        let t65 = c2 * t45;
+        let t66 = u23 * t43;
+        let t67 = t5 * t53;
+        let t68 = -t4 * t53;
+        let t69 = u28 * t44;
+        let t70 = u23 * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
+        let t71 = 9.81 * u29 * t0 + 9.81 * c2 * t36;
+        let t72 = t34 - 0.5 * u22 * t29;
+        let t73 = u28 * t57;
         let t74 = qdd[1] * c2 - s2 * t39;
-        let t75 = u32 * t26 + 0.5 * u30 * t43;
-        let t76 = u31 * (s2 * t26 - t54);
-        let t77 = u32 * t44 - t65;
-        let t78 = qd[2] * t32 - s2 * t55;
-        let t79 = u31 * t44 * t58;
+        let t75 = u23 * (s2 * t26 - t52);
+        let t76 = u26 * t26 + 0.5 * u22 * t43;
+        let t77 = u26 * t44 - t69;
+        let t78 = qd[2] * t29 - s2 * t55;
+        let t79 = u23 * t44 * t57;
         let t80 = -qd[2] * t43 + t74;
-        let t81 = u31 * (t26 * t26 + t64);
-        let t82 = u31 * (t61 + t43 * t44);
-        let t83 = t44 * t75;
-        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
-        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
-        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
-        let t87 = u31 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
-        let t88 = u31 * (t1 * t26 - t53 + s1 * t43);
-        let t89 = t47 - u32 * t43 - u34 * t43;
-        let t90 = u31 * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t81 = u23 * (t26 * t26 + t62);
+        let t82 = u23 * (t61 + t43 * t44);
+        let t83 = t49 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t84 = t47 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t85 = u23 * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t86 = u23 * (t1 * t26 - t51 + s1 * t43);
+        let t87 = t44 * t76;
+        let t88 = 2.0 * p.l12 * t12 - 2.0 * t3 - p.l13 * (2.0 * s1 * t4 + 2.0 * t28);
+        let t89 = t46 - u28 * t43 - u26 * t43;
+        let t90 = u23 * (2.0 * t5 * t26 + 2.0 * t31 * t44);
         let t91 = -t8 - t59 - t60;
-        let t92 = u31 * (t64 + t43 * t58);
-        let t93 = 0.5 * u30 * t61 - t26 * t65 + t83;
-        let t94 = c2 * t81;
-        let t95 = -s2 * t82;
-        let t96 = -s2 * t81;
-        let t97 = c2 * t82;
-        let t98 = u31 * (t15 + t1 * t44 - t2 * t43);
-        let t99 = u31 * (t5 + s2 * t44 + c2 * t43);
-        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
-        let t101 = -9.81 * c0 * u49 + s1 * t70
-            + c1 * (9.81 * s0 * u43 - 9.81 * s2 * t37);
-        let t102 = u31 * (-t26 * t32 + t5 * t43 - t78);
-        let t103 = u31 * (t39 - t32 * t44 + t35 * t43);
-        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
-        let t105 = u31 * (t26 * t43 - t80);
-        let t106 = -t94 + t95;
-        let t107 = c2 * t93;
-        let t108 = u32 * t15 - t29 * t43 + 0.5 * u30 * (-qd[2] * t2 - c2 * t16)
-            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
-        let t109 = 0.5 * u30 * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
-        let t110 = 2.0 * u31 * p.l12 * t30 + u34 * t53 + 0.5 * (t14 * t26 + s1 * t47)
-            - (t43 * t52 + t1 * t75);
-        let t111 = 2.0 * qd[1] * p.l12 * u31 + u34 * t54 - (0.5 * t10 * t43 + s2 * t75);
-        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
-        let t113 = c2 * p.l12 * (t19 - t55)
-            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
-        let t114 = 0.5 * u30 * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
-        let t115 = u31 * (t26 * t44 - t91);
-        let t116 = u34 * t91 - (0.5 * t43 * t67 + t83);
-        let t117 = 0.5 * t26 * t47 - t43 * t75 + u34 * t80
-            - u31 * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
-        let t118 = -c2 * t87 - s2 * t98;
-        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * u30 * (qd[2] * c2 - t32)
-            + 2.0 * u31 * c2 * p.l12 * t4 + s2 * t65;
-        let t120 = -2.0 * c2 * t66 - s2 * t99;
-        let t121 = -c2 * t90 - s2 * t103;
-        let t122 = u34 * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
-            - u31 * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
-        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
-        let t124 = u32 * t61 + t43 * t65 - 0.5 * t44 * t47 + 0.5 * u30 * (t8 + t59 + t60)
-            + u31 * (-s2 * t84 + c2 * t85);
-        let t125 = -s2 * t117;
-        let t126 = t108 + u31 * (-s2 * p.l12 * t51 + c2 * t86);
-        let t127 = 2.0 * s1 * p.l13 * t68
-            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
-        let t128 = u32 * t39 + t43 * t57 - t32 * t65
-            + 0.5 * u30 * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
-            + u31 * t113;
-        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
-            + 0.5 * u30 * (qd[2] * t58 + t74) + u31 * (-c2 * t84 - s2 * t85);
-        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
-        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
-            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
-        let t132 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
-        let t133 = p.b_joint + s2 * t100 + c2 * t111 + p.l12 * t120;
-        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
-        let t135 = t4 * t13 - c1 * t9 + u46 * t15 + s1 * t27 + s2 * t109 + c2 * t110
+        let t92 = u23 * (t62 + t43 * t57);
+        let t93 = c2 * t81;
+        let t94 = -s2 * t82;
+        let t95 = -s2 * t81;
+        let t96 = c2 * t82;
+        let t97 = u23 * (t11 - t2 * t43 + t1 * t44);
+        let t98 = u23 * (t5 + c2 * t43 + s2 * t44);
+        let t99 = 0.5 * t30 - t14 * t26 + 0.5 * t9 * t44 + c2 * t76;
+        let t100 = u23 * (-t26 * t29 + t5 * t43 - t78);
+        let t101 = -t26 * t69 + 0.5 * u22 * t61 + t87;
+        let t102 = -9.81 * c0 * u38 + c1 * (9.81 * s0 * u29 - 9.81 * s2 * t36)
+            + s1 * t70;
+        let t103 = u23 * (t39 + t31 * t43 - t29 * t44);
+        let t104 = t43 * t58 + u26 * t39 - t29 * t69
+            + 0.5 * u22 * (qd[2] * t31 + c2 * t55);
+        let t105 = -t26 * t73 + 0.5 * t44 * t64 + t57 * t76;
+        let t106 = u23 * (t26 * t43 - t80);
+        let t107 = -t93 + t94;
+        let t108 = u26 * t11 + 0.5 * u22 * (-qd[2] * t2 - c2 * t12) - t33 * t43
+            + t1 * t69 - 0.5 * (-t2 * t46 + t10 * t44);
+        let t109 = 0.5 * u22 * t11 + t44 * t54 - (-t26 * t33 + s1 * t69) - t2 * t76;
+        let t110 = 2.0 * u23 * p.l12 * t28 + u28 * t51 + 0.5 * (t10 * t26 + s1 * t46)
+            - (t43 * t54 + t1 * t76);
+        let t111 = 2.0 * qd[1] * p.l12 * u23 + u28 * t52 - (0.5 * t9 * t43 + s2 * t76);
+        let t112 = -2.0 * p.l12 * t65 + s2 * t77 + c2 * t89;
+        let t113 = u23 * (t26 * t44 - t91);
+        let t114 = c2 * t101;
+        let t115 = 0.5 * u22 * t39 + t44 * t72 - (t26 * t58 + t5 * t69) + t31 * t76;
+        let t116 = -0.5 * t46 * t57 + t43 * t73 + t44 * t69
+            + 0.5 * u22 * (qd[2] * t57 + t74);
+        let t117 = u28 * t91 - (0.5 * t43 * t64 + t87);
+        let t118 = -c2 * t85 - s2 * t97;
+        let t119 = t34 + 2.0 * u23 * c2 * p.l12 * t4 + 0.5 * u22 * (qd[2] * c2 - t29)
+            - 0.5 * c2 * t46 + t14 * t43 + s2 * t69;
+        let t120 = -2.0 * c2 * t63 - s2 * t98;
+        let t121 = -(2.0 * c2 * t79 + t95) - (t96 + s2 * t92);
+        let t122 = 0.5 * t26 * t46 - t43 * t76
+            - u23 * (t48 - p.l12 * t40 + p.l13 * (t20 + t39)) + u28 * t80;
+        let t123 = -c2 * t90 - s2 * t103;
+        let t124 = u23
+            * (c2 * p.l12 * (t19 - t55)
+                - s2 * (-t48 + p.l12 * t56 + p.l13 * (t21 + t42)));
+        let t125 = 0.5 * (t26 * t30 + t5 * t46) + u28 * t78
+            - u23 * (t49 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55))
+            - (t43 * t72 - t29 * t76);
+        let t126 = t108 + u23 * (-s2 * p.l12 * t50 + c2 * t88);
+        let t127 = -t35 + 2.0 * t13 - u32 * t4 + p.l13 * t75 + c2 * t99 - s2 * t111;
+        let t128 = 2.0 * s1 * p.l13 * t65
+            + c1 * (2.0 * p.l12 * s2 * t45 + 2.0 * p.l13 * t66 + c2 * t77 - s2 * t89);
+        let t129 = -s2 * t122;
+        let t130 = qdd[1] * u33 - qd[1] * t32 + t67 + t43 * t69 + u26 * t61
+            + 0.5 * u22 * (t8 + t59 + t60) - p.l13 * t107;
+        let t131 = -0.5 * (t31 * t46 + t30 * t44) + t104 + t124;
+        let t132 = t116 + u23 * (-c2 * t83 - s2 * t84);
+        let t133 = p.l12 * (c2 * t92 + t94 - (2.0 * s2 * t79 + t93));
+        let t134 = 2.0 * u29 * t3 - u34 * t12 - (t4 * t15 + s1 * t53) - s2 * t110
+            + c2 * t109;
+        let t135 = qd[1] * t13 - u29 * t47 + t68 + u34 * t39 + t114 - p.l12 * (t95 + t96)
+            + p.l13 * t106;
+        let t136 = u34 * t55 - (t4 * t37 + t67) + p.l13 * t100 + c2 * t115
+            - p.l12 * (-s2 * t90 + c2 * t103);
+        let t137 = t4 * t13 - t4 * t35 + t5 * t32 - u29 * t48 + u33 * t39 + s2 * t115
+            + p.l12 * t123;
+        let t138 = 2.0 * t18 * t65 + 2.0 * t17 * t66 + t128;
+        let t139 = p.b_joint + s2 * t99 + c2 * t111 + p.l12 * t120;
+        let t140 = c1 * (-p.l12 * (-2.0 * s2 * t63 + c2 * t98) + t127);
+        let t141 = u33 * t11 - c1 * t13 + t4 * t16 + s1 * t32 + c2 * t110 + s2 * t109
             + p.l12 * t118;
-        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
-            - s2 * t122;
-        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + u46 * t39 - u43 * t49 + s2 * t114
-            + p.l12 * t121 + c2 * t122;
-        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
-        let t139 = s1
-            * (qd[1] * t9 + u47 * t39 + t63 - u43 * t48 + t107 + p.l13 * t105
-                - p.l12 * (t96 + t97) + t125);
-        let t140 = c1 * (2.0 * u43 * t24 + t102) - s1 * (-u43 * t40 + t105)
-            - (c1 * (u43 * t41 + t106) + s1 * (u43 * t56 + t121));
-        let t141 = c1 * (-u47 * t16 + 2.0 * u43 * t3 - (t4 * t12 + s1 * t45) + t134);
-        let t142 = s1 * (u45 * t5 - t27 + t119 - p.l13 * t120)
-            + c1 * (2.0 * t9 - u45 * t4 - t33 + t131);
-        let t143 = c1 * (qdd[1] * u46 - qd[1] * t27 + t62 - p.l13 * t106 + t124)
-            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
-        let t144 = s1 * (-p.l13 * t123 + t129)
+        let t142 = c2 * t125 + t137;
+        let t143 = s2 * t105 + t114 + c2 * t117 + t129 + p.l12 * t121;
+        let t144 = c1 * (p.l13 * t86 - p.l12 * (-s2 * t85 + c2 * t97) + t134);
+        let t145 = c1 * (2.0 * u29 * t24 + t100) - s1 * (-u29 * t40 + t106)
+            - (c1 * (u29 * t41 + t107) + s1 * (u29 * t56 + t123));
+        let t146 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t53 - p.l13 * t118 + t126)
+            + t144;
+        let t147 = p.l10 * (c1 * (-2.0 * qd[1] * u29 + t75) - s1 * t120)
+            + s1 * (u32 * t5 - t32 + t119 - p.l13 * t120) + t140;
+        let t148 = s1 * (-p.l13 * t121 + t132)
             + c1
-                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
-                    - (s2 * t116 + c2 * t117));
-        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
-            + p.l10 * (c1 * (-2.0 * u43 * t30 + t88) - s1 * (u43 * t51 + t118)) + t141;
-        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * u43 + t76) - s1 * t120) + t142;
-        let t147 = -t139 + c1 * (u47 * t55 - (t4 * t36 + t62) + t136);
-        let t148 = t17 * t115 - t18 * t123 + t144;
-        let t149 = p.l10 * t140 + t143 + t147;
-        let t150 = p.b_joint + t145;
+                * (c2 * t105 - s2 * t101 + p.l13 * t113 - t133
+                    - (s2 * t117 + c2 * t122));
+        let t149 = p.l10 * (c1 * (-2.0 * u29 * t28 + t86) - s1 * (u29 * t50 + t118))
+            + t146;
+        let t150 = c1 * (-0.5 * t44 * t46 + u23 * (-s2 * t83 + c2 * t84) + t130)
+            + p.l10 * t145;
+        let t151 = t17 * t113 - t18 * t121 + t148;
+        let t152 = s1 * (qd[1] * t35 + t5 * t37 + t68 + t131 - p.l13 * t123) + t150;
+        let t153 = p.b_joint + t149;
+        let t154 = c1 * (-s2 * t125 + t136) - s1 * (t129 + t135) + t152;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t101;
-                m[(0, 1)] = t149;
-                m[(0, 2)] = t148;
+                m[(0, 0)] = t102;
+                m[(0, 1)] = t154;
+                m[(0, 2)] = t151;
                 m[(1, 0)] = t71;
-                m[(1, 1)] = t137;
-                m[(1, 2)] = t138;
+                m[(1, 1)] = t142;
+                m[(1, 2)] = t143;
                 m[(2, 0)] = t70;
-                m[(2, 1)] = t128;
-                m[(2, 2)] = t129;
+                m[(2, 1)] = t131;
+                m[(2, 2)] = t132;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t150;
-                m[(0, 1)] = t146;
-                m[(0, 2)] = t132;
-                m[(1, 0)] = t135;
-                m[(1, 1)] = t133;
+                m[(0, 0)] = t153;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t138;
+                m[(1, 0)] = t141;
+                m[(1, 1)] = t139;
                 m[(1, 2)] = t112;
                 m[(2, 0)] = t126;
                 m[(2, 1)] = t119;
@@ -6774,14 +6632,14 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t6 = qdd[0] * s1;
         let t7 = qd[1] * s2;
         let t8 = qdd[1] * s2;
-        let t9 = qd[1] * h[6];
-        let t10 = s2 * h[0];
-        let t11 = c2 * h[3];
-        let t12 = s1 * h[6];
-        let t13 = c1 * h[7];
-        let t14 = s1 * h[0];
-        let t15 = qd[1] * c1;
-        let t16 = qd[1] * s1;
+        let t9 = s2 * h[0];
+        let t10 = s1 * h[0];
+        let t11 = qd[1] * c1;
+        let t12 = qd[1] * s1;
+        let t13 = qd[1] * h[6];
+        let t14 = c2 * h[3];
+        let t15 = s1 * h[6];
+        let t16 = c1 * h[7];
         let t17 = p.l10 * c1;
         let t18 = p.l10 * s1;
         let t19 = qd[1] * t5;
@@ -6792,17 +6650,17 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t24 = t4 * t5;
         let t25 = c2 * t5;
         let t26 = qd[2] + t4;
-        let t27 = h[7] * t5;
-        let t28 = qdd[0] * p.l10 - 9.81 * s0;
-        let t29 = h[3] * t2;
-        let t30 = c1 * t5;
-        let t31 = h[2] * t5;
-        let t32 = c2 * t4;
-        let t33 = h[7] * t4;
-        let t34 = h[0] * t5;
-        let t35 = s2 * t4;
-        let t36 = h[6] * t5;
-        let t37 = c0 * c1 * h[1];
+        let t27 = qdd[0] * p.l10 - 9.81 * s0;
+        let t28 = c1 * t5;
+        let t29 = c2 * t4;
+        let t30 = h[0] * t5;
+        let t31 = s2 * t4;
+        let t32 = h[7] * t5;
+        let t33 = h[3] * t2;
+        let t34 = h[2] * t5;
+        let t35 = h[7] * t4;
+        let t36 = c0 * c1 * h[1];
+        let t37 = h[6] * t5;
         let t38 = t6 + t19;
         let t39 = qdd[0] * c1 + t21;
         let t40 = qd[1] * qd[1] + t23;
@@ -6810,159 +6668,163 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t42 = -t39;
         let t43 = t7 + t25;
         let t44 = qd[1] * c2 - s2 * t5;
-        let t45 = qd[1] * h[5] + h[6] * t4;
-        let t46 = h[1] * t26;
-        let t47 = h[0] * t26;
-        let t48 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
-        let t49 = c1 * t28;
-        let t50 = -s1 * t28;
-        let t51 = s1 * t5 + c1 * t4;
-        let t52 = s1 * h[2] + 0.5 * h[0] * t1;
-        let t53 = -qd[2] * t1 + s2 * t16;
-        let t54 = -qd[2] * s2 + t35;
+        let t45 = h[1] * t26;
+        let t46 = h[0] * t26;
+        let t47 = 9.81 * c0 - p.l10 * qd[0] * qd[0];
+        let t48 = c1 * t27;
+        let t49 = -s1 * t27;
+        let t50 = s1 * t5 + c1 * t4;
+        let t51 = -qd[2] * t1 + s2 * t12;
+        let t52 = -qd[2] * s2 + t31;
+        let t53 = qd[1] * h[5] + h[6] * t4;
+        let t54 = s1 * h[2] + 0.5 * h[0] * t1;
         let t55 = -t6 - t19;
         let t56 = t23 - t22;
-        let t57 = h[3] * t35;
-        let t58 = -t7 - t25;
+        let t57 = -t7 - t25;
+        let t58 = h[3] * t31;
         let t59 = c2 * t39;
         let t60 = qd[2] * t44;
         let t61 = qdd[2] + t38;
-        let t62 = t5 * t45;
-        let t63 = -t4 * t45;
-        let t64 = t44 * t44;
-        let t65 = h[3] * t44;
-        let t66 = h[1] * c2 * t44;
-        let t67 = h[0] * t44;
-        let t68 = c2 * t46;
-        let t69 = h[1] * t43;
+        let t62 = t44 * t44;
+        let t63 = h[1] * c2 * t44;
+        let t64 = h[0] * t44;
+        let t65 = c2 * t45;
+        let t66 = h[1] * t43;
+        let t67 = t5 * t53;
+        let t68 = -t4 * t53;
+        let t69 = h[3] * t44;
         let t70 = h[1] * (-9.81 * s2 * t0 - 9.81 * s0 * c2);
-        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t37;
-        let t72 = t31 - 0.5 * h[0] * t32;
-        let t73 = h[3] * t58;
+        let t71 = 9.81 * h[4] * t0 + 9.81 * c2 * t36;
+        let t72 = t34 - 0.5 * h[0] * t29;
+        let t73 = h[3] * t57;
         let t74 = qdd[1] * c2 - s2 * t39;
-        let t75 = h[2] * t26 + 0.5 * h[0] * t43;
-        let t76 = h[1] * (s2 * t26 - t54);
-        let t77 = h[2] * t44 - t65;
-        let t78 = qd[2] * t32 - s2 * t55;
-        let t79 = h[1] * t44 * t58;
+        let t75 = h[1] * (s2 * t26 - t52);
+        let t76 = h[2] * t26 + 0.5 * h[0] * t43;
+        let t77 = h[2] * t44 - t69;
+        let t78 = qd[2] * t29 - s2 * t55;
+        let t79 = h[1] * t44 * t57;
         let t80 = -qd[2] * t43 + t74;
-        let t81 = h[1] * (t26 * t26 + t64);
+        let t81 = h[1] * (t26 * t26 + t62);
         let t82 = h[1] * (t61 + t43 * t44);
-        let t83 = t44 * t75;
-        let t84 = t50 + p.l12 * t41 + p.l13 * (t19 - t38);
-        let t85 = t48 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
-        let t86 = -2.0 * t3 + 2.0 * p.l12 * t16 - p.l13 * (2.0 * s1 * t4 + 2.0 * t30);
-        let t87 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
-        let t88 = h[1] * (t1 * t26 - t53 + s1 * t43);
-        let t89 = t47 - h[2] * t43 - h[3] * t43;
-        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t35 * t44);
+        let t83 = t49 + p.l12 * t41 + p.l13 * (t19 - t38);
+        let t84 = t47 - p.l13 * (t22 + t23) + p.l12 * (t20 + t42);
+        let t85 = h[1] * (2.0 * s1 * t26 - 2.0 * t2 * t44);
+        let t86 = h[1] * (t1 * t26 - t51 + s1 * t43);
+        let t87 = t44 * t76;
+        let t88 = 2.0 * p.l12 * t12 - 2.0 * t3 - p.l13 * (2.0 * s1 * t4 + 2.0 * t28);
+        let t89 = t46 - h[3] * t43 - h[2] * t43;
+        let t90 = h[1] * (2.0 * t5 * t26 + 2.0 * t31 * t44);
         let t91 = -t8 - t59 - t60;
-        let t92 = h[1] * (t64 + t43 * t58);
-        let t93 = 0.5 * h[0] * t61 - t26 * t65 + t83;
-        let t94 = c2 * t81;
-        let t95 = -s2 * t82;
-        let t96 = -s2 * t81;
-        let t97 = c2 * t82;
-        let t98 = h[1] * (t15 + t1 * t44 - t2 * t43);
-        let t99 = h[1] * (t5 + s2 * t44 + c2 * t43);
-        let t100 = -t11 * t26 + 0.5 * t34 + 0.5 * t10 * t44 + c2 * t75;
-        let t101 = -9.81 * c0 * h[8] + s1 * t70
-            + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t37);
-        let t102 = h[1] * (-t26 * t32 + t5 * t43 - t78);
-        let t103 = h[1] * (t39 - t32 * t44 + t35 * t43);
-        let t104 = 0.5 * t44 * t67 - t26 * t73 + t58 * t75;
-        let t105 = h[1] * (t26 * t43 - t80);
-        let t106 = -t94 + t95;
-        let t107 = c2 * t93;
-        let t108 = h[2] * t15 - t29 * t43 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t16)
-            + t1 * t65 - 0.5 * (-t2 * t47 + t14 * t44);
-        let t109 = 0.5 * h[0] * t15 + t44 * t52 - t2 * t75 - (-t26 * t29 + s1 * t65);
-        let t110 = 2.0 * h[1] * p.l12 * t30 + h[3] * t53 + 0.5 * (t14 * t26 + s1 * t47)
-            - (t43 * t52 + t1 * t75);
-        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t54
-            - (0.5 * t10 * t43 + s2 * t75);
-        let t112 = -2.0 * p.l12 * t68 + s2 * t77 + c2 * t89;
-        let t113 = c2 * p.l12 * (t19 - t55)
-            - s2 * (-t49 + p.l12 * t56 + p.l13 * (t21 + t42));
-        let t114 = 0.5 * h[0] * t39 + t44 * t72 + t35 * t75 - (t26 * t57 + t5 * t65);
-        let t115 = h[1] * (t26 * t44 - t91);
-        let t116 = h[3] * t91 - (0.5 * t43 * t67 + t83);
-        let t117 = 0.5 * t26 * t47 - t43 * t75 + h[3] * t80
-            - h[1] * (t49 - p.l12 * t40 + p.l13 * (t20 + t39));
-        let t118 = -c2 * t87 - s2 * t98;
-        let t119 = t31 + t11 * t43 - 0.5 * c2 * t47 + 0.5 * h[0] * (qd[2] * c2 - t32)
-            + 2.0 * h[1] * c2 * p.l12 * t4 + s2 * t65;
-        let t120 = -2.0 * c2 * t66 - s2 * t99;
-        let t121 = -c2 * t90 - s2 * t103;
-        let t122 = h[3] * t78 + 0.5 * (t26 * t34 + t5 * t47) - (t43 * t72 - t32 * t75)
-            - h[1] * (t50 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55));
-        let t123 = -(2.0 * c2 * t79 + t96) - (t97 + s2 * t92);
-        let t124 = h[2] * t61 + t43 * t65 - 0.5 * t44 * t47
-            + 0.5 * h[0] * (t8 + t59 + t60) + h[1] * (-s2 * t84 + c2 * t85);
-        let t125 = -s2 * t117;
-        let t126 = t108 + h[1] * (-s2 * p.l12 * t51 + c2 * t86);
-        let t127 = 2.0 * s1 * p.l13 * t68
-            + c1 * (2.0 * p.l12 * s2 * t46 + 2.0 * p.l13 * t69 + c2 * t77 - s2 * t89);
-        let t128 = h[2] * t39 + t43 * t57 - t32 * t65
-            + 0.5 * h[0] * (qd[2] * t35 + c2 * t55) - 0.5 * (t35 * t47 + t34 * t44)
-            + h[1] * t113;
-        let t129 = t44 * t65 + t43 * t73 - 0.5 * t47 * t58
-            + 0.5 * h[0] * (qd[2] * t58 + t74) + h[1] * (-c2 * t84 - s2 * t85);
-        let t130 = -p.l12 * (t95 + c2 * t92 - (2.0 * s2 * t79 + t94));
-        let t131 = p.l13 * t76 + c2 * t100 - s2 * t111
-            - p.l12 * (-2.0 * s2 * t66 + c2 * t99);
-        let t132 = 2.0 * t17 * t69 + 2.0 * t18 * t68 + t127;
-        let t133 = p.b_joint + s2 * t100 + c2 * t111 + p.l12 * t120;
-        let t134 = p.l13 * t88 + c2 * t109 - s2 * t110 - p.l12 * (-s2 * t87 + c2 * t98);
-        let t135 = t4 * t13 - c1 * t9 + h[6] * t15 + s1 * t27 + s2 * t109 + c2 * t110
+        let t92 = h[1] * (t62 + t43 * t57);
+        let t93 = c2 * t81;
+        let t94 = -s2 * t82;
+        let t95 = -s2 * t81;
+        let t96 = c2 * t82;
+        let t97 = h[1] * (t11 - t2 * t43 + t1 * t44);
+        let t98 = h[1] * (t5 + c2 * t43 + s2 * t44);
+        let t99 = 0.5 * t30 - t14 * t26 + 0.5 * t9 * t44 + c2 * t76;
+        let t100 = h[1] * (-t26 * t29 + t5 * t43 - t78);
+        let t101 = -t26 * t69 + 0.5 * h[0] * t61 + t87;
+        let t102 = -9.81 * c0 * h[10] + c1 * (9.81 * s0 * h[4] - 9.81 * s2 * t36)
+            + s1 * t70;
+        let t103 = h[1] * (t39 + t31 * t43 - t29 * t44);
+        let t104 = t43 * t58 + h[2] * t39 - t29 * t69
+            + 0.5 * h[0] * (qd[2] * t31 + c2 * t55);
+        let t105 = -t26 * t73 + 0.5 * t44 * t64 + t57 * t76;
+        let t106 = h[1] * (t26 * t43 - t80);
+        let t107 = -t93 + t94;
+        let t108 = h[2] * t11 + 0.5 * h[0] * (-qd[2] * t2 - c2 * t12) - t33 * t43
+            + t1 * t69 - 0.5 * (-t2 * t46 + t10 * t44);
+        let t109 = 0.5 * h[0] * t11 + t44 * t54 - (-t26 * t33 + s1 * t69) - t2 * t76;
+        let t110 = 2.0 * h[1] * p.l12 * t28 + h[3] * t51 + 0.5 * (t10 * t26 + s1 * t46)
+            - (t43 * t54 + t1 * t76);
+        let t111 = 2.0 * qd[1] * p.l12 * h[1] + h[3] * t52 - (0.5 * t9 * t43 + s2 * t76);
+        let t112 = -2.0 * p.l12 * t65 + s2 * t77 + c2 * t89;
+        let t113 = h[1] * (t26 * t44 - t91);
+        let t114 = c2 * t101;
+        let t115 = 0.5 * h[0] * t39 + t44 * t72 - (t26 * t58 + t5 * t69) + t31 * t76;
+        let t116 = -0.5 * t46 * t57 + t43 * t73 + t44 * t69
+            + 0.5 * h[0] * (qd[2] * t57 + t74);
+        let t117 = h[3] * t91 - (0.5 * t43 * t64 + t87);
+        let t118 = -c2 * t85 - s2 * t97;
+        let t119 = t34 + 2.0 * h[1] * c2 * p.l12 * t4 + 0.5 * h[0] * (qd[2] * c2 - t29)
+            - 0.5 * c2 * t46 + t14 * t43 + s2 * t69;
+        let t120 = -2.0 * c2 * t63 - s2 * t98;
+        let t121 = -(2.0 * c2 * t79 + t95) - (t96 + s2 * t92);
+        let t122 = 0.5 * t26 * t46 - t43 * t76
+            - h[1] * (t48 - p.l12 * t40 + p.l13 * (t20 + t39)) + h[3] * t80;
+        let t123 = -c2 * t90 - s2 * t103;
+        let t124 = h[1]
+            * (c2 * p.l12 * (t19 - t55)
+                - s2 * (-t48 + p.l12 * t56 + p.l13 * (t21 + t42)));
+        let t125 = 0.5 * (t26 * t30 + t5 * t46) + h[3] * t78
+            - h[1] * (t49 + 2.0 * p.l12 * t24 + p.l13 * (t19 + t55))
+            - (t43 * t72 - t29 * t76);
+        let t126 = t108 + h[1] * (-s2 * p.l12 * t50 + c2 * t88);
+        let t127 = -t35 + 2.0 * t13 - h[5] * t4 + p.l13 * t75 + c2 * t99 - s2 * t111;
+        let t128 = 2.0 * s1 * p.l13 * t65
+            + c1 * (2.0 * p.l12 * s2 * t45 + 2.0 * p.l13 * t66 + c2 * t77 - s2 * t89);
+        let t129 = -s2 * t122;
+        let t130 = qdd[1] * h[6] - qd[1] * t32 + t67 + t43 * t69 + h[2] * t61
+            + 0.5 * h[0] * (t8 + t59 + t60) - p.l13 * t107;
+        let t131 = -0.5 * (t31 * t46 + t30 * t44) + t104 + t124;
+        let t132 = t116 + h[1] * (-c2 * t83 - s2 * t84);
+        let t133 = p.l12 * (c2 * t92 + t94 - (2.0 * s2 * t79 + t93));
+        let t134 = 2.0 * h[4] * t3 - h[7] * t12 - (t4 * t15 + s1 * t53) - s2 * t110
+            + c2 * t109;
+        let t135 = qd[1] * t13 - h[4] * t47 + t68 + h[7] * t39 + t114
+            - p.l12 * (t95 + t96) + p.l13 * t106;
+        let t136 = h[7] * t55 - (t4 * t37 + t67) + p.l13 * t100 + c2 * t115
+            - p.l12 * (-s2 * t90 + c2 * t103);
+        let t137 = t4 * t13 - t4 * t35 + t5 * t32 - h[4] * t48 + h[6] * t39 + s2 * t115
+            + p.l12 * t123;
+        let t138 = 2.0 * t18 * t65 + 2.0 * t17 * t66 + t128;
+        let t139 = p.b_joint + s2 * t99 + c2 * t111 + p.l12 * t120;
+        let t140 = c1 * (-p.l12 * (-2.0 * s2 * t63 + c2 * t98) + t127);
+        let t141 = h[6] * t11 - c1 * t13 + t4 * t16 + s1 * t32 + c2 * t110 + s2 * t109
             + p.l12 * t118;
-        let t136 = p.l13 * t102 + c2 * t114 - p.l12 * (-s2 * t90 + c2 * t103)
-            - s2 * t122;
-        let t137 = t4 * t9 + t5 * t27 - t4 * t33 + h[6] * t39 - h[4] * t49 + s2 * t114
-            + p.l12 * t121 + c2 * t122;
-        let t138 = t107 + s2 * t104 + c2 * t116 + p.l12 * t123 + t125;
-        let t139 = s1
-            * (qd[1] * t9 + h[7] * t39 + t63 - h[4] * t48 + t107 + p.l13 * t105
-                - p.l12 * (t96 + t97) + t125);
-        let t140 = c1 * (2.0 * h[4] * t24 + t102) - s1 * (-h[4] * t40 + t105)
-            - (c1 * (h[4] * t41 + t106) + s1 * (h[4] * t56 + t121));
-        let t141 = c1 * (-h[7] * t16 + 2.0 * h[4] * t3 - (t4 * t12 + s1 * t45) + t134);
-        let t142 = s1 * (h[5] * t5 - t27 + t119 - p.l13 * t120)
-            + c1 * (2.0 * t9 - h[5] * t4 - t33 + t131);
-        let t143 = c1 * (qdd[1] * h[6] - qd[1] * t27 + t62 - p.l13 * t106 + t124)
-            + s1 * (t5 * t36 + qd[1] * t33 + t63 - p.l13 * t121 + t128);
-        let t144 = s1 * (-p.l13 * t123 + t129)
+        let t142 = c2 * t125 + t137;
+        let t143 = s2 * t105 + t114 + c2 * t117 + t129 + p.l12 * t121;
+        let t144 = c1 * (p.l13 * t86 - p.l12 * (-s2 * t85 + c2 * t97) + t134);
+        let t145 = c1 * (2.0 * h[4] * t24 + t100) - s1 * (-h[4] * t40 + t106)
+            - (c1 * (h[4] * t41 + t107) + s1 * (h[4] * t56 + t123));
+        let t146 = s1 * (-qd[1] * t16 + t5 * t15 + c1 * t53 - p.l13 * t118 + t126)
+            + t144;
+        let t147 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t75) - s1 * t120)
+            + s1 * (h[5] * t5 - t32 + t119 - p.l13 * t120) + t140;
+        let t148 = s1 * (-p.l13 * t121 + t132)
             + c1
-                * (-s2 * t93 + c2 * t104 + p.l13 * t115 + t130
-                    - (s2 * t116 + c2 * t117));
-        let t145 = s1 * (t5 * t12 - qd[1] * t13 + c1 * t45 + t126 - p.l13 * t118)
-            + p.l10 * (c1 * (-2.0 * h[4] * t30 + t88) - s1 * (h[4] * t51 + t118)) + t141;
-        let t146 = p.l10 * (c1 * (-2.0 * qd[1] * h[4] + t76) - s1 * t120) + t142;
-        let t147 = -t139 + c1 * (h[7] * t55 - (t4 * t36 + t62) + t136);
-        let t148 = t17 * t115 - t18 * t123 + t144;
-        let t149 = p.l10 * t140 + t143 + t147;
-        let t150 = p.b_joint + t145;
+                * (c2 * t105 - s2 * t101 + p.l13 * t113 - t133
+                    - (s2 * t117 + c2 * t122));
+        let t149 = p.l10 * (c1 * (-2.0 * h[4] * t28 + t86) - s1 * (h[4] * t50 + t118))
+            + t146;
+        let t150 = c1 * (-0.5 * t44 * t46 + h[1] * (-s2 * t83 + c2 * t84) + t130)
+            + p.l10 * t145;
+        let t151 = t17 * t113 - t18 * t121 + t148;
+        let t152 = s1 * (qd[1] * t35 + t5 * t37 + t68 + t131 - p.l13 * t123) + t150;
+        let t153 = p.b_joint + t149;
+        let t154 = c1 * (-s2 * t125 + t136) - s1 * (t129 + t135) + t152;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t101;
-                m[(0, 1)] = t149;
-                m[(0, 2)] = t148;
+                m[(0, 0)] = t102;
+                m[(0, 1)] = t154;
+                m[(0, 2)] = t151;
                 m[(1, 0)] = t71;
-                m[(1, 1)] = t137;
-                m[(1, 2)] = t138;
+                m[(1, 1)] = t142;
+                m[(1, 2)] = t143;
                 m[(2, 0)] = t70;
-                m[(2, 1)] = t128;
-                m[(2, 2)] = t129;
+                m[(2, 1)] = t131;
+                m[(2, 2)] = t132;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t150;
-                m[(0, 1)] = t146;
-                m[(0, 2)] = t132;
-                m[(1, 0)] = t135;
-                m[(1, 1)] = t133;
+                m[(0, 0)] = t153;
+                m[(0, 1)] = t147;
+                m[(0, 2)] = t138;
+                m[(1, 0)] = t141;
+                m[(1, 1)] = t139;
                 m[(1, 2)] = t112;
                 m[(2, 0)] = t126;
                 m[(2, 1)] = t119;

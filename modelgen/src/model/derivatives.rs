@@ -44,11 +44,13 @@
 //!   `q` and `q̇` columns (`derivatives_local`). The pass is differentiated
 //!   before its like terms are collected (`dynamics::RawPass`), where that
 //!   wrench is still a node. On the serial upper limb (`modelgen stats`,
-//!   `_with_trig` twins) the rigid-body derivatives cost 4,761 flops instead
+//!   `_with_trig` twins) the rigid-body derivatives cost 4,759 flops instead
 //!   of 4,864 by plain forward mode over the collected torques, eq. (18)'s
-//!   6,330 instead of 6,470: a small gain, because forward mode's transports
-//!   up the chain are sparse already; the walk down the subtree (≈ 45 flops
-//!   per joint pair and coordinate) is the bulk, and stays.
+//!   6,329 instead of 6,470 (like terms collected over the derivatives
+//!   afterwards, which also keeps `Prepared` at its size): a small gain,
+//!   because forward mode's transports up the chain are sparse already; the
+//!   walk down the subtree (≈ 45 flops per joint pair and coordinate) is the
+//!   bulk, and stays.
 //!
 //! Coordinate `j`'s sine and cosine are atoms with `∂ sin q_j/∂q_j = cos q_j`,
 //! so the derivative stays in the `JointTrig` atoms the `_with_trig` twins
@@ -139,6 +141,17 @@ fn serial(
     })
 }
 
+/// `matrices` with like terms collected across all of them at once (as
+/// `dynamics` does for the torques), which the uncollected pass leaves to do.
+fn collect<const N: usize>(p: &mut Pool, mut matrices: [Vec<Vec<ExprId>>; N]) -> [Vec<Vec<ExprId>>; N] {
+    let roots: Vec<ExprId> = matrices.iter().flatten().flatten().copied().collect();
+    let collected = p.collect_like_terms(&roots);
+    for (slot, new) in matrices.iter_mut().flatten().flatten().zip(collected) {
+        *slot = new;
+    }
+    matrices
+}
+
 /// The derivatives of `model`'s dynamics; `None` without mass data.
 pub(super) fn derive(model: &mut Model) -> Option<Derivatives> {
     if model.layout.inertias.is_empty() {
@@ -167,7 +180,7 @@ pub(super) fn derive(model: &mut Model) -> Option<Derivatives> {
         let twists = Twists::new(p, &model.layout);
         let [rq, rqd] = serial(p, &model.layout, &twists, &raw, None);
         let [tq, tqd] = serial(p, &model.layout, &twists, &raw, Some(&local));
-        [rq, rqd, tq, tqd]
+        collect(p, [rq, rqd, tq, tqd])
     };
     let total_dforces =
         atoms.iter().map(|a| total.iter().map(|&t| a.map(|k| p.partial(t, Var::Ext(k)))).collect()).collect();

@@ -20,7 +20,7 @@ fn check(file: &str) {
     let mut model = Model::new(&layout);
     let d = model.derivatives.clone().expect("mass data");
     let (rigid, total) = (model.dynamics.rigid_body.clone(), model.dynamics.total.clone());
-    let pairs: Vec<(&str, &Vec<Vec<ExprId>>, Vec<Vec<ExprId>>)> = vec![
+    let pairs = [
         ("rigid ∂q", &d.rigid_dq, forward_mode(&mut model.pool, &rigid, Var::Q)),
         ("rigid ∂q̇", &d.rigid_dqd, forward_mode(&mut model.pool, &rigid, Var::Qd)),
         ("total ∂q", &d.total_dq, forward_mode(&mut model.pool, &total, Var::Q)),
