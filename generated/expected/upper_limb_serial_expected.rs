@@ -533,12 +533,12 @@ impl JointTrig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prepared {
     params: Params,
-    h: [f64; 31],
+    h: [f64; 35],
 }
 impl Prepared {
     /// The parameter-only values of `p`.
     ///
-    /// Cost: 159 additions, 192 multiplications, 1 divisions, 0 square roots, once per parameter set.
+    /// Cost: 161 additions, 192 multiplications, 1 divisions, 0 square roots, once per parameter set.
     #[allow(unused_variables, clippy::all)]
     pub fn new(p: &Params) -> Prepared {
         let u0 = p.l6 + p.l7;
@@ -613,48 +613,52 @@ impl Prepared {
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
         let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
-        let u103 = -0.5 * u1;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
+        let u104 = -u1;
+        let u105 = -0.5 * u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         Prepared {
             params: *p,
             h: [
@@ -669,26 +673,30 @@ impl Prepared {
                 u66,
                 u68,
                 u71,
-                u76,
-                u78,
+                u72,
+                u77,
                 u79,
-                u82,
+                u80,
                 u83,
                 u84,
                 u85,
                 u86,
-                u88,
+                u87,
                 u89,
                 u90,
-                u92,
+                u91,
                 u93,
-                u95,
+                u94,
                 u96,
                 u97,
-                u99,
+                u98,
                 u100,
-                u102,
+                u101,
                 u103,
+                u104,
+                u105,
+                u106,
+                u107,
             ],
         }
     }
@@ -1609,19 +1617,12 @@ pub fn rigid_body_forward_dynamics_derivatives(
     tau: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_rigid_bias(q, qd, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = rigid_body_torque_derivatives(q, qd, &qdd, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    rigid_body_forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        &Prepared::new(p),
+    )
 }
 /// [`rigid_body_forward_dynamics_derivatives`] over precomputed sines and
 /// cosines `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -1666,19 +1667,14 @@ pub fn forward_dynamics_derivatives(
     lambda: &::nalgebra::SVector<f64, DOF>,
     p: &Params,
 ) -> ::core::result::Result<ForwardDerivatives, SingularMassMatrix> {
-    let mb = mass_matrix_and_bias(q, qd, forces, lambda, p);
-    let minv = invert_mass_matrix(&mb.mass_matrix)?;
-    let qdd = minv * (tau - mb.bias);
-    if !qdd.iter().all(|v| v.is_finite()) {
-        return ::core::result::Result::Err(SingularMassMatrix);
-    }
-    let d = inverse_dynamics_derivatives(q, qd, &qdd, forces, lambda, p);
-    ::core::result::Result::Ok(ForwardDerivatives {
-        qdd,
-        dqdd_dq: -(minv * d.dtau_dq),
-        dqdd_dqd: -(minv * d.dtau_dqd),
-        minv,
-    })
+    forward_dynamics_derivatives_with_trig(
+        &JointTrig::new(q),
+        qd,
+        tau,
+        forces,
+        lambda,
+        &Prepared::new(p),
+    )
 }
 /// [`forward_dynamics_derivatives`] over precomputed sines and cosines
 /// `trig` ([`JointTrig::new`]) and parameter-only values `k`
@@ -4879,76 +4875,76 @@ pub fn mass_matrix(
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = c6 * u51;
         let t1 = s6 * u51;
-        let t2 = s6 * u78;
-        let t3 = s5 * u79;
+        let t2 = s6 * u79;
+        let t3 = s5 * u80;
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = u85 + t1;
+        let t9 = u86 + t1;
         let t10 = 2.0 * t4;
         let t11 = 0.5 * c6 * u40 - p.l12 * t0;
         let t12 = 0.5 * s6 * u40 - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = u82 + c6 * c6 * u78;
-        let t15 = c5 * u79 - s5 * t0;
+        let t14 = u83 + c6 * c6 * u79;
+        let t15 = c5 * u80 - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = u76 + t4;
+        let t19 = u77 + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = u76 + t10;
-        let t27 = u84 + s6 * t2 + t10;
-        let t28 = u83 + t12;
+        let t26 = u77 + t10;
+        let t27 = u85 + s6 * t2 + t10;
+        let t28 = u84 + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -4956,7 +4952,7 @@ pub fn mass_matrix(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (u96 + t16);
+        let t36 = s1 * (u97 + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -4975,7 +4971,7 @@ pub fn mass_matrix(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = u88 - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = u89 - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -4998,8 +4994,8 @@ pub fn mass_matrix(
         let t75 = -u1 * t8 + c4 * t23 - s4 * t52;
         let t76 = u0 * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = u89 + t44 - s5 * t42 + c5 * t41;
-        let t79 = u86 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
+        let t78 = u90 + t44 - s5 * t42 + c5 * t41;
+        let t79 = u87 - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27) + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * u0 * t67;
         let t82 = u68 + t67;
@@ -5007,7 +5003,7 @@ pub fn mass_matrix(
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = u0 * t50 + t70;
-        let t87 = u90 + t46 + t79;
+        let t87 = u91 + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -u1 * t37 + t79;
@@ -5017,7 +5013,7 @@ pub fn mass_matrix(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = u93 + t81 + t87;
+        let t97 = u94 + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5033,7 +5029,7 @@ pub fn mass_matrix(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -u1 * t35 + c4 * t80 - s4 * t94;
-        let t113 = u92 + s4 * t80 + c4 * t94;
+        let t113 = u93 + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5063,7 +5059,7 @@ pub fn mass_matrix(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -u0 * t66 + s3 * t128 + c3 * t129;
-        let t141 = u95 + t81 - s3 * t129 + c3 * t128;
+        let t141 = u96 + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5076,12 +5072,12 @@ pub fn mass_matrix(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = u97 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = u100 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
-        let t154 = -p.l2 * (-t36 - t110) + s1 * (u99 - (p.l5 * t16 + p.l4 * t98) + t132)
+        let t152 = u98 - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = u101 + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t154 = -p.l2 * (-t36 - t110) + s1 * (u100 - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = u102 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = u103 + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5134,7 +5130,7 @@ pub fn mass_matrix(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = u76;
+            m[(6, 6)] = u77;
             m
         }
     }
@@ -5175,33 +5171,33 @@ pub fn mass_matrix_with_trig(
         let h = &k.h;
         let t0 = c6 * h[3];
         let t1 = s6 * h[3];
-        let t2 = s6 * h[12];
-        let t3 = s5 * h[13];
+        let t2 = s6 * h[13];
+        let t3 = s5 * h[14];
         let t4 = p.l13 * t1;
         let t5 = c5 * t0;
         let t6 = p.l10 * t1;
         let t7 = s5 * t1;
         let t8 = c5 * t1;
-        let t9 = h[17] + t1;
+        let t9 = h[18] + t1;
         let t10 = 2.0 * t4;
         let t11 = 0.5 * c6 * h[2] - p.l12 * t0;
         let t12 = 0.5 * s6 * h[2] - p.l12 * t1;
         let t13 = -p.l13 * t0 - c6 * t2;
-        let t14 = h[14] + c6 * c6 * h[12];
-        let t15 = c5 * h[13] - s5 * t0;
+        let t14 = h[15] + c6 * c6 * h[13];
+        let t15 = c5 * h[14] - s5 * t0;
         let t16 = t3 + t5;
         let t17 = s4 * t9;
         let t18 = -t3 - t5;
-        let t19 = h[11] + t4;
+        let t19 = h[12] + t4;
         let t20 = s5 * t11;
         let t21 = -t20;
         let t22 = c5 * t11;
         let t23 = t12 - p.l11 * t7;
         let t24 = s4 * t0 + c4 * t7;
         let t25 = c4 * t0 - s4 * t7;
-        let t26 = h[11] + t10;
-        let t27 = h[16] + s6 * t2 + t10;
-        let t28 = h[15] + t12;
+        let t26 = h[12] + t10;
+        let t27 = h[17] + s6 * t2 + t10;
+        let t28 = h[16] + t12;
         let t29 = p.l11 * t16;
         let t30 = c4 * t15;
         let t31 = p.l4 * t16;
@@ -5209,7 +5205,7 @@ pub fn mass_matrix_with_trig(
         let t33 = s4 * t18;
         let t34 = t17 + t30;
         let t35 = c4 * t9 - s4 * t15;
-        let t36 = s1 * (h[25] + t16);
+        let t36 = s1 * (h[26] + t16);
         let t37 = -t17 - t30;
         let t38 = t14 - p.l11 * t18;
         let t39 = c3 * t24 - s3 * t25;
@@ -5228,7 +5224,7 @@ pub fn mass_matrix_with_trig(
         let t52 = p.l11 * t0 + p.l10 * t8 + t21 + c5 * t19;
         let t53 = p.l10 * t7 + t22 + s5 * t19;
         let t54 = -2.0 * t6 + t14 + t44;
-        let t55 = h[19] - (p.l11 * t1 + p.l10 * t16) + t43;
+        let t55 = h[20] - (p.l11 * t1 + p.l10 * t16) + t43;
         let t56 = s4 * t45;
         let t57 = c4 * t45;
         let t58 = -t56;
@@ -5251,8 +5247,8 @@ pub fn mass_matrix_with_trig(
         let t75 = -h[1] * t8 + c4 * t23 - s4 * t52;
         let t76 = h[0] * t39 + t63;
         let t77 = -p.l11 * t15 + s5 * t41 + c5 * t42;
-        let t78 = h[20] + t44 - s5 * t42 + c5 * t41;
-        let t79 = h[18] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
+        let t78 = h[21] + t44 - s5 * t42 + c5 * t41;
+        let t79 = h[19] - 2.0 * t29 + t44 + c5 * (t20 + c5 * t27)
             + s5 * (t22 + s5 * t26);
         let t80 = t57 + s4 * t54;
         let t81 = 2.0 * h[0] * t67;
@@ -5261,7 +5257,7 @@ pub fn mass_matrix_with_trig(
         let t84 = s2 * t66;
         let t85 = -s2 * t60 + c2 * t61;
         let t86 = h[0] * t50 + t70;
-        let t87 = h[21] + t46 + t79;
+        let t87 = h[22] + t46 + t79;
         let t88 = s2 * t82;
         let t89 = t83 - s2 * t68;
         let t90 = -h[1] * t37 + t79;
@@ -5271,7 +5267,7 @@ pub fn mass_matrix_with_trig(
         let t94 = t56 + c4 * t78;
         let t95 = s4 * t55 + c4 * t77;
         let t96 = c4 * t55 - s4 * t77;
-        let t97 = h[23] + t81 + t87;
+        let t97 = h[24] + t81 + t87;
         let t98 = t83 + t88;
         let t99 = -t84 + c2 * t82;
         let t100 = -t83 - t88;
@@ -5287,7 +5283,7 @@ pub fn mass_matrix_with_trig(
         let t110 = c1 * t99;
         let t111 = t46 + c4 * (t58 + c4 * t54) - s4 * (t57 - s4 * t78);
         let t112 = -h[1] * t35 + c4 * t80 - s4 * t94;
-        let t113 = h[22] + s4 * t80 + c4 * t94;
+        let t113 = h[23] + s4 * t80 + c4 * t94;
         let t114 = c3 * t105;
         let t115 = s3 * t105;
         let t116 = t107 + c3 * t95;
@@ -5317,7 +5313,7 @@ pub fn mass_matrix_with_trig(
         let t138 = p.l4 * t100 + t132;
         let t139 = p.l4 * t89 + c2 * t126 + s2 * t127;
         let t140 = -h[0] * t66 + s3 * t128 + c3 * t129;
-        let t141 = h[24] + t81 - s3 * t129 + c3 * t128;
+        let t141 = h[25] + t81 - s3 * t129 + c3 * t128;
         let t142 = c1 * t137;
         let t143 = s1 * (-p.l5 * t85 + t102)
             + c1 * (-p.l4 * (c2 * t60 + s2 * t61) - s2 * t116 + c2 * t117);
@@ -5330,13 +5326,13 @@ pub fn mass_matrix_with_trig(
         let t149 = c2 * t141 + t144;
         let t150 = s2 * t136 + t145;
         let t151 = -(p.l2 * s1 * t89 + t147);
-        let t152 = h[26] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
-        let t153 = h[28] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
+        let t152 = h[27] - 2.0 * t109 + t124 + s2 * t150 + c2 * t149;
+        let t153 = h[29] + c2 * (c2 * t136 - t144) - s2 * (t145 - s2 * t141);
         let t154 = -p.l2 * (-t36 - t110)
-            + s1 * (h[27] - (p.l5 * t16 + p.l4 * t98) + t132)
+            + s1 * (h[28] - (p.l5 * t16 + p.l4 * t98) + t132)
             + c1 * (-p.l5 * t99 - s2 * t149 + c2 * t150);
         let t155 = -t154;
-        let t156 = h[29] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
+        let t156 = h[30] + s1 * (s1 * (-2.0 * t31 + t97 + t124) + t142)
             + c1 * (s1 * t137 + c1 * (t124 + t153));
         let t157 = -2.0 * t125 + 2.0 * (-p.l2 * t98 + t125) + t156;
         {
@@ -5389,7 +5385,7 @@ pub fn mass_matrix_with_trig(
             m[(6, 3)] = t64;
             m[(6, 4)] = t53;
             m[(6, 5)] = t12;
-            m[(6, 6)] = h[11];
+            m[(6, 6)] = h[12];
             m
         }
     }
@@ -6634,10 +6630,10 @@ pub fn gravity_torque(
         let u63 = 0.5 * p.l8 * p.m_motor + p.m_conn * u19 + 0.00688 * u44 + u1 * u57;
         let u67 = u7 + 0.028 * p.body_mass + u62;
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
         let t0 = c1 * s2;
         let t1 = c1 * c2;
         let t2 = -9.81 * c3 * t0 + 9.81 * s3 * t1;
@@ -6647,10 +6643,10 @@ pub fn gravity_torque(
         let t6 = 9.81 * s1 * c5 - s5 * t4;
         let t7 = u51 * (9.81 * s1 * s5 + c5 * t4);
         let t8 = u51 * (c6 * t5 - s6 * t6);
-        let t9 = -u79 * t5 + s6 * t7;
-        let t10 = u79 * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * u85 - s5 * t9 + c5 * t8;
-        let t12 = u85 * t4 + c5 * t9 + s5 * t8;
+        let t9 = -u80 * t5 + s6 * t7;
+        let t10 = u80 * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * u86 - s5 * t9 + c5 * t8;
+        let t12 = u86 * t4 + c5 * t9 + s5 * t8;
         let t13 = -u63 * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
@@ -6658,7 +6654,7 @@ pub fn gravity_torque(
         let t17 = -9.81 * u68 * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
         let t19 = -9.81 * s1 * u68 - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * u96 + s2 * t18 + c2 * t19;
+        let t20 = 9.81 * c1 * u97 + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -6716,10 +6712,10 @@ pub fn gravity_torque_with_trig(
         let t6 = 9.81 * s1 * c5 - s5 * t4;
         let t7 = h[3] * (9.81 * s1 * s5 + c5 * t4);
         let t8 = h[3] * (c6 * t5 - s6 * t6);
-        let t9 = -h[13] * t5 + s6 * t7;
-        let t10 = h[13] * t6 - c6 * t7;
-        let t11 = -9.81 * s1 * h[17] - s5 * t9 + c5 * t8;
-        let t12 = h[17] * t4 + c5 * t9 + s5 * t8;
+        let t9 = -h[14] * t5 + s6 * t7;
+        let t10 = h[14] * t6 - c6 * t7;
+        let t11 = -9.81 * s1 * h[18] - s5 * t9 + c5 * t8;
+        let t12 = h[18] * t4 + c5 * t9 + s5 * t8;
         let t13 = -h[6] * t3 + t12;
         let t14 = -t13;
         let t15 = s4 * t10 + c4 * t11;
@@ -6727,7 +6723,7 @@ pub fn gravity_torque_with_trig(
         let t17 = -9.81 * h[9] * t0 + t13;
         let t18 = s3 * t15 + c3 * t16;
         let t19 = -9.81 * s1 * h[9] - s3 * t16 + c3 * t15;
-        let t20 = 9.81 * c1 * h[25] + s2 * t18 + c2 * t19;
+        let t20 = 9.81 * c1 * h[26] + s2 * t18 + c2 * t19;
         let t21 = -(s1 * t17 + c1 * (c2 * t18 - s2 * t19));
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -7589,58 +7585,58 @@ pub fn rigid_body_torque(
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * u99;
+        let t3 = qd[1] * u100;
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = u100 * t2;
+        let t10 = u101 * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -7650,17 +7646,17 @@ pub fn rigid_body_torque(
         let t17 = -qd[3] + t9;
         let t18 = u65 * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * u97 - u99 * t1;
+        let t20 = qd[1] * u98 - u100 * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = u95 * t15;
+        let t23 = u96 * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = u93 * t9 - u65 * t16;
-        let t30 = u88 * t22;
+        let t29 = u94 * t9 - u65 * t16;
+        let t30 = u89 * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -7672,12 +7668,12 @@ pub fn rigid_body_torque(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -u60 * t17 + u92 * t26;
-        let t43 = u90 * t17 - u60 * t26;
+        let t42 = -u60 * t17 + u93 * t26;
+        let t43 = u91 * t17 - u60 * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = u89 * t40;
+        let t47 = u90 * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -7685,8 +7681,8 @@ pub fn rigid_body_torque(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = u86 * t22 + u88 * t41;
-        let t56 = u83 * t46;
+        let t55 = u87 * t22 + u89 * t41;
+        let t56 = u84 * t46;
         let t57 = u0 * t24 + t48;
         let t58 = t36 + u0 * t37;
         let t59 = -u0 * t25 + c2 * t34 + s2 * t35;
@@ -7694,22 +7690,22 @@ pub fn rigid_body_torque(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = u84 * t54;
+        let t64 = u85 * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
         let t68 = u40 * t63;
-        let t69 = u82 * t46 + u83 * t53;
+        let t69 = u83 * t46 + u84 * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = u78 * t67;
+        let t73 = u79 * t67;
         let t74 = -u1 * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + u1 * t60;
         let t76 = u1 * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = u76 * t63 + 0.5 * u40 * t66;
+        let t79 = u77 * t63 + 0.5 * u40 * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
@@ -7725,60 +7721,60 @@ pub fn rigid_body_torque(
         let t92 = -t63 * t73 + t67 * t79 + 0.5 * u40 * t86;
         let t93 = u51 * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + u76 * t86
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + u77 * t86
             + 0.5 * u40 * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -u79 * t65 + t93;
+        let t99 = -u80 * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
         let t101 = -u51 * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = u79 * t82 + t96;
-        let t103 = u79 * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + u78 * t88 + t101;
-        let t105 = -u85 * t52 + t103;
+        let t102 = u80 * t82 + t96;
+        let t103 = u80 * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + u79 * t88 + t101;
+        let t105 = -u86 * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
         let t108 = t95 + u51 * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + u84 * t81 - u79 * t90 + c6 * t92 - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + u82 * t78 + u83 * t80 + s6 * t92 + u79 * t94
+        let t109 = t46 * t56 - t53 * t69 + u85 * t81 - u80 * t90 + c6 * t92 - s6 * t104;
+        let t110 = -t54 * t56 + t53 * t64 + u83 * t78 + u84 * t80 + s6 * t92 + u80 * t94
             + c6 * t104;
-        let t111 = u85 * t51 + t106;
-        let t112 = u85 * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + u83 * t78 - p.l13 * t96 + t108;
+        let t111 = u86 * t51 + t106;
+        let t112 = u86 * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + u84 * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
         let t116 = u63 * t60 + t112;
-        let t117 = u88 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t117 = u89 * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
         let t119 = -u63 * t38 + s4 * t105 + c4 * t111;
         let t120 = u68 * t37 + t116;
         let t121 = u63 * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - u85 * t75 + u89 * t71 - s5 * t114 + c5 * t113;
-        let t123 = u86 * t33 - t30 * t40 + t41 * t47 + u88 * t72 + u85 * t84 + c5 * t114
+        let t122 = t22 * t30 - t41 * t55 - u86 * t75 + u90 * t71 - s5 * t114 + c5 * t113;
+        let t123 = u87 * t33 - t30 * t40 + t41 * t47 + u89 * t72 + u86 * t84 + c5 * t114
             + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
         let t127 = -u68 * t25 + s3 * t119 + c3 * t121;
-        let t128 = u90 * t28 + t27 * t42 - u60 * t49 - u63 * t70 - u1 * t118 + t125;
+        let t128 = u91 * t28 + t27 * t42 - u60 * t49 - u63 * t70 - u1 * t118 + t125;
         let t129 = -t128;
         let t130 = u68 * t24 + t126;
-        let t131 = -u60 * t28 - t27 * t43 + u92 * t49 + s4 * t117 + c4 * t124;
+        let t131 = -u60 * t28 - t27 * t43 + u93 * t49 + s4 * t117 + c4 * t124;
         let t132 = t26 * t43 - t17 * t42 + u63 * t58 + u1 * t112 + c4 * t117 - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + u93 * t21 - u65 * t32 + u68 * t48 + u0 * t126
+        let t133 = t15 * t18 + t16 * t23 + u94 * t21 - u65 * t32 + u68 * t48 + u0 * t126
             + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - u68 * t36 + u95 * t31 - s3 * t132 + c3 * t131;
+        let t135 = -t9 * t18 - t16 * t29 - u68 * t36 + u96 * t31 - s3 * t132 + c3 * t131;
         let t136 = -u65 * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -u0 * t116 + t135;
-        let t138 = s1 * (qdd[1] * u99 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-u96 * t13 + t120) - s1 * (u96 * t14 + t134));
-        let t140 = qdd[1] * u97 + t2 * t3 + t1 * t10 + u96 * t19 + u99 * t11
+        let t138 = s1 * (qdd[1] * u100 + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-u97 * t13 + t120) - s1 * (u97 * t14 + t134));
+        let t140 = qdd[1] * u98 + t2 * t3 + t1 * t10 + u97 * t19 + u100 * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - u96 * t4 + u100 * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - u97 * t4 + u101 * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * u102 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
+        let t142 = -qdd[0] * u103 + t138 + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -7839,14 +7835,14 @@ pub fn rigid_body_torque_with_trig(
         let t0 = qdd[0] * p.l2;
         let t1 = qd[0] * s1;
         let t2 = qd[0] * c1;
-        let t3 = qd[1] * h[27];
+        let t3 = qd[1] * h[28];
         let t4 = p.l2 * qd[0] * qd[0];
         let t5 = -qd[1] * t2;
         let t6 = qd[1] * t1;
         let t7 = -t6;
         let t8 = t2 * t2;
         let t9 = qd[2] - t1;
-        let t10 = h[28] * t2;
+        let t10 = h[29] * t2;
         let t11 = -qdd[0] * s1 + t5;
         let t12 = -qdd[0] * c1 + t6;
         let t13 = qd[1] * qd[1] + t8;
@@ -7856,17 +7852,17 @@ pub fn rigid_body_torque_with_trig(
         let t17 = -qd[3] + t9;
         let t18 = h[7] * t9;
         let t19 = 9.81 * c1 - s1 * t0;
-        let t20 = qd[1] * h[26] - h[27] * t1;
+        let t20 = qd[1] * h[27] - h[28] * t1;
         let t21 = qdd[2] + t11;
         let t22 = qd[4] + t17;
-        let t23 = h[24] * t15;
+        let t23 = h[25] * t15;
         let t24 = t21 + t15 * t16;
         let t25 = t9 * t9 + t15 * t15;
         let t26 = c3 * t15 + s3 * t16;
         let t27 = -s3 * t15 + c3 * t16;
         let t28 = -qdd[3] + t21;
-        let t29 = h[23] * t9 - h[7] * t16;
-        let t30 = h[19] * t22;
+        let t29 = h[24] * t9 - h[7] * t16;
+        let t30 = h[20] * t22;
         let t31 = qdd[1] * c2 - s2 * t12 - qd[2] * t16;
         let t32 = qdd[1] * s2 + c2 * t12 + qd[2] * t15;
         let t33 = qdd[4] + t28;
@@ -7878,12 +7874,12 @@ pub fn rigid_body_torque_with_trig(
         let t39 = -t28 + t26 * t27;
         let t40 = c4 * t26 - s4 * t27;
         let t41 = s4 * t26 + c4 * t27;
-        let t42 = -h[4] * t17 + h[22] * t26;
-        let t43 = h[21] * t17 - h[4] * t26;
+        let t42 = -h[4] * t17 + h[23] * t26;
+        let t43 = h[22] * t17 - h[4] * t26;
         let t44 = t40 * t40;
         let t45 = t22 * t41;
         let t46 = qd[5] + t41;
-        let t47 = h[20] * t40;
+        let t47 = h[21] * t40;
         let t48 = -s2 * t34 + c2 * t35;
         let t49 = qd[3] * t27 + c3 * t31 + s3 * t32;
         let t50 = -qd[3] * t26 - s3 * t31 + c3 * t32;
@@ -7891,8 +7887,8 @@ pub fn rigid_body_torque_with_trig(
         let t52 = t22 * t22 + t44;
         let t53 = s5 * t22 + c5 * t40;
         let t54 = c5 * t22 - s5 * t40;
-        let t55 = h[18] * t22 + h[19] * t41;
-        let t56 = h[15] * t46;
+        let t55 = h[19] * t22 + h[20] * t41;
+        let t56 = h[16] * t46;
         let t57 = h[0] * t24 + t48;
         let t58 = t36 + h[0] * t37;
         let t59 = -h[0] * t25 + c2 * t34 + s2 * t35;
@@ -7900,22 +7896,22 @@ pub fn rigid_body_torque_with_trig(
         let t61 = t54 * t54;
         let t62 = t46 * t53;
         let t63 = qd[6] + t53;
-        let t64 = h[16] * t54;
+        let t64 = h[17] * t54;
         let t65 = t46 * t46 + t61;
         let t66 = s6 * t46 + c6 * t54;
         let t67 = c6 * t46 - s6 * t54;
         let t68 = h[2] * t63;
-        let t69 = h[14] * t46 + h[15] * t53;
+        let t69 = h[15] * t46 + h[16] * t53;
         let t70 = -s3 * t57 + c3 * t59;
         let t71 = -qd[4] * t41 + c4 * t49 - s4 * t50;
         let t72 = qd[4] * t40 + s4 * t49 + c4 * t50;
-        let t73 = h[12] * t67;
+        let t73 = h[13] * t67;
         let t74 = -h[1] * t38 + s3 * t59 + c3 * t57;
         let t75 = t58 + h[1] * t60;
         let t76 = h[1] * t39 + t70;
         let t77 = t45 - t71;
         let t78 = qdd[5] + t72;
-        let t79 = h[11] * t63 + 0.5 * h[2] * t66;
+        let t79 = h[12] * t63 + 0.5 * h[2] * t66;
         let t80 = s5 * t33 + qd[5] * t54 + c5 * t71;
         let t81 = c5 * t33 - qd[5] * t53 - s5 * t71;
         let t82 = t53 * t54 + t78;
@@ -7931,65 +7927,65 @@ pub fn rigid_body_torque_with_trig(
         let t92 = -t63 * t73 + t67 * t79 + 0.5 * h[2] * t86;
         let t93 = h[3] * (t63 * t66 - t88);
         let t94 = c5 * t87 - s5 * t89;
-        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[11] * t86
+        let t95 = -0.5 * t67 * t68 + t66 * t73 + h[12] * t86
             + 0.5 * h[2] * (qd[6] * t67 + s6 * t78 + c6 * t81);
         let t96 = -c6 * t83 - s6 * t91;
         let t97 = -s6 * t83 + c6 * t91;
         let t98 = c6 * (-p.l13 * (t53 * t53 + t61) + p.l12 * t85 + t90);
-        let t99 = -h[13] * t65 + t93;
+        let t99 = -h[14] * t65 + t93;
         let t100 = -s6 * (p.l12 * t82 + p.l13 * (t46 * t54 - t80) + t94);
         let t101 = -h[3] * (-p.l12 * t65 + s5 * t87 + p.l13 * (t62 + t81) + c5 * t89);
-        let t102 = h[13] * t82 + t96;
-        let t103 = h[13] * t85 + t97;
-        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[12] * t88 + t101;
-        let t105 = -h[17] * t52 + t103;
+        let t102 = h[14] * t82 + t96;
+        let t103 = h[14] * t85 + t97;
+        let t104 = 0.5 * t63 * t68 - t66 * t79 + h[13] * t88 + t101;
+        let t105 = -h[18] * t52 + t103;
         let t106 = c5 * t99 - s5 * t102;
         let t107 = s5 * t99 + c5 * t102;
         let t108 = t95 + h[3] * (t98 + t100);
-        let t109 = t46 * t56 - t53 * t69 + h[16] * t81 - h[13] * t90 + c6 * t92
+        let t109 = t46 * t56 - t53 * t69 + h[17] * t81 - h[14] * t90 + c6 * t92
             - s6 * t104;
-        let t110 = -t54 * t56 + t53 * t64 + h[14] * t78 + h[15] * t80 + s6 * t92
-            + h[13] * t94 + c6 * t104;
-        let t111 = h[17] * t51 + t106;
-        let t112 = h[17] * t77 + t107;
-        let t113 = -t46 * t64 + t54 * t69 + h[15] * t78 - p.l13 * t96 + t108;
+        let t110 = -t54 * t56 + t53 * t64 + h[15] * t78 + h[16] * t80 + s6 * t92
+            + h[14] * t94 + c6 * t104;
+        let t111 = h[18] * t51 + t106;
+        let t112 = h[18] * t77 + t107;
+        let t113 = -t46 * t64 + t54 * t69 + h[16] * t78 - p.l13 * t96 + t108;
         let t114 = p.l13 * t93 - p.l12 * t97 + t109;
         let t115 = p.l12 * t96 + t110;
         let t116 = h[6] * t60 + t112;
-        let t117 = h[19] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
+        let t117 = h[20] * t33 - t22 * t47 + t40 * t55 - p.l11 * t106 + t115;
         let t118 = c4 * t105 - s4 * t111;
         let t119 = -h[6] * t38 + s4 * t105 + c4 * t111;
         let t120 = h[9] * t37 + t116;
         let t121 = h[6] * t39 + t118;
-        let t122 = t22 * t30 - t41 * t55 - h[17] * t75 + h[20] * t71 - s5 * t114
+        let t122 = t22 * t30 - t41 * t55 - h[18] * t75 + h[21] * t71 - s5 * t114
             + c5 * t113;
-        let t123 = h[18] * t33 - t30 * t40 + t41 * t47 + h[19] * t72 + h[17] * t84
+        let t123 = h[19] * t33 - t30 * t40 + t41 * t47 + h[20] * t72 + h[18] * t84
             + c5 * t114 + s5 * t113;
         let t124 = p.l11 * t103 - p.l10 * t107 + t122;
         let t125 = p.l10 * t106 + t123;
         let t126 = c3 * t119 - s3 * t121;
         let t127 = -h[9] * t25 + s3 * t119 + c3 * t121;
-        let t128 = h[21] * t28 + t27 * t42 - h[4] * t49 - h[6] * t70 - h[1] * t118
+        let t128 = h[22] * t28 + t27 * t42 - h[4] * t49 - h[6] * t70 - h[1] * t118
             + t125;
         let t129 = -t128;
         let t130 = h[9] * t24 + t126;
-        let t131 = -h[4] * t28 - t27 * t43 + h[22] * t49 + s4 * t117 + c4 * t124;
+        let t131 = -h[4] * t28 - t27 * t43 + h[23] * t49 + s4 * t117 + c4 * t124;
         let t132 = t26 * t43 - t17 * t42 + h[6] * t58 + h[1] * t112 + c4 * t117
             - s4 * t124;
-        let t133 = t15 * t18 + t16 * t23 + h[23] * t21 - h[7] * t32 + h[9] * t48
+        let t133 = t15 * t18 + t16 * t23 + h[24] * t21 - h[7] * t32 + h[9] * t48
             + h[0] * t126 + t128;
         let t134 = c2 * t127 - s2 * t130;
-        let t135 = -t9 * t18 - t16 * t29 - h[9] * t36 + h[24] * t31 - s3 * t132
+        let t135 = -t9 * t18 - t16 * t29 - h[9] * t36 + h[25] * t31 - s3 * t132
             + c3 * t131;
         let t136 = -h[7] * t21 - t9 * t23 + t15 * t29 + c3 * t132 + s3 * t131;
         let t137 = -h[0] * t116 + t135;
-        let t138 = s1 * (qdd[1] * h[27] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
-        let t139 = -p.l2 * (c1 * (-h[25] * t13 + t120) - s1 * (h[25] * t14 + t134));
-        let t140 = qdd[1] * h[26] + t2 * t3 + t1 * t10 + h[25] * t19 + h[27] * t11
+        let t138 = s1 * (qdd[1] * h[28] + qd[1] * t10 - t2 * t20 + t133 - p.l5 * t134);
+        let t139 = -p.l2 * (c1 * (-h[26] * t13 + t120) - s1 * (h[26] * t14 + t134));
+        let t140 = qdd[1] * h[27] + t2 * t3 + t1 * t10 + h[26] * t19 + h[28] * t11
             + p.l4 * t134 + s2 * t136 + c2 * t137;
-        let t141 = qd[1] * t3 - h[25] * t4 + h[28] * t12 + t1 * t20 + p.l5 * t120
+        let t141 = qd[1] * t3 - h[26] * t4 + h[29] * t12 + t1 * t20 + p.l5 * t120
             + c2 * t136 - s2 * t137;
-        let t142 = -qdd[0] * h[29] + t138
+        let t142 = -qdd[0] * h[30] + t138
             + c1 * (-p.l4 * (s2 * t127 + c2 * t130) + t141);
         let t143 = -(t139 + t142);
         {
@@ -8125,47 +8121,47 @@ pub fn inverse_dynamics(
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
         let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let tanh = tanh_all([
             qd[0] * u71,
             qd[1] * u71,
@@ -8179,7 +8175,7 @@ pub fn inverse_dynamics(
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * u99;
+        let t4 = qd[1] * u100;
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8193,7 +8189,7 @@ pub fn inverse_dynamics(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = u100 * t3;
+        let t18 = u101 * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8205,7 +8201,7 @@ pub fn inverse_dynamics(
         let t27 = -qd[3] + t11;
         let t28 = u65 * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * u97 - u99 * t2;
+        let t30 = qd[1] * u98 - u100 * t2;
         let t31 = qdd[2] + t19;
         let t32 = u0 * t24;
         let t33 = qd[4] + t27;
@@ -8216,14 +8212,14 @@ pub fn inverse_dynamics(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = u95 * t24;
+        let t41 = u96 * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = u93 * t11 - u65 * t25;
-        let t48 = u88 * t33;
+        let t47 = u94 * t11 - u65 * t25;
+        let t48 = u89 * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8245,8 +8241,8 @@ pub fn inverse_dynamics(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * u1 * t45;
         let t69 = t26 + t59;
-        let t70 = -u60 * t27 + u92 * t44;
-        let t71 = u90 * t27 - u60 * t44;
+        let t70 = -u60 * t27 + u93 * t44;
+        let t71 = u91 * t27 - u60 * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8254,7 +8250,7 @@ pub fn inverse_dynamics(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = u89 * t66;
+        let t79 = u90 * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8263,8 +8259,8 @@ pub fn inverse_dynamics(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = u86 * t33 + u88 * t67;
-        let t89 = u83 * t75;
+        let t88 = u87 * t33 + u89 * t67;
+        let t89 = u84 * t75;
         let t90 = -0.5 * u1 * t27 + c3 * t60 - s3 * t69;
         let t91 = u0 * t42 + t80;
         let t92 = t62 + u0 * t63;
@@ -8275,24 +8271,24 @@ pub fn inverse_dynamics(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = u84 * t86;
+        let t100 = u85 * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
         let t104 = u40 * t97;
-        let t105 = u82 * t75 + u83 * t85;
+        let t105 = u83 * t75 + u84 * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = u78 * t103;
+        let t111 = u79 * t103;
         let t112 = -u1 * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + u1 * t94;
         let t114 = u1 * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = u76 * t97 + 0.5 * u40 * t102;
+        let t117 = u77 * t97 + 0.5 * u40 * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8309,28 +8305,28 @@ pub fn inverse_dynamics(
         let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * u40 * t125;
         let t132 = t122 + u51 * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + u76 * t125
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + u77 * t125
             + 0.5 * u40 * (qd[6] * t103 + s6 * t116 + c6 * t119);
         let t135 = t109 + u51 * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -u79 * t101 + t135;
+        let t139 = -u80 * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
         let t141 = -u51 * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = u79 * t120 + t137;
-        let t144 = u79 * t124 + t138;
+        let t143 = u80 * t120 + t137;
+        let t144 = u80 * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + u78 * t128 + t141;
+            + u79 * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -u85 * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + u84 * t119 - u79 * t130 + p.l13 * t135
+        let t148 = -u86 * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + u85 * t119 - u80 * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + u82 * t116 + u83 * t118 + s6 * t131
-            + u79 * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + u83 * t116 + u84 * t118 + s6 * t131
+            + u80 * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
@@ -8339,28 +8335,28 @@ pub fn inverse_dynamics(
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = u85 * t83 + t152;
-        let t159 = u85 * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + u83 * t116 - p.l13 * t137 + t154;
+        let t158 = u86 * t83 + t152;
+        let t159 = u86 * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + u84 * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - u85 * t113 + u89 * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - u86 * t113 + u90 * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = u88 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t165 = u89 * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
         let t166 = t36 + u63 * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = u86 * t51 - t48 * t66 + t67 * t79 + u88 * t108 + u85 * t123
+        let t168 = u87 * t51 - t48 * t66 + t67 * t79 + u89 * t108 + u86 * t123
             + p.l10 * t152 + s5 * t160;
         let t169 = c3 * t54 + s3 * t55 - u63 * t64 + s4 * t148 + t87 * t151 + c4 * t158;
         let t170 = t34 + u68 * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
         let t173 = t76 + u63 * t65 + t157 + t167;
-        let t174 = u90 * t46 + t45 * t70 - 0.5 * u1 * t76 - u60 * t81 - u63 * t106
+        let t174 = u91 * t46 + t45 * t70 - 0.5 * u1 * t76 - u60 * t81 - u63 * t106
             - 0.5 * u1 * t157 - u1 * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -u60 * t46 - t45 * t71 + u92 * t81 + s4 * t165 + c4 * t171;
+        let t176 = -u60 * t46 - t45 * t71 + u93 * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
         let t178 = 0.5 * u1 * t36 + t44 * t71 - t27 * t70 + u63 * t92 + 0.5 * u1 * t156
             + u1 * t159 - s4 * t171;
@@ -8368,24 +8364,24 @@ pub fn inverse_dynamics(
         let t180 = s2 * t12 + c2 * t35 - u68 * t43 + t60 * t142 + s3 * t169 + c3 * t173;
         let t181 = c4 * t165 + t178;
         let t182 = u68 * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + u93 * t31 - u65 * t50 + 0.5 * u0 * t53
+        let t183 = t24 * t28 + t25 * t41 + u94 * t31 - u65 * t50 + 0.5 * u0 * t53
             + u68 * t80 + 0.5 * u0 * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u68 * t62 + u95 * t49
+        let t185 = -t11 * t28 - 0.5 * u0 * t34 - t25 * t47 - u68 * t62 + u96 * t49
             - 0.5 * u0 * t147 + c3 * t176;
         let t186 = u0 * t179 + t183;
         let t187 = -u65 * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -u0 * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - u96 * t5 + u100 * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - u97 * t5 + u101 * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * u99 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-u96 * t22 + t170) - s1 * (u96 * t23 + t188));
-        let t194 = qdd[1] * u97 + t3 * t4 + t2 * t18 + u96 * t29 + u99 * t19
+        let t192 = s1 * (qdd[1] * u100 + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-u97 * t22 + t170) - s1 * (u97 * t23 + t188));
+        let t194 = qdd[1] * u98 + t3 * t4 + t2 * t18 + u97 * t29 + u100 * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * u102 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
+        let t196 = -qdd[0] * u103 + t192 + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
             let mut m = ::nalgebra::SMatrix::<f64, DOF, 1>::zeros();
@@ -8467,7 +8463,7 @@ pub fn inverse_dynamics_with_trig(
         let t1 = qdd[0] * p.l2;
         let t2 = qd[0] * s1;
         let t3 = qd[0] * c1;
-        let t4 = qd[1] * h[27];
+        let t4 = qd[1] * h[28];
         let t5 = p.l2 * qd[0] * qd[0];
         let t6 = -qd[1] * t3;
         let t7 = qd[1] * t2;
@@ -8481,7 +8477,7 @@ pub fn inverse_dynamics_with_trig(
         let t15 = -s0 * forces[1][0] - c0 * forces[1][1];
         let t16 = -c0 * forces[2][0] + s0 * forces[2][1];
         let t17 = -s0 * forces[2][0] - c0 * forces[2][1];
-        let t18 = h[28] * t3;
+        let t18 = h[29] * t3;
         let t19 = -qdd[0] * s1 + t6;
         let t20 = -qdd[0] * c1 + t7;
         let t21 = c1 * t0 - p.l5 * t3;
@@ -8493,7 +8489,7 @@ pub fn inverse_dynamics_with_trig(
         let t27 = -qd[3] + t11;
         let t28 = h[7] * t11;
         let t29 = 9.81 * c1 - s1 * t1;
-        let t30 = qd[1] * h[26] - h[27] * t2;
+        let t30 = qd[1] * h[27] - h[28] * t2;
         let t31 = qdd[2] + t19;
         let t32 = h[0] * t24;
         let t33 = qd[4] + t27;
@@ -8504,14 +8500,14 @@ pub fn inverse_dynamics_with_trig(
         let t38 = -s1 * forces[2][2] + c1 * t17;
         let t39 = -c1 * forces[2][2] - s1 * t17;
         let t40 = qd[1] * p.l4 + p.l5 * t2 - s1 * t0;
-        let t41 = h[24] * t24;
+        let t41 = h[25] * t24;
         let t42 = t31 + t24 * t25;
         let t43 = t11 * t11 + t24 * t24;
         let t44 = c3 * t24 + s3 * t25;
         let t45 = -s3 * t24 + c3 * t25;
         let t46 = -qdd[3] + t31;
-        let t47 = h[23] * t11 - h[7] * t25;
-        let t48 = h[19] * t33;
+        let t47 = h[24] * t11 - h[7] * t25;
+        let t48 = h[20] * t33;
         let t49 = qdd[1] * c2 - s2 * t20 - qd[2] * t25;
         let t50 = qdd[1] * s2 + c2 * t20 + qd[2] * t24;
         let t51 = qdd[4] + t46;
@@ -8533,8 +8529,8 @@ pub fn inverse_dynamics_with_trig(
         let t67 = s4 * t44 + c4 * t45;
         let t68 = t21 - t32 + 0.5 * h[1] * t45;
         let t69 = t26 + t59;
-        let t70 = -h[4] * t27 + h[22] * t44;
-        let t71 = h[21] * t27 - h[4] * t44;
+        let t70 = -h[4] * t27 + h[23] * t44;
+        let t71 = h[22] * t27 - h[4] * t44;
         let t72 = 0.5 * t26 + t59;
         let t73 = t66 * t66;
         let t74 = t33 * t67;
@@ -8542,7 +8538,7 @@ pub fn inverse_dynamics_with_trig(
         let t76 = -s3 * t54 + c3 * t55;
         let t77 = c3 * t56 + s3 * t57;
         let t78 = -s3 * t56 + c3 * t57;
-        let t79 = h[20] * t66;
+        let t79 = h[21] * t66;
         let t80 = -s2 * t58 + c2 * t61;
         let t81 = qd[3] * t45 + c3 * t49 + s3 * t50;
         let t82 = -qd[3] * t44 - s3 * t49 + c3 * t50;
@@ -8551,8 +8547,8 @@ pub fn inverse_dynamics_with_trig(
         let t85 = s5 * t33 + c5 * t66;
         let t86 = c5 * t33 - s5 * t66;
         let t87 = s3 * t60 + c3 * t69;
-        let t88 = h[18] * t33 + h[19] * t67;
-        let t89 = h[15] * t75;
+        let t88 = h[19] * t33 + h[20] * t67;
+        let t89 = h[16] * t75;
         let t90 = -0.5 * h[1] * t27 + c3 * t60 - s3 * t69;
         let t91 = h[0] * t42 + t80;
         let t92 = t62 + h[0] * t63;
@@ -8563,24 +8559,24 @@ pub fn inverse_dynamics_with_trig(
         let t97 = qd[6] + t85;
         let t98 = c4 * t77 - s4 * t78;
         let t99 = s4 * t77 + c4 * t78;
-        let t100 = h[16] * t86;
+        let t100 = h[17] * t86;
         let t101 = t75 * t75 + t95;
         let t102 = s6 * t75 + c6 * t86;
         let t103 = c6 * t75 - s6 * t86;
         let t104 = h[2] * t97;
-        let t105 = h[14] * t75 + h[15] * t85;
+        let t105 = h[15] * t75 + h[16] * t85;
         let t106 = -s3 * t91 + c3 * t93;
         let t107 = -qd[4] * t67 + c4 * t81 - s4 * t82;
         let t108 = qd[4] * t66 + s4 * t81 + c4 * t82;
         let t109 = s5 * t38 + c5 * t98;
         let t110 = c5 * t38 - s5 * t98;
-        let t111 = h[12] * t103;
+        let t111 = h[13] * t103;
         let t112 = -h[1] * t64 + s3 * t93 + c3 * t91;
         let t113 = t92 + h[1] * t94;
         let t114 = h[1] * t65 + t106;
         let t115 = t74 - t107;
         let t116 = qdd[5] + t108;
-        let t117 = h[11] * t97 + 0.5 * h[2] * t102;
+        let t117 = h[12] * t97 + 0.5 * h[2] * t102;
         let t118 = s5 * t51 + qd[5] * t86 + c5 * t107;
         let t119 = c5 * t51 - qd[5] * t85 - s5 * t107;
         let t120 = t85 * t86 + t116;
@@ -8597,29 +8593,29 @@ pub fn inverse_dynamics_with_trig(
         let t131 = -t97 * t111 + t103 * t117 + p.l15 * t122 + 0.5 * h[2] * t125;
         let t132 = t122 + h[3] * (t102 * t103 + t125);
         let t133 = c5 * t127 - s5 * t129;
-        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[11] * t125
+        let t134 = -0.5 * t103 * t104 + t102 * t111 + h[12] * t125
             + 0.5 * h[2] * (qd[6] * t103 + s6 * t116 + c6 * t119);
         let t135 = t109 + h[3] * (t97 * t102 - t128);
         let t136 = c6 * (-p.l13 * (t85 * t85 + t95) + p.l12 * t124 + t130);
         let t137 = c6 * t126 - s6 * t132;
         let t138 = s6 * t126 + c6 * t132;
-        let t139 = -h[13] * t101 + t135;
+        let t139 = -h[14] * t101 + t135;
         let t140 = -s6 * (p.l12 * t120 + p.l13 * (t75 * t86 - t118) + t133);
         let t141 = -h[3]
             * (-p.l12 * t101 + s5 * t127 + p.l13 * (t96 + t119) + c5 * t129);
         let t142 = p.c_skin
             + p.f_skin / ((0.0001 + t52 * t52 + t60 * t60 + t72 * t72).sqrt());
-        let t143 = h[13] * t120 + t137;
-        let t144 = h[13] * t124 + t138;
+        let t143 = h[14] * t120 + t137;
+        let t144 = h[14] * t124 + t138;
         let t145 = 0.5 * t97 * t104 - p.l14 * t109 - t102 * t117 - p.l15 * t121
-            + h[12] * t128 + t141;
+            + h[13] * t128 + t141;
         let t146 = t72 * t142;
         let t147 = t52 * t142;
-        let t148 = -h[17] * t84 + t144;
-        let t149 = t75 * t89 - t85 * t105 + h[16] * t119 - h[13] * t130 + p.l13 * t135
+        let t148 = -h[18] * t84 + t144;
+        let t149 = t75 * t89 - t85 * t105 + h[17] * t119 - h[14] * t130 + p.l13 * t135
             - p.l12 * t138;
-        let t150 = -t86 * t89 + t85 * t100 + h[14] * t116 + h[15] * t118 + s6 * t131
-            + h[13] * t133 + p.l12 * t137;
+        let t150 = -t86 * t89 + t85 * t100 + h[15] * t116 + h[16] * t118 + s6 * t131
+            + h[14] * t133 + p.l12 * t137;
         let t151 = p.c_skin
             + p.f_skin / ((0.0001 + t68 * t68 + t87 * t87 + t90 * t90).sqrt());
         let t152 = c5 * t139 - s5 * t143;
@@ -8628,28 +8624,28 @@ pub fn inverse_dynamics_with_trig(
         let t155 = c6 * t145 + t150;
         let t156 = t68 * t151;
         let t157 = t90 * t151;
-        let t158 = h[17] * t83 + t152;
-        let t159 = h[17] * t115 + t153;
-        let t160 = -t75 * t100 + t86 * t105 + h[15] * t116 - p.l13 * t137 + t154;
+        let t158 = h[18] * t83 + t152;
+        let t159 = h[18] * t115 + t153;
+        let t160 = -t75 * t100 + t86 * t105 + h[16] * t116 - p.l13 * t137 + t154;
         let t161 = c6 * t131 - s6 * t145 + t149;
         let t162 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t155;
         let t163 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t154;
-        let t164 = t33 * t48 - t67 * t88 - h[17] * t113 + h[20] * t107 + p.l11 * t144
+        let t164 = t33 * t48 - t67 * t88 - h[18] * t113 + h[21] * t107 + p.l11 * t144
             - p.l10 * t153;
-        let t165 = h[19] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
+        let t165 = h[20] * t51 - t33 * t79 + t66 * t88 + t155 - p.l11 * t152;
         let t166 = t36 + h[6] * t94 + t156 + t159;
         let t167 = c4 * t148 - s4 * t158;
-        let t168 = h[18] * t51 - t48 * t66 + t67 * t79 + h[19] * t108 + h[17] * t123
+        let t168 = h[19] * t51 - t48 * t66 + t67 * t79 + h[20] * t108 + h[18] * t123
             + p.l10 * t152 + s5 * t160;
         let t169 = c3 * t54 + s3 * t55 - h[6] * t64 + s4 * t148 + t87 * t151 + c4 * t158;
         let t170 = t34 + h[9] * t63 + t147 + t166;
         let t171 = -s5 * t161 + c5 * t160 + t164;
         let t172 = c5 * t161 + t168;
         let t173 = t76 + h[6] * t65 + t157 + t167;
-        let t174 = h[21] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[4] * t81 - h[6] * t106
+        let t174 = h[22] * t46 + t45 * t70 - 0.5 * h[1] * t76 - h[4] * t81 - h[6] * t106
             - 0.5 * h[1] * t157 - h[1] * t167;
         let t175 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t172;
-        let t176 = -h[4] * t46 - t45 * t71 + h[22] * t81 + s4 * t165 + c4 * t171;
+        let t176 = -h[4] * t46 - t45 * t71 + h[23] * t81 + s4 * t165 + c4 * t171;
         let t177 = t172 + t174;
         let t178 = 0.5 * h[1] * t36 + t44 * t71 - t27 * t70 + h[6] * t92
             + 0.5 * h[1] * t156 + h[1] * t159 - s4 * t171;
@@ -8657,24 +8653,24 @@ pub fn inverse_dynamics_with_trig(
         let t180 = s2 * t12 + c2 * t35 - h[9] * t43 + t60 * t142 + s3 * t169 + c3 * t173;
         let t181 = c4 * t165 + t178;
         let t182 = h[9] * t42 + t53 + t146 + t179;
-        let t183 = t24 * t28 + t25 * t41 + h[23] * t31 - h[7] * t50 + 0.5 * h[0] * t53
+        let t183 = t24 * t28 + t25 * t41 + h[24] * t31 - h[7] * t50 + 0.5 * h[0] * t53
             + h[9] * t80 + 0.5 * h[0] * t146 + t177;
         let t184 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t177;
-        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[9] * t62 + h[24] * t49
+        let t185 = -t11 * t28 - 0.5 * h[0] * t34 - t25 * t47 - h[9] * t62 + h[25] * t49
             - 0.5 * h[0] * t147 + c3 * t176;
         let t186 = h[0] * t179 + t183;
         let t187 = -h[7] * t31 - t11 * t41 + t24 * t47 + s3 * t176 + c3 * t181;
         let t188 = c2 * t180 - s2 * t182;
         let t189 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t186;
         let t190 = -h[0] * t166 - s3 * t181 + t185;
-        let t191 = qd[1] * t4 - h[25] * t5 + h[28] * t20 + t2 * t30 + p.l5 * t170
+        let t191 = qd[1] * t4 - h[26] * t5 + h[29] * t20 + t2 * t30 + p.l5 * t170
             + c2 * t187 - s2 * t190;
-        let t192 = s1 * (qdd[1] * h[27] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
-        let t193 = -p.l2 * (c1 * (-h[25] * t22 + t170) - s1 * (h[25] * t23 + t188));
-        let t194 = qdd[1] * h[26] + t3 * t4 + t2 * t18 + h[25] * t29 + h[27] * t19
+        let t192 = s1 * (qdd[1] * h[28] + qd[1] * t18 - t3 * t30 + t186 - p.l5 * t188);
+        let t193 = -p.l2 * (c1 * (-h[26] * t22 + t170) - s1 * (h[26] * t23 + t188));
+        let t194 = qdd[1] * h[27] + t3 * t4 + t2 * t18 + h[26] * t29 + h[28] * t19
             + p.l4 * t188 + s2 * t187 + c2 * t190;
         let t195 = -lambda[1] + qd[1] * p.b_joint + p.fc_joint * tanh[1] + t194;
-        let t196 = -qdd[0] * h[29] + t192
+        let t196 = -qdd[0] * h[30] + t192
             + c1 * (-p.l4 * (s2 * t180 + c2 * t182) + t191);
         let t197 = -lambda[0] + qd[0] * p.b_joint + p.fc_joint * tanh[0] - (t193 + t196);
         {
@@ -9566,52 +9562,52 @@ pub fn dynamics_terms(
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = c6 * u51;
-        let t1 = c5 * u79 - s5 * t0;
+        let t1 = c5 * u80 - s5 * t0;
         let t2 = c4 * t1;
         let t3 = s6 * u51;
-        let t4 = u85 + t3;
+        let t4 = u86 + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
         let t7 = u63 + t6;
@@ -9626,9 +9622,9 @@ pub fn dynamics_terms(
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * u79;
+        let t19 = s5 * u80;
         let t20 = t19 + t18;
-        let t21 = s1 * (u96 + t20);
+        let t21 = s1 * (u97 + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
@@ -9638,17 +9634,17 @@ pub fn dynamics_terms(
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = u76 + t30;
-        let t32 = s6 * u78;
-        let t33 = u84 + s6 * t32 + t30;
+        let t31 = u77 + t30;
+        let t32 = s6 * u79;
+        let t33 = u85 + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = u86 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
+        let t37 = u87 - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33) + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * u1 * t6;
-        let t39 = u90 + t38 + t37;
+        let t39 = u91 + t38 + t37;
         let t40 = 2.0 * u0 * t14;
-        let t41 = u93 + t40 + t39;
+        let t41 = u94 + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -9658,9 +9654,9 @@ pub fn dynamics_terms(
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
         let t50 = 0.5 * s6 * u40 - p.l12 * t3;
-        let t51 = u83 + t50;
+        let t51 = u84 + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = u88 - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = u89 - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
         let t55 = u61 - u1 * t20 + t54;
         let t56 = c3 * t55;
@@ -9672,9 +9668,9 @@ pub fn dynamics_terms(
         let t62 = c3 * t57;
         let t63 = u66 - u0 * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = u82 + c6 * c6 * u78;
+        let t65 = u83 + c6 * c6 * u79;
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = u89 + t36 - s5 * t47 + c5 * t46;
+        let t67 = u90 + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -9682,26 +9678,26 @@ pub fn dynamics_terms(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = u92 + s4 * t74 + c4 * t73;
+        let t75 = u93 + s4 * t74 + c4 * t73;
         let t76 = -u1 * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = u95 + t40 - s3 * t81 + c3 * t80;
+        let t82 = u96 + t40 - s3 * t81 + c3 * t80;
         let t83 = -u0 * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = u100 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = u101 + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = u102 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = u103 + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (u99 - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (u100 - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -9750,7 +9746,7 @@ pub fn dynamics_terms(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = u76 + t29;
+        let t138 = u77 + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -u1 * t130 + c4 * t137 - s4 * t139;
@@ -9764,7 +9760,7 @@ pub fn dynamics_terms(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = u97 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = u98 - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -9809,16 +9805,16 @@ pub fn dynamics_terms(
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
         let t193 = u51 * (t188 * t186 - t192);
-        let t194 = -u79 * t185 + t193;
+        let t194 = -u80 * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
         let t197 = u51 * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
         let t199 = u51 * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = u79 * t195 + t200;
+        let t201 = u80 * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = u85 * t180 + t202;
+        let t203 = u86 * t180 + t202;
         let t204 = u63 * t173 + t203;
         let t205 = u68 * t167 + t204;
         let t206 = -t190;
@@ -9826,14 +9822,14 @@ pub fn dynamics_terms(
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = u85 * t209 + t210;
+        let t211 = u86 * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = u79 * t215 + t216;
-        let t218 = -u85 * t213 + t217;
+        let t217 = u80 * t215 + t216;
+        let t218 = -u86 * t213 + t217;
         let t219 = -u63 * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
@@ -9843,26 +9839,26 @@ pub fn dynamics_terms(
         let t225 = t164 * t164 + t168 * t168;
         let t226 = -u68 * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-u96 * t160 + t205) - s1 * (u96 * t162 + t227));
-        let t229 = qd[1] * u97 - u99 * t161;
-        let t230 = u100 * t158;
+        let t228 = -p.l2 * (c1 * (-u97 * t160 + t205) - s1 * (u97 * t162 + t227));
+        let t229 = qd[1] * u98 - u100 * t161;
+        let t230 = u101 * t158;
         let t231 = u65 * t164;
-        let t232 = u95 * t168;
+        let t232 = u96 * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -u60 * t170 + u92 * t169;
+        let t237 = -u60 * t170 + u93 * t169;
         let t238 = u0 * t207 + t236;
         let t239 = c2 * t233 - u0 * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = u83 * t181;
-        let t242 = u82 * t181 + u83 * t187;
+        let t241 = u84 * t181;
+        let t242 = u83 * t181 + u84 * t187;
         let t243 = -u1 * t208 + s3 * t239 + c3 * t238;
         let t244 = u1 * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = u76 * t188 + 0.5 * u40 * t186;
-        let t247 = u78 * t196;
+        let t246 = u77 * t188 + 0.5 * u40 * t186;
+        let t247 = u79 * t196;
         let t248 = -t188 * t247 + t196 * t246 + 0.5 * u40 * t198;
         let t249 = u40 * t188;
         let t250 = c4 * t243 - s4 * t244;
@@ -9871,50 +9867,50 @@ pub fn dynamics_terms(
         let t253 = -t252 + u0 * t167;
         let t254 = t253 + u1 * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + u78 * t192
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + u79 * t192
             - u51 * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + u84 * t191 - u79 * t245 + c6 * t248
+        let t257 = t181 * t241 - t187 * t242 + u85 * t191 - u80 * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = u89 * t182;
-        let t260 = u88 * t176;
-        let t261 = u84 * t183;
+        let t259 = u90 * t182;
+        let t260 = u89 * t176;
+        let t261 = u85 * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + u76 * t198
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + u77 * t198
             + 0.5 * u40 * (s6 * t189 + qd[6] * t196 + c6 * t191) + u51 * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + u83 * t189 - p.l13 * t200 + t265;
-        let t267 = -u86 * t190 - t260 * t182 + t175 * t259 + u88 * t189 + u85 * t250
+        let t266 = -t181 * t261 + t183 * t242 + u84 * t189 - p.l13 * t200 + t265;
+        let t267 = -u87 * t190 - t260 * t182 + t175 * t259 + u89 * t189 + u86 * t250
             + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -u90 * t190 + t174 * t237 - u60 * t178 - u63 * t240 - u1 * t221
+        let t269 = -u91 * t190 + t174 * t237 - u60 * t178 - u63 * t240 - u1 * t221
             + t268;
-        let t270 = -u93 * t190 + t168 * t231 + t163 * t232 - u65 * t171 + u68 * t236
+        let t270 = -u94 * t190 + t168 * t231 + t163 * t232 - u65 * t171 + u68 * t236
             + u0 * t223 + t269;
-        let t271 = qd[1] * u99;
-        let t272 = u93 * t164 - u65 * t163;
-        let t273 = u90 * t170 - u60 * t169;
-        let t274 = u86 * t176 + u88 * t175;
-        let t275 = t176 * t260 - t175 * t274 + u89 * t179 - u85 * t254 - s5 * t258
+        let t271 = qd[1] * u100;
+        let t272 = u94 * t164 - u65 * t163;
+        let t273 = u91 * t170 - u60 * t169;
+        let t274 = u87 * t176 + u89 * t175;
+        let t275 = t176 * t260 - t175 * t274 + u90 * t179 - u86 * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + u82 * t189 + u83 * t198 + s6 * t248
-            + u79 * t262;
+        let t277 = -t183 * t241 + t187 * t261 + u83 * t189 + u84 * t198 + s6 * t248
+            + u80 * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -u88 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = u60 * t190 - t174 * t273 + u92 * t178 + s4 * t279 + c4 * t276;
+        let t279 = -u89 * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = u60 * t190 - t174 * t273 + u93 * t178 + s4 * t279 + c4 * t276;
         let t281 = t169 * t273 - t170 * t237 + u63 * t253 + u1 * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + u68 * t252 - t163 * t272 + u95 * t166 - s3 * t281
+        let t282 = -t164 * t231 + u68 * t252 - t163 * t272 + u96 * t166 - s3 * t281
             + c3 * t280;
         let t283 = -u0 * t204 + t282;
         let t284 = u65 * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + u100 * t165 - u96 * t234 + t161 * t229 + p.l5 * t205
+        let t285 = qd[1] * t271 + u101 * t165 - u97 * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - u99 * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - u100 * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -9930,20 +9926,20 @@ pub fn dynamics_terms(
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
         let t302 = u51 * (9.81 * t301 + c5 * t299);
-        let t303 = u79 * t300 - c6 * t302;
+        let t303 = u80 * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
         let t305 = u51 * (c6 * t304 - s6 * t300);
-        let t306 = -u79 * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * u85 - s5 * t306 + c5 * t305;
+        let t306 = -u80 * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * u86 - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
         let t309 = 9.81 * s1 * u63 + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
         let t311 = -9.81 * s1 * u68 - s3 * t309 + c3 * t308;
-        let t312 = u85 * t299 + c5 * t306 + s5 * t305;
+        let t312 = u86 * t299 + c5 * t306 + s5 * t305;
         let t313 = -u63 * t298 + t312;
         let t314 = -9.81 * u68 * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * u96 + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * u97 + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -10169,7 +10165,7 @@ pub fn dynamics_terms(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u77;
                 m
             },
             coriolis: {
@@ -10281,10 +10277,10 @@ pub fn dynamics_terms_with_trig(
         let p = &k.params;
         let h = &k.h;
         let t0 = c6 * h[3];
-        let t1 = c5 * h[13] - s5 * t0;
+        let t1 = c5 * h[14] - s5 * t0;
         let t2 = c4 * t1;
         let t3 = s6 * h[3];
-        let t4 = h[17] + t3;
+        let t4 = h[18] + t3;
         let t5 = s4 * t4;
         let t6 = t5 + t2;
         let t7 = h[6] + t6;
@@ -10299,9 +10295,9 @@ pub fn dynamics_terms_with_trig(
         let t16 = s2 * t15;
         let t17 = t11 + t16;
         let t18 = c5 * t0;
-        let t19 = s5 * h[13];
+        let t19 = s5 * h[14];
         let t20 = t19 + t18;
-        let t21 = s1 * (h[25] + t20);
+        let t21 = s1 * (h[26] + t20);
         let t22 = s2 * t10;
         let t23 = -t22 + c2 * t15;
         let t24 = c1 * t23;
@@ -10311,18 +10307,18 @@ pub fn dynamics_terms_with_trig(
         let t28 = c5 * t26;
         let t29 = p.l13 * t3;
         let t30 = 2.0 * t29;
-        let t31 = h[11] + t30;
-        let t32 = s6 * h[12];
-        let t33 = h[16] + s6 * t32 + t30;
+        let t31 = h[12] + t30;
+        let t32 = s6 * h[13];
+        let t33 = h[17] + s6 * t32 + t30;
         let t34 = p.l11 * t20;
         let t35 = p.l10 * t3;
         let t36 = 2.0 * (t35 + t34);
-        let t37 = h[18] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
+        let t37 = h[19] - 2.0 * t34 + t36 + c5 * (t27 + c5 * t33)
             + s5 * (t28 + s5 * t31);
         let t38 = 2.0 * h[1] * t6;
-        let t39 = h[21] + t38 + t37;
+        let t39 = h[22] + t38 + t37;
         let t40 = 2.0 * h[0] * t14;
-        let t41 = h[23] + t40 + t39;
+        let t41 = h[24] + t40 + t39;
         let t42 = p.l4 * t20;
         let t43 = p.l5 * t17;
         let t44 = 2.0 * (t42 + t43);
@@ -10332,9 +10328,9 @@ pub fn dynamics_terms_with_trig(
         let t48 = -p.l11 * t1 + s5 * t46 + c5 * t47;
         let t49 = -p.l13 * t0 - c6 * t32;
         let t50 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t51 = h[15] + t50;
+        let t51 = h[16] + t50;
         let t52 = c5 * t49 + s5 * t51;
-        let t53 = h[19] - (p.l11 * t3 + p.l10 * t20) + t52;
+        let t53 = h[20] - (p.l11 * t3 + p.l10 * t20) + t52;
         let t54 = s4 * t53 + c4 * t48;
         let t55 = h[5] - h[1] * t20 + t54;
         let t56 = c3 * t55;
@@ -10346,9 +10342,9 @@ pub fn dynamics_terms_with_trig(
         let t62 = c3 * t57;
         let t63 = h[8] - h[0] * t20 + t62 + t61;
         let t64 = -p.l4 * t23 - s2 * t60 + c2 * t63;
-        let t65 = h[14] + c6 * c6 * h[12];
+        let t65 = h[15] + c6 * c6 * h[13];
         let t66 = -2.0 * t35 + t65 + t36;
-        let t67 = h[20] + t36 - s5 * t47 + c5 * t46;
+        let t67 = h[21] + t36 - s5 * t47 + c5 * t46;
         let t68 = -p.l10 * t1 - s5 * t49 + c5 * t51;
         let t69 = c4 * t68;
         let t70 = s4 * t68;
@@ -10356,26 +10352,26 @@ pub fn dynamics_terms_with_trig(
         let t72 = t38 + c4 * (t71 + c4 * t66) - s4 * (t69 - s4 * t67);
         let t73 = t70 + c4 * t67;
         let t74 = t69 + s4 * t66;
-        let t75 = h[22] + s4 * t74 + c4 * t73;
+        let t75 = h[23] + s4 * t74 + c4 * t73;
         let t76 = -h[1] * t8 + c4 * t74 - s4 * t73;
         let t77 = s3 * t76;
         let t78 = c3 * t76;
         let t79 = s3 * (t78 + s3 * t75) + c3 * (t77 + c3 * t72);
         let t80 = c3 * t75 - t77;
         let t81 = t78 - s3 * t72;
-        let t82 = h[24] + t40 - s3 * t81 + c3 * t80;
+        let t82 = h[25] + t40 - s3 * t81 + c3 * t80;
         let t83 = -h[0] * t10 + s3 * t80 + c3 * t81;
         let t84 = s2 * t83;
         let t85 = c2 * t83;
-        let t86 = h[28] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
+        let t86 = h[29] + c2 * (c2 * t79 - t84) - s2 * (t85 - s2 * t82);
         let t87 = c1 * t64;
-        let t88 = h[29] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
+        let t88 = h[30] + s1 * (s1 * (-2.0 * t42 + t41 + t44) + t87)
             + c1 * (s1 * t64 + c1 * (t44 + t86));
         let t89 = -2.0 * t25 + 2.0 * (-p.l2 * t17 + t25) + t88;
         let t90 = c2 * t82 + t84;
         let t91 = c2 * t60 + s2 * t63;
         let t92 = s2 * t79 + t85;
-        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[27] - (p.l5 * t20 + p.l4 * t17) + t91)
+        let t93 = -p.l2 * (-t21 - t24) + s1 * (h[28] - (p.l5 * t20 + p.l4 * t17) + t91)
             + c1 * (-p.l5 * t23 - s2 * t90 + c2 * t92);
         let t94 = -t93;
         let t95 = -t11 - t16;
@@ -10424,7 +10420,7 @@ pub fn dynamics_terms_with_trig(
         let t135 = s3 * t132 + c3 * t133;
         let t136 = -s2 * t134 + c2 * t135;
         let t137 = t50 - p.l11 * t131;
-        let t138 = h[11] + t29;
+        let t138 = h[12] + t29;
         let t139 = p.l11 * t0 + p.l10 * t130 + t45 + c5 * t138;
         let t140 = s4 * t137 + c4 * t139;
         let t141 = -h[1] * t130 + c4 * t137 - s4 * t139;
@@ -10438,7 +10434,7 @@ pub fn dynamics_terms_with_trig(
                 * (-p.l5 * t130 - p.l4 * (c2 * t134 + s2 * t135) + c2 * t142
                     - s2 * t143);
         let t148 = -(-p.l2 * (-c1 * t130 - s1 * t136) + t147);
-        let t149 = h[26] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
+        let t149 = h[27] - 2.0 * t43 + t44 + s2 * t92 + c2 * t90;
         let t150 = p.l4 * t95 + t91;
         let t151 = p.l4 * t98 + c2 * t99 + s2 * t100;
         let t152 = p.l4 * t107 + c2 * t108 + s2 * t109;
@@ -10483,16 +10479,16 @@ pub fn dynamics_terms_with_trig(
         let t191 = -c5 * t190 - qd[5] * t187 - s5 * t179;
         let t192 = c6 * t189 - qd[6] * t186 - s6 * t191;
         let t193 = h[3] * (t188 * t186 - t192);
-        let t194 = -h[13] * t185 + t193;
+        let t194 = -h[14] * t185 + t193;
         let t195 = t187 * t183 + t189;
         let t196 = c6 * t181 - s6 * t183;
         let t197 = h[3] * (t188 * t188 + t196 * t196);
         let t198 = -s5 * t190 + qd[5] * t183 + c5 * t179;
         let t199 = h[3] * (t186 * t196 + t198);
         let t200 = -c6 * t197 - s6 * t199;
-        let t201 = h[13] * t195 + t200;
+        let t201 = h[14] * t195 + t200;
         let t202 = s5 * t194 + c5 * t201;
-        let t203 = h[17] * t180 + t202;
+        let t203 = h[18] * t180 + t202;
         let t204 = h[6] * t173 + t203;
         let t205 = h[9] * t167 + t204;
         let t206 = -t190;
@@ -10500,14 +10496,14 @@ pub fn dynamics_terms_with_trig(
         let t208 = t170 * t170 + t174 * t174;
         let t209 = t206 + t182 * t175;
         let t210 = c5 * t194 - s5 * t201;
-        let t211 = h[17] * t209 + t210;
+        let t211 = h[18] * t209 + t210;
         let t212 = t182 * t182;
         let t213 = t176 * t176 + t212;
         let t214 = t181 * t187;
         let t215 = t214 - t191;
         let t216 = -s6 * t197 + c6 * t199;
-        let t217 = h[13] * t215 + t216;
-        let t218 = -h[17] * t213 + t217;
+        let t217 = h[14] * t215 + t216;
+        let t218 = -h[18] * t213 + t217;
         let t219 = -h[6] * t208 + s4 * t218 + c4 * t211;
         let t220 = t190 + t169 * t174;
         let t221 = c4 * t218 - s4 * t211;
@@ -10517,26 +10513,26 @@ pub fn dynamics_terms_with_trig(
         let t225 = t164 * t164 + t168 * t168;
         let t226 = -h[9] * t225 + s3 * t219 + c3 * t222;
         let t227 = c2 * t226 - s2 * t224;
-        let t228 = -p.l2 * (c1 * (-h[25] * t160 + t205) - s1 * (h[25] * t162 + t227));
-        let t229 = qd[1] * h[26] - h[27] * t161;
-        let t230 = h[28] * t158;
+        let t228 = -p.l2 * (c1 * (-h[26] * t160 + t205) - s1 * (h[26] * t162 + t227));
+        let t229 = qd[1] * h[27] - h[28] * t161;
+        let t230 = h[29] * t158;
         let t231 = h[7] * t164;
-        let t232 = h[24] * t168;
+        let t232 = h[25] * t168;
         let t233 = p.l4 * t162;
         let t234 = p.l2 * qd[0] * qd[0];
         let t235 = t234 - 2.0 * p.l4 * t165 - p.l5 * (t161 * t161 + t159);
         let t236 = -s2 * t233 + c2 * t235;
-        let t237 = -h[4] * t170 + h[22] * t169;
+        let t237 = -h[4] * t170 + h[23] * t169;
         let t238 = h[0] * t207 + t236;
         let t239 = c2 * t233 - h[0] * t225 + s2 * t235;
         let t240 = -s3 * t238 + c3 * t239;
-        let t241 = h[15] * t181;
-        let t242 = h[14] * t181 + h[15] * t187;
+        let t241 = h[16] * t181;
+        let t242 = h[15] * t181 + h[16] * t187;
         let t243 = -h[1] * t208 + s3 * t239 + c3 * t238;
         let t244 = h[1] * t220 + t240;
         let t245 = -p.l10 * t213 + s4 * t243 + c4 * t244 + p.l11 * (t177 + t179);
-        let t246 = h[11] * t188 + 0.5 * h[2] * t186;
-        let t247 = h[12] * t196;
+        let t246 = h[12] * t188 + 0.5 * h[2] * t186;
+        let t247 = h[13] * t196;
         let t248 = -t188 * t247 + t196 * t246 + 0.5 * h[2] * t198;
         let t249 = h[2] * t188;
         let t250 = c4 * t243 - s4 * t244;
@@ -10545,50 +10541,50 @@ pub fn dynamics_terms_with_trig(
         let t253 = -t252 + h[0] * t167;
         let t254 = t253 + h[1] * t173;
         let t255 = -p.l11 * (t212 + t175 * t175) + t254 + p.l10 * t180;
-        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[12] * t192
+        let t256 = 0.5 * t188 * t249 - t186 * t246 + h[13] * t192
             - h[3] * (-p.l12 * t185 + p.l13 * (t214 + t191) + s5 * t255 + c5 * t251);
-        let t257 = t181 * t241 - t187 * t242 + h[16] * t191 - h[13] * t245 + c6 * t248
+        let t257 = t181 * t241 - t187 * t242 + h[17] * t191 - h[14] * t245 + c6 * t248
             - s6 * t256;
         let t258 = p.l13 * t193 - p.l12 * t216 + t257;
-        let t259 = h[20] * t182;
-        let t260 = h[19] * t176;
-        let t261 = h[16] * t183;
+        let t259 = h[21] * t182;
+        let t260 = h[20] * t176;
+        let t261 = h[17] * t183;
         let t262 = c5 * t255 - s5 * t251;
         let t263 = -s6 * (p.l12 * t195 + p.l13 * (t181 * t183 - t198) + t262);
         let t264 = c6 * (-p.l13 * (t187 * t187 + t184) + t245 + p.l12 * t215);
-        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[11] * t198
+        let t265 = -0.5 * t196 * t249 + t186 * t247 + h[12] * t198
             + 0.5 * h[2] * (s6 * t189 + qd[6] * t196 + c6 * t191) + h[3] * (t264 + t263);
-        let t266 = -t181 * t261 + t183 * t242 + h[15] * t189 - p.l13 * t200 + t265;
-        let t267 = -h[18] * t190 - t260 * t182 + t175 * t259 + h[19] * t189
-            + h[17] * t250 + s5 * t266;
+        let t266 = -t181 * t261 + t183 * t242 + h[16] * t189 - p.l13 * t200 + t265;
+        let t267 = -h[19] * t190 - t260 * t182 + t175 * t259 + h[20] * t189
+            + h[18] * t250 + s5 * t266;
         let t268 = p.l10 * t210 + c5 * t258 + t267;
-        let t269 = -h[21] * t190 + t174 * t237 - h[4] * t178 - h[6] * t240 - h[1] * t221
+        let t269 = -h[22] * t190 + t174 * t237 - h[4] * t178 - h[6] * t240 - h[1] * t221
             + t268;
-        let t270 = -h[23] * t190 + t168 * t231 + t163 * t232 - h[7] * t171 + h[9] * t236
+        let t270 = -h[24] * t190 + t168 * t231 + t163 * t232 - h[7] * t171 + h[9] * t236
             + h[0] * t223 + t269;
-        let t271 = qd[1] * h[27];
-        let t272 = h[23] * t164 - h[7] * t163;
-        let t273 = h[21] * t170 - h[4] * t169;
-        let t274 = h[18] * t176 + h[19] * t175;
-        let t275 = t176 * t260 - t175 * t274 + h[20] * t179 - h[17] * t254 - s5 * t258
+        let t271 = qd[1] * h[28];
+        let t272 = h[24] * t164 - h[7] * t163;
+        let t273 = h[22] * t170 - h[4] * t169;
+        let t274 = h[19] * t176 + h[20] * t175;
+        let t275 = t176 * t260 - t175 * t274 + h[21] * t179 - h[18] * t254 - s5 * t258
             + c5 * t266;
         let t276 = p.l11 * t217 - p.l10 * t202 + t275;
-        let t277 = -t183 * t241 + t187 * t261 + h[14] * t189 + h[15] * t198 + s6 * t248
-            + h[13] * t262;
+        let t277 = -t183 * t241 + t187 * t261 + h[15] * t189 + h[16] * t198 + s6 * t248
+            + h[14] * t262;
         let t278 = p.l12 * t200 + t277 + c6 * t256;
-        let t279 = -h[19] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
-        let t280 = h[4] * t190 - t174 * t273 + h[22] * t178 + s4 * t279 + c4 * t276;
+        let t279 = -h[20] * t190 - t176 * t259 + t182 * t274 - p.l11 * t210 + t278;
+        let t280 = h[4] * t190 - t174 * t273 + h[23] * t178 + s4 * t279 + c4 * t276;
         let t281 = t169 * t273 - t170 * t237 + h[6] * t253 + h[1] * t203 + c4 * t279
             - s4 * t276;
-        let t282 = -t164 * t231 + h[9] * t252 - t163 * t272 + h[24] * t166 - s3 * t281
+        let t282 = -t164 * t231 + h[9] * t252 - t163 * t272 + h[25] * t166 - s3 * t281
             + c3 * t280;
         let t283 = -h[0] * t204 + t282;
         let t284 = h[7] * t190 - t164 * t232 + t168 * t272 + c3 * t281 + s3 * t280;
-        let t285 = qd[1] * t271 + h[28] * t165 - h[25] * t234 + t161 * t229 + p.l5 * t205
+        let t285 = qd[1] * t271 + h[29] * t165 - h[26] * t234 + t161 * t229 + p.l5 * t205
             - p.l4 * (s2 * t226 + c2 * t224) + c2 * t284 - s2 * t283;
         let t286 = s1 * (qd[1] * t230 - t158 * t229 + t270 - p.l5 * t227) + c1 * t285;
         let t287 = -(t228 + t286);
-        let t288 = t158 * t271 + t161 * t230 - h[27] * t190 + p.l4 * t227 + s2 * t284
+        let t288 = t158 * t271 + t161 * t230 - h[28] * t190 + p.l4 * t227 + s2 * t284
             + c2 * t283;
         let t289 = -t269;
         let t290 = s1 * c5;
@@ -10604,20 +10600,20 @@ pub fn dynamics_terms_with_trig(
         let t300 = 9.81 * t290 - s5 * t299;
         let t301 = s1 * s5;
         let t302 = h[3] * (9.81 * t301 + c5 * t299);
-        let t303 = h[13] * t300 - c6 * t302;
+        let t303 = h[14] * t300 - c6 * t302;
         let t304 = s4 * t295 + c4 * t298;
         let t305 = h[3] * (c6 * t304 - s6 * t300);
-        let t306 = -h[13] * t304 + s6 * t302;
-        let t307 = -9.81 * s1 * h[17] - s5 * t306 + c5 * t305;
+        let t306 = -h[14] * t304 + s6 * t302;
+        let t307 = -9.81 * s1 * h[18] - s5 * t306 + c5 * t305;
         let t308 = s4 * t303 + c4 * t307;
         let t309 = 9.81 * s1 * h[6] + c4 * t303 - s4 * t307;
         let t310 = s3 * t308 + c3 * t309;
         let t311 = -9.81 * s1 * h[9] - s3 * t309 + c3 * t308;
-        let t312 = h[17] * t299 + c5 * t306 + s5 * t305;
+        let t312 = h[18] * t299 + c5 * t306 + s5 * t305;
         let t313 = -h[6] * t298 + t312;
         let t314 = -9.81 * h[9] * t291 + t313;
         let t315 = -(s1 * t314 + c1 * (c2 * t310 - s2 * t311));
-        let t316 = 9.81 * c1 * h[25] + s2 * t310 + c2 * t311;
+        let t316 = 9.81 * c1 * h[26] + s2 * t310 + c2 * t311;
         let t317 = -t313;
         let t318 = c0 * c1;
         let t319 = p.l4 * t318;
@@ -10843,7 +10839,7 @@ pub fn dynamics_terms_with_trig(
                 m[(6, 3)] = t157;
                 m[(6, 4)] = t144;
                 m[(6, 5)] = t50;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[12];
                 m
             },
             coriolis: {
@@ -11032,47 +11028,47 @@ pub fn mass_matrix_and_bias(
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
         let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let tanh = tanh_all([
             qd[0] * u71,
             qd[1] * u71,
@@ -11087,9 +11083,9 @@ pub fn mass_matrix_and_bias(
         let t2 = qd[0] * c1;
         let t3 = c6 * u51;
         let t4 = s6 * u51;
-        let t5 = qd[1] * u99;
-        let t6 = s6 * u78;
-        let t7 = s5 * u79;
+        let t5 = qd[1] * u100;
+        let t6 = s6 * u79;
+        let t7 = s5 * u80;
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11109,8 +11105,8 @@ pub fn mass_matrix_and_bias(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = u100 * t2;
-        let t28 = u85 + t4;
+        let t27 = u101 * t2;
+        let t28 = u86 + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
@@ -11121,14 +11117,14 @@ pub fn mass_matrix_and_bias(
         let t36 = 2.0 * t22;
         let t37 = 0.5 * c6 * u40 - p.l12 * t3;
         let t38 = 0.5 * s6 * u40 - p.l12 * t4;
-        let t39 = qd[1] * u97 - u99 * t1;
+        let t39 = qd[1] * u98 - u100 * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = u82 + c6 * c6 * u78;
-        let t42 = c5 * u79 - s5 * t3;
+        let t41 = u83 + c6 * c6 * u79;
+        let t42 = c5 * u80 - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = u76 + t22;
+        let t46 = u77 + t22;
         let t47 = u0 * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11145,10 +11141,10 @@ pub fn mass_matrix_and_bias(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = u95 * t31;
-        let t64 = u76 + t36;
-        let t65 = u84 + s6 * t6 + t36;
-        let t66 = u83 + t38;
+        let t63 = u96 * t31;
+        let t64 = u77 + t36;
+        let t65 = u85 + s6 * t6 + t36;
+        let t66 = u84 + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11161,12 +11157,12 @@ pub fn mass_matrix_and_bias(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = u93 * t15 - u65 * t32;
-        let t80 = u88 * t48;
+        let t79 = u94 * t15 - u65 * t32;
+        let t80 = u89 * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (u96 + t43);
+        let t84 = s1 * (u97 + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11199,11 +11195,11 @@ pub fn mass_matrix_and_bias(
         let t114 = t29 - t47 + 0.5 * u1 * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -u60 * t34 + u92 * t73;
-        let t118 = u90 * t34 - u60 * t73;
+        let t117 = -u60 * t34 + u93 * t73;
+        let t118 = u91 * t34 - u60 * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = u88 - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = u89 - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -11222,7 +11218,7 @@ pub fn mass_matrix_and_bias(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + u0 * t93;
-        let t140 = u89 * t112;
+        let t140 = u90 * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -11243,13 +11239,13 @@ pub fn mass_matrix_and_bias(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = u86 * t48 + u88 * t113;
-        let t162 = u83 * t134;
+        let t161 = u87 * t48 + u89 * t113;
+        let t162 = u84 * t134;
         let t163 = -0.5 * u1 * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = u89 + t101 - s5 * t99 + c5 * t98;
-        let t167 = u86 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = u90 + t101 - s5 * t99 + c5 * t98;
+        let t167 = u87 - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * u0 * t144;
@@ -11263,8 +11259,8 @@ pub fn mass_matrix_and_bias(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = u84 * t158;
-        let t181 = u90 + t103 + t167;
+        let t180 = u85 * t158;
+        let t181 = u91 + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -u1 * t85 + t167;
@@ -11276,13 +11272,13 @@ pub fn mass_matrix_and_bias(
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
         let t192 = u40 * t177;
-        let t193 = u82 * t134 + u83 * t157;
+        let t193 = u83 * t134 + u84 * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = u93 + t169 + t181;
+        let t199 = u94 + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -11295,7 +11291,7 @@ pub fn mass_matrix_and_bias(
         let t209 = u1 * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = u78 * t191;
+        let t212 = u79 * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
         let t215 = u61 - u1 * t43 + t197;
@@ -11304,12 +11300,12 @@ pub fn mass_matrix_and_bias(
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = u76 * t177 + 0.5 * u40 * t190;
+        let t221 = u77 * t177 + 0.5 * u40 * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -u1 * t83 + c4 * t168 - s4 * t196;
-        let t226 = u92 + s4 * t168 + c4 * t196;
+        let t226 = u93 + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -11351,7 +11347,7 @@ pub fn mass_matrix_and_bias(
         let t263 = -t177 * t212 + t191 * t221 + 0.5 * u40 * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -u0 * t143 + s3 * t248 + c3 * t249;
-        let t266 = u95 + t169 - s3 * t249 + c3 * t248;
+        let t266 = u96 + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
@@ -11365,52 +11361,53 @@ pub fn mass_matrix_and_bias(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -u79 * t189 + t269;
-        let t279 = u79 * t214 + t270;
-        let t280 = u79 * t236 + t271;
+        let t278 = -u80 * t189 + t269;
+        let t279 = u80 * t214 + t270;
+        let t280 = u80 * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
         let t282 = -u51
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -u85 * t156 + t280;
+        let t286 = -u86 * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + u78 * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + u82 * t195 + u83 * t222 + u79 * t264
+            + u79 * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + u83 * t195 + u84 * t222 + u80 * t264
             + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + u84 * t223 - u79 * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + u85 * t223 - u80 * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = u85 * t159 + t290;
-        let t296 = u85 * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + u76 * t222
+        let t295 = u86 * t159 + t290;
+        let t296 = u86 * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + u77 * t222
             + 0.5 * u40 * (s6 * t195 + qd[6] * t191 + c6 * t223) + u51 * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = u97 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = u100 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = u98 - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = u101 + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + u89 * t194 - u85 * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + u90 * t194 - u86 * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -u86 * t9 - t80 * t112 + t113 * t140 + u88 * t195 + u85 * t233
+        let t305 = -u87 * t9 - t80 * t112 + t113 * t140 + u89 * t195 + u86 * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + u83 * t195 - p.l13 * t270 + t302;
-        let t311 = -u88 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + u84 * t195 - p.l13 * t270 + t302;
+        let t311 = -u89 * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
         let t313 = t51 + u63 * t164 + t296 + t307;
-        let t314 = -p.l2 * (-t84 - t220) + s1 * (u99 - (p.l5 * t43 + p.l4 * t200) + t254)
+        let t314 = -p.l2 * (-t84 - t220)
+            + s1 * (u100 - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
         let t316 = c3 * t89 + s3 * t90 - u63 * t111 + s4 * t286 + c4 * t295
@@ -11419,35 +11416,35 @@ pub fn mass_matrix_and_bias(
         let t318 = t49 + u68 * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -u90 * t9 + t74 * t117 - 0.5 * u1 * t135 - u60 * t141 - u63 * t188
+        let t321 = -u91 * t9 + t74 * t117 - 0.5 * u1 * t135 - u60 * t141 - u63 * t188
             - 0.5 * u1 * t308 - u1 * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = u102 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = u103 + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = u60 * t9 - t74 * t118 + u92 * t141 + s4 * t311 + c4 * t319;
+        let t326 = u60 * t9 - t74 * t118 + u93 * t141 + s4 * t311 + c4 * t319;
         let t327 = 0.5 * u1 * t51 + t73 * t118 - t34 * t117 + u63 * t139 + u1 * t296
             + 0.5 * u1 * t307 - s4 * t319;
         let t328 = s2 * t16 + c2 * t50 - u68 * t72 + t97 * t289 + s3 * t316 + c3 * t317;
         let t329 = u68 * t77 + t88 + t293 + t324;
-        let t330 = -u93 * t9 + t31 * t35 + t32 * t63 - u65 * t76 + 0.5 * u0 * t88
+        let t330 = -u94 * t9 + t31 * t35 + t32 * t63 - u65 * t76 + 0.5 * u0 * t88
             + u68 * t131 + 0.5 * u0 * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = u0 * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u68 * t78 - t32 * t79 + u95 * t75
+        let t335 = -t15 * t35 - 0.5 * u0 * t49 - u68 * t78 - t32 * t79 + u96 * t75
             - 0.5 * u0 * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
         let t338 = u65 * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -u0 * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + u100 * t11 - u96 * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + u101 * t11 - u97 * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u96 + t1 * t27
-            - u99 * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-u96 * t30 + t318) - s1 * (u96 * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * u97 + t1 * t27
+            - u100 * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-u97 * t30 + t318) - s1 * (u97 * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -11503,7 +11500,7 @@ pub fn mass_matrix_and_bias(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u77;
                 m
             },
             bias: {
@@ -11585,9 +11582,9 @@ pub fn mass_matrix_and_bias_with_trig(
         let t2 = qd[0] * c1;
         let t3 = c6 * h[3];
         let t4 = s6 * h[3];
-        let t5 = qd[1] * h[27];
-        let t6 = s6 * h[12];
-        let t7 = s5 * h[13];
+        let t5 = qd[1] * h[28];
+        let t6 = s6 * h[13];
+        let t7 = s5 * h[14];
         let t8 = p.l2 * qd[0] * qd[0];
         let t9 = qd[1] * t2;
         let t10 = -t9;
@@ -11607,8 +11604,8 @@ pub fn mass_matrix_and_bias_with_trig(
         let t24 = p.l10 * t4;
         let t25 = s5 * t4;
         let t26 = c5 * t4;
-        let t27 = h[28] * t2;
-        let t28 = h[17] + t4;
+        let t27 = h[29] * t2;
+        let t28 = h[18] + t4;
         let t29 = c1 * t0 - p.l5 * t2;
         let t30 = qd[1] * qd[1] + t13;
         let t31 = qd[1] * c2 + s2 * t2;
@@ -11619,14 +11616,14 @@ pub fn mass_matrix_and_bias_with_trig(
         let t36 = 2.0 * t22;
         let t37 = 0.5 * c6 * h[2] - p.l12 * t3;
         let t38 = 0.5 * s6 * h[2] - p.l12 * t4;
-        let t39 = qd[1] * h[26] - h[27] * t1;
+        let t39 = qd[1] * h[27] - h[28] * t1;
         let t40 = -p.l13 * t3 - c6 * t6;
-        let t41 = h[14] + c6 * c6 * h[12];
-        let t42 = c5 * h[13] - s5 * t3;
+        let t41 = h[15] + c6 * c6 * h[13];
+        let t42 = c5 * h[14] - s5 * t3;
         let t43 = t7 + t23;
         let t44 = s4 * t28;
         let t45 = -t7 - t23;
-        let t46 = h[11] + t22;
+        let t46 = h[12] + t22;
         let t47 = h[0] * t31;
         let t48 = qd[4] + t34;
         let t49 = -s1 * forces[0][2] + c1 * t17;
@@ -11643,10 +11640,10 @@ pub fn mass_matrix_and_bias_with_trig(
         let t60 = c4 * t3 - s4 * t25;
         let t61 = 9.81 * c1 + p.l4 * t14;
         let t62 = qd[1] * p.l4 + p.l5 * t1 - s1 * t0;
-        let t63 = h[24] * t31;
-        let t64 = h[11] + t36;
-        let t65 = h[16] + s6 * t6 + t36;
-        let t66 = h[15] + t38;
+        let t63 = h[25] * t31;
+        let t64 = h[12] + t36;
+        let t65 = h[17] + s6 * t6 + t36;
+        let t66 = h[16] + t38;
         let t67 = p.l11 * t43;
         let t68 = c4 * t42;
         let t69 = p.l4 * t43;
@@ -11659,12 +11656,12 @@ pub fn mass_matrix_and_bias_with_trig(
         let t76 = c2 * t11 + qd[2] * t31;
         let t77 = t10 + t31 * t32;
         let t78 = 9.81 * s1 - p.l4 * t30;
-        let t79 = h[23] * t15 - h[7] * t32;
-        let t80 = h[19] * t48;
+        let t79 = h[24] * t15 - h[7] * t32;
+        let t80 = h[20] * t48;
         let t81 = t8 - 2.0 * p.l4 * t11 - p.l5 * (t1 * t1 + t13);
         let t82 = t44 + t68;
         let t83 = c4 * t28 - s4 * t42;
-        let t84 = s1 * (h[25] + t43);
+        let t84 = s1 * (h[26] + t43);
         let t85 = -t44 - t68;
         let t86 = t41 - p.l11 * t45;
         let t87 = t29 - 0.5 * t47;
@@ -11697,11 +11694,11 @@ pub fn mass_matrix_and_bias_with_trig(
         let t114 = t29 - t47 + 0.5 * h[1] * t74;
         let t115 = t9 + t73 * t74;
         let t116 = t33 + t96;
-        let t117 = -h[4] * t34 + h[22] * t73;
-        let t118 = h[21] * t34 - h[4] * t73;
+        let t117 = -h[4] * t34 + h[23] * t73;
+        let t118 = h[22] * t34 - h[4] * t73;
         let t119 = 0.5 * t33 + t96;
         let t120 = -2.0 * t24 + t41 + t101;
-        let t121 = h[19] - (p.l11 * t4 + p.l10 * t43) + t100;
+        let t121 = h[20] - (p.l11 * t4 + p.l10 * t43) + t100;
         let t122 = s4 * t102;
         let t123 = c4 * t102;
         let t124 = -t122;
@@ -11720,7 +11717,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t137 = -s3 * t91 + c3 * t92;
         let t138 = -s2 * t94 + c2 * t95;
         let t139 = t78 + h[0] * t93;
-        let t140 = h[20] * t112;
+        let t140 = h[21] * t112;
         let t141 = s3 * t76 + qd[3] * t74 + c3 * t75;
         let t142 = c3 * t76 - qd[3] * t73 - s3 * t75;
         let t143 = -t105 + c3 * t104;
@@ -11741,13 +11738,13 @@ pub fn mass_matrix_and_bias_with_trig(
         let t158 = c5 * t48 - s5 * t112;
         let t159 = t10 + t112 * t113;
         let t160 = s3 * t97 + c3 * t116;
-        let t161 = h[18] * t48 + h[19] * t113;
-        let t162 = h[15] * t134;
+        let t161 = h[19] * t48 + h[20] * t113;
+        let t162 = h[16] * t134;
         let t163 = -0.5 * h[1] * t34 + c3 * t97 - s3 * t116;
         let t164 = t34 * t73 + t142;
         let t165 = -p.l11 * t42 + s5 * t98 + c5 * t99;
-        let t166 = h[20] + t101 - s5 * t99 + c5 * t98;
-        let t167 = h[18] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
+        let t166 = h[21] + t101 - s5 * t99 + c5 * t98;
+        let t167 = h[19] - 2.0 * t67 + t101 + c5 * (t55 + c5 * t65)
             + s5 * (t57 + s5 * t64);
         let t168 = t123 + s4 * t120;
         let t169 = 2.0 * h[0] * t144;
@@ -11761,8 +11758,8 @@ pub fn mass_matrix_and_bias_with_trig(
         let t177 = qd[6] + t157;
         let t178 = c4 * t136 - s4 * t137;
         let t179 = s4 * t136 + c4 * t137;
-        let t180 = h[16] * t158;
-        let t181 = h[21] + t103 + t167;
+        let t180 = h[17] * t158;
+        let t181 = h[22] + t103 + t167;
         let t182 = s2 * t170;
         let t183 = t171 - s2 * t145;
         let t184 = -h[1] * t85 + t167;
@@ -11774,13 +11771,13 @@ pub fn mass_matrix_and_bias_with_trig(
         let t190 = s6 * t134 + c6 * t158;
         let t191 = c6 * t134 - s6 * t158;
         let t192 = h[2] * t177;
-        let t193 = h[14] * t134 + h[15] * t157;
+        let t193 = h[15] * t134 + h[16] * t157;
         let t194 = -qd[4] * t113 - s4 * t142 + c4 * t141;
         let t195 = qd[4] * t112 + c4 * t142 + s4 * t141;
         let t196 = t122 + c4 * t166;
         let t197 = s4 * t121 + c4 * t165;
         let t198 = c4 * t121 - s4 * t165;
-        let t199 = h[23] + t169 + t181;
+        let t199 = h[24] + t169 + t181;
         let t200 = t171 + t182;
         let t201 = -t172 + c2 * t170;
         let t202 = -t171 - t182;
@@ -11793,7 +11790,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t209 = h[1] * t115 + t188;
         let t210 = s5 * t53 + c5 * t178;
         let t211 = c5 * t53 - s5 * t178;
-        let t212 = h[12] * t191;
+        let t212 = h[13] * t191;
         let t213 = t133 - t194;
         let t214 = t157 * t158 + t195;
         let t215 = h[5] - h[1] * t43 + t197;
@@ -11802,12 +11799,12 @@ pub fn mass_matrix_and_bias_with_trig(
         let t218 = c3 * t198;
         let t219 = p.l5 * t200;
         let t220 = c1 * t201;
-        let t221 = h[11] * t177 + 0.5 * h[2] * t190;
+        let t221 = h[12] * t177 + 0.5 * h[2] * t190;
         let t222 = -s5 * t9 + qd[5] * t158 + c5 * t194;
         let t223 = -c5 * t9 - qd[5] * t157 - s5 * t194;
         let t224 = t103 + c4 * (t124 + c4 * t120) - s4 * (t123 - s4 * t166);
         let t225 = -h[1] * t83 + c4 * t168 - s4 * t196;
-        let t226 = h[22] + s4 * t168 + c4 * t196;
+        let t226 = h[23] + s4 * t168 + c4 * t196;
         let t227 = c3 * t215;
         let t228 = s3 * t215;
         let t229 = t217 + c3 * t197;
@@ -11849,7 +11846,7 @@ pub fn mass_matrix_and_bias_with_trig(
         let t263 = -t177 * t212 + t191 * t221 + 0.5 * h[2] * t222 + p.l15 * t235;
         let t264 = c5 * t245 - s5 * t252;
         let t265 = -h[0] * t143 + s3 * t248 + c3 * t249;
-        let t266 = h[24] + t169 - s3 * t249 + c3 * t248;
+        let t266 = h[25] + t169 - s3 * t249 + c3 * t248;
         let t267 = c1 * t260;
         let t268 = s1 * (-p.l5 * t173 + t204)
             + c1 * (-p.l4 * (c2 * t126 + s2 * t127) - s2 * t229 + c2 * t230);
@@ -11863,53 +11860,53 @@ pub fn mass_matrix_and_bias_with_trig(
         let t276 = s1 * (t203 - p.l5 * t183)
             + c1 * (-p.l4 * (t172 + c2 * t145) - s2 * t243 + c2 * t244);
         let t277 = -(p.l2 * s1 * t173 + t268);
-        let t278 = -h[13] * t189 + t269;
-        let t279 = h[13] * t214 + t270;
-        let t280 = h[13] * t236 + t271;
+        let t278 = -h[14] * t189 + t269;
+        let t279 = h[14] * t214 + t270;
+        let t280 = h[14] * t236 + t271;
         let t281 = -s6 * (p.l12 * t214 + p.l13 * (t134 * t158 - t222) + t264);
         let t282 = -h[3]
             * (-p.l12 * t189 + s5 * t245 + p.l13 * (t176 + t223) + c5 * t252);
         let t283 = c2 * t266 + t273;
         let t284 = s2 * t259 + t274;
         let t285 = -(p.l2 * s1 * t183 + t276);
-        let t286 = -h[17] * t156 + t280;
+        let t286 = -h[18] * t156 + t280;
         let t287 = 0.5 * t177 * t192 - p.l14 * t210 - t190 * t221 - p.l15 * t234
-            + h[12] * t247 + t282;
-        let t288 = -t158 * t162 + t157 * t180 + h[14] * t195 + h[15] * t222
-            + h[13] * t264 + p.l12 * t270;
+            + h[13] * t247 + t282;
+        let t288 = -t158 * t162 + t157 * t180 + h[15] * t195 + h[16] * t222
+            + h[14] * t264 + p.l12 * t270;
         let t289 = p.c_skin
             + p.f_skin / ((0.0001 + t87 * t87 + t97 * t97 + t119 * t119).sqrt());
         let t290 = c5 * t278 - s5 * t279;
         let t291 = s5 * t278 + c5 * t279;
-        let t292 = t134 * t162 - t157 * t193 + h[16] * t223 - h[13] * t253 - p.l12 * t271
+        let t292 = t134 * t162 - t157 * t193 + h[17] * t223 - h[14] * t253 - p.l12 * t271
             + p.l13 * t269;
         let t293 = t119 * t289;
         let t294 = t87 * t289;
-        let t295 = h[17] * t159 + t290;
-        let t296 = h[17] * t213 + t291;
-        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[11] * t222
+        let t295 = h[18] * t159 + t290;
+        let t296 = h[18] * t213 + t291;
+        let t297 = -0.5 * t191 * t192 + t190 * t212 + h[12] * t222
             + 0.5 * h[2] * (s6 * t195 + qd[6] * t191 + c6 * t223) + h[3] * (t272 + t281);
         let t298 = s6 * t263 + t288 + c6 * t287;
         let t299 = p.c_skin
             + p.f_skin / ((0.0001 + t114 * t114 + t160 * t160 + t163 * t163).sqrt());
-        let t300 = h[26] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
-        let t301 = h[28] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
+        let t300 = h[27] - 2.0 * t219 + t241 + s2 * t284 + c2 * t283;
+        let t301 = h[29] + c2 * (c2 * t259 - t273) - s2 * (t274 - s2 * t266);
         let t302 = p.l14 * t235 + t297;
         let t303 = c6 * t263 - s6 * t287 + t292;
-        let t304 = t48 * t80 - t113 * t161 + h[20] * t194 - h[17] * t208 + p.l11 * t280
+        let t304 = t48 * t80 - t113 * t161 + h[21] * t194 - h[18] * t208 + p.l11 * t280
             - p.l10 * t291;
-        let t305 = -h[18] * t9 - t80 * t112 + t113 * t140 + h[19] * t195 + h[17] * t233
+        let t305 = -h[19] * t9 - t80 * t112 + t113 * t140 + h[20] * t195 + h[18] * t233
             + p.l10 * t290;
         let t306 = -lambda[5] + qd[5] * p.b_joint + p.fc_joint * tanh[5] + t298;
         let t307 = t114 * t299;
         let t308 = t163 * t299;
         let t309 = c4 * t286 - s4 * t295;
-        let t310 = -t134 * t180 + t158 * t193 + h[15] * t195 - p.l13 * t270 + t302;
-        let t311 = -h[19] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
+        let t310 = -t134 * t180 + t158 * t193 + h[16] * t195 - p.l13 * t270 + t302;
+        let t311 = -h[20] * t9 - t48 * t140 + t112 * t161 + t298 - p.l11 * t290;
         let t312 = -lambda[6] + qd[6] * p.b_joint + p.fc_joint * tanh[6] + t302;
         let t313 = t51 + h[6] * t164 + t296 + t307;
         let t314 = -p.l2 * (-t84 - t220)
-            + s1 * (h[27] - (p.l5 * t43 + p.l4 * t200) + t254)
+            + s1 * (h[28] - (p.l5 * t43 + p.l4 * t200) + t254)
             + c1 * (-p.l5 * t201 - s2 * t283 + c2 * t284);
         let t315 = -t314;
         let t316 = c3 * t89 + s3 * t90 - h[6] * t111 + s4 * t286 + c4 * t295
@@ -11918,35 +11915,35 @@ pub fn mass_matrix_and_bias_with_trig(
         let t318 = t49 + h[9] * t93 + t294 + t313;
         let t319 = t304 - s5 * t303 + c5 * t310;
         let t320 = t305 + c5 * t303 + s5 * t310;
-        let t321 = -h[21] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[4] * t141
+        let t321 = -h[22] * t9 + t74 * t117 - 0.5 * h[1] * t135 - h[4] * t141
             - h[6] * t188 - 0.5 * h[1] * t308 - h[1] * t309;
         let t322 = -lambda[4] + qd[4] * p.b_joint + p.fc_joint * tanh[4] + t320;
         let t323 = t320 + t321;
         let t324 = c3 * t316 - s3 * t317;
-        let t325 = h[29] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
+        let t325 = h[30] + s1 * (s1 * (-2.0 * t69 + t199 + t241) + t267)
             + c1 * (s1 * t260 + c1 * (t241 + t301));
-        let t326 = h[4] * t9 - t74 * t118 + h[22] * t141 + s4 * t311 + c4 * t319;
+        let t326 = h[4] * t9 - t74 * t118 + h[23] * t141 + s4 * t311 + c4 * t319;
         let t327 = 0.5 * h[1] * t51 + t73 * t118 - t34 * t117 + h[6] * t139 + h[1] * t296
             + 0.5 * h[1] * t307 - s4 * t319;
         let t328 = s2 * t16 + c2 * t50 - h[9] * t72 + t97 * t289 + s3 * t316 + c3 * t317;
         let t329 = h[9] * t77 + t88 + t293 + t324;
-        let t330 = -h[23] * t9 + t31 * t35 + t32 * t63 - h[7] * t76 + 0.5 * h[0] * t88
+        let t330 = -h[24] * t9 + t31 * t35 + t32 * t63 - h[7] * t76 + 0.5 * h[0] * t88
             + h[9] * t131 + 0.5 * h[0] * t293 + t323;
         let t331 = -lambda[3] + qd[3] * p.b_joint + p.fc_joint * tanh[3] - t323;
         let t332 = -2.0 * t242 + 2.0 * (-p.l2 * t200 + t242) + t325;
         let t333 = c4 * t311 + t327;
         let t334 = h[0] * t324 + t330;
-        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[9] * t78 - t32 * t79 + h[24] * t75
+        let t335 = -t15 * t35 - 0.5 * h[0] * t49 - h[9] * t78 - t32 * t79 + h[25] * t75
             - 0.5 * h[0] * t294 + c3 * t326;
         let t336 = c2 * t328 - s2 * t329;
         let t337 = -lambda[2] + qd[2] * p.b_joint + p.fc_joint * tanh[2] + t334;
         let t338 = h[7] * t9 - t15 * t63 + t31 * t79 + s3 * t326 + c3 * t333;
         let t339 = -h[0] * t313 - s3 * t333 + t335;
-        let t340 = qd[1] * t5 + h[28] * t11 - h[25] * t8 + t1 * t39 + p.l5 * t318
+        let t340 = qd[1] * t5 + h[29] * t11 - h[26] * t8 + t1 * t39 + p.l5 * t318
             + c2 * t338 - s2 * t339;
-        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[25]
-            + t1 * t27 - h[27] * t9 + p.fc_joint * tanh[1] + c2 * t339;
-        let t342 = -p.l2 * (c1 * (-h[25] * t30 + t318) - s1 * (h[25] * t14 + t336));
+        let t341 = -lambda[1] + qd[1] * p.b_joint + t2 * t5 + 9.81 * c1 * h[26]
+            + t1 * t27 - h[28] * t9 + p.fc_joint * tanh[1] + c2 * t339;
+        let t342 = -p.l2 * (c1 * (-h[26] * t30 + t318) - s1 * (h[26] * t14 + t336));
         let t343 = p.l4 * t336 + s2 * t338 + t341;
         let t344 = s1 * (qd[1] * t27 - t2 * t39 + t334 - p.l5 * t336)
             + c1 * (-p.l4 * (s2 * t328 + c2 * t329) + t340);
@@ -12002,7 +11999,7 @@ pub fn mass_matrix_and_bias_with_trig(
                 m[(6, 3)] = t130;
                 m[(6, 4)] = t110;
                 m[(6, 5)] = t38;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[12];
                 m
             },
             bias: {
@@ -12130,54 +12127,54 @@ pub fn mass_matrix_and_rigid_bias(
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u101 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u102 = u6 + p.m_motor * (0.08333333333333333 * u3 + u5)
             + p.l2 * (p.l2 * p.m_conn + 0.25 * p.l2 * p.m_motor)
             - 2.0 * p.l2 * (0.5 * p.l5 * p.m_conn + p.l5 * u67);
-        let u102 = u3 * (u7 + u67) + u98 + u101;
+        let u103 = u3 * (u7 + u67) + u99 + u102;
         let t0 = qd[0] * s1;
         let t1 = qd[0] * c1;
         let t2 = c6 * u51;
         let t3 = s6 * u51;
-        let t4 = qd[1] * u99;
-        let t5 = s6 * u78;
-        let t6 = s5 * u79;
+        let t4 = qd[1] * u100;
+        let t5 = s6 * u79;
+        let t6 = s5 * u80;
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12190,8 +12187,8 @@ pub fn mass_matrix_and_rigid_bias(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = u100 * t1;
-        let t20 = u85 + t3;
+        let t19 = u101 * t1;
+        let t20 = u86 + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
@@ -12200,14 +12197,14 @@ pub fn mass_matrix_and_rigid_bias(
         let t26 = 2.0 * t14;
         let t27 = 0.5 * c6 * u40 - p.l12 * t2;
         let t28 = 0.5 * s6 * u40 - p.l12 * t3;
-        let t29 = qd[1] * u97 - u99 * t0;
+        let t29 = qd[1] * u98 - u100 * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = u82 + c6 * c6 * u78;
-        let t32 = c5 * u79 - s5 * t2;
+        let t31 = u83 + c6 * c6 * u79;
+        let t32 = c5 * u80 - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = u76 + t14;
+        let t36 = u77 + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12216,10 +12213,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = u95 * t22;
-        let t46 = u76 + t26;
-        let t47 = u84 + s6 * t5 + t26;
-        let t48 = u83 + t28;
+        let t45 = u96 * t22;
+        let t46 = u77 + t26;
+        let t47 = u85 + s6 * t5 + t26;
+        let t48 = u84 + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12232,12 +12229,12 @@ pub fn mass_matrix_and_rigid_bias(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = u93 * t13 - u65 * t23;
-        let t62 = u88 * t37;
+        let t61 = u94 * t13 - u65 * t23;
+        let t62 = u89 * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (u96 + t33);
+        let t66 = s1 * (u97 + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12260,10 +12257,10 @@ pub fn mass_matrix_and_rigid_bias(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -u60 * t24 + u92 * t55;
-        let t90 = u90 * t24 - u60 * t55;
+        let t89 = -u60 * t24 + u93 * t55;
+        let t90 = u91 * t24 - u60 * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = u88 - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = u89 - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -12279,7 +12276,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + u0 * t69;
-        let t108 = u89 * t86;
+        let t108 = u90 * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -12299,12 +12296,12 @@ pub fn mass_matrix_and_rigid_bias(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = u86 * t37 + u88 * t87;
-        let t129 = u83 * t105;
+        let t128 = u87 * t37 + u89 * t87;
+        let t129 = u84 * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = u89 + t75 - s5 * t73 + c5 * t72;
-        let t133 = u86 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47) + s5 * (t40 + s5 * t46);
+        let t132 = u90 + t75 - s5 * t73 + c5 * t72;
+        let t133 = u87 - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47) + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * u0 * t112;
         let t136 = u68 + t112;
@@ -12315,8 +12312,8 @@ pub fn mass_matrix_and_rigid_bias(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = u84 * t126;
-        let t145 = u90 + t77 + t133;
+        let t144 = u85 * t126;
+        let t145 = u91 + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -u1 * t67 + t133;
@@ -12328,13 +12325,13 @@ pub fn mass_matrix_and_rigid_bias(
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
         let t156 = u40 * t143;
-        let t157 = u82 * t105 + u83 * t125;
+        let t157 = u83 * t105 + u84 * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = u93 + t135 + t145;
+        let t163 = u94 + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -12345,7 +12342,7 @@ pub fn mass_matrix_and_rigid_bias(
         let t171 = -u1 * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + u1 * t130;
         let t173 = u1 * t88 + t152;
-        let t174 = u78 * t155;
+        let t174 = u79 * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
         let t177 = u61 - u1 * t33 + t161;
@@ -12354,12 +12351,12 @@ pub fn mass_matrix_and_rigid_bias(
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = u76 * t143 + 0.5 * u40 * t154;
+        let t183 = u77 * t143 + 0.5 * u40 * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -u1 * t65 + c4 * t134 - s4 * t160;
-        let t188 = u92 + s4 * t134 + c4 * t160;
+        let t188 = u93 + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -12401,16 +12398,16 @@ pub fn mass_matrix_and_rigid_bias(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -u79 * t153 + t220;
-        let t229 = u79 * t176 + t221;
-        let t230 = u79 * t197 + t222;
+        let t228 = -u80 * t153 + t220;
+        let t229 = u80 * t176 + t221;
+        let t230 = u80 * t197 + t222;
         let t231 = -u0 * t111 + s3 * t209 + c3 * t210;
-        let t232 = u95 + t135 - s3 * t210 + c3 * t209;
+        let t232 = u96 + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -u85 * t124 + t230;
+        let t236 = -u86 * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -12425,57 +12422,58 @@ pub fn mass_matrix_and_rigid_bias(
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + u78 * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + u84 * t185 - u79 * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + u79 * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + u85 * t185 - u80 * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + u82 * t159 + u83 * t184 + p.l12 * t221
-            + u79 * t227;
-        let t252 = u85 * t127 + t244;
-        let t253 = u85 * t175 + t245;
+        let t251 = -t126 * t129 + t125 * t144 + u83 * t159 + u84 * t184 + p.l12 * t221
+            + u80 * t227;
+        let t252 = u86 * t127 + t244;
+        let t253 = u86 * t175 + t245;
         let t254 = u63 * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + u76 * t184
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + u77 * t184
             + 0.5 * u40 * (s6 * t159 + qd[6] * t155 + c6 * t185) + u51 * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -u86 * t8 - t62 * t86 + t87 * t108 + u88 * t159 + u85 * t195
+        let t258 = -u87 * t8 - t62 * t86 + t87 * t108 + u89 * t159 + u86 * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
         let t260 = -u63 * t85 + s4 * t236 + c4 * t252;
         let t261 = u68 * t69 + t254;
-        let t262 = u97 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = u100 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + u83 * t159 - p.l13 * t221 + t255;
-        let t265 = -u88 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t262 = u98 - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = u101 + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + u84 * t159 - p.l13 * t221 + t255;
+        let t265 = -u89 * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
         let t266 = u63 * t88 + t259;
-        let t267 = -p.l2 * (-t66 - t182) + s1 * (u99 - (p.l5 * t33 + p.l4 * t164) + t216)
+        let t267 = -p.l2 * (-t66 - t182)
+            + s1 * (u100 - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + u89 * t158 - u85 * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + u90 * t158 - u86 * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
         let t272 = -u68 * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -u90 * t8 + t56 * t89 - u60 * t109 - u63 * t152 - u1 * t259 + t270;
+        let t274 = -u91 * t8 + t56 * t89 - u60 * t109 - u63 * t152 - u1 * t259 + t270;
         let t275 = -t274;
         let t276 = u68 * t59 + t271;
-        let t277 = u102 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t277 = u103 + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = u60 * t8 - t56 * t90 + u92 * t109 + s4 * t265 + c4 * t273;
+        let t278 = u60 * t8 - t56 * t90 + u93 * t109 + s4 * t265 + c4 * t273;
         let t279 = t55 * t90 - t24 * t89 + u63 * t107 + u1 * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -u93 * t8 + t22 * t25 + t23 * t45 - u65 * t58 + u68 * t102 + t274
+        let t280 = -u94 * t8 + t22 * t25 + t23 * t45 - u65 * t58 + u68 * t102 + t274
             + u0 * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - u68 * t60 - t23 * t61 + u95 * t57 - u0 * t254
+        let t283 = -t13 * t25 - u68 * t60 - t23 * t61 + u96 * t57 - u0 * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
         let t285 = u65 * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-u96 * t21 + t261) - s1 * (u96 * t12 + t281));
-        let t287 = qd[1] * t4 + u100 * t10 - u96 * t7 + t0 * t29 + p.l5 * t261
+        let t286 = -p.l2 * (c1 * (-u97 * t21 + t261) - s1 * (u97 * t12 + t281));
+        let t287 = qd[1] * t4 + u101 * t10 - u97 * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * u96 + t0 * t19 - u99 * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * u97 + t0 * t19 - u100 * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -12530,7 +12528,7 @@ pub fn mass_matrix_and_rigid_bias(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = u76;
+                m[(6, 6)] = u77;
                 m
             },
             bias: {
@@ -12591,9 +12589,9 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t1 = qd[0] * c1;
         let t2 = c6 * h[3];
         let t3 = s6 * h[3];
-        let t4 = qd[1] * h[27];
-        let t5 = s6 * h[12];
-        let t6 = s5 * h[13];
+        let t4 = qd[1] * h[28];
+        let t5 = s6 * h[13];
+        let t6 = s5 * h[14];
         let t7 = p.l2 * qd[0] * qd[0];
         let t8 = qd[1] * t1;
         let t9 = -t8;
@@ -12606,8 +12604,8 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t16 = p.l10 * t3;
         let t17 = s5 * t3;
         let t18 = c5 * t3;
-        let t19 = h[28] * t1;
-        let t20 = h[17] + t3;
+        let t19 = h[29] * t1;
+        let t20 = h[18] + t3;
         let t21 = qd[1] * qd[1] + t11;
         let t22 = qd[1] * c2 + s2 * t1;
         let t23 = qd[1] * s2 - c2 * t1;
@@ -12616,14 +12614,14 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t26 = 2.0 * t14;
         let t27 = 0.5 * c6 * h[2] - p.l12 * t2;
         let t28 = 0.5 * s6 * h[2] - p.l12 * t3;
-        let t29 = qd[1] * h[26] - h[27] * t0;
+        let t29 = qd[1] * h[27] - h[28] * t0;
         let t30 = -p.l13 * t2 - c6 * t5;
-        let t31 = h[14] + c6 * c6 * h[12];
-        let t32 = c5 * h[13] - s5 * t2;
+        let t31 = h[15] + c6 * c6 * h[13];
+        let t32 = c5 * h[14] - s5 * t2;
         let t33 = t6 + t15;
         let t34 = s4 * t20;
         let t35 = -t6 - t15;
-        let t36 = h[11] + t14;
+        let t36 = h[12] + t14;
         let t37 = qd[4] + t24;
         let t38 = s5 * t27;
         let t39 = -t38;
@@ -12632,10 +12630,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t42 = s4 * t2 + c4 * t17;
         let t43 = c4 * t2 - s4 * t17;
         let t44 = 9.81 * c1 + p.l4 * t12;
-        let t45 = h[24] * t22;
-        let t46 = h[11] + t26;
-        let t47 = h[16] + s6 * t5 + t26;
-        let t48 = h[15] + t28;
+        let t45 = h[25] * t22;
+        let t46 = h[12] + t26;
+        let t47 = h[17] + s6 * t5 + t26;
+        let t48 = h[16] + t28;
         let t49 = p.l11 * t33;
         let t50 = c4 * t32;
         let t51 = p.l4 * t33;
@@ -12648,12 +12646,12 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t58 = c2 * t10 + qd[2] * t22;
         let t59 = t9 + t22 * t23;
         let t60 = 9.81 * s1 - p.l4 * t21;
-        let t61 = h[23] * t13 - h[7] * t23;
-        let t62 = h[19] * t37;
+        let t61 = h[24] * t13 - h[7] * t23;
+        let t62 = h[20] * t37;
         let t63 = t7 - 2.0 * p.l4 * t10 - p.l5 * (t0 * t0 + t11);
         let t64 = t34 + t50;
         let t65 = c4 * t20 - s4 * t32;
-        let t66 = s1 * (h[25] + t33);
+        let t66 = s1 * (h[26] + t33);
         let t67 = -t34 - t50;
         let t68 = t31 - p.l11 * t35;
         let t69 = t13 * t23 - t57;
@@ -12676,10 +12674,10 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t86 = c4 * t55 - s4 * t56;
         let t87 = s4 * t55 + c4 * t56;
         let t88 = t8 + t55 * t56;
-        let t89 = -h[4] * t24 + h[22] * t55;
-        let t90 = h[21] * t24 - h[4] * t55;
+        let t89 = -h[4] * t24 + h[23] * t55;
+        let t90 = h[22] * t24 - h[4] * t55;
         let t91 = -2.0 * t16 + t31 + t75;
-        let t92 = h[19] - (p.l11 * t3 + p.l10 * t33) + t74;
+        let t92 = h[20] - (p.l11 * t3 + p.l10 * t33) + t74;
         let t93 = s4 * t76;
         let t94 = c4 * t76;
         let t95 = -t93;
@@ -12695,7 +12693,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t105 = qd[5] + t87;
         let t106 = -s2 * t70 + c2 * t71;
         let t107 = t60 + h[0] * t69;
-        let t108 = h[20] * t86;
+        let t108 = h[21] * t86;
         let t109 = s3 * t58 + qd[3] * t56 + c3 * t57;
         let t110 = c3 * t58 - qd[3] * t55 - s3 * t57;
         let t111 = -t79 + c3 * t78;
@@ -12715,12 +12713,12 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t125 = s5 * t37 + c5 * t86;
         let t126 = c5 * t37 - s5 * t86;
         let t127 = t9 + t86 * t87;
-        let t128 = h[18] * t37 + h[19] * t87;
-        let t129 = h[15] * t105;
+        let t128 = h[19] * t37 + h[20] * t87;
+        let t129 = h[16] * t105;
         let t130 = t24 * t55 + t110;
         let t131 = -p.l11 * t32 + s5 * t72 + c5 * t73;
-        let t132 = h[20] + t75 - s5 * t73 + c5 * t72;
-        let t133 = h[18] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
+        let t132 = h[21] + t75 - s5 * t73 + c5 * t72;
+        let t133 = h[19] - 2.0 * t49 + t75 + c5 * (t38 + c5 * t47)
             + s5 * (t40 + s5 * t46);
         let t134 = t94 + s4 * t91;
         let t135 = 2.0 * h[0] * t112;
@@ -12732,8 +12730,8 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t141 = t126 * t126;
         let t142 = t105 * t125;
         let t143 = qd[6] + t125;
-        let t144 = h[16] * t126;
-        let t145 = h[21] + t77 + t133;
+        let t144 = h[17] * t126;
+        let t145 = h[22] + t77 + t133;
         let t146 = s2 * t136;
         let t147 = t137 - s2 * t113;
         let t148 = -h[1] * t67 + t133;
@@ -12745,13 +12743,13 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t154 = s6 * t105 + c6 * t126;
         let t155 = c6 * t105 - s6 * t126;
         let t156 = h[2] * t143;
-        let t157 = h[14] * t105 + h[15] * t125;
+        let t157 = h[15] * t105 + h[16] * t125;
         let t158 = -qd[4] * t87 - s4 * t110 + c4 * t109;
         let t159 = qd[4] * t86 + c4 * t110 + s4 * t109;
         let t160 = t93 + c4 * t132;
         let t161 = s4 * t92 + c4 * t131;
         let t162 = c4 * t92 - s4 * t131;
-        let t163 = h[23] + t135 + t145;
+        let t163 = h[24] + t135 + t145;
         let t164 = t137 + t146;
         let t165 = -t138 + c2 * t136;
         let t166 = -t137 - t146;
@@ -12762,7 +12760,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t171 = -h[1] * t85 + s3 * t123 + c3 * t122;
         let t172 = t107 + h[1] * t130;
         let t173 = h[1] * t88 + t152;
-        let t174 = h[12] * t155;
+        let t174 = h[13] * t155;
         let t175 = t104 - t158;
         let t176 = t125 * t126 + t159;
         let t177 = h[5] - h[1] * t33 + t161;
@@ -12771,12 +12769,12 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t180 = c3 * t162;
         let t181 = p.l5 * t164;
         let t182 = c1 * t165;
-        let t183 = h[11] * t143 + 0.5 * h[2] * t154;
+        let t183 = h[12] * t143 + 0.5 * h[2] * t154;
         let t184 = -s5 * t8 + qd[5] * t126 + c5 * t158;
         let t185 = -c5 * t8 - qd[5] * t125 - s5 * t158;
         let t186 = t77 + c4 * (t95 + c4 * t91) - s4 * (t94 - s4 * t132);
         let t187 = -h[1] * t65 + c4 * t134 - s4 * t160;
-        let t188 = h[22] + s4 * t134 + c4 * t160;
+        let t188 = h[23] + s4 * t134 + c4 * t160;
         let t189 = c3 * t177;
         let t190 = s3 * t177;
         let t191 = t179 + c3 * t161;
@@ -12818,16 +12816,16 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t225 = p.l4 * t166 + t216;
         let t226 = p.l4 * t147 + c2 * t204 + s2 * t205;
         let t227 = c5 * t206 - s5 * t213;
-        let t228 = -h[13] * t153 + t220;
-        let t229 = h[13] * t176 + t221;
-        let t230 = h[13] * t197 + t222;
+        let t228 = -h[14] * t153 + t220;
+        let t229 = h[14] * t176 + t221;
+        let t230 = h[14] * t197 + t222;
         let t231 = -h[0] * t111 + s3 * t209 + c3 * t210;
-        let t232 = h[24] + t135 - s3 * t210 + c3 * t209;
+        let t232 = h[25] + t135 - s3 * t210 + c3 * t209;
         let t233 = c1 * t224;
         let t234 = s1 * (-p.l5 * t139 + t168)
             + c1 * (-p.l4 * (c2 * t97 + s2 * t98) - s2 * t191 + c2 * t192);
         let t235 = c6 * (-p.l13 * (t125 * t125 + t141) + p.l12 * t197 + t214);
-        let t236 = -h[17] * t124 + t230;
+        let t236 = -h[18] * t124 + t230;
         let t237 = s2 * t231;
         let t238 = c2 * t231;
         let t239 = -(p.l2 * s1 * t166 + s1 * (t163 - p.l5 * t166) + t233);
@@ -12842,59 +12840,59 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
         let t246 = c2 * t232 + t237;
         let t247 = s2 * t223 + t238;
         let t248 = -(p.l2 * s1 * t147 + t240);
-        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[12] * t207 + t243;
-        let t250 = t105 * t129 - t125 * t157 + h[16] * t185 - h[13] * t214 + c6 * t215
+        let t249 = 0.5 * t143 * t156 - t154 * t183 + h[13] * t207 + t243;
+        let t250 = t105 * t129 - t125 * t157 + h[17] * t185 - h[14] * t214 + c6 * t215
             + p.l13 * t220 - p.l12 * t222;
-        let t251 = -t126 * t129 + t125 * t144 + h[14] * t159 + h[15] * t184
-            + p.l12 * t221 + h[13] * t227;
-        let t252 = h[17] * t127 + t244;
-        let t253 = h[17] * t175 + t245;
+        let t251 = -t126 * t129 + t125 * t144 + h[15] * t159 + h[16] * t184
+            + p.l12 * t221 + h[14] * t227;
+        let t252 = h[18] * t127 + t244;
+        let t253 = h[18] * t175 + t245;
         let t254 = h[6] * t130 + t253;
-        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[11] * t184
+        let t255 = -0.5 * t155 * t156 + t154 * t174 + h[12] * t184
             + 0.5 * h[2] * (s6 * t159 + qd[6] * t155 + c6 * t185) + h[3] * (t235 + t242);
         let t256 = t250 - s6 * t249;
         let t257 = s6 * t215 + t251 + c6 * t249;
-        let t258 = -h[18] * t8 - t62 * t86 + t87 * t108 + h[19] * t159 + h[17] * t195
+        let t258 = -h[19] * t8 - t62 * t86 + t87 * t108 + h[20] * t159 + h[18] * t195
             + p.l10 * t244;
         let t259 = c4 * t236 - s4 * t252;
         let t260 = -h[6] * t85 + s4 * t236 + c4 * t252;
         let t261 = h[9] * t69 + t254;
-        let t262 = h[26] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
-        let t263 = h[28] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
-        let t264 = -t105 * t144 + t126 * t157 + h[15] * t159 - p.l13 * t221 + t255;
-        let t265 = -h[19] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
+        let t262 = h[27] - 2.0 * t181 + t202 + s2 * t247 + c2 * t246;
+        let t263 = h[29] + c2 * (c2 * t223 - t237) - s2 * (t238 - s2 * t232);
+        let t264 = -t105 * t144 + t126 * t157 + h[16] * t159 - p.l13 * t221 + t255;
+        let t265 = -h[20] * t8 - t37 * t108 + t86 * t128 - p.l11 * t244 + t257;
         let t266 = h[6] * t88 + t259;
         let t267 = -p.l2 * (-t66 - t182)
-            + s1 * (h[27] - (p.l5 * t33 + p.l4 * t164) + t216)
+            + s1 * (h[28] - (p.l5 * t33 + p.l4 * t164) + t216)
             + c1 * (-p.l5 * t165 - s2 * t246 + c2 * t247);
         let t268 = -t267;
-        let t269 = t37 * t62 - t87 * t128 + h[20] * t158 - h[17] * t172 + p.l11 * t230
+        let t269 = t37 * t62 - t87 * t128 + h[21] * t158 - h[18] * t172 + p.l11 * t230
             - p.l10 * t245 + c5 * t264;
         let t270 = t258 + c5 * t256 + s5 * t264;
         let t271 = c3 * t260 - s3 * t266;
         let t272 = -h[9] * t54 + s3 * t260 + c3 * t266;
         let t273 = -s5 * t256 + t269;
-        let t274 = -h[21] * t8 + t56 * t89 - h[4] * t109 - h[6] * t152 - h[1] * t259
+        let t274 = -h[22] * t8 + t56 * t89 - h[4] * t109 - h[6] * t152 - h[1] * t259
             + t270;
         let t275 = -t274;
         let t276 = h[9] * t59 + t271;
-        let t277 = h[29] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
+        let t277 = h[30] + s1 * (s1 * (-2.0 * t51 + t163 + t202) + t233)
             + c1 * (s1 * t224 + c1 * (t202 + t263));
-        let t278 = h[4] * t8 - t56 * t90 + h[22] * t109 + s4 * t265 + c4 * t273;
+        let t278 = h[4] * t8 - t56 * t90 + h[23] * t109 + s4 * t265 + c4 * t273;
         let t279 = t55 * t90 - t24 * t89 + h[6] * t107 + h[1] * t253 + c4 * t265
             - s4 * t273;
-        let t280 = -h[23] * t8 + t22 * t25 + t23 * t45 - h[7] * t58 + h[9] * t102 + t274
+        let t280 = -h[24] * t8 + t22 * t25 + t23 * t45 - h[7] * t58 + h[9] * t102 + t274
             + h[0] * t271;
         let t281 = c2 * t272 - s2 * t276;
         let t282 = -2.0 * t203 + 2.0 * (-p.l2 * t164 + t203) + t277;
-        let t283 = -t13 * t25 - h[9] * t60 - t23 * t61 + h[24] * t57 - h[0] * t254
+        let t283 = -t13 * t25 - h[9] * t60 - t23 * t61 + h[25] * t57 - h[0] * t254
             + c3 * t278;
         let t284 = -s3 * t279 + t283;
         let t285 = h[7] * t8 - t13 * t45 + t22 * t61 + c3 * t279 + s3 * t278;
-        let t286 = -p.l2 * (c1 * (-h[25] * t21 + t261) - s1 * (h[25] * t12 + t281));
-        let t287 = qd[1] * t4 + h[28] * t10 - h[25] * t7 + t0 * t29 + p.l5 * t261
+        let t286 = -p.l2 * (c1 * (-h[26] * t21 + t261) - s1 * (h[26] * t12 + t281));
+        let t287 = qd[1] * t4 + h[29] * t10 - h[26] * t7 + t0 * t29 + p.l5 * t261
             - p.l4 * (s2 * t272 + c2 * t276) - s2 * t284;
-        let t288 = t1 * t4 + 9.81 * c1 * h[25] + t0 * t19 - h[27] * t8 + p.l4 * t281
+        let t288 = t1 * t4 + 9.81 * c1 * h[26] + t0 * t19 - h[28] * t8 + p.l4 * t281
             + s2 * t285 + c2 * t284;
         let t289 = s1 * (qd[1] * t19 - t1 * t29 + t280 - p.l5 * t281) + t286;
         let t290 = -(t289 + c1 * (c2 * t285 + t287));
@@ -12949,7 +12947,7 @@ pub fn mass_matrix_and_rigid_bias_with_trig(
                 m[(6, 3)] = t101;
                 m[(6, 4)] = t84;
                 m[(6, 5)] = t28;
-                m[(6, 6)] = h[11];
+                m[(6, 6)] = h[12];
                 m
             },
             bias: {
@@ -17711,7 +17709,7 @@ pub fn base_parameters(p: &Params) -> ::nalgebra::SVector<f64, 61> {
 }
 /// The partial derivatives of [`rigid_body_torque`] (M q̈ + C q̇ + g): `dtau_dq[(i, j)]` = ∂τ_i/∂q_j, `dtau_dqd[(i, j)]` = ∂τ_i/∂q̇_j (∂τ/∂q̈ is [`mass_matrix`]), what numeric libraries call the RNEA derivatives. Exact, from differentiating the Newton–Euler pass symbolically (forward mode over its intermediate vectors).
 ///
-/// Cost: 2203 additions, 2989 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
+/// Cost: 2171 additions, 2918 multiplications, 0 divisions, 0 square roots, 12 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives(
@@ -17802,43 +17800,47 @@ pub fn rigid_body_torque_derivatives(
         let u68 = 0.5 * p.l6 * p.m_motor + p.m_conn * u16 + 0.012208 * u41 + u0 * u62;
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u104 = -u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         let t0 = qd[0] * c1;
         let t1 = t0 * t0;
         let t2 = qd[1] * qd[1] + t1;
@@ -17912,7 +17914,7 @@ pub fn rigid_body_torque_derivatives(
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
         let t72 = u51 * (t55 * t51 - t71);
-        let t73 = -u79 * t48 + t72;
+        let t73 = -u80 * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
@@ -17928,10 +17930,10 @@ pub fn rigid_body_torque_derivatives(
         let t86 = u51 * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = u79 * t76 + t88;
+        let t89 = u80 * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = u85 * t41 + t91;
+        let t92 = u86 * t41 + t91;
         let t93 = u63 * t26 + t92;
         let t94 = u68 * t14 + t93;
         let t95 = t65 + t15 * t8;
@@ -17942,7 +17944,7 @@ pub fn rigid_body_torque_derivatives(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = u85 * t99 + t102;
+        let t103 = u86 * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -17951,8 +17953,8 @@ pub fn rigid_body_torque_derivatives(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = u79 * t108 + t111;
-        let t113 = -u85 * t106 + t112;
+        let t112 = u80 * t108 + t111;
+        let t113 = -u86 * t106 + t112;
         let t114 = s4 * t113;
         let t115 = -u63 * t97 + t114 + t104;
         let t116 = c3 * t115;
@@ -17972,1418 +17974,1385 @@ pub fn rigid_body_torque_derivatives(
         let t130 = -u68 * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
-        let t133 = c2 * t3;
-        let t134 = t61 + t62;
-        let t135 = -qd[2] * t133 - s2 * t134;
-        let t136 = t9 * t133 - t0 * t8 - t135;
-        let t137 = s2 * t3;
-        let t138 = -c3 * t137 + s3 * t133;
-        let t139 = -qd[2] * t137 + c2 * t134;
-        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
-        let t141 = t19 * t138 - t0 * t18 + t140;
-        let t142 = s3 * t137 + c3 * t133;
-        let t143 = s4 * t138 + c4 * t142;
-        let t144 = t39 * t143 - t0 * t32;
-        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
-        let t147 = t144 - t146;
-        let t148 = -c5 * t0;
-        let t149 = c4 * t138 - s4 * t142;
-        let t150 = t148 - s5 * t149;
-        let t151 = s6 * t143 + c6 * t150;
-        let t152 = -s5 * t0;
-        let t153 = t152 + c5 * t149;
-        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
-        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
-        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
-        let t157 = u51 * (t55 * t151 + t153 * t51 - t156);
-        let t158 = 2.0 * t150 * t46;
-        let t159 = 2.0 * t143 * t42 + t158;
-        let t160 = -u79 * t159 + t157;
-        let t161 = c6 * t143 - s6 * t150;
-        let t162 = u51 * (2.0 * t153 * t55 + 2.0 * t161 * t77);
-        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
-        let t164 = u51 * (t151 * t77 + t161 * t51 + t163);
-        let t165 = -c6 * t162 - s6 * t164;
-        let t166 = t153 * t46 + t150 * t54 + t155;
-        let t167 = u79 * t166 + t165;
-        let t168 = s5 * t160 + c5 * t167;
-        let t169 = u85 * t147 + t168;
-        let t170 = u63 * t141 + t169;
-        let t171 = u68 * t136 + t170;
-        let t172 = t3 * t3;
-        let t173 = t1 - t172;
-        let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = 2.0 * t149 * t45;
-        let t176 = -2.0 * t0 * t39 + t175;
-        let t177 = -s6 * t162 + c6 * t164;
-        let t178 = t42 * t153 + t143 * t54;
-        let t179 = t178 - t154;
-        let t180 = u79 * t179 + t177;
-        let t181 = -u85 * t176 + t180;
-        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t183 = t11 + t149 * t32 + t143 * t45;
-        let t184 = c5 * t160 - s5 * t167;
-        let t185 = u85 * t183 + t184;
-        let t186 = -u63 * t182 + s4 * t181 + c4 * t185;
+        let t133 = t3 * t3;
+        let t134 = t1 - t133;
+        let t135 = c2 * t3;
+        let t136 = t61 + t62;
+        let t137 = -qd[2] * t135 - s2 * t136;
+        let t138 = t9 * t135 - t0 * t8 - t137;
+        let t139 = s2 * t3;
+        let t140 = -c3 * t139 + s3 * t135;
+        let t141 = -qd[2] * t139 + c2 * t136;
+        let t142 = -qd[3] * t140 - s3 * t137 + c3 * t141;
+        let t143 = t19 * t140 - t0 * t18 + t142;
+        let t144 = s3 * t139 + c3 * t135;
+        let t145 = s4 * t140 + c4 * t144;
+        let t146 = qd[3] * t144 + c3 * t137 + s3 * t141;
+        let t147 = -qd[4] * t145 + c4 * t146 - s4 * t142;
+        let t148 = t39 * t145 - t0 * t32;
+        let t149 = t148 - t147;
+        let t150 = -c5 * t0;
+        let t151 = c4 * t140 - s4 * t144;
+        let t152 = t150 - s5 * t151;
+        let t153 = 2.0 * t152 * t46;
+        let t154 = 2.0 * t145 * t42 + t153;
+        let t155 = s6 * t145 + c6 * t152;
+        let t156 = -s5 * t0;
+        let t157 = t156 + c5 * t151;
+        let t158 = c5 * t11 - qd[5] * t157 - s5 * t147;
+        let t159 = qd[4] * t151 + s4 * t146 + c4 * t142;
+        let t160 = -qd[6] * t155 + c6 * t159 - s6 * t158;
+        let t161 = u51 * (t55 * t155 + t157 * t51 - t160);
+        let t162 = -u80 * t154 + t161;
+        let t163 = t152 * t54 + t157 * t46 + t159;
+        let t164 = c6 * t145 - s6 * t152;
+        let t165 = u51 * (2.0 * t157 * t55 + 2.0 * t164 * t77);
+        let t166 = s5 * t11 + qd[5] * t152 + c5 * t147;
+        let t167 = u51 * (t164 * t51 + t155 * t77 + t166);
+        let t168 = -c6 * t165 - s6 * t167;
+        let t169 = u80 * t163 + t168;
+        let t170 = s5 * t162 + c5 * t169;
+        let t171 = u86 * t149 + t170;
+        let t172 = u63 * t143 + t171;
+        let t173 = u68 * t138 + t172;
+        let t174 = t11 + t135 * t15 - t139 * t8;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t144 * t30;
+        let t176 = t11 + t145 * t45 + t151 * t32;
+        let t177 = c5 * t162 - s5 * t169;
+        let t178 = u86 * t176 + t177;
+        let t179 = 2.0 * t151 * t45;
+        let t180 = -2.0 * t0 * t39 + t179;
+        let t181 = t42 * t157 + t145 * t54;
+        let t182 = t181 - t158;
+        let t183 = -s6 * t165 + c6 * t167;
+        let t184 = u80 * t182 + t183;
+        let t185 = -u86 * t180 + t184;
+        let t186 = -u63 * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
-        let t188 = t187 + t138 * t30 + t142 * t18;
-        let t189 = c4 * t181 - s4 * t185;
+        let t188 = t187 + t144 * t18 + t140 * t30;
+        let t189 = c4 * t185 - s4 * t178;
         let t190 = u63 * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
         let t192 = u68 * t174 + t191;
-        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t139 * t15;
         let t194 = -u68 * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * u96 * t4 + t171) - s1 * (-u96 * t2 + t94)
-            - (s1 * (u96 * t173 + t195) + c1 * (u96 * t5 + t132));
-        let t197 = c2 * t124;
-        let t198 = s2 * t130;
-        let t199 = p.l2 * qd[0] * qd[0];
-        let t200 = qd[1] * u99;
-        let t201 = qd[1] * u97 - u99 * t3;
-        let t202 = t3 * t201;
-        let t203 = u65 * t9;
-        let t204 = u93 * t9 - u65 * t8;
-        let t205 = -t10;
-        let t206 = qdd[0] * p.l2;
-        let t207 = c1 * t206;
-        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
-        let t209 = u90 * t19 - u60 * t18;
-        let t210 = t30 * t209;
-        let t211 = u86 * t39 + u88 * t32;
-        let t212 = u88 * t39;
-        let t213 = t208 + u0 * t14;
-        let t214 = t213 + u1 * t26;
-        let t215 = u84 * t46;
-        let t216 = u82 * t42 + u83 * t54;
-        let t217 = t46 * t216;
-        let t218 = c6 * t69;
-        let t219 = s6 * t60;
-        let t220 = qd[6] * t77;
-        let t221 = u40 * t55;
-        let t222 = u78 * t77;
-        let t223 = t42 * t46;
-        let t224 = t39 * t45;
-        let t225 = -s1 * t206;
-        let t226 = 9.81 * c1;
-        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t228 = -s2 * t227;
-        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
-        let t230 = c2 * t229;
-        let t231 = t228 + t230;
-        let t232 = u0 * t95 + t231;
-        let t233 = c3 * t232;
-        let t234 = c2 * t227;
-        let t235 = s2 * t229;
-        let t236 = -u0 * t127 + t234 + t235;
-        let t237 = s3 * t236;
-        let t238 = -u1 * t97 + t237 + t233;
-        let t239 = c4 * t238;
-        let t240 = -s3 * t232;
-        let t241 = c3 * t236;
-        let t242 = t240 + t241;
-        let t243 = u1 * t117 + t242;
-        let t244 = -s4 * t243;
-        let t245 = t239 + t244;
-        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
-        let t247 = -s5 * t246;
-        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
-        let t249 = c5 * t248;
-        let t250 = t249 + t247;
-        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
-        let t252 = s4 * t238;
-        let t253 = c4 * t243;
-        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
-        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
-        let t256 = -0.5 * t77 * t221 + t51 * t222 + u76 * t85
-            + 0.5 * u40 * (t220 + t219 + t218) + u51 * (c6 * t255 - s6 * t251);
-        let t257 = -t42 * t215 + t217 + u83 * t60 - p.l13 * t88 + t256;
-        let t258 = c5 * t257;
-        let t259 = u83 * t42;
-        let t260 = u76 * t55 + 0.5 * u40 * t51;
-        let t261 = t77 * t260;
-        let t262 = -t55 * t222 + t261 + 0.5 * u40 * t85;
-        let t263 = c6 * t262;
-        let t264 = c5 * t246;
-        let t265 = s5 * t248;
-        let t266 = -u51 * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
-        let t267 = 0.5 * t55 * t221 - t51 * t260 + u78 * t71 + t266;
-        let t268 = -s6 * t267;
-        let t269 = t42 * t259 - t54 * t216 + u84 * t69 - u79 * t254 + t263 + t268;
-        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
-        let t271 = -s5 * t270;
-        let t272 = t39 * t212 - t32 * t211 - u85 * t214 + u89 * t38 + t271 + t258;
-        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
-        let t274 = c4 * t273;
-        let t275 = u89 * t45;
-        let t276 = t45 * t211;
-        let t277 = s6 * t262;
-        let t278 = c6 * t267;
-        let t279 = -t46 * t259 + t54 * t215 + u82 * t60 + u83 * t84 + t277 + u79 * t250
-            + t278;
-        let t280 = u88 * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
-        let t281 = s4 * t280;
-        let t282 = -u60 * t66 - t210 + u92 * t36 + t281 + t274;
-        let t283 = c3 * t282;
-        let t284 = u60 * t19;
-        let t285 = -t284;
-        let t286 = t285 + u92 * t18;
-        let t287 = -s4 * t273;
-        let t288 = c4 * t280;
-        let t289 = t18 * t209 - t19 * t286 + u63 * t213 + u1 * t92 + t288 + t287;
-        let t290 = -s3 * t289;
-        let t291 = -t9 * t203 - t8 * t204 - u68 * t208 + u95 * t13 + t290 + t283;
-        let t292 = -u0 * t93 + t291;
-        let t293 = -s2 * t292;
-        let t294 = u95 * t15;
-        let t295 = t15 * t204;
-        let t296 = s3 * t282;
-        let t297 = c3 * t289;
-        let t298 = -u65 * t65 - t9 * t294 + t295 + t297 + t296;
-        let t299 = c2 * t298;
-        let t300 = qd[1] * t200 - u96 * t199 + u100 * t11 + t202 + p.l5 * t94 + t299
-            + t293;
-        let t301 = t0 * t201;
-        let t302 = -u86 * t0;
-        let t303 = t302 + u88 * t143;
-        let t304 = u89 * t149;
-        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t306 = t305 + u0 * t136;
-        let t307 = t306 + u1 * t141;
-        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t309 = -9.81 * s1 - t207;
-        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t311 = p.l4 * (t63 - t134);
-        let t312 = -u0 * t193 + s2 * t311 + c2 * t310;
-        let t313 = c2 * t311 - s2 * t310;
-        let t314 = u0 * t174 + t313;
-        let t315 = -u1 * t182 + s3 * t312 + c3 * t314;
-        let t316 = c3 * t312 - s3 * t314;
-        let t317 = u1 * t188 + t316;
-        let t318 = c4 * t315 - s4 * t317;
-        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
-        let t320 = -u51
-            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
-        let t321 = u40 * t153;
-        let t322 = u76 * t153 + 0.5 * u40 * t151;
-        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
-            + u78 * t156 + t320;
-        let t324 = c5 * t308 - s5 * t319;
-        let t325 = u84 * t150;
-        let t326 = u83 * t143;
-        let t327 = u78 * t161;
-        let t328 = t77 * t322 + 0.5 * u40 * t163 + t161 * t260
-            - (t55 * t327 + t153 * t222);
-        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + u82 * t155
-            + u83 * t163 + u79 * t324 + s6 * t328;
-        let t330 = p.l12 * t165 + t329 + c6 * t323;
-        let t331 = u88 * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
-            + t330;
-        let t332 = -p.l11 * t184 + t331;
-        let t333 = -u90 * t0;
-        let t334 = t333 - u60 * t138;
-        let t335 = u60 * t0;
-        let t336 = t335 + u92 * t138;
-        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
-        let t338 = u82 * t143 + u83 * t153;
-        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + u84 * t154
-            - u79 * t337 + c6 * t328;
-        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
-        let t341 = u88 * t0;
-        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
-        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
-        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
-            + u76 * t163 + 0.5 * u40 * (qd[6] * t161 + s6 * t155 + c6 * t154);
-        let t345 = t344 + u51 * (c6 * t343 - t342);
-        let t346 = t46 * t338 + u83 * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
-            - p.l13 * t165 + t345;
-        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - u85 * t307
-            + u89 * t146 + c5 * t346;
-        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
-        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + u63 * t306
-            - s4 * t348;
-        let t350 = u1 * t169 + c4 * t332 + t349;
-        let t351 = -u93 * t0;
-        let t352 = t351 - u65 * t133;
-        let t353 = u95 * t137;
-        let t354 = -u60 * t11 - (t30 * t334 + t142 * t209) + u92 * t145 + s4 * t332
-            + c4 * t348;
-        let t355 = -u65 * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
-            + s3 * t354;
-        let t356 = c3 * t350 + t355;
-        let t357 = u99 * t0;
-        let t358 = u65 * t0;
-        let t359 = -(-t9 * t358 - t0 * t203) + u95 * t135 - u68 * t305
-            - (t8 * t352 + t133 * t204);
-        let t360 = t359 - u0 * t170 + c3 * t354 - s3 * t350;
-        let t361 = -t3 * t357 + u100 * t134 + t301 + p.l5 * t171 + c2 * t356 - s2 * t360;
-        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
-            - s1 * (-p.l4 * (t198 + t197) + t300);
-        let t363 = u100 * t0;
-        let t364 = s5 * t257;
-        let t365 = c5 * t270;
-        let t366 = u86 * t67 - t212 * t45 + t32 * t275 + u88 * t59 + u85 * t245 + t365
-            + t364;
-        let t367 = u90 * t66 + t30 * t286 - u60 * t36 - u63 * t242 + p.l10 * t102
-            - u1 * t120 + t366;
-        let t368 = t15 * t203 + t8 * t294 + u93 * t65 - u65 * t23 + u68 * t231 + t367
-            + u0 * t123;
-        let t369 = u100 * t3;
-        let t370 = u86 * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
-            + u88 * t155 + u85 * t318;
-        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
-        let t372 = u90 * t11 + t30 * t336 + t142 * t286 - u60 * t145 - u63 * t316
-            - u1 * t189 + t371;
-        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + u93 * t11 + t133 * t294
-            - u65 * t139 + u68 * t313 + t372;
-        let t374 = u0 * t191 + t373;
-        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
-        let t376 = s1 * t375
-            + c1 * (qdd[1] * u99 + qd[1] * t363 - t301 + t368 - p.l5 * t132);
-        let t377 = -(t376 - p.l2 * t196 + t362);
-        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + u96 * t309 + u99 * t11
-            + c2 * t360;
-        let t379 = p.l4 * t195 + s2 * t356 + t378;
-        let t380 = -t372;
-        let t381 = -t20 - t21 - t22;
-        let t382 = t9 * t15 - t381;
-        let t383 = -t6 + t7;
-        let t384 = t28 + c3 * t383;
-        let t385 = qd[2] * t383 + t12;
-        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
-        let t387 = t19 * t384 + t386;
-        let t388 = t16 - s3 * t383;
-        let t389 = s4 * t384 + c4 * t388;
-        let t390 = t39 * t389;
-        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
-        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
-        let t393 = t390 - t392;
-        let t394 = c4 * t384 - s4 * t388;
-        let t395 = s5 * t394;
-        let t396 = s6 * t389 - c6 * t395;
-        let t397 = c5 * t394;
-        let t398 = -qd[5] * t397 - s5 * t392;
-        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
-        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
-        let t401 = u51 * (t55 * t396 + t397 * t51 - t400);
-        let t402 = -2.0 * t395 * t46;
-        let t403 = 2.0 * t389 * t42 + t402;
-        let t404 = -u79 * t403 + t401;
-        let t405 = c6 * t389 + s6 * t395;
-        let t406 = u51 * (2.0 * t397 * t55 + 2.0 * t405 * t77);
-        let t407 = -qd[5] * t395 + c5 * t392;
-        let t408 = u51 * (t396 * t77 + t405 * t51 + t407);
-        let t409 = -c6 * t406 - s6 * t408;
-        let t410 = t397 * t46 - t395 * t54 + t399;
-        let t411 = u79 * t410 + t409;
-        let t412 = s5 * t404 + c5 * t411;
-        let t413 = u85 * t393 + t412;
-        let t414 = u63 * t387 + t413;
-        let t415 = u68 * t382 + t414;
-        let t416 = t126 + t8 * t383;
-        let t417 = t45 * t394;
-        let t418 = -s6 * t406 + c6 * t408;
-        let t419 = t42 * t397 + t389 * t54;
-        let t420 = t419 - t398;
-        let t421 = u79 * t420 + t418;
-        let t422 = -2.0 * u85 * t417 + t421;
-        let t423 = t30 * t388;
-        let t424 = t32 * t394 + t45 * t389;
-        let t425 = c5 * t404 - s5 * t411;
-        let t426 = u85 * t424 + t425;
-        let t427 = -2.0 * u63 * t423 + s4 * t422 + c4 * t426;
-        let t428 = t30 * t384 + t18 * t388;
-        let t429 = c4 * t422 - s4 * t426;
-        let t430 = u63 * t428 + t429;
-        let t431 = c3 * t427 - s3 * t430;
-        let t432 = u68 * t416 + t431;
-        let t433 = t15 * t383;
-        let t434 = -2.0 * u68 * t433 + s3 * t427 + c3 * t430;
-        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
-        let t436 = u65 * t15;
-        let t437 = u0 * t382;
-        let t438 = u88 * t389;
-        let t439 = u89 * t394;
-        let t440 = t437 + u1 * t387;
-        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
-        let t442 = -2.0 * u0 * t433 + t228 + t230;
-        let t443 = -t234 - t235;
-        let t444 = u0 * t416 + t443;
-        let t445 = -2.0 * u1 * t423 + s3 * t442 + c3 * t444;
-        let t446 = -s3 * t444 + c3 * t442;
-        let t447 = u1 * t428 + t446;
-        let t448 = c4 * t445 - s4 * t447;
-        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
-        let t450 = -u51
-            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
-        let t451 = u40 * t397;
-        let t452 = u76 * t397 + 0.5 * u40 * t396;
-        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
-            + u78 * t400 + t450;
-        let t454 = c5 * t441 - s5 * t449;
-        let t455 = u84 * t395;
-        let t456 = u83 * t389;
-        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + u82 * t399
-            + u83 * t407 + u79 * t454;
-        let t458 = u78 * t405;
-        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
-            + 0.5 * u40 * t407;
-        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
-        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
-        let t462 = u60 * t384;
-        let t463 = u92 * t384;
-        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
-        let t465 = u82 * t389 + u83 * t397;
-        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + u84 * t398
-            - u79 * t464 + c6 * t459;
-        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
-        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
-        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
-        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
-            + u76 * t407 + 0.5 * u40 * (qd[6] * t405 + s6 * t399 + c6 * t398);
-        let t471 = t470 + u51 * (c6 * t469 - s6 * t468);
-        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + u83 * t399
-            + t471;
-        let t473 = -p.l13 * t409 + t472;
-        let t474 = -(t32 * t438 + t389 * t211) - u85 * t440 + u89 * t392 - s5 * t467
-            + c5 * t473;
-        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
-        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + u63 * t437 + c4 * t461
-            - s4 * t475;
-        let t477 = u1 * t413 + t476;
-        let t478 = u95 * t383;
-        let t479 = -(-t30 * t462 + t388 * t209) + u92 * t391 + s4 * t461 + c4 * t475;
-        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
-        let t481 = u95 * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
-        let t482 = -u0 * t414 + t481;
-        let t483 = c1
-            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
-                + c2 * t480 - (c2 * t292 + s2 * t482));
-        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + u88 * t399 + u85 * t448
-            + c5 * t467 + s5 * t473;
-        let t485 = p.l10 * t425 + t484;
-        let t486 = t30 * t463 + t388 * t286 - u60 * t391 - u63 * t446 - u1 * t429 + t485;
-        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - u65 * t385 + u68 * t443
-            + u0 * t431 + t486;
-        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
-        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
-        let t490 = -t486;
-        let t491 = -t35 - t33 - t34;
-        let t492 = t19 * t30 + t491;
-        let t493 = -t17 - t16;
-        let t494 = t44 + c4 * t493;
-        let t495 = t39 * t494;
-        let t496 = qd[3] * t493 + t24;
-        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
-        let t498 = t495 - t497;
-        let t499 = t31 - s4 * t493;
-        let t500 = s5 * t499;
-        let t501 = s6 * t494 - c6 * t500;
-        let t502 = c5 * t499;
-        let t503 = -qd[5] * t502 - s5 * t497;
-        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
-        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
-        let t506 = u51 * (t55 * t501 + t502 * t51 - t505);
-        let t507 = -2.0 * t500 * t46;
-        let t508 = 2.0 * t494 * t42 + t507;
-        let t509 = -u79 * t508 + t506;
-        let t510 = c6 * t494 + s6 * t500;
-        let t511 = u51 * (2.0 * t502 * t55 + 2.0 * t510 * t77);
-        let t512 = -qd[5] * t500 + c5 * t497;
-        let t513 = u51 * (t501 * t77 + t510 * t51 + t512);
-        let t514 = -c6 * t511 - s6 * t513;
-        let t515 = t502 * t46 - t500 * t54 + t504;
-        let t516 = u79 * t515 + t514;
-        let t517 = s5 * t509 + c5 * t516;
-        let t518 = u85 * t498 + t517;
-        let t519 = u63 * t492 + t518;
-        let t520 = t45 * t499;
-        let t521 = -s6 * t511 + c6 * t513;
-        let t522 = t42 * t502 + t494 * t54;
-        let t523 = t522 - t503;
-        let t524 = u79 * t523 + t521;
-        let t525 = -2.0 * u85 * t520 + t524;
-        let t526 = t30 * t493;
-        let t527 = t32 * t499 + t45 * t494;
-        let t528 = c5 * t509 - s5 * t516;
-        let t529 = u85 * t527 + t528;
-        let t530 = -2.0 * u63 * t526 + s4 * t525 + c4 * t529;
-        let t531 = t96 + t18 * t493;
-        let t532 = c4 * t525 - s4 * t529;
-        let t533 = u63 * t531 + t532;
-        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
-        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
-        let t536 = c2 * t535 - s2 * t534;
-        let t537 = u60 * t30;
-        let t538 = u92 * t30;
-        let t539 = u88 * t494;
-        let t540 = u89 * t499;
-        let t541 = u1 * t492;
-        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
-        let t543 = -2.0 * u1 * t526 + t241 + t240;
-        let t544 = -t233 - t237;
-        let t545 = u1 * t531 + t544;
-        let t546 = c4 * t543 - s4 * t545;
-        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
-        let t548 = -u51
-            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
-        let t549 = u40 * t502;
-        let t550 = u76 * t502 + 0.5 * u40 * t501;
-        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
-            + u78 * t505 + t548;
-        let t552 = c5 * t542 - s5 * t547;
-        let t553 = u84 * t500;
-        let t554 = u83 * t494;
-        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + u82 * t504
-            + u83 * t512 + u79 * t552;
-        let t556 = u78 * t510;
-        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
-            + 0.5 * u40 * t512;
-        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
-        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
-        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
-        let t561 = u82 * t494 + u83 * t502;
-        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + u84 * t503
-            - u79 * t560 + c6 * t557;
-        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
-        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
-        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
-        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
-            + u76 * t512 + 0.5 * u40 * (qd[6] * t510 + s6 * t504 + c6 * t503);
-        let t567 = t566 + u51 * (c6 * t565 - s6 * t564);
-        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + u83 * t504
-            + t567;
-        let t569 = -p.l13 * t514 + t568;
-        let t570 = -(t32 * t539 + t494 * t211) - u85 * t541 + u89 * t497 - s5 * t563
-            + c5 * t569;
-        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
-        let t572 = -t18 * t537 - t19 * t538 + t210 + u1 * t518 + c4 * t559 - s4 * t571;
-        let t573 = -(-t30 * t537 + t493 * t209) + u92 * t496 + s4 * t559 + c4 * t571;
-        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
-        let t575 = -u0 * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
-        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + u88 * t504 + u85 * t546
-            + c5 * t563 + s5 * t569;
-        let t577 = p.l10 * t528 + t576;
-        let t578 = t30 * t538 + t493 * t286 - u60 * t496 - u63 * t544 - u1 * t532 + t577;
-        let t579 = t578 + u0 * t534;
-        let t580 = s1 * (t579 - p.l5 * t536)
-            + c1
-                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
-        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
-        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
-        let t583 = -t578;
-        let t584 = -t58 - t56 - t57;
-        let t585 = t224 - t584;
-        let t586 = s6 * t45;
-        let t587 = -t27;
-        let t588 = t587 - t31;
-        let t589 = s5 * t588;
-        let t590 = t586 - c6 * t589;
-        let t591 = c5 * t588;
-        let t592 = -qd[5] * t591 - s5 * t584;
-        let t593 = qd[4] * t588 + t37;
-        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
-        let t595 = u51 * (t55 * t590 + t591 * t51 - t594);
-        let t596 = -2.0 * t589 * t46;
-        let t597 = 2.0 * t45 * t42 + t596;
-        let t598 = -u79 * t597 + t595;
-        let t599 = c6 * t45;
-        let t600 = t599 + s6 * t589;
-        let t601 = u51 * (2.0 * t591 * t55 + 2.0 * t600 * t77);
-        let t602 = -qd[5] * t589 + c5 * t584;
-        let t603 = u51 * (t590 * t77 + t600 * t51 + t602);
-        let t604 = -c6 * t601 - s6 * t603;
-        let t605 = t591 * t46 - t589 * t54 + t593;
-        let t606 = u79 * t605 + t604;
-        let t607 = s5 * t598 + c5 * t606;
-        let t608 = u85 * t585 + t607;
-        let t609 = t45 * t588;
-        let t610 = -s6 * t601 + c6 * t603;
-        let t611 = t42 * t591 + t45 * t54;
-        let t612 = t611 - t592;
-        let t613 = u79 * t612 + t610;
-        let t614 = -2.0 * u85 * t609 + t613;
-        let t615 = t105 + t32 * t588;
-        let t616 = c5 * t598 - s5 * t606;
-        let t617 = u85 * t615 + t616;
-        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
-        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
-        let t620 = c3 * t618 - s3 * t619;
-        let t621 = s3 * t618 + c3 * t619;
-        let t622 = -s2 * t620 + c2 * t621;
-        let t623 = u88 * t45;
-        let t624 = u89 * t588;
-        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
-        let t626 = -t252 - t253;
-        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
-        let t628 = -u51
-            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
-        let t629 = u40 * t591;
-        let t630 = u76 * t591 + 0.5 * u40 * t590;
-        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
-            + u78 * t594 + t628;
-        let t632 = u83 * t45;
-        let t633 = c5 * t625 - s5 * t627;
-        let t634 = u84 * t589;
-        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + u82 * t593
-            + u83 * t602 + u79 * t633;
-        let t636 = u78 * t600;
-        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
-            + 0.5 * u40 * t602;
-        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
-        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
-        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
-        let t641 = u82 * t45;
-        let t642 = t641 + u83 * t591;
-        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + u84 * t592
-            - u79 * t640 + c6 * t637;
-        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
-        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
-        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
-        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
-            + u76 * t602 + 0.5 * u40 * (qd[6] * t600 + s6 * t593 + c6 * t592);
-        let t648 = t647 + u51 * (c6 * t646 - s6 * t645);
-        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + u83 * t593
-            + t648;
-        let t650 = -p.l13 * t604 + t649;
-        let t651 = -(t32 * t623 + t276) + u89 * t584 + p.l11 * t613 - s5 * t644
-            + c5 * t650;
-        let t652 = -p.l10 * t607 + t651;
-        let t653 = u1 * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
-        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
-        let t655 = c3 * t653 + s3 * t654;
-        let t656 = -u0 * t608 - s3 * t653 + c3 * t654;
-        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + u88 * t593 + u85 * t626
-            + c5 * t644 + s5 * t650;
-        let t658 = p.l10 * t616 + t657;
-        let t659 = -u1 * t619 + t658;
-        let t660 = t659 + u0 * t620;
-        let t661 = s1 * (t660 - p.l5 * t622)
-            + c1
-                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
-        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
-        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
-        let t664 = -t659;
-        let t665 = -t53 - t52;
-        let t666 = c6 * t665;
-        let t667 = -t82 - t83 - t81;
-        let t668 = -qd[6] * t666 - s6 * t667;
-        let t669 = u51 * (t55 * t666 + t46 * t51 - t668);
-        let t670 = t46 * t665;
-        let t671 = -2.0 * u79 * t670 + t669;
-        let t672 = s6 * t665;
-        let t673 = u51 * (2.0 * t46 * t55 - 2.0 * t672 * t77);
-        let t674 = qd[5] * t665 + t68;
-        let t675 = u51 * (t666 * t77 - t672 * t51 + t674);
-        let t676 = -c6 * t673 - s6 * t675;
-        let t677 = t47 + t54 * t665;
-        let t678 = u79 * t677 + t676;
-        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
-        let t680 = -s6 * t673 + c6 * t675;
-        let t681 = t223 - t667;
-        let t682 = u79 * t681 + t680;
-        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
-        let t684 = s4 * t682 + c4 * t683;
-        let t685 = c4 * t682 - s4 * t683;
-        let t686 = c3 * t684 - s3 * t685;
-        let t687 = c3 * t685 + s3 * t684;
-        let t688 = -s2 * t686 + c2 * t687;
-        let t689 = u40 * t46;
-        let t690 = -u51 * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
-        let t691 = u76 * t46;
-        let t692 = t691 + 0.5 * u40 * t666;
-        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
-            + u78 * t668 + t690;
-        let t694 = -t265 - t264;
-        let t695 = u84 * t665;
-        let t696 = u78 * t672;
-        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
-            + 0.5 * u40 * t674;
-        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + u83 * t674 + s6 * t697
-            + u79 * t694 + c6 * t693;
-        let t699 = p.l12 * t676 + t698;
-        let t700 = t699 - p.l11 * t683;
-        let t701 = u83 * t46;
-        let t702 = -(t54 * t701 + t217) + u84 * t667 + c6 * t697 + p.l13 * t669
-            - s6 * t693;
-        let t703 = -p.l12 * t680 + t702;
-        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
-        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
-        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
-            + u76 * t674 + 0.5 * u40 * (-qd[6] * t672 + c6 * t667);
-        let t707 = t706 + u51 * t705;
-        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
-        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
-        let t710 = u1 * t679 + c4 * t700 - s4 * t709;
-        let t711 = s4 * t700 + c4 * t709;
-        let t712 = c3 * t710 + s3 * t711;
-        let t713 = -u0 * t679 - s3 * t710 + c3 * t711;
-        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
-        let t715 = -u1 * t685 + t714;
-        let t716 = u0 * t686 + t715;
-        let t717 = s1 * (-p.l5 * t688 + t716)
-            + c1
-                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
-        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
-        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
-        let t720 = -t715;
-        let t721 = -t220 - t219 - t218;
-        let t722 = u51 * (t55 * t77 - t721);
-        let t723 = -t50 - t49;
-        let t724 = u51 * t77 * t723;
-        let t725 = u51 * (t78 + t51 * t723);
-        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
-        let t727 = s5 * t722 + c5 * t726;
-        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
-        let t729 = c5 * t722 - s5 * t726;
-        let t730 = s4 * t728 + c4 * t729;
-        let t731 = c4 * t728 - s4 * t729;
-        let t732 = c3 * t730 - s3 * t731;
-        let t733 = c3 * t731 + s3 * t730;
-        let t734 = -s2 * t732 + c2 * t733;
-        let t735 = u40 * t77;
-        let t736 = -(0.5 * t51 * t735 + t261) + u78 * t721;
-        let t737 = u78 * t723;
-        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
-        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
-        let t740 = -p.l11 * t729 + t739;
-        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
-        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
-            + 0.5 * u40 * (qd[6] * t723 + t70) + u51 * (-s6 * t255 - c6 * t251);
-        let t743 = -p.l13 * t726 + t742;
-        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
-        let t745 = u1 * t727 + c4 * t740 - s4 * t744;
-        let t746 = s4 * t740 + c4 * t744;
-        let t747 = c3 * t745 + s3 * t746;
-        let t748 = -u0 * t727 - s3 * t745 + c3 * t746;
-        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
-        let t750 = -u1 * t731 + t749;
-        let t751 = u0 * t732 + t750;
-        let t752 = s1 * (-p.l5 * t734 + t751)
-            + c1
-                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
-        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
-        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
-        let t755 = -t750;
-        let t756 = c1 * t0;
-        let t757 = s1 * t0 + c1 * t3;
-        let t758 = c1 * c2;
-        let t759 = qd[1] * s1;
-        let t760 = qd[2] * t758 - s2 * t759;
-        let t761 = -t758 * t9 - t760 - s1 * t8;
-        let t762 = c1 * s2;
-        let t763 = c3 * t762 - s3 * t758;
-        let t764 = qd[2] * t762 + c2 * t759;
-        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
-        let t766 = t19 * t763 + t765 - s1 * t18;
-        let t767 = -s3 * t762 - c3 * t758;
-        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
-        let t769 = s4 * t763 + c4 * t767;
-        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
-        let t771 = t39 * t769 - s1 * t32;
-        let t772 = t771 - t770;
-        let t773 = c4 * t763 - s4 * t767;
-        let t774 = -s1 * c5 - s5 * t773;
-        let t775 = 2.0 * t774 * t46;
-        let t776 = 2.0 * t769 * t42 + t775;
-        let t777 = -s1 * s5 + c5 * t773;
-        let t778 = s6 * t769 + c6 * t774;
-        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
-        let t780 = qd[1] * c1;
-        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
-        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
-        let t783 = u51 * (t778 * t55 + t777 * t51 - t782);
-        let t784 = -u79 * t776 + t783;
-        let t785 = t779 + t777 * t46 + t774 * t54;
-        let t786 = c6 * t769 - s6 * t774;
-        let t787 = u51 * (2.0 * t777 * t55 + 2.0 * t786 * t77);
-        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
-        let t789 = u51 * (t788 + t778 * t77 + t786 * t51);
-        let t790 = -c6 * t787 - s6 * t789;
-        let t791 = u79 * t785 + t790;
-        let t792 = s5 * t784 + c5 * t791;
-        let t793 = u85 * t772 + t792;
-        let t794 = u63 * t766 + t793;
-        let t795 = u68 * t761 + t794;
-        let t796 = -t780;
-        let t797 = t796 + t762 * t8 - t758 * t15;
-        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
-        let t799 = 2.0 * t773 * t45;
-        let t800 = -2.0 * s1 * t39 + t799;
-        let t801 = t777 * t42 + t769 * t54;
-        let t802 = t801 - t781;
-        let t803 = -s6 * t787 + c6 * t789;
-        let t804 = u79 * t802 + t803;
-        let t805 = -u85 * t800 + t804;
-        let t806 = t796 + t773 * t32 + t769 * t45;
-        let t807 = c5 * t784 - s5 * t791;
-        let t808 = u85 * t806 + t807;
-        let t809 = -u63 * t798 + s4 * t805 + c4 * t808;
-        let t810 = t780 + t763 * t30 + t767 * t18;
-        let t811 = c4 * t805 - s4 * t808;
-        let t812 = u63 * t810 + t811;
-        let t813 = c3 * t809 - s3 * t812;
-        let t814 = u68 * t797 + t813;
-        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
-        let t816 = -u68 * t815 + s3 * t809 + c3 * t812;
-        let t817 = c2 * t816 - s2 * t814;
-        let t818 = -p.l2 * (c1 * (-2.0 * u96 * t756 + t795) - s1 * (u96 * t757 + t817));
-        let t819 = qd[0] * p.l2;
-        let t820 = s1 * u99;
-        let t821 = u89 * t773;
-        let t822 = -s1 * u86 + u88 * t769;
-        let t823 = u40 * t777;
-        let t824 = u76 * t777 + 0.5 * u40 * t778;
-        let t825 = p.l4 * t756;
-        let t826 = -2.0 * t825 + u0 * t761;
-        let t827 = t826 + u1 * t766;
-        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
-        let t829 = p.l4 * t757;
-        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
-        let t831 = c2 * t829 - u0 * t815 + s2 * t830;
-        let t832 = -s2 * t829 + c2 * t830;
-        let t833 = u0 * t797 + t832;
-        let t834 = -u1 * t798 + s3 * t831 + c3 * t833;
-        let t835 = c3 * t831 - s3 * t833;
-        let t836 = u1 * t810 + t835;
-        let t837 = c4 * t834 - s4 * t836;
-        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
-        let t839 = -u51
-            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
-        let t840 = 0.5 * (t823 * t55 + t777 * t221) + u78 * t782
-            - (t51 * t824 + t778 * t260) + t839;
-        let t841 = u84 * t774;
-        let t842 = u83 * t769;
-        let t843 = c5 * t828 - s5 * t838;
-        let t844 = u78 * t786;
-        let t845 = 0.5 * u40 * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
-            + t786 * t260;
-        let t846 = t841 * t54 + u82 * t779 - (t774 * t259 + t842 * t46) + t777 * t215
-            + u83 * t788 + s6 * t845 + u79 * t843;
-        let t847 = p.l12 * t790 + t846 + c6 * t840;
-        let t848 = -u88 * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
-            + t847;
-        let t849 = -p.l11 * t807 + t848;
-        let t850 = s1 * u60 + u92 * t763;
-        let t851 = -s1 * u90 - u60 * t763;
-        let t852 = u82 * t769 + u83 * t777;
-        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
-        let t854 = t842 * t42 + t769 * t259 + u84 * t781 - (t54 * t852 + t777 * t216)
-            - u79 * t853 + c6 * t845;
-        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
-        let t856 = s1 * u88;
-        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
-        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
-        let t859 = t844 * t51 + u76 * t788 + t778 * t222
-            - 0.5 * (t786 * t221 + t823 * t77)
-            + 0.5 * u40 * (qd[6] * t786 + s6 * t779 + c6 * t781);
-        let t860 = t859 + u51 * (c6 * t858 - t857);
-        let t861 = t46 * t852 + u83 * t779 - (t42 * t841 + t769 * t215) + t774 * t216
-            - p.l13 * t790 + t860;
-        let t862 = -t856 * t39 - s1 * t212 + u89 * t770 - u85 * t827
-            - (t32 * t822 + t769 * t211) + c5 * t861;
-        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
-        let t864 = t18 * t851 + u63 * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
-            - s4 * t863;
-        let t865 = u1 * t793 + c4 * t849 + t864;
-        let t866 = u95 * t762;
-        let t867 = -s1 * u93 + u65 * t758;
-        let t868 = u60 * t780 + u92 * t768 - (t30 * t851 + t767 * t209) + s4 * t849
-            + c4 * t863;
-        let t869 = u65 * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
-            + s3 * t868;
-        let t870 = c3 * t865 + t869;
-        let t871 = s1 * u65;
-        let t872 = 2.0 * u68 * t825 + u95 * t760 - (-t871 * t9 - s1 * t203)
-            - (t8 * t867 - t758 * t204);
-        let t873 = t872 - u0 * t794 + c3 * t868 - s3 * t865;
-        let t874 = -2.0 * u96 * t819 + u100 * t759 - t3 * t820 + s1 * t201 + c2 * t870
-            - s2 * t873;
-        let t875 = c1 * u100;
-        let t876 = -u86 * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
-            + u88 * t779 + u85 * t837;
-        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
-        let t878 = -u90 * t780 + t30 * t850 - u60 * t768 + t767 * t286 - u63 * t835
-            - u1 * t811 + t877;
-        let t879 = -u93 * t780 + t762 * t203 - t871 * t15 + t866 * t8 - u65 * t764
-            - t758 * t294 + u68 * t832 + t878;
-        let t880 = u0 * t813 + t879;
-        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
-        let t882 = s1 * t881
-            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
-        let t883 = -(t818 + t882);
-        let t884 = -u99 * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
-            + s2 * t870 + c2 * t873;
-        let t885 = -t878;
-        let t886 = -qd[2] * s2 - t137;
-        let t887 = s2 * t9 - t886;
-        let t888 = c2 * c3 + s2 * s3;
-        let t889 = qd[2] * c2 + t133;
-        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
-        let t891 = t888 * t19 + t890;
-        let t892 = -c2 * s3 + s2 * c3;
-        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
-        let t894 = s4 * t888 + c4 * t892;
-        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
-        let t896 = t39 * t894;
-        let t897 = t896 - t895;
-        let t898 = c4 * t888 - s4 * t892;
-        let t899 = s5 * t898;
-        let t900 = -2.0 * t899 * t46;
-        let t901 = 2.0 * t894 * t42 + t900;
-        let t902 = c5 * t898;
-        let t903 = s6 * t894 - c6 * t899;
-        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
-        let t905 = t148 - qd[5] * t902 - s5 * t895;
-        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
-        let t907 = u51 * (t903 * t55 + t902 * t51 - t906);
-        let t908 = -u79 * t901 + t907;
-        let t909 = t904 + t902 * t46 - t899 * t54;
-        let t910 = c6 * t894 + s6 * t899;
-        let t911 = u51 * (2.0 * t902 * t55 + 2.0 * t910 * t77);
-        let t912 = t152 - qd[5] * t899 + c5 * t895;
-        let t913 = u51 * (t912 + t903 * t77 + t910 * t51);
-        let t914 = -c6 * t911 - s6 * t913;
-        let t915 = u79 * t909 + t914;
-        let t916 = s5 * t908 + c5 * t915;
-        let t917 = u85 * t897 + t916;
-        let t918 = u63 * t891 + t917;
-        let t919 = u68 * t887 + t918;
-        let t920 = -t0;
-        let t921 = t920 + c2 * t8 + s2 * t15;
-        let t922 = t892 * t30;
-        let t923 = t898 * t45;
-        let t924 = t902 * t42 + t894 * t54;
-        let t925 = t924 - t905;
-        let t926 = -s6 * t911 + c6 * t913;
-        let t927 = u79 * t925 + t926;
-        let t928 = -2.0 * u85 * t923 + t927;
-        let t929 = t920 + t898 * t32 + t894 * t45;
-        let t930 = c5 * t908 - s5 * t915;
-        let t931 = u85 * t929 + t930;
-        let t932 = -2.0 * u63 * t922 + s4 * t928 + c4 * t931;
-        let t933 = t0 + t888 * t30 + t892 * t18;
-        let t934 = c4 * t928 - s4 * t931;
-        let t935 = u63 * t933 + t934;
-        let t936 = c3 * t932 - s3 * t935;
-        let t937 = u68 * t921 + t936;
-        let t938 = c2 * t15;
-        let t939 = -2.0 * u68 * t938 + s3 * t932 + c3 * t935;
-        let t940 = c2 * t939 - s2 * t937;
-        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t919) - s1 * t940);
-        let t942 = s2 * u65;
-        let t943 = c2 * u95;
-        let t944 = qd[1] * p.l4;
-        let t945 = -2.0 * t944 + u0 * t887;
-        let t946 = u60 * t888;
-        let t947 = u92 * t888;
-        let t948 = u89 * t898;
-        let t949 = u88 * t894;
-        let t950 = u40 * t902;
-        let t951 = u76 * t902 + 0.5 * u40 * t903;
-        let t952 = t945 + u1 * t891;
-        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
-        let t954 = p.l4 * t3;
-        let t955 = c2 * t954;
-        let t956 = -2.0 * t955 + u0 * t921;
-        let t957 = -2.0 * s2 * t954 - 2.0 * u0 * t938;
-        let t958 = c3 * t957 - s3 * t956;
-        let t959 = u1 * t933 + t958;
-        let t960 = s3 * t957 - 2.0 * u1 * t922 + c3 * t956;
-        let t961 = c4 * t960 - s4 * t959;
-        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
-        let t963 = -u51
-            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
-        let t964 = 0.5 * (t950 * t55 + t902 * t221) + u78 * t906
-            - (t951 * t51 + t903 * t260) + t963;
-        let t965 = u84 * t899;
-        let t966 = u83 * t894;
-        let t967 = c5 * t953 - s5 * t962;
-        let t968 = -t965 * t54 + u82 * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
-            + u83 * t912 + u79 * t967;
-        let t969 = u78 * t910;
-        let t970 = 0.5 * u40 * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
-            + t910 * t260;
-        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
-        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
-        let t973 = u82 * t894 + u83 * t902;
-        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
-        let t975 = t966 * t42 + t894 * t259 + u84 * t905 - (t973 * t54 + t902 * t216)
-            - u79 * t974 + c6 * t970;
-        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
-        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
-        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
-        let t979 = t969 * t51 + u76 * t912 + t903 * t222
-            - 0.5 * (t910 * t221 + t950 * t77)
-            + 0.5 * u40 * (qd[6] * t910 + s6 * t904 + c6 * t905);
-        let t980 = t979 + u51 * (c6 * t978 - s6 * t977);
-        let t981 = t973 * t46 + u83 * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
-            + t980;
-        let t982 = -p.l13 * t914 + t981;
-        let t983 = -u85 * t952 + u89 * t895 - (t949 * t32 + t894 * t211) - s5 * t976
-            + c5 * t982;
-        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
-        let t985 = -t19 * t947 - t946 * t18 + u63 * t945 + t888 * t209 + c4 * t972
-            - s4 * t984;
-        let t986 = u1 * t917 + t985;
-        let t987 = t335 + u92 * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
-            + c4 * t984;
-        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
-        let t989 = 2.0 * u68 * t944 + u95 * t886 - (-t942 * t8 + s2 * t204) + c3 * t987;
-        let t990 = -u0 * t918 - s3 * t986 + t989;
-        let t991 = t369 + 2.0 * t200 + u97 * t3 + p.l5 * t919
-            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
-        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + u88 * t904
-            + u85 * t961 + c5 * t976 + s5 * t982;
-        let t993 = p.l10 * t930 + t992;
-        let t994 = t333 + t947 * t30 - u60 * t893 + t892 * t286 - u63 * t958 - u1 * t934
-            + t993;
-        let t995 = t351 - 2.0 * u68 * t955 + c2 * t203 + t943 * t8 - u65 * t889
-            + s2 * t294 + u0 * t936 + t994;
-        let t996 = s1 * (t363 - u97 * t0 + t995 - p.l5 * t940) + c1 * t991;
-        let t997 = -(t941 + t996);
-        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
-        let t999 = -t994;
-        let t1000 = u63 * t18;
-        let t1001 = t28 - t29;
-        let t1002 = c4 * t1001 + t587;
-        let t1003 = t32 - t1002;
-        let t1004 = t43 + s4 * t1001;
-        let t1005 = s5 * t46;
-        let t1006 = c5 * t54;
-        let t1007 = t1005 + t1006;
-        let t1008 = t1004 + t1007;
-        let t1009 = s5 * t55;
-        let t1010 = c5 * s6;
-        let t1011 = t1010 * t77;
-        let t1012 = u51 * (2.0 * t1009 - 2.0 * t1011);
-        let t1013 = -c6 * t1012;
-        let t1014 = qd[5] * c5;
-        let t1015 = t1014 + c5 * t1002;
-        let t1016 = c5 * c6;
-        let t1017 = t1016 * t77;
-        let t1018 = t1010 * t51;
-        let t1019 = t1017 - t1018;
-        let t1020 = u51 * (t1015 + t1019);
-        let t1021 = t1013 - s6 * t1020;
-        let t1022 = u79 * t1008 + t1021;
-        let t1023 = qd[5] * s5;
-        let t1024 = -t1023;
-        let t1025 = t1024 - s5 * t1002;
-        let t1026 = qd[6] * t1016;
-        let t1027 = -t1026;
-        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
-        let t1029 = t1016 * t55;
-        let t1030 = s5 * t51;
-        let t1031 = t1029 + t1030;
-        let t1032 = u51 * (-t1028 + t1031);
-        let t1033 = c5 * t46;
-        let t1034 = u79 * t1033;
-        let t1035 = -2.0 * t1034;
-        let t1036 = t1035 + t1032;
-        let t1037 = s5 * t1036 + c5 * t1022;
-        let t1038 = u85 * t1003 + t1037;
-        let t1039 = 2.0 * t1000 + t1038;
-        let t1040 = 2.0 * u68 * t8 + t1039;
-        let t1041 = u63 * t19;
-        let t1042 = u85 * t39;
-        let t1043 = -2.0 * t1042;
-        let t1044 = s5 * t42;
-        let t1045 = t1044 - t1025;
-        let t1046 = -s6 * t1012;
-        let t1047 = t1046 + c6 * t1020;
-        let t1048 = u79 * t1045 + t1047;
-        let t1049 = t1043 + t1048;
-        let t1050 = c5 * t1036 - s5 * t1022;
-        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
-        let t1052 = c4 * t1049 - s4 * t1050;
-        let t1053 = c3 * t1051 - s3 * t1052;
-        let t1054 = -2.0 * u68 * t9 + c3 * t1052 + s3 * t1051;
-        let t1055 = -s2 * t1053 + c2 * t1054;
-        let t1056 = u0 * t8;
-        let t1057 = u90 * t18;
-        let t1058 = u86 * t45;
-        let t1059 = t1058 - t275;
-        let t1060 = u0 * t9;
-        let t1061 = c3 * t1060;
-        let t1062 = u1 * t19;
-        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
-        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
-        let t1065 = t1064 + p.l11 * (t45 - t1004);
-        let t1066 = u1 * t18;
-        let t1067 = 2.0 * t1056 + 2.0 * t1066;
-        let t1068 = t1067 + p.l10 * t1003;
-        let t1069 = -s5 * t1065 + c5 * t1068;
-        let t1070 = u40 * t1016;
-        let t1071 = s5 * u76;
-        let t1072 = t1071 + 0.5 * t1070;
-        let t1073 = t1010 * t260;
-        let t1074 = s5 * t222;
-        let t1075 = u78 * t1010;
-        let t1076 = t1075 * t55;
-        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
-        let t1078 = 0.5 * u40 * t1015 + t1077;
-        let t1079 = s5 * t215;
-        let t1080 = c5 * u84;
-        let t1081 = t1080 * t54;
-        let t1082 = c5 * t259;
-        let t1083 = -t1082 + t1081 + t1079;
-        let t1084 = s5 * t221;
-        let t1085 = s5 * u40;
-        let t1086 = t1085 * t55;
-        let t1087 = t1016 * t260;
-        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
-        let t1089 = p.l12 * t1033;
-        let t1090 = -2.0 * t1089;
-        let t1091 = -u51 * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
-        let t1092 = u78 * t1028 + t1091 + t1088;
-        let t1093 = u82 * t1004 + u83 * t1015 + t1083 + u79 * t1069 + p.l12 * t1021
-            + c6 * t1092 + s6 * t1078;
-        let t1094 = t1059 - p.l11 * t1050 + t1093;
-        let t1095 = u86 * t32;
-        let t1096 = 2.0 * t212 - t1095;
-        let t1097 = s5 * t216;
-        let t1098 = s5 * u83;
-        let t1099 = t1098 * t54;
-        let t1100 = -(t1099 + t1097);
-        let t1101 = p.l10 * t39;
-        let t1102 = -2.0 * t1101;
-        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
-        let t1104 = u84 * t1025 - u79 * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
-            - s6 * t1092 + c6 * t1078;
-        let t1105 = c5 * t216;
-        let t1106 = t1098 * t46;
-        let t1107 = t1080 * t42;
-        let t1108 = -t1107 + t1106 + t1105;
-        let t1109 = c5 * t42;
-        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
-        let t1111 = s5 * t54;
-        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
-        let t1113 = qd[6] * t1010;
-        let t1114 = -t1113;
-        let t1115 = t1010 * t221;
-        let t1116 = t1085 * t77;
-        let t1117 = t1016 * t222;
-        let t1118 = t1075 * t51;
-        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
-        let t1120 = u76 * t1015 + 0.5 * u40 * (t1114 + s6 * t1004 + c6 * t1025) + t1119;
-        let t1121 = t1120 + u51 * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
-        let t1122 = u83 * t1004 + t1108 - p.l13 * t1021 + t1121;
-        let t1123 = u89 * t1002 - u85 * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
-            + c5 * t1122 - s5 * t1104;
-        let t1124 = 2.0 * u63 * t1056 + t1057 - (t285 + t286) + u1 * t1038 + c4 * t1094
-            - s4 * t1123;
-        let t1125 = u90 * t30;
-        let t1126 = -t1125 + u92 * t1001 + s4 * t1094 + c4 * t1123;
-        let t1127 = u93 * t15 - t294 + c3 * t1124 + s3 * t1126;
-        let t1128 = -u95 * t8 - 2.0 * t203 - u93 * t8 - u0 * t1039 - s3 * t1124
-            + c3 * t1126;
-        let t1129 = -t623 + u88 * t1004 + u85 * t1064 + p.l10 * t1050 + s5 * t1122
-            + c5 * t1104;
-        let t1130 = 2.0 * u63 * t1061 - t537 - u60 * t1001 - u1 * t1052 + t1129;
-        let t1131 = u0 * t1053 + t1130;
-        let t1132 = s1 * (t1131 - p.l5 * t1055)
-            + c1
-                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
-                    - s2 * t1128);
-        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
-        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
-        let t1135 = -t1130;
-        let t1136 = u85 * t32;
-        let t1137 = t44 - t43;
-        let t1138 = s5 * t32;
-        let t1139 = t1023 - t1138;
-        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
-        let t1141 = u51 * (-t1029 - t1140 - t1030);
-        let t1142 = 2.0 * t1034 + t1141;
-        let t1143 = t1137 - t1005 - t1006;
-        let t1144 = u51 * (-2.0 * t1009 + 2.0 * t1011);
-        let t1145 = c5 * t32;
-        let t1146 = -t1014 + t1145;
-        let t1147 = u51 * (t1146 + t1018 - t1017);
-        let t1148 = -c6 * t1144 - s6 * t1147;
-        let t1149 = u79 * t1143 + t1148;
-        let t1150 = s5 * t1142 + c5 * t1149;
-        let t1151 = -2.0 * t1136 + t1150;
-        let t1152 = -2.0 * t1000 + t1151;
-        let t1153 = -t1044;
-        let t1154 = t1153 - t1139;
-        let t1155 = -s6 * t1144 + c6 * t1147;
-        let t1156 = u79 * t1154 + t1155;
-        let t1157 = 2.0 * t1042 + t1156;
-        let t1158 = c5 * t1142 - s5 * t1149;
-        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
-        let t1160 = c4 * t1157 - s4 * t1158;
-        let t1161 = c3 * t1159 - s3 * t1160;
-        let t1162 = c3 * t1160 + s3 * t1159;
-        let t1163 = -s2 * t1161 + c2 * t1162;
-        let t1164 = c4 * t1062;
-        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
-        let t1166 = p.l10 * t32;
-        let t1167 = -2.0 * t1066 - 2.0 * t1166;
-        let t1168 = -s5 * t1165 + c5 * t1167;
-        let t1169 = -t1071 - 0.5 * t1070;
-        let t1170 = 0.5 * u40 * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
-        let t1171 = -u51
-            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
-        let t1172 = u78 * t1140 + 0.5 * (-t1086 - t1084) + t1171 - (t1169 * t51 - t1087);
-        let t1173 = u82 * t1137 + t1082 - t1081 + u83 * t1146 - t1079 + u79 * t1168
-            + s6 * t1170 + c6 * t1172;
-        let t1174 = p.l12 * t1148 + t1173;
-        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
-        let t1176 = u89 * t32;
-        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
-        let t1178 = -u79 * t1177 + u84 * t1139 - (-t1099 - t1097) + c6 * t1170
-            - s6 * t1172;
-        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
-        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
-        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
-        let t1182 = u76 * t1146 + t1118 + 0.5 * u40 * (t1113 + s6 * t1137 + c6 * t1139)
-            - t1117 - 0.5 * (t1115 - t1116);
-        let t1183 = t1182 + u51 * (t1180 + t1181);
-        let t1184 = u83 * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
-        let t1185 = -2.0 * t212 + 2.0 * u85 * t1066 + t1176 + t1095 + p.l11 * t1156
-            - s5 * t1179 + c5 * t1184;
-        let t1186 = -p.l10 * t1150 + t1185;
-        let t1187 = -t1057 - (t284 - t286) + u1 * t1151 + c4 * t1175 - s4 * t1186;
-        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
-        let t1189 = c3 * t1187 + s3 * t1188;
-        let t1190 = -u0 * t1152 - s3 * t1187 + c3 * t1188;
-        let t1191 = 2.0 * u85 * t1164 + t623 + u88 * t1137 + p.l10 * t1158 + c5 * t1179
-            + s5 * t1184;
-        let t1192 = -u1 * t1160 + t1191;
-        let t1193 = u0 * t1161 + t1192;
-        let t1194 = s1 * (t1193 - p.l5 * t1163)
-            + c1
-                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
-                    - s2 * t1190);
-        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
-        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
-        let t1197 = -t1192;
-        let t1198 = t45 + t1007;
-        let t1199 = t1014 - t1145;
-        let t1200 = u51 * (t1199 + t1019);
-        let t1201 = t1013 - s6 * t1200;
-        let t1202 = u79 * t1198 + t1201;
-        let t1203 = t1024 + t1138;
-        let t1204 = t1027 + t599 - s6 * t1203;
-        let t1205 = u51 * (-t1204 + t1031);
-        let t1206 = t1035 + t1205;
-        let t1207 = s5 * t1206 + c5 * t1202;
-        let t1208 = 2.0 * t1136 + t1207;
-        let t1209 = t1044 - t1203;
-        let t1210 = t1046 + c6 * t1200;
-        let t1211 = u79 * t1209 + t1210;
-        let t1212 = t1043 + t1211;
-        let t1213 = c5 * t1206 - s5 * t1202;
-        let t1214 = s4 * t1212 + c4 * t1213;
-        let t1215 = c4 * t1212 - s4 * t1213;
-        let t1216 = c3 * t1214 - s3 * t1215;
-        let t1217 = c3 * t1215 + s3 * t1214;
-        let t1218 = -s2 * t1216 + c2 * t1217;
-        let t1219 = c5 * t1166;
-        let t1220 = 0.5 * u40 * t1199 + t1077;
-        let t1221 = u78 * t1204
-            - u51 * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
-        let t1222 = t641 + 2.0 * u79 * t1219 + u83 * t1199 + t1083 + p.l12 * t1201
-            + c6 * t1221 + s6 * t1220;
-        let t1223 = t1059 - p.l11 * t1213 + t1222;
-        let t1224 = 2.0 * u79 * t1101 + u84 * t1203 + t1100 + p.l13 * t1205
-            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
-        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
-        let t1226 = u76 * t1199 + 0.5 * u40 * (t1114 + t586 + c6 * t1203) + t1119;
-        let t1227 = t1226 + u51 * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
-        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
-        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
-            - s5 * t1224;
-        let t1230 = u1 * t1208 + c4 * t1223 - s4 * t1229;
-        let t1231 = s4 * t1223 + c4 * t1229;
-        let t1232 = c3 * t1230 + s3 * t1231;
-        let t1233 = -u0 * t1208 - s3 * t1230 + c3 * t1231;
-        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
-        let t1235 = -u1 * t1215 + t1234;
-        let t1236 = t1235 + u0 * t1216;
-        let t1237 = s1 * (t1236 - p.l5 * t1218)
-            + c1
-                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
-                    - s2 * t1233);
-        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
-        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
-        let t1240 = -t1235;
-        let t1241 = u51 * c6 * t77;
-        let t1242 = u51 * (t46 + s6 * t77 + c6 * t51);
-        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
-        let t1244 = -qd[6] * s6 + s6 * t54;
-        let t1245 = u51 * (s6 * t55 - t1244);
-        let t1246 = -2.0 * u79 * t42 + t1245;
-        let t1247 = s5 * t1246 + c5 * t1243;
-        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
-        let t1249 = 2.0 * u79 * t54 + t1248;
-        let t1250 = c5 * t1246 - s5 * t1243;
-        let t1251 = s4 * t1249 + c4 * t1250;
-        let t1252 = c4 * t1249 - s4 * t1250;
-        let t1253 = c3 * t1251 - s3 * t1252;
-        let t1254 = c3 * t1252 + s3 * t1251;
-        let t1255 = -s2 * t1253 + c2 * t1254;
-        let t1256 = s6 * u40;
-        let t1257 = c6 * u78;
-        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
-        let t1259 = 2.0 * p.l12 * u51 * t42 + u78 * t1244
-            - (0.5 * t1256 * t51 + s6 * t260);
-        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
-        let t1261 = t1260 - p.l11 * t1250;
-        let t1262 = -u84 * t54 + 2.0 * t259 - u82 * t54 + p.l13 * t1245 + c6 * t1258
-            - s6 * t1259;
-        let t1263 = -p.l12 * t1248 + t1262;
-        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
-            + 0.5 * u40 * (qd[6] * c6 - c6 * t54) + s6 * t222;
-        let t1265 = 2.0 * u51 * c6 * p.l12 * t54 + t1264;
-        let t1266 = u82 * t46 - t215 + t1265 - p.l13 * t1243;
-        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
-        let t1268 = u1 * t1247 + c4 * t1261 - s4 * t1267;
-        let t1269 = s4 * t1261 + c4 * t1267;
-        let t1270 = c3 * t1268 + s3 * t1269;
-        let t1271 = -u0 * t1247 - s3 * t1268 + c3 * t1269;
-        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
-        let t1273 = -u1 * t1252 + t1272;
-        let t1274 = t1273 + u0 * t1253;
-        let t1275 = s1 * (t1274 - p.l5 * t1255)
-            + c1
-                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
-                    - s2 * t1271);
-        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
-        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
-        let t1278 = -t1273;
-        let t1279 = u51 * t55;
-        let t1280 = s6 * t1279;
-        let t1281 = c6 * t1279;
-        let t1282 = u51 * t51;
-        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
-        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
-        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
-        let t1286 = c3 * t1285 - s3 * t1284;
-        let t1287 = s3 * t1285 + c3 * t1284;
-        let t1288 = -s2 * t1286 + c2 * t1287;
-        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
-        let t1290 = p.l13 * t1281;
-        let t1291 = u76 * t77 - t222;
-        let t1292 = t221 - u78 * t51 - u76 * t51;
-        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
-        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
-        let t1295 = -u1 * t1284 + t1294;
-        let t1296 = u0 * t1286 + t1295;
-        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
-        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
-        let t1299 = -p.l11 * t1283 + t1298;
-        let t1300 = s4 * t1299 + c4 * t1297;
-        let t1301 = u1 * t1289 + c4 * t1299 - s4 * t1297;
-        let t1302 = -u0 * t1289 + c3 * t1300 - s3 * t1301;
-        let t1303 = s3 * t1300 + c3 * t1301;
-        let t1304 = s1 * (t1296 - p.l5 * t1288)
-            + c1
-                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
-                    - s2 * t1302);
-        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
-        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
-        let t1307 = -t1295;
+        let t196 = c1 * (2.0 * u97 * t4 + t173) - s1 * (-u97 * t2 + t94)
+            - (s1 * (u97 * t134 + t195) + c1 * (u97 * t5 + t132));
+        let t197 = qd[1] * u98 - u100 * t3;
+        let t198 = t0 * t197;
+        let t199 = u100 * t0;
+        let t200 = u65 * t9;
+        let t201 = u65 * t0;
+        let t202 = u94 * t9 - u65 * t8;
+        let t203 = -u94 * t0;
+        let t204 = t203 - u65 * t135;
+        let t205 = qdd[0] * p.l2;
+        let t206 = 9.81 * c1 - s1 * t205;
+        let t207 = 2.0 * p.l4 * t4 + t206 + p.l5 * (t63 + t136);
+        let t208 = -(-t9 * t201 - t0 * t200) + u96 * t137 - u68 * t207
+            - (t8 * t204 + t135 * t202);
+        let t209 = u91 * t19 - u60 * t18;
+        let t210 = -u91 * t0;
+        let t211 = t210 - u60 * t140;
+        let t212 = u84 * t42;
+        let t213 = u83 * t42 + u84 * t54;
+        let t214 = u83 * t145 + u84 * t157;
+        let t215 = p.l4 * (t63 - t136);
+        let t216 = c1 * t205;
+        let t217 = -9.81 * s1 - t216;
+        let t218 = t217 + p.l4 * t134 + p.l5 * (t10 + t187);
+        let t219 = c2 * t215 - s2 * t218;
+        let t220 = u0 * t174 + t219;
+        let t221 = -u0 * t193 + s2 * t215 + c2 * t218;
+        let t222 = -u1 * t175 + s3 * t221 + c3 * t220;
+        let t223 = c3 * t221 - s3 * t220;
+        let t224 = u1 * t188 + t223;
+        let t225 = -p.l10 * t180 + s4 * t222 + c4 * t224 + p.l11 * (t148 + t147);
+        let t226 = u84 * t145;
+        let t227 = u77 * t55 + 0.5 * u40 * t51;
+        let t228 = u79 * t77;
+        let t229 = u79 * t164;
+        let t230 = u77 * t157 + 0.5 * u40 * t155;
+        let t231 = t77 * t230 - (t55 * t229 + t157 * t228) + 0.5 * u40 * t166
+            + t164 * t227;
+        let t232 = u40 * t55;
+        let t233 = u40 * t157;
+        let t234 = c4 * t222 - s4 * t224;
+        let t235 = p.l10 * t176 + p.l11 * (t39 * t151 - t0 * t45 - t159) + t234;
+        let t236 = t207 + u0 * t138;
+        let t237 = t236 + u1 * t143;
+        let t238 = -p.l11 * (t179 + 2.0 * t145 * t32) + t237 + p.l10 * t149;
+        let t239 = -u51
+            * (-p.l12 * t154 + s5 * t238 + p.l13 * (t181 + t158) + c5 * t235);
+        let t240 = 0.5 * (t233 * t55 + t157 * t232) - (t51 * t230 + t155 * t227)
+            + u79 * t160 + t239;
+        let t241 = t226 * t42 + t145 * t212 - (t54 * t214 + t157 * t213) + u85 * t158
+            - u80 * t225 + c6 * t231 - s6 * t240;
+        let t242 = -p.l12 * t183 + p.l13 * t161 + t241;
+        let t243 = u87 * t39 + u89 * t32;
+        let t244 = u89 * t39;
+        let t245 = u89 * t0;
+        let t246 = -u87 * t0;
+        let t247 = t246 + u89 * t145;
+        let t248 = u85 * t46;
+        let t249 = u85 * t152;
+        let t250 = c5 * t238 - s5 * t235;
+        let t251 = s6 * (p.l12 * t163 + p.l13 * (t42 * t152 + t145 * t46 - t166) + t250);
+        let t252 = -p.l13 * (t153 + 2.0 * t157 * t54) + p.l12 * t182 + t225;
+        let t253 = t155 * t228 + u77 * t166
+            + 0.5 * u40 * (qd[6] * t164 + s6 * t159 + c6 * t158);
+        let t254 = t51 * t229 - 0.5 * (t164 * t232 + t233 * t77) + t253
+            + u51 * (c6 * t252 - t251);
+        let t255 = t46 * t214 - (t42 * t249 + t145 * t248) + u84 * t159 + t152 * t213
+            - p.l13 * t168 + t254;
+        let t256 = -t245 * t39 - t0 * t244 - (t32 * t247 + t145 * t243) - u86 * t237
+            + u90 * t147 + c5 * t255;
+        let t257 = p.l11 * t184 - p.l10 * t170 - s5 * t242 + t256;
+        let t258 = u90 * t45;
+        let t259 = u90 * t151;
+        let t260 = t54 * t249 - (t152 * t212 + t226 * t46) + t157 * t248 + u83 * t159
+            + u84 * t166 + u80 * t250 + s6 * t231;
+        let t261 = p.l12 * t168 + t260 + c6 * t240;
+        let t262 = u89 * t11 + t45 * t247 - (t39 * t259 - t0 * t258) + t151 * t243
+            - p.l11 * t177 + t261;
+        let t263 = -u60 * t11 - (t30 * t211 + t144 * t209) + u93 * t146 + s4 * t262
+            + c4 * t257;
+        let t264 = u60 * t19;
+        let t265 = -t264;
+        let t266 = t265 + u93 * t18;
+        let t267 = u60 * t0;
+        let t268 = t267 + u93 * t140;
+        let t269 = t18 * t211 + t140 * t209 + u63 * t236 - (t19 * t268 - t0 * t266)
+            - s4 * t257;
+        let t270 = u1 * t171 + c4 * t262 + t269;
+        let t271 = t208 - u0 * t172 + c3 * t263 - s3 * t270;
+        let t272 = u96 * t15;
+        let t273 = u96 * t139;
+        let t274 = -u65 * t11 + t15 * t204 - (-t9 * t273 - t0 * t272) - t139 * t202
+            + s3 * t263 + c3 * t270;
+        let t275 = -t3 * t199 + t198 + u101 * t136 + p.l5 * t173
+            - p.l4 * (s2 * t194 + c2 * t192) + c2 * t274 - s2 * t271;
+        let t276 = c2 * t124;
+        let t277 = s2 * t130;
+        let t278 = p.l2 * qd[0] * qd[0];
+        let t279 = qd[1] * u100;
+        let t280 = t3 * t197;
+        let t281 = -t10;
+        let t282 = 9.81 * s1 + t216 - p.l4 * t2 + p.l5 * (t281 + t11);
+        let t283 = t30 * t209;
+        let t284 = t282 + u0 * t14;
+        let t285 = t284 + u1 * t26;
+        let t286 = t46 * t213;
+        let t287 = t42 * t46;
+        let t288 = t39 * t45;
+        let t289 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t290 = t278 - p.l5 * (t133 + t1) + p.l4 * (t281 + t187);
+        let t291 = -s2 * t289 + c2 * t290;
+        let t292 = u0 * t95 + t291;
+        let t293 = c3 * t292;
+        let t294 = c2 * t289;
+        let t295 = s2 * t290;
+        let t296 = -u0 * t127 + t294 + t295;
+        let t297 = s3 * t296;
+        let t298 = -u1 * t97 + t297 + t293;
+        let t299 = -s3 * t292 + c3 * t296;
+        let t300 = u1 * t117 + t299;
+        let t301 = c4 * t298 - s4 * t300;
+        let t302 = p.l10 * t99 + p.l11 * (t288 - t59) + t301;
+        let t303 = -p.l11 * (t105 + t32 * t32) + t285 + p.l10 * t41;
+        let t304 = c5 * t303 - s5 * t302;
+        let t305 = p.l12 * t76 + p.l13 * (t287 - t84) + t304;
+        let t306 = s4 * t298;
+        let t307 = c4 * t300;
+        let t308 = -p.l10 * t106 + t307 + t306 + p.l11 * (t40 + t38);
+        let t309 = -p.l13 * (t54 * t54 + t47) + t308 + p.l12 * t108;
+        let t310 = c6 * t69;
+        let t311 = s6 * t60;
+        let t312 = qd[6] * t77;
+        let t313 = -0.5 * t77 * t232 + t51 * t228 + u77 * t85
+            + 0.5 * u40 * (t312 + t311 + t310);
+        let t314 = -t42 * t248 + t286 + u84 * t60 + t313 - p.l13 * t88
+            + u51 * (c6 * t309 - s6 * t305);
+        let t315 = c5 * t314;
+        let t316 = t77 * t227;
+        let t317 = -t55 * t228 + t316 + 0.5 * u40 * t85;
+        let t318 = c6 * t317;
+        let t319 = c5 * t302;
+        let t320 = s5 * t303;
+        let t321 = -u51 * (-p.l12 * t48 + t320 + p.l13 * (t107 + t69) + t319);
+        let t322 = 0.5 * t55 * t232 - t51 * t227 + u79 * t71 + t321;
+        let t323 = -s6 * t322;
+        let t324 = t42 * t212 - t54 * t213 + u85 * t69 - u80 * t308 + t318 + p.l13 * t72
+            + t323;
+        let t325 = -p.l12 * t111 + t324;
+        let t326 = -s5 * t325;
+        let t327 = t39 * t244 - t32 * t243 - u86 * t285 + u90 * t38 + p.l11 * t112 + t315
+            + t326;
+        let t328 = -p.l10 * t91 + t327;
+        let t329 = c4 * t328;
+        let t330 = c6 * t322;
+        let t331 = t45 * t243;
+        let t332 = s6 * t317;
+        let t333 = u89 * t67 - t39 * t258 + t331 - t46 * t212 + t54 * t248 + u83 * t60
+            + u84 * t84 + t332 + u80 * t304;
+        let t334 = p.l12 * t88 + t333 + t330 - p.l11 * t102;
+        let t335 = s4 * t334;
+        let t336 = -u60 * t66 - t283 + u93 * t36 + t335 + t329;
+        let t337 = c3 * t336;
+        let t338 = -s4 * t328;
+        let t339 = c4 * t334;
+        let t340 = t18 * t209 - t19 * t266 + u63 * t284 + u1 * t92 + t339 + t338;
+        let t341 = -s3 * t340;
+        let t342 = -t9 * t200 - t8 * t202 - u68 * t282 + u96 * t13 + t341 + t337;
+        let t343 = -u0 * t93 + t342;
+        let t344 = -s2 * t343;
+        let t345 = t15 * t202;
+        let t346 = s3 * t336;
+        let t347 = c3 * t340;
+        let t348 = -t9 * t272 - u65 * t65 + t345 + t347 + t346;
+        let t349 = c2 * t348;
+        let t350 = qd[1] * t279 - u97 * t278 + t280 + u101 * t11 + p.l5 * t94 + t349
+            + t344;
+        let t351 = s5 * t314;
+        let t352 = c5 * t325;
+        let t353 = u101 * t0;
+        let t354 = qdd[1] * u100 + qd[1] * t353 - t198 + t15 * t200 + t8 * t272
+            + u94 * t65 - u65 * t23 + u68 * t291;
+        let t355 = u91 * t66 + u87 * t67 - t244 * t45 + t30 * t266 + t32 * t258
+            - u60 * t36 + t354 - u63 * t299 + u89 * t59 + u86 * t301;
+        let t356 = c1
+            * (t355 + p.l10 * t102 + t351 + t352 - u1 * t120 + u0 * t123 - p.l5 * t132);
+        let t357 = u101 * t3;
+        let t358 = -t201 * t15 - t139 * t200 - t8 * t273 + u94 * t11 + t135 * t272
+            - u65 * t141;
+        let t359 = u87 * t11 + t32 * t259 - (t244 * t151 - t245 * t45) + t145 * t258
+            + u89 * t159 + u86 * t234 + s5 * t255;
+        let t360 = p.l10 * t177 + c5 * t242 + t359;
+        let t361 = u91 * t11 + t30 * t268 + t144 * t266 - u60 * t146 - u63 * t223 + t360;
+        let t362 = -u1 * t189 + t361;
+        let t363 = u68 * t219 + t358 + u0 * t191 + t362;
+        let t364 = -qd[1] * t357 - (-t0 * t199 - t280) + t363 - p.l5 * t195;
+        let t365 = s1 * t364 + t356 - s1 * (-p.l4 * (t277 + t276) + t350);
+        let t366 = -(c1 * t275 - p.l2 * t196 + t365);
+        let t367 = -t3 * t279 - t3 * t357 + t0 * t353 + u97 * t217 + u100 * t11
+            + c2 * t271;
+        let t368 = p.l4 * t195 + s2 * t274 + t367;
+        let t369 = -t362;
+        let t370 = p.l2 * s1;
+        let t371 = -t6 + t7;
+        let t372 = t126 + t8 * t371;
+        let t373 = t16 - s3 * t371;
+        let t374 = t30 * t373;
+        let t375 = t28 + c3 * t371;
+        let t376 = c4 * t375 - s4 * t373;
+        let t377 = s4 * t375 + c4 * t373;
+        let t378 = t32 * t376 + t45 * t377;
+        let t379 = s5 * t376;
+        let t380 = -2.0 * t379 * t46;
+        let t381 = 2.0 * t377 * t42 + t380;
+        let t382 = s6 * t377 - c6 * t379;
+        let t383 = c5 * t376;
+        let t384 = -t20 - t21 - t22;
+        let t385 = qd[2] * t371 + t12;
+        let t386 = qd[3] * t373 + c3 * t384 + s3 * t385;
+        let t387 = -qd[3] * t375 - s3 * t384 + c3 * t385;
+        let t388 = -qd[4] * t377 + c4 * t386 - s4 * t387;
+        let t389 = -qd[5] * t383 - s5 * t388;
+        let t390 = qd[4] * t376 + s4 * t386 + c4 * t387;
+        let t391 = -qd[6] * t382 + c6 * t390 - s6 * t389;
+        let t392 = u51 * (t55 * t382 + t383 * t51 - t391);
+        let t393 = -u80 * t381 + t392;
+        let t394 = -t379 * t54 + t383 * t46 + t390;
+        let t395 = c6 * t377 + s6 * t379;
+        let t396 = u51 * (2.0 * t383 * t55 + 2.0 * t395 * t77);
+        let t397 = -qd[5] * t379 + c5 * t388;
+        let t398 = u51 * (t395 * t51 + t382 * t77 + t397);
+        let t399 = -c6 * t396 - s6 * t398;
+        let t400 = u80 * t394 + t399;
+        let t401 = c5 * t393 - s5 * t400;
+        let t402 = u86 * t378 + t401;
+        let t403 = t45 * t376;
+        let t404 = t42 * t383 + t377 * t54;
+        let t405 = t404 - t389;
+        let t406 = -s6 * t396 + c6 * t398;
+        let t407 = u80 * t405 + t406;
+        let t408 = -2.0 * u86 * t403 + t407;
+        let t409 = -2.0 * u63 * t374 + s4 * t408 + c4 * t402;
+        let t410 = t30 * t375 + t18 * t373;
+        let t411 = c4 * t408 - s4 * t402;
+        let t412 = u63 * t410 + t411;
+        let t413 = c3 * t409 - s3 * t412;
+        let t414 = u68 * t372 + t413;
+        let t415 = t15 * t371;
+        let t416 = -2.0 * u68 * t415 + s3 * t409 + c3 * t412;
+        let t417 = c2 * t416 - t277 - (s2 * t414 + t276);
+        let t418 = p.l2 * c1;
+        let t419 = t9 * t15 - t384;
+        let t420 = t19 * t375 + t387;
+        let t421 = t39 * t377;
+        let t422 = t421 - t388;
+        let t423 = s5 * t393 + c5 * t400;
+        let t424 = u86 * t422 + t423;
+        let t425 = u63 * t420 + t424;
+        let t426 = u68 * t419 + t425;
+        let t427 = -t294 - t295;
+        let t428 = u96 * t371;
+        let t429 = u0 * t372 + t427;
+        let t430 = -2.0 * u0 * t415 + t291;
+        let t431 = -s3 * t429 + c3 * t430;
+        let t432 = u93 * t375;
+        let t433 = -2.0 * u1 * t374 + s3 * t430 + c3 * t429;
+        let t434 = u1 * t410 + t431;
+        let t435 = c4 * t433 - s4 * t434;
+        let t436 = u83 * t377 + u84 * t383;
+        let t437 = u85 * t379;
+        let t438 = u40 * t383;
+        let t439 = u79 * t395;
+        let t440 = p.l10 * t378 + p.l11 * (t39 * t376 - t390) + t435;
+        let t441 = u0 * t419;
+        let t442 = t441 + u1 * t420;
+        let t443 = -p.l11 * (2.0 * t403 + 2.0 * t32 * t377) + t442 + p.l10 * t422;
+        let t444 = c5 * t443 - s5 * t440;
+        let t445 = p.l12 * t394 + p.l13 * (-t42 * t379 + t377 * t46 - t397) + t444;
+        let t446 = -2.0 * p.l10 * t403 + c4 * t434 + s4 * t433 + p.l11 * (t421 + t388);
+        let t447 = -p.l13 * (t380 + 2.0 * t383 * t54) + p.l12 * t405 + t446;
+        let t448 = t382 * t228 + u77 * t397
+            + 0.5 * u40 * (qd[6] * t395 + s6 * t390 + c6 * t389);
+        let t449 = t51 * t439 - 0.5 * (t395 * t232 + t438 * t77) + t448
+            + u51 * (c6 * t447 - s6 * t445);
+        let t450 = t46 * t436 - (-t42 * t437 + t377 * t248) - t379 * t213 + u84 * t390
+            - p.l13 * t399 + t449;
+        let t451 = u84 * t377;
+        let t452 = u77 * t383 + 0.5 * u40 * t382;
+        let t453 = t77 * t452 - (t55 * t439 + t383 * t228) + t395 * t227
+            + 0.5 * u40 * t397;
+        let t454 = -u51
+            * (-p.l12 * t381 + s5 * t443 + p.l13 * (t404 + t389) + c5 * t440);
+        let t455 = 0.5 * (t438 * t55 + t383 * t232) - (t51 * t452 + t382 * t227)
+            + u79 * t391 + t454;
+        let t456 = t42 * t451 + t377 * t212 - (t54 * t436 + t383 * t213) + u85 * t389
+            - u80 * t446 + c6 * t453 - s6 * t455;
+        let t457 = -p.l12 * t406 + p.l13 * t392 + t456;
+        let t458 = u90 * t376;
+        let t459 = -t244 * t376 + t32 * t458 + t377 * t258 + u89 * t390 + u86 * t435
+            + c5 * t457 + s5 * t450;
+        let t460 = p.l10 * t401 + t459;
+        let t461 = t30 * t432 + t373 * t266 - u60 * t386 - u63 * t431 - u1 * t411 + t460;
+        let t462 = t200 * t371 + t8 * t428 + t15 * t272 - u65 * t385 + u68 * t427 + t461;
+        let t463 = u0 * t413 + t462;
+        let t464 = u65 * t15;
+        let t465 = u60 * t375;
+        let t466 = u89 * t377;
+        let t467 = -(t32 * t466 + t377 * t243) - u86 * t442 + u90 * t388 - s5 * t457
+            + c5 * t450;
+        let t468 = p.l11 * t407 - p.l10 * t423 + t467;
+        let t469 = -t54 * t437 - (-t379 * t212 + t451 * t46) + t383 * t248 + u83 * t390
+            + u84 * t397 + s6 * t453 + u80 * t444;
+        let t470 = p.l12 * t399 + t469 + c6 * t455;
+        let t471 = -t39 * t458 + t45 * t466 + t376 * t243 - p.l11 * t401 + t470;
+        let t472 = -(-t30 * t465 + t373 * t209) + u93 * t386 + s4 * t471 + c4 * t468;
+        let t473 = -t19 * t432 - t18 * t465 + t375 * t209 + u63 * t441 + c4 * t471
+            - s4 * t468;
+        let t474 = u1 * t424 + t473;
+        let t475 = u96 * t384 - (-t8 * t464 + t345) + c3 * t472 - s3 * t474;
+        let t476 = -u0 * t425 + t475;
+        let t477 = -t9 * t428 - t15 * t464 + t371 * t202 + s3 * t472 + c3 * t474;
+        let t478 = p.l5 * t426 - p.l4 * (s2 * t416 + c2 * t414 + t131 + t125) - s2 * t348
+            + c2 * t477 - (c2 * t343 + s2 * t476);
+        let t479 = t418 * t426 - s1 * (t463 - p.l5 * t417) - c1 * t478;
+        let t480 = -t370 * t417 + t479;
+        let t481 = t349 + p.l4 * t417 + s2 * t477 + t344 + c2 * t476;
+        let t482 = -t461;
+        let t483 = c1 * s2;
+        let t484 = c1 * c2;
+        let t485 = c1 * u106;
+        let t486 = c1 * p.l4;
+        let t487 = s1 * u107;
+        let t488 = c2 * t486 - s2 * t487;
+        let t489 = s2 * t486 + c2 * t487;
+        let t490 = -t17 - t16;
+        let t491 = t30 * t490;
+        let t492 = t31 - s4 * t490;
+        let t493 = t44 + c4 * t490;
+        let t494 = t32 * t492 + t45 * t493;
+        let t495 = s5 * t492;
+        let t496 = -2.0 * t495 * t46;
+        let t497 = 2.0 * t493 * t42 + t496;
+        let t498 = s6 * t493 - c6 * t495;
+        let t499 = c5 * t492;
+        let t500 = qd[3] * t490 + t24;
+        let t501 = -t35 - t34 - t33;
+        let t502 = -qd[4] * t493 + c4 * t500 - s4 * t501;
+        let t503 = -qd[5] * t499 - s5 * t502;
+        let t504 = qd[4] * t492 + s4 * t500 + c4 * t501;
+        let t505 = -qd[6] * t498 + c6 * t504 - s6 * t503;
+        let t506 = u51 * (t55 * t498 + t499 * t51 - t505);
+        let t507 = -u80 * t497 + t506;
+        let t508 = -t495 * t54 + t499 * t46 + t504;
+        let t509 = c6 * t493 + s6 * t495;
+        let t510 = u51 * (2.0 * t499 * t55 + 2.0 * t509 * t77);
+        let t511 = -qd[5] * t495 + c5 * t502;
+        let t512 = u51 * (t509 * t51 + t498 * t77 + t511);
+        let t513 = -c6 * t510 - s6 * t512;
+        let t514 = u80 * t508 + t513;
+        let t515 = c5 * t507 - s5 * t514;
+        let t516 = u86 * t494 + t515;
+        let t517 = t45 * t492;
+        let t518 = t42 * t499 + t493 * t54;
+        let t519 = t518 - t503;
+        let t520 = -s6 * t510 + c6 * t512;
+        let t521 = u80 * t519 + t520;
+        let t522 = -2.0 * u86 * t517 + t521;
+        let t523 = -2.0 * u63 * t491 + s4 * t522 + c4 * t516;
+        let t524 = t96 + t18 * t490;
+        let t525 = c4 * t522 - s4 * t516;
+        let t526 = u63 * t524 + t525;
+        let t527 = c3 * t523 - t128 - (s3 * t526 + t129);
+        let t528 = t19 * t30 + t501;
+        let t529 = t39 * t493;
+        let t530 = t529 - t502;
+        let t531 = s5 * t507 + c5 * t514;
+        let t532 = u86 * t530 + t531;
+        let t533 = u63 * t528 + t532;
+        let t534 = s3 * t523 + c3 * t526 + t116 + t122;
+        let t535 = u60 * t30;
+        let t536 = u89 * t493;
+        let t537 = u1 * t528;
+        let t538 = u83 * t493 + u84 * t499;
+        let t539 = u85 * t495;
+        let t540 = u40 * t499;
+        let t541 = u79 * t509;
+        let t542 = -2.0 * u1 * t491 + t299;
+        let t543 = -t293 - t297;
+        let t544 = u1 * t524 + t543;
+        let t545 = c4 * t542 - s4 * t544;
+        let t546 = p.l10 * t494 + t545 + p.l11 * (t39 * t492 - t504);
+        let t547 = -p.l11 * (2.0 * t517 + 2.0 * t32 * t493) + t537 + p.l10 * t530;
+        let t548 = c5 * t547 - s5 * t546;
+        let t549 = p.l12 * t508 + p.l13 * (-t42 * t495 + t493 * t46 - t511) + t548;
+        let t550 = -2.0 * p.l10 * t517 + c4 * t544 + s4 * t542 + p.l11 * (t529 + t502);
+        let t551 = -p.l13 * (t496 + 2.0 * t499 * t54) + t550 + p.l12 * t519;
+        let t552 = t498 * t228 + u77 * t511
+            + 0.5 * u40 * (qd[6] * t509 + s6 * t504 + c6 * t503);
+        let t553 = t51 * t541 - 0.5 * (t509 * t232 + t540 * t77) + t552
+            + u51 * (c6 * t551 - s6 * t549);
+        let t554 = t46 * t538 - (-t42 * t539 + t493 * t248) - t495 * t213 + u84 * t504
+            - p.l13 * t513 + t553;
+        let t555 = u84 * t493;
+        let t556 = u77 * t499 + 0.5 * u40 * t498;
+        let t557 = t77 * t556 - (t55 * t541 + t499 * t228) + t509 * t227
+            + 0.5 * u40 * t511;
+        let t558 = -u51
+            * (-p.l12 * t497 + s5 * t547 + p.l13 * (t518 + t503) + c5 * t546);
+        let t559 = 0.5 * (t540 * t55 + t499 * t232) - (t51 * t556 + t498 * t227)
+            + u79 * t505 + t558;
+        let t560 = t42 * t555 + t493 * t212 - (t54 * t538 + t499 * t213) + u85 * t503
+            - u80 * t550 + c6 * t557 - s6 * t559;
+        let t561 = -p.l12 * t520 + p.l13 * t506 + t560;
+        let t562 = -(t32 * t536 + t493 * t243) - u86 * t537 + u90 * t502 - s5 * t561
+            + c5 * t554;
+        let t563 = p.l11 * t521 - p.l10 * t531 + t562;
+        let t564 = u90 * t492;
+        let t565 = -t54 * t539 - (-t495 * t212 + t555 * t46) + t499 * t248 + u83 * t504
+            + u84 * t511 + s6 * t557 + u80 * t548;
+        let t566 = p.l12 * t513 + t565 + c6 * t559;
+        let t567 = -t39 * t564 + t45 * t536 + t492 * t243 - p.l11 * t515 + t566;
+        let t568 = -(-t30 * t535 + t490 * t209) + u93 * t500 + s4 * t567 + c4 * t563;
+        let t569 = u93 * t30;
+        let t570 = -t19 * t569 - t18 * t535 + t283 + u1 * t532 + c4 * t567 - s4 * t563;
+        let t571 = -u0 * t533 - t346 + c3 * t568 - (t347 + s3 * t570);
+        let t572 = -t244 * t492 + t32 * t564 + t493 * t258 + u89 * t504 + u86 * t545
+            + c5 * t561 + s5 * t554;
+        let t573 = p.l10 * t515 + t572;
+        let t574 = t30 * t569 + t490 * t266 - u60 * t500 - u63 * t543 - u1 * t525 + t573;
+        let t575 = t574 + u0 * t527;
+        let t576 = t341 + t337 + c3 * t570 + s3 * t568;
+        let t577 = t485 * t533 + t489 * t534 + t488 * t527 - s1 * t575 + t483 * t571
+            - t484 * t576;
+        let t578 = p.l4 * s2;
+        let t579 = p.l4 * c2;
+        let t580 = t579 * t534 - t578 * t527 + c2 * t571 + s2 * t576;
+        let t581 = -t574;
+        let t582 = -s3 * t483 - c3 * t484;
+        let t583 = c3 * t483 - s3 * t484;
+        let t584 = t485 - u0 * t483;
+        let t585 = -s1 * u0 + t488;
+        let t586 = s3 * t489 + c3 * t585;
+        let t587 = c3 * t489 - s3 * t585;
+        let t588 = -t27;
+        let t589 = t588 - t31;
+        let t590 = t105 + t32 * t589;
+        let t591 = s5 * t589;
+        let t592 = -2.0 * t591 * t46;
+        let t593 = 2.0 * t45 * t42 + t592;
+        let t594 = s6 * t45;
+        let t595 = t594 - c6 * t591;
+        let t596 = c5 * t589;
+        let t597 = -t58 - t56 - t57;
+        let t598 = -qd[5] * t596 - s5 * t597;
+        let t599 = qd[4] * t589 + t37;
+        let t600 = -qd[6] * t595 + c6 * t599 - s6 * t598;
+        let t601 = u51 * (t55 * t595 + t596 * t51 - t600);
+        let t602 = -u80 * t593 + t601;
+        let t603 = -t591 * t54 + t596 * t46 + t599;
+        let t604 = c6 * t45;
+        let t605 = t604 + s6 * t591;
+        let t606 = u51 * (2.0 * t596 * t55 + 2.0 * t605 * t77);
+        let t607 = -qd[5] * t591 + c5 * t597;
+        let t608 = u51 * (t605 * t51 + t595 * t77 + t607);
+        let t609 = -c6 * t606 - s6 * t608;
+        let t610 = u80 * t603 + t609;
+        let t611 = c5 * t602 - s5 * t610;
+        let t612 = u86 * t590 + t611;
+        let t613 = t45 * t589;
+        let t614 = t42 * t596 + t45 * t54;
+        let t615 = t614 - t598;
+        let t616 = -s6 * t606 + c6 * t608;
+        let t617 = u80 * t615 + t616;
+        let t618 = -2.0 * u86 * t613 + t617;
+        let t619 = s4 * t618 + t119 + c4 * t612 + t118;
+        let t620 = t288 - t597;
+        let t621 = s5 * t602 + c5 * t610;
+        let t622 = u86 * t620 + t621;
+        let t623 = c4 * t618 - t114 - (s4 * t612 + t104);
+        let t624 = u89 * t45;
+        let t625 = u83 * t45;
+        let t626 = t625 + u84 * t596;
+        let t627 = u85 * t591;
+        let t628 = u40 * t596;
+        let t629 = u79 * t605;
+        let t630 = -p.l11 * (2.0 * t613 + 2.0 * t98) + p.l10 * t620;
+        let t631 = -t306 - t307;
+        let t632 = p.l10 * t590 + p.l11 * (t39 * t589 - t599) + t631;
+        let t633 = c5 * t630 - s5 * t632;
+        let t634 = p.l12 * t603 + p.l13 * (-t42 * t591 + t45 * t46 - t607) + t633;
+        let t635 = -2.0 * p.l10 * t613 + t301 + p.l11 * (t288 + t597);
+        let t636 = -p.l13 * (t592 + 2.0 * t596 * t54) + p.l12 * t615 + t635;
+        let t637 = t595 * t228 + u77 * t607
+            + 0.5 * u40 * (qd[6] * t605 + s6 * t599 + c6 * t598);
+        let t638 = t51 * t629 - 0.5 * (t605 * t232 + t628 * t77) + t637
+            + u51 * (c6 * t636 - s6 * t634);
+        let t639 = t46 * t626 - (-t42 * t627 + t45 * t248) - t591 * t213 + u84 * t599
+            - p.l13 * t609 + t638;
+        let t640 = u84 * t45;
+        let t641 = u77 * t596 + 0.5 * u40 * t595;
+        let t642 = t77 * t641 - (t55 * t629 + t596 * t228) + t605 * t227
+            + 0.5 * u40 * t607;
+        let t643 = -u51
+            * (-p.l12 * t593 + s5 * t630 + p.l13 * (t614 + t598) + c5 * t632);
+        let t644 = 0.5 * (t628 * t55 + t596 * t232) - (t51 * t641 + t595 * t227)
+            + u79 * t600 + t643;
+        let t645 = t42 * t640 + t45 * t212 - (t54 * t626 + t596 * t213) + u85 * t598
+            - u80 * t635 + c6 * t642 - s6 * t644;
+        let t646 = -p.l12 * t616 + p.l13 * t601 + t645;
+        let t647 = -(t32 * t624 + t331) + u90 * t597 + p.l11 * t617 - s5 * t646
+            + c5 * t639;
+        let t648 = -p.l10 * t621 + t647;
+        let t649 = u90 * t589;
+        let t650 = -t54 * t627 - (-t591 * t212 + t640 * t46) + t596 * t248 + u83 * t599
+            + u84 * t607 + s6 * t642 + u80 * t633;
+        let t651 = p.l12 * t609 + t650 + c6 * t644;
+        let t652 = -t39 * t649 + t45 * t624 + t589 * t243 - p.l11 * t611 + t651;
+        let t653 = s4 * t652 + t339 + t338 + c4 * t648;
+        let t654 = -t244 * t589 + t32 * t649 + t45 * t258 + u89 * t599 + u86 * t631
+            + c5 * t646 + s5 * t639;
+        let t655 = p.l10 * t611 + t654;
+        let t656 = t655 - u1 * t623;
+        let t657 = u1 * t622 + c4 * t652 - t335 - (t329 + s4 * t648);
+        let t658 = t584 * t622 + t586 * t619 + t587 * t623 - s1 * t656 + t583 * t653
+            + t582 * t657;
+        let t659 = -c2 * s3 + s2 * c3;
+        let t660 = c2 * c3 + s2 * s3;
+        let t661 = c2 * u0;
+        let t662 = -c3 * t578 + s3 * t579;
+        let t663 = s3 * t578 + c3 * t579;
+        let t664 = -t661 * t622 + t662 * t619 + t663 * t623 + t660 * t653 + t659 * t657;
+        let t665 = c3 * u0;
+        let t666 = s3 * u0;
+        let t667 = t665 * t619 - t666 * t623 + t656;
+        let t668 = -t656;
+        let t669 = s4 * t583 + c4 * t582;
+        let t670 = c4 * t583 - s4 * t582;
+        let t671 = t584 + u1 * t582;
+        let t672 = s1 * u1 + t587;
+        let t673 = c4 * t586 - s4 * t672;
+        let t674 = s4 * t586 + c4 * t672;
+        let t675 = -t53 - t52;
+        let t676 = t46 * t675;
+        let t677 = c6 * t675;
+        let t678 = -t82 - t83 - t81;
+        let t679 = -qd[6] * t677 - s6 * t678;
+        let t680 = u51 * (t55 * t677 + t46 * t51 - t679);
+        let t681 = -2.0 * u80 * t676 + t680;
+        let t682 = t47 + t54 * t675;
+        let t683 = s6 * t675;
+        let t684 = u51 * (2.0 * t46 * t55 - 2.0 * t683 * t77);
+        let t685 = qd[5] * t675 + t68;
+        let t686 = u51 * (-t683 * t51 + t677 * t77 + t685);
+        let t687 = -c6 * t684 - s6 * t686;
+        let t688 = u80 * t682 + t687;
+        let t689 = c5 * t681 - (t90 + s5 * t688) - t74;
+        let t690 = s5 * t681 + c5 * t688 + t101 + t100;
+        let t691 = t287 - t678;
+        let t692 = -s6 * t684 + c6 * t686;
+        let t693 = u80 * t691 + t692;
+        let t694 = u84 * t46;
+        let t695 = u85 * t675;
+        let t696 = u40 * t46;
+        let t697 = u79 * t683;
+        let t698 = -t320 - t319;
+        let t699 = -s6 * (p.l12 * t682 + p.l13 * (t42 * t675 - t685) + t698);
+        let t700 = c6 * (-p.l13 * (2.0 * t676 + 2.0 * t75) + p.l12 * t691) + t699;
+        let t701 = t677 * t228 + u77 * t685 + 0.5 * u40 * (-qd[6] * t683 + c6 * t678);
+        let t702 = -t51 * t697 - 0.5 * (-t683 * t232 + t696 * t77) + t701 + u51 * t700;
+        let t703 = -t42 * t695 + t46 * t694 + t675 * t213 - p.l13 * t687 + t702;
+        let t704 = u77 * t46;
+        let t705 = t704 + 0.5 * u40 * t677;
+        let t706 = t77 * t705 - (-t55 * t697 + t46 * t228) - t683 * t227
+            + 0.5 * u40 * t685;
+        let t707 = 0.5 * (t55 * t696 + t46 * t232) - (t51 * t705 + t677 * t227)
+            + u79 * t679 - u51 * (-2.0 * p.l12 * t676 + p.l13 * (t287 + t678) + t304);
+        let t708 = -(t54 * t694 + t286) + u85 * t678 + c6 * t706 + p.l13 * t680
+            - s6 * t707;
+        let t709 = -p.l12 * t692 + t708;
+        let t710 = p.l11 * t693 - t351 - p.l10 * t690 + c5 * t703 - (t352 + s5 * t709);
+        let t711 = t315 + p.l10 * t689 + c5 * t709 + t326 + s5 * t703;
+        let t712 = -t212 * t675 + t54 * t695 + t46 * t248 + u84 * t685 + s6 * t706
+            + u80 * t698 + c6 * t707;
+        let t713 = p.l12 * t687 + t712;
+        let t714 = t713 - p.l11 * t689;
+        let t715 = t674 * t693 + t671 * t690 + t673 * t689 + t669 * t714 + t670 * t710
+            - s1 * t711;
+        let t716 = s4 * t660 + c4 * t659;
+        let t717 = c4 * t660 - s4 * t659;
+        let t718 = -t661 + u1 * t659;
+        let t719 = c4 * t662 - s4 * t663;
+        let t720 = s4 * t662 + c4 * t663;
+        let t721 = t720 * t693 + t718 * t690 + t719 * t689 + t716 * t714 + t717 * t710;
+        let t722 = u104 - t666;
+        let t723 = c4 * t665 - s4 * t722;
+        let t724 = s4 * t665 + c4 * t722;
+        let t725 = t724 * t693 + t723 * t689 + t711;
+        let t726 = s4 * u1;
+        let t727 = c4 * u1;
+        let t728 = t727 * t693 - t726 * t689 - t711;
+        let t729 = -s1 * c5 - s5 * t670;
+        let t730 = -s1 * s5 + c5 * t670;
+        let t731 = -t312 - t311 - t310;
+        let t732 = u51 * (t55 * t77 - t731);
+        let t733 = -t50 - t49;
+        let t734 = u51 * t77 * t733;
+        let t735 = u51 * (t78 + t51 * t733);
+        let t736 = -(2.0 * c6 * t734 + t109) - (s6 * t735 + t110);
+        let t737 = p.l11 * t670 + t674;
+        let t738 = -s1 * p.l10 - p.l11 * t669 + t673;
+        let t739 = t671 - p.l10 * t670;
+        let t740 = s5 * t739 + c5 * t738;
+        let t741 = c5 * t739 - s5 * t738;
+        let t742 = c6 * t735 - (2.0 * s6 * t734 + t80) + t87;
+        let t743 = u79 * t733;
+        let t744 = -0.5 * t232 * t733 + t51 * t743 + t77 * t228
+            + 0.5 * u40 * (qd[6] * t733 + t70);
+        let t745 = t744 + u51 * (-s6 * t309 - c6 * t305);
+        let t746 = -p.l13 * t736 + t745;
+        let t747 = u40 * t77;
+        let t748 = -t55 * t743 + 0.5 * t77 * t747 + t733 * t227;
+        let t749 = -(0.5 * t51 * t747 + t316) + u79 * t731;
+        let t750 = c6 * t748 - t332 - p.l12 * t742 + p.l13 * t732 - (s6 * t749 + t330);
+        let t751 = s6 * t748 + t318 + c6 * t749 + p.l12 * t736 + t323;
+        let t752 = t740 * t732 + t737 * t742 + t741 * t736 + t669 * t751 + t729 * t750
+            + t730 * t746;
+        let t753 = s5 * t717;
+        let t754 = c5 * t717;
+        let t755 = t720 + p.l11 * t717;
+        let t756 = t719 - p.l11 * t716;
+        let t757 = t718 - p.l10 * t717;
+        let t758 = c5 * t756 + s5 * t757;
+        let t759 = -s5 * t756 + c5 * t757;
+        let t760 = t758 * t732 + t755 * t742 + t759 * t736 + t716 * t751 - t753 * t750
+            + t754 * t746;
+        let t761 = p.l10 + t723;
+        let t762 = c5 * t761;
+        let t763 = s5 * t761;
+        let t764 = s5 * t746;
+        let t765 = c5 * t750;
+        let t766 = t764 + t765;
+        let t767 = t762 * t732 + t724 * t742 - t763 * t736 + t766;
+        let t768 = u72 - t726;
+        let t769 = c5 * t768;
+        let t770 = s5 * t768;
+        let t771 = t769 * t732 + t727 * t742 - t770 * t736 - t764 - t765;
+        let t772 = p.l10 * c5;
+        let t773 = p.l10 * s5;
+        let t774 = t772 * t732 - t773 * t736 + t766;
+        let t775 = c1 * t0;
+        let t776 = s1 * t0 + c1 * t3;
+        let t777 = qd[1] * s1;
+        let t778 = qd[2] * t484 - s2 * t777;
+        let t779 = -t484 * t9 - t778 - s1 * t8;
+        let t780 = qd[2] * t483 + c2 * t777;
+        let t781 = c3 * t780 - qd[3] * t583 - s3 * t778;
+        let t782 = t19 * t583 - s1 * t18 + t781;
+        let t783 = t39 * t669 - s1 * t32;
+        let t784 = s3 * t780 + qd[3] * t582 + c3 * t778;
+        let t785 = -qd[4] * t669 - s4 * t781 + c4 * t784;
+        let t786 = t783 - t785;
+        let t787 = 2.0 * t729 * t46;
+        let t788 = 2.0 * t669 * t42 + t787;
+        let t789 = s6 * t669 + c6 * t729;
+        let t790 = qd[4] * t670 + c4 * t781 + s4 * t784;
+        let t791 = qd[1] * c1;
+        let t792 = -c5 * t791 - qd[5] * t730 - s5 * t785;
+        let t793 = c6 * t790 - qd[6] * t789 - s6 * t792;
+        let t794 = u51 * (t789 * t55 + t730 * t51 - t793);
+        let t795 = -u80 * t788 + t794;
+        let t796 = t790 + t729 * t54 + t730 * t46;
+        let t797 = c6 * t669 - s6 * t729;
+        let t798 = u51 * (2.0 * t730 * t55 + 2.0 * t797 * t77);
+        let t799 = -s5 * t791 + qd[5] * t729 + c5 * t785;
+        let t800 = u51 * (t799 + t797 * t51 + t789 * t77);
+        let t801 = -c6 * t798 - s6 * t800;
+        let t802 = u80 * t796 + t801;
+        let t803 = s5 * t795 + c5 * t802;
+        let t804 = u86 * t786 + t803;
+        let t805 = u63 * t782 + t804;
+        let t806 = u68 * t779 + t805;
+        let t807 = -t791;
+        let t808 = t807 - t484 * t15 + t483 * t8;
+        let t809 = t791 + t582 * t18 + t583 * t30;
+        let t810 = t807 + t669 * t45 + t670 * t32;
+        let t811 = c5 * t795 - s5 * t802;
+        let t812 = u86 * t810 + t811;
+        let t813 = 2.0 * t670 * t45;
+        let t814 = -2.0 * s1 * t39 + t813;
+        let t815 = t730 * t42 + t669 * t54;
+        let t816 = t815 - t792;
+        let t817 = -s6 * t798 + c6 * t800;
+        let t818 = u80 * t816 + t817;
+        let t819 = -u86 * t814 + t818;
+        let t820 = c4 * t819 - s4 * t812;
+        let t821 = u63 * t809 + t820;
+        let t822 = -2.0 * s1 * t19 + 2.0 * t582 * t30;
+        let t823 = -u63 * t822 + s4 * t819 + c4 * t812;
+        let t824 = c3 * t823 - s3 * t821;
+        let t825 = u68 * t808 + t824;
+        let t826 = -2.0 * s1 * t9 + 2.0 * t483 * t15;
+        let t827 = -u68 * t826 + s3 * t823 + c3 * t821;
+        let t828 = c2 * t827 - s2 * t825;
+        let t829 = -p.l2 * (c1 * (-2.0 * u97 * t775 + t806) - s1 * (u97 * t776 + t828));
+        let t830 = s1 * u100;
+        let t831 = c1 * u101;
+        let t832 = p.l4 * t776;
+        let t833 = qd[0] * p.l2;
+        let t834 = -2.0 * p.l4 * t777 + 2.0 * t833 - p.l5 * (2.0 * s1 * t3 + 2.0 * t775);
+        let t835 = -s2 * t832 + c2 * t834;
+        let t836 = s1 * u65;
+        let t837 = u96 * t483;
+        let t838 = -u94 * t791 - u65 * t780 - t836 * t15 + t483 * t200 + t837 * t8
+            - t484 * t272;
+        let t839 = s1 * u60 + u93 * t583;
+        let t840 = u0 * t808 + t835;
+        let t841 = c2 * t832 - u0 * t826 + s2 * t834;
+        let t842 = c3 * t841 - s3 * t840;
+        let t843 = -u1 * t822 + s3 * t841 + c3 * t840;
+        let t844 = u1 * t809 + t842;
+        let t845 = c4 * t843 - s4 * t844;
+        let t846 = u83 * t669 + u84 * t730;
+        let t847 = u85 * t729;
+        let t848 = u40 * t730;
+        let t849 = u79 * t797;
+        let t850 = p.l10 * t810 + p.l11 * (t39 * t670 - s1 * t45 - t790) + t845;
+        let t851 = p.l4 * t775;
+        let t852 = -2.0 * t851 + u0 * t779;
+        let t853 = t852 + u1 * t782;
+        let t854 = -p.l11 * (t813 + 2.0 * t669 * t32) + t853 + p.l10 * t786;
+        let t855 = c5 * t854 - s5 * t850;
+        let t856 = -s6
+            * (p.l13 * (t729 * t42 + t669 * t46 - t799) + p.l12 * t796 + t855);
+        let t857 = -p.l10 * t814 + p.l11 * (t783 + t785) + s4 * t843 + c4 * t844;
+        let t858 = -p.l13 * (2.0 * t730 * t54 + t787) + p.l12 * t816 + t857;
+        let t859 = u77 * t799 + t849 * t51 + t789 * t228
+            + 0.5 * u40 * (s6 * t790 + qd[6] * t797 + c6 * t792)
+            - 0.5 * (t797 * t232 + t848 * t77) + u51 * (c6 * t858 + t856);
+        let t860 = u84 * t790 + t46 * t846 - (t42 * t847 + t669 * t248) + t729 * t213
+            - p.l13 * t801 + t859;
+        let t861 = u77 * t730 + 0.5 * u40 * t789;
+        let t862 = u79 * t793 + 0.5 * (t848 * t55 + t730 * t232)
+            - (t51 * t861 + t789 * t227)
+            - u51 * (-p.l12 * t788 + p.l13 * (t815 + t792) + s5 * t854 + c5 * t850);
+        let t863 = u84 * t669;
+        let t864 = 0.5 * u40 * t799 + t77 * t861 - (t55 * t849 + t730 * t228)
+            + t797 * t227;
+        let t865 = t863 * t42 + t669 * t212 + u85 * t792 - (t54 * t846 + t730 * t213)
+            - u80 * t857 + c6 * t864;
+        let t866 = p.l13 * t794 - p.l12 * t817 + t865 - s6 * t862;
+        let t867 = u90 * t670;
+        let t868 = s1 * u89;
+        let t869 = -u87 * t791 + t867 * t32 - (t670 * t244 - t868 * t45) + t669 * t258
+            + u89 * t790;
+        let t870 = t869 + u86 * t845 + p.l10 * t811 + c5 * t866 + s5 * t860;
+        let t871 = -u91 * t791 + t30 * t839 - u60 * t784 + t582 * t266 - u63 * t842
+            - u1 * t820 + t870;
+        let t872 = u68 * t835 + t838 + t871 + u0 * t824;
+        let t873 = qd[1] * t831 - (-t0 * t830 + c1 * t197) + t872 - p.l5 * t828;
+        let t874 = -s1 * u91 - u60 * t583;
+        let t875 = -s1 * u87 + u89 * t669;
+        let t876 = -t868 * t39 - s1 * t244 + u90 * t785 - u86 * t853
+            - (t32 * t875 + t669 * t243) + c5 * t860;
+        let t877 = p.l11 * t818 - p.l10 * t803 - s5 * t866 + t876;
+        let t878 = u83 * t790 + t847 * t54 - (t729 * t212 + t863 * t46) + t730 * t248
+            + u84 * t799 + u80 * t855;
+        let t879 = s6 * t864 + p.l12 * t801 + t878 + c6 * t862;
+        let t880 = -u89 * t791 + t45 * t875 - (t39 * t867 - s1 * t258) + t670 * t243
+            + t879;
+        let t881 = -p.l11 * t811 + t880;
+        let t882 = u60 * t791 + u93 * t784 - (t30 * t874 + t582 * t209) + s4 * t881
+            + c4 * t877;
+        let t883 = -s1 * u94 + u65 * t484;
+        let t884 = 2.0 * u68 * t851 + u96 * t778 - (-t836 * t9 - s1 * t200)
+            - (t8 * t883 - t484 * t202);
+        let t885 = t18 * t874 + u63 * t852 + t583 * t209 - (t19 * t839 - s1 * t266)
+            + u1 * t804 + c4 * t881 - s4 * t877;
+        let t886 = t884 - u0 * t805 + c3 * t882 - s3 * t885;
+        let t887 = u65 * t791 + t15 * t883 - (t9 * t837 - s1 * t272) + t483 * t202
+            + s3 * t882;
+        let t888 = c3 * t885 + t887;
+        let t889 = u101 * t777 - t3 * t830 - 2.0 * u97 * t833 + s1 * t197 + c2 * t888
+            - s2 * t886;
+        let t890 = s1 * t873
+            + c1 * (p.l5 * t806 - p.l4 * (s2 * t827 + c2 * t825) + t889);
+        let t891 = -(t829 + t890);
+        let t892 = -u100 * t791 + c1 * t279 + t3 * t831 + s1 * t353 + p.l4 * t828
+            + s2 * t888 + c2 * t886;
+        let t893 = -t871;
+        let t894 = -qd[2] * s2 - t139;
+        let t895 = s2 * t9 - t894;
+        let t896 = qd[2] * c2 + t135;
+        let t897 = -qd[3] * t660 + c3 * t896 - s3 * t894;
+        let t898 = t660 * t19 + t897;
+        let t899 = t39 * t716;
+        let t900 = qd[3] * t659 + s3 * t896 + c3 * t894;
+        let t901 = -qd[4] * t716 - s4 * t897 + c4 * t900;
+        let t902 = t899 - t901;
+        let t903 = -2.0 * t753 * t46;
+        let t904 = 2.0 * t716 * t42 + t903;
+        let t905 = s6 * t716 - c6 * t753;
+        let t906 = qd[4] * t717 + c4 * t897 + s4 * t900;
+        let t907 = t150 - qd[5] * t754 - s5 * t901;
+        let t908 = -qd[6] * t905 + c6 * t906 - s6 * t907;
+        let t909 = u51 * (t905 * t55 + t754 * t51 - t908);
+        let t910 = -u80 * t904 + t909;
+        let t911 = t906 - t753 * t54 + t754 * t46;
+        let t912 = c6 * t716 + s6 * t753;
+        let t913 = u51 * (2.0 * t754 * t55 + 2.0 * t912 * t77);
+        let t914 = t156 - qd[5] * t753 + c5 * t901;
+        let t915 = u51 * (t914 + t912 * t51 + t905 * t77);
+        let t916 = -c6 * t913 - s6 * t915;
+        let t917 = u80 * t911 + t916;
+        let t918 = s5 * t910 + c5 * t917;
+        let t919 = u86 * t902 + t918;
+        let t920 = u63 * t898 + t919;
+        let t921 = u68 * t895 + t920;
+        let t922 = -t0;
+        let t923 = t922 + s2 * t15 + c2 * t8;
+        let t924 = t0 + t659 * t18 + t660 * t30;
+        let t925 = t922 + t716 * t45 + t717 * t32;
+        let t926 = c5 * t910 - s5 * t917;
+        let t927 = u86 * t925 + t926;
+        let t928 = t717 * t45;
+        let t929 = t754 * t42 + t716 * t54;
+        let t930 = t929 - t907;
+        let t931 = -s6 * t913 + c6 * t915;
+        let t932 = u80 * t930 + t931;
+        let t933 = -2.0 * u86 * t928 + t932;
+        let t934 = c4 * t933 - s4 * t927;
+        let t935 = u63 * t924 + t934;
+        let t936 = t659 * t30;
+        let t937 = -2.0 * u63 * t936 + s4 * t933 + c4 * t927;
+        let t938 = c3 * t937 - s3 * t935;
+        let t939 = u68 * t923 + t938;
+        let t940 = c2 * t15;
+        let t941 = -2.0 * u68 * t940 + s3 * t937 + c3 * t935;
+        let t942 = c2 * t941 - s2 * t939;
+        let t943 = -p.l2 * (c1 * (-2.0 * qd[1] * u97 + t921) - s1 * t942);
+        let t944 = p.l4 * t3;
+        let t945 = c2 * t944;
+        let t946 = c2 * u96;
+        let t947 = u93 * t660;
+        let t948 = -2.0 * s2 * t944 - 2.0 * u0 * t940;
+        let t949 = -2.0 * t945 + u0 * t923;
+        let t950 = c3 * t948 - s3 * t949;
+        let t951 = u40 * t754;
+        let t952 = s3 * t948 - 2.0 * u1 * t936 + c3 * t949;
+        let t953 = u1 * t924 + t950;
+        let t954 = c4 * t952 - s4 * t953;
+        let t955 = p.l10 * t925 + p.l11 * (t39 * t717 - t906) + t954;
+        let t956 = qd[1] * p.l4;
+        let t957 = -2.0 * t956 + u0 * t895;
+        let t958 = t957 + u1 * t898;
+        let t959 = t958 + p.l10 * t902 - p.l11 * (2.0 * t716 * t32 + 2.0 * t928);
+        let t960 = u77 * t754 + 0.5 * u40 * t905;
+        let t961 = u79 * t908 + 0.5 * (t951 * t55 + t754 * t232)
+            - (t960 * t51 + t905 * t227)
+            - u51 * (-p.l12 * t904 + p.l13 * (t929 + t907) + s5 * t959 + c5 * t955);
+        let t962 = u83 * t716 + u84 * t754;
+        let t963 = -2.0 * p.l10 * t928 + p.l11 * (t899 + t901) + s4 * t952 + c4 * t953;
+        let t964 = u84 * t716;
+        let t965 = u79 * t912;
+        let t966 = 0.5 * u40 * t914 + t960 * t77 - (t965 * t55 + t754 * t228)
+            + t912 * t227;
+        let t967 = t964 * t42 + t716 * t212 + u85 * t907 - (t962 * t54 + t754 * t213)
+            - u80 * t963 + c6 * t966;
+        let t968 = p.l13 * t909 - p.l12 * t931 + t967 - s6 * t961;
+        let t969 = u90 * t717;
+        let t970 = u85 * t753;
+        let t971 = c5 * t959 - s5 * t955;
+        let t972 = s6
+            * (p.l13 * (-t753 * t42 + t716 * t46 - t914) + p.l12 * t911 + t971);
+        let t973 = -p.l13 * (2.0 * t754 * t54 + t903) + p.l12 * t930 + t963;
+        let t974 = u77 * t914 + t965 * t51 + t905 * t228
+            + 0.5 * u40 * (qd[6] * t912 + s6 * t906 + c6 * t907)
+            - 0.5 * (t912 * t232 + t951 * t77) + u51 * (c6 * t973 - t972);
+        let t975 = u84 * t906 + t962 * t46 - (-t970 * t42 + t716 * t248) - t753 * t213
+            + t974;
+        let t976 = -p.l13 * t916 + t975;
+        let t977 = t246 - t717 * t244 + t969 * t32 + t716 * t258 + u89 * t906
+            + u86 * t954 + s5 * t976;
+        let t978 = p.l10 * t926 + c5 * t968 + t977;
+        let t979 = t210 + t947 * t30 - u60 * t900 + t659 * t266 - u63 * t950 - u1 * t934
+            + t978;
+        let t980 = t203 - 2.0 * u68 * t945 - u65 * t896 + c2 * t200 + t946 * t8
+            + s2 * t272 + t979;
+        let t981 = u0 * t938 + t980;
+        let t982 = s2 * u65;
+        let t983 = u89 * t716;
+        let t984 = u83 * t906 - t970 * t54 - (-t753 * t212 + t964 * t46) + t754 * t248
+            + u84 * t914;
+        let t985 = t984 + s6 * t966 + u80 * t971 + p.l12 * t916 + c6 * t961;
+        let t986 = -t245 - t39 * t969 + t983 * t45 + t717 * t243 - p.l11 * t926 + t985;
+        let t987 = u60 * t660;
+        let t988 = -u86 * t958 + u90 * t901 - (t983 * t32 + t716 * t243) - s5 * t968
+            + c5 * t976;
+        let t989 = p.l11 * t932 - p.l10 * t918 + t988;
+        let t990 = t267 + u93 * t900 - (-t987 * t30 + t659 * t209) + c4 * t989;
+        let t991 = s4 * t986 + t990;
+        let t992 = 2.0 * u68 * t956 + u96 * t894 - (-t982 * t8 + s2 * t202) + c3 * t991;
+        let t993 = -t19 * t947 - t987 * t18 + u63 * t957 + t660 * t209 + u1 * t919
+            + c4 * t986 - s4 * t989;
+        let t994 = -u0 * t920 - s3 * t993 + t992;
+        let t995 = t201 - t946 * t9 - t982 * t15 + c2 * t202 + c3 * t993 + s3 * t991;
+        let t996 = t357 + 2.0 * t279 + u98 * t3 + p.l5 * t921
+            - p.l4 * (s2 * t941 + c2 * t939) + c2 * t995 - s2 * t994;
+        let t997 = s1 * (t353 - u98 * t0 + t981 - p.l5 * t942) + c1 * t996;
+        let t998 = -(t943 + t997);
+        let t999 = p.l4 * t942 + s2 * t995 + c2 * t994;
+        let t1000 = -t979;
+        let t1001 = c5 * c6;
+        let t1002 = t1001 * t55;
+        let t1003 = s5 * t51;
+        let t1004 = t1002 + t1003;
+        let t1005 = t28 - t29;
+        let t1006 = t43 + s4 * t1005;
+        let t1007 = c4 * t1005 + t588;
+        let t1008 = qd[5] * s5;
+        let t1009 = -t1008;
+        let t1010 = t1009 - s5 * t1007;
+        let t1011 = qd[6] * t1001;
+        let t1012 = -t1011;
+        let t1013 = t1012 + c6 * t1006 - s6 * t1010;
+        let t1014 = u51 * (-t1013 + t1004);
+        let t1015 = c5 * t46;
+        let t1016 = u80 * t1015;
+        let t1017 = -2.0 * t1016;
+        let t1018 = t1017 + t1014;
+        let t1019 = s5 * t46;
+        let t1020 = c5 * t54;
+        let t1021 = t1019 + t1020;
+        let t1022 = t1006 + t1021;
+        let t1023 = s5 * t55;
+        let t1024 = c5 * s6;
+        let t1025 = t1024 * t77;
+        let t1026 = u51 * (2.0 * t1023 - 2.0 * t1025);
+        let t1027 = -c6 * t1026;
+        let t1028 = qd[5] * c5;
+        let t1029 = t1028 + c5 * t1007;
+        let t1030 = t1001 * t77;
+        let t1031 = t1024 * t51;
+        let t1032 = t1030 - t1031;
+        let t1033 = u51 * (t1029 + t1032);
+        let t1034 = t1027 - s6 * t1033;
+        let t1035 = u80 * t1022 + t1034;
+        let t1036 = c5 * t1018 - s5 * t1035;
+        let t1037 = u86 * t39;
+        let t1038 = -2.0 * t1037;
+        let t1039 = s5 * t42;
+        let t1040 = t1039 - t1010;
+        let t1041 = -s6 * t1026;
+        let t1042 = t1041 + c6 * t1033;
+        let t1043 = u80 * t1040 + t1042;
+        let t1044 = t1038 + t1043;
+        let t1045 = c4 * t1044 - s4 * t1036;
+        let t1046 = u63 * t19;
+        let t1047 = -2.0 * t1046 + s4 * t1044 + c4 * t1036;
+        let t1048 = -s3 * t1045 + c3 * t1047;
+        let t1049 = -2.0 * u68 * t9 + c3 * t1045 + s3 * t1047;
+        let t1050 = -s2 * t1048 + c2 * t1049;
+        let t1051 = u63 * t18;
+        let t1052 = t32 - t1007;
+        let t1053 = s5 * t1018 + c5 * t1035;
+        let t1054 = u86 * t1052 + t1053;
+        let t1055 = 2.0 * t1051 + t1054;
+        let t1056 = 2.0 * u68 * t8 + t1055;
+        let t1057 = u0 * t9;
+        let t1058 = c3 * t1057;
+        let t1059 = u1 * t19;
+        let t1060 = -2.0 * s3 * t1057 - 2.0 * t1059;
+        let t1061 = 2.0 * s4 * t1058 + c4 * t1060;
+        let t1062 = c5 * t213;
+        let t1063 = s5 * u84;
+        let t1064 = t1063 * t46;
+        let t1065 = c5 * u85;
+        let t1066 = t1065 * t42;
+        let t1067 = -t1066 + t1064 + t1062;
+        let t1068 = qd[6] * t1024;
+        let t1069 = -t1068;
+        let t1070 = t1024 * t232;
+        let t1071 = s5 * u40;
+        let t1072 = t1071 * t77;
+        let t1073 = t1001 * t228;
+        let t1074 = u79 * t1024;
+        let t1075 = t1074 * t51;
+        let t1076 = -t1075 + t1073 - 0.5 * (-t1070 + t1072);
+        let t1077 = t1061 + p.l11 * (t45 - t1006);
+        let t1078 = u0 * t8;
+        let t1079 = u1 * t18;
+        let t1080 = 2.0 * t1078 + 2.0 * t1079;
+        let t1081 = t1080 + p.l10 * t1052;
+        let t1082 = -s5 * t1077 + c5 * t1081;
+        let t1083 = c5 * t42;
+        let t1084 = s5 * t54;
+        let t1085 = -p.l13 * (2.0 * t1084 + 2.0 * t1015);
+        let t1086 = p.l10 * t39;
+        let t1087 = -2.0 * t1086;
+        let t1088 = -2.0 * c4 * t1058 + t1087 + s4 * t1060 + p.l11 * (t32 + t1007);
+        let t1089 = -s6 * (p.l13 * (t1083 - t1029) + t1082 + p.l12 * t1022)
+            + c6 * (t1088 + p.l12 * t1040 + t1085);
+        let t1090 = u77 * t1029 + 0.5 * u40 * (t1069 + s6 * t1006 + c6 * t1010) + t1076
+            + u51 * t1089;
+        let t1091 = u84 * t1006 + t1067 - p.l13 * t1034 + t1090;
+        let t1092 = s5 * t213;
+        let t1093 = t1063 * t54;
+        let t1094 = -(t1093 + t1092);
+        let t1095 = u40 * t1001;
+        let t1096 = s5 * u77;
+        let t1097 = t1096 + 0.5 * t1095;
+        let t1098 = t1024 * t227;
+        let t1099 = s5 * t228;
+        let t1100 = t1074 * t55;
+        let t1101 = t1097 * t77 - (-t1100 + t1099) - t1098;
+        let t1102 = 0.5 * u40 * t1029 + t1101;
+        let t1103 = p.l12 * t1015;
+        let t1104 = -2.0 * t1103;
+        let t1105 = s5 * t232;
+        let t1106 = t1071 * t55;
+        let t1107 = t1001 * t227;
+        let t1108 = 0.5 * (t1106 + t1105) - (t1097 * t51 + t1107);
+        let t1109 = u79 * t1013
+            - u51 * (p.l13 * (t1010 + t1039) + c5 * t1077 + s5 * t1081 + t1104) + t1108;
+        let t1110 = u85 * t1010 - u80 * t1088 + t1094 + p.l13 * t1014 - p.l12 * t1042
+            - s6 * t1109 + c6 * t1102;
+        let t1111 = -t624 + u89 * t1006 + u86 * t1061 + p.l10 * t1036 + s5 * t1091
+            + c5 * t1110;
+        let t1112 = 2.0 * u63 * t1058 - t535 - u60 * t1005 - u1 * t1045 + t1111;
+        let t1113 = t1112 + u0 * t1048;
+        let t1114 = u91 * t30;
+        let t1115 = u87 * t32;
+        let t1116 = 2.0 * t244 - t1115;
+        let t1117 = u90 * t1007 - u86 * t1080 + t1116 + p.l11 * t1043 - p.l10 * t1053
+            + c5 * t1091 - s5 * t1110;
+        let t1118 = u87 * t45;
+        let t1119 = t1118 - t258;
+        let t1120 = s5 * t248;
+        let t1121 = t1065 * t54;
+        let t1122 = c5 * t212;
+        let t1123 = -t1122 + t1121 + t1120;
+        let t1124 = u83 * t1006 + u84 * t1029 + t1123 + u80 * t1082 + p.l12 * t1034
+            + c6 * t1109 + s6 * t1102;
+        let t1125 = t1119 - p.l11 * t1036 + t1124;
+        let t1126 = -t1114 + u93 * t1005 + s4 * t1125 + c4 * t1117;
+        let t1127 = u91 * t18;
+        let t1128 = 2.0 * u63 * t1078 + t1127 - (t265 + t266) + u1 * t1054 + c4 * t1125
+            - s4 * t1117;
+        let t1129 = -u96 * t8 - 2.0 * t200 - u94 * t8 - u0 * t1055 + c3 * t1126
+            - s3 * t1128;
+        let t1130 = u94 * t15 - t272 + s3 * t1126 + c3 * t1128;
+        let t1131 = -c1
+            * (p.l5 * t1056 - p.l4 * (c2 * t1048 + s2 * t1049) - s2 * t1129
+                + c2 * t1130);
+        let t1132 = t418 * t1056 - s1 * (t1113 - p.l5 * t1050) + t1131;
+        let t1133 = -t370 * t1050 + t1132;
+        let t1134 = p.l4 * t1050 + c2 * t1129 + s2 * t1130;
+        let t1135 = -t1112;
+        let t1136 = t44 - t43;
+        let t1137 = s5 * t32;
+        let t1138 = t1008 - t1137;
+        let t1139 = t1011 + c6 * t1136 - s6 * t1138;
+        let t1140 = u51 * (-t1002 - t1139 - t1003);
+        let t1141 = 2.0 * t1016 + t1140;
+        let t1142 = t1136 - t1020 - t1019;
+        let t1143 = u51 * (-2.0 * t1023 + 2.0 * t1025);
+        let t1144 = c5 * t32;
+        let t1145 = -t1028 + t1144;
+        let t1146 = u51 * (t1145 - t1030 + t1031);
+        let t1147 = -c6 * t1143 - s6 * t1146;
+        let t1148 = u80 * t1142 + t1147;
+        let t1149 = s5 * t1141 + c5 * t1148;
+        let t1150 = u86 * t32;
+        let t1151 = -2.0 * t1150 + t1149;
+        let t1152 = -2.0 * t1051 + t1151;
+        let t1153 = c5 * t1141 - s5 * t1148;
+        let t1154 = -t1039;
+        let t1155 = t1154 - t1138;
+        let t1156 = -s6 * t1143 + c6 * t1146;
+        let t1157 = u80 * t1155 + t1156;
+        let t1158 = 2.0 * t1037 + t1157;
+        let t1159 = c4 * t1158 - s4 * t1153;
+        let t1160 = 2.0 * t1046 + s4 * t1158 + c4 * t1153;
+        let t1161 = -s3 * t1159 + c3 * t1160;
+        let t1162 = c4 * t1059;
+        let t1163 = 2.0 * t1162 + p.l11 * (-t45 - t1136);
+        let t1164 = p.l10 * t32;
+        let t1165 = -2.0 * t1079 - 2.0 * t1164;
+        let t1166 = -s5 * t1163 + c5 * t1165;
+        let t1167 = 2.0 * s4 * t1059 + 2.0 * t1086;
+        let t1168 = c6 * (t1167 + p.l12 * t1155 - p.l13 * (-2.0 * t1084 - 2.0 * t1015));
+        let t1169 = -s6 * (p.l13 * (-t1083 - t1145) + t1166 + p.l12 * t1142) + t1168;
+        let t1170 = u77 * t1145 + 0.5 * u40 * (t1068 + s6 * t1136 + c6 * t1138) + t1075
+            - t1073 - 0.5 * (t1070 - t1072) + u51 * t1169;
+        let t1171 = u84 * t1136 + t1066 - t1064 - t1062 - p.l13 * t1147 + t1170;
+        let t1172 = -t1096 - 0.5 * t1095;
+        let t1173 = 0.5 * u40 * t1145 + t1172 * t77 - (t1100 - t1099) + t1098;
+        let t1174 = u79 * t1139 + 0.5 * (-t1106 - t1105)
+            - u51 * (p.l13 * (t1138 + t1154) + c5 * t1163 + s5 * t1165 + 2.0 * t1103)
+            - (t1172 * t51 - t1107);
+        let t1175 = -u80 * t1167 + u85 * t1138 - (-t1093 - t1092) + c6 * t1173
+            - s6 * t1174;
+        let t1176 = p.l13 * t1140 - p.l12 * t1156 + t1175;
+        let t1177 = 2.0 * u86 * t1162 + t624 + u89 * t1136 + p.l10 * t1153 + c5 * t1176
+            + s5 * t1171;
+        let t1178 = -u1 * t1159 + t1177;
+        let t1179 = t1178 + u0 * t1161;
+        let t1180 = c3 * t1159 + s3 * t1160;
+        let t1181 = u90 * t32;
+        let t1182 = -2.0 * t244 + 2.0 * u86 * t1079 + t1181 + t1115 + p.l11 * t1157
+            - s5 * t1176 + c5 * t1171;
+        let t1183 = -p.l10 * t1149 + t1182;
+        let t1184 = u83 * t1136 + u84 * t1145 - t1121 + t1122 - t1120 + u80 * t1166
+            + s6 * t1173;
+        let t1185 = p.l12 * t1147 + c6 * t1174 + t1184;
+        let t1186 = t258 - t1118 + t1185 - p.l11 * t1153;
+        let t1187 = t1114 + t569 + s4 * t1186 + c4 * t1183;
+        let t1188 = -t1127 - (t264 - t266) + u1 * t1151 + c4 * t1186 - s4 * t1183;
+        let t1189 = -u0 * t1152 + c3 * t1187 - s3 * t1188;
+        let t1190 = s3 * t1187 + c3 * t1188;
+        let t1191 = t485 * t1152 + t488 * t1161 + t489 * t1180 - s1 * t1179
+            - t484 * t1190 + t483 * t1189;
+        let t1192 = t579 * t1180 - t578 * t1161 + s2 * t1190 + c2 * t1189;
+        let t1193 = -t1178;
+        let t1194 = t1009 + t1137;
+        let t1195 = t1012 + t604 - s6 * t1194;
+        let t1196 = u51 * (-t1195 + t1004);
+        let t1197 = t1017 + t1196;
+        let t1198 = t45 + t1021;
+        let t1199 = t1028 - t1144;
+        let t1200 = u51 * (t1199 + t1032);
+        let t1201 = t1027 - s6 * t1200;
+        let t1202 = u80 * t1198 + t1201;
+        let t1203 = c5 * t1197 - s5 * t1202;
+        let t1204 = t1039 - t1194;
+        let t1205 = t1041 + c6 * t1200;
+        let t1206 = u80 * t1204 + t1205;
+        let t1207 = t1038 + t1206;
+        let t1208 = c4 * t1207 - s4 * t1203;
+        let t1209 = c5 * t1164;
+        let t1210 = -s6 * (2.0 * t1209 + p.l13 * (t1083 - t1199) + p.l12 * t1198)
+            + c6 * (t1087 + p.l12 * t1204 + t1085);
+        let t1211 = u77 * t1199 + 0.5 * u40 * (t1069 + t594 + c6 * t1194) + t1076
+            + u51 * t1210;
+        let t1212 = t640 + t1067 - p.l13 * t1201 + t1211;
+        let t1213 = 0.5 * u40 * t1199 + t1101;
+        let t1214 = u79 * t1195
+            - u51 * (2.0 * s5 * t1164 + p.l13 * (t1039 + t1194) + t1104) + t1108;
+        let t1215 = 2.0 * u80 * t1086 + u85 * t1194 + t1094 + p.l13 * t1196
+            - p.l12 * t1205 - s6 * t1214 + c6 * t1213;
+        let t1216 = p.l10 * t1203 + s5 * t1212 + c5 * t1215;
+        let t1217 = t1216 - u1 * t1208;
+        let t1218 = s4 * t1207 + c4 * t1203;
+        let t1219 = s5 * t1197 + c5 * t1202;
+        let t1220 = -t1181 + t1116 + p.l11 * t1206 - p.l10 * t1219 + c5 * t1212
+            - s5 * t1215;
+        let t1221 = t625 + 2.0 * u80 * t1209 + u84 * t1199 + t1123 + p.l12 * t1201
+            + c6 * t1214 + s6 * t1213;
+        let t1222 = t1119 - p.l11 * t1203 + t1221;
+        let t1223 = s4 * t1222 + c4 * t1220;
+        let t1224 = 2.0 * t1150 + t1219;
+        let t1225 = u1 * t1224 + c4 * t1222 - s4 * t1220;
+        let t1226 = t584 * t1224 + t586 * t1218 + t587 * t1208 - s1 * t1217
+            + t583 * t1223 + t582 * t1225;
+        let t1227 = -t661 * t1224 + t662 * t1218 + t663 * t1208 + t660 * t1223
+            + t659 * t1225;
+        let t1228 = -t666 * t1208 + t665 * t1218 + t1217;
+        let t1229 = -t1217;
+        let t1230 = u51 * c6 * t77;
+        let t1231 = u51 * (t46 + c6 * t51 + s6 * t77);
+        let t1232 = -2.0 * c6 * t1230 - s6 * t1231;
+        let t1233 = -qd[6] * s6 + s6 * t54;
+        let t1234 = u51 * (s6 * t55 - t1233);
+        let t1235 = -2.0 * u80 * t42 + t1234;
+        let t1236 = c5 * t1235 - s5 * t1232;
+        let t1237 = c6 * u79;
+        let t1238 = 2.0 * u51 * c6 * p.l12 * t54 + t704
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t54) - 0.5 * c6 * t232 + t1237 * t51
+            + s6 * t228;
+        let t1239 = u83 * t46 - t248 + t1238 - p.l13 * t1232;
+        let t1240 = -2.0 * s6 * t1230 + c6 * t1231;
+        let t1241 = s6 * u40;
+        let t1242 = 0.5 * t696 - t1237 * t55 + 0.5 * t1241 * t77 + c6 * t227;
+        let t1243 = 2.0 * p.l12 * u51 * t42 + u79 * t1233
+            - (0.5 * t1241 * t51 + s6 * t227);
+        let t1244 = -u85 * t54 + 2.0 * t212 - u83 * t54 + p.l13 * t1234 + c6 * t1242
+            - s6 * t1243;
+        let t1245 = -p.l12 * t1240 + t1244;
+        let t1246 = p.l10 * t1236 + s5 * t1239 + c5 * t1245;
+        let t1247 = 2.0 * u80 * t54 + t1240;
+        let t1248 = s5 * t1235 + c5 * t1232;
+        let t1249 = p.l11 * t1247 - p.l10 * t1248 + c5 * t1239 - s5 * t1245;
+        let t1250 = s6 * t1242 + c6 * t1243 + p.l12 * t1232;
+        let t1251 = t1250 - p.l11 * t1236;
+        let t1252 = t674 * t1247 + t671 * t1248 + t673 * t1236 + t669 * t1251
+            - s1 * t1246 + t670 * t1249;
+        let t1253 = t720 * t1247 + t718 * t1248 + t719 * t1236 + t716 * t1251
+            + t717 * t1249;
+        let t1254 = t724 * t1247 + t723 * t1236 + t1246;
+        let t1255 = t727 * t1247 - t726 * t1236 - t1246;
+        let t1256 = u51 * t55;
+        let t1257 = c6 * t1256;
+        let t1258 = p.l13 * t1257;
+        let t1259 = u51 * t51;
+        let t1260 = s6 * t1256;
+        let t1261 = u77 * t77 - t228;
+        let t1262 = t232 - u79 * t51 - u77 * t51;
+        let t1263 = 2.0 * p.l12 * t1260 + 2.0 * p.l13 * t1259 + c6 * t1261 - s6 * t1262;
+        let t1264 = -2.0 * p.l12 * t1257 + s6 * t1261 + c6 * t1262;
+        let t1265 = -2.0 * t737 * t1260 - 2.0 * t1257 * t741 + 2.0 * t1259 * t740
+            + 2.0 * t730 * t1258 + t729 * t1263 + t669 * t1264;
+        let t1266 = -2.0 * t759 * t1257 + 2.0 * t758 * t1259 - 2.0 * t755 * t1260
+            + 2.0 * t754 * t1258 - t753 * t1263 + t716 * t1264;
+        let t1267 = s5 * t1258;
+        let t1268 = c5 * t1263;
+        let t1269 = 2.0 * t1267 + t1268;
+        let t1270 = 2.0 * t763 * t1257 + 2.0 * t762 * t1259 - 2.0 * t724 * t1260 + t1269;
+        let t1271 = 2.0 * t770 * t1257 + 2.0 * t769 * t1259 - 2.0 * t727 * t1260
+            - 2.0 * t1267 - t1268;
+        let t1272 = 2.0 * t773 * t1257 + 2.0 * t772 * t1259 + t1269;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t377;
-                m[(0, 2)] = t488;
-                m[(0, 3)] = t581;
-                m[(0, 4)] = t662;
-                m[(0, 5)] = t718;
-                m[(0, 6)] = t753;
-                m[(1, 1)] = t379;
-                m[(1, 2)] = t489;
-                m[(1, 3)] = t582;
-                m[(1, 4)] = t663;
-                m[(1, 5)] = t719;
-                m[(1, 6)] = t754;
-                m[(2, 1)] = t374;
-                m[(2, 2)] = t487;
-                m[(2, 3)] = t579;
-                m[(2, 4)] = t660;
-                m[(2, 5)] = t716;
-                m[(2, 6)] = t751;
-                m[(3, 1)] = t380;
-                m[(3, 2)] = t490;
-                m[(3, 3)] = t583;
-                m[(3, 4)] = t664;
-                m[(3, 5)] = t720;
-                m[(3, 6)] = t755;
-                m[(4, 1)] = t371;
-                m[(4, 2)] = t485;
-                m[(4, 3)] = t577;
-                m[(4, 4)] = t658;
-                m[(4, 5)] = t714;
-                m[(4, 6)] = t749;
-                m[(5, 1)] = t330;
-                m[(5, 2)] = t460;
-                m[(5, 3)] = t558;
-                m[(5, 4)] = t638;
-                m[(5, 5)] = t699;
-                m[(5, 6)] = t739;
-                m[(6, 1)] = t345;
-                m[(6, 2)] = t471;
-                m[(6, 3)] = t567;
-                m[(6, 4)] = t648;
-                m[(6, 5)] = t707;
-                m[(6, 6)] = t742;
+                m[(0, 1)] = t366;
+                m[(0, 2)] = t480;
+                m[(0, 3)] = t577;
+                m[(0, 4)] = t658;
+                m[(0, 5)] = t715;
+                m[(0, 6)] = t752;
+                m[(1, 1)] = t368;
+                m[(1, 2)] = t481;
+                m[(1, 3)] = t580;
+                m[(1, 4)] = t664;
+                m[(1, 5)] = t721;
+                m[(1, 6)] = t760;
+                m[(2, 1)] = t363;
+                m[(2, 2)] = t463;
+                m[(2, 3)] = t575;
+                m[(2, 4)] = t667;
+                m[(2, 5)] = t725;
+                m[(2, 6)] = t767;
+                m[(3, 1)] = t369;
+                m[(3, 2)] = t482;
+                m[(3, 3)] = t581;
+                m[(3, 4)] = t668;
+                m[(3, 5)] = t728;
+                m[(3, 6)] = t771;
+                m[(4, 1)] = t360;
+                m[(4, 2)] = t460;
+                m[(4, 3)] = t573;
+                m[(4, 4)] = t655;
+                m[(4, 5)] = t711;
+                m[(4, 6)] = t774;
+                m[(5, 1)] = t261;
+                m[(5, 2)] = t470;
+                m[(5, 3)] = t566;
+                m[(5, 4)] = t651;
+                m[(5, 5)] = t713;
+                m[(5, 6)] = t751;
+                m[(6, 1)] = t254;
+                m[(6, 2)] = t449;
+                m[(6, 3)] = t553;
+                m[(6, 4)] = t638;
+                m[(6, 5)] = t702;
+                m[(6, 6)] = t745;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t883;
-                m[(0, 1)] = t997;
+                m[(0, 0)] = t891;
+                m[(0, 1)] = t998;
                 m[(0, 2)] = t1133;
-                m[(0, 3)] = t1195;
-                m[(0, 4)] = t1238;
-                m[(0, 5)] = t1276;
-                m[(0, 6)] = t1305;
-                m[(1, 0)] = t884;
-                m[(1, 1)] = t998;
+                m[(0, 3)] = t1191;
+                m[(0, 4)] = t1226;
+                m[(0, 5)] = t1252;
+                m[(0, 6)] = t1265;
+                m[(1, 0)] = t892;
+                m[(1, 1)] = t999;
                 m[(1, 2)] = t1134;
-                m[(1, 3)] = t1196;
-                m[(1, 4)] = t1239;
-                m[(1, 5)] = t1277;
-                m[(1, 6)] = t1306;
-                m[(2, 0)] = t880;
-                m[(2, 1)] = t995;
-                m[(2, 2)] = t1131;
-                m[(2, 3)] = t1193;
-                m[(2, 4)] = t1236;
-                m[(2, 5)] = t1274;
-                m[(2, 6)] = t1296;
-                m[(3, 0)] = t885;
-                m[(3, 1)] = t999;
+                m[(1, 3)] = t1192;
+                m[(1, 4)] = t1227;
+                m[(1, 5)] = t1253;
+                m[(1, 6)] = t1266;
+                m[(2, 0)] = t872;
+                m[(2, 1)] = t981;
+                m[(2, 2)] = t1113;
+                m[(2, 3)] = t1179;
+                m[(2, 4)] = t1228;
+                m[(2, 5)] = t1254;
+                m[(2, 6)] = t1270;
+                m[(3, 0)] = t893;
+                m[(3, 1)] = t1000;
                 m[(3, 2)] = t1135;
-                m[(3, 3)] = t1197;
-                m[(3, 4)] = t1240;
-                m[(3, 5)] = t1278;
-                m[(3, 6)] = t1307;
-                m[(4, 0)] = t877;
-                m[(4, 1)] = t993;
-                m[(4, 2)] = t1129;
-                m[(4, 3)] = t1191;
-                m[(4, 4)] = t1234;
-                m[(4, 5)] = t1272;
-                m[(4, 6)] = t1294;
-                m[(5, 0)] = t847;
-                m[(5, 1)] = t971;
-                m[(5, 2)] = t1093;
-                m[(5, 3)] = t1174;
-                m[(5, 4)] = t1222;
-                m[(5, 5)] = t1260;
-                m[(5, 6)] = t1298;
-                m[(6, 0)] = t860;
-                m[(6, 1)] = t980;
-                m[(6, 2)] = t1121;
-                m[(6, 3)] = t1183;
-                m[(6, 4)] = t1227;
-                m[(6, 5)] = t1265;
+                m[(3, 3)] = t1193;
+                m[(3, 4)] = t1229;
+                m[(3, 5)] = t1255;
+                m[(3, 6)] = t1271;
+                m[(4, 0)] = t870;
+                m[(4, 1)] = t978;
+                m[(4, 2)] = t1111;
+                m[(4, 3)] = t1177;
+                m[(4, 4)] = t1216;
+                m[(4, 5)] = t1246;
+                m[(4, 6)] = t1272;
+                m[(5, 0)] = t879;
+                m[(5, 1)] = t985;
+                m[(5, 2)] = t1124;
+                m[(5, 3)] = t1185;
+                m[(5, 4)] = t1221;
+                m[(5, 5)] = t1250;
+                m[(5, 6)] = t1264;
+                m[(6, 0)] = t859;
+                m[(6, 1)] = t974;
+                m[(6, 2)] = t1090;
+                m[(6, 3)] = t1170;
+                m[(6, 4)] = t1211;
+                m[(6, 5)] = t1238;
                 m
             },
         }
@@ -19407,7 +19376,7 @@ pub fn rigid_body_torque_derivatives(
 }
 /// [`rigid_body_torque_derivatives`] for a control loop: the sines and cosines of `q` precomputed in `trig` ([`JointTrig::new`]) and the parameter-only values in `k` ([`Prepared::new`]). `rigid_body_torque_derivatives(q, …, &p)` is `rigid_body_torque_derivatives_with_trig(&JointTrig::new(q), …, &Prepared::new(&p))`, bit for bit.
 ///
-/// Cost: 2053 additions, 2811 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
+/// Cost: 2019 additions, 2740 multiplications, 0 divisions, 0 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn rigid_body_torque_derivatives_with_trig(
@@ -19505,7 +19474,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t70 = c6 * t60 - s6 * t69;
         let t71 = -qd[6] * t51 + t70;
         let t72 = h[3] * (t55 * t51 - t71);
-        let t73 = -h[13] * t48 + t72;
+        let t73 = -h[14] * t48 + t72;
         let t74 = s5 * t73;
         let t75 = t54 * t46;
         let t76 = t75 + t60;
@@ -19521,10 +19490,10 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t86 = h[3] * (t51 * t77 + t85);
         let t87 = -s6 * t86;
         let t88 = -t80 + t87;
-        let t89 = h[13] * t76 + t88;
+        let t89 = h[14] * t76 + t88;
         let t90 = c5 * t89;
         let t91 = t90 + t74;
-        let t92 = h[17] * t41 + t91;
+        let t92 = h[18] * t41 + t91;
         let t93 = h[6] * t26 + t92;
         let t94 = h[9] * t14 + t93;
         let t95 = t65 + t15 * t8;
@@ -19535,7 +19504,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t100 = c5 * t73;
         let t101 = -s5 * t89;
         let t102 = t101 + t100;
-        let t103 = h[17] * t99 + t102;
+        let t103 = h[18] * t99 + t102;
         let t104 = c4 * t103;
         let t105 = t45 * t45;
         let t106 = t39 * t39 + t105;
@@ -19544,8 +19513,8 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t109 = -s6 * t79;
         let t110 = c6 * t86;
         let t111 = t109 + t110;
-        let t112 = h[13] * t108 + t111;
-        let t113 = -h[17] * t106 + t112;
+        let t112 = h[14] * t108 + t111;
+        let t113 = -h[18] * t106 + t112;
         let t114 = s4 * t113;
         let t115 = -h[6] * t97 + t114 + t104;
         let t116 = c3 * t115;
@@ -19565,1426 +19534,1392 @@ pub fn rigid_body_torque_derivatives_with_trig(
         let t130 = -h[9] * t127 + t128 + t129;
         let t131 = c2 * t130;
         let t132 = t131 + t125;
-        let t133 = c2 * t3;
-        let t134 = t61 + t62;
-        let t135 = -qd[2] * t133 - s2 * t134;
-        let t136 = t9 * t133 - t0 * t8 - t135;
-        let t137 = s2 * t3;
-        let t138 = -c3 * t137 + s3 * t133;
-        let t139 = -qd[2] * t137 + c2 * t134;
-        let t140 = -qd[3] * t138 - s3 * t135 + c3 * t139;
-        let t141 = t19 * t138 - t0 * t18 + t140;
-        let t142 = s3 * t137 + c3 * t133;
-        let t143 = s4 * t138 + c4 * t142;
-        let t144 = t39 * t143 - t0 * t32;
-        let t145 = qd[3] * t142 + c3 * t135 + s3 * t139;
-        let t146 = -qd[4] * t143 + c4 * t145 - s4 * t140;
-        let t147 = t144 - t146;
-        let t148 = -c5 * t0;
-        let t149 = c4 * t138 - s4 * t142;
-        let t150 = t148 - s5 * t149;
-        let t151 = s6 * t143 + c6 * t150;
-        let t152 = -s5 * t0;
-        let t153 = t152 + c5 * t149;
-        let t154 = c5 * t11 - qd[5] * t153 - s5 * t146;
-        let t155 = qd[4] * t149 + s4 * t145 + c4 * t140;
-        let t156 = -qd[6] * t151 + c6 * t155 - s6 * t154;
-        let t157 = h[3] * (t55 * t151 + t153 * t51 - t156);
-        let t158 = 2.0 * t150 * t46;
-        let t159 = 2.0 * t143 * t42 + t158;
-        let t160 = -h[13] * t159 + t157;
-        let t161 = c6 * t143 - s6 * t150;
-        let t162 = h[3] * (2.0 * t153 * t55 + 2.0 * t161 * t77);
-        let t163 = s5 * t11 + qd[5] * t150 + c5 * t146;
-        let t164 = h[3] * (t151 * t77 + t161 * t51 + t163);
-        let t165 = -c6 * t162 - s6 * t164;
-        let t166 = t153 * t46 + t150 * t54 + t155;
-        let t167 = h[13] * t166 + t165;
-        let t168 = s5 * t160 + c5 * t167;
-        let t169 = h[17] * t147 + t168;
-        let t170 = h[6] * t141 + t169;
-        let t171 = h[9] * t136 + t170;
-        let t172 = t3 * t3;
-        let t173 = t1 - t172;
-        let t174 = t11 - t137 * t8 + t133 * t15;
-        let t175 = 2.0 * t149 * t45;
-        let t176 = -2.0 * t0 * t39 + t175;
-        let t177 = -s6 * t162 + c6 * t164;
-        let t178 = t42 * t153 + t143 * t54;
-        let t179 = t178 - t154;
-        let t180 = h[13] * t179 + t177;
-        let t181 = -h[17] * t176 + t180;
-        let t182 = -2.0 * t0 * t19 + 2.0 * t142 * t30;
-        let t183 = t11 + t149 * t32 + t143 * t45;
-        let t184 = c5 * t160 - s5 * t167;
-        let t185 = h[17] * t183 + t184;
-        let t186 = -h[6] * t182 + s4 * t181 + c4 * t185;
+        let t133 = t3 * t3;
+        let t134 = t1 - t133;
+        let t135 = c2 * t3;
+        let t136 = t61 + t62;
+        let t137 = -qd[2] * t135 - s2 * t136;
+        let t138 = t9 * t135 - t0 * t8 - t137;
+        let t139 = s2 * t3;
+        let t140 = -c3 * t139 + s3 * t135;
+        let t141 = -qd[2] * t139 + c2 * t136;
+        let t142 = -qd[3] * t140 - s3 * t137 + c3 * t141;
+        let t143 = t19 * t140 - t0 * t18 + t142;
+        let t144 = s3 * t139 + c3 * t135;
+        let t145 = s4 * t140 + c4 * t144;
+        let t146 = qd[3] * t144 + c3 * t137 + s3 * t141;
+        let t147 = -qd[4] * t145 + c4 * t146 - s4 * t142;
+        let t148 = t39 * t145 - t0 * t32;
+        let t149 = t148 - t147;
+        let t150 = -c5 * t0;
+        let t151 = c4 * t140 - s4 * t144;
+        let t152 = t150 - s5 * t151;
+        let t153 = 2.0 * t152 * t46;
+        let t154 = 2.0 * t145 * t42 + t153;
+        let t155 = s6 * t145 + c6 * t152;
+        let t156 = -s5 * t0;
+        let t157 = t156 + c5 * t151;
+        let t158 = c5 * t11 - qd[5] * t157 - s5 * t147;
+        let t159 = qd[4] * t151 + s4 * t146 + c4 * t142;
+        let t160 = -qd[6] * t155 + c6 * t159 - s6 * t158;
+        let t161 = h[3] * (t55 * t155 + t157 * t51 - t160);
+        let t162 = -h[14] * t154 + t161;
+        let t163 = t152 * t54 + t157 * t46 + t159;
+        let t164 = c6 * t145 - s6 * t152;
+        let t165 = h[3] * (2.0 * t157 * t55 + 2.0 * t164 * t77);
+        let t166 = s5 * t11 + qd[5] * t152 + c5 * t147;
+        let t167 = h[3] * (t164 * t51 + t155 * t77 + t166);
+        let t168 = -c6 * t165 - s6 * t167;
+        let t169 = h[14] * t163 + t168;
+        let t170 = s5 * t162 + c5 * t169;
+        let t171 = h[18] * t149 + t170;
+        let t172 = h[6] * t143 + t171;
+        let t173 = h[9] * t138 + t172;
+        let t174 = t11 + t135 * t15 - t139 * t8;
+        let t175 = -2.0 * t0 * t19 + 2.0 * t144 * t30;
+        let t176 = t11 + t145 * t45 + t151 * t32;
+        let t177 = c5 * t162 - s5 * t169;
+        let t178 = h[18] * t176 + t177;
+        let t179 = 2.0 * t151 * t45;
+        let t180 = -2.0 * t0 * t39 + t179;
+        let t181 = t42 * t157 + t145 * t54;
+        let t182 = t181 - t158;
+        let t183 = -s6 * t165 + c6 * t167;
+        let t184 = h[14] * t182 + t183;
+        let t185 = -h[18] * t180 + t184;
+        let t186 = -h[6] * t175 + s4 * t185 + c4 * t178;
         let t187 = -t11;
-        let t188 = t187 + t138 * t30 + t142 * t18;
-        let t189 = c4 * t181 - s4 * t185;
+        let t188 = t187 + t144 * t18 + t140 * t30;
+        let t189 = c4 * t185 - s4 * t178;
         let t190 = h[6] * t188 + t189;
         let t191 = c3 * t186 - s3 * t190;
         let t192 = h[9] * t174 + t191;
-        let t193 = -2.0 * t0 * t9 - 2.0 * t137 * t15;
+        let t193 = -2.0 * t0 * t9 - 2.0 * t139 * t15;
         let t194 = -h[9] * t193 + s3 * t186 + c3 * t190;
         let t195 = c2 * t194 - s2 * t192;
-        let t196 = c1 * (2.0 * h[25] * t4 + t171) - s1 * (-h[25] * t2 + t94)
-            - (s1 * (h[25] * t173 + t195) + c1 * (h[25] * t5 + t132));
-        let t197 = c2 * t124;
-        let t198 = s2 * t130;
-        let t199 = p.l2 * qd[0] * qd[0];
-        let t200 = qd[1] * h[27];
-        let t201 = qd[1] * h[26] - h[27] * t3;
-        let t202 = t3 * t201;
-        let t203 = h[7] * t9;
-        let t204 = h[23] * t9 - h[7] * t8;
-        let t205 = -t10;
-        let t206 = qdd[0] * p.l2;
-        let t207 = c1 * t206;
-        let t208 = 9.81 * s1 + t207 - p.l4 * t2 + p.l5 * (t205 + t11);
-        let t209 = h[21] * t19 - h[4] * t18;
-        let t210 = t30 * t209;
-        let t211 = h[18] * t39 + h[19] * t32;
-        let t212 = h[19] * t39;
-        let t213 = t208 + h[0] * t14;
-        let t214 = t213 + h[1] * t26;
-        let t215 = h[16] * t46;
-        let t216 = h[14] * t42 + h[15] * t54;
-        let t217 = t46 * t216;
-        let t218 = c6 * t69;
-        let t219 = s6 * t60;
-        let t220 = qd[6] * t77;
-        let t221 = h[2] * t55;
-        let t222 = h[12] * t77;
-        let t223 = t42 * t46;
-        let t224 = t39 * t45;
-        let t225 = -s1 * t206;
-        let t226 = 9.81 * c1;
-        let t227 = t226 + t225 + p.l4 * t5 + p.l5 * (t63 - t64);
-        let t228 = -s2 * t227;
-        let t229 = t199 - p.l5 * (t172 + t1) + p.l4 * (t205 + t187);
-        let t230 = c2 * t229;
-        let t231 = t228 + t230;
-        let t232 = h[0] * t95 + t231;
-        let t233 = c3 * t232;
-        let t234 = c2 * t227;
-        let t235 = s2 * t229;
-        let t236 = -h[0] * t127 + t234 + t235;
-        let t237 = s3 * t236;
-        let t238 = -h[1] * t97 + t237 + t233;
-        let t239 = c4 * t238;
-        let t240 = -s3 * t232;
-        let t241 = c3 * t236;
-        let t242 = t240 + t241;
-        let t243 = h[1] * t117 + t242;
-        let t244 = -s4 * t243;
-        let t245 = t239 + t244;
-        let t246 = p.l10 * t99 + p.l11 * (t224 - t59) + t245;
-        let t247 = -s5 * t246;
-        let t248 = -p.l11 * (t105 + t32 * t32) + t214 + p.l10 * t41;
-        let t249 = c5 * t248;
-        let t250 = t249 + t247;
-        let t251 = p.l12 * t76 + p.l13 * (t223 - t84) + t250;
-        let t252 = s4 * t238;
-        let t253 = c4 * t243;
-        let t254 = -p.l10 * t106 + t253 + t252 + p.l11 * (t40 + t38);
-        let t255 = -p.l13 * (t54 * t54 + t47) + t254 + p.l12 * t108;
-        let t256 = -0.5 * t77 * t221 + t51 * t222 + h[11] * t85
-            + 0.5 * h[2] * (t220 + t219 + t218) + h[3] * (c6 * t255 - s6 * t251);
-        let t257 = -t42 * t215 + t217 + h[15] * t60 - p.l13 * t88 + t256;
-        let t258 = c5 * t257;
-        let t259 = h[15] * t42;
-        let t260 = h[11] * t55 + 0.5 * h[2] * t51;
-        let t261 = t77 * t260;
-        let t262 = -t55 * t222 + t261 + 0.5 * h[2] * t85;
-        let t263 = c6 * t262;
-        let t264 = c5 * t246;
-        let t265 = s5 * t248;
-        let t266 = -h[3] * (-p.l12 * t48 + t265 + p.l13 * (t107 + t69) + t264);
-        let t267 = 0.5 * t55 * t221 - t51 * t260 + h[12] * t71 + t266;
-        let t268 = -s6 * t267;
-        let t269 = t42 * t259 - t54 * t216 + h[16] * t69 - h[13] * t254 + t263 + t268;
-        let t270 = -p.l12 * t111 + p.l13 * t72 + t269;
-        let t271 = -s5 * t270;
-        let t272 = t39 * t212 - t32 * t211 - h[17] * t214 + h[20] * t38 + t271 + t258;
-        let t273 = p.l11 * t112 - p.l10 * t91 + t272;
-        let t274 = c4 * t273;
-        let t275 = h[20] * t45;
-        let t276 = t45 * t211;
-        let t277 = s6 * t262;
-        let t278 = c6 * t267;
-        let t279 = -t46 * t259 + t54 * t215 + h[14] * t60 + h[15] * t84 + t277
-            + h[13] * t250 + t278;
-        let t280 = h[19] * t67 - t39 * t275 + t276 + p.l12 * t88 + t279 - p.l11 * t102;
-        let t281 = s4 * t280;
-        let t282 = -h[4] * t66 - t210 + h[22] * t36 + t281 + t274;
-        let t283 = c3 * t282;
-        let t284 = h[4] * t19;
-        let t285 = -t284;
-        let t286 = t285 + h[22] * t18;
-        let t287 = -s4 * t273;
-        let t288 = c4 * t280;
-        let t289 = t18 * t209 - t19 * t286 + h[6] * t213 + h[1] * t92 + t288 + t287;
-        let t290 = -s3 * t289;
-        let t291 = -t9 * t203 - t8 * t204 - h[9] * t208 + h[24] * t13 + t290 + t283;
-        let t292 = -h[0] * t93 + t291;
-        let t293 = -s2 * t292;
-        let t294 = h[24] * t15;
-        let t295 = t15 * t204;
-        let t296 = s3 * t282;
-        let t297 = c3 * t289;
-        let t298 = -h[7] * t65 - t9 * t294 + t295 + t297 + t296;
-        let t299 = c2 * t298;
-        let t300 = qd[1] * t200 - h[25] * t199 + h[28] * t11 + t202 + p.l5 * t94 + t299
-            + t293;
-        let t301 = t0 * t201;
-        let t302 = -h[18] * t0;
-        let t303 = t302 + h[19] * t143;
-        let t304 = h[20] * t149;
-        let t305 = t226 + t225 + 2.0 * p.l4 * t4 + p.l5 * (t63 + t134);
-        let t306 = t305 + h[0] * t136;
-        let t307 = t306 + h[1] * t141;
-        let t308 = -p.l11 * (t175 + 2.0 * t143 * t32) + t307 + p.l10 * t147;
-        let t309 = -9.81 * s1 - t207;
-        let t310 = t309 + p.l4 * t173 + p.l5 * (t10 + t187);
-        let t311 = p.l4 * (t63 - t134);
-        let t312 = -h[0] * t193 + s2 * t311 + c2 * t310;
-        let t313 = c2 * t311 - s2 * t310;
-        let t314 = h[0] * t174 + t313;
-        let t315 = -h[1] * t182 + s3 * t312 + c3 * t314;
-        let t316 = c3 * t312 - s3 * t314;
-        let t317 = h[1] * t188 + t316;
-        let t318 = c4 * t315 - s4 * t317;
-        let t319 = p.l10 * t183 + p.l11 * (t39 * t149 - t0 * t45 - t155) + t318;
-        let t320 = -h[3]
-            * (-p.l12 * t159 + s5 * t308 + p.l13 * (t178 + t154) + c5 * t319);
-        let t321 = h[2] * t153;
-        let t322 = h[11] * t153 + 0.5 * h[2] * t151;
-        let t323 = 0.5 * (t321 * t55 + t153 * t221) - (t51 * t322 + t151 * t260)
-            + h[12] * t156 + t320;
-        let t324 = c5 * t308 - s5 * t319;
-        let t325 = h[16] * t150;
-        let t326 = h[15] * t143;
-        let t327 = h[12] * t161;
-        let t328 = t77 * t322 + 0.5 * h[2] * t163 + t161 * t260
-            - (t55 * t327 + t153 * t222);
-        let t329 = t54 * t325 + t153 * t215 - (t150 * t259 + t326 * t46) + h[14] * t155
-            + h[15] * t163 + h[13] * t324 + s6 * t328;
-        let t330 = p.l12 * t165 + t329 + c6 * t323;
-        let t331 = h[19] * t11 + t45 * t303 + t149 * t211 - (t39 * t304 - t0 * t275)
-            + t330;
-        let t332 = -p.l11 * t184 + t331;
-        let t333 = -h[21] * t0;
-        let t334 = t333 - h[4] * t138;
-        let t335 = h[4] * t0;
-        let t336 = t335 + h[22] * t138;
-        let t337 = -p.l10 * t176 + s4 * t315 + c4 * t317 + p.l11 * (t144 + t146);
-        let t338 = h[14] * t143 + h[15] * t153;
-        let t339 = t326 * t42 + t143 * t259 - (t54 * t338 + t153 * t216) + h[16] * t154
-            - h[13] * t337 + c6 * t328;
-        let t340 = -p.l12 * t177 + p.l13 * t157 + t339 - s6 * t323;
-        let t341 = h[19] * t0;
-        let t342 = s6 * (p.l12 * t166 + p.l13 * (t42 * t150 + t143 * t46 - t163) + t324);
-        let t343 = -p.l13 * (t158 + 2.0 * t153 * t54) + t337 + p.l12 * t179;
-        let t344 = t51 * t327 + t151 * t222 - 0.5 * (t161 * t221 + t321 * t77)
-            + h[11] * t163 + 0.5 * h[2] * (qd[6] * t161 + s6 * t155 + c6 * t154);
-        let t345 = t344 + h[3] * (c6 * t343 - t342);
-        let t346 = t46 * t338 + h[15] * t155 + t150 * t216 - (t42 * t325 + t143 * t215)
-            - p.l13 * t165 + t345;
-        let t347 = -t341 * t39 - t0 * t212 - (t32 * t303 + t143 * t211) - h[17] * t307
-            + h[20] * t146 + c5 * t346;
-        let t348 = p.l11 * t180 - p.l10 * t168 - s5 * t340 + t347;
-        let t349 = t18 * t334 + t138 * t209 - (t19 * t336 - t0 * t286) + h[6] * t306
-            - s4 * t348;
-        let t350 = h[1] * t169 + c4 * t332 + t349;
-        let t351 = -h[23] * t0;
-        let t352 = t351 - h[7] * t133;
-        let t353 = h[24] * t137;
-        let t354 = -h[4] * t11 - (t30 * t334 + t142 * t209) + h[22] * t145 + s4 * t332
-            + c4 * t348;
-        let t355 = -h[7] * t11 + t15 * t352 - t137 * t204 - (-t9 * t353 - t0 * t294)
-            + s3 * t354;
-        let t356 = c3 * t350 + t355;
-        let t357 = h[27] * t0;
-        let t358 = h[7] * t0;
-        let t359 = -(-t9 * t358 - t0 * t203) + h[24] * t135 - h[9] * t305
-            - (t8 * t352 + t133 * t204);
-        let t360 = t359 - h[0] * t170 + c3 * t354 - s3 * t350;
-        let t361 = -t3 * t357 + h[28] * t134 + t301 + p.l5 * t171 + c2 * t356
-            - s2 * t360;
-        let t362 = c1 * (-p.l4 * (s2 * t194 + c2 * t192) + t361)
-            - s1 * (-p.l4 * (t198 + t197) + t300);
-        let t363 = h[28] * t0;
-        let t364 = s5 * t257;
-        let t365 = c5 * t270;
-        let t366 = h[18] * t67 - t212 * t45 + t32 * t275 + h[19] * t59 + h[17] * t245
-            + t365 + t364;
-        let t367 = h[21] * t66 + t30 * t286 - h[4] * t36 - h[6] * t242 + p.l10 * t102
-            - h[1] * t120 + t366;
-        let t368 = t15 * t203 + t8 * t294 + h[23] * t65 - h[7] * t23 + h[9] * t231 + t367
-            + h[0] * t123;
-        let t369 = h[28] * t3;
-        let t370 = h[18] * t11 + t32 * t304 + t143 * t275 - (t212 * t149 - t341 * t45)
-            + h[19] * t155 + h[17] * t318;
-        let t371 = t370 + p.l10 * t184 + c5 * t340 + s5 * t346;
-        let t372 = h[21] * t11 + t30 * t336 + t142 * t286 - h[4] * t145 - h[6] * t316
-            - h[1] * t189 + t371;
-        let t373 = -t137 * t203 - t358 * t15 - t8 * t353 + h[23] * t11 + t133 * t294
-            - h[7] * t139 + h[9] * t313 + t372;
-        let t374 = h[0] * t191 + t373;
-        let t375 = -qd[1] * t369 - (-t0 * t357 - t202) + t374 - p.l5 * t195;
-        let t376 = s1 * t375
-            + c1 * (qdd[1] * h[27] + qd[1] * t363 - t301 + t368 - p.l5 * t132);
-        let t377 = -(t376 - p.l2 * t196 + t362);
-        let t378 = -t3 * t200 + t0 * t363 - t3 * t369 + h[25] * t309 + h[27] * t11
-            + c2 * t360;
-        let t379 = p.l4 * t195 + s2 * t356 + t378;
-        let t380 = -t372;
-        let t381 = -t20 - t21 - t22;
-        let t382 = t9 * t15 - t381;
-        let t383 = -t6 + t7;
-        let t384 = t28 + c3 * t383;
-        let t385 = qd[2] * t383 + t12;
-        let t386 = -qd[3] * t384 - s3 * t381 + c3 * t385;
-        let t387 = t19 * t384 + t386;
-        let t388 = t16 - s3 * t383;
-        let t389 = s4 * t384 + c4 * t388;
-        let t390 = t39 * t389;
-        let t391 = qd[3] * t388 + c3 * t381 + s3 * t385;
-        let t392 = -qd[4] * t389 + c4 * t391 - s4 * t386;
-        let t393 = t390 - t392;
-        let t394 = c4 * t384 - s4 * t388;
-        let t395 = s5 * t394;
-        let t396 = s6 * t389 - c6 * t395;
-        let t397 = c5 * t394;
-        let t398 = -qd[5] * t397 - s5 * t392;
-        let t399 = qd[4] * t394 + s4 * t391 + c4 * t386;
-        let t400 = -qd[6] * t396 + c6 * t399 - s6 * t398;
-        let t401 = h[3] * (t55 * t396 + t397 * t51 - t400);
-        let t402 = -2.0 * t395 * t46;
-        let t403 = 2.0 * t389 * t42 + t402;
-        let t404 = -h[13] * t403 + t401;
-        let t405 = c6 * t389 + s6 * t395;
-        let t406 = h[3] * (2.0 * t397 * t55 + 2.0 * t405 * t77);
-        let t407 = -qd[5] * t395 + c5 * t392;
-        let t408 = h[3] * (t396 * t77 + t405 * t51 + t407);
-        let t409 = -c6 * t406 - s6 * t408;
-        let t410 = t397 * t46 - t395 * t54 + t399;
-        let t411 = h[13] * t410 + t409;
-        let t412 = s5 * t404 + c5 * t411;
-        let t413 = h[17] * t393 + t412;
-        let t414 = h[6] * t387 + t413;
-        let t415 = h[9] * t382 + t414;
-        let t416 = t126 + t8 * t383;
-        let t417 = t45 * t394;
-        let t418 = -s6 * t406 + c6 * t408;
-        let t419 = t42 * t397 + t389 * t54;
-        let t420 = t419 - t398;
-        let t421 = h[13] * t420 + t418;
-        let t422 = -2.0 * h[17] * t417 + t421;
-        let t423 = t30 * t388;
-        let t424 = t32 * t394 + t45 * t389;
-        let t425 = c5 * t404 - s5 * t411;
-        let t426 = h[17] * t424 + t425;
-        let t427 = -2.0 * h[6] * t423 + s4 * t422 + c4 * t426;
-        let t428 = t30 * t384 + t18 * t388;
-        let t429 = c4 * t422 - s4 * t426;
-        let t430 = h[6] * t428 + t429;
-        let t431 = c3 * t427 - s3 * t430;
-        let t432 = h[9] * t416 + t431;
-        let t433 = t15 * t383;
-        let t434 = -2.0 * h[9] * t433 + s3 * t427 + c3 * t430;
-        let t435 = c2 * t434 - t198 - (s2 * t432 + t197);
-        let t436 = h[7] * t15;
-        let t437 = h[0] * t382;
-        let t438 = h[19] * t389;
-        let t439 = h[20] * t394;
-        let t440 = t437 + h[1] * t387;
-        let t441 = -p.l11 * (2.0 * t417 + 2.0 * t32 * t389) + t440 + p.l10 * t393;
-        let t442 = -2.0 * h[0] * t433 + t228 + t230;
-        let t443 = -t234 - t235;
-        let t444 = h[0] * t416 + t443;
-        let t445 = -2.0 * h[1] * t423 + s3 * t442 + c3 * t444;
-        let t446 = -s3 * t444 + c3 * t442;
-        let t447 = h[1] * t428 + t446;
-        let t448 = c4 * t445 - s4 * t447;
-        let t449 = p.l10 * t424 + p.l11 * (t39 * t394 - t399) + t448;
-        let t450 = -h[3]
-            * (-p.l12 * t403 + s5 * t441 + p.l13 * (t419 + t398) + c5 * t449);
-        let t451 = h[2] * t397;
-        let t452 = h[11] * t397 + 0.5 * h[2] * t396;
-        let t453 = 0.5 * (t451 * t55 + t397 * t221) - (t51 * t452 + t396 * t260)
-            + h[12] * t400 + t450;
-        let t454 = c5 * t441 - s5 * t449;
-        let t455 = h[16] * t395;
-        let t456 = h[15] * t389;
-        let t457 = -t54 * t455 + t397 * t215 - (-t395 * t259 + t456 * t46) + h[14] * t399
-            + h[15] * t407 + h[13] * t454;
-        let t458 = h[12] * t405;
-        let t459 = t77 * t452 + t405 * t260 - (t55 * t458 + t397 * t222)
-            + 0.5 * h[2] * t407;
-        let t460 = s6 * t459 + p.l12 * t409 + t457 + c6 * t453;
-        let t461 = t45 * t438 - t39 * t439 + t394 * t211 - p.l11 * t425 + t460;
-        let t462 = h[4] * t384;
-        let t463 = h[22] * t384;
-        let t464 = -2.0 * p.l10 * t417 + c4 * t447 + s4 * t445 + p.l11 * (t390 + t392);
-        let t465 = h[14] * t389 + h[15] * t397;
-        let t466 = t42 * t456 + t389 * t259 - (t54 * t465 + t397 * t216) + h[16] * t398
-            - h[13] * t464 + c6 * t459;
-        let t467 = -p.l12 * t418 + p.l13 * t401 + t466 - s6 * t453;
-        let t468 = p.l12 * t410 + p.l13 * (-t42 * t395 + t389 * t46 - t407) + t454;
-        let t469 = -p.l13 * (t402 + 2.0 * t397 * t54) + t464 + p.l12 * t420;
-        let t470 = t51 * t458 + t396 * t222 - 0.5 * (t405 * t221 + t451 * t77)
-            + h[11] * t407 + 0.5 * h[2] * (qd[6] * t405 + s6 * t399 + c6 * t398);
-        let t471 = t470 + h[3] * (c6 * t469 - s6 * t468);
-        let t472 = t46 * t465 - t395 * t216 - (-t42 * t455 + t389 * t215) + h[15] * t399
-            + t471;
-        let t473 = -p.l13 * t409 + t472;
-        let t474 = -(t32 * t438 + t389 * t211) - h[17] * t440 + h[20] * t392 - s5 * t467
-            + c5 * t473;
-        let t475 = p.l11 * t421 - p.l10 * t412 + t474;
-        let t476 = -t18 * t462 - t19 * t463 + t384 * t209 + h[6] * t437 + c4 * t461
-            - s4 * t475;
-        let t477 = h[1] * t413 + t476;
-        let t478 = h[24] * t383;
-        let t479 = -(-t30 * t462 + t388 * t209) + h[22] * t391 + s4 * t461 + c4 * t475;
-        let t480 = -t15 * t436 - t9 * t478 + t383 * t204 + s3 * t479 + c3 * t477;
-        let t481 = h[24] * t381 - (-t8 * t436 + t295) + c3 * t479 - s3 * t477;
-        let t482 = -h[0] * t414 + t481;
-        let t483 = c1
-            * (p.l5 * t415 - p.l4 * (s2 * t434 + c2 * t432 + t131 + t125) - s2 * t298
-                + c2 * t480 - (c2 * t292 + s2 * t482));
-        let t484 = -t212 * t394 + t389 * t275 + t32 * t439 + h[19] * t399 + h[17] * t448
-            + c5 * t467 + s5 * t473;
-        let t485 = p.l10 * t425 + t484;
-        let t486 = t30 * t463 + t388 * t286 - h[4] * t391 - h[6] * t446 - h[1] * t429
-            + t485;
-        let t487 = t203 * t383 + t15 * t294 + t8 * t478 - h[7] * t385 + h[9] * t443
-            + h[0] * t431 + t486;
-        let t488 = -(-p.l2 * (c1 * t415 - s1 * t435) + s1 * (t487 - p.l5 * t435) + t483);
-        let t489 = p.l4 * t435 + t299 + s2 * t480 + t293 + c2 * t482;
-        let t490 = -t486;
-        let t491 = -t35 - t33 - t34;
-        let t492 = t19 * t30 + t491;
-        let t493 = -t17 - t16;
-        let t494 = t44 + c4 * t493;
-        let t495 = t39 * t494;
-        let t496 = qd[3] * t493 + t24;
-        let t497 = -qd[4] * t494 + c4 * t496 - s4 * t491;
-        let t498 = t495 - t497;
-        let t499 = t31 - s4 * t493;
-        let t500 = s5 * t499;
-        let t501 = s6 * t494 - c6 * t500;
-        let t502 = c5 * t499;
-        let t503 = -qd[5] * t502 - s5 * t497;
-        let t504 = qd[4] * t499 + s4 * t496 + c4 * t491;
-        let t505 = -qd[6] * t501 + c6 * t504 - s6 * t503;
-        let t506 = h[3] * (t55 * t501 + t502 * t51 - t505);
-        let t507 = -2.0 * t500 * t46;
-        let t508 = 2.0 * t494 * t42 + t507;
-        let t509 = -h[13] * t508 + t506;
-        let t510 = c6 * t494 + s6 * t500;
-        let t511 = h[3] * (2.0 * t502 * t55 + 2.0 * t510 * t77);
-        let t512 = -qd[5] * t500 + c5 * t497;
-        let t513 = h[3] * (t501 * t77 + t510 * t51 + t512);
-        let t514 = -c6 * t511 - s6 * t513;
-        let t515 = t502 * t46 - t500 * t54 + t504;
-        let t516 = h[13] * t515 + t514;
-        let t517 = s5 * t509 + c5 * t516;
-        let t518 = h[17] * t498 + t517;
-        let t519 = h[6] * t492 + t518;
-        let t520 = t45 * t499;
-        let t521 = -s6 * t511 + c6 * t513;
-        let t522 = t42 * t502 + t494 * t54;
-        let t523 = t522 - t503;
-        let t524 = h[13] * t523 + t521;
-        let t525 = -2.0 * h[17] * t520 + t524;
-        let t526 = t30 * t493;
-        let t527 = t32 * t499 + t45 * t494;
-        let t528 = c5 * t509 - s5 * t516;
-        let t529 = h[17] * t527 + t528;
-        let t530 = -2.0 * h[6] * t526 + s4 * t525 + c4 * t529;
-        let t531 = t96 + t18 * t493;
-        let t532 = c4 * t525 - s4 * t529;
-        let t533 = h[6] * t531 + t532;
-        let t534 = c3 * t530 - t128 - (s3 * t533 + t129);
-        let t535 = s3 * t530 + c3 * t533 + t116 + t122;
-        let t536 = c2 * t535 - s2 * t534;
-        let t537 = h[4] * t30;
-        let t538 = h[22] * t30;
-        let t539 = h[19] * t494;
-        let t540 = h[20] * t499;
-        let t541 = h[1] * t492;
-        let t542 = -p.l11 * (2.0 * t520 + 2.0 * t32 * t494) + t541 + p.l10 * t498;
-        let t543 = -2.0 * h[1] * t526 + t241 + t240;
-        let t544 = -t233 - t237;
-        let t545 = h[1] * t531 + t544;
-        let t546 = c4 * t543 - s4 * t545;
-        let t547 = p.l10 * t527 + p.l11 * (t39 * t499 - t504) + t546;
-        let t548 = -h[3]
-            * (-p.l12 * t508 + s5 * t542 + p.l13 * (t522 + t503) + c5 * t547);
-        let t549 = h[2] * t502;
-        let t550 = h[11] * t502 + 0.5 * h[2] * t501;
-        let t551 = 0.5 * (t549 * t55 + t502 * t221) - (t51 * t550 + t501 * t260)
-            + h[12] * t505 + t548;
-        let t552 = c5 * t542 - s5 * t547;
-        let t553 = h[16] * t500;
-        let t554 = h[15] * t494;
-        let t555 = -t54 * t553 + t502 * t215 - (-t500 * t259 + t554 * t46) + h[14] * t504
-            + h[15] * t512 + h[13] * t552;
-        let t556 = h[12] * t510;
-        let t557 = t77 * t550 + t510 * t260 - (t55 * t556 + t502 * t222)
-            + 0.5 * h[2] * t512;
-        let t558 = s6 * t557 + p.l12 * t514 + t555 + c6 * t551;
-        let t559 = t45 * t539 - t39 * t540 + t499 * t211 - p.l11 * t528 + t558;
-        let t560 = -2.0 * p.l10 * t520 + c4 * t545 + s4 * t543 + p.l11 * (t495 + t497);
-        let t561 = h[14] * t494 + h[15] * t502;
-        let t562 = t42 * t554 + t494 * t259 - (t54 * t561 + t502 * t216) + h[16] * t503
-            - h[13] * t560 + c6 * t557;
-        let t563 = -p.l12 * t521 + p.l13 * t506 + t562 - s6 * t551;
-        let t564 = p.l12 * t515 + p.l13 * (-t42 * t500 + t494 * t46 - t512) + t552;
-        let t565 = -p.l13 * (t507 + 2.0 * t502 * t54) + t560 + p.l12 * t523;
-        let t566 = t51 * t556 + t501 * t222 - 0.5 * (t510 * t221 + t549 * t77)
-            + h[11] * t512 + 0.5 * h[2] * (qd[6] * t510 + s6 * t504 + c6 * t503);
-        let t567 = t566 + h[3] * (c6 * t565 - s6 * t564);
-        let t568 = t46 * t561 - t500 * t216 - (-t42 * t553 + t494 * t215) + h[15] * t504
-            + t567;
-        let t569 = -p.l13 * t514 + t568;
-        let t570 = -(t32 * t539 + t494 * t211) - h[17] * t541 + h[20] * t497 - s5 * t563
-            + c5 * t569;
-        let t571 = p.l11 * t524 - p.l10 * t517 + t570;
-        let t572 = -t18 * t537 - t19 * t538 + t210 + h[1] * t518 + c4 * t559 - s4 * t571;
-        let t573 = -(-t30 * t537 + t493 * t209) + h[22] * t496 + s4 * t559 + c4 * t571;
-        let t574 = t290 + c3 * t572 + t283 + s3 * t573;
-        let t575 = -h[0] * t519 - t296 + c3 * t573 - (t297 + s3 * t572);
-        let t576 = -t212 * t499 + t494 * t275 + t32 * t540 + h[19] * t504 + h[17] * t546
-            + c5 * t563 + s5 * t569;
-        let t577 = p.l10 * t528 + t576;
-        let t578 = t30 * t538 + t493 * t286 - h[4] * t496 - h[6] * t544 - h[1] * t532
-            + t577;
-        let t579 = t578 + h[0] * t534;
-        let t580 = s1 * (t579 - p.l5 * t536)
-            + c1
-                * (p.l5 * t519 - p.l4 * (s2 * t535 + c2 * t534) + c2 * t574 - s2 * t575);
-        let t581 = -(-p.l2 * (c1 * t519 - s1 * t536) + t580);
-        let t582 = p.l4 * t536 + s2 * t574 + c2 * t575;
-        let t583 = -t578;
-        let t584 = -t58 - t56 - t57;
-        let t585 = t224 - t584;
-        let t586 = s6 * t45;
-        let t587 = -t27;
-        let t588 = t587 - t31;
-        let t589 = s5 * t588;
-        let t590 = t586 - c6 * t589;
-        let t591 = c5 * t588;
-        let t592 = -qd[5] * t591 - s5 * t584;
-        let t593 = qd[4] * t588 + t37;
-        let t594 = -qd[6] * t590 + c6 * t593 - s6 * t592;
-        let t595 = h[3] * (t55 * t590 + t591 * t51 - t594);
-        let t596 = -2.0 * t589 * t46;
-        let t597 = 2.0 * t45 * t42 + t596;
-        let t598 = -h[13] * t597 + t595;
-        let t599 = c6 * t45;
-        let t600 = t599 + s6 * t589;
-        let t601 = h[3] * (2.0 * t591 * t55 + 2.0 * t600 * t77);
-        let t602 = -qd[5] * t589 + c5 * t584;
-        let t603 = h[3] * (t590 * t77 + t600 * t51 + t602);
-        let t604 = -c6 * t601 - s6 * t603;
-        let t605 = t591 * t46 - t589 * t54 + t593;
-        let t606 = h[13] * t605 + t604;
-        let t607 = s5 * t598 + c5 * t606;
-        let t608 = h[17] * t585 + t607;
-        let t609 = t45 * t588;
-        let t610 = -s6 * t601 + c6 * t603;
-        let t611 = t42 * t591 + t45 * t54;
-        let t612 = t611 - t592;
-        let t613 = h[13] * t612 + t610;
-        let t614 = -2.0 * h[17] * t609 + t613;
-        let t615 = t105 + t32 * t588;
-        let t616 = c5 * t598 - s5 * t606;
-        let t617 = h[17] * t615 + t616;
-        let t618 = s4 * t614 + t119 + c4 * t617 + t118;
-        let t619 = c4 * t614 - t114 - (s4 * t617 + t104);
-        let t620 = c3 * t618 - s3 * t619;
-        let t621 = s3 * t618 + c3 * t619;
-        let t622 = -s2 * t620 + c2 * t621;
-        let t623 = h[19] * t45;
-        let t624 = h[20] * t588;
-        let t625 = -p.l11 * (2.0 * t609 + 2.0 * t98) + p.l10 * t585;
-        let t626 = -t252 - t253;
-        let t627 = p.l10 * t615 + p.l11 * (t39 * t588 - t593) + t626;
-        let t628 = -h[3]
-            * (-p.l12 * t597 + s5 * t625 + p.l13 * (t611 + t592) + c5 * t627);
-        let t629 = h[2] * t591;
-        let t630 = h[11] * t591 + 0.5 * h[2] * t590;
-        let t631 = 0.5 * (t629 * t55 + t591 * t221) - (t51 * t630 + t590 * t260)
-            + h[12] * t594 + t628;
-        let t632 = h[15] * t45;
-        let t633 = c5 * t625 - s5 * t627;
-        let t634 = h[16] * t589;
-        let t635 = -t54 * t634 + t591 * t215 - (-t589 * t259 + t632 * t46) + h[14] * t593
-            + h[15] * t602 + h[13] * t633;
-        let t636 = h[12] * t600;
-        let t637 = t77 * t630 + t600 * t260 - (t55 * t636 + t591 * t222)
-            + 0.5 * h[2] * t602;
-        let t638 = s6 * t637 + p.l12 * t604 + t635 + c6 * t631;
-        let t639 = t45 * t623 - t39 * t624 + t588 * t211 - p.l11 * t616 + t638;
-        let t640 = -2.0 * p.l10 * t609 + t244 + t239 + p.l11 * (t224 + t584);
-        let t641 = h[14] * t45;
-        let t642 = t641 + h[15] * t591;
-        let t643 = t42 * t632 + t45 * t259 - (t54 * t642 + t591 * t216) + h[16] * t592
-            - h[13] * t640 + c6 * t637;
-        let t644 = -p.l12 * t610 + p.l13 * t595 + t643 - s6 * t631;
-        let t645 = p.l12 * t605 + p.l13 * (-t42 * t589 + t45 * t46 - t602) + t633;
-        let t646 = -p.l13 * (t596 + 2.0 * t591 * t54) + t640 + p.l12 * t612;
-        let t647 = t51 * t636 + t590 * t222 - 0.5 * (t600 * t221 + t629 * t77)
-            + h[11] * t602 + 0.5 * h[2] * (qd[6] * t600 + s6 * t593 + c6 * t592);
-        let t648 = t647 + h[3] * (c6 * t646 - s6 * t645);
-        let t649 = t46 * t642 - t589 * t216 - (-t42 * t634 + t45 * t215) + h[15] * t593
-            + t648;
-        let t650 = -p.l13 * t604 + t649;
-        let t651 = -(t32 * t623 + t276) + h[20] * t584 + p.l11 * t613 - s5 * t644
-            + c5 * t650;
-        let t652 = -p.l10 * t607 + t651;
-        let t653 = h[1] * t608 + c4 * t639 - t281 - (t274 + s4 * t652);
-        let t654 = s4 * t639 + t288 + t287 + c4 * t652;
-        let t655 = c3 * t653 + s3 * t654;
-        let t656 = -h[0] * t608 - s3 * t653 + c3 * t654;
-        let t657 = -t212 * t588 + t45 * t275 + t32 * t624 + h[19] * t593 + h[17] * t626
-            + c5 * t644 + s5 * t650;
-        let t658 = p.l10 * t616 + t657;
-        let t659 = -h[1] * t619 + t658;
-        let t660 = t659 + h[0] * t620;
-        let t661 = s1 * (t660 - p.l5 * t622)
-            + c1
-                * (p.l5 * t608 - p.l4 * (c2 * t620 + s2 * t621) + c2 * t655 - s2 * t656);
-        let t662 = -(-p.l2 * (c1 * t608 - s1 * t622) + t661);
-        let t663 = p.l4 * t622 + s2 * t655 + c2 * t656;
-        let t664 = -t659;
-        let t665 = -t53 - t52;
-        let t666 = c6 * t665;
-        let t667 = -t82 - t83 - t81;
-        let t668 = -qd[6] * t666 - s6 * t667;
-        let t669 = h[3] * (t55 * t666 + t46 * t51 - t668);
-        let t670 = t46 * t665;
-        let t671 = -2.0 * h[13] * t670 + t669;
-        let t672 = s6 * t665;
-        let t673 = h[3] * (2.0 * t46 * t55 - 2.0 * t672 * t77);
-        let t674 = qd[5] * t665 + t68;
-        let t675 = h[3] * (t666 * t77 - t672 * t51 + t674);
-        let t676 = -c6 * t673 - s6 * t675;
-        let t677 = t47 + t54 * t665;
-        let t678 = h[13] * t677 + t676;
-        let t679 = s5 * t671 + t101 + c5 * t678 + t100;
-        let t680 = -s6 * t673 + c6 * t675;
-        let t681 = t223 - t667;
-        let t682 = h[13] * t681 + t680;
-        let t683 = c5 * t671 - t74 - (t90 + s5 * t678);
-        let t684 = s4 * t682 + c4 * t683;
-        let t685 = c4 * t682 - s4 * t683;
-        let t686 = c3 * t684 - s3 * t685;
-        let t687 = c3 * t685 + s3 * t684;
-        let t688 = -s2 * t686 + c2 * t687;
-        let t689 = h[2] * t46;
-        let t690 = -h[3] * (-2.0 * p.l12 * t670 + t249 + p.l13 * (t223 + t667) + t247);
-        let t691 = h[11] * t46;
-        let t692 = t691 + 0.5 * h[2] * t666;
-        let t693 = 0.5 * (t55 * t689 + t46 * t221) - (t51 * t692 + t666 * t260)
-            + h[12] * t668 + t690;
-        let t694 = -t265 - t264;
-        let t695 = h[16] * t665;
-        let t696 = h[12] * t672;
-        let t697 = t77 * t692 - t672 * t260 - (-t55 * t696 + t46 * t222)
-            + 0.5 * h[2] * t674;
-        let t698 = -t259 * t665 + t46 * t215 + t54 * t695 + h[15] * t674 + s6 * t697
-            + h[13] * t694 + c6 * t693;
-        let t699 = p.l12 * t676 + t698;
-        let t700 = t699 - p.l11 * t683;
-        let t701 = h[15] * t46;
-        let t702 = -(t54 * t701 + t217) + h[16] * t667 + c6 * t697 + p.l13 * t669
-            - s6 * t693;
-        let t703 = -p.l12 * t680 + t702;
-        let t704 = -s6 * (p.l12 * t677 + p.l13 * (t42 * t665 - t674) + t694);
-        let t705 = c6 * (-p.l13 * (2.0 * t670 + 2.0 * t75) + p.l12 * t681) + t704;
-        let t706 = -t51 * t696 + t666 * t222 - 0.5 * (-t672 * t221 + t689 * t77)
-            + h[11] * t674 + 0.5 * h[2] * (-qd[6] * t672 + c6 * t667);
-        let t707 = t706 + h[3] * t705;
-        let t708 = t46 * t701 - t42 * t695 + t665 * t216 - p.l13 * t676 + t707;
-        let t709 = p.l11 * t682 - p.l10 * t679 - t364 + c5 * t708 - (t365 + s5 * t703);
-        let t710 = h[1] * t679 + c4 * t700 - s4 * t709;
-        let t711 = s4 * t700 + c4 * t709;
-        let t712 = c3 * t710 + s3 * t711;
-        let t713 = -h[0] * t679 - s3 * t710 + c3 * t711;
-        let t714 = p.l10 * t683 + t271 + c5 * t703 + t258 + s5 * t708;
-        let t715 = -h[1] * t685 + t714;
-        let t716 = h[0] * t686 + t715;
-        let t717 = s1 * (-p.l5 * t688 + t716)
-            + c1
-                * (p.l5 * t679 - p.l4 * (c2 * t686 + s2 * t687) + c2 * t712 - s2 * t713);
-        let t718 = -(-p.l2 * (c1 * t679 - s1 * t688) + t717);
-        let t719 = p.l4 * t688 + s2 * t712 + c2 * t713;
-        let t720 = -t715;
-        let t721 = -t220 - t219 - t218;
-        let t722 = h[3] * (t55 * t77 - t721);
-        let t723 = -t50 - t49;
-        let t724 = h[3] * t77 * t723;
-        let t725 = h[3] * (t78 + t51 * t723);
-        let t726 = -(2.0 * c6 * t724 + t109) - (s6 * t725 + t110);
-        let t727 = s5 * t722 + c5 * t726;
-        let t728 = c6 * t725 - (2.0 * s6 * t724 + t80) + t87;
-        let t729 = c5 * t722 - s5 * t726;
-        let t730 = s4 * t728 + c4 * t729;
-        let t731 = c4 * t728 - s4 * t729;
-        let t732 = c3 * t730 - s3 * t731;
-        let t733 = c3 * t731 + s3 * t730;
-        let t734 = -s2 * t732 + c2 * t733;
-        let t735 = h[2] * t77;
-        let t736 = -(0.5 * t51 * t735 + t261) + h[12] * t721;
-        let t737 = h[12] * t723;
-        let t738 = 0.5 * t77 * t735 - t55 * t737 + t723 * t260;
-        let t739 = s6 * t738 + t263 + c6 * t736 + p.l12 * t726 + t268;
-        let t740 = -p.l11 * t729 + t739;
-        let t741 = c6 * t738 - t277 - p.l12 * t728 + p.l13 * t722 - (s6 * t736 + t278);
-        let t742 = -0.5 * t221 * t723 + t77 * t222 + t51 * t737
-            + 0.5 * h[2] * (qd[6] * t723 + t70) + h[3] * (-s6 * t255 - c6 * t251);
-        let t743 = -p.l13 * t726 + t742;
-        let t744 = p.l11 * t728 - p.l10 * t727 - s5 * t741 + c5 * t743;
-        let t745 = h[1] * t727 + c4 * t740 - s4 * t744;
-        let t746 = s4 * t740 + c4 * t744;
-        let t747 = c3 * t745 + s3 * t746;
-        let t748 = -h[0] * t727 - s3 * t745 + c3 * t746;
-        let t749 = p.l10 * t729 + c5 * t741 + s5 * t743;
-        let t750 = -h[1] * t731 + t749;
-        let t751 = h[0] * t732 + t750;
-        let t752 = s1 * (-p.l5 * t734 + t751)
-            + c1
-                * (p.l5 * t727 - p.l4 * (c2 * t732 + s2 * t733) + c2 * t747 - s2 * t748);
-        let t753 = -(-p.l2 * (c1 * t727 - s1 * t734) + t752);
-        let t754 = p.l4 * t734 + s2 * t747 + c2 * t748;
-        let t755 = -t750;
-        let t756 = c1 * t0;
-        let t757 = s1 * t0 + c1 * t3;
-        let t758 = c1 * c2;
-        let t759 = qd[1] * s1;
-        let t760 = qd[2] * t758 - s2 * t759;
-        let t761 = -t758 * t9 - t760 - s1 * t8;
-        let t762 = c1 * s2;
-        let t763 = c3 * t762 - s3 * t758;
-        let t764 = qd[2] * t762 + c2 * t759;
-        let t765 = -qd[3] * t763 - s3 * t760 + c3 * t764;
-        let t766 = t19 * t763 + t765 - s1 * t18;
-        let t767 = -s3 * t762 - c3 * t758;
-        let t768 = qd[3] * t767 + c3 * t760 + s3 * t764;
-        let t769 = s4 * t763 + c4 * t767;
-        let t770 = -qd[4] * t769 + c4 * t768 - s4 * t765;
-        let t771 = t39 * t769 - s1 * t32;
-        let t772 = t771 - t770;
-        let t773 = c4 * t763 - s4 * t767;
-        let t774 = -s1 * c5 - s5 * t773;
-        let t775 = 2.0 * t774 * t46;
-        let t776 = 2.0 * t769 * t42 + t775;
-        let t777 = -s1 * s5 + c5 * t773;
-        let t778 = s6 * t769 + c6 * t774;
-        let t779 = qd[4] * t773 + s4 * t768 + c4 * t765;
-        let t780 = qd[1] * c1;
-        let t781 = -c5 * t780 - qd[5] * t777 - s5 * t770;
-        let t782 = -qd[6] * t778 + c6 * t779 - s6 * t781;
-        let t783 = h[3] * (t778 * t55 + t777 * t51 - t782);
-        let t784 = -h[13] * t776 + t783;
-        let t785 = t779 + t777 * t46 + t774 * t54;
-        let t786 = c6 * t769 - s6 * t774;
-        let t787 = h[3] * (2.0 * t777 * t55 + 2.0 * t786 * t77);
-        let t788 = -s5 * t780 + qd[5] * t774 + c5 * t770;
-        let t789 = h[3] * (t788 + t778 * t77 + t786 * t51);
-        let t790 = -c6 * t787 - s6 * t789;
-        let t791 = h[13] * t785 + t790;
-        let t792 = s5 * t784 + c5 * t791;
-        let t793 = h[17] * t772 + t792;
-        let t794 = h[6] * t766 + t793;
-        let t795 = h[9] * t761 + t794;
-        let t796 = -t780;
-        let t797 = t796 + t762 * t8 - t758 * t15;
-        let t798 = -2.0 * s1 * t19 + 2.0 * t767 * t30;
-        let t799 = 2.0 * t773 * t45;
-        let t800 = -2.0 * s1 * t39 + t799;
-        let t801 = t777 * t42 + t769 * t54;
-        let t802 = t801 - t781;
-        let t803 = -s6 * t787 + c6 * t789;
-        let t804 = h[13] * t802 + t803;
-        let t805 = -h[17] * t800 + t804;
-        let t806 = t796 + t773 * t32 + t769 * t45;
-        let t807 = c5 * t784 - s5 * t791;
-        let t808 = h[17] * t806 + t807;
-        let t809 = -h[6] * t798 + s4 * t805 + c4 * t808;
-        let t810 = t780 + t763 * t30 + t767 * t18;
-        let t811 = c4 * t805 - s4 * t808;
-        let t812 = h[6] * t810 + t811;
-        let t813 = c3 * t809 - s3 * t812;
-        let t814 = h[9] * t797 + t813;
-        let t815 = -2.0 * s1 * t9 + 2.0 * t762 * t15;
-        let t816 = -h[9] * t815 + s3 * t809 + c3 * t812;
-        let t817 = c2 * t816 - s2 * t814;
-        let t818 = -p.l2
-            * (c1 * (-2.0 * h[25] * t756 + t795) - s1 * (h[25] * t757 + t817));
-        let t819 = qd[0] * p.l2;
-        let t820 = s1 * h[27];
-        let t821 = h[20] * t773;
-        let t822 = -s1 * h[18] + h[19] * t769;
-        let t823 = h[2] * t777;
-        let t824 = h[11] * t777 + 0.5 * h[2] * t778;
-        let t825 = p.l4 * t756;
-        let t826 = -2.0 * t825 + h[0] * t761;
-        let t827 = t826 + h[1] * t766;
-        let t828 = t827 - p.l11 * (t799 + 2.0 * t769 * t32) + p.l10 * t772;
-        let t829 = p.l4 * t757;
-        let t830 = -2.0 * p.l4 * t759 + 2.0 * t819 - p.l5 * (2.0 * s1 * t3 + 2.0 * t756);
-        let t831 = c2 * t829 - h[0] * t815 + s2 * t830;
-        let t832 = -s2 * t829 + c2 * t830;
-        let t833 = h[0] * t797 + t832;
-        let t834 = -h[1] * t798 + s3 * t831 + c3 * t833;
-        let t835 = c3 * t831 - s3 * t833;
-        let t836 = h[1] * t810 + t835;
-        let t837 = c4 * t834 - s4 * t836;
-        let t838 = p.l11 * (t39 * t773 - s1 * t45 - t779) + p.l10 * t806 + t837;
-        let t839 = -h[3]
-            * (-p.l12 * t776 + s5 * t828 + p.l13 * (t781 + t801) + c5 * t838);
-        let t840 = 0.5 * (t823 * t55 + t777 * t221) + h[12] * t782
-            - (t51 * t824 + t778 * t260) + t839;
-        let t841 = h[16] * t774;
-        let t842 = h[15] * t769;
-        let t843 = c5 * t828 - s5 * t838;
-        let t844 = h[12] * t786;
-        let t845 = 0.5 * h[2] * t788 + t77 * t824 - (t55 * t844 + t777 * t222)
-            + t786 * t260;
-        let t846 = t841 * t54 + h[14] * t779 - (t774 * t259 + t842 * t46) + t777 * t215
-            + h[15] * t788 + s6 * t845 + h[13] * t843;
-        let t847 = p.l12 * t790 + t846 + c6 * t840;
-        let t848 = -h[19] * t780 + t45 * t822 - (t39 * t821 - s1 * t275) + t773 * t211
-            + t847;
-        let t849 = -p.l11 * t807 + t848;
-        let t850 = s1 * h[4] + h[22] * t763;
-        let t851 = -s1 * h[21] - h[4] * t763;
-        let t852 = h[14] * t769 + h[15] * t777;
-        let t853 = -p.l10 * t800 + p.l11 * (t770 + t771) + s4 * t834 + c4 * t836;
-        let t854 = t842 * t42 + t769 * t259 + h[16] * t781 - (t54 * t852 + t777 * t216)
-            - h[13] * t853 + c6 * t845;
-        let t855 = p.l13 * t783 - p.l12 * t803 + t854 - s6 * t840;
-        let t856 = s1 * h[19];
-        let t857 = s6 * (p.l12 * t785 + p.l13 * (t774 * t42 + t769 * t46 - t788) + t843);
-        let t858 = -p.l13 * (2.0 * t777 * t54 + t775) + p.l12 * t802 + t853;
-        let t859 = t844 * t51 + h[11] * t788 + t778 * t222
-            - 0.5 * (t786 * t221 + t823 * t77)
-            + 0.5 * h[2] * (qd[6] * t786 + s6 * t779 + c6 * t781);
-        let t860 = t859 + h[3] * (c6 * t858 - t857);
-        let t861 = t46 * t852 + h[15] * t779 - (t42 * t841 + t769 * t215) + t774 * t216
-            - p.l13 * t790 + t860;
-        let t862 = -t856 * t39 - s1 * t212 + h[20] * t770 - h[17] * t827
-            - (t32 * t822 + t769 * t211) + c5 * t861;
-        let t863 = p.l11 * t804 - p.l10 * t792 - s5 * t855 + t862;
-        let t864 = t18 * t851 + h[6] * t826 + t763 * t209 - (t19 * t850 - s1 * t286)
-            - s4 * t863;
-        let t865 = h[1] * t793 + c4 * t849 + t864;
-        let t866 = h[24] * t762;
-        let t867 = -s1 * h[23] + h[7] * t758;
-        let t868 = h[4] * t780 + h[22] * t768 - (t30 * t851 + t767 * t209) + s4 * t849
-            + c4 * t863;
-        let t869 = h[7] * t780 + t15 * t867 - (t9 * t866 - s1 * t294) + t762 * t204
-            + s3 * t868;
-        let t870 = c3 * t865 + t869;
-        let t871 = s1 * h[7];
-        let t872 = 2.0 * h[9] * t825 + h[24] * t760 - (-t871 * t9 - s1 * t203)
-            - (t8 * t867 - t758 * t204);
-        let t873 = t872 - h[0] * t794 + c3 * t868 - s3 * t865;
-        let t874 = -2.0 * h[25] * t819 + h[28] * t759 - t3 * t820 + s1 * t201 + c2 * t870
-            - s2 * t873;
-        let t875 = c1 * h[28];
-        let t876 = -h[18] * t780 + t821 * t32 - (t773 * t212 - t856 * t45) + t769 * t275
-            + h[19] * t779 + h[17] * t837;
-        let t877 = t876 + p.l10 * t807 + c5 * t855 + s5 * t861;
-        let t878 = -h[21] * t780 + t30 * t850 - h[4] * t768 + t767 * t286 - h[6] * t835
-            - h[1] * t811 + t877;
-        let t879 = -h[23] * t780 + t762 * t203 - t871 * t15 + t866 * t8 - h[7] * t764
-            - t758 * t294 + h[9] * t832 + t878;
-        let t880 = h[0] * t813 + t879;
-        let t881 = qd[1] * t875 - (-t0 * t820 + c1 * t201) + t880 - p.l5 * t817;
-        let t882 = s1 * t881
-            + c1 * (p.l5 * t795 - p.l4 * (s2 * t816 + c2 * t814) + t874);
-        let t883 = -(t818 + t882);
-        let t884 = -h[27] * t780 + c1 * t200 + t3 * t875 + s1 * t363 + p.l4 * t817
-            + s2 * t870 + c2 * t873;
-        let t885 = -t878;
-        let t886 = -qd[2] * s2 - t137;
-        let t887 = s2 * t9 - t886;
-        let t888 = c2 * c3 + s2 * s3;
-        let t889 = qd[2] * c2 + t133;
-        let t890 = -qd[3] * t888 - s3 * t886 + c3 * t889;
-        let t891 = t888 * t19 + t890;
-        let t892 = -c2 * s3 + s2 * c3;
-        let t893 = qd[3] * t892 + c3 * t886 + s3 * t889;
-        let t894 = s4 * t888 + c4 * t892;
-        let t895 = -qd[4] * t894 + c4 * t893 - s4 * t890;
-        let t896 = t39 * t894;
-        let t897 = t896 - t895;
-        let t898 = c4 * t888 - s4 * t892;
-        let t899 = s5 * t898;
-        let t900 = -2.0 * t899 * t46;
-        let t901 = 2.0 * t894 * t42 + t900;
-        let t902 = c5 * t898;
-        let t903 = s6 * t894 - c6 * t899;
-        let t904 = qd[4] * t898 + s4 * t893 + c4 * t890;
-        let t905 = t148 - qd[5] * t902 - s5 * t895;
-        let t906 = -qd[6] * t903 + c6 * t904 - s6 * t905;
-        let t907 = h[3] * (t903 * t55 + t902 * t51 - t906);
-        let t908 = -h[13] * t901 + t907;
-        let t909 = t904 + t902 * t46 - t899 * t54;
-        let t910 = c6 * t894 + s6 * t899;
-        let t911 = h[3] * (2.0 * t902 * t55 + 2.0 * t910 * t77);
-        let t912 = t152 - qd[5] * t899 + c5 * t895;
-        let t913 = h[3] * (t912 + t903 * t77 + t910 * t51);
-        let t914 = -c6 * t911 - s6 * t913;
-        let t915 = h[13] * t909 + t914;
-        let t916 = s5 * t908 + c5 * t915;
-        let t917 = h[17] * t897 + t916;
-        let t918 = h[6] * t891 + t917;
-        let t919 = h[9] * t887 + t918;
-        let t920 = -t0;
-        let t921 = t920 + c2 * t8 + s2 * t15;
-        let t922 = t892 * t30;
-        let t923 = t898 * t45;
-        let t924 = t902 * t42 + t894 * t54;
-        let t925 = t924 - t905;
-        let t926 = -s6 * t911 + c6 * t913;
-        let t927 = h[13] * t925 + t926;
-        let t928 = -2.0 * h[17] * t923 + t927;
-        let t929 = t920 + t898 * t32 + t894 * t45;
-        let t930 = c5 * t908 - s5 * t915;
-        let t931 = h[17] * t929 + t930;
-        let t932 = -2.0 * h[6] * t922 + s4 * t928 + c4 * t931;
-        let t933 = t0 + t888 * t30 + t892 * t18;
-        let t934 = c4 * t928 - s4 * t931;
-        let t935 = h[6] * t933 + t934;
-        let t936 = c3 * t932 - s3 * t935;
-        let t937 = h[9] * t921 + t936;
-        let t938 = c2 * t15;
-        let t939 = -2.0 * h[9] * t938 + s3 * t932 + c3 * t935;
-        let t940 = c2 * t939 - s2 * t937;
-        let t941 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t919) - s1 * t940);
-        let t942 = s2 * h[7];
-        let t943 = c2 * h[24];
-        let t944 = qd[1] * p.l4;
-        let t945 = -2.0 * t944 + h[0] * t887;
-        let t946 = h[4] * t888;
-        let t947 = h[22] * t888;
-        let t948 = h[20] * t898;
-        let t949 = h[19] * t894;
-        let t950 = h[2] * t902;
-        let t951 = h[11] * t902 + 0.5 * h[2] * t903;
-        let t952 = t945 + h[1] * t891;
-        let t953 = t952 - p.l11 * (2.0 * t894 * t32 + 2.0 * t923) + p.l10 * t897;
-        let t954 = p.l4 * t3;
-        let t955 = c2 * t954;
-        let t956 = -2.0 * t955 + h[0] * t921;
-        let t957 = -2.0 * s2 * t954 - 2.0 * h[0] * t938;
-        let t958 = c3 * t957 - s3 * t956;
-        let t959 = h[1] * t933 + t958;
-        let t960 = s3 * t957 - 2.0 * h[1] * t922 + c3 * t956;
-        let t961 = c4 * t960 - s4 * t959;
-        let t962 = p.l11 * (t39 * t898 - t904) + p.l10 * t929 + t961;
-        let t963 = -h[3]
-            * (-p.l12 * t901 + p.l13 * (t905 + t924) + s5 * t953 + c5 * t962);
-        let t964 = 0.5 * (t950 * t55 + t902 * t221) + h[12] * t906
-            - (t951 * t51 + t903 * t260) + t963;
-        let t965 = h[16] * t899;
-        let t966 = h[15] * t894;
-        let t967 = c5 * t953 - s5 * t962;
-        let t968 = -t965 * t54 + h[14] * t904 - (-t899 * t259 + t966 * t46) + t902 * t215
-            + h[15] * t912 + h[13] * t967;
-        let t969 = h[12] * t910;
-        let t970 = 0.5 * h[2] * t912 + t951 * t77 - (t969 * t55 + t902 * t222)
-            + t910 * t260;
-        let t971 = s6 * t970 + p.l12 * t914 + t968 + c6 * t964;
-        let t972 = -t341 - t39 * t948 + t949 * t45 + t898 * t211 - p.l11 * t930 + t971;
-        let t973 = h[14] * t894 + h[15] * t902;
-        let t974 = -2.0 * p.l10 * t923 + p.l11 * (t896 + t895) + s4 * t960 + c4 * t959;
-        let t975 = t966 * t42 + t894 * t259 + h[16] * t905 - (t973 * t54 + t902 * t216)
-            - h[13] * t974 + c6 * t970;
-        let t976 = p.l13 * t907 - p.l12 * t926 + t975 - s6 * t964;
-        let t977 = p.l12 * t909 + p.l13 * (-t899 * t42 + t894 * t46 - t912) + t967;
-        let t978 = -p.l13 * (2.0 * t902 * t54 + t900) + p.l12 * t925 + t974;
-        let t979 = t969 * t51 + h[11] * t912 + t903 * t222
-            - 0.5 * (t910 * t221 + t950 * t77)
-            + 0.5 * h[2] * (qd[6] * t910 + s6 * t904 + c6 * t905);
-        let t980 = t979 + h[3] * (c6 * t978 - s6 * t977);
-        let t981 = t973 * t46 + h[15] * t904 - (-t965 * t42 + t894 * t215) - t899 * t216
-            + t980;
-        let t982 = -p.l13 * t914 + t981;
-        let t983 = -h[17] * t952 + h[20] * t895 - (t949 * t32 + t894 * t211) - s5 * t976
-            + c5 * t982;
-        let t984 = p.l11 * t927 - p.l10 * t916 + t983;
-        let t985 = -t19 * t947 - t946 * t18 + h[6] * t945 + t888 * t209 + c4 * t972
-            - s4 * t984;
-        let t986 = h[1] * t917 + t985;
-        let t987 = t335 + h[22] * t893 - (-t946 * t30 + t892 * t209) + s4 * t972
-            + c4 * t984;
-        let t988 = t358 - t943 * t9 - t942 * t15 + c2 * t204 + s3 * t987 + c3 * t986;
-        let t989 = 2.0 * h[9] * t944 + h[24] * t886 - (-t942 * t8 + s2 * t204)
-            + c3 * t987;
-        let t990 = -h[0] * t918 - s3 * t986 + t989;
-        let t991 = t369 + 2.0 * t200 + h[26] * t3 + p.l5 * t919
-            - p.l4 * (s2 * t939 + c2 * t937) + c2 * t988 - s2 * t990;
-        let t992 = t302 - t898 * t212 + t948 * t32 + t894 * t275 + h[19] * t904
-            + h[17] * t961 + c5 * t976 + s5 * t982;
-        let t993 = p.l10 * t930 + t992;
-        let t994 = t333 + t947 * t30 - h[4] * t893 + t892 * t286 - h[6] * t958
-            - h[1] * t934 + t993;
-        let t995 = t351 - 2.0 * h[9] * t955 + c2 * t203 + t943 * t8 - h[7] * t889
-            + s2 * t294 + h[0] * t936 + t994;
-        let t996 = s1 * (t363 - h[26] * t0 + t995 - p.l5 * t940) + c1 * t991;
-        let t997 = -(t941 + t996);
-        let t998 = p.l4 * t940 + s2 * t988 + c2 * t990;
-        let t999 = -t994;
-        let t1000 = h[6] * t18;
-        let t1001 = t28 - t29;
-        let t1002 = c4 * t1001 + t587;
-        let t1003 = t32 - t1002;
-        let t1004 = t43 + s4 * t1001;
-        let t1005 = s5 * t46;
-        let t1006 = c5 * t54;
-        let t1007 = t1005 + t1006;
-        let t1008 = t1004 + t1007;
-        let t1009 = s5 * t55;
-        let t1010 = c5 * s6;
-        let t1011 = t1010 * t77;
-        let t1012 = h[3] * (2.0 * t1009 - 2.0 * t1011);
-        let t1013 = -c6 * t1012;
-        let t1014 = qd[5] * c5;
-        let t1015 = t1014 + c5 * t1002;
-        let t1016 = c5 * c6;
-        let t1017 = t1016 * t77;
-        let t1018 = t1010 * t51;
-        let t1019 = t1017 - t1018;
-        let t1020 = h[3] * (t1015 + t1019);
-        let t1021 = t1013 - s6 * t1020;
-        let t1022 = h[13] * t1008 + t1021;
-        let t1023 = qd[5] * s5;
-        let t1024 = -t1023;
-        let t1025 = t1024 - s5 * t1002;
-        let t1026 = qd[6] * t1016;
-        let t1027 = -t1026;
-        let t1028 = t1027 + c6 * t1004 - s6 * t1025;
-        let t1029 = t1016 * t55;
-        let t1030 = s5 * t51;
-        let t1031 = t1029 + t1030;
-        let t1032 = h[3] * (-t1028 + t1031);
-        let t1033 = c5 * t46;
-        let t1034 = h[13] * t1033;
-        let t1035 = -2.0 * t1034;
-        let t1036 = t1035 + t1032;
-        let t1037 = s5 * t1036 + c5 * t1022;
-        let t1038 = h[17] * t1003 + t1037;
-        let t1039 = 2.0 * t1000 + t1038;
-        let t1040 = 2.0 * h[9] * t8 + t1039;
-        let t1041 = h[6] * t19;
-        let t1042 = h[17] * t39;
-        let t1043 = -2.0 * t1042;
-        let t1044 = s5 * t42;
-        let t1045 = t1044 - t1025;
-        let t1046 = -s6 * t1012;
-        let t1047 = t1046 + c6 * t1020;
-        let t1048 = h[13] * t1045 + t1047;
-        let t1049 = t1043 + t1048;
-        let t1050 = c5 * t1036 - s5 * t1022;
-        let t1051 = -2.0 * t1041 + s4 * t1049 + c4 * t1050;
-        let t1052 = c4 * t1049 - s4 * t1050;
-        let t1053 = c3 * t1051 - s3 * t1052;
-        let t1054 = -2.0 * h[9] * t9 + c3 * t1052 + s3 * t1051;
-        let t1055 = -s2 * t1053 + c2 * t1054;
-        let t1056 = h[0] * t8;
-        let t1057 = h[21] * t18;
-        let t1058 = h[18] * t45;
-        let t1059 = t1058 - t275;
-        let t1060 = h[0] * t9;
-        let t1061 = c3 * t1060;
-        let t1062 = h[1] * t19;
-        let t1063 = -2.0 * s3 * t1060 - 2.0 * t1062;
-        let t1064 = 2.0 * s4 * t1061 + c4 * t1063;
-        let t1065 = t1064 + p.l11 * (t45 - t1004);
-        let t1066 = h[1] * t18;
-        let t1067 = 2.0 * t1056 + 2.0 * t1066;
-        let t1068 = t1067 + p.l10 * t1003;
-        let t1069 = -s5 * t1065 + c5 * t1068;
-        let t1070 = h[2] * t1016;
-        let t1071 = s5 * h[11];
-        let t1072 = t1071 + 0.5 * t1070;
-        let t1073 = t1010 * t260;
-        let t1074 = s5 * t222;
-        let t1075 = h[12] * t1010;
-        let t1076 = t1075 * t55;
-        let t1077 = t1072 * t77 - (-t1076 + t1074) - t1073;
-        let t1078 = 0.5 * h[2] * t1015 + t1077;
-        let t1079 = s5 * t215;
-        let t1080 = c5 * h[16];
-        let t1081 = t1080 * t54;
-        let t1082 = c5 * t259;
-        let t1083 = -t1082 + t1081 + t1079;
-        let t1084 = s5 * t221;
-        let t1085 = s5 * h[2];
-        let t1086 = t1085 * t55;
-        let t1087 = t1016 * t260;
-        let t1088 = 0.5 * (t1086 + t1084) - (t1072 * t51 + t1087);
-        let t1089 = p.l12 * t1033;
-        let t1090 = -2.0 * t1089;
-        let t1091 = -h[3] * (s5 * t1068 + c5 * t1065 + p.l13 * (t1025 + t1044) + t1090);
-        let t1092 = h[12] * t1028 + t1091 + t1088;
-        let t1093 = h[14] * t1004 + h[15] * t1015 + t1083 + h[13] * t1069 + p.l12 * t1021
-            + c6 * t1092 + s6 * t1078;
-        let t1094 = t1059 - p.l11 * t1050 + t1093;
-        let t1095 = h[18] * t32;
-        let t1096 = 2.0 * t212 - t1095;
-        let t1097 = s5 * t216;
-        let t1098 = s5 * h[15];
-        let t1099 = t1098 * t54;
-        let t1100 = -(t1099 + t1097);
-        let t1101 = p.l10 * t39;
-        let t1102 = -2.0 * t1101;
-        let t1103 = -2.0 * c4 * t1061 + t1102 + s4 * t1063 + p.l11 * (t32 + t1002);
-        let t1104 = h[16] * t1025 - h[13] * t1103 + t1100 + p.l13 * t1032 - p.l12 * t1047
-            - s6 * t1092 + c6 * t1078;
-        let t1105 = c5 * t216;
-        let t1106 = t1098 * t46;
-        let t1107 = t1080 * t42;
-        let t1108 = -t1107 + t1106 + t1105;
-        let t1109 = c5 * t42;
-        let t1110 = -s6 * (p.l13 * (t1109 - t1015) + t1069 + p.l12 * t1008);
-        let t1111 = s5 * t54;
-        let t1112 = -p.l13 * (2.0 * t1111 + 2.0 * t1033);
-        let t1113 = qd[6] * t1010;
-        let t1114 = -t1113;
-        let t1115 = t1010 * t221;
-        let t1116 = t1085 * t77;
-        let t1117 = t1016 * t222;
-        let t1118 = t1075 * t51;
-        let t1119 = -t1118 + t1117 - 0.5 * (-t1115 + t1116);
-        let t1120 = h[11] * t1015 + 0.5 * h[2] * (t1114 + s6 * t1004 + c6 * t1025)
-            + t1119;
-        let t1121 = t1120 + h[3] * (t1110 + c6 * (t1103 + p.l12 * t1045 + t1112));
-        let t1122 = h[15] * t1004 + t1108 - p.l13 * t1021 + t1121;
-        let t1123 = h[20] * t1002 - h[17] * t1067 + t1096 + p.l11 * t1048 - p.l10 * t1037
-            + c5 * t1122 - s5 * t1104;
-        let t1124 = 2.0 * h[6] * t1056 + t1057 - (t285 + t286) + h[1] * t1038
-            + c4 * t1094 - s4 * t1123;
-        let t1125 = h[21] * t30;
-        let t1126 = -t1125 + h[22] * t1001 + s4 * t1094 + c4 * t1123;
-        let t1127 = h[23] * t15 - t294 + c3 * t1124 + s3 * t1126;
-        let t1128 = -h[24] * t8 - 2.0 * t203 - h[23] * t8 - h[0] * t1039 - s3 * t1124
-            + c3 * t1126;
-        let t1129 = -t623 + h[19] * t1004 + h[17] * t1064 + p.l10 * t1050 + s5 * t1122
-            + c5 * t1104;
-        let t1130 = 2.0 * h[6] * t1061 - t537 - h[4] * t1001 - h[1] * t1052 + t1129;
-        let t1131 = h[0] * t1053 + t1130;
-        let t1132 = s1 * (t1131 - p.l5 * t1055)
-            + c1
-                * (p.l5 * t1040 - p.l4 * (c2 * t1053 + s2 * t1054) + c2 * t1127
-                    - s2 * t1128);
-        let t1133 = -(-p.l2 * (c1 * t1040 - s1 * t1055) + t1132);
-        let t1134 = p.l4 * t1055 + s2 * t1127 + c2 * t1128;
-        let t1135 = -t1130;
-        let t1136 = h[17] * t32;
-        let t1137 = t44 - t43;
-        let t1138 = s5 * t32;
-        let t1139 = t1023 - t1138;
-        let t1140 = t1026 + c6 * t1137 - s6 * t1139;
-        let t1141 = h[3] * (-t1029 - t1140 - t1030);
-        let t1142 = 2.0 * t1034 + t1141;
-        let t1143 = t1137 - t1005 - t1006;
-        let t1144 = h[3] * (-2.0 * t1009 + 2.0 * t1011);
-        let t1145 = c5 * t32;
-        let t1146 = -t1014 + t1145;
-        let t1147 = h[3] * (t1146 + t1018 - t1017);
-        let t1148 = -c6 * t1144 - s6 * t1147;
-        let t1149 = h[13] * t1143 + t1148;
-        let t1150 = s5 * t1142 + c5 * t1149;
-        let t1151 = -2.0 * t1136 + t1150;
-        let t1152 = -2.0 * t1000 + t1151;
-        let t1153 = -t1044;
-        let t1154 = t1153 - t1139;
-        let t1155 = -s6 * t1144 + c6 * t1147;
-        let t1156 = h[13] * t1154 + t1155;
-        let t1157 = 2.0 * t1042 + t1156;
-        let t1158 = c5 * t1142 - s5 * t1149;
-        let t1159 = 2.0 * t1041 + s4 * t1157 + c4 * t1158;
-        let t1160 = c4 * t1157 - s4 * t1158;
-        let t1161 = c3 * t1159 - s3 * t1160;
-        let t1162 = c3 * t1160 + s3 * t1159;
-        let t1163 = -s2 * t1161 + c2 * t1162;
-        let t1164 = c4 * t1062;
-        let t1165 = 2.0 * t1164 + p.l11 * (-t45 - t1137);
-        let t1166 = p.l10 * t32;
-        let t1167 = -2.0 * t1066 - 2.0 * t1166;
-        let t1168 = -s5 * t1165 + c5 * t1167;
-        let t1169 = -t1071 - 0.5 * t1070;
-        let t1170 = 0.5 * h[2] * t1146 + t1169 * t77 - (t1076 - t1074) + t1073;
-        let t1171 = -h[3]
-            * (s5 * t1167 + c5 * t1165 + p.l13 * (t1139 + t1153) + 2.0 * t1089);
-        let t1172 = h[12] * t1140 + 0.5 * (-t1086 - t1084) + t1171
-            - (t1169 * t51 - t1087);
-        let t1173 = h[14] * t1137 + t1082 - t1081 + h[15] * t1146 - t1079 + h[13] * t1168
-            + s6 * t1170 + c6 * t1172;
-        let t1174 = p.l12 * t1148 + t1173;
-        let t1175 = t275 - t1058 + t1174 - p.l11 * t1158;
-        let t1176 = h[20] * t32;
-        let t1177 = 2.0 * s4 * t1062 + 2.0 * t1101;
-        let t1178 = -h[13] * t1177 + h[16] * t1139 - (-t1099 - t1097) + c6 * t1170
-            - s6 * t1172;
-        let t1179 = p.l13 * t1141 - p.l12 * t1155 + t1178;
-        let t1180 = -s6 * (p.l13 * (-t1109 - t1146) + t1168 + p.l12 * t1143);
-        let t1181 = c6 * (t1177 + p.l12 * t1154 - p.l13 * (-2.0 * t1111 - 2.0 * t1033));
-        let t1182 = h[11] * t1146 + t1118
-            + 0.5 * h[2] * (t1113 + s6 * t1137 + c6 * t1139) - t1117
-            - 0.5 * (t1115 - t1116);
-        let t1183 = t1182 + h[3] * (t1180 + t1181);
-        let t1184 = h[15] * t1137 + t1107 - t1106 - t1105 - p.l13 * t1148 + t1183;
-        let t1185 = -2.0 * t212 + 2.0 * h[17] * t1066 + t1176 + t1095 + p.l11 * t1156
-            - s5 * t1179 + c5 * t1184;
-        let t1186 = -p.l10 * t1150 + t1185;
-        let t1187 = -t1057 - (t284 - t286) + h[1] * t1151 + c4 * t1175 - s4 * t1186;
-        let t1188 = t1125 + t538 + s4 * t1175 + c4 * t1186;
-        let t1189 = c3 * t1187 + s3 * t1188;
-        let t1190 = -h[0] * t1152 - s3 * t1187 + c3 * t1188;
-        let t1191 = 2.0 * h[17] * t1164 + t623 + h[19] * t1137 + p.l10 * t1158
-            + c5 * t1179 + s5 * t1184;
-        let t1192 = -h[1] * t1160 + t1191;
-        let t1193 = h[0] * t1161 + t1192;
-        let t1194 = s1 * (t1193 - p.l5 * t1163)
-            + c1
-                * (p.l5 * t1152 - p.l4 * (c2 * t1161 + s2 * t1162) + c2 * t1189
-                    - s2 * t1190);
-        let t1195 = -(-p.l2 * (c1 * t1152 - s1 * t1163) + t1194);
-        let t1196 = p.l4 * t1163 + s2 * t1189 + c2 * t1190;
-        let t1197 = -t1192;
-        let t1198 = t45 + t1007;
-        let t1199 = t1014 - t1145;
-        let t1200 = h[3] * (t1199 + t1019);
-        let t1201 = t1013 - s6 * t1200;
-        let t1202 = h[13] * t1198 + t1201;
-        let t1203 = t1024 + t1138;
-        let t1204 = t1027 + t599 - s6 * t1203;
-        let t1205 = h[3] * (-t1204 + t1031);
-        let t1206 = t1035 + t1205;
-        let t1207 = s5 * t1206 + c5 * t1202;
-        let t1208 = 2.0 * t1136 + t1207;
-        let t1209 = t1044 - t1203;
-        let t1210 = t1046 + c6 * t1200;
-        let t1211 = h[13] * t1209 + t1210;
-        let t1212 = t1043 + t1211;
-        let t1213 = c5 * t1206 - s5 * t1202;
-        let t1214 = s4 * t1212 + c4 * t1213;
-        let t1215 = c4 * t1212 - s4 * t1213;
-        let t1216 = c3 * t1214 - s3 * t1215;
-        let t1217 = c3 * t1215 + s3 * t1214;
-        let t1218 = -s2 * t1216 + c2 * t1217;
-        let t1219 = c5 * t1166;
-        let t1220 = 0.5 * h[2] * t1199 + t1077;
-        let t1221 = h[12] * t1204
-            - h[3] * (2.0 * s5 * t1166 + p.l13 * (t1044 + t1203) + t1090) + t1088;
-        let t1222 = t641 + 2.0 * h[13] * t1219 + h[15] * t1199 + t1083 + p.l12 * t1201
-            + c6 * t1221 + s6 * t1220;
-        let t1223 = t1059 - p.l11 * t1213 + t1222;
-        let t1224 = 2.0 * h[13] * t1101 + h[16] * t1203 + t1100 + p.l13 * t1205
-            - p.l12 * t1210 + c6 * t1220 - s6 * t1221;
-        let t1225 = -s6 * (2.0 * t1219 + p.l13 * (t1109 - t1199) + p.l12 * t1198);
-        let t1226 = h[11] * t1199 + 0.5 * h[2] * (t1114 + t586 + c6 * t1203) + t1119;
-        let t1227 = t1226 + h[3] * (t1225 + c6 * (t1102 + p.l12 * t1209 + t1112));
-        let t1228 = t632 + t1108 - p.l13 * t1201 + t1227;
-        let t1229 = -t1176 + t1096 + p.l11 * t1211 - p.l10 * t1207 + c5 * t1228
-            - s5 * t1224;
-        let t1230 = h[1] * t1208 + c4 * t1223 - s4 * t1229;
-        let t1231 = s4 * t1223 + c4 * t1229;
-        let t1232 = c3 * t1230 + s3 * t1231;
-        let t1233 = -h[0] * t1208 - s3 * t1230 + c3 * t1231;
-        let t1234 = p.l10 * t1213 + s5 * t1228 + c5 * t1224;
-        let t1235 = -h[1] * t1215 + t1234;
-        let t1236 = t1235 + h[0] * t1216;
-        let t1237 = s1 * (t1236 - p.l5 * t1218)
-            + c1
-                * (p.l5 * t1208 - p.l4 * (c2 * t1216 + s2 * t1217) + c2 * t1232
-                    - s2 * t1233);
-        let t1238 = -(-p.l2 * (c1 * t1208 - s1 * t1218) + t1237);
-        let t1239 = p.l4 * t1218 + s2 * t1232 + c2 * t1233;
-        let t1240 = -t1235;
-        let t1241 = h[3] * c6 * t77;
-        let t1242 = h[3] * (t46 + s6 * t77 + c6 * t51);
-        let t1243 = -2.0 * c6 * t1241 - s6 * t1242;
-        let t1244 = -qd[6] * s6 + s6 * t54;
-        let t1245 = h[3] * (s6 * t55 - t1244);
-        let t1246 = -2.0 * h[13] * t42 + t1245;
-        let t1247 = s5 * t1246 + c5 * t1243;
-        let t1248 = -2.0 * s6 * t1241 + c6 * t1242;
-        let t1249 = 2.0 * h[13] * t54 + t1248;
-        let t1250 = c5 * t1246 - s5 * t1243;
-        let t1251 = s4 * t1249 + c4 * t1250;
-        let t1252 = c4 * t1249 - s4 * t1250;
-        let t1253 = c3 * t1251 - s3 * t1252;
-        let t1254 = c3 * t1252 + s3 * t1251;
-        let t1255 = -s2 * t1253 + c2 * t1254;
-        let t1256 = s6 * h[2];
-        let t1257 = c6 * h[12];
-        let t1258 = 0.5 * t689 - t1257 * t55 + 0.5 * t1256 * t77 + c6 * t260;
-        let t1259 = 2.0 * p.l12 * h[3] * t42 + h[12] * t1244
-            - (0.5 * t1256 * t51 + s6 * t260);
-        let t1260 = s6 * t1258 + c6 * t1259 + p.l12 * t1243;
-        let t1261 = t1260 - p.l11 * t1250;
-        let t1262 = -h[16] * t54 + 2.0 * t259 - h[14] * t54 + p.l13 * t1245 + c6 * t1258
-            - s6 * t1259;
-        let t1263 = -p.l12 * t1248 + t1262;
-        let t1264 = t691 - 0.5 * c6 * t221 + t1257 * t51
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) + s6 * t222;
-        let t1265 = 2.0 * h[3] * c6 * p.l12 * t54 + t1264;
-        let t1266 = h[14] * t46 - t215 + t1265 - p.l13 * t1243;
-        let t1267 = p.l11 * t1249 - p.l10 * t1247 - s5 * t1263 + c5 * t1266;
-        let t1268 = h[1] * t1247 + c4 * t1261 - s4 * t1267;
-        let t1269 = s4 * t1261 + c4 * t1267;
-        let t1270 = c3 * t1268 + s3 * t1269;
-        let t1271 = -h[0] * t1247 - s3 * t1268 + c3 * t1269;
-        let t1272 = p.l10 * t1250 + c5 * t1263 + s5 * t1266;
-        let t1273 = -h[1] * t1252 + t1272;
-        let t1274 = t1273 + h[0] * t1253;
-        let t1275 = s1 * (t1274 - p.l5 * t1255)
-            + c1
-                * (p.l5 * t1247 - p.l4 * (c2 * t1253 + s2 * t1254) + c2 * t1270
-                    - s2 * t1271);
-        let t1276 = -(-p.l2 * (c1 * t1247 - s1 * t1255) + t1275);
-        let t1277 = p.l4 * t1255 + s2 * t1270 + c2 * t1271;
-        let t1278 = -t1273;
-        let t1279 = h[3] * t55;
-        let t1280 = s6 * t1279;
-        let t1281 = c6 * t1279;
-        let t1282 = h[3] * t51;
-        let t1283 = 2.0 * c5 * t1282 + 2.0 * s5 * t1281;
-        let t1284 = -2.0 * c4 * t1280 - s4 * t1283;
-        let t1285 = -2.0 * s4 * t1280 + c4 * t1283;
-        let t1286 = c3 * t1285 - s3 * t1284;
-        let t1287 = s3 * t1285 + c3 * t1284;
-        let t1288 = -s2 * t1286 + c2 * t1287;
-        let t1289 = 2.0 * s5 * t1282 - 2.0 * c5 * t1281;
-        let t1290 = p.l13 * t1281;
-        let t1291 = h[11] * t77 - t222;
-        let t1292 = t221 - h[12] * t51 - h[11] * t51;
-        let t1293 = 2.0 * p.l12 * t1280 + 2.0 * p.l13 * t1282 + c6 * t1291 - s6 * t1292;
-        let t1294 = 2.0 * s5 * t1290 + p.l10 * t1283 + c5 * t1293;
-        let t1295 = -h[1] * t1284 + t1294;
-        let t1296 = h[0] * t1286 + t1295;
-        let t1297 = -2.0 * p.l11 * t1280 + 2.0 * c5 * t1290 - p.l10 * t1289 - s5 * t1293;
-        let t1298 = -2.0 * p.l12 * t1281 + s6 * t1291 + c6 * t1292;
-        let t1299 = -p.l11 * t1283 + t1298;
-        let t1300 = s4 * t1299 + c4 * t1297;
-        let t1301 = h[1] * t1289 + c4 * t1299 - s4 * t1297;
-        let t1302 = -h[0] * t1289 + c3 * t1300 - s3 * t1301;
-        let t1303 = s3 * t1300 + c3 * t1301;
-        let t1304 = s1 * (t1296 - p.l5 * t1288)
-            + c1
-                * (p.l5 * t1289 - p.l4 * (c2 * t1286 + s2 * t1287) + c2 * t1303
-                    - s2 * t1302);
-        let t1305 = -(-p.l2 * (c1 * t1289 - s1 * t1288) + t1304);
-        let t1306 = p.l4 * t1288 + s2 * t1303 + c2 * t1302;
-        let t1307 = -t1295;
+        let t196 = c1 * (2.0 * h[26] * t4 + t173) - s1 * (-h[26] * t2 + t94)
+            - (s1 * (h[26] * t134 + t195) + c1 * (h[26] * t5 + t132));
+        let t197 = qd[1] * h[27] - h[28] * t3;
+        let t198 = t0 * t197;
+        let t199 = h[28] * t0;
+        let t200 = h[7] * t9;
+        let t201 = h[7] * t0;
+        let t202 = h[24] * t9 - h[7] * t8;
+        let t203 = -h[24] * t0;
+        let t204 = t203 - h[7] * t135;
+        let t205 = qdd[0] * p.l2;
+        let t206 = 9.81 * c1 - s1 * t205;
+        let t207 = 2.0 * p.l4 * t4 + t206 + p.l5 * (t63 + t136);
+        let t208 = -(-t9 * t201 - t0 * t200) + h[25] * t137 - h[9] * t207
+            - (t8 * t204 + t135 * t202);
+        let t209 = h[22] * t19 - h[4] * t18;
+        let t210 = -h[22] * t0;
+        let t211 = t210 - h[4] * t140;
+        let t212 = h[16] * t42;
+        let t213 = h[15] * t42 + h[16] * t54;
+        let t214 = h[15] * t145 + h[16] * t157;
+        let t215 = p.l4 * (t63 - t136);
+        let t216 = c1 * t205;
+        let t217 = -9.81 * s1 - t216;
+        let t218 = t217 + p.l4 * t134 + p.l5 * (t10 + t187);
+        let t219 = c2 * t215 - s2 * t218;
+        let t220 = h[0] * t174 + t219;
+        let t221 = -h[0] * t193 + s2 * t215 + c2 * t218;
+        let t222 = -h[1] * t175 + s3 * t221 + c3 * t220;
+        let t223 = c3 * t221 - s3 * t220;
+        let t224 = h[1] * t188 + t223;
+        let t225 = -p.l10 * t180 + s4 * t222 + c4 * t224 + p.l11 * (t148 + t147);
+        let t226 = h[16] * t145;
+        let t227 = h[12] * t55 + 0.5 * h[2] * t51;
+        let t228 = h[13] * t77;
+        let t229 = h[13] * t164;
+        let t230 = h[12] * t157 + 0.5 * h[2] * t155;
+        let t231 = t77 * t230 - (t55 * t229 + t157 * t228) + 0.5 * h[2] * t166
+            + t164 * t227;
+        let t232 = h[2] * t55;
+        let t233 = h[2] * t157;
+        let t234 = c4 * t222 - s4 * t224;
+        let t235 = p.l10 * t176 + p.l11 * (t39 * t151 - t0 * t45 - t159) + t234;
+        let t236 = t207 + h[0] * t138;
+        let t237 = t236 + h[1] * t143;
+        let t238 = -p.l11 * (t179 + 2.0 * t145 * t32) + t237 + p.l10 * t149;
+        let t239 = -h[3]
+            * (-p.l12 * t154 + s5 * t238 + p.l13 * (t181 + t158) + c5 * t235);
+        let t240 = 0.5 * (t233 * t55 + t157 * t232) - (t51 * t230 + t155 * t227)
+            + h[13] * t160 + t239;
+        let t241 = t226 * t42 + t145 * t212 - (t54 * t214 + t157 * t213) + h[17] * t158
+            - h[14] * t225 + c6 * t231 - s6 * t240;
+        let t242 = -p.l12 * t183 + p.l13 * t161 + t241;
+        let t243 = h[19] * t39 + h[20] * t32;
+        let t244 = h[20] * t39;
+        let t245 = h[20] * t0;
+        let t246 = -h[19] * t0;
+        let t247 = t246 + h[20] * t145;
+        let t248 = h[17] * t46;
+        let t249 = h[17] * t152;
+        let t250 = c5 * t238 - s5 * t235;
+        let t251 = s6 * (p.l12 * t163 + p.l13 * (t42 * t152 + t145 * t46 - t166) + t250);
+        let t252 = -p.l13 * (t153 + 2.0 * t157 * t54) + p.l12 * t182 + t225;
+        let t253 = t155 * t228 + h[12] * t166
+            + 0.5 * h[2] * (qd[6] * t164 + s6 * t159 + c6 * t158);
+        let t254 = t51 * t229 - 0.5 * (t164 * t232 + t233 * t77) + t253
+            + h[3] * (c6 * t252 - t251);
+        let t255 = t46 * t214 - (t42 * t249 + t145 * t248) + h[16] * t159 + t152 * t213
+            - p.l13 * t168 + t254;
+        let t256 = -t245 * t39 - t0 * t244 - (t32 * t247 + t145 * t243) - h[18] * t237
+            + h[21] * t147 + c5 * t255;
+        let t257 = p.l11 * t184 - p.l10 * t170 - s5 * t242 + t256;
+        let t258 = h[21] * t45;
+        let t259 = h[21] * t151;
+        let t260 = t54 * t249 - (t152 * t212 + t226 * t46) + t157 * t248 + h[15] * t159
+            + h[16] * t166 + h[14] * t250 + s6 * t231;
+        let t261 = p.l12 * t168 + t260 + c6 * t240;
+        let t262 = h[20] * t11 + t45 * t247 - (t39 * t259 - t0 * t258) + t151 * t243
+            - p.l11 * t177 + t261;
+        let t263 = -h[4] * t11 - (t30 * t211 + t144 * t209) + h[23] * t146 + s4 * t262
+            + c4 * t257;
+        let t264 = h[4] * t19;
+        let t265 = -t264;
+        let t266 = t265 + h[23] * t18;
+        let t267 = h[4] * t0;
+        let t268 = t267 + h[23] * t140;
+        let t269 = t18 * t211 + t140 * t209 + h[6] * t236 - (t19 * t268 - t0 * t266)
+            - s4 * t257;
+        let t270 = h[1] * t171 + c4 * t262 + t269;
+        let t271 = t208 - h[0] * t172 + c3 * t263 - s3 * t270;
+        let t272 = h[25] * t15;
+        let t273 = h[25] * t139;
+        let t274 = -h[7] * t11 + t15 * t204 - (-t9 * t273 - t0 * t272) - t139 * t202
+            + s3 * t263 + c3 * t270;
+        let t275 = -t3 * t199 + t198 + h[29] * t136 + p.l5 * t173
+            - p.l4 * (s2 * t194 + c2 * t192) + c2 * t274 - s2 * t271;
+        let t276 = c2 * t124;
+        let t277 = s2 * t130;
+        let t278 = p.l2 * qd[0] * qd[0];
+        let t279 = qd[1] * h[28];
+        let t280 = t3 * t197;
+        let t281 = -t10;
+        let t282 = 9.81 * s1 + t216 - p.l4 * t2 + p.l5 * (t281 + t11);
+        let t283 = t30 * t209;
+        let t284 = t282 + h[0] * t14;
+        let t285 = t284 + h[1] * t26;
+        let t286 = t46 * t213;
+        let t287 = t42 * t46;
+        let t288 = t39 * t45;
+        let t289 = t206 + p.l4 * t5 + p.l5 * (t63 - t64);
+        let t290 = t278 - p.l5 * (t133 + t1) + p.l4 * (t281 + t187);
+        let t291 = -s2 * t289 + c2 * t290;
+        let t292 = h[0] * t95 + t291;
+        let t293 = c3 * t292;
+        let t294 = c2 * t289;
+        let t295 = s2 * t290;
+        let t296 = -h[0] * t127 + t294 + t295;
+        let t297 = s3 * t296;
+        let t298 = -h[1] * t97 + t297 + t293;
+        let t299 = -s3 * t292 + c3 * t296;
+        let t300 = h[1] * t117 + t299;
+        let t301 = c4 * t298 - s4 * t300;
+        let t302 = p.l10 * t99 + p.l11 * (t288 - t59) + t301;
+        let t303 = -p.l11 * (t105 + t32 * t32) + t285 + p.l10 * t41;
+        let t304 = c5 * t303 - s5 * t302;
+        let t305 = p.l12 * t76 + p.l13 * (t287 - t84) + t304;
+        let t306 = s4 * t298;
+        let t307 = c4 * t300;
+        let t308 = -p.l10 * t106 + t307 + t306 + p.l11 * (t40 + t38);
+        let t309 = -p.l13 * (t54 * t54 + t47) + t308 + p.l12 * t108;
+        let t310 = c6 * t69;
+        let t311 = s6 * t60;
+        let t312 = qd[6] * t77;
+        let t313 = -0.5 * t77 * t232 + t51 * t228 + h[12] * t85
+            + 0.5 * h[2] * (t312 + t311 + t310);
+        let t314 = -t42 * t248 + t286 + h[16] * t60 + t313 - p.l13 * t88
+            + h[3] * (c6 * t309 - s6 * t305);
+        let t315 = c5 * t314;
+        let t316 = t77 * t227;
+        let t317 = -t55 * t228 + t316 + 0.5 * h[2] * t85;
+        let t318 = c6 * t317;
+        let t319 = c5 * t302;
+        let t320 = s5 * t303;
+        let t321 = -h[3] * (-p.l12 * t48 + t320 + p.l13 * (t107 + t69) + t319);
+        let t322 = 0.5 * t55 * t232 - t51 * t227 + h[13] * t71 + t321;
+        let t323 = -s6 * t322;
+        let t324 = t42 * t212 - t54 * t213 + h[17] * t69 - h[14] * t308 + t318
+            + p.l13 * t72 + t323;
+        let t325 = -p.l12 * t111 + t324;
+        let t326 = -s5 * t325;
+        let t327 = t39 * t244 - t32 * t243 - h[18] * t285 + h[21] * t38 + p.l11 * t112
+            + t315 + t326;
+        let t328 = -p.l10 * t91 + t327;
+        let t329 = c4 * t328;
+        let t330 = c6 * t322;
+        let t331 = t45 * t243;
+        let t332 = s6 * t317;
+        let t333 = h[20] * t67 - t39 * t258 + t331 - t46 * t212 + t54 * t248
+            + h[15] * t60 + h[16] * t84 + t332 + h[14] * t304;
+        let t334 = p.l12 * t88 + t333 + t330 - p.l11 * t102;
+        let t335 = s4 * t334;
+        let t336 = -h[4] * t66 - t283 + h[23] * t36 + t335 + t329;
+        let t337 = c3 * t336;
+        let t338 = -s4 * t328;
+        let t339 = c4 * t334;
+        let t340 = t18 * t209 - t19 * t266 + h[6] * t284 + h[1] * t92 + t339 + t338;
+        let t341 = -s3 * t340;
+        let t342 = -t9 * t200 - t8 * t202 - h[9] * t282 + h[25] * t13 + t341 + t337;
+        let t343 = -h[0] * t93 + t342;
+        let t344 = -s2 * t343;
+        let t345 = t15 * t202;
+        let t346 = s3 * t336;
+        let t347 = c3 * t340;
+        let t348 = -t9 * t272 - h[7] * t65 + t345 + t347 + t346;
+        let t349 = c2 * t348;
+        let t350 = qd[1] * t279 - h[26] * t278 + t280 + h[29] * t11 + p.l5 * t94 + t349
+            + t344;
+        let t351 = s5 * t314;
+        let t352 = c5 * t325;
+        let t353 = h[29] * t0;
+        let t354 = qdd[1] * h[28] + qd[1] * t353 - t198 + t15 * t200 + t8 * t272
+            + h[24] * t65 - h[7] * t23 + h[9] * t291;
+        let t355 = h[22] * t66 + h[19] * t67 - t244 * t45 + t30 * t266 + t32 * t258
+            - h[4] * t36 + t354 - h[6] * t299 + h[20] * t59 + h[18] * t301;
+        let t356 = c1
+            * (t355 + p.l10 * t102 + t351 + t352 - h[1] * t120 + h[0] * t123
+                - p.l5 * t132);
+        let t357 = h[29] * t3;
+        let t358 = -t201 * t15 - t139 * t200 - t8 * t273 + h[24] * t11 + t135 * t272
+            - h[7] * t141;
+        let t359 = h[19] * t11 + t32 * t259 - (t244 * t151 - t245 * t45) + t145 * t258
+            + h[20] * t159 + h[18] * t234 + s5 * t255;
+        let t360 = p.l10 * t177 + c5 * t242 + t359;
+        let t361 = h[22] * t11 + t30 * t268 + t144 * t266 - h[4] * t146 - h[6] * t223
+            + t360;
+        let t362 = -h[1] * t189 + t361;
+        let t363 = h[9] * t219 + t358 + h[0] * t191 + t362;
+        let t364 = -qd[1] * t357 - (-t0 * t199 - t280) + t363 - p.l5 * t195;
+        let t365 = s1 * t364 + t356 - s1 * (-p.l4 * (t277 + t276) + t350);
+        let t366 = -(c1 * t275 - p.l2 * t196 + t365);
+        let t367 = -t3 * t279 - t3 * t357 + t0 * t353 + h[26] * t217 + h[28] * t11
+            + c2 * t271;
+        let t368 = p.l4 * t195 + s2 * t274 + t367;
+        let t369 = -t362;
+        let t370 = p.l2 * s1;
+        let t371 = -t6 + t7;
+        let t372 = t126 + t8 * t371;
+        let t373 = t16 - s3 * t371;
+        let t374 = t30 * t373;
+        let t375 = t28 + c3 * t371;
+        let t376 = c4 * t375 - s4 * t373;
+        let t377 = s4 * t375 + c4 * t373;
+        let t378 = t32 * t376 + t45 * t377;
+        let t379 = s5 * t376;
+        let t380 = -2.0 * t379 * t46;
+        let t381 = 2.0 * t377 * t42 + t380;
+        let t382 = s6 * t377 - c6 * t379;
+        let t383 = c5 * t376;
+        let t384 = -t20 - t21 - t22;
+        let t385 = qd[2] * t371 + t12;
+        let t386 = qd[3] * t373 + c3 * t384 + s3 * t385;
+        let t387 = -qd[3] * t375 - s3 * t384 + c3 * t385;
+        let t388 = -qd[4] * t377 + c4 * t386 - s4 * t387;
+        let t389 = -qd[5] * t383 - s5 * t388;
+        let t390 = qd[4] * t376 + s4 * t386 + c4 * t387;
+        let t391 = -qd[6] * t382 + c6 * t390 - s6 * t389;
+        let t392 = h[3] * (t55 * t382 + t383 * t51 - t391);
+        let t393 = -h[14] * t381 + t392;
+        let t394 = -t379 * t54 + t383 * t46 + t390;
+        let t395 = c6 * t377 + s6 * t379;
+        let t396 = h[3] * (2.0 * t383 * t55 + 2.0 * t395 * t77);
+        let t397 = -qd[5] * t379 + c5 * t388;
+        let t398 = h[3] * (t395 * t51 + t382 * t77 + t397);
+        let t399 = -c6 * t396 - s6 * t398;
+        let t400 = h[14] * t394 + t399;
+        let t401 = c5 * t393 - s5 * t400;
+        let t402 = h[18] * t378 + t401;
+        let t403 = t45 * t376;
+        let t404 = t42 * t383 + t377 * t54;
+        let t405 = t404 - t389;
+        let t406 = -s6 * t396 + c6 * t398;
+        let t407 = h[14] * t405 + t406;
+        let t408 = -2.0 * h[18] * t403 + t407;
+        let t409 = -2.0 * h[6] * t374 + s4 * t408 + c4 * t402;
+        let t410 = t30 * t375 + t18 * t373;
+        let t411 = c4 * t408 - s4 * t402;
+        let t412 = h[6] * t410 + t411;
+        let t413 = c3 * t409 - s3 * t412;
+        let t414 = h[9] * t372 + t413;
+        let t415 = t15 * t371;
+        let t416 = -2.0 * h[9] * t415 + s3 * t409 + c3 * t412;
+        let t417 = c2 * t416 - t277 - (s2 * t414 + t276);
+        let t418 = p.l2 * c1;
+        let t419 = t9 * t15 - t384;
+        let t420 = t19 * t375 + t387;
+        let t421 = t39 * t377;
+        let t422 = t421 - t388;
+        let t423 = s5 * t393 + c5 * t400;
+        let t424 = h[18] * t422 + t423;
+        let t425 = h[6] * t420 + t424;
+        let t426 = h[9] * t419 + t425;
+        let t427 = -t294 - t295;
+        let t428 = h[25] * t371;
+        let t429 = h[0] * t372 + t427;
+        let t430 = -2.0 * h[0] * t415 + t291;
+        let t431 = -s3 * t429 + c3 * t430;
+        let t432 = h[23] * t375;
+        let t433 = -2.0 * h[1] * t374 + s3 * t430 + c3 * t429;
+        let t434 = h[1] * t410 + t431;
+        let t435 = c4 * t433 - s4 * t434;
+        let t436 = h[15] * t377 + h[16] * t383;
+        let t437 = h[17] * t379;
+        let t438 = h[2] * t383;
+        let t439 = h[13] * t395;
+        let t440 = p.l10 * t378 + p.l11 * (t39 * t376 - t390) + t435;
+        let t441 = h[0] * t419;
+        let t442 = t441 + h[1] * t420;
+        let t443 = -p.l11 * (2.0 * t403 + 2.0 * t32 * t377) + t442 + p.l10 * t422;
+        let t444 = c5 * t443 - s5 * t440;
+        let t445 = p.l12 * t394 + p.l13 * (-t42 * t379 + t377 * t46 - t397) + t444;
+        let t446 = -2.0 * p.l10 * t403 + c4 * t434 + s4 * t433 + p.l11 * (t421 + t388);
+        let t447 = -p.l13 * (t380 + 2.0 * t383 * t54) + p.l12 * t405 + t446;
+        let t448 = t382 * t228 + h[12] * t397
+            + 0.5 * h[2] * (qd[6] * t395 + s6 * t390 + c6 * t389);
+        let t449 = t51 * t439 - 0.5 * (t395 * t232 + t438 * t77) + t448
+            + h[3] * (c6 * t447 - s6 * t445);
+        let t450 = t46 * t436 - (-t42 * t437 + t377 * t248) - t379 * t213 + h[16] * t390
+            - p.l13 * t399 + t449;
+        let t451 = h[16] * t377;
+        let t452 = h[12] * t383 + 0.5 * h[2] * t382;
+        let t453 = t77 * t452 - (t55 * t439 + t383 * t228) + t395 * t227
+            + 0.5 * h[2] * t397;
+        let t454 = -h[3]
+            * (-p.l12 * t381 + s5 * t443 + p.l13 * (t404 + t389) + c5 * t440);
+        let t455 = 0.5 * (t438 * t55 + t383 * t232) - (t51 * t452 + t382 * t227)
+            + h[13] * t391 + t454;
+        let t456 = t42 * t451 + t377 * t212 - (t54 * t436 + t383 * t213) + h[17] * t389
+            - h[14] * t446 + c6 * t453 - s6 * t455;
+        let t457 = -p.l12 * t406 + p.l13 * t392 + t456;
+        let t458 = h[21] * t376;
+        let t459 = -t244 * t376 + t32 * t458 + t377 * t258 + h[20] * t390 + h[18] * t435
+            + c5 * t457 + s5 * t450;
+        let t460 = p.l10 * t401 + t459;
+        let t461 = t30 * t432 + t373 * t266 - h[4] * t386 - h[6] * t431 - h[1] * t411
+            + t460;
+        let t462 = t200 * t371 + t8 * t428 + t15 * t272 - h[7] * t385 + h[9] * t427
+            + t461;
+        let t463 = h[0] * t413 + t462;
+        let t464 = h[7] * t15;
+        let t465 = h[4] * t375;
+        let t466 = h[20] * t377;
+        let t467 = -(t32 * t466 + t377 * t243) - h[18] * t442 + h[21] * t388 - s5 * t457
+            + c5 * t450;
+        let t468 = p.l11 * t407 - p.l10 * t423 + t467;
+        let t469 = -t54 * t437 - (-t379 * t212 + t451 * t46) + t383 * t248 + h[15] * t390
+            + h[16] * t397 + s6 * t453 + h[14] * t444;
+        let t470 = p.l12 * t399 + t469 + c6 * t455;
+        let t471 = -t39 * t458 + t45 * t466 + t376 * t243 - p.l11 * t401 + t470;
+        let t472 = -(-t30 * t465 + t373 * t209) + h[23] * t386 + s4 * t471 + c4 * t468;
+        let t473 = -t19 * t432 - t18 * t465 + t375 * t209 + h[6] * t441 + c4 * t471
+            - s4 * t468;
+        let t474 = h[1] * t424 + t473;
+        let t475 = h[25] * t384 - (-t8 * t464 + t345) + c3 * t472 - s3 * t474;
+        let t476 = -h[0] * t425 + t475;
+        let t477 = -t9 * t428 - t15 * t464 + t371 * t202 + s3 * t472 + c3 * t474;
+        let t478 = p.l5 * t426 - p.l4 * (s2 * t416 + c2 * t414 + t131 + t125) - s2 * t348
+            + c2 * t477 - (c2 * t343 + s2 * t476);
+        let t479 = t418 * t426 - s1 * (t463 - p.l5 * t417) - c1 * t478;
+        let t480 = -t370 * t417 + t479;
+        let t481 = t349 + p.l4 * t417 + s2 * t477 + t344 + c2 * t476;
+        let t482 = -t461;
+        let t483 = c1 * s2;
+        let t484 = c1 * c2;
+        let t485 = c1 * h[33];
+        let t486 = c1 * p.l4;
+        let t487 = s1 * h[34];
+        let t488 = c2 * t486 - s2 * t487;
+        let t489 = s2 * t486 + c2 * t487;
+        let t490 = -t17 - t16;
+        let t491 = t30 * t490;
+        let t492 = t31 - s4 * t490;
+        let t493 = t44 + c4 * t490;
+        let t494 = t32 * t492 + t45 * t493;
+        let t495 = s5 * t492;
+        let t496 = -2.0 * t495 * t46;
+        let t497 = 2.0 * t493 * t42 + t496;
+        let t498 = s6 * t493 - c6 * t495;
+        let t499 = c5 * t492;
+        let t500 = qd[3] * t490 + t24;
+        let t501 = -t35 - t34 - t33;
+        let t502 = -qd[4] * t493 + c4 * t500 - s4 * t501;
+        let t503 = -qd[5] * t499 - s5 * t502;
+        let t504 = qd[4] * t492 + s4 * t500 + c4 * t501;
+        let t505 = -qd[6] * t498 + c6 * t504 - s6 * t503;
+        let t506 = h[3] * (t55 * t498 + t499 * t51 - t505);
+        let t507 = -h[14] * t497 + t506;
+        let t508 = -t495 * t54 + t499 * t46 + t504;
+        let t509 = c6 * t493 + s6 * t495;
+        let t510 = h[3] * (2.0 * t499 * t55 + 2.0 * t509 * t77);
+        let t511 = -qd[5] * t495 + c5 * t502;
+        let t512 = h[3] * (t509 * t51 + t498 * t77 + t511);
+        let t513 = -c6 * t510 - s6 * t512;
+        let t514 = h[14] * t508 + t513;
+        let t515 = c5 * t507 - s5 * t514;
+        let t516 = h[18] * t494 + t515;
+        let t517 = t45 * t492;
+        let t518 = t42 * t499 + t493 * t54;
+        let t519 = t518 - t503;
+        let t520 = -s6 * t510 + c6 * t512;
+        let t521 = h[14] * t519 + t520;
+        let t522 = -2.0 * h[18] * t517 + t521;
+        let t523 = -2.0 * h[6] * t491 + s4 * t522 + c4 * t516;
+        let t524 = t96 + t18 * t490;
+        let t525 = c4 * t522 - s4 * t516;
+        let t526 = h[6] * t524 + t525;
+        let t527 = c3 * t523 - t128 - (s3 * t526 + t129);
+        let t528 = t19 * t30 + t501;
+        let t529 = t39 * t493;
+        let t530 = t529 - t502;
+        let t531 = s5 * t507 + c5 * t514;
+        let t532 = h[18] * t530 + t531;
+        let t533 = h[6] * t528 + t532;
+        let t534 = s3 * t523 + c3 * t526 + t116 + t122;
+        let t535 = h[4] * t30;
+        let t536 = h[20] * t493;
+        let t537 = h[1] * t528;
+        let t538 = h[15] * t493 + h[16] * t499;
+        let t539 = h[17] * t495;
+        let t540 = h[2] * t499;
+        let t541 = h[13] * t509;
+        let t542 = -2.0 * h[1] * t491 + t299;
+        let t543 = -t293 - t297;
+        let t544 = h[1] * t524 + t543;
+        let t545 = c4 * t542 - s4 * t544;
+        let t546 = p.l10 * t494 + t545 + p.l11 * (t39 * t492 - t504);
+        let t547 = -p.l11 * (2.0 * t517 + 2.0 * t32 * t493) + t537 + p.l10 * t530;
+        let t548 = c5 * t547 - s5 * t546;
+        let t549 = p.l12 * t508 + p.l13 * (-t42 * t495 + t493 * t46 - t511) + t548;
+        let t550 = -2.0 * p.l10 * t517 + c4 * t544 + s4 * t542 + p.l11 * (t529 + t502);
+        let t551 = -p.l13 * (t496 + 2.0 * t499 * t54) + t550 + p.l12 * t519;
+        let t552 = t498 * t228 + h[12] * t511
+            + 0.5 * h[2] * (qd[6] * t509 + s6 * t504 + c6 * t503);
+        let t553 = t51 * t541 - 0.5 * (t509 * t232 + t540 * t77) + t552
+            + h[3] * (c6 * t551 - s6 * t549);
+        let t554 = t46 * t538 - (-t42 * t539 + t493 * t248) - t495 * t213 + h[16] * t504
+            - p.l13 * t513 + t553;
+        let t555 = h[16] * t493;
+        let t556 = h[12] * t499 + 0.5 * h[2] * t498;
+        let t557 = t77 * t556 - (t55 * t541 + t499 * t228) + t509 * t227
+            + 0.5 * h[2] * t511;
+        let t558 = -h[3]
+            * (-p.l12 * t497 + s5 * t547 + p.l13 * (t518 + t503) + c5 * t546);
+        let t559 = 0.5 * (t540 * t55 + t499 * t232) - (t51 * t556 + t498 * t227)
+            + h[13] * t505 + t558;
+        let t560 = t42 * t555 + t493 * t212 - (t54 * t538 + t499 * t213) + h[17] * t503
+            - h[14] * t550 + c6 * t557 - s6 * t559;
+        let t561 = -p.l12 * t520 + p.l13 * t506 + t560;
+        let t562 = -(t32 * t536 + t493 * t243) - h[18] * t537 + h[21] * t502 - s5 * t561
+            + c5 * t554;
+        let t563 = p.l11 * t521 - p.l10 * t531 + t562;
+        let t564 = h[21] * t492;
+        let t565 = -t54 * t539 - (-t495 * t212 + t555 * t46) + t499 * t248 + h[15] * t504
+            + h[16] * t511 + s6 * t557 + h[14] * t548;
+        let t566 = p.l12 * t513 + t565 + c6 * t559;
+        let t567 = -t39 * t564 + t45 * t536 + t492 * t243 - p.l11 * t515 + t566;
+        let t568 = -(-t30 * t535 + t490 * t209) + h[23] * t500 + s4 * t567 + c4 * t563;
+        let t569 = h[23] * t30;
+        let t570 = -t19 * t569 - t18 * t535 + t283 + h[1] * t532 + c4 * t567 - s4 * t563;
+        let t571 = -h[0] * t533 - t346 + c3 * t568 - (t347 + s3 * t570);
+        let t572 = -t244 * t492 + t32 * t564 + t493 * t258 + h[20] * t504 + h[18] * t545
+            + c5 * t561 + s5 * t554;
+        let t573 = p.l10 * t515 + t572;
+        let t574 = t30 * t569 + t490 * t266 - h[4] * t500 - h[6] * t543 - h[1] * t525
+            + t573;
+        let t575 = t574 + h[0] * t527;
+        let t576 = t341 + t337 + c3 * t570 + s3 * t568;
+        let t577 = t485 * t533 + t489 * t534 + t488 * t527 - s1 * t575 + t483 * t571
+            - t484 * t576;
+        let t578 = p.l4 * s2;
+        let t579 = p.l4 * c2;
+        let t580 = t579 * t534 - t578 * t527 + c2 * t571 + s2 * t576;
+        let t581 = -t574;
+        let t582 = -s3 * t483 - c3 * t484;
+        let t583 = c3 * t483 - s3 * t484;
+        let t584 = t485 - h[0] * t483;
+        let t585 = -s1 * h[0] + t488;
+        let t586 = s3 * t489 + c3 * t585;
+        let t587 = c3 * t489 - s3 * t585;
+        let t588 = -t27;
+        let t589 = t588 - t31;
+        let t590 = t105 + t32 * t589;
+        let t591 = s5 * t589;
+        let t592 = -2.0 * t591 * t46;
+        let t593 = 2.0 * t45 * t42 + t592;
+        let t594 = s6 * t45;
+        let t595 = t594 - c6 * t591;
+        let t596 = c5 * t589;
+        let t597 = -t58 - t56 - t57;
+        let t598 = -qd[5] * t596 - s5 * t597;
+        let t599 = qd[4] * t589 + t37;
+        let t600 = -qd[6] * t595 + c6 * t599 - s6 * t598;
+        let t601 = h[3] * (t55 * t595 + t596 * t51 - t600);
+        let t602 = -h[14] * t593 + t601;
+        let t603 = -t591 * t54 + t596 * t46 + t599;
+        let t604 = c6 * t45;
+        let t605 = t604 + s6 * t591;
+        let t606 = h[3] * (2.0 * t596 * t55 + 2.0 * t605 * t77);
+        let t607 = -qd[5] * t591 + c5 * t597;
+        let t608 = h[3] * (t605 * t51 + t595 * t77 + t607);
+        let t609 = -c6 * t606 - s6 * t608;
+        let t610 = h[14] * t603 + t609;
+        let t611 = c5 * t602 - s5 * t610;
+        let t612 = h[18] * t590 + t611;
+        let t613 = t45 * t589;
+        let t614 = t42 * t596 + t45 * t54;
+        let t615 = t614 - t598;
+        let t616 = -s6 * t606 + c6 * t608;
+        let t617 = h[14] * t615 + t616;
+        let t618 = -2.0 * h[18] * t613 + t617;
+        let t619 = s4 * t618 + t119 + c4 * t612 + t118;
+        let t620 = t288 - t597;
+        let t621 = s5 * t602 + c5 * t610;
+        let t622 = h[18] * t620 + t621;
+        let t623 = c4 * t618 - t114 - (s4 * t612 + t104);
+        let t624 = h[20] * t45;
+        let t625 = h[15] * t45;
+        let t626 = t625 + h[16] * t596;
+        let t627 = h[17] * t591;
+        let t628 = h[2] * t596;
+        let t629 = h[13] * t605;
+        let t630 = -p.l11 * (2.0 * t613 + 2.0 * t98) + p.l10 * t620;
+        let t631 = -t306 - t307;
+        let t632 = p.l10 * t590 + p.l11 * (t39 * t589 - t599) + t631;
+        let t633 = c5 * t630 - s5 * t632;
+        let t634 = p.l12 * t603 + p.l13 * (-t42 * t591 + t45 * t46 - t607) + t633;
+        let t635 = -2.0 * p.l10 * t613 + t301 + p.l11 * (t288 + t597);
+        let t636 = -p.l13 * (t592 + 2.0 * t596 * t54) + p.l12 * t615 + t635;
+        let t637 = t595 * t228 + h[12] * t607
+            + 0.5 * h[2] * (qd[6] * t605 + s6 * t599 + c6 * t598);
+        let t638 = t51 * t629 - 0.5 * (t605 * t232 + t628 * t77) + t637
+            + h[3] * (c6 * t636 - s6 * t634);
+        let t639 = t46 * t626 - (-t42 * t627 + t45 * t248) - t591 * t213 + h[16] * t599
+            - p.l13 * t609 + t638;
+        let t640 = h[16] * t45;
+        let t641 = h[12] * t596 + 0.5 * h[2] * t595;
+        let t642 = t77 * t641 - (t55 * t629 + t596 * t228) + t605 * t227
+            + 0.5 * h[2] * t607;
+        let t643 = -h[3]
+            * (-p.l12 * t593 + s5 * t630 + p.l13 * (t614 + t598) + c5 * t632);
+        let t644 = 0.5 * (t628 * t55 + t596 * t232) - (t51 * t641 + t595 * t227)
+            + h[13] * t600 + t643;
+        let t645 = t42 * t640 + t45 * t212 - (t54 * t626 + t596 * t213) + h[17] * t598
+            - h[14] * t635 + c6 * t642 - s6 * t644;
+        let t646 = -p.l12 * t616 + p.l13 * t601 + t645;
+        let t647 = -(t32 * t624 + t331) + h[21] * t597 + p.l11 * t617 - s5 * t646
+            + c5 * t639;
+        let t648 = -p.l10 * t621 + t647;
+        let t649 = h[21] * t589;
+        let t650 = -t54 * t627 - (-t591 * t212 + t640 * t46) + t596 * t248 + h[15] * t599
+            + h[16] * t607 + s6 * t642 + h[14] * t633;
+        let t651 = p.l12 * t609 + t650 + c6 * t644;
+        let t652 = -t39 * t649 + t45 * t624 + t589 * t243 - p.l11 * t611 + t651;
+        let t653 = s4 * t652 + t339 + t338 + c4 * t648;
+        let t654 = -t244 * t589 + t32 * t649 + t45 * t258 + h[20] * t599 + h[18] * t631
+            + c5 * t646 + s5 * t639;
+        let t655 = p.l10 * t611 + t654;
+        let t656 = t655 - h[1] * t623;
+        let t657 = h[1] * t622 + c4 * t652 - t335 - (t329 + s4 * t648);
+        let t658 = t584 * t622 + t586 * t619 + t587 * t623 - s1 * t656 + t583 * t653
+            + t582 * t657;
+        let t659 = -c2 * s3 + s2 * c3;
+        let t660 = c2 * c3 + s2 * s3;
+        let t661 = c2 * h[0];
+        let t662 = -c3 * t578 + s3 * t579;
+        let t663 = s3 * t578 + c3 * t579;
+        let t664 = -t661 * t622 + t662 * t619 + t663 * t623 + t660 * t653 + t659 * t657;
+        let t665 = c3 * h[0];
+        let t666 = s3 * h[0];
+        let t667 = t665 * t619 - t666 * t623 + t656;
+        let t668 = -t656;
+        let t669 = s4 * t583 + c4 * t582;
+        let t670 = c4 * t583 - s4 * t582;
+        let t671 = t584 + h[1] * t582;
+        let t672 = s1 * h[1] + t587;
+        let t673 = c4 * t586 - s4 * t672;
+        let t674 = s4 * t586 + c4 * t672;
+        let t675 = -t53 - t52;
+        let t676 = t46 * t675;
+        let t677 = c6 * t675;
+        let t678 = -t82 - t83 - t81;
+        let t679 = -qd[6] * t677 - s6 * t678;
+        let t680 = h[3] * (t55 * t677 + t46 * t51 - t679);
+        let t681 = -2.0 * h[14] * t676 + t680;
+        let t682 = t47 + t54 * t675;
+        let t683 = s6 * t675;
+        let t684 = h[3] * (2.0 * t46 * t55 - 2.0 * t683 * t77);
+        let t685 = qd[5] * t675 + t68;
+        let t686 = h[3] * (-t683 * t51 + t677 * t77 + t685);
+        let t687 = -c6 * t684 - s6 * t686;
+        let t688 = h[14] * t682 + t687;
+        let t689 = c5 * t681 - (t90 + s5 * t688) - t74;
+        let t690 = s5 * t681 + c5 * t688 + t101 + t100;
+        let t691 = t287 - t678;
+        let t692 = -s6 * t684 + c6 * t686;
+        let t693 = h[14] * t691 + t692;
+        let t694 = h[16] * t46;
+        let t695 = h[17] * t675;
+        let t696 = h[2] * t46;
+        let t697 = h[13] * t683;
+        let t698 = -t320 - t319;
+        let t699 = -s6 * (p.l12 * t682 + p.l13 * (t42 * t675 - t685) + t698);
+        let t700 = c6 * (-p.l13 * (2.0 * t676 + 2.0 * t75) + p.l12 * t691) + t699;
+        let t701 = t677 * t228 + h[12] * t685 + 0.5 * h[2] * (-qd[6] * t683 + c6 * t678);
+        let t702 = -t51 * t697 - 0.5 * (-t683 * t232 + t696 * t77) + t701 + h[3] * t700;
+        let t703 = -t42 * t695 + t46 * t694 + t675 * t213 - p.l13 * t687 + t702;
+        let t704 = h[12] * t46;
+        let t705 = t704 + 0.5 * h[2] * t677;
+        let t706 = t77 * t705 - (-t55 * t697 + t46 * t228) - t683 * t227
+            + 0.5 * h[2] * t685;
+        let t707 = 0.5 * (t55 * t696 + t46 * t232) - (t51 * t705 + t677 * t227)
+            + h[13] * t679 - h[3] * (-2.0 * p.l12 * t676 + p.l13 * (t287 + t678) + t304);
+        let t708 = -(t54 * t694 + t286) + h[17] * t678 + c6 * t706 + p.l13 * t680
+            - s6 * t707;
+        let t709 = -p.l12 * t692 + t708;
+        let t710 = p.l11 * t693 - t351 - p.l10 * t690 + c5 * t703 - (t352 + s5 * t709);
+        let t711 = t315 + p.l10 * t689 + c5 * t709 + t326 + s5 * t703;
+        let t712 = -t212 * t675 + t54 * t695 + t46 * t248 + h[16] * t685 + s6 * t706
+            + h[14] * t698 + c6 * t707;
+        let t713 = p.l12 * t687 + t712;
+        let t714 = t713 - p.l11 * t689;
+        let t715 = t674 * t693 + t671 * t690 + t673 * t689 + t669 * t714 + t670 * t710
+            - s1 * t711;
+        let t716 = s4 * t660 + c4 * t659;
+        let t717 = c4 * t660 - s4 * t659;
+        let t718 = -t661 + h[1] * t659;
+        let t719 = c4 * t662 - s4 * t663;
+        let t720 = s4 * t662 + c4 * t663;
+        let t721 = t720 * t693 + t718 * t690 + t719 * t689 + t716 * t714 + t717 * t710;
+        let t722 = h[31] - t666;
+        let t723 = c4 * t665 - s4 * t722;
+        let t724 = s4 * t665 + c4 * t722;
+        let t725 = t724 * t693 + t723 * t689 + t711;
+        let t726 = s4 * h[1];
+        let t727 = c4 * h[1];
+        let t728 = t727 * t693 - t726 * t689 - t711;
+        let t729 = -s1 * c5 - s5 * t670;
+        let t730 = -s1 * s5 + c5 * t670;
+        let t731 = -t312 - t311 - t310;
+        let t732 = h[3] * (t55 * t77 - t731);
+        let t733 = -t50 - t49;
+        let t734 = h[3] * t77 * t733;
+        let t735 = h[3] * (t78 + t51 * t733);
+        let t736 = -(2.0 * c6 * t734 + t109) - (s6 * t735 + t110);
+        let t737 = p.l11 * t670 + t674;
+        let t738 = -s1 * p.l10 - p.l11 * t669 + t673;
+        let t739 = t671 - p.l10 * t670;
+        let t740 = s5 * t739 + c5 * t738;
+        let t741 = c5 * t739 - s5 * t738;
+        let t742 = c6 * t735 - (2.0 * s6 * t734 + t80) + t87;
+        let t743 = h[13] * t733;
+        let t744 = -0.5 * t232 * t733 + t51 * t743 + t77 * t228
+            + 0.5 * h[2] * (qd[6] * t733 + t70);
+        let t745 = t744 + h[3] * (-s6 * t309 - c6 * t305);
+        let t746 = -p.l13 * t736 + t745;
+        let t747 = h[2] * t77;
+        let t748 = -t55 * t743 + 0.5 * t77 * t747 + t733 * t227;
+        let t749 = -(0.5 * t51 * t747 + t316) + h[13] * t731;
+        let t750 = c6 * t748 - t332 - p.l12 * t742 + p.l13 * t732 - (s6 * t749 + t330);
+        let t751 = s6 * t748 + t318 + c6 * t749 + p.l12 * t736 + t323;
+        let t752 = t740 * t732 + t737 * t742 + t741 * t736 + t669 * t751 + t729 * t750
+            + t730 * t746;
+        let t753 = s5 * t717;
+        let t754 = c5 * t717;
+        let t755 = t720 + p.l11 * t717;
+        let t756 = t719 - p.l11 * t716;
+        let t757 = t718 - p.l10 * t717;
+        let t758 = c5 * t756 + s5 * t757;
+        let t759 = -s5 * t756 + c5 * t757;
+        let t760 = t758 * t732 + t755 * t742 + t759 * t736 + t716 * t751 - t753 * t750
+            + t754 * t746;
+        let t761 = p.l10 + t723;
+        let t762 = c5 * t761;
+        let t763 = s5 * t761;
+        let t764 = s5 * t746;
+        let t765 = c5 * t750;
+        let t766 = t764 + t765;
+        let t767 = t762 * t732 + t724 * t742 - t763 * t736 + t766;
+        let t768 = h[11] - t726;
+        let t769 = c5 * t768;
+        let t770 = s5 * t768;
+        let t771 = t769 * t732 + t727 * t742 - t770 * t736 - t764 - t765;
+        let t772 = p.l10 * c5;
+        let t773 = p.l10 * s5;
+        let t774 = t772 * t732 - t773 * t736 + t766;
+        let t775 = c1 * t0;
+        let t776 = s1 * t0 + c1 * t3;
+        let t777 = qd[1] * s1;
+        let t778 = qd[2] * t484 - s2 * t777;
+        let t779 = -t484 * t9 - t778 - s1 * t8;
+        let t780 = qd[2] * t483 + c2 * t777;
+        let t781 = c3 * t780 - qd[3] * t583 - s3 * t778;
+        let t782 = t19 * t583 - s1 * t18 + t781;
+        let t783 = t39 * t669 - s1 * t32;
+        let t784 = s3 * t780 + qd[3] * t582 + c3 * t778;
+        let t785 = -qd[4] * t669 - s4 * t781 + c4 * t784;
+        let t786 = t783 - t785;
+        let t787 = 2.0 * t729 * t46;
+        let t788 = 2.0 * t669 * t42 + t787;
+        let t789 = s6 * t669 + c6 * t729;
+        let t790 = qd[4] * t670 + c4 * t781 + s4 * t784;
+        let t791 = qd[1] * c1;
+        let t792 = -c5 * t791 - qd[5] * t730 - s5 * t785;
+        let t793 = c6 * t790 - qd[6] * t789 - s6 * t792;
+        let t794 = h[3] * (t789 * t55 + t730 * t51 - t793);
+        let t795 = -h[14] * t788 + t794;
+        let t796 = t790 + t729 * t54 + t730 * t46;
+        let t797 = c6 * t669 - s6 * t729;
+        let t798 = h[3] * (2.0 * t730 * t55 + 2.0 * t797 * t77);
+        let t799 = -s5 * t791 + qd[5] * t729 + c5 * t785;
+        let t800 = h[3] * (t799 + t797 * t51 + t789 * t77);
+        let t801 = -c6 * t798 - s6 * t800;
+        let t802 = h[14] * t796 + t801;
+        let t803 = s5 * t795 + c5 * t802;
+        let t804 = h[18] * t786 + t803;
+        let t805 = h[6] * t782 + t804;
+        let t806 = h[9] * t779 + t805;
+        let t807 = -t791;
+        let t808 = t807 - t484 * t15 + t483 * t8;
+        let t809 = t791 + t582 * t18 + t583 * t30;
+        let t810 = t807 + t669 * t45 + t670 * t32;
+        let t811 = c5 * t795 - s5 * t802;
+        let t812 = h[18] * t810 + t811;
+        let t813 = 2.0 * t670 * t45;
+        let t814 = -2.0 * s1 * t39 + t813;
+        let t815 = t730 * t42 + t669 * t54;
+        let t816 = t815 - t792;
+        let t817 = -s6 * t798 + c6 * t800;
+        let t818 = h[14] * t816 + t817;
+        let t819 = -h[18] * t814 + t818;
+        let t820 = c4 * t819 - s4 * t812;
+        let t821 = h[6] * t809 + t820;
+        let t822 = -2.0 * s1 * t19 + 2.0 * t582 * t30;
+        let t823 = -h[6] * t822 + s4 * t819 + c4 * t812;
+        let t824 = c3 * t823 - s3 * t821;
+        let t825 = h[9] * t808 + t824;
+        let t826 = -2.0 * s1 * t9 + 2.0 * t483 * t15;
+        let t827 = -h[9] * t826 + s3 * t823 + c3 * t821;
+        let t828 = c2 * t827 - s2 * t825;
+        let t829 = -p.l2
+            * (c1 * (-2.0 * h[26] * t775 + t806) - s1 * (h[26] * t776 + t828));
+        let t830 = s1 * h[28];
+        let t831 = c1 * h[29];
+        let t832 = p.l4 * t776;
+        let t833 = qd[0] * p.l2;
+        let t834 = -2.0 * p.l4 * t777 + 2.0 * t833 - p.l5 * (2.0 * s1 * t3 + 2.0 * t775);
+        let t835 = -s2 * t832 + c2 * t834;
+        let t836 = s1 * h[7];
+        let t837 = h[25] * t483;
+        let t838 = -h[24] * t791 - h[7] * t780 - t836 * t15 + t483 * t200 + t837 * t8
+            - t484 * t272;
+        let t839 = s1 * h[4] + h[23] * t583;
+        let t840 = h[0] * t808 + t835;
+        let t841 = c2 * t832 - h[0] * t826 + s2 * t834;
+        let t842 = c3 * t841 - s3 * t840;
+        let t843 = -h[1] * t822 + s3 * t841 + c3 * t840;
+        let t844 = h[1] * t809 + t842;
+        let t845 = c4 * t843 - s4 * t844;
+        let t846 = h[15] * t669 + h[16] * t730;
+        let t847 = h[17] * t729;
+        let t848 = h[2] * t730;
+        let t849 = h[13] * t797;
+        let t850 = p.l10 * t810 + p.l11 * (t39 * t670 - s1 * t45 - t790) + t845;
+        let t851 = p.l4 * t775;
+        let t852 = -2.0 * t851 + h[0] * t779;
+        let t853 = t852 + h[1] * t782;
+        let t854 = -p.l11 * (t813 + 2.0 * t669 * t32) + t853 + p.l10 * t786;
+        let t855 = c5 * t854 - s5 * t850;
+        let t856 = -s6
+            * (p.l13 * (t729 * t42 + t669 * t46 - t799) + p.l12 * t796 + t855);
+        let t857 = -p.l10 * t814 + p.l11 * (t783 + t785) + s4 * t843 + c4 * t844;
+        let t858 = -p.l13 * (2.0 * t730 * t54 + t787) + p.l12 * t816 + t857;
+        let t859 = h[12] * t799 + t849 * t51 + t789 * t228
+            + 0.5 * h[2] * (s6 * t790 + qd[6] * t797 + c6 * t792)
+            - 0.5 * (t797 * t232 + t848 * t77) + h[3] * (c6 * t858 + t856);
+        let t860 = h[16] * t790 + t46 * t846 - (t42 * t847 + t669 * t248) + t729 * t213
+            - p.l13 * t801 + t859;
+        let t861 = h[12] * t730 + 0.5 * h[2] * t789;
+        let t862 = h[13] * t793 + 0.5 * (t848 * t55 + t730 * t232)
+            - (t51 * t861 + t789 * t227)
+            - h[3] * (-p.l12 * t788 + p.l13 * (t815 + t792) + s5 * t854 + c5 * t850);
+        let t863 = h[16] * t669;
+        let t864 = 0.5 * h[2] * t799 + t77 * t861 - (t55 * t849 + t730 * t228)
+            + t797 * t227;
+        let t865 = t863 * t42 + t669 * t212 + h[17] * t792 - (t54 * t846 + t730 * t213)
+            - h[14] * t857 + c6 * t864;
+        let t866 = p.l13 * t794 - p.l12 * t817 + t865 - s6 * t862;
+        let t867 = h[21] * t670;
+        let t868 = s1 * h[20];
+        let t869 = -h[19] * t791 + t867 * t32 - (t670 * t244 - t868 * t45) + t669 * t258
+            + h[20] * t790;
+        let t870 = t869 + h[18] * t845 + p.l10 * t811 + c5 * t866 + s5 * t860;
+        let t871 = -h[22] * t791 + t30 * t839 - h[4] * t784 + t582 * t266 - h[6] * t842
+            - h[1] * t820 + t870;
+        let t872 = h[9] * t835 + t838 + t871 + h[0] * t824;
+        let t873 = qd[1] * t831 - (-t0 * t830 + c1 * t197) + t872 - p.l5 * t828;
+        let t874 = -s1 * h[22] - h[4] * t583;
+        let t875 = -s1 * h[19] + h[20] * t669;
+        let t876 = -t868 * t39 - s1 * t244 + h[21] * t785 - h[18] * t853
+            - (t32 * t875 + t669 * t243) + c5 * t860;
+        let t877 = p.l11 * t818 - p.l10 * t803 - s5 * t866 + t876;
+        let t878 = h[15] * t790 + t847 * t54 - (t729 * t212 + t863 * t46) + t730 * t248
+            + h[16] * t799 + h[14] * t855;
+        let t879 = s6 * t864 + p.l12 * t801 + t878 + c6 * t862;
+        let t880 = -h[20] * t791 + t45 * t875 - (t39 * t867 - s1 * t258) + t670 * t243
+            + t879;
+        let t881 = -p.l11 * t811 + t880;
+        let t882 = h[4] * t791 + h[23] * t784 - (t30 * t874 + t582 * t209) + s4 * t881
+            + c4 * t877;
+        let t883 = -s1 * h[24] + h[7] * t484;
+        let t884 = 2.0 * h[9] * t851 + h[25] * t778 - (-t836 * t9 - s1 * t200)
+            - (t8 * t883 - t484 * t202);
+        let t885 = t18 * t874 + h[6] * t852 + t583 * t209 - (t19 * t839 - s1 * t266)
+            + h[1] * t804 + c4 * t881 - s4 * t877;
+        let t886 = t884 - h[0] * t805 + c3 * t882 - s3 * t885;
+        let t887 = h[7] * t791 + t15 * t883 - (t9 * t837 - s1 * t272) + t483 * t202
+            + s3 * t882;
+        let t888 = c3 * t885 + t887;
+        let t889 = h[29] * t777 - t3 * t830 - 2.0 * h[26] * t833 + s1 * t197 + c2 * t888
+            - s2 * t886;
+        let t890 = s1 * t873
+            + c1 * (p.l5 * t806 - p.l4 * (s2 * t827 + c2 * t825) + t889);
+        let t891 = -(t829 + t890);
+        let t892 = -h[28] * t791 + c1 * t279 + t3 * t831 + s1 * t353 + p.l4 * t828
+            + s2 * t888 + c2 * t886;
+        let t893 = -t871;
+        let t894 = -qd[2] * s2 - t139;
+        let t895 = s2 * t9 - t894;
+        let t896 = qd[2] * c2 + t135;
+        let t897 = -qd[3] * t660 + c3 * t896 - s3 * t894;
+        let t898 = t660 * t19 + t897;
+        let t899 = t39 * t716;
+        let t900 = qd[3] * t659 + s3 * t896 + c3 * t894;
+        let t901 = -qd[4] * t716 - s4 * t897 + c4 * t900;
+        let t902 = t899 - t901;
+        let t903 = -2.0 * t753 * t46;
+        let t904 = 2.0 * t716 * t42 + t903;
+        let t905 = s6 * t716 - c6 * t753;
+        let t906 = qd[4] * t717 + c4 * t897 + s4 * t900;
+        let t907 = t150 - qd[5] * t754 - s5 * t901;
+        let t908 = -qd[6] * t905 + c6 * t906 - s6 * t907;
+        let t909 = h[3] * (t905 * t55 + t754 * t51 - t908);
+        let t910 = -h[14] * t904 + t909;
+        let t911 = t906 - t753 * t54 + t754 * t46;
+        let t912 = c6 * t716 + s6 * t753;
+        let t913 = h[3] * (2.0 * t754 * t55 + 2.0 * t912 * t77);
+        let t914 = t156 - qd[5] * t753 + c5 * t901;
+        let t915 = h[3] * (t914 + t912 * t51 + t905 * t77);
+        let t916 = -c6 * t913 - s6 * t915;
+        let t917 = h[14] * t911 + t916;
+        let t918 = s5 * t910 + c5 * t917;
+        let t919 = h[18] * t902 + t918;
+        let t920 = h[6] * t898 + t919;
+        let t921 = h[9] * t895 + t920;
+        let t922 = -t0;
+        let t923 = t922 + s2 * t15 + c2 * t8;
+        let t924 = t0 + t659 * t18 + t660 * t30;
+        let t925 = t922 + t716 * t45 + t717 * t32;
+        let t926 = c5 * t910 - s5 * t917;
+        let t927 = h[18] * t925 + t926;
+        let t928 = t717 * t45;
+        let t929 = t754 * t42 + t716 * t54;
+        let t930 = t929 - t907;
+        let t931 = -s6 * t913 + c6 * t915;
+        let t932 = h[14] * t930 + t931;
+        let t933 = -2.0 * h[18] * t928 + t932;
+        let t934 = c4 * t933 - s4 * t927;
+        let t935 = h[6] * t924 + t934;
+        let t936 = t659 * t30;
+        let t937 = -2.0 * h[6] * t936 + s4 * t933 + c4 * t927;
+        let t938 = c3 * t937 - s3 * t935;
+        let t939 = h[9] * t923 + t938;
+        let t940 = c2 * t15;
+        let t941 = -2.0 * h[9] * t940 + s3 * t937 + c3 * t935;
+        let t942 = c2 * t941 - s2 * t939;
+        let t943 = -p.l2 * (c1 * (-2.0 * qd[1] * h[26] + t921) - s1 * t942);
+        let t944 = p.l4 * t3;
+        let t945 = c2 * t944;
+        let t946 = c2 * h[25];
+        let t947 = h[23] * t660;
+        let t948 = -2.0 * s2 * t944 - 2.0 * h[0] * t940;
+        let t949 = -2.0 * t945 + h[0] * t923;
+        let t950 = c3 * t948 - s3 * t949;
+        let t951 = h[2] * t754;
+        let t952 = s3 * t948 - 2.0 * h[1] * t936 + c3 * t949;
+        let t953 = h[1] * t924 + t950;
+        let t954 = c4 * t952 - s4 * t953;
+        let t955 = p.l10 * t925 + p.l11 * (t39 * t717 - t906) + t954;
+        let t956 = qd[1] * p.l4;
+        let t957 = -2.0 * t956 + h[0] * t895;
+        let t958 = t957 + h[1] * t898;
+        let t959 = t958 + p.l10 * t902 - p.l11 * (2.0 * t716 * t32 + 2.0 * t928);
+        let t960 = h[12] * t754 + 0.5 * h[2] * t905;
+        let t961 = h[13] * t908 + 0.5 * (t951 * t55 + t754 * t232)
+            - (t960 * t51 + t905 * t227)
+            - h[3] * (-p.l12 * t904 + p.l13 * (t929 + t907) + s5 * t959 + c5 * t955);
+        let t962 = h[15] * t716 + h[16] * t754;
+        let t963 = -2.0 * p.l10 * t928 + p.l11 * (t899 + t901) + s4 * t952 + c4 * t953;
+        let t964 = h[16] * t716;
+        let t965 = h[13] * t912;
+        let t966 = 0.5 * h[2] * t914 + t960 * t77 - (t965 * t55 + t754 * t228)
+            + t912 * t227;
+        let t967 = t964 * t42 + t716 * t212 + h[17] * t907 - (t962 * t54 + t754 * t213)
+            - h[14] * t963 + c6 * t966;
+        let t968 = p.l13 * t909 - p.l12 * t931 + t967 - s6 * t961;
+        let t969 = h[21] * t717;
+        let t970 = h[17] * t753;
+        let t971 = c5 * t959 - s5 * t955;
+        let t972 = s6
+            * (p.l13 * (-t753 * t42 + t716 * t46 - t914) + p.l12 * t911 + t971);
+        let t973 = -p.l13 * (2.0 * t754 * t54 + t903) + p.l12 * t930 + t963;
+        let t974 = h[12] * t914 + t965 * t51 + t905 * t228
+            + 0.5 * h[2] * (qd[6] * t912 + s6 * t906 + c6 * t907)
+            - 0.5 * (t912 * t232 + t951 * t77) + h[3] * (c6 * t973 - t972);
+        let t975 = h[16] * t906 + t962 * t46 - (-t970 * t42 + t716 * t248) - t753 * t213
+            + t974;
+        let t976 = -p.l13 * t916 + t975;
+        let t977 = t246 - t717 * t244 + t969 * t32 + t716 * t258 + h[20] * t906
+            + h[18] * t954 + s5 * t976;
+        let t978 = p.l10 * t926 + c5 * t968 + t977;
+        let t979 = t210 + t947 * t30 - h[4] * t900 + t659 * t266 - h[6] * t950
+            - h[1] * t934 + t978;
+        let t980 = t203 - 2.0 * h[9] * t945 - h[7] * t896 + c2 * t200 + t946 * t8
+            + s2 * t272 + t979;
+        let t981 = h[0] * t938 + t980;
+        let t982 = s2 * h[7];
+        let t983 = h[20] * t716;
+        let t984 = h[15] * t906 - t970 * t54 - (-t753 * t212 + t964 * t46) + t754 * t248
+            + h[16] * t914;
+        let t985 = t984 + s6 * t966 + h[14] * t971 + p.l12 * t916 + c6 * t961;
+        let t986 = -t245 - t39 * t969 + t983 * t45 + t717 * t243 - p.l11 * t926 + t985;
+        let t987 = h[4] * t660;
+        let t988 = -h[18] * t958 + h[21] * t901 - (t983 * t32 + t716 * t243) - s5 * t968
+            + c5 * t976;
+        let t989 = p.l11 * t932 - p.l10 * t918 + t988;
+        let t990 = t267 + h[23] * t900 - (-t987 * t30 + t659 * t209) + c4 * t989;
+        let t991 = s4 * t986 + t990;
+        let t992 = 2.0 * h[9] * t956 + h[25] * t894 - (-t982 * t8 + s2 * t202)
+            + c3 * t991;
+        let t993 = -t19 * t947 - t987 * t18 + h[6] * t957 + t660 * t209 + h[1] * t919
+            + c4 * t986 - s4 * t989;
+        let t994 = -h[0] * t920 - s3 * t993 + t992;
+        let t995 = t201 - t946 * t9 - t982 * t15 + c2 * t202 + c3 * t993 + s3 * t991;
+        let t996 = t357 + 2.0 * t279 + h[27] * t3 + p.l5 * t921
+            - p.l4 * (s2 * t941 + c2 * t939) + c2 * t995 - s2 * t994;
+        let t997 = s1 * (t353 - h[27] * t0 + t981 - p.l5 * t942) + c1 * t996;
+        let t998 = -(t943 + t997);
+        let t999 = p.l4 * t942 + s2 * t995 + c2 * t994;
+        let t1000 = -t979;
+        let t1001 = c5 * c6;
+        let t1002 = t1001 * t55;
+        let t1003 = s5 * t51;
+        let t1004 = t1002 + t1003;
+        let t1005 = t28 - t29;
+        let t1006 = t43 + s4 * t1005;
+        let t1007 = c4 * t1005 + t588;
+        let t1008 = qd[5] * s5;
+        let t1009 = -t1008;
+        let t1010 = t1009 - s5 * t1007;
+        let t1011 = qd[6] * t1001;
+        let t1012 = -t1011;
+        let t1013 = t1012 + c6 * t1006 - s6 * t1010;
+        let t1014 = h[3] * (-t1013 + t1004);
+        let t1015 = c5 * t46;
+        let t1016 = h[14] * t1015;
+        let t1017 = -2.0 * t1016;
+        let t1018 = t1017 + t1014;
+        let t1019 = s5 * t46;
+        let t1020 = c5 * t54;
+        let t1021 = t1019 + t1020;
+        let t1022 = t1006 + t1021;
+        let t1023 = s5 * t55;
+        let t1024 = c5 * s6;
+        let t1025 = t1024 * t77;
+        let t1026 = h[3] * (2.0 * t1023 - 2.0 * t1025);
+        let t1027 = -c6 * t1026;
+        let t1028 = qd[5] * c5;
+        let t1029 = t1028 + c5 * t1007;
+        let t1030 = t1001 * t77;
+        let t1031 = t1024 * t51;
+        let t1032 = t1030 - t1031;
+        let t1033 = h[3] * (t1029 + t1032);
+        let t1034 = t1027 - s6 * t1033;
+        let t1035 = h[14] * t1022 + t1034;
+        let t1036 = c5 * t1018 - s5 * t1035;
+        let t1037 = h[18] * t39;
+        let t1038 = -2.0 * t1037;
+        let t1039 = s5 * t42;
+        let t1040 = t1039 - t1010;
+        let t1041 = -s6 * t1026;
+        let t1042 = t1041 + c6 * t1033;
+        let t1043 = h[14] * t1040 + t1042;
+        let t1044 = t1038 + t1043;
+        let t1045 = c4 * t1044 - s4 * t1036;
+        let t1046 = h[6] * t19;
+        let t1047 = -2.0 * t1046 + s4 * t1044 + c4 * t1036;
+        let t1048 = -s3 * t1045 + c3 * t1047;
+        let t1049 = -2.0 * h[9] * t9 + c3 * t1045 + s3 * t1047;
+        let t1050 = -s2 * t1048 + c2 * t1049;
+        let t1051 = h[6] * t18;
+        let t1052 = t32 - t1007;
+        let t1053 = s5 * t1018 + c5 * t1035;
+        let t1054 = h[18] * t1052 + t1053;
+        let t1055 = 2.0 * t1051 + t1054;
+        let t1056 = 2.0 * h[9] * t8 + t1055;
+        let t1057 = h[0] * t9;
+        let t1058 = c3 * t1057;
+        let t1059 = h[1] * t19;
+        let t1060 = -2.0 * s3 * t1057 - 2.0 * t1059;
+        let t1061 = 2.0 * s4 * t1058 + c4 * t1060;
+        let t1062 = c5 * t213;
+        let t1063 = s5 * h[16];
+        let t1064 = t1063 * t46;
+        let t1065 = c5 * h[17];
+        let t1066 = t1065 * t42;
+        let t1067 = -t1066 + t1064 + t1062;
+        let t1068 = qd[6] * t1024;
+        let t1069 = -t1068;
+        let t1070 = t1024 * t232;
+        let t1071 = s5 * h[2];
+        let t1072 = t1071 * t77;
+        let t1073 = t1001 * t228;
+        let t1074 = h[13] * t1024;
+        let t1075 = t1074 * t51;
+        let t1076 = -t1075 + t1073 - 0.5 * (-t1070 + t1072);
+        let t1077 = t1061 + p.l11 * (t45 - t1006);
+        let t1078 = h[0] * t8;
+        let t1079 = h[1] * t18;
+        let t1080 = 2.0 * t1078 + 2.0 * t1079;
+        let t1081 = t1080 + p.l10 * t1052;
+        let t1082 = -s5 * t1077 + c5 * t1081;
+        let t1083 = c5 * t42;
+        let t1084 = s5 * t54;
+        let t1085 = -p.l13 * (2.0 * t1084 + 2.0 * t1015);
+        let t1086 = p.l10 * t39;
+        let t1087 = -2.0 * t1086;
+        let t1088 = -2.0 * c4 * t1058 + t1087 + s4 * t1060 + p.l11 * (t32 + t1007);
+        let t1089 = -s6 * (p.l13 * (t1083 - t1029) + t1082 + p.l12 * t1022)
+            + c6 * (t1088 + p.l12 * t1040 + t1085);
+        let t1090 = h[12] * t1029 + 0.5 * h[2] * (t1069 + s6 * t1006 + c6 * t1010)
+            + t1076 + h[3] * t1089;
+        let t1091 = h[16] * t1006 + t1067 - p.l13 * t1034 + t1090;
+        let t1092 = s5 * t213;
+        let t1093 = t1063 * t54;
+        let t1094 = -(t1093 + t1092);
+        let t1095 = h[2] * t1001;
+        let t1096 = s5 * h[12];
+        let t1097 = t1096 + 0.5 * t1095;
+        let t1098 = t1024 * t227;
+        let t1099 = s5 * t228;
+        let t1100 = t1074 * t55;
+        let t1101 = t1097 * t77 - (-t1100 + t1099) - t1098;
+        let t1102 = 0.5 * h[2] * t1029 + t1101;
+        let t1103 = p.l12 * t1015;
+        let t1104 = -2.0 * t1103;
+        let t1105 = s5 * t232;
+        let t1106 = t1071 * t55;
+        let t1107 = t1001 * t227;
+        let t1108 = 0.5 * (t1106 + t1105) - (t1097 * t51 + t1107);
+        let t1109 = h[13] * t1013
+            - h[3] * (p.l13 * (t1010 + t1039) + c5 * t1077 + s5 * t1081 + t1104) + t1108;
+        let t1110 = h[17] * t1010 - h[14] * t1088 + t1094 + p.l13 * t1014 - p.l12 * t1042
+            - s6 * t1109 + c6 * t1102;
+        let t1111 = -t624 + h[20] * t1006 + h[18] * t1061 + p.l10 * t1036 + s5 * t1091
+            + c5 * t1110;
+        let t1112 = 2.0 * h[6] * t1058 - t535 - h[4] * t1005 - h[1] * t1045 + t1111;
+        let t1113 = t1112 + h[0] * t1048;
+        let t1114 = h[22] * t30;
+        let t1115 = h[19] * t32;
+        let t1116 = 2.0 * t244 - t1115;
+        let t1117 = h[21] * t1007 - h[18] * t1080 + t1116 + p.l11 * t1043 - p.l10 * t1053
+            + c5 * t1091 - s5 * t1110;
+        let t1118 = h[19] * t45;
+        let t1119 = t1118 - t258;
+        let t1120 = s5 * t248;
+        let t1121 = t1065 * t54;
+        let t1122 = c5 * t212;
+        let t1123 = -t1122 + t1121 + t1120;
+        let t1124 = h[15] * t1006 + h[16] * t1029 + t1123 + h[14] * t1082 + p.l12 * t1034
+            + c6 * t1109 + s6 * t1102;
+        let t1125 = t1119 - p.l11 * t1036 + t1124;
+        let t1126 = -t1114 + h[23] * t1005 + s4 * t1125 + c4 * t1117;
+        let t1127 = h[22] * t18;
+        let t1128 = 2.0 * h[6] * t1078 + t1127 - (t265 + t266) + h[1] * t1054
+            + c4 * t1125 - s4 * t1117;
+        let t1129 = -h[25] * t8 - 2.0 * t200 - h[24] * t8 - h[0] * t1055 + c3 * t1126
+            - s3 * t1128;
+        let t1130 = h[24] * t15 - t272 + s3 * t1126 + c3 * t1128;
+        let t1131 = -c1
+            * (p.l5 * t1056 - p.l4 * (c2 * t1048 + s2 * t1049) - s2 * t1129
+                + c2 * t1130);
+        let t1132 = t418 * t1056 - s1 * (t1113 - p.l5 * t1050) + t1131;
+        let t1133 = -t370 * t1050 + t1132;
+        let t1134 = p.l4 * t1050 + c2 * t1129 + s2 * t1130;
+        let t1135 = -t1112;
+        let t1136 = t44 - t43;
+        let t1137 = s5 * t32;
+        let t1138 = t1008 - t1137;
+        let t1139 = t1011 + c6 * t1136 - s6 * t1138;
+        let t1140 = h[3] * (-t1002 - t1139 - t1003);
+        let t1141 = 2.0 * t1016 + t1140;
+        let t1142 = t1136 - t1020 - t1019;
+        let t1143 = h[3] * (-2.0 * t1023 + 2.0 * t1025);
+        let t1144 = c5 * t32;
+        let t1145 = -t1028 + t1144;
+        let t1146 = h[3] * (t1145 - t1030 + t1031);
+        let t1147 = -c6 * t1143 - s6 * t1146;
+        let t1148 = h[14] * t1142 + t1147;
+        let t1149 = s5 * t1141 + c5 * t1148;
+        let t1150 = h[18] * t32;
+        let t1151 = -2.0 * t1150 + t1149;
+        let t1152 = -2.0 * t1051 + t1151;
+        let t1153 = c5 * t1141 - s5 * t1148;
+        let t1154 = -t1039;
+        let t1155 = t1154 - t1138;
+        let t1156 = -s6 * t1143 + c6 * t1146;
+        let t1157 = h[14] * t1155 + t1156;
+        let t1158 = 2.0 * t1037 + t1157;
+        let t1159 = c4 * t1158 - s4 * t1153;
+        let t1160 = 2.0 * t1046 + s4 * t1158 + c4 * t1153;
+        let t1161 = -s3 * t1159 + c3 * t1160;
+        let t1162 = c4 * t1059;
+        let t1163 = 2.0 * t1162 + p.l11 * (-t45 - t1136);
+        let t1164 = p.l10 * t32;
+        let t1165 = -2.0 * t1079 - 2.0 * t1164;
+        let t1166 = -s5 * t1163 + c5 * t1165;
+        let t1167 = 2.0 * s4 * t1059 + 2.0 * t1086;
+        let t1168 = c6 * (t1167 + p.l12 * t1155 - p.l13 * (-2.0 * t1084 - 2.0 * t1015));
+        let t1169 = -s6 * (p.l13 * (-t1083 - t1145) + t1166 + p.l12 * t1142) + t1168;
+        let t1170 = h[12] * t1145 + 0.5 * h[2] * (t1068 + s6 * t1136 + c6 * t1138)
+            + t1075 - t1073 - 0.5 * (t1070 - t1072) + h[3] * t1169;
+        let t1171 = h[16] * t1136 + t1066 - t1064 - t1062 - p.l13 * t1147 + t1170;
+        let t1172 = -t1096 - 0.5 * t1095;
+        let t1173 = 0.5 * h[2] * t1145 + t1172 * t77 - (t1100 - t1099) + t1098;
+        let t1174 = h[13] * t1139 + 0.5 * (-t1106 - t1105)
+            - h[3] * (p.l13 * (t1138 + t1154) + c5 * t1163 + s5 * t1165 + 2.0 * t1103)
+            - (t1172 * t51 - t1107);
+        let t1175 = -h[14] * t1167 + h[17] * t1138 - (-t1093 - t1092) + c6 * t1173
+            - s6 * t1174;
+        let t1176 = p.l13 * t1140 - p.l12 * t1156 + t1175;
+        let t1177 = 2.0 * h[18] * t1162 + t624 + h[20] * t1136 + p.l10 * t1153
+            + c5 * t1176 + s5 * t1171;
+        let t1178 = -h[1] * t1159 + t1177;
+        let t1179 = t1178 + h[0] * t1161;
+        let t1180 = c3 * t1159 + s3 * t1160;
+        let t1181 = h[21] * t32;
+        let t1182 = -2.0 * t244 + 2.0 * h[18] * t1079 + t1181 + t1115 + p.l11 * t1157
+            - s5 * t1176 + c5 * t1171;
+        let t1183 = -p.l10 * t1149 + t1182;
+        let t1184 = h[15] * t1136 + h[16] * t1145 - t1121 + t1122 - t1120 + h[14] * t1166
+            + s6 * t1173;
+        let t1185 = p.l12 * t1147 + c6 * t1174 + t1184;
+        let t1186 = t258 - t1118 + t1185 - p.l11 * t1153;
+        let t1187 = t1114 + t569 + s4 * t1186 + c4 * t1183;
+        let t1188 = -t1127 - (t264 - t266) + h[1] * t1151 + c4 * t1186 - s4 * t1183;
+        let t1189 = -h[0] * t1152 + c3 * t1187 - s3 * t1188;
+        let t1190 = s3 * t1187 + c3 * t1188;
+        let t1191 = t485 * t1152 + t488 * t1161 + t489 * t1180 - s1 * t1179
+            - t484 * t1190 + t483 * t1189;
+        let t1192 = t579 * t1180 - t578 * t1161 + s2 * t1190 + c2 * t1189;
+        let t1193 = -t1178;
+        let t1194 = t1009 + t1137;
+        let t1195 = t1012 + t604 - s6 * t1194;
+        let t1196 = h[3] * (-t1195 + t1004);
+        let t1197 = t1017 + t1196;
+        let t1198 = t45 + t1021;
+        let t1199 = t1028 - t1144;
+        let t1200 = h[3] * (t1199 + t1032);
+        let t1201 = t1027 - s6 * t1200;
+        let t1202 = h[14] * t1198 + t1201;
+        let t1203 = c5 * t1197 - s5 * t1202;
+        let t1204 = t1039 - t1194;
+        let t1205 = t1041 + c6 * t1200;
+        let t1206 = h[14] * t1204 + t1205;
+        let t1207 = t1038 + t1206;
+        let t1208 = c4 * t1207 - s4 * t1203;
+        let t1209 = c5 * t1164;
+        let t1210 = -s6 * (2.0 * t1209 + p.l13 * (t1083 - t1199) + p.l12 * t1198)
+            + c6 * (t1087 + p.l12 * t1204 + t1085);
+        let t1211 = h[12] * t1199 + 0.5 * h[2] * (t1069 + t594 + c6 * t1194) + t1076
+            + h[3] * t1210;
+        let t1212 = t640 + t1067 - p.l13 * t1201 + t1211;
+        let t1213 = 0.5 * h[2] * t1199 + t1101;
+        let t1214 = h[13] * t1195
+            - h[3] * (2.0 * s5 * t1164 + p.l13 * (t1039 + t1194) + t1104) + t1108;
+        let t1215 = 2.0 * h[14] * t1086 + h[17] * t1194 + t1094 + p.l13 * t1196
+            - p.l12 * t1205 - s6 * t1214 + c6 * t1213;
+        let t1216 = p.l10 * t1203 + s5 * t1212 + c5 * t1215;
+        let t1217 = t1216 - h[1] * t1208;
+        let t1218 = s4 * t1207 + c4 * t1203;
+        let t1219 = s5 * t1197 + c5 * t1202;
+        let t1220 = -t1181 + t1116 + p.l11 * t1206 - p.l10 * t1219 + c5 * t1212
+            - s5 * t1215;
+        let t1221 = t625 + 2.0 * h[14] * t1209 + h[16] * t1199 + t1123 + p.l12 * t1201
+            + c6 * t1214 + s6 * t1213;
+        let t1222 = t1119 - p.l11 * t1203 + t1221;
+        let t1223 = s4 * t1222 + c4 * t1220;
+        let t1224 = 2.0 * t1150 + t1219;
+        let t1225 = h[1] * t1224 + c4 * t1222 - s4 * t1220;
+        let t1226 = t584 * t1224 + t586 * t1218 + t587 * t1208 - s1 * t1217
+            + t583 * t1223 + t582 * t1225;
+        let t1227 = -t661 * t1224 + t662 * t1218 + t663 * t1208 + t660 * t1223
+            + t659 * t1225;
+        let t1228 = -t666 * t1208 + t665 * t1218 + t1217;
+        let t1229 = -t1217;
+        let t1230 = h[3] * c6 * t77;
+        let t1231 = h[3] * (t46 + c6 * t51 + s6 * t77);
+        let t1232 = -2.0 * c6 * t1230 - s6 * t1231;
+        let t1233 = -qd[6] * s6 + s6 * t54;
+        let t1234 = h[3] * (s6 * t55 - t1233);
+        let t1235 = -2.0 * h[14] * t42 + t1234;
+        let t1236 = c5 * t1235 - s5 * t1232;
+        let t1237 = c6 * h[13];
+        let t1238 = 2.0 * h[3] * c6 * p.l12 * t54 + t704
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t54) - 0.5 * c6 * t232 + t1237 * t51
+            + s6 * t228;
+        let t1239 = h[15] * t46 - t248 + t1238 - p.l13 * t1232;
+        let t1240 = -2.0 * s6 * t1230 + c6 * t1231;
+        let t1241 = s6 * h[2];
+        let t1242 = 0.5 * t696 - t1237 * t55 + 0.5 * t1241 * t77 + c6 * t227;
+        let t1243 = 2.0 * p.l12 * h[3] * t42 + h[13] * t1233
+            - (0.5 * t1241 * t51 + s6 * t227);
+        let t1244 = -h[17] * t54 + 2.0 * t212 - h[15] * t54 + p.l13 * t1234 + c6 * t1242
+            - s6 * t1243;
+        let t1245 = -p.l12 * t1240 + t1244;
+        let t1246 = p.l10 * t1236 + s5 * t1239 + c5 * t1245;
+        let t1247 = 2.0 * h[14] * t54 + t1240;
+        let t1248 = s5 * t1235 + c5 * t1232;
+        let t1249 = p.l11 * t1247 - p.l10 * t1248 + c5 * t1239 - s5 * t1245;
+        let t1250 = s6 * t1242 + c6 * t1243 + p.l12 * t1232;
+        let t1251 = t1250 - p.l11 * t1236;
+        let t1252 = t674 * t1247 + t671 * t1248 + t673 * t1236 + t669 * t1251
+            - s1 * t1246 + t670 * t1249;
+        let t1253 = t720 * t1247 + t718 * t1248 + t719 * t1236 + t716 * t1251
+            + t717 * t1249;
+        let t1254 = t724 * t1247 + t723 * t1236 + t1246;
+        let t1255 = t727 * t1247 - t726 * t1236 - t1246;
+        let t1256 = h[3] * t55;
+        let t1257 = c6 * t1256;
+        let t1258 = p.l13 * t1257;
+        let t1259 = h[3] * t51;
+        let t1260 = s6 * t1256;
+        let t1261 = h[12] * t77 - t228;
+        let t1262 = t232 - h[13] * t51 - h[12] * t51;
+        let t1263 = 2.0 * p.l12 * t1260 + 2.0 * p.l13 * t1259 + c6 * t1261 - s6 * t1262;
+        let t1264 = -2.0 * p.l12 * t1257 + s6 * t1261 + c6 * t1262;
+        let t1265 = -2.0 * t737 * t1260 - 2.0 * t1257 * t741 + 2.0 * t1259 * t740
+            + 2.0 * t730 * t1258 + t729 * t1263 + t669 * t1264;
+        let t1266 = -2.0 * t759 * t1257 + 2.0 * t758 * t1259 - 2.0 * t755 * t1260
+            + 2.0 * t754 * t1258 - t753 * t1263 + t716 * t1264;
+        let t1267 = s5 * t1258;
+        let t1268 = c5 * t1263;
+        let t1269 = 2.0 * t1267 + t1268;
+        let t1270 = 2.0 * t763 * t1257 + 2.0 * t762 * t1259 - 2.0 * t724 * t1260 + t1269;
+        let t1271 = 2.0 * t770 * t1257 + 2.0 * t769 * t1259 - 2.0 * t727 * t1260
+            - 2.0 * t1267 - t1268;
+        let t1272 = 2.0 * t773 * t1257 + 2.0 * t772 * t1259 + t1269;
         TorqueDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 1)] = t377;
-                m[(0, 2)] = t488;
-                m[(0, 3)] = t581;
-                m[(0, 4)] = t662;
-                m[(0, 5)] = t718;
-                m[(0, 6)] = t753;
-                m[(1, 1)] = t379;
-                m[(1, 2)] = t489;
-                m[(1, 3)] = t582;
-                m[(1, 4)] = t663;
-                m[(1, 5)] = t719;
-                m[(1, 6)] = t754;
-                m[(2, 1)] = t374;
-                m[(2, 2)] = t487;
-                m[(2, 3)] = t579;
-                m[(2, 4)] = t660;
-                m[(2, 5)] = t716;
-                m[(2, 6)] = t751;
-                m[(3, 1)] = t380;
-                m[(3, 2)] = t490;
-                m[(3, 3)] = t583;
-                m[(3, 4)] = t664;
-                m[(3, 5)] = t720;
-                m[(3, 6)] = t755;
-                m[(4, 1)] = t371;
-                m[(4, 2)] = t485;
-                m[(4, 3)] = t577;
-                m[(4, 4)] = t658;
-                m[(4, 5)] = t714;
-                m[(4, 6)] = t749;
-                m[(5, 1)] = t330;
-                m[(5, 2)] = t460;
-                m[(5, 3)] = t558;
-                m[(5, 4)] = t638;
-                m[(5, 5)] = t699;
-                m[(5, 6)] = t739;
-                m[(6, 1)] = t345;
-                m[(6, 2)] = t471;
-                m[(6, 3)] = t567;
-                m[(6, 4)] = t648;
-                m[(6, 5)] = t707;
-                m[(6, 6)] = t742;
+                m[(0, 1)] = t366;
+                m[(0, 2)] = t480;
+                m[(0, 3)] = t577;
+                m[(0, 4)] = t658;
+                m[(0, 5)] = t715;
+                m[(0, 6)] = t752;
+                m[(1, 1)] = t368;
+                m[(1, 2)] = t481;
+                m[(1, 3)] = t580;
+                m[(1, 4)] = t664;
+                m[(1, 5)] = t721;
+                m[(1, 6)] = t760;
+                m[(2, 1)] = t363;
+                m[(2, 2)] = t463;
+                m[(2, 3)] = t575;
+                m[(2, 4)] = t667;
+                m[(2, 5)] = t725;
+                m[(2, 6)] = t767;
+                m[(3, 1)] = t369;
+                m[(3, 2)] = t482;
+                m[(3, 3)] = t581;
+                m[(3, 4)] = t668;
+                m[(3, 5)] = t728;
+                m[(3, 6)] = t771;
+                m[(4, 1)] = t360;
+                m[(4, 2)] = t460;
+                m[(4, 3)] = t573;
+                m[(4, 4)] = t655;
+                m[(4, 5)] = t711;
+                m[(4, 6)] = t774;
+                m[(5, 1)] = t261;
+                m[(5, 2)] = t470;
+                m[(5, 3)] = t566;
+                m[(5, 4)] = t651;
+                m[(5, 5)] = t713;
+                m[(5, 6)] = t751;
+                m[(6, 1)] = t254;
+                m[(6, 2)] = t449;
+                m[(6, 3)] = t553;
+                m[(6, 4)] = t638;
+                m[(6, 5)] = t702;
+                m[(6, 6)] = t745;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t883;
-                m[(0, 1)] = t997;
+                m[(0, 0)] = t891;
+                m[(0, 1)] = t998;
                 m[(0, 2)] = t1133;
-                m[(0, 3)] = t1195;
-                m[(0, 4)] = t1238;
-                m[(0, 5)] = t1276;
-                m[(0, 6)] = t1305;
-                m[(1, 0)] = t884;
-                m[(1, 1)] = t998;
+                m[(0, 3)] = t1191;
+                m[(0, 4)] = t1226;
+                m[(0, 5)] = t1252;
+                m[(0, 6)] = t1265;
+                m[(1, 0)] = t892;
+                m[(1, 1)] = t999;
                 m[(1, 2)] = t1134;
-                m[(1, 3)] = t1196;
-                m[(1, 4)] = t1239;
-                m[(1, 5)] = t1277;
-                m[(1, 6)] = t1306;
-                m[(2, 0)] = t880;
-                m[(2, 1)] = t995;
-                m[(2, 2)] = t1131;
-                m[(2, 3)] = t1193;
-                m[(2, 4)] = t1236;
-                m[(2, 5)] = t1274;
-                m[(2, 6)] = t1296;
-                m[(3, 0)] = t885;
-                m[(3, 1)] = t999;
+                m[(1, 3)] = t1192;
+                m[(1, 4)] = t1227;
+                m[(1, 5)] = t1253;
+                m[(1, 6)] = t1266;
+                m[(2, 0)] = t872;
+                m[(2, 1)] = t981;
+                m[(2, 2)] = t1113;
+                m[(2, 3)] = t1179;
+                m[(2, 4)] = t1228;
+                m[(2, 5)] = t1254;
+                m[(2, 6)] = t1270;
+                m[(3, 0)] = t893;
+                m[(3, 1)] = t1000;
                 m[(3, 2)] = t1135;
-                m[(3, 3)] = t1197;
-                m[(3, 4)] = t1240;
-                m[(3, 5)] = t1278;
-                m[(3, 6)] = t1307;
-                m[(4, 0)] = t877;
-                m[(4, 1)] = t993;
-                m[(4, 2)] = t1129;
-                m[(4, 3)] = t1191;
-                m[(4, 4)] = t1234;
-                m[(4, 5)] = t1272;
-                m[(4, 6)] = t1294;
-                m[(5, 0)] = t847;
-                m[(5, 1)] = t971;
-                m[(5, 2)] = t1093;
-                m[(5, 3)] = t1174;
-                m[(5, 4)] = t1222;
-                m[(5, 5)] = t1260;
-                m[(5, 6)] = t1298;
-                m[(6, 0)] = t860;
-                m[(6, 1)] = t980;
-                m[(6, 2)] = t1121;
-                m[(6, 3)] = t1183;
-                m[(6, 4)] = t1227;
-                m[(6, 5)] = t1265;
+                m[(3, 3)] = t1193;
+                m[(3, 4)] = t1229;
+                m[(3, 5)] = t1255;
+                m[(3, 6)] = t1271;
+                m[(4, 0)] = t870;
+                m[(4, 1)] = t978;
+                m[(4, 2)] = t1111;
+                m[(4, 3)] = t1177;
+                m[(4, 4)] = t1216;
+                m[(4, 5)] = t1246;
+                m[(4, 6)] = t1272;
+                m[(5, 0)] = t879;
+                m[(5, 1)] = t985;
+                m[(5, 2)] = t1124;
+                m[(5, 3)] = t1185;
+                m[(5, 4)] = t1221;
+                m[(5, 5)] = t1250;
+                m[(5, 6)] = t1264;
+                m[(6, 0)] = t859;
+                m[(6, 1)] = t974;
+                m[(6, 2)] = t1090;
+                m[(6, 3)] = t1170;
+                m[(6, 4)] = t1211;
+                m[(6, 5)] = t1238;
                 m
             },
         }
@@ -21012,7 +20947,7 @@ pub fn rigid_body_torque_derivatives_with_trig(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2817 additions, 3954 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
+/// Cost: 2775 additions, 3857 multiplications, 27 divisions, 2 square roots, 14 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives(
@@ -21109,44 +21044,48 @@ pub fn inverse_dynamics_derivatives(
         let u69 = u8 + u10;
         let u70 = 2.0 * p.l4 * u58;
         let u71 = 1.0 / p.v_joint;
-        let u72 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
+        let u72 = -p.l10;
+        let u73 = 0.25 * p.m_motor * u15 + 0.002903152 * u42 + p.m_conn * u16 * u16
             + p.m_motor * (u5 + 0.08333333333333333 * u15)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l7 * p.l7);
-        let u73 = 0.005322688 * p.body_mass * u43 + u72;
-        let u74 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
+        let u74 = 0.005322688 * p.body_mass * u43 + u73;
+        let u75 = 0.25 * p.m_motor * u18 + 0.001468944 * u45 + p.m_conn * u19 * u19
             + p.m_motor * (u5 + 0.08333333333333333 * u18)
             + p.m_conn * (u5 + 0.08333333333333333 * p.l9 * p.l9);
-        let u75 = 0.0029584 * p.body_mass * u46 + u74;
-        let u76 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
-        let u77 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
-        let u78 = u49 + p.m_conn * u39 + u37 + u35 - u77;
-        let u79 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
+        let u76 = 0.0029584 * p.body_mass * u46 + u75;
+        let u77 = u6 + u49 + p.m_conn * (-0.25 * u36 + u39) + u35;
+        let u78 = 0.0038592240000000005 * u48 + u2 + u37 + p.m_conn * (-u34 + u39);
+        let u79 = u49 + p.m_conn * u39 + u37 + u35 - u78;
+        let u80 = 0.5 * p.l12 * p.m_motor + p.l12 * u50
             + p.m_conn * (p.l12 - 0.5 * p.l15);
-        let u80 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
-        let u81 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
-            + u28 + u77;
-        let u82 = u50 * (-u29 + u52) + u81;
-        let u83 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
-        let u84 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u77 - u80;
-        let u85 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
-        let u86 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
-            + u80;
-        let u87 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
-        let u88 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
-        let u89 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u87 + u80;
-        let u90 = u59 + u75;
-        let u91 = u59 + u87 + u75;
-        let u92 = u17 + 0.000234256 * u45 + u87 - u91;
-        let u93 = u64 + u73;
-        let u94 = u17 + 0.000698992 * u42 + u91;
-        let u95 = u64 + u73 + u91 - u94;
-        let u96 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
-        let u97 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
-            + u94;
-        let u98 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
-        let u99 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
-        let u100 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u98 + u94;
-        let u103 = -0.5 * u1;
+        let u81 = u2 + u50 * (u32 + u52) + u30 + p.m_conn * (u32 + u31);
+        let u82 = p.m_conn * (-p.l12 * p.l15 + 0.5 * u4) + p.m_conn * (-0.25 * u29 + u31)
+            + u28 + u78;
+        let u83 = u50 * (-u29 + u52) + u82;
+        let u84 = 0.5 * p.l13 * u38 - 0.5 * p.m_conn * u33 - u33 * u50;
+        let u85 = -p.l12 * u38 + u50 * u52 + p.m_conn * u31 + u30 + u28 + u78 - u81;
+        let u86 = p.l10 * p.m_conn + 0.5 * p.l10 * p.m_motor + p.l10 * u53 + u54;
+        let u87 = u6 + u53 * (-u22 + u55) + u56 + p.m_conn * (-0.25 * u22 + u24) + u21
+            + u81;
+        let u88 = u2 + u53 * (u25 + u55) + u23 + p.m_conn * (u25 + u24);
+        let u89 = -0.5 * p.m_conn * u26 - u26 * u53 - p.l11 * u54;
+        let u90 = u55 * u53 + p.m_conn * u24 + u23 + u56 + u21 - u88 + u81;
+        let u91 = u59 + u76;
+        let u92 = u59 + u88 + u76;
+        let u93 = u17 + 0.000234256 * u45 + u88 - u92;
+        let u94 = u64 + u74;
+        let u95 = u17 + 0.000698992 * u42 + u92;
+        let u96 = u64 + u74 + u92 - u95;
+        let u97 = p.l4 * p.m_conn + 0.5 * p.l4 * p.m_motor + u58 + p.l4 * u67;
+        let u98 = u6 + p.m_conn * (-0.25 * u10 + u12) + u9 + u70 + (-u10 + u69) * u67
+            + u95;
+        let u99 = u2 + u11 + p.m_conn * (u13 + u12) + (u13 + u69) * u67;
+        let u100 = -0.5 * p.m_conn * u14 - p.l5 * u58 - u14 * u67;
+        let u101 = p.m_conn * u12 + u11 + u9 + u70 + u69 * u67 - u99 + u95;
+        let u104 = -u1;
+        let u105 = -0.5 * u1;
+        let u106 = p.l2 - p.l5;
+        let u107 = -p.l2 + p.l5;
         let tanh = tanh_all([
             qd[0] * u71,
             qd[1] * u71,
@@ -21156,7 +21095,7 @@ pub fn inverse_dynamics_derivatives(
             qd[5] * u71,
             qd[6] * u71,
         ]);
-        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
         let t2 = s0 * forces[2][0];
         let t3 = c0 * forces[2][1];
@@ -21176,50 +21115,50 @@ pub fn inverse_dynamics_derivatives(
         let t17 = c6 * t15 - s6 * t14;
         let t18 = c6 * t16 - s6 * t17;
         let t19 = s5 * t13 + c5 * t18;
-        let t20 = t1 + t19;
-        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
-        let t22 = c1 * t21;
-        let t23 = t22 + t20;
-        let t24 = s0 * forces[1][0];
-        let t25 = c0 * forces[1][1];
+        let t20 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t21 = c1 * t20;
+        let t22 = t21 + t19;
+        let t23 = t1 + t22;
+        let t24 = s0 * forces[0][0];
+        let t25 = c0 * forces[0][1];
         let t26 = t24 + t25;
         let t27 = s1 * t0;
         let t28 = c2 * t26 + s2 * t27;
-        let t29 = s2 * t26 - c2 * t27;
-        let t30 = c5 * t13 - s5 * t18;
-        let t31 = s6 * t16 + c6 * t17;
-        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
-        let t33 = -s3 * t28 + c3 * t29;
-        let t34 = c4 * t31 - s4 * t30;
-        let t35 = t33 + t34;
-        let t36 = c3 * t32 - s3 * t35;
-        let t37 = s0 * forces[0][0];
-        let t38 = c0 * forces[0][1];
-        let t39 = t37 + t38;
-        let t40 = s1 * t21;
-        let t41 = c2 * t39 + s2 * t40;
-        let t42 = t41 + t36;
-        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t29 = c5 * t13 - s5 * t18;
+        let t30 = s6 * t16 + c6 * t17;
+        let t31 = c4 * t30 - s4 * t29;
+        let t32 = s0 * forces[1][0];
+        let t33 = c0 * forces[1][1];
+        let t34 = t32 + t33;
+        let t35 = s1 * t20;
+        let t36 = c2 * t34 + s2 * t35;
+        let t37 = s2 * t34 - c2 * t35;
+        let t38 = -s3 * t36 + c3 * t37;
+        let t39 = t38 + t31;
+        let t40 = s3 * t37 + c3 * t36 + s4 * t30 + c4 * t29;
+        let t41 = c3 * t40 - s3 * t39;
+        let t42 = t28 + t41;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t40 + c3 * t39;
         let t44 = c2 * t43 - s2 * t42;
-        let t45 = -p.l14 * t13 - p.l15 * t16;
-        let t46 = p.l15 * t17;
-        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
-        let t48 = t47 - p.l11 * t30;
-        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
-        let t50 = p.l14 * t17;
-        let t51 = t50 - p.l13 * t18;
-        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
-        let t53 = 0.5 * u1 * t1 + u1 * t19 + c4 * t48 - s4 * t52;
-        let t54 = s4 * t48 + c4 * t52;
-        let t55 = c3 * t53 + s3 * t54;
-        let t56 = -0.5 * u0 * t22 - u0 * t20 - s3 * t53 + c3 * t54;
-        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
-        let t58 = -0.5 * u1 * t33 + t57 - u1 * t34;
-        let t59 = 0.5 * u0 * t41 + t58 + u0 * t36;
+        let t45 = p.l14 * t17;
+        let t46 = t45 - p.l13 * t18;
+        let t47 = p.l15 * t17;
+        let t48 = -p.l14 * t13 - p.l15 * t16;
+        let t49 = p.l13 * t13 + c6 * t47 - s6 * t48 - p.l12 * t30;
+        let t50 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t51 = s6 * t47 + c6 * t48 + p.l12 * t18;
+        let t52 = -p.l11 * t29 + t51;
+        let t53 = s4 * t52 + c4 * t50;
+        let t54 = 0.5 * u1 * t21 + u1 * t19 + c4 * t52 - s4 * t50;
+        let t55 = -0.5 * u0 * t1 - u0 * t22 - s3 * t54 + c3 * t53;
+        let t56 = s3 * t53 + c3 * t54;
+        let t57 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t58 = -0.5 * u1 * t38 + t57 - u1 * t31;
+        let t59 = 0.5 * u0 * t28 + t58 + u0 * t41;
         let t60 = s1 * (t59 - p.l5 * t44)
-            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t56 - s2 * t55);
         let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
+        let t62 = p.l4 * t44 + s2 * t56 + c2 * t55;
         let t63 = -t58;
         let t64 = qd[0] * c1;
         let t65 = t64 * t64;
@@ -21236,7 +21175,7 @@ pub fn inverse_dynamics_derivatives(
         let t76 = qdd[1] * c2 - s2 * t75;
         let t77 = -qd[2] * t72 + t76;
         let t78 = t73 * t72 - t77;
-        let t79 = -t37 - t38;
+        let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
@@ -21272,7 +21211,7 @@ pub fn inverse_dynamics_derivatives(
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t24 - t25;
+        let t115 = -t32 - t33;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
@@ -21341,7 +21280,7 @@ pub fn inverse_dynamics_derivatives(
         let t181 = s5 * t180;
         let t182 = t181 + t177;
         let t183 = t182 + u51 * (t147 * t143 - t163);
-        let t184 = -u79 * t140 + t183;
+        let t184 = -u80 * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -21365,10 +21304,10 @@ pub fn inverse_dynamics_derivatives(
         let t205 = t204 + u51 * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = u79 * t187 + t207;
+        let t208 = u80 * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = u85 * t133 + t210;
+        let t211 = u86 * t133 + t210;
         let t212 = t86 - t88 + 0.5 * u1 * t122;
         let t213 = t98 + t99;
         let t214 = c3 * t213;
@@ -21382,1907 +21321,1864 @@ pub fn inverse_dynamics_derivatives(
         let t222 = t212 * t221;
         let t223 = t118 + u63 * t114 + t222 + t211;
         let t224 = t82 + u68 * t78 + t103 + t223;
-        let t225 = t157 + t87 * t72;
-        let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t21 - s2 * t226;
-        let t228 = t100 * t102;
-        let t229 = t122 * t122;
-        let t230 = t107 * t107 + t229;
-        let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t0 - s2 * t231;
-        let t233 = c3 * t232;
-        let t234 = s2 * t0;
-        let t235 = c2 * t231;
-        let t236 = t234 + t235;
+        let t225 = t67 * t67;
+        let t226 = t65 - t225;
+        let t227 = t157 + t87 * t72;
+        let t228 = -c1 * forces[0][2] - s1 * t79;
+        let t229 = c2 * t0 - s2 * t228;
+        let t230 = t100 * t102;
+        let t231 = -t158 + t106 * t122;
+        let t232 = s2 * t20;
+        let t233 = -c1 * forces[1][2] - s1 * t115;
+        let t234 = c2 * t233;
+        let t235 = t232 + t234;
+        let t236 = c2 * t20 - s2 * t233;
         let t237 = s3 * t236;
-        let t238 = t137 * t124;
-        let t239 = t159 + t238;
-        let t240 = c5 * t184;
-        let t241 = -s5 * t208;
-        let t242 = t241 + t240;
-        let t243 = u85 * t239 + t242;
-        let t244 = c4 * t243;
-        let t245 = t137 * t137;
-        let t246 = t131 * t131 + t245;
-        let t247 = t134 * t146;
-        let t248 = t247 - t161;
-        let t249 = s6 * t197;
-        let t250 = c6 * t205;
-        let t251 = t249 + t250;
-        let t252 = u79 * t248 + t251;
-        let t253 = -u85 * t246 + t252;
-        let t254 = s4 * t253;
-        let t255 = t233 + t237 - u63 * t230 + t254 + t216 * t221 + t244;
-        let t256 = c3 * t255;
-        let t257 = -t158 + t106 * t122;
-        let t258 = s3 * t232;
-        let t259 = -t258 + c3 * t236;
-        let t260 = -s4 * t243;
-        let t261 = c4 * t253;
-        let t262 = t261 + t260;
-        let t263 = t219 * t221;
-        let t264 = t259 + u63 * t257 + t263 + t262;
-        let t265 = -s3 * t264;
-        let t266 = t256 + t265;
-        let t267 = u68 * t225 + t227 + t228 + t266;
-        let t268 = -s2 * t267;
-        let t269 = t87 * t87;
-        let t270 = t73 * t73 + t269;
-        let t271 = s2 * t21;
-        let t272 = c2 * t226;
-        let t273 = s3 * t255;
-        let t274 = c3 * t264;
-        let t275 = t271 + t272 - u68 * t270 + t97 * t102 + t273 + t274;
-        let t276 = c2 * t275;
-        let t277 = t276 + t268;
-        let t278 = t67 * t67;
-        let t279 = t65 - t278;
+        let t238 = -t237 + c3 * t235;
+        let t239 = t137 * t124;
+        let t240 = t159 + t239;
+        let t241 = c5 * t184;
+        let t242 = -s5 * t208;
+        let t243 = t242 + t241;
+        let t244 = u86 * t240 + t243;
+        let t245 = -s4 * t244;
+        let t246 = t137 * t137;
+        let t247 = t131 * t131 + t246;
+        let t248 = t134 * t146;
+        let t249 = t248 - t161;
+        let t250 = s6 * t197;
+        let t251 = c6 * t205;
+        let t252 = t250 + t251;
+        let t253 = u80 * t249 + t252;
+        let t254 = -u86 * t247 + t253;
+        let t255 = c4 * t254;
+        let t256 = t255 + t245;
+        let t257 = t219 * t221;
+        let t258 = t238 + u63 * t231 + t257 + t256;
+        let t259 = -s3 * t258;
+        let t260 = t122 * t122;
+        let t261 = t107 * t107 + t260;
+        let t262 = c3 * t236;
+        let t263 = s3 * t235;
+        let t264 = c4 * t244;
+        let t265 = s4 * t254;
+        let t266 = t263 + t262 - u63 * t261 + t265 + t216 * t221 + t264;
+        let t267 = c3 * t266;
+        let t268 = t267 + t259;
+        let t269 = u68 * t227 + t229 + t230 + t268;
+        let t270 = -s2 * t269;
+        let t271 = t87 * t87;
+        let t272 = t73 * t73 + t271;
+        let t273 = s2 * t0;
+        let t274 = c2 * t228;
+        let t275 = c3 * t258;
+        let t276 = s3 * t266;
+        let t277 = t273 + t274 - u68 * t272 + t97 * t102 + t276 + t275;
+        let t278 = c2 * t277;
+        let t279 = t278 + t270;
         let t280 = c2 * t67;
         let t281 = t153 + t154;
         let t282 = -qd[2] * t280 - s2 * t281;
         let t283 = t73 * t280 - t64 * t72 - t282;
-        let t284 = s2 * t67;
-        let t285 = -c3 * t284 + s3 * t280;
-        let t286 = -qd[2] * t284 + c2 * t281;
-        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
-        let t288 = t107 * t285 - t64 * t106 + t287;
-        let t289 = s3 * t284 + c3 * t280;
-        let t290 = t92 + t94;
-        let t291 = u0 * t284;
-        let t292 = t290 + t291 + 0.5 * u1 * t289;
-        let t293 = 2.0 * t220;
-        let t294 = t220 * t220;
-        let t295 = u0 * t64;
-        let t296 = p.l4 * t67;
-        let t297 = c2 * t296;
-        let t298 = t85 - t84;
-        let t299 = -t297 - s2 * t298;
-        let t300 = -t295 + t299;
-        let t301 = s2 * t296;
-        let t302 = -t301 + c2 * t298;
-        let t303 = s3 * t302 + c3 * t300;
-        let t304 = 0.5 * u1 * t64 + c3 * t302 - s3 * t300;
-        let t305 = (p.f_skin
-            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
-            / t294;
-        let t306 = t292 * t221 - t212 * t305;
-        let t307 = s4 * t285 + c4 * t289;
-        let t308 = t131 * t307 - t64 * t124;
-        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
-        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
-        let t311 = t308 - t310;
-        let t312 = -c5 * t64;
-        let t313 = c4 * t285 - s4 * t289;
-        let t314 = t312 - s5 * t313;
-        let t315 = 2.0 * t314 * t138;
-        let t316 = 2.0 * t307 * t134 + t315;
-        let t317 = s6 * t307 + c6 * t314;
-        let t318 = -s5 * t64;
-        let t319 = t318 + c5 * t313;
-        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
-        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
-        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
-        let t323 = t179 - t178;
-        let t324 = s2 * t323;
-        let t325 = c2 * t323;
-        let t326 = -c3 * t324 + s3 * t325;
-        let t327 = s3 * t324 + c3 * t325;
-        let t328 = c4 * t326 - s4 * t327;
-        let t329 = s5 * t165 + c5 * t328;
-        let t330 = t329 + u51 * (t147 * t317 + t319 * t143 - t322);
-        let t331 = -u79 * t316 + t330;
-        let t332 = t319 * t138 + t314 * t146 + t321;
-        let t333 = c6 * t307 - s6 * t314;
-        let t334 = c5 * t165 - s5 * t328;
-        let t335 = s4 * t326 + c4 * t327;
-        let t336 = s6 * t335 + c6 * t334;
-        let t337 = t336 - u51 * (2.0 * t319 * t147 + 2.0 * t333 * t188);
-        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
-        let t339 = c6 * t335 - s6 * t334;
-        let t340 = t339 + u51 * (t317 * t188 + t333 * t143 + t338);
-        let t341 = c6 * t337 - s6 * t340;
-        let t342 = u79 * t332 + t341;
-        let t343 = s5 * t331 + c5 * t342;
-        let t344 = u85 * t311 + t343;
-        let t345 = t231 + u63 * t288 + t344 + t306;
-        let t346 = t290 + 0.5 * t291;
-        let t347 = 2.0 * t101;
-        let t348 = t101 * t101;
-        let t349 = -0.5 * t295 + t299;
-        let t350 = (p.f_skin
-            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
-        let t351 = t346 * t102 - t89 * t350;
-        let t352 = t226 + u68 * t283 + t351 + t345;
-        let t353 = t75 - t284 * t72 + t280 * t87;
-        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
-        let t355 = t117 - t116;
-        let t356 = s2 * t355;
-        let t357 = c2 * t355;
-        let t358 = t75 + t313 * t124 + t307 * t137;
-        let t359 = c5 * t331 - s5 * t342;
-        let t360 = u85 * t358 + t359;
-        let t361 = 2.0 * t313 * t137;
-        let t362 = -2.0 * t64 * t131 + t361;
-        let t363 = t134 * t319 + t307 * t146;
-        let t364 = t363 - t320;
-        let t365 = s6 * t337 + c6 * t340;
-        let t366 = u79 * t364 + t365;
-        let t367 = -u85 * t362 + t366;
-        let t368 = -c3 * t356 + s3 * t357 - u63 * t354 + s4 * t367 + c4 * t360
-            + t303 * t221 - t216 * t305;
-        let t369 = -t75;
-        let t370 = t369 + t285 * t122 + t289 * t106;
-        let t371 = t304 * t221 - t219 * t305;
-        let t372 = s3 * t356 + c3 * t357;
-        let t373 = c4 * t367 - s4 * t360;
-        let t374 = t372 + u63 * t370 + t373 + t371;
-        let t375 = c3 * t368 - s3 * t374;
-        let t376 = t81 - t80;
-        let t377 = s2 * t376;
-        let t378 = t349 * t102 - t100 * t350;
-        let t379 = -t377 + u68 * t353 + t378 + t375;
-        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
-        let t381 = c2 * t376 - u68 * t380 + t302 * t102 - t97 * t350 + s3 * t368
-            + c3 * t374;
-        let t382 = c2 * t381 - s2 * t379;
-        let t383 = -s1 * (-u96 * t66 + t224) + c1 * (2.0 * u96 * t68 + t352)
-            - (c1 * (u96 * t69 + t277) + s1 * (u96 * t279 + t382));
-        let t384 = c2 * t267;
-        let t385 = s2 * t275;
-        let t386 = p.l2 * qd[0] * qd[0];
-        let t387 = qd[1] * u99;
-        let t388 = qd[1] * u97 - u99 * t67;
-        let t389 = t67 * t388;
-        let t390 = u89 * t137;
-        let t391 = u86 * t131 + u88 * t124;
-        let t392 = t137 * t391;
-        let t393 = u40 * t147;
-        let t394 = u76 * t147 + 0.5 * u40 * t143;
-        let t395 = t131 * t137;
-        let t396 = qdd[0] * p.l2;
-        let t397 = -s1 * t396;
-        let t398 = 9.81 * c1;
-        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
-        let t400 = -s2 * t399;
-        let t401 = -t74;
-        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
-        let t403 = c2 * t402;
-        let t404 = t400 + t403;
-        let t405 = u0 * t225 + t404;
-        let t406 = c3 * t405;
-        let t407 = c2 * t399;
-        let t408 = s2 * t402;
-        let t409 = -u0 * t270 + t407 + t408;
-        let t410 = s3 * t409;
-        let t411 = -u1 * t230 + t410 + t406;
-        let t412 = c4 * t411;
-        let t413 = -s3 * t405;
-        let t414 = c3 * t409;
-        let t415 = t413 + t414;
-        let t416 = u1 * t257 + t415;
-        let t417 = -s4 * t416;
-        let t418 = t412 + t417;
-        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
-        let t420 = c5 * t419;
-        let t421 = c1 * t396;
-        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
-        let t423 = t422 + u0 * t78;
-        let t424 = t423 + u1 * t114;
-        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
-        let t426 = s5 * t425;
-        let t427 = -u51 * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
-        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
-            + u78 * t163 + t427;
-        let t429 = c6 * t428;
-        let t430 = u83 * t134;
-        let t431 = u84 * t138;
-        let t432 = p.l15 * t204;
-        let t433 = u78 * t188;
-        let t434 = t188 * t394;
-        let t435 = -t147 * t433 + t434 + t432 + 0.5 * u40 * t203;
-        let t436 = s6 * t435;
-        let t437 = -s5 * t419;
-        let t438 = c5 * t425;
-        let t439 = t438 + t437;
-        let t440 = -t138 * t430 + t146 * t431 + u82 * t152 + u83 * t202 + t436
-            + u79 * t439 + p.l12 * t207;
-        let t441 = u88 * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
-        let t442 = c4 * t441;
-        let t443 = u60 * t107;
-        let t444 = -t443;
-        let t445 = t444 + u92 * t106;
-        let t446 = u90 * t107 - u60 * t106;
-        let t447 = u82 * t134 + u83 * t146;
-        let t448 = t138 * t447;
-        let t449 = c6 * t161;
-        let t450 = s6 * t152;
-        let t451 = qd[6] * t188;
-        let t452 = t134 * t138;
-        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
-        let t454 = s4 * t411;
-        let t455 = c4 * t416;
-        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
-        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
-        let t458 = -0.5 * t188 * t393 + t143 * t433 + u76 * t203
-            + 0.5 * u40 * (t451 + t450 + t449) + u51 * (c6 * t457 - s6 * t453);
-        let t459 = -t134 * t431 + t448 + u83 * t152 + p.l14 * t204 - p.l13 * t207 + t458;
-        let t460 = c5 * t459;
-        let t461 = c6 * t435;
-        let t462 = -s6 * t428;
-        let t463 = t134 * t430 - t146 * t447 + u84 * t161 - u79 * t456 - p.l12 * t251
-            + p.l13 * t183;
-        let t464 = t461 + t462 + t463;
-        let t465 = -s5 * t464;
-        let t466 = u88 * t131;
-        let t467 = t131 * t466 - t124 * t391 - u85 * t424 + u89 * t130 + p.l11 * t252
-            - p.l10 * t210;
-        let t468 = t465 + t460 + t467;
-        let t469 = -s4 * t468;
-        let t470 = 0.5 * u1 * t118 + t106 * t446 - t107 * t445 + u63 * t423
-            + 0.5 * u1 * t222 + u1 * t211 + t469;
-        let t471 = t442 + t470;
-        let t472 = -s3 * t471;
-        let t473 = u65 * t73;
-        let t474 = u93 * t73 - u65 * t72;
-        let t475 = t122 * t446;
-        let t476 = c4 * t468;
-        let t477 = s4 * t441;
-        let t478 = -u60 * t158 - t475 + u92 * t128 + t477 + t476;
-        let t479 = c3 * t478;
-        let t480 = -t73 * t473 - 0.5 * u0 * t82 - t72 * t474 - u68 * t422 + u95 * t77
-            - 0.5 * u0 * t103 + t479;
-        let t481 = -u0 * t223 + t472 + t480;
-        let t482 = -s2 * t481;
-        let t483 = u95 * t87;
-        let t484 = t87 * t474;
-        let t485 = s3 * t478;
-        let t486 = c3 * t471;
-        let t487 = -u65 * t157 - t73 * t483 + t484 + t485 + t486;
-        let t488 = c2 * t487;
-        let t489 = qd[1] * t387 - u96 * t386 + u100 * t75 + t389 + p.l5 * t224 + t488
-            + t482;
-        let t490 = t64 * t388;
-        let t491 = u99 * t64;
-        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
-        let t493 = t492 + u0 * t283;
-        let t494 = t493 + u1 * t288;
-        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
-        let t496 = -9.81 * s1 - t421;
-        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
-        let t498 = p.l4 * (t155 - t281);
-        let t499 = -u0 * t380 + s2 * t498 + c2 * t497;
-        let t500 = c2 * t498 - s2 * t497;
-        let t501 = u0 * t353 + t500;
-        let t502 = -u1 * t354 + s3 * t499 + c3 * t501;
-        let t503 = c3 * t499 - s3 * t501;
-        let t504 = u1 * t370 + t503;
-        let t505 = c4 * t502 - s4 * t504;
-        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
-        let t507 = -u51
-            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
-        let t508 = u40 * t319;
-        let t509 = u76 * t319 + 0.5 * u40 * t317;
-        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
-            - (t143 * t509 + t317 * t394) + u78 * t322 + t507;
-        let t511 = u78 * t333;
-        let t512 = t188 * t509 + 0.5 * u40 * t338 + t333 * t394
-            - (t147 * t511 + t319 * t433) + p.l15 * t339;
-        let t513 = c5 * t495 - s5 * t506;
-        let t514 = u84 * t314;
-        let t515 = u83 * t307;
-        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + u82 * t321
-            + u83 * t338 + u79 * t513 + p.l12 * t341;
-        let t517 = s6 * t512 + t516 + c6 * t510;
-        let t518 = -u86 * t64;
-        let t519 = t518 + u88 * t307;
-        let t520 = u89 * t313;
-        let t521 = u88 * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
-            - p.l11 * t359;
-        let t522 = t517 + t521;
-        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
-        let t524 = u82 * t307 + u83 * t319;
-        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + u84 * t320
-            - u79 * t523 + p.l13 * t330;
-        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
-        let t527 = s6
-            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
-        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
-        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
-            + u76 * t338 + 0.5 * u40 * (qd[6] * t333 + s6 * t321 + c6 * t320);
-        let t530 = p.l14 * t339 + t529 + u51 * (c6 * t528 - t527);
-        let t531 = t138 * t524 + u83 * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
-            - p.l13 * t341 + t530;
-        let t532 = u88 * t64;
-        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - u85 * t494
-            + u89 * t310 + p.l11 * t366;
-        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
-        let t535 = -u90 * t64;
-        let t536 = t535 - u60 * t285;
-        let t537 = u60 * t64;
-        let t538 = t537 + u92 * t285;
-        let t539 = 0.5 * u1 * t231 + t106 * t536 + t285 * t446
-            - (t107 * t538 - t64 * t445) + u63 * t493 + 0.5 * u1 * t306;
-        let t540 = u1 * t344 + c4 * t522 - s4 * t534 + t539;
-        let t541 = -u93 * t64;
-        let t542 = t541 - u65 * t280;
-        let t543 = u95 * t284;
-        let t544 = -u60 * t75 - (t122 * t536 + t289 * t446) + u92 * t309 + s4 * t522
-            + c4 * t534;
-        let t545 = -u65 * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
-            + s3 * t544;
-        let t546 = t545 + c3 * t540;
-        let t547 = u65 * t64;
-        let t548 = -(-t73 * t547 - t64 * t473) + u95 * t282 - u68 * t492
-            - (t72 * t542 + t280 * t474);
-        let t549 = -0.5 * u0 * t226 + t548 + c3 * t544 - 0.5 * u0 * t351 - u0 * t345
-            - s3 * t540;
-        let t550 = -t67 * t491 + u100 * t281 + t490 + p.l5 * t352 + c2 * t546
-            - s2 * t549;
-        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
-            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
-        let t552 = u100 * t64;
-        let t553 = c5 * t464;
-        let t554 = s5 * t459;
-        let t555 = u86 * t159 - t466 * t137 + t124 * t390 + u88 * t151 + u85 * t418
-            + t554 + p.l10 * t242;
-        let t556 = u90 * t158 + t122 * t445 - 0.5 * u1 * t259 - u60 * t128 - u63 * t415
-            - 0.5 * u1 * t263 - u1 * t262;
-        let t557 = t87 * t473 + t72 * t483 + u93 * t157 - u65 * t111 + 0.5 * u0 * t227
-            + u68 * t404 + 0.5 * u0 * t228 + t553 + t555 + t556;
-        let t558 = u100 * t67;
-        let t559 = u86 * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
-            + u88 * t321 + u85 * t505;
-        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
-        let t561 = u90 * t75 + t122 * t538 + t289 * t445 - 0.5 * u1 * t372 - u60 * t309
-            - u63 * t503 - u1 * t373 - 0.5 * u1 * t371;
-        let t562 = t560 + t561;
-        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + u93 * t75 + t280 * t483
-            - u65 * t286 - 0.5 * u0 * t377 + u68 * t500 + 0.5 * u0 * t378;
-        let t564 = t563 + t562 + u0 * t375;
-        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
-        let t566 = c1
-            * (qdd[1] * u99 + qd[1] * t552 - t490 + t557 + u0 * t266 - p.l5 * t277)
-            + s1 * t565;
-        let t567 = -(t566 - p.l2 * t383 + t551);
-        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + u96 * t496 + u99 * t75
-            + c2 * t549;
-        let t569 = s2 * t546 + p.l4 * t382 + t568;
-        let t570 = -t562;
-        let t571 = -t108 - t109 - t110;
-        let t572 = t73 * t87 - t571;
-        let t573 = -t70 + t71;
-        let t574 = t120 + c3 * t573;
-        let t575 = qd[2] * t573 + t76;
-        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
-        let t577 = t107 * t574 + t576;
-        let t578 = t104 - s3 * t573;
-        let t579 = u0 * t573;
-        let t580 = -t579 + 0.5 * u1 * t578;
-        let t581 = -t91 - t96;
-        let t582 = c3 * t581 + s3 * t99;
-        let t583 = -s3 * t581 + c3 * t99;
-        let t584 = (p.f_skin
-            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
-            / t294;
-        let t585 = t580 * t221 - t212 * t584;
-        let t586 = s4 * t574 + c4 * t578;
-        let t587 = t131 * t586;
-        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
-        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
-        let t590 = t587 - t589;
-        let t591 = c4 * t574 - s4 * t578;
-        let t592 = s5 * t591;
-        let t593 = -2.0 * t592 * t138;
-        let t594 = 2.0 * t586 * t134 + t593;
-        let t595 = s6 * t586 - c6 * t592;
-        let t596 = c5 * t591;
-        let t597 = -qd[5] * t596 - s5 * t589;
-        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
-        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
-        let t600 = -t168 - t169;
-        let t601 = t173 + c3 * t600;
-        let t602 = t167 - s3 * t600;
-        let t603 = c4 * t601 - s4 * t602;
-        let t604 = c5 * t603;
-        let t605 = t604 + u51 * (t147 * t595 + t596 * t143 - t599);
-        let t606 = -u79 * t594 + t605;
-        let t607 = t596 * t138 - t592 * t146 + t598;
-        let t608 = c6 * t586 + s6 * t592;
-        let t609 = s5 * t603;
-        let t610 = s4 * t601 + c4 * t602;
-        let t611 = s6 * t610 - c6 * t609;
-        let t612 = t611 - u51 * (2.0 * t596 * t147 + 2.0 * t608 * t188);
-        let t613 = -qd[5] * t592 + c5 * t589;
-        let t614 = c6 * t610 + s6 * t609;
-        let t615 = t614 + u51 * (t595 * t188 + t608 * t143 + t613);
-        let t616 = c6 * t612 - s6 * t615;
-        let t617 = u79 * t607 + t616;
-        let t618 = s5 * t606 + c5 * t617;
-        let t619 = u85 * t590 + t618;
-        let t620 = u63 * t577 + t619 + t585;
-        let t621 = (p.f_skin
-            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
-        let t622 = -0.5 * t579 * t102 - t89 * t621;
-        let t623 = u68 * t572 + t622 + t620;
-        let t624 = t269 + t72 * t573;
-        let t625 = t122 * t578;
-        let t626 = -t234 - t235;
-        let t627 = t124 * t591 + t137 * t586;
-        let t628 = c5 * t606 - s5 * t617;
-        let t629 = u85 * t627 + t628;
-        let t630 = t137 * t591;
-        let t631 = t134 * t596 + t586 * t146;
-        let t632 = t631 - t597;
-        let t633 = s6 * t612 + c6 * t615;
-        let t634 = u79 * t632 + t633;
-        let t635 = -2.0 * u85 * t630 + t634;
-        let t636 = -2.0 * u63 * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
-            + c4 * t629 - t216 * t584;
-        let t637 = t122 * t574 + t106 * t578;
-        let t638 = t583 * t221 - t219 * t584;
-        let t639 = t233 - s3 * t626;
-        let t640 = c4 * t635 - s4 * t629;
-        let t641 = t639 + u63 * t637 + t640 + t638;
-        let t642 = c3 * t636 - s3 * t641;
-        let t643 = -t271 - t272;
-        let t644 = t581 * t102 - t100 * t621;
-        let t645 = u68 * t624 + t643 + t644 + t642;
-        let t646 = t87 * t573;
-        let t647 = -2.0 * u68 * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
-            + c3 * t641;
-        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
-        let t649 = u65 * t87;
-        let t650 = u95 * t573;
-        let t651 = u88 * t586;
-        let t652 = u89 * t591;
-        let t653 = u0 * t572;
-        let t654 = t653 + u1 * t577;
-        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
-        let t656 = -2.0 * u0 * t646 + t400 + t403;
-        let t657 = -t407 - t408;
-        let t658 = u0 * t624 + t657;
-        let t659 = -2.0 * u1 * t625 + s3 * t656 + c3 * t658;
-        let t660 = -s3 * t658 + c3 * t656;
-        let t661 = u1 * t637 + t660;
-        let t662 = c4 * t659 - s4 * t661;
-        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
-        let t664 = c5 * t655 - s5 * t663;
-        let t665 = u84 * t592;
-        let t666 = u83 * t586;
-        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138) + u82 * t598
-            + u83 * t613 + u79 * t664;
-        let t668 = -u51
-            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
-        let t669 = u40 * t596;
-        let t670 = u76 * t596 + 0.5 * u40 * t595;
-        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
-            - (t143 * t670 + t595 * t394) + u78 * t599 + t668;
-        let t672 = u78 * t608;
-        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
-            + 0.5 * u40 * t613;
-        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
-        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
-        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
-        let t677 = u82 * t586 + u83 * t596;
-        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + u84 * t597
-            - u79 * t676 + p.l13 * t605;
-        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
-        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
-        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
-        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
-            + u76 * t613 + 0.5 * u40 * (qd[6] * t608 + s6 * t598 + c6 * t597);
-        let t683 = p.l14 * t614 + t682 + u51 * (c6 * t681 - s6 * t680);
-        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431) + u83 * t598
-            - p.l13 * t616;
-        let t685 = t684 + t683;
-        let t686 = -(t124 * t651 + t586 * t391) - u85 * t654 + u89 * t589 + p.l11 * t634
-            - p.l10 * t618;
-        let t687 = -s5 * t679 + t686 + c5 * t685;
-        let t688 = u60 * t574;
-        let t689 = u92 * t574;
-        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + u63 * t653 + u1 * t619
-            + 0.5 * u1 * t585;
-        let t691 = c4 * t675 - s4 * t687 + t690;
-        let t692 = -(-t122 * t688 + t578 * t446) + u92 * t588 + s4 * t675 + c4 * t687;
-        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
-        let t694 = u95 * t571 - (-t72 * t649 + t484) - 0.5 * u0 * t622 + c3 * t692;
-        let t695 = t694 - u0 * t620 - s3 * t691;
-        let t696 = c1
-            * (p.l5 * t623 - s2 * t487 + c2 * t693
-                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
-                - (c2 * t481 + s2 * t695));
-        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + u88 * t598 + u85 * t662
-            + p.l10 * t628 + s5 * t685;
-        let t698 = c5 * t679 + t697;
-        let t699 = t122 * t689 + t578 * t445 - 0.5 * u1 * t639 - u60 * t588 - u63 * t660
-            - u1 * t640 + t698 - 0.5 * u1 * t638;
-        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - u65 * t575 + 0.5 * u0 * t643
-            + u68 * t657 + 0.5 * u0 * t644 + t699;
-        let t701 = t700 + u0 * t642;
-        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
-        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
-        let t704 = -t699;
-        let t705 = -t127 - t125 - t126;
-        let t706 = t107 * t122 + t705;
-        let t707 = -t105 - t104;
-        let t708 = u1 * t707;
-        let t709 = -t215 - t214;
-        let t710 = (p.f_skin
-            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
-        let t711 = 0.5 * t708 * t221 - t212 * t710;
-        let t712 = t136 + c4 * t707;
-        let t713 = t131 * t712;
-        let t714 = qd[3] * t707 + t112;
-        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
-        let t716 = t713 - t715;
-        let t717 = t123 - s4 * t707;
-        let t718 = s5 * t717;
-        let t719 = -2.0 * t718 * t138;
-        let t720 = 2.0 * t712 * t134 + t719;
-        let t721 = s6 * t712 - c6 * t718;
-        let t722 = c5 * t717;
-        let t723 = -qd[5] * t722 - s5 * t715;
-        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
-        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
-        let t726 = -t167 - t171;
-        let t727 = t193 - s4 * t726;
-        let t728 = c5 * t727;
-        let t729 = t728 + u51 * (t147 * t721 + t722 * t143 - t725);
-        let t730 = -u79 * t720 + t729;
-        let t731 = t722 * t138 - t718 * t146 + t724;
-        let t732 = c6 * t712 + s6 * t718;
-        let t733 = s5 * t727;
-        let t734 = t175 + c4 * t726;
-        let t735 = s6 * t734 - c6 * t733;
-        let t736 = t735 - u51 * (2.0 * t722 * t147 + 2.0 * t732 * t188);
-        let t737 = -qd[5] * t718 + c5 * t715;
-        let t738 = c6 * t734 + s6 * t733;
-        let t739 = t738 + u51 * (t721 * t188 + t732 * t143 + t737);
-        let t740 = c6 * t736 - s6 * t739;
-        let t741 = u79 * t731 + t740;
-        let t742 = s5 * t730 + c5 * t741;
-        let t743 = u85 * t716 + t742;
-        let t744 = u63 * t706 + t743 + t711;
-        let t745 = t122 * t707;
-        let t746 = t124 * t717 + t137 * t712;
-        let t747 = c5 * t730 - s5 * t741;
-        let t748 = u85 * t746 + t747;
-        let t749 = t137 * t717;
-        let t750 = t134 * t722 + t712 * t146;
-        let t751 = t750 - t723;
-        let t752 = s6 * t736 + c6 * t739;
-        let t753 = u79 * t751 + t752;
-        let t754 = -2.0 * u85 * t749 + t753;
-        let t755 = -2.0 * u63 * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
-            - t216 * t710;
-        let t756 = t229 + t106 * t707;
-        let t757 = t709 * t221 - t219 * t710;
-        let t758 = -t233 - t237;
-        let t759 = c4 * t754 - s4 * t748;
-        let t760 = t758 + u63 * t756 + t759 + t757;
-        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
-        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
-        let t763 = c2 * t762 - s2 * t761;
-        let t764 = u88 * t712;
-        let t765 = u89 * t717;
-        let t766 = u1 * t706;
-        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
-        let t768 = -2.0 * u1 * t745 + t414 + t413;
-        let t769 = -t406 - t410;
-        let t770 = u1 * t756 + t769;
-        let t771 = c4 * t768 - s4 * t770;
-        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
-        let t773 = c5 * t767 - s5 * t772;
-        let t774 = u84 * t718;
-        let t775 = u83 * t712;
-        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138) + u82 * t724
-            + u83 * t737 + u79 * t773;
-        let t777 = -u51
-            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
-        let t778 = u40 * t722;
-        let t779 = u76 * t722 + 0.5 * u40 * t721;
-        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
-            - (t143 * t779 + t721 * t394) + u78 * t725 + t777;
-        let t781 = u78 * t732;
-        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
-            + 0.5 * u40 * t737;
-        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
-        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
-        let t785 = u60 * t122;
-        let t786 = u92 * t122;
-        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
-        let t788 = u82 * t712 + u83 * t722;
-        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + u84 * t723
-            - u79 * t787 + p.l13 * t729;
-        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
-        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
-        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
-        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
-            + u76 * t737 + 0.5 * u40 * (qd[6] * t732 + s6 * t724 + c6 * t723);
-        let t794 = p.l14 * t738 + t793 + u51 * (c6 * t792 - s6 * t791);
-        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431) + u83 * t724
-            - p.l13 * t740;
-        let t796 = t795 + t794;
-        let t797 = -(t124 * t764 + t712 * t391) - u85 * t766 + u89 * t715 + p.l11 * t753
-            - p.l10 * t742;
-        let t798 = -s5 * t790 + t797 + c5 * t796;
-        let t799 = -t106 * t785 - t107 * t786 + t475 + u1 * t743 - s4 * t798
-            + 0.5 * u1 * t711;
-        let t800 = c4 * t784 + t799;
-        let t801 = -(-t122 * t785 + t707 * t446) + u92 * t714 + s4 * t784 + c4 * t798;
-        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
-        let t803 = c3 * t801 - t485 - u0 * t744 - (t486 + s3 * t800);
-        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + u88 * t724 + u85 * t771
-            + p.l10 * t747 + s5 * t796;
-        let t805 = c5 * t790 + t804;
-        let t806 = t122 * t786 + t707 * t445 - 0.5 * u1 * t758 - u60 * t714 - u63 * t769
-            - u1 * t759 + t805 - 0.5 * u1 * t757;
-        let t807 = t806 + u0 * t761;
-        let t808 = s1 * (t807 - p.l5 * t763)
-            + c1
-                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
-        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
-        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
-        let t811 = -t806;
-        let t812 = -t150 - t148 - t149;
-        let t813 = t395 - t812;
-        let t814 = -t119;
-        let t815 = t814 - t123;
-        let t816 = s5 * t815;
-        let t817 = -2.0 * t816 * t138;
-        let t818 = 2.0 * t137 * t134 + t817;
-        let t819 = s6 * t137;
-        let t820 = t819 - c6 * t816;
-        let t821 = c5 * t815;
-        let t822 = -qd[5] * t821 - s5 * t812;
-        let t823 = qd[4] * t815 + t129;
-        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
-        let t825 = -t192 - t193;
-        let t826 = c5 * t825;
-        let t827 = t826 + u51 * (t147 * t820 + t821 * t143 - t824);
-        let t828 = -u79 * t818 + t827;
-        let t829 = t821 * t138 - t816 * t146 + t823;
-        let t830 = c6 * t137;
-        let t831 = t830 + s6 * t816;
-        let t832 = s5 * t825;
-        let t833 = s6 * t176 - c6 * t832;
-        let t834 = t833 - u51 * (2.0 * t821 * t147 + 2.0 * t831 * t188);
-        let t835 = -qd[5] * t816 + c5 * t812;
-        let t836 = c6 * t176 + s6 * t832;
-        let t837 = t836 + u51 * (t820 * t188 + t831 * t143 + t835);
-        let t838 = c6 * t834 - s6 * t837;
-        let t839 = u79 * t829 + t838;
-        let t840 = s5 * t828 + c5 * t839;
-        let t841 = u85 * t813 + t840;
-        let t842 = t245 + t124 * t815;
-        let t843 = c5 * t828 - s5 * t839;
-        let t844 = u85 * t842 + t843;
-        let t845 = t137 * t815;
-        let t846 = t134 * t821 + t137 * t146;
-        let t847 = t846 - t822;
-        let t848 = s6 * t834 + c6 * t837;
-        let t849 = u79 * t847 + t848;
-        let t850 = -2.0 * u85 * t845 + t849;
-        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
-        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
-        let t853 = c3 * t851 - s3 * t852;
-        let t854 = s3 * t851 + c3 * t852;
-        let t855 = -s2 * t853 + c2 * t854;
-        let t856 = u88 * t137;
-        let t857 = u89 * t815;
-        let t858 = u83 * t137;
-        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
-        let t860 = -t454 - t455;
-        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
-        let t862 = c5 * t859 - s5 * t861;
-        let t863 = u84 * t816;
-        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138) + u82 * t823
-            + u83 * t835 + u79 * t862;
-        let t865 = -u51
-            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
-        let t866 = u40 * t821;
-        let t867 = u76 * t821 + 0.5 * u40 * t820;
-        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
-            - (t143 * t867 + t820 * t394) + u78 * t824 + t865;
-        let t869 = u78 * t831;
-        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
-            + 0.5 * u40 * t835;
-        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
-        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
-        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
-        let t874 = u82 * t137;
-        let t875 = t874 + u83 * t821;
-        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + u84 * t822
-            - u79 * t873 + p.l13 * t827;
-        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
-        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
-        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
-        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
-            + u76 * t835 + 0.5 * u40 * (qd[6] * t831 + s6 * t823 + c6 * t822);
-        let t881 = p.l14 * t836 + t880 + u51 * (c6 * t879 - s6 * t878);
-        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431) + u83 * t823
-            - p.l13 * t838;
-        let t883 = t882 + t881;
-        let t884 = -(t124 * t856 + t392) + u89 * t812 + p.l11 * t849 - p.l10 * t840
-            + c5 * t883;
-        let t885 = -s5 * t877 + t884;
-        let t886 = u1 * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
-        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
-        let t888 = c3 * t886 + s3 * t887;
-        let t889 = -u0 * t841 - s3 * t886 + c3 * t887;
-        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + u88 * t823 + u85 * t860
-            + p.l10 * t843 + s5 * t883;
-        let t891 = c5 * t877 + t890;
-        let t892 = t891 - u1 * t852;
-        let t893 = t892 + u0 * t853;
-        let t894 = s1 * (t893 - p.l5 * t855)
-            + c1
-                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
-        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
-        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
-        let t897 = -t892;
-        let t898 = -t145 - t144;
-        let t899 = t138 * t898;
-        let t900 = c6 * t898;
-        let t901 = -t200 - t201 - t199;
-        let t902 = -qd[6] * t900 - s6 * t901;
-        let t903 = t190 + u51 * (t147 * t900 + t138 * t143 - t902);
-        let t904 = -2.0 * u79 * t899 + t903;
-        let t905 = t139 + t146 * t898;
-        let t906 = s6 * t898;
-        let t907 = -t181 - t177;
-        let t908 = c6 * t907;
-        let t909 = t908 - u51 * (2.0 * t138 * t147 - 2.0 * t906 * t188);
-        let t910 = qd[5] * t898 + t160;
-        let t911 = s6 * t907;
-        let t912 = -t911 + u51 * (t900 * t188 - t906 * t143 + t910);
-        let t913 = c6 * t909 - s6 * t912;
-        let t914 = u79 * t905 + t913;
-        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
-        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
-        let t917 = t452 - t901;
-        let t918 = s6 * t909 + c6 * t912;
-        let t919 = u79 * t917 + t918;
-        let t920 = s4 * t919 + c4 * t916;
-        let t921 = c4 * t919 - s4 * t916;
-        let t922 = c3 * t920 - s3 * t921;
-        let t923 = c3 * t921 + s3 * t920;
-        let t924 = -s2 * t922 + c2 * t923;
-        let t925 = u40 * t138;
-        let t926 = -u51 * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
-        let t927 = u76 * t138;
-        let t928 = t927 + 0.5 * u40 * t900;
-        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
-            - (t143 * t928 + t900 * t394) + u78 * t902 + t926;
-        let t930 = -t426 - t420;
-        let t931 = u84 * t898;
-        let t932 = u78 * t906;
-        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
-            - p.l15 * t911 + 0.5 * u40 * t910;
-        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + u83 * t910 + s6 * t933
-            + u79 * t930 + p.l12 * t913;
-        let t935 = c6 * t929 + t934;
-        let t936 = t935 - p.l11 * t916;
-        let t937 = u83 * t138;
-        let t938 = -(t146 * t937 + t448) + u84 * t901 + c6 * t933 + p.l13 * t903
-            - p.l12 * t918;
-        let t939 = -s6 * t929 + t938;
-        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
-        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
-        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
-            + u76 * t910 + 0.5 * u40 * (-qd[6] * t906 + c6 * t901);
-        let t943 = -p.l14 * t911 + t942 + u51 * t941;
-        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
-        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
-        let t946 = u1 * t915 + c4 * t936 - s4 * t945;
-        let t947 = s4 * t936 + c4 * t945;
-        let t948 = c3 * t946 + s3 * t947;
-        let t949 = -u0 * t915 - s3 * t946 + c3 * t947;
-        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
-        let t951 = -u1 * t921 + t950;
-        let t952 = u0 * t922 + t951;
-        let t953 = s1 * (t952 - p.l5 * t924)
-            + c1
-                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
-        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
-        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
-        let t956 = -t951;
-        let t957 = -t451 - t450 - t449;
-        let t958 = u51 * (t147 * t188 - t957);
-        let t959 = -t142 - t141;
-        let t960 = -2.0 * u51 * t188 * t959 + t204;
-        let t961 = -t195 - t191;
-        let t962 = u51 * (t189 + t143 * t959) + t961;
-        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = s5 * t958 + c5 * t963;
-        let t965 = c5 * t958 - s5 * t963;
-        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t967 = s4 * t966 + c4 * t965;
-        let t968 = c4 * t966 - s4 * t965;
-        let t969 = c3 * t967 - s3 * t968;
-        let t970 = c3 * t968 + s3 * t967;
-        let t971 = -s2 * t969 + c2 * t970;
-        let t972 = u40 * t188;
-        let t973 = -t432 - (0.5 * t143 * t972 + t434) + u78 * t957;
-        let t974 = u78 * t959;
-        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
-        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
-        let t977 = t976 - p.l11 * t965;
-        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
-        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
-            + 0.5 * u40 * (qd[6] * t959 + t162) + u51 * (-s6 * t457 - c6 * t453);
-        let t980 = -p.l13 * t963 + t979;
-        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
-        let t982 = u1 * t964 + c4 * t977 - s4 * t981;
-        let t983 = s4 * t977 + c4 * t981;
-        let t984 = c3 * t982 + s3 * t983;
-        let t985 = -u0 * t964 - s3 * t982 + c3 * t983;
-        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
-        let t987 = -u1 * t968 + t986;
-        let t988 = u0 * t969 + t987;
-        let t989 = s1 * (t988 - p.l5 * t971)
-            + c1
-                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
-        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
-        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
-        let t992 = -t987;
-        let t993 = c1 * t64;
-        let t994 = s1 * t64 + c1 * t67;
-        let t995 = c1 * c2;
-        let t996 = qd[1] * s1;
-        let t997 = qd[2] * t995 - s2 * t996;
-        let t998 = -t995 * t73 - t997 - s1 * t72;
-        let t999 = c1 * s2;
-        let t1000 = c3 * t999 - s3 * t995;
-        let t1001 = qd[2] * t999 + c2 * t996;
-        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
-        let t1003 = t107 * t1000 + t1002 - s1 * t106;
-        let t1004 = -s3 * t999 - c3 * t995;
-        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
-        let t1006 = s4 * t1000 + c4 * t1004;
-        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
-        let t1008 = t131 * t1006 - s1 * t124;
-        let t1009 = t1008 - t1007;
-        let t1010 = c4 * t1000 - s4 * t1004;
-        let t1011 = -s1 * c5 - s5 * t1010;
-        let t1012 = 2.0 * t1011 * t138;
-        let t1013 = 2.0 * t1006 * t134 + t1012;
-        let t1014 = -s1 * s5 + c5 * t1010;
-        let t1015 = s6 * t1006 + c6 * t1011;
-        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
-        let t1017 = qd[1] * c1;
-        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
-        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
-        let t1020 = u51 * (t1015 * t147 + t1014 * t143 - t1019);
-        let t1021 = -u79 * t1013 + t1020;
-        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
-        let t1023 = c6 * t1006 - s6 * t1011;
-        let t1024 = u51 * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
-        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
-        let t1026 = u51 * (t1025 + t1015 * t188 + t1023 * t143);
-        let t1027 = -c6 * t1024 - s6 * t1026;
-        let t1028 = u79 * t1022 + t1027;
-        let t1029 = s5 * t1021 + c5 * t1028;
-        let t1030 = u85 * t1009 + t1029;
-        let t1031 = p.l2 * c1 - c1 * p.l5;
-        let t1032 = u0 * t999;
-        let t1033 = u1 * t1004;
-        let t1034 = 0.5 * t1033;
-        let t1035 = t1031 - t1032 + t1034;
-        let t1036 = s1 * u0;
-        let t1037 = c1 * p.l4;
-        let t1038 = s1 * p.l5;
-        let t1039 = t1038 - p.l2 * s1;
-        let t1040 = c2 * t1037 - s2 * t1039;
-        let t1041 = -t1036 + t1040;
-        let t1042 = s2 * t1037 + c2 * t1039;
-        let t1043 = s3 * t1042 + c3 * t1041;
-        let t1044 = s1 * u1;
-        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
-        let t1046 = (p.f_skin
-            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
-            / t294;
-        let t1047 = t1035 * t221 - t212 * t1046;
-        let t1048 = u63 * t1003 + t1030 + t1047;
-        let t1049 = t1031 - 0.5 * t1032;
-        let t1050 = -0.5 * t1036 + t1040;
-        let t1051 = (p.f_skin
-            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
+        let t284 = t92 + t94;
+        let t285 = s2 * t67;
+        let t286 = u0 * t285;
+        let t287 = t284 + 0.5 * t286;
+        let t288 = p.l4 * t67;
+        let t289 = c2 * t288;
+        let t290 = t85 - t84;
+        let t291 = -t289 - s2 * t290;
+        let t292 = u0 * t64;
+        let t293 = -0.5 * t292 + t291;
+        let t294 = s2 * t288;
+        let t295 = -t294 + c2 * t290;
+        let t296 = 2.0 * t101;
+        let t297 = t101 * t101;
+        let t298 = (p.f_skin
+            * ((2.0 * t287 * t89 + 2.0 * t295 * t97 + 2.0 * t293 * t100) / t296)) / t297;
+        let t299 = t287 * t102 - t89 * t298;
+        let t300 = -c3 * t285 + s3 * t280;
+        let t301 = -qd[2] * t285 + c2 * t281;
+        let t302 = -qd[3] * t300 - s3 * t282 + c3 * t301;
+        let t303 = t107 * t300 - t64 * t106 + t302;
+        let t304 = s3 * t285 + c3 * t280;
+        let t305 = s4 * t300 + c4 * t304;
+        let t306 = qd[3] * t304 + c3 * t282 + s3 * t301;
+        let t307 = -qd[4] * t305 + c4 * t306 - s4 * t302;
+        let t308 = t131 * t305 - t64 * t124;
+        let t309 = t308 - t307;
+        let t310 = -c5 * t64;
+        let t311 = c4 * t300 - s4 * t304;
+        let t312 = t310 - s5 * t311;
+        let t313 = 2.0 * t312 * t138;
+        let t314 = 2.0 * t305 * t134 + t313;
+        let t315 = s6 * t305 + c6 * t312;
+        let t316 = -s5 * t64;
+        let t317 = t316 + c5 * t311;
+        let t318 = c5 * t75 - qd[5] * t317 - s5 * t307;
+        let t319 = qd[4] * t311 + s4 * t306 + c4 * t302;
+        let t320 = -qd[6] * t315 + c6 * t319 - s6 * t318;
+        let t321 = t179 - t178;
+        let t322 = s2 * t321;
+        let t323 = c2 * t321;
+        let t324 = -c3 * t322 + s3 * t323;
+        let t325 = s3 * t322 + c3 * t323;
+        let t326 = c4 * t324 - s4 * t325;
+        let t327 = s5 * t165 + c5 * t326;
+        let t328 = t327 + u51 * (t147 * t315 + t317 * t143 - t320);
+        let t329 = -u80 * t314 + t328;
+        let t330 = t312 * t146 + t317 * t138 + t319;
+        let t331 = c6 * t305 - s6 * t312;
+        let t332 = c5 * t165 - s5 * t326;
+        let t333 = s4 * t324 + c4 * t325;
+        let t334 = s6 * t333 + c6 * t332;
+        let t335 = t334 - u51 * (2.0 * t317 * t147 + 2.0 * t331 * t188);
+        let t336 = s5 * t75 + qd[5] * t312 + c5 * t307;
+        let t337 = c6 * t333 - s6 * t332;
+        let t338 = t337 + u51 * (t331 * t143 + t315 * t188 + t336);
+        let t339 = c6 * t335 - s6 * t338;
+        let t340 = u80 * t330 + t339;
+        let t341 = s5 * t329 + c5 * t340;
+        let t342 = u86 * t309 + t341;
+        let t343 = t284 + t286 + 0.5 * u1 * t304;
+        let t344 = -t292 + t291;
+        let t345 = s3 * t295 + c3 * t344;
+        let t346 = 0.5 * u1 * t64 + c3 * t295 - s3 * t344;
+        let t347 = 2.0 * t220;
+        let t348 = t220 * t220;
+        let t349 = (p.f_skin
+            * ((2.0 * t343 * t212 + 2.0 * t345 * t216 + 2.0 * t346 * t219) / t347))
             / t348;
-        let t1052 = t1049 * t102 - t89 * t1051;
-        let t1053 = u68 * t998 + t1052 + t1048;
-        let t1054 = -t1017;
-        let t1055 = t1054 + t999 * t72 - t995 * t87;
-        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
-        let t1057 = 2.0 * t1010 * t137;
-        let t1058 = -2.0 * s1 * t131 + t1057;
-        let t1059 = t1014 * t134 + t1006 * t146;
-        let t1060 = t1059 - t1018;
-        let t1061 = -s6 * t1024 + c6 * t1026;
-        let t1062 = u79 * t1060 + t1061;
-        let t1063 = -u85 * t1058 + t1062;
-        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
-        let t1065 = c5 * t1021 - s5 * t1028;
-        let t1066 = u85 * t1064 + t1065;
-        let t1067 = -u63 * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221 - t216 * t1046;
-        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
-        let t1069 = c4 * t1063 - s4 * t1066;
-        let t1070 = t1045 * t221 - t219 * t1046;
-        let t1071 = u63 * t1068 + t1069 + t1070;
-        let t1072 = c3 * t1067 - s3 * t1071;
-        let t1073 = t1050 * t102 - t100 * t1051;
-        let t1074 = u68 * t1055 + t1073 + t1072;
-        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
-        let t1076 = -u68 * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
-        let t1077 = c2 * t1076 - s2 * t1074;
-        let t1078 = -p.l2
-            * (c1 * (-2.0 * u96 * t993 + t1053) - s1 * (u96 * t994 + t1077));
-        let t1079 = s1 * u99;
-        let t1080 = u40 * t1014;
-        let t1081 = u76 * t1014 + 0.5 * u40 * t1015;
-        let t1082 = p.l4 * t993;
-        let t1083 = -2.0 * t1082 + u0 * t998;
-        let t1084 = t1083 + u1 * t1003;
-        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
-        let t1086 = p.l4 * t994;
-        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
-            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
-        let t1088 = c2 * t1086 - u0 * t1075 + s2 * t1087;
-        let t1089 = -s2 * t1086 + c2 * t1087;
-        let t1090 = u0 * t1055 + t1089;
-        let t1091 = -u1 * t1056 + s3 * t1088 + c3 * t1090;
-        let t1092 = c3 * t1088 - s3 * t1090;
-        let t1093 = u1 * t1068 + t1092;
-        let t1094 = c4 * t1091 - s4 * t1093;
-        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
-        let t1096 = -u51
-            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
-        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + u78 * t1019
-            - (t143 * t1081 + t1015 * t394) + t1096;
-        let t1098 = u78 * t1023;
-        let t1099 = 0.5 * u40 * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
-            + t1023 * t394;
-        let t1100 = u84 * t1011;
-        let t1101 = u83 * t1006;
-        let t1102 = c5 * t1085 - s5 * t1095;
-        let t1103 = t1100 * t146 + u82 * t1016 - (t1011 * t430 + t1101 * t138)
-            + t1014 * t431 + u83 * t1025 + p.l12 * t1027 + u79 * t1102;
-        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
-        let t1105 = u89 * t1010;
-        let t1106 = -s1 * u86 + u88 * t1006;
-        let t1107 = -u88 * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
-            + t1010 * t391 - p.l11 * t1065;
-        let t1108 = t1104 + t1107;
-        let t1109 = u82 * t1006 + u83 * t1014;
-        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
-        let t1111 = t1101 * t134 + t1006 * t430 + u84 * t1018
-            - (t146 * t1109 + t1014 * t447) - u79 * t1110 + p.l13 * t1020;
-        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
-        let t1113 = s6
-            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
-        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
-        let t1115 = t1098 * t143 + u76 * t1025 + t1015 * t433
-            - 0.5 * (t1023 * t393 + t1080 * t188)
-            + 0.5 * u40 * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
-        let t1116 = t1115 + u51 * (c6 * t1114 - t1113);
-        let t1117 = t138 * t1109 + u83 * t1016 - (t134 * t1100 + t1006 * t431)
-            + t1011 * t447 - p.l13 * t1027 + t1116;
-        let t1118 = s1 * u88;
-        let t1119 = -t1118 * t131 - s1 * t466 + u89 * t1007 - u85 * t1084
-            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
-        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
-        let t1121 = s1 * u60 + u92 * t1000;
-        let t1122 = -s1 * u90 - u60 * t1000;
-        let t1123 = t106 * t1122 + u63 * t1083 + t1000 * t446
-            - (t107 * t1121 - s1 * t445) + 0.5 * u1 * t1047;
-        let t1124 = u1 * t1030 + c4 * t1108 - s4 * t1120 + t1123;
-        let t1125 = u95 * t999;
-        let t1126 = -s1 * u93 + u65 * t995;
-        let t1127 = u60 * t1017 + u92 * t1005 - (t122 * t1122 + t1004 * t446)
-            + s4 * t1108 + c4 * t1120;
-        let t1128 = u65 * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
-            + s3 * t1127;
-        let t1129 = t1128 + c3 * t1124;
-        let t1130 = s1 * u65;
-        let t1131 = 2.0 * u68 * t1082 + u95 * t997 - (-t1130 * t73 - s1 * t473)
-            - (t72 * t1126 - t995 * t474);
-        let t1132 = t1131 + c3 * t1127 - 0.5 * u0 * t1052 - u0 * t1048 - s3 * t1124;
-        let t1133 = -2.0 * u96 * t83 + u100 * t996 - t67 * t1079 + s1 * t388 + c2 * t1129
-            - s2 * t1132;
-        let t1134 = c1 * u100;
-        let t1135 = -u86 * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
-            + t1006 * t390 + u88 * t1016 + u85 * t1094;
-        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
-        let t1137 = -u90 * t1017 + t122 * t1121 - u60 * t1005 + t1004 * t445
-            - u63 * t1092 - u1 * t1069 - 0.5 * u1 * t1070;
-        let t1138 = t1136 + t1137;
-        let t1139 = -u93 * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72 - u65 * t1001
-            - t995 * t483 + u68 * t1089 + 0.5 * u0 * t1073;
-        let t1140 = t1139 + t1138 + u0 * t1072;
-        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
-        let t1142 = s1 * t1141
-            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
-        let t1143 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[0] * tanh[0])
-            - (t1078 + t1142);
-        let t1144 = -u99 * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
-            + c2 * t1132 + p.l4 * t1077;
-        let t1145 = -t1138;
-        let t1146 = -qd[2] * s2 - t284;
-        let t1147 = s2 * t73 - t1146;
-        let t1148 = c2 * c3 + s2 * s3;
-        let t1149 = qd[2] * c2 + t280;
-        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
-        let t1151 = t1148 * t107 + t1150;
-        let t1152 = -c2 * s3 + s2 * c3;
-        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
-        let t1154 = s4 * t1148 + c4 * t1152;
-        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
-        let t1156 = t131 * t1154;
-        let t1157 = t1156 - t1155;
-        let t1158 = c4 * t1148 - s4 * t1152;
-        let t1159 = s5 * t1158;
-        let t1160 = -2.0 * t1159 * t138;
-        let t1161 = 2.0 * t1154 * t134 + t1160;
-        let t1162 = c5 * t1158;
-        let t1163 = s6 * t1154 - c6 * t1159;
-        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
-        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
-        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
-        let t1167 = u51 * (t1163 * t147 + t1162 * t143 - t1166);
-        let t1168 = -u79 * t1161 + t1167;
-        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
-        let t1170 = c6 * t1154 + s6 * t1159;
-        let t1171 = u51 * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
-        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
-        let t1173 = u51 * (t1172 + t1163 * t188 + t1170 * t143);
-        let t1174 = -c6 * t1171 - s6 * t1173;
-        let t1175 = u79 * t1169 + t1174;
-        let t1176 = s5 * t1168 + c5 * t1175;
-        let t1177 = u85 * t1157 + t1176;
-        let t1178 = c2 * u0;
-        let t1179 = -t1178 + 0.5 * u1 * t1152;
-        let t1180 = p.l4 * s2;
-        let t1181 = p.l4 * c2;
-        let t1182 = -c3 * t1180 + s3 * t1181;
-        let t1183 = s3 * t1180 + c3 * t1181;
-        let t1184 = (p.f_skin
-            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
-            / t294;
-        let t1185 = t1179 * t221 - t212 * t1184;
-        let t1186 = u63 * t1151 + t1177 + t1185;
-        let t1187 = (p.f_skin
-            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
-        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
-        let t1189 = u68 * t1147 + t1188 + t1186;
-        let t1190 = -t64;
-        let t1191 = t1190 + c2 * t72 + s2 * t87;
-        let t1192 = t1152 * t122;
-        let t1193 = t1158 * t137;
-        let t1194 = t1162 * t134 + t1154 * t146;
-        let t1195 = t1194 - t1165;
-        let t1196 = -s6 * t1171 + c6 * t1173;
-        let t1197 = u79 * t1195 + t1196;
-        let t1198 = -2.0 * u85 * t1193 + t1197;
-        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
-        let t1200 = c5 * t1168 - s5 * t1175;
-        let t1201 = u85 * t1199 + t1200;
-        let t1202 = -2.0 * u63 * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
-            - t216 * t1184;
-        let t1203 = t64 + t1148 * t122 + t1152 * t106;
-        let t1204 = c4 * t1198 - s4 * t1201;
-        let t1205 = t1183 * t221 - t219 * t1184;
-        let t1206 = u63 * t1203 + t1204 + t1205;
-        let t1207 = c3 * t1202 - s3 * t1206;
-        let t1208 = -t1180 * t102 - t100 * t1187;
-        let t1209 = u68 * t1191 + t1208 + t1207;
-        let t1210 = c2 * t87;
-        let t1211 = -2.0 * u68 * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
-            + c3 * t1206;
-        let t1212 = c2 * t1211 - s2 * t1209;
-        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * u96 + t1189) - s1 * t1212);
-        let t1214 = s2 * u65;
-        let t1215 = c2 * u95;
-        let t1216 = u89 * t1158;
-        let t1217 = u88 * t1154;
-        let t1218 = u40 * t1162;
-        let t1219 = u76 * t1162 + 0.5 * u40 * t1163;
-        let t1220 = -2.0 * t93 + u0 * t1147;
-        let t1221 = t1220 + u1 * t1151;
-        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
-        let t1223 = -2.0 * t297 + u0 * t1191;
-        let t1224 = -2.0 * t301 - 2.0 * u0 * t1210;
-        let t1225 = c3 * t1224 - s3 * t1223;
-        let t1226 = u1 * t1203 + t1225;
-        let t1227 = s3 * t1224 - 2.0 * u1 * t1192 + c3 * t1223;
-        let t1228 = c4 * t1227 - s4 * t1226;
-        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
-        let t1230 = -u51
-            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
-        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + u78 * t1166
-            - (t1219 * t143 + t1163 * t394) + t1230;
-        let t1232 = u84 * t1159;
-        let t1233 = u83 * t1154;
-        let t1234 = c5 * t1222 - s5 * t1229;
-        let t1235 = -t1232 * t146 + u82 * t1164 - (-t1159 * t430 + t1233 * t138)
-            + t1162 * t431 + u83 * t1172 + u79 * t1234;
-        let t1236 = u78 * t1170;
-        let t1237 = 0.5 * u40 * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
-            + t1170 * t394;
-        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
-        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
-            - p.l11 * t1200;
-        let t1240 = u82 * t1154 + u83 * t1162;
-        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
-            + c4 * t1226;
-        let t1242 = t1233 * t134 + t1154 * t430 + u84 * t1165
-            - (t1240 * t146 + t1162 * t447) - u79 * t1241 + p.l13 * t1167;
-        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
-        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
-            + t1234;
-        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
-        let t1246 = t1236 * t143 + u76 * t1172 + t1163 * t433
-            - 0.5 * (t1170 * t393 + t1218 * t188)
-            + 0.5 * u40 * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
-        let t1247 = t1246 + u51 * (c6 * t1245 - s6 * t1244);
-        let t1248 = t1240 * t138 + u83 * t1164 - (-t1232 * t134 + t1154 * t431)
-            - t1159 * t447 - p.l13 * t1174;
-        let t1249 = t1248 + t1247;
-        let t1250 = -u85 * t1221 + u89 * t1155 - (t1217 * t124 + t1154 * t391)
-            + p.l11 * t1197 - p.l10 * t1176;
-        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
-        let t1252 = u60 * t1148;
-        let t1253 = u92 * t1148;
-        let t1254 = -t107 * t1253 - t1252 * t106 + u63 * t1220 + t1148 * t446
-            + u1 * t1177 + 0.5 * u1 * t1185;
-        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
-        let t1256 = t537 + u92 * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
-            + c4 * t1251;
-        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
+        let t350 = t343 * t221 - t212 * t349;
+        let t351 = t233 + u63 * t303 + t342 + t350;
+        let t352 = t228 + u68 * t283 + t299 + t351;
+        let t353 = t81 - t80;
+        let t354 = s2 * t353;
+        let t355 = t75 + t280 * t87 - t285 * t72;
+        let t356 = t293 * t102 - t100 * t298;
+        let t357 = -2.0 * t64 * t107 + 2.0 * t304 * t122;
+        let t358 = t117 - t116;
+        let t359 = s2 * t358;
+        let t360 = c2 * t358;
+        let t361 = t75 + t305 * t137 + t311 * t124;
+        let t362 = c5 * t329 - s5 * t340;
+        let t363 = u86 * t361 + t362;
+        let t364 = 2.0 * t311 * t137;
+        let t365 = -2.0 * t64 * t131 + t364;
+        let t366 = t134 * t317 + t305 * t146;
+        let t367 = t366 - t318;
+        let t368 = s6 * t335 + c6 * t338;
+        let t369 = u80 * t367 + t368;
+        let t370 = -u86 * t365 + t369;
+        let t371 = s3 * t360 - c3 * t359 - u63 * t357 + s4 * t370 + c4 * t363
+            + t345 * t221 - t216 * t349;
+        let t372 = s3 * t359 + c3 * t360;
+        let t373 = -t75;
+        let t374 = t373 + t304 * t106 + t300 * t122;
+        let t375 = c4 * t370 - s4 * t363;
+        let t376 = t346 * t221 - t219 * t349;
+        let t377 = t372 + u63 * t374 + t375 + t376;
+        let t378 = c3 * t371 - s3 * t377;
+        let t379 = -t354 + u68 * t355 + t356 + t378;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t285 * t87;
+        let t381 = c2 * t353 - u68 * t380 + t295 * t102 - t97 * t298 + s3 * t371
+            + c3 * t377;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-u97 * t66 + t224) + c1 * (2.0 * u97 * t68 + t352)
+            - (c1 * (u97 * t69 + t279) + s1 * (u97 * t226 + t382));
+        let t384 = qd[1] * u98 - u100 * t67;
+        let t385 = t64 * t384;
+        let t386 = u100 * t64;
+        let t387 = u65 * t73;
+        let t388 = u65 * t64;
+        let t389 = u94 * t73 - u65 * t72;
+        let t390 = -u94 * t64;
+        let t391 = t390 - u65 * t280;
+        let t392 = qdd[0] * p.l2;
+        let t393 = 9.81 * c1 - s1 * t392;
+        let t394 = 2.0 * p.l4 * t68 + t393 + p.l5 * (t155 + t281);
+        let t395 = -(-t73 * t388 - t64 * t387) + u96 * t282 - u68 * t394
+            - (t72 * t391 + t280 * t389);
+        let t396 = u91 * t107 - u60 * t106;
+        let t397 = -u91 * t64;
+        let t398 = t397 - u60 * t300;
+        let t399 = u85 * t138;
+        let t400 = u83 * t134 + u84 * t146;
+        let t401 = u83 * t305 + u84 * t317;
+        let t402 = u85 * t312;
+        let t403 = u40 * t147;
+        let t404 = u40 * t317;
+        let t405 = u79 * t331;
+        let t406 = p.l4 * (t155 - t281);
+        let t407 = c1 * t392;
+        let t408 = -9.81 * s1 - t407;
+        let t409 = t408 + p.l4 * t226 + p.l5 * (t74 + t373);
+        let t410 = c2 * t406 - s2 * t409;
+        let t411 = u0 * t355 + t410;
+        let t412 = -u0 * t380 + s2 * t406 + c2 * t409;
+        let t413 = -u1 * t357 + s3 * t412 + c3 * t411;
+        let t414 = c3 * t412 - s3 * t411;
+        let t415 = u1 * t374 + t414;
+        let t416 = c4 * t413 - s4 * t415;
+        let t417 = p.l10 * t361 + p.l11 * (t131 * t311 - t64 * t137 - t319) + t416;
+        let t418 = t394 + u0 * t283;
+        let t419 = t418 + u1 * t303;
+        let t420 = -p.l11 * (t364 + 2.0 * t305 * t124) + t419 + p.l10 * t309;
+        let t421 = c5 * t420 - s5 * t417;
+        let t422 = s6
+            * (p.l12 * t330 + p.l13 * (t134 * t312 + t305 * t138 - t336) + t421);
+        let t423 = -p.l10 * t365 + s4 * t413 + c4 * t415 + p.l11 * (t308 + t307);
+        let t424 = -p.l13 * (t313 + 2.0 * t317 * t146) + p.l12 * t367 + t423;
+        let t425 = u79 * t188;
+        let t426 = t315 * t425 + u77 * t336
+            + 0.5 * u40 * (qd[6] * t331 + s6 * t319 + c6 * t318);
+        let t427 = t143 * t405 + p.l14 * t337 - 0.5 * (t331 * t403 + t404 * t188) + t426
+            + u51 * (c6 * t424 - t422);
+        let t428 = t138 * t401 - (t134 * t402 + t305 * t399) + u84 * t319 + t312 * t400
+            - p.l13 * t339 + t427;
+        let t429 = u77 * t147 + 0.5 * u40 * t143;
+        let t430 = u77 * t317 + 0.5 * u40 * t315;
+        let t431 = t188 * t430 + p.l15 * t337 - (t147 * t405 + t317 * t425)
+            + 0.5 * u40 * t336 + t331 * t429;
+        let t432 = -u51
+            * (-p.l12 * t314 + s5 * t420 + p.l13 * (t366 + t318) + c5 * t417);
+        let t433 = -p.l15 * t334 + 0.5 * (t404 * t147 + t317 * t403)
+            - (t143 * t430 + t315 * t429) + u79 * t320 + t432;
+        let t434 = -p.l14 * t327 + t433;
+        let t435 = u84 * t134;
+        let t436 = u84 * t305;
+        let t437 = t436 * t134 + t305 * t435 - (t146 * t401 + t317 * t400) + u85 * t318
+            - u80 * t423 - p.l12 * t368 + p.l13 * t328;
+        let t438 = c6 * t431 + t437 - s6 * t434;
+        let t439 = u87 * t131 + u89 * t124;
+        let t440 = u89 * t131;
+        let t441 = u89 * t64;
+        let t442 = -u87 * t64;
+        let t443 = t442 + u89 * t305;
+        let t444 = -t441 * t131 - t64 * t440 - (t124 * t443 + t305 * t439) - u86 * t419
+            + u90 * t307 + p.l11 * t369;
+        let t445 = t444 - p.l10 * t341 - s5 * t438 + c5 * t428;
+        let t446 = u90 * t137;
+        let t447 = u90 * t311;
+        let t448 = t146 * t402 - (t312 * t435 + t436 * t138) + t317 * t399 + u83 * t319
+            + u84 * t336 + u80 * t421 + p.l12 * t339;
+        let t449 = s6 * t431 + t448 + c6 * t434;
+        let t450 = u89 * t75 + t137 * t443 - (t131 * t447 - t64 * t446) + t311 * t439
+            - p.l11 * t362 + t449;
+        let t451 = -u60 * t75 - (t122 * t398 + t304 * t396) + u93 * t306 + s4 * t450
+            + c4 * t445;
+        let t452 = u60 * t107;
+        let t453 = -t452;
+        let t454 = t453 + u93 * t106;
+        let t455 = u60 * t64;
+        let t456 = t455 + u93 * t300;
+        let t457 = t106 * t398 + t300 * t396 + u63 * t418 - (t107 * t456 - t64 * t454)
+            + 0.5 * u1 * t350;
+        let t458 = 0.5 * u1 * t233 + u1 * t342 + c4 * t450 - s4 * t445 + t457;
+        let t459 = -0.5 * u0 * t228 + t395 - 0.5 * u0 * t299 + c3 * t451 - u0 * t351
+            - s3 * t458;
+        let t460 = u96 * t87;
+        let t461 = u96 * t285;
+        let t462 = -u65 * t75 + t87 * t391 - (-t73 * t461 - t64 * t460) - t285 * t389
+            + s3 * t451 + c3 * t458;
+        let t463 = -t67 * t386 + t385 + u101 * t281 + p.l5 * t352 + c2 * t462 - s2 * t459
+            - p.l4 * (s2 * t381 + c2 * t379);
+        let t464 = t138 * t400;
+        let t465 = t134 * t138;
+        let t466 = t131 * t137;
+        let t467 = t393 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t468 = p.l2 * qd[0] * qd[0];
+        let t469 = -t74;
+        let t470 = t468 - p.l5 * (t225 + t65) + p.l4 * (t469 + t373);
+        let t471 = -s2 * t467 + c2 * t470;
+        let t472 = u0 * t227 + t471;
+        let t473 = c3 * t472;
+        let t474 = c2 * t467;
+        let t475 = s2 * t470;
+        let t476 = -u0 * t272 + t474 + t475;
+        let t477 = s3 * t476;
+        let t478 = -u1 * t261 + t477 + t473;
+        let t479 = -s3 * t472 + c3 * t476;
+        let t480 = u1 * t231 + t479;
+        let t481 = c4 * t478 - s4 * t480;
+        let t482 = p.l10 * t240 + p.l11 * (t466 - t151) + t481;
+        let t483 = 9.81 * s1 + t407 - p.l4 * t66 + p.l5 * (t469 + t75);
+        let t484 = t483 + u0 * t78;
+        let t485 = t484 + u1 * t114;
+        let t486 = -p.l11 * (t246 + t124 * t124) + t485 + p.l10 * t133;
+        let t487 = c5 * t486 - s5 * t482;
+        let t488 = p.l12 * t187 + p.l13 * (t465 - t202) + t487;
+        let t489 = s4 * t478;
+        let t490 = c4 * t480;
+        let t491 = -p.l10 * t247 + t490 + t489 + p.l11 * (t132 + t130);
+        let t492 = -p.l13 * (t146 * t146 + t139) + t491 + p.l12 * t249;
+        let t493 = c6 * t161;
+        let t494 = s6 * t152;
+        let t495 = qd[6] * t188;
+        let t496 = -0.5 * t188 * t403 + t143 * t425 + u77 * t203
+            + 0.5 * u40 * (t495 + t494 + t493);
+        let t497 = -t134 * t399 + t464 + u84 * t152 + p.l14 * t204 + t496 - p.l13 * t207
+            + u51 * (c6 * t492 - s6 * t488);
+        let t498 = s5 * t497;
+        let t499 = c5 * t482;
+        let t500 = s5 * t486;
+        let t501 = -u51 * (-p.l12 * t140 + t500 + p.l13 * (t248 + t161) + t499);
+        let t502 = 0.5 * t147 * t403 - p.l14 * t182 - t143 * t429 - p.l15 * t196
+            + u79 * t163 + t501;
+        let t503 = -s6 * t502;
+        let t504 = p.l15 * t204;
+        let t505 = t188 * t429;
+        let t506 = -t147 * t425 + t505 + t504 + 0.5 * u40 * t203;
+        let t507 = c6 * t506;
+        let t508 = t134 * t435 - t146 * t400 + u85 * t161 - u80 * t491 + t507
+            - p.l12 * t252 + p.l13 * t183;
+        let t509 = t503 + t508;
+        let t510 = c5 * t509;
+        let t511 = c2 * t269;
+        let t512 = s2 * t277;
+        let t513 = u101 * t64;
+        let t514 = qdd[1] * u100 + qd[1] * t513 + t87 * t387 - t385 + t72 * t460
+            + u94 * t157 - u65 * t111 + 0.5 * u0 * t229 + u68 * t471 + 0.5 * u0 * t230;
+        let t515 = u91 * t158 + t122 * t454 - 0.5 * u1 * t238 - u60 * t128 - u63 * t479
+            + t514 - 0.5 * u1 * t257 - u1 * t256;
+        let t516 = u87 * t159 - t440 * t137 + t124 * t446 + u89 * t151 + u86 * t481
+            + p.l10 * t243 + t515;
+        let t517 = qd[1] * u100;
+        let t518 = t67 * t384;
+        let t519 = s6 * t506;
+        let t520 = c6 * t502;
+        let t521 = t137 * t439;
+        let t522 = u89 * t159 - t131 * t446 - t138 * t435 + t521 + t146 * t399
+            + u83 * t152 + u84 * t202 + u80 * t487 + p.l12 * t207 - p.l11 * t243;
+        let t523 = t519 + t520 + t522;
+        let t524 = c4 * t523;
+        let t525 = -s5 * t509;
+        let t526 = c5 * t497;
+        let t527 = t131 * t440 - t124 * t439 - u86 * t485 + u90 * t130 + p.l11 * t253
+            + t526 - p.l10 * t210;
+        let t528 = t525 + t527;
+        let t529 = -s4 * t528;
+        let t530 = 0.5 * u1 * t118 + t106 * t396 - t107 * t454 + u63 * t484
+            + 0.5 * u1 * t222 + u1 * t211 + t529;
+        let t531 = t524 + t530;
+        let t532 = -s3 * t531;
+        let t533 = t122 * t396;
+        let t534 = c4 * t528;
+        let t535 = s4 * t523;
+        let t536 = -u60 * t158 - t533 + u93 * t128 + t535 + t534;
+        let t537 = c3 * t536;
+        let t538 = -t73 * t387 - 0.5 * u0 * t82 - t72 * t389 - u68 * t483 + u96 * t77
+            - 0.5 * u0 * t103 + t537;
+        let t539 = -u0 * t223 + t532 + t538;
+        let t540 = -s2 * t539;
+        let t541 = t87 * t389;
+        let t542 = s3 * t536;
+        let t543 = c3 * t531;
+        let t544 = -t73 * t460 - u65 * t157 + t541 + t543 + t542;
+        let t545 = c2 * t544;
+        let t546 = qd[1] * t517 - u97 * t468 + t518 + u101 * t75 + p.l5 * t224 + t545
+            + t540;
+        let t547 = u101 * t67;
+        let t548 = -t388 * t87 - t285 * t387 - t72 * t461 + u94 * t75 + t280 * t460
+            - u65 * t301;
+        let t549 = u87 * t75 + t124 * t447 - (t440 * t311 - t441 * t137) + t305 * t446
+            + u89 * t319 + u86 * t416 + p.l10 * t362;
+        let t550 = t549 + c5 * t438 + s5 * t428;
+        let t551 = u91 * t75 + t122 * t456 + t304 * t454 - u60 * t306 - u63 * t414
+            - 0.5 * u1 * t376;
+        let t552 = -0.5 * u1 * t372 - u1 * t375 + t550 + t551;
+        let t553 = -0.5 * u0 * t354 + u68 * t410 + t548 + 0.5 * u0 * t356 + t552
+            + u0 * t378;
+        let t554 = -qd[1] * t547 - (-t64 * t386 - t518) + t553 - p.l5 * t382;
+        let t555 = c1 * (t498 + t510 + t516 + u0 * t268 - p.l5 * t279)
+            - s1 * (-p.l4 * (t512 + t511) + t546) + s1 * t554;
+        let t556 = -(c1 * t463 + t555 - p.l2 * t383);
+        let t557 = -t67 * t517 - t67 * t547 + t64 * t513 + u97 * t408 + u100 * t75
+            + c2 * t459;
+        let t558 = s2 * t462 + p.l4 * t382 + t557;
+        let t559 = -t552;
+        let t560 = p.l2 * s1;
+        let t561 = -t70 + t71;
+        let t562 = t271 + t72 * t561;
+        let t563 = -t273 - t274;
+        let t564 = -t91 - t96;
+        let t565 = u0 * t561;
+        let t566 = (p.f_skin
+            * ((-t565 * t89 + 2.0 * t99 * t97 + 2.0 * t564 * t100) / t296)) / t297;
+        let t567 = t564 * t102 - t100 * t566;
+        let t568 = t104 - s3 * t561;
+        let t569 = t122 * t568;
+        let t570 = -t232 - t234;
+        let t571 = t120 + c3 * t561;
+        let t572 = c4 * t571 - s4 * t568;
+        let t573 = s4 * t571 + c4 * t568;
+        let t574 = t124 * t572 + t137 * t573;
+        let t575 = s5 * t572;
+        let t576 = -2.0 * t575 * t138;
+        let t577 = 2.0 * t573 * t134 + t576;
+        let t578 = s6 * t573 - c6 * t575;
+        let t579 = c5 * t572;
+        let t580 = -t108 - t109 - t110;
+        let t581 = qd[2] * t561 + t76;
+        let t582 = qd[3] * t568 + c3 * t580 + s3 * t581;
+        let t583 = -qd[3] * t571 - s3 * t580 + c3 * t581;
+        let t584 = -qd[4] * t573 + c4 * t582 - s4 * t583;
+        let t585 = -qd[5] * t579 - s5 * t584;
+        let t586 = qd[4] * t572 + s4 * t582 + c4 * t583;
+        let t587 = -qd[6] * t578 + c6 * t586 - s6 * t585;
+        let t588 = -t168 - t169;
+        let t589 = t173 + c3 * t588;
+        let t590 = t167 - s3 * t588;
+        let t591 = c4 * t589 - s4 * t590;
+        let t592 = c5 * t591;
+        let t593 = t592 + u51 * (t147 * t578 + t579 * t143 - t587);
+        let t594 = -u80 * t577 + t593;
+        let t595 = -t575 * t146 + t579 * t138 + t586;
+        let t596 = c6 * t573 + s6 * t575;
+        let t597 = s5 * t591;
+        let t598 = s4 * t589 + c4 * t590;
+        let t599 = s6 * t598 - c6 * t597;
+        let t600 = t599 - u51 * (2.0 * t579 * t147 + 2.0 * t596 * t188);
+        let t601 = -qd[5] * t575 + c5 * t584;
+        let t602 = c6 * t598 + s6 * t597;
+        let t603 = t602 + u51 * (t596 * t143 + t578 * t188 + t601);
+        let t604 = c6 * t600 - s6 * t603;
+        let t605 = u80 * t595 + t604;
+        let t606 = c5 * t594 - s5 * t605;
+        let t607 = u86 * t574 + t606;
+        let t608 = t137 * t572;
+        let t609 = t134 * t579 + t573 * t146;
+        let t610 = t609 - t585;
+        let t611 = s6 * t600 + c6 * t603;
+        let t612 = u80 * t610 + t611;
+        let t613 = -2.0 * u86 * t608 + t612;
+        let t614 = c3 * t564 + s3 * t99;
+        let t615 = -t565 + 0.5 * u1 * t568;
+        let t616 = -s3 * t564 + c3 * t99;
+        let t617 = (p.f_skin
+            * ((2.0 * t212 * t615 + 2.0 * t614 * t216 + 2.0 * t616 * t219) / t347))
+            / t348;
+        let t618 = c3 * t570 + t237 - 2.0 * u63 * t569 + s4 * t613 + t614 * t221
+            + c4 * t607 - t216 * t617;
+        let t619 = t122 * t571 + t106 * t568;
+        let t620 = t262 - s3 * t570;
+        let t621 = c4 * t613 - s4 * t607;
+        let t622 = t616 * t221 - t219 * t617;
+        let t623 = t620 + u63 * t619 + t621 + t622;
+        let t624 = c3 * t618 - s3 * t623;
+        let t625 = u68 * t562 + t563 + t567 + t624;
+        let t626 = t87 * t561;
+        let t627 = -2.0 * u68 * t626 + t229 + t99 * t102 - t97 * t566 + s3 * t618
+            + c3 * t623;
+        let t628 = -t512 + c2 * t627 - (t511 + s2 * t625);
+        let t629 = p.l2 * c1;
+        let t630 = t73 * t87 - t580;
+        let t631 = -0.5 * t565 * t102 - t89 * t566;
+        let t632 = t107 * t571 + t583;
+        let t633 = t131 * t573;
+        let t634 = t633 - t584;
+        let t635 = s5 * t594 + c5 * t605;
+        let t636 = u86 * t634 + t635;
+        let t637 = t615 * t221 - t212 * t617;
+        let t638 = u63 * t632 + t636 + t637;
+        let t639 = u68 * t630 + t631 + t638;
+        let t640 = u79 * t596;
+        let t641 = u77 * t579 + 0.5 * u40 * t578;
+        let t642 = t188 * t641 + p.l15 * t602 - (t147 * t640 + t579 * t425) + t596 * t429
+            + 0.5 * u40 * t601;
+        let t643 = u40 * t579;
+        let t644 = -t474 - t475;
+        let t645 = u0 * t562 + t644;
+        let t646 = -2.0 * u0 * t626 + t471;
+        let t647 = -2.0 * u1 * t569 + s3 * t646 + c3 * t645;
+        let t648 = -s3 * t645 + c3 * t646;
+        let t649 = u1 * t619 + t648;
+        let t650 = c4 * t647 - s4 * t649;
+        let t651 = p.l10 * t574 + p.l11 * (t131 * t572 - t586) + t650;
+        let t652 = u0 * t630;
+        let t653 = t652 + u1 * t632;
+        let t654 = -p.l11 * (2.0 * t608 + 2.0 * t124 * t573) + t653 + p.l10 * t634;
+        let t655 = -u51
+            * (-p.l12 * t577 + s5 * t654 + p.l13 * (t609 + t585) + c5 * t651);
+        let t656 = -p.l15 * t599 + 0.5 * (t643 * t147 + t579 * t403)
+            - (t143 * t641 + t578 * t429) + u79 * t587 + t655;
+        let t657 = -p.l14 * t592 + t656;
+        let t658 = u83 * t573 + u84 * t579;
+        let t659 = -2.0 * p.l10 * t608 + c4 * t649 + s4 * t647 + p.l11 * (t633 + t584);
+        let t660 = u84 * t573;
+        let t661 = t134 * t660 + t573 * t435 - (t146 * t658 + t579 * t400) + u85 * t585
+            - u80 * t659 - p.l12 * t611 + p.l13 * t593;
+        let t662 = c6 * t642 + t661 - s6 * t657;
+        let t663 = u90 * t572;
+        let t664 = u85 * t575;
+        let t665 = c5 * t654 - s5 * t651;
+        let t666 = p.l12 * t595 + p.l13 * (-t134 * t575 + t573 * t138 - t601) + t665;
+        let t667 = -p.l13 * (t576 + 2.0 * t579 * t146) + p.l12 * t610 + t659;
+        let t668 = t578 * t425 + u77 * t601
+            + 0.5 * u40 * (qd[6] * t596 + s6 * t586 + c6 * t585);
+        let t669 = t143 * t640 + p.l14 * t602 - 0.5 * (t596 * t403 + t643 * t188) + t668
+            + u51 * (c6 * t667 - s6 * t666);
+        let t670 = t138 * t658 - (-t134 * t664 + t573 * t399) - t575 * t400 + u84 * t586
+            - p.l13 * t604 + t669;
+        let t671 = -t440 * t572 + t124 * t663 + t573 * t446 + u89 * t586 + u86 * t650
+            + p.l10 * t606 + s5 * t670;
+        let t672 = c5 * t662 + t671;
+        let t673 = u93 * t571;
+        let t674 = t122 * t673 + t568 * t454 - 0.5 * u1 * t620 - u60 * t582 - u63 * t648
+            - 0.5 * u1 * t622;
+        let t675 = -u1 * t621 + t672 + t674;
+        let t676 = u96 * t561;
+        let t677 = t387 * t561 + t72 * t676 + t87 * t460 - u65 * t581 + u68 * t644
+            + 0.5 * u0 * t567;
+        let t678 = 0.5 * u0 * t563 + t677 + t675 + u0 * t624;
+        let t679 = u89 * t573;
+        let t680 = -(t124 * t679 + t573 * t439) - u86 * t653 + u90 * t584 + p.l11 * t612
+            - p.l10 * t635;
+        let t681 = t680 - s5 * t662 + c5 * t670;
+        let t682 = -t146 * t664 - (-t575 * t435 + t660 * t138) + t579 * t399 + u83 * t586
+            + u84 * t601 + u80 * t665 + p.l12 * t604;
+        let t683 = s6 * t642 + t682 + c6 * t657;
+        let t684 = -t131 * t663 + t137 * t679 + t572 * t439 - p.l11 * t606 + t683;
+        let t685 = u60 * t571;
+        let t686 = -t107 * t673 - t106 * t685 + t571 * t396 + u63 * t652 + u1 * t636
+            + 0.5 * u1 * t637;
+        let t687 = c4 * t684 - s4 * t681 + t686;
+        let t688 = u65 * t87;
+        let t689 = -(-t122 * t685 + t568 * t396) + u93 * t582 + s4 * t684 + c4 * t681;
+        let t690 = u96 * t580 - (-t72 * t688 + t541) - 0.5 * u0 * t631 + c3 * t689;
+        let t691 = t690 - u0 * t638 - s3 * t687;
+        let t692 = -t73 * t676 - t87 * t688 + t561 * t389 + s3 * t689 + c3 * t687;
+        let t693 = p.l5 * t639 - s2 * t544 + c2 * t692
+            - p.l4 * (t278 + t270 + s2 * t627 + c2 * t625) - (c2 * t539 + s2 * t691);
+        let t694 = t629 * t639 - s1 * (t678 - p.l5 * t628) - c1 * t693;
+        let t695 = -t560 * t628 + t694;
+        let t696 = t545 + t540 + s2 * t692 + c2 * t691 + p.l4 * t628;
+        let t697 = -t675;
+        let t698 = c1 * s2;
+        let t699 = c1 * c2;
+        let t700 = c1 * u106;
+        let t701 = c1 * p.l4;
+        let t702 = s1 * u107;
+        let t703 = c2 * t701 - s2 * t702;
+        let t704 = s2 * t701 + c2 * t702;
+        let t705 = -t105 - t104;
+        let t706 = t122 * t705;
+        let t707 = t123 - s4 * t705;
+        let t708 = t136 + c4 * t705;
+        let t709 = t124 * t707 + t137 * t708;
+        let t710 = s5 * t707;
+        let t711 = -2.0 * t710 * t138;
+        let t712 = 2.0 * t708 * t134 + t711;
+        let t713 = s6 * t708 - c6 * t710;
+        let t714 = c5 * t707;
+        let t715 = -t167 - t171;
+        let t716 = t193 - s4 * t715;
+        let t717 = c5 * t716;
+        let t718 = qd[3] * t705 + t112;
+        let t719 = -t127 - t126 - t125;
+        let t720 = -qd[4] * t708 + c4 * t718 - s4 * t719;
+        let t721 = -qd[5] * t714 - s5 * t720;
+        let t722 = qd[4] * t707 + s4 * t718 + c4 * t719;
+        let t723 = -qd[6] * t713 + c6 * t722 - s6 * t721;
+        let t724 = t717 + u51 * (t147 * t713 + t714 * t143 - t723);
+        let t725 = -u80 * t712 + t724;
+        let t726 = -t710 * t146 + t714 * t138 + t722;
+        let t727 = c6 * t708 + s6 * t710;
+        let t728 = s5 * t716;
+        let t729 = t175 + c4 * t715;
+        let t730 = s6 * t729 - c6 * t728;
+        let t731 = t730 - u51 * (2.0 * t714 * t147 + 2.0 * t727 * t188);
+        let t732 = c6 * t729 + s6 * t728;
+        let t733 = -qd[5] * t710 + c5 * t720;
+        let t734 = t732 + u51 * (t727 * t143 + t713 * t188 + t733);
+        let t735 = c6 * t731 - s6 * t734;
+        let t736 = u80 * t726 + t735;
+        let t737 = c5 * t725 - s5 * t736;
+        let t738 = u86 * t709 + t737;
+        let t739 = t137 * t707;
+        let t740 = t134 * t714 + t708 * t146;
+        let t741 = t740 - t721;
+        let t742 = s6 * t731 + c6 * t734;
+        let t743 = u80 * t741 + t742;
+        let t744 = -2.0 * u86 * t739 + t743;
+        let t745 = u1 * t705;
+        let t746 = -t215 - t214;
+        let t747 = (p.f_skin
+            * ((t745 * t212 + 2.0 * t746 * t219 + 2.0 * t216 * t218) / t347)) / t348;
+        let t748 = -2.0 * u63 * t706 + t238 + s4 * t744 + t218 * t221 + c4 * t738
+            - t216 * t747;
+        let t749 = t260 + t106 * t705;
+        let t750 = -t262 - t263;
+        let t751 = c4 * t744 - s4 * t738;
+        let t752 = t746 * t221 - t219 * t747;
+        let t753 = t750 + u63 * t749 + t751 + t752;
+        let t754 = -t276 + c3 * t748 - (t275 + s3 * t753);
+        let t755 = t107 * t122 + t719;
+        let t756 = t131 * t708;
+        let t757 = t756 - t720;
+        let t758 = s5 * t725 + c5 * t736;
+        let t759 = u86 * t757 + t758;
+        let t760 = 0.5 * t745 * t221 - t212 * t747;
+        let t761 = u63 * t755 + t759 + t760;
+        let t762 = t267 + t259 + s3 * t748 + c3 * t753;
+        let t763 = u60 * t122;
+        let t764 = u83 * t708 + u84 * t714;
+        let t765 = u85 * t710;
+        let t766 = u40 * t714;
+        let t767 = u79 * t727;
+        let t768 = -2.0 * u1 * t706 + t479;
+        let t769 = -t473 - t477;
+        let t770 = u1 * t749 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t709 + t771 + p.l11 * (t131 * t707 - t722);
+        let t773 = u1 * t755;
+        let t774 = -p.l11 * (2.0 * t739 + 2.0 * t124 * t708) + t773 + p.l10 * t757;
+        let t775 = c5 * t774 - s5 * t772;
+        let t776 = p.l12 * t726 + p.l13 * (-t134 * t710 + t708 * t138 - t733) + t775;
+        let t777 = -2.0 * p.l10 * t739 + c4 * t770 + s4 * t768 + p.l11 * (t756 + t720);
+        let t778 = -p.l13 * (t711 + 2.0 * t714 * t146) + t777 + p.l12 * t741;
+        let t779 = t713 * t425 + u77 * t733
+            + 0.5 * u40 * (qd[6] * t727 + s6 * t722 + c6 * t721);
+        let t780 = t143 * t767 + p.l14 * t732 - 0.5 * (t727 * t403 + t766 * t188) + t779
+            + u51 * (c6 * t778 - s6 * t776);
+        let t781 = t138 * t764 - (-t134 * t765 + t708 * t399) - t710 * t400 + u84 * t722
+            - p.l13 * t735 + t780;
+        let t782 = u77 * t714 + 0.5 * u40 * t713;
+        let t783 = t188 * t782 + p.l15 * t732 - (t147 * t767 + t714 * t425) + t727 * t429
+            + 0.5 * u40 * t733;
+        let t784 = -u51
+            * (-p.l12 * t712 + s5 * t774 + p.l13 * (t740 + t721) + c5 * t772);
+        let t785 = -p.l15 * t730 + 0.5 * (t766 * t147 + t714 * t403)
+            - (t143 * t782 + t713 * t429) + u79 * t723 + t784;
+        let t786 = -p.l14 * t717 + t785;
+        let t787 = u84 * t708;
+        let t788 = t134 * t787 + t708 * t435 - (t146 * t764 + t714 * t400) + u85 * t721
+            - u80 * t777 - p.l12 * t742 + p.l13 * t724;
+        let t789 = c6 * t783 + t788 - s6 * t786;
+        let t790 = u89 * t708;
+        let t791 = -(t124 * t790 + t708 * t439) - u86 * t773 + u90 * t720 + p.l11 * t743
+            - p.l10 * t758;
+        let t792 = t791 - s5 * t789 + c5 * t781;
+        let t793 = u90 * t707;
+        let t794 = -t146 * t765 - (-t710 * t435 + t787 * t138) + t714 * t399 + u83 * t722
+            + u84 * t733 + u80 * t775 + p.l12 * t735;
+        let t795 = s6 * t783 + t794 + c6 * t786;
+        let t796 = -t131 * t793 + t137 * t790 + t707 * t439 - p.l11 * t737 + t795;
+        let t797 = -(-t122 * t763 + t705 * t396) + u93 * t718 + s4 * t796 + c4 * t792;
+        let t798 = u93 * t122;
+        let t799 = -t107 * t798 - t106 * t763 + t533 + u1 * t759 - s4 * t792
+            + 0.5 * u1 * t760;
+        let t800 = c4 * t796 + t799;
+        let t801 = c3 * t797 - t542 - u0 * t761 - (t543 + s3 * t800);
+        let t802 = -t440 * t707 + t124 * t793 + t708 * t446 + u89 * t722 + u86 * t771
+            + p.l10 * t737 + s5 * t781;
+        let t803 = c5 * t789 + t802;
+        let t804 = t122 * t798 + t705 * t454 - 0.5 * u1 * t750 - u60 * t718 - u63 * t769
+            - 0.5 * u1 * t752;
+        let t805 = -u1 * t751 + t803 + t804;
+        let t806 = t805 + u0 * t754;
+        let t807 = s3 * t797 + t532 + t537 + c3 * t800;
+        let t808 = t700 * t761 + t704 * t762 + t703 * t754 - t699 * t807 - s1 * t806
+            + t698 * t801;
+        let t809 = p.l4 * s2;
+        let t810 = p.l4 * c2;
+        let t811 = t810 * t762 - t809 * t754 + s2 * t807 + c2 * t801;
+        let t812 = -t805;
+        let t813 = -s3 * t698 - c3 * t699;
+        let t814 = c3 * t698 - s3 * t699;
+        let t815 = u0 * t698;
+        let t816 = t700 - t815;
+        let t817 = s1 * u0;
+        let t818 = -t817 + t703;
+        let t819 = s3 * t704 + c3 * t818;
+        let t820 = c3 * t704 - s3 * t818;
+        let t821 = -t119;
+        let t822 = t821 - t123;
+        let t823 = t246 + t124 * t822;
+        let t824 = s5 * t822;
+        let t825 = -2.0 * t824 * t138;
+        let t826 = 2.0 * t137 * t134 + t825;
+        let t827 = s6 * t137;
+        let t828 = t827 - c6 * t824;
+        let t829 = c5 * t822;
+        let t830 = -t150 - t148 - t149;
+        let t831 = -qd[5] * t829 - s5 * t830;
+        let t832 = qd[4] * t822 + t129;
+        let t833 = -qd[6] * t828 + c6 * t832 - s6 * t831;
+        let t834 = -t192 - t193;
+        let t835 = c5 * t834;
+        let t836 = t835 + u51 * (t147 * t828 + t829 * t143 - t833);
+        let t837 = -u80 * t826 + t836;
+        let t838 = -t824 * t146 + t829 * t138 + t832;
+        let t839 = c6 * t137;
+        let t840 = t839 + s6 * t824;
+        let t841 = s5 * t834;
+        let t842 = s6 * t176 - c6 * t841;
+        let t843 = t842 - u51 * (2.0 * t829 * t147 + 2.0 * t840 * t188);
+        let t844 = -qd[5] * t824 + c5 * t830;
+        let t845 = c6 * t176 + s6 * t841;
+        let t846 = t845 + u51 * (t840 * t143 + t828 * t188 + t844);
+        let t847 = c6 * t843 - s6 * t846;
+        let t848 = u80 * t838 + t847;
+        let t849 = c5 * t837 - s5 * t848;
+        let t850 = u86 * t823 + t849;
+        let t851 = t137 * t822;
+        let t852 = t134 * t829 + t137 * t146;
+        let t853 = t852 - t831;
+        let t854 = s6 * t843 + c6 * t846;
+        let t855 = u80 * t853 + t854;
+        let t856 = -2.0 * u86 * t851 + t855;
+        let t857 = s4 * t856 + t255 + c4 * t850 + t245;
+        let t858 = t466 - t830;
+        let t859 = s5 * t837 + c5 * t848;
+        let t860 = u86 * t858 + t859;
+        let t861 = c4 * t856 - t265 - (s4 * t850 + t264);
+        let t862 = u79 * t840;
+        let t863 = u77 * t829 + 0.5 * u40 * t828;
+        let t864 = t188 * t863 + p.l15 * t845 - (t147 * t862 + t829 * t425) + t840 * t429
+            + 0.5 * u40 * t844;
+        let t865 = u40 * t829;
+        let t866 = -p.l11 * (2.0 * t851 + 2.0 * t239) + p.l10 * t858;
+        let t867 = -t489 - t490;
+        let t868 = p.l10 * t823 + p.l11 * (t131 * t822 - t832) + t867;
+        let t869 = -u51
+            * (-p.l12 * t826 + s5 * t866 + p.l13 * (t852 + t831) + c5 * t868);
+        let t870 = -p.l15 * t842 + 0.5 * (t865 * t147 + t829 * t403)
+            - (t143 * t863 + t828 * t429) + u79 * t833 + t869;
+        let t871 = -p.l14 * t835 + t870;
+        let t872 = u84 * t137;
+        let t873 = u83 * t137;
+        let t874 = t873 + u84 * t829;
+        let t875 = -2.0 * p.l10 * t851 + t481 + p.l11 * (t466 + t830);
+        let t876 = t134 * t872 + t137 * t435 - (t146 * t874 + t829 * t400) + u85 * t831
+            - u80 * t875 - p.l12 * t854 + p.l13 * t836;
+        let t877 = c6 * t864 + t876 - s6 * t871;
+        let t878 = u89 * t137;
+        let t879 = u85 * t824;
+        let t880 = c5 * t866 - s5 * t868;
+        let t881 = p.l12 * t838 + p.l13 * (-t134 * t824 + t137 * t138 - t844) + t880;
+        let t882 = -p.l13 * (t825 + 2.0 * t829 * t146) + p.l12 * t853 + t875;
+        let t883 = t828 * t425 + u77 * t844
+            + 0.5 * u40 * (qd[6] * t840 + s6 * t832 + c6 * t831);
+        let t884 = t143 * t862 + p.l14 * t845 - 0.5 * (t840 * t403 + t865 * t188) + t883
+            + u51 * (c6 * t882 - s6 * t881);
+        let t885 = t138 * t874 - (-t134 * t879 + t137 * t399) - t824 * t400 + u84 * t832
+            - p.l13 * t847 + t884;
+        let t886 = -(t124 * t878 + t521) + u90 * t830 + p.l11 * t855 - p.l10 * t859
+            + c5 * t885;
+        let t887 = -s5 * t877 + t886;
+        let t888 = u90 * t822;
+        let t889 = -t146 * t879 - (-t824 * t435 + t872 * t138) + t829 * t399 + u83 * t832
+            + u84 * t844 + u80 * t880 + p.l12 * t847;
+        let t890 = s6 * t864 + t889 + c6 * t871;
+        let t891 = -t131 * t888 + t137 * t878 + t822 * t439 - p.l11 * t849 + t890;
+        let t892 = s4 * t891 + t524 + t529 + c4 * t887;
+        let t893 = -t440 * t822 + t124 * t888 + t137 * t446 + u89 * t832 + u86 * t867
+            + p.l10 * t849 + s5 * t885;
+        let t894 = c5 * t877 + t893;
+        let t895 = t894 - u1 * t861;
+        let t896 = u1 * t860 + c4 * t891 - t535 - (t534 + s4 * t887);
+        let t897 = t816 * t860 + t819 * t857 + t820 * t861 - s1 * t895 + t813 * t896
+            + t814 * t892;
+        let t898 = -c2 * s3 + s2 * c3;
+        let t899 = c2 * c3 + s2 * s3;
+        let t900 = c2 * u0;
+        let t901 = -c3 * t809 + s3 * t810;
+        let t902 = s3 * t809 + c3 * t810;
+        let t903 = -t900 * t860 + t901 * t857 + t902 * t861 + t898 * t896 + t899 * t892;
+        let t904 = c3 * u0;
+        let t905 = s3 * u0;
+        let t906 = t904 * t857 - t905 * t861 + t895;
+        let t907 = -t895;
+        let t908 = s4 * t814 + c4 * t813;
+        let t909 = c4 * t814 - s4 * t813;
+        let t910 = u1 * t813;
+        let t911 = t816 + t910;
+        let t912 = s1 * u1;
+        let t913 = t912 + t820;
+        let t914 = c4 * t819 - s4 * t913;
+        let t915 = s4 * t819 + c4 * t913;
+        let t916 = -t145 - t144;
+        let t917 = t138 * t916;
+        let t918 = c6 * t916;
+        let t919 = -t200 - t201 - t199;
+        let t920 = -qd[6] * t918 - s6 * t919;
+        let t921 = t190 + u51 * (t147 * t918 + t138 * t143 - t920);
+        let t922 = -2.0 * u80 * t917 + t921;
+        let t923 = t139 + t146 * t916;
+        let t924 = s6 * t916;
+        let t925 = -t181 - t177;
+        let t926 = c6 * t925;
+        let t927 = t926 - u51 * (2.0 * t138 * t147 - 2.0 * t924 * t188);
+        let t928 = qd[5] * t916 + t160;
+        let t929 = s6 * t925;
+        let t930 = -t929 + u51 * (-t924 * t143 + t918 * t188 + t928);
+        let t931 = c6 * t927 - s6 * t930;
+        let t932 = u80 * t923 + t931;
+        let t933 = c5 * t922 - (t209 + s5 * t932) - t185;
+        let t934 = s5 * t922 + c5 * t932 + t242 + t241;
+        let t935 = t465 - t919;
+        let t936 = s6 * t927 + c6 * t930;
+        let t937 = u80 * t935 + t936;
+        let t938 = u84 * t138;
+        let t939 = u85 * t916;
+        let t940 = u40 * t138;
+        let t941 = u79 * t924;
+        let t942 = -t500 - t499;
+        let t943 = -s6 * (p.l12 * t923 + p.l13 * (t134 * t916 - t928) + t942);
+        let t944 = c6 * (-p.l13 * (2.0 * t917 + 2.0 * t186) + p.l12 * t935) + t943;
+        let t945 = t918 * t425 + u77 * t928 + 0.5 * u40 * (-qd[6] * t924 + c6 * t919);
+        let t946 = -t143 * t941 - p.l14 * t929 - 0.5 * (-t924 * t403 + t940 * t188)
+            + t945 + u51 * t944;
+        let t947 = -t134 * t939 + t138 * t938 + t916 * t400 - p.l13 * t931 + t946;
+        let t948 = u77 * t138;
+        let t949 = t948 + 0.5 * u40 * t918;
+        let t950 = 0.5 * (t147 * t940 + t138 * t403) - (t143 * t949 + t918 * t429)
+            + u79 * t920 - u51 * (-2.0 * p.l12 * t917 + p.l13 * (t465 + t919) + t487);
+        let t951 = -p.l14 * t190 - p.l15 * t926 + t950;
+        let t952 = t188 * t949 - p.l15 * t929 - (-t147 * t941 + t138 * t425)
+            - t924 * t429 + 0.5 * u40 * t928;
+        let t953 = -(t146 * t938 + t464) + u85 * t919 + c6 * t952 + p.l13 * t921
+            - p.l12 * t936;
+        let t954 = t953 - s6 * t951;
+        let t955 = p.l11 * t937 - t498 + c5 * t947 - (t510 + s5 * t954) - p.l10 * t934;
+        let t956 = t526 + c5 * t954 + t525 + s5 * t947 + p.l10 * t933;
+        let t957 = -t435 * t916 + t146 * t939 + t138 * t399 + u84 * t928 + s6 * t952
+            + u80 * t942 + p.l12 * t931;
+        let t958 = t957 + c6 * t951;
+        let t959 = t958 - p.l11 * t933;
+        let t960 = t915 * t937 + t911 * t934 + t914 * t933 + t908 * t959 + t909 * t955
+            - s1 * t956;
+        let t961 = s4 * t899 + c4 * t898;
+        let t962 = c4 * t899 - s4 * t898;
+        let t963 = -t900;
+        let t964 = u1 * t898;
+        let t965 = t963 + t964;
+        let t966 = c4 * t901 - s4 * t902;
+        let t967 = s4 * t901 + c4 * t902;
+        let t968 = t967 * t937 + t965 * t934 + t966 * t933 + t961 * t959 + t962 * t955;
+        let t969 = -t905;
+        let t970 = u104 + t969;
+        let t971 = c4 * t904 - s4 * t970;
+        let t972 = s4 * t904 + c4 * t970;
+        let t973 = t972 * t937 + t971 * t933 + t956;
+        let t974 = s4 * u1;
+        let t975 = c4 * u1;
+        let t976 = t975 * t937 - t974 * t933 - t956;
+        let t977 = -s1 * c5 - s5 * t909;
+        let t978 = -s1 * s5 + c5 * t909;
+        let t979 = -t495 - t494 - t493;
+        let t980 = u51 * (t147 * t188 - t979);
+        let t981 = -t142 - t141;
+        let t982 = -2.0 * u51 * t188 * t981 + t204;
+        let t983 = -t195 - t191;
+        let t984 = u51 * (t189 + t143 * t981) + t983;
+        let t985 = -t250 + c6 * t982 - (s6 * t984 + t251);
+        let t986 = p.l11 * t909 + t915;
+        let t987 = -s1 * p.l10 - p.l11 * t908 + t914;
+        let t988 = t911 - p.l10 * t909;
+        let t989 = s5 * t988 + c5 * t987;
+        let t990 = c5 * t988 - s5 * t987;
+        let t991 = c6 * t984 + t198 + s6 * t982 + t206;
+        let t992 = u79 * t981;
+        let t993 = -0.5 * t403 * t981 + t143 * t992 + t188 * t425
+            + 0.5 * u40 * (qd[6] * t981 + t162);
+        let t994 = p.l14 * t983 + t993 + u51 * (-s6 * t492 - c6 * t488);
+        let t995 = -p.l13 * t985 + t994;
+        let t996 = u40 * t188;
+        let t997 = -t147 * t992 + 0.5 * t188 * t996 + t981 * t429 + p.l15 * t983;
+        let t998 = -t504 - (0.5 * t143 * t996 + t505) + u79 * t979;
+        let t999 = c6 * t997 - t519 + p.l13 * t980 - p.l12 * t991 - (s6 * t998 + t520);
+        let t1000 = s6 * t997 + t507 + c6 * t998 + t503 + p.l12 * t985;
+        let t1001 = t989 * t980 + t986 * t991 + t990 * t985 + t977 * t999 + t978 * t995
+            + t908 * t1000;
+        let t1002 = s5 * t962;
+        let t1003 = c5 * t962;
+        let t1004 = t967 + p.l11 * t962;
+        let t1005 = t966 - p.l11 * t961;
+        let t1006 = t965 - p.l10 * t962;
+        let t1007 = c5 * t1005 + s5 * t1006;
+        let t1008 = -s5 * t1005 + c5 * t1006;
+        let t1009 = t1007 * t980 + t1004 * t991 + t1008 * t985 - t1002 * t999
+            + t1003 * t995 + t961 * t1000;
+        let t1010 = p.l10 + t971;
+        let t1011 = c5 * t1010;
+        let t1012 = s5 * t1010;
+        let t1013 = s5 * t995;
+        let t1014 = c5 * t999;
+        let t1015 = t1013 + t1014;
+        let t1016 = t1011 * t980 + t972 * t991 - t1012 * t985 + t1015;
+        let t1017 = u72 - t974;
+        let t1018 = c5 * t1017;
+        let t1019 = s5 * t1017;
+        let t1020 = t1018 * t980 + t975 * t991 - t1019 * t985 - t1013 - t1014;
+        let t1021 = p.l10 * c5;
+        let t1022 = p.l10 * s5;
+        let t1023 = t1021 * t980 - t1022 * t985 + t1015;
+        let t1024 = c1 * t64;
+        let t1025 = s1 * t64 + c1 * t67;
+        let t1026 = qd[1] * s1;
+        let t1027 = qd[2] * t699 - s2 * t1026;
+        let t1028 = -t699 * t73 - t1027 - s1 * t72;
+        let t1029 = t700 - 0.5 * t815;
+        let t1030 = -0.5 * t817 + t703;
+        let t1031 = (p.f_skin
+            * ((2.0 * t1029 * t89 + 2.0 * t704 * t97 + 2.0 * t1030 * t100) / t296))
+            / t297;
+        let t1032 = t1029 * t102 - t89 * t1031;
+        let t1033 = qd[2] * t698 + c2 * t1026;
+        let t1034 = c3 * t1033 - qd[3] * t814 - s3 * t1027;
+        let t1035 = t107 * t814 - s1 * t106 + t1034;
+        let t1036 = t131 * t908 - s1 * t124;
+        let t1037 = s3 * t1033 + qd[3] * t813 + c3 * t1027;
+        let t1038 = -qd[4] * t908 - s4 * t1034 + c4 * t1037;
+        let t1039 = t1036 - t1038;
+        let t1040 = 2.0 * t977 * t138;
+        let t1041 = 2.0 * t908 * t134 + t1040;
+        let t1042 = s6 * t908 + c6 * t977;
+        let t1043 = qd[4] * t909 + c4 * t1034 + s4 * t1037;
+        let t1044 = qd[1] * c1;
+        let t1045 = -c5 * t1044 - qd[5] * t978 - s5 * t1038;
+        let t1046 = c6 * t1043 - qd[6] * t1042 - s6 * t1045;
+        let t1047 = u51 * (t1042 * t147 + t978 * t143 - t1046);
+        let t1048 = -u80 * t1041 + t1047;
+        let t1049 = t1043 + t977 * t146 + t978 * t138;
+        let t1050 = c6 * t908 - s6 * t977;
+        let t1051 = u51 * (2.0 * t978 * t147 + 2.0 * t1050 * t188);
+        let t1052 = -s5 * t1044 + qd[5] * t977 + c5 * t1038;
+        let t1053 = u51 * (t1052 + t1050 * t143 + t1042 * t188);
+        let t1054 = -c6 * t1051 - s6 * t1053;
+        let t1055 = u80 * t1049 + t1054;
+        let t1056 = s5 * t1048 + c5 * t1055;
+        let t1057 = u86 * t1039 + t1056;
+        let t1058 = 0.5 * t910;
+        let t1059 = t816 + t1058;
+        let t1060 = 0.5 * t912 + t820;
+        let t1061 = (p.f_skin
+            * ((2.0 * t1059 * t212 + 2.0 * t819 * t216 + 2.0 * t1060 * t219) / t347))
+            / t348;
+        let t1062 = t1059 * t221 - t212 * t1061;
+        let t1063 = u63 * t1035 + t1057 + t1062;
+        let t1064 = u68 * t1028 + t1032 + t1063;
+        let t1065 = -t1044;
+        let t1066 = t1065 - t699 * t87 + t698 * t72;
+        let t1067 = t1030 * t102 - t100 * t1031;
+        let t1068 = -2.0 * s1 * t107 + 2.0 * t813 * t122;
+        let t1069 = t1065 + t908 * t137 + t909 * t124;
+        let t1070 = c5 * t1048 - s5 * t1055;
+        let t1071 = u86 * t1069 + t1070;
+        let t1072 = 2.0 * t909 * t137;
+        let t1073 = -2.0 * s1 * t131 + t1072;
+        let t1074 = t978 * t134 + t908 * t146;
+        let t1075 = t1074 - t1045;
+        let t1076 = -s6 * t1051 + c6 * t1053;
+        let t1077 = u80 * t1075 + t1076;
+        let t1078 = -u86 * t1073 + t1077;
+        let t1079 = -u63 * t1068 + s4 * t1078 + c4 * t1071 + t819 * t221 - t216 * t1061;
+        let t1080 = t1044 + t813 * t106 + t814 * t122;
+        let t1081 = c4 * t1078 - s4 * t1071;
+        let t1082 = t1060 * t221 - t219 * t1061;
+        let t1083 = u63 * t1080 + t1081 + t1082;
+        let t1084 = c3 * t1079 - s3 * t1083;
+        let t1085 = u68 * t1066 + t1067 + t1084;
+        let t1086 = -2.0 * s1 * t73 + 2.0 * t698 * t87;
+        let t1087 = -u68 * t1086 + t704 * t102 - t97 * t1031 + s3 * t1079 + c3 * t1083;
+        let t1088 = c2 * t1087 - s2 * t1085;
+        let t1089 = -p.l2
+            * (c1 * (-2.0 * u97 * t1024 + t1064) - s1 * (u97 * t1025 + t1088));
+        let t1090 = s1 * u100;
+        let t1091 = c1 * u101;
+        let t1092 = p.l4 * t1025;
+        let t1093 = -2.0 * p.l4 * t1026 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t1024);
+        let t1094 = -s2 * t1092 + c2 * t1093;
+        let t1095 = s1 * u65;
+        let t1096 = u96 * t698;
+        let t1097 = -u94 * t1044 - u65 * t1033 - t1095 * t87 + t698 * t387 + t1096 * t72
+            - t699 * t460;
+        let t1098 = s1 * u60 + u93 * t814;
+        let t1099 = u0 * t1066 + t1094;
+        let t1100 = c2 * t1092 - u0 * t1086 + s2 * t1093;
+        let t1101 = c3 * t1100 - s3 * t1099;
+        let t1102 = -u1 * t1068 + s3 * t1100 + c3 * t1099;
+        let t1103 = u1 * t1080 + t1101;
+        let t1104 = c4 * t1102 - s4 * t1103;
+        let t1105 = u83 * t908 + u84 * t978;
+        let t1106 = u85 * t977;
+        let t1107 = u40 * t978;
+        let t1108 = u79 * t1050;
+        let t1109 = p.l10 * t1069 + p.l11 * (t131 * t909 - s1 * t137 - t1043) + t1104;
+        let t1110 = p.l4 * t1024;
+        let t1111 = -2.0 * t1110 + u0 * t1028;
+        let t1112 = t1111 + u1 * t1035;
+        let t1113 = -p.l11 * (t1072 + 2.0 * t908 * t124) + t1112 + p.l10 * t1039;
+        let t1114 = c5 * t1113 - s5 * t1109;
+        let t1115 = -s6
+            * (p.l13 * (t977 * t134 + t908 * t138 - t1052) + p.l12 * t1049 + t1114);
+        let t1116 = -p.l10 * t1073 + p.l11 * (t1036 + t1038) + s4 * t1102 + c4 * t1103;
+        let t1117 = -p.l13 * (2.0 * t978 * t146 + t1040) + p.l12 * t1075 + t1116;
+        let t1118 = u77 * t1052 + t1108 * t143 + t1042 * t425
+            + 0.5 * u40 * (s6 * t1043 + qd[6] * t1050 + c6 * t1045)
+            - 0.5 * (t1050 * t403 + t1107 * t188) + u51 * (c6 * t1117 + t1115);
+        let t1119 = u84 * t1043 + t138 * t1105 - (t134 * t1106 + t908 * t399)
+            + t977 * t400 - p.l13 * t1054 + t1118;
+        let t1120 = u77 * t978 + 0.5 * u40 * t1042;
+        let t1121 = u79 * t1046 + 0.5 * (t1107 * t147 + t978 * t403)
+            - (t143 * t1120 + t1042 * t429)
+            - u51 * (-p.l12 * t1041 + p.l13 * (t1074 + t1045) + s5 * t1113 + c5 * t1109);
+        let t1122 = u84 * t908;
+        let t1123 = 0.5 * u40 * t1052 + t188 * t1120 - (t147 * t1108 + t978 * t425)
+            + t1050 * t429;
+        let t1124 = t1122 * t134 + t908 * t435 + u85 * t1045
+            - (t146 * t1105 + t978 * t400) - u80 * t1116 + c6 * t1123;
+        let t1125 = p.l13 * t1047 - p.l12 * t1076 + t1124 - s6 * t1121;
+        let t1126 = u90 * t909;
+        let t1127 = s1 * u89;
+        let t1128 = -u87 * t1044 + t1126 * t124 - (t909 * t440 - t1127 * t137)
+            + t908 * t446 + u89 * t1043;
+        let t1129 = t1128 + u86 * t1104 + p.l10 * t1070 + c5 * t1125 + s5 * t1119;
+        let t1130 = -u91 * t1044 + t122 * t1098 - u60 * t1037 + t813 * t454 - u63 * t1101
+            - u1 * t1081 + t1129 - 0.5 * u1 * t1082;
+        let t1131 = u68 * t1094 + t1097 + 0.5 * u0 * t1067 + t1130 + u0 * t1084;
+        let t1132 = qd[1] * t1091 - (-t64 * t1090 + c1 * t384) + t1131 - p.l5 * t1088;
+        let t1133 = -s1 * u91 - u60 * t814;
+        let t1134 = -s1 * u87 + u89 * t908;
+        let t1135 = -t1127 * t131 - s1 * t440 + u90 * t1038 - u86 * t1112
+            - (t124 * t1134 + t908 * t439) + c5 * t1119;
+        let t1136 = p.l11 * t1077 - p.l10 * t1056 - s5 * t1125 + t1135;
+        let t1137 = u83 * t1043 + t1106 * t146 - (t977 * t435 + t1122 * t138)
+            + t978 * t399 + u84 * t1052 + u80 * t1114;
+        let t1138 = s6 * t1123 + p.l12 * t1054 + t1137 + c6 * t1121;
+        let t1139 = -u89 * t1044 + t137 * t1134 - (t131 * t1126 - s1 * t446)
+            + t909 * t439 + t1138;
+        let t1140 = -p.l11 * t1070 + t1139;
+        let t1141 = u60 * t1044 + u93 * t1037 - (t122 * t1133 + t813 * t396) + s4 * t1140
+            + c4 * t1136;
+        let t1142 = -s1 * u94 + u65 * t699;
+        let t1143 = 2.0 * u68 * t1110 + u96 * t1027 - (-t1095 * t73 - s1 * t387)
+            - (t72 * t1142 - t699 * t389);
+        let t1144 = t106 * t1133 + u63 * t1111 + t814 * t396 - (t107 * t1098 - s1 * t454)
+            + u1 * t1057 + c4 * t1140 - s4 * t1136;
+        let t1145 = t1144 + 0.5 * u1 * t1062;
+        let t1146 = t1143 - 0.5 * u0 * t1032 + c3 * t1141 - u0 * t1063 - s3 * t1145;
+        let t1147 = u65 * t1044 + t87 * t1142 - (t73 * t1096 - s1 * t460) + t698 * t389
+            + s3 * t1141;
+        let t1148 = t1147 + c3 * t1145;
+        let t1149 = u101 * t1026 - t67 * t1090 - 2.0 * u97 * t83 + s1 * t384 + c2 * t1148
+            - s2 * t1146;
+        let t1150 = s1 * t1132
+            + c1 * (p.l5 * t1064 - p.l4 * (s2 * t1087 + c2 * t1085) + t1149);
+        let t1151 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[0] * tanh[0])
+            - (t1089 + t1150);
+        let t1152 = -u100 * t1044 + c1 * t517 + t67 * t1091 + s1 * t513 + s2 * t1148
+            + c2 * t1146 + p.l4 * t1088;
+        let t1153 = -t1130;
+        let t1154 = -qd[2] * s2 - t285;
+        let t1155 = s2 * t73 - t1154;
+        let t1156 = (p.f_skin
+            * ((-t900 * t89 + 2.0 * t810 * t97 - 2.0 * t809 * t100) / t296)) / t297;
+        let t1157 = -0.5 * t900 * t102 - t89 * t1156;
+        let t1158 = qd[2] * c2 + t280;
+        let t1159 = -qd[3] * t899 + c3 * t1158 - s3 * t1154;
+        let t1160 = t899 * t107 + t1159;
+        let t1161 = t131 * t961;
+        let t1162 = qd[3] * t898 + s3 * t1158 + c3 * t1154;
+        let t1163 = -qd[4] * t961 - s4 * t1159 + c4 * t1162;
+        let t1164 = t1161 - t1163;
+        let t1165 = -2.0 * t1002 * t138;
+        let t1166 = 2.0 * t961 * t134 + t1165;
+        let t1167 = s6 * t961 - c6 * t1002;
+        let t1168 = qd[4] * t962 + c4 * t1159 + s4 * t1162;
+        let t1169 = t310 - qd[5] * t1003 - s5 * t1163;
+        let t1170 = -qd[6] * t1167 + c6 * t1168 - s6 * t1169;
+        let t1171 = u51 * (t1167 * t147 + t1003 * t143 - t1170);
+        let t1172 = -u80 * t1166 + t1171;
+        let t1173 = t1168 - t1002 * t146 + t1003 * t138;
+        let t1174 = c6 * t961 + s6 * t1002;
+        let t1175 = u51 * (2.0 * t1003 * t147 + 2.0 * t1174 * t188);
+        let t1176 = t316 - qd[5] * t1002 + c5 * t1163;
+        let t1177 = u51 * (t1176 + t1174 * t143 + t1167 * t188);
+        let t1178 = -c6 * t1175 - s6 * t1177;
+        let t1179 = u80 * t1173 + t1178;
+        let t1180 = s5 * t1172 + c5 * t1179;
+        let t1181 = u86 * t1164 + t1180;
+        let t1182 = t963 + 0.5 * t964;
+        let t1183 = (p.f_skin
+            * ((2.0 * t1182 * t212 + 2.0 * t901 * t216 + 2.0 * t902 * t219) / t347))
+            / t348;
+        let t1184 = t1182 * t221 - t212 * t1183;
+        let t1185 = u63 * t1160 + t1181 + t1184;
+        let t1186 = u68 * t1155 + t1157 + t1185;
+        let t1187 = -t64;
+        let t1188 = t1187 + s2 * t87 + c2 * t72;
+        let t1189 = -t809 * t102 - t100 * t1156;
+        let t1190 = t898 * t122;
+        let t1191 = t1187 + t961 * t137 + t962 * t124;
+        let t1192 = c5 * t1172 - s5 * t1179;
+        let t1193 = u86 * t1191 + t1192;
+        let t1194 = t962 * t137;
+        let t1195 = t1003 * t134 + t961 * t146;
+        let t1196 = t1195 - t1169;
+        let t1197 = -s6 * t1175 + c6 * t1177;
+        let t1198 = u80 * t1196 + t1197;
+        let t1199 = -2.0 * u86 * t1194 + t1198;
+        let t1200 = -2.0 * u63 * t1190 + s4 * t1199 + c4 * t1193 + t901 * t221
+            - t216 * t1183;
+        let t1201 = t64 + t898 * t106 + t899 * t122;
+        let t1202 = c4 * t1199 - s4 * t1193;
+        let t1203 = t902 * t221 - t219 * t1183;
+        let t1204 = u63 * t1201 + t1202 + t1203;
+        let t1205 = c3 * t1200 - s3 * t1204;
+        let t1206 = u68 * t1188 + t1189 + t1205;
+        let t1207 = c2 * t87;
+        let t1208 = -2.0 * u68 * t1207 + t810 * t102 - t97 * t1156 + s3 * t1200
+            + c3 * t1204;
+        let t1209 = c2 * t1208 - s2 * t1206;
+        let t1210 = -p.l2 * (c1 * (-2.0 * qd[1] * u97 + t1186) - s1 * t1209);
+        let t1211 = u93 * t899;
+        let t1212 = -2.0 * t294 - 2.0 * u0 * t1207;
+        let t1213 = -2.0 * t289 + u0 * t1188;
+        let t1214 = c3 * t1212 - s3 * t1213;
+        let t1215 = u40 * t1003;
+        let t1216 = s3 * t1212 - 2.0 * u1 * t1190 + c3 * t1213;
+        let t1217 = u1 * t1201 + t1214;
+        let t1218 = c4 * t1216 - s4 * t1217;
+        let t1219 = p.l10 * t1191 + p.l11 * (t131 * t962 - t1168) + t1218;
+        let t1220 = -2.0 * t93 + u0 * t1155;
+        let t1221 = t1220 + u1 * t1160;
+        let t1222 = t1221 + p.l10 * t1164 - p.l11 * (2.0 * t961 * t124 + 2.0 * t1194);
+        let t1223 = u77 * t1003 + 0.5 * u40 * t1167;
+        let t1224 = u79 * t1170 + 0.5 * (t1215 * t147 + t1003 * t403)
+            - (t1223 * t143 + t1167 * t429)
+            - u51 * (-p.l12 * t1166 + p.l13 * (t1195 + t1169) + s5 * t1222 + c5 * t1219);
+        let t1225 = u83 * t961 + u84 * t1003;
+        let t1226 = -2.0 * p.l10 * t1194 + p.l11 * (t1161 + t1163) + s4 * t1216
+            + c4 * t1217;
+        let t1227 = u84 * t961;
+        let t1228 = u79 * t1174;
+        let t1229 = 0.5 * u40 * t1176 + t1223 * t188 - (t1228 * t147 + t1003 * t425)
+            + t1174 * t429;
+        let t1230 = t1227 * t134 + t961 * t435 + u85 * t1169
+            - (t1225 * t146 + t1003 * t400) - u80 * t1226 + c6 * t1229;
+        let t1231 = p.l13 * t1171 - p.l12 * t1197 + t1230 - s6 * t1224;
+        let t1232 = u90 * t962;
+        let t1233 = u85 * t1002;
+        let t1234 = c5 * t1222 - s5 * t1219;
+        let t1235 = s6
+            * (p.l13 * (-t1002 * t134 + t961 * t138 - t1176) + p.l12 * t1173 + t1234);
+        let t1236 = -p.l13 * (2.0 * t1003 * t146 + t1165) + p.l12 * t1196 + t1226;
+        let t1237 = u77 * t1176 + t1228 * t143 + t1167 * t425
+            + 0.5 * u40 * (qd[6] * t1174 + s6 * t1168 + c6 * t1169)
+            - 0.5 * (t1174 * t403 + t1215 * t188) + u51 * (c6 * t1236 - t1235);
+        let t1238 = u84 * t1168 + t1225 * t138 - (-t1233 * t134 + t961 * t399)
+            - t1002 * t400 + t1237;
+        let t1239 = -p.l13 * t1178 + t1238;
+        let t1240 = t442 - t962 * t440 + t1232 * t124 + t961 * t446 + u89 * t1168
+            + u86 * t1218 + s5 * t1239;
+        let t1241 = p.l10 * t1192 + c5 * t1231 + t1240;
+        let t1242 = t397 + t1211 * t122 - u60 * t1162 + t898 * t454 - u63 * t1214
+            - u1 * t1202 + t1241 - 0.5 * u1 * t1203;
+        let t1243 = c2 * u96;
+        let t1244 = t390 - 2.0 * u68 * t289 - u65 * t1158 + c2 * t387 + t1243 * t72
+            + s2 * t460 + 0.5 * u0 * t1189;
+        let t1245 = t1244 + t1242 + u0 * t1205;
+        let t1246 = u89 * t961;
+        let t1247 = u83 * t1168 - t1233 * t146 - (-t1002 * t435 + t1227 * t138)
+            + t1003 * t399 + u84 * t1176;
+        let t1248 = t1247 + s6 * t1229 + u80 * t1234 + p.l12 * t1178 + c6 * t1224;
+        let t1249 = -t441 - t131 * t1232 + t1246 * t137 + t962 * t439 - p.l11 * t1192
+            + t1248;
+        let t1250 = u60 * t899;
+        let t1251 = -u86 * t1221 + u90 * t1163 - (t1246 * t124 + t961 * t439)
+            - s5 * t1231 + c5 * t1239;
+        let t1252 = p.l11 * t1198 - p.l10 * t1180 + t1251;
+        let t1253 = t455 + u93 * t1162 - (-t1250 * t122 + t898 * t396) + c4 * t1252;
+        let t1254 = s4 * t1249 + t1253;
+        let t1255 = -t107 * t1211 - t1250 * t106 + u63 * t1220 + t899 * t396 + u1 * t1181
+            + c4 * t1249 - s4 * t1252 + 0.5 * u1 * t1184;
+        let t1256 = s2 * u65;
+        let t1257 = 2.0 * u68 * t93 + u96 * t1154 - (-t1256 * t72 + s2 * t389)
+            - 0.5 * u0 * t1157;
+        let t1258 = t1257 + c3 * t1254 - u0 * t1185 - s3 * t1255;
+        let t1259 = t388 - t1243 * t73 - t1256 * t87 + c2 * t389 + s3 * t1254
             + c3 * t1255;
-        let t1258 = 2.0 * u68 * t93 + u95 * t1146 - (-t1214 * t72 + s2 * t474)
-            - 0.5 * u0 * t1188;
-        let t1259 = c3 * t1256 + t1258 - u0 * t1186 - s3 * t1255;
-        let t1260 = t558 + 2.0 * t387 + u97 * t67 + p.l5 * t1189 + c2 * t1257
-            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
-        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + u88 * t1164
-            + u85 * t1228 + p.l10 * t1200 + s5 * t1249;
-        let t1262 = c5 * t1243 + t1261;
-        let t1263 = t535 + t1253 * t122 - u60 * t1153 + t1152 * t445 - u63 * t1225
-            - u1 * t1204 - 0.5 * u1 * t1205;
-        let t1264 = t1262 + t1263;
-        let t1265 = t541 - 2.0 * u68 * t297 + c2 * t473 + t1215 * t72 - u65 * t1149
-            + s2 * t483 + 0.5 * u0 * t1208 + t1264;
-        let t1266 = u0 * t1207 + t1265;
-        let t1267 = s1 * (t552 - u97 * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
-        let t1268 = -(t1213 + t1267);
-        let t1269 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[1] * tanh[1]) + s2 * t1257
-            + c2 * t1259 + p.l4 * t1212;
-        let t1270 = -t1264;
-        let t1271 = u63 * t106;
+        let t1260 = t547 + 2.0 * t517 + u98 * t67 + p.l5 * t1186 + c2 * t1259
+            - s2 * t1258 - p.l4 * (s2 * t1208 + c2 * t1206);
+        let t1261 = s1 * (t513 - u98 * t64 + t1245 - p.l5 * t1209) + c1 * t1260;
+        let t1262 = -(t1210 + t1261);
+        let t1263 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[1] * tanh[1]) + c2 * t1258
+            + s2 * t1259 + p.l4 * t1209;
+        let t1264 = -t1242;
+        let t1265 = (p.f_skin * ((u0 * t100) / t296)) / t297;
+        let t1266 = 0.5 * u0 * t102 - t100 * t1265;
+        let t1267 = u63 * t107;
+        let t1268 = c5 * c6;
+        let t1269 = t1268 * t147;
+        let t1270 = s5 * t143;
+        let t1271 = t1269 + t1270;
         let t1272 = t120 - t121;
-        let t1273 = c4 * t1272 + t814;
-        let t1274 = t124 - t1273;
-        let t1275 = t135 + s4 * t1272;
-        let t1276 = s5 * t138;
-        let t1277 = c5 * t146;
-        let t1278 = t1276 + t1277;
-        let t1279 = t1275 + t1278;
-        let t1280 = s5 * t147;
-        let t1281 = c5 * s6;
-        let t1282 = t1281 * t188;
-        let t1283 = u51 * (2.0 * t1280 - 2.0 * t1282);
-        let t1284 = -c6 * t1283;
-        let t1285 = qd[5] * c5;
-        let t1286 = t1285 + c5 * t1273;
-        let t1287 = c5 * c6;
-        let t1288 = t1287 * t188;
-        let t1289 = t1281 * t143;
-        let t1290 = t1288 - t1289;
-        let t1291 = u51 * (t1286 + t1290);
-        let t1292 = t1284 - s6 * t1291;
-        let t1293 = u79 * t1279 + t1292;
-        let t1294 = qd[5] * s5;
-        let t1295 = -t1294;
-        let t1296 = t1295 - s5 * t1273;
-        let t1297 = qd[6] * t1287;
-        let t1298 = -t1297;
-        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
-        let t1300 = t1287 * t147;
-        let t1301 = s5 * t143;
-        let t1302 = t1300 + t1301;
-        let t1303 = u51 * (-t1299 + t1302);
-        let t1304 = c5 * t138;
-        let t1305 = u79 * t1304;
-        let t1306 = -2.0 * t1305;
-        let t1307 = t1306 + t1303;
-        let t1308 = s5 * t1307 + c5 * t1293;
-        let t1309 = u85 * t1274 + t1308;
-        let t1310 = c3 * u0;
-        let t1311 = u103 - s3 * u0;
-        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
-            / t294;
-        let t1313 = t212 * t1312;
-        let t1314 = 2.0 * t1271 + t1309 - t1313;
-        let t1315 = (p.f_skin * ((u0 * t100) / t347)) / t348;
-        let t1316 = t89 * t1315;
-        let t1317 = 2.0 * u68 * t72 - t1316 + t1314;
-        let t1318 = u63 * t107;
-        let t1319 = u85 * t131;
-        let t1320 = -2.0 * t1319;
-        let t1321 = s5 * t134;
-        let t1322 = t1321 - t1296;
-        let t1323 = -s6 * t1283;
-        let t1324 = t1323 + c6 * t1291;
-        let t1325 = u79 * t1322 + t1324;
-        let t1326 = t1320 + t1325;
-        let t1327 = c5 * t1307 - s5 * t1293;
-        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
-        let t1329 = c4 * t1326 - s4 * t1327;
-        let t1330 = t1311 * t221 - t219 * t1312;
-        let t1331 = t1329 + t1330;
-        let t1332 = c3 * t1328 - s3 * t1331;
-        let t1333 = 0.5 * u0 * t102 - t100 * t1315;
-        let t1334 = t1333 + t1332;
-        let t1335 = -2.0 * u68 * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
-        let t1336 = c2 * t1335 - s2 * t1334;
-        let t1337 = u86 * t137;
-        let t1338 = t1337 - t390;
-        let t1339 = c3 * t98;
-        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
-        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
-        let t1342 = t1341 + p.l11 * (t137 - t1275);
-        let t1343 = u0 * t72;
-        let t1344 = u1 * t106;
-        let t1345 = 2.0 * t1343 + 2.0 * t1344;
-        let t1346 = t1345 + p.l10 * t1274;
-        let t1347 = -s5 * t1342 + c5 * t1346;
-        let t1348 = u40 * t1287;
-        let t1349 = s5 * u76;
-        let t1350 = t1349 + 0.5 * t1348;
-        let t1351 = t1281 * t394;
-        let t1352 = s5 * t433;
-        let t1353 = u78 * t1281;
-        let t1354 = t1353 * t147;
-        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
-        let t1356 = 0.5 * u40 * t1286 + t1355;
-        let t1357 = s5 * t431;
-        let t1358 = c5 * u84;
-        let t1359 = t1358 * t146;
-        let t1360 = c5 * t430;
-        let t1361 = -t1360 + t1359 + t1357;
-        let t1362 = s5 * t393;
-        let t1363 = s5 * u40;
-        let t1364 = t1363 * t147;
-        let t1365 = t1287 * t394;
-        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
-        let t1367 = p.l12 * t1304;
-        let t1368 = -2.0 * t1367;
-        let t1369 = -u51 * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
-        let t1370 = u78 * t1299 + t1369 + t1366;
-        let t1371 = u82 * t1275 + u83 * t1286 + t1361 + u79 * t1347 + c6 * t1370
-            + s6 * t1356 + p.l12 * t1292;
-        let t1372 = t1338 + t1371 - p.l11 * t1327;
-        let t1373 = u90 * t106;
-        let t1374 = u86 * t124;
-        let t1375 = 2.0 * t466 - t1374;
-        let t1376 = s5 * t447;
-        let t1377 = s5 * u83;
-        let t1378 = t1377 * t146;
-        let t1379 = -(t1378 + t1376);
-        let t1380 = p.l10 * t131;
-        let t1381 = -2.0 * t1380;
-        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
-        let t1383 = u84 * t1296 - u79 * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
-            + c6 * t1356 - p.l12 * t1324;
-        let t1384 = c5 * t447;
-        let t1385 = t1377 * t138;
-        let t1386 = t1358 * t134;
-        let t1387 = -t1386 + t1385 + t1384;
-        let t1388 = c5 * t134;
-        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
-        let t1390 = s5 * t146;
-        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
-        let t1392 = qd[6] * t1281;
-        let t1393 = -t1392;
-        let t1394 = t1281 * t393;
-        let t1395 = t1363 * t188;
-        let t1396 = t1287 * t433;
-        let t1397 = t1353 * t143;
-        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
-        let t1399 = u76 * t1286 + 0.5 * u40 * (t1393 + s6 * t1275 + c6 * t1296) + t1398;
-        let t1400 = t1399 + u51 * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
-        let t1401 = u83 * t1275 + t1387 + t1400 - p.l13 * t1292;
-        let t1402 = u89 * t1273 - u85 * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
-            - p.l10 * t1308 - s5 * t1383;
-        let t1403 = 2.0 * u63 * t1343 + t1373 - (t444 + t445) + u1 * t1309 - s4 * t1402
-            - 0.5 * u1 * t1313;
-        let t1404 = c4 * t1372 + t1403;
-        let t1405 = u90 * t122;
-        let t1406 = -t1405 + u92 * t1272 + s4 * t1372 + c4 * t1402;
-        let t1407 = u93 * t87 - t483 + s3 * t1406 + c3 * t1404;
-        let t1408 = -u95 * t72 - 2.0 * t473 - u93 * t72 + c3 * t1406 + 0.5 * u0 * t1316
-            - s3 * t1404;
-        let t1409 = -u0 * t1314 + t1408;
-        let t1410 = -t856 + u88 * t1275 + u85 * t1341 + s5 * t1401 + p.l10 * t1327
-            + c5 * t1383;
-        let t1411 = 2.0 * u63 * t1339 - t785 - u60 * t1272 - u1 * t1329 + t1410
-            - 0.5 * u1 * t1330;
-        let t1412 = 0.5 * u0 * t1333 + t1411 + u0 * t1332;
-        let t1413 = c1
-            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
-            + s1 * (t1412 - p.l5 * t1336);
-        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
-        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
-        let t1416 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[2] * tanh[2]) + t1412;
-        let t1417 = -t1411;
-        let t1418 = u85 * t124;
-        let t1419 = t136 - t135;
-        let t1420 = s5 * t124;
-        let t1421 = t1294 - t1420;
-        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
-        let t1423 = u51 * (-t1300 - t1422 - t1301);
-        let t1424 = 2.0 * t1305 + t1423;
-        let t1425 = t1419 - t1276 - t1277;
-        let t1426 = u51 * (-2.0 * t1280 + 2.0 * t1282);
-        let t1427 = c5 * t124;
-        let t1428 = -t1285 + t1427;
-        let t1429 = u51 * (t1428 + t1289 - t1288);
-        let t1430 = -c6 * t1426 - s6 * t1429;
-        let t1431 = u79 * t1425 + t1430;
-        let t1432 = s5 * t1424 + c5 * t1431;
-        let t1433 = -2.0 * t1418 + t1432;
-        let t1434 = (p.f_skin * ((u1 * t219) / t293)) / t294;
-        let t1435 = t212 * t1434;
-        let t1436 = -2.0 * t1271 + t1433 - t1435;
-        let t1437 = -t1321;
-        let t1438 = t1437 - t1421;
-        let t1439 = -s6 * t1426 + c6 * t1429;
-        let t1440 = u79 * t1438 + t1439;
-        let t1441 = 2.0 * t1319 + t1440;
-        let t1442 = c5 * t1424 - s5 * t1431;
-        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
-        let t1444 = c4 * t1441 - s4 * t1442;
-        let t1445 = 0.5 * u1 * t221 - t219 * t1434;
-        let t1446 = t1444 + t1445;
-        let t1447 = c3 * t1443 - s3 * t1446;
-        let t1448 = s3 * t1443 + c3 * t1446;
-        let t1449 = -s2 * t1447 + c2 * t1448;
-        let t1450 = -t1349 - 0.5 * t1348;
-        let t1451 = c4 * t217;
-        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
-        let t1453 = p.l10 * t124;
-        let t1454 = -2.0 * t1344 - 2.0 * t1453;
-        let t1455 = -u51
-            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
-        let t1456 = u78 * t1422 + 0.5 * (-t1364 - t1362) + t1455
-            - (t1450 * t143 - t1365);
-        let t1457 = -s5 * t1452 + c5 * t1454;
-        let t1458 = 0.5 * u40 * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
-        let t1459 = u82 * t1419 + t1360 - t1359 + u83 * t1428 - t1357 + u79 * t1457
-            + s6 * t1458 + p.l12 * t1430;
-        let t1460 = c6 * t1456 + t1459;
-        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
-        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
-        let t1463 = -u79 * t1462 + u84 * t1421 - (-t1378 - t1376) + p.l13 * t1423
-            - p.l12 * t1439;
-        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
-        let t1465 = u89 * t124;
-        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
-        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
-        let t1468 = u76 * t1428 + t1397 + 0.5 * u40 * (t1392 + s6 * t1419 + c6 * t1421)
-            - t1396 - 0.5 * (t1394 - t1395);
-        let t1469 = t1468 + u51 * (t1466 + t1467);
-        let t1470 = u83 * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
-        let t1471 = -2.0 * t466 + 2.0 * u85 * t1344 + t1465 + t1374 + p.l11 * t1440
-            + c5 * t1470 - p.l10 * t1432;
-        let t1472 = -s5 * t1464 + t1471;
-        let t1473 = -t1373 - (t443 - t445) + u1 * t1433 - s4 * t1472 - 0.5 * u1 * t1435;
-        let t1474 = c4 * t1461 + t1473;
-        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
-        let t1476 = s3 * t1475 + c3 * t1474;
-        let t1477 = c3 * t1475 - u0 * t1436 - s3 * t1474;
-        let t1478 = 2.0 * u85 * t1451 + t856 + u88 * t1419 + c5 * t1464 + s5 * t1470
-            + p.l10 * t1442;
-        let t1479 = -u1 * t1444 + t1478 - 0.5 * u1 * t1445;
-        let t1480 = t1479 + u0 * t1447;
-        let t1481 = s1 * (t1480 - p.l5 * t1449)
+        let t1273 = t135 + s4 * t1272;
+        let t1274 = c4 * t1272 + t821;
+        let t1275 = qd[5] * s5;
+        let t1276 = -t1275;
+        let t1277 = t1276 - s5 * t1274;
+        let t1278 = qd[6] * t1268;
+        let t1279 = -t1278;
+        let t1280 = t1279 + c6 * t1273 - s6 * t1277;
+        let t1281 = u51 * (-t1280 + t1271);
+        let t1282 = c5 * t138;
+        let t1283 = u80 * t1282;
+        let t1284 = -2.0 * t1283;
+        let t1285 = t1284 + t1281;
+        let t1286 = s5 * t138;
+        let t1287 = c5 * t146;
+        let t1288 = t1286 + t1287;
+        let t1289 = t1273 + t1288;
+        let t1290 = s5 * t147;
+        let t1291 = c5 * s6;
+        let t1292 = t1291 * t188;
+        let t1293 = u51 * (2.0 * t1290 - 2.0 * t1292);
+        let t1294 = -c6 * t1293;
+        let t1295 = qd[5] * c5;
+        let t1296 = t1295 + c5 * t1274;
+        let t1297 = t1268 * t188;
+        let t1298 = t1291 * t143;
+        let t1299 = t1297 - t1298;
+        let t1300 = u51 * (t1296 + t1299);
+        let t1301 = t1294 - s6 * t1300;
+        let t1302 = u80 * t1289 + t1301;
+        let t1303 = c5 * t1285 - s5 * t1302;
+        let t1304 = u86 * t131;
+        let t1305 = -2.0 * t1304;
+        let t1306 = s5 * t134;
+        let t1307 = t1306 - t1277;
+        let t1308 = -s6 * t1293;
+        let t1309 = t1308 + c6 * t1300;
+        let t1310 = u80 * t1307 + t1309;
+        let t1311 = t1305 + t1310;
+        let t1312 = u105 + t969;
+        let t1313 = (p.f_skin * ((2.0 * t904 * t216 + 2.0 * t1312 * t219) / t347))
+            / t348;
+        let t1314 = -2.0 * t1267 + s4 * t1311 + c4 * t1303 + t904 * t221 - t216 * t1313;
+        let t1315 = c4 * t1311 - s4 * t1303;
+        let t1316 = t1312 * t221 - t219 * t1313;
+        let t1317 = t1315 + t1316;
+        let t1318 = c3 * t1314 - s3 * t1317;
+        let t1319 = t1266 + t1318;
+        let t1320 = -2.0 * u68 * t73 - t97 * t1265 + s3 * t1314 + c3 * t1317;
+        let t1321 = c2 * t1320 - s2 * t1319;
+        let t1322 = t89 * t1265;
+        let t1323 = u63 * t106;
+        let t1324 = t124 - t1274;
+        let t1325 = s5 * t1285 + c5 * t1302;
+        let t1326 = u86 * t1324 + t1325;
+        let t1327 = t212 * t1313;
+        let t1328 = 2.0 * t1323 + t1326 - t1327;
+        let t1329 = 2.0 * u68 * t72 - t1322 + t1328;
+        let t1330 = c3 * t98;
+        let t1331 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1332 = 2.0 * s4 * t1330 + c4 * t1331;
+        let t1333 = c5 * t400;
+        let t1334 = s5 * u84;
+        let t1335 = t1334 * t138;
+        let t1336 = c5 * u85;
+        let t1337 = t1336 * t134;
+        let t1338 = -t1337 + t1335 + t1333;
+        let t1339 = qd[6] * t1291;
+        let t1340 = -t1339;
+        let t1341 = t1291 * t403;
+        let t1342 = s5 * u40;
+        let t1343 = t1342 * t188;
+        let t1344 = t1268 * t425;
+        let t1345 = u79 * t1291;
+        let t1346 = t1345 * t143;
+        let t1347 = -t1346 + t1344 - 0.5 * (-t1341 + t1343);
+        let t1348 = t1332 + p.l11 * (t137 - t1273);
+        let t1349 = u0 * t72;
+        let t1350 = u1 * t106;
+        let t1351 = 2.0 * t1349 + 2.0 * t1350;
+        let t1352 = t1351 + p.l10 * t1324;
+        let t1353 = -s5 * t1348 + c5 * t1352;
+        let t1354 = c5 * t134;
+        let t1355 = s5 * t146;
+        let t1356 = -p.l13 * (2.0 * t1355 + 2.0 * t1282);
+        let t1357 = p.l10 * t131;
+        let t1358 = -2.0 * t1357;
+        let t1359 = -2.0 * c4 * t1330 + t1358 + s4 * t1331 + p.l11 * (t124 + t1274);
+        let t1360 = -s6 * (p.l13 * (t1354 - t1296) + t1353 + p.l12 * t1289)
+            + c6 * (t1359 + p.l12 * t1307 + t1356);
+        let t1361 = u77 * t1296 + 0.5 * u40 * (t1340 + s6 * t1273 + c6 * t1277) + t1347
+            + u51 * t1360;
+        let t1362 = u84 * t1273 + t1338 - p.l13 * t1301 + t1361;
+        let t1363 = s5 * t400;
+        let t1364 = t1334 * t146;
+        let t1365 = -(t1364 + t1363);
+        let t1366 = u40 * t1268;
+        let t1367 = s5 * u77;
+        let t1368 = t1367 + 0.5 * t1366;
+        let t1369 = t1291 * t429;
+        let t1370 = s5 * t425;
+        let t1371 = t1345 * t147;
+        let t1372 = t1368 * t188 - (-t1371 + t1370) - t1369;
+        let t1373 = 0.5 * u40 * t1296 + t1372;
+        let t1374 = p.l12 * t1282;
+        let t1375 = -2.0 * t1374;
+        let t1376 = s5 * t403;
+        let t1377 = t1342 * t147;
+        let t1378 = t1268 * t429;
+        let t1379 = 0.5 * (t1377 + t1376) - (t1368 * t143 + t1378);
+        let t1380 = u79 * t1280
+            - u51 * (p.l13 * (t1277 + t1306) + c5 * t1348 + s5 * t1352 + t1375) + t1379;
+        let t1381 = u85 * t1277 - u80 * t1359 + t1365 + p.l13 * t1281 - p.l12 * t1309
+            - s6 * t1380 + c6 * t1373;
+        let t1382 = -t878 + u89 * t1273 + u86 * t1332 + p.l10 * t1303 + s5 * t1362
+            + c5 * t1381;
+        let t1383 = 2.0 * u63 * t1330 - t763 - u60 * t1272 - u1 * t1315 + t1382
+            - 0.5 * u1 * t1316;
+        let t1384 = 0.5 * u0 * t1266 + t1383 + u0 * t1318;
+        let t1385 = u91 * t122;
+        let t1386 = u87 * t124;
+        let t1387 = 2.0 * t440 - t1386;
+        let t1388 = u90 * t1274 - u86 * t1351 + t1387 + p.l11 * t1310 - p.l10 * t1325
+            + c5 * t1362 - s5 * t1381;
+        let t1389 = u87 * t137;
+        let t1390 = t1389 - t446;
+        let t1391 = s5 * t399;
+        let t1392 = t1336 * t146;
+        let t1393 = c5 * t435;
+        let t1394 = -t1393 + t1392 + t1391;
+        let t1395 = u83 * t1273 + u84 * t1296 + t1394 + u80 * t1353 + p.l12 * t1301
+            + c6 * t1380 + s6 * t1373;
+        let t1396 = t1390 - p.l11 * t1303 + t1395;
+        let t1397 = -t1385 + u93 * t1272 + s4 * t1396 + c4 * t1388;
+        let t1398 = u91 * t106;
+        let t1399 = 2.0 * u63 * t1349 + t1398 - (t453 + t454) + u1 * t1326 + c4 * t1396
+            - s4 * t1388 - 0.5 * u1 * t1327;
+        let t1400 = -u96 * t72 - 2.0 * t387 - u94 * t72 + c3 * t1397 + 0.5 * u0 * t1322
+            - s3 * t1399;
+        let t1401 = -u0 * t1328 + t1400;
+        let t1402 = u94 * t87 - t460 + s3 * t1397 + c3 * t1399;
+        let t1403 = -c1
+            * (p.l5 * t1329 + c2 * t1402 - s2 * t1401
+                - p.l4 * (s2 * t1320 + c2 * t1319));
+        let t1404 = t629 * t1329 - s1 * (t1384 - p.l5 * t1321) + t1403;
+        let t1405 = -t560 * t1321 + t1404;
+        let t1406 = s2 * t1402 + c2 * t1401 + p.l4 * t1321;
+        let t1407 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[2] * tanh[2]) + t1384;
+        let t1408 = -t1383;
+        let t1409 = t136 - t135;
+        let t1410 = s5 * t124;
+        let t1411 = t1275 - t1410;
+        let t1412 = t1278 + c6 * t1409 - s6 * t1411;
+        let t1413 = u51 * (-t1269 - t1412 - t1270);
+        let t1414 = 2.0 * t1283 + t1413;
+        let t1415 = t1409 - t1287 - t1286;
+        let t1416 = u51 * (-2.0 * t1290 + 2.0 * t1292);
+        let t1417 = c5 * t124;
+        let t1418 = -t1295 + t1417;
+        let t1419 = u51 * (t1418 - t1297 + t1298);
+        let t1420 = -c6 * t1416 - s6 * t1419;
+        let t1421 = u80 * t1415 + t1420;
+        let t1422 = c5 * t1414 - s5 * t1421;
+        let t1423 = -t1306;
+        let t1424 = t1423 - t1411;
+        let t1425 = -s6 * t1416 + c6 * t1419;
+        let t1426 = u80 * t1424 + t1425;
+        let t1427 = 2.0 * t1304 + t1426;
+        let t1428 = (p.f_skin * ((u1 * t219) / t347)) / t348;
+        let t1429 = 2.0 * t1267 + s4 * t1427 + c4 * t1422 - t216 * t1428;
+        let t1430 = c4 * t1427 - s4 * t1422;
+        let t1431 = 0.5 * u1 * t221 - t219 * t1428;
+        let t1432 = t1430 + t1431;
+        let t1433 = c3 * t1429 - s3 * t1432;
+        let t1434 = s5 * t1414 + c5 * t1421;
+        let t1435 = u86 * t124;
+        let t1436 = -2.0 * t1435 + t1434;
+        let t1437 = t212 * t1428;
+        let t1438 = -2.0 * t1323 + t1436 - t1437;
+        let t1439 = s3 * t1429 + c3 * t1432;
+        let t1440 = c4 * t217;
+        let t1441 = 2.0 * t1440 + p.l11 * (-t137 - t1409);
+        let t1442 = p.l10 * t124;
+        let t1443 = -2.0 * t1350 - 2.0 * t1442;
+        let t1444 = -s5 * t1441 + c5 * t1443;
+        let t1445 = 2.0 * s4 * t217 + 2.0 * t1357;
+        let t1446 = c6 * (t1445 + p.l12 * t1424 - p.l13 * (-2.0 * t1355 - 2.0 * t1282));
+        let t1447 = -s6 * (p.l13 * (-t1354 - t1418) + t1444 + p.l12 * t1415) + t1446;
+        let t1448 = u77 * t1418 + 0.5 * u40 * (t1339 + s6 * t1409 + c6 * t1411) + t1346
+            - t1344 - 0.5 * (t1341 - t1343) + u51 * t1447;
+        let t1449 = u84 * t1409 + t1337 - t1335 - t1333 - p.l13 * t1420 + t1448;
+        let t1450 = -t1367 - 0.5 * t1366;
+        let t1451 = 0.5 * u40 * t1418 + t1450 * t188 - (t1371 - t1370) + t1369;
+        let t1452 = u79 * t1412 + 0.5 * (-t1377 - t1376)
+            - u51 * (p.l13 * (t1411 + t1423) + c5 * t1441 + s5 * t1443 + 2.0 * t1374)
+            - (t1450 * t143 - t1378);
+        let t1453 = -u80 * t1445 + u85 * t1411 - (-t1364 - t1363) + c6 * t1451
+            - s6 * t1452;
+        let t1454 = p.l13 * t1413 - p.l12 * t1425 + t1453;
+        let t1455 = u90 * t124;
+        let t1456 = -2.0 * t440 + 2.0 * u86 * t1350 + t1455 + t1386 + p.l11 * t1426
+            - s5 * t1454 + c5 * t1449;
+        let t1457 = -p.l10 * t1434 + t1456;
+        let t1458 = u83 * t1409 + u84 * t1418 - t1392 + t1393 - t1391 + u80 * t1444
+            + s6 * t1451;
+        let t1459 = p.l12 * t1420 + c6 * t1452 + t1458;
+        let t1460 = t446 - t1389 + t1459 - p.l11 * t1422;
+        let t1461 = t1385 + t798 + s4 * t1460 + c4 * t1457;
+        let t1462 = -t1398 - (t452 - t454) + u1 * t1436 + c4 * t1460 - s4 * t1457
+            - 0.5 * u1 * t1437;
+        let t1463 = c3 * t1461 - u0 * t1438 - s3 * t1462;
+        let t1464 = 2.0 * u86 * t1440 + t878 + u89 * t1409 + p.l10 * t1422 + c5 * t1454
+            + s5 * t1449;
+        let t1465 = -u1 * t1430 + t1464 - 0.5 * u1 * t1431;
+        let t1466 = t1465 + u0 * t1433;
+        let t1467 = s3 * t1461 + c3 * t1462;
+        let t1468 = t700 * t1438 + t703 * t1433 + t704 * t1439 + t698 * t1463
+            - t699 * t1467 - s1 * t1466;
+        let t1469 = t810 * t1439 - t809 * t1433 + c2 * t1463 + s2 * t1467;
+        let t1470 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[3] * tanh[3]) - t1465;
+        let t1471 = t1276 + t1410;
+        let t1472 = t1279 + t839 - s6 * t1471;
+        let t1473 = u51 * (-t1472 + t1271);
+        let t1474 = t1284 + t1473;
+        let t1475 = t137 + t1288;
+        let t1476 = t1295 - t1417;
+        let t1477 = u51 * (t1476 + t1299);
+        let t1478 = t1294 - s6 * t1477;
+        let t1479 = u80 * t1475 + t1478;
+        let t1480 = c5 * t1474 - s5 * t1479;
+        let t1481 = t1306 - t1471;
+        let t1482 = t1308 + c6 * t1477;
+        let t1483 = u80 * t1481 + t1482;
+        let t1484 = t1305 + t1483;
+        let t1485 = c4 * t1484 - s4 * t1480;
+        let t1486 = c5 * t1442;
+        let t1487 = -s6 * (2.0 * t1486 + p.l13 * (t1354 - t1476) + p.l12 * t1475)
+            + c6 * (t1358 + p.l12 * t1481 + t1356);
+        let t1488 = u77 * t1476 + 0.5 * u40 * (t1340 + t827 + c6 * t1471) + t1347
+            + u51 * t1487;
+        let t1489 = t872 + t1338 - p.l13 * t1478 + t1488;
+        let t1490 = 0.5 * u40 * t1476 + t1372;
+        let t1491 = u79 * t1472
+            - u51 * (2.0 * s5 * t1442 + p.l13 * (t1306 + t1471) + t1375) + t1379;
+        let t1492 = 2.0 * u80 * t1357 + u85 * t1471 + t1365 + p.l13 * t1473
+            - p.l12 * t1482 - s6 * t1491 + c6 * t1490;
+        let t1493 = p.l10 * t1480 + s5 * t1489 + c5 * t1492;
+        let t1494 = t1493 - u1 * t1485;
+        let t1495 = s4 * t1484 + c4 * t1480;
+        let t1496 = s5 * t1474 + c5 * t1479;
+        let t1497 = -t1455 + t1387 + p.l11 * t1483 - p.l10 * t1496 + c5 * t1489
+            - s5 * t1492;
+        let t1498 = t873 + 2.0 * u80 * t1486 + u84 * t1476 + t1394 + p.l12 * t1478
+            + c6 * t1491 + s6 * t1490;
+        let t1499 = t1390 - p.l11 * t1480 + t1498;
+        let t1500 = s4 * t1499 + c4 * t1497;
+        let t1501 = 2.0 * t1435 + t1496;
+        let t1502 = u1 * t1501 + c4 * t1499 - s4 * t1497;
+        let t1503 = t816 * t1501 + t819 * t1495 + t820 * t1485 - s1 * t1494
+            + t814 * t1500 + t813 * t1502;
+        let t1504 = -t900 * t1501 + t901 * t1495 + t902 * t1485 + t899 * t1500
+            + t898 * t1502;
+        let t1505 = -t905 * t1485 + t904 * t1495 + t1494;
+        let t1506 = -t1494;
+        let t1507 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[4] * tanh[4]) + t1493;
+        let t1508 = u51 * c6 * t188;
+        let t1509 = u51 * (t138 + c6 * t143 + s6 * t188);
+        let t1510 = -2.0 * c6 * t1508 - s6 * t1509;
+        let t1511 = -qd[6] * s6 + s6 * t146;
+        let t1512 = u51 * (s6 * t147 - t1511);
+        let t1513 = -2.0 * u80 * t134 + t1512;
+        let t1514 = c5 * t1513 - s5 * t1510;
+        let t1515 = c6 * u79;
+        let t1516 = 2.0 * u51 * c6 * p.l12 * t146 + t948
+            + 0.5 * u40 * (qd[6] * c6 - c6 * t146) - 0.5 * c6 * t403 + t1515 * t143
+            + s6 * t425;
+        let t1517 = u83 * t138 - t399 + t1516 - p.l13 * t1510;
+        let t1518 = -2.0 * s6 * t1508 + c6 * t1509;
+        let t1519 = s6 * u40;
+        let t1520 = 0.5 * t940 - t1515 * t147 + 0.5 * t1519 * t188 + c6 * t429;
+        let t1521 = 2.0 * p.l12 * u51 * t134 + u79 * t1511
+            - (0.5 * t1519 * t143 + s6 * t429);
+        let t1522 = -u85 * t146 + 2.0 * t435 - u83 * t146 + p.l13 * t1512 + c6 * t1520
+            - s6 * t1521;
+        let t1523 = -p.l12 * t1518 + t1522;
+        let t1524 = p.l10 * t1514 + s5 * t1517 + c5 * t1523;
+        let t1525 = 2.0 * u80 * t146 + t1518;
+        let t1526 = s5 * t1513 + c5 * t1510;
+        let t1527 = p.l11 * t1525 - p.l10 * t1526 + c5 * t1517 - s5 * t1523;
+        let t1528 = s6 * t1520 + c6 * t1521 + p.l12 * t1510;
+        let t1529 = t1528 - p.l11 * t1514;
+        let t1530 = t915 * t1525 + t911 * t1526 + t914 * t1514 + t908 * t1529
+            - s1 * t1524 + t909 * t1527;
+        let t1531 = t967 * t1525 + t965 * t1526 + t966 * t1514 + t961 * t1529
+            + t962 * t1527;
+        let t1532 = t972 * t1525 + t971 * t1514 + t1524;
+        let t1533 = t975 * t1525 - t974 * t1514 - t1524;
+        let t1534 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[5] * tanh[5]) + t1528;
+        let t1535 = u51 * t147;
+        let t1536 = c6 * t1535;
+        let t1537 = p.l13 * t1536;
+        let t1538 = u51 * t143;
+        let t1539 = s6 * t1535;
+        let t1540 = u77 * t188 - t425;
+        let t1541 = t403 - u79 * t143 - u77 * t143;
+        let t1542 = 2.0 * p.l12 * t1539 + 2.0 * p.l13 * t1538 + c6 * t1540 - s6 * t1541;
+        let t1543 = -2.0 * p.l12 * t1536 + s6 * t1540 + c6 * t1541;
+        let t1544 = -2.0 * t986 * t1539 - 2.0 * t1536 * t990 + 2.0 * t1538 * t989
+            + 2.0 * t978 * t1537 + t977 * t1542 + t908 * t1543;
+        let t1545 = -2.0 * t1008 * t1536 + 2.0 * t1007 * t1538 - 2.0 * t1004 * t1539
+            + 2.0 * t1003 * t1537 - t1002 * t1542 + t961 * t1543;
+        let t1546 = s5 * t1537;
+        let t1547 = c5 * t1542;
+        let t1548 = 2.0 * t1546 + t1547;
+        let t1549 = 2.0 * t1012 * t1536 + 2.0 * t1011 * t1538 - 2.0 * t972 * t1539
+            + t1548;
+        let t1550 = 2.0 * t1019 * t1536 + 2.0 * t1018 * t1538 - 2.0 * t975 * t1539
+            - 2.0 * t1546 - t1547;
+        let t1551 = 2.0 * t1022 * t1536 + 2.0 * t1021 * t1538 + t1548;
+        let t1552 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[6] * tanh[6]);
+        let t1553 = s0 * c1;
+        let t1554 = -c1 * t1553;
+        let t1555 = s0 * s1;
+        let t1556 = -c0 * c2 - s2 * t1555;
+        let t1557 = -c0 * s2 + c2 * t1555;
+        let t1558 = -s2 * t1556 + c2 * t1557;
+        let t1559 = -p.l5 * t1553;
+        let t1560 = u0 * t1553;
+        let t1561 = 0.5 * u0 * t1556;
+        let t1562 = c1 * (t1559 - 0.5 * s2 * t1560 - p.l4 * (c2 * t1556 + s2 * t1557))
+            + s1 * (t1561 - p.l5 * t1558);
+        let t1563 = -(-p.l2 * (t1554 - s1 * t1558) + t1562);
+        let t1564 = c0 * c1;
+        let t1565 = -c1 * t1564;
+        let t1566 = c0 * s1;
+        let t1567 = s0 * c2 - s2 * t1566;
+        let t1568 = s0 * s2 + c2 * t1566;
+        let t1569 = -s2 * t1567 + c2 * t1568;
+        let t1570 = -p.l5 * t1564;
+        let t1571 = u0 * t1564;
+        let t1572 = 0.5 * u0 * t1567;
+        let t1573 = c1 * (t1570 - 0.5 * s2 * t1571 - p.l4 * (c2 * t1567 + s2 * t1568))
+            + s1 * (t1572 - p.l5 * t1569);
+        let t1574 = -(-p.l2 * (t1565 - s1 * t1569) + t1573);
+        let t1575 = -s1 * c1;
+        let t1576 = -s2 * t698 - c2 * t699;
+        let t1577 = -s1 * p.l5;
+        let t1578 = c1 * (t1577 - 0.5 * s2 * t817 - p.l4 * (c2 * t698 - s2 * t699));
+        let t1579 = 0.5 * t815;
+        let t1580 = -(-p.l2 * (t1575 - s1 * t1576) + t1578
+            + s1 * (t1579 - p.l5 * t1576));
+        let t1581 = 0.5 * c2 * t1560 + p.l4 * t1558;
+        let t1582 = 0.5 * c2 * t1571 + p.l4 * t1569;
+        let t1583 = 0.5 * c2 * t817 + p.l4 * t1576;
+        let t1584 = c3 * t1556 + s3 * t1557;
+        let t1585 = -s3 * t1556 + c3 * t1557;
+        let t1586 = c3 * t1584 - s3 * t1585;
+        let t1587 = c3 * t1585 + s3 * t1584;
+        let t1588 = -s2 * t1586 + c2 * t1587;
+        let t1589 = u1 * t1553;
+        let t1590 = c3 * t1589;
+        let t1591 = t1560 + 0.5 * s3 * t1589;
+        let t1592 = u1 * t1585;
+        let t1593 = -0.5 * t1592 + u0 * t1586;
+        let t1594 = c1
+            * (t1559 - 0.5 * c2 * t1590 - s2 * t1591 - p.l4 * (c2 * t1586 + s2 * t1587))
+            + s1 * (t1593 - p.l5 * t1588);
+        let t1595 = -(-p.l2 * (t1554 - s1 * t1588) + t1594);
+        let t1596 = c3 * t1567 + s3 * t1568;
+        let t1597 = -s3 * t1567 + c3 * t1568;
+        let t1598 = c3 * t1596 - s3 * t1597;
+        let t1599 = c3 * t1597 + s3 * t1596;
+        let t1600 = -s2 * t1598 + c2 * t1599;
+        let t1601 = u1 * t1564;
+        let t1602 = c3 * t1601;
+        let t1603 = t1571 + 0.5 * s3 * t1601;
+        let t1604 = u1 * t1597;
+        let t1605 = -0.5 * t1604 + u0 * t1598;
+        let t1606 = c1
+            * (t1570 - 0.5 * c2 * t1602 - s2 * t1603 - p.l4 * (c2 * t1598 + s2 * t1599))
+            + s1 * (t1605 - p.l5 * t1600);
+        let t1607 = -(-p.l2 * (t1565 - s1 * t1600) + t1606);
+        let t1608 = c3 * t814 - s3 * t813;
+        let t1609 = c3 * t813 + s3 * t814;
+        let t1610 = -s2 * t1608 + c2 * t1609;
+        let t1611 = c3 * t912;
+        let t1612 = t817 + 0.5 * s3 * t912;
+        let t1613 = -0.5 * t910 + u0 * t1608;
+        let t1614 = c1
+            * (t1577 - 0.5 * c2 * t1611 - s2 * t1612 - p.l4 * (c2 * t1608 + s2 * t1609))
+            + s1 * (t1613 - p.l5 * t1610);
+        let t1615 = -(-p.l2 * (t1575 - s1 * t1610) + t1614);
+        let t1616 = -0.5 * s2 * t1590 + c2 * t1591 + p.l4 * t1588;
+        let t1617 = -0.5 * s2 * t1602 + c2 * t1603 + p.l4 * t1600;
+        let t1618 = -0.5 * s2 * t1611 + c2 * t1612 + p.l4 * t1610;
+        let t1619 = 0.5 * t1592;
+        let t1620 = 0.5 * t1604;
+        let t1621 = c4 * t1584 - s4 * t1585;
+        let t1622 = -s5 * t1553 + c5 * t1621;
+        let t1623 = -c5 * t1553 - s5 * t1621;
+        let t1624 = s4 * t1584 + c4 * t1585;
+        let t1625 = s6 * t1624 + c6 * t1623;
+        let t1626 = c6 * t1624 - s6 * t1623;
+        let t1627 = c6 * t1625 - s6 * t1626;
+        let t1628 = s5 * t1622 + c5 * t1627;
+        let t1629 = c5 * t1622 - s5 * t1627;
+        let t1630 = s6 * t1625 + c6 * t1626;
+        let t1631 = s4 * t1630 + c4 * t1629;
+        let t1632 = c4 * t1630 - s4 * t1629;
+        let t1633 = c3 * t1631 - s3 * t1632;
+        let t1634 = c3 * t1632 + s3 * t1631;
+        let t1635 = -s2 * t1633 + c2 * t1634;
+        let t1636 = -p.l14 * t1622 - p.l15 * t1625;
+        let t1637 = p.l15 * t1626;
+        let t1638 = s6 * t1637 + c6 * t1636 + p.l12 * t1627;
+        let t1639 = t1638 - p.l11 * t1629;
+        let t1640 = p.l13 * t1622 + c6 * t1637 - s6 * t1636 - p.l12 * t1630;
+        let t1641 = p.l14 * t1626;
+        let t1642 = t1641 - p.l13 * t1627;
+        let t1643 = p.l11 * t1630 + c5 * t1642 - p.l10 * t1628 - s5 * t1640;
+        let t1644 = u1 * t1628 + c4 * t1639 - s4 * t1643;
+        let t1645 = s4 * t1639 + c4 * t1643;
+        let t1646 = c3 * t1644 + s3 * t1645;
+        let t1647 = -u0 * t1628 - s3 * t1644 + c3 * t1645;
+        let t1648 = s5 * t1642 + p.l10 * t1629 + c5 * t1640;
+        let t1649 = t1648 - u1 * t1632;
+        let t1650 = t1649 + u0 * t1633;
+        let t1651 = s1 * (t1650 - p.l5 * t1635)
             + c1
-                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
-                    - p.l4 * (c2 * t1447 + s2 * t1448));
-        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
-        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
-        let t1484 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[3] * tanh[3]) - t1479;
-        let t1485 = t137 + t1278;
-        let t1486 = t1285 - t1427;
-        let t1487 = u51 * (t1486 + t1290);
-        let t1488 = t1284 - s6 * t1487;
-        let t1489 = u79 * t1485 + t1488;
-        let t1490 = t1295 + t1420;
-        let t1491 = t1298 + t830 - s6 * t1490;
-        let t1492 = u51 * (-t1491 + t1302);
-        let t1493 = t1306 + t1492;
-        let t1494 = s5 * t1493 + c5 * t1489;
-        let t1495 = 2.0 * t1418 + t1494;
-        let t1496 = t1321 - t1490;
-        let t1497 = t1323 + c6 * t1487;
-        let t1498 = u79 * t1496 + t1497;
-        let t1499 = t1320 + t1498;
-        let t1500 = c5 * t1493 - s5 * t1489;
-        let t1501 = s4 * t1499 + c4 * t1500;
-        let t1502 = c4 * t1499 - s4 * t1500;
-        let t1503 = c3 * t1501 - s3 * t1502;
-        let t1504 = c3 * t1502 + s3 * t1501;
-        let t1505 = -s2 * t1503 + c2 * t1504;
-        let t1506 = c5 * t1453;
-        let t1507 = 0.5 * u40 * t1486 + t1355;
-        let t1508 = u78 * t1491
-            - u51 * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
-        let t1509 = t874 + 2.0 * u79 * t1506 + u83 * t1486 + t1361 + c6 * t1508
-            + s6 * t1507 + p.l12 * t1488;
-        let t1510 = t1338 + t1509 - p.l11 * t1500;
-        let t1511 = 2.0 * u79 * t1380 + u84 * t1490 + t1379 + p.l13 * t1492 - s6 * t1508
-            + c6 * t1507 - p.l12 * t1497;
-        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
-        let t1513 = u76 * t1486 + 0.5 * u40 * (t1393 + t819 + c6 * t1490) + t1398;
-        let t1514 = t1513 + u51 * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
-        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
-        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
-            - s5 * t1511;
-        let t1517 = u1 * t1495 + c4 * t1510 - s4 * t1516;
-        let t1518 = s4 * t1510 + c4 * t1516;
-        let t1519 = c3 * t1517 + s3 * t1518;
-        let t1520 = -u0 * t1495 - s3 * t1517 + c3 * t1518;
-        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
-        let t1522 = -u1 * t1502 + t1521;
-        let t1523 = t1522 + u0 * t1503;
-        let t1524 = s1 * (t1523 - p.l5 * t1505)
+                * (p.l5 * t1628 - p.l4 * (c2 * t1633 + s2 * t1634) + c2 * t1646
+                    - s2 * t1647);
+        let t1652 = -(-p.l2 * (c1 * t1628 - s1 * t1635) + t1651);
+        let t1653 = c4 * t1596 - s4 * t1597;
+        let t1654 = -s5 * t1564 + c5 * t1653;
+        let t1655 = -c5 * t1564 - s5 * t1653;
+        let t1656 = s4 * t1596 + c4 * t1597;
+        let t1657 = s6 * t1656 + c6 * t1655;
+        let t1658 = c6 * t1656 - s6 * t1655;
+        let t1659 = c6 * t1657 - s6 * t1658;
+        let t1660 = s5 * t1654 + c5 * t1659;
+        let t1661 = c5 * t1654 - s5 * t1659;
+        let t1662 = s6 * t1657 + c6 * t1658;
+        let t1663 = s4 * t1662 + c4 * t1661;
+        let t1664 = c4 * t1662 - s4 * t1661;
+        let t1665 = c3 * t1663 - s3 * t1664;
+        let t1666 = c3 * t1664 + s3 * t1663;
+        let t1667 = -s2 * t1665 + c2 * t1666;
+        let t1668 = -p.l14 * t1654 - p.l15 * t1657;
+        let t1669 = p.l15 * t1658;
+        let t1670 = s6 * t1669 + c6 * t1668 + p.l12 * t1659;
+        let t1671 = t1670 - p.l11 * t1661;
+        let t1672 = p.l13 * t1654 + c6 * t1669 - s6 * t1668 - p.l12 * t1662;
+        let t1673 = p.l14 * t1658;
+        let t1674 = t1673 - p.l13 * t1659;
+        let t1675 = p.l11 * t1662 + c5 * t1674 - p.l10 * t1660 - s5 * t1672;
+        let t1676 = u1 * t1660 + c4 * t1671 - s4 * t1675;
+        let t1677 = s4 * t1671 + c4 * t1675;
+        let t1678 = c3 * t1676 + s3 * t1677;
+        let t1679 = -u0 * t1660 - s3 * t1676 + c3 * t1677;
+        let t1680 = s5 * t1674 + p.l10 * t1661 + c5 * t1672;
+        let t1681 = t1680 - u1 * t1664;
+        let t1682 = t1681 + u0 * t1665;
+        let t1683 = s1 * (t1682 - p.l5 * t1667)
             + c1
-                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
-                    - s2 * t1520);
-        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
-        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
-        let t1527 = -t1522;
-        let t1528 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[4] * tanh[4]) + t1521;
-        let t1529 = u51 * c6 * t188;
-        let t1530 = u51 * (t138 + s6 * t188 + c6 * t143);
-        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
-        let t1532 = -qd[6] * s6 + s6 * t146;
-        let t1533 = u51 * (s6 * t147 - t1532);
-        let t1534 = -2.0 * u79 * t134 + t1533;
-        let t1535 = s5 * t1534 + c5 * t1531;
-        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
-        let t1537 = 2.0 * u79 * t146 + t1536;
-        let t1538 = c5 * t1534 - s5 * t1531;
-        let t1539 = s4 * t1537 + c4 * t1538;
-        let t1540 = c4 * t1537 - s4 * t1538;
-        let t1541 = c3 * t1539 - s3 * t1540;
-        let t1542 = c3 * t1540 + s3 * t1539;
-        let t1543 = -s2 * t1541 + c2 * t1542;
-        let t1544 = s6 * u40;
-        let t1545 = c6 * u78;
-        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
-        let t1547 = 2.0 * p.l12 * u51 * t134 + u78 * t1532
-            - (0.5 * t1544 * t143 + s6 * t394);
-        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
-        let t1549 = t1548 - p.l11 * t1538;
-        let t1550 = -u84 * t146 + 2.0 * t430 - u82 * t146 + p.l13 * t1533 + c6 * t1546
-            - p.l12 * t1536;
-        let t1551 = -s6 * t1547 + t1550;
-        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
-            + 0.5 * u40 * (qd[6] * c6 - c6 * t146) + s6 * t433;
-        let t1553 = 2.0 * u51 * c6 * p.l12 * t146 + t1552;
-        let t1554 = u82 * t138 - t431 + t1553 - p.l13 * t1531;
-        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
-        let t1556 = u1 * t1535 + c4 * t1549 - s4 * t1555;
-        let t1557 = s4 * t1549 + c4 * t1555;
-        let t1558 = c3 * t1556 + s3 * t1557;
-        let t1559 = -u0 * t1535 - s3 * t1556 + c3 * t1557;
-        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
-        let t1561 = -u1 * t1540 + t1560;
-        let t1562 = t1561 + u0 * t1541;
-        let t1563 = s1 * (t1562 - p.l5 * t1543)
+                * (p.l5 * t1660 - p.l4 * (c2 * t1665 + s2 * t1666) + c2 * t1678
+                    - s2 * t1679);
+        let t1684 = -(-p.l2 * (c1 * t1660 - s1 * t1667) + t1683);
+        let t1685 = c6 * t1042 - s6 * t1050;
+        let t1686 = s5 * t978 + c5 * t1685;
+        let t1687 = c5 * t978 - s5 * t1685;
+        let t1688 = s6 * t1042 + c6 * t1050;
+        let t1689 = s4 * t1688 + c4 * t1687;
+        let t1690 = c4 * t1688 - s4 * t1687;
+        let t1691 = c3 * t1689 - s3 * t1690;
+        let t1692 = c3 * t1690 + s3 * t1689;
+        let t1693 = -s2 * t1691 + c2 * t1692;
+        let t1694 = -p.l14 * t978 - p.l15 * t1042;
+        let t1695 = p.l15 * t1050;
+        let t1696 = s6 * t1695 + c6 * t1694 + p.l12 * t1685;
+        let t1697 = t1696 - p.l11 * t1687;
+        let t1698 = p.l13 * t978 + c6 * t1695 - s6 * t1694 - p.l12 * t1688;
+        let t1699 = p.l14 * t1050;
+        let t1700 = t1699 - p.l13 * t1685;
+        let t1701 = p.l11 * t1688 + c5 * t1700 - p.l10 * t1686 - s5 * t1698;
+        let t1702 = u1 * t1686 + c4 * t1697 - s4 * t1701;
+        let t1703 = s4 * t1697 + c4 * t1701;
+        let t1704 = c3 * t1702 + s3 * t1703;
+        let t1705 = -u0 * t1686 - s3 * t1702 + c3 * t1703;
+        let t1706 = s5 * t1700 + p.l10 * t1687 + c5 * t1698;
+        let t1707 = t1706 - u1 * t1690;
+        let t1708 = t1707 + u0 * t1691;
+        let t1709 = s1 * (t1708 - p.l5 * t1693)
             + c1
-                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
-                    - s2 * t1559);
-        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
-        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
-        let t1566 = -t1561;
-        let t1567 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[5] * tanh[5]) + t1548;
-        let t1568 = u51 * t147;
-        let t1569 = s6 * t1568;
-        let t1570 = c6 * t1568;
-        let t1571 = u51 * t143;
-        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
-        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
-        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
-        let t1575 = c3 * t1574 - s3 * t1573;
-        let t1576 = s3 * t1574 + c3 * t1573;
-        let t1577 = -s2 * t1575 + c2 * t1576;
-        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
-        let t1579 = u76 * t188 - t433;
-        let t1580 = t393 - u78 * t143 - u76 * t143;
-        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
-        let t1582 = -p.l11 * t1572 + t1581;
-        let t1583 = p.l13 * t1570;
-        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
-        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
-        let t1586 = u1 * t1578 + c4 * t1582 - s4 * t1585;
-        let t1587 = s4 * t1582 + c4 * t1585;
-        let t1588 = c3 * t1586 + s3 * t1587;
-        let t1589 = -u0 * t1578 - s3 * t1586 + c3 * t1587;
-        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
-        let t1591 = -u1 * t1573 + t1590;
-        let t1592 = u0 * t1575 + t1591;
-        let t1593 = s1 * (t1592 - p.l5 * t1577)
-            + c1
-                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
-                    - s2 * t1589);
-        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
-        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
-        let t1596 = -t1591;
-        let t1597 = p.b_joint + p.fc_joint * u71 * (1.0 - tanh[6] * tanh[6]);
-        let t1598 = s0 * c1;
-        let t1599 = -c1 * t1598;
-        let t1600 = s0 * s1;
-        let t1601 = -c0 * c2 - s2 * t1600;
-        let t1602 = -c0 * s2 + c2 * t1600;
-        let t1603 = -s2 * t1601 + c2 * t1602;
-        let t1604 = -p.l5 * t1598;
-        let t1605 = u0 * t1598;
-        let t1606 = 0.5 * u0 * t1601;
-        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
-            + s1 * (t1606 - p.l5 * t1603);
-        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
-        let t1609 = c0 * c1;
-        let t1610 = -c1 * t1609;
-        let t1611 = c0 * s1;
-        let t1612 = s0 * c2 - s2 * t1611;
-        let t1613 = s0 * s2 + c2 * t1611;
-        let t1614 = -s2 * t1612 + c2 * t1613;
-        let t1615 = -p.l5 * t1609;
-        let t1616 = u0 * t1609;
-        let t1617 = 0.5 * u0 * t1612;
-        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
-            + s1 * (t1617 - p.l5 * t1614);
-        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
-        let t1620 = -s1 * c1;
-        let t1621 = -s2 * t999 - c2 * t995;
-        let t1622 = -t1038;
-        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
-        let t1624 = 0.5 * t1032;
-        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
-            + s1 * (t1624 - p.l5 * t1621));
-        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
-        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
-        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
-        let t1629 = c3 * t1601 + s3 * t1602;
-        let t1630 = -s3 * t1601 + c3 * t1602;
-        let t1631 = c3 * t1629 - s3 * t1630;
-        let t1632 = c3 * t1630 + s3 * t1629;
-        let t1633 = -s2 * t1631 + c2 * t1632;
-        let t1634 = u1 * t1598;
-        let t1635 = c3 * t1634;
-        let t1636 = t1605 + 0.5 * s3 * t1634;
-        let t1637 = u1 * t1630;
-        let t1638 = -0.5 * t1637 + u0 * t1631;
-        let t1639 = c1
-            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
-            + s1 * (t1638 - p.l5 * t1633);
-        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
-        let t1641 = c3 * t1612 + s3 * t1613;
-        let t1642 = -s3 * t1612 + c3 * t1613;
-        let t1643 = c3 * t1641 - s3 * t1642;
-        let t1644 = c3 * t1642 + s3 * t1641;
-        let t1645 = -s2 * t1643 + c2 * t1644;
-        let t1646 = u1 * t1609;
-        let t1647 = c3 * t1646;
-        let t1648 = t1616 + 0.5 * s3 * t1646;
-        let t1649 = u1 * t1642;
-        let t1650 = -0.5 * t1649 + u0 * t1643;
-        let t1651 = c1
-            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
-            + s1 * (t1650 - p.l5 * t1645);
-        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
-        let t1653 = c3 * t1000 - s3 * t1004;
-        let t1654 = c3 * t1004 + s3 * t1000;
-        let t1655 = -s2 * t1653 + c2 * t1654;
-        let t1656 = c3 * t1044;
-        let t1657 = t1036 + 0.5 * s3 * t1044;
-        let t1658 = -0.5 * t1033 + u0 * t1653;
-        let t1659 = c1
-            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
-            + s1 * (t1658 - p.l5 * t1655);
-        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
-        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
-        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
-        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
-        let t1664 = 0.5 * t1637;
-        let t1665 = 0.5 * t1649;
-        let t1666 = c4 * t1629 - s4 * t1630;
-        let t1667 = -s5 * t1598 + c5 * t1666;
-        let t1668 = -c5 * t1598 - s5 * t1666;
-        let t1669 = s4 * t1629 + c4 * t1630;
-        let t1670 = s6 * t1669 + c6 * t1668;
-        let t1671 = c6 * t1669 - s6 * t1668;
-        let t1672 = c6 * t1670 - s6 * t1671;
-        let t1673 = s5 * t1667 + c5 * t1672;
-        let t1674 = c5 * t1667 - s5 * t1672;
-        let t1675 = s6 * t1670 + c6 * t1671;
-        let t1676 = s4 * t1675 + c4 * t1674;
-        let t1677 = c4 * t1675 - s4 * t1674;
-        let t1678 = c3 * t1676 - s3 * t1677;
-        let t1679 = c3 * t1677 + s3 * t1676;
-        let t1680 = -s2 * t1678 + c2 * t1679;
-        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
-        let t1682 = p.l15 * t1671;
-        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
-        let t1684 = t1683 - p.l11 * t1674;
-        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
-        let t1686 = p.l14 * t1671;
-        let t1687 = t1686 - p.l13 * t1672;
-        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
-        let t1689 = u1 * t1673 + c4 * t1684 - s4 * t1688;
-        let t1690 = s4 * t1684 + c4 * t1688;
-        let t1691 = c3 * t1689 + s3 * t1690;
-        let t1692 = -u0 * t1673 - s3 * t1689 + c3 * t1690;
-        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
-        let t1694 = t1693 - u1 * t1677;
-        let t1695 = t1694 + u0 * t1678;
-        let t1696 = s1 * (t1695 - p.l5 * t1680)
-            + c1
-                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
-                    - s2 * t1692);
-        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
-        let t1698 = c4 * t1641 - s4 * t1642;
-        let t1699 = -s5 * t1609 + c5 * t1698;
-        let t1700 = -c5 * t1609 - s5 * t1698;
-        let t1701 = s4 * t1641 + c4 * t1642;
-        let t1702 = s6 * t1701 + c6 * t1700;
-        let t1703 = c6 * t1701 - s6 * t1700;
-        let t1704 = c6 * t1702 - s6 * t1703;
-        let t1705 = s5 * t1699 + c5 * t1704;
-        let t1706 = c5 * t1699 - s5 * t1704;
-        let t1707 = s6 * t1702 + c6 * t1703;
-        let t1708 = s4 * t1707 + c4 * t1706;
-        let t1709 = c4 * t1707 - s4 * t1706;
-        let t1710 = c3 * t1708 - s3 * t1709;
-        let t1711 = c3 * t1709 + s3 * t1708;
-        let t1712 = -s2 * t1710 + c2 * t1711;
-        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
-        let t1714 = p.l15 * t1703;
-        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
-        let t1716 = t1715 - p.l11 * t1706;
-        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
-        let t1718 = p.l14 * t1703;
-        let t1719 = t1718 - p.l13 * t1704;
-        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
-        let t1721 = u1 * t1705 + c4 * t1716 - s4 * t1720;
-        let t1722 = s4 * t1716 + c4 * t1720;
-        let t1723 = c3 * t1721 + s3 * t1722;
-        let t1724 = -u0 * t1705 - s3 * t1721 + c3 * t1722;
-        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
-        let t1726 = t1725 - u1 * t1709;
-        let t1727 = t1726 + u0 * t1710;
-        let t1728 = s1 * (t1727 - p.l5 * t1712)
-            + c1
-                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
-                    - s2 * t1724);
-        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
-        let t1730 = c6 * t1015 - s6 * t1023;
-        let t1731 = s5 * t1014 + c5 * t1730;
-        let t1732 = c5 * t1014 - s5 * t1730;
-        let t1733 = s6 * t1015 + c6 * t1023;
-        let t1734 = s4 * t1733 + c4 * t1732;
-        let t1735 = c4 * t1733 - s4 * t1732;
-        let t1736 = c3 * t1734 - s3 * t1735;
-        let t1737 = c3 * t1735 + s3 * t1734;
-        let t1738 = -s2 * t1736 + c2 * t1737;
-        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
-        let t1740 = p.l15 * t1023;
-        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
-        let t1742 = t1741 - p.l11 * t1732;
-        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
-        let t1744 = p.l14 * t1023;
-        let t1745 = t1744 - p.l13 * t1730;
-        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
-        let t1747 = u1 * t1731 + c4 * t1742 - s4 * t1746;
-        let t1748 = s4 * t1742 + c4 * t1746;
-        let t1749 = c3 * t1747 + s3 * t1748;
-        let t1750 = -u0 * t1731 - s3 * t1747 + c3 * t1748;
-        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
-        let t1752 = t1751 - u1 * t1735;
-        let t1753 = t1752 + u0 * t1736;
-        let t1754 = s1 * (t1753 - p.l5 * t1738)
-            + c1
-                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
-                    - s2 * t1750);
-        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
-        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
-        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
-        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
-        let t1759 = -t1694;
-        let t1760 = -t1726;
-        let t1761 = -t1752;
+                * (p.l5 * t1686 - p.l4 * (c2 * t1691 + s2 * t1692) + c2 * t1704
+                    - s2 * t1705);
+        let t1710 = -(-p.l2 * (c1 * t1686 - s1 * t1693) + t1709);
+        let t1711 = p.l4 * t1635 + s2 * t1646 + c2 * t1647;
+        let t1712 = p.l4 * t1667 + s2 * t1678 + c2 * t1679;
+        let t1713 = p.l4 * t1693 + s2 * t1704 + c2 * t1705;
+        let t1714 = -t1649;
+        let t1715 = -t1681;
+        let t1716 = -t1707;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t567;
-                m[(0, 2)] = t702;
-                m[(0, 3)] = t809;
-                m[(0, 4)] = t895;
-                m[(0, 5)] = t954;
-                m[(0, 6)] = t990;
+                m[(0, 1)] = t556;
+                m[(0, 2)] = t695;
+                m[(0, 3)] = t808;
+                m[(0, 4)] = t897;
+                m[(0, 5)] = t960;
+                m[(0, 6)] = t1001;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t569;
-                m[(1, 2)] = t703;
-                m[(1, 3)] = t810;
-                m[(1, 4)] = t896;
-                m[(1, 5)] = t955;
-                m[(1, 6)] = t991;
+                m[(1, 1)] = t558;
+                m[(1, 2)] = t696;
+                m[(1, 3)] = t811;
+                m[(1, 4)] = t903;
+                m[(1, 5)] = t968;
+                m[(1, 6)] = t1009;
                 m[(2, 0)] = t59;
-                m[(2, 1)] = t564;
-                m[(2, 2)] = t701;
-                m[(2, 3)] = t807;
-                m[(2, 4)] = t893;
-                m[(2, 5)] = t952;
-                m[(2, 6)] = t988;
+                m[(2, 1)] = t553;
+                m[(2, 2)] = t678;
+                m[(2, 3)] = t806;
+                m[(2, 4)] = t906;
+                m[(2, 5)] = t973;
+                m[(2, 6)] = t1016;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t570;
-                m[(3, 2)] = t704;
-                m[(3, 3)] = t811;
-                m[(3, 4)] = t897;
-                m[(3, 5)] = t956;
-                m[(3, 6)] = t992;
+                m[(3, 1)] = t559;
+                m[(3, 2)] = t697;
+                m[(3, 3)] = t812;
+                m[(3, 4)] = t907;
+                m[(3, 5)] = t976;
+                m[(3, 6)] = t1020;
                 m[(4, 0)] = t57;
-                m[(4, 1)] = t560;
-                m[(4, 2)] = t698;
-                m[(4, 3)] = t805;
-                m[(4, 4)] = t891;
-                m[(4, 5)] = t950;
-                m[(4, 6)] = t986;
-                m[(5, 0)] = t47;
-                m[(5, 1)] = t517;
-                m[(5, 2)] = t674;
-                m[(5, 3)] = t783;
-                m[(5, 4)] = t871;
-                m[(5, 5)] = t935;
-                m[(5, 6)] = t976;
-                m[(6, 0)] = t50;
-                m[(6, 1)] = t530;
-                m[(6, 2)] = t683;
-                m[(6, 3)] = t794;
-                m[(6, 4)] = t881;
-                m[(6, 5)] = t943;
-                m[(6, 6)] = t979;
+                m[(4, 1)] = t550;
+                m[(4, 2)] = t672;
+                m[(4, 3)] = t803;
+                m[(4, 4)] = t894;
+                m[(4, 5)] = t956;
+                m[(4, 6)] = t1023;
+                m[(5, 0)] = t51;
+                m[(5, 1)] = t449;
+                m[(5, 2)] = t683;
+                m[(5, 3)] = t795;
+                m[(5, 4)] = t890;
+                m[(5, 5)] = t958;
+                m[(5, 6)] = t1000;
+                m[(6, 0)] = t45;
+                m[(6, 1)] = t427;
+                m[(6, 2)] = t669;
+                m[(6, 3)] = t780;
+                m[(6, 4)] = t884;
+                m[(6, 5)] = t946;
+                m[(6, 6)] = t994;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1143;
-                m[(0, 1)] = t1268;
-                m[(0, 2)] = t1414;
-                m[(0, 3)] = t1482;
-                m[(0, 4)] = t1525;
-                m[(0, 5)] = t1564;
-                m[(0, 6)] = t1594;
-                m[(1, 0)] = t1144;
-                m[(1, 1)] = t1269;
-                m[(1, 2)] = t1415;
-                m[(1, 3)] = t1483;
-                m[(1, 4)] = t1526;
-                m[(1, 5)] = t1565;
-                m[(1, 6)] = t1595;
-                m[(2, 0)] = t1140;
-                m[(2, 1)] = t1266;
-                m[(2, 2)] = t1416;
-                m[(2, 3)] = t1480;
-                m[(2, 4)] = t1523;
-                m[(2, 5)] = t1562;
-                m[(2, 6)] = t1592;
-                m[(3, 0)] = t1145;
-                m[(3, 1)] = t1270;
-                m[(3, 2)] = t1417;
-                m[(3, 3)] = t1484;
-                m[(3, 4)] = t1527;
-                m[(3, 5)] = t1566;
-                m[(3, 6)] = t1596;
-                m[(4, 0)] = t1136;
-                m[(4, 1)] = t1262;
-                m[(4, 2)] = t1410;
-                m[(4, 3)] = t1478;
-                m[(4, 4)] = t1528;
-                m[(4, 5)] = t1560;
-                m[(4, 6)] = t1590;
-                m[(5, 0)] = t1104;
-                m[(5, 1)] = t1238;
-                m[(5, 2)] = t1371;
-                m[(5, 3)] = t1460;
-                m[(5, 4)] = t1509;
-                m[(5, 5)] = t1567;
-                m[(5, 6)] = t1581;
-                m[(6, 0)] = t1116;
-                m[(6, 1)] = t1247;
-                m[(6, 2)] = t1400;
-                m[(6, 3)] = t1469;
-                m[(6, 4)] = t1514;
-                m[(6, 5)] = t1553;
-                m[(6, 6)] = t1597;
+                m[(0, 0)] = t1151;
+                m[(0, 1)] = t1262;
+                m[(0, 2)] = t1405;
+                m[(0, 3)] = t1468;
+                m[(0, 4)] = t1503;
+                m[(0, 5)] = t1530;
+                m[(0, 6)] = t1544;
+                m[(1, 0)] = t1152;
+                m[(1, 1)] = t1263;
+                m[(1, 2)] = t1406;
+                m[(1, 3)] = t1469;
+                m[(1, 4)] = t1504;
+                m[(1, 5)] = t1531;
+                m[(1, 6)] = t1545;
+                m[(2, 0)] = t1131;
+                m[(2, 1)] = t1245;
+                m[(2, 2)] = t1407;
+                m[(2, 3)] = t1466;
+                m[(2, 4)] = t1505;
+                m[(2, 5)] = t1532;
+                m[(2, 6)] = t1549;
+                m[(3, 0)] = t1153;
+                m[(3, 1)] = t1264;
+                m[(3, 2)] = t1408;
+                m[(3, 3)] = t1470;
+                m[(3, 4)] = t1506;
+                m[(3, 5)] = t1533;
+                m[(3, 6)] = t1550;
+                m[(4, 0)] = t1129;
+                m[(4, 1)] = t1241;
+                m[(4, 2)] = t1382;
+                m[(4, 3)] = t1464;
+                m[(4, 4)] = t1507;
+                m[(4, 5)] = t1524;
+                m[(4, 6)] = t1551;
+                m[(5, 0)] = t1138;
+                m[(5, 1)] = t1248;
+                m[(5, 2)] = t1395;
+                m[(5, 3)] = t1459;
+                m[(5, 4)] = t1498;
+                m[(5, 5)] = t1534;
+                m[(5, 6)] = t1543;
+                m[(6, 0)] = t1118;
+                m[(6, 1)] = t1237;
+                m[(6, 2)] = t1361;
+                m[(6, 3)] = t1448;
+                m[(6, 4)] = t1488;
+                m[(6, 5)] = t1516;
+                m[(6, 6)] = t1552;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1608;
-                    m[(0, 1)] = t1619;
-                    m[(0, 2)] = t1625;
-                    m[(1, 0)] = t1626;
-                    m[(1, 1)] = t1627;
-                    m[(1, 2)] = t1628;
-                    m[(2, 0)] = t1606;
-                    m[(2, 1)] = t1617;
-                    m[(2, 2)] = t1624;
+                    m[(0, 0)] = t1563;
+                    m[(0, 1)] = t1574;
+                    m[(0, 2)] = t1580;
+                    m[(1, 0)] = t1581;
+                    m[(1, 1)] = t1582;
+                    m[(1, 2)] = t1583;
+                    m[(2, 0)] = t1561;
+                    m[(2, 1)] = t1572;
+                    m[(2, 2)] = t1579;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1640;
-                    m[(0, 1)] = t1652;
-                    m[(0, 2)] = t1660;
-                    m[(1, 0)] = t1661;
-                    m[(1, 1)] = t1662;
-                    m[(1, 2)] = t1663;
-                    m[(2, 0)] = t1638;
-                    m[(2, 1)] = t1650;
-                    m[(2, 2)] = t1658;
-                    m[(3, 0)] = t1664;
-                    m[(3, 1)] = t1665;
-                    m[(3, 2)] = t1034;
+                    m[(0, 0)] = t1595;
+                    m[(0, 1)] = t1607;
+                    m[(0, 2)] = t1615;
+                    m[(1, 0)] = t1616;
+                    m[(1, 1)] = t1617;
+                    m[(1, 2)] = t1618;
+                    m[(2, 0)] = t1593;
+                    m[(2, 1)] = t1605;
+                    m[(2, 2)] = t1613;
+                    m[(3, 0)] = t1619;
+                    m[(3, 1)] = t1620;
+                    m[(3, 2)] = t1058;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1697;
-                    m[(0, 1)] = t1729;
-                    m[(0, 2)] = t1755;
-                    m[(1, 0)] = t1756;
-                    m[(1, 1)] = t1757;
-                    m[(1, 2)] = t1758;
-                    m[(2, 0)] = t1695;
-                    m[(2, 1)] = t1727;
-                    m[(2, 2)] = t1753;
-                    m[(3, 0)] = t1759;
-                    m[(3, 1)] = t1760;
-                    m[(3, 2)] = t1761;
-                    m[(4, 0)] = t1693;
-                    m[(4, 1)] = t1725;
-                    m[(4, 2)] = t1751;
-                    m[(5, 0)] = t1683;
-                    m[(5, 1)] = t1715;
-                    m[(5, 2)] = t1741;
-                    m[(6, 0)] = t1686;
-                    m[(6, 1)] = t1718;
-                    m[(6, 2)] = t1744;
+                    m[(0, 0)] = t1652;
+                    m[(0, 1)] = t1684;
+                    m[(0, 2)] = t1710;
+                    m[(1, 0)] = t1711;
+                    m[(1, 1)] = t1712;
+                    m[(1, 2)] = t1713;
+                    m[(2, 0)] = t1650;
+                    m[(2, 1)] = t1682;
+                    m[(2, 2)] = t1708;
+                    m[(3, 0)] = t1714;
+                    m[(3, 1)] = t1715;
+                    m[(3, 2)] = t1716;
+                    m[(4, 0)] = t1648;
+                    m[(4, 1)] = t1680;
+                    m[(4, 2)] = t1706;
+                    m[(5, 0)] = t1638;
+                    m[(5, 1)] = t1670;
+                    m[(5, 2)] = t1696;
+                    m[(6, 0)] = t1641;
+                    m[(6, 1)] = t1673;
+                    m[(6, 2)] = t1699;
                     m
                 },
             ],
@@ -23313,7 +23209,7 @@ pub fn inverse_dynamics_derivatives(
 ///
 /// `lambda` is λ_u, a disturbance in joint space: `lambda[i]` \[N m, or N for a prismatic coordinate\] acts on coordinate `i` alongside the actuators (the patient's own joint torque, an unmodelled load), so eq. (18) subtracts it: `τ = … − λ_u`. None: `SVector::zeros()`.
 ///
-/// Cost: 2667 additions, 3775 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
+/// Cost: 2623 additions, 3678 multiplications, 26 divisions, 2 square roots, 0 sin/cos.
 #[allow(unused_variables, clippy::all)]
 #[inline]
 pub fn inverse_dynamics_derivatives_with_trig(
@@ -23352,7 +23248,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
             qd[5] * h[10],
             qd[6] * h[10],
         ]);
-        let t0 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t0 = -c0 * forces[0][0] + s0 * forces[0][1];
         let t1 = c1 * t0;
         let t2 = s0 * forces[2][0];
         let t3 = c0 * forces[2][1];
@@ -23372,50 +23268,50 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t17 = c6 * t15 - s6 * t14;
         let t18 = c6 * t16 - s6 * t17;
         let t19 = s5 * t13 + c5 * t18;
-        let t20 = t1 + t19;
-        let t21 = -c0 * forces[0][0] + s0 * forces[0][1];
-        let t22 = c1 * t21;
-        let t23 = t22 + t20;
-        let t24 = s0 * forces[1][0];
-        let t25 = c0 * forces[1][1];
+        let t20 = -c0 * forces[1][0] + s0 * forces[1][1];
+        let t21 = c1 * t20;
+        let t22 = t21 + t19;
+        let t23 = t1 + t22;
+        let t24 = s0 * forces[0][0];
+        let t25 = c0 * forces[0][1];
         let t26 = t24 + t25;
         let t27 = s1 * t0;
         let t28 = c2 * t26 + s2 * t27;
-        let t29 = s2 * t26 - c2 * t27;
-        let t30 = c5 * t13 - s5 * t18;
-        let t31 = s6 * t16 + c6 * t17;
-        let t32 = c3 * t28 + s3 * t29 + s4 * t31 + c4 * t30;
-        let t33 = -s3 * t28 + c3 * t29;
-        let t34 = c4 * t31 - s4 * t30;
-        let t35 = t33 + t34;
-        let t36 = c3 * t32 - s3 * t35;
-        let t37 = s0 * forces[0][0];
-        let t38 = c0 * forces[0][1];
-        let t39 = t37 + t38;
-        let t40 = s1 * t21;
-        let t41 = c2 * t39 + s2 * t40;
-        let t42 = t41 + t36;
-        let t43 = s2 * t39 - c2 * t40 + s3 * t32 + c3 * t35;
+        let t29 = c5 * t13 - s5 * t18;
+        let t30 = s6 * t16 + c6 * t17;
+        let t31 = c4 * t30 - s4 * t29;
+        let t32 = s0 * forces[1][0];
+        let t33 = c0 * forces[1][1];
+        let t34 = t32 + t33;
+        let t35 = s1 * t20;
+        let t36 = c2 * t34 + s2 * t35;
+        let t37 = s2 * t34 - c2 * t35;
+        let t38 = -s3 * t36 + c3 * t37;
+        let t39 = t38 + t31;
+        let t40 = s3 * t37 + c3 * t36 + s4 * t30 + c4 * t29;
+        let t41 = c3 * t40 - s3 * t39;
+        let t42 = t28 + t41;
+        let t43 = s2 * t26 - c2 * t27 + s3 * t40 + c3 * t39;
         let t44 = c2 * t43 - s2 * t42;
-        let t45 = -p.l14 * t13 - p.l15 * t16;
-        let t46 = p.l15 * t17;
-        let t47 = s6 * t46 + c6 * t45 + p.l12 * t18;
-        let t48 = t47 - p.l11 * t30;
-        let t49 = p.l13 * t13 + c6 * t46 - s6 * t45 - p.l12 * t31;
-        let t50 = p.l14 * t17;
-        let t51 = t50 - p.l13 * t18;
-        let t52 = p.l11 * t31 + c5 * t51 - p.l10 * t19 - s5 * t49;
-        let t53 = 0.5 * h[1] * t1 + h[1] * t19 + c4 * t48 - s4 * t52;
-        let t54 = s4 * t48 + c4 * t52;
-        let t55 = c3 * t53 + s3 * t54;
-        let t56 = -0.5 * h[0] * t22 - h[0] * t20 - s3 * t53 + c3 * t54;
-        let t57 = s5 * t51 + p.l10 * t30 + c5 * t49;
-        let t58 = -0.5 * h[1] * t33 + t57 - h[1] * t34;
-        let t59 = 0.5 * h[0] * t41 + t58 + h[0] * t36;
+        let t45 = p.l14 * t17;
+        let t46 = t45 - p.l13 * t18;
+        let t47 = p.l15 * t17;
+        let t48 = -p.l14 * t13 - p.l15 * t16;
+        let t49 = p.l13 * t13 + c6 * t47 - s6 * t48 - p.l12 * t30;
+        let t50 = p.l11 * t30 - p.l10 * t19 + c5 * t46 - s5 * t49;
+        let t51 = s6 * t47 + c6 * t48 + p.l12 * t18;
+        let t52 = -p.l11 * t29 + t51;
+        let t53 = s4 * t52 + c4 * t50;
+        let t54 = 0.5 * h[1] * t21 + h[1] * t19 + c4 * t52 - s4 * t50;
+        let t55 = -0.5 * h[0] * t1 - h[0] * t22 - s3 * t54 + c3 * t53;
+        let t56 = s3 * t53 + c3 * t54;
+        let t57 = p.l10 * t29 + s5 * t46 + c5 * t49;
+        let t58 = -0.5 * h[1] * t38 + t57 - h[1] * t31;
+        let t59 = 0.5 * h[0] * t28 + t58 + h[0] * t41;
         let t60 = s1 * (t59 - p.l5 * t44)
-            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t55 - s2 * t56);
+            + c1 * (p.l5 * t23 - p.l4 * (s2 * t43 + c2 * t42) + c2 * t56 - s2 * t55);
         let t61 = -(-p.l2 * (c1 * t23 - s1 * t44) + t60);
-        let t62 = p.l4 * t44 + s2 * t55 + c2 * t56;
+        let t62 = p.l4 * t44 + s2 * t56 + c2 * t55;
         let t63 = -t58;
         let t64 = qd[0] * c1;
         let t65 = t64 * t64;
@@ -23432,7 +23328,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t76 = qdd[1] * c2 - s2 * t75;
         let t77 = -qd[2] * t72 + t76;
         let t78 = t73 * t72 - t77;
-        let t79 = -t37 - t38;
+        let t79 = -t24 - t25;
         let t80 = c1 * t79;
         let t81 = s1 * forces[0][2];
         let t82 = -t81 + t80;
@@ -23468,7 +23364,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t112 = -s3 * t77 + c3 * t111;
         let t113 = -qd[3] * t106 + t112;
         let t114 = t107 * t106 + t113;
-        let t115 = -t24 - t25;
+        let t115 = -t32 - t33;
         let t116 = c1 * t115;
         let t117 = s1 * forces[1][2];
         let t118 = -t117 + t116;
@@ -23537,7 +23433,7 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t181 = s5 * t180;
         let t182 = t181 + t177;
         let t183 = t182 + h[3] * (t147 * t143 - t163);
-        let t184 = -h[13] * t140 + t183;
+        let t184 = -h[14] * t140 + t183;
         let t185 = s5 * t184;
         let t186 = t146 * t138;
         let t187 = t186 + t152;
@@ -23561,10 +23457,10 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t205 = t204 + h[3] * (t143 * t188 + t203);
         let t206 = -s6 * t205;
         let t207 = t198 + t206;
-        let t208 = h[13] * t187 + t207;
+        let t208 = h[14] * t187 + t207;
         let t209 = c5 * t208;
         let t210 = t209 + t185;
-        let t211 = h[17] * t133 + t210;
+        let t211 = h[18] * t133 + t210;
         let t212 = t86 - t88 + 0.5 * h[1] * t122;
         let t213 = t98 + t99;
         let t214 = c3 * t213;
@@ -23578,1912 +23474,1867 @@ pub fn inverse_dynamics_derivatives_with_trig(
         let t222 = t212 * t221;
         let t223 = t118 + h[6] * t114 + t222 + t211;
         let t224 = t82 + h[9] * t78 + t103 + t223;
-        let t225 = t157 + t87 * t72;
-        let t226 = -c1 * forces[0][2] - s1 * t79;
-        let t227 = c2 * t21 - s2 * t226;
-        let t228 = t100 * t102;
-        let t229 = t122 * t122;
-        let t230 = t107 * t107 + t229;
-        let t231 = -c1 * forces[1][2] - s1 * t115;
-        let t232 = c2 * t0 - s2 * t231;
-        let t233 = c3 * t232;
-        let t234 = s2 * t0;
-        let t235 = c2 * t231;
-        let t236 = t234 + t235;
+        let t225 = t67 * t67;
+        let t226 = t65 - t225;
+        let t227 = t157 + t87 * t72;
+        let t228 = -c1 * forces[0][2] - s1 * t79;
+        let t229 = c2 * t0 - s2 * t228;
+        let t230 = t100 * t102;
+        let t231 = -t158 + t106 * t122;
+        let t232 = s2 * t20;
+        let t233 = -c1 * forces[1][2] - s1 * t115;
+        let t234 = c2 * t233;
+        let t235 = t232 + t234;
+        let t236 = c2 * t20 - s2 * t233;
         let t237 = s3 * t236;
-        let t238 = t137 * t124;
-        let t239 = t159 + t238;
-        let t240 = c5 * t184;
-        let t241 = -s5 * t208;
-        let t242 = t241 + t240;
-        let t243 = h[17] * t239 + t242;
-        let t244 = c4 * t243;
-        let t245 = t137 * t137;
-        let t246 = t131 * t131 + t245;
-        let t247 = t134 * t146;
-        let t248 = t247 - t161;
-        let t249 = s6 * t197;
-        let t250 = c6 * t205;
-        let t251 = t249 + t250;
-        let t252 = h[13] * t248 + t251;
-        let t253 = -h[17] * t246 + t252;
-        let t254 = s4 * t253;
-        let t255 = t233 + t237 - h[6] * t230 + t254 + t216 * t221 + t244;
-        let t256 = c3 * t255;
-        let t257 = -t158 + t106 * t122;
-        let t258 = s3 * t232;
-        let t259 = -t258 + c3 * t236;
-        let t260 = -s4 * t243;
-        let t261 = c4 * t253;
-        let t262 = t261 + t260;
-        let t263 = t219 * t221;
-        let t264 = t259 + h[6] * t257 + t263 + t262;
-        let t265 = -s3 * t264;
-        let t266 = t256 + t265;
-        let t267 = h[9] * t225 + t227 + t228 + t266;
-        let t268 = -s2 * t267;
-        let t269 = t87 * t87;
-        let t270 = t73 * t73 + t269;
-        let t271 = s2 * t21;
-        let t272 = c2 * t226;
-        let t273 = s3 * t255;
-        let t274 = c3 * t264;
-        let t275 = t271 + t272 - h[9] * t270 + t97 * t102 + t273 + t274;
-        let t276 = c2 * t275;
-        let t277 = t276 + t268;
-        let t278 = t67 * t67;
-        let t279 = t65 - t278;
+        let t238 = -t237 + c3 * t235;
+        let t239 = t137 * t124;
+        let t240 = t159 + t239;
+        let t241 = c5 * t184;
+        let t242 = -s5 * t208;
+        let t243 = t242 + t241;
+        let t244 = h[18] * t240 + t243;
+        let t245 = -s4 * t244;
+        let t246 = t137 * t137;
+        let t247 = t131 * t131 + t246;
+        let t248 = t134 * t146;
+        let t249 = t248 - t161;
+        let t250 = s6 * t197;
+        let t251 = c6 * t205;
+        let t252 = t250 + t251;
+        let t253 = h[14] * t249 + t252;
+        let t254 = -h[18] * t247 + t253;
+        let t255 = c4 * t254;
+        let t256 = t255 + t245;
+        let t257 = t219 * t221;
+        let t258 = t238 + h[6] * t231 + t257 + t256;
+        let t259 = -s3 * t258;
+        let t260 = t122 * t122;
+        let t261 = t107 * t107 + t260;
+        let t262 = c3 * t236;
+        let t263 = s3 * t235;
+        let t264 = c4 * t244;
+        let t265 = s4 * t254;
+        let t266 = t263 + t262 - h[6] * t261 + t265 + t216 * t221 + t264;
+        let t267 = c3 * t266;
+        let t268 = t267 + t259;
+        let t269 = h[9] * t227 + t229 + t230 + t268;
+        let t270 = -s2 * t269;
+        let t271 = t87 * t87;
+        let t272 = t73 * t73 + t271;
+        let t273 = s2 * t0;
+        let t274 = c2 * t228;
+        let t275 = c3 * t258;
+        let t276 = s3 * t266;
+        let t277 = t273 + t274 - h[9] * t272 + t97 * t102 + t276 + t275;
+        let t278 = c2 * t277;
+        let t279 = t278 + t270;
         let t280 = c2 * t67;
         let t281 = t153 + t154;
         let t282 = -qd[2] * t280 - s2 * t281;
         let t283 = t73 * t280 - t64 * t72 - t282;
-        let t284 = s2 * t67;
-        let t285 = -c3 * t284 + s3 * t280;
-        let t286 = -qd[2] * t284 + c2 * t281;
-        let t287 = -qd[3] * t285 - s3 * t282 + c3 * t286;
-        let t288 = t107 * t285 - t64 * t106 + t287;
-        let t289 = s3 * t284 + c3 * t280;
-        let t290 = t92 + t94;
-        let t291 = h[0] * t284;
-        let t292 = t290 + t291 + 0.5 * h[1] * t289;
-        let t293 = 2.0 * t220;
-        let t294 = t220 * t220;
-        let t295 = h[0] * t64;
-        let t296 = p.l4 * t67;
-        let t297 = c2 * t296;
-        let t298 = t85 - t84;
-        let t299 = -t297 - s2 * t298;
-        let t300 = -t295 + t299;
-        let t301 = s2 * t296;
-        let t302 = -t301 + c2 * t298;
-        let t303 = s3 * t302 + c3 * t300;
-        let t304 = 0.5 * h[1] * t64 + c3 * t302 - s3 * t300;
-        let t305 = (p.f_skin
-            * ((2.0 * t292 * t212 + 2.0 * t303 * t216 + 2.0 * t304 * t219) / t293))
-            / t294;
-        let t306 = t292 * t221 - t212 * t305;
-        let t307 = s4 * t285 + c4 * t289;
-        let t308 = t131 * t307 - t64 * t124;
-        let t309 = qd[3] * t289 + c3 * t282 + s3 * t286;
-        let t310 = -qd[4] * t307 + c4 * t309 - s4 * t287;
-        let t311 = t308 - t310;
-        let t312 = -c5 * t64;
-        let t313 = c4 * t285 - s4 * t289;
-        let t314 = t312 - s5 * t313;
-        let t315 = 2.0 * t314 * t138;
-        let t316 = 2.0 * t307 * t134 + t315;
-        let t317 = s6 * t307 + c6 * t314;
-        let t318 = -s5 * t64;
-        let t319 = t318 + c5 * t313;
-        let t320 = c5 * t75 - qd[5] * t319 - s5 * t310;
-        let t321 = qd[4] * t313 + s4 * t309 + c4 * t287;
-        let t322 = -qd[6] * t317 + c6 * t321 - s6 * t320;
-        let t323 = t179 - t178;
-        let t324 = s2 * t323;
-        let t325 = c2 * t323;
-        let t326 = -c3 * t324 + s3 * t325;
-        let t327 = s3 * t324 + c3 * t325;
-        let t328 = c4 * t326 - s4 * t327;
-        let t329 = s5 * t165 + c5 * t328;
-        let t330 = t329 + h[3] * (t147 * t317 + t319 * t143 - t322);
-        let t331 = -h[13] * t316 + t330;
-        let t332 = t319 * t138 + t314 * t146 + t321;
-        let t333 = c6 * t307 - s6 * t314;
-        let t334 = c5 * t165 - s5 * t328;
-        let t335 = s4 * t326 + c4 * t327;
-        let t336 = s6 * t335 + c6 * t334;
-        let t337 = t336 - h[3] * (2.0 * t319 * t147 + 2.0 * t333 * t188);
-        let t338 = s5 * t75 + qd[5] * t314 + c5 * t310;
-        let t339 = c6 * t335 - s6 * t334;
-        let t340 = t339 + h[3] * (t317 * t188 + t333 * t143 + t338);
-        let t341 = c6 * t337 - s6 * t340;
-        let t342 = h[13] * t332 + t341;
-        let t343 = s5 * t331 + c5 * t342;
-        let t344 = h[17] * t311 + t343;
-        let t345 = t231 + h[6] * t288 + t344 + t306;
-        let t346 = t290 + 0.5 * t291;
-        let t347 = 2.0 * t101;
-        let t348 = t101 * t101;
-        let t349 = -0.5 * t295 + t299;
-        let t350 = (p.f_skin
-            * ((2.0 * t346 * t89 + 2.0 * t302 * t97 + 2.0 * t349 * t100) / t347)) / t348;
-        let t351 = t346 * t102 - t89 * t350;
-        let t352 = t226 + h[9] * t283 + t351 + t345;
-        let t353 = t75 - t284 * t72 + t280 * t87;
-        let t354 = -2.0 * t64 * t107 + 2.0 * t289 * t122;
-        let t355 = t117 - t116;
-        let t356 = s2 * t355;
-        let t357 = c2 * t355;
-        let t358 = t75 + t313 * t124 + t307 * t137;
-        let t359 = c5 * t331 - s5 * t342;
-        let t360 = h[17] * t358 + t359;
-        let t361 = 2.0 * t313 * t137;
-        let t362 = -2.0 * t64 * t131 + t361;
-        let t363 = t134 * t319 + t307 * t146;
-        let t364 = t363 - t320;
-        let t365 = s6 * t337 + c6 * t340;
-        let t366 = h[13] * t364 + t365;
-        let t367 = -h[17] * t362 + t366;
-        let t368 = -c3 * t356 + s3 * t357 - h[6] * t354 + s4 * t367 + c4 * t360
-            + t303 * t221 - t216 * t305;
-        let t369 = -t75;
-        let t370 = t369 + t285 * t122 + t289 * t106;
-        let t371 = t304 * t221 - t219 * t305;
-        let t372 = s3 * t356 + c3 * t357;
-        let t373 = c4 * t367 - s4 * t360;
-        let t374 = t372 + h[6] * t370 + t373 + t371;
-        let t375 = c3 * t368 - s3 * t374;
-        let t376 = t81 - t80;
-        let t377 = s2 * t376;
-        let t378 = t349 * t102 - t100 * t350;
-        let t379 = -t377 + h[9] * t353 + t378 + t375;
-        let t380 = -2.0 * t64 * t73 - 2.0 * t284 * t87;
-        let t381 = c2 * t376 - h[9] * t380 + t302 * t102 - t97 * t350 + s3 * t368
-            + c3 * t374;
-        let t382 = c2 * t381 - s2 * t379;
-        let t383 = -s1 * (-h[25] * t66 + t224) + c1 * (2.0 * h[25] * t68 + t352)
-            - (c1 * (h[25] * t69 + t277) + s1 * (h[25] * t279 + t382));
-        let t384 = c2 * t267;
-        let t385 = s2 * t275;
-        let t386 = p.l2 * qd[0] * qd[0];
-        let t387 = qd[1] * h[27];
-        let t388 = qd[1] * h[26] - h[27] * t67;
-        let t389 = t67 * t388;
-        let t390 = h[20] * t137;
-        let t391 = h[18] * t131 + h[19] * t124;
-        let t392 = t137 * t391;
-        let t393 = h[2] * t147;
-        let t394 = h[11] * t147 + 0.5 * h[2] * t143;
-        let t395 = t131 * t137;
-        let t396 = qdd[0] * p.l2;
-        let t397 = -s1 * t396;
-        let t398 = 9.81 * c1;
-        let t399 = t398 + t397 + p.l4 * t69 + p.l5 * (t155 - t156);
-        let t400 = -s2 * t399;
-        let t401 = -t74;
-        let t402 = t386 - p.l5 * (t278 + t65) + p.l4 * (t401 + t369);
-        let t403 = c2 * t402;
-        let t404 = t400 + t403;
-        let t405 = h[0] * t225 + t404;
-        let t406 = c3 * t405;
-        let t407 = c2 * t399;
-        let t408 = s2 * t402;
-        let t409 = -h[0] * t270 + t407 + t408;
-        let t410 = s3 * t409;
-        let t411 = -h[1] * t230 + t410 + t406;
-        let t412 = c4 * t411;
-        let t413 = -s3 * t405;
-        let t414 = c3 * t409;
-        let t415 = t413 + t414;
-        let t416 = h[1] * t257 + t415;
-        let t417 = -s4 * t416;
-        let t418 = t412 + t417;
-        let t419 = p.l10 * t239 + p.l11 * (t395 - t151) + t418;
-        let t420 = c5 * t419;
-        let t421 = c1 * t396;
-        let t422 = 9.81 * s1 + t421 - p.l4 * t66 + p.l5 * (t401 + t75);
-        let t423 = t422 + h[0] * t78;
-        let t424 = t423 + h[1] * t114;
-        let t425 = -p.l11 * (t245 + t124 * t124) + t424 + p.l10 * t133;
-        let t426 = s5 * t425;
-        let t427 = -h[3] * (-p.l12 * t140 + t426 + p.l13 * (t247 + t161) + t420);
-        let t428 = 0.5 * t147 * t393 - p.l14 * t182 - t143 * t394 - p.l15 * t196
-            + h[12] * t163 + t427;
-        let t429 = c6 * t428;
-        let t430 = h[15] * t134;
-        let t431 = h[16] * t138;
-        let t432 = p.l15 * t204;
-        let t433 = h[12] * t188;
-        let t434 = t188 * t394;
-        let t435 = -t147 * t433 + t434 + t432 + 0.5 * h[2] * t203;
-        let t436 = s6 * t435;
-        let t437 = -s5 * t419;
-        let t438 = c5 * t425;
-        let t439 = t438 + t437;
-        let t440 = -t138 * t430 + t146 * t431 + h[14] * t152 + h[15] * t202 + t436
-            + h[13] * t439 + p.l12 * t207;
-        let t441 = h[19] * t159 - t131 * t390 + t392 + t429 + t440 - p.l11 * t242;
-        let t442 = c4 * t441;
-        let t443 = h[4] * t107;
-        let t444 = -t443;
-        let t445 = t444 + h[22] * t106;
-        let t446 = h[21] * t107 - h[4] * t106;
-        let t447 = h[14] * t134 + h[15] * t146;
-        let t448 = t138 * t447;
-        let t449 = c6 * t161;
-        let t450 = s6 * t152;
-        let t451 = qd[6] * t188;
-        let t452 = t134 * t138;
-        let t453 = p.l12 * t187 + p.l13 * (t452 - t202) + t439;
-        let t454 = s4 * t411;
-        let t455 = c4 * t416;
-        let t456 = -p.l10 * t246 + t455 + t454 + p.l11 * (t132 + t130);
-        let t457 = -p.l13 * (t146 * t146 + t139) + t456 + p.l12 * t248;
-        let t458 = -0.5 * t188 * t393 + t143 * t433 + h[11] * t203
-            + 0.5 * h[2] * (t451 + t450 + t449) + h[3] * (c6 * t457 - s6 * t453);
-        let t459 = -t134 * t431 + t448 + h[15] * t152 + p.l14 * t204 - p.l13 * t207
-            + t458;
-        let t460 = c5 * t459;
-        let t461 = c6 * t435;
-        let t462 = -s6 * t428;
-        let t463 = t134 * t430 - t146 * t447 + h[16] * t161 - h[13] * t456 - p.l12 * t251
-            + p.l13 * t183;
-        let t464 = t461 + t462 + t463;
-        let t465 = -s5 * t464;
-        let t466 = h[19] * t131;
-        let t467 = t131 * t466 - t124 * t391 - h[17] * t424 + h[20] * t130 + p.l11 * t252
-            - p.l10 * t210;
-        let t468 = t465 + t460 + t467;
-        let t469 = -s4 * t468;
-        let t470 = 0.5 * h[1] * t118 + t106 * t446 - t107 * t445 + h[6] * t423
-            + 0.5 * h[1] * t222 + h[1] * t211 + t469;
-        let t471 = t442 + t470;
-        let t472 = -s3 * t471;
-        let t473 = h[7] * t73;
-        let t474 = h[23] * t73 - h[7] * t72;
-        let t475 = t122 * t446;
-        let t476 = c4 * t468;
-        let t477 = s4 * t441;
-        let t478 = -h[4] * t158 - t475 + h[22] * t128 + t477 + t476;
-        let t479 = c3 * t478;
-        let t480 = -t73 * t473 - 0.5 * h[0] * t82 - t72 * t474 - h[9] * t422
-            + h[24] * t77 - 0.5 * h[0] * t103 + t479;
-        let t481 = -h[0] * t223 + t472 + t480;
-        let t482 = -s2 * t481;
-        let t483 = h[24] * t87;
-        let t484 = t87 * t474;
-        let t485 = s3 * t478;
-        let t486 = c3 * t471;
-        let t487 = -h[7] * t157 - t73 * t483 + t484 + t485 + t486;
-        let t488 = c2 * t487;
-        let t489 = qd[1] * t387 - h[25] * t386 + h[28] * t75 + t389 + p.l5 * t224 + t488
-            + t482;
-        let t490 = t64 * t388;
-        let t491 = h[27] * t64;
-        let t492 = t398 + t397 + 2.0 * p.l4 * t68 + p.l5 * (t155 + t281);
-        let t493 = t492 + h[0] * t283;
-        let t494 = t493 + h[1] * t288;
-        let t495 = -p.l11 * (t361 + 2.0 * t307 * t124) + t494 + p.l10 * t311;
-        let t496 = -9.81 * s1 - t421;
-        let t497 = t496 + p.l4 * t279 + p.l5 * (t74 + t369);
-        let t498 = p.l4 * (t155 - t281);
-        let t499 = -h[0] * t380 + s2 * t498 + c2 * t497;
-        let t500 = c2 * t498 - s2 * t497;
-        let t501 = h[0] * t353 + t500;
-        let t502 = -h[1] * t354 + s3 * t499 + c3 * t501;
-        let t503 = c3 * t499 - s3 * t501;
-        let t504 = h[1] * t370 + t503;
-        let t505 = c4 * t502 - s4 * t504;
-        let t506 = p.l10 * t358 + p.l11 * (t131 * t313 - t64 * t137 - t321) + t505;
-        let t507 = -h[3]
-            * (-p.l12 * t316 + s5 * t495 + p.l13 * (t363 + t320) + c5 * t506);
-        let t508 = h[2] * t319;
-        let t509 = h[11] * t319 + 0.5 * h[2] * t317;
-        let t510 = -p.l14 * t329 + 0.5 * (t508 * t147 + t319 * t393) - p.l15 * t336
-            - (t143 * t509 + t317 * t394) + h[12] * t322 + t507;
-        let t511 = h[12] * t333;
-        let t512 = t188 * t509 + 0.5 * h[2] * t338 + t333 * t394
-            - (t147 * t511 + t319 * t433) + p.l15 * t339;
-        let t513 = c5 * t495 - s5 * t506;
-        let t514 = h[16] * t314;
-        let t515 = h[15] * t307;
-        let t516 = t146 * t514 + t319 * t431 - (t314 * t430 + t515 * t138) + h[14] * t321
-            + h[15] * t338 + h[13] * t513 + p.l12 * t341;
-        let t517 = s6 * t512 + t516 + c6 * t510;
-        let t518 = -h[18] * t64;
-        let t519 = t518 + h[19] * t307;
-        let t520 = h[20] * t313;
-        let t521 = h[19] * t75 + t137 * t519 + t313 * t391 - (t131 * t520 - t64 * t390)
-            - p.l11 * t359;
-        let t522 = t517 + t521;
-        let t523 = -p.l10 * t362 + s4 * t502 + c4 * t504 + p.l11 * (t308 + t310);
-        let t524 = h[14] * t307 + h[15] * t319;
-        let t525 = t515 * t134 + t307 * t430 - (t146 * t524 + t319 * t447) + h[16] * t320
-            - h[13] * t523 + p.l13 * t330;
-        let t526 = c6 * t512 - p.l12 * t365 + t525 - s6 * t510;
-        let t527 = s6
-            * (p.l12 * t332 + p.l13 * (t134 * t314 + t307 * t138 - t338) + t513);
-        let t528 = -p.l13 * (t315 + 2.0 * t319 * t146) + t523 + p.l12 * t364;
-        let t529 = t143 * t511 + t317 * t433 - 0.5 * (t333 * t393 + t508 * t188)
-            + h[11] * t338 + 0.5 * h[2] * (qd[6] * t333 + s6 * t321 + c6 * t320);
-        let t530 = p.l14 * t339 + t529 + h[3] * (c6 * t528 - t527);
-        let t531 = t138 * t524 + h[15] * t321 + t314 * t447 - (t134 * t514 + t307 * t431)
-            - p.l13 * t341 + t530;
-        let t532 = h[19] * t64;
-        let t533 = -t532 * t131 - t64 * t466 - (t124 * t519 + t307 * t391) - h[17] * t494
-            + h[20] * t310 + p.l11 * t366;
-        let t534 = t533 - p.l10 * t343 - s5 * t526 + c5 * t531;
-        let t535 = -h[21] * t64;
-        let t536 = t535 - h[4] * t285;
-        let t537 = h[4] * t64;
-        let t538 = t537 + h[22] * t285;
-        let t539 = 0.5 * h[1] * t231 + t106 * t536 + t285 * t446
-            - (t107 * t538 - t64 * t445) + h[6] * t493 + 0.5 * h[1] * t306;
-        let t540 = h[1] * t344 + c4 * t522 - s4 * t534 + t539;
-        let t541 = -h[23] * t64;
-        let t542 = t541 - h[7] * t280;
-        let t543 = h[24] * t284;
-        let t544 = -h[4] * t75 - (t122 * t536 + t289 * t446) + h[22] * t309 + s4 * t522
-            + c4 * t534;
-        let t545 = -h[7] * t75 + t87 * t542 - t284 * t474 - (-t73 * t543 - t64 * t483)
-            + s3 * t544;
-        let t546 = t545 + c3 * t540;
-        let t547 = h[7] * t64;
-        let t548 = -(-t73 * t547 - t64 * t473) + h[24] * t282 - h[9] * t492
-            - (t72 * t542 + t280 * t474);
-        let t549 = -0.5 * h[0] * t226 + t548 + c3 * t544 - 0.5 * h[0] * t351
-            - h[0] * t345 - s3 * t540;
-        let t550 = -t67 * t491 + h[28] * t281 + t490 + p.l5 * t352 + c2 * t546
-            - s2 * t549;
-        let t551 = -s1 * (-p.l4 * (t385 + t384) + t489)
-            + c1 * (-p.l4 * (s2 * t381 + c2 * t379) + t550);
-        let t552 = h[28] * t64;
-        let t553 = c5 * t464;
-        let t554 = s5 * t459;
-        let t555 = h[18] * t159 - t466 * t137 + t124 * t390 + h[19] * t151 + h[17] * t418
-            + t554 + p.l10 * t242;
-        let t556 = h[21] * t158 + t122 * t445 - 0.5 * h[1] * t259 - h[4] * t128
-            - h[6] * t415 - 0.5 * h[1] * t263 - h[1] * t262;
-        let t557 = t87 * t473 + t72 * t483 + h[23] * t157 - h[7] * t111
-            + 0.5 * h[0] * t227 + h[9] * t404 + 0.5 * h[0] * t228 + t553 + t555 + t556;
-        let t558 = h[28] * t67;
-        let t559 = h[18] * t75 + t124 * t520 + t307 * t390 - (t466 * t313 - t532 * t137)
-            + h[19] * t321 + h[17] * t505;
-        let t560 = t559 + p.l10 * t359 + c5 * t526 + s5 * t531;
-        let t561 = h[21] * t75 + t122 * t538 + t289 * t445 - 0.5 * h[1] * t372
-            - h[4] * t309 - h[6] * t503 - h[1] * t373 - 0.5 * h[1] * t371;
-        let t562 = t560 + t561;
-        let t563 = -t284 * t473 - t547 * t87 - t72 * t543 + h[23] * t75 + t280 * t483
-            - h[7] * t286 - 0.5 * h[0] * t377 + h[9] * t500 + 0.5 * h[0] * t378;
-        let t564 = t563 + t562 + h[0] * t375;
-        let t565 = -qd[1] * t558 - (-t64 * t491 - t389) + t564 - p.l5 * t382;
-        let t566 = c1
-            * (qdd[1] * h[27] + qd[1] * t552 - t490 + t557 + h[0] * t266 - p.l5 * t277)
-            + s1 * t565;
-        let t567 = -(t566 - p.l2 * t383 + t551);
-        let t568 = -t67 * t387 + t64 * t552 - t67 * t558 + h[25] * t496 + h[27] * t75
-            + c2 * t549;
-        let t569 = s2 * t546 + p.l4 * t382 + t568;
-        let t570 = -t562;
-        let t571 = -t108 - t109 - t110;
-        let t572 = t73 * t87 - t571;
-        let t573 = -t70 + t71;
-        let t574 = t120 + c3 * t573;
-        let t575 = qd[2] * t573 + t76;
-        let t576 = -qd[3] * t574 - s3 * t571 + c3 * t575;
-        let t577 = t107 * t574 + t576;
-        let t578 = t104 - s3 * t573;
-        let t579 = h[0] * t573;
-        let t580 = -t579 + 0.5 * h[1] * t578;
-        let t581 = -t91 - t96;
-        let t582 = c3 * t581 + s3 * t99;
-        let t583 = -s3 * t581 + c3 * t99;
-        let t584 = (p.f_skin
-            * ((2.0 * t212 * t580 + 2.0 * t582 * t216 + 2.0 * t583 * t219) / t293))
-            / t294;
-        let t585 = t580 * t221 - t212 * t584;
-        let t586 = s4 * t574 + c4 * t578;
-        let t587 = t131 * t586;
-        let t588 = qd[3] * t578 + c3 * t571 + s3 * t575;
-        let t589 = -qd[4] * t586 + c4 * t588 - s4 * t576;
-        let t590 = t587 - t589;
-        let t591 = c4 * t574 - s4 * t578;
-        let t592 = s5 * t591;
-        let t593 = -2.0 * t592 * t138;
-        let t594 = 2.0 * t586 * t134 + t593;
-        let t595 = s6 * t586 - c6 * t592;
-        let t596 = c5 * t591;
-        let t597 = -qd[5] * t596 - s5 * t589;
-        let t598 = qd[4] * t591 + s4 * t588 + c4 * t576;
-        let t599 = -qd[6] * t595 + c6 * t598 - s6 * t597;
-        let t600 = -t168 - t169;
-        let t601 = t173 + c3 * t600;
-        let t602 = t167 - s3 * t600;
-        let t603 = c4 * t601 - s4 * t602;
-        let t604 = c5 * t603;
-        let t605 = t604 + h[3] * (t147 * t595 + t596 * t143 - t599);
-        let t606 = -h[13] * t594 + t605;
-        let t607 = t596 * t138 - t592 * t146 + t598;
-        let t608 = c6 * t586 + s6 * t592;
-        let t609 = s5 * t603;
-        let t610 = s4 * t601 + c4 * t602;
-        let t611 = s6 * t610 - c6 * t609;
-        let t612 = t611 - h[3] * (2.0 * t596 * t147 + 2.0 * t608 * t188);
-        let t613 = -qd[5] * t592 + c5 * t589;
-        let t614 = c6 * t610 + s6 * t609;
-        let t615 = t614 + h[3] * (t595 * t188 + t608 * t143 + t613);
-        let t616 = c6 * t612 - s6 * t615;
-        let t617 = h[13] * t607 + t616;
-        let t618 = s5 * t606 + c5 * t617;
-        let t619 = h[17] * t590 + t618;
-        let t620 = h[6] * t577 + t619 + t585;
-        let t621 = (p.f_skin
-            * ((-t579 * t89 + 2.0 * t581 * t100 + 2.0 * t99 * t97) / t347)) / t348;
-        let t622 = -0.5 * t579 * t102 - t89 * t621;
-        let t623 = h[9] * t572 + t622 + t620;
-        let t624 = t269 + t72 * t573;
-        let t625 = t122 * t578;
-        let t626 = -t234 - t235;
-        let t627 = t124 * t591 + t137 * t586;
-        let t628 = c5 * t606 - s5 * t617;
-        let t629 = h[17] * t627 + t628;
-        let t630 = t137 * t591;
-        let t631 = t134 * t596 + t586 * t146;
-        let t632 = t631 - t597;
-        let t633 = s6 * t612 + c6 * t615;
-        let t634 = h[13] * t632 + t633;
-        let t635 = -2.0 * h[17] * t630 + t634;
-        let t636 = -2.0 * h[6] * t625 + t258 + c3 * t626 + s4 * t635 + t582 * t221
-            + c4 * t629 - t216 * t584;
-        let t637 = t122 * t574 + t106 * t578;
-        let t638 = t583 * t221 - t219 * t584;
-        let t639 = t233 - s3 * t626;
-        let t640 = c4 * t635 - s4 * t629;
-        let t641 = t639 + h[6] * t637 + t640 + t638;
-        let t642 = c3 * t636 - s3 * t641;
-        let t643 = -t271 - t272;
-        let t644 = t581 * t102 - t100 * t621;
-        let t645 = h[9] * t624 + t643 + t644 + t642;
-        let t646 = t87 * t573;
-        let t647 = -2.0 * h[9] * t646 + t227 + t99 * t102 - t97 * t621 + s3 * t636
-            + c3 * t641;
-        let t648 = -t385 + c2 * t647 - (t384 + s2 * t645);
-        let t649 = h[7] * t87;
-        let t650 = h[24] * t573;
-        let t651 = h[19] * t586;
-        let t652 = h[20] * t591;
-        let t653 = h[0] * t572;
-        let t654 = t653 + h[1] * t577;
-        let t655 = -p.l11 * (2.0 * t630 + 2.0 * t124 * t586) + t654 + p.l10 * t590;
-        let t656 = -2.0 * h[0] * t646 + t400 + t403;
-        let t657 = -t407 - t408;
-        let t658 = h[0] * t624 + t657;
-        let t659 = -2.0 * h[1] * t625 + s3 * t656 + c3 * t658;
-        let t660 = -s3 * t658 + c3 * t656;
-        let t661 = h[1] * t637 + t660;
-        let t662 = c4 * t659 - s4 * t661;
-        let t663 = p.l10 * t627 + p.l11 * (t131 * t591 - t598) + t662;
-        let t664 = c5 * t655 - s5 * t663;
-        let t665 = h[16] * t592;
-        let t666 = h[15] * t586;
-        let t667 = -t146 * t665 + t596 * t431 - (-t592 * t430 + t666 * t138)
-            + h[14] * t598 + h[15] * t613 + h[13] * t664;
-        let t668 = -h[3]
-            * (-p.l12 * t594 + s5 * t655 + p.l13 * (t631 + t597) + c5 * t663);
-        let t669 = h[2] * t596;
-        let t670 = h[11] * t596 + 0.5 * h[2] * t595;
-        let t671 = -p.l14 * t604 + 0.5 * (t669 * t147 + t596 * t393) - p.l15 * t611
-            - (t143 * t670 + t595 * t394) + h[12] * t599 + t668;
-        let t672 = h[12] * t608;
-        let t673 = t188 * t670 + t608 * t394 - (t147 * t672 + t596 * t433) + p.l15 * t614
-            + 0.5 * h[2] * t613;
-        let t674 = s6 * t673 + t667 + p.l12 * t616 + c6 * t671;
-        let t675 = t137 * t651 - t131 * t652 + t591 * t391 + t674 - p.l11 * t628;
-        let t676 = -2.0 * p.l10 * t630 + c4 * t661 + s4 * t659 + p.l11 * (t587 + t589);
-        let t677 = h[14] * t586 + h[15] * t596;
-        let t678 = t134 * t666 + t586 * t430 - (t146 * t677 + t596 * t447) + h[16] * t597
-            - h[13] * t676 + p.l13 * t605;
-        let t679 = c6 * t673 - p.l12 * t633 + t678 - s6 * t671;
-        let t680 = p.l12 * t607 + p.l13 * (-t134 * t592 + t586 * t138 - t613) + t664;
-        let t681 = -p.l13 * (t593 + 2.0 * t596 * t146) + t676 + p.l12 * t632;
-        let t682 = t143 * t672 + t595 * t433 - 0.5 * (t608 * t393 + t669 * t188)
-            + h[11] * t613 + 0.5 * h[2] * (qd[6] * t608 + s6 * t598 + c6 * t597);
-        let t683 = p.l14 * t614 + t682 + h[3] * (c6 * t681 - s6 * t680);
-        let t684 = t138 * t677 - t592 * t447 - (-t134 * t665 + t586 * t431)
-            + h[15] * t598 - p.l13 * t616;
-        let t685 = t684 + t683;
-        let t686 = -(t124 * t651 + t586 * t391) - h[17] * t654 + h[20] * t589
-            + p.l11 * t634 - p.l10 * t618;
-        let t687 = -s5 * t679 + t686 + c5 * t685;
-        let t688 = h[4] * t574;
-        let t689 = h[22] * t574;
-        let t690 = -t106 * t688 - t107 * t689 + t574 * t446 + h[6] * t653 + h[1] * t619
-            + 0.5 * h[1] * t585;
-        let t691 = c4 * t675 - s4 * t687 + t690;
-        let t692 = -(-t122 * t688 + t578 * t446) + h[22] * t588 + s4 * t675 + c4 * t687;
-        let t693 = -t87 * t649 - t73 * t650 + t573 * t474 + s3 * t692 + c3 * t691;
-        let t694 = h[24] * t571 - (-t72 * t649 + t484) - 0.5 * h[0] * t622 + c3 * t692;
-        let t695 = t694 - h[0] * t620 - s3 * t691;
-        let t696 = c1
-            * (p.l5 * t623 - s2 * t487 + c2 * t693
-                - p.l4 * (t276 + t268 + s2 * t647 + c2 * t645)
-                - (c2 * t481 + s2 * t695));
-        let t697 = -t466 * t591 + t586 * t390 + t124 * t652 + h[19] * t598 + h[17] * t662
-            + p.l10 * t628 + s5 * t685;
-        let t698 = c5 * t679 + t697;
-        let t699 = t122 * t689 + t578 * t445 - 0.5 * h[1] * t639 - h[4] * t588
-            - h[6] * t660 - h[1] * t640 + t698 - 0.5 * h[1] * t638;
-        let t700 = t473 * t573 + t87 * t483 + t72 * t650 - h[7] * t575
-            + 0.5 * h[0] * t643 + h[9] * t657 + 0.5 * h[0] * t644 + t699;
-        let t701 = t700 + h[0] * t642;
-        let t702 = -(-p.l2 * (c1 * t623 - s1 * t648) + t696 + s1 * (t701 - p.l5 * t648));
-        let t703 = t488 + t482 + s2 * t693 + c2 * t695 + p.l4 * t648;
-        let t704 = -t699;
-        let t705 = -t127 - t125 - t126;
-        let t706 = t107 * t122 + t705;
-        let t707 = -t105 - t104;
-        let t708 = h[1] * t707;
-        let t709 = -t215 - t214;
-        let t710 = (p.f_skin
-            * ((t708 * t212 + 2.0 * t216 * t218 + 2.0 * t709 * t219) / t293)) / t294;
-        let t711 = 0.5 * t708 * t221 - t212 * t710;
-        let t712 = t136 + c4 * t707;
-        let t713 = t131 * t712;
-        let t714 = qd[3] * t707 + t112;
-        let t715 = -qd[4] * t712 + c4 * t714 - s4 * t705;
-        let t716 = t713 - t715;
-        let t717 = t123 - s4 * t707;
-        let t718 = s5 * t717;
-        let t719 = -2.0 * t718 * t138;
-        let t720 = 2.0 * t712 * t134 + t719;
-        let t721 = s6 * t712 - c6 * t718;
-        let t722 = c5 * t717;
-        let t723 = -qd[5] * t722 - s5 * t715;
-        let t724 = qd[4] * t717 + s4 * t714 + c4 * t705;
-        let t725 = -qd[6] * t721 + c6 * t724 - s6 * t723;
-        let t726 = -t167 - t171;
-        let t727 = t193 - s4 * t726;
-        let t728 = c5 * t727;
-        let t729 = t728 + h[3] * (t147 * t721 + t722 * t143 - t725);
-        let t730 = -h[13] * t720 + t729;
-        let t731 = t722 * t138 - t718 * t146 + t724;
-        let t732 = c6 * t712 + s6 * t718;
-        let t733 = s5 * t727;
-        let t734 = t175 + c4 * t726;
-        let t735 = s6 * t734 - c6 * t733;
-        let t736 = t735 - h[3] * (2.0 * t722 * t147 + 2.0 * t732 * t188);
-        let t737 = -qd[5] * t718 + c5 * t715;
-        let t738 = c6 * t734 + s6 * t733;
-        let t739 = t738 + h[3] * (t721 * t188 + t732 * t143 + t737);
-        let t740 = c6 * t736 - s6 * t739;
-        let t741 = h[13] * t731 + t740;
-        let t742 = s5 * t730 + c5 * t741;
-        let t743 = h[17] * t716 + t742;
-        let t744 = h[6] * t706 + t743 + t711;
-        let t745 = t122 * t707;
-        let t746 = t124 * t717 + t137 * t712;
-        let t747 = c5 * t730 - s5 * t741;
-        let t748 = h[17] * t746 + t747;
-        let t749 = t137 * t717;
-        let t750 = t134 * t722 + t712 * t146;
-        let t751 = t750 - t723;
-        let t752 = s6 * t736 + c6 * t739;
-        let t753 = h[13] * t751 + t752;
-        let t754 = -2.0 * h[17] * t749 + t753;
-        let t755 = -2.0 * h[6] * t745 + t259 + s4 * t754 + t218 * t221 + c4 * t748
-            - t216 * t710;
-        let t756 = t229 + t106 * t707;
-        let t757 = t709 * t221 - t219 * t710;
-        let t758 = -t233 - t237;
-        let t759 = c4 * t754 - s4 * t748;
-        let t760 = t758 + h[6] * t756 + t759 + t757;
-        let t761 = -t273 + c3 * t755 - (t274 + s3 * t760);
-        let t762 = t256 + t265 + s3 * t755 + c3 * t760;
-        let t763 = c2 * t762 - s2 * t761;
-        let t764 = h[19] * t712;
-        let t765 = h[20] * t717;
-        let t766 = h[1] * t706;
-        let t767 = -p.l11 * (2.0 * t749 + 2.0 * t124 * t712) + t766 + p.l10 * t716;
-        let t768 = -2.0 * h[1] * t745 + t414 + t413;
-        let t769 = -t406 - t410;
-        let t770 = h[1] * t756 + t769;
-        let t771 = c4 * t768 - s4 * t770;
-        let t772 = p.l10 * t746 + p.l11 * (t131 * t717 - t724) + t771;
-        let t773 = c5 * t767 - s5 * t772;
-        let t774 = h[16] * t718;
-        let t775 = h[15] * t712;
-        let t776 = -t146 * t774 + t722 * t431 - (-t718 * t430 + t775 * t138)
-            + h[14] * t724 + h[15] * t737 + h[13] * t773;
-        let t777 = -h[3]
-            * (-p.l12 * t720 + s5 * t767 + p.l13 * (t750 + t723) + c5 * t772);
-        let t778 = h[2] * t722;
-        let t779 = h[11] * t722 + 0.5 * h[2] * t721;
-        let t780 = -p.l14 * t728 + 0.5 * (t778 * t147 + t722 * t393) - p.l15 * t735
-            - (t143 * t779 + t721 * t394) + h[12] * t725 + t777;
-        let t781 = h[12] * t732;
-        let t782 = t188 * t779 + t732 * t394 - (t147 * t781 + t722 * t433) + p.l15 * t738
-            + 0.5 * h[2] * t737;
-        let t783 = s6 * t782 + t776 + p.l12 * t740 + c6 * t780;
-        let t784 = t137 * t764 - t131 * t765 + t717 * t391 + t783 - p.l11 * t747;
-        let t785 = h[4] * t122;
-        let t786 = h[22] * t122;
-        let t787 = -2.0 * p.l10 * t749 + c4 * t770 + s4 * t768 + p.l11 * (t713 + t715);
-        let t788 = h[14] * t712 + h[15] * t722;
-        let t789 = t134 * t775 + t712 * t430 - (t146 * t788 + t722 * t447) + h[16] * t723
-            - h[13] * t787 + p.l13 * t729;
-        let t790 = c6 * t782 - p.l12 * t752 + t789 - s6 * t780;
-        let t791 = p.l12 * t731 + p.l13 * (-t134 * t718 + t712 * t138 - t737) + t773;
-        let t792 = -p.l13 * (t719 + 2.0 * t722 * t146) + t787 + p.l12 * t751;
-        let t793 = t143 * t781 + t721 * t433 - 0.5 * (t732 * t393 + t778 * t188)
-            + h[11] * t737 + 0.5 * h[2] * (qd[6] * t732 + s6 * t724 + c6 * t723);
-        let t794 = p.l14 * t738 + t793 + h[3] * (c6 * t792 - s6 * t791);
-        let t795 = t138 * t788 - t718 * t447 - (-t134 * t774 + t712 * t431)
-            + h[15] * t724 - p.l13 * t740;
-        let t796 = t795 + t794;
-        let t797 = -(t124 * t764 + t712 * t391) - h[17] * t766 + h[20] * t715
-            + p.l11 * t753 - p.l10 * t742;
-        let t798 = -s5 * t790 + t797 + c5 * t796;
-        let t799 = -t106 * t785 - t107 * t786 + t475 + h[1] * t743 - s4 * t798
-            + 0.5 * h[1] * t711;
-        let t800 = c4 * t784 + t799;
-        let t801 = -(-t122 * t785 + t707 * t446) + h[22] * t714 + s4 * t784 + c4 * t798;
-        let t802 = s3 * t801 + t479 + t472 + c3 * t800;
-        let t803 = c3 * t801 - t485 - h[0] * t744 - (t486 + s3 * t800);
-        let t804 = -t466 * t717 + t712 * t390 + t124 * t765 + h[19] * t724 + h[17] * t771
-            + p.l10 * t747 + s5 * t796;
-        let t805 = c5 * t790 + t804;
-        let t806 = t122 * t786 + t707 * t445 - 0.5 * h[1] * t758 - h[4] * t714
-            - h[6] * t769 - h[1] * t759 + t805 - 0.5 * h[1] * t757;
-        let t807 = t806 + h[0] * t761;
-        let t808 = s1 * (t807 - p.l5 * t763)
-            + c1
-                * (p.l5 * t744 + c2 * t802 - p.l4 * (s2 * t762 + c2 * t761) - s2 * t803);
-        let t809 = -(-p.l2 * (c1 * t744 - s1 * t763) + t808);
-        let t810 = s2 * t802 + p.l4 * t763 + c2 * t803;
-        let t811 = -t806;
-        let t812 = -t150 - t148 - t149;
-        let t813 = t395 - t812;
-        let t814 = -t119;
-        let t815 = t814 - t123;
-        let t816 = s5 * t815;
-        let t817 = -2.0 * t816 * t138;
-        let t818 = 2.0 * t137 * t134 + t817;
-        let t819 = s6 * t137;
-        let t820 = t819 - c6 * t816;
-        let t821 = c5 * t815;
-        let t822 = -qd[5] * t821 - s5 * t812;
-        let t823 = qd[4] * t815 + t129;
-        let t824 = -qd[6] * t820 + c6 * t823 - s6 * t822;
-        let t825 = -t192 - t193;
-        let t826 = c5 * t825;
-        let t827 = t826 + h[3] * (t147 * t820 + t821 * t143 - t824);
-        let t828 = -h[13] * t818 + t827;
-        let t829 = t821 * t138 - t816 * t146 + t823;
-        let t830 = c6 * t137;
-        let t831 = t830 + s6 * t816;
-        let t832 = s5 * t825;
-        let t833 = s6 * t176 - c6 * t832;
-        let t834 = t833 - h[3] * (2.0 * t821 * t147 + 2.0 * t831 * t188);
-        let t835 = -qd[5] * t816 + c5 * t812;
-        let t836 = c6 * t176 + s6 * t832;
-        let t837 = t836 + h[3] * (t820 * t188 + t831 * t143 + t835);
-        let t838 = c6 * t834 - s6 * t837;
-        let t839 = h[13] * t829 + t838;
-        let t840 = s5 * t828 + c5 * t839;
-        let t841 = h[17] * t813 + t840;
-        let t842 = t245 + t124 * t815;
-        let t843 = c5 * t828 - s5 * t839;
-        let t844 = h[17] * t842 + t843;
-        let t845 = t137 * t815;
-        let t846 = t134 * t821 + t137 * t146;
-        let t847 = t846 - t822;
-        let t848 = s6 * t834 + c6 * t837;
-        let t849 = h[13] * t847 + t848;
-        let t850 = -2.0 * h[17] * t845 + t849;
-        let t851 = s4 * t850 + t261 + c4 * t844 + t260;
-        let t852 = c4 * t850 - t254 - (s4 * t844 + t244);
-        let t853 = c3 * t851 - s3 * t852;
-        let t854 = s3 * t851 + c3 * t852;
-        let t855 = -s2 * t853 + c2 * t854;
-        let t856 = h[19] * t137;
-        let t857 = h[20] * t815;
-        let t858 = h[15] * t137;
-        let t859 = -p.l11 * (2.0 * t845 + 2.0 * t238) + p.l10 * t813;
-        let t860 = -t454 - t455;
-        let t861 = p.l10 * t842 + p.l11 * (t131 * t815 - t823) + t860;
-        let t862 = c5 * t859 - s5 * t861;
-        let t863 = h[16] * t816;
-        let t864 = -t146 * t863 + t821 * t431 - (-t816 * t430 + t858 * t138)
-            + h[14] * t823 + h[15] * t835 + h[13] * t862;
-        let t865 = -h[3]
-            * (-p.l12 * t818 + s5 * t859 + p.l13 * (t846 + t822) + c5 * t861);
-        let t866 = h[2] * t821;
-        let t867 = h[11] * t821 + 0.5 * h[2] * t820;
-        let t868 = -p.l14 * t826 + 0.5 * (t866 * t147 + t821 * t393) - p.l15 * t833
-            - (t143 * t867 + t820 * t394) + h[12] * t824 + t865;
-        let t869 = h[12] * t831;
-        let t870 = t188 * t867 + t831 * t394 - (t147 * t869 + t821 * t433) + p.l15 * t836
-            + 0.5 * h[2] * t835;
-        let t871 = s6 * t870 + t864 + p.l12 * t838 + c6 * t868;
-        let t872 = t137 * t856 - t131 * t857 + t815 * t391 + t871 - p.l11 * t843;
-        let t873 = -2.0 * p.l10 * t845 + t417 + t412 + p.l11 * (t395 + t812);
-        let t874 = h[14] * t137;
-        let t875 = t874 + h[15] * t821;
-        let t876 = t134 * t858 + t137 * t430 - (t146 * t875 + t821 * t447) + h[16] * t822
-            - h[13] * t873 + p.l13 * t827;
-        let t877 = c6 * t870 - p.l12 * t848 + t876 - s6 * t868;
-        let t878 = p.l12 * t829 + p.l13 * (-t134 * t816 + t137 * t138 - t835) + t862;
-        let t879 = -p.l13 * (t817 + 2.0 * t821 * t146) + t873 + p.l12 * t847;
-        let t880 = t143 * t869 + t820 * t433 - 0.5 * (t831 * t393 + t866 * t188)
-            + h[11] * t835 + 0.5 * h[2] * (qd[6] * t831 + s6 * t823 + c6 * t822);
-        let t881 = p.l14 * t836 + t880 + h[3] * (c6 * t879 - s6 * t878);
-        let t882 = t138 * t875 - t816 * t447 - (-t134 * t863 + t137 * t431)
-            + h[15] * t823 - p.l13 * t838;
-        let t883 = t882 + t881;
-        let t884 = -(t124 * t856 + t392) + h[20] * t812 + p.l11 * t849 - p.l10 * t840
-            + c5 * t883;
-        let t885 = -s5 * t877 + t884;
-        let t886 = h[1] * t841 + c4 * t872 - t477 - (t476 + s4 * t885);
-        let t887 = s4 * t872 + t442 + t469 + c4 * t885;
-        let t888 = c3 * t886 + s3 * t887;
-        let t889 = -h[0] * t841 - s3 * t886 + c3 * t887;
-        let t890 = -t466 * t815 + t137 * t390 + t124 * t857 + h[19] * t823 + h[17] * t860
-            + p.l10 * t843 + s5 * t883;
-        let t891 = c5 * t877 + t890;
-        let t892 = t891 - h[1] * t852;
-        let t893 = t892 + h[0] * t853;
-        let t894 = s1 * (t893 - p.l5 * t855)
-            + c1
-                * (p.l5 * t841 - p.l4 * (c2 * t853 + s2 * t854) + c2 * t888 - s2 * t889);
-        let t895 = -(-p.l2 * (c1 * t841 - s1 * t855) + t894);
-        let t896 = p.l4 * t855 + s2 * t888 + c2 * t889;
-        let t897 = -t892;
-        let t898 = -t145 - t144;
-        let t899 = t138 * t898;
-        let t900 = c6 * t898;
-        let t901 = -t200 - t201 - t199;
-        let t902 = -qd[6] * t900 - s6 * t901;
-        let t903 = t190 + h[3] * (t147 * t900 + t138 * t143 - t902);
-        let t904 = -2.0 * h[13] * t899 + t903;
-        let t905 = t139 + t146 * t898;
-        let t906 = s6 * t898;
-        let t907 = -t181 - t177;
-        let t908 = c6 * t907;
-        let t909 = t908 - h[3] * (2.0 * t138 * t147 - 2.0 * t906 * t188);
-        let t910 = qd[5] * t898 + t160;
-        let t911 = s6 * t907;
-        let t912 = -t911 + h[3] * (t900 * t188 - t906 * t143 + t910);
-        let t913 = c6 * t909 - s6 * t912;
-        let t914 = h[13] * t905 + t913;
-        let t915 = s5 * t904 + t241 + c5 * t914 + t240;
-        let t916 = c5 * t904 - t185 - (t209 + s5 * t914);
-        let t917 = t452 - t901;
-        let t918 = s6 * t909 + c6 * t912;
-        let t919 = h[13] * t917 + t918;
-        let t920 = s4 * t919 + c4 * t916;
-        let t921 = c4 * t919 - s4 * t916;
-        let t922 = c3 * t920 - s3 * t921;
-        let t923 = c3 * t921 + s3 * t920;
-        let t924 = -s2 * t922 + c2 * t923;
-        let t925 = h[2] * t138;
-        let t926 = -h[3] * (-2.0 * p.l12 * t899 + t438 + p.l13 * (t452 + t901) + t437);
-        let t927 = h[11] * t138;
-        let t928 = t927 + 0.5 * h[2] * t900;
-        let t929 = -p.l14 * t190 + 0.5 * (t147 * t925 + t138 * t393) - p.l15 * t908
-            - (t143 * t928 + t900 * t394) + h[12] * t902 + t926;
-        let t930 = -t426 - t420;
-        let t931 = h[16] * t898;
-        let t932 = h[12] * t906;
-        let t933 = t188 * t928 - t906 * t394 - (-t147 * t932 + t138 * t433)
-            - p.l15 * t911 + 0.5 * h[2] * t910;
-        let t934 = -t430 * t898 + t138 * t431 + t146 * t931 + h[15] * t910 + s6 * t933
-            + h[13] * t930 + p.l12 * t913;
-        let t935 = c6 * t929 + t934;
-        let t936 = t935 - p.l11 * t916;
-        let t937 = h[15] * t138;
-        let t938 = -(t146 * t937 + t448) + h[16] * t901 + c6 * t933 + p.l13 * t903
-            - p.l12 * t918;
-        let t939 = -s6 * t929 + t938;
-        let t940 = -s6 * (p.l12 * t905 + p.l13 * (t134 * t898 - t910) + t930);
-        let t941 = c6 * (-p.l13 * (2.0 * t899 + 2.0 * t186) + p.l12 * t917) + t940;
-        let t942 = -t143 * t932 + t900 * t433 - 0.5 * (-t906 * t393 + t925 * t188)
-            + h[11] * t910 + 0.5 * h[2] * (-qd[6] * t906 + c6 * t901);
-        let t943 = -p.l14 * t911 + t942 + h[3] * t941;
-        let t944 = t138 * t937 - t134 * t931 + t898 * t447 - p.l13 * t913 + t943;
-        let t945 = p.l11 * t919 - t554 + c5 * t944 - (s5 * t939 + t553) - p.l10 * t915;
-        let t946 = h[1] * t915 + c4 * t936 - s4 * t945;
-        let t947 = s4 * t936 + c4 * t945;
-        let t948 = c3 * t946 + s3 * t947;
-        let t949 = -h[0] * t915 - s3 * t946 + c3 * t947;
-        let t950 = c5 * t939 + t465 + t460 + s5 * t944 + p.l10 * t916;
-        let t951 = -h[1] * t921 + t950;
-        let t952 = h[0] * t922 + t951;
-        let t953 = s1 * (t952 - p.l5 * t924)
-            + c1
-                * (p.l5 * t915 - p.l4 * (c2 * t922 + s2 * t923) + c2 * t948 - s2 * t949);
-        let t954 = -(-p.l2 * (c1 * t915 - s1 * t924) + t953);
-        let t955 = p.l4 * t924 + s2 * t948 + c2 * t949;
-        let t956 = -t951;
-        let t957 = -t451 - t450 - t449;
-        let t958 = h[3] * (t147 * t188 - t957);
-        let t959 = -t142 - t141;
-        let t960 = -2.0 * h[3] * t188 * t959 + t204;
-        let t961 = -t195 - t191;
-        let t962 = h[3] * (t189 + t143 * t959) + t961;
-        let t963 = -t249 + c6 * t960 - (s6 * t962 + t250);
-        let t964 = s5 * t958 + c5 * t963;
-        let t965 = c5 * t958 - s5 * t963;
-        let t966 = t198 + s6 * t960 + c6 * t962 + t206;
-        let t967 = s4 * t966 + c4 * t965;
-        let t968 = c4 * t966 - s4 * t965;
-        let t969 = c3 * t967 - s3 * t968;
-        let t970 = c3 * t968 + s3 * t967;
-        let t971 = -s2 * t969 + c2 * t970;
-        let t972 = h[2] * t188;
-        let t973 = -t432 - (0.5 * t143 * t972 + t434) + h[12] * t957;
-        let t974 = h[12] * t959;
-        let t975 = 0.5 * t188 * t972 - t147 * t974 + t959 * t394 + p.l15 * t961;
-        let t976 = s6 * t975 + t461 + c6 * t973 + t462 + p.l12 * t963;
-        let t977 = t976 - p.l11 * t965;
-        let t978 = c6 * t975 - t436 + p.l13 * t958 - p.l12 * t966 - (s6 * t973 + t429);
-        let t979 = -0.5 * t393 * t959 + t188 * t433 + t143 * t974 + p.l14 * t961
-            + 0.5 * h[2] * (qd[6] * t959 + t162) + h[3] * (-s6 * t457 - c6 * t453);
-        let t980 = -p.l13 * t963 + t979;
-        let t981 = p.l11 * t966 - p.l10 * t964 - s5 * t978 + c5 * t980;
-        let t982 = h[1] * t964 + c4 * t977 - s4 * t981;
-        let t983 = s4 * t977 + c4 * t981;
-        let t984 = c3 * t982 + s3 * t983;
-        let t985 = -h[0] * t964 - s3 * t982 + c3 * t983;
-        let t986 = p.l10 * t965 + c5 * t978 + s5 * t980;
-        let t987 = -h[1] * t968 + t986;
-        let t988 = h[0] * t969 + t987;
-        let t989 = s1 * (t988 - p.l5 * t971)
-            + c1
-                * (p.l5 * t964 - p.l4 * (c2 * t969 + s2 * t970) + c2 * t984 - s2 * t985);
-        let t990 = -(-p.l2 * (c1 * t964 - s1 * t971) + t989);
-        let t991 = p.l4 * t971 + s2 * t984 + c2 * t985;
-        let t992 = -t987;
-        let t993 = c1 * t64;
-        let t994 = s1 * t64 + c1 * t67;
-        let t995 = c1 * c2;
-        let t996 = qd[1] * s1;
-        let t997 = qd[2] * t995 - s2 * t996;
-        let t998 = -t995 * t73 - t997 - s1 * t72;
-        let t999 = c1 * s2;
-        let t1000 = c3 * t999 - s3 * t995;
-        let t1001 = qd[2] * t999 + c2 * t996;
-        let t1002 = -qd[3] * t1000 - s3 * t997 + c3 * t1001;
-        let t1003 = t107 * t1000 + t1002 - s1 * t106;
-        let t1004 = -s3 * t999 - c3 * t995;
-        let t1005 = qd[3] * t1004 + c3 * t997 + s3 * t1001;
-        let t1006 = s4 * t1000 + c4 * t1004;
-        let t1007 = -qd[4] * t1006 + c4 * t1005 - s4 * t1002;
-        let t1008 = t131 * t1006 - s1 * t124;
-        let t1009 = t1008 - t1007;
-        let t1010 = c4 * t1000 - s4 * t1004;
-        let t1011 = -s1 * c5 - s5 * t1010;
-        let t1012 = 2.0 * t1011 * t138;
-        let t1013 = 2.0 * t1006 * t134 + t1012;
-        let t1014 = -s1 * s5 + c5 * t1010;
-        let t1015 = s6 * t1006 + c6 * t1011;
-        let t1016 = qd[4] * t1010 + s4 * t1005 + c4 * t1002;
-        let t1017 = qd[1] * c1;
-        let t1018 = -c5 * t1017 - qd[5] * t1014 - s5 * t1007;
-        let t1019 = -qd[6] * t1015 + c6 * t1016 - s6 * t1018;
-        let t1020 = h[3] * (t1015 * t147 + t1014 * t143 - t1019);
-        let t1021 = -h[13] * t1013 + t1020;
-        let t1022 = t1016 + t1014 * t138 + t1011 * t146;
-        let t1023 = c6 * t1006 - s6 * t1011;
-        let t1024 = h[3] * (2.0 * t1014 * t147 + 2.0 * t1023 * t188);
-        let t1025 = -s5 * t1017 + qd[5] * t1011 + c5 * t1007;
-        let t1026 = h[3] * (t1025 + t1015 * t188 + t1023 * t143);
-        let t1027 = -c6 * t1024 - s6 * t1026;
-        let t1028 = h[13] * t1022 + t1027;
-        let t1029 = s5 * t1021 + c5 * t1028;
-        let t1030 = h[17] * t1009 + t1029;
-        let t1031 = p.l2 * c1 - c1 * p.l5;
-        let t1032 = h[0] * t999;
-        let t1033 = h[1] * t1004;
-        let t1034 = 0.5 * t1033;
-        let t1035 = t1031 - t1032 + t1034;
-        let t1036 = s1 * h[0];
-        let t1037 = c1 * p.l4;
-        let t1038 = s1 * p.l5;
-        let t1039 = t1038 - p.l2 * s1;
-        let t1040 = c2 * t1037 - s2 * t1039;
-        let t1041 = -t1036 + t1040;
-        let t1042 = s2 * t1037 + c2 * t1039;
-        let t1043 = s3 * t1042 + c3 * t1041;
-        let t1044 = s1 * h[1];
-        let t1045 = 0.5 * t1044 + c3 * t1042 - s3 * t1041;
-        let t1046 = (p.f_skin
-            * ((2.0 * t1035 * t212 + 2.0 * t1043 * t216 + 2.0 * t1045 * t219) / t293))
-            / t294;
-        let t1047 = t1035 * t221 - t212 * t1046;
-        let t1048 = h[6] * t1003 + t1030 + t1047;
-        let t1049 = t1031 - 0.5 * t1032;
-        let t1050 = -0.5 * t1036 + t1040;
-        let t1051 = (p.f_skin
-            * ((2.0 * t1049 * t89 + 2.0 * t1042 * t97 + 2.0 * t1050 * t100) / t347))
+        let t284 = t92 + t94;
+        let t285 = s2 * t67;
+        let t286 = h[0] * t285;
+        let t287 = t284 + 0.5 * t286;
+        let t288 = p.l4 * t67;
+        let t289 = c2 * t288;
+        let t290 = t85 - t84;
+        let t291 = -t289 - s2 * t290;
+        let t292 = h[0] * t64;
+        let t293 = -0.5 * t292 + t291;
+        let t294 = s2 * t288;
+        let t295 = -t294 + c2 * t290;
+        let t296 = 2.0 * t101;
+        let t297 = t101 * t101;
+        let t298 = (p.f_skin
+            * ((2.0 * t287 * t89 + 2.0 * t295 * t97 + 2.0 * t293 * t100) / t296)) / t297;
+        let t299 = t287 * t102 - t89 * t298;
+        let t300 = -c3 * t285 + s3 * t280;
+        let t301 = -qd[2] * t285 + c2 * t281;
+        let t302 = -qd[3] * t300 - s3 * t282 + c3 * t301;
+        let t303 = t107 * t300 - t64 * t106 + t302;
+        let t304 = s3 * t285 + c3 * t280;
+        let t305 = s4 * t300 + c4 * t304;
+        let t306 = qd[3] * t304 + c3 * t282 + s3 * t301;
+        let t307 = -qd[4] * t305 + c4 * t306 - s4 * t302;
+        let t308 = t131 * t305 - t64 * t124;
+        let t309 = t308 - t307;
+        let t310 = -c5 * t64;
+        let t311 = c4 * t300 - s4 * t304;
+        let t312 = t310 - s5 * t311;
+        let t313 = 2.0 * t312 * t138;
+        let t314 = 2.0 * t305 * t134 + t313;
+        let t315 = s6 * t305 + c6 * t312;
+        let t316 = -s5 * t64;
+        let t317 = t316 + c5 * t311;
+        let t318 = c5 * t75 - qd[5] * t317 - s5 * t307;
+        let t319 = qd[4] * t311 + s4 * t306 + c4 * t302;
+        let t320 = -qd[6] * t315 + c6 * t319 - s6 * t318;
+        let t321 = t179 - t178;
+        let t322 = s2 * t321;
+        let t323 = c2 * t321;
+        let t324 = -c3 * t322 + s3 * t323;
+        let t325 = s3 * t322 + c3 * t323;
+        let t326 = c4 * t324 - s4 * t325;
+        let t327 = s5 * t165 + c5 * t326;
+        let t328 = t327 + h[3] * (t147 * t315 + t317 * t143 - t320);
+        let t329 = -h[14] * t314 + t328;
+        let t330 = t312 * t146 + t317 * t138 + t319;
+        let t331 = c6 * t305 - s6 * t312;
+        let t332 = c5 * t165 - s5 * t326;
+        let t333 = s4 * t324 + c4 * t325;
+        let t334 = s6 * t333 + c6 * t332;
+        let t335 = t334 - h[3] * (2.0 * t317 * t147 + 2.0 * t331 * t188);
+        let t336 = s5 * t75 + qd[5] * t312 + c5 * t307;
+        let t337 = c6 * t333 - s6 * t332;
+        let t338 = t337 + h[3] * (t331 * t143 + t315 * t188 + t336);
+        let t339 = c6 * t335 - s6 * t338;
+        let t340 = h[14] * t330 + t339;
+        let t341 = s5 * t329 + c5 * t340;
+        let t342 = h[18] * t309 + t341;
+        let t343 = t284 + t286 + 0.5 * h[1] * t304;
+        let t344 = -t292 + t291;
+        let t345 = s3 * t295 + c3 * t344;
+        let t346 = 0.5 * h[1] * t64 + c3 * t295 - s3 * t344;
+        let t347 = 2.0 * t220;
+        let t348 = t220 * t220;
+        let t349 = (p.f_skin
+            * ((2.0 * t343 * t212 + 2.0 * t345 * t216 + 2.0 * t346 * t219) / t347))
             / t348;
-        let t1052 = t1049 * t102 - t89 * t1051;
-        let t1053 = h[9] * t998 + t1052 + t1048;
-        let t1054 = -t1017;
-        let t1055 = t1054 + t999 * t72 - t995 * t87;
-        let t1056 = -2.0 * s1 * t107 + 2.0 * t1004 * t122;
-        let t1057 = 2.0 * t1010 * t137;
-        let t1058 = -2.0 * s1 * t131 + t1057;
-        let t1059 = t1014 * t134 + t1006 * t146;
-        let t1060 = t1059 - t1018;
-        let t1061 = -s6 * t1024 + c6 * t1026;
-        let t1062 = h[13] * t1060 + t1061;
-        let t1063 = -h[17] * t1058 + t1062;
-        let t1064 = t1054 + t1010 * t124 + t1006 * t137;
-        let t1065 = c5 * t1021 - s5 * t1028;
-        let t1066 = h[17] * t1064 + t1065;
-        let t1067 = -h[6] * t1056 + s4 * t1063 + c4 * t1066 + t1043 * t221
-            - t216 * t1046;
-        let t1068 = t1017 + t1000 * t122 + t1004 * t106;
-        let t1069 = c4 * t1063 - s4 * t1066;
-        let t1070 = t1045 * t221 - t219 * t1046;
-        let t1071 = h[6] * t1068 + t1069 + t1070;
-        let t1072 = c3 * t1067 - s3 * t1071;
-        let t1073 = t1050 * t102 - t100 * t1051;
-        let t1074 = h[9] * t1055 + t1073 + t1072;
-        let t1075 = -2.0 * s1 * t73 + 2.0 * t999 * t87;
-        let t1076 = -h[9] * t1075 + t1042 * t102 - t97 * t1051 + s3 * t1067 + c3 * t1071;
-        let t1077 = c2 * t1076 - s2 * t1074;
-        let t1078 = -p.l2
-            * (c1 * (-2.0 * h[25] * t993 + t1053) - s1 * (h[25] * t994 + t1077));
-        let t1079 = s1 * h[27];
-        let t1080 = h[2] * t1014;
-        let t1081 = h[11] * t1014 + 0.5 * h[2] * t1015;
-        let t1082 = p.l4 * t993;
-        let t1083 = -2.0 * t1082 + h[0] * t998;
-        let t1084 = t1083 + h[1] * t1003;
-        let t1085 = t1084 - p.l11 * (t1057 + 2.0 * t1006 * t124) + p.l10 * t1009;
-        let t1086 = p.l4 * t994;
-        let t1087 = -2.0 * p.l4 * t996 + 2.0 * t83
-            - p.l5 * (2.0 * s1 * t67 + 2.0 * t993);
-        let t1088 = c2 * t1086 - h[0] * t1075 + s2 * t1087;
-        let t1089 = -s2 * t1086 + c2 * t1087;
-        let t1090 = h[0] * t1055 + t1089;
-        let t1091 = -h[1] * t1056 + s3 * t1088 + c3 * t1090;
-        let t1092 = c3 * t1088 - s3 * t1090;
-        let t1093 = h[1] * t1068 + t1092;
-        let t1094 = c4 * t1091 - s4 * t1093;
-        let t1095 = p.l11 * (t131 * t1010 - s1 * t137 - t1016) + p.l10 * t1064 + t1094;
-        let t1096 = -h[3]
-            * (-p.l12 * t1013 + s5 * t1085 + p.l13 * (t1018 + t1059) + c5 * t1095);
-        let t1097 = 0.5 * (t1080 * t147 + t1014 * t393) + h[12] * t1019
-            - (t143 * t1081 + t1015 * t394) + t1096;
-        let t1098 = h[12] * t1023;
-        let t1099 = 0.5 * h[2] * t1025 + t188 * t1081 - (t147 * t1098 + t1014 * t433)
-            + t1023 * t394;
-        let t1100 = h[16] * t1011;
-        let t1101 = h[15] * t1006;
-        let t1102 = c5 * t1085 - s5 * t1095;
-        let t1103 = t1100 * t146 + h[14] * t1016 - (t1011 * t430 + t1101 * t138)
-            + t1014 * t431 + h[15] * t1025 + p.l12 * t1027 + h[13] * t1102;
-        let t1104 = s6 * t1099 + c6 * t1097 + t1103;
-        let t1105 = h[20] * t1010;
-        let t1106 = -s1 * h[18] + h[19] * t1006;
-        let t1107 = -h[19] * t1017 + t137 * t1106 - (t131 * t1105 - s1 * t390)
-            + t1010 * t391 - p.l11 * t1065;
-        let t1108 = t1104 + t1107;
-        let t1109 = h[14] * t1006 + h[15] * t1014;
-        let t1110 = -p.l10 * t1058 + p.l11 * (t1007 + t1008) + s4 * t1091 + c4 * t1093;
-        let t1111 = t1101 * t134 + t1006 * t430 + h[16] * t1018
-            - (t146 * t1109 + t1014 * t447) - h[13] * t1110 + p.l13 * t1020;
-        let t1112 = c6 * t1099 + t1111 - p.l12 * t1061 - s6 * t1097;
-        let t1113 = s6
-            * (p.l12 * t1022 + p.l13 * (t1011 * t134 + t1006 * t138 - t1025) + t1102);
-        let t1114 = -p.l13 * (2.0 * t1014 * t146 + t1012) + p.l12 * t1060 + t1110;
-        let t1115 = t1098 * t143 + h[11] * t1025 + t1015 * t433
-            - 0.5 * (t1023 * t393 + t1080 * t188)
-            + 0.5 * h[2] * (qd[6] * t1023 + s6 * t1016 + c6 * t1018);
-        let t1116 = t1115 + h[3] * (c6 * t1114 - t1113);
-        let t1117 = t138 * t1109 + h[15] * t1016 - (t134 * t1100 + t1006 * t431)
-            + t1011 * t447 - p.l13 * t1027 + t1116;
-        let t1118 = s1 * h[19];
-        let t1119 = -t1118 * t131 - s1 * t466 + h[20] * t1007 - h[17] * t1084
-            - (t124 * t1106 + t1006 * t391) + p.l11 * t1062;
-        let t1120 = t1119 - p.l10 * t1029 - s5 * t1112 + c5 * t1117;
-        let t1121 = s1 * h[4] + h[22] * t1000;
-        let t1122 = -s1 * h[21] - h[4] * t1000;
-        let t1123 = t106 * t1122 + h[6] * t1083 + t1000 * t446
-            - (t107 * t1121 - s1 * t445) + 0.5 * h[1] * t1047;
-        let t1124 = h[1] * t1030 + c4 * t1108 - s4 * t1120 + t1123;
-        let t1125 = h[24] * t999;
-        let t1126 = -s1 * h[23] + h[7] * t995;
-        let t1127 = h[4] * t1017 + h[22] * t1005 - (t122 * t1122 + t1004 * t446)
-            + s4 * t1108 + c4 * t1120;
-        let t1128 = h[7] * t1017 + t87 * t1126 - (t73 * t1125 - s1 * t483) + t999 * t474
-            + s3 * t1127;
-        let t1129 = t1128 + c3 * t1124;
-        let t1130 = s1 * h[7];
-        let t1131 = 2.0 * h[9] * t1082 + h[24] * t997 - (-t1130 * t73 - s1 * t473)
-            - (t72 * t1126 - t995 * t474);
-        let t1132 = t1131 + c3 * t1127 - 0.5 * h[0] * t1052 - h[0] * t1048 - s3 * t1124;
-        let t1133 = -2.0 * h[25] * t83 + h[28] * t996 - t67 * t1079 + s1 * t388
-            + c2 * t1129 - s2 * t1132;
-        let t1134 = c1 * h[28];
-        let t1135 = -h[18] * t1017 + t1105 * t124 - (t1010 * t466 - t1118 * t137)
-            + t1006 * t390 + h[19] * t1016 + h[17] * t1094;
-        let t1136 = t1135 + p.l10 * t1065 + c5 * t1112 + s5 * t1117;
-        let t1137 = -h[21] * t1017 + t122 * t1121 - h[4] * t1005 + t1004 * t445
-            - h[6] * t1092 - h[1] * t1069 - 0.5 * h[1] * t1070;
-        let t1138 = t1136 + t1137;
-        let t1139 = -h[23] * t1017 + t999 * t473 - t1130 * t87 + t1125 * t72
-            - h[7] * t1001 - t995 * t483 + h[9] * t1089 + 0.5 * h[0] * t1073;
-        let t1140 = t1139 + t1138 + h[0] * t1072;
-        let t1141 = qd[1] * t1134 - (-t64 * t1079 + c1 * t388) + t1140 - p.l5 * t1077;
-        let t1142 = s1 * t1141
-            + c1 * (p.l5 * t1053 - p.l4 * (s2 * t1076 + c2 * t1074) + t1133);
-        let t1143 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[0] * tanh[0])
-            - (t1078 + t1142);
-        let t1144 = -h[27] * t1017 + c1 * t387 + t67 * t1134 + s1 * t552 + s2 * t1129
-            + c2 * t1132 + p.l4 * t1077;
-        let t1145 = -t1138;
-        let t1146 = -qd[2] * s2 - t284;
-        let t1147 = s2 * t73 - t1146;
-        let t1148 = c2 * c3 + s2 * s3;
-        let t1149 = qd[2] * c2 + t280;
-        let t1150 = -qd[3] * t1148 - s3 * t1146 + c3 * t1149;
-        let t1151 = t1148 * t107 + t1150;
-        let t1152 = -c2 * s3 + s2 * c3;
-        let t1153 = qd[3] * t1152 + c3 * t1146 + s3 * t1149;
-        let t1154 = s4 * t1148 + c4 * t1152;
-        let t1155 = -qd[4] * t1154 + c4 * t1153 - s4 * t1150;
-        let t1156 = t131 * t1154;
-        let t1157 = t1156 - t1155;
-        let t1158 = c4 * t1148 - s4 * t1152;
-        let t1159 = s5 * t1158;
-        let t1160 = -2.0 * t1159 * t138;
-        let t1161 = 2.0 * t1154 * t134 + t1160;
-        let t1162 = c5 * t1158;
-        let t1163 = s6 * t1154 - c6 * t1159;
-        let t1164 = qd[4] * t1158 + s4 * t1153 + c4 * t1150;
-        let t1165 = t312 - qd[5] * t1162 - s5 * t1155;
-        let t1166 = -qd[6] * t1163 + c6 * t1164 - s6 * t1165;
-        let t1167 = h[3] * (t1163 * t147 + t1162 * t143 - t1166);
-        let t1168 = -h[13] * t1161 + t1167;
-        let t1169 = t1164 + t1162 * t138 - t1159 * t146;
-        let t1170 = c6 * t1154 + s6 * t1159;
-        let t1171 = h[3] * (2.0 * t1162 * t147 + 2.0 * t1170 * t188);
-        let t1172 = t318 - qd[5] * t1159 + c5 * t1155;
-        let t1173 = h[3] * (t1172 + t1163 * t188 + t1170 * t143);
-        let t1174 = -c6 * t1171 - s6 * t1173;
-        let t1175 = h[13] * t1169 + t1174;
-        let t1176 = s5 * t1168 + c5 * t1175;
-        let t1177 = h[17] * t1157 + t1176;
-        let t1178 = c2 * h[0];
-        let t1179 = -t1178 + 0.5 * h[1] * t1152;
-        let t1180 = p.l4 * s2;
-        let t1181 = p.l4 * c2;
-        let t1182 = -c3 * t1180 + s3 * t1181;
-        let t1183 = s3 * t1180 + c3 * t1181;
-        let t1184 = (p.f_skin
-            * ((2.0 * t1179 * t212 + 2.0 * t1182 * t216 + 2.0 * t1183 * t219) / t293))
-            / t294;
-        let t1185 = t1179 * t221 - t212 * t1184;
-        let t1186 = h[6] * t1151 + t1177 + t1185;
-        let t1187 = (p.f_skin
-            * ((-t1178 * t89 + 2.0 * t1181 * t97 - 2.0 * t1180 * t100) / t347)) / t348;
-        let t1188 = -0.5 * t1178 * t102 - t89 * t1187;
-        let t1189 = h[9] * t1147 + t1188 + t1186;
-        let t1190 = -t64;
-        let t1191 = t1190 + c2 * t72 + s2 * t87;
-        let t1192 = t1152 * t122;
-        let t1193 = t1158 * t137;
-        let t1194 = t1162 * t134 + t1154 * t146;
-        let t1195 = t1194 - t1165;
-        let t1196 = -s6 * t1171 + c6 * t1173;
-        let t1197 = h[13] * t1195 + t1196;
-        let t1198 = -2.0 * h[17] * t1193 + t1197;
-        let t1199 = t1190 + t1158 * t124 + t1154 * t137;
-        let t1200 = c5 * t1168 - s5 * t1175;
-        let t1201 = h[17] * t1199 + t1200;
-        let t1202 = -2.0 * h[6] * t1192 + s4 * t1198 + c4 * t1201 + t1182 * t221
-            - t216 * t1184;
-        let t1203 = t64 + t1148 * t122 + t1152 * t106;
-        let t1204 = c4 * t1198 - s4 * t1201;
-        let t1205 = t1183 * t221 - t219 * t1184;
-        let t1206 = h[6] * t1203 + t1204 + t1205;
-        let t1207 = c3 * t1202 - s3 * t1206;
-        let t1208 = -t1180 * t102 - t100 * t1187;
-        let t1209 = h[9] * t1191 + t1208 + t1207;
-        let t1210 = c2 * t87;
-        let t1211 = -2.0 * h[9] * t1210 + t1181 * t102 - t97 * t1187 + s3 * t1202
-            + c3 * t1206;
-        let t1212 = c2 * t1211 - s2 * t1209;
-        let t1213 = -p.l2 * (c1 * (-2.0 * qd[1] * h[25] + t1189) - s1 * t1212);
-        let t1214 = s2 * h[7];
-        let t1215 = c2 * h[24];
-        let t1216 = h[20] * t1158;
-        let t1217 = h[19] * t1154;
-        let t1218 = h[2] * t1162;
-        let t1219 = h[11] * t1162 + 0.5 * h[2] * t1163;
-        let t1220 = -2.0 * t93 + h[0] * t1147;
-        let t1221 = t1220 + h[1] * t1151;
-        let t1222 = t1221 - p.l11 * (2.0 * t1154 * t124 + 2.0 * t1193) + p.l10 * t1157;
-        let t1223 = -2.0 * t297 + h[0] * t1191;
-        let t1224 = -2.0 * t301 - 2.0 * h[0] * t1210;
-        let t1225 = c3 * t1224 - s3 * t1223;
-        let t1226 = h[1] * t1203 + t1225;
-        let t1227 = s3 * t1224 - 2.0 * h[1] * t1192 + c3 * t1223;
-        let t1228 = c4 * t1227 - s4 * t1226;
-        let t1229 = p.l11 * (t131 * t1158 - t1164) + p.l10 * t1199 + t1228;
-        let t1230 = -h[3]
-            * (-p.l12 * t1161 + p.l13 * (t1165 + t1194) + s5 * t1222 + c5 * t1229);
-        let t1231 = 0.5 * (t1218 * t147 + t1162 * t393) + h[12] * t1166
-            - (t1219 * t143 + t1163 * t394) + t1230;
-        let t1232 = h[16] * t1159;
-        let t1233 = h[15] * t1154;
-        let t1234 = c5 * t1222 - s5 * t1229;
-        let t1235 = -t1232 * t146 + h[14] * t1164 - (-t1159 * t430 + t1233 * t138)
-            + t1162 * t431 + h[15] * t1172 + h[13] * t1234;
-        let t1236 = h[12] * t1170;
-        let t1237 = 0.5 * h[2] * t1172 + t1219 * t188 - (t1236 * t147 + t1162 * t433)
-            + t1170 * t394;
-        let t1238 = s6 * t1237 + p.l12 * t1174 + t1235 + c6 * t1231;
-        let t1239 = -t532 - t131 * t1216 + t1217 * t137 + t1158 * t391 + t1238
-            - p.l11 * t1200;
-        let t1240 = h[14] * t1154 + h[15] * t1162;
-        let t1241 = -2.0 * p.l10 * t1193 + p.l11 * (t1156 + t1155) + s4 * t1227
-            + c4 * t1226;
-        let t1242 = t1233 * t134 + t1154 * t430 + h[16] * t1165
-            - (t1240 * t146 + t1162 * t447) - h[13] * t1241 + p.l13 * t1167;
-        let t1243 = c6 * t1237 + t1242 - p.l12 * t1196 - s6 * t1231;
-        let t1244 = p.l12 * t1169 + p.l13 * (-t1159 * t134 + t1154 * t138 - t1172)
-            + t1234;
-        let t1245 = -p.l13 * (2.0 * t1162 * t146 + t1160) + p.l12 * t1195 + t1241;
-        let t1246 = t1236 * t143 + h[11] * t1172 + t1163 * t433
-            - 0.5 * (t1170 * t393 + t1218 * t188)
-            + 0.5 * h[2] * (qd[6] * t1170 + s6 * t1164 + c6 * t1165);
-        let t1247 = t1246 + h[3] * (c6 * t1245 - s6 * t1244);
-        let t1248 = t1240 * t138 + h[15] * t1164 - (-t1232 * t134 + t1154 * t431)
-            - t1159 * t447 - p.l13 * t1174;
-        let t1249 = t1248 + t1247;
-        let t1250 = -h[17] * t1221 + h[20] * t1155 - (t1217 * t124 + t1154 * t391)
-            + p.l11 * t1197 - p.l10 * t1176;
-        let t1251 = -s5 * t1243 + t1250 + c5 * t1249;
-        let t1252 = h[4] * t1148;
-        let t1253 = h[22] * t1148;
-        let t1254 = -t107 * t1253 - t1252 * t106 + h[6] * t1220 + t1148 * t446
-            + h[1] * t1177 + 0.5 * h[1] * t1185;
-        let t1255 = c4 * t1239 - s4 * t1251 + t1254;
-        let t1256 = t537 + h[22] * t1153 - (-t1252 * t122 + t1152 * t446) + s4 * t1239
-            + c4 * t1251;
-        let t1257 = t547 - t1215 * t73 - t1214 * t87 + c2 * t474 + s3 * t1256
+        let t350 = t343 * t221 - t212 * t349;
+        let t351 = t233 + h[6] * t303 + t342 + t350;
+        let t352 = t228 + h[9] * t283 + t299 + t351;
+        let t353 = t81 - t80;
+        let t354 = s2 * t353;
+        let t355 = t75 + t280 * t87 - t285 * t72;
+        let t356 = t293 * t102 - t100 * t298;
+        let t357 = -2.0 * t64 * t107 + 2.0 * t304 * t122;
+        let t358 = t117 - t116;
+        let t359 = s2 * t358;
+        let t360 = c2 * t358;
+        let t361 = t75 + t305 * t137 + t311 * t124;
+        let t362 = c5 * t329 - s5 * t340;
+        let t363 = h[18] * t361 + t362;
+        let t364 = 2.0 * t311 * t137;
+        let t365 = -2.0 * t64 * t131 + t364;
+        let t366 = t134 * t317 + t305 * t146;
+        let t367 = t366 - t318;
+        let t368 = s6 * t335 + c6 * t338;
+        let t369 = h[14] * t367 + t368;
+        let t370 = -h[18] * t365 + t369;
+        let t371 = s3 * t360 - c3 * t359 - h[6] * t357 + s4 * t370 + c4 * t363
+            + t345 * t221 - t216 * t349;
+        let t372 = s3 * t359 + c3 * t360;
+        let t373 = -t75;
+        let t374 = t373 + t304 * t106 + t300 * t122;
+        let t375 = c4 * t370 - s4 * t363;
+        let t376 = t346 * t221 - t219 * t349;
+        let t377 = t372 + h[6] * t374 + t375 + t376;
+        let t378 = c3 * t371 - s3 * t377;
+        let t379 = -t354 + h[9] * t355 + t356 + t378;
+        let t380 = -2.0 * t64 * t73 - 2.0 * t285 * t87;
+        let t381 = c2 * t353 - h[9] * t380 + t295 * t102 - t97 * t298 + s3 * t371
+            + c3 * t377;
+        let t382 = c2 * t381 - s2 * t379;
+        let t383 = -s1 * (-h[26] * t66 + t224) + c1 * (2.0 * h[26] * t68 + t352)
+            - (c1 * (h[26] * t69 + t279) + s1 * (h[26] * t226 + t382));
+        let t384 = qd[1] * h[27] - h[28] * t67;
+        let t385 = t64 * t384;
+        let t386 = h[28] * t64;
+        let t387 = h[7] * t73;
+        let t388 = h[7] * t64;
+        let t389 = h[24] * t73 - h[7] * t72;
+        let t390 = -h[24] * t64;
+        let t391 = t390 - h[7] * t280;
+        let t392 = qdd[0] * p.l2;
+        let t393 = 9.81 * c1 - s1 * t392;
+        let t394 = 2.0 * p.l4 * t68 + t393 + p.l5 * (t155 + t281);
+        let t395 = -(-t73 * t388 - t64 * t387) + h[25] * t282 - h[9] * t394
+            - (t72 * t391 + t280 * t389);
+        let t396 = h[22] * t107 - h[4] * t106;
+        let t397 = -h[22] * t64;
+        let t398 = t397 - h[4] * t300;
+        let t399 = h[17] * t138;
+        let t400 = h[15] * t134 + h[16] * t146;
+        let t401 = h[15] * t305 + h[16] * t317;
+        let t402 = h[17] * t312;
+        let t403 = h[2] * t147;
+        let t404 = h[2] * t317;
+        let t405 = h[13] * t331;
+        let t406 = p.l4 * (t155 - t281);
+        let t407 = c1 * t392;
+        let t408 = -9.81 * s1 - t407;
+        let t409 = t408 + p.l4 * t226 + p.l5 * (t74 + t373);
+        let t410 = c2 * t406 - s2 * t409;
+        let t411 = h[0] * t355 + t410;
+        let t412 = -h[0] * t380 + s2 * t406 + c2 * t409;
+        let t413 = -h[1] * t357 + s3 * t412 + c3 * t411;
+        let t414 = c3 * t412 - s3 * t411;
+        let t415 = h[1] * t374 + t414;
+        let t416 = c4 * t413 - s4 * t415;
+        let t417 = p.l10 * t361 + p.l11 * (t131 * t311 - t64 * t137 - t319) + t416;
+        let t418 = t394 + h[0] * t283;
+        let t419 = t418 + h[1] * t303;
+        let t420 = -p.l11 * (t364 + 2.0 * t305 * t124) + t419 + p.l10 * t309;
+        let t421 = c5 * t420 - s5 * t417;
+        let t422 = s6
+            * (p.l12 * t330 + p.l13 * (t134 * t312 + t305 * t138 - t336) + t421);
+        let t423 = -p.l10 * t365 + s4 * t413 + c4 * t415 + p.l11 * (t308 + t307);
+        let t424 = -p.l13 * (t313 + 2.0 * t317 * t146) + p.l12 * t367 + t423;
+        let t425 = h[13] * t188;
+        let t426 = t315 * t425 + h[12] * t336
+            + 0.5 * h[2] * (qd[6] * t331 + s6 * t319 + c6 * t318);
+        let t427 = t143 * t405 + p.l14 * t337 - 0.5 * (t331 * t403 + t404 * t188) + t426
+            + h[3] * (c6 * t424 - t422);
+        let t428 = t138 * t401 - (t134 * t402 + t305 * t399) + h[16] * t319 + t312 * t400
+            - p.l13 * t339 + t427;
+        let t429 = h[12] * t147 + 0.5 * h[2] * t143;
+        let t430 = h[12] * t317 + 0.5 * h[2] * t315;
+        let t431 = t188 * t430 + p.l15 * t337 - (t147 * t405 + t317 * t425)
+            + 0.5 * h[2] * t336 + t331 * t429;
+        let t432 = -h[3]
+            * (-p.l12 * t314 + s5 * t420 + p.l13 * (t366 + t318) + c5 * t417);
+        let t433 = -p.l15 * t334 + 0.5 * (t404 * t147 + t317 * t403)
+            - (t143 * t430 + t315 * t429) + h[13] * t320 + t432;
+        let t434 = -p.l14 * t327 + t433;
+        let t435 = h[16] * t134;
+        let t436 = h[16] * t305;
+        let t437 = t436 * t134 + t305 * t435 - (t146 * t401 + t317 * t400) + h[17] * t318
+            - h[14] * t423 - p.l12 * t368 + p.l13 * t328;
+        let t438 = c6 * t431 + t437 - s6 * t434;
+        let t439 = h[19] * t131 + h[20] * t124;
+        let t440 = h[20] * t131;
+        let t441 = h[20] * t64;
+        let t442 = -h[19] * t64;
+        let t443 = t442 + h[20] * t305;
+        let t444 = -t441 * t131 - t64 * t440 - (t124 * t443 + t305 * t439) - h[18] * t419
+            + h[21] * t307 + p.l11 * t369;
+        let t445 = t444 - p.l10 * t341 - s5 * t438 + c5 * t428;
+        let t446 = h[21] * t137;
+        let t447 = h[21] * t311;
+        let t448 = t146 * t402 - (t312 * t435 + t436 * t138) + t317 * t399 + h[15] * t319
+            + h[16] * t336 + h[14] * t421 + p.l12 * t339;
+        let t449 = s6 * t431 + t448 + c6 * t434;
+        let t450 = h[20] * t75 + t137 * t443 - (t131 * t447 - t64 * t446) + t311 * t439
+            - p.l11 * t362 + t449;
+        let t451 = -h[4] * t75 - (t122 * t398 + t304 * t396) + h[23] * t306 + s4 * t450
+            + c4 * t445;
+        let t452 = h[4] * t107;
+        let t453 = -t452;
+        let t454 = t453 + h[23] * t106;
+        let t455 = h[4] * t64;
+        let t456 = t455 + h[23] * t300;
+        let t457 = t106 * t398 + t300 * t396 + h[6] * t418 - (t107 * t456 - t64 * t454)
+            + 0.5 * h[1] * t350;
+        let t458 = 0.5 * h[1] * t233 + h[1] * t342 + c4 * t450 - s4 * t445 + t457;
+        let t459 = -0.5 * h[0] * t228 + t395 - 0.5 * h[0] * t299 + c3 * t451
+            - h[0] * t351 - s3 * t458;
+        let t460 = h[25] * t87;
+        let t461 = h[25] * t285;
+        let t462 = -h[7] * t75 + t87 * t391 - (-t73 * t461 - t64 * t460) - t285 * t389
+            + s3 * t451 + c3 * t458;
+        let t463 = -t67 * t386 + t385 + h[29] * t281 + p.l5 * t352 + c2 * t462
+            - s2 * t459 - p.l4 * (s2 * t381 + c2 * t379);
+        let t464 = t138 * t400;
+        let t465 = t134 * t138;
+        let t466 = t131 * t137;
+        let t467 = t393 + p.l4 * t69 + p.l5 * (t155 - t156);
+        let t468 = p.l2 * qd[0] * qd[0];
+        let t469 = -t74;
+        let t470 = t468 - p.l5 * (t225 + t65) + p.l4 * (t469 + t373);
+        let t471 = -s2 * t467 + c2 * t470;
+        let t472 = h[0] * t227 + t471;
+        let t473 = c3 * t472;
+        let t474 = c2 * t467;
+        let t475 = s2 * t470;
+        let t476 = -h[0] * t272 + t474 + t475;
+        let t477 = s3 * t476;
+        let t478 = -h[1] * t261 + t477 + t473;
+        let t479 = -s3 * t472 + c3 * t476;
+        let t480 = h[1] * t231 + t479;
+        let t481 = c4 * t478 - s4 * t480;
+        let t482 = p.l10 * t240 + p.l11 * (t466 - t151) + t481;
+        let t483 = 9.81 * s1 + t407 - p.l4 * t66 + p.l5 * (t469 + t75);
+        let t484 = t483 + h[0] * t78;
+        let t485 = t484 + h[1] * t114;
+        let t486 = -p.l11 * (t246 + t124 * t124) + t485 + p.l10 * t133;
+        let t487 = c5 * t486 - s5 * t482;
+        let t488 = p.l12 * t187 + p.l13 * (t465 - t202) + t487;
+        let t489 = s4 * t478;
+        let t490 = c4 * t480;
+        let t491 = -p.l10 * t247 + t490 + t489 + p.l11 * (t132 + t130);
+        let t492 = -p.l13 * (t146 * t146 + t139) + t491 + p.l12 * t249;
+        let t493 = c6 * t161;
+        let t494 = s6 * t152;
+        let t495 = qd[6] * t188;
+        let t496 = -0.5 * t188 * t403 + t143 * t425 + h[12] * t203
+            + 0.5 * h[2] * (t495 + t494 + t493);
+        let t497 = -t134 * t399 + t464 + h[16] * t152 + p.l14 * t204 + t496
+            - p.l13 * t207 + h[3] * (c6 * t492 - s6 * t488);
+        let t498 = s5 * t497;
+        let t499 = c5 * t482;
+        let t500 = s5 * t486;
+        let t501 = -h[3] * (-p.l12 * t140 + t500 + p.l13 * (t248 + t161) + t499);
+        let t502 = 0.5 * t147 * t403 - p.l14 * t182 - t143 * t429 - p.l15 * t196
+            + h[13] * t163 + t501;
+        let t503 = -s6 * t502;
+        let t504 = p.l15 * t204;
+        let t505 = t188 * t429;
+        let t506 = -t147 * t425 + t505 + t504 + 0.5 * h[2] * t203;
+        let t507 = c6 * t506;
+        let t508 = t134 * t435 - t146 * t400 + h[17] * t161 - h[14] * t491 + t507
+            - p.l12 * t252 + p.l13 * t183;
+        let t509 = t503 + t508;
+        let t510 = c5 * t509;
+        let t511 = c2 * t269;
+        let t512 = s2 * t277;
+        let t513 = h[29] * t64;
+        let t514 = qdd[1] * h[28] + qd[1] * t513 + t87 * t387 - t385 + t72 * t460
+            + h[24] * t157 - h[7] * t111 + 0.5 * h[0] * t229 + h[9] * t471
+            + 0.5 * h[0] * t230;
+        let t515 = h[22] * t158 + t122 * t454 - 0.5 * h[1] * t238 - h[4] * t128
+            - h[6] * t479 + t514 - 0.5 * h[1] * t257 - h[1] * t256;
+        let t516 = h[19] * t159 - t440 * t137 + t124 * t446 + h[20] * t151 + h[18] * t481
+            + p.l10 * t243 + t515;
+        let t517 = qd[1] * h[28];
+        let t518 = t67 * t384;
+        let t519 = s6 * t506;
+        let t520 = c6 * t502;
+        let t521 = t137 * t439;
+        let t522 = h[20] * t159 - t131 * t446 - t138 * t435 + t521 + t146 * t399
+            + h[15] * t152 + h[16] * t202 + h[14] * t487 + p.l12 * t207 - p.l11 * t243;
+        let t523 = t519 + t520 + t522;
+        let t524 = c4 * t523;
+        let t525 = -s5 * t509;
+        let t526 = c5 * t497;
+        let t527 = t131 * t440 - t124 * t439 - h[18] * t485 + h[21] * t130 + p.l11 * t253
+            + t526 - p.l10 * t210;
+        let t528 = t525 + t527;
+        let t529 = -s4 * t528;
+        let t530 = 0.5 * h[1] * t118 + t106 * t396 - t107 * t454 + h[6] * t484
+            + 0.5 * h[1] * t222 + h[1] * t211 + t529;
+        let t531 = t524 + t530;
+        let t532 = -s3 * t531;
+        let t533 = t122 * t396;
+        let t534 = c4 * t528;
+        let t535 = s4 * t523;
+        let t536 = -h[4] * t158 - t533 + h[23] * t128 + t535 + t534;
+        let t537 = c3 * t536;
+        let t538 = -t73 * t387 - 0.5 * h[0] * t82 - t72 * t389 - h[9] * t483
+            + h[25] * t77 - 0.5 * h[0] * t103 + t537;
+        let t539 = -h[0] * t223 + t532 + t538;
+        let t540 = -s2 * t539;
+        let t541 = t87 * t389;
+        let t542 = s3 * t536;
+        let t543 = c3 * t531;
+        let t544 = -t73 * t460 - h[7] * t157 + t541 + t543 + t542;
+        let t545 = c2 * t544;
+        let t546 = qd[1] * t517 - h[26] * t468 + t518 + h[29] * t75 + p.l5 * t224 + t545
+            + t540;
+        let t547 = h[29] * t67;
+        let t548 = -t388 * t87 - t285 * t387 - t72 * t461 + h[24] * t75 + t280 * t460
+            - h[7] * t301;
+        let t549 = h[19] * t75 + t124 * t447 - (t440 * t311 - t441 * t137) + t305 * t446
+            + h[20] * t319 + h[18] * t416 + p.l10 * t362;
+        let t550 = t549 + c5 * t438 + s5 * t428;
+        let t551 = h[22] * t75 + t122 * t456 + t304 * t454 - h[4] * t306 - h[6] * t414
+            - 0.5 * h[1] * t376;
+        let t552 = -0.5 * h[1] * t372 - h[1] * t375 + t550 + t551;
+        let t553 = -0.5 * h[0] * t354 + h[9] * t410 + t548 + 0.5 * h[0] * t356 + t552
+            + h[0] * t378;
+        let t554 = -qd[1] * t547 - (-t64 * t386 - t518) + t553 - p.l5 * t382;
+        let t555 = c1 * (t498 + t510 + t516 + h[0] * t268 - p.l5 * t279)
+            - s1 * (-p.l4 * (t512 + t511) + t546) + s1 * t554;
+        let t556 = -(c1 * t463 + t555 - p.l2 * t383);
+        let t557 = -t67 * t517 - t67 * t547 + t64 * t513 + h[26] * t408 + h[28] * t75
+            + c2 * t459;
+        let t558 = s2 * t462 + p.l4 * t382 + t557;
+        let t559 = -t552;
+        let t560 = p.l2 * s1;
+        let t561 = -t70 + t71;
+        let t562 = t271 + t72 * t561;
+        let t563 = -t273 - t274;
+        let t564 = -t91 - t96;
+        let t565 = h[0] * t561;
+        let t566 = (p.f_skin
+            * ((-t565 * t89 + 2.0 * t99 * t97 + 2.0 * t564 * t100) / t296)) / t297;
+        let t567 = t564 * t102 - t100 * t566;
+        let t568 = t104 - s3 * t561;
+        let t569 = t122 * t568;
+        let t570 = -t232 - t234;
+        let t571 = t120 + c3 * t561;
+        let t572 = c4 * t571 - s4 * t568;
+        let t573 = s4 * t571 + c4 * t568;
+        let t574 = t124 * t572 + t137 * t573;
+        let t575 = s5 * t572;
+        let t576 = -2.0 * t575 * t138;
+        let t577 = 2.0 * t573 * t134 + t576;
+        let t578 = s6 * t573 - c6 * t575;
+        let t579 = c5 * t572;
+        let t580 = -t108 - t109 - t110;
+        let t581 = qd[2] * t561 + t76;
+        let t582 = qd[3] * t568 + c3 * t580 + s3 * t581;
+        let t583 = -qd[3] * t571 - s3 * t580 + c3 * t581;
+        let t584 = -qd[4] * t573 + c4 * t582 - s4 * t583;
+        let t585 = -qd[5] * t579 - s5 * t584;
+        let t586 = qd[4] * t572 + s4 * t582 + c4 * t583;
+        let t587 = -qd[6] * t578 + c6 * t586 - s6 * t585;
+        let t588 = -t168 - t169;
+        let t589 = t173 + c3 * t588;
+        let t590 = t167 - s3 * t588;
+        let t591 = c4 * t589 - s4 * t590;
+        let t592 = c5 * t591;
+        let t593 = t592 + h[3] * (t147 * t578 + t579 * t143 - t587);
+        let t594 = -h[14] * t577 + t593;
+        let t595 = -t575 * t146 + t579 * t138 + t586;
+        let t596 = c6 * t573 + s6 * t575;
+        let t597 = s5 * t591;
+        let t598 = s4 * t589 + c4 * t590;
+        let t599 = s6 * t598 - c6 * t597;
+        let t600 = t599 - h[3] * (2.0 * t579 * t147 + 2.0 * t596 * t188);
+        let t601 = -qd[5] * t575 + c5 * t584;
+        let t602 = c6 * t598 + s6 * t597;
+        let t603 = t602 + h[3] * (t596 * t143 + t578 * t188 + t601);
+        let t604 = c6 * t600 - s6 * t603;
+        let t605 = h[14] * t595 + t604;
+        let t606 = c5 * t594 - s5 * t605;
+        let t607 = h[18] * t574 + t606;
+        let t608 = t137 * t572;
+        let t609 = t134 * t579 + t573 * t146;
+        let t610 = t609 - t585;
+        let t611 = s6 * t600 + c6 * t603;
+        let t612 = h[14] * t610 + t611;
+        let t613 = -2.0 * h[18] * t608 + t612;
+        let t614 = c3 * t564 + s3 * t99;
+        let t615 = -t565 + 0.5 * h[1] * t568;
+        let t616 = -s3 * t564 + c3 * t99;
+        let t617 = (p.f_skin
+            * ((2.0 * t212 * t615 + 2.0 * t614 * t216 + 2.0 * t616 * t219) / t347))
+            / t348;
+        let t618 = c3 * t570 + t237 - 2.0 * h[6] * t569 + s4 * t613 + t614 * t221
+            + c4 * t607 - t216 * t617;
+        let t619 = t122 * t571 + t106 * t568;
+        let t620 = t262 - s3 * t570;
+        let t621 = c4 * t613 - s4 * t607;
+        let t622 = t616 * t221 - t219 * t617;
+        let t623 = t620 + h[6] * t619 + t621 + t622;
+        let t624 = c3 * t618 - s3 * t623;
+        let t625 = h[9] * t562 + t563 + t567 + t624;
+        let t626 = t87 * t561;
+        let t627 = -2.0 * h[9] * t626 + t229 + t99 * t102 - t97 * t566 + s3 * t618
+            + c3 * t623;
+        let t628 = -t512 + c2 * t627 - (t511 + s2 * t625);
+        let t629 = p.l2 * c1;
+        let t630 = t73 * t87 - t580;
+        let t631 = -0.5 * t565 * t102 - t89 * t566;
+        let t632 = t107 * t571 + t583;
+        let t633 = t131 * t573;
+        let t634 = t633 - t584;
+        let t635 = s5 * t594 + c5 * t605;
+        let t636 = h[18] * t634 + t635;
+        let t637 = t615 * t221 - t212 * t617;
+        let t638 = h[6] * t632 + t636 + t637;
+        let t639 = h[9] * t630 + t631 + t638;
+        let t640 = h[13] * t596;
+        let t641 = h[12] * t579 + 0.5 * h[2] * t578;
+        let t642 = t188 * t641 + p.l15 * t602 - (t147 * t640 + t579 * t425) + t596 * t429
+            + 0.5 * h[2] * t601;
+        let t643 = h[2] * t579;
+        let t644 = -t474 - t475;
+        let t645 = h[0] * t562 + t644;
+        let t646 = -2.0 * h[0] * t626 + t471;
+        let t647 = -2.0 * h[1] * t569 + s3 * t646 + c3 * t645;
+        let t648 = -s3 * t645 + c3 * t646;
+        let t649 = h[1] * t619 + t648;
+        let t650 = c4 * t647 - s4 * t649;
+        let t651 = p.l10 * t574 + p.l11 * (t131 * t572 - t586) + t650;
+        let t652 = h[0] * t630;
+        let t653 = t652 + h[1] * t632;
+        let t654 = -p.l11 * (2.0 * t608 + 2.0 * t124 * t573) + t653 + p.l10 * t634;
+        let t655 = -h[3]
+            * (-p.l12 * t577 + s5 * t654 + p.l13 * (t609 + t585) + c5 * t651);
+        let t656 = -p.l15 * t599 + 0.5 * (t643 * t147 + t579 * t403)
+            - (t143 * t641 + t578 * t429) + h[13] * t587 + t655;
+        let t657 = -p.l14 * t592 + t656;
+        let t658 = h[15] * t573 + h[16] * t579;
+        let t659 = -2.0 * p.l10 * t608 + c4 * t649 + s4 * t647 + p.l11 * (t633 + t584);
+        let t660 = h[16] * t573;
+        let t661 = t134 * t660 + t573 * t435 - (t146 * t658 + t579 * t400) + h[17] * t585
+            - h[14] * t659 - p.l12 * t611 + p.l13 * t593;
+        let t662 = c6 * t642 + t661 - s6 * t657;
+        let t663 = h[21] * t572;
+        let t664 = h[17] * t575;
+        let t665 = c5 * t654 - s5 * t651;
+        let t666 = p.l12 * t595 + p.l13 * (-t134 * t575 + t573 * t138 - t601) + t665;
+        let t667 = -p.l13 * (t576 + 2.0 * t579 * t146) + p.l12 * t610 + t659;
+        let t668 = t578 * t425 + h[12] * t601
+            + 0.5 * h[2] * (qd[6] * t596 + s6 * t586 + c6 * t585);
+        let t669 = t143 * t640 + p.l14 * t602 - 0.5 * (t596 * t403 + t643 * t188) + t668
+            + h[3] * (c6 * t667 - s6 * t666);
+        let t670 = t138 * t658 - (-t134 * t664 + t573 * t399) - t575 * t400
+            + h[16] * t586 - p.l13 * t604 + t669;
+        let t671 = -t440 * t572 + t124 * t663 + t573 * t446 + h[20] * t586 + h[18] * t650
+            + p.l10 * t606 + s5 * t670;
+        let t672 = c5 * t662 + t671;
+        let t673 = h[23] * t571;
+        let t674 = t122 * t673 + t568 * t454 - 0.5 * h[1] * t620 - h[4] * t582
+            - h[6] * t648 - 0.5 * h[1] * t622;
+        let t675 = -h[1] * t621 + t672 + t674;
+        let t676 = h[25] * t561;
+        let t677 = t387 * t561 + t72 * t676 + t87 * t460 - h[7] * t581 + h[9] * t644
+            + 0.5 * h[0] * t567;
+        let t678 = 0.5 * h[0] * t563 + t677 + t675 + h[0] * t624;
+        let t679 = h[20] * t573;
+        let t680 = -(t124 * t679 + t573 * t439) - h[18] * t653 + h[21] * t584
+            + p.l11 * t612 - p.l10 * t635;
+        let t681 = t680 - s5 * t662 + c5 * t670;
+        let t682 = -t146 * t664 - (-t575 * t435 + t660 * t138) + t579 * t399
+            + h[15] * t586 + h[16] * t601 + h[14] * t665 + p.l12 * t604;
+        let t683 = s6 * t642 + t682 + c6 * t657;
+        let t684 = -t131 * t663 + t137 * t679 + t572 * t439 - p.l11 * t606 + t683;
+        let t685 = h[4] * t571;
+        let t686 = -t107 * t673 - t106 * t685 + t571 * t396 + h[6] * t652 + h[1] * t636
+            + 0.5 * h[1] * t637;
+        let t687 = c4 * t684 - s4 * t681 + t686;
+        let t688 = h[7] * t87;
+        let t689 = -(-t122 * t685 + t568 * t396) + h[23] * t582 + s4 * t684 + c4 * t681;
+        let t690 = h[25] * t580 - (-t72 * t688 + t541) - 0.5 * h[0] * t631 + c3 * t689;
+        let t691 = t690 - h[0] * t638 - s3 * t687;
+        let t692 = -t73 * t676 - t87 * t688 + t561 * t389 + s3 * t689 + c3 * t687;
+        let t693 = p.l5 * t639 - s2 * t544 + c2 * t692
+            - p.l4 * (t278 + t270 + s2 * t627 + c2 * t625) - (c2 * t539 + s2 * t691);
+        let t694 = t629 * t639 - s1 * (t678 - p.l5 * t628) - c1 * t693;
+        let t695 = -t560 * t628 + t694;
+        let t696 = t545 + t540 + s2 * t692 + c2 * t691 + p.l4 * t628;
+        let t697 = -t675;
+        let t698 = c1 * s2;
+        let t699 = c1 * c2;
+        let t700 = c1 * h[33];
+        let t701 = c1 * p.l4;
+        let t702 = s1 * h[34];
+        let t703 = c2 * t701 - s2 * t702;
+        let t704 = s2 * t701 + c2 * t702;
+        let t705 = -t105 - t104;
+        let t706 = t122 * t705;
+        let t707 = t123 - s4 * t705;
+        let t708 = t136 + c4 * t705;
+        let t709 = t124 * t707 + t137 * t708;
+        let t710 = s5 * t707;
+        let t711 = -2.0 * t710 * t138;
+        let t712 = 2.0 * t708 * t134 + t711;
+        let t713 = s6 * t708 - c6 * t710;
+        let t714 = c5 * t707;
+        let t715 = -t167 - t171;
+        let t716 = t193 - s4 * t715;
+        let t717 = c5 * t716;
+        let t718 = qd[3] * t705 + t112;
+        let t719 = -t127 - t126 - t125;
+        let t720 = -qd[4] * t708 + c4 * t718 - s4 * t719;
+        let t721 = -qd[5] * t714 - s5 * t720;
+        let t722 = qd[4] * t707 + s4 * t718 + c4 * t719;
+        let t723 = -qd[6] * t713 + c6 * t722 - s6 * t721;
+        let t724 = t717 + h[3] * (t147 * t713 + t714 * t143 - t723);
+        let t725 = -h[14] * t712 + t724;
+        let t726 = -t710 * t146 + t714 * t138 + t722;
+        let t727 = c6 * t708 + s6 * t710;
+        let t728 = s5 * t716;
+        let t729 = t175 + c4 * t715;
+        let t730 = s6 * t729 - c6 * t728;
+        let t731 = t730 - h[3] * (2.0 * t714 * t147 + 2.0 * t727 * t188);
+        let t732 = c6 * t729 + s6 * t728;
+        let t733 = -qd[5] * t710 + c5 * t720;
+        let t734 = t732 + h[3] * (t727 * t143 + t713 * t188 + t733);
+        let t735 = c6 * t731 - s6 * t734;
+        let t736 = h[14] * t726 + t735;
+        let t737 = c5 * t725 - s5 * t736;
+        let t738 = h[18] * t709 + t737;
+        let t739 = t137 * t707;
+        let t740 = t134 * t714 + t708 * t146;
+        let t741 = t740 - t721;
+        let t742 = s6 * t731 + c6 * t734;
+        let t743 = h[14] * t741 + t742;
+        let t744 = -2.0 * h[18] * t739 + t743;
+        let t745 = h[1] * t705;
+        let t746 = -t215 - t214;
+        let t747 = (p.f_skin
+            * ((t745 * t212 + 2.0 * t746 * t219 + 2.0 * t216 * t218) / t347)) / t348;
+        let t748 = -2.0 * h[6] * t706 + t238 + s4 * t744 + t218 * t221 + c4 * t738
+            - t216 * t747;
+        let t749 = t260 + t106 * t705;
+        let t750 = -t262 - t263;
+        let t751 = c4 * t744 - s4 * t738;
+        let t752 = t746 * t221 - t219 * t747;
+        let t753 = t750 + h[6] * t749 + t751 + t752;
+        let t754 = -t276 + c3 * t748 - (t275 + s3 * t753);
+        let t755 = t107 * t122 + t719;
+        let t756 = t131 * t708;
+        let t757 = t756 - t720;
+        let t758 = s5 * t725 + c5 * t736;
+        let t759 = h[18] * t757 + t758;
+        let t760 = 0.5 * t745 * t221 - t212 * t747;
+        let t761 = h[6] * t755 + t759 + t760;
+        let t762 = t267 + t259 + s3 * t748 + c3 * t753;
+        let t763 = h[4] * t122;
+        let t764 = h[15] * t708 + h[16] * t714;
+        let t765 = h[17] * t710;
+        let t766 = h[2] * t714;
+        let t767 = h[13] * t727;
+        let t768 = -2.0 * h[1] * t706 + t479;
+        let t769 = -t473 - t477;
+        let t770 = h[1] * t749 + t769;
+        let t771 = c4 * t768 - s4 * t770;
+        let t772 = p.l10 * t709 + t771 + p.l11 * (t131 * t707 - t722);
+        let t773 = h[1] * t755;
+        let t774 = -p.l11 * (2.0 * t739 + 2.0 * t124 * t708) + t773 + p.l10 * t757;
+        let t775 = c5 * t774 - s5 * t772;
+        let t776 = p.l12 * t726 + p.l13 * (-t134 * t710 + t708 * t138 - t733) + t775;
+        let t777 = -2.0 * p.l10 * t739 + c4 * t770 + s4 * t768 + p.l11 * (t756 + t720);
+        let t778 = -p.l13 * (t711 + 2.0 * t714 * t146) + t777 + p.l12 * t741;
+        let t779 = t713 * t425 + h[12] * t733
+            + 0.5 * h[2] * (qd[6] * t727 + s6 * t722 + c6 * t721);
+        let t780 = t143 * t767 + p.l14 * t732 - 0.5 * (t727 * t403 + t766 * t188) + t779
+            + h[3] * (c6 * t778 - s6 * t776);
+        let t781 = t138 * t764 - (-t134 * t765 + t708 * t399) - t710 * t400
+            + h[16] * t722 - p.l13 * t735 + t780;
+        let t782 = h[12] * t714 + 0.5 * h[2] * t713;
+        let t783 = t188 * t782 + p.l15 * t732 - (t147 * t767 + t714 * t425) + t727 * t429
+            + 0.5 * h[2] * t733;
+        let t784 = -h[3]
+            * (-p.l12 * t712 + s5 * t774 + p.l13 * (t740 + t721) + c5 * t772);
+        let t785 = -p.l15 * t730 + 0.5 * (t766 * t147 + t714 * t403)
+            - (t143 * t782 + t713 * t429) + h[13] * t723 + t784;
+        let t786 = -p.l14 * t717 + t785;
+        let t787 = h[16] * t708;
+        let t788 = t134 * t787 + t708 * t435 - (t146 * t764 + t714 * t400) + h[17] * t721
+            - h[14] * t777 - p.l12 * t742 + p.l13 * t724;
+        let t789 = c6 * t783 + t788 - s6 * t786;
+        let t790 = h[20] * t708;
+        let t791 = -(t124 * t790 + t708 * t439) - h[18] * t773 + h[21] * t720
+            + p.l11 * t743 - p.l10 * t758;
+        let t792 = t791 - s5 * t789 + c5 * t781;
+        let t793 = h[21] * t707;
+        let t794 = -t146 * t765 - (-t710 * t435 + t787 * t138) + t714 * t399
+            + h[15] * t722 + h[16] * t733 + h[14] * t775 + p.l12 * t735;
+        let t795 = s6 * t783 + t794 + c6 * t786;
+        let t796 = -t131 * t793 + t137 * t790 + t707 * t439 - p.l11 * t737 + t795;
+        let t797 = -(-t122 * t763 + t705 * t396) + h[23] * t718 + s4 * t796 + c4 * t792;
+        let t798 = h[23] * t122;
+        let t799 = -t107 * t798 - t106 * t763 + t533 + h[1] * t759 - s4 * t792
+            + 0.5 * h[1] * t760;
+        let t800 = c4 * t796 + t799;
+        let t801 = c3 * t797 - t542 - h[0] * t761 - (t543 + s3 * t800);
+        let t802 = -t440 * t707 + t124 * t793 + t708 * t446 + h[20] * t722 + h[18] * t771
+            + p.l10 * t737 + s5 * t781;
+        let t803 = c5 * t789 + t802;
+        let t804 = t122 * t798 + t705 * t454 - 0.5 * h[1] * t750 - h[4] * t718
+            - h[6] * t769 - 0.5 * h[1] * t752;
+        let t805 = -h[1] * t751 + t803 + t804;
+        let t806 = t805 + h[0] * t754;
+        let t807 = s3 * t797 + t532 + t537 + c3 * t800;
+        let t808 = t700 * t761 + t704 * t762 + t703 * t754 - t699 * t807 - s1 * t806
+            + t698 * t801;
+        let t809 = p.l4 * s2;
+        let t810 = p.l4 * c2;
+        let t811 = t810 * t762 - t809 * t754 + s2 * t807 + c2 * t801;
+        let t812 = -t805;
+        let t813 = -s3 * t698 - c3 * t699;
+        let t814 = c3 * t698 - s3 * t699;
+        let t815 = h[0] * t698;
+        let t816 = t700 - t815;
+        let t817 = s1 * h[0];
+        let t818 = -t817 + t703;
+        let t819 = s3 * t704 + c3 * t818;
+        let t820 = c3 * t704 - s3 * t818;
+        let t821 = -t119;
+        let t822 = t821 - t123;
+        let t823 = t246 + t124 * t822;
+        let t824 = s5 * t822;
+        let t825 = -2.0 * t824 * t138;
+        let t826 = 2.0 * t137 * t134 + t825;
+        let t827 = s6 * t137;
+        let t828 = t827 - c6 * t824;
+        let t829 = c5 * t822;
+        let t830 = -t150 - t148 - t149;
+        let t831 = -qd[5] * t829 - s5 * t830;
+        let t832 = qd[4] * t822 + t129;
+        let t833 = -qd[6] * t828 + c6 * t832 - s6 * t831;
+        let t834 = -t192 - t193;
+        let t835 = c5 * t834;
+        let t836 = t835 + h[3] * (t147 * t828 + t829 * t143 - t833);
+        let t837 = -h[14] * t826 + t836;
+        let t838 = -t824 * t146 + t829 * t138 + t832;
+        let t839 = c6 * t137;
+        let t840 = t839 + s6 * t824;
+        let t841 = s5 * t834;
+        let t842 = s6 * t176 - c6 * t841;
+        let t843 = t842 - h[3] * (2.0 * t829 * t147 + 2.0 * t840 * t188);
+        let t844 = -qd[5] * t824 + c5 * t830;
+        let t845 = c6 * t176 + s6 * t841;
+        let t846 = t845 + h[3] * (t840 * t143 + t828 * t188 + t844);
+        let t847 = c6 * t843 - s6 * t846;
+        let t848 = h[14] * t838 + t847;
+        let t849 = c5 * t837 - s5 * t848;
+        let t850 = h[18] * t823 + t849;
+        let t851 = t137 * t822;
+        let t852 = t134 * t829 + t137 * t146;
+        let t853 = t852 - t831;
+        let t854 = s6 * t843 + c6 * t846;
+        let t855 = h[14] * t853 + t854;
+        let t856 = -2.0 * h[18] * t851 + t855;
+        let t857 = s4 * t856 + t255 + c4 * t850 + t245;
+        let t858 = t466 - t830;
+        let t859 = s5 * t837 + c5 * t848;
+        let t860 = h[18] * t858 + t859;
+        let t861 = c4 * t856 - t265 - (s4 * t850 + t264);
+        let t862 = h[13] * t840;
+        let t863 = h[12] * t829 + 0.5 * h[2] * t828;
+        let t864 = t188 * t863 + p.l15 * t845 - (t147 * t862 + t829 * t425) + t840 * t429
+            + 0.5 * h[2] * t844;
+        let t865 = h[2] * t829;
+        let t866 = -p.l11 * (2.0 * t851 + 2.0 * t239) + p.l10 * t858;
+        let t867 = -t489 - t490;
+        let t868 = p.l10 * t823 + p.l11 * (t131 * t822 - t832) + t867;
+        let t869 = -h[3]
+            * (-p.l12 * t826 + s5 * t866 + p.l13 * (t852 + t831) + c5 * t868);
+        let t870 = -p.l15 * t842 + 0.5 * (t865 * t147 + t829 * t403)
+            - (t143 * t863 + t828 * t429) + h[13] * t833 + t869;
+        let t871 = -p.l14 * t835 + t870;
+        let t872 = h[16] * t137;
+        let t873 = h[15] * t137;
+        let t874 = t873 + h[16] * t829;
+        let t875 = -2.0 * p.l10 * t851 + t481 + p.l11 * (t466 + t830);
+        let t876 = t134 * t872 + t137 * t435 - (t146 * t874 + t829 * t400) + h[17] * t831
+            - h[14] * t875 - p.l12 * t854 + p.l13 * t836;
+        let t877 = c6 * t864 + t876 - s6 * t871;
+        let t878 = h[20] * t137;
+        let t879 = h[17] * t824;
+        let t880 = c5 * t866 - s5 * t868;
+        let t881 = p.l12 * t838 + p.l13 * (-t134 * t824 + t137 * t138 - t844) + t880;
+        let t882 = -p.l13 * (t825 + 2.0 * t829 * t146) + p.l12 * t853 + t875;
+        let t883 = t828 * t425 + h[12] * t844
+            + 0.5 * h[2] * (qd[6] * t840 + s6 * t832 + c6 * t831);
+        let t884 = t143 * t862 + p.l14 * t845 - 0.5 * (t840 * t403 + t865 * t188) + t883
+            + h[3] * (c6 * t882 - s6 * t881);
+        let t885 = t138 * t874 - (-t134 * t879 + t137 * t399) - t824 * t400
+            + h[16] * t832 - p.l13 * t847 + t884;
+        let t886 = -(t124 * t878 + t521) + h[21] * t830 + p.l11 * t855 - p.l10 * t859
+            + c5 * t885;
+        let t887 = -s5 * t877 + t886;
+        let t888 = h[21] * t822;
+        let t889 = -t146 * t879 - (-t824 * t435 + t872 * t138) + t829 * t399
+            + h[15] * t832 + h[16] * t844 + h[14] * t880 + p.l12 * t847;
+        let t890 = s6 * t864 + t889 + c6 * t871;
+        let t891 = -t131 * t888 + t137 * t878 + t822 * t439 - p.l11 * t849 + t890;
+        let t892 = s4 * t891 + t524 + t529 + c4 * t887;
+        let t893 = -t440 * t822 + t124 * t888 + t137 * t446 + h[20] * t832 + h[18] * t867
+            + p.l10 * t849 + s5 * t885;
+        let t894 = c5 * t877 + t893;
+        let t895 = t894 - h[1] * t861;
+        let t896 = h[1] * t860 + c4 * t891 - t535 - (t534 + s4 * t887);
+        let t897 = t816 * t860 + t819 * t857 + t820 * t861 - s1 * t895 + t813 * t896
+            + t814 * t892;
+        let t898 = -c2 * s3 + s2 * c3;
+        let t899 = c2 * c3 + s2 * s3;
+        let t900 = c2 * h[0];
+        let t901 = -c3 * t809 + s3 * t810;
+        let t902 = s3 * t809 + c3 * t810;
+        let t903 = -t900 * t860 + t901 * t857 + t902 * t861 + t898 * t896 + t899 * t892;
+        let t904 = c3 * h[0];
+        let t905 = s3 * h[0];
+        let t906 = t904 * t857 - t905 * t861 + t895;
+        let t907 = -t895;
+        let t908 = s4 * t814 + c4 * t813;
+        let t909 = c4 * t814 - s4 * t813;
+        let t910 = h[1] * t813;
+        let t911 = t816 + t910;
+        let t912 = s1 * h[1];
+        let t913 = t912 + t820;
+        let t914 = c4 * t819 - s4 * t913;
+        let t915 = s4 * t819 + c4 * t913;
+        let t916 = -t145 - t144;
+        let t917 = t138 * t916;
+        let t918 = c6 * t916;
+        let t919 = -t200 - t201 - t199;
+        let t920 = -qd[6] * t918 - s6 * t919;
+        let t921 = t190 + h[3] * (t147 * t918 + t138 * t143 - t920);
+        let t922 = -2.0 * h[14] * t917 + t921;
+        let t923 = t139 + t146 * t916;
+        let t924 = s6 * t916;
+        let t925 = -t181 - t177;
+        let t926 = c6 * t925;
+        let t927 = t926 - h[3] * (2.0 * t138 * t147 - 2.0 * t924 * t188);
+        let t928 = qd[5] * t916 + t160;
+        let t929 = s6 * t925;
+        let t930 = -t929 + h[3] * (-t924 * t143 + t918 * t188 + t928);
+        let t931 = c6 * t927 - s6 * t930;
+        let t932 = h[14] * t923 + t931;
+        let t933 = c5 * t922 - (t209 + s5 * t932) - t185;
+        let t934 = s5 * t922 + c5 * t932 + t242 + t241;
+        let t935 = t465 - t919;
+        let t936 = s6 * t927 + c6 * t930;
+        let t937 = h[14] * t935 + t936;
+        let t938 = h[16] * t138;
+        let t939 = h[17] * t916;
+        let t940 = h[2] * t138;
+        let t941 = h[13] * t924;
+        let t942 = -t500 - t499;
+        let t943 = -s6 * (p.l12 * t923 + p.l13 * (t134 * t916 - t928) + t942);
+        let t944 = c6 * (-p.l13 * (2.0 * t917 + 2.0 * t186) + p.l12 * t935) + t943;
+        let t945 = t918 * t425 + h[12] * t928 + 0.5 * h[2] * (-qd[6] * t924 + c6 * t919);
+        let t946 = -t143 * t941 - p.l14 * t929 - 0.5 * (-t924 * t403 + t940 * t188)
+            + t945 + h[3] * t944;
+        let t947 = -t134 * t939 + t138 * t938 + t916 * t400 - p.l13 * t931 + t946;
+        let t948 = h[12] * t138;
+        let t949 = t948 + 0.5 * h[2] * t918;
+        let t950 = 0.5 * (t147 * t940 + t138 * t403) - (t143 * t949 + t918 * t429)
+            + h[13] * t920 - h[3] * (-2.0 * p.l12 * t917 + p.l13 * (t465 + t919) + t487);
+        let t951 = -p.l14 * t190 - p.l15 * t926 + t950;
+        let t952 = t188 * t949 - p.l15 * t929 - (-t147 * t941 + t138 * t425)
+            - t924 * t429 + 0.5 * h[2] * t928;
+        let t953 = -(t146 * t938 + t464) + h[17] * t919 + c6 * t952 + p.l13 * t921
+            - p.l12 * t936;
+        let t954 = t953 - s6 * t951;
+        let t955 = p.l11 * t937 - t498 + c5 * t947 - (t510 + s5 * t954) - p.l10 * t934;
+        let t956 = t526 + c5 * t954 + t525 + s5 * t947 + p.l10 * t933;
+        let t957 = -t435 * t916 + t146 * t939 + t138 * t399 + h[16] * t928 + s6 * t952
+            + h[14] * t942 + p.l12 * t931;
+        let t958 = t957 + c6 * t951;
+        let t959 = t958 - p.l11 * t933;
+        let t960 = t915 * t937 + t911 * t934 + t914 * t933 + t908 * t959 + t909 * t955
+            - s1 * t956;
+        let t961 = s4 * t899 + c4 * t898;
+        let t962 = c4 * t899 - s4 * t898;
+        let t963 = -t900;
+        let t964 = h[1] * t898;
+        let t965 = t963 + t964;
+        let t966 = c4 * t901 - s4 * t902;
+        let t967 = s4 * t901 + c4 * t902;
+        let t968 = t967 * t937 + t965 * t934 + t966 * t933 + t961 * t959 + t962 * t955;
+        let t969 = -t905;
+        let t970 = h[31] + t969;
+        let t971 = c4 * t904 - s4 * t970;
+        let t972 = s4 * t904 + c4 * t970;
+        let t973 = t972 * t937 + t971 * t933 + t956;
+        let t974 = s4 * h[1];
+        let t975 = c4 * h[1];
+        let t976 = t975 * t937 - t974 * t933 - t956;
+        let t977 = -s1 * c5 - s5 * t909;
+        let t978 = -s1 * s5 + c5 * t909;
+        let t979 = -t495 - t494 - t493;
+        let t980 = h[3] * (t147 * t188 - t979);
+        let t981 = -t142 - t141;
+        let t982 = -2.0 * h[3] * t188 * t981 + t204;
+        let t983 = -t195 - t191;
+        let t984 = h[3] * (t189 + t143 * t981) + t983;
+        let t985 = -t250 + c6 * t982 - (s6 * t984 + t251);
+        let t986 = p.l11 * t909 + t915;
+        let t987 = -s1 * p.l10 - p.l11 * t908 + t914;
+        let t988 = t911 - p.l10 * t909;
+        let t989 = s5 * t988 + c5 * t987;
+        let t990 = c5 * t988 - s5 * t987;
+        let t991 = c6 * t984 + t198 + s6 * t982 + t206;
+        let t992 = h[13] * t981;
+        let t993 = -0.5 * t403 * t981 + t143 * t992 + t188 * t425
+            + 0.5 * h[2] * (qd[6] * t981 + t162);
+        let t994 = p.l14 * t983 + t993 + h[3] * (-s6 * t492 - c6 * t488);
+        let t995 = -p.l13 * t985 + t994;
+        let t996 = h[2] * t188;
+        let t997 = -t147 * t992 + 0.5 * t188 * t996 + t981 * t429 + p.l15 * t983;
+        let t998 = -t504 - (0.5 * t143 * t996 + t505) + h[13] * t979;
+        let t999 = c6 * t997 - t519 + p.l13 * t980 - p.l12 * t991 - (s6 * t998 + t520);
+        let t1000 = s6 * t997 + t507 + c6 * t998 + t503 + p.l12 * t985;
+        let t1001 = t989 * t980 + t986 * t991 + t990 * t985 + t977 * t999 + t978 * t995
+            + t908 * t1000;
+        let t1002 = s5 * t962;
+        let t1003 = c5 * t962;
+        let t1004 = t967 + p.l11 * t962;
+        let t1005 = t966 - p.l11 * t961;
+        let t1006 = t965 - p.l10 * t962;
+        let t1007 = c5 * t1005 + s5 * t1006;
+        let t1008 = -s5 * t1005 + c5 * t1006;
+        let t1009 = t1007 * t980 + t1004 * t991 + t1008 * t985 - t1002 * t999
+            + t1003 * t995 + t961 * t1000;
+        let t1010 = p.l10 + t971;
+        let t1011 = c5 * t1010;
+        let t1012 = s5 * t1010;
+        let t1013 = s5 * t995;
+        let t1014 = c5 * t999;
+        let t1015 = t1013 + t1014;
+        let t1016 = t1011 * t980 + t972 * t991 - t1012 * t985 + t1015;
+        let t1017 = h[11] - t974;
+        let t1018 = c5 * t1017;
+        let t1019 = s5 * t1017;
+        let t1020 = t1018 * t980 + t975 * t991 - t1019 * t985 - t1013 - t1014;
+        let t1021 = p.l10 * c5;
+        let t1022 = p.l10 * s5;
+        let t1023 = t1021 * t980 - t1022 * t985 + t1015;
+        let t1024 = c1 * t64;
+        let t1025 = s1 * t64 + c1 * t67;
+        let t1026 = qd[1] * s1;
+        let t1027 = qd[2] * t699 - s2 * t1026;
+        let t1028 = -t699 * t73 - t1027 - s1 * t72;
+        let t1029 = t700 - 0.5 * t815;
+        let t1030 = -0.5 * t817 + t703;
+        let t1031 = (p.f_skin
+            * ((2.0 * t1029 * t89 + 2.0 * t704 * t97 + 2.0 * t1030 * t100) / t296))
+            / t297;
+        let t1032 = t1029 * t102 - t89 * t1031;
+        let t1033 = qd[2] * t698 + c2 * t1026;
+        let t1034 = c3 * t1033 - qd[3] * t814 - s3 * t1027;
+        let t1035 = t107 * t814 - s1 * t106 + t1034;
+        let t1036 = t131 * t908 - s1 * t124;
+        let t1037 = s3 * t1033 + qd[3] * t813 + c3 * t1027;
+        let t1038 = -qd[4] * t908 - s4 * t1034 + c4 * t1037;
+        let t1039 = t1036 - t1038;
+        let t1040 = 2.0 * t977 * t138;
+        let t1041 = 2.0 * t908 * t134 + t1040;
+        let t1042 = s6 * t908 + c6 * t977;
+        let t1043 = qd[4] * t909 + c4 * t1034 + s4 * t1037;
+        let t1044 = qd[1] * c1;
+        let t1045 = -c5 * t1044 - qd[5] * t978 - s5 * t1038;
+        let t1046 = c6 * t1043 - qd[6] * t1042 - s6 * t1045;
+        let t1047 = h[3] * (t1042 * t147 + t978 * t143 - t1046);
+        let t1048 = -h[14] * t1041 + t1047;
+        let t1049 = t1043 + t977 * t146 + t978 * t138;
+        let t1050 = c6 * t908 - s6 * t977;
+        let t1051 = h[3] * (2.0 * t978 * t147 + 2.0 * t1050 * t188);
+        let t1052 = -s5 * t1044 + qd[5] * t977 + c5 * t1038;
+        let t1053 = h[3] * (t1052 + t1050 * t143 + t1042 * t188);
+        let t1054 = -c6 * t1051 - s6 * t1053;
+        let t1055 = h[14] * t1049 + t1054;
+        let t1056 = s5 * t1048 + c5 * t1055;
+        let t1057 = h[18] * t1039 + t1056;
+        let t1058 = 0.5 * t910;
+        let t1059 = t816 + t1058;
+        let t1060 = 0.5 * t912 + t820;
+        let t1061 = (p.f_skin
+            * ((2.0 * t1059 * t212 + 2.0 * t819 * t216 + 2.0 * t1060 * t219) / t347))
+            / t348;
+        let t1062 = t1059 * t221 - t212 * t1061;
+        let t1063 = h[6] * t1035 + t1057 + t1062;
+        let t1064 = h[9] * t1028 + t1032 + t1063;
+        let t1065 = -t1044;
+        let t1066 = t1065 - t699 * t87 + t698 * t72;
+        let t1067 = t1030 * t102 - t100 * t1031;
+        let t1068 = -2.0 * s1 * t107 + 2.0 * t813 * t122;
+        let t1069 = t1065 + t908 * t137 + t909 * t124;
+        let t1070 = c5 * t1048 - s5 * t1055;
+        let t1071 = h[18] * t1069 + t1070;
+        let t1072 = 2.0 * t909 * t137;
+        let t1073 = -2.0 * s1 * t131 + t1072;
+        let t1074 = t978 * t134 + t908 * t146;
+        let t1075 = t1074 - t1045;
+        let t1076 = -s6 * t1051 + c6 * t1053;
+        let t1077 = h[14] * t1075 + t1076;
+        let t1078 = -h[18] * t1073 + t1077;
+        let t1079 = -h[6] * t1068 + s4 * t1078 + c4 * t1071 + t819 * t221 - t216 * t1061;
+        let t1080 = t1044 + t813 * t106 + t814 * t122;
+        let t1081 = c4 * t1078 - s4 * t1071;
+        let t1082 = t1060 * t221 - t219 * t1061;
+        let t1083 = h[6] * t1080 + t1081 + t1082;
+        let t1084 = c3 * t1079 - s3 * t1083;
+        let t1085 = h[9] * t1066 + t1067 + t1084;
+        let t1086 = -2.0 * s1 * t73 + 2.0 * t698 * t87;
+        let t1087 = -h[9] * t1086 + t704 * t102 - t97 * t1031 + s3 * t1079 + c3 * t1083;
+        let t1088 = c2 * t1087 - s2 * t1085;
+        let t1089 = -p.l2
+            * (c1 * (-2.0 * h[26] * t1024 + t1064) - s1 * (h[26] * t1025 + t1088));
+        let t1090 = s1 * h[28];
+        let t1091 = c1 * h[29];
+        let t1092 = p.l4 * t1025;
+        let t1093 = -2.0 * p.l4 * t1026 + 2.0 * t83
+            - p.l5 * (2.0 * s1 * t67 + 2.0 * t1024);
+        let t1094 = -s2 * t1092 + c2 * t1093;
+        let t1095 = s1 * h[7];
+        let t1096 = h[25] * t698;
+        let t1097 = -h[24] * t1044 - h[7] * t1033 - t1095 * t87 + t698 * t387
+            + t1096 * t72 - t699 * t460;
+        let t1098 = s1 * h[4] + h[23] * t814;
+        let t1099 = h[0] * t1066 + t1094;
+        let t1100 = c2 * t1092 - h[0] * t1086 + s2 * t1093;
+        let t1101 = c3 * t1100 - s3 * t1099;
+        let t1102 = -h[1] * t1068 + s3 * t1100 + c3 * t1099;
+        let t1103 = h[1] * t1080 + t1101;
+        let t1104 = c4 * t1102 - s4 * t1103;
+        let t1105 = h[15] * t908 + h[16] * t978;
+        let t1106 = h[17] * t977;
+        let t1107 = h[2] * t978;
+        let t1108 = h[13] * t1050;
+        let t1109 = p.l10 * t1069 + p.l11 * (t131 * t909 - s1 * t137 - t1043) + t1104;
+        let t1110 = p.l4 * t1024;
+        let t1111 = -2.0 * t1110 + h[0] * t1028;
+        let t1112 = t1111 + h[1] * t1035;
+        let t1113 = -p.l11 * (t1072 + 2.0 * t908 * t124) + t1112 + p.l10 * t1039;
+        let t1114 = c5 * t1113 - s5 * t1109;
+        let t1115 = -s6
+            * (p.l13 * (t977 * t134 + t908 * t138 - t1052) + p.l12 * t1049 + t1114);
+        let t1116 = -p.l10 * t1073 + p.l11 * (t1036 + t1038) + s4 * t1102 + c4 * t1103;
+        let t1117 = -p.l13 * (2.0 * t978 * t146 + t1040) + p.l12 * t1075 + t1116;
+        let t1118 = h[12] * t1052 + t1108 * t143 + t1042 * t425
+            + 0.5 * h[2] * (s6 * t1043 + qd[6] * t1050 + c6 * t1045)
+            - 0.5 * (t1050 * t403 + t1107 * t188) + h[3] * (c6 * t1117 + t1115);
+        let t1119 = h[16] * t1043 + t138 * t1105 - (t134 * t1106 + t908 * t399)
+            + t977 * t400 - p.l13 * t1054 + t1118;
+        let t1120 = h[12] * t978 + 0.5 * h[2] * t1042;
+        let t1121 = h[13] * t1046 + 0.5 * (t1107 * t147 + t978 * t403)
+            - (t143 * t1120 + t1042 * t429)
+            - h[3]
+                * (-p.l12 * t1041 + p.l13 * (t1074 + t1045) + s5 * t1113 + c5 * t1109);
+        let t1122 = h[16] * t908;
+        let t1123 = 0.5 * h[2] * t1052 + t188 * t1120 - (t147 * t1108 + t978 * t425)
+            + t1050 * t429;
+        let t1124 = t1122 * t134 + t908 * t435 + h[17] * t1045
+            - (t146 * t1105 + t978 * t400) - h[14] * t1116 + c6 * t1123;
+        let t1125 = p.l13 * t1047 - p.l12 * t1076 + t1124 - s6 * t1121;
+        let t1126 = h[21] * t909;
+        let t1127 = s1 * h[20];
+        let t1128 = -h[19] * t1044 + t1126 * t124 - (t909 * t440 - t1127 * t137)
+            + t908 * t446 + h[20] * t1043;
+        let t1129 = t1128 + h[18] * t1104 + p.l10 * t1070 + c5 * t1125 + s5 * t1119;
+        let t1130 = -h[22] * t1044 + t122 * t1098 - h[4] * t1037 + t813 * t454
+            - h[6] * t1101 - h[1] * t1081 + t1129 - 0.5 * h[1] * t1082;
+        let t1131 = h[9] * t1094 + t1097 + 0.5 * h[0] * t1067 + t1130 + h[0] * t1084;
+        let t1132 = qd[1] * t1091 - (-t64 * t1090 + c1 * t384) + t1131 - p.l5 * t1088;
+        let t1133 = -s1 * h[22] - h[4] * t814;
+        let t1134 = -s1 * h[19] + h[20] * t908;
+        let t1135 = -t1127 * t131 - s1 * t440 + h[21] * t1038 - h[18] * t1112
+            - (t124 * t1134 + t908 * t439) + c5 * t1119;
+        let t1136 = p.l11 * t1077 - p.l10 * t1056 - s5 * t1125 + t1135;
+        let t1137 = h[15] * t1043 + t1106 * t146 - (t977 * t435 + t1122 * t138)
+            + t978 * t399 + h[16] * t1052 + h[14] * t1114;
+        let t1138 = s6 * t1123 + p.l12 * t1054 + t1137 + c6 * t1121;
+        let t1139 = -h[20] * t1044 + t137 * t1134 - (t131 * t1126 - s1 * t446)
+            + t909 * t439 + t1138;
+        let t1140 = -p.l11 * t1070 + t1139;
+        let t1141 = h[4] * t1044 + h[23] * t1037 - (t122 * t1133 + t813 * t396)
+            + s4 * t1140 + c4 * t1136;
+        let t1142 = -s1 * h[24] + h[7] * t699;
+        let t1143 = 2.0 * h[9] * t1110 + h[25] * t1027 - (-t1095 * t73 - s1 * t387)
+            - (t72 * t1142 - t699 * t389);
+        let t1144 = t106 * t1133 + h[6] * t1111 + t814 * t396
+            - (t107 * t1098 - s1 * t454) + h[1] * t1057 + c4 * t1140 - s4 * t1136;
+        let t1145 = t1144 + 0.5 * h[1] * t1062;
+        let t1146 = t1143 - 0.5 * h[0] * t1032 + c3 * t1141 - h[0] * t1063 - s3 * t1145;
+        let t1147 = h[7] * t1044 + t87 * t1142 - (t73 * t1096 - s1 * t460) + t698 * t389
+            + s3 * t1141;
+        let t1148 = t1147 + c3 * t1145;
+        let t1149 = h[29] * t1026 - t67 * t1090 - 2.0 * h[26] * t83 + s1 * t384
+            + c2 * t1148 - s2 * t1146;
+        let t1150 = s1 * t1132
+            + c1 * (p.l5 * t1064 - p.l4 * (s2 * t1087 + c2 * t1085) + t1149);
+        let t1151 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[0] * tanh[0])
+            - (t1089 + t1150);
+        let t1152 = -h[28] * t1044 + c1 * t517 + t67 * t1091 + s1 * t513 + s2 * t1148
+            + c2 * t1146 + p.l4 * t1088;
+        let t1153 = -t1130;
+        let t1154 = -qd[2] * s2 - t285;
+        let t1155 = s2 * t73 - t1154;
+        let t1156 = (p.f_skin
+            * ((-t900 * t89 + 2.0 * t810 * t97 - 2.0 * t809 * t100) / t296)) / t297;
+        let t1157 = -0.5 * t900 * t102 - t89 * t1156;
+        let t1158 = qd[2] * c2 + t280;
+        let t1159 = -qd[3] * t899 + c3 * t1158 - s3 * t1154;
+        let t1160 = t899 * t107 + t1159;
+        let t1161 = t131 * t961;
+        let t1162 = qd[3] * t898 + s3 * t1158 + c3 * t1154;
+        let t1163 = -qd[4] * t961 - s4 * t1159 + c4 * t1162;
+        let t1164 = t1161 - t1163;
+        let t1165 = -2.0 * t1002 * t138;
+        let t1166 = 2.0 * t961 * t134 + t1165;
+        let t1167 = s6 * t961 - c6 * t1002;
+        let t1168 = qd[4] * t962 + c4 * t1159 + s4 * t1162;
+        let t1169 = t310 - qd[5] * t1003 - s5 * t1163;
+        let t1170 = -qd[6] * t1167 + c6 * t1168 - s6 * t1169;
+        let t1171 = h[3] * (t1167 * t147 + t1003 * t143 - t1170);
+        let t1172 = -h[14] * t1166 + t1171;
+        let t1173 = t1168 - t1002 * t146 + t1003 * t138;
+        let t1174 = c6 * t961 + s6 * t1002;
+        let t1175 = h[3] * (2.0 * t1003 * t147 + 2.0 * t1174 * t188);
+        let t1176 = t316 - qd[5] * t1002 + c5 * t1163;
+        let t1177 = h[3] * (t1176 + t1174 * t143 + t1167 * t188);
+        let t1178 = -c6 * t1175 - s6 * t1177;
+        let t1179 = h[14] * t1173 + t1178;
+        let t1180 = s5 * t1172 + c5 * t1179;
+        let t1181 = h[18] * t1164 + t1180;
+        let t1182 = t963 + 0.5 * t964;
+        let t1183 = (p.f_skin
+            * ((2.0 * t1182 * t212 + 2.0 * t901 * t216 + 2.0 * t902 * t219) / t347))
+            / t348;
+        let t1184 = t1182 * t221 - t212 * t1183;
+        let t1185 = h[6] * t1160 + t1181 + t1184;
+        let t1186 = h[9] * t1155 + t1157 + t1185;
+        let t1187 = -t64;
+        let t1188 = t1187 + s2 * t87 + c2 * t72;
+        let t1189 = -t809 * t102 - t100 * t1156;
+        let t1190 = t898 * t122;
+        let t1191 = t1187 + t961 * t137 + t962 * t124;
+        let t1192 = c5 * t1172 - s5 * t1179;
+        let t1193 = h[18] * t1191 + t1192;
+        let t1194 = t962 * t137;
+        let t1195 = t1003 * t134 + t961 * t146;
+        let t1196 = t1195 - t1169;
+        let t1197 = -s6 * t1175 + c6 * t1177;
+        let t1198 = h[14] * t1196 + t1197;
+        let t1199 = -2.0 * h[18] * t1194 + t1198;
+        let t1200 = -2.0 * h[6] * t1190 + s4 * t1199 + c4 * t1193 + t901 * t221
+            - t216 * t1183;
+        let t1201 = t64 + t898 * t106 + t899 * t122;
+        let t1202 = c4 * t1199 - s4 * t1193;
+        let t1203 = t902 * t221 - t219 * t1183;
+        let t1204 = h[6] * t1201 + t1202 + t1203;
+        let t1205 = c3 * t1200 - s3 * t1204;
+        let t1206 = h[9] * t1188 + t1189 + t1205;
+        let t1207 = c2 * t87;
+        let t1208 = -2.0 * h[9] * t1207 + t810 * t102 - t97 * t1156 + s3 * t1200
+            + c3 * t1204;
+        let t1209 = c2 * t1208 - s2 * t1206;
+        let t1210 = -p.l2 * (c1 * (-2.0 * qd[1] * h[26] + t1186) - s1 * t1209);
+        let t1211 = h[23] * t899;
+        let t1212 = -2.0 * t294 - 2.0 * h[0] * t1207;
+        let t1213 = -2.0 * t289 + h[0] * t1188;
+        let t1214 = c3 * t1212 - s3 * t1213;
+        let t1215 = h[2] * t1003;
+        let t1216 = s3 * t1212 - 2.0 * h[1] * t1190 + c3 * t1213;
+        let t1217 = h[1] * t1201 + t1214;
+        let t1218 = c4 * t1216 - s4 * t1217;
+        let t1219 = p.l10 * t1191 + p.l11 * (t131 * t962 - t1168) + t1218;
+        let t1220 = -2.0 * t93 + h[0] * t1155;
+        let t1221 = t1220 + h[1] * t1160;
+        let t1222 = t1221 + p.l10 * t1164 - p.l11 * (2.0 * t961 * t124 + 2.0 * t1194);
+        let t1223 = h[12] * t1003 + 0.5 * h[2] * t1167;
+        let t1224 = h[13] * t1170 + 0.5 * (t1215 * t147 + t1003 * t403)
+            - (t1223 * t143 + t1167 * t429)
+            - h[3]
+                * (-p.l12 * t1166 + p.l13 * (t1195 + t1169) + s5 * t1222 + c5 * t1219);
+        let t1225 = h[15] * t961 + h[16] * t1003;
+        let t1226 = -2.0 * p.l10 * t1194 + p.l11 * (t1161 + t1163) + s4 * t1216
+            + c4 * t1217;
+        let t1227 = h[16] * t961;
+        let t1228 = h[13] * t1174;
+        let t1229 = 0.5 * h[2] * t1176 + t1223 * t188 - (t1228 * t147 + t1003 * t425)
+            + t1174 * t429;
+        let t1230 = t1227 * t134 + t961 * t435 + h[17] * t1169
+            - (t1225 * t146 + t1003 * t400) - h[14] * t1226 + c6 * t1229;
+        let t1231 = p.l13 * t1171 - p.l12 * t1197 + t1230 - s6 * t1224;
+        let t1232 = h[21] * t962;
+        let t1233 = h[17] * t1002;
+        let t1234 = c5 * t1222 - s5 * t1219;
+        let t1235 = s6
+            * (p.l13 * (-t1002 * t134 + t961 * t138 - t1176) + p.l12 * t1173 + t1234);
+        let t1236 = -p.l13 * (2.0 * t1003 * t146 + t1165) + p.l12 * t1196 + t1226;
+        let t1237 = h[12] * t1176 + t1228 * t143 + t1167 * t425
+            + 0.5 * h[2] * (qd[6] * t1174 + s6 * t1168 + c6 * t1169)
+            - 0.5 * (t1174 * t403 + t1215 * t188) + h[3] * (c6 * t1236 - t1235);
+        let t1238 = h[16] * t1168 + t1225 * t138 - (-t1233 * t134 + t961 * t399)
+            - t1002 * t400 + t1237;
+        let t1239 = -p.l13 * t1178 + t1238;
+        let t1240 = t442 - t962 * t440 + t1232 * t124 + t961 * t446 + h[20] * t1168
+            + h[18] * t1218 + s5 * t1239;
+        let t1241 = p.l10 * t1192 + c5 * t1231 + t1240;
+        let t1242 = t397 + t1211 * t122 - h[4] * t1162 + t898 * t454 - h[6] * t1214
+            - h[1] * t1202 + t1241 - 0.5 * h[1] * t1203;
+        let t1243 = c2 * h[25];
+        let t1244 = t390 - 2.0 * h[9] * t289 - h[7] * t1158 + c2 * t387 + t1243 * t72
+            + s2 * t460 + 0.5 * h[0] * t1189;
+        let t1245 = t1244 + t1242 + h[0] * t1205;
+        let t1246 = h[20] * t961;
+        let t1247 = h[15] * t1168 - t1233 * t146 - (-t1002 * t435 + t1227 * t138)
+            + t1003 * t399 + h[16] * t1176;
+        let t1248 = t1247 + s6 * t1229 + h[14] * t1234 + p.l12 * t1178 + c6 * t1224;
+        let t1249 = -t441 - t131 * t1232 + t1246 * t137 + t962 * t439 - p.l11 * t1192
+            + t1248;
+        let t1250 = h[4] * t899;
+        let t1251 = -h[18] * t1221 + h[21] * t1163 - (t1246 * t124 + t961 * t439)
+            - s5 * t1231 + c5 * t1239;
+        let t1252 = p.l11 * t1198 - p.l10 * t1180 + t1251;
+        let t1253 = t455 + h[23] * t1162 - (-t1250 * t122 + t898 * t396) + c4 * t1252;
+        let t1254 = s4 * t1249 + t1253;
+        let t1255 = -t107 * t1211 - t1250 * t106 + h[6] * t1220 + t899 * t396
+            + h[1] * t1181 + c4 * t1249 - s4 * t1252 + 0.5 * h[1] * t1184;
+        let t1256 = s2 * h[7];
+        let t1257 = 2.0 * h[9] * t93 + h[25] * t1154 - (-t1256 * t72 + s2 * t389)
+            - 0.5 * h[0] * t1157;
+        let t1258 = t1257 + c3 * t1254 - h[0] * t1185 - s3 * t1255;
+        let t1259 = t388 - t1243 * t73 - t1256 * t87 + c2 * t389 + s3 * t1254
             + c3 * t1255;
-        let t1258 = 2.0 * h[9] * t93 + h[24] * t1146 - (-t1214 * t72 + s2 * t474)
-            - 0.5 * h[0] * t1188;
-        let t1259 = c3 * t1256 + t1258 - h[0] * t1186 - s3 * t1255;
-        let t1260 = t558 + 2.0 * t387 + h[26] * t67 + p.l5 * t1189 + c2 * t1257
-            - s2 * t1259 - p.l4 * (s2 * t1211 + c2 * t1209);
-        let t1261 = t518 - t1158 * t466 + t1216 * t124 + t1154 * t390 + h[19] * t1164
-            + h[17] * t1228 + p.l10 * t1200 + s5 * t1249;
-        let t1262 = c5 * t1243 + t1261;
-        let t1263 = t535 + t1253 * t122 - h[4] * t1153 + t1152 * t445 - h[6] * t1225
-            - h[1] * t1204 - 0.5 * h[1] * t1205;
-        let t1264 = t1262 + t1263;
-        let t1265 = t541 - 2.0 * h[9] * t297 + c2 * t473 + t1215 * t72 - h[7] * t1149
-            + s2 * t483 + 0.5 * h[0] * t1208 + t1264;
-        let t1266 = h[0] * t1207 + t1265;
-        let t1267 = s1 * (t552 - h[26] * t64 + t1266 - p.l5 * t1212) + c1 * t1260;
-        let t1268 = -(t1213 + t1267);
-        let t1269 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[1] * tanh[1])
-            + s2 * t1257 + c2 * t1259 + p.l4 * t1212;
-        let t1270 = -t1264;
-        let t1271 = h[6] * t106;
+        let t1260 = t547 + 2.0 * t517 + h[27] * t67 + p.l5 * t1186 + c2 * t1259
+            - s2 * t1258 - p.l4 * (s2 * t1208 + c2 * t1206);
+        let t1261 = s1 * (t513 - h[27] * t64 + t1245 - p.l5 * t1209) + c1 * t1260;
+        let t1262 = -(t1210 + t1261);
+        let t1263 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[1] * tanh[1])
+            + c2 * t1258 + s2 * t1259 + p.l4 * t1209;
+        let t1264 = -t1242;
+        let t1265 = (p.f_skin * ((h[0] * t100) / t296)) / t297;
+        let t1266 = 0.5 * h[0] * t102 - t100 * t1265;
+        let t1267 = h[6] * t107;
+        let t1268 = c5 * c6;
+        let t1269 = t1268 * t147;
+        let t1270 = s5 * t143;
+        let t1271 = t1269 + t1270;
         let t1272 = t120 - t121;
-        let t1273 = c4 * t1272 + t814;
-        let t1274 = t124 - t1273;
-        let t1275 = t135 + s4 * t1272;
-        let t1276 = s5 * t138;
-        let t1277 = c5 * t146;
-        let t1278 = t1276 + t1277;
-        let t1279 = t1275 + t1278;
-        let t1280 = s5 * t147;
-        let t1281 = c5 * s6;
-        let t1282 = t1281 * t188;
-        let t1283 = h[3] * (2.0 * t1280 - 2.0 * t1282);
-        let t1284 = -c6 * t1283;
-        let t1285 = qd[5] * c5;
-        let t1286 = t1285 + c5 * t1273;
-        let t1287 = c5 * c6;
-        let t1288 = t1287 * t188;
-        let t1289 = t1281 * t143;
-        let t1290 = t1288 - t1289;
-        let t1291 = h[3] * (t1286 + t1290);
-        let t1292 = t1284 - s6 * t1291;
-        let t1293 = h[13] * t1279 + t1292;
-        let t1294 = qd[5] * s5;
-        let t1295 = -t1294;
-        let t1296 = t1295 - s5 * t1273;
-        let t1297 = qd[6] * t1287;
-        let t1298 = -t1297;
-        let t1299 = t1298 + c6 * t1275 - s6 * t1296;
-        let t1300 = t1287 * t147;
-        let t1301 = s5 * t143;
-        let t1302 = t1300 + t1301;
-        let t1303 = h[3] * (-t1299 + t1302);
-        let t1304 = c5 * t138;
-        let t1305 = h[13] * t1304;
-        let t1306 = -2.0 * t1305;
-        let t1307 = t1306 + t1303;
-        let t1308 = s5 * t1307 + c5 * t1293;
-        let t1309 = h[17] * t1274 + t1308;
-        let t1310 = c3 * h[0];
-        let t1311 = h[30] - s3 * h[0];
-        let t1312 = (p.f_skin * ((2.0 * t1310 * t216 + 2.0 * t1311 * t219) / t293))
-            / t294;
-        let t1313 = t212 * t1312;
-        let t1314 = 2.0 * t1271 + t1309 - t1313;
-        let t1315 = (p.f_skin * ((h[0] * t100) / t347)) / t348;
-        let t1316 = t89 * t1315;
-        let t1317 = 2.0 * h[9] * t72 - t1316 + t1314;
-        let t1318 = h[6] * t107;
-        let t1319 = h[17] * t131;
-        let t1320 = -2.0 * t1319;
-        let t1321 = s5 * t134;
-        let t1322 = t1321 - t1296;
-        let t1323 = -s6 * t1283;
-        let t1324 = t1323 + c6 * t1291;
-        let t1325 = h[13] * t1322 + t1324;
-        let t1326 = t1320 + t1325;
-        let t1327 = c5 * t1307 - s5 * t1293;
-        let t1328 = -2.0 * t1318 + s4 * t1326 + c4 * t1327 + t1310 * t221 - t216 * t1312;
-        let t1329 = c4 * t1326 - s4 * t1327;
-        let t1330 = t1311 * t221 - t219 * t1312;
-        let t1331 = t1329 + t1330;
-        let t1332 = c3 * t1328 - s3 * t1331;
-        let t1333 = 0.5 * h[0] * t102 - t100 * t1315;
-        let t1334 = t1333 + t1332;
-        let t1335 = -2.0 * h[9] * t73 - t97 * t1315 + s3 * t1328 + c3 * t1331;
-        let t1336 = c2 * t1335 - s2 * t1334;
-        let t1337 = h[18] * t137;
-        let t1338 = t1337 - t390;
-        let t1339 = c3 * t98;
-        let t1340 = -2.0 * s3 * t98 - 2.0 * t217;
-        let t1341 = 2.0 * s4 * t1339 + c4 * t1340;
-        let t1342 = t1341 + p.l11 * (t137 - t1275);
-        let t1343 = h[0] * t72;
-        let t1344 = h[1] * t106;
-        let t1345 = 2.0 * t1343 + 2.0 * t1344;
-        let t1346 = t1345 + p.l10 * t1274;
-        let t1347 = -s5 * t1342 + c5 * t1346;
-        let t1348 = h[2] * t1287;
-        let t1349 = s5 * h[11];
-        let t1350 = t1349 + 0.5 * t1348;
-        let t1351 = t1281 * t394;
-        let t1352 = s5 * t433;
-        let t1353 = h[12] * t1281;
-        let t1354 = t1353 * t147;
-        let t1355 = t1350 * t188 - (-t1354 + t1352) - t1351;
-        let t1356 = 0.5 * h[2] * t1286 + t1355;
-        let t1357 = s5 * t431;
-        let t1358 = c5 * h[16];
-        let t1359 = t1358 * t146;
-        let t1360 = c5 * t430;
-        let t1361 = -t1360 + t1359 + t1357;
-        let t1362 = s5 * t393;
-        let t1363 = s5 * h[2];
-        let t1364 = t1363 * t147;
-        let t1365 = t1287 * t394;
-        let t1366 = 0.5 * (t1364 + t1362) - (t1350 * t143 + t1365);
-        let t1367 = p.l12 * t1304;
-        let t1368 = -2.0 * t1367;
-        let t1369 = -h[3] * (s5 * t1346 + c5 * t1342 + p.l13 * (t1296 + t1321) + t1368);
-        let t1370 = h[12] * t1299 + t1369 + t1366;
-        let t1371 = h[14] * t1275 + h[15] * t1286 + t1361 + h[13] * t1347 + c6 * t1370
-            + s6 * t1356 + p.l12 * t1292;
-        let t1372 = t1338 + t1371 - p.l11 * t1327;
-        let t1373 = h[21] * t106;
-        let t1374 = h[18] * t124;
-        let t1375 = 2.0 * t466 - t1374;
-        let t1376 = s5 * t447;
-        let t1377 = s5 * h[15];
-        let t1378 = t1377 * t146;
-        let t1379 = -(t1378 + t1376);
-        let t1380 = p.l10 * t131;
-        let t1381 = -2.0 * t1380;
-        let t1382 = -2.0 * c4 * t1339 + t1381 + s4 * t1340 + p.l11 * (t124 + t1273);
-        let t1383 = h[16] * t1296 - h[13] * t1382 + t1379 + p.l13 * t1303 - s6 * t1370
-            + c6 * t1356 - p.l12 * t1324;
-        let t1384 = c5 * t447;
-        let t1385 = t1377 * t138;
-        let t1386 = t1358 * t134;
-        let t1387 = -t1386 + t1385 + t1384;
-        let t1388 = c5 * t134;
-        let t1389 = -s6 * (p.l13 * (t1388 - t1286) + t1347 + p.l12 * t1279);
-        let t1390 = s5 * t146;
-        let t1391 = -p.l13 * (2.0 * t1390 + 2.0 * t1304);
-        let t1392 = qd[6] * t1281;
-        let t1393 = -t1392;
-        let t1394 = t1281 * t393;
-        let t1395 = t1363 * t188;
-        let t1396 = t1287 * t433;
-        let t1397 = t1353 * t143;
-        let t1398 = -t1397 + t1396 - 0.5 * (-t1394 + t1395);
-        let t1399 = h[11] * t1286 + 0.5 * h[2] * (t1393 + s6 * t1275 + c6 * t1296)
-            + t1398;
-        let t1400 = t1399 + h[3] * (t1389 + c6 * (t1382 + p.l12 * t1322 + t1391));
-        let t1401 = h[15] * t1275 + t1387 + t1400 - p.l13 * t1292;
-        let t1402 = h[20] * t1273 - h[17] * t1345 + t1375 + p.l11 * t1325 + c5 * t1401
-            - p.l10 * t1308 - s5 * t1383;
-        let t1403 = 2.0 * h[6] * t1343 + t1373 - (t444 + t445) + h[1] * t1309
-            - s4 * t1402 - 0.5 * h[1] * t1313;
-        let t1404 = c4 * t1372 + t1403;
-        let t1405 = h[21] * t122;
-        let t1406 = -t1405 + h[22] * t1272 + s4 * t1372 + c4 * t1402;
-        let t1407 = h[23] * t87 - t483 + s3 * t1406 + c3 * t1404;
-        let t1408 = -h[24] * t72 - 2.0 * t473 - h[23] * t72 + c3 * t1406
-            + 0.5 * h[0] * t1316 - s3 * t1404;
-        let t1409 = -h[0] * t1314 + t1408;
-        let t1410 = -t856 + h[19] * t1275 + h[17] * t1341 + s5 * t1401 + p.l10 * t1327
-            + c5 * t1383;
-        let t1411 = 2.0 * h[6] * t1339 - t785 - h[4] * t1272 - h[1] * t1329 + t1410
-            - 0.5 * h[1] * t1330;
-        let t1412 = 0.5 * h[0] * t1333 + t1411 + h[0] * t1332;
-        let t1413 = c1
-            * (p.l5 * t1317 + c2 * t1407 - s2 * t1409 - p.l4 * (s2 * t1335 + c2 * t1334))
-            + s1 * (t1412 - p.l5 * t1336);
-        let t1414 = -(-p.l2 * (c1 * t1317 - s1 * t1336) + t1413);
-        let t1415 = s2 * t1407 + c2 * t1409 + p.l4 * t1336;
-        let t1416 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[2] * tanh[2]) + t1412;
-        let t1417 = -t1411;
-        let t1418 = h[17] * t124;
-        let t1419 = t136 - t135;
-        let t1420 = s5 * t124;
-        let t1421 = t1294 - t1420;
-        let t1422 = t1297 + c6 * t1419 - s6 * t1421;
-        let t1423 = h[3] * (-t1300 - t1422 - t1301);
-        let t1424 = 2.0 * t1305 + t1423;
-        let t1425 = t1419 - t1276 - t1277;
-        let t1426 = h[3] * (-2.0 * t1280 + 2.0 * t1282);
-        let t1427 = c5 * t124;
-        let t1428 = -t1285 + t1427;
-        let t1429 = h[3] * (t1428 + t1289 - t1288);
-        let t1430 = -c6 * t1426 - s6 * t1429;
-        let t1431 = h[13] * t1425 + t1430;
-        let t1432 = s5 * t1424 + c5 * t1431;
-        let t1433 = -2.0 * t1418 + t1432;
-        let t1434 = (p.f_skin * ((h[1] * t219) / t293)) / t294;
-        let t1435 = t212 * t1434;
-        let t1436 = -2.0 * t1271 + t1433 - t1435;
-        let t1437 = -t1321;
-        let t1438 = t1437 - t1421;
-        let t1439 = -s6 * t1426 + c6 * t1429;
-        let t1440 = h[13] * t1438 + t1439;
-        let t1441 = 2.0 * t1319 + t1440;
-        let t1442 = c5 * t1424 - s5 * t1431;
-        let t1443 = 2.0 * t1318 + s4 * t1441 + c4 * t1442 - t216 * t1434;
-        let t1444 = c4 * t1441 - s4 * t1442;
-        let t1445 = 0.5 * h[1] * t221 - t219 * t1434;
-        let t1446 = t1444 + t1445;
-        let t1447 = c3 * t1443 - s3 * t1446;
-        let t1448 = s3 * t1443 + c3 * t1446;
-        let t1449 = -s2 * t1447 + c2 * t1448;
-        let t1450 = -t1349 - 0.5 * t1348;
-        let t1451 = c4 * t217;
-        let t1452 = 2.0 * t1451 + p.l11 * (-t137 - t1419);
-        let t1453 = p.l10 * t124;
-        let t1454 = -2.0 * t1344 - 2.0 * t1453;
-        let t1455 = -h[3]
-            * (s5 * t1454 + c5 * t1452 + p.l13 * (t1421 + t1437) + 2.0 * t1367);
-        let t1456 = h[12] * t1422 + 0.5 * (-t1364 - t1362) + t1455
-            - (t1450 * t143 - t1365);
-        let t1457 = -s5 * t1452 + c5 * t1454;
-        let t1458 = 0.5 * h[2] * t1428 + t1450 * t188 - (t1354 - t1352) + t1351;
-        let t1459 = h[14] * t1419 + t1360 - t1359 + h[15] * t1428 - t1357 + h[13] * t1457
-            + s6 * t1458 + p.l12 * t1430;
-        let t1460 = c6 * t1456 + t1459;
-        let t1461 = t390 - t1337 + t1460 - p.l11 * t1442;
-        let t1462 = 2.0 * s4 * t217 + 2.0 * t1380;
-        let t1463 = -h[13] * t1462 + h[16] * t1421 - (-t1378 - t1376) + p.l13 * t1423
-            - p.l12 * t1439;
-        let t1464 = c6 * t1458 - s6 * t1456 + t1463;
-        let t1465 = h[20] * t124;
-        let t1466 = -s6 * (p.l13 * (-t1388 - t1428) + t1457 + p.l12 * t1425);
-        let t1467 = c6 * (t1462 + p.l12 * t1438 - p.l13 * (-2.0 * t1390 - 2.0 * t1304));
-        let t1468 = h[11] * t1428 + t1397
-            + 0.5 * h[2] * (t1392 + s6 * t1419 + c6 * t1421) - t1396
-            - 0.5 * (t1394 - t1395);
-        let t1469 = t1468 + h[3] * (t1466 + t1467);
-        let t1470 = h[15] * t1419 + t1386 - t1385 - t1384 + t1469 - p.l13 * t1430;
-        let t1471 = -2.0 * t466 + 2.0 * h[17] * t1344 + t1465 + t1374 + p.l11 * t1440
-            + c5 * t1470 - p.l10 * t1432;
-        let t1472 = -s5 * t1464 + t1471;
-        let t1473 = -t1373 - (t443 - t445) + h[1] * t1433 - s4 * t1472
-            - 0.5 * h[1] * t1435;
-        let t1474 = c4 * t1461 + t1473;
-        let t1475 = t1405 + t786 + s4 * t1461 + c4 * t1472;
-        let t1476 = s3 * t1475 + c3 * t1474;
-        let t1477 = c3 * t1475 - h[0] * t1436 - s3 * t1474;
-        let t1478 = 2.0 * h[17] * t1451 + t856 + h[19] * t1419 + c5 * t1464 + s5 * t1470
-            + p.l10 * t1442;
-        let t1479 = -h[1] * t1444 + t1478 - 0.5 * h[1] * t1445;
-        let t1480 = t1479 + h[0] * t1447;
-        let t1481 = s1 * (t1480 - p.l5 * t1449)
+        let t1273 = t135 + s4 * t1272;
+        let t1274 = c4 * t1272 + t821;
+        let t1275 = qd[5] * s5;
+        let t1276 = -t1275;
+        let t1277 = t1276 - s5 * t1274;
+        let t1278 = qd[6] * t1268;
+        let t1279 = -t1278;
+        let t1280 = t1279 + c6 * t1273 - s6 * t1277;
+        let t1281 = h[3] * (-t1280 + t1271);
+        let t1282 = c5 * t138;
+        let t1283 = h[14] * t1282;
+        let t1284 = -2.0 * t1283;
+        let t1285 = t1284 + t1281;
+        let t1286 = s5 * t138;
+        let t1287 = c5 * t146;
+        let t1288 = t1286 + t1287;
+        let t1289 = t1273 + t1288;
+        let t1290 = s5 * t147;
+        let t1291 = c5 * s6;
+        let t1292 = t1291 * t188;
+        let t1293 = h[3] * (2.0 * t1290 - 2.0 * t1292);
+        let t1294 = -c6 * t1293;
+        let t1295 = qd[5] * c5;
+        let t1296 = t1295 + c5 * t1274;
+        let t1297 = t1268 * t188;
+        let t1298 = t1291 * t143;
+        let t1299 = t1297 - t1298;
+        let t1300 = h[3] * (t1296 + t1299);
+        let t1301 = t1294 - s6 * t1300;
+        let t1302 = h[14] * t1289 + t1301;
+        let t1303 = c5 * t1285 - s5 * t1302;
+        let t1304 = h[18] * t131;
+        let t1305 = -2.0 * t1304;
+        let t1306 = s5 * t134;
+        let t1307 = t1306 - t1277;
+        let t1308 = -s6 * t1293;
+        let t1309 = t1308 + c6 * t1300;
+        let t1310 = h[14] * t1307 + t1309;
+        let t1311 = t1305 + t1310;
+        let t1312 = h[32] + t969;
+        let t1313 = (p.f_skin * ((2.0 * t904 * t216 + 2.0 * t1312 * t219) / t347))
+            / t348;
+        let t1314 = -2.0 * t1267 + s4 * t1311 + c4 * t1303 + t904 * t221 - t216 * t1313;
+        let t1315 = c4 * t1311 - s4 * t1303;
+        let t1316 = t1312 * t221 - t219 * t1313;
+        let t1317 = t1315 + t1316;
+        let t1318 = c3 * t1314 - s3 * t1317;
+        let t1319 = t1266 + t1318;
+        let t1320 = -2.0 * h[9] * t73 - t97 * t1265 + s3 * t1314 + c3 * t1317;
+        let t1321 = c2 * t1320 - s2 * t1319;
+        let t1322 = t89 * t1265;
+        let t1323 = h[6] * t106;
+        let t1324 = t124 - t1274;
+        let t1325 = s5 * t1285 + c5 * t1302;
+        let t1326 = h[18] * t1324 + t1325;
+        let t1327 = t212 * t1313;
+        let t1328 = 2.0 * t1323 + t1326 - t1327;
+        let t1329 = 2.0 * h[9] * t72 - t1322 + t1328;
+        let t1330 = c3 * t98;
+        let t1331 = -2.0 * s3 * t98 - 2.0 * t217;
+        let t1332 = 2.0 * s4 * t1330 + c4 * t1331;
+        let t1333 = c5 * t400;
+        let t1334 = s5 * h[16];
+        let t1335 = t1334 * t138;
+        let t1336 = c5 * h[17];
+        let t1337 = t1336 * t134;
+        let t1338 = -t1337 + t1335 + t1333;
+        let t1339 = qd[6] * t1291;
+        let t1340 = -t1339;
+        let t1341 = t1291 * t403;
+        let t1342 = s5 * h[2];
+        let t1343 = t1342 * t188;
+        let t1344 = t1268 * t425;
+        let t1345 = h[13] * t1291;
+        let t1346 = t1345 * t143;
+        let t1347 = -t1346 + t1344 - 0.5 * (-t1341 + t1343);
+        let t1348 = t1332 + p.l11 * (t137 - t1273);
+        let t1349 = h[0] * t72;
+        let t1350 = h[1] * t106;
+        let t1351 = 2.0 * t1349 + 2.0 * t1350;
+        let t1352 = t1351 + p.l10 * t1324;
+        let t1353 = -s5 * t1348 + c5 * t1352;
+        let t1354 = c5 * t134;
+        let t1355 = s5 * t146;
+        let t1356 = -p.l13 * (2.0 * t1355 + 2.0 * t1282);
+        let t1357 = p.l10 * t131;
+        let t1358 = -2.0 * t1357;
+        let t1359 = -2.0 * c4 * t1330 + t1358 + s4 * t1331 + p.l11 * (t124 + t1274);
+        let t1360 = -s6 * (p.l13 * (t1354 - t1296) + t1353 + p.l12 * t1289)
+            + c6 * (t1359 + p.l12 * t1307 + t1356);
+        let t1361 = h[12] * t1296 + 0.5 * h[2] * (t1340 + s6 * t1273 + c6 * t1277)
+            + t1347 + h[3] * t1360;
+        let t1362 = h[16] * t1273 + t1338 - p.l13 * t1301 + t1361;
+        let t1363 = s5 * t400;
+        let t1364 = t1334 * t146;
+        let t1365 = -(t1364 + t1363);
+        let t1366 = h[2] * t1268;
+        let t1367 = s5 * h[12];
+        let t1368 = t1367 + 0.5 * t1366;
+        let t1369 = t1291 * t429;
+        let t1370 = s5 * t425;
+        let t1371 = t1345 * t147;
+        let t1372 = t1368 * t188 - (-t1371 + t1370) - t1369;
+        let t1373 = 0.5 * h[2] * t1296 + t1372;
+        let t1374 = p.l12 * t1282;
+        let t1375 = -2.0 * t1374;
+        let t1376 = s5 * t403;
+        let t1377 = t1342 * t147;
+        let t1378 = t1268 * t429;
+        let t1379 = 0.5 * (t1377 + t1376) - (t1368 * t143 + t1378);
+        let t1380 = h[13] * t1280
+            - h[3] * (p.l13 * (t1277 + t1306) + c5 * t1348 + s5 * t1352 + t1375) + t1379;
+        let t1381 = h[17] * t1277 - h[14] * t1359 + t1365 + p.l13 * t1281 - p.l12 * t1309
+            - s6 * t1380 + c6 * t1373;
+        let t1382 = -t878 + h[20] * t1273 + h[18] * t1332 + p.l10 * t1303 + s5 * t1362
+            + c5 * t1381;
+        let t1383 = 2.0 * h[6] * t1330 - t763 - h[4] * t1272 - h[1] * t1315 + t1382
+            - 0.5 * h[1] * t1316;
+        let t1384 = 0.5 * h[0] * t1266 + t1383 + h[0] * t1318;
+        let t1385 = h[22] * t122;
+        let t1386 = h[19] * t124;
+        let t1387 = 2.0 * t440 - t1386;
+        let t1388 = h[21] * t1274 - h[18] * t1351 + t1387 + p.l11 * t1310 - p.l10 * t1325
+            + c5 * t1362 - s5 * t1381;
+        let t1389 = h[19] * t137;
+        let t1390 = t1389 - t446;
+        let t1391 = s5 * t399;
+        let t1392 = t1336 * t146;
+        let t1393 = c5 * t435;
+        let t1394 = -t1393 + t1392 + t1391;
+        let t1395 = h[15] * t1273 + h[16] * t1296 + t1394 + h[14] * t1353 + p.l12 * t1301
+            + c6 * t1380 + s6 * t1373;
+        let t1396 = t1390 - p.l11 * t1303 + t1395;
+        let t1397 = -t1385 + h[23] * t1272 + s4 * t1396 + c4 * t1388;
+        let t1398 = h[22] * t106;
+        let t1399 = 2.0 * h[6] * t1349 + t1398 - (t453 + t454) + h[1] * t1326
+            + c4 * t1396 - s4 * t1388 - 0.5 * h[1] * t1327;
+        let t1400 = -h[25] * t72 - 2.0 * t387 - h[24] * t72 + c3 * t1397
+            + 0.5 * h[0] * t1322 - s3 * t1399;
+        let t1401 = -h[0] * t1328 + t1400;
+        let t1402 = h[24] * t87 - t460 + s3 * t1397 + c3 * t1399;
+        let t1403 = -c1
+            * (p.l5 * t1329 + c2 * t1402 - s2 * t1401
+                - p.l4 * (s2 * t1320 + c2 * t1319));
+        let t1404 = t629 * t1329 - s1 * (t1384 - p.l5 * t1321) + t1403;
+        let t1405 = -t560 * t1321 + t1404;
+        let t1406 = s2 * t1402 + c2 * t1401 + p.l4 * t1321;
+        let t1407 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[2] * tanh[2]) + t1384;
+        let t1408 = -t1383;
+        let t1409 = t136 - t135;
+        let t1410 = s5 * t124;
+        let t1411 = t1275 - t1410;
+        let t1412 = t1278 + c6 * t1409 - s6 * t1411;
+        let t1413 = h[3] * (-t1269 - t1412 - t1270);
+        let t1414 = 2.0 * t1283 + t1413;
+        let t1415 = t1409 - t1287 - t1286;
+        let t1416 = h[3] * (-2.0 * t1290 + 2.0 * t1292);
+        let t1417 = c5 * t124;
+        let t1418 = -t1295 + t1417;
+        let t1419 = h[3] * (t1418 - t1297 + t1298);
+        let t1420 = -c6 * t1416 - s6 * t1419;
+        let t1421 = h[14] * t1415 + t1420;
+        let t1422 = c5 * t1414 - s5 * t1421;
+        let t1423 = -t1306;
+        let t1424 = t1423 - t1411;
+        let t1425 = -s6 * t1416 + c6 * t1419;
+        let t1426 = h[14] * t1424 + t1425;
+        let t1427 = 2.0 * t1304 + t1426;
+        let t1428 = (p.f_skin * ((h[1] * t219) / t347)) / t348;
+        let t1429 = 2.0 * t1267 + s4 * t1427 + c4 * t1422 - t216 * t1428;
+        let t1430 = c4 * t1427 - s4 * t1422;
+        let t1431 = 0.5 * h[1] * t221 - t219 * t1428;
+        let t1432 = t1430 + t1431;
+        let t1433 = c3 * t1429 - s3 * t1432;
+        let t1434 = s5 * t1414 + c5 * t1421;
+        let t1435 = h[18] * t124;
+        let t1436 = -2.0 * t1435 + t1434;
+        let t1437 = t212 * t1428;
+        let t1438 = -2.0 * t1323 + t1436 - t1437;
+        let t1439 = s3 * t1429 + c3 * t1432;
+        let t1440 = c4 * t217;
+        let t1441 = 2.0 * t1440 + p.l11 * (-t137 - t1409);
+        let t1442 = p.l10 * t124;
+        let t1443 = -2.0 * t1350 - 2.0 * t1442;
+        let t1444 = -s5 * t1441 + c5 * t1443;
+        let t1445 = 2.0 * s4 * t217 + 2.0 * t1357;
+        let t1446 = c6 * (t1445 + p.l12 * t1424 - p.l13 * (-2.0 * t1355 - 2.0 * t1282));
+        let t1447 = -s6 * (p.l13 * (-t1354 - t1418) + t1444 + p.l12 * t1415) + t1446;
+        let t1448 = h[12] * t1418 + 0.5 * h[2] * (t1339 + s6 * t1409 + c6 * t1411)
+            + t1346 - t1344 - 0.5 * (t1341 - t1343) + h[3] * t1447;
+        let t1449 = h[16] * t1409 + t1337 - t1335 - t1333 - p.l13 * t1420 + t1448;
+        let t1450 = -t1367 - 0.5 * t1366;
+        let t1451 = 0.5 * h[2] * t1418 + t1450 * t188 - (t1371 - t1370) + t1369;
+        let t1452 = h[13] * t1412 + 0.5 * (-t1377 - t1376)
+            - h[3] * (p.l13 * (t1411 + t1423) + c5 * t1441 + s5 * t1443 + 2.0 * t1374)
+            - (t1450 * t143 - t1378);
+        let t1453 = -h[14] * t1445 + h[17] * t1411 - (-t1364 - t1363) + c6 * t1451
+            - s6 * t1452;
+        let t1454 = p.l13 * t1413 - p.l12 * t1425 + t1453;
+        let t1455 = h[21] * t124;
+        let t1456 = -2.0 * t440 + 2.0 * h[18] * t1350 + t1455 + t1386 + p.l11 * t1426
+            - s5 * t1454 + c5 * t1449;
+        let t1457 = -p.l10 * t1434 + t1456;
+        let t1458 = h[15] * t1409 + h[16] * t1418 - t1392 + t1393 - t1391 + h[14] * t1444
+            + s6 * t1451;
+        let t1459 = p.l12 * t1420 + c6 * t1452 + t1458;
+        let t1460 = t446 - t1389 + t1459 - p.l11 * t1422;
+        let t1461 = t1385 + t798 + s4 * t1460 + c4 * t1457;
+        let t1462 = -t1398 - (t452 - t454) + h[1] * t1436 + c4 * t1460 - s4 * t1457
+            - 0.5 * h[1] * t1437;
+        let t1463 = c3 * t1461 - h[0] * t1438 - s3 * t1462;
+        let t1464 = 2.0 * h[18] * t1440 + t878 + h[20] * t1409 + p.l10 * t1422
+            + c5 * t1454 + s5 * t1449;
+        let t1465 = -h[1] * t1430 + t1464 - 0.5 * h[1] * t1431;
+        let t1466 = t1465 + h[0] * t1433;
+        let t1467 = s3 * t1461 + c3 * t1462;
+        let t1468 = t700 * t1438 + t703 * t1433 + t704 * t1439 + t698 * t1463
+            - t699 * t1467 - s1 * t1466;
+        let t1469 = t810 * t1439 - t809 * t1433 + c2 * t1463 + s2 * t1467;
+        let t1470 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[3] * tanh[3]) - t1465;
+        let t1471 = t1276 + t1410;
+        let t1472 = t1279 + t839 - s6 * t1471;
+        let t1473 = h[3] * (-t1472 + t1271);
+        let t1474 = t1284 + t1473;
+        let t1475 = t137 + t1288;
+        let t1476 = t1295 - t1417;
+        let t1477 = h[3] * (t1476 + t1299);
+        let t1478 = t1294 - s6 * t1477;
+        let t1479 = h[14] * t1475 + t1478;
+        let t1480 = c5 * t1474 - s5 * t1479;
+        let t1481 = t1306 - t1471;
+        let t1482 = t1308 + c6 * t1477;
+        let t1483 = h[14] * t1481 + t1482;
+        let t1484 = t1305 + t1483;
+        let t1485 = c4 * t1484 - s4 * t1480;
+        let t1486 = c5 * t1442;
+        let t1487 = -s6 * (2.0 * t1486 + p.l13 * (t1354 - t1476) + p.l12 * t1475)
+            + c6 * (t1358 + p.l12 * t1481 + t1356);
+        let t1488 = h[12] * t1476 + 0.5 * h[2] * (t1340 + t827 + c6 * t1471) + t1347
+            + h[3] * t1487;
+        let t1489 = t872 + t1338 - p.l13 * t1478 + t1488;
+        let t1490 = 0.5 * h[2] * t1476 + t1372;
+        let t1491 = h[13] * t1472
+            - h[3] * (2.0 * s5 * t1442 + p.l13 * (t1306 + t1471) + t1375) + t1379;
+        let t1492 = 2.0 * h[14] * t1357 + h[17] * t1471 + t1365 + p.l13 * t1473
+            - p.l12 * t1482 - s6 * t1491 + c6 * t1490;
+        let t1493 = p.l10 * t1480 + s5 * t1489 + c5 * t1492;
+        let t1494 = t1493 - h[1] * t1485;
+        let t1495 = s4 * t1484 + c4 * t1480;
+        let t1496 = s5 * t1474 + c5 * t1479;
+        let t1497 = -t1455 + t1387 + p.l11 * t1483 - p.l10 * t1496 + c5 * t1489
+            - s5 * t1492;
+        let t1498 = t873 + 2.0 * h[14] * t1486 + h[16] * t1476 + t1394 + p.l12 * t1478
+            + c6 * t1491 + s6 * t1490;
+        let t1499 = t1390 - p.l11 * t1480 + t1498;
+        let t1500 = s4 * t1499 + c4 * t1497;
+        let t1501 = 2.0 * t1435 + t1496;
+        let t1502 = h[1] * t1501 + c4 * t1499 - s4 * t1497;
+        let t1503 = t816 * t1501 + t819 * t1495 + t820 * t1485 - s1 * t1494
+            + t814 * t1500 + t813 * t1502;
+        let t1504 = -t900 * t1501 + t901 * t1495 + t902 * t1485 + t899 * t1500
+            + t898 * t1502;
+        let t1505 = -t905 * t1485 + t904 * t1495 + t1494;
+        let t1506 = -t1494;
+        let t1507 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[4] * tanh[4]) + t1493;
+        let t1508 = h[3] * c6 * t188;
+        let t1509 = h[3] * (t138 + c6 * t143 + s6 * t188);
+        let t1510 = -2.0 * c6 * t1508 - s6 * t1509;
+        let t1511 = -qd[6] * s6 + s6 * t146;
+        let t1512 = h[3] * (s6 * t147 - t1511);
+        let t1513 = -2.0 * h[14] * t134 + t1512;
+        let t1514 = c5 * t1513 - s5 * t1510;
+        let t1515 = c6 * h[13];
+        let t1516 = 2.0 * h[3] * c6 * p.l12 * t146 + t948
+            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) - 0.5 * c6 * t403 + t1515 * t143
+            + s6 * t425;
+        let t1517 = h[15] * t138 - t399 + t1516 - p.l13 * t1510;
+        let t1518 = -2.0 * s6 * t1508 + c6 * t1509;
+        let t1519 = s6 * h[2];
+        let t1520 = 0.5 * t940 - t1515 * t147 + 0.5 * t1519 * t188 + c6 * t429;
+        let t1521 = 2.0 * p.l12 * h[3] * t134 + h[13] * t1511
+            - (0.5 * t1519 * t143 + s6 * t429);
+        let t1522 = -h[17] * t146 + 2.0 * t435 - h[15] * t146 + p.l13 * t1512
+            + c6 * t1520 - s6 * t1521;
+        let t1523 = -p.l12 * t1518 + t1522;
+        let t1524 = p.l10 * t1514 + s5 * t1517 + c5 * t1523;
+        let t1525 = 2.0 * h[14] * t146 + t1518;
+        let t1526 = s5 * t1513 + c5 * t1510;
+        let t1527 = p.l11 * t1525 - p.l10 * t1526 + c5 * t1517 - s5 * t1523;
+        let t1528 = s6 * t1520 + c6 * t1521 + p.l12 * t1510;
+        let t1529 = t1528 - p.l11 * t1514;
+        let t1530 = t915 * t1525 + t911 * t1526 + t914 * t1514 + t908 * t1529
+            - s1 * t1524 + t909 * t1527;
+        let t1531 = t967 * t1525 + t965 * t1526 + t966 * t1514 + t961 * t1529
+            + t962 * t1527;
+        let t1532 = t972 * t1525 + t971 * t1514 + t1524;
+        let t1533 = t975 * t1525 - t974 * t1514 - t1524;
+        let t1534 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[5] * tanh[5]) + t1528;
+        let t1535 = h[3] * t147;
+        let t1536 = c6 * t1535;
+        let t1537 = p.l13 * t1536;
+        let t1538 = h[3] * t143;
+        let t1539 = s6 * t1535;
+        let t1540 = h[12] * t188 - t425;
+        let t1541 = t403 - h[13] * t143 - h[12] * t143;
+        let t1542 = 2.0 * p.l12 * t1539 + 2.0 * p.l13 * t1538 + c6 * t1540 - s6 * t1541;
+        let t1543 = -2.0 * p.l12 * t1536 + s6 * t1540 + c6 * t1541;
+        let t1544 = -2.0 * t986 * t1539 - 2.0 * t1536 * t990 + 2.0 * t1538 * t989
+            + 2.0 * t978 * t1537 + t977 * t1542 + t908 * t1543;
+        let t1545 = -2.0 * t1008 * t1536 + 2.0 * t1007 * t1538 - 2.0 * t1004 * t1539
+            + 2.0 * t1003 * t1537 - t1002 * t1542 + t961 * t1543;
+        let t1546 = s5 * t1537;
+        let t1547 = c5 * t1542;
+        let t1548 = 2.0 * t1546 + t1547;
+        let t1549 = 2.0 * t1012 * t1536 + 2.0 * t1011 * t1538 - 2.0 * t972 * t1539
+            + t1548;
+        let t1550 = 2.0 * t1019 * t1536 + 2.0 * t1018 * t1538 - 2.0 * t975 * t1539
+            - 2.0 * t1546 - t1547;
+        let t1551 = 2.0 * t1022 * t1536 + 2.0 * t1021 * t1538 + t1548;
+        let t1552 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[6] * tanh[6]);
+        let t1553 = s0 * c1;
+        let t1554 = -c1 * t1553;
+        let t1555 = s0 * s1;
+        let t1556 = -c0 * c2 - s2 * t1555;
+        let t1557 = -c0 * s2 + c2 * t1555;
+        let t1558 = -s2 * t1556 + c2 * t1557;
+        let t1559 = -p.l5 * t1553;
+        let t1560 = h[0] * t1553;
+        let t1561 = 0.5 * h[0] * t1556;
+        let t1562 = c1 * (t1559 - 0.5 * s2 * t1560 - p.l4 * (c2 * t1556 + s2 * t1557))
+            + s1 * (t1561 - p.l5 * t1558);
+        let t1563 = -(-p.l2 * (t1554 - s1 * t1558) + t1562);
+        let t1564 = c0 * c1;
+        let t1565 = -c1 * t1564;
+        let t1566 = c0 * s1;
+        let t1567 = s0 * c2 - s2 * t1566;
+        let t1568 = s0 * s2 + c2 * t1566;
+        let t1569 = -s2 * t1567 + c2 * t1568;
+        let t1570 = -p.l5 * t1564;
+        let t1571 = h[0] * t1564;
+        let t1572 = 0.5 * h[0] * t1567;
+        let t1573 = c1 * (t1570 - 0.5 * s2 * t1571 - p.l4 * (c2 * t1567 + s2 * t1568))
+            + s1 * (t1572 - p.l5 * t1569);
+        let t1574 = -(-p.l2 * (t1565 - s1 * t1569) + t1573);
+        let t1575 = -s1 * c1;
+        let t1576 = -s2 * t698 - c2 * t699;
+        let t1577 = -s1 * p.l5;
+        let t1578 = c1 * (t1577 - 0.5 * s2 * t817 - p.l4 * (c2 * t698 - s2 * t699));
+        let t1579 = 0.5 * t815;
+        let t1580 = -(-p.l2 * (t1575 - s1 * t1576) + t1578
+            + s1 * (t1579 - p.l5 * t1576));
+        let t1581 = 0.5 * c2 * t1560 + p.l4 * t1558;
+        let t1582 = 0.5 * c2 * t1571 + p.l4 * t1569;
+        let t1583 = 0.5 * c2 * t817 + p.l4 * t1576;
+        let t1584 = c3 * t1556 + s3 * t1557;
+        let t1585 = -s3 * t1556 + c3 * t1557;
+        let t1586 = c3 * t1584 - s3 * t1585;
+        let t1587 = c3 * t1585 + s3 * t1584;
+        let t1588 = -s2 * t1586 + c2 * t1587;
+        let t1589 = h[1] * t1553;
+        let t1590 = c3 * t1589;
+        let t1591 = t1560 + 0.5 * s3 * t1589;
+        let t1592 = h[1] * t1585;
+        let t1593 = -0.5 * t1592 + h[0] * t1586;
+        let t1594 = c1
+            * (t1559 - 0.5 * c2 * t1590 - s2 * t1591 - p.l4 * (c2 * t1586 + s2 * t1587))
+            + s1 * (t1593 - p.l5 * t1588);
+        let t1595 = -(-p.l2 * (t1554 - s1 * t1588) + t1594);
+        let t1596 = c3 * t1567 + s3 * t1568;
+        let t1597 = -s3 * t1567 + c3 * t1568;
+        let t1598 = c3 * t1596 - s3 * t1597;
+        let t1599 = c3 * t1597 + s3 * t1596;
+        let t1600 = -s2 * t1598 + c2 * t1599;
+        let t1601 = h[1] * t1564;
+        let t1602 = c3 * t1601;
+        let t1603 = t1571 + 0.5 * s3 * t1601;
+        let t1604 = h[1] * t1597;
+        let t1605 = -0.5 * t1604 + h[0] * t1598;
+        let t1606 = c1
+            * (t1570 - 0.5 * c2 * t1602 - s2 * t1603 - p.l4 * (c2 * t1598 + s2 * t1599))
+            + s1 * (t1605 - p.l5 * t1600);
+        let t1607 = -(-p.l2 * (t1565 - s1 * t1600) + t1606);
+        let t1608 = c3 * t814 - s3 * t813;
+        let t1609 = c3 * t813 + s3 * t814;
+        let t1610 = -s2 * t1608 + c2 * t1609;
+        let t1611 = c3 * t912;
+        let t1612 = t817 + 0.5 * s3 * t912;
+        let t1613 = -0.5 * t910 + h[0] * t1608;
+        let t1614 = c1
+            * (t1577 - 0.5 * c2 * t1611 - s2 * t1612 - p.l4 * (c2 * t1608 + s2 * t1609))
+            + s1 * (t1613 - p.l5 * t1610);
+        let t1615 = -(-p.l2 * (t1575 - s1 * t1610) + t1614);
+        let t1616 = -0.5 * s2 * t1590 + c2 * t1591 + p.l4 * t1588;
+        let t1617 = -0.5 * s2 * t1602 + c2 * t1603 + p.l4 * t1600;
+        let t1618 = -0.5 * s2 * t1611 + c2 * t1612 + p.l4 * t1610;
+        let t1619 = 0.5 * t1592;
+        let t1620 = 0.5 * t1604;
+        let t1621 = c4 * t1584 - s4 * t1585;
+        let t1622 = -s5 * t1553 + c5 * t1621;
+        let t1623 = -c5 * t1553 - s5 * t1621;
+        let t1624 = s4 * t1584 + c4 * t1585;
+        let t1625 = s6 * t1624 + c6 * t1623;
+        let t1626 = c6 * t1624 - s6 * t1623;
+        let t1627 = c6 * t1625 - s6 * t1626;
+        let t1628 = s5 * t1622 + c5 * t1627;
+        let t1629 = c5 * t1622 - s5 * t1627;
+        let t1630 = s6 * t1625 + c6 * t1626;
+        let t1631 = s4 * t1630 + c4 * t1629;
+        let t1632 = c4 * t1630 - s4 * t1629;
+        let t1633 = c3 * t1631 - s3 * t1632;
+        let t1634 = c3 * t1632 + s3 * t1631;
+        let t1635 = -s2 * t1633 + c2 * t1634;
+        let t1636 = -p.l14 * t1622 - p.l15 * t1625;
+        let t1637 = p.l15 * t1626;
+        let t1638 = s6 * t1637 + c6 * t1636 + p.l12 * t1627;
+        let t1639 = t1638 - p.l11 * t1629;
+        let t1640 = p.l13 * t1622 + c6 * t1637 - s6 * t1636 - p.l12 * t1630;
+        let t1641 = p.l14 * t1626;
+        let t1642 = t1641 - p.l13 * t1627;
+        let t1643 = p.l11 * t1630 + c5 * t1642 - p.l10 * t1628 - s5 * t1640;
+        let t1644 = h[1] * t1628 + c4 * t1639 - s4 * t1643;
+        let t1645 = s4 * t1639 + c4 * t1643;
+        let t1646 = c3 * t1644 + s3 * t1645;
+        let t1647 = -h[0] * t1628 - s3 * t1644 + c3 * t1645;
+        let t1648 = s5 * t1642 + p.l10 * t1629 + c5 * t1640;
+        let t1649 = t1648 - h[1] * t1632;
+        let t1650 = t1649 + h[0] * t1633;
+        let t1651 = s1 * (t1650 - p.l5 * t1635)
             + c1
-                * (p.l5 * t1436 + c2 * t1476 - s2 * t1477
-                    - p.l4 * (c2 * t1447 + s2 * t1448));
-        let t1482 = -(-p.l2 * (c1 * t1436 - s1 * t1449) + t1481);
-        let t1483 = s2 * t1476 + c2 * t1477 + p.l4 * t1449;
-        let t1484 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[3] * tanh[3]) - t1479;
-        let t1485 = t137 + t1278;
-        let t1486 = t1285 - t1427;
-        let t1487 = h[3] * (t1486 + t1290);
-        let t1488 = t1284 - s6 * t1487;
-        let t1489 = h[13] * t1485 + t1488;
-        let t1490 = t1295 + t1420;
-        let t1491 = t1298 + t830 - s6 * t1490;
-        let t1492 = h[3] * (-t1491 + t1302);
-        let t1493 = t1306 + t1492;
-        let t1494 = s5 * t1493 + c5 * t1489;
-        let t1495 = 2.0 * t1418 + t1494;
-        let t1496 = t1321 - t1490;
-        let t1497 = t1323 + c6 * t1487;
-        let t1498 = h[13] * t1496 + t1497;
-        let t1499 = t1320 + t1498;
-        let t1500 = c5 * t1493 - s5 * t1489;
-        let t1501 = s4 * t1499 + c4 * t1500;
-        let t1502 = c4 * t1499 - s4 * t1500;
-        let t1503 = c3 * t1501 - s3 * t1502;
-        let t1504 = c3 * t1502 + s3 * t1501;
-        let t1505 = -s2 * t1503 + c2 * t1504;
-        let t1506 = c5 * t1453;
-        let t1507 = 0.5 * h[2] * t1486 + t1355;
-        let t1508 = h[12] * t1491
-            - h[3] * (2.0 * s5 * t1453 + p.l13 * (t1321 + t1490) + t1368) + t1366;
-        let t1509 = t874 + 2.0 * h[13] * t1506 + h[15] * t1486 + t1361 + c6 * t1508
-            + s6 * t1507 + p.l12 * t1488;
-        let t1510 = t1338 + t1509 - p.l11 * t1500;
-        let t1511 = 2.0 * h[13] * t1380 + h[16] * t1490 + t1379 + p.l13 * t1492
-            - s6 * t1508 + c6 * t1507 - p.l12 * t1497;
-        let t1512 = -s6 * (2.0 * t1506 + p.l13 * (t1388 - t1486) + p.l12 * t1485);
-        let t1513 = h[11] * t1486 + 0.5 * h[2] * (t1393 + t819 + c6 * t1490) + t1398;
-        let t1514 = t1513 + h[3] * (t1512 + c6 * (t1381 + p.l12 * t1496 + t1391));
-        let t1515 = t858 + t1387 + t1514 - p.l13 * t1488;
-        let t1516 = -t1465 + t1375 + p.l11 * t1498 + c5 * t1515 - p.l10 * t1494
-            - s5 * t1511;
-        let t1517 = h[1] * t1495 + c4 * t1510 - s4 * t1516;
-        let t1518 = s4 * t1510 + c4 * t1516;
-        let t1519 = c3 * t1517 + s3 * t1518;
-        let t1520 = -h[0] * t1495 - s3 * t1517 + c3 * t1518;
-        let t1521 = p.l10 * t1500 + s5 * t1515 + c5 * t1511;
-        let t1522 = -h[1] * t1502 + t1521;
-        let t1523 = t1522 + h[0] * t1503;
-        let t1524 = s1 * (t1523 - p.l5 * t1505)
+                * (p.l5 * t1628 - p.l4 * (c2 * t1633 + s2 * t1634) + c2 * t1646
+                    - s2 * t1647);
+        let t1652 = -(-p.l2 * (c1 * t1628 - s1 * t1635) + t1651);
+        let t1653 = c4 * t1596 - s4 * t1597;
+        let t1654 = -s5 * t1564 + c5 * t1653;
+        let t1655 = -c5 * t1564 - s5 * t1653;
+        let t1656 = s4 * t1596 + c4 * t1597;
+        let t1657 = s6 * t1656 + c6 * t1655;
+        let t1658 = c6 * t1656 - s6 * t1655;
+        let t1659 = c6 * t1657 - s6 * t1658;
+        let t1660 = s5 * t1654 + c5 * t1659;
+        let t1661 = c5 * t1654 - s5 * t1659;
+        let t1662 = s6 * t1657 + c6 * t1658;
+        let t1663 = s4 * t1662 + c4 * t1661;
+        let t1664 = c4 * t1662 - s4 * t1661;
+        let t1665 = c3 * t1663 - s3 * t1664;
+        let t1666 = c3 * t1664 + s3 * t1663;
+        let t1667 = -s2 * t1665 + c2 * t1666;
+        let t1668 = -p.l14 * t1654 - p.l15 * t1657;
+        let t1669 = p.l15 * t1658;
+        let t1670 = s6 * t1669 + c6 * t1668 + p.l12 * t1659;
+        let t1671 = t1670 - p.l11 * t1661;
+        let t1672 = p.l13 * t1654 + c6 * t1669 - s6 * t1668 - p.l12 * t1662;
+        let t1673 = p.l14 * t1658;
+        let t1674 = t1673 - p.l13 * t1659;
+        let t1675 = p.l11 * t1662 + c5 * t1674 - p.l10 * t1660 - s5 * t1672;
+        let t1676 = h[1] * t1660 + c4 * t1671 - s4 * t1675;
+        let t1677 = s4 * t1671 + c4 * t1675;
+        let t1678 = c3 * t1676 + s3 * t1677;
+        let t1679 = -h[0] * t1660 - s3 * t1676 + c3 * t1677;
+        let t1680 = s5 * t1674 + p.l10 * t1661 + c5 * t1672;
+        let t1681 = t1680 - h[1] * t1664;
+        let t1682 = t1681 + h[0] * t1665;
+        let t1683 = s1 * (t1682 - p.l5 * t1667)
             + c1
-                * (p.l5 * t1495 - p.l4 * (c2 * t1503 + s2 * t1504) + c2 * t1519
-                    - s2 * t1520);
-        let t1525 = -(-p.l2 * (c1 * t1495 - s1 * t1505) + t1524);
-        let t1526 = p.l4 * t1505 + s2 * t1519 + c2 * t1520;
-        let t1527 = -t1522;
-        let t1528 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[4] * tanh[4]) + t1521;
-        let t1529 = h[3] * c6 * t188;
-        let t1530 = h[3] * (t138 + s6 * t188 + c6 * t143);
-        let t1531 = -2.0 * c6 * t1529 - s6 * t1530;
-        let t1532 = -qd[6] * s6 + s6 * t146;
-        let t1533 = h[3] * (s6 * t147 - t1532);
-        let t1534 = -2.0 * h[13] * t134 + t1533;
-        let t1535 = s5 * t1534 + c5 * t1531;
-        let t1536 = -2.0 * s6 * t1529 + c6 * t1530;
-        let t1537 = 2.0 * h[13] * t146 + t1536;
-        let t1538 = c5 * t1534 - s5 * t1531;
-        let t1539 = s4 * t1537 + c4 * t1538;
-        let t1540 = c4 * t1537 - s4 * t1538;
-        let t1541 = c3 * t1539 - s3 * t1540;
-        let t1542 = c3 * t1540 + s3 * t1539;
-        let t1543 = -s2 * t1541 + c2 * t1542;
-        let t1544 = s6 * h[2];
-        let t1545 = c6 * h[12];
-        let t1546 = 0.5 * t925 - t1545 * t147 + 0.5 * t1544 * t188 + c6 * t394;
-        let t1547 = 2.0 * p.l12 * h[3] * t134 + h[12] * t1532
-            - (0.5 * t1544 * t143 + s6 * t394);
-        let t1548 = s6 * t1546 + c6 * t1547 + p.l12 * t1531;
-        let t1549 = t1548 - p.l11 * t1538;
-        let t1550 = -h[16] * t146 + 2.0 * t430 - h[14] * t146 + p.l13 * t1533
-            + c6 * t1546 - p.l12 * t1536;
-        let t1551 = -s6 * t1547 + t1550;
-        let t1552 = t927 - 0.5 * c6 * t393 + t1545 * t143
-            + 0.5 * h[2] * (qd[6] * c6 - c6 * t146) + s6 * t433;
-        let t1553 = 2.0 * h[3] * c6 * p.l12 * t146 + t1552;
-        let t1554 = h[14] * t138 - t431 + t1553 - p.l13 * t1531;
-        let t1555 = p.l11 * t1537 + c5 * t1554 - p.l10 * t1535 - s5 * t1551;
-        let t1556 = h[1] * t1535 + c4 * t1549 - s4 * t1555;
-        let t1557 = s4 * t1549 + c4 * t1555;
-        let t1558 = c3 * t1556 + s3 * t1557;
-        let t1559 = -h[0] * t1535 - s3 * t1556 + c3 * t1557;
-        let t1560 = p.l10 * t1538 + s5 * t1554 + c5 * t1551;
-        let t1561 = -h[1] * t1540 + t1560;
-        let t1562 = t1561 + h[0] * t1541;
-        let t1563 = s1 * (t1562 - p.l5 * t1543)
+                * (p.l5 * t1660 - p.l4 * (c2 * t1665 + s2 * t1666) + c2 * t1678
+                    - s2 * t1679);
+        let t1684 = -(-p.l2 * (c1 * t1660 - s1 * t1667) + t1683);
+        let t1685 = c6 * t1042 - s6 * t1050;
+        let t1686 = s5 * t978 + c5 * t1685;
+        let t1687 = c5 * t978 - s5 * t1685;
+        let t1688 = s6 * t1042 + c6 * t1050;
+        let t1689 = s4 * t1688 + c4 * t1687;
+        let t1690 = c4 * t1688 - s4 * t1687;
+        let t1691 = c3 * t1689 - s3 * t1690;
+        let t1692 = c3 * t1690 + s3 * t1689;
+        let t1693 = -s2 * t1691 + c2 * t1692;
+        let t1694 = -p.l14 * t978 - p.l15 * t1042;
+        let t1695 = p.l15 * t1050;
+        let t1696 = s6 * t1695 + c6 * t1694 + p.l12 * t1685;
+        let t1697 = t1696 - p.l11 * t1687;
+        let t1698 = p.l13 * t978 + c6 * t1695 - s6 * t1694 - p.l12 * t1688;
+        let t1699 = p.l14 * t1050;
+        let t1700 = t1699 - p.l13 * t1685;
+        let t1701 = p.l11 * t1688 + c5 * t1700 - p.l10 * t1686 - s5 * t1698;
+        let t1702 = h[1] * t1686 + c4 * t1697 - s4 * t1701;
+        let t1703 = s4 * t1697 + c4 * t1701;
+        let t1704 = c3 * t1702 + s3 * t1703;
+        let t1705 = -h[0] * t1686 - s3 * t1702 + c3 * t1703;
+        let t1706 = s5 * t1700 + p.l10 * t1687 + c5 * t1698;
+        let t1707 = t1706 - h[1] * t1690;
+        let t1708 = t1707 + h[0] * t1691;
+        let t1709 = s1 * (t1708 - p.l5 * t1693)
             + c1
-                * (p.l5 * t1535 - p.l4 * (c2 * t1541 + s2 * t1542) + c2 * t1558
-                    - s2 * t1559);
-        let t1564 = -(-p.l2 * (c1 * t1535 - s1 * t1543) + t1563);
-        let t1565 = p.l4 * t1543 + s2 * t1558 + c2 * t1559;
-        let t1566 = -t1561;
-        let t1567 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[5] * tanh[5]) + t1548;
-        let t1568 = h[3] * t147;
-        let t1569 = s6 * t1568;
-        let t1570 = c6 * t1568;
-        let t1571 = h[3] * t143;
-        let t1572 = 2.0 * c5 * t1571 + 2.0 * s5 * t1570;
-        let t1573 = -2.0 * c4 * t1569 - s4 * t1572;
-        let t1574 = -2.0 * s4 * t1569 + c4 * t1572;
-        let t1575 = c3 * t1574 - s3 * t1573;
-        let t1576 = s3 * t1574 + c3 * t1573;
-        let t1577 = -s2 * t1575 + c2 * t1576;
-        let t1578 = 2.0 * s5 * t1571 - 2.0 * c5 * t1570;
-        let t1579 = h[11] * t188 - t433;
-        let t1580 = t393 - h[12] * t143 - h[11] * t143;
-        let t1581 = -2.0 * p.l12 * t1570 + s6 * t1579 + c6 * t1580;
-        let t1582 = -p.l11 * t1572 + t1581;
-        let t1583 = p.l13 * t1570;
-        let t1584 = 2.0 * p.l13 * t1571 + 2.0 * p.l12 * t1569 + c6 * t1579 - s6 * t1580;
-        let t1585 = -2.0 * p.l11 * t1569 + 2.0 * c5 * t1583 - p.l10 * t1578 - s5 * t1584;
-        let t1586 = h[1] * t1578 + c4 * t1582 - s4 * t1585;
-        let t1587 = s4 * t1582 + c4 * t1585;
-        let t1588 = c3 * t1586 + s3 * t1587;
-        let t1589 = -h[0] * t1578 - s3 * t1586 + c3 * t1587;
-        let t1590 = 2.0 * s5 * t1583 + p.l10 * t1572 + c5 * t1584;
-        let t1591 = -h[1] * t1573 + t1590;
-        let t1592 = h[0] * t1575 + t1591;
-        let t1593 = s1 * (t1592 - p.l5 * t1577)
-            + c1
-                * (p.l5 * t1578 - p.l4 * (c2 * t1575 + s2 * t1576) + c2 * t1588
-                    - s2 * t1589);
-        let t1594 = -(-p.l2 * (c1 * t1578 - s1 * t1577) + t1593);
-        let t1595 = p.l4 * t1577 + s2 * t1588 + c2 * t1589;
-        let t1596 = -t1591;
-        let t1597 = p.b_joint + p.fc_joint * h[10] * (1.0 - tanh[6] * tanh[6]);
-        let t1598 = s0 * c1;
-        let t1599 = -c1 * t1598;
-        let t1600 = s0 * s1;
-        let t1601 = -c0 * c2 - s2 * t1600;
-        let t1602 = -c0 * s2 + c2 * t1600;
-        let t1603 = -s2 * t1601 + c2 * t1602;
-        let t1604 = -p.l5 * t1598;
-        let t1605 = h[0] * t1598;
-        let t1606 = 0.5 * h[0] * t1601;
-        let t1607 = c1 * (t1604 - 0.5 * s2 * t1605 - p.l4 * (c2 * t1601 + s2 * t1602))
-            + s1 * (t1606 - p.l5 * t1603);
-        let t1608 = -(-p.l2 * (t1599 - s1 * t1603) + t1607);
-        let t1609 = c0 * c1;
-        let t1610 = -c1 * t1609;
-        let t1611 = c0 * s1;
-        let t1612 = s0 * c2 - s2 * t1611;
-        let t1613 = s0 * s2 + c2 * t1611;
-        let t1614 = -s2 * t1612 + c2 * t1613;
-        let t1615 = -p.l5 * t1609;
-        let t1616 = h[0] * t1609;
-        let t1617 = 0.5 * h[0] * t1612;
-        let t1618 = c1 * (t1615 - 0.5 * s2 * t1616 - p.l4 * (c2 * t1612 + s2 * t1613))
-            + s1 * (t1617 - p.l5 * t1614);
-        let t1619 = -(-p.l2 * (t1610 - s1 * t1614) + t1618);
-        let t1620 = -s1 * c1;
-        let t1621 = -s2 * t999 - c2 * t995;
-        let t1622 = -t1038;
-        let t1623 = c1 * (t1622 - 0.5 * s2 * t1036 - p.l4 * (c2 * t999 - s2 * t995));
-        let t1624 = 0.5 * t1032;
-        let t1625 = -(-p.l2 * (t1620 - s1 * t1621) + t1623
-            + s1 * (t1624 - p.l5 * t1621));
-        let t1626 = 0.5 * c2 * t1605 + p.l4 * t1603;
-        let t1627 = 0.5 * c2 * t1616 + p.l4 * t1614;
-        let t1628 = 0.5 * c2 * t1036 + p.l4 * t1621;
-        let t1629 = c3 * t1601 + s3 * t1602;
-        let t1630 = -s3 * t1601 + c3 * t1602;
-        let t1631 = c3 * t1629 - s3 * t1630;
-        let t1632 = c3 * t1630 + s3 * t1629;
-        let t1633 = -s2 * t1631 + c2 * t1632;
-        let t1634 = h[1] * t1598;
-        let t1635 = c3 * t1634;
-        let t1636 = t1605 + 0.5 * s3 * t1634;
-        let t1637 = h[1] * t1630;
-        let t1638 = -0.5 * t1637 + h[0] * t1631;
-        let t1639 = c1
-            * (t1604 - 0.5 * c2 * t1635 - s2 * t1636 - p.l4 * (c2 * t1631 + s2 * t1632))
-            + s1 * (t1638 - p.l5 * t1633);
-        let t1640 = -(-p.l2 * (t1599 - s1 * t1633) + t1639);
-        let t1641 = c3 * t1612 + s3 * t1613;
-        let t1642 = -s3 * t1612 + c3 * t1613;
-        let t1643 = c3 * t1641 - s3 * t1642;
-        let t1644 = c3 * t1642 + s3 * t1641;
-        let t1645 = -s2 * t1643 + c2 * t1644;
-        let t1646 = h[1] * t1609;
-        let t1647 = c3 * t1646;
-        let t1648 = t1616 + 0.5 * s3 * t1646;
-        let t1649 = h[1] * t1642;
-        let t1650 = -0.5 * t1649 + h[0] * t1643;
-        let t1651 = c1
-            * (t1615 - 0.5 * c2 * t1647 - s2 * t1648 - p.l4 * (c2 * t1643 + s2 * t1644))
-            + s1 * (t1650 - p.l5 * t1645);
-        let t1652 = -(-p.l2 * (t1610 - s1 * t1645) + t1651);
-        let t1653 = c3 * t1000 - s3 * t1004;
-        let t1654 = c3 * t1004 + s3 * t1000;
-        let t1655 = -s2 * t1653 + c2 * t1654;
-        let t1656 = c3 * t1044;
-        let t1657 = t1036 + 0.5 * s3 * t1044;
-        let t1658 = -0.5 * t1033 + h[0] * t1653;
-        let t1659 = c1
-            * (t1622 - 0.5 * c2 * t1656 - s2 * t1657 - p.l4 * (c2 * t1653 + s2 * t1654))
-            + s1 * (t1658 - p.l5 * t1655);
-        let t1660 = -(-p.l2 * (t1620 - s1 * t1655) + t1659);
-        let t1661 = -0.5 * s2 * t1635 + c2 * t1636 + p.l4 * t1633;
-        let t1662 = -0.5 * s2 * t1647 + c2 * t1648 + p.l4 * t1645;
-        let t1663 = -0.5 * s2 * t1656 + c2 * t1657 + p.l4 * t1655;
-        let t1664 = 0.5 * t1637;
-        let t1665 = 0.5 * t1649;
-        let t1666 = c4 * t1629 - s4 * t1630;
-        let t1667 = -s5 * t1598 + c5 * t1666;
-        let t1668 = -c5 * t1598 - s5 * t1666;
-        let t1669 = s4 * t1629 + c4 * t1630;
-        let t1670 = s6 * t1669 + c6 * t1668;
-        let t1671 = c6 * t1669 - s6 * t1668;
-        let t1672 = c6 * t1670 - s6 * t1671;
-        let t1673 = s5 * t1667 + c5 * t1672;
-        let t1674 = c5 * t1667 - s5 * t1672;
-        let t1675 = s6 * t1670 + c6 * t1671;
-        let t1676 = s4 * t1675 + c4 * t1674;
-        let t1677 = c4 * t1675 - s4 * t1674;
-        let t1678 = c3 * t1676 - s3 * t1677;
-        let t1679 = c3 * t1677 + s3 * t1676;
-        let t1680 = -s2 * t1678 + c2 * t1679;
-        let t1681 = -p.l14 * t1667 - p.l15 * t1670;
-        let t1682 = p.l15 * t1671;
-        let t1683 = s6 * t1682 + c6 * t1681 + p.l12 * t1672;
-        let t1684 = t1683 - p.l11 * t1674;
-        let t1685 = p.l13 * t1667 + c6 * t1682 - s6 * t1681 - p.l12 * t1675;
-        let t1686 = p.l14 * t1671;
-        let t1687 = t1686 - p.l13 * t1672;
-        let t1688 = p.l11 * t1675 + c5 * t1687 - p.l10 * t1673 - s5 * t1685;
-        let t1689 = h[1] * t1673 + c4 * t1684 - s4 * t1688;
-        let t1690 = s4 * t1684 + c4 * t1688;
-        let t1691 = c3 * t1689 + s3 * t1690;
-        let t1692 = -h[0] * t1673 - s3 * t1689 + c3 * t1690;
-        let t1693 = s5 * t1687 + p.l10 * t1674 + c5 * t1685;
-        let t1694 = t1693 - h[1] * t1677;
-        let t1695 = t1694 + h[0] * t1678;
-        let t1696 = s1 * (t1695 - p.l5 * t1680)
-            + c1
-                * (p.l5 * t1673 - p.l4 * (c2 * t1678 + s2 * t1679) + c2 * t1691
-                    - s2 * t1692);
-        let t1697 = -(-p.l2 * (c1 * t1673 - s1 * t1680) + t1696);
-        let t1698 = c4 * t1641 - s4 * t1642;
-        let t1699 = -s5 * t1609 + c5 * t1698;
-        let t1700 = -c5 * t1609 - s5 * t1698;
-        let t1701 = s4 * t1641 + c4 * t1642;
-        let t1702 = s6 * t1701 + c6 * t1700;
-        let t1703 = c6 * t1701 - s6 * t1700;
-        let t1704 = c6 * t1702 - s6 * t1703;
-        let t1705 = s5 * t1699 + c5 * t1704;
-        let t1706 = c5 * t1699 - s5 * t1704;
-        let t1707 = s6 * t1702 + c6 * t1703;
-        let t1708 = s4 * t1707 + c4 * t1706;
-        let t1709 = c4 * t1707 - s4 * t1706;
-        let t1710 = c3 * t1708 - s3 * t1709;
-        let t1711 = c3 * t1709 + s3 * t1708;
-        let t1712 = -s2 * t1710 + c2 * t1711;
-        let t1713 = -p.l14 * t1699 - p.l15 * t1702;
-        let t1714 = p.l15 * t1703;
-        let t1715 = s6 * t1714 + c6 * t1713 + p.l12 * t1704;
-        let t1716 = t1715 - p.l11 * t1706;
-        let t1717 = p.l13 * t1699 + c6 * t1714 - s6 * t1713 - p.l12 * t1707;
-        let t1718 = p.l14 * t1703;
-        let t1719 = t1718 - p.l13 * t1704;
-        let t1720 = p.l11 * t1707 + c5 * t1719 - p.l10 * t1705 - s5 * t1717;
-        let t1721 = h[1] * t1705 + c4 * t1716 - s4 * t1720;
-        let t1722 = s4 * t1716 + c4 * t1720;
-        let t1723 = c3 * t1721 + s3 * t1722;
-        let t1724 = -h[0] * t1705 - s3 * t1721 + c3 * t1722;
-        let t1725 = s5 * t1719 + p.l10 * t1706 + c5 * t1717;
-        let t1726 = t1725 - h[1] * t1709;
-        let t1727 = t1726 + h[0] * t1710;
-        let t1728 = s1 * (t1727 - p.l5 * t1712)
-            + c1
-                * (p.l5 * t1705 - p.l4 * (c2 * t1710 + s2 * t1711) + c2 * t1723
-                    - s2 * t1724);
-        let t1729 = -(-p.l2 * (c1 * t1705 - s1 * t1712) + t1728);
-        let t1730 = c6 * t1015 - s6 * t1023;
-        let t1731 = s5 * t1014 + c5 * t1730;
-        let t1732 = c5 * t1014 - s5 * t1730;
-        let t1733 = s6 * t1015 + c6 * t1023;
-        let t1734 = s4 * t1733 + c4 * t1732;
-        let t1735 = c4 * t1733 - s4 * t1732;
-        let t1736 = c3 * t1734 - s3 * t1735;
-        let t1737 = c3 * t1735 + s3 * t1734;
-        let t1738 = -s2 * t1736 + c2 * t1737;
-        let t1739 = -p.l14 * t1014 - p.l15 * t1015;
-        let t1740 = p.l15 * t1023;
-        let t1741 = s6 * t1740 + c6 * t1739 + p.l12 * t1730;
-        let t1742 = t1741 - p.l11 * t1732;
-        let t1743 = p.l13 * t1014 + c6 * t1740 - s6 * t1739 - p.l12 * t1733;
-        let t1744 = p.l14 * t1023;
-        let t1745 = t1744 - p.l13 * t1730;
-        let t1746 = p.l11 * t1733 + c5 * t1745 - p.l10 * t1731 - s5 * t1743;
-        let t1747 = h[1] * t1731 + c4 * t1742 - s4 * t1746;
-        let t1748 = s4 * t1742 + c4 * t1746;
-        let t1749 = c3 * t1747 + s3 * t1748;
-        let t1750 = -h[0] * t1731 - s3 * t1747 + c3 * t1748;
-        let t1751 = s5 * t1745 + p.l10 * t1732 + c5 * t1743;
-        let t1752 = t1751 - h[1] * t1735;
-        let t1753 = t1752 + h[0] * t1736;
-        let t1754 = s1 * (t1753 - p.l5 * t1738)
-            + c1
-                * (p.l5 * t1731 - p.l4 * (c2 * t1736 + s2 * t1737) + c2 * t1749
-                    - s2 * t1750);
-        let t1755 = -(-p.l2 * (c1 * t1731 - s1 * t1738) + t1754);
-        let t1756 = p.l4 * t1680 + s2 * t1691 + c2 * t1692;
-        let t1757 = p.l4 * t1712 + s2 * t1723 + c2 * t1724;
-        let t1758 = p.l4 * t1738 + s2 * t1749 + c2 * t1750;
-        let t1759 = -t1694;
-        let t1760 = -t1726;
-        let t1761 = -t1752;
+                * (p.l5 * t1686 - p.l4 * (c2 * t1691 + s2 * t1692) + c2 * t1704
+                    - s2 * t1705);
+        let t1710 = -(-p.l2 * (c1 * t1686 - s1 * t1693) + t1709);
+        let t1711 = p.l4 * t1635 + s2 * t1646 + c2 * t1647;
+        let t1712 = p.l4 * t1667 + s2 * t1678 + c2 * t1679;
+        let t1713 = p.l4 * t1693 + s2 * t1704 + c2 * t1705;
+        let t1714 = -t1649;
+        let t1715 = -t1681;
+        let t1716 = -t1707;
         InverseDynamicsDerivatives {
             dtau_dq: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
                 m[(0, 0)] = t61;
-                m[(0, 1)] = t567;
-                m[(0, 2)] = t702;
-                m[(0, 3)] = t809;
-                m[(0, 4)] = t895;
-                m[(0, 5)] = t954;
-                m[(0, 6)] = t990;
+                m[(0, 1)] = t556;
+                m[(0, 2)] = t695;
+                m[(0, 3)] = t808;
+                m[(0, 4)] = t897;
+                m[(0, 5)] = t960;
+                m[(0, 6)] = t1001;
                 m[(1, 0)] = t62;
-                m[(1, 1)] = t569;
-                m[(1, 2)] = t703;
-                m[(1, 3)] = t810;
-                m[(1, 4)] = t896;
-                m[(1, 5)] = t955;
-                m[(1, 6)] = t991;
+                m[(1, 1)] = t558;
+                m[(1, 2)] = t696;
+                m[(1, 3)] = t811;
+                m[(1, 4)] = t903;
+                m[(1, 5)] = t968;
+                m[(1, 6)] = t1009;
                 m[(2, 0)] = t59;
-                m[(2, 1)] = t564;
-                m[(2, 2)] = t701;
-                m[(2, 3)] = t807;
-                m[(2, 4)] = t893;
-                m[(2, 5)] = t952;
-                m[(2, 6)] = t988;
+                m[(2, 1)] = t553;
+                m[(2, 2)] = t678;
+                m[(2, 3)] = t806;
+                m[(2, 4)] = t906;
+                m[(2, 5)] = t973;
+                m[(2, 6)] = t1016;
                 m[(3, 0)] = t63;
-                m[(3, 1)] = t570;
-                m[(3, 2)] = t704;
-                m[(3, 3)] = t811;
-                m[(3, 4)] = t897;
-                m[(3, 5)] = t956;
-                m[(3, 6)] = t992;
+                m[(3, 1)] = t559;
+                m[(3, 2)] = t697;
+                m[(3, 3)] = t812;
+                m[(3, 4)] = t907;
+                m[(3, 5)] = t976;
+                m[(3, 6)] = t1020;
                 m[(4, 0)] = t57;
-                m[(4, 1)] = t560;
-                m[(4, 2)] = t698;
-                m[(4, 3)] = t805;
-                m[(4, 4)] = t891;
-                m[(4, 5)] = t950;
-                m[(4, 6)] = t986;
-                m[(5, 0)] = t47;
-                m[(5, 1)] = t517;
-                m[(5, 2)] = t674;
-                m[(5, 3)] = t783;
-                m[(5, 4)] = t871;
-                m[(5, 5)] = t935;
-                m[(5, 6)] = t976;
-                m[(6, 0)] = t50;
-                m[(6, 1)] = t530;
-                m[(6, 2)] = t683;
-                m[(6, 3)] = t794;
-                m[(6, 4)] = t881;
-                m[(6, 5)] = t943;
-                m[(6, 6)] = t979;
+                m[(4, 1)] = t550;
+                m[(4, 2)] = t672;
+                m[(4, 3)] = t803;
+                m[(4, 4)] = t894;
+                m[(4, 5)] = t956;
+                m[(4, 6)] = t1023;
+                m[(5, 0)] = t51;
+                m[(5, 1)] = t449;
+                m[(5, 2)] = t683;
+                m[(5, 3)] = t795;
+                m[(5, 4)] = t890;
+                m[(5, 5)] = t958;
+                m[(5, 6)] = t1000;
+                m[(6, 0)] = t45;
+                m[(6, 1)] = t427;
+                m[(6, 2)] = t669;
+                m[(6, 3)] = t780;
+                m[(6, 4)] = t884;
+                m[(6, 5)] = t946;
+                m[(6, 6)] = t994;
                 m
             },
             dtau_dqd: {
                 let mut m = ::nalgebra::SMatrix::<f64, DOF, DOF>::zeros();
-                m[(0, 0)] = t1143;
-                m[(0, 1)] = t1268;
-                m[(0, 2)] = t1414;
-                m[(0, 3)] = t1482;
-                m[(0, 4)] = t1525;
-                m[(0, 5)] = t1564;
-                m[(0, 6)] = t1594;
-                m[(1, 0)] = t1144;
-                m[(1, 1)] = t1269;
-                m[(1, 2)] = t1415;
-                m[(1, 3)] = t1483;
-                m[(1, 4)] = t1526;
-                m[(1, 5)] = t1565;
-                m[(1, 6)] = t1595;
-                m[(2, 0)] = t1140;
-                m[(2, 1)] = t1266;
-                m[(2, 2)] = t1416;
-                m[(2, 3)] = t1480;
-                m[(2, 4)] = t1523;
-                m[(2, 5)] = t1562;
-                m[(2, 6)] = t1592;
-                m[(3, 0)] = t1145;
-                m[(3, 1)] = t1270;
-                m[(3, 2)] = t1417;
-                m[(3, 3)] = t1484;
-                m[(3, 4)] = t1527;
-                m[(3, 5)] = t1566;
-                m[(3, 6)] = t1596;
-                m[(4, 0)] = t1136;
-                m[(4, 1)] = t1262;
-                m[(4, 2)] = t1410;
-                m[(4, 3)] = t1478;
-                m[(4, 4)] = t1528;
-                m[(4, 5)] = t1560;
-                m[(4, 6)] = t1590;
-                m[(5, 0)] = t1104;
-                m[(5, 1)] = t1238;
-                m[(5, 2)] = t1371;
-                m[(5, 3)] = t1460;
-                m[(5, 4)] = t1509;
-                m[(5, 5)] = t1567;
-                m[(5, 6)] = t1581;
-                m[(6, 0)] = t1116;
-                m[(6, 1)] = t1247;
-                m[(6, 2)] = t1400;
-                m[(6, 3)] = t1469;
-                m[(6, 4)] = t1514;
-                m[(6, 5)] = t1553;
-                m[(6, 6)] = t1597;
+                m[(0, 0)] = t1151;
+                m[(0, 1)] = t1262;
+                m[(0, 2)] = t1405;
+                m[(0, 3)] = t1468;
+                m[(0, 4)] = t1503;
+                m[(0, 5)] = t1530;
+                m[(0, 6)] = t1544;
+                m[(1, 0)] = t1152;
+                m[(1, 1)] = t1263;
+                m[(1, 2)] = t1406;
+                m[(1, 3)] = t1469;
+                m[(1, 4)] = t1504;
+                m[(1, 5)] = t1531;
+                m[(1, 6)] = t1545;
+                m[(2, 0)] = t1131;
+                m[(2, 1)] = t1245;
+                m[(2, 2)] = t1407;
+                m[(2, 3)] = t1466;
+                m[(2, 4)] = t1505;
+                m[(2, 5)] = t1532;
+                m[(2, 6)] = t1549;
+                m[(3, 0)] = t1153;
+                m[(3, 1)] = t1264;
+                m[(3, 2)] = t1408;
+                m[(3, 3)] = t1470;
+                m[(3, 4)] = t1506;
+                m[(3, 5)] = t1533;
+                m[(3, 6)] = t1550;
+                m[(4, 0)] = t1129;
+                m[(4, 1)] = t1241;
+                m[(4, 2)] = t1382;
+                m[(4, 3)] = t1464;
+                m[(4, 4)] = t1507;
+                m[(4, 5)] = t1524;
+                m[(4, 6)] = t1551;
+                m[(5, 0)] = t1138;
+                m[(5, 1)] = t1248;
+                m[(5, 2)] = t1395;
+                m[(5, 3)] = t1459;
+                m[(5, 4)] = t1498;
+                m[(5, 5)] = t1534;
+                m[(5, 6)] = t1543;
+                m[(6, 0)] = t1118;
+                m[(6, 1)] = t1237;
+                m[(6, 2)] = t1361;
+                m[(6, 3)] = t1448;
+                m[(6, 4)] = t1488;
+                m[(6, 5)] = t1516;
+                m[(6, 6)] = t1552;
                 m
             },
             dtau_dforces: [
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1608;
-                    m[(0, 1)] = t1619;
-                    m[(0, 2)] = t1625;
-                    m[(1, 0)] = t1626;
-                    m[(1, 1)] = t1627;
-                    m[(1, 2)] = t1628;
-                    m[(2, 0)] = t1606;
-                    m[(2, 1)] = t1617;
-                    m[(2, 2)] = t1624;
+                    m[(0, 0)] = t1563;
+                    m[(0, 1)] = t1574;
+                    m[(0, 2)] = t1580;
+                    m[(1, 0)] = t1581;
+                    m[(1, 1)] = t1582;
+                    m[(1, 2)] = t1583;
+                    m[(2, 0)] = t1561;
+                    m[(2, 1)] = t1572;
+                    m[(2, 2)] = t1579;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1640;
-                    m[(0, 1)] = t1652;
-                    m[(0, 2)] = t1660;
-                    m[(1, 0)] = t1661;
-                    m[(1, 1)] = t1662;
-                    m[(1, 2)] = t1663;
-                    m[(2, 0)] = t1638;
-                    m[(2, 1)] = t1650;
-                    m[(2, 2)] = t1658;
-                    m[(3, 0)] = t1664;
-                    m[(3, 1)] = t1665;
-                    m[(3, 2)] = t1034;
+                    m[(0, 0)] = t1595;
+                    m[(0, 1)] = t1607;
+                    m[(0, 2)] = t1615;
+                    m[(1, 0)] = t1616;
+                    m[(1, 1)] = t1617;
+                    m[(1, 2)] = t1618;
+                    m[(2, 0)] = t1593;
+                    m[(2, 1)] = t1605;
+                    m[(2, 2)] = t1613;
+                    m[(3, 0)] = t1619;
+                    m[(3, 1)] = t1620;
+                    m[(3, 2)] = t1058;
                     m
                 },
                 {
                     let mut m = ::nalgebra::SMatrix::<f64, DOF, 3>::zeros();
-                    m[(0, 0)] = t1697;
-                    m[(0, 1)] = t1729;
-                    m[(0, 2)] = t1755;
-                    m[(1, 0)] = t1756;
-                    m[(1, 1)] = t1757;
-                    m[(1, 2)] = t1758;
-                    m[(2, 0)] = t1695;
-                    m[(2, 1)] = t1727;
-                    m[(2, 2)] = t1753;
-                    m[(3, 0)] = t1759;
-                    m[(3, 1)] = t1760;
-                    m[(3, 2)] = t1761;
-                    m[(4, 0)] = t1693;
-                    m[(4, 1)] = t1725;
-                    m[(4, 2)] = t1751;
-                    m[(5, 0)] = t1683;
-                    m[(5, 1)] = t1715;
-                    m[(5, 2)] = t1741;
-                    m[(6, 0)] = t1686;
-                    m[(6, 1)] = t1718;
-                    m[(6, 2)] = t1744;
+                    m[(0, 0)] = t1652;
+                    m[(0, 1)] = t1684;
+                    m[(0, 2)] = t1710;
+                    m[(1, 0)] = t1711;
+                    m[(1, 1)] = t1712;
+                    m[(1, 2)] = t1713;
+                    m[(2, 0)] = t1650;
+                    m[(2, 1)] = t1682;
+                    m[(2, 2)] = t1708;
+                    m[(3, 0)] = t1714;
+                    m[(3, 1)] = t1715;
+                    m[(3, 2)] = t1716;
+                    m[(4, 0)] = t1648;
+                    m[(4, 1)] = t1680;
+                    m[(4, 2)] = t1706;
+                    m[(5, 0)] = t1638;
+                    m[(5, 1)] = t1670;
+                    m[(5, 2)] = t1696;
+                    m[(6, 0)] = t1641;
+                    m[(6, 1)] = t1673;
+                    m[(6, 2)] = t1699;
                     m
                 },
             ],
