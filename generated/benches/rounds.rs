@@ -9,7 +9,10 @@
 //!
 //! Unlike criterion's separate groups, the variants run back to back within
 //! each round, so a slow stretch of the shared host slows them all; the
-//! minimum over rounds is stable to about 1 %. The model data goes through
+//! minimum over rounds is stable to about 1 %. The last cases time the
+//! serial arm emitted with the opt-in fused multiply–adds (`fma = true`:
+//! `mul_add` chains, the AVX2 + FMA copy at run time) beside the default
+//! module. The model data goes through
 //! `black_box` at every call, so that no parameter-only work is hoisted out
 //! of the loop. The figures of BENCHMARKS.md's
 //! "levers that change time" come from this harness.
@@ -19,6 +22,15 @@ mod interleaved;
 use modelgen_generated::{upper_limb as abs, upper_limb_serial as ser};
 use nalgebra::Vector3;
 use std::hint::black_box;
+
+/// The serial arm with fused multiply–adds, only the timed functions.
+mod fused {
+    modelgen_macros::model!(
+        "layouts/upper_limb_serial.yaml",
+        fma = true,
+        functions = ["regressor", "rigid_body_torque", "mass_matrix"]
+    );
+}
 
 fn main() {
     let states = interleaved::states::<7>();
@@ -37,7 +49,12 @@ fn main() {
         "serial regressor (plain)",
         "serial rigid_body_regressor (plain)",
         "serial base_regressor (plain)",
+        "serial mass_matrix (plain)",
+        "fma: serial regressor (plain)",
+        "fma: serial rigid_body_torque (plain)",
+        "fma: serial mass_matrix (plain)",
     ];
+    let pf = black_box(fused::Params::large());
     let mut times = vec![Vec::with_capacity(interleaved::ROUNDS); names.len()];
     for _ in 0..interleaved::ROUNDS {
         times[0].push(interleaved::round(|i| {
@@ -81,6 +98,18 @@ fn main() {
         }));
         times[7].push(interleaved::round(|i| {
             black_box(ser::base_regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&ps)));
+        }));
+        times[8].push(interleaved::round(|i| {
+            black_box(ser::mass_matrix(&s(i).0, black_box(&ps)));
+        }));
+        times[9].push(interleaved::round(|i| {
+            black_box(fused::regressor(&s(i).0, &s(i).1, &s(i).2, black_box(&pf)));
+        }));
+        times[10].push(interleaved::round(|i| {
+            black_box(fused::rigid_body_torque(&s(i).0, &s(i).1, &s(i).2, black_box(&pf)));
+        }));
+        times[11].push(interleaved::round(|i| {
+            black_box(fused::mass_matrix(&s(i).0, black_box(&pf)));
         }));
     }
     interleaved::report(&names, &mut times);

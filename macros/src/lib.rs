@@ -19,7 +19,8 @@
 //! for embedded targets `no_std = true` (only `core` and nalgebra with its
 //! `libm` feature), `scalar = "f32"` (every value in single precision) and
 //! `functions = ["inverse_dynamics", …]` (only those functions and what they
-//! call). The layout file becomes a tracked
+//! call); `fma = true` opts in to fused multiply–adds (`EmitOptions::fma`:
+//! `mul_add` chains, the run-time copy for AVX2 + FMA). The layout file becomes a tracked
 //! input, so editing it recompiles; every layout error becomes a
 //! `compile_error!` at the path literal, with the file (as written in the
 //! call), line and column. The layout is read within the default
@@ -42,6 +43,7 @@ struct Args {
     cpu_dispatch: Option<LitStr>,
     scalar: Option<LitStr>,
     no_std: Option<syn::LitBool>,
+    fma: Option<syn::LitBool>,
     /// The `functions` key (for error spans) and its names.
     functions: Option<(syn::Ident, Vec<LitStr>)>,
 }
@@ -63,6 +65,7 @@ impl Parse for Args {
             cpu_dispatch: None,
             scalar: None,
             no_std: None,
+            fma: None,
             functions: None,
         };
         while !input.is_empty() {
@@ -79,6 +82,15 @@ impl Parse for Args {
                         syn::Error::new(e.span(), "expected `true` or `false`\n  hint: write `no_std = true`")
                     })?;
                     if args.no_std.replace(value).is_some() {
+                        return Err(twice());
+                    }
+                    continue;
+                }
+                "fma" => {
+                    let value: syn::LitBool = input.parse().map_err(|e| {
+                        syn::Error::new(e.span(), "expected `true` or `false`\n  hint: write `fma = true`")
+                    })?;
+                    if args.fma.replace(value).is_some() {
                         return Err(twice());
                     }
                     continue;
@@ -128,9 +140,10 @@ fn unknown_argument(key: &syn::Ident, other: &str) -> syn::Error {
         "nostd" | "std" | "embedded" => "did you mean `no_std`?",
         "float" | "precision" | "real" | "f32" => "did you mean `scalar`?",
         "function" | "only" | "select" => "did you mean `functions`?",
+        "fused" | "mul_add" | "fused_multiply_add" => "did you mean `fma`?",
         _ => "write e.g. `model!(\"layouts/arm.yaml\", side = \"left\", fold = \"large\")`",
     };
-    let expected = "`side`, `fold`, `identified`, `nalgebra`, `cpu_dispatch`, `no_std`, `scalar` or `functions`";
+    let expected = "`side`, `fold`, `identified`, `nalgebra`, `cpu_dispatch`, `no_std`, `scalar`, `functions` or `fma`";
     syn::Error::new(key.span(), format!("unknown argument `{other}`; expected {expected}\n  hint: {hint}"))
 }
 
@@ -176,6 +189,9 @@ fn expand(args: &Args) -> syn::Result<proc_macro2::TokenStream> {
     }
     if let Some(value) = &args.no_std {
         options.no_std = value.value;
+    }
+    if let Some(value) = &args.fma {
+        options.fma = value.value;
     }
     if let Some(lit) = &args.scalar {
         options.scalar =

@@ -87,6 +87,17 @@ impl Builder {
         self
     }
 
+    /// Opt in to fused multiply–adds (default off): every sum of products is
+    /// written as a `mul_add` chain and each function's run-time chosen copy
+    /// is compiled for AVX2 + FMA (see [`EmitOptions::fma`]). Results differ
+    /// from the default module's by a few ulp but are the same bits on every
+    /// CPU; on a CPU without FMA each `mul_add` is a slow libm call. With
+    /// [`Builder::no_std`] it is [`Error::FmaNeedsStd`].
+    pub fn fused_multiply_add(&mut self, on: bool) -> &mut Self {
+        self.emit.fma = on;
+        self
+    }
+
     /// The floating-point type of every value of the module (default
     /// [`Scalar::F64`]; [`Scalar::F32`] for a single-precision FPU: constants
     /// rounded once from their `f64` values, `sin`/`cos` within 1 ulp of 1

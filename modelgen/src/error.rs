@@ -290,6 +290,14 @@ pub enum Error {
         /// A suggestion.
         hint: String,
     },
+    /// Fused multiply–adds asked for in a `no_std` module
+    /// (`EmitOptions::fma` with `EmitOptions::no_std`): `f64::mul_add` is a
+    /// `std` method.
+    #[error("{file}: fused multiply-adds need `std` (`f64::mul_add`), but the module is `no_std`\n  hint: drop `fma` for the embedded build, or build with `std`")]
+    FmaNeedsStd {
+        /// The layout file.
+        file: String,
+    },
     /// A side named neither `left` nor `right` (CLI `--side`, `model!(…, side = …)`).
     #[error("side must be `left` or `right`, found `{found}`\n  hint: write `left` to build the mirror image of a layout written for the right arm")]
     UnknownSide {
@@ -457,6 +465,7 @@ impl Error {
             | Error::UnknownFold { .. }
             | Error::UnknownScalar { .. }
             | Error::UnknownFunction { .. }
+            | Error::FmaNeedsStd { .. }
             | Error::UnknownSide { .. }
             | Error::IdentifiedRead { .. }
             | Error::IdentifiedTooLarge { .. } => None,

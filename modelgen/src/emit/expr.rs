@@ -6,6 +6,14 @@
 //! factors are listed by when they become available under the plan's latency
 //! model ([`Timing`]), so that the left-to-right evaluation Rust fixes waits
 //! least on the last one.
+//!
+//! With the opt-in `fma` (`EmitOptions::fma`), every term of a sum after the
+//! first that is a product is fused into the partial sum before it:
+//! `a + b c d` becomes `b.mul_add(c * d, a)` (one rounding for the product
+//! and the addition), `a − b c` becomes `(-b).mul_add(c, a)` (negation is
+//! exact). The first factor in timing order is the receiver, so a literal
+//! coefficient is never one (its type would be ambiguous). The terms keep
+//! their order, so the chain still waits least on the last one.
 
 use crate::expr::{ExprId, Func, Node, Pool, Var};
 use crate::program::Timing;
@@ -28,6 +36,8 @@ pub(super) struct ExprWriter<'a> {
     pub(super) libm: bool,
     /// `sqrt_core(x)` (the module's `core`-only square root) instead of `x.sqrt()`.
     pub(super) no_std: bool,
+    /// Products fused into sums with `mul_add` (see the module docs).
+    pub(super) fma: bool,
 }
 
 /// The Rust name of each node a function reads by name, dense by id.
@@ -153,8 +163,18 @@ impl ExprWriter<'_> {
         self.timing.by_ready(self.pool, &mut terms);
         let mut out = TokenStream::new();
         for (k, &t) in terms.iter().enumerate() {
-            let (c, factors) = if self.inline(t) { self.timing.product_parts(self.pool, t) } else { (1.0, vec![t]) };
+            let (c, mut factors) =
+                if self.inline(t) { self.timing.product_parts(self.pool, t) } else { (1.0, vec![t]) };
             let negative = c < 0.0;
+            if self.fma && k > 0 && (factors.len() >= 2 || (factors.len() == 1 && c.abs() != 1.0)) {
+                // `out` so far + (±c · f0 · rest) as one fused operation.
+                self.timing.by_ready(self.pool, &mut factors);
+                let receiver = self.operand(factors[0]);
+                let receiver = if negative { quote!((-#receiver)) } else { receiver };
+                let rest = self.product(c.abs(), &factors[1..]);
+                out = quote!(#receiver.mul_add(#rest, #out));
+                continue;
+            }
             let body = if factors.len() == 1 && c.abs() == 1.0 {
                 let f = factors[0];
                 if self.inline(f) && matches!(self.pool.node(f), Node::Add(..)) {
@@ -227,8 +247,41 @@ mod tests {
             ext: &[],
             libm: false,
             no_std: false,
+            fma: false,
         };
         let text = w.definition(sum).to_string().replace(' ', "");
         assert!(text.ends_with("qd[1]*qd[2]*qd[3]*qd[4]"), "{text}");
+    }
+
+    /// With `fma`, each product after the first term is fused into the
+    /// partial sum, negated products through a negated receiver, and a bare
+    /// term is still added.
+    #[test]
+    fn fma_fuses_products_into_the_sum_before_them() {
+        let mut pool = Pool::default();
+        let v = |pool: &mut Pool, k| pool.var(Var::Qd(k));
+        let (a, b, c, d, e) = (v(&mut pool, 0), v(&mut pool, 1), v(&mut pool, 2), v(&mut pool, 3), v(&mut pool, 4));
+        let bc = pool.mul(b, c);
+        let de = pool.mul(d, e);
+        let minus = pool.constant(-2.0);
+        let mde = pool.mul(minus, de);
+        let s = pool.add(a, bc);
+        let sum = pool.add(s, mde);
+        let (names, timing) = (Names::new(pool.len()), Timing::new(pool.len()));
+        let writer = |fma| ExprWriter {
+            pool: &pool,
+            names: &names,
+            timing: &timing,
+            params: &[],
+            ext: &[],
+            libm: false,
+            no_std: false,
+            fma,
+        };
+        let plain = writer(false).definition(sum).to_string().replace(' ', "");
+        assert!(!plain.contains("mul_add"), "{plain}");
+        let fused = writer(true).definition(sum).to_string().replace(' ', "");
+        // a + b c − 2 d e: the partial sum `a` fused with `b c`, that with `−d · 2 e`.
+        assert_eq!(fused, "(-qd[3]).mul_add(2.0*qd[4],qd[1].mul_add(qd[2],qd[0]))");
     }
 }

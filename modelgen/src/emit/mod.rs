@@ -73,6 +73,17 @@ pub struct EmitOptions {
     /// see [`available`] for the names. An unknown name is
     /// [`Error::UnknownFunction`](crate::Error::UnknownFunction).
     pub functions: Option<Vec<String>>,
+    /// Opt-in fused multiply–adds (default `false`): every sum of products
+    /// is written as a chain of `mul_add`, one rounding per product–sum
+    /// instead of two (see `expr`). `mul_add` is correctly rounded on every
+    /// CPU, so the module still gives the same bits everywhere — but not the
+    /// same bits as the default module (differences of a few ulp), and
+    /// without a hardware FMA each `mul_add` is a slow libm call: with
+    /// [`EmitOptions::cpu_dispatch`] each function is also compiled for
+    /// AVX2 + FMA and that copy is taken at run time when the CPU has both.
+    /// Needs `std` (`f64::mul_add`): with [`EmitOptions::no_std`] it is
+    /// [`Error::FmaNeedsStd`](crate::Error::FmaNeedsStd).
+    pub fma: bool,
 }
 
 impl Default for EmitOptions {
@@ -83,6 +94,7 @@ impl Default for EmitOptions {
             no_std: false,
             scalar: Scalar::F64,
             functions: None,
+            fma: false,
         }
     }
 }
@@ -128,6 +140,9 @@ pub fn emit_file(model: &Model, options: &EmitOptions) -> String {
 
 /// [`emit_file`], or the error of an unknown function in `options.functions`.
 pub fn try_emit_file(model: &Model, options: &EmitOptions) -> Result<String> {
+    if options.fma && options.no_std {
+        return Err(crate::Error::FmaNeedsStd { file: model.layout.file.clone() });
+    }
     let selection = select::select(model, options.functions.as_deref())?;
     let plan = plan_only(model, |name| selection.has(name));
     Ok(write_file(model, options, &selection, &plan))

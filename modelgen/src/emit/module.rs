@@ -54,7 +54,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selectio
             }
         }
     };
-    let atoms = Atoms::new(model, options.no_std);
+    let atoms = Atoms::new(model, options);
     let prepared = prepared(model, &atoms, plan);
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
@@ -100,8 +100,9 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selectio
 /// slots, in `options.scalar`.
 pub(super) fn function_items(model: &Model, options: &EmitOptions, plan: &Plan, fs: &[FunctionPlan]) -> TokenStream {
     let na = nalgebra_path(options);
-    let atoms = Atoms::new(model, options.no_std);
-    let items = fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.dispatch())).collect();
+    let atoms = Atoms::new(model, options);
+    let dispatch = super::dispatch::Dispatch { on: options.dispatch(), fma: options.fma };
+    let items = fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, dispatch)).collect();
     retype(items, options.scalar)
 }
 
@@ -254,18 +255,20 @@ struct Atoms {
     ext: Vec<TokenStream>,
     /// Square roots through `sqrt_core` (see `elementary`), not `f64::sqrt`.
     no_std: bool,
+    /// Sums of products as `mul_add` chains (`EmitOptions::fma`).
+    fma: bool,
 }
 
 impl Atoms {
-    fn new(model: &Model, no_std: bool) -> Atoms {
+    fn new(model: &Model, options: &EmitOptions) -> Atoms {
         let params = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
-        Atoms { params, ext: external_tokens(model), no_std }
+        Atoms { params, ext: external_tokens(model), no_std: options.no_std, fma: options.fma }
     }
 
     /// The module's writer (`tanh_fast`, not libm) over `names` and `timing`.
     fn writer<'a>(&'a self, model: &'a Model, names: &'a Names, timing: &'a Timing) -> ExprWriter<'a> {
         let (pool, params, ext) = (&model.pool, &self.params, &self.ext);
-        ExprWriter { pool, names, timing, params, ext, libm: false, no_std: self.no_std }
+        ExprWriter { pool, names, timing, params, ext, libm: false, no_std: self.no_std, fma: self.fma }
     }
 }
 
@@ -361,7 +364,7 @@ fn function(
     fp: &FunctionPlan,
     na: &syn::Path,
     plan: &Plan,
-    dispatch: bool,
+    dispatch: super::dispatch::Dispatch,
 ) -> Vec<TokenStream> {
     let f = &fp.function;
     let hoist = &plan.hoist;

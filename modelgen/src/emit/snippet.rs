@@ -22,8 +22,16 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
     let mut k = 0usize;
     for &id in &program.lets {
-        let writer =
-            ExprWriter { pool, names: &names, timing: &timing, params: &params, ext: &ext, libm: true, no_std: false };
+        let writer = ExprWriter {
+            pool,
+            names: &names,
+            timing: &timing,
+            params: &params,
+            ext: &ext,
+            libm: true,
+            no_std: false,
+            fma: false,
+        };
         let (value, ready) = (writer.definition(id), writer.ready(id));
         let name = match label_of(id) {
             Some(label) => Ident::new(&label, Span::call_site()),
@@ -36,8 +44,16 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
         names.bind(id, quote!(#name));
         timing.bind(id, ready);
     }
-    let writer =
-        ExprWriter { pool, names: &names, timing: &timing, params: &params, ext: &ext, libm: true, no_std: false };
+    let writer = ExprWriter {
+        pool,
+        names: &names,
+        timing: &timing,
+        params: &params,
+        ext: &ext,
+        libm: true,
+        no_std: false,
+        fma: false,
+    };
     for (label, root) in labelled {
         if !program.is_bound(*root) {
             let name = Ident::new(label, Span::call_site());
