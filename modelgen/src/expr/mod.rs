@@ -33,6 +33,11 @@ pub use text::{latex_identifier, Names, Printer, TextStyle};
 
 use std::collections::HashMap;
 
+/// The pool's maps: keys are small and hashed often, so a fast fixed-seed
+/// hasher (the maps are only looked up, never iterated, so the hasher
+/// cannot reach the output).
+type FastMap<K, V> = HashMap<K, V, foldhash::fast::FixedState>;
+
 /// Index of a node in its [`Pool`]. Only meaningful for the pool that made it.
 /// (`Default` is the first node's id, a placeholder for fields filled later.)
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -119,9 +124,9 @@ impl Node {
 #[derive(Debug, Default, Clone)]
 pub struct Pool {
     nodes: Vec<Node>,
-    memo: HashMap<Node, ExprId>,
-    time_derivative_memo: HashMap<ExprId, ExprId>,
-    partial_memo: HashMap<(ExprId, Var), ExprId>,
+    memo: FastMap<Node, ExprId>,
+    time_derivative_memo: FastMap<ExprId, ExprId>,
+    partial_memo: FastMap<(ExprId, Var), ExprId>,
 }
 
 impl Pool {
