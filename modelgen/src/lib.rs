@@ -53,6 +53,7 @@ pub mod request;
 #[cfg(feature = "cli")]
 #[doc(hidden)]
 pub mod sim;
+pub mod timings;
 #[cfg(feature = "cli")]
 #[doc(hidden)]
 pub mod urdf;
@@ -64,3 +65,4 @@ pub use layout::{Convention, Layout, Limits, Side};
 pub use model::Model;
 pub use nalgebra;
 pub use request::Request;
+pub use timings::Timings;

@@ -5,10 +5,11 @@
 //! in place of the layout's own, fold a size preset, derive the [`Model`],
 //! plan and write the module.
 
-use crate::emit::{try_emit_file, try_emit_tokens, EmitOptions};
+use crate::emit::{try_emit_file, try_emit_file_timed, try_emit_tokens, EmitOptions};
 use crate::error::{Error, Result};
 use crate::layout::{Layout, Limits, Side};
 use crate::model::Model;
+use crate::timings::Timings;
 use proc_macro2::TokenStream;
 use std::path::{Path, PathBuf};
 
@@ -143,6 +144,21 @@ impl Request {
     /// The formatted module with its `// @generated` header.
     pub fn code(&self) -> Result<String> {
         try_emit_file(&self.model()?, &self.emit)
+    }
+
+    /// [`Request::code`], recording in `timings` the wall time of every
+    /// stage: `layout` (read, validate, side, identified file, fold),
+    /// `model` and its parts, `plan` and `write` (see [`Timings`]).
+    pub fn code_with_timings(&self, timings: &mut Timings) -> Result<String> {
+        let layout = timings.time("layout", || self.layout())?;
+        let start = std::time::Instant::now();
+        let mut parts = Timings::new();
+        let model = Model::try_new_timed(&layout, &self.limits, &mut parts);
+        timings.record("model", start.elapsed());
+        for (name, elapsed) in parts.stages() {
+            timings.record(name, *elapsed);
+        }
+        try_emit_file_timed(&model?, &self.emit, timings)
     }
 }
 

@@ -100,6 +100,11 @@ enum Command {
         /// e.g. `inverse_dynamics,forward_dynamics`; default: all.
         #[arg(long, value_delimiter = ',', value_name = "NAMES")]
         functions: Option<Vec<String>>,
+        /// Print the wall time of every generation stage (read and validate,
+        /// derive, plan, write: tokens, syn parse, prettyplease) and of the
+        /// whole command to standard error.
+        #[arg(long)]
+        timings: bool,
     },
     /// Evaluate the model through the symbolic interpreter and print JSON.
     Eval(eval::EvalArgs),
@@ -196,7 +201,7 @@ pub(crate) fn run() -> i32 {
             );
         }),
         Command::Show(args) => show::run(args),
-        Command::Emit { layout, output, no_cpu_dispatch, no_std, scalar, functions } => {
+        Command::Emit { layout, output, no_cpu_dispatch, no_std, scalar, functions, timings } => {
             let options = modelgen::emit::EmitOptions {
                 cpu_dispatch: !no_cpu_dispatch,
                 no_std: *no_std,
@@ -207,7 +212,7 @@ pub(crate) fn run() -> i32 {
                 functions: functions.clone(),
                 ..Default::default()
             };
-            emit(layout, output.as_ref(), options)
+            emit(layout, output.as_ref(), options, *timings)
         }
         Command::Eval(args) => eval::run(args),
         Command::Stats(args) => stats::run(args),
@@ -265,13 +270,25 @@ fn import(urdf: &std::path::Path, output: Option<&PathBuf>) -> Result<(), Failur
     Ok(())
 }
 
-fn emit(layout: &LayoutArgs, output: Option<&PathBuf>, options: modelgen::emit::EmitOptions) -> Result<(), Failure> {
-    let code = layout.request().emit_options(options).code()?;
-    match output {
-        Some(path) => {
-            modelgen::emit::write_if_changed(path, code.as_bytes())?;
+fn emit(
+    layout: &LayoutArgs,
+    output: Option<&PathBuf>,
+    options: modelgen::emit::EmitOptions,
+    timed: bool,
+) -> Result<(), Failure> {
+    let start = std::time::Instant::now();
+    let mut timings = if timed { modelgen::Timings::new() } else { modelgen::Timings::off() };
+    let code = layout.request().emit_options(options).code_with_timings(&mut timings)?;
+    timings.time("output", || match output {
+        Some(path) => modelgen::emit::write_if_changed(path, code.as_bytes()).map(drop),
+        None => {
+            out!("{code}");
+            Ok(())
         }
-        None => out!("{code}"),
+    })?;
+    if timed {
+        timings.record("total", start.elapsed());
+        eprint!("{timings}");
     }
     Ok(())
 }

@@ -7,10 +7,11 @@
 //! model ([`Timing`]), so that the left-to-right evaluation Rust fixes waits
 //! least on the last one.
 
+use super::code::{Atom, Code, Op};
 use crate::expr::{ExprId, Func, Node, Pool, Var};
 use crate::program::Timing;
-use proc_macro2::{Ident, Literal, Span, TokenStream};
-use quote::{format_ident, quote};
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::ToTokens;
 
 /// Writes expressions of one program.
 pub(super) struct ExprWriter<'a> {
@@ -22,7 +23,7 @@ pub(super) struct ExprWriter<'a> {
     pub(super) timing: &'a Timing,
     pub(super) params: &'a [Ident],
     /// Rust for each external atom.
-    pub(super) ext: &'a [TokenStream],
+    pub(super) ext: &'a [Atom],
     /// `x.tanh()` (libm, for self-contained snippets) instead of the emitted
     /// module's `tanh_fast(x)`.
     pub(super) libm: bool,
@@ -32,7 +33,7 @@ pub(super) struct ExprWriter<'a> {
 
 /// The Rust name of each node a function reads by name, dense by id.
 #[derive(Debug, Clone)]
-pub(super) struct Names(Vec<Option<TokenStream>>);
+pub(super) struct Names(Vec<Option<Atom>>);
 
 impl Names {
     /// No node named, over a pool of `len` nodes.
@@ -41,87 +42,89 @@ impl Names {
     }
 
     /// Reads `id` as `name`.
-    pub(super) fn bind(&mut self, id: ExprId, name: TokenStream) {
+    pub(super) fn bind(&mut self, id: ExprId, name: Atom) {
         self.0[id.index()] = Some(name);
     }
 
     /// The name `id` is read by, if bound.
-    pub(super) fn get(&self, id: ExprId) -> Option<&TokenStream> {
+    pub(super) fn get(&self, id: ExprId) -> Option<&Atom> {
         self.0[id.index()].as_ref()
     }
 }
 
 pub(super) fn literal(v: f64) -> TokenStream {
-    let lit = Literal::f64_unsuffixed(v.abs());
+    literal_code(v).to_token_stream()
+}
+
+/// The literal `v`: a negative one is `-` before the literal of `|v|`.
+fn literal_code(v: f64) -> Code {
+    let lit: Code = Atom::Lit(Literal::f64_unsuffixed(v.abs())).into();
     if v < 0.0 {
-        quote!(-#lit)
+        lit.neg()
     } else {
-        quote!(#lit)
+        lit
     }
 }
 
 impl ExprWriter<'_> {
-    fn leaf_or_name(&self, id: ExprId) -> Option<TokenStream> {
+    fn leaf_or_name(&self, id: ExprId) -> Option<Code> {
         if let Some(name) = self.names.get(id) {
-            return Some(name.clone());
+            return Some(name.clone().into());
         }
         Some(match self.pool.node(id) {
             // Coefficients are pulled out of products and divisions by constants
             // become products, so a constant is only ever a term or a value:
             // a negative one needs no parentheses.
-            Node::Const(bits) => literal(f64::from_bits(bits)),
-            Node::Var(Var::Param(i)) => {
-                let f = &self.params[i as usize];
-                quote!(p.#f)
-            }
-            Node::Var(Var::Q(i)) => index("q", i),
-            Node::Var(Var::Qd(i)) => index("qd", i),
-            Node::Var(Var::Qdd(i)) => index("qdd", i),
-            Node::Var(Var::Ext(i)) => self.ext[i as usize].clone(),
-            Node::Sin(i) => {
-                let s = format_ident!("s{}", i);
-                quote!(#s)
-            }
-            Node::Cos(i) => {
-                let c = format_ident!("c{}", i);
-                quote!(#c)
-            }
+            Node::Const(bits) => literal_code(f64::from_bits(bits)),
+            Node::Var(Var::Param(i)) => Atom::field(Atom::name("p"), self.params[i as usize].clone()).into(),
+            Node::Var(Var::Q(i)) => Atom::index(Atom::name("q"), i as usize).into(),
+            Node::Var(Var::Qd(i)) => Atom::index(Atom::name("qd"), i as usize).into(),
+            Node::Var(Var::Qdd(i)) => Atom::index(Atom::name("qdd"), i as usize).into(),
+            Node::Var(Var::Ext(i)) => self.ext[i as usize].clone().into(),
+            Node::Sin(i) => Atom::name(&format!("s{i}")).into(),
+            Node::Cos(i) => Atom::name(&format!("c{i}")).into(),
             _ => return None,
         })
     }
 
     /// `id` written in full (its own definition, not its name).
     pub(super) fn definition(&self, id: ExprId) -> TokenStream {
+        self.definition_code(id).to_token_stream()
+    }
+
+    /// [`ExprWriter::definition`] before it becomes tokens.
+    pub(super) fn definition_code(&self, id: ExprId) -> Code {
         match self.pool.node(id) {
             Node::Add(..) => self.sum(id),
             Node::Mul(..) => {
                 let (c, factors) = self.timing.product_parts(self.pool, id);
                 let body = self.product(c.abs(), &factors);
                 if c < 0.0 {
-                    quote!(-#body)
+                    body.neg()
                 } else {
                     body
                 }
             }
             Node::Div(a, b) => {
                 let (x, y) = (self.operand(a), self.operand(b));
-                quote!(#x / #y)
+                Code::from(x).then(Op::Div, y.into())
             }
             Node::Call(f, a) => {
-                let x = self.operand(a);
+                let x = || self.operand(a);
                 match f {
-                    Func::Sqrt if self.no_std => {
-                        let x = self.definition_or_name(a);
-                        quote!(sqrt_core(#x))
-                    }
-                    Func::Sqrt => quote!(#x.sqrt()),
-                    Func::Tanh if self.libm => quote!(#x.tanh()),
-                    Func::Tanh => {
-                        let x = self.definition_or_name(a);
-                        quote!(tanh_fast(#x))
-                    }
+                    Func::Sqrt if self.no_std => Atom::call("sqrt_core", self.code_or_name(a)).into(),
+                    Func::Sqrt => x().method("sqrt").into(),
+                    Func::Tanh if self.libm => x().method("tanh").into(),
+                    Func::Tanh => Atom::call("tanh_fast", self.code_or_name(a)).into(),
                     // f64::signum gives 1 at 0; the Coulomb law wants 0 there.
-                    Func::Sign => quote!(((#x > 0.0) as i8 - (#x < 0.0) as i8) as f64),
+                    // `((x > 0.0) as i8 - (x < 0.0) as i8) as f64`
+                    Func::Sign => {
+                        let zero = || Code::from(Atom::Lit(Literal::f64_unsuffixed(0.0)));
+                        let above = Atom::Paren(Box::new(Code::from(x()).then(Op::Gt, zero())));
+                        let below = Atom::Paren(Box::new(Code::from(x()).then(Op::Lt, zero())));
+                        let steps = Code::from(above).cast("i8").then(Op::Sub, Code::from(below).cast("i8"));
+                        Code::from(Atom::Paren(Box::new(steps))).cast("f64")
+                    }
                 }
             }
             _ => self.leaf_or_name(id).expect("a leaf"),
@@ -129,13 +132,10 @@ impl ExprWriter<'_> {
     }
 
     /// `id` as an operand of `*`, `/` or a method call: named, a leaf, or parenthesized.
-    fn operand(&self, id: ExprId) -> TokenStream {
+    fn operand(&self, id: ExprId) -> Atom {
         match self.leaf_or_name(id) {
-            Some(t) => t,
-            None => {
-                let d = self.definition(id);
-                quote!((#d))
-            }
+            Some(t) => t.into_operand(),
+            None => Atom::Paren(Box::new(self.definition_code(id))),
         }
     }
 
@@ -148,62 +148,60 @@ impl ExprWriter<'_> {
         self.timing.ready(self.pool, id)
     }
 
-    fn sum(&self, id: ExprId) -> TokenStream {
+    fn sum(&self, id: ExprId) -> Code {
         let mut terms = self.timing.sum_terms(self.pool, id);
         self.timing.by_ready(self.pool, &mut terms);
-        let mut out = TokenStream::new();
-        for (k, &t) in terms.iter().enumerate() {
+        let mut out: Option<Code> = None;
+        for &t in &terms {
             let (c, factors) = if self.inline(t) { self.timing.product_parts(self.pool, t) } else { (1.0, vec![t]) };
             let negative = c < 0.0;
             let body = if factors.len() == 1 && c.abs() == 1.0 {
                 let f = factors[0];
                 if self.inline(f) && matches!(self.pool.node(f), Node::Add(..)) {
-                    self.operand(f)
+                    self.operand(f).into()
                 } else {
-                    self.definition_or_name(f)
+                    self.code_or_name(f)
                 }
             } else {
                 self.product(c.abs(), &factors)
             };
-            out.extend(match (k, negative) {
-                (0, true) => quote!(-#body),
-                (0, false) => body,
-                (_, true) => quote!(- #body),
-                (_, false) => quote!(+ #body),
+            out = Some(match (out, negative) {
+                (None, true) => body.neg(),
+                (None, false) => body,
+                (Some(acc), true) => acc.then(Op::Sub, body),
+                (Some(acc), false) => acc.then(Op::Add, body),
             });
         }
-        out
+        out.expect("a sum has terms")
     }
 
     /// `id` by name if bound, else written in full.
     pub(super) fn definition_or_name(&self, id: ExprId) -> TokenStream {
-        self.leaf_or_name(id).unwrap_or_else(|| self.definition(id))
+        self.code_or_name(id).to_token_stream()
+    }
+
+    /// [`ExprWriter::definition_or_name`] before it becomes tokens.
+    pub(super) fn code_or_name(&self, id: ExprId) -> Code {
+        self.leaf_or_name(id).unwrap_or_else(|| self.definition_code(id))
     }
 
     /// `c * f1 * f2 …` with `c ≥ 0` (omitted when 1).
-    fn product(&self, c: f64, factors: &[ExprId]) -> TokenStream {
-        let mut parts: Vec<TokenStream> = Vec::new();
-        if c != 1.0 || factors.is_empty() {
-            parts.push(literal(c));
-        }
+    fn product(&self, c: f64, factors: &[ExprId]) -> Code {
         let mut factors = factors.to_vec();
         self.timing.by_ready(self.pool, &mut factors);
-        parts.extend(factors.iter().map(|&f| self.operand(f)));
-        let mut ts = TokenStream::new();
-        for (k, part) in parts.into_iter().enumerate() {
-            if k > 0 {
-                ts.extend(quote!(*));
-            }
-            ts.extend(part);
+        let mut operands = factors.iter().map(|&f| self.operand(f));
+        let mut out: Code =
+            if c != 1.0 || factors.is_empty() { literal_code(c) } else { operands.next().expect("a factor").into() };
+        for operand in operands {
+            out = out.then(Op::Mul, operand.into());
         }
-        ts
+        out
     }
 }
 
-fn index(name: &str, i: u32) -> TokenStream {
-    let v = Ident::new(name, Span::call_site());
-    let i = Literal::usize_unsuffixed(i as usize);
-    quote!(#v[#i])
+/// Rust for each external atom: `forces[j][k]`, `lambda[i]`.
+pub(super) fn index_atom(name: &str, indices: &[usize]) -> Atom {
+    indices.iter().fold(Atom::name(name), |base, &i| Atom::index(base, i))
 }
 
 #[cfg(test)]

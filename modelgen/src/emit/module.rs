@@ -5,9 +5,11 @@
 //! decision (programs, slots, batches, order) is the [`Plan`]'s; this file
 //! writes it.
 
-use super::expr::{literal, ExprWriter, Names};
+use super::code::Atom;
+use super::expr::{index_atom, literal, ExprWriter, Names};
 use super::scalar::retype;
 use super::select::Selection;
+use super::splice::Lets;
 use super::trig::{self, TrigSource};
 use super::EmitOptions;
 use crate::layout::Layout;
@@ -26,15 +28,22 @@ fn camel(name: &str) -> Ident {
 
 /// Every item of the module for `model` (what the proc macro expands to).
 pub(super) fn items(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> TokenStream {
-    let mut out = prelude(model, options, selection, plan);
-    out.extend(function_items(model, options, plan, &plan.functions));
+    let mut out = prelude(model, options, selection, plan, &Lets::Tokens);
+    out.extend(function_items(model, options, plan, &plan.functions, &Lets::Tokens));
     out
 }
 
 /// The items before the functions: constants, `Params`, the elementary
 /// functions, `PointKinematics`, `JointTrig`, `Prepared` and the solver
-/// (the hand-written functions `selection` has), in `options.scalar`.
-pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> TokenStream {
+/// (the hand-written functions `selection` has), in `options.scalar`; the
+/// `let` statements go to `lets`.
+pub(super) fn prelude(
+    model: &Model,
+    options: &EmitOptions,
+    selection: &Selection,
+    plan: &Plan,
+    lets: &Lets,
+) -> TokenStream {
     let na = nalgebra_path(options);
     let layout = &model.layout;
     let header = constants(layout);
@@ -55,7 +64,7 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selectio
         }
     };
     let atoms = Atoms::new(model, options.no_std);
-    let prepared = prepared(model, &atoms, plan);
+    let prepared = prepared(model, &atoms, plan, lets);
     let joint_trig = trig::joint_trig(&na);
     let dynamics = if layout.inertias.is_empty() {
         TokenStream::new()
@@ -97,11 +106,17 @@ pub(super) fn prelude(model: &Model, options: &EmitOptions, selection: &Selectio
 }
 
 /// The items of `fs` (each plain function and its twin), reading `plan`'s
-/// slots, in `options.scalar`.
-pub(super) fn function_items(model: &Model, options: &EmitOptions, plan: &Plan, fs: &[FunctionPlan]) -> TokenStream {
+/// slots, in `options.scalar`; the `let` statements go to `lets`.
+pub(super) fn function_items(
+    model: &Model,
+    options: &EmitOptions,
+    plan: &Plan,
+    fs: &[FunctionPlan],
+    lets: &Lets,
+) -> TokenStream {
     let na = nalgebra_path(options);
     let atoms = Atoms::new(model, options.no_std);
-    let items = fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.dispatch())).collect();
+    let items = fs.iter().flat_map(|f| function(model, &atoms, f, &na, plan, options.dispatch(), lets)).collect();
     retype(items, options.scalar)
 }
 
@@ -251,7 +266,7 @@ fn params(layout: &Layout) -> TokenStream {
 /// Rust of each external input (built once per module).
 struct Atoms {
     params: Vec<Ident>,
-    ext: Vec<TokenStream>,
+    ext: Vec<Atom>,
     /// Square roots through `sqrt_core` (see `elementary`), not `f64::sqrt`.
     no_std: bool,
 }
@@ -259,7 +274,7 @@ struct Atoms {
 impl Atoms {
     fn new(model: &Model, no_std: bool) -> Atoms {
         let params = model.layout.parameters.iter().map(|p| ident(&p.name)).collect();
-        Atoms { params, ext: external_tokens(model), no_std }
+        Atoms { params, ext: external_atoms(model), no_std }
     }
 
     /// The module's writer (`tanh_fast`, not libm) over `names` and `timing`.
@@ -271,7 +286,9 @@ impl Atoms {
 
 /// `let` statements for `lets` (`(k, id)`: the name index and node, in the
 /// order written), naming each node in `names` as `name(k)`; operands are
-/// ordered by `timing`.
+/// ordered by `timing`. They go to `out` (the returned tokens are them or
+/// their placeholders), in a block indented by `indent` spaces.
+#[allow(clippy::too_many_arguments)]
 fn write_lets(
     model: &Model,
     atoms: &Atoms,
@@ -279,15 +296,17 @@ fn write_lets(
     timing: &Timing,
     lets: impl Iterator<Item = (usize, crate::expr::ExprId)>,
     name: impl Fn(usize) -> Ident,
-) -> Vec<TokenStream> {
-    let mut out = Vec::new();
+    out: &Lets,
+    indent: usize,
+) -> TokenStream {
+    let mut statements = Vec::new();
     for (k, id) in lets {
-        let value = atoms.writer(model, names, timing).definition(id);
+        let value = atoms.writer(model, names, timing).definition_code(id);
         let n = name(k);
-        out.push(quote!(let #n = #value;));
-        names.bind(id, quote!(#n));
+        names.bind(id, Atom::Name(n.clone()));
+        statements.push((n, value));
     }
-    out
+    out.write(statements, indent)
 }
 
 /// The name of the hoist program's `k`-th `let` (see [`prepared`]).
@@ -296,11 +315,11 @@ fn hoisted_name(k: usize) -> Ident {
 }
 
 /// The emitted `Prepared`: the parameters and every slot of the plan's hoist, and its constructor.
-fn prepared(model: &Model, atoms: &Atoms, plan: &Plan) -> TokenStream {
+fn prepared(model: &Model, atoms: &Atoms, plan: &Plan, out: &Lets) -> TokenStream {
     let hoist = &plan.hoist;
     let mut names = Names::new(model.pool.len());
     let lets = hoist.program.lets.iter().copied().enumerate();
-    let lets = write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name);
+    let lets = write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name, out, 8);
     let slots = hoist.slots.iter().map(|s| names.get(*s).cloned().expect("a slot is a root of the hoist program"));
     let n = Literal::usize_unsuffixed(hoist.slots.len());
     let counts = hoist.program.op_counts(&model.pool);
@@ -326,7 +345,7 @@ fn prepared(model: &Model, atoms: &Atoms, plan: &Plan) -> TokenStream {
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
             pub fn new(p: &Params) -> Prepared {
-                #(#lets)*
+                #lets
                 Prepared { params: *p, h: [#(#slots),*] }
             }
 
@@ -362,27 +381,30 @@ fn function(
     na: &syn::Path,
     plan: &Plan,
     dispatch: bool,
+    out_lets: &Lets,
 ) -> Vec<TokenStream> {
     let f = &fp.function;
     let hoist = &plan.hoist;
     let sources: &[TrigSource] =
         if fp.twinned() { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
     let i = f.inputs;
+    // The body is a nested `fn body` when dispatched (see `dispatch`).
+    let indent = if dispatch { 8 } else { 4 };
     let mut out = Vec::new();
     for &source in sources {
         let mut names = Names::new(model.pool.len());
         let (preamble, counts) = match source {
             TrigSource::Precomputed => {
                 for (k, s) in hoist.slots.iter().enumerate() {
-                    let k = Literal::usize_unsuffixed(k);
-                    names.bind(*s, quote!(h[#k]));
+                    names.bind(*s, index_atom("h", &[k]));
                 }
                 (quote!(let p = &k.params; let h = &k.h;), fp.per_call_counts)
             }
             TrigSource::Coordinates | TrigSource::Libm => {
                 let lets = fp.hoisted.iter().map(|&k| (k, hoist.program.lets[k]));
-                let lets = write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name);
-                (quote!(#(#lets)*), fp.plain_counts)
+                let lets =
+                    write_lets(model, atoms, &mut names, &plan.hoist_timing, lets, hoisted_name, out_lets, indent);
+                (lets, fp.plain_counts)
             }
         };
         let tanh = if fp.tanh_batch.is_empty() {
@@ -394,10 +416,17 @@ fn function(
             }
             statement
         };
-        let lets = write_lets(model, atoms, &mut names, &fp.timing, fp.lets.iter().copied().enumerate(), |k| {
-            format_ident!("t{}", k)
-        });
-        let (body_value, ret) = body_value(model, atoms, f, &names, &fp.timing, na);
+        let lets = write_lets(
+            model,
+            atoms,
+            &mut names,
+            &fp.timing,
+            fp.lets.iter().copied().enumerate(),
+            |k| format_ident!("t{}", k),
+            out_lets,
+            indent,
+        );
+        let (body_value, ret) = body_value(model, atoms, f, &names, &fp.timing, na, out_lets);
         let q_arg = match source {
             TrigSource::Coordinates | TrigSource::Libm => (ident("q"), quote!(&#na::SVector<f64, DOF>)),
             TrigSource::Precomputed => (ident("trig"), quote!(&JointTrig)),
@@ -441,7 +470,7 @@ fn function(
             #[doc = #cost]
             #[allow(unused_variables, clippy::all)]
         };
-        let body = quote!(#prologue #preamble #tanh #(#lets)* #body_value);
+        let body = quote!(#prologue #preamble #tanh #lets #body_value);
         out.push(super::dispatch::function(attrs, &name, &args, &ret, body, dispatch));
     }
     out
@@ -455,12 +484,13 @@ fn body_value(
     names: &Names,
     timing: &Timing,
     na: &syn::Path,
+    lets: &Lets,
 ) -> (TokenStream, TokenStream) {
     let writer = atoms.writer(model, names, timing);
     let mut values = Vec::new();
     let mut types = Vec::new();
     for out in &f.outputs {
-        let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof());
+        let (value, ty) = value(&writer, out.shape, &out.roots, na, model.layout.dof(), lets);
         values.push(value);
         types.push(ty);
     }
@@ -475,23 +505,18 @@ fn body_value(
 }
 
 /// Rust for each external atom: `forces[j][k]`, `lambda[i]`. Gravity atoms are
-/// substituted by the layout's vector before emission and never reach here.
-pub(super) fn external_tokens(model: &Model) -> Vec<TokenStream> {
+/// substituted by the layout's vector before emission and never reach here
+/// (one that did would name an undefined variable, and fail to compile).
+pub(super) fn external_atoms(model: &Model) -> Vec<Atom> {
     use crate::model::External;
     model
         .dynamics
         .externals
         .iter()
         .map(|e| match *e {
-            External::Gravity(_) => quote!(::core::compile_error!("modelgen: unsubstituted gravity atom")),
-            External::Force { point, axis } => {
-                let (j, k) = (Literal::usize_unsuffixed(point), Literal::usize_unsuffixed(axis));
-                quote!(forces[#j][#k])
-            }
-            External::Disturbance(i) => {
-                let i = Literal::usize_unsuffixed(i);
-                quote!(lambda[#i])
-            }
+            External::Gravity(_) => Atom::name("modelgen_unsubstituted_gravity_atom"),
+            External::Force { point, axis } => index_atom("forces", &[point, axis]),
+            External::Disturbance(i) => index_atom("lambda", &[i]),
         })
         .collect()
 }
@@ -502,6 +527,7 @@ fn value(
     roots: &[crate::expr::ExprId],
     na: &syn::Path,
     dof: usize,
+    lets: &Lets,
 ) -> (TokenStream, TokenStream) {
     let count = |n: usize| Literal::usize_unsuffixed(n);
     let e = |id| w.definition_or_name(id);
@@ -515,20 +541,17 @@ fn value(
     };
     let matrix = |rows: usize, cols: usize, roots: &[crate::expr::ExprId]| {
         let (r, c) = (dim(rows), dim(cols));
-        let sets = roots
+        let entries: Vec<_> = roots
             .iter()
             .enumerate()
             .filter(|(_, &id)| !w.pool.is_const(id, 0.0))
-            .map(|(k, &id)| {
-                let (i, j) = (Literal::usize_unsuffixed(k / cols), Literal::usize_unsuffixed(k % cols));
-                let v = e(id);
-                quote!(m[(#i, #j)] = #v;)
-            })
-            .collect::<Vec<_>>();
-        let value = if sets.is_empty() {
+            .map(|(k, &id)| (k / cols, k % cols, w.code_or_name(id)))
+            .collect();
+        let value = if entries.is_empty() {
             quote!(#na::SMatrix::<f64, #r, #c>::zeros())
         } else {
-            quote!({ let mut m = #na::SMatrix::<f64, #r, #c>::zeros(); #(#sets)* m })
+            let sets = lets.write_entries(entries);
+            quote!({ let mut m = #na::SMatrix::<f64, #r, #c>::zeros(); #sets m })
         };
         (value, quote!(#na::SMatrix<f64, #r, #c>))
     };

@@ -16,7 +16,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
     let program = Program::schedule(pool, &roots);
     let params: Vec<Ident> = model.layout.parameters.iter().map(|p| Ident::new(&p.name, Span::call_site())).collect();
     let (mut names, mut timing) = (Names::new(pool.len()), Timing::new(pool.len()));
-    let ext = super::module::external_tokens(model);
+    let ext = super::module::external_atoms(model);
     let mut lines = Vec::new();
     lines.push(super::trig::prologue(super::trig::TrigSource::Libm, &program.trig));
     let label_of = |id: ExprId| labelled.iter().find(|(_, r)| *r == id).map(|(l, _)| l.clone());
@@ -33,7 +33,7 @@ pub fn rust_snippet(model: &Model, labelled: &[(String, ExprId)]) -> String {
             }
         };
         lines.push(quote!(let #name = #value;));
-        names.bind(id, quote!(#name));
+        names.bind(id, super::code::Atom::Name(name.clone()));
         timing.bind(id, ready);
     }
     let writer =

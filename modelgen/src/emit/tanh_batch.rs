@@ -1,10 +1,11 @@
 //! The statement that computes a function's batched `tanh` calls (which
 //! ones: `program::tanh_batch`) in one `tanh_all`.
 
+use super::code::Atom;
 use super::expr::ExprWriter;
 use crate::expr::ExprId;
 use crate::program::tanh_batch::arguments;
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::TokenStream;
 use quote::quote;
 
 /// `let tanh = tanh_all([…]);` over `batch`: each node is then read as `tanh[k]`.
@@ -14,7 +15,6 @@ pub(super) fn statement(writer: &ExprWriter<'_>, batch: &[ExprId]) -> TokenStrea
 }
 
 /// The name of the batch's `k`-th value.
-pub(super) fn name(k: usize) -> TokenStream {
-    let k = Literal::usize_unsuffixed(k);
-    quote!(tanh[#k])
+pub(super) fn name(k: usize) -> Atom {
+    super::expr::index_atom("tanh", &[k])
 }

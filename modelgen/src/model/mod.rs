@@ -46,6 +46,7 @@ pub use vec3::{M3, V3};
 use crate::error::{Error, Result};
 use crate::expr::{ExprId, Pool};
 use crate::layout::{Convention, JointKind, Layout, Limits};
+use crate::timings::Timings;
 
 /// Kinematics of one body (the ground is body 0).
 #[derive(Debug, Clone, Copy)]
@@ -127,7 +128,7 @@ impl Model {
     /// may take seconds and hundreds of MB near that limit). For untrusted
     /// input, [`Model::try_new`] also bounds the expression growth.
     pub fn new(layout: &Layout) -> Model {
-        derive_on_large_stack(layout)
+        derive_on_large_stack(layout, &mut Timings::off())
     }
 
     /// [`Model::new`] within `limits.max_nodes` expression nodes: a layout
@@ -135,6 +136,12 @@ impl Model {
     /// mass items, before deriving anything) or actual size (after deriving)
     /// is over the limit gives [`Error::TooManyNodes`].
     pub fn try_new(layout: &Layout, limits: &Limits) -> Result<Model> {
+        Model::try_new_timed(layout, limits, &mut Timings::off())
+    }
+
+    /// [`Model::try_new`], recording the time of each derivation stage in
+    /// `timings` (`model.kinematics`, `model.dynamics`, …).
+    pub fn try_new_timed(layout: &Layout, limits: &Limits, timings: &mut Timings) -> Result<Model> {
         let too_many = |nodes, estimated| Error::TooManyNodes {
             file: layout.file.clone(),
             nodes,
@@ -145,7 +152,7 @@ impl Model {
         if estimate > limits.max_nodes {
             return Err(too_many(estimate, true));
         }
-        let model = derive_on_large_stack(layout);
+        let model = derive_on_large_stack(layout, timings);
         if model.node_count() > limits.max_nodes {
             return Err(too_many(model.node_count(), false));
         }
@@ -181,18 +188,20 @@ pub fn estimate_nodes(layout: &Layout) -> usize {
 }
 
 /// Kinematics, then the dynamics terms over them, then the regressor.
-fn derive(layout: &Layout) -> Model {
-    let mut model = kinematics::derive(layout);
-    model.dynamics = dynamics::derive(&mut model);
-    model.regressor = regressor::derive(&mut model).map(|(mut regressor, masses)| {
-        regressor.base = base_parameters::derive(&mut model, &regressor, &masses);
+fn derive(layout: &Layout, timings: &mut Timings) -> Model {
+    let mut model = timings.time("model.kinematics", || kinematics::derive(layout));
+    model.dynamics = timings.time("model.dynamics", || dynamics::derive(&mut model));
+    let regressor = timings.time("model.regressor", || regressor::derive(&mut model));
+    model.regressor = regressor.map(|(mut regressor, masses)| {
+        regressor.base =
+            timings.time("model.base_parameters", || base_parameters::derive(&mut model, &regressor, &masses));
         regressor
     });
     // Last, so that the other functions' expressions (and emitted code) do
     // not depend on whether the layout has a grasp.
-    model.grasp = grasp::derive(&mut model);
+    model.grasp = timings.time("model.grasp", || grasp::derive(&mut model));
     // After the grasp, for the same reason: the derivatives' nodes come last.
-    model.derivatives = derivatives::derive(&mut model);
+    model.derivatives = timings.time("model.derivatives", || derivatives::derive(&mut model));
     model
 }
 
@@ -203,18 +212,28 @@ const DERIVE_STACK: usize = 256 << 20;
 /// Derives on a thread with a [`DERIVE_STACK`] stack (reserved, not
 /// committed), so that a long chain cannot overflow the caller's stack (a
 /// test thread has 2 MiB); a panic inside is passed on.
-fn derive_on_large_stack(layout: &Layout) -> Model {
-    std::thread::scope(|scope| {
+fn derive_on_large_stack(layout: &Layout, timings: &mut Timings) -> Model {
+    let mut on_worker = Timings::new();
+    let model = std::thread::scope(|scope| {
         let worker = std::thread::Builder::new()
             .name("modelgen-derive".into())
             .stack_size(DERIVE_STACK)
-            .spawn_scoped(scope, || derive(layout));
+            .spawn_scoped(scope, || derive(layout, &mut on_worker));
         match worker {
-            Ok(handle) => handle.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
-            // No thread to be had (a sandbox without threads): derive here.
-            Err(_) => derive(layout),
+            Ok(handle) => Some(handle.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))),
+            Err(_) => None,
         }
-    })
+    });
+    match model {
+        Some(model) => {
+            for (name, elapsed) in on_worker.stages() {
+                timings.record(name, *elapsed);
+            }
+            model
+        }
+        // No thread to be had (a sandbox without threads): derive here.
+        None => derive(layout, timings),
+    }
 }
 
 #[cfg(test)]
