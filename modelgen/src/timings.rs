@@ -4,9 +4,9 @@
 //!
 //! Stages are recorded in the order they ran, with a dotted name for a part
 //! of a stage (`model.dynamics` is part of `model`). Where a stage runs on
-//! two threads (the module is written in two parts, see
-//! [`emit_file`](crate::emit::emit_file)), its parts are recorded per part
-//! (`write.part1.format`), so the parts' times add up to more than the
+//! two threads (the module is written unit by unit by two threads, see
+//! [`emit_file`](crate::emit::emit_file)), its parts are recorded per thread
+//! (`write.thread1.format`), so the parts' times add up to more than the
 //! stage's wall time. Measuring costs two `Instant::now()` per stage, and
 //! nothing is recorded when no one asks ([`Timings::off`]), so the stages
 //! need no second code path.

@@ -45,11 +45,13 @@ pub use write::write_if_changed;
 
 use crate::error::Result;
 use crate::model::Model;
-use crate::program::{plan_only, FunctionPlan, Plan};
+use crate::program::{plan_only, Plan};
 use crate::timings::Timings;
 use proc_macro2::TokenStream;
 use select::Selection;
 use splice::Lets;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
 /// Options of the emitter. The default emits every function in `f64` for a
 /// `std` crate, with run-time CPU dispatch.
@@ -117,11 +119,12 @@ pub fn try_emit_tokens(model: &Model, options: &EmitOptions) -> Result<TokenStre
 
 /// The formatted file for `model`, with the `// @generated` header.
 ///
-/// Parsing the tokens with syn and formatting them with prettyplease is most
-/// of a generation's time, so the module is built, parsed and formatted in
-/// two parts on two threads: the prelude with the first functions, and the
-/// rest of the functions. prettyplease formats items one by one, so the
-/// concatenation is the text of the whole module formatted at once (tested).
+/// The module is written in units, the prelude and then each function with
+/// its twin, each built, parsed and formatted on its own by two threads that
+/// take the next unit as they finish one (the text is concatenated in unit
+/// order, so it does not depend on which thread wrote what). prettyplease
+/// formats items one by one, so the concatenation is the text of the whole
+/// module formatted at once (tested).
 ///
 /// # Panics
 /// When `options.functions` names a function the module does not have:
@@ -136,78 +139,83 @@ pub fn try_emit_file(model: &Model, options: &EmitOptions) -> Result<String> {
 }
 
 /// [`try_emit_file`], recording the time of each stage in `timings`: `plan`,
-/// then `write` (wall time) and, per part of the module, the time to build
-/// its tokens, parse them with syn and format them with prettyplease
-/// (`write.part1.tokens`, …; the two parts run on two threads).
+/// then `write` (wall time) and, per thread, its time to build tokens, parse
+/// them with syn and format them with prettyplease (`write.thread1.tokens`,
+/// …; the two threads run at once).
 pub fn try_emit_file_timed(model: &Model, options: &EmitOptions, timings: &mut Timings) -> Result<String> {
     let selection = select::select(model, options.functions.as_deref())?;
     let plan = timings.time("plan", || plan_only(model, |name| selection.has(name)));
-    let start = std::time::Instant::now();
-    let (text, parts) = write_file(model, options, &selection, &plan);
+    let start = Instant::now();
+    let (text, threads) = write_file(model, options, &selection, &plan);
     timings.record("write", start.elapsed());
-    for (k, part) in parts.iter().enumerate() {
-        for (stage, elapsed) in ["tokens", "parse", "format"].iter().zip(part) {
-            timings.record(&format!("write.part{}.{stage}", k + 1), *elapsed);
+    for (k, thread) in threads.iter().enumerate() {
+        for (stage, elapsed) in ["tokens", "parse", "format"].iter().zip(thread) {
+            timings.record(&format!("write.thread{}.{stage}", k + 1), *elapsed);
         }
     }
     Ok(text)
 }
 
-/// The times of one part of the module: tokens, parse, format.
-type PartTimes = [std::time::Duration; 3];
+/// The times of one thread's units: tokens, parse, format.
+type StageTimes = [Duration; 3];
 
-/// [`emit_file`] of an already planned model, and the times of its two parts.
-fn write_file(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> (String, [PartTimes; 2]) {
+/// [`emit_file`] of an already planned model, and the times of its two threads.
+fn write_file(model: &Model, options: &EmitOptions, selection: &Selection, plan: &Plan) -> (String, [StageTimes; 2]) {
     let all = &plan.functions;
-    let split = split_point(model, all);
     let absent = unlink::absent(model, selection);
-    // Each part: build the tokens, parse them, format them, timing each step.
-    // In f64, the `let`s are kept out of the tokens: written as formatted
+    // Unit 0 is the prelude, unit k the function all[k - 1].
+    let units = 1 + all.len();
+    let next = AtomicUsize::new(0);
+    // Build a unit's tokens, parse them, format them, timing each step. In
+    // f64, the `let`s are kept out of the tokens: written as formatted
     // lines, or built as syn statements and spliced into the parsed tokens
     // (see `splice`); `f32` retypes tokens, so they stay in.
-    let part = |tokens: &dyn Fn(&Lets) -> TokenStream| {
-        let start = std::time::Instant::now();
+    let unit = |k: usize, times: &mut StageTimes| {
+        let start = Instant::now();
         let lets = if options.scalar == Scalar::F64 { Lets::aside() } else { Lets::Tokens };
-        let tokens = unlink::unlink(tokens(&lets), &absent);
-        let built = std::time::Instant::now();
+        let tokens = match k {
+            0 => module::prelude(model, options, selection, plan, &lets),
+            k => module::function_items(model, options, plan, &all[k - 1..k], &lets),
+        };
+        let tokens = unlink::unlink(tokens, &absent);
+        let built = Instant::now();
         let mut file: syn::File = syn::parse2(tokens).expect("the emitter produces valid Rust");
         lets.splice(&mut file);
-        let parsed = std::time::Instant::now();
+        let parsed = Instant::now();
         let text = lets.fill(prettyplease::unparse(&file));
-        let formatted = std::time::Instant::now();
-        (text, [built - start, parsed - built, formatted - parsed])
+        let formatted = Instant::now();
+        for (total, step) in times.iter_mut().zip([built - start, parsed - built, formatted - parsed]) {
+            *total += step;
+        }
+        text
     };
-    let ((first, t1), (second, t2)) = std::thread::scope(|s| {
-        let second = s.spawn(|| part(&|lets| module::function_items(model, options, plan, &all[split..], lets)));
-        let first = part(&|lets| {
-            let mut tokens = module::prelude(model, options, selection, plan, lets);
-            tokens.extend(module::function_items(model, options, plan, &all[..split], lets));
-            tokens
-        });
-        (first, second.join().expect("formatting the second part"))
+    let worker = || {
+        let (mut done, mut times) = (Vec::new(), StageTimes::default());
+        loop {
+            let k = next.fetch_add(1, Ordering::Relaxed);
+            if k >= units {
+                return (done, times);
+            }
+            done.push((k, unit(k, &mut times)));
+        }
+    };
+    let ((mut texts, t1), (other, t2)) = std::thread::scope(|s| {
+        let second = s.spawn(worker);
+        let first = worker();
+        (first, second.join().expect("writing on the second thread"))
     });
-    let text = format!(
-        "// @generated by modelgen {} from {}. Do not edit: change the layout and regenerate.\n\n{first}{second}",
+    texts.extend(other);
+    texts.sort_unstable_by_key(|&(k, _)| k);
+    let mut text = format!(
+        "// @generated by modelgen {} from {}. Do not edit: change the layout and regenerate.\n\n",
         env!("CARGO_PKG_VERSION"),
         crate::escape::rust_comment(&model.layout.file),
     );
-    (text, [t1, t2])
-}
-/// Where the second part starts: the functions after it reach about half of
-/// the expression nodes all functions reach (twins counted twice), the
-/// prelude counted with the first part as one function of average size.
-fn split_point(model: &Model, all: &[FunctionPlan]) -> usize {
-    let weight: Vec<usize> =
-        all.iter().map(|f| model.pool.reachable(f.function.roots()).len() * if f.twinned() { 2 } else { 1 }).collect();
-    let total: usize = weight.iter().sum::<usize>() + weight.iter().sum::<usize>() / all.len().max(1);
-    let mut tail = 0;
-    for (k, w) in weight.iter().enumerate().rev() {
-        tail += w;
-        if 2 * tail >= total {
-            return k;
-        }
+    text.reserve(texts.iter().map(|(_, t)| t.len()).sum());
+    for (_, t) in &texts {
+        text.push_str(t);
     }
-    0
+    (text, [t1, t2])
 }
 
 #[cfg(test)]
@@ -215,8 +223,10 @@ mod tests {
     use super::*;
     use crate::layout::Layout;
 
-    /// The two parts formatted on two threads are the whole module formatted
-    /// at once (what the proc macro's tokens give), for every shipped layout.
+    /// The units formatted apart on two threads, with their `let`s written as
+    /// lines or spliced in (see `splice`), are the whole module's tokens
+    /// parsed and formatted at once (what the proc macro's tokens give), for
+    /// every shipped layout.
     #[test]
     fn parts_formatted_apart_are_the_whole_module() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../generated/layouts");
