@@ -12,6 +12,9 @@
 
 use super::{ExprId, Func, Node, Pool, Var};
 
+/// A partial-derivative memo's entry for a node not derived yet.
+const NOT_YET: u32 = u32::MAX;
+
 impl Pool {
     /// The total time derivative of `id` (see the module documentation).
     pub fn time_derivative(&mut self, id: ExprId) -> ExprId {
@@ -43,8 +46,18 @@ impl Pool {
 
     /// The partial derivative of `id` with respect to `var`.
     pub fn partial(&mut self, id: ExprId, var: Var) -> ExprId {
-        if let Some(&d) = self.partial_memo.get(&(id, var)) {
-            return d;
+        // One dense memo per variable, indexed by node id: a lookup is an
+        // index, not a hash, and the table leaves the map while it is used.
+        let mut memo = self.partial_memo.remove(&var).unwrap_or_default();
+        let d = self.partial_with(id, var, &mut memo);
+        self.partial_memo.insert(var, memo);
+        d
+    }
+
+    /// [`Pool::partial`] with `var`'s memo (`NOT_YET` where not derived yet).
+    fn partial_with(&mut self, id: ExprId, var: Var, memo: &mut Vec<u32>) -> ExprId {
+        if let Some(&d) = memo.get(id.index()).filter(|&&d| d != NOT_YET) {
+            return ExprId::from_index(d as usize);
         }
         let d = match self.node(id) {
             Node::Const(_) => self.zero(),
@@ -56,11 +69,14 @@ impl Pool {
             }
             Node::Sin(_) | Node::Cos(_) => self.zero(),
             node => {
-                let (da, db) = self.child_derivatives(node, |p, c| p.partial(c, var));
+                let (da, db) = self.child_derivatives(node, |p, c| p.partial_with(c, var, memo));
                 self.chain_rule(node, da, db)
             }
         };
-        self.partial_memo.insert((id, var), d);
+        if memo.len() <= id.index() {
+            memo.resize(self.len().max(id.index() + 1), NOT_YET);
+        }
+        memo[id.index()] = d.index() as u32;
         d
     }
 

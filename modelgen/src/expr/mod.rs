@@ -126,7 +126,8 @@ pub struct Pool {
     nodes: Vec<Node>,
     memo: FastMap<Node, ExprId>,
     time_derivative_memo: FastMap<ExprId, ExprId>,
-    partial_memo: FastMap<(ExprId, Var), ExprId>,
+    /// Per variable, `∂node/∂var` by node index (`u32::MAX`: not derived yet).
+    partial_memo: FastMap<Var, Vec<u32>>,
 }
 
 impl Pool {
