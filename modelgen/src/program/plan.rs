@@ -84,8 +84,33 @@ pub fn plan_only(model: &Model, keep: impl Fn(&str) -> bool) -> Plan {
     let hoist = Hoist::new(pool, &twinned);
     let mut hoist_timing = Timing::new(pool.len());
     hoist_timing.time_lets(pool, hoist.program.lets.iter().copied());
-    let functions = functions.into_iter().map(|f| plan_function(model, &hoist, f)).collect();
+    let functions = on_two_threads(functions, |f| plan_function(model, &hoist, f));
     Plan { functions, hoist, hoist_timing }
+}
+
+/// `items` mapped by `f` on two threads, each taking the next item as it
+/// finishes one (functions are planned independently of each other), in
+/// the order of `items` whichever thread planned what.
+fn on_two_threads<T: Send, R: Send>(items: Vec<T>, f: impl Fn(T) -> R + Sync) -> Vec<R> {
+    let queue = std::sync::Mutex::new(items.into_iter().enumerate());
+    let worker = || {
+        let mut done = Vec::new();
+        loop {
+            let next = queue.lock().expect("no planning thread panicked").next();
+            match next {
+                Some((k, item)) => done.push((k, f(item))),
+                None => return done,
+            }
+        }
+    };
+    let (mut done, other) = std::thread::scope(|s| {
+        let second = s.spawn(worker);
+        let first = worker();
+        (first, second.join().expect("planning on the second thread"))
+    });
+    done.extend(other);
+    done.sort_unstable_by_key(|&(k, _)| k);
+    done.into_iter().map(|(_, r)| r).collect()
 }
 
 fn plan_function(model: &Model, hoist: &Hoist, function: Function) -> FunctionPlan {
