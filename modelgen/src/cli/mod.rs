@@ -279,13 +279,14 @@ fn emit(
     let start = std::time::Instant::now();
     let mut timings = if timed { modelgen::Timings::new() } else { modelgen::Timings::off() };
     let code = layout.request().emit_options(options).code_with_timings(&mut timings)?;
-    timings.time("output", || match output {
-        Some(path) => modelgen::emit::write_if_changed(path, code.as_bytes()).map(drop),
-        None => {
-            out!("{code}");
-            Ok(())
+    let written = std::time::Instant::now();
+    match output {
+        Some(path) => {
+            modelgen::emit::write_if_changed(path, code.as_bytes())?;
         }
-    })?;
+        None => out!("{code}"),
+    }
+    timings.record("output", written.elapsed());
     if timed {
         timings.record("total", start.elapsed());
         eprint!("{timings}");
