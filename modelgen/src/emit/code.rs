@@ -110,8 +110,13 @@ impl Atom {
         Atom::Method(Box::new(self), ident(method))
     }
 
-    /// `receiver.mul_add(factor, addend)`.
+    /// `receiver.mul_add(factor, addend)`; a negated receiver is written
+    /// `(-r)`, since a method call binds tighter than the prefix `-`.
     pub(super) fn mul_add(receiver: Atom, factor: Code, addend: Code) -> Atom {
+        let receiver = match receiver {
+            Atom::Neg(_) => Atom::Paren(Box::new(receiver.into())),
+            other => other,
+        };
         Atom::MulAdd(Box::new(receiver), Box::new(factor), Box::new(addend))
     }
 
@@ -432,7 +437,9 @@ mod tests {
         let field = Atom::index(Atom::field(Atom::name("p"), ident("m1")), 3).into_code();
         let fused = Atom::mul_add(name("a").neg().into_operand(), product.clone(), sum.clone()).into_code();
         let fused = fused.then(Op::Add, Atom::mul_add(Atom::name("b"), lit(2.0), name("c")).into());
-        for code in [product.clone(), product.neg(), sum.clone(), sum.neg(), sign.clone(), sign.neg(), call, field, fused] {
+        for code in
+            [product.clone(), product.neg(), sum.clone(), sum.neg(), sign.clone(), sign.neg(), call, field, fused]
+        {
             let tokens = code.to_token_stream();
             let parsed: syn::Stmt = syn::parse2(quote!(let t0 = #tokens;)).expect("valid Rust");
             // prettyplease writes the parentheses a tree needs, so equal

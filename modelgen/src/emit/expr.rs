@@ -171,7 +171,7 @@ impl ExprWriter<'_> {
                 // The partial sum + (±c · f0 · rest) as one fused operation.
                 self.timing.by_ready(self.pool, &mut factors);
                 let receiver = self.operand(factors[0]);
-                let receiver = if negative { Code::from(receiver).neg().into_operand() } else { receiver };
+                let receiver = if negative { Atom::Neg(Box::new(receiver)) } else { receiver };
                 let rest = self.product(c.abs(), &factors[1..]);
                 out = Some(Atom::mul_add(receiver, rest, sum.clone()).into());
                 continue;

@@ -392,7 +392,7 @@ fn function(
         if fp.twinned() { &[TrigSource::Coordinates, TrigSource::Precomputed] } else { &[TrigSource::Coordinates] };
     let i = f.inputs;
     // The body is a nested `fn body` when dispatched (see `dispatch`).
-    let indent = if dispatch { 8 } else { 4 };
+    let indent = if dispatch.on { 8 } else { 4 };
     let mut out = Vec::new();
     for &source in sources {
         let mut names = Names::new(model.pool.len());
