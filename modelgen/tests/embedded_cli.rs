@@ -66,3 +66,29 @@ fn an_unknown_function_or_scalar_is_a_clear_error_and_writes_nothing() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("f16") && err.contains("f32"), "{err}");
 }
+
+/// `emit --fma`: the opt-in fused module from the CLI (sums of products as
+/// `mul_add` chains, each function's run-time copy for AVX2 + FMA), and its
+/// refusal with `--no-std` (`f64::mul_add` needs `std`), writing nothing.
+#[test]
+fn emit_fma_fuses_and_refuses_no_std() {
+    let out = modelgen(&["emit", "generated/layouts/elbow.yaml", "--fma"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let code = String::from_utf8(out.stdout).unwrap();
+    assert!(code.contains(".mul_add("), "fused sums");
+    assert!(code.contains("\"fma\""), "an FMA copy chosen at run time");
+    let plain = String::from_utf8(modelgen(&["emit", "generated/layouts/elbow.yaml"]).stdout).unwrap();
+    assert!(!plain.contains(".mul_add("), "the default stays unfused");
+    let dir = std::env::temp_dir().join(format!("modelgen_fma_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("elbow.rs");
+    let out = modelgen(&["emit", "generated/layouts/elbow.yaml", "--fma", "--no-std", "-o", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("generated/layouts/elbow.yaml") && err.contains("need `std`") && err.contains("hint:"),
+        "{err}"
+    );
+    assert!(!file.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

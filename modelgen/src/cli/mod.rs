@@ -101,6 +101,11 @@ enum Command {
         /// e.g. `inverse_dynamics,forward_dynamics`; default: all.
         #[arg(long, value_delimiter = ',', value_name = "NAMES")]
         functions: Option<Vec<String>>,
+        /// Write sums of products as fused `mul_add` chains (opt-in; the same
+        /// bits on every CPU, a few ulp from the default module; with CPU
+        /// dispatch an AVX2 + FMA copy of each function; needs `std`).
+        #[arg(long)]
+        fma: bool,
         /// Print the wall time of every generation stage (read and validate,
         /// derive, plan, write: tokens, syn parse, prettyplease) and of the
         /// whole command to standard error.
@@ -202,7 +207,7 @@ pub(crate) fn run() -> i32 {
             );
         }),
         Command::Show(args) => show::run(args),
-        Command::Emit { layout, output, no_cpu_dispatch, no_std, scalar, functions, timings } => {
+        Command::Emit { layout, output, no_cpu_dispatch, no_std, scalar, functions, fma, timings } => {
             let options = modelgen::emit::EmitOptions {
                 cpu_dispatch: !no_cpu_dispatch,
                 no_std: *no_std,
@@ -211,6 +216,7 @@ pub(crate) fn run() -> i32 {
                     ScalarArg::F32 => modelgen::emit::Scalar::F32,
                 },
                 functions: functions.clone(),
+                fma: *fma,
                 ..Default::default()
             };
             emit(layout, output.as_ref(), options, *timings)
