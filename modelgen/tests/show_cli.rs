@@ -79,8 +79,8 @@ fn errors_list_the_valid_values() {
 
 /// `--quantity christoffel` prints the SCARA's Γ_ijk in the textbook form of an
 /// RRPR arm: only the revolute elbow θ2 and wrist θ4 angles appear, the
-/// prismatic θ3 never does, and each symbol is symmetric in its last two
-/// indices (so only `j ≤ k` is printed, the zero ones left out).
+/// prismatic coordinate P (index 3) never does, and each symbol is symmetric
+/// in its last two indices (so only `j ≤ k` is printed, the zero ones left out).
 #[test]
 fn christoffel_symbols_of_the_scara_are_short_and_complete() {
     let text = run(&["show", SCARA, "--quantity", "christoffel"]);
@@ -91,11 +91,14 @@ fn christoffel_symbols_of_the_scara_are_short_and_complete() {
         "{text}"
     );
     assert!(lines.contains(&"Gamma_4_1_2 = 0.01*d2*m4*sin(theta4)"), "{text}");
-    assert!(lines.iter().all(|l| !l.contains("theta3") && !l.contains("_3_") && !l.ends_with("_3 = 0")), "{text}");
     for l in &lines {
-        let (name, _) = l.split_once(" = ").unwrap();
+        let (name, formula) = l.split_once(" = ").unwrap();
         let ijk: Vec<usize> = name["Gamma_".len()..].split('_').map(|s| s.parse().unwrap()).collect();
         assert!(ijk[1] <= ijk[2], "{name}: j ≤ k only");
+        // M does not depend on the slide P and its column is constant, so
+        // every symbol with index 3 is zero and left out, and P never appears.
+        assert!(!ijk.contains(&3), "{l}");
+        assert!(formula != "0" && !formula.split(|c: char| !c.is_alphanumeric()).any(|w| w == "P"), "{l}");
     }
     let elbow = run(&["show", "generated/layouts/elbow.yaml", "--quantity", "christoffel"]);
     assert!(elbow.starts_with("# Christoffel symbols"), "{elbow}");

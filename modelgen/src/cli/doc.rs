@@ -145,7 +145,7 @@ fn blocks(model: &Model) -> Vec<Block> {
             "Inverse dynamics, eq.~(18): $\\tau = M\\ddot q + C\\dot q + g + \\tau_f - \\sum_j J_j^T\\Gamma_j - \\lambda_u$",
             per("tau", "\\tau", &d.total),
         );
-        b.shown = Some(inverse_dynamics_rows(model));
+        b.shown = Some(inverse_dynamics_rows(model, has_external));
         out.push(b);
     }
     if let Some(g) = super::show::grasp_roots(model) {
@@ -198,8 +198,9 @@ fn blocks(model: &Model) -> Vec<Block> {
 /// one. A term that is the constant zero (a tree's cross-arm M entries, a
 /// joint gravity does not load) is left out. Written out whole the 7-DOF rows
 /// run to thousands of operations; in these terms each is one line, and the
-/// terms are the simplified formulas above.
-fn inverse_dynamics_rows(model: &Model) -> Vec<(String, String)> {
+/// terms are the simplified formulas above (`has_external`: the document
+/// prints the interaction-torque block).
+fn inverse_dynamics_rows(model: &Model, has_external: bool) -> Vec<(String, String)> {
     let d = &model.dynamics;
     let names = LayoutNames(&model.layout);
     let zero = |id: ExprId| model.pool.is_const(id, 0.0);
@@ -209,7 +210,6 @@ fn inverse_dynamics_rows(model: &Model) -> Vec<(String, String)> {
         Printer::new(&pool, &names, style).print(id)
     };
     let coords: Vec<&str> = model.layout.coordinates.iter().map(|c| c.name.as_str()).collect();
-    let has_external = d.external.iter().any(|&e| !zero(e));
     (0..coords.len())
         .map(|i| {
             let (mut text, mut tex): (Vec<String>, Vec<String>) = (Vec::new(), Vec::new());
